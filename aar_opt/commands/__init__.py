@@ -1,0 +1,1 @@
+"""Subcommands of ``aar-opt``, one module each with ``register(subparsers)``."""

@@ -1,0 +1,17 @@
+"""``aar-opt solvers``: not available yet."""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+
+def register(subparsers: Any) -> None:
+    """Add the ``solvers`` subcommand."""
+    parser = subparsers.add_parser("solvers", help="(not available yet)")
+    parser.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Report that the command is not available."""
+    raise ValueError("solvers is not available yet")

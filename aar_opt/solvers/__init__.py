@@ -1,0 +1,1 @@
+"""Solvers: one Protocol (:mod:`.base`), one explicit registry (:mod:`.registry`), one module each."""

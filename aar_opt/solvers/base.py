@@ -1,0 +1,183 @@
+"""The solver interface: status, capability flags, the result every solver returns, the Protocol."""
+
+from __future__ import annotations
+
+import enum
+import math
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+import numpy as np
+from numpy.typing import NDArray
+
+from aar_opt.options import Objective, Order, Sequencing, SolveOptions
+from aar_opt.schedule import Schedule, make_schedule
+from aar_opt.slots import Problem
+
+IntArray = NDArray[np.int64]
+
+ALL_ORDERS = frozenset(Order)
+ALL_OBJECTIVES = frozenset(Objective)
+BOTH_CAPACITY = frozenset({True, False})
+
+
+class Status(enum.StrEnum):
+    """How a solve ended."""
+
+    OPTIMAL = "optimal"
+    FEASIBLE = "feasible"
+    INFEASIBLE = "infeasible"
+    TIME_LIMIT_NO_SOLUTION = "time_limit_no_solution"
+    ERROR = "error"
+
+    @property
+    def has_schedule(self) -> bool:
+        """True for the statuses that come with a schedule."""
+        return self in (Status.OPTIMAL, Status.FEASIBLE)
+
+
+@dataclass(frozen=True, slots=True)
+class Features:
+    """What a solver handles: order modes, objectives, capacity settings; exact or heuristic."""
+
+    exact: bool
+    orders: frozenset[Order] = ALL_ORDERS
+    objectives: frozenset[Objective] = ALL_OBJECTIVES
+    capacity: frozenset[bool] = BOTH_CAPACITY
+    sequencing: frozenset[Sequencing] = frozenset(Sequencing)
+
+    def refusal(self, options: SolveOptions) -> str | None:
+        """Why these features do not cover ``options``; ``None`` when they do."""
+        if options.order not in self.orders:
+            return f"order {options.order} not supported (supports {sorted(self.orders)})"
+        if options.objective not in self.objectives:
+            return (f"objective {options.objective} not supported "
+                    f"(supports {sorted(self.objectives)})")
+        if options.capacity not in self.capacity:
+            return f"capacity {'on' if options.capacity else 'off'} not supported"
+        return None
+
+
+def relative_gap(objective: float, bound: float) -> float:
+    """|objective - bound| / max(|objective|, 1e-9); inf when either is not finite."""
+    if not (math.isfinite(objective) and math.isfinite(bound)):
+        return math.inf
+    return abs(objective - bound) / max(abs(objective), 1e-9)
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class SolveResult:
+    """What a solver returns.
+
+    ``slot`` gives each receiver's slot index into ``problem.slots`` (``None`` without a
+    schedule). ``objective`` is in the objective's own units and sense (``options.objective``),
+    ``Objective.worst`` when there is no schedule; ``bound`` the best proven bound (NaN when
+    none); ``build_s`` / ``solve_s`` wall seconds building the model and solving it;
+    ``nodes`` branch-and-bound nodes or search branches (-1 when the solver does not say).
+    """
+
+    solver: str
+    solver_version: str
+    status: Status
+    options: SolveOptions
+    objective: float
+    bound: float = math.nan
+    build_s: float = 0.0
+    solve_s: float = 0.0
+    nodes: int = -1
+    slot: IntArray | None = None
+    message: str = ""
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def gap(self) -> float:
+        """Relative gap between objective and bound (inf when either is missing)."""
+        return relative_gap(self.objective, self.bound)
+
+    def schedule(self, problem: Problem) -> Schedule | None:
+        """The schedule as (tanker, side, pass) per receiver, or ``None``."""
+        if self.slot is None:
+            return None
+        return schedule_from_slots(problem, self.slot, meta={
+            "instance": problem.instance.name, "solver": self.solver,
+            "options": self.options.to_dict(), "status": str(self.status),
+            "objective": self.objective, "bound": self.bound,
+        })
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready dict (non-finite numbers as strings "inf", "-inf", "nan")."""
+        return {
+            "solver": self.solver, "solver_version": self.solver_version,
+            "status": str(self.status), "options": self.options.to_dict(),
+            "objective": _encode(self.objective), "bound": _encode(self.bound),
+            "gap": _encode(self.gap), "build_s": self.build_s, "solve_s": self.solve_s,
+            "nodes": self.nodes, "slot": None if self.slot is None else self.slot.tolist(),
+            "message": self.message, "extra": self.extra,
+        }
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> SolveResult:
+        """Inverse of :meth:`to_dict`."""
+        return cls(
+            solver=data["solver"], solver_version=data["solver_version"],
+            status=Status(data["status"]), options=SolveOptions.from_dict(data["options"]),
+            objective=float(data["objective"]), bound=float(data["bound"]),
+            build_s=data["build_s"], solve_s=data["solve_s"], nodes=data["nodes"],
+            slot=None if data["slot"] is None else np.asarray(data["slot"], dtype=np.int64),
+            message=data["message"], extra=data.get("extra", {}),
+        )
+
+    def replace(self, **changes: Any) -> SolveResult:
+        """A copy with fields replaced."""
+        import dataclasses
+
+        return dataclasses.replace(self, **changes)
+
+
+def _encode(value: float) -> float | str:
+    return value if math.isfinite(value) else str(value)
+
+
+def schedule_from_slots(
+    problem: Problem, slot: IntArray, meta: dict[str, Any] | None = None
+) -> Schedule:
+    """A schedule from one slot index per receiver (receivers in instance order)."""
+    s = problem.slots
+    slot = np.asarray(slot, dtype=np.int64)
+    return make_schedule(
+        np.arange(len(slot)), s.tanker[slot], s.side[slot], s.passes[slot], s.time_s[slot],
+        meta=meta,
+    )
+
+
+def no_schedule(
+    solver: str, version: str, status: Status, options: SolveOptions, message: str = "",
+    **fields: Any,
+) -> SolveResult:
+    """A result without a schedule (objective set to the worst value of the objective)."""
+    return SolveResult(solver=solver, solver_version=version, status=status, options=options,
+                       objective=options.objective.worst, message=message, **fields)
+
+
+class Solver(Protocol):
+    """A solver plug-in. ``supports`` returns why it cannot take a problem, ``None`` if it can."""
+
+    name: str
+    features: Features
+    install_hint: str
+
+    def is_available(self) -> bool:
+        """True when the libraries it needs can be imported."""
+        ...
+
+    def version(self) -> str:
+        """The version of the underlying solver library."""
+        ...
+
+    def supports(self, problem: Problem, options: SolveOptions) -> str | None:
+        """Why this solver refuses (problem, options); ``None`` when it takes them."""
+        ...
+
+    def solve(self, problem: Problem, options: SolveOptions) -> SolveResult:
+        """Solve; never raises for infeasibility or limits, returns a status instead."""
+        ...

@@ -1,0 +1,30 @@
+"""The explicit solver registry: name → "module:Class". Adding a solver adds one line here.
+
+Modules are imported on first use, so listing the solvers does not import every solver
+library; a solver whose library is missing is still listed, with its install hint.
+"""
+
+from __future__ import annotations
+
+import importlib
+from functools import cache
+
+from aar_opt.solvers.base import Solver
+
+SOLVERS: dict[str, str] = {
+}
+
+
+@cache
+def get_solver(name: str) -> Solver:
+    """The solver registered under ``name``; ``ValueError`` listing the valid names otherwise."""
+    if name not in SOLVERS:
+        raise ValueError(f"unknown solver {name!r}; valid names: {', '.join(SOLVERS)}")
+    module_name, class_name = SOLVERS[name].split(":")
+    solver: Solver = getattr(importlib.import_module(module_name), class_name)()
+    return solver
+
+
+def solver_names() -> list[str]:
+    """All registered solver names, in registry order."""
+    return list(SOLVERS)

@@ -1,0 +1,96 @@
+"""Run a solver and check what it returns: every schedule goes through the validator.
+
+A schedule the validator rejects, or an objective that differs from the validator's by more
+than :data:`OBJECTIVE_RTOL`, turns the result into an ``error`` with the reason. A solver that
+raises becomes an ``error`` result too: a run is recorded, never lost.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import time
+import traceback
+from dataclasses import dataclass
+
+from aar_opt.diagnose import diagnose
+from aar_opt.options import SolveOptions
+from aar_opt.slots import Problem
+from aar_opt.solvers.base import SolveResult, Status, no_schedule
+from aar_opt.solvers.registry import get_solver
+from aar_opt.validate import Validation, validate
+
+logger = logging.getLogger(__name__)
+
+OBJECTIVE_RTOL = 1e-6
+OBJECTIVE_ATOL = 1e-6
+
+
+@dataclass(frozen=True, slots=True)
+class CheckedRun:
+    """A solver's result after validation (``validation`` is ``None`` without a schedule)."""
+
+    result: SolveResult
+    validation: Validation | None
+
+
+def objectives_agree(reported: float, recomputed: float) -> bool:
+    """True when a solver's objective matches the validator's within the named tolerances."""
+    return math.isclose(reported, recomputed, rel_tol=OBJECTIVE_RTOL, abs_tol=OBJECTIVE_ATOL)
+
+
+def check_result(problem: Problem, result: SolveResult) -> CheckedRun:
+    """Validate the schedule of ``result`` and compare objectives; an ``error`` on mismatch."""
+    options = result.options
+    if not result.status.has_schedule:
+        if result.status is Status.INFEASIBLE and not result.message:
+            reasons = diagnose(problem, options.order)
+            result = result.replace(message="; ".join(reasons) or "no feasible schedule")
+        return CheckedRun(result, None)
+    schedule = result.schedule(problem)
+    if schedule is None:
+        return CheckedRun(result.replace(
+            status=Status.ERROR, message=f"status {result.status} without a schedule"), None)
+    validation = validate(problem.instance, schedule, options.order, options.capacity)
+    if not validation.valid:
+        first = "; ".join(v.message for v in validation.violations[:3])
+        return CheckedRun(result.replace(
+            status=Status.ERROR,
+            message=f"validator rejects the schedule ({len(validation.violations)} "
+            f"violations): {first}"), validation)
+    assert validation.objectives is not None
+    recomputed = validation.objectives.value(options.objective)
+    if not objectives_agree(result.objective, recomputed):
+        return CheckedRun(result.replace(
+            status=Status.ERROR,
+            message=f"solver objective {result.objective!r} differs from the validator's "
+            f"{recomputed!r}"), validation)
+    return CheckedRun(result, validation)
+
+
+def solve(problem: Problem, solver_name: str, options: SolveOptions) -> CheckedRun:
+    """Solve ``problem`` with the named solver and check the result.
+
+    An unavailable solver or one that refuses the options returns an ``error`` result with
+    the reason (install hint, unsupported option).
+    """
+    solver = get_solver(solver_name)
+    if not solver.is_available():
+        return CheckedRun(no_schedule(solver_name, "", Status.ERROR, options,
+                                      f"not installed: {solver.install_hint}"), None)
+    version = solver.version()
+    refusal = solver.features.refusal(options) or solver.supports(problem, options)
+    if refusal:
+        return CheckedRun(no_schedule(solver_name, version, Status.ERROR, options,
+                                      f"{solver_name} does not apply: {refusal}"), None)
+    started = time.perf_counter()
+    try:
+        result = solver.solve(problem, options)
+    except Exception as error:  # a crashing solver is a recorded failed run
+        logger.debug("solver %s raised", solver_name, exc_info=True)
+        trace = traceback.format_exc(limit=3)
+        return CheckedRun(no_schedule(
+            solver_name, version, Status.ERROR, options,
+            f"{type(error).__name__}: {error}", solve_s=time.perf_counter() - started,
+            extra={"traceback": trace}), None)
+    return check_result(problem, result)
