@@ -274,11 +274,13 @@ def _parse_fleet(
         bad = np.flatnonzero(~check(arrays[field]))
         if bad.size:
             i = int(bad[0])
-            raise ValueError(f"{kind} {ids[i]}: {field} {arrays[field][i]!r} must be {rule}")
+            raise ValueError(f"{kind} {ids[i]}: {field} {float(arrays[field][i])!r} must be {rule}")
     return tuple(ids), arrays
 
 
-def _first_bad(kind: str, ids: Sequence[str], mask: NDArray[np.bool_], text: Callable[[int], str]) -> None:
+def _first_bad(
+    kind: str, ids: Sequence[str], mask: NDArray[np.bool_], text: Callable[[int], str]
+) -> None:
     bad = np.flatnonzero(mask)
     if bad.size:
         i = int(bad[0])
@@ -325,16 +327,18 @@ def instance_from_dict(data: object) -> Instance:
     receiver_ids, r = _parse_fleet("receiver", data["receivers"], _RECEIVER_FIELDS)
     _first_bad(
         "receiver", receiver_ids, r["speed_min_m_s"] > r["speed_max_m_s"],
-        lambda i: f"speed_min_m_s {r['speed_min_m_s'][i]!r} must be <= speed_max_m_s "
-        f"{r['speed_max_m_s'][i]!r}",
+        lambda i: f"speed_min_m_s {float(r['speed_min_m_s'][i])!r} must be <= speed_max_m_s "
+        f"{float(r['speed_max_m_s'][i])!r}",
     )
     _first_bad(
         "receiver", receiver_ids, r["fuel_kg"] > r["capacity_kg"],
-        lambda i: f"fuel_kg {r['fuel_kg'][i]!r} must be <= capacity_kg {r['capacity_kg'][i]!r}",
+        lambda i: f"fuel_kg {float(r['fuel_kg'][i])!r} must be <= capacity_kg "
+        f"{float(r['capacity_kg'][i])!r}",
     )
     _first_bad(
         "receiver", receiver_ids, r["reserve_kg"] > r["fuel_kg"],
-        lambda i: f"reserve_kg {r['reserve_kg'][i]!r} must be <= fuel_kg {r['fuel_kg'][i]!r}",
+        lambda i: f"reserve_kg {float(r['reserve_kg'][i])!r} must be <= fuel_kg "
+        f"{float(r['fuel_kg'][i])!r}",
     )
     return Instance(
         name=data["name"],

@@ -52,7 +52,7 @@ class Slots:
         return len(self.time_s)
 
     def index(self, tanker: IntArray, side: IntArray, passes: IntArray) -> IntArray:
-        """Slot indices of (tanker, side, pass) triples; -1 where the pass is outside the horizon."""
+        """Slot indices of (tanker, side, pass) triples; -1 where a pass is outside the horizon."""
         h = self.horizon_passes
         inside = (passes >= 0) & (passes < h)
         flat = (2 * np.asarray(tanker) + np.asarray(side)) * h + np.where(inside, passes, 0)
@@ -165,7 +165,7 @@ def derived_horizon(instance: Instance, tracks: Racetracks | None = None) -> int
     lo, hi = _pass_range(instance, tracks, distance, earliest, latest)
     finite = np.isfinite(hi)
     reachable = hi >= lo
-    bound = int(hi[finite & reachable].max()) + 1 if np.any(finite & reachable) else 1
+    bound = int(hi[finite & reachable].max()) if np.any(finite & reachable) else 1
     if np.any(~finite & reachable):
         bound = max(bound, int(lo.max()) + instance.n_receivers + 1)
     return max(bound, 1)

@@ -1,0 +1,48 @@
+"""Small hand-made instances as plain dicts, for the foundation tests."""
+
+from __future__ import annotations
+
+import copy
+from typing import Any
+
+TANKER: dict[str, Any] = {
+    "id": "T1", "speed_m_s": 150.0, "thrust_factor": 1.5, "refuel_time_s": 200.0,
+    "operation_time_s": 120.0, "margin": 1.1, "center_m": [0.0, 0.0], "heading_rad": 0.0,
+    "phase_s": 0.0,
+}
+
+RECEIVER: dict[str, Any] = {
+    "id": "R1", "release_s": 0.0, "position_m": [-60000.0, 20000.0], "heading_rad": 0.0,
+    "speed_min_m_s": 60.0, "speed_max_m_s": 110.0, "turn_radius_m": 800.0, "fuel_kg": 1500.0,
+    "capacity_kg": 3000.0, "range_m_per_kg": 400.0, "loiter_burn_kg_s": 0.12,
+    "reserve_kg": 600.0, "priority_class": None, "weight": 1.0,
+}
+
+
+def receiver(rid: str, **changes: Any) -> dict[str, Any]:
+    """A copy of the sample receiver with a new id and the given fields changed."""
+    record = copy.deepcopy(RECEIVER)
+    record.update(id=rid, **changes)
+    return record
+
+
+def instance_dict(receivers: list[dict[str, Any]] | None = None, **changes: Any) -> dict[str, Any]:
+    """The SPEC §9 example instance (one tanker), with the given receivers and top-level changes."""
+    data: dict[str, Any] = {
+        "format": "aar-opt/instance@1", "name": "sample", "travel": "euclidean",
+        "gravity_m_s2": 9.80665, "horizon_passes": 16,
+        "queue": {"points_per_side": 3, "offset_m": 300.0},
+        "tankers": [copy.deepcopy(TANKER)],
+        "receivers": receivers if receivers is not None else [copy.deepcopy(RECEIVER)],
+    }
+    data.update(changes)
+    return data
+
+
+def three_receivers() -> dict[str, Any]:
+    """Three receivers around one tanker, released together."""
+    return instance_dict([
+        receiver("R1"),
+        receiver("R2", position_m=[-50000.0, -30000.0], heading_rad=1.0, fuel_kg=1450.0),
+        receiver("R3", position_m=[40000.0, 30000.0], heading_rad=2.0, fuel_kg=1550.0),
+    ])
