@@ -18,6 +18,7 @@ without holding.
 
 from __future__ import annotations
 
+import bisect
 from dataclasses import dataclass
 
 import numpy as np
@@ -118,19 +119,31 @@ def queue_points(
     """Queue point at arrival of each assignment (0 = no holding), see the module docstring.
 
     ``queue`` identifies the queue (2k + side), ``latest_s`` is ebar at that point and
-    ``time_s`` the slot time, all aligned.
+    ``time_s`` the slot time, all aligned. Per queue, the receivers ahead of i are those served
+    before it that arrived no later (counted in service order with a sorted list) minus
+    those already gone when it arrives; O(n log n) per queue.
     """
     points = np.zeros(len(queue), dtype=np.int64)
     holds = time_s > latest_s + TIME_TOL_S
     for q in np.unique(queue[holds]):
         members = np.flatnonzero(holds & (queue == q))
         arrive, leave = latest_s[members], time_s[members]
-        ahead = (
-            (arrive[None, :] <= arrive[:, None])
-            & (leave[None, :] > arrive[:, None])
-            & (leave[None, :] < leave[:, None])
-        )
-        points[members] = 1 + ahead.sum(axis=1)
+        gone = np.searchsorted(np.sort(leave), arrive, side="right")
+        earlier_arrivals = np.empty(len(members), dtype=np.int64)
+        served: list[float] = []
+        order = np.argsort(leave, kind="stable")
+        start = 0
+        while start < len(order):
+            stop = start
+            while stop < len(order) and leave[order[stop]] == leave[order[start]]:
+                stop += 1
+            group = order[start:stop]
+            for i in group:
+                earlier_arrivals[i] = bisect.bisect_right(served, arrive[i])
+            for i in group:
+                bisect.insort(served, float(arrive[i]))
+            start = stop
+        points[members] = 1 + earlier_arrivals - gone
     return points
 
 
@@ -177,17 +190,19 @@ def _check_capacity(
     for q in np.unique(queue[holds]):
         members = np.flatnonzero(holds & (queue == q))
         arrive, leave = latest_s[members], time_s[members]
-        for t in np.unique(leave):
-            holding = members[(arrive < t - TIME_TOL_S) & (leave >= t - TIME_TOL_S)]
-            if len(holding) > m:
-                names = ", ".join(ids[int(i)] for i in receiver[holding])
-                tanker, side = divmod(int(q), 2)
-                found.append(Violation(
-                    "capacity", None, f"{instance.tankers.ids[tanker]} {SIDES[side]}",
-                    f"queue {instance.tankers.ids[tanker]} {SIDES[side]} holds "
-                    f"{len(holding)} receivers ({names}) just before {t:.3f} s; it has {m} "
-                    "points",
-                ))
+        times = np.unique(leave) - TIME_TOL_S
+        occupancy = (np.searchsorted(np.sort(arrive), times, side="left")
+                     - np.searchsorted(np.sort(leave), times, side="left"))
+        for t in times[occupancy > m]:
+            holding = members[(arrive < t) & (leave >= t)]
+            names = ", ".join(ids[int(i)] for i in receiver[holding])
+            tanker, side = divmod(int(q), 2)
+            found.append(Violation(
+                "capacity", None, f"{instance.tankers.ids[tanker]} {SIDES[side]}",
+                f"queue {instance.tankers.ids[tanker]} {SIDES[side]} holds "
+                f"{len(holding)} receivers ({names}) just before {t + TIME_TOL_S:.3f} s; it "
+                f"has {m} points",
+            ))
     return found
 
 

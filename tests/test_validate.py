@@ -163,3 +163,17 @@ def test_schedule_loading_errors(tmp_path):
             {"receiver": "R1", "tanker": "T1", "side": "A", "pass": "1"}]}, instance)
     with pytest.raises(ValueError, match="format"):
         schedule_from_dict({"assignments": []}, instance)
+
+
+def test_queue_points_match_the_pairwise_definition():
+    rng = np.random.default_rng(7)
+    queue = rng.integers(0, 3, size=300)
+    arrive = rng.integers(0, 50, size=300).astype(float)
+    leave = arrive + rng.integers(0, 30, size=300)
+    holds = leave > arrive
+    expected = np.zeros(300, dtype=int)
+    for i in np.flatnonzero(holds):
+        ahead = holds & (queue == queue[i]) & (arrive <= arrive[i]) & (leave > arrive[i]) & (
+            leave < leave[i])
+        expected[i] = 1 + ahead.sum()
+    np.testing.assert_array_equal(queue_points(queue, arrive, leave), expected)
