@@ -114,10 +114,12 @@ def schedule_from_dict(data: object, instance: Instance) -> Schedule:
             receiver_index[rid], tanker_index[tid], SIDES.index(side),
             _int_field(where, entry, "pass"), math.nan if time is None else float(time),
         ))
-    columns = list(zip(*rows, strict=True)) if rows else [[]] * 5
+    receiver, tanker, side, passes, time_s = (
+        [row[c] for row in rows] for c in range(5)
+    )
     meta = {k: data[k] for k in ("instance", "solver", "options", "status", "objective", "bound")
             if k in data}
-    return make_schedule(*columns, meta=meta)
+    return make_schedule(receiver, tanker, side, passes, time_s, meta=meta)
 
 
 def load_schedule(path: str | Path, instance: Instance) -> Schedule:

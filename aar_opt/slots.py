@@ -205,7 +205,8 @@ def _pairs(
     keep = (e <= tau + TIME_TOL_S) & (fuel >= instance.receivers.reserve_kg[receiver] - FUEL_TOL_KG)
     receiver, slot, tau, fuel, eb = receiver[keep], slot[keep], tau[keep], fuel[keep], eb[keep]
     order = np.argsort(receiver * len(slots) + slot, kind="stable")
-    receiver, slot, tau, fuel, eb = (a[order] for a in (receiver, slot, tau, fuel, eb))
+    receiver, slot = receiver[order], slot[order]
+    tau, fuel, eb = tau[order], fuel[order], eb[order]
     hold = np.maximum(0.0, tau - eb)
     start = np.searchsorted(receiver, np.arange(n + 1)).astype(np.int64)
     _frozen(receiver, slot, tau, fuel, hold, eb, start)

@@ -77,7 +77,7 @@ class Objectives:
 
     def to_dict(self) -> dict[str, float]:
         """JSON-ready dict keyed by field name."""
-        return {name: getattr(self, name) for name in self.__slots__}  # type: ignore[attr-defined]
+        return {name: getattr(self, name) for name in self.__slots__}
 
 
 @dataclass(frozen=True, slots=True)
