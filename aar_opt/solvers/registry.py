@@ -12,6 +12,7 @@ from functools import cache
 from aar_opt.solvers.base import Solver
 
 SOLVERS: dict[str, str] = {
+    "highs": "aar_opt.solvers.highs:HighsSolver",
     "cpsat": "aar_opt.solvers.cpsat:CpSatSolver",
 }
 

@@ -1,0 +1,191 @@
+"""HiGHS through ``highspy``: the canonical model passed whole, as arrays (CSC, integrality).
+
+The model is handed over in one ``passModel`` call; HiGHS's dual bound is converted to the
+objective's own sense. A schedule is returned only when HiGHS says it holds a feasible primal
+solution (with no incumbent the column values mean nothing).
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import logging
+import math
+import time
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from aar_opt.model import MilpModel, build_model, decode, exact_objective
+from aar_opt.options import SolveOptions
+from aar_opt.slots import Problem
+from aar_opt.solvers.base import Features, SolveResult, Status, no_schedule
+
+logger = logging.getLogger(__name__)
+
+_FEASIBLE_POINT = 2  # HiGHS primal_solution_status: 0 none, 1 infeasible point, 2 feasible
+
+
+def new_highs() -> Any:
+    """A silent HiGHS instance.
+
+    The core class is used because the ``highspy.Highs`` wrapper prints its banner to stdout
+    on construction, before any option can switch the output off.
+    """
+    import highspy
+
+    core = getattr(highspy, "_Highs", highspy.Highs)
+    h = core()
+    h.setOptionValue("output_flag", False)
+    return h
+
+
+def highs_lp(model: MilpModel, relax: bool = False, names: bool = False,
+             own_sense: bool = False) -> Any:
+    """The model as a ``highspy.HighsLp`` (column-wise matrix).
+
+    ``relax`` drops integrality; ``names`` attaches row and column names (for export);
+    ``own_sense`` writes the objective in its own sense (maximise the fuel objectives).
+    """
+    import highspy
+
+    csc = model.A.tocsc()
+    csc.sort_indices()
+    lp = highspy.HighsLp()
+    lp.num_col_, lp.num_row_ = model.n_cols, model.n_rows
+    flip = model.sense if own_sense else 1.0
+    lp.col_cost_ = np.ascontiguousarray(flip * model.c, dtype=np.float64)
+    lp.offset_ = float(flip * model.offset)
+    if own_sense and model.sense < 0:
+        lp.sense_ = highspy.ObjSense.kMaximize
+    lp.col_lower_ = np.ascontiguousarray(model.col_lower, dtype=np.float64)
+    lp.col_upper_ = np.ascontiguousarray(model.col_upper, dtype=np.float64)
+    lp.row_lower_ = np.ascontiguousarray(model.row_lower, dtype=np.float64)
+    lp.row_upper_ = np.ascontiguousarray(model.row_upper, dtype=np.float64)
+    lp.a_matrix_.format_ = highspy.MatrixFormat.kColwise
+    lp.a_matrix_.num_col_, lp.a_matrix_.num_row_ = model.n_cols, model.n_rows
+    lp.a_matrix_.start_ = csc.indptr.astype(np.int32)
+    lp.a_matrix_.index_ = csc.indices.astype(np.int32)
+    lp.a_matrix_.value_ = csc.data.astype(np.float64)
+    if not relax:
+        kinds = (highspy.HighsVarType.kContinuous, highspy.HighsVarType.kInteger)
+        lp.integrality_ = [kinds[flag] for flag in model.integer.tolist()]
+    if names:
+        lp.col_names_ = list(model.col_names)
+        lp.row_names_ = list(model.row_names)
+    return lp
+
+
+def _apply_options(h: Any, options: SolveOptions, mip: bool = True) -> None:
+    if math.isfinite(options.time_limit_s):
+        h.setOptionValue("time_limit", float(options.time_limit_s))
+    h.setOptionValue("threads", int(options.threads))
+    h.setOptionValue("random_seed", int(options.seed))
+    if mip:
+        h.setOptionValue("mip_rel_gap", float(options.gap))
+
+
+def highs_version() -> str:
+    """The version of the HiGHS library."""
+    return str(new_highs().version())
+
+
+@dataclass(frozen=True, slots=True)
+class LpBound:
+    """The LP relaxation of a model: status, optimum in the objective's own sense, seconds."""
+
+    status: str
+    objective: float
+    seconds: float
+    iterations: int
+
+
+def solve_lp_relaxation(model: MilpModel, options: SolveOptions | None = None) -> LpBound:
+    """Solve the model with every integrality dropped (a bound on the MILP optimum)."""
+    import highspy
+
+    options = options or SolveOptions()
+    started = time.perf_counter()
+    h = new_highs()
+    h.passModel(highs_lp(model, relax=True))
+    _apply_options(h, options, mip=False)
+    h.run()
+    status = h.getModelStatus()
+    info = h.getInfo()
+    value = math.nan
+    if status == highspy.HighsModelStatus.kOptimal:
+        value = model.sense * info.objective_function_value
+    return LpBound(status=h.modelStatusToString(status), objective=float(value),
+                   seconds=time.perf_counter() - started,
+                   iterations=int(info.simplex_iteration_count))
+
+
+class HighsSolver:
+    """HiGHS branch-and-cut on the canonical model (every order, objective and capacity)."""
+
+    name = "highs"
+    features = Features(exact=True)
+    install_hint = "pip install highspy"
+
+    def is_available(self) -> bool:
+        """True when ``highspy`` can be imported."""
+        return importlib.util.find_spec("highspy") is not None
+
+    def version(self) -> str:
+        """HiGHS library version."""
+        return highs_version()
+
+    def supports(self, problem: Problem, options: SolveOptions) -> str | None:
+        """HiGHS takes every problem the model can express."""
+        return None
+
+    def solve(self, problem: Problem, options: SolveOptions) -> SolveResult:
+        """Build the model, pass it to HiGHS, solve, and read status, incumbent and bound."""
+        import highspy
+
+        version = highs_version()
+        started = time.perf_counter()
+        model = build_model(problem, options)
+        h = new_highs()
+        h.passModel(highs_lp(model))
+        build_s = time.perf_counter() - started
+        _apply_options(h, options)
+        started = time.perf_counter()
+        h.run()
+        solve_s = time.perf_counter() - started
+
+        status = h.getModelStatus()
+        info = h.getInfo()
+        nodes = int(info.mip_node_count)
+        bound = model.sense * info.mip_dual_bound if math.isfinite(info.mip_dual_bound) \
+            else math.nan
+        fields: dict[str, Any] = {"build_s": build_s, "solve_s": solve_s, "nodes": nodes,
+                                  "extra": {"model": model.summary(),
+                                            "model_status": h.modelStatusToString(status)}}
+        infeasible = (highspy.HighsModelStatus.kInfeasible,
+                      highspy.HighsModelStatus.kUnboundedOrInfeasible)
+        if status in infeasible:
+            return no_schedule(self.name, version, Status.INFEASIBLE, options, **fields)
+        has_point = info.primal_solution_status == _FEASIBLE_POINT
+        if not has_point:
+            if status in (highspy.HighsModelStatus.kTimeLimit,
+                          highspy.HighsModelStatus.kInterrupt,
+                          highspy.HighsModelStatus.kIterationLimit,
+                          highspy.HighsModelStatus.kSolutionLimit):
+                return no_schedule(self.name, version, Status.TIME_LIMIT_NO_SOLUTION, options,
+                                   f"HiGHS stopped ({h.modelStatusToString(status)}) with no "
+                                   "incumbent", bound=bound, **fields)
+            return no_schedule(self.name, version, Status.ERROR, options,
+                               f"HiGHS ended with {h.modelStatusToString(status)} and no "
+                               "solution", **fields)
+        x = np.asarray(h.getSolution().col_value, dtype=np.float64)
+        slot = decode(problem, model, x)
+        objective = exact_objective(problem, model, x)
+        optimal = status == highspy.HighsModelStatus.kOptimal
+        return SolveResult(
+            solver=self.name, solver_version=version,
+            status=Status.OPTIMAL if optimal else Status.FEASIBLE, options=options,
+            objective=objective, bound=bound, slot=slot,
+            message="" if optimal else f"HiGHS stopped: {h.modelStatusToString(status)}",
+            **fields,
+        )
