@@ -1,17 +1,102 @@
-"""``aar-opt bench``: not available yet."""
+"""``aar-opt bench SWEEP.toml --store RESULTS.sqlite``: run a sweep, resumable, one row per run.
+
+Exit status 0 when every planned run is in the store (failed runs are recorded results),
+2 for a bad sweep file or option.
+"""
 
 from __future__ import annotations
 
 import argparse
+import json
+import shlex
+from pathlib import Path
 from typing import Any
+
+from aar_opt.bench.harness import run_sweep
+from aar_opt.bench.record import RunRecord
+from aar_opt.bench.store import Store
+from aar_opt.bench.sweep import load_sweep, plan_sweep, sweep_text
 
 
 def register(subparsers: Any) -> None:
     """Add the ``bench`` subcommand."""
-    parser = subparsers.add_parser("bench", help="(not available yet)")
+    parser = subparsers.add_parser(
+        "bench", help="run a benchmark sweep into a result store (resumable)",
+        description="Run every instance x solver x options x seed of a sweep file, each run in "
+        "its own process with a hard kill past its time limit; rows go to an SQLite store as "
+        "runs end, and running the same command again resumes.")
+    parser.add_argument("sweep", help="sweep file (TOML)")
+    parser.add_argument("--store", required=True, help="SQLite result store (created if missing)")
+    parser.add_argument("--jobs", type=int, default=None,
+                        help="runs in parallel on this machine (default: the CPU count)")
+    parser.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                        help="Dask scheduler address: send the runs to that cluster")
+    parser.add_argument("--quiet", action="store_true", help="no progress bar")
+    parser.add_argument("--json", action="store_true",
+                        help="print the summary (planned, done, skipped, failed) as JSON")
     parser.set_defaults(func=run)
 
 
+def _command(args: argparse.Namespace) -> str:
+    words = ["aar-opt", "bench", args.sweep, "--store", args.store]
+    if args.jobs is not None:
+        words += ["--jobs", str(args.jobs)]
+    if args.scheduler:
+        words += ["--scheduler", args.scheduler]
+    return shlex.join(words)
+
+
 def run(args: argparse.Namespace) -> int:
-    """Report that the command is not available."""
-    raise ValueError("bench is not available yet")
+    """Plan the sweep, run what the store lacks, print the summary."""
+    if args.jobs is not None and args.jobs < 1:
+        raise ValueError(f"--jobs {args.jobs} must be >= 1")
+    sweep = load_sweep(args.sweep)
+    plan = plan_sweep(sweep)
+    Path(args.store).parent.mkdir(parents=True, exist_ok=True)
+    with Store(args.store) as store:
+        kwargs: dict[str, Any] = {"jobs": args.jobs, "scheduler": args.scheduler,
+                                  "command": _command(args), "sweep": sweep_text(sweep)}
+        if args.quiet:
+            summary = run_sweep(plan, store, **kwargs)
+        else:
+            summary = _with_progress(plan, store, kwargs)
+    if args.json:
+        print(json.dumps(summary.to_dict()))
+    else:
+        print(f"{summary.planned} runs planned: {summary.done} done ({summary.failed} failed), "
+              f"{summary.skipped} already stored, {summary.inapplicable} combinations "
+              "refused by solver features")
+    return 0
+
+
+def _with_progress(plan: Any, store: Store, kwargs: dict[str, Any]) -> Any:
+    from rich.console import Console
+    from rich.progress import (
+        BarColumn,
+        MofNCompleteColumn,
+        Progress,
+        TextColumn,
+        TimeElapsedColumn,
+        TimeRemainingColumn,
+    )
+
+    progress = Progress(
+        TextColumn("[bold]bench"), BarColumn(), MofNCompleteColumn(),
+        TextColumn("{task.fields[failed]} failed"), TimeElapsedColumn(), TextColumn("eta"),
+        TimeRemainingColumn(), console=Console(stderr=True), transient=False,
+    )
+    task = progress.add_task("bench", total=None, failed=0)
+    failed = 0
+
+    def on_start(pending: int, skipped: int) -> None:
+        progress.update(task, total=pending)
+        if skipped:
+            progress.console.print(f"{skipped} runs already in {store.path}, skipped")
+
+    def on_result(record: RunRecord) -> None:
+        nonlocal failed
+        failed += record.failed
+        progress.update(task, advance=1, failed=failed)
+
+    with progress:
+        return run_sweep(plan, store, on_start=on_start, on_result=on_result, **kwargs)

@@ -1,0 +1,6 @@
+"""Benchmark harness: sweep files, isolated runs, the crash-safe SQLite store, Dask submission.
+
+Pipeline: :func:`~aar_opt.bench.sweep.load_sweep` → :func:`~aar_opt.bench.sweep.plan_sweep`
+→ :func:`~aar_opt.bench.harness.run_sweep` (each run through
+:func:`~aar_opt.bench.runner.run_isolated`) → rows in :class:`~aar_opt.bench.store.Store`.
+"""

@@ -1,0 +1,82 @@
+"""The process a benchmark run lives in: ``python -m aar_opt.bench.child RESULT.json``.
+
+It reads one JSON line from standard input (``instance`` as an instance dict, ``solver``,
+``options``), solves through :func:`aar_opt.solvers.run.solve` (which validates the schedule
+and compares objectives) and writes the outcome as JSON to ``RESULT.json``. Standard input
+stays open while the run lasts; when it closes (the harness died) the child kills its own
+process group, so no orphan keeps a core busy.
+
+A solver given as ``module:Class`` (a plug-in outside the package) is registered under that
+name in this process only.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import sys
+import threading
+import time
+from pathlib import Path
+from typing import Any
+
+from aar_opt.bench.record import NOT_APPLICABLE
+from aar_opt.instance import instance_from_dict
+from aar_opt.options import SolveOptions
+from aar_opt.slots import build_problem
+from aar_opt.solvers import registry
+from aar_opt.solvers.run import solve
+
+
+def _die_with_parent() -> None:
+    sys.stdin.read()
+    os.killpg(os.getpgid(0), signal.SIGKILL)
+
+
+def run_payload(payload: dict[str, Any]) -> dict[str, Any]:
+    """Solve one run described by ``payload``; the result dict of :func:`make_record`."""
+    started = time.perf_counter()
+    instance = instance_from_dict(payload["instance"])
+    problem = build_problem(instance)
+    name = payload["solver"]
+    options = SolveOptions.from_dict(payload["options"])
+    if ":" in name:
+        registry.SOLVERS.setdefault(name, name)
+    prepare_s = time.perf_counter() - started
+    solver = registry.get_solver(name)
+    common = {"prepare_s": prepare_s, "n_pairs": len(problem.pairs)}
+    if solver.is_available():
+        refusal = solver.features.refusal(options) or solver.supports(problem, options)
+        if refusal:
+            return {"status": NOT_APPLICABLE, "solver_version": solver.version(),
+                    "message": f"{name} does not apply: {refusal}", **common}
+    checked = solve(problem, name, options)
+    result = checked.result
+    validation = checked.validation
+    objectives = None
+    if validation is not None and validation.objectives is not None:
+        objectives = validation.objectives.to_dict()
+    return {
+        "status": str(result.status), "solver_version": result.solver_version,
+        "objective": result.objective, "bound": result.bound, "gap": result.gap,
+        "nodes": result.nodes, "build_s": result.build_s, "solve_s": result.solve_s,
+        "valid": None if validation is None else validation.valid,
+        "objectives": objectives, "message": result.message, "extra": result.extra, **common,
+    }
+
+
+def main() -> int:
+    """Entry point of the child process."""
+    target = Path(sys.argv[1])
+    payload = json.loads(sys.stdin.readline())
+    threading.Thread(target=_die_with_parent, daemon=True).start()
+    result = run_payload(payload)
+    partial = target.with_suffix(".partial")
+    partial.write_text(json.dumps(result, default=str))
+    partial.replace(target)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,176 @@
+"""One benchmark run: what to run (:class:`RunSpec`) and the row it leaves (:class:`RunRecord`).
+
+A run's status is the solver's (:class:`aar_opt.solvers.base.Status`) or one of the harness
+statuses: ``time_limit`` (the run was killed past its time limit plus grace) and
+``not_applicable`` (the solver refuses this problem with these options). Crashes, kills and
+validator mismatches are failed runs: ``error`` or ``time_limit``, with the reason in
+``message``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import json
+import math
+from dataclasses import dataclass
+from typing import Any
+
+from aar_opt.instance import Instance, instance_to_dict
+from aar_opt.options import SolveOptions
+
+TIME_LIMIT = "time_limit"
+NOT_APPLICABLE = "not_applicable"
+FAILED_STATUSES = frozenset({"error", TIME_LIMIT})
+SOLVED_STATUSES = frozenset({"optimal", "infeasible"})
+
+
+def instance_hash(instance: Instance) -> str:
+    """SHA-256 (hex) of the instance's canonical JSON: same content, same hash."""
+    text = json.dumps(instance_to_dict(instance), sort_keys=True, separators=(",", ":"))
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+def run_id(instance_sha: str, solver: str, options: SolveOptions) -> str:
+    """Run identity: hash of (instance content hash, solver, options including the seed)."""
+    key = json.dumps({"instance": instance_sha, "solver": solver, "options": options.to_dict()},
+                     sort_keys=True)
+    return hashlib.sha256(key.encode()).hexdigest()[:24]
+
+
+@dataclass(frozen=True, slots=True)
+class RunSpec:
+    """One planned run: an instance (by content hash), a solver and its options.
+
+    ``kill_after_s`` is the wall time after which the run's process group is killed
+    (the time limit plus grace); ``exact`` the solver's capability flag, kept for reports.
+    ``source`` is the instance file path or the generator call that made it.
+    """
+
+    run_id: str
+    instance_sha: str
+    instance_name: str
+    source: str
+    family: str
+    instance_set: str
+    n_receivers: int
+    n_tankers: int
+    solver: str
+    exact: bool
+    options: SolveOptions
+    kill_after_s: float
+
+
+@dataclass(frozen=True, slots=True)
+class RunRecord:
+    """The flat row a run leaves in the store (times in s, fuel in kg, objective in its units).
+
+    Objective, bound and gap are ``None`` when absent (no schedule, no bound). ``valid`` is the
+    validator's verdict on the schedule (``None`` without one). ``objectives`` columns are the
+    validator's recomputed values. ``packages``, ``machine`` and ``extra`` are JSON text.
+    """
+
+    run_id: str
+    instance_sha: str
+    instance_name: str
+    source: str
+    family: str
+    instance_set: str
+    n_receivers: int
+    n_tankers: int
+    n_pairs: int | None
+    solver: str
+    solver_version: str
+    exact: bool
+    objective_kind: str
+    order: str
+    capacity: bool
+    sequencing: str
+    time_limit_s: float | None
+    threads: int
+    seed: int
+    gap_target: float
+    status: str
+    objective: float | None
+    bound: float | None
+    gap: float | None
+    nodes: int
+    valid: bool | None
+    total_time_s: float | None
+    mean_fuel_kg: float | None
+    min_fuel_kg: float | None
+    makespan_s: float | None
+    prepare_s: float | None
+    build_s: float | None
+    solve_s: float | None
+    wall_s: float
+    started_at: str
+    host: str
+    machine: str
+    packages: str
+    message: str
+    extra: str
+
+    @property
+    def failed(self) -> bool:
+        """True for crashes, kills, errors and validator mismatches."""
+        return self.status in FAILED_STATUSES
+
+    def to_row(self) -> dict[str, Any]:
+        """Column name → value."""
+        return {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
+
+    @classmethod
+    def from_row(cls, row: dict[str, Any]) -> RunRecord:
+        """Inverse of :meth:`to_row` (SQLite integers for booleans accepted)."""
+        data = dict(row)
+        for name in ("exact", "capacity"):
+            data[name] = bool(data[name])
+        if data["valid"] is not None:
+            data["valid"] = bool(data["valid"])
+        return cls(**data)
+
+
+COLUMNS: tuple[str, ...] = tuple(f.name for f in dataclasses.fields(RunRecord))
+
+
+def finite_or_none(value: float | None) -> float | None:
+    """``value`` when it is a finite number, else ``None`` (for storage and export)."""
+    if value is None or not math.isfinite(value):
+        return None
+    return float(value)
+
+
+def make_record(
+    spec: RunSpec, *, status: str, wall_s: float, started_at: str, host: str, machine: str,
+    packages: str, message: str, result: dict[str, Any] | None = None,
+) -> RunRecord:
+    """The row for ``spec``, from the child's ``result`` dict when it produced one.
+
+    ``result`` holds ``solver_version``, ``objective``, ``bound``, ``gap``, ``nodes``,
+    ``build_s``, ``solve_s``, ``prepare_s``, ``n_pairs``, ``valid``, ``objectives`` (validator
+    values keyed like :class:`aar_opt.validate.Objectives`) and ``extra``.
+    """
+    result = result or {}
+    objectives = result.get("objectives") or {}
+    o = spec.options
+    return RunRecord(
+        run_id=spec.run_id, instance_sha=spec.instance_sha, instance_name=spec.instance_name,
+        source=spec.source, family=spec.family, instance_set=spec.instance_set,
+        n_receivers=spec.n_receivers, n_tankers=spec.n_tankers, n_pairs=result.get("n_pairs"),
+        solver=spec.solver, solver_version=result.get("solver_version", ""), exact=spec.exact,
+        objective_kind=str(o.objective), order=str(o.order), capacity=o.capacity,
+        sequencing=str(o.sequencing), time_limit_s=finite_or_none(o.time_limit_s),
+        threads=o.threads, seed=o.seed, gap_target=o.gap, status=status,
+        objective=finite_or_none(result.get("objective")),
+        bound=finite_or_none(result.get("bound")), gap=finite_or_none(result.get("gap")),
+        nodes=int(result.get("nodes", -1)), valid=result.get("valid"),
+        total_time_s=finite_or_none(objectives.get("total_time_s")),
+        mean_fuel_kg=finite_or_none(objectives.get("mean_fuel_kg")),
+        min_fuel_kg=finite_or_none(objectives.get("min_fuel_kg")),
+        makespan_s=finite_or_none(objectives.get("makespan_s")),
+        prepare_s=result.get("prepare_s"), build_s=result.get("build_s"),
+        solve_s=result.get("solve_s"), wall_s=wall_s, started_at=started_at, host=host,
+        machine=machine, packages=packages, message=message,
+        extra=json.dumps(result.get("extra") or {}, default=str),
+    )

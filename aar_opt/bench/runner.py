@@ -1,0 +1,148 @@
+"""The isolated run: a fresh interpreter per run, in its own session, killed hard past its limit.
+
+Each run starts ``python -m aar_opt.bench.child`` with :class:`subprocess.Popen` and
+``start_new_session=True``: a new interpreter (nothing inherited from a forked parent, where
+HiGHS can hang) that leads its own process group. Past ``kill_after_s`` the whole group gets
+SIGKILL, which also stops solver subprocesses such as CBC. A fresh interpreter rather than a
+:mod:`multiprocessing` child also works inside Dask workers, which are daemonic processes
+that :mod:`multiprocessing` refuses to give children.
+
+A run always yields a :class:`RunRecord`: a kill is ``time_limit``, a non-zero exit or a
+signal is ``error`` with the last line the process printed.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import logging
+import os
+import platform
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from datetime import UTC, datetime
+from functools import cache
+from importlib import metadata
+from pathlib import Path
+from typing import Any
+
+from aar_opt.bench.record import TIME_LIMIT, RunRecord, RunSpec, make_record
+
+logger = logging.getLogger(__name__)
+
+_running: set[int] = set()
+_running_lock = threading.Lock()
+
+PACKAGES = ("aar-opt", "numpy", "scipy", "highspy", "pulp", "cvxpy", "ortools")
+
+
+@cache
+def package_versions() -> str:
+    """JSON object of the installed versions of the solver stack (``null`` when absent)."""
+    versions: dict[str, str | None] = {}
+    for name in PACKAGES:
+        try:
+            versions[name] = metadata.version(name)
+        except metadata.PackageNotFoundError:
+            versions[name] = None
+    return json.dumps(versions, sort_keys=True)
+
+
+@cache
+def machine_info() -> str:
+    """JSON object describing this machine: platform, processor, CPU count, Python."""
+    return json.dumps({
+        "platform": platform.platform(), "processor": platform.processor() or platform.machine(),
+        "cpu_count": os.cpu_count(), "python": platform.python_version(),
+    }, sort_keys=True)
+
+
+def _kill_group(pid: int) -> None:
+    with contextlib.suppress(ProcessLookupError, PermissionError):
+        os.killpg(pid, signal.SIGKILL)
+
+
+def kill_running() -> None:
+    """SIGKILL the process group of every run this process has under way (on interrupt)."""
+    with _running_lock:
+        pids = list(_running)
+    for pid in pids:
+        _kill_group(pid)
+
+
+def _last_line(log: Path) -> str:
+    lines = [line for line in log.read_text(errors="replace").splitlines() if line.strip()]
+    return lines[-1].strip()[:300] if lines else ""
+
+
+def _exit_reason(code: int) -> str:
+    if code < 0:
+        try:
+            return f"killed by signal {signal.Signals(-code).name}"
+        except ValueError:
+            return f"killed by signal {-code}"
+    return f"exited with status {code}"
+
+
+def run_isolated(spec: RunSpec, instance: dict[str, Any]) -> RunRecord:
+    """Run ``spec`` on ``instance`` (an instance dict) in its own process; never raises for the run.
+
+    The process group is killed with SIGKILL ``spec.kill_after_s`` seconds after the start.
+    """
+    payload = json.dumps({"instance": instance, "solver": spec.solver,
+                          "options": spec.options.to_dict()})
+    started_at = datetime.now(UTC).isoformat(timespec="seconds")
+    provenance = {"started_at": started_at, "host": socket.gethostname(),
+                  "machine": machine_info(), "packages": package_versions()}
+    with tempfile.TemporaryDirectory(prefix="aar-run-") as tmp:
+        result_path, log_path = Path(tmp) / "result.json", Path(tmp) / "log.txt"
+        killed = False
+        start = time.perf_counter()
+        with open(log_path, "wb") as log:
+            process = subprocess.Popen(
+                [sys.executable, "-m", "aar_opt.bench.child", str(result_path)],
+                stdin=subprocess.PIPE, stdout=log, stderr=subprocess.STDOUT,
+                start_new_session=True,
+            )
+            assert process.stdin is not None
+            with _running_lock:
+                _running.add(process.pid)
+            try:
+                with contextlib.suppress(BrokenPipeError):
+                    process.stdin.write(payload.encode() + b"\n")
+                    process.stdin.flush()
+                try:
+                    code = process.wait(timeout=spec.kill_after_s)
+                except subprocess.TimeoutExpired:
+                    killed = True
+                    _kill_group(process.pid)
+                    code = process.wait()
+            finally:
+                _kill_group(process.pid)
+                with _running_lock:
+                    _running.discard(process.pid)
+                process.stdin.close()
+                if process.poll() is None:
+                    process.kill()
+                    process.wait()
+        wall_s = time.perf_counter() - start
+        if killed:
+            logger.info("run %s killed after %.1f s", spec.run_id, wall_s)
+            return make_record(spec, status=TIME_LIMIT, wall_s=wall_s, **provenance,
+                               message=f"killed after {wall_s:.1f} s (limit "
+                               f"{spec.options.time_limit_s:g} s, hard kill at "
+                               f"{spec.kill_after_s:g} s)")
+        if code != 0 or not result_path.exists():
+            last = _last_line(log_path)
+            reason = _exit_reason(code) + (f": {last}" if last else "")
+            logger.info("run %s failed: %s", spec.run_id, reason)
+            return make_record(spec, status="error", wall_s=wall_s, **provenance,
+                               message=f"run process {reason}")
+        result = json.loads(result_path.read_text())
+    return make_record(spec, status=result["status"], wall_s=wall_s, **provenance,
+                       message=result.get("message", ""), result=result)

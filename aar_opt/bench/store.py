@@ -1,0 +1,142 @@
+"""The result store: one SQLite file in WAL mode, one row per run, keyed by run id.
+
+Rows are written (and committed) by the harness as each run ends, with ``INSERT OR IGNORE``:
+a run already stored is never written twice, so a sweep killed at any moment resumes with
+every finished run kept and none redone. Table ``runs`` has the columns of
+:class:`aar_opt.bench.record.RunRecord`; table ``sweeps`` one row per ``bench`` invocation
+(command, sweep, machine, start time and the final counts).
+
+:func:`export_csv` and :func:`export_parquet` write the ``runs`` table as flat files
+(``aar-opt report --store S --export-csv F --export-parquet F``).
+"""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+import sqlite3
+from pathlib import Path
+from types import TracebackType
+from typing import Any
+
+from aar_opt.bench.record import COLUMNS, RunRecord
+
+SCHEMA_VERSION = "1"
+
+
+def _sql_type(annotation: str) -> str:
+    base = annotation.replace(" | None", "")
+    return {"int": "INTEGER", "float": "REAL", "str": "TEXT", "bool": "INTEGER"}[base]
+
+
+_RUN_COLUMNS = ", ".join(
+    f"\"{f.name}\" {_sql_type(str(f.type))}" + (" PRIMARY KEY" if f.name == "run_id" else "")
+    for f in dataclasses.fields(RunRecord)
+)
+
+
+class Store:
+    """An open result store (created when missing). Use as a context manager or :meth:`close`."""
+
+    def __init__(self, path: str | Path) -> None:
+        self.path = Path(path)
+        self._db = sqlite3.connect(self.path, timeout=30.0)
+        self._db.row_factory = sqlite3.Row
+        self._db.execute("PRAGMA journal_mode=WAL")
+        self._db.execute("PRAGMA synchronous=NORMAL")
+        with self._db:
+            self._db.execute(f"CREATE TABLE IF NOT EXISTS runs ({_RUN_COLUMNS})")
+            self._db.execute(
+                "CREATE TABLE IF NOT EXISTS sweeps (id INTEGER PRIMARY KEY AUTOINCREMENT, "
+                "started_at TEXT, command TEXT, sweep TEXT, machine TEXT, planned INTEGER, "
+                "done INTEGER, skipped INTEGER, failed INTEGER, finished_at TEXT)")
+            self._db.execute("CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT)")
+            self._db.execute("INSERT OR IGNORE INTO meta VALUES ('schema', ?)", (SCHEMA_VERSION,))
+        schema = self._db.execute("SELECT value FROM meta WHERE key = 'schema'").fetchone()[0]
+        if schema != SCHEMA_VERSION:
+            raise ValueError(f"{self.path}: store schema {schema!r}, expected {SCHEMA_VERSION!r}")
+
+    def __enter__(self) -> Store:
+        return self
+
+    def __exit__(self, kind: type[BaseException] | None, error: BaseException | None,
+                 trace: TracebackType | None) -> None:
+        self.close()
+
+    def close(self) -> None:
+        """Close the connection."""
+        self._db.close()
+
+    def journal_mode(self) -> str:
+        """SQLite journal mode of the open file (``wal``)."""
+        mode: str = self._db.execute("PRAGMA journal_mode").fetchone()[0]
+        return mode
+
+    def done_ids(self) -> set[str]:
+        """Run ids already stored (finished runs, failed or not)."""
+        return {row[0] for row in self._db.execute("SELECT run_id FROM runs")}
+
+    def insert(self, record: RunRecord) -> bool:
+        """Write one run and commit; ``False`` when a row with its run id already exists."""
+        row = record.to_row()
+        marks = ", ".join("?" for _ in COLUMNS)
+        names = ", ".join(f'"{c}"' for c in COLUMNS)
+        with self._db:
+            cursor = self._db.execute(
+                f"INSERT OR IGNORE INTO runs ({names}) VALUES ({marks})",
+                [row[c] for c in COLUMNS])
+        return cursor.rowcount == 1
+
+    def records(self) -> list[RunRecord]:
+        """Every stored run, ordered by instance name, solver and start time."""
+        rows = self._db.execute(
+            "SELECT * FROM runs ORDER BY instance_name, solver, started_at, run_id")
+        return [RunRecord.from_row(dict(row)) for row in rows]
+
+    def begin_sweep(self, started_at: str, command: str, sweep: str, machine: str) -> int:
+        """Record the start of a ``bench`` invocation; returns its id."""
+        with self._db:
+            cursor = self._db.execute(
+                "INSERT INTO sweeps (started_at, command, sweep, machine) VALUES (?, ?, ?, ?)",
+                (started_at, command, sweep, machine))
+        assert cursor.lastrowid is not None
+        return cursor.lastrowid
+
+    def end_sweep(self, sweep_id: int, finished_at: str, counts: dict[str, int]) -> None:
+        """Record the final counts of a ``bench`` invocation."""
+        with self._db:
+            self._db.execute(
+                "UPDATE sweeps SET planned = ?, done = ?, skipped = ?, failed = ?, "
+                "finished_at = ? WHERE id = ?",
+                (counts["planned"], counts["done"], counts["skipped"], counts["failed"],
+                 finished_at, sweep_id))
+
+    def sweeps(self) -> list[dict[str, Any]]:
+        """Every recorded ``bench`` invocation, oldest first."""
+        return [dict(row) for row in self._db.execute("SELECT * FROM sweeps ORDER BY id")]
+
+
+def export_csv(store: Store, path: str | Path) -> int:
+    """Write every run as one CSV row (header = column names); returns the row count."""
+    records = store.records()
+    with open(path, "w", newline="") as handle:
+        writer = csv.writer(handle)
+        writer.writerow(COLUMNS)
+        for record in records:
+            writer.writerow(["" if v is None else v for v in record.to_row().values()])
+    return len(records)
+
+
+def export_parquet(store: Store, path: str | Path) -> int:
+    """Write every run to a Parquet file (one column per field); returns the row count."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    records = store.records()
+    types = {"int": pa.int64(), "float": pa.float64(), "str": pa.string(), "bool": pa.bool_()}
+    schema = pa.schema([
+        (f.name, types[str(f.type).replace(" | None", "")]) for f in dataclasses.fields(RunRecord)
+    ])
+    table = pa.Table.from_pylist([r.to_row() for r in records], schema=schema)
+    pq.write_table(table, path)
+    return len(records)
