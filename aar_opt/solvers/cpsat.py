@@ -338,8 +338,10 @@ class CpSatSolver:
             return no_schedule(self.name, version, Status.INFEASIBLE, options, **common)
         if code not in (cp_model.OPTIMAL, cp_model.FEASIBLE):
             if code == cp_model.UNKNOWN:
+                scaled = float(solver.best_objective_bound)
+                bound = built.true_bound(scaled) if math.isfinite(scaled) else math.nan
                 return no_schedule(self.name, version, Status.TIME_LIMIT_NO_SOLUTION, options,
-                                   "no solution within the limit", **common)
+                                   "no solution within the limit", bound=bound, **common)
             return no_schedule(self.name, version, Status.ERROR, options,
                                f"CP-SAT status {solver.status_name(code)}", **common)
         solution = np.asarray(solver.response_proto.solution, dtype=np.int64)
