@@ -44,6 +44,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from aar_opt.diagnose import earliest_slots_in_sequence
 from aar_opt.geometry import Racetracks, racetracks
 from aar_opt.instance import (
     STANDARD_GRAVITY_M_S2,
@@ -97,12 +98,14 @@ class Generated:
 @dataclass(frozen=True, slots=True)
 class _Draft:
     """One draw: the instance with provisional reserves (the family's floor, kg), the most
-    its reserves may sit below the witness fuel at tightness 0 (kg), and a planned witness
-    (slot tanker, side, pass per receiver) or ``None`` to search one."""
+    its reserves may sit below the witness fuel at tightness 0 (kg), a planned witness
+    (slot tanker, side, pass per receiver) or ``None`` to search one, and whether to prefer
+    draws whose queues overflow without capacity (C4 binds)."""
 
     instance: Instance
     slack_cap_kg: FloatArray
     plan: tuple[IntArray, IntArray, IntArray] | None
+    fill_queues: bool = False
 
 
 # --------------------------------------------------------------------------- shared pieces
@@ -150,24 +153,28 @@ def _receivers(
     classes: FloatArray, rng: np.random.Generator | None, target_m: FloatArray,
 ) -> Receivers:
     """Receivers heading for ``target_m`` (n, 2); performance drawn from ``rng`` when given,
-    the paper's fixed numbers when ``rng`` is None."""
+    the paper's fixed numbers when ``rng`` is None. Drawn values are rounded (1 m, 0.1 s,
+    0.1 kg, 0.1 m/s) so the files stay readable."""
     n = len(release_s)
+    position_m = np.round(position_m)
     delta = target_m - position_m
     if rng is None:
         speed_min, speed_max = np.full(n, 60.0), np.full(n, 110.0)
         turn, range_, burn = np.full(n, _TURN_RADIUS_M), np.full(n, 400.0), np.full(n, 0.12)
         weight = np.ones(n)
     else:
-        speed_min, speed_max = rng.uniform(55.0, 65.0, n), rng.uniform(100.0, 120.0, n)
-        turn = rng.uniform(600.0, _TURN_RADIUS_M, n)
-        range_, burn = rng.uniform(350.0, 450.0, n), rng.uniform(0.10, 0.14, n)
+        speed_min = np.round(rng.uniform(55.0, 65.0, n), 1)
+        speed_max = np.round(rng.uniform(100.0, 120.0, n), 1)
+        turn = np.round(rng.uniform(600.0, _TURN_RADIUS_M, n))
+        range_ = np.round(rng.uniform(350.0, 450.0, n), 1)
+        burn = np.round(rng.uniform(0.10, 0.14, n), 4)
         weight = rng.integers(1, 4, n).astype(np.float64)
     width = len(str(n))
     return make_receivers(
-        ids=[f"R{i + 1:0{width}d}" for i in range(n)], release_s=release_s,
-        position_m=position_m, heading_rad=np.arctan2(delta[:, 1], delta[:, 0]),
+        ids=[f"R{i + 1:0{width}d}" for i in range(n)], release_s=np.round(release_s, 1),
+        position_m=position_m, heading_rad=np.round(np.arctan2(delta[:, 1], delta[:, 0]), 4),
         speed_min_m_s=speed_min, speed_max_m_s=speed_max, turn_radius_m=turn,
-        fuel_kg=fuel_kg, capacity_kg=np.full(n, _CAPACITY_KG), range_m_per_kg=range_,
+        fuel_kg=np.round(fuel_kg, 1), capacity_kg=np.full(n, _CAPACITY_KG), range_m_per_kg=range_,
         loiter_burn_kg_s=burn, reserve_kg=reserve_kg, priority_class=classes, weight=weight,
     )
 
@@ -194,10 +201,11 @@ def _draft_paper(rng: np.random.Generator, n: int, k: int) -> _Draft | None:
 
 
 def _waves(
-    rng: np.random.Generator, n: int, k: int, load: float, fuel_range: tuple[float, float],
-    floor_kg: float,
+    rng: np.random.Generator, n: int, k: int, per_tanker: int, load: float,
+    fuel_range: tuple[float, float], floor_kg: float,
 ) -> Instance:
-    """Formations in waves around k stacked tankers; classes from the formations' arrivals."""
+    """Formations in waves of about ``per_tanker`` receivers per tanker around k stacked
+    tankers; each formation's class is its place in the arrival order."""
     m = 2
     tankers = _tankers(k, _stacked_centers(k, m), np.zeros(k))
     period = float(_tracks(tankers, m).period_s[0])
@@ -206,7 +214,7 @@ def _waves(
     count = int(np.searchsorted(ends, n)) + 1
     sizes = np.diff(np.minimum(ends[:count], n), prepend=0)
     formation = np.repeat(np.arange(count), sizes)
-    per_wave = 4 * k
+    per_wave = per_tanker * k
     wave = (np.minimum(ends[:count], n) - sizes) // per_wave
     gap = per_wave / (2 * k) * period / load
     release = wave * gap + rng.uniform(0.0, period / 2, count)
@@ -224,12 +232,14 @@ def _waves(
 
 
 def _draft_wave(rng: np.random.Generator, n: int, k: int) -> _Draft:
-    instance = _waves(rng, n, k, load=0.85, fuel_range=(1300.0, 1700.0), floor_kg=450.0)
-    return _Draft(instance, np.full(n, np.inf), None)
+    instance = _waves(rng, n, k, per_tanker=6, load=0.85, fuel_range=(1300.0, 1700.0),
+                      floor_kg=450.0)
+    return _Draft(instance, np.full(n, np.inf), None, fill_queues=True)
 
 
 def _draft_tight(rng: np.random.Generator, n: int, k: int) -> _Draft:
-    instance = _waves(rng, n, k, load=0.95, fuel_range=(1000.0, 1300.0), floor_kg=0.0)
+    instance = _waves(rng, n, k, per_tanker=4, load=0.95, fuel_range=(1000.0, 1300.0),
+                      floor_kg=0.0)
     period = float(racetracks(instance).period_s[0])
     cap = instance.receivers.loiter_burn_kg_s * rng.uniform(0.25, 1.0, n) * period
     return _Draft(instance, cap, None)
@@ -249,7 +259,7 @@ def _draft_stream(rng: np.random.Generator, n: int, k: int) -> _Draft:
     # plan: n of the global slot sequence g (time g * step) at about _STREAM_LOAD
     max_hold = (m - 0.05) * period
     d_lo, d_hi = 40_000.0, 150_000.0
-    g0 = math.ceil((d_hi / 55.0 + max_hold) / step)
+    g0 = math.ceil((d_hi / 55.0 + max_hold) / step) + 1
     span = math.ceil(n / _STREAM_LOAD)
     g = g0 + np.sort(rng.choice(span, size=n, replace=False))
     tanker, side, passes = g % k, (g // k) % 2, g // (2 * k)
@@ -261,10 +271,12 @@ def _draft_stream(rng: np.random.Generator, n: int, k: int) -> _Draft:
                            np.zeros(n), rng, np.ones((n, 2)))
     distance = rng.uniform(d_lo, d_hi, n)
     bearing = rng.uniform(0.0, 2 * np.pi, n)
-    position = point + distance[:, None] * np.stack([np.cos(bearing), np.sin(bearing)], axis=1)
+    position = np.round(
+        point + distance[:, None] * np.stack([np.cos(bearing), np.sin(bearing)], axis=1))
+    distance = np.hypot(*(position - point).T)
     hold = np.where(rng.random(n) < 0.5, rng.uniform(0.0, max_hold, n), 0.0)
     speed = rng.uniform(receivers.speed_min_m_s, receivers.speed_max_m_s)
-    release = tau - hold - distance / speed
+    release = np.floor((tau - hold - distance / speed) * 10.0) / 10.0  # down: keeps e <= tau
 
     # sequence = plan order: classes of 4k consecutive slots, fuel at A ascending inside
     classes = (np.arange(n) // (4 * k)).astype(np.float64)
@@ -275,7 +287,7 @@ def _draft_stream(rng: np.random.Generator, n: int, k: int) -> _Draft:
     cap = receivers.loiter_burn_kg_s * rng.uniform(1.0, 3.0, n) * period
     receivers = dataclasses.replace(
         receivers, position_m=position, release_s=release, fuel_kg=fuel,
-        heading_rad=np.arctan2(point[:, 1] - position[:, 1], point[:, 0] - position[:, 0]),
+        heading_rad=np.round(np.arctan2(*(point - position).T[::-1]), 4),
         priority_class=classes,
     )
     instance = _instance("stream", tankers, receivers, m)
@@ -340,6 +352,22 @@ def capacity_witness(problem: Problem) -> IntArray | None:
         used[pair_slot[j]] = 1
         previous = pair_time[j]
     return chosen
+
+
+def queues_overflow(problem: Problem) -> bool:
+    """True when the earliest free slots in sequence order break queue capacity (C4 binds).
+
+    Those slots are optimal for the time objectives with the fixed order and no capacity, so
+    an overflow means capacity changes the answer.
+    """
+    chosen = earliest_slots_in_sequence(problem)
+    if np.any(chosen < 0):
+        return False
+    s = problem.slots
+    plain = make_schedule(np.arange(problem.n_receivers), s.tanker[chosen], s.side[chosen],
+                          s.passes[chosen], s.time_s[chosen])
+    verdict = validate(problem.instance, plain, Order.FIXED, capacity=True)
+    return any(v.kind == "capacity" for v in verdict.violations)
 
 
 # --------------------------------------------------------------------------- generate
@@ -410,12 +438,13 @@ def generate(
     _check_arguments(family, receivers, tankers, seed, tightness)
     n, k, tightness = int(receivers), int(tankers), float(tightness)
     name = _name(family, n, k, int(seed), tightness)
+    fallback: Generated | None = None
     for draw in range(MAX_DRAWS):
         rng = np.random.default_rng([int(seed), FAMILIES.index(family), n, k, draw])
         draft = _DRAFTS[family](rng, n, k)
         if draft is None:
             continue
-        plan = draft.plan
+        plan, overflows = draft.plan, False
         if plan is None:
             problem = build_problem(draft.instance)
             chosen = capacity_witness(problem)
@@ -424,11 +453,19 @@ def generate(
                 continue
             s = problem.slots
             plan = (s.tanker[chosen], s.side[chosen], s.passes[chosen])
+            overflows = draft.fill_queues and queues_overflow(problem)
         instance, witness = _finish(draft, plan, tightness, name)
         verdict = validate(instance, witness, Order.FIXED, capacity=True)
-        if verdict.valid:
-            return Generated(instance=instance, witness=witness, draws=draw + 1)
-        log.warning("%s draw %d: witness rejected: %s", name, draw,
-                    verdict.violations[0].message)
+        if not verdict.valid:
+            log.warning("%s draw %d: witness rejected: %s", name, draw,
+                        verdict.violations[0].message)
+            continue
+        made = Generated(instance=instance, witness=witness, draws=draw + 1)
+        if overflows or not draft.fill_queues:
+            return made
+        fallback = fallback or made
+    if fallback is not None:
+        log.info("%s: no draw whose queues overflow; kept draw %d", name, fallback.draws)
+        return fallback
     raise ValueError(f"family {family}: no feasible draw for {n} receivers and {k} tankers "
                      f"in {MAX_DRAWS} draws (seed {seed})")
