@@ -14,6 +14,11 @@ from aar_opt.solvers.base import Solver
 SOLVERS: dict[str, str] = {
     "highs": "aar_opt.solvers.highs:HighsSolver",
     "cpsat": "aar_opt.solvers.cpsat:CpSatSolver",
+    "bnb": "aar_opt.solvers.bnb:BranchAndBound",
+    "dp": "aar_opt.solvers.dp:DynamicProgram",
+    "lap": "aar_opt.solvers.assignment:LinearAssignment",
+    "greedy": "aar_opt.solvers.greedy:Greedy",
+    "random": "aar_opt.solvers.random_assign:RandomAssignment",
 }
 
 

@@ -1,0 +1,126 @@
+"""Exact linear-assignment solver for the free order without queue capacity.
+
+Without an order (C3) and without capacity (C4) the model keeps only C1 (each receiver one
+slot), C2 (each slot at most one receiver) and the allowed pairs: a bipartite matching of
+receivers to slots that covers every receiver.
+
+- Sum objectives (``total_time``, ``weighted_time``, ``mean_fuel``): a minimum-weight full
+  matching on the sparse receivers × slots matrix of allowed pairs
+  (:func:`scipy.sparse.csgraph.min_weight_full_bipartite_matching`). Every receiver is
+  matched, so adding one constant to every edge adds n times it to the total; the costs are
+  shifted to be at least 1 because the sparse routine reads a zero as "no edge".
+- Bottleneck objectives (``min_fuel``: maximise the least fuel; ``makespan``: minimise the
+  latest slot time): a binary search over the sorted distinct pair values for the best
+  threshold at which the pairs within it still admit a matching covering every receiver
+  (:func:`scipy.sparse.csgraph.maximum_bipartite_matching`).
+
+No full matching over all allowed pairs proves the instance infeasible.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+
+import numpy as np
+import scipy
+from numpy.typing import NDArray
+from scipy.sparse import csr_array
+from scipy.sparse.csgraph import maximum_bipartite_matching, min_weight_full_bipartite_matching
+
+from aar_opt.options import Objective, Order, SolveOptions
+from aar_opt.slots import Problem
+from aar_opt.solvers.base import Features, SolveResult, Status, no_schedule
+from aar_opt.solvers.dp import BOTTLENECK, pair_costs, schedule_objective
+
+logger = logging.getLogger(__name__)
+
+FloatArray = NDArray[np.float64]
+IntArray = NDArray[np.int64]
+
+
+def _matrix(problem: Problem, keep: NDArray[np.bool_], weight: FloatArray) -> csr_array:
+    pairs = problem.pairs
+    return csr_array((weight[keep], (pairs.receiver[keep], pairs.slot[keep])),
+                     shape=(problem.n_receivers, len(problem.slots)))
+
+
+def _full_matching(problem: Problem, keep: NDArray[np.bool_]) -> IntArray | None:
+    """Slot per receiver of a matching covering every receiver using pairs ``keep``; or None."""
+    graph = _matrix(problem, keep, np.ones(len(problem.pairs)))
+    match = maximum_bipartite_matching(graph, perm_type="column")
+    return match.astype(np.int64) if np.all(match >= 0) else None
+
+
+def bottleneck_assignment(problem: Problem, cost: FloatArray) -> tuple[IntArray | None, int]:
+    """Full matching minimising the largest pair cost; (slots or None, matchings tried)."""
+    values = np.unique(cost)
+    best = _full_matching(problem, np.ones(len(cost), dtype=bool))
+    tried = 1
+    if best is None:
+        return None, tried
+    lo, hi = 0, len(values) - 1  # the answer's threshold index lies in [lo, hi]
+    while lo < hi:
+        mid = (lo + hi) // 2
+        found = _full_matching(problem, cost <= values[mid])
+        tried += 1
+        if found is None:
+            lo = mid + 1
+        else:
+            best, hi = found, mid
+    return best, tried
+
+
+def sum_assignment(problem: Problem, cost: FloatArray) -> IntArray | None:
+    """Minimum-cost full matching of receivers to slots; None when none covers every receiver."""
+    if _full_matching(problem, np.ones(len(cost), dtype=bool)) is None:
+        return None
+    shifted = cost - cost.min() + 1.0 if len(cost) else cost
+    row, col = min_weight_full_bipartite_matching(
+        _matrix(problem, np.ones(len(cost), dtype=bool), shifted))
+    slot = np.empty(problem.n_receivers, dtype=np.int64)
+    slot[row] = col
+    return slot
+
+
+class LinearAssignment:
+    """Exact matching solver for the free order without capacity (all objectives)."""
+
+    name = "lap"
+    features = Features(exact=True, orders=frozenset({Order.FREE}),
+                        capacity=frozenset({False}))
+    install_hint = "pip install scipy"
+
+    def is_available(self) -> bool:
+        """True (scipy is a dependency)."""
+        return True
+
+    def version(self) -> str:
+        """The scipy version."""
+        return scipy.__version__
+
+    def supports(self, problem: Problem, options: SolveOptions) -> str | None:
+        """Refuses every order but ``free`` and capacity on."""
+        return self.features.refusal(options)
+
+    def solve(self, problem: Problem, options: SolveOptions) -> SolveResult:
+        """Solve exactly; ``infeasible`` when no matching covers every receiver."""
+        started = time.perf_counter()
+        objective = Objective(options.objective)
+        cost = pair_costs(problem, objective)
+        nodes = 1
+        if objective in BOTTLENECK:
+            slot, nodes = bottleneck_assignment(problem, cost)
+        else:
+            slot = sum_assignment(problem, cost)
+        elapsed = time.perf_counter() - started
+        if slot is None:
+            return no_schedule(
+                self.name, self.version(), Status.INFEASIBLE, options,
+                "no assignment gives every receiver its own allowed slot",
+                bound=objective.worst, solve_s=elapsed, nodes=nodes)
+        value = schedule_objective(problem, slot, objective)
+        logger.debug("lap: objective %g in %.3f s", value, elapsed)
+        return SolveResult(solver=self.name, solver_version=self.version(),
+                           status=Status.OPTIMAL, options=options, objective=value,
+                           bound=value, solve_s=elapsed, nodes=nodes, slot=slot)
