@@ -253,7 +253,7 @@ def _draft_stream(rng: np.random.Generator, n: int, k: int) -> _Draft:
     probe = _tracks(_tankers(k, centers, np.zeros(k)), m)
     period = float(probe.period_s[0])
     step = period / (2 * k)
-    tankers = _tankers(k, centers, np.arange(k) * step)
+    tankers = _tankers(k, centers, np.arange(k, dtype=np.float64) * step)
     tracks = _tracks(tankers, m)
 
     # plan: n of the global slot sequence g (time g * step) at about _STREAM_LOAD

@@ -22,7 +22,7 @@ from aar_opt.generate import (
     queues_overflow,
 )
 from aar_opt.geometry import clearance, racetracks
-from aar_opt.instance import instance_to_dict, load_instance
+from aar_opt.instance import instance_to_dict, load_instance, save_instance
 from aar_opt.slots import build_problem
 from aar_opt.validate import validate
 
@@ -208,3 +208,20 @@ def test_cli_bad_input_exits_2_with_one_line(
     assert status == 2
     assert len(err.splitlines()) == 1 and word in err
     assert not (tmp_path / "x.json").exists()
+
+
+INSTANCES = Path(__file__).resolve().parent.parent / "instances"
+
+
+@pytest.mark.parametrize(
+    "path", sorted([*INSTANCES.glob("paper/*.json"), *INSTANCES.glob("*/small/*.json")]),
+    ids=lambda p: p.stem,
+)
+def test_stored_small_instances_are_reproduced_byte_for_byte(path: Path, tmp_path: Path) -> None:
+    # file names are <family>-n<N>-k<K>-s<S>[-t<X>]
+    family, *fields = path.stem.split("-")
+    values = {f[0]: f[1:] for f in fields}
+    made = generate(family, int(values["n"]), int(values["k"]), int(values["s"]),
+                    float(values.get("t", 0.0)))
+    save_instance(made.instance, tmp_path / "x.json")
+    assert (tmp_path / "x.json").read_bytes() == path.read_bytes()
