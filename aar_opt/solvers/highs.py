@@ -24,19 +24,28 @@ from aar_opt.solvers.base import Features, SolveResult, Status, no_schedule
 logger = logging.getLogger(__name__)
 
 _FEASIBLE_POINT = 2  # HiGHS primal_solution_status: 0 none, 1 infeasible point, 2 feasible
+_scheduler_threads: list[int] = []  # thread count HiGHS's process-wide scheduler was built with
 
 
-def new_highs() -> Any:
-    """A silent HiGHS instance.
+def new_highs(threads: int = 1) -> Any:
+    """A silent HiGHS instance that will run on ``threads`` threads.
 
     The core class is used because the ``highspy.Highs`` wrapper prints its banner to stdout
-    on construction, before any option can switch the output off.
+    on construction, before any option can switch the output off. HiGHS keeps one thread
+    scheduler per process and refuses a run with another thread count, so the scheduler is
+    rebuilt when the count changes.
     """
     import highspy
 
     core = getattr(highspy, "_Highs", highspy.Highs)
     h = core()
     h.setOptionValue("output_flag", False)
+    if _scheduler_threads and _scheduler_threads[0] != threads:
+        h.resetGlobalScheduler(True)
+        _scheduler_threads.clear()
+    if not _scheduler_threads:
+        _scheduler_threads.append(threads)
+    h.setOptionValue("threads", int(threads))
     return h
 
 
@@ -79,7 +88,6 @@ def highs_lp(model: MilpModel, relax: bool = False, names: bool = False,
 def _apply_options(h: Any, options: SolveOptions, mip: bool = True) -> None:
     if math.isfinite(options.time_limit_s):
         h.setOptionValue("time_limit", float(options.time_limit_s))
-    h.setOptionValue("threads", int(options.threads))
     h.setOptionValue("random_seed", int(options.seed))
     if mip:
         h.setOptionValue("mip_rel_gap", float(options.gap))
@@ -87,7 +95,9 @@ def _apply_options(h: Any, options: SolveOptions, mip: bool = True) -> None:
 
 def highs_version() -> str:
     """The version of the HiGHS library."""
-    return str(new_highs().version())
+    import highspy
+
+    return str(getattr(highspy, "_Highs", highspy.Highs)().version())
 
 
 @dataclass(frozen=True, slots=True)
@@ -106,7 +116,7 @@ def solve_lp_relaxation(model: MilpModel, options: SolveOptions | None = None) -
 
     options = options or SolveOptions()
     started = time.perf_counter()
-    h = new_highs()
+    h = new_highs(options.threads)
     h.passModel(highs_lp(model, relax=True))
     _apply_options(h, options, mip=False)
     h.run()
@@ -146,7 +156,7 @@ class HighsSolver:
         version = highs_version()
         started = time.perf_counter()
         model = build_model(problem, options)
-        h = new_highs()
+        h = new_highs(options.threads)
         h.passModel(highs_lp(model))
         build_s = time.perf_counter() - started
         _apply_options(h, options)
