@@ -14,9 +14,11 @@ Families:
     spread less than one period. The sequence (least fuel first) is drawn, not arranged, so
     the fuller, nearer receivers come last and hold longest.
 ``wave``
-    Formations of 2–4 receivers returning in bursts (waves) to one or more parallel tankers
-    sharing one phase; each formation's priority class is its place in the arrival order, and
-    queues of two points per side fill, so capacity binds.
+    Formations of 2–4 receivers returning in bursts (waves) of about six receivers per tanker
+    to one or more parallel tankers sharing one phase; each formation's priority class is its
+    place in the arrival order. Queues have two points per side, and draws whose earliest
+    slots in sequence order overflow a queue are preferred (:func:`queues_overflow`), so
+    capacity binds; when none of :data:`MAX_DRAWS` draws does, the first feasible one is kept.
 ``stream``
     Releases over a long horizon at about 90 % of the tankers' service rate (two receivers per
     period per tanker), tankers 250 km apart on a grid with staggered phases. Built backwards
@@ -24,8 +26,9 @@ Families:
     the family for 1,000–100,000 receivers. Classes group consecutive slots; inside a class the
     fuel order follows the plan.
 ``tight``
-    Waves as in ``wave`` at a higher load, with reserves a fraction of a period of holding
-    below the witness fuel already at tightness 0, so fuel deadlines bind.
+    Smaller waves than ``wave`` (about four receivers per tanker) at a higher load and with
+    1000–1300 kg; reserves sit a quarter to one period of holding below the witness fuel
+    already at tightness 0, so fuel deadlines bind.
 
 The witness of ``paper``, ``wave`` and ``tight`` is the earliest free slot in sequence order
 that keeps every queue within capacity (:func:`capacity_witness`); a draw without one is redrawn
@@ -409,7 +412,6 @@ def _finish(
     top = fuel - RESERVE_MARGIN_KG
     slack = np.clip(np.minimum(top - r.reserve_kg, draft.slack_cap_kg), 0.0, None)
     reserve = np.clip(top - (1.0 - tightness) * slack, 0.0, None)
-    reserve = np.minimum(reserve, np.minimum(fuel, r.fuel_kg))
     instance = instance.replace(
         name=name, receivers=dataclasses.replace(r, reserve_kg=reserve),
     )
