@@ -13,6 +13,11 @@ from aar_opt.solvers.base import Solver
 
 SOLVERS: dict[str, str] = {
     "highs": "aar_opt.solvers.highs:HighsSolver",
+    "pulp-cbc": "aar_opt.solvers.pulp_milp:PulpCbc",
+    "pulp-highs": "aar_opt.solvers.pulp_milp:PulpHighs",
+    "cvxpy-highs": "aar_opt.solvers.cvxpy_milp:CvxpyHighs",
+    "ortools-scip": "aar_opt.solvers.ortools_mip:OrtoolsScip",
+    "ortools-cbc": "aar_opt.solvers.ortools_mip:OrtoolsCbc",
     "cpsat": "aar_opt.solvers.cpsat:CpSatSolver",
     "bnb": "aar_opt.solvers.bnb:BranchAndBound",
     "dp": "aar_opt.solvers.dp:DynamicProgram",

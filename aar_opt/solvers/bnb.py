@@ -1,0 +1,650 @@
+"""The project's own exact branch-and-bound over (receiver, slot) assignments.
+
+Search. Depth-first over receivers, each node fixing one allowed pair (slot) for the next
+receiver: in sequence order for ``fixed``; for ``classes`` class by class and, within a class
+(and for ``free``), by earliest allowed slot time. Children are tried best bound first, so
+the first dive is a greedy with look-ahead and gives the incumbent.
+
+Times are grouped into *buckets*: slot times within ``TIME_TOL_S`` of a bucket's first time
+(tankers passing at the same instant). The order constraints compare buckets, as the
+validator compares times within that tolerance.
+
+Bounds (the objective is minimised internally: fuel objectives as minus fuel).
+
+- ``fixed``: the earliest sweep. From a node (last bucket ``t``, ``c`` of its slots taken),
+  every later receiver in turn takes the earliest bucket at or after the previous one where
+  it has an allowed pair and the bucket has a free slot. Every completion of the node is
+  feasible for this relaxation and the sweep minimises every receiver's time at once in it
+  (exchange argument: the receivers the sweep puts in a bucket before position j are among
+  those any completion puts there), so each receiver's sweep time bounds its time from below
+  — exactly optimal without capacity for the time objectives, and for the fuel objectives the
+  best fuel of a pair at or after that time is a bound. The first ``_LOOK_AHEAD`` receivers
+  of the sweep also respect the slots and the queue occupancy already fixed (capacity
+  look-ahead: a pair whose holding would meet a queue point count already at ``m`` is out,
+  and occupancy only grows down the tree); past them the sweep depends on (position, bucket,
+  count) alone and is memoised, so a node costs a few steps.
+- ``classes`` / ``free``: each remaining receiver's cheapest pair that is still allowed
+  (slot free, not before its class floor, capacity against the fixed occupancy), summed (or
+  the maximum for ``makespan`` / ``min_fuel``).
+
+Dominance (``fixed``): two partial schedules at the same depth with the same last bucket, the
+same slots taken in it and the same occupancy on every queue pass a later receiver could
+hold through have the same completions; only the cheaper is expanded.
+
+Capacity C4 is kept exactly as the validator reads it: a receiver holding at queue (k, X)
+(``tau > ebar + TIME_TOL_S``) occupies the passes of that queue from the first with time
+``> ebar + TIME_TOL_S`` up to its own; at most ``m`` occupy any pass.
+
+The result is ``optimal`` only when the search finished within ``options.gap``; on the time
+limit the best schedule (``feasible``) or ``time_limit_no_solution`` comes back with the
+proven bound (the least bound over the unexplored nodes).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from bisect import bisect_left
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import maximum_bipartite_matching, min_weight_full_bipartite_matching
+
+from aar_opt import __version__
+from aar_opt.options import Objective, Order, SolveOptions
+from aar_opt.slots import TIME_TOL_S, Problem
+from aar_opt.solvers.base import Features, SolveResult, Status, no_schedule, relative_gap
+
+IntArray = NDArray[np.int64]
+FloatArray = NDArray[np.float64]
+
+INF = math.inf
+_LOOK_AHEAD = 12
+_CLOCK_EVERY = 64
+_MEMO_LIMIT = 4_000_000
+
+
+@dataclass(frozen=True, slots=True)
+class _Tables:
+    """Per-pair and per-bucket arrays the search reads, as Python lists for the inner loop.
+
+    ``cost`` is the pair's internal cost (minimised); ``fa``/``fp`` the flat queue-pass
+    interval it occupies (``fa > fp`` when it does not hold); ``bucket`` its time bucket.
+    ``bucket_time_s`` is the first time of each bucket, ``bucket_slots`` its number of slots.
+    """
+
+    n: int
+    start: list[int]
+    slot: list[int]
+    bucket: list[int]
+    cost: list[float]
+    fa: list[int]
+    fp: list[int]
+    bucket_time_s: list[float]
+    bucket_slots: list[int]
+    n_slots: int
+    n_flat: int
+    capacity: int
+    is_max: bool
+
+
+def _buckets(time_s: FloatArray) -> tuple[IntArray, FloatArray, IntArray]:
+    """Bucket of every slot (slots sorted by time), bucket first times and slot counts."""
+    bucket = np.zeros(len(time_s), dtype=np.int64)
+    firsts: list[float] = []
+    b = -1
+    for s, t in enumerate(time_s.tolist()):
+        if b < 0 or t > firsts[b] + TIME_TOL_S:
+            firsts.append(t)
+            b += 1
+        bucket[s] = b
+    counts = np.bincount(bucket, minlength=len(firsts)).astype(np.int64)
+    return bucket, np.asarray(firsts, dtype=np.float64), counts
+
+
+def _pair_costs(problem: Problem, objective: Objective) -> FloatArray:
+    """Internal cost of every pair: the objective's term, negated for the fuel objectives."""
+    pairs, r = problem.pairs, problem.instance.receivers
+    if objective is Objective.TOTAL_TIME:
+        return pairs.time_s - r.release_s[pairs.receiver]
+    if objective is Objective.WEIGHTED_TIME:
+        return r.weight[pairs.receiver] * (pairs.time_s - r.release_s[pairs.receiver])
+    if objective is Objective.MAKESPAN:
+        return pairs.time_s.copy()
+    if objective is Objective.MEAN_FUEL:
+        return -pairs.fuel_kg / problem.n_receivers
+    return -pairs.fuel_kg.copy()
+
+
+def _tables(problem: Problem, options: SolveOptions) -> tuple[_Tables, IntArray, FloatArray]:
+    """Tables of the search, plus the bucket of every pair and the pair costs as arrays."""
+    pairs, slots = problem.pairs, problem.slots
+    h = slots.horizon_passes
+    slot_bucket, bucket_time, bucket_slots = _buckets(slots.time_s)
+    queue = slots.queue[pairs.slot]
+    passes = slots.passes[pairs.slot]
+    # time of every pass of every queue, (Q, h), to find where a holder starts occupying
+    queue_times = np.full((2 * problem.instance.n_tankers, h), np.inf)
+    queue_times[slots.queue, slots.passes] = slots.time_s
+    first = np.empty(len(pairs), dtype=np.int64)
+    for q in np.unique(queue):
+        on = queue == q
+        first[on] = np.searchsorted(queue_times[q], pairs.latest_s[on] + TIME_TOL_S, side="right")
+    holds = pairs.time_s > pairs.latest_s + TIME_TOL_S
+    fp = queue * h + passes
+    fa = np.where(holds, queue * h + np.minimum(first, passes), fp + 1)
+    cost = _pair_costs(problem, options.objective)
+    pair_bucket = slot_bucket[pairs.slot]
+    tables = _Tables(
+        n=problem.n_receivers, start=pairs.start.tolist(), slot=pairs.slot.tolist(),
+        bucket=pair_bucket.tolist(), cost=cost.tolist(), fa=fa.tolist(), fp=fp.tolist(),
+        bucket_time_s=bucket_time.tolist(), bucket_slots=bucket_slots.tolist(),
+        n_slots=len(slots), n_flat=2 * problem.instance.n_tankers * h,
+        capacity=problem.instance.queue_points_per_side if options.capacity else 1 << 30,
+        is_max=options.objective in (Objective.MAKESPAN, Objective.MIN_FUEL),
+    )
+    return tables, pair_bucket, cost
+
+
+class _Search:
+    """State and loop of one branch-and-bound run."""
+
+    def __init__(self, problem: Problem, options: SolveOptions) -> None:
+        self.problem, self.options = problem, options
+        self.tables, self.pair_bucket, self.cost_np = _tables(problem, options)
+        tb = self.tables
+        self.fixed = options.order is Order.FIXED
+        self.monotone = options.objective in (
+            Objective.TOTAL_TIME, Objective.WEIGHTED_TIME, Objective.MAKESPAN)
+        # the cost of a partial schedule bounds its completions unless terms are negative sums
+        self.partial_bounds = options.objective is not Objective.MEAN_FUEL
+        self.order = self._branching_order()
+        self.used = bytearray(tb.n_slots)
+        self.occ = bytearray(tb.n_flat) if options.capacity else None
+        self.capacity = tb.capacity
+        self.incumbent = INF
+        self.best_pairs: list[int] | None = None
+        self.gap_floor = INF  # least bound among nodes pruned within the gap tolerance
+        self.nodes = 0
+        self.timed_out = False
+        if self.fixed:
+            self._prepare_sweep()
+        else:
+            self._prepare_generic()
+
+    # ----------------------------------------------------------------- set-up
+    def _branching_order(self) -> list[int]:
+        p = self.problem
+        if self.fixed:
+            return p.sequence.tolist()
+        first_time = p.pairs.time_s[np.minimum(p.pairs.start[:-1], len(p.pairs) - 1)]
+        classes = p.class_rank if self.options.order is Order.CLASSES else np.zeros_like(p.rank)
+        return np.lexsort((p.rank, first_time, classes)).tolist()
+
+    def _prepare_sweep(self) -> None:
+        """Per position: distinct buckets of the receiver's pairs and their bound terms."""
+        tb, p = self.tables, self.problem
+        objective = self.options.objective
+        r = p.instance.receivers
+        self.sweep_buckets: list[list[int]] = []
+        self.sweep_terms: list[list[float]] = []
+        self.pair_term: list[float] = [0.0] * len(tb.slot)
+        fuel = p.pairs.fuel_kg
+        bucket_time = np.asarray(tb.bucket_time_s)
+        for i in self.order:
+            lo, hi = tb.start[i], tb.start[i + 1]
+            buckets = self.pair_bucket[lo:hi]
+            distinct, index = np.unique(buckets, return_inverse=True)
+            t = bucket_time[distinct]
+            if objective is Objective.TOTAL_TIME:
+                terms = t - r.release_s[i]
+            elif objective is Objective.WEIGHTED_TIME:
+                terms = r.weight[i] * (t - r.release_s[i])
+            elif objective is Objective.MAKESPAN:
+                terms = t
+            else:
+                best = np.maximum.accumulate(fuel[lo:hi][::-1])[::-1]  # best at or after
+                first_of = np.searchsorted(buckets, distinct)
+                terms = -best[first_of]
+                if objective is Objective.MEAN_FUEL:
+                    terms = terms / tb.n
+            self.sweep_buckets.append(distinct.tolist())
+            self.sweep_terms.append(terms.tolist())
+            for e, u in zip(range(lo, hi), index.tolist(), strict=True):
+                self.pair_term[e] = terms[u]
+        self.memo: dict[int, float] = {}
+        self.memo_stride = max(tb.bucket_slots) + 1
+        self.n_buckets = len(tb.bucket_slots)
+        # earliest queue pass any receiver at position >= d could hold through, per queue
+        h = self.problem.slots.horizon_passes
+        n_queues = tb.n_flat // h if h else 0
+        first = np.full((tb.n + 1, n_queues), h, dtype=np.int64)
+        fa, fp = np.asarray(tb.fa), np.asarray(tb.fp)
+        for d in range(tb.n - 1, -1, -1):
+            i = self.order[d]
+            lo, hi = tb.start[i], tb.start[i + 1]
+            holding = fa[lo:hi] <= fp[lo:hi]
+            row = first[d + 1].copy()
+            if holding.any():
+                q, a = np.divmod(fa[lo:hi][holding], h)
+                np.minimum.at(row, q, a)
+            first[d] = row
+        self.relevant_from = first
+        self.horizon = h
+        self.dominance: dict[tuple[int, int, bytes], float] = {}
+
+    def _prepare_generic(self) -> None:
+        tb, p = self.tables, self.problem
+        self.np_slot = p.pairs.slot
+        self.np_fa = np.asarray(tb.fa)
+        self.np_fp = np.asarray(tb.fp)
+        self.np_holds = self.np_fa <= self.np_fp
+        self.np_receiver = p.pairs.receiver
+        self.np_starts = p.pairs.start[:-1]
+        self.classes = (p.class_rank if self.options.order is Order.CLASSES
+                        else np.zeros(tb.n, dtype=np.int64))
+        self.class_of = self.classes.tolist()
+        self.used_view = np.frombuffer(self.used, dtype=np.uint8)
+        self.occ_view = None if self.occ is None else np.frombuffer(self.occ, dtype=np.uint8)
+        self.remaining = np.zeros(tb.n, dtype=bool)
+        self.row_of = np.empty(tb.n, dtype=np.int64)
+        # matching rows: receivers numbered by branching position (remaining ones are a suffix)
+        self.row_of[np.asarray(self.order)] = np.arange(tb.n)
+
+    # ----------------------------------------------------------------- helpers
+    def _fits(self, e: int) -> bool:
+        """True when pair ``e``'s slot is free and its holding fits the queue occupancy."""
+        tb = self.tables
+        if self.used[tb.slot[e]]:
+            return False
+        fa, fp = tb.fa[e], tb.fp[e]
+        return self.occ is None or fa > fp or max(self.occ[fa:fp + 1]) < self.capacity
+
+    def _apply(self, e: int) -> None:
+        tb = self.tables
+        self.used[tb.slot[e]] = 1
+        if self.occ is not None:
+            occ = self.occ
+            for x in range(tb.fa[e], tb.fp[e] + 1):
+                occ[x] += 1
+
+    def _undo(self, e: int) -> None:
+        tb = self.tables
+        self.used[tb.slot[e]] = 0
+        if self.occ is not None:
+            occ = self.occ
+            for x in range(tb.fa[e], tb.fp[e] + 1):
+                occ[x] -= 1
+
+    def _combine(self, a: float, b: float) -> float:
+        return max(a, b) if self.tables.is_max else a + b
+
+    def _prune_level(self) -> float:
+        """Bounds at or above this value cannot improve the incumbent beyond the gap."""
+        inc = self.incumbent
+        if inc == INF:
+            return INF
+        return inc - self.options.gap * max(abs(inc), 1e-9) - 1e-12 * max(abs(inc), 1.0)
+
+    # ----------------------------------------------------------------- fixed order
+    def _tail(self, k: int, t: int, c: int) -> float:
+        """Memoised earliest sweep of positions k.. from bucket t with c of its slots taken."""
+        n, caps = self.tables.n, self.tables.bucket_slots
+        memo, stride, nb = self.memo, self.memo_stride, self.n_buckets
+        is_max = self.tables.is_max
+        trail: list[tuple[int, float]] = []
+        value = -INF if is_max else 0.0
+        while k < n:
+            key = (k * nb + t) * stride + c
+            found = memo.get(key)
+            if found is not None:
+                value = found
+                break
+            buckets = self.sweep_buckets[k]
+            idx = bisect_left(buckets, t)
+            if idx < len(buckets) and buckets[idx] == t and c >= caps[t]:
+                idx += 1
+            if idx == len(buckets):
+                memo[key] = INF
+                value = INF
+                break
+            trail.append((key, self.sweep_terms[k][idx]))
+            u = buckets[idx]
+            c = c + 1 if u == t else 1
+            t = u
+            k += 1
+        for key, term in reversed(trail):
+            value = (term if term > value else value) if is_max else term + value
+            memo[key] = value
+        if len(memo) > _MEMO_LIMIT:
+            memo.clear()
+        return value
+
+    def _sweep_bound(self, d: int, t: int, c: int) -> float:
+        """Bound on positions d.. : look-ahead with fixed slots and occupancy, then the tail."""
+        tb = self.tables
+        n, caps = tb.n, tb.bucket_slots
+        start, bucket, slot, fa, fp = tb.start, tb.bucket, tb.slot, tb.fa, tb.fp
+        used, occ, m = self.used, self.occ, self.capacity
+        is_max = tb.is_max
+        value = -INF if is_max else 0.0
+        stop = min(n, d + _LOOK_AHEAD)
+        while d < stop:
+            i = self.order[d]
+            hi = start[i + 1]
+            e = bisect_left(bucket, t, start[i], hi)
+            while e < hi:
+                b = bucket[e]
+                if not ((b == t and c >= caps[t]) or used[slot[e]] or (
+                        occ is not None and fa[e] <= fp[e] and max(occ[fa[e]:fp[e] + 1]) >= m)):
+                    break
+                e += 1
+            if e == hi:
+                return INF
+            term = self.pair_term[e]
+            value = (term if term > value else value) if is_max else value + term
+            c = c + 1 if b == t else 1
+            t = b
+            d += 1
+        rest = self._tail(d, t, c)
+        return (rest if rest > value else value) if is_max else value + rest
+
+    def _dominated(self, d: int, t: int, cost: float, path: list[int]) -> bool:
+        """Record the state reached at depth d; True when an equal state was cheaper."""
+        tb = self.tables
+        taken = tuple(sorted(tb.slot[e] for e in path[-tb.bucket_slots[t]:]
+                             if tb.bucket[e] == t))
+        parts = [bytes(taken.__repr__(), "ascii")]
+        if self.occ is not None:
+            h, rel = self.horizon, self.relevant_from[d]
+            for q in range(len(rel)):
+                a = int(rel[q])
+                if a < h:
+                    parts.append(bytes(self.occ[q * h + a:(q + 1) * h]))
+                parts.append(b"|")
+        key = (d, t, b"".join(parts))
+        seen = self.dominance.get(key)
+        if seen is not None and seen <= cost:
+            return True
+        if len(self.dominance) > _MEMO_LIMIT:
+            self.dominance.clear()
+        self.dominance[key] = cost
+        return False
+
+    def _children_fixed(self, d: int, cost: float, path: list[int]) -> list[tuple[float, int]]:
+        """Bounded children of the node at depth d (receiver ``order[d]``), best first."""
+        tb = self.tables
+        i = self.order[d]
+        if d == 0:
+            t, c = 0, 0
+        else:
+            t = tb.bucket[path[-1]]
+            c = sum(1 for e in path[-tb.bucket_slots[t]:] if tb.bucket[e] == t)
+        level = self._prune_level()
+        children: list[tuple[float, int]] = []
+        lo, hi = tb.start[i], tb.start[i + 1]
+        for e in range(bisect_left(tb.bucket, t, lo, hi), hi):
+            if not self._fits(e):
+                continue
+            b = tb.bucket[e]
+            here = self._combine(cost, tb.cost[e])
+            if self.partial_bounds and here >= level:
+                self._note_pruned(here)
+                if self.monotone:
+                    break  # a receiver's later pairs cost no less for the time objectives
+                continue
+            self._apply(e)
+            bound = self._combine(here, self._sweep_bound(d + 1, b, c + 1 if b == t else 1))
+            self._undo(e)
+            if bound >= level:
+                self._note_pruned(bound)
+                continue
+            children.append((bound, e))
+        children.sort()
+        return children
+
+    # ----------------------------------------------------------------- classes / free
+    def _remaining_bound(self, d: int, path: list[int]) -> float:
+        """Bound on the receivers at positions d.. : each one a distinct free slot among its
+        still-allowed pairs (slot free, not before its class floor, holding within the fixed
+        occupancy), a min-cost matching (bottleneck matching for max objectives)."""
+        tb = self.tables
+        floor = self._floors(path)
+        allowed = self.remaining[self.np_receiver] & (self.used_view[self.np_slot] == 0)
+        allowed &= self.pair_bucket >= floor[self.np_receiver]
+        if self.occ_view is not None:
+            full = self.occ_view >= self.capacity
+            prefix = np.concatenate(([0], np.cumsum(full)))
+            blocked = self.np_holds & (prefix[np.minimum(self.np_fp + 1, tb.n_flat)]
+                                       > prefix[np.minimum(self.np_fa, tb.n_flat)])
+            allowed &= ~blocked
+        pick = np.flatnonzero(allowed)
+        rows = tb.n - d
+        who = self.np_receiver[pick]
+        if np.unique(who).size < rows:
+            return INF
+        row = self.row_of[who] - d
+        col_slots, col = np.unique(self.np_slot[pick], return_inverse=True)
+        if col_slots.size < rows:
+            return INF
+        cost = self.cost_np[pick]
+        if tb.is_max:
+            return self._bottleneck(rows, row, col, col_slots.size, cost)
+        shift = 1.0 - float(cost.min())
+        graph = csr_matrix((cost + shift, (row, col)), shape=(rows, col_slots.size))
+        try:
+            r, c = min_weight_full_bipartite_matching(graph)
+        except ValueError:
+            return INF
+        return float(np.asarray(graph[r, c]).sum()) - rows * shift
+
+    @staticmethod
+    def _bottleneck(rows: int, row: IntArray, col: IntArray, cols: int, cost: FloatArray,
+                    ) -> float:
+        """Least threshold at which every row has a distinct column among pairs within it."""
+        def matches(limit: float) -> bool:
+            keep = cost <= limit
+            graph = csr_matrix((np.ones(int(keep.sum())), (row[keep], col[keep])),
+                               shape=(rows, cols))
+            return bool((maximum_bipartite_matching(graph, perm_type="column") >= 0).sum()
+                        == rows)
+
+        values = np.unique(cost)
+        per_row = np.full(rows, INF)
+        np.minimum.at(per_row, row, cost)
+        lo = int(np.searchsorted(values, per_row.max()))
+        hi = len(values) - 1
+        if not matches(values[hi]):
+            return INF
+        while lo < hi:
+            mid = (lo + hi) // 2
+            if matches(values[mid]):
+                hi = mid
+            else:
+                lo = mid + 1
+        return float(values[lo])
+
+    def _floors(self, path: list[int]) -> IntArray:
+        """Least bucket each receiver may take given the class order and what is fixed."""
+        tb = self.tables
+        floor = np.zeros(tb.n, dtype=np.int64)
+        if self.options.order is Order.FREE or not path:
+            return floor
+        current = self.class_of[self.order[len(path)]] if len(path) < tb.n else 0
+        below = above = 0
+        for d, e in enumerate(path):
+            c = self.class_of[self.order[d]]
+            if c < current:
+                below = max(below, tb.bucket[e])
+            else:
+                above = max(above, tb.bucket[e])
+        floor[self.classes == current] = below
+        floor[self.classes > current] = max(below, above)
+        return floor
+
+    def _children_generic(self, d: int, cost: float, path: list[int]) -> list[tuple[float, int]]:
+        """Children of the node at depth d; each carries the node's matching bound."""
+        tb = self.tables
+        i = self.order[d]
+        self.remaining[:] = False
+        self.remaining[self.order[d:]] = True
+        node = self._combine(cost, self._remaining_bound(d, path))
+        level = self._prune_level()
+        if node >= level:
+            self._note_pruned(node)
+            return []
+        floor = int(self._floors(path)[i]) if path else 0
+        children: list[tuple[float, int]] = []
+        lo, hi = tb.start[i], tb.start[i + 1]
+        for e in range(bisect_left(tb.bucket, floor, lo, hi), hi):
+            if self._fits(e):
+                children.append((node, e))
+        children.sort(key=lambda child: tb.cost[child[1]])
+        return children
+
+    # ----------------------------------------------------------------- loop
+    def _note_pruned(self, bound: float) -> None:
+        if bound < self.incumbent and bound < self.gap_floor:
+            self.gap_floor = bound
+
+    def run(self, deadline: float) -> float:
+        """Search until done or past ``deadline`` (perf_counter s); returns the root bound."""
+        tb = self.tables
+        n = tb.n
+        children = self._children_fixed if self.fixed else self._children_generic
+        path: list[int] = []
+        costs = [-INF if tb.is_max else 0.0]
+        stack = [children(0, costs[0], path)]
+        pointer = [0]
+        root_bound = stack[0][0][0] if stack[0] else INF
+        self.nodes = 1
+        steps = 0
+        while stack:
+            steps += 1
+            if steps % _CLOCK_EVERY == 0 and time.perf_counter() > deadline:
+                self.timed_out = True
+                self._stack, self._pointer = stack, pointer
+                return root_bound
+            level = self._prune_level()
+            top, k = stack[-1], pointer[-1]
+            if k == len(top) or top[k][0] >= level:
+                if k < len(top):
+                    self._note_pruned(top[k][0])
+                stack.pop()
+                pointer.pop()
+                if path:
+                    self._undo(path.pop())
+                    costs.pop()
+                continue
+            pointer[-1] = k + 1
+            bound, e = top[k]
+            d = len(path)
+            cost = self._combine(costs[-1], tb.cost[e])
+            self._apply(e)
+            path.append(e)
+            costs.append(cost)
+            self.nodes += 1
+            if d + 1 == n:
+                if cost < self.incumbent:
+                    self.incumbent = cost
+                    self.best_pairs = list(path)
+                self._undo(path.pop())
+                costs.pop()
+                continue
+            if self.fixed and self._dominated(d + 1, tb.bucket[e], cost, path):
+                kids: list[tuple[float, int]] = []
+            else:
+                kids = children(d + 1, cost, path)
+            stack.append(kids)
+            pointer.append(0)
+        self._stack, self._pointer = [], []
+        return root_bound
+
+    def open_bound(self) -> float:
+        """Least bound over unexplored nodes, pruned-within-gap nodes and the incumbent."""
+        bound = min(self.incumbent, self.gap_floor)
+        for top, k in zip(self._stack, self._pointer, strict=True):
+            if k < len(top):
+                bound = min(bound, top[k][0])
+        return bound
+
+
+class BranchAndBound:
+    """Exact depth-first branch-and-bound (see the module docstring)."""
+
+    name = "bnb"
+    features = Features(exact=True)
+    install_hint = "part of aar-opt (needs numpy only)"
+
+    def is_available(self) -> bool:
+        """Always available: pure Python and numpy."""
+        return True
+
+    def version(self) -> str:
+        """The aar-opt version (the method is the project's own)."""
+        return __version__
+
+    def supports(self, problem: Problem, options: SolveOptions) -> str | None:
+        """Takes every order mode, objective and capacity setting."""
+        return None
+
+    def solve(self, problem: Problem, options: SolveOptions) -> SolveResult:
+        """Branch and bound within ``options.time_limit_s`` (wall seconds)."""
+        started = time.perf_counter()
+        objective = options.objective
+        sign = -1.0 if objective.maximise else 1.0
+        counts = np.diff(problem.pairs.start)
+        if problem.n_receivers == 0 or np.any(counts == 0):
+            ids = problem.instance.receivers.ids
+            lacking = ", ".join(ids[int(i)] for i in np.flatnonzero(counts == 0))
+            return no_schedule(self.name, self.version(), Status.INFEASIBLE, options,
+                               f"receivers without an allowed slot: {lacking}" if lacking
+                               else "no receivers", build_s=time.perf_counter() - started,
+                               nodes=0)
+        search = _Search(problem, options)
+        built = time.perf_counter()
+        root = search.run(built + options.time_limit_s)
+        finished = time.perf_counter()
+        bound = search.open_bound() if search.timed_out else min(search.incumbent,
+                                                                 search.gap_floor)
+        extra = {"root_bound": sign * root, "timed_out": search.timed_out}
+        if search.best_pairs is None:
+            status = Status.TIME_LIMIT_NO_SOLUTION if search.timed_out else Status.INFEASIBLE
+            return no_schedule(
+                self.name, self.version(), status, options,
+                "time limit before a schedule" if search.timed_out else
+                "search exhausted: no schedule meets every constraint",
+                bound=sign * bound if search.timed_out else math.nan,
+                build_s=built - started, solve_s=finished - built, nodes=search.nodes,
+                extra=extra)
+        slot = np.empty(problem.n_receivers, dtype=np.int64)
+        chosen = np.asarray(search.best_pairs, dtype=np.int64)
+        slot[problem.pairs.receiver[chosen]] = problem.pairs.slot[chosen]
+        value = _objective_value(problem, objective, chosen)
+        proven = sign * bound
+        optimal = (not search.timed_out
+                   and relative_gap(value, proven) <= options.gap * (1 + 1e-9) + 1e-12)
+        return SolveResult(
+            solver=self.name, solver_version=self.version(),
+            status=Status.OPTIMAL if optimal else Status.FEASIBLE, options=options,
+            objective=value, bound=proven, build_s=built - started,
+            solve_s=finished - built, nodes=search.nodes, slot=slot,
+            message="" if optimal else "time limit", extra=extra,
+        )
+
+
+def _objective_value(problem: Problem, objective: Objective, chosen: IntArray) -> float:
+    """The objective of the chosen pairs in its own units and sense."""
+    pairs, r = problem.pairs, problem.instance.receivers
+    tau, fuel, who = pairs.time_s[chosen], pairs.fuel_kg[chosen], pairs.receiver[chosen]
+    if objective is Objective.TOTAL_TIME:
+        return float((tau - r.release_s[who]).sum())
+    if objective is Objective.WEIGHTED_TIME:
+        return float((r.weight[who] * (tau - r.release_s[who])).sum())
+    if objective is Objective.MAKESPAN:
+        return float(tau.max())
+    if objective is Objective.MEAN_FUEL:
+        return float(fuel.mean())
+    return float(fuel.min())
