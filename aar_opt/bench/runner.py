@@ -97,7 +97,7 @@ def run_isolated(spec: RunSpec, instance: dict[str, Any]) -> RunRecord:
     payload = json.dumps({"instance": instance, "solver": spec.solver,
                           "options": spec.options.to_dict()})
     started_at = datetime.now(UTC).isoformat(timespec="seconds")
-    provenance = {"started_at": started_at, "host": socket.gethostname(),
+    provenance: dict[str, Any] = {"started_at": started_at, "host": socket.gethostname(),
                   "machine": machine_info(), "packages": package_versions()}
     with tempfile.TemporaryDirectory(prefix="aar-run-") as tmp:
         result_path, log_path = Path(tmp) / "result.json", Path(tmp) / "log.txt"

@@ -1,0 +1,191 @@
+"""From stored runs to the report's numbers: best known values, gaps, counted times, tables.
+
+A **problem** is an (instance, objective, order, capacity, seed) combination; its best known
+value is the best objective of any valid run on the same (instance, objective, order,
+capacity). A run is **solved** when an exact solver proved its result (``optimal`` or
+``infeasible``), or a heuristic returned a valid schedule. Runs a solver declared
+``not_applicable`` are left out of every statistic.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections import defaultdict
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from aar_opt.bench.record import FAILED_STATUSES, NOT_APPLICABLE, SOLVED_STATUSES, RunRecord
+from aar_opt.options import Objective
+from aar_opt.report.metrics import (
+    Profile,
+    counted_time_s,
+    performance_profile,
+    primal_gap,
+    primal_integral,
+    shifted_geomean,
+)
+
+AGREEMENT_RTOL = 1e-5
+
+Group = tuple[str, str, str, bool]
+ProblemKey = tuple[str, str, str, bool, int]
+
+
+@dataclass(frozen=True, slots=True)
+class AnalysedRun:
+    """A stored run with its derived values (times in s, objective in its own units)."""
+
+    record: RunRecord
+    solved: bool
+    time_s: float | None
+    counted_s: float
+    best: float | None
+    gap_to_best: float | None
+
+    @property
+    def method(self) -> str:
+        """The solver name, as reports label it."""
+        return self.record.solver
+
+    @property
+    def group(self) -> Group:
+        """(instance hash, objective, order, capacity): runs sharing a best known value."""
+        r = self.record
+        return (r.instance_sha, r.objective_kind, r.order, r.capacity)
+
+    @property
+    def problem(self) -> ProblemKey:
+        """The group plus the seed: one row of a performance profile."""
+        return (*self.group, self.record.seed)
+
+
+def _has_value(record: RunRecord) -> bool:
+    return (record.status not in FAILED_STATUSES and record.valid is True
+            and record.objective is not None)
+
+
+def best_known(records: Iterable[RunRecord]) -> dict[Group, float]:
+    """Best objective of any valid run per (instance, objective, order, capacity)."""
+    best: dict[Group, float] = {}
+    for r in records:
+        if not _has_value(r):
+            continue
+        assert r.objective is not None
+        key = (r.instance_sha, r.objective_kind, r.order, r.capacity)
+        kind = Objective(r.objective_kind)
+        if key not in best or kind.better(r.objective, best[key]):
+            best[key] = r.objective
+    return best
+
+
+def is_solved(record: RunRecord) -> bool:
+    """Proved by an exact solver, or a valid schedule from a heuristic."""
+    if record.exact:
+        return record.status in SOLVED_STATUSES and record.valid is not False
+    return record.status in ("optimal", "feasible") and record.valid is True
+
+
+def analyse(records: Sequence[RunRecord]) -> list[AnalysedRun]:
+    """Derived values of every applicable run."""
+    best = best_known(records)
+    found = []
+    for r in records:
+        if r.status == NOT_APPLICABLE:
+            continue
+        solved = is_solved(r)
+        time_s = None if r.solve_s is None else (r.build_s or 0.0) + r.solve_s
+        group = (r.instance_sha, r.objective_kind, r.order, r.capacity)
+        found.append(AnalysedRun(
+            record=r, solved=solved, time_s=time_s,
+            counted_s=counted_time_s(solved, time_s, r.time_limit_s),
+            best=best.get(group),
+            gap_to_best=primal_gap(r.objective, best.get(group)) if _has_value(r) else None,
+        ))
+    return found
+
+
+def methods(runs: Iterable[AnalysedRun]) -> list[str]:
+    """Method names in first-seen order."""
+    return list(dict.fromkeys(run.method for run in runs))
+
+
+def geomean_table(runs: Sequence[AnalysedRun]) -> tuple[list[str], dict[str, dict[str, tuple[
+        float, int, int]]]]:
+    """Shifted geometric mean of counted time per method and family (and ``all``).
+
+    Returns the families and ``{method: {family: (sgm_s, solved, runs)}}``.
+    """
+    families = sorted({run.record.family for run in runs})
+    table: dict[str, dict[str, tuple[float, int, int]]] = {}
+    for method in methods(runs):
+        mine = [run for run in runs if run.method == method]
+        table[method] = {}
+        for family in [*families, "all"]:
+            cell = [run for run in mine if family in ("all", run.record.family)]
+            times = [run.counted_s for run in cell if math.isfinite(run.counted_s)]
+            if cell:
+                table[method][family] = (shifted_geomean(times) if len(times) == len(cell)
+                                         else math.nan, sum(r.solved for r in cell), len(cell))
+    return families, table
+
+
+def profile(runs: Sequence[AnalysedRun], exact_only: bool = True) -> tuple[list[str], Profile]:
+    """Performance profile on counted times (unsolved = inf) over the problems every
+    profiled method was run on; heuristics left out when ``exact_only``."""
+    chosen = [run for run in runs if run.record.exact or not exact_only]
+    names = methods(chosen)
+    cells: dict[ProblemKey, dict[str, float]] = defaultdict(dict)
+    for run in chosen:
+        time_s = run.counted_s if run.solved else math.inf
+        previous = cells[run.problem].get(run.method, math.inf)
+        cells[run.problem][run.method] = min(previous, time_s)
+    complete = [key for key, by in cells.items() if len(by) == len(names)]
+    matrix = np.array([[cells[key][m] for m in names] for key in complete],
+                      dtype=np.float64).reshape(len(complete), len(names))
+    return names, performance_profile(matrix)
+
+
+def disagreements(runs: Iterable[AnalysedRun]) -> list[AnalysedRun]:
+    """Exact runs that claim ``optimal`` with an objective off the best known by > 1e-5."""
+    return [run for run in runs
+            if run.record.exact and run.record.status == "optimal"
+            and run.gap_to_best is not None and run.gap_to_best > AGREEMENT_RTOL]
+
+
+def settings_label(record: RunRecord) -> str:
+    """Objective, order and capacity of a run, e.g. ``total_time, fixed, capacity on``."""
+    return (f"{record.objective_kind}, {record.order}, capacity "
+            f"{'on' if record.capacity else 'off'}")
+
+
+def fuel_indexes(runs: Sequence[AnalysedRun]) -> list[tuple[str, str, str, float, float, int]]:
+    """Mean over valid runs of the paper's two indexes per (family, settings, method):
+    ``(family, settings, method, min_fuel_kg, mean_fuel_kg, runs)``, settings as
+    :func:`settings_label` gives them."""
+    cells: dict[tuple[str, str, str], list[RunRecord]] = defaultdict(list)
+    for run in runs:
+        r = run.record
+        if _has_value(r) and r.min_fuel_kg is not None and r.mean_fuel_kg is not None:
+            cells[r.family, settings_label(r), run.method].append(r)
+    rows = []
+    for (family, settings, method), group in cells.items():
+        rows.append((family, settings, method,
+                     float(np.mean([r.min_fuel_kg for r in group])),
+                     float(np.mean([r.mean_fuel_kg for r in group])), len(group)))
+    return sorted(rows, key=lambda row: (row[0], row[1]))
+
+
+def primal_integrals(runs: Iterable[AnalysedRun]) -> dict[str, list[float]]:
+    """Primal integral (s) per method over runs whose ``extra`` lists ``incumbents``
+    as ``[time_s, objective]`` pairs; the horizon is the run's time limit."""
+    found: dict[str, list[float]] = defaultdict(list)
+    for run in runs:
+        r = run.record
+        incumbents = json.loads(r.extra or "{}").get("incumbents")
+        if not incumbents or run.best is None or r.time_limit_s is None:
+            continue
+        found[run.method].append(primal_integral(incumbents, run.best, r.time_limit_s))
+    return dict(found)

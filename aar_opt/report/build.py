@@ -1,0 +1,221 @@
+"""The benchmark report: Markdown (or HTML) plus PNG plots, from the runs of a result store."""
+
+from __future__ import annotations
+
+import json
+import logging
+from collections import Counter
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+from aar_opt.bench.record import FAILED_STATUSES, RunRecord
+from aar_opt.bench.store import Store
+from aar_opt.report import plots
+from aar_opt.report.analysis import (
+    AGREEMENT_RTOL,
+    AnalysedRun,
+    analyse,
+    disagreements,
+    fuel_indexes,
+    geomean_table,
+    primal_integrals,
+    profile,
+)
+from aar_opt.report.document import number, table, to_html
+from aar_opt.report.metrics import DEFAULT_SHIFT_S, shifted_geomean
+
+logger = logging.getLogger(__name__)
+
+FORMATS = ("md", "html")
+PROFILE_TAUS = (1.0, 2.0, 4.0, 10.0)
+MAX_FAILURES_LISTED = 60
+
+
+def _header(records: Sequence[RunRecord], sweeps: Sequence[dict[str, Any]]) -> list[str]:
+    lines = ["# Benchmark report", ""]
+    commands = list(dict.fromkeys(s["command"] for s in sweeps if s["command"]))
+    if commands:
+        lines.append("Command" + ("s" if len(commands) > 1 else "") + ":")
+        lines += ["", "```", *commands, "```", ""]
+    machines = Counter((r.host, r.machine) for r in records)
+    for (host, machine), count in machines.most_common():
+        info = json.loads(machine or "{}")
+        lines.append(f"- Machine: {host or 'unknown host'}, {info.get('platform', '?')}, "
+                     f"{info.get('processor', '?')}, {info.get('cpu_count', '?')} CPUs, "
+                     f"Python {info.get('python', '?')} ({count} runs)")
+    packages = Counter(r.packages for r in records if r.packages not in ("", "{}"))
+    for text, _ in packages.most_common(2):
+        versions = json.loads(text)
+        lines.append("- Packages: " + ", ".join(
+            f"{name} {version or 'absent'}" for name, version in sorted(versions.items())))
+    starts = sorted(r.started_at for r in records if r.started_at)
+    if starts:
+        lines.append(f"- Runs: {len(records)}, started {starts[0]} to {starts[-1]} (UTC)")
+    statuses = Counter(r.status for r in records)
+    lines.append("- Statuses: " + ", ".join(f"{s} {c}" for s, c in statuses.most_common()))
+    limits = sorted({r.time_limit_s for r in records if r.time_limit_s is not None})
+    if limits:
+        lines.append("- Time limit per run: " + ", ".join(f"{t:g} s" for t in limits)
+                     + "; each run in its own process, killed past the limit plus grace")
+    return [*lines, ""]
+
+
+def _geomean_section(runs: Sequence[AnalysedRun]) -> list[str]:
+    families, cells = geomean_table(runs)
+    rows = []
+    for method, by_family in cells.items():
+        row: list[object] = [method]
+        for family in [*families, "all"]:
+            value = by_family.get(family)
+            row.append("-" if value is None else f"{number(value[0], 3)} ({value[1]}/{value[2]})")
+        rows.append(row)
+    return [
+        "## Shifted geometric mean of time", "",
+        f"Seconds, shift {DEFAULT_SHIFT_S:g} s, per method and family; in brackets the runs "
+        "solved out of the runs made. A run counts its build plus solve time when solved "
+        "(exact solver: `optimal` or `infeasible` proved; heuristic: a valid schedule) and "
+        "the time limit otherwise (timeouts, kills, errors). Runs a solver declared "
+        "`not_applicable` are left out, so methods can differ in their run sets.", "",
+        table(["method", *families, "all"], rows), "",
+    ]
+
+
+def _profile_section(runs: Sequence[AnalysedRun], out: Path) -> list[str]:
+    names, prof = profile(runs, exact_only=True)
+    if not names or prof.ratios.shape[0] == 0:
+        return ["## Performance profile", "", "No problem was run by every exact solver; no "
+                "profile drawn.", ""]
+    plots.profile_plot(names, prof, out / "profile.png")
+    rows = [[name, *(number(float(prof.at(tau)[j]), 3) for tau in PROFILE_TAUS)]
+            for j, name in enumerate(names)]
+    return [
+        "## Performance profile", "",
+        f"Dolan–Moré profile of the exact solvers on the {prof.ratios.shape[0]} problems "
+        "(instance, objective, order, capacity, seed) that each of them ran: rho(tau) is the "
+        "fraction of problems a solver solved within tau times the fastest solver's time; "
+        "unsolved problems never count. Heuristics are left out (they do not prove "
+        "optimality).", "",
+        "![performance profile](profile.png)", "",
+        table(["method", *(f"rho({tau:g})" for tau in PROFILE_TAUS)], rows), "",
+    ]
+
+
+def _size_section(runs: Sequence[AnalysedRun], out: Path) -> list[str]:
+    plots.versus_size_plot(runs, "time", out / "time_vs_size.png")
+    plots.versus_size_plot(runs, "gap", out / "gap_vs_size.png")
+    return [
+        "## Time and gap versus size", "",
+        "Counted time (unsolved at the limit) and the relative gap of each run's objective to "
+        "the best known value of its problem, against the number of receivers.", "",
+        "![time versus size](time_vs_size.png)", "", "![gap versus size](gap_vs_size.png)", "",
+    ]
+
+
+def _fuel_section(runs: Sequence[AnalysedRun], out: Path) -> list[str]:
+    rows = fuel_indexes(runs)
+    lines = [
+        "## Fuel at refuel start (the paper's two indexes)", "",
+        "Minimum and mean fuel of the receivers at the start of their refuelling (kg, larger "
+        "is better), from the validator, averaged over each method's valid schedules, per "
+        "family and settings (objective optimised, order, capacity).", "",
+    ]
+    if not rows:
+        return [*lines, "No valid schedule in the store.", ""]
+    lines += [table(["family", "settings", "method", "min fuel (kg)", "mean fuel (kg)",
+                     "runs"], [[f, o, m, number(a, 6), number(b, 6), c]
+                               for f, o, m, a, b, c in rows], left=3), ""]
+    first = rows[0][:2]
+    chosen = [row for row in rows if row[:2] == first]
+    plots.fuel_bars([row[2] for row in chosen], [row[3] for row in chosen],
+                    [row[4] for row in chosen], out / "fuel_indexes.png",
+                    f"Fuel at refuel start: {first[0]}; {first[1]}")
+    return [*lines, "![fuel indexes](fuel_indexes.png)", "",
+            f"The figure shows family {first[0]}, settings {first[1]}.", ""]
+
+
+def _primal_section(runs: Sequence[AnalysedRun]) -> list[str]:
+    integrals = primal_integrals(runs)
+    lines = ["## Primal integral", ""]
+    if not integrals:
+        return [*lines, "No solver in this store reported its incumbents over time "
+                "(`extra.incumbents`), so no primal integral is computed.", ""]
+    rows = [[m, len(v), number(shifted_geomean(v), 4), number(max(v), 4)]
+            for m, v in integrals.items()]
+    return [*lines, "Integral over [0, time limit] of Berthold's primal gap of the incumbent "
+            "(1 before the first), in seconds; only for solvers that report incumbents.", "",
+            table(["method", "runs", "shifted geomean (s)", "max (s)"], rows), ""]
+
+
+def _agreement_section(runs: Sequence[AnalysedRun]) -> list[str]:
+    wrong = disagreements(runs)
+    lines = ["## Agreement of the exact solvers", ""]
+    if not wrong:
+        return [*lines, f"Every `optimal` result of an exact solver is within {AGREEMENT_RTOL:g} "
+                "(relative) of the best known value of its problem.", ""]
+    rows = [[r.record.instance_name, r.record.objective_kind, r.record.order,
+             r.record.capacity, r.method, number(r.record.objective, 9), number(r.best, 9),
+             number(r.gap_to_best, 3)] for r in wrong]
+    return [*lines, f"{len(wrong)} `optimal` results differ from the best known by more than "
+            f"{AGREEMENT_RTOL:g}:", "",
+            table(["instance", "objective", "order", "capacity", "method", "objective value",
+                   "best known", "gap"], rows, left=5), ""]
+
+
+def _failure_section(records: Sequence[RunRecord]) -> list[str]:
+    failed = [r for r in records if r.status in FAILED_STATUSES]
+    lines = ["## Failed runs", ""]
+    if not failed:
+        return [*lines, "None.", ""]
+    rows = [[r.instance_name, r.solver, r.objective_kind, r.order, r.capacity, r.status,
+             r.message[:160]] for r in failed[:MAX_FAILURES_LISTED]]
+    more = len(failed) - len(rows)
+    return [*lines, f"{len(failed)} runs crashed, were killed or were rejected by the "
+            "validator" + (f" ({more} not listed)" if more > 0 else "") + ".", "",
+            table(["instance", "method", "objective", "order", "capacity", "status",
+                   "reason"], rows, left=7), ""]
+
+
+def _instance_section(runs: Sequence[AnalysedRun]) -> list[str]:
+    ordered = sorted(runs, key=lambda r: (r.record.family, r.record.n_receivers,
+                                          r.record.instance_name, r.record.objective_kind,
+                                          r.record.order, not r.record.capacity, r.method,
+                                          r.record.seed))
+    rows = [[r.record.instance_name, r.record.objective_kind, r.record.order,
+             "on" if r.record.capacity else "off", r.method, r.record.status,
+             r.record.n_receivers, r.record.seed, number(r.record.objective, 9),
+             number(r.record.bound, 9), number(r.gap_to_best, 3), number(r.time_s, 3)]
+            for r in ordered]
+    return ["## Per-instance results", "",
+            "Objective in its own units (s for times, kg for fuel); gap = relative gap to the "
+            "best known value of the problem; time = build plus solve seconds.", "",
+            table(["instance", "objective", "order", "capacity", "method", "status", "n",
+                   "seed", "value", "bound", "gap to best", "time (s)"], rows, left=6), ""]
+
+
+def write_report(store_path: str | Path, out_dir: str | Path, fmt: str = "md") -> Path:
+    """Write ``report.md`` (or ``report.html``) and its PNG plots into ``out_dir``."""
+    if fmt not in FORMATS:
+        raise ValueError(f"format {fmt!r} is not one of {', '.join(FORMATS)}")
+    out = Path(out_dir)
+    with Store(store_path) as store:
+        records, sweeps = store.records(), store.sweeps()
+    if not records:
+        raise ValueError(f"{store_path}: the store holds no run")
+    out.mkdir(parents=True, exist_ok=True)
+    runs = analyse(records)
+    lines = [
+        *_header(records, sweeps), *_geomean_section(runs), *_profile_section(runs, out),
+        *_size_section(runs, out), *_fuel_section(runs, out), *_primal_section(runs),
+        *_agreement_section(runs), *_failure_section(records), *_instance_section(runs),
+    ]
+    markdown = "\n".join(lines)
+    logger.info("report of %d runs into %s", len(records), out)
+    if fmt == "html":
+        path = out / "report.html"
+        path.write_text(to_html(markdown, "Benchmark report"))
+    else:
+        path = out / "report.md"
+        path.write_text(markdown)
+    return path
+

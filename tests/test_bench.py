@@ -1,0 +1,244 @@
+"""The benchmark harness: sweep files, isolated runs, kills, crashes, resume, Dask."""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import signal
+import sqlite3
+import subprocess
+import sys
+import time
+from datetime import datetime
+from pathlib import Path
+
+import pytest
+from samples import instance_dict, receiver, three_receivers
+
+from aar_opt.bench.harness import run_sweep
+from aar_opt.bench.record import instance_hash, run_id
+from aar_opt.bench.store import Store
+from aar_opt.bench.sweep import load_sweep, plan_sweep, sweep_from_dict
+from aar_opt.cli import main
+from aar_opt.instance import instance_from_dict
+from aar_opt.options import Objective, SolveOptions
+
+TESTS = Path(__file__).parent
+PLUGIN = "harness_solvers:"
+
+
+@pytest.fixture(autouse=True)
+def _plugins_importable(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Run processes import the test-only solvers from this folder."""
+    path = os.environ.get("PYTHONPATH", "")
+    monkeypatch.setenv("PYTHONPATH", os.pathsep.join(p for p in (str(TESTS), path) if p))
+
+
+@pytest.fixture
+def instances(tmp_path: Path) -> Path:
+    """Two tiny one-tanker instances (3 and 2 receivers) in ``tmp_path/tiny/``."""
+    folder = tmp_path / "tiny"
+    folder.mkdir()
+    a = three_receivers() | {"name": "tiny-a"}
+    b = instance_dict([receiver("R1"), receiver("R2", position_m=[-40000.0, 10000.0],
+                                                 fuel_kg=1480.0)], name="tiny-b")
+    (folder / "a.json").write_text(json.dumps(a))
+    (folder / "b.json").write_text(json.dumps(b))
+    return folder
+
+
+def _sweep_file(tmp_path: Path, instances: Path, solvers: list[str], **extra: object) -> Path:
+    lines = [f'instances = ["{instances}/*.json"]',
+             "solvers = [" + ", ".join(f'"{s}"' for s in solvers) + "]",
+             "capacity = [false]"]
+    settings = {"time_limit_s": 10, "grace_s": 2} | extra
+    lines += [f"{key} = {json.dumps(value)}" for key, value in settings.items()]
+    path = tmp_path / "sweep.toml"
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
+def _rows(store: Path) -> dict[str, dict[str, object]]:
+    with Store(store) as s:
+        return {r.run_id: r.to_row() for r in s.records()}
+
+
+def test_sweep_with_two_solvers_writes_the_expected_rows(tmp_path: Path, instances: Path) -> None:
+    sweep = _sweep_file(tmp_path, instances, ["highs", PLUGIN + "Earliest"],
+                        objectives=["total_time", "mean_fuel"])
+    store = tmp_path / "runs.sqlite"
+    assert main(["bench", str(sweep), "--store", str(store), "--quiet", "--json"]) == 0
+    rows = _rows(store)
+    assert len(rows) == 2 * 2 * 2  # instances x solvers x objectives
+    names = {"tiny-a": 3, "tiny-b": 2}
+    for row in rows.values():
+        assert row["instance_name"] in names and row["n_receivers"] == names[row["instance_name"]]
+        assert row["family"] == "tiny" and row["instance_set"] == "tiny"
+        instance = instance_from_dict(json.loads(Path(str(row["source"])).read_text()))
+        options = SolveOptions(objective=Objective(str(row["objective_kind"])), capacity=False,
+                               time_limit_s=10.0)
+        assert row["run_id"] == run_id(instance_hash(instance), str(row["solver"]), options)
+        assert row["valid"] is True and row["n_tankers"] == 1
+        assert row["status"] == ("optimal" if row["solver"] == "highs" else "feasible")
+        assert json.loads(str(row["packages"]))["numpy"]
+        assert json.loads(str(row["machine"]))["cpu_count"] == os.cpu_count()
+        assert datetime.fromisoformat(str(row["started_at"])).tzinfo is not None
+        assert float(row["wall_s"]) > float(row["solve_s"]) >= 0.0  # type: ignore[arg-type]
+    # Fixed order without capacity: the earliest slot in sequence minimises total time, so
+    # HiGHS's optimum equals it; for mean fuel HiGHS can only do better (larger).
+    by_key = {(r["instance_name"], r["solver"], r["objective_kind"]): r for r in rows.values()}
+    for name in names:
+        exact, earliest = by_key[name, "highs", "total_time"], by_key[
+            name, PLUGIN + "Earliest", "total_time"]
+        assert math.isclose(exact["objective"], earliest["objective"], rel_tol=1e-9)  # type: ignore[arg-type]
+        assert math.isclose(exact["total_time_s"], exact["objective"], rel_tol=1e-9)  # type: ignore[arg-type]
+        fuel_exact = by_key[name, "highs", "mean_fuel"]["objective"]
+        fuel_earliest = by_key[name, PLUGIN + "Earliest", "mean_fuel"]["objective"]
+        assert fuel_exact >= fuel_earliest - 1e-6  # type: ignore[operator]
+    with Store(store) as s:
+        (sweep_row,) = s.sweeps()
+    assert sweep_row["done"] == 8 and sweep_row["command"].startswith("aar-opt bench ")
+
+
+def test_killed_crashed_and_mismatched_runs_are_recorded_and_the_sweep_goes_on(
+    tmp_path: Path, instances: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    sweep = _sweep_file(tmp_path, instances, [PLUGIN + "Sleeper", PLUGIN + "Crasher",
+                                              PLUGIN + "Miscounting", PLUGIN + "Earliest"],
+                        time_limit_s=1, grace_s=1)
+    store = tmp_path / "runs.sqlite"
+    started = time.perf_counter()
+    assert main(["bench", str(sweep), "--store", str(store), "--quiet", "--json",
+                 "--jobs", "2"]) == 0
+    elapsed = time.perf_counter() - started
+    summary = json.loads(capsys.readouterr().out)
+    assert summary == {"planned": 8, "done": 8, "skipped": 0, "failed": 6, "inapplicable": 0}
+    by_solver: dict[str, list[dict[str, object]]] = {}
+    for row in _rows(store).values():
+        by_solver.setdefault(str(row["solver"]).removeprefix(PLUGIN), []).append(row)
+    for row in by_solver["Sleeper"]:
+        assert row["status"] == "time_limit" and row["objective"] is None
+        assert 2.0 <= float(row["wall_s"]) < 4.0  # type: ignore[arg-type]
+        assert "killed after" in str(row["message"])
+    for row in by_solver["Crasher"]:
+        assert row["status"] == "error"
+        assert row["message"] == "run process killed by signal SIGKILL"
+    for row in by_solver["Miscounting"]:
+        assert row["status"] == "error" and "differs from the validator" in str(row["message"])
+    assert all(row["status"] == "feasible" for row in by_solver["Earliest"])
+    assert elapsed < 8.0  # two sleepers killed at 2 s each, on two jobs
+
+
+def test_resume_after_kill_keeps_every_finished_run_and_redoes_none(
+    tmp_path: Path, instances: Path
+) -> None:
+    sweep = _sweep_file(tmp_path, instances, [PLUGIN + "Napping"], seeds=[0, 1, 2, 3])
+    store = tmp_path / "runs.sqlite"
+    command = [sys.executable, "-m", "aar_opt.cli", "bench", str(sweep), "--store",
+               str(store), "--quiet", "--jobs", "1"]
+    sweep_process = subprocess.Popen(command, stdout=subprocess.DEVNULL,
+                                     stderr=subprocess.DEVNULL)
+    try:
+        deadline = time.monotonic() + 30
+        while time.monotonic() < deadline:
+            if store.exists() and _count(store) >= 3:
+                break
+            time.sleep(0.05)
+    finally:
+        sweep_process.send_signal(signal.SIGKILL)
+        sweep_process.wait()
+    first = _rows(store)
+    assert 3 <= len(first) < 8
+    time.sleep(1.0)  # the orphaned run process notices and dies: nothing more is written
+    assert len(_rows(store)) == len(first)
+    result = subprocess.run(command[:-3] + ["--json", "--quiet"], capture_output=True,
+                            text=True, check=True, timeout=60)
+    summary = json.loads(result.stdout)
+    assert summary == {"planned": 8, "done": 8 - len(first), "skipped": len(first),
+                       "failed": 0, "inapplicable": 0}
+    final = _rows(store)
+    assert len(final) == 8
+    assert all(final[key] == row for key, row in first.items())  # not redone
+    with sqlite3.connect(store) as db:
+        assert db.execute("SELECT COUNT(*), COUNT(DISTINCT run_id) FROM runs").fetchone() == (8, 8)
+
+
+def _count(store: Path) -> int:
+    with sqlite3.connect(store, timeout=5) as db:
+        try:
+            return int(db.execute("SELECT COUNT(*) FROM runs").fetchone()[0])
+        except sqlite3.OperationalError:  # table not created yet
+            return 0
+
+
+def test_dask_local_cluster_gives_the_same_rows(tmp_path: Path, instances: Path) -> None:
+    from distributed import LocalCluster
+
+    sweep = load_sweep(_sweep_file(tmp_path, instances, [PLUGIN + "Earliest", PLUGIN + "Crasher"],
+                                   objectives=["total_time", "min_fuel"]))
+    plan = plan_sweep(sweep)
+    with Store(tmp_path / "local.sqlite") as store:
+        local = run_sweep(plan, store, jobs=2)
+    with LocalCluster(n_workers=1, threads_per_worker=2, processes=True,
+                      dashboard_address=None) as cluster, Store(tmp_path / "dask.sqlite") as store:
+        remote = run_sweep(plan, store, scheduler=cluster.scheduler_address)
+    assert local == remote
+    assert local.done == 8 and local.failed == 4
+    fields = ("status", "objective", "valid", "min_fuel_kg", "total_time_s", "message",
+              "solver_version", "instance_sha")
+    a, b = _rows(tmp_path / "local.sqlite"), _rows(tmp_path / "dask.sqlite")
+    assert a.keys() == b.keys()
+    for key in a:
+        assert {f: a[key][f] for f in fields} == {f: b[key][f] for f in fields}
+
+
+def test_plan_skips_refused_combinations_and_duplicate_instances(
+    tmp_path: Path, instances: Path
+) -> None:
+    (instances / "copy.json").write_text((instances / "a.json").read_text())
+    sweep = sweep_from_dict({
+        "instances": [f"{instances}/*.json"], "solvers": [PLUGIN + "FreeOnly"],
+        "orders": ["fixed", "free"], "seeds": [0, 1], "time_limit_s": 5,
+    })
+    plan = plan_sweep(sweep)
+    assert len(plan.instances) == 2  # copy.json has the content of a.json
+    assert len(plan.runs) == 2 * 2 and plan.inapplicable == 2 * 2
+    assert {r.options.order for r in plan.runs} == {"free"}
+    assert {r.kill_after_s for r in plan.runs} == {15.0}
+
+
+def test_generator_specs_become_instances() -> None:
+    sweep = sweep_from_dict({
+        "generate": [{"family": "paper", "receivers": [4, 5], "seeds": [0, 1], "set": "small"}],
+        "solvers": ["highs"], "time_limit_s": 5,
+    })
+    plan = plan_sweep(sweep)
+    assert sorted(i.name for i in plan.instances.values()) == [
+        "paper-n4-k1-s0", "paper-n4-k1-s1", "paper-n5-k1-s0", "paper-n5-k1-s1"]
+    assert {i.family for i in plan.instances.values()} == {"paper"}
+    assert {i.instance_set for i in plan.instances.values()} == {"small"}
+    assert {i.source for i in plan.instances.values()} >= {
+        "generate:paper(receivers=4,tankers=1,seed=0)"}
+
+
+@pytest.mark.parametrize(("data", "message"), [
+    ({"solvers": ["highs"], "time_limit_s": 5}, "needs 'instances'"),
+    ({"instances": ["x"], "solvers": ["nope"], "time_limit_s": 5}, "unknown solver 'nope'"),
+    ({"instances": ["x"], "solvers": ["highs"], "time_limit_s": 5, "limit": 3},
+     "unknown key.*limit"),
+    ({"instances": ["x"], "solvers": ["highs"], "time_limit_s": 0}, "time_limit_s 0"),
+    ({"instances": ["x"], "solvers": ["highs"], "time_limit_s": 5, "orders": ["any"]},
+     "orders entry 'any'"),
+    ({"instances": ["x"], "solvers": ["highs"]}, "missing key 'time_limit_s'"),
+])
+def test_bad_sweeps_are_rejected_naming_the_key(data: dict[str, object], message: str) -> None:
+    with pytest.raises(ValueError, match=message):
+        sweep_from_dict(data)
+
+
+def test_bench_cli_bad_input_exits_2(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    path = tmp_path / "s.toml"
+    path.write_text('instances = ["nothing/*.json"]\nsolvers = ["highs"]\ntime_limit_s = 1\n')
+    assert main(["bench", str(path), "--store", str(tmp_path / "r.sqlite"), "--quiet"]) == 2
+    assert "matches no file" in capsys.readouterr().err

@@ -1,0 +1,161 @@
+"""Report statistics against hand-computed values, and the report files written from a store."""
+
+from __future__ import annotations
+
+import math
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from aar_opt.bench.record import RunRecord, RunSpec, make_record
+from aar_opt.bench.store import Store
+from aar_opt.cli import main
+from aar_opt.options import Objective, SolveOptions
+from aar_opt.report.analysis import analyse, best_known, disagreements, profile
+from aar_opt.report.metrics import (
+    counted_time_s,
+    performance_profile,
+    primal_gap,
+    primal_integral,
+    shifted_geomean,
+)
+
+
+def test_shifted_geomean_by_hand() -> None:
+    # exp(mean(log(t + 10))) - 10 = (11 * 20 * 110) ** (1/3) - 10
+    assert shifted_geomean([1.0, 10.0, 100.0]) == pytest.approx(24200 ** (1 / 3) - 10)
+    assert shifted_geomean([2.0, 8.0], shift_s=0.0) == pytest.approx(4.0)
+    assert shifted_geomean([5.0]) == pytest.approx(5.0)
+    assert math.isnan(shifted_geomean([]))
+    with pytest.raises(ValueError, match="finite"):
+        shifted_geomean([1.0, math.inf])
+
+
+def test_counted_time_puts_unsolved_runs_at_the_limit() -> None:
+    assert counted_time_s(True, 3.0, 20.0) == 3.0
+    assert counted_time_s(True, 25.0, 20.0) == 20.0
+    assert counted_time_s(False, 3.0, 20.0) == 20.0
+    assert counted_time_s(False, None, None) == math.inf
+
+
+def test_performance_profile_by_hand() -> None:
+    # problem  A    B      ratios A, B
+    # p1       1    2      1, 2
+    # p2       4    2      2, 1
+    # p3       3    inf    1, inf
+    # p4       inf  inf    inf, inf   (counted, never reached)
+    times = [[1.0, 2.0], [4.0, 2.0], [3.0, math.inf], [math.inf, math.inf]]
+    prof = performance_profile(times)
+    inf = math.inf
+    assert np.array_equal(prof.ratios, np.array([[1, 2], [2, 1], [1, inf], [inf, inf]]))
+    assert np.array_equal(prof.taus, [1.0, 2.0])
+    assert np.array_equal(prof.rho, [[0.5, 0.25], [0.75, 0.5]])
+    assert np.array_equal(prof.at(1.5), [0.5, 0.25])
+    assert np.array_equal(prof.at(1e9), [0.75, 0.5])
+
+
+def test_primal_gap_and_integral_by_hand() -> None:
+    assert primal_gap(110.0, 100.0) == pytest.approx(0.1)
+    assert primal_gap(None, 100.0) is None
+    # gap 1 on [0, 1); |100 - 120| / 120 = 1/6 on [1, 3); 0 on [3, 10]: 1 + 2/6
+    assert primal_integral([(3.0, 100.0), (1.0, 120.0)], 100.0, 10.0) == pytest.approx(4 / 3)
+    assert primal_integral([], 100.0, 10.0) == pytest.approx(10.0)
+    # maximised fuel: an incumbent of 900 kg against the best 1000 kg has gap 0.1
+    assert primal_integral([(0.0, 900.0)], 1000.0, 5.0) == pytest.approx(0.5)
+
+
+def _record(instance: str, solver: str, *, exact: bool = True, status: str = "optimal",
+            objective: float | None = 100.0, time_s: float = 1.0, family: str = "paper",
+            n: int = 11, kind: Objective = Objective.TOTAL_TIME,
+            incumbents: list[list[float]] | None = None) -> RunRecord:
+    spec = RunSpec(
+        run_id=f"{instance}-{solver}-{kind}", instance_sha=instance, instance_name=instance,
+        source="", family=family, instance_set="small", n_receivers=n, n_tankers=1,
+        solver=solver, exact=exact, options=SolveOptions(objective=kind, time_limit_s=20.0),
+        kill_after_s=30.0,
+    )
+    result = None if status in ("time_limit", "error") else {
+        "solver_version": "1", "objective": objective, "bound": objective, "nodes": 1,
+        "build_s": 0.0, "solve_s": time_s, "valid": True,
+        "objectives": {"total_time_s": objective, "mean_fuel_kg": 1200.0,
+                       "min_fuel_kg": 1000.0, "makespan_s": 50.0},
+        "extra": {"incumbents": incumbents} if incumbents else {},
+    }
+    return make_record(spec, status=status, wall_s=time_s + 0.5,
+                       started_at="2026-12-13T21:00:00+00:00", host="h", machine="{}",
+                       packages="{}", message="killed" if status == "time_limit" else "",
+                       result=result)
+
+
+def _example() -> list[RunRecord]:
+    return [
+        # solver X: solved in 2 s and 8 s, killed on the third: counted 2, 8, 20 (the limit)
+        _record("p1", "X", time_s=2.0), _record("p2", "X", time_s=8.0),
+        _record("p3", "X", status="time_limit", objective=None),
+        # solver Y: 4 s, 4 s, and a feasible (unproved) 150 at the limit on p3
+        _record("p1", "Y", time_s=4.0), _record("p2", "Y", time_s=4.0),
+        _record("p3", "Y", status="feasible", objective=150.0, time_s=20.0,
+                incumbents=[[1.0, 200.0], [10.0, 150.0]]),
+        # a heuristic: never in the profile, gap 0.5 against the best known 100 on p1
+        _record("p1", "H", exact=False, status="feasible", objective=150.0, time_s=0.01),
+    ]
+
+
+def test_analysis_of_the_example() -> None:
+    runs = analyse(_example())
+    assert best_known(_example())[("p1", "total_time", "fixed", True)] == 100.0
+    counted = {(r.method, r.record.instance_name): r.counted_s for r in runs}
+    assert counted[("X", "p3")] == 20.0 and counted[("Y", "p3")] == 20.0
+    assert counted[("X", "p1")] == 2.0
+    gaps = {(r.method, r.record.instance_name): r.gap_to_best for r in runs}
+    assert gaps[("H", "p1")] == pytest.approx(0.5) and gaps[("X", "p3")] is None
+    names, prof = profile(runs)
+    assert names == ["X", "Y"]
+    # ratios: p1 X 1, Y 2; p2 X 2, Y 1; p3 both unsolved
+    assert np.array_equal(prof.at(1.0), [1 / 3, 1 / 3])
+    assert np.array_equal(prof.at(2.0), [2 / 3, 2 / 3])
+    assert not disagreements(runs)
+    wrong = disagreements(analyse([*_example(), _record("p1", "Z", objective=101.0)]))
+    assert [(r.method, r.record.instance_name) for r in wrong] == [("Z", "p1")]
+
+
+def test_report_files_and_numbers(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    store = tmp_path / "r.sqlite"
+    with Store(store) as s:
+        for record in _example():
+            s.insert(record)
+    assert main(["report", "--store", str(store), "-o", str(tmp_path / "out")]) == 0
+    assert "report.md" in capsys.readouterr().out
+    out = tmp_path / "out"
+    for name in ("report.md", "profile.png", "time_vs_size.png", "gap_vs_size.png",
+                 "fuel_indexes.png"):
+        assert (out / name).stat().st_size > 0, name
+    text = (out / "report.md").read_text()
+    # X: (12 * 18 * 30) ** (1/3) - 10 = 8.64; Y: (14 * 14 * 30) ** (1/3) - 10 = 8.05
+    assert re.search(r"\| X \| 8\.64 \(2/3\) \| 8\.64 \(2/3\) \|", text)
+    assert re.search(r"\| Y \| 8\.05 \(2/3\) \| 8\.05 \(2/3\) \|", text)
+    assert "| X | 0.333 | 0.667 | 0.667 | 0.667 |" in text
+    # Y on p3: gap 1 on [0, 1), 50/200 on [1, 10), 0 after: 1 + 2.25 = 3.25 s
+    assert "| Y | 1 | 3.25 | 3.25 |" in text
+    assert "3 runs" not in text and "1 runs crashed, were killed" in text
+    assert main(["report", "--store", str(store), "-o", str(out), "--format", "html"]) == 0
+    page = (out / "report.html").read_text()
+    assert "<table>" in page and '<img src="profile.png"' in page
+
+
+def test_report_without_incumbents_says_so(tmp_path: Path) -> None:
+    store = tmp_path / "r.sqlite"
+    with Store(store) as s:
+        s.insert(_record("p1", "X"))
+    main(["report", "--store", str(store), "-o", str(tmp_path)])
+    assert "no primal integral is computed" in (tmp_path / "report.md").read_text()
+
+
+def test_report_bad_input(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["report", "--store", str(tmp_path / "none.sqlite"), "-o", "x"]) == 2
+    assert "no such file" in capsys.readouterr().err
+    Store(tmp_path / "empty.sqlite").close()
+    assert main(["report", "--store", str(tmp_path / "empty.sqlite"), "-o", "x"]) == 2
+    assert "holds no run" in capsys.readouterr().err

@@ -1,0 +1,96 @@
+"""The SQLite result store: WAL mode, insert-or-ignore, round trip, CSV and Parquet export."""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+import json
+import sqlite3
+from pathlib import Path
+
+import pytest
+
+from aar_opt.bench.record import COLUMNS, RunRecord, RunSpec, make_record
+from aar_opt.bench.store import Store
+from aar_opt.cli import main
+from aar_opt.options import SolveOptions
+
+
+def _spec(name: str, solver: str = "highs") -> RunSpec:
+    return RunSpec(
+        run_id=f"{name}-{solver}", instance_sha="ab" * 32, instance_name=name,
+        source=f"instances/{name}.json", family="paper", instance_set="small", n_receivers=11,
+        n_tankers=1, solver=solver, exact=True, options=SolveOptions(time_limit_s=20.0),
+        kill_after_s=30.0,
+    )
+
+
+def _record(name: str, solver: str = "highs", status: str = "optimal") -> RunRecord:
+    result = None if status == "time_limit" else {
+        "solver_version": "1.16", "objective": 3600.5, "bound": 3600.5, "gap": 0.0,
+        "nodes": 7, "build_s": 0.01, "solve_s": 0.25, "prepare_s": 0.02, "n_pairs": 90,
+        "valid": True, "objectives": {"total_time_s": 3600.5, "mean_fuel_kg": 1338.25,
+                                      "min_fuel_kg": 1300.0, "makespan_s": 1900.0},
+        "extra": {"incumbents": [[0.1, 4000.0], [0.2, 3600.5]]},
+    }
+    return make_record(_spec(name, solver), status=status, wall_s=0.5,
+                       started_at="2026-12-13T21:00:00+00:00", host="h", machine="{}",
+                       packages='{"numpy": "2"}', message="", result=result)
+
+
+def test_store_is_wal_and_inserts_each_run_once(tmp_path: Path) -> None:
+    with Store(tmp_path / "r.sqlite") as store:
+        assert store.journal_mode() == "wal"
+        first = _record("paper-a")
+        assert store.insert(first) is True
+        assert store.insert(dataclasses.replace(first, status="error")) is False
+        assert store.insert(_record("paper-b", status="time_limit")) is True
+        assert store.done_ids() == {"paper-a-highs", "paper-b-highs"}
+        records = store.records()
+    assert records[0] == first  # round trip, booleans and None kept
+    killed = records[1]
+    assert killed.status == "time_limit" and killed.objective is None and killed.valid is None
+    assert killed.failed and not first.failed
+    with sqlite3.connect(tmp_path / "r.sqlite") as db:
+        assert db.execute("SELECT status FROM runs WHERE run_id = 'paper-a-highs'").fetchone() == (
+            "optimal",)
+
+
+def test_non_finite_numbers_are_stored_as_null(tmp_path: Path) -> None:
+    record = make_record(_spec("x"), status="feasible", wall_s=1.0, started_at="t", host="h",
+                         machine="{}", packages="{}", message="",
+                         result={"objective": 5.0, "bound": float("nan"), "gap": float("inf")})
+    with Store(tmp_path / "r.sqlite") as store:
+        store.insert(record)
+        (back,) = store.records()
+    assert back.objective == 5.0 and back.bound is None and back.gap is None
+
+
+def test_export_csv_and_parquet(tmp_path: Path) -> None:
+    import pyarrow.parquet as pq
+
+    path = tmp_path / "r.sqlite"
+    with Store(path) as store:
+        store.insert(_record("paper-a"))
+        store.insert(_record("paper-b", status="time_limit"))
+    assert main(["report", "--store", str(path), "--export-csv", str(tmp_path / "r.csv"),
+                 "--export-parquet", str(tmp_path / "r.parquet")]) == 0
+    with open(tmp_path / "r.csv", newline="") as handle:
+        rows = list(csv.DictReader(handle))
+    assert tuple(rows[0]) == COLUMNS
+    assert [r["status"] for r in rows] == ["optimal", "time_limit"]
+    assert rows[0]["objective"] == "3600.5" and rows[1]["objective"] == ""
+    assert json.loads(rows[0]["extra"])["incumbents"][1] == [0.2, 3600.5]
+    table = pq.read_table(tmp_path / "r.parquet")
+    assert table.column_names == list(COLUMNS)
+    assert table.column("objective").to_pylist() == [3600.5, None]
+    assert table.column("capacity").to_pylist() == [True, True]
+
+
+def test_store_with_another_schema_is_refused(tmp_path: Path) -> None:
+    path = tmp_path / "r.sqlite"
+    Store(path).close()
+    with sqlite3.connect(path) as db:
+        db.execute("UPDATE meta SET value = '0' WHERE key = 'schema'")
+    with pytest.raises(ValueError, match="schema '0'"):
+        Store(path)
