@@ -1,0 +1,103 @@
+"""From a MILP front end's solution to a :class:`SolveResult`, shared by the front ends.
+
+Every front end hands the solver ``c @ x`` (minimised, without the model's constant
+``offset``) and reads back a column vector and a dual bound on ``c @ x``; this module turns
+them into the result in the objective's own units and sense, and makes sure no schedule is
+reported without an incumbent.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+import os
+import sys
+from typing import Any
+
+import numpy as np
+
+from aar_opt.model import MilpModel, decode, exact_objective
+from aar_opt.options import SolveOptions
+from aar_opt.slots import Problem
+from aar_opt.solvers.base import SolveResult, Status, no_schedule
+
+
+def time_limit(options: SolveOptions) -> float | None:
+    """The time limit in seconds, ``None`` when there is none."""
+    return options.time_limit_s if math.isfinite(options.time_limit_s) else None
+
+
+_HIGHS_LIMITS = frozenset({
+    "kTimeLimit", "kIterationLimit", "kSolutionLimit", "kInterrupt", "kObjectiveBound",
+    "kObjectiveTarget", "kMemoryLimit",
+})
+
+
+def highs_status(model_status: str, has_solution: bool) -> Status:
+    """Our status from a HiGHS model status name and whether HiGHS holds a primal solution.
+
+    ``kUnboundedOrInfeasible`` reads as infeasible: the canonical model's objective is bounded
+    on its bounded binaries.
+    """
+    if model_status == "kOptimal":
+        return Status.OPTIMAL if has_solution else Status.ERROR
+    if model_status in ("kInfeasible", "kUnboundedOrInfeasible"):
+        return Status.INFEASIBLE
+    if model_status in _HIGHS_LIMITS:
+        if has_solution:
+            return Status.FEASIBLE
+        return Status.TIME_LIMIT_NO_SOLUTION if model_status == "kTimeLimit" else Status.ERROR
+    return Status.ERROR
+
+
+def reported_bound(model: MilpModel, bound_cx: float) -> float:
+    """A dual bound on ``c @ x`` as a bound in the objective's own units and sense (NaN if none)."""
+    if not math.isfinite(bound_cx):
+        return math.nan
+    return float(model.sense * (bound_cx + model.offset))
+
+
+def milp_result(
+    *, solver: str, version: str, problem: Problem, model: MilpModel, options: SolveOptions,
+    status: Status, x: Any, bound_cx: float, build_s: float, solve_s: float, nodes: int,
+    message: str = "", extra: dict[str, Any] | None = None,
+) -> SolveResult:
+    """The result of a MILP solve.
+
+    ``x`` is the column vector of the incumbent (ignored unless ``status`` has a schedule),
+    ``bound_cx`` the solver's dual bound on ``c @ x`` (NaN when it has none). The objective
+    is recomputed from the decoded assignment, free of the solver's rounding noise.
+    """
+    bound = reported_bound(model, bound_cx)
+    extra = {} if extra is None else extra
+    if not status.has_schedule:
+        return no_schedule(solver, version, status, options, message, bound=bound,
+                           build_s=build_s, solve_s=solve_s, nodes=nodes, extra=extra)
+    values = np.asarray(x, dtype=np.float64)
+    return SolveResult(
+        solver=solver, solver_version=version, status=status, options=options,
+        objective=exact_objective(problem, model, values), bound=bound, build_s=build_s,
+        solve_s=solve_s, nodes=nodes, slot=decode(problem, model, values), message=message,
+        extra=extra,
+    )
+
+
+@functools.cache
+def quiet_highs_banner() -> None:
+    """Let highspy print its one-per-process banner to stderr instead of stdout.
+
+    The ``highspy.Highs`` wrapper (which PuLP and cvxpy construct) prints it with C
+    ``printf`` on its first construction, before any option can switch output off; one
+    construction here with file descriptor 1 pointed at 2 uses it up.
+    """
+    import highspy
+
+    sys.stdout.flush()
+    saved = os.dup(1)
+    try:
+        os.dup2(2, 1)
+        highspy.Highs()
+    finally:
+        sys.stdout.flush()
+        os.dup2(saved, 1)
+        os.close(saved)
