@@ -1,0 +1,77 @@
+"""The paper's figures from simulations: Fig. 9 (fuel indexes) and Fig. 10 (trajectories).
+
+Both draw with matplotlib's non-interactive Agg backend into a file.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from aar_opt.sim.kinematics import tanker_pose  # noqa: E402
+from aar_opt.sim.machine import State  # noqa: E402
+from aar_opt.sim.simulate import SimResult  # noqa: E402
+
+
+def plot_tracks(result: SimResult, path: str | Path, title: str | None = None) -> None:
+    """Fig. 10: every receiver's track (mission phase left out), the racetracks, the queue
+    points with their loiter circles and the departure lanes."""
+    inst, tracks, s = result.instance, result.tracks, result.samples
+    fig, ax = plt.subplots(figsize=(9, 8))
+    colours = plt.get_cmap("tab20")(np.linspace(0, 1, max(inst.n_receivers, 2)))
+    for i, rid in enumerate(inst.receivers.ids):
+        flying = s.state[:, i] != State.MISSION
+        if not flying.any():
+            continue
+        xy = np.where(flying[:, None], s.position_m[:, i], np.nan)
+        ax.plot(xy[:, 0] / 1000, xy[:, 1] / 1000, lw=0.8, color=colours[i], label=rid)
+        start = inst.receivers.position_m[i] / 1000
+        ax.plot(*start, marker="o", ms=3, color=colours[i])
+    for k in range(inst.n_tankers):
+        times = np.linspace(0, tracks.period_s[k], 400)
+        track, _ = tanker_pose(tracks, k, tracks.phase_s[k] + times)
+        ax.plot(track[:, 0] / 1000, track[:, 1] / 1000, color="black", lw=2)
+        for name, p in zip("ABCD", tracks.points_m[k], strict=True):
+            ax.annotate(name, p / 1000, fontsize=9, fontweight="bold")
+    circle = np.linspace(0, 2 * math.pi, 60)
+    r = tracks.loiter_radius_m
+    for q in tracks.queue_points_m.reshape(-1, 2):
+        ax.plot(q[0] / 1000, q[1] / 1000, marker="+", color="grey")
+        ax.plot((q[0] + r * np.cos(circle)) / 1000, (q[1] + r * np.sin(circle)) / 1000,
+                color="grey", lw=0.6, ls="--")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (km)")
+    ax.set_ylabel("y (km)")
+    ax.set_title(title or f"Receiver tracks, {inst.name}")
+    ax.legend(fontsize=7, ncol=2, loc="best")
+    fig.tight_layout()
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
+
+
+def plot_fuel_indexes(
+    labels: Sequence[str], min_fuel_kg: Sequence[float], mean_fuel_kg: Sequence[float],
+    path: str | Path, title: str = "Fuel at refuel start",
+) -> None:
+    """Fig. 9: minimum and mean fuel at refuel start (kg) per simulated assignment."""
+    x = np.arange(len(labels))
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    ax.bar(x - 0.2, min_fuel_kg, width=0.4, label="minimum fuel")
+    ax.bar(x + 0.2, mean_fuel_kg, width=0.4, label="mean fuel")
+    low = min(min(min_fuel_kg), min(mean_fuel_kg))
+    high = max(max(min_fuel_kg), max(mean_fuel_kg))
+    ax.set_ylim(max(0.0, low - 0.15 * (high - low) - 20), high + 0.1 * (high - low) + 10)
+    ax.set_xticks(x, labels, rotation=20)
+    ax.set_ylabel("fuel (kg)")
+    ax.set_title(title)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(path, dpi=130)
+    plt.close(fig)

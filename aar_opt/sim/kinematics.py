@@ -1,0 +1,217 @@
+"""Kinematics: path segments of the receivers, the tankers on their racetracks, sampling.
+
+A receiver's motion is a list of :class:`Segment` pieces, each flown at constant speed: a
+straight line, an arc of a circle (signed angular rate, so the heading is kept unwrapped and
+whole loiter circles show as multiples of 2π), docked to a tanker, or standing (before
+release: the aircraft is away on its mission). Segments are planned at events with exact
+times; :func:`sample_receivers` evaluates them on a fixed time grid for the trajectories and
+the separation check. Straight legs meet at corners (point turns, as the planning model's
+straight-line travel); loiter circles have the queue's loiter radius, at least every
+receiver's turn radius; in Dubins mode the leg from release starts with a turn of the
+receiver's own radius (:func:`turn_then_straight`).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from aar_opt.geometry import Racetracks
+
+FloatArray = NDArray[np.float64]
+IntArray = NDArray[np.int64]
+
+STAND, LINE, ARC, DOCKED = 0, 1, 2, 3
+
+
+@dataclass(frozen=True, slots=True)
+class Segment:
+    """One piece of a receiver's motion over ``[t0_s, t1_s]``.
+
+    ``kind`` is STAND, LINE, ARC or DOCKED. ``start_m`` and ``heading_rad`` (unwrapped) hold at
+    ``t0_s``; ``speed_m_s`` is constant. For ARC, ``center_m`` and ``rate_rad_s`` (signed,
+    negative clockwise); for DOCKED, ``tanker``. ``state`` is the state-machine code while
+    flying it; fuel is ``fuel0_kg + fuel_rate_kg_s * (t - t0_s)``, capped by ``fuel_cap_kg``.
+    """
+
+    kind: int
+    t0_s: float
+    t1_s: float
+    start_m: tuple[float, float]
+    heading_rad: float
+    speed_m_s: float
+    state: int
+    fuel0_kg: float
+    fuel_rate_kg_s: float
+    fuel_cap_kg: float = math.inf
+    center_m: tuple[float, float] = (0.0, 0.0)
+    rate_rad_s: float = 0.0
+    tanker: int = -1
+
+    def at(self, t: float, tracks: Racetracks) -> tuple[tuple[float, float], float, float]:
+        """Position (m), unwrapped heading (rad) and fuel (kg) at time ``t`` within the segment."""
+        dt = t - self.t0_s
+        fuel = min(self.fuel_cap_kg, self.fuel0_kg + self.fuel_rate_kg_s * dt)
+        if self.kind == LINE:
+            x = self.start_m[0] + self.speed_m_s * dt * math.cos(self.heading_rad)
+            y = self.start_m[1] + self.speed_m_s * dt * math.sin(self.heading_rad)
+            return (x, y), self.heading_rad, fuel
+        if self.kind == ARC:
+            angle = math.atan2(self.start_m[1] - self.center_m[1],
+                               self.start_m[0] - self.center_m[0]) + self.rate_rad_s * dt
+            radius = math.hypot(self.start_m[0] - self.center_m[0],
+                                self.start_m[1] - self.center_m[1])
+            x = self.center_m[0] + radius * math.cos(angle)
+            y = self.center_m[1] + radius * math.sin(angle)
+            return (x, y), self.heading_rad + self.rate_rad_s * dt, fuel
+        if self.kind == DOCKED:
+            position, heading = tanker_pose(tracks, self.tanker, np.array([t]))
+            return (float(position[0, 0]), float(position[0, 1])), float(heading[0]), fuel
+        return self.start_m, self.heading_rad, fuel
+
+
+def line(t0: float, start: tuple[float, float], end: tuple[float, float], speed: float,
+         state: int, fuel0: float, range_m_per_kg: float, tanker: int = -1) -> Segment:
+    """A straight leg from ``start`` to ``end`` at ``speed``; burns distance / range."""
+    length = math.hypot(end[0] - start[0], end[1] - start[1])
+    heading = math.atan2(end[1] - start[1], end[0] - start[0])
+    return Segment(LINE, t0, t0 + length / speed, start, heading, speed, state, fuel0,
+                   -speed / range_m_per_kg, tanker=tanker)
+
+
+def arc(t0: float, start: tuple[float, float], heading: float, center: tuple[float, float],
+        sweep_rad: float, speed: float, state: int, fuel0: float, burn_kg_s: float) -> Segment:
+    """An arc from ``start`` around ``center`` through the signed angle ``sweep_rad``."""
+    radius = math.hypot(start[0] - center[0], start[1] - center[1])
+    rate = math.copysign(speed / radius, sweep_rad)
+    duration = abs(sweep_rad) / abs(rate)
+    return Segment(ARC, t0, t0 + duration, start, heading, speed, state, fuel0, -burn_kg_s,
+                   center_m=center, rate_rad_s=rate)
+
+
+def end_of(segment: Segment, tracks: Racetracks) -> tuple[tuple[float, float], float, float]:
+    """Position, unwrapped heading and fuel at the end of a segment."""
+    return segment.at(segment.t1_s, tracks)
+
+
+def turn_then_straight(
+    start: tuple[float, float], heading: float, radius: float, target: tuple[float, float]
+) -> tuple[float, float, tuple[float, float]] | None:
+    """Shortest turn-then-straight path to ``target`` (free final heading).
+
+    Returns (signed turn angle (rad, positive left), straight length (m), turn end point), or
+    ``None`` when the target lies inside both turning circles.
+    """
+    best: tuple[float, float, tuple[float, float]] | None = None
+    cos, sin = math.cos(heading), math.sin(heading)
+    for side in (1.0, -1.0):
+        cx, cy = start[0] - side * radius * sin, start[1] + side * radius * cos
+        vx, vy = target[0] - cx, target[1] - cy
+        dist2 = vx * vx + vy * vy
+        if dist2 < radius * radius:
+            continue
+        straight = math.sqrt(dist2 - radius * radius)
+        # the tangent point T: (T - c) ⊥ (target - T), turning in direction ``side``
+        beta = math.atan2(vy, vx) - side * math.acos(min(1.0, radius / math.sqrt(dist2)))
+        tx, ty = cx + radius * math.cos(beta), cy + radius * math.sin(beta)
+        start_angle = math.atan2(start[1] - cy, start[0] - cx)
+        turn = side * ((side * (beta - start_angle)) % (2 * math.pi))
+        length = abs(turn) * radius + straight
+        if best is None or length < abs(best[0]) * radius + best[1]:
+            best = (turn, straight, (tx, ty))
+    return best
+
+
+def tanker_pose(
+    tracks: Racetracks, tanker: int, times_s: FloatArray
+) -> tuple[FloatArray, FloatArray]:
+    """World position (T, 2) and heading (T,) of a tanker flying its racetrack at ``times_s``.
+
+    A→C along the leg, arc C→B, B→D, arc D→A; at A at ``phase_s + p*T``.
+    """
+    leg_t, arc_t = tracks.leg_time_s[tanker], tracks.arc_time_s[tanker]
+    period, radius = tracks.period_s[tanker], tracks.turn_radius_m[tanker]
+    half = tracks.leg_length_m[tanker] / 2
+    speed = tracks.leg_length_m[tanker] / leg_t
+    s = np.mod(times_s - tracks.phase_s[tanker], period)
+    x, y, h = np.empty_like(s), np.empty_like(s), np.empty_like(s)
+    leg1 = s < leg_t
+    arc1 = (s >= leg_t) & (s < leg_t + arc_t)
+    leg2 = (s >= leg_t + arc_t) & (s < 2 * leg_t + arc_t)
+    arc2 = s >= 2 * leg_t + arc_t
+    x[leg1], y[leg1], h[leg1] = -half + speed * s[leg1], -radius, 0.0
+    angle = -np.pi / 2 + (s[arc1] - leg_t) * speed / radius
+    x[arc1], y[arc1] = half + radius * np.cos(angle), radius * np.sin(angle)
+    h[arc1] = angle + np.pi / 2
+    x[leg2] = half - speed * (s[leg2] - leg_t - arc_t)
+    y[leg2], h[leg2] = radius, np.pi
+    angle = np.pi / 2 + (s[arc2] - 2 * leg_t - arc_t) * speed / radius
+    x[arc2], y[arc2] = -half + radius * np.cos(angle), radius * np.sin(angle)
+    h[arc2] = angle + np.pi / 2
+    cos, sin = math.cos(tracks.heading_rad[tanker]), math.sin(tracks.heading_rad[tanker])
+    world = np.stack([cos * x - sin * y, sin * x + cos * y], axis=-1) + tracks.center_m[tanker]
+    return world, h + tracks.heading_rad[tanker]
+
+
+@dataclass(frozen=True, slots=True)
+class Samples:
+    """Receiver motion on the time grid: ``time_s`` (T,), ``position_m`` (T, n, 2),
+    ``heading_rad`` (T, n, unwrapped), ``speed_m_s``, ``fuel_kg``, ``state`` and ``partner``
+    (T, n): the tanker the receiver is joining or docked to (-1 when none)."""
+
+    time_s: FloatArray
+    position_m: FloatArray
+    heading_rad: FloatArray
+    speed_m_s: FloatArray
+    fuel_kg: FloatArray
+    state: IntArray
+    partner: IntArray
+
+
+def sample_receivers(
+    segments: list[list[Segment]], tracks: Racetracks, times_s: FloatArray
+) -> Samples:
+    """Evaluate every receiver's segments at ``times_s`` (vectorised per receiver)."""
+    steps, n = len(times_s), len(segments)
+    position = np.zeros((steps, n, 2))
+    heading = np.zeros((steps, n))
+    speed = np.zeros((steps, n))
+    fuel = np.zeros((steps, n))
+    state = np.zeros((steps, n), dtype=np.int64)
+    partner = np.full((steps, n), -1, dtype=np.int64)
+    for i, pieces in enumerate(segments):
+        t0 = np.array([p.t0_s for p in pieces])
+        which = np.clip(np.searchsorted(t0, times_s, side="right") - 1, 0, len(pieces) - 1)
+        for k in np.unique(which):
+            seg = pieces[int(k)]
+            mask = which == k
+            dt = np.minimum(times_s[mask], seg.t1_s) - seg.t0_s
+            dt = np.maximum(dt, 0.0)
+            if seg.kind == LINE:
+                run = seg.speed_m_s * dt
+                position[mask, i, 0] = seg.start_m[0] + run * math.cos(seg.heading_rad)
+                position[mask, i, 1] = seg.start_m[1] + run * math.sin(seg.heading_rad)
+                heading[mask, i] = seg.heading_rad
+            elif seg.kind == ARC:
+                cx, cy = seg.center_m
+                radius = math.hypot(seg.start_m[0] - cx, seg.start_m[1] - cy)
+                angle = math.atan2(seg.start_m[1] - cy, seg.start_m[0] - cx) + seg.rate_rad_s * dt
+                position[mask, i, 0] = cx + radius * np.cos(angle)
+                position[mask, i, 1] = cy + radius * np.sin(angle)
+                heading[mask, i] = seg.heading_rad + seg.rate_rad_s * dt
+            elif seg.kind == DOCKED:
+                pos, head = tanker_pose(tracks, seg.tanker, seg.t0_s + dt)
+                position[mask, i] = pos
+                heading[mask, i] = head
+            else:
+                position[mask, i] = seg.start_m
+                heading[mask, i] = seg.heading_rad
+            speed[mask, i] = seg.speed_m_s
+            fuel[mask, i] = np.minimum(seg.fuel_cap_kg, seg.fuel0_kg + seg.fuel_rate_kg_s * dt)
+            state[mask, i] = seg.state
+            partner[mask, i] = seg.tanker
+    return Samples(time_s=times_s, position_m=position, heading_rad=heading, speed_m_s=speed,
+                   fuel_kg=fuel, state=state, partner=partner)

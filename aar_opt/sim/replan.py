@@ -1,0 +1,76 @@
+"""Re-planning after a failed docking or a missed slot.
+
+The receivers not yet committed (in mission, cruise or waiting) are put into a reduced
+instance: each one's current position, heading and fuel become its release state, released
+at the failure time (a receiver still on its mission keeps its own later release); the
+tankers, their phases and the queue settings are unchanged, the horizon is derived again.
+The reduced instance is solved by the chosen registered solver through
+:func:`aar_opt.solvers.run.solve` (validated like every run); there is no fallback to another
+method. A receiver whose fuel is already below its reserve, and every receiver when the
+solver is unknown, unavailable or finds no schedule, is reported with the reason.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+
+from aar_opt.instance import instance_from_dict, instance_to_dict
+from aar_opt.options import SolveOptions
+from aar_opt.sim.engine import Engine, ReplanOutcome, Slot, State
+from aar_opt.slots import build_problem
+from aar_opt.solvers.run import solve
+
+logger = logging.getLogger(__name__)
+
+
+def make_replanner(
+    engine: Engine, solver: str, options: SolveOptions
+) -> None:
+    """Give ``engine`` a re-planner that solves reduced instances with ``solver``."""
+    instance = engine.instance
+    r = instance.receivers
+
+    def replan(time_s: float, receivers: list[int]) -> ReplanOutcome:
+        data = instance_to_dict(instance)
+        records, kept, reasons = [], [], {}
+        for i in receivers:
+            a = engine.aircraft[i]
+            record = dict(data["receivers"][i])
+            if not (a.state is State.MISSION and r.release_s[i] > time_s):
+                position, heading, fuel = engine.pose(a, time_s)
+                heading = math.remainder(heading, 2 * math.pi)
+                record.update(release_s=time_s, position_m=list(position),
+                              heading_rad=heading, fuel_kg=fuel)
+                if fuel < r.reserve_kg[i]:
+                    reasons[i] = (f"receiver {r.ids[i]}: fuel {fuel:.1f} kg at {time_s:.1f} s "
+                                  f"is below its reserve {r.reserve_kg[i]:.1f} kg")
+                    continue
+            records.append(record)
+            kept.append(i)
+        slots: dict[int, Slot | None] = {i: None for i in receivers}
+        if not kept:
+            return ReplanOutcome(slots, solver, "infeasible", "no receiver left to plan",
+                                 reasons)
+        data.update(name=f"{instance.name}-replan-{time_s:.0f}s", receivers=records,
+                    horizon_passes=None)
+        reduced = instance_from_dict(data)
+        problem = build_problem(reduced)
+        try:
+            run = solve(problem, solver, options)
+        except ValueError as error:  # unknown solver name
+            return ReplanOutcome(slots, solver, "error", str(error), reasons)
+        result = run.result
+        schedule = result.schedule(problem) if result.status.has_schedule else None
+        if schedule is None or run.validation is None:
+            logger.info("re-plan at %.1f s: %s %s", time_s, result.status, result.message)
+            return ReplanOutcome(slots, solver, str(result.status),
+                                 result.message or "no schedule", reasons)
+        validation = run.validation
+        for a, i in enumerate(kept):
+            slots[i] = Slot(int(schedule.tanker[a]), int(schedule.side[a]),
+                            int(schedule.passes[a]), float(validation.time_s[a]),
+                            float(validation.fuel_kg[a]))
+        return ReplanOutcome(slots, solver, str(result.status), result.message, reasons)
+
+    engine.replanner = replan

@@ -1,0 +1,314 @@
+"""Fly a schedule: the plan per receiver, the engine, the trajectories and the report.
+
+Each receiver's slot time tau, point and planned fuel phi come from the validator
+(:func:`aar_opt.validate.validate`). The engine (:mod:`aar_opt.sim.engine`) flies them with
+exact event times; motion is then sampled every ``step_s`` seconds (default
+:data:`DEFAULT_STEP_S`) for the trajectories and the separation check.
+
+**Agreement with the plan.** A receiver meets its slot when it reaches the rendezvous point
+within :data:`SLOT_TOL_S` of tau. Its fuel on meeting the tanker agrees with phi within
+:data:`FUEL_TOL_KG`: a receiver that meets the tanker without holding flies exactly the
+planned path, so it agrees to rounding; one that holds flies via the queue gate, its point
+and the departure lane instead of straight to X, and that detour of length D costs
+``D * (1/k - w/v_min)`` kg more than phi prices it (the detour is flown instead of loitering
+at ``v_min``), up to about 16 kg (1.5 %) in the paper scenario; each receiver's
+``fuel_error_kg`` is reported.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from aar_opt.geometry import SIDES, Racetracks, racetracks
+from aar_opt.instance import Instance
+from aar_opt.options import SolveOptions
+from aar_opt.schedule import Schedule
+from aar_opt.sim.engine import SLOT_TOL_S, Aircraft, Engine, ReplanRecord, Slot
+from aar_opt.sim.kinematics import Samples, sample_receivers
+from aar_opt.sim.machine import State
+from aar_opt.sim.replan import make_replanner
+from aar_opt.sim.separation import Separation, min_separation
+from aar_opt.validate import validate
+
+DEFAULT_STEP_S = 0.5
+FUEL_TOL_KG = 20.0
+
+FloatArray = NDArray[np.float64]
+
+__all__ = ["DEFAULT_STEP_S", "FUEL_TOL_KG", "SLOT_TOL_S", "ReceiverReport", "SimResult",
+           "parse_failure", "simulate"]
+
+
+@dataclass(frozen=True, slots=True)
+class ReceiverReport:
+    """What one receiver did against its plan.
+
+    ``planned`` is the slot of the schedule, ``final`` the slot it last aimed at (a re-plan
+    may change it; ``None`` when it has none). ``time_error_s`` is the arrival at the
+    rendezvous point minus the final slot time; ``fuel_at_refuel_kg`` the fuel on arrival,
+    ``planned_fuel_kg`` phi of the schedule and ``final_fuel_kg`` phi of the final slot.
+    ``phase_s`` maps each state to the seconds spent in it; ``circles`` counts whole loiter
+    circles; ``entry_point`` is the queue point it first took (0: met the tanker without
+    holding) and ``planned_point`` the validator's.
+    """
+
+    receiver: str
+    planned: Slot | None
+    final: Slot | None
+    met_slot: bool
+    time_error_s: float
+    fuel_at_refuel_kg: float
+    planned_fuel_kg: float
+    final_fuel_kg: float
+    refuelled: bool
+    reason: str | None
+    phase_s: dict[str, float]
+    circles: int
+    entry_point: int
+    planned_point: int
+    attempts: int
+
+    @property
+    def fuel_error_kg(self) -> float:
+        """Simulated minus planned fuel at refuel start (kg), against the final slot."""
+        return self.fuel_at_refuel_kg - self.final_fuel_kg
+
+    def to_dict(self, instance: Instance) -> dict[str, Any]:
+        """JSON-ready dict (SPEC §8 fields first)."""
+        return {
+            "receiver": self.receiver, "met_slot": self.met_slot,
+            "time_error_s": _num(self.time_error_s),
+            "fuel_at_refuel_kg": _num(self.fuel_at_refuel_kg),
+            "planned_fuel_kg": _num(self.planned_fuel_kg),
+            "fuel_error_kg": _num(self.fuel_error_kg),
+            "final_fuel_kg": _num(self.final_fuel_kg),
+            "planned_slot": _slot(instance, self.planned),
+            "final_slot": _slot(instance, self.final),
+            "refuelled": self.refuelled, "reason": self.reason,
+            "planned_queue_point": self.planned_point, "entry_queue_point": self.entry_point,
+            "loiter_circles": self.circles, "attempts": self.attempts,
+            "phase_s": {k: round(v, 3) for k, v in self.phase_s.items()},
+        }
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class SimResult:
+    """A simulation: per receiver reports, separations, re-plans, trajectories and the log."""
+
+    instance: Instance
+    tracks: Racetracks
+    step_s: float
+    receivers: tuple[ReceiverReport, ...]
+    separation: Separation
+    receiver_separation: Separation
+    replans: tuple[ReplanRecord, ...]
+    warnings: tuple[str, ...]
+    samples: Samples
+    tankers_m: FloatArray
+    log: tuple[Any, ...]
+    plan_violations: tuple[str, ...]
+    wall_s: float
+    layouts: tuple[Any, ...] = field(default=())
+
+    @property
+    def all_met(self) -> bool:
+        """True when every receiver met its final slot."""
+        return all(r.met_slot for r in self.receivers)
+
+    @property
+    def separation_ok(self) -> bool:
+        """True when the refuelling-area separation is at least ``offset_m``."""
+        return self.separation.distance_m >= self.instance.queue_offset_m - 1e-6
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready summary (SPEC §8 fields and more)."""
+        sep, rsep = self.separation, self.receiver_separation
+        return {
+            "instance": self.instance.name,
+            "step_s": self.step_s,
+            "duration_s": float(self.samples.time_s[-1]),
+            "wall_s": self.wall_s,
+            "all_met_slot": self.all_met,
+            "fuel_tolerance_kg": FUEL_TOL_KG,
+            "slot_tolerance_s": SLOT_TOL_S,
+            "receivers": [r.to_dict(self.instance) for r in self.receivers],
+            "min_separation_m": _num(sep.distance_m),
+            "min_separation_pair": list(sep.pair) if sep.pair else None,
+            "min_separation_time_s": _num(sep.time_s),
+            "offset_m": self.instance.queue_offset_m,
+            "separation_ok": self.separation_ok,
+            "separation_scope": "refuelling area: waiting and lane receivers, tankers",
+            "min_receiver_separation_m": _num(rsep.distance_m),
+            "min_receiver_separation_pair": list(rsep.pair) if rsep.pair else None,
+            "min_receiver_separation_time_s": _num(rsep.time_s),
+            "replans": [_replan_dict(self.instance, r) for r in self.replans],
+            "plan_violations": list(self.plan_violations),
+            "warnings": list(self.warnings),
+        }
+
+
+def _num(value: float) -> float | None:
+    return None if value is None or not math.isfinite(value) else float(value)
+
+
+def _slot(instance: Instance, slot: Slot | None) -> dict[str, Any] | None:
+    if slot is None:
+        return None
+    return {"tanker": instance.tankers.ids[slot.tanker], "side": SIDES[slot.side],
+            "pass": slot.passes, "time_s": slot.time_s, "fuel_kg": slot.fuel_kg}
+
+
+def _replan_dict(instance: Instance, record: ReplanRecord) -> dict[str, Any]:
+    ids = instance.receivers.ids
+    changes, extra_time, fuel_change, lost = [], 0.0, 0.0, []
+    for i, before in record.before.items():
+        after = record.outcome.slots.get(i)
+        if after is None:
+            lost.append({"receiver": ids[i], "reason": record.outcome.reasons.get(i) or
+                         f"{record.outcome.status}: {record.outcome.message}"})
+            continue
+        if i == record.receiver:
+            delay = after.time_s - record.slot.time_s
+            fuel = after.fuel_kg - record.slot.fuel_kg
+        else:
+            delay, fuel = after.time_s - before.time_s, after.fuel_kg - before.fuel_kg
+        extra_time += delay
+        fuel_change += fuel
+        changes.append({"receiver": ids[i], "before": _slot(instance, before),
+                        "after": _slot(instance, after), "delay_s": delay,
+                        "fuel_change_kg": fuel})
+    return {
+        "receiver": ids[record.receiver], "slot": _slot(instance, record.slot),
+        "time_s": record.time_s, "cause": record.cause, "solver": record.outcome.solver,
+        "status": record.outcome.status, "message": record.outcome.message,
+        "extra_time_s": extra_time, "fuel_change_kg": fuel_change,
+        "changes": changes, "not_refuellable": lost,
+    }
+
+
+def parse_failure(instance: Instance, schedule: Schedule, text: str) -> tuple[int, int, int, int]:
+    """``RECEIVER`` or ``RECEIVER:planned`` (its planned slot) or ``RECEIVER:TANKER-SIDE-PASS``.
+
+    Returns (receiver, tanker, side, pass); ``ValueError`` naming the bad part.
+    """
+    rid, _, slot = text.partition(":")
+    i = instance.receiver_index(rid)
+    if slot in ("", "planned"):
+        rows = np.flatnonzero(schedule.receiver == i)
+        if not rows.size:
+            raise ValueError(f"--fail-docking {text!r}: receiver {rid} has no planned slot")
+        a = int(rows[0])
+        return i, int(schedule.tanker[a]), int(schedule.side[a]), int(schedule.passes[a])
+    parts = slot.rsplit("-", 2)
+    if len(parts) != 3 or parts[1] not in SIDES or not parts[2].isdigit():
+        raise ValueError(f"--fail-docking {text!r}: slot must be TANKER-SIDE-PASS, e.g. "
+                         f"{instance.tankers.ids[0]}-A-3")
+    return i, instance.tanker_index(parts[0]), SIDES.index(parts[1]), int(parts[2])
+
+
+def _phase_times(a: Aircraft) -> dict[str, float]:
+    totals = {s.name.lower(): 0.0 for s in State}
+    for seg in a.segments:
+        if math.isfinite(seg.t1_s):
+            totals[State(seg.state).name.lower()] += seg.t1_s - seg.t0_s
+    return totals
+
+
+def simulate(
+    instance: Instance, schedule: Schedule, step_s: float = DEFAULT_STEP_S,
+    failures: Iterable[tuple[int, int, int, int]] = (), solver: str = "highs",
+    options: SolveOptions | None = None,
+) -> SimResult:
+    """Fly ``schedule`` on ``instance`` and report it against the plan.
+
+    ``failures`` lists (receiver, tanker, side, pass) whose docking fails; the remaining
+    receivers are then re-planned with ``solver`` and ``options`` (by default those stored
+    in the schedule, else the defaults).
+    """
+    if not step_s > 0:
+        raise ValueError(f"step_s {step_s!r} must be > 0")
+    started = time.perf_counter()
+    if options is None:
+        stored = schedule.meta.get("options")
+        options = SolveOptions.from_dict(stored) if isinstance(stored, dict) and stored \
+            else SolveOptions()
+    tracks = racetracks(instance)
+    check = validate(instance, schedule, options.order, options.capacity)
+    plan: list[Slot | None] = [None] * instance.n_receivers
+    planned_point = [0] * instance.n_receivers
+    for a, i in enumerate(schedule.receiver):
+        if plan[int(i)] is None:
+            plan[int(i)] = Slot(int(schedule.tanker[a]), int(schedule.side[a]),
+                                int(schedule.passes[a]), float(check.time_s[a]),
+                                float(check.fuel_kg[a]))
+            planned_point[int(i)] = int(check.queue_points[a])
+    engine = Engine(instance, tracks, plan, set(failures), None)
+    make_replanner(engine, solver, options)
+    end = engine.run()
+    times = np.arange(0.0, end + step_s, step_s)
+    samples = sample_receivers([a.segments for a in engine.aircraft], tracks, times)
+    tankers = engine.tanker_positions(times)
+    labels = list(instance.receivers.ids) + list(instance.tankers.ids)
+    area, receivers_only = min_separation(samples, tankers, labels)
+    reports = []
+    for a in engine.aircraft:
+        final = a.slot if a.reason is None else None
+        error = a.arrival_s - final.time_s if final is not None else math.nan
+        planned = plan[a.index]
+        reports.append(ReceiverReport(
+            receiver=instance.receivers.ids[a.index], planned=planned, final=final,
+            met_slot=bool(a.refuelled and abs(error) <= SLOT_TOL_S), time_error_s=error,
+            fuel_at_refuel_kg=a.fuel_at_refuel_kg if a.refuelled else math.nan,
+            planned_fuel_kg=planned.fuel_kg if planned else math.nan,
+            final_fuel_kg=final.fuel_kg if final else math.nan,
+            refuelled=a.refuelled, reason=a.reason, phase_s=_phase_times(a),
+            circles=sum(1 for e in engine.log if e.receiver == a.index
+                        and e.event == "circle_done"),
+            entry_point=a.entry_point, planned_point=planned_point[a.index],
+            attempts=len(a.attempts),
+        ))
+    return SimResult(
+        instance=instance, tracks=tracks, step_s=step_s, receivers=tuple(reports),
+        separation=area, receiver_separation=receivers_only, replans=tuple(engine.replans),
+        warnings=tuple(engine.warnings), samples=samples, tankers_m=tankers,
+        log=tuple(engine.log), plan_violations=tuple(v.message for v in check.violations),
+        wall_s=time.perf_counter() - started, layouts=tuple(engine.layouts),
+    )
+
+
+def write_trajectories(result: SimResult, path: str | Path) -> None:
+    """Write the sampled trajectories: ``.npz`` (arrays) or CSV (one row per aircraft-step).
+
+    CSV columns: time_s, aircraft, kind (receiver/tanker), state, x_m, y_m, heading_rad,
+    speed_m_s, fuel_kg (empty for tankers).
+    """
+    path = Path(path)
+    s, inst = result.samples, result.instance
+    states = np.array([st.name.lower() for st in State])
+    if path.suffix == ".npz":
+        np.savez_compressed(
+            path, time_s=s.time_s, receiver_ids=np.array(inst.receivers.ids),
+            tanker_ids=np.array(inst.tankers.ids), position_m=s.position_m,
+            heading_rad=s.heading_rad, speed_m_s=s.speed_m_s, fuel_kg=s.fuel_kg,
+            state=states[s.state], tanker_position_m=result.tankers_m)
+        return
+    with path.open("w") as out:
+        out.write("time_s,aircraft,kind,state,x_m,y_m,heading_rad,speed_m_s,fuel_kg\n")
+        for step, t in enumerate(s.time_s):
+            for i, rid in enumerate(inst.receivers.ids):
+                x, y = s.position_m[step, i]
+                out.write(f"{t:.2f},{rid},receiver,{states[s.state[step, i]]},{x:.1f},{y:.1f},"
+                          f"{s.heading_rad[step, i]:.5f},{s.speed_m_s[step, i]:.2f},"
+                          f"{s.fuel_kg[step, i]:.3f}\n")
+            for k, tid in enumerate(inst.tankers.ids):
+                x, y = result.tankers_m[step, k]
+                out.write(f"{t:.2f},{tid},tanker,racetrack,{x:.1f},{y:.1f},,"
+                          f"{inst.tankers.speed_m_s[k]:.2f},\n")
