@@ -1,0 +1,90 @@
+"""The linear-assignment solver (free order, no capacity) against HiGHS; bottleneck cases."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import strategies as st
+from samples import instance_dict, receiver
+
+from aar_opt.generate import FAMILIES, generate
+from aar_opt.instance import instance_from_dict
+from aar_opt.options import Objective, Order, SolveOptions
+from aar_opt.slots import Problem, build_problem
+from aar_opt.solvers.base import Status
+from aar_opt.solvers.run import solve
+
+OPTIMUM_RTOL = 1e-5
+
+instances = st.tuples(st.sampled_from(FAMILIES), st.integers(1, 7), st.integers(1, 3),
+                      st.integers(0, 10**6), st.floats(0.0, 1.0))
+
+
+def tiny_problem(family: str, n: int, k: int, seed: int, tightness: float) -> Problem:
+    """A generated instance; draws the generator cannot make are rejected."""
+    try:
+        return build_problem(generate(family, n, k, seed, tightness).instance)
+    except ValueError:
+        assume(False)
+        raise
+
+
+def free(objective: Objective) -> SolveOptions:
+    return SolveOptions(objective=objective, order=Order.FREE, capacity=False)
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(instances, st.sampled_from(list(Objective)))
+def test_lap_matches_highs(case: tuple[str, int, int, int, float], objective: Objective):
+    problem = tiny_problem(*case)
+    reference = solve(problem, "highs", free(objective)).result
+    result = solve(problem, "lap", free(objective)).result
+    assert result.status is reference.status, (result.message, reference.message)
+    if reference.status is Status.OPTIMAL:
+        assert math.isclose(result.objective, reference.objective, rel_tol=OPTIMUM_RTOL)
+        assert result.bound == result.objective
+
+
+def crowd() -> Problem:
+    """Four receivers (1400..1430 kg) released together at one spot near one tanker.
+
+    Each can first reach A on pass 1 (800.1 s), then B (1200.2 s), A (1600.2 s), B (2000.3 s):
+    four receivers need these four slots at least.
+    """
+    data = instance_dict([receiver(f"R{j}", fuel_kg=1400.0 + 10 * j) for j in range(4)])
+    return build_problem(instance_from_dict(data))
+
+
+def test_makespan_is_the_fourth_reachable_slot():
+    problem = crowd()
+    result = solve(problem, "lap", free(Objective.MAKESPAN)).result
+    pairs = problem.pairs
+    assert result.status is Status.OPTIMAL
+    assert result.objective == pytest.approx(pairs.time_s[pairs.start[0] + 3])
+    assert result.objective == pytest.approx(2000.265, abs=1e-3)
+
+
+def test_min_fuel_puts_the_fullest_receiver_on_the_latest_slot():
+    # the latest of the four slots (B pass 2) is the worst; R3 (most fuel) has 1145.9 kg
+    # there, and the others fit above it (R0 at A1 1283.8, R2 at B1 1199.5, R1 at A2 1197.8)
+    problem = crowd()
+    result = solve(problem, "lap", free(Objective.MIN_FUEL)).result
+    pairs = problem.pairs
+    assert result.objective == pytest.approx(pairs.fuel_kg[pairs.start[3] + 3])
+    assert result.objective == pytest.approx(1145.87, abs=0.01)
+
+
+def test_infeasible_when_receivers_outnumber_their_slots():
+    data = instance_dict([receiver(f"R{j}") for j in range(5)], horizon_passes=2)
+    problem = build_problem(instance_from_dict(data))
+    result = solve(problem, "lap", free(Objective.TOTAL_TIME)).result
+    assert result.status is Status.INFEASIBLE
+    assert solve(problem, "highs", free(Objective.TOTAL_TIME)).result.status is Status.INFEASIBLE
+
+
+def test_refuses_fixed_order():
+    result = solve(crowd(), "lap", SolveOptions(capacity=False)).result
+    assert result.status is Status.ERROR
+    assert "order fixed" in result.message
