@@ -94,7 +94,9 @@ def run(args: argparse.Namespace) -> int:
     result, validation = checked.result, checked.validation
     summary = run_summary(checked, instance.name)
     document: dict[str, Any] | None = None
-    schedule = result.schedule(problem) if validation is not None else None
+    # a schedule the validator rejected (status error) is neither printed nor written
+    accepted = validation is not None and result.status.has_schedule
+    schedule = result.schedule(problem) if accepted else None
     if validation is not None and schedule is not None:
         objectives = validation.objectives.to_dict() if validation.objectives else {}
         document = schedule_to_dict(instance, schedule, validation.time_s,

@@ -1,0 +1,156 @@
+"""The HiGHS solver on the canonical model: hand-derived optima, statuses, bounds, MPS round trip.
+
+The hand instance is :func:`test_model.at_a` (three receivers parked on point A, slots at
+0, T and 2T only; T = :data:`test_model.PERIOD_S`). Every feasible schedule uses those three
+slots once each, so:
+
+- total_time = 0 + T + 2T = 3T and makespan = 2T in every order mode;
+- mean_fuel = (1300 + 1500 + 1700) / 3 - 0.5 (0 + T + 2T) / 3 = 1500 - 0.5 T;
+- min_fuel = 1700 - T (R3, the fullest, served last at 2T; R1 must take 0 or T, and if R2
+  took 2T it would have 1500 - T < 1700 - T);
+- weighted_time with weights (1, 2, 3) and classes R2 = 0, R1 = R3 = 1: the fixed sequence
+  is R2, R1, R3 (class, then fuel) at 0, T, 2T: T + 3 * 2T = 7T; ``classes`` puts R2 first,
+  and R1 (deadline 1400 s) must then take T: R3 at 2T, 7T again; free order serves R3
+  first: R3 at 0, R1 at T, R2 at 2T: T + 2 * 2T = 5T;
+- with one queue point (m = 1) no schedule exists: just before slot T the receivers served at
+  T and 2T both hold (ebar = 0 at A).
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+from conftest import fixture_path, problem_of
+from test_model import PERIOD_S, at_a
+
+from aar_opt.generate import generate
+from aar_opt.model import build_model
+from aar_opt.model.export import write_milp
+from aar_opt.options import Objective, Order, Sequencing, SolveOptions
+from aar_opt.slots import build_problem
+from aar_opt.solvers.base import Status
+from aar_opt.solvers.highs import HighsSolver, new_highs, solve_lp_relaxation
+from aar_opt.solvers.registry import get_solver
+from aar_opt.solvers.run import solve
+
+T = PERIOD_S
+RTOL = 1e-6
+
+HAND_OPTIMA = {
+    Objective.TOTAL_TIME: {Order.FIXED: 3 * T, Order.CLASSES: 3 * T, Order.FREE: 3 * T},
+    Objective.MAKESPAN: {Order.FIXED: 2 * T, Order.CLASSES: 2 * T, Order.FREE: 2 * T},
+    Objective.MEAN_FUEL: {o: 1500 - 0.5 * T for o in Order},
+    Objective.MIN_FUEL: {o: 1700 - T for o in Order},
+    Objective.WEIGHTED_TIME: {Order.FIXED: 7 * T, Order.CLASSES: 7 * T, Order.FREE: 5 * T},
+}
+
+
+@pytest.fixture(scope="module")
+def hand() -> object:
+    return at_a(points_per_side=2, classes=(1, 0, 1), weights=(1.0, 2.0, 3.0))
+
+
+def test_registered() -> None:
+    solver = get_solver("highs")
+    assert isinstance(solver, HighsSolver) and solver.is_available()
+    assert solver.version().count(".") == 2
+
+
+@pytest.mark.parametrize("objective", list(Objective))
+@pytest.mark.parametrize("order", list(Order))
+@pytest.mark.parametrize("sequencing", list(Sequencing))
+def test_hand_optima(hand: object, objective: Objective, order: Order,
+                     sequencing: Sequencing) -> None:
+    options = SolveOptions(objective=objective, order=order, sequencing=sequencing)
+    run = solve(hand, "highs", options)
+    result = run.result
+    assert result.status is Status.OPTIMAL, result.message
+    assert result.objective == pytest.approx(HAND_OPTIMA[objective][order], rel=RTOL)
+    assert run.validation is not None and run.validation.valid
+    # the bound sits on the right side of the optimum (within the gap)
+    worse = result.bound - result.objective if objective.maximise else \
+        result.objective - result.bound
+    assert worse >= -RTOL * abs(result.objective)
+    assert result.build_s > 0 and result.solve_s > 0 and result.nodes >= 0
+
+
+def test_capacity_makes_hand_instance_infeasible() -> None:
+    problem = at_a(points_per_side=1)
+    for order in Order:
+        run = solve(problem, "highs", SolveOptions(order=order))
+        assert run.result.status is Status.INFEASIBLE
+        assert run.result.slot is None and run.result.objective == math.inf
+    relaxed = solve(problem, "highs", SolveOptions(capacity=False)).result
+    assert relaxed.status is Status.OPTIMAL
+    assert relaxed.objective == pytest.approx(3 * T, rel=RTOL)
+
+
+def test_infeasible_fixture_carries_the_diagnosis() -> None:
+    run = solve(problem_of(str(fixture_path("infeasible"))), "highs", SolveOptions())
+    assert run.result.status is Status.INFEASIBLE
+    assert "receiver R3: its fuel deadline" in run.result.message
+
+
+def test_time_limit_without_incumbent_returns_no_schedule() -> None:
+    problem = build_problem(generate("paper", 11, seed=0).instance)
+    result = solve(problem, "highs", SolveOptions(time_limit_s=1e-9)).result
+    assert result.status is Status.TIME_LIMIT_NO_SOLUTION
+    assert result.slot is None and result.objective == math.inf
+
+
+@pytest.fixture(scope="module")
+def paper() -> object:
+    return build_problem(generate("paper", 11, seed=0).instance)
+
+
+def test_sequencing_forms_same_optimum_and_lp_bounds(paper: object) -> None:
+    # both forms are exact; the time-indexed LP is at least as tight (here it closes the gap)
+    values, bounds = {}, {}
+    for form in Sequencing:
+        options = SolveOptions(sequencing=form)
+        result = solve(paper, "highs", options).result
+        assert result.status is Status.OPTIMAL
+        values[form] = result.objective
+        bounds[form] = solve_lp_relaxation(build_model(paper, options)).objective
+    assert values[Sequencing.AGGREGATED] == pytest.approx(values[Sequencing.DISAGGREGATED],
+                                                          rel=RTOL)
+    optimum = values[Sequencing.DISAGGREGATED]
+    assert bounds[Sequencing.AGGREGATED] <= bounds[Sequencing.DISAGGREGATED] + 1e-6
+    assert bounds[Sequencing.DISAGGREGATED] <= optimum * (1 + RTOL)
+    assert bounds[Sequencing.AGGREGATED] < 0.9 * optimum
+
+
+def test_every_order_capacity_objective_on_generated_instances() -> None:
+    for family, n, k in (("wave", 6, 2), ("tight", 5, 1)):
+        problem = build_problem(generate(family, n, k, seed=1).instance)
+        for order in Order:
+            for capacity in (True, False):
+                for objective in Objective:
+                    options = SolveOptions(objective=objective, order=order, capacity=capacity)
+                    run = solve(problem, "highs", options)
+                    assert run.result.status is Status.OPTIMAL, (family, options,
+                                                                 run.result.message)
+                    assert run.validation is not None and run.validation.valid
+
+
+@pytest.mark.parametrize("file_format", ["mps", "lp"])
+@pytest.mark.parametrize("objective", [Objective.TOTAL_TIME, Objective.MIN_FUEL,
+                                       Objective.MEAN_FUEL])
+def test_exported_model_read_back_gives_the_same_optimum(
+    paper: object, tmp_path: Path, file_format: str, objective: Objective,
+) -> None:
+    options = SolveOptions(objective=objective, order=Order.CLASSES)
+    expected = solve(paper, "highs", options).result
+    path = write_milp(build_model(paper, options), tmp_path / f"model.{file_format}",
+                      file_format)
+    h = new_highs()
+    h.readModel(str(path))
+    h.setOptionValue("mip_rel_gap", 1e-6)
+    h.run()
+    assert h.modelStatusToString(h.getModelStatus()) == "Optimal"
+    # the file states the objective in its own sense: the optimum is the objective itself
+    assert h.getInfo().objective_function_value == pytest.approx(expected.objective, rel=RTOL)
+    assert np.isfinite(expected.bound)
