@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import importlib.util
 import time
+import warnings
 from typing import Any
 
 import numpy as np
@@ -19,8 +20,8 @@ import numpy as np
 from aar_opt.model import MilpModel, build_model
 from aar_opt.options import SolveOptions
 from aar_opt.slots import Problem
-from aar_opt.solvers.base import Features, SolveResult, Status, no_schedule
-from aar_opt.solvers.highs import highs_version
+from aar_opt.solvers.base import Features, SolveResult, Status
+from aar_opt.solvers.highs import highs_version, new_highs
 from aar_opt.solvers.milp_result import highs_status, milp_result, quiet_highs_banner, time_limit
 
 INSTALL_HINT = "pip install 'cvxpy>=1.5,<2' 'highspy>=1.7,<2'"
@@ -91,21 +92,26 @@ class CvxpyHighs:
         if limit is not None:
             solver_options["time_limit"] = float(limit)
         quiet_highs_banner()
+        new_highs(options.threads)  # rebuilds HiGHS's process-wide scheduler if needed
         started = time.perf_counter()
         raw = chain.solve_via_data(program, data, False, False, solver_options)
         solve_s = time.perf_counter() - started
         info = raw["info"]
         status = highs_status(raw["model_status"], info.primal_solution_status == 2)
-        extra = {"highs_status": raw["model_status"], "compile_s": compile_s}
-        if status is Status.ERROR:
-            return no_schedule(self.name, version, status, options,
-                               f"HiGHS: {raw['model_status']}", build_s=build_s,
-                               solve_s=solve_s, extra=extra)
-        program.unpack_results(raw, chain, inverse)
-        extra["cvxpy_status"] = program.status
+        extra: dict[str, Any] = {"highs_status": raw["model_status"], "compile_s": compile_s}
+        values = None
+        if status.has_schedule:
+            with warnings.catch_warnings():
+                # cvxpy says this of every incumbent HiGHS stops with on a limit.
+                warnings.filterwarnings("ignore", message="Solution may be inaccurate",
+                                        category=UserWarning)
+                program.unpack_results(raw, chain, inverse)
+            extra["cvxpy_status"] = program.status
+            values = x.value
         return milp_result(
             solver=self.name, version=version, problem=problem, model=model, options=options,
-            status=status, x=x.value if status.has_schedule else None,
-            bound_cx=float(info.mip_dual_bound), build_s=build_s, solve_s=solve_s,
-            nodes=int(info.mip_node_count), extra=extra,
+            status=status, x=values, bound_cx=float(info.mip_dual_bound), build_s=build_s,
+            solve_s=solve_s, nodes=int(info.mip_node_count),
+            message=f"HiGHS: {raw['model_status']}" if status is Status.ERROR else "",
+            extra=extra,
         )

@@ -32,7 +32,7 @@ from aar_opt.model import MilpModel, build_model
 from aar_opt.options import SolveOptions
 from aar_opt.slots import FloatArray, Problem
 from aar_opt.solvers.base import Features, SolveResult, Status
-from aar_opt.solvers.highs import highs_version
+from aar_opt.solvers.highs import highs_version, new_highs
 from aar_opt.solvers.milp_result import highs_status, milp_result, quiet_highs_banner, time_limit
 
 INSTALL_HINT = "pip install 'pulp>=2.8,<3.4'"
@@ -223,6 +223,7 @@ class PulpHighs(_PulpFrontEnd):
     def _run(self, problem: Problem, model: MilpModel, options: SolveOptions, lp: Any,
              variables: list[Any], build_s: float) -> SolveResult:
         quiet_highs_banner()
+        new_highs(options.threads)  # rebuilds HiGHS's process-wide scheduler if needed
         started = time.perf_counter()
         lp.solve(self._command(options, None))
         elapsed = time.perf_counter() - started

@@ -1,0 +1,172 @@
+"""The MILP front ends (PuLP CBC/HiGHS, cvxpy HiGHS, OR-Tools SCIP/CBC) on the canonical model.
+
+Each front end restates the same :class:`MilpModel` in its library's own terms; these tests
+check that the restatement is faithful (sizes, row kinds), that every front end reaches the
+optimum ``highs`` reaches on tiny generated instances under several option sets, through
+:func:`aar_opt.solvers.run.solve` (so every schedule is validated and its objective compared
+with the validator's), and that time limits and infeasibility come back as statuses.
+"""
+
+from __future__ import annotations
+
+import math
+from functools import cache
+
+import numpy as np
+import pytest
+from conftest import fixture_path, problem_of
+
+from aar_opt.model import build_model
+from aar_opt.options import Objective, Order, Sequencing, SolveOptions
+from aar_opt.solvers.base import Status
+from aar_opt.solvers.cvxpy_milp import cvxpy_problem
+from aar_opt.solvers.milp_result import highs_status, reported_bound
+from aar_opt.solvers.ortools_mip import model_proto
+from aar_opt.solvers.pulp_milp import pulp_problem
+from aar_opt.solvers.registry import SOLVERS, get_solver
+from aar_opt.solvers.run import solve
+
+FRONT_ENDS = ("pulp-cbc", "pulp-highs", "cvxpy-highs", "ortools-scip", "ortools-cbc")
+OPTIMUM_RTOL = 1e-5
+OPTIMUM_ATOL = 1e-6
+INSTANCES = ("generate:paper:6:1:0", "generate:wave:6:2:1", "generate:wave:5:1:2")
+OPTION_SETS = {
+    "total_time-fixed-cap-disagg": SolveOptions(),
+    "min_fuel-free-cap-agg": SolveOptions(objective=Objective.MIN_FUEL, order=Order.FREE,
+                                          sequencing=Sequencing.AGGREGATED),
+    "mean_fuel-classes-nocap": SolveOptions(objective=Objective.MEAN_FUEL,
+                                            order=Order.CLASSES, capacity=False),
+    "makespan-fixed-nocap-agg-2threads": SolveOptions(
+        objective=Objective.MAKESPAN, capacity=False, sequencing=Sequencing.AGGREGATED,
+        threads=2, seed=3),
+    "weighted_time-classes-cap-seed": SolveOptions(objective=Objective.WEIGHTED_TIME,
+                                                   order=Order.CLASSES, seed=7, gap=1e-7),
+}
+# Big enough that no front end proves optimality within the limit on this machine.
+LIMITED_INSTANCE = "generate:wave:40:2:0"
+LIMIT_S = 0.3
+LIMIT_OVERRUN_S = 3.0  # CBC and HiGHS check their clocks between nodes; the limit is soft
+
+
+@cache
+def _reference(source: str, options: SolveOptions) -> float:
+    """The optimum ``highs`` finds (computed once per instance and option set)."""
+    result = solve(problem_of(source), "highs", options).result
+    assert result.status is Status.OPTIMAL, result.message
+    return result.objective
+
+
+@pytest.mark.parametrize("name", FRONT_ENDS)
+def test_registered_with_install_hint_and_version(name: str) -> None:
+    solver = get_solver(name)
+    assert SOLVERS[name].startswith("aar_opt.solvers.")
+    assert solver.name == name
+    assert solver.features.exact
+    assert solver.install_hint.startswith("pip install ")
+    assert solver.is_available(), f"{name} not installed: {solver.install_hint}"
+    library = name.split("-")[0]
+    assert solver.version().startswith(library + " ")
+
+
+@pytest.mark.parametrize("options", OPTION_SETS.values(), ids=OPTION_SETS.keys())
+@pytest.mark.parametrize("source", INSTANCES)
+@pytest.mark.parametrize("name", FRONT_ENDS)
+def test_same_optimum_as_highs(name: str, source: str, options: SolveOptions) -> None:
+    checked = solve(problem_of(source), name, options)
+    result = checked.result
+    assert result.status is Status.OPTIMAL, result.message
+    assert checked.validation is not None and checked.validation.valid
+    expected = _reference(source, options)
+    assert math.isclose(result.objective, expected, rel_tol=OPTIMUM_RTOL,
+                        abs_tol=OPTIMUM_ATOL)
+    # The bound is on the right side of the optimum (up to the relative gap).
+    slack = OPTIMUM_RTOL * abs(expected) + OPTIMUM_ATOL
+    if options.objective.maximise:
+        assert result.bound >= expected - slack
+    else:
+        assert result.bound <= expected + slack
+    assert result.solver == name and result.build_s > 0 and result.solve_s > 0
+    assert result.slot is not None and len(result.slot) == problem_of(source).n_receivers
+
+
+@pytest.mark.parametrize("name", FRONT_ENDS)
+def test_infeasible_instance(name: str) -> None:
+    result = solve(problem_of(str(fixture_path("infeasible"))), name, SolveOptions()).result
+    assert result.status is Status.INFEASIBLE, result.message
+    assert result.slot is None and result.objective == math.inf
+    assert "R3" in result.message  # the foundation's diagnosis is attached
+
+
+@pytest.mark.parametrize("name", FRONT_ENDS)
+def test_time_limit_gives_a_proper_status(name: str) -> None:
+    options = SolveOptions(time_limit_s=LIMIT_S)
+    checked = solve(problem_of(LIMITED_INSTANCE), name, options)
+    result = checked.result
+    assert result.status in (Status.OPTIMAL, Status.FEASIBLE, Status.TIME_LIMIT_NO_SOLUTION), \
+        result.message
+    assert result.solve_s <= LIMIT_S + LIMIT_OVERRUN_S
+    if result.status is Status.TIME_LIMIT_NO_SOLUTION:
+        assert result.slot is None and result.objective == math.inf
+    else:
+        assert checked.validation is not None and checked.validation.valid
+        if math.isfinite(result.bound):
+            assert result.bound <= result.objective * (1 + OPTIMUM_RTOL) + OPTIMUM_ATOL
+
+
+def _row_kinds(source: str, options: SolveOptions) -> tuple[int, int, int]:
+    """(equality rows, rows with a finite lower bound, with a finite upper bound), not equal."""
+    model = build_model(problem_of(source), options)
+    equal = model.row_lower == model.row_upper
+    return (int(equal.sum()), int((~equal & np.isfinite(model.row_lower)).sum()),
+            int((~equal & np.isfinite(model.row_upper)).sum()))
+
+
+@pytest.mark.parametrize("options", [SolveOptions(), OPTION_SETS["min_fuel-free-cap-agg"]])
+def test_restatements_keep_sizes(options: SolveOptions) -> None:
+    source = INSTANCES[1]
+    model = build_model(problem_of(source), options)
+    equal, lower, upper = _row_kinds(source, options)
+    assert equal > 0 and upper > 0
+
+    lp, variables = pulp_problem(model)
+    assert len(variables) == model.n_cols
+    assert sum(v.cat == "Integer" for v in variables) == int(model.integer.sum())
+    assert len(lp.constraints()) == equal + lower + upper
+    # A ranged row becomes two constraints, each with all of the row's terms.
+    per_row = np.where(model.row_lower == model.row_upper, 1,
+                       np.isfinite(model.row_lower).astype(int)
+                       + np.isfinite(model.row_upper).astype(int))
+    terms = np.diff(model.A.tocsr().indptr)
+    assert sum(len(c) for c in lp.constraints()) == int((terms * per_row).sum())
+
+    program, x = cvxpy_problem(model)
+    assert x.shape == (model.n_cols,)
+    assert len(program.constraints) == sum(k > 0 for k in (equal, lower, upper))
+    assert sum(c.shape[0] for c in program.constraints) == equal + lower + upper
+
+    proto = model_proto(model)
+    assert len(proto.variable) == model.n_cols and len(proto.constraint) == model.n_rows
+    assert sum(len(c.var_index) for c in proto.constraint) == model.A.nnz
+    assert sum(v.is_integer for v in proto.variable) == int(model.integer.sum())
+
+
+def test_highs_status_mapping() -> None:
+    assert highs_status("kOptimal", True) is Status.OPTIMAL
+    assert highs_status("kOptimal", False) is Status.ERROR
+    assert highs_status("kInfeasible", False) is Status.INFEASIBLE
+    assert highs_status("kUnboundedOrInfeasible", False) is Status.INFEASIBLE
+    assert highs_status("kTimeLimit", True) is Status.FEASIBLE
+    assert highs_status("kTimeLimit", False) is Status.TIME_LIMIT_NO_SOLUTION
+    assert highs_status("kIterationLimit", False) is Status.ERROR
+    assert highs_status("kSolveError", True) is Status.ERROR
+
+
+def test_reported_bound_in_own_sense() -> None:
+    source = INSTANCES[0]
+    fuel = build_model(problem_of(source), SolveOptions(objective=Objective.MEAN_FUEL))
+    time = build_model(problem_of(source), SolveOptions())
+    assert fuel.sense == -1.0 and time.sense == 1.0
+    # A lower bound L on the minimised c @ x is an upper bound -(L + offset) on the fuel.
+    assert reported_bound(fuel, -1000.0) == pytest.approx(1000.0 - fuel.offset)
+    assert reported_bound(time, 50.0) == pytest.approx(50.0 + time.offset)
+    assert math.isnan(reported_bound(time, math.inf))
