@@ -19,7 +19,13 @@ from samples import instance_dict, receiver, three_receivers
 from aar_opt.bench.harness import run_sweep
 from aar_opt.bench.record import instance_hash, run_id
 from aar_opt.bench.store import Store
-from aar_opt.bench.sweep import load_sweep, plan_sweep, sweep_from_dict
+from aar_opt.bench.sweep import (
+    load_sweep,
+    plan_sweep,
+    sweep_from_dict,
+    sweep_text,
+    sweeps_from_dict,
+)
 from aar_opt.cli import main
 from aar_opt.instance import instance_from_dict
 from aar_opt.options import Objective, SolveOptions
@@ -206,6 +212,32 @@ def test_plan_skips_refused_combinations_and_duplicate_instances(
     assert len(plan.runs) == 2 * 2 and plan.inapplicable == 2 * 2
     assert {r.options.order for r in plan.runs} == {"free"}
     assert {r.kill_after_s for r in plan.runs} == {15.0}
+
+
+def test_parts_are_grids_of_their_own(tmp_path: Path, instances: Path) -> None:
+    path = tmp_path / "parts.toml"
+    path.write_text(f"""
+instances = ["{instances}/*.json"]
+time_limit_s = 5
+solvers = ["{PLUGIN}Earliest"]
+[[part]]
+orders = ["fixed"]
+capacity = [true, false]
+[[part]]
+solvers = ["{PLUGIN}FreeOnly", "{PLUGIN}Earliest"]
+orders = ["free"]
+[[part]]
+capacity = [false]
+""")
+    sweeps = load_sweep(path)
+    assert [s.orders for s in sweeps] == [("fixed",), ("free",), ("fixed",)]
+    plan = plan_sweep(sweeps)
+    # per instance: Earliest fixed on/off, FreeOnly and Earliest free; part 3 repeats one
+    assert len(plan.runs) == 2 * 4 and plan.inapplicable == 0
+    assert sorted(json.loads(sweep_text(sweeps))[1]["solvers"]) == [
+        PLUGIN + "Earliest", PLUGIN + "FreeOnly"]
+    with pytest.raises(TypeError, match="part"):
+        sweeps_from_dict({"part": {"solvers": ["highs"]}, "time_limit_s": 1})
 
 
 def test_generator_specs_become_instances() -> None:

@@ -23,6 +23,10 @@ A sweep file (SPEC §10)::
     tightness = 0.5                     # float or list (optional)
     set = "small"                       # optional label for reports
 
+A file may also hold ``[[part]]`` tables: each part is a grid of its own, its keys overriding
+the top-level ones (e.g. one part with capacity on for the solvers that take it, one without
+capacity for the dynamic program); the sweep is the union of the parts' runs.
+
 An instance's family is the generator family, or for files the part of the instance name
 before the first ``-``; its set is the generator spec's ``set`` or the file's folder name.
 """
@@ -36,7 +40,7 @@ import json
 import logging
 import math
 import tomllib
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -51,7 +55,7 @@ logger = logging.getLogger(__name__)
 
 DEFAULT_GRACE_S = 10.0
 _KEYS = frozenset({
-    "name", "instances", "generate", "solvers", "objectives", "orders", "capacity",
+    "name", "part", "instances", "generate", "solvers", "objectives", "orders", "capacity",
     "sequencing", "seeds", "time_limit_s", "threads", "gap", "grace_s",
 })
 _GENERATE_KEYS = frozenset({"family", "receivers", "tankers", "seeds", "tightness", "set"})
@@ -202,13 +206,33 @@ def sweep_from_dict(data: dict[str, Any]) -> Sweep:
     )
 
 
-def load_sweep(path: str | Path) -> Sweep:
-    """Read and check a sweep TOML file."""
+def sweeps_from_dict(data: dict[str, Any]) -> list[Sweep]:
+    """The grids of a parsed sweep file: one per ``[[part]]`` table, or the file itself."""
+    parts = data.get("part")
+    if parts is None:
+        return [sweep_from_dict(data)]
+    if not isinstance(parts, list) or not parts:
+        raise TypeError("sweep: part must be a non-empty array of tables ([[part]])")
+    common = {key: value for key, value in data.items() if key != "part"}
+    found = []
+    for index, part in enumerate(parts):
+        if not isinstance(part, dict):
+            raise TypeError(f"sweep: part[{index}] must be a table")
+        if "part" in part:
+            raise ValueError(f"sweep: part[{index}] cannot hold parts")
+        merged = common | part
+        merged.setdefault("name", f"{common.get('name', '')}[{index}]")
+        found.append(sweep_from_dict(merged))
+    return found
+
+
+def load_sweep(path: str | Path) -> list[Sweep]:
+    """Read and check a sweep TOML file; one :class:`Sweep` per part."""
     try:
         data = tomllib.loads(Path(path).read_text())
     except tomllib.TOMLDecodeError as error:
         raise ValueError(f"{path}: not valid TOML ({error})") from None
-    return sweep_from_dict(data)
+    return sweeps_from_dict(data)
 
 
 def _sweep_instance(instance: Instance, source: str, family: str, label: str) -> SweepInstance:
@@ -277,10 +301,21 @@ class Plan:
     inapplicable: int
 
 
-def plan_sweep(sweep: Sweep) -> Plan:
-    """Expand a sweep into runs; combinations a solver's features refuse are left out."""
-    instances = sweep_instances(sweep)
+def plan_sweep(sweeps: Sweep | Sequence[Sweep]) -> Plan:
+    """Expand sweeps (or one) into runs, unique by run id; combinations a solver's features
+    refuse are left out and counted."""
     runs: dict[str, RunSpec] = {}
+    instances: dict[str, SweepInstance] = {}
+    inapplicable = 0
+    for sweep in [sweeps] if isinstance(sweeps, Sweep) else sweeps:
+        found, refused = _plan_one(sweep, runs)
+        instances.update((item.sha, item) for item in found)
+        inapplicable += refused
+    return Plan(runs=tuple(runs.values()), instances=instances, inapplicable=inapplicable)
+
+
+def _plan_one(sweep: Sweep, runs: dict[str, RunSpec]) -> tuple[list[SweepInstance], int]:
+    instances = sweep_instances(sweep)
     inapplicable = 0
     features_of = {solver: solver_features(solver) for solver in sweep.solvers}
     for item, solver, objective, order, capacity, sequencing, seed in itertools.product(
@@ -301,15 +336,18 @@ def plan_sweep(sweep: Sweep) -> Plan:
             n_tankers=item.n_tankers, solver=solver, exact=features.exact, options=options,
             kill_after_s=sweep.time_limit_s + sweep.grace_s,
         ))
-    logger.info("sweep %s: %d instances, %d runs, %d refused by solver features",
+    logger.info("sweep %s: %d instances, %d runs so far, %d refused by solver features",
                 sweep.name, len(instances), len(runs), inapplicable)
-    return Plan(runs=tuple(runs.values()), instances={i.sha: i for i in instances},
-                inapplicable=inapplicable)
+    return instances, inapplicable
 
 
-def sweep_text(sweep: Sweep) -> str:
-    """The sweep as JSON text, for the store's record of what was run."""
-    data = {
+def sweep_text(sweeps: Sequence[Sweep]) -> str:
+    """The sweeps as a JSON list, for the store's record of what was run."""
+    return json.dumps([_sweep_data(sweep) for sweep in sweeps])
+
+
+def _sweep_data(sweep: Sweep) -> dict[str, Any]:
+    return {
         "name": sweep.name, "instances": list(sweep.instances),
         "generate": [
             {"family": g.family, "receivers": list(g.receivers), "tankers": list(g.tankers),
@@ -321,4 +359,3 @@ def sweep_text(sweep: Sweep) -> str:
         "time_limit_s": sweep.time_limit_s, "threads": sweep.threads, "gap": sweep.gap,
         "grace_s": sweep.grace_s,
     }
-    return json.dumps(data)
