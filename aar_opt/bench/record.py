@@ -23,6 +23,7 @@ TIME_LIMIT = "time_limit"
 NOT_APPLICABLE = "not_applicable"
 FAILED_STATUSES = frozenset({"error", TIME_LIMIT})
 SOLVED_STATUSES = frozenset({"optimal", "infeasible"})
+MAX_EXTRA_CHARS = 2000
 
 
 def instance_hash(instance: Instance) -> str:
@@ -172,5 +173,21 @@ def make_record(
         prepare_s=result.get("prepare_s"), build_s=result.get("build_s"),
         solve_s=result.get("solve_s"), wall_s=wall_s, started_at=started_at, host=host,
         machine=machine, packages=packages, message=message,
-        extra=json.dumps(result.get("extra") or {}, default=str),
+        extra=_compact_extra(result.get("extra") or {}),
     )
+
+
+def _compact_extra(extra: dict[str, Any]) -> str:
+    """The solver's ``extra`` as JSON, without entries longer than :data:`MAX_EXTRA_CHARS`
+    (per-receiver lists on big instances); their keys are listed under ``dropped``."""
+    kept: dict[str, str] = {}
+    dropped = []
+    for key, value in extra.items():
+        text = json.dumps(value, default=str)
+        if len(text) <= MAX_EXTRA_CHARS or key == "incumbents":
+            kept[key] = text
+        else:
+            dropped.append(key)
+    if dropped:
+        kept["dropped"] = json.dumps(dropped)
+    return "{" + ", ".join(f"{json.dumps(k)}: {v}" for k, v in kept.items()) + "}"
