@@ -56,6 +56,7 @@ from aar_opt import __version__
 from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.slots import TIME_TOL_S, Problem
 from aar_opt.solvers.base import Features, SolveResult, Status, no_schedule, relative_gap
+from aar_opt.solvers.bnb.bounds import FixedOrderDP, Lagrangian, lagrangian
 
 IntArray = NDArray[np.int64]
 FloatArray = NDArray[np.float64]
@@ -169,6 +170,9 @@ class _Search:
         self.gap_floor = INF  # least bound among nodes pruned within the gap tolerance
         self.nodes = 0
         self.timed_out = False
+        self.lag: Lagrangian | None = None
+        self.lag_pair_cost: list[float] = []
+        self.lag_offset = 0.0
         if self.fixed:
             self._prepare_sweep()
         else:
@@ -373,8 +377,11 @@ class _Search:
         self.dominance[key] = cost
         return False
 
-    def _children_fixed(self, d: int, cost: float, path: list[int]) -> list[tuple[float, int]]:
-        """Bounded children of the node at depth d (receiver ``order[d]``), best first."""
+    def _children_fixed(self, d: int, cost: float, path: list[int], lsum: float,
+                        ) -> list[tuple[float, int]]:
+        """Bounded children of the node at depth d (receiver ``order[d]``), best first.
+
+        ``lsum`` is the Lagrangian (penalised) cost of the fixed pairs."""
         tb = self.tables
         i = self.order[d]
         if d == 0:
@@ -383,6 +390,9 @@ class _Search:
             t = tb.bucket[path[-1]]
             c = sum(1 for e in path[-tb.bucket_slots[t]:] if tb.bucket[e] == t)
         level = self._prune_level()
+        lag = self.lag
+        go = lag.cost_to_go[d] if lag is not None else None
+        pc, offset = self.lag_pair_cost, self.lag_offset
         children: list[tuple[float, int]] = []
         lo, hi = tb.start[i], tb.start[i + 1]
         for e in range(bisect_left(tb.bucket, t, lo, hi), hi):
@@ -395,15 +405,59 @@ class _Search:
                 if self.monotone:
                     break  # a receiver's later pairs cost no less for the time objectives
                 continue
+            c2 = c + 1 if b == t else 1
+            bound = -INF
+            if go is not None:
+                rest = float(go[b, c2])
+                bound = max(here, rest) if tb.is_max else lsum + pc[e] + rest - offset
+                if bound >= level:
+                    self._note_pruned(bound)
+                    continue
             self._apply(e)
-            bound = self._combine(here, self._sweep_bound(d + 1, b, c + 1 if b == t else 1))
+            sweep = self._combine(here, self._sweep_bound(d + 1, b, c2))
             self._undo(e)
+            bound = max(bound, sweep)
             if bound >= level:
                 self._note_pruned(bound)
                 continue
             children.append((bound, e))
         children.sort()
         return children
+
+    def _greedy_fixed(self) -> None:
+        """Incumbent: each receiver in turn takes its earliest pair that fits (slot, capacity)."""
+        tb = self.tables
+        path: list[int] = []
+        t, cost = 0, (-INF if tb.is_max else 0.0)
+        for d in range(tb.n):
+            i = self.order[d]
+            lo, hi = tb.start[i], tb.start[i + 1]
+            found = next((e for e in range(bisect_left(tb.bucket, t, lo, hi), hi)
+                          if self._fits(e)), -1)
+            if found < 0:
+                break
+            self._apply(found)
+            path.append(found)
+            t = tb.bucket[found]
+            cost = self._combine(cost, tb.cost[found])
+        if len(path) == tb.n:
+            self.incumbent, self.best_pairs = cost, list(path)
+        for e in reversed(path):
+            self._undo(e)
+
+    def _prepare_lagrangian(self, budget_s: float) -> None:
+        """Multipliers and cost-to-go of the fixed-order relaxation (see :mod:`.bounds`)."""
+        tb, p = self.tables, self.problem
+        position = np.empty(tb.n, dtype=np.int64)
+        position[np.asarray(self.order)] = np.arange(tb.n)
+        dp = FixedOrderDP(position[p.pairs.receiver], self.pair_bucket, np.asarray(tb.fa),
+                          np.asarray(tb.fp), np.asarray(tb.bucket_slots), tb.n, tb.n_flat,
+                          tb.is_max)
+        capacity = self.capacity if self.occ is not None else None
+        self.lag = lagrangian(dp, self.cost_np, p.pairs.slot, tb.n_slots, capacity,
+                              self.incumbent, budget_s)
+        self.lag_pair_cost = self.lag.pair_cost.tolist()
+        self.lag_offset = self.lag.offset
 
     # ----------------------------------------------------------------- classes / free
     def _remaining_bound(self, d: int, path: list[int]) -> float:
@@ -484,7 +538,8 @@ class _Search:
         floor[self.classes > current] = max(below, above)
         return floor
 
-    def _children_generic(self, d: int, cost: float, path: list[int]) -> list[tuple[float, int]]:
+    def _children_generic(self, d: int, cost: float, path: list[int], lsum: float,
+                          ) -> list[tuple[float, int]]:
         """Children of the node at depth d; each carries the node's matching bound."""
         tb = self.tables
         i = self.order[d]
@@ -513,19 +568,28 @@ class _Search:
         """Search until done or past ``deadline`` (perf_counter s); returns the root bound."""
         tb = self.tables
         n = tb.n
-        children = self._children_fixed if self.fixed else self._children_generic
+        if self.fixed:
+            self._greedy_fixed()
+            self._prepare_lagrangian(0.2 * max(0.0, deadline - time.perf_counter()))
+            children = self._children_fixed
+        else:
+            children = self._children_generic
+        pc = self.lag_pair_cost
         path: list[int] = []
         costs = [-INF if tb.is_max else 0.0]
-        stack = [children(0, costs[0], path)]
+        lsums = [0.0]
+        stack = [children(0, costs[0], path, 0.0)]
         pointer = [0]
-        root_bound = stack[0][0][0] if stack[0] else INF
+        root_bound = min(stack[0][0][0] if stack[0] else INF, self.gap_floor, self.incumbent)
+        if self.lag is not None:
+            root_bound = max(root_bound, min(self.lag.value, self.incumbent))
         self.nodes = 1
         steps = 0
+        self._stack, self._pointer = stack, pointer
         while stack:
             steps += 1
             if steps % _CLOCK_EVERY == 0 and time.perf_counter() > deadline:
                 self.timed_out = True
-                self._stack, self._pointer = stack, pointer
                 return root_bound
             level = self._prune_level()
             top, k = stack[-1], pointer[-1]
@@ -537,35 +601,35 @@ class _Search:
                 if path:
                     self._undo(path.pop())
                     costs.pop()
+                    lsums.pop()
                 continue
             pointer[-1] = k + 1
-            bound, e = top[k]
+            e = top[k][1]
             d = len(path)
             cost = self._combine(costs[-1], tb.cost[e])
-            self._apply(e)
-            path.append(e)
-            costs.append(cost)
             self.nodes += 1
             if d + 1 == n:
                 if cost < self.incumbent:
                     self.incumbent = cost
-                    self.best_pairs = list(path)
-                self._undo(path.pop())
-                costs.pop()
+                    self.best_pairs = [*path, e]
                 continue
+            lsum = lsums[-1] + pc[e] if pc else 0.0
+            self._apply(e)
+            path.append(e)
+            costs.append(cost)
+            lsums.append(lsum)
             if self.fixed and self._dominated(d + 1, tb.bucket[e], cost, path):
                 kids: list[tuple[float, int]] = []
             else:
-                kids = children(d + 1, cost, path)
+                kids = children(d + 1, cost, path, lsum)
             stack.append(kids)
             pointer.append(0)
-        self._stack, self._pointer = [], []
         return root_bound
 
     def open_bound(self) -> float:
         """Least bound over unexplored nodes, pruned-within-gap nodes and the incumbent."""
         bound = min(self.incumbent, self.gap_floor)
-        for top, k in zip(self._stack, self._pointer, strict=True):
+        for top, k in zip(self._stack, self._pointer, strict=True):  # unexplored siblings
             if k < len(top):
                 bound = min(bound, top[k][0])
         return bound
