@@ -8,15 +8,16 @@ blocks of consecutive receivers, each block at one instant, instants strictly in
 within a block distinct tankers.
 
 The DP walks the sequence one receiver (layer) at a time. A state of layer j is
-``(pair p of receiver j, mask W)``: receiver j takes the slot of allowed pair p at instant
-g(p), and ``W`` is the bitmask of tankers already used at g(p) by the block j belongs to
-(j's tanker included). From layer j to receiver j+1 at pair p':
+``(instant g, mask W)``: receiver j refuels at instant g, and ``W`` is the bitmask of
+tankers used at g by the block j belongs to (j's own tanker included); the future depends on
+nothing else, so of the states with equal (g, W) only the best is kept (with the pair that
+reached it, for the way back). From layer j to receiver j+1 at pair p':
 
 - a new instant, g(p') > g: the best state of layer j at any earlier instant (a prefix
   minimum over the states sorted by instant), ``W' = {tanker(p')}``;
 - the same instant, g(p') == g and tanker(p') not in W: ``W' = W | {tanker(p')}``.
 
-States with equal (p, W) keep the best value. The value combines per-pair costs by sum
+The value combines per-pair costs by sum
 (``total_time``, ``weighted_time``, ``mean_fuel``) or by max (``min_fuel``, ``makespan``,
 bottleneck objectives); both are minimised (fuel costs negated). Since every feasible
 schedule is a path through these states and every path is a feasible schedule, the DP is
@@ -185,13 +186,13 @@ def _advance(prev: _Layer, p: IntArray, c: FloatArray, g: IntArray, bit: IntArra
     best = running[kk]
     value = np.maximum(best, c[ok]) if bottleneck else best + c[ok]
     layer = _Layer(p[ok], bit[ok], g[ok], value, arg[kk])
-    if not shared:
+    if not shared:  # one state per instant: nothing to merge, pruning would not pay
         return layer
     left = np.searchsorted(prev.instant, g, side="left")
     right = np.searchsorted(prev.instant, g, side="right")
     count = right - left
     if not count.any():
-        return layer
+        return _prune_later(layer)
     cur = np.repeat(np.arange(len(p)), count)
     src = np.arange(count.sum()) - np.repeat(np.cumsum(count) - count, count) + left[cur]
     free = (prev.mask[src] & bit[cur]) == 0
@@ -202,12 +203,54 @@ def _advance(prev: _Layer, p: IntArray, c: FloatArray, g: IntArray, bit: IntArra
     instant = np.concatenate([layer.instant, g[cur]])
     value = np.concatenate([layer.value, value2])
     back = np.concatenate([layer.back, src])
-    order = np.lexsort((value, mask, pair))
-    pair, mask = pair[order], mask[order]
+    order = np.lexsort((value, mask, instant))
+    instant, mask = instant[order], mask[order]
     keep = np.ones(len(order), dtype=bool)
-    keep[1:] = (pair[1:] != pair[:-1]) | (mask[1:] != mask[:-1])
+    keep[1:] = (instant[1:] != instant[:-1]) | (mask[1:] != mask[:-1])
     order = order[keep]
-    return _Layer(pair[keep], mask[keep], instant[order], value[order], back[order])
+    layer = _Layer(pair[order], mask[keep], instant[keep], value[order], back[order])
+    return _prune_supersets(_prune_later(layer))
+
+
+def _prune_later(layer: _Layer) -> _Layer:
+    """Drop states no better than some state at an earlier instant.
+
+    From (g', W', v') with g' < g the next receiver may take any slot at g or later, so it
+    dominates (g, W, v) whenever v' <= v.
+    """
+    v, g = layer.value, layer.instant
+    if len(v) < 2:
+        return layer
+    running = np.minimum.accumulate(v)
+    first = np.searchsorted(g, g, side="left")
+    keep = v < np.where(first > 0, running[np.maximum(first - 1, 0)], np.inf)
+    if keep.all():
+        return layer
+    return _Layer(layer.pair[keep], layer.mask[keep], g[keep], v[keep], layer.back[keep])
+
+
+SUBSET_CHECK_LIMIT = 1 << 22
+
+
+def _prune_supersets(layer: _Layer) -> _Layer:
+    """Drop (g, W, v) when a state (g, W', v') with W' a proper subset of W has v' <= v."""
+    g = layer.instant
+    _, start, count = np.unique(g, return_index=True, return_counts=True)
+    if count.max(initial=0) < 2 or int((count.astype(np.int64) ** 2).sum()) > SUBSET_CHECK_LIMIT:
+        return layer
+    per_state = np.repeat(count, count)
+    a = np.repeat(np.arange(len(g)), per_state)
+    group_start = np.repeat(start, count)
+    offset = np.arange(len(a)) - np.repeat(np.cumsum(per_state) - per_state, per_state)
+    b = np.repeat(group_start, per_state) + offset
+    mask, v = layer.mask, layer.value
+    dominates = (a != b) & ((mask[a] & ~mask[b]) == 0) & (v[a] <= v[b])
+    dominated = np.zeros(len(g), dtype=bool)
+    dominated[b[dominates]] = True
+    if not dominated.any():
+        return layer
+    keep = ~dominated
+    return _Layer(layer.pair[keep], mask[keep], g[keep], v[keep], layer.back[keep])
 
 
 class DynamicProgram:
