@@ -9,11 +9,13 @@ from pathlib import Path
 import pytest
 from brute_force import BruteForce
 
+from aar_opt.generate import generate
 from aar_opt.instance import load_instance
 from aar_opt.options import Objective, Order
 from aar_opt.slots import Problem, build_problem
 
 FIXTURES = Path(__file__).resolve().parent / "fixtures"
+GENERATED_PREFIX = "generate:"
 
 Optima = dict[Objective, float | None]
 
@@ -24,21 +26,27 @@ def fixture_path(name: str) -> Path:
 
 
 @cache
-def problem_of(path: str) -> Problem:
-    """The problem of an instance file, built once per test session."""
-    return build_problem(load_instance(path))
+def problem_of(source: str) -> Problem:
+    """The problem of an instance file, built once per test session.
+
+    ``source`` is a path, or ``generate:FAMILY:N:K:SEED`` for a generated instance.
+    """
+    if source.startswith(GENERATED_PREFIX):
+        family, n, k, seed = source.removeprefix(GENERATED_PREFIX).split(":")
+        return build_problem(generate(family, int(n), int(k), seed=int(seed)).instance)
+    return build_problem(load_instance(source))
 
 
 @cache
-def brute_force_of(path: str) -> BruteForce:
-    """The brute-force enumeration of an instance file, built once per test session."""
-    return BruteForce(problem_of(path))
+def brute_force_of(source: str) -> BruteForce:
+    """The brute-force enumeration of an instance (see :func:`problem_of`), built once."""
+    return BruteForce(problem_of(source))
 
 
 @cache
-def brute_optima(path: str, order: Order, capacity: bool) -> Optima:
-    """Brute-force optimum of every objective for (instance file, order, capacity)."""
-    return brute_force_of(path).optima(order, capacity)
+def brute_optima(source: str, order: Order, capacity: bool) -> Optima:
+    """Brute-force optimum of every objective for (instance, order, capacity)."""
+    return brute_force_of(source).optima(order, capacity)
 
 
 @pytest.fixture(scope="session")

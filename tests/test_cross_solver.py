@@ -1,0 +1,265 @@
+"""Every registered solver on the tiny instance set, generated from the registry.
+
+For each solver in ``SOLVERS`` × tiny instance × order mode × capacity on/off × objective ×
+sequencing form (those of the solver's features), through :func:`aar_opt.solvers.run.solve`
+(which validates every schedule and compares objectives with the validator's):
+
+- an **exact** solver (``features.exact``) reports ``optimal`` with the brute-force optimum
+  within :data:`OPTIMUM_RTOL` and a bound on the right side of it, or ``infeasible`` where
+  brute force finds no schedule; its two sequencing forms agree; all exact solvers agree with
+  each other;
+- a **heuristic** returns a valid schedule never better than the optimum, or no schedule
+  with an honest status (``infeasible``, ``time_limit_no_solution`` or an ``error`` it
+  reported itself — not a crash, not a schedule the validator rejects).
+
+A case outside a solver's declared features, or refused by its ``supports``, is not run; every
+solver must still take at least one case of the matrix. A registered solver that cannot be
+imported or is not installed fails, naming its install hint: nothing is skipped silently.
+
+Instances: the fixtures in ``tests/fixtures`` and, from ``instances/<family>/small/``, up to
+:data:`PER_FAMILY` files per family with n <= 7 whose brute force stays within
+:data:`MAX_ASSIGNMENTS`; a family with no such file is represented by a tiny generated
+instance (:data:`GENERATED`). The file with n <= 7 nearest beyond the brute force's reach
+(:data:`BEYOND_BRUTE_FORCE`) checks that the exact solvers agree with each other there too.
+Both limits keep this file within about two minutes on two cores.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterator
+from functools import cache
+from pathlib import Path
+
+import pytest
+from brute_force import assignment_count
+from conftest import FIXTURES, GENERATED_PREFIX, brute_optima, problem_of
+
+from aar_opt.generate import FAMILIES
+from aar_opt.instance import load_instance
+from aar_opt.options import Objective, Order, SolveOptions
+from aar_opt.slots import build_problem
+from aar_opt.solvers.base import Solver, SolveResult, Status
+from aar_opt.solvers.registry import SOLVERS, get_solver
+from aar_opt.solvers.run import solve
+
+OPTIMUM_RTOL = 1e-5
+OPTIMUM_ATOL = 1e-6  # for optima at zero
+TIME_LIMIT_S = 30.0
+MAX_RECEIVERS = 7
+MAX_ASSIGNMENTS = 1_500_000
+PER_FAMILY = 1
+GENERATED = {"paper": (4, 1), "wave": (4, 1), "tight": (6, 2), "stream": (6, 2)}
+REPO = Path(__file__).resolve().parents[1]
+
+
+def _small_files() -> tuple[dict[str, list[Path]], list[tuple[int, str, Path]]]:
+    """Per family, files within reach of the brute force; (count, family, file) beyond it."""
+    chosen: dict[str, list[Path]] = {}
+    beyond: list[tuple[int, str, Path]] = []
+    for path in sorted(REPO.glob("instances/*/small/*.json")):
+        family = path.parent.parent.name
+        instance = load_instance(path)
+        if instance.n_receivers > MAX_RECEIVERS:
+            continue
+        count = assignment_count(build_problem(instance))
+        if count > MAX_ASSIGNMENTS:
+            beyond.append((count, family, path))
+        elif len(chosen.get(family, [])) < PER_FAMILY:
+            chosen.setdefault(family, []).append(path)
+    return chosen, sorted(beyond)
+
+
+def _instances() -> tuple[dict[str, str], dict[str, str]]:
+    found = {p.stem: str(p) for p in sorted(FIXTURES.glob("*.json"))}
+    small, beyond = _small_files()
+    for family in FAMILIES:
+        if family in small:
+            found.update({f"{family}/{p.stem}": str(p) for p in small[family]})
+        else:
+            n, k = GENERATED[family]
+            found[f"{family}/generated-n{n}-k{k}"] = f"{GENERATED_PREFIX}{family}:{n}:{k}:0"
+    return found, {f"{family}/{path.stem}": str(path) for _, family, path in beyond[:1]}
+
+
+INSTANCES, BEYOND_BRUTE_FORCE = _instances()
+CASES = [(order, capacity) for order in Order for capacity in (True, False)]
+
+
+def _case_id(order: Order, capacity: bool) -> str:
+    return f"{order}-{'cap' if capacity else 'nocap'}"
+
+
+@cache
+def _solver(name: str) -> Solver:
+    """The registered solver, or a test failure naming why it cannot be used."""
+    try:
+        solver = get_solver(name)
+    except Exception as error:  # an unimportable plug-in is a visible failure
+        pytest.fail(f"solver {name} ({SOLVERS[name]}) cannot be loaded: "
+                    f"{type(error).__name__}: {error}")
+    if not solver.is_available():
+        pytest.fail(f"solver {name} is registered but not installed: {solver.install_hint}")
+    return solver
+
+
+def _options(solver: Solver, order: Order, capacity: bool) -> Iterator[SolveOptions]:
+    for objective in Objective:
+        for sequencing in sorted(solver.features.sequencing):
+            yield SolveOptions(objective=objective, order=order, capacity=capacity,
+                               sequencing=sequencing, time_limit_s=TIME_LIMIT_S)
+
+
+def _takes(solver: Solver, path: str, options: SolveOptions) -> bool:
+    refusal = solver.features.refusal(options) or solver.supports(problem_of(path), options)
+    return refusal is None
+
+
+@cache
+def _run(name: str, path: str, options: SolveOptions) -> SolveResult:
+    return solve(problem_of(path), name, options).result
+
+
+def _close(a: float, b: float) -> bool:
+    return math.isclose(a, b, rel_tol=OPTIMUM_RTOL, abs_tol=OPTIMUM_ATOL)
+
+
+def _describe(name: str, instance: str, options: SolveOptions) -> str:
+    return (f"{name} on {instance} ({options.order}, capacity "
+            f"{'on' if options.capacity else 'off'}, {options.objective}, {options.sequencing})")
+
+
+@pytest.mark.parametrize("name", list(SOLVERS))
+def test_registered_solver_is_usable(name: str) -> None:
+    solver = _solver(name)
+    assert solver.name == name
+    assert solver.version()
+
+
+@pytest.mark.parametrize("name", list(SOLVERS))
+def test_every_solver_takes_part_of_the_matrix(name: str) -> None:
+    solver = _solver(name)
+    taken = sum(_takes(solver, path, options) for path in INSTANCES.values()
+                for order, capacity in CASES for options in _options(solver, order, capacity))
+    assert taken > 0, f"{name} refuses every case of the tiny set"
+
+
+def _check_exact(name: str, instance: str, options: SolveOptions, result: SolveResult,
+                 optimum: float | None) -> list[str]:
+    where = _describe(name, instance, options)
+    if optimum is None:
+        if result.status is not Status.INFEASIBLE:
+            return [f"{where}: brute force finds no schedule, solver says {result.status} "
+                    f"({result.objective}) {result.message}"]
+        return []
+    if result.status is not Status.OPTIMAL:
+        return [f"{where}: status {result.status}, expected optimal {optimum}: "
+                f"{result.message}"]
+    problems = []
+    if not _close(result.objective, optimum):
+        problems.append(f"{where}: objective {result.objective!r} != brute force {optimum!r}")
+    slack = OPTIMUM_RTOL * abs(optimum) + OPTIMUM_ATOL
+    sense = options.objective
+    if math.isfinite(result.bound) and (
+            (sense.maximise and result.bound < optimum - slack)
+            or (not sense.maximise and result.bound > optimum + slack)):
+        problems.append(f"{where}: bound {result.bound!r} is past the optimum {optimum!r}")
+    return problems
+
+
+def _check_heuristic(name: str, instance: str, options: SolveOptions, result: SolveResult,
+                     optimum: float | None) -> list[str]:
+    where = _describe(name, instance, options)
+    if result.status.has_schedule:
+        if optimum is None:
+            return [f"{where}: a schedule where brute force finds none ({result.objective})"]
+        slack = OPTIMUM_RTOL * abs(optimum) + OPTIMUM_ATOL
+        if options.objective.better(result.objective, optimum) and not _close(
+                result.objective, optimum):
+            return [f"{where}: objective {result.objective!r} better than the optimum "
+                    f"{optimum!r}"]
+        if result.status is Status.OPTIMAL and abs(result.objective - optimum) > slack:
+            return [f"{where}: claims optimal at {result.objective!r}, optimum {optimum!r}"]
+        return []
+    if result.status is Status.ERROR and (
+            "traceback" in result.extra or result.message.startswith(
+                ("validator rejects", "solver objective", "status "))):
+        return [f"{where}: {result.message}"]
+    return []
+
+
+@pytest.mark.parametrize(("order", "capacity"), CASES, ids=[_case_id(*c) for c in CASES])
+@pytest.mark.parametrize("instance", list(INSTANCES))
+@pytest.mark.parametrize("name", list(SOLVERS))
+def test_solver_against_brute_force(
+    name: str, instance: str, order: Order, capacity: bool
+) -> None:
+    solver = _solver(name)
+    path = INSTANCES[instance]
+    optima = brute_optima(path, order, capacity)
+    check = _check_exact if solver.features.exact else _check_heuristic
+    problems: list[str] = []
+    for options in _options(solver, order, capacity):
+        if not _takes(solver, path, options):
+            continue
+        result = _run(name, path, options)
+        problems += check(name, instance, options, result, optima[options.objective])
+    assert not problems, "\n".join(problems)
+
+
+def _exact_names() -> list[str]:
+    names = []
+    for name in SOLVERS:
+        try:
+            solver = get_solver(name)
+        except Exception:  # reported by test_registered_solver_is_usable
+            continue
+        if solver.is_available() and solver.features.exact:
+            names.append(name)
+    return names
+
+
+@pytest.mark.parametrize(("order", "capacity"), CASES, ids=[_case_id(*c) for c in CASES])
+@pytest.mark.parametrize("instance", list(INSTANCES) + list(BEYOND_BRUTE_FORCE))
+def test_exact_solvers_and_sequencing_forms_agree(
+    instance: str, order: Order, capacity: bool
+) -> None:
+    """Every exact solver, in every sequencing form it has, finds the same optimum."""
+    path = INSTANCES.get(instance) or BEYOND_BRUTE_FORCE[instance]
+    names = _exact_names()
+    assert names, "no exact solver is registered and available"
+    problems: list[str] = []
+    for objective in Objective:
+        seen: list[tuple[str, float]] = []
+        for name in names:
+            solver = get_solver(name)
+            for sequencing in sorted(solver.features.sequencing):
+                options = SolveOptions(objective=objective, order=order, capacity=capacity,
+                                       sequencing=sequencing, time_limit_s=TIME_LIMIT_S)
+                if not _takes(solver, path, options):
+                    continue
+                result = _run(name, path, options)
+                if result.status is Status.OPTIMAL:
+                    seen.append((f"{name}/{sequencing}", result.objective))
+                elif result.status is not Status.INFEASIBLE:
+                    problems.append(f"{_describe(name, instance, options)}: {result.status}")
+        for label, value in seen[1:]:
+            if not _close(value, seen[0][1]):
+                problems.append(f"{instance} {objective}: {label} {value!r} != "
+                                f"{seen[0][0]} {seen[0][1]!r}")
+    if instance in INSTANCES and brute_optima(path, order, capacity)[Objective.TOTAL_TIME] is None:
+        for name in names:
+            options = SolveOptions(order=order, capacity=capacity, time_limit_s=TIME_LIMIT_S)
+            solver = get_solver(name)
+            if _takes(solver, path, options):
+                status = _run(name, path, options).status
+                if status is not Status.INFEASIBLE:
+                    problems.append(f"{name} on infeasible {instance}: {status}")
+    assert not problems, "\n".join(problems)
+
+
+def test_matrix_covers_every_mode_and_an_infeasible_case() -> None:
+    assert len(INSTANCES) >= len(list(FIXTURES.glob("*.json"))) + len(FAMILIES)
+    assert {order for order, _ in CASES} == set(Order)
+    assert any(brute_optima(path, order, capacity)[Objective.TOTAL_TIME] is None
+               for path in INSTANCES.values() for order, capacity in CASES)
