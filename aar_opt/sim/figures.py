@@ -20,20 +20,18 @@ from aar_opt.sim.machine import State  # noqa: E402
 from aar_opt.sim.simulate import SimResult  # noqa: E402
 
 
-def plot_tracks(result: SimResult, path: str | Path, title: str | None = None) -> None:
-    """Fig. 10: every receiver's track (mission phase left out), the racetracks, the queue
-    points with their loiter circles and the departure lanes."""
+def _draw(result: SimResult, ax: plt.Axes, window: tuple[float, float] | None) -> None:
     inst, tracks, s = result.instance, result.tracks, result.samples
-    fig, ax = plt.subplots(figsize=(9, 8))
     colours = plt.get_cmap("tab20")(np.linspace(0, 1, max(inst.n_receivers, 2)))
     for i, rid in enumerate(inst.receivers.ids):
         flying = s.state[:, i] != State.MISSION
+        if window is not None:
+            flying &= (s.time_s >= window[0]) & (s.time_s <= window[1])
         if not flying.any():
             continue
-        xy = np.where(flying[:, None], s.position_m[:, i], np.nan)
-        ax.plot(xy[:, 0] / 1000, xy[:, 1] / 1000, lw=0.8, color=colours[i], label=rid)
-        start = inst.receivers.position_m[i] / 1000
-        ax.plot(*start, marker="o", ms=3, color=colours[i])
+        xy = np.where(flying[:, None], s.position_m[:, i], np.nan) / 1000
+        ax.plot(xy[:, 0], xy[:, 1], lw=0.8, color=colours[i], label=rid)
+        ax.plot(*(inst.receivers.position_m[i] / 1000), marker="o", ms=3, color=colours[i])
     for k in range(inst.n_tankers):
         times = np.linspace(0, tracks.period_s[k], 400)
         track, _ = tanker_pose(tracks, k, tracks.phase_s[k] + times)
@@ -49,10 +47,26 @@ def plot_tracks(result: SimResult, path: str | Path, title: str | None = None) -
     ax.set_aspect("equal")
     ax.set_xlabel("x (km)")
     ax.set_ylabel("y (km)")
-    ax.set_title(title or f"Receiver tracks, {inst.name}")
-    ax.legend(fontsize=7, ncol=2, loc="best")
+
+
+def plot_tracks(result: SimResult, path: str | Path, title: str | None = None) -> None:
+    """Fig. 10: every receiver's track (mission phase left out), the racetracks, the queue
+    points with their loiter circles; left the whole flight, right the refuelling area."""
+    tracks = result.tracks
+    fig, (whole, area) = plt.subplots(1, 2, figsize=(15, 7))
+    _draw(result, whole, None)
+    whole.set_title("whole flight")
+    whole.legend(fontsize=7, ncol=2, loc="best")
+    _draw(result, area, None)
+    corners = np.concatenate([tracks.points_m.reshape(-1, 2),
+                              tracks.queue_points_m.reshape(-1, 2)]) / 1000
+    margin = 3 * tracks.queue_spacing_m / 1000
+    area.set_xlim(corners[:, 0].min() - margin, corners[:, 0].max() + margin)
+    area.set_ylim(corners[:, 1].min() - margin, corners[:, 1].max() + margin)
+    area.set_title("refuelling area: racetrack, queue points, loiter circles")
+    fig.suptitle(title or f"Receiver tracks, {result.instance.name}")
     fig.tight_layout()
-    fig.savefig(path, dpi=130)
+    fig.savefig(path, dpi=120)
     plt.close(fig)
 
 
@@ -62,7 +76,7 @@ def plot_fuel_indexes(
 ) -> None:
     """Fig. 9: minimum and mean fuel at refuel start (kg) per simulated assignment."""
     x = np.arange(len(labels))
-    fig, ax = plt.subplots(figsize=(8, 4.5))
+    fig, ax = plt.subplots(figsize=(10, 4.5))
     ax.bar(x - 0.2, min_fuel_kg, width=0.4, label="minimum fuel")
     ax.bar(x + 0.2, mean_fuel_kg, width=0.4, label="mean fuel")
     low = min(min(min_fuel_kg), min(mean_fuel_kg))
@@ -71,7 +85,7 @@ def plot_fuel_indexes(
     ax.set_xticks(x, labels, rotation=20)
     ax.set_ylabel("fuel (kg)")
     ax.set_title(title)
-    ax.legend()
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0))
     fig.tight_layout()
     fig.savefig(path, dpi=130)
     plt.close(fig)

@@ -176,42 +176,47 @@ def sample_receivers(
 ) -> Samples:
     """Evaluate every receiver's segments at ``times_s`` (vectorised per receiver)."""
     steps, n = len(times_s), len(segments)
-    position = np.zeros((steps, n, 2))
-    heading = np.zeros((steps, n))
-    speed = np.zeros((steps, n))
-    fuel = np.zeros((steps, n))
-    state = np.zeros((steps, n), dtype=np.int64)
-    partner = np.full((steps, n), -1, dtype=np.int64)
+    # filled receiver-major (contiguous per receiver), returned as (T, n) views
+    position = np.zeros((n, steps, 2))
+    heading = np.zeros((n, steps))
+    speed = np.zeros((n, steps))
+    fuel = np.zeros((n, steps))
+    state = np.zeros((n, steps), dtype=np.int64)
+    partner = np.full((n, steps), -1, dtype=np.int64)
     for i, pieces in enumerate(segments):
+        # segment k covers the samples with t0[k] <= t < t0[k+1] (times are sorted)
         t0 = np.array([p.t0_s for p in pieces])
-        which = np.clip(np.searchsorted(t0, times_s, side="right") - 1, 0, len(pieces) - 1)
-        for k in np.unique(which):
-            seg = pieces[int(k)]
-            mask = which == k
-            dt = np.minimum(times_s[mask], seg.t1_s) - seg.t0_s
-            dt = np.maximum(dt, 0.0)
+        edges = np.searchsorted(times_s, t0, side="left")
+        edges[0] = 0
+        edges = np.append(edges, steps)
+        for k, seg in enumerate(pieces):
+            mask = slice(int(edges[k]), int(max(edges[k], edges[k + 1])))
+            if mask.stop <= mask.start:
+                continue
+            dt = np.maximum(np.minimum(times_s[mask], seg.t1_s) - seg.t0_s, 0.0)
             if seg.kind == LINE:
                 run = seg.speed_m_s * dt
-                position[mask, i, 0] = seg.start_m[0] + run * math.cos(seg.heading_rad)
-                position[mask, i, 1] = seg.start_m[1] + run * math.sin(seg.heading_rad)
-                heading[mask, i] = seg.heading_rad
+                position[i, mask, 0] = seg.start_m[0] + run * math.cos(seg.heading_rad)
+                position[i, mask, 1] = seg.start_m[1] + run * math.sin(seg.heading_rad)
+                heading[i, mask] = seg.heading_rad
             elif seg.kind == ARC:
                 cx, cy = seg.center_m
                 radius = math.hypot(seg.start_m[0] - cx, seg.start_m[1] - cy)
                 angle = math.atan2(seg.start_m[1] - cy, seg.start_m[0] - cx) + seg.rate_rad_s * dt
-                position[mask, i, 0] = cx + radius * np.cos(angle)
-                position[mask, i, 1] = cy + radius * np.sin(angle)
-                heading[mask, i] = seg.heading_rad + seg.rate_rad_s * dt
+                position[i, mask, 0] = cx + radius * np.cos(angle)
+                position[i, mask, 1] = cy + radius * np.sin(angle)
+                heading[i, mask] = seg.heading_rad + seg.rate_rad_s * dt
             elif seg.kind == DOCKED:
                 pos, head = tanker_pose(tracks, seg.tanker, seg.t0_s + dt)
-                position[mask, i] = pos
-                heading[mask, i] = head
+                position[i, mask] = pos
+                heading[i, mask] = head
             else:
-                position[mask, i] = seg.start_m
-                heading[mask, i] = seg.heading_rad
-            speed[mask, i] = seg.speed_m_s
-            fuel[mask, i] = np.minimum(seg.fuel_cap_kg, seg.fuel0_kg + seg.fuel_rate_kg_s * dt)
-            state[mask, i] = seg.state
-            partner[mask, i] = seg.tanker
-    return Samples(time_s=times_s, position_m=position, heading_rad=heading, speed_m_s=speed,
-                   fuel_kg=fuel, state=state, partner=partner)
+                position[i, mask] = seg.start_m
+                heading[i, mask] = seg.heading_rad
+            speed[i, mask] = seg.speed_m_s
+            fuel[i, mask] = np.minimum(seg.fuel_cap_kg, seg.fuel0_kg + seg.fuel_rate_kg_s * dt)
+            state[i, mask] = seg.state
+            partner[i, mask] = seg.tanker
+    return Samples(time_s=times_s, position_m=position.transpose(1, 0, 2),
+                   heading_rad=heading.T, speed_m_s=speed.T, fuel_kg=fuel.T, state=state.T,
+                   partner=partner.T)

@@ -16,7 +16,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.spatial import cKDTree
 
 from aar_opt.sim.kinematics import Samples
 from aar_opt.sim.machine import State
@@ -37,52 +36,47 @@ class Separation:
     time_s: float
 
 
-def _area_separation(samples: Samples, tankers_m: FloatArray, labels: list[str]) -> Separation:
+def _closest(
+    samples: Samples, tankers_m: FloatArray, active: NDArray[np.bool_], labels: list[str],
+    with_tankers: bool,
+) -> Separation:
+    """Closest pair among the active receivers (and the tankers) over the time grid.
+
+    Steps go in chunks; each chunk holds only the receivers active in it, so the cost
+    follows the number of aircraft present together, not the fleet size.
+    """
     steps, n = samples.state.shape
-    k = tankers_m.shape[1]
-    active = np.isin(samples.state, AREA_STATES)
+    k = tankers_m.shape[1] if with_tankers else 0
     best = Separation(np.inf, None, np.nan)
-    users = np.flatnonzero(active.any(axis=0))
-    width = len(users) + k
-    if width < 2:
-        return best
-    chunk = max(1, _PAIRS_PER_CHUNK // (width * width))
     tanker_index = np.arange(k)
-    upper = np.triu(np.ones((width, width), dtype=bool), 1)
-    for s0 in range(0, steps, chunk):
+    s0, chunk = 0, 256
+    while s0 < steps:
         s1 = min(steps, s0 + chunk)
-        pos = np.concatenate([samples.position_m[s0:s1, users], tankers_m[s0:s1]], axis=1)
-        valid = np.concatenate([active[s0:s1, users], np.ones((s1 - s0, k), bool)], axis=1)
-        mask = valid[:, :, None] & valid[:, None, :] & upper[None]
-        # a receiver joining a tanker is not measured against it
-        partner = samples.partner[s0:s1, users]
-        joining = partner[:, :, None] == tanker_index[None, None, :]
-        mask[:, :len(users), len(users):] &= ~joining
-        if not mask.any():
+        users = np.flatnonzero(active[s0:s1].any(axis=0))
+        width = len(users) + k
+        if (s1 - s0) * width * width > _PAIRS_PER_CHUNK and s1 - s0 > 1:
+            chunk = max(1, _PAIRS_PER_CHUNK // (width * width))
             continue
-        delta = pos[:, :, None, :] - pos[:, None, :, :]
-        dist = np.where(mask, np.hypot(delta[..., 0], delta[..., 1]), np.inf)
-        flat = int(np.argmin(dist))
-        step, a, b = np.unravel_index(flat, dist.shape)
-        if dist[step, a, b] < best.distance_m:
-            names = [labels[int(u)] for u in users] + labels[n:]
-            best = Separation(float(dist[step, a, b]), (names[a], names[b]),
-                              float(samples.time_s[s0 + step]))
-    return best
-
-
-def _receiver_separation(samples: Samples, labels: list[str]) -> Separation:
-    airborne = np.isin(samples.state, AIRBORNE_STATES)
-    best = Separation(np.inf, None, np.nan)
-    for step in np.flatnonzero(airborne.sum(axis=1) >= 2):
-        who = np.flatnonzero(airborne[step])
-        points = samples.position_m[step, who]
-        dist, index = cKDTree(points).query(points, k=2)
-        a = int(np.argmin(dist[:, 1]))
-        if dist[a, 1] < best.distance_m:
-            best = Separation(float(dist[a, 1]),
-                              (labels[int(who[a])], labels[int(who[index[a, 1]])]),
-                              float(samples.time_s[step]))
+        if width >= 2:
+            pos = samples.position_m[s0:s1, users]
+            valid = active[s0:s1, users]
+            if k:
+                pos = np.concatenate([pos, tankers_m[s0:s1]], axis=1)
+                valid = np.concatenate([valid, np.ones((s1 - s0, k), bool)], axis=1)
+            mask = valid[:, :, None] & valid[:, None, :]
+            mask &= np.triu(np.ones((width, width), dtype=bool), 1)[None]
+            if k:  # a receiver joining a tanker is not measured against it
+                joining = samples.partner[s0:s1, users][:, :, None] == tanker_index[None, None]
+                mask[:, :len(users), len(users):] &= ~joining
+            if mask.any():
+                delta = pos[:, :, None, :] - pos[:, None, :, :]
+                dist = np.where(mask, np.hypot(delta[..., 0], delta[..., 1]), np.inf)
+                step, a, b = np.unravel_index(int(np.argmin(dist)), dist.shape)
+                if dist[step, a, b] < best.distance_m:
+                    names = [labels[int(u)] for u in users] + labels[n:n + k]
+                    best = Separation(float(dist[step, a, b]), (names[a], names[b]),
+                                      float(samples.time_s[s0 + step]))
+        s0, chunk = s1, 256
     return best
 
 
@@ -94,4 +88,6 @@ def min_separation(
     ``tankers_m`` has shape (T, K, 2) on the same time grid; ``labels`` names the n receivers
     then the K tankers.
     """
-    return _area_separation(samples, tankers_m, labels), _receiver_separation(samples, labels)
+    area = _closest(samples, tankers_m, np.isin(samples.state, AREA_STATES), labels, True)
+    airborne = np.isin(samples.state, AIRBORNE_STATES)
+    return area, _closest(samples, tankers_m, airborne, labels, False)
