@@ -1,0 +1,117 @@
+"""The custom branch-and-bound: optima agree with HiGHS, bounds stay valid under a time limit,
+and an exhausted search reports infeasibility."""
+
+from __future__ import annotations
+
+import math
+from functools import cache
+
+import numpy as np
+import pytest
+
+from aar_opt.generate import generate
+from aar_opt.options import Objective, Order, SolveOptions
+from aar_opt.slots import Problem, build_problem
+from aar_opt.solvers.base import Status
+from aar_opt.solvers.run import solve
+
+# optima of different solvers agree to this relative tolerance (both solve to gap 1e-6)
+AGREE_RTOL = 1e-5
+
+CASES = {
+    "wave-8x2": ("wave", 8, 2, 1),
+    "paper-7": ("paper", 7, 1, 0),
+    "tight-8x2": ("tight", 8, 2, 2),
+}
+
+
+@cache
+def problem_of(case: str) -> Problem:
+    family, n, k, seed = CASES[case]
+    return build_problem(generate(family, n, k, seed).instance)
+
+
+def _bound_is_valid(objective: Objective, bound: float, optimum: float) -> bool:
+    """A proven bound may not cut off the optimum (lower for minimised objectives)."""
+    slack = AGREE_RTOL * max(1.0, abs(optimum))
+    return bound >= optimum - slack if objective.maximise else bound <= optimum + slack
+
+
+@pytest.mark.parametrize("case", sorted(CASES))
+@pytest.mark.parametrize("order", list(Order))
+@pytest.mark.parametrize("capacity", [True, False])
+@pytest.mark.parametrize("objective", list(Objective))
+def test_agrees_with_highs(case: str, order: Order, capacity: bool, objective: Objective) -> None:
+    problem = problem_of(case)
+    options = SolveOptions(objective=objective, order=order, capacity=capacity)
+    ours = solve(problem, "bnb", options).result
+    reference = solve(problem, "highs", options).result
+    assert reference.status in (Status.OPTIMAL, Status.INFEASIBLE), reference.message
+    if reference.status is Status.INFEASIBLE:
+        assert ours.status is Status.INFEASIBLE, ours.message
+        return
+    assert ours.status is Status.OPTIMAL, ours.message
+    assert math.isclose(ours.objective, reference.objective, rel_tol=AGREE_RTOL,
+                        abs_tol=1e-6)
+    # optimal means bound and incumbent meet within the gap
+    assert ours.gap <= options.gap * (1 + 1e-9)
+    assert ours.nodes >= 1
+
+
+def test_time_limit_returns_schedule_and_valid_bound() -> None:
+    problem = build_problem(generate("wave", 100, 8, 0).instance)
+    full = solve(problem, "bnb", SolveOptions()).result
+    assert full.status is Status.OPTIMAL, full.message
+    limited = solve(problem, "bnb", SolveOptions(time_limit_s=0.05)).result
+    assert limited.status in (Status.FEASIBLE, Status.TIME_LIMIT_NO_SOLUTION), limited.message
+    assert limited.solve_s < 2.0
+    assert math.isfinite(limited.bound)
+    assert _bound_is_valid(Objective.TOTAL_TIME, limited.bound, full.objective)
+    if limited.status is Status.FEASIBLE:
+        assert limited.objective >= full.objective - 1e-6
+        assert limited.bound <= limited.objective + 1e-6
+        assert limited.message == "time limit"
+
+
+def test_time_limit_bound_for_a_maximised_objective() -> None:
+    problem = build_problem(generate("wave", 60, 8, 0).instance)
+    options = SolveOptions(objective=Objective.MEAN_FUEL, time_limit_s=0.2)
+    limited = solve(problem, "bnb", options).result
+    assert limited.status in (Status.FEASIBLE, Status.OPTIMAL,
+                              Status.TIME_LIMIT_NO_SOLUTION), limited.message
+    # fuel is maximised: the bound is an upper bound on the best mean fuel
+    if limited.status.has_schedule:
+        assert limited.bound >= limited.objective - 1e-6
+
+
+def test_infeasible_when_slots_run_out() -> None:
+    """Seven receivers, one tanker with three passes (six slots): C2 cannot hold."""
+    instance = generate("paper", 7, 1, 0).instance.replace(horizon_passes=3)
+    problem = build_problem(instance)
+    assert len(problem.slots) == 6
+    assert np.diff(problem.pairs.start).min() >= 1  # every receiver has a slot: only the
+    result = solve(problem, "bnb", SolveOptions(order=Order.FREE)).result  # search can tell
+    assert result.status is Status.INFEASIBLE, result.message
+    assert result.nodes >= 1
+    assert math.isinf(result.objective)
+
+
+def test_receiver_without_any_slot_is_infeasible() -> None:
+    """One pass per side: every receiver arrives after it, none has an allowed slot."""
+    instance = generate("paper", 7, 1, 0).instance.replace(horizon_passes=1)
+    problem = build_problem(instance)
+    assert len(problem.pairs) == 0
+    result = solve(problem, "bnb", SolveOptions()).result
+    assert result.status is Status.INFEASIBLE
+    assert problem.instance.receivers.ids[0] in result.message
+
+
+def test_capacity_only_infeasibility() -> None:
+    """One queue point per side: schedulable without capacity, not with it (HiGHS agrees)."""
+    instance = generate("wave", 10, 1, 0).instance.replace(queue_points_per_side=1)
+    problem = build_problem(instance)
+    assert solve(problem, "bnb", SolveOptions(capacity=False)).result.status is Status.OPTIMAL
+    ours = solve(problem, "bnb", SolveOptions(capacity=True)).result
+    reference = solve(problem, "highs", SolveOptions(capacity=True)).result
+    assert reference.status is Status.INFEASIBLE, reference.message
+    assert ours.status is Status.INFEASIBLE, ours.message
