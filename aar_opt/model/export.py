@@ -19,13 +19,17 @@ FORMATS = ("mps", "lp")
 
 def write_milp(model: MilpModel, path: str | Path, file_format: str) -> Path:
     """Write ``model`` to ``path`` as ``file_format`` ("mps" or "lp"); returns the path."""
-    from aar_opt.solvers.highs import highs_lp, new_highs
+    from aar_opt.solvers.highs import new_highs, pass_model
 
     if file_format not in FORMATS:
         raise ValueError(f"format {file_format!r} must be one of {', '.join(FORMATS)}")
     path = Path(path)
     h = new_highs()
-    h.passModel(highs_lp(model, names=True, own_sense=True))
+    pass_model(h, model, own_sense=True)
+    for j, name in enumerate(model.col_names):
+        h.passColName(j, name)
+    for i, name in enumerate(model.row_names):
+        h.passRowName(i, name)
     # HiGHS picks the format from the file extension: write with the right one, then move
     with tempfile.TemporaryDirectory() as folder:
         scratch = Path(folder) / f"model.{file_format}"

@@ -1,8 +1,8 @@
 """HiGHS through ``highspy``: the canonical model passed whole, as arrays (CSC, integrality).
 
-The model is handed over in one ``passModel`` call; HiGHS's dual bound is converted to the
-objective's own sense. A schedule is returned only when HiGHS says it holds a feasible primal
-solution (with no incumbent the column values mean nothing).
+The model is handed over in one ``passModel`` call, as numpy arrays; HiGHS's dual bound is
+converted to the objective's own sense. A schedule is returned only when HiGHS says it holds a
+feasible primal solution (with no incumbent the column values mean nothing).
 """
 
 from __future__ import annotations
@@ -24,6 +24,7 @@ from aar_opt.solvers.base import Features, SolveResult, Status, no_schedule
 logger = logging.getLogger(__name__)
 
 _FEASIBLE_POINT = 2  # HiGHS primal_solution_status: 0 none, 1 infeasible point, 2 feasible
+_COLWISE = 1  # HiGHS MatrixFormat.kColwise
 _scheduler_threads: list[int] = []  # thread count HiGHS's process-wide scheduler was built with
 
 
@@ -49,40 +50,34 @@ def new_highs(threads: int = 1) -> Any:
     return h
 
 
-def highs_lp(model: MilpModel, relax: bool = False, names: bool = False,
-             own_sense: bool = False) -> Any:
-    """The model as a ``highspy.HighsLp`` (column-wise matrix).
+def pass_model(h: Any, model: MilpModel, relax: bool = False, own_sense: bool = False) -> None:
+    """Hand the whole model to HiGHS in one call, as arrays (CSC matrix, integrality).
 
-    ``relax`` drops integrality; ``names`` attaches row and column names (for export);
-    ``own_sense`` writes the objective in its own sense (maximise the fuel objectives).
+    ``relax`` drops integrality; ``own_sense`` states the objective in its own sense
+    (maximise the fuel objectives), as the exported files do. The array form of
+    ``passModel`` copies each array at once; filling a ``HighsLp`` field by field converts
+    element by element and costs several times the model build on large models.
     """
     import highspy
 
     csc = model.A.tocsc()
     csc.sort_indices()
-    lp = highspy.HighsLp()
-    lp.num_col_, lp.num_row_ = model.n_cols, model.n_rows
     flip = model.sense if own_sense else 1.0
-    lp.col_cost_ = np.ascontiguousarray(flip * model.c, dtype=np.float64)
-    lp.offset_ = float(flip * model.offset)
-    if own_sense and model.sense < 0:
-        lp.sense_ = highspy.ObjSense.kMaximize
-    lp.col_lower_ = np.ascontiguousarray(model.col_lower, dtype=np.float64)
-    lp.col_upper_ = np.ascontiguousarray(model.col_upper, dtype=np.float64)
-    lp.row_lower_ = np.ascontiguousarray(model.row_lower, dtype=np.float64)
-    lp.row_upper_ = np.ascontiguousarray(model.row_upper, dtype=np.float64)
-    lp.a_matrix_.format_ = highspy.MatrixFormat.kColwise
-    lp.a_matrix_.num_col_, lp.a_matrix_.num_row_ = model.n_cols, model.n_rows
-    lp.a_matrix_.start_ = csc.indptr.astype(np.int32)
-    lp.a_matrix_.index_ = csc.indices.astype(np.int32)
-    lp.a_matrix_.value_ = csc.data.astype(np.float64)
-    if not relax:
-        kinds = (highspy.HighsVarType.kContinuous, highspy.HighsVarType.kInteger)
-        lp.integrality_ = [kinds[flag] for flag in model.integer.tolist()]
-    if names:
-        lp.col_names_ = list(model.col_names)
-        lp.row_names_ = list(model.row_names)
-    return lp
+    integrality = np.zeros(model.n_cols, dtype=np.int32) if relax else \
+        model.integer.astype(np.int32)
+    status = h.passModel(
+        model.n_cols, model.n_rows, int(csc.nnz), _COLWISE,
+        -1 if own_sense and model.sense < 0 else 1, float(flip * model.offset),
+        np.ascontiguousarray(flip * model.c, dtype=np.float64),
+        np.ascontiguousarray(model.col_lower, dtype=np.float64),
+        np.ascontiguousarray(model.col_upper, dtype=np.float64),
+        np.ascontiguousarray(model.row_lower, dtype=np.float64),
+        np.ascontiguousarray(model.row_upper, dtype=np.float64),
+        csc.indptr.astype(np.int32), csc.indices.astype(np.int32),
+        np.ascontiguousarray(csc.data, dtype=np.float64), integrality,
+    )
+    if status == highspy.HighsStatus.kError:
+        raise ValueError(f"HiGHS refused the model ({model.n_rows} rows, {model.n_cols} columns)")
 
 
 def _apply_options(h: Any, options: SolveOptions, mip: bool = True) -> None:
@@ -117,7 +112,7 @@ def solve_lp_relaxation(model: MilpModel, options: SolveOptions | None = None) -
     options = options or SolveOptions()
     started = time.perf_counter()
     h = new_highs(options.threads)
-    h.passModel(highs_lp(model, relax=True))
+    pass_model(h, model, relax=True)
     _apply_options(h, options, mip=False)
     h.run()
     status = h.getModelStatus()
@@ -157,7 +152,7 @@ class HighsSolver:
         started = time.perf_counter()
         model = build_model(problem, options)
         h = new_highs(options.threads)
-        h.passModel(highs_lp(model))
+        pass_model(h, model)
         build_s = time.perf_counter() - started
         _apply_options(h, options)
         started = time.perf_counter()
