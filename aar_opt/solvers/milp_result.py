@@ -84,20 +84,20 @@ def milp_result(
 
 @functools.cache
 def quiet_highs_banner() -> None:
-    """Let highspy print its one-per-process banner to stderr instead of stdout.
+    """Discard the banner highspy prints once per process.
 
     The ``highspy.Highs`` wrapper (which PuLP and cvxpy construct) prints it with C
-    ``printf`` on its first construction, before any option can switch output off; one
-    construction here with file descriptor 1 pointed at 2 uses it up.
+    ``printf`` on stdout on its first construction, before any option can switch output off;
+    one construction here with file descriptor 1 pointed at the null device uses it up.
     """
     import highspy
 
     sys.stdout.flush()
     saved = os.dup(1)
     try:
-        os.dup2(2, 1)
-        highspy.Highs()
+        with open(os.devnull, "w") as null:
+            os.dup2(null.fileno(), 1)
+            highspy.Highs()
     finally:
-        sys.stdout.flush()
         os.dup2(saved, 1)
         os.close(saved)

@@ -11,6 +11,7 @@ are soft: CBC in particular may overrun its limit by seconds.
 
 from __future__ import annotations
 
+import functools
 import importlib.util
 import time
 from typing import Any
@@ -49,6 +50,16 @@ def model_proto(model: MilpModel) -> Any:
     return proto
 
 
+@functools.cache
+def _version(backend: str) -> str:
+    import ortools
+    from ortools.linear_solver import pywraplp
+
+    solver = pywraplp.Solver.CreateSolver(backend)
+    version = solver.SolverVersion() if solver is not None else f"{backend} missing"
+    return f"ortools {ortools.__version__}, {version}"
+
+
 class _OrtoolsMip:
     """The canonical MILP through OR-Tools' linear solver wrapper, for one backend."""
 
@@ -68,12 +79,7 @@ class _OrtoolsMip:
 
     def version(self) -> str:
         """OR-Tools' version and the backend's own."""
-        import ortools
-        from ortools.linear_solver import pywraplp
-
-        solver = pywraplp.Solver.CreateSolver(self.backend)
-        backend = solver.SolverVersion() if solver is not None else f"{self.backend} missing"
-        return f"ortools {ortools.__version__}, {backend}"
+        return _version(self.backend)
 
     def supports(self, problem: Problem, options: SolveOptions) -> str | None:
         """Every problem and option set of the canonical model."""

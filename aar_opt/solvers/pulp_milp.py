@@ -62,7 +62,7 @@ def pulp_problem(model: MilpModel) -> tuple[Any, list[Any]]:
         a, b = start[i], start[i + 1]
         terms = list(zip(map(variables.__getitem__, index[a:b]), value[a:b], strict=True))
         name = f"r{i:0{row_width}d}"
-        if lo == up:
+        if lo == up and math.isfinite(lo):
             lp.addConstraint(pulp.LpConstraint(terms, pulp.LpConstraintEQ, name, lo))
             continue
         if not math.isinf(lo):
