@@ -18,6 +18,7 @@ slots once each, so:
 
 from __future__ import annotations
 
+import json
 import math
 from pathlib import Path
 
@@ -27,6 +28,7 @@ from conftest import fixture_path, problem_of
 from test_model import PERIOD_S, at_a
 
 from aar_opt.generate import generate
+from aar_opt.instance import load_instance
 from aar_opt.model import build_model
 from aar_opt.model.export import write_milp
 from aar_opt.options import Objective, Order, Sequencing, SolveOptions
@@ -154,3 +156,19 @@ def test_exported_model_read_back_gives_the_same_optimum(
     # the file states the objective in its own sense: the optimum is the objective itself
     assert h.getInfo().objective_function_value == pytest.approx(expected.objective, rel=RTOL)
     assert np.isfinite(expected.bound)
+
+
+@pytest.mark.parametrize("suffix", [".mps", ".lp"])
+def test_stored_reference_model_matches_its_instance(suffix: str) -> None:
+    root = Path(__file__).resolve().parent.parent
+    name = "paper/paper-n11-k1-s0"
+    listed = {row["files"]: row for row in json.loads((root / "models/models.json").read_text())}
+    h = new_highs()
+    h.readModel(str(root / "models" / f"{name}{suffix}"))
+    h.setOptionValue("mip_rel_gap", 1e-6)
+    h.run()
+    problem = build_problem(load_instance(root / "instances" / f"{name}.json"))
+    expected = solve(problem, "highs", SolveOptions()).result
+    assert expected.status is Status.OPTIMAL
+    assert h.getInfo().objective_function_value == pytest.approx(expected.objective, rel=RTOL)
+    assert listed[name]["optimum"] == pytest.approx(expected.objective, rel=RTOL)

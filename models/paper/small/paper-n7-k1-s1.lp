@@ -1,0 +1,364 @@
+\ File written by HiGHS .lp file handler
+min
+ obj: +800.10598890313588 x_R1_T1_A1 +1200.1589833547039 x_R1_T1_B1 +1600.2119778062718 x_R1_T1_A2 +2000.2649722578396 x_R1_T1_B2 +2400.3179667094078 x_R1_T1_A3 +2800.3709611609756 x_R1_T1_B3 +3200.4239556125435 x_R1_T1_A4 +3600.4769500641114 x_R1_T1_B4 +4000.5299445156793 x_R1_T1_A5 +4400.5829389672472 x_R1_T1_B5 +4800.6359334188155 x_R1_T1_A6 +5200.6889278703838 x_R1_T1_B6 +5600.7419223219513 x_R1_T1_A7 +6000.7949167735196 x_R1_T1_B7 +6400.847911225087 x_R1_T1_A8 +6800.9009056766554 x_R1_T1_B8 +7200.9539001282228 x_R1_T1_A9 +1600.2119778062718
+ x_R2_T1_A2 +2000.2649722578396 x_R2_T1_B2 +2400.3179667094078 x_R2_T1_A3 +2800.3709611609756 x_R2_T1_B3 +3200.4239556125435 x_R2_T1_A4 +3600.4769500641114 x_R2_T1_B4 +4000.5299445156793 x_R2_T1_A5 +4400.5829389672472 x_R2_T1_B5 +4800.6359334188155 x_R2_T1_A6 +5200.6889278703838 x_R2_T1_B6 +5600.7419223219513 x_R2_T1_A7 +6000.7949167735196 x_R2_T1_B7 +6400.847911225087 x_R2_T1_A8 +6800.9009056766554 x_R2_T1_B8 +7200.9539001282228 x_R2_T1_A9 +1600.2119778062718 x_R3_T1_A2 +2000.2649722578396 x_R3_T1_B2 +2400.3179667094078 x_R3_T1_A3 +2800.3709611609756
+ x_R3_T1_B3 +3200.4239556125435 x_R3_T1_A4 +3600.4769500641114 x_R3_T1_B4 +4000.5299445156793 x_R3_T1_A5 +4400.5829389672472 x_R3_T1_B5 +4800.6359334188155 x_R3_T1_A6 +5200.6889278703838 x_R3_T1_B6 +5600.7419223219513 x_R3_T1_A7 +6000.7949167735196 x_R3_T1_B7 +6400.847911225087 x_R3_T1_A8 +6800.9009056766554 x_R3_T1_B8 +7200.9539001282228 x_R3_T1_A9 +7601.0068945797912 x_R3_T1_B9 +8001.0598890313586 x_R3_T1_A10 +1600.2119778062718 x_R4_T1_A2 +2000.2649722578396 x_R4_T1_B2 +2400.3179667094078 x_R4_T1_A3 +2800.3709611609756 x_R4_T1_B3 +3200.4239556125435
+ x_R4_T1_A4 +3600.4769500641114 x_R4_T1_B4 +4000.5299445156793 x_R4_T1_A5 +4400.5829389672472 x_R4_T1_B5 +4800.6359334188155 x_R4_T1_A6 +5200.6889278703838 x_R4_T1_B6 +5600.7419223219513 x_R4_T1_A7 +6000.7949167735196 x_R4_T1_B7 +6400.847911225087 x_R4_T1_A8 +6800.9009056766554 x_R4_T1_B8 +7200.9539001282228 x_R4_T1_A9 +1600.2119778062718 x_R5_T1_A2 +2000.2649722578396 x_R5_T1_B2 +2400.3179667094078 x_R5_T1_A3 +2800.3709611609756 x_R5_T1_B3 +3200.4239556125435 x_R5_T1_A4 +3600.4769500641114 x_R5_T1_B4 +4000.5299445156793 x_R5_T1_A5 +4400.5829389672472
+ x_R5_T1_B5 +4800.6359334188155 x_R5_T1_A6 +5200.6889278703838 x_R5_T1_B6 +5600.7419223219513 x_R5_T1_A7 +6000.7949167735196 x_R5_T1_B7 +6400.847911225087 x_R5_T1_A8 +6800.9009056766554 x_R5_T1_B8 +7200.9539001282228 x_R5_T1_A9 +1600.2119778062718 x_R6_T1_A2 +2000.2649722578396 x_R6_T1_B2 +2400.3179667094078 x_R6_T1_A3 +2800.3709611609756 x_R6_T1_B3 +3200.4239556125435 x_R6_T1_A4 +3600.4769500641114 x_R6_T1_B4 +4000.5299445156793 x_R6_T1_A5 +4400.5829389672472 x_R6_T1_B5 +4800.6359334188155 x_R6_T1_A6 +5200.6889278703838 x_R6_T1_B6 +5600.7419223219513
+ x_R6_T1_A7 +6000.7949167735196 x_R6_T1_B7 +6400.847911225087 x_R6_T1_A8 +6800.9009056766554 x_R6_T1_B8 +7200.9539001282228 x_R6_T1_A9 +800.10598890313588 x_R7_T1_A1 +1600.2119778062718 x_R7_T1_A2 +2000.2649722578396 x_R7_T1_B2 +2400.3179667094078 x_R7_T1_A3 +2800.3709611609756 x_R7_T1_B3 +3200.4239556125435 x_R7_T1_A4 +3600.4769500641114 x_R7_T1_B4 +4000.5299445156793 x_R7_T1_A5 +4400.5829389672472 x_R7_T1_B5 +4800.6359334188155 x_R7_T1_A6 +5200.6889278703838 x_R7_T1_B6 +5600.7419223219513 x_R7_T1_A7 +6000.7949167735196 x_R7_T1_B7 +6400.847911225087
+ x_R7_T1_A8 +6800.9009056766554 x_R7_T1_B8 +7200.9539001282228 x_R7_T1_A9 +7601.0068945797912 x_R7_T1_B9 +8001.0598890313586 x_R7_T1_A10 +8401.1128834829269 x_R7_T1_B10 
+st
+ once_R1: +1 x_R1_T1_A1 +1 x_R1_T1_B1 +1 x_R1_T1_A2 +1 x_R1_T1_B2 +1 x_R1_T1_A3 +1 x_R1_T1_B3 +1 x_R1_T1_A4 +1 x_R1_T1_B4 +1 x_R1_T1_A5 +1 x_R1_T1_B5 +1 x_R1_T1_A6 +1 x_R1_T1_B6 +1 x_R1_T1_A7 +1 x_R1_T1_B7 +1 x_R1_T1_A8 +1 x_R1_T1_B8 +1 x_R1_T1_A9 = +1
+ once_R2: +1 x_R2_T1_A2 +1 x_R2_T1_B2 +1 x_R2_T1_A3 +1 x_R2_T1_B3 +1 x_R2_T1_A4 +1 x_R2_T1_B4 +1 x_R2_T1_A5 +1 x_R2_T1_B5 +1 x_R2_T1_A6 +1 x_R2_T1_B6 +1 x_R2_T1_A7 +1 x_R2_T1_B7 +1 x_R2_T1_A8 +1 x_R2_T1_B8 +1 x_R2_T1_A9 = +1
+ once_R3: +1 x_R3_T1_A2 +1 x_R3_T1_B2 +1 x_R3_T1_A3 +1 x_R3_T1_B3 +1 x_R3_T1_A4 +1 x_R3_T1_B4 +1 x_R3_T1_A5 +1 x_R3_T1_B5 +1 x_R3_T1_A6 +1 x_R3_T1_B6 +1 x_R3_T1_A7 +1 x_R3_T1_B7 +1 x_R3_T1_A8 +1 x_R3_T1_B8 +1 x_R3_T1_A9 +1 x_R3_T1_B9 +1 x_R3_T1_A10 = +1
+ once_R4: +1 x_R4_T1_A2 +1 x_R4_T1_B2 +1 x_R4_T1_A3 +1 x_R4_T1_B3 +1 x_R4_T1_A4 +1 x_R4_T1_B4 +1 x_R4_T1_A5 +1 x_R4_T1_B5 +1 x_R4_T1_A6 +1 x_R4_T1_B6 +1 x_R4_T1_A7 +1 x_R4_T1_B7 +1 x_R4_T1_A8 +1 x_R4_T1_B8 +1 x_R4_T1_A9 = +1
+ once_R5: +1 x_R5_T1_A2 +1 x_R5_T1_B2 +1 x_R5_T1_A3 +1 x_R5_T1_B3 +1 x_R5_T1_A4 +1 x_R5_T1_B4 +1 x_R5_T1_A5 +1 x_R5_T1_B5 +1 x_R5_T1_A6 +1 x_R5_T1_B6 +1 x_R5_T1_A7 +1 x_R5_T1_B7 +1 x_R5_T1_A8 +1 x_R5_T1_B8 +1 x_R5_T1_A9 = +1
+ once_R6: +1 x_R6_T1_A2 +1 x_R6_T1_B2 +1 x_R6_T1_A3 +1 x_R6_T1_B3 +1 x_R6_T1_A4 +1 x_R6_T1_B4 +1 x_R6_T1_A5 +1 x_R6_T1_B5 +1 x_R6_T1_A6 +1 x_R6_T1_B6 +1 x_R6_T1_A7 +1 x_R6_T1_B7 +1 x_R6_T1_A8 +1 x_R6_T1_B8 +1 x_R6_T1_A9 = +1
+ once_R7: +1 x_R7_T1_A1 +1 x_R7_T1_A2 +1 x_R7_T1_B2 +1 x_R7_T1_A3 +1 x_R7_T1_B3 +1 x_R7_T1_A4 +1 x_R7_T1_B4 +1 x_R7_T1_A5 +1 x_R7_T1_B5 +1 x_R7_T1_A6 +1 x_R7_T1_B6 +1 x_R7_T1_A7 +1 x_R7_T1_B7 +1 x_R7_T1_A8 +1 x_R7_T1_B8 +1 x_R7_T1_A9 +1 x_R7_T1_B9 +1 x_R7_T1_A10 +1 x_R7_T1_B10 = +1
+ slot_T1_A1: +1 x_R1_T1_A1 +1 x_R7_T1_A1 <= +1
+ slot_T1_A2: +1 x_R1_T1_A2 +1 x_R2_T1_A2 +1 x_R3_T1_A2 +1 x_R4_T1_A2 +1 x_R5_T1_A2 +1 x_R6_T1_A2 +1 x_R7_T1_A2 <= +1
+ slot_T1_B2: +1 x_R1_T1_B2 +1 x_R2_T1_B2 +1 x_R3_T1_B2 +1 x_R4_T1_B2 +1 x_R5_T1_B2 +1 x_R6_T1_B2 +1 x_R7_T1_B2 <= +1
+ slot_T1_A3: +1 x_R1_T1_A3 +1 x_R2_T1_A3 +1 x_R3_T1_A3 +1 x_R4_T1_A3 +1 x_R5_T1_A3 +1 x_R6_T1_A3 +1 x_R7_T1_A3 <= +1
+ slot_T1_B3: +1 x_R1_T1_B3 +1 x_R2_T1_B3 +1 x_R3_T1_B3 +1 x_R4_T1_B3 +1 x_R5_T1_B3 +1 x_R6_T1_B3 +1 x_R7_T1_B3 <= +1
+ slot_T1_A4: +1 x_R1_T1_A4 +1 x_R2_T1_A4 +1 x_R3_T1_A4 +1 x_R4_T1_A4 +1 x_R5_T1_A4 +1 x_R6_T1_A4 +1 x_R7_T1_A4 <= +1
+ slot_T1_B4: +1 x_R1_T1_B4 +1 x_R2_T1_B4 +1 x_R3_T1_B4 +1 x_R4_T1_B4 +1 x_R5_T1_B4 +1 x_R6_T1_B4 +1 x_R7_T1_B4 <= +1
+ slot_T1_A5: +1 x_R1_T1_A5 +1 x_R2_T1_A5 +1 x_R3_T1_A5 +1 x_R4_T1_A5 +1 x_R5_T1_A5 +1 x_R6_T1_A5 +1 x_R7_T1_A5 <= +1
+ slot_T1_B5: +1 x_R1_T1_B5 +1 x_R2_T1_B5 +1 x_R3_T1_B5 +1 x_R4_T1_B5 +1 x_R5_T1_B5 +1 x_R6_T1_B5 +1 x_R7_T1_B5 <= +1
+ slot_T1_A6: +1 x_R1_T1_A6 +1 x_R2_T1_A6 +1 x_R3_T1_A6 +1 x_R4_T1_A6 +1 x_R5_T1_A6 +1 x_R6_T1_A6 +1 x_R7_T1_A6 <= +1
+ slot_T1_B6: +1 x_R1_T1_B6 +1 x_R2_T1_B6 +1 x_R3_T1_B6 +1 x_R4_T1_B6 +1 x_R5_T1_B6 +1 x_R6_T1_B6 +1 x_R7_T1_B6 <= +1
+ slot_T1_A7: +1 x_R1_T1_A7 +1 x_R2_T1_A7 +1 x_R3_T1_A7 +1 x_R4_T1_A7 +1 x_R5_T1_A7 +1 x_R6_T1_A7 +1 x_R7_T1_A7 <= +1
+ slot_T1_B7: +1 x_R1_T1_B7 +1 x_R2_T1_B7 +1 x_R3_T1_B7 +1 x_R4_T1_B7 +1 x_R5_T1_B7 +1 x_R6_T1_B7 +1 x_R7_T1_B7 <= +1
+ slot_T1_A8: +1 x_R1_T1_A8 +1 x_R2_T1_A8 +1 x_R3_T1_A8 +1 x_R4_T1_A8 +1 x_R5_T1_A8 +1 x_R6_T1_A8 +1 x_R7_T1_A8 <= +1
+ slot_T1_B8: +1 x_R1_T1_B8 +1 x_R2_T1_B8 +1 x_R3_T1_B8 +1 x_R4_T1_B8 +1 x_R5_T1_B8 +1 x_R6_T1_B8 +1 x_R7_T1_B8 <= +1
+ slot_T1_A9: +1 x_R1_T1_A9 +1 x_R2_T1_A9 +1 x_R3_T1_A9 +1 x_R4_T1_A9 +1 x_R5_T1_A9 +1 x_R6_T1_A9 +1 x_R7_T1_A9 <= +1
+ slot_T1_B9: +1 x_R3_T1_B9 +1 x_R7_T1_B9 <= +1
+ slot_T1_A10: +1 x_R3_T1_A10 +1 x_R7_T1_A10 <= +1
+ seq_R1_R3_t5: +1 x_R1_T1_B2 +1 x_R1_T1_A3 +1 x_R1_T1_B3 +1 x_R1_T1_A4 +1 x_R1_T1_B4 +1 x_R1_T1_A5 +1 x_R1_T1_B5 +1 x_R1_T1_A6 +1 x_R1_T1_B6 +1 x_R1_T1_A7 +1 x_R1_T1_B7 +1 x_R1_T1_A8 +1 x_R1_T1_B8 +1 x_R1_T1_A9 -1 x_R3_T1_B2 -1 x_R3_T1_A3 -1 x_R3_T1_B3 -1 x_R3_T1_A4 -1 x_R3_T1_B4 -1 x_R3_T1_A5 -1 x_R3_T1_B5 -1 x_R3_T1_A6 -1 x_R3_T1_B6 -1 x_R3_T1_A7 -1 x_R3_T1_B7 -1 x_R3_T1_A8 -1 x_R3_T1_B8 -1 x_R3_T1_A9 -1 x_R3_T1_B9 -1 x_R3_T1_A10 <= +0
+ seq_R1_R3_t6: +1 x_R1_T1_A3 +1 x_R1_T1_B3 +1 x_R1_T1_A4 +1 x_R1_T1_B4 +1 x_R1_T1_A5 +1 x_R1_T1_B5 +1 x_R1_T1_A6 +1 x_R1_T1_B6 +1 x_R1_T1_A7 +1 x_R1_T1_B7 +1 x_R1_T1_A8 +1 x_R1_T1_B8 +1 x_R1_T1_A9 -1 x_R3_T1_A3 -1 x_R3_T1_B3 -1 x_R3_T1_A4 -1 x_R3_T1_B4 -1 x_R3_T1_A5 -1 x_R3_T1_B5 -1 x_R3_T1_A6 -1 x_R3_T1_B6 -1 x_R3_T1_A7 -1 x_R3_T1_B7 -1 x_R3_T1_A8 -1 x_R3_T1_B8 -1 x_R3_T1_A9 -1 x_R3_T1_B9 -1 x_R3_T1_A10 <= +0
+ seq_R1_R3_t7: +1 x_R1_T1_B3 +1 x_R1_T1_A4 +1 x_R1_T1_B4 +1 x_R1_T1_A5 +1 x_R1_T1_B5 +1 x_R1_T1_A6 +1 x_R1_T1_B6 +1 x_R1_T1_A7 +1 x_R1_T1_B7 +1 x_R1_T1_A8 +1 x_R1_T1_B8 +1 x_R1_T1_A9 -1 x_R3_T1_B3 -1 x_R3_T1_A4 -1 x_R3_T1_B4 -1 x_R3_T1_A5 -1 x_R3_T1_B5 -1 x_R3_T1_A6 -1 x_R3_T1_B6 -1 x_R3_T1_A7 -1 x_R3_T1_B7 -1 x_R3_T1_A8 -1 x_R3_T1_B8 -1 x_R3_T1_A9 -1 x_R3_T1_B9 -1 x_R3_T1_A10 <= +0
+ seq_R1_R3_t8: +1 x_R1_T1_A4 +1 x_R1_T1_B4 +1 x_R1_T1_A5 +1 x_R1_T1_B5 +1 x_R1_T1_A6 +1 x_R1_T1_B6 +1 x_R1_T1_A7 +1 x_R1_T1_B7 +1 x_R1_T1_A8 +1 x_R1_T1_B8 +1 x_R1_T1_A9 -1 x_R3_T1_A4 -1 x_R3_T1_B4 -1 x_R3_T1_A5 -1 x_R3_T1_B5 -1 x_R3_T1_A6 -1 x_R3_T1_B6 -1 x_R3_T1_A7 -1 x_R3_T1_B7 -1 x_R3_T1_A8 -1 x_R3_T1_B8 -1 x_R3_T1_A9 -1 x_R3_T1_B9 -1 x_R3_T1_A10 <= +0
+ seq_R1_R3_t9: +1 x_R1_T1_B4 +1 x_R1_T1_A5 +1 x_R1_T1_B5 +1 x_R1_T1_A6 +1 x_R1_T1_B6 +1 x_R1_T1_A7 +1 x_R1_T1_B7 +1 x_R1_T1_A8 +1 x_R1_T1_B8 +1 x_R1_T1_A9 -1 x_R3_T1_B4 -1 x_R3_T1_A5 -1 x_R3_T1_B5 -1 x_R3_T1_A6 -1 x_R3_T1_B6 -1 x_R3_T1_A7 -1 x_R3_T1_B7 -1 x_R3_T1_A8 -1 x_R3_T1_B8 -1 x_R3_T1_A9 -1 x_R3_T1_B9 -1 x_R3_T1_A10 <= +0
+ seq_R1_R3_t10: +1 x_R1_T1_A5 +1 x_R1_T1_B5 +1 x_R1_T1_A6 +1 x_R1_T1_B6 +1 x_R1_T1_A7 +1 x_R1_T1_B7 +1 x_R1_T1_A8 +1 x_R1_T1_B8 +1 x_R1_T1_A9 -1 x_R3_T1_A5 -1 x_R3_T1_B5 -1 x_R3_T1_A6 -1 x_R3_T1_B6 -1 x_R3_T1_A7 -1 x_R3_T1_B7 -1 x_R3_T1_A8 -1 x_R3_T1_B8 -1 x_R3_T1_A9 -1 x_R3_T1_B9 -1 x_R3_T1_A10 <= +0
+ seq_R1_R3_t11: +1 x_R1_T1_B5 +1 x_R1_T1_A6 +1 x_R1_T1_B6 +1 x_R1_T1_A7 +1 x_R1_T1_B7 +1 x_R1_T1_A8 +1 x_R1_T1_B8 +1 x_R1_T1_A9 -1 x_R3_T1_B5 -1 x_R3_T1_A6 -1 x_R3_T1_B6 -1 x_R3_T1_A7 -1 x_R3_T1_B7 -1 x_R3_T1_A8 -1 x_R3_T1_B8 -1 x_R3_T1_A9 -1 x_R3_T1_B9 -1 x_R3_T1_A10 <= +0
+ seq_R1_R3_t12: +1 x_R1_T1_A6 +1 x_R1_T1_B6 +1 x_R1_T1_A7 +1 x_R1_T1_B7 +1 x_R1_T1_A8 +1 x_R1_T1_B8 +1 x_R1_T1_A9 -1 x_R3_T1_A6 -1 x_R3_T1_B6 -1 x_R3_T1_A7 -1 x_R3_T1_B7 -1 x_R3_T1_A8 -1 x_R3_T1_B8 -1 x_R3_T1_A9 -1 x_R3_T1_B9 -1 x_R3_T1_A10 <= +0
+ seq_R1_R3_t13: +1 x_R1_T1_B6 +1 x_R1_T1_A7 +1 x_R1_T1_B7 +1 x_R1_T1_A8 +1 x_R1_T1_B8 +1 x_R1_T1_A9 -1 x_R3_T1_B6 -1 x_R3_T1_A7 -1 x_R3_T1_B7 -1 x_R3_T1_A8 -1 x_R3_T1_B8 -1 x_R3_T1_A9 -1 x_R3_T1_B9 -1 x_R3_T1_A10 <= +0
+ seq_R1_R3_t14: +1 x_R1_T1_A7 +1 x_R1_T1_B7 +1 x_R1_T1_A8 +1 x_R1_T1_B8 +1 x_R1_T1_A9 -1 x_R3_T1_A7 -1 x_R3_T1_B7 -1 x_R3_T1_A8 -1 x_R3_T1_B8 -1 x_R3_T1_A9 -1 x_R3_T1_B9 -1 x_R3_T1_A10 <= +0
+ seq_R1_R3_t15: +1 x_R1_T1_B7 +1 x_R1_T1_A8 +1 x_R1_T1_B8 +1 x_R1_T1_A9 -1 x_R3_T1_B7 -1 x_R3_T1_A8 -1 x_R3_T1_B8 -1 x_R3_T1_A9 -1 x_R3_T1_B9 -1 x_R3_T1_A10 <= +0
+ seq_R1_R3_t16: +1 x_R1_T1_A8 +1 x_R1_T1_B8 +1 x_R1_T1_A9 -1 x_R3_T1_A8 -1 x_R3_T1_B8 -1 x_R3_T1_A9 -1 x_R3_T1_B9 -1 x_R3_T1_A10 <= +0
+ seq_R1_R3_t17: +1 x_R1_T1_B8 +1 x_R1_T1_A9 -1 x_R3_T1_B8 -1 x_R3_T1_A9 -1 x_R3_T1_B9 -1 x_R3_T1_A10 <= +0
+ seq_R1_R3_t18: +1 x_R1_T1_A9 -1 x_R3_T1_A9 -1 x_R3_T1_B9 -1 x_R3_T1_A10 <= +0
+ seq_R2_R6_t5: +1 x_R2_T1_B2 +1 x_R2_T1_A3 +1 x_R2_T1_B3 +1 x_R2_T1_A4 +1 x_R2_T1_B4 +1 x_R2_T1_A5 +1 x_R2_T1_B5 +1 x_R2_T1_A6 +1 x_R2_T1_B6 +1 x_R2_T1_A7 +1 x_R2_T1_B7 +1 x_R2_T1_A8 +1 x_R2_T1_B8 +1 x_R2_T1_A9 -1 x_R6_T1_B2 -1 x_R6_T1_A3 -1 x_R6_T1_B3 -1 x_R6_T1_A4 -1 x_R6_T1_B4 -1 x_R6_T1_A5 -1 x_R6_T1_B5 -1 x_R6_T1_A6 -1 x_R6_T1_B6 -1 x_R6_T1_A7 -1 x_R6_T1_B7 -1 x_R6_T1_A8 -1 x_R6_T1_B8 -1 x_R6_T1_A9 <= +0
+ seq_R2_R6_t6: +1 x_R2_T1_A3 +1 x_R2_T1_B3 +1 x_R2_T1_A4 +1 x_R2_T1_B4 +1 x_R2_T1_A5 +1 x_R2_T1_B5 +1 x_R2_T1_A6 +1 x_R2_T1_B6 +1 x_R2_T1_A7 +1 x_R2_T1_B7 +1 x_R2_T1_A8 +1 x_R2_T1_B8 +1 x_R2_T1_A9 -1 x_R6_T1_A3 -1 x_R6_T1_B3 -1 x_R6_T1_A4 -1 x_R6_T1_B4 -1 x_R6_T1_A5 -1 x_R6_T1_B5 -1 x_R6_T1_A6 -1 x_R6_T1_B6 -1 x_R6_T1_A7 -1 x_R6_T1_B7 -1 x_R6_T1_A8 -1 x_R6_T1_B8 -1 x_R6_T1_A9 <= +0
+ seq_R2_R6_t7: +1 x_R2_T1_B3 +1 x_R2_T1_A4 +1 x_R2_T1_B4 +1 x_R2_T1_A5 +1 x_R2_T1_B5 +1 x_R2_T1_A6 +1 x_R2_T1_B6 +1 x_R2_T1_A7 +1 x_R2_T1_B7 +1 x_R2_T1_A8 +1 x_R2_T1_B8 +1 x_R2_T1_A9 -1 x_R6_T1_B3 -1 x_R6_T1_A4 -1 x_R6_T1_B4 -1 x_R6_T1_A5 -1 x_R6_T1_B5 -1 x_R6_T1_A6 -1 x_R6_T1_B6 -1 x_R6_T1_A7 -1 x_R6_T1_B7 -1 x_R6_T1_A8 -1 x_R6_T1_B8 -1 x_R6_T1_A9 <= +0
+ seq_R2_R6_t8: +1 x_R2_T1_A4 +1 x_R2_T1_B4 +1 x_R2_T1_A5 +1 x_R2_T1_B5 +1 x_R2_T1_A6 +1 x_R2_T1_B6 +1 x_R2_T1_A7 +1 x_R2_T1_B7 +1 x_R2_T1_A8 +1 x_R2_T1_B8 +1 x_R2_T1_A9 -1 x_R6_T1_A4 -1 x_R6_T1_B4 -1 x_R6_T1_A5 -1 x_R6_T1_B5 -1 x_R6_T1_A6 -1 x_R6_T1_B6 -1 x_R6_T1_A7 -1 x_R6_T1_B7 -1 x_R6_T1_A8 -1 x_R6_T1_B8 -1 x_R6_T1_A9 <= +0
+ seq_R2_R6_t9: +1 x_R2_T1_B4 +1 x_R2_T1_A5 +1 x_R2_T1_B5 +1 x_R2_T1_A6 +1 x_R2_T1_B6 +1 x_R2_T1_A7 +1 x_R2_T1_B7 +1 x_R2_T1_A8 +1 x_R2_T1_B8 +1 x_R2_T1_A9 -1 x_R6_T1_B4 -1 x_R6_T1_A5 -1 x_R6_T1_B5 -1 x_R6_T1_A6 -1 x_R6_T1_B6 -1 x_R6_T1_A7 -1 x_R6_T1_B7 -1 x_R6_T1_A8 -1 x_R6_T1_B8 -1 x_R6_T1_A9 <= +0
+ seq_R2_R6_t10: +1 x_R2_T1_A5 +1 x_R2_T1_B5 +1 x_R2_T1_A6 +1 x_R2_T1_B6 +1 x_R2_T1_A7 +1 x_R2_T1_B7 +1 x_R2_T1_A8 +1 x_R2_T1_B8 +1 x_R2_T1_A9 -1 x_R6_T1_A5 -1 x_R6_T1_B5 -1 x_R6_T1_A6 -1 x_R6_T1_B6 -1 x_R6_T1_A7 -1 x_R6_T1_B7 -1 x_R6_T1_A8 -1 x_R6_T1_B8 -1 x_R6_T1_A9 <= +0
+ seq_R2_R6_t11: +1 x_R2_T1_B5 +1 x_R2_T1_A6 +1 x_R2_T1_B6 +1 x_R2_T1_A7 +1 x_R2_T1_B7 +1 x_R2_T1_A8 +1 x_R2_T1_B8 +1 x_R2_T1_A9 -1 x_R6_T1_B5 -1 x_R6_T1_A6 -1 x_R6_T1_B6 -1 x_R6_T1_A7 -1 x_R6_T1_B7 -1 x_R6_T1_A8 -1 x_R6_T1_B8 -1 x_R6_T1_A9 <= +0
+ seq_R2_R6_t12: +1 x_R2_T1_A6 +1 x_R2_T1_B6 +1 x_R2_T1_A7 +1 x_R2_T1_B7 +1 x_R2_T1_A8 +1 x_R2_T1_B8 +1 x_R2_T1_A9 -1 x_R6_T1_A6 -1 x_R6_T1_B6 -1 x_R6_T1_A7 -1 x_R6_T1_B7 -1 x_R6_T1_A8 -1 x_R6_T1_B8 -1 x_R6_T1_A9 <= +0
+ seq_R2_R6_t13: +1 x_R2_T1_B6 +1 x_R2_T1_A7 +1 x_R2_T1_B7 +1 x_R2_T1_A8 +1 x_R2_T1_B8 +1 x_R2_T1_A9 -1 x_R6_T1_B6 -1 x_R6_T1_A7 -1 x_R6_T1_B7 -1 x_R6_T1_A8 -1 x_R6_T1_B8 -1 x_R6_T1_A9 <= +0
+ seq_R2_R6_t14: +1 x_R2_T1_A7 +1 x_R2_T1_B7 +1 x_R2_T1_A8 +1 x_R2_T1_B8 +1 x_R2_T1_A9 -1 x_R6_T1_A7 -1 x_R6_T1_B7 -1 x_R6_T1_A8 -1 x_R6_T1_B8 -1 x_R6_T1_A9 <= +0
+ seq_R2_R6_t15: +1 x_R2_T1_B7 +1 x_R2_T1_A8 +1 x_R2_T1_B8 +1 x_R2_T1_A9 -1 x_R6_T1_B7 -1 x_R6_T1_A8 -1 x_R6_T1_B8 -1 x_R6_T1_A9 <= +0
+ seq_R2_R6_t16: +1 x_R2_T1_A8 +1 x_R2_T1_B8 +1 x_R2_T1_A9 -1 x_R6_T1_A8 -1 x_R6_T1_B8 -1 x_R6_T1_A9 <= +0
+ seq_R2_R6_t17: +1 x_R2_T1_B8 +1 x_R2_T1_A9 -1 x_R6_T1_B8 -1 x_R6_T1_A9 <= +0
+ seq_R2_R6_t18: +1 x_R2_T1_A9 -1 x_R6_T1_A9 <= +0
+ seq_R3_R7_t4: +1 x_R3_T1_A2 +1 x_R3_T1_B2 +1 x_R3_T1_A3 +1 x_R3_T1_B3 +1 x_R3_T1_A4 +1 x_R3_T1_B4 +1 x_R3_T1_A5 +1 x_R3_T1_B5 +1 x_R3_T1_A6 +1 x_R3_T1_B6 +1 x_R3_T1_A7 +1 x_R3_T1_B7 +1 x_R3_T1_A8 +1 x_R3_T1_B8 +1 x_R3_T1_A9 +1 x_R3_T1_B9 +1 x_R3_T1_A10 -1 x_R7_T1_A2 -1 x_R7_T1_B2 -1 x_R7_T1_A3 -1 x_R7_T1_B3 -1 x_R7_T1_A4 -1 x_R7_T1_B4 -1 x_R7_T1_A5 -1 x_R7_T1_B5 -1 x_R7_T1_A6 -1 x_R7_T1_B6 -1 x_R7_T1_A7 -1 x_R7_T1_B7 -1 x_R7_T1_A8 -1 x_R7_T1_B8 -1 x_R7_T1_A9 -1 x_R7_T1_B9 -1 x_R7_T1_A10 -1 x_R7_T1_B10 <= +0
+ seq_R3_R7_t5: +1 x_R3_T1_B2 +1 x_R3_T1_A3 +1 x_R3_T1_B3 +1 x_R3_T1_A4 +1 x_R3_T1_B4 +1 x_R3_T1_A5 +1 x_R3_T1_B5 +1 x_R3_T1_A6 +1 x_R3_T1_B6 +1 x_R3_T1_A7 +1 x_R3_T1_B7 +1 x_R3_T1_A8 +1 x_R3_T1_B8 +1 x_R3_T1_A9 +1 x_R3_T1_B9 +1 x_R3_T1_A10 -1 x_R7_T1_B2 -1 x_R7_T1_A3 -1 x_R7_T1_B3 -1 x_R7_T1_A4 -1 x_R7_T1_B4 -1 x_R7_T1_A5 -1 x_R7_T1_B5 -1 x_R7_T1_A6 -1 x_R7_T1_B6 -1 x_R7_T1_A7 -1 x_R7_T1_B7 -1 x_R7_T1_A8 -1 x_R7_T1_B8 -1 x_R7_T1_A9 -1 x_R7_T1_B9 -1 x_R7_T1_A10 -1 x_R7_T1_B10 <= +0
+ seq_R3_R7_t6: +1 x_R3_T1_A3 +1 x_R3_T1_B3 +1 x_R3_T1_A4 +1 x_R3_T1_B4 +1 x_R3_T1_A5 +1 x_R3_T1_B5 +1 x_R3_T1_A6 +1 x_R3_T1_B6 +1 x_R3_T1_A7 +1 x_R3_T1_B7 +1 x_R3_T1_A8 +1 x_R3_T1_B8 +1 x_R3_T1_A9 +1 x_R3_T1_B9 +1 x_R3_T1_A10 -1 x_R7_T1_A3 -1 x_R7_T1_B3 -1 x_R7_T1_A4 -1 x_R7_T1_B4 -1 x_R7_T1_A5 -1 x_R7_T1_B5 -1 x_R7_T1_A6 -1 x_R7_T1_B6 -1 x_R7_T1_A7 -1 x_R7_T1_B7 -1 x_R7_T1_A8 -1 x_R7_T1_B8 -1 x_R7_T1_A9 -1 x_R7_T1_B9 -1 x_R7_T1_A10 -1 x_R7_T1_B10 <= +0
+ seq_R3_R7_t7: +1 x_R3_T1_B3 +1 x_R3_T1_A4 +1 x_R3_T1_B4 +1 x_R3_T1_A5 +1 x_R3_T1_B5 +1 x_R3_T1_A6 +1 x_R3_T1_B6 +1 x_R3_T1_A7 +1 x_R3_T1_B7 +1 x_R3_T1_A8 +1 x_R3_T1_B8 +1 x_R3_T1_A9 +1 x_R3_T1_B9 +1 x_R3_T1_A10 -1 x_R7_T1_B3 -1 x_R7_T1_A4 -1 x_R7_T1_B4 -1 x_R7_T1_A5 -1 x_R7_T1_B5 -1 x_R7_T1_A6 -1 x_R7_T1_B6 -1 x_R7_T1_A7 -1 x_R7_T1_B7 -1 x_R7_T1_A8 -1 x_R7_T1_B8 -1 x_R7_T1_A9 -1 x_R7_T1_B9 -1 x_R7_T1_A10 -1 x_R7_T1_B10 <= +0
+ seq_R3_R7_t8: +1 x_R3_T1_A4 +1 x_R3_T1_B4 +1 x_R3_T1_A5 +1 x_R3_T1_B5 +1 x_R3_T1_A6 +1 x_R3_T1_B6 +1 x_R3_T1_A7 +1 x_R3_T1_B7 +1 x_R3_T1_A8 +1 x_R3_T1_B8 +1 x_R3_T1_A9 +1 x_R3_T1_B9 +1 x_R3_T1_A10 -1 x_R7_T1_A4 -1 x_R7_T1_B4 -1 x_R7_T1_A5 -1 x_R7_T1_B5 -1 x_R7_T1_A6 -1 x_R7_T1_B6 -1 x_R7_T1_A7 -1 x_R7_T1_B7 -1 x_R7_T1_A8 -1 x_R7_T1_B8 -1 x_R7_T1_A9 -1 x_R7_T1_B9 -1 x_R7_T1_A10 -1 x_R7_T1_B10 <= +0
+ seq_R3_R7_t9: +1 x_R3_T1_B4 +1 x_R3_T1_A5 +1 x_R3_T1_B5 +1 x_R3_T1_A6 +1 x_R3_T1_B6 +1 x_R3_T1_A7 +1 x_R3_T1_B7 +1 x_R3_T1_A8 +1 x_R3_T1_B8 +1 x_R3_T1_A9 +1 x_R3_T1_B9 +1 x_R3_T1_A10 -1 x_R7_T1_B4 -1 x_R7_T1_A5 -1 x_R7_T1_B5 -1 x_R7_T1_A6 -1 x_R7_T1_B6 -1 x_R7_T1_A7 -1 x_R7_T1_B7 -1 x_R7_T1_A8 -1 x_R7_T1_B8 -1 x_R7_T1_A9 -1 x_R7_T1_B9 -1 x_R7_T1_A10 -1 x_R7_T1_B10 <= +0
+ seq_R3_R7_t10: +1 x_R3_T1_A5 +1 x_R3_T1_B5 +1 x_R3_T1_A6 +1 x_R3_T1_B6 +1 x_R3_T1_A7 +1 x_R3_T1_B7 +1 x_R3_T1_A8 +1 x_R3_T1_B8 +1 x_R3_T1_A9 +1 x_R3_T1_B9 +1 x_R3_T1_A10 -1 x_R7_T1_A5 -1 x_R7_T1_B5 -1 x_R7_T1_A6 -1 x_R7_T1_B6 -1 x_R7_T1_A7 -1 x_R7_T1_B7 -1 x_R7_T1_A8 -1 x_R7_T1_B8 -1 x_R7_T1_A9 -1 x_R7_T1_B9 -1 x_R7_T1_A10 -1 x_R7_T1_B10 <= +0
+ seq_R3_R7_t11: +1 x_R3_T1_B5 +1 x_R3_T1_A6 +1 x_R3_T1_B6 +1 x_R3_T1_A7 +1 x_R3_T1_B7 +1 x_R3_T1_A8 +1 x_R3_T1_B8 +1 x_R3_T1_A9 +1 x_R3_T1_B9 +1 x_R3_T1_A10 -1 x_R7_T1_B5 -1 x_R7_T1_A6 -1 x_R7_T1_B6 -1 x_R7_T1_A7 -1 x_R7_T1_B7 -1 x_R7_T1_A8 -1 x_R7_T1_B8 -1 x_R7_T1_A9 -1 x_R7_T1_B9 -1 x_R7_T1_A10 -1 x_R7_T1_B10 <= +0
+ seq_R3_R7_t12: +1 x_R3_T1_A6 +1 x_R3_T1_B6 +1 x_R3_T1_A7 +1 x_R3_T1_B7 +1 x_R3_T1_A8 +1 x_R3_T1_B8 +1 x_R3_T1_A9 +1 x_R3_T1_B9 +1 x_R3_T1_A10 -1 x_R7_T1_A6 -1 x_R7_T1_B6 -1 x_R7_T1_A7 -1 x_R7_T1_B7 -1 x_R7_T1_A8 -1 x_R7_T1_B8 -1 x_R7_T1_A9 -1 x_R7_T1_B9 -1 x_R7_T1_A10 -1 x_R7_T1_B10 <= +0
+ seq_R3_R7_t13: +1 x_R3_T1_B6 +1 x_R3_T1_A7 +1 x_R3_T1_B7 +1 x_R3_T1_A8 +1 x_R3_T1_B8 +1 x_R3_T1_A9 +1 x_R3_T1_B9 +1 x_R3_T1_A10 -1 x_R7_T1_B6 -1 x_R7_T1_A7 -1 x_R7_T1_B7 -1 x_R7_T1_A8 -1 x_R7_T1_B8 -1 x_R7_T1_A9 -1 x_R7_T1_B9 -1 x_R7_T1_A10 -1 x_R7_T1_B10 <= +0
+ seq_R3_R7_t14: +1 x_R3_T1_A7 +1 x_R3_T1_B7 +1 x_R3_T1_A8 +1 x_R3_T1_B8 +1 x_R3_T1_A9 +1 x_R3_T1_B9 +1 x_R3_T1_A10 -1 x_R7_T1_A7 -1 x_R7_T1_B7 -1 x_R7_T1_A8 -1 x_R7_T1_B8 -1 x_R7_T1_A9 -1 x_R7_T1_B9 -1 x_R7_T1_A10 -1 x_R7_T1_B10 <= +0
+ seq_R3_R7_t15: +1 x_R3_T1_B7 +1 x_R3_T1_A8 +1 x_R3_T1_B8 +1 x_R3_T1_A9 +1 x_R3_T1_B9 +1 x_R3_T1_A10 -1 x_R7_T1_B7 -1 x_R7_T1_A8 -1 x_R7_T1_B8 -1 x_R7_T1_A9 -1 x_R7_T1_B9 -1 x_R7_T1_A10 -1 x_R7_T1_B10 <= +0
+ seq_R3_R7_t16: +1 x_R3_T1_A8 +1 x_R3_T1_B8 +1 x_R3_T1_A9 +1 x_R3_T1_B9 +1 x_R3_T1_A10 -1 x_R7_T1_A8 -1 x_R7_T1_B8 -1 x_R7_T1_A9 -1 x_R7_T1_B9 -1 x_R7_T1_A10 -1 x_R7_T1_B10 <= +0
+ seq_R3_R7_t17: +1 x_R3_T1_B8 +1 x_R3_T1_A9 +1 x_R3_T1_B9 +1 x_R3_T1_A10 -1 x_R7_T1_B8 -1 x_R7_T1_A9 -1 x_R7_T1_B9 -1 x_R7_T1_A10 -1 x_R7_T1_B10 <= +0
+ seq_R3_R7_t18: +1 x_R3_T1_A9 +1 x_R3_T1_B9 +1 x_R3_T1_A10 -1 x_R7_T1_A9 -1 x_R7_T1_B9 -1 x_R7_T1_A10 -1 x_R7_T1_B10 <= +0
+ seq_R3_R7_t19: +1 x_R3_T1_B9 +1 x_R3_T1_A10 -1 x_R7_T1_B9 -1 x_R7_T1_A10 -1 x_R7_T1_B10 <= +0
+ seq_R3_R7_t20: +1 x_R3_T1_A10 -1 x_R7_T1_A10 -1 x_R7_T1_B10 <= +0
+ seq_R4_R1_t4: -1 x_R1_T1_A2 -1 x_R1_T1_B2 -1 x_R1_T1_A3 -1 x_R1_T1_B3 -1 x_R1_T1_A4 -1 x_R1_T1_B4 -1 x_R1_T1_A5 -1 x_R1_T1_B5 -1 x_R1_T1_A6 -1 x_R1_T1_B6 -1 x_R1_T1_A7 -1 x_R1_T1_B7 -1 x_R1_T1_A8 -1 x_R1_T1_B8 -1 x_R1_T1_A9 +1 x_R4_T1_A2 +1 x_R4_T1_B2 +1 x_R4_T1_A3 +1 x_R4_T1_B3 +1 x_R4_T1_A4 +1 x_R4_T1_B4 +1 x_R4_T1_A5 +1 x_R4_T1_B5 +1 x_R4_T1_A6 +1 x_R4_T1_B6 +1 x_R4_T1_A7 +1 x_R4_T1_B7 +1 x_R4_T1_A8 +1 x_R4_T1_B8 +1 x_R4_T1_A9 <= +0
+ seq_R4_R1_t5: -1 x_R1_T1_B2 -1 x_R1_T1_A3 -1 x_R1_T1_B3 -1 x_R1_T1_A4 -1 x_R1_T1_B4 -1 x_R1_T1_A5 -1 x_R1_T1_B5 -1 x_R1_T1_A6 -1 x_R1_T1_B6 -1 x_R1_T1_A7 -1 x_R1_T1_B7 -1 x_R1_T1_A8 -1 x_R1_T1_B8 -1 x_R1_T1_A9 +1 x_R4_T1_B2 +1 x_R4_T1_A3 +1 x_R4_T1_B3 +1 x_R4_T1_A4 +1 x_R4_T1_B4 +1 x_R4_T1_A5 +1 x_R4_T1_B5 +1 x_R4_T1_A6 +1 x_R4_T1_B6 +1 x_R4_T1_A7 +1 x_R4_T1_B7 +1 x_R4_T1_A8 +1 x_R4_T1_B8 +1 x_R4_T1_A9 <= +0
+ seq_R4_R1_t6: -1 x_R1_T1_A3 -1 x_R1_T1_B3 -1 x_R1_T1_A4 -1 x_R1_T1_B4 -1 x_R1_T1_A5 -1 x_R1_T1_B5 -1 x_R1_T1_A6 -1 x_R1_T1_B6 -1 x_R1_T1_A7 -1 x_R1_T1_B7 -1 x_R1_T1_A8 -1 x_R1_T1_B8 -1 x_R1_T1_A9 +1 x_R4_T1_A3 +1 x_R4_T1_B3 +1 x_R4_T1_A4 +1 x_R4_T1_B4 +1 x_R4_T1_A5 +1 x_R4_T1_B5 +1 x_R4_T1_A6 +1 x_R4_T1_B6 +1 x_R4_T1_A7 +1 x_R4_T1_B7 +1 x_R4_T1_A8 +1 x_R4_T1_B8 +1 x_R4_T1_A9 <= +0
+ seq_R4_R1_t7: -1 x_R1_T1_B3 -1 x_R1_T1_A4 -1 x_R1_T1_B4 -1 x_R1_T1_A5 -1 x_R1_T1_B5 -1 x_R1_T1_A6 -1 x_R1_T1_B6 -1 x_R1_T1_A7 -1 x_R1_T1_B7 -1 x_R1_T1_A8 -1 x_R1_T1_B8 -1 x_R1_T1_A9 +1 x_R4_T1_B3 +1 x_R4_T1_A4 +1 x_R4_T1_B4 +1 x_R4_T1_A5 +1 x_R4_T1_B5 +1 x_R4_T1_A6 +1 x_R4_T1_B6 +1 x_R4_T1_A7 +1 x_R4_T1_B7 +1 x_R4_T1_A8 +1 x_R4_T1_B8 +1 x_R4_T1_A9 <= +0
+ seq_R4_R1_t8: -1 x_R1_T1_A4 -1 x_R1_T1_B4 -1 x_R1_T1_A5 -1 x_R1_T1_B5 -1 x_R1_T1_A6 -1 x_R1_T1_B6 -1 x_R1_T1_A7 -1 x_R1_T1_B7 -1 x_R1_T1_A8 -1 x_R1_T1_B8 -1 x_R1_T1_A9 +1 x_R4_T1_A4 +1 x_R4_T1_B4 +1 x_R4_T1_A5 +1 x_R4_T1_B5 +1 x_R4_T1_A6 +1 x_R4_T1_B6 +1 x_R4_T1_A7 +1 x_R4_T1_B7 +1 x_R4_T1_A8 +1 x_R4_T1_B8 +1 x_R4_T1_A9 <= +0
+ seq_R4_R1_t9: -1 x_R1_T1_B4 -1 x_R1_T1_A5 -1 x_R1_T1_B5 -1 x_R1_T1_A6 -1 x_R1_T1_B6 -1 x_R1_T1_A7 -1 x_R1_T1_B7 -1 x_R1_T1_A8 -1 x_R1_T1_B8 -1 x_R1_T1_A9 +1 x_R4_T1_B4 +1 x_R4_T1_A5 +1 x_R4_T1_B5 +1 x_R4_T1_A6 +1 x_R4_T1_B6 +1 x_R4_T1_A7 +1 x_R4_T1_B7 +1 x_R4_T1_A8 +1 x_R4_T1_B8 +1 x_R4_T1_A9 <= +0
+ seq_R4_R1_t10: -1 x_R1_T1_A5 -1 x_R1_T1_B5 -1 x_R1_T1_A6 -1 x_R1_T1_B6 -1 x_R1_T1_A7 -1 x_R1_T1_B7 -1 x_R1_T1_A8 -1 x_R1_T1_B8 -1 x_R1_T1_A9 +1 x_R4_T1_A5 +1 x_R4_T1_B5 +1 x_R4_T1_A6 +1 x_R4_T1_B6 +1 x_R4_T1_A7 +1 x_R4_T1_B7 +1 x_R4_T1_A8 +1 x_R4_T1_B8 +1 x_R4_T1_A9 <= +0
+ seq_R4_R1_t11: -1 x_R1_T1_B5 -1 x_R1_T1_A6 -1 x_R1_T1_B6 -1 x_R1_T1_A7 -1 x_R1_T1_B7 -1 x_R1_T1_A8 -1 x_R1_T1_B8 -1 x_R1_T1_A9 +1 x_R4_T1_B5 +1 x_R4_T1_A6 +1 x_R4_T1_B6 +1 x_R4_T1_A7 +1 x_R4_T1_B7 +1 x_R4_T1_A8 +1 x_R4_T1_B8 +1 x_R4_T1_A9 <= +0
+ seq_R4_R1_t12: -1 x_R1_T1_A6 -1 x_R1_T1_B6 -1 x_R1_T1_A7 -1 x_R1_T1_B7 -1 x_R1_T1_A8 -1 x_R1_T1_B8 -1 x_R1_T1_A9 +1 x_R4_T1_A6 +1 x_R4_T1_B6 +1 x_R4_T1_A7 +1 x_R4_T1_B7 +1 x_R4_T1_A8 +1 x_R4_T1_B8 +1 x_R4_T1_A9 <= +0
+ seq_R4_R1_t13: -1 x_R1_T1_B6 -1 x_R1_T1_A7 -1 x_R1_T1_B7 -1 x_R1_T1_A8 -1 x_R1_T1_B8 -1 x_R1_T1_A9 +1 x_R4_T1_B6 +1 x_R4_T1_A7 +1 x_R4_T1_B7 +1 x_R4_T1_A8 +1 x_R4_T1_B8 +1 x_R4_T1_A9 <= +0
+ seq_R4_R1_t14: -1 x_R1_T1_A7 -1 x_R1_T1_B7 -1 x_R1_T1_A8 -1 x_R1_T1_B8 -1 x_R1_T1_A9 +1 x_R4_T1_A7 +1 x_R4_T1_B7 +1 x_R4_T1_A8 +1 x_R4_T1_B8 +1 x_R4_T1_A9 <= +0
+ seq_R4_R1_t15: -1 x_R1_T1_B7 -1 x_R1_T1_A8 -1 x_R1_T1_B8 -1 x_R1_T1_A9 +1 x_R4_T1_B7 +1 x_R4_T1_A8 +1 x_R4_T1_B8 +1 x_R4_T1_A9 <= +0
+ seq_R4_R1_t16: -1 x_R1_T1_A8 -1 x_R1_T1_B8 -1 x_R1_T1_A9 +1 x_R4_T1_A8 +1 x_R4_T1_B8 +1 x_R4_T1_A9 <= +0
+ seq_R4_R1_t17: -1 x_R1_T1_B8 -1 x_R1_T1_A9 +1 x_R4_T1_B8 +1 x_R4_T1_A9 <= +0
+ seq_R4_R1_t18: -1 x_R1_T1_A9 +1 x_R4_T1_A9 <= +0
+ seq_R5_R2_t5: -1 x_R2_T1_B2 -1 x_R2_T1_A3 -1 x_R2_T1_B3 -1 x_R2_T1_A4 -1 x_R2_T1_B4 -1 x_R2_T1_A5 -1 x_R2_T1_B5 -1 x_R2_T1_A6 -1 x_R2_T1_B6 -1 x_R2_T1_A7 -1 x_R2_T1_B7 -1 x_R2_T1_A8 -1 x_R2_T1_B8 -1 x_R2_T1_A9 +1 x_R5_T1_B2 +1 x_R5_T1_A3 +1 x_R5_T1_B3 +1 x_R5_T1_A4 +1 x_R5_T1_B4 +1 x_R5_T1_A5 +1 x_R5_T1_B5 +1 x_R5_T1_A6 +1 x_R5_T1_B6 +1 x_R5_T1_A7 +1 x_R5_T1_B7 +1 x_R5_T1_A8 +1 x_R5_T1_B8 +1 x_R5_T1_A9 <= +0
+ seq_R5_R2_t6: -1 x_R2_T1_A3 -1 x_R2_T1_B3 -1 x_R2_T1_A4 -1 x_R2_T1_B4 -1 x_R2_T1_A5 -1 x_R2_T1_B5 -1 x_R2_T1_A6 -1 x_R2_T1_B6 -1 x_R2_T1_A7 -1 x_R2_T1_B7 -1 x_R2_T1_A8 -1 x_R2_T1_B8 -1 x_R2_T1_A9 +1 x_R5_T1_A3 +1 x_R5_T1_B3 +1 x_R5_T1_A4 +1 x_R5_T1_B4 +1 x_R5_T1_A5 +1 x_R5_T1_B5 +1 x_R5_T1_A6 +1 x_R5_T1_B6 +1 x_R5_T1_A7 +1 x_R5_T1_B7 +1 x_R5_T1_A8 +1 x_R5_T1_B8 +1 x_R5_T1_A9 <= +0
+ seq_R5_R2_t7: -1 x_R2_T1_B3 -1 x_R2_T1_A4 -1 x_R2_T1_B4 -1 x_R2_T1_A5 -1 x_R2_T1_B5 -1 x_R2_T1_A6 -1 x_R2_T1_B6 -1 x_R2_T1_A7 -1 x_R2_T1_B7 -1 x_R2_T1_A8 -1 x_R2_T1_B8 -1 x_R2_T1_A9 +1 x_R5_T1_B3 +1 x_R5_T1_A4 +1 x_R5_T1_B4 +1 x_R5_T1_A5 +1 x_R5_T1_B5 +1 x_R5_T1_A6 +1 x_R5_T1_B6 +1 x_R5_T1_A7 +1 x_R5_T1_B7 +1 x_R5_T1_A8 +1 x_R5_T1_B8 +1 x_R5_T1_A9 <= +0
+ seq_R5_R2_t8: -1 x_R2_T1_A4 -1 x_R2_T1_B4 -1 x_R2_T1_A5 -1 x_R2_T1_B5 -1 x_R2_T1_A6 -1 x_R2_T1_B6 -1 x_R2_T1_A7 -1 x_R2_T1_B7 -1 x_R2_T1_A8 -1 x_R2_T1_B8 -1 x_R2_T1_A9 +1 x_R5_T1_A4 +1 x_R5_T1_B4 +1 x_R5_T1_A5 +1 x_R5_T1_B5 +1 x_R5_T1_A6 +1 x_R5_T1_B6 +1 x_R5_T1_A7 +1 x_R5_T1_B7 +1 x_R5_T1_A8 +1 x_R5_T1_B8 +1 x_R5_T1_A9 <= +0
+ seq_R5_R2_t9: -1 x_R2_T1_B4 -1 x_R2_T1_A5 -1 x_R2_T1_B5 -1 x_R2_T1_A6 -1 x_R2_T1_B6 -1 x_R2_T1_A7 -1 x_R2_T1_B7 -1 x_R2_T1_A8 -1 x_R2_T1_B8 -1 x_R2_T1_A9 +1 x_R5_T1_B4 +1 x_R5_T1_A5 +1 x_R5_T1_B5 +1 x_R5_T1_A6 +1 x_R5_T1_B6 +1 x_R5_T1_A7 +1 x_R5_T1_B7 +1 x_R5_T1_A8 +1 x_R5_T1_B8 +1 x_R5_T1_A9 <= +0
+ seq_R5_R2_t10: -1 x_R2_T1_A5 -1 x_R2_T1_B5 -1 x_R2_T1_A6 -1 x_R2_T1_B6 -1 x_R2_T1_A7 -1 x_R2_T1_B7 -1 x_R2_T1_A8 -1 x_R2_T1_B8 -1 x_R2_T1_A9 +1 x_R5_T1_A5 +1 x_R5_T1_B5 +1 x_R5_T1_A6 +1 x_R5_T1_B6 +1 x_R5_T1_A7 +1 x_R5_T1_B7 +1 x_R5_T1_A8 +1 x_R5_T1_B8 +1 x_R5_T1_A9 <= +0
+ seq_R5_R2_t11: -1 x_R2_T1_B5 -1 x_R2_T1_A6 -1 x_R2_T1_B6 -1 x_R2_T1_A7 -1 x_R2_T1_B7 -1 x_R2_T1_A8 -1 x_R2_T1_B8 -1 x_R2_T1_A9 +1 x_R5_T1_B5 +1 x_R5_T1_A6 +1 x_R5_T1_B6 +1 x_R5_T1_A7 +1 x_R5_T1_B7 +1 x_R5_T1_A8 +1 x_R5_T1_B8 +1 x_R5_T1_A9 <= +0
+ seq_R5_R2_t12: -1 x_R2_T1_A6 -1 x_R2_T1_B6 -1 x_R2_T1_A7 -1 x_R2_T1_B7 -1 x_R2_T1_A8 -1 x_R2_T1_B8 -1 x_R2_T1_A9 +1 x_R5_T1_A6 +1 x_R5_T1_B6 +1 x_R5_T1_A7 +1 x_R5_T1_B7 +1 x_R5_T1_A8 +1 x_R5_T1_B8 +1 x_R5_T1_A9 <= +0
+ seq_R5_R2_t13: -1 x_R2_T1_B6 -1 x_R2_T1_A7 -1 x_R2_T1_B7 -1 x_R2_T1_A8 -1 x_R2_T1_B8 -1 x_R2_T1_A9 +1 x_R5_T1_B6 +1 x_R5_T1_A7 +1 x_R5_T1_B7 +1 x_R5_T1_A8 +1 x_R5_T1_B8 +1 x_R5_T1_A9 <= +0
+ seq_R5_R2_t14: -1 x_R2_T1_A7 -1 x_R2_T1_B7 -1 x_R2_T1_A8 -1 x_R2_T1_B8 -1 x_R2_T1_A9 +1 x_R5_T1_A7 +1 x_R5_T1_B7 +1 x_R5_T1_A8 +1 x_R5_T1_B8 +1 x_R5_T1_A9 <= +0
+ seq_R5_R2_t15: -1 x_R2_T1_B7 -1 x_R2_T1_A8 -1 x_R2_T1_B8 -1 x_R2_T1_A9 +1 x_R5_T1_B7 +1 x_R5_T1_A8 +1 x_R5_T1_B8 +1 x_R5_T1_A9 <= +0
+ seq_R5_R2_t16: -1 x_R2_T1_A8 -1 x_R2_T1_B8 -1 x_R2_T1_A9 +1 x_R5_T1_A8 +1 x_R5_T1_B8 +1 x_R5_T1_A9 <= +0
+ seq_R5_R2_t17: -1 x_R2_T1_B8 -1 x_R2_T1_A9 +1 x_R5_T1_B8 +1 x_R5_T1_A9 <= +0
+ seq_R5_R2_t18: -1 x_R2_T1_A9 +1 x_R5_T1_A9 <= +0
+ seq_R6_R4_t5: -1 x_R4_T1_B2 -1 x_R4_T1_A3 -1 x_R4_T1_B3 -1 x_R4_T1_A4 -1 x_R4_T1_B4 -1 x_R4_T1_A5 -1 x_R4_T1_B5 -1 x_R4_T1_A6 -1 x_R4_T1_B6 -1 x_R4_T1_A7 -1 x_R4_T1_B7 -1 x_R4_T1_A8 -1 x_R4_T1_B8 -1 x_R4_T1_A9 +1 x_R6_T1_B2 +1 x_R6_T1_A3 +1 x_R6_T1_B3 +1 x_R6_T1_A4 +1 x_R6_T1_B4 +1 x_R6_T1_A5 +1 x_R6_T1_B5 +1 x_R6_T1_A6 +1 x_R6_T1_B6 +1 x_R6_T1_A7 +1 x_R6_T1_B7 +1 x_R6_T1_A8 +1 x_R6_T1_B8 +1 x_R6_T1_A9 <= +0
+ seq_R6_R4_t6: -1 x_R4_T1_A3 -1 x_R4_T1_B3 -1 x_R4_T1_A4 -1 x_R4_T1_B4 -1 x_R4_T1_A5 -1 x_R4_T1_B5 -1 x_R4_T1_A6 -1 x_R4_T1_B6 -1 x_R4_T1_A7 -1 x_R4_T1_B7 -1 x_R4_T1_A8 -1 x_R4_T1_B8 -1 x_R4_T1_A9 +1 x_R6_T1_A3 +1 x_R6_T1_B3 +1 x_R6_T1_A4 +1 x_R6_T1_B4 +1 x_R6_T1_A5 +1 x_R6_T1_B5 +1 x_R6_T1_A6 +1 x_R6_T1_B6 +1 x_R6_T1_A7 +1 x_R6_T1_B7 +1 x_R6_T1_A8 +1 x_R6_T1_B8 +1 x_R6_T1_A9 <= +0
+ seq_R6_R4_t7: -1 x_R4_T1_B3 -1 x_R4_T1_A4 -1 x_R4_T1_B4 -1 x_R4_T1_A5 -1 x_R4_T1_B5 -1 x_R4_T1_A6 -1 x_R4_T1_B6 -1 x_R4_T1_A7 -1 x_R4_T1_B7 -1 x_R4_T1_A8 -1 x_R4_T1_B8 -1 x_R4_T1_A9 +1 x_R6_T1_B3 +1 x_R6_T1_A4 +1 x_R6_T1_B4 +1 x_R6_T1_A5 +1 x_R6_T1_B5 +1 x_R6_T1_A6 +1 x_R6_T1_B6 +1 x_R6_T1_A7 +1 x_R6_T1_B7 +1 x_R6_T1_A8 +1 x_R6_T1_B8 +1 x_R6_T1_A9 <= +0
+ seq_R6_R4_t8: -1 x_R4_T1_A4 -1 x_R4_T1_B4 -1 x_R4_T1_A5 -1 x_R4_T1_B5 -1 x_R4_T1_A6 -1 x_R4_T1_B6 -1 x_R4_T1_A7 -1 x_R4_T1_B7 -1 x_R4_T1_A8 -1 x_R4_T1_B8 -1 x_R4_T1_A9 +1 x_R6_T1_A4 +1 x_R6_T1_B4 +1 x_R6_T1_A5 +1 x_R6_T1_B5 +1 x_R6_T1_A6 +1 x_R6_T1_B6 +1 x_R6_T1_A7 +1 x_R6_T1_B7 +1 x_R6_T1_A8 +1 x_R6_T1_B8 +1 x_R6_T1_A9 <= +0
+ seq_R6_R4_t9: -1 x_R4_T1_B4 -1 x_R4_T1_A5 -1 x_R4_T1_B5 -1 x_R4_T1_A6 -1 x_R4_T1_B6 -1 x_R4_T1_A7 -1 x_R4_T1_B7 -1 x_R4_T1_A8 -1 x_R4_T1_B8 -1 x_R4_T1_A9 +1 x_R6_T1_B4 +1 x_R6_T1_A5 +1 x_R6_T1_B5 +1 x_R6_T1_A6 +1 x_R6_T1_B6 +1 x_R6_T1_A7 +1 x_R6_T1_B7 +1 x_R6_T1_A8 +1 x_R6_T1_B8 +1 x_R6_T1_A9 <= +0
+ seq_R6_R4_t10: -1 x_R4_T1_A5 -1 x_R4_T1_B5 -1 x_R4_T1_A6 -1 x_R4_T1_B6 -1 x_R4_T1_A7 -1 x_R4_T1_B7 -1 x_R4_T1_A8 -1 x_R4_T1_B8 -1 x_R4_T1_A9 +1 x_R6_T1_A5 +1 x_R6_T1_B5 +1 x_R6_T1_A6 +1 x_R6_T1_B6 +1 x_R6_T1_A7 +1 x_R6_T1_B7 +1 x_R6_T1_A8 +1 x_R6_T1_B8 +1 x_R6_T1_A9 <= +0
+ seq_R6_R4_t11: -1 x_R4_T1_B5 -1 x_R4_T1_A6 -1 x_R4_T1_B6 -1 x_R4_T1_A7 -1 x_R4_T1_B7 -1 x_R4_T1_A8 -1 x_R4_T1_B8 -1 x_R4_T1_A9 +1 x_R6_T1_B5 +1 x_R6_T1_A6 +1 x_R6_T1_B6 +1 x_R6_T1_A7 +1 x_R6_T1_B7 +1 x_R6_T1_A8 +1 x_R6_T1_B8 +1 x_R6_T1_A9 <= +0
+ seq_R6_R4_t12: -1 x_R4_T1_A6 -1 x_R4_T1_B6 -1 x_R4_T1_A7 -1 x_R4_T1_B7 -1 x_R4_T1_A8 -1 x_R4_T1_B8 -1 x_R4_T1_A9 +1 x_R6_T1_A6 +1 x_R6_T1_B6 +1 x_R6_T1_A7 +1 x_R6_T1_B7 +1 x_R6_T1_A8 +1 x_R6_T1_B8 +1 x_R6_T1_A9 <= +0
+ seq_R6_R4_t13: -1 x_R4_T1_B6 -1 x_R4_T1_A7 -1 x_R4_T1_B7 -1 x_R4_T1_A8 -1 x_R4_T1_B8 -1 x_R4_T1_A9 +1 x_R6_T1_B6 +1 x_R6_T1_A7 +1 x_R6_T1_B7 +1 x_R6_T1_A8 +1 x_R6_T1_B8 +1 x_R6_T1_A9 <= +0
+ seq_R6_R4_t14: -1 x_R4_T1_A7 -1 x_R4_T1_B7 -1 x_R4_T1_A8 -1 x_R4_T1_B8 -1 x_R4_T1_A9 +1 x_R6_T1_A7 +1 x_R6_T1_B7 +1 x_R6_T1_A8 +1 x_R6_T1_B8 +1 x_R6_T1_A9 <= +0
+ seq_R6_R4_t15: -1 x_R4_T1_B7 -1 x_R4_T1_A8 -1 x_R4_T1_B8 -1 x_R4_T1_A9 +1 x_R6_T1_B7 +1 x_R6_T1_A8 +1 x_R6_T1_B8 +1 x_R6_T1_A9 <= +0
+ seq_R6_R4_t16: -1 x_R4_T1_A8 -1 x_R4_T1_B8 -1 x_R4_T1_A9 +1 x_R6_T1_A8 +1 x_R6_T1_B8 +1 x_R6_T1_A9 <= +0
+ seq_R6_R4_t17: -1 x_R4_T1_B8 -1 x_R4_T1_A9 +1 x_R6_T1_B8 +1 x_R6_T1_A9 <= +0
+ seq_R6_R4_t18: -1 x_R4_T1_A9 +1 x_R6_T1_A9 <= +0
+ cap_T1_A3: +1 x_R1_T1_A3 +1 x_R1_T1_A4 +1 x_R1_T1_A5 +1 x_R1_T1_A6 +1 x_R1_T1_A7 +1 x_R1_T1_A8 +1 x_R1_T1_A9 +1 x_R2_T1_A3 +1 x_R2_T1_A4 +1 x_R2_T1_A5 +1 x_R2_T1_A6 +1 x_R2_T1_A7 +1 x_R2_T1_A8 +1 x_R2_T1_A9 +1 x_R3_T1_A3 +1 x_R3_T1_A4 +1 x_R3_T1_A5 +1 x_R3_T1_A6 +1 x_R3_T1_A7 +1 x_R3_T1_A8 +1 x_R3_T1_A9 +1 x_R3_T1_A10 +1 x_R4_T1_A3 +1 x_R4_T1_A4 +1 x_R4_T1_A5 +1 x_R4_T1_A6 +1 x_R4_T1_A7 +1 x_R4_T1_A8 +1 x_R4_T1_A9 +1 x_R5_T1_A3 +1 x_R5_T1_A4 +1 x_R5_T1_A5 +1 x_R5_T1_A6 +1 x_R5_T1_A7 +1 x_R5_T1_A8 +1 x_R5_T1_A9 +1 x_R6_T1_A3 +1 x_R6_T1_A4 +1 x_R6_T1_A5
+ +1 x_R6_T1_A6 +1 x_R6_T1_A7 +1 x_R6_T1_A8 +1 x_R6_T1_A9 +1 x_R7_T1_A3 +1 x_R7_T1_A4 +1 x_R7_T1_A5 +1 x_R7_T1_A6 +1 x_R7_T1_A7 +1 x_R7_T1_A8 +1 x_R7_T1_A9 +1 x_R7_T1_A10 <= +4
+ cap_T1_A4: +1 x_R1_T1_A4 +1 x_R1_T1_A5 +1 x_R1_T1_A6 +1 x_R1_T1_A7 +1 x_R1_T1_A8 +1 x_R1_T1_A9 +1 x_R2_T1_A4 +1 x_R2_T1_A5 +1 x_R2_T1_A6 +1 x_R2_T1_A7 +1 x_R2_T1_A8 +1 x_R2_T1_A9 +1 x_R3_T1_A4 +1 x_R3_T1_A5 +1 x_R3_T1_A6 +1 x_R3_T1_A7 +1 x_R3_T1_A8 +1 x_R3_T1_A9 +1 x_R3_T1_A10 +1 x_R4_T1_A4 +1 x_R4_T1_A5 +1 x_R4_T1_A6 +1 x_R4_T1_A7 +1 x_R4_T1_A8 +1 x_R4_T1_A9 +1 x_R5_T1_A4 +1 x_R5_T1_A5 +1 x_R5_T1_A6 +1 x_R5_T1_A7 +1 x_R5_T1_A8 +1 x_R5_T1_A9 +1 x_R6_T1_A4 +1 x_R6_T1_A5 +1 x_R6_T1_A6 +1 x_R6_T1_A7 +1 x_R6_T1_A8 +1 x_R6_T1_A9 +1 x_R7_T1_A4 +1 x_R7_T1_A5
+ +1 x_R7_T1_A6 +1 x_R7_T1_A7 +1 x_R7_T1_A8 +1 x_R7_T1_A9 +1 x_R7_T1_A10 <= +4
+ cap_T1_A5: +1 x_R1_T1_A5 +1 x_R1_T1_A6 +1 x_R1_T1_A7 +1 x_R1_T1_A8 +1 x_R1_T1_A9 +1 x_R2_T1_A5 +1 x_R2_T1_A6 +1 x_R2_T1_A7 +1 x_R2_T1_A8 +1 x_R2_T1_A9 +1 x_R3_T1_A5 +1 x_R3_T1_A6 +1 x_R3_T1_A7 +1 x_R3_T1_A8 +1 x_R3_T1_A9 +1 x_R3_T1_A10 +1 x_R4_T1_A5 +1 x_R4_T1_A6 +1 x_R4_T1_A7 +1 x_R4_T1_A8 +1 x_R4_T1_A9 +1 x_R5_T1_A5 +1 x_R5_T1_A6 +1 x_R5_T1_A7 +1 x_R5_T1_A8 +1 x_R5_T1_A9 +1 x_R6_T1_A5 +1 x_R6_T1_A6 +1 x_R6_T1_A7 +1 x_R6_T1_A8 +1 x_R6_T1_A9 +1 x_R7_T1_A5 +1 x_R7_T1_A6 +1 x_R7_T1_A7 +1 x_R7_T1_A8 +1 x_R7_T1_A9 +1 x_R7_T1_A10 <= +4
+ cap_T1_A6: +1 x_R1_T1_A6 +1 x_R1_T1_A7 +1 x_R1_T1_A8 +1 x_R1_T1_A9 +1 x_R2_T1_A6 +1 x_R2_T1_A7 +1 x_R2_T1_A8 +1 x_R2_T1_A9 +1 x_R3_T1_A6 +1 x_R3_T1_A7 +1 x_R3_T1_A8 +1 x_R3_T1_A9 +1 x_R3_T1_A10 +1 x_R4_T1_A6 +1 x_R4_T1_A7 +1 x_R4_T1_A8 +1 x_R4_T1_A9 +1 x_R5_T1_A6 +1 x_R5_T1_A7 +1 x_R5_T1_A8 +1 x_R5_T1_A9 +1 x_R6_T1_A6 +1 x_R6_T1_A7 +1 x_R6_T1_A8 +1 x_R6_T1_A9 +1 x_R7_T1_A6 +1 x_R7_T1_A7 +1 x_R7_T1_A8 +1 x_R7_T1_A9 +1 x_R7_T1_A10 <= +4
+ cap_T1_B3: +1 x_R1_T1_B3 +1 x_R1_T1_B4 +1 x_R1_T1_B5 +1 x_R1_T1_B6 +1 x_R1_T1_B7 +1 x_R1_T1_B8 +1 x_R3_T1_B3 +1 x_R3_T1_B4 +1 x_R3_T1_B5 +1 x_R3_T1_B6 +1 x_R3_T1_B7 +1 x_R3_T1_B8 +1 x_R3_T1_B9 +1 x_R4_T1_B3 +1 x_R4_T1_B4 +1 x_R4_T1_B5 +1 x_R4_T1_B6 +1 x_R4_T1_B7 +1 x_R4_T1_B8 +1 x_R6_T1_B3 +1 x_R6_T1_B4 +1 x_R6_T1_B5 +1 x_R6_T1_B6 +1 x_R6_T1_B7 +1 x_R6_T1_B8 +1 x_R7_T1_B3 +1 x_R7_T1_B4 +1 x_R7_T1_B5 +1 x_R7_T1_B6 +1 x_R7_T1_B7 +1 x_R7_T1_B8 +1 x_R7_T1_B9 +1 x_R7_T1_B10 <= +4
+ cap_T1_B4: +1 x_R1_T1_B4 +1 x_R1_T1_B5 +1 x_R1_T1_B6 +1 x_R1_T1_B7 +1 x_R1_T1_B8 +1 x_R2_T1_B4 +1 x_R2_T1_B5 +1 x_R2_T1_B6 +1 x_R2_T1_B7 +1 x_R2_T1_B8 +1 x_R3_T1_B4 +1 x_R3_T1_B5 +1 x_R3_T1_B6 +1 x_R3_T1_B7 +1 x_R3_T1_B8 +1 x_R3_T1_B9 +1 x_R4_T1_B4 +1 x_R4_T1_B5 +1 x_R4_T1_B6 +1 x_R4_T1_B7 +1 x_R4_T1_B8 +1 x_R5_T1_B4 +1 x_R5_T1_B5 +1 x_R5_T1_B6 +1 x_R5_T1_B7 +1 x_R5_T1_B8 +1 x_R6_T1_B4 +1 x_R6_T1_B5 +1 x_R6_T1_B6 +1 x_R6_T1_B7 +1 x_R6_T1_B8 +1 x_R7_T1_B4 +1 x_R7_T1_B5 +1 x_R7_T1_B6 +1 x_R7_T1_B7 +1 x_R7_T1_B8 +1 x_R7_T1_B9 +1 x_R7_T1_B10 <= +4
+ cap_T1_B5: +1 x_R1_T1_B5 +1 x_R1_T1_B6 +1 x_R1_T1_B7 +1 x_R1_T1_B8 +1 x_R2_T1_B5 +1 x_R2_T1_B6 +1 x_R2_T1_B7 +1 x_R2_T1_B8 +1 x_R3_T1_B5 +1 x_R3_T1_B6 +1 x_R3_T1_B7 +1 x_R3_T1_B8 +1 x_R3_T1_B9 +1 x_R4_T1_B5 +1 x_R4_T1_B6 +1 x_R4_T1_B7 +1 x_R4_T1_B8 +1 x_R5_T1_B5 +1 x_R5_T1_B6 +1 x_R5_T1_B7 +1 x_R5_T1_B8 +1 x_R6_T1_B5 +1 x_R6_T1_B6 +1 x_R6_T1_B7 +1 x_R6_T1_B8 +1 x_R7_T1_B5 +1 x_R7_T1_B6 +1 x_R7_T1_B7 +1 x_R7_T1_B8 +1 x_R7_T1_B9 +1 x_R7_T1_B10 <= +4
+ cap_T1_B6: +1 x_R1_T1_B6 +1 x_R1_T1_B7 +1 x_R1_T1_B8 +1 x_R2_T1_B6 +1 x_R2_T1_B7 +1 x_R2_T1_B8 +1 x_R3_T1_B6 +1 x_R3_T1_B7 +1 x_R3_T1_B8 +1 x_R3_T1_B9 +1 x_R4_T1_B6 +1 x_R4_T1_B7 +1 x_R4_T1_B8 +1 x_R5_T1_B6 +1 x_R5_T1_B7 +1 x_R5_T1_B8 +1 x_R6_T1_B6 +1 x_R6_T1_B7 +1 x_R6_T1_B8 +1 x_R7_T1_B6 +1 x_R7_T1_B7 +1 x_R7_T1_B8 +1 x_R7_T1_B9 +1 x_R7_T1_B10 <= +4
+bounds
+ x_R1_T1_A1 <= 1
+ x_R1_T1_B1 <= 1
+ x_R1_T1_A2 <= 1
+ x_R1_T1_B2 <= 1
+ x_R1_T1_A3 <= 1
+ x_R1_T1_B3 <= 1
+ x_R1_T1_A4 <= 1
+ x_R1_T1_B4 <= 1
+ x_R1_T1_A5 <= 1
+ x_R1_T1_B5 <= 1
+ x_R1_T1_A6 <= 1
+ x_R1_T1_B6 <= 1
+ x_R1_T1_A7 <= 1
+ x_R1_T1_B7 <= 1
+ x_R1_T1_A8 <= 1
+ x_R1_T1_B8 <= 1
+ x_R1_T1_A9 <= 1
+ x_R2_T1_A2 <= 1
+ x_R2_T1_B2 <= 1
+ x_R2_T1_A3 <= 1
+ x_R2_T1_B3 <= 1
+ x_R2_T1_A4 <= 1
+ x_R2_T1_B4 <= 1
+ x_R2_T1_A5 <= 1
+ x_R2_T1_B5 <= 1
+ x_R2_T1_A6 <= 1
+ x_R2_T1_B6 <= 1
+ x_R2_T1_A7 <= 1
+ x_R2_T1_B7 <= 1
+ x_R2_T1_A8 <= 1
+ x_R2_T1_B8 <= 1
+ x_R2_T1_A9 <= 1
+ x_R3_T1_A2 <= 1
+ x_R3_T1_B2 <= 1
+ x_R3_T1_A3 <= 1
+ x_R3_T1_B3 <= 1
+ x_R3_T1_A4 <= 1
+ x_R3_T1_B4 <= 1
+ x_R3_T1_A5 <= 1
+ x_R3_T1_B5 <= 1
+ x_R3_T1_A6 <= 1
+ x_R3_T1_B6 <= 1
+ x_R3_T1_A7 <= 1
+ x_R3_T1_B7 <= 1
+ x_R3_T1_A8 <= 1
+ x_R3_T1_B8 <= 1
+ x_R3_T1_A9 <= 1
+ x_R3_T1_B9 <= 1
+ x_R3_T1_A10 <= 1
+ x_R4_T1_A2 <= 1
+ x_R4_T1_B2 <= 1
+ x_R4_T1_A3 <= 1
+ x_R4_T1_B3 <= 1
+ x_R4_T1_A4 <= 1
+ x_R4_T1_B4 <= 1
+ x_R4_T1_A5 <= 1
+ x_R4_T1_B5 <= 1
+ x_R4_T1_A6 <= 1
+ x_R4_T1_B6 <= 1
+ x_R4_T1_A7 <= 1
+ x_R4_T1_B7 <= 1
+ x_R4_T1_A8 <= 1
+ x_R4_T1_B8 <= 1
+ x_R4_T1_A9 <= 1
+ x_R5_T1_A2 <= 1
+ x_R5_T1_B2 <= 1
+ x_R5_T1_A3 <= 1
+ x_R5_T1_B3 <= 1
+ x_R5_T1_A4 <= 1
+ x_R5_T1_B4 <= 1
+ x_R5_T1_A5 <= 1
+ x_R5_T1_B5 <= 1
+ x_R5_T1_A6 <= 1
+ x_R5_T1_B6 <= 1
+ x_R5_T1_A7 <= 1
+ x_R5_T1_B7 <= 1
+ x_R5_T1_A8 <= 1
+ x_R5_T1_B8 <= 1
+ x_R5_T1_A9 <= 1
+ x_R6_T1_A2 <= 1
+ x_R6_T1_B2 <= 1
+ x_R6_T1_A3 <= 1
+ x_R6_T1_B3 <= 1
+ x_R6_T1_A4 <= 1
+ x_R6_T1_B4 <= 1
+ x_R6_T1_A5 <= 1
+ x_R6_T1_B5 <= 1
+ x_R6_T1_A6 <= 1
+ x_R6_T1_B6 <= 1
+ x_R6_T1_A7 <= 1
+ x_R6_T1_B7 <= 1
+ x_R6_T1_A8 <= 1
+ x_R6_T1_B8 <= 1
+ x_R6_T1_A9 <= 1
+ x_R7_T1_A1 <= 1
+ x_R7_T1_A2 <= 1
+ x_R7_T1_B2 <= 1
+ x_R7_T1_A3 <= 1
+ x_R7_T1_B3 <= 1
+ x_R7_T1_A4 <= 1
+ x_R7_T1_B4 <= 1
+ x_R7_T1_A5 <= 1
+ x_R7_T1_B5 <= 1
+ x_R7_T1_A6 <= 1
+ x_R7_T1_B6 <= 1
+ x_R7_T1_A7 <= 1
+ x_R7_T1_B7 <= 1
+ x_R7_T1_A8 <= 1
+ x_R7_T1_B8 <= 1
+ x_R7_T1_A9 <= 1
+ x_R7_T1_B9 <= 1
+ x_R7_T1_A10 <= 1
+ x_R7_T1_B10 <= 1
+bin
+ x_R1_T1_A1
+ x_R1_T1_B1
+ x_R1_T1_A2
+ x_R1_T1_B2
+ x_R1_T1_A3
+ x_R1_T1_B3
+ x_R1_T1_A4
+ x_R1_T1_B4
+ x_R1_T1_A5
+ x_R1_T1_B5
+ x_R1_T1_A6
+ x_R1_T1_B6
+ x_R1_T1_A7
+ x_R1_T1_B7
+ x_R1_T1_A8
+ x_R1_T1_B8
+ x_R1_T1_A9
+ x_R2_T1_A2
+ x_R2_T1_B2
+ x_R2_T1_A3
+ x_R2_T1_B3
+ x_R2_T1_A4
+ x_R2_T1_B4
+ x_R2_T1_A5
+ x_R2_T1_B5
+ x_R2_T1_A6
+ x_R2_T1_B6
+ x_R2_T1_A7
+ x_R2_T1_B7
+ x_R2_T1_A8
+ x_R2_T1_B8
+ x_R2_T1_A9
+ x_R3_T1_A2
+ x_R3_T1_B2
+ x_R3_T1_A3
+ x_R3_T1_B3
+ x_R3_T1_A4
+ x_R3_T1_B4
+ x_R3_T1_A5
+ x_R3_T1_B5
+ x_R3_T1_A6
+ x_R3_T1_B6
+ x_R3_T1_A7
+ x_R3_T1_B7
+ x_R3_T1_A8
+ x_R3_T1_B8
+ x_R3_T1_A9
+ x_R3_T1_B9
+ x_R3_T1_A10
+ x_R4_T1_A2
+ x_R4_T1_B2
+ x_R4_T1_A3
+ x_R4_T1_B3
+ x_R4_T1_A4
+ x_R4_T1_B4
+ x_R4_T1_A5
+ x_R4_T1_B5
+ x_R4_T1_A6
+ x_R4_T1_B6
+ x_R4_T1_A7
+ x_R4_T1_B7
+ x_R4_T1_A8
+ x_R4_T1_B8
+ x_R4_T1_A9
+ x_R5_T1_A2
+ x_R5_T1_B2
+ x_R5_T1_A3
+ x_R5_T1_B3
+ x_R5_T1_A4
+ x_R5_T1_B4
+ x_R5_T1_A5
+ x_R5_T1_B5
+ x_R5_T1_A6
+ x_R5_T1_B6
+ x_R5_T1_A7
+ x_R5_T1_B7
+ x_R5_T1_A8
+ x_R5_T1_B8
+ x_R5_T1_A9
+ x_R6_T1_A2
+ x_R6_T1_B2
+ x_R6_T1_A3
+ x_R6_T1_B3
+ x_R6_T1_A4
+ x_R6_T1_B4
+ x_R6_T1_A5
+ x_R6_T1_B5
+ x_R6_T1_A6
+ x_R6_T1_B6
+ x_R6_T1_A7
+ x_R6_T1_B7
+ x_R6_T1_A8
+ x_R6_T1_B8
+ x_R6_T1_A9
+ x_R7_T1_A1
+ x_R7_T1_A2
+ x_R7_T1_B2
+ x_R7_T1_A3
+ x_R7_T1_B3
+ x_R7_T1_A4
+ x_R7_T1_B4
+ x_R7_T1_A5
+ x_R7_T1_B5
+ x_R7_T1_A6
+ x_R7_T1_B6
+ x_R7_T1_A7
+ x_R7_T1_B7
+ x_R7_T1_A8
+ x_R7_T1_B8
+ x_R7_T1_A9
+ x_R7_T1_B9
+ x_R7_T1_A10
+ x_R7_T1_B10
+gen
+semi
+end
