@@ -280,3 +280,22 @@ def test_simulate_cli_rejects_an_unknown_receiver(tmp_path, capsys):
                    "--fail-docking", "R9"])
     assert status == 2
     assert "R9" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize(("margin_kg", "reason"), [
+    (10.0, "below its reserve"),  # the failed attempt alone burns 45 kg
+    (60.0, "receiver R1: "),  # above reserve, but no later pass is reachable on that fuel
+])
+def test_docking_failure_that_leaves_no_slot_is_reported(margin_kg, reason):
+    loose = _one_receiver(position_m=WEST_OF_A, reserve_kg=100.0)
+    problem = build_problem(loose)
+    slot = earliest_slots_in_sequence(problem)
+    phi = validate(loose, schedule_from_slots(problem, slot)).fuel_kg[0]
+    inst = _one_receiver(position_m=WEST_OF_A, reserve_kg=float(phi - margin_kg))
+    schedule = schedule_from_slots(build_problem(inst), slot)
+    result = simulate(inst, schedule, failures=[parse_failure(inst, schedule, "R1")])
+    report = result.receivers[0]
+    assert not report.refuelled and not report.met_slot
+    assert reason in report.reason
+    assert report.phase_s["return"] > 0  # it flies home
+    assert result.to_dict()["replans"][0]["not_refuellable"][0]["receiver"] == "R1"

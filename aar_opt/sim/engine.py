@@ -408,9 +408,12 @@ class Engine:
             self.failures.discard(key)
             duration = float(t.operation_time_s[slot.tanker])
             a.attempts.append((slot, time_s, "docking failed"))
+            # flying alongside the tanker during the attempt: cruise burn at its speed
+            speed = float(t.speed_m_s[slot.tanker])
             a.segments.append(Segment(DOCKED, time_s, time_s + duration, position, heading,
-                                      float(t.speed_m_s[slot.tanker]), State.REFUELING, fuel,
-                                      0.0, tanker=slot.tanker))
+                                      speed, State.REFUELING, fuel,
+                                      -speed / float(r.range_m_per_kg[a.index]),
+                                      tanker=slot.tanker))
             self._post(a, time_s + duration, Event.DOCK_FAILED)
             return
         a.attempts.append((slot, time_s, "refuelled"))

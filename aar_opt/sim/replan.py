@@ -15,8 +15,11 @@ from __future__ import annotations
 import logging
 import math
 
+import numpy as np
+
+from aar_opt.diagnose import diagnose
 from aar_opt.instance import instance_from_dict, instance_to_dict
-from aar_opt.options import SolveOptions
+from aar_opt.options import Order, SolveOptions
 from aar_opt.sim.engine import Engine, ReplanOutcome, Slot, State
 from aar_opt.slots import build_problem
 from aar_opt.solvers.run import solve
@@ -52,25 +55,38 @@ def make_replanner(
         if not kept:
             return ReplanOutcome(slots, solver, "infeasible", "no receiver left to plan",
                                  reasons)
-        data.update(name=f"{instance.name}-replan-{time_s:.0f}s", receivers=records,
-                    horizon_passes=None)
-        reduced = instance_from_dict(data)
-        problem = build_problem(reduced)
-        try:
-            run = solve(problem, solver, options)
-        except ValueError as error:  # unknown solver name
-            return ReplanOutcome(slots, solver, "error", str(error), reasons)
-        result = run.result
-        schedule = result.schedule(problem) if result.status.has_schedule else None
-        if schedule is None or run.validation is None:
-            logger.info("re-plan at %.1f s: %s %s", time_s, result.status, result.message)
-            return ReplanOutcome(slots, solver, str(result.status),
-                                 result.message or "no schedule", reasons)
-        validation = run.validation
-        for a, i in enumerate(kept):
-            slots[i] = Slot(int(schedule.tanker[a]), int(schedule.side[a]),
-                            int(schedule.passes[a]), float(validation.time_s[a]),
-                            float(validation.fuel_kg[a]))
-        return ReplanOutcome(slots, solver, str(result.status), result.message, reasons)
+        data.update(name=f"{instance.name}-replan-{time_s:.0f}s", horizon_passes=None)
+        while kept:
+            data["receivers"] = records
+            problem = build_problem(instance_from_dict(data))
+            # receivers without any allowed slot cannot be planned: report them, plan the rest
+            counts = np.diff(problem.pairs.start)
+            if np.any(counts == 0):
+                # with the free order, diagnose lists exactly these receivers, in index order
+                why = diagnose(problem, Order.FREE)
+                for missing, text in zip(np.flatnonzero(counts == 0), why, strict=True):
+                    reasons[kept[int(missing)]] = text
+                keep = counts > 0
+                records = [rec for rec, k in zip(records, keep, strict=True) if k]
+                kept = [i for i, k in zip(kept, keep, strict=True) if k]
+                continue
+            try:
+                run = solve(problem, solver, options)
+            except ValueError as error:  # unknown solver name
+                return ReplanOutcome(slots, solver, "error", str(error), reasons)
+            result = run.result
+            schedule = result.schedule(problem) if result.status.has_schedule else None
+            if schedule is None or run.validation is None:
+                logger.info("re-plan at %.1f s: %s %s", time_s, result.status, result.message)
+                return ReplanOutcome(slots, solver, str(result.status),
+                                     result.message or "no schedule", reasons)
+            validation = run.validation
+            for row, i in enumerate(kept):
+                slots[i] = Slot(int(schedule.tanker[row]), int(schedule.side[row]),
+                                int(schedule.passes[row]), float(validation.time_s[row]),
+                                float(validation.fuel_kg[row]))
+            return ReplanOutcome(slots, solver, str(result.status), result.message, reasons)
+        return ReplanOutcome(slots, solver, "infeasible", "no receiver has an allowed slot",
+                             reasons)
 
     engine.replanner = replan

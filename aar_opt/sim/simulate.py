@@ -25,6 +25,8 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import pyarrow as pa
+import pyarrow.csv as pa_csv
 from numpy.typing import NDArray
 
 from aar_opt.geometry import SIDES, Racetracks, racetracks
@@ -89,6 +91,7 @@ class ReceiverReport:
             "fuel_at_refuel_kg": _num(self.fuel_at_refuel_kg),
             "planned_fuel_kg": _num(self.planned_fuel_kg),
             "fuel_error_kg": _num(self.fuel_error_kg),
+            "fuel_within_tolerance": bool(abs(self.fuel_error_kg) <= FUEL_TOL_KG),
             "final_fuel_kg": _num(self.final_fuel_kg),
             "planned_slot": _slot(instance, self.planned),
             "final_slot": _slot(instance, self.final),
@@ -244,12 +247,12 @@ def simulate(
     check = validate(instance, schedule, options.order, options.capacity)
     plan: list[Slot | None] = [None] * instance.n_receivers
     planned_point = [0] * instance.n_receivers
-    for a, i in enumerate(schedule.receiver):
+    for row, i in enumerate(schedule.receiver):
         if plan[int(i)] is None:
-            plan[int(i)] = Slot(int(schedule.tanker[a]), int(schedule.side[a]),
-                                int(schedule.passes[a]), float(check.time_s[a]),
-                                float(check.fuel_kg[a]))
-            planned_point[int(i)] = int(check.queue_points[a])
+            plan[int(i)] = Slot(int(schedule.tanker[row]), int(schedule.side[row]),
+                                int(schedule.passes[row]), float(check.time_s[row]),
+                                float(check.fuel_kg[row]))
+            planned_point[int(i)] = int(check.queue_points[row])
     engine = Engine(instance, tracks, plan, set(failures), None)
     make_replanner(engine, solver, options)
     end = engine.run()
@@ -287,8 +290,8 @@ def simulate(
 def write_trajectories(result: SimResult, path: str | Path) -> None:
     """Write the sampled trajectories: ``.npz`` (arrays) or CSV (one row per aircraft-step).
 
-    CSV columns: time_s, aircraft, kind (receiver/tanker), state, x_m, y_m, heading_rad,
-    speed_m_s, fuel_kg (empty for tankers).
+    CSV columns: time_s, aircraft, kind (receiver/tanker), state, x_m, y_m, heading_rad
+    (unwrapped), speed_m_s, fuel_kg (heading and fuel empty for tankers).
     """
     path = Path(path)
     s, inst = result.samples, result.instance
@@ -300,15 +303,26 @@ def write_trajectories(result: SimResult, path: str | Path) -> None:
             heading_rad=s.heading_rad, speed_m_s=s.speed_m_s, fuel_kg=s.fuel_kg,
             state=states[s.state], tanker_position_m=result.tankers_m)
         return
-    with path.open("w") as out:
-        out.write("time_s,aircraft,kind,state,x_m,y_m,heading_rad,speed_m_s,fuel_kg\n")
-        for step, t in enumerate(s.time_s):
-            for i, rid in enumerate(inst.receivers.ids):
-                x, y = s.position_m[step, i]
-                out.write(f"{t:.2f},{rid},receiver,{states[s.state[step, i]]},{x:.1f},{y:.1f},"
-                          f"{s.heading_rad[step, i]:.5f},{s.speed_m_s[step, i]:.2f},"
-                          f"{s.fuel_kg[step, i]:.3f}\n")
-            for k, tid in enumerate(inst.tankers.ids):
-                x, y = result.tankers_m[step, k]
-                out.write(f"{t:.2f},{tid},tanker,racetrack,{x:.1f},{y:.1f},,"
-                          f"{inst.tankers.speed_m_s[k]:.2f},\n")
+    steps, n, k = len(s.time_s), inst.n_receivers, inst.n_tankers
+    ids = np.array(list(inst.receivers.ids) + list(inst.tankers.ids))
+    position = np.concatenate([s.position_m, result.tankers_m], axis=1)
+    nan = np.full((steps, k), np.nan)
+    table = pa.table({
+        "time_s": np.repeat(s.time_s, n + k),
+        "aircraft": np.tile(ids, steps),
+        "kind": np.tile(np.array(["receiver"] * n + ["tanker"] * k), steps),
+        "state": np.concatenate([states[s.state], np.full((steps, k), "racetrack")],
+                                axis=1).ravel(),
+        "x_m": position[..., 0].ravel().round(1),
+        "y_m": position[..., 1].ravel().round(1),
+        "heading_rad": pa.array(np.concatenate([s.heading_rad, nan], axis=1).ravel(),
+                                from_pandas=True),
+        "speed_m_s": np.concatenate(
+            [s.speed_m_s, np.broadcast_to(inst.tankers.speed_m_s, (steps, k))], axis=1).ravel(),
+        "fuel_kg": pa.array(np.concatenate([s.fuel_kg, nan], axis=1).ravel(),
+                            from_pandas=True),
+    })
+    with path.open("wb") as out:
+        out.write((",".join(table.column_names) + "\n").encode())
+        pa_csv.write_csv(table, out, pa_csv.WriteOptions(include_header=False,
+                                                         quoting_style="none"))
