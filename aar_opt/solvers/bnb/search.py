@@ -474,6 +474,18 @@ class _Search:
             blocked = self.np_holds & (prefix[np.minimum(self.np_fp + 1, tb.n_flat)]
                                        > prefix[np.minimum(self.np_fa, tb.n_flat)])
             allowed &= ~blocked
+        if self.options.order is Order.CLASSES and d < tb.n:
+            # later classes wait for every member of the current one, each no earlier than
+            # its earliest allowed bucket
+            current = self.class_of[self.order[d]]
+            members = np.asarray(self.order[d:], dtype=np.int64)
+            members = members[self.classes[members] == current]
+            earliest = np.minimum.reduceat(np.where(allowed, self.pair_bucket, 1 << 40),
+                                           self.np_starts)[members]
+            if earliest.max() >= 1 << 40:
+                return INF
+            later = self.classes[self.np_receiver] > current
+            allowed &= ~later | (self.pair_bucket >= int(earliest.max()))
         pick = np.flatnonzero(allowed)
         rows = tb.n - d
         who = self.np_receiver[pick]
@@ -494,23 +506,30 @@ class _Search:
             return INF
         return float(np.asarray(graph[r, c]).sum()) - rows * shift
 
-    @staticmethod
-    def _bottleneck(rows: int, row: IntArray, col: IntArray, cols: int, cost: FloatArray,
-                    ) -> float:
-        """Least threshold at which every row has a distinct column among pairs within it."""
+    def _bottleneck(self, rows: int, row: IntArray, col: IntArray, cols: int,
+                    cost: FloatArray) -> float:
+        """Least threshold at which every row has a distinct column among pairs within it
+        (binary search from the largest row minimum; stops early above the prune level)."""
+        order = np.argsort(row, kind="stable")
+        row, col, cost = row[order], col[order], cost[order]
+        ones = np.ones(len(row), dtype=np.int8)
+
         def matches(limit: float) -> bool:
             keep = cost <= limit
-            graph = csr_matrix((np.ones(int(keep.sum())), (row[keep], col[keep])),
-                               shape=(rows, cols))
+            indptr = np.zeros(rows + 1, dtype=np.int64)
+            np.cumsum(np.bincount(row[keep], minlength=rows), out=indptr[1:])
+            graph = csr_matrix((ones[keep], col[keep], indptr), shape=(rows, cols))
             return bool((maximum_bipartite_matching(graph, perm_type="column") >= 0).sum()
                         == rows)
 
         values = np.unique(cost)
         per_row = np.full(rows, INF)
         np.minimum.at(per_row, row, cost)
-        lo = int(np.searchsorted(values, per_row.max()))
-        hi = len(values) - 1
-        if not matches(values[hi]):
+        lo, hi = int(np.searchsorted(values, per_row.max())), len(values) - 1
+        if values[lo] >= self._prune_level() or matches(values[lo]):
+            return float(values[lo])
+        lo += 1
+        if lo > hi or not matches(values[hi]):
             return INF
         while lo < hi:
             mid = (lo + hi) // 2
