@@ -18,7 +18,7 @@ from aar_opt.options import SolveOptions
 from aar_opt.schedule import make_schedule, schedule_to_dict
 from aar_opt.sim import FUEL_TOL_KG, SLOT_TOL_S, parse_failure, simulate
 from aar_opt.sim.controller import split_hold
-from aar_opt.sim.engine import Engine
+from aar_opt.sim.engine import Engine, Slot
 from aar_opt.sim.kinematics import tanker_pose, turn_then_straight
 from aar_opt.sim.machine import TRANSITIONS, Event, State, next_state
 from aar_opt.slots import build_problem
@@ -299,3 +299,51 @@ def test_docking_failure_that_leaves_no_slot_is_reported(margin_kg, reason):
     assert reason in report.reason
     assert report.phase_s["return"] > 0  # it flies home
     assert result.to_dict()["replans"][0]["not_refuellable"][0]["receiver"] == "R1"
+
+
+def _waiting_at(point, remaining_s, taken=()):
+    """An engine with receiver R1 just done with a circle at queue A ``point``."""
+    inst = instance_from_dict(instance_dict([receiver("R1"), receiver("R2")]))
+    tracks = racetracks(inst)
+    slot = Slot(0, 0, 5, 5000.0, 1000.0)
+    engine = Engine(inst, tracks, [slot, None], set(), None)
+    a = engine.aircraft[0]
+    a.state = State.WAITING
+    engine.claims[0] = {point: 0, **{p: 1 for p in taken}}
+    a.queue, a.point = 0, point
+    engine.heap.clear()
+    engine._decide(a, slot.time_s - remaining_s)
+    event = engine.heap[0][-1]
+    return engine, a, event
+
+
+def test_controller_moves_up_two_points_when_both_are_free():
+    _, a, event = _waiting_at(3, 1000.0)
+    assert event is Event.MOVE_UP and a.move_to == 1
+
+
+def test_controller_moves_up_one_point_when_the_front_is_taken():
+    _, a, event = _waiting_at(3, 1000.0, taken=[1])
+    assert event is Event.MOVE_UP and a.move_to == 2
+
+
+def test_controller_holds_when_no_point_ahead_is_free():
+    engine, a, event = _waiting_at(3, 1000.0, taken=[1, 2])
+    assert event is Event.HOLD
+    layout = engine.layouts[0]
+    # the circles it will still fly, then the lane at the slowest speed, fill the time
+    legs = layout.lane_length_m(3) / 60.0
+    circles = (1000.0 - legs) / a.next_period_s
+    assert circles == pytest.approx(round(circles))
+
+
+def test_controller_stays_and_departs_when_a_move_leaves_no_whole_circle():
+    # Fig. 7: the points ahead are free, but moving up would leave no time for a full circle
+    # there before the tanker arrives, so the receiver leaves from where it is. The lane from
+    # A3 is 8700 m (79-145 s at 110-60 m/s); a move up adds a 45.7 s circle at least: 124.8 s
+    engine, a, event = _waiting_at(3, 110.0)
+    layout = engine.layouts[0]
+    assert layout.lane_length_m(3) == pytest.approx(8700.0)
+    assert event is Event.DEPART
+    assert a.leg_speed_m_s == pytest.approx(8700.0 / 110.0)
+    assert 60.0 <= a.leg_speed_m_s <= 110.0

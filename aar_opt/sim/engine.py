@@ -486,6 +486,16 @@ class Engine:
                                     "no re-planning solver given")
         else:
             outcome = self.replanner(time_s, free)
+        committed = {(b.slot.tanker, b.slot.side, b.slot.passes): b.index for b in self.aircraft
+                     if b.slot is not None and b.state is State.RENDEZVOUS}
+        for i, new_slot in outcome.slots.items():
+            key = None if new_slot is None else (new_slot.tanker, new_slot.side,
+                                                 new_slot.passes)
+            if new_slot is not None and key in committed:
+                ids = self.instance.receivers.ids
+                self.warnings.append(
+                    f"re-plan at {time_s:.1f} s gives receiver {ids[i]} the slot at "
+                    f"{new_slot.time_s:.1f} s that {ids[committed[key]]} is already flying to")
         self.replans.append(ReplanRecord(a.index, slot, time_s, cause, outcome,
                                          {i: s for i, s in before.items() if s is not None}))
         for i in free:
