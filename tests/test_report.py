@@ -54,6 +54,7 @@ def test_performance_profile_by_hand() -> None:
     assert np.array_equal(prof.rho, [[0.5, 0.25], [0.75, 0.5]])
     assert np.array_equal(prof.at(1.5), [0.5, 0.25])
     assert np.array_equal(prof.at(1e9), [0.75, 0.5])
+    assert np.array_equal(prof.at(math.inf), [0.75, 0.5])  # solved at all
 
 
 def test_primal_gap_and_integral_by_hand() -> None:
@@ -129,20 +130,21 @@ def test_report_files_and_numbers(tmp_path: Path, capsys: pytest.CaptureFixture[
     assert main(["report", "--store", str(store), "-o", str(tmp_path / "out")]) == 0
     assert "report.md" in capsys.readouterr().out
     out = tmp_path / "out"
-    for name in ("report.md", "profile.png", "time_vs_size.png", "gap_vs_size.png",
-                 "fuel_indexes.png"):
+    slug = "total-time-fixed-capacity-on"
+    for name in ("report.md", f"profile-{slug}.png", f"time_vs_size-{slug}.png",
+                 f"gap_vs_size-{slug}.png", "fuel_indexes.png"):
         assert (out / name).stat().st_size > 0, name
     text = (out / "report.md").read_text()
     # X: (12 * 18 * 30) ** (1/3) - 10 = 8.64; Y: (14 * 14 * 30) ** (1/3) - 10 = 8.05
     assert re.search(r"\| X \| 8\.64 \(2/3\) \| 8\.64 \(2/3\) \|", text)
     assert re.search(r"\| Y \| 8\.05 \(2/3\) \| 8\.05 \(2/3\) \|", text)
-    assert "| X | 0.333 | 0.667 | 0.667 | 0.667 |" in text
+    assert "| X | 0.333 | 0.667 | 0.667 | 0.667 | 0.667 |" in text
     # Y on p3: gap 1 on [0, 1), 50/200 on [1, 10), 0 after: 1 + 2.25 = 3.25 s
     assert "| Y | 1 | 3.25 | 3.25 |" in text
     assert "3 runs" not in text and "1 runs crashed, were killed" in text
     assert main(["report", "--store", str(store), "-o", str(out), "--format", "html"]) == 0
     page = (out / "report.html").read_text()
-    assert "<table>" in page and '<img src="profile.png"' in page
+    assert "<table>" in page and f'<img src="profile-{slug}.png"' in page
 
 
 def test_report_without_incumbents_says_so(tmp_path: Path) -> None:

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import json
 import logging
+import math
+import re
 from collections import Counter
 from collections.abc import Sequence
 from pathlib import Path
@@ -21,6 +23,7 @@ from aar_opt.report.analysis import (
     geomean_table,
     primal_integrals,
     profile,
+    settings_label,
 )
 from aar_opt.report.document import number, table, to_html
 from aar_opt.report.metrics import DEFAULT_SHIFT_S, shifted_geomean
@@ -61,55 +64,77 @@ def _header(records: Sequence[RunRecord], sweeps: Sequence[dict[str, Any]]) -> l
     return [*lines, ""]
 
 
+def _by_settings(runs: Sequence[AnalysedRun]) -> list[tuple[str, str, list[AnalysedRun]]]:
+    """Runs grouped by settings (objective, order, capacity), largest group first, with a
+    file-name slug per group."""
+    groups: dict[str, list[AnalysedRun]] = {}
+    for run in runs:
+        groups.setdefault(settings_label(run.record), []).append(run)
+    ordered = sorted(groups.items(), key=lambda item: -len(item[1]))
+    return [(label, re.sub(r"[^a-z0-9]+", "-", label).strip("-"), group)
+            for label, group in ordered]
+
+
 def _geomean_section(runs: Sequence[AnalysedRun]) -> list[str]:
-    families, cells = geomean_table(runs)
-    rows = []
-    for method, by_family in cells.items():
-        row: list[object] = [method]
-        for family in [*families, "all"]:
-            value = by_family.get(family)
-            row.append("-" if value is None else f"{number(value[0], 3)} ({value[1]}/{value[2]})")
-        rows.append(row)
-    return [
+    lines = [
         "## Shifted geometric mean of time", "",
-        f"Seconds, shift {DEFAULT_SHIFT_S:g} s, per method and family; in brackets the runs "
-        "solved out of the runs made. A run counts its build plus solve time when solved "
-        "(exact solver: `optimal` or `infeasible` proved; heuristic: a valid schedule) and "
-        "the time limit otherwise (timeouts, kills, errors). Runs a solver declared "
-        "`not_applicable` are left out, so methods can differ in their run sets.", "",
-        table(["method", *families, "all"], rows), "",
+        f"Seconds, shift {DEFAULT_SHIFT_S:g} s, per method and family, for each setting "
+        "(objective, order, capacity); in brackets the runs solved out of the runs made. A "
+        "run counts its build plus solve time when solved (exact solver: `optimal` or "
+        "`infeasible` proved; heuristic: a valid schedule) and the time limit otherwise "
+        "(timeouts, kills, errors). Runs a solver declared `not_applicable` are left out.", "",
     ]
+    for label, _, group in _by_settings(runs):
+        families, cells = geomean_table(group)
+        rows = []
+        for method, by_family in cells.items():
+            row: list[object] = [method]
+            for family in [*families, "all"]:
+                value = by_family.get(family)
+                row.append("-" if value is None
+                           else f"{number(value[0], 3)} ({value[1]}/{value[2]})")
+            rows.append(row)
+        lines += [f"### {label}", "", table(["method", *families, "all"], rows), ""]
+    return lines
 
 
 def _profile_section(runs: Sequence[AnalysedRun], out: Path) -> list[str]:
-    names, prof = profile(runs, exact_only=True)
-    if not names or prof.ratios.shape[0] == 0:
-        return ["## Performance profile", "", "No problem was run by every exact solver; no "
-                "profile drawn.", ""]
-    plots.profile_plot(names, prof, out / "profile.png")
-    rows = [[name, *(number(float(prof.at(tau)[j]), 3) for tau in PROFILE_TAUS)]
-            for j, name in enumerate(names)]
-    return [
-        "## Performance profile", "",
-        f"Dolan–Moré profile of the exact solvers on the {prof.ratios.shape[0]} problems "
-        "(instance, objective, order, capacity, seed) that each of them ran: rho(tau) is the "
-        "fraction of problems a solver solved within tau times the fastest solver's time; "
-        "unsolved problems never count. Heuristics are left out (they do not prove "
-        "optimality).", "",
-        "![performance profile](profile.png)", "",
-        table(["method", *(f"rho({tau:g})" for tau in PROFILE_TAUS)], rows), "",
+    lines = [
+        "## Performance profiles", "",
+        "Dolan–Moré profiles of the exact solvers, one per setting, on the problems (instance, "
+        "objective, order, capacity, seed) that each of them ran: rho(tau) is the fraction of "
+        "problems a solver solved within tau times the fastest solver's time; unsolved "
+        "problems never count. Heuristics are left out (they do not prove optimality).", "",
     ]
+    for label, slug, group in _by_settings(runs):
+        names, prof = profile(group, exact_only=True)
+        lines += [f"### {label}", ""]
+        if len(names) < 2 or prof.ratios.shape[0] == 0:
+            lines += ["Fewer than two exact solvers ran these problems: no profile.", ""]
+            continue
+        name = f"profile-{slug}.png"
+        plots.profile_plot(names, prof, out / name, label)
+        rows = [[method, *(number(float(prof.at(tau)[j]), 3) for tau in PROFILE_TAUS),
+                 number(float(prof.at(math.inf)[j]), 3)] for j, method in enumerate(names)]
+        lines += [f"![performance profile, {label}]({name})", "",
+                  table(["method", *(f"rho({tau:g})" for tau in PROFILE_TAUS), "solved"],
+                        rows), ""]
+    return lines
 
 
 def _size_section(runs: Sequence[AnalysedRun], out: Path) -> list[str]:
-    plots.versus_size_plot(runs, "time", out / "time_vs_size.png")
-    plots.versus_size_plot(runs, "gap", out / "gap_vs_size.png")
-    return [
+    lines = [
         "## Time and gap versus size", "",
         "Counted time (unsolved at the limit) and the relative gap of each run's objective to "
         "the best known value of its problem, against the number of receivers.", "",
-        "![time versus size](time_vs_size.png)", "", "![gap versus size](gap_vs_size.png)", "",
     ]
+    for label, slug, group in _by_settings(runs):
+        time_plot, gap_plot = f"time_vs_size-{slug}.png", f"gap_vs_size-{slug}.png"
+        plots.versus_size_plot(group, "time", out / time_plot, label)
+        plots.versus_size_plot(group, "gap", out / gap_plot, label)
+        lines += [f"### {label}", "", f"![time versus size, {label}]({time_plot})", "",
+                  f"![gap versus size, {label}]({gap_plot})", ""]
+    return lines
 
 
 def _fuel_section(runs: Sequence[AnalysedRun], out: Path) -> list[str]:

@@ -59,8 +59,10 @@ class Profile:
     rho: FloatArray
 
     def at(self, tau: float) -> FloatArray:
-        """Fraction of problems each solver solves within ``tau`` times the best (S,)."""
-        return np.asarray((self.ratios <= tau).mean(axis=0), dtype=np.float64)
+        """Fraction of problems each solver solves within ``tau`` times the best (S,);
+        ``tau = inf`` gives the fraction solved at all."""
+        reached = np.isfinite(self.ratios) & (self.ratios <= tau)
+        return np.asarray(reached.mean(axis=0), dtype=np.float64)
 
 
 def performance_profile(times_s: ArrayLike) -> Profile:

@@ -34,7 +34,7 @@ def _markers(count: int) -> list[str]:
     return [cycle[i % len(cycle)] for i in range(count)]
 
 
-def profile_plot(names: Sequence[str], profile: Profile, path: Path) -> Path:
+def profile_plot(names: Sequence[str], profile: Profile, path: Path, subtitle: str = "") -> Path:
     """Step plot of rho_s(tau) for every method, tau on a log2 axis."""
     figure = Figure(figsize=(6.4, 4.2))
     axes = figure.add_subplot()
@@ -49,13 +49,15 @@ def profile_plot(names: Sequence[str], profile: Profile, path: Path) -> Path:
     axes.set_ylim(-0.02, 1.02)
     axes.set_xlabel("tau (time / best time)")
     axes.set_ylabel("fraction of problems solved within tau")
-    axes.set_title(f"Performance profile ({profile.ratios.shape[0]} problems)")
+    axes.set_title(f"Performance profile ({profile.ratios.shape[0]} problems)"
+                   + (f"\n{subtitle}" if subtitle else ""), fontsize=10)
     axes.grid(alpha=0.3)
     axes.legend(fontsize=8, loc="lower right")
     return _save(figure, path)
 
 
-def versus_size_plot(runs: Sequence[AnalysedRun], quantity: str, path: Path) -> Path:
+def versus_size_plot(runs: Sequence[AnalysedRun], quantity: str, path: Path,
+                     subtitle: str = "") -> Path:
     """Counted time (``quantity="time"``) or gap to the best known (``"gap"``) against n."""
     figure = Figure(figsize=(6.4, 4.2))
     axes = figure.add_subplot()
@@ -83,13 +85,14 @@ def versus_size_plot(runs: Sequence[AnalysedRun], quantity: str, path: Path) -> 
     axes.set_xlabel("receivers n")
     if quantity == "time":
         axes.set_ylabel("time (s); unsolved at the limit")
-        axes.set_title("Time versus size")
+        axes.set_title("Time versus size" + (f"\n{subtitle}" if subtitle else ""), fontsize=10)
     else:
         axes.set_ylabel(f"relative gap to best known (floor {GAP_FLOOR:g})")
-        axes.set_title("Gap to the best known versus size")
+        axes.set_title("Gap to the best known versus size"
+                       + (f"\n{subtitle}" if subtitle else ""), fontsize=10)
     axes.grid(alpha=0.3, which="both")
     if axes.get_legend_handles_labels()[0]:
-        axes.legend(fontsize=8, ncols=2)
+        axes.legend(fontsize=7, ncols=2, loc="best")
     return _save(figure, path)
 
 
