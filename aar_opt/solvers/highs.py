@@ -151,6 +151,7 @@ class HighsSolver:
         version = highs_version()
         started = time.perf_counter()
         model = build_model(problem, options)
+        model_s = time.perf_counter() - started
         h = new_highs(options.threads)
         pass_model(h, model)
         build_s = time.perf_counter() - started
@@ -165,7 +166,7 @@ class HighsSolver:
         bound = model.sense * info.mip_dual_bound if math.isfinite(info.mip_dual_bound) \
             else math.nan
         fields: dict[str, Any] = {"build_s": build_s, "solve_s": solve_s, "nodes": nodes,
-                                  "extra": {"model": model.summary(),
+                                  "extra": {"model": model.summary(), "model_s": model_s,
                                             "model_status": h.modelStatusToString(status)}}
         infeasible = (highspy.HighsModelStatus.kInfeasible,
                       highspy.HighsModelStatus.kUnboundedOrInfeasible)
