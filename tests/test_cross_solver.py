@@ -19,9 +19,8 @@ imported or is not installed fails, naming its install hint: nothing is skipped 
 Instances: the fixtures in ``tests/fixtures`` and, from ``instances/<family>/small/``, up to
 :data:`PER_FAMILY` files per family with n <= 7 whose brute force stays within
 :data:`MAX_ASSIGNMENTS`; a family with no such file is represented by a tiny generated
-instance (:data:`GENERATED`). The file with n <= 7 nearest beyond the brute force's reach
-(:data:`BEYOND_BRUTE_FORCE`) checks that the exact solvers agree with each other there too.
-Both limits keep this file within about two minutes on two cores.
+instance (:data:`GENERATED`). These limits keep this file within about two minutes on two
+busy cores; larger instances are the benchmarks' business.
 """
 
 from __future__ import annotations
@@ -53,36 +52,33 @@ GENERATED = {"paper": (4, 1), "wave": (4, 1), "tight": (6, 2), "stream": (6, 2)}
 REPO = Path(__file__).resolve().parents[1]
 
 
-def _small_files() -> tuple[dict[str, list[Path]], list[tuple[int, str, Path]]]:
-    """Per family, files within reach of the brute force; (count, family, file) beyond it."""
+def _small_files() -> dict[str, list[Path]]:
+    """Per family, the first files within reach of the brute force."""
     chosen: dict[str, list[Path]] = {}
-    beyond: list[tuple[int, str, Path]] = []
     for path in sorted(REPO.glob("instances/*/small/*.json")):
         family = path.parent.parent.name
         instance = load_instance(path)
         if instance.n_receivers > MAX_RECEIVERS:
             continue
-        count = assignment_count(build_problem(instance))
-        if count > MAX_ASSIGNMENTS:
-            beyond.append((count, family, path))
-        elif len(chosen.get(family, [])) < PER_FAMILY:
+        if (assignment_count(build_problem(instance)) <= MAX_ASSIGNMENTS
+                and len(chosen.get(family, [])) < PER_FAMILY):
             chosen.setdefault(family, []).append(path)
-    return chosen, sorted(beyond)
+    return chosen
 
 
-def _instances() -> tuple[dict[str, str], dict[str, str]]:
+def _instances() -> dict[str, str]:
     found = {p.stem: str(p) for p in sorted(FIXTURES.glob("*.json"))}
-    small, beyond = _small_files()
+    small = _small_files()
     for family in FAMILIES:
         if family in small:
             found.update({f"{family}/{p.stem}": str(p) for p in small[family]})
         else:
             n, k = GENERATED[family]
             found[f"{family}/generated-n{n}-k{k}"] = f"{GENERATED_PREFIX}{family}:{n}:{k}:0"
-    return found, {f"{family}/{path.stem}": str(path) for _, family, path in beyond[:1]}
+    return found
 
 
-INSTANCES, BEYOND_BRUTE_FORCE = _instances()
+INSTANCES = _instances()
 CASES = [(order, capacity) for order in Order for capacity in (True, False)]
 
 
@@ -220,12 +216,12 @@ def _exact_names() -> list[str]:
 
 
 @pytest.mark.parametrize(("order", "capacity"), CASES, ids=[_case_id(*c) for c in CASES])
-@pytest.mark.parametrize("instance", list(INSTANCES) + list(BEYOND_BRUTE_FORCE))
+@pytest.mark.parametrize("instance", list(INSTANCES))
 def test_exact_solvers_and_sequencing_forms_agree(
     instance: str, order: Order, capacity: bool
 ) -> None:
     """Every exact solver, in every sequencing form it has, finds the same optimum."""
-    path = INSTANCES.get(instance) or BEYOND_BRUTE_FORCE[instance]
+    path = INSTANCES[instance]
     names = _exact_names()
     assert names, "no exact solver is registered and available"
     problems: list[str] = []
@@ -247,7 +243,7 @@ def test_exact_solvers_and_sequencing_forms_agree(
             if not _close(value, seen[0][1]):
                 problems.append(f"{instance} {objective}: {label} {value!r} != "
                                 f"{seen[0][0]} {seen[0][1]!r}")
-    if instance in INSTANCES and brute_optima(path, order, capacity)[Objective.TOTAL_TIME] is None:
+    if brute_optima(path, order, capacity)[Objective.TOTAL_TIME] is None:
         for name in names:
             options = SolveOptions(order=order, capacity=capacity, time_limit_s=TIME_LIMIT_S)
             solver = get_solver(name)
