@@ -126,16 +126,22 @@ def test_sequencing_forms_same_optimum_and_lp_bounds(paper: object) -> None:
 
 
 def test_every_order_capacity_objective_on_generated_instances() -> None:
+    # each case in both sequencing forms: both optimal, valid, and equal
     for family, n, k in (("wave", 6, 2), ("tight", 5, 1)):
         problem = build_problem(generate(family, n, k, seed=1).instance)
         for order in Order:
             for capacity in (True, False):
                 for objective in Objective:
-                    options = SolveOptions(objective=objective, order=order, capacity=capacity)
-                    run = solve(problem, "highs", options)
-                    assert run.result.status is Status.OPTIMAL, (family, options,
-                                                                 run.result.message)
-                    assert run.validation is not None and run.validation.valid
+                    values = []
+                    for form in Sequencing:
+                        options = SolveOptions(objective=objective, order=order,
+                                               capacity=capacity, sequencing=form)
+                        run = solve(problem, "highs", options)
+                        assert run.result.status is Status.OPTIMAL, (family, options,
+                                                                     run.result.message)
+                        assert run.validation is not None and run.validation.valid
+                        values.append(run.result.objective)
+                    assert values[0] == pytest.approx(values[1], rel=RTOL)
 
 
 @pytest.mark.parametrize("file_format", ["mps", "lp"])
