@@ -227,6 +227,20 @@ def test_forced_docking_failure_replans_every_receiver(paper):
     assert summary["receiver"] == "R03" and summary["extra_time_s"] > 0
 
 
+def test_failure_of_the_first_receiver_relaxes_full_queues(paper):
+    inst, schedule, _, _ = paper
+    failures = [parse_failure(inst, schedule, "R01"), parse_failure(inst, schedule, "R05")]
+    result = simulate(inst, schedule, failures=failures)
+    (record,) = result.replans
+    # R01 comes back to queues already holding their four receivers each
+    assert record.outcome.status == "optimal"
+    assert record.outcome.message.startswith("queue capacity relaxed")
+    assert all(r.refuelled and r.met_slot for r in result.receivers)
+    assert result.separation_ok
+    # R05 was moved to another slot by the re-plan: its planned failure never happens
+    assert any("R05" in w and "did not happen" in w for w in result.warnings)
+
+
 def test_docking_failure_without_a_solver_reports_the_reason(paper):
     inst, schedule, _, _ = paper
     failure = parse_failure(inst, schedule, "R03")

@@ -6,12 +6,17 @@ at the failure time (a receiver still on its mission keeps its own later release
 tankers, their phases and the queue settings are unchanged, the horizon is derived again.
 The reduced instance is solved by the chosen registered solver through
 :func:`aar_opt.solvers.run.solve` (validated like every run); there is no fallback to another
-method. A receiver whose fuel is already below its reserve, and every receiver when the
-solver is unknown, unavailable or finds no schedule, is reported with the reason.
+method. The failed receiver comes back to queues the plan may have filled, so when the
+schedule's options keep queue capacity and the re-plan is infeasible with it, it is solved
+again without capacity and the report says so (extra receivers hold past the last queue
+point). A receiver whose fuel is below its reserve or that has no allowed slot left is
+reported with the reason and the rest are planned; when the solver is unknown, unavailable
+or finds no schedule, every receiver of the re-plan is reported with the solver's reason.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 import math
 
@@ -22,6 +27,7 @@ from aar_opt.instance import instance_from_dict, instance_to_dict
 from aar_opt.options import Order, SolveOptions
 from aar_opt.sim.engine import Engine, ReplanOutcome, Slot, State
 from aar_opt.slots import build_problem
+from aar_opt.solvers.base import Status
 from aar_opt.solvers.run import solve
 
 logger = logging.getLogger(__name__)
@@ -72,9 +78,17 @@ def make_replanner(
                 continue
             try:
                 run = solve(problem, solver, options)
+                note = ""
+                if run.result.status is Status.INFEASIBLE and options.capacity:
+                    note = (f"queue capacity relaxed: with at most "
+                            f"{instance.queue_points_per_side} receivers per queue "
+                            f"the re-plan is infeasible")
+                    run = solve(problem, solver, dataclasses.replace(options, capacity=False))
             except ValueError as error:  # unknown solver name
                 return ReplanOutcome(slots, solver, "error", str(error), reasons)
             result = run.result
+            if note:
+                result = result.replace(message="; ".join(filter(None, [note, result.message])))
             schedule = result.schedule(problem) if result.status.has_schedule else None
             if schedule is None or run.validation is None:
                 logger.info("re-plan at %.1f s: %s %s", time_s, result.status, result.message)

@@ -256,6 +256,10 @@ def simulate(
     engine = Engine(instance, tracks, plan, set(failures), None)
     make_replanner(engine, solver, options)
     end = engine.run()
+    for i, k, side, passes in sorted(engine.failures):
+        engine.warnings.append(
+            f"docking failure of {instance.receivers.ids[i]} at {instance.tankers.ids[k]}-"
+            f"{SIDES[side]}-{passes} did not happen: that slot was not flown by it")
     times = np.arange(0.0, end + step_s, step_s)
     samples = sample_receivers([a.segments for a in engine.aircraft], tracks, times)
     tankers = engine.tanker_positions(times)
