@@ -61,7 +61,8 @@ def _print_summary(report: dict[str, Any]) -> None:
         print(f"re-plan at {replan['time_s']:.1f} s after {replan['receiver']}: "
               f"{replan['cause']}; {replan['solver']} {replan['status']}"
               f"{': ' + replan['message'] if replan['message'] else ''}; "
-              f"extra time {replan['extra_time_s']:.1f} s, fuel change {replan['fuel_change_kg']:+.1f} kg")
+              f"extra time {replan['extra_time_s']:.1f} s, "
+              f"fuel change {replan['fuel_change_kg']:+.1f} kg")
         for lost in replan["not_refuellable"]:
             print(f"  not refuellable: {lost['receiver']}: {lost['reason']}")
     for text in report["plan_violations"]:
