@@ -42,10 +42,14 @@ OPTION_SETS = {
     "weighted_time-classes-cap-seed": SolveOptions(objective=Objective.WEIGHTED_TIME,
                                                    order=Order.CLASSES, seed=7, gap=1e-7),
 }
-# Big enough that no front end proves optimality within the limit on this machine.
-LIMITED_INSTANCE = "generate:wave:40:2:0"
+# HiGHS needs about 16 s to prove this one optimal on this machine: a front end that ignored
+# the limit would overrun it by far more than the solvers' own soft-limit slack.
+LIMITED_INSTANCE = "generate:wave:100:2:0"
 LIMIT_S = 0.3
 LIMIT_OVERRUN_S = 3.0  # CBC and HiGHS check their clocks between nodes; the limit is soft
+# Stopped at 0.3 s, OR-Tools' CBC reported this feasible instance "infeasible" in about half
+# of the runs on this machine (it depends on where in the search the clock runs out).
+FALSE_INFEASIBLE_INSTANCE = "generate:wave:200:4:0"
 
 
 @cache
@@ -111,6 +115,14 @@ def test_time_limit_gives_a_proper_status(name: str) -> None:
         assert checked.validation is not None and checked.validation.valid
         if math.isfinite(result.bound):
             assert result.bound <= result.objective * (1 + OPTIMUM_RTOL) + OPTIMUM_ATOL
+
+
+def test_cbc_stopped_by_its_limit_proves_nothing() -> None:
+    checked = solve(problem_of(FALSE_INFEASIBLE_INSTANCE), "ortools-cbc",
+                    SolveOptions(time_limit_s=LIMIT_S))
+    assert checked.result.status in (Status.FEASIBLE, Status.TIME_LIMIT_NO_SOLUTION), \
+        checked.result.message
+    assert checked.result.status is not Status.FEASIBLE or checked.validation is not None
 
 
 def _row_kinds(source: str, options: SolveOptions) -> tuple[int, int, int]:

@@ -66,6 +66,7 @@ class _OrtoolsMip:
     name = ""
     backend = ""
     bound_without_incumbent = True
+    infeasible_at_limit_is_proof = True
     features = Features(exact=True)
     install_hint = INSTALL_HINT
 
@@ -120,10 +121,18 @@ class _OrtoolsMip:
             pywraplp.Solver.INFEASIBLE: Status.INFEASIBLE,
         }
         status = statuses.get(code, Status.ERROR)
+        message = ""
+        has_bound = status.has_schedule
         if code == pywraplp.Solver.NOT_SOLVED and limit is not None:
             status = Status.TIME_LIMIT_NO_SOLUTION
-        has_bound = status.has_schedule or (
-            status is Status.TIME_LIMIT_NO_SOLUTION and self.bound_without_incumbent)
+            has_bound = self.bound_without_incumbent
+        elif (status is Status.INFEASIBLE and limit is not None and solve_s >= limit
+              and not self.infeasible_at_limit_is_proof):
+            status = Status.TIME_LIMIT_NO_SOLUTION
+            message = (f"{self.backend} reported infeasible after its {limit:g} s limit ran "
+                       "out; not taken as a proof")
+        elif status is Status.ERROR:
+            message = f"{self.backend} result status {code}"
         x = None
         if status.has_schedule:
             x = np.array([v.solution_value() for v in solver.variables()])
@@ -131,9 +140,8 @@ class _OrtoolsMip:
             solver=self.name, version=version, problem=problem, model=model, options=options,
             status=status, x=x,
             bound_cx=solver.Objective().BestBound() if has_bound else float("nan"),
-            build_s=build_s, solve_s=solve_s, nodes=int(solver.nodes()),
-            message="" if status is not Status.ERROR else
-            f"{self.backend} result status {code}", extra=extra,
+            build_s=build_s, solve_s=solve_s, nodes=int(solver.nodes()), message=message,
+            extra=extra,
         )
 
 
@@ -154,3 +162,6 @@ class OrtoolsCbc(_OrtoolsMip):
 
     name = "ortools-cbc"
     backend = "CBC"
+    # Stopped by its limit early in the search, the wrapper's CBC can report "infeasible" on
+    # a feasible model (seen on instances/wave/medium/wave-n200-k4-s0.json at 0.3 s).
+    infeasible_at_limit_is_proof = False

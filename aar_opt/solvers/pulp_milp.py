@@ -168,10 +168,10 @@ class PulpCbc(_PulpFrontEnd):
             status = Status.OPTIMAL
         elif lp.sol_status == pulp.LpSolutionIntegerFeasible:
             status = Status.FEASIBLE
-        elif lp.status == pulp.LpStatusInfeasible:
-            status = Status.INFEASIBLE
         elif "Stopped on time" in log:
             status = Status.TIME_LIMIT_NO_SOLUTION
+        elif lp.status == pulp.LpStatusInfeasible:
+            status = Status.INFEASIBLE
         else:
             status = Status.ERROR
         bound_cx = _log_number(log, "Lower bound:")
