@@ -225,6 +225,11 @@ def test_forced_docking_failure_replans_every_receiver(paper):
             assert report.met_slot
     summary = result.to_dict()["replans"][0]
     assert summary["receiver"] == "R03" and summary["extra_time_s"] > 0
+    # the cost: every later refuel start moves by the reported extra time in total
+    ix = result.indexes()
+    assert ix["flown_total_time_s"] - ix["planned_total_time_s"] == pytest.approx(
+        summary["extra_time_s"])
+    assert ix["refuelled"] == inst.n_receivers
 
 
 def test_failure_of_the_first_receiver_relaxes_full_queues(paper):

@@ -57,6 +57,11 @@ def _print_summary(report: dict[str, Any]) -> None:
     print(f"min separation of airborne receivers, cruise included "
           f"{_fmt(report['min_receiver_separation_m'])} m "
           f"({' / '.join(rpair) if rpair else '-'})")
+    ix = report["indexes"]
+    print(f"fuel at refuel start: min {_fmt(ix['flown_min_fuel_kg'])} kg, mean "
+          f"{_fmt(ix['flown_mean_fuel_kg'])} kg (plan {_fmt(ix['planned_min_fuel_kg'])} / "
+          f"{_fmt(ix['planned_mean_fuel_kg'])}); total time {_fmt(ix['flown_total_time_s'], 0)} s "
+          f"(plan {_fmt(ix['planned_total_time_s'], 0)})")
     for replan in report["replans"]:
         print(f"re-plan at {replan['time_s']:.1f} s after {replan['receiver']}: "
               f"{replan['cause']}; {replan['solver']} {replan['status']}"

@@ -131,6 +131,30 @@ class SimResult:
         """True when the refuelling-area separation is at least ``offset_m``."""
         return self.separation.distance_m >= self.instance.queue_offset_m - 1e-6
 
+    def indexes(self) -> dict[str, float]:
+        """The paper's two indexes and the total time, planned and flown.
+
+        Planned: over the schedule's slots (phi); flown: over the receivers refuelled, fuel
+        on meeting the tanker and time from release to refuel start.
+        """
+        r = self.instance.receivers
+        planned = [x for x in self.receivers if x.planned is not None]
+        flown = [(i, x) for i, x in enumerate(self.receivers) if x.refuelled]
+        plan_fuel = np.array([x.planned_fuel_kg for x in planned])
+        fuel = np.array([x.fuel_at_refuel_kg for _, x in flown])
+        plan_time = sum(x.planned.time_s - r.release_s[self.instance.receiver_index(x.receiver)]
+                        for x in planned if x.planned is not None)
+        time_s = sum(x.final.time_s - r.release_s[i] for i, x in flown if x.final is not None)
+        return {
+            "planned_min_fuel_kg": float(plan_fuel.min()) if plan_fuel.size else math.nan,
+            "planned_mean_fuel_kg": float(plan_fuel.mean()) if plan_fuel.size else math.nan,
+            "planned_total_time_s": float(plan_time),
+            "flown_min_fuel_kg": float(fuel.min()) if fuel.size else math.nan,
+            "flown_mean_fuel_kg": float(fuel.mean()) if fuel.size else math.nan,
+            "flown_total_time_s": float(time_s),
+            "refuelled": float(len(flown)),
+        }
+
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready summary (SPEC §8 fields and more)."""
         sep, rsep = self.separation, self.receiver_separation
@@ -152,6 +176,7 @@ class SimResult:
             "min_receiver_separation_m": _num(rsep.distance_m),
             "min_receiver_separation_pair": list(rsep.pair) if rsep.pair else None,
             "min_receiver_separation_time_s": _num(rsep.time_s),
+            "indexes": {k: _num(v) for k, v in self.indexes().items()},
             "replans": [_replan_dict(self.instance, r) for r in self.replans],
             "plan_violations": list(self.plan_violations),
             "warnings": list(self.warnings),
