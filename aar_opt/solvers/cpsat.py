@@ -37,7 +37,7 @@ import logging
 import math
 import time
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -200,9 +200,8 @@ def build_cpsat_model(
     if needs_time:
         for i in range(n):
             lo, hi = starts[i], starts[i + 1]
-            values = sorted(set(ticks[lo:hi].tolist())) or [0]
-            var = model.new_int_var_from_domain(
-                cp_model.Domain.from_values(values), f"t{i}")
+            domain = sorted(set(ticks[lo:hi].tolist())) or [0]
+            var = model.new_int_var_from_domain(cp_model.Domain.from_values(domain), f"t{i}")
             if hi > lo:
                 model.add(var == cp_model.LinearExpr.weighted_sum(x[lo:hi], ticks[lo:hi].tolist()))
             t.append(var)
@@ -305,9 +304,9 @@ class CpSatSolver:
 
     def version(self) -> str:
         """The OR-Tools version."""
-        import ortools
+        from importlib.metadata import version
 
-        return str(ortools.__version__)
+        return version("ortools")
 
     def supports(self, problem: Problem, options: SolveOptions) -> str | None:
         """CP-SAT takes every problem the features cover."""
@@ -333,7 +332,8 @@ class CpSatSolver:
         solve_s = time.perf_counter() - started
         nodes = int(solver.num_branches)
         extra = {"ticks_per_unit": built.ticks_per_unit, "cpsat_status": solver.status_name(code)}
-        common = {"build_s": build_s, "solve_s": solve_s, "nodes": nodes, "extra": extra}
+        common: dict[str, Any] = {"build_s": build_s, "solve_s": solve_s, "nodes": nodes,
+                                  "extra": extra}
         if code == cp_model.INFEASIBLE:
             return no_schedule(self.name, version, Status.INFEASIBLE, options, **common)
         if code not in (cp_model.OPTIMAL, cp_model.FEASIBLE):
