@@ -13,6 +13,7 @@ and re-plan. Writes a Markdown note.
 from __future__ import annotations
 
 import argparse
+import math
 import platform
 import time
 from pathlib import Path
@@ -40,6 +41,13 @@ def _row(label: str, instance, schedule, step: float, failures=()) -> dict:
     result = simulate(instance, schedule, step_s=step, failures=failures)
     wall = time.perf_counter() - started
     errors = np.array([r.fuel_error_kg for r in result.receivers if r.refuelled])
+    moves = {1: 0, 2: 0}
+    for e in result.log:
+        if e.event == "move_up":
+            end = next(x for x in result.log if x.receiver == e.receiver
+                       and x.time_s >= e.time_s and x.event == "reach_point")
+            moves[round(math.dist(e.position_m, end.position_m) /
+                        result.tracks.queue_spacing_m)] += 1
     return {
         "case": label, "receivers": instance.n_receivers, "tankers": instance.n_tankers,
         "simulated_s": float(result.samples.time_s[-1]), "samples": len(result.samples.time_s),
@@ -51,7 +59,9 @@ def _row(label: str, instance, schedule, step: float, failures=()) -> dict:
         "within_tol": int((np.abs(errors) <= FUEL_TOL_KG).sum()),
         "sep_m": result.separation.distance_m, "offset_m": instance.queue_offset_m,
         "receiver_sep_m": result.receiver_separation.distance_m,
-        "replans": len(result.replans),
+        "replans": len(result.replans), "moves": moves,
+        "circles": sum(r.circles for r in result.receivers),
+        "warnings": len(result.warnings),
     }
 
 
@@ -80,8 +90,8 @@ def main() -> None:
         "",
         "| case | n | K | simulated s | samples | events | wall s | met slot | refuelled "
         "| max / median fuel error kg | within tol | area sep m (offset) | receiver sep m "
-        "| re-plans |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "| re-plans | circles | move-ups by 1 / 2 | warnings |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
         lines.append(
@@ -89,7 +99,8 @@ def main() -> None:
             f"| {r['samples']} | {r['events']} | {r['wall_s']:.2f} | {r['met']}/{r['receivers']} "
             f"| {r['refuelled']} | {r['fuel_err_max_kg']:.1f} / {r['fuel_err_median_kg']:.1f} "
             f"| {r['within_tol']} | {r['sep_m']:.0f} ({r['offset_m']:.0f}) "
-            f"| {r['receiver_sep_m']:.0f} | {r['replans']} |")
+            f"| {r['receiver_sep_m']:.0f} | {r['replans']} | {r['circles']} "
+            f"| {r['moves'][1]} / {r['moves'][2]} | {r['warnings']} |")
     lines += [
         "",
         f"Fuel error: simulated fuel at refuel start minus the plan's phi; tolerance "
@@ -99,7 +110,8 @@ def main() -> None:
         "are receivers holding under three minutes). Area separation is among waiting and "
         "lane receivers and the tankers (docked pairs and a receiver joining its own tanker "
         "excluded); receiver separation includes the cruise and the flight home, which the "
-        "plan does not deconflict.",
+        "plan does not deconflict. Warnings: queue overflow past the last point (a re-plan "
+        "that relaxed capacity) and slots reused by a re-plan.",
         "",
     ]
     out = Path(args.out)
