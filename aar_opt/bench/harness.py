@@ -73,10 +73,13 @@ def _dask(runs: Sequence[RunSpec], instances: Mapping[str, dict[str, Any]],
     from distributed import as_completed as dask_completed
 
     with Client(address) as client:
+        needed = {spec.instance_sha for spec in runs}
+        # each instance sent once; in a list, since a scattered dict is split by its keys
+        shared = {sha: client.scatter([instances[sha]], hash=False)[0] for sha in needed}
         specs = {}
         futures = []
         for spec in runs:
-            future = client.submit(run_isolated, spec, instances[spec.instance_sha], pure=False)
+            future = client.submit(run_isolated, spec, shared[spec.instance_sha], pure=False)
             specs[future.key] = spec
             futures.append(future)
         try:
