@@ -213,7 +213,7 @@ def build_cpsat_model(
         m = problem.instance.queue_points_per_side
         for group in np.split(pair, np.flatnonzero(np.diff(q)) + 1):
             if len(group) > m:
-                model.add(sum(x[e] for e in group.tolist()) <= m)
+                model.add(cp_model.LinearExpr.sum([x[e] for e in group.tolist()]) <= m)
 
     values = pair_values(problem, objective)
     bound_shift, divisor = _add_objective(model, problem, objective, x, t, values, ticks, scale)
