@@ -20,7 +20,8 @@ Instances: the fixtures in ``tests/fixtures`` and, from ``instances/<family>/sma
 :data:`PER_FAMILY` files per family with n <= 7 whose brute force stays within
 :data:`MAX_ASSIGNMENTS`; a family with no such file is represented by a tiny generated
 instance (:data:`GENERATED`). These limits keep this file within about two minutes on two
-busy cores; larger instances are the benchmarks' business.
+busy cores; larger instances are the benchmarks' business. A Hypothesis property adds random
+tiny instances (one random option set each) under the same checks.
 """
 
 from __future__ import annotations
@@ -30,12 +31,15 @@ from collections.abc import Iterator
 from functools import cache
 from pathlib import Path
 
+import numpy as np
 import pytest
-from brute_force import assignment_count
+from brute_force import BruteForce, assignment_count
 from conftest import FIXTURES, GENERATED_PREFIX, brute_optima, problem_of
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from aar_opt.generate import FAMILIES
-from aar_opt.instance import load_instance
+from aar_opt.instance import Instance, instance_from_dict, load_instance
 from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.slots import build_problem
 from aar_opt.solvers.base import Solver, SolveResult, Status
@@ -259,3 +263,57 @@ def test_matrix_covers_every_mode_and_an_infeasible_case() -> None:
     assert {order for order, _ in CASES} == set(Order)
     assert any(brute_optima(path, order, capacity)[Objective.TOTAL_TIME] is None
                for path in INSTANCES.values() for order, capacity in CASES)
+
+
+def _random_instance(seed: int) -> Instance:
+    """A random tiny instance: 1–2 tankers, 2–5 receivers, 2–3 passes, 1–2 queue points."""
+    rng = np.random.default_rng(seed)
+    k, n = int(rng.integers(1, 3)), int(rng.integers(2, 6))
+    tankers = [{"id": f"T{j + 1}", "speed_m_s": 150.0, "thrust_factor": 1.5,
+                "refuel_time_s": 200.0, "operation_time_s": 120.0, "margin": 1.1,
+                "center_m": [0.0, 60000.0 * j], "heading_rad": float(rng.uniform(0, 2 * np.pi)),
+                "phase_s": float(rng.uniform(0, 400))} for j in range(k)]
+    classed = rng.random() < 0.5
+    receivers = []
+    for i in range(n):
+        fuel = float(rng.uniform(1300, 1500))
+        receivers.append({
+            "id": f"R{i + 1}", "release_s": float(rng.uniform(0, 600)),
+            "position_m": [float(rng.uniform(-50000, 50000)),
+                           float(rng.uniform(-40000, 40000 + 60000 * (k - 1)))],
+            "heading_rad": 0.0, "speed_min_m_s": 60.0, "speed_max_m_s": 110.0,
+            "turn_radius_m": 800.0, "fuel_kg": fuel, "capacity_kg": 3000.0,
+            "range_m_per_kg": 400.0, "loiter_burn_kg_s": float(rng.uniform(0.05, 0.2)),
+            "reserve_kg": fuel - float(rng.uniform(100, 300)),
+            "priority_class": int(rng.integers(1, 3)) if classed else None,
+            "weight": float(rng.integers(1, 4)),
+        })
+    return instance_from_dict({
+        "format": "aar-opt/instance@1", "name": f"random-{seed}", "travel": "euclidean",
+        "gravity_m_s2": 9.80665, "horizon_passes": int(rng.integers(2, 4)),
+        "queue": {"points_per_side": int(rng.integers(1, 3)), "offset_m": 300.0},
+        "tankers": tankers, "receivers": receivers})
+
+
+@settings(max_examples=12, deadline=None, derandomize=True,
+          suppress_health_check=[HealthCheck.too_slow])
+@given(seed=st.integers(0, 2**32 - 1), order=st.sampled_from(list(Order)),
+       capacity=st.booleans(), objective=st.sampled_from(list(Objective)))
+def test_random_tiny_instances_against_brute_force(
+    seed: int, order: Order, capacity: bool, objective: Objective
+) -> None:
+    """Any random tiny instance: every solver meets the brute force, as on the fixed set."""
+    problem = build_problem(_random_instance(seed))
+    optimum = BruteForce(problem).optima(order, capacity)[objective]
+    problems: list[str] = []
+    for name in SOLVERS:
+        solver = _solver(name)
+        for sequencing in sorted(solver.features.sequencing):
+            options = SolveOptions(objective=objective, order=order, capacity=capacity,
+                                   sequencing=sequencing, time_limit_s=TIME_LIMIT_S)
+            if solver.features.refusal(options) or solver.supports(problem, options):
+                continue
+            result = solve(problem, name, options).result
+            check = _check_exact if solver.features.exact else _check_heuristic
+            problems += check(name, f"random-{seed}", options, result, optimum)
+    assert not problems, "\n".join(problems)
