@@ -274,3 +274,22 @@ def test_bench_cli_bad_input_exits_2(tmp_path: Path, capsys: pytest.CaptureFixtu
     path.write_text('instances = ["nothing/*.json"]\nsolvers = ["highs"]\ntime_limit_s = 1\n')
     assert main(["bench", str(path), "--store", str(tmp_path / "r.sqlite"), "--quiet"]) == 2
     assert "matches no file" in capsys.readouterr().err
+
+
+def test_sweep_on_the_command_line_and_overrides(
+    tmp_path: Path, instances: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    store = str(tmp_path / "r.sqlite")
+    assert main(["bench", "--store", store, "--instances", f"{instances}/a.json",
+                 "--solvers", f"{PLUGIN}Earliest", "--seeds", "0,1", "--capacity", "off",
+                 "--time-limit", "5", "--quiet", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["done"] == 2
+    sweep = _sweep_file(tmp_path, instances, ["highs"])
+    assert main(["bench", str(sweep), "--store", store, "--solvers", f"{PLUGIN}Earliest",
+                 "--seeds", "0,1", "--time-limit", "5", "--quiet", "--json"]) == 0
+    # the file's two instances with the overriding solver and seeds: a.json's two are stored
+    assert json.loads(capsys.readouterr().out) == {
+        "planned": 4, "done": 2, "skipped": 2, "failed": 0, "inapplicable": 0}
+    assert {r["solver"] for r in _rows(Path(store)).values()} == {f"{PLUGIN}Earliest"}
+    assert main(["bench", "--store", store, "--solvers", "highs", "--quiet"]) == 2
+    assert "give a sweep file" in capsys.readouterr().err

@@ -206,11 +206,14 @@ def sweep_from_dict(data: dict[str, Any]) -> Sweep:
     )
 
 
-def sweeps_from_dict(data: dict[str, Any]) -> list[Sweep]:
-    """The grids of a parsed sweep file: one per ``[[part]]`` table, or the file itself."""
+def sweeps_from_dict(data: dict[str, Any],
+                     overrides: dict[str, Any] | None = None) -> list[Sweep]:
+    """The grids of a parsed sweep file: one per ``[[part]]`` table, or the file itself;
+    ``overrides`` (sweep keys, e.g. from the command line) replace keys everywhere."""
+    overrides = overrides or {}
     parts = data.get("part")
     if parts is None:
-        return [sweep_from_dict(data)]
+        return [sweep_from_dict(data | overrides)]
     if not isinstance(parts, list) or not parts:
         raise TypeError("sweep: part must be a non-empty array of tables ([[part]])")
     common = {key: value for key, value in data.items() if key != "part"}
@@ -220,19 +223,20 @@ def sweeps_from_dict(data: dict[str, Any]) -> list[Sweep]:
             raise TypeError(f"sweep: part[{index}] must be a table")
         if "part" in part:
             raise ValueError(f"sweep: part[{index}] cannot hold parts")
-        merged = common | part
+        merged = common | part | overrides
         merged.setdefault("name", f"{common.get('name', '')}[{index}]")
         found.append(sweep_from_dict(merged))
     return found
 
 
-def load_sweep(path: str | Path) -> list[Sweep]:
-    """Read and check a sweep TOML file; one :class:`Sweep` per part."""
+def load_sweep(path: str | Path, overrides: dict[str, Any] | None = None) -> list[Sweep]:
+    """Read and check a sweep TOML file; one :class:`Sweep` per part (``overrides`` as in
+    :func:`sweeps_from_dict`)."""
     try:
         data = tomllib.loads(Path(path).read_text())
     except tomllib.TOMLDecodeError as error:
         raise ValueError(f"{path}: not valid TOML ({error})") from None
-    return sweeps_from_dict(data)
+    return sweeps_from_dict(data, overrides)
 
 
 def _sweep_instance(instance: Instance, source: str, family: str, label: str) -> SweepInstance:

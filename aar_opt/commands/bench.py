@@ -1,7 +1,8 @@
 """``aar-opt bench SWEEP.toml --store RESULTS.sqlite``: run a sweep, resumable, one row per run.
 
-Exit status 0 when every planned run is in the store (failed runs are recorded results),
-2 for a bad sweep file or option.
+The grid options (``--instances``, ``--solvers``, ``--time-limit``, ...) give a sweep on the
+command line, or override the file's keys (in every part). Exit status 0 when every planned
+run is in the store (failed runs are recorded results), 2 for a bad sweep file or option.
 """
 
 from __future__ import annotations
@@ -15,7 +16,7 @@ from typing import Any
 from aar_opt.bench.harness import run_sweep
 from aar_opt.bench.record import RunRecord
 from aar_opt.bench.store import Store
-from aar_opt.bench.sweep import load_sweep, plan_sweep, sweep_text
+from aar_opt.bench.sweep import load_sweep, plan_sweep, sweep_text, sweeps_from_dict
 
 
 def register(subparsers: Any) -> None:
@@ -25,7 +26,8 @@ def register(subparsers: Any) -> None:
         description="Run every instance x solver x options x seed of a sweep file, each run in "
         "its own process with a hard kill past its time limit; rows go to an SQLite store as "
         "runs end, and running the same command again resumes.")
-    parser.add_argument("sweep", help="sweep file (TOML)")
+    parser.add_argument("sweep", nargs="?", help="sweep file (TOML); optional with --instances "
+                        "and --solvers")
     parser.add_argument("--store", required=True, help="SQLite result store (created if missing)")
     parser.add_argument("--jobs", type=int, default=None,
                         help="runs in parallel on this machine (default: the CPU count)")
@@ -34,15 +36,71 @@ def register(subparsers: Any) -> None:
     parser.add_argument("--quiet", action="store_true", help="no progress bar")
     parser.add_argument("--json", action="store_true",
                         help="print the summary (planned, done, skipped, failed) as JSON")
+    grid = parser.add_argument_group("grid (sweep keys; override the file's)")
+    grid.add_argument("--instances", action="append", metavar="GLOB",
+                      help="instance files (repeatable)")
+    for option, _, kind in _LIST_OPTIONS[1:]:
+        grid.add_argument(f"--{option}", metavar="A,B", help=f"comma-separated {kind}")
+    grid.add_argument("--time-limit", type=float, metavar="S", help="seconds per run")
+    grid.add_argument("--threads", type=int, metavar="N", help="threads per run")
     parser.set_defaults(func=run)
 
 
+# (option, sweep key, what the items are)
+_LIST_OPTIONS = (
+    ("instances", "instances", "globs"),
+    ("solvers", "solvers", "solver names"),
+    ("objectives", "objectives", "objectives"),
+    ("orders", "orders", "order modes"),
+    ("capacity", "capacity", "on/off values"),
+    ("sequencing", "sequencing", "sequencing forms"),
+    ("seeds", "seeds", "solver seeds"),
+)
+
+
+def _item(key: str, text: str) -> object:
+    if key == "capacity":
+        if text not in ("on", "off", "true", "false"):
+            raise ValueError(f"--capacity value {text!r} must be on or off")
+        return text in ("on", "true")
+    if key == "seeds":
+        try:
+            return int(text)
+        except ValueError:
+            raise ValueError(f"--seeds value {text!r} must be an integer") from None
+    return text
+
+
+def _overrides(args: argparse.Namespace) -> dict[str, Any]:
+    found: dict[str, Any] = {}
+    if args.instances:
+        found["instances"] = list(args.instances)
+    for option, key, _ in _LIST_OPTIONS[1:]:
+        value = getattr(args, option)
+        if value is not None:
+            found[key] = [_item(key, part.strip()) for part in value.split(",") if part.strip()]
+    if args.time_limit is not None:
+        found["time_limit_s"] = args.time_limit
+    if args.threads is not None:
+        found["threads"] = args.threads
+    return found
+
+
 def _command(args: argparse.Namespace) -> str:
-    words = ["aar-opt", "bench", args.sweep, "--store", args.store]
+    words = ["aar-opt", "bench", *([args.sweep] if args.sweep else []), "--store", args.store]
     if args.jobs is not None:
         words += ["--jobs", str(args.jobs)]
     if args.scheduler:
         words += ["--scheduler", args.scheduler]
+    for glob in args.instances or []:
+        words += ["--instances", glob]
+    for option, _, _ in _LIST_OPTIONS[1:]:
+        if getattr(args, option) is not None:
+            words += [f"--{option}", getattr(args, option)]
+    if args.time_limit is not None:
+        words += ["--time-limit", f"{args.time_limit:g}"]
+    if args.threads is not None:
+        words += ["--threads", str(args.threads)]
     return shlex.join(words)
 
 
@@ -50,7 +108,13 @@ def run(args: argparse.Namespace) -> int:
     """Plan the sweep, run what the store lacks, print the summary."""
     if args.jobs is not None and args.jobs < 1:
         raise ValueError(f"--jobs {args.jobs} must be >= 1")
-    sweep = load_sweep(args.sweep)
+    overrides = _overrides(args)
+    if args.sweep:
+        sweep = load_sweep(args.sweep, overrides)
+    elif "instances" in overrides and "solvers" in overrides:
+        sweep = sweeps_from_dict(overrides)
+    else:
+        raise ValueError("bench: give a sweep file, or --instances and --solvers")
     plan = plan_sweep(sweep)
     Path(args.store).parent.mkdir(parents=True, exist_ok=True)
     with Store(args.store) as store:
