@@ -149,6 +149,27 @@ def _tables(problem: Problem, options: SolveOptions) -> tuple[_Tables, IntArray,
     return tables, pair_bucket, cost
 
 
+def _matchable(masks: list[int]) -> bool:
+    """True when every member can get a distinct slot (bit) from its own mask (Kuhn)."""
+    owner: dict[int, int] = {}
+
+    def place(member: int, seen: int) -> tuple[bool, int]:
+        while free := masks[member] & ~seen:
+            low = free & -free
+            seen |= low
+            holder = owner.get(low)
+            if holder is None:
+                owner[low] = member
+                return True, seen
+            placed, seen = place(holder, seen)
+            if placed:
+                owner[low] = member
+                return True, seen
+        return False, seen
+
+    return all(place(member, 0)[0] for member in range(len(masks)))
+
+
 class _Search:
     """State and loop of one branch-and-bound run."""
 
@@ -197,6 +218,13 @@ class _Search:
         self.pair_term: list[float] = [0.0] * len(tb.slot)
         fuel = p.pairs.fuel_kg
         bucket_time = np.asarray(tb.bucket_time_s)
+        # each pair's slot as a bit among the slots of its bucket; per position and bucket,
+        # the slots the receiver could take there
+        slot_bucket = _buckets(p.slots.time_s)[0]
+        local = np.arange(tb.n_slots) - np.searchsorted(slot_bucket, slot_bucket)
+        bits = (1 << local[p.pairs.slot]).astype(np.int64)
+        self.pair_bit: list[int] = bits.tolist()
+        self.sweep_masks: list[list[int]] = []
         for i in self.order:
             lo, hi = tb.start[i], tb.start[i + 1]
             buckets = self.pair_bucket[lo:hi]
@@ -216,6 +244,9 @@ class _Search:
                     terms = terms / tb.n
             self.sweep_buckets.append(distinct.tolist())
             self.sweep_terms.append(terms.tolist())
+            masks = np.zeros(len(distinct), dtype=np.int64)
+            np.bitwise_or.at(masks, index, bits[lo:hi])
+            self.sweep_masks.append(masks.tolist())
             for e, u in zip(range(lo, hi), index.tolist(), strict=True):
                 self.pair_term[e] = terms[u]
         self.memo: dict[int, float] = {}
@@ -293,9 +324,19 @@ class _Search:
         return inc - self.options.gap * max(abs(inc), 1e-9) - 1e-12 * max(abs(inc), 1.0)
 
     # ----------------------------------------------------------------- fixed order
+    def _mask_at(self, k: int, t: int) -> int:
+        """Slots of bucket t that the receiver at position k could take (as bits)."""
+        buckets = self.sweep_buckets[k]
+        idx = bisect_left(buckets, t)
+        return self.sweep_masks[k][idx] if idx < len(buckets) and buckets[idx] == t else 0
+
     def _tail(self, k: int, t: int, c: int) -> float:
-        """Memoised earliest sweep of positions k.. from bucket t with c of its slots taken."""
-        n, caps = self.tables.n, self.tables.bucket_slots
+        """Memoised earliest sweep of positions k.. ; bucket t holds positions k-c..k-1.
+
+        A receiver joins the current bucket when it and the bucket's other members can still
+        be given distinct slots there (a matching), otherwise it takes its next bucket.
+        """
+        n = self.tables.n
         memo, stride, nb = self.memo, self.memo_stride, self.n_buckets
         is_max = self.tables.is_max
         trail: list[tuple[int, float]] = []
@@ -308,8 +349,11 @@ class _Search:
                 break
             buckets = self.sweep_buckets[k]
             idx = bisect_left(buckets, t)
-            if idx < len(buckets) and buckets[idx] == t and c >= caps[t]:
-                idx += 1
+            if idx < len(buckets) and buckets[idx] == t:
+                members = [self._mask_at(j, t) for j in range(k - c, k)]
+                members.append(self.sweep_masks[k][idx])
+                if not _matchable(members):
+                    idx += 1
             if idx == len(buckets):
                 memo[key] = INF
                 value = INF
@@ -327,27 +371,46 @@ class _Search:
         return value
 
     def _sweep_bound(self, d: int, t: int, c: int) -> float:
-        """Bound on positions d.. : look-ahead with fixed slots and occupancy, then the tail."""
+        """Bound on positions d.. : the sweep with the fixed slots and occupancy for the next
+        ``_LOOK_AHEAD`` receivers, then the memoised tail.
+
+        Bucket t holds the ``c`` last fixed receivers (their slots are marked used)."""
         tb = self.tables
-        n, caps = tb.n, tb.bucket_slots
-        start, bucket, slot, fa, fp = tb.start, tb.bucket, tb.slot, tb.fa, tb.fp
+        n = tb.n
+        start, bucket, slot, fa, fp, bit = tb.start, tb.bucket, tb.slot, tb.fa, tb.fp, \
+            self.pair_bit
         used, occ, m = self.used, self.occ, self.capacity
         is_max = tb.is_max
         value = -INF if is_max else 0.0
+        members: list[int] = []  # slots each look-ahead member of bucket t could take
         stop = min(n, d + _LOOK_AHEAD)
         while d < stop:
             i = self.order[d]
             hi = start[i + 1]
             e = bisect_left(bucket, t, start[i], hi)
+            joined = False
             while e < hi:
                 b = bucket[e]
-                if not ((b == t and c >= caps[t]) or used[slot[e]] or (
-                        occ is not None and fa[e] <= fp[e] and max(occ[fa[e]:fp[e] + 1]) >= m)):
-                    break
-                e += 1
-            if e == hi:
+                mask, first = 0, e
+                while e < hi and bucket[e] == b:
+                    if not used[slot[e]] and (occ is None or fa[e] > fp[e]
+                                              or max(occ[fa[e]:fp[e] + 1]) < m):
+                        mask |= bit[e]
+                    e += 1
+                if not mask:
+                    continue
+                if b == t:
+                    if _matchable([*members, mask]):
+                        members.append(mask)
+                        joined = True
+                        break
+                    continue
+                members = [mask]
+                joined = True
+                break
+            if not joined:
                 return INF
-            term = self.pair_term[e]
+            term = self.pair_term[first]
             value = (term if term > value else value) if is_max else value + term
             c = c + 1 if b == t else 1
             t = b
@@ -384,9 +447,8 @@ class _Search:
         ``lsum`` is the Lagrangian (penalised) cost of the fixed pairs."""
         tb = self.tables
         i = self.order[d]
-        if d == 0:
-            t, c = 0, 0
-        else:
+        t, c = 0, 0
+        if d > 0:
             t = tb.bucket[path[-1]]
             c = sum(1 for e in path[-tb.bucket_slots[t]:] if tb.bucket[e] == t)
         level = self._prune_level()
@@ -409,7 +471,8 @@ class _Search:
             bound = -INF
             if go is not None:
                 rest = float(go[b, c2])
-                bound = max(here, rest) if tb.is_max else lsum + pc[e] + rest - offset
+                lagrange = max(here, rest) if tb.is_max else lsum + pc[e] + rest - offset
+                bound = max(bound, lagrange)
                 if bound >= level:
                     self._note_pruned(bound)
                     continue
@@ -589,7 +652,8 @@ class _Search:
         n = tb.n
         if self.fixed:
             self._greedy_fixed()
-            self._prepare_lagrangian(0.2 * max(0.0, deadline - time.perf_counter()))
+            if not self.monotone:  # the sweep is the exact relaxation for time objectives
+                self._prepare_lagrangian(0.2 * max(0.0, deadline - time.perf_counter()))
             children = self._children_fixed
         else:
             children = self._children_generic
