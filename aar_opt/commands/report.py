@@ -7,6 +7,7 @@
 from __future__ import annotations
 
 import argparse
+import shlex
 from pathlib import Path
 from typing import Any
 
@@ -44,5 +45,11 @@ def run(args: argparse.Namespace) -> int:
                 count = export_parquet(store, args.export_parquet)
                 print(f"{count} runs written to {args.export_parquet}")
     if args.output:
-        print(f"report written to {write_report(args.store, args.output, args.format)}")
+        words = ["aar-opt", "report", "--store", args.store, "-o", args.output]
+        words += ["--format", args.format] if args.format != "md" else []
+        for flag, value in (("--export-csv", args.export_csv),
+                            ("--export-parquet", args.export_parquet)):
+            words += [flag, value] if value else []
+        path = write_report(args.store, args.output, args.format, command=shlex.join(words))
+        print(f"report written to {path}")
     return 0

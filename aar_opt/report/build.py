@@ -35,9 +35,11 @@ PROFILE_TAUS = (1.0, 2.0, 4.0, 10.0)
 MAX_FAILURES_LISTED = 60
 
 
-def _header(records: Sequence[RunRecord], sweeps: Sequence[dict[str, Any]]) -> list[str]:
+def _header(records: Sequence[RunRecord], sweeps: Sequence[dict[str, Any]],
+            command: str) -> list[str]:
     lines = ["# Benchmark report", ""]
     commands = list(dict.fromkeys(s["command"] for s in sweeps if s["command"]))
+    commands += [command] if command else []
     if commands:
         lines.append("Command" + ("s" if len(commands) > 1 else "") + ":")
         lines += ["", "```", *commands, "```", ""]
@@ -218,8 +220,13 @@ def _instance_section(runs: Sequence[AnalysedRun]) -> list[str]:
                    "seed", "value", "bound", "gap to best", "time (s)"], rows, left=6), ""]
 
 
-def write_report(store_path: str | Path, out_dir: str | Path, fmt: str = "md") -> Path:
-    """Write ``report.md`` (or ``report.html``) and its PNG plots into ``out_dir``."""
+def write_report(store_path: str | Path, out_dir: str | Path, fmt: str = "md",
+                 command: str = "") -> Path:
+    """Write ``report.md`` (or ``report.html``) and its PNG plots into ``out_dir``.
+
+    The header lists the ``bench`` commands recorded in the store and ``command`` (the one
+    that writes the report, when given).
+    """
     if fmt not in FORMATS:
         raise ValueError(f"format {fmt!r} is not one of {', '.join(FORMATS)}")
     out = Path(out_dir)
@@ -230,7 +237,7 @@ def write_report(store_path: str | Path, out_dir: str | Path, fmt: str = "md") -
     out.mkdir(parents=True, exist_ok=True)
     runs = analyse(records)
     lines = [
-        *_header(records, sweeps), *_geomean_section(runs), *_profile_section(runs, out),
+        *_header(records, sweeps, command), *_geomean_section(runs), *_profile_section(runs, out),
         *_size_section(runs, out), *_fuel_section(runs, out), *_primal_section(runs),
         *_agreement_section(runs), *_failure_section(records), *_instance_section(runs),
     ]
