@@ -102,9 +102,9 @@ def pair_values(problem: Problem, objective: Objective) -> FloatArray:
     return np.asarray(pairs.fuel_kg)
 
 
-def objective_of_slots(problem: Problem, objective: Objective, chosen: IntArray) -> float:
-    """The true objective of choosing pair ``chosen[i]`` (pair index) for each receiver i."""
-    values = pair_values(problem, objective)[chosen]
+def objective_of_pairs(problem: Problem, objective: Objective, pair_of: IntArray) -> float:
+    """The true objective when receiver i takes allowed pair ``pair_of[i]``."""
+    values = pair_values(problem, objective)[pair_of]
     if objective is Objective.MEAN_FUEL:
         return float(values.mean())
     if objective is Objective.MIN_FUEL:
@@ -345,14 +345,12 @@ class CpSatSolver:
             return no_schedule(self.name, version, Status.ERROR, options,
                                f"CP-SAT status {solver.status_name(code)}", **common)
         solution = np.asarray(solver.response_proto.solution, dtype=np.int64)
-        chosen_mask = solution[built.literal_index] > 0
-        chosen = np.flatnonzero(chosen_mask)
+        chosen = np.flatnonzero(solution[built.literal_index] > 0)
         pairs = problem.pairs
-        slot = np.full(problem.n_receivers, -1, dtype=np.int64)
-        slot[pairs.receiver[chosen]] = pairs.slot[chosen]
-        order = np.empty(problem.n_receivers, dtype=np.int64)
-        order[pairs.receiver[chosen]] = chosen
-        value = objective_of_slots(problem, options.objective, order)
+        pair_of = np.empty(problem.n_receivers, dtype=np.int64)
+        pair_of[pairs.receiver[chosen]] = chosen
+        slot = np.asarray(pairs.slot[pair_of], dtype=np.int64)
+        value = objective_of_pairs(problem, options.objective, pair_of)
         bound = built.true_bound(float(solver.best_objective_bound))
         bound = max(bound, value) if options.objective.maximise else min(bound, value)
         status = Status.FEASIBLE
