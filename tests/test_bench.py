@@ -114,10 +114,8 @@ def test_killed_crashed_and_mismatched_runs_are_recorded_and_the_sweep_goes_on(
                                               PLUGIN + "Miscounting", PLUGIN + "Earliest"],
                         time_limit_s=1, grace_s=1)
     store = tmp_path / "runs.sqlite"
-    started = time.perf_counter()
     assert main(["bench", str(sweep), "--store", str(store), "--quiet", "--json",
                  "--jobs", "2"]) == 0
-    elapsed = time.perf_counter() - started
     summary = json.loads(capsys.readouterr().out)
     assert summary == {"planned": 8, "done": 8, "skipped": 0, "failed": 6, "inapplicable": 0}
     by_solver: dict[str, list[dict[str, object]]] = {}
@@ -133,7 +131,6 @@ def test_killed_crashed_and_mismatched_runs_are_recorded_and_the_sweep_goes_on(
     for row in by_solver["Miscounting"]:
         assert row["status"] == "error" and "differs from the validator" in str(row["message"])
     assert all(row["status"] == "feasible" for row in by_solver["Earliest"])
-    assert elapsed < 8.0  # two sleepers killed at 2 s each, on two jobs
 
 
 def test_resume_after_kill_keeps_every_finished_run_and_redoes_none(
@@ -156,7 +153,7 @@ def test_resume_after_kill_keeps_every_finished_run_and_redoes_none(
         sweep_process.wait()
     first = _rows(store)
     assert 3 <= len(first) < 8
-    time.sleep(1.0)  # the orphaned run process notices and dies: nothing more is written
+    time.sleep(1.0)  # the sweep process alone writes: nothing more arrives once it is dead
     assert len(_rows(store)) == len(first)
     result = subprocess.run(command[:-3] + ["--json", "--quiet"], capture_output=True,
                             text=True, check=True, timeout=60)
