@@ -239,7 +239,8 @@ def test_failure_of_the_first_receiver_relaxes_full_queues(paper):
     (record,) = result.replans
     # R01 comes back to queues already holding their four receivers each
     assert record.outcome.status == "optimal"
-    assert record.outcome.message.startswith("queue capacity relaxed")
+    assert record.outcome.message.startswith("infeasible with order fixed, queue capacity on")
+    assert record.outcome.message.endswith("solved with order fixed, queue capacity off")
     assert all(r.refuelled and r.met_slot for r in result.receivers)
     assert result.separation_ok
     # R05 was moved to another slot by the re-plan: its planned failure never happens
@@ -366,3 +367,21 @@ def test_controller_stays_and_departs_when_a_move_leaves_no_whole_circle():
     assert event is Event.DEPART
     assert a.leg_speed_m_s == pytest.approx(8700.0 / 110.0)
     assert 60.0 <= a.leg_speed_m_s <= 110.0
+
+
+def test_replan_on_tight_fuel_relaxes_the_order_and_keeps_the_others():
+    inst = generate("tight", 30, 2, seed=0).instance
+    problem = build_problem(inst)
+    run = solve(problem, "greedy", SolveOptions())
+    schedule = run.result.schedule(problem)
+    failed = inst.receivers.ids[int(problem.sequence[15])]
+    result = simulate(inst, schedule, failures=[parse_failure(inst, schedule, failed)])
+    (record,) = result.replans
+    assert record.outcome.status == "optimal"
+    # the returning receiver breaks the fixed order: only the free order serves everyone
+    assert "infeasible with order fixed, queue capacity off" in record.outcome.message
+    assert record.outcome.message.endswith("solved with order free, queue capacity off")
+    lost = [r for r in result.receivers if not r.refuelled]
+    assert [r.receiver for r in lost] == [failed]
+    assert "below its reserve" in lost[0].reason  # the failed attempt burnt its margin
+    assert all(r.met_slot for r in result.receivers if r.refuelled)

@@ -6,10 +6,11 @@ at the failure time (a receiver still on its mission keeps its own later release
 tankers, their phases and the queue settings are unchanged, the horizon is derived again.
 The reduced instance is solved by the chosen registered solver through
 :func:`aar_opt.solvers.run.solve` (validated like every run); there is no fallback to another
-method. The failed receiver comes back to queues the plan may have filled, so when the
-schedule's options keep queue capacity and the re-plan is infeasible with it, it is solved
-again without capacity and the report says so (extra receivers hold past the last queue
-point). A receiver whose fuel is below its reserve or that has no allowed slot left is
+method. The failed receiver comes back to queues the plan may have filled and out of its
+place in the refuelling order, so when the re-plan is infeasible under the schedule's
+options it is solved again without queue capacity (extra receivers hold past the last queue
+point), then also in free order; the message lists each infeasible try and the options that
+solved it. A receiver whose fuel is below its reserve or that has no allowed slot left is
 reported with the reason and the rest are planned; when the solver is unknown, unavailable
 or finds no schedule, every receiver of the re-plan is reported with the solver's reason.
 """
@@ -76,19 +77,21 @@ def make_replanner(
                 records = [rec for rec, k in zip(records, keep, strict=True) if k]
                 kept = [i for i, k in zip(kept, keep, strict=True) if k]
                 continue
+            notes: list[str] = []
             try:
-                run = solve(problem, solver, options)
-                note = ""
-                if run.result.status is Status.INFEASIBLE and options.capacity:
-                    note = (f"queue capacity relaxed: with at most "
-                            f"{instance.queue_points_per_side} receivers per queue "
-                            f"the re-plan is infeasible")
-                    run = solve(problem, solver, dataclasses.replace(options, capacity=False))
+                for attempt in _relaxations(options):
+                    run = solve(problem, solver, attempt)
+                    if run.result.status is not Status.INFEASIBLE:
+                        break
+                    notes.append(f"infeasible with {_describe(attempt)}"
+                                 f"{' (' + run.result.message + ')' if run.result.message else ''}")
             except ValueError as error:  # unknown solver name
                 return ReplanOutcome(slots, solver, "error", str(error), reasons)
             result = run.result
-            if note:
-                result = result.replace(message="; ".join(filter(None, [note, result.message])))
+            if notes and result.status.has_schedule:
+                notes.append(f"solved with {_describe(attempt)}")
+            if notes:
+                result = result.replace(message="; ".join(notes))
             schedule = result.schedule(problem) if result.status.has_schedule else None
             if schedule is None or run.validation is None:
                 logger.info("re-plan at %.1f s: %s %s", time_s, result.status, result.message)
@@ -104,3 +107,17 @@ def make_replanner(
                              reasons)
 
     engine.replanner = replan
+
+
+def _relaxations(options: SolveOptions) -> list[SolveOptions]:
+    """The options to try in turn: as given, without queue capacity, then in free order."""
+    tries = [options]
+    if options.capacity:
+        tries.append(dataclasses.replace(options, capacity=False))
+    if options.order is not Order.FREE:
+        tries.append(dataclasses.replace(options, capacity=False, order=Order.FREE))
+    return tries
+
+
+def _describe(options: SolveOptions) -> str:
+    return f"order {options.order}, queue capacity {'on' if options.capacity else 'off'}"
