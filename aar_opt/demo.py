@@ -78,8 +78,8 @@ def _plan(sha: str, name: str, n: int, k: int) -> tuple[list[RunSpec], dict[str,
     for solver in solver_names():
         try:
             plugin = get_solver(solver)
-        except (ImportError, AttributeError) as error:
-            unavailable[solver] = f"cannot be loaded: {error}"
+        except Exception as error:  # any load failure: listed as unavailable, with why
+            unavailable[solver] = f"cannot be loaded: {type(error).__name__}: {error}"
             continue
         if not plugin.is_available():
             unavailable[solver] = f"not installed: {plugin.install_hint}"
