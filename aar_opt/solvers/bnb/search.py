@@ -149,25 +149,32 @@ def _tables(problem: Problem, options: SolveOptions) -> tuple[_Tables, IntArray,
     return tables, pair_bucket, cost
 
 
-def _matchable(masks: list[int]) -> bool:
-    """True when every member can get a distinct slot (bit) from its own mask (Kuhn)."""
-    owner: dict[int, int] = {}
+def _augment(masks: list[int], owner: dict[int, int], member: int) -> bool:
+    """Give ``member`` a slot (bit of its mask), moving others along an augmenting path.
 
-    def place(member: int, seen: int) -> tuple[bool, int]:
-        while free := masks[member] & ~seen:
+    ``owner`` maps each taken bit to its member and is changed only on success (Kuhn)."""
+
+    def place(who: int, seen: int) -> tuple[bool, int]:
+        while free := masks[who] & ~seen:
             low = free & -free
             seen |= low
             holder = owner.get(low)
             if holder is None:
-                owner[low] = member
+                owner[low] = who
                 return True, seen
             placed, seen = place(holder, seen)
             if placed:
-                owner[low] = member
+                owner[low] = who
                 return True, seen
         return False, seen
 
-    return all(place(member, 0)[0] for member in range(len(masks)))
+    return place(member, 0)[0]
+
+
+def _matchable(masks: list[int]) -> bool:
+    """True when every member can get a distinct slot (bit) from its own mask."""
+    owner: dict[int, int] = {}
+    return all(_augment(masks, owner, member) for member in range(len(masks)))
 
 
 class _Search:
@@ -339,8 +346,11 @@ class _Search:
         n = self.tables.n
         memo, stride, nb = self.memo, self.memo_stride, self.n_buckets
         is_max = self.tables.is_max
+        caps = self.tables.bucket_slots
         trail: list[tuple[int, float]] = []
         value = -INF if is_max else 0.0
+        members: list[int] | None = None  # masks of positions k-c..k-1 at t, once needed
+        owner: dict[int, int] = {}
         while k < n:
             key = (k * nb + t) * stride + c
             found = memo.get(key)
@@ -350,16 +360,27 @@ class _Search:
             buckets = self.sweep_buckets[k]
             idx = bisect_left(buckets, t)
             if idx < len(buckets) and buckets[idx] == t:
-                members = [self._mask_at(j, t) for j in range(k - c, k)]
-                members.append(self.sweep_masks[k][idx])
-                if not _matchable(members):
+                if c >= caps[t]:
                     idx += 1
+                else:
+                    if members is None:
+                        members = [self._mask_at(j, t) for j in range(k - c, k)]
+                        owner = {}
+                        for j in range(c):
+                            _augment(members, owner, j)
+                    members.append(self.sweep_masks[k][idx])
+                    if not _augment(members, owner, c):
+                        members.pop()
+                        idx += 1
             if idx == len(buckets):
                 memo[key] = INF
                 value = INF
                 break
             trail.append((key, self.sweep_terms[k][idx]))
             u = buckets[idx]
+            if u != t:
+                members, owner = [self.sweep_masks[k][idx]], {}
+                _augment(members, owner, 0)
             c = c + 1 if u == t else 1
             t = u
             k += 1
@@ -383,6 +404,7 @@ class _Search:
         is_max = tb.is_max
         value = -INF if is_max else 0.0
         members: list[int] = []  # slots each look-ahead member of bucket t could take
+        owner: dict[int, int] = {}  # their matching to slots
         stop = min(n, d + _LOOK_AHEAD)
         while d < stop:
             i = self.order[d]
@@ -400,12 +422,13 @@ class _Search:
                 if not mask:
                     continue
                 if b == t:
-                    if _matchable([*members, mask]):
-                        members.append(mask)
+                    members.append(mask)
+                    if _augment(members, owner, len(members) - 1):
                         joined = True
                         break
+                    members.pop()
                     continue
-                members = [mask]
+                members, owner = [mask], {mask & -mask: 0}
                 joined = True
                 break
             if not joined:
@@ -476,6 +499,11 @@ class _Search:
                 if bound >= level:
                     self._note_pruned(bound)
                     continue
+            rest = self._tail(d + 1, b, c2)  # the tail alone is a weaker, cheaper bound
+            bound = max(bound, self._combine(here, rest))
+            if bound >= level:
+                self._note_pruned(bound)
+                continue
             self._apply(e)
             sweep = self._combine(here, self._sweep_bound(d + 1, b, c2))
             self._undo(e)
