@@ -385,3 +385,11 @@ def test_replan_on_tight_fuel_relaxes_the_order_and_keeps_the_others():
     assert [r.receiver for r in lost] == [failed]
     assert "below its reserve" in lost[0].reason  # the failed attempt burnt its margin
     assert all(r.met_slot for r in result.receivers if r.refuelled)
+
+
+def test_too_fine_a_step_for_the_fleet_is_refused(paper):
+    inst, schedule, _, _ = paper
+    with pytest.raises(ValueError, match=r"use step_s >= 0\.00[0-9]"):
+        simulate(inst, schedule, step_s=0.001)
+    with pytest.raises(ValueError, match="step_s 0.0 must be > 0"):
+        simulate(inst, schedule, step_s=0.0)

@@ -42,6 +42,8 @@ from aar_opt.validate import validate
 
 DEFAULT_STEP_S = 0.5
 FUEL_TOL_KG = 20.0
+#: samples (aircraft × steps) held in memory at most, about 60 bytes each
+MAX_SAMPLES = 40_000_000
 
 FloatArray = NDArray[np.float64]
 
@@ -285,6 +287,12 @@ def simulate(
         engine.warnings.append(
             f"docking failure of {instance.receivers.ids[i]} at {instance.tankers.ids[k]}-"
             f"{SIDES[side]}-{passes} did not happen: that slot was not flown by it")
+    steps = int(end // step_s) + 2
+    if steps * (instance.n_receivers + instance.n_tankers) > MAX_SAMPLES:
+        coarser = end * (instance.n_receivers + instance.n_tankers) / MAX_SAMPLES
+        raise ValueError(
+            f"step_s {step_s!r} over {end:.0f} s for {instance.n_receivers} receivers needs "
+            f"more than {MAX_SAMPLES:,} samples; use step_s >= {coarser:.3g}")
     times = np.arange(0.0, end + step_s, step_s)
     samples = sample_receivers([a.segments for a in engine.aircraft], tracks, times)
     tankers = engine.tanker_positions(times)
