@@ -118,8 +118,9 @@ def test_analysis_of_the_example() -> None:
     assert np.array_equal(prof.at(1.0), [1 / 3, 1 / 3])
     assert np.array_equal(prof.at(2.0), [2 / 3, 2 / 3])
     assert not disagreements(runs)
-    wrong = disagreements(analyse([*_example(), _record("p1", "Z", objective=101.0)]))
-    assert [(r.method, r.record.instance_name) for r in wrong] == [("Z", "p1")]
+    wrong = disagreements(analyse([*_example(), _record("p1", "Z", objective=101.0),
+                                   _record("p2", "Z", status="infeasible", objective=None)]))
+    assert [(r.method, r.record.instance_name) for r in wrong] == [("Z", "p1"), ("Z", "p2")]
 
 
 def test_report_files_and_numbers(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

@@ -149,10 +149,12 @@ def profile(runs: Sequence[AnalysedRun], exact_only: bool = True) -> tuple[list[
 
 
 def disagreements(runs: Iterable[AnalysedRun]) -> list[AnalysedRun]:
-    """Exact runs that claim ``optimal`` with an objective off the best known by > 1e-5."""
-    return [run for run in runs
-            if run.record.exact and run.record.status == "optimal"
-            and run.gap_to_best is not None and run.gap_to_best > AGREEMENT_RTOL]
+    """Exact runs that claim ``optimal`` with an objective off the best known by > 1e-5, or
+    ``infeasible`` where another run found a valid schedule."""
+    return [run for run in runs if run.record.exact and (
+        (run.record.status == "optimal" and run.gap_to_best is not None
+         and run.gap_to_best > AGREEMENT_RTOL)
+        or (run.record.status == "infeasible" and run.best is not None))]
 
 
 def settings_label(record: RunRecord) -> str:

@@ -179,14 +179,16 @@ def _agreement_section(runs: Sequence[AnalysedRun]) -> list[str]:
     lines = ["## Agreement of the exact solvers", ""]
     if not wrong:
         return [*lines, f"Every `optimal` result of an exact solver is within {AGREEMENT_RTOL:g} "
-                "(relative) of the best known value of its problem.", ""]
+                "(relative) of the best known value of its problem, and no exact solver "
+                "declared a problem `infeasible` that another run solved.", ""]
     rows = [[r.record.instance_name, r.record.objective_kind, r.record.order,
-             r.record.capacity, r.method, number(r.record.objective, 9), number(r.best, 9),
-             number(r.gap_to_best, 3)] for r in wrong]
-    return [*lines, f"{len(wrong)} `optimal` results differ from the best known by more than "
-            f"{AGREEMENT_RTOL:g}:", "",
-            table(["instance", "objective", "order", "capacity", "method", "objective value",
-                   "best known", "gap"], rows, left=5), ""]
+             r.record.capacity, r.method, r.record.status, number(r.record.objective, 9),
+             number(r.best, 9), number(r.gap_to_best, 3)] for r in wrong]
+    return [*lines, f"{len(wrong)} exact results contradict the best known value (`optimal` "
+            f"off by more than {AGREEMENT_RTOL:g}, or `infeasible` where a schedule exists):",
+            "",
+            table(["instance", "objective", "order", "capacity", "method", "status",
+                   "objective value", "best known", "gap"], rows, left=6), ""]
 
 
 def _failure_section(records: Sequence[RunRecord]) -> list[str]:
