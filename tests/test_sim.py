@@ -189,6 +189,20 @@ def test_paper_plan_every_receiver_meets_its_slot_with_the_planned_fuel(paper):
     assert any(r.circles > 0 for r in result.receivers)
 
 
+def test_paper_plan_fuel_is_cruise_distance_and_loiter_time(paper):
+    inst, schedule, _, result = paper
+    r = inst.receivers
+    problem = build_problem(inst)
+    for a, report in enumerate(result.receivers):
+        i = int(schedule.receiver[a])
+        burnt = report.cruise_m / r.range_m_per_kg[i] + r.loiter_burn_kg_s[i] * report.loiter_s
+        assert report.fuel_at_refuel_kg == pytest.approx(r.fuel_kg[i] - burnt, abs=1e-6)
+        # never shorter than the planned straight path; the excess is the queue detour
+        direct = problem.distance_m[i, 2 * schedule.tanker[a] + schedule.side[a]]
+        assert report.cruise_m >= direct - 1e-6
+        assert (report.loiter_s > 0) == (report.circles > 0)
+
+
 def test_paper_plan_waits_in_whole_circles_between_moves(paper):
     result = paper[3]
     for i in range(result.instance.n_receivers):

@@ -34,7 +34,7 @@ from aar_opt.instance import Instance
 from aar_opt.options import SolveOptions
 from aar_opt.schedule import Schedule
 from aar_opt.sim.engine import SLOT_TOL_S, Aircraft, Engine, ReplanRecord, Slot
-from aar_opt.sim.kinematics import Samples, sample_receivers
+from aar_opt.sim.kinematics import ARC, Samples, sample_receivers
 from aar_opt.sim.machine import State
 from aar_opt.sim.replan import make_replanner
 from aar_opt.sim.separation import Separation, min_separation
@@ -61,7 +61,10 @@ class ReceiverReport:
     ``planned_fuel_kg`` phi of the schedule and ``final_fuel_kg`` phi of the final slot.
     ``phase_s`` maps each state to the seconds spent in it; ``circles`` counts whole loiter
     circles; ``entry_point`` is the queue point it first took (0: met the tanker without
-    holding) and ``planned_point`` the validator's.
+    holding) and ``planned_point`` the validator's. ``cruise_m`` is the distance flown
+    before meeting the tanker outside loiter circles (burnt at 1/k per metre) and
+    ``loiter_s`` the time on loiter circles (burnt at w per second): the fuel on meeting the
+    tanker is the release fuel minus both.
     """
 
     receiver: str
@@ -79,6 +82,8 @@ class ReceiverReport:
     entry_point: int
     planned_point: int
     attempts: int
+    cruise_m: float
+    loiter_s: float
 
     @property
     def fuel_error_kg(self) -> float:
@@ -100,6 +105,7 @@ class ReceiverReport:
             "refuelled": self.refuelled, "reason": self.reason,
             "planned_queue_point": self.planned_point, "entry_queue_point": self.entry_point,
             "loiter_circles": self.circles, "attempts": self.attempts,
+            "cruise_m": _num(self.cruise_m), "loiter_s": _num(self.loiter_s),
             "phase_s": {k: round(v, 3) for k, v in self.phase_s.items()},
         }
 
@@ -244,6 +250,20 @@ def parse_failure(instance: Instance, schedule: Schedule, text: str) -> tuple[in
     return i, instance.tanker_index(parts[0]), SIDES.index(parts[1]), int(parts[2])
 
 
+def _burn_split(a: Aircraft) -> tuple[float, float]:
+    """(distance flown outside loiter circles, time on loiter circles) before the refuel."""
+    cruise = loiter = 0.0
+    for seg in a.segments:
+        if not a.refuelled or seg.t0_s >= a.arrival_s - 1e-9 or not math.isfinite(seg.t1_s):
+            continue
+        duration = min(seg.t1_s, a.arrival_s) - seg.t0_s
+        if seg.kind == ARC and seg.state == State.WAITING:
+            loiter += duration
+        elif seg.fuel_rate_kg_s < 0:
+            cruise += seg.speed_m_s * duration
+    return (cruise, loiter) if a.refuelled else (math.nan, math.nan)
+
+
 def _phase_times(a: Aircraft) -> dict[str, float]:
     totals = {s.name.lower(): 0.0 for s in State}
     for seg in a.segments:
@@ -303,6 +323,7 @@ def simulate(
         final = a.slot if a.reason is None else None
         error = a.arrival_s - final.time_s if final is not None else math.nan
         planned = plan[a.index]
+        burn = _burn_split(a)
         reports.append(ReceiverReport(
             receiver=instance.receivers.ids[a.index], planned=planned, final=final,
             met_slot=bool(a.refuelled and abs(error) <= SLOT_TOL_S), time_error_s=error,
@@ -313,7 +334,7 @@ def simulate(
             circles=sum(1 for e in engine.log if e.receiver == a.index
                         and e.event == "circle_done"),
             entry_point=a.entry_point, planned_point=planned_point[a.index],
-            attempts=len(a.attempts),
+            attempts=len(a.attempts), cruise_m=burn[0], loiter_s=burn[1],
         ))
     return SimResult(
         instance=instance, tracks=tracks, step_s=step_s, receivers=tuple(reports),
