@@ -250,6 +250,18 @@ def parse_failure(instance: Instance, schedule: Schedule, text: str) -> tuple[in
     return i, instance.tanker_index(parts[0]), SIDES.index(parts[1]), int(parts[2])
 
 
+def _stored_options(schedule: Schedule) -> SolveOptions:
+    """The options a schedule file records (the known fields of them), else the defaults."""
+    stored = schedule.meta.get("options")
+    if not isinstance(stored, dict):
+        return SolveOptions()
+    known = {k: v for k, v in stored.items() if k in SolveOptions.__dataclass_fields__}
+    try:
+        return SolveOptions.from_dict(known)
+    except (TypeError, ValueError) as error:
+        raise ValueError(f"schedule: options {stored!r} cannot be read ({error})") from None
+
+
 def _burn_split(a: Aircraft) -> tuple[float, float]:
     """(distance flown outside loiter circles, time on loiter circles) before the refuel."""
     cruise = loiter = 0.0
@@ -287,9 +299,7 @@ def simulate(
         raise ValueError(f"step_s {step_s!r} must be > 0")
     started = time.perf_counter()
     if options is None:
-        stored = schedule.meta.get("options")
-        options = SolveOptions.from_dict(stored) if isinstance(stored, dict) and stored \
-            else SolveOptions()
+        options = _stored_options(schedule)
     tracks = racetracks(instance)
     check = validate(instance, schedule, options.order, options.capacity)
     plan: list[Slot | None] = [None] * instance.n_receivers
