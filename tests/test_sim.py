@@ -407,3 +407,20 @@ def test_too_fine_a_step_for_the_fleet_is_refused(paper):
         simulate(inst, schedule, step_s=0.001)
     with pytest.raises(ValueError, match="step_s 0.0 must be > 0"):
         simulate(inst, schedule, step_s=0.0)
+
+
+@pytest.mark.parametrize(("family", "n", "k"), [("wave", 40, 2), ("tight", 30, 2),
+                                                ("stream", 60, 2), ("paper", 20, 2)])
+def test_generated_plans_are_flown_on_time_with_separation(family, n, k):
+    inst = generate(family, n, k, seed=0).instance
+    problem = build_problem(inst)
+    run = solve(problem, "greedy", SolveOptions())
+    assert run.validation is not None and run.validation.valid
+    result = simulate(inst, run.result.schedule(problem), step_s=1.0)
+    assert result.all_met
+    assert result.separation_ok, result.separation
+    assert not result.warnings
+    r = inst.receivers
+    for i, report in enumerate(result.receivers):
+        burnt = report.cruise_m / r.range_m_per_kg[i] + r.loiter_burn_kg_s[i] * report.loiter_s
+        assert report.fuel_at_refuel_kg == pytest.approx(r.fuel_kg[i] - burnt, abs=1e-6)
