@@ -6,13 +6,16 @@ exact event times; motion is then sampled every ``step_s`` seconds (default
 :data:`DEFAULT_STEP_S`) for the trajectories and the separation check.
 
 **Agreement with the plan.** A receiver meets its slot when it reaches the rendezvous point
-within :data:`SLOT_TOL_S` of tau. Its fuel on meeting the tanker agrees with phi within
-:data:`FUEL_TOL_KG`: a receiver that meets the tanker without holding flies exactly the
-planned path, so it agrees to rounding; one that holds flies via the queue gate, its point
-and the departure lane instead of straight to X, and that detour of length D costs
-``D * (1/k - w/v_min)`` kg more than phi prices it (the detour is flown instead of loitering
-at ``v_min``), up to about 16 kg (1.5 %) in the paper scenario; each receiver's
-``fuel_error_kg`` is reported.
+within :data:`SLOT_TOL_S` of tau. Its fuel on meeting the tanker is its release fuel minus
+``cruise_m / k`` and ``w * loiter_s`` (both reported); it is compared with phi against
+:data:`FUEL_TOL_KG` (``fuel_within_tolerance``), which every receiver of the paper scenario
+meets. A receiver that meets the tanker without holding flies exactly the
+planned path and agrees to rounding. One that holds flies via the queue gate, its point and
+the departure lane, a detour of D metres over the straight path phi prices: flown at
+``v_min`` in place of loitering it changes the fuel by ``D * (w/v_min - 1/k)`` kg (a few kg
+either way); a short hold cannot absorb the detour's time, the legs are flown faster and the
+detour costs up to ``D/k`` (the largest differences, tens of kg on short holds in
+``wave``). Each receiver's ``fuel_error_kg`` is reported.
 """
 
 from __future__ import annotations
