@@ -44,8 +44,13 @@ Extensions where the paper is silent (documented choices):
 - Repair: a candidate that is not an allowed pair (window or fuel deadline), is taken, lies
   past the horizon or overflows the queue (C4, when capacity is on) is replaced by the
   receiver's earliest allowed free slot at or after ``tau_p`` that fits the queue.
-- No such slot: the greedy stops and reports the receiver (``infeasible`` when the receiver
-  has no allowed slot at all, ``error`` otherwise: a greedy dead end is no proof).
+- Dead end (no such slot, possible with capacity or with tankers sharing an instant): the
+  receivers just before it change their slots (:func:`construct`: a small depth-first search
+  over the last three, then the earliest rule over the last 1, 2, 4, ... receivers). Redoing
+  the whole sequence by the earliest rule is the generator's witness construction, so a
+  generated instance never ends here. A receiver still without a slot is reported
+  (``infeasible`` when it has no allowed slot at all, ``error`` otherwise: a greedy dead end
+  is no proof).
 
 Arrival at a queue point is at ``ebar(i, X)`` (latest no-hold arrival), as in the model.
 With one tanker, no capacity and a first receiver whose earliest allowed slot is at A, the
