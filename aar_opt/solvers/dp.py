@@ -17,12 +17,17 @@ reached it, for the way back). From layer j to receiver j+1 at pair p':
   minimum over the states sorted by instant), ``W' = {tanker(p')}``;
 - the same instant, g(p') == g and tanker(p') not in W: ``W' = W | {tanker(p')}``.
 
-The value combines per-pair costs by sum
-(``total_time``, ``weighted_time``, ``mean_fuel``) or by max (``min_fuel``, ``makespan``,
-bottleneck objectives); both are minimised (fuel costs negated). Since every feasible
-schedule is a path through these states and every path is a feasible schedule, the DP is
-exact; an empty layer proves the instance infeasible for the fixed order. Each layer costs a
-few numpy calls on that receiver's pairs, so 100,000 receivers take seconds.
+The value combines per-pair costs by sum (``total_time``, ``weighted_time``, ``mean_fuel``)
+or by max (``min_fuel``, ``makespan``, bottleneck objectives); both are minimised (fuel costs
+negated). Since every feasible schedule is a path through these states and every path is a
+feasible schedule, the DP is exact; an empty layer proves the instance infeasible for the
+fixed order.
+
+Where instants are shared, two dominance rules keep the layers small (both keep an optimal
+path): a state is dropped when a state at an earlier instant is no worse (from there the
+next receiver can take any slot the later state allows), or when a state at the same instant
+with a proper subset of its tankers is no worse. Each layer costs a few numpy calls on that
+receiver's pairs, so 100,000 receivers take seconds.
 
 Instants are slot times clustered within :data:`~aar_opt.slots.TIME_TOL_S` of the first
 time of the cluster; the validator accepts any order within such a cluster.
