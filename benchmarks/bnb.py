@@ -1,0 +1,188 @@
+"""The custom branch-and-bound against the general solvers on the capacity-bound ``wave`` family.
+
+Writes ``results/bnb/benchmark.md`` (and the raw rows, ``results/bnb/runs.json``). One run per
+case, fixed order, capacity on, ``total_time``:
+
+1. Time to proven optimum of ``bnb``, ``highs`` and ``cpsat`` on ``wave`` instances with 8
+   tankers (100 and 200 receivers, seed 0), each as the ratio of the best general solver's
+   time to ``bnb``'s. A solver that does not prove optimality within the limit counts as
+   "more than the limit": the ratio is then a lower bound.
+2. The largest ``wave`` instance (200, 500, 1,000 receivers, 8 tankers) ``bnb`` proves optimal
+   within the limit.
+
+Every run goes through ``aar-opt solve --json`` in its own process with the time limit (and a
+hard kill 30 s past it); its time is the solver's own ``build_s + solve_s`` (building the slots
+and pairs, shared by all solvers, is not counted). Instances are generated on the fly with
+:func:`aar_opt.generate.generate`.
+
+Usage::
+
+    python benchmarks/bnb.py [--time-limit 60] [--out results/bnb]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import platform
+import subprocess
+import sys
+import tempfile
+import time
+from datetime import UTC, datetime
+from pathlib import Path
+from typing import Any
+
+from aar_opt.generate import generate
+from aar_opt.instance import save_instance
+from aar_opt.slots import build_problem
+
+ROOT = Path(__file__).resolve().parent.parent
+GENERAL = ("highs", "cpsat")
+TANKERS = 8
+COMPARE_SIZES = (100, 200)
+SCALE_SIZES = (200, 500, 1000)
+GRACE_S = 30.0
+
+
+def run_solver(path: Path, solver: str, time_limit_s: float) -> dict[str, Any]:
+    """One ``aar-opt solve --json`` run in its own process; a killed run is a time limit."""
+    command = [sys.executable, "-m", "aar_opt.cli", "solve", str(path), "--solver", solver,
+               "--time-limit", str(time_limit_s), "--json"]
+    started = time.perf_counter()
+    try:
+        done = subprocess.run(command, capture_output=True, text=True,
+                              timeout=time_limit_s + GRACE_S, check=False)
+    except subprocess.TimeoutExpired:
+        return {"solver": solver, "status": "killed", "wall_s": time.perf_counter() - started}
+    wall = time.perf_counter() - started
+    try:
+        data = json.loads(done.stdout)
+    except json.JSONDecodeError:
+        return {"solver": solver, "status": "error", "wall_s": wall,
+                "message": (done.stderr.strip().splitlines() or [""])[-1][:200]}
+    return {"solver": solver, "status": data["status"], "objective": data["objective"],
+            "bound": data["bound"], "gap": data["gap"], "build_s": data["build_s"],
+            "solve_s": data["solve_s"], "nodes": data["nodes"], "wall_s": wall,
+            "message": data.get("message", "")[:200]}
+
+
+def seconds_to_optimum(row: dict[str, Any]) -> float:
+    """build + solve seconds when the run proved optimality, inf otherwise."""
+    if row["status"] != "optimal":
+        return math.inf
+    return float(row["build_s"]) + float(row["solve_s"])
+
+
+def _number(value: Any, digits: int = 1) -> str:
+    if value is None or (isinstance(value, float | int) and not math.isfinite(value)):
+        return "–"
+    if isinstance(value, str):
+        return value
+    return f"{value:,.{digits}f}"
+
+
+def _time(row: dict[str, Any], limit: float) -> str:
+    t = seconds_to_optimum(row)
+    return f"{t:.2f}" if math.isfinite(t) else f"> {limit:g}"
+
+
+def _ratio(bnb_row: dict[str, Any], general: list[dict[str, Any]], limit: float) -> str:
+    ours = seconds_to_optimum(bnb_row)
+    if not math.isfinite(ours):
+        return "–"
+    best = min(seconds_to_optimum(r) for r in general)
+    if math.isfinite(best):
+        return f"{best / ours:.1f}×"
+    return f"> {limit / ours:.0f}×"
+
+
+def instance_file(directory: Path, n: int) -> tuple[Path, dict[str, int]]:
+    """Generate ``wave`` with n receivers and 8 tankers (seed 0); path and sizes."""
+    instance = generate("wave", n, TANKERS, 0).instance
+    path = directory / f"wave-n{n}-k{TANKERS}-s0.json"
+    save_instance(instance, path)
+    problem = build_problem(instance)
+    return path, {"n": n, "tankers": TANKERS, "slots": len(problem.slots),
+                  "pairs": len(problem.pairs)}
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--time-limit", type=float, default=60.0)
+    parser.add_argument("--out", type=Path, default=ROOT / "results" / "bnb")
+    args = parser.parse_args()
+    limit = args.time_limit
+    args.out.mkdir(parents=True, exist_ok=True)
+    rows: dict[str, Any] = {"compare": [], "scale": []}
+    with tempfile.TemporaryDirectory(prefix="aar-bnb-") as tmp:
+        for n in COMPARE_SIZES:
+            path, sizes = instance_file(Path(tmp), n)
+            for solver in ("bnb", *GENERAL):
+                row = {**sizes, **run_solver(path, solver, limit)}
+                print(json.dumps(row), flush=True)
+                rows["compare"].append(row)
+        for n in SCALE_SIZES:
+            path, sizes = instance_file(Path(tmp), n)
+            row = {**sizes, **run_solver(path, "bnb", limit)}
+            print(json.dumps(row), flush=True)
+            rows["scale"].append(row)
+    (args.out / "runs.json").write_text(json.dumps(rows, indent=1) + "\n")
+    (args.out / "benchmark.md").write_text(report(rows, limit))
+    return 0
+
+
+def report(rows: dict[str, Any], limit: float) -> str:
+    """The Markdown report of one benchmark run."""
+    lines = [
+        "# Custom branch-and-bound (`bnb`) on the `wave` family",
+        "",
+        f"Run {datetime.now(UTC):%Y-%m-%d %H:%M} UTC on {platform.machine()} with "
+        f"{os.cpu_count()} cores (shared), Python {platform.python_version()}; one run per "
+        f"case, time limit {limit:g} s, each run in its own process "
+        "(`aar-opt solve --json`). Command: `python benchmarks/bnb.py`.",
+        "",
+        "Fixed order, capacity on, `total_time`, 8 tankers, seed 0. Time is the solver's own "
+        "build + solve seconds to a proven optimum (gap 1e-6); `> limit` when it did not "
+        "prove one. Speed-up is the best general solver's time over `bnb`'s (a lower bound "
+        "when no general solver finished).",
+        "",
+        "## Time to proven optimum against the general solvers",
+        "",
+        "| receivers | slots | pairs | solver | status | objective (s) | bound (s) | time (s) "
+        "| nodes | speed-up of bnb |",
+        "|---:|---:|---:|---|---|---:|---:|---:|---:|---:|",
+    ]
+    for n in COMPARE_SIZES:
+        group = [r for r in rows["compare"] if r["n"] == n]
+        ours = next(r for r in group if r["solver"] == "bnb")
+        general = [r for r in group if r["solver"] in GENERAL]
+        for r in group:
+            lines.append(
+                f"| {r['n']} | {r['slots']} | {r['pairs']} | {r['solver']} | {r['status']} "
+                f"| {_number(r.get('objective'))} | {_number(r.get('bound'))} "
+                f"| {_time(r, limit)} | {r.get('nodes', '–')} "
+                f"| {_ratio(ours, general, limit) if r['solver'] == 'bnb' else ''} |")
+    proven = [r for r in rows["scale"] if r["status"] == "optimal"]
+    largest = max((r["n"] for r in proven), default=None)
+    lines += [
+        "",
+        f"## Largest `wave` instance proven optimal within {limit:g} s",
+        "",
+        "| receivers | slots | pairs | status | objective (s) | bound (s) | time (s) | nodes |",
+        "|---:|---:|---:|---|---:|---:|---:|---:|",
+    ]
+    for r in rows["scale"]:
+        lines.append(
+            f"| {r['n']} | {r['slots']} | {r['pairs']} | {r['status']} "
+            f"| {_number(r.get('objective'))} | {_number(r.get('bound'))} | {_time(r, limit)} "
+            f"| {r.get('nodes', '–')} |")
+    lines += ["", f"Largest proven optimal: {largest if largest else 'none'} receivers, "
+              f"{TANKERS} tankers.", ""]
+    return "\n".join(lines)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
