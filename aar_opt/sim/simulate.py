@@ -28,8 +28,6 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import pyarrow as pa
-import pyarrow.csv as pa_csv
 from numpy.typing import NDArray
 
 from aar_opt.geometry import SIDES, Racetracks, racetracks
@@ -364,6 +362,9 @@ def write_trajectories(result: SimResult, path: str | Path) -> None:
     CSV columns: time_s, aircraft, kind (receiver/tanker), state, x_m, y_m, heading_rad
     (unwrapped), speed_m_s, fuel_kg (heading and fuel empty for tankers).
     """
+    import pyarrow as pa  # only needed here; kept out of the command line's start-up
+    import pyarrow.csv as pa_csv
+
     path = Path(path)
     s, inst = result.samples, result.instance
     states = np.array([st.name.lower() for st in State])
