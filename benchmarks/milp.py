@@ -14,7 +14,8 @@ of both sequencing forms is compared with the optimum: ``closed`` is the share o
 between the aggregated LP and the optimum that the time-indexed LP closes.
 
 Writes ``DIR/benchmark.json`` (every run) and ``DIR/benchmark.md`` (tables), default
-``results/milp``. Runs one process at a time: the timings are meant to be compared.
+``results/milp``; ``--from-json FILE`` only rewrites the tables from an earlier JSON. Runs
+one process at a time: the timings are meant to be compared.
 """
 
 from __future__ import annotations
@@ -184,6 +185,15 @@ def report(data: dict[str, Any]) -> str:
             cells.append(cell)
         lines.append(f"| {name} | {lps[name]['n']} | {lps[name]['pairs']} | "
                      + " | ".join(cells) + " |")
+    spreads = []
+    for name in names:
+        values = [r["objective"] for r in runs[name].values()
+                  if r.get("status") == "optimal" and r.get("objective") is not None]
+        if len(values) > 1:
+            spreads.append((max(values) - min(values)) / max(abs(min(values)), 1e-9))
+    if spreads:
+        lines += ["", f"Agreement: on every instance the optima of all solvers that proved one "
+                  f"differ by at most {max(spreads):.1e} (relative)."]
     lines += ["", "Geometric means of the ratios over the instances both solved to optimality:",
               "", "| solver | build / highs build | solve / highs solve | optimal runs |",
               "|---|---|---|---|"]
@@ -272,7 +282,15 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--solvers", nargs="*", help="solver names (default: every MILP one)")
     parser.add_argument("--time-limit", type=float, default=60.0, metavar="S")
     parser.add_argument("--out", default=str(ROOT / "results" / "milp"))
+    parser.add_argument("--from-json", metavar="FILE",
+                        help="only rewrite benchmark.md from an earlier benchmark.json")
     args = parser.parse_args(argv)
+    out = Path(args.out)
+    if args.from_json:
+        data = json.loads(Path(args.from_json).read_text())
+        (out / "benchmark.md").write_text(report(data))
+        print(f"wrote {out / 'benchmark.md'}")
+        return 0
     paths = [Path(p) for p in args.instances] or sorted(ROOT.glob("instances/*/medium/*.json"))
     solvers = milp_solvers(args.solvers)
     kill_after = 2 * args.time_limit + 30
@@ -294,7 +312,6 @@ def main(argv: list[str] | None = None) -> int:
             data["runs"][name][solver] = row
             print(f"{name} {solver}: {row['status']} build {_fmt(row.get('build_s'))} s "
                   f"solve {_fmt(row.get('solve_s'))} s", flush=True)
-    out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     (out / "benchmark.json").write_text(json.dumps(data, indent=1) + "\n")
     (out / "benchmark.md").write_text(report(data))
