@@ -286,6 +286,9 @@ class Engine:
             self._post(a, arrive, Event.REACH_RENDEZVOUS)
             return
         to_gate = self._path_length(a, time_s, [layout.gate()], dubins_start=True)
+        if to_gate < 1e-6:  # already at the gate
+            self._post(a, time_s, Event.REACH_GATE)
+            return
         queue_legs = (layout.gate_index + 2) * layout.spacing_m - layout.radius_m
         p_max = 2 * math.pi * layout.radius_m / v_min
         latest_gate = slot.time_s - queue_legs / v_min - p_max
