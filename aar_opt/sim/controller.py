@@ -87,10 +87,6 @@ class QueueLayout:
         """Length (m) of the departure lane from point j."""
         return (self.spacing_m - self.radius_m) + j * self.spacing_m + self.spacing_m
 
-    def inbound_heading_rad(self) -> float:
-        """Heading (rad) along the queue line towards the rendezvous point."""
-        return math.atan2(-self.out[1], -self.out[0])
-
 
 def queue_layouts(tracks: Racetracks, points: int) -> list[QueueLayout]:
     """Layouts of every queue, indexed 2k + side."""

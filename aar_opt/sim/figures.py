@@ -44,6 +44,10 @@ def _draw(result: SimResult, ax: plt.Axes, window: tuple[float, float] | None) -
         ax.plot(q[0] / 1000, q[1] / 1000, marker="+", color="grey")
         ax.plot((q[0] + r * np.cos(circle)) / 1000, (q[1] + r * np.sin(circle)) / 1000,
                 color="grey", lw=0.6, ls="--")
+    for layout in result.layouts:
+        lane = np.array([layout.entry(layout.points), *layout.lane(layout.points)]) / 1000
+        ax.plot(lane[:, 0], lane[:, 1], color="grey", lw=0.8, ls=":")
+        ax.plot(*(np.array(layout.gate()) / 1000), marker="v", color="grey", ms=4)
     ax.set_aspect("equal")
     ax.set_xlabel("x (km)")
     ax.set_ylabel("y (km)")
@@ -51,7 +55,8 @@ def _draw(result: SimResult, ax: plt.Axes, window: tuple[float, float] | None) -
 
 def plot_tracks(result: SimResult, path: str | Path, title: str | None = None) -> None:
     """Fig. 10: every receiver's track (mission phase left out), the racetracks, the queue
-    points with their loiter circles; left the whole flight, right the refuelling area."""
+    points with their loiter circles, the departure lanes (dotted) and the queue gates
+    (triangles); left the whole flight, right the refuelling area."""
     tracks = result.tracks
     fig, (whole, area) = plt.subplots(1, 2, figsize=(15, 7))
     _draw(result, whole, None)
@@ -63,7 +68,8 @@ def plot_tracks(result: SimResult, path: str | Path, title: str | None = None) -
     margin = 3 * tracks.queue_spacing_m / 1000
     area.set_xlim(corners[:, 0].min() - margin, corners[:, 0].max() + margin)
     area.set_ylim(corners[:, 1].min() - margin, corners[:, 1].max() + margin)
-    area.set_title("refuelling area: racetrack, queue points, loiter circles")
+    area.set_title("refuelling area: racetrack, queue points and loiter circles, "
+                   "departure lanes (dotted), queue gates (triangles)")
     fig.suptitle(title or f"Receiver tracks, {result.instance.name}")
     fig.tight_layout()
     fig.savefig(path, dpi=120)

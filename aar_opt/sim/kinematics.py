@@ -92,11 +92,6 @@ def arc(t0: float, start: tuple[float, float], heading: float, center: tuple[flo
                    center_m=center, rate_rad_s=rate)
 
 
-def end_of(segment: Segment, tracks: Racetracks) -> tuple[tuple[float, float], float, float]:
-    """Position, unwrapped heading and fuel at the end of a segment."""
-    return segment.at(segment.t1_s, tracks)
-
-
 def turn_then_straight(
     start: tuple[float, float], heading: float, radius: float, target: tuple[float, float]
 ) -> tuple[float, float, tuple[float, float]] | None:

@@ -34,6 +34,7 @@ from aar_opt.geometry import SIDES, Racetracks, racetracks
 from aar_opt.instance import Instance
 from aar_opt.options import SolveOptions
 from aar_opt.schedule import Schedule
+from aar_opt.sim.controller import QueueLayout
 from aar_opt.sim.engine import SLOT_TOL_S, Aircraft, Engine, ReplanRecord, Slot
 from aar_opt.sim.kinematics import ARC, Samples, sample_receivers
 from aar_opt.sim.machine import State
@@ -113,7 +114,10 @@ class ReceiverReport:
 
 @dataclass(frozen=True, slots=True, eq=False)
 class SimResult:
-    """A simulation: per receiver reports, separations, re-plans, trajectories and the log."""
+    """A simulation: per receiver reports, separations, re-plans, trajectories and the log.
+
+    ``layouts`` holds the queue geometry flown (index 2k + side), for drawing.
+    """
 
     instance: Instance
     tracks: Racetracks
@@ -128,7 +132,7 @@ class SimResult:
     log: tuple[Any, ...]
     plan_violations: tuple[str, ...]
     wall_s: float
-    layouts: tuple[Any, ...] = field(default=())
+    layouts: tuple[QueueLayout, ...] = field(default=())
 
     @property
     def all_met(self) -> bool:
