@@ -178,3 +178,11 @@ def test_stored_reference_model_matches_its_instance(suffix: str) -> None:
     assert expected.status is Status.OPTIMAL
     assert h.getInfo().objective_function_value == pytest.approx(expected.objective, rel=RTOL)
     assert listed[name]["optimum"] == pytest.approx(expected.objective, rel=RTOL)
+
+
+def test_thread_count_can_change_between_solves(hand: object) -> None:
+    # HiGHS keeps one scheduler per process; a new thread count must not fail the next run
+    for threads in (2, 1, 2):
+        result = solve(hand, "highs", SolveOptions(threads=threads)).result
+        assert result.status is Status.OPTIMAL, result.message
+        assert result.objective == pytest.approx(3 * T, rel=RTOL)
