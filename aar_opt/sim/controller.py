@@ -24,9 +24,10 @@ before any other move). With ``R`` seconds left until the slot time, the control
 ``R`` into ``N`` whole circles of period in ``[2πr/v_max, 2πr/v_min]`` and the straight legs
 still to fly (length ``D``, time in ``[D/v_max, D/v_min]``), taking the fewest circles, i.e.
 the slowest legs: cruise fuel depends on distance only and holding fuel on time only, so this
-holds the least. It moves up two points, else one, when those points are free and the move
-still leaves a whole circle there and an on-time arrival (else it stays: Fig. 7), and departs
-when no further circle fits.
+holds the least. It moves up two points, else one, when those points are free (a point is
+freed when its receiver departs for the rendezvous — the head of the queue leaving — or
+moves up itself) and the move still leaves a whole circle there and an on-time arrival
+(else it stays: Fig. 7), and departs when no further circle fits.
 """
 
 from __future__ import annotations
