@@ -3,15 +3,15 @@
     python benchmarks/milp.py [INSTANCE ...] [--solvers NAME ...] [--time-limit S] [--out DIR]
 
 Every registered MILP front end that is installed (``highs``, ``pulp-*``, ``cvxpy-*``,
-``ortools-*``) solves every instance (default ``instances/*/medium/*.json``) with the
-default options (total_time, fixed order, capacity on, time-indexed sequencing), one run per
-fresh process (``spawn``), killed past twice its time limit plus 30 s; each process first
-solves a 5-receiver instance with the same solver, untimed, so that library imports and
-first-call costs are not counted as build time. Build and solve
-seconds are reported as ratios against ``highs`` on the same instance in the same run, and
-``highs``'s build is reported as a fraction of its solve. For each instance the LP relaxation
-of both sequencing forms is compared with the optimum: ``closed`` is the share of the gap
-between the aggregated LP and the optimum that the time-indexed LP closes.
+``ortools-*``), and ``highs/aggregated`` (highs on the aggregated sequencing form), solves
+every instance (default ``instances/*/medium/*.json``) with the default options (total_time,
+fixed order, capacity on, time-indexed sequencing), one run per fresh process (``spawn``),
+killed past twice its time limit plus 30 s; each process first solves a 5-receiver instance
+with the same solver, untimed, so that library imports and first-call costs are not counted
+as build time. Build and solve seconds are reported as ratios against ``highs`` on the same
+instance in the same run, and ``highs``'s build as a fraction of its solve. For each instance
+the LP relaxation of both sequencing forms is compared with the optimum: ``closed`` is the
+share of the gap between the aggregated LP and the optimum that the time-indexed LP closes.
 
 Writes ``DIR/benchmark.json`` (every run) and ``DIR/benchmark.md`` (tables), default
 ``results/milp``; ``--from-json FILE`` only rewrites the tables from an earlier JSON. Runs
@@ -35,6 +35,7 @@ from typing import Any
 ROOT = Path(__file__).resolve().parent.parent
 MILP_PREFIXES = ("highs", "pulp-", "cvxpy-", "ortools-")
 REFERENCE = "highs"
+AGGREGATED = "highs/aggregated"  # highs on the aggregated sequencing form
 BUILD_REPEATS = 5
 WARMUP = ROOT / "instances" / "paper" / "small" / "paper-n5-k1-s0.json"
 
@@ -42,13 +43,16 @@ WARMUP = ROOT / "instances" / "paper" / "small" / "paper-n5-k1-s0.json"
 def _run_solver(path: str, solver: str, time_limit_s: float, out: Any) -> None:
     """Child process: solve one instance with one solver, send the flat result row."""
     from aar_opt.instance import load_instance
-    from aar_opt.options import SolveOptions
+    from aar_opt.options import Sequencing, SolveOptions
     from aar_opt.slots import build_problem
     from aar_opt.solvers.run import solve
 
-    solve(build_problem(load_instance(WARMUP)), solver, SolveOptions())  # imports, first calls
+    name, _, form = solver.partition("/")
+    options = SolveOptions(time_limit_s=time_limit_s,
+                           sequencing=Sequencing(form or Sequencing.DISAGGREGATED))
+    solve(build_problem(load_instance(WARMUP)), name, SolveOptions())  # imports, first calls
     problem = build_problem(load_instance(path))
-    run = solve(problem, solver, SolveOptions(time_limit_s=time_limit_s))
+    run = solve(problem, name, options)
     r = run.result
     out.send({
         "status": str(r.status), "objective": _finite(r.objective), "bound": _finite(r.bound),
@@ -120,14 +124,14 @@ def milp_solvers(requested: list[str] | None) -> list[str]:
     """Installed MILP front ends of the registry (or the requested ones), highs first."""
     from aar_opt.solvers.registry import SOLVERS, get_solver
 
-    names = requested or [n for n in SOLVERS if n.startswith(MILP_PREFIXES)]
-    unknown = [n for n in names if n not in SOLVERS]
+    names = requested or [*(n for n in SOLVERS if n.startswith(MILP_PREFIXES)), AGGREGATED]
+    unknown = [n for n in names if n.partition("/")[0] not in SOLVERS]
     if unknown:
         raise SystemExit(f"unknown solvers {unknown}; registered: {list(SOLVERS)}")
-    available = [n for n in names if get_solver(n).is_available()]
+    available = [n for n in names if get_solver(n.partition("/")[0]).is_available()]
     for name in set(names) - set(available):
-        print(f"skipping {name}: not installed ({get_solver(name).install_hint})",
-              file=sys.stderr)
+        print(f"skipping {name}: not installed "
+              f"({get_solver(name.partition('/')[0]).install_hint})", file=sys.stderr)
     return sorted(available, key=lambda n: n != REFERENCE)
 
 
@@ -241,6 +245,19 @@ def report(data: dict[str, Any]) -> str:
                      f"median {100 * statistics.median(shares):.2f} %; best build / solve: "
                      f"largest {100 * max(fractions):.2f} %, median "
                      f"{100 * statistics.median(fractions):.2f} %.")
+    if AGGREGATED in solvers:
+        lines += [
+            "", "## highs on each sequencing form", "",
+            "| instance | time-indexed: status | solve (s) | nodes | aggregated: status | "
+            "solve (s) | nodes |",
+            "|---|---|---|---|---|---|---|",
+        ]
+        for name in names:
+            ti, agg = runs[name].get(REFERENCE, {}), runs[name].get(AGGREGATED, {})
+            lines.append(
+                f"| {name} | {ti.get('status', '-')} | {_fmt(ti.get('solve_s'))} | "
+                f"{ti.get('nodes', '-')} | {agg.get('status', '-')} | "
+                f"{_fmt(agg.get('solve_s'))} | {agg.get('nodes', '-')} |")
     lines += [
         "", "## LP relaxation of the two sequencing forms", "",
         "`optimum`: best proven optimum of the run (else best incumbent, marked *); gaps are "
