@@ -25,10 +25,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 from conftest import fixture_path, problem_of
+from samples import instance_dict, receiver
 from test_model import PERIOD_S, at_a
 
 from aar_opt.generate import generate
-from aar_opt.instance import load_instance
+from aar_opt.instance import instance_from_dict, load_instance
 from aar_opt.model import build_model
 from aar_opt.model.export import write_milp
 from aar_opt.options import Objective, Order, Sequencing, SolveOptions
@@ -186,3 +187,16 @@ def test_thread_count_can_change_between_solves(hand: object) -> None:
         result = solve(hand, "highs", SolveOptions(threads=threads)).result
         assert result.status is Status.OPTIMAL, result.message
         assert result.objective == pytest.approx(3 * T, rel=RTOL)
+
+
+def test_no_allowed_pair_at_all_is_infeasible() -> None:
+    # both reserves 1 kg below the fuel: no rendezvous point is reachable, the model has no
+    # column, and C1 alone proves infeasibility
+    data = instance_dict([receiver("R1", reserve_kg=1499.0),
+                          receiver("R2", reserve_kg=1499.0, position_m=[-50000.0, -30000.0])])
+    problem = build_problem(instance_from_dict(data))
+    assert len(problem.pairs) == 0
+    for order in (Order.FIXED, Order.FREE):
+        run = solve(problem, "highs", SolveOptions(order=order))
+        assert run.result.status is Status.INFEASIBLE
+        assert "receiver R1: the nearest rendezvous point costs" in run.result.message
