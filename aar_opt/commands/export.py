@@ -15,6 +15,7 @@ from aar_opt.commands.solve import add_model_options, options_from_args
 from aar_opt.instance import load_instance
 from aar_opt.model import build_model
 from aar_opt.model.export import write_milp
+from aar_opt.options import SolveOptions
 from aar_opt.slots import build_problem
 
 FORMATS = ("mps", "lp", "cpsat")
@@ -30,7 +31,7 @@ def register(subparsers: Any) -> None:
     parser.set_defaults(func=run)
 
 
-def export_model(instance_path: str | Path, file_format: str, options: Any,
+def export_model(instance_path: str | Path, file_format: str, options: SolveOptions,
                  output: str | Path) -> dict[str, Any]:
     """Build and write the model; returns its sizes (and the CP-SAT scale for ``cpsat``)."""
     problem = build_problem(load_instance(instance_path))
