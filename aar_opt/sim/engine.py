@@ -514,6 +514,8 @@ class Engine:
                     self._post(b, time_s, Event.NO_SLOT)
                 continue
             b.slot = new
+            if b is not a and b.state is State.CRUISE and b.queue == new.queue:
+                continue  # flying in from the gate to its point: the new time is kept there
             if b is a or b.state is State.CRUISE:
                 b.generation += int(b is not a)
                 self._post(b, time_s, Event.REASSIGNED)
