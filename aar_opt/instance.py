@@ -42,8 +42,27 @@ def _fields_equal(a: object, b: object) -> bool:
     return True
 
 
+class _Fleet:
+    """Shared behaviour of the fleets: arrays frozen on creation, equality by array values."""
+
+    __slots__ = ()
+    ids: tuple[str, ...]
+
+    def __post_init__(self) -> None:
+        for field in dataclasses.fields(self):  # type: ignore[arg-type]
+            value = getattr(self, field.name)
+            if isinstance(value, np.ndarray):
+                _freeze(value)
+
+    def __eq__(self, other: object) -> bool:
+        return type(other) is type(self) and _fields_equal(self, other)
+
+    def __len__(self) -> int:
+        return len(self.ids)
+
+
 @dataclass(frozen=True, slots=True, eq=False)
-class Tankers:
+class Tankers(_Fleet):
     """All tankers of an instance, one array entry per tanker (struct of arrays).
 
     ``center_m`` has shape (K, 2): the racetrack centre in the world frame; ``heading_rad`` the
@@ -61,21 +80,9 @@ class Tankers:
     heading_rad: FloatArray
     phase_s: FloatArray
 
-    def __post_init__(self) -> None:
-        for field in dataclasses.fields(self):
-            value = getattr(self, field.name)
-            if isinstance(value, np.ndarray):
-                _freeze(value)
-
-    def __eq__(self, other: object) -> bool:
-        return isinstance(other, Tankers) and _fields_equal(self, other)
-
-    def __len__(self) -> int:
-        return len(self.ids)
-
 
 @dataclass(frozen=True, slots=True, eq=False)
-class Receivers:
+class Receivers(_Fleet):
     """All receivers of an instance, one array entry per receiver (struct of arrays).
 
     ``position_m`` has shape (n, 2). ``priority_class`` holds the human-set class as a float,
@@ -96,18 +103,6 @@ class Receivers:
     reserve_kg: FloatArray
     priority_class: FloatArray
     weight: FloatArray
-
-    def __post_init__(self) -> None:
-        for field in dataclasses.fields(self):
-            value = getattr(self, field.name)
-            if isinstance(value, np.ndarray):
-                _freeze(value)
-
-    def __eq__(self, other: object) -> bool:
-        return isinstance(other, Receivers) and _fields_equal(self, other)
-
-    def __len__(self) -> int:
-        return len(self.ids)
 
 
 @dataclass(frozen=True, slots=True, eq=False)
