@@ -42,6 +42,7 @@ proven bound (the least bound over the unexplored nodes).
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from bisect import bisect_left
@@ -49,6 +50,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
+from scipy.optimize import linear_sum_assignment
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import maximum_bipartite_matching, min_weight_full_bipartite_matching
 
@@ -65,6 +67,7 @@ INF = math.inf
 _LOOK_AHEAD = 12
 _CLOCK_EVERY = 64
 _MEMO_LIMIT = 4_000_000
+_WARM_START_S = 10.0
 
 
 @dataclass(frozen=True, slots=True)
@@ -175,6 +178,67 @@ def _matchable(masks: list[int]) -> bool:
     """True when every member can get a distinct slot (bit) from its own mask."""
     owner: dict[int, int] = {}
     return all(_augment(masks, owner, member) for member in range(len(masks)))
+
+
+def _perfect(candidates: list[list[int]]) -> bool:
+    """True when each member gets a distinct slot from its candidate list (Kuhn)."""
+    owner: dict[int, int] = {}
+
+    def place(who: int, seen: set[int]) -> bool:
+        for slot in candidates[who]:
+            if slot in seen:
+                continue
+            seen.add(slot)
+            holder = owner.get(slot)
+            if holder is None or place(holder, seen):
+                owner[slot] = who
+                return True
+        return False
+
+    return all(place(who, set()) for who in range(len(candidates)))
+
+
+def _least_threshold(members: list[tuple[list[int], list[float]]]) -> float:
+    """Least value v such that every member has a distinct slot among its (slot, value)
+    pairs with value <= v; inf when there is none (a bottleneck matching, by bisection)."""
+    values = sorted({v for _, vs in members for v in vs})
+    if not values:
+        return INF
+
+    def fits(limit: float) -> bool:
+        return _perfect([[s for s, v in zip(slots, vs, strict=True) if v <= limit]
+                         for slots, vs in members])
+
+    lo = max(min(vs) if vs else INF for _, vs in members)
+    if lo == INF:
+        return INF
+    lo_index, hi_index = values.index(lo), len(values) - 1
+    if not fits(values[hi_index]):
+        return INF
+    while lo_index < hi_index:
+        mid = (lo_index + hi_index) // 2
+        if fits(values[mid]):
+            hi_index = mid
+        else:
+            lo_index = mid + 1
+    return values[lo_index]
+
+
+def _block_cost(members: list[tuple[list[int], list[float]]]) -> float:
+    """Least total value of distinct slots for the members (min-cost assignment)."""
+    columns = sorted({s for slots, _ in members for s in slots})
+    if len(columns) < len(members):
+        return INF
+    where = {s: j for j, s in enumerate(columns)}
+    big = 1e18
+    matrix = np.full((len(members), len(columns)), big)
+    for row, (slots, vs) in enumerate(members):
+        for slot, v in zip(slots, vs, strict=True):
+            j = where[slot]
+            matrix[row, j] = min(matrix[row, j], v)
+    rows, cols = linear_sum_assignment(matrix)
+    total = matrix[rows, cols]
+    return INF if np.any(total >= big) else float(total.sum())
 
 
 class _Search:
@@ -294,6 +358,10 @@ class _Search:
         self.row_of = np.empty(tb.n, dtype=np.int64)
         # matching rows: receivers numbered by branching position (remaining ones are a suffix)
         self.row_of[np.asarray(self.order)] = np.arange(tb.n)
+        # classes: members of each class, and the memoised chain bound of later classes
+        self.class_members: list[list[int]] = [
+            np.flatnonzero(self.classes == c).tolist() for c in range(int(self.classes.max()) + 1)]
+        self.chain_memo: dict[tuple[int, int], float] = {}
 
     # ----------------------------------------------------------------- helpers
     def _fits(self, e: int) -> bool:
@@ -515,13 +583,13 @@ class _Search:
         children.sort()
         return children
 
-    def _greedy_fixed(self) -> None:
-        """Incumbent: each receiver in turn takes its earliest pair that fits (slot, capacity)."""
+    def _greedy(self) -> None:
+        """Incumbent: each receiver in sequence order takes its earliest pair that fits (slot,
+        capacity). The sequence order meets every order mode's constraint."""
         tb = self.tables
         path: list[int] = []
         t, cost = 0, (-INF if tb.is_max else 0.0)
-        for d in range(tb.n):
-            i = self.order[d]
+        for i in self.problem.sequence.tolist():
             lo, hi = tb.start[i], tb.start[i + 1]
             found = next((e for e in range(bisect_left(tb.bucket, t, lo, hi), hi)
                           if self._fits(e)), -1)
@@ -535,6 +603,16 @@ class _Search:
             self.incumbent, self.best_pairs = cost, list(path)
         for e in reversed(path):
             self._undo(e)
+
+    def _warm_start(self, deadline: float) -> None:
+        """Incumbent from the fixed order (a schedule in sequence order meets every order
+        mode), searched for at most a quarter of the time left (and 10 s)."""
+        now = time.perf_counter()
+        fixed = _Search(self.problem, dataclasses.replace(self.options, order=Order.FIXED))
+        fixed.run(now + min(0.25 * (deadline - now), _WARM_START_S))
+        self.nodes += fixed.nodes
+        if fixed.best_pairs is not None and fixed.incumbent < self.incumbent:
+            self.incumbent, self.best_pairs = fixed.incumbent, fixed.best_pairs
 
     def _prepare_lagrangian(self, budget_s: float) -> None:
         """Multipliers and cost-to-go of the fixed-order relaxation (see :mod:`.bounds`)."""
@@ -648,15 +726,89 @@ class _Search:
         floor[self.classes > current] = max(below, above)
         return floor
 
+    def _block(self, receivers: list[int], floor: int, fixed_state: bool,
+               ) -> tuple[float, int]:
+        """One class's least cost (sum, or max for max objectives) and least last bucket,
+        each receiver on a distinct slot of bucket >= floor; inf when impossible.
+
+        ``fixed_state``: leave out slots already taken and pairs the fixed occupancy blocks.
+        """
+        tb = self.tables
+        costs: list[tuple[list[int], list[float]]] = []
+        buckets: list[tuple[list[int], list[float]]] = []
+        for i in receivers:
+            hi = tb.start[i + 1]
+            picked = [e for e in range(bisect_left(tb.bucket, floor, tb.start[i], hi), hi)
+                      if not fixed_state or self._fits(e)]
+            if not picked:
+                return INF, 0
+            slots = [tb.slot[e] for e in picked]
+            costs.append((slots, [tb.cost[e] for e in picked]))
+            buckets.append((slots, [float(tb.bucket[e]) for e in picked]))
+        last = _least_threshold(buckets)
+        if last == INF:
+            return INF, 0
+        term = _least_threshold(costs) if tb.is_max else _block_cost(costs)
+        return term, int(last)
+
+    def _chain(self, c0: int, f0: int) -> float:
+        """Bound of classes c0.. when class c0 starts no earlier than bucket f0 (memoised):
+        each class its own least cost from its floor, the next floor its least last bucket."""
+        tb = self.tables
+        memo, n_classes = self.chain_memo, len(self.class_members)
+        trail: list[tuple[tuple[int, int], float]] = []
+        value = -INF if tb.is_max else 0.0
+        c, f = c0, f0
+        while c < n_classes:
+            found = memo.get((c, f))
+            if found is not None:
+                value = found
+                break
+            term, last = self._block(self.class_members[c], f, fixed_state=False)
+            if term == INF:
+                value = INF
+                memo[(c, f)] = INF
+                break
+            trail.append(((c, f), term))
+            c, f = c + 1, max(f, last)
+        for key, term in reversed(trail):
+            value = (term if term > value else value) if tb.is_max else term + value
+            memo[key] = value
+        return value
+
+    def _class_bound(self, d: int, path: list[int]) -> float:
+        """Bound of positions d.. for the classes order: the current class's remaining
+        members on free slots from its floor, then the chain of later classes."""
+        tb = self.tables
+        current = self.class_of[self.order[d]]
+        below = above = 0
+        for k, e in enumerate(path):
+            if self.class_of[self.order[k]] < current:
+                below = max(below, tb.bucket[e])
+            else:
+                above = max(above, tb.bucket[e])
+        rest = [i for i in self.order[d:] if self.class_of[i] == current]
+        term, last = self._block(rest, below, fixed_state=True)
+        if term == INF:
+            return INF
+        later = self._chain(current + 1, max(below, above, last))
+        return (term if term > later else later) if tb.is_max else term + later
+
     def _children_generic(self, d: int, cost: float, path: list[int], lsum: float,
                           ) -> list[tuple[float, int]]:
         """Children of the node at depth d; each carries the node's matching bound."""
         tb = self.tables
         i = self.order[d]
+        level = self._prune_level()
+        node = -INF
+        if self.options.order is Order.CLASSES:
+            node = self._combine(cost, self._class_bound(d, path))
+            if node >= level:
+                self._note_pruned(node)
+                return []
         self.remaining[:] = False
         self.remaining[self.order[d:]] = True
-        node = self._combine(cost, self._remaining_bound(d, path))
-        level = self._prune_level()
+        node = max(node, self._combine(cost, self._remaining_bound(d, path)))
         if node >= level:
             self._note_pruned(node)
             return []
@@ -678,8 +830,10 @@ class _Search:
         """Search until done or past ``deadline`` (perf_counter s); returns the root bound."""
         tb = self.tables
         n = tb.n
+        self._greedy()
+        if not self.fixed:
+            self._warm_start(deadline)
         if self.fixed:
-            self._greedy_fixed()
             if not self.monotone:  # the sweep is the exact relaxation for time objectives
                 self._prepare_lagrangian(0.2 * max(0.0, deadline - time.perf_counter()))
             children = self._children_fixed
@@ -694,7 +848,7 @@ class _Search:
         root_bound = min(stack[0][0][0] if stack[0] else INF, self.gap_floor, self.incumbent)
         if self.lag is not None:
             root_bound = max(root_bound, min(self.lag.value, self.incumbent))
-        self.nodes = 1
+        self.nodes += 1
         steps = 0
         self._stack, self._pointer = stack, pointer
         while stack:
