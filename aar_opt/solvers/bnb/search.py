@@ -45,7 +45,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import time
-from bisect import bisect_left
+from bisect import bisect_left, bisect_right
 from dataclasses import dataclass
 
 import numpy as np
@@ -362,6 +362,89 @@ class _Search:
         self.class_members: list[list[int]] = [
             np.flatnonzero(self.classes == c).tolist() for c in range(int(self.classes.max()) + 1)]
         self.chain_memo: dict[tuple[int, int], float] = {}
+        self.virtual = (self.options.order is Order.CLASSES and self.options.objective in (
+            Objective.TOTAL_TIME, Objective.MAKESPAN))
+        if self.virtual:
+            self._prepare_virtual()
+
+    def _prepare_virtual(self) -> None:
+        """Sweep tables of the classes order: class by class, one virtual receiver per member
+        that may take any member's pairs (the k-th earliest time of the class)."""
+        tb, p = self.tables, self.problem
+        slot_bucket = _buckets(p.slots.time_s)[0]
+        local = np.arange(tb.n_slots) - np.searchsorted(slot_bucket, slot_bucket)
+        bits = (1 << local[p.pairs.slot]).astype(np.int64)
+        self.pair_bit = bits.tolist()
+        bucket_time = np.asarray(tb.bucket_time_s)
+        release = p.instance.receivers.release_s
+        self.sweep_buckets, self.sweep_masks, self.sweep_terms = [], [], []
+        self.class_start: list[int] = []
+        for members in self.class_members:
+            self.class_start.append(len(self.sweep_buckets))
+            pairs = np.concatenate([np.arange(tb.start[i], tb.start[i + 1]) for i in members])
+            distinct, index = np.unique(self.pair_bucket[pairs], return_inverse=True)
+            masks = np.zeros(len(distinct), dtype=np.int64)
+            np.bitwise_or.at(masks, index, bits[pairs])
+            terms = bucket_time[distinct]
+            if self.options.objective is Objective.TOTAL_TIME:
+                terms = terms - release[members].mean()
+            for _ in members:
+                self.sweep_buckets.append(distinct.tolist())
+                self.sweep_masks.append(masks.tolist())
+                self.sweep_terms.append(terms.tolist())
+        self.class_start.append(tb.n)
+        self.memo = {}
+        self.memo_stride = max(tb.bucket_slots) + 1
+        self.n_buckets = len(tb.bucket_slots)
+
+    def _virtual_bound(self, d: int, path: list[int]) -> float:
+        """Bound of positions d.. for the classes order and the time objectives: the current
+        class's remaining members as virtual receivers on slots still free, then the
+        memoised sweep of the later classes (see :meth:`_prepare_virtual`)."""
+        tb = self.tables
+        current = self.class_of[self.order[d]]
+        below = above = 0
+        for k, e in enumerate(path):
+            if self.class_of[self.order[k]] < current:
+                below = max(below, tb.bucket[e])
+            else:
+                above = max(above, tb.bucket[e])
+        rest = [i for i in self.order[d:] if self.class_of[i] == current]
+        union: dict[int, int] = {}
+        for i in rest:
+            hi = tb.start[i + 1]
+            for e in range(bisect_left(tb.bucket, below, tb.start[i], hi), hi):
+                if self._fits(e):
+                    b = tb.bucket[e]
+                    union[b] = union.get(b, 0) | self.pair_bit[e]
+        buckets = sorted(union)
+        times = tb.bucket_time_s
+        t, c = below, 0
+        members: list[int] = []  # slots each virtual receiver in bucket t could take
+        owner: dict[int, int] = {}
+        value = -INF if tb.is_max else 0.0
+        for _ in rest:
+            joined = False
+            if t in union:
+                members.append(union[t])
+                joined = _augment(members, owner, len(members) - 1)
+                if not joined:
+                    members.pop()
+            if not joined:
+                after = bisect_right(buckets, t)
+                if after == len(buckets):
+                    return INF
+                t, c = buckets[after], 0
+                members, owner = [union[t]], {}
+                _augment(members, owner, 0)
+            c += 1
+            value = max(value, times[t]) if tb.is_max else value + times[t]
+        if not tb.is_max:
+            value -= float(self.problem.instance.receivers.release_s[rest].sum())
+        if above > t:
+            t, c = above, 0
+        tail = self._tail(self.class_start[current + 1], t, c)
+        return (tail if tail > value else value) if tb.is_max else value + tail
 
     # ----------------------------------------------------------------- helpers
     def _fits(self, e: int) -> bool:
@@ -532,10 +615,11 @@ class _Search:
         return False
 
     def _children_fixed(self, d: int, cost: float, path: list[int], lsum: float,
-                        ) -> list[tuple[float, int]]:
+                        inherited: float) -> list[tuple[float, int]]:
         """Bounded children of the node at depth d (receiver ``order[d]``), best first.
 
-        ``lsum`` is the Lagrangian (penalised) cost of the fixed pairs."""
+        ``lsum`` is the Lagrangian (penalised) cost of the fixed pairs; ``inherited`` the
+        node's own bound, which every child keeps at least."""
         tb = self.tables
         i = self.order[d]
         t, c = 0, 0
@@ -559,7 +643,7 @@ class _Search:
                     break  # a receiver's later pairs cost no less for the time objectives
                 continue
             c2 = c + 1 if b == t else 1
-            bound = -INF
+            bound = inherited
             if go is not None:
                 rest = float(go[b, c2])
                 lagrange = max(here, rest) if tb.is_max else lsum + pc[e] + rest - offset
@@ -795,14 +879,20 @@ class _Search:
         return (term if term > later else later) if tb.is_max else term + later
 
     def _children_generic(self, d: int, cost: float, path: list[int], lsum: float,
-                          ) -> list[tuple[float, int]]:
-        """Children of the node at depth d; each carries the node's matching bound."""
+                          inherited: float) -> list[tuple[float, int]]:
+        """Children of the node at depth d; each carries the node's bound (at least the
+        ``inherited`` one)."""
         tb = self.tables
         i = self.order[d]
         level = self._prune_level()
-        node = -INF
+        node = inherited
+        if self.virtual:
+            node = max(node, self._combine(cost, self._virtual_bound(d, path)))
+            if node >= level:
+                self._note_pruned(node)
+                return []
         if self.options.order is Order.CLASSES:
-            node = self._combine(cost, self._class_bound(d, path))
+            node = max(node, self._combine(cost, self._class_bound(d, path)))
             if node >= level:
                 self._note_pruned(node)
                 return []
@@ -843,7 +933,7 @@ class _Search:
         path: list[int] = []
         costs = [-INF if tb.is_max else 0.0]
         lsums = [0.0]
-        stack = [children(0, costs[0], path, 0.0)]
+        stack = [children(0, costs[0], path, 0.0, -INF)]
         pointer = [0]
         root_bound = min(stack[0][0][0] if stack[0] else INF, self.gap_floor, self.incumbent)
         if self.lag is not None:
@@ -869,7 +959,7 @@ class _Search:
                     lsums.pop()
                 continue
             pointer[-1] = k + 1
-            e = top[k][1]
+            inherited, e = top[k]
             d = len(path)
             cost = self._combine(costs[-1], tb.cost[e])
             self.nodes += 1
@@ -886,7 +976,7 @@ class _Search:
             if self.fixed and self._dominated(d + 1, tb.bucket[e], cost, path):
                 kids: list[tuple[float, int]] = []
             else:
-                kids = children(d + 1, cost, path, lsum)
+                kids = children(d + 1, cost, path, lsum, inherited)
             stack.append(kids)
             pointer.append(0)
         return root_bound
@@ -936,8 +1026,10 @@ class BranchAndBound:
         built = time.perf_counter()
         root = search.run(built + options.time_limit_s)
         finished = time.perf_counter()
-        bound = search.open_bound() if search.timed_out else min(search.incumbent,
-                                                                 search.gap_floor)
+        if search.timed_out:  # both are valid: the root's and the open nodes' least bound
+            bound = max(root, search.open_bound())
+        else:
+            bound = min(search.incumbent, search.gap_floor)
         extra = {"root_bound": sign * root, "timed_out": search.timed_out}
         if search.best_pairs is None:
             status = Status.TIME_LIMIT_NO_SOLUTION if search.timed_out else Status.INFEASIBLE
