@@ -45,7 +45,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import time
-from bisect import bisect_left, bisect_right
+from bisect import bisect_left, bisect_right, insort
 from dataclasses import dataclass
 
 import numpy as np
@@ -265,7 +265,10 @@ class _Search:
         self.lag: Lagrangian | None = None
         self.lag_pair_cost: list[float] = []
         self.lag_offset = 0.0
+        self.banned = bytearray(len(tb.slot))
         if self.fixed:
+            if options.capacity:
+                self._ban_by_capacity()
             self._prepare_sweep()
         else:
             self._prepare_generic()
@@ -296,9 +299,11 @@ class _Search:
         bits = (1 << local[p.pairs.slot]).astype(np.int64)
         self.pair_bit: list[int] = bits.tolist()
         self.sweep_masks: list[list[int]] = []
+        alive_all = np.frombuffer(self.banned, dtype=np.uint8) == 0
         for i in self.order:
             lo, hi = tb.start[i], tb.start[i + 1]
-            buckets = self.pair_bucket[lo:hi]
+            alive = alive_all[lo:hi]
+            buckets = self.pair_bucket[lo:hi][alive]
             distinct, index = np.unique(buckets, return_inverse=True)
             t = bucket_time[distinct]
             if objective is Objective.TOTAL_TIME:
@@ -308,7 +313,7 @@ class _Search:
             elif objective is Objective.MAKESPAN:
                 terms = t
             else:
-                best = np.maximum.accumulate(fuel[lo:hi][::-1])[::-1]  # best at or after
+                best = np.maximum.accumulate(fuel[lo:hi][alive][::-1])[::-1]  # at or after
                 first_of = np.searchsorted(buckets, distinct)
                 terms = -best[first_of]
                 if objective is Objective.MEAN_FUEL:
@@ -316,10 +321,12 @@ class _Search:
             self.sweep_buckets.append(distinct.tolist())
             self.sweep_terms.append(terms.tolist())
             masks = np.zeros(len(distinct), dtype=np.int64)
-            np.bitwise_or.at(masks, index, bits[lo:hi])
+            np.bitwise_or.at(masks, index, bits[lo:hi][alive])
             self.sweep_masks.append(masks.tolist())
-            for e, u in zip(range(lo, hi), index.tolist(), strict=True):
-                self.pair_term[e] = terms[u]
+            if len(distinct):
+                where = np.minimum(np.searchsorted(distinct, self.pair_bucket[lo:hi]),
+                                   len(distinct) - 1)
+                self.pair_term[lo:hi] = terms[where].tolist()
         self.memo: dict[int, float] = {}
         self.memo_stride = max(tb.bucket_slots) + 1
         self.n_buckets = len(tb.bucket_slots)
@@ -340,6 +347,42 @@ class _Search:
         self.relevant_from = first
         self.horizon = h
         self.dominance: dict[tuple[int, int, bytes], float] = {}
+
+    def _ban_by_capacity(self) -> None:
+        """Rule out pairs no fixed-order schedule can use because of capacity.
+
+        When the receiver at position j refuels at tau, every later receiver refuels at
+        tau or after; one whose latest no-hold arrival over its pairs is before tau is
+        holding at tau somewhere, and no instant sees more than m holders per queue. A pair
+        that would leave more than ``m`` times the number of queues holding is banned, which
+        lowers latest arrivals, so the rule runs to a fixed point.
+        """
+        tb, p = self.tables, self.problem
+        limit = tb.capacity * 2 * p.instance.n_tankers
+        latest, tau = p.pairs.latest_s, p.pairs.time_s
+        holds = (np.asarray(tb.fa) <= np.asarray(tb.fp)).astype(np.int64)
+        alive = np.ones(len(tau), dtype=bool)
+        for _ in range(20):
+            arrival = np.full(tb.n, -INF)
+            for d, i in enumerate(self.order):
+                lo, hi = tb.start[i], tb.start[i + 1]
+                if alive[lo:hi].any():
+                    arrival[d] = latest[lo:hi][alive[lo:hi]].max()
+            banned_now = 0
+            later: list[float] = []
+            for d in range(tb.n - 1, -1, -1):
+                i = self.order[d]
+                lo, hi = tb.start[i], tb.start[i + 1]
+                waiting = np.searchsorted(np.asarray(later), tau[lo:hi] - 2 * TIME_TOL_S)
+                over = alive[lo:hi] & (waiting + holds[lo:hi] > limit)
+                if over.any():
+                    alive[lo:hi] &= ~over
+                    banned_now += int(over.sum())
+                insort(later, arrival[d])
+            if not banned_now:
+                break
+        for e in np.flatnonzero(~alive).tolist():
+            self.banned[e] = 1
 
     def _prepare_generic(self) -> None:
         tb, p = self.tables, self.problem
@@ -450,7 +493,7 @@ class _Search:
     def _fits(self, e: int) -> bool:
         """True when pair ``e``'s slot is free and its holding fits the queue occupancy."""
         tb = self.tables
-        if self.used[tb.slot[e]]:
+        if self.used[tb.slot[e]] or self.banned[e]:
             return False
         fa, fp = tb.fa[e], tb.fp[e]
         return self.occ is None or fa > fp or max(self.occ[fa:fp + 1]) < self.capacity
@@ -551,7 +594,7 @@ class _Search:
         n = tb.n
         start, bucket, slot, fa, fp, bit = tb.start, tb.bucket, tb.slot, tb.fa, tb.fp, \
             self.pair_bit
-        used, occ, m = self.used, self.occ, self.capacity
+        used, occ, m, banned = self.used, self.occ, self.capacity, self.banned
         is_max = tb.is_max
         value = -INF if is_max else 0.0
         members: list[int] = []  # slots each look-ahead member of bucket t could take
@@ -566,7 +609,7 @@ class _Search:
                 b = bucket[e]
                 mask, first = 0, e
                 while e < hi and bucket[e] == b:
-                    if not used[slot[e]] and (occ is None or fa[e] > fp[e]
+                    if not (used[slot[e]] or banned[e]) and (occ is None or fa[e] > fp[e]
                                               or max(occ[fa[e]:fp[e] + 1]) < m):
                         mask |= bit[e]
                     e += 1
@@ -707,7 +750,8 @@ class _Search:
                           np.asarray(tb.fp), np.asarray(tb.bucket_slots), tb.n, tb.n_flat,
                           tb.is_max)
         capacity = self.capacity if self.occ is not None else None
-        self.lag = lagrangian(dp, self.cost_np, p.pairs.slot, tb.n_slots, capacity,
+        cost = np.where(np.frombuffer(self.banned, dtype=np.uint8) > 0, INF, self.cost_np)
+        self.lag = lagrangian(dp, cost, p.pairs.slot, tb.n_slots, capacity,
                               self.incumbent, budget_s)
         self.lag_pair_cost = self.lag.pair_cost.tolist()
         self.lag_offset = self.lag.offset
