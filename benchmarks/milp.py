@@ -164,6 +164,10 @@ def report(data: dict[str, Any]) -> str:
         "per run, one run at a time, each in a fresh process. Options: total_time, fixed "
         "order, capacity on, time-indexed sequencing.",
         "",
+        "## Summary",
+        "",
+        *summary(data),
+        "",
         "## Times against highs",
         "",
         "Build = model building and hand-over to the solver (for the file-based CBC of PuLP, "
@@ -280,6 +284,36 @@ def report(data: dict[str, Any]) -> str:
             f"{_fmt(ti, 8)} | {_fmt(gap_t)} | {_fmt(closed)} | "
             f"{lp['aggregated']['rows']} / {lp['disaggregated']['rows']} |")
     return "\n".join(lines) + "\n"
+
+
+def summary(data: dict[str, Any]) -> list[str]:
+    """Bullet points: the build-share goal, the LP gap closed, agreement of the optima."""
+    runs, lps = data["runs"], data["lp"]
+    shares, best_shares, closed = [], [], []
+    for name, lp in lps.items():
+        ref = runs[name].get(REFERENCE, {})
+        if ref.get("status") in ("optimal", "feasible") and ref.get("solve_s"):
+            shares.append(ref["build_s"] / ref["solve_s"])
+            if lp.get("highs_build_best_s") is not None:
+                best_shares.append(lp["highs_build_best_s"] / ref["solve_s"])
+        optimum, proven = best_known(runs[name])
+        agg, ti = lp["aggregated"]["lp"], lp["disaggregated"]["lp"]
+        if proven and optimum and agg is not None and ti is not None and optimum != agg:
+            closed.append((ti - agg) / (optimum - agg))
+    lines = []
+    if shares:
+        met = sum(share < 0.1 for share in shares)
+        lines.append(f"- highs build under 10 % of its solve: {met}/{len(shares)} timed runs "
+                     f"(median {100 * statistics.median(shares):.1f} %)"
+                     + (f", {sum(b < 0.1 for b in best_shares)}/{len(best_shares)} with the "
+                        f"best of {BUILD_REPEATS} builds (largest "
+                        f"{100 * max(best_shares):.1f} %)." if best_shares else "."))
+    if closed:
+        lines.append(f"- The time-indexed LP closes {100 * min(closed):.0f}-"
+                     f"{100 * max(closed):.0f} % (median {100 * statistics.median(closed):.0f} "
+                     "%) of the gap between the aggregated LP and the optimum, on the "
+                     f"{len(closed)} instances with a proven optimum.")
+    return lines
 
 
 def best_known(runs: dict[str, dict[str, Any]]) -> tuple[float | None, bool]:
