@@ -2,8 +2,10 @@
 
 Search. Depth-first over receivers, each node fixing one allowed pair (slot) for the next
 receiver: in sequence order for ``fixed``; for ``classes`` class by class and, within a class
-(and for ``free``), by earliest allowed slot time. Children are tried best bound first, so
-the first dive is a greedy with look-ahead and gives the incumbent.
+(and for ``free``), by earliest allowed slot time. Children are tried best bound first and
+keep at least their parent's bound. The incumbent starts from a greedy (each receiver in
+sequence order on its earliest pair that fits); ``classes`` and ``free`` also start from the
+``fixed`` search's best schedule, which meets their weaker order constraints.
 
 Times are grouped into *buckets*: slot times within ``TIME_TOL_S`` of a bucket's first time
 (tankers passing at the same instant). The order constraints compare buckets, as the
@@ -11,21 +13,30 @@ validator compares times within that tolerance.
 
 Bounds (the objective is minimised internally: fuel objectives as minus fuel).
 
-- ``fixed``: the earliest sweep. From a node (last bucket ``t``, ``c`` of its slots taken),
-  every later receiver in turn takes the earliest bucket at or after the previous one where
-  it has an allowed pair and the bucket has a free slot. Every completion of the node is
-  feasible for this relaxation and the sweep minimises every receiver's time at once in it
-  (exchange argument: the receivers the sweep puts in a bucket before position j are among
-  those any completion puts there), so each receiver's sweep time bounds its time from below
-  — exactly optimal without capacity for the time objectives, and for the fuel objectives the
-  best fuel of a pair at or after that time is a bound. The first ``_LOOK_AHEAD`` receivers
-  of the sweep also respect the slots and the queue occupancy already fixed (capacity
-  look-ahead: a pair whose holding would meet a queue point count already at ``m`` is out,
-  and occupancy only grows down the tree); past them the sweep depends on (position, bucket,
-  count) alone and is memoised, so a node costs a few steps.
-- ``classes`` / ``free``: each remaining receiver's cheapest pair that is still allowed
-  (slot free, not before its class floor, capacity against the fixed occupancy), summed (or
-  the maximum for ``makespan`` / ``min_fuel``).
+- ``fixed``, the earliest sweep. From a node, every later receiver in turn takes the earliest
+  bucket at or after the previous one where it and the receivers already in that bucket can
+  still be given distinct slots (a small matching over the bucket's slots). Every completion
+  of the node is feasible for this relaxation, and the sweep minimises every receiver's time
+  at once in it (exchange argument: the receivers the sweep puts in a bucket before position
+  j are a subset of those any completion puts there, and a subset of a matchable set is
+  matchable), so each sweep time bounds that receiver's time from below: exact without
+  capacity for the time objectives; for the fuel objectives the best fuel of a pair at or
+  after that time is the bound. The first ``_LOOK_AHEAD`` receivers also respect the slots
+  and the queue occupancy already fixed (capacity look-ahead: a pair whose holding would meet
+  a queue pass already holding ``m`` is out; occupancy only grows down the tree); past them
+  the sweep depends on (position, bucket, receivers in it) alone and is memoised. For the
+  fuel objectives a Lagrangian dynamic program (:mod:`.bounds`) adds its bound.
+- ``fixed`` with capacity, bans before the search: when the receiver at position j refuels
+  at tau, every later receiver whose latest no-hold arrival is before tau is holding then,
+  and no instant holds more than ``m`` per queue; pairs breaking this are removed, to a fixed
+  point (:meth:`_Search._ban_by_capacity`).
+- ``classes``: for the time objectives, the same sweep over *virtual* receivers, class by
+  class, each allowed any pair of its class (they stand for the class's k-th earliest time);
+  a chain over classes (each class's own least cost from a floor, the next floor its least
+  last bucket); and the matching bound below.
+- ``classes`` / ``free``: the remaining receivers on distinct slots among their still-allowed
+  pairs (slot free, not before their class floor, capacity against the fixed occupancy), a
+  min-cost matching (a bottleneck matching for ``makespan`` / ``min_fuel``).
 
 Dominance (``fixed``): two partial schedules at the same depth with the same last bucket, the
 same slots taken in it and the same occupancy on every queue pass a later receiver could
@@ -37,7 +48,7 @@ Capacity C4 is kept exactly as the validator reads it: a receiver holding at que
 
 The result is ``optimal`` only when the search finished within ``options.gap``; on the time
 limit the best schedule (``feasible``) or ``time_limit_no_solution`` comes back with the
-proven bound (the least bound over the unexplored nodes).
+proven bound (the larger of the root's and the least over the unexplored nodes).
 """
 
 from __future__ import annotations
@@ -174,10 +185,19 @@ def _augment(masks: list[int], owner: dict[int, int], member: int) -> bool:
     return place(member, 0)[0]
 
 
-def _matchable(masks: list[int]) -> bool:
-    """True when every member can get a distinct slot (bit) from its own mask."""
-    owner: dict[int, int] = {}
-    return all(_augment(masks, owner, member) for member in range(len(masks)))
+def _slot_bits(problem: Problem) -> list[int]:
+    """Each pair's slot as one bit among the slots of its bucket (Python ints: any width)."""
+    slot_bucket = _buckets(problem.slots.time_s)[0]
+    local = np.arange(len(slot_bucket)) - np.searchsorted(slot_bucket, slot_bucket)
+    return [1 << b for b in local[problem.pairs.slot].tolist()]
+
+
+def _or_by_group(bits: list[int], group: list[int], size: int) -> list[int]:
+    """Bitwise OR of ``bits`` per group index."""
+    masks = [0] * size
+    for g, b in zip(group, bits, strict=True):
+        masks[g] |= b
+    return masks
 
 
 def _perfect(candidates: list[list[int]]) -> bool:
@@ -294,10 +314,7 @@ class _Search:
         bucket_time = np.asarray(tb.bucket_time_s)
         # each pair's slot as a bit among the slots of its bucket; per position and bucket,
         # the slots the receiver could take there
-        slot_bucket = _buckets(p.slots.time_s)[0]
-        local = np.arange(tb.n_slots) - np.searchsorted(slot_bucket, slot_bucket)
-        bits = (1 << local[p.pairs.slot]).astype(np.int64)
-        self.pair_bit: list[int] = bits.tolist()
+        self.pair_bit: list[int] = _slot_bits(p)
         self.sweep_masks: list[list[int]] = []
         alive_all = np.frombuffer(self.banned, dtype=np.uint8) == 0
         for i in self.order:
@@ -320,9 +337,9 @@ class _Search:
                     terms = terms / tb.n
             self.sweep_buckets.append(distinct.tolist())
             self.sweep_terms.append(terms.tolist())
-            masks = np.zeros(len(distinct), dtype=np.int64)
-            np.bitwise_or.at(masks, index, bits[lo:hi][alive])
-            self.sweep_masks.append(masks.tolist())
+            alive_bits = [b for b, ok in zip(self.pair_bit[lo:hi], alive.tolist(), strict=True)
+                          if ok]
+            self.sweep_masks.append(_or_by_group(alive_bits, index.tolist(), len(distinct)))
             if len(distinct):
                 where = np.minimum(np.searchsorted(distinct, self.pair_bucket[lo:hi]),
                                    len(distinct) - 1)
@@ -414,10 +431,7 @@ class _Search:
         """Sweep tables of the classes order: class by class, one virtual receiver per member
         that may take any member's pairs (the k-th earliest time of the class)."""
         tb, p = self.tables, self.problem
-        slot_bucket = _buckets(p.slots.time_s)[0]
-        local = np.arange(tb.n_slots) - np.searchsorted(slot_bucket, slot_bucket)
-        bits = (1 << local[p.pairs.slot]).astype(np.int64)
-        self.pair_bit = bits.tolist()
+        self.pair_bit = _slot_bits(p)
         bucket_time = np.asarray(tb.bucket_time_s)
         release = p.instance.receivers.release_s
         self.sweep_buckets, self.sweep_masks, self.sweep_terms = [], [], []
@@ -426,14 +440,14 @@ class _Search:
             self.class_start.append(len(self.sweep_buckets))
             pairs = np.concatenate([np.arange(tb.start[i], tb.start[i + 1]) for i in members])
             distinct, index = np.unique(self.pair_bucket[pairs], return_inverse=True)
-            masks = np.zeros(len(distinct), dtype=np.int64)
-            np.bitwise_or.at(masks, index, bits[pairs])
+            masks = _or_by_group([self.pair_bit[e] for e in pairs.tolist()], index.tolist(),
+                                 len(distinct))
             terms = bucket_time[distinct]
             if self.options.objective is Objective.TOTAL_TIME:
                 terms = terms - release[members].mean()
             for _ in members:
                 self.sweep_buckets.append(distinct.tolist())
-                self.sweep_masks.append(masks.tolist())
+                self.sweep_masks.append(masks)
                 self.sweep_terms.append(terms.tolist())
         self.class_start.append(tb.n)
         self.memo = {}
@@ -640,7 +654,7 @@ class _Search:
         tb = self.tables
         taken = tuple(sorted(tb.slot[e] for e in path[-tb.bucket_slots[t]:]
                              if tb.bucket[e] == t))
-        parts = [bytes(taken.__repr__(), "ascii")]
+        parts = [repr(taken).encode()]
         if self.occ is not None:
             h, rel = self.horizon, self.relevant_from[d]
             for q in range(len(rel)):
