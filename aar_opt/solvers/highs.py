@@ -152,11 +152,6 @@ class HighsSolver:
         started = time.perf_counter()
         model = build_model(problem, options)
         model_s = time.perf_counter() - started
-        if np.any(np.diff(problem.pairs.start) == 0):
-            # a receiver without an allowed pair breaks C1: proven before any solve (and
-            # HiGHS reports a model with no columns as "empty", not infeasible)
-            return no_schedule(self.name, version, Status.INFEASIBLE, options,
-                               build_s=model_s, extra={"model": model.summary()})
         h = new_highs(options.threads)
         pass_model(h, model)
         build_s = time.perf_counter() - started

@@ -13,6 +13,8 @@ import time
 import traceback
 from dataclasses import dataclass
 
+import numpy as np
+
 from aar_opt.diagnose import diagnose
 from aar_opt.options import SolveOptions
 from aar_opt.slots import Problem
@@ -72,7 +74,8 @@ def solve(problem: Problem, solver_name: str, options: SolveOptions) -> CheckedR
     """Solve ``problem`` with the named solver and check the result.
 
     An unavailable solver or one that refuses the options returns an ``error`` result with
-    the reason (install hint, unsupported option).
+    the reason (install hint, unsupported option). A receiver without any allowed slot makes
+    the result ``infeasible`` with the diagnosis, whichever solver was named.
     """
     solver = get_solver(solver_name)
     if not solver.is_available():
@@ -83,6 +86,11 @@ def solve(problem: Problem, solver_name: str, options: SolveOptions) -> CheckedR
     if refusal:
         return CheckedRun(no_schedule(solver_name, version, Status.ERROR, options,
                                       f"{solver_name} does not apply: {refusal}"), None)
+    if np.any(np.diff(problem.pairs.start) == 0):
+        # C1 cannot hold for a receiver without an allowed pair: a proof, for every solver,
+        # before any model is built (and some libraries call a column-less model "empty")
+        return check_result(problem, no_schedule(solver_name, version, Status.INFEASIBLE,
+                                                 options))
     started = time.perf_counter()
     try:
         result = solver.solve(problem, options)
