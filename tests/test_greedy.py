@@ -129,5 +129,6 @@ def test_receiver_without_a_slot_is_reported():
     problem = build_problem(instance_from_dict(data))
     result = solve(problem, "greedy", SolveOptions()).result
     assert result.status is Status.INFEASIBLE
-    assert "receiver R2 has no allowed slot" in result.message
+    # 700 - 650 = 50 kg over reserve, and the nearest point costs more cruise fuel than that
+    assert "receiver R2: the nearest rendezvous point costs" in result.message
     assert result.slot is None
