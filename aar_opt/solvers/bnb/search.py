@@ -286,6 +286,8 @@ class _Search:
         self.lag_pair_cost: list[float] = []
         self.lag_offset = 0.0
         self.banned = bytearray(len(tb.slot))
+        if options.capacity:
+            self._ban_by_counting()
         if self.fixed:
             if options.capacity:
                 self._ban_by_capacity()
@@ -365,6 +367,36 @@ class _Search:
         self.horizon = h
         self.dominance: dict[tuple[int, int, bytes], float] = {}
 
+    def _ban_by_counting(self) -> None:
+        """Rule out pairs no schedule (any order) can use because of capacity.
+
+        At a pair's time tau, the receivers whose latest no-hold arrival over their pairs is
+        before tau and that no earlier slot serves are holding; at most as many as there are
+        usable slots before tau can be served earlier, and no instant holds more than ``m``
+        per queue. Pairs breaking this are banned, to a fixed point.
+        """
+        tb, p = self.tables, self.problem
+        limit = tb.capacity * 2 * p.instance.n_tankers
+        latest, tau, who = p.pairs.latest_s, p.pairs.time_s, p.pairs.receiver
+        holds = (np.asarray(tb.fa) <= np.asarray(tb.fp)).astype(np.int64)
+        before = np.searchsorted(p.slots.time_s, tau - TIME_TOL_S)  # slots before tau
+        alive = np.frombuffer(self.banned, dtype=np.uint8) == 0
+        starts = p.pairs.start[:-1]
+        for _ in range(20):
+            usable = np.zeros(len(p.slots) + 1, dtype=np.int64)  # slots some pair may take
+            usable[1:][p.pairs.slot[alive]] = 1
+            earlier = np.cumsum(usable)[before]
+            arrival = np.maximum.reduceat(np.where(alive, latest, -INF), starts)
+            ordered = np.sort(arrival)
+            threshold = tau - 2 * TIME_TOL_S
+            arrived = np.searchsorted(ordered, threshold) - (arrival[who] < threshold)
+            over = alive & (arrived - earlier + holds > limit)
+            if not over.any():
+                break
+            alive = alive & ~over
+        for e in np.flatnonzero(~alive).tolist():
+            self.banned[e] = 1
+
     def _ban_by_capacity(self) -> None:
         """Rule out pairs no fixed-order schedule can use because of capacity.
 
@@ -413,6 +445,7 @@ class _Search:
                         else np.zeros(tb.n, dtype=np.int64))
         self.class_of = self.classes.tolist()
         self.used_view = np.frombuffer(self.used, dtype=np.uint8)
+        self.banned_view = np.frombuffer(self.banned, dtype=np.uint8)
         self.occ_view = None if self.occ is None else np.frombuffer(self.occ, dtype=np.uint8)
         self.remaining = np.zeros(tb.n, dtype=bool)
         self.row_of = np.empty(tb.n, dtype=np.int64)
@@ -778,6 +811,7 @@ class _Search:
         tb = self.tables
         floor = self._floors(path)
         allowed = self.remaining[self.np_receiver] & (self.used_view[self.np_slot] == 0)
+        allowed &= self.banned_view == 0
         allowed &= self.pair_bucket >= floor[self.np_receiver]
         if self.occ_view is not None:
             full = self.occ_view >= self.capacity
@@ -881,7 +915,7 @@ class _Search:
         for i in receivers:
             hi = tb.start[i + 1]
             picked = [e for e in range(bisect_left(tb.bucket, floor, tb.start[i], hi), hi)
-                      if not fixed_state or self._fits(e)]
+                      if (self._fits(e) if fixed_state else not self.banned[e])]
             if not picked:
                 return INF, 0
             slots = [tb.slot[e] for e in picked]
