@@ -17,7 +17,7 @@ and pairs, shared by all solvers, is not counted). Instances are generated on th
 
 Usage::
 
-    python benchmarks/bnb.py [--time-limit 60] [--out results/bnb]
+    python benchmarks/bnb.py [--time-limit 60] [--out results/bnb] [--report-only]
 """
 
 from __future__ import annotations
@@ -47,10 +47,13 @@ SCALE_SIZES = (200, 500, 1000)
 GRACE_S = 30.0
 
 
-def run_solver(path: Path, solver: str, time_limit_s: float) -> dict[str, Any]:
+def run_solver(path: Path, solver: str, time_limit_s: float, capacity: bool = True,
+               ) -> dict[str, Any]:
     """One ``aar-opt solve --json`` run in its own process; a killed run is a time limit."""
     command = [sys.executable, "-m", "aar_opt.cli", "solve", str(path), "--solver", solver,
                "--time-limit", str(time_limit_s), "--json"]
+    if not capacity:
+        command.append("--no-capacity")
     started = time.perf_counter()
     try:
         done = subprocess.run(command, capture_output=True, text=True,
@@ -113,10 +116,17 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--time-limit", type=float, default=60.0)
     parser.add_argument("--out", type=Path, default=ROOT / "results" / "bnb")
+    parser.add_argument("--report-only", action="store_true",
+                        help="rewrite benchmark.md from the runs.json of an earlier run")
     args = parser.parse_args()
+    if args.report_only:
+        rows = json.loads((args.out / "runs.json").read_text())
+        (args.out / "benchmark.md").write_text(report(rows, args.time_limit))
+        return 0
     limit = args.time_limit
     args.out.mkdir(parents=True, exist_ok=True)
-    rows: dict[str, Any] = {"compare": [], "scale": []}
+    rows: dict[str, Any] = {"started": f"{datetime.now(UTC):%Y-%m-%d %H:%M}", "compare": [],
+                            "scale": []}
     with tempfile.TemporaryDirectory(prefix="aar-bnb-") as tmp:
         for n in COMPARE_SIZES:
             path, sizes = instance_file(Path(tmp), n)
@@ -127,6 +137,9 @@ def main() -> int:
         for n in SCALE_SIZES:
             path, sizes = instance_file(Path(tmp), n)
             row = {**sizes, **run_solver(path, "bnb", limit)}
+            free = run_solver(path, "bnb", limit, capacity=False)
+            row["no_capacity_objective"] = free.get("objective")
+            row["no_capacity_status"] = free["status"]
             print(json.dumps(row), flush=True)
             rows["scale"].append(row)
     (args.out / "runs.json").write_text(json.dumps(rows, indent=1) + "\n")
@@ -139,7 +152,7 @@ def report(rows: dict[str, Any], limit: float) -> str:
     lines = [
         "# Custom branch-and-bound (`bnb`) on the `wave` family",
         "",
-        f"Run {datetime.now(UTC):%Y-%m-%d %H:%M} UTC on {platform.machine()} with "
+        f"Run {rows['started']} UTC on {platform.machine()} with "
         f"{os.cpu_count()} cores (shared), Python {platform.python_version()}; one run per "
         f"case, time limit {limit:g} s, each run in its own process "
         "(`aar-opt solve --json`). Command: `python benchmarks/bnb.py`.",
@@ -171,16 +184,24 @@ def report(rows: dict[str, Any], limit: float) -> str:
         "",
         f"## Largest `wave` instance proven optimal within {limit:g} s",
         "",
-        "| receivers | slots | pairs | status | objective (s) | bound (s) | time (s) | nodes |",
-        "|---:|---:|---:|---|---:|---:|---:|---:|",
+        "| receivers | slots | pairs | status | objective (s) | bound (s) | time (s) | nodes "
+        "| optimum without capacity (s) |",
+        "|---:|---:|---:|---|---:|---:|---:|---:|---:|",
     ]
     for r in rows["scale"]:
         lines.append(
             f"| {r['n']} | {r['slots']} | {r['pairs']} | {r['status']} "
             f"| {_number(r.get('objective'))} | {_number(r.get('bound'))} | {_time(r, limit)} "
-            f"| {r.get('nodes', '–')} |")
-    lines += ["", f"Largest proven optimal: {largest if largest else 'none'} receivers, "
-              f"{TANKERS} tankers.", ""]
+            f"| {r.get('nodes', '–')} | {_number(r.get('no_capacity_objective'))} "
+            f"({r.get('no_capacity_status')}) |")
+    lines += [
+        "", f"Largest proven optimal: {largest if largest else 'none'} receivers, "
+        f"{TANKERS} tankers.", "",
+        "The last column is `bnb` on the same instance with `--no-capacity`: where it equals "
+        "the objective with capacity, capacity does not move the optimum of `total_time` on "
+        "that instance, and the root bound of `bnb` (its earliest sweep with a slot matching "
+        "per instant, exact without capacity) already meets the incumbent: the search then "
+        "only confirms it, one node per receiver.", ""]
     return "\n".join(lines)
 
 
