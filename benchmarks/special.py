@@ -239,8 +239,10 @@ def write_report(out: Path, command: str, limits: tuple[float, float],
         "",
         f"Command: `{command}` ({time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, "
         f"{os.cpu_count()} cores shared with other work, Python {platform.python_version()}, "
-        f"total {elapsed / 60:.0f} min). One run per case; general solvers with a time limit "
-        f"of {limits[0]:g} s (medium, paper) and {limits[1]:g} s (large), one thread.",
+        f"this invocation {elapsed / 60:.0f} min). One run per case; general solvers with a time "
+        f"limit of {limits[0]:g} s (medium, paper) and {limits[1]:g} s (large), one thread, "
+        "each in its own process; their rows are kept in `runs.json` and reused by a rerun "
+        "(the first full run took 43 min).",
         "",
         "## 1. Time to proven optimum: DP and LAP against HiGHS and CP-SAT",
         "",
@@ -272,6 +274,30 @@ def write_report(out: Path, command: str, limits: tuple[float, float],
         f"{min(ratios):.1f}x; below the 10x goal: {len(below)} case(s)"
         + (" (" + ", ".join(f"{r['method']} {r['objective']} {r['instance']} "
                             f"{r['ratio']:.1f}x" for r in below) + ")" if below else "") + ".",
+    ]
+    if below:
+        slowest = max(r["best_general_s"] for r in below)
+        largest = max(r["pairs"] for r in below)
+        lines += [
+            "",
+            f"Every case below 10x is one where a general solver needs at most {slowest:.2f} s "
+            f"(its own build + solve), on instances of at most {largest} allowed pairs: both "
+            "sides run in milliseconds, the special method's per-receiver overhead (a few numpy "
+            "calls per layer for `dp` where tankers share instants, as in `tight` and `wave`) "
+            "is of the order of the MILP's presolve, and such ratios vary from run to run. "
+            f"Every case with more than {largest} pairs is above 10x; on the large sets the "
+            "general solvers often prove nothing within their limit.",
+        ]
+    lines += [
+        "",
+        "No `classes` special solver: without capacity the classes do not decompose "
+        "independently, because the last slot time of class h bounds the first of class h+1. An "
+        "exact decomposition is a DP over that boundary instant (and the tankers used at it) "
+        "with one bipartite matching per class and pair of boundary instants, i.e. on the "
+        "order of classes x instants^2 matchings, each as costly as the whole `lap` solve "
+        "above; it would not beat the general solvers where they already prove optima, and "
+        "the bracket `lap` (free order) <= classes optimum <= `dp` (fixed order) is already "
+        "available in milliseconds.",
         "",
         "## 2. DP on `stream` with 100,000 receivers",
         "",

@@ -239,16 +239,19 @@ SUBSET_CHECK_LIMIT = 1 << 22
 
 def _prune_supersets(layer: _Layer) -> _Layer:
     """Drop (g, W, v) when a state (g, W', v') with W' a proper subset of W has v' <= v."""
-    g = layer.instant
-    _, start, count = np.unique(g, return_index=True, return_counts=True)
-    if count.max(initial=0) < 2 or int((count.astype(np.int64) ** 2).sum()) > SUBSET_CHECK_LIMIT:
+    g, mask = layer.instant, layer.mask
+    if len(g) < 2 or not (mask & (mask - 1)).any():  # single tankers only: no proper subsets
+        return layer
+    start = np.flatnonzero(np.concatenate(([True], g[1:] != g[:-1])))
+    count = np.diff(np.append(start, len(g)))
+    if int((count.astype(np.int64) ** 2).sum()) > SUBSET_CHECK_LIMIT:
         return layer
     per_state = np.repeat(count, count)
     a = np.repeat(np.arange(len(g)), per_state)
     group_start = np.repeat(start, count)
     offset = np.arange(len(a)) - np.repeat(np.cumsum(per_state) - per_state, per_state)
     b = np.repeat(group_start, per_state) + offset
-    mask, v = layer.mask, layer.value
+    v = layer.value
     dominates = (a != b) & ((mask[a] & ~mask[b]) == 0) & (v[a] <= v[b])
     dominated = np.zeros(len(g), dtype=bool)
     dominated[b[dominates]] = True
