@@ -12,7 +12,7 @@ from aar_opt.instance import instance_from_dict
 from aar_opt.options import Objective, SolveOptions
 from aar_opt.slots import Problem, build_problem
 from aar_opt.solvers.base import Status
-from aar_opt.solvers.random_assign import latest_starts
+from aar_opt.solvers.random_assign import first_per_queue, latest_starts
 from aar_opt.solvers.run import solve
 
 OPTIMUM_RTOL = 1e-5
@@ -55,6 +55,13 @@ def test_same_seed_same_schedule_other_seeds_differ():
     assert len({tuple(r.slot.tolist()) for r in runs}) >= 2
     best = solve(problem, "highs", SolveOptions()).result
     assert all(r.objective >= best.objective * (1 - OPTIMUM_RTOL) for r in runs)
+
+
+def test_draws_among_the_first_m_places_of_each_queue():
+    # candidates in time order on queues 0, 1, 0, 1, 0, 0, 2; two places per queue
+    candidates = np.array([10, 11, 12, 13, 14, 15, 16])
+    queue = np.array([0, 1, 0, 1, 0, 0, 2])
+    assert first_per_queue(candidates, queue, 2).tolist() == [10, 11, 12, 13, 16]
 
 
 def test_look_ahead_bounds_each_place_by_the_last_slot_of_the_rest():

@@ -1,9 +1,10 @@
 """Random assignment in sequence order: the baseline of the paper's Fig. 9, seeded.
 
 Each receiver, in refuelling order, picks uniformly at random (``numpy`` generator seeded by
-``options.seed``) among its allowed free slots at or after its predecessor's refuel start —
-a random side, tanker and pass, hence a random queue point. Two repairs keep the draw
-feasible:
+``options.seed``) a random waiting point: a random queue (tanker and side) and a random place
+in it. In slot terms it draws among, for every queue, the first ``m`` (queue points per side)
+allowed free passes at or after its predecessor's refuel start — place j of a queue is the
+j-th pass the receiver would wait for. Two repairs keep the draw feasible:
 
 - look-ahead: a backward sweep gives, for each place in the sequence, the latest time from
   which the rest of the sequence can still reach allowed slots (queue capacity and slot
@@ -34,6 +35,7 @@ from aar_opt.solvers.greedy import SequenceOutcome, SlotPicker, construct, seque
 logger = logging.getLogger(__name__)
 
 FloatArray = NDArray[np.float64]
+IntArray = NDArray[np.int64]
 
 
 def latest_starts(problem: Problem) -> tuple[FloatArray, int]:
@@ -58,6 +60,16 @@ def latest_starts(problem: Problem) -> tuple[FloatArray, int]:
     return latest, -1
 
 
+def first_per_queue(candidates: IntArray, queue: IntArray, places: int) -> IntArray:
+    """The first ``places`` of ``candidates`` (in time order) of each queue, in time order."""
+    order = np.argsort(queue, kind="stable")
+    sorted_queue = queue[order]
+    first = np.searchsorted(sorted_queue, sorted_queue, side="left")
+    keep = np.zeros(len(candidates), dtype=bool)
+    keep[order] = np.arange(len(candidates)) - first < places
+    return candidates[keep]
+
+
 def random_sequence(
     problem: Problem, capacity: bool, seed: int, order: Order = Order.FIXED
 ) -> SequenceOutcome:
@@ -65,7 +77,8 @@ def random_sequence(
 
     ``order`` only decides whether a failed look-ahead proves infeasibility (fixed order).
     """
-    pairs = problem.pairs
+    pairs, queue = problem.pairs, problem.slots.queue
+    places = problem.instance.queue_points_per_side
     rng = np.random.default_rng(seed)
     latest, blocked = latest_starts(problem)
     if blocked >= 0:
@@ -78,6 +91,7 @@ def random_sequence(
         tau_p = float(pairs.time_s[previous]) if previous >= 0 else -np.inf
         candidates = picker.allowed(i, tau_p)
         within = candidates[pairs.time_s[candidates] <= latest[position] + TIME_TOL_S]
+        within = first_per_queue(within, queue[pairs.slot[within]], places)
         return (int(rng.choice(within)), "random") if len(within) else (-1, "")
 
     return construct(problem, capacity, choose)
