@@ -5,10 +5,8 @@ slot), C2 (each slot at most one receiver) and the allowed pairs: a bipartite ma
 receivers to slots that covers every receiver.
 
 - Sum objectives (``total_time``, ``weighted_time``, ``mean_fuel``): a minimum-weight full
-  matching on the sparse receivers × slots matrix of allowed pairs
-  (:func:`scipy.sparse.csgraph.min_weight_full_bipartite_matching`). Every receiver is
-  matched, so adding one constant to every edge adds n times it to the total; the costs are
-  shifted to be at least 1 because the sparse routine reads a zero as "no edge".
+  matching of the receivers × slots matrix of allowed pairs
+  (:func:`aar_opt.solvers.matching.min_cost_full_matching`).
 - Bottleneck objectives (``min_fuel``: maximise the least fuel; ``makespan``: minimise the
   latest slot time): a binary search over the sorted distinct pair values for the best
   threshold at which the pairs within it still admit a matching covering every receiver
@@ -26,12 +24,13 @@ import numpy as np
 import scipy
 from numpy.typing import NDArray
 from scipy.sparse import csr_array
-from scipy.sparse.csgraph import maximum_bipartite_matching, min_weight_full_bipartite_matching
+from scipy.sparse.csgraph import maximum_bipartite_matching
 
 from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.slots import Problem
 from aar_opt.solvers.base import Features, SolveResult, Status, no_schedule
 from aar_opt.solvers.dp import BOTTLENECK, pair_costs, schedule_objective
+from aar_opt.solvers.matching import min_cost_full_matching
 
 logger = logging.getLogger(__name__)
 
@@ -73,14 +72,9 @@ def bottleneck_assignment(problem: Problem, cost: FloatArray) -> tuple[IntArray 
 
 def sum_assignment(problem: Problem, cost: FloatArray) -> IntArray | None:
     """Minimum-cost full matching of receivers to slots; None when none covers every receiver."""
-    if _full_matching(problem, np.ones(len(cost), dtype=bool)) is None:
-        return None
-    shifted = cost - cost.min() + 1.0 if len(cost) else cost
-    row, col = min_weight_full_bipartite_matching(
-        _matrix(problem, np.ones(len(cost), dtype=bool), shifted))
-    slot = np.empty(problem.n_receivers, dtype=np.int64)
-    slot[row] = col
-    return slot
+    pairs = problem.pairs
+    return min_cost_full_matching(pairs.receiver, pairs.slot, cost,
+                                  (problem.n_receivers, len(problem.slots)))
 
 
 class LinearAssignment:
