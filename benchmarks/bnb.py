@@ -4,9 +4,11 @@ Writes ``results/bnb/benchmark.md`` (and the raw rows, ``results/bnb/runs.json``
 case, fixed order, capacity on, ``total_time``:
 
 1. Time to proven optimum of ``bnb``, ``highs`` and ``cpsat`` on ``wave`` instances with 8
-   tankers (100 and 200 receivers, seed 0), each as the ratio of the best general solver's
+   tankers (100 and 200 receivers, seed 0) and, where capacity moves the optimum, with 2
+   tankers (100 receivers, seeds 0 and 1), each as the ratio of the best general solver's
    time to ``bnb``'s. A solver that does not prove optimality within the limit counts as
-   "more than the limit": the ratio is then a lower bound.
+   "more than the limit": the ratio is then a lower bound. Beside each instance, ``bnb``'s
+   optimum without capacity shows whether capacity binds.
 2. The largest ``wave`` instance (200, 500, 1,000 receivers, 8 tankers) ``bnb`` proves optimal
    within the limit.
 
@@ -42,7 +44,7 @@ from aar_opt.slots import build_problem
 ROOT = Path(__file__).resolve().parent.parent
 GENERAL = ("highs", "cpsat")
 TANKERS = 8
-COMPARE_SIZES = (100, 200)
+COMPARE_CASES = ((100, 8, 0), (200, 8, 0), (100, 2, 0), (100, 2, 1))  # receivers, tankers, seed
 SCALE_SIZES = (200, 500, 1000)
 GRACE_S = 30.0
 
@@ -102,14 +104,22 @@ def _ratio(bnb_row: dict[str, Any], general: list[dict[str, Any]], limit: float)
     return f"> {limit / ours:.0f}×"
 
 
-def instance_file(directory: Path, n: int) -> tuple[Path, dict[str, int]]:
-    """Generate ``wave`` with n receivers and 8 tankers (seed 0); path and sizes."""
-    instance = generate("wave", n, TANKERS, 0).instance
-    path = directory / f"wave-n{n}-k{TANKERS}-s0.json"
+def instance_file(directory: Path, n: int, k: int = TANKERS, seed: int = 0,
+                  ) -> tuple[Path, dict[str, int]]:
+    """Generate ``wave`` with n receivers and k tankers; path and sizes."""
+    instance = generate("wave", n, k, seed).instance
+    path = directory / f"wave-n{n}-k{k}-s{seed}.json"
     save_instance(instance, path)
     problem = build_problem(instance)
-    return path, {"n": n, "tankers": TANKERS, "slots": len(problem.slots),
+    return path, {"n": n, "tankers": k, "seed": seed, "slots": len(problem.slots),
                   "pairs": len(problem.pairs)}
+
+
+def with_free_optimum(row: dict[str, Any], path: Path, limit: float) -> dict[str, Any]:
+    """``row`` with ``bnb``'s objective on the same instance without capacity."""
+    free = run_solver(path, "bnb", limit, capacity=False)
+    return {**row, "no_capacity_objective": free.get("objective"),
+            "no_capacity_status": free["status"]}
 
 
 def main() -> int:
@@ -128,18 +138,17 @@ def main() -> int:
     rows: dict[str, Any] = {"started": f"{datetime.now(UTC):%Y-%m-%d %H:%M}", "compare": [],
                             "scale": []}
     with tempfile.TemporaryDirectory(prefix="aar-bnb-") as tmp:
-        for n in COMPARE_SIZES:
-            path, sizes = instance_file(Path(tmp), n)
+        for n, k, seed in COMPARE_CASES:
+            path, sizes = instance_file(Path(tmp), n, k, seed)
             for solver in ("bnb", *GENERAL):
                 row = {**sizes, **run_solver(path, solver, limit)}
+                if solver == "bnb":
+                    row = with_free_optimum(row, path, limit)
                 print(json.dumps(row), flush=True)
                 rows["compare"].append(row)
         for n in SCALE_SIZES:
             path, sizes = instance_file(Path(tmp), n)
-            row = {**sizes, **run_solver(path, "bnb", limit)}
-            free = run_solver(path, "bnb", limit, capacity=False)
-            row["no_capacity_objective"] = free.get("objective")
-            row["no_capacity_status"] = free["status"]
+            row = with_free_optimum({**sizes, **run_solver(path, "bnb", limit)}, path, limit)
             print(json.dumps(row), flush=True)
             rows["scale"].append(row)
     (args.out / "runs.json").write_text(json.dumps(rows, indent=1) + "\n")
@@ -157,27 +166,31 @@ def report(rows: dict[str, Any], limit: float) -> str:
         f"case, time limit {limit:g} s, each run in its own process "
         "(`aar-opt solve --json`). Command: `python benchmarks/bnb.py`.",
         "",
-        "Fixed order, capacity on, `total_time`, 8 tankers, seed 0. Time is the solver's own "
+        "Fixed order, capacity on, `total_time`. Time is the solver's own "
         "build + solve seconds to a proven optimum (gap 1e-6); `> limit` when it did not "
         "prove one. Speed-up is the best general solver's time over `bnb`'s (a lower bound "
         "when no general solver finished).",
         "",
         "## Time to proven optimum against the general solvers",
         "",
-        "| receivers | slots | pairs | solver | status | objective (s) | bound (s) | time (s) "
-        "| nodes | speed-up of bnb |",
-        "|---:|---:|---:|---|---|---:|---:|---:|---:|---:|",
+        "| receivers | tankers | seed | slots | pairs | solver | status | objective (s) "
+        "| bound (s) | time (s) | nodes | speed-up of bnb | optimum without capacity (s) |",
+        "|---:|---:|---:|---:|---:|---|---|---:|---:|---:|---:|---:|---:|",
     ]
-    for n in COMPARE_SIZES:
-        group = [r for r in rows["compare"] if r["n"] == n]
+    for n, k, seed in COMPARE_CASES:
+        group = [r for r in rows["compare"]
+                 if (r["n"], r["tankers"], r.get("seed", 0)) == (n, k, seed)]
         ours = next(r for r in group if r["solver"] == "bnb")
         general = [r for r in group if r["solver"] in GENERAL]
         for r in group:
+            mine = r["solver"] == "bnb"
             lines.append(
-                f"| {r['n']} | {r['slots']} | {r['pairs']} | {r['solver']} | {r['status']} "
+                f"| {r['n']} | {r['tankers']} | {r.get('seed', 0)} | {r['slots']} | {r['pairs']} "
+                f"| {r['solver']} | {r['status']} "
                 f"| {_number(r.get('objective'))} | {_number(r.get('bound'))} "
                 f"| {_time(r, limit)} | {r.get('nodes', '–')} "
-                f"| {_ratio(ours, general, limit) if r['solver'] == 'bnb' else ''} |")
+                f"| {_ratio(ours, general, limit) if mine else ''} "
+                f"| {_number(r.get('no_capacity_objective')) if mine else ''} |")
     proven = [r for r in rows["scale"] if r["status"] == "optimal"]
     largest = max((r["n"] for r in proven), default=None)
     lines += [
@@ -197,11 +210,12 @@ def report(rows: dict[str, Any], limit: float) -> str:
     lines += [
         "", f"Largest proven optimal: {largest if largest else 'none'} receivers, "
         f"{TANKERS} tankers.", "",
-        "The last column is `bnb` on the same instance with `--no-capacity`: where it equals "
+        "The column without capacity is `bnb` on the same instance with `--no-capacity`: "
+        "where it equals "
         "the objective with capacity, capacity does not move the optimum of `total_time` on "
         "that instance, and the root bound of `bnb` (its earliest sweep with a slot matching "
         "per instant, exact without capacity) already meets the incumbent: the search then "
-        "only confirms it, one node per receiver.", ""]
+        "only confirms it, one node per receiver. Where it is lower, capacity binds.", ""]
     return "\n".join(lines)
 
 

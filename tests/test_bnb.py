@@ -58,6 +58,17 @@ def test_agrees_with_highs(case: str, order: Order, capacity: bool, objective: O
     assert ours.nodes >= 1
 
 
+def test_binding_capacity_agrees_with_highs() -> None:
+    """wave, 100 receivers, 2 tankers: capacity raises the optimum; both solvers agree."""
+    problem = build_problem(generate("wave", 100, 2, 0).instance)
+    ours = solve(problem, "bnb", SolveOptions()).result
+    reference = solve(problem, "highs", SolveOptions()).result
+    without = solve(problem, "bnb", SolveOptions(capacity=False)).result
+    assert ours.status is Status.OPTIMAL and reference.status is Status.OPTIMAL
+    assert math.isclose(ours.objective, reference.objective, rel_tol=AGREE_RTOL)
+    assert ours.objective > without.objective * (1 + 1e-3)
+
+
 def test_time_limit_returns_schedule_and_valid_bound() -> None:
     problem = build_problem(generate("wave", 100, 8, 0).instance)
     full = solve(problem, "bnb", SolveOptions()).result

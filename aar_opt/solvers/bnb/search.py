@@ -77,7 +77,7 @@ FloatArray = NDArray[np.float64]
 INF = math.inf
 _LOOK_AHEAD = 12
 _CLOCK_EVERY = 64
-_MEMO_LIMIT = 4_000_000
+_MEMO_LIMIT = 1_000_000  # entries per memo before it is cleared (memory)
 _WARM_START_S = 10.0
 
 
