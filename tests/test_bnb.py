@@ -70,7 +70,7 @@ def test_binding_capacity_agrees_with_highs() -> None:
 
 
 def test_time_limit_returns_schedule_and_valid_bound() -> None:
-    problem = build_problem(generate("wave", 100, 8, 0).instance)
+    problem = build_problem(generate("wave", 500, 8, 0).instance)  # about 1 s to optimum
     full = solve(problem, "bnb", SolveOptions()).result
     assert full.status is Status.OPTIMAL, full.message
     limited = solve(problem, "bnb", SolveOptions(time_limit_s=0.05)).result
