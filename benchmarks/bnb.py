@@ -130,8 +130,8 @@ def main() -> int:
                         help="rewrite benchmark.md from the runs.json of an earlier run")
     args = parser.parse_args()
     if args.report_only:
-        rows = json.loads((args.out / "runs.json").read_text())
-        (args.out / "benchmark.md").write_text(report(rows, args.time_limit))
+        earlier = json.loads((args.out / "runs.json").read_text())
+        (args.out / "benchmark.md").write_text(report(earlier, args.time_limit))
         return 0
     limit = args.time_limit
     args.out.mkdir(parents=True, exist_ok=True)
