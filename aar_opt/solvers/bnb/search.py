@@ -63,13 +63,14 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.optimize import linear_sum_assignment
 from scipy.sparse import csr_matrix
-from scipy.sparse.csgraph import maximum_bipartite_matching, min_weight_full_bipartite_matching
+from scipy.sparse.csgraph import maximum_bipartite_matching
 
 from aar_opt import __version__
 from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.slots import TIME_TOL_S, Problem
 from aar_opt.solvers.base import Features, SolveResult, Status, no_schedule, relative_gap
 from aar_opt.solvers.bnb.bounds import FixedOrderDP, Lagrangian, lagrangian
+from aar_opt.solvers.matching import min_cost_full_matching
 
 IntArray = NDArray[np.int64]
 FloatArray = NDArray[np.float64]
@@ -843,13 +844,14 @@ class _Search:
         cost = self.cost_np[pick]
         if tb.is_max:
             return self._bottleneck(rows, row, col, col_slots.size, cost)
-        shift = 1.0 - float(cost.min())
-        graph = csr_matrix((cost + shift, (row, col)), shape=(rows, col_slots.size))
-        try:
-            r, c = min_weight_full_bipartite_matching(graph)
-        except ValueError:
+        cols = col_slots.size
+        matched = min_cost_full_matching(row, col, cost, (rows, cols))
+        if matched is None:
             return INF
-        return float(np.asarray(graph[r, c]).sum()) - rows * shift
+        key = row * cols + col
+        order = np.argsort(key)
+        chosen = order[np.searchsorted(key[order], np.arange(rows) * cols + matched)]
+        return float(cost[chosen].sum())
 
     def _bottleneck(self, rows: int, row: IntArray, col: IntArray, cols: int,
                     cost: FloatArray) -> float:
