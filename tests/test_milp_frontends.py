@@ -89,7 +89,8 @@ def test_same_optimum_as_highs(name: str, source: str, options: SolveOptions) ->
         assert result.bound >= expected - slack
     else:
         assert result.bound <= expected + slack
-    assert result.solver == name and result.build_s > 0 and result.solve_s > 0
+    # CBC's log clock has a 0.01 s resolution: a tiny solve may read 0.00
+    assert result.solver == name and result.build_s > 0 and result.solve_s >= 0
     assert result.slot is not None and len(result.slot) == problem_of(source).n_receivers
 
 
