@@ -1,1 +1,1 @@
-"""Solvers: one Protocol (:mod:`.base`), one explicit registry (:mod:`.registry`), one module each."""
+"""Solvers: one Protocol (:mod:`.base`), one explicit registry (:mod:`.registry`), a module each."""

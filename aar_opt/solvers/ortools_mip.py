@@ -57,7 +57,7 @@ def _version(backend: str) -> str:
 
     solver = pywraplp.Solver.CreateSolver(backend)
     version = solver.SolverVersion() if solver is not None else f"{backend} missing"
-    return f"ortools {ortools.__version__}, {version}"
+    return f"ortools {ortools.__version__}, {version}"  # type: ignore[attr-defined]
 
 
 class _OrtoolsMip:
