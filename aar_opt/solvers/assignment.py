@@ -21,14 +21,13 @@ import logging
 import time
 
 import numpy as np
-import scipy
 from numpy.typing import NDArray
 from scipy.sparse import csr_array
 from scipy.sparse.csgraph import maximum_bipartite_matching
 
 from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.slots import Problem
-from aar_opt.solvers.base import Features, SolveResult, Status, no_schedule
+from aar_opt.solvers.base import BuiltInSolver, Features, SolveResult, Status, no_schedule
 from aar_opt.solvers.dp import BOTTLENECK, pair_costs, schedule_objective
 from aar_opt.solvers.matching import min_cost_full_matching
 
@@ -77,25 +76,12 @@ def sum_assignment(problem: Problem, cost: FloatArray) -> IntArray | None:
                                   (problem.n_receivers, len(problem.slots)))
 
 
-class LinearAssignment:
+class LinearAssignment(BuiltInSolver):
     """Exact matching solver for the free order without capacity (all objectives)."""
 
     name = "lap"
     features = Features(exact=True, orders=frozenset({Order.FREE}),
                         capacity=frozenset({False}))
-    install_hint = "pip install scipy"
-
-    def is_available(self) -> bool:
-        """True (scipy is a dependency)."""
-        return True
-
-    def version(self) -> str:
-        """The scipy version."""
-        return scipy.__version__
-
-    def supports(self, problem: Problem, options: SolveOptions) -> str | None:
-        """Refuses every order but ``free`` and capacity on."""
-        return self.features.refusal(options)
 
     def solve(self, problem: Problem, options: SolveOptions) -> SolveResult:
         """Solve exactly; ``infeasible`` when no matching covers every receiver."""

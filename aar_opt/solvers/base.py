@@ -159,6 +159,30 @@ def no_schedule(
                        objective=options.objective.worst, message=message, **fields)
 
 
+class BuiltInSolver:
+    """Defaults for the methods written in aar-opt itself (numpy and scipy only).
+
+    Always available; the version is aar-opt's; every problem its features cover is taken
+    (a subclass overrides ``supports`` for further limits).
+    """
+
+    install_hint = "part of aar-opt (numpy and scipy only)"
+
+    def is_available(self) -> bool:
+        """Always True: nothing beyond the core dependencies is needed."""
+        return True
+
+    def version(self) -> str:
+        """The aar-opt version (the method is the project's own)."""
+        from aar_opt import __version__
+
+        return __version__
+
+    def supports(self, problem: Problem, options: SolveOptions) -> str | None:
+        """No limit beyond the features (which ``run.solve`` checks)."""
+        return None
+
+
 class Solver(Protocol):
     """A solver plug-in. ``supports`` returns why it cannot take a problem, ``None`` if it can."""
 

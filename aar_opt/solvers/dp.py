@@ -45,10 +45,9 @@ import time
 import numpy as np
 from numpy.typing import NDArray
 
-import aar_opt
 from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.slots import TIME_TOL_S, Problem
-from aar_opt.solvers.base import Features, SolveResult, Status, no_schedule
+from aar_opt.solvers.base import BuiltInSolver, Features, SolveResult, Status, no_schedule
 
 logger = logging.getLogger(__name__)
 
@@ -261,27 +260,15 @@ def _prune_supersets(layer: _Layer) -> _Layer:
     return _Layer(layer.pair[keep], mask[keep], g[keep], v[keep], layer.back[keep])
 
 
-class DynamicProgram:
+class DynamicProgram(BuiltInSolver):
     """Exact DP over (receiver, slot, tankers used at the instant) for fixed order, no capacity."""
 
     name = "dp"
     features = Features(exact=True, orders=frozenset({Order.FIXED}),
                         capacity=frozenset({False}))
-    install_hint = "part of aar-opt (numpy only)"
-
-    def is_available(self) -> bool:
-        """Always available (numpy only)."""
-        return True
-
-    def version(self) -> str:
-        """The aar-opt version."""
-        return aar_opt.__version__
 
     def supports(self, problem: Problem, options: SolveOptions) -> str | None:
-        """Refuses other order modes and capacity on; at most 62 tankers (bitmask)."""
-        refusal = self.features.refusal(options)
-        if refusal:
-            return refusal
+        """At most 62 tankers (the DP's bitmask of tankers used at an instant)."""
         if problem.instance.n_tankers > 62:
             return f"{problem.instance.n_tankers} tankers; the DP's tanker mask holds 62"
         return None

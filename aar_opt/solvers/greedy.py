@@ -72,7 +72,7 @@ from numpy.typing import NDArray
 import aar_opt
 from aar_opt.options import SolveOptions
 from aar_opt.slots import TIME_TOL_S, Problem
-from aar_opt.solvers.base import Features, SolveResult, Status, no_schedule
+from aar_opt.solvers.base import BuiltInSolver, Features, SolveResult, Status, no_schedule
 from aar_opt.solvers.dp import schedule_objective
 
 logger = logging.getLogger(__name__)
@@ -441,24 +441,11 @@ def sequence_result(name: str, problem: Problem, options: SolveOptions,
                        slot=outcome.slot, extra=extra)
 
 
-class Greedy:
+class Greedy(BuiltInSolver):
     """The paper's Algorithm 1 (heuristic; every order mode gets a sequence-order schedule)."""
 
     name = "greedy"
     features = Features(exact=False)
-    install_hint = "part of aar-opt (numpy only)"
-
-    def is_available(self) -> bool:
-        """Always available (numpy only)."""
-        return True
-
-    def version(self) -> str:
-        """The aar-opt version."""
-        return aar_opt.__version__
-
-    def supports(self, problem: Problem, options: SolveOptions) -> str | None:
-        """Takes every problem: a schedule in sequence order satisfies all order modes."""
-        return None
 
     def solve(self, problem: Problem, options: SolveOptions) -> SolveResult:
         """Run Algorithm 1; ``feasible`` with the schedule, or the receiver it stopped at."""

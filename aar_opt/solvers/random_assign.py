@@ -26,10 +26,9 @@ import time
 import numpy as np
 from numpy.typing import NDArray
 
-import aar_opt
 from aar_opt.options import Order, SolveOptions
 from aar_opt.slots import TIME_TOL_S, Problem
-from aar_opt.solvers.base import Features, SolveResult
+from aar_opt.solvers.base import BuiltInSolver, Features, SolveResult
 from aar_opt.solvers.greedy import SequenceOutcome, SlotPicker, construct, sequence_result
 
 logger = logging.getLogger(__name__)
@@ -97,24 +96,11 @@ def random_sequence(
     return construct(problem, capacity, choose)
 
 
-class RandomAssignment:
+class RandomAssignment(BuiltInSolver):
     """Seeded random slots in sequence order, repaired to feasibility (heuristic)."""
 
     name = "random"
     features = Features(exact=False)
-    install_hint = "part of aar-opt (numpy only)"
-
-    def is_available(self) -> bool:
-        """Always available (numpy only)."""
-        return True
-
-    def version(self) -> str:
-        """The aar-opt version."""
-        return aar_opt.__version__
-
-    def supports(self, problem: Problem, options: SolveOptions) -> str | None:
-        """Takes every problem: a schedule in sequence order satisfies all order modes."""
-        return None
 
     def solve(self, problem: Problem, options: SolveOptions) -> SolveResult:
         """One random assignment with ``options.seed``; ``feasible`` or the reason it stopped."""

@@ -65,10 +65,16 @@ from scipy.optimize import linear_sum_assignment
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import maximum_bipartite_matching
 
-from aar_opt import __version__
 from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.slots import TIME_TOL_S, Problem
-from aar_opt.solvers.base import Features, SolveResult, Status, no_schedule, relative_gap
+from aar_opt.solvers.base import (
+    BuiltInSolver,
+    Features,
+    SolveResult,
+    Status,
+    no_schedule,
+    relative_gap,
+)
 from aar_opt.solvers.bnb.bounds import FixedOrderDP, Lagrangian, lagrangian
 from aar_opt.solvers.matching import min_cost_full_matching
 
@@ -1084,24 +1090,11 @@ class _Search:
         return bound
 
 
-class BranchAndBound:
+class BranchAndBound(BuiltInSolver):
     """Exact depth-first branch-and-bound (see the module docstring)."""
 
     name = "bnb"
     features = Features(exact=True)
-    install_hint = "part of aar-opt (needs numpy only)"
-
-    def is_available(self) -> bool:
-        """Always available: pure Python and numpy."""
-        return True
-
-    def version(self) -> str:
-        """The aar-opt version (the method is the project's own)."""
-        return __version__
-
-    def supports(self, problem: Problem, options: SolveOptions) -> str | None:
-        """Takes every order mode, objective and capacity setting."""
-        return None
 
     def solve(self, problem: Problem, options: SolveOptions) -> SolveResult:
         """Branch and bound within ``options.time_limit_s`` (wall seconds)."""
