@@ -52,8 +52,9 @@ def run(args: argparse.Namespace) -> int:
         if e["available"]:
             f = e["features"]
             kind = "exact" if f["exact"] else "heuristic"
-            print(f"{e['name']:<14} {e['version']:<12} {kind:<9} orders={','.join(f['orders'])} "
-                  f"capacity={'/'.join('on' if c else 'off' for c in f['capacity'])}")
+            print(f"{e['name']:<14} {kind:<9} orders={','.join(f['orders']):<20} "
+                  f"capacity={'/'.join('on' if c else 'off' for c in f['capacity']):<7} "
+                  f"{e['version']}")
         else:
             print(f"{e['name']:<14} not available: {e['install_hint']}")
     return 0
