@@ -78,9 +78,12 @@ def versus_size_plot(runs: Sequence[AnalysedRun], quantity: str, path: Path,
         axes.scatter(x * jitter, y, label=name, marker=marker, s=18, alpha=0.75)
     axes.set_xscale("log")
     axes.set_yscale("log")
-    sizes = sorted({r.record.n_receivers for r in runs})
-    if len(sizes) <= 12:
-        axes.set_xticks(sizes, [str(n) for n in sizes])
+    ticks: list[int] = []
+    for n in sorted({r.record.n_receivers for r in runs}):
+        if not ticks or n >= 1.25 * ticks[-1]:  # labels of close sizes would overlap
+            ticks.append(n)
+    if len(ticks) <= 12:
+        axes.set_xticks(ticks, [str(n) for n in ticks])
         axes.xaxis.set_minor_locator(NullLocator())
     axes.set_xlabel("receivers n")
     if quantity == "time":
