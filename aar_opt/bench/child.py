@@ -44,15 +44,12 @@ def run_payload(payload: dict[str, Any]) -> dict[str, Any]:
     if ":" in name:
         registry.SOLVERS.setdefault(name, name)
     prepare_s = time.perf_counter() - started
-    solver = registry.get_solver(name)
     common = {"prepare_s": prepare_s, "n_pairs": len(problem.pairs)}
-    if solver.is_available():
-        refusal = solver.features.refusal(options) or solver.supports(problem, options)
-        if refusal:
-            return {"status": NOT_APPLICABLE, "solver_version": solver.version(),
-                    "message": f"{name} does not apply: {refusal}", **common}
     checked = solve(problem, name, options)
     result = checked.result
+    if not checked.applies:
+        return {"status": NOT_APPLICABLE, "solver_version": result.solver_version,
+                "message": result.message, **common}
     validation = checked.validation
     objectives = None
     if validation is not None and validation.objectives is not None:

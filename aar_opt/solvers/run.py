@@ -30,10 +30,15 @@ OBJECTIVE_ATOL = 1e-6
 
 @dataclass(frozen=True, slots=True)
 class CheckedRun:
-    """A solver's result after validation (``validation`` is ``None`` without a schedule)."""
+    """A solver's result after validation (``validation`` is ``None`` without a schedule).
+
+    ``applies`` is False when the solver refused the problem or options (the result is then
+    an ``error`` whose message gives the reason).
+    """
 
     result: SolveResult
     validation: Validation | None
+    applies: bool = True
 
 
 def objectives_agree(reported: float, recomputed: float) -> bool:
@@ -85,7 +90,8 @@ def solve(problem: Problem, solver_name: str, options: SolveOptions) -> CheckedR
     refusal = solver.features.refusal(options) or solver.supports(problem, options)
     if refusal:
         return CheckedRun(no_schedule(solver_name, version, Status.ERROR, options,
-                                      f"{solver_name} does not apply: {refusal}"), None)
+                                      f"{solver_name} does not apply: {refusal}"), None,
+                          applies=False)
     if np.any(np.diff(problem.pairs.start) == 0):
         # C1 cannot hold for a receiver without an allowed pair: a proof, for every solver,
         # before any model is built (and some libraries call a column-less model "empty")
