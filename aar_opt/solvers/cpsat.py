@@ -54,6 +54,7 @@ logger = logging.getLogger(__name__)
 TICKS_PER_UNIT = 10**6
 MAX_OBJECTIVE_TICKS = 2**53
 BOUND_RTOL = 1e-12  # float noise allowed on top of options.gap when calling a result optimal
+LINEARIZATION_LEVEL = 2  # CP-SAT's LP relaxation includes the at-most-one rows
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
@@ -327,6 +328,9 @@ class CpSatSolver:
         params.num_workers = options.threads
         params.random_seed = options.seed
         params.relative_gap_limit = options.gap
+        # without the at-most-one rows in its LP a lone worker cannot close the free order
+        # (an assignment problem with an integral LP) in 20 s even at 11 receivers
+        params.linearization_level = LINEARIZATION_LEVEL
         started = time.perf_counter()
         code = solver.solve(built.model)
         solve_s = time.perf_counter() - started
