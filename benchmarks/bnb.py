@@ -5,7 +5,7 @@ case, fixed order, capacity on, ``total_time``:
 
 1. Time to proven optimum of ``bnb``, ``highs`` and ``cpsat`` on ``wave`` instances with 8
    tankers (100 and 200 receivers, seed 0) and, where capacity moves the optimum, with 2
-   tankers (100 receivers, seeds 0 and 1), each as the ratio of the best general solver's
+   tankers (100 receivers, seeds 0 and 1; 200 receivers, seed 0), each as the ratio of the best general solver's
    time to ``bnb``'s. A solver that does not prove optimality within the limit counts as
    "more than the limit": the ratio is then a lower bound. Beside each instance, ``bnb``'s
    optimum without capacity shows whether capacity binds.
@@ -44,7 +44,7 @@ from aar_opt.slots import build_problem
 ROOT = Path(__file__).resolve().parent.parent
 GENERAL = ("highs", "cpsat")
 TANKERS = 8
-COMPARE_CASES = ((100, 8, 0), (200, 8, 0), (100, 2, 0), (100, 2, 1))  # receivers, tankers, seed
+COMPARE_CASES = ((100, 8, 0), (200, 8, 0), (100, 2, 0), (100, 2, 1), (200, 2, 0))  # n, K, seed
 SCALE_SIZES = (200, 500, 1000)
 GRACE_S = 30.0
 
