@@ -25,13 +25,13 @@ from samples import instance_dict, receiver
 from aar_opt.geometry import racetracks
 from aar_opt.instance import instance_from_dict
 from aar_opt.model import (
-    assignment_objective,
     build_model,
     chosen_pairs,
     decode,
     reported_objective,
 )
 from aar_opt.options import Objective, Order, Sequencing, SolveOptions
+from aar_opt.pair_objective import objective_of_pairs
 from aar_opt.slots import Problem, build_problem
 
 
@@ -121,7 +121,7 @@ def test_decode_and_reported_objective() -> None:
     assert problem.slots.passes[slots].tolist() == [0, 1, 2]
     # mean fuel (1300 + 1500 + 1700) / 3 - 0.5 (0 + T + 2T) / 3 = 1500 - 0.5 T
     assert reported_objective(model, x) == pytest.approx(1500 - 0.5 * PERIOD_S)
-    assert assignment_objective(problem, Objective.MIN_FUEL, chosen_pairs(problem, model, x)) \
+    assert objective_of_pairs(problem, Objective.MIN_FUEL, chosen_pairs(problem, model, x)) \
         == pytest.approx(1700 - PERIOD_S)
     x[1] = 1.0  # R1 twice
     with pytest.raises(ValueError, match="receiver R1 2 slots"):

@@ -13,9 +13,8 @@ from aar_opt.model.milp import (
     exact_objective,
     reported_objective,
 )
-from aar_opt.model.objective import assignment_objective
 
 __all__ = [
-    "MilpModel", "assignment_objective", "build_model", "chosen_pairs", "decode",
+    "MilpModel", "build_model", "chosen_pairs", "decode",
     "exact_objective", "reported_objective",
 ]

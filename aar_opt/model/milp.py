@@ -18,9 +18,10 @@ from numpy.typing import NDArray
 from aar_opt.model.assignment import each_receiver_once, pair_columns, slot_at_most_once
 from aar_opt.model.blocks import ColumnBlock, FloatArray, IntArray, Names, RowBlock
 from aar_opt.model.capacity import capacity_rows
-from aar_opt.model.objective import assignment_objective, objective_parts
+from aar_opt.model.objective import objective_parts
 from aar_opt.model.sequencing import sequencing_rows
 from aar_opt.options import SolveOptions
+from aar_opt.pair_objective import objective_of_pairs
 from aar_opt.slots import Problem
 
 
@@ -166,5 +167,5 @@ def reported_objective(model: MilpModel, x: FloatArray) -> float:
 
 def exact_objective(problem: Problem, model: MilpModel, x: FloatArray) -> float:
     """Objective recomputed from the decoded assignment (no rounding noise from ``x``)."""
-    return assignment_objective(problem, model.options.objective,
+    return objective_of_pairs(problem, model.options.objective,
                                 chosen_pairs(problem, model, x))

@@ -19,7 +19,6 @@ import numpy as np
 from aar_opt.model.blocks import (
     ColumnBlock,
     FloatArray,
-    IntArray,
     RowBlock,
     empty_columns,
     empty_rows,
@@ -82,20 +81,3 @@ def objective_parts(problem: Problem, objective: Objective, first_column: int) -
 def _linear(cost: FloatArray, sense: float) -> ObjectiveParts:
     return ObjectiveParts(np.asarray(cost, dtype=np.float64), empty_columns(), np.empty(0),
                           empty_rows(), sense, 0.0)
-
-
-def assignment_objective(problem: Problem, objective: Objective, chosen: IntArray) -> float:
-    """Exact objective (own units and sense) of the chosen pair indices, one per receiver."""
-    objective = Objective(objective)
-    p, r = problem.pairs, problem.instance.receivers
-    chosen = np.asarray(chosen, dtype=np.int64)
-    tau, fuel, who = p.time_s[chosen], p.fuel_kg[chosen], p.receiver[chosen]
-    wait = tau - r.release_s[who]
-    value = {
-        Objective.TOTAL_TIME: lambda: wait.sum(),
-        Objective.WEIGHTED_TIME: lambda: (r.weight[who] * wait).sum(),
-        Objective.MEAN_FUEL: lambda: fuel.mean(),
-        Objective.MIN_FUEL: lambda: fuel.min(),
-        Objective.MAKESPAN: lambda: tau.max(),
-    }[objective]()
-    return float(value)

@@ -26,9 +26,10 @@ from scipy.sparse import csr_array
 from scipy.sparse.csgraph import maximum_bipartite_matching
 
 from aar_opt.options import Objective, Order, SolveOptions
+from aar_opt.pair_objective import pair_costs
 from aar_opt.slots import Problem
 from aar_opt.solvers.base import BuiltInSolver, Features, SolveResult, Status, no_schedule
-from aar_opt.solvers.dp import BOTTLENECK, pair_costs, schedule_objective
+from aar_opt.solvers.dp import BOTTLENECK, schedule_objective
 from aar_opt.solvers.matching import min_cost_full_matching
 
 logger = logging.getLogger(__name__)

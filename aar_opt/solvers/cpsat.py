@@ -46,6 +46,7 @@ if TYPE_CHECKING:
     from ortools.sat.python import cp_model
 
 from aar_opt.options import Objective, Order, SolveOptions
+from aar_opt.pair_objective import pair_values
 from aar_opt.slots import TIME_TOL_S, Problem
 from aar_opt.solvers.base import Features, SolveResult, Status, no_schedule, relative_gap
 
@@ -85,22 +86,6 @@ class CpSatModel:
         value = (scaled_bound - self.bound_shift) / self.bound_divisor
         towards = math.inf if self.objective.maximise else -math.inf
         return math.nextafter(value, towards)
-
-
-def pair_values(problem: Problem, objective: Objective) -> FloatArray:
-    """Each allowed pair's contribution to ``objective`` in true units (s or kg).
-
-    ``total_time``: ``tau - r``; ``weighted_time``: ``w (tau - r)``; ``makespan``: ``tau``;
-    ``mean_fuel`` and ``min_fuel``: ``phi`` (the mean divides the sum by n afterwards).
-    """
-    pairs, r = problem.pairs, problem.instance.receivers
-    if objective is Objective.TOTAL_TIME:
-        return pairs.time_s - r.release_s[pairs.receiver]
-    if objective is Objective.WEIGHTED_TIME:
-        return r.weight[pairs.receiver] * (pairs.time_s - r.release_s[pairs.receiver])
-    if objective is Objective.MAKESPAN:
-        return np.asarray(pairs.time_s)
-    return np.asarray(pairs.fuel_kg)
 
 
 def objective_of_pairs(problem: Problem, objective: Objective, pair_of: IntArray) -> float:

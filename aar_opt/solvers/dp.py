@@ -46,6 +46,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from aar_opt.options import Objective, Order, SolveOptions
+from aar_opt.pair_objective import objective_of_pairs, pair_costs
 from aar_opt.slots import TIME_TOL_S, Problem
 from aar_opt.solvers.base import BuiltInSolver, Features, SolveResult, Status, no_schedule
 
@@ -55,22 +56,6 @@ FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
 
 BOTTLENECK = frozenset({Objective.MIN_FUEL, Objective.MAKESPAN})
-
-
-def pair_costs(problem: Problem, objective: Objective) -> FloatArray:
-    """Cost of every allowed pair in minimisation form (s, or -kg for the fuel objectives).
-
-    Sum objectives add these costs over receivers, bottleneck objectives take their maximum.
-    """
-    pairs, r = problem.pairs, problem.instance.receivers
-    wait = pairs.time_s - r.release_s[pairs.receiver]
-    if objective is Objective.TOTAL_TIME:
-        return wait
-    if objective is Objective.WEIGHTED_TIME:
-        return r.weight[pairs.receiver] * wait
-    if objective is Objective.MAKESPAN:
-        return pairs.time_s.copy()
-    return -pairs.fuel_kg
 
 
 def pair_index(problem: Problem, slot: IntArray) -> IntArray:
@@ -92,16 +77,7 @@ def pair_index(problem: Problem, slot: IntArray) -> IntArray:
 
 def schedule_objective(problem: Problem, slot: IntArray, objective: Objective) -> float:
     """The value of ``objective`` (own units and sense) of one slot per receiver."""
-    pairs, r = problem.pairs, problem.instance.receivers
-    p = pair_index(problem, slot)
-    wait = pairs.time_s[p] - r.release_s
-    return float({
-        Objective.TOTAL_TIME: lambda: wait.sum(),
-        Objective.WEIGHTED_TIME: lambda: (r.weight * wait).sum(),
-        Objective.MAKESPAN: lambda: pairs.time_s[p].max(),
-        Objective.MEAN_FUEL: lambda: pairs.fuel_kg[p].mean(),
-        Objective.MIN_FUEL: lambda: pairs.fuel_kg[p].min(),
-    }[objective]())
+    return objective_of_pairs(problem, objective, pair_index(problem, slot))
 
 
 def slot_instants(problem: Problem) -> IntArray:

@@ -66,6 +66,7 @@ from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import maximum_bipartite_matching
 
 from aar_opt.options import Objective, Order, SolveOptions
+from aar_opt.pair_objective import objective_of_pairs, pair_costs
 from aar_opt.slots import TIME_TOL_S, Problem
 from aar_opt.solvers.base import (
     BuiltInSolver,
@@ -126,20 +127,6 @@ def _buckets(time_s: FloatArray) -> tuple[IntArray, FloatArray, IntArray]:
     return bucket, np.asarray(firsts, dtype=np.float64), counts
 
 
-def _pair_costs(problem: Problem, objective: Objective) -> FloatArray:
-    """Internal cost of every pair: the objective's term, negated for the fuel objectives."""
-    pairs, r = problem.pairs, problem.instance.receivers
-    if objective is Objective.TOTAL_TIME:
-        return pairs.time_s - r.release_s[pairs.receiver]
-    if objective is Objective.WEIGHTED_TIME:
-        return r.weight[pairs.receiver] * (pairs.time_s - r.release_s[pairs.receiver])
-    if objective is Objective.MAKESPAN:
-        return pairs.time_s.copy()
-    if objective is Objective.MEAN_FUEL:
-        return -pairs.fuel_kg / problem.n_receivers
-    return -pairs.fuel_kg.copy()
-
-
 def _tables(problem: Problem, options: SolveOptions) -> tuple[_Tables, IntArray, FloatArray]:
     """Tables of the search, plus the bucket of every pair and the pair costs as arrays."""
     pairs, slots = problem.pairs, problem.slots
@@ -157,7 +144,9 @@ def _tables(problem: Problem, options: SolveOptions) -> tuple[_Tables, IntArray,
     holds = pairs.time_s > pairs.latest_s + TIME_TOL_S
     fp = queue * h + passes
     fa = np.where(holds, queue * h + np.minimum(first, passes), fp + 1)
-    cost = _pair_costs(problem, options.objective)
+    cost = pair_costs(problem, options.objective)
+    if options.objective is Objective.MEAN_FUEL:
+        cost = cost / problem.n_receivers
     pair_bucket = slot_bucket[pairs.slot]
     tables = _Tables(
         n=problem.n_receivers, start=pairs.start.tolist(), slot=pairs.slot.tolist(),
@@ -1130,7 +1119,7 @@ class BranchAndBound(BuiltInSolver):
         slot = np.empty(problem.n_receivers, dtype=np.int64)
         chosen = np.asarray(search.best_pairs, dtype=np.int64)
         slot[problem.pairs.receiver[chosen]] = problem.pairs.slot[chosen]
-        value = _objective_value(problem, objective, chosen)
+        value = objective_of_pairs(problem, objective, chosen)
         proven = sign * bound
         optimal = (not search.timed_out
                    and relative_gap(value, proven) <= options.gap * (1 + 1e-9) + 1e-12)
@@ -1141,18 +1130,3 @@ class BranchAndBound(BuiltInSolver):
             solve_s=finished - built, nodes=search.nodes, slot=slot,
             message="" if optimal else "time limit", extra=extra,
         )
-
-
-def _objective_value(problem: Problem, objective: Objective, chosen: IntArray) -> float:
-    """The objective of the chosen pairs in its own units and sense."""
-    pairs, r = problem.pairs, problem.instance.receivers
-    tau, fuel, who = pairs.time_s[chosen], pairs.fuel_kg[chosen], pairs.receiver[chosen]
-    if objective is Objective.TOTAL_TIME:
-        return float((tau - r.release_s[who]).sum())
-    if objective is Objective.WEIGHTED_TIME:
-        return float((r.weight[who] * (tau - r.release_s[who])).sum())
-    if objective is Objective.MAKESPAN:
-        return float(tau.max())
-    if objective is Objective.MEAN_FUEL:
-        return float(fuel.mean())
-    return float(fuel.min())
