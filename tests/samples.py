@@ -5,6 +5,11 @@ from __future__ import annotations
 import copy
 from typing import Any
 
+from hypothesis import assume
+
+from aar_opt.generate import generate
+from aar_opt.slots import Problem, build_problem
+
 TANKER: dict[str, Any] = {
     "id": "T1", "speed_m_s": 150.0, "thrust_factor": 1.5, "refuel_time_s": 200.0,
     "operation_time_s": 120.0, "margin": 1.1, "center_m": [0.0, 0.0], "heading_rad": 0.0,
@@ -46,3 +51,12 @@ def three_receivers() -> dict[str, Any]:
         receiver("R2", position_m=[-50000.0, -30000.0], heading_rad=1.0, fuel_kg=1450.0),
         receiver("R3", position_m=[40000.0, 30000.0], heading_rad=2.0, fuel_kg=1550.0),
     ])
+
+
+def tiny_problem(family: str, n: int, k: int, seed: int, tightness: float) -> Problem:
+    """A generated instance for property tests; draws the generator cannot make are rejected."""
+    try:
+        return build_problem(generate(family, n, k, seed, tightness).instance)
+    except ValueError:
+        assume(False)
+        raise

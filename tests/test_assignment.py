@@ -5,11 +5,11 @@ from __future__ import annotations
 import math
 
 import pytest
-from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from samples import instance_dict, receiver
+from samples import instance_dict, receiver, tiny_problem
 
-from aar_opt.generate import FAMILIES, generate
+from aar_opt.generate import FAMILIES
 from aar_opt.instance import instance_from_dict
 from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.slots import Problem, build_problem
@@ -20,15 +20,6 @@ OPTIMUM_RTOL = 1e-5
 
 instances = st.tuples(st.sampled_from(FAMILIES), st.integers(1, 7), st.integers(1, 3),
                       st.integers(0, 10**6), st.floats(0.0, 1.0))
-
-
-def tiny_problem(family: str, n: int, k: int, seed: int, tightness: float) -> Problem:
-    """A generated instance; draws the generator cannot make are rejected."""
-    try:
-        return build_problem(generate(family, n, k, seed, tightness).instance)
-    except ValueError:
-        assume(False)
-        raise
 
 
 def free(objective: Objective) -> SolveOptions:

@@ -12,12 +12,12 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from samples import TANKER, instance_dict, receiver
+from samples import TANKER, instance_dict, receiver, tiny_problem
 
 from aar_opt.diagnose import earliest_slots_in_sequence
-from aar_opt.generate import FAMILIES, generate
+from aar_opt.generate import FAMILIES
 from aar_opt.instance import instance_from_dict
 from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.slots import Problem, build_problem
@@ -27,15 +27,6 @@ from aar_opt.solvers.run import solve
 
 OPTIMUM_RTOL = 1e-5
 TIME_OBJECTIVES = (Objective.TOTAL_TIME, Objective.WEIGHTED_TIME, Objective.MAKESPAN)
-
-
-def tiny_problem(family: str, n: int, k: int, seed: int, tightness: float) -> Problem:
-    """A generated instance; draws the generator cannot make are rejected."""
-    try:
-        return build_problem(generate(family, n, k, seed, tightness).instance)
-    except ValueError:
-        assume(False)
-        raise
 
 
 def no_capacity(objective: Objective, order: Order = Order.FIXED) -> SolveOptions:

@@ -8,7 +8,7 @@ import math
 import numpy as np
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
-from samples import instance_dict, receiver
+from samples import instance_dict, receiver, tiny_problem
 
 from aar_opt.diagnose import earliest_slots_in_sequence
 from aar_opt.generate import FAMILIES, generate
@@ -24,15 +24,6 @@ TIME_OBJECTIVES = (Objective.TOTAL_TIME, Objective.WEIGHTED_TIME, Objective.MAKE
 
 instances = st.tuples(st.sampled_from(FAMILIES), st.integers(1, 6), st.integers(0, 10**6),
                       st.floats(0.0, 1.0))
-
-
-def tiny_problem(family: str, n: int, k: int, seed: int, tightness: float) -> Problem:
-    """A generated instance; draws the generator cannot make are rejected."""
-    try:
-        return build_problem(generate(family, n, k, seed, tightness).instance)
-    except ValueError:
-        assume(False)
-        raise
 
 
 def first_earliest_at_a(problem: Problem) -> bool:

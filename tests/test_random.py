@@ -3,14 +3,14 @@
 from __future__ import annotations
 
 import numpy as np
-from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from samples import instance_dict, receiver
+from samples import instance_dict, receiver, tiny_problem
 
 from aar_opt.generate import FAMILIES, generate
 from aar_opt.instance import instance_from_dict
 from aar_opt.options import Objective, SolveOptions
-from aar_opt.slots import Problem, build_problem
+from aar_opt.slots import build_problem
 from aar_opt.solvers.base import Status
 from aar_opt.solvers.random_assign import first_per_queue, latest_starts
 from aar_opt.solvers.run import solve
@@ -19,15 +19,6 @@ OPTIMUM_RTOL = 1e-5
 
 instances = st.tuples(st.sampled_from(FAMILIES), st.integers(1, 6), st.integers(0, 10**6),
                       st.floats(0.0, 1.0))
-
-
-def tiny_problem(family: str, n: int, k: int, seed: int, tightness: float) -> Problem:
-    """A generated instance; draws the generator cannot make are rejected."""
-    try:
-        return build_problem(generate(family, n, k, seed, tightness).instance)
-    except ValueError:
-        assume(False)
-        raise
 
 
 @settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
