@@ -46,7 +46,7 @@ if TYPE_CHECKING:
     from ortools.sat.python import cp_model
 
 from aar_opt.options import Objective, Order, SolveOptions
-from aar_opt.pair_objective import pair_values
+from aar_opt.pair_objective import objective_of_pairs, pair_values
 from aar_opt.slots import TIME_TOL_S, Problem
 from aar_opt.solvers.base import Features, SolveResult, Status, no_schedule, relative_gap
 
@@ -86,18 +86,6 @@ class CpSatModel:
         value = (scaled_bound - self.bound_shift) / self.bound_divisor
         towards = math.inf if self.objective.maximise else -math.inf
         return math.nextafter(value, towards)
-
-
-def objective_of_pairs(problem: Problem, objective: Objective, pair_of: IntArray) -> float:
-    """The true objective when receiver i takes allowed pair ``pair_of[i]``."""
-    values = pair_values(problem, objective)[pair_of]
-    if objective is Objective.MEAN_FUEL:
-        return float(values.mean())
-    if objective is Objective.MIN_FUEL:
-        return float(values.min())
-    if objective is Objective.MAKESPAN:
-        return float(values.max())
-    return float(values.sum())
 
 
 def choose_scale(problem: Problem, objective: Objective, ticks_per_unit: int) -> int:

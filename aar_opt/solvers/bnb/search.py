@@ -483,19 +483,24 @@ class _Search:
         self.memo_stride = max(tb.bucket_slots) + 1
         self.n_buckets = len(tb.bucket_slots)
 
+    def _current_class(self, d: int, path: list[int]) -> tuple[int, int, list[int]]:
+        """For the class of position d: the latest bucket fixed in earlier classes, the latest
+        fixed in this class or later, and this class's receivers not yet fixed."""
+        current = self.class_of[self.order[d]]
+        below = above = 0
+        for k, e in enumerate(path):
+            if self.class_of[self.order[k]] < current:
+                below = max(below, self.tables.bucket[e])
+            else:
+                above = max(above, self.tables.bucket[e])
+        return below, above, [i for i in self.order[d:] if self.class_of[i] == current]
+
     def _virtual_bound(self, d: int, path: list[int]) -> float:
         """Bound of positions d.. for the classes order and the time objectives: the current
         class's remaining members as virtual receivers on slots still free, then the
         memoised sweep of the later classes (see :meth:`_prepare_virtual`)."""
         tb = self.tables
-        current = self.class_of[self.order[d]]
-        below = above = 0
-        for k, e in enumerate(path):
-            if self.class_of[self.order[k]] < current:
-                below = max(below, tb.bucket[e])
-            else:
-                above = max(above, tb.bucket[e])
-        rest = [i for i in self.order[d:] if self.class_of[i] == current]
+        below, above, rest = self._current_class(d, path)
         union: dict[int, int] = {}
         for i in rest:
             hi = tb.start[i + 1]
@@ -529,7 +534,7 @@ class _Search:
             value -= float(self.problem.instance.receivers.release_s[rest].sum())
         if above > t:
             t, c = above, 0
-        tail = self._tail(self.class_start[current + 1], t, c)
+        tail = self._tail(self.class_start[self.class_of[self.order[d]] + 1], t, c)
         return (tail if tail > value else value) if tb.is_max else value + tail
 
     # ----------------------------------------------------------------- helpers
@@ -953,18 +958,11 @@ class _Search:
         """Bound of positions d.. for the classes order: the current class's remaining
         members on free slots from its floor, then the chain of later classes."""
         tb = self.tables
-        current = self.class_of[self.order[d]]
-        below = above = 0
-        for k, e in enumerate(path):
-            if self.class_of[self.order[k]] < current:
-                below = max(below, tb.bucket[e])
-            else:
-                above = max(above, tb.bucket[e])
-        rest = [i for i in self.order[d:] if self.class_of[i] == current]
+        below, above, rest = self._current_class(d, path)
         term, last = self._block(rest, below, fixed_state=True)
         if term == INF:
             return INF
-        later = self._chain(current + 1, max(below, above, last))
+        later = self._chain(self.class_of[self.order[d]] + 1, max(below, above, last))
         return (term if term > later else later) if tb.is_max else term + later
 
     def _children_generic(self, d: int, cost: float, path: list[int], lsum: float,
