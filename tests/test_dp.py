@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import copy
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -18,7 +19,7 @@ from samples import TANKER, instance_dict, receiver, tiny_problem
 
 from aar_opt.diagnose import earliest_slots_in_sequence
 from aar_opt.generate import FAMILIES
-from aar_opt.instance import instance_from_dict
+from aar_opt.instance import instance_from_dict, load_instance
 from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.slots import Problem, build_problem
 from aar_opt.solvers.base import Status
@@ -73,6 +74,18 @@ def test_dp_matches_highs_several_tankers(case: tuple[str, int, int, float], k: 
                                           objective: Objective):
     family, n, seed, tightness = case
     assert_same_optimum(tiny_problem(family, n, k, seed, tightness), no_capacity(objective), "dp")
+
+
+SHARED_INSTANTS = sorted(Path(__file__).parent.parent.glob("instances/tight/medium/*-k2-*.json"))
+
+
+@pytest.mark.parametrize("path", SHARED_INSTANTS, ids=lambda p: p.stem)
+@pytest.mark.parametrize("objective", list(Objective))
+def test_dp_matches_highs_with_100_receivers_sharing_instants(path: Path, objective: Objective):
+    """Blocks of receivers at one instant on two tankers, a hundred layers deep."""
+    problem = build_problem(load_instance(path))
+    assert len(np.unique(slot_instants(problem))) < len(problem.slots)
+    assert_same_optimum(problem, no_capacity(objective), "dp")
 
 
 def fuel_counterexample() -> Problem:

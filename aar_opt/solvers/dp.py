@@ -23,11 +23,12 @@ negated). Since every feasible schedule is a path through these states and every
 feasible schedule, the DP is exact; an empty layer proves the instance infeasible for the
 fixed order.
 
-Where instants are shared, two dominance rules keep the layers small (both keep an optimal
-path): a state is dropped when a state at an earlier instant is no worse (from there the
-next receiver can take any slot the later state allows), or when a state at the same instant
-with a proper subset of its tankers is no worse. Each layer costs a few numpy calls on that
-receiver's pairs, so 100,000 receivers take seconds.
+Two dominance rules keep the layers small (both keep an optimal path): a state is dropped
+when a state at an earlier instant is no worse (from there the next receiver can take any
+slot the later state allows), or when a state at the same instant with a subset of its
+tankers is no worse. A layer then holds a few states, so the walk is a merge of the previous
+layer's states with the receiver's pairs (both sorted by instant) in plain Python: linear in
+the allowed pairs, about a second for 100,000 receivers and a million pairs.
 
 Instants are slot times clustered within :data:`~aar_opt.slots.TIME_TOL_S` of the first
 time of the cluster; the validator accepts any order within such a cluster.
@@ -40,7 +41,10 @@ every slot time at once; the DP does not rely on that.
 from __future__ import annotations
 
 import logging
+import math
+import operator
 import time
+from collections.abc import Callable
 
 import numpy as np
 from numpy.typing import NDArray
@@ -99,14 +103,19 @@ def slot_instants(problem: Problem) -> IntArray:
 
 
 class _Layer:
-    """States of one layer: pair index, tanker mask, instant, value, back-pointer."""
+    """States of one layer, sorted by instant: instant, tanker mask, value, pair, back-pointer.
 
-    __slots__ = ("pair", "mask", "instant", "value", "back")
+    Plain lists: a layer holds a handful of states, far too few for numpy calls to pay.
+    """
 
-    def __init__(self, pair: IntArray, mask: IntArray, instant: IntArray, value: FloatArray,
-                 back: IntArray) -> None:
-        self.pair, self.mask, self.instant, self.value, self.back = (
-            pair, mask, instant, value, back)
+    __slots__ = ("instant", "mask", "value", "pair", "back")
+
+    def __init__(self) -> None:
+        self.instant: list[int] = []
+        self.mask: list[int] = []
+        self.value: list[float] = []
+        self.pair: list[int] = []
+        self.back: list[int] = []
 
 
 def solve_fixed(problem: Problem, objective: Objective) -> tuple[IntArray | None, int, str]:
@@ -114,126 +123,102 @@ def solve_fixed(problem: Problem, objective: Objective) -> tuple[IntArray | None
 
     Returns (slots or ``None`` when infeasible, number of states, reason when infeasible).
     """
-    pairs, slots = problem.pairs, problem.slots
-    cost = pair_costs(problem, objective)
+    pairs = problem.pairs
     bottleneck = objective in BOTTLENECK
-    instant_of_slot = slot_instants(problem)
-    pair_instant = instant_of_slot[pairs.slot]
-    pair_bit = np.left_shift(np.int64(1), slots.tanker[pairs.slot])
-    shared = len(np.unique(instant_of_slot)) < len(instant_of_slot)
-    layers: list[_Layer] = []
+    combine: Callable[[float, float], float] = max if bottleneck else operator.add
+    cost = pair_costs(problem, objective).tolist()
+    instant = slot_instants(problem)[pairs.slot].tolist()
+    bit = np.left_shift(np.int64(1), problem.slots.tanker[pairs.slot]).tolist()
+    start = pairs.start.tolist()
+    origin = _Layer()  # before the first receiver: every instant open, no tanker used
+    origin.instant.append(-1)
+    origin.mask.append(0)
+    origin.value.append(-math.inf if bottleneck else 0.0)
+    origin.pair.append(-1)
+    origin.back.append(-1)
+    layers = [origin]
     states = 0
-    prev: _Layer | None = None
-    for position, i in enumerate(problem.sequence):
-        lo, hi = int(pairs.start[i]), int(pairs.start[i + 1])
-        p = np.arange(lo, hi, dtype=np.int64)
-        c, g = cost[lo:hi], pair_instant[lo:hi]
-        if prev is None:
-            layer = _Layer(p, pair_bit[lo:hi], g, c.copy(), np.full(hi - lo, -1, np.int64))
-        else:
-            layer = _advance(prev, p, c, g, pair_bit[lo:hi], bottleneck, shared)
-        if len(layer.pair) == 0:
+    sequence = problem.sequence.tolist()
+    for position, i in enumerate(sequence):
+        layer = _advance(layers[-1], range(start[i], start[i + 1]), cost, instant, bit, combine)
+        if not layer.value:
             ids = problem.instance.receivers.ids
-            if hi == lo:
+            if start[i] == start[i + 1]:
                 return None, states, f"receiver {ids[i]} has no allowed slot"
-            before = ids[problem.sequence[position - 1]]
             return None, states, (
                 f"receiver {ids[i]}: no allowed slot at or after any slot its predecessor "
-                f"{before} can take in the sequence")
-        states += len(layer.pair)
+                f"{ids[sequence[position - 1]]} can take in the sequence")
+        states += len(layer.value)
         layers.append(layer)
-        prev = layer
     chosen = np.empty(problem.n_receivers, dtype=np.int64)
-    if not layers:
-        return chosen, states, ""
-    k = int(np.argmin(layers[-1].value))
-    for position in range(len(layers) - 1, -1, -1):
+    last = layers[-1].value
+    k = last.index(min(last))
+    for position in range(len(sequence), 0, -1):
         layer = layers[position]
-        chosen[problem.sequence[position]] = pairs.slot[layer.pair[k]]
-        k = int(layer.back[k])
+        chosen[sequence[position - 1]] = pairs.slot[layer.pair[k]]
+        k = layer.back[k]
     return chosen, states, ""
 
 
-def _advance(prev: _Layer, p: IntArray, c: FloatArray, g: IntArray, bit: IntArray,
-             bottleneck: bool, shared: bool) -> _Layer:
-    """States of the next receiver (pairs ``p``, costs ``c``, instants ``g``) from ``prev``."""
-    v = prev.value  # prev states are sorted by instant
-    running = np.minimum.accumulate(v)
-    arg = np.maximum.accumulate(np.where(v <= running, np.arange(len(v)), 0))
-    k = np.searchsorted(prev.instant, g, side="left") - 1
-    ok = k >= 0
-    kk = k[ok]
-    best = running[kk]
-    value = np.maximum(best, c[ok]) if bottleneck else best + c[ok]
-    layer = _Layer(p[ok], bit[ok], g[ok], value, arg[kk])
-    if not shared:  # one state per instant: nothing to merge, pruning would not pay
-        return layer
-    left = np.searchsorted(prev.instant, g, side="left")
-    right = np.searchsorted(prev.instant, g, side="right")
-    count = right - left
-    if not count.any():
-        return _prune_later(layer)
-    cur = np.repeat(np.arange(len(p)), count)
-    src = np.arange(count.sum()) - np.repeat(np.cumsum(count) - count, count) + left[cur]
-    free = (prev.mask[src] & bit[cur]) == 0
-    cur, src = cur[free], src[free]
-    value2 = np.maximum(v[src], c[cur]) if bottleneck else v[src] + c[cur]
-    pair = np.concatenate([layer.pair, p[cur]])
-    mask = np.concatenate([layer.mask, prev.mask[src] | bit[cur]])
-    instant = np.concatenate([layer.instant, g[cur]])
-    value = np.concatenate([layer.value, value2])
-    back = np.concatenate([layer.back, src])
-    order = np.lexsort((value, mask, instant))
-    instant, mask = instant[order], mask[order]
-    keep = np.ones(len(order), dtype=bool)
-    keep[1:] = (instant[1:] != instant[:-1]) | (mask[1:] != mask[:-1])
-    order = order[keep]
-    layer = _Layer(pair[order], mask[keep], instant[keep], value[order], back[order])
-    return _prune_supersets(_prune_later(layer))
+def _advance(prev: _Layer, receiver_pairs: range, cost: list[float], instant: list[int],
+             bit: list[int], combine: Callable[[float, float], float]) -> _Layer:
+    """States of the next receiver from ``prev``; its pairs come sorted by instant."""
+    p_instant, p_mask, p_value = prev.instant, prev.mask, prev.value
+    n_prev = len(p_instant)
+    layer = _Layer()
+    floor = math.inf  # best value kept at an instant before the current one
+    group: list[tuple[float, int, int, int]] = []  # (value, mask, pair, back) at group_instant
+    group_instant = -1
+    ptr, best, best_k = 0, math.inf, -1  # best state of prev at instants before g
+    for p in receiver_pairs:
+        g = instant[p]
+        if g != group_instant:
+            if group:
+                floor = _keep_undominated(layer, group_instant, group, floor)
+                group = []
+            group_instant = g
+        while ptr < n_prev and p_instant[ptr] < g:
+            if p_value[ptr] < best:
+                best, best_k = p_value[ptr], ptr
+            ptr += 1
+        b, c = bit[p], cost[p]
+        if best_k >= 0:  # a new instant after the predecessor's
+            group.append((combine(best, c), b, p, best_k))
+        q = ptr
+        while q < n_prev and p_instant[q] == g:  # the predecessor's instant, another tanker
+            if not p_mask[q] & b:
+                group.append((combine(p_value[q], c), p_mask[q] | b, p, q))
+            q += 1
+    if group:
+        _keep_undominated(layer, group_instant, group, floor)
+    return layer
 
 
-def _prune_later(layer: _Layer) -> _Layer:
-    """Drop states no better than some state at an earlier instant.
+def _keep_undominated(layer: _Layer, g: int, group: list[tuple[float, int, int, int]],
+                      floor: float) -> float:
+    """Append the candidates at instant ``g`` that no other state dominates; the new floor.
 
-    From (g', W', v') with g' < g the next receiver may take any slot at g or later, so it
-    dominates (g, W, v) whenever v' <= v.
+    A candidate is dropped when a state at an earlier instant is no worse (``value >=
+    floor``: from there the next receiver may take any slot this one allows) or when a
+    candidate at ``g`` with a subset of its tankers is no worse.
     """
-    v, g = layer.value, layer.instant
-    if len(v) < 2:
-        return layer
-    running = np.minimum.accumulate(v)
-    first = np.searchsorted(g, g, side="left")
-    keep = v < np.where(first > 0, running[np.maximum(first - 1, 0)], np.inf)
-    if keep.all():
-        return layer
-    return _Layer(layer.pair[keep], layer.mask[keep], g[keep], v[keep], layer.back[keep])
-
-
-SUBSET_CHECK_LIMIT = 1 << 22
-
-
-def _prune_supersets(layer: _Layer) -> _Layer:
-    """Drop (g, W, v) when a state (g, W', v') with W' a proper subset of W has v' <= v."""
-    g, mask = layer.instant, layer.mask
-    if len(g) < 2 or not (mask & (mask - 1)).any():  # single tankers only: no proper subsets
-        return layer
-    start = np.flatnonzero(np.concatenate(([True], g[1:] != g[:-1])))
-    count = np.diff(np.append(start, len(g)))
-    if int((count.astype(np.int64) ** 2).sum()) > SUBSET_CHECK_LIMIT:
-        return layer
-    per_state = np.repeat(count, count)
-    a = np.repeat(np.arange(len(g)), per_state)
-    group_start = np.repeat(start, count)
-    offset = np.arange(len(a)) - np.repeat(np.cumsum(per_state) - per_state, per_state)
-    b = np.repeat(group_start, per_state) + offset
-    v = layer.value
-    dominates = (a != b) & ((mask[a] & ~mask[b]) == 0) & (v[a] <= v[b])
-    dominated = np.zeros(len(g), dtype=bool)
-    dominated[b[dominates]] = True
-    if not dominated.any():
-        return layer
-    keep = ~dominated
-    return _Layer(layer.pair[keep], mask[keep], g[keep], v[keep], layer.back[keep])
+    group.sort()  # by value, then mask: of equal values a proper subset comes first
+    kept: list[int] = []
+    for value, mask, pair, back in group:
+        if value >= floor:
+            break
+        others = ~mask
+        for m in kept:
+            if not m & others:
+                break
+        else:
+            kept.append(mask)
+            layer.instant.append(g)
+            layer.mask.append(mask)
+            layer.value.append(value)
+            layer.pair.append(pair)
+            layer.back.append(back)
+    return min(floor, group[0][0])
 
 
 class DynamicProgram(BuiltInSolver):
