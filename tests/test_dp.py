@@ -21,9 +21,16 @@ from aar_opt.diagnose import earliest_slots_in_sequence
 from aar_opt.generate import FAMILIES
 from aar_opt.instance import instance_from_dict, load_instance
 from aar_opt.options import Objective, Order, SolveOptions
+from aar_opt.pair_objective import pair_costs
 from aar_opt.slots import Problem, build_problem
 from aar_opt.solvers.base import Status
-from aar_opt.solvers.dp import schedule_objective, slot_instants
+from aar_opt.solvers.dp import (
+    CostToGo,
+    PairTable,
+    pair_index,
+    schedule_objective,
+    slot_instants,
+)
 from aar_opt.solvers.run import solve
 
 OPTIMUM_RTOL = 1e-5
@@ -86,6 +93,52 @@ def test_dp_matches_highs_with_100_receivers_sharing_instants(path: Path, object
     problem = build_problem(load_instance(path))
     assert len(np.unique(slot_instants(problem))) < len(problem.slots)
     assert_same_optimum(problem, no_capacity(objective), "dp")
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(instances, st.integers(1, 3), st.sampled_from(list(Objective)))
+def test_cost_to_go_completes_every_prefix_of_the_optimum(
+        case: tuple[str, int, int, float], k: int, objective: Objective):
+    """Backward cost-to-go = the forward DP: at every position d of the forward optimum, its
+    prefix cost combined with the cost-to-go from the prefix's last instant and tankers is
+    the optimum; the root is the optimum and the backward path attains it."""
+    family, n, seed, tightness = case
+    problem = tiny_problem(family, n, k, seed, tightness)
+    bottleneck = objective in (Objective.MIN_FUEL, Objective.MAKESPAN)
+    table = PairTable.of(problem, pair_costs(problem, objective), bottleneck)
+    sequence = problem.sequence.tolist()
+    to_go = CostToGo.build(table, sequence)
+    assert to_go is not None
+    forward = solve(problem, "dp", no_capacity(objective)).result
+    if forward.status is Status.INFEASIBLE:
+        assert to_go.root() == math.inf and to_go.path() is None
+        return
+    chosen = pair_index(problem, forward.slot)[problem.sequence]  # pairs in sequence order
+    cost = np.asarray(table.cost)[chosen]
+
+    def combine(values: np.ndarray) -> float:
+        if not len(values):
+            return -math.inf if bottleneck else 0.0
+        return float(values.max() if bottleneck else values.sum())
+
+    optimum = combine(cost)
+    assert to_go.root() == pytest.approx(optimum, rel=1e-9, abs=1e-9)
+    assert combine(np.asarray(table.cost)[to_go.path()]) == pytest.approx(optimum, rel=1e-9,
+                                                                          abs=1e-9)
+    instant = np.asarray(table.instant)[chosen]
+    bit = np.asarray(table.bit)[chosen]
+    for d in range(1, n + 1):
+        block = bit[:d][instant[:d] == instant[d - 1]]
+        mask = int(np.bitwise_or.reduce(block))
+        rest = to_go.value(d, int(instant[d - 1]), mask)
+        total = max(combine(cost[:d]), rest) if bottleneck else combine(cost[:d]) + rest
+        assert total == pytest.approx(optimum, rel=1e-9, abs=1e-9)
+
+
+def test_cost_to_go_gives_up_past_its_deadline():
+    problem = build_problem(load_instance(SHARED_INSTANTS[0]))
+    table = PairTable.of(problem, pair_costs(problem, Objective.TOTAL_TIME), False)
+    assert CostToGo.build(table, problem.sequence.tolist(), deadline=0.0) is None
 
 
 def fuel_counterexample() -> Problem:

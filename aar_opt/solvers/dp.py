@@ -33,6 +33,11 @@ the allowed pairs, about a second for 100,000 receivers and a million pairs.
 Instants are slot times clustered within :data:`~aar_opt.slots.TIME_TOL_S` of the first
 time of the cluster; the validator accepts any order within such a cluster.
 
+Run backwards (the last receiver first, time reversed), the same walk gives the least cost of
+every suffix of the sequence after a given instant and set of tankers: :class:`CostToGo`, the
+bound of the branch-and-bound for ``mean_fuel``. Masks are Python integers, so any number of
+tankers fits.
+
 For the time objectives with a single tanker this coincides with the earliest-slot rule
 (each receiver takes its earliest allowed slot after its predecessor's), which minimises
 every slot time at once; the DP does not rely on that.
@@ -44,7 +49,9 @@ import logging
 import math
 import operator
 import time
+from bisect import bisect_left
 from collections.abc import Callable
+from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
@@ -118,46 +125,158 @@ class _Layer:
         self.back: list[int] = []
 
 
+@dataclass(frozen=True, slots=True)
+class PairTable:
+    """What the DP reads of each allowed pair, as lists: cost (minimised), instant, tanker bit.
+
+    ``start[i]:start[i + 1]`` are receiver i's pairs, sorted by instant. A pair of cost
+    ``inf`` is never taken.
+    """
+
+    start: list[int]
+    cost: list[float]
+    instant: list[int]
+    bit: list[int]
+    bottleneck: bool
+
+    @classmethod
+    def of(cls, problem: Problem, cost: FloatArray, bottleneck: bool) -> PairTable:
+        """The table of ``problem``'s pairs with the given pair costs."""
+        pairs = problem.pairs
+        slot_bit = [1 << k for k in problem.slots.tanker.tolist()]  # any number of tankers
+        return cls(start=pairs.start.tolist(), cost=cost.tolist(),
+                   instant=slot_instants(problem)[pairs.slot].tolist(),
+                   bit=[slot_bit[s] for s in pairs.slot.tolist()], bottleneck=bottleneck)
+
+
+def walk(table: PairTable, order: list[int], backward: bool = False,
+         deadline: float = math.inf) -> list[_Layer]:
+    """The DP's layers along ``order`` (receiver ids), after an origin layer.
+
+    ``backward`` walks with time reversed (instants negated; a state's value is then the cost
+    of the receivers from it to the end of ``order``). Stops after the first empty layer, or
+    past ``deadline`` (``time.perf_counter`` s).
+    """
+    combine: Callable[[float, float], float] = max if table.bottleneck else operator.add
+    instant = [-g for g in table.instant] if backward else table.instant
+    start = table.start
+    origin = _Layer()  # before the first receiver: every instant open, no tanker used
+    origin.instant.append(-(1 << 62) if backward else -1)
+    origin.mask.append(0)
+    origin.value.append(-math.inf if table.bottleneck else 0.0)
+    origin.pair.append(-1)
+    origin.back.append(-1)
+    layers = [origin]
+    for i in order:
+        pairs = (range(start[i + 1] - 1, start[i] - 1, -1) if backward
+                 else range(start[i], start[i + 1]))
+        layer = _advance(layers[-1], pairs, table.cost, instant, table.bit, combine)
+        layers.append(layer)
+        if not layer.value or time.perf_counter() > deadline:
+            break
+    return layers
+
+
 def solve_fixed(problem: Problem, objective: Objective) -> tuple[IntArray | None, int, str]:
     """Optimal slot per receiver for the fixed order without capacity.
 
     Returns (slots or ``None`` when infeasible, number of states, reason when infeasible).
     """
-    pairs = problem.pairs
-    bottleneck = objective in BOTTLENECK
-    combine: Callable[[float, float], float] = max if bottleneck else operator.add
-    cost = pair_costs(problem, objective).tolist()
-    instant = slot_instants(problem)[pairs.slot].tolist()
-    bit = np.left_shift(np.int64(1), problem.slots.tanker[pairs.slot]).tolist()
-    start = pairs.start.tolist()
-    origin = _Layer()  # before the first receiver: every instant open, no tanker used
-    origin.instant.append(-1)
-    origin.mask.append(0)
-    origin.value.append(-math.inf if bottleneck else 0.0)
-    origin.pair.append(-1)
-    origin.back.append(-1)
-    layers = [origin]
-    states = 0
+    table = PairTable.of(problem, pair_costs(problem, objective), objective in BOTTLENECK)
     sequence = problem.sequence.tolist()
-    for position, i in enumerate(sequence):
-        layer = _advance(layers[-1], range(start[i], start[i + 1]), cost, instant, bit, combine)
-        if not layer.value:
-            ids = problem.instance.receivers.ids
-            if start[i] == start[i + 1]:
-                return None, states, f"receiver {ids[i]} has no allowed slot"
-            return None, states, (
-                f"receiver {ids[i]}: no allowed slot at or after any slot its predecessor "
-                f"{ids[sequence[position - 1]]} can take in the sequence")
-        states += len(layer.value)
-        layers.append(layer)
+    layers = walk(table, sequence)
+    states = sum(len(layer.value) for layer in layers) - 1
+    if not layers[-1].value:
+        position = len(layers) - 2
+        ids, i = problem.instance.receivers.ids, sequence[position]
+        if table.start[i] == table.start[i + 1]:
+            return None, states, f"receiver {ids[i]} has no allowed slot"
+        return None, states, (
+            f"receiver {ids[i]}: no allowed slot at or after any slot its predecessor "
+            f"{ids[sequence[position - 1]]} can take in the sequence")
     chosen = np.empty(problem.n_receivers, dtype=np.int64)
     last = layers[-1].value
     k = last.index(min(last))
     for position in range(len(sequence), 0, -1):
         layer = layers[position]
-        chosen[sequence[position - 1]] = pairs.slot[layer.pair[k]]
+        chosen[sequence[position - 1]] = problem.pairs.slot[layer.pair[k]]
         k = layer.back[k]
     return chosen, states, ""
+
+
+class CostToGo:
+    """Least cost without capacity of the receivers from position d of a fixed order on.
+
+    The receivers before d are summed up by the instant g of the last of them and the tankers
+    ``W`` its block uses at g (see the module docstring); the rest may take any allowed pair
+    (cost ``inf``: never) at a later instant, or at g on another tanker. The value is exact
+    for that relaxation, so a branch-and-bound node's cost combined with it is a bound, and the
+    bound of the empty schedule is the optimum without capacity.
+
+    The DP runs backwards (the last receiver first). Its layers are far larger than the
+    forward DP's when many tankers share instants (a state per instant and set of tankers:
+    300,000 states for 100 receivers on 8 tankers in phase, against 7,000 forwards), hence
+    :meth:`build` with a deadline.
+    """
+
+    def __init__(self, layers: list[_Layer] | None, n: int, bottleneck: bool) -> None:
+        """``layers``: the backward walk's, origin first; None when no schedule keeps the
+        order."""
+        self.n = n
+        self.bottleneck = bottleneck
+        self.feasible = layers is not None
+        self._layers = layers[::-1] if layers is not None else []  # position d's at index d
+        self._best_before: list[list[float]] = []
+        for layer in self._layers:
+            running, best = [math.inf], math.inf
+            for v in layer.value:
+                best = v if v < best else best
+                running.append(best)
+            self._best_before.append(running)
+
+    @classmethod
+    def build(cls, table: PairTable, order: list[int],
+              deadline: float = math.inf) -> CostToGo | None:
+        """The cost-to-go along ``order``; None when it is not done by ``deadline``."""
+        layers = walk(table, order[::-1], backward=True, deadline=deadline)
+        if not layers[-1].value:  # an empty layer: no schedule keeps the order
+            return cls(None, len(order), table.bottleneck)
+        if len(layers) < len(order) + 1:
+            return None
+        return cls(layers, len(order), table.bottleneck)
+
+    def value(self, d: int, instant: int, mask: int) -> float:
+        """Least cost of positions d.. after the block ``mask`` at ``instant`` (inf: none)."""
+        if d == self.n:
+            return -math.inf if self.bottleneck else 0.0
+        if not self.feasible:
+            return math.inf
+        layer = self._layers[d]
+        negated = layer.instant  # sorted ascending: real instants descending
+        k = bisect_left(negated, -instant)
+        best = self._best_before[d][k]
+        while k < len(negated) and negated[k] == -instant:
+            if not layer.mask[k] & mask and layer.value[k] < best:
+                best = layer.value[k]
+            k += 1
+        return best
+
+    def root(self) -> float:
+        """The optimum without capacity (inf when no schedule keeps the order)."""
+        return self.value(0, -1, 0)
+
+    def path(self) -> list[int] | None:
+        """Pairs, in position order, of an optimal schedule without capacity; None if none."""
+        if not self.feasible:
+            return None
+        first = self._layers[0].value
+        k = first.index(min(first))
+        chosen = []
+        for d in range(self.n):
+            layer = self._layers[d]
+            chosen.append(layer.pair[k])
+            k = layer.back[k]
+        return chosen
 
 
 def _advance(prev: _Layer, receiver_pairs: range, cost: list[float], instant: list[int],
@@ -227,12 +346,6 @@ class DynamicProgram(BuiltInSolver):
     name = "dp"
     features = Features(exact=True, orders=frozenset({Order.FIXED}),
                         capacity=frozenset({False}))
-
-    def supports(self, problem: Problem, options: SolveOptions) -> str | None:
-        """At most 62 tankers (the DP's bitmask of tankers used at an instant)."""
-        if problem.instance.n_tankers > 62:
-            return f"{problem.instance.n_tankers} tankers; the DP's tanker mask holds 62"
-        return None
 
     def solve(self, problem: Problem, options: SolveOptions) -> SolveResult:
         """Solve exactly; ``infeasible`` with the receiver that cannot follow when none exists."""
