@@ -69,6 +69,21 @@ def test_binding_capacity_agrees_with_highs() -> None:
     assert ours.objective > without.objective * (1 + 1e-3)
 
 
+@pytest.mark.parametrize(("n", "k", "seed"), [(20, 1, 0), (30, 2, 2), (40, 2, 3)])
+def test_binding_capacity_mean_fuel_agrees_with_highs(n: int, k: int, seed: int) -> None:
+    """mean_fuel where capacity lowers the optimum: the optimum without capacity (the root
+    bound) is not a schedule, and the search finds HiGHS's optimum."""
+    problem = build_problem(generate("wave", n, k, seed).instance)
+    options = SolveOptions(objective=Objective.MEAN_FUEL)
+    ours = solve(problem, "bnb", options).result
+    reference = solve(problem, "highs", options).result
+    without = solve(problem, "dp", SolveOptions(objective=Objective.MEAN_FUEL,
+                                                capacity=False)).result
+    assert ours.status is Status.OPTIMAL and reference.status is Status.OPTIMAL
+    assert math.isclose(ours.objective, reference.objective, rel_tol=AGREE_RTOL)
+    assert ours.objective < without.objective * (1 - 1e-5)
+
+
 def test_time_limit_returns_schedule_and_valid_bound() -> None:
     problem = build_problem(generate("wave", 500, 8, 0).instance)  # about 1 s to optimum
     full = solve(problem, "bnb", SolveOptions()).result

@@ -26,6 +26,10 @@ Bounds (the objective is minimised internally: fuel objectives as minus fuel).
   a queue pass already holding ``m`` is out; occupancy only grows down the tree); past them
   the sweep depends on (position, bucket, receivers in it) alone and is memoised. For the
   fuel objectives a Lagrangian dynamic program (:mod:`.bounds`) adds its bound.
+- ``fixed``, ``mean_fuel``: the exact cost-to-go without capacity
+  (:class:`aar_opt.solvers.dp.CostToGo`, the DP run backwards over instants and the tankers
+  used at them), in place of the sweep's tail, if it is built within a quarter of the time
+  left. Its optimum bounds the root, and is the incumbent when it meets capacity.
 - ``fixed`` with capacity, bans before the search: when the receiver at position j refuels
   at tau, every later receiver whose latest no-hold arrival is before tau is holding then,
   and no instant holds more than ``m`` per queue; pairs breaking this are removed, to a fixed
@@ -77,6 +81,7 @@ from aar_opt.solvers.base import (
     relative_gap,
 )
 from aar_opt.solvers.bnb.bounds import FixedOrderDP, Lagrangian, lagrangian
+from aar_opt.solvers.dp import CostToGo, PairTable, slot_instants
 from aar_opt.solvers.matching import min_cost_full_matching
 
 IntArray = NDArray[np.int64]
@@ -113,25 +118,19 @@ class _Tables:
     is_max: bool
 
 
-def _buckets(time_s: FloatArray) -> tuple[IntArray, FloatArray, IntArray]:
-    """Bucket of every slot (slots sorted by time), bucket first times and slot counts."""
-    bucket = np.zeros(len(time_s), dtype=np.int64)
-    firsts: list[float] = []
-    b = -1
-    for s, t in enumerate(time_s.tolist()):
-        if b < 0 or t > firsts[b] + TIME_TOL_S:
-            firsts.append(t)
-            b += 1
-        bucket[s] = b
-    counts = np.bincount(bucket, minlength=len(firsts)).astype(np.int64)
-    return bucket, np.asarray(firsts, dtype=np.float64), counts
+def _buckets(problem: Problem) -> tuple[IntArray, FloatArray, IntArray]:
+    """Bucket of every slot (the DP's instants), bucket first times and slot counts."""
+    bucket = slot_instants(problem)
+    counts = np.bincount(bucket, minlength=int(bucket[-1]) + 1 if len(bucket) else 0)
+    firsts = problem.slots.time_s[np.cumsum(counts) - counts]
+    return bucket, firsts, counts.astype(np.int64)
 
 
 def _tables(problem: Problem, options: SolveOptions) -> tuple[_Tables, IntArray, FloatArray]:
     """Tables of the search, plus the bucket of every pair and the pair costs as arrays."""
     pairs, slots = problem.pairs, problem.slots
     h = slots.horizon_passes
-    slot_bucket, bucket_time, bucket_slots = _buckets(slots.time_s)
+    slot_bucket, bucket_time, bucket_slots = _buckets(problem)
     queue = slots.queue[pairs.slot]
     passes = slots.passes[pairs.slot]
     # time of every pass of every queue, (Q, h), to find where a holder starts occupying
@@ -183,7 +182,7 @@ def _augment(masks: list[int], owner: dict[int, int], member: int) -> bool:
 
 def _slot_bits(problem: Problem) -> list[int]:
     """Each pair's slot as one bit among the slots of its bucket (Python ints: any width)."""
-    slot_bucket = _buckets(problem.slots.time_s)[0]
+    slot_bucket = _buckets(problem)[0]
     local = np.arange(len(slot_bucket)) - np.searchsorted(slot_bucket, slot_bucket)
     return [1 << b for b in local[problem.pairs.slot].tolist()]
 
@@ -345,6 +344,9 @@ class _Search:
         self.memo: dict[int, float] = {}
         self.memo_stride = max(tb.bucket_slots) + 1
         self.n_buckets = len(tb.bucket_slots)
+        tanker_bit = [1 << k for k in p.slots.tanker.tolist()]
+        self.tanker_bit = [tanker_bit[s] for s in tb.slot]
+        self.to_go: CostToGo | None = None
         # earliest queue pass any receiver at position >= d could hold through, per queue
         h = self.problem.slots.horizon_passes
         n_queues = tb.n_flat // h if h else 0
@@ -713,10 +715,14 @@ class _Search:
         node's own bound, which every child keeps at least."""
         tb = self.tables
         i = self.order[d]
-        t, c = 0, 0
+        t, c, mask = 0, 0, 0  # the last fixed bucket, its receivers and their tankers
         if d > 0:
             t = tb.bucket[path[-1]]
-            c = sum(1 for e in path[-tb.bucket_slots[t]:] if tb.bucket[e] == t)
+            block = [e for e in path[-tb.bucket_slots[t]:] if tb.bucket[e] == t]
+            c = len(block)
+            for e in block:
+                mask |= self.tanker_bit[e]
+        to_go = self.to_go
         level = self._prune_level()
         lag = self.lag
         go = lag.cost_to_go[d] if lag is not None else None
@@ -742,7 +748,11 @@ class _Search:
                 if bound >= level:
                     self._note_pruned(bound)
                     continue
-            rest = self._tail(d + 1, b, c2)  # the tail alone is a weaker, cheaper bound
+            if to_go is not None:  # exact without capacity: no weaker than the tail
+                rest = to_go.value(d + 1, b, mask | self.tanker_bit[e] if b == t
+                                   else self.tanker_bit[e])
+            else:
+                rest = self._tail(d + 1, b, c2)  # the tail alone is a weaker, cheaper bound
             bound = max(bound, self._combine(here, rest))
             if bound >= level:
                 self._note_pruned(bound)
@@ -777,6 +787,39 @@ class _Search:
         if len(path) == tb.n:
             self.incumbent, self.best_pairs = cost, list(path)
         for e in reversed(path):
+            self._undo(e)
+
+    def _prepare_cost_to_go(self, deadline: float) -> None:
+        """The exact cost-to-go without capacity (:class:`~aar_opt.solvers.dp.CostToGo`)
+        if it is built within a quarter of the time left, and its optimum as incumbent when
+        that meets capacity. For ``mean_fuel``, where the sweep's bound is weakest (each
+        receiver's best fuel after its sweep time, whichever slot it takes)."""
+        tb = self.tables
+        now = time.perf_counter()
+        cost = [INF if ban else c for c, ban in zip(tb.cost, self.banned, strict=True)]
+        table = PairTable(start=tb.start, cost=cost, instant=tb.bucket, bit=self.tanker_bit,
+                          bottleneck=tb.is_max)
+        self.to_go = CostToGo.build(table, self.order, now + 0.25 * max(0.0, deadline - now))
+        if self.to_go is not None:
+            self._try_path(self.to_go.path())
+
+    def _try_path(self, chosen: list[int] | None) -> None:
+        """Take the pairs ``chosen`` (one per position) as incumbent if they fit and are
+        cheaper: the optimum without capacity, optimal whenever it meets capacity."""
+        if chosen is None:
+            return
+        tb = self.tables
+        applied: list[int] = []
+        cost = -INF if tb.is_max else 0.0
+        for e in chosen:
+            if not self._fits(e):
+                break
+            self._apply(e)
+            applied.append(e)
+            cost = self._combine(cost, tb.cost[e])
+        if len(applied) == tb.n and cost < self.incumbent:
+            self.incumbent, self.best_pairs = cost, applied
+        for e in reversed(applied):
             self._undo(e)
 
     def _warm_start(self, deadline: float) -> None:
@@ -1010,8 +1053,13 @@ class _Search:
         self._greedy()
         if not self.fixed:
             self._warm_start(deadline)
+        if self.fixed and self.options.objective is Objective.MEAN_FUEL:
+            self._prepare_cost_to_go(deadline)
         if self.fixed:
-            if not self.monotone:  # the sweep is the exact relaxation for time objectives
+            # for the time objectives the sweep is the exact relaxation; nothing to price
+            # either when the optimum without capacity meets capacity
+            exact = self.to_go is not None and self.to_go.root() >= self._prune_level()
+            if not self.monotone and not exact:
                 self._prepare_lagrangian(0.2 * max(0.0, deadline - time.perf_counter()))
             children = self._children_fixed
         else:
