@@ -58,11 +58,15 @@ class Store:
         self.path = path
         self.rows: dict[str, dict[str, Any]] = (
             json.loads(path.read_text()) if path.exists() else {})
+        self.reused = self.measured = 0
 
     def get(self, key: str) -> dict[str, Any] | None:
-        return self.rows.get(key)
+        row = self.rows.get(key)
+        self.reused += row is not None
+        return row
 
     def put(self, key: str, row: dict[str, Any]) -> dict[str, Any]:
+        self.measured += 1
         self.rows[key] = row
         self.path.write_text(json.dumps(self.rows, indent=0, sort_keys=True))
         return row
@@ -231,7 +235,7 @@ def _ratio(row: dict[str, Any]) -> str:
     return f">{row['ratio_at_least']:.0f}x (no proof)"
 
 
-def write_report(out: Path, command: str, limits: tuple[float, float],
+def write_report(out: Path, store: Store, command: str, limits: tuple[float, float],
                  versus: list[dict[str, Any]], big: dict[str, Any],
                  gaps: list[dict[str, Any]], elapsed: float) -> None:
     lines = [
@@ -242,7 +246,7 @@ def write_report(out: Path, command: str, limits: tuple[float, float],
         f"this invocation {elapsed / 60:.0f} min). One run per case; general solvers with a time "
         f"limit of {limits[0]:g} s (medium, paper) and {limits[1]:g} s (large), one thread, "
         "each in its own process; their rows are kept in `runs.json` and reused by a rerun "
-        "(the first full run took 43 min).",
+        f"(this invocation measured {store.measured} of them and reused {store.reused}).",
         "",
         "## 1. Time to proven optimum: DP and LAP against HiGHS and CP-SAT",
         "",
@@ -388,7 +392,7 @@ def main() -> int:
         (Objective.TOTAL_TIME, Objective.MIN_FUEL), args.large_time_limit)
     big = stream_100k()
     command = "python benchmarks/special.py " + " ".join(sys.argv[1:])
-    write_report(args.out, command.strip(), (args.time_limit, args.large_time_limit), versus,
+    write_report(args.out, store, command.strip(), (args.time_limit, args.large_time_limit), versus,
                  big, gaps, time.perf_counter() - started)
     print(f"wrote {args.out / 'benchmark.md'}")
     return 0
