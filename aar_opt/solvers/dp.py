@@ -313,30 +313,50 @@ def _advance(prev: _Layer, receiver_pairs: range, cost: list[float], instant: li
     return layer
 
 
+_MARK_LIMIT = 1 << 10  # most supersets a kept state marks as dominated
+
+
 def _keep_undominated(layer: _Layer, g: int, group: list[tuple[float, int, int, int]],
                       floor: float) -> float:
     """Append the candidates at instant ``g`` that no other state dominates; the new floor.
 
     A candidate is dropped when a state at an earlier instant is no worse (``value >=
     floor``: from there the next receiver may take any slot this one allows) or when a
-    candidate at ``g`` with a subset of its tankers is no worse.
+    candidate at ``g`` with a subset of its tankers is no worse. Candidates come by value, so
+    each kept state marks the tanker sets it dominates (its supersets among the group's
+    tankers, when there are at most ``_MARK_LIMIT``; otherwise it is compared one by one).
     """
     group.sort()  # by value, then mask: of equal values a proper subset comes first
-    kept: list[int] = []
+    universe = 0
+    for candidate in group:
+        universe |= candidate[1]
+    covered: set[int] = set()
+    unmarked: list[int] = []
     for value, mask, pair, back in group:
         if value >= floor:
             break
+        if mask in covered:
+            continue
         others = ~mask
-        for m in kept:
+        for m in unmarked:
             if not m & others:
                 break
         else:
-            kept.append(mask)
             layer.instant.append(g)
             layer.mask.append(mask)
             layer.value.append(value)
             layer.pair.append(pair)
             layer.back.append(back)
+            free = universe & others
+            if 1 << free.bit_count() > _MARK_LIMIT:
+                unmarked.append(mask)
+                continue
+            sub = free
+            while True:  # every superset of mask within the universe
+                covered.add(mask | sub)
+                if not sub:
+                    break
+                sub = (sub - 1) & free
     return min(floor, group[0][0])
 
 
