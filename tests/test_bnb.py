@@ -5,15 +5,19 @@ from __future__ import annotations
 
 import math
 from functools import cache
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 from aar_opt.generate import generate
+from aar_opt.instance import load_instance
 from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.slots import Problem, build_problem
 from aar_opt.solvers.base import Status
 from aar_opt.solvers.run import solve
+
+INSTANCES = Path(__file__).parent.parent / "instances"
 
 # optima of different solvers agree to this relative tolerance (both solve to gap 1e-6)
 AGREE_RTOL = 1e-5
@@ -82,6 +86,20 @@ def test_binding_capacity_mean_fuel_agrees_with_highs(n: int, k: int, seed: int)
     assert ours.status is Status.OPTIMAL and reference.status is Status.OPTIMAL
     assert math.isclose(ours.objective, reference.objective, rel_tol=AGREE_RTOL)
     assert ours.objective < without.objective * (1 - 1e-5)
+
+
+@pytest.mark.parametrize("name", ["stream-n50-k1-s0", "stream-n100-k2-s0"])
+def test_classes_order_agrees_with_highs_on_medium_streams(name: str) -> None:
+    """Thirteen classes in a row: a class that ends at a bucket holds one of its slots, which
+    the chain of later classes must leave out (without that the bound is the free order's)."""
+    problem = build_problem(load_instance(INSTANCES / "stream" / "medium" / f"{name}.json"))
+    options = SolveOptions(order=Order.CLASSES, time_limit_s=30.0)
+    ours = solve(problem, "bnb", options).result
+    reference = solve(problem, "highs", options).result
+    free = solve(problem, "lap", SolveOptions(order=Order.FREE, capacity=False)).result
+    assert ours.status is Status.OPTIMAL and reference.status is Status.OPTIMAL, ours.message
+    assert math.isclose(ours.objective, reference.objective, rel_tol=AGREE_RTOL)
+    assert ours.objective > free.objective * (1 + 1e-3)
 
 
 def test_time_limit_returns_schedule_and_valid_bound() -> None:

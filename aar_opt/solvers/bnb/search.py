@@ -37,7 +37,8 @@ Bounds (the objective is minimised internally: fuel objectives as minus fuel).
 - ``classes``: for the time objectives, the same sweep over *virtual* receivers, class by
   class, each allowed any pair of its class (they stand for the class's k-th earliest time);
   a chain over classes (each class's own least cost from a floor, the next floor its least
-  last bucket); and the matching bound below.
+  last bucket, where the class holds a slot the next one must leave); and the matching bound
+  below.
 - ``classes`` / ``free``: the remaining receivers on distinct slots among their still-allowed
   pairs (slot free, not before their class floor, capacity against the fixed occupancy), a
   min-cost matching (a bottleneck matching for ``makespan`` / ``min_fuel``).
@@ -452,7 +453,8 @@ class _Search:
         # classes: members of each class, and the memoised chain bound of later classes
         self.class_members: list[list[int]] = [
             np.flatnonzero(self.classes == c).tolist() for c in range(int(self.classes.max()) + 1)]
-        self.chain_memo: dict[tuple[int, int], float] = {}
+        self.chain_memo: dict[tuple[int, int, int], float] = {}
+        self.bucket_first_slot = (np.cumsum(tb.bucket_slots) - tb.bucket_slots).tolist()
         self.virtual = (self.options.order is Order.CLASSES and self.options.objective in (
             Objective.TOTAL_TIME, Objective.MAKESPAN))
         if self.virtual:
@@ -947,12 +949,14 @@ class _Search:
         floor[self.classes > current] = max(below, above)
         return floor
 
-    def _block(self, receivers: list[int], floor: int, fixed_state: bool,
+    def _block(self, receivers: list[int], floor: int, fixed_state: bool, blocked: int = 0,
                ) -> tuple[float, int]:
         """One class's least cost (sum, or max for max objectives) and least last bucket,
         each receiver on a distinct slot of bucket >= floor; inf when impossible.
 
         ``fixed_state``: leave out slots already taken and pairs the fixed occupancy blocks.
+        ``blocked``: slots of bucket ``floor`` that earlier classes hold (which ones is left
+        open: as many placeholder members that may take only slots of that bucket).
         """
         tb = self.tables
         costs: list[tuple[list[int], list[float]]] = []
@@ -966,32 +970,40 @@ class _Search:
             slots = [tb.slot[e] for e in picked]
             costs.append((slots, [tb.cost[e] for e in picked]))
             buckets.append((slots, [float(tb.bucket[e]) for e in picked]))
+        first = self.bucket_first_slot[floor]
+        held = list(range(first, first + tb.bucket_slots[floor]))
+        for _ in range(min(blocked, len(held))):
+            costs.append((held, [-INF if tb.is_max else 0.0] * len(held)))
+            buckets.append((held, [-1.0] * len(held)))
         last = _least_threshold(buckets)
         if last == INF:
             return INF, 0
         term = _least_threshold(costs) if tb.is_max else _block_cost(costs)
         return term, int(last)
 
-    def _chain(self, c0: int, f0: int) -> float:
-        """Bound of classes c0.. when class c0 starts no earlier than bucket f0 (memoised):
-        each class its own least cost from its floor, the next floor its least last bucket."""
+    def _chain(self, c0: int, f0: int, blocked0: int) -> float:
+        """Bound of classes c0.. when class c0 starts no earlier than bucket f0, where
+        earlier classes hold ``blocked0`` slots (memoised): each class its own least cost
+        from its floor, the next floor its least last bucket, where it holds a slot."""
         tb = self.tables
         memo, n_classes = self.chain_memo, len(self.class_members)
-        trail: list[tuple[tuple[int, int], float]] = []
+        trail: list[tuple[tuple[int, int, int], float]] = []
         value = -INF if tb.is_max else 0.0
-        c, f = c0, f0
+        c, f, blocked = c0, f0, blocked0
         while c < n_classes:
-            found = memo.get((c, f))
+            found = memo.get((c, f, blocked))
             if found is not None:
                 value = found
                 break
-            term, last = self._block(self.class_members[c], f, fixed_state=False)
+            term, last = self._block(self.class_members[c], f, False, blocked)
             if term == INF:
                 value = INF
-                memo[(c, f)] = INF
+                memo[(c, f, blocked)] = INF
                 break
-            trail.append(((c, f), term))
-            c, f = c + 1, max(f, last)
+            trail.append(((c, f, blocked), term))
+            # a schedule whose class c ends later than its least last bucket leaves that
+            # bucket to the next class whole; one that ends there holds a slot of it
+            c, f, blocked = c + 1, last, (blocked + 1 if last == f else 1)
         for key, term in reversed(trail):
             value = (term if term > value else value) if tb.is_max else term + value
             memo[key] = value
@@ -1005,7 +1017,10 @@ class _Search:
         term, last = self._block(rest, below, fixed_state=True)
         if term == INF:
             return INF
-        later = self._chain(self.class_of[self.order[d]] + 1, max(below, above, last))
+        floor = max(below, above, last)
+        first = self.bucket_first_slot[floor]
+        blocked = sum(self.used[first:first + tb.bucket_slots[floor]]) + (last == floor)
+        later = self._chain(self.class_of[self.order[d]] + 1, floor, blocked)
         return (term if term > later else later) if tb.is_max else term + later
 
     def _children_generic(self, d: int, cost: float, path: list[int], lsum: float,
