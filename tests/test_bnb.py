@@ -88,11 +88,14 @@ def test_binding_capacity_mean_fuel_agrees_with_highs(n: int, k: int, seed: int)
     assert ours.objective < without.objective * (1 - 1e-5)
 
 
-@pytest.mark.parametrize("name", ["stream-n50-k1-s0", "stream-n100-k2-s0"])
-def test_classes_order_agrees_with_highs_on_medium_streams(name: str) -> None:
-    """Thirteen classes in a row: a class that ends at a bucket holds one of its slots, which
-    the chain of later classes must leave out (without that the bound is the free order's)."""
-    problem = build_problem(load_instance(INSTANCES / "stream" / "medium" / f"{name}.json"))
+@pytest.mark.parametrize("name", ["stream-n50-k1-s0", "stream-n100-k2-s0",
+                                  "tight-n100-k2-s0", "tight-n100-k2-s1"])
+def test_classes_order_agrees_with_highs_on_medium_sets(name: str) -> None:
+    """13-37 classes in a row: a class that ends at a bucket holds the slots its members
+    cannot leave for earlier ones, which the chain of later classes must leave out (without
+    that the bound is the free order's)."""
+    family = name.split("-")[0]
+    problem = build_problem(load_instance(INSTANCES / family / "medium" / f"{name}.json"))
     options = SolveOptions(order=Order.CLASSES, time_limit_s=30.0)
     ours = solve(problem, "bnb", options).result
     reference = solve(problem, "highs", options).result

@@ -37,8 +37,8 @@ Bounds (the objective is minimised internally: fuel objectives as minus fuel).
 - ``classes``: for the time objectives, the same sweep over *virtual* receivers, class by
   class, each allowed any pair of its class (they stand for the class's k-th earliest time);
   a chain over classes (each class's own least cost from a floor, the next floor its least
-  last bucket, where the class holds a slot the next one must leave); and the matching bound
-  below.
+  last bucket, where the class holds the slots its members cannot leave for earlier buckets
+  and the next class must leave out); and the matching bound below.
 - ``classes`` / ``free``: the remaining receivers on distinct slots among their still-allowed
   pairs (slot free, not before their class floor, capacity against the fixed occupancy), a
   min-cost matching (a bottleneck matching for ``makespan`` / ``min_fuel``).
@@ -196,8 +196,8 @@ def _or_by_group(bits: list[int], group: list[int], size: int) -> list[int]:
     return masks
 
 
-def _perfect(candidates: list[list[int]]) -> bool:
-    """True when each member gets a distinct slot from its candidate list (Kuhn)."""
+def _matched(candidates: list[list[int]]) -> int:
+    """Most members that get distinct slots from their candidate lists (Kuhn)."""
     owner: dict[int, int] = {}
 
     def place(who: int, seen: set[int]) -> bool:
@@ -211,7 +211,12 @@ def _perfect(candidates: list[list[int]]) -> bool:
                 return True
         return False
 
-    return all(place(who, set()) for who in range(len(candidates)))
+    return sum(place(who, set()) for who in range(len(candidates)))
+
+
+def _perfect(candidates: list[list[int]]) -> bool:
+    """True when each member gets a distinct slot from its candidate list."""
+    return _matched(candidates) == len(candidates)
 
 
 def _least_threshold(members: list[tuple[list[int], list[float]]]) -> float:
@@ -950,9 +955,10 @@ class _Search:
         return floor
 
     def _block(self, receivers: list[int], floor: int, fixed_state: bool, blocked: int = 0,
-               ) -> tuple[float, int]:
-        """One class's least cost (sum, or max for max objectives) and least last bucket,
-        each receiver on a distinct slot of bucket >= floor; inf when impossible.
+               ) -> tuple[float, int, int]:
+        """One class's least cost (sum, or max for max objectives), least last bucket and
+        the slots of that bucket it then holds at least, each receiver on a distinct slot of
+        bucket >= floor; inf when impossible.
 
         ``fixed_state``: leave out slots already taken and pairs the fixed occupancy blocks.
         ``blocked``: slots of bucket ``floor`` that earlier classes hold (which ones is left
@@ -966,7 +972,7 @@ class _Search:
             picked = [e for e in range(bisect_left(tb.bucket, floor, tb.start[i], hi), hi)
                       if (self._fits(e) if fixed_state else not self.banned[e])]
             if not picked:
-                return INF, 0
+                return INF, 0, 0
             slots = [tb.slot[e] for e in picked]
             costs.append((slots, [tb.cost[e] for e in picked]))
             buckets.append((slots, [float(tb.bucket[e]) for e in picked]))
@@ -977,9 +983,13 @@ class _Search:
             buckets.append((held, [-1.0] * len(held)))
         last = _least_threshold(buckets)
         if last == INF:
-            return INF, 0
+            return INF, 0, 0
         term = _least_threshold(costs) if tb.is_max else _block_cost(costs)
-        return term, int(last)
+        # ending at bucket `last`, the members (and placeholders) that do not fit before it
+        # hold slots of it
+        before = _matched([[s for s, b in zip(slots, bs, strict=True) if b < last]
+                           for slots, bs in buckets])
+        return term, int(last), len(buckets) - before
 
     def _chain(self, c0: int, f0: int, blocked0: int) -> float:
         """Bound of classes c0.. when class c0 starts no earlier than bucket f0, where
@@ -995,15 +1005,15 @@ class _Search:
             if found is not None:
                 value = found
                 break
-            term, last = self._block(self.class_members[c], f, False, blocked)
+            term, last, held = self._block(self.class_members[c], f, False, blocked)
             if term == INF:
                 value = INF
                 memo[(c, f, blocked)] = INF
                 break
             trail.append(((c, f, blocked), term))
             # a schedule whose class c ends later than its least last bucket leaves that
-            # bucket to the next class whole; one that ends there holds a slot of it
-            c, f, blocked = c + 1, last, (blocked + 1 if last == f else 1)
+            # bucket to the next class whole; one that ends there holds slots of it
+            c, f, blocked = c + 1, last, held
         for key, term in reversed(trail):
             value = (term if term > value else value) if tb.is_max else term + value
             memo[key] = value
@@ -1014,12 +1024,14 @@ class _Search:
         members on free slots from its floor, then the chain of later classes."""
         tb = self.tables
         below, above, rest = self._current_class(d, path)
-        term, last = self._block(rest, below, fixed_state=True)
+        term, last, held = self._block(rest, below, fixed_state=True)
         if term == INF:
             return INF
         floor = max(below, above, last)
         first = self.bucket_first_slot[floor]
-        blocked = sum(self.used[first:first + tb.bucket_slots[floor]]) + (last == floor)
+        blocked = sum(self.used[first:first + tb.bucket_slots[floor]])
+        if last == floor:
+            blocked += held
         later = self._chain(self.class_of[self.order[d]] + 1, floor, blocked)
         return (term if term > later else later) if tb.is_max else term + later
 
