@@ -54,10 +54,11 @@ GRACE_S = 30.0
 
 
 def run_solver(path: Path, solver: str, time_limit_s: float, objective: str,
-               capacity: bool = True) -> dict[str, Any]:
+               capacity: bool = True, order: str = "fixed") -> dict[str, Any]:
     """One ``aar-opt solve --json`` run in its own process; a killed run is a time limit."""
     command = [sys.executable, "-m", "aar_opt.cli", "solve", str(path), "--solver", solver,
-               "--objective", objective, "--time-limit", str(time_limit_s), "--json"]
+               "--objective", objective, "--order", order, "--time-limit", str(time_limit_s),
+               "--json"]
     if not capacity:
         command.append("--no-capacity")
     started = time.perf_counter()
