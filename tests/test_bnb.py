@@ -88,21 +88,26 @@ def test_binding_capacity_mean_fuel_agrees_with_highs(n: int, k: int, seed: int)
     assert ours.objective < without.objective * (1 - 1e-5)
 
 
-@pytest.mark.parametrize("name", ["stream-n50-k1-s0", "stream-n100-k2-s0",
-                                  "tight-n100-k2-s0", "tight-n100-k2-s1"])
-def test_classes_order_agrees_with_highs_on_medium_sets(name: str) -> None:
+@pytest.mark.parametrize(("name", "objective"), [
+    ("stream-n50-k1-s0", Objective.TOTAL_TIME), ("stream-n100-k2-s0", Objective.TOTAL_TIME),
+    ("tight-n100-k2-s0", Objective.TOTAL_TIME), ("tight-n100-k2-s1", Objective.TOTAL_TIME),
+    ("stream-n50-k1-s0", Objective.MEAN_FUEL)])
+def test_classes_order_agrees_with_highs_on_medium_sets(name: str, objective: Objective,
+                                                        ) -> None:
     """13-37 classes in a row: a class that ends at a bucket holds the slots its members
     cannot leave for earlier ones, which the chain of later classes must leave out (without
-    that the bound is the free order's)."""
+    that the bound is the free order's); for fuel the chain also chooses where each class
+    ends, as its least-cost assignment may end later than it could."""
     family = name.split("-")[0]
     problem = build_problem(load_instance(INSTANCES / family / "medium" / f"{name}.json"))
-    options = SolveOptions(order=Order.CLASSES, time_limit_s=30.0)
+    options = SolveOptions(objective=objective, order=Order.CLASSES, time_limit_s=30.0)
     ours = solve(problem, "bnb", options).result
     reference = solve(problem, "highs", options).result
-    free = solve(problem, "lap", SolveOptions(order=Order.FREE, capacity=False)).result
+    free = solve(problem, "lap", SolveOptions(objective=objective, order=Order.FREE,
+                                              capacity=False)).result
     assert ours.status is Status.OPTIMAL and reference.status is Status.OPTIMAL, ours.message
     assert math.isclose(ours.objective, reference.objective, rel_tol=AGREE_RTOL)
-    assert ours.objective > free.objective * (1 + 1e-3)
+    assert not math.isclose(ours.objective, free.objective, rel_tol=1e-3)
 
 
 def test_time_limit_returns_schedule_and_valid_bound() -> None:

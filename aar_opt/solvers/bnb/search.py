@@ -245,11 +245,12 @@ def _least_threshold(members: list[tuple[list[int], list[float]]]) -> float:
     return values[lo_index]
 
 
-def _block_cost(members: list[tuple[list[int], list[float]]]) -> float:
-    """Least total value of distinct slots for the members (min-cost assignment)."""
+def _block_cost(members: list[tuple[list[int], list[float]]]) -> tuple[float, list[int]]:
+    """Least total value of distinct slots for the members (min-cost assignment), and the
+    slot of each member in it (inf and [] when there is none)."""
     columns = sorted({s for slots, _ in members for s in slots})
     if len(columns) < len(members):
-        return INF
+        return INF, []
     where = {s: j for j, s in enumerate(columns)}
     big = 1e18
     matrix = np.full((len(members), len(columns)), big)
@@ -259,7 +260,24 @@ def _block_cost(members: list[tuple[list[int], list[float]]]) -> float:
             matrix[row, j] = min(matrix[row, j], v)
     rows, cols = linear_sum_assignment(matrix)
     total = matrix[rows, cols]
-    return INF if np.any(total >= big) else float(total.sum())
+    if np.any(total >= big):
+        return INF, []
+    return float(total.sum()), [columns[j] for j in cols.tolist()]
+
+
+_Rows = list[tuple[list[int], list[float], list[float]]]  # per member: slots, costs, buckets
+
+
+def _within(rows: _Rows, ceiling: float) -> list[tuple[list[int], list[float]]]:
+    """Each member's (slots, costs) in buckets up to ``ceiling``."""
+    return [([s for s, b in zip(slots, bs, strict=True) if b <= ceiling],
+             [v for v, b in zip(vs, bs, strict=True) if b <= ceiling]) for slots, vs, bs in rows]
+
+
+def _held(rows: _Rows, last: float) -> int:
+    """Members that cannot be placed before bucket ``last`` (placeholders sit before any)."""
+    return len(rows) - _matched([[s for s, b in zip(slots, bs, strict=True) if b < last]
+                                 for slots, _, bs in rows])
 
 
 class _Search:
@@ -460,6 +478,7 @@ class _Search:
             np.flatnonzero(self.classes == c).tolist() for c in range(int(self.classes.max()) + 1)]
         self.chain_memo: dict[tuple[int, int, int], float] = {}
         self.bucket_first_slot = (np.cumsum(tb.bucket_slots) - tb.bucket_slots).tolist()
+        self.slot_bucket = _buckets(p)[0].tolist()
         self.virtual = (self.options.order is Order.CLASSES and self.options.objective in (
             Objective.TOTAL_TIME, Objective.MAKESPAN))
         if self.virtual:
@@ -954,86 +973,110 @@ class _Search:
         floor[self.classes > current] = max(below, above)
         return floor
 
-    def _block(self, receivers: list[int], floor: int, fixed_state: bool, blocked: int = 0,
-               ) -> tuple[float, int, int]:
-        """One class's least cost (sum, or max for max objectives), least last bucket and
-        the slots of that bucket it then holds at least, each receiver on a distinct slot of
-        bucket >= floor; inf when impossible.
+    def _class_rows(self, receivers: list[int], floor: int, fixed_state: bool,
+                    blocked: int) -> _Rows | None:
+        """The receivers' pairs at bucket >= floor (slots, costs, buckets), None when one
+        has none; then ``blocked`` placeholder members on the slots of bucket ``floor``
+        (slots earlier classes hold there, which ones left open).
 
         ``fixed_state``: leave out slots already taken and pairs the fixed occupancy blocks.
-        ``blocked``: slots of bucket ``floor`` that earlier classes hold (which ones is left
-        open: as many placeholder members that may take only slots of that bucket).
         """
         tb = self.tables
-        costs: list[tuple[list[int], list[float]]] = []
-        buckets: list[tuple[list[int], list[float]]] = []
+        rows: _Rows = []
         for i in receivers:
             hi = tb.start[i + 1]
             picked = [e for e in range(bisect_left(tb.bucket, floor, tb.start[i], hi), hi)
                       if (self._fits(e) if fixed_state else not self.banned[e])]
             if not picked:
-                return INF, 0, 0
-            slots = [tb.slot[e] for e in picked]
-            costs.append((slots, [tb.cost[e] for e in picked]))
-            buckets.append((slots, [float(tb.bucket[e]) for e in picked]))
+                return None
+            rows.append(([tb.slot[e] for e in picked], [tb.cost[e] for e in picked],
+                         [float(tb.bucket[e]) for e in picked]))
         first = self.bucket_first_slot[floor]
         held = list(range(first, first + tb.bucket_slots[floor]))
         for _ in range(min(blocked, len(held))):
-            costs.append((held, [-INF if tb.is_max else 0.0] * len(held)))
-            buckets.append((held, [-1.0] * len(held)))
-        last = _least_threshold(buckets)
-        if last == INF:
-            return INF, 0, 0
-        term = _least_threshold(costs) if tb.is_max else _block_cost(costs)
-        # ending at bucket `last`, the members (and placeholders) that do not fit before it
-        # hold slots of it
-        before = _matched([[s for s, b in zip(slots, bs, strict=True) if b < last]
-                           for slots, bs in buckets])
-        return term, int(last), len(buckets) - before
+            rows.append((held, [-INF if tb.is_max else 0.0] * len(held), [-1.0] * len(held)))
+        return rows
+
+    def _ends(self, receivers: list[int], floor: int, fixed_state: bool,
+              blocked: int) -> list[tuple[float, int, int]]:
+        """Where a class's ``receivers`` may end when they start at bucket ``floor`` with
+        ``blocked`` slots held there (see :meth:`_class_rows`): (their least cost ending no
+        later than L, L, the slots of L held once they end there).
+
+        A schedule ending at L holds at least one slot of L, and as many as its members
+        cannot place before L, besides the ``blocked`` ones when L is the floor. L runs from
+        the least last bucket to the last bucket of a least-cost assignment: a schedule
+        ending later costs no less, and leaves later classes no more room, since they then
+        use nothing of that bucket. For max objectives only the least last bucket, with the
+        least cost of any ending."""
+        rows = self._class_rows(receivers, floor, fixed_state, blocked)
+        last = INF if rows is None else _least_threshold([(s, b) for s, _, b in rows])
+        if rows is None or last == INF:
+            return []
+
+        def held(end: float) -> int:
+            return max(1, _held(rows, end)) + (blocked if end == floor else 0)
+
+        members = _within(rows, INF)
+        if self.tables.is_max:
+            return [(_least_threshold(members), int(last), held(last))]
+        total, chosen = _block_cost(members)
+        end = max(self.slot_bucket[s] for s in chosen)
+        moves = []
+        for ceiling in sorted({b for _, _, bs in rows for b in bs if last <= b <= end}):
+            term = total if ceiling == end else _block_cost(_within(rows, ceiling))[0]
+            if term < INF:
+                moves.append((term, int(ceiling), held(ceiling)))
+        return moves
 
     def _chain(self, c0: int, f0: int, blocked0: int) -> float:
         """Bound of classes c0.. when class c0 starts no earlier than bucket f0, where
-        earlier classes hold ``blocked0`` slots (memoised): each class its own least cost
-        from its floor, the next floor its least last bucket, where it holds a slot."""
+        earlier classes hold ``blocked0`` slots: a DP over classes, each ending at one of
+        its :meth:`_ends` (memoised; an explicit stack, as deep as the classes)."""
         tb = self.tables
         memo, n_classes = self.chain_memo, len(self.class_members)
-        trail: list[tuple[tuple[int, int, int], float]] = []
-        value = -INF if tb.is_max else 0.0
-        c, f, blocked = c0, f0, blocked0
-        while c < n_classes:
-            found = memo.get((c, f, blocked))
-            if found is not None:
-                value = found
-                break
-            term, last, held = self._block(self.class_members[c], f, False, blocked)
-            if term == INF:
-                value = INF
-                memo[(c, f, blocked)] = INF
-                break
-            trail.append(((c, f, blocked), term))
-            # a schedule whose class c ends later than its least last bucket leaves that
-            # bucket to the next class whole; one that ends there holds slots of it
-            c, f, blocked = c + 1, last, held
-        for key, term in reversed(trail):
-            value = (term if term > value else value) if tb.is_max else term + value
-            memo[key] = value
-        return value
+        pending: dict[tuple[int, int, int], list[tuple[float, int, int]]] = {}
+        stack = [(c0, f0, blocked0)]
+        while stack:
+            key = stack[-1]
+            if key in memo:
+                stack.pop()
+                continue
+            c, f, blocked = key
+            if c == n_classes:
+                memo[key] = -INF if tb.is_max else 0.0
+                stack.pop()
+                continue
+            moves = pending.get(key)
+            if moves is None:
+                moves = pending[key] = self._ends(self.class_members[c], f, False, blocked)
+            waiting = [(c + 1, last, held) for _, last, held in moves
+                       if (c + 1, last, held) not in memo]
+            if waiting:
+                stack.extend(waiting)
+                continue
+            memo[key] = min((self._combine(term, memo[(c + 1, last, held)])
+                             for term, last, held in moves), default=INF)
+            del pending[key]
+            stack.pop()
+        return memo[(c0, f0, blocked0)]
 
     def _class_bound(self, d: int, path: list[int]) -> float:
         """Bound of positions d.. for the classes order: the current class's remaining
-        members on free slots from its floor, then the chain of later classes."""
+        members on free slots from its floor, ending at one of their :meth:`_ends`, then
+        the chain of later classes."""
         tb = self.tables
         below, above, rest = self._current_class(d, path)
-        term, last, held = self._block(rest, below, fixed_state=True)
-        if term == INF:
-            return INF
-        floor = max(below, above, last)
-        first = self.bucket_first_slot[floor]
-        blocked = sum(self.used[first:first + tb.bucket_slots[floor]])
-        if last == floor:
-            blocked += held
-        later = self._chain(self.class_of[self.order[d]] + 1, floor, blocked)
-        return (term if term > later else later) if tb.is_max else term + later
+        later_class = self.class_of[self.order[d]] + 1
+        best = INF
+        for term, last, held in self._ends(rest, below, True, 0):
+            floor = max(below, above, last)
+            first = self.bucket_first_slot[floor]
+            blocked = sum(self.used[first:first + tb.bucket_slots[floor]])
+            if last == floor:
+                blocked += held
+            best = min(best, self._combine(term, self._chain(later_class, floor, blocked)))
+        return best
 
     def _children_generic(self, d: int, cost: float, path: list[int], lsum: float,
                           inherited: float) -> list[tuple[float, int]]:
