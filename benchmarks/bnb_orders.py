@@ -11,6 +11,7 @@ Usage::
 
     python benchmarks/bnb_orders.py [--time-limit 20] [--orders classes,free]
                                     [--objectives total_time,mean_fuel] [--out results/bnb]
+                                    [--report-only]
 """
 
 from __future__ import annotations
@@ -47,7 +48,14 @@ def main() -> int:
     parser.add_argument("--orders", default="classes,free")
     parser.add_argument("--objectives", default="total_time,mean_fuel")
     parser.add_argument("--out", type=Path, default=ROOT / "results" / "bnb")
+    parser.add_argument("--report-only", action="store_true",
+                        help="rewrite orders.md from the orders.json of an earlier run")
     args = parser.parse_args()
+    if args.report_only:
+        earlier = json.loads((args.out / "orders.json").read_text())
+        (args.out / "orders.md").write_text(report(earlier["rows"], earlier["started"],
+                                                   args.time_limit))
+        return 0
     orders = [Order(name).value for name in args.orders.split(",")]
     objectives = [Objective(name).value for name in args.objectives.split(",")]
     rows: list[dict[str, Any]] = []
@@ -66,7 +74,8 @@ def main() -> int:
                     print(json.dumps(row), flush=True)
                     rows.append(row)
     args.out.mkdir(parents=True, exist_ok=True)
-    (args.out / "orders.json").write_text(json.dumps(rows, indent=1) + "\n")
+    (args.out / "orders.json").write_text(
+        json.dumps({"started": started, "rows": rows}, indent=1) + "\n")
     (args.out / "orders.md").write_text(report(rows, started, args.time_limit))
     return 0
 
@@ -95,8 +104,7 @@ def report(rows: list[dict[str, Any]], started: str, limit: float) -> str:
     ]
     ratios: list[float] = []
     unproven = 0
-    keys = sorted({(r["instance"], r["order"], r["objective_name"]) for r in rows},
-                  key=lambda key: [r["instance"] for r in rows].index(key[0]))
+    keys = list(dict.fromkeys((r["instance"], r["order"], r["objective_name"]) for r in rows))
     for instance, order, objective in keys:
         group = {r["solver"]: r for r in rows if (r["instance"], r["order"],
                                                    r["objective_name"]) == (instance, order,
@@ -105,7 +113,7 @@ def report(rows: list[dict[str, Any]], started: str, limit: float) -> str:
         general = [group[s] for s in GENERAL if s in group]
         mine, best = seconds_to_optimum(ours), min(seconds_to_optimum(r) for r in general)
         if math.isfinite(mine) and math.isfinite(best):
-            ratio = f"{best / mine:.1f}×"
+            ratio = f"{best / mine:.2g}×"
             ratios.append(best / mine)
         elif math.isfinite(mine):
             ratio = f"> {limit / mine:.0f}×"
@@ -130,6 +138,12 @@ def report(rows: list[dict[str, Any]], started: str, limit: float) -> str:
                   f"{len(keys) - unproven}; where both `bnb` and a general solver proved it "
                   f"({len(ratios)}), the ratio's median is {median:.1f}× and its range "
                   f"{ratios[0]:.2g}×–{ratios[-1]:.2g}×."]
+    lines += ["", "In these orders `bnb`'s bounds are matchings of the remaining receivers and, "
+              "for `classes`, the DP over where each class ends; capacity enters them only "
+              "through the queue passes the fixed receivers occupy, while the LP relaxation "
+              "HiGHS starts from holds it for every pass. Where capacity binds, and for "
+              "`mean_fuel`, HiGHS is the faster exact method here; without capacity the free "
+              "order is `lap`'s (milliseconds, `results/special/`)."]
     return "\n".join(lines) + "\n"
 
 
