@@ -52,13 +52,23 @@ def _full_matching(problem: Problem, keep: NDArray[np.bool_]) -> IntArray | None
 
 
 def bottleneck_assignment(problem: Problem, cost: FloatArray) -> tuple[IntArray | None, int]:
-    """Full matching minimising the largest pair cost; (slots or None, matchings tried)."""
+    """Full matching minimising the largest pair cost; (slots or None, matchings tried).
+
+    The search starts at the largest of the receivers' least costs (no threshold below it
+    serves every receiver), which often is the answer already.
+    """
     values = np.unique(cost)
     best = _full_matching(problem, np.ones(len(cost), dtype=bool))
     tried = 1
     if best is None:
         return None, tried
-    lo, hi = 0, len(values) - 1  # the answer's threshold index lies in [lo, hi]
+    least = np.minimum.reduceat(cost, problem.pairs.start[:-1]).max()
+    lo, hi = int(np.searchsorted(values, least)), len(values) - 1  # the answer lies in [lo, hi]
+    found = _full_matching(problem, cost <= values[lo])
+    tried += 1
+    if found is not None:
+        return found, tried
+    lo += 1
     while lo < hi:
         mid = (lo + hi) // 2
         found = _full_matching(problem, cost <= values[mid])
