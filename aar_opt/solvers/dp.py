@@ -124,6 +124,14 @@ class _Layer:
         self.pair: list[int] = []
         self.back: list[int] = []
 
+    def add(self, instant: int, mask: int, value: float, pair: int, back: int) -> None:
+        """Append one state (states come sorted by instant)."""
+        self.instant.append(instant)
+        self.mask.append(mask)
+        self.value.append(value)
+        self.pair.append(pair)
+        self.back.append(back)
+
 
 @dataclass(frozen=True, slots=True)
 class PairTable:
@@ -161,11 +169,7 @@ def walk(table: PairTable, order: list[int], backward: bool = False,
     instant = [-g for g in table.instant] if backward else table.instant
     start = table.start
     origin = _Layer()  # before the first receiver: every instant open, no tanker used
-    origin.instant.append(-(1 << 62) if backward else -1)
-    origin.mask.append(0)
-    origin.value.append(-math.inf if table.bottleneck else 0.0)
-    origin.pair.append(-1)
-    origin.back.append(-1)
+    origin.add(-(1 << 62) if backward else -1, 0, -math.inf if table.bottleneck else 0.0, -1, -1)
     layers = [origin]
     for i in order:
         pairs = (range(start[i + 1] - 1, start[i] - 1, -1) if backward
@@ -313,6 +317,7 @@ def _advance(prev: _Layer, receiver_pairs: range, cost: list[float], instant: li
     return layer
 
 
+_SCAN_FIRST = 8  # kept states compared one by one before marking pays
 _MARK_LIMIT = 1 << 10  # most supersets a kept state marks as dominated
 
 
@@ -322,34 +327,41 @@ def _keep_undominated(layer: _Layer, g: int, group: list[tuple[float, int, int, 
 
     A candidate is dropped when a state at an earlier instant is no worse (``value >=
     floor``: from there the next receiver may take any slot this one allows) or when a
-    candidate at ``g`` with a subset of its tankers is no worse. Candidates come by value, so
-    each kept state marks the tanker sets it dominates (its supersets among the group's
-    tankers, when there are at most ``_MARK_LIMIT``; otherwise it is compared one by one).
+    candidate at ``g`` with a subset of its tankers is no worse. Candidates come by value:
+    the first ``_SCAN_FIRST`` kept states are compared one by one, each later one marks the
+    tanker sets it dominates (its supersets among the group's tankers, when there are at
+    most ``_MARK_LIMIT``; otherwise it is compared one by one too).
     """
+    if len(group) == 1:
+        value, mask, pair, back = group[0]
+        if value < floor:
+            layer.add(g, mask, value, pair, back)
+        return min(floor, value)
     group.sort()  # by value, then mask: of equal values a proper subset comes first
-    universe = 0
-    for candidate in group:
-        universe |= candidate[1]
+    universe = -1  # the group's tankers, once marking starts
     covered: set[int] = set()
-    unmarked: list[int] = []
+    scanned: list[int] = []
     for value, mask, pair, back in group:
         if value >= floor:
             break
         if mask in covered:
             continue
         others = ~mask
-        for m in unmarked:
+        for m in scanned:
             if not m & others:
                 break
         else:
-            layer.instant.append(g)
-            layer.mask.append(mask)
-            layer.value.append(value)
-            layer.pair.append(pair)
-            layer.back.append(back)
+            layer.add(g, mask, value, pair, back)
+            if len(scanned) < _SCAN_FIRST:
+                scanned.append(mask)
+                continue
+            if universe < 0:
+                universe = 0
+                for candidate in group:
+                    universe |= candidate[1]
             free = universe & others
             if 1 << free.bit_count() > _MARK_LIMIT:
-                unmarked.append(mask)
+                scanned.append(mask)
                 continue
             sub = free
             while True:  # every superset of mask within the universe
