@@ -38,15 +38,14 @@ FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
 
 
-def _matrix(problem: Problem, keep: NDArray[np.bool_], weight: FloatArray) -> csr_array:
-    pairs = problem.pairs
-    return csr_array((weight[keep], (pairs.receiver[keep], pairs.slot[keep])),
-                     shape=(problem.n_receivers, len(problem.slots)))
-
-
 def _full_matching(problem: Problem, keep: NDArray[np.bool_]) -> IntArray | None:
     """Slot per receiver of a matching covering every receiver using pairs ``keep``; or None."""
-    graph = _matrix(problem, keep, np.ones(len(problem.pairs)))
+    pairs = problem.pairs  # sorted by receiver: the kept pairs are the CSR rows as they are
+    indptr = np.zeros(problem.n_receivers + 1, dtype=np.int64)
+    np.cumsum(np.bincount(pairs.receiver[keep], minlength=problem.n_receivers),
+              out=indptr[1:])
+    graph = csr_array((np.ones(int(indptr[-1]), dtype=np.int8), pairs.slot[keep], indptr),
+                      shape=(problem.n_receivers, len(problem.slots)))
     match = maximum_bipartite_matching(graph, perm_type="column")
     return match.astype(np.int64) if np.all(match >= 0) else None
 
