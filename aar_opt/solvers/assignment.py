@@ -10,7 +10,7 @@ receivers to slots that covers every receiver.
 - Bottleneck objectives (``min_fuel``: maximise the least fuel; ``makespan``: minimise the
   latest slot time): a binary search over the sorted distinct pair values for the best
   threshold at which the pairs within it still admit a matching covering every receiver
-  (:func:`scipy.sparse.csgraph.maximum_bipartite_matching`).
+  (:func:`aar_opt.solvers.matching.covering_matching`).
 
 No full matching over all allowed pairs proves the instance infeasible.
 """
@@ -22,32 +22,18 @@ import time
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.sparse import csr_array
-from scipy.sparse.csgraph import maximum_bipartite_matching
 
 from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.pair_objective import pair_costs
 from aar_opt.slots import Problem
 from aar_opt.solvers.base import BuiltInSolver, Features, SolveResult, Status, no_schedule
 from aar_opt.solvers.dp import BOTTLENECK, schedule_objective
-from aar_opt.solvers.matching import min_cost_full_matching
+from aar_opt.solvers.matching import covering_matching, least_passing, min_cost_full_matching
 
 logger = logging.getLogger(__name__)
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
-
-
-def _full_matching(problem: Problem, keep: NDArray[np.bool_]) -> IntArray | None:
-    """Slot per receiver of a matching covering every receiver using pairs ``keep``; or None."""
-    pairs = problem.pairs  # sorted by receiver: the kept pairs are the CSR rows as they are
-    indptr = np.zeros(problem.n_receivers + 1, dtype=np.int64)
-    np.cumsum(np.bincount(pairs.receiver[keep], minlength=problem.n_receivers),
-              out=indptr[1:])
-    graph = csr_array((np.ones(int(indptr[-1]), dtype=np.int8), pairs.slot[keep], indptr),
-                      shape=(problem.n_receivers, len(problem.slots)))
-    match = maximum_bipartite_matching(graph, perm_type="column")
-    return match.astype(np.int64) if np.all(match >= 0) else None
 
 
 def bottleneck_assignment(problem: Problem, cost: FloatArray) -> tuple[IntArray | None, int]:
@@ -56,27 +42,22 @@ def bottleneck_assignment(problem: Problem, cost: FloatArray) -> tuple[IntArray 
     The search starts at the largest of the receivers' least costs (no threshold below it
     serves every receiver), which often is the answer already.
     """
+    pairs = problem.pairs
+    if len(cost) == 0 or np.any(np.diff(pairs.start) == 0):
+        return None, 0  # a receiver without pairs: no matching covers it
     values = np.unique(cost)
-    best = _full_matching(problem, np.ones(len(cost), dtype=bool))
-    tried = 1
-    if best is None:
-        return None, tried
-    least = np.minimum.reduceat(cost, problem.pairs.start[:-1]).max()
-    lo, hi = int(np.searchsorted(values, least)), len(values) - 1  # the answer lies in [lo, hi]
-    found = _full_matching(problem, cost <= values[lo])
-    tried += 1
-    if found is not None:
-        return found, tried
-    lo += 1
-    while lo < hi:
-        mid = (lo + hi) // 2
-        found = _full_matching(problem, cost <= values[mid])
+    shape = (problem.n_receivers, len(problem.slots))
+    tried = 0
+
+    def probe(index: int) -> IntArray | None:
+        nonlocal tried
         tried += 1
-        if found is None:
-            lo = mid + 1
-        else:
-            best, hi = found, mid
-    return best, tried
+        keep = cost <= values[index]
+        return covering_matching(pairs.receiver[keep], pairs.slot[keep], shape)
+
+    least = np.minimum.reduceat(cost, pairs.start[:-1]).max()
+    found = least_passing(int(np.searchsorted(values, least)), len(values) - 1, probe)
+    return (None if found is None else found[1]), tried
 
 
 def sum_assignment(problem: Problem, cost: FloatArray) -> IntArray | None:

@@ -1,4 +1,5 @@
-"""Minimum-cost full matchings of receivers to slots, robust to SciPy's sparse solver hangs.
+"""Matchings of receivers to slots: minimum-cost full ones, robust to SciPy's sparse solver
+hangs, and the covering matchings and threshold search of the bottleneck objectives.
 
 :func:`scipy.sparse.csgraph.min_weight_full_bipartite_matching` can loop forever on small
 float-valued inputs (a 5 × 5 case with weighted times is in the tests). Matrices of up to
@@ -8,6 +9,9 @@ check by maximum matching.
 """
 
 from __future__ import annotations
+
+from collections.abc import Callable
+from typing import TypeVar
 
 import numpy as np
 from numpy.typing import NDArray
@@ -19,6 +23,45 @@ DENSE_LIMIT = 4_000_000
 
 IntArray = NDArray[np.int64]
 FloatArray = NDArray[np.float64]
+T = TypeVar("T")
+
+
+def covering_matching(row: IntArray, col: IntArray, shape: tuple[int, int]) -> IntArray | None:
+    """Column matched to each row by a matching that covers every row, or None.
+
+    ``row``, ``col`` list the allowed edges with ``row`` sorted: they are the CSR rows as
+    they are (no conversion).
+    """
+    rows = shape[0]
+    indptr = np.zeros(rows + 1, dtype=np.int64)
+    np.cumsum(np.bincount(row, minlength=rows), out=indptr[1:])
+    graph = csr_array((np.ones(len(row), dtype=np.int8), col, indptr), shape=shape)
+    match = maximum_bipartite_matching(graph, perm_type="column")
+    return match.astype(np.int64) if np.all(match >= 0) else None
+
+
+def least_passing(lo: int, hi: int, probe: Callable[[int], T | None]) -> tuple[int, T] | None:
+    """The least index in [lo, hi] whose ``probe`` passes (not None), with its result.
+
+    ``probe`` must be monotone: passing at an index, it passes at every later one. It is
+    tried at ``lo`` first (often the answer), then at ``hi`` (None when even that fails),
+    then by bisection.
+    """
+    found = probe(lo)
+    if found is not None:
+        return lo, found
+    best = probe(hi) if hi > lo else None
+    if best is None:
+        return None
+    lo += 1
+    while lo < hi:
+        mid = (lo + hi) // 2
+        result = probe(mid)
+        if result is None:
+            lo = mid + 1
+        else:
+            best, hi = result, mid
+    return hi, best
 
 
 def min_cost_full_matching(

@@ -67,8 +67,6 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 from scipy.optimize import linear_sum_assignment
-from scipy.sparse import csr_matrix
-from scipy.sparse.csgraph import maximum_bipartite_matching
 
 from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.pair_objective import objective_of_pairs, pair_costs
@@ -83,7 +81,7 @@ from aar_opt.solvers.base import (
 )
 from aar_opt.solvers.bnb.bounds import FixedOrderDP, Lagrangian, lagrangian
 from aar_opt.solvers.dp import CostToGo, PairTable, slot_instants
-from aar_opt.solvers.matching import min_cost_full_matching
+from aar_opt.solvers.matching import covering_matching, least_passing, min_cost_full_matching
 
 IntArray = NDArray[np.int64]
 FloatArray = NDArray[np.float64]
@@ -225,24 +223,17 @@ def _least_threshold(members: list[tuple[list[int], list[float]]]) -> float:
     values = sorted({v for _, vs in members for v in vs})
     if not values:
         return INF
-
-    def fits(limit: float) -> bool:
-        return _perfect([[s for s, v in zip(slots, vs, strict=True) if v <= limit]
-                         for slots, vs in members])
-
     lo = max(min(vs) if vs else INF for _, vs in members)
     if lo == INF:
         return INF
-    lo_index, hi_index = values.index(lo), len(values) - 1
-    if not fits(values[hi_index]):
-        return INF
-    while lo_index < hi_index:
-        mid = (lo_index + hi_index) // 2
-        if fits(values[mid]):
-            hi_index = mid
-        else:
-            lo_index = mid + 1
-    return values[lo_index]
+
+    def fits(index: int) -> bool | None:  # None: no matching within values[index]
+        limit = values[index]
+        return True if _perfect([[s for s, v in zip(slots, vs, strict=True) if v <= limit]
+                                 for slots, vs in members]) else None
+
+    found = least_passing(values.index(lo), len(values) - 1, fits)
+    return INF if found is None else values[found[0]]
 
 
 def _block_cost(members: list[tuple[list[int], list[float]]]) -> tuple[float, list[int]]:
@@ -928,32 +919,19 @@ class _Search:
         (binary search from the largest row minimum; stops early above the prune level)."""
         order = np.argsort(row, kind="stable")
         row, col, cost = row[order], col[order], cost[order]
-        ones = np.ones(len(row), dtype=np.int8)
-
-        def matches(limit: float) -> bool:
-            keep = cost <= limit
-            indptr = np.zeros(rows + 1, dtype=np.int64)
-            np.cumsum(np.bincount(row[keep], minlength=rows), out=indptr[1:])
-            graph = csr_matrix((ones[keep], col[keep], indptr), shape=(rows, cols))
-            return bool((maximum_bipartite_matching(graph, perm_type="column") >= 0).sum()
-                        == rows)
-
         values = np.unique(cost)
         per_row = np.full(rows, INF)
         np.minimum.at(per_row, row, cost)
-        lo, hi = int(np.searchsorted(values, per_row.max())), len(values) - 1
-        if values[lo] >= self._prune_level() or matches(values[lo]):
+        lo = int(np.searchsorted(values, per_row.max()))
+        if values[lo] >= self._prune_level():
             return float(values[lo])
-        lo += 1
-        if lo > hi or not matches(values[hi]):
-            return INF
-        while lo < hi:
-            mid = (lo + hi) // 2
-            if matches(values[mid]):
-                hi = mid
-            else:
-                lo = mid + 1
-        return float(values[lo])
+
+        def matches(index: int) -> IntArray | None:
+            keep = cost <= values[index]
+            return covering_matching(row[keep], col[keep], (rows, cols))
+
+        found = least_passing(lo, len(values) - 1, matches)
+        return INF if found is None else float(values[found[0]])
 
     def _floors(self, path: list[int]) -> IntArray:
         """Least bucket each receiver may take given the class order and what is fixed."""
