@@ -52,6 +52,7 @@ import time
 from bisect import bisect_left
 from collections.abc import Callable
 from dataclasses import dataclass
+from itertools import accumulate
 
 import numpy as np
 from numpy.typing import NDArray
@@ -151,10 +152,26 @@ class PairTable:
     def of(cls, problem: Problem, cost: FloatArray, bottleneck: bool) -> PairTable:
         """The table of ``problem``'s pairs with the given pair costs."""
         pairs = problem.pairs
-        slot_bit = [1 << k for k in problem.slots.tanker.tolist()]  # any number of tankers
         return cls(start=pairs.start.tolist(), cost=cost.tolist(),
                    instant=slot_instants(problem)[pairs.slot].tolist(),
-                   bit=[slot_bit[s] for s in pairs.slot.tolist()], bottleneck=bottleneck)
+                   bit=pair_tanker_bits(problem), bottleneck=bottleneck)
+
+
+def pair_tanker_bits(problem: Problem) -> list[int]:
+    """Each pair's tanker as one bit (Python ints: any number of tankers)."""
+    slot_bit = [1 << k for k in problem.slots.tanker.tolist()]
+    return [slot_bit[s] for s in problem.pairs.slot.tolist()]
+
+
+def _trace(layers: list[_Layer]) -> list[int]:
+    """Pairs of a best path, from the last walked layer's best state back to the first."""
+    last = layers[-1].value
+    k = last.index(min(last))
+    chosen = []
+    for layer in reversed(layers[1:]):  # layers[0] is the origin
+        chosen.append(layer.pair[k])
+        k = layer.back[k]
+    return chosen
 
 
 def walk(table: PairTable, order: list[int], backward: bool = False,
@@ -199,12 +216,8 @@ def solve_fixed(problem: Problem, objective: Objective) -> tuple[IntArray | None
             f"receiver {ids[i]}: no allowed slot at or after any slot its predecessor "
             f"{ids[sequence[position - 1]]} can take in the sequence")
     chosen = np.empty(problem.n_receivers, dtype=np.int64)
-    last = layers[-1].value
-    k = last.index(min(last))
-    for position in range(len(sequence), 0, -1):
-        layer = layers[position]
-        chosen[sequence[position - 1]] = problem.pairs.slot[layer.pair[k]]
-        k = layer.back[k]
+    if sequence:
+        chosen[sequence] = problem.pairs.slot[_trace(layers)[::-1]]
     return chosen, states, ""
 
 
@@ -229,14 +242,10 @@ class CostToGo:
         self.n = n
         self.bottleneck = bottleneck
         self.feasible = layers is not None
-        self._layers = layers[::-1] if layers is not None else []  # position d's at index d
-        self._best_before: list[list[float]] = []
-        for layer in self._layers:
-            running, best = [math.inf], math.inf
-            for v in layer.value:
-                best = v if v < best else best
-                running.append(best)
-            self._best_before.append(running)
+        self._walked = layers or []
+        self._layers = self._walked[::-1]  # position d's states at index d
+        self._best_before = [list(accumulate(layer.value, min, initial=math.inf))
+                             for layer in self._layers]
 
     @classmethod
     def build(cls, table: PairTable, order: list[int],
@@ -273,14 +282,7 @@ class CostToGo:
         """Pairs, in position order, of an optimal schedule without capacity; None if none."""
         if not self.feasible:
             return None
-        first = self._layers[0].value
-        k = first.index(min(first))
-        chosen = []
-        for d in range(self.n):
-            layer = self._layers[d]
-            chosen.append(layer.pair[k])
-            k = layer.back[k]
-        return chosen
+        return _trace(self._walked)  # walked last receiver first: back in position order
 
 
 def _advance(prev: _Layer, receiver_pairs: range, cost: list[float], instant: list[int],

@@ -80,7 +80,7 @@ from aar_opt.solvers.base import (
     relative_gap,
 )
 from aar_opt.solvers.bnb.bounds import FixedOrderDP, Lagrangian, lagrangian
-from aar_opt.solvers.dp import CostToGo, PairTable, slot_instants
+from aar_opt.solvers.dp import CostToGo, PairTable, pair_tanker_bits, slot_instants
 from aar_opt.solvers.matching import covering_matching, least_passing, min_cost_full_matching
 
 IntArray = NDArray[np.int64]
@@ -125,8 +125,10 @@ def _buckets(problem: Problem) -> tuple[IntArray, FloatArray, IntArray]:
     return bucket, firsts, counts.astype(np.int64)
 
 
-def _tables(problem: Problem, options: SolveOptions) -> tuple[_Tables, IntArray, FloatArray]:
-    """Tables of the search, plus the bucket of every pair and the pair costs as arrays."""
+def _tables(problem: Problem, options: SolveOptions,
+            ) -> tuple[_Tables, IntArray, IntArray, FloatArray]:
+    """Tables of the search, plus the bucket of every slot and pair and the pair costs as
+    arrays."""
     pairs, slots = problem.pairs, problem.slots
     h = slots.horizon_passes
     slot_bucket, bucket_time, bucket_slots = _buckets(problem)
@@ -154,7 +156,7 @@ def _tables(problem: Problem, options: SolveOptions) -> tuple[_Tables, IntArray,
         capacity=problem.instance.queue_points_per_side if options.capacity else 1 << 30,
         is_max=options.objective in (Objective.MAKESPAN, Objective.MIN_FUEL),
     )
-    return tables, pair_bucket, cost
+    return tables, slot_bucket, pair_bucket, cost
 
 
 def _augment(masks: list[int], owner: dict[int, int], member: int) -> bool:
@@ -179,9 +181,8 @@ def _augment(masks: list[int], owner: dict[int, int], member: int) -> bool:
     return place(member, 0)[0]
 
 
-def _slot_bits(problem: Problem) -> list[int]:
+def _slot_bits(problem: Problem, slot_bucket: IntArray) -> list[int]:
     """Each pair's slot as one bit among the slots of its bucket (Python ints: any width)."""
-    slot_bucket = _buckets(problem)[0]
     local = np.arange(len(slot_bucket)) - np.searchsorted(slot_bucket, slot_bucket)
     return [1 << b for b in local[problem.pairs.slot].tolist()]
 
@@ -276,7 +277,8 @@ class _Search:
 
     def __init__(self, problem: Problem, options: SolveOptions) -> None:
         self.problem, self.options = problem, options
-        self.tables, self.pair_bucket, self.cost_np = _tables(problem, options)
+        self.tables, self.slot_bucket, self.pair_bucket, self.cost_np = _tables(problem,
+                                                                                options)
         tb = self.tables
         self.fixed = options.order is Order.FIXED
         self.monotone = options.objective in (
@@ -326,7 +328,7 @@ class _Search:
         bucket_time = np.asarray(tb.bucket_time_s)
         # each pair's slot as a bit among the slots of its bucket; per position and bucket,
         # the slots the receiver could take there
-        self.pair_bit: list[int] = _slot_bits(p)
+        self.pair_bit: list[int] = _slot_bits(p, self.slot_bucket)
         self.sweep_masks: list[list[int]] = []
         alive_all = np.frombuffer(self.banned, dtype=np.uint8) == 0
         for i in self.order:
@@ -359,8 +361,7 @@ class _Search:
         self.memo: dict[int, float] = {}
         self.memo_stride = max(tb.bucket_slots) + 1
         self.n_buckets = len(tb.bucket_slots)
-        tanker_bit = [1 << k for k in p.slots.tanker.tolist()]
-        self.tanker_bit = [tanker_bit[s] for s in tb.slot]
+        self.tanker_bit = pair_tanker_bits(p)
         self.to_go: CostToGo | None = None
         # earliest queue pass any receiver at position >= d could hold through, per queue
         h = self.problem.slots.horizon_passes
@@ -469,7 +470,6 @@ class _Search:
             np.flatnonzero(self.classes == c).tolist() for c in range(int(self.classes.max()) + 1)]
         self.chain_memo: dict[tuple[int, int, int], float] = {}
         self.bucket_first_slot = (np.cumsum(tb.bucket_slots) - tb.bucket_slots).tolist()
-        self.slot_bucket = _buckets(p)[0].tolist()
         self.virtual = (self.options.order is Order.CLASSES and self.options.objective in (
             Objective.TOTAL_TIME, Objective.MAKESPAN))
         if self.virtual:
@@ -479,7 +479,7 @@ class _Search:
         """Sweep tables of the classes order: class by class, one virtual receiver per member
         that may take any member's pairs (the k-th earliest time of the class)."""
         tb, p = self.tables, self.problem
-        self.pair_bit = _slot_bits(p)
+        self.pair_bit = _slot_bits(p, self.slot_bucket)
         bucket_time = np.asarray(tb.bucket_time_s)
         release = p.instance.receivers.release_s
         self.sweep_buckets, self.sweep_masks, self.sweep_terms = [], [], []
@@ -999,7 +999,7 @@ class _Search:
         if self.tables.is_max:
             return [(_least_threshold(members), int(last), held(last))]
         total, chosen = _block_cost(members)
-        end = max(self.slot_bucket[s] for s in chosen)
+        end = int(self.slot_bucket[chosen].max())
         moves = []
         for ceiling in sorted({b for _, _, bs in rows for b in bs if last <= b <= end}):
             term = total if ceiling == end else _block_cost(_within(rows, ceiling))[0]
