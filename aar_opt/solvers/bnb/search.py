@@ -62,6 +62,7 @@ import dataclasses
 import math
 import time
 from bisect import bisect_left, bisect_right, insort
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -785,26 +786,38 @@ class _Search:
         children.sort()
         return children
 
-    def _greedy(self) -> None:
-        """Incumbent: each receiver in sequence order takes its earliest pair that fits (slot,
-        capacity). The sequence order meets every order mode's constraint."""
+    def _take(self, choose: Callable[[int, int, int], int]) -> None:
+        """Incumbent from one pair per receiver in sequence order: ``choose(position,
+        receiver, bucket of the previous pair)`` gives a pair that fits, or -1. Kept when
+        every receiver gets one and it is cheaper. The sequence order meets every order
+        mode's constraint."""
         tb = self.tables
         path: list[int] = []
         t, cost = 0, (-INF if tb.is_max else 0.0)
-        for i in self.problem.sequence.tolist():
-            lo, hi = tb.start[i], tb.start[i + 1]
-            found = next((e for e in range(bisect_left(tb.bucket, t, lo, hi), hi)
-                          if self._fits(e)), -1)
-            if found < 0:
+        for d, i in enumerate(self.problem.sequence.tolist()):
+            e = choose(d, i, t)
+            if e < 0:
                 break
-            self._apply(found)
-            path.append(found)
-            t = tb.bucket[found]
-            cost = self._combine(cost, tb.cost[found])
-        if len(path) == tb.n:
+            self._apply(e)
+            path.append(e)
+            t = tb.bucket[e]
+            cost = self._combine(cost, tb.cost[e])
+        if len(path) == tb.n and cost < self.incumbent:
             self.incumbent, self.best_pairs = cost, list(path)
         for e in reversed(path):
             self._undo(e)
+
+    def _greedy(self) -> None:
+        """Incumbent: each receiver in sequence order takes its earliest pair that fits (slot,
+        capacity)."""
+        tb = self.tables
+
+        def earliest(_: int, i: int, t: int) -> int:
+            hi = tb.start[i + 1]
+            return next((e for e in range(bisect_left(tb.bucket, t, tb.start[i], hi), hi)
+                         if self._fits(e)), -1)
+
+        self._take(earliest)
 
     def _prepare_cost_to_go(self, deadline: float) -> None:
         """The exact cost-to-go without capacity (:class:`~aar_opt.solvers.dp.CostToGo`)
@@ -821,23 +834,11 @@ class _Search:
             self._try_path(self.to_go.path())
 
     def _try_path(self, chosen: list[int] | None) -> None:
-        """Take the pairs ``chosen`` (one per position) as incumbent if they fit and are
-        cheaper: the optimum without capacity, optimal whenever it meets capacity."""
-        if chosen is None:
-            return
-        tb = self.tables
-        applied: list[int] = []
-        cost = -INF if tb.is_max else 0.0
-        for e in chosen:
-            if not self._fits(e):
-                break
-            self._apply(e)
-            applied.append(e)
-            cost = self._combine(cost, tb.cost[e])
-        if len(applied) == tb.n and cost < self.incumbent:
-            self.incumbent, self.best_pairs = cost, applied
-        for e in reversed(applied):
-            self._undo(e)
+        """Take the pairs ``chosen`` (one per position of the fixed order) as incumbent if
+        they fit and are cheaper: the optimum without capacity, optimal whenever it meets
+        capacity."""
+        if chosen is not None:
+            self._take(lambda d, _, __: chosen[d] if self._fits(chosen[d]) else -1)
 
     def _warm_start(self, deadline: float) -> None:
         """Incumbent from the fixed order (a schedule in sequence order meets every order
