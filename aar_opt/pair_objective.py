@@ -1,4 +1,5 @@
-"""Each allowed pair's term of an objective, and the objective of a choice of pairs.
+"""Each allowed pair's term of an objective, and the objective of a choice of pairs
+(or of one slot per receiver).
 
 Every solver prices the allowed pairs the same way; this is that one place. Terms in the
 objective's own units: ``total_time`` ``tau - r`` (s), ``weighted_time`` ``w (tau - r)``,
@@ -11,10 +12,14 @@ import numpy as np
 from numpy.typing import NDArray
 
 from aar_opt.options import Objective
+from aar_opt.pair_index import pair_index
 from aar_opt.slots import Problem
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
+
+# objectives that combine pair terms by their maximum (after the sign of pair_costs)
+BOTTLENECK = frozenset({Objective.MIN_FUEL, Objective.MAKESPAN})
 
 
 def pair_values(problem: Problem, objective: Objective) -> FloatArray:
@@ -49,3 +54,8 @@ def objective_of_pairs(problem: Problem, objective: Objective, chosen: IntArray)
     if objective is Objective.MAKESPAN:
         return float(terms.max())
     return float(terms.sum())
+
+
+def schedule_objective(problem: Problem, slot: IntArray, objective: Objective) -> float:
+    """The value of ``objective`` (own units and sense) of one slot per receiver."""
+    return objective_of_pairs(problem, objective, pair_index(problem, slot))

@@ -251,3 +251,25 @@ def build_problem(instance: Instance) -> Problem:
         latest_s=latest, slots=slots, pairs=pairs, priority_fuel_kg=priority_fuel,
         sequence=sequence, rank=rank, class_rank=class_rank,
     )
+
+
+def slot_instants(problem: Problem) -> IntArray:
+    """Instant id of every slot: slots within ``TIME_TOL_S`` of a cluster's first time share it.
+
+    Tankers passing at one instant share an id; the order constraints compare these ids, as
+    the validator compares times within that tolerance.
+    """
+    times = problem.slots.time_s
+    instant = np.zeros(len(times), dtype=np.int64)
+    first = times[0] if len(times) else 0.0
+    current = 0
+    # slots are sorted by time; a new instant starts past the tolerance of the cluster's start
+    gaps = np.flatnonzero(np.diff(times) > TIME_TOL_S) + 1
+    if gaps.size == len(times) - 1:
+        return np.arange(len(times), dtype=np.int64)
+    for s in range(1, len(times)):
+        if times[s] > first + TIME_TOL_S:
+            current += 1
+            first = times[s]
+        instant[s] = current
+    return instant

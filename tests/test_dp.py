@@ -21,16 +21,11 @@ from aar_opt.diagnose import earliest_slots_in_sequence
 from aar_opt.generate import FAMILIES
 from aar_opt.instance import instance_from_dict, load_instance
 from aar_opt.options import Objective, Order, SolveOptions
-from aar_opt.pair_objective import pair_costs
-from aar_opt.slots import Problem, build_problem
+from aar_opt.pair_index import PairTable, pair_index
+from aar_opt.pair_objective import pair_costs, schedule_objective
+from aar_opt.slots import Problem, build_problem, slot_instants
 from aar_opt.solvers.base import Status
-from aar_opt.solvers.dp import (
-    CostToGo,
-    PairTable,
-    pair_index,
-    schedule_objective,
-    slot_instants,
-)
+from aar_opt.solvers.instant_dp import CostToGo
 from aar_opt.solvers.run import solve
 
 OPTIMUM_RTOL = 1e-5

@@ -24,10 +24,9 @@ import numpy as np
 from numpy.typing import NDArray
 
 from aar_opt.options import Objective, Order, SolveOptions
-from aar_opt.pair_objective import pair_costs
+from aar_opt.pair_objective import BOTTLENECK, pair_costs, schedule_objective
 from aar_opt.slots import Problem
 from aar_opt.solvers.base import BuiltInSolver, Features, SolveResult, Status, no_schedule
-from aar_opt.solvers.dp import BOTTLENECK, schedule_objective
 from aar_opt.solvers.matching import covering_matching, least_passing, min_cost_full_matching
 
 logger = logging.getLogger(__name__)

@@ -71,9 +71,9 @@ from numpy.typing import NDArray
 
 import aar_opt
 from aar_opt.options import SolveOptions
+from aar_opt.pair_objective import schedule_objective
 from aar_opt.slots import TIME_TOL_S, Problem
 from aar_opt.solvers.base import BuiltInSolver, Features, SolveResult, Status, no_schedule
-from aar_opt.solvers.dp import schedule_objective
 
 logger = logging.getLogger(__name__)
 

@@ -27,7 +27,7 @@ Bounds (the objective is minimised internally: fuel objectives as minus fuel).
   the sweep depends on (position, bucket, receivers in it) alone and is memoised. For the
   fuel objectives a Lagrangian dynamic program (:mod:`.bounds`) adds its bound.
 - ``fixed``, ``mean_fuel``: the exact cost-to-go without capacity
-  (:class:`aar_opt.solvers.dp.CostToGo`, the DP run backwards over instants and the tankers
+  (:class:`aar_opt.solvers.instant_dp.CostToGo`, the DP run backwards over instants and the tankers
   used at them), in place of the sweep's tail, if it is built within a quarter of the time
   left. Its optimum bounds the root, and is the incumbent when it meets capacity.
 - ``fixed`` with capacity, bans before the search: when the receiver at position j refuels
@@ -70,8 +70,9 @@ from numpy.typing import NDArray
 from scipy.optimize import linear_sum_assignment
 
 from aar_opt.options import Objective, Order, SolveOptions
+from aar_opt.pair_index import PairTable, pair_tanker_bits
 from aar_opt.pair_objective import objective_of_pairs, pair_costs
-from aar_opt.slots import TIME_TOL_S, Problem
+from aar_opt.slots import TIME_TOL_S, Problem, slot_instants
 from aar_opt.solvers.base import (
     BuiltInSolver,
     Features,
@@ -81,7 +82,7 @@ from aar_opt.solvers.base import (
     relative_gap,
 )
 from aar_opt.solvers.bnb.bounds import FixedOrderDP, Lagrangian, lagrangian
-from aar_opt.solvers.dp import CostToGo, PairTable, pair_tanker_bits, slot_instants
+from aar_opt.solvers.instant_dp import CostToGo
 from aar_opt.solvers.matching import covering_matching, least_passing, min_cost_full_matching
 
 IntArray = NDArray[np.int64]
@@ -820,7 +821,7 @@ class _Search:
         self._take(earliest)
 
     def _prepare_cost_to_go(self, deadline: float) -> None:
-        """The exact cost-to-go without capacity (:class:`~aar_opt.solvers.dp.CostToGo`)
+        """The exact cost-to-go without capacity (:class:`~aar_opt.solvers.instant_dp.CostToGo`)
         if it is built within a quarter of the time left, and its optimum as incumbent when
         that meets capacity. For ``mean_fuel``, where the sweep's bound is weakest (each
         receiver's best fuel after its sweep time, whichever slot it takes)."""
