@@ -1,5 +1,28 @@
-"""The project's own exact branch-and-bound: :mod:`.search` (tree, dominance, solver class)
-and :mod:`.bounds` (the Lagrangian dynamic-programming bound of fixed order)."""
+"""The project's own exact branch-and-bound over (receiver, slot) assignments.
+
+Depth-first over receivers, each node fixing one allowed pair for the next receiver:
+in sequence order for ``fixed``; for ``classes`` class by class and, within a class (and
+for ``free``), by earliest allowed slot time. Children are tried best bound first.
+
+Where what is:
+
+- :mod:`.search`: one run assembled from the modules below for the order mode, and the
+  ``bnb`` solver class :class:`BranchAndBound`.
+- :mod:`.tree`: the generic depth-first loop (incumbent, prune level, gap floor, node
+  count, deadline, open bound) over the ``Brancher`` and ``Dominance`` protocols.
+- :mod:`.tables`: per-pair and per-bucket lists, time buckets, capacity as pass intervals.
+- :mod:`.occupancy`: slots taken, queue occupancy, banned pairs along the path; the
+  capacity ban that holds in every order.
+- :mod:`.fixed`: the fixed order's brancher: capacity look-ahead sweep, cost-to-go,
+  Lagrangian use, fixed-order capacity bans. :mod:`.bounds`: its Lagrangian DP.
+  :mod:`.sweep`: the memoised earliest sweep (fixed and virtual receivers).
+  :mod:`.dominance`: the fixed order's dominance of equal states.
+- :mod:`.open_order`: the ``classes`` / ``free`` brancher over an ordered list of node
+  bounds; :mod:`.classes` (virtual sweep, class chain) and :mod:`.remaining` (matching of
+  the remaining receivers) are those bounds.
+- :mod:`.incumbent`: greedy, taking a given path, the warm start from the fixed order.
+- :mod:`.kernels`: Kuhn matchings on bitmasks, bottleneck threshold, dense assignment.
+"""
 
 from aar_opt.solvers.bnb.search import BranchAndBound
 

@@ -32,6 +32,11 @@ IntArray = NDArray[np.int64]
 INF = math.inf
 _THETA0 = 0.2  # first Polyak step factor; halved after _STALL steps without a better bound
 _STALL = 8
+_THETA_MIN = 1e-3  # step factor at which the ascent has stopped moving the bound
+_MAX_ITERATIONS = 100  # subgradient steps at most: later ones rarely raise the bound
+_GOAL_RAISE = 0.05  # Polyak goal without an incumbent: this share above the bound, plus 1
+_MIN_STEP_GAP = 1e-9  # least goal-minus-bound of a step, so a met goal still moves
+_IMPROVE_RTOL = 1e-9  # relative rise of the bound that counts as a better one
 
 
 @dataclass(frozen=True, slots=True)
@@ -156,7 +161,7 @@ class FixedOrderDP:
 
 def lagrangian(dp: FixedOrderDP, cost: FloatArray, slot: IntArray, n_slots: int,
                capacity: int | None, target: float, budget_s: float,
-               max_iterations: int = 100) -> Lagrangian:
+               max_iterations: int = _MAX_ITERATIONS) -> Lagrangian:
     """Best multipliers found by projected subgradient ascent within ``budget_s`` seconds.
 
     Two families are dualised: ``lam`` (one per queue pass, C4 with ``m = capacity``) and
@@ -187,8 +192,8 @@ def lagrangian(dp: FixedOrderDP, cost: FloatArray, slot: IntArray, n_slots: int,
             norm += float(grad @ grad)
         if norm == 0.0:
             break  # the relaxed path is feasible: nothing left to price
-        goal = target if np.isfinite(target) else bound + 0.05 * abs(bound) + 1.0
-        step = theta * max(goal - bound, 1e-9) / norm
+        goal = target if np.isfinite(target) else bound + _GOAL_RAISE * abs(bound) + 1.0
+        step = theta * max(goal - bound, _MIN_STEP_GAP) / norm
         mu = np.maximum(0.0, mu + step * use)
         offset = float(mu.sum())
         penalised = cost + mu[slot]
@@ -198,13 +203,13 @@ def lagrangian(dp: FixedOrderDP, cost: FloatArray, slot: IntArray, n_slots: int,
             offset += capacity * float(lam.sum())
         value, least = dp.cost_to_go(penalised)
         bound = dp.root(value, least) - offset
-        if bound > best.value + 1e-9 * max(1.0, abs(best.value)):
+        if bound > best.value + _IMPROVE_RTOL * max(1.0, abs(best.value)):
             best = Lagrangian(bound, penalised, offset, value, iteration)
             stall = 0
         else:
             stall += 1
             if stall >= _STALL:
                 theta, stall = theta / 2, 0
-        if bound >= target or theta < 1e-3 or time.perf_counter() - started > budget_s:
+        if bound >= target or theta < _THETA_MIN or time.perf_counter() - started > budget_s:
             break
     return best

@@ -1,0 +1,300 @@
+"""Bounds of the fixed order: the earliest sweep with a capacity look-ahead, the memoised
+tail, capacity bans, the exact cost-to-go without capacity and the Lagrangian DP.
+
+- The earliest sweep (:mod:`.sweep`) over the receivers in sequence order: exact without
+  capacity for the time objectives; for the fuel objectives each receiver's term is the best
+  fuel of a pair at or after its sweep time. The first ``LOOK_AHEAD`` receivers also respect
+  the slots and the queue occupancy already fixed (capacity look-ahead); past them the
+  memoised tail. For the fuel objectives the Lagrangian DP (:mod:`.bounds`) adds its bound.
+- ``mean_fuel``: the exact cost-to-go without capacity
+  (:class:`aar_opt.solvers.instant_dp.CostToGo`, the DP run backwards over instants and the
+  tankers used at them), in place of the sweep's tail, if it is built within a
+  ``COST_TO_GO_SHARE`` of the time left. Its optimum bounds the root, and is the incumbent
+  when it meets capacity.
+- With capacity, bans before the search (:func:`ban_by_capacity`).
+"""
+
+from __future__ import annotations
+
+import time
+from bisect import bisect_left, insort
+
+import numpy as np
+
+from aar_opt.options import Objective, SolveOptions
+from aar_opt.pair_index import PairTable, pair_tanker_bits
+from aar_opt.slots import TIME_TOL_S, Problem
+from aar_opt.solvers.bnb.bounds import FixedOrderDP, Lagrangian, lagrangian
+from aar_opt.solvers.bnb.incumbent import try_path
+from aar_opt.solvers.bnb.kernels import augment, or_by_group, slot_bits
+from aar_opt.solvers.bnb.occupancy import BAN_ROUNDS, Occupancy
+from aar_opt.solvers.bnb.sweep import Sweep
+from aar_opt.solvers.bnb.tables import INF, Tables
+from aar_opt.solvers.bnb.tree import Incumbent
+from aar_opt.solvers.instant_dp import CostToGo
+
+LOOK_AHEAD = 12  # receivers swept against the fixed slots and occupancy: a cost per child
+COST_TO_GO_SHARE = 0.25  # of the time left, to build the cost-to-go (past it: the sweep)
+LAGRANGIAN_SHARE = 0.2  # of the time left, for the subgradient ascent of the multipliers
+
+
+def ban_by_capacity(problem: Problem, tables: Tables, order: list[int],
+                    state: Occupancy) -> None:
+    """Rule out pairs no fixed-order schedule can use because of capacity.
+
+    When the receiver at position j refuels at tau, every later receiver refuels at
+    tau or after; one whose latest no-hold arrival over its pairs is before tau is
+    holding at tau somewhere, and no instant sees more than m holders per queue. A pair
+    that would leave more than ``m`` times the number of queues holding is banned, which
+    lowers latest arrivals, so the rule runs to a fixed point.
+    """
+    tb, p = tables, problem
+    limit = tb.capacity * 2 * p.instance.n_tankers
+    latest, tau = p.pairs.latest_s, p.pairs.time_s
+    holds = (np.asarray(tb.fa) <= np.asarray(tb.fp)).astype(np.int64)
+    alive = np.ones(len(tau), dtype=bool)
+    for _ in range(BAN_ROUNDS):
+        arrival = np.full(tb.n, -INF)
+        for d, i in enumerate(order):
+            lo, hi = tb.start[i], tb.start[i + 1]
+            if alive[lo:hi].any():
+                arrival[d] = latest[lo:hi][alive[lo:hi]].max()
+        banned_now = 0
+        later: list[float] = []
+        for d in range(tb.n - 1, -1, -1):
+            i = order[d]
+            lo, hi = tb.start[i], tb.start[i + 1]
+            waiting = np.searchsorted(np.asarray(later), tau[lo:hi] - 2 * TIME_TOL_S)
+            over = alive[lo:hi] & (waiting + holds[lo:hi] > limit)
+            if over.any():
+                alive[lo:hi] &= ~over
+                banned_now += int(over.sum())
+            insort(later, arrival[d])
+        if not banned_now:
+            break
+    state.ban(alive)
+
+
+class FixedOrder:
+    """The :class:`~aar_opt.solvers.bnb.tree.Brancher` of the fixed order: depth d is the
+    receiver at sequence position d."""
+
+    def __init__(self, problem: Problem, options: SolveOptions, tables: Tables,
+                 state: Occupancy, best: Incumbent) -> None:
+        self.problem, self.options = problem, options
+        self.tables, self.state, self.best = tables, state, best
+        self.order: list[int] = problem.sequence.tolist()
+        objective = options.objective
+        self.monotone = objective in (
+            Objective.TOTAL_TIME, Objective.WEIGHTED_TIME, Objective.MAKESPAN)
+        # the cost of a partial schedule bounds its completions unless terms are negative sums
+        self.partial_bounds = objective is not Objective.MEAN_FUEL
+        if options.capacity:
+            ban_by_capacity(problem, tables, self.order, state)
+        self.pair_bit: list[int] = slot_bits(problem, tables.slot_bucket)
+        self.pair_term: list[float] = [0.0] * len(tables.slot)
+        self.sweep = self._sweep_rows()
+        self.tanker_bit = pair_tanker_bits(problem)
+        self.to_go: CostToGo | None = None
+        self.lag: Lagrangian | None = None
+        self.pair_penalty: list[float] = []
+        self.lag_offset = 0.0
+
+    @property
+    def root_bound(self) -> float:
+        """The Lagrangian bound of the root (-inf before or without it)."""
+        return self.lag.value if self.lag is not None else -INF
+
+    def _sweep_rows(self) -> Sweep:
+        """Per position: distinct buckets of the receiver's pairs, the slots it could take in
+        each, and their bound terms (also kept per pair in ``pair_term``)."""
+        tb, p = self.tables, self.problem
+        objective = self.options.objective
+        r = p.instance.receivers
+        buckets: list[list[int]] = []
+        terms_of: list[list[float]] = []
+        masks: list[list[int]] = []
+        fuel = p.pairs.fuel_kg
+        bucket_time = np.asarray(tb.bucket_time_s)
+        alive_all = self.state.alive()
+        for i in self.order:
+            lo, hi = tb.start[i], tb.start[i + 1]
+            alive = alive_all[lo:hi]
+            pair_buckets = tb.pair_bucket[lo:hi][alive]
+            distinct, index = np.unique(pair_buckets, return_inverse=True)
+            t = bucket_time[distinct]
+            if objective is Objective.TOTAL_TIME:
+                terms = t - r.release_s[i]
+            elif objective is Objective.WEIGHTED_TIME:
+                terms = r.weight[i] * (t - r.release_s[i])
+            elif objective is Objective.MAKESPAN:
+                terms = t
+            else:
+                best = np.maximum.accumulate(fuel[lo:hi][alive][::-1])[::-1]  # at or after
+                first_of = np.searchsorted(pair_buckets, distinct)
+                terms = -best[first_of]
+                if objective is Objective.MEAN_FUEL:
+                    terms = terms / tb.n
+            buckets.append(distinct.tolist())
+            terms_of.append(terms.tolist())
+            alive_bits = [b for b, ok in zip(self.pair_bit[lo:hi], alive.tolist(), strict=True)
+                          if ok]
+            masks.append(or_by_group(alive_bits, index.tolist(), len(distinct)))
+            if len(distinct):
+                where = np.minimum(np.searchsorted(distinct, tb.pair_bucket[lo:hi]),
+                                   len(distinct) - 1)
+                self.pair_term[lo:hi] = terms[where].tolist()
+        return Sweep(tb, buckets, masks, terms_of)
+
+    def prepare(self, deadline: float) -> None:
+        """Bounds built once the incumbent heuristics ran: the cost-to-go (``mean_fuel``) and
+        the Lagrangian multipliers (fuel objectives, unless the cost-to-go is exact)."""
+        if self.options.objective is Objective.MEAN_FUEL:
+            self._prepare_cost_to_go(deadline)
+        # for the time objectives the sweep is the exact relaxation; nothing to price
+        # either when the optimum without capacity meets capacity
+        exact = self.to_go is not None and self.to_go.root() >= self.best.prune_level()
+        if not self.monotone and not exact:
+            self._prepare_lagrangian(LAGRANGIAN_SHARE
+                                     * max(0.0, deadline - time.perf_counter()))
+
+    def _prepare_cost_to_go(self, deadline: float) -> None:
+        """The exact cost-to-go without capacity if it is built within a
+        ``COST_TO_GO_SHARE`` of the time left, and its optimum as incumbent when that meets
+        capacity. For ``mean_fuel``, where the sweep's bound is weakest (each receiver's
+        best fuel after its sweep time, whichever slot it takes)."""
+        tb = self.tables
+        now = time.perf_counter()
+        cost = [INF if ban else c for c, ban in zip(tb.cost, self.state.banned, strict=True)]
+        table = PairTable(start=tb.start, cost=cost, instant=tb.bucket, bit=self.tanker_bit,
+                          bottleneck=tb.is_max)
+        self.to_go = CostToGo.build(table, self.order,
+                                    now + COST_TO_GO_SHARE * max(0.0, deadline - now))
+        if self.to_go is not None:
+            try_path(self.problem, tb, self.state, self.best, self.to_go.path())
+
+    def _prepare_lagrangian(self, budget_s: float) -> None:
+        """Multipliers and cost-to-go of the fixed-order relaxation (see :mod:`.bounds`)."""
+        tb, p, state = self.tables, self.problem, self.state
+        position = np.empty(tb.n, dtype=np.int64)
+        position[np.asarray(self.order)] = np.arange(tb.n)
+        dp = FixedOrderDP(position[p.pairs.receiver], tb.pair_bucket, np.asarray(tb.fa),
+                          np.asarray(tb.fp), np.asarray(tb.bucket_slots), tb.n, tb.n_flat,
+                          tb.is_max)
+        capacity = state.capacity if state.occ is not None else None
+        cost = np.where(np.frombuffer(state.banned, dtype=np.uint8) > 0, INF, tb.cost_array)
+        self.lag = lagrangian(dp, cost, p.pairs.slot, tb.n_slots, capacity,
+                              self.best.value, budget_s)
+        self.pair_penalty = self.lag.pair_cost.tolist()
+        self.lag_offset = self.lag.offset
+
+    def _sweep_bound(self, d: int, t: int, c: int) -> float:
+        """Bound on positions d.. : the sweep with the fixed slots and occupancy for the next
+        ``LOOK_AHEAD`` receivers, then the memoised tail.
+
+        Bucket t holds the ``c`` last fixed receivers (their slots are marked used)."""
+        tb, state = self.tables, self.state
+        n = tb.n
+        start, bucket, slot, fa, fp, bit = tb.start, tb.bucket, tb.slot, tb.fa, tb.fp, \
+            self.pair_bit
+        used, occ, m, banned = state.used, state.occ, state.capacity, state.banned
+        is_max = tb.is_max
+        value = -INF if is_max else 0.0
+        members: list[int] = []  # slots each look-ahead member of bucket t could take
+        owner: dict[int, int] = {}  # their matching to slots
+        stop = min(n, d + LOOK_AHEAD)
+        while d < stop:
+            i = self.order[d]
+            hi = start[i + 1]
+            e = bisect_left(bucket, t, start[i], hi)
+            joined = False
+            while e < hi:
+                b = bucket[e]
+                mask, first = 0, e
+                while e < hi and bucket[e] == b:
+                    if not (used[slot[e]] or banned[e]) and (occ is None or fa[e] > fp[e]
+                                              or max(occ[fa[e]:fp[e] + 1]) < m):
+                        mask |= bit[e]
+                    e += 1
+                if not mask:
+                    continue
+                if b == t:
+                    members.append(mask)
+                    if augment(members, owner, len(members) - 1):
+                        joined = True
+                        break
+                    members.pop()
+                    continue
+                members, owner = [mask], {mask & -mask: 0}
+                joined = True
+                break
+            if not joined:
+                return INF
+            term = self.pair_term[first]
+            value = (term if term > value else value) if is_max else value + term
+            c = c + 1 if b == t else 1
+            t = b
+            d += 1
+        rest = self.sweep.tail(d, t, c)
+        return (rest if rest > value else value) if is_max else value + rest
+
+    def children(self, depth: int, cost: float, path: list[int], penalty: float,
+                 inherited: float) -> list[tuple[float, int]]:
+        """Bounded children of the node at ``depth`` (receiver ``order[depth]``), best first.
+
+        ``penalty`` is the Lagrangian (penalised) cost of the fixed pairs."""
+        tb, state, best = self.tables, self.state, self.best
+        d, lsum = depth, penalty
+        i = self.order[d]
+        t, c, mask = 0, 0, 0  # the last fixed bucket, its receivers and their tankers
+        if d > 0:
+            t = tb.bucket[path[-1]]
+            block = [e for e in path[-tb.bucket_slots[t]:] if tb.bucket[e] == t]
+            c = len(block)
+            for e in block:
+                mask |= self.tanker_bit[e]
+        to_go = self.to_go
+        level = best.prune_level()
+        lag = self.lag
+        go = lag.cost_to_go[d] if lag is not None else None
+        pc, offset = self.pair_penalty, self.lag_offset
+        children: list[tuple[float, int]] = []
+        lo, hi = tb.start[i], tb.start[i + 1]
+        for e in range(bisect_left(tb.bucket, t, lo, hi), hi):
+            if not state.fits(e):
+                continue
+            b = tb.bucket[e]
+            here = tb.combine(cost, tb.cost[e])
+            if self.partial_bounds and here >= level:
+                best.note_pruned(here)
+                if self.monotone:
+                    break  # a receiver's later pairs cost no less for the time objectives
+                continue
+            c2 = c + 1 if b == t else 1
+            bound = inherited
+            if go is not None:
+                rest = float(go[b, c2])
+                lagrange = max(here, rest) if tb.is_max else lsum + pc[e] + rest - offset
+                bound = max(bound, lagrange)
+                if bound >= level:
+                    best.note_pruned(bound)
+                    continue
+            if to_go is not None:  # exact without capacity: no weaker than the tail
+                rest = to_go.value(d + 1, b, mask | self.tanker_bit[e] if b == t
+                                   else self.tanker_bit[e])
+            else:
+                rest = self.sweep.tail(d + 1, b, c2)  # the tail alone: weaker, cheaper
+            bound = max(bound, tb.combine(here, rest))
+            if bound >= level:
+                best.note_pruned(bound)
+                continue
+            state.apply(e)
+            sweep = tb.combine(here, self._sweep_bound(d + 1, b, c2))
+            state.undo(e)
+            bound = max(bound, sweep)
+            if bound >= level:
+                best.note_pruned(bound)
+                continue
+            children.append((bound, e))
+        children.sort()
+        return children

@@ -1,0 +1,95 @@
+"""Incumbent heuristics: one pair per receiver in sequence order (a schedule in sequence
+order meets every order mode's constraint).
+
+The greedy gives each receiver its earliest pair that fits; the fixed order also tries the
+optimum without capacity (:func:`try_path`); ``classes`` and ``free`` start from the
+``fixed`` search's best schedule (:func:`warm_start`).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+from bisect import bisect_left
+from collections.abc import Callable
+from typing import Protocol
+
+from aar_opt.options import Order, SolveOptions
+from aar_opt.slots import Problem
+from aar_opt.solvers.bnb.occupancy import Occupancy
+from aar_opt.solvers.bnb.tables import Tables
+from aar_opt.solvers.bnb.tree import Incumbent
+
+WARM_START_SHARE = 0.25  # of the time left, for the fixed-order search of a warm start
+WARM_START_S = 10.0  # most seconds of a warm start: past it the own search pays more
+
+
+def take(tables: Tables, state: Occupancy, sequence: list[int], best: Incumbent,
+         choose: Callable[[int, int, int], int]) -> None:
+    """Offer one pair per receiver in ``sequence`` order to ``best``.
+
+    ``choose(position, receiver, bucket of the previous pair)`` gives a pair that fits, or
+    -1 (then nothing is offered). ``state`` is as before on return."""
+    tb = tables
+    path: list[int] = []
+    t, cost = 0, tb.empty
+    for d, i in enumerate(sequence):
+        e = choose(d, i, t)
+        if e < 0:
+            break
+        state.apply(e)
+        path.append(e)
+        t = tb.bucket[e]
+        cost = tb.combine(cost, tb.cost[e])
+    if len(path) == tb.n:
+        best.offer(cost, list(path))
+    for e in reversed(path):
+        state.undo(e)
+
+
+def greedy(problem: Problem, tables: Tables, state: Occupancy, best: Incumbent) -> None:
+    """Each receiver in sequence order takes its earliest pair that fits (slot, capacity)."""
+    tb = tables
+
+    def earliest(_: int, i: int, t: int) -> int:
+        hi = tb.start[i + 1]
+        return next((e for e in range(bisect_left(tb.bucket, t, tb.start[i], hi), hi)
+                     if state.fits(e)), -1)
+
+    take(tables, state, problem.sequence.tolist(), best, earliest)
+
+
+def try_path(problem: Problem, tables: Tables, state: Occupancy, best: Incumbent,
+             chosen: list[int] | None) -> None:
+    """Offer the pairs ``chosen`` (one per position of the fixed order) if they all fit: the
+    optimum without capacity, optimal whenever it meets capacity."""
+    if chosen is not None:
+        take(tables, state, problem.sequence.tolist(), best,
+             lambda d, _, __: chosen[d] if state.fits(chosen[d]) else -1)
+
+
+class Run(Protocol):
+    """A search that runs to a deadline and keeps its incumbent and node count."""
+
+    best: Incumbent
+
+    @property
+    def nodes(self) -> int:
+        """Nodes explored."""
+        ...
+
+    def run(self, deadline: float) -> float:
+        """Search until done or past ``deadline`` (perf_counter s); the root bound."""
+        ...
+
+
+def warm_start(problem: Problem, options: SolveOptions, deadline: float, best: Incumbent,
+               search: Callable[[Problem, SolveOptions], Run]) -> int:
+    """Offer the best schedule of a fixed-order ``search`` (built and run within a
+    ``WARM_START_SHARE`` of the time left, at most ``WARM_START_S``); its node count."""
+    now = time.perf_counter()
+    fixed = search(problem, dataclasses.replace(options, order=Order.FIXED))
+    fixed.run(now + min(WARM_START_SHARE * (deadline - now), WARM_START_S))
+    if fixed.best.pairs is not None:
+        best.offer(fixed.best.value, fixed.best.pairs)
+    return fixed.nodes

@@ -1,0 +1,121 @@
+"""The ``classes`` and ``free`` orders: branching order, class floors, and children from an
+ordered list of node bounds.
+
+Depth d fixes a pair for the receiver at branching position d: class by class for
+``classes`` (one class for ``free``) and, within a class, by earliest allowed slot time.
+A node is bounded by each :class:`NodeBound` in turn; the first that reaches the prune level
+stops the others. A new bound plugs in as one more object in that list
+(:func:`aar_opt.solvers.bnb.search.open_order_bounds`).
+"""
+
+from __future__ import annotations
+
+from bisect import bisect_left
+from typing import Protocol
+
+import numpy as np
+from numpy.typing import NDArray
+
+from aar_opt.options import Order, SolveOptions
+from aar_opt.slots import Problem
+from aar_opt.solvers.bnb.occupancy import Occupancy
+from aar_opt.solvers.bnb.tables import INF, Tables
+from aar_opt.solvers.bnb.tree import Incumbent
+
+IntArray = NDArray[np.int64]
+
+
+class ClassLayout:
+    """The branching order (``order``: receivers by position) and the class of each receiver
+    (``classes`` / ``class_of``; every receiver in class 0 for ``free``)."""
+
+    def __init__(self, problem: Problem, options: SolveOptions, tables: Tables) -> None:
+        p = problem
+        self.tables = tables
+        self.ordered = options.order is Order.CLASSES
+        first_time = p.pairs.time_s[np.minimum(p.pairs.start[:-1], len(p.pairs) - 1)]
+        ranks = p.class_rank if self.ordered else np.zeros_like(p.rank)
+        self.order: list[int] = np.lexsort((p.rank, first_time, ranks)).tolist()
+        self.classes = (p.class_rank if self.ordered
+                        else np.zeros(tables.n, dtype=np.int64))
+        self.class_of: list[int] = self.classes.tolist()
+        self.members: list[list[int]] = [
+            np.flatnonzero(self.classes == c).tolist() for c in range(int(self.classes.max()) + 1)]
+
+    def current(self, d: int, path: list[int]) -> tuple[int, int, list[int]]:
+        """For the class of position d: the latest bucket fixed in earlier classes, the latest
+        fixed in this class or later, and this class's receivers not yet fixed."""
+        current = self.class_of[self.order[d]]
+        below = above = 0
+        for k, e in enumerate(path):
+            if self.class_of[self.order[k]] < current:
+                below = max(below, self.tables.bucket[e])
+            else:
+                above = max(above, self.tables.bucket[e])
+        return below, above, [i for i in self.order[d:] if self.class_of[i] == current]
+
+    def floors(self, path: list[int]) -> IntArray:
+        """Least bucket each receiver may take given the class order and what is fixed."""
+        tb = self.tables
+        floor = np.zeros(tb.n, dtype=np.int64)
+        if not self.ordered or not path:
+            return floor
+        current = self.class_of[self.order[len(path)]] if len(path) < tb.n else 0
+        below = above = 0
+        for d, e in enumerate(path):
+            c = self.class_of[self.order[d]]
+            if c < current:
+                below = max(below, tb.bucket[e])
+            else:
+                above = max(above, tb.bucket[e])
+        floor[self.classes == current] = below
+        floor[self.classes > current] = max(below, above)
+        return floor
+
+
+class NodeBound(Protocol):
+    """A lower bound of a node in the ``classes`` / ``free`` search."""
+
+    def lower_bound(self, depth: int, cost: float, path: list[int], level: float) -> float:
+        """Least cost of any completion of ``path`` (depths 0..depth-1, cost ``cost``).
+
+        ``level`` is the prune level: a bound may stop refining once it reaches it."""
+        ...
+
+
+class OpenOrder:
+    """The :class:`~aar_opt.solvers.bnb.tree.Brancher` of ``classes`` and ``free``."""
+
+    def __init__(self, tables: Tables, state: Occupancy, best: Incumbent, layout: ClassLayout,
+                 bounds: list[NodeBound]) -> None:
+        self.tables, self.state, self.best = tables, state, best
+        self.layout, self.bounds = layout, bounds
+        self.pair_penalty: list[float] = []
+
+    @property
+    def root_bound(self) -> float:
+        """No bound of the root besides its children's."""
+        return -INF
+
+    def children(self, depth: int, cost: float, path: list[int], penalty: float,
+                 inherited: float) -> list[tuple[float, int]]:
+        """Children of the node at ``depth``, cheapest pair first; each carries the node's
+        bound (at least the ``inherited`` one). ``penalty`` is unused (no pair penalty)."""
+        tb, best = self.tables, self.best
+        i = self.layout.order[depth]
+        level = best.prune_level()
+        node = inherited
+        for bound in self.bounds:
+            node = max(node, bound.lower_bound(depth, cost, path, level))
+            if node >= level:
+                best.note_pruned(node)
+                return []
+        floor = int(self.layout.floors(path)[i]) if path else 0
+        children: list[tuple[float, int]] = []
+        lo, hi = tb.start[i], tb.start[i + 1]
+        fits = self.state.fits
+        for e in range(bisect_left(tb.bucket, floor, lo, hi), hi):
+            if fits(e):
+                children.append((node, e))
+        children.sort(key=lambda child: tb.cost[child[1]])
+        return children
