@@ -2,8 +2,9 @@
 order meets every order mode's constraint).
 
 The greedy gives each receiver its earliest pair that fits; the fixed order also tries the
-optimum without capacity (:func:`try_path`); ``classes`` and ``free`` start from the
-``fixed`` search's best schedule (:func:`warm_start`).
+optimum without capacity (:func:`try_path`); ``classes`` and ``free`` follow an LP solution
+where one is known (:func:`take_guided`), and start from the ``fixed`` search's best
+schedule (:func:`warm_start`).
 """
 
 from __future__ import annotations
@@ -17,6 +18,7 @@ from typing import Protocol
 from aar_opt.options import Order, SolveOptions
 from aar_opt.slots import Problem
 from aar_opt.solvers.bnb.occupancy import Occupancy
+from aar_opt.solvers.bnb.open_order import ClassLayout
 from aar_opt.solvers.bnb.tables import Tables
 from aar_opt.solvers.bnb.tree import Incumbent
 
@@ -66,6 +68,37 @@ def try_path(problem: Problem, tables: Tables, state: Occupancy, best: Incumbent
     if chosen is not None:
         take(tables, state, problem.sequence.tolist(), best,
              lambda d, _, __: chosen[d] if state.fits(chosen[d]) else -1)
+
+
+def take_guided(tables: Tables, state: Occupancy, layout: ClassLayout, best: Incumbent,
+                preferred: list[int], rank: list[float]) -> None:
+    """Offer a schedule of the ``classes`` / ``free`` orders: each receiver in branching
+    order takes its ``preferred`` pair if it fits, else its fitting pair of least ``rank``;
+    in the classes order no earlier than the last bucket of the earlier classes."""
+    tb = tables
+    path: list[int] = []
+    cost = tb.empty
+    floor = top = 0
+    current = -1
+    for i in layout.order:
+        if layout.class_of[i] != current:
+            current, floor = layout.class_of[i], top
+        hi = tb.start[i + 1]
+        lo = bisect_left(tb.bucket, floor, tb.start[i], hi)
+        e = preferred[i]
+        if not (lo <= e < hi and state.fits(e)):
+            fitting = [f for f in range(lo, hi) if state.fits(f)]
+            if not fitting:
+                break
+            e = min(fitting, key=rank.__getitem__)
+        state.apply(e)
+        path.append(e)
+        top = max(top, tb.bucket[e])
+        cost = tb.combine(cost, tb.cost[e])
+    if len(path) == tb.n:
+        best.offer(cost, list(path))
+    for e in reversed(path):
+        state.undo(e)
 
 
 class Run(Protocol):

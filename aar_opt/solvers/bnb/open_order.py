@@ -91,20 +91,22 @@ class OpenOrder:
         self.tables, self.state, self.best = tables, state, best
         self.layout, self.bounds = layout, bounds
         self.pair_penalty: list[float] = []
+        self.floor = -INF  # a bound of every node, known before the search
+        self.rank: list[float] = tables.cost  # children are tried in this order of their pair
 
     @property
     def root_bound(self) -> float:
-        """No bound of the root besides its children's."""
-        return -INF
+        """The bound known before the search (``floor``)."""
+        return self.floor
 
     def children(self, depth: int, cost: float, path: list[int], penalty: float,
                  inherited: float) -> list[tuple[float, int]]:
-        """Children of the node at ``depth``, cheapest pair first; each carries the node's
-        bound (at least the ``inherited`` one). ``penalty`` is unused (no pair penalty)."""
+        """Children of the node at ``depth``, least ``rank`` first; each carries the node's
+        bound (at least the ``inherited`` one and the ``floor``). ``penalty`` is unused."""
         tb, best = self.tables, self.best
         i = self.layout.order[depth]
         level = best.prune_level()
-        node = inherited
+        node = max(inherited, self.floor)
         for bound in self.bounds:
             node = max(node, bound.lower_bound(depth, cost, path, level))
             if node >= level:
@@ -117,5 +119,6 @@ class OpenOrder:
         for e in range(bisect_left(tb.bucket, floor, lo, hi), hi):
             if fits(e):
                 children.append((node, e))
-        children.sort(key=lambda child: tb.cost[child[1]])
+        rank = self.rank
+        children.sort(key=lambda child: rank[child[1]])
         return children

@@ -33,6 +33,7 @@ from aar_opt.solvers.bnb.fixed import FixedOrder
 from aar_opt.solvers.bnb.incumbent import greedy, warm_start
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout, NodeBound, OpenOrder
+from aar_opt.solvers.bnb.priced import CapacityRoot
 from aar_opt.solvers.bnb.remaining import RemainingMatching
 from aar_opt.solvers.bnb.tables import Tables, build_tables
 from aar_opt.solvers.bnb.tree import Incumbent, TreeSearch
@@ -70,8 +71,10 @@ class Search:
         else:
             layout = ClassLayout(problem, options, self.tables)
             bounds = open_order_bounds(problem, options, self.tables, self.state, layout)
-            brancher = OpenOrder(self.tables, self.state, self.best, layout, bounds)
-            self.tree = TreeSearch(self.tables, self.state, self.best, brancher)
+            self.open = OpenOrder(self.tables, self.state, self.best, layout, bounds)
+            self.capacity_root = CapacityRoot(problem, options, self.tables, self.state,
+                                              self.best, layout)
+            self.tree = TreeSearch(self.tables, self.state, self.best, self.open)
 
     @property
     def nodes(self) -> int:
@@ -92,8 +95,11 @@ class Search:
         (perf_counter s); returns the root bound."""
         greedy(self.problem, self.tables, self.state, self.best)
         if self.fixed is None:
-            self.warm_nodes += warm_start(self.problem, self.options, deadline, self.best,
-                                          Search)
+            if self.options.capacity:
+                self.capacity_root.prepare(self.open, deadline)
+            if self.open.floor < self.best.prune_level():  # not proven at the root yet
+                self.warm_nodes += warm_start(self.problem, self.options, deadline,
+                                              self.best, Search)
         else:
             self.fixed.prepare(deadline)
         return self.tree.run(deadline)

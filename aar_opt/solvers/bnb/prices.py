@@ -1,0 +1,143 @@
+"""LP relaxations with queue capacity, solved by HiGHS inside ``bnb`` for the ``classes`` and
+``free`` orders: the prices of the capacity rows, and the capacity threshold of the
+bottleneck objectives.
+
+Relaxing C4 with multipliers ``lam >= 0`` leaves a problem whose pair costs are
+``cost + A_cap.T @ lam`` and whose value minus ``m * sum(lam)`` bounds the optimum from
+below, for any ``lam >= 0``, any set of fixed pairs and any order constraint kept on top.
+The row duals of an LP relaxation give such multipliers; for the free order they are the
+best ones (its assignment polytope is integral, Geoffrion 1974), and its LP solution is
+integral on every medium instance measured. The LP's reduced costs bound what forcing a pair
+costs: a schedule with pair e costs at least ``value + reduced[e]``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import time
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from aar_opt.model import MilpModel, build_model
+from aar_opt.options import Objective, Order, Sequencing, SolveOptions
+from aar_opt.slots import Problem
+from aar_opt.solvers.matching import least_passing
+
+FloatArray = NDArray[np.float64]
+BoolArray = NDArray[np.bool_]
+
+
+@dataclass(frozen=True, slots=True)
+class CapacityPrices:
+    """An LP relaxation's verdict on the pairs (costs minimised, in the search's units).
+
+    ``pair_cost``: ``cost + A_cap.T @ lam``; ``offset``: ``m * sum(lam)``; ``value``: the LP
+    optimum; ``x``: its solution on the pairs; ``reduced``: each pair's reduced cost (>= 0).
+    """
+
+    pair_cost: FloatArray
+    offset: float
+    value: float
+    x: FloatArray
+    reduced: FloatArray
+
+
+@dataclass(frozen=True, slots=True)
+class CapacityThreshold:
+    """The least pair cost ``value`` at which the LP with capacity over the pairs costing at
+    most ``value`` is feasible (a bound of the bottleneck objectives), and the LP's solution
+    ``x`` there (least sum of costs)."""
+
+    value: float
+    x: FloatArray
+
+
+def _relaxation(problem: Problem, order: Order, sequencing: Sequencing) -> MilpModel:
+    """The canonical model with capacity of ``order`` (its pair columns first)."""
+    return build_model(problem, SolveOptions(objective=Objective.TOTAL_TIME, order=order,
+                                             sequencing=sequencing))
+
+
+def _solve(model: MilpModel, cost: FloatArray, upper: FloatArray, threads: int,
+           seconds: float) -> Any:
+    """Solve the LP of ``model`` with pair costs ``cost`` and column upper bounds ``upper``;
+    the HiGHS instance when optimal within ``seconds``, else None."""
+    import highspy
+
+    from aar_opt.solvers.highs import new_highs, pass_model
+
+    extra = model.n_cols - len(cost)
+    lp = dataclasses.replace(model, c=np.concatenate((cost, np.zeros(extra))), offset=0.0,
+                             sense=1.0, col_upper=upper)
+    h = new_highs(threads)
+    pass_model(h, lp, relax=True)
+    if math.isfinite(seconds):
+        h.setOptionValue("time_limit", float(max(seconds, 1e-3)))
+    h.run()
+    return h if h.getModelStatus() == highspy.HighsModelStatus.kOptimal else None
+
+
+def _upper(model: MilpModel, out: BoolArray) -> FloatArray:
+    """Column upper bounds with the pairs ``out`` at zero."""
+    closed = np.concatenate((out, np.zeros(model.n_cols - len(out), dtype=bool)))
+    return np.where(closed, 0.0, model.col_upper)
+
+
+def capacity_prices(problem: Problem, cost: FloatArray, banned: BoolArray, order: Order,
+                    threads: int = 1, seconds: float = math.inf) -> CapacityPrices | None:
+    """The LP relaxation of ``order`` with capacity (time-indexed sequencing) for pair costs
+    ``cost`` without the ``banned`` pairs; None when not solved within ``seconds``."""
+    model = _relaxation(problem, order, Sequencing.DISAGGREGATED)
+    cost = np.asarray(cost, dtype=np.float64)
+    h = _solve(model, cost, _upper(model, banned), threads, seconds)
+    if h is None:
+        return None
+    solution = h.getSolution()
+    row_dual = np.asarray(solution.row_dual, dtype=np.float64)
+    lam = np.zeros(model.n_rows)
+    for name, start, stop in model.blocks:
+        if name == "capacity":  # a <= row of a minimisation: HiGHS's dual is <= 0
+            lam[start:stop] = np.maximum(0.0, -row_dual[start:stop])
+    n = len(cost)
+    return CapacityPrices(
+        pair_cost=cost + (model.A.T @ lam)[:n],
+        offset=float(problem.instance.queue_points_per_side * lam.sum()),
+        value=float(h.getInfo().objective_function_value),
+        x=np.asarray(solution.col_value, dtype=np.float64)[:n],
+        reduced=np.maximum(0.0, np.asarray(solution.col_dual, dtype=np.float64)[:n]))
+
+
+def capacity_threshold(problem: Problem, cost: FloatArray, banned: BoolArray, lowest: float,
+                       threads: int = 1, deadline: float = math.inf
+                       ) -> CapacityThreshold | None:
+    """Bisection over the distinct pair costs from ``lowest`` (a known bound): the least
+    threshold whose free-order LP with capacity is feasible. None when ``deadline``
+    (perf_counter s) passes first or no threshold is feasible."""
+    model = _relaxation(problem, Order.FREE, Sequencing.DISAGGREGATED)
+    cost = np.asarray(cost, dtype=np.float64)
+    values = np.unique(cost[~banned])
+    values = values[values >= lowest]
+    late = False
+
+    def feasible(index: int) -> FloatArray | None:
+        nonlocal late
+        seconds = deadline - time.perf_counter()
+        if late or seconds <= 0:
+            late = True
+            return None
+        started = time.perf_counter()
+        h = _solve(model, cost - cost.min(), _upper(model, banned | (cost > values[index])),
+                   threads, seconds)
+        if h is None:
+            late = late or time.perf_counter() - started >= seconds
+            return None
+        return np.asarray(h.getSolution().col_value, dtype=np.float64)[:len(cost)]
+
+    found = least_passing(0, len(values) - 1, feasible) if len(values) else None
+    if found is None or late:
+        return None
+    return CapacityThreshold(value=float(values[found[0]]), x=found[1])
