@@ -167,3 +167,27 @@ def test_capacity_only_infeasibility() -> None:
     reference = solve(problem, "highs", SolveOptions(capacity=True)).result
     assert reference.status is Status.INFEASIBLE, reference.message
     assert ours.status is Status.INFEASIBLE, ours.message
+
+
+@pytest.mark.parametrize(("name", "order", "objective"), [
+    ("wave-n50-k1-s0", Order.FREE, Objective.MEAN_FUEL),
+    ("wave-n100-k2-s0", Order.FREE, Objective.MEAN_FUEL),
+    ("tight-n50-k1-s0", Order.FREE, Objective.MEAN_FUEL),
+    ("wave-n50-k1-s0", Order.CLASSES, Objective.TOTAL_TIME),
+    ("tight-n50-k1-s0", Order.CLASSES, Objective.TOTAL_TIME),
+    ("tight-n50-k1-s0", Order.CLASSES, Objective.MEAN_FUEL)])
+def test_priced_capacity_agrees_with_highs_where_capacity_binds(
+        name: str, order: Order, objective: Objective) -> None:
+    """Queue capacity binds (the optimum differs from the one without it): the bounds that
+    price every queue pass by the LP's duals prove HiGHS's optimum."""
+    family = name.split("-")[0]
+    problem = build_problem(load_instance(INSTANCES / family / "medium" / f"{name}.json"))
+    options = SolveOptions(objective=objective, order=order, time_limit_s=30.0)
+    ours = solve(problem, "bnb", options).result
+    reference = solve(problem, "highs", options).result
+    without = solve(problem, "highs", SolveOptions(objective=objective, order=order,
+                                                   capacity=False, time_limit_s=30.0)).result
+    assert ours.status is Status.OPTIMAL and reference.status is Status.OPTIMAL, ours.message
+    assert math.isclose(ours.objective, reference.objective, rel_tol=AGREE_RTOL)
+    assert without.status is Status.OPTIMAL
+    assert not math.isclose(ours.objective, without.objective, rel_tol=1e-6)

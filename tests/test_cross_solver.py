@@ -82,7 +82,10 @@ def _instances() -> dict[str, str]:
     return found
 
 
-INSTANCES = _instances()
+# queue capacity changes the optimum in the free order (mean_fuel, min_fuel) and in the
+# classes order (mean_fuel): brute force says so in test_capacity_binds_in_open_orders
+CAPACITY_BINDS = f"{GENERATED_PREFIX}tight:7:1:7"
+INSTANCES = {**_instances(), "tight/capacity-binds-n7-k1-s7": CAPACITY_BINDS}
 CASES = [(order, capacity) for order in Order for capacity in (True, False)]
 
 
@@ -317,3 +320,17 @@ def test_random_tiny_instances_against_brute_force(
             check = _check_exact if solver.features.exact else _check_heuristic
             problems += check(name, f"random-{seed}", options, result, optimum)
     assert not problems, "\n".join(problems)
+
+
+@pytest.mark.parametrize(("order", "objectives"), [
+    (Order.FREE, (Objective.MEAN_FUEL, Objective.MIN_FUEL)),
+    (Order.CLASSES, (Objective.MEAN_FUEL,))])
+def test_capacity_binds_in_open_orders(order: Order, objectives: tuple[Objective, ...]) -> None:
+    """The fixture where capacity binds keeps binding: its brute-force optima with and
+    without capacity differ, so the matrix checks the open orders' capacity bounds."""
+    on = brute_optima(CAPACITY_BINDS, order, True)
+    off = brute_optima(CAPACITY_BINDS, order, False)
+    for objective in objectives:
+        with_capacity, without = on[objective], off[objective]
+        assert with_capacity is not None and without is not None
+        assert not math.isclose(with_capacity, without, rel_tol=1e-6), objective
