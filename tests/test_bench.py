@@ -107,6 +107,24 @@ def test_sweep_with_two_solvers_writes_the_expected_rows(tmp_path: Path, instanc
     assert sweep_row["done"] == 8 and sweep_row["command"].startswith("aar-opt bench ")
 
 
+def test_auto_in_a_sweep_keeps_its_choice_in_the_store(tmp_path: Path, instances: Path) -> None:
+    sweep = _sweep_file(tmp_path, instances, ["auto", "dp"])
+    store = tmp_path / "runs.sqlite"
+    assert main(["bench", str(sweep), "--store", str(store), "--quiet"]) == 0
+    rows = _rows(store)
+    by_key = {(r["instance_name"], r["solver"]): r for r in rows.values()}
+    assert len(by_key) == 4
+    for name in ("tiny-a", "tiny-b"):
+        chosen, direct = by_key[name, "auto"], by_key[name, "dp"]
+        extra = json.loads(str(chosen["extra"]))
+        # fixed order without capacity: dp, after results/special/benchmark.md
+        assert extra["chosen"] == "dp" and "results/special/benchmark.md" in extra["reason"]
+        assert chosen["exact"] is True and chosen["valid"] is True
+        assert chosen["status"] == direct["status"] == "optimal"
+        assert chosen["objective"] == direct["objective"]
+        assert chosen["solver_version"] == direct["solver_version"]
+
+
 def test_killed_crashed_and_mismatched_runs_are_recorded_and_the_sweep_goes_on(
     tmp_path: Path, instances: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:

@@ -17,7 +17,8 @@ from aar_opt.solvers.base import Features, SolveResult, Status
 from aar_opt.solvers.highs import new_highs
 
 SUMMARY_FIELDS = {"status", "objective", "bound", "gap", "build_s", "solve_s", "nodes",
-                  "solver", "solver_version", "schedule", "objectives", "message"}
+                  "solver", "solver_version", "chosen", "reason", "schedule", "objectives",
+                  "message"}
 
 
 @pytest.fixture(scope="module")
@@ -62,6 +63,38 @@ def test_solve_human_output(hand_file: Path, capsys: pytest.CaptureFixture[str])
     assert main(["solve", str(hand_file), "--solver", "highs", "--objective", "min_fuel"]) == 0
     out = capsys.readouterr().out
     assert "-> optimal" in out and "min_fuel" in out and "R3" in out
+
+
+@pytest.mark.parametrize(("argv", "chosen", "report"), [
+    (["--no-capacity"], "dp", "results/special/benchmark.md"),
+    (["--order", "free", "--no-capacity"], "lap", "results/special/benchmark.md"),
+    (["--objective", "mean_fuel"], "bnb", "results/bnb/benchmark.md"),
+    (["--solver", "auto", "--order", "classes"], "bnb", "results/bnb/orders.md"),
+])
+def test_solve_without_solver_is_auto_and_says_why(
+    hand_file: Path, capsys: pytest.CaptureFixture[str], argv: list[str], chosen: str,
+    report: str,
+) -> None:
+    from test_model import PERIOD_S
+
+    code, summary = run_json(capsys, "solve", str(hand_file), *argv, "--json")
+    assert code == 0 and summary["status"] == "optimal"
+    assert summary["solver"] == "auto" and summary["chosen"] == chosen
+    assert f"-> {chosen}: " in summary["reason"] and report in summary["reason"]
+    if summary["options"]["objective"] == "total_time":  # slots 0, T, 2T (see test_model)
+        assert summary["objective"] == pytest.approx(3 * PERIOD_S, rel=1e-6)
+    assert main(["solve", str(hand_file), *argv]) == 0
+    captured = capsys.readouterr()
+    assert captured.err.startswith("aar-opt: auto: ") and report in captured.err
+    assert "auto" in captured.out and "-> optimal" in captured.out
+
+
+def test_named_solver_is_its_own_choice(hand_file: Path,
+                                        capsys: pytest.CaptureFixture[str]) -> None:
+    code, summary = run_json(capsys, "solve", str(hand_file), "--solver", "bnb", "--json")
+    assert code == 0 and summary["chosen"] == "bnb" and summary["reason"] is None
+    assert main(["solve", str(hand_file), "--solver", "bnb"]) == 0
+    assert capsys.readouterr().err == ""
 
 
 def test_infeasible_exits_zero_with_diagnosis(capsys: pytest.CaptureFixture[str]) -> None:
@@ -119,7 +152,6 @@ def test_rejected_schedule_is_an_error_exit_one(
     ["solve", "{hand}", "--solver", "no-such-solver"],
     ["solve", "{hand}", "--solver", "highs", "--gap", "2"],
     ["solve", "{hand}", "--solver", "highs", "--objective", "speed"],
-    ["solve", "{hand}"],
     ["export", "{hand}", "--format", "xls", "-o", "x"],
 ])
 def test_bad_input_exits_two(hand_file: Path, argv: list[str],

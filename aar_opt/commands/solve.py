@@ -1,4 +1,7 @@
-"""``aar-opt solve INSTANCE --solver NAME [options] [-o SCHEDULE] [--json]``.
+"""``aar-opt solve INSTANCE [--solver NAME] [options] [-o SCHEDULE] [--json]``.
+
+Without ``--solver`` the ``auto`` solver picks the exact method (``chosen``) and says why
+(``reason``): in the JSON object, or on one stderr line without ``--json``.
 
 Every schedule goes through the validator before it is printed or written. Exit status 0 for
 a schedule or a proof of infeasibility, 1 for no result (error, time limit without schedule),
@@ -54,7 +57,9 @@ def register(subparsers: Any) -> None:
     """Add the ``solve`` subcommand."""
     parser = subparsers.add_parser("solve", help="solve an instance with one solver")
     parser.add_argument("instance", help="instance JSON file")
-    parser.add_argument("--solver", required=True, help="solver name (see `aar-opt solvers`)")
+    parser.add_argument("--solver", default="auto",
+                        help="solver name (see `aar-opt solvers`; default auto: the exact "
+                        "method the benchmarks show fastest for the case)")
     add_model_options(parser)
     parser.add_argument("-o", "--output", metavar="SCHEDULE",
                         help="write the schedule JSON here")
@@ -73,6 +78,8 @@ def run_summary(run: CheckedRun, instance_name: str) -> dict[str, Any]:
         "instance": instance_name,
         "solver": result.solver,
         "solver_version": result.solver_version,
+        "chosen": result.extra.get("chosen", result.solver),
+        "reason": result.extra.get("reason"),
         "status": str(result.status),
         "objective": _number(result.objective),
         "bound": _number(result.bound),
@@ -115,6 +122,8 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(summary, indent=1))
     else:
+        if summary["reason"]:
+            print(f"aar-opt: {summary['solver']}: {summary['reason']}", file=sys.stderr)
         _print_human(summary, options)
     found = result.status.has_schedule or result.status is Status.INFEASIBLE
     return 0 if found else 1

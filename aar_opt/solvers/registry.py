@@ -12,6 +12,7 @@ from functools import cache
 from aar_opt.solvers.base import Solver
 
 SOLVERS: dict[str, str] = {
+    "auto": "aar_opt.solvers.auto:AutoSolver",
     "highs": "aar_opt.solvers.highs:HighsSolver",
     "pulp-cbc": "aar_opt.solvers.pulp_milp:PulpCbc",
     "pulp-highs": "aar_opt.solvers.pulp_milp:PulpHighs",
