@@ -1,7 +1,8 @@
 """Solvers for the harness tests only, given to sweeps as ``tests.harness_solvers:Class``.
 
 They run in the isolated run process, which imports them by module path (runs start fresh
-interpreters, so nothing patched in the test process would reach them).
+interpreters, so nothing patched in the test process would reach them): that process needs
+:func:`tests.helpers.plugin_path` as ``PYTHONPATH``.
 """
 
 from __future__ import annotations

@@ -7,7 +7,6 @@ import math
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from samples import instance_dict, receiver, tiny_problem
 
 from aar_opt.generate import FAMILIES
 from aar_opt.instance import instance_from_dict
@@ -15,6 +14,7 @@ from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.slots import Problem, build_problem
 from aar_opt.solvers.base import Status
 from aar_opt.solvers.run import solve
+from tests.helpers import instance_dict, receiver, tiny_problem
 
 OPTIMUM_RTOL = 1e-5
 

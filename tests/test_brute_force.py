@@ -14,12 +14,12 @@ import math
 
 import numpy as np
 import pytest
-from brute_force import BruteForce, assignment_count
-from conftest import fixture_path, problem_of
 
 from aar_opt.options import Objective, Order
 from aar_opt.schedule import make_schedule
 from aar_opt.validate import validate
+from tests.brute_force import BruteForce, assignment_count
+from tests.helpers import fixture_path, problem_of
 
 G = 9.80665
 P = 2 * (320 * 1.1 + math.pi * (150.0**2 / G) / 150.0)
@@ -143,7 +143,7 @@ def test_capacity_and_order_bind_on_two_tankers() -> None:
 
 
 def test_too_many_assignments_is_refused(monkeypatch: pytest.MonkeyPatch) -> None:
-    import brute_force
+    from tests import brute_force
 
     problem = problem_of(str(fixture_path("two_tankers")))
     monkeypatch.setattr(brute_force, "MAX_ROWS", 1000)

@@ -6,9 +6,9 @@ import subprocess
 import sys
 
 import pytest
-from samples import instance_dict, receiver
 
 from aar_opt.cli import main
+from tests.helpers import instance_dict, receiver
 
 
 def _tanker(**changes):

@@ -6,7 +6,6 @@ import json
 from pathlib import Path
 
 import pytest
-from conftest import fixture_path
 
 import aar_opt.solvers.run as run_module
 from aar_opt.cli import main
@@ -15,6 +14,7 @@ from aar_opt.options import SolveOptions
 from aar_opt.slots import Problem
 from aar_opt.solvers.base import Features, SolveResult, Status
 from aar_opt.solvers.highs import new_highs
+from tests.helpers import fixture_path
 
 SUMMARY_FIELDS = {"status", "objective", "bound", "gap", "build_s", "solve_s", "nodes",
                   "solver", "solver_version", "chosen", "reason", "schedule", "objectives",

@@ -6,7 +6,6 @@ import math
 
 import numpy as np
 import pytest
-from conftest import brute_optima, fixture_path, problem_of
 
 from aar_opt.generate import generate
 from aar_opt.options import Objective, Order, SolveOptions
@@ -21,6 +20,7 @@ from aar_opt.solvers.cpsat import (
     slot_ticks,
 )
 from aar_opt.solvers.run import check_result
+from tests.helpers import brute_optima, fixture_path, problem_of
 
 TWO_TANKERS = str(fixture_path("two_tankers"))
 

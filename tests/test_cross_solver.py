@@ -33,8 +33,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from brute_force import BruteForce, assignment_count
-from conftest import FIXTURES, GENERATED_PREFIX, brute_optima, problem_of
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -45,6 +43,8 @@ from aar_opt.slots import build_problem
 from aar_opt.solvers.base import Solver, SolveResult, Status
 from aar_opt.solvers.registry import SOLVERS, get_solver
 from aar_opt.solvers.run import solve
+from tests.brute_force import BruteForce, assignment_count
+from tests.helpers import FIXTURES, GENERATED_PREFIX, brute_optima, problem_of
 
 OPTIMUM_RTOL = 1e-5
 OPTIMUM_ATOL = 1e-6  # for optima at zero

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import os
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -12,8 +11,7 @@ import pytest
 from aar_opt.cli import main
 from aar_opt.instance import load_instance
 from aar_opt.solvers import registry
-
-TESTS = Path(__file__).parent
+from tests.helpers import plugin_path
 
 
 @pytest.fixture(autouse=True)
@@ -60,9 +58,8 @@ def test_demo_writes_report_and_figure(tmp_path: Path, small_registry: dict[str,
 
 def test_demo_exits_1_when_a_run_is_invalid(tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
                                            capsys: pytest.CaptureFixture[str]) -> None:
-    path = os.environ.get("PYTHONPATH", "")
-    monkeypatch.setenv("PYTHONPATH", os.pathsep.join(p for p in (str(TESTS), path) if p))
-    plugin = "harness_solvers:Miscounting"
+    monkeypatch.setenv("PYTHONPATH", plugin_path())
+    plugin = "tests.harness_solvers:Miscounting"
     monkeypatch.setattr(registry, "SOLVERS", {"greedy": registry.SOLVERS["greedy"],
                                               plugin: plugin})
     assert main(["demo", "-o", str(tmp_path)]) == 1

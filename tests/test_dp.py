@@ -15,7 +15,6 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from samples import TANKER, instance_dict, receiver, tiny_problem
 
 from aar_opt.diagnose import earliest_slots_in_sequence
 from aar_opt.generate import FAMILIES
@@ -27,6 +26,7 @@ from aar_opt.slots import Problem, build_problem, slot_instants
 from aar_opt.solvers.base import Status
 from aar_opt.solvers.instant_dp import CostToGo
 from aar_opt.solvers.run import solve
+from tests.helpers import TANKER, instance_dict, receiver, tiny_problem
 
 OPTIMUM_RTOL = 1e-5
 TIME_OBJECTIVES = (Objective.TOTAL_TIME, Objective.WEIGHTED_TIME, Objective.MAKESPAN)

@@ -2,10 +2,10 @@ import math
 
 import numpy as np
 import pytest
-from samples import instance_dict, receiver
 
 from aar_opt.geometry import clearance, distance_to_track_m, racetracks
 from aar_opt.instance import instance_from_dict
+from tests.helpers import instance_dict, receiver
 
 
 def test_racetrack_matches_hand_computation():

@@ -8,7 +8,6 @@ import math
 import numpy as np
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
-from samples import instance_dict, receiver, tiny_problem
 
 from aar_opt.diagnose import earliest_slots_in_sequence
 from aar_opt.generate import FAMILIES, generate
@@ -18,6 +17,7 @@ from aar_opt.slots import Problem, build_problem
 from aar_opt.solvers.base import Status
 from aar_opt.solvers.run import solve
 from aar_opt.validate import validate
+from tests.helpers import instance_dict, receiver, tiny_problem
 
 OPTIMUM_RTOL = 1e-5
 TIME_OBJECTIVES = (Objective.TOTAL_TIME, Objective.WEIGHTED_TIME, Objective.MAKESPAN)

@@ -24,8 +24,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import fixture_path, problem_of
-from samples import instance_dict, receiver
 from test_model import PERIOD_S, at_a
 
 from aar_opt.generate import generate
@@ -38,6 +36,7 @@ from aar_opt.solvers.base import Status
 from aar_opt.solvers.highs import HighsSolver, new_highs, solve_lp_relaxation
 from aar_opt.solvers.registry import get_solver
 from aar_opt.solvers.run import solve
+from tests.helpers import fixture_path, instance_dict, problem_of, receiver
 
 T = PERIOD_S
 RTOL = 1e-6

@@ -3,7 +3,6 @@ import math
 
 import numpy as np
 import pytest
-from samples import instance_dict, receiver, three_receivers
 
 from aar_opt.instance import (
     FORMAT,
@@ -13,6 +12,7 @@ from aar_opt.instance import (
     load_instance,
     save_instance,
 )
+from tests.helpers import instance_dict, receiver, three_receivers
 
 
 def test_round_trip_is_exact(tmp_path):

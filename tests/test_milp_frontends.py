@@ -14,7 +14,6 @@ from functools import cache
 
 import numpy as np
 import pytest
-from conftest import fixture_path, problem_of
 
 from aar_opt.model import build_model
 from aar_opt.options import Objective, Order, Sequencing, SolveOptions
@@ -25,6 +24,7 @@ from aar_opt.solvers.ortools_mip import model_proto
 from aar_opt.solvers.pulp_milp import pulp_problem
 from aar_opt.solvers.registry import SOLVERS, get_solver
 from aar_opt.solvers.run import solve
+from tests.helpers import fixture_path, problem_of
 
 FRONT_ENDS = ("pulp-cbc", "pulp-highs", "cvxpy-highs", "ortools-scip", "ortools-cbc")
 OPTIMUM_RTOL = 1e-5

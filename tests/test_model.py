@@ -20,7 +20,6 @@ import math
 import numpy as np
 import pytest
 import scipy.sparse
-from samples import instance_dict, receiver
 
 from aar_opt.geometry import racetracks
 from aar_opt.instance import instance_from_dict
@@ -33,6 +32,7 @@ from aar_opt.model import (
 from aar_opt.options import Objective, Order, Sequencing, SolveOptions
 from aar_opt.pair_objective import objective_of_pairs
 from aar_opt.slots import Problem, build_problem
+from tests.helpers import instance_dict, receiver
 
 
 def at_a(points_per_side: int = 2, classes: tuple[int | None, ...] = (None, None, None),

@@ -5,7 +5,6 @@ from __future__ import annotations
 import numpy as np
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from samples import instance_dict, receiver, tiny_problem
 
 from aar_opt.generate import FAMILIES, generate
 from aar_opt.instance import instance_from_dict
@@ -14,6 +13,7 @@ from aar_opt.slots import build_problem
 from aar_opt.solvers.base import Status
 from aar_opt.solvers.random_assign import first_per_queue, latest_starts
 from aar_opt.solvers.run import solve
+from tests.helpers import instance_dict, receiver, tiny_problem
 
 OPTIMUM_RTOL = 1e-5
 

@@ -7,7 +7,6 @@ import math
 
 import numpy as np
 import pytest
-from samples import instance_dict, receiver
 
 from aar_opt.cli import main
 from aar_opt.diagnose import earliest_slots_in_sequence
@@ -26,6 +25,7 @@ from aar_opt.solvers.base import schedule_from_slots
 from aar_opt.solvers.run import solve
 from aar_opt.travel import dubins_free_heading_m
 from aar_opt.validate import validate
+from tests.helpers import instance_dict, receiver
 
 TWO_PI = 2 * math.pi
 

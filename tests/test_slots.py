@@ -1,10 +1,10 @@
 import numpy as np
 import pytest
-from samples import instance_dict, receiver, three_receivers
 
 from aar_opt.geometry import racetracks
 from aar_opt.instance import instance_from_dict
 from aar_opt.slots import arrival_windows, build_problem, derived_horizon
+from tests.helpers import instance_dict, receiver, three_receivers
 
 BELOW_A = [-26_400.0, -2294.3615 - 11_000.0]  # 11 km straight below point A
 

@@ -2,12 +2,12 @@ import json
 
 import numpy as np
 import pytest
-from samples import instance_dict, receiver
 
 from aar_opt.cli import main
 from aar_opt.instance import instance_from_dict, save_instance
 from aar_opt.schedule import load_schedule, make_schedule, schedule_from_dict, schedule_to_dict
 from aar_opt.validate import queue_points, validate
+from tests.helpers import instance_dict, receiver
 
 A = [-26_400.0, -2294.3615]
 BELOW_A = [A[0], A[1] - 11_000.0]  # d = 11 km: e = 100 s, ebar = 183.333 s

@@ -1,0 +1,123 @@
+"""Shared test helpers, imported as ``tests.helpers``: the agreement tolerance, the sample
+instances as plain dicts, the tiny fixture instances and their cached brute-force optima."""
+
+from __future__ import annotations
+
+import copy
+import math
+import os
+from functools import cache
+from pathlib import Path
+from typing import Any
+
+from hypothesis import assume
+
+from aar_opt.generate import generate
+from aar_opt.instance import load_instance
+from aar_opt.options import Objective, Order
+from aar_opt.slots import Problem, build_problem
+from tests.brute_force import BruteForce
+
+AGREE_RTOL = 1e-5  # relative: two methods agree on an objective within this (CP-SAT scales)
+AGREE_ATOL = 1e-6  # absolute, for objectives at zero
+FIXTURES = Path(__file__).resolve().parent / "fixtures"
+REPO = Path(__file__).resolve().parents[1]
+GENERATED_PREFIX = "generate:"
+
+Optima = dict[Objective, float | None]
+
+
+def agree(a: float, b: float) -> bool:
+    """Two objective values are the same optimum (within :data:`AGREE_RTOL`, :data:`AGREE_ATOL`)."""
+    return math.isclose(a, b, rel_tol=AGREE_RTOL, abs_tol=AGREE_ATOL)
+
+
+def slack(value: float) -> float:
+    """How far past ``value`` another method's value may lie and still agree with it."""
+    return AGREE_RTOL * abs(value) + AGREE_ATOL
+
+
+TANKER: dict[str, Any] = {
+    "id": "T1", "speed_m_s": 150.0, "thrust_factor": 1.5, "refuel_time_s": 200.0,
+    "operation_time_s": 120.0, "margin": 1.1, "center_m": [0.0, 0.0], "heading_rad": 0.0,
+    "phase_s": 0.0,
+}
+
+RECEIVER: dict[str, Any] = {
+    "id": "R1", "release_s": 0.0, "position_m": [-60000.0, 20000.0], "heading_rad": 0.0,
+    "speed_min_m_s": 60.0, "speed_max_m_s": 110.0, "turn_radius_m": 800.0, "fuel_kg": 1500.0,
+    "capacity_kg": 3000.0, "range_m_per_kg": 400.0, "loiter_burn_kg_s": 0.12,
+    "reserve_kg": 600.0, "priority_class": None, "weight": 1.0,
+}
+
+
+def receiver(rid: str, **changes: Any) -> dict[str, Any]:
+    """A copy of the sample receiver with a new id and the given fields changed."""
+    record = copy.deepcopy(RECEIVER)
+    record.update(id=rid, **changes)
+    return record
+
+
+def instance_dict(receivers: list[dict[str, Any]] | None = None, **changes: Any) -> dict[str, Any]:
+    """The SPEC §9 example instance (one tanker), with the given receivers and top-level changes."""
+    data: dict[str, Any] = {
+        "format": "aar-opt/instance@1", "name": "sample", "travel": "euclidean",
+        "gravity_m_s2": 9.80665, "horizon_passes": 16,
+        "queue": {"points_per_side": 3, "offset_m": 300.0},
+        "tankers": [copy.deepcopy(TANKER)],
+        "receivers": receivers if receivers is not None else [copy.deepcopy(RECEIVER)],
+    }
+    data.update(changes)
+    return data
+
+
+def three_receivers() -> dict[str, Any]:
+    """Three receivers around one tanker, released together."""
+    return instance_dict([
+        receiver("R1"),
+        receiver("R2", position_m=[-50000.0, -30000.0], heading_rad=1.0, fuel_kg=1450.0),
+        receiver("R3", position_m=[40000.0, 30000.0], heading_rad=2.0, fuel_kg=1550.0),
+    ])
+
+
+def tiny_problem(family: str, n: int, k: int, seed: int, tightness: float) -> Problem:
+    """A generated instance for property tests; draws the generator cannot make are rejected."""
+    try:
+        return build_problem(generate(family, n, k, seed, tightness).instance)
+    except ValueError:
+        assume(False)
+        raise
+
+
+def fixture_path(name: str) -> Path:
+    """Path of ``tests/fixtures/<name>.json``."""
+    return FIXTURES / f"{name}.json"
+
+
+@cache
+def problem_of(source: str) -> Problem:
+    """The problem of an instance file, built once per test session.
+
+    ``source`` is a path, or ``generate:FAMILY:N:K:SEED`` for a generated instance.
+    """
+    if source.startswith(GENERATED_PREFIX):
+        family, n, k, seed = source.removeprefix(GENERATED_PREFIX).split(":")
+        return build_problem(generate(family, int(n), int(k), seed=int(seed)).instance)
+    return build_problem(load_instance(source))
+
+
+@cache
+def brute_force_of(source: str) -> BruteForce:
+    """The brute-force enumeration of an instance (see :func:`problem_of`), built once."""
+    return BruteForce(problem_of(source))
+
+
+@cache
+def brute_optima(source: str, order: Order, capacity: bool) -> Optima:
+    """Brute-force optimum of every objective for (instance, order, capacity)."""
+    return brute_force_of(source).optima(order, capacity)
+
+
+def plugin_path() -> str:
+    """``PYTHONPATH`` under which a run process imports ``tests.harness_solvers``."""
+    return os.pathsep.join(p for p in (str(REPO), os.environ.get("PYTHONPATH", "")) if p)
