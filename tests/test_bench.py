@@ -14,7 +14,6 @@ from datetime import datetime
 from pathlib import Path
 
 import pytest
-from samples import instance_dict, receiver, three_receivers
 
 from aar_opt.bench.harness import run_sweep
 from aar_opt.bench.record import instance_hash, run_id
@@ -29,16 +28,15 @@ from aar_opt.bench.sweep import (
 from aar_opt.cli import main
 from aar_opt.instance import instance_from_dict
 from aar_opt.options import Objective, SolveOptions
+from tests.helpers import instance_dict, plugin_path, receiver, three_receivers
 
-TESTS = Path(__file__).parent
-PLUGIN = "harness_solvers:"
+PLUGIN = "tests.harness_solvers:"
 
 
 @pytest.fixture(autouse=True)
 def _plugins_importable(monkeypatch: pytest.MonkeyPatch) -> None:
-    """Run processes import the test-only solvers from this folder."""
-    path = os.environ.get("PYTHONPATH", "")
-    monkeypatch.setenv("PYTHONPATH", os.pathsep.join(p for p in (str(TESTS), path) if p))
+    """Run processes import the test-only solvers from this package."""
+    monkeypatch.setenv("PYTHONPATH", plugin_path())
 
 
 @pytest.fixture
@@ -135,7 +133,8 @@ def test_killed_crashed_and_mismatched_runs_are_recorded_and_the_sweep_goes_on(
     assert main(["bench", str(sweep), "--store", str(store), "--quiet", "--json",
                  "--jobs", "2"]) == 0
     summary = json.loads(capsys.readouterr().out)
-    assert summary == {"planned": 8, "done": 8, "skipped": 0, "failed": 6, "inapplicable": 0}
+    assert summary == {"planned": 8, "done": 8, "skipped": 0, "failed": 6, "lost": 0,
+                       "inapplicable": 0}
     by_solver: dict[str, list[dict[str, object]]] = {}
     for row in _rows(store).values():
         by_solver.setdefault(str(row["solver"]).removeprefix(PLUGIN), []).append(row)
@@ -177,7 +176,7 @@ def test_resume_after_kill_keeps_every_finished_run_and_redoes_none(
                             text=True, check=True, timeout=60)
     summary = json.loads(result.stdout)
     assert summary == {"planned": 8, "done": 8 - len(first), "skipped": len(first),
-                       "failed": 0, "inapplicable": 0}
+                       "failed": 0, "lost": 0, "inapplicable": 0}
     final = _rows(store)
     assert len(final) == 8
     assert all(final[key] == row for key, row in first.items())  # not redone
@@ -304,7 +303,7 @@ def test_sweep_on_the_command_line_and_overrides(
                  "--seeds", "0,1", "--time-limit", "5", "--quiet", "--json"]) == 0
     # the file's two instances with the overriding solver and seeds: a.json's two are stored
     assert json.loads(capsys.readouterr().out) == {
-        "planned": 4, "done": 2, "skipped": 2, "failed": 0, "inapplicable": 0}
+        "planned": 4, "done": 2, "skipped": 2, "failed": 0, "lost": 0, "inapplicable": 0}
     assert {r["solver"] for r in _rows(Path(store)).values()} == {f"{PLUGIN}Earliest"}
     assert main(["bench", "--store", store, "--solvers", "highs", "--quiet"]) == 2
     assert "give a sweep file" in capsys.readouterr().err

@@ -4,41 +4,66 @@ Locally, ``jobs`` threads each wait on one isolated run process at a time
 (:func:`aar_opt.bench.runner.run_isolated`). With a Dask scheduler address every run is one
 Dask task that starts the same isolated process on its worker, so the hard kill works there
 too (Dask's own cancel does not stop a running task). Either way the rows come back to this
-process, which alone writes the store.
+process, which alone writes its rows to the store.
+
+Runs are handed out a few at a time (a window of :data:`DASK_WINDOW_PER_THREAD` per cluster
+thread, or ``jobs`` locally), each claimed in the store just before it starts
+(:meth:`aar_opt.bench.store.Store.claim`), so several ``bench`` processes on one store split
+the work. On a cluster the instance travels with each task (nothing lives on one worker
+only), so a task whose worker dies is rerun elsewhere by Dask (the scheduler's
+``distributed.scheduler.allowed-failures``, 3 by default). A task that still cannot finish
+(``KilledWorker``, cancelled) is *lost*: not a result, not stored, done again by the next run
+of the same command (SPEC §10). A scheduler that goes away raises :class:`SchedulerLost`.
 """
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import os
-from collections.abc import Callable, Iterator, Mapping, Sequence
-from concurrent.futures import ThreadPoolExecutor, as_completed
+import time
+from collections import deque
+from collections.abc import Callable, Collection, Generator, Iterator, Mapping, Sequence
+from concurrent.futures import FIRST_COMPLETED, Future, ThreadPoolExecutor
+from concurrent.futures import wait as wait_local
 from dataclasses import asdict, dataclass
 from datetime import UTC, datetime
-from typing import Any
+from typing import Any, Protocol
 
-from aar_opt.bench.record import RunRecord, RunSpec, make_record
+from aar_opt.bench.record import RunRecord, RunSpec
 from aar_opt.bench.runner import kill_running, machine_info, package_versions, run_isolated
-from aar_opt.bench.store import Store
+from aar_opt.bench.store import HEARTBEAT_S, Store
 from aar_opt.bench.sweep import Plan
 
 logger = logging.getLogger(__name__)
+
+DASK_WINDOW_PER_THREAD = 2  # runs in flight per cluster thread: one running, one queued behind
+DASK_POLL_S = 0.05  # how often finished Dask tasks are looked for (s); small next to a run
+DASK_CLOSE_S = 5.0  # at most this long to close the client, even with the scheduler gone (s)
+
+
+class SchedulerLost(RuntimeError):
+    """The Dask scheduler went away during a sweep; the runs not stored are to be redone."""
 
 
 @dataclass(frozen=True, slots=True)
 class Summary:
     """Counts of one ``bench`` invocation.
 
-    ``planned`` runs in the sweep, ``skipped`` already in the store, ``done`` run now,
-    ``failed`` of those done, the ones that crashed, were killed or were rejected
-    (status ``error`` or ``time_limit``); ``inapplicable`` solver/option combinations left
-    out because the solver's features refuse them.
+    ``planned`` runs in the sweep, ``skipped`` already in the store (or run meanwhile by
+    another ``bench`` process on the same store), ``done`` run and stored now, ``failed`` of
+    those done, the ones that crashed, were killed or were rejected (status ``error`` or
+    ``time_limit``); ``lost`` runs that could not finish for a reason outside the solver
+    (a lost worker, a cancelled task): not stored, done by the next invocation;
+    ``inapplicable`` solver/option combinations left out because the solver's features
+    refuse them.
     """
 
     planned: int
     done: int
     skipped: int
     failed: int
+    lost: int
     inapplicable: int
 
     def to_dict(self) -> dict[str, int]:
@@ -46,52 +71,123 @@ class Summary:
         return asdict(self)
 
 
-def _local(runs: Sequence[RunSpec], instances: Mapping[str, dict[str, Any]],
-           jobs: int) -> Iterator[RunRecord]:
-    pool = ThreadPoolExecutor(max_workers=jobs, thread_name_prefix="aar-run")
-    try:
-        futures = [pool.submit(run_isolated, spec, instances[spec.instance_sha])
-                   for spec in runs]
-        for future in as_completed(futures):
-            yield future.result()
-    finally:
-        pool.shutdown(wait=False, cancel_futures=True)
+class _Backend(Protocol):
+    def window(self) -> int: ...
+
+    def submit(self, spec: RunSpec, instance: dict[str, Any]) -> Any: ...
+
+    def wait(self, futures: Collection[Any], timeout_s: float) -> list[Any]: ...
+
+    def outcome(self, future: Any, spec: RunSpec) -> RunRecord | None: ...
+
+    def close(self) -> None: ...
+
+
+class _Local:
+    """Threads on this machine, each waiting on one isolated run process."""
+
+    def __init__(self, jobs: int) -> None:
+        self.jobs = jobs
+        self.pool = ThreadPoolExecutor(max_workers=jobs, thread_name_prefix="aar-run")
+
+    def window(self) -> int:
+        return self.jobs
+
+    def submit(self, spec: RunSpec, instance: dict[str, Any]) -> Future[RunRecord]:
+        return self.pool.submit(run_isolated, spec, instance)
+
+    def wait(self, futures: Collection[Any], timeout_s: float) -> list[Any]:
+        return list(wait_local(futures, timeout=timeout_s, return_when=FIRST_COMPLETED).done)
+
+    def outcome(self, future: Any, spec: RunSpec) -> RunRecord | None:
+        record: RunRecord = future.result()
+        return record
+
+    def close(self) -> None:
+        self.pool.shutdown(wait=False, cancel_futures=True)
         kill_running()
-        pool.shutdown(wait=True)
+        self.pool.shutdown(wait=True)
 
 
-def _dask_failure(spec: RunSpec, error: BaseException) -> RunRecord:
-    return make_record(
-        spec, status="error", wall_s=0.0,
-        started_at=datetime.now(UTC).isoformat(timespec="seconds"), host="", machine="{}",
-        packages="{}", message=f"dask task failed: {type(error).__name__}: {error}")
+class _Dask:
+    """One Dask task per run on the cluster at ``address``; the instance goes with the task."""
 
+    def __init__(self, address: str) -> None:
+        from distributed import Client
 
-def _dask(runs: Sequence[RunSpec], instances: Mapping[str, dict[str, Any]],
-          address: str) -> Iterator[RunRecord]:
-    from distributed import Client
-    from distributed import as_completed as dask_completed
+        self.address = address
+        self.client = Client(address)
 
-    with Client(address) as client:
-        needed = {spec.instance_sha for spec in runs}
-        # each instance sent once; in a list, since a scattered dict is split by its keys
-        shared = {sha: client.scatter([instances[sha]], hash=False)[0] for sha in needed}
-        specs = {}
-        futures = []
-        for spec in runs:
-            future = client.submit(run_isolated, spec, shared[spec.instance_sha], pure=False)
-            specs[future.key] = spec
-            futures.append(future)
+    def _check(self) -> None:
+        if self.client.status != "running":
+            raise SchedulerLost(f"dask scheduler {self.address} went away")
+
+    def window(self) -> int:
+        self._check()
+        threads = sum(self.client.nthreads().values())
+        return DASK_WINDOW_PER_THREAD * max(1, threads)
+
+    def submit(self, spec: RunSpec, instance: dict[str, Any]) -> Any:
+        self._check()
+        return self.client.submit(run_isolated, spec, instance, pure=False)
+
+    def wait(self, futures: Collection[Any], timeout_s: float) -> list[Any]:
+        deadline = time.monotonic() + timeout_s
+        while True:
+            done = [future for future in futures if future.done()]
+            if done or time.monotonic() >= deadline:
+                return done
+            time.sleep(DASK_POLL_S)
+
+    def outcome(self, future: Any, spec: RunSpec) -> RunRecord | None:
         try:
-            for future in dask_completed(futures):
-                try:
-                    yield future.result()
-                except Exception as error:  # a lost worker is a recorded failed run
-                    logger.warning("dask task for run %s failed: %s",
-                                   specs[future.key].run_id, error)
-                    yield _dask_failure(specs[future.key], error)
-        finally:
-            client.cancel([f for f in futures if not f.done()])
+            record: RunRecord = future.result()
+        except Exception as error:
+            if (self.client.status != "running"
+                    or getattr(error, "reason", "") == "scheduler-connection-lost"):
+                raise SchedulerLost(f"dask scheduler {self.address} went away") from error
+            logger.warning("run %s lost on the cluster (to be redone): %s: %s", spec.run_id,
+                           type(error).__name__, error)
+            return None
+        return record
+
+    def close(self) -> None:
+        self.client.close(timeout=DASK_CLOSE_S)
+
+
+def _backend(jobs: int | None, scheduler: str | None) -> _Backend:
+    if scheduler:
+        return _Dask(scheduler)
+    workers = jobs or os.cpu_count() or 1
+    if workers < 1:
+        raise ValueError(f"jobs {jobs!r} must be >= 1")
+    return _Local(workers)
+
+
+def _drive(runs: Sequence[RunSpec], instances: Mapping[str, dict[str, Any]],
+           backend: _Backend, admit: Callable[[RunSpec], bool],
+           beat: Callable[[], None]) -> Generator[tuple[RunSpec, RunRecord | None], None, None]:
+    """Hand out the admitted runs a window at a time; yield each one's record (``None``:
+    lost) as it ends. ``beat`` is called at least every :data:`HEARTBEAT_S` seconds."""
+    queue = deque(runs)
+    flying: dict[Any, RunSpec] = {}
+    last_beat = time.monotonic()
+    try:
+        while queue or flying:
+            if queue and len(flying) < (limit := backend.window()):
+                while queue and len(flying) < limit:
+                    spec = queue.popleft()
+                    if admit(spec):
+                        flying[backend.submit(spec, instances[spec.instance_sha])] = spec
+            if flying:
+                for future in backend.wait(list(flying), HEARTBEAT_S):
+                    spec = flying.pop(future)
+                    yield spec, backend.outcome(future, spec)
+            if time.monotonic() - last_beat >= HEARTBEAT_S:
+                beat()
+                last_beat = time.monotonic()
+    finally:
+        backend.close()
 
 
 def execute(runs: Sequence[RunSpec], instances: Mapping[str, dict[str, Any]], *,
@@ -100,47 +196,71 @@ def execute(runs: Sequence[RunSpec], instances: Mapping[str, dict[str, Any]], *,
 
     ``instances`` maps instance hashes to instance dicts; ``jobs`` (default: the CPU count)
     bounds local parallelism; ``scheduler`` a Dask scheduler address sends the runs there.
+    Runs lost on a cluster yield nothing (they are logged).
     """
     if not runs:
         return iter(())
-    if scheduler:
-        return _dask(runs, instances, scheduler)
-    workers = jobs or os.cpu_count() or 1
-    if workers < 1:
-        raise ValueError(f"jobs {jobs!r} must be >= 1")
-    return _local(runs, instances, workers)
+    outcomes = _drive(runs, instances, _backend(jobs, scheduler), lambda spec: True,
+                      lambda: None)
+    return (record for _, record in outcomes if record is not None)
 
 
 def run_sweep(
     plan: Plan, store: Store, *, jobs: int | None = None, scheduler: str | None = None,
     command: str = "", sweep: str = "", on_start: Callable[[int, int], None] | None = None,
-    on_result: Callable[[RunRecord], None] | None = None,
+    on_result: Callable[[RunRecord | None], None] | None = None,
 ) -> Summary:
     """Run every run of ``plan`` not yet in ``store``; each row is committed as its run ends.
 
-    ``on_start(pending, skipped)`` is called once before the first run, ``on_result(record)``
-    after each row is written. ``command`` and ``sweep`` are recorded in the store's
-    ``sweeps`` table.
+    ``on_start(pending, skipped)`` is called once before the first run; ``on_result(record)``
+    once for each of the ``pending`` runs, after its row is written, or with ``None`` when it
+    was lost or was taken by another process. ``command`` and ``sweep`` are recorded in the
+    store's ``sweeps`` table, with the counts, also when :class:`SchedulerLost` ends the sweep.
     """
     finished = store.done_ids()
     pending = [spec for spec in plan.runs if spec.run_id not in finished]
-    skipped = len(plan.runs) - len(pending)
     sweep_id = store.begin_sweep(datetime.now(UTC).isoformat(timespec="seconds"), command,
                                  sweep, machine_info())
     logger.info("%d runs planned, %d already stored, %d to run (packages %s)",
-                len(plan.runs), skipped, len(pending), package_versions())
+                len(plan.runs), len(finished), len(pending), package_versions())
     if on_start is not None:
-        on_start(len(pending), skipped)
-    done = failed = 0
-    data = {sha: item.data for sha, item in plan.instances.items()}
-    for record in execute(pending, data, jobs=jobs, scheduler=scheduler):
-        if store.insert(record):
-            done += 1
-            failed += record.failed
+        on_start(len(pending), len(plan.runs) - len(pending))
+    counts = {"done": 0, "failed": 0, "lost": 0, "elsewhere": 0}
+    owner = store.register_owner()
+
+    def admit(spec: RunSpec) -> bool:
+        if store.claim(spec.run_id, owner):
+            return True
+        counts["elsewhere"] += 1
         if on_result is not None:
-            on_result(record)
-    summary = Summary(planned=len(plan.runs), done=done, skipped=skipped, failed=failed,
-                      inapplicable=plan.inapplicable)
-    store.end_sweep(sweep_id, datetime.now(UTC).isoformat(timespec="seconds"),
-                    summary.to_dict())
-    return summary
+            on_result(None)
+        return False
+
+    def summary() -> Summary:
+        return Summary(planned=len(plan.runs), done=counts["done"],
+                       skipped=len(plan.runs) - len(pending) + counts["elsewhere"],
+                       failed=counts["failed"], lost=counts["lost"],
+                       inapplicable=plan.inapplicable)
+
+    data = {sha: item.data for sha, item in plan.instances.items()}
+    try:
+        if pending:
+            outcomes = _drive(pending, data, _backend(jobs, scheduler), admit,
+                              lambda: store.heartbeat(owner))
+            with contextlib.closing(outcomes):
+                for spec, record in outcomes:
+                    if record is None:
+                        counts["lost"] += 1
+                        store.release(spec.run_id, owner)
+                    elif store.insert(record):
+                        counts["done"] += 1
+                        counts["failed"] += record.failed
+                    else:  # stored meanwhile by a process that took over a stale claim
+                        counts["elsewhere"] += 1
+                    if on_result is not None:
+                        on_result(record)
+    finally:
+        store.drop_owner(owner)
+        store.end_sweep(sweep_id, datetime.now(UTC).isoformat(timespec="seconds"),
+                        summary().to_dict())
+    return summary()

@@ -6,15 +6,28 @@ every finished run kept and none redone. Table ``runs`` has the columns of
 :class:`aar_opt.bench.record.RunRecord`; table ``sweeps`` one row per ``bench`` invocation
 (command, sweep, machine, start time and the final counts).
 
+Several ``bench`` processes may share one store (SQLite in WAL mode serialises their writes;
+WAL needs a local disk, not a network file system). Each registers as an owner (host, pid,
+heartbeat) in table ``owners`` and claims a run in table ``claims`` just before starting it:
+a run stored, or claimed by a live owner, is left to that owner, so two processes split a
+sweep instead of both doing it. An owner is dead when its heartbeat is older than
+:data:`STALE_AFTER_S`, or, on this host, when its process is gone; its claims are then free.
+
 :func:`export_csv` and :func:`export_parquet` write the ``runs`` table as flat files
 (``aar-opt report --store S --export-csv F --export-parquet F``).
 """
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import dataclasses
+import os
+import socket
 import sqlite3
+import time
+import uuid
+from collections.abc import Iterator
 from pathlib import Path
 from types import TracebackType
 from typing import Any
@@ -22,6 +35,8 @@ from typing import Any
 from aar_opt.bench.record import COLUMNS, RunRecord
 
 SCHEMA_VERSION = "1"
+HEARTBEAT_S = 5.0  # how often a sweep refreshes its owner row (s)
+STALE_AFTER_S = 60.0  # a heartbeat this old is a dead owner's (s): a dozen missed beats
 
 
 def _sql_type(annotation: str) -> str:
@@ -42,6 +57,7 @@ class Store:
         self.path = Path(path)
         self._db = sqlite3.connect(self.path, timeout=30.0)
         self._db.row_factory = sqlite3.Row
+        self._claims_ready = False
         self._db.execute("PRAGMA journal_mode=WAL")
         self._db.execute("PRAGMA synchronous=NORMAL")
         with self._db:
@@ -77,7 +93,7 @@ class Store:
         return {row[0] for row in self._db.execute("SELECT run_id FROM runs")}
 
     def insert(self, record: RunRecord) -> bool:
-        """Write one run and commit; ``False`` when a row with its run id already exists."""
+        """Write one run (and drop its claim) and commit; ``False`` when its run id is stored."""
         row = record.to_row()
         marks = ", ".join("?" for _ in COLUMNS)
         names = ", ".join(f'"{c}"' for c in COLUMNS)
@@ -85,7 +101,82 @@ class Store:
             cursor = self._db.execute(
                 f"INSERT OR IGNORE INTO runs ({names}) VALUES ({marks})",
                 [row[c] for c in COLUMNS])
+            if self._claims_ready:
+                self._db.execute("DELETE FROM claims WHERE run_id = ?", (record.run_id,))
         return cursor.rowcount == 1
+
+    @contextlib.contextmanager
+    def _immediate(self) -> Iterator[None]:
+        """A write transaction taken at once, so a read inside it cannot go stale."""
+        self._db.execute("BEGIN IMMEDIATE")
+        try:
+            yield
+        except BaseException:
+            self._db.rollback()
+            raise
+        self._db.commit()
+
+    def _ensure_claim_tables(self) -> None:
+        with self._db:
+            self._db.execute("CREATE TABLE IF NOT EXISTS owners (owner TEXT PRIMARY KEY, "
+                             "host TEXT, pid INTEGER, heartbeat REAL)")
+            self._db.execute("CREATE TABLE IF NOT EXISTS claims (run_id TEXT PRIMARY KEY, "
+                             "owner TEXT)")
+        self._claims_ready = True
+
+    def register_owner(self) -> str:
+        """Enter this process as an owner of claims; returns its owner id."""
+        self._ensure_claim_tables()
+        owner = uuid.uuid4().hex
+        with self._db:
+            self._db.execute("INSERT INTO owners VALUES (?, ?, ?, ?)",
+                             (owner, socket.gethostname(), os.getpid(), time.time()))
+        return owner
+
+    def heartbeat(self, owner: str) -> None:
+        """Mark ``owner`` alive now."""
+        with self._db:
+            self._db.execute("UPDATE owners SET heartbeat = ? WHERE owner = ?",
+                             (time.time(), owner))
+
+    def _alive(self, owner: str) -> bool:
+        row = self._db.execute("SELECT host, pid, heartbeat FROM owners WHERE owner = ?",
+                               (owner,)).fetchone()
+        if row is None or time.time() - row["heartbeat"] > STALE_AFTER_S:
+            return False
+        if row["host"] != socket.gethostname():
+            return True
+        try:
+            os.kill(row["pid"], 0)
+        except ProcessLookupError:
+            return False
+        except PermissionError:  # another user's process: alive
+            return True
+        return True
+
+    def claim(self, run_id: str, owner: str) -> bool:
+        """Take run ``run_id`` for ``owner``; ``False`` when it is stored or a live owner has it."""
+        with self._immediate():
+            if self._db.execute("SELECT 1 FROM runs WHERE run_id = ?", (run_id,)).fetchone():
+                return False
+            row = self._db.execute("SELECT owner FROM claims WHERE run_id = ?",
+                                   (run_id,)).fetchone()
+            if row is not None and row["owner"] != owner and self._alive(row["owner"]):
+                return False
+            self._db.execute("INSERT OR REPLACE INTO claims VALUES (?, ?)", (run_id, owner))
+        return True
+
+    def release(self, run_id: str, owner: str) -> None:
+        """Give up ``owner``'s claim on ``run_id`` (the run was lost, not stored)."""
+        with self._db:
+            self._db.execute("DELETE FROM claims WHERE run_id = ? AND owner = ?",
+                             (run_id, owner))
+
+    def drop_owner(self, owner: str) -> None:
+        """Release every claim of ``owner`` and remove it (the end of its sweep)."""
+        with self._db:
+            self._db.execute("DELETE FROM claims WHERE owner = ?", (owner,))
+            self._db.execute("DELETE FROM owners WHERE owner = ?", (owner,))
 
     def records(self) -> list[RunRecord]:
         """Every stored run, ordered by instance name, solver and start time."""
@@ -95,7 +186,10 @@ class Store:
 
     def begin_sweep(self, started_at: str, command: str, sweep: str, machine: str) -> int:
         """Record the start of a ``bench`` invocation; returns its id."""
+        columns = {row["name"] for row in self._db.execute("PRAGMA table_info(sweeps)")}
         with self._db:
+            if "lost" not in columns:  # stores written before runs could be lost
+                self._db.execute("ALTER TABLE sweeps ADD COLUMN lost INTEGER")
             cursor = self._db.execute(
                 "INSERT INTO sweeps (started_at, command, sweep, machine) VALUES (?, ?, ?, ?)",
                 (started_at, command, sweep, machine))
@@ -106,10 +200,10 @@ class Store:
         """Record the final counts of a ``bench`` invocation."""
         with self._db:
             self._db.execute(
-                "UPDATE sweeps SET planned = ?, done = ?, skipped = ?, failed = ?, "
+                "UPDATE sweeps SET planned = ?, done = ?, skipped = ?, failed = ?, lost = ?, "
                 "finished_at = ? WHERE id = ?",
                 (counts["planned"], counts["done"], counts["skipped"], counts["failed"],
-                 finished_at, sweep_id))
+                 counts["lost"], finished_at, sweep_id))
 
     def sweeps(self) -> list[dict[str, Any]]:
         """Every recorded ``bench`` invocation, oldest first."""

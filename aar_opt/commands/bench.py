@@ -2,18 +2,22 @@
 
 The grid options (``--instances``, ``--solvers``, ``--time-limit``, ...) give a sweep on the
 command line, or override the file's keys (in every part). Exit status 0 when every planned
-run is in the store (failed runs are recorded results), 2 for a bad sweep file or option.
+run this process took is in the store (failed runs are recorded results); 1 when runs were
+lost on the cluster or the Dask scheduler went away (one line on stderr; the same command
+does the rest); 2 for a bad sweep file or option.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import logging
 import shlex
+import sys
 from pathlib import Path
 from typing import Any
 
-from aar_opt.bench.harness import run_sweep
+from aar_opt.bench.harness import SchedulerLost, run_sweep
 from aar_opt.bench.record import RunRecord
 from aar_opt.bench.store import Store
 from aar_opt.bench.sweep import load_sweep, plan_sweep, sweep_text, sweeps_from_dict
@@ -35,7 +39,8 @@ def register(subparsers: Any) -> None:
                         help="Dask scheduler address: send the runs to that cluster")
     parser.add_argument("--quiet", action="store_true", help="no progress bar")
     parser.add_argument("--json", action="store_true",
-                        help="print the summary (planned, done, skipped, failed) as JSON")
+                        help="print the summary (planned, done, skipped, failed, lost, "
+                        "inapplicable) as JSON")
     grid = parser.add_argument_group("grid (sweep keys; override the file's)")
     grid.add_argument("--instances", action="append", metavar="GLOB",
                       help="instance files (repeatable)")
@@ -117,20 +122,43 @@ def run(args: argparse.Namespace) -> int:
         raise ValueError("bench: give a sweep file, or --instances and --solvers")
     plan = plan_sweep(sweep)
     Path(args.store).parent.mkdir(parents=True, exist_ok=True)
+    if args.scheduler and not args.verbose:
+        _silence_dask()
     with Store(args.store) as store:
         kwargs: dict[str, Any] = {"jobs": args.jobs, "scheduler": args.scheduler,
                                   "command": _command(args), "sweep": sweep_text(sweep)}
-        if args.quiet:
-            summary = run_sweep(plan, store, **kwargs)
-        else:
-            summary = _with_progress(plan, store, kwargs)
+        try:
+            if args.quiet:
+                summary = run_sweep(plan, store, **kwargs)
+            else:
+                summary = _with_progress(plan, store, kwargs)
+        except SchedulerLost as error:
+            stored = len(store.done_ids() & {spec.run_id for spec in plan.runs})
+            print(f"aar-opt: error: {error}; {stored} of {len(plan.runs)} runs stored, run the "
+                  "same command against a running scheduler to do the rest", file=sys.stderr)
+            return 1
     if args.json:
         print(json.dumps(summary.to_dict()))
     else:
         print(f"{summary.planned} runs planned: {summary.done} done ({summary.failed} failed), "
-              f"{summary.skipped} already stored, {summary.inapplicable} combinations "
-              "refused by solver features")
+              f"{summary.skipped} already stored or taken by another process, {summary.lost} "
+              f"lost on the cluster, {summary.inapplicable} combinations refused by solver "
+              "features")
+    if summary.lost:
+        print(f"aar-opt: error: {summary.lost} runs lost on the cluster (not stored); run the "
+              "same command again to do them", file=sys.stderr)
+        return 1
     return 0
+
+
+def _silence_dask() -> None:
+    """Mute the Dask client's own logging (its reconnect and shutdown tracebacks would bury
+    the one-line verdict); importing it first sets its levels, which are then raised."""
+    import distributed  # noqa: F401  (configures the "distributed.*" loggers)
+
+    for name in list(logging.root.manager.loggerDict):
+        if name == "distributed" or name.startswith("distributed."):
+            logging.getLogger(name).setLevel(logging.CRITICAL)
 
 
 def _with_progress(plan: Any, store: Store, kwargs: dict[str, Any]) -> Any:
@@ -157,9 +185,9 @@ def _with_progress(plan: Any, store: Store, kwargs: dict[str, Any]) -> Any:
         if skipped:
             progress.console.print(f"{skipped} runs already in {store.path}, skipped")
 
-    def on_result(record: RunRecord) -> None:
+    def on_result(record: RunRecord | None) -> None:
         nonlocal failed
-        failed += record.failed
+        failed += record is not None and record.failed
         progress.update(task, advance=1, failed=failed)
 
     with progress:
