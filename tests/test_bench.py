@@ -184,6 +184,49 @@ def test_resume_after_kill_keeps_every_finished_run_and_redoes_none(
         assert db.execute("SELECT COUNT(*), COUNT(DISTINCT run_id) FROM runs").fetchone() == (8, 8)
 
 
+def test_two_sweeps_on_one_store_split_the_runs(tmp_path: Path, instances: Path) -> None:
+    """Two bench processes at once: every run stored once, each run done by one of them."""
+    sweep = _sweep_file(tmp_path, instances, [PLUGIN + "Napping"], seeds=[0, 1, 2])
+    store = tmp_path / "runs.sqlite"
+    command = [sys.executable, "-m", "aar_opt.cli", "bench", str(sweep), "--store",
+               str(store), "--quiet", "--json", "--jobs", "1"]
+    both = [subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                             text=True) for _ in range(2)]
+    outputs = [process.communicate(timeout=120) for process in both]
+    assert [process.returncode for process in both] == [0, 0], [err for _, err in outputs]
+    summaries = [json.loads(out) for out, _ in outputs]
+    assert sum(s["done"] for s in summaries) == 6  # none done twice
+    assert all(s["done"] > 0 and s["done"] + s["skipped"] == 6 and s["lost"] == 0
+               for s in summaries)
+    with sqlite3.connect(store) as db:
+        assert db.execute("SELECT COUNT(*), COUNT(DISTINCT run_id) FROM runs").fetchone() == (6, 6)
+        assert db.execute("SELECT COUNT(*) FROM claims").fetchone() == (0,)
+        assert db.execute("SELECT COUNT(*) FROM owners").fetchone() == (0,)
+
+
+def test_a_dead_owners_claims_are_taken_over(tmp_path: Path) -> None:
+    path = tmp_path / "r.sqlite"
+    with Store(path) as store, sqlite3.connect(path) as db:
+        live, other = store.register_owner(), store.register_owner()
+        assert store.claim("run-a", live) and store.claim("run-a", live)
+        assert not store.claim("run-a", other)  # a live owner's run
+        # a process that died long ago, on another machine
+        db.execute("UPDATE owners SET host = 'elsewhere', heartbeat = 0 WHERE owner = ?",
+                   (live,))
+        db.commit()
+        assert store.claim("run-a", other)
+        # a dead process on this host, heartbeat fresh
+        db.execute("UPDATE owners SET pid = ? WHERE owner = ?", (_dead_pid(), other))
+        db.commit()
+        assert store.claim("run-a", live)
+
+
+def _dead_pid() -> int:
+    process = subprocess.Popen([sys.executable, "-c", "pass"])
+    process.wait()
+    return process.pid
+
+
 def _count(store: Path) -> int:
     with sqlite3.connect(store, timeout=5) as db:
         try:

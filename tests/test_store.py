@@ -46,12 +46,18 @@ def test_store_is_wal_and_inserts_each_run_once(tmp_path: Path) -> None:
         assert store.insert(dataclasses.replace(first, status="error")) is False
         assert store.insert(_record("paper-b", status="time_limit")) is True
         assert store.done_ids() == {"paper-a-highs", "paper-b-highs"}
+        owner = store.register_owner()
+        assert not store.claim("paper-a-highs", owner)  # stored: nothing to claim
+        assert store.claim("paper-c-highs", owner)
+        store.insert(_record("paper-c"))  # storing a run drops its claim
+        store.drop_owner(owner)
         records = store.records()
     assert records[0] == first  # round trip, booleans and None kept
     killed = records[1]
     assert killed.status == "time_limit" and killed.objective is None and killed.valid is None
     assert killed.failed and not first.failed
     with sqlite3.connect(tmp_path / "r.sqlite") as db:
+        assert db.execute("SELECT COUNT(*) FROM claims").fetchone() == (0,)
         assert db.execute("SELECT status FROM runs WHERE run_id = 'paper-a-highs'").fetchone() == (
             "optimal",)
 
