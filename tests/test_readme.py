@@ -16,7 +16,9 @@ def test_readme_opens_with_demo_and_test_commands():
     assert "pytest" in tests
 
 
-def test_ci_runs_the_readme_test_command():
+def test_ci_runs_the_readme_test_command_then_ruff_and_mypy():
     tests = _commands()[1]
-    ci = (ROOT / ".ci" / "run").read_text().splitlines()
-    assert tests in [line.strip() for line in ci]
+    ci = [line.strip() for line in (ROOT / ".ci" / "run").read_text().splitlines()]
+    assert tests in ci
+    assert ci.index(tests) < ci.index(".venv/bin/ruff check .") < ci.index(".venv/bin/mypy aar_opt")
+    assert "set -euo pipefail" in ci  # a failing check fails the run
