@@ -10,10 +10,12 @@ from functools import cache
 from pathlib import Path
 from typing import Any
 
+import pytest
 from hypothesis import assume
 
 from aar_opt.generate import generate
-from aar_opt.instance import load_instance
+from aar_opt.geometry import racetracks
+from aar_opt.instance import instance_from_dict, load_instance
 from aar_opt.options import Objective, Order
 from aar_opt.slots import Problem, build_problem
 from tests.brute_force import BruteForce
@@ -30,6 +32,11 @@ Optima = dict[Objective, float | None]
 def agree(a: float, b: float) -> bool:
     """Two objective values are the same optimum (within :data:`AGREE_RTOL`, :data:`AGREE_ATOL`)."""
     return math.isclose(a, b, rel_tol=AGREE_RTOL, abs_tol=AGREE_ATOL)
+
+
+def approx(value: float) -> Any:
+    """``pytest.approx(value)`` within the agreement tolerance."""
+    return pytest.approx(value, rel=AGREE_RTOL, abs=AGREE_ATOL)
 
 
 def slack(value: float) -> float:
@@ -87,6 +94,27 @@ def tiny_problem(family: str, n: int, k: int, seed: int, tightness: float) -> Pr
     except ValueError:
         assume(False)
         raise
+
+
+def at_a(points_per_side: int = 2, classes: tuple[int | None, ...] = (None, None, None),
+         weights: tuple[float, ...] = (1.0, 1.0, 1.0)) -> Problem:
+    """The hand instance of ``tests/test_model.py``: three receivers (1300, 1500, 1700 kg)
+    parked on point A of one tanker, each able to take A's passes while fuel lasts; no B slot.
+    """
+    data = instance_dict([receiver("R1")], horizon_passes=4)
+    data["queue"]["points_per_side"] = points_per_side
+    point_a = racetracks(instance_from_dict(data)).points_m[0, 0].tolist()
+    data["receivers"] = [
+        receiver(f"R{i + 1}", position_m=point_a, fuel_kg=fuel, loiter_burn_kg_s=0.5,
+                 range_m_per_kg=40.0, reserve_kg=600.0, priority_class=classes[i],
+                 weight=weights[i])
+        for i, fuel in enumerate((1300.0, 1500.0, 1700.0))
+    ]
+    return build_problem(instance_from_dict(data))
+
+
+# the period of the sample tanker (s): 2 (leg + pi R / v), R = v**2 / g
+PERIOD_S = 2 * (352.0 + math.pi * (150.0**2 / 9.80665) / 150.0)
 
 
 def fixture_path(name: str) -> Path:

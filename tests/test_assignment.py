@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import math
-
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -14,9 +12,7 @@ from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.slots import Problem, build_problem
 from aar_opt.solvers.base import Status
 from aar_opt.solvers.run import solve
-from tests.helpers import instance_dict, receiver, tiny_problem
-
-OPTIMUM_RTOL = 1e-5
+from tests.helpers import agree, instance_dict, receiver, tiny_problem
 
 instances = st.tuples(st.sampled_from(FAMILIES), st.integers(1, 7), st.integers(1, 3),
                       st.integers(0, 10**6), st.floats(0.0, 1.0))
@@ -34,7 +30,7 @@ def test_lap_matches_highs(case: tuple[str, int, int, int, float], objective: Ob
     result = solve(problem, "lap", free(objective)).result
     assert result.status is reference.status, (result.message, reference.message)
     if reference.status is Status.OPTIMAL:
-        assert math.isclose(result.objective, reference.objective, rel_tol=OPTIMUM_RTOL)
+        assert agree(result.objective, reference.objective)
         assert result.bound == result.objective
 
 

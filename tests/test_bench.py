@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import math
 import os
 import signal
 import sqlite3
@@ -28,7 +27,7 @@ from aar_opt.bench.sweep import (
 from aar_opt.cli import main
 from aar_opt.instance import instance_from_dict
 from aar_opt.options import Objective, SolveOptions
-from tests.helpers import instance_dict, plugin_path, receiver, three_receivers
+from tests.helpers import agree, instance_dict, plugin_path, receiver, slack, three_receivers
 
 PLUGIN = "tests.harness_solvers:"
 
@@ -95,11 +94,11 @@ def test_sweep_with_two_solvers_writes_the_expected_rows(tmp_path: Path, instanc
     for name in names:
         exact, earliest = by_key[name, "highs", "total_time"], by_key[
             name, PLUGIN + "Earliest", "total_time"]
-        assert math.isclose(exact["objective"], earliest["objective"], rel_tol=1e-9)  # type: ignore[arg-type]
-        assert math.isclose(exact["total_time_s"], exact["objective"], rel_tol=1e-9)  # type: ignore[arg-type]
+        assert agree(exact["objective"], earliest["objective"])  # type: ignore[arg-type]
+        assert agree(exact["total_time_s"], exact["objective"])  # type: ignore[arg-type]
         fuel_exact = by_key[name, "highs", "mean_fuel"]["objective"]
         fuel_earliest = by_key[name, PLUGIN + "Earliest", "mean_fuel"]["objective"]
-        assert fuel_exact >= fuel_earliest - 1e-6  # type: ignore[operator]
+        assert fuel_exact >= fuel_earliest - slack(fuel_earliest)  # type: ignore[operator]
     with Store(store) as s:
         (sweep_row,) = s.sweeps()
     assert sweep_row["done"] == 8 and sweep_row["command"].startswith("aar-opt bench ")

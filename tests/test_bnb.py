@@ -16,11 +16,10 @@ from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.slots import Problem, build_problem
 from aar_opt.solvers.base import Status
 from aar_opt.solvers.run import solve
+from tests.helpers import agree, slack
 
 INSTANCES = Path(__file__).parent.parent / "instances"
 
-# optima of different solvers agree to this relative tolerance (both solve to gap 1e-6)
-AGREE_RTOL = 1e-5
 
 CASES = {
     "wave-8x2": ("wave", 8, 2, 1),
@@ -37,8 +36,8 @@ def problem_of(case: str) -> Problem:
 
 def _bound_is_valid(objective: Objective, bound: float, optimum: float) -> bool:
     """A proven bound may not cut off the optimum (lower for minimised objectives)."""
-    slack = AGREE_RTOL * max(1.0, abs(optimum))
-    return bound >= optimum - slack if objective.maximise else bound <= optimum + slack
+    margin = slack(optimum)
+    return bound >= optimum - margin if objective.maximise else bound <= optimum + margin
 
 
 @pytest.mark.parametrize("case", sorted(CASES))
@@ -55,8 +54,7 @@ def test_agrees_with_highs(case: str, order: Order, capacity: bool, objective: O
         assert ours.status is Status.INFEASIBLE, ours.message
         return
     assert ours.status is Status.OPTIMAL, ours.message
-    assert math.isclose(ours.objective, reference.objective, rel_tol=AGREE_RTOL,
-                        abs_tol=1e-6)
+    assert agree(ours.objective, reference.objective)
     # optimal means bound and incumbent meet within the gap
     assert ours.gap <= options.gap * (1 + 1e-9)
     assert ours.nodes >= 1
@@ -69,7 +67,7 @@ def test_binding_capacity_agrees_with_highs() -> None:
     reference = solve(problem, "highs", SolveOptions()).result
     without = solve(problem, "bnb", SolveOptions(capacity=False)).result
     assert ours.status is Status.OPTIMAL and reference.status is Status.OPTIMAL
-    assert math.isclose(ours.objective, reference.objective, rel_tol=AGREE_RTOL)
+    assert agree(ours.objective, reference.objective)
     assert ours.objective > without.objective * (1 + 1e-3)
 
 
@@ -84,7 +82,7 @@ def test_binding_capacity_mean_fuel_agrees_with_highs(n: int, k: int, seed: int)
     without = solve(problem, "dp", SolveOptions(objective=Objective.MEAN_FUEL,
                                                 capacity=False)).result
     assert ours.status is Status.OPTIMAL and reference.status is Status.OPTIMAL
-    assert math.isclose(ours.objective, reference.objective, rel_tol=AGREE_RTOL)
+    assert agree(ours.objective, reference.objective)
     assert ours.objective < without.objective * (1 - 1e-5)
 
 
@@ -106,34 +104,34 @@ def test_classes_order_agrees_with_highs_on_medium_sets(name: str, objective: Ob
     free = solve(problem, "lap", SolveOptions(objective=objective, order=Order.FREE,
                                               capacity=False)).result
     assert ours.status is Status.OPTIMAL and reference.status is Status.OPTIMAL, ours.message
-    assert math.isclose(ours.objective, reference.objective, rel_tol=AGREE_RTOL)
+    assert agree(ours.objective, reference.objective)
     assert not math.isclose(ours.objective, free.objective, rel_tol=1e-3)
 
 
 def test_time_limit_returns_schedule_and_valid_bound() -> None:
-    problem = build_problem(generate("wave", 500, 8, 0).instance)  # about 1 s to optimum
+    problem = build_problem(generate("wave", 500, 8, 0).instance)  # seconds to optimum
     full = solve(problem, "bnb", SolveOptions()).result
     assert full.status is Status.OPTIMAL, full.message
     limited = solve(problem, "bnb", SolveOptions(time_limit_s=0.05)).result
     assert limited.status in (Status.FEASIBLE, Status.TIME_LIMIT_NO_SOLUTION), limited.message
-    assert limited.solve_s < 2.0
+    assert 0.05 <= limited.solve_s < 2.0  # stopped by the limit, soon after it
     assert math.isfinite(limited.bound)
     assert _bound_is_valid(Objective.TOTAL_TIME, limited.bound, full.objective)
     if limited.status is Status.FEASIBLE:
-        assert limited.objective >= full.objective - 1e-6
-        assert limited.bound <= limited.objective + 1e-6
+        assert limited.objective >= full.objective - slack(full.objective)
+        assert limited.bound <= limited.objective + slack(limited.objective)
         assert limited.message == "time limit"
 
 
 def test_time_limit_bound_for_a_maximised_objective() -> None:
-    problem = build_problem(generate("wave", 60, 8, 0).instance)
+    problem = build_problem(generate("wave", 60, 8, 0).instance)  # seconds to optimum
     options = SolveOptions(objective=Objective.MEAN_FUEL, time_limit_s=0.2)
     limited = solve(problem, "bnb", options).result
-    assert limited.status in (Status.FEASIBLE, Status.OPTIMAL,
-                              Status.TIME_LIMIT_NO_SOLUTION), limited.message
+    assert limited.status in (Status.FEASIBLE, Status.TIME_LIMIT_NO_SOLUTION), limited.message
+    assert limited.solve_s >= options.time_limit_s  # stopped by the limit
     # fuel is maximised: the bound is an upper bound on the best mean fuel
     if limited.status.has_schedule:
-        assert limited.bound >= limited.objective - 1e-6
+        assert limited.bound >= limited.objective - slack(limited.objective)
 
 
 def test_infeasible_when_slots_run_out() -> None:
@@ -188,6 +186,6 @@ def test_priced_capacity_agrees_with_highs_where_capacity_binds(
     without = solve(problem, "highs", SolveOptions(objective=objective, order=order,
                                                    capacity=False, time_limit_s=30.0)).result
     assert ours.status is Status.OPTIMAL and reference.status is Status.OPTIMAL, ours.message
-    assert math.isclose(ours.objective, reference.objective, rel_tol=AGREE_RTOL)
+    assert agree(ours.objective, reference.objective)
     assert without.status is Status.OPTIMAL
-    assert not math.isclose(ours.objective, without.objective, rel_tol=1e-6)
+    assert not agree(ours.objective, without.objective)

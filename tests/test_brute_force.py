@@ -19,11 +19,10 @@ from aar_opt.options import Objective, Order
 from aar_opt.schedule import make_schedule
 from aar_opt.validate import validate
 from tests.brute_force import BruteForce, assignment_count
-from tests.helpers import fixture_path, problem_of
+from tests.helpers import approx, fixture_path, problem_of
 
 G = 9.80665
 P = 2 * (320 * 1.1 + math.pi * (150.0**2 / G) / 150.0)
-RTOL = 1e-9
 
 T, MF, NF, MS, WT = (Objective.TOTAL_TIME, Objective.MEAN_FUEL, Objective.MIN_FUEL,
                      Objective.MAKESPAN, Objective.WEIGHTED_TIME)
@@ -94,7 +93,7 @@ def test_brute_force_matches_hand_optimum(
         if want is None:
             assert got is None, f"{objective}: expected infeasible, got {got}"
         else:
-            assert got == pytest.approx(want, rel=RTOL), objective
+            assert got == approx(want), objective
 
 
 def test_enumeration_counts_every_distinct_assignment() -> None:
@@ -129,7 +128,7 @@ def test_brute_force_optimum_is_valid_for_the_validator() -> None:
         verdict = validate(problem.instance, schedule, order, True)
         assert verdict.valid, [v.message for v in verdict.violations]
         assert verdict.objectives is not None
-        assert verdict.objectives.total_time_s == pytest.approx(values.min(), rel=RTOL)
+        assert verdict.objectives.total_time_s == approx(values.min())
 
 
 def test_capacity_and_order_bind_on_two_tankers() -> None:

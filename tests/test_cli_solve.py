@@ -14,7 +14,7 @@ from aar_opt.options import SolveOptions
 from aar_opt.slots import Problem
 from aar_opt.solvers.base import Features, SolveResult, Status
 from aar_opt.solvers.highs import new_highs
-from tests.helpers import fixture_path
+from tests.helpers import PERIOD_S, approx, at_a, fixture_path
 
 SUMMARY_FIELDS = {"status", "objective", "bound", "gap", "build_s", "solve_s", "nodes",
                   "solver", "solver_version", "chosen", "reason", "schedule", "objectives",
@@ -23,8 +23,6 @@ SUMMARY_FIELDS = {"status", "objective", "bound", "gap", "build_s", "solve_s", "
 
 @pytest.fixture(scope="module")
 def hand_file(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    from test_model import at_a
-
     path = tmp_path_factory.mktemp("hand") / "hand.json"
     save_instance(at_a(points_per_side=2).instance, path)
     return path
@@ -37,7 +35,6 @@ def run_json(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, dict]
 
 def test_solve_json_fields_and_schedule_file(hand_file: Path, tmp_path: Path,
                                              capsys: pytest.CaptureFixture[str]) -> None:
-    from test_model import PERIOD_S
 
     schedule_path = tmp_path / "schedule.json"
     code, summary = run_json(capsys, "solve", str(hand_file), "--solver", "highs", "--json",
@@ -47,9 +44,9 @@ def test_solve_json_fields_and_schedule_file(hand_file: Path, tmp_path: Path,
     assert set(summary) >= SUMMARY_FIELDS
     assert summary["status"] == "optimal" and summary["solver"] == "highs"
     # total time of the three slots 0, T, 2T (see test_model)
-    assert summary["objective"] == pytest.approx(3 * PERIOD_S, rel=1e-6)
-    assert summary["objectives"]["total_time_s"] == pytest.approx(3 * PERIOD_S, rel=1e-6)
-    assert summary["objectives"]["makespan_s"] == pytest.approx(2 * PERIOD_S, rel=1e-6)
+    assert summary["objective"] == approx(3 * PERIOD_S)
+    assert summary["objectives"]["total_time_s"] == approx(3 * PERIOD_S)
+    assert summary["objectives"]["makespan_s"] == approx(2 * PERIOD_S)
     assert sorted(a["pass"] for a in summary["schedule"]) == [0, 1, 2]
     assert {a["queue_point"] for a in summary["schedule"]} <= {0, 1, 2}
     assert summary["options"]["order"] == "free" and summary["options"]["seed"] == 3
@@ -181,7 +178,6 @@ def test_solvers_lists_every_registered_solver(capsys: pytest.CaptureFixture[str
 @pytest.mark.parametrize("file_format", ["mps", "lp"])
 def test_export_milp_reads_back(hand_file: Path, tmp_path: Path, file_format: str,
                                 capsys: pytest.CaptureFixture[str]) -> None:
-    from test_model import PERIOD_S
 
     out = tmp_path / f"hand.{file_format}"
     assert main(["export", str(hand_file), "--format", file_format, "--objective",

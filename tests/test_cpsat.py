@@ -20,7 +20,7 @@ from aar_opt.solvers.cpsat import (
     slot_ticks,
 )
 from aar_opt.solvers.run import check_result
-from tests.helpers import brute_optima, fixture_path, problem_of
+from tests.helpers import approx, brute_optima, fixture_path, problem_of
 
 TWO_TANKERS = str(fixture_path("two_tankers"))
 
@@ -53,7 +53,7 @@ def test_default_scale_matches_brute_force(objective: Objective, order: Order) -
     result = CpSatSolver().solve(problem, options)
     optimum = brute_optima(TWO_TANKERS, order, True)[objective]
     assert result.status is Status.OPTIMAL
-    assert result.objective == pytest.approx(optimum, rel=1e-9)
+    assert result.objective == approx(optimum)
     assert result.gap <= options.gap
     assert result.build_s > 0 and result.solve_s > 0 and result.nodes >= 0
     assert result.extra["ticks_per_unit"] == 10**6
@@ -124,7 +124,7 @@ def test_time_limit_stops_without_proof() -> None:
     options = SolveOptions(time_limit_s=0.05)
     result = CpSatSolver().solve(problem, options)
     assert result.status in (Status.FEASIBLE, Status.TIME_LIMIT_NO_SOLUTION)
-    assert result.solve_s < 1.5
+    assert options.time_limit_s <= result.solve_s < 1.5  # stopped by the limit, soon after
     if result.status is Status.FEASIBLE:
         assert check_result(problem, result).result.status is Status.FEASIBLE
 
@@ -139,7 +139,7 @@ def test_same_seed_same_schedule_and_threads() -> None:
     two = CpSatSolver().solve(problem, SolveOptions(objective=Objective.MIN_FUEL,
                                                    order=Order.FREE, threads=2))
     assert two.status is Status.OPTIMAL
-    assert two.objective == pytest.approx(first.objective, rel=1e-9)
+    assert two.objective == approx(first.objective)
 
 
 def test_model_exports_as_protobuf(tmp_path) -> None:

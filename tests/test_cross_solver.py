@@ -5,12 +5,14 @@ sequencing form (those of the solver's features), through :func:`aar_opt.solvers
 (which validates every schedule and compares objectives with the validator's):
 
 - an **exact** solver (``features.exact``) reports ``optimal`` with the brute-force optimum
-  within :data:`OPTIMUM_RTOL` and a bound on the right side of it, or ``infeasible`` where
+  within the suite's agreement tolerance (:func:`tests.helpers.agree`) and a bound on the
+  right side of it, or ``infeasible`` where
   brute force finds no schedule; its two sequencing forms agree; all exact solvers agree with
   each other;
 - a **heuristic** returns a valid schedule never better than the optimum, or no schedule
-  with an honest status (``infeasible``, ``time_limit_no_solution`` or an ``error`` it
-  reported itself — not a crash, not a schedule the validator rejects).
+  with an honest status: ``time_limit_no_solution`` or an ``error`` it reported itself (not a
+  crash, not a schedule the validator rejects), and ``infeasible`` only where brute force
+  finds no schedule either (a heuristic may say it found nothing, never that nothing exists).
 
 A case outside a solver's declared features, or refused by its ``supports``, is not run; every
 solver must still take at least one case of the matrix. A registered solver that cannot be
@@ -44,10 +46,8 @@ from aar_opt.solvers.base import Solver, SolveResult, Status
 from aar_opt.solvers.registry import SOLVERS, get_solver
 from aar_opt.solvers.run import solve
 from tests.brute_force import BruteForce, assignment_count
-from tests.helpers import FIXTURES, GENERATED_PREFIX, brute_optima, problem_of
+from tests.helpers import FIXTURES, GENERATED_PREFIX, agree, brute_optima, problem_of, slack
 
-OPTIMUM_RTOL = 1e-5
-OPTIMUM_ATOL = 1e-6  # for optima at zero
 TIME_LIMIT_S = 30.0
 MAX_RECEIVERS = 7
 MAX_ASSIGNMENTS = 1_500_000
@@ -123,10 +123,6 @@ def _run(name: str, path: str, options: SolveOptions) -> SolveResult:
     return solve(problem_of(path), name, options).result
 
 
-def _close(a: float, b: float) -> bool:
-    return math.isclose(a, b, rel_tol=OPTIMUM_RTOL, abs_tol=OPTIMUM_ATOL)
-
-
 def _describe(name: str, instance: str, options: SolveOptions) -> str:
     return (f"{name} on {instance} ({options.order}, capacity "
             f"{'on' if options.capacity else 'off'}, {options.objective}, {options.sequencing})")
@@ -159,13 +155,12 @@ def _check_exact(name: str, instance: str, options: SolveOptions, result: SolveR
         return [f"{where}: status {result.status}, expected optimal {optimum}: "
                 f"{result.message}"]
     problems = []
-    if not _close(result.objective, optimum):
+    if not agree(result.objective, optimum):
         problems.append(f"{where}: objective {result.objective!r} != brute force {optimum!r}")
-    slack = OPTIMUM_RTOL * abs(optimum) + OPTIMUM_ATOL
     sense = options.objective
     if math.isfinite(result.bound) and (
-            (sense.maximise and result.bound < optimum - slack)
-            or (not sense.maximise and result.bound > optimum + slack)):
+            (sense.maximise and result.bound < optimum - slack(optimum))
+            or (not sense.maximise and result.bound > optimum + slack(optimum))):
         problems.append(f"{where}: bound {result.bound!r} is past the optimum {optimum!r}")
     return problems
 
@@ -176,14 +171,16 @@ def _check_heuristic(name: str, instance: str, options: SolveOptions, result: So
     if result.status.has_schedule:
         if optimum is None:
             return [f"{where}: a schedule where brute force finds none ({result.objective})"]
-        slack = OPTIMUM_RTOL * abs(optimum) + OPTIMUM_ATOL
-        if options.objective.better(result.objective, optimum) and not _close(
+        if options.objective.better(result.objective, optimum) and not agree(
                 result.objective, optimum):
             return [f"{where}: objective {result.objective!r} better than the optimum "
                     f"{optimum!r}"]
-        if result.status is Status.OPTIMAL and abs(result.objective - optimum) > slack:
+        if result.status is Status.OPTIMAL and not agree(result.objective, optimum):
             return [f"{where}: claims optimal at {result.objective!r}, optimum {optimum!r}"]
         return []
+    if result.status is Status.INFEASIBLE and optimum is not None:
+        return [f"{where}: says infeasible, brute force finds the optimum {optimum!r}: "
+                f"{result.message}"]
     if result.status is Status.ERROR and (
             "traceback" in result.extra or result.message.startswith(
                 ("validator rejects", "solver objective", "status "))):
@@ -247,7 +244,7 @@ def test_exact_solvers_and_sequencing_forms_agree(
                 elif result.status is not Status.INFEASIBLE:
                     problems.append(f"{_describe(name, instance, options)}: {result.status}")
         for label, value in seen[1:]:
-            if not _close(value, seen[0][1]):
+            if not agree(value, seen[0][1]):
                 problems.append(f"{instance} {objective}: {label} {value!r} != "
                                 f"{seen[0][0]} {seen[0][1]!r}")
     if brute_optima(path, order, capacity)[Objective.TOTAL_TIME] is None:
@@ -333,4 +330,18 @@ def test_capacity_binds_in_open_orders(order: Order, objectives: tuple[Objective
     for objective in objectives:
         with_capacity, without = on[objective], off[objective]
         assert with_capacity is not None and without is not None
-        assert not math.isclose(with_capacity, without, rel_tol=1e-6), objective
+        assert not agree(with_capacity, without), objective
+
+
+def test_a_heuristic_may_not_claim_infeasibility_where_an_optimum_exists() -> None:
+    options = SolveOptions(time_limit_s=TIME_LIMIT_S)
+    nothing = SolveResult(solver="h", solver_version="0", status=Status.INFEASIBLE,
+                          options=options, objective=math.inf, message="no slot left")
+    assert _check_heuristic("h", "x", options, nothing, 3600.0) == [
+        "h on x (fixed, capacity on, total_time, disaggregated): says infeasible, brute force "
+        "finds the optimum 3600.0: no slot left"]
+    assert _check_heuristic("h", "x", options, nothing, None) == []
+    found_nothing = SolveResult(solver="h", solver_version="0",
+                                status=Status.TIME_LIMIT_NO_SOLUTION, options=options,
+                                objective=math.inf)
+    assert _check_heuristic("h", "x", options, found_nothing, 3600.0) == []

@@ -26,9 +26,8 @@ from aar_opt.slots import Problem, build_problem, slot_instants
 from aar_opt.solvers.base import Status
 from aar_opt.solvers.instant_dp import CostToGo
 from aar_opt.solvers.run import solve
-from tests.helpers import TANKER, instance_dict, receiver, tiny_problem
+from tests.helpers import TANKER, agree, approx, instance_dict, receiver, tiny_problem
 
-OPTIMUM_RTOL = 1e-5
 TIME_OBJECTIVES = (Objective.TOTAL_TIME, Objective.WEIGHTED_TIME, Objective.MAKESPAN)
 
 
@@ -41,8 +40,7 @@ def assert_same_optimum(problem: Problem, options: SolveOptions, name: str) -> N
     result = solve(problem, name, options).result
     assert result.status is reference.status, (result.message, reference.message)
     if reference.status is Status.OPTIMAL:
-        assert math.isclose(result.objective, reference.objective, rel_tol=OPTIMUM_RTOL,
-                            abs_tol=1e-6)
+        assert agree(result.objective, reference.objective)
         assert result.bound == result.objective
 
 
@@ -62,12 +60,11 @@ def test_dp_and_earliest_rule_match_highs_one_tanker(case: tuple[str, int, int, 
     assert result.status is reference.status, (result.message, reference.message)
     if reference.status is not Status.OPTIMAL:
         return
-    assert math.isclose(result.objective, reference.objective, rel_tol=OPTIMUM_RTOL)
+    assert agree(result.objective, reference.objective)
     assert result.bound == result.objective
     if objective in TIME_OBJECTIVES:
         chosen = earliest_slots_in_sequence(problem)
-        assert math.isclose(schedule_objective(problem, chosen, objective), reference.objective,
-                            rel_tol=OPTIMUM_RTOL)
+        assert agree(schedule_objective(problem, chosen, objective), reference.objective)
 
 
 @settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
@@ -117,9 +114,8 @@ def test_cost_to_go_completes_every_prefix_of_the_optimum(
         return float(values.max() if bottleneck else values.sum())
 
     optimum = combine(cost)
-    assert to_go.root() == pytest.approx(optimum, rel=1e-9, abs=1e-9)
-    assert combine(np.asarray(table.cost)[to_go.path()]) == pytest.approx(optimum, rel=1e-9,
-                                                                          abs=1e-9)
+    assert to_go.root() == approx(optimum)
+    assert combine(np.asarray(table.cost)[to_go.path()]) == approx(optimum)
     instant = np.asarray(table.instant)[chosen]
     bit = np.asarray(table.bit)[chosen]
     for d in range(1, n + 1):
@@ -127,7 +123,7 @@ def test_cost_to_go_completes_every_prefix_of_the_optimum(
         mask = int(np.bitwise_or.reduce(block))
         rest = to_go.value(d, int(instant[d - 1]), mask)
         total = max(combine(cost[:d]), rest) if bottleneck else combine(cost[:d]) + rest
-        assert total == pytest.approx(optimum, rel=1e-9, abs=1e-9)
+        assert total == approx(optimum)
 
 
 def test_cost_to_go_gives_up_past_its_deadline():

@@ -3,8 +3,6 @@ valid schedules elsewhere, never better than the optimum, honest failure reports
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
@@ -17,9 +15,8 @@ from aar_opt.slots import Problem, build_problem
 from aar_opt.solvers.base import Status
 from aar_opt.solvers.run import solve
 from aar_opt.validate import validate
-from tests.helpers import instance_dict, receiver, tiny_problem
+from tests.helpers import AGREE_RTOL, agree, instance_dict, receiver, tiny_problem
 
-OPTIMUM_RTOL = 1e-5
 TIME_OBJECTIVES = (Objective.TOTAL_TIME, Objective.WEIGHTED_TIME, Objective.MAKESPAN)
 
 instances = st.tuples(st.sampled_from(FAMILIES), st.integers(1, 6), st.integers(0, 10**6),
@@ -50,7 +47,7 @@ def test_greedy_optimal_where_it_is_the_earliest_rule(case: tuple[str, int, int,
     result = solve(problem, "greedy", options).result
     assert result.status is Status.FEASIBLE, result.message
     assert np.array_equal(result.slot, earliest_slots_in_sequence(problem))
-    assert math.isclose(result.objective, reference.objective, rel_tol=OPTIMUM_RTOL)
+    assert agree(result.objective, reference.objective)
 
 
 @settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
@@ -66,7 +63,7 @@ def test_greedy_valid_and_never_better_than_optimum(case: tuple[str, int, int, f
     reference = solve(problem, "highs", options).result
     assert reference.status is Status.OPTIMAL
     assert not objective.better(result.objective, reference.objective * (
-        1 + OPTIMUM_RTOL if objective.maximise else 1 - OPTIMUM_RTOL))
+        1 + AGREE_RTOL if objective.maximise else 1 - AGREE_RTOL))
 
 
 def two_receivers(second_m: list[float], second_fuel_kg: float) -> Problem:

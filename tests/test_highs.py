@@ -1,7 +1,7 @@
 """The HiGHS solver on the canonical model: hand-derived optima, statuses, bounds, MPS round trip.
 
-The hand instance is :func:`test_model.at_a` (three receivers parked on point A, slots at
-0, T and 2T only; T = :data:`test_model.PERIOD_S`). Every feasible schedule uses those three
+The hand instance is :func:`tests.helpers.at_a` (three receivers parked on point A, slots at
+0, T and 2T only; T = :data:`tests.helpers.PERIOD_S`). Every feasible schedule uses those three
 slots once each, so:
 
 - total_time = 0 + T + 2T = 3T and makespan = 2T in every order mode;
@@ -24,7 +24,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from test_model import PERIOD_S, at_a
 
 from aar_opt.generate import generate
 from aar_opt.instance import instance_from_dict, load_instance
@@ -36,10 +35,18 @@ from aar_opt.solvers.base import Status
 from aar_opt.solvers.highs import HighsSolver, new_highs, solve_lp_relaxation
 from aar_opt.solvers.registry import get_solver
 from aar_opt.solvers.run import solve
-from tests.helpers import fixture_path, instance_dict, problem_of, receiver
+from tests.helpers import (
+    PERIOD_S,
+    approx,
+    at_a,
+    fixture_path,
+    instance_dict,
+    problem_of,
+    receiver,
+    slack,
+)
 
 T = PERIOD_S
-RTOL = 1e-6
 
 HAND_OPTIMA = {
     Objective.TOTAL_TIME: {Order.FIXED: 3 * T, Order.CLASSES: 3 * T, Order.FREE: 3 * T},
@@ -70,12 +77,12 @@ def test_hand_optima(hand: object, objective: Objective, order: Order,
     run = solve(hand, "highs", options)
     result = run.result
     assert result.status is Status.OPTIMAL, result.message
-    assert result.objective == pytest.approx(HAND_OPTIMA[objective][order], rel=RTOL)
+    assert result.objective == approx(HAND_OPTIMA[objective][order])
     assert run.validation is not None and run.validation.valid
     # the bound sits on the right side of the optimum (within the gap)
     worse = result.bound - result.objective if objective.maximise else \
         result.objective - result.bound
-    assert worse >= -RTOL * abs(result.objective)
+    assert worse >= -slack(result.objective)
     assert result.build_s > 0 and result.solve_s > 0 and result.nodes >= 0
 
 
@@ -87,7 +94,7 @@ def test_capacity_makes_hand_instance_infeasible() -> None:
         assert run.result.slot is None and run.result.objective == math.inf
     relaxed = solve(problem, "highs", SolveOptions(capacity=False)).result
     assert relaxed.status is Status.OPTIMAL
-    assert relaxed.objective == pytest.approx(3 * T, rel=RTOL)
+    assert relaxed.objective == approx(3 * T)
 
 
 def test_infeasible_fixture_carries_the_diagnosis() -> None:
@@ -117,11 +124,10 @@ def test_sequencing_forms_same_optimum_and_lp_bounds(paper: object) -> None:
         assert result.status is Status.OPTIMAL
         values[form] = result.objective
         bounds[form] = solve_lp_relaxation(build_model(paper, options)).objective
-    assert values[Sequencing.AGGREGATED] == pytest.approx(values[Sequencing.DISAGGREGATED],
-                                                          rel=RTOL)
+    assert values[Sequencing.AGGREGATED] == approx(values[Sequencing.DISAGGREGATED])
     optimum = values[Sequencing.DISAGGREGATED]
-    assert bounds[Sequencing.AGGREGATED] <= bounds[Sequencing.DISAGGREGATED] + 1e-6
-    assert bounds[Sequencing.DISAGGREGATED] <= optimum * (1 + RTOL)
+    assert bounds[Sequencing.AGGREGATED] <= bounds[Sequencing.DISAGGREGATED] + slack(optimum)
+    assert bounds[Sequencing.DISAGGREGATED] <= optimum + slack(optimum)
     assert bounds[Sequencing.AGGREGATED] < 0.9 * optimum
 
 
@@ -141,7 +147,7 @@ def test_every_order_capacity_objective_on_generated_instances() -> None:
                                                                      run.result.message)
                         assert run.validation is not None and run.validation.valid
                         values.append(run.result.objective)
-                    assert values[0] == pytest.approx(values[1], rel=RTOL)
+                    assert values[0] == approx(values[1])
 
 
 @pytest.mark.parametrize("file_format", ["mps", "lp"])
@@ -160,7 +166,7 @@ def test_exported_model_read_back_gives_the_same_optimum(
     h.run()
     assert h.modelStatusToString(h.getModelStatus()) == "Optimal"
     # the file states the objective in its own sense: the optimum is the objective itself
-    assert h.getInfo().objective_function_value == pytest.approx(expected.objective, rel=RTOL)
+    assert h.getInfo().objective_function_value == approx(expected.objective)
     assert np.isfinite(expected.bound)
 
 
@@ -176,8 +182,8 @@ def test_stored_reference_model_matches_its_instance(suffix: str) -> None:
     problem = build_problem(load_instance(root / "instances" / f"{name}.json"))
     expected = solve(problem, "highs", SolveOptions()).result
     assert expected.status is Status.OPTIMAL
-    assert h.getInfo().objective_function_value == pytest.approx(expected.objective, rel=RTOL)
-    assert listed[name]["optimum"] == pytest.approx(expected.objective, rel=RTOL)
+    assert h.getInfo().objective_function_value == approx(expected.objective)
+    assert listed[name]["optimum"] == approx(expected.objective)
 
 
 def test_thread_count_can_change_between_solves(hand: object) -> None:
@@ -185,7 +191,7 @@ def test_thread_count_can_change_between_solves(hand: object) -> None:
     for threads in (2, 1, 2):
         result = solve(hand, "highs", SolveOptions(threads=threads)).result
         assert result.status is Status.OPTIMAL, result.message
-        assert result.objective == pytest.approx(3 * T, rel=RTOL)
+        assert result.objective == approx(3 * T)
 
 
 def test_no_allowed_pair_at_all_is_infeasible() -> None:

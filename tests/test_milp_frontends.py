@@ -24,11 +24,9 @@ from aar_opt.solvers.ortools_mip import model_proto
 from aar_opt.solvers.pulp_milp import pulp_problem
 from aar_opt.solvers.registry import SOLVERS, get_solver
 from aar_opt.solvers.run import solve
-from tests.helpers import fixture_path, problem_of
+from tests.helpers import agree, fixture_path, problem_of, slack
 
 FRONT_ENDS = ("pulp-cbc", "pulp-highs", "cvxpy-highs", "ortools-scip", "ortools-cbc")
-OPTIMUM_RTOL = 1e-5
-OPTIMUM_ATOL = 1e-6
 INSTANCES = ("generate:paper:6:1:0", "generate:wave:6:2:1", "generate:wave:5:1:2")
 OPTION_SETS = {
     "total_time-fixed-cap-disagg": SolveOptions(),
@@ -47,6 +45,7 @@ OPTION_SETS = {
 LIMITED_INSTANCE = "generate:wave:100:2:0"
 LIMIT_S = 0.3
 LIMIT_OVERRUN_S = 3.0  # CBC and HiGHS check their clocks between nodes; the limit is soft
+LIMIT_EARLY_S = 0.02  # a solver's clock and ours start a little apart
 # Stopped at 0.3 s, OR-Tools' CBC reported this feasible instance "infeasible" in about half
 # of the runs on this machine (it depends on where in the search the clock runs out).
 FALSE_INFEASIBLE_INSTANCE = "generate:wave:200:4:0"
@@ -81,14 +80,13 @@ def test_same_optimum_as_highs(name: str, source: str, options: SolveOptions) ->
     assert result.status is Status.OPTIMAL, result.message
     assert checked.validation is not None and checked.validation.valid
     expected = _reference(source, options)
-    assert math.isclose(result.objective, expected, rel_tol=OPTIMUM_RTOL,
-                        abs_tol=OPTIMUM_ATOL)
+    assert agree(result.objective, expected)
     # The bound is on the right side of the optimum (up to the relative gap).
-    slack = OPTIMUM_RTOL * abs(expected) + OPTIMUM_ATOL
+    margin = slack(expected)
     if options.objective.maximise:
-        assert result.bound >= expected - slack
+        assert result.bound >= expected - margin
     else:
-        assert result.bound <= expected + slack
+        assert result.bound <= expected + margin
     # CBC's log clock has a 0.01 s resolution: a tiny solve may read 0.00
     assert result.solver == name and result.build_s > 0 and result.solve_s >= 0
     assert result.slot is not None and len(result.slot) == problem_of(source).n_receivers
@@ -107,15 +105,15 @@ def test_time_limit_gives_a_proper_status(name: str) -> None:
     options = SolveOptions(time_limit_s=LIMIT_S)
     checked = solve(problem_of(LIMITED_INSTANCE), name, options)
     result = checked.result
-    assert result.status in (Status.OPTIMAL, Status.FEASIBLE, Status.TIME_LIMIT_NO_SOLUTION), \
-        result.message
-    assert result.solve_s <= LIMIT_S + LIMIT_OVERRUN_S
+    # the instance takes far longer than the limit: the solver must have been stopped by it
+    assert result.status in (Status.FEASIBLE, Status.TIME_LIMIT_NO_SOLUTION), result.message
+    assert LIMIT_S - LIMIT_EARLY_S <= result.solve_s <= LIMIT_S + LIMIT_OVERRUN_S
     if result.status is Status.TIME_LIMIT_NO_SOLUTION:
         assert result.slot is None and result.objective == math.inf
     else:
         assert checked.validation is not None and checked.validation.valid
         if math.isfinite(result.bound):
-            assert result.bound <= result.objective * (1 + OPTIMUM_RTOL) + OPTIMUM_ATOL
+            assert result.bound <= result.objective + slack(result.objective)
 
 
 def test_cbc_stopped_by_its_limit_proves_nothing() -> None:

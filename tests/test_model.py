@@ -1,6 +1,6 @@
 """The canonical MILP: its rows and columns on a hand-made instance, and its optima.
 
-The hand instance (:func:`at_a`): one tanker (period T = 2 (352 + pi R / 150) s with
+The hand instance (:func:`tests.helpers.at_a`): one tanker (period T = 2 (352 + pi R / 150) s with
 R = 150**2 / g, about 800.106 s) and three receivers parked on its point A, released at 0,
 burning 0.5 kg/s while holding, reserve 600 kg. At A the cruise costs nothing and ebar = 0,
 so receiver i can take slot A pass p (tau = pT) while ``f_i - 0.5 pT >= 600``:
@@ -15,14 +15,10 @@ B slot is allowed: 8 pairs, and the three receivers use exactly the slots 0, T, 
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import pytest
 import scipy.sparse
 
-from aar_opt.geometry import racetracks
-from aar_opt.instance import instance_from_dict
 from aar_opt.model import (
     build_model,
     chosen_pairs,
@@ -31,26 +27,7 @@ from aar_opt.model import (
 )
 from aar_opt.options import Objective, Order, Sequencing, SolveOptions
 from aar_opt.pair_objective import objective_of_pairs
-from aar_opt.slots import Problem, build_problem
-from tests.helpers import instance_dict, receiver
-
-
-def at_a(points_per_side: int = 2, classes: tuple[int | None, ...] = (None, None, None),
-         weights: tuple[float, ...] = (1.0, 1.0, 1.0)) -> Problem:
-    """The hand instance of the module docstring."""
-    data = instance_dict([receiver("R1")], horizon_passes=4)
-    data["queue"]["points_per_side"] = points_per_side
-    point_a = racetracks(instance_from_dict(data)).points_m[0, 0].tolist()
-    data["receivers"] = [
-        receiver(f"R{i + 1}", position_m=point_a, fuel_kg=fuel, loiter_burn_kg_s=0.5,
-                 range_m_per_kg=40.0, reserve_kg=600.0, priority_class=classes[i],
-                 weight=weights[i])
-        for i, fuel in enumerate((1300.0, 1500.0, 1700.0))
-    ]
-    return build_problem(instance_from_dict(data))
-
-
-PERIOD_S = 2 * (352.0 + math.pi * (150.0**2 / 9.80665) / 150.0)
+from tests.helpers import PERIOD_S, at_a
 
 
 def test_hand_instance_pairs_and_period() -> None:

@@ -13,9 +13,7 @@ from aar_opt.slots import build_problem
 from aar_opt.solvers.base import Status
 from aar_opt.solvers.random_assign import first_per_queue, latest_starts
 from aar_opt.solvers.run import solve
-from tests.helpers import instance_dict, receiver, tiny_problem
-
-OPTIMUM_RTOL = 1e-5
+from tests.helpers import AGREE_RTOL, instance_dict, receiver, tiny_problem
 
 instances = st.tuples(st.sampled_from(FAMILIES), st.integers(1, 6), st.integers(0, 10**6),
                       st.floats(0.0, 1.0))
@@ -35,7 +33,7 @@ def test_random_valid_and_never_better_than_optimum(case: tuple[str, int, int, f
     reference = solve(problem, "highs", options).result
     assert reference.status is Status.OPTIMAL
     assert not objective.better(result.objective, reference.objective * (
-        1 + OPTIMUM_RTOL if objective.maximise else 1 - OPTIMUM_RTOL))
+        1 + AGREE_RTOL if objective.maximise else 1 - AGREE_RTOL))
 
 
 def test_same_seed_same_schedule_other_seeds_differ():
@@ -45,7 +43,7 @@ def test_same_seed_same_schedule_other_seeds_differ():
     assert np.array_equal(runs[0].slot, runs[1].slot)
     assert len({tuple(r.slot.tolist()) for r in runs}) >= 2
     best = solve(problem, "highs", SolveOptions()).result
-    assert all(r.objective >= best.objective * (1 - OPTIMUM_RTOL) for r in runs)
+    assert all(r.objective >= best.objective * (1 - AGREE_RTOL) for r in runs)
 
 
 def test_draws_among_the_first_m_places_of_each_queue():
