@@ -124,7 +124,10 @@ class _Dask:
 
     def window(self) -> int:
         self._check()
-        threads = sum(self.client.nthreads().values())
+        try:
+            threads = sum(self.client.nthreads().values())
+        except OSError as error:  # the connection closed under the call
+            raise SchedulerLost(f"dask scheduler {self.address} went away") from error
         return DASK_WINDOW_PER_THREAD * max(1, threads)
 
     def submit(self, spec: RunSpec, instance: dict[str, Any]) -> Any:
