@@ -19,7 +19,7 @@ from aar_opt.model import build_model
 from aar_opt.options import Objective, Order, Sequencing, SolveOptions
 from aar_opt.solvers.base import Status
 from aar_opt.solvers.cvxpy_milp import cvxpy_problem
-from aar_opt.solvers.milp_result import highs_status, reported_bound
+from aar_opt.solvers.milp_result import cbc_infeasible_at_limit, highs_status, reported_bound
 from aar_opt.solvers.ortools_mip import model_proto
 from aar_opt.solvers.pulp_milp import pulp_problem
 from aar_opt.solvers.registry import SOLVERS, get_solver
@@ -181,3 +181,10 @@ def test_reported_bound_in_own_sense() -> None:
     assert reported_bound(fuel, -1000.0) == pytest.approx(1000.0 - fuel.offset)
     assert reported_bound(time, 50.0) == pytest.approx(50.0 + time.offset)
     assert math.isnan(reported_bound(time, math.inf))
+
+
+def test_cbc_infeasible_past_its_limit_is_no_proof() -> None:
+    assert cbc_infeasible_at_limit(Status.INFEASIBLE, 0.3, 0.52)  # cut short in preprocessing
+    assert not cbc_infeasible_at_limit(Status.INFEASIBLE, 0.3, 0.1)  # proved before the limit
+    assert not cbc_infeasible_at_limit(Status.INFEASIBLE, None, 9.0)
+    assert not cbc_infeasible_at_limit(Status.FEASIBLE, 0.3, 0.52)

@@ -27,6 +27,22 @@ def time_limit(options: SolveOptions) -> float | None:
     return options.time_limit_s if math.isfinite(options.time_limit_s) else None
 
 
+def cbc_infeasible_at_limit(status: Status, limit: float | None, solve_s: float) -> bool:
+    """Whether CBC's ``infeasible`` came once its time limit (``limit`` s) had run out.
+
+    Cut short by its limit, CBC 2.10 can report infeasible on a feasible model (through PuLP,
+    "Pre-processing says infeasible" on wave n100 k2 at 0.3 s on a loaded machine; through
+    OR-Tools, on wave n200 k4): such a verdict is no proof, the run ended by its limit.
+    """
+    return status is Status.INFEASIBLE and limit is not None and solve_s >= limit
+
+
+def unproven_message(backend: str, limit: float) -> str:
+    """The message of a run whose ``infeasible`` is not taken as a proof."""
+    return (f"{backend} reported infeasible after its {limit:g} s limit ran out; not taken "
+            "as a proof")
+
+
 _HIGHS_LIMITS = frozenset({
     "kTimeLimit", "kIterationLimit", "kSolutionLimit", "kInterrupt", "kObjectiveBound",
     "kObjectiveTarget", "kMemoryLimit",

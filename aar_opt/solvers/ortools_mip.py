@@ -22,7 +22,12 @@ from aar_opt.model import MilpModel, build_model
 from aar_opt.options import SolveOptions
 from aar_opt.slots import Problem
 from aar_opt.solvers.base import Features, SolveResult, Status, no_schedule
-from aar_opt.solvers.milp_result import milp_result, time_limit
+from aar_opt.solvers.milp_result import (
+    cbc_infeasible_at_limit,
+    milp_result,
+    time_limit,
+    unproven_message,
+)
 
 INSTALL_HINT = "pip install 'ortools>=9.10,<10'"
 
@@ -126,11 +131,10 @@ class _OrtoolsMip:
         if code == pywraplp.Solver.NOT_SOLVED and limit is not None:
             status = Status.TIME_LIMIT_NO_SOLUTION
             has_bound = self.bound_without_incumbent
-        elif (status is Status.INFEASIBLE and limit is not None and solve_s >= limit
+        elif (cbc_infeasible_at_limit(status, limit, solve_s) and limit is not None
               and not self.infeasible_at_limit_is_proof):
             status = Status.TIME_LIMIT_NO_SOLUTION
-            message = (f"{self.backend} reported infeasible after its {limit:g} s limit ran "
-                       "out; not taken as a proof")
+            message = unproven_message(self.backend, limit)
         elif status is Status.ERROR:
             message = f"{self.backend} result status {code}"
         x = None

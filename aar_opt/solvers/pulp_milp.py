@@ -33,7 +33,14 @@ from aar_opt.options import SolveOptions
 from aar_opt.slots import FloatArray, Problem
 from aar_opt.solvers.base import Features, SolveResult, Status
 from aar_opt.solvers.highs import highs_version, new_highs
-from aar_opt.solvers.milp_result import highs_status, milp_result, quiet_highs_banner, time_limit
+from aar_opt.solvers.milp_result import (
+    cbc_infeasible_at_limit,
+    highs_status,
+    milp_result,
+    quiet_highs_banner,
+    time_limit,
+    unproven_message,
+)
 
 INSTALL_HINT = "pip install 'pulp>=2.8,<3.4'"
 
@@ -174,6 +181,10 @@ class PulpCbc(_PulpFrontEnd):
             status = Status.INFEASIBLE
         else:
             status = Status.ERROR
+        limit = time_limit(options)
+        unproven = cbc_infeasible_at_limit(status, limit, solve_s)
+        if unproven:
+            status = Status.TIME_LIMIT_NO_SOLUTION
         bound_cx = _log_number(log, "Lower bound:")
         if status is Status.OPTIMAL and math.isnan(bound_cx):
             # CBC prints no bound once it has proved optimality within its ratio gap.
@@ -182,6 +193,8 @@ class PulpCbc(_PulpFrontEnd):
         message = "" if status is not Status.ERROR else (
             f"CBC: {outcome or 'no result line in its log'} (PuLP status "
             f"{pulp.LpStatus[lp.status]})")
+        if unproven and limit is not None:
+            message = unproven_message("CBC", limit)
         return milp_result(
             solver=self.name, version=self.version(), problem=problem, model=model,
             options=options, status=status, x=_values(model, variables) if status.has_schedule
