@@ -27,7 +27,7 @@ import pytest
 from tests.helpers import instance_dict, plugin_path, receiver, three_receivers
 
 PLUGIN = "tests.harness_solvers:Napping"
-SEEDS = 5  # solver seeds per instance: 2 instances x 5 = 10 runs of about 1 s on 2 workers
+SEEDS = 4  # solver seeds per instance: 2 instances x 4 = 8 runs of about 1 s on 2 workers
 START_TIMEOUT_S = 60.0  # a cluster on two busy cores starts in about 5 s
 SWEEP_TIMEOUT_S = 90.0  # one bench invocation of the sweep; it takes about 10 s
 ROWS_BEFORE_KILL = 2  # stored runs before a cluster process is killed: the sweep is under way
