@@ -12,7 +12,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import fixture_path, problem_of
 
 import aar_opt.solvers.auto as auto
 from aar_opt.bench.record import MAX_EXTRA_CHARS
@@ -21,6 +20,7 @@ from aar_opt.slots import Problem
 from aar_opt.solvers.base import BuiltInSolver, Features, SolveResult
 from aar_opt.solvers.registry import get_solver
 from aar_opt.solvers.run import solve
+from tests.helpers import fixture_path, problem_of
 
 REPO = Path(__file__).resolve().parents[1]
 REPORT = re.compile(r"results/[\w-]+/[\w-]+\.md")
