@@ -20,7 +20,7 @@ from aar_opt.slots import Problem
 from aar_opt.solvers.base import BuiltInSolver, Features, SolveResult
 from aar_opt.solvers.registry import get_solver
 from aar_opt.solvers.run import solve
-from tests.helpers import fixture_path, problem_of
+from tests.helpers import approx, fixture_path, problem_of
 
 REPO = Path(__file__).resolve().parents[1]
 REPORT = re.compile(r"results/[\w-]+/[\w-]+\.md")
@@ -142,7 +142,7 @@ def test_falls_through_when_supports_refuses_and_keeps_the_result(
     assert "refuser: refuses every problem" in result.extra["reason"]
     assert result.solver == "auto" and result.solver_version == direct.solver_version
     assert result.status is direct.status
-    assert result.objective == pytest.approx(direct.objective, rel=1e-9)
+    assert result.objective == approx(direct.objective)
     assert np.array_equal(result.slot, direct.slot)
 
 

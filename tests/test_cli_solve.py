@@ -72,14 +72,12 @@ def test_solve_without_solver_is_auto_and_says_why(
     hand_file: Path, capsys: pytest.CaptureFixture[str], argv: list[str], chosen: str,
     report: str,
 ) -> None:
-    from test_model import PERIOD_S
-
     code, summary = run_json(capsys, "solve", str(hand_file), *argv, "--json")
     assert code == 0 and summary["status"] == "optimal"
     assert summary["solver"] == "auto" and summary["chosen"] == chosen
     assert f"-> {chosen}: " in summary["reason"] and report in summary["reason"]
     if summary["options"]["objective"] == "total_time":  # slots 0, T, 2T (see test_model)
-        assert summary["objective"] == pytest.approx(3 * PERIOD_S, rel=1e-6)
+        assert summary["objective"] == approx(3 * PERIOD_S)
     assert main(["solve", str(hand_file), *argv]) == 0
     captured = capsys.readouterr()
     assert captured.err.startswith("aar-opt: auto: ") and report in captured.err
