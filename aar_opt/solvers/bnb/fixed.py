@@ -25,7 +25,7 @@ from aar_opt.options import Objective, SolveOptions
 from aar_opt.pair_index import PairTable, pair_tanker_bits
 from aar_opt.slots import TIME_TOL_S, Problem
 from aar_opt.solvers.bnb.bounds import FixedOrderDP, Lagrangian, lagrangian
-from aar_opt.solvers.bnb.incumbent import try_path
+from aar_opt.solvers.bnb.incumbent import offer
 from aar_opt.solvers.bnb.kernels import augment, or_by_group, slot_bits
 from aar_opt.solvers.bnb.occupancy import BAN_ROUNDS, Occupancy
 from aar_opt.solvers.bnb.sweep import Sweep
@@ -171,7 +171,9 @@ class FixedOrder:
         self.to_go = CostToGo.build(table, self.order,
                                     now + COST_TO_GO_SHARE * max(0.0, deadline - now))
         if self.to_go is not None:
-            try_path(self.problem, tb, self.state, self.best, self.to_go.path())
+            path = self.to_go.path()  # the optimum without capacity, optimal if it meets it
+            if path is not None:
+                offer(tb, self.state, self.best, path)
 
     def _prepare_lagrangian(self, budget_s: float) -> None:
         """Multipliers and cost-to-go of the fixed-order relaxation (see :mod:`.bounds`)."""

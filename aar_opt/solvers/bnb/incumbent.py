@@ -1,9 +1,9 @@
 """Incumbent heuristics: one pair per receiver in sequence order (a schedule in sequence
 order meets every order mode's constraint).
 
-The greedy gives each receiver its earliest pair that fits; the fixed order also tries the
-optimum without capacity (:func:`try_path`); ``classes`` and ``free`` follow an LP solution
-where one is known (:func:`take_guided`), and start from the ``fixed`` search's best
+The greedy gives each receiver its earliest pair that fits; a relaxation's optimum that meets
+every constraint is offered as it is (:func:`offer`); ``classes`` and ``free`` follow an LP
+solution where one is known (:func:`take_guided`), and start from the ``fixed`` search's best
 schedule (:func:`warm_start`).
 """
 
@@ -61,13 +61,10 @@ def greedy(problem: Problem, tables: Tables, state: Occupancy, best: Incumbent) 
     take(tables, state, problem.sequence.tolist(), best, earliest)
 
 
-def try_path(problem: Problem, tables: Tables, state: Occupancy, best: Incumbent,
-             chosen: list[int] | None) -> None:
-    """Offer the pairs ``chosen`` (one per position of the fixed order) if they all fit: the
-    optimum without capacity, optimal whenever it meets capacity."""
-    if chosen is not None:
-        take(tables, state, problem.sequence.tolist(), best,
-             lambda d, _, __: chosen[d] if state.fits(chosen[d]) else -1)
+def offer(tables: Tables, state: Occupancy, best: Incumbent, pairs: list[int]) -> None:
+    """Offer ``pairs`` (one per receiver, an order constraint already met) if all fit."""
+    take(tables, state, list(range(len(pairs))), best,
+         lambda d, _, __: pairs[d] if state.fits(pairs[d]) else -1)
 
 
 def take_guided(tables: Tables, state: Occupancy, layout: ClassLayout, best: Incumbent,

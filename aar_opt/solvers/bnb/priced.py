@@ -1,6 +1,8 @@
-"""Queue capacity in the bounds of the ``classes`` and ``free`` orders.
+"""The root step of the ``classes`` and ``free`` orders, and queue capacity in their bounds.
 
-Before the search (:class:`CapacityRoot`), with capacity on:
+Before the search (:class:`OpenRoot`): for ``classes`` and the sum objectives, the exact
+class chain without capacity (:mod:`.class_sets`) bounds the root and offers its schedule
+(optimal whenever it meets capacity). Then, with capacity on:
 
 - sum objectives: the LP relaxation of the order with capacity (:mod:`.prices`; the
   ``classes`` order's own within ``CLASSES_LP_SHARE`` of the time left, else the free
@@ -22,8 +24,8 @@ import numpy as np
 
 from aar_opt.options import Order, SolveOptions
 from aar_opt.slots import Problem
-from aar_opt.solvers.bnb.classes import ClassChain
-from aar_opt.solvers.bnb.incumbent import take_guided
+from aar_opt.solvers.bnb.class_sets import ClassSetChain
+from aar_opt.solvers.bnb.incumbent import offer, take_guided
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout, NodeBound, OpenOrder
 from aar_opt.solvers.bnb.prices import CapacityPrices, capacity_prices, capacity_threshold
@@ -65,8 +67,8 @@ def _preferred(problem: Problem, x: np.ndarray) -> list[int]:
     return by_value[first].tolist()
 
 
-class CapacityRoot:
-    """The root step of ``classes`` / ``free`` with capacity (see the module docstring)."""
+class OpenRoot:
+    """The root step of ``classes`` / ``free`` (see the module docstring)."""
 
     def __init__(self, problem: Problem, options: SolveOptions, tables: Tables,
                  state: Occupancy, best: Incumbent, layout: ClassLayout) -> None:
@@ -74,10 +76,16 @@ class CapacityRoot:
         self.tables, self.state, self.best, self.layout = tables, state, best, layout
 
     def prepare(self, brancher: OpenOrder, deadline: float) -> None:
-        """Price capacity (or bound the threshold) and hand the results to ``brancher``:
-        its root floor, its child ranking and its priced bounds."""
+        """Bound the root and offer incumbents; with capacity, price it (or bound the
+        threshold) and hand the results to ``brancher``: its root floor, its child ranking
+        and its priced bounds."""
+        chain = next((b for b in brancher.bounds if isinstance(b, ClassSetChain)), None)
+        if chain is not None:
+            brancher.floor = max(brancher.floor, self._follow(chain))
+        if not self.options.capacity or brancher.floor >= self.best.prune_level():
+            return
         if self.tables.is_max:
-            brancher.floor = self._threshold(deadline)
+            brancher.floor = max(brancher.floor, self._threshold(deadline))
             return
         prices = self._prices(deadline)
         if prices is None:
@@ -85,17 +93,27 @@ class CapacityRoot:
         take_guided(self.tables, self.state, self.layout, self.best,
                     _preferred(self.problem, prices.x), prices.pair_cost.tolist())
         self._ban(prices)
-        brancher.floor = prices.value
+        brancher.floor = max(brancher.floor, prices.value)
         brancher.rank = prices.pair_cost.tolist()
         tables = priced_tables(self.tables, prices)
         priced: list[NodeBound] = []
-        if self.options.order is Order.CLASSES:
-            priced.append(PricedBound(ClassChain(tables, self.state, self.layout), prices))
+        if chain is not None:
+            priced_chain = ClassSetChain(tables, self.state, self.layout)
+            brancher.floor = max(brancher.floor, self._follow(priced_chain) - prices.offset)
+            priced.append(PricedBound(priced_chain, prices))
         priced.append(PricedBound(RemainingMatching(self.problem, tables, self.state,
                                                     self.layout), prices))
         # the priced matching is at least the LP at the root: the plain one is left out
         brancher.bounds = [b for b in brancher.bounds if not isinstance(b, RemainingMatching)]
         brancher.bounds += priced
+
+    def _follow(self, chain: ClassSetChain) -> float:
+        """Offer the chain's least-cost schedule (it meets the classes order; optimal if it
+        meets capacity too) and return the chain's root bound."""
+        pairs = chain.schedule()
+        if pairs is not None:
+            offer(self.tables, self.state, self.best, pairs)
+        return chain.lower_bound(0, 0.0, [], INF)
 
     def _prices(self, deadline: float) -> CapacityPrices | None:
         banned = ~self.state.alive()

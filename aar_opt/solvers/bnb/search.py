@@ -27,13 +27,14 @@ from aar_opt.solvers.base import (
     no_schedule,
     relative_gap,
 )
+from aar_opt.solvers.bnb.class_sets import ClassSetChain
 from aar_opt.solvers.bnb.classes import ClassChain, VirtualSweep
 from aar_opt.solvers.bnb.dominance import FixedDominance
 from aar_opt.solvers.bnb.fixed import FixedOrder
 from aar_opt.solvers.bnb.incumbent import greedy, warm_start
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout, NodeBound, OpenOrder
-from aar_opt.solvers.bnb.priced import CapacityRoot
+from aar_opt.solvers.bnb.priced import OpenRoot
 from aar_opt.solvers.bnb.remaining import RemainingMatching
 from aar_opt.solvers.bnb.tables import Tables, build_tables
 from aar_opt.solvers.bnb.tree import Incumbent, TreeSearch
@@ -49,7 +50,8 @@ def open_order_bounds(problem: Problem, options: SolveOptions, tables: Tables,
     if options.order is Order.CLASSES:
         if options.objective in (Objective.TOTAL_TIME, Objective.MAKESPAN):
             bounds.append(VirtualSweep(problem, options, tables, state, layout))
-        bounds.append(ClassChain(tables, state, layout))
+        bounds.append(ClassChain(tables, state, layout) if tables.is_max
+                      else ClassSetChain(tables, state, layout))
     bounds.append(RemainingMatching(problem, tables, state, layout))
     return bounds
 
@@ -72,8 +74,8 @@ class Search:
             layout = ClassLayout(problem, options, self.tables)
             bounds = open_order_bounds(problem, options, self.tables, self.state, layout)
             self.open = OpenOrder(self.tables, self.state, self.best, layout, bounds)
-            self.capacity_root = CapacityRoot(problem, options, self.tables, self.state,
-                                              self.best, layout)
+            self.open_root = OpenRoot(problem, options, self.tables, self.state, self.best,
+                                      layout)
             self.tree = TreeSearch(self.tables, self.state, self.best, self.open)
 
     @property
@@ -95,8 +97,7 @@ class Search:
         (perf_counter s); returns the root bound."""
         greedy(self.problem, self.tables, self.state, self.best)
         if self.fixed is None:
-            if self.options.capacity:
-                self.capacity_root.prepare(self.open, deadline)
+            self.open_root.prepare(self.open, deadline)
             if self.open.floor < self.best.prune_level():  # not proven at the root yet
                 self.warm_nodes += warm_start(self.problem, self.options, deadline,
                                               self.best, Search)

@@ -1,0 +1,189 @@
+"""The exact class chain of ``classes`` without capacity, for the sum objectives.
+
+Classes meet only in the bucket where one ends and the next begins: every member of class
+c + 1 takes a bucket at or after the last bucket L of class c, and at L only a slot that the
+earlier classes left free. So a DP over classes whose state is (class, floor bucket f, slots
+S of f already taken) is exact: class c, on pairs at buckets >= f and off S at f, ends at a
+bucket L using exactly the slots U of L (a min-cost assignment with U's columns forced), and
+leaves (c + 1, L, U, plus S when L = f). Ends after the last bucket of the class's
+unconstrained least-cost assignment are dominated (no cheaper, and later classes get fewer
+slots), so L runs from the least reachable last bucket up to it.
+
+With priced pair costs (:mod:`.priced`) the same DP is a Lagrangian bound of the classes
+order with capacity, stronger than the LP since its subproblem keeps integrality; and its
+argmin (:meth:`ClassSetChain.schedule`) is a schedule in the classes order, optimal whenever
+it meets capacity.
+"""
+
+from __future__ import annotations
+
+from bisect import bisect_left
+from itertools import combinations
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+from aar_opt.solvers.bnb.kernels import FORBIDDEN
+from aar_opt.solvers.bnb.occupancy import Occupancy
+from aar_opt.solvers.bnb.open_order import ClassLayout
+from aar_opt.solvers.bnb.tables import INF, Tables
+
+Key = tuple[int, int, frozenset[int]]
+Move = tuple[float, int, frozenset[int], tuple[int, ...]]  # cost, end, slots at end, pairs
+
+
+class ClassSetChain:
+    """A :class:`~aar_opt.solvers.bnb.open_order.NodeBound`: the current class's remaining
+    members on pairs that fit, then the exact chain of the later classes."""
+
+    def __init__(self, tables: Tables, state: Occupancy, layout: ClassLayout) -> None:
+        self.tables, self.state, self.layout = tables, state, layout
+        self.memo: dict[Key, float] = {}
+        self.best_move: dict[Key, Move] = {}
+
+    def lower_bound(self, depth: int, cost: float, path: list[int], level: float) -> float:
+        """``cost`` plus the chain bound of positions ``depth``.."""
+        value, _ = self._from_node(depth, path)
+        return cost + value
+
+    def schedule(self) -> list[int] | None:
+        """The pairs of the root's least-cost chain (one per receiver), None without one."""
+        value, move = self._from_node(0, [])
+        if move is None or value == INF:
+            return None
+        pairs = list(move[3])
+        key = self._next_key(0, move)
+        while key[0] < len(self.layout.members):
+            move = self.best_move[key]
+            pairs += move[3]
+            key = self._next_key(key[0], move, key)
+        return pairs
+
+    def _next_key(self, c: int, move: Move, key: Key | None = None) -> Key:
+        """State after class c takes ``move`` (from ``key``, or from the root's state)."""
+        _, end, slots, _ = move
+        if key is not None and key[1] == end:
+            slots = slots | key[2]
+        return c + 1, end, slots
+
+    def _from_node(self, depth: int, path: list[int]) -> tuple[float, Move | None]:
+        tb, layout = self.tables, self.layout
+        below, above, rest = layout.current(depth, path)
+        later = layout.class_of[layout.order[depth]] + 1
+        best, chosen = INF, None
+        for move in self._ends(rest, below, frozenset(), True):
+            term, last, slots, _ = move
+            floor = max(above, last)
+            first = tb.bucket_first_slot[floor]
+            taken = frozenset(s for s in range(first, first + tb.bucket_slots[floor])
+                              if self.state.used[s])
+            if last == floor:
+                taken |= slots
+            value = term + self._chain(later, floor, taken)
+            if value < best:
+                best, chosen = value, move
+        return best, chosen
+
+    def _ends(self, receivers: list[int], floor: int, taken: frozenset[int],
+              fixed_state: bool) -> list[Move]:
+        """Every non-dominated end (cost, L, slots used at L, pairs) of ``receivers`` on pairs
+        at buckets >= ``floor`` off the ``taken`` slots there; ``fixed_state``: only pairs
+        that fit the fixed occupancy (else those not banned)."""
+        tb, state = self.tables, self.state
+        rows: list[list[int]] = []
+        for i in receivers:
+            hi = tb.start[i + 1]
+            picked = [e for e in range(bisect_left(tb.bucket, floor, tb.start[i], hi), hi)
+                      if (state.fits(e) if fixed_state else not state.banned[e])
+                      and not (tb.bucket[e] == floor and tb.slot[e] in taken)]
+            if not picked:
+                return []
+            rows.append(picked)
+        total, pairs = _assign(tb, rows, INF, frozenset())
+        if total == INF:
+            return []
+        latest = max(tb.bucket[e] for e in pairs)
+        earliest = max(min(tb.bucket[e] for e in row) for row in rows)
+        moves: list[Move] = []
+        for end in sorted({tb.bucket[e] for row in rows for e in row
+                           if earliest <= tb.bucket[e] <= latest}):
+            at_end = sorted({tb.slot[e] for row in rows for e in row if tb.bucket[e] == end})
+            for size in range(1, min(len(at_end), len(rows)) + 1):
+                for used in combinations(at_end, size):
+                    slots = frozenset(used)
+                    cost, chosen = _assign(tb, rows, end, slots)
+                    if cost < INF:
+                        moves.append((cost, end, slots, tuple(chosen)))
+        return moves
+
+    def _chain(self, c0: int, f0: int, taken0: frozenset[int]) -> float:
+        """Least cost of classes c0.. from floor bucket f0 with ``taken0`` slots of f0 held by
+        earlier classes (memoised; an explicit stack, as deep as the classes)."""
+        memo, n_classes = self.memo, len(self.layout.members)
+        pending: dict[Key, list[Move]] = {}
+        stack: list[Key] = [(c0, f0, taken0)]
+        while stack:
+            key = stack[-1]
+            if key in memo:
+                stack.pop()
+                continue
+            c, f, taken = key
+            if c == n_classes:
+                memo[key] = 0.0
+                stack.pop()
+                continue
+            moves = pending.get(key)
+            if moves is None:
+                moves = pending[key] = self._ends(self.layout.members[c], f, taken, False)
+            nexts = [self._next_key(c, move, key) for move in moves]
+            waiting = [k for k in nexts if k not in memo]
+            if waiting:
+                stack.extend(waiting)
+                continue
+            best, chosen = INF, None
+            for move, k in zip(moves, nexts, strict=True):
+                value = move[0] + memo[k]
+                if value < best:
+                    best, chosen = value, move
+            memo[key] = best
+            if chosen is not None:
+                self.best_move[key] = chosen
+            del pending[key]
+            stack.pop()
+        return memo[(c0, f0, taken0)]
+
+
+def _assign(tables: Tables, rows: list[list[int]], end: float,
+            used: frozenset[int]) -> tuple[float, list[int]]:
+    """Least total cost of one pair per row on distinct slots, with every pair at a bucket
+    <= ``end`` and, at ``end``, exactly the slots ``used`` (each taken once); the cost and the
+    pairs (inf and [] when there is none)."""
+    tb = tables
+    columns: dict[int, int] = {}
+    cells: list[tuple[int, int, float, int]] = []
+    for r, row in enumerate(rows):
+        for e in row:
+            b = tb.bucket[e]
+            if b > end or (b == end and tb.slot[e] not in used):
+                continue
+            j = columns.setdefault(tb.slot[e], len(columns))
+            cells.append((r, j, tb.cost[e], e))
+    if len(columns) < len(rows):
+        return INF, []
+    matrix = np.full((len(rows), len(columns)), FORBIDDEN)
+    pair = np.full((len(rows), len(columns)), -1, dtype=np.int64)
+    for r, j, v, e in cells:
+        if v < matrix[r, j]:
+            matrix[r, j], pair[r, j] = v, e
+    forced = [columns[s] for s in used if s in columns]
+    if len(forced) < len(used):
+        return INF, []
+    finite = matrix[matrix < FORBIDDEN]
+    bonus = np.zeros(len(columns))
+    # a forced column is worth more than any difference of real costs: all of them are taken
+    # whenever they can be
+    bonus[forced] = -(2.0 * len(rows) * float(np.abs(finite).max(initial=0.0)) + 1.0)
+    r, j = linear_sum_assignment(matrix + bonus)
+    if np.any(matrix[r, j] >= FORBIDDEN) or not set(forced) <= set(j.tolist()):
+        return INF, []
+    return float(matrix[r, j].sum()), pair[r, j].tolist()
