@@ -17,6 +17,7 @@ it meets capacity.
 
 from __future__ import annotations
 
+import time
 from bisect import bisect_left
 from itertools import combinations
 
@@ -28,7 +29,14 @@ from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout
 from aar_opt.solvers.bnb.tables import INF, Tables
 
+CLOCK_EVERY = 16  # chain states between clock reads (a state costs a few assignments)
+
 Key = tuple[int, int, frozenset[int]]
+
+
+class _OutOfTime(Exception):
+    """The chain passed its deadline."""
+
 Move = tuple[float, int, frozenset[int], tuple[int, ...]]  # cost, end, slots at end, pairs
 
 
@@ -40,15 +48,23 @@ class ClassSetChain:
         self.tables, self.state, self.layout = tables, state, layout
         self.memo: dict[Key, float] = {}
         self.best_move: dict[Key, Move] = {}
+        self.deadline = INF  # perf_counter s: past it the chain gives no bound (-inf)
 
     def lower_bound(self, depth: int, cost: float, path: list[int], level: float) -> float:
-        """``cost`` plus the chain bound of positions ``depth``.."""
-        value, _ = self._from_node(depth, path)
+        """``cost`` plus the chain bound of positions ``depth``.. (-inf past the deadline)."""
+        try:
+            value, _ = self._from_node(depth, path)
+        except _OutOfTime:
+            return -INF
         return cost + value
 
     def schedule(self) -> list[int] | None:
-        """The pairs of the root's least-cost chain (one per receiver), None without one."""
-        value, move = self._from_node(0, [])
+        """The pairs of the root's least-cost chain (one per receiver); None without one or
+        past the deadline."""
+        try:
+            value, move = self._from_node(0, [])
+        except _OutOfTime:
+            return None
         if move is None or value == INF:
             return None
         pairs = list(move[3])
@@ -122,7 +138,11 @@ class ClassSetChain:
         memo, n_classes = self.memo, len(self.layout.members)
         pending: dict[Key, list[Move]] = {}
         stack: list[Key] = [(c0, f0, taken0)]
+        steps = 0
         while stack:
+            steps += 1
+            if steps % CLOCK_EVERY == 0 and time.perf_counter() > self.deadline:
+                raise _OutOfTime
             key = stack[-1]
             if key in memo:
                 stack.pop()

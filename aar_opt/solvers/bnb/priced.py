@@ -18,6 +18,7 @@ class chain without capacity (:mod:`.class_sets`) bounds the root and offers its
 from __future__ import annotations
 
 import dataclasses
+import math
 import time
 
 import numpy as np
@@ -25,27 +26,32 @@ import numpy as np
 from aar_opt.options import Order, SolveOptions
 from aar_opt.slots import Problem
 from aar_opt.solvers.bnb.class_sets import ClassSetChain
+from aar_opt.solvers.bnb.classes import ClassChain
 from aar_opt.solvers.bnb.incumbent import offer, take_guided
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout, NodeBound, OpenOrder
 from aar_opt.solvers.bnb.prices import CapacityPrices, capacity_prices, capacity_threshold
 from aar_opt.solvers.bnb.remaining import RemainingMatching
-from aar_opt.solvers.bnb.tables import INF, Tables
+from aar_opt.solvers.bnb.tables import INF, FloatArray, Tables
 from aar_opt.solvers.bnb.tree import Incumbent
 
 CLASSES_LP_SHARE = 0.3  # of the time left, for the classes LP: past it, the free LP's prices
 FREE_LP_SHARE = 0.5  # of the time left, for the free LP: the search needs the rest
 THRESHOLD_SHARE = 0.5  # of the time left, for the bisection of the bottleneck threshold
+CHAIN_SHARE = 0.25  # of the time left, for the exact class chain at the root
+ASCENT_SHARE = 0.25  # of the time left, for the subgradient ascent of the class chain
+ASCENT_ROUNDS = 60  # most ascent steps: the bound rarely moves after a few dozen
+ASCENT_STALL = 3  # steps without a better bound before the step length is halved
 
 
 class PricedBound:
     """A :class:`~aar_opt.solvers.bnb.open_order.NodeBound` on priced pair costs: ``inner``
-    built on tables whose costs are ``prices.pair_cost``, less the prices' offset."""
+    built on tables whose costs are ``pair_cost``, less ``offset`` (``m * sum(lam)``)."""
 
-    def __init__(self, inner: NodeBound, prices: CapacityPrices) -> None:
+    def __init__(self, inner: NodeBound, pair_cost: FloatArray, offset: float) -> None:
         self.inner = inner
-        self.pair_cost: list[float] = prices.pair_cost.tolist()
-        self.offset = prices.offset
+        self.pair_cost: list[float] = pair_cost.tolist()
+        self.offset = offset
 
     def lower_bound(self, depth: int, cost: float, path: list[int], level: float) -> float:
         """The inner bound of ``path`` at its priced cost, less the offset."""
@@ -53,10 +59,9 @@ class PricedBound:
         return self.inner.lower_bound(depth, priced, path, level + self.offset) - self.offset
 
 
-def priced_tables(tables: Tables, prices: CapacityPrices) -> Tables:
-    """``tables`` with the priced pair costs."""
-    return dataclasses.replace(tables, cost=prices.pair_cost.tolist(),
-                               cost_array=prices.pair_cost)
+def priced_tables(tables: Tables, pair_cost: FloatArray) -> Tables:
+    """``tables`` with the pair costs ``pair_cost``."""
+    return dataclasses.replace(tables, cost=pair_cost.tolist(), cost_array=pair_cost)
 
 
 def _preferred(problem: Problem, x: np.ndarray) -> list[int]:
@@ -81,7 +86,14 @@ class OpenRoot:
         and its priced bounds."""
         chain = next((b for b in brancher.bounds if isinstance(b, ClassSetChain)), None)
         if chain is not None:
-            brancher.floor = max(brancher.floor, self._follow(chain))
+            chain.deadline = time.perf_counter() + CHAIN_SHARE * _left(deadline)
+            value, pairs = self._follow(chain)
+            chain.deadline = deadline
+            if pairs is None:  # too slow here: the chain of slot counts instead
+                brancher.bounds[brancher.bounds.index(chain)] = ClassChain(
+                    self.tables, self.state, self.layout)
+                chain = None
+            brancher.floor = max(brancher.floor, value)
         if not self.options.capacity or brancher.floor >= self.best.prune_level():
             return
         if self.tables.is_max:
@@ -95,25 +107,63 @@ class OpenRoot:
         self._ban(prices)
         brancher.floor = max(brancher.floor, prices.value)
         brancher.rank = prices.pair_cost.tolist()
-        tables = priced_tables(self.tables, prices)
         priced: list[NodeBound] = []
-        if chain is not None:
-            priced_chain = ClassSetChain(tables, self.state, self.layout)
-            brancher.floor = max(brancher.floor, self._follow(priced_chain) - prices.offset)
-            priced.append(PricedBound(priced_chain, prices))
+        ascent = self._ascend(prices, deadline) if chain is not None else None
+        if ascent is not None:
+            brancher.floor = max(brancher.floor, ascent[0])
+            priced.append(ascent[1])
+        tables = priced_tables(self.tables, prices.pair_cost)
         priced.append(PricedBound(RemainingMatching(self.problem, tables, self.state,
-                                                    self.layout), prices))
+                                                    self.layout), prices.pair_cost,
+                                  prices.offset))
         # the priced matching is at least the LP at the root: the plain one is left out
         brancher.bounds = [b for b in brancher.bounds if not isinstance(b, RemainingMatching)]
         brancher.bounds += priced
 
-    def _follow(self, chain: ClassSetChain) -> float:
+    def _follow(self, chain: ClassSetChain) -> tuple[float, list[int] | None]:
         """Offer the chain's least-cost schedule (it meets the classes order; optimal if it
-        meets capacity too) and return the chain's root bound."""
+        meets capacity too); the chain's root bound and that schedule."""
         pairs = chain.schedule()
         if pairs is not None:
             offer(self.tables, self.state, self.best, pairs)
-        return chain.lower_bound(0, 0.0, [], INF)
+        return chain.lower_bound(0, 0.0, [], INF), pairs
+
+    def _ascend(self, prices: CapacityPrices, deadline: float
+                ) -> tuple[float, PricedBound] | None:
+        """Subgradient ascent on the capacity multipliers of the priced class chain, from the
+        LP's, within ``ASCENT_SHARE`` of the time left: its best root bound and that chain
+        as a node bound (None when not even the first chain is done in time). Each chain's
+        schedule is offered as an incumbent."""
+        stop = time.perf_counter() + ASCENT_SHARE * _left(deadline)
+        lam, theta, stall = prices.lam, 1.0, 0
+        best: tuple[float, PricedBound] | None = None
+        for _ in range(ASCENT_ROUNDS):
+            pair_cost, offset = prices.priced(lam)
+            chain = ClassSetChain(priced_tables(self.tables, pair_cost), self.state,
+                                  self.layout)
+            chain.deadline = stop
+            value, pairs = self._follow(chain)
+            chain.deadline = deadline
+            value -= offset
+            if pairs is None:
+                break
+            if best is None or value > best[0]:
+                best, stall = (value, PricedBound(chain, pair_cost, offset)), 0
+            else:
+                stall += 1
+                if stall == ASCENT_STALL:
+                    theta, stall = theta / 2, 0
+            if best[0] >= self.best.prune_level() or time.perf_counter() > stop:
+                break
+            x = np.zeros(prices.rows.shape[1])
+            x[pairs] = 1.0
+            slack = prices.rows @ x - prices.capacity  # > 0 where the chain overfills a pass
+            slack[(lam <= 0) & (slack < 0)] = 0.0
+            norm = float(slack @ slack)
+            if norm == 0 or not math.isfinite(self.best.value):
+                break
+            lam = np.maximum(0.0, lam + theta * (self.best.value - value) / norm * slack)
+        return best
 
     def _prices(self, deadline: float) -> CapacityPrices | None:
         banned = ~self.state.alive()

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+import scipy.sparse
 from numpy.typing import NDArray
 
 from aar_opt.model import MilpModel, build_model
@@ -36,7 +37,8 @@ class CapacityPrices:
     """An LP relaxation's verdict on the pairs (costs minimised, in the search's units).
 
     ``pair_cost``: ``cost + A_cap.T @ lam``; ``offset``: ``m * sum(lam)``; ``value``: the LP
-    optimum; ``x``: its solution on the pairs; ``reduced``: each pair's reduced cost (>= 0).
+    optimum; ``x``: its solution on the pairs; ``reduced``: each pair's reduced cost (>= 0);
+    ``rows``: ``A_cap`` on the pair columns; ``lam``: the multipliers; ``capacity``: ``m``.
     """
 
     pair_cost: FloatArray
@@ -44,6 +46,14 @@ class CapacityPrices:
     value: float
     x: FloatArray
     reduced: FloatArray
+    rows: scipy.sparse.csr_array
+    lam: FloatArray
+    capacity: int
+
+    def priced(self, lam: FloatArray) -> tuple[FloatArray, float]:
+        """Pair costs and offset under other multipliers ``lam`` (one per capacity row)."""
+        base = self.pair_cost - self.rows.T @ self.lam
+        return base + self.rows.T @ lam, float(self.capacity * lam.sum())
 
 
 @dataclass(frozen=True, slots=True)
@@ -98,17 +108,17 @@ def capacity_prices(problem: Problem, cost: FloatArray, banned: BoolArray, order
         return None
     solution = h.getSolution()
     row_dual = np.asarray(solution.row_dual, dtype=np.float64)
-    lam = np.zeros(model.n_rows)
-    for name, start, stop in model.blocks:
-        if name == "capacity":  # a <= row of a minimisation: HiGHS's dual is <= 0
-            lam[start:stop] = np.maximum(0.0, -row_dual[start:stop])
+    start, stop = next((a, b) for name, a, b in model.blocks if name == "capacity")
+    lam = np.maximum(0.0, -row_dual[start:stop])  # a <= row of a minimisation: dual <= 0
     n = len(cost)
+    rows = scipy.sparse.csr_array(model.A[start:stop, :n])
+    m = problem.instance.queue_points_per_side
     return CapacityPrices(
-        pair_cost=cost + (model.A.T @ lam)[:n],
-        offset=float(problem.instance.queue_points_per_side * lam.sum()),
+        pair_cost=cost + rows.T @ lam, offset=float(m * lam.sum()),
         value=float(h.getInfo().objective_function_value),
         x=np.asarray(solution.col_value, dtype=np.float64)[:n],
-        reduced=np.maximum(0.0, np.asarray(solution.col_dual, dtype=np.float64)[:n]))
+        reduced=np.maximum(0.0, np.asarray(solution.col_dual, dtype=np.float64)[:n]),
+        rows=rows, lam=lam, capacity=m)
 
 
 def capacity_threshold(problem: Problem, cost: FloatArray, banned: BoolArray, lowest: float,

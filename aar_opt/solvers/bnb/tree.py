@@ -19,6 +19,7 @@ from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.tables import INF, Tables
 
 CLOCK_EVERY = 64  # loop steps between clock reads: a read per step costs more than a step
+SLOW_STRIDE_S = 0.05  # a stride of steps slower than this reads the clock at every step
 GAP_SCALE_FLOOR = 1e-9  # the gap of an incumbent near zero is measured against this
 PRUNE_RTOL = 1e-12  # relative slack: bounds equal to the incumbent up to rounding are pruned
 
@@ -110,13 +111,18 @@ class TreeSearch:
         root_bound = min(stack[0][0][0] if stack[0] else INF, best.gap_floor, best.value)
         root_bound = max(root_bound, min(self.brancher.root_bound, best.value))
         self.nodes += 1
-        steps = 0
+        steps, every, read = 0, CLOCK_EVERY, time.perf_counter()
         self._stack, self._pointer = stack, pointer
         while stack:
             steps += 1
-            if steps % CLOCK_EVERY == 0 and time.perf_counter() > deadline:
-                self.timed_out = True
-                return root_bound
+            if steps % every == 0:
+                now = time.perf_counter()
+                if now > deadline:
+                    self.timed_out = True
+                    return root_bound
+                if now - read > SLOW_STRIDE_S:
+                    every = 1  # slow nodes: a read per step costs nothing next to them
+                read = now
             level = best.prune_level()
             top, k = stack[-1], pointer[-1]
             if k == len(top) or top[k][0] >= level:
