@@ -1,4 +1,5 @@
-"""The choices every solver takes: objective, order mode, capacity, sequencing form, limits."""
+"""The choices every solver takes: objective, order mode, capacity and the forms of their rows,
+limits."""
 
 from __future__ import annotations
 
@@ -49,6 +50,14 @@ class Sequencing(enum.StrEnum):
     DISAGGREGATED = "disaggregated"
 
 
+class CapacityForm(enum.StrEnum):
+    """Linear form of C4 in the MILP: one row per pass over every pair holding at it, or a
+    running occupancy count per queue (two nonzeros per holding pair)."""
+
+    INTERVAL = "interval"
+    CUMULATIVE = "cumulative"
+
+
 @dataclass(frozen=True, slots=True)
 class SolveOptions:
     """Options shared by every solver.
@@ -61,6 +70,7 @@ class SolveOptions:
     order: Order = Order.FIXED
     capacity: bool = True
     sequencing: Sequencing = Sequencing.DISAGGREGATED
+    capacity_form: CapacityForm = CapacityForm.INTERVAL
     time_limit_s: float = math.inf
     threads: int = 1
     seed: int = 0
@@ -70,6 +80,7 @@ class SolveOptions:
         object.__setattr__(self, "objective", Objective(self.objective))
         object.__setattr__(self, "order", Order(self.order))
         object.__setattr__(self, "sequencing", Sequencing(self.sequencing))
+        object.__setattr__(self, "capacity_form", CapacityForm(self.capacity_form))
         if not self.time_limit_s > 0:
             raise ValueError(f"time_limit_s {self.time_limit_s!r} must be > 0")
         if self.threads < 1:
@@ -81,7 +92,7 @@ class SolveOptions:
         """Plain JSON-ready dict (enums as strings; an infinite time limit as null)."""
         data = asdict(self)
         data.update(objective=str(self.objective), order=str(self.order),
-                    sequencing=str(self.sequencing))
+                    sequencing=str(self.sequencing), capacity_form=str(self.capacity_form))
         if math.isinf(self.time_limit_s):
             data["time_limit_s"] = None
         return data

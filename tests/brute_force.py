@@ -97,7 +97,9 @@ class BruteForce:
             rows = extended[distinct]
         return rows
 
-    def _feasible(self, rows: IntArray, order: Order, capacity: bool) -> NDArray[np.bool_]:
+    def feasible(self, rows: IntArray, order: Order, capacity: bool) -> NDArray[np.bool_]:
+        """Which assignment rows (slot index per receiver) meet C3 of ``order`` and, when
+        ``capacity``, C4."""
         n = rows.shape[1]
         receivers = np.arange(n)
         tau = self.slot_time[rows]
@@ -145,7 +147,7 @@ class BruteForce:
         best: dict[Objective, float | None] = dict.fromkeys(Objective)
         for lo in range(0, len(self.rows), CHUNK):
             rows = self.rows[lo:lo + CHUNK]
-            rows = rows[self._feasible(rows, Order(order), capacity)]
+            rows = rows[self.feasible(rows, Order(order), capacity)]
             if len(rows) == 0:
                 continue
             for objective, values in self.objectives(rows).items():

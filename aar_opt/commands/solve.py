@@ -18,7 +18,14 @@ from pathlib import Path
 from typing import Any
 
 from aar_opt.instance import load_instance
-from aar_opt.options import DEFAULT_GAP, Objective, Order, Sequencing, SolveOptions
+from aar_opt.options import (
+    DEFAULT_GAP,
+    CapacityForm,
+    Objective,
+    Order,
+    Sequencing,
+    SolveOptions,
+)
 from aar_opt.schedule import schedule_to_dict
 from aar_opt.slots import build_problem
 from aar_opt.solvers.base import Status
@@ -35,6 +42,9 @@ def add_model_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--sequencing", choices=[s.value for s in Sequencing],
                         default=Sequencing.DISAGGREGATED.value,
                         help="linear form of the sequencing constraints in the MILP")
+    parser.add_argument("--capacity-form", choices=[c.value for c in CapacityForm],
+                        default=SolveOptions().capacity_form.value,
+                        help="linear form of the queue capacity constraints in the MILP")
     parser.add_argument("--time-limit", type=float, default=None, metavar="S",
                         help="wall seconds for the solve (default: none)")
     parser.add_argument("--threads", type=int, default=1, metavar="N")
@@ -48,6 +58,7 @@ def options_from_args(args: argparse.Namespace) -> SolveOptions:
     return SolveOptions(
         objective=Objective(args.objective), order=Order(args.order),
         capacity=not args.no_capacity, sequencing=Sequencing(args.sequencing),
+        capacity_form=CapacityForm(args.capacity_form),
         time_limit_s=math.inf if args.time_limit is None else args.time_limit,
         threads=args.threads, seed=args.seed, gap=args.gap,
     )
@@ -125,7 +136,7 @@ def run(args: argparse.Namespace) -> int:
         if summary["reason"]:
             print(f"aar-opt: {summary['solver']}: {summary['reason']}", file=sys.stderr)
         _print_human(summary, options)
-    found = result.status.has_schedule or result.status is Status.INFEASIBLE
+    found = result.status.has_schedule or result.status in (Status.INFEASIBLE, Status.BOUND)
     return 0 if found else 1
 
 

@@ -1,7 +1,8 @@
 """The canonical sparse MILP of SPEC §5 and its assembly from the constraint families.
 
 Columns: the pair binaries first (column p is pair p of ``problem.pairs``), then the
-sequencing auxiliaries (class boundaries), then the objective auxiliary (z), if any.
+sequencing auxiliaries (class boundaries), then the capacity auxiliaries (queue occupancy, in
+the cumulative form), then the objective auxiliary (z), if any.
 Rows: C1, C2, C3, C4, then the objective rows, each family a contiguous range listed in
 :attr:`MilpModel.blocks`.
 """
@@ -16,7 +17,15 @@ import scipy.sparse
 from numpy.typing import NDArray
 
 from aar_opt.model.assignment import each_receiver_once, pair_columns, slot_at_most_once
-from aar_opt.model.blocks import ColumnBlock, FloatArray, IntArray, Names, RowBlock
+from aar_opt.model.blocks import (
+    ColumnBlock,
+    FloatArray,
+    IntArray,
+    Names,
+    RowBlock,
+    empty_columns,
+    empty_rows,
+)
 from aar_opt.model.capacity import capacity_rows
 from aar_opt.model.objective import objective_parts
 from aar_opt.model.sequencing import sequencing_rows
@@ -77,11 +86,14 @@ class MilpModel:
         return self._names["cols"]
 
     def summary(self) -> dict[str, Any]:
-        """Sizes: rows, columns, binaries, nonzeros, and rows per family."""
+        """Sizes: rows, columns, binaries, nonzeros, and rows and nonzeros per family."""
+        indptr = self.A.indptr
         return {
             "rows": self.n_rows, "cols": self.n_cols, "binaries": int(self.integer.sum()),
             "nonzeros": int(self.A.nnz),
             "rows_by_family": {name: stop - start for name, start, stop in self.blocks},
+            "nonzeros_by_family": {name: int(indptr[stop] - indptr[start])
+                                   for name, start, stop in self.blocks},
         }
 
 
@@ -92,21 +104,24 @@ def _unique(names: list[str]) -> tuple[str, ...]:
 
 
 def build_model(problem: Problem, options: SolveOptions) -> MilpModel:
-    """The canonical MILP of ``problem`` for the order mode, capacity, sequencing form and
-    objective of ``options``."""
+    """The canonical MILP of ``problem`` for the order mode, capacity (and its form),
+    sequencing form and objective of ``options``."""
     e = len(problem.pairs)
     x = pair_columns(problem)
     sequence, seq_columns = sequencing_rows(problem, options.order, options.sequencing, e)
-    objective = objective_parts(problem, options.objective, e + len(seq_columns))
+    capacity, cap_columns = (capacity_rows(problem, options.capacity_form, e + len(seq_columns))
+                             if options.capacity else (empty_rows(), empty_columns()))
+    objective = objective_parts(problem, options.objective,
+                                e + len(seq_columns) + len(cap_columns))
     families: list[tuple[str, RowBlock]] = [
         ("once", each_receiver_once(problem)),
         ("slot", slot_at_most_once(problem)),
         ("sequence", sequence),
     ]
     if options.capacity:
-        families.append(("capacity", capacity_rows(problem)))
+        families.append(("capacity", capacity))
     families.append(("objective", objective.rows))
-    columns: list[ColumnBlock] = [x, seq_columns, objective.columns]
+    columns: list[ColumnBlock] = [x, seq_columns, cap_columns, objective.columns]
 
     offsets = np.cumsum([0] + [len(block) for _, block in families])
     n_rows, n_cols = int(offsets[-1]), sum(len(block) for block in columns)
@@ -114,7 +129,7 @@ def build_model(problem: Problem, options: SolveOptions) -> MilpModel:
     col = np.concatenate([block.col for _, block in families])
     val = np.concatenate([block.val for _, block in families])
     matrix = scipy.sparse.csr_array((val, (row, col)), shape=(n_rows, n_cols))
-    cost = np.concatenate((objective.pair_cost, np.zeros(len(seq_columns)),
+    cost = np.concatenate((objective.pair_cost, np.zeros(len(seq_columns) + len(cap_columns)),
                            objective.column_cost))
     model = MilpModel(
         c=cost, offset=objective.offset, sense=objective.sense, A=matrix,
