@@ -26,8 +26,16 @@ from aar_opt.bench.sweep import (
 )
 from aar_opt.cli import main
 from aar_opt.instance import instance_from_dict
-from aar_opt.options import Objective, SolveOptions
-from tests.helpers import agree, instance_dict, plugin_path, receiver, slack, three_receivers
+from aar_opt.options import CapacityForm, Objective, SolveOptions
+from tests.helpers import (
+    REPO,
+    agree,
+    instance_dict,
+    plugin_path,
+    receiver,
+    slack,
+    three_receivers,
+)
 
 PLUGIN = "tests.harness_solvers:"
 
@@ -349,3 +357,48 @@ def test_sweep_on_the_command_line_and_overrides(
     assert {r["solver"] for r in _rows(Path(store)).values()} == {f"{PLUGIN}Earliest"}
     assert main(["bench", "--store", store, "--solvers", "highs", "--quiet"]) == 2
     assert "give a sweep file" in capsys.readouterr().err
+
+
+def test_default_run_ids_are_those_of_stores_made_before_the_capacity_form() -> None:
+    # the ids the run-id function gave before SolveOptions had a capacity form
+    sha = "0" * 64
+    assert run_id(sha, "highs", SolveOptions()) == "3010e1e1fcf221b18fef6100"
+    assert run_id(sha, "cpsat", SolveOptions(order="free", time_limit_s=20)) == \
+        "c884f2b1233261d518160783"
+    cumulative = SolveOptions(capacity_form=CapacityForm.CUMULATIVE)
+    assert run_id(sha, "highs", cumulative) != run_id(sha, "highs", SolveOptions())
+
+
+def test_reference_store_resumes_with_nothing_to_redo(tmp_path: Path) -> None:
+    # the published reference store (made before the capacity form) holds every run its
+    # sweep plans today: running its command again would redo none
+    copy = tmp_path / "runs.sqlite"
+    copy.write_bytes((REPO / "results/reference/runs.sqlite").read_bytes())
+    plan = plan_sweep(load_sweep(REPO / "benchmarks/reference.toml"))
+    with Store(copy) as store:
+        done = store.done_ids()
+        forms = {r.capacity_form for r in store.records()}
+    assert {spec.run_id for spec in plan.runs} <= done
+    assert forms == {"interval"}
+
+
+def test_forms_a_solver_ignores_are_planned_once(tmp_path: Path, instances: Path) -> None:
+    sweep = sweep_from_dict({
+        "instances": [f"{instances}/a.json"], "solvers": ["highs", "cpsat", "highs-lp"],
+        "orders": ["fixed", "free"], "capacity": [True, False],
+        "sequencing": ["aggregated", "disaggregated"],
+        "capacity_form": ["interval", "cumulative"], "time_limit_s": 5,
+    })
+    plan = plan_sweep(sweep)
+    by_solver: dict[str, list[SolveOptions]] = {}
+    for spec in plan.runs:
+        by_solver.setdefault(spec.solver, []).append(spec.options)
+    # MILP: fixed with capacity 2 x 2 forms, fixed without 2 sequencing forms, free with
+    # capacity 2 capacity forms, free without 1; CP-SAT reads neither form: 4 runs
+    assert len(by_solver["highs"]) == len(by_solver["highs-lp"]) == 4 + 2 + 2 + 1
+    assert len(by_solver["cpsat"]) == 4
+    assert {(o.sequencing, o.capacity_form) for o in by_solver["cpsat"]} == {
+        (SolveOptions().sequencing, SolveOptions().capacity_form)}
+    assert {s.relaxation for s in plan.runs if s.solver == "highs-lp"} == {True}
+    assert not any(s.relaxation for s in plan.runs if s.solver != "highs-lp")
+    assert plan.inapplicable == 0

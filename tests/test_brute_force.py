@@ -116,7 +116,7 @@ def test_brute_force_optimum_is_valid_for_the_validator() -> None:
     brute = BruteForce(problem_of(str(fixture_path("two_tankers"))))
     problem = brute.problem
     for order in Order:
-        rows = brute.rows[brute._feasible(brute.rows, order, True)]
+        rows = brute.rows[brute.feasible(brute.rows, order, True)]
         assert len(rows) > 0
         values = brute.objectives(rows)[Objective.TOTAL_TIME]
         row = rows[int(np.argmin(values))]

@@ -13,15 +13,12 @@
 from __future__ import annotations
 
 import json
-import math
 from pathlib import Path
 
 import numpy as np
 import pytest
 import scipy.sparse
 import scipy.sparse.linalg
-from brute_force import BruteForce
-from conftest import GENERATED_PREFIX, brute_force_of, fixture_path, problem_of
 
 from aar_opt.cli import main
 from aar_opt.model import MilpModel, build_model
@@ -30,8 +27,17 @@ from aar_opt.slots import Problem
 from aar_opt.solvers.base import Status
 from aar_opt.solvers.highs import solve_lp_relaxation
 from aar_opt.solvers.run import solve
+from tests.brute_force import BruteForce
+from tests.helpers import (
+    GENERATED_PREFIX,
+    REPO,
+    agree,
+    approx,
+    brute_force_of,
+    fixture_path,
+    problem_of,
+)
 
-REPO = Path(__file__).resolve().parents[1]
 # instances whose capacity rejects some assignments, within reach of the brute force
 TINY = [str(fixture_path("single_queue_m1")), str(fixture_path("two_tankers")),
         str(REPO / "instances/stream/small/stream-n6-k1-s0.json"),
@@ -41,7 +47,6 @@ TINY = [str(fixture_path("single_queue_m1")), str(fixture_path("two_tankers")),
 # instances where capacity changes the HiGHS optimum in every order
 BINDING = [str(REPO / f"instances/{name}.json") for name in (
     "wave/small/wave-n7-k1-s0", "wave/small/wave-n12-k1-s0", "tight/small/tight-n12-k1-s0")]
-OPTIMUM_RTOL = 1e-6  # both optima are proven at the default 1e-6 gap
 LP_RTOL = 1e-9  # the same LP optimum up to the simplex's round-off
 Y_TOL = 1e-9  # occupancy solved from integer data is integral up to round-off
 
@@ -132,9 +137,9 @@ def test_same_optimum_and_lp_bound_where_capacity_binds(order: Order,
             assert result.status is Status.OPTIMAL, (source, options, result.message)
             optima.append(result.objective)
             bounds.append(solve_lp_relaxation(build_model(problem, options)).objective)
-        assert optima[1] == pytest.approx(optima[0], rel=OPTIMUM_RTOL)
+        assert optima[1] == approx(optima[0])
         assert bounds[1] == pytest.approx(bounds[0], rel=LP_RTOL)
-        binding += not math.isclose(optima[0], free.objective, rel_tol=OPTIMUM_RTOL)
+        binding += not agree(optima[0], free.objective)
     assert binding >= 2, f"capacity binds on only {binding} of {len(BINDING)} instances"
 
 
@@ -157,4 +162,4 @@ def test_export_and_solve_take_the_capacity_form(tmp_path: Path,
     assert summary["options"]["capacity_form"] == "cumulative"
     assert summary["status"] == "optimal"
     expected = solve(problem_of(source), "highs", SolveOptions()).result.objective
-    assert summary["objective"] == pytest.approx(expected, rel=OPTIMUM_RTOL)
+    assert summary["objective"] == approx(expected)

@@ -1,14 +1,16 @@
 """Every registered solver on the tiny instance set, generated from the registry.
 
 For each solver in ``SOLVERS`` × tiny instance × order mode × capacity on/off × objective ×
-sequencing form (those of the solver's features), through :func:`aar_opt.solvers.run.solve`
-(which validates every schedule and compares objectives with the validator's):
+sequencing form × capacity form (those that can change the solver's run, as a sweep plans
+them), through :func:`aar_opt.solvers.run.solve` (which validates every schedule and compares
+objectives with the validator's):
 
 - an **exact** solver (``features.exact``) reports ``optimal`` with the brute-force optimum
   within the suite's agreement tolerance (:func:`tests.helpers.agree`) and a bound on the
-  right side of it, or ``infeasible`` where
-  brute force finds no schedule; its two sequencing forms agree; all exact solvers agree with
-  each other;
+  right side of it, or ``infeasible`` where brute force finds no schedule; its forms agree;
+  all exact solvers agree with each other;
+- a **relaxation** (``features.relaxation``) reports a bound, no schedule, on the right side
+  of the optimum (or ``infeasible`` where brute force finds no schedule);
 - a **heuristic** returns a valid schedule never better than the optimum, or no schedule
   with an honest status: ``time_limit_no_solution`` or an ``error`` it reported itself (not a
   crash, not a schedule the validator rejects), and ``infeasible`` only where brute force
@@ -28,8 +30,9 @@ tiny instances (one random option set each) under the same checks.
 
 from __future__ import annotations
 
+import itertools
 import math
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from functools import cache
 from pathlib import Path
 
@@ -40,7 +43,7 @@ from hypothesis import strategies as st
 
 from aar_opt.generate import FAMILIES
 from aar_opt.instance import Instance, instance_from_dict, load_instance
-from aar_opt.options import Objective, Order, SolveOptions
+from aar_opt.options import CapacityForm, Objective, Order, Sequencing, SolveOptions
 from aar_opt.slots import build_problem
 from aar_opt.solvers.base import Solver, SolveResult, Status
 from aar_opt.solvers.registry import SOLVERS, get_solver
@@ -106,11 +109,16 @@ def _solver(name: str) -> Solver:
     return solver
 
 
-def _options(solver: Solver, order: Order, capacity: bool) -> Iterator[SolveOptions]:
-    for objective in Objective:
-        for sequencing in sorted(solver.features.sequencing):
-            yield SolveOptions(objective=objective, order=order, capacity=capacity,
-                               sequencing=sequencing, time_limit_s=TIME_LIMIT_S)
+def _options(solver: Solver, order: Order, capacity: bool,
+             objectives: tuple[Objective, ...] = tuple(Objective)) -> Iterator[SolveOptions]:
+    """Every objective in every sequencing and capacity form that can change the solver's
+    run (as a sweep plans them: each distinct run once)."""
+    planned: dict[SolveOptions, None] = {}
+    for objective, sequencing, form in itertools.product(objectives, Sequencing, CapacityForm):
+        planned.setdefault(solver.features.planned(SolveOptions(
+            objective=objective, order=order, capacity=capacity, sequencing=sequencing,
+            capacity_form=form, time_limit_s=TIME_LIMIT_S)))
+    yield from planned
 
 
 def _takes(solver: Solver, path: str, options: SolveOptions) -> bool:
@@ -125,7 +133,8 @@ def _run(name: str, path: str, options: SolveOptions) -> SolveResult:
 
 def _describe(name: str, instance: str, options: SolveOptions) -> str:
     return (f"{name} on {instance} ({options.order}, capacity "
-            f"{'on' if options.capacity else 'off'}, {options.objective}, {options.sequencing})")
+            f"{'on' if options.capacity else 'off'}, {options.objective}, {options.sequencing}, "
+            f"{options.capacity_form})")
 
 
 @pytest.mark.parametrize("name", list(SOLVERS))
@@ -165,6 +174,27 @@ def _check_exact(name: str, instance: str, options: SolveOptions, result: SolveR
     return problems
 
 
+def _check_relaxation(name: str, instance: str, options: SolveOptions, result: SolveResult,
+                      optimum: float | None) -> list[str]:
+    """A relaxation's bound is never past the optimum; it says infeasible only with cause."""
+    where = _describe(name, instance, options)
+    if result.status is Status.INFEASIBLE:
+        return [] if optimum is None else [f"{where}: infeasible, brute force {optimum!r}"]
+    if result.status is not Status.BOUND or result.slot is not None:
+        return [f"{where}: status {result.status}, expected a bound: {result.message}"]
+    if optimum is None:
+        return []
+    if options.objective.better(result.bound, optimum) or agree(result.bound, optimum):
+        return []
+    return [f"{where}: bound {result.bound!r} is past the optimum {optimum!r}"]
+
+
+def _check(solver: Solver) -> Callable[..., list[str]]:
+    if solver.features.relaxation:
+        return _check_relaxation
+    return _check_exact if solver.features.exact else _check_heuristic
+
+
 def _check_heuristic(name: str, instance: str, options: SolveOptions, result: SolveResult,
                      optimum: float | None) -> list[str]:
     where = _describe(name, instance, options)
@@ -197,7 +227,7 @@ def test_solver_against_brute_force(
     solver = _solver(name)
     path = INSTANCES[instance]
     optima = brute_optima(path, order, capacity)
-    check = _check_exact if solver.features.exact else _check_heuristic
+    check = _check(solver)
     problems: list[str] = []
     for options in _options(solver, order, capacity):
         if not _takes(solver, path, options):
@@ -233,14 +263,13 @@ def test_exact_solvers_and_sequencing_forms_agree(
         seen: list[tuple[str, float]] = []
         for name in names:
             solver = get_solver(name)
-            for sequencing in sorted(solver.features.sequencing):
-                options = SolveOptions(objective=objective, order=order, capacity=capacity,
-                                       sequencing=sequencing, time_limit_s=TIME_LIMIT_S)
+            for options in _options(solver, order, capacity, (objective,)):
                 if not _takes(solver, path, options):
                     continue
                 result = _run(name, path, options)
                 if result.status is Status.OPTIMAL:
-                    seen.append((f"{name}/{sequencing}", result.objective))
+                    seen.append((f"{name}/{options.sequencing}/{options.capacity_form}",
+                                 result.objective))
                 elif result.status is not Status.INFEASIBLE:
                     problems.append(f"{_describe(name, instance, options)}: {result.status}")
         for label, value in seen[1:]:
@@ -308,14 +337,11 @@ def test_random_tiny_instances_against_brute_force(
     problems: list[str] = []
     for name in SOLVERS:
         solver = _solver(name)
-        for sequencing in sorted(solver.features.sequencing):
-            options = SolveOptions(objective=objective, order=order, capacity=capacity,
-                                   sequencing=sequencing, time_limit_s=TIME_LIMIT_S)
+        for options in _options(solver, order, capacity, (objective,)):
             if solver.features.refusal(options) or solver.supports(problem, options):
                 continue
             result = solve(problem, name, options).result
-            check = _check_exact if solver.features.exact else _check_heuristic
-            problems += check(name, f"random-{seed}", options, result, optimum)
+            problems += _check(solver)(name, f"random-{seed}", options, result, optimum)
     assert not problems, "\n".join(problems)
 
 

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from aar_opt.instance import Instance, instance_to_dict
-from aar_opt.options import SolveOptions
+from aar_opt.options import CapacityForm, SolveOptions
 
 TIME_LIMIT = "time_limit"
 NOT_APPLICABLE = "not_applicable"
@@ -33,8 +33,15 @@ def instance_hash(instance: Instance) -> str:
 
 
 def run_id(instance_sha: str, solver: str, options: SolveOptions) -> str:
-    """Run identity: hash of (instance content hash, solver, options including the seed)."""
-    key = json.dumps({"instance": instance_sha, "solver": solver, "options": options.to_dict()},
+    """Run identity: hash of (instance content hash, solver, options including the seed).
+
+    The capacity form enters only when it is not ``interval``, the form of every run stored
+    before the option existed: their run ids stay valid.
+    """
+    data = options.to_dict()
+    if data["capacity_form"] == str(CapacityForm.INTERVAL):
+        del data["capacity_form"]
+    key = json.dumps({"instance": instance_sha, "solver": solver, "options": data},
                      sort_keys=True)
     return hashlib.sha256(key.encode()).hexdigest()[:24]
 
@@ -45,7 +52,8 @@ class RunSpec:
 
     ``kill_after_s`` is the wall time after which the run's process group is killed
     (the time limit plus grace); ``exact`` the solver's capability flag, kept for reports.
-    ``source`` is the instance file path or the generator call that made it.
+    ``source`` is the instance file path or the generator call that made it; ``relaxation``
+    marks a method that returns a bound and no schedule (``Features.relaxation``).
     """
 
     run_id: str
@@ -60,6 +68,7 @@ class RunSpec:
     exact: bool
     options: SolveOptions
     kill_after_s: float
+    relaxation: bool = False
 
 
 @dataclass(frozen=True, slots=True)
@@ -68,7 +77,9 @@ class RunRecord:
 
     Objective, bound and gap are ``None`` when absent (no schedule, no bound). ``valid`` is the
     validator's verdict on the schedule (``None`` without one). ``objectives`` columns are the
-    validator's recomputed values. ``packages``, ``machine`` and ``extra`` are JSON text.
+    validator's recomputed values. ``packages``, ``machine`` and ``extra`` are JSON text;
+    ``extra`` also carries the run's capacity form and whether it was a relaxation (see
+    :attr:`capacity_form`, :attr:`relaxation`), which the table has no column for.
     """
 
     run_id: str
@@ -116,6 +127,19 @@ class RunRecord:
     def failed(self) -> bool:
         """True for crashes, kills, errors and validator mismatches."""
         return self.status in FAILED_STATUSES
+
+    @property
+    def capacity_form(self) -> str:
+        """The capacity form of the run's options (``interval`` for rows stored before)."""
+        form: str = json.loads(self.extra or "{}").get("capacity_form",
+                                                       str(CapacityForm.INTERVAL))
+        return form
+
+    @property
+    def relaxation(self) -> bool:
+        """True for a relaxation's run (a bound, no schedule): reports never count it as
+        solved, and as failed only when it crashed or was killed."""
+        return bool(json.loads(self.extra or "{}").get("relaxation", False))
 
     def to_row(self) -> dict[str, Any]:
         """Column name → value."""
@@ -173,8 +197,16 @@ def make_record(
         prepare_s=result.get("prepare_s"), build_s=result.get("build_s"),
         solve_s=result.get("solve_s"), wall_s=wall_s, started_at=started_at, host=host,
         machine=machine, packages=packages, message=message,
-        extra=_compact_extra(result.get("extra") or {}),
+        extra=_compact_extra({**(result.get("extra") or {}), **_spec_extra(spec)}),
     )
+
+
+def _spec_extra(spec: RunSpec) -> dict[str, Any]:
+    """What the run's row keeps in ``extra`` from its spec (the table has no column for it)."""
+    found: dict[str, Any] = {"capacity_form": str(spec.options.capacity_form)}
+    if spec.relaxation:
+        found["relaxation"] = True
+    return found
 
 
 def _compact_extra(extra: dict[str, Any]) -> str:

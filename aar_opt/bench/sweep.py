@@ -9,6 +9,7 @@ A sweep file (SPEC §10)::
     orders = ["fixed"]
     capacity = [true]
     sequencing = ["disaggregated"]      # optional
+    capacity_form = ["interval"]        # optional: C4 rows "interval" or "cumulative"
     seeds = [0]                         # solver seeds
     time_limit_s = 60
     threads = 1
@@ -26,6 +27,10 @@ A sweep file (SPEC §10)::
 A file may also hold ``[[part]]`` tables: each part is a grid of its own, its keys overriding
 the top-level ones (e.g. one part with capacity on for the solvers that take it, one without
 capacity for the dynamic program); the sweep is the union of the parts' runs.
+
+A form a solver does not read (``Features.sequencing``, ``Features.capacity_form``), or that
+does not apply (the sequencing form in the free order, the capacity form without capacity),
+is planned as its default: one run, not several identical ones.
 
 An instance's family is the generator family, or for files the part of the instance name
 before the first ``-``; its set is the generator spec's ``set`` or the file's folder name.
@@ -47,7 +52,14 @@ from typing import Any
 
 from aar_opt.bench.record import RunSpec, instance_hash, run_id
 from aar_opt.instance import Instance, instance_to_dict, load_instance
-from aar_opt.options import DEFAULT_GAP, Objective, Order, Sequencing, SolveOptions
+from aar_opt.options import (
+    DEFAULT_GAP,
+    CapacityForm,
+    Objective,
+    Order,
+    Sequencing,
+    SolveOptions,
+)
 from aar_opt.solvers.base import Features
 from aar_opt.solvers.registry import SOLVERS, get_solver
 
@@ -56,7 +68,7 @@ logger = logging.getLogger(__name__)
 DEFAULT_GRACE_S = 10.0
 _KEYS = frozenset({
     "name", "part", "instances", "generate", "solvers", "objectives", "orders", "capacity",
-    "sequencing", "seeds", "time_limit_s", "threads", "gap", "grace_s",
+    "sequencing", "capacity_form", "seeds", "time_limit_s", "threads", "gap", "grace_s",
 })
 _GENERATE_KEYS = frozenset({"family", "receivers", "tankers", "seeds", "tightness", "set"})
 
@@ -85,6 +97,7 @@ class Sweep:
     orders: tuple[Order, ...]
     capacity: tuple[bool, ...]
     sequencing: tuple[Sequencing, ...]
+    capacity_form: tuple[CapacityForm, ...]
     seeds: tuple[int, ...]
     time_limit_s: float
     threads: int
@@ -198,6 +211,9 @@ def sweep_from_dict(data: dict[str, Any]) -> Sweep:
         capacity=_list("capacity", data.get("capacity", True), bool),
         sequencing=_enum_list("sequencing", data.get("sequencing", "disaggregated"),
                               Sequencing),
+        capacity_form=_enum_list("capacity_form",
+                                 data.get("capacity_form", str(SolveOptions().capacity_form)),
+                                 CapacityForm),
         seeds=_list("seeds", data.get("seeds", 0), int),
         time_limit_s=_number("time_limit_s", data["time_limit_s"]),
         threads=threads,
@@ -322,23 +338,25 @@ def _plan_one(sweep: Sweep, runs: dict[str, RunSpec]) -> tuple[list[SweepInstanc
     instances = sweep_instances(sweep)
     inapplicable = 0
     features_of = {solver: solver_features(solver) for solver in sweep.solvers}
-    for item, solver, objective, order, capacity, sequencing, seed in itertools.product(
+    for item, solver, objective, order, capacity, sequencing, form, seed in itertools.product(
         instances, sweep.solvers, sweep.objectives, sweep.orders, sweep.capacity,
-        sweep.sequencing, sweep.seeds,
+        sweep.sequencing, sweep.capacity_form, sweep.seeds,
     ):
         features = features_of[solver]
         options = SolveOptions(objective=objective, order=order, capacity=capacity,
-                               sequencing=sequencing, time_limit_s=sweep.time_limit_s,
-                               threads=sweep.threads, seed=seed, gap=sweep.gap)
+                               sequencing=sequencing, capacity_form=form,
+                               time_limit_s=sweep.time_limit_s, threads=sweep.threads,
+                               seed=seed, gap=sweep.gap)
         if features.refusal(options):
             inapplicable += 1
             continue
+        options = features.planned(options)
         rid = run_id(item.sha, solver, options)
         runs.setdefault(rid, RunSpec(
             run_id=rid, instance_sha=item.sha, instance_name=item.name, source=item.source,
             family=item.family, instance_set=item.instance_set, n_receivers=item.n_receivers,
             n_tankers=item.n_tankers, solver=solver, exact=features.exact, options=options,
-            kill_after_s=sweep.time_limit_s + sweep.grace_s,
+            kill_after_s=sweep.time_limit_s + sweep.grace_s, relaxation=features.relaxation,
         ))
     logger.info("sweep %s: %d instances, %d runs so far, %d refused by solver features",
                 sweep.name, len(instances), len(runs), inapplicable)
@@ -359,7 +377,8 @@ def _sweep_data(sweep: Sweep) -> dict[str, Any]:
                  g.tightness), "set": g.set} for g in sweep.generate],
         "solvers": list(sweep.solvers), "objectives": [str(o) for o in sweep.objectives],
         "orders": [str(o) for o in sweep.orders], "capacity": list(sweep.capacity),
-        "sequencing": [str(s) for s in sweep.sequencing], "seeds": list(sweep.seeds),
+        "sequencing": [str(s) for s in sweep.sequencing],
+        "capacity_form": [str(f) for f in sweep.capacity_form], "seeds": list(sweep.seeds),
         "time_limit_s": sweep.time_limit_s, "threads": sweep.threads, "gap": sweep.gap,
         "grace_s": sweep.grace_s,
     }

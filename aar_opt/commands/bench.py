@@ -59,6 +59,7 @@ _LIST_OPTIONS = (
     ("orders", "orders", "order modes"),
     ("capacity", "capacity", "on/off values"),
     ("sequencing", "sequencing", "sequencing forms"),
+    ("capacity-form", "capacity_form", "capacity forms"),
     ("seeds", "seeds", "solver seeds"),
 )
 
@@ -80,8 +81,8 @@ def _overrides(args: argparse.Namespace) -> dict[str, Any]:
     found: dict[str, Any] = {}
     if args.instances:
         found["instances"] = list(args.instances)
-    for option, key, _ in _LIST_OPTIONS[1:]:
-        value = getattr(args, option)
+    for _, key, _ in _LIST_OPTIONS[1:]:
+        value = getattr(args, key)
         if value is not None:
             found[key] = [_item(key, part.strip()) for part in value.split(",") if part.strip()]
     if args.time_limit is not None:
@@ -99,9 +100,9 @@ def _command(args: argparse.Namespace) -> str:
         words += ["--scheduler", args.scheduler]
     for glob in args.instances or []:
         words += ["--instances", glob]
-    for option, _, _ in _LIST_OPTIONS[1:]:
-        if getattr(args, option) is not None:
-            words += [f"--{option}", getattr(args, option)]
+    for option, key, _ in _LIST_OPTIONS[1:]:
+        if getattr(args, key) is not None:
+            words += [f"--{option}", getattr(args, key)]
     if args.time_limit is not None:
         words += ["--time-limit", f"{args.time_limit:g}"]
     if args.threads is not None:

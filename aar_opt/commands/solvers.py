@@ -28,6 +28,8 @@ def solver_entry(name: str) -> dict[str, Any]:
             "objectives": sorted(str(o) for o in f.objectives),
             "capacity": sorted(f.capacity),
             "sequencing": sorted(str(s) for s in f.sequencing),
+            "capacity_form": sorted(str(c) for c in f.capacity_form),
+            "relaxation": f.relaxation,
         },
     }
     if not available:
@@ -51,8 +53,8 @@ def run(args: argparse.Namespace) -> int:
     for e in entries:
         if e["available"]:
             f = e["features"]
-            kind = "exact" if f["exact"] else "heuristic"
-            print(f"{e['name']:<14} {kind:<9} orders={','.join(f['orders']):<20} "
+            kind = "relaxation" if f["relaxation"] else "exact" if f["exact"] else "heuristic"
+            print(f"{e['name']:<14} {kind:<10} orders={','.join(f['orders']):<20} "
                   f"capacity={'/'.join('on' if c else 'off' for c in f['capacity']):<7} "
                   f"{e['version']}")
         else:

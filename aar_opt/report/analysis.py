@@ -4,7 +4,9 @@ A **problem** is an (instance, objective, order, capacity, seed) combination; it
 value is the best objective of any valid run on the same (instance, objective, order,
 capacity). A run is **solved** when an exact solver proved its result (``optimal`` or
 ``infeasible``), or a heuristic returned a valid schedule. Runs a solver declared
-``not_applicable`` are left out of every statistic.
+``not_applicable``, and a relaxation's runs (a bound, no schedule; see
+:mod:`aar_opt.report.forms`), are left out of every statistic. A method is the solver's name,
+with the sequencing and capacity forms of its run where they are not the defaults.
 """
 
 from __future__ import annotations
@@ -18,7 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from aar_opt.bench.record import FAILED_STATUSES, NOT_APPLICABLE, SOLVED_STATUSES, RunRecord
-from aar_opt.options import Objective
+from aar_opt.options import Objective, SolveOptions
 from aar_opt.report.metrics import (
     Profile,
     counted_time_s,
@@ -47,8 +49,13 @@ class AnalysedRun:
 
     @property
     def method(self) -> str:
-        """The solver name, as reports label it."""
-        return self.record.solver
+        """The solver name, as reports label it, with its forms where not the defaults,
+        e.g. ``highs (cumulative)``."""
+        r, default = self.record, SolveOptions()
+        forms = [form for form, usual in ((r.sequencing, default.sequencing),
+                                          (r.capacity_form, default.capacity_form))
+                 if form != str(usual)]
+        return f"{r.solver} ({', '.join(forms)})" if forms else r.solver
 
     @property
     def group(self) -> Group:
@@ -93,7 +100,7 @@ def analyse(records: Sequence[RunRecord]) -> list[AnalysedRun]:
     best = best_known(records)
     found = []
     for r in records:
-        if r.status == NOT_APPLICABLE:
+        if r.status == NOT_APPLICABLE or r.relaxation:
             continue
         solved = is_solved(r)
         time_s = None if r.solve_s is None else (r.build_s or 0.0) + r.solve_s

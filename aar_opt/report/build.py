@@ -26,6 +26,7 @@ from aar_opt.report.analysis import (
     settings_label,
 )
 from aar_opt.report.document import number, table, to_html
+from aar_opt.report.forms import capacity_form_section, relaxation_section
 from aar_opt.report.metrics import DEFAULT_SHIFT_S, shifted_geomean
 
 logger = logging.getLogger(__name__)
@@ -241,7 +242,8 @@ def write_report(store_path: str | Path, out_dir: str | Path, fmt: str = "md",
     lines = [
         *_header(records, sweeps, command), *_geomean_section(runs), *_profile_section(runs, out),
         *_size_section(runs, out), *_fuel_section(runs, out), *_primal_section(runs),
-        *_agreement_section(runs), *_failure_section(records), *_instance_section(runs),
+        *_agreement_section(runs), *capacity_form_section(records, runs),
+        *relaxation_section(records), *_failure_section(records), *_instance_section(runs),
     ]
     markdown = "\n".join(lines)
     logger.info("report of %d runs into %s", len(records), out)

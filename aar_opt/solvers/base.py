@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import enum
 import math
 from dataclasses import dataclass, field
@@ -10,7 +11,7 @@ from typing import Any, Protocol
 import numpy as np
 from numpy.typing import NDArray
 
-from aar_opt.options import Objective, Order, Sequencing, SolveOptions
+from aar_opt.options import CapacityForm, Objective, Order, Sequencing, SolveOptions
 from aar_opt.schedule import Schedule, make_schedule
 from aar_opt.slots import Problem
 
@@ -29,6 +30,7 @@ class Status(enum.StrEnum):
     INFEASIBLE = "infeasible"
     TIME_LIMIT_NO_SOLUTION = "time_limit_no_solution"
     ERROR = "error"
+    BOUND = "bound"  # a relaxation's answer: a bound and no schedule
 
     @property
     def has_schedule(self) -> bool:
@@ -38,13 +40,21 @@ class Status(enum.StrEnum):
 
 @dataclass(frozen=True, slots=True)
 class Features:
-    """What a solver handles: order modes, objectives, capacity settings; exact or heuristic."""
+    """What a solver handles: order modes, objectives, capacity settings; exact or heuristic.
+
+    ``sequencing`` and ``capacity_form`` are the linear forms of C3 and C4 the solver reads
+    (the canonical MILP's front ends read both); empty when the solver states those
+    constraints its own way, so that the form does not change its run. ``relaxation`` marks a
+    method that returns a bound and no schedule (neither exact nor a heuristic).
+    """
 
     exact: bool
     orders: frozenset[Order] = ALL_ORDERS
     objectives: frozenset[Objective] = ALL_OBJECTIVES
     capacity: frozenset[bool] = BOTH_CAPACITY
-    sequencing: frozenset[Sequencing] = frozenset(Sequencing)
+    sequencing: frozenset[Sequencing] = frozenset()
+    capacity_form: frozenset[CapacityForm] = frozenset()
+    relaxation: bool = False
 
     def refusal(self, options: SolveOptions) -> str | None:
         """Why these features do not cover ``options``; ``None`` when they do."""
@@ -56,6 +66,24 @@ class Features:
         if options.capacity not in self.capacity:
             return f"capacity {'on' if options.capacity else 'off'} not supported"
         return None
+
+    def planned(self, options: SolveOptions) -> SolveOptions:
+        """``options`` with each form that cannot change this solver's run set to its default:
+        a form the solver does not read, the sequencing form in the free order (no C3), the
+        capacity form without capacity. Runs that differ only there are one run."""
+        default = SolveOptions()
+        sequencing = options.sequencing if (
+            options.sequencing in self.sequencing and options.order is not Order.FREE
+        ) else default.sequencing
+        capacity_form = options.capacity_form if (
+            options.capacity_form in self.capacity_form and options.capacity
+        ) else default.capacity_form
+        return dataclasses.replace(options, sequencing=sequencing, capacity_form=capacity_form)
+
+
+MILP_FEATURES = Features(exact=True, sequencing=frozenset(Sequencing),
+                         capacity_form=frozenset(CapacityForm))
+"""A front end of the canonical MILP: exact, every setting, and it reads both row forms."""
 
 
 def relative_gap(objective: float, bound: float) -> float:
@@ -129,8 +157,6 @@ class SolveResult:
 
     def replace(self, **changes: Any) -> SolveResult:
         """A copy with fields replaced."""
-        import dataclasses
-
         return dataclasses.replace(self, **changes)
 
 

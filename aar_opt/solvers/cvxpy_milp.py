@@ -20,7 +20,7 @@ import numpy as np
 from aar_opt.model import MilpModel, build_model
 from aar_opt.options import SolveOptions
 from aar_opt.slots import Problem
-from aar_opt.solvers.base import Features, SolveResult, Status
+from aar_opt.solvers.base import MILP_FEATURES, SolveResult, Status
 from aar_opt.solvers.highs import highs_version, new_highs
 from aar_opt.solvers.milp_result import highs_status, milp_result, quiet_highs_banner, time_limit
 
@@ -52,7 +52,7 @@ class CvxpyHighs:
     """The canonical MILP through cvxpy, solved by HiGHS."""
 
     name = "cvxpy-highs"
-    features = Features(exact=True)
+    features = MILP_FEATURES
     install_hint = INSTALL_HINT
 
     def is_available(self) -> bool:

@@ -19,7 +19,7 @@ import numpy as np
 from aar_opt.model import MilpModel, build_model, decode, exact_objective
 from aar_opt.options import SolveOptions
 from aar_opt.slots import Problem
-from aar_opt.solvers.base import Features, SolveResult, Status, no_schedule
+from aar_opt.solvers.base import MILP_FEATURES, SolveResult, Status, no_schedule
 
 logger = logging.getLogger(__name__)
 
@@ -129,7 +129,7 @@ class HighsSolver:
     """HiGHS branch-and-cut on the canonical model (every order, objective and capacity)."""
 
     name = "highs"
-    features = Features(exact=True)
+    features = MILP_FEATURES
     install_hint = "pip install highspy"
 
     def is_available(self) -> bool:

@@ -82,10 +82,11 @@ def milp_result(
 
     ``x`` is the column vector of the incumbent (ignored unless ``status`` has a schedule),
     ``bound_cx`` the solver's dual bound on ``c @ x`` (NaN when it has none). The objective
-    is recomputed from the decoded assignment, free of the solver's rounding noise.
+    is recomputed from the decoded assignment, free of the solver's rounding noise; ``extra``
+    gains the model's sizes (``model``: rows, columns, nonzeros).
     """
     bound = reported_bound(model, bound_cx)
-    extra = {} if extra is None else extra
+    extra = {"model": model.summary(), **(extra or {})}
     if not status.has_schedule:
         return no_schedule(solver, version, status, options, message, bound=bound,
                            build_s=build_s, solve_s=solve_s, nodes=nodes, extra=extra)

@@ -21,7 +21,7 @@ import numpy as np
 from aar_opt.model import MilpModel, build_model
 from aar_opt.options import SolveOptions
 from aar_opt.slots import Problem
-from aar_opt.solvers.base import Features, SolveResult, Status, no_schedule
+from aar_opt.solvers.base import MILP_FEATURES, SolveResult, Status, no_schedule
 from aar_opt.solvers.milp_result import (
     cbc_infeasible_at_limit,
     milp_result,
@@ -72,7 +72,7 @@ class _OrtoolsMip:
     backend = ""
     bound_without_incumbent = True
     infeasible_at_limit_is_proof = True
-    features = Features(exact=True)
+    features = MILP_FEATURES
     install_hint = INSTALL_HINT
 
     def is_available(self) -> bool:

@@ -31,7 +31,7 @@ import numpy as np
 from aar_opt.model import MilpModel, build_model
 from aar_opt.options import SolveOptions
 from aar_opt.slots import FloatArray, Problem
-from aar_opt.solvers.base import Features, SolveResult, Status
+from aar_opt.solvers.base import MILP_FEATURES, SolveResult, Status
 from aar_opt.solvers.highs import highs_version, new_highs
 from aar_opt.solvers.milp_result import (
     cbc_infeasible_at_limit,
@@ -92,7 +92,7 @@ class _PulpFrontEnd(abc.ABC):
     """What the PuLP front ends share: availability, model building, timing."""
 
     name = ""
-    features = Features(exact=True)
+    features = MILP_FEATURES
     install_hint = INSTALL_HINT
 
     def is_available(self) -> bool:

@@ -14,6 +14,7 @@ from aar_opt.solvers.base import Solver
 SOLVERS: dict[str, str] = {
     "auto": "aar_opt.solvers.auto:AutoSolver",
     "highs": "aar_opt.solvers.highs:HighsSolver",
+    "highs-lp": "aar_opt.solvers.relaxation:HighsLp",
     "pulp-cbc": "aar_opt.solvers.pulp_milp:PulpCbc",
     "pulp-highs": "aar_opt.solvers.pulp_milp:PulpHighs",
     "cvxpy-highs": "aar_opt.solvers.cvxpy_milp:CvxpyHighs",

@@ -1,0 +1,149 @@
+"""Report sections on the model's forms: LP relaxation bounds, and the two capacity forms.
+
+A relaxation's run (``highs-lp``: a bound and no schedule) is never a solved run and is left
+out of every solver statistic; its bound is listed in a section of its own, against the best
+known value of its problem. Where the store holds MILP runs in both capacity forms, a section
+compares them per case (instance, objective, order, sequencing form, solver): rows and
+nonzeros of the model, LP bound, and time, with the ratios cumulative / interval per family.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections import defaultdict
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+
+from aar_opt.bench.record import RunRecord
+from aar_opt.options import CapacityForm
+from aar_opt.report.analysis import AnalysedRun, best_known
+from aar_opt.report.document import number, table
+from aar_opt.report.metrics import DEFAULT_SHIFT_S, primal_gap, shifted_geomean
+
+INTERVAL, CUMULATIVE = str(CapacityForm.INTERVAL), str(CapacityForm.CUMULATIVE)
+Case = tuple[str, str, str, str, int]  # instance hash, objective, order, sequencing, seed
+
+
+def _case(record: RunRecord) -> Case:
+    return (record.instance_sha, record.objective_kind, record.order, record.sequencing,
+            record.seed)
+
+
+def _model(record: RunRecord) -> dict[str, Any] | None:
+    found: dict[str, Any] | None = json.loads(record.extra or "{}").get("model")
+    return found
+
+
+def relaxation_section(records: Sequence[RunRecord]) -> list[str]:
+    """LP bounds of the relaxation runs, with their gap to the best known value (none when
+    the store holds no relaxation run)."""
+    relaxations = [r for r in records if r.relaxation]
+    if not relaxations:
+        return []
+    best = best_known(records)
+    rows = []
+    for r in sorted(relaxations, key=lambda r: (r.family, r.n_receivers, r.instance_name,
+                                                r.objective_kind, r.order, r.capacity_form)):
+        known = best.get((r.instance_sha, r.objective_kind, r.order, r.capacity))
+        rows.append([r.instance_name, r.objective_kind, r.order,
+                     "on" if r.capacity else "off", r.capacity_form, r.solver, r.status,
+                     number(r.bound, 9), number(known, 9), number(primal_gap(r.bound, known), 3),
+                     number(r.solve_s, 3)])
+    return ["## LP relaxation bounds", "",
+            "Runs of a relaxation (a bound, no schedule: never counted as solved, nor in any "
+            "table above). Gap = |LP bound - best known| / |best known|, the best known value "
+            "from the other runs of the store; time = the LP's seconds.", "",
+            table(["instance", "objective", "order", "capacity", "capacity form", "method",
+                   "status", "LP bound", "best known", "gap", "time (s)"], rows, left=7), ""]
+
+
+def _ratio(a: float | None, b: float | None) -> float | None:
+    if a is None or b is None or b == 0:
+        return None
+    return a / b
+
+
+def _geomean(values: Sequence[float | None]) -> float | None:
+    found = [v for v in values if v is not None and v > 0 and math.isfinite(v)]
+    return float(np.exp(np.mean(np.log(found)))) if found else None
+
+
+def capacity_form_section(records: Sequence[RunRecord],
+                          runs: Sequence[AnalysedRun]) -> list[str]:
+    """The two capacity forms side by side (none unless the store holds both)."""
+    on = [r for r in records if r.capacity]
+    if {r.capacity_form for r in on} < {INTERVAL, CUMULATIVE}:
+        return []
+    sizes: dict[tuple[Case, str], dict[str, Any]] = {}
+    lp: dict[tuple[Case, str], float | None] = {}
+    for r in on:
+        model = _model(r)
+        if model is not None:
+            sizes[_case(r), r.capacity_form] = model
+        if r.relaxation:
+            lp[_case(r), r.capacity_form] = r.bound
+    timed: dict[tuple[Case, str], dict[str, AnalysedRun]] = defaultdict(dict)
+    for run in runs:
+        r = run.record
+        if r.capacity and r.exact:
+            timed[_case(r), r.solver][r.capacity_form] = run
+    pairs = sorted(((case, solver, by_form[INTERVAL], by_form[CUMULATIVE])
+                    for (case, solver), by_form in timed.items()
+                    if set(by_form) == {INTERVAL, CUMULATIVE}),
+                   key=lambda p: (p[2].record.family, p[2].record.n_receivers,
+                                  p[2].record.instance_name, p[0], p[1]))
+    rows: list[list[object]] = []
+    per_family: dict[tuple[str, str], list[Any]] = defaultdict(list)
+    for case, solver, a, b in pairs:
+        size_a, size_b = sizes.get((case, INTERVAL), {}), sizes.get((case, CUMULATIVE), {})
+        cells = [(size_a.get("rows"), size_b.get("rows")),
+                 (size_a.get("nonzeros"), size_b.get("nonzeros")),
+                 (lp.get((case, INTERVAL)), lp.get((case, CUMULATIVE)))]
+        r = a.record
+        rows.append([r.instance_name, r.objective_kind, r.order, solver,
+                     *(f"{number(x, 9)} / {number(y, 9)}" for x, y in cells),
+                     f"{_shown_time(a)} / {_shown_time(b)}",
+                     number(_ratio(b.counted_s, a.counted_s), 3)])
+        for family in (r.family, "all"):
+            per_family[family, solver].append((a, b, cells))
+    if not rows:
+        return []
+    lines = [
+        "## Capacity forms: interval and cumulative", "",
+        "Capacity on. Each cell: interval / cumulative. Rows and nonzeros of the whole model "
+        "(from the solver's model sizes), the LP relaxation bound (from the relaxation runs), "
+        "and the build plus solve time in seconds (`>` the limit: not proved); the ratio is "
+        "the counted time of cumulative over interval.", "",
+        table(["instance", "objective", "order", "method", "rows", "nonzeros", "LP bound",
+               "time (s)", "time ratio"], rows, left=4), "",
+        "### Per family", "",
+        f"Geometric mean of the ratio cumulative / interval of rows and nonzeros; shifted "
+        f"geometric mean (shift {DEFAULT_SHIFT_S:g} s) of the counted time of each form, and "
+        "the cases each form proved out of the cases run in both.", "",
+    ]
+    summary = []
+    for (family, solver), found in sorted(per_family.items(),
+                                          key=lambda item: (item[0][0] == "all", item[0])):
+        times = [[pair[k].counted_s for pair in found] for k in (0, 1)]
+        summary.append([
+            family, solver, len(found),
+            number(_geomean([_ratio(c[0][1], c[0][0]) for _, _, c in found]), 3),
+            number(_geomean([_ratio(c[1][1], c[1][0]) for _, _, c in found]), 3),
+            *(number(shifted_geomean(t), 3) if all(map(math.isfinite, t)) else "-"
+              for t in times),
+            f"{sum(p[0].solved for p in found)} / {sum(p[1].solved for p in found)}",
+        ])
+    lines += [table(["family", "method", "cases", "rows ratio", "nonzeros ratio",
+                     "interval sgm (s)", "cumulative sgm (s)", "proved (int / cum)"],
+                    summary, left=2), ""]
+    return lines
+
+
+def _shown_time(run: AnalysedRun) -> str:
+    if run.solved:
+        return number(run.counted_s, 3)
+    return f">{number(run.counted_s, 3)}"
+
