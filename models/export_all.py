@@ -74,13 +74,18 @@ def readme(rows: list[dict[str, object]]) -> str:
         "",
         "    aar-opt export INSTANCE --format mps|lp|cpsat -o FILE",
         "",
-        "and other options (`--objective`, `--order`, `--no-capacity`, `--sequencing`) give the "
-        "other variants.",
+        "and other options (`--objective`, `--order`, `--no-capacity`, `--sequencing`, "
+        "`--capacity-form`) give the other variants.",
         "",
         "- `<name>.mps`, `<name>.lp`: the canonical MILP of SPEC §5, written by HiGHS. Binary "
         "`x_<receiver>_<tanker>_<side><pass>` is 1 when the receiver refuels on that tanker "
         "pass; rows `once_*` (C1), `slot_*` (C2), `seq_*` / `cls_*` (C3), `cap_*` (C4), and "
-        "`minfuel_*` / `makespan_*` for those objectives. The objective is in its own units "
+        "`minfuel_*` / `makespan_*` for those objectives. C4 is written in the `interval` form "
+        "(one row `cap_*` per pass that can bind, over every pair holding at it); "
+        "`--capacity-form cumulative` writes the same constraint as running queue counts "
+        "(columns `occupancy_*` in [0, m] and rows `capflow_*`, at most two nonzeros per "
+        "holding pair), with the same integer points and the same LP bound. The objective is "
+        "in its own units "
         "and sense (the fuel objectives are written as maximisation), so the optimum a solver "
         "reports is the objective value itself.",
         "- `<name>.pb`: the CP-SAT model (binary `CpModelProto`); times are integers in ticks "

@@ -366,6 +366,7 @@ def test_default_run_ids_are_those_of_stores_made_before_the_capacity_form() -> 
     assert run_id(sha, "cpsat", SolveOptions(order="free", time_limit_s=20)) == \
         "c884f2b1233261d518160783"
     cumulative = SolveOptions(capacity_form=CapacityForm.CUMULATIVE)
+    assert SolveOptions().capacity_form is CapacityForm.INTERVAL
     assert run_id(sha, "highs", cumulative) != run_id(sha, "highs", SolveOptions())
 
 

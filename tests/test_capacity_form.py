@@ -100,8 +100,8 @@ def test_both_forms_admit_exactly_the_brute_force_schedules(source: str) -> None
     x = _pair_vectors(problem, brute)
     expected = brute.feasible(brute.rows, Order.FREE, capacity=True)
     assert not expected.all(), "capacity must reject some assignment of this instance"
-    options = SolveOptions(order=Order.FREE)
-    interval = build_model(problem, options)
+    interval = build_model(problem, SolveOptions(order=Order.FREE,
+                                                 capacity_form=CapacityForm.INTERVAL))
     cumulative = build_model(problem, SolveOptions(order=Order.FREE,
                                                    capacity_form=CapacityForm.CUMULATIVE))
     np.testing.assert_array_equal(_interval_ok(interval, x), expected)
@@ -111,7 +111,8 @@ def test_both_forms_admit_exactly_the_brute_force_schedules(source: str) -> None
 @pytest.mark.parametrize("source", TINY + BINDING)
 def test_same_rows_and_at_most_two_nonzeros_per_pair(source: str) -> None:
     problem = problem_of(source)
-    interval = build_model(problem, SolveOptions()).summary()
+    interval = build_model(problem, SolveOptions(
+        capacity_form=CapacityForm.INTERVAL)).summary()
     cumulative = build_model(problem, SolveOptions(
         capacity_form=CapacityForm.CUMULATIVE)).summary()
     rows = interval["rows_by_family"]["capacity"]

@@ -56,10 +56,11 @@ def test_capacity_form_section_compares_the_forms_per_case() -> None:
     records = _example()
     text = "\n".join(capacity_form_section(records, analyse(records)))
     # rows, nonzeros, LP bound, time, ratio of cumulative over interval
-    assert "| p1 | total_time | fixed | highs | 10 / 10 | 100 / 60 | 90 / 90 | 2 / 1 | 0.5 |" \
+    assert "| p1 | total_time | fixed | highs | 0 | 10 / 10 | 100 / 60 | 90 / 90 | 2 / 1 | 0.5 |" \
         in text
-    # per family: rows ratio 1, nonzeros ratio 0.6, shifted geomeans 2 s and 1 s, both proved
-    assert "| wave | highs | 1 | 1 | 0.6 | 2 | 1 | 1 / 1 |" in text
+    # per family: rows ratio 1, nonzeros ratio 0.6, shifted geomeans 2 s and 1 s, the LP
+    # bounds equal, both proved
+    assert "| wave | highs | 1 | 1 | 0.6 | 2 | 1 | 1 / 1 | 1 / 1 |" in text
     assert capacity_form_section(records[:1] + records[2:3], analyse(records[:1])) == []
 
 

@@ -36,7 +36,7 @@ def run_id(instance_sha: str, solver: str, options: SolveOptions) -> str:
     """Run identity: hash of (instance content hash, solver, options including the seed).
 
     The capacity form enters only when it is not ``interval``, the form of every run stored
-    before the option existed: their run ids stay valid.
+    before the option existed (and the default): their run ids stay valid.
     """
     data = options.to_dict()
     if data["capacity_form"] == str(CapacityForm.INTERVAL):
@@ -130,7 +130,8 @@ class RunRecord:
 
     @property
     def capacity_form(self) -> str:
-        """The capacity form of the run's options (``interval`` for rows stored before)."""
+        """The capacity form of the run's options (``interval`` for rows stored before the
+        option existed: the only form then)."""
         form: str = json.loads(self.extra or "{}").get("capacity_form",
                                                        str(CapacityForm.INTERVAL))
         return form

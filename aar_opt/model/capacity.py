@@ -8,15 +8,16 @@ bounds at the slot times are exact. A pass *can bind* only if more than m distin
 and more than m distinct slots hold at it (C1 and C2 cap the occupancy by each count). Two
 linear forms of the same constraints:
 
-- ``interval``: one row per pass that can bind, summing every pair holding at it, ``<= m``;
-  a pair has one nonzero per pass of its holding interval.
-- ``cumulative``: a running occupancy column ``y[q]`` in [0, m] per pass of each queue that
-  has a pass that can bind, from the queue's first arrival to its last pass that can bind,
-  with ``y[q] - y[q-1] - (pairs whose first holding pass is q) + (pairs served at pass q-1)
-  = 0`` (``y`` before the first pass is 0). Telescoping gives ``y[q]`` = the interval sum
-  of pass q, so both forms have the same integer points and the same LP relaxation (the
-  passes the interval form leaves out are capped at m by C1 and C2 in the LP too); a pair
-  has two nonzeros.
+- ``interval`` (the default): one row per pass that can bind, summing every pair holding
+  at it, ``<= m``; a pair has one nonzero per pass of its holding interval.
+- ``cumulative``: a running occupancy column ``y[b]`` in [0, m] per pass b that can bind,
+  with the row ``y[b] - y[b'] - (pairs whose first holding pass is in (b', b] and that
+  still hold at b) + (pairs holding at b' served before b) = 0``, where b' is the previous
+  pass of the queue that can bind; the ``y[b']`` terms are dropped when no holding pair
+  carries over from b' to b (no pair holds at every pass between them). Induction over b
+  gives ``y[b]`` = the interval sum of pass b, so both forms have the same rows, integer
+  points and LP relaxation (the passes both leave out are capped at m by C1 and C2 in the
+  LP too); a pair has at most two nonzeros, and pairs holding at no pass that can bind none.
 """
 
 from __future__ import annotations

@@ -24,12 +24,17 @@ from aar_opt.report.document import number, table
 from aar_opt.report.metrics import DEFAULT_SHIFT_S, primal_gap, shifted_geomean
 
 INTERVAL, CUMULATIVE = str(CapacityForm.INTERVAL), str(CapacityForm.CUMULATIVE)
-Case = tuple[str, str, str, str, int]  # instance hash, objective, order, sequencing, seed
+LP_RTOL = 1e-9  # LP optima this close are the same bound (simplex round-off)
+Case = tuple[str, str, str, str]  # instance hash, objective, order, sequencing
 
 
 def _case(record: RunRecord) -> Case:
-    return (record.instance_sha, record.objective_kind, record.order, record.sequencing,
-            record.seed)
+    """The model a run solved, whatever the solver and its seed (the form apart)."""
+    return (record.instance_sha, record.objective_kind, record.order, record.sequencing)
+
+
+def _same(a: float | None, b: float | None) -> bool:
+    return a is not None and b is not None and math.isclose(a, b, rel_tol=LP_RTOL)
 
 
 def _model(record: RunRecord) -> dict[str, Any] | None:
@@ -85,16 +90,16 @@ def capacity_form_section(records: Sequence[RunRecord],
             sizes[_case(r), r.capacity_form] = model
         if r.relaxation:
             lp[_case(r), r.capacity_form] = r.bound
-    timed: dict[tuple[Case, str], dict[str, AnalysedRun]] = defaultdict(dict)
+    timed: dict[tuple[Case, str, int], dict[str, AnalysedRun]] = defaultdict(dict)
     for run in runs:
         r = run.record
         if r.capacity and r.exact:
-            timed[_case(r), r.solver][r.capacity_form] = run
+            timed[_case(r), r.solver, r.seed][r.capacity_form] = run
     pairs = sorted(((case, solver, by_form[INTERVAL], by_form[CUMULATIVE])
-                    for (case, solver), by_form in timed.items()
+                    for (case, solver, _), by_form in timed.items()
                     if set(by_form) == {INTERVAL, CUMULATIVE}),
                    key=lambda p: (p[2].record.family, p[2].record.n_receivers,
-                                  p[2].record.instance_name, p[0], p[1]))
+                                  p[2].record.instance_name, p[0], p[1], p[2].record.seed))
     rows: list[list[object]] = []
     per_family: dict[tuple[str, str], list[Any]] = defaultdict(list)
     for case, solver, a, b in pairs:
@@ -103,7 +108,7 @@ def capacity_form_section(records: Sequence[RunRecord],
                  (size_a.get("nonzeros"), size_b.get("nonzeros")),
                  (lp.get((case, INTERVAL)), lp.get((case, CUMULATIVE)))]
         r = a.record
-        rows.append([r.instance_name, r.objective_kind, r.order, solver,
+        rows.append([r.instance_name, r.objective_kind, r.order, solver, r.seed,
                      *(f"{number(x, 9)} / {number(y, 9)}" for x, y in cells),
                      f"{_shown_time(a)} / {_shown_time(b)}",
                      number(_ratio(b.counted_s, a.counted_s), 3)])
@@ -117,12 +122,13 @@ def capacity_form_section(records: Sequence[RunRecord],
         "(from the solver's model sizes), the LP relaxation bound (from the relaxation runs), "
         "and the build plus solve time in seconds (`>` the limit: not proved); the ratio is "
         "the counted time of cumulative over interval.", "",
-        table(["instance", "objective", "order", "method", "rows", "nonzeros", "LP bound",
-               "time (s)", "time ratio"], rows, left=4), "",
+        table(["instance", "objective", "order", "method", "seed", "rows", "nonzeros",
+               "LP bound", "time (s)", "time ratio"], rows, left=4), "",
         "### Per family", "",
         f"Geometric mean of the ratio cumulative / interval of rows and nonzeros; shifted "
-        f"geometric mean (shift {DEFAULT_SHIFT_S:g} s) of the counted time of each form, and "
-        "the cases each form proved out of the cases run in both.", "",
+        f"geometric mean (shift {DEFAULT_SHIFT_S:g} s) of the counted time of each form; the "
+        f"cases whose two LP bounds agree within {LP_RTOL:g} (relative) out of those with "
+        "both; the cases each form proved out of the cases run in both.", "",
     ]
     summary = []
     for (family, solver), found in sorted(per_family.items(),
@@ -134,10 +140,13 @@ def capacity_form_section(records: Sequence[RunRecord],
             number(_geomean([_ratio(c[1][1], c[1][0]) for _, _, c in found]), 3),
             *(number(shifted_geomean(t), 3) if all(map(math.isfinite, t)) else "-"
               for t in times),
+            f"{sum(_same(*c[2]) for _, _, c in found)} / "
+            f"{sum(None not in c[2] for _, _, c in found)}",
             f"{sum(p[0].solved for p in found)} / {sum(p[1].solved for p in found)}",
         ])
     lines += [table(["family", "method", "cases", "rows ratio", "nonzeros ratio",
-                     "interval sgm (s)", "cumulative sgm (s)", "proved (int / cum)"],
+                     "interval sgm (s)", "cumulative sgm (s)", "LP bound equal",
+                     "proved (int / cum)"],
                     summary, left=2), ""]
     return lines
 
