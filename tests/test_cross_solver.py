@@ -364,8 +364,8 @@ def test_a_heuristic_may_not_claim_infeasibility_where_an_optimum_exists() -> No
     nothing = SolveResult(solver="h", solver_version="0", status=Status.INFEASIBLE,
                           options=options, objective=math.inf, message="no slot left")
     assert _check_heuristic("h", "x", options, nothing, 3600.0) == [
-        "h on x (fixed, capacity on, total_time, disaggregated): says infeasible, brute force "
-        "finds the optimum 3600.0: no slot left"]
+        "h on x (fixed, capacity on, total_time, disaggregated, interval): says infeasible, "
+        "brute force finds the optimum 3600.0: no slot left"]
     assert _check_heuristic("h", "x", options, nothing, None) == []
     found_nothing = SolveResult(solver="h", solver_version="0",
                                 status=Status.TIME_LIMIT_NO_SOLUTION, options=options,
