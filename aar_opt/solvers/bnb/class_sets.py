@@ -102,9 +102,12 @@ class ClassSetChain:
 
     def _ends(self, receivers: list[int], floor: int, taken: frozenset[int],
               fixed_state: bool) -> list[Move]:
-        """Every non-dominated end (cost, L, slots used at L, pairs) of ``receivers`` on pairs
+        """The non-dominated ends (cost, L, slots used at L, pairs) of ``receivers`` on pairs
         at buckets >= ``floor`` off the ``taken`` slots there; ``fixed_state``: only pairs
-        that fit the fixed occupancy (else those not banned)."""
+        that fit the fixed occupancy (else those not banned).
+
+        An end is dominated by a no dearer one at an earlier bucket, or at the same bucket
+        with fewer slots used: either leaves later classes every slot it leaves, and more."""
         tb, state = self.tables, self.state
         rows: list[list[int]] = []
         for i in receivers:
@@ -115,21 +118,26 @@ class ClassSetChain:
             if not picked:
                 return []
             rows.append(picked)
-        total, pairs = _assign(tb, rows, INF, frozenset())
+        cells = _Cells(tb, rows)
+        total, pairs = cells.assign(INF, ())
         if total == INF:
             return []
         latest = max(tb.bucket[e] for e in pairs)
         earliest = max(min(tb.bucket[e] for e in row) for row in rows)
         moves: list[Move] = []
-        for end in sorted({tb.bucket[e] for row in rows for e in row
-                           if earliest <= tb.bucket[e] <= latest}):
-            at_end = sorted({tb.slot[e] for row in rows for e in row if tb.bucket[e] == end})
+        cheapest_before = INF
+        for end in sorted({b for b in cells.bucket.tolist() if earliest <= b <= latest}):
+            at_end = sorted(set(cells.slot[cells.bucket == end].tolist()))
+            here: list[Move] = []
             for size in range(1, min(len(at_end), len(rows)) + 1):
                 for used in combinations(at_end, size):
+                    cost, chosen = cells.assign(end, used)
                     slots = frozenset(used)
-                    cost, chosen = _assign(tb, rows, end, slots)
-                    if cost < INF:
-                        moves.append((cost, end, slots, tuple(chosen)))
+                    if cost < cheapest_before and not any(
+                            c <= cost and u < slots for c, _, u, _ in here):
+                        here.append((cost, end, slots, tuple(chosen)))
+            moves += here
+            cheapest_before = min([cheapest_before] + [m[0] for m in here])
         return moves
 
     def _chain(self, c0: int, f0: int, taken0: frozenset[int]) -> float:
@@ -173,37 +181,41 @@ class ClassSetChain:
         return memo[(c0, f0, taken0)]
 
 
-def _assign(tables: Tables, rows: list[list[int]], end: float,
-            used: frozenset[int]) -> tuple[float, list[int]]:
-    """Least total cost of one pair per row on distinct slots, with every pair at a bucket
-    <= ``end`` and, at ``end``, exactly the slots ``used`` (each taken once); the cost and the
-    pairs (inf and [] when there is none)."""
-    tb = tables
-    columns: dict[int, int] = {}
-    cells: list[tuple[int, int, float, int]] = []
-    for r, row in enumerate(rows):
-        for e in row:
-            b = tb.bucket[e]
-            if b > end or (b == end and tb.slot[e] not in used):
-                continue
-            j = columns.setdefault(tb.slot[e], len(columns))
-            cells.append((r, j, tb.cost[e], e))
-    if len(columns) < len(rows):
-        return INF, []
-    matrix = np.full((len(rows), len(columns)), FORBIDDEN)
-    pair = np.full((len(rows), len(columns)), -1, dtype=np.int64)
-    for r, j, v, e in cells:
-        if v < matrix[r, j]:
-            matrix[r, j], pair[r, j] = v, e
-    forced = [columns[s] for s in used if s in columns]
-    if len(forced) < len(used):
-        return INF, []
-    finite = matrix[matrix < FORBIDDEN]
-    bonus = np.zeros(len(columns))
-    # a forced column is worth more than any difference of real costs: all of them are taken
-    # whenever they can be
-    bonus[forced] = -(2.0 * len(rows) * float(np.abs(finite).max(initial=0.0)) + 1.0)
-    r, j = linear_sum_assignment(matrix + bonus)
-    if np.any(matrix[r, j] >= FORBIDDEN) or not set(forced) <= set(j.tolist()):
-        return INF, []
-    return float(matrix[r, j].sum()), pair[r, j].tolist()
+class _Cells:
+    """The pairs of a class's rows as arrays (row, pair, slot, bucket, cost, column), for the
+    assignments of :meth:`assign`."""
+
+    def __init__(self, tables: Tables, rows: list[list[int]]) -> None:
+        pairs = [e for row in rows for e in row]
+        self.n_rows = len(rows)
+        self.row = np.repeat(np.arange(len(rows)), [len(row) for row in rows])
+        self.pair = np.asarray(pairs, dtype=np.int64)
+        self.slot = np.asarray([tables.slot[e] for e in pairs], dtype=np.int64)
+        self.bucket = np.asarray([tables.bucket[e] for e in pairs], dtype=np.int64)
+        self.cost = np.asarray([tables.cost[e] for e in pairs], dtype=np.float64)
+        self.columns, self.column = np.unique(self.slot, return_inverse=True)
+        # a forced column is worth more than any difference of real costs: all of them are
+        # taken whenever they can be
+        self.force = 2.0 * len(rows) * float(np.abs(self.cost).max(initial=0.0)) + 1.0
+
+    def assign(self, end: float, used: tuple[int, ...]) -> tuple[float, list[int]]:
+        """Least total cost of one pair per row on distinct slots, every pair at a bucket
+        <= ``end`` and, at ``end``, exactly the slots ``used`` (each taken once); the cost
+        and the pairs (inf and [] when there is none)."""
+        keep = self.bucket < end
+        for slot in used:
+            keep |= self.slot == slot  # the slots used are all at ``end``
+        matrix = np.full((self.n_rows, len(self.columns)), FORBIDDEN)
+        pair = np.full(matrix.shape, -1, dtype=np.int64)
+        rows, columns = self.row[keep], self.column[keep]
+        matrix[rows, columns] = self.cost[keep]
+        pair[rows, columns] = self.pair[keep]
+        forced = np.searchsorted(self.columns, used)
+        priced = matrix.copy()
+        priced[:, forced] -= self.force
+        r, j = linear_sum_assignment(priced)
+        chosen = matrix[r, j]
+        if len(r) < self.n_rows or chosen.max() >= FORBIDDEN or not set(
+                forced.tolist()) <= set(j.tolist()):
+            return INF, []
+        return float(chosen.sum()), pair[r, j].tolist()
