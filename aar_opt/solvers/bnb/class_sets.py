@@ -1,4 +1,4 @@
-"""The exact class chain of ``classes`` without capacity, for the sum objectives.
+"""The exact class chain of ``classes`` without capacity.
 
 Classes meet only in the bucket where one ends and the next begins: every member of class
 c + 1 takes a bucket at or after the last bucket L of class c, and at L only a slot that the
@@ -27,7 +27,8 @@ from scipy.optimize import linear_sum_assignment
 from aar_opt.solvers.bnb.kernels import FORBIDDEN
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout
-from aar_opt.solvers.bnb.tables import INF, Tables
+from aar_opt.solvers.bnb.tables import INF, FloatArray, IntArray, Tables
+from aar_opt.solvers.matching import least_passing
 
 CLOCK_EVERY = 16  # chain states between clock reads (a state costs a few assignments)
 
@@ -56,7 +57,7 @@ class ClassSetChain:
             value, _ = self._from_node(depth, path)
         except _OutOfTime:
             return -INF
-        return cost + value
+        return self.tables.combine(cost, value)
 
     def schedule(self) -> list[int] | None:
         """The pairs of the root's least-cost chain (one per receiver); None without one or
@@ -95,7 +96,7 @@ class ClassSetChain:
                               if self.state.used[s])
             if last == floor:
                 taken |= slots
-            value = term + self._chain(later, floor, taken)
+            value = tb.combine(term, self._chain(later, floor, taken))
             if value < best:
                 best, chosen = value, move
         return best, chosen
@@ -157,7 +158,7 @@ class ClassSetChain:
                 continue
             c, f, taken = key
             if c == n_classes:
-                memo[key] = 0.0
+                memo[key] = self.tables.empty
                 stack.pop()
                 continue
             moves = pending.get(key)
@@ -170,7 +171,7 @@ class ClassSetChain:
                 continue
             best, chosen = INF, None
             for move, k in zip(moves, nexts, strict=True):
-                value = move[0] + memo[k]
+                value = self.tables.combine(move[0], memo[k])
                 if value < best:
                     best, chosen = value, move
             memo[key] = best
@@ -194,14 +195,16 @@ class _Cells:
         self.bucket = np.asarray([tables.bucket[e] for e in pairs], dtype=np.int64)
         self.cost = np.asarray([tables.cost[e] for e in pairs], dtype=np.float64)
         self.columns, self.column = np.unique(self.slot, return_inverse=True)
+        self.bottleneck = tables.is_max
         # a forced column is worth more than any difference of real costs: all of them are
         # taken whenever they can be
         self.force = 2.0 * len(rows) * float(np.abs(self.cost).max(initial=0.0)) + 1.0
 
     def assign(self, end: float, used: tuple[int, ...]) -> tuple[float, list[int]]:
-        """Least total cost of one pair per row on distinct slots, every pair at a bucket
-        <= ``end`` and, at ``end``, exactly the slots ``used`` (each taken once); the cost
-        and the pairs (inf and [] when there is none)."""
+        """Least cost (total, or largest pair cost for the bottleneck objectives) of one pair
+        per row on distinct slots, every pair at a bucket <= ``end`` and, at ``end``,
+        exactly the slots ``used`` (each taken once); the cost and the pairs (inf and []
+        when there is none)."""
         keep = self.bucket < end
         for slot in used:
             keep |= self.slot == slot  # the slots used are all at ``end``
@@ -211,11 +214,43 @@ class _Cells:
         matrix[rows, columns] = self.cost[keep]
         pair[rows, columns] = self.pair[keep]
         forced = np.searchsorted(self.columns, used)
-        priced = matrix.copy()
-        priced[:, forced] -= self.force
-        r, j = linear_sum_assignment(priced)
-        chosen = matrix[r, j]
-        if len(r) < self.n_rows or chosen.max() >= FORBIDDEN or not set(
-                forced.tolist()) <= set(j.tolist()):
+        if self.bottleneck:
+            return self._least_largest(matrix, pair, forced)
+        found = self._covering(matrix, forced, self.force)
+        if found is None:
             return INF, []
-        return float(chosen.sum()), pair[r, j].tolist()
+        r, j = found
+        return float(matrix[r, j].sum()), pair[r, j].tolist()
+
+    def _covering(self, matrix: FloatArray, forced: IntArray, force: float
+                  ) -> tuple[IntArray, IntArray] | None:
+        """A least-cost assignment of every row that takes every ``forced`` column (each
+        worth ``force`` more than any difference of costs), or None."""
+        priced = matrix.copy()
+        priced[:, forced] -= force
+        r, j = linear_sum_assignment(priced)
+        if len(r) < self.n_rows or matrix[r, j].max() >= FORBIDDEN or not set(
+                forced.tolist()) <= set(j.tolist()):
+            return None
+        return r, j
+
+    def _least_largest(self, matrix: FloatArray, pair: IntArray, forced: IntArray
+                       ) -> tuple[float, list[int]]:
+        """The bottleneck form of :meth:`assign`: the least threshold at which such an
+        assignment exists on the cells within it (bisection over the cell costs)."""
+        values = np.unique(matrix[matrix < FORBIDDEN])
+        if not len(values):
+            return INF, []
+        lowest = matrix.min(axis=1).max()
+        if lowest >= FORBIDDEN:  # a row with no cell
+            return INF, []
+
+        def within(index: int) -> tuple[IntArray, IntArray] | None:
+            return self._covering(np.where(matrix <= values[index], 0.0, FORBIDDEN), forced,
+                                  1.0)
+
+        found = least_passing(int(np.searchsorted(values, lowest)), len(values) - 1, within)
+        if found is None:
+            return INF, []
+        index, (r, j) = found
+        return float(values[index]), pair[r, j].tolist()

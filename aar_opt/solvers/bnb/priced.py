@@ -97,7 +97,7 @@ class OpenRoot:
         if not self.options.capacity or brancher.floor >= self.best.prune_level():
             return
         if self.tables.is_max:
-            brancher.floor = max(brancher.floor, self._threshold(deadline))
+            brancher.floor = max(brancher.floor, self._threshold(deadline, brancher.floor))
             return
         prices = self._prices(deadline)
         if prices is None:
@@ -126,7 +126,7 @@ class OpenRoot:
         pairs = chain.schedule()
         if pairs is not None:
             offer(self.tables, self.state, self.best, pairs)
-        return chain.lower_bound(0, 0.0, [], INF), pairs
+        return chain.lower_bound(0, self.tables.empty, [], INF), pairs
 
     def _ascend(self, prices: CapacityPrices, deadline: float
                 ) -> tuple[float, PricedBound] | None:
@@ -186,12 +186,14 @@ class OpenRoot:
             self.best.note_pruned(float(lifted[out].min()))
             self.state.ban(~out)
 
-    def _threshold(self, deadline: float) -> float:
+    def _threshold(self, deadline: float, floor: float) -> float:
+        """The capacity threshold (see :func:`.capacity_threshold`) from ``floor`` up, its LP
+        solution offered as a guide; -inf when not found in time."""
         tb, p = self.tables, self.problem
         alive = self.state.alive()
         least = np.minimum.reduceat(np.where(alive, tb.cost_array, INF), p.pairs.start[:-1])
-        found = capacity_threshold(p, tb.cost_array, ~alive, float(least.max()),
-                                   self.options.threads,
+        found = capacity_threshold(p, tb.cost_array, ~alive, max(float(least.max()), floor),
+                                   self.options.order, self.options.threads,
                                    time.perf_counter() + THRESHOLD_SHARE * _left(deadline))
         if found is None:
             return -INF

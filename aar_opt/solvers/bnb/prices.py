@@ -122,12 +122,12 @@ def capacity_prices(problem: Problem, cost: FloatArray, banned: BoolArray, order
 
 
 def capacity_threshold(problem: Problem, cost: FloatArray, banned: BoolArray, lowest: float,
-                       threads: int = 1, deadline: float = math.inf
+                       order: Order, threads: int = 1, deadline: float = math.inf
                        ) -> CapacityThreshold | None:
     """Bisection over the distinct pair costs from ``lowest`` (a known bound): the least
-    threshold whose free-order LP with capacity is feasible. None when ``deadline``
-    (perf_counter s) passes first or no threshold is feasible."""
-    model = _relaxation(problem, Order.FREE, Sequencing.DISAGGREGATED)
+    threshold whose LP of ``order`` with capacity (time-indexed sequencing) is feasible.
+    None when ``deadline`` (perf_counter s) passes first or no threshold is feasible."""
+    model = _relaxation(problem, order, Sequencing.DISAGGREGATED)
     cost = np.asarray(cost, dtype=np.float64)
     values = np.unique(cost[~banned])
     values = values[values >= lowest]

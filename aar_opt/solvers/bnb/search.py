@@ -28,7 +28,7 @@ from aar_opt.solvers.base import (
     relative_gap,
 )
 from aar_opt.solvers.bnb.class_sets import ClassSetChain
-from aar_opt.solvers.bnb.classes import ClassChain, VirtualSweep
+from aar_opt.solvers.bnb.classes import VirtualSweep
 from aar_opt.solvers.bnb.dominance import FixedDominance
 from aar_opt.solvers.bnb.fixed import FixedOrder
 from aar_opt.solvers.bnb.incumbent import greedy, warm_start
@@ -50,8 +50,7 @@ def open_order_bounds(problem: Problem, options: SolveOptions, tables: Tables,
     if options.order is Order.CLASSES:
         if options.objective in (Objective.TOTAL_TIME, Objective.MAKESPAN):
             bounds.append(VirtualSweep(problem, options, tables, state, layout))
-        bounds.append(ClassChain(tables, state, layout) if tables.is_max
-                      else ClassSetChain(tables, state, layout))
+        bounds.append(ClassSetChain(tables, state, layout))
     bounds.append(RemainingMatching(problem, tables, state, layout))
     return bounds
 
