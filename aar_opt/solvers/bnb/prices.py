@@ -24,7 +24,7 @@ import scipy.sparse
 from numpy.typing import NDArray
 
 from aar_opt.model import MilpModel, build_model
-from aar_opt.options import Objective, Order, Sequencing, SolveOptions
+from aar_opt.options import CapacityForm, Objective, Order, Sequencing, SolveOptions
 from aar_opt.slots import Problem
 from aar_opt.solvers.matching import least_passing
 
@@ -67,9 +67,11 @@ class CapacityThreshold:
 
 
 def _relaxation(problem: Problem, order: Order, sequencing: Sequencing) -> MilpModel:
-    """The canonical model with capacity of ``order`` (its pair columns first)."""
+    """The canonical model with capacity of ``order`` (its pair columns first), capacity in
+    the interval form: one ``sum x <= m`` row per pass, whose duals are the multipliers."""
     return build_model(problem, SolveOptions(objective=Objective.TOTAL_TIME, order=order,
-                                             sequencing=sequencing))
+                                             sequencing=sequencing,
+                                             capacity_form=CapacityForm.INTERVAL))
 
 
 def _solve(model: MilpModel, cost: FloatArray, upper: FloatArray, threads: int,
