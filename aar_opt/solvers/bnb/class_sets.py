@@ -26,17 +26,11 @@ from scipy.optimize import linear_sum_assignment
 
 from aar_opt.solvers.bnb.kernels import FORBIDDEN
 from aar_opt.solvers.bnb.occupancy import Occupancy
-from aar_opt.solvers.bnb.open_order import ClassLayout
+from aar_opt.solvers.bnb.open_order import CHAIN_CLOCK_EVERY, ClassLayout, OutOfTime
 from aar_opt.solvers.bnb.tables import INF, FloatArray, IntArray, Tables
 from aar_opt.solvers.matching import least_passing
 
-CLOCK_EVERY = 16  # chain states between clock reads (a state costs a few assignments)
-
 Key = tuple[int, int, frozenset[int]]
-
-
-class _OutOfTime(Exception):
-    """The chain passed its deadline."""
 
 Move = tuple[float, int, frozenset[int], tuple[int, ...]]  # cost, end, slots at end, pairs
 
@@ -55,7 +49,7 @@ class ClassSetChain:
         """``cost`` plus the chain bound of positions ``depth``.. (-inf past the deadline)."""
         try:
             value, _ = self._from_node(depth, path)
-        except _OutOfTime:
+        except OutOfTime:
             return -INF
         return self.tables.combine(cost, value)
 
@@ -64,7 +58,7 @@ class ClassSetChain:
         past the deadline."""
         try:
             value, move = self._from_node(0, [])
-        except _OutOfTime:
+        except OutOfTime:
             return None
         if move is None or value == INF:
             return None
@@ -150,8 +144,8 @@ class ClassSetChain:
         steps = 0
         while stack:
             steps += 1
-            if steps % CLOCK_EVERY == 0 and time.perf_counter() > self.deadline:
-                raise _OutOfTime
+            if steps % CHAIN_CLOCK_EVERY == 0 and time.perf_counter() > self.deadline:
+                raise OutOfTime
             key = stack[-1]
             if key in memo:
                 stack.pop()

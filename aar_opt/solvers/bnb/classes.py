@@ -12,6 +12,7 @@ Both are :class:`~aar_opt.solvers.bnb.open_order.NodeBound` objects.
 
 from __future__ import annotations
 
+import time
 from bisect import bisect_left, bisect_right
 
 import numpy as np
@@ -29,7 +30,7 @@ from aar_opt.solvers.bnb.kernels import (
     within,
 )
 from aar_opt.solvers.bnb.occupancy import Occupancy
-from aar_opt.solvers.bnb.open_order import ClassLayout
+from aar_opt.solvers.bnb.open_order import CHAIN_CLOCK_EVERY, ClassLayout, OutOfTime
 from aar_opt.solvers.bnb.sweep import Sweep
 from aar_opt.solvers.bnb.tables import INF, Tables
 
@@ -117,9 +118,17 @@ class ClassChain:
     def __init__(self, tables: Tables, state: Occupancy, layout: ClassLayout) -> None:
         self.tables, self.state, self.layout = tables, state, layout
         self.memo: dict[tuple[int, int, int], float] = {}
+        self.deadline = INF  # perf_counter s: past it the chain gives no bound (-inf)
 
     def lower_bound(self, depth: int, cost: float, path: list[int], level: float) -> float:
-        """``cost`` combined with the chain bound of positions ``depth``.."""
+        """``cost`` combined with the chain bound of positions ``depth``.. (-inf past the
+        deadline)."""
+        try:
+            return self._bound(depth, cost, path)
+        except OutOfTime:
+            return -INF
+
+    def _bound(self, depth: int, cost: float, path: list[int]) -> float:
         tb, layout = self.tables, self.layout
         below, above, rest = layout.current(depth, path)
         later_class = layout.class_of[layout.order[depth]] + 1
@@ -197,7 +206,11 @@ class ClassChain:
         memo, n_classes = self.memo, len(self.layout.members)
         pending: dict[tuple[int, int, int], list[tuple[float, int, int]]] = {}
         stack = [(c0, f0, blocked0)]
+        steps = 0
         while stack:
+            steps += 1
+            if steps % CHAIN_CLOCK_EVERY == 0 and time.perf_counter() > self.deadline:
+                raise OutOfTime
             key = stack[-1]
             if key in memo:
                 stack.pop()

@@ -73,6 +73,13 @@ class ClassLayout:
         return floor
 
 
+CHAIN_CLOCK_EVERY = 16  # chain states between clock reads (a state costs a few assignments)
+
+
+class OutOfTime(Exception):
+    """A node bound passed its deadline (it then bounds nothing: -inf)."""
+
+
 class NodeBound(Protocol):
     """A lower bound of a node in the ``classes`` / ``free`` search."""
 

@@ -90,8 +90,9 @@ class OpenRoot:
             value, pairs = self._follow(chain)
             chain.deadline = deadline
             if pairs is None:  # too slow here: the chain of slot counts instead
-                brancher.bounds[brancher.bounds.index(chain)] = ClassChain(
-                    self.tables, self.state, self.layout)
+                counts = ClassChain(self.tables, self.state, self.layout)
+                counts.deadline = deadline
+                brancher.bounds[brancher.bounds.index(chain)] = counts
                 chain = None
             brancher.floor = max(brancher.floor, value)
         if not self.options.capacity or brancher.floor >= self.best.prune_level():

@@ -28,7 +28,7 @@ from aar_opt.solvers.base import (
     relative_gap,
 )
 from aar_opt.solvers.bnb.class_sets import ClassSetChain
-from aar_opt.solvers.bnb.classes import VirtualSweep
+from aar_opt.solvers.bnb.classes import ClassChain, VirtualSweep
 from aar_opt.solvers.bnb.dominance import FixedDominance
 from aar_opt.solvers.bnb.fixed import FixedOrder
 from aar_opt.solvers.bnb.incumbent import greedy, warm_start
@@ -96,8 +96,12 @@ class Search:
         (perf_counter s); returns the root bound."""
         greedy(self.problem, self.tables, self.state, self.best)
         if self.fixed is None:
+            for bound in self.open.bounds:
+                if isinstance(bound, ClassChain | ClassSetChain):
+                    bound.deadline = deadline
             self.open_root.prepare(self.open, deadline)
-            if self.open.floor < self.best.prune_level():  # not proven at the root yet
+            if (self.open.floor < self.best.prune_level()  # not proven at the root yet
+                    and time.perf_counter() < deadline):
                 self.warm_nodes += warm_start(self.problem, self.options, deadline,
                                               self.best, Search)
         else:

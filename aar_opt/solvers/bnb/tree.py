@@ -18,7 +18,7 @@ from typing import Protocol
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.tables import INF, Tables
 
-CLOCK_EVERY = 64  # loop steps between clock reads: a read per step costs more than a step
+CLOCK_EVERY = 64  # most loop steps between clock reads: a read per step costs more than a step
 SLOW_STRIDE_S = 0.05  # a stride of steps slower than this reads the clock at every step
 GAP_SCALE_FLOOR = 1e-9  # the gap of an incumbent near zero is measured against this
 PRUNE_RTOL = 1e-12  # relative slack: bounds equal to the incumbent up to rounding are pruned
@@ -106,12 +106,17 @@ class TreeSearch:
         path: list[int] = []
         costs = [tb.empty]
         lsums = [0.0]
+        if time.perf_counter() > deadline:  # the heuristics and bounds took the time
+            self.timed_out = True
+            return min(self.brancher.root_bound, best.value)
         stack = [children(0, costs[0], path, 0.0, -INF)]
         pointer = [0]
         root_bound = min(stack[0][0][0] if stack[0] else INF, best.gap_floor, best.value)
         root_bound = max(root_bound, min(self.brancher.root_bound, best.value))
         self.nodes += 1
-        steps, every, read = 0, CLOCK_EVERY, time.perf_counter()
+        # the clock is read every ``every`` steps: from every step, doubling while strides
+        # stay fast, back to every step once one is slow
+        steps, every, read = 0, 1, time.perf_counter()
         self._stack, self._pointer = stack, pointer
         while stack:
             steps += 1
@@ -121,7 +126,9 @@ class TreeSearch:
                     self.timed_out = True
                     return root_bound
                 if now - read > SLOW_STRIDE_S:
-                    every = 1  # slow nodes: a read per step costs nothing next to them
+                    every = 1
+                elif every < CLOCK_EVERY:
+                    every *= 2
                 read = now
             level = best.prune_level()
             top, k = stack[-1], pointer[-1]
