@@ -24,6 +24,7 @@ class Earliest:
     name = "earliest"
     features = Features(exact=False)
     install_hint = ""
+    packages = ()
     pause_s = 0.0
     objective_offset = 0.0
 

@@ -164,13 +164,21 @@ def test_solvers_lists_every_registered_solver(capsys: pytest.CaptureFixture[str
     assert code == 0
     assert [e["name"] for e in entries] == list(SOLVERS)
     highs = next(e for e in entries if e["name"] == "highs")
-    assert highs["available"] is True and highs["version"].startswith("1.")
+    assert highs["available"] is True and highs["version"].startswith("highspy 1.")
     assert highs["features"]["exact"] is True
     assert set(highs["features"]["orders"]) == {"fixed", "classes", "free"}
     for entry in entries:
         assert entry["available"] or entry["install_hint"]
     assert main(["solvers"]) == 0
     assert "highs" in capsys.readouterr().out
+
+
+def test_solvers_check_asks_the_libraries(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["solvers", "--check", "--json"]) == 0
+    entries = {e["name"]: e for e in json.loads(capsys.readouterr().out)}
+    # the library's own version (no package name), and the bundled CBC binary's
+    assert entries["highs"]["version"].startswith("1.")
+    assert "CBC" in entries["pulp-cbc"]["version"]
 
 
 @pytest.mark.parametrize("file_format", ["mps", "lp"])

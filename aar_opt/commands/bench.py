@@ -26,7 +26,7 @@ from aar_opt.bench.sweep import load_sweep, plan_sweep, sweep_text, sweeps_from_
 def register(subparsers: Any) -> None:
     """Add the ``bench`` subcommand."""
     parser = subparsers.add_parser(
-        "bench", help="run a benchmark sweep into a result store (resumable)",
+        "bench",
         description="Run every instance x solver x options x seed of a sweep file, each run in "
         "its own process with a hard kill past its time limit; rows go to an SQLite store as "
         "runs end, and running the same command again resumes.")

@@ -14,7 +14,7 @@ from aar_opt.demo import DEFAULT_OUTPUT, run_demo
 def register(subparsers: Any) -> None:
     """Add the ``demo`` subcommand."""
     parser = subparsers.add_parser(
-        "demo", help="solve the paper's scenario with every solver and write a short report",
+        "demo",
         description="Generate the paper's scenario (11 receivers, one tanker), solve it with "
         "every registered solver and the greedy and random baselines, validate every "
         "schedule, and write a report with a Fig. 9-style plot.")

@@ -23,7 +23,7 @@ FORMATS = ("mps", "lp", "cpsat")
 
 def register(subparsers: Any) -> None:
     """Add the ``export`` subcommand."""
-    parser = subparsers.add_parser("export", help="write the model as MPS, LP or CP-SAT file")
+    parser = subparsers.add_parser("export")
     parser.add_argument("instance", help="instance JSON file")
     parser.add_argument("--format", required=True, choices=FORMATS)
     add_model_options(parser)

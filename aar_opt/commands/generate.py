@@ -12,7 +12,7 @@ from aar_opt.instance import save_instance
 def register(subparsers: Any) -> None:
     """Add the ``generate`` subcommand."""
     parser = subparsers.add_parser(
-        "generate", help="generate an instance of a family (feasible by construction)",
+        "generate",
         description="Generate a seeded instance of a family with a witness schedule; writes "
         "the instance JSON and prints one summary line.",
     )

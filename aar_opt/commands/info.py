@@ -15,7 +15,7 @@ from aar_opt.slots import Problem, build_problem
 
 def register(subparsers: Any) -> None:
     """Add the ``info`` subcommand."""
-    parser = subparsers.add_parser("info", help="sizes, racetracks, slots, pairs, clearance")
+    parser = subparsers.add_parser("info")
     parser.add_argument("instance", help="instance JSON file")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     parser.set_defaults(func=run)

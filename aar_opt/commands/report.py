@@ -18,7 +18,7 @@ from aar_opt.report.build import FORMATS, write_report
 def register(subparsers: Any) -> None:
     """Add the ``report`` subcommand."""
     parser = subparsers.add_parser(
-        "report", help="write a benchmark report (Markdown or HTML, PNG plots) from a store",
+        "report",
         description="Per-instance table, shifted geometric means, performance profiles, "
         "gap and time versus size, primal integrals and the paper's fuel indexes.")
     parser.add_argument("--store", required=True, help="SQLite result store of aar-opt bench")

@@ -15,7 +15,7 @@ from aar_opt.sim import DEFAULT_STEP_S, parse_failure, simulate, write_trajector
 def register(subparsers: Any) -> None:
     """Add the ``simulate`` subcommand."""
     parser = subparsers.add_parser(
-        "simulate", help="fly a schedule in a kinematic simulation",
+        "simulate",
         description="Fly SCHEDULE on INSTANCE: per receiver slot timing and fuel against the "
         "plan, minimum separation in the refuelling area, optional docking failures "
         "with re-planning.")

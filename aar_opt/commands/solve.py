@@ -15,9 +15,8 @@ import json
 import math
 import sys
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from aar_opt.instance import load_instance
 from aar_opt.options import (
     DEFAULT_GAP,
     CapacityForm,
@@ -26,10 +25,9 @@ from aar_opt.options import (
     Sequencing,
     SolveOptions,
 )
-from aar_opt.schedule import schedule_to_dict
-from aar_opt.slots import build_problem
-from aar_opt.solvers.base import Status
-from aar_opt.solvers.run import CheckedRun, solve
+
+if TYPE_CHECKING:  # the solver stack is imported by ``run`` only: ``export`` shares the options
+    from aar_opt.solvers.run import CheckedRun
 
 
 def add_model_options(parser: argparse.ArgumentParser) -> None:
@@ -66,7 +64,7 @@ def options_from_args(args: argparse.Namespace) -> SolveOptions:
 
 def register(subparsers: Any) -> None:
     """Add the ``solve`` subcommand."""
-    parser = subparsers.add_parser("solve", help="solve an instance with one solver")
+    parser = subparsers.add_parser("solve")
     parser.add_argument("instance", help="instance JSON file")
     parser.add_argument("--solver", default="auto",
                         help="solver name (see `aar-opt solvers`; default auto: the exact "
@@ -105,6 +103,12 @@ def run_summary(run: CheckedRun, instance_name: str) -> dict[str, Any]:
 
 def run(args: argparse.Namespace) -> int:
     """Solve, validate, print (and write the schedule)."""
+    from aar_opt.instance import load_instance
+    from aar_opt.schedule import schedule_to_dict
+    from aar_opt.slots import build_problem
+    from aar_opt.solvers.base import Status
+    from aar_opt.solvers.run import solve
+
     instance = load_instance(args.instance)
     options = options_from_args(args)
     problem = build_problem(instance)

@@ -1,27 +1,61 @@
-"""``aar-opt solvers [--json]``: every registered solver, available or not, with its features."""
+"""``aar-opt solvers [--check] [--json]``: every registered solver, available or not, with its
+features.
+
+Availability and versions come from the installed packages' metadata, without importing the
+solver libraries; ``--check`` imports each library and asks it (whether a backend was built
+in, the versions of bundled binaries).
+"""
 
 from __future__ import annotations
 
 import argparse
 import json
+from importlib import metadata
 from typing import Any
 
+from aar_opt.solvers.base import Solver
 from aar_opt.solvers.registry import SOLVERS, get_solver
 
 
-def solver_entry(name: str) -> dict[str, Any]:
-    """Name, availability, version, features and (when not available) the install hint."""
+def installed_versions(solver: Solver) -> str | None:
+    """``"cvxpy 1.9.4, highspy 1.16.1"``: the installed versions of the packages ``solver`` needs.
+
+    ``None`` when one of them is not installed; the aar-opt version for a built-in method.
+    """
+    if not solver.packages:
+        return solver.version()
+    try:
+        return ", ".join(f"{package} {metadata.version(package)}" for package in solver.packages)
+    except metadata.PackageNotFoundError:
+        return None
+
+
+def solver_entry(name: str, check: bool = False) -> dict[str, Any]:
+    """Name, availability, version, features and (when not available) the install hint.
+
+    Parameters
+    ----------
+    name : str
+        A registered solver name.
+    check : bool
+        Import the solver's libraries and ask them (slower) instead of reading package metadata.
+    """
     try:
         solver = get_solver(name)
     except ImportError as error:
         return {"name": name, "available": False, "version": None, "features": None,
                 "install_hint": f"cannot import {SOLVERS[name]}: {error}"}
-    available = solver.is_available()
+    if check:
+        available = solver.is_available()
+        version = solver.version() if available else None
+    else:
+        version = installed_versions(solver)
+        available = version is not None
     f = solver.features
     entry: dict[str, Any] = {
         "name": name,
         "available": available,
-        "version": solver.version() if available else None,
+        "version": version,
         "features": {
             "exact": f.exact,
             "orders": sorted(str(o) for o in f.orders),
@@ -39,14 +73,17 @@ def solver_entry(name: str) -> dict[str, Any]:
 
 def register(subparsers: Any) -> None:
     """Add the ``solvers`` subcommand."""
-    parser = subparsers.add_parser("solvers", help="list the registered solvers")
+    parser = subparsers.add_parser("solvers")
     parser.add_argument("--json", action="store_true", help="print a JSON list")
+    parser.add_argument("--check", action="store_true",
+                        help="import each solver library and ask it (backends built in, "
+                        "versions of bundled binaries) instead of reading package metadata")
     parser.set_defaults(func=run)
 
 
 def run(args: argparse.Namespace) -> int:
     """Print every registered solver."""
-    entries = [solver_entry(name) for name in SOLVERS]
+    entries = [solver_entry(name, args.check) for name in SOLVERS]
     if args.json:
         print(json.dumps(entries, indent=1))
         return 0

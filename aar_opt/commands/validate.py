@@ -17,7 +17,7 @@ from aar_opt.validate import validate
 
 def register(subparsers: Any) -> None:
     """Add the ``validate`` subcommand."""
-    parser = subparsers.add_parser("validate", help="check a schedule against an instance")
+    parser = subparsers.add_parser("validate")
     parser.add_argument("instance", help="instance JSON file")
     parser.add_argument("schedule", help="schedule JSON file")
     parser.add_argument("--order", choices=[o.value for o in Order], default="fixed")

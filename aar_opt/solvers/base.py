@@ -193,6 +193,7 @@ class BuiltInSolver:
     """
 
     install_hint = "part of aar-opt (numpy and scipy only)"
+    packages: tuple[str, ...] = ()
 
     def is_available(self) -> bool:
         """Always True: nothing beyond the core dependencies is needed."""
@@ -215,6 +216,7 @@ class Solver(Protocol):
     name: str
     features: Features
     install_hint: str
+    packages: tuple[str, ...]  # the distributions it needs beyond aar-opt's, as pip names them
 
     def is_available(self) -> bool:
         """True when the libraries it needs can be imported."""

@@ -264,6 +264,7 @@ class CpSatSolver:
     name = "cpsat"
     features = Features(exact=True)
     install_hint = "pip install ortools"
+    packages = ("ortools",)
 
     def __init__(self, ticks_per_unit: int = TICKS_PER_UNIT) -> None:
         self.ticks_per_unit = ticks_per_unit

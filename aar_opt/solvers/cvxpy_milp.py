@@ -54,6 +54,7 @@ class CvxpyHighs:
     name = "cvxpy-highs"
     features = MILP_FEATURES
     install_hint = INSTALL_HINT
+    packages = ("cvxpy", "highspy")
 
     def is_available(self) -> bool:
         """True when cvxpy imports and lists HiGHS among its installed solvers."""

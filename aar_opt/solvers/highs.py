@@ -131,6 +131,7 @@ class HighsSolver:
     name = "highs"
     features = MILP_FEATURES
     install_hint = "pip install highspy"
+    packages = ("highspy",)
 
     def is_available(self) -> bool:
         """True when ``highspy`` can be imported."""

@@ -74,6 +74,7 @@ class _OrtoolsMip:
     infeasible_at_limit_is_proof = True
     features = MILP_FEATURES
     install_hint = INSTALL_HINT
+    packages = ("ortools",)
 
     def is_available(self) -> bool:
         """True when OR-Tools imports and was built with this backend."""

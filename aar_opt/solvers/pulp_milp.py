@@ -94,6 +94,7 @@ class _PulpFrontEnd(abc.ABC):
     name = ""
     features = MILP_FEATURES
     install_hint = INSTALL_HINT
+    packages: tuple[str, ...] = ()
 
     def is_available(self) -> bool:
         """True when PuLP imports and its solver is usable."""
@@ -136,6 +137,7 @@ class PulpCbc(_PulpFrontEnd):
     """The canonical MILP through PuLP's bundled CBC (a subprocess)."""
 
     name = "pulp-cbc"
+    packages = ("pulp",)
 
     def _command(self, options: SolveOptions, log_path: Path | None) -> Any:
         import pulp
@@ -220,6 +222,7 @@ class PulpHighs(_PulpFrontEnd):
     """The canonical MILP through PuLP's HiGHS interface (highspy, in process)."""
 
     name = "pulp-highs"
+    packages = ("pulp", "highspy")
 
     def _command(self, options: SolveOptions, log_path: Path | None) -> Any:
         import pulp

@@ -29,6 +29,7 @@ class HighsLp:
     features = Features(exact=False, sequencing=MILP_FEATURES.sequencing,
                         capacity_form=MILP_FEATURES.capacity_form, relaxation=True)
     install_hint = "pip install highspy"
+    packages = ("highspy",)
 
     def is_available(self) -> bool:
         """True when ``highspy`` can be imported."""
