@@ -96,6 +96,11 @@ def test_sweep_with_two_solvers_writes_the_expected_rows(tmp_path: Path, instanc
         assert json.loads(str(row["machine"]))["cpu_count"] == os.cpu_count()
         assert datetime.fromisoformat(str(row["started_at"])).tzinfo is not None
         assert float(row["wall_s"]) > float(row["solve_s"]) >= 0.0  # type: ignore[arg-type]
+        # the harness's own share: launch to build, end of solve to the row, inside the wall
+        launch_s, store_s = float(row["launch_s"]), float(row["store_s"])  # type: ignore[arg-type]
+        work_s = sum(float(row[k]) for k in ("prepare_s", "build_s", "solve_s"))  # type: ignore[arg-type]
+        assert launch_s > 0.0 and store_s > 0.0
+        assert launch_s + work_s < float(row["wall_s"]) + store_s  # type: ignore[arg-type]
     # Fixed order without capacity: the earliest slot in sequence minimises total time, so
     # HiGHS's optimum equals it; for mean fuel HiGHS can only do better (larger).
     by_key = {(r["instance_name"], r["solver"], r["objective_kind"]): r for r in rows.values()}
@@ -110,6 +115,11 @@ def test_sweep_with_two_solvers_writes_the_expected_rows(tmp_path: Path, instanc
     with Store(store) as s:
         (sweep_row,) = s.sweeps()
     assert sweep_row["done"] == 8 and sweep_row["command"].startswith("aar-opt bench ")
+    assert main(["report", "--store", str(store), "-o", str(tmp_path / "report")]) == 0
+    section = (tmp_path / "report/report.md").read_text().split("## Harness throughput")[1]
+    (cells,) = [line for line in section.splitlines() if line.startswith("| 1 | 8 |")]
+    elapsed_s, per_minute = (float(cell) for cell in cells.split("|")[3:5])
+    assert per_minute == pytest.approx(60.0 * 8 / elapsed_s, rel=1e-3)
 
 
 def test_auto_in_a_sweep_keeps_its_choice_in_the_store(tmp_path: Path, instances: Path) -> None:

@@ -100,3 +100,34 @@ def test_store_with_another_schema_is_refused(tmp_path: Path) -> None:
         db.execute("UPDATE meta SET value = '0' WHERE key = 'schema'")
     with pytest.raises(ValueError, match="schema '0'"):
         Store(path)
+
+
+def test_a_store_made_before_the_overhead_columns_opens_and_takes_them(tmp_path: Path) -> None:
+    path = tmp_path / "old.sqlite"
+    with Store(path) as store:
+        store.insert(_record("paper-a"))
+    with sqlite3.connect(path) as db:  # the runs table as it was before launch_s and store_s
+        columns = [c for c in COLUMNS if c not in ("launch_s", "store_s")]
+        names = ", ".join(f'"{c}"' for c in columns)
+        db.execute(f"CREATE TABLE old AS SELECT {names} FROM runs")
+        db.execute("DROP TABLE runs")
+        db.execute("ALTER TABLE old RENAME TO runs")
+    new = dataclasses.replace(_record("paper-b"), launch_s=0.25, store_s=0.125)
+    with Store(path) as store:
+        assert store.insert(new) is True
+        old, stored = store.records()
+    assert old.launch_s is None and old.store_s is None and old.run_id == "paper-a-highs"
+    assert stored == new
+
+
+def test_overhead_is_measured_from_the_run_instants() -> None:
+    result = {"solver_version": "1", "started_at_s": 1000.5, "solved_at_s": 1002.0}
+    record = make_record(_spec("p"), status="feasible", wall_s=2.5, started_at="t", host="h",
+                         machine="{}", packages="{}", message="", result=result,
+                         launched_at=1000.0)
+    assert record.launch_s == 0.5 and record.solved_at == 1002.0 and record.store_s is None
+    stored = record.stored_now()
+    assert stored.store_s is not None and stored.store_s > 0.0  # "now" is after 1002 s
+    crashed = make_record(_spec("p"), status="error", wall_s=2.5, started_at="t", host="h",
+                          machine="{}", packages="{}", message="", launched_at=1000.0)
+    assert crashed.launch_s is None and crashed.stored_now().store_s is None

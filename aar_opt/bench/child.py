@@ -36,6 +36,7 @@ def _die_with_parent() -> None:
 
 def run_payload(payload: dict[str, Any]) -> dict[str, Any]:
     """Solve one run described by ``payload``; the result dict of :func:`make_record`."""
+    started_at_s = time.time()
     started = time.perf_counter()
     instance = instance_from_dict(payload["instance"])
     problem = build_problem(instance)
@@ -44,8 +45,9 @@ def run_payload(payload: dict[str, Any]) -> dict[str, Any]:
     if ":" in name:
         registry.SOLVERS.setdefault(name, name)
     prepare_s = time.perf_counter() - started
-    common = {"prepare_s": prepare_s, "n_pairs": len(problem.pairs)}
     checked = solve(problem, name, options)
+    common = {"prepare_s": prepare_s, "n_pairs": len(problem.pairs),
+              "started_at_s": started_at_s, "solved_at_s": time.time()}
     result = checked.result
     if not checked.applies:
         return {"status": NOT_APPLICABLE, "solver_version": result.solver_version,

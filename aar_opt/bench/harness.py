@@ -222,7 +222,7 @@ def run_sweep(
     """
     finished = store.done_ids()
     pending = [spec for spec in plan.runs if spec.run_id not in finished]
-    sweep_id = store.begin_sweep(datetime.now(UTC).isoformat(timespec="seconds"), command,
+    sweep_id = store.begin_sweep(datetime.now(UTC).isoformat(timespec="milliseconds"), command,
                                  sweep, machine_info())
     logger.info("%d runs planned, %d already stored, %d to run (packages %s)",
                 len(plan.runs), len(finished), len(pending), package_versions())
@@ -255,7 +255,7 @@ def run_sweep(
                     if record is None:
                         counts["lost"] += 1
                         store.release(spec.run_id, owner)
-                    elif store.insert(record):
+                    elif store.insert(record := record.stored_now()):
                         counts["done"] += 1
                         counts["failed"] += record.failed
                     else:  # stored meanwhile by a process that took over a stale claim
@@ -264,6 +264,6 @@ def run_sweep(
                         on_result(record)
     finally:
         store.drop_owner(owner)
-        store.end_sweep(sweep_id, datetime.now(UTC).isoformat(timespec="seconds"),
+        store.end_sweep(sweep_id, datetime.now(UTC).isoformat(timespec="milliseconds"),
                         summary().to_dict())
     return summary()

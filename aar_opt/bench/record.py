@@ -13,6 +13,7 @@ import dataclasses
 import hashlib
 import json
 import math
+import time
 from dataclasses import dataclass
 from typing import Any
 
@@ -79,7 +80,14 @@ class RunRecord:
     validator's verdict on the schedule (``None`` without one). ``objectives`` columns are the
     validator's recomputed values. ``packages``, ``machine`` and ``extra`` are JSON text;
     ``extra`` also carries the run's capacity form and whether it was a relaxation (see
-    :attr:`capacity_form`, :attr:`relaxation`), which the table has no column for.
+    :attr:`capacity_form`, :attr:`relaxation`), which the table has no column for, and the
+    instant the solve ended (:attr:`solved_at`).
+
+    The harness's own overhead: ``launch_s`` from the launch of the run's process to the start
+    of the build (``prepare_s`` onwards), ``store_s`` from the end of the solve (and of the
+    check of its schedule) to the row handed to the store; both ``None`` for a run that died
+    before it reported (and for rows stored before they were measured). On a cluster
+    ``store_s`` spans two hosts' clocks.
     """
 
     run_id: str
@@ -122,6 +130,8 @@ class RunRecord:
     packages: str
     message: str
     extra: str
+    launch_s: float | None = None
+    store_s: float | None = None
 
     @property
     def failed(self) -> bool:
@@ -135,6 +145,19 @@ class RunRecord:
         form: str = json.loads(self.extra or "{}").get("capacity_form",
                                                        str(CapacityForm.INTERVAL))
         return form
+
+    @property
+    def solved_at(self) -> float | None:
+        """When the solve ended (s since the epoch, the run host's clock); ``None`` when the
+        run died before it reported."""
+        found: float | None = json.loads(self.extra or "{}").get("solved_at")
+        return found
+
+    def stored_now(self) -> RunRecord:
+        """This record with ``store_s`` measured up to now (called just before the insert)."""
+        if self.solved_at is None:
+            return self
+        return dataclasses.replace(self, store_s=max(0.0, time.time() - self.solved_at))
 
     @property
     def relaxation(self) -> bool:
@@ -170,14 +193,19 @@ def finite_or_none(value: float | None) -> float | None:
 def make_record(
     spec: RunSpec, *, status: str, wall_s: float, started_at: str, host: str, machine: str,
     packages: str, message: str, result: dict[str, Any] | None = None,
+    launched_at: float | None = None,
 ) -> RunRecord:
     """The row for ``spec``, from the child's ``result`` dict when it produced one.
 
     ``result`` holds ``solver_version``, ``objective``, ``bound``, ``gap``, ``nodes``,
     ``build_s``, ``solve_s``, ``prepare_s``, ``n_pairs``, ``valid``, ``objectives`` (validator
-    values keyed like :class:`aar_opt.validate.Objectives`) and ``extra``.
+    values keyed like :class:`aar_opt.validate.Objectives`), ``extra``, and the instants
+    ``started_at_s`` (the build began) and ``solved_at_s`` (the solve ended), in seconds since
+    the epoch; ``launched_at`` is when the run's process was launched (same clock).
     """
     result = result or {}
+    began, solved = result.get("started_at_s"), result.get("solved_at_s")
+    launch_s = None if began is None or launched_at is None else max(0.0, began - launched_at)
     objectives = result.get("objectives") or {}
     o = spec.options
     return RunRecord(
@@ -198,7 +226,9 @@ def make_record(
         prepare_s=result.get("prepare_s"), build_s=result.get("build_s"),
         solve_s=result.get("solve_s"), wall_s=wall_s, started_at=started_at, host=host,
         machine=machine, packages=packages, message=message,
-        extra=_compact_extra({**(result.get("extra") or {}), **_spec_extra(spec)}),
+        extra=_compact_extra({**(result.get("extra") or {}), **_spec_extra(spec),
+                              **({} if solved is None else {"solved_at": solved})}),
+        launch_s=launch_s,
     )
 
 

@@ -102,7 +102,7 @@ def run_isolated(spec: RunSpec, instance: dict[str, Any]) -> RunRecord:
     with tempfile.TemporaryDirectory(prefix="aar-run-") as tmp:
         result_path, log_path = Path(tmp) / "result.json", Path(tmp) / "log.txt"
         killed = False
-        start = time.perf_counter()
+        launched_at, start = time.time(), time.perf_counter()
         with open(log_path, "wb") as log:
             process = subprocess.Popen(
                 [sys.executable, "-m", "aar_opt.bench.child", str(result_path)],
@@ -145,4 +145,5 @@ def run_isolated(spec: RunSpec, instance: dict[str, Any]) -> RunRecord:
                                message=f"run process {reason}")
         result = json.loads(result_path.read_text())
     return make_record(spec, status=result["status"], wall_s=wall_s, **provenance,
-                       message=result.get("message", ""), result=result)
+                       message=result.get("message", ""), result=result,
+                       launched_at=launched_at)

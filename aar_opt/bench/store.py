@@ -44,9 +44,10 @@ def _sql_type(annotation: str) -> str:
     return {"int": "INTEGER", "float": "REAL", "str": "TEXT", "bool": "INTEGER"}[base]
 
 
+_COLUMN_TYPES = {f.name: _sql_type(str(f.type)) for f in dataclasses.fields(RunRecord)}
 _RUN_COLUMNS = ", ".join(
-    f"\"{f.name}\" {_sql_type(str(f.type))}" + (" PRIMARY KEY" if f.name == "run_id" else "")
-    for f in dataclasses.fields(RunRecord)
+    f"\"{name}\" {kind}" + (" PRIMARY KEY" if name == "run_id" else "")
+    for name, kind in _COLUMN_TYPES.items()
 )
 
 
@@ -62,6 +63,7 @@ class Store:
         self._db.execute("PRAGMA synchronous=NORMAL")
         with self._db:
             self._db.execute(f"CREATE TABLE IF NOT EXISTS runs ({_RUN_COLUMNS})")
+            self._add_missing_columns()
             self._db.execute(
                 "CREATE TABLE IF NOT EXISTS sweeps (id INTEGER PRIMARY KEY AUTOINCREMENT, "
                 "started_at TEXT, command TEXT, sweep TEXT, machine TEXT, planned INTEGER, "
@@ -71,6 +73,13 @@ class Store:
         schema = self._db.execute("SELECT value FROM meta WHERE key = 'schema'").fetchone()[0]
         if schema != SCHEMA_VERSION:
             raise ValueError(f"{self.path}: store schema {schema!r}, expected {SCHEMA_VERSION!r}")
+
+    def _add_missing_columns(self) -> None:
+        """Give a store written before a column existed that column (``NULL`` in its rows)."""
+        present = {row["name"] for row in self._db.execute("PRAGMA table_info(runs)")}
+        for name, kind in _COLUMN_TYPES.items():
+            if name not in present:
+                self._db.execute(f'ALTER TABLE runs ADD COLUMN "{name}" {kind}')
 
     def __enter__(self) -> Store:
         return self

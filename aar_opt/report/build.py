@@ -28,6 +28,7 @@ from aar_opt.report.analysis import (
 from aar_opt.report.document import number, table, to_html
 from aar_opt.report.forms import capacity_form_section, relaxation_section
 from aar_opt.report.metrics import DEFAULT_SHIFT_S, shifted_geomean
+from aar_opt.report.overhead import harness_section
 
 logger = logging.getLogger(__name__)
 
@@ -240,7 +241,8 @@ def write_report(store_path: str | Path, out_dir: str | Path, fmt: str = "md",
     out.mkdir(parents=True, exist_ok=True)
     runs = analyse(records)
     lines = [
-        *_header(records, sweeps, command), *_geomean_section(runs), *_profile_section(runs, out),
+        *_header(records, sweeps, command), *harness_section(records, sweeps),
+        *_geomean_section(runs), *_profile_section(runs, out),
         *_size_section(runs, out), *_fuel_section(runs, out), *_primal_section(runs),
         *_agreement_section(runs), *capacity_form_section(records, runs),
         *relaxation_section(records), *_failure_section(records), *_instance_section(runs),
