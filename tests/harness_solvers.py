@@ -1,15 +1,19 @@
 """Solvers for the harness tests only, given to sweeps as ``tests.harness_solvers:Class``.
 
-They run in the isolated run process, which imports them by module path (runs start fresh
-interpreters, so nothing patched in the test process would reach them): that process needs
-:func:`tests.helpers.plugin_path` as ``PYTHONPATH``.
+They run in the isolated run process, which imports them by module path (runs are forked from
+a server, or start fresh interpreters on a cluster: nothing patched in the test process
+reaches them): that process needs :func:`tests.helpers.plugin_path` on its path.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import os
 import signal
+import subprocess
+import tempfile
 import time
+from pathlib import Path
 
 from aar_opt.diagnose import earliest_slots_in_sequence
 from aar_opt.options import Order, SolveOptions
@@ -91,3 +95,32 @@ class FreeOnly(Earliest):
 
     name = "free-only"
     features = Features(exact=False, orders=frozenset({Order.FREE}))
+
+
+class Grouped(Earliest):
+    """:class:`Earliest` reporting, in ``extra``, its process, group and session ids and the
+    thread count of the process it was forked from."""
+
+    name = "grouped"
+
+    def solve(self, problem: Problem, options: SolveOptions) -> SolveResult:
+        parent = os.getppid()
+        threads = len(os.listdir(f"/proc/{parent}/task"))
+        return dataclasses.replace(super().solve(problem, options), extra={
+            "pid": os.getpid(), "pgid": os.getpgid(0), "sid": os.getsid(0),
+            "parent": parent, "parent_threads": threads})
+
+
+class Spawner(Earliest):
+    """Starts a ``sleep`` subprocess, writes its pid to ``TMPDIR/<instance name>.pids`` (the
+    run's only channel to the test besides its row), then sleeps past any limit."""
+
+    name = "spawner"
+
+    def solve(self, problem: Problem, options: SolveOptions) -> SolveResult:
+        child = subprocess.Popen(["sleep", "3600"])
+        pids = Path(tempfile.gettempdir()) / f"{problem.instance.name}.pids"
+        with open(pids, "a") as handle:
+            handle.write(f"{child.pid}\n")
+        time.sleep(3600.0)
+        raise AssertionError("woke up")

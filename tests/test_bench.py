@@ -8,7 +8,9 @@ import signal
 import sqlite3
 import subprocess
 import sys
+import tempfile
 import time
+import uuid
 from datetime import datetime
 from pathlib import Path
 
@@ -119,7 +121,7 @@ def test_sweep_with_two_solvers_writes_the_expected_rows(tmp_path: Path, instanc
     section = (tmp_path / "report/report.md").read_text().split("## Harness throughput")[1]
     (cells,) = [line for line in section.splitlines() if line.startswith("| 1 | 8 |")]
     elapsed_s, per_minute = (float(cell) for cell in cells.split("|")[3:5])
-    assert per_minute == pytest.approx(60.0 * 8 / elapsed_s, rel=1e-3)
+    assert per_minute == pytest.approx(60.0 * 8 / elapsed_s, rel=6e-3)  # 3 figures shown
 
 
 def test_auto_in_a_sweep_keeps_its_choice_in_the_store(tmp_path: Path, instances: Path) -> None:
@@ -413,3 +415,49 @@ def test_forms_a_solver_ignores_are_planned_once(tmp_path: Path, instances: Path
     assert {s.relaxation for s in plan.runs if s.solver == "highs-lp"} == {True}
     assert not any(s.relaxation for s in plan.runs if s.solver != "highs-lp")
     assert plan.inapplicable == 0
+
+
+def test_forked_runs_lead_their_own_groups_and_a_hung_one_dies_with_its_children(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    name = f"forked-{uuid.uuid4().hex}"
+    folder = tmp_path / "one"
+    folder.mkdir()
+    (folder / "a.json").write_text(json.dumps(three_receivers() | {"name": name}))
+    sweep = _sweep_file(tmp_path, folder, [PLUGIN + "Grouped", PLUGIN + "Spawner",
+                                           PLUGIN + "Crasher"],
+                        seeds=[0, 1, 2, 3], time_limit_s=1, grace_s=1)
+    store = tmp_path / "runs.sqlite"
+    pids_file = Path(tempfile.gettempdir()) / f"{name}.pids"
+    try:
+        assert main(["bench", str(sweep), "--store", str(store), "--quiet", "--json",
+                     "--jobs", "2"]) == 0
+        spawned = [int(line) for line in pids_file.read_text().split()]
+    finally:
+        pids_file.unlink(missing_ok=True)
+    summary = json.loads(capsys.readouterr().out)
+    assert summary["done"] == 12 and summary["failed"] == 8  # 4 hung (killed), 4 crashed
+    rows = list(_rows(store).values())
+    grouped = [json.loads(str(r["extra"])) for r in rows if r["solver"] == PLUGIN + "Grouped"]
+    assert len(grouped) == 4
+    for ids in grouped:
+        assert ids["pid"] == ids["pgid"] == ids["sid"]  # own session and process group
+        assert ids["parent"] != os.getpid() and ids["parent_threads"] == 1
+    assert len({ids["pid"] for ids in grouped}) == 4  # a process per run
+    assert len({ids["parent"] for ids in grouped}) == 1  # all forked from one server
+    statuses = {str(r["solver"]).removeprefix(PLUGIN): set() for r in rows}
+    for r in rows:
+        statuses[str(r["solver"]).removeprefix(PLUGIN)].add(r["status"])
+    assert statuses == {"Grouped": {"feasible"}, "Spawner": {"time_limit"},
+                        "Crasher": {"error"}}
+    assert len(spawned) == 4
+    assert all(_dead(pid) for pid in spawned)  # the hard kill took each one's subprocess
+
+
+def _dead(pid: int) -> bool:
+    """The process is gone, or a zombie (killed, not yet reaped by init)."""
+    try:
+        stat = Path(f"/proc/{pid}/stat").read_text()
+    except FileNotFoundError:
+        return True
+    return stat.rsplit(")", 1)[1].split()[0] == "Z"

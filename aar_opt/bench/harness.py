@@ -1,10 +1,12 @@
 """Run a planned sweep: local parallel runs or a Dask cluster, rows stored as runs end.
 
-Locally, ``jobs`` threads each wait on one isolated run process at a time
-(:func:`aar_opt.bench.runner.run_isolated`). With a Dask scheduler address every run is one
-Dask task that starts the same isolated process on its worker, so the hard kill works there
-too (Dask's own cancel does not stop a running task). Either way the rows come back to this
-process, which alone writes its rows to the store.
+Locally, ``jobs`` threads each wait on one isolated run process at a time, forked from a
+server that imported the package and the solvers once
+(:func:`aar_opt.bench.launcher.run_forked`). With a Dask scheduler address every run is one
+Dask task that starts an isolated process in a fresh interpreter on its worker
+(:func:`aar_opt.bench.runner.run_isolated`), so the hard kill works there too (Dask's own
+cancel does not stop a running task). Either way the rows come back to this process, which
+alone writes its rows to the store.
 
 Runs are handed out a few at a time (a window of :data:`DASK_WINDOW_PER_THREAD` per cluster
 thread, or ``jobs`` locally), each claimed in the store just before it starts
@@ -30,6 +32,7 @@ from dataclasses import asdict, dataclass
 from datetime import UTC, datetime
 from typing import Any, Protocol
 
+from aar_opt.bench.launcher import run_forked, start_launcher
 from aar_opt.bench.record import RunRecord, RunSpec
 from aar_opt.bench.runner import kill_running, machine_info, package_versions, run_isolated
 from aar_opt.bench.store import HEARTBEAT_S, Store
@@ -84,9 +87,11 @@ class _Backend(Protocol):
 
 
 class _Local:
-    """Threads on this machine, each waiting on one isolated run process."""
+    """Threads on this machine, each waiting on one run process forked from the fork server
+    that :func:`~aar_opt.bench.launcher.start_launcher` starts with ``solvers`` imported."""
 
-    def __init__(self, jobs: int) -> None:
+    def __init__(self, jobs: int, solvers: Collection[str]) -> None:
+        start_launcher(solvers)
         self.jobs = jobs
         self.pool = ThreadPoolExecutor(max_workers=jobs, thread_name_prefix="aar-run")
 
@@ -94,7 +99,7 @@ class _Local:
         return self.jobs
 
     def submit(self, spec: RunSpec, instance: dict[str, Any]) -> Future[RunRecord]:
-        return self.pool.submit(run_isolated, spec, instance)
+        return self.pool.submit(run_forked, spec, instance)
 
     def wait(self, futures: Collection[Any], timeout_s: float) -> list[Any]:
         return list(wait_local(futures, timeout=timeout_s, return_when=FIRST_COMPLETED).done)
@@ -158,13 +163,13 @@ class _Dask:
         self.client.close(timeout=DASK_CLOSE_S)
 
 
-def _backend(jobs: int | None, scheduler: str | None) -> _Backend:
+def _backend(jobs: int | None, scheduler: str | None, runs: Sequence[RunSpec]) -> _Backend:
     if scheduler:
         return _Dask(scheduler)
     workers = jobs or os.cpu_count() or 1
     if workers < 1:
         raise ValueError(f"jobs {jobs!r} must be >= 1")
-    return _Local(workers)
+    return _Local(workers, {spec.solver for spec in runs})
 
 
 def _drive(runs: Sequence[RunSpec], instances: Mapping[str, dict[str, Any]],
@@ -203,7 +208,7 @@ def execute(runs: Sequence[RunSpec], instances: Mapping[str, dict[str, Any]], *,
     """
     if not runs:
         return iter(())
-    outcomes = _drive(runs, instances, _backend(jobs, scheduler), lambda spec: True,
+    outcomes = _drive(runs, instances, _backend(jobs, scheduler, runs), lambda spec: True,
                       lambda: None)
     return (record for _, record in outcomes if record is not None)
 
@@ -248,7 +253,7 @@ def run_sweep(
     data = {sha: item.data for sha, item in plan.instances.items()}
     try:
         if pending:
-            outcomes = _drive(pending, data, _backend(jobs, scheduler), admit,
+            outcomes = _drive(pending, data, _backend(jobs, scheduler, pending), admit,
                               lambda: store.heartbeat(owner))
             with contextlib.closing(outcomes):
                 for spec, record in outcomes:

@@ -1,4 +1,4 @@
-"""The isolated run: a fresh interpreter per run, in its own session, killed hard past its limit.
+"""The isolated run in a fresh interpreter, in its own session, killed hard past its limit.
 
 Each run starts ``python -m aar_opt.bench.child`` with :class:`subprocess.Popen` and
 ``start_new_session=True``: a new interpreter (nothing inherited from a forked parent, where
@@ -7,8 +7,10 @@ SIGKILL, which also stops solver subprocesses such as CBC. A fresh interpreter r
 :mod:`multiprocessing` child also works inside Dask workers, which are daemonic processes
 that :mod:`multiprocessing` refuses to give children.
 
-A run always yields a :class:`RunRecord`: a kill is ``time_limit``, a non-zero exit or a
-signal is ``error`` with the last line the process printed.
+A run always yields a :class:`RunRecord` (:func:`outcome`, shared with the fork-server
+launcher of :mod:`aar_opt.bench.launcher`, which local sweeps use): a kill is
+``time_limit``, a non-zero exit or a signal is ``error`` with the last line the process
+printed.
 """
 
 from __future__ import annotations
@@ -89,16 +91,74 @@ def _exit_reason(code: int) -> str:
     return f"exited with status {code}"
 
 
+def provenance() -> dict[str, Any]:
+    """The provenance fields of a run's row, as of its start (``make_record`` keywords)."""
+    return {"started_at": datetime.now(UTC).isoformat(timespec="seconds"),
+            "host": socket.gethostname(), "machine": machine_info(),
+            "packages": package_versions()}
+
+
+def track(pid: int) -> None:
+    """Count ``pid``'s process group among the runs under way (see :func:`kill_running`)."""
+    with _running_lock:
+        _running.add(pid)
+
+
+def untrack(pid: int) -> None:
+    """Kill what is left of ``pid``'s process group and stop counting it."""
+    _kill_group(pid)
+    with _running_lock:
+        _running.discard(pid)
+
+
+def outcome(spec: RunSpec, found: dict[str, Any], *, killed: bool, code: int,
+            result: dict[str, Any] | None, log_path: Path, wall_s: float,
+            launched_at: float) -> RunRecord:
+    """The row of a run that ended: killed, dead without a result, or with ``result``.
+
+    Parameters
+    ----------
+    spec : RunSpec
+        The run.
+    found : dict
+        Its :func:`provenance`.
+    killed : bool
+        Its process group was killed past ``spec.kill_after_s``.
+    code : int
+        The exit status (negative: the signal that ended it).
+    result : dict or None
+        What the run reported (:func:`aar_opt.bench.child.run_payload`), if anything.
+    log_path : Path
+        Where its standard output and error went (the last line explains a crash).
+    wall_s, launched_at : float
+        Seconds from launch to end; the launch instant (s since the epoch).
+    """
+    if killed:
+        logger.info("run %s killed after %.1f s", spec.run_id, wall_s)
+        return make_record(spec, status=TIME_LIMIT, wall_s=wall_s, **found,
+                           message=f"killed after {wall_s:.1f} s (limit "
+                           f"{spec.options.time_limit_s:g} s, hard kill at "
+                           f"{spec.kill_after_s:g} s)")
+    if code != 0 or result is None:
+        last = _last_line(log_path)
+        reason = _exit_reason(code) + (f": {last}" if last else "")
+        logger.info("run %s failed: %s", spec.run_id, reason)
+        return make_record(spec, status="error", wall_s=wall_s, **found,
+                           message=f"run process {reason}")
+    return make_record(spec, status=result["status"], wall_s=wall_s, **found,
+                       message=result.get("message", ""), result=result,
+                       launched_at=launched_at)
+
+
 def run_isolated(spec: RunSpec, instance: dict[str, Any]) -> RunRecord:
-    """Run ``spec`` on ``instance`` (an instance dict) in its own process; never raises for the run.
+    """Run ``spec`` on ``instance`` (an instance dict) in a fresh interpreter; never raises for
+    the run.
 
     The process group is killed with SIGKILL ``spec.kill_after_s`` seconds after the start.
     """
     payload = json.dumps({"instance": instance, "solver": spec.solver,
                           "options": spec.options.to_dict()})
-    started_at = datetime.now(UTC).isoformat(timespec="seconds")
-    provenance: dict[str, Any] = {"started_at": started_at, "host": socket.gethostname(),
-                  "machine": machine_info(), "packages": package_versions()}
+    found = provenance()
     with tempfile.TemporaryDirectory(prefix="aar-run-") as tmp:
         result_path, log_path = Path(tmp) / "result.json", Path(tmp) / "log.txt"
         killed = False
@@ -110,8 +170,7 @@ def run_isolated(spec: RunSpec, instance: dict[str, Any]) -> RunRecord:
                 start_new_session=True,
             )
             assert process.stdin is not None
-            with _running_lock:
-                _running.add(process.pid)
+            track(process.pid)
             try:
                 with contextlib.suppress(BrokenPipeError):
                     process.stdin.write(payload.encode() + b"\n")
@@ -123,27 +182,12 @@ def run_isolated(spec: RunSpec, instance: dict[str, Any]) -> RunRecord:
                     _kill_group(process.pid)
                     code = process.wait()
             finally:
-                _kill_group(process.pid)
-                with _running_lock:
-                    _running.discard(process.pid)
+                untrack(process.pid)
                 process.stdin.close()
                 if process.poll() is None:
                     process.kill()
                     process.wait()
         wall_s = time.perf_counter() - start
-        if killed:
-            logger.info("run %s killed after %.1f s", spec.run_id, wall_s)
-            return make_record(spec, status=TIME_LIMIT, wall_s=wall_s, **provenance,
-                               message=f"killed after {wall_s:.1f} s (limit "
-                               f"{spec.options.time_limit_s:g} s, hard kill at "
-                               f"{spec.kill_after_s:g} s)")
-        if code != 0 or not result_path.exists():
-            last = _last_line(log_path)
-            reason = _exit_reason(code) + (f": {last}" if last else "")
-            logger.info("run %s failed: %s", spec.run_id, reason)
-            return make_record(spec, status="error", wall_s=wall_s, **provenance,
-                               message=f"run process {reason}")
-        result = json.loads(result_path.read_text())
-    return make_record(spec, status=result["status"], wall_s=wall_s, **provenance,
-                       message=result.get("message", ""), result=result,
-                       launched_at=launched_at)
+        result = json.loads(result_path.read_text()) if result_path.exists() else None
+        return outcome(spec, found, killed=killed, code=code, result=result, log_path=log_path,
+                       wall_s=wall_s, launched_at=launched_at)
