@@ -47,6 +47,9 @@ CORE_MODULES = ("aar_opt.bench.launcher", "aar_opt.bench.child", "aar_opt.solver
 
 _context = multiprocessing.get_context("forkserver")
 _start_lock = threading.Lock()
+# Process.start() polls every other child of this process, and two threads reading one child's
+# exit status at once leave one of them with 255: starts and polls take turns
+_poll_lock = threading.Lock()
 _started = False
 
 
@@ -128,7 +131,8 @@ def run_forked(spec: RunSpec, instance: dict[str, Any]) -> RunRecord:
         deadline = time.monotonic() + spec.kill_after_s
         process = _context.Process(target=forked_run, args=(payload, send, hold, str(log_path)),
                                    name=f"aar-run-{spec.run_id}")
-        process.start()
+        with _poll_lock:
+            process.start()
         send.close()
         hold.close()
         pid = process.pid
@@ -139,11 +143,14 @@ def run_forked(spec: RunSpec, instance: dict[str, Any]) -> RunRecord:
             if wait([receive, process.sentinel], timeout=spec.kill_after_s) and receive.poll():
                 with contextlib.suppress(EOFError, OSError):
                     result = json.loads(receive.recv_bytes())
-            process.join(timeout=max(0.0, deadline - time.monotonic()))
-            killed = process.is_alive()
+            wait([process.sentinel], timeout=max(0.0, deadline - time.monotonic()))
+            with _poll_lock:
+                killed = process.is_alive()
         finally:
             untrack(pid)
-            process.join()
+            wait([process.sentinel])
+            with _poll_lock:
+                process.join()
             receive.close()
             lifeline.close()
         code = process.exitcode
