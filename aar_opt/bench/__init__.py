@@ -2,5 +2,6 @@
 
 Pipeline: :func:`~aar_opt.bench.sweep.load_sweep` → :func:`~aar_opt.bench.sweep.plan_sweep`
 → :func:`~aar_opt.bench.harness.run_sweep` (each run through
-:func:`~aar_opt.bench.runner.run_isolated`) → rows in :class:`~aar_opt.bench.store.Store`.
+:func:`~aar_opt.bench.launcher.run_forked` locally, :func:`~aar_opt.bench.runner.run_isolated`
+on a Dask cluster) → rows in :class:`~aar_opt.bench.store.Store`.
 """
