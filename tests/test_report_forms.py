@@ -68,8 +68,8 @@ def test_relaxation_bounds_have_their_own_section(tmp_path: Path) -> None:
     records = _example()
     text = "\n".join(relaxation_section(records))
     # LP bound 90 against the best known 100: gap 0.1
-    assert "| p1 | total_time | fixed | on | interval | highs-lp | bound | 90 | 100 | 0.1 |" \
-        in text
+    assert "| p1 | total_time | fixed | on | disaggregated | interval | highs-lp | bound | 90 " \
+        "| 100 | 0.1 |" in text
     assert relaxation_section(records[:2]) == []
     store = tmp_path / "runs.sqlite"
     with Store(store) as s:

@@ -1,9 +1,11 @@
 """The process a benchmark run lives in: ``python -m aar_opt.bench.child RESULT.json``.
 
 It reads one JSON line from standard input (``instance`` as an instance dict, ``solver``,
-``options``), solves through :func:`aar_opt.solvers.run.solve` (which validates the schedule
-and compares objectives) and writes the outcome as JSON to ``RESULT.json``. Standard input
-stays open while the run lasts; when it closes (the harness died) the child kills its own
+``options``, ``repeats``), solves ``repeats`` times (default 1) through
+:func:`aar_opt.solvers.run.solve` (which validates the schedule and compares objectives) and
+writes the outcome as JSON to ``RESULT.json``: the last solve's result, with the median build
+and solve times of the solves. Standard input stays open while the run lasts; when it closes
+(the harness died) the child kills its own
 process group, so no orphan keeps a core busy.
 
 A solver given as ``module:Class`` (a plug-in outside the package) is registered under that
@@ -15,6 +17,7 @@ from __future__ import annotations
 import json
 import os
 import signal
+import statistics
 import sys
 import threading
 import time
@@ -45,7 +48,11 @@ def run_payload(payload: dict[str, Any]) -> dict[str, Any]:
     if ":" in name:
         registry.SOLVERS.setdefault(name, name)
     prepare_s = time.perf_counter() - started
-    checked = solve(problem, name, options)
+    repeats = int(payload.get("repeats", 1))
+    times = []
+    for _ in range(repeats):  # the first solves warm up imports and first calls
+        checked = solve(problem, name, options)
+        times.append((checked.result.build_s, checked.result.solve_s))
     common = {"prepare_s": prepare_s, "n_pairs": len(problem.pairs),
               "started_at_s": started_at_s, "solved_at_s": time.time()}
     result = checked.result
@@ -56,12 +63,16 @@ def run_payload(payload: dict[str, Any]) -> dict[str, Any]:
     objectives = None
     if validation is not None and validation.objectives is not None:
         objectives = validation.objectives.to_dict()
+    extra = dict(result.extra)
+    if repeats > 1:
+        extra["repeat_s"] = [[build_s, solve_s] for build_s, solve_s in times]
     return {
         "status": str(result.status), "solver_version": result.solver_version,
         "objective": result.objective, "bound": result.bound, "gap": result.gap,
-        "nodes": result.nodes, "build_s": result.build_s, "solve_s": result.solve_s,
+        "nodes": result.nodes, "build_s": statistics.median(t[0] for t in times),
+        "solve_s": statistics.median(t[1] for t in times),
         "valid": None if validation is None else validation.valid,
-        "objectives": objectives, "message": result.message, "extra": result.extra, **common,
+        "objectives": objectives, "message": result.message, "extra": extra, **common,
     }
 
 

@@ -121,7 +121,8 @@ def run_forked(spec: RunSpec, instance: dict[str, Any]) -> RunRecord:
     run. Past ``spec.kill_after_s`` its process group is killed with SIGKILL."""
     if not _started:
         start_launcher([spec.solver])
-    payload = {"instance": instance, "solver": spec.solver, "options": spec.options.to_dict()}
+    payload = {"instance": instance, "solver": spec.solver, "options": spec.options.to_dict(),
+               "repeats": spec.repeats}
     found = provenance()
     with tempfile.TemporaryDirectory(prefix="aar-run-") as tmp:
         log_path = Path(tmp) / "log.txt"

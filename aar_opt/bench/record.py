@@ -33,17 +33,21 @@ def instance_hash(instance: Instance) -> str:
     return hashlib.sha256(text.encode()).hexdigest()
 
 
-def run_id(instance_sha: str, solver: str, options: SolveOptions) -> str:
-    """Run identity: hash of (instance content hash, solver, options including the seed).
+def run_id(instance_sha: str, solver: str, options: SolveOptions, repeats: int = 1) -> str:
+    """Run identity: hash of (instance content hash, solver, options including the seed,
+    solves per run process).
 
-    The capacity form enters only when it is not ``interval``, the form of every run stored
-    before the option existed (and the default): their run ids stay valid.
+    The capacity form enters only when it is not ``interval``, and ``repeats`` only when it
+    is above 1, the values of every run stored before either existed: their run ids stay
+    valid.
     """
     data = options.to_dict()
     if data["capacity_form"] == str(CapacityForm.INTERVAL):
         del data["capacity_form"]
-    key = json.dumps({"instance": instance_sha, "solver": solver, "options": data},
-                     sort_keys=True)
+    found: dict[str, Any] = {"instance": instance_sha, "solver": solver, "options": data}
+    if repeats > 1:
+        found["repeats"] = repeats
+    key = json.dumps(found, sort_keys=True)
     return hashlib.sha256(key.encode()).hexdigest()[:24]
 
 
@@ -54,7 +58,8 @@ class RunSpec:
     ``kill_after_s`` is the wall time after which the run's process group is killed
     (the time limit plus grace); ``exact`` the solver's capability flag, kept for reports.
     ``source`` is the instance file path or the generator call that made it; ``relaxation``
-    marks a method that returns a bound and no schedule (``Features.relaxation``).
+    marks a method that returns a bound and no schedule (``Features.relaxation``); ``repeats``
+    is how many times the run process solves (:mod:`aar_opt.bench.sweep`).
     """
 
     run_id: str
@@ -70,6 +75,7 @@ class RunSpec:
     options: SolveOptions
     kill_after_s: float
     relaxation: bool = False
+    repeats: int = 1
 
 
 @dataclass(frozen=True, slots=True)
@@ -165,6 +171,12 @@ class RunRecord:
         solved, and as failed only when it crashed or was killed."""
         return bool(json.loads(self.extra or "{}").get("relaxation", False))
 
+    @property
+    def repeats(self) -> int:
+        """How many times the run process solved (1 unless the sweep set ``repeats``); its
+        build and solve times are then the medians."""
+        return int(json.loads(self.extra or "{}").get("repeats", 1))
+
     def to_row(self) -> dict[str, Any]:
         """Column name → value."""
         return {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
@@ -237,6 +249,8 @@ def _spec_extra(spec: RunSpec) -> dict[str, Any]:
     found: dict[str, Any] = {"capacity_form": str(spec.options.capacity_form)}
     if spec.relaxation:
         found["relaxation"] = True
+    if spec.repeats > 1:
+        found["repeats"] = spec.repeats
     return found
 
 

@@ -157,7 +157,7 @@ def run_isolated(spec: RunSpec, instance: dict[str, Any]) -> RunRecord:
     The process group is killed with SIGKILL ``spec.kill_after_s`` seconds after the start.
     """
     payload = json.dumps({"instance": instance, "solver": spec.solver,
-                          "options": spec.options.to_dict()})
+                          "options": spec.options.to_dict(), "repeats": spec.repeats})
     found = provenance()
     with tempfile.TemporaryDirectory(prefix="aar-run-") as tmp:
         result_path, log_path = Path(tmp) / "result.json", Path(tmp) / "log.txt"

@@ -15,6 +15,7 @@ A sweep file (SPEC §10)::
     threads = 1
     gap = 1e-6                          # optional relative gap
     grace_s = 10                        # optional: hard kill at time_limit_s + grace_s
+    repeats = 1                         # optional: solves per run process (see below)
 
     [[generate]]                        # optional generator specs, any number
     family = "wave"
@@ -27,6 +28,12 @@ A sweep file (SPEC §10)::
 A file may also hold ``[[part]]`` tables: each part is a grid of its own, its keys overriding
 the top-level ones (e.g. one part with capacity on for the solvers that take it, one without
 capacity for the dynamic program); the sweep is the union of the parts' runs.
+
+``repeats = N`` (for runs of milliseconds) solves each run N times in its one process, the
+first solves warming up; the row keeps the last result and the median build and solve times
+(each solve's in ``extra.repeat_s``). It is part of the run id, and the process is killed
+past N times the time limit plus grace. A ``[report]`` table (:mod:`aar_opt.report.spec`)
+names what the report compares; it is stored with the sweep.
 
 A form a solver does not read (``Features.sequencing``, ``Features.capacity_form``), or that
 does not apply (the sequencing form in the free order, the capacity form without capacity),
@@ -60,6 +67,7 @@ from aar_opt.options import (
     Sequencing,
     SolveOptions,
 )
+from aar_opt.report.spec import ReportSpec, report_spec_from_dict
 from aar_opt.solvers.base import Features
 from aar_opt.solvers.registry import SOLVERS, get_solver
 
@@ -69,6 +77,7 @@ DEFAULT_GRACE_S = 10.0
 _KEYS = frozenset({
     "name", "part", "instances", "generate", "solvers", "objectives", "orders", "capacity",
     "sequencing", "capacity_form", "seeds", "time_limit_s", "threads", "gap", "grace_s",
+    "repeats", "report",
 })
 _GENERATE_KEYS = frozenset({"family", "receivers", "tankers", "seeds", "tightness", "set"})
 
@@ -103,6 +112,8 @@ class Sweep:
     threads: int
     gap: float
     grace_s: float
+    repeats: int = 1
+    report: ReportSpec = ReportSpec()
 
 
 @dataclass(frozen=True, slots=True)
@@ -190,9 +201,10 @@ def sweep_from_dict(data: dict[str, Any]) -> Sweep:
     generate = data.get("generate", [])
     if not isinstance(generate, list):
         raise TypeError("sweep: generate must be an array of tables ([[generate]])")
-    threads = data.get("threads", 1)
-    if not isinstance(threads, int) or isinstance(threads, bool) or threads < 1:
-        raise ValueError(f"sweep: threads {threads!r} must be an integer >= 1")
+    threads, repeats = data.get("threads", 1), data.get("repeats", 1)
+    for key, value in (("threads", threads), ("repeats", repeats)):
+        if not isinstance(value, int) or isinstance(value, bool) or value < 1:
+            raise ValueError(f"sweep: {key} {value!r} must be an integer >= 1")
     name = data.get("name", "")
     if not isinstance(name, str):
         raise TypeError(f"sweep: name {name!r} must be a string")
@@ -219,6 +231,8 @@ def sweep_from_dict(data: dict[str, Any]) -> Sweep:
         threads=threads,
         gap=_number("gap", data.get("gap", DEFAULT_GAP), positive=False),
         grace_s=_number("grace_s", data.get("grace_s", DEFAULT_GRACE_S), positive=False),
+        repeats=repeats,
+        report=report_spec_from_dict(data.get("report", {})),
     )
 
 
@@ -351,12 +365,13 @@ def _plan_one(sweep: Sweep, runs: dict[str, RunSpec]) -> tuple[list[SweepInstanc
             inapplicable += 1
             continue
         options = features.planned(options)
-        rid = run_id(item.sha, solver, options)
+        rid = run_id(item.sha, solver, options, sweep.repeats)
         runs.setdefault(rid, RunSpec(
             run_id=rid, instance_sha=item.sha, instance_name=item.name, source=item.source,
             family=item.family, instance_set=item.instance_set, n_receivers=item.n_receivers,
             n_tankers=item.n_tankers, solver=solver, exact=features.exact, options=options,
-            kill_after_s=sweep.time_limit_s + sweep.grace_s, relaxation=features.relaxation,
+            kill_after_s=sweep.repeats * sweep.time_limit_s + sweep.grace_s,
+            relaxation=features.relaxation, repeats=sweep.repeats,
         ))
     logger.info("sweep %s: %d instances, %d runs so far, %d refused by solver features",
                 sweep.name, len(instances), len(runs), inapplicable)
@@ -380,5 +395,5 @@ def _sweep_data(sweep: Sweep) -> dict[str, Any]:
         "sequencing": [str(s) for s in sweep.sequencing],
         "capacity_form": [str(f) for f in sweep.capacity_form], "seeds": list(sweep.seeds),
         "time_limit_s": sweep.time_limit_s, "threads": sweep.threads, "gap": sweep.gap,
-        "grace_s": sweep.grace_s,
+        "grace_s": sweep.grace_s, "repeats": sweep.repeats, "report": sweep.report.to_dict(),
     }

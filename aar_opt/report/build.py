@@ -25,10 +25,15 @@ from aar_opt.report.analysis import (
     profile,
     settings_label,
 )
+from aar_opt.report.capacity import capacity_join_section
 from aar_opt.report.document import number, table, to_html
 from aar_opt.report.forms import capacity_form_section, relaxation_section
+from aar_opt.report.heuristics import heuristic_gap_section
 from aar_opt.report.metrics import DEFAULT_SHIFT_S, shifted_geomean
+from aar_opt.report.notes import notes_section
 from aar_opt.report.overhead import harness_section
+from aar_opt.report.spec import stored_report_specs
+from aar_opt.report.speedup import speedup_section
 
 logger = logging.getLogger(__name__)
 
@@ -240,8 +245,12 @@ def write_report(store_path: str | Path, out_dir: str | Path, fmt: str = "md",
         raise ValueError(f"{store_path}: the store holds no run")
     out.mkdir(parents=True, exist_ok=True)
     runs = analyse(records)
+    specs = stored_report_specs(sweeps)
     lines = [
         *_header(records, sweeps, command), *harness_section(records, sweeps),
+        *notes_section(records, specs),
+        *(line for spec in specs for line in speedup_section(runs, spec)),
+        *capacity_join_section(runs), *heuristic_gap_section(runs),
         *_geomean_section(runs), *_profile_section(runs, out),
         *_size_section(runs, out), *_fuel_section(runs, out), *_primal_section(runs),
         *_agreement_section(runs), *capacity_form_section(records, runs),

@@ -51,18 +51,21 @@ def relaxation_section(records: Sequence[RunRecord]) -> list[str]:
     best = best_known(records)
     rows = []
     for r in sorted(relaxations, key=lambda r: (r.family, r.n_receivers, r.instance_name,
-                                                r.objective_kind, r.order, r.capacity_form)):
+                                                r.objective_kind, r.order, r.sequencing,
+                                                r.capacity_form)):
         known = best.get((r.instance_sha, r.objective_kind, r.order, r.capacity))
         rows.append([r.instance_name, r.objective_kind, r.order,
-                     "on" if r.capacity else "off", r.capacity_form, r.solver, r.status,
+                     "on" if r.capacity else "off", r.sequencing, r.capacity_form, r.solver,
+                     r.status,
                      number(r.bound, 9), number(known, 9), number(primal_gap(r.bound, known), 3),
                      number(r.solve_s, 3)])
     return ["## LP relaxation bounds", "",
             "Runs of a relaxation (a bound, no schedule: never counted as solved, nor in any "
             "table above). Gap = |LP bound - best known| / |best known|, the best known value "
             "from the other runs of the store; time = the LP's seconds.", "",
-            table(["instance", "objective", "order", "capacity", "capacity form", "method",
-                   "status", "LP bound", "best known", "gap", "time (s)"], rows, left=7), ""]
+            table(["instance", "objective", "order", "capacity", "sequencing", "capacity form",
+                   "method", "status", "LP bound", "best known", "gap", "time (s)"], rows,
+                  left=8), ""]
 
 
 def _ratio(a: float | None, b: float | None) -> float | None:
