@@ -13,10 +13,11 @@ from aar_opt.bench.harness import run_sweep
 from aar_opt.bench.record import RunRecord, RunSpec, make_record, run_id
 from aar_opt.bench.store import Store
 from aar_opt.bench.sweep import load_sweep, plan_sweep, sweep_text, sweeps_from_dict
-from aar_opt.options import Objective, Order, SolveOptions
+from aar_opt.options import Objective, Order, Sequencing, SolveOptions
 from aar_opt.report.analysis import analyse
 from aar_opt.report.build import write_report
 from aar_opt.report.capacity import capacity_join_section
+from aar_opt.report.forms import relaxation_section
 from aar_opt.report.heuristics import heuristic_gap_section
 from aar_opt.report.spec import ReportSpec, stored_report_specs
 from aar_opt.report.speedup import family_ratio, speedup_section, speedups
@@ -28,12 +29,16 @@ LIMIT_S = 20.0
 def _record(sha: str, solver: str, status: str, objective: float | None, time_s: float, *,
             family: str = "wave", capacity: bool = True, exact: bool = True, seed: int = 0,
             bound: float | None = None, kind: Objective = Objective.TOTAL_TIME,
-            build_s: float = 0.0, repeats: int = 1) -> RunRecord:
-    options = SolveOptions(objective=kind, capacity=capacity, time_limit_s=LIMIT_S, seed=seed)
-    spec = RunSpec(run_id=f"{sha}-{solver}-{capacity}-{seed}-{kind}", instance_sha=sha,
-                   instance_name=f"{family}-{sha}", source="", family=family,
+            build_s: float = 0.0, repeats: int = 1,
+            sequencing: Sequencing = Sequencing.DISAGGREGATED) -> RunRecord:
+    options = SolveOptions(objective=kind, capacity=capacity, time_limit_s=LIMIT_S, seed=seed,
+                           sequencing=sequencing)
+    relaxation = solver == "highs-lp"
+    spec = RunSpec(run_id=f"{sha}-{solver}-{capacity}-{seed}-{kind}-{sequencing}",
+                   instance_sha=sha, instance_name=f"{family}-{sha}", source="", family=family,
                    instance_set="medium", n_receivers=50, n_tankers=2, solver=solver,
-                   exact=exact, options=options, kill_after_s=30.0, repeats=repeats)
+                   exact=exact and not relaxation, options=options, kill_after_s=30.0,
+                   repeats=repeats, relaxation=relaxation)
     has_schedule = objective is not None
     result = {
         "solver_version": "1", "objective": objective, "bound": bound, "nodes": 1,
@@ -176,6 +181,22 @@ def test_report_reads_its_table_from_the_store(tmp_path: Path) -> None:
     assert "Measured on a loaded machine." in text
     assert "## Speed-up against `highs`, `cpsat`" in text and ">40x" in text
     assert "Repeated runs: 1 runs 3 times" in text and "**median**" in text
+
+
+def test_lp_gap_closed_by_the_disaggregated_form() -> None:
+    lp = [_record(sha, "highs-lp", "bound", None, 0.01, bound=bound, sequencing=form)
+          for sha, form, bound in [("a", Sequencing.AGGREGATED, 80.0),
+                                   ("a", Sequencing.DISAGGREGATED, 95.0),
+                                   ("b", Sequencing.AGGREGATED, 150.0),
+                                   ("b", Sequencing.DISAGGREGATED, 200.0)]]
+    records = [_record("a", "highs", "optimal", 100.0, 1.0),
+               _record("b", "highs", "optimal", 200.0, 1.0), *lp]
+    text = "\n".join(relaxation_section(records))
+    # a: (95 - 80) / (100 - 80) = 75 %; b: (200 - 150) / (200 - 150) = 100 %
+    assert "closes 75-100 % (median 88 %) of the gap" in text and "on the 2 cases" in text
+    assert "| wave-a | total_time | fixed | on | aggregated | interval | highs-lp | bound | 80 " \
+        "| 100 | 0.2 |" in text
+    assert "closes" not in "\n".join(relaxation_section(records[:3]))
 
 
 @pytest.mark.parametrize(("table", "message"), [

@@ -18,12 +18,13 @@ from typing import Any
 import numpy as np
 
 from aar_opt.bench.record import RunRecord
-from aar_opt.options import CapacityForm
+from aar_opt.options import CapacityForm, Sequencing
 from aar_opt.report.analysis import AnalysedRun, best_known
 from aar_opt.report.document import number, table
 from aar_opt.report.metrics import DEFAULT_SHIFT_S, primal_gap, shifted_geomean
 
 INTERVAL, CUMULATIVE = str(CapacityForm.INTERVAL), str(CapacityForm.CUMULATIVE)
+AGGREGATED, DISAGGREGATED = str(Sequencing.AGGREGATED), str(Sequencing.DISAGGREGATED)
 LP_RTOL = 1e-9  # LP optima this close are the same bound (simplex round-off)
 Case = tuple[str, str, str, str]  # instance hash, objective, order, sequencing
 
@@ -65,7 +66,30 @@ def relaxation_section(records: Sequence[RunRecord]) -> list[str]:
             "from the other runs of the store; time = the LP's seconds.", "",
             table(["instance", "objective", "order", "capacity", "sequencing", "capacity form",
                    "method", "status", "LP bound", "best known", "gap", "time (s)"], rows,
-                  left=8), ""]
+                  left=8), "", *_gap_closed(relaxations, best)]
+
+
+def _gap_closed(relaxations: Sequence[RunRecord], best: dict[Any, float]) -> list[str]:
+    """Share of the gap between the aggregated LP and the best known value that the
+    disaggregated LP closes, over the cases with both (none without such a case)."""
+    bounds: dict[tuple[Any, ...], dict[str, float]] = defaultdict(dict)
+    for r in relaxations:
+        if r.bound is not None:
+            key = (r.instance_sha, r.objective_kind, r.order, r.capacity, r.capacity_form)
+            bounds[key][r.sequencing] = r.bound
+    closed = []
+    for (sha, objective, order, capacity, _), by_form in bounds.items():
+        known = best.get((sha, objective, order, capacity))
+        aggregated, disaggregated = by_form.get(AGGREGATED), by_form.get(DISAGGREGATED)
+        if known is not None and aggregated is not None and disaggregated is not None and (
+                not math.isclose(known, aggregated, rel_tol=LP_RTOL)):
+            closed.append((disaggregated - aggregated) / (known - aggregated))
+    if not closed:
+        return []
+    return [f"The disaggregated (time-indexed) LP closes {100 * min(closed):.0f}-"
+            f"{100 * max(closed):.0f} % (median {100 * float(np.median(closed)):.0f} %) of the "
+            "gap between the aggregated LP and the best known value, on the "
+            f"{len(closed)} cases with both LP bounds.", ""]
 
 
 def _ratio(a: float | None, b: float | None) -> float | None:

@@ -130,7 +130,7 @@ def speedup_section(runs: Sequence[AnalysedRun], spec: ReportSpec) -> list[str]:
         "prove it and a reference method did (an upper bound); `-`: neither proved it. Per "
         f"family: shifted geometric mean (shift {spec.shift_s:g} s) of the reference times "
         "over that of the method's times on the cases with a ratio, a bound when its cases "
-        "are (`~`: some cases of each kind, neither); `build`: geometric mean of the "
+        "are (`~`: some cases of each kind, neither); `build speed-up`: geometric mean of the "
         "reference's build time over the method's, on the cases both proved.", "",
     ]
     summary = []
@@ -149,7 +149,7 @@ def speedup_section(runs: Sequence[AnalysedRun], spec: ReportSpec) -> list[str]:
                            for k in (EXACT, LOWER, UPPER)),
             ])
     lines += [table(["method", "family", "cases", "method proved", "reference proved",
-                     "speed-up", "build", "plain / > / <"], summary, left=2), ""]
+                     "speed-up", "build speed-up", "plain / > / <"], summary, left=2), ""]
     for method, found in cases.items():
         if not found:
             continue
