@@ -5,8 +5,7 @@ It reads one JSON line from standard input (``instance`` as an instance dict, ``
 :func:`aar_opt.solvers.run.solve` (which validates the schedule and compares objectives) and
 writes the outcome as JSON to ``RESULT.json``: the last solve's result, with the median build
 and solve times of the solves. Standard input stays open while the run lasts; when it closes
-(the harness died) the child kills its own
-process group, so no orphan keeps a core busy.
+(the harness died) the child kills its own process group, so no orphan keeps a core busy.
 
 A solver given as ``module:Class`` (a plug-in outside the package) is registered under that
 name in this process only.
@@ -53,6 +52,8 @@ def run_payload(payload: dict[str, Any]) -> dict[str, Any]:
     for _ in range(repeats):  # the first solves warm up imports and first calls
         checked = solve(problem, name, options)
         times.append((checked.result.build_s, checked.result.solve_s))
+        if not checked.applies:
+            break
     common = {"prepare_s": prepare_s, "n_pairs": len(problem.pairs),
               "started_at_s": started_at_s, "solved_at_s": time.time()}
     result = checked.result
