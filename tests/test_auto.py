@@ -78,7 +78,7 @@ def test_rule_table_picks_the_benchmarked_method_and_names_its_report(
 def test_every_report_the_rules_cite_exists() -> None:
     cited = {path for rule in auto.RULES
              for path in REPORT.findall(f"{rule.source} {rule.evidence}")}
-    assert {"results/special/benchmark.md", "results/bnb/benchmark.md",
+    assert {"results/special/benchmark.md", "results/bnb/report.md",
             "results/bnb/orders.md"} <= cited
     missing = [path for path in cited if not (REPO / path).is_file()]
     assert not missing
@@ -87,9 +87,9 @@ def test_every_report_the_rules_cite_exists() -> None:
 def test_rule_size_ranges_select_the_row() -> None:
     options = _options(Order.FIXED, True, Objective.TOTAL_TIME)
     small = auto.Rule(frozenset({Order.FIXED}), True, frozenset(Objective), (0, 50), "highs",
-                      "results/milp/benchmark.md", "small")
+                      "results/milp/report.md", "small")
     large = auto.Rule(frozenset({Order.FIXED}), True, frozenset(Objective), (50, math.inf),
-                      "bnb", "results/bnb/benchmark.md", "large")
+                      "bnb", "results/bnb/report.md", "large")
     rules = (small, large)
     assert auto.rule_for(options, 49, rules) is small
     assert auto.rule_for(options, 50, rules) is large

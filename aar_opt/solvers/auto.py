@@ -25,7 +25,7 @@ UNMEASURED = frozenset(Objective) - MEASURED
 # no report found a size past which another method overtakes the one a row names
 ANY_SIZE = (0, math.inf)
 SPECIAL = "results/special/benchmark.md"
-BNB_FIXED = "results/bnb/benchmark.md"
+BNB_FIXED = "results/bnb/report.md"
 BNB_ORDERS = "results/bnb/orders.md"
 
 
@@ -74,8 +74,10 @@ RULES: tuple[Rule, ...] = (
           "not measured for this objective; lap is exact for it and the fastest measured "
           f"method for the other objectives in this setting ({SPECIAL})"),
     _rule({FIXED}, True, MEASURED, "bnb", BNB_FIXED,
-          "5x-270x faster than the best general solver on wave, 100 to 1,000 receivers; "
-          "fastest exact method on every family in results/reference/report.md"),
+          "2.8x-232x faster than the best of HiGHS and CP-SAT on the wave cases both "
+          "proved, over 2.5x-86x on those only bnb proved in 20 s (100 and 200 receivers); "
+          "proves total_time and min_fuel at 1,000 receivers; fastest exact method on every "
+          "family in results/reference/report.md"),
     _rule({FIXED}, True, UNMEASURED, "bnb", None,
           "not measured for this objective; bnb is exact for it and the fastest measured "
           f"method for the other objectives in this setting ({BNB_FIXED})"),
