@@ -179,6 +179,8 @@ def test_report_reads_its_table_from_the_store(tmp_path: Path) -> None:
             ReportSpec(("bnb",), ("highs", "cpsat"), 0.0, "Measured on a loaded machine.")]
     text = write_report(store, tmp_path / "out").read_text()
     assert "Measured on a loaded machine." in text
+    plain = sweeps_from_dict({"instances": ["x"], "solvers": ["bnb"], "time_limit_s": 1})
+    assert stored_report_specs([{"sweep": sweep_text(plain)}]) == []
     assert "## Speed-up against `highs`, `cpsat`" in text and ">40x" in text
     assert "Repeated runs: 1 runs 3 times" in text and "**median**" in text
 

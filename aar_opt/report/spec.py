@@ -38,9 +38,12 @@ class ReportSpec:
     note: str = ""
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready dict (the inverse of :func:`report_spec_from_dict`)."""
-        return {"compare": list(self.compare), "against": list(self.against),
-                "shift_s": self.shift_s, "note": self.note}
+        """JSON-ready dict (the inverse of :func:`report_spec_from_dict`; no comparison keys
+        when the table names none)."""
+        found: dict[str, Any] = {"shift_s": self.shift_s, "note": self.note}
+        if self.compare:
+            found |= {"compare": list(self.compare), "against": list(self.against)}
+        return found
 
 
 def _names(key: str, value: object) -> tuple[str, ...]:
