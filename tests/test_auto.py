@@ -27,12 +27,10 @@ REPORT = re.compile(r"results/[\w-]+/[\w-]+\.md")
 CASES = [(order, capacity, objective) for order in Order for capacity in (True, False)
          for objective in Objective]
 
-# what the reports on main say (results/special, results/bnb), and the classes order
-# without capacity, which no report runs: bnb, but HiGHS for mean_fuel, bnb's weakest
+# what the reports on main say (results/special, results/bnb, results/bnb_orders)
 EXPECTED = {(Order.FIXED, False): "dp", (Order.FREE, False): "lap",
             (Order.FIXED, True): "bnb", (Order.CLASSES, True): "bnb", (Order.FREE, True): "bnb",
             (Order.CLASSES, False): "bnb"}
-EXCEPTIONS = {(Order.CLASSES, False, Objective.MEAN_FUEL): "highs"}
 
 
 def _problem() -> Problem:
@@ -53,7 +51,7 @@ def test_rule_table_picks_the_benchmarked_method_and_names_its_report(
     case: tuple[Order, bool, Objective],
 ) -> None:
     order, capacity, objective = case
-    expected = EXCEPTIONS.get(case, EXPECTED[order, capacity])
+    expected = EXPECTED[order, capacity]
     options = _options(order, capacity, objective)
     for n in (1, 11, 100_000):  # every size: no report shows another method overtaking
         matching = [rule for rule in auto.RULES if rule.matches(options, n)]
@@ -79,7 +77,7 @@ def test_every_report_the_rules_cite_exists() -> None:
     cited = {path for rule in auto.RULES
              for path in REPORT.findall(f"{rule.source} {rule.evidence}")}
     assert {"results/special/benchmark.md", "results/bnb/report.md",
-            "results/bnb/orders.md"} <= cited
+            "results/bnb_orders/report.md"} <= cited
     missing = [path for path in cited if not (REPO / path).is_file()]
     assert not missing
 

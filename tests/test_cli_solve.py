@@ -66,7 +66,7 @@ def test_solve_human_output(hand_file: Path, capsys: pytest.CaptureFixture[str])
     (["--no-capacity"], "dp", "results/special/benchmark.md"),
     (["--order", "free", "--no-capacity"], "lap", "results/special/benchmark.md"),
     (["--objective", "mean_fuel"], "bnb", "results/bnb/report.md"),
-    (["--solver", "auto", "--order", "classes"], "bnb", "results/bnb/orders.md"),
+    (["--solver", "auto", "--order", "classes"], "bnb", "results/bnb_orders/report.md"),
 ])
 def test_solve_without_solver_is_auto_and_says_why(
     hand_file: Path, capsys: pytest.CaptureFixture[str], argv: list[str], chosen: str,

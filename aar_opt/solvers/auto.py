@@ -26,7 +26,7 @@ UNMEASURED = frozenset(Objective) - MEASURED
 ANY_SIZE = (0, math.inf)
 SPECIAL = "results/special/benchmark.md"
 BNB_FIXED = "results/bnb/report.md"
-BNB_ORDERS = "results/bnb/orders.md"
+BNB_ORDERS = "results/bnb_orders/report.md"
 
 
 @dataclass(frozen=True, slots=True)
@@ -59,7 +59,6 @@ def _rule(orders: set[Order], capacity: bool, objectives: frozenset[Objective], 
 
 
 FIXED, CLASSES, FREE = Order.FIXED, Order.CLASSES, Order.FREE
-NOT_RUN = "not measured: no benchmark report runs the classes order without capacity; "
 RULES: tuple[Rule, ...] = (
     _rule({FIXED}, False, MEASURED, "dp", SPECIAL,
           "proved every case, 11 to 2,000 receivers, 10x-1,256x faster than HiGHS and CP-SAT "
@@ -82,17 +81,17 @@ RULES: tuple[Rule, ...] = (
           "not measured for this objective; bnb is exact for it and the fastest measured "
           f"method for the other objectives in this setting ({BNB_FIXED})"),
     _rule({CLASSES, FREE}, True, MEASURED, "bnb", BNB_ORDERS,
-          "the project's capacity-aware exact method for these orders, set against HiGHS "
-          "and CP-SAT on the paper scenario and the medium sets"),
+          "proved 77 of the 78 paper and medium cases in 20 s (HiGHS or CP-SAT 67); 1.8x "
+          "(tight) to >15x (wave) faster than the best of HiGHS and CP-SAT"),
     _rule({CLASSES, FREE}, True, UNMEASURED, "bnb", None,
           "not measured for this objective; bnb is exact for it, as for the measured "
           f"objectives in this setting ({BNB_ORDERS})"),
-    _rule({CLASSES}, False, frozenset({Objective.MEAN_FUEL}), "highs", None,
-          NOT_RUN + "HiGHS, as bnb's bounds are weakest for mean_fuel (with capacity HiGHS "
-          f"is ahead on every mean_fuel case of {BNB_ORDERS})"),
-    _rule({CLASSES}, False, frozenset(Objective) - {Objective.MEAN_FUEL}, "bnb", None,
-          NOT_RUN + "bnb, the project's exact method for every order (no special method "
-          f"applies: lap and dp only bracket the optimum, {SPECIAL})"),
+    _rule({CLASSES}, False, MEASURED, "bnb", BNB_ORDERS,
+          "its exact class chain proved all 39 cases, 6x-15x faster than HiGHS (shifted "
+          "geometric mean per objective), which proved 32"),
+    _rule({CLASSES}, False, UNMEASURED, "bnb", None,
+          "not measured for this objective; bnb is exact for it and the fastest measured "
+          f"method for the other objectives in this setting ({BNB_ORDERS})"),
 )
 
 # after the rule's choice, the exact methods tried in turn (then the rest of the registry)
