@@ -17,7 +17,6 @@ it meets capacity.
 
 from __future__ import annotations
 
-import time
 from bisect import bisect_left
 from itertools import combinations
 
@@ -26,7 +25,7 @@ from scipy.optimize import linear_sum_assignment
 
 from aar_opt.solvers.bnb.kernels import FORBIDDEN
 from aar_opt.solvers.bnb.occupancy import Occupancy
-from aar_opt.solvers.bnb.open_order import CHAIN_CLOCK_EVERY, ClassLayout, OutOfTime
+from aar_opt.solvers.bnb.open_order import ClassLayout, OutOfTime, chain_over_classes
 from aar_opt.solvers.bnb.tables import INF, FloatArray, IntArray, Tables
 from aar_opt.solvers.matching import least_passing
 
@@ -137,43 +136,13 @@ class ClassSetChain:
 
     def _chain(self, c0: int, f0: int, taken0: frozenset[int]) -> float:
         """Least cost of classes c0.. from floor bucket f0 with ``taken0`` slots of f0 held by
-        earlier classes (memoised; an explicit stack, as deep as the classes)."""
-        memo, n_classes = self.memo, len(self.layout.members)
-        pending: dict[Key, list[Move]] = {}
-        stack: list[Key] = [(c0, f0, taken0)]
-        steps = 0
-        while stack:
-            steps += 1
-            if steps % CHAIN_CLOCK_EVERY == 0 and time.perf_counter() > self.deadline:
-                raise OutOfTime
-            key = stack[-1]
-            if key in memo:
-                stack.pop()
-                continue
-            c, f, taken = key
-            if c == n_classes:
-                memo[key] = self.tables.empty
-                stack.pop()
-                continue
-            moves = pending.get(key)
-            if moves is None:
-                moves = pending[key] = self._ends(self.layout.members[c], f, taken, False)
-            nexts = [self._next_key(c, move, key) for move in moves]
-            waiting = [k for k in nexts if k not in memo]
-            if waiting:
-                stack.extend(waiting)
-                continue
-            best, chosen = INF, None
-            for move, k in zip(moves, nexts, strict=True):
-                value = self.tables.combine(move[0], memo[k])
-                if value < best:
-                    best, chosen = value, move
-            memo[key] = best
-            if chosen is not None:
-                self.best_move[key] = chosen
-            del pending[key]
-            stack.pop()
-        return memo[(c0, f0, taken0)]
+        earlier classes (see :func:`~aar_opt.solvers.bnb.open_order.chain_over_classes`)."""
+        members = self.layout.members
+        return chain_over_classes(
+            (c0, f0, taken0), len(members), self.tables,
+            lambda key: self._ends(members[key[0]], key[1], key[2], False),
+            lambda key, move: self._next_key(key[0], move, key), self.memo, self.deadline,
+            self.best_move)
 
 
 class _Cells:

@@ -12,7 +12,6 @@ Both are :class:`~aar_opt.solvers.bnb.open_order.NodeBound` objects.
 
 from __future__ import annotations
 
-import time
 from bisect import bisect_left, bisect_right
 
 import numpy as np
@@ -30,7 +29,7 @@ from aar_opt.solvers.bnb.kernels import (
     within,
 )
 from aar_opt.solvers.bnb.occupancy import Occupancy
-from aar_opt.solvers.bnb.open_order import CHAIN_CLOCK_EVERY, ClassLayout, OutOfTime
+from aar_opt.solvers.bnb.open_order import ClassLayout, OutOfTime, chain_over_classes
 from aar_opt.solvers.bnb.sweep import Sweep
 from aar_opt.solvers.bnb.tables import INF, Tables
 
@@ -200,36 +199,10 @@ class ClassChain:
 
     def _chain(self, c0: int, f0: int, blocked0: int) -> float:
         """Bound of classes c0.. when class c0 starts no earlier than bucket f0, where
-        earlier classes hold ``blocked0`` slots: a DP over classes, each ending at one of
-        its :meth:`_ends` (memoised; an explicit stack, as deep as the classes)."""
-        tb = self.tables
-        memo, n_classes = self.memo, len(self.layout.members)
-        pending: dict[tuple[int, int, int], list[tuple[float, int, int]]] = {}
-        stack = [(c0, f0, blocked0)]
-        steps = 0
-        while stack:
-            steps += 1
-            if steps % CHAIN_CLOCK_EVERY == 0 and time.perf_counter() > self.deadline:
-                raise OutOfTime
-            key = stack[-1]
-            if key in memo:
-                stack.pop()
-                continue
-            c, f, blocked = key
-            if c == n_classes:
-                memo[key] = tb.empty
-                stack.pop()
-                continue
-            moves = pending.get(key)
-            if moves is None:
-                moves = pending[key] = self._ends(self.layout.members[c], f, False, blocked)
-            waiting = [(c + 1, last, held) for _, last, held in moves
-                       if (c + 1, last, held) not in memo]
-            if waiting:
-                stack.extend(waiting)
-                continue
-            memo[key] = min((tb.combine(term, memo[(c + 1, last, held)])
-                             for term, last, held in moves), default=INF)
-            del pending[key]
-            stack.pop()
-        return memo[(c0, f0, blocked0)]
+        earlier classes hold ``blocked0`` slots: a DP over classes, each ending at one of its
+        :meth:`_ends` (see :func:`~aar_opt.solvers.bnb.open_order.chain_over_classes`)."""
+        members = self.layout.members
+        return chain_over_classes(
+            (c0, f0, blocked0), len(members), self.tables,
+            lambda key: self._ends(members[key[0]], key[1], False, key[2]),
+            lambda key, move: (key[0] + 1, move[1], move[2]), self.memo, self.deadline)

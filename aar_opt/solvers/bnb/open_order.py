@@ -10,8 +10,10 @@ stops the others. A new bound plugs in as one more object in that list
 
 from __future__ import annotations
 
+import time
 from bisect import bisect_left
-from typing import Protocol
+from collections.abc import Callable
+from typing import Any, Protocol, TypeVar
 
 import numpy as np
 from numpy.typing import NDArray
@@ -78,6 +80,55 @@ CHAIN_CLOCK_EVERY = 16  # chain states between clock reads (a state costs a few 
 
 class OutOfTime(Exception):
     """A node bound passed its deadline (it then bounds nothing: -inf)."""
+
+
+State = TypeVar("State", bound=tuple[Any, ...])  # a chain state; its first item is the class
+Move = TypeVar("Move", bound=tuple[Any, ...])  # a class's move; its first item is the cost
+
+
+def chain_over_classes(start: State, n_classes: int, tables: Tables,
+                       moves: Callable[[State], list[Move]],
+                       after: Callable[[State, Move], State], memo: dict[State, float],
+                       deadline: float, chosen: dict[State, Move] | None = None) -> float:
+    """Least cost of the classes from state ``start``: a DP over classes, each of a state's
+    ``moves`` (cost first) leading to the state ``after`` it of the next class. Memoised in
+    ``memo`` (each state's best move in ``chosen``); an explicit stack, as deep as the
+    classes; :class:`OutOfTime` past ``deadline`` (perf_counter s)."""
+    pending: dict[State, tuple[list[Move], list[State]]] = {}
+    stack = [start]
+    steps = 0
+    while stack:
+        steps += 1
+        if steps % CHAIN_CLOCK_EVERY == 0 and time.perf_counter() > deadline:
+            raise OutOfTime
+        key = stack[-1]
+        if key in memo:
+            stack.pop()
+            continue
+        if key[0] == n_classes:
+            memo[key] = tables.empty
+            stack.pop()
+            continue
+        found = pending.get(key)
+        if found is None:
+            options = moves(key)
+            found = pending[key] = (options, [after(key, move) for move in options])
+        options, nexts = found
+        waiting = [k for k in nexts if k not in memo]
+        if waiting:
+            stack.extend(waiting)
+            continue
+        best, best_move = INF, None
+        for move, k in zip(options, nexts, strict=True):
+            value = tables.combine(move[0], memo[k])
+            if value < best:
+                best, best_move = value, move
+        memo[key] = best
+        if chosen is not None and best_move is not None:
+            chosen[key] = best_move
+        del pending[key]
+        stack.pop()
+    return memo[start]
 
 
 class NodeBound(Protocol):
