@@ -125,11 +125,10 @@ def solve_lp_relaxation(model: MilpModel, options: SolveOptions | None = None) -
                    iterations=int(info.simplex_iteration_count))
 
 
-class HighsSolver:
-    """HiGHS branch-and-cut on the canonical model (every order, objective and capacity)."""
+class HighsBacked:
+    """What the solvers that run HiGHS on the canonical model share: the library, its
+    version, and every problem the model can express."""
 
-    name = "highs"
-    features = MILP_FEATURES
     install_hint = "pip install highspy"
     packages = ("highspy",)
 
@@ -144,6 +143,13 @@ class HighsSolver:
     def supports(self, problem: Problem, options: SolveOptions) -> str | None:
         """HiGHS takes every problem the model can express."""
         return None
+
+
+class HighsSolver(HighsBacked):
+    """HiGHS branch-and-cut on the canonical model (every order, objective and capacity)."""
+
+    name = "highs"
+    features = MILP_FEATURES
 
     def solve(self, problem: Problem, options: SolveOptions) -> SolveResult:
         """Build the model, pass it to HiGHS, solve, and read status, incumbent and bound."""

@@ -9,39 +9,24 @@ when the run crashed or was killed.
 
 from __future__ import annotations
 
-import importlib.util
 import time
 
 from aar_opt.model import build_model
 from aar_opt.options import SolveOptions
 from aar_opt.slots import Problem
 from aar_opt.solvers.base import MILP_FEATURES, Features, SolveResult, Status, no_schedule
-from aar_opt.solvers.highs import highs_version, solve_lp_relaxation
+from aar_opt.solvers.highs import HighsBacked, solve_lp_relaxation
 
 _STATUSES = {"Optimal": Status.BOUND, "Infeasible": Status.INFEASIBLE,
              "Time limit reached": Status.TIME_LIMIT_NO_SOLUTION}
 
 
-class HighsLp:
+class HighsLp(HighsBacked):
     """The canonical model's LP relaxation, solved by HiGHS."""
 
     name = "highs-lp"
     features = Features(exact=False, sequencing=MILP_FEATURES.sequencing,
                         capacity_form=MILP_FEATURES.capacity_form, relaxation=True)
-    install_hint = "pip install highspy"
-    packages = ("highspy",)
-
-    def is_available(self) -> bool:
-        """True when ``highspy`` can be imported."""
-        return importlib.util.find_spec("highspy") is not None
-
-    def version(self) -> str:
-        """HiGHS library version."""
-        return highs_version()
-
-    def supports(self, problem: Problem, options: SolveOptions) -> str | None:
-        """Every problem the model can express."""
-        return None
 
     def solve(self, problem: Problem, options: SolveOptions) -> SolveResult:
         """Build the model, solve its LP relaxation; the LP optimum is the bound (s or kg)."""
