@@ -14,6 +14,7 @@ from numpy.typing import NDArray
 from aar_opt.options import CapacityForm, Objective, Order, Sequencing, SolveOptions
 from aar_opt.schedule import Schedule, make_schedule
 from aar_opt.slots import Problem
+from aar_opt.solvers.trace import TracePoint
 
 IntArray = NDArray[np.int64]
 
@@ -101,7 +102,8 @@ class SolveResult:
     schedule). ``objective`` is in the objective's own units and sense (``options.objective``),
     ``Objective.worst`` when there is no schedule; ``bound`` the best proven bound (NaN when
     none); ``build_s`` / ``solve_s`` wall seconds building the model and solving it;
-    ``nodes`` branch-and-bound nodes or search branches (-1 when the solver does not say).
+    ``nodes`` branch-and-bound nodes or search branches (-1 when the solver does not say);
+    ``trace`` the anytime records of the solve (SPEC §11), empty when the solver kept none.
     """
 
     solver: str
@@ -116,6 +118,7 @@ class SolveResult:
     slot: IntArray | None = None
     message: str = ""
     extra: dict[str, Any] = field(default_factory=dict)
+    trace: tuple[TracePoint, ...] = ()
 
     @property
     def gap(self) -> float:
@@ -141,6 +144,7 @@ class SolveResult:
             "gap": _encode(self.gap), "build_s": self.build_s, "solve_s": self.solve_s,
             "nodes": self.nodes, "slot": None if self.slot is None else self.slot.tolist(),
             "message": self.message, "extra": self.extra,
+            "trace": [point.to_list() for point in self.trace],
         }
 
     @classmethod
@@ -153,6 +157,7 @@ class SolveResult:
             build_s=data["build_s"], solve_s=data["solve_s"], nodes=data["nodes"],
             slot=None if data["slot"] is None else np.asarray(data["slot"], dtype=np.int64),
             message=data["message"], extra=data.get("extra", {}),
+            trace=tuple(TracePoint.from_list(p) for p in data.get("trace", [])),
         )
 
     def replace(self, **changes: Any) -> SolveResult:
