@@ -76,7 +76,7 @@ def test_rule_table_picks_the_benchmarked_method_and_names_its_report(
 def test_every_report_the_rules_cite_exists() -> None:
     cited = {path for rule in auto.RULES
              for path in REPORT.findall(f"{rule.source} {rule.evidence}")}
-    assert {"results/special/benchmark.md", "results/bnb/report.md",
+    assert {"results/special/report.md", "results/bnb/report.md",
             "results/bnb_orders/report.md"} <= cited
     missing = [path for path in cited if not (REPO / path).is_file()]
     assert not missing

@@ -134,8 +134,8 @@ def test_auto_in_a_sweep_keeps_its_choice_in_the_store(tmp_path: Path, instances
     for name in ("tiny-a", "tiny-b"):
         chosen, direct = by_key[name, "auto"], by_key[name, "dp"]
         extra = json.loads(str(chosen["extra"]))
-        # fixed order without capacity: dp, after results/special/benchmark.md
-        assert extra["chosen"] == "dp" and "results/special/benchmark.md" in extra["reason"]
+        # fixed order without capacity: dp, after results/special/report.md
+        assert extra["chosen"] == "dp" and "results/special/report.md" in extra["reason"]
         assert chosen["exact"] is True and chosen["valid"] is True
         assert chosen["status"] == direct["status"] == "optimal"
         assert chosen["objective"] == direct["objective"]

@@ -63,8 +63,8 @@ def test_solve_human_output(hand_file: Path, capsys: pytest.CaptureFixture[str])
 
 
 @pytest.mark.parametrize(("argv", "chosen", "report"), [
-    (["--no-capacity"], "dp", "results/special/benchmark.md"),
-    (["--order", "free", "--no-capacity"], "lap", "results/special/benchmark.md"),
+    (["--no-capacity"], "dp", "results/special/report.md"),
+    (["--order", "free", "--no-capacity"], "lap", "results/special/report.md"),
     (["--objective", "mean_fuel"], "bnb", "results/bnb/report.md"),
     (["--solver", "auto", "--order", "classes"], "bnb", "results/bnb_orders/report.md"),
 ])

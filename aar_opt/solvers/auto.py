@@ -24,7 +24,7 @@ MEASURED = frozenset({Objective.TOTAL_TIME, Objective.MEAN_FUEL, Objective.MIN_F
 UNMEASURED = frozenset(Objective) - MEASURED
 # no report found a size past which another method overtakes the one a row names
 ANY_SIZE = (0, math.inf)
-SPECIAL = "results/special/benchmark.md"
+SPECIAL = "results/special/report.md"
 BNB_FIXED = "results/bnb/report.md"
 BNB_ORDERS = "results/bnb_orders/report.md"
 
@@ -61,14 +61,14 @@ def _rule(orders: set[Order], capacity: bool, objectives: frozenset[Objective], 
 FIXED, CLASSES, FREE = Order.FIXED, Order.CLASSES, Order.FREE
 RULES: tuple[Rule, ...] = (
     _rule({FIXED}, False, MEASURED, "dp", SPECIAL,
-          "proved every case, 11 to 2,000 receivers, 10x-1,256x faster than HiGHS and CP-SAT "
-          "wherever they proved it"),
+          "proved every case, 11 to 2,000 receivers, 7.2x-2,459x faster than HiGHS and "
+          "CP-SAT wherever they proved it; 100,000 receivers in about 2 s"),
     _rule({FIXED}, False, UNMEASURED, "dp", None,
           "not measured for this objective; dp is exact for it and the fastest measured "
           f"method for the other objectives in this setting ({SPECIAL})"),
     _rule({FREE}, False, MEASURED, "lap", SPECIAL,
-          "proved every case, 11 to 2,000 receivers, 5.8x-2,412x faster than HiGHS and "
-          "CP-SAT wherever they proved it (below 10x only where both take under 0.01 s)"),
+          "proved every case, 11 to 2,000 receivers, 20x-4,718x faster than HiGHS and "
+          "CP-SAT wherever they proved it"),
     _rule({FREE}, False, UNMEASURED, "lap", None,
           "not measured for this objective; lap is exact for it and the fastest measured "
           f"method for the other objectives in this setting ({SPECIAL})"),
