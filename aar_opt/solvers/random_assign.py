@@ -29,7 +29,7 @@ from numpy.typing import NDArray
 from aar_opt.options import Order, SolveOptions
 from aar_opt.slots import TIME_TOL_S, Problem
 from aar_opt.solvers.base import BuiltInSolver, Features, SolveResult
-from aar_opt.solvers.greedy import SequenceOutcome, SlotPicker, construct, sequence_result
+from aar_opt.solvers.sequence_pass import SequenceOutcome, SlotPicker, construct, sequence_result
 
 logger = logging.getLogger(__name__)
 
