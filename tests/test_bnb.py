@@ -15,6 +15,7 @@ from aar_opt.instance import load_instance
 from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.slots import Problem, build_problem
 from aar_opt.solvers.base import Status
+from aar_opt.solvers.bnb.prices import ThresholdLP, capacity_threshold
 from aar_opt.solvers.run import solve
 from tests.helpers import agree, slack
 
@@ -173,7 +174,8 @@ def test_capacity_only_infeasibility() -> None:
     ("tight-n50-k1-s0", Order.FREE, Objective.MEAN_FUEL),
     ("wave-n50-k1-s0", Order.CLASSES, Objective.TOTAL_TIME),
     ("tight-n50-k1-s0", Order.CLASSES, Objective.TOTAL_TIME),
-    ("tight-n50-k1-s0", Order.CLASSES, Objective.MEAN_FUEL)])
+    ("tight-n50-k1-s0", Order.CLASSES, Objective.MEAN_FUEL),
+    ("wave-n50-k1-s0", Order.CLASSES, Objective.MIN_FUEL)])
 def test_priced_capacity_agrees_with_highs_where_capacity_binds(
         name: str, order: Order, objective: Objective) -> None:
     """Queue capacity binds (the optimum differs from the one without it): the bounds that
@@ -189,3 +191,43 @@ def test_priced_capacity_agrees_with_highs_where_capacity_binds(
     assert agree(ours.objective, reference.objective)
     assert without.status is Status.OPTIMAL
     assert not agree(ours.objective, without.objective)
+
+
+def test_capacity_threshold_is_the_least_feasible_lp_threshold() -> None:
+    """wave-n50-k1-s0, classes, min_fuel, where capacity binds: with no incumbent the
+    threshold is the least pair cost whose LP is feasible (the next smaller one is not); with
+    the incumbent's prune level at the optimum it only proves that level (no solution)."""
+    problem = build_problem(load_instance(INSTANCES / "wave" / "medium" / "wave-n50-k1-s0.json"))
+    cost = -problem.pairs.fuel_kg  # the search minimises, a fuel objective negated
+    banned = np.zeros(len(cost), dtype=bool)
+    found = capacity_threshold(problem, cost, banned, -math.inf, math.inf, Order.CLASSES)
+    assert found is not None and found.x is not None
+    values = np.unique(cost)
+    below = values[values < found.value].max()
+    lp = ThresholdLP(problem, cost, banned, Order.CLASSES, 1)
+    assert lp.solution(found.value, 30.0) is not None
+    assert lp.solution(float(below), 30.0) is None
+    optimum = solve(problem, "highs", SolveOptions(objective=Objective.MIN_FUEL,
+                                                   order=Order.CLASSES)).result.objective
+    assert -found.value >= optimum - slack(optimum)  # a bound of the maximised fuel
+    level = float(values[np.abs(values + optimum).argmin()])  # the optimum's pair cost
+    proof = capacity_threshold(problem, cost, banned, -math.inf, level, Order.CLASSES)
+    assert proof is not None and proof.x is None
+    assert proof.value == level
+
+
+@pytest.mark.parametrize("capacity", [True, False])
+@pytest.mark.parametrize("objective", [Objective.TOTAL_TIME, Objective.MIN_FUEL])
+def test_free_order_assignment_is_proven_at_the_root(capacity: bool,
+                                                     objective: Objective) -> None:
+    """tight-n200-k4-s0, free order: the assignment of the root's matching (priced by the
+    LP's capacity duals when capacity is on, within the bottleneck threshold for min_fuel)
+    is an optimum here, so the search proves HiGHS's optimum without branching."""
+    problem = build_problem(load_instance(INSTANCES / "tight" / "medium"
+                                          / "tight-n200-k4-s0.json"))
+    options = SolveOptions(objective=objective, order=Order.FREE, capacity=capacity)
+    ours = solve(problem, "bnb", options).result
+    reference = solve(problem, "highs", options).result
+    assert ours.status is Status.OPTIMAL and reference.status is Status.OPTIMAL, ours.message
+    assert agree(ours.objective, reference.objective)
+    assert ours.nodes == 1

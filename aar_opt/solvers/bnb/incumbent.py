@@ -2,7 +2,8 @@
 order meets every order mode's constraint).
 
 The greedy gives each receiver its earliest pair that fits; a relaxation's optimum that meets
-every constraint is offered as it is (:func:`offer`); ``classes`` and ``free`` follow an LP
+every constraint is offered as it is (:func:`offer`; in the free order the assignment of an
+LP's priced costs, :func:`offer_assignment`); ``classes`` and ``free`` follow an LP
 solution where one is known (:func:`take_guided`), and start from the ``fixed`` search's best
 schedule (:func:`warm_start`).
 """
@@ -15,15 +16,21 @@ from bisect import bisect_left
 from collections.abc import Callable
 from typing import Protocol
 
+import numpy as np
+
 from aar_opt.options import Order, SolveOptions
 from aar_opt.slots import Problem
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout
-from aar_opt.solvers.bnb.tables import Tables
+from aar_opt.solvers.bnb.tables import FloatArray, Tables
 from aar_opt.solvers.bnb.tree import Incumbent
+from aar_opt.solvers.matching import min_cost_full_matching
 
 WARM_START_SHARE = 0.25  # of the time left, for the fixed-order search of a warm start
 WARM_START_S = 10.0  # most seconds of a warm start: past it the own search pays more
+CLASSES_WARM_SHARE = 0.4  # of the time left, uncapped, for the warm start of the classes
+# order with capacity: there the fixed order's optimum is often the classes optimum, which
+# the root's bound then proves
 
 
 def take(tables: Tables, state: Occupancy, sequence: list[int], best: Incumbent,
@@ -65,6 +72,26 @@ def offer(tables: Tables, state: Occupancy, best: Incumbent, pairs: list[int]) -
     """Offer ``pairs`` (one per receiver, an order constraint already met) if all fit."""
     take(tables, state, list(range(len(pairs))), best,
          lambda d, _, __: pairs[d] if state.fits(pairs[d]) else -1)
+
+
+def offer_assignment(problem: Problem, tables: Tables, state: Occupancy, best: Incumbent,
+                     pair_cost: FloatArray) -> None:
+    """Offer the least-``pair_cost`` assignment of the receivers to distinct slots over the
+    pairs not banned, if it meets capacity (a schedule of the free order only). On the LP's
+    priced costs it is an optimum of the free order with capacity whenever it meets it."""
+    alive = np.flatnonzero(state.alive())
+    receiver = problem.pairs.receiver[alive]
+    slots, column = np.unique(problem.pairs.slot[alive], return_inverse=True)
+    matched = min_cost_full_matching(receiver, column, pair_cost[alive],
+                                     (problem.n_receivers, len(slots)))
+    if matched is None:
+        return
+    key = receiver * len(slots) + column
+    order = np.argsort(key)
+    chosen = alive[order[np.searchsorted(key[order],
+                                         np.arange(problem.n_receivers) * len(slots)
+                                         + matched)]]
+    offer(tables, state, best, chosen.tolist())
 
 
 def take_guided(tables: Tables, state: Occupancy, layout: ClassLayout, best: Incumbent,
@@ -114,12 +141,13 @@ class Run(Protocol):
 
 
 def warm_start(problem: Problem, options: SolveOptions, deadline: float, best: Incumbent,
-               search: Callable[[Problem, SolveOptions], Run]) -> int:
-    """Offer the best schedule of a fixed-order ``search`` (built and run within a
-    ``WARM_START_SHARE`` of the time left, at most ``WARM_START_S``); its node count."""
+               search: Callable[[Problem, SolveOptions], Run], share: float = WARM_START_SHARE,
+               most_s: float = WARM_START_S) -> int:
+    """Offer the best schedule of a fixed-order ``search`` (built and run within a ``share``
+    of the time left, at most ``most_s`` seconds); its node count."""
     now = time.perf_counter()
     fixed = search(problem, dataclasses.replace(options, order=Order.FIXED))
-    fixed.run(now + min(WARM_START_SHARE * (deadline - now), WARM_START_S))
+    fixed.run(now + min(share * (deadline - now), most_s))
     if fixed.best.pairs is not None:
         best.offer(fixed.best.value, fixed.best.pairs)
     return fixed.nodes

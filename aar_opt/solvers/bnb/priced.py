@@ -1,8 +1,15 @@
 """The root step of the ``classes`` and ``free`` orders, and queue capacity in their bounds.
 
-Before the search (:class:`OpenRoot`): for ``classes`` and the sum objectives, the exact
-class chain without capacity (:mod:`.class_sets`) bounds the root and offers its schedule
-(optimal whenever it meets capacity). Then, with capacity on:
+Before the search (:class:`OpenRoot`), in two steps with the fixed order's warm start
+between them in the ``classes`` order with capacity (:mod:`.search`):
+
+:meth:`OpenRoot.without_capacity`: the optimum of the order without capacity bounds the
+root and is offered as an incumbent (optimal whenever it meets capacity). For ``classes``
+the exact class chain (:mod:`.class_sets`), or, with capacity and more than
+``SET_CHAIN_SLOTS`` slots at one instant, the chain of slot counts (:mod:`.classes`, a bound
+only); for ``free`` the assignment (least-cost, or bottleneck) of the matching bound.
+
+:meth:`OpenRoot.with_capacity`, with capacity on:
 
 - sum objectives: the LP relaxation of the order with capacity (:mod:`.prices`; the
   ``classes`` order's own within ``CLASSES_LP_SHARE`` of the time left, else the free
@@ -11,8 +18,10 @@ class chain without capacity (:mod:`.class_sets`) bounds the root and offers its
   matching and class-chain bounds run a second time on the priced pair costs
   (:class:`PricedBound`), so every node sees the capacity of every pass, not only of the
   passes its fixed receivers hold.
-- bottleneck objectives (``min_fuel``, ``makespan``): the least cost threshold whose free-order
-  LP with capacity is feasible bounds every node; its LP solution guides an incumbent.
+- bottleneck objectives (``min_fuel``, ``makespan``): the least cost threshold whose LP of
+  the order with capacity is feasible bounds every node (a threshold at the incumbent's
+  level is tested first, one LP that often proves it); its LP solution guides an incumbent
+  and orders the children, the pairs within the threshold that the LP uses first.
 """
 
 from __future__ import annotations
@@ -27,10 +36,14 @@ from aar_opt.options import Order, SolveOptions
 from aar_opt.slots import Problem
 from aar_opt.solvers.bnb.class_sets import ClassSetChain
 from aar_opt.solvers.bnb.classes import ClassChain
-from aar_opt.solvers.bnb.incumbent import offer, take_guided
+from aar_opt.solvers.bnb.incumbent import offer, offer_assignment, take_guided
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout, NodeBound, OpenOrder
-from aar_opt.solvers.bnb.prices import CapacityPrices, capacity_prices, capacity_threshold
+from aar_opt.solvers.bnb.prices import (
+    CapacityPrices,
+    capacity_prices,
+    capacity_threshold,
+)
 from aar_opt.solvers.bnb.remaining import RemainingMatching
 from aar_opt.solvers.bnb.tables import INF, FloatArray, Tables
 from aar_opt.solvers.bnb.tree import Incumbent
@@ -39,6 +52,8 @@ CLASSES_LP_SHARE = 0.3  # of the time left, for the classes LP: past it, the fre
 FREE_LP_SHARE = 0.5  # of the time left, for the free LP: the search needs the rest
 THRESHOLD_SHARE = 0.5  # of the time left, for the bisection of the bottleneck threshold
 CHAIN_SHARE = 0.25  # of the time left, for the exact class chain at the root
+SET_CHAIN_SLOTS = 4  # most slots per instant for the exact chain with capacity: its moves
+# enumerate the subsets of an instant's slots, and with capacity its bound is not the last
 ASCENT_SHARE = 0.25  # of the time left, for the subgradient ascent of the class chain
 ASCENT_ROUNDS = 60  # most ascent steps: the bound rarely moves after a few dozen
 ASCENT_STALL = 3  # steps without a better bound before the step length is halved
@@ -80,29 +95,49 @@ class OpenRoot:
         self.problem, self.options = problem, options
         self.tables, self.state, self.best, self.layout = tables, state, best, layout
 
-    def prepare(self, brancher: OpenOrder, deadline: float) -> None:
-        """Bound the root and offer incumbents; with capacity, price it (or bound the
-        threshold) and hand the results to ``brancher``: its root floor, its child ranking
-        and its priced bounds."""
+    def without_capacity(self, brancher: OpenOrder, deadline: float) -> None:
+        """The optimum of the order without capacity as the root's bound and an incumbent:
+        for ``classes`` the exact class chain (the chain of slot counts, a weaker bound,
+        where that is too slow); for ``free`` the least-cost (or bottleneck) assignment."""
+        if self.options.order is Order.FREE:
+            tb = self.tables
+            matching = next(b for b in brancher.bounds if isinstance(b, RemainingMatching))
+            value = matching.lower_bound(0, tb.empty, [], INF)
+            brancher.floor = max(brancher.floor, value)
+            if value < INF:
+                offer_assignment(self.problem, tb, self.state, self.best,
+                                 _threshold_rank(tb.cost_array, value) if tb.is_max
+                                 else tb.cost_array)
+            return
         chain = next((b for b in brancher.bounds if isinstance(b, ClassSetChain)), None)
         if chain is not None:
-            chain.deadline = time.perf_counter() + CHAIN_SHARE * _left(deadline)
-            value, pairs = self._follow(chain)
-            chain.deadline = deadline
+            crowded = self.options.capacity and max(self.tables.bucket_slots) > SET_CHAIN_SLOTS
+            value, pairs = -INF, None
+            if not crowded:
+                chain.deadline = time.perf_counter() + CHAIN_SHARE * _left(deadline)
+                value, pairs = self._follow(chain)
+                chain.deadline = deadline
             if pairs is None:  # too slow here: the chain of slot counts instead
                 counts = ClassChain(self.tables, self.state, self.layout)
                 counts.deadline = deadline
                 brancher.bounds[brancher.bounds.index(chain)] = counts
-                chain = None
             brancher.floor = max(brancher.floor, value)
+
+    def with_capacity(self, brancher: OpenOrder, deadline: float) -> None:
+        """With capacity, price the root (or bound the threshold) and hand the results to
+        ``brancher``: its root floor, its child ranking and its priced bounds."""
         if not self.options.capacity or brancher.floor >= self.best.prune_level():
             return
+        chain = next((b for b in brancher.bounds if isinstance(b, ClassSetChain)), None)
         if self.tables.is_max:
-            brancher.floor = max(brancher.floor, self._threshold(deadline, brancher.floor))
+            brancher.floor = max(brancher.floor, self._threshold(deadline, brancher))
             return
         prices = self._prices(deadline)
         if prices is None:
             return
+        if self.options.order is Order.FREE:
+            offer_assignment(self.problem, self.tables, self.state, self.best,
+                             prices.pair_cost)
         take_guided(self.tables, self.state, self.layout, self.best,
                     _preferred(self.problem, prices.x), prices.pair_cost.tolist())
         self._ban(prices)
@@ -187,19 +222,39 @@ class OpenRoot:
             self.best.note_pruned(float(lifted[out].min()))
             self.state.ban(~out)
 
-    def _threshold(self, deadline: float, floor: float) -> float:
-        """The capacity threshold (see :func:`.capacity_threshold`) from ``floor`` up, its LP
-        solution offered as a guide; -inf when not found in time."""
+    def _threshold(self, deadline: float, brancher: OpenOrder) -> float:
+        """The capacity threshold (see :func:`.capacity_threshold`) from the ``brancher``'s
+        floor up, its LP solution offered as a guide and made its child ranking; -inf when
+        not found in time."""
         tb, p = self.tables, self.problem
         alive = self.state.alive()
         least = np.minimum.reduceat(np.where(alive, tb.cost_array, INF), p.pairs.start[:-1])
-        found = capacity_threshold(p, tb.cost_array, ~alive, max(float(least.max()), floor),
-                                   self.options.order, self.options.threads,
+        found = capacity_threshold(p, tb.cost_array, ~alive,
+                                   max(float(least.max()), brancher.floor),
+                                   self.best.prune_level(), self.options.order,
+                                   self.options.threads,
                                    time.perf_counter() + THRESHOLD_SHARE * _left(deadline))
         if found is None:
             return -INF
-        take_guided(tb, self.state, self.layout, self.best, _preferred(p, found.x), tb.cost)
+        if found.x is not None:
+            rank = _threshold_rank(tb.cost_array, found.value, found.x)
+            if self.options.order is Order.FREE:
+                offer_assignment(p, tb, self.state, self.best, rank)
+            take_guided(tb, self.state, self.layout, self.best, _preferred(p, found.x),
+                        tb.cost)
+            brancher.rank = rank.tolist()
         return found.value
+
+
+def _threshold_rank(cost: FloatArray, threshold: float, x: FloatArray | None = None
+                    ) -> FloatArray:
+    """An order of the pairs below a bottleneck ``threshold``: those within it first (most
+    used by an LP solution ``x`` first, if given), then the others, cheapest first. Taking
+    the cheapest pair first spends the slots and queue places a bottleneck schedule needs
+    elsewhere."""
+    spread = max(float(np.ptp(cost[np.isfinite(cost)])), 1.0)
+    within = -x if x is not None else np.zeros_like(cost)
+    return np.where(cost <= threshold, within, 1.0 + (cost - cost.min()) / spread)
 
 
 def _left(deadline: float) -> float:

@@ -60,10 +60,10 @@ class CapacityPrices:
 class CapacityThreshold:
     """The least pair cost ``value`` at which the LP with capacity over the pairs costing at
     most ``value`` is feasible (a bound of the bottleneck objectives), and the LP's solution
-    ``x`` there (least sum of costs)."""
+    ``x`` there (least sum of costs; None when only a bound at the incumbent is known)."""
 
     value: float
-    x: FloatArray
+    x: FloatArray | None
 
 
 def _relaxation(problem: Problem, order: Order, sequencing: Sequencing) -> MilpModel:
@@ -123,33 +123,72 @@ def capacity_prices(problem: Problem, cost: FloatArray, banned: BoolArray, order
         rows=rows, lam=lam, capacity=m)
 
 
+class ThresholdLP:
+    """One LP of ``order`` with capacity, re-solved from its last basis for each threshold:
+    only the pair columns' upper bounds change between thresholds."""
+
+    def __init__(self, problem: Problem, cost: FloatArray, banned: BoolArray, order: Order,
+                 threads: int) -> None:
+        from aar_opt.solvers.highs import new_highs, pass_model
+
+        model = _relaxation(problem, order, Sequencing.DISAGGREGATED)
+        n = len(cost)
+        self.cost, self.banned, self.n = cost, banned, n
+        self.pair_upper = model.col_upper[:n]
+        self.index = np.arange(n, dtype=np.int32)
+        self.lower = np.zeros(n)
+        lp = dataclasses.replace(
+            model, c=np.concatenate((cost - cost.min(), np.zeros(model.n_cols - n))),
+            offset=0.0, sense=1.0, col_upper=_upper(model, banned))
+        self.h = new_highs(threads)
+        pass_model(self.h, lp, relax=True)
+
+    def solution(self, threshold: float, seconds: float) -> FloatArray | None:
+        """The LP's solution on the pairs costing at most ``threshold`` (least sum of
+        costs); None when infeasible. :class:`TimeoutError` when not solved in ``seconds``."""
+        import highspy
+
+        upper = np.where(self.banned | (self.cost > threshold), 0.0, self.pair_upper)
+        self.h.changeColsBounds(self.n, self.index, self.lower, upper)
+        self.h.setOptionValue("time_limit", float(max(seconds, 1e-3)))
+        self.h.run()
+        status = self.h.getModelStatus()
+        if status == highspy.HighsModelStatus.kOptimal:
+            return np.asarray(self.h.getSolution().col_value, dtype=np.float64)[:self.n]
+        if status == highspy.HighsModelStatus.kInfeasible:
+            return None
+        raise TimeoutError
+
+
 def capacity_threshold(problem: Problem, cost: FloatArray, banned: BoolArray, lowest: float,
-                       order: Order, threads: int = 1, deadline: float = math.inf
-                       ) -> CapacityThreshold | None:
-    """Bisection over the distinct pair costs from ``lowest`` (a known bound): the least
-    threshold whose LP of ``order`` with capacity (time-indexed sequencing) is feasible.
-    None when ``deadline`` (perf_counter s) passes first or no threshold is feasible."""
-    model = _relaxation(problem, order, Sequencing.DISAGGREGATED)
+                       level: float, order: Order, threads: int = 1,
+                       deadline: float = math.inf) -> CapacityThreshold | None:
+    """The least threshold from ``lowest`` (a known bound) over the distinct pair costs whose
+    LP of ``order`` with capacity (time-indexed sequencing) is feasible; None when
+    ``deadline`` (perf_counter s) passes first.
+
+    Thresholds at or above ``level`` (the incumbent's prune level) prove the same: the
+    largest value below it is tried first, and when its LP is infeasible the next value (inf
+    past the last) comes back with no solution, else the bisection runs below it."""
     cost = np.asarray(cost, dtype=np.float64)
     values = np.unique(cost[~banned])
     values = values[values >= lowest]
-    late = False
+    top = int(np.searchsorted(values, level)) - 1  # the largest value below the level
+    if top < 0:
+        return CapacityThreshold(value=float(values[0]) if len(values) else math.inf,
+                                 x=None)
+    lp = ThresholdLP(problem, cost, banned, order, threads)
 
     def feasible(index: int) -> FloatArray | None:
-        nonlocal late
-        seconds = deadline - time.perf_counter()
-        if late or seconds <= 0:
-            late = True
-            return None
-        started = time.perf_counter()
-        h = _solve(model, cost - cost.min(), _upper(model, banned | (cost > values[index])),
-                   threads, seconds)
-        if h is None:
-            late = late or time.perf_counter() - started >= seconds
-            return None
-        return np.asarray(h.getSolution().col_value, dtype=np.float64)[:len(cost)]
+        return lp.solution(float(values[index]), deadline - time.perf_counter())
 
-    found = least_passing(0, len(values) - 1, feasible) if len(values) else None
-    if found is None or late:
+    try:
+        at_top = feasible(top)
+        if at_top is None:
+            return CapacityThreshold(value=float(values[top + 1]) if top + 1 < len(values)
+                                     else math.inf, x=None)
+        found = least_passing(0, top - 1, feasible) if top > 0 else None
+    except TimeoutError:
         return None
-    return CapacityThreshold(value=float(values[found[0]]), x=found[1])
+    index, x = found if found is not None else (top, at_top)
+    return CapacityThreshold(value=float(values[index]), x=x)

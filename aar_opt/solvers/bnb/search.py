@@ -31,7 +31,7 @@ from aar_opt.solvers.bnb.class_sets import ClassSetChain
 from aar_opt.solvers.bnb.classes import ClassChain, VirtualSweep
 from aar_opt.solvers.bnb.dominance import FixedDominance
 from aar_opt.solvers.bnb.fixed import FixedOrder
-from aar_opt.solvers.bnb.incumbent import greedy, warm_start
+from aar_opt.solvers.bnb.incumbent import CLASSES_WARM_SHARE, greedy, warm_start
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout, NodeBound, OpenOrder
 from aar_opt.solvers.bnb.priced import OpenRoot
@@ -91,6 +91,11 @@ class Search:
         """Least bound over the unexplored nodes (see :meth:`TreeSearch.open_bound`)."""
         return self.tree.open_bound()
 
+    def _unproven(self, deadline: float) -> bool:
+        """True when the root's bound does not prove the incumbent and time is left."""
+        return (self.open.floor < self.best.prune_level()
+                and time.perf_counter() < deadline)
+
     def run(self, deadline: float) -> float:
         """Heuristics, the mode's late bounds, then the tree until done or past ``deadline``
         (perf_counter s); returns the root bound."""
@@ -99,9 +104,15 @@ class Search:
             for bound in self.open.bounds:
                 if isinstance(bound, ClassChain | ClassSetChain):
                     bound.deadline = deadline
-            self.open_root.prepare(self.open, deadline)
-            if (self.open.floor < self.best.prune_level()  # not proven at the root yet
-                    and time.perf_counter() < deadline):
+            self.open_root.without_capacity(self.open, deadline)
+            # the classes order with capacity: the fixed order's optimum is often the classes
+            # optimum, and the pricing's bans and threshold test need a good incumbent
+            warm_first = self.options.capacity and self.options.order is Order.CLASSES
+            if warm_first and self._unproven(deadline):
+                self.warm_nodes += warm_start(self.problem, self.options, deadline,
+                                              self.best, Search, CLASSES_WARM_SHARE, math.inf)
+            self.open_root.with_capacity(self.open, deadline)
+            if not warm_first and self._unproven(deadline):
                 self.warm_nodes += warm_start(self.problem, self.options, deadline,
                                               self.best, Search)
         else:
