@@ -1,7 +1,8 @@
 """The root step of the ``classes`` and ``free`` orders, and queue capacity in their bounds.
 
-Before the search (:class:`OpenRoot`), in two steps with the fixed order's warm start
-between them in the ``classes`` order with capacity (:mod:`.search`):
+Before the search (:class:`OpenRoot`), in two steps; the fixed order's warm start
+(:mod:`.search`) runs between them for the bottleneck objectives of the ``classes`` order
+with capacity, else after them (and the LP's bans are then made once more):
 
 :meth:`OpenRoot.without_capacity`: the optimum of the order without capacity bounds the
 root and is offered as an incumbent (optimal whenever it meets capacity). For ``classes``
@@ -94,6 +95,7 @@ class OpenRoot:
                  state: Occupancy, best: Incumbent, layout: ClassLayout) -> None:
         self.problem, self.options = problem, options
         self.tables, self.state, self.best, self.layout = tables, state, best, layout
+        self.prices: CapacityPrices | None = None  # the LP's, once solved
 
     def without_capacity(self, brancher: OpenOrder, deadline: float) -> None:
         """The optimum of the order without capacity as the root's bound and an incumbent:
@@ -132,7 +134,7 @@ class OpenRoot:
         if self.tables.is_max:
             brancher.floor = max(brancher.floor, self._threshold(deadline, brancher))
             return
-        prices = self._prices(deadline)
+        prices = self.prices = self._prices(deadline)
         if prices is None:
             return
         if self.options.order is Order.FREE:
@@ -210,6 +212,11 @@ class OpenRoot:
                                      CLASSES_LP_SHARE * _left(deadline))
         return prices or capacity_prices(self.problem, cost, banned, Order.FREE, threads,
                                          FREE_LP_SHARE * _left(deadline))
+
+    def ban_again(self) -> None:
+        """Ban by the LP's reduced costs once more, against a better incumbent."""
+        if self.prices is not None:
+            self._ban(self.prices)
 
     def _ban(self, prices: CapacityPrices) -> None:
         """Ban the pairs that cannot improve the incumbent beyond the gap."""

@@ -31,7 +31,13 @@ from aar_opt.solvers.bnb.class_sets import ClassSetChain
 from aar_opt.solvers.bnb.classes import ClassChain, VirtualSweep
 from aar_opt.solvers.bnb.dominance import FixedDominance
 from aar_opt.solvers.bnb.fixed import FixedOrder
-from aar_opt.solvers.bnb.incumbent import CLASSES_WARM_SHARE, greedy, warm_start
+from aar_opt.solvers.bnb.incumbent import (
+    CLASSES_WARM_SHARE,
+    WARM_START_S,
+    WARM_START_SHARE,
+    greedy,
+    warm_start,
+)
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout, NodeBound, OpenOrder
 from aar_opt.solvers.bnb.priced import OpenRoot
@@ -91,6 +97,13 @@ class Search:
         """Least bound over the unexplored nodes (see :meth:`TreeSearch.open_bound`)."""
         return self.tree.open_bound()
 
+    def _warm_start(self, deadline: float, classes: bool) -> None:
+        """The fixed order's warm start (``classes``: its share for the classes order)."""
+        share, most_s = (CLASSES_WARM_SHARE, math.inf) if classes else (WARM_START_SHARE,
+                                                                          WARM_START_S)
+        self.warm_nodes += warm_start(self.problem, self.options, deadline, self.best, Search,
+                                      share, most_s)
+
     def _unproven(self, deadline: float) -> bool:
         """True when the root's bound does not prove the incumbent and time is left."""
         return (self.open.floor < self.best.prune_level()
@@ -105,16 +118,17 @@ class Search:
                 if isinstance(bound, ClassChain | ClassSetChain):
                     bound.deadline = deadline
             self.open_root.without_capacity(self.open, deadline)
-            # the classes order with capacity: the fixed order's optimum is often the classes
-            # optimum, and the pricing's bans and threshold test need a good incumbent
-            warm_first = self.options.capacity and self.options.order is Order.CLASSES
+            # in the classes order with capacity the fixed order's optimum is often the
+            # classes optimum: its warm start gets more time, and comes before the bottleneck
+            # threshold, whose first test is at the incumbent
+            classes = self.options.capacity and self.options.order is Order.CLASSES
+            warm_first = classes and self.tables.is_max
             if warm_first and self._unproven(deadline):
-                self.warm_nodes += warm_start(self.problem, self.options, deadline,
-                                              self.best, Search, CLASSES_WARM_SHARE, math.inf)
+                self._warm_start(deadline, classes)
             self.open_root.with_capacity(self.open, deadline)
             if not warm_first and self._unproven(deadline):
-                self.warm_nodes += warm_start(self.problem, self.options, deadline,
-                                              self.best, Search)
+                self._warm_start(deadline, classes)
+                self.open_root.ban_again()
         else:
             self.fixed.prepare(deadline)
         return self.tree.run(deadline)
