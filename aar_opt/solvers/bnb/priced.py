@@ -53,6 +53,7 @@ CLASSES_LP_SHARE = 0.3  # of the time left, for the classes LP: past it, the fre
 FREE_LP_SHARE = 0.5  # of the time left, for the free LP: the search needs the rest
 THRESHOLD_SHARE = 0.5  # of the time left, for the bisection of the bottleneck threshold
 CHAIN_SHARE = 0.25  # of the time left, for the exact class chain at the root
+CHAIN_ALONE_SHARE = 0.75  # the same without capacity, where the chain is the exact optimum
 SET_CHAIN_SLOTS = 4  # most slots per instant for the exact chain with capacity: its moves
 # enumerate the subsets of an instant's slots, and with capacity its bound is not the last
 ASCENT_SHARE = 0.25  # of the time left, for the subgradient ascent of the class chain
@@ -116,7 +117,8 @@ class OpenRoot:
             crowded = self.options.capacity and max(self.tables.bucket_slots) > SET_CHAIN_SLOTS
             value, pairs = -INF, None
             if not crowded:
-                chain.deadline = time.perf_counter() + CHAIN_SHARE * _left(deadline)
+                share = CHAIN_SHARE if self.options.capacity else CHAIN_ALONE_SHARE
+                chain.deadline = time.perf_counter() + share * _left(deadline)
                 value, pairs = self._follow(chain)
                 chain.deadline = deadline
             if pairs is None:  # too slow here: the chain of slot counts instead
