@@ -81,14 +81,15 @@ RULES: tuple[Rule, ...] = (
           "not measured for this objective; bnb is exact for it and the fastest measured "
           f"method for the other objectives in this setting ({BNB_FIXED})"),
     _rule({CLASSES, FREE}, True, MEASURED, "bnb", BNB_ORDERS,
-          "proved 77 of the 78 paper and medium cases in 20 s (HiGHS or CP-SAT 67); 1.8x "
-          "(tight) to >15x (wave) faster than the best of HiGHS and CP-SAT"),
+          "proved 77 of the 78 paper and medium cases in 20 s (HiGHS or CP-SAT 73); 2.7x "
+          "(tight) to 18.5x (wave) faster than the best of HiGHS and CP-SAT (shifted "
+          "geometric mean per family), and never slower on a case"),
     _rule({CLASSES, FREE}, True, UNMEASURED, "bnb", None,
           "not measured for this objective; bnb is exact for it, as for the measured "
           f"objectives in this setting ({BNB_ORDERS})"),
     _rule({CLASSES}, False, MEASURED, "bnb", BNB_ORDERS,
-          "its exact class chain proved all 39 cases, 6x-15x faster than HiGHS (shifted "
-          "geometric mean per objective), which proved 32"),
+          "its exact class chain proved all 39 cases, 12x-22x faster than HiGHS (shifted "
+          "geometric mean per objective), which proved 29"),
     _rule({CLASSES}, False, UNMEASURED, "bnb", None,
           "not measured for this objective; bnb is exact for it and the fastest measured "
           f"method for the other objectives in this setting ({BNB_ORDERS})"),
