@@ -31,7 +31,8 @@ def installed_versions(solver: Solver) -> str | None:
 
 
 def solver_entry(name: str, check: bool = False) -> dict[str, Any]:
-    """Name, availability, version, features and (when not available) the install hint.
+    """Name, availability, version, features, where its anytime trace comes from
+    (``trace_source``: callbacks, log or end) and (when not available) the install hint.
 
     Parameters
     ----------
@@ -44,7 +45,7 @@ def solver_entry(name: str, check: bool = False) -> dict[str, Any]:
         solver = get_solver(name)
     except ImportError as error:
         return {"name": name, "available": False, "version": None, "features": None,
-                "install_hint": f"cannot import {SOLVERS[name]}: {error}"}
+                "trace_source": None, "install_hint": f"cannot import {SOLVERS[name]}: {error}"}
     if check:
         available = solver.is_available()
         version = solver.version() if available else None
@@ -65,6 +66,7 @@ def solver_entry(name: str, check: bool = False) -> dict[str, Any]:
             "capacity_form": sorted(str(c) for c in f.capacity_form),
             "relaxation": f.relaxation,
         },
+        "trace_source": solver.trace_source,
     }
     if not available:
         entry["install_hint"] = solver.install_hint

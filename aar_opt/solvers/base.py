@@ -14,13 +14,18 @@ from numpy.typing import NDArray
 from aar_opt.options import CapacityForm, Objective, Order, Sequencing, SolveOptions
 from aar_opt.schedule import Schedule, make_schedule
 from aar_opt.slots import Problem
-from aar_opt.solvers.trace import TracePoint
+from aar_opt.solvers.trace import TracePoint, TraceRecorder
 
 IntArray = NDArray[np.int64]
 
 ALL_ORDERS = frozenset(Order)
 ALL_OBJECTIVES = frozenset(Objective)
 BOTH_CAPACITY = frozenset({True, False})
+
+
+TRACE_SOURCES = ("callbacks", "log", "end")
+"""Where a solver's trace comes from: the library's callbacks during the solve, the solver's
+log read afterwards, or one record at the end (a method without intermediate results)."""
 
 
 class Status(enum.StrEnum):
@@ -160,6 +165,12 @@ class SolveResult:
             trace=tuple(TracePoint.from_list(p) for p in data.get("trace", [])),
         )
 
+    def traced(self, recorder: TraceRecorder) -> SolveResult:
+        """This result with ``recorder``'s records, closed by its end state at ``solve_s``,
+        and the seconds its callbacks took in ``extra`` (see :meth:`TraceRecorder.extra`)."""
+        return self.replace(trace=recorder.finish(self.objective, self.bound, self.solve_s),
+                            extra={**self.extra, **recorder.extra()})
+
     def replace(self, **changes: Any) -> SolveResult:
         """A copy with fields replaced."""
         return dataclasses.replace(self, **changes)
@@ -199,6 +210,7 @@ class BuiltInSolver:
 
     install_hint = "part of aar-opt (numpy and scipy only)"
     packages: tuple[str, ...] = ()
+    trace_source = "end"
 
     def is_available(self) -> bool:
         """Always True: nothing beyond the core dependencies is needed."""
@@ -222,6 +234,7 @@ class Solver(Protocol):
     features: Features
     install_hint: str
     packages: tuple[str, ...]  # the distributions it needs beyond aar-opt's, as pip names them
+    trace_source: str  # where its anytime trace comes from: one of TRACE_SOURCES
 
     def is_available(self) -> bool:
         """True when the libraries it needs can be imported."""

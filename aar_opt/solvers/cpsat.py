@@ -49,6 +49,7 @@ from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.pair_objective import objective_of_pairs, pair_values
 from aar_opt.slots import TIME_TOL_S, Problem
 from aar_opt.solvers.base import Features, SolveResult, Status, no_schedule, relative_gap
+from aar_opt.solvers.trace import TraceRecorder
 
 logger = logging.getLogger(__name__)
 
@@ -252,6 +253,45 @@ def _add_objective(
     return float(worst.sum()), float(scale)
 
 
+def chosen_pairs(problem: Problem, built: CpSatModel, solution: Any) -> IntArray:
+    """The pair of each receiver (receivers in instance order) in a CP-SAT solution vector."""
+    values = np.asarray(solution, dtype=np.int64)
+    chosen = np.flatnonzero(values[built.literal_index] > 0)
+    pair_of = np.empty(problem.n_receivers, dtype=np.int64)
+    pair_of[problem.pairs.receiver[chosen]] = chosen
+    return pair_of
+
+
+def trace_cpsat(solver: Any, problem: Problem, built: CpSatModel,
+                recorder: TraceRecorder) -> Any:
+    """Connect ``recorder`` to a CP-SAT solve: the solution callback to return (pass it to
+    ``solver.solve``) records each incumbent in true units (recomputed from its pairs) with
+    the bound then; ``solver.best_bound_callback`` records the bound as it moves. Bounds are
+    converted with :meth:`CpSatModel.true_bound`, so they hold for the unscaled problem."""
+    from ortools.sat.python import cp_model
+
+    objective = built.objective
+
+    def incumbent(callback: Any) -> None:
+        pairs = chosen_pairs(problem, built, callback.response_proto.solution)
+        scaled = float(callback.best_objective_bound)
+        recorder.incumbent(objective_of_pairs(problem, objective, pairs),
+                           built.true_bound(scaled) if math.isfinite(scaled) else math.nan)
+
+    def on_bound(scaled: float) -> None:
+        if math.isfinite(scaled):
+            recorder.bound(built.true_bound(scaled))
+
+    report = recorder.guarded(incumbent)
+
+    class Incumbents(cp_model.CpSolverSolutionCallback):
+        def on_solution_callback(self) -> None:
+            report(self)
+
+    solver.best_bound_callback = recorder.guarded(on_bound)
+    return Incumbents()
+
+
 class CpSatSolver:
     """OR-Tools CP-SAT on the model of :func:`build_cpsat_model`.
 
@@ -263,6 +303,7 @@ class CpSatSolver:
 
     name = "cpsat"
     features = Features(exact=True)
+    trace_source = "callbacks"
     install_hint = "pip install ortools"
     packages = ("ortools",)
 
@@ -306,8 +347,17 @@ class CpSatSolver:
         # (an assignment problem with an integral LP) in 20 s even at 11 receivers
         params.linearization_level = LINEARIZATION_LEVEL
         started = time.perf_counter()
-        code = solver.solve(built.model)
+        recorder = TraceRecorder(options.objective.maximise)
+        code = solver.solve(built.model, trace_cpsat(solver, problem, built, recorder))
         solve_s = time.perf_counter() - started
+        return self._result(solver, code, problem, options, built, version,
+                            build_s, solve_s).traced(recorder)
+
+    def _result(self, solver: Any, code: Any, problem: Problem, options: SolveOptions,
+                built: CpSatModel, version: str, build_s: float, solve_s: float) -> SolveResult:
+        """The result of a finished solve (status ``code``), in true units."""
+        from ortools.sat.python import cp_model
+
         nodes = int(solver.num_branches)
         extra = {"ticks_per_unit": built.ticks_per_unit, "cpsat_status": solver.status_name(code)}
         common: dict[str, Any] = {"build_s": build_s, "solve_s": solve_s, "nodes": nodes,
@@ -322,12 +372,8 @@ class CpSatSolver:
                                    "no solution within the limit", bound=bound, **common)
             return no_schedule(self.name, version, Status.ERROR, options,
                                f"CP-SAT status {solver.status_name(code)}", **common)
-        solution = np.asarray(solver.response_proto.solution, dtype=np.int64)
-        chosen = np.flatnonzero(solution[built.literal_index] > 0)
-        pairs = problem.pairs
-        pair_of = np.empty(problem.n_receivers, dtype=np.int64)
-        pair_of[pairs.receiver[chosen]] = chosen
-        slot = np.asarray(pairs.slot[pair_of], dtype=np.int64)
+        pair_of = chosen_pairs(problem, built, solver.response_proto.solution)
+        slot = np.asarray(problem.pairs.slot[pair_of], dtype=np.int64)
         value = objective_of_pairs(problem, options.objective, pair_of)
         bound = built.true_bound(float(solver.best_objective_bound))
         bound = max(bound, value) if options.objective.maximise else min(bound, value)

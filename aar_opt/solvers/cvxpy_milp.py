@@ -55,6 +55,7 @@ class CvxpyHighs:
     features = MILP_FEATURES
     install_hint = INSTALL_HINT
     packages = ("cvxpy", "highspy")
+    trace_source = "end"
 
     def is_available(self) -> bool:
         """True when cvxpy imports and lists HiGHS among its installed solvers."""

@@ -20,6 +20,7 @@ from aar_opt.model import MilpModel, build_model, decode, exact_objective
 from aar_opt.options import SolveOptions
 from aar_opt.slots import Problem
 from aar_opt.solvers.base import MILP_FEATURES, SolveResult, Status, no_schedule
+from aar_opt.solvers.trace import TraceRecorder
 
 logger = logging.getLogger(__name__)
 
@@ -88,6 +89,32 @@ def _apply_options(h: Any, options: SolveOptions, mip: bool = True) -> None:
         h.setOptionValue("mip_rel_gap", float(options.gap))
 
 
+def trace_highs(h: Any, model: MilpModel, recorder: TraceRecorder) -> None:
+    """Tell ``recorder`` each improving solution of the MIP solve that ``h`` will run, and its
+    dual bound as HiGHS checks for an interrupt (the recorder throttles those).
+
+    Values arrive on the model HiGHS minimises (``c @ x + offset``) and are turned into the
+    objective's own sense; an infinite dual bound (before the root LP) is no bound. The
+    low-level ``setCallback`` is used: the core class has no event subscription.
+    """
+    from highspy import cb
+
+    improving = cb.HighsCallbackType.kCallbackMipImprovingSolution
+    sense = float(model.sense)
+
+    def on_event(kind: Any, message: str, out: Any, data_in: Any, user: Any) -> None:
+        dual = out.mip_dual_bound
+        bound = sense * dual if math.isfinite(dual) else math.nan
+        if kind == improving:
+            recorder.incumbent(sense * out.objective_function_value, bound)
+        else:
+            recorder.bound(bound)
+
+    h.setCallback(recorder.guarded(on_event), None)
+    h.startCallback(improving)
+    h.startCallback(cb.HighsCallbackType.kCallbackMipInterrupt)
+
+
 def highs_version() -> str:
     """The version of the HiGHS library."""
     import highspy
@@ -131,6 +158,7 @@ class HighsBacked:
 
     install_hint = "pip install highspy"
     packages = ("highspy",)
+    trace_source = "end"
 
     def is_available(self) -> bool:
         """True when ``highspy`` can be imported."""
@@ -150,11 +178,11 @@ class HighsSolver(HighsBacked):
 
     name = "highs"
     features = MILP_FEATURES
+    trace_source = "callbacks"
 
     def solve(self, problem: Problem, options: SolveOptions) -> SolveResult:
-        """Build the model, pass it to HiGHS, solve, and read status, incumbent and bound."""
-        import highspy
-
+        """Build the model, pass it to HiGHS, solve, and read status, incumbent and bound;
+        the trace comes from HiGHS's callbacks (:func:`trace_highs`)."""
         version = highs_version()
         started = time.perf_counter()
         model = build_model(problem, options)
@@ -164,17 +192,27 @@ class HighsSolver(HighsBacked):
         build_s = time.perf_counter() - started
         _apply_options(h, options)
         started = time.perf_counter()
+        recorder = TraceRecorder(options.objective.maximise)
+        trace_highs(h, model, recorder)
         h.run()
         solve_s = time.perf_counter() - started
+        status = h.getModelStatus()
+        fields: dict[str, Any] = {
+            "build_s": build_s, "solve_s": solve_s, "nodes": int(h.getInfo().mip_node_count),
+            "extra": {"model": model.summary(), "model_s": model_s,
+                      "model_status": h.modelStatusToString(status)}}
+        return self._result(h, problem, model, options, version, fields).traced(recorder)
+
+    def _result(self, h: Any, problem: Problem, model: MilpModel, options: SolveOptions,
+                version: str, fields: dict[str, Any]) -> SolveResult:
+        """The result of the run ``h`` has finished; ``fields`` the result's seconds, node
+        count and ``extra``."""
+        import highspy
 
         status = h.getModelStatus()
         info = h.getInfo()
-        nodes = int(info.mip_node_count)
         bound = model.sense * info.mip_dual_bound if math.isfinite(info.mip_dual_bound) \
             else math.nan
-        fields: dict[str, Any] = {"build_s": build_s, "solve_s": solve_s, "nodes": nodes,
-                                  "extra": {"model": model.summary(), "model_s": model_s,
-                                            "model_status": h.modelStatusToString(status)}}
         infeasible = (highspy.HighsModelStatus.kInfeasible,
                       highspy.HighsModelStatus.kUnboundedOrInfeasible)
         if status in infeasible:

@@ -75,6 +75,7 @@ class _OrtoolsMip:
     features = MILP_FEATURES
     install_hint = INSTALL_HINT
     packages = ("ortools",)
+    trace_source = "end"  # pywraplp has no callback, and its log goes to the C++ stderr
 
     def is_available(self) -> bool:
         """True when OR-Tools imports and was built with this backend."""

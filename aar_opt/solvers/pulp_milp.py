@@ -32,6 +32,7 @@ from aar_opt.model import MilpModel, build_model
 from aar_opt.options import SolveOptions
 from aar_opt.slots import FloatArray, Problem
 from aar_opt.solvers.base import MILP_FEATURES, SolveResult, Status
+from aar_opt.solvers.cbc_log import cbc_log_recorder
 from aar_opt.solvers.highs import highs_version, new_highs
 from aar_opt.solvers.milp_result import (
     cbc_infeasible_at_limit,
@@ -95,6 +96,7 @@ class _PulpFrontEnd(abc.ABC):
     features = MILP_FEATURES
     install_hint = INSTALL_HINT
     packages: tuple[str, ...] = ()
+    trace_source = "end"
 
     def is_available(self) -> bool:
         """True when PuLP imports and its solver is usable."""
@@ -134,10 +136,12 @@ def _log_number(text: str, label: str) -> float:
 
 
 class PulpCbc(_PulpFrontEnd):
-    """The canonical MILP through PuLP's bundled CBC (a subprocess)."""
+    """The canonical MILP through PuLP's bundled CBC (a subprocess); the trace is read from
+    CBC's log (:mod:`aar_opt.solvers.cbc_log`)."""
 
     name = "pulp-cbc"
     packages = ("pulp",)
+    trace_source = "log"
 
     def _command(self, options: SolveOptions, log_path: Path | None) -> Any:
         import pulp
@@ -203,7 +207,7 @@ class PulpCbc(_PulpFrontEnd):
             else None, bound_cx=bound_cx, build_s=build_s + elapsed - solve_s, solve_s=solve_s,
             nodes=int(nodes) if math.isfinite(nodes) else -1, message=message,
             extra={"cbc_result": outcome, "io_s": elapsed - solve_s},
-        )
+        ).traced(cbc_log_recorder(log, model, options.objective.maximise))
 
 
 @functools.cache

@@ -7,6 +7,7 @@ raises becomes an ``error`` result too: a run is recorded, never lost.
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 import math
 import time
@@ -20,6 +21,7 @@ from aar_opt.options import SolveOptions
 from aar_opt.slots import Problem
 from aar_opt.solvers.base import SolveResult, Status, no_schedule
 from aar_opt.solvers.registry import get_solver
+from aar_opt.solvers.trace import end_trace
 from aar_opt.validate import Validation, validate
 
 logger = logging.getLogger(__name__)
@@ -75,13 +77,27 @@ def check_result(problem: Problem, result: SolveResult) -> CheckedRun:
     return CheckedRun(result, validation)
 
 
+def with_end_trace(result: SolveResult) -> SolveResult:
+    """``result``, given the one-record trace of its end state when it has no trace (a method
+    without intermediate results, or a run that ended before its solver started one)."""
+    if result.trace:
+        return result
+    return result.replace(trace=end_trace(result.solve_s, result.objective, result.bound))
+
+
 def solve(problem: Problem, solver_name: str, options: SolveOptions) -> CheckedRun:
     """Solve ``problem`` with the named solver and check the result.
 
     An unavailable solver or one that refuses the options returns an ``error`` result with
     the reason (install hint, unsupported option). A receiver without any allowed slot makes
-    the result ``infeasible`` with the diagnosis, whichever solver was named.
+    the result ``infeasible`` with the diagnosis, whichever solver was named. Every result
+    has a trace (:func:`with_end_trace`).
     """
+    checked = _solve(problem, solver_name, options)
+    return dataclasses.replace(checked, result=with_end_trace(checked.result))
+
+
+def _solve(problem: Problem, solver_name: str, options: SolveOptions) -> CheckedRun:
     solver = get_solver(solver_name)
     if not solver.is_available():
         return CheckedRun(no_schedule(solver_name, "", Status.ERROR, options,

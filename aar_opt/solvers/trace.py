@@ -116,6 +116,11 @@ class TraceRecorder:
             end = TracePoint(max(end.t_s, self._points[-1].t_s), end.incumbent, end.bound)
         return (*self._points, end)
 
+    def extra(self) -> dict[str, float | int]:
+        """What a result keeps in ``extra`` about the callbacks: ``trace_callback_s`` (s) and
+        ``trace_callback_errors`` (count)."""
+        return {"trace_callback_s": self.callback_s, "trace_callback_errors": self.callback_errors}
+
     def guarded(self, callback: F) -> F:
         """``callback`` wrapped so that its time is counted and an exception in it is logged
         and swallowed (a trace never aborts a solve)."""

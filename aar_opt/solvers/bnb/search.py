@@ -44,6 +44,7 @@ from aar_opt.solvers.bnb.priced import OpenRoot
 from aar_opt.solvers.bnb.remaining import RemainingMatching
 from aar_opt.solvers.bnb.tables import Tables, build_tables
 from aar_opt.solvers.bnb.tree import Incumbent, TreeSearch
+from aar_opt.solvers.trace import TraceRecorder
 
 GAP_RTOL = 1e-9  # relative rounding allowed on the gap test of an optimal result
 GAP_ATOL = 1e-12  # absolute rounding allowed on it (a zero gap option)
@@ -101,8 +102,8 @@ class Search:
         """The fixed order's warm start (``classes``: its share for the classes order)."""
         share, most_s = (CLASSES_WARM_SHARE, math.inf) if classes else (WARM_START_SHARE,
                                                                           WARM_START_S)
-        self.warm_nodes += warm_start(self.problem, self.options, deadline, self.best, Search,
-                                      share, most_s)
+        self.warm_nodes += warm_start(self.problem, self.options, deadline, self.best,
+                                      self._warm_search, share, most_s)
 
     def _unproven(self, deadline: float) -> bool:
         """True when the root's bound does not prove the incumbent and time is left."""
@@ -134,11 +135,27 @@ class Search:
         return self.tree.run(deadline)
 
 
+    def _warm_search(self, problem: Problem, options: SolveOptions) -> Search:
+        """The fixed-order search of a warm start, telling this search's trace of its
+        incumbents as it finds them (each is a schedule of this problem too)."""
+        warm = Search(problem, options)
+        warm.best.on_improve = self.best.on_improve
+        return warm
+
+    def trace(self, recorder: TraceRecorder, sign: float) -> None:
+        """Tell ``recorder`` each new incumbent and the tree's bound samples; ``sign``
+        turns the internal (minimised) values into the objective's sense."""
+        self.best.on_improve = recorder.guarded(lambda value: recorder.incumbent(sign * value))
+        self.tree.on_bound = recorder.guarded(lambda bound: recorder.bound(sign * bound))
+
+
 class BranchAndBound(BuiltInSolver):
-    """Exact depth-first branch-and-bound (see :mod:`aar_opt.solvers.bnb`)."""
+    """Exact depth-first branch-and-bound (see :mod:`aar_opt.solvers.bnb`); its trace holds
+    every incumbent the heuristics and the tree find and samples of the open bound."""
 
     name = "bnb"
     features = Features(exact=True)
+    trace_source = "callbacks"
 
     def solve(self, problem: Problem, options: SolveOptions) -> SolveResult:
         """Branch and bound within ``options.time_limit_s`` (wall seconds)."""
@@ -155,6 +172,8 @@ class BranchAndBound(BuiltInSolver):
                                nodes=0)
         search = Search(problem, options)
         built = time.perf_counter()
+        recorder = TraceRecorder(objective.maximise)
+        search.trace(recorder, sign)
         root = search.run(built + options.time_limit_s)
         finished = time.perf_counter()
         if search.timed_out:  # both are valid: the root's and the open nodes' least bound
@@ -170,7 +189,7 @@ class BranchAndBound(BuiltInSolver):
                 "search exhausted: no schedule meets every constraint",
                 bound=sign * bound if search.timed_out else math.nan,
                 build_s=built - started, solve_s=finished - built, nodes=search.nodes,
-                extra=extra)
+                extra=extra).traced(recorder)
         slot = np.empty(problem.n_receivers, dtype=np.int64)
         chosen = np.asarray(search.best.pairs, dtype=np.int64)
         slot[problem.pairs.receiver[chosen]] = problem.pairs.slot[chosen]
@@ -184,4 +203,4 @@ class BranchAndBound(BuiltInSolver):
             objective=value, bound=proven, build_s=built - started,
             solve_s=finished - built, nodes=search.nodes, slot=slot,
             message="" if optimal else "time limit", extra=extra,
-        )
+        ).traced(recorder)

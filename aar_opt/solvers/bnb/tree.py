@@ -13,10 +13,12 @@ On the deadline the search stops with the bound of the root and of the open node
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from typing import Protocol
 
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.tables import INF, Tables
+from aar_opt.solvers.trace import BOUND_SAMPLE_S
 
 CLOCK_EVERY = 64  # most loop steps between clock reads: a read per step costs more than a step
 SLOW_STRIDE_S = 0.05  # a stride of steps slower than this reads the clock at every step
@@ -26,18 +28,22 @@ PRUNE_RTOL = 1e-12  # relative slack: bounds equal to the incumbent up to roundi
 
 class Incumbent:
     """Best schedule so far (``value``, ``pairs``) and the least bound pruned within the gap
-    (``gap_floor``): what the bounds prune against and the result reports."""
+    (``gap_floor``): what the bounds prune against and the result reports. ``on_improve``,
+    when set, is told each new (cheaper) value, for the trace."""
 
     def __init__(self, gap: float) -> None:
         self.gap = gap
         self.value = INF
         self.pairs: list[int] | None = None
         self.gap_floor = INF
+        self.on_improve: Callable[[float], None] | None = None
 
     def offer(self, value: float, pairs: list[int]) -> None:
         """Keep ``pairs`` (one per receiver) when they are cheaper."""
         if value < self.value:
             self.value, self.pairs = value, pairs
+            if self.on_improve is not None:
+                self.on_improve(value)
 
     def prune_level(self) -> float:
         """Bounds at or above this value cannot improve the incumbent beyond the gap."""
@@ -86,7 +92,11 @@ class Dominance(Protocol):
 
 
 class TreeSearch:
-    """Depth-first branch-and-bound over the pairs of ``tables``."""
+    """Depth-first branch-and-bound over the pairs of ``tables``.
+
+    ``on_bound``, when set, is told the proven bound (the root's or the open nodes', the
+    larger) at most every :data:`BOUND_SAMPLE_S` seconds while the loop runs, for the trace.
+    """
 
     def __init__(self, tables: Tables, state: Occupancy, best: Incumbent, brancher: Brancher,
                  dominance: Dominance | None = None) -> None:
@@ -96,6 +106,7 @@ class TreeSearch:
         self.timed_out = False
         self._stack: list[list[tuple[float, int]]] = []
         self._pointer: list[int] = []
+        self.on_bound: Callable[[float], None] | None = None
 
     def run(self, deadline: float) -> float:
         """Search until done or past ``deadline`` (perf_counter s); returns the root bound."""
@@ -118,6 +129,9 @@ class TreeSearch:
         # stay fast, back to every step once one is slow
         steps, every, read = 0, 1, time.perf_counter()
         self._stack, self._pointer = stack, pointer
+        on_bound, sampled = self.on_bound, read
+        if on_bound is not None:
+            on_bound(root_bound)
         while stack:
             steps += 1
             if steps % every == 0:
@@ -130,6 +144,9 @@ class TreeSearch:
                 elif every < CLOCK_EVERY:
                     every *= 2
                 read = now
+                if on_bound is not None and now - sampled >= BOUND_SAMPLE_S:
+                    sampled = now
+                    on_bound(max(root_bound, self.open_bound()))
             level = best.prune_level()
             top, k = stack[-1], pointer[-1]
             if k == len(top) or top[k][0] >= level:
