@@ -5,6 +5,7 @@ from __future__ import annotations
 import csv
 import dataclasses
 import json
+import math
 import sqlite3
 from pathlib import Path
 
@@ -14,6 +15,7 @@ from aar_opt.bench.record import COLUMNS, RunRecord, RunSpec, make_record
 from aar_opt.bench.store import Store
 from aar_opt.cli import main
 from aar_opt.options import SolveOptions
+from aar_opt.solvers.trace import TracePoint
 
 
 def _spec(name: str, solver: str = "highs") -> RunSpec:
@@ -31,7 +33,8 @@ def _record(name: str, solver: str = "highs", status: str = "optimal") -> RunRec
         "nodes": 7, "build_s": 0.01, "solve_s": 0.25, "prepare_s": 0.02, "n_pairs": 90,
         "valid": True, "objectives": {"total_time_s": 3600.5, "mean_fuel_kg": 1338.25,
                                       "min_fuel_kg": 1300.0, "makespan_s": 1900.0},
-        "extra": {"incumbents": [[0.1, 4000.0], [0.2, 3600.5]]},
+        "extra": {"model": {"rows": 12}},
+        "trace": [[0.1, 4000.0, "nan"], [0.2, 3600.5, 3000.0], [0.25, 3600.5, 3600.5]],
     }
     return make_record(_spec(name, solver), status=status, wall_s=0.5,
                        started_at="2026-12-13T21:00:00+00:00", host="h", machine="{}",
@@ -86,7 +89,7 @@ def test_export_csv_and_parquet(tmp_path: Path) -> None:
     assert tuple(rows[0]) == COLUMNS
     assert [r["status"] for r in rows] == ["optimal", "time_limit"]
     assert rows[0]["objective"] == "3600.5" and rows[1]["objective"] == ""
-    assert json.loads(rows[0]["extra"])["incumbents"][1] == [0.2, 3600.5]
+    assert json.loads(rows[0]["extra"])["model"] == {"rows": 12}
     table = pq.read_table(tmp_path / "r.parquet")
     assert table.column_names == list(COLUMNS)
     assert table.column("objective").to_pylist() == [3600.5, None]
@@ -131,3 +134,46 @@ def test_overhead_is_measured_from_the_run_instants() -> None:
     crashed = make_record(_spec("p"), status="error", wall_s=2.5, started_at="t", host="h",
                           machine="{}", packages="{}", message="", launched_at=1000.0)
     assert crashed.launch_s is None and crashed.stored_now().store_s is None
+
+
+def test_a_run_is_stored_with_its_whole_trace_once(tmp_path: Path) -> None:
+    path = tmp_path / "r.sqlite"
+    with Store(path) as store:
+        first = _record("paper-a")
+        assert store.insert(first) is True
+        assert store.insert(first) is False  # stored: its trace is not written again
+        store.insert(_record("paper-b", status="time_limit"))  # died: no trace
+        (stored, killed) = store.records()
+        assert store.traces(["paper-b-highs"]) == {}
+    assert [p.t_s for p in stored.trace] == [0.1, 0.2, 0.25]
+    assert [p.incumbent for p in stored.trace] == [4000.0, 3600.5, 3600.5]
+    assert math.isnan(stored.trace[0].bound) and stored.trace[2].bound == 3600.5
+    assert killed.trace == ()
+    with sqlite3.connect(path) as db:
+        rows = db.execute("SELECT run_id, t_s, incumbent, bound FROM traces").fetchall()
+    assert rows[0] == ("paper-a-highs", 0.1, 4000.0, None) and len(rows) == 3
+
+
+def test_a_failed_insert_leaves_neither_row_nor_trace(tmp_path: Path) -> None:
+    path = tmp_path / "r.sqlite"
+    with Store(path) as store:
+        broken = dataclasses.replace(_record("paper-a"), trace=(TracePoint(0.1, 1.0, 0.5),))
+        with sqlite3.connect(path) as db:  # a traces table that refuses every row
+            db.execute("DROP TABLE traces")
+            db.execute("CREATE TABLE traces (run_id TEXT, t_s REAL CHECK (t_s < 0), "
+                       "incumbent REAL, bound REAL)")
+        with pytest.raises(sqlite3.IntegrityError):
+            store.insert(broken)
+        assert store.done_ids() == set()
+
+
+def test_a_store_made_before_traces_opens_and_takes_them(tmp_path: Path) -> None:
+    path = tmp_path / "old.sqlite"
+    with Store(path) as store:
+        store.insert(dataclasses.replace(_record("paper-a"), trace=()))
+    with sqlite3.connect(path) as db:
+        db.execute("DROP TABLE traces")
+    with Store(path) as store:
+        assert store.insert(_record("paper-b")) is True
+        old, new = store.records()
+    assert old.trace == () and len(new.trace) == 3

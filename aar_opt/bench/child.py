@@ -73,7 +73,8 @@ def run_payload(payload: dict[str, Any]) -> dict[str, Any]:
         "nodes": result.nodes, "build_s": statistics.median(t[0] for t in times),
         "solve_s": statistics.median(t[1] for t in times),
         "valid": None if validation is None else validation.valid,
-        "objectives": objectives, "message": result.message, "extra": extra, **common,
+        "objectives": objectives, "message": result.message, "extra": extra,
+        "trace": [point.to_list() for point in result.trace], **common,
     }
 
 

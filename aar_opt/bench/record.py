@@ -14,11 +14,12 @@ import hashlib
 import json
 import math
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 from aar_opt.instance import Instance, instance_to_dict
 from aar_opt.options import CapacityForm, SolveOptions
+from aar_opt.solvers.trace import TracePoint
 
 TIME_LIMIT = "time_limit"
 NOT_APPLICABLE = "not_applicable"
@@ -94,6 +95,9 @@ class RunRecord:
     check of its schedule) to the row handed to the store; both ``None`` for a run that died
     before it reported (and for rows stored before they were measured). On a cluster
     ``store_s`` spans two hosts' clocks.
+
+    ``trace`` is the run's anytime trace (SPEC §11), kept in the store's ``traces`` table,
+    not a column of ``runs``; empty for a run that died before it reported.
     """
 
     run_id: str
@@ -138,6 +142,7 @@ class RunRecord:
     extra: str
     launch_s: float | None = None
     store_s: float | None = None
+    trace: tuple[TracePoint, ...] = field(default=(), compare=False)
 
     @property
     def failed(self) -> bool:
@@ -178,21 +183,24 @@ class RunRecord:
         return int(json.loads(self.extra or "{}").get("repeats", 1))
 
     def to_row(self) -> dict[str, Any]:
-        """Column name → value."""
-        return {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
+        """Column name → value (the columns of table ``runs``; the trace is not one)."""
+        return {name: getattr(self, name) for name in COLUMNS}
 
     @classmethod
-    def from_row(cls, row: dict[str, Any]) -> RunRecord:
-        """Inverse of :meth:`to_row` (SQLite integers for booleans accepted)."""
+    def from_row(cls, row: dict[str, Any], trace: tuple[TracePoint, ...] = ()) -> RunRecord:
+        """Inverse of :meth:`to_row` (SQLite integers for booleans accepted), with ``trace``."""
         data = dict(row)
         for name in ("exact", "capacity"):
             data[name] = bool(data[name])
         if data["valid"] is not None:
             data["valid"] = bool(data["valid"])
-        return cls(**data)
+        return cls(**data, trace=trace)
 
 
-COLUMNS: tuple[str, ...] = tuple(f.name for f in dataclasses.fields(RunRecord))
+COLUMN_FIELDS: tuple[dataclasses.Field[Any], ...] = tuple(
+    f for f in dataclasses.fields(RunRecord) if f.name != "trace")
+"""The fields of :class:`RunRecord` that are columns of table ``runs``."""
+COLUMNS: tuple[str, ...] = tuple(f.name for f in COLUMN_FIELDS)
 
 
 def finite_or_none(value: float | None) -> float | None:
@@ -211,7 +219,8 @@ def make_record(
 
     ``result`` holds ``solver_version``, ``objective``, ``bound``, ``gap``, ``nodes``,
     ``build_s``, ``solve_s``, ``prepare_s``, ``n_pairs``, ``valid``, ``objectives`` (validator
-    values keyed like :class:`aar_opt.validate.Objectives`), ``extra``, and the instants
+    values keyed like :class:`aar_opt.validate.Objectives`), ``extra``, ``trace`` (records as
+    :meth:`TracePoint.to_list` gives them), and the instants
     ``started_at_s`` (the build began) and ``solved_at_s`` (the solve ended), in seconds since
     the epoch; ``launched_at`` is when the run's process was launched (same clock).
     """
@@ -241,6 +250,7 @@ def make_record(
         extra=_compact_extra({**(result.get("extra") or {}), **_spec_extra(spec),
                               **({} if solved is None else {"solved_at": solved})}),
         launch_s=launch_s,
+        trace=tuple(TracePoint.from_list(point) for point in result.get("trace") or ()),
     )
 
 
@@ -261,7 +271,7 @@ def _compact_extra(extra: dict[str, Any]) -> str:
     dropped = []
     for key, value in extra.items():
         text = json.dumps(value, default=str)
-        if len(text) <= MAX_EXTRA_CHARS or key == "incumbents":
+        if len(text) <= MAX_EXTRA_CHARS:
             kept[key] = text
         else:
             dropped.append(key)

@@ -4,7 +4,10 @@ Rows are written (and committed) by the harness as each run ends, with ``INSERT 
 a run already stored is never written twice, so a sweep killed at any moment resumes with
 every finished run kept and none redone. Table ``runs`` has the columns of
 :class:`aar_opt.bench.record.RunRecord`; table ``sweeps`` one row per ``bench`` invocation
-(command, sweep, machine, start time and the final counts).
+(command, sweep, machine, start time and the final counts). Table ``traces`` holds each run's
+anytime trace (SPEC §11), one row per record: ``run_id``, ``t_s`` (seconds since the solve
+started), ``incumbent`` and ``bound`` (objective units and sense, ``NULL`` for none), written
+in the transaction of the run's row, so a run is stored with its whole trace or not at all.
 
 Several ``bench`` processes may share one store (SQLite in WAL mode serialises their writes;
 WAL needs a local disk, not a network file system). Each registers as an owner (host, pid,
@@ -21,18 +24,20 @@ from __future__ import annotations
 
 import contextlib
 import csv
-import dataclasses
+import math
 import os
 import socket
 import sqlite3
 import time
 import uuid
-from collections.abc import Iterator
+from collections import defaultdict
+from collections.abc import Iterable, Iterator
 from pathlib import Path
 from types import TracebackType
 from typing import Any
 
-from aar_opt.bench.record import COLUMNS, RunRecord
+from aar_opt.bench.record import COLUMN_FIELDS, COLUMNS, RunRecord, finite_or_none
+from aar_opt.solvers.trace import TracePoint
 
 SCHEMA_VERSION = "1"
 HEARTBEAT_S = 5.0  # how often a sweep refreshes its owner row (s)
@@ -44,7 +49,7 @@ def _sql_type(annotation: str) -> str:
     return {"int": "INTEGER", "float": "REAL", "str": "TEXT", "bool": "INTEGER"}[base]
 
 
-_COLUMN_TYPES = {f.name: _sql_type(str(f.type)) for f in dataclasses.fields(RunRecord)}
+_COLUMN_TYPES = {f.name: _sql_type(str(f.type)) for f in COLUMN_FIELDS}
 _RUN_COLUMNS = ", ".join(
     f"\"{name}\" {kind}" + (" PRIMARY KEY" if name == "run_id" else "")
     for name, kind in _COLUMN_TYPES.items()
@@ -69,6 +74,9 @@ class Store:
                 "started_at TEXT, command TEXT, sweep TEXT, machine TEXT, planned INTEGER, "
                 "done INTEGER, skipped INTEGER, failed INTEGER, finished_at TEXT)")
             self._db.execute("CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT)")
+            self._db.execute("CREATE TABLE IF NOT EXISTS traces (run_id TEXT, t_s REAL, "
+                             "incumbent REAL, bound REAL)")
+            self._db.execute("CREATE INDEX IF NOT EXISTS traces_run ON traces (run_id)")
             self._db.execute("INSERT OR IGNORE INTO meta VALUES ('schema', ?)", (SCHEMA_VERSION,))
         schema = self._db.execute("SELECT value FROM meta WHERE key = 'schema'").fetchone()[0]
         if schema != SCHEMA_VERSION:
@@ -102,7 +110,8 @@ class Store:
         return {row[0] for row in self._db.execute("SELECT run_id FROM runs")}
 
     def insert(self, record: RunRecord) -> bool:
-        """Write one run (and drop its claim) and commit; ``False`` when its run id is stored."""
+        """Write one run with its trace (and drop its claim) in one transaction and commit;
+        ``False`` when its run id is stored."""
         row = record.to_row()
         marks = ", ".join("?" for _ in COLUMNS)
         names = ", ".join(f'"{c}"' for c in COLUMNS)
@@ -110,6 +119,10 @@ class Store:
             cursor = self._db.execute(
                 f"INSERT OR IGNORE INTO runs ({names}) VALUES ({marks})",
                 [row[c] for c in COLUMNS])
+            if cursor.rowcount == 1 and record.trace:
+                self._db.executemany("INSERT INTO traces VALUES (?, ?, ?, ?)", [
+                    (record.run_id, p.t_s, finite_or_none(p.incumbent), finite_or_none(p.bound))
+                    for p in record.trace])
             if self._claims_ready:
                 self._db.execute("DELETE FROM claims WHERE run_id = ?", (record.run_id,))
         return cursor.rowcount == 1
@@ -188,10 +201,22 @@ class Store:
             self._db.execute("DELETE FROM owners WHERE owner = ?", (owner,))
 
     def records(self) -> list[RunRecord]:
-        """Every stored run, ordered by instance name, solver and start time."""
+        """Every stored run with its trace, ordered by instance name, solver and start time."""
+        traces = self.traces()
         rows = self._db.execute(
             "SELECT * FROM runs ORDER BY instance_name, solver, started_at, run_id")
-        return [RunRecord.from_row(dict(row)) for row in rows]
+        return [RunRecord.from_row(dict(row), traces.get(row["run_id"], ())) for row in rows]
+
+    def traces(self, run_ids: Iterable[str] | None = None) -> dict[str, tuple[TracePoint, ...]]:
+        """The stored trace of each run (of ``run_ids``, or of every run), records in the
+        order written (of time); ``NULL`` read as NaN."""
+        found: dict[str, list[TracePoint]] = defaultdict(list)
+        wanted = None if run_ids is None else set(run_ids)
+        for run, t_s, incumbent, bound in self._db.execute(
+                "SELECT run_id, t_s, incumbent, bound FROM traces ORDER BY run_id, rowid"):
+            if wanted is None or run in wanted:
+                found[run].append(TracePoint(t_s, _nan(incumbent), _nan(bound)))
+        return {run: tuple(points) for run, points in found.items()}
 
     def begin_sweep(self, started_at: str, command: str, sweep: str, machine: str) -> int:
         """Record the start of a ``bench`` invocation; returns its id."""
@@ -219,6 +244,11 @@ class Store:
         return [dict(row) for row in self._db.execute("SELECT * FROM sweeps ORDER BY id")]
 
 
+def _nan(value: float | None) -> float:
+    """A stored value read back: NaN for ``NULL``."""
+    return math.nan if value is None else float(value)
+
+
 def export_csv(store: Store, path: str | Path) -> int:
     """Write every run as one CSV row (header = column names); returns the row count."""
     records = store.records()
@@ -238,7 +268,7 @@ def export_parquet(store: Store, path: str | Path) -> int:
     records = store.records()
     types = {"int": pa.int64(), "float": pa.float64(), "str": pa.string(), "bool": pa.bool_()}
     schema = pa.schema([
-        (f.name, types[str(f.type).replace(" | None", "")]) for f in dataclasses.fields(RunRecord)
+        (f.name, types[str(f.type).replace(" | None", "")]) for f in COLUMN_FIELDS
     ])
     table = pa.Table.from_pylist([r.to_row() for r in records], schema=schema)
     pq.write_table(table, path)
