@@ -18,7 +18,6 @@ from aar_opt.report.metrics import (
     counted_time_s,
     performance_profile,
     primal_gap,
-    primal_integral,
     shifted_geomean,
 )
 
@@ -57,20 +56,15 @@ def test_performance_profile_by_hand() -> None:
     assert np.array_equal(prof.at(math.inf), [0.75, 0.5])  # solved at all
 
 
-def test_primal_gap_and_integral_by_hand() -> None:
+def test_primal_gap_by_hand() -> None:
     assert primal_gap(110.0, 100.0) == pytest.approx(0.1)
     assert primal_gap(None, 100.0) is None
-    # gap 1 on [0, 1); |100 - 120| / 120 = 1/6 on [1, 3); 0 on [3, 10]: 1 + 2/6
-    assert primal_integral([(3.0, 100.0), (1.0, 120.0)], 100.0, 10.0) == pytest.approx(4 / 3)
-    assert primal_integral([], 100.0, 10.0) == pytest.approx(10.0)
-    # maximised fuel: an incumbent of 900 kg against the best 1000 kg has gap 0.1
-    assert primal_integral([(0.0, 900.0)], 1000.0, 5.0) == pytest.approx(0.5)
 
 
 def _record(instance: str, solver: str, *, exact: bool = True, status: str = "optimal",
             objective: float | None = 100.0, time_s: float = 1.0, family: str = "paper",
             n: int = 11, kind: Objective = Objective.TOTAL_TIME,
-            incumbents: list[list[float]] | None = None) -> RunRecord:
+            trace: list[list[float]] | None = None) -> RunRecord:
     spec = RunSpec(
         run_id=f"{instance}-{solver}-{kind}", instance_sha=instance, instance_name=instance,
         source="", family=family, instance_set="small", n_receivers=n, n_tankers=1,
@@ -82,7 +76,7 @@ def _record(instance: str, solver: str, *, exact: bool = True, status: str = "op
         "build_s": 0.0, "solve_s": time_s, "valid": True,
         "objectives": {"total_time_s": objective, "mean_fuel_kg": 1200.0,
                        "min_fuel_kg": 1000.0, "makespan_s": 50.0},
-        "extra": {"incumbents": incumbents} if incumbents else {},
+        "extra": {}, "trace": trace or [],
     }
     return make_record(spec, status=status, wall_s=time_s + 0.5,
                        started_at="2026-12-13T21:00:00+00:00", host="h", machine="{}",
@@ -98,7 +92,7 @@ def _example() -> list[RunRecord]:
         # solver Y: 4 s, 4 s, and a feasible (unproved) 150 at the limit on p3
         _record("p1", "Y", time_s=4.0), _record("p2", "Y", time_s=4.0),
         _record("p3", "Y", status="feasible", objective=150.0, time_s=20.0,
-                incumbents=[[1.0, 200.0], [10.0, 150.0]]),
+                trace=[[1.0, 200.0, math.nan], [10.0, 150.0, math.nan]]),
         # a heuristic: never in the profile, gap 0.5 against the best known 100 on p1
         _record("p1", "H", exact=False, status="feasible", objective=150.0, time_s=0.01),
     ]
@@ -140,20 +134,26 @@ def test_report_files_and_numbers(tmp_path: Path, capsys: pytest.CaptureFixture[
     assert re.search(r"\| X \| 8\.64 \(2/3\) \| 8\.64 \(2/3\) \|", text)
     assert re.search(r"\| Y \| 8\.05 \(2/3\) \| 8\.05 \(2/3\) \|", text)
     assert "| X | 0.333 | 0.667 | 0.667 | 0.667 | 0.667 |" in text
-    # Y on p3: gap 1 on [0, 1), 50/200 on [1, 10), 0 after: 1 + 2.25 = 3.25 s
-    assert "| Y | 1 | 3.25 | 3.25 |" in text
+    # anytime: the runs without a trace are left out, but for X's killed run on p3, which
+    # counts as never holding an incumbent (gap 1 for the 20 s limit). Y on p3 (best known
+    # 150): gap 1 on [0, 1), 50/200 on [1, 10), 0 after: 1 + 2.25 = 3.25 s; no bound: 20 s
+    assert "| X | 1 | 0 | 20 | 20 | - | 0/1 |" in text
+    assert "| Y | 1 | 1 | 3.25 | 20 | 1 | 0/1 |" in text
+    lines = (out / "anytime.csv").read_text().splitlines()
+    assert lines[0].startswith("run_id,solver,instance,") and len(lines) == 3
     assert "3 runs" not in text and "1 runs crashed, were killed" in text
     assert main(["report", "--store", str(store), "-o", str(out), "--format", "html"]) == 0
     page = (out / "report.html").read_text()
     assert "<table>" in page and f'<img src="profile-{slug}.png"' in page
 
 
-def test_report_without_incumbents_says_so(tmp_path: Path) -> None:
+def test_report_without_traces_says_so(tmp_path: Path) -> None:
     store = tmp_path / "r.sqlite"
     with Store(store) as s:
-        s.insert(_record("p1", "X"))
+        s.insert(_record("p1", "X"))  # as stored before traces were kept
     main(["report", "--store", str(store), "-o", str(tmp_path)])
-    assert "no primal integral is computed" in (tmp_path / "report.md").read_text()
+    assert "No run in this store has a trace" in (tmp_path / "report.md").read_text()
+    assert (tmp_path / "anytime.csv").read_text().count("\n") == 1  # the header
 
 
 def test_report_bad_input(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

@@ -11,7 +11,6 @@ with the sequencing and capacity forms of its run where they are not the default
 
 from __future__ import annotations
 
-import json
 import math
 from collections import defaultdict
 from collections.abc import Iterable, Sequence
@@ -26,7 +25,6 @@ from aar_opt.report.metrics import (
     counted_time_s,
     performance_profile,
     primal_gap,
-    primal_integral,
     shifted_geomean,
 )
 
@@ -185,16 +183,3 @@ def fuel_indexes(runs: Sequence[AnalysedRun]) -> list[tuple[str, str, str, float
                      float(np.mean([r.min_fuel_kg for r in group])),
                      float(np.mean([r.mean_fuel_kg for r in group])), len(group)))
     return sorted(rows, key=lambda row: (row[0], row[1]))
-
-
-def primal_integrals(runs: Iterable[AnalysedRun]) -> dict[str, list[float]]:
-    """Primal integral (s) per method over runs whose ``extra`` lists ``incumbents``
-    as ``[time_s, objective]`` pairs; the horizon is the run's time limit."""
-    found: dict[str, list[float]] = defaultdict(list)
-    for run in runs:
-        r = run.record
-        incumbents = json.loads(r.extra or "{}").get("incumbents")
-        if not incumbents or run.best is None or r.time_limit_s is None:
-            continue
-        found[run.method].append(primal_integral(incumbents, run.best, r.time_limit_s))
-    return dict(found)

@@ -21,15 +21,15 @@ from aar_opt.report.analysis import (
     disagreements,
     fuel_indexes,
     geomean_table,
-    primal_integrals,
     profile,
     settings_label,
 )
+from aar_opt.report.anytime import anytime_section
 from aar_opt.report.capacity import capacity_join_section
 from aar_opt.report.document import number, table, to_html
 from aar_opt.report.forms import capacity_form_section, relaxation_section
 from aar_opt.report.heuristics import heuristic_gap_section
-from aar_opt.report.metrics import DEFAULT_SHIFT_S, shifted_geomean
+from aar_opt.report.metrics import DEFAULT_SHIFT_S
 from aar_opt.report.notes import notes_section
 from aar_opt.report.overhead import harness_section
 from aar_opt.report.spec import stored_report_specs
@@ -168,19 +168,6 @@ def _fuel_section(runs: Sequence[AnalysedRun], out: Path) -> list[str]:
             f"The figure shows family {first[0]}, settings {first[1]}.", ""]
 
 
-def _primal_section(runs: Sequence[AnalysedRun]) -> list[str]:
-    integrals = primal_integrals(runs)
-    lines = ["## Primal integral", ""]
-    if not integrals:
-        return [*lines, "No solver in this store reported its incumbents over time "
-                "(`extra.incumbents`), so no primal integral is computed.", ""]
-    rows = [[m, len(v), number(shifted_geomean(v), 4), number(max(v), 4)]
-            for m, v in integrals.items()]
-    return [*lines, "Integral over [0, time limit] of Berthold's primal gap of the incumbent "
-            "(1 before the first), in seconds; only for solvers that report incumbents.", "",
-            table(["method", "runs", "shifted geomean (s)", "max (s)"], rows), ""]
-
-
 def _agreement_section(runs: Sequence[AnalysedRun]) -> list[str]:
     wrong = disagreements(runs)
     lines = ["## Agreement of the exact solvers", ""]
@@ -252,7 +239,8 @@ def write_report(store_path: str | Path, out_dir: str | Path, fmt: str = "md",
         *(line for spec in specs for line in speedup_section(runs, spec)),
         *capacity_join_section(runs), *heuristic_gap_section(runs),
         *_geomean_section(runs), *_profile_section(runs, out),
-        *_size_section(runs, out), *_fuel_section(runs, out), *_primal_section(runs),
+        *_size_section(runs, out), *_fuel_section(runs, out),
+        *anytime_section(_by_settings(runs), out),
         *_agreement_section(runs), *capacity_form_section(records, runs),
         *relaxation_section(records), *_failure_section(records), *_instance_section(runs),
     ]

@@ -1,4 +1,4 @@
-"""Benchmark statistics: shifted geometric means, Dolan–Moré profiles, primal gaps and integrals.
+"""Benchmark statistics: shifted geometric means, Dolan–Moré profiles, primal gaps.
 
 Conventions (the report states them too):
 
@@ -9,15 +9,13 @@ Conventions (the report states them too):
 - the **performance profile** (Dolan and Moré 2002) of solver j is
   ``rho_j(tau) = |{p : r_pj <= tau}| / P`` with ratios ``r_pj = t_pj / min_j t_pj`` and
   ``t_pj = inf`` when solver j did not solve problem p;
-- the **primal gap** of a value against the best known is ``|v - best| / max(|best|, 1e-9)``;
-  Berthold's gap function (for the primal integral) is ``|best - v| / max(|best|, |v|)``,
-  1 before the first incumbent.
+- the **primal gap** of a value against the best known is ``|v - best| / max(|best|, 1e-9)``
+  (Berthold's gap function, for the anytime integrals, is in :mod:`aar_opt.report.integrals`).
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -89,30 +87,3 @@ def primal_gap(value: float | None, best: float | None) -> float | None:
     if value is None or best is None or not (math.isfinite(value) and math.isfinite(best)):
         return None
     return abs(value - best) / max(abs(best), 1e-9)
-
-
-def berthold_gap(value: float, best: float) -> float:
-    """Berthold's primal gap function value in [0, 1] (1 for opposite signs)."""
-    if value == best:
-        return 0.0
-    if value * best < 0:
-        return 1.0
-    return abs(best - value) / max(abs(best), abs(value))
-
-
-def primal_integral(incumbents: Sequence[Sequence[float]], best: float,
-                    horizon_s: float) -> float:
-    """Integral over [0, horizon] (s) of Berthold's gap of the incumbent held at each time.
-
-    ``incumbents`` lists ``(time_s, objective)`` pairs as the solver found them; before the
-    first one the gap is 1.
-    """
-    if not math.isfinite(horizon_s) or horizon_s <= 0:
-        raise ValueError(f"horizon_s {horizon_s!r} must be finite and > 0")
-    points = sorted((float(t), float(v)) for t, v in incumbents if t < horizon_s)
-    total, previous_t, gap = 0.0, 0.0, 1.0
-    for t, v in points:
-        t = max(t, 0.0)
-        total += gap * (t - previous_t)
-        previous_t, gap = t, berthold_gap(v, best)
-    return total + gap * (horizon_s - previous_t)

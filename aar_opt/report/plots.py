@@ -22,38 +22,43 @@ GAP_FLOOR = 1e-7
 DPI = 120
 
 
-def _save(figure: Figure, path: Path) -> Path:
+def save(figure: Figure, path: Path) -> Path:
+    """Lay out ``figure``, write it to ``path`` as PNG at :data:`DPI`; returns ``path``."""
     FigureCanvasAgg(figure)
     figure.tight_layout()
     figure.savefig(path, dpi=DPI)
     return path
 
 
-def _markers(count: int) -> list[str]:
+def markers(count: int) -> list[str]:
+    """``count`` marker symbols, cycling."""
     cycle = "os^vD<>pX*h"
     return [cycle[i % len(cycle)] for i in range(count)]
 
 
-def profile_plot(names: Sequence[str], profile: Profile, path: Path, subtitle: str = "") -> Path:
-    """Step plot of rho_s(tau) for every method, tau on a log2 axis."""
+def profile_plot(names: Sequence[str], profile: Profile, path: Path, subtitle: str = "",
+                 measure: str = "time") -> Path:
+    """Step plot of rho_s(tau) for every method, tau on a log2 axis; ``measure`` names what
+    the ratios compare (solve time by default)."""
     figure = Figure(figsize=(6.4, 4.2))
     axes = figure.add_subplot()
     top = float(profile.taus.max()) * 2.0 if len(profile.taus) else 2.0
     taus = np.concatenate([profile.taus, [top]])
-    for j, (name, marker) in enumerate(zip(names, _markers(len(names)), strict=True)):
+    for j, (name, marker) in enumerate(zip(names, markers(len(names)), strict=True)):
         rho = np.concatenate([profile.rho[:, j], profile.rho[-1:, j]])
         axes.step(taus, rho, where="post", label=name, marker=marker, markevery=max(
             1, len(taus) // 8), markersize=4)
     axes.set_xscale("log", base=2)
     axes.set_xlim(1.0, top)
     axes.set_ylim(-0.02, 1.02)
-    axes.set_xlabel("tau (time / best time)")
-    axes.set_ylabel("fraction of problems solved within tau")
+    axes.set_xlabel(f"tau ({measure} / best {measure})")
+    axes.set_ylabel("fraction of problems solved within tau" if measure == "time"
+                    else f"fraction of problems within tau of the best {measure}")
     axes.set_title(f"Performance profile ({profile.ratios.shape[0]} problems)"
                    + (f"\n{subtitle}" if subtitle else ""), fontsize=10)
     axes.grid(alpha=0.3)
     axes.legend(fontsize=8, loc="lower right")
-    return _save(figure, path)
+    return save(figure, path)
 
 
 def versus_size_plot(runs: Sequence[AnalysedRun], quantity: str, path: Path,
@@ -63,7 +68,7 @@ def versus_size_plot(runs: Sequence[AnalysedRun], quantity: str, path: Path,
     axes = figure.add_subplot()
     names = methods(runs)
     rng = np.random.default_rng(0)
-    for name, marker in zip(names, _markers(len(names)), strict=True):
+    for name, marker in zip(names, markers(len(names)), strict=True):
         mine = [r for r in runs if r.method == name]
         if quantity == "time":
             points = [(r.record.n_receivers, max(r.counted_s, 1e-3)) for r in mine
@@ -96,7 +101,7 @@ def versus_size_plot(runs: Sequence[AnalysedRun], quantity: str, path: Path,
     axes.grid(alpha=0.3, which="both")
     if axes.get_legend_handles_labels()[0]:
         axes.legend(fontsize=7, ncols=2, loc="best")
-    return _save(figure, path)
+    return save(figure, path)
 
 
 def fuel_bars(labels: Sequence[str], min_fuel_kg: Sequence[float],
@@ -117,4 +122,4 @@ def fuel_bars(labels: Sequence[str], min_fuel_kg: Sequence[float],
     axes.set_title(title)
     axes.grid(alpha=0.3, axis="y")
     axes.legend(fontsize=8, loc="upper left")
-    return _save(figure, path)
+    return save(figure, path)

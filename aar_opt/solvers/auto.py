@@ -172,7 +172,7 @@ class AutoSolver(BuiltInSolver):
 
     name = "auto"
     features = Features(exact=True)
-    trace_source = "end"  # at least; the chosen method's own trace comes through
+    trace_source = "end"  # its own; the chosen method's trace comes through (extra "chosen")
 
     def supports(self, problem: Problem, options: SolveOptions) -> str | None:
         """Refuses only when no registered exact method takes the case."""

@@ -1,0 +1,206 @@
+"""The report's anytime view (SPEC §11): integrals per run and per method, gap-over-time
+figures, a performance profile on the primal integral, and ``anytime.csv``.
+
+Every applicable run with a finite time limit counts (heuristics too: their one record at the
+end), except a run stored before traces were kept (not failed, yet without a record). A failed
+run (crashed, killed, or its schedule rejected) counts as holding no incumbent, whatever its
+trace says. The integrals are those of
+:mod:`aar_opt.report.integrals` over [0, the run's time limit], the primal gap against the
+best known objective of the run's problem (:mod:`aar_opt.report.analysis`).
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+from collections import defaultdict
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from aar_opt.report import anytime_plots, plots
+from aar_opt.report.analysis import AnalysedRun, ProblemKey, methods
+from aar_opt.report.document import number, table
+from aar_opt.report.integrals import (
+    TARGET_GAP,
+    primal_dual_integral,
+    primal_gap_curve,
+    primal_integral,
+    time_to_first,
+    time_to_gap,
+)
+from aar_opt.report.metrics import performance_profile, shifted_geomean
+from aar_opt.solvers.trace import TracePoint
+
+CSV_NAME = "anytime.csv"
+CSV_COLUMNS = ("run_id", "solver", "instance", "objective", "order", "capacity", "seed",
+               "time_limit_s", "records", "primal_integral", "primal_dual_integral",
+               "time_to_first_s", "time_to_1pct_s")
+MAX_PROBLEM_FIGURES = 4  # problems drawn one by one: the largest with the most methods
+PROFILE_TAUS = (1.0, 2.0, 4.0, 10.0)
+
+Groups = Sequence[tuple[str, str, list[AnalysedRun]]]
+
+
+@dataclass(frozen=True, slots=True)
+class AnytimeRun:
+    """A run's anytime measures (s); ``None`` for a time never reached."""
+
+    run: AnalysedRun
+    trace: tuple[TracePoint, ...]
+    limit_s: float
+    primal_integral: float
+    primal_dual_integral: float
+    time_to_first_s: float | None
+    time_to_1pct_s: float | None
+
+    def curve(self, times_s: ArrayLike) -> NDArray[np.float64]:
+        """The run's primal gap to the best known at each of ``times_s``."""
+        best = math.nan if self.run.best is None else self.run.best
+        return primal_gap_curve(self.trace, best, times_s)
+
+
+def measure(run: AnalysedRun) -> AnytimeRun | None:
+    """The anytime measures of ``run``; ``None`` without a finite time limit or for a run
+    stored before traces were kept."""
+    r = run.record
+    if r.time_limit_s is None or not math.isfinite(r.time_limit_s) or r.time_limit_s <= 0:
+        return None
+    if not (r.trace or r.failed):
+        return None
+    trace = () if r.failed else r.trace
+    best = math.nan if run.best is None else run.best
+    return AnytimeRun(
+        run=run, trace=trace, limit_s=r.time_limit_s,
+        primal_integral=primal_integral(trace, best, r.time_limit_s),
+        primal_dual_integral=primal_dual_integral(trace, r.time_limit_s),
+        time_to_first_s=time_to_first(trace), time_to_1pct_s=time_to_gap(trace, TARGET_GAP))
+
+
+def measure_all(runs: Sequence[AnalysedRun]) -> list[AnytimeRun]:
+    """The anytime measures of every run that has a time limit."""
+    return [found for run in runs if (found := measure(run)) is not None]
+
+
+def write_csv(rows: Sequence[AnytimeRun], path: Path) -> Path:
+    """``anytime.csv``: one line per run (:data:`CSV_COLUMNS`), empty cells where never
+    reached."""
+    with open(path, "w", newline="") as handle:
+        writer = csv.writer(handle)
+        writer.writerow(CSV_COLUMNS)
+        for a in rows:
+            r = a.run.record
+            writer.writerow([
+                r.run_id, a.run.method, r.instance_name, r.objective_kind, r.order, r.capacity,
+                r.seed, a.limit_s, len(a.trace), a.primal_integral, a.primal_dual_integral,
+                *("" if t is None else t for t in (a.time_to_first_s, a.time_to_1pct_s)),
+            ])
+    return path
+
+
+def _summary_rows(rows: Sequence[AnytimeRun]) -> list[list[object]]:
+    found = []
+    for method in methods(a.run for a in rows):
+        mine = [a for a in rows if a.run.method == method]
+        firsts = [a.time_to_first_s for a in mine if a.time_to_first_s is not None]
+        found.append([
+            method, len(mine), sum(len(a.trace) > 1 for a in mine),
+            number(shifted_geomean([a.primal_integral for a in mine]), 4),
+            number(shifted_geomean([a.primal_dual_integral for a in mine]), 4),
+            number(float(np.median(firsts)) if firsts else None, 3),
+            f"{sum(a.time_to_1pct_s is not None for a in mine)}/{len(mine)}",
+        ])
+    return found
+
+
+def _profile(rows: Sequence[AnytimeRun], slug: str, label: str, out: Path) -> list[str]:
+    """Performance profile on the primal integral over the problems every method ran."""
+    names = methods(a.run for a in rows)
+    cells: dict[ProblemKey, dict[str, float]] = defaultdict(dict)
+    for a in rows:
+        previous = cells[a.run.problem].get(a.run.method, math.inf)
+        cells[a.run.problem][a.run.method] = min(previous, a.primal_integral)
+    complete = [key for key, by in cells.items() if len(by) == len(names)]
+    if len(names) < 2 or not complete:
+        return []
+    prof = performance_profile(np.array([[cells[key][m] for m in names] for key in complete]))
+    name = f"anytime_profile-{slug}.png"
+    plots.profile_plot(names, prof, out / name, label, measure="primal integral")
+    return [f"![performance profile on the primal integral, {label}]({name})", "",
+            table(["method", *(f"rho({tau:g})" for tau in PROFILE_TAUS)],
+                  [[m, *(number(float(prof.at(tau)[j]), 3) for tau in PROFILE_TAUS)]
+                   for j, m in enumerate(names)]), ""]
+
+
+def _quartiles(rows: Sequence[AnytimeRun], slug: str, label: str, out: Path) -> list[str]:
+    limit = max(a.limit_s for a in rows)
+    times = anytime_plots.curve_times(limit)
+    by_method = {m: np.array([a.curve(times) for a in rows if a.run.method == m])
+                 for m in methods(a.run for a in rows)}
+    name = f"gap_over_time-{slug}.png"
+    anytime_plots.gap_quartiles_plot(by_method, times, out / name,
+                                     f"Primal gap over time: median and quartiles\n{label}")
+    return [f"![primal gap over time, median and quartiles, {label}]({name})", ""]
+
+
+def problem_figure(rows: Sequence[AnytimeRun], path: Path, title: str) -> Path:
+    """The primal gap over time of each run in ``rows`` (the runs of one problem)."""
+    times = anytime_plots.curve_times(max(a.limit_s for a in rows))
+    return anytime_plots.gap_curves_plot({a.run.method: a.curve(times) for a in rows}, times,
+                                         path, title)
+
+
+def _problem_figures(rows: Sequence[AnytimeRun], out: Path) -> list[str]:
+    by_problem: dict[ProblemKey, list[AnytimeRun]] = defaultdict(list)
+    for a in rows:
+        by_problem[a.run.problem].append(a)
+    chosen = sorted((group for group in by_problem.values() if len(group) > 1),
+                    key=lambda g: (-len(g), -g[0].run.record.n_receivers,
+                                   g[0].run.record.instance_name))[:MAX_PROBLEM_FIGURES]
+    lines: list[str] = []
+    for k, group in enumerate(chosen, start=1):
+        r = group[0].run.record
+        title = (f"{r.instance_name} (n = {r.n_receivers}), {r.objective_kind}, {r.order}, "
+                 f"capacity {'on' if r.capacity else 'off'}, seed {r.seed}")
+        name = f"gap_over_time-problem-{k}.png"
+        problem_figure(group, out / name, f"Primal gap over time\n{title}")
+        lines += [f"![primal gap over time, {title}]({name})", ""]
+    return lines
+
+
+def anytime_section(groups: Groups, out: Path) -> list[str]:
+    """The report section, its figures, and ``anytime.csv`` in ``out``; ``groups`` are the
+    runs by settings as ``(label, file-name slug, runs)``."""
+    measured = [(label, slug, measure_all(runs)) for label, slug, runs in groups]
+    write_csv([a for _, _, rows in measured for a in rows], out / CSV_NAME)
+    lines = [
+        "## Anytime view: incumbents and bounds over time", "",
+        "From each run's trace (one record per new incumbent, bound samples, and the end "
+        "state; `traces` table). Per method: runs, runs with more than one record, the shifted "
+        "geometric means (shift 10 s) of the **primal integral** (Berthold's gap of the "
+        "incumbent to the best known value of the problem, integrated over [0, time limit]; 1 "
+        "before the first incumbent) and of the **primal-dual integral** (the gap of the "
+        "incumbent to the bound), both in seconds, the median time to the first incumbent, "
+        f"and the runs whose incumbent and bound came within {TARGET_GAP:.0%}. A failed run "
+        f"counts as never holding an incumbent. Per run: `{CSV_NAME}`.", "",
+    ]
+    if not any(rows for _, _, rows in measured):
+        return [*lines, "No run in this store has a trace and a time limit (runs stored "
+                "before traces were kept have none).", ""]
+    for label, slug, rows in measured:
+        if not rows:
+            continue
+        lines += [f"### {label}", "",
+                  table(["method", "runs", "traced", "primal integral (s)",
+                         "primal-dual integral (s)", "first incumbent (s)",
+                         f"within {TARGET_GAP:.0%}"], _summary_rows(rows)), "",
+                  *_quartiles(rows, slug, label, out), *_profile(rows, slug, label, out)]
+    problems = _problem_figures([a for _, _, rows in measured for a in rows], out)
+    if problems:
+        lines += ["### Single problems", "",
+                  f"The primal gap over time on up to {MAX_PROBLEM_FIGURES} problems (those "
+                  "with the most methods, largest first).", "", *problems]
+    return lines
