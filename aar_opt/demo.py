@@ -12,7 +12,9 @@ It generates the paper's Sec. V scenario (``generate("paper", 11, 1, seed=0)``: 
 
 A solver that cannot be loaded or whose library is missing is listed as unavailable with the
 reason. The report (``report.md``), a Fig. 9-style bar plot (``fuel_indexes.png``), the
-instance (``instance.json``) and the rows (``runs.json``) go into the output folder.
+primal gap over time of the exact solvers on total time (``gap_over_time.png``, from their
+traces), the instance (``instance.json``) and the rows (``runs.json``, each with its trace)
+go into the output folder.
 """
 
 from __future__ import annotations
@@ -31,7 +33,8 @@ from aar_opt.bench.record import NOT_APPLICABLE, RunRecord, RunSpec, instance_ha
 from aar_opt.generate import generate
 from aar_opt.instance import instance_to_dict, save_instance
 from aar_opt.options import Objective, Order, SolveOptions
-from aar_opt.report.analysis import AGREEMENT_RTOL
+from aar_opt.report.analysis import AGREEMENT_RTOL, analyse
+from aar_opt.report.anytime import measure_all, problem_figure
 from aar_opt.report.document import number, table
 from aar_opt.report.plots import fuel_bars
 from aar_opt.solvers.base import Features
@@ -139,6 +142,23 @@ def _figure(records: Sequence[RunRecord], out: Path) -> list[str]:
             "the optimum).", ""]
 
 
+def _gap_figure(records: Sequence[RunRecord], out: Path) -> list[str]:
+    """The primal gap over time of every exact solver on total time, paper setting."""
+    runs = [a for a in measure_all(analyse(records)) if a.run.record.exact
+            and a.run.record.objective_kind == Objective.TOTAL_TIME
+            and _paper_setting(a.run.record)]
+    if not runs:
+        return ["No exact run on total time in the paper's setting: no figure drawn.", ""]
+    problem_figure(runs, out / "gap_over_time.png",
+                   "Primal gap over time, total time, paper scenario (fixed order, capacity on)")
+    sources = ", ".join(f"{name} {get_solver(name).trace_source}"
+                        for name in dict.fromkeys(a.run.record.solver for a in runs))
+    return ["![primal gap over time per exact solver](gap_over_time.png)", "",
+            "Berthold's gap of each exact solver's incumbent to the optimum over the solve "
+            "(1 before its first incumbent), from its trace; where the trace comes from: "
+            f"{sources} (`end`: one record when the solve ends).", ""]
+
+
 def _agreement(records: Sequence[RunRecord]) -> list[str]:
     """Optimum per objective and setting, and whether every exact solver found it."""
     groups: dict[tuple[str, str, bool], list[RunRecord]] = {}
@@ -191,7 +211,8 @@ def _report(records: Sequence[RunRecord], unavailable: dict[str, str], instance_
     if unavailable:
         lines += ["## Unavailable solvers", "",
                   table(["solver", "reason"], sorted(unavailable.items()), left=2), ""]
-    lines += [*_agreement(records), "## Fuel at refuel start", "", *_figure(records, out)]
+    lines += [*_agreement(records), "## Fuel at refuel start", "", *_figure(records, out),
+              "## Incumbents over time", "", *_gap_figure(records, out)]
     path = out / "report.md"
     path.write_text("\n".join(lines))
     return path
@@ -210,6 +231,7 @@ def run_demo(out_dir: str | Path = DEFAULT_OUTPUT, jobs: int | None = None) -> D
     order = {spec.run_id: i for i, spec in enumerate(runs)}
     records = sorted(execute(runs, {sha: instance_to_dict(instance)}, jobs=jobs),
                      key=lambda r: order[r.run_id])
-    (out / "runs.json").write_text(json.dumps([r.to_row() for r in records], indent=1) + "\n")
+    rows = [r.to_row() | {"trace": [p.to_list() for p in r.trace]} for r in records]
+    (out / "runs.json").write_text(json.dumps(rows, indent=1) + "\n")
     report = _report(records, unavailable, instance.name, made.draws, out)
     return DemoResult(records=tuple(records), unavailable=unavailable, report=report)

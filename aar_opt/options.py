@@ -63,7 +63,9 @@ class SolveOptions:
     """Options shared by every solver.
 
     ``time_limit_s`` is wall seconds for the solve (``inf`` for none); ``gap`` the relative
-    optimality gap at which an exact solver may stop and call the result optimal.
+    optimality gap at which an exact solver may stop and call the result optimal. ``trace``
+    False runs without the solvers' trace callbacks (the trace is then the end record alone):
+    the baseline that measures what tracing costs.
     """
 
     objective: Objective = Objective.TOTAL_TIME
@@ -75,6 +77,7 @@ class SolveOptions:
     threads: int = 1
     seed: int = 0
     gap: float = DEFAULT_GAP
+    trace: bool = True
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "objective", Objective(self.objective))

@@ -24,7 +24,7 @@ def _fresh_solver_cache() -> Iterator[None]:
 @pytest.fixture
 def small_registry(monkeypatch: pytest.MonkeyPatch) -> dict[str, str]:
     """The fast solvers of the registry plus one whose module does not exist."""
-    solvers = {name: registry.SOLVERS[name] for name in ("dp", "greedy", "random")}
+    solvers = {name: registry.SOLVERS[name] for name in ("bnb", "dp", "greedy", "random")}
     solvers["absent"] = "aar_opt.solvers.no_such_module:Nothing"
     monkeypatch.setattr(registry, "SOLVERS", solvers)
     return solvers
@@ -38,14 +38,16 @@ def test_demo_writes_report_and_figure(tmp_path: Path, small_registry: dict[str,
     instance = load_instance(tmp_path / "instance.json")
     assert instance.name == "paper-n11-k1-s0" and instance.n_receivers == 11
     rows = json.loads((tmp_path / "runs.json").read_text())
-    # dp: three objectives (fixed order; capacity off, its only setting), greedy once,
-    # random with seeds 0-6
+    # bnb and dp: three objectives (dp in the fixed order with capacity off, its only
+    # setting), greedy once, random with seeds 0-6
     assert sorted((r["solver"], r["objective_kind"], r["seed"]) for r in rows) == sorted(
-        [("dp", o, 0) for o in ("total_time", "mean_fuel", "min_fuel")]
+        [(s, o, 0) for s in ("bnb", "dp") for o in ("total_time", "mean_fuel", "min_fuel")]
         + [("greedy", "total_time", 0)] + [("random", "total_time", s) for s in range(7)])
     assert all(r["valid"] is True and r["status"] in ("optimal", "feasible") for r in rows)
     assert {r["capacity"] for r in rows if r["solver"] == "dp"} == {False}
     assert {r["capacity"] for r in rows if r["solver"] != "dp"} == {True}
+    # every row keeps its trace, closed by its end state
+    assert all(r["trace"] and r["trace"][-1][1] == r["objective"] for r in rows)
     # the random baseline never beats the exact optimum of dp on its own objective
     best_fuel = next(r["mean_fuel_kg"] for r in rows
                      if r["solver"] == "dp" and r["objective_kind"] == "mean_fuel")
@@ -54,6 +56,8 @@ def test_demo_writes_report_and_figure(tmp_path: Path, small_registry: dict[str,
     assert "| absent | cannot be loaded" in report
     assert "| random s6 | fixed | on | feasible | yes |" in report
     assert (tmp_path / "fuel_indexes.png").stat().st_size > 10_000
+    assert (tmp_path / "gap_over_time.png").stat().st_size > 10_000
+    assert "where the trace comes from: bnb callbacks" in report
 
 
 def test_demo_exits_1_when_a_run_is_invalid(tmp_path: Path, monkeypatch: pytest.MonkeyPatch,

@@ -38,13 +38,15 @@ def run_id(instance_sha: str, solver: str, options: SolveOptions, repeats: int =
     """Run identity: hash of (instance content hash, solver, options including the seed,
     solves per run process).
 
-    The capacity form enters only when it is not ``interval``, and ``repeats`` only when it
-    is above 1, the values of every run stored before either existed: their run ids stay
-    valid.
+    The capacity form enters only when it is not ``interval``, ``trace`` only when off, and
+    ``repeats`` only when it is above 1, the values of every run stored before any of them
+    existed: their run ids stay valid.
     """
     data = options.to_dict()
     if data["capacity_form"] == str(CapacityForm.INTERVAL):
         del data["capacity_form"]
+    if data["trace"]:
+        del data["trace"]
     found: dict[str, Any] = {"instance": instance_sha, "solver": solver, "options": data}
     if repeats > 1:
         found["repeats"] = repeats
@@ -177,6 +179,12 @@ class RunRecord:
         return bool(json.loads(self.extra or "{}").get("relaxation", False))
 
     @property
+    def traced(self) -> bool:
+        """False for a run made without the solvers' trace callbacks (``SolveOptions.trace``
+        off: the overhead baseline)."""
+        return bool(json.loads(self.extra or "{}").get("trace", True))
+
+    @property
     def repeats(self) -> int:
         """How many times the run process solved (1 unless the sweep set ``repeats``); its
         build and solve times are then the medians."""
@@ -261,6 +269,8 @@ def _spec_extra(spec: RunSpec) -> dict[str, Any]:
         found["relaxation"] = True
     if spec.repeats > 1:
         found["repeats"] = spec.repeats
+    if not spec.options.trace:
+        found["trace"] = False
     return found
 
 

@@ -16,6 +16,7 @@ A sweep file (SPEC §10)::
     gap = 1e-6                          # optional relative gap
     grace_s = 10                        # optional: hard kill at time_limit_s + grace_s
     repeats = 1                         # optional: solves per run process (see below)
+    trace = [true]                      # optional: [false] runs without trace callbacks
 
     [[generate]]                        # optional generator specs, any number
     family = "wave"
@@ -77,7 +78,7 @@ DEFAULT_GRACE_S = 10.0
 _KEYS = frozenset({
     "name", "part", "instances", "generate", "solvers", "objectives", "orders", "capacity",
     "sequencing", "capacity_form", "seeds", "time_limit_s", "threads", "gap", "grace_s",
-    "repeats", "report",
+    "repeats", "report", "trace",
 })
 _GENERATE_KEYS = frozenset({"family", "receivers", "tankers", "seeds", "tightness", "set"})
 
@@ -114,6 +115,7 @@ class Sweep:
     grace_s: float
     repeats: int = 1
     report: ReportSpec = ReportSpec()
+    trace: tuple[bool, ...] = (True,)
 
 
 @dataclass(frozen=True, slots=True)
@@ -233,6 +235,7 @@ def sweep_from_dict(data: dict[str, Any]) -> Sweep:
         grace_s=_number("grace_s", data.get("grace_s", DEFAULT_GRACE_S), positive=False),
         repeats=repeats,
         report=report_spec_from_dict(data.get("report", {})),
+        trace=_list("trace", data.get("trace", True), bool),
     )
 
 
@@ -352,15 +355,15 @@ def _plan_one(sweep: Sweep, runs: dict[str, RunSpec]) -> tuple[list[SweepInstanc
     instances = sweep_instances(sweep)
     inapplicable = 0
     features_of = {solver: solver_features(solver) for solver in sweep.solvers}
-    for item, solver, objective, order, capacity, sequencing, form, seed in itertools.product(
-        instances, sweep.solvers, sweep.objectives, sweep.orders, sweep.capacity,
-        sweep.sequencing, sweep.capacity_form, sweep.seeds,
-    ):
+    for item, solver, objective, order, capacity, sequencing, form, seed, trace in (
+        itertools.product(instances, sweep.solvers, sweep.objectives, sweep.orders,
+                          sweep.capacity, sweep.sequencing, sweep.capacity_form, sweep.seeds,
+                          sweep.trace)):
         features = features_of[solver]
         options = SolveOptions(objective=objective, order=order, capacity=capacity,
                                sequencing=sequencing, capacity_form=form,
                                time_limit_s=sweep.time_limit_s, threads=sweep.threads,
-                               seed=seed, gap=sweep.gap)
+                               seed=seed, gap=sweep.gap, trace=trace)
         if features.refusal(options):
             inapplicable += 1
             continue
@@ -396,4 +399,5 @@ def _sweep_data(sweep: Sweep) -> dict[str, Any]:
         "capacity_form": [str(f) for f in sweep.capacity_form], "seeds": list(sweep.seeds),
         "time_limit_s": sweep.time_limit_s, "threads": sweep.threads, "gap": sweep.gap,
         "grace_s": sweep.grace_s, "repeats": sweep.repeats, "report": sweep.report.to_dict(),
+        "trace": list(sweep.trace),
     }

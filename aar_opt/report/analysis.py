@@ -48,11 +48,11 @@ class AnalysedRun:
     @property
     def method(self) -> str:
         """The solver name, as reports label it, with its forms where not the defaults,
-        e.g. ``highs (cumulative)``."""
+        e.g. ``highs (cumulative)``, and ``untraced`` for a run without trace callbacks."""
         r, default = self.record, SolveOptions()
         forms = [form for form, usual in ((r.sequencing, default.sequencing),
                                           (r.capacity_form, default.capacity_form))
-                 if form != str(usual)]
+                 if form != str(usual)] + ([] if r.traced else ["untraced"])
         return f"{r.solver} ({', '.join(forms)})" if forms else r.solver
 
     @property

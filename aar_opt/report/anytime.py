@@ -2,7 +2,8 @@
 figures, a performance profile on the primal integral, and ``anytime.csv``.
 
 Every applicable run with a finite time limit counts (heuristics too: their one record at the
-end), except a run stored before traces were kept (not failed, yet without a record). A failed
+end), except a run stored before traces were kept (not failed, yet without a record) and a
+run made without trace callbacks (the overhead baseline, ``SolveOptions.trace`` off). A failed
 run (crashed, killed, or its schedule rejected) counts as holding no incumbent, whatever its
 trace says. The integrals are those of
 :mod:`aar_opt.report.integrals` over [0, the run's time limit], the primal gap against the
@@ -64,12 +65,12 @@ class AnytimeRun:
 
 
 def measure(run: AnalysedRun) -> AnytimeRun | None:
-    """The anytime measures of ``run``; ``None`` without a finite time limit or for a run
-    stored before traces were kept."""
+    """The anytime measures of ``run``; ``None`` without a finite time limit, for a run
+    stored before traces were kept and for one made without trace callbacks."""
     r = run.record
     if r.time_limit_s is None or not math.isfinite(r.time_limit_s) or r.time_limit_s <= 0:
         return None
-    if not (r.trace or r.failed):
+    if not (r.trace or r.failed) or not r.traced:
         return None
     trace = () if r.failed else r.trace
     best = math.nan if run.best is None else run.best
@@ -136,8 +137,7 @@ def _profile(rows: Sequence[AnytimeRun], slug: str, label: str, out: Path) -> li
 
 
 def _quartiles(rows: Sequence[AnytimeRun], slug: str, label: str, out: Path) -> list[str]:
-    limit = max(a.limit_s for a in rows)
-    times = anytime_plots.curve_times(limit)
+    times = anytime_plots.curve_times(max(a.limit_s for a in rows), _first_record_s(rows))
     by_method = {m: np.array([a.curve(times) for a in rows if a.run.method == m])
                  for m in methods(a.run for a in rows)}
     name = f"gap_over_time-{slug}.png"
@@ -146,9 +146,14 @@ def _quartiles(rows: Sequence[AnytimeRun], slug: str, label: str, out: Path) -> 
     return [f"![primal gap over time, median and quartiles, {label}]({name})", ""]
 
 
+def _first_record_s(rows: Sequence[AnytimeRun]) -> float:
+    """The earliest positive record time of ``rows`` (inf when none)."""
+    return min((p.t_s for a in rows for p in a.trace if p.t_s > 0), default=math.inf)
+
+
 def problem_figure(rows: Sequence[AnytimeRun], path: Path, title: str) -> Path:
     """The primal gap over time of each run in ``rows`` (the runs of one problem)."""
-    times = anytime_plots.curve_times(max(a.limit_s for a in rows))
+    times = anytime_plots.curve_times(max(a.limit_s for a in rows), _first_record_s(rows))
     return anytime_plots.gap_curves_plot({a.run.method: a.curve(times) for a in rows}, times,
                                          path, title)
 

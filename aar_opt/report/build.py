@@ -34,6 +34,7 @@ from aar_opt.report.notes import notes_section
 from aar_opt.report.overhead import harness_section
 from aar_opt.report.spec import stored_report_specs
 from aar_opt.report.speedup import speedup_section
+from aar_opt.report.trace_cost import trace_cost_section
 
 logger = logging.getLogger(__name__)
 
@@ -240,7 +241,7 @@ def write_report(store_path: str | Path, out_dir: str | Path, fmt: str = "md",
         *capacity_join_section(runs), *heuristic_gap_section(runs),
         *_geomean_section(runs), *_profile_section(runs, out),
         *_size_section(runs, out), *_fuel_section(runs, out),
-        *anytime_section(_by_settings(runs), out),
+        *anytime_section(_by_settings(runs), out), *trace_cost_section(records),
         *_agreement_section(runs), *capacity_form_section(records, runs),
         *relaxation_section(records), *_failure_section(records), *_instance_section(runs),
     ]

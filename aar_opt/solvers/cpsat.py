@@ -348,7 +348,8 @@ class CpSatSolver:
         params.linearization_level = LINEARIZATION_LEVEL
         started = time.perf_counter()
         recorder = TraceRecorder(options.objective.maximise)
-        code = solver.solve(built.model, trace_cpsat(solver, problem, built, recorder))
+        code = solver.solve(built.model, trace_cpsat(solver, problem, built, recorder)
+                            if options.trace else None)
         solve_s = time.perf_counter() - started
         return self._result(solver, code, problem, options, built, version,
                             build_s, solve_s).traced(recorder)

@@ -193,7 +193,8 @@ class HighsSolver(HighsBacked):
         _apply_options(h, options)
         started = time.perf_counter()
         recorder = TraceRecorder(options.objective.maximise)
-        trace_highs(h, model, recorder)
+        if options.trace:
+            trace_highs(h, model, recorder)
         h.run()
         solve_s = time.perf_counter() - started
         status = h.getModelStatus()

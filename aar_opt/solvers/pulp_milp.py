@@ -201,13 +201,16 @@ class PulpCbc(_PulpFrontEnd):
             f"{pulp.LpStatus[lp.status]})")
         if unproven and limit is not None:
             message = unproven_message("CBC", limit)
-        return milp_result(
+        result = milp_result(
             solver=self.name, version=self.version(), problem=problem, model=model,
             options=options, status=status, x=_values(model, variables) if status.has_schedule
             else None, bound_cx=bound_cx, build_s=build_s + elapsed - solve_s, solve_s=solve_s,
             nodes=int(nodes) if math.isfinite(nodes) else -1, message=message,
             extra={"cbc_result": outcome, "io_s": elapsed - solve_s},
-        ).traced(cbc_log_recorder(log, model, options.objective.maximise))
+        )
+        if not options.trace:
+            return result
+        return result.traced(cbc_log_recorder(log, model, options.objective.maximise))
 
 
 @functools.cache

@@ -173,7 +173,8 @@ class BranchAndBound(BuiltInSolver):
         search = Search(problem, options)
         built = time.perf_counter()
         recorder = TraceRecorder(objective.maximise)
-        search.trace(recorder, sign)
+        if options.trace:
+            search.trace(recorder, sign)
         root = search.run(built + options.time_limit_s)
         finished = time.perf_counter()
         if search.timed_out:  # both are valid: the root's and the open nodes' least bound
