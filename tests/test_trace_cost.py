@@ -37,6 +37,8 @@ def test_shares_and_ratios_by_hand() -> None:
         _record("highs", 1.0, callback_s=0.10, instance="p2"),  # no pair: share only
         _record("bnb", 0.5, callback_s=0.001), _record("bnb", 0.5, trace=False),  # ratio 1
         _record("cpsat", 0.0005, callback_s=0.0001),  # too fast to measure
+        _record("cpsat", 0.05, callback_s=0.001, instance="p3"),  # share 0.02; its pair is
+        _record("cpsat", 0.04, trace=False, instance="p3"),  # too fast for a time ratio
     ]
     assert callback_share(records[0]) == pytest.approx(0.025)
     assert callback_share(records[1]) is None and callback_share(records[5]) is None
@@ -45,5 +47,5 @@ def test_shares_and_ratios_by_hand() -> None:
     # highs: shares 0.025 and 0.1 (median 0.0625, one over 5 %), one pair, ratio 1.25
     assert "| highs | 2 | 0.0625 | 0.1 | 1 | 1 | 1.25 |" in text
     assert "| bnb | 1 | 0.002 | 0.002 | 0 | 1 | 1 |" in text
-    assert "cpsat" not in text
+    assert "| cpsat | 1 | 0.02 | 0.02 | 0 | 0 | - |" in text
     assert trace_cost_section(records[1:2]) == []  # nothing measured: no section

@@ -5,8 +5,8 @@ Every traced run of a solver that traces through callbacks reports ``trace_callb
 its ``extra``; its share of the run's solve time is the direct cost (SPEC §11 aims below
 :data:`CALLBACK_SHARE_GOAL`). A sweep with ``trace = [true, false]`` also makes each run
 without the callbacks; the ratio of the solve times of such a pair (same instance, solver
-and options but the trace) is the whole cost, callbacks and what they disturb, noise
-included.
+and options but the trace, both solved, the untraced in at least :data:`MIN_RATIO_SOLVE_S`)
+is the whole cost, callbacks and what they disturb, noise included.
 """
 
 from __future__ import annotations
@@ -18,11 +18,12 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from aar_opt.bench.record import RunRecord
+from aar_opt.bench.record import SOLVED_STATUSES, RunRecord
 from aar_opt.report.document import number, table
 
 CALLBACK_SHARE_GOAL = 0.05
-MIN_SOLVE_S = 1e-3  # shares and ratios of faster solves are clock noise: left out
+MIN_SOLVE_S = 1e-3  # callback shares of faster solves are clock noise: left out
+MIN_RATIO_SOLVE_S = 0.1  # time ratios of faster solves are start-up noise: left out
 
 
 def callback_share(record: RunRecord) -> float | None:
@@ -42,17 +43,16 @@ def _pair_key(record: RunRecord) -> tuple[object, ...]:
 
 def traced_ratios(records: Sequence[RunRecord]) -> dict[str, list[float]]:
     """Per solver, solve seconds with traces over solve seconds without, one per pair of
-    valid runs that differ only in the trace option."""
-    pairs: dict[tuple[object, ...], dict[bool, RunRecord]] = defaultdict(dict)
+    solved runs that differ only in the trace option (the untraced one at least
+    :data:`MIN_RATIO_SOLVE_S`)."""
+    pairs: dict[tuple[object, ...], dict[bool, float]] = defaultdict(dict)
     for r in records:
-        if not r.failed and r.solve_s is not None and r.solve_s >= MIN_SOLVE_S:
-            pairs[_pair_key(r)][r.traced] = r
+        if r.status in SOLVED_STATUSES and r.solve_s is not None:
+            pairs[_pair_key(r)][r.traced] = r.solve_s
     found: dict[str, list[float]] = defaultdict(list)
-    for pair in pairs.values():
-        if True in pair and False in pair:
-            with_s, without_s = pair[True].solve_s, pair[False].solve_s
-            assert with_s is not None and without_s is not None
-            found[pair[True].solver].append(with_s / without_s)
+    for key, pair in pairs.items():
+        if True in pair and pair.get(False, 0.0) >= MIN_RATIO_SOLVE_S:
+            found[str(key[1])].append(pair[True] / pair[False])
     return dict(found)
 
 
@@ -78,7 +78,8 @@ def trace_cost_section(records: Sequence[RunRecord]) -> list[str]:
         f"largest over its runs of at least {MIN_SOLVE_S:g} s; the goal is under "
         f"{CALLBACK_SHARE_GOAL:.0%}) and the runs above that goal; and, where the sweep also "
         "ran without trace callbacks (`trace = [true, false]`), the geometric mean of the "
-        "solve time with traces over the same run without (pairs differing only there).", "",
+        "solve time with traces over the same run without (pairs differing only there, both "
+        f"solved, the untraced in at least {MIN_RATIO_SOLVE_S:g} s).", "",
         table(["solver", "runs", "median share", "largest share",
                f"over {CALLBACK_SHARE_GOAL:.0%}", "pairs", "time ratio with/without"], rows),
         "",
