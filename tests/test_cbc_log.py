@@ -12,16 +12,19 @@ from aar_opt.solvers.cbc_log import cbc_log_recorder, widened_lower
 from tests.helpers import GENERATED_PREFIX, problem_of
 
 # lines as CBC 2.10 prints them (a pulp-cbc run on wave n30 k2), with noise between
-LOG = """\
-Continuous objective value is 56305.9 - 0.01 seconds
-Cbc0038I Pass   1: suminf.   14.62157 (88) obj. 59906.3 iterations 180
-Cbc0038I Solution found of 81509.2
-Cbc0038I Mini branch and bound improved solution from 81509.2 to 58706.2 (2.63 seconds)
-Cbc0012I Integer solution of 56310.863 found by feasibility pump after 0 iterations and 0 nodes (3.01 seconds)
-Cbc0010I After 100 nodes, 12 on tree, 56310.863 best solution, best possible 56305.87 (3.50 seconds)
-Cbc0012I Integer solution of 56400 found after 10 iterations and 120 nodes (3.60 seconds)
-Cbc0001I Search completed - best objective 56305.86330772849, took 0 iterations and 0 nodes (3.9 seconds)
-"""
+LOG = "\n".join([
+    "Continuous objective value is 56305.9 - 0.01 seconds",
+    "Cbc0038I Pass   1: suminf.   14.62157 (88) obj. 59906.3 iterations 180",
+    "Cbc0038I Solution found of 81509.2",
+    "Cbc0038I Mini branch and bound improved solution from 81509.2 to 58706.2 (2.63 seconds)",
+    "Cbc0012I Integer solution of 56310.863 found by feasibility pump after 0 iterations and 0 "
+    "nodes (3.01 seconds)",
+    "Cbc0010I After 100 nodes, 12 on tree, 56310.863 best solution, best possible 56305.87 "
+    "(3.50 seconds)",
+    "Cbc0012I Integer solution of 56400 found after 10 iterations and 120 nodes (3.60 seconds)",
+    "Cbc0001I Search completed - best objective 56305.86330772849, took 0 iterations and 0 nodes "
+    "(3.9 seconds)",
+])
 
 
 def test_rounded_prints_widen_down_by_half_their_last_digit() -> None:
