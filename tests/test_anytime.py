@@ -81,8 +81,9 @@ def _check_trace(result: SolveResult, maximise: bool) -> None:
 @pytest.mark.parametrize("name", list(SOLVERS))
 def test_every_solver_traces_its_solve(name: str, objective: Objective) -> None:
     solver = get_solver(name)
-    assert solver.is_available(), f"{name} is registered but not installed: {solver.install_hint}"
     assert solver.trace_source in TRACE_SOURCES
+    if not solver.is_available():  # a core solver missing fails test_cross_solver.py
+        pytest.skip(f"{name} not installed: {solver.install_hint}")
     options = _options(name, objective)
     if options is None:  # the solver's features refuse this objective in every setting
         assert solver.features.refusal(SolveOptions(objective=objective)) is not None
