@@ -134,7 +134,6 @@ class Search:
             self.fixed.prepare(deadline)
         return self.tree.run(deadline)
 
-
     def _warm_search(self, problem: Problem, options: SolveOptions) -> Search:
         """The fixed-order search of a warm start, telling this search's trace of its
         incumbents as it finds them (each is a schedule of this problem too)."""
