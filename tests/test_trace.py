@@ -66,3 +66,12 @@ def test_json_round_trip_and_end_trace():
     assert back.t_s == 1.5 and back.incumbent == 10.0 and math.isnan(back.bound)
     (only,) = end_trace(0.2, math.inf, 3.0)
     assert only.t_s == 0.2 and math.isnan(only.incumbent) and only.bound == 3.0
+
+
+def test_records_past_a_given_end_move_to_it():
+    clock = FakeClock()
+    recorder = TraceRecorder(maximise=False, clock=clock)
+    clock.now += 5.8  # a log's "5.8s" for a solve measured at 5.79 s
+    recorder.incumbent(10.0)
+    trace = recorder.finish(10.0, 9.0, t_s=5.79)
+    assert [p.t_s for p in trace] == [5.79, 5.79]

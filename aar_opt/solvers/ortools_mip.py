@@ -7,13 +7,20 @@ times faster than adding coefficients one call at a time. Time limit, threads an
 relative gap go through the wrapper's own parameters; the seed goes to SCIP as
 ``randomization/randomseedshift`` (OR-Tools' CBC wrapper takes no seed). Both time limits
 are soft: CBC in particular may overrun its limit by seconds.
+
+The wrapper has no callback: the trace is read from the backend's log, which it prints on the
+process's standard output and error while it solves (caught by
+:func:`aar_opt.solvers.solver_log.captured_output`; SCIP's table by
+:mod:`aar_opt.solvers.scip_log`, CBC's lines by :mod:`aar_opt.solvers.cbc_log`).
 """
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import importlib.util
 import time
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -22,12 +29,18 @@ from aar_opt.model import MilpModel, build_model
 from aar_opt.options import SolveOptions
 from aar_opt.slots import Problem
 from aar_opt.solvers.base import MILP_FEATURES, SolveResult, Status, no_schedule
+from aar_opt.solvers.cbc_log import cbc_log_recorder
 from aar_opt.solvers.milp_result import (
     cbc_infeasible_at_limit,
     milp_result,
     time_limit,
     unproven_message,
 )
+from aar_opt.solvers.scip_log import scip_log_recorder
+from aar_opt.solvers.solver_log import captured_output
+from aar_opt.solvers.trace import TraceRecorder
+
+LogReader = Callable[[str, MilpModel, bool], TraceRecorder]
 
 INSTALL_HINT = "pip install 'ortools>=9.10,<10'"
 
@@ -75,7 +88,8 @@ class _OrtoolsMip:
     features = MILP_FEATURES
     install_hint = INSTALL_HINT
     packages = ("ortools",)
-    trace_source = "end"  # pywraplp has no callback, and its log goes to the C++ stderr
+    trace_source = "log"
+    read_log: LogReader = staticmethod(cbc_log_recorder)
 
     def is_available(self) -> bool:
         """True when OR-Tools imports and was built with this backend."""
@@ -119,9 +133,14 @@ class _OrtoolsMip:
             solver.SetTimeLimit(max(1, round(limit * 1000)))
         parameters = pywraplp.MPSolverParameters()
         parameters.SetDoubleParam(parameters.RELATIVE_MIP_GAP, options.gap)
-        started = time.perf_counter()
-        code = solver.Solve(parameters)
-        solve_s = time.perf_counter() - started
+        if options.trace:
+            solver.EnableOutput()
+        capture: contextlib.AbstractContextManager[list[str]] = (
+            captured_output() if options.trace else contextlib.nullcontext([]))
+        with capture as log:
+            started = time.perf_counter()
+            code = solver.Solve(parameters)
+            solve_s = time.perf_counter() - started
         statuses = {
             pywraplp.Solver.OPTIMAL: Status.OPTIMAL,
             pywraplp.Solver.FEASIBLE: Status.FEASIBLE,
@@ -142,13 +161,16 @@ class _OrtoolsMip:
         x = None
         if status.has_schedule:
             x = np.array([v.solution_value() for v in solver.variables()])
-        return milp_result(
+        result = milp_result(
             solver=self.name, version=version, problem=problem, model=model, options=options,
             status=status, x=x,
             bound_cx=solver.Objective().BestBound() if has_bound else float("nan"),
             build_s=build_s, solve_s=solve_s, nodes=int(solver.nodes()), message=message,
             extra=extra,
         )
+        if not log:
+            return result
+        return result.traced(self.read_log("".join(log), model, options.objective.maximise))
 
 
 class OrtoolsScip(_OrtoolsMip):
@@ -156,6 +178,7 @@ class OrtoolsScip(_OrtoolsMip):
 
     name = "ortools-scip"
     backend = "SCIP"
+    read_log = staticmethod(scip_log_recorder)
     # Stopped before its first LP (in presolve), the wrapper's SCIP bound reads 0.
     bound_without_incumbent = False
 

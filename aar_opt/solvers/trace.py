@@ -108,13 +108,19 @@ class TraceRecorder:
     def finish(self, incumbent: float, bound: float, t_s: float | None = None) -> \
             tuple[TracePoint, ...]:
         """The records, closed by one at the solver's end state (``incumbent`` and ``bound``
-        as the result reports them, NaN or infinite when none) at ``t_s`` (now by default)."""
+        as the result reports them, NaN or infinite when none) at ``t_s`` (now by default).
+
+        A record later than a given ``t_s`` (a log's rounded seconds) is moved to it."""
         end = TracePoint(self.elapsed() if t_s is None else t_s,
                          incumbent if math.isfinite(incumbent) else math.nan,
                          bound if math.isfinite(bound) else math.nan)
-        if self._points:
-            end = TracePoint(max(end.t_s, self._points[-1].t_s), end.incumbent, end.bound)
-        return (*self._points, end)
+        points = self._points
+        if t_s is not None:
+            points = [p if p.t_s <= t_s else TracePoint(t_s, p.incumbent, p.bound)
+                      for p in points]
+        if points:
+            end = TracePoint(max(end.t_s, points[-1].t_s), end.incumbent, end.bound)
+        return (*points, end)
 
     def extra(self) -> dict[str, float | int]:
         """What a result keeps in ``extra`` about the callbacks: ``trace_callback_s`` (s) and
