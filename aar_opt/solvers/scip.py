@@ -1,0 +1,149 @@
+"""SCIP through PySCIPOpt (``scip``): the canonical model, traced by SCIP's events.
+
+The model goes in as one variable per column and one ranged linear constraint per row, the
+coefficients added column by column from the sparse matrix (one call per nonzero, faster than
+building a PySCIPOpt expression per row). Options: ``time_limit_s`` → ``limits/time``,
+``gap`` → ``limits/gap``, ``seed`` → ``randomization/randomseedshift``. SCIP's branch and
+bound is sequential: ``threads`` is not used (the result says ``threads_used: 1``); SCIP's
+concurrent mode races differently configured solvers, which is another method.
+
+An event handler records each new incumbent (``BESTSOLFOUND``) and the dual bound when it
+improves (``DUALBOUNDIMPROVED``, throttled by the recorder). Inside the best-solution event
+SCIP's primal bound still holds the previous incumbent, so the new objective is read from the
+best solution itself.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+from typing import Any
+
+import numpy as np
+
+from aar_opt.model import MilpModel
+from aar_opt.options import SolveOptions
+from aar_opt.solvers.base import Status
+from aar_opt.solvers.callback_milp import CallbackMilp, CxTrace, Outcome, finite_or_nan
+
+SEED_LIMIT = 2**31 - 1  # randomization/randomseedshift is a C int
+
+_LIMITS = frozenset({
+    "timelimit", "nodelimit", "totalnodelimit", "stallnodelimit", "memlimit", "sollimit",
+    "bestsollimit", "restartlimit", "userinterrupt", "primallimit", "duallimit",
+})
+
+
+def scip_status(status: str, has_solution: bool) -> Status:
+    """Our status from SCIP's status name and whether SCIP holds a feasible solution.
+
+    ``gaplimit`` is SCIP stopping at the requested relative gap: optimal in the sense of
+    SPEC §6. ``unbounded`` and ``inforunbd`` read as infeasible: the canonical objective is
+    bounded on its bounded columns.
+    """
+    if status in ("optimal", "gaplimit"):
+        return Status.OPTIMAL if has_solution else Status.ERROR
+    if status in ("infeasible", "inforunbd", "unbounded"):
+        return Status.INFEASIBLE
+    if status in _LIMITS:
+        if has_solution:
+            return Status.FEASIBLE
+        return Status.TIME_LIMIT_NO_SOLUTION if status == "timelimit" else Status.ERROR
+    return Status.ERROR
+
+
+@functools.cache
+def _version() -> str:
+    import pyscipopt
+
+    scip = pyscipopt.Model()
+    return (f"pyscipopt {pyscipopt.__version__}, SCIP {scip.getMajorVersion()}."
+            f"{scip.getMinorVersion()}.{scip.getTechVersion()}")
+
+
+def _bound_or_none(value: float) -> float | None:
+    """A column or row bound for PySCIPOpt (``None`` for an infinite one)."""
+    return value if math.isfinite(value) else None
+
+
+def scip_model(model: MilpModel) -> tuple[Any, list[Any]]:
+    """A silent ``pyscipopt.Model`` minimising ``c @ x`` over ``model``, and its variables."""
+    import pyscipopt
+
+    scip = pyscipopt.Model("aar_opt")
+    scip.hideOutput()
+    columns = [
+        scip.addVar(vtype="I" if integer else "C", lb=_bound_or_none(lower),
+                    ub=_bound_or_none(upper), obj=cost)
+        for integer, lower, upper, cost in zip(
+            model.integer.tolist(), model.col_lower.tolist(), model.col_upper.tolist(),
+            model.c.tolist(), strict=True)
+    ]
+    rows = [
+        scip.addCons(pyscipopt.scip.ExprCons(pyscipopt.Expr(), _bound_or_none(lower),
+                                             _bound_or_none(upper)))
+        for lower, upper in zip(model.row_lower.tolist(), model.row_upper.tolist(),
+                                strict=True)
+    ]
+    coo = model.A.tocoo()
+    for i, j, value in zip(coo.row.tolist(), coo.col.tolist(), coo.data.tolist(), strict=True):
+        scip.addCoefLinear(rows[i], columns[j], value)
+    return scip, columns
+
+
+class ScipSolver(CallbackMilp):
+    """The canonical MILP through PySCIPOpt (SCIP bundled in its wheels)."""
+
+    name = "scip"
+    install_hint = "pip install 'pyscipopt>=5,<7'"
+    packages = ("pyscipopt",)
+    module = "pyscipopt"
+
+    def version(self) -> str:
+        """PySCIPOpt's version and that of the SCIP it carries."""
+        return _version()
+
+    def _load(self, model: MilpModel) -> tuple[Any, list[Any]]:
+        return scip_model(model)
+
+    def _configure(self, handle: tuple[Any, list[Any]], options: SolveOptions) \
+            -> dict[str, Any]:
+        scip, _ = handle
+        if math.isfinite(options.time_limit_s):
+            scip.setParam("limits/time", float(options.time_limit_s))
+        scip.setParam("limits/gap", float(options.gap))
+        scip.setParam("randomization/randomseedshift", int(options.seed) % SEED_LIMIT)
+        return {"threads_used": 1}
+
+    def _attach(self, handle: tuple[Any, list[Any]], trace: CxTrace) -> None:
+        from pyscipopt import SCIP_EVENTTYPE
+
+        scip, _ = handle
+
+        def on_event(model: Any, event: Any) -> None:
+            if event.getType() == SCIP_EVENTTYPE.BESTSOLFOUND:
+                trace.incumbent(model.getSolObjVal(model.getBestSol()), model.getDualbound())
+            else:
+                trace.bound(model.getDualbound())
+
+        scip.attachEventHandlerCallback(
+            trace.guarded(on_event),
+            [SCIP_EVENTTYPE.BESTSOLFOUND, SCIP_EVENTTYPE.DUALBOUNDIMPROVED], name="aar_trace")
+
+    def _optimize(self, handle: tuple[Any, list[Any]]) -> None:
+        handle[0].optimize()
+
+    def _outcome(self, handle: tuple[Any, list[Any]], options: SolveOptions) -> Outcome:
+        scip, columns = handle
+        name = str(scip.getStatus())
+        best = scip.getBestSol() if scip.getNSols() > 0 else None
+        status = scip_status(name, best is not None)
+        x = None
+        if status.has_schedule:
+            x = np.array([scip.getSolVal(best, column) for column in columns])
+        message = "" if status is Status.OPTIMAL or status is Status.INFEASIBLE \
+            else f"SCIP stopped: {name}"
+        bound = finite_or_nan(scip.getDualbound()) if status is not Status.INFEASIBLE \
+            else math.nan
+        return Outcome(status=status, x=x, bound_cx=bound, nodes=int(scip.getNTotalNodes()),
+                       message=message, extra={"scip_status": name})
