@@ -6,6 +6,8 @@ from __future__ import annotations
 import copy
 import math
 import os
+import re
+import tomllib
 from functools import cache
 from pathlib import Path
 from typing import Any
@@ -18,6 +20,7 @@ from aar_opt.geometry import racetracks
 from aar_opt.instance import instance_from_dict, load_instance
 from aar_opt.options import Objective, Order
 from aar_opt.slots import Problem, build_problem
+from aar_opt.solvers.registry import get_solver
 from tests.brute_force import BruteForce
 
 AGREE_RTOL = 1e-5  # relative: two methods agree on an objective within this (CP-SAT scales)
@@ -149,3 +152,37 @@ def brute_optima(source: str, order: Order, capacity: bool) -> Optima:
 def plugin_path() -> str:
     """``PYTHONPATH`` under which a run process imports ``tests.harness_solvers``."""
     return os.pathsep.join(p for p in (str(REPO), os.environ.get("PYTHONPATH", "")) if p)
+
+
+@cache
+def _optional_extras() -> dict[str, str]:
+    """Distribution name → the optional extra of ``pyproject.toml`` that installs it."""
+    with open(REPO / "pyproject.toml", "rb") as file:
+        extras = tomllib.load(file)["project"]["optional-dependencies"]
+    return {re.split(r"[^A-Za-z0-9_.-]", requirement, maxsplit=1)[0].lower(): extra
+            for extra, requirements in extras.items() if extra != "test"
+            for requirement in requirements}
+
+
+@cache
+def optional_solver_missing(name: str) -> str | None:
+    """Why the registered solver ``name``, one of an optional extra, cannot run here (its
+    package is not installed, or no licence works); ``None`` when it can, or when it is no
+    optional solver (a core solver that cannot run is a failure, never a skip)."""
+    try:
+        solver = get_solver(name)
+    except Exception:  # an unimportable plug-in fails where the caller loads it
+        return None
+    extras = {_optional_extras().get(package.lower()) for package in solver.packages}
+    if not solver.packages or None in extras or solver.is_available():
+        return None
+    return (f"{name} needs {', '.join(solver.packages)} (optional extra "
+            f"[{', '.join(sorted(e for e in extras if e))}]: {solver.install_hint}), which "
+            "is not installed or has no working licence here")
+
+
+def solver_param(name: str) -> Any:
+    """``name`` as a pytest parameter, skipped with the reason of
+    :func:`optional_solver_missing` where that optional solver cannot run here."""
+    reason = optional_solver_missing(name)
+    return pytest.param(name, marks=pytest.mark.skipif(reason is not None, reason=reason or ""))

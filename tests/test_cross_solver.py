@@ -18,7 +18,9 @@ objectives with the validator's):
 
 A case outside a solver's declared features, or refused by its ``supports``, is not run; every
 solver must still take at least one case of the matrix. A registered solver that cannot be
-imported or is not installed fails, naming its install hint: nothing is skipped silently.
+imported or is not installed fails, naming its install hint; a solver of an optional extra
+(``commercial``) whose package is missing is skipped with that reason (pytest's ``-ra``
+lists it): nothing is skipped silently.
 
 Instances: the fixtures in ``tests/fixtures`` and, from ``instances/<family>/small/``, up to
 :data:`PER_FAMILY` files per family with n <= 7 whose brute force stays within
@@ -49,7 +51,15 @@ from aar_opt.solvers.base import Solver, SolveResult, Status
 from aar_opt.solvers.registry import SOLVERS, get_solver
 from aar_opt.solvers.run import solve
 from tests.brute_force import BruteForce, assignment_count
-from tests.helpers import FIXTURES, GENERATED_PREFIX, agree, brute_optima, problem_of, slack
+from tests.helpers import (
+    FIXTURES,
+    GENERATED_PREFIX,
+    agree,
+    brute_optima,
+    optional_solver_missing,
+    problem_of,
+    slack,
+)
 
 TIME_LIMIT_S = 30.0
 MAX_RECEIVERS = 7
@@ -98,7 +108,11 @@ def _case_id(order: Order, capacity: bool) -> str:
 
 @cache
 def _solver(name: str) -> Solver:
-    """The registered solver, or a test failure naming why it cannot be used."""
+    """The registered solver, or a test failure naming why it cannot be used (a skip naming
+    the package for a solver of an optional extra that is not installed)."""
+    missing = optional_solver_missing(name)
+    if missing:
+        pytest.skip(missing)
     try:
         solver = get_solver(name)
     except Exception as error:  # an unimportable plug-in is a visible failure
@@ -336,6 +350,8 @@ def test_random_tiny_instances_against_brute_force(
     optimum = BruteForce(problem).optima(order, capacity)[objective]
     problems: list[str] = []
     for name in SOLVERS:
+        if optional_solver_missing(name):  # reported as skipped by the registry tests
+            continue
         solver = _solver(name)
         for options in _options(solver, order, capacity, (objective,)):
             if solver.features.refusal(options) or solver.supports(problem, options):

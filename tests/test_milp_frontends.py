@@ -1,4 +1,5 @@
-"""The MILP front ends (PuLP CBC/HiGHS, cvxpy HiGHS, OR-Tools SCIP/CBC) on the canonical model.
+"""The MILP front ends (PuLP CBC/HiGHS, cvxpy HiGHS, OR-Tools SCIP/CBC, SCIP through PySCIPOpt,
+and Gurobi, Xpress and CPLEX where the optional extra is installed) on the canonical model.
 
 Each front end restates the same :class:`MilpModel` in its library's own terms; these tests
 check that the restatement is faithful (sizes, row kinds), that every front end reaches the
@@ -24,9 +25,11 @@ from aar_opt.solvers.ortools_mip import model_proto
 from aar_opt.solvers.pulp_milp import pulp_problem
 from aar_opt.solvers.registry import SOLVERS, get_solver
 from aar_opt.solvers.run import solve
-from tests.helpers import agree, fixture_path, problem_of, slack
+from tests.helpers import agree, fixture_path, problem_of, slack, solver_param
 
-FRONT_ENDS = ("pulp-cbc", "pulp-highs", "cvxpy-highs", "ortools-scip", "ortools-cbc")
+FRONT_ENDS = ("pulp-cbc", "pulp-highs", "cvxpy-highs", "ortools-scip", "ortools-cbc", "scip")
+# the optional extra [commercial]: skipped, with the reason, where a package is missing
+EVERY_FRONT_END = [*FRONT_ENDS, *(solver_param(name) for name in ("gurobi", "xpress", "cplex"))]
 INSTANCES = ("generate:paper:6:1:0", "generate:wave:6:2:1", "generate:wave:5:1:2")
 OPTION_SETS = {
     "total_time-fixed-cap-disagg": SolveOptions(),
@@ -59,7 +62,7 @@ def _reference(source: str, options: SolveOptions) -> float:
     return result.objective
 
 
-@pytest.mark.parametrize("name", FRONT_ENDS)
+@pytest.mark.parametrize("name", EVERY_FRONT_END)
 def test_registered_with_install_hint_and_version(name: str) -> None:
     solver = get_solver(name)
     assert SOLVERS[name].startswith("aar_opt.solvers.")
@@ -73,7 +76,7 @@ def test_registered_with_install_hint_and_version(name: str) -> None:
 
 @pytest.mark.parametrize("options", OPTION_SETS.values(), ids=OPTION_SETS.keys())
 @pytest.mark.parametrize("source", INSTANCES)
-@pytest.mark.parametrize("name", FRONT_ENDS)
+@pytest.mark.parametrize("name", EVERY_FRONT_END)
 def test_same_optimum_as_highs(name: str, source: str, options: SolveOptions) -> None:
     checked = solve(problem_of(source), name, options)
     result = checked.result
@@ -92,7 +95,7 @@ def test_same_optimum_as_highs(name: str, source: str, options: SolveOptions) ->
     assert result.slot is not None and len(result.slot) == problem_of(source).n_receivers
 
 
-@pytest.mark.parametrize("name", FRONT_ENDS)
+@pytest.mark.parametrize("name", EVERY_FRONT_END)
 def test_infeasible_instance(name: str) -> None:
     result = solve(problem_of(str(fixture_path("infeasible"))), name, SolveOptions()).result
     assert result.status is Status.INFEASIBLE, result.message
@@ -100,6 +103,8 @@ def test_infeasible_instance(name: str) -> None:
     assert "R3" in result.message  # the foundation's diagnosis is attached
 
 
+# the commercial front ends would refuse this instance (over their licences' size limits);
+# their limits are tested in tests/test_callback_milp.py
 @pytest.mark.parametrize("name", FRONT_ENDS)
 def test_time_limit_gives_a_proper_status(name: str) -> None:
     options = SolveOptions(time_limit_s=LIMIT_S)

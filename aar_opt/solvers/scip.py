@@ -57,8 +57,8 @@ def _version() -> str:
     import pyscipopt
 
     scip = pyscipopt.Model()
-    return (f"pyscipopt {pyscipopt.__version__}, SCIP {scip.getMajorVersion()}."
-            f"{scip.getMinorVersion()}.{scip.getTechVersion()}")
+    return (f"scip {scip.getMajorVersion()}.{scip.getMinorVersion()}.{scip.getTechVersion()} "
+            f"(pyscipopt {pyscipopt.__version__})")
 
 
 def _bound_or_none(value: float) -> float | None:
@@ -100,7 +100,7 @@ class ScipSolver(CallbackMilp):
     module = "pyscipopt"
 
     def version(self) -> str:
-        """PySCIPOpt's version and that of the SCIP it carries."""
+        """The version of the SCIP that PySCIPOpt carries, and PySCIPOpt's."""
         return _version()
 
     def _load(self, model: MilpModel) -> tuple[Any, list[Any]]:

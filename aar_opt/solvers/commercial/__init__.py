@@ -24,9 +24,6 @@ from aar_opt.solvers.callback_milp import CallbackMilp
 
 logger = logging.getLogger(__name__)
 
-INSTALL_HINT = "pip install 'aar-opt[commercial]'"
-
-
 @dataclass(frozen=True, slots=True)
 class SizeLimit:
     """The model size a size-limited licence takes: columns, rows, or both together.
@@ -88,7 +85,6 @@ class CommercialMilp(CallbackMilp):
     """A commercial library: available when it imports and its licence solves a model; a
     model over a limited licence's size is refused."""
 
-    install_hint = INSTALL_HINT
     size_limit = SizeLimit("")
 
     def is_available(self) -> bool:

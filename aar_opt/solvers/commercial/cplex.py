@@ -104,6 +104,7 @@ class CplexSolver(CommercialMilp):
     """The canonical MILP through IBM CPLEX."""
 
     name = "cplex"
+    install_hint = "pip install -e '.[commercial]' (or: pip install cplex)"
     packages = ("cplex",)
     module = "cplex"
     size_limit = SizeLimit("CPLEX Community Edition", max_cols=1000, max_rows=1000)

@@ -90,6 +90,7 @@ class GurobiSolver(CommercialMilp):
     """The canonical MILP through Gurobi."""
 
     name = "gurobi"
+    install_hint = "pip install -e '.[commercial]' (or: pip install gurobipy)"
     packages = ("gurobipy",)
     module = "gurobipy"
     size_limit = SizeLimit("gurobipy's size-limited licence", max_cols=2000, max_rows=2000)

@@ -78,6 +78,7 @@ class XpressSolver(CommercialMilp):
     """The canonical MILP through FICO Xpress."""
 
     name = "xpress"
+    install_hint = "pip install -e '.[commercial]' (or: pip install xpress)"
     packages = ("xpress",)
     module = "xpress"
     size_limit = SizeLimit("the Xpress Community licence", max_rows_plus_cols=5000)
