@@ -221,3 +221,27 @@ def test_model_over_the_licence_is_refused(name: str) -> None:
     checked = solve(over, name, options)
     assert not checked.applies and checked.result.status is Status.ERROR
     assert limit.describe() in checked.result.message
+
+
+# what each library holds after the options are set: (time limit s, gap, seed, threads);
+# SCIP's branch and bound has no thread count to set (one thread)
+_SETTINGS = {
+    "scip": lambda h: (h[0].getParam("limits/time"), h[0].getParam("limits/gap"),
+                       h[0].getParam("randomization/randomseedshift"), 1),
+    "gurobi": lambda h: (h.model.Params.TimeLimit, h.model.Params.MIPGap, h.model.Params.Seed,
+                         h.model.Params.Threads),
+    "xpress": lambda h: (h.controls.timelimit, h.controls.miprelstop, h.controls.randomseed,
+                         h.controls.threads),
+    "cplex": lambda h: (h.parameters.timelimit.get(), h.parameters.mip.tolerances.mipgap.get(),
+                        h.parameters.randomseed.get(), h.parameters.threads.get()),
+}
+
+
+@pytest.mark.parametrize("name", TRACED_PARAMS)
+def test_options_reach_the_library(name: str) -> None:
+    solver = get_solver(name)
+    options = SolveOptions(time_limit_s=7.5, gap=0.02, seed=11,
+                           threads=1 if name == "scip" else 2)
+    handle = solver._load(build_model(problem_of(SMALL), options))  # type: ignore[attr-defined]
+    solver._configure(handle, options)  # type: ignore[attr-defined]
+    assert _SETTINGS[name](handle) == pytest.approx((7.5, 0.02, 11, options.threads))
