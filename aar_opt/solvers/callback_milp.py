@@ -15,15 +15,18 @@ import importlib.util
 import math
 import threading
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, TypeVar
 
 from aar_opt.model import MilpModel, build_model
 from aar_opt.options import SolveOptions
 from aar_opt.slots import Problem
 from aar_opt.solvers.base import MILP_FEATURES, SolveResult, Status
 from aar_opt.solvers.milp_result import milp_result, reported_bound
-from aar_opt.solvers.trace import F, TraceRecorder
+from aar_opt.solvers.trace import TraceRecorder
+
+F = TypeVar("F", bound=Callable[..., Any])
 
 NO_VALUE = 1e20
 """Magnitude from which a library's objective or bound means "none yet" (SCIP's infinity is
