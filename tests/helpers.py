@@ -4,6 +4,7 @@ instances as plain dicts, the tiny fixture instances and their cached brute-forc
 from __future__ import annotations
 
 import copy
+import importlib.metadata
 import math
 import os
 import re
@@ -176,9 +177,20 @@ def optional_solver_missing(name: str) -> str | None:
     extras = {_optional_extras().get(package.lower()) for package in solver.packages}
     if not solver.packages or None in extras or solver.is_available():
         return None
+    missing = [p for p in solver.packages if not _installed(p)]
+    why = (f"{', '.join(missing)} not installed" if missing
+           else "installed, but its licence does not work here")
     return (f"{name} needs {', '.join(solver.packages)} (optional extra "
-            f"[{', '.join(sorted(e for e in extras if e))}]: {solver.install_hint}), which "
-            "is not installed or has no working licence here")
+            f"[{', '.join(sorted(e for e in extras if e))}]: {solver.install_hint}): {why}")
+
+
+def _installed(distribution: str) -> bool:
+    """Whether the distribution ``distribution`` is installed (by its package metadata)."""
+    try:
+        importlib.metadata.version(distribution)
+    except importlib.metadata.PackageNotFoundError:
+        return False
+    return True
 
 
 def solver_param(name: str) -> Any:
