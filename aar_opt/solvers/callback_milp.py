@@ -137,7 +137,8 @@ class CallbackMilp:
         """Build the canonical model, load it, solve it with a trace, and read the result.
 
         ``build_s`` covers the model build and the load into the library; the trace starts
-        with the solve and ends with a record of the result's objective and bound.
+        with the solve (no callbacks when ``options.trace`` is off) and ends with a record of
+        the result's objective and bound.
         """
         version = self.version()
         started = time.perf_counter()
@@ -146,18 +147,15 @@ class CallbackMilp:
         build_s = time.perf_counter() - started
         extra = self._configure(handle, options)
         trace = CxTrace(model, options.objective.maximise)
-        self._attach(handle, trace)
+        if options.trace:
+            self._attach(handle, trace)
         started = time.perf_counter()
         self._optimize(handle)
         solve_s = time.perf_counter() - started
         outcome = self._outcome(handle, options)
-        recorder = trace.recorder
-        result = milp_result(
+        return milp_result(
             solver=self.name, version=version, problem=problem, model=model, options=options,
             status=outcome.status, x=outcome.x, bound_cx=outcome.bound_cx, build_s=build_s,
             solve_s=solve_s, nodes=outcome.nodes, message=outcome.message,
-            extra={**extra, **outcome.extra, "trace_callback_s": recorder.callback_s,
-                   "trace_callback_errors": recorder.callback_errors},
-        )
-        incumbent = result.objective if result.status.has_schedule else math.nan
-        return result.replace(trace=recorder.finish(incumbent, result.bound))
+            extra={**extra, **outcome.extra},
+        ).traced(trace.recorder)
