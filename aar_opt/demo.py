@@ -37,7 +37,7 @@ from aar_opt.report.analysis import AGREEMENT_RTOL, analyse
 from aar_opt.report.anytime import measure_all, problem_figure
 from aar_opt.report.document import number, table
 from aar_opt.report.plots import fuel_bars
-from aar_opt.solvers.base import Features
+from aar_opt.solvers.base import Features, Status
 from aar_opt.solvers.registry import get_solver, solver_names
 
 logger = logging.getLogger(__name__)
@@ -62,9 +62,11 @@ class DemoResult:
 
     @property
     def all_valid(self) -> bool:
-        """True when every applicable run returned a schedule the validator accepts."""
-        return all(r.status == NOT_APPLICABLE or (r.status in ("optimal", "feasible")
-                                                  and r.valid is True) for r in self.records)
+        """True when every applicable run returned a schedule the validator accepts, or, for
+        a relaxation, its bound."""
+        return all(r.status in (NOT_APPLICABLE, str(Status.BOUND))
+                   or (r.status in ("optimal", "feasible") and r.valid is True)
+                   for r in self.records)
 
 
 def _setting(features: Features, objective: Objective) -> tuple[Order, bool] | None:

@@ -60,6 +60,18 @@ def test_demo_writes_report_and_figure(tmp_path: Path, small_registry: dict[str,
     assert "where the trace comes from: bnb callbacks" in report
 
 
+def test_demo_exits_0_with_a_relaxation_bound(tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
+                                              capsys: pytest.CaptureFixture[str]) -> None:
+    """highs-lp answers with a bound and no schedule: that is its result, not a failure."""
+    monkeypatch.setattr(registry, "SOLVERS", {name: registry.SOLVERS[name]
+                                              for name in ("greedy", "highs-lp")})
+    assert main(["demo", "-o", str(tmp_path)]) == 0
+    rows = json.loads((tmp_path / "runs.json").read_text())
+    assert {(r["solver"], r["status"]) for r in rows} == {("greedy", "feasible"),
+                                                          ("highs-lp", "bound")}
+    capsys.readouterr()
+
+
 def test_demo_exits_1_when_a_run_is_invalid(tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
                                            capsys: pytest.CaptureFixture[str]) -> None:
     monkeypatch.setenv("PYTHONPATH", plugin_path())
