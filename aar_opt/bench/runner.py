@@ -40,7 +40,8 @@ logger = logging.getLogger(__name__)
 _running: set[int] = set()
 _running_lock = threading.Lock()
 
-PACKAGES = ("aar-opt", "numpy", "scipy", "highspy", "pulp", "cvxpy", "ortools")
+PACKAGES = ("aar-opt", "numpy", "scipy", "highspy", "pulp", "cvxpy", "ortools", "pyscipopt",
+            "gurobipy", "xpress", "cplex")
 
 
 @cache
