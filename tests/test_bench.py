@@ -29,6 +29,7 @@ from aar_opt.bench.sweep import (
 from aar_opt.cli import main
 from aar_opt.instance import instance_from_dict
 from aar_opt.options import CapacityForm, Objective, SolveOptions
+from aar_opt.solvers import registry
 from tests.helpers import (
     REPO,
     agree,
@@ -153,7 +154,7 @@ def test_killed_crashed_and_mismatched_runs_are_recorded_and_the_sweep_goes_on(
                  "--jobs", "2"]) == 0
     summary = json.loads(capsys.readouterr().out)
     assert summary == {"planned": 8, "done": 8, "skipped": 0, "failed": 6, "lost": 0,
-                       "inapplicable": 0}
+                       "inapplicable": 0, "not_installed": 0}
     by_solver: dict[str, list[dict[str, object]]] = {}
     for row in _rows(store).values():
         by_solver.setdefault(str(row["solver"]).removeprefix(PLUGIN), []).append(row)
@@ -167,6 +168,29 @@ def test_killed_crashed_and_mismatched_runs_are_recorded_and_the_sweep_goes_on(
     for row in by_solver["Miscounting"]:
         assert row["status"] == "error" and "differs from the validator" in str(row["message"])
     assert all(row["status"] == "feasible" for row in by_solver["Earliest"])
+
+
+def test_runs_of_a_solver_not_installed_are_left_out_not_stored(
+    tmp_path: Path, instances: Path, monkeypatch: pytest.MonkeyPatch,
+    capsys: pytest.CaptureFixture[str]
+) -> None:
+    """A registered solver whose package is missing is no failed run: its runs are left out
+    and named, and the same command runs them once the solver is there."""
+    greedy = registry.get_solver("greedy")
+    monkeypatch.setattr(type(greedy), "is_available", lambda self: False)
+    sweep = _sweep_file(tmp_path, instances, ["greedy", "random"])
+    store = tmp_path / "runs.sqlite"
+    assert main(["bench", str(sweep), "--store", str(store), "--quiet", "--json"]) == 0
+    captured = capsys.readouterr()
+    assert json.loads(captured.out) == {"planned": 2, "done": 2, "skipped": 0, "failed": 0,
+                                        "lost": 0, "inapplicable": 0, "not_installed": 2}
+    assert "2 runs left out, their solvers not installed here: greedy (" in captured.err
+    assert {row["solver"] for row in _rows(store).values()} == {"random"}
+    monkeypatch.undo()
+    assert main(["bench", str(sweep), "--store", str(store), "--quiet", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["done"] == 2
+    assert sorted(row["solver"] for row in _rows(store).values()) == ["greedy"] * 2 + [
+        "random"] * 2
 
 
 def test_resume_after_kill_keeps_every_finished_run_and_redoes_none(
@@ -195,7 +219,8 @@ def test_resume_after_kill_keeps_every_finished_run_and_redoes_none(
                             text=True, check=True, timeout=60)
     summary = json.loads(result.stdout)
     assert summary == {"planned": 8, "done": 8 - len(first), "skipped": len(first),
-                       "failed": 0, "lost": 0, "inapplicable": 0}
+                       "failed": 0, "lost": 0, "inapplicable": 0,
+        "not_installed": 0}
     final = _rows(store)
     assert len(final) == 8
     assert all(final[key] == row for key, row in first.items())  # not redone
@@ -365,7 +390,8 @@ def test_sweep_on_the_command_line_and_overrides(
                  "--seeds", "0,1", "--time-limit", "5", "--quiet", "--json"]) == 0
     # the file's two instances with the overriding solver and seeds: a.json's two are stored
     assert json.loads(capsys.readouterr().out) == {
-        "planned": 4, "done": 2, "skipped": 2, "failed": 0, "lost": 0, "inapplicable": 0}
+        "planned": 4, "done": 2, "skipped": 2, "failed": 0, "lost": 0, "inapplicable": 0,
+        "not_installed": 0}
     assert {r["solver"] for r in _rows(Path(store)).values()} == {f"{PLUGIN}Earliest"}
     assert main(["bench", "--store", store, "--solvers", "highs", "--quiet"]) == 2
     assert "give a sweep file" in capsys.readouterr().err

@@ -59,7 +59,7 @@ class Summary:
     ``time_limit``); ``lost`` runs that could not finish for a reason outside the solver
     (a lost worker, a cancelled task): not stored, done by the next invocation;
     ``inapplicable`` solver/option combinations left out because the solver's features
-    refuse them.
+    refuse them; ``not_installed`` runs left out because their solver is not installed.
     """
 
     planned: int
@@ -68,6 +68,7 @@ class Summary:
     failed: int
     lost: int
     inapplicable: int
+    not_installed: int = 0
 
     def to_dict(self) -> dict[str, int]:
         """JSON-ready dict."""
@@ -248,7 +249,7 @@ def run_sweep(
         return Summary(planned=len(plan.runs), done=counts["done"],
                        skipped=len(plan.runs) - len(pending) + counts["elsewhere"],
                        failed=counts["failed"], lost=counts["lost"],
-                       inapplicable=plan.inapplicable)
+                       inapplicable=plan.inapplicable, not_installed=plan.not_installed)
 
     data = {sha: item.data for sha, item in plan.instances.items()}
     try:

@@ -54,7 +54,7 @@ import logging
 import math
 import tomllib
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -329,18 +329,32 @@ def solver_features(solver: str) -> Features:
     return features
 
 
+def install_hint_if_missing(solver: str) -> str | None:
+    """Why a registered solver cannot run here (not installed: its install hint); None when
+    it can, and for a ``module:Class`` plug-in (checked where it runs)."""
+    if solver not in SOLVERS:
+        return None
+    plugin = get_solver(solver)
+    return None if plugin.is_available() else plugin.install_hint
+
+
 @dataclass(frozen=True, slots=True)
 class Plan:
-    """Every run of a sweep (unique by run id) and how many combinations a solver refuses."""
+    """Every run of a sweep (unique by run id), how many combinations a solver refuses, and
+    the runs left out because their solver is not installed here (``not_installed``: how
+    many; ``missing``: solver name to install hint)."""
 
     runs: tuple[RunSpec, ...]
     instances: dict[str, SweepInstance]
     inapplicable: int
+    not_installed: int = 0
+    missing: dict[str, str] = field(default_factory=dict)
 
 
 def plan_sweep(sweeps: Sweep | Sequence[Sweep]) -> Plan:
     """Expand sweeps (or one) into runs, unique by run id; combinations a solver's features
-    refuse are left out and counted."""
+    refuse are left out and counted, and so are the runs of a solver not installed here (not
+    stored: the same command runs them once it is installed)."""
     runs: dict[str, RunSpec] = {}
     instances: dict[str, SweepInstance] = {}
     inapplicable = 0
@@ -348,7 +362,11 @@ def plan_sweep(sweeps: Sweep | Sequence[Sweep]) -> Plan:
         found, refused = _plan_one(sweep, runs)
         instances.update((item.sha, item) for item in found)
         inapplicable += refused
-    return Plan(runs=tuple(runs.values()), instances=instances, inapplicable=inapplicable)
+    missing = {solver: hint for solver in sorted({spec.solver for spec in runs.values()})
+               if (hint := install_hint_if_missing(solver)) is not None}
+    kept = tuple(spec for spec in runs.values() if spec.solver not in missing)
+    return Plan(runs=kept, instances=instances, inapplicable=inapplicable,
+                not_installed=len(runs) - len(kept), missing=missing)
 
 
 def _plan_one(sweep: Sweep, runs: dict[str, RunSpec]) -> tuple[list[SweepInstance], int]:

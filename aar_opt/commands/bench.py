@@ -145,6 +145,10 @@ def run(args: argparse.Namespace) -> int:
               f"{summary.skipped} already stored or taken by another process, {summary.lost} "
               f"lost on the cluster, {summary.inapplicable} combinations refused by solver "
               "features")
+    if plan.missing:
+        print(f"{plan.not_installed} runs left out, their solvers not installed here: "
+              + "; ".join(f"{name} ({hint})" for name, hint in plan.missing.items()),
+              file=sys.stderr)
     if summary.lost:
         print(f"aar-opt: error: {summary.lost} runs lost on the cluster (not stored); run the "
               "same command again to do them", file=sys.stderr)
