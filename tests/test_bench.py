@@ -288,7 +288,7 @@ def test_dask_local_cluster_gives_the_same_rows(tmp_path: Path, instances: Path)
     with Store(tmp_path / "local.sqlite") as store:
         local = run_sweep(plan, store, jobs=2)
     with LocalCluster(n_workers=1, threads_per_worker=2, processes=True,
-                      dashboard_address=None) as cluster, Store(tmp_path / "dask.sqlite") as store:
+                      dashboard_address=":0") as cluster, Store(tmp_path / "dask.sqlite") as store:
         remote = run_sweep(plan, store, scheduler=cluster.scheduler_address)
     assert local == remote
     assert local.done == 8 and local.failed == 4
