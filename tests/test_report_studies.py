@@ -101,8 +101,10 @@ def test_family_speedup_is_the_ratio_of_shifted_geometric_means() -> None:
     assert family_ratio([c for c in found if c.run.record.family == "tight"], 0.0) == (None, "")
     text = "\n".join(speedup_section(runs, ReportSpec(("bnb",), ("highs", "cpsat"), 0.0)))
     # wave: 3 cases, bnb proved 2, a reference 2; build ratio on case a only: 1.0 / 0.5 = 2
-    assert "| bnb | wave | 3 | 2 | 2 | ~2.71x | 2 | 1 / 1 / 1 |" in text
-    assert "| bnb | tight | 1 | 0 | 0 | - | - | 0 / 0 / 0 |" in text
+    # least plain: case a's 2x, the only case both proved
+    assert "| bnb | on | wave | 3 | 2 | 2 | ~2.71x | 2 | 1 / 1 / 1 | 2x |" in text
+    assert "| bnb | on | tight | 1 | 0 | 0 | - | - | 0 / 0 / 0 | - |" in text
+    assert "| bnb | on | all | 4 |" in text and "| all | all |" not in text
     assert "| wave-b | total_time | fixed | on | 0 | 0.5 | highs | >20 | >40x |" in text
     assert "| wave-c | total_time | fixed | on | 0 | >20 | highs | 5 | <0.25x |" in text
     assert speedup_section(runs, ReportSpec(("greedy",), ("highs",))) == []

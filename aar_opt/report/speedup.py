@@ -11,9 +11,10 @@ The speed-up is the reference time over the method's counted time:
   longer than its limit;
 - ``-`` when neither did.
 
-Per family (and over all), the ratio of the shifted geometric means of the reference times and
-of the method's times (the shift named in the sweep's ``[report]`` table); it is a lower
-bound when some cases are ``>`` and none ``<``, an upper bound the other way round.
+Per capacity setting and family (and over all), the ratio of the shifted geometric means of the
+reference times and of the method's times (the shift named in the sweep's ``[report]``
+table); it is a lower bound when some cases are ``>`` and none ``<``, an upper bound the other
+way round. The least plain ratio of a group says whether the method was ever slower.
 """
 
 from __future__ import annotations
@@ -110,6 +111,24 @@ def _build_ratio(cases: Sequence[Speedup]) -> float | None:
     return float(np.exp(np.mean(np.log(ratios)))) if ratios else None
 
 
+def _groups(found: Sequence[Speedup]) -> list[tuple[str, str, list[Speedup]]]:
+    """The cases per capacity setting and family, each setting's "all", and over every
+    setting when there are several: (capacity "on" / "off" / "all", family, cases)."""
+    by_setting: dict[str, list[Speedup]] = defaultdict(list)
+    for case in found:
+        by_setting["on" if case.run.record.capacity else "off"].append(case)
+    groups: list[tuple[str, str, list[Speedup]]] = []
+    for capacity, cases in sorted(by_setting.items(), reverse=True):  # "on" first
+        by_family: dict[str, list[Speedup]] = defaultdict(list)
+        for case in cases:
+            by_family[case.run.record.family].append(case)
+        groups += [(capacity, family, group) for family, group in sorted(by_family.items())]
+        groups.append((capacity, "all", cases))
+    if len(by_setting) > 1:
+        groups.append(("all", "all", list(found)))
+    return groups
+
+
 def _shown(run: AnalysedRun) -> str:
     return number(run.counted_s, 3) if run.solved else f">{number(run.counted_s, 3)}"
 
@@ -128,28 +147,31 @@ def speedup_section(runs: Sequence[AnalysedRun], spec: ReportSpec) -> list[str]:
         "seconds, `>` a time that did not prove the case (counted as the limit). `>` before a "
         "speed-up: only the method proved the case (a lower bound); `<`: the method did not "
         "prove it and a reference method did (an upper bound); `-`: neither proved it. Per "
-        f"family: shifted geometric mean (shift {spec.shift_s:g} s) of the reference times "
+        "capacity setting and family: shifted geometric mean "
+        f"(shift {spec.shift_s:g} s) of the reference times "
         "over that of the method's times on the cases with a ratio, a bound when its cases "
         "are (`~`: some cases of each kind, neither); `build speed-up`: geometric mean of the "
-        "reference's build time over the method's, on the cases both proved.", "",
+        "reference's build time over the method's, on the cases both proved; `least plain`: "
+        "the smallest speed-up among the cases both proved (below 1x: the method was slower).",
+        "",
     ]
     summary = []
     for method, found in cases.items():
-        by_family: dict[str, list[Speedup]] = defaultdict(list)
-        for case in found:
-            by_family[case.run.record.family].append(case)
-        for family, group in [*sorted(by_family.items()), ("all", found)]:
+        for capacity, family, group in _groups(found):
             ratio, kind = family_ratio(group, spec.shift_s)
+            plain = [c.ratio for c in group if c.kind == EXACT and c.ratio is not None]
             summary.append([
-                method, family, len(group), sum(c.run.solved for c in group),
+                method, capacity, family, len(group), sum(c.run.solved for c in group),
                 sum(c.reference.solved for c in group),
                 "-" if ratio is None else f"{kind}{number(ratio, 3)}x",
                 number(_build_ratio(group), 3),
                 " / ".join(str(sum(c.kind == k and c.ratio is not None for c in group))
                            for k in (EXACT, LOWER, UPPER)),
+                f"{number(min(plain), 3)}x" if plain else "-",
             ])
-    lines += [table(["method", "family", "cases", "method proved", "reference proved",
-                     "speed-up", "build speed-up", "plain / > / <"], summary, left=2), ""]
+    lines += [table(["method", "capacity", "family", "cases", "method proved",
+                     "reference proved", "speed-up", "build speed-up", "plain / > / <",
+                     "least plain"], summary, left=3), ""]
     for method, found in cases.items():
         if not found:
             continue

@@ -82,7 +82,7 @@ RULES: tuple[Rule, ...] = (
           f"method for the other objectives in this setting ({BNB_FIXED})"),
     _rule({CLASSES, FREE}, True, MEASURED, "bnb", BNB_ORDERS,
           "proved 77 of the 78 paper and medium cases in 20 s (HiGHS or CP-SAT 73); 2.7x "
-          "(tight) to 18.5x (wave) faster than the best of HiGHS and CP-SAT (shifted "
+          "(tight) to >17x (wave) faster than the best of HiGHS and CP-SAT (shifted "
           "geometric mean per family), and never slower on a case"),
     _rule({CLASSES, FREE}, True, UNMEASURED, "bnb", None,
           "not measured for this objective; bnb is exact for it, as for the measured "
