@@ -16,6 +16,7 @@ from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.slots import Problem, build_problem
 from aar_opt.solvers.base import Status
 from aar_opt.solvers.bnb.prices import ThresholdLP, capacity_threshold
+from aar_opt.solvers.bnb.search import Search
 from aar_opt.solvers.run import solve
 from tests.helpers import agree, slack
 
@@ -231,3 +232,17 @@ def test_free_order_assignment_is_proven_at_the_root(capacity: bool,
     assert ours.status is Status.OPTIMAL and reference.status is Status.OPTIMAL, ours.message
     assert agree(ours.objective, reference.objective)
     assert ours.nodes == 1
+
+
+def test_the_class_chain_schedule_is_repaired_where_capacity_breaks_it() -> None:
+    """wave-n200-k4-s0, classes, mean_fuel: the chain's optimum without capacity (1193.853 kg)
+    overfills a queue; kept where it fits and repaired elsewhere it is a schedule within 5e-5
+    of the optimum with capacity (1193.850 kg, proved by bnb in a longer run), at the root."""
+    problem = build_problem(load_instance(INSTANCES / "wave" / "medium" / "wave-n200-k4-s0.json"))
+    options = SolveOptions(objective=Objective.MEAN_FUEL, order=Order.CLASSES)
+    search = Search(problem, options)
+    search.open_root.without_capacity(search.open, math.inf)
+    assert search.open.floor == pytest.approx(-1193.8531758, rel=1e-9)
+    assert search.best.pairs is not None
+    fuel = -search.best.value
+    assert 1193.80 <= fuel <= 1193.8500608146605 + slack(1193.85)

@@ -162,10 +162,19 @@ class OpenRoot:
 
     def _follow(self, chain: ClassSetChain) -> tuple[float, list[int] | None]:
         """Offer the chain's least-cost schedule (it meets the classes order; optimal if it
-        meets capacity too); the chain's root bound and that schedule."""
+        meets capacity too), and where it does not meet capacity, its repair: each receiver
+        keeps its pair if it fits, else takes its cheapest fitting one. The chain's root bound
+        and its schedule."""
         pairs = chain.schedule()
         if pairs is not None:
             offer(self.tables, self.state, self.best, pairs)
+            if self.options.capacity:
+                preferred = [0] * self.problem.n_receivers
+                for e, i in zip(pairs, self.problem.pairs.receiver[pairs].tolist(),
+                                strict=True):
+                    preferred[i] = e
+                take_guided(self.tables, self.state, self.layout, self.best, preferred,
+                            self.tables.cost)
         return chain.lower_bound(0, self.tables.empty, [], INF), pairs
 
     def _ascend(self, prices: CapacityPrices, deadline: float
