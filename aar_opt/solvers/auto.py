@@ -81,15 +81,15 @@ RULES: tuple[Rule, ...] = (
           "not measured for this objective; bnb is exact for it and the fastest measured "
           f"method for the other objectives in this setting ({BNB_FIXED})"),
     _rule({CLASSES, FREE}, True, MEASURED, "bnb", BNB_ORDERS,
-          "proved 77 of the 78 paper and medium cases in 20 s (HiGHS or CP-SAT 73); 2.7x "
-          "(tight) to >17x (wave) faster than the best of HiGHS and CP-SAT (shifted "
-          "geometric mean per family), and never slower on a case"),
+          "proved 77 of the 78 paper and medium cases in 20 s (HiGHS or CP-SAT 73); 3.2x "
+          "(tight) to >14x (wave) faster than the best of HiGHS and CP-SAT (shifted "
+          "geometric mean per family), and never slower where they need 0.1 s or more"),
     _rule({CLASSES, FREE}, True, UNMEASURED, "bnb", None,
           "not measured for this objective; bnb is exact for it, as for the measured "
           f"objectives in this setting ({BNB_ORDERS})"),
     _rule({CLASSES}, False, MEASURED, "bnb", BNB_ORDERS,
-          "its exact class chain proved all 39 cases, 12x-22x faster than HiGHS (shifted "
-          "geometric mean per objective), which proved 29"),
+          "its exact class chain proved all 39 cases, 7.3x-9.8x faster than HiGHS (shifted "
+          "geometric mean per objective), which proved 33"),
     _rule({CLASSES}, False, UNMEASURED, "bnb", None,
           "not measured for this objective; bnb is exact for it and the fastest measured "
           f"method for the other objectives in this setting ({BNB_ORDERS})"),
