@@ -26,8 +26,9 @@ import time
 from datetime import datetime
 from pathlib import Path
 
+from aar_opt.bench.plan import plan_sweep
 from aar_opt.bench.store import Store
-from aar_opt.bench.sweep import load_sweep, plan_sweep
+from aar_opt.bench.sweep import load_sweep
 from aar_opt.report.document import number, table
 
 REPO = Path(__file__).resolve().parent.parent

@@ -18,8 +18,9 @@ from pathlib import Path
 import pytest
 
 from aar_opt.bench.harness import run_sweep
+from aar_opt.bench.plan import plan_sweep
 from aar_opt.bench.store import Store
-from aar_opt.bench.sweep import plan_sweep, sweep_from_dict
+from aar_opt.bench.sweep import sweep_from_dict
 from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.report.build import write_report
 from aar_opt.report.integrals import primal_dual_integral, primal_integral

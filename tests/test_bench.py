@@ -17,15 +17,10 @@ from pathlib import Path
 import pytest
 
 from aar_opt.bench.harness import run_sweep
+from aar_opt.bench.plan import plan_sweep
 from aar_opt.bench.record import instance_hash, run_id
 from aar_opt.bench.store import Store
-from aar_opt.bench.sweep import (
-    load_sweep,
-    plan_sweep,
-    sweep_from_dict,
-    sweep_text,
-    sweeps_from_dict,
-)
+from aar_opt.bench.sweep import load_sweep, sweep_from_dict, sweep_text, sweeps_from_dict
 from aar_opt.cli import main
 from aar_opt.instance import instance_from_dict
 from aar_opt.options import CapacityForm, Objective, SolveOptions

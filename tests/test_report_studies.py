@@ -10,9 +10,10 @@ from pathlib import Path
 import pytest
 
 from aar_opt.bench.harness import run_sweep
+from aar_opt.bench.plan import plan_sweep
 from aar_opt.bench.record import RunRecord, RunSpec, make_record, run_id
 from aar_opt.bench.store import Store
-from aar_opt.bench.sweep import load_sweep, plan_sweep, sweep_text, sweeps_from_dict
+from aar_opt.bench.sweep import load_sweep, sweep_text, sweeps_from_dict
 from aar_opt.options import Objective, Order, Sequencing, SolveOptions
 from aar_opt.report.analysis import analyse
 from aar_opt.report.build import write_report

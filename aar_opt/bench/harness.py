@@ -33,10 +33,10 @@ from datetime import UTC, datetime
 from typing import Any, Protocol
 
 from aar_opt.bench.launcher import run_forked, start_launcher
+from aar_opt.bench.plan import Plan
 from aar_opt.bench.record import RunRecord, RunSpec
 from aar_opt.bench.runner import kill_running, machine_info, package_versions, run_isolated
 from aar_opt.bench.store import HEARTBEAT_S, Store
-from aar_opt.bench.sweep import Plan
 
 logger = logging.getLogger(__name__)
 

@@ -18,9 +18,10 @@ from pathlib import Path
 from typing import Any
 
 from aar_opt.bench.harness import SchedulerLost, run_sweep
+from aar_opt.bench.plan import plan_sweep
 from aar_opt.bench.record import RunRecord
 from aar_opt.bench.store import Store
-from aar_opt.bench.sweep import load_sweep, plan_sweep, sweep_text, sweeps_from_dict
+from aar_opt.bench.sweep import load_sweep, sweep_text, sweeps_from_dict
 
 
 def register(subparsers: Any) -> None:
