@@ -12,6 +12,7 @@ import functools
 import math
 import os
 import sys
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -43,27 +44,39 @@ def unproven_message(backend: str, limit: float) -> str:
             "as a proof")
 
 
-_HIGHS_LIMITS = frozenset({
-    "kTimeLimit", "kIterationLimit", "kSolutionLimit", "kInterrupt", "kObjectiveBound",
-    "kObjectiveTarget", "kMemoryLimit",
-})
+@dataclass(frozen=True, slots=True)
+class StatusNames:
+    """A MILP library's end-status names by what they mean: ``optimal`` (or stopped at the
+    requested gap), ``infeasible`` (infeasible-or-unbounded and unbounded included: the
+    canonical objective is bounded on its bounded columns), ``limits`` (stopped early),
+    among them ``time_limit``."""
+
+    optimal: frozenset[str]
+    infeasible: frozenset[str]
+    limits: frozenset[str]
+    time_limit: str
+
+    def status(self, name: str, has_solution: bool) -> Status:
+        """Our status from the library's status ``name`` and whether it holds a solution."""
+        if name in self.optimal:
+            return Status.OPTIMAL if has_solution else Status.ERROR
+        if name in self.infeasible:
+            return Status.INFEASIBLE
+        if name in self.limits:
+            if has_solution:
+                return Status.FEASIBLE
+            return Status.TIME_LIMIT_NO_SOLUTION if name == self.time_limit else Status.ERROR
+        return Status.ERROR
 
 
-def highs_status(model_status: str, has_solution: bool) -> Status:
-    """Our status from a HiGHS model status name and whether HiGHS holds a primal solution.
-
-    ``kUnboundedOrInfeasible`` reads as infeasible: the canonical model's objective is bounded
-    on its bounded binaries.
-    """
-    if model_status == "kOptimal":
-        return Status.OPTIMAL if has_solution else Status.ERROR
-    if model_status in ("kInfeasible", "kUnboundedOrInfeasible"):
-        return Status.INFEASIBLE
-    if model_status in _HIGHS_LIMITS:
-        if has_solution:
-            return Status.FEASIBLE
-        return Status.TIME_LIMIT_NO_SOLUTION if model_status == "kTimeLimit" else Status.ERROR
-    return Status.ERROR
+HIGHS_STATUS = StatusNames(
+    optimal=frozenset({"kOptimal"}),
+    infeasible=frozenset({"kInfeasible", "kUnboundedOrInfeasible"}),
+    limits=frozenset({"kTimeLimit", "kIterationLimit", "kSolutionLimit", "kInterrupt",
+                      "kObjectiveBound", "kObjectiveTarget", "kMemoryLimit"}),
+    time_limit="kTimeLimit")
+highs_status = HIGHS_STATUS.status
+"""Our status from a HiGHS model status name and whether HiGHS holds a primal solution."""
 
 
 def reported_bound(model: MilpModel, bound_cx: float) -> float:

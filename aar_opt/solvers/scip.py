@@ -25,31 +25,19 @@ from aar_opt.model import MilpModel
 from aar_opt.options import SolveOptions
 from aar_opt.solvers.base import Status
 from aar_opt.solvers.callback_milp import CallbackMilp, CxTrace, Outcome, finite_or_nan
+from aar_opt.solvers.milp_result import StatusNames
 
 SEED_LIMIT = 2**31 - 1  # randomization/randomseedshift is a C int
 
-_LIMITS = frozenset({
-    "timelimit", "nodelimit", "totalnodelimit", "stallnodelimit", "memlimit", "sollimit",
-    "bestsollimit", "restartlimit", "userinterrupt", "primallimit", "duallimit",
-})
-
-
-def scip_status(status: str, has_solution: bool) -> Status:
-    """Our status from SCIP's status name and whether SCIP holds a feasible solution.
-
-    ``gaplimit`` is SCIP stopping at the requested relative gap: optimal in the sense of
-    SPEC §6. ``unbounded`` and ``inforunbd`` read as infeasible: the canonical objective is
-    bounded on its bounded columns.
-    """
-    if status in ("optimal", "gaplimit"):
-        return Status.OPTIMAL if has_solution else Status.ERROR
-    if status in ("infeasible", "inforunbd", "unbounded"):
-        return Status.INFEASIBLE
-    if status in _LIMITS:
-        if has_solution:
-            return Status.FEASIBLE
-        return Status.TIME_LIMIT_NO_SOLUTION if status == "timelimit" else Status.ERROR
-    return Status.ERROR
+SCIP_STATUS = StatusNames(
+    optimal=frozenset({"optimal", "gaplimit"}),  # gaplimit: stopped at the requested gap
+    infeasible=frozenset({"infeasible", "inforunbd", "unbounded"}),
+    limits=frozenset({"timelimit", "nodelimit", "totalnodelimit", "stallnodelimit",
+                      "memlimit", "sollimit", "bestsollimit", "restartlimit",
+                      "userinterrupt", "primallimit", "duallimit"}),
+    time_limit="timelimit")
+scip_status = SCIP_STATUS.status
+"""Our status from SCIP's status name and whether SCIP holds a feasible solution."""
 
 
 @functools.cache

@@ -22,6 +22,7 @@ from aar_opt.options import SolveOptions
 from aar_opt.solvers.base import Status
 from aar_opt.solvers.callback_milp import CxTrace, Outcome, finite_or_nan
 from aar_opt.solvers.commercial import CommercialMilp, SizeLimit
+from aar_opt.solvers.milp_result import StatusNames
 
 SIZE_ERROR = 10010  # "Model too large for size-limited license"
 SEED_LIMIT = 2_000_000_000  # the Seed parameter's largest value
@@ -59,24 +60,14 @@ def one_sided_rows(model: MilpModel) -> tuple[Any, Any, Any]:
     return model.A.tocsr()[rows], senses, rhs
 
 
-_LIMITS = frozenset({"TIME_LIMIT", "NODE_LIMIT", "ITERATION_LIMIT", "SOLUTION_LIMIT",
-                     "INTERRUPTED", "WORK_LIMIT", "MEM_LIMIT", "USER_OBJ_LIMIT"})
-
-
-def gurobi_status(status: str, has_solution: bool) -> Status:
-    """Our status from Gurobi's status name (``GRB.Status``) and whether it holds a solution.
-
-    ``INF_OR_UNBD`` and ``UNBOUNDED`` read as infeasible (the canonical objective is bounded).
-    """
-    if status == "OPTIMAL":
-        return Status.OPTIMAL if has_solution else Status.ERROR
-    if status in ("INFEASIBLE", "INF_OR_UNBD", "UNBOUNDED"):
-        return Status.INFEASIBLE
-    if status in _LIMITS:
-        if has_solution:
-            return Status.FEASIBLE
-        return Status.TIME_LIMIT_NO_SOLUTION if status == "TIME_LIMIT" else Status.ERROR
-    return Status.ERROR
+GUROBI_STATUS = StatusNames(
+    optimal=frozenset({"OPTIMAL"}),
+    infeasible=frozenset({"INFEASIBLE", "INF_OR_UNBD", "UNBOUNDED"}),
+    limits=frozenset({"TIME_LIMIT", "NODE_LIMIT", "ITERATION_LIMIT", "SOLUTION_LIMIT",
+                      "INTERRUPTED", "WORK_LIMIT", "MEM_LIMIT", "USER_OBJ_LIMIT"}),
+    time_limit="TIME_LIMIT")
+gurobi_status = GUROBI_STATUS.status
+"""Our status from Gurobi's status name (``GRB.Status``) and whether it holds a solution."""
 
 
 @functools.cache
