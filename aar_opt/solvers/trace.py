@@ -111,9 +111,7 @@ class TraceRecorder:
         as the result reports them, NaN or infinite when none) at ``t_s`` (now by default).
 
         A record later than a given ``t_s`` (a log's rounded seconds) is moved to it."""
-        end = TracePoint(self.elapsed() if t_s is None else t_s,
-                         incumbent if math.isfinite(incumbent) else math.nan,
-                         bound if math.isfinite(bound) else math.nan)
+        end = _end_point(self.elapsed() if t_s is None else t_s, incumbent, bound)
         points = self._points
         if t_s is not None:
             points = [p if p.t_s <= t_s else TracePoint(t_s, p.incumbent, p.bound)
@@ -147,5 +145,11 @@ class TraceRecorder:
 
 def end_trace(solve_s: float, incumbent: float, bound: float) -> tuple[TracePoint, ...]:
     """The one-record trace of a method without intermediate results: its end state."""
-    return (TracePoint(solve_s, incumbent if math.isfinite(incumbent) else math.nan,
-                       bound if math.isfinite(bound) else math.nan),)
+    return (_end_point(solve_s, incumbent, bound),)
+
+
+def _end_point(t_s: float, incumbent: float, bound: float) -> TracePoint:
+    """The record of a solver's end state at ``t_s``: a value that is not finite (a result's
+    worst objective, its NaN bound) is NaN, none."""
+    return TracePoint(t_s, incumbent if math.isfinite(incumbent) else math.nan,
+                      bound if math.isfinite(bound) else math.nan)
