@@ -95,3 +95,12 @@ def min_cost_full_matching(
     matched = np.empty(rows, dtype=np.int64)
     matched[r] = c
     return matched
+
+
+def matched_edges(row: IntArray, col: IntArray, matched: IntArray, cols: int) -> IntArray:
+    """Index into the edge lists ``row``, ``col`` (no duplicates) of each row's matched edge,
+    ``matched`` giving each row's column (as :func:`min_cost_full_matching` returns it) and
+    ``cols`` the number of columns."""
+    key = row * cols + col
+    order = np.argsort(key)
+    return order[np.searchsorted(key[order], np.arange(len(matched)) * cols + matched)]

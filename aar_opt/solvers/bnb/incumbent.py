@@ -24,7 +24,7 @@ from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout
 from aar_opt.solvers.bnb.tables import FloatArray, Tables
 from aar_opt.solvers.bnb.tree import Incumbent
-from aar_opt.solvers.matching import min_cost_full_matching
+from aar_opt.solvers.matching import matched_edges, min_cost_full_matching
 
 WARM_START_SHARE = 0.25  # of the time left, for the fixed-order search of a warm start
 WARM_START_S = 10.0  # most seconds of a warm start: past it the own search pays more
@@ -86,11 +86,7 @@ def offer_assignment(problem: Problem, tables: Tables, state: Occupancy, best: I
                                      (problem.n_receivers, len(slots)))
     if matched is None:
         return
-    key = receiver * len(slots) + column
-    order = np.argsort(key)
-    chosen = alive[order[np.searchsorted(key[order],
-                                         np.arange(problem.n_receivers) * len(slots)
-                                         + matched)]]
+    chosen = alive[matched_edges(receiver, column, matched, len(slots))]
     offer(tables, state, best, chosen.tolist())
 
 

@@ -15,7 +15,12 @@ from aar_opt.slots import Problem
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout
 from aar_opt.solvers.bnb.tables import INF, Tables
-from aar_opt.solvers.matching import covering_matching, least_passing, min_cost_full_matching
+from aar_opt.solvers.matching import (
+    covering_matching,
+    least_passing,
+    matched_edges,
+    min_cost_full_matching,
+)
 
 IntArray = NDArray[np.int64]
 FloatArray = NDArray[np.float64]
@@ -92,10 +97,7 @@ class RemainingMatching:
         matched = min_cost_full_matching(row, col, cost, (rows, cols))
         if matched is None:
             return INF
-        key = row * cols + col
-        order = np.argsort(key)
-        chosen = order[np.searchsorted(key[order], np.arange(rows) * cols + matched)]
-        return float(cost[chosen].sum())
+        return float(cost[matched_edges(row, col, matched, cols)].sum())
 
 
 def _bottleneck(rows: int, row: IntArray, col: IntArray, cols: int, cost: FloatArray,
