@@ -144,7 +144,7 @@ def test_a_run_is_stored_with_its_whole_trace_once(tmp_path: Path) -> None:
         assert store.insert(first) is False  # stored: its trace is not written again
         store.insert(_record("paper-b", status="time_limit"))  # died: no trace
         (stored, killed) = store.records()
-        assert store.traces(["paper-b-highs"]) == {}
+        assert "paper-b-highs" not in store.traces()
     assert [p.t_s for p in stored.trace] == [0.1, 0.2, 0.25]
     assert [p.incumbent for p in stored.trace] == [4000.0, 3600.5, 3600.5]
     assert math.isnan(stored.trace[0].bound) and stored.trace[2].bound == 3600.5

@@ -31,7 +31,7 @@ import sqlite3
 import time
 import uuid
 from collections import defaultdict
-from collections.abc import Iterable, Iterator
+from collections.abc import Iterator
 from pathlib import Path
 from types import TracebackType
 from typing import Any
@@ -207,15 +207,13 @@ class Store:
             "SELECT * FROM runs ORDER BY instance_name, solver, started_at, run_id")
         return [RunRecord.from_row(dict(row), traces.get(row["run_id"], ())) for row in rows]
 
-    def traces(self, run_ids: Iterable[str] | None = None) -> dict[str, tuple[TracePoint, ...]]:
-        """The stored trace of each run (of ``run_ids``, or of every run), records in the
-        order written (of time); ``NULL`` read as NaN."""
+    def traces(self) -> dict[str, tuple[TracePoint, ...]]:
+        """The stored trace of each run, records in the order written (of time); ``NULL``
+        read as NaN."""
         found: dict[str, list[TracePoint]] = defaultdict(list)
-        wanted = None if run_ids is None else set(run_ids)
         for run, t_s, incumbent, bound in self._db.execute(
                 "SELECT run_id, t_s, incumbent, bound FROM traces ORDER BY run_id, rowid"):
-            if wanted is None or run in wanted:
-                found[run].append(TracePoint(t_s, _nan(incumbent), _nan(bound)))
+            found[run].append(TracePoint(t_s, _nan(incumbent), _nan(bound)))
         return {run: tuple(points) for run, points in found.items()}
 
     def begin_sweep(self, started_at: str, command: str, sweep: str, machine: str) -> int:
