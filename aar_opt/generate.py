@@ -65,8 +65,11 @@ from aar_opt.slots import (
     arrival_windows,
     build_problem,
     derived_horizon,
+    flyable,
     fuel_at_refuel_kg,
+    hold_s,
 )
+from aar_opt.travel import route_lengths_m
 from aar_opt.validate import validate
 
 log = logging.getLogger(__name__)
@@ -276,23 +279,33 @@ def _draft_stream(rng: np.random.Generator, n: int, k: int) -> _Draft:
     bearing = rng.uniform(0.0, 2 * np.pi, n)
     position = np.round(
         point + distance[:, None] * np.stack([np.cos(bearing), np.sin(bearing)], axis=1))
-    distance = np.hypot(*(position - point).T)
+    receivers = dataclasses.replace(
+        receivers, position_m=position,
+        heading_rad=np.round(np.arctan2(*(point - position).T[::-1]), 4))
+    index = np.arange(n)
+    tracks = racetracks(_instance("stream", tankers, receivers, m))  # this fleet's loiter radius
+    route = route_lengths_m(_instance("stream", tankers, receivers, m), tracks)
+    distance = route[index, 2 * tanker + side]
     hold = np.where(rng.random(n) < 0.5, rng.uniform(0.0, max_hold, n), 0.0)
     speed = rng.uniform(receivers.speed_min_m_s, receivers.speed_max_m_s)
     release = np.floor((tau - hold - distance / speed) * 10.0) / 10.0  # down: keeps e <= tau
+    # a hold whole circles cannot fly (too short, or too long for N circles and too short
+    # for N + 1 at top speed) is dropped: the receiver flies in at a speed within its bounds
+    probe = _instance("stream", tankers, dataclasses.replace(receivers, release_s=release), m)
+    latest = release + distance / receivers.speed_min_m_s
+    flown = hold_s(probe, tracks, index, latest, tau)[0]
+    stuck = ~flyable(release + distance / receivers.speed_max_m_s, tau, flown)
+    release = np.where(stuck, np.floor((tau - distance / speed) * 10.0) / 10.0, release)
+    release = np.where(stuck & (tau - release > distance / receivers.speed_min_m_s),
+                       tau - distance / receivers.speed_min_m_s, release)
 
     # sequence = plan order: classes of 4k consecutive slots, fuel at A ascending inside
     classes = (np.arange(n) // (4 * k)).astype(np.float64)
     target = _sorted_within(classes, rng.uniform(700.0, 1100.0, n))
-    to_a = np.hypot(*(position[:, None, :] - tracks.rendezvous_m[None, :, 0, :]).transpose(
-        2, 0, 1)).min(axis=1)
-    fuel = target + to_a / receivers.range_m_per_kg
+    fuel = target + route[:, 0::2].min(axis=1) / receivers.range_m_per_kg
     cap = receivers.loiter_burn_kg_s * rng.uniform(1.0, 3.0, n) * period
-    receivers = dataclasses.replace(
-        receivers, position_m=position, release_s=release, fuel_kg=fuel,
-        heading_rad=np.round(np.arctan2(*(point - position).T[::-1]), 4),
-        priority_class=classes,
-    )
+    receivers = dataclasses.replace(receivers, release_s=release, fuel_kg=fuel,
+                                    priority_class=classes)
     instance = _instance("stream", tankers, receivers, m)
     return _Draft(instance, cap, (tanker.astype(np.int64), side.astype(np.int64),
                                   passes.astype(np.int64)))
@@ -407,7 +420,8 @@ def _finish(
     distance, _, latest = arrival_windows(instance, tracks)
     index, point = np.arange(instance.n_receivers), 2 * tanker + side
     tau = tracks.pass_time_s(tanker, side, passes)
-    fuel = fuel_at_refuel_kg(instance, index, distance[index, point], latest[index, point], tau)
+    fuel = fuel_at_refuel_kg(instance, tracks, index, distance[index, point],
+                             latest[index, point], tau)[0]
     r = instance.receivers
     top = fuel - RESERVE_MARGIN_KG
     slack = np.clip(np.minimum(top - r.reserve_kg, draft.slack_cap_kg), 0.0, None)

@@ -8,6 +8,17 @@ arc D→A, passing A at ``phase_s + p*T`` and B at ``phase_s + T/2 + p*T``.
 Queue points Xj (j = 1..m) of rendezvous point X lie on a line outboard of the racetrack,
 perpendicular to the leg, spaced ``l = 2*r + l_offset`` with X1 at distance l from X, where r
 is the largest receiver turn radius.
+
+**Approach procedure** (the route every receiver flies into X, and the one the model prices).
+With ``u`` the unit vector outboard along the queue line and ``w = -rot90(u)`` the unit
+vector on the side from which the tanker comes into X: the *entry line* runs inbound
+(heading ``-u``) at ``r`` beside the queue centres, from the *gate* ``G = X + (m+1)*l*u + r*w``
+to ``X + r*u + r*w``; there a clockwise quarter circle of radius r around ``X + r*u`` ends at
+X on the tanker's heading ``-w`` (its circle touches the tanker's own turn at X from outside,
+and keeps ``l_offset`` from the circle of X1). The entry line is tangent to every loiter
+circle at ``Xj + r*w``, where the heading is ``-u``: a receiver holds by flying whole clockwise
+circles there and goes on along the same line, so holding and moving up add no distance.
+The procedure from the gate is ``(m+1)*l - r + pi*r/2`` long (:attr:`Racetracks.procedure_m`).
 """
 
 from __future__ import annotations
@@ -31,6 +42,10 @@ class Racetracks:
 
     ``points_m`` has shape (K, 4, 2): world-frame A, B, C, D of each tanker.
     ``queue_points_m`` has shape (K, 2, m, 2): queue point j of side A (0) or B (1).
+    ``outboard`` (K, 2, 2) is the unit vector u of each queue (outboard along its line),
+    ``gate_m`` (K, 2, 2) and ``gate_heading_rad`` (K, 2): the gate of each queue and the
+    inbound heading there; ``procedure_m`` the length (m) of the procedure from a gate to its
+    rendezvous point (module docstring).
     """
 
     leg_time_s: FloatArray
@@ -45,6 +60,10 @@ class Racetracks:
     queue_spacing_m: float
     loiter_radius_m: float
     queue_points_m: FloatArray
+    outboard: FloatArray
+    gate_m: FloatArray
+    gate_heading_rad: FloatArray
+    procedure_m: float
 
     @property
     def rendezvous_m(self) -> FloatArray:
@@ -91,13 +110,21 @@ def racetracks(instance: Instance) -> Racetracks:
     queue_local[:, 1, :, 0] = half[:, None]
     queue_local[:, 1, :, 1] = radius[:, None] + steps  # outboard of B: +y
     queue = _rotate(queue_local, t.heading_rad[:, None, None]) + t.center_m[:, None, None, :]
-    for array in (leg_time, leg_length, radius, arc_time, period, points, queue):
+    out = np.stack([np.zeros((k, 2)), np.stack([-np.ones(k), np.ones(k)], axis=1)], axis=-1)
+    out = _rotate(out, t.heading_rad[:, None])  # u of each queue, (K, 2, 2)
+    beside = np.stack([out[..., 1], -out[..., 0]], axis=-1)  # w = -rot90(u)
+    gate = points[:, :2, :] + (m + 1) * spacing * out + loiter_radius * beside
+    gate_heading = np.arctan2(-out[..., 1], -out[..., 0])
+    procedure = (m + 1) * spacing - loiter_radius + np.pi * loiter_radius / 2
+    for array in (leg_time, leg_length, radius, arc_time, period, points, queue, out, gate,
+                  gate_heading):
         array.flags.writeable = False
     return Racetracks(
         leg_time_s=leg_time, leg_length_m=leg_length, turn_radius_m=radius, arc_time_s=arc_time,
         period_s=period, phase_s=t.phase_s, center_m=t.center_m, heading_rad=t.heading_rad,
         points_m=points, queue_spacing_m=spacing, loiter_radius_m=loiter_radius,
-        queue_points_m=queue,
+        queue_points_m=queue, outboard=out, gate_m=gate, gate_heading_rad=gate_heading,
+        procedure_m=float(procedure),
     )
 
 

@@ -1,12 +1,21 @@
 """Tanker passes as slots, arrival windows, fuel, the sparse allowed pairs and the sequence.
 
 Everything a model needs is computed here once per instance and held in a frozen
-:class:`Problem`: the path length ``d(i, P)`` of every receiver to every rendezvous point P
-(P = 2k + side), the earliest arrival ``e = r + d / v_max`` and the latest arrival without
-holding ``ebar = r + d / v_min`` (s), the slots (one per tanker pass over A or B, sorted by
-time) and the allowed pairs (i, s): ``e(i, X_s) <= tau_s`` and
-``phi(i, s) = f - d / k - w * max(0, tau_s - ebar) >= reserve``. Cost and memory grow with
-the number of allowed pairs, not with n × slots.
+:class:`Problem`: the route length ``d(i, P)`` of every receiver to every rendezvous point P
+(P = 2k + side; :func:`aar_opt.travel.route_lengths_m`, gate and procedure included), the
+earliest arrival ``e = r + d / v_max`` and the latest arrival without holding
+``ebar = r + d / v_min`` (s), the slots (one per tanker pass over A or B, sorted by time)
+and the allowed pairs (i, s): the slot can be flown (``e <= tau`` and, when the receiver
+holds, ``tau - hold >= e``) and ``phi(i, s) = f - d / k - w * hold >= reserve``. Cost and
+memory grow with the number of allowed pairs, not with n × slots.
+
+**Holding is flown in whole loiter circles** (:func:`hold_s`). A receiver that must lose
+``wait = tau - ebar > 0`` seconds flies N whole circles of the loiter radius r, each in
+``[2πr/v_max, 2πr/v_min]``; with N the fewest circles that can last ``wait``, the hold is
+``max(wait, N * 2πr/v_max)``. It equals ``wait`` except where no whole number of circles
+lasts exactly ``wait`` (a wait shorter than the fastest circle, or between N slowest and
+N + 1 fastest circles): then the receiver cruises faster to fit the shortest such hold, and
+burns for it. That is the hold ``phi`` prices and the simulation flies.
 """
 
 from __future__ import annotations
@@ -18,7 +27,7 @@ from numpy.typing import NDArray
 
 from aar_opt.geometry import Racetracks, racetracks
 from aar_opt.instance import Instance
-from aar_opt.travel import path_lengths_m
+from aar_opt.travel import route_lengths_m
 
 TIME_TOL_S = 1e-6
 FUEL_TOL_KG = 1e-6
@@ -114,25 +123,54 @@ class Problem:
 def arrival_windows(
     instance: Instance, tracks: Racetracks
 ) -> tuple[FloatArray, FloatArray, FloatArray]:
-    """Path lengths (m), earliest and latest no-hold arrivals (s), each (n, 2K), column 2k+side."""
-    points = tracks.rendezvous_m.reshape(-1, 2)
-    distance = path_lengths_m(instance, points)
+    """Route lengths (m), earliest and latest no-hold arrivals (s), each (n, 2K), column 2k+side."""
+    distance = route_lengths_m(instance, tracks)
     r = instance.receivers
     earliest = r.release_s[:, None] + distance / r.speed_max_m_s[:, None]
     latest = r.release_s[:, None] + distance / r.speed_min_m_s[:, None]
     return distance, earliest, latest
 
 
-def fuel_at_refuel_kg(
-    instance: Instance, receiver: IntArray, distance_m: FloatArray, latest_s: FloatArray,
+def circle_periods_s(instance: Instance, tracks: Racetracks, receiver: IntArray
+                     ) -> tuple[FloatArray, FloatArray]:
+    """Fastest and slowest loiter circle (s) of each receiver: 2πr/v_max and 2πr/v_min."""
+    r, circle = instance.receivers, 2 * np.pi * tracks.loiter_radius_m
+    return circle / r.speed_max_m_s[receiver], circle / r.speed_min_m_s[receiver]
+
+
+def hold_s(
+    instance: Instance, tracks: Racetracks, receiver: IntArray, latest_s: FloatArray,
     time_s: FloatArray,
-) -> FloatArray:
-    """phi (kg): fuel of each receiver on meeting the tanker at ``time_s`` (all arrays aligned)."""
+) -> tuple[FloatArray, IntArray]:
+    """Hold (s) and number of whole loiter circles of each receiver meeting its tanker at
+    ``time_s`` (aligned arrays); see the module docstring. 0 and 0 when it need not wait."""
+    fastest, slowest = circle_periods_s(instance, tracks, receiver)
+    wait = np.asarray(time_s - latest_s, dtype=np.float64)
+    holds = wait > TIME_TOL_S
+    circles = np.where(holds, np.maximum(1, np.ceil(wait / slowest - 1e-12)), 0)
+    return np.where(holds, np.maximum(wait, circles * fastest), 0.0), circles.astype(np.int64)
+
+
+def fuel_at_refuel_kg(
+    instance: Instance, tracks: Racetracks, receiver: IntArray, distance_m: FloatArray,
+    latest_s: FloatArray, time_s: FloatArray,
+) -> tuple[FloatArray, FloatArray]:
+    """(phi (kg), hold (s)) of each receiver meeting the tanker at ``time_s`` (aligned arrays).
+
+    ``distance_m`` is the route length and ``latest_s`` ebar at the slot's point.
+    """
     r = instance.receivers
-    hold = np.maximum(0.0, time_s - latest_s)
-    return r.fuel_kg[receiver] - distance_m / r.range_m_per_kg[receiver] - (
+    hold = hold_s(instance, tracks, receiver, latest_s, time_s)[0]
+    fuel = r.fuel_kg[receiver] - distance_m / r.range_m_per_kg[receiver] - (
         r.loiter_burn_kg_s[receiver] * hold
     )
+    return fuel, hold
+
+
+def flyable(earliest_s: FloatArray, time_s: FloatArray, hold_s: FloatArray) -> NDArray[np.bool_]:
+    """True where a slot at ``time_s`` can be flown: the cruise before the hold fits at top
+    speed (``tau - hold >= e``; for no hold, the tanker window ``e <= tau``)."""
+    return earliest_s <= time_s - hold_s + TIME_TOL_S
 
 
 def _pass_range(
@@ -201,13 +239,14 @@ def _pairs(
     slot = slots.index(point // 2, point % 2, passes)
     tau = slots.time_s[slot]
     d, e, eb = distance[receiver, point], earliest[receiver, point], latest[receiver, point]
-    fuel = fuel_at_refuel_kg(instance, receiver, d, eb, tau)
-    keep = (e <= tau + TIME_TOL_S) & (fuel >= instance.receivers.reserve_kg[receiver] - FUEL_TOL_KG)
+    fuel, hold = fuel_at_refuel_kg(instance, tracks, receiver, d, eb, tau)
+    keep = (flyable(e, tau, hold)
+            & (fuel >= instance.receivers.reserve_kg[receiver] - FUEL_TOL_KG))
     receiver, slot, tau, fuel, eb = receiver[keep], slot[keep], tau[keep], fuel[keep], eb[keep]
+    hold = hold[keep]
     order = np.argsort(receiver * len(slots) + slot, kind="stable")
     receiver, slot = receiver[order], slot[order]
-    tau, fuel, eb = tau[order], fuel[order], eb[order]
-    hold = np.maximum(0.0, tau - eb)
+    tau, fuel, eb, hold = tau[order], fuel[order], eb[order], hold[order]
     start = np.searchsorted(receiver, np.arange(n + 1)).astype(np.int64)
     _frozen(receiver, slot, tau, fuel, hold, eb, start)
     return Pairs(receiver=receiver, slot=slot, time_s=tau, fuel_kg=fuel, hold_s=hold,

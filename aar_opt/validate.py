@@ -6,7 +6,9 @@ formula); nothing a solver built. It lists every violation by receiver and slot:
 - ``missing`` / ``duplicate`` (C1): a receiver with no assignment, or more than one;
 - ``pass`` / ``time``: a pass outside the horizon, a stated ``time_s`` that is not the slot's;
 - ``slot`` (C2): two receivers in one slot;
-- ``window``: the receiver cannot reach the point by the slot time (e > tau);
+- ``window``: the receiver cannot fly the slot: it cannot reach the point by the slot time
+  (e > tau), or it must hold and its whole loiter circles leave too little time to get there
+  (tau - hold < e; :func:`aar_opt.slots.hold_s`);
 - ``fuel``: the fuel at refuel start is below the reserve;
 - ``order`` (C3): the sequencing of the order mode is broken;
 - ``capacity`` (C4): more receivers hold at a queue than it has points.
@@ -32,6 +34,7 @@ from aar_opt.slots import (
     FUEL_TOL_KG,
     TIME_TOL_S,
     arrival_windows,
+    flyable,
     fuel_at_refuel_kg,
     refuelling_sequence,
 )
@@ -220,8 +223,8 @@ def validate(
     )
     point = 2 * tanker + side
     tau = tracks.pass_time_s(tanker, side, passes)
-    fuel = fuel_at_refuel_kg(instance, receiver, distance[receiver, point],
-                             latest[receiver, point], tau)
+    fuel, hold = fuel_at_refuel_kg(instance, tracks, receiver, distance[receiver, point],
+                                   latest[receiver, point], tau)
     found: list[Violation] = []
 
     counts = np.bincount(receiver, minlength=instance.n_receivers)
@@ -248,12 +251,17 @@ def validate(
         names = ", ".join(ids[receiver[b]] for b in sharing)
         found.append(Violation("slot", ids[receiver[a]], labels[a],
                                f"slot {labels[a]} serves {len(sharing)} receivers ({names})"))
-    for a in np.flatnonzero(earliest[receiver, point] > tau + TIME_TOL_S):
-        found.append(Violation(
-            "window", ids[receiver[a]], labels[a],
-            f"receiver {ids[receiver[a]]} reaches {labels[a]} at the earliest at "
-            f"{earliest[receiver[a], point[a]]:.3f} s, after the tanker at {tau[a]:.3f} s",
-        ))
+    early = earliest[receiver, point]
+    for a in np.flatnonzero(~flyable(early, tau, hold)):
+        if early[a] > tau[a] + TIME_TOL_S:
+            text = (f"reaches {labels[a]} at the earliest at {early[a]:.3f} s, after the "
+                    f"tanker at {tau[a]:.3f} s")
+        else:
+            text = (f"must hold {hold[a]:.3f} s in whole loiter circles before {labels[a]} at "
+                    f"{tau[a]:.3f} s and then cannot arrive by then (earliest arrival "
+                    f"{early[a]:.3f} s)")
+        found.append(Violation("window", ids[receiver[a]], labels[a],
+                               f"receiver {ids[receiver[a]]} {text}"))
     for a in np.flatnonzero(fuel < r.reserve_kg[receiver] - FUEL_TOL_KG):
         found.append(Violation(
             "fuel", ids[receiver[a]], labels[a],

@@ -17,7 +17,7 @@ def register(subparsers: Any) -> None:
     parser = subparsers.add_parser(
         "simulate",
         description="Fly SCHEDULE on INSTANCE: per receiver slot timing and fuel against the "
-        "plan, minimum separation in the refuelling area, optional docking failures "
+        "plan, minimum separation over the whole flight, optional docking failures "
         "with re-planning.")
     parser.add_argument("instance", help="instance JSON")
     parser.add_argument("schedule", help="schedule JSON (aar-opt/schedule@1)")
@@ -50,18 +50,21 @@ def _print_summary(report: dict[str, Any]) -> None:
               f"{_fmt(r['planned_fuel_kg']):>10}{_fmt(r['fuel_error_kg']):>9}"
               f"{r['entry_queue_point']:>7}{r['loiter_circles']:>8}  {r['reason'] or ''}")
     pair = report["min_separation_pair"]
-    print(f"min separation in the refuelling area {_fmt(report['min_separation_m'])} m "
+    print(f"min separation, whole flight {_fmt(report['min_separation_m'])} m "
           f"({' / '.join(pair) if pair else '-'} at {_fmt(report['min_separation_time_s'])} s), "
           f"offset {report['offset_m']} m: {'ok' if report['separation_ok'] else 'BELOW'}")
-    rpair = report["min_receiver_separation_pair"]
-    print(f"min separation of airborne receivers, cruise included "
-          f"{_fmt(report['min_receiver_separation_m'])} m "
-          f"({' / '.join(rpair) if rpair else '-'})")
+    apair = report["refuelling_level_min_separation_pair"]
+    print(f"min separation at the refuelling level "
+          f"{_fmt(report['refuelling_level_min_separation_m'])} m "
+          f"({' / '.join(apair) if apair else '-'})")
+    levels = report["levels"]
+    print(f"cruise levels: {levels['count']}, {levels['spacing_m']} m apart; "
+          f"{len(levels['resolved_pairs'])} pairs separated by level")
     ix = report["indexes"]
-    print(f"fuel at refuel start: min {_fmt(ix['flown_min_fuel_kg'])} kg, mean "
-          f"{_fmt(ix['flown_mean_fuel_kg'])} kg (plan {_fmt(ix['planned_min_fuel_kg'])} / "
-          f"{_fmt(ix['planned_mean_fuel_kg'])}); total time {_fmt(ix['flown_total_time_s'], 0)} s "
-          f"(plan {_fmt(ix['planned_total_time_s'], 0)})")
+    print(f"fuel at refuel start of the {_fmt(ix['met'], 0)} receivers on their planned slot: "
+          f"min {_fmt(ix['flown_min_fuel_kg'])} kg, mean {_fmt(ix['flown_mean_fuel_kg'])} kg "
+          f"(plan {_fmt(ix['planned_min_fuel_kg'])} / {_fmt(ix['planned_mean_fuel_kg'])}); "
+          f"all met their slots: {'yes' if report['all_met_slot'] else 'NO'}")
     for replan in report["replans"]:
         print(f"re-plan at {replan['time_s']:.1f} s after {replan['receiver']}: "
               f"{replan['cause']}; {replan['solver']} {replan['status']}"

@@ -2,10 +2,12 @@
 
 Transitions happen at events computed exactly (arrival at a point, a circle complete, the
 slot time); the motion between events is a list of :class:`~aar_opt.sim.kinematics.Segment`
-pieces, sampled afterwards on a fixed grid. A receiver meeting its tanker later than
-:data:`SLOT_TOL_S` after the slot time has missed it and, like a failed docking, goes back
-to a queue while the plan for all receivers not yet committed is solved again
-(:mod:`aar_opt.sim.replan`).
+pieces, sampled afterwards on a fixed grid. Each receiver flies the route and hold the model
+priced for its slot (:func:`aar_opt.sim.controller.plan_flight`). A receiver meeting its
+tanker more than :data:`SLOT_TOL_S` away from the slot time (it was released too late for
+it, say) has missed it and, like a failed docking, goes back to a queue while the plan for
+all receivers not yet committed is solved again (:mod:`aar_opt.sim.replan`); re-planned
+receivers fly Dubins paths from where they are, as the re-plan prices them.
 """
 
 from __future__ import annotations
@@ -22,23 +24,15 @@ import numpy as np
 
 from aar_opt.geometry import Racetracks
 from aar_opt.instance import Instance
-from aar_opt.sim.controller import QueueLayout, queue_layouts, split_hold
-from aar_opt.sim.kinematics import (
-    DOCKED,
-    STAND,
-    Segment,
-    arc,
-    line,
-    tanker_pose,
-    turn_then_straight,
-)
+from aar_opt.sim.controller import FlightPlan, QueueLayout, plan_flight, queue_layouts
+from aar_opt.sim.kinematics import DOCKED, LINE, STAND, Segment, arc, path_segments, tanker_pose
 from aar_opt.sim.machine import Event, State, next_state
+from aar_opt.travel import free_heading_path
 
 logger = logging.getLogger(__name__)
 
 SLOT_TOL_S = 1.0
 MAX_ATTEMPTS = 4
-HOLD_TOL_S = 1e-6
 Point = tuple[float, float]
 
 
@@ -94,6 +88,13 @@ class Aircraft:
     reason: str | None = None
     attempts: list[tuple[Slot, float, str]] = field(default_factory=list)
     pending_no_slot: str | None = None
+    plan: FlightPlan | None = None
+    circles_left: int = 0
+    replanned: bool = False
+    replan_cause: str | None = None
+    planned_for: Slot | None = None
+    first_arrival_s: float = math.nan
+    first_fuel_kg: float = math.nan
 
 
 Replanner = Callable[[float, list[int]], "ReplanOutcome"]
@@ -199,57 +200,39 @@ class Engine:
         kept[-1] = dataclasses.replace(last, t1_s=max(last.t0_s, min(last.t1_s, time_s)))
         a.segments = kept
 
-    def _fly(self, a: Aircraft, time_s: float, points: list[Point], speed: float,
-             state: State, dubins_start: bool = False, tanker: int = -1) -> float:
-        """Append straight legs through ``points`` at ``speed``; returns the arrival time."""
-        r = self.instance.receivers
+    def _append(self, a: Aircraft, segments: list[Segment]) -> float:
+        """Append segments (headings kept continuous); returns the end time."""
+        for seg in segments:
+            last = a.segments[-1].heading_rad if a.segments else seg.heading_rad
+            turn = (seg.heading_rad - last + math.pi) % (2 * math.pi) - math.pi
+            if seg.kind == LINE:
+                seg = dataclasses.replace(seg, heading_rad=last + turn)
+            a.segments.append(seg)
+        return a.segments[-1].t1_s
+
+    def _straight(self, a: Aircraft, time_s: float, target: Point, state: State) -> float:
+        """Fly straight to ``target`` at the plan's cruise speed; returns the arrival time."""
         position, heading, fuel = self.pose(a, time_s)
         self._cut(a, time_s)
-        t = time_s
-        if dubins_start and self.instance.travel == "dubins":
-            path = turn_then_straight(position, heading, float(r.turn_radius_m[a.index]),
-                                      points[0])
-            if path is not None and abs(path[0]) > 1e-9:
-                radius = float(r.turn_radius_m[a.index])
-                side = math.copysign(1.0, path[0])
-                center = (position[0] - side * radius * math.sin(heading),
-                          position[1] + side * radius * math.cos(heading))
-                seg = arc(t, position, heading, center, path[0], speed, state, fuel,
-                          speed / float(r.range_m_per_kg[a.index]))
-                a.segments.append(seg)
-                t = seg.t1_s
-                position, heading, fuel = seg.at(t, self.tracks)
-        for target in points:
-            if math.hypot(target[0] - position[0], target[1] - position[1]) < 1e-6:
-                continue
-            seg = line(t, position, target, speed, state, fuel,
-                       float(r.range_m_per_kg[a.index]), tanker)
-            # keep the heading continuous across corners (unwrapped)
-            turn = (seg.heading_rad - heading + math.pi) % (2 * math.pi) - math.pi
-            seg = dataclasses.replace(seg, heading_rad=heading + turn)
-            a.segments.append(seg)
-            t = seg.t1_s
-            position, heading, fuel = target, seg.heading_rad, seg.at(t, self.tracks)[2]
-        return t
+        length = math.hypot(target[0] - position[0], target[1] - position[1])
+        if length < 1e-9:
+            return time_s
+        assert a.plan is not None
+        speed = a.plan.speed_m_s
+        direction = math.atan2(target[1] - position[1], target[0] - position[0])
+        k = float(self.instance.receivers.range_m_per_kg[a.index])
+        return self._append(a, [Segment(LINE, time_s, time_s + length / speed, position,
+                                        direction, speed, state, fuel, -speed / k)])
 
-    def _path_length(self, a: Aircraft, time_s: float, points: list[Point],
-                     dubins_start: bool = False) -> float:
-        position, heading, _ = self.pose(a, time_s)
-        length, current = 0.0, position
-        if dubins_start and self.instance.travel == "dubins":
-            radius = float(self.instance.receivers.turn_radius_m[a.index])
-            path = turn_then_straight(position, heading, radius, points[0])
-            if path is not None:
-                length += abs(path[0]) * radius + path[1]
-                current, points = points[0], points[1:]
-        for target in points:
-            length += math.hypot(target[0] - current[0], target[1] - current[1])
-            current = target
-        return length
-
-    def _speeds(self, a: Aircraft) -> tuple[float, float]:
-        r = self.instance.receivers
-        return float(r.speed_min_m_s[a.index]), float(r.speed_max_m_s[a.index])
+    def _final_turn(self, a: Aircraft, time_s: float, layout: QueueLayout) -> float:
+        """The clockwise quarter circle from the end of the entry line into X."""
+        assert a.plan is not None and a.slot is not None
+        position, heading, fuel = self.pose(a, time_s)
+        self._cut(a, time_s)
+        k = float(self.instance.receivers.range_m_per_kg[a.index])
+        seg = arc(time_s, position, heading, layout.turn_center(), -math.pi / 2,
+                  a.plan.speed_m_s, State.RENDEZVOUS, fuel, a.plan.speed_m_s / k)
+        return self._append(a, [dataclasses.replace(seg, tanker=a.slot.tanker, low=True)])
 
     def _claim(self, a: Aircraft, queue: int, point: int) -> None:
         self._release(a)
@@ -272,125 +255,94 @@ class Engine:
     # ------------------------------------------------------------------ actions
 
     def _fly_to_tanker(self, a: Aircraft, time_s: float) -> None:
-        """Cruise: straight (or Dubins) to the rendezvous point on time, or to the queue gate."""
+        """Cruise: fly the priced route to the slot's gate at the plan's speed."""
         self._release(a)
         slot = a.slot
         assert slot is not None
-        layout = self.layouts[slot.queue]
-        v_min, v_max = self._speeds(a)
-        direct = self._path_length(a, time_s, [layout.point_m], dubins_start=True)
-        remaining = slot.time_s - time_s
-        if remaining <= direct / v_min + HOLD_TOL_S:
-            speed = min(v_max, max(v_min, direct / max(remaining, 1e-9)))
-            arrive = self._fly(a, time_s, [layout.point_m], speed, State.CRUISE, True)
-            self._post(a, arrive, Event.REACH_RENDEZVOUS)
-            return
-        to_gate = self._path_length(a, time_s, [layout.gate()], dubins_start=True)
-        if to_gate < 1e-6:  # already at the gate
-            self._post(a, time_s, Event.REACH_GATE)
-            return
-        queue_legs = (layout.gate_index + 2) * layout.spacing_m - layout.radius_m
-        p_max = 2 * math.pi * layout.radius_m / v_min
-        latest_gate = slot.time_s - queue_legs / v_min - p_max
-        gate_time = min(time_s + to_gate / v_min, latest_gate)
-        if gate_time < time_s + to_gate / v_max:
+        r = self.instance.receivers
+        position, heading, fuel = self.pose(a, time_s)
+        self._cut(a, time_s)
+        travel = "dubins" if a.replanned else self.instance.travel
+        a.planned_for = slot
+        a.plan = plan = plan_flight(self.instance, self.tracks, a.index, slot.queue,
+                                    slot.time_s, time_s, position, heading, travel)
+        if not plan.feasible:
             self.warnings.append(
-                f"receiver {self.instance.receivers.ids[a.index]}: too little time to hold at "
-                f"the queue before {slot.time_s:.1f} s; flying there flat out")
-            gate_time = time_s + to_gate / v_max
-        arrive = self._fly(a, time_s, [layout.gate()], to_gate / (gate_time - time_s),
-                           State.CRUISE, True)
-        self._post(a, arrive, Event.REACH_GATE)
+                f"receiver {r.ids[a.index]}: cannot reach its slot at {slot.time_s:.1f} s from "
+                f"{time_s:.1f} s (earliest {plan.arrival_s:.1f} s); flying there flat out")
+        at_gate = self._append(a, path_segments(plan.approach, time_s, plan.speed_m_s,
+                                                State.CRUISE, fuel, float(r.range_m_per_kg[a.index])))
+        if plan.circles:
+            self._post(a, at_gate, Event.REACH_GATE)
+            return
+        layout = self.layouts[slot.queue]
+        end = self._straight(a, at_gate, layout.turn_start(), State.CRUISE)
+        self._post(a, self._final_turn(a, end, layout), Event.REACH_RENDEZVOUS)
 
     def _enter_queue(self, a: Aircraft, time_s: float) -> None:
         """At the gate: take the point behind the last one in use and fly in to it."""
-        slot = a.slot
-        assert slot is not None
+        slot, plan = a.slot, a.plan
+        assert slot is not None and plan is not None
         layout = self.layouts[slot.queue]
-        used = self.claims[slot.queue]
-        point = 1 + max(used, default=0)
-        if point > layout.points:
+        point = 1 + max(self.claims[slot.queue], default=0)
+        if point > layout.gate_index:
             self.warnings.append(
                 f"receiver {self.instance.receivers.ids[a.index]}: queue "
                 f"{'AB'[layout.side]} of tanker {self.instance.tankers.ids[layout.tanker]} "
-                f"full at {time_s:.1f} s; holding at point {min(point, layout.gate_index)}")
-            point = min(point, layout.gate_index)
+                f"full at {time_s:.1f} s; holding at the gate")
+            point = layout.gate_index
         self._claim(a, slot.queue, point)
         a.entry_point = a.entry_point or point
-        v_min, v_max = self._speeds(a)
-        inbound = (layout.gate_index - point) * layout.spacing_m
-        legs = inbound + layout.lane_length_m(point)
-        split = split_hold(slot.time_s - time_s, legs, v_min, v_max, layout.radius_m, 1)
-        speed = min(v_max, max(v_min, legs / split.legs_s))
-        arrive = self._fly(a, time_s, [layout.entry(point)], speed, State.CRUISE)
-        self._post(a, arrive, Event.REACH_POINT)
+        a.circles_left = plan.circles
+        self._post(a, self._straight(a, time_s, layout.entry(point), State.CRUISE),
+                   Event.REACH_POINT)
 
     def _loiter(self, a: Aircraft, time_s: float) -> None:
         """Fly one full clockwise circle around the current queue point."""
-        slot = a.slot
-        assert slot is not None
+        assert a.plan is not None
         layout = self.layouts[a.queue]
-        v_min, v_max = self._speeds(a)
-        if a.next_period_s == 0.0:  # just arrived: at least one whole circle here
-            split = split_hold(slot.time_s - time_s, layout.lane_length_m(a.point), v_min,
-                               v_max, layout.radius_m, 1)
-            a.next_period_s = split.period_s
-        speed = min(v_max, max(v_min, 2 * math.pi * layout.radius_m / a.next_period_s))
+        speed = 2 * math.pi * layout.radius_m / a.plan.period_s
         position, heading, fuel = self.pose(a, time_s)
         self._cut(a, time_s)
         seg = arc(time_s, position, heading, layout.center(a.point), -2 * math.pi, speed,
                   State.WAITING, fuel, float(self.instance.receivers.loiter_burn_kg_s[a.index]))
-        a.segments.append(seg)
-        self._post(a, seg.t1_s, Event.CIRCLE_DONE)
+        self._post(a, self._append(a, [dataclasses.replace(seg, low=True)]), Event.CIRCLE_DONE)
 
     def _decide(self, a: Aircraft, time_s: float) -> None:
-        """The velocity controller: move up two, one, hold another circle, or depart."""
+        """The velocity decision: move up two, one, hold another circle, or depart."""
         a.circles += 1
+        a.circles_left -= 1
         slot = a.slot
         if a.pending_no_slot is not None or slot is None:
             self._post(a, time_s, Event.NO_SLOT)
             return
-        if slot.queue != a.queue:
+        if slot.queue != a.queue or slot != a.planned_for:
             self._post(a, time_s, Event.REASSIGNED)
             return
-        layout = self.layouts[a.queue]
-        v_min, v_max = self._speeds(a)
-        remaining = slot.time_s - time_s
+        if a.circles_left <= 0:
+            self._post(a, time_s, Event.DEPART)
+            return
         used = self.claims[a.queue]
         for target in (a.point - 2, a.point - 1):
-            if target < 1 or any(p in used for p in range(target, a.point)):
-                continue
-            legs = (a.point - target) * layout.spacing_m + layout.lane_length_m(target)
-            split = split_hold(remaining, legs, v_min, v_max, layout.radius_m, 1)
-            if split.on_time:
-                a.move_to, a.leg_speed_m_s = target, legs / split.legs_s
+            if target >= 1 and not any(p in used for p in range(target, a.point)):
+                a.move_to = target
                 self._post(a, time_s, Event.MOVE_UP)
                 return
-        legs = layout.lane_length_m(a.point)
-        split = split_hold(remaining, legs, v_min, v_max, layout.radius_m, 0)
-        if split.circles == 0:
-            a.leg_speed_m_s = legs / split.legs_s
-            self._post(a, time_s, Event.DEPART)
-        else:
-            a.next_period_s = split.period_s
-            self._post(a, time_s, Event.HOLD)
+        self._post(a, time_s, Event.HOLD)
 
     def _move_up(self, a: Aircraft, time_s: float) -> None:
-        """Fly forward along the queue line to a freed point."""
+        """Fly forward along the entry line to a freed point."""
         layout = self.layouts[a.queue]
         self._claim(a, a.queue, a.move_to)
-        arrive = self._fly(a, time_s, [layout.entry(a.point)], a.leg_speed_m_s, State.WAITING)
-        self._post(a, arrive, Event.REACH_POINT)
+        self._post(a, self._straight(a, time_s, layout.entry(a.point), State.WAITING),
+                   Event.REACH_POINT)
 
     def _fly_lane(self, a: Aircraft, time_s: float) -> None:
-        """Leave the queue by the departure lane to meet the tanker at the slot time."""
+        """Leave the queue along the entry line and the final turn, meeting the tanker on time."""
         layout = self.layouts[a.queue]
-        lane = layout.lane(a.point)
         self._release(a)
-        assert a.slot is not None
-        arrive = self._fly(a, time_s, lane, a.leg_speed_m_s, State.RENDEZVOUS,
-                           tanker=a.slot.tanker)
-        self._post(a, arrive, Event.REACH_RENDEZVOUS)
+        end = self._straight(a, time_s, layout.turn_start(), State.RENDEZVOUS)
+        self._post(a, self._final_turn(a, end, layout), Event.REACH_RENDEZVOUS)
 
     def _dock(self, a: Aircraft, time_s: float) -> None:
         """Join the tanker; a failed docking or a missed slot re-plans, else refuel the leg."""
@@ -399,6 +351,8 @@ class Engine:
         r, t = self.instance.receivers, self.instance.tankers
         _, _, fuel = self.pose(a, time_s)
         a.arrival_s, a.fuel_at_refuel_kg = time_s, fuel
+        if not a.attempts:
+            a.first_arrival_s, a.first_fuel_kg = time_s, fuel
         key = (a.index, slot.tanker, slot.side, slot.passes)
         self._cut(a, time_s)
         if abs(time_s - slot.time_s) > SLOT_TOL_S:
@@ -416,7 +370,7 @@ class Engine:
             a.segments.append(Segment(DOCKED, time_s, time_s + duration, position, heading,
                                       speed, State.REFUELING, fuel,
                                       -speed / float(r.range_m_per_kg[a.index]),
-                                      tanker=slot.tanker))
+                                      tanker=slot.tanker, low=True))
             self._post(a, time_s + duration, Event.DOCK_FAILED)
             return
         a.attempts.append((slot, time_s, "refuelled"))
@@ -425,7 +379,7 @@ class Engine:
         a.segments.append(Segment(DOCKED, time_s, time_s + leg, position, heading,
                                   float(t.speed_m_s[slot.tanker]), State.REFUELING, fuel, rate,
                                   fuel_cap_kg=float(r.capacity_kg[a.index]),
-                                  tanker=slot.tanker))
+                                  tanker=slot.tanker, low=True))
         a.refuelled = True
         self._post(a, time_s + leg, Event.REFUEL_DONE)
 
@@ -435,9 +389,13 @@ class Engine:
         if not a.refuelled and a.reason is None:
             a.reason = a.pending_no_slot or "no slot after re-planning"
         r = self.instance.receivers
+        position, heading, fuel = self.pose(a, time_s)
+        self._cut(a, time_s)
         home = (float(r.position_m[a.index, 0]), float(r.position_m[a.index, 1]))
-        arrive = self._fly(a, time_s, [home], float(r.speed_max_m_s[a.index]), State.RETURN)
-        self._post(a, arrive, Event.REACH_HOME)
+        path = free_heading_path(position, heading, float(r.turn_radius_m[a.index]), home)
+        segments = path_segments(path, time_s, float(r.speed_max_m_s[a.index]), State.RETURN,
+                                 fuel, float(r.range_m_per_kg[a.index]))
+        self._post(a, self._append(a, segments) if segments else time_s, Event.REACH_HOME)
 
     def _leave_queue(self, a: Aircraft, time_s: float) -> None:
         """Re-planned to another queue: leave this one and cruise there."""
@@ -501,9 +459,14 @@ class Engine:
                     f"{new_slot.time_s:.1f} s that {ids[committed[key]]} is already flying to")
         self.replans.append(ReplanRecord(a.index, slot, time_s, cause, outcome,
                                          {i: s for i, s in before.items() if s is not None}))
+        ids = self.instance.receivers.ids
         for i in free:
             b = self.aircraft[i]
+            b.replanned = True
             new = outcome.slots.get(i)
+            if b.replan_cause is None and (b is a or new != b.slot):
+                b.replan_cause = (cause if b is a else
+                                  f"re-planned at {time_s:.1f} s after {cause} of {ids[a.index]}")
             if new is None:
                 why = outcome.reasons.get(i) or (
                     f"re-plan after {cause} of {self.instance.receivers.ids[a.index]}: "
@@ -514,8 +477,6 @@ class Engine:
                     self._post(b, time_s, Event.NO_SLOT)
                 continue
             b.slot = new
-            if b is not a and b.state is State.CRUISE and b.queue == new.queue:
-                continue  # flying in from the gate to its point: the new time is kept there
             if b is a or b.state is State.CRUISE:
                 b.generation += int(b is not a)
                 self._post(b, time_s, Event.REASSIGNED)

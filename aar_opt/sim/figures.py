@@ -17,11 +17,11 @@ import numpy as np  # noqa: E402
 
 from aar_opt.sim.kinematics import tanker_pose  # noqa: E402
 from aar_opt.sim.machine import State  # noqa: E402
-from aar_opt.sim.simulate import SimResult  # noqa: E402
+from aar_opt.sim.report import SimResult  # noqa: E402
 
 
 def _draw(result: SimResult, ax: plt.Axes, window: tuple[float, float] | None) -> None:
-    inst, tracks, s = result.instance, result.tracks, result.samples
+    inst, tracks, s = result.instance, result.tracks, result.samples()
     colours = plt.get_cmap("tab20")(np.linspace(0, 1, max(inst.n_receivers, 2)))
     for i, rid in enumerate(inst.receivers.ids):
         flying = s.state[:, i] != State.MISSION
@@ -45,9 +45,10 @@ def _draw(result: SimResult, ax: plt.Axes, window: tuple[float, float] | None) -
         ax.plot((q[0] + r * np.cos(circle)) / 1000, (q[1] + r * np.sin(circle)) / 1000,
                 color="grey", lw=0.6, ls="--")
     for layout in result.layouts:
-        lane = np.array([layout.entry(layout.points), *layout.lane(layout.points)]) / 1000
-        ax.plot(lane[:, 0], lane[:, 1], color="grey", lw=0.8, ls=":")
-        ax.plot(*(np.array(layout.gate()) / 1000), marker="v", color="grey", ms=4)
+        line = np.array([layout.entry(layout.gate_index), layout.turn_start()]) / 1000
+        ax.plot(line[:, 0], line[:, 1], color="grey", lw=0.8, ls=":")
+        ax.plot(*(np.array(layout.entry(layout.gate_index)) / 1000), marker="v", color="grey",
+                ms=4)
     ax.set_aspect("equal")
     ax.set_xlabel("x (km)")
     ax.set_ylabel("y (km)")
@@ -55,7 +56,7 @@ def _draw(result: SimResult, ax: plt.Axes, window: tuple[float, float] | None) -
 
 def plot_tracks(result: SimResult, path: str | Path, title: str | None = None) -> None:
     """Fig. 10: every receiver's track (mission phase left out), the racetracks, the queue
-    points with their loiter circles, the departure lanes (dotted) and the queue gates
+    points with their loiter circles, the entry lines (dotted) and the queue gates
     (triangles); left the whole flight, right the refuelling area."""
     tracks = result.tracks
     fig, (whole, area) = plt.subplots(1, 2, figsize=(15, 7))

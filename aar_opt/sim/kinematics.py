@@ -5,10 +5,11 @@ straight line, an arc of a circle (signed angular rate, so the heading is kept u
 whole loiter circles show as multiples of 2π), docked to a tanker, or standing (before
 release: the aircraft is away on its mission). Segments are planned at events with exact
 times; :func:`sample_receivers` evaluates them on a fixed time grid for the trajectories and
-the separation check. Straight legs meet at corners (point turns, as the planning model's
-straight-line travel); loiter circles have the queue's loiter radius, at least every
-receiver's turn radius; in Dubins mode the leg from release starts with a turn of the
-receiver's own radius (:func:`turn_then_straight`).
+the separation check. Routes are curvature-bounded paths (:func:`path_segments`): turns of
+the receiver's own radius on the approach and the flight home, of the loiter radius (at least
+every receiver's) in the procedure and the loiter circles; there are no point turns.
+``low`` marks the pieces flown at the refuelling level (loiter circles, the final turn into
+the rendezvous point, docked); the rest is flown at the receiver's cruise level.
 """
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from aar_opt.geometry import Racetracks
+from aar_opt.travel import Path
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
@@ -35,6 +37,7 @@ class Segment:
     ``t0_s``; ``speed_m_s`` is constant. For ARC, ``center_m`` and ``rate_rad_s`` (signed,
     negative clockwise); for DOCKED, ``tanker``. ``state`` is the state-machine code while
     flying it; fuel is ``fuel0_kg + fuel_rate_kg_s * (t - t0_s)``, capped by ``fuel_cap_kg``.
+    ``low``: flown at the refuelling level (else at the receiver's cruise level).
     """
 
     kind: int
@@ -50,9 +53,13 @@ class Segment:
     center_m: tuple[float, float] = (0.0, 0.0)
     rate_rad_s: float = 0.0
     tanker: int = -1
+    low: bool = False
 
-    def at(self, t: float, tracks: Racetracks) -> tuple[tuple[float, float], float, float]:
-        """Position (m), unwrapped heading (rad) and fuel (kg) at time ``t`` within the segment."""
+    def at(self, t: float, tracks: Racetracks | None
+           ) -> tuple[tuple[float, float], float, float]:
+        """Position (m), unwrapped heading (rad) and fuel (kg) at time ``t`` within the segment.
+
+        ``tracks`` is needed for docked segments only."""
         dt = t - self.t0_s
         fuel = min(self.fuel_cap_kg, self.fuel0_kg + self.fuel_rate_kg_s * dt)
         if self.kind == LINE:
@@ -68,6 +75,8 @@ class Segment:
             y = self.center_m[1] + radius * math.sin(angle)
             return (x, y), self.heading_rad + self.rate_rad_s * dt, fuel
         if self.kind == DOCKED:
+            if tracks is None:
+                raise ValueError("a docked segment needs the racetracks to be evaluated")
             position, heading = tanker_pose(tracks, self.tanker, np.array([t]))
             return (float(position[0, 0]), float(position[0, 1])), float(heading[0]), fuel
         return self.start_m, self.heading_rad, fuel
@@ -92,32 +101,30 @@ def arc(t0: float, start: tuple[float, float], heading: float, center: tuple[flo
                    center_m=center, rate_rad_s=rate)
 
 
-def turn_then_straight(
-    start: tuple[float, float], heading: float, radius: float, target: tuple[float, float]
-) -> tuple[float, float, tuple[float, float]] | None:
-    """Shortest turn-then-straight path to ``target`` (free final heading).
-
-    Returns (signed turn angle (rad, positive left), straight length (m), turn end point), or
-    ``None`` when the target lies inside both turning circles.
-    """
-    best: tuple[float, float, tuple[float, float]] | None = None
-    cos, sin = math.cos(heading), math.sin(heading)
-    for side in (1.0, -1.0):
-        cx, cy = start[0] - side * radius * sin, start[1] + side * radius * cos
-        vx, vy = target[0] - cx, target[1] - cy
-        dist2 = vx * vx + vy * vy
-        if dist2 < radius * radius:
+def path_segments(
+    path: Path, t0: float, speed: float, state: int, fuel0: float, range_m_per_kg: float,
+) -> list[Segment]:
+    """Segments flying ``path`` (start pose, radius, word) at ``speed``, burning distance / k."""
+    segments: list[Segment] = []
+    position, heading, t, fuel = path.start_m, path.heading_rad, t0, fuel0
+    burn = speed / range_m_per_kg
+    for piece, amount in zip(path.word, path.amounts, strict=True):
+        if amount <= 1e-12:
             continue
-        straight = math.sqrt(dist2 - radius * radius)
-        # the tangent point T: (T - c) ⊥ (target - T), turning in direction ``side``
-        beta = math.atan2(vy, vx) - side * math.acos(min(1.0, radius / math.sqrt(dist2)))
-        tx, ty = cx + radius * math.cos(beta), cy + radius * math.sin(beta)
-        start_angle = math.atan2(start[1] - cy, start[0] - cx)
-        turn = side * ((side * (beta - start_angle)) % (2 * math.pi))
-        length = abs(turn) * radius + straight
-        if best is None or length < abs(best[0]) * radius + best[1]:
-            best = (turn, straight, (tx, ty))
-    return best
+        if piece == "S":
+            end = (position[0] + amount * math.cos(heading),
+                   position[1] + amount * math.sin(heading))
+            seg = Segment(LINE, t, t + amount / speed, position, heading, speed, state, fuel,
+                          -burn)
+        else:
+            side = 1.0 if piece == "L" else -1.0
+            center = (position[0] - side * path.radius_m * math.sin(heading),
+                      position[1] + side * path.radius_m * math.cos(heading))
+            seg = arc(t, position, heading, center, side * amount, speed, state, fuel, burn)
+        segments.append(seg)
+        t = seg.t1_s
+        position, heading, fuel = seg.at(t, None)
+    return segments
 
 
 def tanker_pose(
@@ -154,8 +161,9 @@ def tanker_pose(
 @dataclass(frozen=True, slots=True)
 class Samples:
     """Receiver motion on the time grid: ``time_s`` (T,), ``position_m`` (T, n, 2),
-    ``heading_rad`` (T, n, unwrapped), ``speed_m_s``, ``fuel_kg``, ``state`` and ``partner``
-    (T, n): the tanker the receiver is joining or docked to (-1 when none)."""
+    ``heading_rad`` (T, n, unwrapped), ``speed_m_s``, ``fuel_kg``, ``state``, ``partner``
+    (T, n): the tanker the receiver is joining or docked to (-1 when none), ``kind`` (the
+    segment kind) and ``low`` (at the refuelling level)."""
 
     time_s: FloatArray
     position_m: FloatArray
@@ -164,6 +172,8 @@ class Samples:
     fuel_kg: FloatArray
     state: IntArray
     partner: IntArray
+    kind: IntArray
+    low: NDArray[np.bool_]
 
 
 def sample_receivers(
@@ -178,6 +188,8 @@ def sample_receivers(
     fuel = np.zeros((n, steps))
     state = np.zeros((n, steps), dtype=np.int64)
     partner = np.full((n, steps), -1, dtype=np.int64)
+    kind = np.zeros((n, steps), dtype=np.int64)
+    low = np.zeros((n, steps), dtype=bool)
     for i, pieces in enumerate(segments):
         # segment k covers the samples with t0[k] <= t < t0[k+1] (times are sorted)
         t0 = np.array([p.t0_s for p in pieces])
@@ -212,6 +224,8 @@ def sample_receivers(
             fuel[i, mask] = np.minimum(seg.fuel_cap_kg, seg.fuel0_kg + seg.fuel_rate_kg_s * dt)
             state[i, mask] = seg.state
             partner[i, mask] = seg.tanker
+            kind[i, mask] = seg.kind
+            low[i, mask] = seg.low
     return Samples(time_s=times_s, position_m=position.transpose(1, 0, 2),
                    heading_rad=heading.T, speed_m_s=speed.T, fuel_kg=fuel.T, state=state.T,
-                   partner=partner.T)
+                   partner=partner.T, kind=kind.T, low=low.T)
