@@ -29,6 +29,12 @@ AGREE_ATOL = 1e-6  # absolute, for objectives at zero
 FIXTURES = Path(__file__).resolve().parent / "fixtures"
 REPO = Path(__file__).resolve().parents[1]
 GENERATED_PREFIX = "generate:"
+# On the entry line of the sample tanker's point A (3 queue points, offset 300 m, turn radius
+# 800 m: spacing l = 1900 m), 11 km from A along the route: the gate is at
+# A + 4l outboard + 800 m beside = (-27,200, -9,894.3615), the procedure from it is
+# 4l - 800 + 400π = 8,056.637 m, and this point lies 2,943.363 m straight beyond the gate.
+# So d = 11,000 m: e = 11,000 / 110 = 100 s, ebar = 11,000 / 60 = 183.333 s.
+ELEVEN_KM_FROM_A = [-27_200.0, -12_837.7245]
 
 Optima = dict[Objective, float | None]
 

@@ -3,16 +3,17 @@ import pytest
 
 from aar_opt.geometry import racetracks
 from aar_opt.instance import instance_from_dict
-from aar_opt.slots import arrival_windows, build_problem, derived_horizon
-from tests.helpers import instance_dict, receiver, three_receivers
+from aar_opt.slots import arrival_windows, build_problem, derived_horizon, hold_s
+from tests.helpers import ELEVEN_KM_FROM_A, instance_dict, receiver, three_receivers
 
-BELOW_A = [-26_400.0, -2294.3615 - 11_000.0]  # 11 km straight below point A
 
 
 def test_windows_and_fuel_by_hand():
-    # d = 11,000 m: e = 11,000 / 110 = 100 s, ebar = 11,000 / 60 = 183.333 s.
-    # A pass 1 at T = 800.106 s: hold 616.773 s, phi = 1500 - 27.5 - 0.12 * 616.773 = 1398.487 kg
-    problem = build_problem(instance_from_dict(instance_dict([receiver("R1", position_m=BELOW_A)])))
+    # d = 11,000 m (ELEVEN_KM_FROM_A): e = 100 s, ebar = 183.333 s.
+    # A pass 1 at T = 800.106 s: wait 616.773 s, 8 circles of 77.1 s (in [45.70, 83.78] s),
+    # so hold 616.773 s and phi = 1500 - 27.5 - 0.12 * 616.773 = 1398.487 kg
+    problem = build_problem(instance_from_dict(instance_dict([receiver(
+        "R1", position_m=ELEVEN_KM_FROM_A)])))
     assert problem.distance_m[0, 0] == pytest.approx(11_000.0, abs=1e-3)
     assert problem.earliest_s[0, 0] == pytest.approx(100.0, abs=1e-4)
     assert problem.latest_s[0, 0] == pytest.approx(183.3333, abs=1e-3)
@@ -25,6 +26,18 @@ def test_windows_and_fuel_by_hand():
     assert not np.any((slots.side[pairs.slot] == 0) & (slots.passes[pairs.slot] == 0))
 
 
+def test_holds_are_whole_circles_by_hand():
+    # loiter radius 800 m, 60..110 m/s: fastest circle 2π800/110 = 45.696 s, slowest
+    # 2π800/60 = 83.776 s. Wait 20 s: one fastest circle; 90 s: one circle is too short and two
+    # last at least 91.392 s; 95 s: two circles of 47.5 s; 0 or less: no hold.
+    instance = instance_from_dict(instance_dict([receiver("R1")]))
+    tracks = racetracks(instance)
+    waits = np.array([20.0, 90.0, 95.0, 0.0, -5.0])
+    hold, circles = hold_s(instance, tracks, np.zeros(5, dtype=np.int64), np.zeros(5), waits)
+    np.testing.assert_allclose(hold, [45.696, 91.392, 95.0, 0.0, 0.0], atol=1e-3)
+    np.testing.assert_array_equal(circles, [1, 2, 2, 0, 0])
+
+
 def _dense_pairs(instance, problem):
     """Every (receiver, slot) checked one by one: the definition of an allowed pair."""
     r, s = instance.receivers, problem.slots
@@ -34,8 +47,10 @@ def _dense_pairs(instance, problem):
             p = 2 * s.tanker[q] + s.side[q]
             d, e, eb = problem.distance_m[i, p], problem.earliest_s[i, p], problem.latest_s[i, p]
             tau = s.time_s[q]
-            fuel = r.fuel_kg[i] - d / r.range_m_per_kg[i] - r.loiter_burn_kg_s[i] * max(0, tau - eb)
-            if e <= tau and fuel >= r.reserve_kg[i]:
+            hold = hold_s(instance, problem.tracks, np.array([i]), np.array([eb]),
+                          np.array([tau]))[0][0]
+            fuel = r.fuel_kg[i] - d / r.range_m_per_kg[i] - r.loiter_burn_kg_s[i] * hold
+            if e <= tau - hold and fuel >= r.reserve_kg[i]:
                 found.add((i, q))
     return found
 
@@ -72,7 +87,7 @@ def test_slots_sorted_by_time_and_indexed():
 def test_derived_horizon_covers_every_deadline():
     # R1 can hold (1500 - 600 - 27.5) / 0.12 = 7,270.8 s past ebar = 183.3 s: until 7,454.2 s,
     # A passes up to 9 (9 * 800.106 = 7,200.95 s), B passes up to 8 (400.05 + 8 * 800.1 = 7,201)
-    data = instance_dict([receiver("R1", position_m=BELOW_A)], horizon_passes=None)
+    data = instance_dict([receiver("R1", position_m=ELEVEN_KM_FROM_A)], horizon_passes=None)
     instance = instance_from_dict(data)
     horizon = derived_horizon(instance)
     problem = build_problem(instance)
@@ -107,6 +122,6 @@ def test_sequence_by_fuel_then_class():
 
 
 def test_ties_broken_by_id():
-    same = [receiver(rid, position_m=BELOW_A) for rid in ("R3", "R1", "R2")]
+    same = [receiver(rid, position_m=ELEVEN_KM_FROM_A) for rid in ("R3", "R1", "R2")]
     problem = build_problem(instance_from_dict(instance_dict(same)))
     assert [problem.instance.receivers.ids[i] for i in problem.sequence] == ["R1", "R2", "R3"]

@@ -7,10 +7,9 @@ from aar_opt.cli import main
 from aar_opt.instance import instance_from_dict, save_instance
 from aar_opt.schedule import load_schedule, make_schedule, schedule_from_dict, schedule_to_dict
 from aar_opt.validate import queue_points, validate
-from tests.helpers import instance_dict, receiver
+from tests.helpers import ELEVEN_KM_FROM_A, instance_dict, receiver
 
-A = [-26_400.0, -2294.3615]
-BELOW_A = [A[0], A[1] - 11_000.0]  # d = 11 km: e = 100 s, ebar = 183.333 s
+BELOW_A = ELEVEN_KM_FROM_A  # d = 11 km along the route: e = 100 s, ebar = 183.333 s
 T = 800.10599  # period (s), see test_geometry
 
 
