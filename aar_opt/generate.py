@@ -291,9 +291,9 @@ def _draft_stream(rng: np.random.Generator, n: int, k: int) -> _Draft:
     release = np.floor((tau - hold - distance / speed) * 10.0) / 10.0  # down: keeps e <= tau
     # a hold whole circles cannot fly (too short, or too long for N circles and too short
     # for N + 1 at top speed) is dropped: the receiver flies in at a speed within its bounds
-    probe = _instance("stream", tankers, dataclasses.replace(receivers, release_s=release), m)
+    released = _instance("stream", tankers, dataclasses.replace(receivers, release_s=release), m)
     latest = release + distance / receivers.speed_min_m_s
-    flown = hold_s(probe, tracks, index, latest, tau)[0]
+    flown = hold_s(released, tracks, index, latest, tau)[0]
     stuck = ~flyable(release + distance / receivers.speed_max_m_s, tau, flown)
     release = np.where(stuck, np.floor((tau - distance / speed) * 10.0) / 10.0, release)
     release = np.where(stuck & (tau - release > distance / receivers.speed_min_m_s),

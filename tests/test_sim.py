@@ -109,7 +109,7 @@ def _turns_and_corners(result):
         for s in moving:
             if s.kind == ARC:
                 radii.append((math.dist(s.start_m, s.center_m), rho))
-        for a, b in zip(moving, moving[1:]):
+        for a, b in zip(moving, moving[1:], strict=False):
             if abs(a.t1_s - b.t0_s) < 1e-9:
                 end = a.at(a.t1_s, None)
                 jumps.append(abs(math.remainder(end[1] - b.heading_rad, TWO_PI)))

@@ -7,7 +7,6 @@ from aar_opt.slots import arrival_windows, build_problem, derived_horizon, hold_
 from tests.helpers import ELEVEN_KM_FROM_A, instance_dict, receiver, three_receivers
 
 
-
 def test_windows_and_fuel_by_hand():
     # d = 11,000 m (ELEVEN_KM_FROM_A): e = 100 s, ebar = 183.333 s.
     # A pass 1 at T = 800.106 s: wait 616.773 s, 8 circles of 77.1 s (in [45.70, 83.78] s),

@@ -270,8 +270,9 @@ class Engine:
             self.warnings.append(
                 f"receiver {r.ids[a.index]}: cannot reach its slot at {slot.time_s:.1f} s from "
                 f"{time_s:.1f} s (earliest {plan.arrival_s:.1f} s); flying there flat out")
+        k = float(r.range_m_per_kg[a.index])
         at_gate = self._append(a, path_segments(plan.approach, time_s, plan.speed_m_s,
-                                                State.CRUISE, fuel, float(r.range_m_per_kg[a.index])))
+                                                State.CRUISE, fuel, k))
         if plan.circles:
             self._post(a, at_gate, Event.REACH_GATE)
             return

@@ -112,8 +112,6 @@ def path_segments(
         if amount <= 1e-12:
             continue
         if piece == "S":
-            end = (position[0] + amount * math.cos(heading),
-                   position[1] + amount * math.sin(heading))
             seg = Segment(LINE, t, t + amount / speed, position, heading, speed, state, fuel,
                           -burn)
         else:

@@ -154,7 +154,7 @@ def min_separation(
     receivers then the K tankers."""
     n, k = len(segments), len(tracks.period_s)
     results = [Separation(np.inf, None, np.nan), Separation(np.inf, None, np.nan)]
-    for s0, users, smp in _blocks(segments, tracks, times_s):
+    for _, users, smp in _blocks(segments, tracks, times_s):
         steps = np.arange(smp.time_s.size)
         tankers = np.stack([tanker_pose(tracks, t, smp.time_s)[0] for t in range(k)], axis=1)
         airborne = _airborne(smp)
