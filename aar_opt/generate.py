@@ -17,8 +17,9 @@ Families:
     Formations of 2–4 receivers returning in bursts (waves) of about six receivers per tanker
     to one or more parallel tankers sharing one phase; each formation's priority class is its
     place in the arrival order. Queues have two points per side, and draws whose earliest
-    slots in sequence order overflow a queue are preferred (:func:`queues_overflow`), so
-    capacity binds; when none of :data:`MAX_DRAWS` draws does, the first feasible one is kept.
+    slots in sequence order overflow a queue are preferred
+    (:func:`aar_opt.witness.queues_overflow`), so capacity binds; when none of
+    :data:`MAX_DRAWS` draws does, the first feasible one is kept.
 ``stream``
     Releases over a long horizon at about 90 % of the tankers' service rate (two receivers per
     period per tanker), tankers 250 km apart on a grid with staggered phases. Built backwards
@@ -31,13 +32,13 @@ Families:
     already at tightness 0, so fuel deadlines bind.
 
 The witness of ``paper``, ``wave`` and ``tight`` is the earliest free slot in sequence order
-that keeps every queue within capacity (:func:`capacity_witness`); a draw without one is redrawn
-with the next sub-seed, and :attr:`Generated.draws` says how many draws it took.
+that keeps every queue within capacity (:func:`aar_opt.witness.capacity_witness`); a draw
+without one is redrawn with the next sub-seed, and :attr:`Generated.draws` says how many
+draws it took.
 """
 
 from __future__ import annotations
 
-import bisect
 import dataclasses
 import logging
 import math
@@ -47,7 +48,6 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from aar_opt.diagnose import earliest_slots_in_sequence
 from aar_opt.geometry import Racetracks, racetracks
 from aar_opt.instance import (
     STANDARD_GRAVITY_M_S2,
@@ -60,8 +60,6 @@ from aar_opt.instance import (
 from aar_opt.options import Order
 from aar_opt.schedule import Schedule, make_schedule
 from aar_opt.slots import (
-    TIME_TOL_S,
-    Problem,
     arrival_windows,
     build_problem,
     derived_horizon,
@@ -71,6 +69,7 @@ from aar_opt.slots import (
 )
 from aar_opt.travel import route_lengths_m
 from aar_opt.validate import validate
+from aar_opt.witness import capacity_witness, queues_overflow
 
 log = logging.getLogger(__name__)
 
@@ -320,70 +319,6 @@ def _sorted_within(groups: FloatArray, values: FloatArray) -> FloatArray:
 _DRAFTS: dict[str, Callable[[np.random.Generator, int, int], _Draft | None]] = {
     "paper": _draft_paper, "wave": _draft_wave, "stream": _draft_stream, "tight": _draft_tight,
 }
-
-
-# --------------------------------------------------------------------------- witness
-
-
-def capacity_witness(problem: Problem) -> IntArray | None:
-    """Earliest free slot per receiver in sequence order that keeps every queue within capacity.
-
-    Receivers are taken in ``problem.sequence``; each takes its earliest allowed slot not
-    before its predecessor's that is free and whose queue, with this receiver added, holds at
-    most ``m`` receivers just before every slot of that queue (C4). Returns the slot index per
-    receiver, or ``None`` when some receiver finds no such slot.
-    """
-    instance, slots, pairs = problem.instance, problem.slots, problem.pairs
-    m, h = instance.queue_points_per_side, slots.horizon_passes
-    tracks = problem.tracks
-    first = (np.repeat(tracks.phase_s, 2) + np.tile([0.0, 0.5], instance.n_tankers)
-             * np.repeat(tracks.period_s, 2)).tolist()
-    period = np.repeat(tracks.period_s, 2).tolist()
-    count = [[0] * h for _ in range(2 * instance.n_tankers)]
-    used = bytearray(len(slots))
-    slot_queue, slot_pass = slots.queue.tolist(), slots.passes.tolist()
-    pair_slot, pair_time = pairs.slot.tolist(), pairs.time_s.tolist()
-    pair_latest, start = pairs.latest_s.tolist(), pairs.start.tolist()
-    chosen = np.full(problem.n_receivers, -1, dtype=np.int64)
-    previous = -math.inf
-    for i in problem.sequence.tolist():
-        hi = start[i + 1]
-        j = bisect.bisect_left(pair_time, previous - TIME_TOL_S, start[i], hi)
-        while j < hi:
-            s = pair_slot[j]
-            if not used[s]:
-                q, p, arrive = slot_queue[s], slot_pass[s], pair_latest[j]
-                if pair_time[j] <= arrive + TIME_TOL_S:
-                    break
-                lo = max(0, math.floor((arrive + TIME_TOL_S - first[q]) / period[q]) + 1)
-                row = count[q]
-                if max(row[lo:p + 1]) < m:
-                    for pp in range(lo, p + 1):
-                        row[pp] += 1
-                    break
-            j += 1
-        if j == hi:
-            return None
-        chosen[i] = pair_slot[j]
-        used[pair_slot[j]] = 1
-        previous = pair_time[j]
-    return chosen
-
-
-def queues_overflow(problem: Problem) -> bool:
-    """True when the earliest free slots in sequence order break queue capacity (C4 binds).
-
-    Those slots are optimal for the time objectives with the fixed order and no capacity, so
-    an overflow means capacity changes the answer.
-    """
-    chosen = earliest_slots_in_sequence(problem)
-    if np.any(chosen < 0):
-        return False
-    s = problem.slots
-    plain = make_schedule(np.arange(problem.n_receivers), s.tanker[chosen], s.side[chosen],
-                          s.passes[chosen], s.time_s[chosen])
-    verdict = validate(problem.instance, plain, Order.FIXED, capacity=True)
-    return any(v.kind == "capacity" for v in verdict.violations)
 
 
 # --------------------------------------------------------------------------- generate

@@ -11,9 +11,10 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from aar_opt.generate import generate, queues_overflow
+from aar_opt.generate import generate
 from aar_opt.instance import save_instance
 from aar_opt.slots import build_problem
+from aar_opt.witness import queues_overflow
 
 HERE = Path(__file__).resolve().parent
 

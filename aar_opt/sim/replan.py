@@ -3,7 +3,9 @@
 The receivers not yet committed (in mission, cruise or waiting) are put into a reduced
 instance: each one's current position, heading and fuel become its release state, released
 at the failure time (a receiver still on its mission keeps its own later release); the
-tankers, their phases and the queue settings are unchanged, the horizon is derived again.
+tankers, their phases and the queue settings are unchanged, the horizon is derived again,
+and routes are priced as Dubins paths from each receiver's pose (the engine flies re-planned
+receivers so).
 The reduced instance is solved by the chosen registered solver through
 :func:`aar_opt.solvers.run.solve` (validated like every run); there is no fallback to another
 method. The failed receiver comes back to queues the plan may have filled and out of its
@@ -26,7 +28,9 @@ import numpy as np
 from aar_opt.diagnose import diagnose
 from aar_opt.instance import instance_from_dict, instance_to_dict
 from aar_opt.options import Order, SolveOptions
-from aar_opt.sim.engine import Engine, ReplanOutcome, Slot, State
+from aar_opt.sim.engine import Engine
+from aar_opt.sim.machine import State
+from aar_opt.sim.records import ReplanOutcome, Slot
 from aar_opt.slots import build_problem
 from aar_opt.solvers.base import Status
 from aar_opt.solvers.run import solve
@@ -62,7 +66,9 @@ def make_replanner(
         if not kept:
             return ReplanOutcome(slots, solver, "infeasible", "no receiver left to plan",
                                  reasons)
-        data.update(name=f"{instance.name}-replan-{time_s:.0f}s", horizon_passes=None)
+        # airborne receivers have a heading: the re-plan prices Dubins routes, as they fly them
+        data.update(name=f"{instance.name}-replan-{time_s:.0f}s", horizon_passes=None,
+                    travel="dubins")
         while kept:
             data["receivers"] = records
             problem = build_problem(instance_from_dict(data))

@@ -22,8 +22,9 @@ from numpy.typing import NDArray
 from aar_opt.geometry import SIDES, Racetracks
 from aar_opt.instance import Instance
 from aar_opt.sim.controller import QueueLayout
-from aar_opt.sim.engine import SLOT_TOL_S, ReplanRecord, Slot
+from aar_opt.sim.engine import SLOT_TOL_S
 from aar_opt.sim.kinematics import Samples, Segment, sample_receivers, tanker_pose
+from aar_opt.sim.records import ReplanRecord, Slot
 from aar_opt.sim.separation import Levels, Separation
 
 FUEL_TOL_KG = 1.0

@@ -21,9 +21,10 @@ from aar_opt.geometry import SIDES, racetracks
 from aar_opt.instance import Instance
 from aar_opt.options import SolveOptions
 from aar_opt.schedule import Schedule
-from aar_opt.sim.engine import SLOT_TOL_S, Aircraft, Engine, Slot
+from aar_opt.sim.engine import SLOT_TOL_S, Engine
 from aar_opt.sim.kinematics import ARC
 from aar_opt.sim.machine import State
+from aar_opt.sim.records import Aircraft, Slot
 from aar_opt.sim.replan import make_replanner
 from aar_opt.sim.report import FUEL_TOL_KG, ReceiverReport, SimResult
 from aar_opt.sim.separation import assign_levels, min_separation

@@ -12,8 +12,6 @@ ROWS
  E  once_R09
  E  once_R10
  E  once_R11
- L  slot_T1_A1
- L  slot_T1_B1
  L  slot_T1_A2
  L  slot_T1_B2
  L  slot_T1_A3
@@ -44,49 +42,48 @@ ROWS
  L  seq_R01_R10_t15
  L  seq_R01_R10_t16
  L  seq_R01_R10_t17
- L  seq_R02_R09_t5
- L  seq_R02_R09_t6
- L  seq_R02_R09_t7
- L  seq_R02_R09_t8
- L  seq_R02_R09_t9
- L  seq_R02_R09_t10
- L  seq_R02_R09_t11
- L  seq_R02_R09_t12
- L  seq_R02_R09_t13
- L  seq_R02_R09_t14
- L  seq_R02_R09_t15
- L  seq_R02_R09_t16
- L  seq_R02_R09_t17
- L  seq_R02_R09_t18
- L  seq_R03_R11_t4
- L  seq_R03_R11_t5
- L  seq_R03_R11_t6
- L  seq_R03_R11_t7
- L  seq_R03_R11_t8
- L  seq_R03_R11_t9
- L  seq_R03_R11_t10
- L  seq_R03_R11_t11
- L  seq_R03_R11_t12
- L  seq_R03_R11_t13
- L  seq_R03_R11_t14
- L  seq_R03_R11_t15
- L  seq_R03_R11_t16
- L  seq_R03_R11_t17
- L  seq_R03_R11_t18
- L  seq_R05_R03_t5
- L  seq_R05_R03_t6
- L  seq_R05_R03_t7
- L  seq_R05_R03_t8
- L  seq_R05_R03_t9
- L  seq_R05_R03_t10
- L  seq_R05_R03_t11
- L  seq_R05_R03_t12
- L  seq_R05_R03_t13
- L  seq_R05_R03_t14
- L  seq_R05_R03_t15
- L  seq_R05_R03_t16
- L  seq_R05_R03_t17
- L  seq_R05_R03_t18
+ L  seq_R02_R03_t5
+ L  seq_R02_R03_t6
+ L  seq_R02_R03_t7
+ L  seq_R02_R03_t8
+ L  seq_R02_R03_t9
+ L  seq_R02_R03_t10
+ L  seq_R02_R03_t11
+ L  seq_R02_R03_t12
+ L  seq_R02_R03_t13
+ L  seq_R02_R03_t14
+ L  seq_R02_R03_t15
+ L  seq_R02_R03_t16
+ L  seq_R02_R03_t17
+ L  seq_R02_R03_t18
+ L  seq_R03_R08_t5
+ L  seq_R03_R08_t6
+ L  seq_R03_R08_t7
+ L  seq_R03_R08_t8
+ L  seq_R03_R08_t9
+ L  seq_R03_R08_t10
+ L  seq_R03_R08_t11
+ L  seq_R03_R08_t12
+ L  seq_R03_R08_t13
+ L  seq_R03_R08_t14
+ L  seq_R03_R08_t15
+ L  seq_R03_R08_t16
+ L  seq_R03_R08_t17
+ L  seq_R03_R08_t18
+ L  seq_R05_R11_t5
+ L  seq_R05_R11_t6
+ L  seq_R05_R11_t7
+ L  seq_R05_R11_t8
+ L  seq_R05_R11_t9
+ L  seq_R05_R11_t10
+ L  seq_R05_R11_t11
+ L  seq_R05_R11_t12
+ L  seq_R05_R11_t13
+ L  seq_R05_R11_t14
+ L  seq_R05_R11_t15
+ L  seq_R05_R11_t16
+ L  seq_R05_R11_t17
+ L  seq_R05_R11_t18
  L  seq_R06_R05_t5
  L  seq_R06_R05_t6
  L  seq_R06_R05_t7
@@ -102,55 +99,54 @@ ROWS
  L  seq_R06_R05_t17
  L  seq_R06_R05_t18
  L  seq_R06_R05_t19
- L  seq_R07_R08_t5
- L  seq_R07_R08_t6
- L  seq_R07_R08_t7
- L  seq_R07_R08_t8
- L  seq_R07_R08_t9
- L  seq_R07_R08_t10
- L  seq_R07_R08_t11
- L  seq_R07_R08_t12
- L  seq_R07_R08_t13
- L  seq_R07_R08_t14
- L  seq_R07_R08_t15
- L  seq_R07_R08_t16
- L  seq_R07_R08_t17
- L  seq_R07_R08_t18
- L  seq_R07_R08_t19
- L  seq_R08_R04_t4
- L  seq_R08_R04_t5
- L  seq_R08_R04_t6
- L  seq_R08_R04_t7
- L  seq_R08_R04_t8
- L  seq_R08_R04_t9
- L  seq_R08_R04_t10
- L  seq_R08_R04_t11
- L  seq_R08_R04_t12
- L  seq_R08_R04_t13
- L  seq_R08_R04_t14
- L  seq_R08_R04_t15
- L  seq_R08_R04_t16
- L  seq_R08_R04_t17
- L  seq_R08_R04_t18
- L  seq_R08_R04_t19
- L  seq_R08_R04_t20
- L  seq_R09_R07_t4
- L  seq_R09_R07_t5
- L  seq_R09_R07_t6
- L  seq_R09_R07_t7
- L  seq_R09_R07_t8
- L  seq_R09_R07_t9
- L  seq_R09_R07_t10
- L  seq_R09_R07_t11
- L  seq_R09_R07_t12
- L  seq_R09_R07_t13
- L  seq_R09_R07_t14
- L  seq_R09_R07_t15
- L  seq_R09_R07_t16
- L  seq_R09_R07_t17
- L  seq_R09_R07_t18
- L  seq_R09_R07_t19
- L  seq_R09_R07_t20
+ L  seq_R07_R09_t5
+ L  seq_R07_R09_t6
+ L  seq_R07_R09_t7
+ L  seq_R07_R09_t8
+ L  seq_R07_R09_t9
+ L  seq_R07_R09_t10
+ L  seq_R07_R09_t11
+ L  seq_R07_R09_t12
+ L  seq_R07_R09_t13
+ L  seq_R07_R09_t14
+ L  seq_R07_R09_t15
+ L  seq_R07_R09_t16
+ L  seq_R07_R09_t17
+ L  seq_R07_R09_t18
+ L  seq_R07_R09_t19
+ L  seq_R08_R07_t4
+ L  seq_R08_R07_t5
+ L  seq_R08_R07_t6
+ L  seq_R08_R07_t7
+ L  seq_R08_R07_t8
+ L  seq_R08_R07_t9
+ L  seq_R08_R07_t10
+ L  seq_R08_R07_t11
+ L  seq_R08_R07_t12
+ L  seq_R08_R07_t13
+ L  seq_R08_R07_t14
+ L  seq_R08_R07_t15
+ L  seq_R08_R07_t16
+ L  seq_R08_R07_t17
+ L  seq_R08_R07_t18
+ L  seq_R08_R07_t19
+ L  seq_R08_R07_t20
+ L  seq_R09_R04_t5
+ L  seq_R09_R04_t6
+ L  seq_R09_R04_t7
+ L  seq_R09_R04_t8
+ L  seq_R09_R04_t9
+ L  seq_R09_R04_t10
+ L  seq_R09_R04_t11
+ L  seq_R09_R04_t12
+ L  seq_R09_R04_t13
+ L  seq_R09_R04_t14
+ L  seq_R09_R04_t15
+ L  seq_R09_R04_t16
+ L  seq_R09_R04_t17
+ L  seq_R09_R04_t18
+ L  seq_R09_R04_t19
+ L  seq_R09_R04_t20
  L  seq_R10_R06_t5
  L  seq_R10_R06_t6
  L  seq_R10_R06_t7
@@ -166,8 +162,6 @@ ROWS
  L  seq_R10_R06_t17
  L  seq_R10_R06_t18
  L  seq_R10_R06_t19
- L  seq_R11_R02_t3
- L  seq_R11_R02_t4
  L  seq_R11_R02_t5
  L  seq_R11_R02_t6
  L  seq_R11_R02_t7
@@ -182,7 +176,6 @@ ROWS
  L  seq_R11_R02_t16
  L  seq_R11_R02_t17
  L  seq_R11_R02_t18
- L  cap_T1_A2
  L  cap_T1_A3
  L  cap_T1_A4
  L  cap_T1_A5
@@ -211,7 +204,6 @@ COLUMNS
     x_R01_T1_B3  seq_R01_R10_t5  1
     x_R01_T1_B3  seq_R01_R10_t6  1
     x_R01_T1_B3  seq_R01_R10_t7  1
-    x_R01_T1_B3  cap_T1_B3  1
     x_R01_T1_A4  Obj       3200.4239556125435
     x_R01_T1_A4  once_R01  1
     x_R01_T1_A4  slot_T1_A4  1
@@ -229,7 +221,6 @@ COLUMNS
     x_R01_T1_B4  seq_R01_R10_t7  1
     x_R01_T1_B4  seq_R01_R10_t8  1
     x_R01_T1_B4  seq_R01_R10_t9  1
-    x_R01_T1_B4  cap_T1_B3  1
     x_R01_T1_B4  cap_T1_B4  1
     x_R01_T1_A5  Obj       4000.5299445156793
     x_R01_T1_A5  once_R01  1
@@ -253,7 +244,6 @@ COLUMNS
     x_R01_T1_B5  seq_R01_R10_t9  1
     x_R01_T1_B5  seq_R01_R10_t10  1
     x_R01_T1_B5  seq_R01_R10_t11  1
-    x_R01_T1_B5  cap_T1_B3  1
     x_R01_T1_B5  cap_T1_B4  1
     x_R01_T1_B5  cap_T1_B5  1
     x_R01_T1_A6  Obj       4800.6359334188155
@@ -283,7 +273,6 @@ COLUMNS
     x_R01_T1_B6  seq_R01_R10_t11  1
     x_R01_T1_B6  seq_R01_R10_t12  1
     x_R01_T1_B6  seq_R01_R10_t13  1
-    x_R01_T1_B6  cap_T1_B3  1
     x_R01_T1_B6  cap_T1_B4  1
     x_R01_T1_B6  cap_T1_B5  1
     x_R01_T1_A7  Obj       5600.7419223219513
@@ -317,7 +306,6 @@ COLUMNS
     x_R01_T1_B7  seq_R01_R10_t13  1
     x_R01_T1_B7  seq_R01_R10_t14  1
     x_R01_T1_B7  seq_R01_R10_t15  1
-    x_R01_T1_B7  cap_T1_B3  1
     x_R01_T1_B7  cap_T1_B4  1
     x_R01_T1_B7  cap_T1_B5  1
     x_R01_T1_A8  Obj       6400.847911225087
@@ -355,48 +343,30 @@ COLUMNS
     x_R01_T1_B8  seq_R01_R10_t15  1
     x_R01_T1_B8  seq_R01_R10_t16  1
     x_R01_T1_B8  seq_R01_R10_t17  1
-    x_R01_T1_B8  cap_T1_B3  1
     x_R01_T1_B8  cap_T1_B4  1
     x_R01_T1_B8  cap_T1_B5  1
-    x_R02_T1_A1  Obj       800.10598890313588
-    x_R02_T1_A1  once_R02  1
-    x_R02_T1_A1  slot_T1_A1  1
-    x_R02_T1_B1  Obj       1200.1589833547039
-    x_R02_T1_B1  once_R02  1
-    x_R02_T1_B1  slot_T1_B1  1
-    x_R02_T1_B1  seq_R11_R02_t3  -1
     x_R02_T1_A2  Obj       1600.2119778062718
     x_R02_T1_A2  once_R02  1
     x_R02_T1_A2  slot_T1_A2  1
-    x_R02_T1_A2  seq_R11_R02_t3  -1
-    x_R02_T1_A2  seq_R11_R02_t4  -1
-    x_R02_T1_A2  cap_T1_A2  1
     x_R02_T1_B2  Obj       2000.2649722578396
     x_R02_T1_B2  once_R02  1
     x_R02_T1_B2  slot_T1_B2  1
-    x_R02_T1_B2  seq_R02_R09_t5  1
-    x_R02_T1_B2  seq_R11_R02_t3  -1
-    x_R02_T1_B2  seq_R11_R02_t4  -1
+    x_R02_T1_B2  seq_R02_R03_t5  1
     x_R02_T1_B2  seq_R11_R02_t5  -1
     x_R02_T1_A3  Obj       2400.3179667094078
     x_R02_T1_A3  once_R02  1
     x_R02_T1_A3  slot_T1_A3  1
-    x_R02_T1_A3  seq_R02_R09_t5  1
-    x_R02_T1_A3  seq_R02_R09_t6  1
-    x_R02_T1_A3  seq_R11_R02_t3  -1
-    x_R02_T1_A3  seq_R11_R02_t4  -1
+    x_R02_T1_A3  seq_R02_R03_t5  1
+    x_R02_T1_A3  seq_R02_R03_t6  1
     x_R02_T1_A3  seq_R11_R02_t5  -1
     x_R02_T1_A3  seq_R11_R02_t6  -1
-    x_R02_T1_A3  cap_T1_A2  1
     x_R02_T1_A3  cap_T1_A3  1
     x_R02_T1_B3  Obj       2800.3709611609756
     x_R02_T1_B3  once_R02  1
     x_R02_T1_B3  slot_T1_B3  1
-    x_R02_T1_B3  seq_R02_R09_t5  1
-    x_R02_T1_B3  seq_R02_R09_t6  1
-    x_R02_T1_B3  seq_R02_R09_t7  1
-    x_R02_T1_B3  seq_R11_R02_t3  -1
-    x_R02_T1_B3  seq_R11_R02_t4  -1
+    x_R02_T1_B3  seq_R02_R03_t5  1
+    x_R02_T1_B3  seq_R02_R03_t6  1
+    x_R02_T1_B3  seq_R02_R03_t7  1
     x_R02_T1_B3  seq_R11_R02_t5  -1
     x_R02_T1_B3  seq_R11_R02_t6  -1
     x_R02_T1_B3  seq_R11_R02_t7  -1
@@ -404,29 +374,24 @@ COLUMNS
     x_R02_T1_A4  Obj       3200.4239556125435
     x_R02_T1_A4  once_R02  1
     x_R02_T1_A4  slot_T1_A4  1
-    x_R02_T1_A4  seq_R02_R09_t5  1
-    x_R02_T1_A4  seq_R02_R09_t6  1
-    x_R02_T1_A4  seq_R02_R09_t7  1
-    x_R02_T1_A4  seq_R02_R09_t8  1
-    x_R02_T1_A4  seq_R11_R02_t3  -1
-    x_R02_T1_A4  seq_R11_R02_t4  -1
+    x_R02_T1_A4  seq_R02_R03_t5  1
+    x_R02_T1_A4  seq_R02_R03_t6  1
+    x_R02_T1_A4  seq_R02_R03_t7  1
+    x_R02_T1_A4  seq_R02_R03_t8  1
     x_R02_T1_A4  seq_R11_R02_t5  -1
     x_R02_T1_A4  seq_R11_R02_t6  -1
     x_R02_T1_A4  seq_R11_R02_t7  -1
     x_R02_T1_A4  seq_R11_R02_t8  -1
-    x_R02_T1_A4  cap_T1_A2  1
     x_R02_T1_A4  cap_T1_A3  1
     x_R02_T1_A4  cap_T1_A4  1
     x_R02_T1_B4  Obj       3600.4769500641114
     x_R02_T1_B4  once_R02  1
     x_R02_T1_B4  slot_T1_B4  1
-    x_R02_T1_B4  seq_R02_R09_t5  1
-    x_R02_T1_B4  seq_R02_R09_t6  1
-    x_R02_T1_B4  seq_R02_R09_t7  1
-    x_R02_T1_B4  seq_R02_R09_t8  1
-    x_R02_T1_B4  seq_R02_R09_t9  1
-    x_R02_T1_B4  seq_R11_R02_t3  -1
-    x_R02_T1_B4  seq_R11_R02_t4  -1
+    x_R02_T1_B4  seq_R02_R03_t5  1
+    x_R02_T1_B4  seq_R02_R03_t6  1
+    x_R02_T1_B4  seq_R02_R03_t7  1
+    x_R02_T1_B4  seq_R02_R03_t8  1
+    x_R02_T1_B4  seq_R02_R03_t9  1
     x_R02_T1_B4  seq_R11_R02_t5  -1
     x_R02_T1_B4  seq_R11_R02_t6  -1
     x_R02_T1_B4  seq_R11_R02_t7  -1
@@ -437,36 +402,31 @@ COLUMNS
     x_R02_T1_A5  Obj       4000.5299445156793
     x_R02_T1_A5  once_R02  1
     x_R02_T1_A5  slot_T1_A5  1
-    x_R02_T1_A5  seq_R02_R09_t5  1
-    x_R02_T1_A5  seq_R02_R09_t6  1
-    x_R02_T1_A5  seq_R02_R09_t7  1
-    x_R02_T1_A5  seq_R02_R09_t8  1
-    x_R02_T1_A5  seq_R02_R09_t9  1
-    x_R02_T1_A5  seq_R02_R09_t10  1
-    x_R02_T1_A5  seq_R11_R02_t3  -1
-    x_R02_T1_A5  seq_R11_R02_t4  -1
+    x_R02_T1_A5  seq_R02_R03_t5  1
+    x_R02_T1_A5  seq_R02_R03_t6  1
+    x_R02_T1_A5  seq_R02_R03_t7  1
+    x_R02_T1_A5  seq_R02_R03_t8  1
+    x_R02_T1_A5  seq_R02_R03_t9  1
+    x_R02_T1_A5  seq_R02_R03_t10  1
     x_R02_T1_A5  seq_R11_R02_t5  -1
     x_R02_T1_A5  seq_R11_R02_t6  -1
     x_R02_T1_A5  seq_R11_R02_t7  -1
     x_R02_T1_A5  seq_R11_R02_t8  -1
     x_R02_T1_A5  seq_R11_R02_t9  -1
     x_R02_T1_A5  seq_R11_R02_t10  -1
-    x_R02_T1_A5  cap_T1_A2  1
     x_R02_T1_A5  cap_T1_A3  1
     x_R02_T1_A5  cap_T1_A4  1
     x_R02_T1_A5  cap_T1_A5  1
     x_R02_T1_B5  Obj       4400.5829389672472
     x_R02_T1_B5  once_R02  1
     x_R02_T1_B5  slot_T1_B5  1
-    x_R02_T1_B5  seq_R02_R09_t5  1
-    x_R02_T1_B5  seq_R02_R09_t6  1
-    x_R02_T1_B5  seq_R02_R09_t7  1
-    x_R02_T1_B5  seq_R02_R09_t8  1
-    x_R02_T1_B5  seq_R02_R09_t9  1
-    x_R02_T1_B5  seq_R02_R09_t10  1
-    x_R02_T1_B5  seq_R02_R09_t11  1
-    x_R02_T1_B5  seq_R11_R02_t3  -1
-    x_R02_T1_B5  seq_R11_R02_t4  -1
+    x_R02_T1_B5  seq_R02_R03_t5  1
+    x_R02_T1_B5  seq_R02_R03_t6  1
+    x_R02_T1_B5  seq_R02_R03_t7  1
+    x_R02_T1_B5  seq_R02_R03_t8  1
+    x_R02_T1_B5  seq_R02_R03_t9  1
+    x_R02_T1_B5  seq_R02_R03_t10  1
+    x_R02_T1_B5  seq_R02_R03_t11  1
     x_R02_T1_B5  seq_R11_R02_t5  -1
     x_R02_T1_B5  seq_R11_R02_t6  -1
     x_R02_T1_B5  seq_R11_R02_t7  -1
@@ -480,16 +440,14 @@ COLUMNS
     x_R02_T1_A6  Obj       4800.6359334188155
     x_R02_T1_A6  once_R02  1
     x_R02_T1_A6  slot_T1_A6  1
-    x_R02_T1_A6  seq_R02_R09_t5  1
-    x_R02_T1_A6  seq_R02_R09_t6  1
-    x_R02_T1_A6  seq_R02_R09_t7  1
-    x_R02_T1_A6  seq_R02_R09_t8  1
-    x_R02_T1_A6  seq_R02_R09_t9  1
-    x_R02_T1_A6  seq_R02_R09_t10  1
-    x_R02_T1_A6  seq_R02_R09_t11  1
-    x_R02_T1_A6  seq_R02_R09_t12  1
-    x_R02_T1_A6  seq_R11_R02_t3  -1
-    x_R02_T1_A6  seq_R11_R02_t4  -1
+    x_R02_T1_A6  seq_R02_R03_t5  1
+    x_R02_T1_A6  seq_R02_R03_t6  1
+    x_R02_T1_A6  seq_R02_R03_t7  1
+    x_R02_T1_A6  seq_R02_R03_t8  1
+    x_R02_T1_A6  seq_R02_R03_t9  1
+    x_R02_T1_A6  seq_R02_R03_t10  1
+    x_R02_T1_A6  seq_R02_R03_t11  1
+    x_R02_T1_A6  seq_R02_R03_t12  1
     x_R02_T1_A6  seq_R11_R02_t5  -1
     x_R02_T1_A6  seq_R11_R02_t6  -1
     x_R02_T1_A6  seq_R11_R02_t7  -1
@@ -498,7 +456,6 @@ COLUMNS
     x_R02_T1_A6  seq_R11_R02_t10  -1
     x_R02_T1_A6  seq_R11_R02_t11  -1
     x_R02_T1_A6  seq_R11_R02_t12  -1
-    x_R02_T1_A6  cap_T1_A2  1
     x_R02_T1_A6  cap_T1_A3  1
     x_R02_T1_A6  cap_T1_A4  1
     x_R02_T1_A6  cap_T1_A5  1
@@ -506,17 +463,15 @@ COLUMNS
     x_R02_T1_B6  Obj       5200.6889278703838
     x_R02_T1_B6  once_R02  1
     x_R02_T1_B6  slot_T1_B6  1
-    x_R02_T1_B6  seq_R02_R09_t5  1
-    x_R02_T1_B6  seq_R02_R09_t6  1
-    x_R02_T1_B6  seq_R02_R09_t7  1
-    x_R02_T1_B6  seq_R02_R09_t8  1
-    x_R02_T1_B6  seq_R02_R09_t9  1
-    x_R02_T1_B6  seq_R02_R09_t10  1
-    x_R02_T1_B6  seq_R02_R09_t11  1
-    x_R02_T1_B6  seq_R02_R09_t12  1
-    x_R02_T1_B6  seq_R02_R09_t13  1
-    x_R02_T1_B6  seq_R11_R02_t3  -1
-    x_R02_T1_B6  seq_R11_R02_t4  -1
+    x_R02_T1_B6  seq_R02_R03_t5  1
+    x_R02_T1_B6  seq_R02_R03_t6  1
+    x_R02_T1_B6  seq_R02_R03_t7  1
+    x_R02_T1_B6  seq_R02_R03_t8  1
+    x_R02_T1_B6  seq_R02_R03_t9  1
+    x_R02_T1_B6  seq_R02_R03_t10  1
+    x_R02_T1_B6  seq_R02_R03_t11  1
+    x_R02_T1_B6  seq_R02_R03_t12  1
+    x_R02_T1_B6  seq_R02_R03_t13  1
     x_R02_T1_B6  seq_R11_R02_t5  -1
     x_R02_T1_B6  seq_R11_R02_t6  -1
     x_R02_T1_B6  seq_R11_R02_t7  -1
@@ -532,18 +487,16 @@ COLUMNS
     x_R02_T1_A7  Obj       5600.7419223219513
     x_R02_T1_A7  once_R02  1
     x_R02_T1_A7  slot_T1_A7  1
-    x_R02_T1_A7  seq_R02_R09_t5  1
-    x_R02_T1_A7  seq_R02_R09_t6  1
-    x_R02_T1_A7  seq_R02_R09_t7  1
-    x_R02_T1_A7  seq_R02_R09_t8  1
-    x_R02_T1_A7  seq_R02_R09_t9  1
-    x_R02_T1_A7  seq_R02_R09_t10  1
-    x_R02_T1_A7  seq_R02_R09_t11  1
-    x_R02_T1_A7  seq_R02_R09_t12  1
-    x_R02_T1_A7  seq_R02_R09_t13  1
-    x_R02_T1_A7  seq_R02_R09_t14  1
-    x_R02_T1_A7  seq_R11_R02_t3  -1
-    x_R02_T1_A7  seq_R11_R02_t4  -1
+    x_R02_T1_A7  seq_R02_R03_t5  1
+    x_R02_T1_A7  seq_R02_R03_t6  1
+    x_R02_T1_A7  seq_R02_R03_t7  1
+    x_R02_T1_A7  seq_R02_R03_t8  1
+    x_R02_T1_A7  seq_R02_R03_t9  1
+    x_R02_T1_A7  seq_R02_R03_t10  1
+    x_R02_T1_A7  seq_R02_R03_t11  1
+    x_R02_T1_A7  seq_R02_R03_t12  1
+    x_R02_T1_A7  seq_R02_R03_t13  1
+    x_R02_T1_A7  seq_R02_R03_t14  1
     x_R02_T1_A7  seq_R11_R02_t5  -1
     x_R02_T1_A7  seq_R11_R02_t6  -1
     x_R02_T1_A7  seq_R11_R02_t7  -1
@@ -554,7 +507,6 @@ COLUMNS
     x_R02_T1_A7  seq_R11_R02_t12  -1
     x_R02_T1_A7  seq_R11_R02_t13  -1
     x_R02_T1_A7  seq_R11_R02_t14  -1
-    x_R02_T1_A7  cap_T1_A2  1
     x_R02_T1_A7  cap_T1_A3  1
     x_R02_T1_A7  cap_T1_A4  1
     x_R02_T1_A7  cap_T1_A5  1
@@ -562,19 +514,17 @@ COLUMNS
     x_R02_T1_B7  Obj       6000.7949167735196
     x_R02_T1_B7  once_R02  1
     x_R02_T1_B7  slot_T1_B7  1
-    x_R02_T1_B7  seq_R02_R09_t5  1
-    x_R02_T1_B7  seq_R02_R09_t6  1
-    x_R02_T1_B7  seq_R02_R09_t7  1
-    x_R02_T1_B7  seq_R02_R09_t8  1
-    x_R02_T1_B7  seq_R02_R09_t9  1
-    x_R02_T1_B7  seq_R02_R09_t10  1
-    x_R02_T1_B7  seq_R02_R09_t11  1
-    x_R02_T1_B7  seq_R02_R09_t12  1
-    x_R02_T1_B7  seq_R02_R09_t13  1
-    x_R02_T1_B7  seq_R02_R09_t14  1
-    x_R02_T1_B7  seq_R02_R09_t15  1
-    x_R02_T1_B7  seq_R11_R02_t3  -1
-    x_R02_T1_B7  seq_R11_R02_t4  -1
+    x_R02_T1_B7  seq_R02_R03_t5  1
+    x_R02_T1_B7  seq_R02_R03_t6  1
+    x_R02_T1_B7  seq_R02_R03_t7  1
+    x_R02_T1_B7  seq_R02_R03_t8  1
+    x_R02_T1_B7  seq_R02_R03_t9  1
+    x_R02_T1_B7  seq_R02_R03_t10  1
+    x_R02_T1_B7  seq_R02_R03_t11  1
+    x_R02_T1_B7  seq_R02_R03_t12  1
+    x_R02_T1_B7  seq_R02_R03_t13  1
+    x_R02_T1_B7  seq_R02_R03_t14  1
+    x_R02_T1_B7  seq_R02_R03_t15  1
     x_R02_T1_B7  seq_R11_R02_t5  -1
     x_R02_T1_B7  seq_R11_R02_t6  -1
     x_R02_T1_B7  seq_R11_R02_t7  -1
@@ -592,20 +542,18 @@ COLUMNS
     x_R02_T1_A8  Obj       6400.847911225087
     x_R02_T1_A8  once_R02  1
     x_R02_T1_A8  slot_T1_A8  1
-    x_R02_T1_A8  seq_R02_R09_t5  1
-    x_R02_T1_A8  seq_R02_R09_t6  1
-    x_R02_T1_A8  seq_R02_R09_t7  1
-    x_R02_T1_A8  seq_R02_R09_t8  1
-    x_R02_T1_A8  seq_R02_R09_t9  1
-    x_R02_T1_A8  seq_R02_R09_t10  1
-    x_R02_T1_A8  seq_R02_R09_t11  1
-    x_R02_T1_A8  seq_R02_R09_t12  1
-    x_R02_T1_A8  seq_R02_R09_t13  1
-    x_R02_T1_A8  seq_R02_R09_t14  1
-    x_R02_T1_A8  seq_R02_R09_t15  1
-    x_R02_T1_A8  seq_R02_R09_t16  1
-    x_R02_T1_A8  seq_R11_R02_t3  -1
-    x_R02_T1_A8  seq_R11_R02_t4  -1
+    x_R02_T1_A8  seq_R02_R03_t5  1
+    x_R02_T1_A8  seq_R02_R03_t6  1
+    x_R02_T1_A8  seq_R02_R03_t7  1
+    x_R02_T1_A8  seq_R02_R03_t8  1
+    x_R02_T1_A8  seq_R02_R03_t9  1
+    x_R02_T1_A8  seq_R02_R03_t10  1
+    x_R02_T1_A8  seq_R02_R03_t11  1
+    x_R02_T1_A8  seq_R02_R03_t12  1
+    x_R02_T1_A8  seq_R02_R03_t13  1
+    x_R02_T1_A8  seq_R02_R03_t14  1
+    x_R02_T1_A8  seq_R02_R03_t15  1
+    x_R02_T1_A8  seq_R02_R03_t16  1
     x_R02_T1_A8  seq_R11_R02_t5  -1
     x_R02_T1_A8  seq_R11_R02_t6  -1
     x_R02_T1_A8  seq_R11_R02_t7  -1
@@ -618,7 +566,6 @@ COLUMNS
     x_R02_T1_A8  seq_R11_R02_t14  -1
     x_R02_T1_A8  seq_R11_R02_t15  -1
     x_R02_T1_A8  seq_R11_R02_t16  -1
-    x_R02_T1_A8  cap_T1_A2  1
     x_R02_T1_A8  cap_T1_A3  1
     x_R02_T1_A8  cap_T1_A4  1
     x_R02_T1_A8  cap_T1_A5  1
@@ -626,21 +573,19 @@ COLUMNS
     x_R02_T1_B8  Obj       6800.9009056766554
     x_R02_T1_B8  once_R02  1
     x_R02_T1_B8  slot_T1_B8  1
-    x_R02_T1_B8  seq_R02_R09_t5  1
-    x_R02_T1_B8  seq_R02_R09_t6  1
-    x_R02_T1_B8  seq_R02_R09_t7  1
-    x_R02_T1_B8  seq_R02_R09_t8  1
-    x_R02_T1_B8  seq_R02_R09_t9  1
-    x_R02_T1_B8  seq_R02_R09_t10  1
-    x_R02_T1_B8  seq_R02_R09_t11  1
-    x_R02_T1_B8  seq_R02_R09_t12  1
-    x_R02_T1_B8  seq_R02_R09_t13  1
-    x_R02_T1_B8  seq_R02_R09_t14  1
-    x_R02_T1_B8  seq_R02_R09_t15  1
-    x_R02_T1_B8  seq_R02_R09_t16  1
-    x_R02_T1_B8  seq_R02_R09_t17  1
-    x_R02_T1_B8  seq_R11_R02_t3  -1
-    x_R02_T1_B8  seq_R11_R02_t4  -1
+    x_R02_T1_B8  seq_R02_R03_t5  1
+    x_R02_T1_B8  seq_R02_R03_t6  1
+    x_R02_T1_B8  seq_R02_R03_t7  1
+    x_R02_T1_B8  seq_R02_R03_t8  1
+    x_R02_T1_B8  seq_R02_R03_t9  1
+    x_R02_T1_B8  seq_R02_R03_t10  1
+    x_R02_T1_B8  seq_R02_R03_t11  1
+    x_R02_T1_B8  seq_R02_R03_t12  1
+    x_R02_T1_B8  seq_R02_R03_t13  1
+    x_R02_T1_B8  seq_R02_R03_t14  1
+    x_R02_T1_B8  seq_R02_R03_t15  1
+    x_R02_T1_B8  seq_R02_R03_t16  1
+    x_R02_T1_B8  seq_R02_R03_t17  1
     x_R02_T1_B8  seq_R11_R02_t5  -1
     x_R02_T1_B8  seq_R11_R02_t6  -1
     x_R02_T1_B8  seq_R11_R02_t7  -1
@@ -660,22 +605,20 @@ COLUMNS
     x_R02_T1_A9  Obj       7200.9539001282228
     x_R02_T1_A9  once_R02  1
     x_R02_T1_A9  slot_T1_A9  1
-    x_R02_T1_A9  seq_R02_R09_t5  1
-    x_R02_T1_A9  seq_R02_R09_t6  1
-    x_R02_T1_A9  seq_R02_R09_t7  1
-    x_R02_T1_A9  seq_R02_R09_t8  1
-    x_R02_T1_A9  seq_R02_R09_t9  1
-    x_R02_T1_A9  seq_R02_R09_t10  1
-    x_R02_T1_A9  seq_R02_R09_t11  1
-    x_R02_T1_A9  seq_R02_R09_t12  1
-    x_R02_T1_A9  seq_R02_R09_t13  1
-    x_R02_T1_A9  seq_R02_R09_t14  1
-    x_R02_T1_A9  seq_R02_R09_t15  1
-    x_R02_T1_A9  seq_R02_R09_t16  1
-    x_R02_T1_A9  seq_R02_R09_t17  1
-    x_R02_T1_A9  seq_R02_R09_t18  1
-    x_R02_T1_A9  seq_R11_R02_t3  -1
-    x_R02_T1_A9  seq_R11_R02_t4  -1
+    x_R02_T1_A9  seq_R02_R03_t5  1
+    x_R02_T1_A9  seq_R02_R03_t6  1
+    x_R02_T1_A9  seq_R02_R03_t7  1
+    x_R02_T1_A9  seq_R02_R03_t8  1
+    x_R02_T1_A9  seq_R02_R03_t9  1
+    x_R02_T1_A9  seq_R02_R03_t10  1
+    x_R02_T1_A9  seq_R02_R03_t11  1
+    x_R02_T1_A9  seq_R02_R03_t12  1
+    x_R02_T1_A9  seq_R02_R03_t13  1
+    x_R02_T1_A9  seq_R02_R03_t14  1
+    x_R02_T1_A9  seq_R02_R03_t15  1
+    x_R02_T1_A9  seq_R02_R03_t16  1
+    x_R02_T1_A9  seq_R02_R03_t17  1
+    x_R02_T1_A9  seq_R02_R03_t18  1
     x_R02_T1_A9  seq_R11_R02_t5  -1
     x_R02_T1_A9  seq_R11_R02_t6  -1
     x_R02_T1_A9  seq_R11_R02_t7  -1
@@ -690,7 +633,6 @@ COLUMNS
     x_R02_T1_A9  seq_R11_R02_t16  -1
     x_R02_T1_A9  seq_R11_R02_t17  -1
     x_R02_T1_A9  seq_R11_R02_t18  -1
-    x_R02_T1_A9  cap_T1_A2  1
     x_R02_T1_A9  cap_T1_A3  1
     x_R02_T1_A9  cap_T1_A4  1
     x_R02_T1_A9  cap_T1_A5  1
@@ -698,123 +640,114 @@ COLUMNS
     x_R03_T1_A2  Obj       1600.2119778062718
     x_R03_T1_A2  once_R03  1
     x_R03_T1_A2  slot_T1_A2  1
-    x_R03_T1_A2  seq_R03_R11_t4  1
     x_R03_T1_B2  Obj       2000.2649722578396
     x_R03_T1_B2  once_R03  1
     x_R03_T1_B2  slot_T1_B2  1
-    x_R03_T1_B2  seq_R03_R11_t4  1
-    x_R03_T1_B2  seq_R03_R11_t5  1
-    x_R03_T1_B2  seq_R05_R03_t5  -1
+    x_R03_T1_B2  seq_R02_R03_t5  -1
+    x_R03_T1_B2  seq_R03_R08_t5  1
     x_R03_T1_A3  Obj       2400.3179667094078
     x_R03_T1_A3  once_R03  1
     x_R03_T1_A3  slot_T1_A3  1
-    x_R03_T1_A3  seq_R03_R11_t4  1
-    x_R03_T1_A3  seq_R03_R11_t5  1
-    x_R03_T1_A3  seq_R03_R11_t6  1
-    x_R03_T1_A3  seq_R05_R03_t5  -1
-    x_R03_T1_A3  seq_R05_R03_t6  -1
+    x_R03_T1_A3  seq_R02_R03_t5  -1
+    x_R03_T1_A3  seq_R02_R03_t6  -1
+    x_R03_T1_A3  seq_R03_R08_t5  1
+    x_R03_T1_A3  seq_R03_R08_t6  1
     x_R03_T1_A3  cap_T1_A3  1
     x_R03_T1_B3  Obj       2800.3709611609756
     x_R03_T1_B3  once_R03  1
     x_R03_T1_B3  slot_T1_B3  1
-    x_R03_T1_B3  seq_R03_R11_t4  1
-    x_R03_T1_B3  seq_R03_R11_t5  1
-    x_R03_T1_B3  seq_R03_R11_t6  1
-    x_R03_T1_B3  seq_R03_R11_t7  1
-    x_R03_T1_B3  seq_R05_R03_t5  -1
-    x_R03_T1_B3  seq_R05_R03_t6  -1
-    x_R03_T1_B3  seq_R05_R03_t7  -1
+    x_R03_T1_B3  seq_R02_R03_t5  -1
+    x_R03_T1_B3  seq_R02_R03_t6  -1
+    x_R03_T1_B3  seq_R02_R03_t7  -1
+    x_R03_T1_B3  seq_R03_R08_t5  1
+    x_R03_T1_B3  seq_R03_R08_t6  1
+    x_R03_T1_B3  seq_R03_R08_t7  1
     x_R03_T1_B3  cap_T1_B3  1
     x_R03_T1_A4  Obj       3200.4239556125435
     x_R03_T1_A4  once_R03  1
     x_R03_T1_A4  slot_T1_A4  1
-    x_R03_T1_A4  seq_R03_R11_t4  1
-    x_R03_T1_A4  seq_R03_R11_t5  1
-    x_R03_T1_A4  seq_R03_R11_t6  1
-    x_R03_T1_A4  seq_R03_R11_t7  1
-    x_R03_T1_A4  seq_R03_R11_t8  1
-    x_R03_T1_A4  seq_R05_R03_t5  -1
-    x_R03_T1_A4  seq_R05_R03_t6  -1
-    x_R03_T1_A4  seq_R05_R03_t7  -1
-    x_R03_T1_A4  seq_R05_R03_t8  -1
+    x_R03_T1_A4  seq_R02_R03_t5  -1
+    x_R03_T1_A4  seq_R02_R03_t6  -1
+    x_R03_T1_A4  seq_R02_R03_t7  -1
+    x_R03_T1_A4  seq_R02_R03_t8  -1
+    x_R03_T1_A4  seq_R03_R08_t5  1
+    x_R03_T1_A4  seq_R03_R08_t6  1
+    x_R03_T1_A4  seq_R03_R08_t7  1
+    x_R03_T1_A4  seq_R03_R08_t8  1
     x_R03_T1_A4  cap_T1_A3  1
     x_R03_T1_A4  cap_T1_A4  1
     x_R03_T1_B4  Obj       3600.4769500641114
     x_R03_T1_B4  once_R03  1
     x_R03_T1_B4  slot_T1_B4  1
-    x_R03_T1_B4  seq_R03_R11_t4  1
-    x_R03_T1_B4  seq_R03_R11_t5  1
-    x_R03_T1_B4  seq_R03_R11_t6  1
-    x_R03_T1_B4  seq_R03_R11_t7  1
-    x_R03_T1_B4  seq_R03_R11_t8  1
-    x_R03_T1_B4  seq_R03_R11_t9  1
-    x_R03_T1_B4  seq_R05_R03_t5  -1
-    x_R03_T1_B4  seq_R05_R03_t6  -1
-    x_R03_T1_B4  seq_R05_R03_t7  -1
-    x_R03_T1_B4  seq_R05_R03_t8  -1
-    x_R03_T1_B4  seq_R05_R03_t9  -1
+    x_R03_T1_B4  seq_R02_R03_t5  -1
+    x_R03_T1_B4  seq_R02_R03_t6  -1
+    x_R03_T1_B4  seq_R02_R03_t7  -1
+    x_R03_T1_B4  seq_R02_R03_t8  -1
+    x_R03_T1_B4  seq_R02_R03_t9  -1
+    x_R03_T1_B4  seq_R03_R08_t5  1
+    x_R03_T1_B4  seq_R03_R08_t6  1
+    x_R03_T1_B4  seq_R03_R08_t7  1
+    x_R03_T1_B4  seq_R03_R08_t8  1
+    x_R03_T1_B4  seq_R03_R08_t9  1
     x_R03_T1_B4  cap_T1_B3  1
     x_R03_T1_B4  cap_T1_B4  1
     x_R03_T1_A5  Obj       4000.5299445156793
     x_R03_T1_A5  once_R03  1
     x_R03_T1_A5  slot_T1_A5  1
-    x_R03_T1_A5  seq_R03_R11_t4  1
-    x_R03_T1_A5  seq_R03_R11_t5  1
-    x_R03_T1_A5  seq_R03_R11_t6  1
-    x_R03_T1_A5  seq_R03_R11_t7  1
-    x_R03_T1_A5  seq_R03_R11_t8  1
-    x_R03_T1_A5  seq_R03_R11_t9  1
-    x_R03_T1_A5  seq_R03_R11_t10  1
-    x_R03_T1_A5  seq_R05_R03_t5  -1
-    x_R03_T1_A5  seq_R05_R03_t6  -1
-    x_R03_T1_A5  seq_R05_R03_t7  -1
-    x_R03_T1_A5  seq_R05_R03_t8  -1
-    x_R03_T1_A5  seq_R05_R03_t9  -1
-    x_R03_T1_A5  seq_R05_R03_t10  -1
+    x_R03_T1_A5  seq_R02_R03_t5  -1
+    x_R03_T1_A5  seq_R02_R03_t6  -1
+    x_R03_T1_A5  seq_R02_R03_t7  -1
+    x_R03_T1_A5  seq_R02_R03_t8  -1
+    x_R03_T1_A5  seq_R02_R03_t9  -1
+    x_R03_T1_A5  seq_R02_R03_t10  -1
+    x_R03_T1_A5  seq_R03_R08_t5  1
+    x_R03_T1_A5  seq_R03_R08_t6  1
+    x_R03_T1_A5  seq_R03_R08_t7  1
+    x_R03_T1_A5  seq_R03_R08_t8  1
+    x_R03_T1_A5  seq_R03_R08_t9  1
+    x_R03_T1_A5  seq_R03_R08_t10  1
     x_R03_T1_A5  cap_T1_A3  1
     x_R03_T1_A5  cap_T1_A4  1
     x_R03_T1_A5  cap_T1_A5  1
     x_R03_T1_B5  Obj       4400.5829389672472
     x_R03_T1_B5  once_R03  1
     x_R03_T1_B5  slot_T1_B5  1
-    x_R03_T1_B5  seq_R03_R11_t4  1
-    x_R03_T1_B5  seq_R03_R11_t5  1
-    x_R03_T1_B5  seq_R03_R11_t6  1
-    x_R03_T1_B5  seq_R03_R11_t7  1
-    x_R03_T1_B5  seq_R03_R11_t8  1
-    x_R03_T1_B5  seq_R03_R11_t9  1
-    x_R03_T1_B5  seq_R03_R11_t10  1
-    x_R03_T1_B5  seq_R03_R11_t11  1
-    x_R03_T1_B5  seq_R05_R03_t5  -1
-    x_R03_T1_B5  seq_R05_R03_t6  -1
-    x_R03_T1_B5  seq_R05_R03_t7  -1
-    x_R03_T1_B5  seq_R05_R03_t8  -1
-    x_R03_T1_B5  seq_R05_R03_t9  -1
-    x_R03_T1_B5  seq_R05_R03_t10  -1
-    x_R03_T1_B5  seq_R05_R03_t11  -1
+    x_R03_T1_B5  seq_R02_R03_t5  -1
+    x_R03_T1_B5  seq_R02_R03_t6  -1
+    x_R03_T1_B5  seq_R02_R03_t7  -1
+    x_R03_T1_B5  seq_R02_R03_t8  -1
+    x_R03_T1_B5  seq_R02_R03_t9  -1
+    x_R03_T1_B5  seq_R02_R03_t10  -1
+    x_R03_T1_B5  seq_R02_R03_t11  -1
+    x_R03_T1_B5  seq_R03_R08_t5  1
+    x_R03_T1_B5  seq_R03_R08_t6  1
+    x_R03_T1_B5  seq_R03_R08_t7  1
+    x_R03_T1_B5  seq_R03_R08_t8  1
+    x_R03_T1_B5  seq_R03_R08_t9  1
+    x_R03_T1_B5  seq_R03_R08_t10  1
+    x_R03_T1_B5  seq_R03_R08_t11  1
     x_R03_T1_B5  cap_T1_B3  1
     x_R03_T1_B5  cap_T1_B4  1
     x_R03_T1_B5  cap_T1_B5  1
     x_R03_T1_A6  Obj       4800.6359334188155
     x_R03_T1_A6  once_R03  1
     x_R03_T1_A6  slot_T1_A6  1
-    x_R03_T1_A6  seq_R03_R11_t4  1
-    x_R03_T1_A6  seq_R03_R11_t5  1
-    x_R03_T1_A6  seq_R03_R11_t6  1
-    x_R03_T1_A6  seq_R03_R11_t7  1
-    x_R03_T1_A6  seq_R03_R11_t8  1
-    x_R03_T1_A6  seq_R03_R11_t9  1
-    x_R03_T1_A6  seq_R03_R11_t10  1
-    x_R03_T1_A6  seq_R03_R11_t11  1
-    x_R03_T1_A6  seq_R03_R11_t12  1
-    x_R03_T1_A6  seq_R05_R03_t5  -1
-    x_R03_T1_A6  seq_R05_R03_t6  -1
-    x_R03_T1_A6  seq_R05_R03_t7  -1
-    x_R03_T1_A6  seq_R05_R03_t8  -1
-    x_R03_T1_A6  seq_R05_R03_t9  -1
-    x_R03_T1_A6  seq_R05_R03_t10  -1
-    x_R03_T1_A6  seq_R05_R03_t11  -1
-    x_R03_T1_A6  seq_R05_R03_t12  -1
+    x_R03_T1_A6  seq_R02_R03_t5  -1
+    x_R03_T1_A6  seq_R02_R03_t6  -1
+    x_R03_T1_A6  seq_R02_R03_t7  -1
+    x_R03_T1_A6  seq_R02_R03_t8  -1
+    x_R03_T1_A6  seq_R02_R03_t9  -1
+    x_R03_T1_A6  seq_R02_R03_t10  -1
+    x_R03_T1_A6  seq_R02_R03_t11  -1
+    x_R03_T1_A6  seq_R02_R03_t12  -1
+    x_R03_T1_A6  seq_R03_R08_t5  1
+    x_R03_T1_A6  seq_R03_R08_t6  1
+    x_R03_T1_A6  seq_R03_R08_t7  1
+    x_R03_T1_A6  seq_R03_R08_t8  1
+    x_R03_T1_A6  seq_R03_R08_t9  1
+    x_R03_T1_A6  seq_R03_R08_t10  1
+    x_R03_T1_A6  seq_R03_R08_t11  1
+    x_R03_T1_A6  seq_R03_R08_t12  1
     x_R03_T1_A6  cap_T1_A3  1
     x_R03_T1_A6  cap_T1_A4  1
     x_R03_T1_A6  cap_T1_A5  1
@@ -822,52 +755,50 @@ COLUMNS
     x_R03_T1_B6  Obj       5200.6889278703838
     x_R03_T1_B6  once_R03  1
     x_R03_T1_B6  slot_T1_B6  1
-    x_R03_T1_B6  seq_R03_R11_t4  1
-    x_R03_T1_B6  seq_R03_R11_t5  1
-    x_R03_T1_B6  seq_R03_R11_t6  1
-    x_R03_T1_B6  seq_R03_R11_t7  1
-    x_R03_T1_B6  seq_R03_R11_t8  1
-    x_R03_T1_B6  seq_R03_R11_t9  1
-    x_R03_T1_B6  seq_R03_R11_t10  1
-    x_R03_T1_B6  seq_R03_R11_t11  1
-    x_R03_T1_B6  seq_R03_R11_t12  1
-    x_R03_T1_B6  seq_R03_R11_t13  1
-    x_R03_T1_B6  seq_R05_R03_t5  -1
-    x_R03_T1_B6  seq_R05_R03_t6  -1
-    x_R03_T1_B6  seq_R05_R03_t7  -1
-    x_R03_T1_B6  seq_R05_R03_t8  -1
-    x_R03_T1_B6  seq_R05_R03_t9  -1
-    x_R03_T1_B6  seq_R05_R03_t10  -1
-    x_R03_T1_B6  seq_R05_R03_t11  -1
-    x_R03_T1_B6  seq_R05_R03_t12  -1
-    x_R03_T1_B6  seq_R05_R03_t13  -1
+    x_R03_T1_B6  seq_R02_R03_t5  -1
+    x_R03_T1_B6  seq_R02_R03_t6  -1
+    x_R03_T1_B6  seq_R02_R03_t7  -1
+    x_R03_T1_B6  seq_R02_R03_t8  -1
+    x_R03_T1_B6  seq_R02_R03_t9  -1
+    x_R03_T1_B6  seq_R02_R03_t10  -1
+    x_R03_T1_B6  seq_R02_R03_t11  -1
+    x_R03_T1_B6  seq_R02_R03_t12  -1
+    x_R03_T1_B6  seq_R02_R03_t13  -1
+    x_R03_T1_B6  seq_R03_R08_t5  1
+    x_R03_T1_B6  seq_R03_R08_t6  1
+    x_R03_T1_B6  seq_R03_R08_t7  1
+    x_R03_T1_B6  seq_R03_R08_t8  1
+    x_R03_T1_B6  seq_R03_R08_t9  1
+    x_R03_T1_B6  seq_R03_R08_t10  1
+    x_R03_T1_B6  seq_R03_R08_t11  1
+    x_R03_T1_B6  seq_R03_R08_t12  1
+    x_R03_T1_B6  seq_R03_R08_t13  1
     x_R03_T1_B6  cap_T1_B3  1
     x_R03_T1_B6  cap_T1_B4  1
     x_R03_T1_B6  cap_T1_B5  1
     x_R03_T1_A7  Obj       5600.7419223219513
     x_R03_T1_A7  once_R03  1
     x_R03_T1_A7  slot_T1_A7  1
-    x_R03_T1_A7  seq_R03_R11_t4  1
-    x_R03_T1_A7  seq_R03_R11_t5  1
-    x_R03_T1_A7  seq_R03_R11_t6  1
-    x_R03_T1_A7  seq_R03_R11_t7  1
-    x_R03_T1_A7  seq_R03_R11_t8  1
-    x_R03_T1_A7  seq_R03_R11_t9  1
-    x_R03_T1_A7  seq_R03_R11_t10  1
-    x_R03_T1_A7  seq_R03_R11_t11  1
-    x_R03_T1_A7  seq_R03_R11_t12  1
-    x_R03_T1_A7  seq_R03_R11_t13  1
-    x_R03_T1_A7  seq_R03_R11_t14  1
-    x_R03_T1_A7  seq_R05_R03_t5  -1
-    x_R03_T1_A7  seq_R05_R03_t6  -1
-    x_R03_T1_A7  seq_R05_R03_t7  -1
-    x_R03_T1_A7  seq_R05_R03_t8  -1
-    x_R03_T1_A7  seq_R05_R03_t9  -1
-    x_R03_T1_A7  seq_R05_R03_t10  -1
-    x_R03_T1_A7  seq_R05_R03_t11  -1
-    x_R03_T1_A7  seq_R05_R03_t12  -1
-    x_R03_T1_A7  seq_R05_R03_t13  -1
-    x_R03_T1_A7  seq_R05_R03_t14  -1
+    x_R03_T1_A7  seq_R02_R03_t5  -1
+    x_R03_T1_A7  seq_R02_R03_t6  -1
+    x_R03_T1_A7  seq_R02_R03_t7  -1
+    x_R03_T1_A7  seq_R02_R03_t8  -1
+    x_R03_T1_A7  seq_R02_R03_t9  -1
+    x_R03_T1_A7  seq_R02_R03_t10  -1
+    x_R03_T1_A7  seq_R02_R03_t11  -1
+    x_R03_T1_A7  seq_R02_R03_t12  -1
+    x_R03_T1_A7  seq_R02_R03_t13  -1
+    x_R03_T1_A7  seq_R02_R03_t14  -1
+    x_R03_T1_A7  seq_R03_R08_t5  1
+    x_R03_T1_A7  seq_R03_R08_t6  1
+    x_R03_T1_A7  seq_R03_R08_t7  1
+    x_R03_T1_A7  seq_R03_R08_t8  1
+    x_R03_T1_A7  seq_R03_R08_t9  1
+    x_R03_T1_A7  seq_R03_R08_t10  1
+    x_R03_T1_A7  seq_R03_R08_t11  1
+    x_R03_T1_A7  seq_R03_R08_t12  1
+    x_R03_T1_A7  seq_R03_R08_t13  1
+    x_R03_T1_A7  seq_R03_R08_t14  1
     x_R03_T1_A7  cap_T1_A3  1
     x_R03_T1_A7  cap_T1_A4  1
     x_R03_T1_A7  cap_T1_A5  1
@@ -875,60 +806,58 @@ COLUMNS
     x_R03_T1_B7  Obj       6000.7949167735196
     x_R03_T1_B7  once_R03  1
     x_R03_T1_B7  slot_T1_B7  1
-    x_R03_T1_B7  seq_R03_R11_t4  1
-    x_R03_T1_B7  seq_R03_R11_t5  1
-    x_R03_T1_B7  seq_R03_R11_t6  1
-    x_R03_T1_B7  seq_R03_R11_t7  1
-    x_R03_T1_B7  seq_R03_R11_t8  1
-    x_R03_T1_B7  seq_R03_R11_t9  1
-    x_R03_T1_B7  seq_R03_R11_t10  1
-    x_R03_T1_B7  seq_R03_R11_t11  1
-    x_R03_T1_B7  seq_R03_R11_t12  1
-    x_R03_T1_B7  seq_R03_R11_t13  1
-    x_R03_T1_B7  seq_R03_R11_t14  1
-    x_R03_T1_B7  seq_R03_R11_t15  1
-    x_R03_T1_B7  seq_R05_R03_t5  -1
-    x_R03_T1_B7  seq_R05_R03_t6  -1
-    x_R03_T1_B7  seq_R05_R03_t7  -1
-    x_R03_T1_B7  seq_R05_R03_t8  -1
-    x_R03_T1_B7  seq_R05_R03_t9  -1
-    x_R03_T1_B7  seq_R05_R03_t10  -1
-    x_R03_T1_B7  seq_R05_R03_t11  -1
-    x_R03_T1_B7  seq_R05_R03_t12  -1
-    x_R03_T1_B7  seq_R05_R03_t13  -1
-    x_R03_T1_B7  seq_R05_R03_t14  -1
-    x_R03_T1_B7  seq_R05_R03_t15  -1
+    x_R03_T1_B7  seq_R02_R03_t5  -1
+    x_R03_T1_B7  seq_R02_R03_t6  -1
+    x_R03_T1_B7  seq_R02_R03_t7  -1
+    x_R03_T1_B7  seq_R02_R03_t8  -1
+    x_R03_T1_B7  seq_R02_R03_t9  -1
+    x_R03_T1_B7  seq_R02_R03_t10  -1
+    x_R03_T1_B7  seq_R02_R03_t11  -1
+    x_R03_T1_B7  seq_R02_R03_t12  -1
+    x_R03_T1_B7  seq_R02_R03_t13  -1
+    x_R03_T1_B7  seq_R02_R03_t14  -1
+    x_R03_T1_B7  seq_R02_R03_t15  -1
+    x_R03_T1_B7  seq_R03_R08_t5  1
+    x_R03_T1_B7  seq_R03_R08_t6  1
+    x_R03_T1_B7  seq_R03_R08_t7  1
+    x_R03_T1_B7  seq_R03_R08_t8  1
+    x_R03_T1_B7  seq_R03_R08_t9  1
+    x_R03_T1_B7  seq_R03_R08_t10  1
+    x_R03_T1_B7  seq_R03_R08_t11  1
+    x_R03_T1_B7  seq_R03_R08_t12  1
+    x_R03_T1_B7  seq_R03_R08_t13  1
+    x_R03_T1_B7  seq_R03_R08_t14  1
+    x_R03_T1_B7  seq_R03_R08_t15  1
     x_R03_T1_B7  cap_T1_B3  1
     x_R03_T1_B7  cap_T1_B4  1
     x_R03_T1_B7  cap_T1_B5  1
     x_R03_T1_A8  Obj       6400.847911225087
     x_R03_T1_A8  once_R03  1
     x_R03_T1_A8  slot_T1_A8  1
-    x_R03_T1_A8  seq_R03_R11_t4  1
-    x_R03_T1_A8  seq_R03_R11_t5  1
-    x_R03_T1_A8  seq_R03_R11_t6  1
-    x_R03_T1_A8  seq_R03_R11_t7  1
-    x_R03_T1_A8  seq_R03_R11_t8  1
-    x_R03_T1_A8  seq_R03_R11_t9  1
-    x_R03_T1_A8  seq_R03_R11_t10  1
-    x_R03_T1_A8  seq_R03_R11_t11  1
-    x_R03_T1_A8  seq_R03_R11_t12  1
-    x_R03_T1_A8  seq_R03_R11_t13  1
-    x_R03_T1_A8  seq_R03_R11_t14  1
-    x_R03_T1_A8  seq_R03_R11_t15  1
-    x_R03_T1_A8  seq_R03_R11_t16  1
-    x_R03_T1_A8  seq_R05_R03_t5  -1
-    x_R03_T1_A8  seq_R05_R03_t6  -1
-    x_R03_T1_A8  seq_R05_R03_t7  -1
-    x_R03_T1_A8  seq_R05_R03_t8  -1
-    x_R03_T1_A8  seq_R05_R03_t9  -1
-    x_R03_T1_A8  seq_R05_R03_t10  -1
-    x_R03_T1_A8  seq_R05_R03_t11  -1
-    x_R03_T1_A8  seq_R05_R03_t12  -1
-    x_R03_T1_A8  seq_R05_R03_t13  -1
-    x_R03_T1_A8  seq_R05_R03_t14  -1
-    x_R03_T1_A8  seq_R05_R03_t15  -1
-    x_R03_T1_A8  seq_R05_R03_t16  -1
+    x_R03_T1_A8  seq_R02_R03_t5  -1
+    x_R03_T1_A8  seq_R02_R03_t6  -1
+    x_R03_T1_A8  seq_R02_R03_t7  -1
+    x_R03_T1_A8  seq_R02_R03_t8  -1
+    x_R03_T1_A8  seq_R02_R03_t9  -1
+    x_R03_T1_A8  seq_R02_R03_t10  -1
+    x_R03_T1_A8  seq_R02_R03_t11  -1
+    x_R03_T1_A8  seq_R02_R03_t12  -1
+    x_R03_T1_A8  seq_R02_R03_t13  -1
+    x_R03_T1_A8  seq_R02_R03_t14  -1
+    x_R03_T1_A8  seq_R02_R03_t15  -1
+    x_R03_T1_A8  seq_R02_R03_t16  -1
+    x_R03_T1_A8  seq_R03_R08_t5  1
+    x_R03_T1_A8  seq_R03_R08_t6  1
+    x_R03_T1_A8  seq_R03_R08_t7  1
+    x_R03_T1_A8  seq_R03_R08_t8  1
+    x_R03_T1_A8  seq_R03_R08_t9  1
+    x_R03_T1_A8  seq_R03_R08_t10  1
+    x_R03_T1_A8  seq_R03_R08_t11  1
+    x_R03_T1_A8  seq_R03_R08_t12  1
+    x_R03_T1_A8  seq_R03_R08_t13  1
+    x_R03_T1_A8  seq_R03_R08_t14  1
+    x_R03_T1_A8  seq_R03_R08_t15  1
+    x_R03_T1_A8  seq_R03_R08_t16  1
     x_R03_T1_A8  cap_T1_A3  1
     x_R03_T1_A8  cap_T1_A4  1
     x_R03_T1_A8  cap_T1_A5  1
@@ -936,164 +865,145 @@ COLUMNS
     x_R03_T1_B8  Obj       6800.9009056766554
     x_R03_T1_B8  once_R03  1
     x_R03_T1_B8  slot_T1_B8  1
-    x_R03_T1_B8  seq_R03_R11_t4  1
-    x_R03_T1_B8  seq_R03_R11_t5  1
-    x_R03_T1_B8  seq_R03_R11_t6  1
-    x_R03_T1_B8  seq_R03_R11_t7  1
-    x_R03_T1_B8  seq_R03_R11_t8  1
-    x_R03_T1_B8  seq_R03_R11_t9  1
-    x_R03_T1_B8  seq_R03_R11_t10  1
-    x_R03_T1_B8  seq_R03_R11_t11  1
-    x_R03_T1_B8  seq_R03_R11_t12  1
-    x_R03_T1_B8  seq_R03_R11_t13  1
-    x_R03_T1_B8  seq_R03_R11_t14  1
-    x_R03_T1_B8  seq_R03_R11_t15  1
-    x_R03_T1_B8  seq_R03_R11_t16  1
-    x_R03_T1_B8  seq_R03_R11_t17  1
-    x_R03_T1_B8  seq_R05_R03_t5  -1
-    x_R03_T1_B8  seq_R05_R03_t6  -1
-    x_R03_T1_B8  seq_R05_R03_t7  -1
-    x_R03_T1_B8  seq_R05_R03_t8  -1
-    x_R03_T1_B8  seq_R05_R03_t9  -1
-    x_R03_T1_B8  seq_R05_R03_t10  -1
-    x_R03_T1_B8  seq_R05_R03_t11  -1
-    x_R03_T1_B8  seq_R05_R03_t12  -1
-    x_R03_T1_B8  seq_R05_R03_t13  -1
-    x_R03_T1_B8  seq_R05_R03_t14  -1
-    x_R03_T1_B8  seq_R05_R03_t15  -1
-    x_R03_T1_B8  seq_R05_R03_t16  -1
-    x_R03_T1_B8  seq_R05_R03_t17  -1
+    x_R03_T1_B8  seq_R02_R03_t5  -1
+    x_R03_T1_B8  seq_R02_R03_t6  -1
+    x_R03_T1_B8  seq_R02_R03_t7  -1
+    x_R03_T1_B8  seq_R02_R03_t8  -1
+    x_R03_T1_B8  seq_R02_R03_t9  -1
+    x_R03_T1_B8  seq_R02_R03_t10  -1
+    x_R03_T1_B8  seq_R02_R03_t11  -1
+    x_R03_T1_B8  seq_R02_R03_t12  -1
+    x_R03_T1_B8  seq_R02_R03_t13  -1
+    x_R03_T1_B8  seq_R02_R03_t14  -1
+    x_R03_T1_B8  seq_R02_R03_t15  -1
+    x_R03_T1_B8  seq_R02_R03_t16  -1
+    x_R03_T1_B8  seq_R02_R03_t17  -1
+    x_R03_T1_B8  seq_R03_R08_t5  1
+    x_R03_T1_B8  seq_R03_R08_t6  1
+    x_R03_T1_B8  seq_R03_R08_t7  1
+    x_R03_T1_B8  seq_R03_R08_t8  1
+    x_R03_T1_B8  seq_R03_R08_t9  1
+    x_R03_T1_B8  seq_R03_R08_t10  1
+    x_R03_T1_B8  seq_R03_R08_t11  1
+    x_R03_T1_B8  seq_R03_R08_t12  1
+    x_R03_T1_B8  seq_R03_R08_t13  1
+    x_R03_T1_B8  seq_R03_R08_t14  1
+    x_R03_T1_B8  seq_R03_R08_t15  1
+    x_R03_T1_B8  seq_R03_R08_t16  1
+    x_R03_T1_B8  seq_R03_R08_t17  1
     x_R03_T1_B8  cap_T1_B3  1
     x_R03_T1_B8  cap_T1_B4  1
     x_R03_T1_B8  cap_T1_B5  1
     x_R03_T1_A9  Obj       7200.9539001282228
     x_R03_T1_A9  once_R03  1
     x_R03_T1_A9  slot_T1_A9  1
-    x_R03_T1_A9  seq_R03_R11_t4  1
-    x_R03_T1_A9  seq_R03_R11_t5  1
-    x_R03_T1_A9  seq_R03_R11_t6  1
-    x_R03_T1_A9  seq_R03_R11_t7  1
-    x_R03_T1_A9  seq_R03_R11_t8  1
-    x_R03_T1_A9  seq_R03_R11_t9  1
-    x_R03_T1_A9  seq_R03_R11_t10  1
-    x_R03_T1_A9  seq_R03_R11_t11  1
-    x_R03_T1_A9  seq_R03_R11_t12  1
-    x_R03_T1_A9  seq_R03_R11_t13  1
-    x_R03_T1_A9  seq_R03_R11_t14  1
-    x_R03_T1_A9  seq_R03_R11_t15  1
-    x_R03_T1_A9  seq_R03_R11_t16  1
-    x_R03_T1_A9  seq_R03_R11_t17  1
-    x_R03_T1_A9  seq_R03_R11_t18  1
-    x_R03_T1_A9  seq_R05_R03_t5  -1
-    x_R03_T1_A9  seq_R05_R03_t6  -1
-    x_R03_T1_A9  seq_R05_R03_t7  -1
-    x_R03_T1_A9  seq_R05_R03_t8  -1
-    x_R03_T1_A9  seq_R05_R03_t9  -1
-    x_R03_T1_A9  seq_R05_R03_t10  -1
-    x_R03_T1_A9  seq_R05_R03_t11  -1
-    x_R03_T1_A9  seq_R05_R03_t12  -1
-    x_R03_T1_A9  seq_R05_R03_t13  -1
-    x_R03_T1_A9  seq_R05_R03_t14  -1
-    x_R03_T1_A9  seq_R05_R03_t15  -1
-    x_R03_T1_A9  seq_R05_R03_t16  -1
-    x_R03_T1_A9  seq_R05_R03_t17  -1
-    x_R03_T1_A9  seq_R05_R03_t18  -1
+    x_R03_T1_A9  seq_R02_R03_t5  -1
+    x_R03_T1_A9  seq_R02_R03_t6  -1
+    x_R03_T1_A9  seq_R02_R03_t7  -1
+    x_R03_T1_A9  seq_R02_R03_t8  -1
+    x_R03_T1_A9  seq_R02_R03_t9  -1
+    x_R03_T1_A9  seq_R02_R03_t10  -1
+    x_R03_T1_A9  seq_R02_R03_t11  -1
+    x_R03_T1_A9  seq_R02_R03_t12  -1
+    x_R03_T1_A9  seq_R02_R03_t13  -1
+    x_R03_T1_A9  seq_R02_R03_t14  -1
+    x_R03_T1_A9  seq_R02_R03_t15  -1
+    x_R03_T1_A9  seq_R02_R03_t16  -1
+    x_R03_T1_A9  seq_R02_R03_t17  -1
+    x_R03_T1_A9  seq_R02_R03_t18  -1
+    x_R03_T1_A9  seq_R03_R08_t5  1
+    x_R03_T1_A9  seq_R03_R08_t6  1
+    x_R03_T1_A9  seq_R03_R08_t7  1
+    x_R03_T1_A9  seq_R03_R08_t8  1
+    x_R03_T1_A9  seq_R03_R08_t9  1
+    x_R03_T1_A9  seq_R03_R08_t10  1
+    x_R03_T1_A9  seq_R03_R08_t11  1
+    x_R03_T1_A9  seq_R03_R08_t12  1
+    x_R03_T1_A9  seq_R03_R08_t13  1
+    x_R03_T1_A9  seq_R03_R08_t14  1
+    x_R03_T1_A9  seq_R03_R08_t15  1
+    x_R03_T1_A9  seq_R03_R08_t16  1
+    x_R03_T1_A9  seq_R03_R08_t17  1
+    x_R03_T1_A9  seq_R03_R08_t18  1
     x_R03_T1_A9  cap_T1_A3  1
     x_R03_T1_A9  cap_T1_A4  1
     x_R03_T1_A9  cap_T1_A5  1
     x_R03_T1_A9  cap_T1_A6  1
-    x_R04_T1_A1  Obj       800.10598890313588
-    x_R04_T1_A1  once_R04  1
-    x_R04_T1_A1  slot_T1_A1  1
     x_R04_T1_A2  Obj       1600.2119778062718
     x_R04_T1_A2  once_R04  1
     x_R04_T1_A2  slot_T1_A2  1
-    x_R04_T1_A2  seq_R08_R04_t4  -1
-    x_R04_T1_A2  cap_T1_A2  1
     x_R04_T1_B2  Obj       2000.2649722578396
     x_R04_T1_B2  once_R04  1
     x_R04_T1_B2  slot_T1_B2  1
-    x_R04_T1_B2  seq_R08_R04_t4  -1
-    x_R04_T1_B2  seq_R08_R04_t5  -1
+    x_R04_T1_B2  seq_R09_R04_t5  -1
     x_R04_T1_A3  Obj       2400.3179667094078
     x_R04_T1_A3  once_R04  1
     x_R04_T1_A3  slot_T1_A3  1
-    x_R04_T1_A3  seq_R08_R04_t4  -1
-    x_R04_T1_A3  seq_R08_R04_t5  -1
-    x_R04_T1_A3  seq_R08_R04_t6  -1
-    x_R04_T1_A3  cap_T1_A2  1
+    x_R04_T1_A3  seq_R09_R04_t5  -1
+    x_R04_T1_A3  seq_R09_R04_t6  -1
     x_R04_T1_A3  cap_T1_A3  1
     x_R04_T1_B3  Obj       2800.3709611609756
     x_R04_T1_B3  once_R04  1
     x_R04_T1_B3  slot_T1_B3  1
-    x_R04_T1_B3  seq_R08_R04_t4  -1
-    x_R04_T1_B3  seq_R08_R04_t5  -1
-    x_R04_T1_B3  seq_R08_R04_t6  -1
-    x_R04_T1_B3  seq_R08_R04_t7  -1
+    x_R04_T1_B3  seq_R09_R04_t5  -1
+    x_R04_T1_B3  seq_R09_R04_t6  -1
+    x_R04_T1_B3  seq_R09_R04_t7  -1
     x_R04_T1_B3  cap_T1_B3  1
     x_R04_T1_A4  Obj       3200.4239556125435
     x_R04_T1_A4  once_R04  1
     x_R04_T1_A4  slot_T1_A4  1
-    x_R04_T1_A4  seq_R08_R04_t4  -1
-    x_R04_T1_A4  seq_R08_R04_t5  -1
-    x_R04_T1_A4  seq_R08_R04_t6  -1
-    x_R04_T1_A4  seq_R08_R04_t7  -1
-    x_R04_T1_A4  seq_R08_R04_t8  -1
-    x_R04_T1_A4  cap_T1_A2  1
+    x_R04_T1_A4  seq_R09_R04_t5  -1
+    x_R04_T1_A4  seq_R09_R04_t6  -1
+    x_R04_T1_A4  seq_R09_R04_t7  -1
+    x_R04_T1_A4  seq_R09_R04_t8  -1
     x_R04_T1_A4  cap_T1_A3  1
     x_R04_T1_A4  cap_T1_A4  1
     x_R04_T1_B4  Obj       3600.4769500641114
     x_R04_T1_B4  once_R04  1
     x_R04_T1_B4  slot_T1_B4  1
-    x_R04_T1_B4  seq_R08_R04_t4  -1
-    x_R04_T1_B4  seq_R08_R04_t5  -1
-    x_R04_T1_B4  seq_R08_R04_t6  -1
-    x_R04_T1_B4  seq_R08_R04_t7  -1
-    x_R04_T1_B4  seq_R08_R04_t8  -1
-    x_R04_T1_B4  seq_R08_R04_t9  -1
+    x_R04_T1_B4  seq_R09_R04_t5  -1
+    x_R04_T1_B4  seq_R09_R04_t6  -1
+    x_R04_T1_B4  seq_R09_R04_t7  -1
+    x_R04_T1_B4  seq_R09_R04_t8  -1
+    x_R04_T1_B4  seq_R09_R04_t9  -1
     x_R04_T1_B4  cap_T1_B3  1
     x_R04_T1_B4  cap_T1_B4  1
     x_R04_T1_A5  Obj       4000.5299445156793
     x_R04_T1_A5  once_R04  1
     x_R04_T1_A5  slot_T1_A5  1
-    x_R04_T1_A5  seq_R08_R04_t4  -1
-    x_R04_T1_A5  seq_R08_R04_t5  -1
-    x_R04_T1_A5  seq_R08_R04_t6  -1
-    x_R04_T1_A5  seq_R08_R04_t7  -1
-    x_R04_T1_A5  seq_R08_R04_t8  -1
-    x_R04_T1_A5  seq_R08_R04_t9  -1
-    x_R04_T1_A5  seq_R08_R04_t10  -1
-    x_R04_T1_A5  cap_T1_A2  1
+    x_R04_T1_A5  seq_R09_R04_t5  -1
+    x_R04_T1_A5  seq_R09_R04_t6  -1
+    x_R04_T1_A5  seq_R09_R04_t7  -1
+    x_R04_T1_A5  seq_R09_R04_t8  -1
+    x_R04_T1_A5  seq_R09_R04_t9  -1
+    x_R04_T1_A5  seq_R09_R04_t10  -1
     x_R04_T1_A5  cap_T1_A3  1
     x_R04_T1_A5  cap_T1_A4  1
     x_R04_T1_A5  cap_T1_A5  1
     x_R04_T1_B5  Obj       4400.5829389672472
     x_R04_T1_B5  once_R04  1
     x_R04_T1_B5  slot_T1_B5  1
-    x_R04_T1_B5  seq_R08_R04_t4  -1
-    x_R04_T1_B5  seq_R08_R04_t5  -1
-    x_R04_T1_B5  seq_R08_R04_t6  -1
-    x_R04_T1_B5  seq_R08_R04_t7  -1
-    x_R04_T1_B5  seq_R08_R04_t8  -1
-    x_R04_T1_B5  seq_R08_R04_t9  -1
-    x_R04_T1_B5  seq_R08_R04_t10  -1
-    x_R04_T1_B5  seq_R08_R04_t11  -1
+    x_R04_T1_B5  seq_R09_R04_t5  -1
+    x_R04_T1_B5  seq_R09_R04_t6  -1
+    x_R04_T1_B5  seq_R09_R04_t7  -1
+    x_R04_T1_B5  seq_R09_R04_t8  -1
+    x_R04_T1_B5  seq_R09_R04_t9  -1
+    x_R04_T1_B5  seq_R09_R04_t10  -1
+    x_R04_T1_B5  seq_R09_R04_t11  -1
     x_R04_T1_B5  cap_T1_B3  1
     x_R04_T1_B5  cap_T1_B4  1
     x_R04_T1_B5  cap_T1_B5  1
     x_R04_T1_A6  Obj       4800.6359334188155
     x_R04_T1_A6  once_R04  1
     x_R04_T1_A6  slot_T1_A6  1
-    x_R04_T1_A6  seq_R08_R04_t4  -1
-    x_R04_T1_A6  seq_R08_R04_t5  -1
-    x_R04_T1_A6  seq_R08_R04_t6  -1
-    x_R04_T1_A6  seq_R08_R04_t7  -1
-    x_R04_T1_A6  seq_R08_R04_t8  -1
-    x_R04_T1_A6  seq_R08_R04_t9  -1
-    x_R04_T1_A6  seq_R08_R04_t10  -1
-    x_R04_T1_A6  seq_R08_R04_t11  -1
-    x_R04_T1_A6  seq_R08_R04_t12  -1
-    x_R04_T1_A6  cap_T1_A2  1
+    x_R04_T1_A6  seq_R09_R04_t5  -1
+    x_R04_T1_A6  seq_R09_R04_t6  -1
+    x_R04_T1_A6  seq_R09_R04_t7  -1
+    x_R04_T1_A6  seq_R09_R04_t8  -1
+    x_R04_T1_A6  seq_R09_R04_t9  -1
+    x_R04_T1_A6  seq_R09_R04_t10  -1
+    x_R04_T1_A6  seq_R09_R04_t11  -1
+    x_R04_T1_A6  seq_R09_R04_t12  -1
     x_R04_T1_A6  cap_T1_A3  1
     x_R04_T1_A6  cap_T1_A4  1
     x_R04_T1_A6  cap_T1_A5  1
@@ -1101,34 +1011,31 @@ COLUMNS
     x_R04_T1_B6  Obj       5200.6889278703838
     x_R04_T1_B6  once_R04  1
     x_R04_T1_B6  slot_T1_B6  1
-    x_R04_T1_B6  seq_R08_R04_t4  -1
-    x_R04_T1_B6  seq_R08_R04_t5  -1
-    x_R04_T1_B6  seq_R08_R04_t6  -1
-    x_R04_T1_B6  seq_R08_R04_t7  -1
-    x_R04_T1_B6  seq_R08_R04_t8  -1
-    x_R04_T1_B6  seq_R08_R04_t9  -1
-    x_R04_T1_B6  seq_R08_R04_t10  -1
-    x_R04_T1_B6  seq_R08_R04_t11  -1
-    x_R04_T1_B6  seq_R08_R04_t12  -1
-    x_R04_T1_B6  seq_R08_R04_t13  -1
+    x_R04_T1_B6  seq_R09_R04_t5  -1
+    x_R04_T1_B6  seq_R09_R04_t6  -1
+    x_R04_T1_B6  seq_R09_R04_t7  -1
+    x_R04_T1_B6  seq_R09_R04_t8  -1
+    x_R04_T1_B6  seq_R09_R04_t9  -1
+    x_R04_T1_B6  seq_R09_R04_t10  -1
+    x_R04_T1_B6  seq_R09_R04_t11  -1
+    x_R04_T1_B6  seq_R09_R04_t12  -1
+    x_R04_T1_B6  seq_R09_R04_t13  -1
     x_R04_T1_B6  cap_T1_B3  1
     x_R04_T1_B6  cap_T1_B4  1
     x_R04_T1_B6  cap_T1_B5  1
     x_R04_T1_A7  Obj       5600.7419223219513
     x_R04_T1_A7  once_R04  1
     x_R04_T1_A7  slot_T1_A7  1
-    x_R04_T1_A7  seq_R08_R04_t4  -1
-    x_R04_T1_A7  seq_R08_R04_t5  -1
-    x_R04_T1_A7  seq_R08_R04_t6  -1
-    x_R04_T1_A7  seq_R08_R04_t7  -1
-    x_R04_T1_A7  seq_R08_R04_t8  -1
-    x_R04_T1_A7  seq_R08_R04_t9  -1
-    x_R04_T1_A7  seq_R08_R04_t10  -1
-    x_R04_T1_A7  seq_R08_R04_t11  -1
-    x_R04_T1_A7  seq_R08_R04_t12  -1
-    x_R04_T1_A7  seq_R08_R04_t13  -1
-    x_R04_T1_A7  seq_R08_R04_t14  -1
-    x_R04_T1_A7  cap_T1_A2  1
+    x_R04_T1_A7  seq_R09_R04_t5  -1
+    x_R04_T1_A7  seq_R09_R04_t6  -1
+    x_R04_T1_A7  seq_R09_R04_t7  -1
+    x_R04_T1_A7  seq_R09_R04_t8  -1
+    x_R04_T1_A7  seq_R09_R04_t9  -1
+    x_R04_T1_A7  seq_R09_R04_t10  -1
+    x_R04_T1_A7  seq_R09_R04_t11  -1
+    x_R04_T1_A7  seq_R09_R04_t12  -1
+    x_R04_T1_A7  seq_R09_R04_t13  -1
+    x_R04_T1_A7  seq_R09_R04_t14  -1
     x_R04_T1_A7  cap_T1_A3  1
     x_R04_T1_A7  cap_T1_A4  1
     x_R04_T1_A7  cap_T1_A5  1
@@ -1136,38 +1043,35 @@ COLUMNS
     x_R04_T1_B7  Obj       6000.7949167735196
     x_R04_T1_B7  once_R04  1
     x_R04_T1_B7  slot_T1_B7  1
-    x_R04_T1_B7  seq_R08_R04_t4  -1
-    x_R04_T1_B7  seq_R08_R04_t5  -1
-    x_R04_T1_B7  seq_R08_R04_t6  -1
-    x_R04_T1_B7  seq_R08_R04_t7  -1
-    x_R04_T1_B7  seq_R08_R04_t8  -1
-    x_R04_T1_B7  seq_R08_R04_t9  -1
-    x_R04_T1_B7  seq_R08_R04_t10  -1
-    x_R04_T1_B7  seq_R08_R04_t11  -1
-    x_R04_T1_B7  seq_R08_R04_t12  -1
-    x_R04_T1_B7  seq_R08_R04_t13  -1
-    x_R04_T1_B7  seq_R08_R04_t14  -1
-    x_R04_T1_B7  seq_R08_R04_t15  -1
+    x_R04_T1_B7  seq_R09_R04_t5  -1
+    x_R04_T1_B7  seq_R09_R04_t6  -1
+    x_R04_T1_B7  seq_R09_R04_t7  -1
+    x_R04_T1_B7  seq_R09_R04_t8  -1
+    x_R04_T1_B7  seq_R09_R04_t9  -1
+    x_R04_T1_B7  seq_R09_R04_t10  -1
+    x_R04_T1_B7  seq_R09_R04_t11  -1
+    x_R04_T1_B7  seq_R09_R04_t12  -1
+    x_R04_T1_B7  seq_R09_R04_t13  -1
+    x_R04_T1_B7  seq_R09_R04_t14  -1
+    x_R04_T1_B7  seq_R09_R04_t15  -1
     x_R04_T1_B7  cap_T1_B3  1
     x_R04_T1_B7  cap_T1_B4  1
     x_R04_T1_B7  cap_T1_B5  1
     x_R04_T1_A8  Obj       6400.847911225087
     x_R04_T1_A8  once_R04  1
     x_R04_T1_A8  slot_T1_A8  1
-    x_R04_T1_A8  seq_R08_R04_t4  -1
-    x_R04_T1_A8  seq_R08_R04_t5  -1
-    x_R04_T1_A8  seq_R08_R04_t6  -1
-    x_R04_T1_A8  seq_R08_R04_t7  -1
-    x_R04_T1_A8  seq_R08_R04_t8  -1
-    x_R04_T1_A8  seq_R08_R04_t9  -1
-    x_R04_T1_A8  seq_R08_R04_t10  -1
-    x_R04_T1_A8  seq_R08_R04_t11  -1
-    x_R04_T1_A8  seq_R08_R04_t12  -1
-    x_R04_T1_A8  seq_R08_R04_t13  -1
-    x_R04_T1_A8  seq_R08_R04_t14  -1
-    x_R04_T1_A8  seq_R08_R04_t15  -1
-    x_R04_T1_A8  seq_R08_R04_t16  -1
-    x_R04_T1_A8  cap_T1_A2  1
+    x_R04_T1_A8  seq_R09_R04_t5  -1
+    x_R04_T1_A8  seq_R09_R04_t6  -1
+    x_R04_T1_A8  seq_R09_R04_t7  -1
+    x_R04_T1_A8  seq_R09_R04_t8  -1
+    x_R04_T1_A8  seq_R09_R04_t9  -1
+    x_R04_T1_A8  seq_R09_R04_t10  -1
+    x_R04_T1_A8  seq_R09_R04_t11  -1
+    x_R04_T1_A8  seq_R09_R04_t12  -1
+    x_R04_T1_A8  seq_R09_R04_t13  -1
+    x_R04_T1_A8  seq_R09_R04_t14  -1
+    x_R04_T1_A8  seq_R09_R04_t15  -1
+    x_R04_T1_A8  seq_R09_R04_t16  -1
     x_R04_T1_A8  cap_T1_A3  1
     x_R04_T1_A8  cap_T1_A4  1
     x_R04_T1_A8  cap_T1_A5  1
@@ -1175,42 +1079,39 @@ COLUMNS
     x_R04_T1_B8  Obj       6800.9009056766554
     x_R04_T1_B8  once_R04  1
     x_R04_T1_B8  slot_T1_B8  1
-    x_R04_T1_B8  seq_R08_R04_t4  -1
-    x_R04_T1_B8  seq_R08_R04_t5  -1
-    x_R04_T1_B8  seq_R08_R04_t6  -1
-    x_R04_T1_B8  seq_R08_R04_t7  -1
-    x_R04_T1_B8  seq_R08_R04_t8  -1
-    x_R04_T1_B8  seq_R08_R04_t9  -1
-    x_R04_T1_B8  seq_R08_R04_t10  -1
-    x_R04_T1_B8  seq_R08_R04_t11  -1
-    x_R04_T1_B8  seq_R08_R04_t12  -1
-    x_R04_T1_B8  seq_R08_R04_t13  -1
-    x_R04_T1_B8  seq_R08_R04_t14  -1
-    x_R04_T1_B8  seq_R08_R04_t15  -1
-    x_R04_T1_B8  seq_R08_R04_t16  -1
-    x_R04_T1_B8  seq_R08_R04_t17  -1
+    x_R04_T1_B8  seq_R09_R04_t5  -1
+    x_R04_T1_B8  seq_R09_R04_t6  -1
+    x_R04_T1_B8  seq_R09_R04_t7  -1
+    x_R04_T1_B8  seq_R09_R04_t8  -1
+    x_R04_T1_B8  seq_R09_R04_t9  -1
+    x_R04_T1_B8  seq_R09_R04_t10  -1
+    x_R04_T1_B8  seq_R09_R04_t11  -1
+    x_R04_T1_B8  seq_R09_R04_t12  -1
+    x_R04_T1_B8  seq_R09_R04_t13  -1
+    x_R04_T1_B8  seq_R09_R04_t14  -1
+    x_R04_T1_B8  seq_R09_R04_t15  -1
+    x_R04_T1_B8  seq_R09_R04_t16  -1
+    x_R04_T1_B8  seq_R09_R04_t17  -1
     x_R04_T1_B8  cap_T1_B3  1
     x_R04_T1_B8  cap_T1_B4  1
     x_R04_T1_B8  cap_T1_B5  1
     x_R04_T1_A9  Obj       7200.9539001282228
     x_R04_T1_A9  once_R04  1
     x_R04_T1_A9  slot_T1_A9  1
-    x_R04_T1_A9  seq_R08_R04_t4  -1
-    x_R04_T1_A9  seq_R08_R04_t5  -1
-    x_R04_T1_A9  seq_R08_R04_t6  -1
-    x_R04_T1_A9  seq_R08_R04_t7  -1
-    x_R04_T1_A9  seq_R08_R04_t8  -1
-    x_R04_T1_A9  seq_R08_R04_t9  -1
-    x_R04_T1_A9  seq_R08_R04_t10  -1
-    x_R04_T1_A9  seq_R08_R04_t11  -1
-    x_R04_T1_A9  seq_R08_R04_t12  -1
-    x_R04_T1_A9  seq_R08_R04_t13  -1
-    x_R04_T1_A9  seq_R08_R04_t14  -1
-    x_R04_T1_A9  seq_R08_R04_t15  -1
-    x_R04_T1_A9  seq_R08_R04_t16  -1
-    x_R04_T1_A9  seq_R08_R04_t17  -1
-    x_R04_T1_A9  seq_R08_R04_t18  -1
-    x_R04_T1_A9  cap_T1_A2  1
+    x_R04_T1_A9  seq_R09_R04_t5  -1
+    x_R04_T1_A9  seq_R09_R04_t6  -1
+    x_R04_T1_A9  seq_R09_R04_t7  -1
+    x_R04_T1_A9  seq_R09_R04_t8  -1
+    x_R04_T1_A9  seq_R09_R04_t9  -1
+    x_R04_T1_A9  seq_R09_R04_t10  -1
+    x_R04_T1_A9  seq_R09_R04_t11  -1
+    x_R04_T1_A9  seq_R09_R04_t12  -1
+    x_R04_T1_A9  seq_R09_R04_t13  -1
+    x_R04_T1_A9  seq_R09_R04_t14  -1
+    x_R04_T1_A9  seq_R09_R04_t15  -1
+    x_R04_T1_A9  seq_R09_R04_t16  -1
+    x_R04_T1_A9  seq_R09_R04_t17  -1
+    x_R04_T1_A9  seq_R09_R04_t18  -1
     x_R04_T1_A9  cap_T1_A3  1
     x_R04_T1_A9  cap_T1_A4  1
     x_R04_T1_A9  cap_T1_A5  1
@@ -1218,46 +1119,43 @@ COLUMNS
     x_R04_T1_B9  Obj       7601.0068945797912
     x_R04_T1_B9  once_R04  1
     x_R04_T1_B9  slot_T1_B9  1
-    x_R04_T1_B9  seq_R08_R04_t4  -1
-    x_R04_T1_B9  seq_R08_R04_t5  -1
-    x_R04_T1_B9  seq_R08_R04_t6  -1
-    x_R04_T1_B9  seq_R08_R04_t7  -1
-    x_R04_T1_B9  seq_R08_R04_t8  -1
-    x_R04_T1_B9  seq_R08_R04_t9  -1
-    x_R04_T1_B9  seq_R08_R04_t10  -1
-    x_R04_T1_B9  seq_R08_R04_t11  -1
-    x_R04_T1_B9  seq_R08_R04_t12  -1
-    x_R04_T1_B9  seq_R08_R04_t13  -1
-    x_R04_T1_B9  seq_R08_R04_t14  -1
-    x_R04_T1_B9  seq_R08_R04_t15  -1
-    x_R04_T1_B9  seq_R08_R04_t16  -1
-    x_R04_T1_B9  seq_R08_R04_t17  -1
-    x_R04_T1_B9  seq_R08_R04_t18  -1
-    x_R04_T1_B9  seq_R08_R04_t19  -1
+    x_R04_T1_B9  seq_R09_R04_t5  -1
+    x_R04_T1_B9  seq_R09_R04_t6  -1
+    x_R04_T1_B9  seq_R09_R04_t7  -1
+    x_R04_T1_B9  seq_R09_R04_t8  -1
+    x_R04_T1_B9  seq_R09_R04_t9  -1
+    x_R04_T1_B9  seq_R09_R04_t10  -1
+    x_R04_T1_B9  seq_R09_R04_t11  -1
+    x_R04_T1_B9  seq_R09_R04_t12  -1
+    x_R04_T1_B9  seq_R09_R04_t13  -1
+    x_R04_T1_B9  seq_R09_R04_t14  -1
+    x_R04_T1_B9  seq_R09_R04_t15  -1
+    x_R04_T1_B9  seq_R09_R04_t16  -1
+    x_R04_T1_B9  seq_R09_R04_t17  -1
+    x_R04_T1_B9  seq_R09_R04_t18  -1
+    x_R04_T1_B9  seq_R09_R04_t19  -1
     x_R04_T1_B9  cap_T1_B3  1
     x_R04_T1_B9  cap_T1_B4  1
     x_R04_T1_B9  cap_T1_B5  1
     x_R04_T1_A10  Obj       8001.0598890313586
     x_R04_T1_A10  once_R04  1
     x_R04_T1_A10  slot_T1_A10  1
-    x_R04_T1_A10  seq_R08_R04_t4  -1
-    x_R04_T1_A10  seq_R08_R04_t5  -1
-    x_R04_T1_A10  seq_R08_R04_t6  -1
-    x_R04_T1_A10  seq_R08_R04_t7  -1
-    x_R04_T1_A10  seq_R08_R04_t8  -1
-    x_R04_T1_A10  seq_R08_R04_t9  -1
-    x_R04_T1_A10  seq_R08_R04_t10  -1
-    x_R04_T1_A10  seq_R08_R04_t11  -1
-    x_R04_T1_A10  seq_R08_R04_t12  -1
-    x_R04_T1_A10  seq_R08_R04_t13  -1
-    x_R04_T1_A10  seq_R08_R04_t14  -1
-    x_R04_T1_A10  seq_R08_R04_t15  -1
-    x_R04_T1_A10  seq_R08_R04_t16  -1
-    x_R04_T1_A10  seq_R08_R04_t17  -1
-    x_R04_T1_A10  seq_R08_R04_t18  -1
-    x_R04_T1_A10  seq_R08_R04_t19  -1
-    x_R04_T1_A10  seq_R08_R04_t20  -1
-    x_R04_T1_A10  cap_T1_A2  1
+    x_R04_T1_A10  seq_R09_R04_t5  -1
+    x_R04_T1_A10  seq_R09_R04_t6  -1
+    x_R04_T1_A10  seq_R09_R04_t7  -1
+    x_R04_T1_A10  seq_R09_R04_t8  -1
+    x_R04_T1_A10  seq_R09_R04_t9  -1
+    x_R04_T1_A10  seq_R09_R04_t10  -1
+    x_R04_T1_A10  seq_R09_R04_t11  -1
+    x_R04_T1_A10  seq_R09_R04_t12  -1
+    x_R04_T1_A10  seq_R09_R04_t13  -1
+    x_R04_T1_A10  seq_R09_R04_t14  -1
+    x_R04_T1_A10  seq_R09_R04_t15  -1
+    x_R04_T1_A10  seq_R09_R04_t16  -1
+    x_R04_T1_A10  seq_R09_R04_t17  -1
+    x_R04_T1_A10  seq_R09_R04_t18  -1
+    x_R04_T1_A10  seq_R09_R04_t19  -1
+    x_R04_T1_A10  seq_R09_R04_t20  -1
     x_R04_T1_A10  cap_T1_A3  1
     x_R04_T1_A10  cap_T1_A4  1
     x_R04_T1_A10  cap_T1_A5  1
@@ -1268,22 +1166,22 @@ COLUMNS
     x_R05_T1_B2  Obj       2000.2649722578396
     x_R05_T1_B2  once_R05  1
     x_R05_T1_B2  slot_T1_B2  1
-    x_R05_T1_B2  seq_R05_R03_t5  1
+    x_R05_T1_B2  seq_R05_R11_t5  1
     x_R05_T1_B2  seq_R06_R05_t5  -1
     x_R05_T1_A3  Obj       2400.3179667094078
     x_R05_T1_A3  once_R05  1
     x_R05_T1_A3  slot_T1_A3  1
-    x_R05_T1_A3  seq_R05_R03_t5  1
-    x_R05_T1_A3  seq_R05_R03_t6  1
+    x_R05_T1_A3  seq_R05_R11_t5  1
+    x_R05_T1_A3  seq_R05_R11_t6  1
     x_R05_T1_A3  seq_R06_R05_t5  -1
     x_R05_T1_A3  seq_R06_R05_t6  -1
     x_R05_T1_A3  cap_T1_A3  1
     x_R05_T1_B3  Obj       2800.3709611609756
     x_R05_T1_B3  once_R05  1
     x_R05_T1_B3  slot_T1_B3  1
-    x_R05_T1_B3  seq_R05_R03_t5  1
-    x_R05_T1_B3  seq_R05_R03_t6  1
-    x_R05_T1_B3  seq_R05_R03_t7  1
+    x_R05_T1_B3  seq_R05_R11_t5  1
+    x_R05_T1_B3  seq_R05_R11_t6  1
+    x_R05_T1_B3  seq_R05_R11_t7  1
     x_R05_T1_B3  seq_R06_R05_t5  -1
     x_R05_T1_B3  seq_R06_R05_t6  -1
     x_R05_T1_B3  seq_R06_R05_t7  -1
@@ -1291,10 +1189,10 @@ COLUMNS
     x_R05_T1_A4  Obj       3200.4239556125435
     x_R05_T1_A4  once_R05  1
     x_R05_T1_A4  slot_T1_A4  1
-    x_R05_T1_A4  seq_R05_R03_t5  1
-    x_R05_T1_A4  seq_R05_R03_t6  1
-    x_R05_T1_A4  seq_R05_R03_t7  1
-    x_R05_T1_A4  seq_R05_R03_t8  1
+    x_R05_T1_A4  seq_R05_R11_t5  1
+    x_R05_T1_A4  seq_R05_R11_t6  1
+    x_R05_T1_A4  seq_R05_R11_t7  1
+    x_R05_T1_A4  seq_R05_R11_t8  1
     x_R05_T1_A4  seq_R06_R05_t5  -1
     x_R05_T1_A4  seq_R06_R05_t6  -1
     x_R05_T1_A4  seq_R06_R05_t7  -1
@@ -1304,11 +1202,11 @@ COLUMNS
     x_R05_T1_B4  Obj       3600.4769500641114
     x_R05_T1_B4  once_R05  1
     x_R05_T1_B4  slot_T1_B4  1
-    x_R05_T1_B4  seq_R05_R03_t5  1
-    x_R05_T1_B4  seq_R05_R03_t6  1
-    x_R05_T1_B4  seq_R05_R03_t7  1
-    x_R05_T1_B4  seq_R05_R03_t8  1
-    x_R05_T1_B4  seq_R05_R03_t9  1
+    x_R05_T1_B4  seq_R05_R11_t5  1
+    x_R05_T1_B4  seq_R05_R11_t6  1
+    x_R05_T1_B4  seq_R05_R11_t7  1
+    x_R05_T1_B4  seq_R05_R11_t8  1
+    x_R05_T1_B4  seq_R05_R11_t9  1
     x_R05_T1_B4  seq_R06_R05_t5  -1
     x_R05_T1_B4  seq_R06_R05_t6  -1
     x_R05_T1_B4  seq_R06_R05_t7  -1
@@ -1319,12 +1217,12 @@ COLUMNS
     x_R05_T1_A5  Obj       4000.5299445156793
     x_R05_T1_A5  once_R05  1
     x_R05_T1_A5  slot_T1_A5  1
-    x_R05_T1_A5  seq_R05_R03_t5  1
-    x_R05_T1_A5  seq_R05_R03_t6  1
-    x_R05_T1_A5  seq_R05_R03_t7  1
-    x_R05_T1_A5  seq_R05_R03_t8  1
-    x_R05_T1_A5  seq_R05_R03_t9  1
-    x_R05_T1_A5  seq_R05_R03_t10  1
+    x_R05_T1_A5  seq_R05_R11_t5  1
+    x_R05_T1_A5  seq_R05_R11_t6  1
+    x_R05_T1_A5  seq_R05_R11_t7  1
+    x_R05_T1_A5  seq_R05_R11_t8  1
+    x_R05_T1_A5  seq_R05_R11_t9  1
+    x_R05_T1_A5  seq_R05_R11_t10  1
     x_R05_T1_A5  seq_R06_R05_t5  -1
     x_R05_T1_A5  seq_R06_R05_t6  -1
     x_R05_T1_A5  seq_R06_R05_t7  -1
@@ -1337,13 +1235,13 @@ COLUMNS
     x_R05_T1_B5  Obj       4400.5829389672472
     x_R05_T1_B5  once_R05  1
     x_R05_T1_B5  slot_T1_B5  1
-    x_R05_T1_B5  seq_R05_R03_t5  1
-    x_R05_T1_B5  seq_R05_R03_t6  1
-    x_R05_T1_B5  seq_R05_R03_t7  1
-    x_R05_T1_B5  seq_R05_R03_t8  1
-    x_R05_T1_B5  seq_R05_R03_t9  1
-    x_R05_T1_B5  seq_R05_R03_t10  1
-    x_R05_T1_B5  seq_R05_R03_t11  1
+    x_R05_T1_B5  seq_R05_R11_t5  1
+    x_R05_T1_B5  seq_R05_R11_t6  1
+    x_R05_T1_B5  seq_R05_R11_t7  1
+    x_R05_T1_B5  seq_R05_R11_t8  1
+    x_R05_T1_B5  seq_R05_R11_t9  1
+    x_R05_T1_B5  seq_R05_R11_t10  1
+    x_R05_T1_B5  seq_R05_R11_t11  1
     x_R05_T1_B5  seq_R06_R05_t5  -1
     x_R05_T1_B5  seq_R06_R05_t6  -1
     x_R05_T1_B5  seq_R06_R05_t7  -1
@@ -1357,14 +1255,14 @@ COLUMNS
     x_R05_T1_A6  Obj       4800.6359334188155
     x_R05_T1_A6  once_R05  1
     x_R05_T1_A6  slot_T1_A6  1
-    x_R05_T1_A6  seq_R05_R03_t5  1
-    x_R05_T1_A6  seq_R05_R03_t6  1
-    x_R05_T1_A6  seq_R05_R03_t7  1
-    x_R05_T1_A6  seq_R05_R03_t8  1
-    x_R05_T1_A6  seq_R05_R03_t9  1
-    x_R05_T1_A6  seq_R05_R03_t10  1
-    x_R05_T1_A6  seq_R05_R03_t11  1
-    x_R05_T1_A6  seq_R05_R03_t12  1
+    x_R05_T1_A6  seq_R05_R11_t5  1
+    x_R05_T1_A6  seq_R05_R11_t6  1
+    x_R05_T1_A6  seq_R05_R11_t7  1
+    x_R05_T1_A6  seq_R05_R11_t8  1
+    x_R05_T1_A6  seq_R05_R11_t9  1
+    x_R05_T1_A6  seq_R05_R11_t10  1
+    x_R05_T1_A6  seq_R05_R11_t11  1
+    x_R05_T1_A6  seq_R05_R11_t12  1
     x_R05_T1_A6  seq_R06_R05_t5  -1
     x_R05_T1_A6  seq_R06_R05_t6  -1
     x_R05_T1_A6  seq_R06_R05_t7  -1
@@ -1380,15 +1278,15 @@ COLUMNS
     x_R05_T1_B6  Obj       5200.6889278703838
     x_R05_T1_B6  once_R05  1
     x_R05_T1_B6  slot_T1_B6  1
-    x_R05_T1_B6  seq_R05_R03_t5  1
-    x_R05_T1_B6  seq_R05_R03_t6  1
-    x_R05_T1_B6  seq_R05_R03_t7  1
-    x_R05_T1_B6  seq_R05_R03_t8  1
-    x_R05_T1_B6  seq_R05_R03_t9  1
-    x_R05_T1_B6  seq_R05_R03_t10  1
-    x_R05_T1_B6  seq_R05_R03_t11  1
-    x_R05_T1_B6  seq_R05_R03_t12  1
-    x_R05_T1_B6  seq_R05_R03_t13  1
+    x_R05_T1_B6  seq_R05_R11_t5  1
+    x_R05_T1_B6  seq_R05_R11_t6  1
+    x_R05_T1_B6  seq_R05_R11_t7  1
+    x_R05_T1_B6  seq_R05_R11_t8  1
+    x_R05_T1_B6  seq_R05_R11_t9  1
+    x_R05_T1_B6  seq_R05_R11_t10  1
+    x_R05_T1_B6  seq_R05_R11_t11  1
+    x_R05_T1_B6  seq_R05_R11_t12  1
+    x_R05_T1_B6  seq_R05_R11_t13  1
     x_R05_T1_B6  seq_R06_R05_t5  -1
     x_R05_T1_B6  seq_R06_R05_t6  -1
     x_R05_T1_B6  seq_R06_R05_t7  -1
@@ -1404,16 +1302,16 @@ COLUMNS
     x_R05_T1_A7  Obj       5600.7419223219513
     x_R05_T1_A7  once_R05  1
     x_R05_T1_A7  slot_T1_A7  1
-    x_R05_T1_A7  seq_R05_R03_t5  1
-    x_R05_T1_A7  seq_R05_R03_t6  1
-    x_R05_T1_A7  seq_R05_R03_t7  1
-    x_R05_T1_A7  seq_R05_R03_t8  1
-    x_R05_T1_A7  seq_R05_R03_t9  1
-    x_R05_T1_A7  seq_R05_R03_t10  1
-    x_R05_T1_A7  seq_R05_R03_t11  1
-    x_R05_T1_A7  seq_R05_R03_t12  1
-    x_R05_T1_A7  seq_R05_R03_t13  1
-    x_R05_T1_A7  seq_R05_R03_t14  1
+    x_R05_T1_A7  seq_R05_R11_t5  1
+    x_R05_T1_A7  seq_R05_R11_t6  1
+    x_R05_T1_A7  seq_R05_R11_t7  1
+    x_R05_T1_A7  seq_R05_R11_t8  1
+    x_R05_T1_A7  seq_R05_R11_t9  1
+    x_R05_T1_A7  seq_R05_R11_t10  1
+    x_R05_T1_A7  seq_R05_R11_t11  1
+    x_R05_T1_A7  seq_R05_R11_t12  1
+    x_R05_T1_A7  seq_R05_R11_t13  1
+    x_R05_T1_A7  seq_R05_R11_t14  1
     x_R05_T1_A7  seq_R06_R05_t5  -1
     x_R05_T1_A7  seq_R06_R05_t6  -1
     x_R05_T1_A7  seq_R06_R05_t7  -1
@@ -1431,17 +1329,17 @@ COLUMNS
     x_R05_T1_B7  Obj       6000.7949167735196
     x_R05_T1_B7  once_R05  1
     x_R05_T1_B7  slot_T1_B7  1
-    x_R05_T1_B7  seq_R05_R03_t5  1
-    x_R05_T1_B7  seq_R05_R03_t6  1
-    x_R05_T1_B7  seq_R05_R03_t7  1
-    x_R05_T1_B7  seq_R05_R03_t8  1
-    x_R05_T1_B7  seq_R05_R03_t9  1
-    x_R05_T1_B7  seq_R05_R03_t10  1
-    x_R05_T1_B7  seq_R05_R03_t11  1
-    x_R05_T1_B7  seq_R05_R03_t12  1
-    x_R05_T1_B7  seq_R05_R03_t13  1
-    x_R05_T1_B7  seq_R05_R03_t14  1
-    x_R05_T1_B7  seq_R05_R03_t15  1
+    x_R05_T1_B7  seq_R05_R11_t5  1
+    x_R05_T1_B7  seq_R05_R11_t6  1
+    x_R05_T1_B7  seq_R05_R11_t7  1
+    x_R05_T1_B7  seq_R05_R11_t8  1
+    x_R05_T1_B7  seq_R05_R11_t9  1
+    x_R05_T1_B7  seq_R05_R11_t10  1
+    x_R05_T1_B7  seq_R05_R11_t11  1
+    x_R05_T1_B7  seq_R05_R11_t12  1
+    x_R05_T1_B7  seq_R05_R11_t13  1
+    x_R05_T1_B7  seq_R05_R11_t14  1
+    x_R05_T1_B7  seq_R05_R11_t15  1
     x_R05_T1_B7  seq_R06_R05_t5  -1
     x_R05_T1_B7  seq_R06_R05_t6  -1
     x_R05_T1_B7  seq_R06_R05_t7  -1
@@ -1459,18 +1357,18 @@ COLUMNS
     x_R05_T1_A8  Obj       6400.847911225087
     x_R05_T1_A8  once_R05  1
     x_R05_T1_A8  slot_T1_A8  1
-    x_R05_T1_A8  seq_R05_R03_t5  1
-    x_R05_T1_A8  seq_R05_R03_t6  1
-    x_R05_T1_A8  seq_R05_R03_t7  1
-    x_R05_T1_A8  seq_R05_R03_t8  1
-    x_R05_T1_A8  seq_R05_R03_t9  1
-    x_R05_T1_A8  seq_R05_R03_t10  1
-    x_R05_T1_A8  seq_R05_R03_t11  1
-    x_R05_T1_A8  seq_R05_R03_t12  1
-    x_R05_T1_A8  seq_R05_R03_t13  1
-    x_R05_T1_A8  seq_R05_R03_t14  1
-    x_R05_T1_A8  seq_R05_R03_t15  1
-    x_R05_T1_A8  seq_R05_R03_t16  1
+    x_R05_T1_A8  seq_R05_R11_t5  1
+    x_R05_T1_A8  seq_R05_R11_t6  1
+    x_R05_T1_A8  seq_R05_R11_t7  1
+    x_R05_T1_A8  seq_R05_R11_t8  1
+    x_R05_T1_A8  seq_R05_R11_t9  1
+    x_R05_T1_A8  seq_R05_R11_t10  1
+    x_R05_T1_A8  seq_R05_R11_t11  1
+    x_R05_T1_A8  seq_R05_R11_t12  1
+    x_R05_T1_A8  seq_R05_R11_t13  1
+    x_R05_T1_A8  seq_R05_R11_t14  1
+    x_R05_T1_A8  seq_R05_R11_t15  1
+    x_R05_T1_A8  seq_R05_R11_t16  1
     x_R05_T1_A8  seq_R06_R05_t5  -1
     x_R05_T1_A8  seq_R06_R05_t6  -1
     x_R05_T1_A8  seq_R06_R05_t7  -1
@@ -1490,19 +1388,19 @@ COLUMNS
     x_R05_T1_B8  Obj       6800.9009056766554
     x_R05_T1_B8  once_R05  1
     x_R05_T1_B8  slot_T1_B8  1
-    x_R05_T1_B8  seq_R05_R03_t5  1
-    x_R05_T1_B8  seq_R05_R03_t6  1
-    x_R05_T1_B8  seq_R05_R03_t7  1
-    x_R05_T1_B8  seq_R05_R03_t8  1
-    x_R05_T1_B8  seq_R05_R03_t9  1
-    x_R05_T1_B8  seq_R05_R03_t10  1
-    x_R05_T1_B8  seq_R05_R03_t11  1
-    x_R05_T1_B8  seq_R05_R03_t12  1
-    x_R05_T1_B8  seq_R05_R03_t13  1
-    x_R05_T1_B8  seq_R05_R03_t14  1
-    x_R05_T1_B8  seq_R05_R03_t15  1
-    x_R05_T1_B8  seq_R05_R03_t16  1
-    x_R05_T1_B8  seq_R05_R03_t17  1
+    x_R05_T1_B8  seq_R05_R11_t5  1
+    x_R05_T1_B8  seq_R05_R11_t6  1
+    x_R05_T1_B8  seq_R05_R11_t7  1
+    x_R05_T1_B8  seq_R05_R11_t8  1
+    x_R05_T1_B8  seq_R05_R11_t9  1
+    x_R05_T1_B8  seq_R05_R11_t10  1
+    x_R05_T1_B8  seq_R05_R11_t11  1
+    x_R05_T1_B8  seq_R05_R11_t12  1
+    x_R05_T1_B8  seq_R05_R11_t13  1
+    x_R05_T1_B8  seq_R05_R11_t14  1
+    x_R05_T1_B8  seq_R05_R11_t15  1
+    x_R05_T1_B8  seq_R05_R11_t16  1
+    x_R05_T1_B8  seq_R05_R11_t17  1
     x_R05_T1_B8  seq_R06_R05_t5  -1
     x_R05_T1_B8  seq_R06_R05_t6  -1
     x_R05_T1_B8  seq_R06_R05_t7  -1
@@ -1522,20 +1420,20 @@ COLUMNS
     x_R05_T1_A9  Obj       7200.9539001282228
     x_R05_T1_A9  once_R05  1
     x_R05_T1_A9  slot_T1_A9  1
-    x_R05_T1_A9  seq_R05_R03_t5  1
-    x_R05_T1_A9  seq_R05_R03_t6  1
-    x_R05_T1_A9  seq_R05_R03_t7  1
-    x_R05_T1_A9  seq_R05_R03_t8  1
-    x_R05_T1_A9  seq_R05_R03_t9  1
-    x_R05_T1_A9  seq_R05_R03_t10  1
-    x_R05_T1_A9  seq_R05_R03_t11  1
-    x_R05_T1_A9  seq_R05_R03_t12  1
-    x_R05_T1_A9  seq_R05_R03_t13  1
-    x_R05_T1_A9  seq_R05_R03_t14  1
-    x_R05_T1_A9  seq_R05_R03_t15  1
-    x_R05_T1_A9  seq_R05_R03_t16  1
-    x_R05_T1_A9  seq_R05_R03_t17  1
-    x_R05_T1_A9  seq_R05_R03_t18  1
+    x_R05_T1_A9  seq_R05_R11_t5  1
+    x_R05_T1_A9  seq_R05_R11_t6  1
+    x_R05_T1_A9  seq_R05_R11_t7  1
+    x_R05_T1_A9  seq_R05_R11_t8  1
+    x_R05_T1_A9  seq_R05_R11_t9  1
+    x_R05_T1_A9  seq_R05_R11_t10  1
+    x_R05_T1_A9  seq_R05_R11_t11  1
+    x_R05_T1_A9  seq_R05_R11_t12  1
+    x_R05_T1_A9  seq_R05_R11_t13  1
+    x_R05_T1_A9  seq_R05_R11_t14  1
+    x_R05_T1_A9  seq_R05_R11_t15  1
+    x_R05_T1_A9  seq_R05_R11_t16  1
+    x_R05_T1_A9  seq_R05_R11_t17  1
+    x_R05_T1_A9  seq_R05_R11_t18  1
     x_R05_T1_A9  seq_R06_R05_t5  -1
     x_R05_T1_A9  seq_R06_R05_t6  -1
     x_R05_T1_A9  seq_R06_R05_t7  -1
@@ -1877,135 +1775,126 @@ COLUMNS
     x_R06_T1_B9  cap_T1_B5  1
     x_R07_T1_A1  Obj       800.10598890313588
     x_R07_T1_A1  once_R07  1
-    x_R07_T1_A1  slot_T1_A1  1
-    x_R07_T1_B1  Obj       1200.1589833547039
-    x_R07_T1_B1  once_R07  1
-    x_R07_T1_B1  slot_T1_B1  1
     x_R07_T1_A2  Obj       1600.2119778062718
     x_R07_T1_A2  once_R07  1
     x_R07_T1_A2  slot_T1_A2  1
-    x_R07_T1_A2  seq_R09_R07_t4  -1
-    x_R07_T1_A2  cap_T1_A2  1
+    x_R07_T1_A2  seq_R08_R07_t4  -1
     x_R07_T1_B2  Obj       2000.2649722578396
     x_R07_T1_B2  once_R07  1
     x_R07_T1_B2  slot_T1_B2  1
-    x_R07_T1_B2  seq_R07_R08_t5  1
-    x_R07_T1_B2  seq_R09_R07_t4  -1
-    x_R07_T1_B2  seq_R09_R07_t5  -1
+    x_R07_T1_B2  seq_R07_R09_t5  1
+    x_R07_T1_B2  seq_R08_R07_t4  -1
+    x_R07_T1_B2  seq_R08_R07_t5  -1
     x_R07_T1_A3  Obj       2400.3179667094078
     x_R07_T1_A3  once_R07  1
     x_R07_T1_A3  slot_T1_A3  1
-    x_R07_T1_A3  seq_R07_R08_t5  1
-    x_R07_T1_A3  seq_R07_R08_t6  1
-    x_R07_T1_A3  seq_R09_R07_t4  -1
-    x_R07_T1_A3  seq_R09_R07_t5  -1
-    x_R07_T1_A3  seq_R09_R07_t6  -1
-    x_R07_T1_A3  cap_T1_A2  1
+    x_R07_T1_A3  seq_R07_R09_t5  1
+    x_R07_T1_A3  seq_R07_R09_t6  1
+    x_R07_T1_A3  seq_R08_R07_t4  -1
+    x_R07_T1_A3  seq_R08_R07_t5  -1
+    x_R07_T1_A3  seq_R08_R07_t6  -1
     x_R07_T1_A3  cap_T1_A3  1
     x_R07_T1_B3  Obj       2800.3709611609756
     x_R07_T1_B3  once_R07  1
     x_R07_T1_B3  slot_T1_B3  1
-    x_R07_T1_B3  seq_R07_R08_t5  1
-    x_R07_T1_B3  seq_R07_R08_t6  1
-    x_R07_T1_B3  seq_R07_R08_t7  1
-    x_R07_T1_B3  seq_R09_R07_t4  -1
-    x_R07_T1_B3  seq_R09_R07_t5  -1
-    x_R07_T1_B3  seq_R09_R07_t6  -1
-    x_R07_T1_B3  seq_R09_R07_t7  -1
+    x_R07_T1_B3  seq_R07_R09_t5  1
+    x_R07_T1_B3  seq_R07_R09_t6  1
+    x_R07_T1_B3  seq_R07_R09_t7  1
+    x_R07_T1_B3  seq_R08_R07_t4  -1
+    x_R07_T1_B3  seq_R08_R07_t5  -1
+    x_R07_T1_B3  seq_R08_R07_t6  -1
+    x_R07_T1_B3  seq_R08_R07_t7  -1
     x_R07_T1_B3  cap_T1_B3  1
     x_R07_T1_A4  Obj       3200.4239556125435
     x_R07_T1_A4  once_R07  1
     x_R07_T1_A4  slot_T1_A4  1
-    x_R07_T1_A4  seq_R07_R08_t5  1
-    x_R07_T1_A4  seq_R07_R08_t6  1
-    x_R07_T1_A4  seq_R07_R08_t7  1
-    x_R07_T1_A4  seq_R07_R08_t8  1
-    x_R07_T1_A4  seq_R09_R07_t4  -1
-    x_R07_T1_A4  seq_R09_R07_t5  -1
-    x_R07_T1_A4  seq_R09_R07_t6  -1
-    x_R07_T1_A4  seq_R09_R07_t7  -1
-    x_R07_T1_A4  seq_R09_R07_t8  -1
-    x_R07_T1_A4  cap_T1_A2  1
+    x_R07_T1_A4  seq_R07_R09_t5  1
+    x_R07_T1_A4  seq_R07_R09_t6  1
+    x_R07_T1_A4  seq_R07_R09_t7  1
+    x_R07_T1_A4  seq_R07_R09_t8  1
+    x_R07_T1_A4  seq_R08_R07_t4  -1
+    x_R07_T1_A4  seq_R08_R07_t5  -1
+    x_R07_T1_A4  seq_R08_R07_t6  -1
+    x_R07_T1_A4  seq_R08_R07_t7  -1
+    x_R07_T1_A4  seq_R08_R07_t8  -1
     x_R07_T1_A4  cap_T1_A3  1
     x_R07_T1_A4  cap_T1_A4  1
     x_R07_T1_B4  Obj       3600.4769500641114
     x_R07_T1_B4  once_R07  1
     x_R07_T1_B4  slot_T1_B4  1
-    x_R07_T1_B4  seq_R07_R08_t5  1
-    x_R07_T1_B4  seq_R07_R08_t6  1
-    x_R07_T1_B4  seq_R07_R08_t7  1
-    x_R07_T1_B4  seq_R07_R08_t8  1
-    x_R07_T1_B4  seq_R07_R08_t9  1
-    x_R07_T1_B4  seq_R09_R07_t4  -1
-    x_R07_T1_B4  seq_R09_R07_t5  -1
-    x_R07_T1_B4  seq_R09_R07_t6  -1
-    x_R07_T1_B4  seq_R09_R07_t7  -1
-    x_R07_T1_B4  seq_R09_R07_t8  -1
-    x_R07_T1_B4  seq_R09_R07_t9  -1
+    x_R07_T1_B4  seq_R07_R09_t5  1
+    x_R07_T1_B4  seq_R07_R09_t6  1
+    x_R07_T1_B4  seq_R07_R09_t7  1
+    x_R07_T1_B4  seq_R07_R09_t8  1
+    x_R07_T1_B4  seq_R07_R09_t9  1
+    x_R07_T1_B4  seq_R08_R07_t4  -1
+    x_R07_T1_B4  seq_R08_R07_t5  -1
+    x_R07_T1_B4  seq_R08_R07_t6  -1
+    x_R07_T1_B4  seq_R08_R07_t7  -1
+    x_R07_T1_B4  seq_R08_R07_t8  -1
+    x_R07_T1_B4  seq_R08_R07_t9  -1
     x_R07_T1_B4  cap_T1_B3  1
     x_R07_T1_B4  cap_T1_B4  1
     x_R07_T1_A5  Obj       4000.5299445156793
     x_R07_T1_A5  once_R07  1
     x_R07_T1_A5  slot_T1_A5  1
-    x_R07_T1_A5  seq_R07_R08_t5  1
-    x_R07_T1_A5  seq_R07_R08_t6  1
-    x_R07_T1_A5  seq_R07_R08_t7  1
-    x_R07_T1_A5  seq_R07_R08_t8  1
-    x_R07_T1_A5  seq_R07_R08_t9  1
-    x_R07_T1_A5  seq_R07_R08_t10  1
-    x_R07_T1_A5  seq_R09_R07_t4  -1
-    x_R07_T1_A5  seq_R09_R07_t5  -1
-    x_R07_T1_A5  seq_R09_R07_t6  -1
-    x_R07_T1_A5  seq_R09_R07_t7  -1
-    x_R07_T1_A5  seq_R09_R07_t8  -1
-    x_R07_T1_A5  seq_R09_R07_t9  -1
-    x_R07_T1_A5  seq_R09_R07_t10  -1
-    x_R07_T1_A5  cap_T1_A2  1
+    x_R07_T1_A5  seq_R07_R09_t5  1
+    x_R07_T1_A5  seq_R07_R09_t6  1
+    x_R07_T1_A5  seq_R07_R09_t7  1
+    x_R07_T1_A5  seq_R07_R09_t8  1
+    x_R07_T1_A5  seq_R07_R09_t9  1
+    x_R07_T1_A5  seq_R07_R09_t10  1
+    x_R07_T1_A5  seq_R08_R07_t4  -1
+    x_R07_T1_A5  seq_R08_R07_t5  -1
+    x_R07_T1_A5  seq_R08_R07_t6  -1
+    x_R07_T1_A5  seq_R08_R07_t7  -1
+    x_R07_T1_A5  seq_R08_R07_t8  -1
+    x_R07_T1_A5  seq_R08_R07_t9  -1
+    x_R07_T1_A5  seq_R08_R07_t10  -1
     x_R07_T1_A5  cap_T1_A3  1
     x_R07_T1_A5  cap_T1_A4  1
     x_R07_T1_A5  cap_T1_A5  1
     x_R07_T1_B5  Obj       4400.5829389672472
     x_R07_T1_B5  once_R07  1
     x_R07_T1_B5  slot_T1_B5  1
-    x_R07_T1_B5  seq_R07_R08_t5  1
-    x_R07_T1_B5  seq_R07_R08_t6  1
-    x_R07_T1_B5  seq_R07_R08_t7  1
-    x_R07_T1_B5  seq_R07_R08_t8  1
-    x_R07_T1_B5  seq_R07_R08_t9  1
-    x_R07_T1_B5  seq_R07_R08_t10  1
-    x_R07_T1_B5  seq_R07_R08_t11  1
-    x_R07_T1_B5  seq_R09_R07_t4  -1
-    x_R07_T1_B5  seq_R09_R07_t5  -1
-    x_R07_T1_B5  seq_R09_R07_t6  -1
-    x_R07_T1_B5  seq_R09_R07_t7  -1
-    x_R07_T1_B5  seq_R09_R07_t8  -1
-    x_R07_T1_B5  seq_R09_R07_t9  -1
-    x_R07_T1_B5  seq_R09_R07_t10  -1
-    x_R07_T1_B5  seq_R09_R07_t11  -1
+    x_R07_T1_B5  seq_R07_R09_t5  1
+    x_R07_T1_B5  seq_R07_R09_t6  1
+    x_R07_T1_B5  seq_R07_R09_t7  1
+    x_R07_T1_B5  seq_R07_R09_t8  1
+    x_R07_T1_B5  seq_R07_R09_t9  1
+    x_R07_T1_B5  seq_R07_R09_t10  1
+    x_R07_T1_B5  seq_R07_R09_t11  1
+    x_R07_T1_B5  seq_R08_R07_t4  -1
+    x_R07_T1_B5  seq_R08_R07_t5  -1
+    x_R07_T1_B5  seq_R08_R07_t6  -1
+    x_R07_T1_B5  seq_R08_R07_t7  -1
+    x_R07_T1_B5  seq_R08_R07_t8  -1
+    x_R07_T1_B5  seq_R08_R07_t9  -1
+    x_R07_T1_B5  seq_R08_R07_t10  -1
+    x_R07_T1_B5  seq_R08_R07_t11  -1
     x_R07_T1_B5  cap_T1_B3  1
     x_R07_T1_B5  cap_T1_B4  1
     x_R07_T1_B5  cap_T1_B5  1
     x_R07_T1_A6  Obj       4800.6359334188155
     x_R07_T1_A6  once_R07  1
     x_R07_T1_A6  slot_T1_A6  1
-    x_R07_T1_A6  seq_R07_R08_t5  1
-    x_R07_T1_A6  seq_R07_R08_t6  1
-    x_R07_T1_A6  seq_R07_R08_t7  1
-    x_R07_T1_A6  seq_R07_R08_t8  1
-    x_R07_T1_A6  seq_R07_R08_t9  1
-    x_R07_T1_A6  seq_R07_R08_t10  1
-    x_R07_T1_A6  seq_R07_R08_t11  1
-    x_R07_T1_A6  seq_R07_R08_t12  1
-    x_R07_T1_A6  seq_R09_R07_t4  -1
-    x_R07_T1_A6  seq_R09_R07_t5  -1
-    x_R07_T1_A6  seq_R09_R07_t6  -1
-    x_R07_T1_A6  seq_R09_R07_t7  -1
-    x_R07_T1_A6  seq_R09_R07_t8  -1
-    x_R07_T1_A6  seq_R09_R07_t9  -1
-    x_R07_T1_A6  seq_R09_R07_t10  -1
-    x_R07_T1_A6  seq_R09_R07_t11  -1
-    x_R07_T1_A6  seq_R09_R07_t12  -1
-    x_R07_T1_A6  cap_T1_A2  1
+    x_R07_T1_A6  seq_R07_R09_t5  1
+    x_R07_T1_A6  seq_R07_R09_t6  1
+    x_R07_T1_A6  seq_R07_R09_t7  1
+    x_R07_T1_A6  seq_R07_R09_t8  1
+    x_R07_T1_A6  seq_R07_R09_t9  1
+    x_R07_T1_A6  seq_R07_R09_t10  1
+    x_R07_T1_A6  seq_R07_R09_t11  1
+    x_R07_T1_A6  seq_R07_R09_t12  1
+    x_R07_T1_A6  seq_R08_R07_t4  -1
+    x_R07_T1_A6  seq_R08_R07_t5  -1
+    x_R07_T1_A6  seq_R08_R07_t6  -1
+    x_R07_T1_A6  seq_R08_R07_t7  -1
+    x_R07_T1_A6  seq_R08_R07_t8  -1
+    x_R07_T1_A6  seq_R08_R07_t9  -1
+    x_R07_T1_A6  seq_R08_R07_t10  -1
+    x_R07_T1_A6  seq_R08_R07_t11  -1
+    x_R07_T1_A6  seq_R08_R07_t12  -1
     x_R07_T1_A6  cap_T1_A3  1
     x_R07_T1_A6  cap_T1_A4  1
     x_R07_T1_A6  cap_T1_A5  1
@@ -2013,53 +1902,52 @@ COLUMNS
     x_R07_T1_B6  Obj       5200.6889278703838
     x_R07_T1_B6  once_R07  1
     x_R07_T1_B6  slot_T1_B6  1
-    x_R07_T1_B6  seq_R07_R08_t5  1
-    x_R07_T1_B6  seq_R07_R08_t6  1
-    x_R07_T1_B6  seq_R07_R08_t7  1
-    x_R07_T1_B6  seq_R07_R08_t8  1
-    x_R07_T1_B6  seq_R07_R08_t9  1
-    x_R07_T1_B6  seq_R07_R08_t10  1
-    x_R07_T1_B6  seq_R07_R08_t11  1
-    x_R07_T1_B6  seq_R07_R08_t12  1
-    x_R07_T1_B6  seq_R07_R08_t13  1
-    x_R07_T1_B6  seq_R09_R07_t4  -1
-    x_R07_T1_B6  seq_R09_R07_t5  -1
-    x_R07_T1_B6  seq_R09_R07_t6  -1
-    x_R07_T1_B6  seq_R09_R07_t7  -1
-    x_R07_T1_B6  seq_R09_R07_t8  -1
-    x_R07_T1_B6  seq_R09_R07_t9  -1
-    x_R07_T1_B6  seq_R09_R07_t10  -1
-    x_R07_T1_B6  seq_R09_R07_t11  -1
-    x_R07_T1_B6  seq_R09_R07_t12  -1
-    x_R07_T1_B6  seq_R09_R07_t13  -1
+    x_R07_T1_B6  seq_R07_R09_t5  1
+    x_R07_T1_B6  seq_R07_R09_t6  1
+    x_R07_T1_B6  seq_R07_R09_t7  1
+    x_R07_T1_B6  seq_R07_R09_t8  1
+    x_R07_T1_B6  seq_R07_R09_t9  1
+    x_R07_T1_B6  seq_R07_R09_t10  1
+    x_R07_T1_B6  seq_R07_R09_t11  1
+    x_R07_T1_B6  seq_R07_R09_t12  1
+    x_R07_T1_B6  seq_R07_R09_t13  1
+    x_R07_T1_B6  seq_R08_R07_t4  -1
+    x_R07_T1_B6  seq_R08_R07_t5  -1
+    x_R07_T1_B6  seq_R08_R07_t6  -1
+    x_R07_T1_B6  seq_R08_R07_t7  -1
+    x_R07_T1_B6  seq_R08_R07_t8  -1
+    x_R07_T1_B6  seq_R08_R07_t9  -1
+    x_R07_T1_B6  seq_R08_R07_t10  -1
+    x_R07_T1_B6  seq_R08_R07_t11  -1
+    x_R07_T1_B6  seq_R08_R07_t12  -1
+    x_R07_T1_B6  seq_R08_R07_t13  -1
     x_R07_T1_B6  cap_T1_B3  1
     x_R07_T1_B6  cap_T1_B4  1
     x_R07_T1_B6  cap_T1_B5  1
     x_R07_T1_A7  Obj       5600.7419223219513
     x_R07_T1_A7  once_R07  1
     x_R07_T1_A7  slot_T1_A7  1
-    x_R07_T1_A7  seq_R07_R08_t5  1
-    x_R07_T1_A7  seq_R07_R08_t6  1
-    x_R07_T1_A7  seq_R07_R08_t7  1
-    x_R07_T1_A7  seq_R07_R08_t8  1
-    x_R07_T1_A7  seq_R07_R08_t9  1
-    x_R07_T1_A7  seq_R07_R08_t10  1
-    x_R07_T1_A7  seq_R07_R08_t11  1
-    x_R07_T1_A7  seq_R07_R08_t12  1
-    x_R07_T1_A7  seq_R07_R08_t13  1
-    x_R07_T1_A7  seq_R07_R08_t14  1
-    x_R07_T1_A7  seq_R09_R07_t4  -1
-    x_R07_T1_A7  seq_R09_R07_t5  -1
-    x_R07_T1_A7  seq_R09_R07_t6  -1
-    x_R07_T1_A7  seq_R09_R07_t7  -1
-    x_R07_T1_A7  seq_R09_R07_t8  -1
-    x_R07_T1_A7  seq_R09_R07_t9  -1
-    x_R07_T1_A7  seq_R09_R07_t10  -1
-    x_R07_T1_A7  seq_R09_R07_t11  -1
-    x_R07_T1_A7  seq_R09_R07_t12  -1
-    x_R07_T1_A7  seq_R09_R07_t13  -1
-    x_R07_T1_A7  seq_R09_R07_t14  -1
-    x_R07_T1_A7  cap_T1_A2  1
+    x_R07_T1_A7  seq_R07_R09_t5  1
+    x_R07_T1_A7  seq_R07_R09_t6  1
+    x_R07_T1_A7  seq_R07_R09_t7  1
+    x_R07_T1_A7  seq_R07_R09_t8  1
+    x_R07_T1_A7  seq_R07_R09_t9  1
+    x_R07_T1_A7  seq_R07_R09_t10  1
+    x_R07_T1_A7  seq_R07_R09_t11  1
+    x_R07_T1_A7  seq_R07_R09_t12  1
+    x_R07_T1_A7  seq_R07_R09_t13  1
+    x_R07_T1_A7  seq_R07_R09_t14  1
+    x_R07_T1_A7  seq_R08_R07_t4  -1
+    x_R07_T1_A7  seq_R08_R07_t5  -1
+    x_R07_T1_A7  seq_R08_R07_t6  -1
+    x_R07_T1_A7  seq_R08_R07_t7  -1
+    x_R07_T1_A7  seq_R08_R07_t8  -1
+    x_R07_T1_A7  seq_R08_R07_t9  -1
+    x_R07_T1_A7  seq_R08_R07_t10  -1
+    x_R07_T1_A7  seq_R08_R07_t11  -1
+    x_R07_T1_A7  seq_R08_R07_t12  -1
+    x_R07_T1_A7  seq_R08_R07_t13  -1
+    x_R07_T1_A7  seq_R08_R07_t14  -1
     x_R07_T1_A7  cap_T1_A3  1
     x_R07_T1_A7  cap_T1_A4  1
     x_R07_T1_A7  cap_T1_A5  1
@@ -2067,61 +1955,60 @@ COLUMNS
     x_R07_T1_B7  Obj       6000.7949167735196
     x_R07_T1_B7  once_R07  1
     x_R07_T1_B7  slot_T1_B7  1
-    x_R07_T1_B7  seq_R07_R08_t5  1
-    x_R07_T1_B7  seq_R07_R08_t6  1
-    x_R07_T1_B7  seq_R07_R08_t7  1
-    x_R07_T1_B7  seq_R07_R08_t8  1
-    x_R07_T1_B7  seq_R07_R08_t9  1
-    x_R07_T1_B7  seq_R07_R08_t10  1
-    x_R07_T1_B7  seq_R07_R08_t11  1
-    x_R07_T1_B7  seq_R07_R08_t12  1
-    x_R07_T1_B7  seq_R07_R08_t13  1
-    x_R07_T1_B7  seq_R07_R08_t14  1
-    x_R07_T1_B7  seq_R07_R08_t15  1
-    x_R07_T1_B7  seq_R09_R07_t4  -1
-    x_R07_T1_B7  seq_R09_R07_t5  -1
-    x_R07_T1_B7  seq_R09_R07_t6  -1
-    x_R07_T1_B7  seq_R09_R07_t7  -1
-    x_R07_T1_B7  seq_R09_R07_t8  -1
-    x_R07_T1_B7  seq_R09_R07_t9  -1
-    x_R07_T1_B7  seq_R09_R07_t10  -1
-    x_R07_T1_B7  seq_R09_R07_t11  -1
-    x_R07_T1_B7  seq_R09_R07_t12  -1
-    x_R07_T1_B7  seq_R09_R07_t13  -1
-    x_R07_T1_B7  seq_R09_R07_t14  -1
-    x_R07_T1_B7  seq_R09_R07_t15  -1
+    x_R07_T1_B7  seq_R07_R09_t5  1
+    x_R07_T1_B7  seq_R07_R09_t6  1
+    x_R07_T1_B7  seq_R07_R09_t7  1
+    x_R07_T1_B7  seq_R07_R09_t8  1
+    x_R07_T1_B7  seq_R07_R09_t9  1
+    x_R07_T1_B7  seq_R07_R09_t10  1
+    x_R07_T1_B7  seq_R07_R09_t11  1
+    x_R07_T1_B7  seq_R07_R09_t12  1
+    x_R07_T1_B7  seq_R07_R09_t13  1
+    x_R07_T1_B7  seq_R07_R09_t14  1
+    x_R07_T1_B7  seq_R07_R09_t15  1
+    x_R07_T1_B7  seq_R08_R07_t4  -1
+    x_R07_T1_B7  seq_R08_R07_t5  -1
+    x_R07_T1_B7  seq_R08_R07_t6  -1
+    x_R07_T1_B7  seq_R08_R07_t7  -1
+    x_R07_T1_B7  seq_R08_R07_t8  -1
+    x_R07_T1_B7  seq_R08_R07_t9  -1
+    x_R07_T1_B7  seq_R08_R07_t10  -1
+    x_R07_T1_B7  seq_R08_R07_t11  -1
+    x_R07_T1_B7  seq_R08_R07_t12  -1
+    x_R07_T1_B7  seq_R08_R07_t13  -1
+    x_R07_T1_B7  seq_R08_R07_t14  -1
+    x_R07_T1_B7  seq_R08_R07_t15  -1
     x_R07_T1_B7  cap_T1_B3  1
     x_R07_T1_B7  cap_T1_B4  1
     x_R07_T1_B7  cap_T1_B5  1
     x_R07_T1_A8  Obj       6400.847911225087
     x_R07_T1_A8  once_R07  1
     x_R07_T1_A8  slot_T1_A8  1
-    x_R07_T1_A8  seq_R07_R08_t5  1
-    x_R07_T1_A8  seq_R07_R08_t6  1
-    x_R07_T1_A8  seq_R07_R08_t7  1
-    x_R07_T1_A8  seq_R07_R08_t8  1
-    x_R07_T1_A8  seq_R07_R08_t9  1
-    x_R07_T1_A8  seq_R07_R08_t10  1
-    x_R07_T1_A8  seq_R07_R08_t11  1
-    x_R07_T1_A8  seq_R07_R08_t12  1
-    x_R07_T1_A8  seq_R07_R08_t13  1
-    x_R07_T1_A8  seq_R07_R08_t14  1
-    x_R07_T1_A8  seq_R07_R08_t15  1
-    x_R07_T1_A8  seq_R07_R08_t16  1
-    x_R07_T1_A8  seq_R09_R07_t4  -1
-    x_R07_T1_A8  seq_R09_R07_t5  -1
-    x_R07_T1_A8  seq_R09_R07_t6  -1
-    x_R07_T1_A8  seq_R09_R07_t7  -1
-    x_R07_T1_A8  seq_R09_R07_t8  -1
-    x_R07_T1_A8  seq_R09_R07_t9  -1
-    x_R07_T1_A8  seq_R09_R07_t10  -1
-    x_R07_T1_A8  seq_R09_R07_t11  -1
-    x_R07_T1_A8  seq_R09_R07_t12  -1
-    x_R07_T1_A8  seq_R09_R07_t13  -1
-    x_R07_T1_A8  seq_R09_R07_t14  -1
-    x_R07_T1_A8  seq_R09_R07_t15  -1
-    x_R07_T1_A8  seq_R09_R07_t16  -1
-    x_R07_T1_A8  cap_T1_A2  1
+    x_R07_T1_A8  seq_R07_R09_t5  1
+    x_R07_T1_A8  seq_R07_R09_t6  1
+    x_R07_T1_A8  seq_R07_R09_t7  1
+    x_R07_T1_A8  seq_R07_R09_t8  1
+    x_R07_T1_A8  seq_R07_R09_t9  1
+    x_R07_T1_A8  seq_R07_R09_t10  1
+    x_R07_T1_A8  seq_R07_R09_t11  1
+    x_R07_T1_A8  seq_R07_R09_t12  1
+    x_R07_T1_A8  seq_R07_R09_t13  1
+    x_R07_T1_A8  seq_R07_R09_t14  1
+    x_R07_T1_A8  seq_R07_R09_t15  1
+    x_R07_T1_A8  seq_R07_R09_t16  1
+    x_R07_T1_A8  seq_R08_R07_t4  -1
+    x_R07_T1_A8  seq_R08_R07_t5  -1
+    x_R07_T1_A8  seq_R08_R07_t6  -1
+    x_R07_T1_A8  seq_R08_R07_t7  -1
+    x_R07_T1_A8  seq_R08_R07_t8  -1
+    x_R07_T1_A8  seq_R08_R07_t9  -1
+    x_R07_T1_A8  seq_R08_R07_t10  -1
+    x_R07_T1_A8  seq_R08_R07_t11  -1
+    x_R07_T1_A8  seq_R08_R07_t12  -1
+    x_R07_T1_A8  seq_R08_R07_t13  -1
+    x_R07_T1_A8  seq_R08_R07_t14  -1
+    x_R07_T1_A8  seq_R08_R07_t15  -1
+    x_R07_T1_A8  seq_R08_R07_t16  -1
     x_R07_T1_A8  cap_T1_A3  1
     x_R07_T1_A8  cap_T1_A4  1
     x_R07_T1_A8  cap_T1_A5  1
@@ -2129,69 +2016,68 @@ COLUMNS
     x_R07_T1_B8  Obj       6800.9009056766554
     x_R07_T1_B8  once_R07  1
     x_R07_T1_B8  slot_T1_B8  1
-    x_R07_T1_B8  seq_R07_R08_t5  1
-    x_R07_T1_B8  seq_R07_R08_t6  1
-    x_R07_T1_B8  seq_R07_R08_t7  1
-    x_R07_T1_B8  seq_R07_R08_t8  1
-    x_R07_T1_B8  seq_R07_R08_t9  1
-    x_R07_T1_B8  seq_R07_R08_t10  1
-    x_R07_T1_B8  seq_R07_R08_t11  1
-    x_R07_T1_B8  seq_R07_R08_t12  1
-    x_R07_T1_B8  seq_R07_R08_t13  1
-    x_R07_T1_B8  seq_R07_R08_t14  1
-    x_R07_T1_B8  seq_R07_R08_t15  1
-    x_R07_T1_B8  seq_R07_R08_t16  1
-    x_R07_T1_B8  seq_R07_R08_t17  1
-    x_R07_T1_B8  seq_R09_R07_t4  -1
-    x_R07_T1_B8  seq_R09_R07_t5  -1
-    x_R07_T1_B8  seq_R09_R07_t6  -1
-    x_R07_T1_B8  seq_R09_R07_t7  -1
-    x_R07_T1_B8  seq_R09_R07_t8  -1
-    x_R07_T1_B8  seq_R09_R07_t9  -1
-    x_R07_T1_B8  seq_R09_R07_t10  -1
-    x_R07_T1_B8  seq_R09_R07_t11  -1
-    x_R07_T1_B8  seq_R09_R07_t12  -1
-    x_R07_T1_B8  seq_R09_R07_t13  -1
-    x_R07_T1_B8  seq_R09_R07_t14  -1
-    x_R07_T1_B8  seq_R09_R07_t15  -1
-    x_R07_T1_B8  seq_R09_R07_t16  -1
-    x_R07_T1_B8  seq_R09_R07_t17  -1
+    x_R07_T1_B8  seq_R07_R09_t5  1
+    x_R07_T1_B8  seq_R07_R09_t6  1
+    x_R07_T1_B8  seq_R07_R09_t7  1
+    x_R07_T1_B8  seq_R07_R09_t8  1
+    x_R07_T1_B8  seq_R07_R09_t9  1
+    x_R07_T1_B8  seq_R07_R09_t10  1
+    x_R07_T1_B8  seq_R07_R09_t11  1
+    x_R07_T1_B8  seq_R07_R09_t12  1
+    x_R07_T1_B8  seq_R07_R09_t13  1
+    x_R07_T1_B8  seq_R07_R09_t14  1
+    x_R07_T1_B8  seq_R07_R09_t15  1
+    x_R07_T1_B8  seq_R07_R09_t16  1
+    x_R07_T1_B8  seq_R07_R09_t17  1
+    x_R07_T1_B8  seq_R08_R07_t4  -1
+    x_R07_T1_B8  seq_R08_R07_t5  -1
+    x_R07_T1_B8  seq_R08_R07_t6  -1
+    x_R07_T1_B8  seq_R08_R07_t7  -1
+    x_R07_T1_B8  seq_R08_R07_t8  -1
+    x_R07_T1_B8  seq_R08_R07_t9  -1
+    x_R07_T1_B8  seq_R08_R07_t10  -1
+    x_R07_T1_B8  seq_R08_R07_t11  -1
+    x_R07_T1_B8  seq_R08_R07_t12  -1
+    x_R07_T1_B8  seq_R08_R07_t13  -1
+    x_R07_T1_B8  seq_R08_R07_t14  -1
+    x_R07_T1_B8  seq_R08_R07_t15  -1
+    x_R07_T1_B8  seq_R08_R07_t16  -1
+    x_R07_T1_B8  seq_R08_R07_t17  -1
     x_R07_T1_B8  cap_T1_B3  1
     x_R07_T1_B8  cap_T1_B4  1
     x_R07_T1_B8  cap_T1_B5  1
     x_R07_T1_A9  Obj       7200.9539001282228
     x_R07_T1_A9  once_R07  1
     x_R07_T1_A9  slot_T1_A9  1
-    x_R07_T1_A9  seq_R07_R08_t5  1
-    x_R07_T1_A9  seq_R07_R08_t6  1
-    x_R07_T1_A9  seq_R07_R08_t7  1
-    x_R07_T1_A9  seq_R07_R08_t8  1
-    x_R07_T1_A9  seq_R07_R08_t9  1
-    x_R07_T1_A9  seq_R07_R08_t10  1
-    x_R07_T1_A9  seq_R07_R08_t11  1
-    x_R07_T1_A9  seq_R07_R08_t12  1
-    x_R07_T1_A9  seq_R07_R08_t13  1
-    x_R07_T1_A9  seq_R07_R08_t14  1
-    x_R07_T1_A9  seq_R07_R08_t15  1
-    x_R07_T1_A9  seq_R07_R08_t16  1
-    x_R07_T1_A9  seq_R07_R08_t17  1
-    x_R07_T1_A9  seq_R07_R08_t18  1
-    x_R07_T1_A9  seq_R09_R07_t4  -1
-    x_R07_T1_A9  seq_R09_R07_t5  -1
-    x_R07_T1_A9  seq_R09_R07_t6  -1
-    x_R07_T1_A9  seq_R09_R07_t7  -1
-    x_R07_T1_A9  seq_R09_R07_t8  -1
-    x_R07_T1_A9  seq_R09_R07_t9  -1
-    x_R07_T1_A9  seq_R09_R07_t10  -1
-    x_R07_T1_A9  seq_R09_R07_t11  -1
-    x_R07_T1_A9  seq_R09_R07_t12  -1
-    x_R07_T1_A9  seq_R09_R07_t13  -1
-    x_R07_T1_A9  seq_R09_R07_t14  -1
-    x_R07_T1_A9  seq_R09_R07_t15  -1
-    x_R07_T1_A9  seq_R09_R07_t16  -1
-    x_R07_T1_A9  seq_R09_R07_t17  -1
-    x_R07_T1_A9  seq_R09_R07_t18  -1
-    x_R07_T1_A9  cap_T1_A2  1
+    x_R07_T1_A9  seq_R07_R09_t5  1
+    x_R07_T1_A9  seq_R07_R09_t6  1
+    x_R07_T1_A9  seq_R07_R09_t7  1
+    x_R07_T1_A9  seq_R07_R09_t8  1
+    x_R07_T1_A9  seq_R07_R09_t9  1
+    x_R07_T1_A9  seq_R07_R09_t10  1
+    x_R07_T1_A9  seq_R07_R09_t11  1
+    x_R07_T1_A9  seq_R07_R09_t12  1
+    x_R07_T1_A9  seq_R07_R09_t13  1
+    x_R07_T1_A9  seq_R07_R09_t14  1
+    x_R07_T1_A9  seq_R07_R09_t15  1
+    x_R07_T1_A9  seq_R07_R09_t16  1
+    x_R07_T1_A9  seq_R07_R09_t17  1
+    x_R07_T1_A9  seq_R07_R09_t18  1
+    x_R07_T1_A9  seq_R08_R07_t4  -1
+    x_R07_T1_A9  seq_R08_R07_t5  -1
+    x_R07_T1_A9  seq_R08_R07_t6  -1
+    x_R07_T1_A9  seq_R08_R07_t7  -1
+    x_R07_T1_A9  seq_R08_R07_t8  -1
+    x_R07_T1_A9  seq_R08_R07_t9  -1
+    x_R07_T1_A9  seq_R08_R07_t10  -1
+    x_R07_T1_A9  seq_R08_R07_t11  -1
+    x_R07_T1_A9  seq_R08_R07_t12  -1
+    x_R07_T1_A9  seq_R08_R07_t13  -1
+    x_R07_T1_A9  seq_R08_R07_t14  -1
+    x_R07_T1_A9  seq_R08_R07_t15  -1
+    x_R07_T1_A9  seq_R08_R07_t16  -1
+    x_R07_T1_A9  seq_R08_R07_t17  -1
+    x_R07_T1_A9  seq_R08_R07_t18  -1
     x_R07_T1_A9  cap_T1_A3  1
     x_R07_T1_A9  cap_T1_A4  1
     x_R07_T1_A9  cap_T1_A5  1
@@ -2199,165 +2085,160 @@ COLUMNS
     x_R07_T1_B9  Obj       7601.0068945797912
     x_R07_T1_B9  once_R07  1
     x_R07_T1_B9  slot_T1_B9  1
-    x_R07_T1_B9  seq_R07_R08_t5  1
-    x_R07_T1_B9  seq_R07_R08_t6  1
-    x_R07_T1_B9  seq_R07_R08_t7  1
-    x_R07_T1_B9  seq_R07_R08_t8  1
-    x_R07_T1_B9  seq_R07_R08_t9  1
-    x_R07_T1_B9  seq_R07_R08_t10  1
-    x_R07_T1_B9  seq_R07_R08_t11  1
-    x_R07_T1_B9  seq_R07_R08_t12  1
-    x_R07_T1_B9  seq_R07_R08_t13  1
-    x_R07_T1_B9  seq_R07_R08_t14  1
-    x_R07_T1_B9  seq_R07_R08_t15  1
-    x_R07_T1_B9  seq_R07_R08_t16  1
-    x_R07_T1_B9  seq_R07_R08_t17  1
-    x_R07_T1_B9  seq_R07_R08_t18  1
-    x_R07_T1_B9  seq_R07_R08_t19  1
-    x_R07_T1_B9  seq_R09_R07_t4  -1
-    x_R07_T1_B9  seq_R09_R07_t5  -1
-    x_R07_T1_B9  seq_R09_R07_t6  -1
-    x_R07_T1_B9  seq_R09_R07_t7  -1
-    x_R07_T1_B9  seq_R09_R07_t8  -1
-    x_R07_T1_B9  seq_R09_R07_t9  -1
-    x_R07_T1_B9  seq_R09_R07_t10  -1
-    x_R07_T1_B9  seq_R09_R07_t11  -1
-    x_R07_T1_B9  seq_R09_R07_t12  -1
-    x_R07_T1_B9  seq_R09_R07_t13  -1
-    x_R07_T1_B9  seq_R09_R07_t14  -1
-    x_R07_T1_B9  seq_R09_R07_t15  -1
-    x_R07_T1_B9  seq_R09_R07_t16  -1
-    x_R07_T1_B9  seq_R09_R07_t17  -1
-    x_R07_T1_B9  seq_R09_R07_t18  -1
-    x_R07_T1_B9  seq_R09_R07_t19  -1
+    x_R07_T1_B9  seq_R07_R09_t5  1
+    x_R07_T1_B9  seq_R07_R09_t6  1
+    x_R07_T1_B9  seq_R07_R09_t7  1
+    x_R07_T1_B9  seq_R07_R09_t8  1
+    x_R07_T1_B9  seq_R07_R09_t9  1
+    x_R07_T1_B9  seq_R07_R09_t10  1
+    x_R07_T1_B9  seq_R07_R09_t11  1
+    x_R07_T1_B9  seq_R07_R09_t12  1
+    x_R07_T1_B9  seq_R07_R09_t13  1
+    x_R07_T1_B9  seq_R07_R09_t14  1
+    x_R07_T1_B9  seq_R07_R09_t15  1
+    x_R07_T1_B9  seq_R07_R09_t16  1
+    x_R07_T1_B9  seq_R07_R09_t17  1
+    x_R07_T1_B9  seq_R07_R09_t18  1
+    x_R07_T1_B9  seq_R07_R09_t19  1
+    x_R07_T1_B9  seq_R08_R07_t4  -1
+    x_R07_T1_B9  seq_R08_R07_t5  -1
+    x_R07_T1_B9  seq_R08_R07_t6  -1
+    x_R07_T1_B9  seq_R08_R07_t7  -1
+    x_R07_T1_B9  seq_R08_R07_t8  -1
+    x_R07_T1_B9  seq_R08_R07_t9  -1
+    x_R07_T1_B9  seq_R08_R07_t10  -1
+    x_R07_T1_B9  seq_R08_R07_t11  -1
+    x_R07_T1_B9  seq_R08_R07_t12  -1
+    x_R07_T1_B9  seq_R08_R07_t13  -1
+    x_R07_T1_B9  seq_R08_R07_t14  -1
+    x_R07_T1_B9  seq_R08_R07_t15  -1
+    x_R07_T1_B9  seq_R08_R07_t16  -1
+    x_R07_T1_B9  seq_R08_R07_t17  -1
+    x_R07_T1_B9  seq_R08_R07_t18  -1
+    x_R07_T1_B9  seq_R08_R07_t19  -1
     x_R07_T1_B9  cap_T1_B3  1
     x_R07_T1_B9  cap_T1_B4  1
     x_R07_T1_B9  cap_T1_B5  1
     x_R08_T1_A2  Obj       1600.2119778062718
     x_R08_T1_A2  once_R08  1
     x_R08_T1_A2  slot_T1_A2  1
-    x_R08_T1_A2  seq_R08_R04_t4  1
-    x_R08_T1_A2  cap_T1_A2  1
+    x_R08_T1_A2  seq_R08_R07_t4  1
     x_R08_T1_B2  Obj       2000.2649722578396
     x_R08_T1_B2  once_R08  1
     x_R08_T1_B2  slot_T1_B2  1
-    x_R08_T1_B2  seq_R07_R08_t5  -1
-    x_R08_T1_B2  seq_R08_R04_t4  1
-    x_R08_T1_B2  seq_R08_R04_t5  1
+    x_R08_T1_B2  seq_R03_R08_t5  -1
+    x_R08_T1_B2  seq_R08_R07_t4  1
+    x_R08_T1_B2  seq_R08_R07_t5  1
     x_R08_T1_A3  Obj       2400.3179667094078
     x_R08_T1_A3  once_R08  1
     x_R08_T1_A3  slot_T1_A3  1
-    x_R08_T1_A3  seq_R07_R08_t5  -1
-    x_R08_T1_A3  seq_R07_R08_t6  -1
-    x_R08_T1_A3  seq_R08_R04_t4  1
-    x_R08_T1_A3  seq_R08_R04_t5  1
-    x_R08_T1_A3  seq_R08_R04_t6  1
-    x_R08_T1_A3  cap_T1_A2  1
+    x_R08_T1_A3  seq_R03_R08_t5  -1
+    x_R08_T1_A3  seq_R03_R08_t6  -1
+    x_R08_T1_A3  seq_R08_R07_t4  1
+    x_R08_T1_A3  seq_R08_R07_t5  1
+    x_R08_T1_A3  seq_R08_R07_t6  1
     x_R08_T1_A3  cap_T1_A3  1
     x_R08_T1_B3  Obj       2800.3709611609756
     x_R08_T1_B3  once_R08  1
     x_R08_T1_B3  slot_T1_B3  1
-    x_R08_T1_B3  seq_R07_R08_t5  -1
-    x_R08_T1_B3  seq_R07_R08_t6  -1
-    x_R08_T1_B3  seq_R07_R08_t7  -1
-    x_R08_T1_B3  seq_R08_R04_t4  1
-    x_R08_T1_B3  seq_R08_R04_t5  1
-    x_R08_T1_B3  seq_R08_R04_t6  1
-    x_R08_T1_B3  seq_R08_R04_t7  1
+    x_R08_T1_B3  seq_R03_R08_t5  -1
+    x_R08_T1_B3  seq_R03_R08_t6  -1
+    x_R08_T1_B3  seq_R03_R08_t7  -1
+    x_R08_T1_B3  seq_R08_R07_t4  1
+    x_R08_T1_B3  seq_R08_R07_t5  1
+    x_R08_T1_B3  seq_R08_R07_t6  1
+    x_R08_T1_B3  seq_R08_R07_t7  1
     x_R08_T1_B3  cap_T1_B3  1
     x_R08_T1_A4  Obj       3200.4239556125435
     x_R08_T1_A4  once_R08  1
     x_R08_T1_A4  slot_T1_A4  1
-    x_R08_T1_A4  seq_R07_R08_t5  -1
-    x_R08_T1_A4  seq_R07_R08_t6  -1
-    x_R08_T1_A4  seq_R07_R08_t7  -1
-    x_R08_T1_A4  seq_R07_R08_t8  -1
-    x_R08_T1_A4  seq_R08_R04_t4  1
-    x_R08_T1_A4  seq_R08_R04_t5  1
-    x_R08_T1_A4  seq_R08_R04_t6  1
-    x_R08_T1_A4  seq_R08_R04_t7  1
-    x_R08_T1_A4  seq_R08_R04_t8  1
-    x_R08_T1_A4  cap_T1_A2  1
+    x_R08_T1_A4  seq_R03_R08_t5  -1
+    x_R08_T1_A4  seq_R03_R08_t6  -1
+    x_R08_T1_A4  seq_R03_R08_t7  -1
+    x_R08_T1_A4  seq_R03_R08_t8  -1
+    x_R08_T1_A4  seq_R08_R07_t4  1
+    x_R08_T1_A4  seq_R08_R07_t5  1
+    x_R08_T1_A4  seq_R08_R07_t6  1
+    x_R08_T1_A4  seq_R08_R07_t7  1
+    x_R08_T1_A4  seq_R08_R07_t8  1
     x_R08_T1_A4  cap_T1_A3  1
     x_R08_T1_A4  cap_T1_A4  1
     x_R08_T1_B4  Obj       3600.4769500641114
     x_R08_T1_B4  once_R08  1
     x_R08_T1_B4  slot_T1_B4  1
-    x_R08_T1_B4  seq_R07_R08_t5  -1
-    x_R08_T1_B4  seq_R07_R08_t6  -1
-    x_R08_T1_B4  seq_R07_R08_t7  -1
-    x_R08_T1_B4  seq_R07_R08_t8  -1
-    x_R08_T1_B4  seq_R07_R08_t9  -1
-    x_R08_T1_B4  seq_R08_R04_t4  1
-    x_R08_T1_B4  seq_R08_R04_t5  1
-    x_R08_T1_B4  seq_R08_R04_t6  1
-    x_R08_T1_B4  seq_R08_R04_t7  1
-    x_R08_T1_B4  seq_R08_R04_t8  1
-    x_R08_T1_B4  seq_R08_R04_t9  1
+    x_R08_T1_B4  seq_R03_R08_t5  -1
+    x_R08_T1_B4  seq_R03_R08_t6  -1
+    x_R08_T1_B4  seq_R03_R08_t7  -1
+    x_R08_T1_B4  seq_R03_R08_t8  -1
+    x_R08_T1_B4  seq_R03_R08_t9  -1
+    x_R08_T1_B4  seq_R08_R07_t4  1
+    x_R08_T1_B4  seq_R08_R07_t5  1
+    x_R08_T1_B4  seq_R08_R07_t6  1
+    x_R08_T1_B4  seq_R08_R07_t7  1
+    x_R08_T1_B4  seq_R08_R07_t8  1
+    x_R08_T1_B4  seq_R08_R07_t9  1
     x_R08_T1_B4  cap_T1_B3  1
     x_R08_T1_B4  cap_T1_B4  1
     x_R08_T1_A5  Obj       4000.5299445156793
     x_R08_T1_A5  once_R08  1
     x_R08_T1_A5  slot_T1_A5  1
-    x_R08_T1_A5  seq_R07_R08_t5  -1
-    x_R08_T1_A5  seq_R07_R08_t6  -1
-    x_R08_T1_A5  seq_R07_R08_t7  -1
-    x_R08_T1_A5  seq_R07_R08_t8  -1
-    x_R08_T1_A5  seq_R07_R08_t9  -1
-    x_R08_T1_A5  seq_R07_R08_t10  -1
-    x_R08_T1_A5  seq_R08_R04_t4  1
-    x_R08_T1_A5  seq_R08_R04_t5  1
-    x_R08_T1_A5  seq_R08_R04_t6  1
-    x_R08_T1_A5  seq_R08_R04_t7  1
-    x_R08_T1_A5  seq_R08_R04_t8  1
-    x_R08_T1_A5  seq_R08_R04_t9  1
-    x_R08_T1_A5  seq_R08_R04_t10  1
-    x_R08_T1_A5  cap_T1_A2  1
+    x_R08_T1_A5  seq_R03_R08_t5  -1
+    x_R08_T1_A5  seq_R03_R08_t6  -1
+    x_R08_T1_A5  seq_R03_R08_t7  -1
+    x_R08_T1_A5  seq_R03_R08_t8  -1
+    x_R08_T1_A5  seq_R03_R08_t9  -1
+    x_R08_T1_A5  seq_R03_R08_t10  -1
+    x_R08_T1_A5  seq_R08_R07_t4  1
+    x_R08_T1_A5  seq_R08_R07_t5  1
+    x_R08_T1_A5  seq_R08_R07_t6  1
+    x_R08_T1_A5  seq_R08_R07_t7  1
+    x_R08_T1_A5  seq_R08_R07_t8  1
+    x_R08_T1_A5  seq_R08_R07_t9  1
+    x_R08_T1_A5  seq_R08_R07_t10  1
     x_R08_T1_A5  cap_T1_A3  1
     x_R08_T1_A5  cap_T1_A4  1
     x_R08_T1_A5  cap_T1_A5  1
     x_R08_T1_B5  Obj       4400.5829389672472
     x_R08_T1_B5  once_R08  1
     x_R08_T1_B5  slot_T1_B5  1
-    x_R08_T1_B5  seq_R07_R08_t5  -1
-    x_R08_T1_B5  seq_R07_R08_t6  -1
-    x_R08_T1_B5  seq_R07_R08_t7  -1
-    x_R08_T1_B5  seq_R07_R08_t8  -1
-    x_R08_T1_B5  seq_R07_R08_t9  -1
-    x_R08_T1_B5  seq_R07_R08_t10  -1
-    x_R08_T1_B5  seq_R07_R08_t11  -1
-    x_R08_T1_B5  seq_R08_R04_t4  1
-    x_R08_T1_B5  seq_R08_R04_t5  1
-    x_R08_T1_B5  seq_R08_R04_t6  1
-    x_R08_T1_B5  seq_R08_R04_t7  1
-    x_R08_T1_B5  seq_R08_R04_t8  1
-    x_R08_T1_B5  seq_R08_R04_t9  1
-    x_R08_T1_B5  seq_R08_R04_t10  1
-    x_R08_T1_B5  seq_R08_R04_t11  1
+    x_R08_T1_B5  seq_R03_R08_t5  -1
+    x_R08_T1_B5  seq_R03_R08_t6  -1
+    x_R08_T1_B5  seq_R03_R08_t7  -1
+    x_R08_T1_B5  seq_R03_R08_t8  -1
+    x_R08_T1_B5  seq_R03_R08_t9  -1
+    x_R08_T1_B5  seq_R03_R08_t10  -1
+    x_R08_T1_B5  seq_R03_R08_t11  -1
+    x_R08_T1_B5  seq_R08_R07_t4  1
+    x_R08_T1_B5  seq_R08_R07_t5  1
+    x_R08_T1_B5  seq_R08_R07_t6  1
+    x_R08_T1_B5  seq_R08_R07_t7  1
+    x_R08_T1_B5  seq_R08_R07_t8  1
+    x_R08_T1_B5  seq_R08_R07_t9  1
+    x_R08_T1_B5  seq_R08_R07_t10  1
+    x_R08_T1_B5  seq_R08_R07_t11  1
     x_R08_T1_B5  cap_T1_B3  1
     x_R08_T1_B5  cap_T1_B4  1
     x_R08_T1_B5  cap_T1_B5  1
     x_R08_T1_A6  Obj       4800.6359334188155
     x_R08_T1_A6  once_R08  1
     x_R08_T1_A6  slot_T1_A6  1
-    x_R08_T1_A6  seq_R07_R08_t5  -1
-    x_R08_T1_A6  seq_R07_R08_t6  -1
-    x_R08_T1_A6  seq_R07_R08_t7  -1
-    x_R08_T1_A6  seq_R07_R08_t8  -1
-    x_R08_T1_A6  seq_R07_R08_t9  -1
-    x_R08_T1_A6  seq_R07_R08_t10  -1
-    x_R08_T1_A6  seq_R07_R08_t11  -1
-    x_R08_T1_A6  seq_R07_R08_t12  -1
-    x_R08_T1_A6  seq_R08_R04_t4  1
-    x_R08_T1_A6  seq_R08_R04_t5  1
-    x_R08_T1_A6  seq_R08_R04_t6  1
-    x_R08_T1_A6  seq_R08_R04_t7  1
-    x_R08_T1_A6  seq_R08_R04_t8  1
-    x_R08_T1_A6  seq_R08_R04_t9  1
-    x_R08_T1_A6  seq_R08_R04_t10  1
-    x_R08_T1_A6  seq_R08_R04_t11  1
-    x_R08_T1_A6  seq_R08_R04_t12  1
-    x_R08_T1_A6  cap_T1_A2  1
+    x_R08_T1_A6  seq_R03_R08_t5  -1
+    x_R08_T1_A6  seq_R03_R08_t6  -1
+    x_R08_T1_A6  seq_R03_R08_t7  -1
+    x_R08_T1_A6  seq_R03_R08_t8  -1
+    x_R08_T1_A6  seq_R03_R08_t9  -1
+    x_R08_T1_A6  seq_R03_R08_t10  -1
+    x_R08_T1_A6  seq_R03_R08_t11  -1
+    x_R08_T1_A6  seq_R03_R08_t12  -1
+    x_R08_T1_A6  seq_R08_R07_t4  1
+    x_R08_T1_A6  seq_R08_R07_t5  1
+    x_R08_T1_A6  seq_R08_R07_t6  1
+    x_R08_T1_A6  seq_R08_R07_t7  1
+    x_R08_T1_A6  seq_R08_R07_t8  1
+    x_R08_T1_A6  seq_R08_R07_t9  1
+    x_R08_T1_A6  seq_R08_R07_t10  1
+    x_R08_T1_A6  seq_R08_R07_t11  1
+    x_R08_T1_A6  seq_R08_R07_t12  1
     x_R08_T1_A6  cap_T1_A3  1
     x_R08_T1_A6  cap_T1_A4  1
     x_R08_T1_A6  cap_T1_A5  1
@@ -2365,53 +2246,52 @@ COLUMNS
     x_R08_T1_B6  Obj       5200.6889278703838
     x_R08_T1_B6  once_R08  1
     x_R08_T1_B6  slot_T1_B6  1
-    x_R08_T1_B6  seq_R07_R08_t5  -1
-    x_R08_T1_B6  seq_R07_R08_t6  -1
-    x_R08_T1_B6  seq_R07_R08_t7  -1
-    x_R08_T1_B6  seq_R07_R08_t8  -1
-    x_R08_T1_B6  seq_R07_R08_t9  -1
-    x_R08_T1_B6  seq_R07_R08_t10  -1
-    x_R08_T1_B6  seq_R07_R08_t11  -1
-    x_R08_T1_B6  seq_R07_R08_t12  -1
-    x_R08_T1_B6  seq_R07_R08_t13  -1
-    x_R08_T1_B6  seq_R08_R04_t4  1
-    x_R08_T1_B6  seq_R08_R04_t5  1
-    x_R08_T1_B6  seq_R08_R04_t6  1
-    x_R08_T1_B6  seq_R08_R04_t7  1
-    x_R08_T1_B6  seq_R08_R04_t8  1
-    x_R08_T1_B6  seq_R08_R04_t9  1
-    x_R08_T1_B6  seq_R08_R04_t10  1
-    x_R08_T1_B6  seq_R08_R04_t11  1
-    x_R08_T1_B6  seq_R08_R04_t12  1
-    x_R08_T1_B6  seq_R08_R04_t13  1
+    x_R08_T1_B6  seq_R03_R08_t5  -1
+    x_R08_T1_B6  seq_R03_R08_t6  -1
+    x_R08_T1_B6  seq_R03_R08_t7  -1
+    x_R08_T1_B6  seq_R03_R08_t8  -1
+    x_R08_T1_B6  seq_R03_R08_t9  -1
+    x_R08_T1_B6  seq_R03_R08_t10  -1
+    x_R08_T1_B6  seq_R03_R08_t11  -1
+    x_R08_T1_B6  seq_R03_R08_t12  -1
+    x_R08_T1_B6  seq_R03_R08_t13  -1
+    x_R08_T1_B6  seq_R08_R07_t4  1
+    x_R08_T1_B6  seq_R08_R07_t5  1
+    x_R08_T1_B6  seq_R08_R07_t6  1
+    x_R08_T1_B6  seq_R08_R07_t7  1
+    x_R08_T1_B6  seq_R08_R07_t8  1
+    x_R08_T1_B6  seq_R08_R07_t9  1
+    x_R08_T1_B6  seq_R08_R07_t10  1
+    x_R08_T1_B6  seq_R08_R07_t11  1
+    x_R08_T1_B6  seq_R08_R07_t12  1
+    x_R08_T1_B6  seq_R08_R07_t13  1
     x_R08_T1_B6  cap_T1_B3  1
     x_R08_T1_B6  cap_T1_B4  1
     x_R08_T1_B6  cap_T1_B5  1
     x_R08_T1_A7  Obj       5600.7419223219513
     x_R08_T1_A7  once_R08  1
     x_R08_T1_A7  slot_T1_A7  1
-    x_R08_T1_A7  seq_R07_R08_t5  -1
-    x_R08_T1_A7  seq_R07_R08_t6  -1
-    x_R08_T1_A7  seq_R07_R08_t7  -1
-    x_R08_T1_A7  seq_R07_R08_t8  -1
-    x_R08_T1_A7  seq_R07_R08_t9  -1
-    x_R08_T1_A7  seq_R07_R08_t10  -1
-    x_R08_T1_A7  seq_R07_R08_t11  -1
-    x_R08_T1_A7  seq_R07_R08_t12  -1
-    x_R08_T1_A7  seq_R07_R08_t13  -1
-    x_R08_T1_A7  seq_R07_R08_t14  -1
-    x_R08_T1_A7  seq_R08_R04_t4  1
-    x_R08_T1_A7  seq_R08_R04_t5  1
-    x_R08_T1_A7  seq_R08_R04_t6  1
-    x_R08_T1_A7  seq_R08_R04_t7  1
-    x_R08_T1_A7  seq_R08_R04_t8  1
-    x_R08_T1_A7  seq_R08_R04_t9  1
-    x_R08_T1_A7  seq_R08_R04_t10  1
-    x_R08_T1_A7  seq_R08_R04_t11  1
-    x_R08_T1_A7  seq_R08_R04_t12  1
-    x_R08_T1_A7  seq_R08_R04_t13  1
-    x_R08_T1_A7  seq_R08_R04_t14  1
-    x_R08_T1_A7  cap_T1_A2  1
+    x_R08_T1_A7  seq_R03_R08_t5  -1
+    x_R08_T1_A7  seq_R03_R08_t6  -1
+    x_R08_T1_A7  seq_R03_R08_t7  -1
+    x_R08_T1_A7  seq_R03_R08_t8  -1
+    x_R08_T1_A7  seq_R03_R08_t9  -1
+    x_R08_T1_A7  seq_R03_R08_t10  -1
+    x_R08_T1_A7  seq_R03_R08_t11  -1
+    x_R08_T1_A7  seq_R03_R08_t12  -1
+    x_R08_T1_A7  seq_R03_R08_t13  -1
+    x_R08_T1_A7  seq_R03_R08_t14  -1
+    x_R08_T1_A7  seq_R08_R07_t4  1
+    x_R08_T1_A7  seq_R08_R07_t5  1
+    x_R08_T1_A7  seq_R08_R07_t6  1
+    x_R08_T1_A7  seq_R08_R07_t7  1
+    x_R08_T1_A7  seq_R08_R07_t8  1
+    x_R08_T1_A7  seq_R08_R07_t9  1
+    x_R08_T1_A7  seq_R08_R07_t10  1
+    x_R08_T1_A7  seq_R08_R07_t11  1
+    x_R08_T1_A7  seq_R08_R07_t12  1
+    x_R08_T1_A7  seq_R08_R07_t13  1
+    x_R08_T1_A7  seq_R08_R07_t14  1
     x_R08_T1_A7  cap_T1_A3  1
     x_R08_T1_A7  cap_T1_A4  1
     x_R08_T1_A7  cap_T1_A5  1
@@ -2419,61 +2299,60 @@ COLUMNS
     x_R08_T1_B7  Obj       6000.7949167735196
     x_R08_T1_B7  once_R08  1
     x_R08_T1_B7  slot_T1_B7  1
-    x_R08_T1_B7  seq_R07_R08_t5  -1
-    x_R08_T1_B7  seq_R07_R08_t6  -1
-    x_R08_T1_B7  seq_R07_R08_t7  -1
-    x_R08_T1_B7  seq_R07_R08_t8  -1
-    x_R08_T1_B7  seq_R07_R08_t9  -1
-    x_R08_T1_B7  seq_R07_R08_t10  -1
-    x_R08_T1_B7  seq_R07_R08_t11  -1
-    x_R08_T1_B7  seq_R07_R08_t12  -1
-    x_R08_T1_B7  seq_R07_R08_t13  -1
-    x_R08_T1_B7  seq_R07_R08_t14  -1
-    x_R08_T1_B7  seq_R07_R08_t15  -1
-    x_R08_T1_B7  seq_R08_R04_t4  1
-    x_R08_T1_B7  seq_R08_R04_t5  1
-    x_R08_T1_B7  seq_R08_R04_t6  1
-    x_R08_T1_B7  seq_R08_R04_t7  1
-    x_R08_T1_B7  seq_R08_R04_t8  1
-    x_R08_T1_B7  seq_R08_R04_t9  1
-    x_R08_T1_B7  seq_R08_R04_t10  1
-    x_R08_T1_B7  seq_R08_R04_t11  1
-    x_R08_T1_B7  seq_R08_R04_t12  1
-    x_R08_T1_B7  seq_R08_R04_t13  1
-    x_R08_T1_B7  seq_R08_R04_t14  1
-    x_R08_T1_B7  seq_R08_R04_t15  1
+    x_R08_T1_B7  seq_R03_R08_t5  -1
+    x_R08_T1_B7  seq_R03_R08_t6  -1
+    x_R08_T1_B7  seq_R03_R08_t7  -1
+    x_R08_T1_B7  seq_R03_R08_t8  -1
+    x_R08_T1_B7  seq_R03_R08_t9  -1
+    x_R08_T1_B7  seq_R03_R08_t10  -1
+    x_R08_T1_B7  seq_R03_R08_t11  -1
+    x_R08_T1_B7  seq_R03_R08_t12  -1
+    x_R08_T1_B7  seq_R03_R08_t13  -1
+    x_R08_T1_B7  seq_R03_R08_t14  -1
+    x_R08_T1_B7  seq_R03_R08_t15  -1
+    x_R08_T1_B7  seq_R08_R07_t4  1
+    x_R08_T1_B7  seq_R08_R07_t5  1
+    x_R08_T1_B7  seq_R08_R07_t6  1
+    x_R08_T1_B7  seq_R08_R07_t7  1
+    x_R08_T1_B7  seq_R08_R07_t8  1
+    x_R08_T1_B7  seq_R08_R07_t9  1
+    x_R08_T1_B7  seq_R08_R07_t10  1
+    x_R08_T1_B7  seq_R08_R07_t11  1
+    x_R08_T1_B7  seq_R08_R07_t12  1
+    x_R08_T1_B7  seq_R08_R07_t13  1
+    x_R08_T1_B7  seq_R08_R07_t14  1
+    x_R08_T1_B7  seq_R08_R07_t15  1
     x_R08_T1_B7  cap_T1_B3  1
     x_R08_T1_B7  cap_T1_B4  1
     x_R08_T1_B7  cap_T1_B5  1
     x_R08_T1_A8  Obj       6400.847911225087
     x_R08_T1_A8  once_R08  1
     x_R08_T1_A8  slot_T1_A8  1
-    x_R08_T1_A8  seq_R07_R08_t5  -1
-    x_R08_T1_A8  seq_R07_R08_t6  -1
-    x_R08_T1_A8  seq_R07_R08_t7  -1
-    x_R08_T1_A8  seq_R07_R08_t8  -1
-    x_R08_T1_A8  seq_R07_R08_t9  -1
-    x_R08_T1_A8  seq_R07_R08_t10  -1
-    x_R08_T1_A8  seq_R07_R08_t11  -1
-    x_R08_T1_A8  seq_R07_R08_t12  -1
-    x_R08_T1_A8  seq_R07_R08_t13  -1
-    x_R08_T1_A8  seq_R07_R08_t14  -1
-    x_R08_T1_A8  seq_R07_R08_t15  -1
-    x_R08_T1_A8  seq_R07_R08_t16  -1
-    x_R08_T1_A8  seq_R08_R04_t4  1
-    x_R08_T1_A8  seq_R08_R04_t5  1
-    x_R08_T1_A8  seq_R08_R04_t6  1
-    x_R08_T1_A8  seq_R08_R04_t7  1
-    x_R08_T1_A8  seq_R08_R04_t8  1
-    x_R08_T1_A8  seq_R08_R04_t9  1
-    x_R08_T1_A8  seq_R08_R04_t10  1
-    x_R08_T1_A8  seq_R08_R04_t11  1
-    x_R08_T1_A8  seq_R08_R04_t12  1
-    x_R08_T1_A8  seq_R08_R04_t13  1
-    x_R08_T1_A8  seq_R08_R04_t14  1
-    x_R08_T1_A8  seq_R08_R04_t15  1
-    x_R08_T1_A8  seq_R08_R04_t16  1
-    x_R08_T1_A8  cap_T1_A2  1
+    x_R08_T1_A8  seq_R03_R08_t5  -1
+    x_R08_T1_A8  seq_R03_R08_t6  -1
+    x_R08_T1_A8  seq_R03_R08_t7  -1
+    x_R08_T1_A8  seq_R03_R08_t8  -1
+    x_R08_T1_A8  seq_R03_R08_t9  -1
+    x_R08_T1_A8  seq_R03_R08_t10  -1
+    x_R08_T1_A8  seq_R03_R08_t11  -1
+    x_R08_T1_A8  seq_R03_R08_t12  -1
+    x_R08_T1_A8  seq_R03_R08_t13  -1
+    x_R08_T1_A8  seq_R03_R08_t14  -1
+    x_R08_T1_A8  seq_R03_R08_t15  -1
+    x_R08_T1_A8  seq_R03_R08_t16  -1
+    x_R08_T1_A8  seq_R08_R07_t4  1
+    x_R08_T1_A8  seq_R08_R07_t5  1
+    x_R08_T1_A8  seq_R08_R07_t6  1
+    x_R08_T1_A8  seq_R08_R07_t7  1
+    x_R08_T1_A8  seq_R08_R07_t8  1
+    x_R08_T1_A8  seq_R08_R07_t9  1
+    x_R08_T1_A8  seq_R08_R07_t10  1
+    x_R08_T1_A8  seq_R08_R07_t11  1
+    x_R08_T1_A8  seq_R08_R07_t12  1
+    x_R08_T1_A8  seq_R08_R07_t13  1
+    x_R08_T1_A8  seq_R08_R07_t14  1
+    x_R08_T1_A8  seq_R08_R07_t15  1
+    x_R08_T1_A8  seq_R08_R07_t16  1
     x_R08_T1_A8  cap_T1_A3  1
     x_R08_T1_A8  cap_T1_A4  1
     x_R08_T1_A8  cap_T1_A5  1
@@ -2481,69 +2360,68 @@ COLUMNS
     x_R08_T1_B8  Obj       6800.9009056766554
     x_R08_T1_B8  once_R08  1
     x_R08_T1_B8  slot_T1_B8  1
-    x_R08_T1_B8  seq_R07_R08_t5  -1
-    x_R08_T1_B8  seq_R07_R08_t6  -1
-    x_R08_T1_B8  seq_R07_R08_t7  -1
-    x_R08_T1_B8  seq_R07_R08_t8  -1
-    x_R08_T1_B8  seq_R07_R08_t9  -1
-    x_R08_T1_B8  seq_R07_R08_t10  -1
-    x_R08_T1_B8  seq_R07_R08_t11  -1
-    x_R08_T1_B8  seq_R07_R08_t12  -1
-    x_R08_T1_B8  seq_R07_R08_t13  -1
-    x_R08_T1_B8  seq_R07_R08_t14  -1
-    x_R08_T1_B8  seq_R07_R08_t15  -1
-    x_R08_T1_B8  seq_R07_R08_t16  -1
-    x_R08_T1_B8  seq_R07_R08_t17  -1
-    x_R08_T1_B8  seq_R08_R04_t4  1
-    x_R08_T1_B8  seq_R08_R04_t5  1
-    x_R08_T1_B8  seq_R08_R04_t6  1
-    x_R08_T1_B8  seq_R08_R04_t7  1
-    x_R08_T1_B8  seq_R08_R04_t8  1
-    x_R08_T1_B8  seq_R08_R04_t9  1
-    x_R08_T1_B8  seq_R08_R04_t10  1
-    x_R08_T1_B8  seq_R08_R04_t11  1
-    x_R08_T1_B8  seq_R08_R04_t12  1
-    x_R08_T1_B8  seq_R08_R04_t13  1
-    x_R08_T1_B8  seq_R08_R04_t14  1
-    x_R08_T1_B8  seq_R08_R04_t15  1
-    x_R08_T1_B8  seq_R08_R04_t16  1
-    x_R08_T1_B8  seq_R08_R04_t17  1
+    x_R08_T1_B8  seq_R03_R08_t5  -1
+    x_R08_T1_B8  seq_R03_R08_t6  -1
+    x_R08_T1_B8  seq_R03_R08_t7  -1
+    x_R08_T1_B8  seq_R03_R08_t8  -1
+    x_R08_T1_B8  seq_R03_R08_t9  -1
+    x_R08_T1_B8  seq_R03_R08_t10  -1
+    x_R08_T1_B8  seq_R03_R08_t11  -1
+    x_R08_T1_B8  seq_R03_R08_t12  -1
+    x_R08_T1_B8  seq_R03_R08_t13  -1
+    x_R08_T1_B8  seq_R03_R08_t14  -1
+    x_R08_T1_B8  seq_R03_R08_t15  -1
+    x_R08_T1_B8  seq_R03_R08_t16  -1
+    x_R08_T1_B8  seq_R03_R08_t17  -1
+    x_R08_T1_B8  seq_R08_R07_t4  1
+    x_R08_T1_B8  seq_R08_R07_t5  1
+    x_R08_T1_B8  seq_R08_R07_t6  1
+    x_R08_T1_B8  seq_R08_R07_t7  1
+    x_R08_T1_B8  seq_R08_R07_t8  1
+    x_R08_T1_B8  seq_R08_R07_t9  1
+    x_R08_T1_B8  seq_R08_R07_t10  1
+    x_R08_T1_B8  seq_R08_R07_t11  1
+    x_R08_T1_B8  seq_R08_R07_t12  1
+    x_R08_T1_B8  seq_R08_R07_t13  1
+    x_R08_T1_B8  seq_R08_R07_t14  1
+    x_R08_T1_B8  seq_R08_R07_t15  1
+    x_R08_T1_B8  seq_R08_R07_t16  1
+    x_R08_T1_B8  seq_R08_R07_t17  1
     x_R08_T1_B8  cap_T1_B3  1
     x_R08_T1_B8  cap_T1_B4  1
     x_R08_T1_B8  cap_T1_B5  1
     x_R08_T1_A9  Obj       7200.9539001282228
     x_R08_T1_A9  once_R08  1
     x_R08_T1_A9  slot_T1_A9  1
-    x_R08_T1_A9  seq_R07_R08_t5  -1
-    x_R08_T1_A9  seq_R07_R08_t6  -1
-    x_R08_T1_A9  seq_R07_R08_t7  -1
-    x_R08_T1_A9  seq_R07_R08_t8  -1
-    x_R08_T1_A9  seq_R07_R08_t9  -1
-    x_R08_T1_A9  seq_R07_R08_t10  -1
-    x_R08_T1_A9  seq_R07_R08_t11  -1
-    x_R08_T1_A9  seq_R07_R08_t12  -1
-    x_R08_T1_A9  seq_R07_R08_t13  -1
-    x_R08_T1_A9  seq_R07_R08_t14  -1
-    x_R08_T1_A9  seq_R07_R08_t15  -1
-    x_R08_T1_A9  seq_R07_R08_t16  -1
-    x_R08_T1_A9  seq_R07_R08_t17  -1
-    x_R08_T1_A9  seq_R07_R08_t18  -1
-    x_R08_T1_A9  seq_R08_R04_t4  1
-    x_R08_T1_A9  seq_R08_R04_t5  1
-    x_R08_T1_A9  seq_R08_R04_t6  1
-    x_R08_T1_A9  seq_R08_R04_t7  1
-    x_R08_T1_A9  seq_R08_R04_t8  1
-    x_R08_T1_A9  seq_R08_R04_t9  1
-    x_R08_T1_A9  seq_R08_R04_t10  1
-    x_R08_T1_A9  seq_R08_R04_t11  1
-    x_R08_T1_A9  seq_R08_R04_t12  1
-    x_R08_T1_A9  seq_R08_R04_t13  1
-    x_R08_T1_A9  seq_R08_R04_t14  1
-    x_R08_T1_A9  seq_R08_R04_t15  1
-    x_R08_T1_A9  seq_R08_R04_t16  1
-    x_R08_T1_A9  seq_R08_R04_t17  1
-    x_R08_T1_A9  seq_R08_R04_t18  1
-    x_R08_T1_A9  cap_T1_A2  1
+    x_R08_T1_A9  seq_R03_R08_t5  -1
+    x_R08_T1_A9  seq_R03_R08_t6  -1
+    x_R08_T1_A9  seq_R03_R08_t7  -1
+    x_R08_T1_A9  seq_R03_R08_t8  -1
+    x_R08_T1_A9  seq_R03_R08_t9  -1
+    x_R08_T1_A9  seq_R03_R08_t10  -1
+    x_R08_T1_A9  seq_R03_R08_t11  -1
+    x_R08_T1_A9  seq_R03_R08_t12  -1
+    x_R08_T1_A9  seq_R03_R08_t13  -1
+    x_R08_T1_A9  seq_R03_R08_t14  -1
+    x_R08_T1_A9  seq_R03_R08_t15  -1
+    x_R08_T1_A9  seq_R03_R08_t16  -1
+    x_R08_T1_A9  seq_R03_R08_t17  -1
+    x_R08_T1_A9  seq_R03_R08_t18  -1
+    x_R08_T1_A9  seq_R08_R07_t4  1
+    x_R08_T1_A9  seq_R08_R07_t5  1
+    x_R08_T1_A9  seq_R08_R07_t6  1
+    x_R08_T1_A9  seq_R08_R07_t7  1
+    x_R08_T1_A9  seq_R08_R07_t8  1
+    x_R08_T1_A9  seq_R08_R07_t9  1
+    x_R08_T1_A9  seq_R08_R07_t10  1
+    x_R08_T1_A9  seq_R08_R07_t11  1
+    x_R08_T1_A9  seq_R08_R07_t12  1
+    x_R08_T1_A9  seq_R08_R07_t13  1
+    x_R08_T1_A9  seq_R08_R07_t14  1
+    x_R08_T1_A9  seq_R08_R07_t15  1
+    x_R08_T1_A9  seq_R08_R07_t16  1
+    x_R08_T1_A9  seq_R08_R07_t17  1
+    x_R08_T1_A9  seq_R08_R07_t18  1
     x_R08_T1_A9  cap_T1_A3  1
     x_R08_T1_A9  cap_T1_A4  1
     x_R08_T1_A9  cap_T1_A5  1
@@ -2551,76 +2429,73 @@ COLUMNS
     x_R08_T1_B9  Obj       7601.0068945797912
     x_R08_T1_B9  once_R08  1
     x_R08_T1_B9  slot_T1_B9  1
-    x_R08_T1_B9  seq_R07_R08_t5  -1
-    x_R08_T1_B9  seq_R07_R08_t6  -1
-    x_R08_T1_B9  seq_R07_R08_t7  -1
-    x_R08_T1_B9  seq_R07_R08_t8  -1
-    x_R08_T1_B9  seq_R07_R08_t9  -1
-    x_R08_T1_B9  seq_R07_R08_t10  -1
-    x_R08_T1_B9  seq_R07_R08_t11  -1
-    x_R08_T1_B9  seq_R07_R08_t12  -1
-    x_R08_T1_B9  seq_R07_R08_t13  -1
-    x_R08_T1_B9  seq_R07_R08_t14  -1
-    x_R08_T1_B9  seq_R07_R08_t15  -1
-    x_R08_T1_B9  seq_R07_R08_t16  -1
-    x_R08_T1_B9  seq_R07_R08_t17  -1
-    x_R08_T1_B9  seq_R07_R08_t18  -1
-    x_R08_T1_B9  seq_R07_R08_t19  -1
-    x_R08_T1_B9  seq_R08_R04_t4  1
-    x_R08_T1_B9  seq_R08_R04_t5  1
-    x_R08_T1_B9  seq_R08_R04_t6  1
-    x_R08_T1_B9  seq_R08_R04_t7  1
-    x_R08_T1_B9  seq_R08_R04_t8  1
-    x_R08_T1_B9  seq_R08_R04_t9  1
-    x_R08_T1_B9  seq_R08_R04_t10  1
-    x_R08_T1_B9  seq_R08_R04_t11  1
-    x_R08_T1_B9  seq_R08_R04_t12  1
-    x_R08_T1_B9  seq_R08_R04_t13  1
-    x_R08_T1_B9  seq_R08_R04_t14  1
-    x_R08_T1_B9  seq_R08_R04_t15  1
-    x_R08_T1_B9  seq_R08_R04_t16  1
-    x_R08_T1_B9  seq_R08_R04_t17  1
-    x_R08_T1_B9  seq_R08_R04_t18  1
-    x_R08_T1_B9  seq_R08_R04_t19  1
+    x_R08_T1_B9  seq_R03_R08_t5  -1
+    x_R08_T1_B9  seq_R03_R08_t6  -1
+    x_R08_T1_B9  seq_R03_R08_t7  -1
+    x_R08_T1_B9  seq_R03_R08_t8  -1
+    x_R08_T1_B9  seq_R03_R08_t9  -1
+    x_R08_T1_B9  seq_R03_R08_t10  -1
+    x_R08_T1_B9  seq_R03_R08_t11  -1
+    x_R08_T1_B9  seq_R03_R08_t12  -1
+    x_R08_T1_B9  seq_R03_R08_t13  -1
+    x_R08_T1_B9  seq_R03_R08_t14  -1
+    x_R08_T1_B9  seq_R03_R08_t15  -1
+    x_R08_T1_B9  seq_R03_R08_t16  -1
+    x_R08_T1_B9  seq_R03_R08_t17  -1
+    x_R08_T1_B9  seq_R03_R08_t18  -1
+    x_R08_T1_B9  seq_R08_R07_t4  1
+    x_R08_T1_B9  seq_R08_R07_t5  1
+    x_R08_T1_B9  seq_R08_R07_t6  1
+    x_R08_T1_B9  seq_R08_R07_t7  1
+    x_R08_T1_B9  seq_R08_R07_t8  1
+    x_R08_T1_B9  seq_R08_R07_t9  1
+    x_R08_T1_B9  seq_R08_R07_t10  1
+    x_R08_T1_B9  seq_R08_R07_t11  1
+    x_R08_T1_B9  seq_R08_R07_t12  1
+    x_R08_T1_B9  seq_R08_R07_t13  1
+    x_R08_T1_B9  seq_R08_R07_t14  1
+    x_R08_T1_B9  seq_R08_R07_t15  1
+    x_R08_T1_B9  seq_R08_R07_t16  1
+    x_R08_T1_B9  seq_R08_R07_t17  1
+    x_R08_T1_B9  seq_R08_R07_t18  1
+    x_R08_T1_B9  seq_R08_R07_t19  1
     x_R08_T1_B9  cap_T1_B3  1
     x_R08_T1_B9  cap_T1_B4  1
     x_R08_T1_B9  cap_T1_B5  1
     x_R08_T1_A10  Obj       8001.0598890313586
     x_R08_T1_A10  once_R08  1
     x_R08_T1_A10  slot_T1_A10  1
-    x_R08_T1_A10  seq_R07_R08_t5  -1
-    x_R08_T1_A10  seq_R07_R08_t6  -1
-    x_R08_T1_A10  seq_R07_R08_t7  -1
-    x_R08_T1_A10  seq_R07_R08_t8  -1
-    x_R08_T1_A10  seq_R07_R08_t9  -1
-    x_R08_T1_A10  seq_R07_R08_t10  -1
-    x_R08_T1_A10  seq_R07_R08_t11  -1
-    x_R08_T1_A10  seq_R07_R08_t12  -1
-    x_R08_T1_A10  seq_R07_R08_t13  -1
-    x_R08_T1_A10  seq_R07_R08_t14  -1
-    x_R08_T1_A10  seq_R07_R08_t15  -1
-    x_R08_T1_A10  seq_R07_R08_t16  -1
-    x_R08_T1_A10  seq_R07_R08_t17  -1
-    x_R08_T1_A10  seq_R07_R08_t18  -1
-    x_R08_T1_A10  seq_R07_R08_t19  -1
-    x_R08_T1_A10  seq_R08_R04_t4  1
-    x_R08_T1_A10  seq_R08_R04_t5  1
-    x_R08_T1_A10  seq_R08_R04_t6  1
-    x_R08_T1_A10  seq_R08_R04_t7  1
-    x_R08_T1_A10  seq_R08_R04_t8  1
-    x_R08_T1_A10  seq_R08_R04_t9  1
-    x_R08_T1_A10  seq_R08_R04_t10  1
-    x_R08_T1_A10  seq_R08_R04_t11  1
-    x_R08_T1_A10  seq_R08_R04_t12  1
-    x_R08_T1_A10  seq_R08_R04_t13  1
-    x_R08_T1_A10  seq_R08_R04_t14  1
-    x_R08_T1_A10  seq_R08_R04_t15  1
-    x_R08_T1_A10  seq_R08_R04_t16  1
-    x_R08_T1_A10  seq_R08_R04_t17  1
-    x_R08_T1_A10  seq_R08_R04_t18  1
-    x_R08_T1_A10  seq_R08_R04_t19  1
-    x_R08_T1_A10  seq_R08_R04_t20  1
-    x_R08_T1_A10  cap_T1_A2  1
+    x_R08_T1_A10  seq_R03_R08_t5  -1
+    x_R08_T1_A10  seq_R03_R08_t6  -1
+    x_R08_T1_A10  seq_R03_R08_t7  -1
+    x_R08_T1_A10  seq_R03_R08_t8  -1
+    x_R08_T1_A10  seq_R03_R08_t9  -1
+    x_R08_T1_A10  seq_R03_R08_t10  -1
+    x_R08_T1_A10  seq_R03_R08_t11  -1
+    x_R08_T1_A10  seq_R03_R08_t12  -1
+    x_R08_T1_A10  seq_R03_R08_t13  -1
+    x_R08_T1_A10  seq_R03_R08_t14  -1
+    x_R08_T1_A10  seq_R03_R08_t15  -1
+    x_R08_T1_A10  seq_R03_R08_t16  -1
+    x_R08_T1_A10  seq_R03_R08_t17  -1
+    x_R08_T1_A10  seq_R03_R08_t18  -1
+    x_R08_T1_A10  seq_R08_R07_t4  1
+    x_R08_T1_A10  seq_R08_R07_t5  1
+    x_R08_T1_A10  seq_R08_R07_t6  1
+    x_R08_T1_A10  seq_R08_R07_t7  1
+    x_R08_T1_A10  seq_R08_R07_t8  1
+    x_R08_T1_A10  seq_R08_R07_t9  1
+    x_R08_T1_A10  seq_R08_R07_t10  1
+    x_R08_T1_A10  seq_R08_R07_t11  1
+    x_R08_T1_A10  seq_R08_R07_t12  1
+    x_R08_T1_A10  seq_R08_R07_t13  1
+    x_R08_T1_A10  seq_R08_R07_t14  1
+    x_R08_T1_A10  seq_R08_R07_t15  1
+    x_R08_T1_A10  seq_R08_R07_t16  1
+    x_R08_T1_A10  seq_R08_R07_t17  1
+    x_R08_T1_A10  seq_R08_R07_t18  1
+    x_R08_T1_A10  seq_R08_R07_t19  1
+    x_R08_T1_A10  seq_R08_R07_t20  1
     x_R08_T1_A10  cap_T1_A3  1
     x_R08_T1_A10  cap_T1_A4  1
     x_R08_T1_A10  cap_T1_A5  1
@@ -2628,120 +2503,111 @@ COLUMNS
     x_R09_T1_A2  Obj       1600.2119778062718
     x_R09_T1_A2  once_R09  1
     x_R09_T1_A2  slot_T1_A2  1
-    x_R09_T1_A2  seq_R09_R07_t4  1
     x_R09_T1_B2  Obj       2000.2649722578396
     x_R09_T1_B2  once_R09  1
     x_R09_T1_B2  slot_T1_B2  1
-    x_R09_T1_B2  seq_R02_R09_t5  -1
-    x_R09_T1_B2  seq_R09_R07_t4  1
-    x_R09_T1_B2  seq_R09_R07_t5  1
+    x_R09_T1_B2  seq_R07_R09_t5  -1
+    x_R09_T1_B2  seq_R09_R04_t5  1
     x_R09_T1_A3  Obj       2400.3179667094078
     x_R09_T1_A3  once_R09  1
     x_R09_T1_A3  slot_T1_A3  1
-    x_R09_T1_A3  seq_R02_R09_t5  -1
-    x_R09_T1_A3  seq_R02_R09_t6  -1
-    x_R09_T1_A3  seq_R09_R07_t4  1
-    x_R09_T1_A3  seq_R09_R07_t5  1
-    x_R09_T1_A3  seq_R09_R07_t6  1
+    x_R09_T1_A3  seq_R07_R09_t5  -1
+    x_R09_T1_A3  seq_R07_R09_t6  -1
+    x_R09_T1_A3  seq_R09_R04_t5  1
+    x_R09_T1_A3  seq_R09_R04_t6  1
     x_R09_T1_A3  cap_T1_A3  1
     x_R09_T1_B3  Obj       2800.3709611609756
     x_R09_T1_B3  once_R09  1
     x_R09_T1_B3  slot_T1_B3  1
-    x_R09_T1_B3  seq_R02_R09_t5  -1
-    x_R09_T1_B3  seq_R02_R09_t6  -1
-    x_R09_T1_B3  seq_R02_R09_t7  -1
-    x_R09_T1_B3  seq_R09_R07_t4  1
-    x_R09_T1_B3  seq_R09_R07_t5  1
-    x_R09_T1_B3  seq_R09_R07_t6  1
-    x_R09_T1_B3  seq_R09_R07_t7  1
+    x_R09_T1_B3  seq_R07_R09_t5  -1
+    x_R09_T1_B3  seq_R07_R09_t6  -1
+    x_R09_T1_B3  seq_R07_R09_t7  -1
+    x_R09_T1_B3  seq_R09_R04_t5  1
+    x_R09_T1_B3  seq_R09_R04_t6  1
+    x_R09_T1_B3  seq_R09_R04_t7  1
     x_R09_T1_A4  Obj       3200.4239556125435
     x_R09_T1_A4  once_R09  1
     x_R09_T1_A4  slot_T1_A4  1
-    x_R09_T1_A4  seq_R02_R09_t5  -1
-    x_R09_T1_A4  seq_R02_R09_t6  -1
-    x_R09_T1_A4  seq_R02_R09_t7  -1
-    x_R09_T1_A4  seq_R02_R09_t8  -1
-    x_R09_T1_A4  seq_R09_R07_t4  1
-    x_R09_T1_A4  seq_R09_R07_t5  1
-    x_R09_T1_A4  seq_R09_R07_t6  1
-    x_R09_T1_A4  seq_R09_R07_t7  1
-    x_R09_T1_A4  seq_R09_R07_t8  1
+    x_R09_T1_A4  seq_R07_R09_t5  -1
+    x_R09_T1_A4  seq_R07_R09_t6  -1
+    x_R09_T1_A4  seq_R07_R09_t7  -1
+    x_R09_T1_A4  seq_R07_R09_t8  -1
+    x_R09_T1_A4  seq_R09_R04_t5  1
+    x_R09_T1_A4  seq_R09_R04_t6  1
+    x_R09_T1_A4  seq_R09_R04_t7  1
+    x_R09_T1_A4  seq_R09_R04_t8  1
     x_R09_T1_A4  cap_T1_A3  1
     x_R09_T1_A4  cap_T1_A4  1
     x_R09_T1_B4  Obj       3600.4769500641114
     x_R09_T1_B4  once_R09  1
     x_R09_T1_B4  slot_T1_B4  1
-    x_R09_T1_B4  seq_R02_R09_t5  -1
-    x_R09_T1_B4  seq_R02_R09_t6  -1
-    x_R09_T1_B4  seq_R02_R09_t7  -1
-    x_R09_T1_B4  seq_R02_R09_t8  -1
-    x_R09_T1_B4  seq_R02_R09_t9  -1
-    x_R09_T1_B4  seq_R09_R07_t4  1
-    x_R09_T1_B4  seq_R09_R07_t5  1
-    x_R09_T1_B4  seq_R09_R07_t6  1
-    x_R09_T1_B4  seq_R09_R07_t7  1
-    x_R09_T1_B4  seq_R09_R07_t8  1
-    x_R09_T1_B4  seq_R09_R07_t9  1
+    x_R09_T1_B4  seq_R07_R09_t5  -1
+    x_R09_T1_B4  seq_R07_R09_t6  -1
+    x_R09_T1_B4  seq_R07_R09_t7  -1
+    x_R09_T1_B4  seq_R07_R09_t8  -1
+    x_R09_T1_B4  seq_R07_R09_t9  -1
+    x_R09_T1_B4  seq_R09_R04_t5  1
+    x_R09_T1_B4  seq_R09_R04_t6  1
+    x_R09_T1_B4  seq_R09_R04_t7  1
+    x_R09_T1_B4  seq_R09_R04_t8  1
+    x_R09_T1_B4  seq_R09_R04_t9  1
     x_R09_T1_B4  cap_T1_B4  1
     x_R09_T1_A5  Obj       4000.5299445156793
     x_R09_T1_A5  once_R09  1
     x_R09_T1_A5  slot_T1_A5  1
-    x_R09_T1_A5  seq_R02_R09_t5  -1
-    x_R09_T1_A5  seq_R02_R09_t6  -1
-    x_R09_T1_A5  seq_R02_R09_t7  -1
-    x_R09_T1_A5  seq_R02_R09_t8  -1
-    x_R09_T1_A5  seq_R02_R09_t9  -1
-    x_R09_T1_A5  seq_R02_R09_t10  -1
-    x_R09_T1_A5  seq_R09_R07_t4  1
-    x_R09_T1_A5  seq_R09_R07_t5  1
-    x_R09_T1_A5  seq_R09_R07_t6  1
-    x_R09_T1_A5  seq_R09_R07_t7  1
-    x_R09_T1_A5  seq_R09_R07_t8  1
-    x_R09_T1_A5  seq_R09_R07_t9  1
-    x_R09_T1_A5  seq_R09_R07_t10  1
+    x_R09_T1_A5  seq_R07_R09_t5  -1
+    x_R09_T1_A5  seq_R07_R09_t6  -1
+    x_R09_T1_A5  seq_R07_R09_t7  -1
+    x_R09_T1_A5  seq_R07_R09_t8  -1
+    x_R09_T1_A5  seq_R07_R09_t9  -1
+    x_R09_T1_A5  seq_R07_R09_t10  -1
+    x_R09_T1_A5  seq_R09_R04_t5  1
+    x_R09_T1_A5  seq_R09_R04_t6  1
+    x_R09_T1_A5  seq_R09_R04_t7  1
+    x_R09_T1_A5  seq_R09_R04_t8  1
+    x_R09_T1_A5  seq_R09_R04_t9  1
+    x_R09_T1_A5  seq_R09_R04_t10  1
     x_R09_T1_A5  cap_T1_A3  1
     x_R09_T1_A5  cap_T1_A4  1
     x_R09_T1_A5  cap_T1_A5  1
     x_R09_T1_B5  Obj       4400.5829389672472
     x_R09_T1_B5  once_R09  1
     x_R09_T1_B5  slot_T1_B5  1
-    x_R09_T1_B5  seq_R02_R09_t5  -1
-    x_R09_T1_B5  seq_R02_R09_t6  -1
-    x_R09_T1_B5  seq_R02_R09_t7  -1
-    x_R09_T1_B5  seq_R02_R09_t8  -1
-    x_R09_T1_B5  seq_R02_R09_t9  -1
-    x_R09_T1_B5  seq_R02_R09_t10  -1
-    x_R09_T1_B5  seq_R02_R09_t11  -1
-    x_R09_T1_B5  seq_R09_R07_t4  1
-    x_R09_T1_B5  seq_R09_R07_t5  1
-    x_R09_T1_B5  seq_R09_R07_t6  1
-    x_R09_T1_B5  seq_R09_R07_t7  1
-    x_R09_T1_B5  seq_R09_R07_t8  1
-    x_R09_T1_B5  seq_R09_R07_t9  1
-    x_R09_T1_B5  seq_R09_R07_t10  1
-    x_R09_T1_B5  seq_R09_R07_t11  1
+    x_R09_T1_B5  seq_R07_R09_t5  -1
+    x_R09_T1_B5  seq_R07_R09_t6  -1
+    x_R09_T1_B5  seq_R07_R09_t7  -1
+    x_R09_T1_B5  seq_R07_R09_t8  -1
+    x_R09_T1_B5  seq_R07_R09_t9  -1
+    x_R09_T1_B5  seq_R07_R09_t10  -1
+    x_R09_T1_B5  seq_R07_R09_t11  -1
+    x_R09_T1_B5  seq_R09_R04_t5  1
+    x_R09_T1_B5  seq_R09_R04_t6  1
+    x_R09_T1_B5  seq_R09_R04_t7  1
+    x_R09_T1_B5  seq_R09_R04_t8  1
+    x_R09_T1_B5  seq_R09_R04_t9  1
+    x_R09_T1_B5  seq_R09_R04_t10  1
+    x_R09_T1_B5  seq_R09_R04_t11  1
     x_R09_T1_B5  cap_T1_B4  1
     x_R09_T1_B5  cap_T1_B5  1
     x_R09_T1_A6  Obj       4800.6359334188155
     x_R09_T1_A6  once_R09  1
     x_R09_T1_A6  slot_T1_A6  1
-    x_R09_T1_A6  seq_R02_R09_t5  -1
-    x_R09_T1_A6  seq_R02_R09_t6  -1
-    x_R09_T1_A6  seq_R02_R09_t7  -1
-    x_R09_T1_A6  seq_R02_R09_t8  -1
-    x_R09_T1_A6  seq_R02_R09_t9  -1
-    x_R09_T1_A6  seq_R02_R09_t10  -1
-    x_R09_T1_A6  seq_R02_R09_t11  -1
-    x_R09_T1_A6  seq_R02_R09_t12  -1
-    x_R09_T1_A6  seq_R09_R07_t4  1
-    x_R09_T1_A6  seq_R09_R07_t5  1
-    x_R09_T1_A6  seq_R09_R07_t6  1
-    x_R09_T1_A6  seq_R09_R07_t7  1
-    x_R09_T1_A6  seq_R09_R07_t8  1
-    x_R09_T1_A6  seq_R09_R07_t9  1
-    x_R09_T1_A6  seq_R09_R07_t10  1
-    x_R09_T1_A6  seq_R09_R07_t11  1
-    x_R09_T1_A6  seq_R09_R07_t12  1
+    x_R09_T1_A6  seq_R07_R09_t5  -1
+    x_R09_T1_A6  seq_R07_R09_t6  -1
+    x_R09_T1_A6  seq_R07_R09_t7  -1
+    x_R09_T1_A6  seq_R07_R09_t8  -1
+    x_R09_T1_A6  seq_R07_R09_t9  -1
+    x_R09_T1_A6  seq_R07_R09_t10  -1
+    x_R09_T1_A6  seq_R07_R09_t11  -1
+    x_R09_T1_A6  seq_R07_R09_t12  -1
+    x_R09_T1_A6  seq_R09_R04_t5  1
+    x_R09_T1_A6  seq_R09_R04_t6  1
+    x_R09_T1_A6  seq_R09_R04_t7  1
+    x_R09_T1_A6  seq_R09_R04_t8  1
+    x_R09_T1_A6  seq_R09_R04_t9  1
+    x_R09_T1_A6  seq_R09_R04_t10  1
+    x_R09_T1_A6  seq_R09_R04_t11  1
+    x_R09_T1_A6  seq_R09_R04_t12  1
     x_R09_T1_A6  cap_T1_A3  1
     x_R09_T1_A6  cap_T1_A4  1
     x_R09_T1_A6  cap_T1_A5  1
@@ -2749,51 +2615,49 @@ COLUMNS
     x_R09_T1_B6  Obj       5200.6889278703838
     x_R09_T1_B6  once_R09  1
     x_R09_T1_B6  slot_T1_B6  1
-    x_R09_T1_B6  seq_R02_R09_t5  -1
-    x_R09_T1_B6  seq_R02_R09_t6  -1
-    x_R09_T1_B6  seq_R02_R09_t7  -1
-    x_R09_T1_B6  seq_R02_R09_t8  -1
-    x_R09_T1_B6  seq_R02_R09_t9  -1
-    x_R09_T1_B6  seq_R02_R09_t10  -1
-    x_R09_T1_B6  seq_R02_R09_t11  -1
-    x_R09_T1_B6  seq_R02_R09_t12  -1
-    x_R09_T1_B6  seq_R02_R09_t13  -1
-    x_R09_T1_B6  seq_R09_R07_t4  1
-    x_R09_T1_B6  seq_R09_R07_t5  1
-    x_R09_T1_B6  seq_R09_R07_t6  1
-    x_R09_T1_B6  seq_R09_R07_t7  1
-    x_R09_T1_B6  seq_R09_R07_t8  1
-    x_R09_T1_B6  seq_R09_R07_t9  1
-    x_R09_T1_B6  seq_R09_R07_t10  1
-    x_R09_T1_B6  seq_R09_R07_t11  1
-    x_R09_T1_B6  seq_R09_R07_t12  1
-    x_R09_T1_B6  seq_R09_R07_t13  1
+    x_R09_T1_B6  seq_R07_R09_t5  -1
+    x_R09_T1_B6  seq_R07_R09_t6  -1
+    x_R09_T1_B6  seq_R07_R09_t7  -1
+    x_R09_T1_B6  seq_R07_R09_t8  -1
+    x_R09_T1_B6  seq_R07_R09_t9  -1
+    x_R09_T1_B6  seq_R07_R09_t10  -1
+    x_R09_T1_B6  seq_R07_R09_t11  -1
+    x_R09_T1_B6  seq_R07_R09_t12  -1
+    x_R09_T1_B6  seq_R07_R09_t13  -1
+    x_R09_T1_B6  seq_R09_R04_t5  1
+    x_R09_T1_B6  seq_R09_R04_t6  1
+    x_R09_T1_B6  seq_R09_R04_t7  1
+    x_R09_T1_B6  seq_R09_R04_t8  1
+    x_R09_T1_B6  seq_R09_R04_t9  1
+    x_R09_T1_B6  seq_R09_R04_t10  1
+    x_R09_T1_B6  seq_R09_R04_t11  1
+    x_R09_T1_B6  seq_R09_R04_t12  1
+    x_R09_T1_B6  seq_R09_R04_t13  1
     x_R09_T1_B6  cap_T1_B4  1
     x_R09_T1_B6  cap_T1_B5  1
     x_R09_T1_A7  Obj       5600.7419223219513
     x_R09_T1_A7  once_R09  1
     x_R09_T1_A7  slot_T1_A7  1
-    x_R09_T1_A7  seq_R02_R09_t5  -1
-    x_R09_T1_A7  seq_R02_R09_t6  -1
-    x_R09_T1_A7  seq_R02_R09_t7  -1
-    x_R09_T1_A7  seq_R02_R09_t8  -1
-    x_R09_T1_A7  seq_R02_R09_t9  -1
-    x_R09_T1_A7  seq_R02_R09_t10  -1
-    x_R09_T1_A7  seq_R02_R09_t11  -1
-    x_R09_T1_A7  seq_R02_R09_t12  -1
-    x_R09_T1_A7  seq_R02_R09_t13  -1
-    x_R09_T1_A7  seq_R02_R09_t14  -1
-    x_R09_T1_A7  seq_R09_R07_t4  1
-    x_R09_T1_A7  seq_R09_R07_t5  1
-    x_R09_T1_A7  seq_R09_R07_t6  1
-    x_R09_T1_A7  seq_R09_R07_t7  1
-    x_R09_T1_A7  seq_R09_R07_t8  1
-    x_R09_T1_A7  seq_R09_R07_t9  1
-    x_R09_T1_A7  seq_R09_R07_t10  1
-    x_R09_T1_A7  seq_R09_R07_t11  1
-    x_R09_T1_A7  seq_R09_R07_t12  1
-    x_R09_T1_A7  seq_R09_R07_t13  1
-    x_R09_T1_A7  seq_R09_R07_t14  1
+    x_R09_T1_A7  seq_R07_R09_t5  -1
+    x_R09_T1_A7  seq_R07_R09_t6  -1
+    x_R09_T1_A7  seq_R07_R09_t7  -1
+    x_R09_T1_A7  seq_R07_R09_t8  -1
+    x_R09_T1_A7  seq_R07_R09_t9  -1
+    x_R09_T1_A7  seq_R07_R09_t10  -1
+    x_R09_T1_A7  seq_R07_R09_t11  -1
+    x_R09_T1_A7  seq_R07_R09_t12  -1
+    x_R09_T1_A7  seq_R07_R09_t13  -1
+    x_R09_T1_A7  seq_R07_R09_t14  -1
+    x_R09_T1_A7  seq_R09_R04_t5  1
+    x_R09_T1_A7  seq_R09_R04_t6  1
+    x_R09_T1_A7  seq_R09_R04_t7  1
+    x_R09_T1_A7  seq_R09_R04_t8  1
+    x_R09_T1_A7  seq_R09_R04_t9  1
+    x_R09_T1_A7  seq_R09_R04_t10  1
+    x_R09_T1_A7  seq_R09_R04_t11  1
+    x_R09_T1_A7  seq_R09_R04_t12  1
+    x_R09_T1_A7  seq_R09_R04_t13  1
+    x_R09_T1_A7  seq_R09_R04_t14  1
     x_R09_T1_A7  cap_T1_A3  1
     x_R09_T1_A7  cap_T1_A4  1
     x_R09_T1_A7  cap_T1_A5  1
@@ -2801,59 +2665,57 @@ COLUMNS
     x_R09_T1_B7  Obj       6000.7949167735196
     x_R09_T1_B7  once_R09  1
     x_R09_T1_B7  slot_T1_B7  1
-    x_R09_T1_B7  seq_R02_R09_t5  -1
-    x_R09_T1_B7  seq_R02_R09_t6  -1
-    x_R09_T1_B7  seq_R02_R09_t7  -1
-    x_R09_T1_B7  seq_R02_R09_t8  -1
-    x_R09_T1_B7  seq_R02_R09_t9  -1
-    x_R09_T1_B7  seq_R02_R09_t10  -1
-    x_R09_T1_B7  seq_R02_R09_t11  -1
-    x_R09_T1_B7  seq_R02_R09_t12  -1
-    x_R09_T1_B7  seq_R02_R09_t13  -1
-    x_R09_T1_B7  seq_R02_R09_t14  -1
-    x_R09_T1_B7  seq_R02_R09_t15  -1
-    x_R09_T1_B7  seq_R09_R07_t4  1
-    x_R09_T1_B7  seq_R09_R07_t5  1
-    x_R09_T1_B7  seq_R09_R07_t6  1
-    x_R09_T1_B7  seq_R09_R07_t7  1
-    x_R09_T1_B7  seq_R09_R07_t8  1
-    x_R09_T1_B7  seq_R09_R07_t9  1
-    x_R09_T1_B7  seq_R09_R07_t10  1
-    x_R09_T1_B7  seq_R09_R07_t11  1
-    x_R09_T1_B7  seq_R09_R07_t12  1
-    x_R09_T1_B7  seq_R09_R07_t13  1
-    x_R09_T1_B7  seq_R09_R07_t14  1
-    x_R09_T1_B7  seq_R09_R07_t15  1
+    x_R09_T1_B7  seq_R07_R09_t5  -1
+    x_R09_T1_B7  seq_R07_R09_t6  -1
+    x_R09_T1_B7  seq_R07_R09_t7  -1
+    x_R09_T1_B7  seq_R07_R09_t8  -1
+    x_R09_T1_B7  seq_R07_R09_t9  -1
+    x_R09_T1_B7  seq_R07_R09_t10  -1
+    x_R09_T1_B7  seq_R07_R09_t11  -1
+    x_R09_T1_B7  seq_R07_R09_t12  -1
+    x_R09_T1_B7  seq_R07_R09_t13  -1
+    x_R09_T1_B7  seq_R07_R09_t14  -1
+    x_R09_T1_B7  seq_R07_R09_t15  -1
+    x_R09_T1_B7  seq_R09_R04_t5  1
+    x_R09_T1_B7  seq_R09_R04_t6  1
+    x_R09_T1_B7  seq_R09_R04_t7  1
+    x_R09_T1_B7  seq_R09_R04_t8  1
+    x_R09_T1_B7  seq_R09_R04_t9  1
+    x_R09_T1_B7  seq_R09_R04_t10  1
+    x_R09_T1_B7  seq_R09_R04_t11  1
+    x_R09_T1_B7  seq_R09_R04_t12  1
+    x_R09_T1_B7  seq_R09_R04_t13  1
+    x_R09_T1_B7  seq_R09_R04_t14  1
+    x_R09_T1_B7  seq_R09_R04_t15  1
     x_R09_T1_B7  cap_T1_B4  1
     x_R09_T1_B7  cap_T1_B5  1
     x_R09_T1_A8  Obj       6400.847911225087
     x_R09_T1_A8  once_R09  1
     x_R09_T1_A8  slot_T1_A8  1
-    x_R09_T1_A8  seq_R02_R09_t5  -1
-    x_R09_T1_A8  seq_R02_R09_t6  -1
-    x_R09_T1_A8  seq_R02_R09_t7  -1
-    x_R09_T1_A8  seq_R02_R09_t8  -1
-    x_R09_T1_A8  seq_R02_R09_t9  -1
-    x_R09_T1_A8  seq_R02_R09_t10  -1
-    x_R09_T1_A8  seq_R02_R09_t11  -1
-    x_R09_T1_A8  seq_R02_R09_t12  -1
-    x_R09_T1_A8  seq_R02_R09_t13  -1
-    x_R09_T1_A8  seq_R02_R09_t14  -1
-    x_R09_T1_A8  seq_R02_R09_t15  -1
-    x_R09_T1_A8  seq_R02_R09_t16  -1
-    x_R09_T1_A8  seq_R09_R07_t4  1
-    x_R09_T1_A8  seq_R09_R07_t5  1
-    x_R09_T1_A8  seq_R09_R07_t6  1
-    x_R09_T1_A8  seq_R09_R07_t7  1
-    x_R09_T1_A8  seq_R09_R07_t8  1
-    x_R09_T1_A8  seq_R09_R07_t9  1
-    x_R09_T1_A8  seq_R09_R07_t10  1
-    x_R09_T1_A8  seq_R09_R07_t11  1
-    x_R09_T1_A8  seq_R09_R07_t12  1
-    x_R09_T1_A8  seq_R09_R07_t13  1
-    x_R09_T1_A8  seq_R09_R07_t14  1
-    x_R09_T1_A8  seq_R09_R07_t15  1
-    x_R09_T1_A8  seq_R09_R07_t16  1
+    x_R09_T1_A8  seq_R07_R09_t5  -1
+    x_R09_T1_A8  seq_R07_R09_t6  -1
+    x_R09_T1_A8  seq_R07_R09_t7  -1
+    x_R09_T1_A8  seq_R07_R09_t8  -1
+    x_R09_T1_A8  seq_R07_R09_t9  -1
+    x_R09_T1_A8  seq_R07_R09_t10  -1
+    x_R09_T1_A8  seq_R07_R09_t11  -1
+    x_R09_T1_A8  seq_R07_R09_t12  -1
+    x_R09_T1_A8  seq_R07_R09_t13  -1
+    x_R09_T1_A8  seq_R07_R09_t14  -1
+    x_R09_T1_A8  seq_R07_R09_t15  -1
+    x_R09_T1_A8  seq_R07_R09_t16  -1
+    x_R09_T1_A8  seq_R09_R04_t5  1
+    x_R09_T1_A8  seq_R09_R04_t6  1
+    x_R09_T1_A8  seq_R09_R04_t7  1
+    x_R09_T1_A8  seq_R09_R04_t8  1
+    x_R09_T1_A8  seq_R09_R04_t9  1
+    x_R09_T1_A8  seq_R09_R04_t10  1
+    x_R09_T1_A8  seq_R09_R04_t11  1
+    x_R09_T1_A8  seq_R09_R04_t12  1
+    x_R09_T1_A8  seq_R09_R04_t13  1
+    x_R09_T1_A8  seq_R09_R04_t14  1
+    x_R09_T1_A8  seq_R09_R04_t15  1
+    x_R09_T1_A8  seq_R09_R04_t16  1
     x_R09_T1_A8  cap_T1_A3  1
     x_R09_T1_A8  cap_T1_A4  1
     x_R09_T1_A8  cap_T1_A5  1
@@ -2861,67 +2723,65 @@ COLUMNS
     x_R09_T1_B8  Obj       6800.9009056766554
     x_R09_T1_B8  once_R09  1
     x_R09_T1_B8  slot_T1_B8  1
-    x_R09_T1_B8  seq_R02_R09_t5  -1
-    x_R09_T1_B8  seq_R02_R09_t6  -1
-    x_R09_T1_B8  seq_R02_R09_t7  -1
-    x_R09_T1_B8  seq_R02_R09_t8  -1
-    x_R09_T1_B8  seq_R02_R09_t9  -1
-    x_R09_T1_B8  seq_R02_R09_t10  -1
-    x_R09_T1_B8  seq_R02_R09_t11  -1
-    x_R09_T1_B8  seq_R02_R09_t12  -1
-    x_R09_T1_B8  seq_R02_R09_t13  -1
-    x_R09_T1_B8  seq_R02_R09_t14  -1
-    x_R09_T1_B8  seq_R02_R09_t15  -1
-    x_R09_T1_B8  seq_R02_R09_t16  -1
-    x_R09_T1_B8  seq_R02_R09_t17  -1
-    x_R09_T1_B8  seq_R09_R07_t4  1
-    x_R09_T1_B8  seq_R09_R07_t5  1
-    x_R09_T1_B8  seq_R09_R07_t6  1
-    x_R09_T1_B8  seq_R09_R07_t7  1
-    x_R09_T1_B8  seq_R09_R07_t8  1
-    x_R09_T1_B8  seq_R09_R07_t9  1
-    x_R09_T1_B8  seq_R09_R07_t10  1
-    x_R09_T1_B8  seq_R09_R07_t11  1
-    x_R09_T1_B8  seq_R09_R07_t12  1
-    x_R09_T1_B8  seq_R09_R07_t13  1
-    x_R09_T1_B8  seq_R09_R07_t14  1
-    x_R09_T1_B8  seq_R09_R07_t15  1
-    x_R09_T1_B8  seq_R09_R07_t16  1
-    x_R09_T1_B8  seq_R09_R07_t17  1
+    x_R09_T1_B8  seq_R07_R09_t5  -1
+    x_R09_T1_B8  seq_R07_R09_t6  -1
+    x_R09_T1_B8  seq_R07_R09_t7  -1
+    x_R09_T1_B8  seq_R07_R09_t8  -1
+    x_R09_T1_B8  seq_R07_R09_t9  -1
+    x_R09_T1_B8  seq_R07_R09_t10  -1
+    x_R09_T1_B8  seq_R07_R09_t11  -1
+    x_R09_T1_B8  seq_R07_R09_t12  -1
+    x_R09_T1_B8  seq_R07_R09_t13  -1
+    x_R09_T1_B8  seq_R07_R09_t14  -1
+    x_R09_T1_B8  seq_R07_R09_t15  -1
+    x_R09_T1_B8  seq_R07_R09_t16  -1
+    x_R09_T1_B8  seq_R07_R09_t17  -1
+    x_R09_T1_B8  seq_R09_R04_t5  1
+    x_R09_T1_B8  seq_R09_R04_t6  1
+    x_R09_T1_B8  seq_R09_R04_t7  1
+    x_R09_T1_B8  seq_R09_R04_t8  1
+    x_R09_T1_B8  seq_R09_R04_t9  1
+    x_R09_T1_B8  seq_R09_R04_t10  1
+    x_R09_T1_B8  seq_R09_R04_t11  1
+    x_R09_T1_B8  seq_R09_R04_t12  1
+    x_R09_T1_B8  seq_R09_R04_t13  1
+    x_R09_T1_B8  seq_R09_R04_t14  1
+    x_R09_T1_B8  seq_R09_R04_t15  1
+    x_R09_T1_B8  seq_R09_R04_t16  1
+    x_R09_T1_B8  seq_R09_R04_t17  1
     x_R09_T1_B8  cap_T1_B4  1
     x_R09_T1_B8  cap_T1_B5  1
     x_R09_T1_A9  Obj       7200.9539001282228
     x_R09_T1_A9  once_R09  1
     x_R09_T1_A9  slot_T1_A9  1
-    x_R09_T1_A9  seq_R02_R09_t5  -1
-    x_R09_T1_A9  seq_R02_R09_t6  -1
-    x_R09_T1_A9  seq_R02_R09_t7  -1
-    x_R09_T1_A9  seq_R02_R09_t8  -1
-    x_R09_T1_A9  seq_R02_R09_t9  -1
-    x_R09_T1_A9  seq_R02_R09_t10  -1
-    x_R09_T1_A9  seq_R02_R09_t11  -1
-    x_R09_T1_A9  seq_R02_R09_t12  -1
-    x_R09_T1_A9  seq_R02_R09_t13  -1
-    x_R09_T1_A9  seq_R02_R09_t14  -1
-    x_R09_T1_A9  seq_R02_R09_t15  -1
-    x_R09_T1_A9  seq_R02_R09_t16  -1
-    x_R09_T1_A9  seq_R02_R09_t17  -1
-    x_R09_T1_A9  seq_R02_R09_t18  -1
-    x_R09_T1_A9  seq_R09_R07_t4  1
-    x_R09_T1_A9  seq_R09_R07_t5  1
-    x_R09_T1_A9  seq_R09_R07_t6  1
-    x_R09_T1_A9  seq_R09_R07_t7  1
-    x_R09_T1_A9  seq_R09_R07_t8  1
-    x_R09_T1_A9  seq_R09_R07_t9  1
-    x_R09_T1_A9  seq_R09_R07_t10  1
-    x_R09_T1_A9  seq_R09_R07_t11  1
-    x_R09_T1_A9  seq_R09_R07_t12  1
-    x_R09_T1_A9  seq_R09_R07_t13  1
-    x_R09_T1_A9  seq_R09_R07_t14  1
-    x_R09_T1_A9  seq_R09_R07_t15  1
-    x_R09_T1_A9  seq_R09_R07_t16  1
-    x_R09_T1_A9  seq_R09_R07_t17  1
-    x_R09_T1_A9  seq_R09_R07_t18  1
+    x_R09_T1_A9  seq_R07_R09_t5  -1
+    x_R09_T1_A9  seq_R07_R09_t6  -1
+    x_R09_T1_A9  seq_R07_R09_t7  -1
+    x_R09_T1_A9  seq_R07_R09_t8  -1
+    x_R09_T1_A9  seq_R07_R09_t9  -1
+    x_R09_T1_A9  seq_R07_R09_t10  -1
+    x_R09_T1_A9  seq_R07_R09_t11  -1
+    x_R09_T1_A9  seq_R07_R09_t12  -1
+    x_R09_T1_A9  seq_R07_R09_t13  -1
+    x_R09_T1_A9  seq_R07_R09_t14  -1
+    x_R09_T1_A9  seq_R07_R09_t15  -1
+    x_R09_T1_A9  seq_R07_R09_t16  -1
+    x_R09_T1_A9  seq_R07_R09_t17  -1
+    x_R09_T1_A9  seq_R07_R09_t18  -1
+    x_R09_T1_A9  seq_R09_R04_t5  1
+    x_R09_T1_A9  seq_R09_R04_t6  1
+    x_R09_T1_A9  seq_R09_R04_t7  1
+    x_R09_T1_A9  seq_R09_R04_t8  1
+    x_R09_T1_A9  seq_R09_R04_t9  1
+    x_R09_T1_A9  seq_R09_R04_t10  1
+    x_R09_T1_A9  seq_R09_R04_t11  1
+    x_R09_T1_A9  seq_R09_R04_t12  1
+    x_R09_T1_A9  seq_R09_R04_t13  1
+    x_R09_T1_A9  seq_R09_R04_t14  1
+    x_R09_T1_A9  seq_R09_R04_t15  1
+    x_R09_T1_A9  seq_R09_R04_t16  1
+    x_R09_T1_A9  seq_R09_R04_t17  1
+    x_R09_T1_A9  seq_R09_R04_t18  1
     x_R09_T1_A9  cap_T1_A3  1
     x_R09_T1_A9  cap_T1_A4  1
     x_R09_T1_A9  cap_T1_A5  1
@@ -2929,72 +2789,72 @@ COLUMNS
     x_R09_T1_B9  Obj       7601.0068945797912
     x_R09_T1_B9  once_R09  1
     x_R09_T1_B9  slot_T1_B9  1
-    x_R09_T1_B9  seq_R02_R09_t5  -1
-    x_R09_T1_B9  seq_R02_R09_t6  -1
-    x_R09_T1_B9  seq_R02_R09_t7  -1
-    x_R09_T1_B9  seq_R02_R09_t8  -1
-    x_R09_T1_B9  seq_R02_R09_t9  -1
-    x_R09_T1_B9  seq_R02_R09_t10  -1
-    x_R09_T1_B9  seq_R02_R09_t11  -1
-    x_R09_T1_B9  seq_R02_R09_t12  -1
-    x_R09_T1_B9  seq_R02_R09_t13  -1
-    x_R09_T1_B9  seq_R02_R09_t14  -1
-    x_R09_T1_B9  seq_R02_R09_t15  -1
-    x_R09_T1_B9  seq_R02_R09_t16  -1
-    x_R09_T1_B9  seq_R02_R09_t17  -1
-    x_R09_T1_B9  seq_R02_R09_t18  -1
-    x_R09_T1_B9  seq_R09_R07_t4  1
-    x_R09_T1_B9  seq_R09_R07_t5  1
-    x_R09_T1_B9  seq_R09_R07_t6  1
-    x_R09_T1_B9  seq_R09_R07_t7  1
-    x_R09_T1_B9  seq_R09_R07_t8  1
-    x_R09_T1_B9  seq_R09_R07_t9  1
-    x_R09_T1_B9  seq_R09_R07_t10  1
-    x_R09_T1_B9  seq_R09_R07_t11  1
-    x_R09_T1_B9  seq_R09_R07_t12  1
-    x_R09_T1_B9  seq_R09_R07_t13  1
-    x_R09_T1_B9  seq_R09_R07_t14  1
-    x_R09_T1_B9  seq_R09_R07_t15  1
-    x_R09_T1_B9  seq_R09_R07_t16  1
-    x_R09_T1_B9  seq_R09_R07_t17  1
-    x_R09_T1_B9  seq_R09_R07_t18  1
-    x_R09_T1_B9  seq_R09_R07_t19  1
+    x_R09_T1_B9  seq_R07_R09_t5  -1
+    x_R09_T1_B9  seq_R07_R09_t6  -1
+    x_R09_T1_B9  seq_R07_R09_t7  -1
+    x_R09_T1_B9  seq_R07_R09_t8  -1
+    x_R09_T1_B9  seq_R07_R09_t9  -1
+    x_R09_T1_B9  seq_R07_R09_t10  -1
+    x_R09_T1_B9  seq_R07_R09_t11  -1
+    x_R09_T1_B9  seq_R07_R09_t12  -1
+    x_R09_T1_B9  seq_R07_R09_t13  -1
+    x_R09_T1_B9  seq_R07_R09_t14  -1
+    x_R09_T1_B9  seq_R07_R09_t15  -1
+    x_R09_T1_B9  seq_R07_R09_t16  -1
+    x_R09_T1_B9  seq_R07_R09_t17  -1
+    x_R09_T1_B9  seq_R07_R09_t18  -1
+    x_R09_T1_B9  seq_R07_R09_t19  -1
+    x_R09_T1_B9  seq_R09_R04_t5  1
+    x_R09_T1_B9  seq_R09_R04_t6  1
+    x_R09_T1_B9  seq_R09_R04_t7  1
+    x_R09_T1_B9  seq_R09_R04_t8  1
+    x_R09_T1_B9  seq_R09_R04_t9  1
+    x_R09_T1_B9  seq_R09_R04_t10  1
+    x_R09_T1_B9  seq_R09_R04_t11  1
+    x_R09_T1_B9  seq_R09_R04_t12  1
+    x_R09_T1_B9  seq_R09_R04_t13  1
+    x_R09_T1_B9  seq_R09_R04_t14  1
+    x_R09_T1_B9  seq_R09_R04_t15  1
+    x_R09_T1_B9  seq_R09_R04_t16  1
+    x_R09_T1_B9  seq_R09_R04_t17  1
+    x_R09_T1_B9  seq_R09_R04_t18  1
+    x_R09_T1_B9  seq_R09_R04_t19  1
     x_R09_T1_B9  cap_T1_B4  1
     x_R09_T1_B9  cap_T1_B5  1
     x_R09_T1_A10  Obj       8001.0598890313586
     x_R09_T1_A10  once_R09  1
     x_R09_T1_A10  slot_T1_A10  1
-    x_R09_T1_A10  seq_R02_R09_t5  -1
-    x_R09_T1_A10  seq_R02_R09_t6  -1
-    x_R09_T1_A10  seq_R02_R09_t7  -1
-    x_R09_T1_A10  seq_R02_R09_t8  -1
-    x_R09_T1_A10  seq_R02_R09_t9  -1
-    x_R09_T1_A10  seq_R02_R09_t10  -1
-    x_R09_T1_A10  seq_R02_R09_t11  -1
-    x_R09_T1_A10  seq_R02_R09_t12  -1
-    x_R09_T1_A10  seq_R02_R09_t13  -1
-    x_R09_T1_A10  seq_R02_R09_t14  -1
-    x_R09_T1_A10  seq_R02_R09_t15  -1
-    x_R09_T1_A10  seq_R02_R09_t16  -1
-    x_R09_T1_A10  seq_R02_R09_t17  -1
-    x_R09_T1_A10  seq_R02_R09_t18  -1
-    x_R09_T1_A10  seq_R09_R07_t4  1
-    x_R09_T1_A10  seq_R09_R07_t5  1
-    x_R09_T1_A10  seq_R09_R07_t6  1
-    x_R09_T1_A10  seq_R09_R07_t7  1
-    x_R09_T1_A10  seq_R09_R07_t8  1
-    x_R09_T1_A10  seq_R09_R07_t9  1
-    x_R09_T1_A10  seq_R09_R07_t10  1
-    x_R09_T1_A10  seq_R09_R07_t11  1
-    x_R09_T1_A10  seq_R09_R07_t12  1
-    x_R09_T1_A10  seq_R09_R07_t13  1
-    x_R09_T1_A10  seq_R09_R07_t14  1
-    x_R09_T1_A10  seq_R09_R07_t15  1
-    x_R09_T1_A10  seq_R09_R07_t16  1
-    x_R09_T1_A10  seq_R09_R07_t17  1
-    x_R09_T1_A10  seq_R09_R07_t18  1
-    x_R09_T1_A10  seq_R09_R07_t19  1
-    x_R09_T1_A10  seq_R09_R07_t20  1
+    x_R09_T1_A10  seq_R07_R09_t5  -1
+    x_R09_T1_A10  seq_R07_R09_t6  -1
+    x_R09_T1_A10  seq_R07_R09_t7  -1
+    x_R09_T1_A10  seq_R07_R09_t8  -1
+    x_R09_T1_A10  seq_R07_R09_t9  -1
+    x_R09_T1_A10  seq_R07_R09_t10  -1
+    x_R09_T1_A10  seq_R07_R09_t11  -1
+    x_R09_T1_A10  seq_R07_R09_t12  -1
+    x_R09_T1_A10  seq_R07_R09_t13  -1
+    x_R09_T1_A10  seq_R07_R09_t14  -1
+    x_R09_T1_A10  seq_R07_R09_t15  -1
+    x_R09_T1_A10  seq_R07_R09_t16  -1
+    x_R09_T1_A10  seq_R07_R09_t17  -1
+    x_R09_T1_A10  seq_R07_R09_t18  -1
+    x_R09_T1_A10  seq_R07_R09_t19  -1
+    x_R09_T1_A10  seq_R09_R04_t5  1
+    x_R09_T1_A10  seq_R09_R04_t6  1
+    x_R09_T1_A10  seq_R09_R04_t7  1
+    x_R09_T1_A10  seq_R09_R04_t8  1
+    x_R09_T1_A10  seq_R09_R04_t9  1
+    x_R09_T1_A10  seq_R09_R04_t10  1
+    x_R09_T1_A10  seq_R09_R04_t11  1
+    x_R09_T1_A10  seq_R09_R04_t12  1
+    x_R09_T1_A10  seq_R09_R04_t13  1
+    x_R09_T1_A10  seq_R09_R04_t14  1
+    x_R09_T1_A10  seq_R09_R04_t15  1
+    x_R09_T1_A10  seq_R09_R04_t16  1
+    x_R09_T1_A10  seq_R09_R04_t17  1
+    x_R09_T1_A10  seq_R09_R04_t18  1
+    x_R09_T1_A10  seq_R09_R04_t19  1
+    x_R09_T1_A10  seq_R09_R04_t20  1
     x_R09_T1_A10  cap_T1_A3  1
     x_R09_T1_A10  cap_T1_A4  1
     x_R09_T1_A10  cap_T1_A5  1
@@ -3014,7 +2874,6 @@ COLUMNS
     x_R10_T1_A3  seq_R01_R10_t6  -1
     x_R10_T1_A3  seq_R10_R06_t5  1
     x_R10_T1_A3  seq_R10_R06_t6  1
-    x_R10_T1_A3  cap_T1_A3  1
     x_R10_T1_B3  Obj       2800.3709611609756
     x_R10_T1_B3  once_R10  1
     x_R10_T1_B3  slot_T1_B3  1
@@ -3035,7 +2894,6 @@ COLUMNS
     x_R10_T1_A4  seq_R10_R06_t6  1
     x_R10_T1_A4  seq_R10_R06_t7  1
     x_R10_T1_A4  seq_R10_R06_t8  1
-    x_R10_T1_A4  cap_T1_A3  1
     x_R10_T1_A4  cap_T1_A4  1
     x_R10_T1_B4  Obj       3600.4769500641114
     x_R10_T1_B4  once_R10  1
@@ -3066,7 +2924,6 @@ COLUMNS
     x_R10_T1_A5  seq_R10_R06_t8  1
     x_R10_T1_A5  seq_R10_R06_t9  1
     x_R10_T1_A5  seq_R10_R06_t10  1
-    x_R10_T1_A5  cap_T1_A3  1
     x_R10_T1_A5  cap_T1_A4  1
     x_R10_T1_A5  cap_T1_A5  1
     x_R10_T1_B5  Obj       4400.5829389672472
@@ -3107,7 +2964,6 @@ COLUMNS
     x_R10_T1_A6  seq_R10_R06_t10  1
     x_R10_T1_A6  seq_R10_R06_t11  1
     x_R10_T1_A6  seq_R10_R06_t12  1
-    x_R10_T1_A6  cap_T1_A3  1
     x_R10_T1_A6  cap_T1_A4  1
     x_R10_T1_A6  cap_T1_A5  1
     x_R10_T1_A6  cap_T1_A6  1
@@ -3157,7 +3013,6 @@ COLUMNS
     x_R10_T1_A7  seq_R10_R06_t12  1
     x_R10_T1_A7  seq_R10_R06_t13  1
     x_R10_T1_A7  seq_R10_R06_t14  1
-    x_R10_T1_A7  cap_T1_A3  1
     x_R10_T1_A7  cap_T1_A4  1
     x_R10_T1_A7  cap_T1_A5  1
     x_R10_T1_A7  cap_T1_A6  1
@@ -3215,7 +3070,6 @@ COLUMNS
     x_R10_T1_A8  seq_R10_R06_t14  1
     x_R10_T1_A8  seq_R10_R06_t15  1
     x_R10_T1_A8  seq_R10_R06_t16  1
-    x_R10_T1_A8  cap_T1_A3  1
     x_R10_T1_A8  cap_T1_A4  1
     x_R10_T1_A8  cap_T1_A5  1
     x_R10_T1_A8  cap_T1_A6  1
@@ -3280,7 +3134,6 @@ COLUMNS
     x_R10_T1_A9  seq_R10_R06_t16  1
     x_R10_T1_A9  seq_R10_R06_t17  1
     x_R10_T1_A9  seq_R10_R06_t18  1
-    x_R10_T1_A9  cap_T1_A3  1
     x_R10_T1_A9  cap_T1_A4  1
     x_R10_T1_A9  cap_T1_A5  1
     x_R10_T1_A9  cap_T1_A6  1
@@ -3317,49 +3170,28 @@ COLUMNS
     x_R10_T1_B9  seq_R10_R06_t19  1
     x_R10_T1_B9  cap_T1_B4  1
     x_R10_T1_B9  cap_T1_B5  1
-    x_R11_T1_A1  Obj       800.10598890313588
-    x_R11_T1_A1  once_R11  1
-    x_R11_T1_A1  slot_T1_A1  1
-    x_R11_T1_B1  Obj       1200.1589833547039
-    x_R11_T1_B1  once_R11  1
-    x_R11_T1_B1  slot_T1_B1  1
-    x_R11_T1_B1  seq_R11_R02_t3  1
     x_R11_T1_A2  Obj       1600.2119778062718
     x_R11_T1_A2  once_R11  1
     x_R11_T1_A2  slot_T1_A2  1
-    x_R11_T1_A2  seq_R03_R11_t4  -1
-    x_R11_T1_A2  seq_R11_R02_t3  1
-    x_R11_T1_A2  seq_R11_R02_t4  1
-    x_R11_T1_A2  cap_T1_A2  1
     x_R11_T1_B2  Obj       2000.2649722578396
     x_R11_T1_B2  once_R11  1
     x_R11_T1_B2  slot_T1_B2  1
-    x_R11_T1_B2  seq_R03_R11_t4  -1
-    x_R11_T1_B2  seq_R03_R11_t5  -1
-    x_R11_T1_B2  seq_R11_R02_t3  1
-    x_R11_T1_B2  seq_R11_R02_t4  1
+    x_R11_T1_B2  seq_R05_R11_t5  -1
     x_R11_T1_B2  seq_R11_R02_t5  1
     x_R11_T1_A3  Obj       2400.3179667094078
     x_R11_T1_A3  once_R11  1
     x_R11_T1_A3  slot_T1_A3  1
-    x_R11_T1_A3  seq_R03_R11_t4  -1
-    x_R11_T1_A3  seq_R03_R11_t5  -1
-    x_R11_T1_A3  seq_R03_R11_t6  -1
-    x_R11_T1_A3  seq_R11_R02_t3  1
-    x_R11_T1_A3  seq_R11_R02_t4  1
+    x_R11_T1_A3  seq_R05_R11_t5  -1
+    x_R11_T1_A3  seq_R05_R11_t6  -1
     x_R11_T1_A3  seq_R11_R02_t5  1
     x_R11_T1_A3  seq_R11_R02_t6  1
-    x_R11_T1_A3  cap_T1_A2  1
     x_R11_T1_A3  cap_T1_A3  1
     x_R11_T1_B3  Obj       2800.3709611609756
     x_R11_T1_B3  once_R11  1
     x_R11_T1_B3  slot_T1_B3  1
-    x_R11_T1_B3  seq_R03_R11_t4  -1
-    x_R11_T1_B3  seq_R03_R11_t5  -1
-    x_R11_T1_B3  seq_R03_R11_t6  -1
-    x_R11_T1_B3  seq_R03_R11_t7  -1
-    x_R11_T1_B3  seq_R11_R02_t3  1
-    x_R11_T1_B3  seq_R11_R02_t4  1
+    x_R11_T1_B3  seq_R05_R11_t5  -1
+    x_R11_T1_B3  seq_R05_R11_t6  -1
+    x_R11_T1_B3  seq_R05_R11_t7  -1
     x_R11_T1_B3  seq_R11_R02_t5  1
     x_R11_T1_B3  seq_R11_R02_t6  1
     x_R11_T1_B3  seq_R11_R02_t7  1
@@ -3367,31 +3199,24 @@ COLUMNS
     x_R11_T1_A4  Obj       3200.4239556125435
     x_R11_T1_A4  once_R11  1
     x_R11_T1_A4  slot_T1_A4  1
-    x_R11_T1_A4  seq_R03_R11_t4  -1
-    x_R11_T1_A4  seq_R03_R11_t5  -1
-    x_R11_T1_A4  seq_R03_R11_t6  -1
-    x_R11_T1_A4  seq_R03_R11_t7  -1
-    x_R11_T1_A4  seq_R03_R11_t8  -1
-    x_R11_T1_A4  seq_R11_R02_t3  1
-    x_R11_T1_A4  seq_R11_R02_t4  1
+    x_R11_T1_A4  seq_R05_R11_t5  -1
+    x_R11_T1_A4  seq_R05_R11_t6  -1
+    x_R11_T1_A4  seq_R05_R11_t7  -1
+    x_R11_T1_A4  seq_R05_R11_t8  -1
     x_R11_T1_A4  seq_R11_R02_t5  1
     x_R11_T1_A4  seq_R11_R02_t6  1
     x_R11_T1_A4  seq_R11_R02_t7  1
     x_R11_T1_A4  seq_R11_R02_t8  1
-    x_R11_T1_A4  cap_T1_A2  1
     x_R11_T1_A4  cap_T1_A3  1
     x_R11_T1_A4  cap_T1_A4  1
     x_R11_T1_B4  Obj       3600.4769500641114
     x_R11_T1_B4  once_R11  1
     x_R11_T1_B4  slot_T1_B4  1
-    x_R11_T1_B4  seq_R03_R11_t4  -1
-    x_R11_T1_B4  seq_R03_R11_t5  -1
-    x_R11_T1_B4  seq_R03_R11_t6  -1
-    x_R11_T1_B4  seq_R03_R11_t7  -1
-    x_R11_T1_B4  seq_R03_R11_t8  -1
-    x_R11_T1_B4  seq_R03_R11_t9  -1
-    x_R11_T1_B4  seq_R11_R02_t3  1
-    x_R11_T1_B4  seq_R11_R02_t4  1
+    x_R11_T1_B4  seq_R05_R11_t5  -1
+    x_R11_T1_B4  seq_R05_R11_t6  -1
+    x_R11_T1_B4  seq_R05_R11_t7  -1
+    x_R11_T1_B4  seq_R05_R11_t8  -1
+    x_R11_T1_B4  seq_R05_R11_t9  -1
     x_R11_T1_B4  seq_R11_R02_t5  1
     x_R11_T1_B4  seq_R11_R02_t6  1
     x_R11_T1_B4  seq_R11_R02_t7  1
@@ -3402,38 +3227,31 @@ COLUMNS
     x_R11_T1_A5  Obj       4000.5299445156793
     x_R11_T1_A5  once_R11  1
     x_R11_T1_A5  slot_T1_A5  1
-    x_R11_T1_A5  seq_R03_R11_t4  -1
-    x_R11_T1_A5  seq_R03_R11_t5  -1
-    x_R11_T1_A5  seq_R03_R11_t6  -1
-    x_R11_T1_A5  seq_R03_R11_t7  -1
-    x_R11_T1_A5  seq_R03_R11_t8  -1
-    x_R11_T1_A5  seq_R03_R11_t9  -1
-    x_R11_T1_A5  seq_R03_R11_t10  -1
-    x_R11_T1_A5  seq_R11_R02_t3  1
-    x_R11_T1_A5  seq_R11_R02_t4  1
+    x_R11_T1_A5  seq_R05_R11_t5  -1
+    x_R11_T1_A5  seq_R05_R11_t6  -1
+    x_R11_T1_A5  seq_R05_R11_t7  -1
+    x_R11_T1_A5  seq_R05_R11_t8  -1
+    x_R11_T1_A5  seq_R05_R11_t9  -1
+    x_R11_T1_A5  seq_R05_R11_t10  -1
     x_R11_T1_A5  seq_R11_R02_t5  1
     x_R11_T1_A5  seq_R11_R02_t6  1
     x_R11_T1_A5  seq_R11_R02_t7  1
     x_R11_T1_A5  seq_R11_R02_t8  1
     x_R11_T1_A5  seq_R11_R02_t9  1
     x_R11_T1_A5  seq_R11_R02_t10  1
-    x_R11_T1_A5  cap_T1_A2  1
     x_R11_T1_A5  cap_T1_A3  1
     x_R11_T1_A5  cap_T1_A4  1
     x_R11_T1_A5  cap_T1_A5  1
     x_R11_T1_B5  Obj       4400.5829389672472
     x_R11_T1_B5  once_R11  1
     x_R11_T1_B5  slot_T1_B5  1
-    x_R11_T1_B5  seq_R03_R11_t4  -1
-    x_R11_T1_B5  seq_R03_R11_t5  -1
-    x_R11_T1_B5  seq_R03_R11_t6  -1
-    x_R11_T1_B5  seq_R03_R11_t7  -1
-    x_R11_T1_B5  seq_R03_R11_t8  -1
-    x_R11_T1_B5  seq_R03_R11_t9  -1
-    x_R11_T1_B5  seq_R03_R11_t10  -1
-    x_R11_T1_B5  seq_R03_R11_t11  -1
-    x_R11_T1_B5  seq_R11_R02_t3  1
-    x_R11_T1_B5  seq_R11_R02_t4  1
+    x_R11_T1_B5  seq_R05_R11_t5  -1
+    x_R11_T1_B5  seq_R05_R11_t6  -1
+    x_R11_T1_B5  seq_R05_R11_t7  -1
+    x_R11_T1_B5  seq_R05_R11_t8  -1
+    x_R11_T1_B5  seq_R05_R11_t9  -1
+    x_R11_T1_B5  seq_R05_R11_t10  -1
+    x_R11_T1_B5  seq_R05_R11_t11  -1
     x_R11_T1_B5  seq_R11_R02_t5  1
     x_R11_T1_B5  seq_R11_R02_t6  1
     x_R11_T1_B5  seq_R11_R02_t7  1
@@ -3447,17 +3265,14 @@ COLUMNS
     x_R11_T1_A6  Obj       4800.6359334188155
     x_R11_T1_A6  once_R11  1
     x_R11_T1_A6  slot_T1_A6  1
-    x_R11_T1_A6  seq_R03_R11_t4  -1
-    x_R11_T1_A6  seq_R03_R11_t5  -1
-    x_R11_T1_A6  seq_R03_R11_t6  -1
-    x_R11_T1_A6  seq_R03_R11_t7  -1
-    x_R11_T1_A6  seq_R03_R11_t8  -1
-    x_R11_T1_A6  seq_R03_R11_t9  -1
-    x_R11_T1_A6  seq_R03_R11_t10  -1
-    x_R11_T1_A6  seq_R03_R11_t11  -1
-    x_R11_T1_A6  seq_R03_R11_t12  -1
-    x_R11_T1_A6  seq_R11_R02_t3  1
-    x_R11_T1_A6  seq_R11_R02_t4  1
+    x_R11_T1_A6  seq_R05_R11_t5  -1
+    x_R11_T1_A6  seq_R05_R11_t6  -1
+    x_R11_T1_A6  seq_R05_R11_t7  -1
+    x_R11_T1_A6  seq_R05_R11_t8  -1
+    x_R11_T1_A6  seq_R05_R11_t9  -1
+    x_R11_T1_A6  seq_R05_R11_t10  -1
+    x_R11_T1_A6  seq_R05_R11_t11  -1
+    x_R11_T1_A6  seq_R05_R11_t12  -1
     x_R11_T1_A6  seq_R11_R02_t5  1
     x_R11_T1_A6  seq_R11_R02_t6  1
     x_R11_T1_A6  seq_R11_R02_t7  1
@@ -3466,7 +3281,6 @@ COLUMNS
     x_R11_T1_A6  seq_R11_R02_t10  1
     x_R11_T1_A6  seq_R11_R02_t11  1
     x_R11_T1_A6  seq_R11_R02_t12  1
-    x_R11_T1_A6  cap_T1_A2  1
     x_R11_T1_A6  cap_T1_A3  1
     x_R11_T1_A6  cap_T1_A4  1
     x_R11_T1_A6  cap_T1_A5  1
@@ -3474,18 +3288,15 @@ COLUMNS
     x_R11_T1_B6  Obj       5200.6889278703838
     x_R11_T1_B6  once_R11  1
     x_R11_T1_B6  slot_T1_B6  1
-    x_R11_T1_B6  seq_R03_R11_t4  -1
-    x_R11_T1_B6  seq_R03_R11_t5  -1
-    x_R11_T1_B6  seq_R03_R11_t6  -1
-    x_R11_T1_B6  seq_R03_R11_t7  -1
-    x_R11_T1_B6  seq_R03_R11_t8  -1
-    x_R11_T1_B6  seq_R03_R11_t9  -1
-    x_R11_T1_B6  seq_R03_R11_t10  -1
-    x_R11_T1_B6  seq_R03_R11_t11  -1
-    x_R11_T1_B6  seq_R03_R11_t12  -1
-    x_R11_T1_B6  seq_R03_R11_t13  -1
-    x_R11_T1_B6  seq_R11_R02_t3  1
-    x_R11_T1_B6  seq_R11_R02_t4  1
+    x_R11_T1_B6  seq_R05_R11_t5  -1
+    x_R11_T1_B6  seq_R05_R11_t6  -1
+    x_R11_T1_B6  seq_R05_R11_t7  -1
+    x_R11_T1_B6  seq_R05_R11_t8  -1
+    x_R11_T1_B6  seq_R05_R11_t9  -1
+    x_R11_T1_B6  seq_R05_R11_t10  -1
+    x_R11_T1_B6  seq_R05_R11_t11  -1
+    x_R11_T1_B6  seq_R05_R11_t12  -1
+    x_R11_T1_B6  seq_R05_R11_t13  -1
     x_R11_T1_B6  seq_R11_R02_t5  1
     x_R11_T1_B6  seq_R11_R02_t6  1
     x_R11_T1_B6  seq_R11_R02_t7  1
@@ -3501,19 +3312,16 @@ COLUMNS
     x_R11_T1_A7  Obj       5600.7419223219513
     x_R11_T1_A7  once_R11  1
     x_R11_T1_A7  slot_T1_A7  1
-    x_R11_T1_A7  seq_R03_R11_t4  -1
-    x_R11_T1_A7  seq_R03_R11_t5  -1
-    x_R11_T1_A7  seq_R03_R11_t6  -1
-    x_R11_T1_A7  seq_R03_R11_t7  -1
-    x_R11_T1_A7  seq_R03_R11_t8  -1
-    x_R11_T1_A7  seq_R03_R11_t9  -1
-    x_R11_T1_A7  seq_R03_R11_t10  -1
-    x_R11_T1_A7  seq_R03_R11_t11  -1
-    x_R11_T1_A7  seq_R03_R11_t12  -1
-    x_R11_T1_A7  seq_R03_R11_t13  -1
-    x_R11_T1_A7  seq_R03_R11_t14  -1
-    x_R11_T1_A7  seq_R11_R02_t3  1
-    x_R11_T1_A7  seq_R11_R02_t4  1
+    x_R11_T1_A7  seq_R05_R11_t5  -1
+    x_R11_T1_A7  seq_R05_R11_t6  -1
+    x_R11_T1_A7  seq_R05_R11_t7  -1
+    x_R11_T1_A7  seq_R05_R11_t8  -1
+    x_R11_T1_A7  seq_R05_R11_t9  -1
+    x_R11_T1_A7  seq_R05_R11_t10  -1
+    x_R11_T1_A7  seq_R05_R11_t11  -1
+    x_R11_T1_A7  seq_R05_R11_t12  -1
+    x_R11_T1_A7  seq_R05_R11_t13  -1
+    x_R11_T1_A7  seq_R05_R11_t14  -1
     x_R11_T1_A7  seq_R11_R02_t5  1
     x_R11_T1_A7  seq_R11_R02_t6  1
     x_R11_T1_A7  seq_R11_R02_t7  1
@@ -3524,7 +3332,6 @@ COLUMNS
     x_R11_T1_A7  seq_R11_R02_t12  1
     x_R11_T1_A7  seq_R11_R02_t13  1
     x_R11_T1_A7  seq_R11_R02_t14  1
-    x_R11_T1_A7  cap_T1_A2  1
     x_R11_T1_A7  cap_T1_A3  1
     x_R11_T1_A7  cap_T1_A4  1
     x_R11_T1_A7  cap_T1_A5  1
@@ -3532,20 +3339,17 @@ COLUMNS
     x_R11_T1_B7  Obj       6000.7949167735196
     x_R11_T1_B7  once_R11  1
     x_R11_T1_B7  slot_T1_B7  1
-    x_R11_T1_B7  seq_R03_R11_t4  -1
-    x_R11_T1_B7  seq_R03_R11_t5  -1
-    x_R11_T1_B7  seq_R03_R11_t6  -1
-    x_R11_T1_B7  seq_R03_R11_t7  -1
-    x_R11_T1_B7  seq_R03_R11_t8  -1
-    x_R11_T1_B7  seq_R03_R11_t9  -1
-    x_R11_T1_B7  seq_R03_R11_t10  -1
-    x_R11_T1_B7  seq_R03_R11_t11  -1
-    x_R11_T1_B7  seq_R03_R11_t12  -1
-    x_R11_T1_B7  seq_R03_R11_t13  -1
-    x_R11_T1_B7  seq_R03_R11_t14  -1
-    x_R11_T1_B7  seq_R03_R11_t15  -1
-    x_R11_T1_B7  seq_R11_R02_t3  1
-    x_R11_T1_B7  seq_R11_R02_t4  1
+    x_R11_T1_B7  seq_R05_R11_t5  -1
+    x_R11_T1_B7  seq_R05_R11_t6  -1
+    x_R11_T1_B7  seq_R05_R11_t7  -1
+    x_R11_T1_B7  seq_R05_R11_t8  -1
+    x_R11_T1_B7  seq_R05_R11_t9  -1
+    x_R11_T1_B7  seq_R05_R11_t10  -1
+    x_R11_T1_B7  seq_R05_R11_t11  -1
+    x_R11_T1_B7  seq_R05_R11_t12  -1
+    x_R11_T1_B7  seq_R05_R11_t13  -1
+    x_R11_T1_B7  seq_R05_R11_t14  -1
+    x_R11_T1_B7  seq_R05_R11_t15  -1
     x_R11_T1_B7  seq_R11_R02_t5  1
     x_R11_T1_B7  seq_R11_R02_t6  1
     x_R11_T1_B7  seq_R11_R02_t7  1
@@ -3563,21 +3367,18 @@ COLUMNS
     x_R11_T1_A8  Obj       6400.847911225087
     x_R11_T1_A8  once_R11  1
     x_R11_T1_A8  slot_T1_A8  1
-    x_R11_T1_A8  seq_R03_R11_t4  -1
-    x_R11_T1_A8  seq_R03_R11_t5  -1
-    x_R11_T1_A8  seq_R03_R11_t6  -1
-    x_R11_T1_A8  seq_R03_R11_t7  -1
-    x_R11_T1_A8  seq_R03_R11_t8  -1
-    x_R11_T1_A8  seq_R03_R11_t9  -1
-    x_R11_T1_A8  seq_R03_R11_t10  -1
-    x_R11_T1_A8  seq_R03_R11_t11  -1
-    x_R11_T1_A8  seq_R03_R11_t12  -1
-    x_R11_T1_A8  seq_R03_R11_t13  -1
-    x_R11_T1_A8  seq_R03_R11_t14  -1
-    x_R11_T1_A8  seq_R03_R11_t15  -1
-    x_R11_T1_A8  seq_R03_R11_t16  -1
-    x_R11_T1_A8  seq_R11_R02_t3  1
-    x_R11_T1_A8  seq_R11_R02_t4  1
+    x_R11_T1_A8  seq_R05_R11_t5  -1
+    x_R11_T1_A8  seq_R05_R11_t6  -1
+    x_R11_T1_A8  seq_R05_R11_t7  -1
+    x_R11_T1_A8  seq_R05_R11_t8  -1
+    x_R11_T1_A8  seq_R05_R11_t9  -1
+    x_R11_T1_A8  seq_R05_R11_t10  -1
+    x_R11_T1_A8  seq_R05_R11_t11  -1
+    x_R11_T1_A8  seq_R05_R11_t12  -1
+    x_R11_T1_A8  seq_R05_R11_t13  -1
+    x_R11_T1_A8  seq_R05_R11_t14  -1
+    x_R11_T1_A8  seq_R05_R11_t15  -1
+    x_R11_T1_A8  seq_R05_R11_t16  -1
     x_R11_T1_A8  seq_R11_R02_t5  1
     x_R11_T1_A8  seq_R11_R02_t6  1
     x_R11_T1_A8  seq_R11_R02_t7  1
@@ -3590,7 +3391,6 @@ COLUMNS
     x_R11_T1_A8  seq_R11_R02_t14  1
     x_R11_T1_A8  seq_R11_R02_t15  1
     x_R11_T1_A8  seq_R11_R02_t16  1
-    x_R11_T1_A8  cap_T1_A2  1
     x_R11_T1_A8  cap_T1_A3  1
     x_R11_T1_A8  cap_T1_A4  1
     x_R11_T1_A8  cap_T1_A5  1
@@ -3598,22 +3398,19 @@ COLUMNS
     x_R11_T1_B8  Obj       6800.9009056766554
     x_R11_T1_B8  once_R11  1
     x_R11_T1_B8  slot_T1_B8  1
-    x_R11_T1_B8  seq_R03_R11_t4  -1
-    x_R11_T1_B8  seq_R03_R11_t5  -1
-    x_R11_T1_B8  seq_R03_R11_t6  -1
-    x_R11_T1_B8  seq_R03_R11_t7  -1
-    x_R11_T1_B8  seq_R03_R11_t8  -1
-    x_R11_T1_B8  seq_R03_R11_t9  -1
-    x_R11_T1_B8  seq_R03_R11_t10  -1
-    x_R11_T1_B8  seq_R03_R11_t11  -1
-    x_R11_T1_B8  seq_R03_R11_t12  -1
-    x_R11_T1_B8  seq_R03_R11_t13  -1
-    x_R11_T1_B8  seq_R03_R11_t14  -1
-    x_R11_T1_B8  seq_R03_R11_t15  -1
-    x_R11_T1_B8  seq_R03_R11_t16  -1
-    x_R11_T1_B8  seq_R03_R11_t17  -1
-    x_R11_T1_B8  seq_R11_R02_t3  1
-    x_R11_T1_B8  seq_R11_R02_t4  1
+    x_R11_T1_B8  seq_R05_R11_t5  -1
+    x_R11_T1_B8  seq_R05_R11_t6  -1
+    x_R11_T1_B8  seq_R05_R11_t7  -1
+    x_R11_T1_B8  seq_R05_R11_t8  -1
+    x_R11_T1_B8  seq_R05_R11_t9  -1
+    x_R11_T1_B8  seq_R05_R11_t10  -1
+    x_R11_T1_B8  seq_R05_R11_t11  -1
+    x_R11_T1_B8  seq_R05_R11_t12  -1
+    x_R11_T1_B8  seq_R05_R11_t13  -1
+    x_R11_T1_B8  seq_R05_R11_t14  -1
+    x_R11_T1_B8  seq_R05_R11_t15  -1
+    x_R11_T1_B8  seq_R05_R11_t16  -1
+    x_R11_T1_B8  seq_R05_R11_t17  -1
     x_R11_T1_B8  seq_R11_R02_t5  1
     x_R11_T1_B8  seq_R11_R02_t6  1
     x_R11_T1_B8  seq_R11_R02_t7  1
@@ -3633,23 +3430,20 @@ COLUMNS
     x_R11_T1_A9  Obj       7200.9539001282228
     x_R11_T1_A9  once_R11  1
     x_R11_T1_A9  slot_T1_A9  1
-    x_R11_T1_A9  seq_R03_R11_t4  -1
-    x_R11_T1_A9  seq_R03_R11_t5  -1
-    x_R11_T1_A9  seq_R03_R11_t6  -1
-    x_R11_T1_A9  seq_R03_R11_t7  -1
-    x_R11_T1_A9  seq_R03_R11_t8  -1
-    x_R11_T1_A9  seq_R03_R11_t9  -1
-    x_R11_T1_A9  seq_R03_R11_t10  -1
-    x_R11_T1_A9  seq_R03_R11_t11  -1
-    x_R11_T1_A9  seq_R03_R11_t12  -1
-    x_R11_T1_A9  seq_R03_R11_t13  -1
-    x_R11_T1_A9  seq_R03_R11_t14  -1
-    x_R11_T1_A9  seq_R03_R11_t15  -1
-    x_R11_T1_A9  seq_R03_R11_t16  -1
-    x_R11_T1_A9  seq_R03_R11_t17  -1
-    x_R11_T1_A9  seq_R03_R11_t18  -1
-    x_R11_T1_A9  seq_R11_R02_t3  1
-    x_R11_T1_A9  seq_R11_R02_t4  1
+    x_R11_T1_A9  seq_R05_R11_t5  -1
+    x_R11_T1_A9  seq_R05_R11_t6  -1
+    x_R11_T1_A9  seq_R05_R11_t7  -1
+    x_R11_T1_A9  seq_R05_R11_t8  -1
+    x_R11_T1_A9  seq_R05_R11_t9  -1
+    x_R11_T1_A9  seq_R05_R11_t10  -1
+    x_R11_T1_A9  seq_R05_R11_t11  -1
+    x_R11_T1_A9  seq_R05_R11_t12  -1
+    x_R11_T1_A9  seq_R05_R11_t13  -1
+    x_R11_T1_A9  seq_R05_R11_t14  -1
+    x_R11_T1_A9  seq_R05_R11_t15  -1
+    x_R11_T1_A9  seq_R05_R11_t16  -1
+    x_R11_T1_A9  seq_R05_R11_t17  -1
+    x_R11_T1_A9  seq_R05_R11_t18  -1
     x_R11_T1_A9  seq_R11_R02_t5  1
     x_R11_T1_A9  seq_R11_R02_t6  1
     x_R11_T1_A9  seq_R11_R02_t7  1
@@ -3664,7 +3458,6 @@ COLUMNS
     x_R11_T1_A9  seq_R11_R02_t16  1
     x_R11_T1_A9  seq_R11_R02_t17  1
     x_R11_T1_A9  seq_R11_R02_t18  1
-    x_R11_T1_A9  cap_T1_A2  1
     x_R11_T1_A9  cap_T1_A3  1
     x_R11_T1_A9  cap_T1_A4  1
     x_R11_T1_A9  cap_T1_A5  1
@@ -3682,8 +3475,6 @@ RHS
     RHS_V     once_R09  1
     RHS_V     once_R10  1
     RHS_V     once_R11  1
-    RHS_V     slot_T1_A1  1
-    RHS_V     slot_T1_B1  1
     RHS_V     slot_T1_A2  1
     RHS_V     slot_T1_B2  1
     RHS_V     slot_T1_A3  1
@@ -3701,7 +3492,6 @@ RHS
     RHS_V     slot_T1_A9  1
     RHS_V     slot_T1_B9  1
     RHS_V     slot_T1_A10  1
-    RHS_V     cap_T1_A2  4
     RHS_V     cap_T1_A3  4
     RHS_V     cap_T1_A4  4
     RHS_V     cap_T1_A5  4
@@ -3724,8 +3514,6 @@ BOUNDS
  BV BOUND     x_R01_T1_B7
  BV BOUND     x_R01_T1_A8
  BV BOUND     x_R01_T1_B8
- BV BOUND     x_R02_T1_A1
- BV BOUND     x_R02_T1_B1
  BV BOUND     x_R02_T1_A2
  BV BOUND     x_R02_T1_B2
  BV BOUND     x_R02_T1_A3
@@ -3756,7 +3544,6 @@ BOUNDS
  BV BOUND     x_R03_T1_A8
  BV BOUND     x_R03_T1_B8
  BV BOUND     x_R03_T1_A9
- BV BOUND     x_R04_T1_A1
  BV BOUND     x_R04_T1_A2
  BV BOUND     x_R04_T1_B2
  BV BOUND     x_R04_T1_A3
@@ -3806,7 +3593,6 @@ BOUNDS
  BV BOUND     x_R06_T1_A9
  BV BOUND     x_R06_T1_B9
  BV BOUND     x_R07_T1_A1
- BV BOUND     x_R07_T1_B1
  BV BOUND     x_R07_T1_A2
  BV BOUND     x_R07_T1_B2
  BV BOUND     x_R07_T1_A3
@@ -3873,8 +3659,6 @@ BOUNDS
  BV BOUND     x_R10_T1_B8
  BV BOUND     x_R10_T1_A9
  BV BOUND     x_R10_T1_B9
- BV BOUND     x_R11_T1_A1
- BV BOUND     x_R11_T1_B1
  BV BOUND     x_R11_T1_A2
  BV BOUND     x_R11_T1_B2
  BV BOUND     x_R11_T1_A3

@@ -12,7 +12,6 @@ ROWS
  E  once_R09
  E  once_R10
  E  once_R11
- L  slot_T1_A1
  L  slot_T1_A2
  L  slot_T1_B2
  L  slot_T1_A3
@@ -30,21 +29,20 @@ ROWS
  L  slot_T1_A9
  L  slot_T1_B9
  L  slot_T1_A10
- L  seq_R01_R04_t5
- L  seq_R01_R04_t6
- L  seq_R01_R04_t7
- L  seq_R01_R04_t8
- L  seq_R01_R04_t9
- L  seq_R01_R04_t10
- L  seq_R01_R04_t11
- L  seq_R01_R04_t12
- L  seq_R01_R04_t13
- L  seq_R01_R04_t14
- L  seq_R01_R04_t15
- L  seq_R01_R04_t16
- L  seq_R01_R04_t17
- L  seq_R01_R04_t18
- L  seq_R01_R04_t19
+ L  seq_R01_R05_t5
+ L  seq_R01_R05_t6
+ L  seq_R01_R05_t7
+ L  seq_R01_R05_t8
+ L  seq_R01_R05_t9
+ L  seq_R01_R05_t10
+ L  seq_R01_R05_t11
+ L  seq_R01_R05_t12
+ L  seq_R01_R05_t13
+ L  seq_R01_R05_t14
+ L  seq_R01_R05_t15
+ L  seq_R01_R05_t16
+ L  seq_R01_R05_t17
+ L  seq_R01_R05_t18
  L  seq_R03_R11_t5
  L  seq_R03_R11_t6
  L  seq_R03_R11_t7
@@ -59,56 +57,54 @@ ROWS
  L  seq_R03_R11_t16
  L  seq_R03_R11_t17
  L  seq_R03_R11_t18
- L  seq_R03_R11_t19
- L  seq_R04_R09_t4
- L  seq_R04_R09_t5
- L  seq_R04_R09_t6
- L  seq_R04_R09_t7
- L  seq_R04_R09_t8
- L  seq_R04_R09_t9
- L  seq_R04_R09_t10
- L  seq_R04_R09_t11
- L  seq_R04_R09_t12
- L  seq_R04_R09_t13
- L  seq_R04_R09_t14
- L  seq_R04_R09_t15
- L  seq_R04_R09_t16
- L  seq_R04_R09_t17
- L  seq_R04_R09_t18
- L  seq_R04_R09_t19
- L  seq_R04_R09_t20
- L  seq_R05_R06_t5
- L  seq_R05_R06_t6
- L  seq_R05_R06_t7
- L  seq_R05_R06_t8
- L  seq_R05_R06_t9
- L  seq_R05_R06_t10
- L  seq_R05_R06_t11
- L  seq_R05_R06_t12
- L  seq_R05_R06_t13
- L  seq_R05_R06_t14
- L  seq_R05_R06_t15
- L  seq_R05_R06_t16
- L  seq_R05_R06_t17
- L  seq_R05_R06_t18
- L  seq_R05_R06_t19
- L  seq_R05_R06_t20
- L  seq_R06_R03_t5
- L  seq_R06_R03_t6
- L  seq_R06_R03_t7
- L  seq_R06_R03_t8
- L  seq_R06_R03_t9
- L  seq_R06_R03_t10
- L  seq_R06_R03_t11
- L  seq_R06_R03_t12
- L  seq_R06_R03_t13
- L  seq_R06_R03_t14
- L  seq_R06_R03_t15
- L  seq_R06_R03_t16
- L  seq_R06_R03_t17
- L  seq_R06_R03_t18
- L  seq_R06_R03_t19
- L  seq_R06_R03_t20
+ L  seq_R04_R06_t5
+ L  seq_R04_R06_t6
+ L  seq_R04_R06_t7
+ L  seq_R04_R06_t8
+ L  seq_R04_R06_t9
+ L  seq_R04_R06_t10
+ L  seq_R04_R06_t11
+ L  seq_R04_R06_t12
+ L  seq_R04_R06_t13
+ L  seq_R04_R06_t14
+ L  seq_R04_R06_t15
+ L  seq_R04_R06_t16
+ L  seq_R04_R06_t17
+ L  seq_R04_R06_t18
+ L  seq_R04_R06_t19
+ L  seq_R04_R06_t20
+ L  seq_R05_R04_t5
+ L  seq_R05_R04_t6
+ L  seq_R05_R04_t7
+ L  seq_R05_R04_t8
+ L  seq_R05_R04_t9
+ L  seq_R05_R04_t10
+ L  seq_R05_R04_t11
+ L  seq_R05_R04_t12
+ L  seq_R05_R04_t13
+ L  seq_R05_R04_t14
+ L  seq_R05_R04_t15
+ L  seq_R05_R04_t16
+ L  seq_R05_R04_t17
+ L  seq_R05_R04_t18
+ L  seq_R05_R04_t19
+ L  seq_R05_R04_t20
+ L  seq_R06_R09_t5
+ L  seq_R06_R09_t6
+ L  seq_R06_R09_t7
+ L  seq_R06_R09_t8
+ L  seq_R06_R09_t9
+ L  seq_R06_R09_t10
+ L  seq_R06_R09_t11
+ L  seq_R06_R09_t12
+ L  seq_R06_R09_t13
+ L  seq_R06_R09_t14
+ L  seq_R06_R09_t15
+ L  seq_R06_R09_t16
+ L  seq_R06_R09_t17
+ L  seq_R06_R09_t18
+ L  seq_R06_R09_t19
+ L  seq_R06_R09_t20
  L  seq_R07_R10_t5
  L  seq_R07_R10_t6
  L  seq_R07_R10_t7
@@ -121,8 +117,6 @@ ROWS
  L  seq_R07_R10_t14
  L  seq_R07_R10_t15
  L  seq_R07_R10_t16
- L  seq_R07_R10_t17
- L  seq_R08_R02_t4
  L  seq_R08_R02_t5
  L  seq_R08_R02_t6
  L  seq_R08_R02_t7
@@ -139,20 +133,20 @@ ROWS
  L  seq_R08_R02_t18
  L  seq_R08_R02_t19
  L  seq_R08_R02_t20
- L  seq_R09_R05_t5
- L  seq_R09_R05_t6
- L  seq_R09_R05_t7
- L  seq_R09_R05_t8
- L  seq_R09_R05_t9
- L  seq_R09_R05_t10
- L  seq_R09_R05_t11
- L  seq_R09_R05_t12
- L  seq_R09_R05_t13
- L  seq_R09_R05_t14
- L  seq_R09_R05_t15
- L  seq_R09_R05_t16
- L  seq_R09_R05_t17
- L  seq_R09_R05_t18
+ L  seq_R09_R03_t5
+ L  seq_R09_R03_t6
+ L  seq_R09_R03_t7
+ L  seq_R09_R03_t8
+ L  seq_R09_R03_t9
+ L  seq_R09_R03_t10
+ L  seq_R09_R03_t11
+ L  seq_R09_R03_t12
+ L  seq_R09_R03_t13
+ L  seq_R09_R03_t14
+ L  seq_R09_R03_t15
+ L  seq_R09_R03_t16
+ L  seq_R09_R03_t17
+ L  seq_R09_R03_t18
  L  seq_R10_R01_t5
  L  seq_R10_R01_t6
  L  seq_R10_R01_t7
@@ -198,46 +192,44 @@ COLUMNS
     x_R01_T1_B2  Obj       2000.2649722578396
     x_R01_T1_B2  once_R01  1
     x_R01_T1_B2  slot_T1_B2  1
-    x_R01_T1_B2  seq_R01_R04_t5  1
+    x_R01_T1_B2  seq_R01_R05_t5  1
     x_R01_T1_B2  seq_R10_R01_t5  -1
     x_R01_T1_A3  Obj       2400.3179667094078
     x_R01_T1_A3  once_R01  1
     x_R01_T1_A3  slot_T1_A3  1
-    x_R01_T1_A3  seq_R01_R04_t5  1
-    x_R01_T1_A3  seq_R01_R04_t6  1
+    x_R01_T1_A3  seq_R01_R05_t5  1
+    x_R01_T1_A3  seq_R01_R05_t6  1
     x_R01_T1_A3  seq_R10_R01_t5  -1
     x_R01_T1_A3  seq_R10_R01_t6  -1
-    x_R01_T1_A3  cap_T1_A3  1
     x_R01_T1_B3  Obj       2800.3709611609756
     x_R01_T1_B3  once_R01  1
     x_R01_T1_B3  slot_T1_B3  1
-    x_R01_T1_B3  seq_R01_R04_t5  1
-    x_R01_T1_B3  seq_R01_R04_t6  1
-    x_R01_T1_B3  seq_R01_R04_t7  1
+    x_R01_T1_B3  seq_R01_R05_t5  1
+    x_R01_T1_B3  seq_R01_R05_t6  1
+    x_R01_T1_B3  seq_R01_R05_t7  1
     x_R01_T1_B3  seq_R10_R01_t5  -1
     x_R01_T1_B3  seq_R10_R01_t6  -1
     x_R01_T1_B3  seq_R10_R01_t7  -1
     x_R01_T1_A4  Obj       3200.4239556125435
     x_R01_T1_A4  once_R01  1
     x_R01_T1_A4  slot_T1_A4  1
-    x_R01_T1_A4  seq_R01_R04_t5  1
-    x_R01_T1_A4  seq_R01_R04_t6  1
-    x_R01_T1_A4  seq_R01_R04_t7  1
-    x_R01_T1_A4  seq_R01_R04_t8  1
+    x_R01_T1_A4  seq_R01_R05_t5  1
+    x_R01_T1_A4  seq_R01_R05_t6  1
+    x_R01_T1_A4  seq_R01_R05_t7  1
+    x_R01_T1_A4  seq_R01_R05_t8  1
     x_R01_T1_A4  seq_R10_R01_t5  -1
     x_R01_T1_A4  seq_R10_R01_t6  -1
     x_R01_T1_A4  seq_R10_R01_t7  -1
     x_R01_T1_A4  seq_R10_R01_t8  -1
-    x_R01_T1_A4  cap_T1_A3  1
     x_R01_T1_A4  cap_T1_A4  1
     x_R01_T1_B4  Obj       3600.4769500641114
     x_R01_T1_B4  once_R01  1
     x_R01_T1_B4  slot_T1_B4  1
-    x_R01_T1_B4  seq_R01_R04_t5  1
-    x_R01_T1_B4  seq_R01_R04_t6  1
-    x_R01_T1_B4  seq_R01_R04_t7  1
-    x_R01_T1_B4  seq_R01_R04_t8  1
-    x_R01_T1_B4  seq_R01_R04_t9  1
+    x_R01_T1_B4  seq_R01_R05_t5  1
+    x_R01_T1_B4  seq_R01_R05_t6  1
+    x_R01_T1_B4  seq_R01_R05_t7  1
+    x_R01_T1_B4  seq_R01_R05_t8  1
+    x_R01_T1_B4  seq_R01_R05_t9  1
     x_R01_T1_B4  seq_R10_R01_t5  -1
     x_R01_T1_B4  seq_R10_R01_t6  -1
     x_R01_T1_B4  seq_R10_R01_t7  -1
@@ -247,31 +239,30 @@ COLUMNS
     x_R01_T1_A5  Obj       4000.5299445156793
     x_R01_T1_A5  once_R01  1
     x_R01_T1_A5  slot_T1_A5  1
-    x_R01_T1_A5  seq_R01_R04_t5  1
-    x_R01_T1_A5  seq_R01_R04_t6  1
-    x_R01_T1_A5  seq_R01_R04_t7  1
-    x_R01_T1_A5  seq_R01_R04_t8  1
-    x_R01_T1_A5  seq_R01_R04_t9  1
-    x_R01_T1_A5  seq_R01_R04_t10  1
+    x_R01_T1_A5  seq_R01_R05_t5  1
+    x_R01_T1_A5  seq_R01_R05_t6  1
+    x_R01_T1_A5  seq_R01_R05_t7  1
+    x_R01_T1_A5  seq_R01_R05_t8  1
+    x_R01_T1_A5  seq_R01_R05_t9  1
+    x_R01_T1_A5  seq_R01_R05_t10  1
     x_R01_T1_A5  seq_R10_R01_t5  -1
     x_R01_T1_A5  seq_R10_R01_t6  -1
     x_R01_T1_A5  seq_R10_R01_t7  -1
     x_R01_T1_A5  seq_R10_R01_t8  -1
     x_R01_T1_A5  seq_R10_R01_t9  -1
     x_R01_T1_A5  seq_R10_R01_t10  -1
-    x_R01_T1_A5  cap_T1_A3  1
     x_R01_T1_A5  cap_T1_A4  1
     x_R01_T1_A5  cap_T1_A5  1
     x_R01_T1_B5  Obj       4400.5829389672472
     x_R01_T1_B5  once_R01  1
     x_R01_T1_B5  slot_T1_B5  1
-    x_R01_T1_B5  seq_R01_R04_t5  1
-    x_R01_T1_B5  seq_R01_R04_t6  1
-    x_R01_T1_B5  seq_R01_R04_t7  1
-    x_R01_T1_B5  seq_R01_R04_t8  1
-    x_R01_T1_B5  seq_R01_R04_t9  1
-    x_R01_T1_B5  seq_R01_R04_t10  1
-    x_R01_T1_B5  seq_R01_R04_t11  1
+    x_R01_T1_B5  seq_R01_R05_t5  1
+    x_R01_T1_B5  seq_R01_R05_t6  1
+    x_R01_T1_B5  seq_R01_R05_t7  1
+    x_R01_T1_B5  seq_R01_R05_t8  1
+    x_R01_T1_B5  seq_R01_R05_t9  1
+    x_R01_T1_B5  seq_R01_R05_t10  1
+    x_R01_T1_B5  seq_R01_R05_t11  1
     x_R01_T1_B5  seq_R10_R01_t5  -1
     x_R01_T1_B5  seq_R10_R01_t6  -1
     x_R01_T1_B5  seq_R10_R01_t7  -1
@@ -284,14 +275,14 @@ COLUMNS
     x_R01_T1_A6  Obj       4800.6359334188155
     x_R01_T1_A6  once_R01  1
     x_R01_T1_A6  slot_T1_A6  1
-    x_R01_T1_A6  seq_R01_R04_t5  1
-    x_R01_T1_A6  seq_R01_R04_t6  1
-    x_R01_T1_A6  seq_R01_R04_t7  1
-    x_R01_T1_A6  seq_R01_R04_t8  1
-    x_R01_T1_A6  seq_R01_R04_t9  1
-    x_R01_T1_A6  seq_R01_R04_t10  1
-    x_R01_T1_A6  seq_R01_R04_t11  1
-    x_R01_T1_A6  seq_R01_R04_t12  1
+    x_R01_T1_A6  seq_R01_R05_t5  1
+    x_R01_T1_A6  seq_R01_R05_t6  1
+    x_R01_T1_A6  seq_R01_R05_t7  1
+    x_R01_T1_A6  seq_R01_R05_t8  1
+    x_R01_T1_A6  seq_R01_R05_t9  1
+    x_R01_T1_A6  seq_R01_R05_t10  1
+    x_R01_T1_A6  seq_R01_R05_t11  1
+    x_R01_T1_A6  seq_R01_R05_t12  1
     x_R01_T1_A6  seq_R10_R01_t5  -1
     x_R01_T1_A6  seq_R10_R01_t6  -1
     x_R01_T1_A6  seq_R10_R01_t7  -1
@@ -300,22 +291,21 @@ COLUMNS
     x_R01_T1_A6  seq_R10_R01_t10  -1
     x_R01_T1_A6  seq_R10_R01_t11  -1
     x_R01_T1_A6  seq_R10_R01_t12  -1
-    x_R01_T1_A6  cap_T1_A3  1
     x_R01_T1_A6  cap_T1_A4  1
     x_R01_T1_A6  cap_T1_A5  1
     x_R01_T1_A6  cap_T1_A6  1
     x_R01_T1_B6  Obj       5200.6889278703838
     x_R01_T1_B6  once_R01  1
     x_R01_T1_B6  slot_T1_B6  1
-    x_R01_T1_B6  seq_R01_R04_t5  1
-    x_R01_T1_B6  seq_R01_R04_t6  1
-    x_R01_T1_B6  seq_R01_R04_t7  1
-    x_R01_T1_B6  seq_R01_R04_t8  1
-    x_R01_T1_B6  seq_R01_R04_t9  1
-    x_R01_T1_B6  seq_R01_R04_t10  1
-    x_R01_T1_B6  seq_R01_R04_t11  1
-    x_R01_T1_B6  seq_R01_R04_t12  1
-    x_R01_T1_B6  seq_R01_R04_t13  1
+    x_R01_T1_B6  seq_R01_R05_t5  1
+    x_R01_T1_B6  seq_R01_R05_t6  1
+    x_R01_T1_B6  seq_R01_R05_t7  1
+    x_R01_T1_B6  seq_R01_R05_t8  1
+    x_R01_T1_B6  seq_R01_R05_t9  1
+    x_R01_T1_B6  seq_R01_R05_t10  1
+    x_R01_T1_B6  seq_R01_R05_t11  1
+    x_R01_T1_B6  seq_R01_R05_t12  1
+    x_R01_T1_B6  seq_R01_R05_t13  1
     x_R01_T1_B6  seq_R10_R01_t5  -1
     x_R01_T1_B6  seq_R10_R01_t6  -1
     x_R01_T1_B6  seq_R10_R01_t7  -1
@@ -330,16 +320,16 @@ COLUMNS
     x_R01_T1_A7  Obj       5600.7419223219513
     x_R01_T1_A7  once_R01  1
     x_R01_T1_A7  slot_T1_A7  1
-    x_R01_T1_A7  seq_R01_R04_t5  1
-    x_R01_T1_A7  seq_R01_R04_t6  1
-    x_R01_T1_A7  seq_R01_R04_t7  1
-    x_R01_T1_A7  seq_R01_R04_t8  1
-    x_R01_T1_A7  seq_R01_R04_t9  1
-    x_R01_T1_A7  seq_R01_R04_t10  1
-    x_R01_T1_A7  seq_R01_R04_t11  1
-    x_R01_T1_A7  seq_R01_R04_t12  1
-    x_R01_T1_A7  seq_R01_R04_t13  1
-    x_R01_T1_A7  seq_R01_R04_t14  1
+    x_R01_T1_A7  seq_R01_R05_t5  1
+    x_R01_T1_A7  seq_R01_R05_t6  1
+    x_R01_T1_A7  seq_R01_R05_t7  1
+    x_R01_T1_A7  seq_R01_R05_t8  1
+    x_R01_T1_A7  seq_R01_R05_t9  1
+    x_R01_T1_A7  seq_R01_R05_t10  1
+    x_R01_T1_A7  seq_R01_R05_t11  1
+    x_R01_T1_A7  seq_R01_R05_t12  1
+    x_R01_T1_A7  seq_R01_R05_t13  1
+    x_R01_T1_A7  seq_R01_R05_t14  1
     x_R01_T1_A7  seq_R10_R01_t5  -1
     x_R01_T1_A7  seq_R10_R01_t6  -1
     x_R01_T1_A7  seq_R10_R01_t7  -1
@@ -350,24 +340,23 @@ COLUMNS
     x_R01_T1_A7  seq_R10_R01_t12  -1
     x_R01_T1_A7  seq_R10_R01_t13  -1
     x_R01_T1_A7  seq_R10_R01_t14  -1
-    x_R01_T1_A7  cap_T1_A3  1
     x_R01_T1_A7  cap_T1_A4  1
     x_R01_T1_A7  cap_T1_A5  1
     x_R01_T1_A7  cap_T1_A6  1
     x_R01_T1_B7  Obj       6000.7949167735196
     x_R01_T1_B7  once_R01  1
     x_R01_T1_B7  slot_T1_B7  1
-    x_R01_T1_B7  seq_R01_R04_t5  1
-    x_R01_T1_B7  seq_R01_R04_t6  1
-    x_R01_T1_B7  seq_R01_R04_t7  1
-    x_R01_T1_B7  seq_R01_R04_t8  1
-    x_R01_T1_B7  seq_R01_R04_t9  1
-    x_R01_T1_B7  seq_R01_R04_t10  1
-    x_R01_T1_B7  seq_R01_R04_t11  1
-    x_R01_T1_B7  seq_R01_R04_t12  1
-    x_R01_T1_B7  seq_R01_R04_t13  1
-    x_R01_T1_B7  seq_R01_R04_t14  1
-    x_R01_T1_B7  seq_R01_R04_t15  1
+    x_R01_T1_B7  seq_R01_R05_t5  1
+    x_R01_T1_B7  seq_R01_R05_t6  1
+    x_R01_T1_B7  seq_R01_R05_t7  1
+    x_R01_T1_B7  seq_R01_R05_t8  1
+    x_R01_T1_B7  seq_R01_R05_t9  1
+    x_R01_T1_B7  seq_R01_R05_t10  1
+    x_R01_T1_B7  seq_R01_R05_t11  1
+    x_R01_T1_B7  seq_R01_R05_t12  1
+    x_R01_T1_B7  seq_R01_R05_t13  1
+    x_R01_T1_B7  seq_R01_R05_t14  1
+    x_R01_T1_B7  seq_R01_R05_t15  1
     x_R01_T1_B7  seq_R10_R01_t5  -1
     x_R01_T1_B7  seq_R10_R01_t6  -1
     x_R01_T1_B7  seq_R10_R01_t7  -1
@@ -384,18 +373,18 @@ COLUMNS
     x_R01_T1_A8  Obj       6400.847911225087
     x_R01_T1_A8  once_R01  1
     x_R01_T1_A8  slot_T1_A8  1
-    x_R01_T1_A8  seq_R01_R04_t5  1
-    x_R01_T1_A8  seq_R01_R04_t6  1
-    x_R01_T1_A8  seq_R01_R04_t7  1
-    x_R01_T1_A8  seq_R01_R04_t8  1
-    x_R01_T1_A8  seq_R01_R04_t9  1
-    x_R01_T1_A8  seq_R01_R04_t10  1
-    x_R01_T1_A8  seq_R01_R04_t11  1
-    x_R01_T1_A8  seq_R01_R04_t12  1
-    x_R01_T1_A8  seq_R01_R04_t13  1
-    x_R01_T1_A8  seq_R01_R04_t14  1
-    x_R01_T1_A8  seq_R01_R04_t15  1
-    x_R01_T1_A8  seq_R01_R04_t16  1
+    x_R01_T1_A8  seq_R01_R05_t5  1
+    x_R01_T1_A8  seq_R01_R05_t6  1
+    x_R01_T1_A8  seq_R01_R05_t7  1
+    x_R01_T1_A8  seq_R01_R05_t8  1
+    x_R01_T1_A8  seq_R01_R05_t9  1
+    x_R01_T1_A8  seq_R01_R05_t10  1
+    x_R01_T1_A8  seq_R01_R05_t11  1
+    x_R01_T1_A8  seq_R01_R05_t12  1
+    x_R01_T1_A8  seq_R01_R05_t13  1
+    x_R01_T1_A8  seq_R01_R05_t14  1
+    x_R01_T1_A8  seq_R01_R05_t15  1
+    x_R01_T1_A8  seq_R01_R05_t16  1
     x_R01_T1_A8  seq_R10_R01_t5  -1
     x_R01_T1_A8  seq_R10_R01_t6  -1
     x_R01_T1_A8  seq_R10_R01_t7  -1
@@ -408,26 +397,25 @@ COLUMNS
     x_R01_T1_A8  seq_R10_R01_t14  -1
     x_R01_T1_A8  seq_R10_R01_t15  -1
     x_R01_T1_A8  seq_R10_R01_t16  -1
-    x_R01_T1_A8  cap_T1_A3  1
     x_R01_T1_A8  cap_T1_A4  1
     x_R01_T1_A8  cap_T1_A5  1
     x_R01_T1_A8  cap_T1_A6  1
     x_R01_T1_B8  Obj       6800.9009056766554
     x_R01_T1_B8  once_R01  1
     x_R01_T1_B8  slot_T1_B8  1
-    x_R01_T1_B8  seq_R01_R04_t5  1
-    x_R01_T1_B8  seq_R01_R04_t6  1
-    x_R01_T1_B8  seq_R01_R04_t7  1
-    x_R01_T1_B8  seq_R01_R04_t8  1
-    x_R01_T1_B8  seq_R01_R04_t9  1
-    x_R01_T1_B8  seq_R01_R04_t10  1
-    x_R01_T1_B8  seq_R01_R04_t11  1
-    x_R01_T1_B8  seq_R01_R04_t12  1
-    x_R01_T1_B8  seq_R01_R04_t13  1
-    x_R01_T1_B8  seq_R01_R04_t14  1
-    x_R01_T1_B8  seq_R01_R04_t15  1
-    x_R01_T1_B8  seq_R01_R04_t16  1
-    x_R01_T1_B8  seq_R01_R04_t17  1
+    x_R01_T1_B8  seq_R01_R05_t5  1
+    x_R01_T1_B8  seq_R01_R05_t6  1
+    x_R01_T1_B8  seq_R01_R05_t7  1
+    x_R01_T1_B8  seq_R01_R05_t8  1
+    x_R01_T1_B8  seq_R01_R05_t9  1
+    x_R01_T1_B8  seq_R01_R05_t10  1
+    x_R01_T1_B8  seq_R01_R05_t11  1
+    x_R01_T1_B8  seq_R01_R05_t12  1
+    x_R01_T1_B8  seq_R01_R05_t13  1
+    x_R01_T1_B8  seq_R01_R05_t14  1
+    x_R01_T1_B8  seq_R01_R05_t15  1
+    x_R01_T1_B8  seq_R01_R05_t16  1
+    x_R01_T1_B8  seq_R01_R05_t17  1
     x_R01_T1_B8  seq_R10_R01_t5  -1
     x_R01_T1_B8  seq_R10_R01_t6  -1
     x_R01_T1_B8  seq_R10_R01_t7  -1
@@ -446,20 +434,20 @@ COLUMNS
     x_R01_T1_A9  Obj       7200.9539001282228
     x_R01_T1_A9  once_R01  1
     x_R01_T1_A9  slot_T1_A9  1
-    x_R01_T1_A9  seq_R01_R04_t5  1
-    x_R01_T1_A9  seq_R01_R04_t6  1
-    x_R01_T1_A9  seq_R01_R04_t7  1
-    x_R01_T1_A9  seq_R01_R04_t8  1
-    x_R01_T1_A9  seq_R01_R04_t9  1
-    x_R01_T1_A9  seq_R01_R04_t10  1
-    x_R01_T1_A9  seq_R01_R04_t11  1
-    x_R01_T1_A9  seq_R01_R04_t12  1
-    x_R01_T1_A9  seq_R01_R04_t13  1
-    x_R01_T1_A9  seq_R01_R04_t14  1
-    x_R01_T1_A9  seq_R01_R04_t15  1
-    x_R01_T1_A9  seq_R01_R04_t16  1
-    x_R01_T1_A9  seq_R01_R04_t17  1
-    x_R01_T1_A9  seq_R01_R04_t18  1
+    x_R01_T1_A9  seq_R01_R05_t5  1
+    x_R01_T1_A9  seq_R01_R05_t6  1
+    x_R01_T1_A9  seq_R01_R05_t7  1
+    x_R01_T1_A9  seq_R01_R05_t8  1
+    x_R01_T1_A9  seq_R01_R05_t9  1
+    x_R01_T1_A9  seq_R01_R05_t10  1
+    x_R01_T1_A9  seq_R01_R05_t11  1
+    x_R01_T1_A9  seq_R01_R05_t12  1
+    x_R01_T1_A9  seq_R01_R05_t13  1
+    x_R01_T1_A9  seq_R01_R05_t14  1
+    x_R01_T1_A9  seq_R01_R05_t15  1
+    x_R01_T1_A9  seq_R01_R05_t16  1
+    x_R01_T1_A9  seq_R01_R05_t17  1
+    x_R01_T1_A9  seq_R01_R05_t18  1
     x_R01_T1_A9  seq_R10_R01_t5  -1
     x_R01_T1_A9  seq_R10_R01_t6  -1
     x_R01_T1_A9  seq_R10_R01_t7  -1
@@ -474,67 +462,25 @@ COLUMNS
     x_R01_T1_A9  seq_R10_R01_t16  -1
     x_R01_T1_A9  seq_R10_R01_t17  -1
     x_R01_T1_A9  seq_R10_R01_t18  -1
-    x_R01_T1_A9  cap_T1_A3  1
     x_R01_T1_A9  cap_T1_A4  1
     x_R01_T1_A9  cap_T1_A5  1
     x_R01_T1_A9  cap_T1_A6  1
-    x_R01_T1_B9  Obj       7601.0068945797912
-    x_R01_T1_B9  once_R01  1
-    x_R01_T1_B9  slot_T1_B9  1
-    x_R01_T1_B9  seq_R01_R04_t5  1
-    x_R01_T1_B9  seq_R01_R04_t6  1
-    x_R01_T1_B9  seq_R01_R04_t7  1
-    x_R01_T1_B9  seq_R01_R04_t8  1
-    x_R01_T1_B9  seq_R01_R04_t9  1
-    x_R01_T1_B9  seq_R01_R04_t10  1
-    x_R01_T1_B9  seq_R01_R04_t11  1
-    x_R01_T1_B9  seq_R01_R04_t12  1
-    x_R01_T1_B9  seq_R01_R04_t13  1
-    x_R01_T1_B9  seq_R01_R04_t14  1
-    x_R01_T1_B9  seq_R01_R04_t15  1
-    x_R01_T1_B9  seq_R01_R04_t16  1
-    x_R01_T1_B9  seq_R01_R04_t17  1
-    x_R01_T1_B9  seq_R01_R04_t18  1
-    x_R01_T1_B9  seq_R01_R04_t19  1
-    x_R01_T1_B9  seq_R10_R01_t5  -1
-    x_R01_T1_B9  seq_R10_R01_t6  -1
-    x_R01_T1_B9  seq_R10_R01_t7  -1
-    x_R01_T1_B9  seq_R10_R01_t8  -1
-    x_R01_T1_B9  seq_R10_R01_t9  -1
-    x_R01_T1_B9  seq_R10_R01_t10  -1
-    x_R01_T1_B9  seq_R10_R01_t11  -1
-    x_R01_T1_B9  seq_R10_R01_t12  -1
-    x_R01_T1_B9  seq_R10_R01_t13  -1
-    x_R01_T1_B9  seq_R10_R01_t14  -1
-    x_R01_T1_B9  seq_R10_R01_t15  -1
-    x_R01_T1_B9  seq_R10_R01_t16  -1
-    x_R01_T1_B9  seq_R10_R01_t17  -1
-    x_R01_T1_B9  seq_R10_R01_t18  -1
-    x_R01_T1_B9  cap_T1_B4  1
-    x_R01_T1_B9  cap_T1_B5  1
-    x_R02_T1_A1  Obj       800.10598890313588
-    x_R02_T1_A1  once_R02  1
-    x_R02_T1_A1  slot_T1_A1  1
     x_R02_T1_A2  Obj       1600.2119778062718
     x_R02_T1_A2  once_R02  1
     x_R02_T1_A2  slot_T1_A2  1
-    x_R02_T1_A2  seq_R08_R02_t4  -1
     x_R02_T1_B2  Obj       2000.2649722578396
     x_R02_T1_B2  once_R02  1
     x_R02_T1_B2  slot_T1_B2  1
-    x_R02_T1_B2  seq_R08_R02_t4  -1
     x_R02_T1_B2  seq_R08_R02_t5  -1
     x_R02_T1_A3  Obj       2400.3179667094078
     x_R02_T1_A3  once_R02  1
     x_R02_T1_A3  slot_T1_A3  1
-    x_R02_T1_A3  seq_R08_R02_t4  -1
     x_R02_T1_A3  seq_R08_R02_t5  -1
     x_R02_T1_A3  seq_R08_R02_t6  -1
     x_R02_T1_A3  cap_T1_A3  1
     x_R02_T1_B3  Obj       2800.3709611609756
     x_R02_T1_B3  once_R02  1
     x_R02_T1_B3  slot_T1_B3  1
-    x_R02_T1_B3  seq_R08_R02_t4  -1
     x_R02_T1_B3  seq_R08_R02_t5  -1
     x_R02_T1_B3  seq_R08_R02_t6  -1
     x_R02_T1_B3  seq_R08_R02_t7  -1
@@ -542,7 +488,6 @@ COLUMNS
     x_R02_T1_A4  Obj       3200.4239556125435
     x_R02_T1_A4  once_R02  1
     x_R02_T1_A4  slot_T1_A4  1
-    x_R02_T1_A4  seq_R08_R02_t4  -1
     x_R02_T1_A4  seq_R08_R02_t5  -1
     x_R02_T1_A4  seq_R08_R02_t6  -1
     x_R02_T1_A4  seq_R08_R02_t7  -1
@@ -552,7 +497,6 @@ COLUMNS
     x_R02_T1_B4  Obj       3600.4769500641114
     x_R02_T1_B4  once_R02  1
     x_R02_T1_B4  slot_T1_B4  1
-    x_R02_T1_B4  seq_R08_R02_t4  -1
     x_R02_T1_B4  seq_R08_R02_t5  -1
     x_R02_T1_B4  seq_R08_R02_t6  -1
     x_R02_T1_B4  seq_R08_R02_t7  -1
@@ -563,7 +507,6 @@ COLUMNS
     x_R02_T1_A5  Obj       4000.5299445156793
     x_R02_T1_A5  once_R02  1
     x_R02_T1_A5  slot_T1_A5  1
-    x_R02_T1_A5  seq_R08_R02_t4  -1
     x_R02_T1_A5  seq_R08_R02_t5  -1
     x_R02_T1_A5  seq_R08_R02_t6  -1
     x_R02_T1_A5  seq_R08_R02_t7  -1
@@ -576,7 +519,6 @@ COLUMNS
     x_R02_T1_B5  Obj       4400.5829389672472
     x_R02_T1_B5  once_R02  1
     x_R02_T1_B5  slot_T1_B5  1
-    x_R02_T1_B5  seq_R08_R02_t4  -1
     x_R02_T1_B5  seq_R08_R02_t5  -1
     x_R02_T1_B5  seq_R08_R02_t6  -1
     x_R02_T1_B5  seq_R08_R02_t7  -1
@@ -590,7 +532,6 @@ COLUMNS
     x_R02_T1_A6  Obj       4800.6359334188155
     x_R02_T1_A6  once_R02  1
     x_R02_T1_A6  slot_T1_A6  1
-    x_R02_T1_A6  seq_R08_R02_t4  -1
     x_R02_T1_A6  seq_R08_R02_t5  -1
     x_R02_T1_A6  seq_R08_R02_t6  -1
     x_R02_T1_A6  seq_R08_R02_t7  -1
@@ -606,7 +547,6 @@ COLUMNS
     x_R02_T1_B6  Obj       5200.6889278703838
     x_R02_T1_B6  once_R02  1
     x_R02_T1_B6  slot_T1_B6  1
-    x_R02_T1_B6  seq_R08_R02_t4  -1
     x_R02_T1_B6  seq_R08_R02_t5  -1
     x_R02_T1_B6  seq_R08_R02_t6  -1
     x_R02_T1_B6  seq_R08_R02_t7  -1
@@ -622,7 +562,6 @@ COLUMNS
     x_R02_T1_A7  Obj       5600.7419223219513
     x_R02_T1_A7  once_R02  1
     x_R02_T1_A7  slot_T1_A7  1
-    x_R02_T1_A7  seq_R08_R02_t4  -1
     x_R02_T1_A7  seq_R08_R02_t5  -1
     x_R02_T1_A7  seq_R08_R02_t6  -1
     x_R02_T1_A7  seq_R08_R02_t7  -1
@@ -640,7 +579,6 @@ COLUMNS
     x_R02_T1_B7  Obj       6000.7949167735196
     x_R02_T1_B7  once_R02  1
     x_R02_T1_B7  slot_T1_B7  1
-    x_R02_T1_B7  seq_R08_R02_t4  -1
     x_R02_T1_B7  seq_R08_R02_t5  -1
     x_R02_T1_B7  seq_R08_R02_t6  -1
     x_R02_T1_B7  seq_R08_R02_t7  -1
@@ -658,7 +596,6 @@ COLUMNS
     x_R02_T1_A8  Obj       6400.847911225087
     x_R02_T1_A8  once_R02  1
     x_R02_T1_A8  slot_T1_A8  1
-    x_R02_T1_A8  seq_R08_R02_t4  -1
     x_R02_T1_A8  seq_R08_R02_t5  -1
     x_R02_T1_A8  seq_R08_R02_t6  -1
     x_R02_T1_A8  seq_R08_R02_t7  -1
@@ -678,7 +615,6 @@ COLUMNS
     x_R02_T1_B8  Obj       6800.9009056766554
     x_R02_T1_B8  once_R02  1
     x_R02_T1_B8  slot_T1_B8  1
-    x_R02_T1_B8  seq_R08_R02_t4  -1
     x_R02_T1_B8  seq_R08_R02_t5  -1
     x_R02_T1_B8  seq_R08_R02_t6  -1
     x_R02_T1_B8  seq_R08_R02_t7  -1
@@ -698,7 +634,6 @@ COLUMNS
     x_R02_T1_A9  Obj       7200.9539001282228
     x_R02_T1_A9  once_R02  1
     x_R02_T1_A9  slot_T1_A9  1
-    x_R02_T1_A9  seq_R08_R02_t4  -1
     x_R02_T1_A9  seq_R08_R02_t5  -1
     x_R02_T1_A9  seq_R08_R02_t6  -1
     x_R02_T1_A9  seq_R08_R02_t7  -1
@@ -720,7 +655,6 @@ COLUMNS
     x_R02_T1_B9  Obj       7601.0068945797912
     x_R02_T1_B9  once_R02  1
     x_R02_T1_B9  slot_T1_B9  1
-    x_R02_T1_B9  seq_R08_R02_t4  -1
     x_R02_T1_B9  seq_R08_R02_t5  -1
     x_R02_T1_B9  seq_R08_R02_t6  -1
     x_R02_T1_B9  seq_R08_R02_t7  -1
@@ -742,7 +676,6 @@ COLUMNS
     x_R02_T1_A10  Obj       8001.0598890313586
     x_R02_T1_A10  once_R02  1
     x_R02_T1_A10  slot_T1_A10  1
-    x_R02_T1_A10  seq_R08_R02_t4  -1
     x_R02_T1_A10  seq_R08_R02_t5  -1
     x_R02_T1_A10  seq_R08_R02_t6  -1
     x_R02_T1_A10  seq_R08_R02_t7  -1
@@ -770,14 +703,14 @@ COLUMNS
     x_R03_T1_B2  once_R03  1
     x_R03_T1_B2  slot_T1_B2  1
     x_R03_T1_B2  seq_R03_R11_t5  1
-    x_R03_T1_B2  seq_R06_R03_t5  -1
+    x_R03_T1_B2  seq_R09_R03_t5  -1
     x_R03_T1_A3  Obj       2400.3179667094078
     x_R03_T1_A3  once_R03  1
     x_R03_T1_A3  slot_T1_A3  1
     x_R03_T1_A3  seq_R03_R11_t5  1
     x_R03_T1_A3  seq_R03_R11_t6  1
-    x_R03_T1_A3  seq_R06_R03_t5  -1
-    x_R03_T1_A3  seq_R06_R03_t6  -1
+    x_R03_T1_A3  seq_R09_R03_t5  -1
+    x_R03_T1_A3  seq_R09_R03_t6  -1
     x_R03_T1_A3  cap_T1_A3  1
     x_R03_T1_B3  Obj       2800.3709611609756
     x_R03_T1_B3  once_R03  1
@@ -785,9 +718,9 @@ COLUMNS
     x_R03_T1_B3  seq_R03_R11_t5  1
     x_R03_T1_B3  seq_R03_R11_t6  1
     x_R03_T1_B3  seq_R03_R11_t7  1
-    x_R03_T1_B3  seq_R06_R03_t5  -1
-    x_R03_T1_B3  seq_R06_R03_t6  -1
-    x_R03_T1_B3  seq_R06_R03_t7  -1
+    x_R03_T1_B3  seq_R09_R03_t5  -1
+    x_R03_T1_B3  seq_R09_R03_t6  -1
+    x_R03_T1_B3  seq_R09_R03_t7  -1
     x_R03_T1_B3  cap_T1_B3  1
     x_R03_T1_A4  Obj       3200.4239556125435
     x_R03_T1_A4  once_R03  1
@@ -796,10 +729,10 @@ COLUMNS
     x_R03_T1_A4  seq_R03_R11_t6  1
     x_R03_T1_A4  seq_R03_R11_t7  1
     x_R03_T1_A4  seq_R03_R11_t8  1
-    x_R03_T1_A4  seq_R06_R03_t5  -1
-    x_R03_T1_A4  seq_R06_R03_t6  -1
-    x_R03_T1_A4  seq_R06_R03_t7  -1
-    x_R03_T1_A4  seq_R06_R03_t8  -1
+    x_R03_T1_A4  seq_R09_R03_t5  -1
+    x_R03_T1_A4  seq_R09_R03_t6  -1
+    x_R03_T1_A4  seq_R09_R03_t7  -1
+    x_R03_T1_A4  seq_R09_R03_t8  -1
     x_R03_T1_A4  cap_T1_A3  1
     x_R03_T1_A4  cap_T1_A4  1
     x_R03_T1_B4  Obj       3600.4769500641114
@@ -810,11 +743,11 @@ COLUMNS
     x_R03_T1_B4  seq_R03_R11_t7  1
     x_R03_T1_B4  seq_R03_R11_t8  1
     x_R03_T1_B4  seq_R03_R11_t9  1
-    x_R03_T1_B4  seq_R06_R03_t5  -1
-    x_R03_T1_B4  seq_R06_R03_t6  -1
-    x_R03_T1_B4  seq_R06_R03_t7  -1
-    x_R03_T1_B4  seq_R06_R03_t8  -1
-    x_R03_T1_B4  seq_R06_R03_t9  -1
+    x_R03_T1_B4  seq_R09_R03_t5  -1
+    x_R03_T1_B4  seq_R09_R03_t6  -1
+    x_R03_T1_B4  seq_R09_R03_t7  -1
+    x_R03_T1_B4  seq_R09_R03_t8  -1
+    x_R03_T1_B4  seq_R09_R03_t9  -1
     x_R03_T1_B4  cap_T1_B3  1
     x_R03_T1_B4  cap_T1_B4  1
     x_R03_T1_A5  Obj       4000.5299445156793
@@ -826,12 +759,12 @@ COLUMNS
     x_R03_T1_A5  seq_R03_R11_t8  1
     x_R03_T1_A5  seq_R03_R11_t9  1
     x_R03_T1_A5  seq_R03_R11_t10  1
-    x_R03_T1_A5  seq_R06_R03_t5  -1
-    x_R03_T1_A5  seq_R06_R03_t6  -1
-    x_R03_T1_A5  seq_R06_R03_t7  -1
-    x_R03_T1_A5  seq_R06_R03_t8  -1
-    x_R03_T1_A5  seq_R06_R03_t9  -1
-    x_R03_T1_A5  seq_R06_R03_t10  -1
+    x_R03_T1_A5  seq_R09_R03_t5  -1
+    x_R03_T1_A5  seq_R09_R03_t6  -1
+    x_R03_T1_A5  seq_R09_R03_t7  -1
+    x_R03_T1_A5  seq_R09_R03_t8  -1
+    x_R03_T1_A5  seq_R09_R03_t9  -1
+    x_R03_T1_A5  seq_R09_R03_t10  -1
     x_R03_T1_A5  cap_T1_A3  1
     x_R03_T1_A5  cap_T1_A4  1
     x_R03_T1_A5  cap_T1_A5  1
@@ -845,13 +778,13 @@ COLUMNS
     x_R03_T1_B5  seq_R03_R11_t9  1
     x_R03_T1_B5  seq_R03_R11_t10  1
     x_R03_T1_B5  seq_R03_R11_t11  1
-    x_R03_T1_B5  seq_R06_R03_t5  -1
-    x_R03_T1_B5  seq_R06_R03_t6  -1
-    x_R03_T1_B5  seq_R06_R03_t7  -1
-    x_R03_T1_B5  seq_R06_R03_t8  -1
-    x_R03_T1_B5  seq_R06_R03_t9  -1
-    x_R03_T1_B5  seq_R06_R03_t10  -1
-    x_R03_T1_B5  seq_R06_R03_t11  -1
+    x_R03_T1_B5  seq_R09_R03_t5  -1
+    x_R03_T1_B5  seq_R09_R03_t6  -1
+    x_R03_T1_B5  seq_R09_R03_t7  -1
+    x_R03_T1_B5  seq_R09_R03_t8  -1
+    x_R03_T1_B5  seq_R09_R03_t9  -1
+    x_R03_T1_B5  seq_R09_R03_t10  -1
+    x_R03_T1_B5  seq_R09_R03_t11  -1
     x_R03_T1_B5  cap_T1_B3  1
     x_R03_T1_B5  cap_T1_B4  1
     x_R03_T1_B5  cap_T1_B5  1
@@ -866,14 +799,14 @@ COLUMNS
     x_R03_T1_A6  seq_R03_R11_t10  1
     x_R03_T1_A6  seq_R03_R11_t11  1
     x_R03_T1_A6  seq_R03_R11_t12  1
-    x_R03_T1_A6  seq_R06_R03_t5  -1
-    x_R03_T1_A6  seq_R06_R03_t6  -1
-    x_R03_T1_A6  seq_R06_R03_t7  -1
-    x_R03_T1_A6  seq_R06_R03_t8  -1
-    x_R03_T1_A6  seq_R06_R03_t9  -1
-    x_R03_T1_A6  seq_R06_R03_t10  -1
-    x_R03_T1_A6  seq_R06_R03_t11  -1
-    x_R03_T1_A6  seq_R06_R03_t12  -1
+    x_R03_T1_A6  seq_R09_R03_t5  -1
+    x_R03_T1_A6  seq_R09_R03_t6  -1
+    x_R03_T1_A6  seq_R09_R03_t7  -1
+    x_R03_T1_A6  seq_R09_R03_t8  -1
+    x_R03_T1_A6  seq_R09_R03_t9  -1
+    x_R03_T1_A6  seq_R09_R03_t10  -1
+    x_R03_T1_A6  seq_R09_R03_t11  -1
+    x_R03_T1_A6  seq_R09_R03_t12  -1
     x_R03_T1_A6  cap_T1_A3  1
     x_R03_T1_A6  cap_T1_A4  1
     x_R03_T1_A6  cap_T1_A5  1
@@ -890,15 +823,15 @@ COLUMNS
     x_R03_T1_B6  seq_R03_R11_t11  1
     x_R03_T1_B6  seq_R03_R11_t12  1
     x_R03_T1_B6  seq_R03_R11_t13  1
-    x_R03_T1_B6  seq_R06_R03_t5  -1
-    x_R03_T1_B6  seq_R06_R03_t6  -1
-    x_R03_T1_B6  seq_R06_R03_t7  -1
-    x_R03_T1_B6  seq_R06_R03_t8  -1
-    x_R03_T1_B6  seq_R06_R03_t9  -1
-    x_R03_T1_B6  seq_R06_R03_t10  -1
-    x_R03_T1_B6  seq_R06_R03_t11  -1
-    x_R03_T1_B6  seq_R06_R03_t12  -1
-    x_R03_T1_B6  seq_R06_R03_t13  -1
+    x_R03_T1_B6  seq_R09_R03_t5  -1
+    x_R03_T1_B6  seq_R09_R03_t6  -1
+    x_R03_T1_B6  seq_R09_R03_t7  -1
+    x_R03_T1_B6  seq_R09_R03_t8  -1
+    x_R03_T1_B6  seq_R09_R03_t9  -1
+    x_R03_T1_B6  seq_R09_R03_t10  -1
+    x_R03_T1_B6  seq_R09_R03_t11  -1
+    x_R03_T1_B6  seq_R09_R03_t12  -1
+    x_R03_T1_B6  seq_R09_R03_t13  -1
     x_R03_T1_B6  cap_T1_B3  1
     x_R03_T1_B6  cap_T1_B4  1
     x_R03_T1_B6  cap_T1_B5  1
@@ -915,16 +848,16 @@ COLUMNS
     x_R03_T1_A7  seq_R03_R11_t12  1
     x_R03_T1_A7  seq_R03_R11_t13  1
     x_R03_T1_A7  seq_R03_R11_t14  1
-    x_R03_T1_A7  seq_R06_R03_t5  -1
-    x_R03_T1_A7  seq_R06_R03_t6  -1
-    x_R03_T1_A7  seq_R06_R03_t7  -1
-    x_R03_T1_A7  seq_R06_R03_t8  -1
-    x_R03_T1_A7  seq_R06_R03_t9  -1
-    x_R03_T1_A7  seq_R06_R03_t10  -1
-    x_R03_T1_A7  seq_R06_R03_t11  -1
-    x_R03_T1_A7  seq_R06_R03_t12  -1
-    x_R03_T1_A7  seq_R06_R03_t13  -1
-    x_R03_T1_A7  seq_R06_R03_t14  -1
+    x_R03_T1_A7  seq_R09_R03_t5  -1
+    x_R03_T1_A7  seq_R09_R03_t6  -1
+    x_R03_T1_A7  seq_R09_R03_t7  -1
+    x_R03_T1_A7  seq_R09_R03_t8  -1
+    x_R03_T1_A7  seq_R09_R03_t9  -1
+    x_R03_T1_A7  seq_R09_R03_t10  -1
+    x_R03_T1_A7  seq_R09_R03_t11  -1
+    x_R03_T1_A7  seq_R09_R03_t12  -1
+    x_R03_T1_A7  seq_R09_R03_t13  -1
+    x_R03_T1_A7  seq_R09_R03_t14  -1
     x_R03_T1_A7  cap_T1_A3  1
     x_R03_T1_A7  cap_T1_A4  1
     x_R03_T1_A7  cap_T1_A5  1
@@ -943,17 +876,17 @@ COLUMNS
     x_R03_T1_B7  seq_R03_R11_t13  1
     x_R03_T1_B7  seq_R03_R11_t14  1
     x_R03_T1_B7  seq_R03_R11_t15  1
-    x_R03_T1_B7  seq_R06_R03_t5  -1
-    x_R03_T1_B7  seq_R06_R03_t6  -1
-    x_R03_T1_B7  seq_R06_R03_t7  -1
-    x_R03_T1_B7  seq_R06_R03_t8  -1
-    x_R03_T1_B7  seq_R06_R03_t9  -1
-    x_R03_T1_B7  seq_R06_R03_t10  -1
-    x_R03_T1_B7  seq_R06_R03_t11  -1
-    x_R03_T1_B7  seq_R06_R03_t12  -1
-    x_R03_T1_B7  seq_R06_R03_t13  -1
-    x_R03_T1_B7  seq_R06_R03_t14  -1
-    x_R03_T1_B7  seq_R06_R03_t15  -1
+    x_R03_T1_B7  seq_R09_R03_t5  -1
+    x_R03_T1_B7  seq_R09_R03_t6  -1
+    x_R03_T1_B7  seq_R09_R03_t7  -1
+    x_R03_T1_B7  seq_R09_R03_t8  -1
+    x_R03_T1_B7  seq_R09_R03_t9  -1
+    x_R03_T1_B7  seq_R09_R03_t10  -1
+    x_R03_T1_B7  seq_R09_R03_t11  -1
+    x_R03_T1_B7  seq_R09_R03_t12  -1
+    x_R03_T1_B7  seq_R09_R03_t13  -1
+    x_R03_T1_B7  seq_R09_R03_t14  -1
+    x_R03_T1_B7  seq_R09_R03_t15  -1
     x_R03_T1_B7  cap_T1_B3  1
     x_R03_T1_B7  cap_T1_B4  1
     x_R03_T1_B7  cap_T1_B5  1
@@ -972,18 +905,18 @@ COLUMNS
     x_R03_T1_A8  seq_R03_R11_t14  1
     x_R03_T1_A8  seq_R03_R11_t15  1
     x_R03_T1_A8  seq_R03_R11_t16  1
-    x_R03_T1_A8  seq_R06_R03_t5  -1
-    x_R03_T1_A8  seq_R06_R03_t6  -1
-    x_R03_T1_A8  seq_R06_R03_t7  -1
-    x_R03_T1_A8  seq_R06_R03_t8  -1
-    x_R03_T1_A8  seq_R06_R03_t9  -1
-    x_R03_T1_A8  seq_R06_R03_t10  -1
-    x_R03_T1_A8  seq_R06_R03_t11  -1
-    x_R03_T1_A8  seq_R06_R03_t12  -1
-    x_R03_T1_A8  seq_R06_R03_t13  -1
-    x_R03_T1_A8  seq_R06_R03_t14  -1
-    x_R03_T1_A8  seq_R06_R03_t15  -1
-    x_R03_T1_A8  seq_R06_R03_t16  -1
+    x_R03_T1_A8  seq_R09_R03_t5  -1
+    x_R03_T1_A8  seq_R09_R03_t6  -1
+    x_R03_T1_A8  seq_R09_R03_t7  -1
+    x_R03_T1_A8  seq_R09_R03_t8  -1
+    x_R03_T1_A8  seq_R09_R03_t9  -1
+    x_R03_T1_A8  seq_R09_R03_t10  -1
+    x_R03_T1_A8  seq_R09_R03_t11  -1
+    x_R03_T1_A8  seq_R09_R03_t12  -1
+    x_R03_T1_A8  seq_R09_R03_t13  -1
+    x_R03_T1_A8  seq_R09_R03_t14  -1
+    x_R03_T1_A8  seq_R09_R03_t15  -1
+    x_R03_T1_A8  seq_R09_R03_t16  -1
     x_R03_T1_A8  cap_T1_A3  1
     x_R03_T1_A8  cap_T1_A4  1
     x_R03_T1_A8  cap_T1_A5  1
@@ -1004,19 +937,19 @@ COLUMNS
     x_R03_T1_B8  seq_R03_R11_t15  1
     x_R03_T1_B8  seq_R03_R11_t16  1
     x_R03_T1_B8  seq_R03_R11_t17  1
-    x_R03_T1_B8  seq_R06_R03_t5  -1
-    x_R03_T1_B8  seq_R06_R03_t6  -1
-    x_R03_T1_B8  seq_R06_R03_t7  -1
-    x_R03_T1_B8  seq_R06_R03_t8  -1
-    x_R03_T1_B8  seq_R06_R03_t9  -1
-    x_R03_T1_B8  seq_R06_R03_t10  -1
-    x_R03_T1_B8  seq_R06_R03_t11  -1
-    x_R03_T1_B8  seq_R06_R03_t12  -1
-    x_R03_T1_B8  seq_R06_R03_t13  -1
-    x_R03_T1_B8  seq_R06_R03_t14  -1
-    x_R03_T1_B8  seq_R06_R03_t15  -1
-    x_R03_T1_B8  seq_R06_R03_t16  -1
-    x_R03_T1_B8  seq_R06_R03_t17  -1
+    x_R03_T1_B8  seq_R09_R03_t5  -1
+    x_R03_T1_B8  seq_R09_R03_t6  -1
+    x_R03_T1_B8  seq_R09_R03_t7  -1
+    x_R03_T1_B8  seq_R09_R03_t8  -1
+    x_R03_T1_B8  seq_R09_R03_t9  -1
+    x_R03_T1_B8  seq_R09_R03_t10  -1
+    x_R03_T1_B8  seq_R09_R03_t11  -1
+    x_R03_T1_B8  seq_R09_R03_t12  -1
+    x_R03_T1_B8  seq_R09_R03_t13  -1
+    x_R03_T1_B8  seq_R09_R03_t14  -1
+    x_R03_T1_B8  seq_R09_R03_t15  -1
+    x_R03_T1_B8  seq_R09_R03_t16  -1
+    x_R03_T1_B8  seq_R09_R03_t17  -1
     x_R03_T1_B8  cap_T1_B3  1
     x_R03_T1_B8  cap_T1_B4  1
     x_R03_T1_B8  cap_T1_B5  1
@@ -1037,177 +970,132 @@ COLUMNS
     x_R03_T1_A9  seq_R03_R11_t16  1
     x_R03_T1_A9  seq_R03_R11_t17  1
     x_R03_T1_A9  seq_R03_R11_t18  1
-    x_R03_T1_A9  seq_R06_R03_t5  -1
-    x_R03_T1_A9  seq_R06_R03_t6  -1
-    x_R03_T1_A9  seq_R06_R03_t7  -1
-    x_R03_T1_A9  seq_R06_R03_t8  -1
-    x_R03_T1_A9  seq_R06_R03_t9  -1
-    x_R03_T1_A9  seq_R06_R03_t10  -1
-    x_R03_T1_A9  seq_R06_R03_t11  -1
-    x_R03_T1_A9  seq_R06_R03_t12  -1
-    x_R03_T1_A9  seq_R06_R03_t13  -1
-    x_R03_T1_A9  seq_R06_R03_t14  -1
-    x_R03_T1_A9  seq_R06_R03_t15  -1
-    x_R03_T1_A9  seq_R06_R03_t16  -1
-    x_R03_T1_A9  seq_R06_R03_t17  -1
-    x_R03_T1_A9  seq_R06_R03_t18  -1
+    x_R03_T1_A9  seq_R09_R03_t5  -1
+    x_R03_T1_A9  seq_R09_R03_t6  -1
+    x_R03_T1_A9  seq_R09_R03_t7  -1
+    x_R03_T1_A9  seq_R09_R03_t8  -1
+    x_R03_T1_A9  seq_R09_R03_t9  -1
+    x_R03_T1_A9  seq_R09_R03_t10  -1
+    x_R03_T1_A9  seq_R09_R03_t11  -1
+    x_R03_T1_A9  seq_R09_R03_t12  -1
+    x_R03_T1_A9  seq_R09_R03_t13  -1
+    x_R03_T1_A9  seq_R09_R03_t14  -1
+    x_R03_T1_A9  seq_R09_R03_t15  -1
+    x_R03_T1_A9  seq_R09_R03_t16  -1
+    x_R03_T1_A9  seq_R09_R03_t17  -1
+    x_R03_T1_A9  seq_R09_R03_t18  -1
     x_R03_T1_A9  cap_T1_A3  1
     x_R03_T1_A9  cap_T1_A4  1
     x_R03_T1_A9  cap_T1_A5  1
     x_R03_T1_A9  cap_T1_A6  1
-    x_R03_T1_B9  Obj       7601.0068945797912
-    x_R03_T1_B9  once_R03  1
-    x_R03_T1_B9  slot_T1_B9  1
-    x_R03_T1_B9  seq_R03_R11_t5  1
-    x_R03_T1_B9  seq_R03_R11_t6  1
-    x_R03_T1_B9  seq_R03_R11_t7  1
-    x_R03_T1_B9  seq_R03_R11_t8  1
-    x_R03_T1_B9  seq_R03_R11_t9  1
-    x_R03_T1_B9  seq_R03_R11_t10  1
-    x_R03_T1_B9  seq_R03_R11_t11  1
-    x_R03_T1_B9  seq_R03_R11_t12  1
-    x_R03_T1_B9  seq_R03_R11_t13  1
-    x_R03_T1_B9  seq_R03_R11_t14  1
-    x_R03_T1_B9  seq_R03_R11_t15  1
-    x_R03_T1_B9  seq_R03_R11_t16  1
-    x_R03_T1_B9  seq_R03_R11_t17  1
-    x_R03_T1_B9  seq_R03_R11_t18  1
-    x_R03_T1_B9  seq_R03_R11_t19  1
-    x_R03_T1_B9  seq_R06_R03_t5  -1
-    x_R03_T1_B9  seq_R06_R03_t6  -1
-    x_R03_T1_B9  seq_R06_R03_t7  -1
-    x_R03_T1_B9  seq_R06_R03_t8  -1
-    x_R03_T1_B9  seq_R06_R03_t9  -1
-    x_R03_T1_B9  seq_R06_R03_t10  -1
-    x_R03_T1_B9  seq_R06_R03_t11  -1
-    x_R03_T1_B9  seq_R06_R03_t12  -1
-    x_R03_T1_B9  seq_R06_R03_t13  -1
-    x_R03_T1_B9  seq_R06_R03_t14  -1
-    x_R03_T1_B9  seq_R06_R03_t15  -1
-    x_R03_T1_B9  seq_R06_R03_t16  -1
-    x_R03_T1_B9  seq_R06_R03_t17  -1
-    x_R03_T1_B9  seq_R06_R03_t18  -1
-    x_R03_T1_B9  seq_R06_R03_t19  -1
-    x_R03_T1_B9  cap_T1_B3  1
-    x_R03_T1_B9  cap_T1_B4  1
-    x_R03_T1_B9  cap_T1_B5  1
     x_R04_T1_A2  Obj       1600.2119778062718
     x_R04_T1_A2  once_R04  1
     x_R04_T1_A2  slot_T1_A2  1
-    x_R04_T1_A2  seq_R04_R09_t4  1
     x_R04_T1_B2  Obj       2000.2649722578396
     x_R04_T1_B2  once_R04  1
     x_R04_T1_B2  slot_T1_B2  1
-    x_R04_T1_B2  seq_R01_R04_t5  -1
-    x_R04_T1_B2  seq_R04_R09_t4  1
-    x_R04_T1_B2  seq_R04_R09_t5  1
+    x_R04_T1_B2  seq_R04_R06_t5  1
+    x_R04_T1_B2  seq_R05_R04_t5  -1
     x_R04_T1_A3  Obj       2400.3179667094078
     x_R04_T1_A3  once_R04  1
     x_R04_T1_A3  slot_T1_A3  1
-    x_R04_T1_A3  seq_R01_R04_t5  -1
-    x_R04_T1_A3  seq_R01_R04_t6  -1
-    x_R04_T1_A3  seq_R04_R09_t4  1
-    x_R04_T1_A3  seq_R04_R09_t5  1
-    x_R04_T1_A3  seq_R04_R09_t6  1
+    x_R04_T1_A3  seq_R04_R06_t5  1
+    x_R04_T1_A3  seq_R04_R06_t6  1
+    x_R04_T1_A3  seq_R05_R04_t5  -1
+    x_R04_T1_A3  seq_R05_R04_t6  -1
     x_R04_T1_A3  cap_T1_A3  1
     x_R04_T1_B3  Obj       2800.3709611609756
     x_R04_T1_B3  once_R04  1
     x_R04_T1_B3  slot_T1_B3  1
-    x_R04_T1_B3  seq_R01_R04_t5  -1
-    x_R04_T1_B3  seq_R01_R04_t6  -1
-    x_R04_T1_B3  seq_R01_R04_t7  -1
-    x_R04_T1_B3  seq_R04_R09_t4  1
-    x_R04_T1_B3  seq_R04_R09_t5  1
-    x_R04_T1_B3  seq_R04_R09_t6  1
-    x_R04_T1_B3  seq_R04_R09_t7  1
+    x_R04_T1_B3  seq_R04_R06_t5  1
+    x_R04_T1_B3  seq_R04_R06_t6  1
+    x_R04_T1_B3  seq_R04_R06_t7  1
+    x_R04_T1_B3  seq_R05_R04_t5  -1
+    x_R04_T1_B3  seq_R05_R04_t6  -1
+    x_R04_T1_B3  seq_R05_R04_t7  -1
     x_R04_T1_A4  Obj       3200.4239556125435
     x_R04_T1_A4  once_R04  1
     x_R04_T1_A4  slot_T1_A4  1
-    x_R04_T1_A4  seq_R01_R04_t5  -1
-    x_R04_T1_A4  seq_R01_R04_t6  -1
-    x_R04_T1_A4  seq_R01_R04_t7  -1
-    x_R04_T1_A4  seq_R01_R04_t8  -1
-    x_R04_T1_A4  seq_R04_R09_t4  1
-    x_R04_T1_A4  seq_R04_R09_t5  1
-    x_R04_T1_A4  seq_R04_R09_t6  1
-    x_R04_T1_A4  seq_R04_R09_t7  1
-    x_R04_T1_A4  seq_R04_R09_t8  1
+    x_R04_T1_A4  seq_R04_R06_t5  1
+    x_R04_T1_A4  seq_R04_R06_t6  1
+    x_R04_T1_A4  seq_R04_R06_t7  1
+    x_R04_T1_A4  seq_R04_R06_t8  1
+    x_R04_T1_A4  seq_R05_R04_t5  -1
+    x_R04_T1_A4  seq_R05_R04_t6  -1
+    x_R04_T1_A4  seq_R05_R04_t7  -1
+    x_R04_T1_A4  seq_R05_R04_t8  -1
     x_R04_T1_A4  cap_T1_A3  1
     x_R04_T1_A4  cap_T1_A4  1
     x_R04_T1_B4  Obj       3600.4769500641114
     x_R04_T1_B4  once_R04  1
     x_R04_T1_B4  slot_T1_B4  1
-    x_R04_T1_B4  seq_R01_R04_t5  -1
-    x_R04_T1_B4  seq_R01_R04_t6  -1
-    x_R04_T1_B4  seq_R01_R04_t7  -1
-    x_R04_T1_B4  seq_R01_R04_t8  -1
-    x_R04_T1_B4  seq_R01_R04_t9  -1
-    x_R04_T1_B4  seq_R04_R09_t4  1
-    x_R04_T1_B4  seq_R04_R09_t5  1
-    x_R04_T1_B4  seq_R04_R09_t6  1
-    x_R04_T1_B4  seq_R04_R09_t7  1
-    x_R04_T1_B4  seq_R04_R09_t8  1
-    x_R04_T1_B4  seq_R04_R09_t9  1
+    x_R04_T1_B4  seq_R04_R06_t5  1
+    x_R04_T1_B4  seq_R04_R06_t6  1
+    x_R04_T1_B4  seq_R04_R06_t7  1
+    x_R04_T1_B4  seq_R04_R06_t8  1
+    x_R04_T1_B4  seq_R04_R06_t9  1
+    x_R04_T1_B4  seq_R05_R04_t5  -1
+    x_R04_T1_B4  seq_R05_R04_t6  -1
+    x_R04_T1_B4  seq_R05_R04_t7  -1
+    x_R04_T1_B4  seq_R05_R04_t8  -1
+    x_R04_T1_B4  seq_R05_R04_t9  -1
     x_R04_T1_B4  cap_T1_B4  1
     x_R04_T1_A5  Obj       4000.5299445156793
     x_R04_T1_A5  once_R04  1
     x_R04_T1_A5  slot_T1_A5  1
-    x_R04_T1_A5  seq_R01_R04_t5  -1
-    x_R04_T1_A5  seq_R01_R04_t6  -1
-    x_R04_T1_A5  seq_R01_R04_t7  -1
-    x_R04_T1_A5  seq_R01_R04_t8  -1
-    x_R04_T1_A5  seq_R01_R04_t9  -1
-    x_R04_T1_A5  seq_R01_R04_t10  -1
-    x_R04_T1_A5  seq_R04_R09_t4  1
-    x_R04_T1_A5  seq_R04_R09_t5  1
-    x_R04_T1_A5  seq_R04_R09_t6  1
-    x_R04_T1_A5  seq_R04_R09_t7  1
-    x_R04_T1_A5  seq_R04_R09_t8  1
-    x_R04_T1_A5  seq_R04_R09_t9  1
-    x_R04_T1_A5  seq_R04_R09_t10  1
+    x_R04_T1_A5  seq_R04_R06_t5  1
+    x_R04_T1_A5  seq_R04_R06_t6  1
+    x_R04_T1_A5  seq_R04_R06_t7  1
+    x_R04_T1_A5  seq_R04_R06_t8  1
+    x_R04_T1_A5  seq_R04_R06_t9  1
+    x_R04_T1_A5  seq_R04_R06_t10  1
+    x_R04_T1_A5  seq_R05_R04_t5  -1
+    x_R04_T1_A5  seq_R05_R04_t6  -1
+    x_R04_T1_A5  seq_R05_R04_t7  -1
+    x_R04_T1_A5  seq_R05_R04_t8  -1
+    x_R04_T1_A5  seq_R05_R04_t9  -1
+    x_R04_T1_A5  seq_R05_R04_t10  -1
     x_R04_T1_A5  cap_T1_A3  1
     x_R04_T1_A5  cap_T1_A4  1
     x_R04_T1_A5  cap_T1_A5  1
     x_R04_T1_B5  Obj       4400.5829389672472
     x_R04_T1_B5  once_R04  1
     x_R04_T1_B5  slot_T1_B5  1
-    x_R04_T1_B5  seq_R01_R04_t5  -1
-    x_R04_T1_B5  seq_R01_R04_t6  -1
-    x_R04_T1_B5  seq_R01_R04_t7  -1
-    x_R04_T1_B5  seq_R01_R04_t8  -1
-    x_R04_T1_B5  seq_R01_R04_t9  -1
-    x_R04_T1_B5  seq_R01_R04_t10  -1
-    x_R04_T1_B5  seq_R01_R04_t11  -1
-    x_R04_T1_B5  seq_R04_R09_t4  1
-    x_R04_T1_B5  seq_R04_R09_t5  1
-    x_R04_T1_B5  seq_R04_R09_t6  1
-    x_R04_T1_B5  seq_R04_R09_t7  1
-    x_R04_T1_B5  seq_R04_R09_t8  1
-    x_R04_T1_B5  seq_R04_R09_t9  1
-    x_R04_T1_B5  seq_R04_R09_t10  1
-    x_R04_T1_B5  seq_R04_R09_t11  1
+    x_R04_T1_B5  seq_R04_R06_t5  1
+    x_R04_T1_B5  seq_R04_R06_t6  1
+    x_R04_T1_B5  seq_R04_R06_t7  1
+    x_R04_T1_B5  seq_R04_R06_t8  1
+    x_R04_T1_B5  seq_R04_R06_t9  1
+    x_R04_T1_B5  seq_R04_R06_t10  1
+    x_R04_T1_B5  seq_R04_R06_t11  1
+    x_R04_T1_B5  seq_R05_R04_t5  -1
+    x_R04_T1_B5  seq_R05_R04_t6  -1
+    x_R04_T1_B5  seq_R05_R04_t7  -1
+    x_R04_T1_B5  seq_R05_R04_t8  -1
+    x_R04_T1_B5  seq_R05_R04_t9  -1
+    x_R04_T1_B5  seq_R05_R04_t10  -1
+    x_R04_T1_B5  seq_R05_R04_t11  -1
     x_R04_T1_B5  cap_T1_B4  1
     x_R04_T1_B5  cap_T1_B5  1
     x_R04_T1_A6  Obj       4800.6359334188155
     x_R04_T1_A6  once_R04  1
     x_R04_T1_A6  slot_T1_A6  1
-    x_R04_T1_A6  seq_R01_R04_t5  -1
-    x_R04_T1_A6  seq_R01_R04_t6  -1
-    x_R04_T1_A6  seq_R01_R04_t7  -1
-    x_R04_T1_A6  seq_R01_R04_t8  -1
-    x_R04_T1_A6  seq_R01_R04_t9  -1
-    x_R04_T1_A6  seq_R01_R04_t10  -1
-    x_R04_T1_A6  seq_R01_R04_t11  -1
-    x_R04_T1_A6  seq_R01_R04_t12  -1
-    x_R04_T1_A6  seq_R04_R09_t4  1
-    x_R04_T1_A6  seq_R04_R09_t5  1
-    x_R04_T1_A6  seq_R04_R09_t6  1
-    x_R04_T1_A6  seq_R04_R09_t7  1
-    x_R04_T1_A6  seq_R04_R09_t8  1
-    x_R04_T1_A6  seq_R04_R09_t9  1
-    x_R04_T1_A6  seq_R04_R09_t10  1
-    x_R04_T1_A6  seq_R04_R09_t11  1
-    x_R04_T1_A6  seq_R04_R09_t12  1
+    x_R04_T1_A6  seq_R04_R06_t5  1
+    x_R04_T1_A6  seq_R04_R06_t6  1
+    x_R04_T1_A6  seq_R04_R06_t7  1
+    x_R04_T1_A6  seq_R04_R06_t8  1
+    x_R04_T1_A6  seq_R04_R06_t9  1
+    x_R04_T1_A6  seq_R04_R06_t10  1
+    x_R04_T1_A6  seq_R04_R06_t11  1
+    x_R04_T1_A6  seq_R04_R06_t12  1
+    x_R04_T1_A6  seq_R05_R04_t5  -1
+    x_R04_T1_A6  seq_R05_R04_t6  -1
+    x_R04_T1_A6  seq_R05_R04_t7  -1
+    x_R04_T1_A6  seq_R05_R04_t8  -1
+    x_R04_T1_A6  seq_R05_R04_t9  -1
+    x_R04_T1_A6  seq_R05_R04_t10  -1
+    x_R04_T1_A6  seq_R05_R04_t11  -1
+    x_R04_T1_A6  seq_R05_R04_t12  -1
     x_R04_T1_A6  cap_T1_A3  1
     x_R04_T1_A6  cap_T1_A4  1
     x_R04_T1_A6  cap_T1_A5  1
@@ -1215,51 +1103,49 @@ COLUMNS
     x_R04_T1_B6  Obj       5200.6889278703838
     x_R04_T1_B6  once_R04  1
     x_R04_T1_B6  slot_T1_B6  1
-    x_R04_T1_B6  seq_R01_R04_t5  -1
-    x_R04_T1_B6  seq_R01_R04_t6  -1
-    x_R04_T1_B6  seq_R01_R04_t7  -1
-    x_R04_T1_B6  seq_R01_R04_t8  -1
-    x_R04_T1_B6  seq_R01_R04_t9  -1
-    x_R04_T1_B6  seq_R01_R04_t10  -1
-    x_R04_T1_B6  seq_R01_R04_t11  -1
-    x_R04_T1_B6  seq_R01_R04_t12  -1
-    x_R04_T1_B6  seq_R01_R04_t13  -1
-    x_R04_T1_B6  seq_R04_R09_t4  1
-    x_R04_T1_B6  seq_R04_R09_t5  1
-    x_R04_T1_B6  seq_R04_R09_t6  1
-    x_R04_T1_B6  seq_R04_R09_t7  1
-    x_R04_T1_B6  seq_R04_R09_t8  1
-    x_R04_T1_B6  seq_R04_R09_t9  1
-    x_R04_T1_B6  seq_R04_R09_t10  1
-    x_R04_T1_B6  seq_R04_R09_t11  1
-    x_R04_T1_B6  seq_R04_R09_t12  1
-    x_R04_T1_B6  seq_R04_R09_t13  1
+    x_R04_T1_B6  seq_R04_R06_t5  1
+    x_R04_T1_B6  seq_R04_R06_t6  1
+    x_R04_T1_B6  seq_R04_R06_t7  1
+    x_R04_T1_B6  seq_R04_R06_t8  1
+    x_R04_T1_B6  seq_R04_R06_t9  1
+    x_R04_T1_B6  seq_R04_R06_t10  1
+    x_R04_T1_B6  seq_R04_R06_t11  1
+    x_R04_T1_B6  seq_R04_R06_t12  1
+    x_R04_T1_B6  seq_R04_R06_t13  1
+    x_R04_T1_B6  seq_R05_R04_t5  -1
+    x_R04_T1_B6  seq_R05_R04_t6  -1
+    x_R04_T1_B6  seq_R05_R04_t7  -1
+    x_R04_T1_B6  seq_R05_R04_t8  -1
+    x_R04_T1_B6  seq_R05_R04_t9  -1
+    x_R04_T1_B6  seq_R05_R04_t10  -1
+    x_R04_T1_B6  seq_R05_R04_t11  -1
+    x_R04_T1_B6  seq_R05_R04_t12  -1
+    x_R04_T1_B6  seq_R05_R04_t13  -1
     x_R04_T1_B6  cap_T1_B4  1
     x_R04_T1_B6  cap_T1_B5  1
     x_R04_T1_A7  Obj       5600.7419223219513
     x_R04_T1_A7  once_R04  1
     x_R04_T1_A7  slot_T1_A7  1
-    x_R04_T1_A7  seq_R01_R04_t5  -1
-    x_R04_T1_A7  seq_R01_R04_t6  -1
-    x_R04_T1_A7  seq_R01_R04_t7  -1
-    x_R04_T1_A7  seq_R01_R04_t8  -1
-    x_R04_T1_A7  seq_R01_R04_t9  -1
-    x_R04_T1_A7  seq_R01_R04_t10  -1
-    x_R04_T1_A7  seq_R01_R04_t11  -1
-    x_R04_T1_A7  seq_R01_R04_t12  -1
-    x_R04_T1_A7  seq_R01_R04_t13  -1
-    x_R04_T1_A7  seq_R01_R04_t14  -1
-    x_R04_T1_A7  seq_R04_R09_t4  1
-    x_R04_T1_A7  seq_R04_R09_t5  1
-    x_R04_T1_A7  seq_R04_R09_t6  1
-    x_R04_T1_A7  seq_R04_R09_t7  1
-    x_R04_T1_A7  seq_R04_R09_t8  1
-    x_R04_T1_A7  seq_R04_R09_t9  1
-    x_R04_T1_A7  seq_R04_R09_t10  1
-    x_R04_T1_A7  seq_R04_R09_t11  1
-    x_R04_T1_A7  seq_R04_R09_t12  1
-    x_R04_T1_A7  seq_R04_R09_t13  1
-    x_R04_T1_A7  seq_R04_R09_t14  1
+    x_R04_T1_A7  seq_R04_R06_t5  1
+    x_R04_T1_A7  seq_R04_R06_t6  1
+    x_R04_T1_A7  seq_R04_R06_t7  1
+    x_R04_T1_A7  seq_R04_R06_t8  1
+    x_R04_T1_A7  seq_R04_R06_t9  1
+    x_R04_T1_A7  seq_R04_R06_t10  1
+    x_R04_T1_A7  seq_R04_R06_t11  1
+    x_R04_T1_A7  seq_R04_R06_t12  1
+    x_R04_T1_A7  seq_R04_R06_t13  1
+    x_R04_T1_A7  seq_R04_R06_t14  1
+    x_R04_T1_A7  seq_R05_R04_t5  -1
+    x_R04_T1_A7  seq_R05_R04_t6  -1
+    x_R04_T1_A7  seq_R05_R04_t7  -1
+    x_R04_T1_A7  seq_R05_R04_t8  -1
+    x_R04_T1_A7  seq_R05_R04_t9  -1
+    x_R04_T1_A7  seq_R05_R04_t10  -1
+    x_R04_T1_A7  seq_R05_R04_t11  -1
+    x_R04_T1_A7  seq_R05_R04_t12  -1
+    x_R04_T1_A7  seq_R05_R04_t13  -1
+    x_R04_T1_A7  seq_R05_R04_t14  -1
     x_R04_T1_A7  cap_T1_A3  1
     x_R04_T1_A7  cap_T1_A4  1
     x_R04_T1_A7  cap_T1_A5  1
@@ -1267,59 +1153,57 @@ COLUMNS
     x_R04_T1_B7  Obj       6000.7949167735196
     x_R04_T1_B7  once_R04  1
     x_R04_T1_B7  slot_T1_B7  1
-    x_R04_T1_B7  seq_R01_R04_t5  -1
-    x_R04_T1_B7  seq_R01_R04_t6  -1
-    x_R04_T1_B7  seq_R01_R04_t7  -1
-    x_R04_T1_B7  seq_R01_R04_t8  -1
-    x_R04_T1_B7  seq_R01_R04_t9  -1
-    x_R04_T1_B7  seq_R01_R04_t10  -1
-    x_R04_T1_B7  seq_R01_R04_t11  -1
-    x_R04_T1_B7  seq_R01_R04_t12  -1
-    x_R04_T1_B7  seq_R01_R04_t13  -1
-    x_R04_T1_B7  seq_R01_R04_t14  -1
-    x_R04_T1_B7  seq_R01_R04_t15  -1
-    x_R04_T1_B7  seq_R04_R09_t4  1
-    x_R04_T1_B7  seq_R04_R09_t5  1
-    x_R04_T1_B7  seq_R04_R09_t6  1
-    x_R04_T1_B7  seq_R04_R09_t7  1
-    x_R04_T1_B7  seq_R04_R09_t8  1
-    x_R04_T1_B7  seq_R04_R09_t9  1
-    x_R04_T1_B7  seq_R04_R09_t10  1
-    x_R04_T1_B7  seq_R04_R09_t11  1
-    x_R04_T1_B7  seq_R04_R09_t12  1
-    x_R04_T1_B7  seq_R04_R09_t13  1
-    x_R04_T1_B7  seq_R04_R09_t14  1
-    x_R04_T1_B7  seq_R04_R09_t15  1
+    x_R04_T1_B7  seq_R04_R06_t5  1
+    x_R04_T1_B7  seq_R04_R06_t6  1
+    x_R04_T1_B7  seq_R04_R06_t7  1
+    x_R04_T1_B7  seq_R04_R06_t8  1
+    x_R04_T1_B7  seq_R04_R06_t9  1
+    x_R04_T1_B7  seq_R04_R06_t10  1
+    x_R04_T1_B7  seq_R04_R06_t11  1
+    x_R04_T1_B7  seq_R04_R06_t12  1
+    x_R04_T1_B7  seq_R04_R06_t13  1
+    x_R04_T1_B7  seq_R04_R06_t14  1
+    x_R04_T1_B7  seq_R04_R06_t15  1
+    x_R04_T1_B7  seq_R05_R04_t5  -1
+    x_R04_T1_B7  seq_R05_R04_t6  -1
+    x_R04_T1_B7  seq_R05_R04_t7  -1
+    x_R04_T1_B7  seq_R05_R04_t8  -1
+    x_R04_T1_B7  seq_R05_R04_t9  -1
+    x_R04_T1_B7  seq_R05_R04_t10  -1
+    x_R04_T1_B7  seq_R05_R04_t11  -1
+    x_R04_T1_B7  seq_R05_R04_t12  -1
+    x_R04_T1_B7  seq_R05_R04_t13  -1
+    x_R04_T1_B7  seq_R05_R04_t14  -1
+    x_R04_T1_B7  seq_R05_R04_t15  -1
     x_R04_T1_B7  cap_T1_B4  1
     x_R04_T1_B7  cap_T1_B5  1
     x_R04_T1_A8  Obj       6400.847911225087
     x_R04_T1_A8  once_R04  1
     x_R04_T1_A8  slot_T1_A8  1
-    x_R04_T1_A8  seq_R01_R04_t5  -1
-    x_R04_T1_A8  seq_R01_R04_t6  -1
-    x_R04_T1_A8  seq_R01_R04_t7  -1
-    x_R04_T1_A8  seq_R01_R04_t8  -1
-    x_R04_T1_A8  seq_R01_R04_t9  -1
-    x_R04_T1_A8  seq_R01_R04_t10  -1
-    x_R04_T1_A8  seq_R01_R04_t11  -1
-    x_R04_T1_A8  seq_R01_R04_t12  -1
-    x_R04_T1_A8  seq_R01_R04_t13  -1
-    x_R04_T1_A8  seq_R01_R04_t14  -1
-    x_R04_T1_A8  seq_R01_R04_t15  -1
-    x_R04_T1_A8  seq_R01_R04_t16  -1
-    x_R04_T1_A8  seq_R04_R09_t4  1
-    x_R04_T1_A8  seq_R04_R09_t5  1
-    x_R04_T1_A8  seq_R04_R09_t6  1
-    x_R04_T1_A8  seq_R04_R09_t7  1
-    x_R04_T1_A8  seq_R04_R09_t8  1
-    x_R04_T1_A8  seq_R04_R09_t9  1
-    x_R04_T1_A8  seq_R04_R09_t10  1
-    x_R04_T1_A8  seq_R04_R09_t11  1
-    x_R04_T1_A8  seq_R04_R09_t12  1
-    x_R04_T1_A8  seq_R04_R09_t13  1
-    x_R04_T1_A8  seq_R04_R09_t14  1
-    x_R04_T1_A8  seq_R04_R09_t15  1
-    x_R04_T1_A8  seq_R04_R09_t16  1
+    x_R04_T1_A8  seq_R04_R06_t5  1
+    x_R04_T1_A8  seq_R04_R06_t6  1
+    x_R04_T1_A8  seq_R04_R06_t7  1
+    x_R04_T1_A8  seq_R04_R06_t8  1
+    x_R04_T1_A8  seq_R04_R06_t9  1
+    x_R04_T1_A8  seq_R04_R06_t10  1
+    x_R04_T1_A8  seq_R04_R06_t11  1
+    x_R04_T1_A8  seq_R04_R06_t12  1
+    x_R04_T1_A8  seq_R04_R06_t13  1
+    x_R04_T1_A8  seq_R04_R06_t14  1
+    x_R04_T1_A8  seq_R04_R06_t15  1
+    x_R04_T1_A8  seq_R04_R06_t16  1
+    x_R04_T1_A8  seq_R05_R04_t5  -1
+    x_R04_T1_A8  seq_R05_R04_t6  -1
+    x_R04_T1_A8  seq_R05_R04_t7  -1
+    x_R04_T1_A8  seq_R05_R04_t8  -1
+    x_R04_T1_A8  seq_R05_R04_t9  -1
+    x_R04_T1_A8  seq_R05_R04_t10  -1
+    x_R04_T1_A8  seq_R05_R04_t11  -1
+    x_R04_T1_A8  seq_R05_R04_t12  -1
+    x_R04_T1_A8  seq_R05_R04_t13  -1
+    x_R04_T1_A8  seq_R05_R04_t14  -1
+    x_R04_T1_A8  seq_R05_R04_t15  -1
+    x_R04_T1_A8  seq_R05_R04_t16  -1
     x_R04_T1_A8  cap_T1_A3  1
     x_R04_T1_A8  cap_T1_A4  1
     x_R04_T1_A8  cap_T1_A5  1
@@ -1327,67 +1211,65 @@ COLUMNS
     x_R04_T1_B8  Obj       6800.9009056766554
     x_R04_T1_B8  once_R04  1
     x_R04_T1_B8  slot_T1_B8  1
-    x_R04_T1_B8  seq_R01_R04_t5  -1
-    x_R04_T1_B8  seq_R01_R04_t6  -1
-    x_R04_T1_B8  seq_R01_R04_t7  -1
-    x_R04_T1_B8  seq_R01_R04_t8  -1
-    x_R04_T1_B8  seq_R01_R04_t9  -1
-    x_R04_T1_B8  seq_R01_R04_t10  -1
-    x_R04_T1_B8  seq_R01_R04_t11  -1
-    x_R04_T1_B8  seq_R01_R04_t12  -1
-    x_R04_T1_B8  seq_R01_R04_t13  -1
-    x_R04_T1_B8  seq_R01_R04_t14  -1
-    x_R04_T1_B8  seq_R01_R04_t15  -1
-    x_R04_T1_B8  seq_R01_R04_t16  -1
-    x_R04_T1_B8  seq_R01_R04_t17  -1
-    x_R04_T1_B8  seq_R04_R09_t4  1
-    x_R04_T1_B8  seq_R04_R09_t5  1
-    x_R04_T1_B8  seq_R04_R09_t6  1
-    x_R04_T1_B8  seq_R04_R09_t7  1
-    x_R04_T1_B8  seq_R04_R09_t8  1
-    x_R04_T1_B8  seq_R04_R09_t9  1
-    x_R04_T1_B8  seq_R04_R09_t10  1
-    x_R04_T1_B8  seq_R04_R09_t11  1
-    x_R04_T1_B8  seq_R04_R09_t12  1
-    x_R04_T1_B8  seq_R04_R09_t13  1
-    x_R04_T1_B8  seq_R04_R09_t14  1
-    x_R04_T1_B8  seq_R04_R09_t15  1
-    x_R04_T1_B8  seq_R04_R09_t16  1
-    x_R04_T1_B8  seq_R04_R09_t17  1
+    x_R04_T1_B8  seq_R04_R06_t5  1
+    x_R04_T1_B8  seq_R04_R06_t6  1
+    x_R04_T1_B8  seq_R04_R06_t7  1
+    x_R04_T1_B8  seq_R04_R06_t8  1
+    x_R04_T1_B8  seq_R04_R06_t9  1
+    x_R04_T1_B8  seq_R04_R06_t10  1
+    x_R04_T1_B8  seq_R04_R06_t11  1
+    x_R04_T1_B8  seq_R04_R06_t12  1
+    x_R04_T1_B8  seq_R04_R06_t13  1
+    x_R04_T1_B8  seq_R04_R06_t14  1
+    x_R04_T1_B8  seq_R04_R06_t15  1
+    x_R04_T1_B8  seq_R04_R06_t16  1
+    x_R04_T1_B8  seq_R04_R06_t17  1
+    x_R04_T1_B8  seq_R05_R04_t5  -1
+    x_R04_T1_B8  seq_R05_R04_t6  -1
+    x_R04_T1_B8  seq_R05_R04_t7  -1
+    x_R04_T1_B8  seq_R05_R04_t8  -1
+    x_R04_T1_B8  seq_R05_R04_t9  -1
+    x_R04_T1_B8  seq_R05_R04_t10  -1
+    x_R04_T1_B8  seq_R05_R04_t11  -1
+    x_R04_T1_B8  seq_R05_R04_t12  -1
+    x_R04_T1_B8  seq_R05_R04_t13  -1
+    x_R04_T1_B8  seq_R05_R04_t14  -1
+    x_R04_T1_B8  seq_R05_R04_t15  -1
+    x_R04_T1_B8  seq_R05_R04_t16  -1
+    x_R04_T1_B8  seq_R05_R04_t17  -1
     x_R04_T1_B8  cap_T1_B4  1
     x_R04_T1_B8  cap_T1_B5  1
     x_R04_T1_A9  Obj       7200.9539001282228
     x_R04_T1_A9  once_R04  1
     x_R04_T1_A9  slot_T1_A9  1
-    x_R04_T1_A9  seq_R01_R04_t5  -1
-    x_R04_T1_A9  seq_R01_R04_t6  -1
-    x_R04_T1_A9  seq_R01_R04_t7  -1
-    x_R04_T1_A9  seq_R01_R04_t8  -1
-    x_R04_T1_A9  seq_R01_R04_t9  -1
-    x_R04_T1_A9  seq_R01_R04_t10  -1
-    x_R04_T1_A9  seq_R01_R04_t11  -1
-    x_R04_T1_A9  seq_R01_R04_t12  -1
-    x_R04_T1_A9  seq_R01_R04_t13  -1
-    x_R04_T1_A9  seq_R01_R04_t14  -1
-    x_R04_T1_A9  seq_R01_R04_t15  -1
-    x_R04_T1_A9  seq_R01_R04_t16  -1
-    x_R04_T1_A9  seq_R01_R04_t17  -1
-    x_R04_T1_A9  seq_R01_R04_t18  -1
-    x_R04_T1_A9  seq_R04_R09_t4  1
-    x_R04_T1_A9  seq_R04_R09_t5  1
-    x_R04_T1_A9  seq_R04_R09_t6  1
-    x_R04_T1_A9  seq_R04_R09_t7  1
-    x_R04_T1_A9  seq_R04_R09_t8  1
-    x_R04_T1_A9  seq_R04_R09_t9  1
-    x_R04_T1_A9  seq_R04_R09_t10  1
-    x_R04_T1_A9  seq_R04_R09_t11  1
-    x_R04_T1_A9  seq_R04_R09_t12  1
-    x_R04_T1_A9  seq_R04_R09_t13  1
-    x_R04_T1_A9  seq_R04_R09_t14  1
-    x_R04_T1_A9  seq_R04_R09_t15  1
-    x_R04_T1_A9  seq_R04_R09_t16  1
-    x_R04_T1_A9  seq_R04_R09_t17  1
-    x_R04_T1_A9  seq_R04_R09_t18  1
+    x_R04_T1_A9  seq_R04_R06_t5  1
+    x_R04_T1_A9  seq_R04_R06_t6  1
+    x_R04_T1_A9  seq_R04_R06_t7  1
+    x_R04_T1_A9  seq_R04_R06_t8  1
+    x_R04_T1_A9  seq_R04_R06_t9  1
+    x_R04_T1_A9  seq_R04_R06_t10  1
+    x_R04_T1_A9  seq_R04_R06_t11  1
+    x_R04_T1_A9  seq_R04_R06_t12  1
+    x_R04_T1_A9  seq_R04_R06_t13  1
+    x_R04_T1_A9  seq_R04_R06_t14  1
+    x_R04_T1_A9  seq_R04_R06_t15  1
+    x_R04_T1_A9  seq_R04_R06_t16  1
+    x_R04_T1_A9  seq_R04_R06_t17  1
+    x_R04_T1_A9  seq_R04_R06_t18  1
+    x_R04_T1_A9  seq_R05_R04_t5  -1
+    x_R04_T1_A9  seq_R05_R04_t6  -1
+    x_R04_T1_A9  seq_R05_R04_t7  -1
+    x_R04_T1_A9  seq_R05_R04_t8  -1
+    x_R04_T1_A9  seq_R05_R04_t9  -1
+    x_R04_T1_A9  seq_R05_R04_t10  -1
+    x_R04_T1_A9  seq_R05_R04_t11  -1
+    x_R04_T1_A9  seq_R05_R04_t12  -1
+    x_R04_T1_A9  seq_R05_R04_t13  -1
+    x_R04_T1_A9  seq_R05_R04_t14  -1
+    x_R04_T1_A9  seq_R05_R04_t15  -1
+    x_R04_T1_A9  seq_R05_R04_t16  -1
+    x_R04_T1_A9  seq_R05_R04_t17  -1
+    x_R04_T1_A9  seq_R05_R04_t18  -1
     x_R04_T1_A9  cap_T1_A3  1
     x_R04_T1_A9  cap_T1_A4  1
     x_R04_T1_A9  cap_T1_A5  1
@@ -1395,74 +1277,73 @@ COLUMNS
     x_R04_T1_B9  Obj       7601.0068945797912
     x_R04_T1_B9  once_R04  1
     x_R04_T1_B9  slot_T1_B9  1
-    x_R04_T1_B9  seq_R01_R04_t5  -1
-    x_R04_T1_B9  seq_R01_R04_t6  -1
-    x_R04_T1_B9  seq_R01_R04_t7  -1
-    x_R04_T1_B9  seq_R01_R04_t8  -1
-    x_R04_T1_B9  seq_R01_R04_t9  -1
-    x_R04_T1_B9  seq_R01_R04_t10  -1
-    x_R04_T1_B9  seq_R01_R04_t11  -1
-    x_R04_T1_B9  seq_R01_R04_t12  -1
-    x_R04_T1_B9  seq_R01_R04_t13  -1
-    x_R04_T1_B9  seq_R01_R04_t14  -1
-    x_R04_T1_B9  seq_R01_R04_t15  -1
-    x_R04_T1_B9  seq_R01_R04_t16  -1
-    x_R04_T1_B9  seq_R01_R04_t17  -1
-    x_R04_T1_B9  seq_R01_R04_t18  -1
-    x_R04_T1_B9  seq_R01_R04_t19  -1
-    x_R04_T1_B9  seq_R04_R09_t4  1
-    x_R04_T1_B9  seq_R04_R09_t5  1
-    x_R04_T1_B9  seq_R04_R09_t6  1
-    x_R04_T1_B9  seq_R04_R09_t7  1
-    x_R04_T1_B9  seq_R04_R09_t8  1
-    x_R04_T1_B9  seq_R04_R09_t9  1
-    x_R04_T1_B9  seq_R04_R09_t10  1
-    x_R04_T1_B9  seq_R04_R09_t11  1
-    x_R04_T1_B9  seq_R04_R09_t12  1
-    x_R04_T1_B9  seq_R04_R09_t13  1
-    x_R04_T1_B9  seq_R04_R09_t14  1
-    x_R04_T1_B9  seq_R04_R09_t15  1
-    x_R04_T1_B9  seq_R04_R09_t16  1
-    x_R04_T1_B9  seq_R04_R09_t17  1
-    x_R04_T1_B9  seq_R04_R09_t18  1
-    x_R04_T1_B9  seq_R04_R09_t19  1
+    x_R04_T1_B9  seq_R04_R06_t5  1
+    x_R04_T1_B9  seq_R04_R06_t6  1
+    x_R04_T1_B9  seq_R04_R06_t7  1
+    x_R04_T1_B9  seq_R04_R06_t8  1
+    x_R04_T1_B9  seq_R04_R06_t9  1
+    x_R04_T1_B9  seq_R04_R06_t10  1
+    x_R04_T1_B9  seq_R04_R06_t11  1
+    x_R04_T1_B9  seq_R04_R06_t12  1
+    x_R04_T1_B9  seq_R04_R06_t13  1
+    x_R04_T1_B9  seq_R04_R06_t14  1
+    x_R04_T1_B9  seq_R04_R06_t15  1
+    x_R04_T1_B9  seq_R04_R06_t16  1
+    x_R04_T1_B9  seq_R04_R06_t17  1
+    x_R04_T1_B9  seq_R04_R06_t18  1
+    x_R04_T1_B9  seq_R04_R06_t19  1
+    x_R04_T1_B9  seq_R05_R04_t5  -1
+    x_R04_T1_B9  seq_R05_R04_t6  -1
+    x_R04_T1_B9  seq_R05_R04_t7  -1
+    x_R04_T1_B9  seq_R05_R04_t8  -1
+    x_R04_T1_B9  seq_R05_R04_t9  -1
+    x_R04_T1_B9  seq_R05_R04_t10  -1
+    x_R04_T1_B9  seq_R05_R04_t11  -1
+    x_R04_T1_B9  seq_R05_R04_t12  -1
+    x_R04_T1_B9  seq_R05_R04_t13  -1
+    x_R04_T1_B9  seq_R05_R04_t14  -1
+    x_R04_T1_B9  seq_R05_R04_t15  -1
+    x_R04_T1_B9  seq_R05_R04_t16  -1
+    x_R04_T1_B9  seq_R05_R04_t17  -1
+    x_R04_T1_B9  seq_R05_R04_t18  -1
+    x_R04_T1_B9  seq_R05_R04_t19  -1
     x_R04_T1_B9  cap_T1_B4  1
     x_R04_T1_B9  cap_T1_B5  1
     x_R04_T1_A10  Obj       8001.0598890313586
     x_R04_T1_A10  once_R04  1
     x_R04_T1_A10  slot_T1_A10  1
-    x_R04_T1_A10  seq_R01_R04_t5  -1
-    x_R04_T1_A10  seq_R01_R04_t6  -1
-    x_R04_T1_A10  seq_R01_R04_t7  -1
-    x_R04_T1_A10  seq_R01_R04_t8  -1
-    x_R04_T1_A10  seq_R01_R04_t9  -1
-    x_R04_T1_A10  seq_R01_R04_t10  -1
-    x_R04_T1_A10  seq_R01_R04_t11  -1
-    x_R04_T1_A10  seq_R01_R04_t12  -1
-    x_R04_T1_A10  seq_R01_R04_t13  -1
-    x_R04_T1_A10  seq_R01_R04_t14  -1
-    x_R04_T1_A10  seq_R01_R04_t15  -1
-    x_R04_T1_A10  seq_R01_R04_t16  -1
-    x_R04_T1_A10  seq_R01_R04_t17  -1
-    x_R04_T1_A10  seq_R01_R04_t18  -1
-    x_R04_T1_A10  seq_R01_R04_t19  -1
-    x_R04_T1_A10  seq_R04_R09_t4  1
-    x_R04_T1_A10  seq_R04_R09_t5  1
-    x_R04_T1_A10  seq_R04_R09_t6  1
-    x_R04_T1_A10  seq_R04_R09_t7  1
-    x_R04_T1_A10  seq_R04_R09_t8  1
-    x_R04_T1_A10  seq_R04_R09_t9  1
-    x_R04_T1_A10  seq_R04_R09_t10  1
-    x_R04_T1_A10  seq_R04_R09_t11  1
-    x_R04_T1_A10  seq_R04_R09_t12  1
-    x_R04_T1_A10  seq_R04_R09_t13  1
-    x_R04_T1_A10  seq_R04_R09_t14  1
-    x_R04_T1_A10  seq_R04_R09_t15  1
-    x_R04_T1_A10  seq_R04_R09_t16  1
-    x_R04_T1_A10  seq_R04_R09_t17  1
-    x_R04_T1_A10  seq_R04_R09_t18  1
-    x_R04_T1_A10  seq_R04_R09_t19  1
-    x_R04_T1_A10  seq_R04_R09_t20  1
+    x_R04_T1_A10  seq_R04_R06_t5  1
+    x_R04_T1_A10  seq_R04_R06_t6  1
+    x_R04_T1_A10  seq_R04_R06_t7  1
+    x_R04_T1_A10  seq_R04_R06_t8  1
+    x_R04_T1_A10  seq_R04_R06_t9  1
+    x_R04_T1_A10  seq_R04_R06_t10  1
+    x_R04_T1_A10  seq_R04_R06_t11  1
+    x_R04_T1_A10  seq_R04_R06_t12  1
+    x_R04_T1_A10  seq_R04_R06_t13  1
+    x_R04_T1_A10  seq_R04_R06_t14  1
+    x_R04_T1_A10  seq_R04_R06_t15  1
+    x_R04_T1_A10  seq_R04_R06_t16  1
+    x_R04_T1_A10  seq_R04_R06_t17  1
+    x_R04_T1_A10  seq_R04_R06_t18  1
+    x_R04_T1_A10  seq_R04_R06_t19  1
+    x_R04_T1_A10  seq_R04_R06_t20  1
+    x_R04_T1_A10  seq_R05_R04_t5  -1
+    x_R04_T1_A10  seq_R05_R04_t6  -1
+    x_R04_T1_A10  seq_R05_R04_t7  -1
+    x_R04_T1_A10  seq_R05_R04_t8  -1
+    x_R04_T1_A10  seq_R05_R04_t9  -1
+    x_R04_T1_A10  seq_R05_R04_t10  -1
+    x_R04_T1_A10  seq_R05_R04_t11  -1
+    x_R04_T1_A10  seq_R05_R04_t12  -1
+    x_R04_T1_A10  seq_R05_R04_t13  -1
+    x_R04_T1_A10  seq_R05_R04_t14  -1
+    x_R04_T1_A10  seq_R05_R04_t15  -1
+    x_R04_T1_A10  seq_R05_R04_t16  -1
+    x_R04_T1_A10  seq_R05_R04_t17  -1
+    x_R04_T1_A10  seq_R05_R04_t18  -1
+    x_R04_T1_A10  seq_R05_R04_t19  -1
+    x_R04_T1_A10  seq_R05_R04_t20  -1
     x_R04_T1_A10  cap_T1_A3  1
     x_R04_T1_A10  cap_T1_A4  1
     x_R04_T1_A10  cap_T1_A5  1
@@ -1473,108 +1354,108 @@ COLUMNS
     x_R05_T1_B2  Obj       2000.2649722578396
     x_R05_T1_B2  once_R05  1
     x_R05_T1_B2  slot_T1_B2  1
-    x_R05_T1_B2  seq_R05_R06_t5  1
-    x_R05_T1_B2  seq_R09_R05_t5  -1
+    x_R05_T1_B2  seq_R01_R05_t5  -1
+    x_R05_T1_B2  seq_R05_R04_t5  1
     x_R05_T1_A3  Obj       2400.3179667094078
     x_R05_T1_A3  once_R05  1
     x_R05_T1_A3  slot_T1_A3  1
-    x_R05_T1_A3  seq_R05_R06_t5  1
-    x_R05_T1_A3  seq_R05_R06_t6  1
-    x_R05_T1_A3  seq_R09_R05_t5  -1
-    x_R05_T1_A3  seq_R09_R05_t6  -1
+    x_R05_T1_A3  seq_R01_R05_t5  -1
+    x_R05_T1_A3  seq_R01_R05_t6  -1
+    x_R05_T1_A3  seq_R05_R04_t5  1
+    x_R05_T1_A3  seq_R05_R04_t6  1
     x_R05_T1_A3  cap_T1_A3  1
     x_R05_T1_B3  Obj       2800.3709611609756
     x_R05_T1_B3  once_R05  1
     x_R05_T1_B3  slot_T1_B3  1
-    x_R05_T1_B3  seq_R05_R06_t5  1
-    x_R05_T1_B3  seq_R05_R06_t6  1
-    x_R05_T1_B3  seq_R05_R06_t7  1
-    x_R05_T1_B3  seq_R09_R05_t5  -1
-    x_R05_T1_B3  seq_R09_R05_t6  -1
-    x_R05_T1_B3  seq_R09_R05_t7  -1
+    x_R05_T1_B3  seq_R01_R05_t5  -1
+    x_R05_T1_B3  seq_R01_R05_t6  -1
+    x_R05_T1_B3  seq_R01_R05_t7  -1
+    x_R05_T1_B3  seq_R05_R04_t5  1
+    x_R05_T1_B3  seq_R05_R04_t6  1
+    x_R05_T1_B3  seq_R05_R04_t7  1
     x_R05_T1_A4  Obj       3200.4239556125435
     x_R05_T1_A4  once_R05  1
     x_R05_T1_A4  slot_T1_A4  1
-    x_R05_T1_A4  seq_R05_R06_t5  1
-    x_R05_T1_A4  seq_R05_R06_t6  1
-    x_R05_T1_A4  seq_R05_R06_t7  1
-    x_R05_T1_A4  seq_R05_R06_t8  1
-    x_R05_T1_A4  seq_R09_R05_t5  -1
-    x_R05_T1_A4  seq_R09_R05_t6  -1
-    x_R05_T1_A4  seq_R09_R05_t7  -1
-    x_R05_T1_A4  seq_R09_R05_t8  -1
+    x_R05_T1_A4  seq_R01_R05_t5  -1
+    x_R05_T1_A4  seq_R01_R05_t6  -1
+    x_R05_T1_A4  seq_R01_R05_t7  -1
+    x_R05_T1_A4  seq_R01_R05_t8  -1
+    x_R05_T1_A4  seq_R05_R04_t5  1
+    x_R05_T1_A4  seq_R05_R04_t6  1
+    x_R05_T1_A4  seq_R05_R04_t7  1
+    x_R05_T1_A4  seq_R05_R04_t8  1
     x_R05_T1_A4  cap_T1_A3  1
     x_R05_T1_A4  cap_T1_A4  1
     x_R05_T1_B4  Obj       3600.4769500641114
     x_R05_T1_B4  once_R05  1
     x_R05_T1_B4  slot_T1_B4  1
-    x_R05_T1_B4  seq_R05_R06_t5  1
-    x_R05_T1_B4  seq_R05_R06_t6  1
-    x_R05_T1_B4  seq_R05_R06_t7  1
-    x_R05_T1_B4  seq_R05_R06_t8  1
-    x_R05_T1_B4  seq_R05_R06_t9  1
-    x_R05_T1_B4  seq_R09_R05_t5  -1
-    x_R05_T1_B4  seq_R09_R05_t6  -1
-    x_R05_T1_B4  seq_R09_R05_t7  -1
-    x_R05_T1_B4  seq_R09_R05_t8  -1
-    x_R05_T1_B4  seq_R09_R05_t9  -1
+    x_R05_T1_B4  seq_R01_R05_t5  -1
+    x_R05_T1_B4  seq_R01_R05_t6  -1
+    x_R05_T1_B4  seq_R01_R05_t7  -1
+    x_R05_T1_B4  seq_R01_R05_t8  -1
+    x_R05_T1_B4  seq_R01_R05_t9  -1
+    x_R05_T1_B4  seq_R05_R04_t5  1
+    x_R05_T1_B4  seq_R05_R04_t6  1
+    x_R05_T1_B4  seq_R05_R04_t7  1
+    x_R05_T1_B4  seq_R05_R04_t8  1
+    x_R05_T1_B4  seq_R05_R04_t9  1
     x_R05_T1_B4  cap_T1_B4  1
     x_R05_T1_A5  Obj       4000.5299445156793
     x_R05_T1_A5  once_R05  1
     x_R05_T1_A5  slot_T1_A5  1
-    x_R05_T1_A5  seq_R05_R06_t5  1
-    x_R05_T1_A5  seq_R05_R06_t6  1
-    x_R05_T1_A5  seq_R05_R06_t7  1
-    x_R05_T1_A5  seq_R05_R06_t8  1
-    x_R05_T1_A5  seq_R05_R06_t9  1
-    x_R05_T1_A5  seq_R05_R06_t10  1
-    x_R05_T1_A5  seq_R09_R05_t5  -1
-    x_R05_T1_A5  seq_R09_R05_t6  -1
-    x_R05_T1_A5  seq_R09_R05_t7  -1
-    x_R05_T1_A5  seq_R09_R05_t8  -1
-    x_R05_T1_A5  seq_R09_R05_t9  -1
-    x_R05_T1_A5  seq_R09_R05_t10  -1
+    x_R05_T1_A5  seq_R01_R05_t5  -1
+    x_R05_T1_A5  seq_R01_R05_t6  -1
+    x_R05_T1_A5  seq_R01_R05_t7  -1
+    x_R05_T1_A5  seq_R01_R05_t8  -1
+    x_R05_T1_A5  seq_R01_R05_t9  -1
+    x_R05_T1_A5  seq_R01_R05_t10  -1
+    x_R05_T1_A5  seq_R05_R04_t5  1
+    x_R05_T1_A5  seq_R05_R04_t6  1
+    x_R05_T1_A5  seq_R05_R04_t7  1
+    x_R05_T1_A5  seq_R05_R04_t8  1
+    x_R05_T1_A5  seq_R05_R04_t9  1
+    x_R05_T1_A5  seq_R05_R04_t10  1
     x_R05_T1_A5  cap_T1_A3  1
     x_R05_T1_A5  cap_T1_A4  1
     x_R05_T1_A5  cap_T1_A5  1
     x_R05_T1_B5  Obj       4400.5829389672472
     x_R05_T1_B5  once_R05  1
     x_R05_T1_B5  slot_T1_B5  1
-    x_R05_T1_B5  seq_R05_R06_t5  1
-    x_R05_T1_B5  seq_R05_R06_t6  1
-    x_R05_T1_B5  seq_R05_R06_t7  1
-    x_R05_T1_B5  seq_R05_R06_t8  1
-    x_R05_T1_B5  seq_R05_R06_t9  1
-    x_R05_T1_B5  seq_R05_R06_t10  1
-    x_R05_T1_B5  seq_R05_R06_t11  1
-    x_R05_T1_B5  seq_R09_R05_t5  -1
-    x_R05_T1_B5  seq_R09_R05_t6  -1
-    x_R05_T1_B5  seq_R09_R05_t7  -1
-    x_R05_T1_B5  seq_R09_R05_t8  -1
-    x_R05_T1_B5  seq_R09_R05_t9  -1
-    x_R05_T1_B5  seq_R09_R05_t10  -1
-    x_R05_T1_B5  seq_R09_R05_t11  -1
+    x_R05_T1_B5  seq_R01_R05_t5  -1
+    x_R05_T1_B5  seq_R01_R05_t6  -1
+    x_R05_T1_B5  seq_R01_R05_t7  -1
+    x_R05_T1_B5  seq_R01_R05_t8  -1
+    x_R05_T1_B5  seq_R01_R05_t9  -1
+    x_R05_T1_B5  seq_R01_R05_t10  -1
+    x_R05_T1_B5  seq_R01_R05_t11  -1
+    x_R05_T1_B5  seq_R05_R04_t5  1
+    x_R05_T1_B5  seq_R05_R04_t6  1
+    x_R05_T1_B5  seq_R05_R04_t7  1
+    x_R05_T1_B5  seq_R05_R04_t8  1
+    x_R05_T1_B5  seq_R05_R04_t9  1
+    x_R05_T1_B5  seq_R05_R04_t10  1
+    x_R05_T1_B5  seq_R05_R04_t11  1
     x_R05_T1_B5  cap_T1_B4  1
     x_R05_T1_B5  cap_T1_B5  1
     x_R05_T1_A6  Obj       4800.6359334188155
     x_R05_T1_A6  once_R05  1
     x_R05_T1_A6  slot_T1_A6  1
-    x_R05_T1_A6  seq_R05_R06_t5  1
-    x_R05_T1_A6  seq_R05_R06_t6  1
-    x_R05_T1_A6  seq_R05_R06_t7  1
-    x_R05_T1_A6  seq_R05_R06_t8  1
-    x_R05_T1_A6  seq_R05_R06_t9  1
-    x_R05_T1_A6  seq_R05_R06_t10  1
-    x_R05_T1_A6  seq_R05_R06_t11  1
-    x_R05_T1_A6  seq_R05_R06_t12  1
-    x_R05_T1_A6  seq_R09_R05_t5  -1
-    x_R05_T1_A6  seq_R09_R05_t6  -1
-    x_R05_T1_A6  seq_R09_R05_t7  -1
-    x_R05_T1_A6  seq_R09_R05_t8  -1
-    x_R05_T1_A6  seq_R09_R05_t9  -1
-    x_R05_T1_A6  seq_R09_R05_t10  -1
-    x_R05_T1_A6  seq_R09_R05_t11  -1
-    x_R05_T1_A6  seq_R09_R05_t12  -1
+    x_R05_T1_A6  seq_R01_R05_t5  -1
+    x_R05_T1_A6  seq_R01_R05_t6  -1
+    x_R05_T1_A6  seq_R01_R05_t7  -1
+    x_R05_T1_A6  seq_R01_R05_t8  -1
+    x_R05_T1_A6  seq_R01_R05_t9  -1
+    x_R05_T1_A6  seq_R01_R05_t10  -1
+    x_R05_T1_A6  seq_R01_R05_t11  -1
+    x_R05_T1_A6  seq_R01_R05_t12  -1
+    x_R05_T1_A6  seq_R05_R04_t5  1
+    x_R05_T1_A6  seq_R05_R04_t6  1
+    x_R05_T1_A6  seq_R05_R04_t7  1
+    x_R05_T1_A6  seq_R05_R04_t8  1
+    x_R05_T1_A6  seq_R05_R04_t9  1
+    x_R05_T1_A6  seq_R05_R04_t10  1
+    x_R05_T1_A6  seq_R05_R04_t11  1
+    x_R05_T1_A6  seq_R05_R04_t12  1
     x_R05_T1_A6  cap_T1_A3  1
     x_R05_T1_A6  cap_T1_A4  1
     x_R05_T1_A6  cap_T1_A5  1
@@ -1582,49 +1463,49 @@ COLUMNS
     x_R05_T1_B6  Obj       5200.6889278703838
     x_R05_T1_B6  once_R05  1
     x_R05_T1_B6  slot_T1_B6  1
-    x_R05_T1_B6  seq_R05_R06_t5  1
-    x_R05_T1_B6  seq_R05_R06_t6  1
-    x_R05_T1_B6  seq_R05_R06_t7  1
-    x_R05_T1_B6  seq_R05_R06_t8  1
-    x_R05_T1_B6  seq_R05_R06_t9  1
-    x_R05_T1_B6  seq_R05_R06_t10  1
-    x_R05_T1_B6  seq_R05_R06_t11  1
-    x_R05_T1_B6  seq_R05_R06_t12  1
-    x_R05_T1_B6  seq_R05_R06_t13  1
-    x_R05_T1_B6  seq_R09_R05_t5  -1
-    x_R05_T1_B6  seq_R09_R05_t6  -1
-    x_R05_T1_B6  seq_R09_R05_t7  -1
-    x_R05_T1_B6  seq_R09_R05_t8  -1
-    x_R05_T1_B6  seq_R09_R05_t9  -1
-    x_R05_T1_B6  seq_R09_R05_t10  -1
-    x_R05_T1_B6  seq_R09_R05_t11  -1
-    x_R05_T1_B6  seq_R09_R05_t12  -1
-    x_R05_T1_B6  seq_R09_R05_t13  -1
+    x_R05_T1_B6  seq_R01_R05_t5  -1
+    x_R05_T1_B6  seq_R01_R05_t6  -1
+    x_R05_T1_B6  seq_R01_R05_t7  -1
+    x_R05_T1_B6  seq_R01_R05_t8  -1
+    x_R05_T1_B6  seq_R01_R05_t9  -1
+    x_R05_T1_B6  seq_R01_R05_t10  -1
+    x_R05_T1_B6  seq_R01_R05_t11  -1
+    x_R05_T1_B6  seq_R01_R05_t12  -1
+    x_R05_T1_B6  seq_R01_R05_t13  -1
+    x_R05_T1_B6  seq_R05_R04_t5  1
+    x_R05_T1_B6  seq_R05_R04_t6  1
+    x_R05_T1_B6  seq_R05_R04_t7  1
+    x_R05_T1_B6  seq_R05_R04_t8  1
+    x_R05_T1_B6  seq_R05_R04_t9  1
+    x_R05_T1_B6  seq_R05_R04_t10  1
+    x_R05_T1_B6  seq_R05_R04_t11  1
+    x_R05_T1_B6  seq_R05_R04_t12  1
+    x_R05_T1_B6  seq_R05_R04_t13  1
     x_R05_T1_B6  cap_T1_B4  1
     x_R05_T1_B6  cap_T1_B5  1
     x_R05_T1_A7  Obj       5600.7419223219513
     x_R05_T1_A7  once_R05  1
     x_R05_T1_A7  slot_T1_A7  1
-    x_R05_T1_A7  seq_R05_R06_t5  1
-    x_R05_T1_A7  seq_R05_R06_t6  1
-    x_R05_T1_A7  seq_R05_R06_t7  1
-    x_R05_T1_A7  seq_R05_R06_t8  1
-    x_R05_T1_A7  seq_R05_R06_t9  1
-    x_R05_T1_A7  seq_R05_R06_t10  1
-    x_R05_T1_A7  seq_R05_R06_t11  1
-    x_R05_T1_A7  seq_R05_R06_t12  1
-    x_R05_T1_A7  seq_R05_R06_t13  1
-    x_R05_T1_A7  seq_R05_R06_t14  1
-    x_R05_T1_A7  seq_R09_R05_t5  -1
-    x_R05_T1_A7  seq_R09_R05_t6  -1
-    x_R05_T1_A7  seq_R09_R05_t7  -1
-    x_R05_T1_A7  seq_R09_R05_t8  -1
-    x_R05_T1_A7  seq_R09_R05_t9  -1
-    x_R05_T1_A7  seq_R09_R05_t10  -1
-    x_R05_T1_A7  seq_R09_R05_t11  -1
-    x_R05_T1_A7  seq_R09_R05_t12  -1
-    x_R05_T1_A7  seq_R09_R05_t13  -1
-    x_R05_T1_A7  seq_R09_R05_t14  -1
+    x_R05_T1_A7  seq_R01_R05_t5  -1
+    x_R05_T1_A7  seq_R01_R05_t6  -1
+    x_R05_T1_A7  seq_R01_R05_t7  -1
+    x_R05_T1_A7  seq_R01_R05_t8  -1
+    x_R05_T1_A7  seq_R01_R05_t9  -1
+    x_R05_T1_A7  seq_R01_R05_t10  -1
+    x_R05_T1_A7  seq_R01_R05_t11  -1
+    x_R05_T1_A7  seq_R01_R05_t12  -1
+    x_R05_T1_A7  seq_R01_R05_t13  -1
+    x_R05_T1_A7  seq_R01_R05_t14  -1
+    x_R05_T1_A7  seq_R05_R04_t5  1
+    x_R05_T1_A7  seq_R05_R04_t6  1
+    x_R05_T1_A7  seq_R05_R04_t7  1
+    x_R05_T1_A7  seq_R05_R04_t8  1
+    x_R05_T1_A7  seq_R05_R04_t9  1
+    x_R05_T1_A7  seq_R05_R04_t10  1
+    x_R05_T1_A7  seq_R05_R04_t11  1
+    x_R05_T1_A7  seq_R05_R04_t12  1
+    x_R05_T1_A7  seq_R05_R04_t13  1
+    x_R05_T1_A7  seq_R05_R04_t14  1
     x_R05_T1_A7  cap_T1_A3  1
     x_R05_T1_A7  cap_T1_A4  1
     x_R05_T1_A7  cap_T1_A5  1
@@ -1632,57 +1513,57 @@ COLUMNS
     x_R05_T1_B7  Obj       6000.7949167735196
     x_R05_T1_B7  once_R05  1
     x_R05_T1_B7  slot_T1_B7  1
-    x_R05_T1_B7  seq_R05_R06_t5  1
-    x_R05_T1_B7  seq_R05_R06_t6  1
-    x_R05_T1_B7  seq_R05_R06_t7  1
-    x_R05_T1_B7  seq_R05_R06_t8  1
-    x_R05_T1_B7  seq_R05_R06_t9  1
-    x_R05_T1_B7  seq_R05_R06_t10  1
-    x_R05_T1_B7  seq_R05_R06_t11  1
-    x_R05_T1_B7  seq_R05_R06_t12  1
-    x_R05_T1_B7  seq_R05_R06_t13  1
-    x_R05_T1_B7  seq_R05_R06_t14  1
-    x_R05_T1_B7  seq_R05_R06_t15  1
-    x_R05_T1_B7  seq_R09_R05_t5  -1
-    x_R05_T1_B7  seq_R09_R05_t6  -1
-    x_R05_T1_B7  seq_R09_R05_t7  -1
-    x_R05_T1_B7  seq_R09_R05_t8  -1
-    x_R05_T1_B7  seq_R09_R05_t9  -1
-    x_R05_T1_B7  seq_R09_R05_t10  -1
-    x_R05_T1_B7  seq_R09_R05_t11  -1
-    x_R05_T1_B7  seq_R09_R05_t12  -1
-    x_R05_T1_B7  seq_R09_R05_t13  -1
-    x_R05_T1_B7  seq_R09_R05_t14  -1
-    x_R05_T1_B7  seq_R09_R05_t15  -1
+    x_R05_T1_B7  seq_R01_R05_t5  -1
+    x_R05_T1_B7  seq_R01_R05_t6  -1
+    x_R05_T1_B7  seq_R01_R05_t7  -1
+    x_R05_T1_B7  seq_R01_R05_t8  -1
+    x_R05_T1_B7  seq_R01_R05_t9  -1
+    x_R05_T1_B7  seq_R01_R05_t10  -1
+    x_R05_T1_B7  seq_R01_R05_t11  -1
+    x_R05_T1_B7  seq_R01_R05_t12  -1
+    x_R05_T1_B7  seq_R01_R05_t13  -1
+    x_R05_T1_B7  seq_R01_R05_t14  -1
+    x_R05_T1_B7  seq_R01_R05_t15  -1
+    x_R05_T1_B7  seq_R05_R04_t5  1
+    x_R05_T1_B7  seq_R05_R04_t6  1
+    x_R05_T1_B7  seq_R05_R04_t7  1
+    x_R05_T1_B7  seq_R05_R04_t8  1
+    x_R05_T1_B7  seq_R05_R04_t9  1
+    x_R05_T1_B7  seq_R05_R04_t10  1
+    x_R05_T1_B7  seq_R05_R04_t11  1
+    x_R05_T1_B7  seq_R05_R04_t12  1
+    x_R05_T1_B7  seq_R05_R04_t13  1
+    x_R05_T1_B7  seq_R05_R04_t14  1
+    x_R05_T1_B7  seq_R05_R04_t15  1
     x_R05_T1_B7  cap_T1_B4  1
     x_R05_T1_B7  cap_T1_B5  1
     x_R05_T1_A8  Obj       6400.847911225087
     x_R05_T1_A8  once_R05  1
     x_R05_T1_A8  slot_T1_A8  1
-    x_R05_T1_A8  seq_R05_R06_t5  1
-    x_R05_T1_A8  seq_R05_R06_t6  1
-    x_R05_T1_A8  seq_R05_R06_t7  1
-    x_R05_T1_A8  seq_R05_R06_t8  1
-    x_R05_T1_A8  seq_R05_R06_t9  1
-    x_R05_T1_A8  seq_R05_R06_t10  1
-    x_R05_T1_A8  seq_R05_R06_t11  1
-    x_R05_T1_A8  seq_R05_R06_t12  1
-    x_R05_T1_A8  seq_R05_R06_t13  1
-    x_R05_T1_A8  seq_R05_R06_t14  1
-    x_R05_T1_A8  seq_R05_R06_t15  1
-    x_R05_T1_A8  seq_R05_R06_t16  1
-    x_R05_T1_A8  seq_R09_R05_t5  -1
-    x_R05_T1_A8  seq_R09_R05_t6  -1
-    x_R05_T1_A8  seq_R09_R05_t7  -1
-    x_R05_T1_A8  seq_R09_R05_t8  -1
-    x_R05_T1_A8  seq_R09_R05_t9  -1
-    x_R05_T1_A8  seq_R09_R05_t10  -1
-    x_R05_T1_A8  seq_R09_R05_t11  -1
-    x_R05_T1_A8  seq_R09_R05_t12  -1
-    x_R05_T1_A8  seq_R09_R05_t13  -1
-    x_R05_T1_A8  seq_R09_R05_t14  -1
-    x_R05_T1_A8  seq_R09_R05_t15  -1
-    x_R05_T1_A8  seq_R09_R05_t16  -1
+    x_R05_T1_A8  seq_R01_R05_t5  -1
+    x_R05_T1_A8  seq_R01_R05_t6  -1
+    x_R05_T1_A8  seq_R01_R05_t7  -1
+    x_R05_T1_A8  seq_R01_R05_t8  -1
+    x_R05_T1_A8  seq_R01_R05_t9  -1
+    x_R05_T1_A8  seq_R01_R05_t10  -1
+    x_R05_T1_A8  seq_R01_R05_t11  -1
+    x_R05_T1_A8  seq_R01_R05_t12  -1
+    x_R05_T1_A8  seq_R01_R05_t13  -1
+    x_R05_T1_A8  seq_R01_R05_t14  -1
+    x_R05_T1_A8  seq_R01_R05_t15  -1
+    x_R05_T1_A8  seq_R01_R05_t16  -1
+    x_R05_T1_A8  seq_R05_R04_t5  1
+    x_R05_T1_A8  seq_R05_R04_t6  1
+    x_R05_T1_A8  seq_R05_R04_t7  1
+    x_R05_T1_A8  seq_R05_R04_t8  1
+    x_R05_T1_A8  seq_R05_R04_t9  1
+    x_R05_T1_A8  seq_R05_R04_t10  1
+    x_R05_T1_A8  seq_R05_R04_t11  1
+    x_R05_T1_A8  seq_R05_R04_t12  1
+    x_R05_T1_A8  seq_R05_R04_t13  1
+    x_R05_T1_A8  seq_R05_R04_t14  1
+    x_R05_T1_A8  seq_R05_R04_t15  1
+    x_R05_T1_A8  seq_R05_R04_t16  1
     x_R05_T1_A8  cap_T1_A3  1
     x_R05_T1_A8  cap_T1_A4  1
     x_R05_T1_A8  cap_T1_A5  1
@@ -1690,65 +1571,65 @@ COLUMNS
     x_R05_T1_B8  Obj       6800.9009056766554
     x_R05_T1_B8  once_R05  1
     x_R05_T1_B8  slot_T1_B8  1
-    x_R05_T1_B8  seq_R05_R06_t5  1
-    x_R05_T1_B8  seq_R05_R06_t6  1
-    x_R05_T1_B8  seq_R05_R06_t7  1
-    x_R05_T1_B8  seq_R05_R06_t8  1
-    x_R05_T1_B8  seq_R05_R06_t9  1
-    x_R05_T1_B8  seq_R05_R06_t10  1
-    x_R05_T1_B8  seq_R05_R06_t11  1
-    x_R05_T1_B8  seq_R05_R06_t12  1
-    x_R05_T1_B8  seq_R05_R06_t13  1
-    x_R05_T1_B8  seq_R05_R06_t14  1
-    x_R05_T1_B8  seq_R05_R06_t15  1
-    x_R05_T1_B8  seq_R05_R06_t16  1
-    x_R05_T1_B8  seq_R05_R06_t17  1
-    x_R05_T1_B8  seq_R09_R05_t5  -1
-    x_R05_T1_B8  seq_R09_R05_t6  -1
-    x_R05_T1_B8  seq_R09_R05_t7  -1
-    x_R05_T1_B8  seq_R09_R05_t8  -1
-    x_R05_T1_B8  seq_R09_R05_t9  -1
-    x_R05_T1_B8  seq_R09_R05_t10  -1
-    x_R05_T1_B8  seq_R09_R05_t11  -1
-    x_R05_T1_B8  seq_R09_R05_t12  -1
-    x_R05_T1_B8  seq_R09_R05_t13  -1
-    x_R05_T1_B8  seq_R09_R05_t14  -1
-    x_R05_T1_B8  seq_R09_R05_t15  -1
-    x_R05_T1_B8  seq_R09_R05_t16  -1
-    x_R05_T1_B8  seq_R09_R05_t17  -1
+    x_R05_T1_B8  seq_R01_R05_t5  -1
+    x_R05_T1_B8  seq_R01_R05_t6  -1
+    x_R05_T1_B8  seq_R01_R05_t7  -1
+    x_R05_T1_B8  seq_R01_R05_t8  -1
+    x_R05_T1_B8  seq_R01_R05_t9  -1
+    x_R05_T1_B8  seq_R01_R05_t10  -1
+    x_R05_T1_B8  seq_R01_R05_t11  -1
+    x_R05_T1_B8  seq_R01_R05_t12  -1
+    x_R05_T1_B8  seq_R01_R05_t13  -1
+    x_R05_T1_B8  seq_R01_R05_t14  -1
+    x_R05_T1_B8  seq_R01_R05_t15  -1
+    x_R05_T1_B8  seq_R01_R05_t16  -1
+    x_R05_T1_B8  seq_R01_R05_t17  -1
+    x_R05_T1_B8  seq_R05_R04_t5  1
+    x_R05_T1_B8  seq_R05_R04_t6  1
+    x_R05_T1_B8  seq_R05_R04_t7  1
+    x_R05_T1_B8  seq_R05_R04_t8  1
+    x_R05_T1_B8  seq_R05_R04_t9  1
+    x_R05_T1_B8  seq_R05_R04_t10  1
+    x_R05_T1_B8  seq_R05_R04_t11  1
+    x_R05_T1_B8  seq_R05_R04_t12  1
+    x_R05_T1_B8  seq_R05_R04_t13  1
+    x_R05_T1_B8  seq_R05_R04_t14  1
+    x_R05_T1_B8  seq_R05_R04_t15  1
+    x_R05_T1_B8  seq_R05_R04_t16  1
+    x_R05_T1_B8  seq_R05_R04_t17  1
     x_R05_T1_B8  cap_T1_B4  1
     x_R05_T1_B8  cap_T1_B5  1
     x_R05_T1_A9  Obj       7200.9539001282228
     x_R05_T1_A9  once_R05  1
     x_R05_T1_A9  slot_T1_A9  1
-    x_R05_T1_A9  seq_R05_R06_t5  1
-    x_R05_T1_A9  seq_R05_R06_t6  1
-    x_R05_T1_A9  seq_R05_R06_t7  1
-    x_R05_T1_A9  seq_R05_R06_t8  1
-    x_R05_T1_A9  seq_R05_R06_t9  1
-    x_R05_T1_A9  seq_R05_R06_t10  1
-    x_R05_T1_A9  seq_R05_R06_t11  1
-    x_R05_T1_A9  seq_R05_R06_t12  1
-    x_R05_T1_A9  seq_R05_R06_t13  1
-    x_R05_T1_A9  seq_R05_R06_t14  1
-    x_R05_T1_A9  seq_R05_R06_t15  1
-    x_R05_T1_A9  seq_R05_R06_t16  1
-    x_R05_T1_A9  seq_R05_R06_t17  1
-    x_R05_T1_A9  seq_R05_R06_t18  1
-    x_R05_T1_A9  seq_R09_R05_t5  -1
-    x_R05_T1_A9  seq_R09_R05_t6  -1
-    x_R05_T1_A9  seq_R09_R05_t7  -1
-    x_R05_T1_A9  seq_R09_R05_t8  -1
-    x_R05_T1_A9  seq_R09_R05_t9  -1
-    x_R05_T1_A9  seq_R09_R05_t10  -1
-    x_R05_T1_A9  seq_R09_R05_t11  -1
-    x_R05_T1_A9  seq_R09_R05_t12  -1
-    x_R05_T1_A9  seq_R09_R05_t13  -1
-    x_R05_T1_A9  seq_R09_R05_t14  -1
-    x_R05_T1_A9  seq_R09_R05_t15  -1
-    x_R05_T1_A9  seq_R09_R05_t16  -1
-    x_R05_T1_A9  seq_R09_R05_t17  -1
-    x_R05_T1_A9  seq_R09_R05_t18  -1
+    x_R05_T1_A9  seq_R01_R05_t5  -1
+    x_R05_T1_A9  seq_R01_R05_t6  -1
+    x_R05_T1_A9  seq_R01_R05_t7  -1
+    x_R05_T1_A9  seq_R01_R05_t8  -1
+    x_R05_T1_A9  seq_R01_R05_t9  -1
+    x_R05_T1_A9  seq_R01_R05_t10  -1
+    x_R05_T1_A9  seq_R01_R05_t11  -1
+    x_R05_T1_A9  seq_R01_R05_t12  -1
+    x_R05_T1_A9  seq_R01_R05_t13  -1
+    x_R05_T1_A9  seq_R01_R05_t14  -1
+    x_R05_T1_A9  seq_R01_R05_t15  -1
+    x_R05_T1_A9  seq_R01_R05_t16  -1
+    x_R05_T1_A9  seq_R01_R05_t17  -1
+    x_R05_T1_A9  seq_R01_R05_t18  -1
+    x_R05_T1_A9  seq_R05_R04_t5  1
+    x_R05_T1_A9  seq_R05_R04_t6  1
+    x_R05_T1_A9  seq_R05_R04_t7  1
+    x_R05_T1_A9  seq_R05_R04_t8  1
+    x_R05_T1_A9  seq_R05_R04_t9  1
+    x_R05_T1_A9  seq_R05_R04_t10  1
+    x_R05_T1_A9  seq_R05_R04_t11  1
+    x_R05_T1_A9  seq_R05_R04_t12  1
+    x_R05_T1_A9  seq_R05_R04_t13  1
+    x_R05_T1_A9  seq_R05_R04_t14  1
+    x_R05_T1_A9  seq_R05_R04_t15  1
+    x_R05_T1_A9  seq_R05_R04_t16  1
+    x_R05_T1_A9  seq_R05_R04_t17  1
+    x_R05_T1_A9  seq_R05_R04_t18  1
     x_R05_T1_A9  cap_T1_A3  1
     x_R05_T1_A9  cap_T1_A4  1
     x_R05_T1_A9  cap_T1_A5  1
@@ -1756,70 +1637,70 @@ COLUMNS
     x_R05_T1_B9  Obj       7601.0068945797912
     x_R05_T1_B9  once_R05  1
     x_R05_T1_B9  slot_T1_B9  1
-    x_R05_T1_B9  seq_R05_R06_t5  1
-    x_R05_T1_B9  seq_R05_R06_t6  1
-    x_R05_T1_B9  seq_R05_R06_t7  1
-    x_R05_T1_B9  seq_R05_R06_t8  1
-    x_R05_T1_B9  seq_R05_R06_t9  1
-    x_R05_T1_B9  seq_R05_R06_t10  1
-    x_R05_T1_B9  seq_R05_R06_t11  1
-    x_R05_T1_B9  seq_R05_R06_t12  1
-    x_R05_T1_B9  seq_R05_R06_t13  1
-    x_R05_T1_B9  seq_R05_R06_t14  1
-    x_R05_T1_B9  seq_R05_R06_t15  1
-    x_R05_T1_B9  seq_R05_R06_t16  1
-    x_R05_T1_B9  seq_R05_R06_t17  1
-    x_R05_T1_B9  seq_R05_R06_t18  1
-    x_R05_T1_B9  seq_R05_R06_t19  1
-    x_R05_T1_B9  seq_R09_R05_t5  -1
-    x_R05_T1_B9  seq_R09_R05_t6  -1
-    x_R05_T1_B9  seq_R09_R05_t7  -1
-    x_R05_T1_B9  seq_R09_R05_t8  -1
-    x_R05_T1_B9  seq_R09_R05_t9  -1
-    x_R05_T1_B9  seq_R09_R05_t10  -1
-    x_R05_T1_B9  seq_R09_R05_t11  -1
-    x_R05_T1_B9  seq_R09_R05_t12  -1
-    x_R05_T1_B9  seq_R09_R05_t13  -1
-    x_R05_T1_B9  seq_R09_R05_t14  -1
-    x_R05_T1_B9  seq_R09_R05_t15  -1
-    x_R05_T1_B9  seq_R09_R05_t16  -1
-    x_R05_T1_B9  seq_R09_R05_t17  -1
-    x_R05_T1_B9  seq_R09_R05_t18  -1
+    x_R05_T1_B9  seq_R01_R05_t5  -1
+    x_R05_T1_B9  seq_R01_R05_t6  -1
+    x_R05_T1_B9  seq_R01_R05_t7  -1
+    x_R05_T1_B9  seq_R01_R05_t8  -1
+    x_R05_T1_B9  seq_R01_R05_t9  -1
+    x_R05_T1_B9  seq_R01_R05_t10  -1
+    x_R05_T1_B9  seq_R01_R05_t11  -1
+    x_R05_T1_B9  seq_R01_R05_t12  -1
+    x_R05_T1_B9  seq_R01_R05_t13  -1
+    x_R05_T1_B9  seq_R01_R05_t14  -1
+    x_R05_T1_B9  seq_R01_R05_t15  -1
+    x_R05_T1_B9  seq_R01_R05_t16  -1
+    x_R05_T1_B9  seq_R01_R05_t17  -1
+    x_R05_T1_B9  seq_R01_R05_t18  -1
+    x_R05_T1_B9  seq_R05_R04_t5  1
+    x_R05_T1_B9  seq_R05_R04_t6  1
+    x_R05_T1_B9  seq_R05_R04_t7  1
+    x_R05_T1_B9  seq_R05_R04_t8  1
+    x_R05_T1_B9  seq_R05_R04_t9  1
+    x_R05_T1_B9  seq_R05_R04_t10  1
+    x_R05_T1_B9  seq_R05_R04_t11  1
+    x_R05_T1_B9  seq_R05_R04_t12  1
+    x_R05_T1_B9  seq_R05_R04_t13  1
+    x_R05_T1_B9  seq_R05_R04_t14  1
+    x_R05_T1_B9  seq_R05_R04_t15  1
+    x_R05_T1_B9  seq_R05_R04_t16  1
+    x_R05_T1_B9  seq_R05_R04_t17  1
+    x_R05_T1_B9  seq_R05_R04_t18  1
+    x_R05_T1_B9  seq_R05_R04_t19  1
     x_R05_T1_B9  cap_T1_B4  1
     x_R05_T1_B9  cap_T1_B5  1
     x_R05_T1_A10  Obj       8001.0598890313586
     x_R05_T1_A10  once_R05  1
     x_R05_T1_A10  slot_T1_A10  1
-    x_R05_T1_A10  seq_R05_R06_t5  1
-    x_R05_T1_A10  seq_R05_R06_t6  1
-    x_R05_T1_A10  seq_R05_R06_t7  1
-    x_R05_T1_A10  seq_R05_R06_t8  1
-    x_R05_T1_A10  seq_R05_R06_t9  1
-    x_R05_T1_A10  seq_R05_R06_t10  1
-    x_R05_T1_A10  seq_R05_R06_t11  1
-    x_R05_T1_A10  seq_R05_R06_t12  1
-    x_R05_T1_A10  seq_R05_R06_t13  1
-    x_R05_T1_A10  seq_R05_R06_t14  1
-    x_R05_T1_A10  seq_R05_R06_t15  1
-    x_R05_T1_A10  seq_R05_R06_t16  1
-    x_R05_T1_A10  seq_R05_R06_t17  1
-    x_R05_T1_A10  seq_R05_R06_t18  1
-    x_R05_T1_A10  seq_R05_R06_t19  1
-    x_R05_T1_A10  seq_R05_R06_t20  1
-    x_R05_T1_A10  seq_R09_R05_t5  -1
-    x_R05_T1_A10  seq_R09_R05_t6  -1
-    x_R05_T1_A10  seq_R09_R05_t7  -1
-    x_R05_T1_A10  seq_R09_R05_t8  -1
-    x_R05_T1_A10  seq_R09_R05_t9  -1
-    x_R05_T1_A10  seq_R09_R05_t10  -1
-    x_R05_T1_A10  seq_R09_R05_t11  -1
-    x_R05_T1_A10  seq_R09_R05_t12  -1
-    x_R05_T1_A10  seq_R09_R05_t13  -1
-    x_R05_T1_A10  seq_R09_R05_t14  -1
-    x_R05_T1_A10  seq_R09_R05_t15  -1
-    x_R05_T1_A10  seq_R09_R05_t16  -1
-    x_R05_T1_A10  seq_R09_R05_t17  -1
-    x_R05_T1_A10  seq_R09_R05_t18  -1
+    x_R05_T1_A10  seq_R01_R05_t5  -1
+    x_R05_T1_A10  seq_R01_R05_t6  -1
+    x_R05_T1_A10  seq_R01_R05_t7  -1
+    x_R05_T1_A10  seq_R01_R05_t8  -1
+    x_R05_T1_A10  seq_R01_R05_t9  -1
+    x_R05_T1_A10  seq_R01_R05_t10  -1
+    x_R05_T1_A10  seq_R01_R05_t11  -1
+    x_R05_T1_A10  seq_R01_R05_t12  -1
+    x_R05_T1_A10  seq_R01_R05_t13  -1
+    x_R05_T1_A10  seq_R01_R05_t14  -1
+    x_R05_T1_A10  seq_R01_R05_t15  -1
+    x_R05_T1_A10  seq_R01_R05_t16  -1
+    x_R05_T1_A10  seq_R01_R05_t17  -1
+    x_R05_T1_A10  seq_R01_R05_t18  -1
+    x_R05_T1_A10  seq_R05_R04_t5  1
+    x_R05_T1_A10  seq_R05_R04_t6  1
+    x_R05_T1_A10  seq_R05_R04_t7  1
+    x_R05_T1_A10  seq_R05_R04_t8  1
+    x_R05_T1_A10  seq_R05_R04_t9  1
+    x_R05_T1_A10  seq_R05_R04_t10  1
+    x_R05_T1_A10  seq_R05_R04_t11  1
+    x_R05_T1_A10  seq_R05_R04_t12  1
+    x_R05_T1_A10  seq_R05_R04_t13  1
+    x_R05_T1_A10  seq_R05_R04_t14  1
+    x_R05_T1_A10  seq_R05_R04_t15  1
+    x_R05_T1_A10  seq_R05_R04_t16  1
+    x_R05_T1_A10  seq_R05_R04_t17  1
+    x_R05_T1_A10  seq_R05_R04_t18  1
+    x_R05_T1_A10  seq_R05_R04_t19  1
+    x_R05_T1_A10  seq_R05_R04_t20  1
     x_R05_T1_A10  cap_T1_A3  1
     x_R05_T1_A10  cap_T1_A4  1
     x_R05_T1_A10  cap_T1_A5  1
@@ -1830,357 +1711,349 @@ COLUMNS
     x_R06_T1_B2  Obj       2000.2649722578396
     x_R06_T1_B2  once_R06  1
     x_R06_T1_B2  slot_T1_B2  1
-    x_R06_T1_B2  seq_R05_R06_t5  -1
-    x_R06_T1_B2  seq_R06_R03_t5  1
+    x_R06_T1_B2  seq_R04_R06_t5  -1
+    x_R06_T1_B2  seq_R06_R09_t5  1
     x_R06_T1_A3  Obj       2400.3179667094078
     x_R06_T1_A3  once_R06  1
     x_R06_T1_A3  slot_T1_A3  1
-    x_R06_T1_A3  seq_R05_R06_t5  -1
-    x_R06_T1_A3  seq_R05_R06_t6  -1
-    x_R06_T1_A3  seq_R06_R03_t5  1
-    x_R06_T1_A3  seq_R06_R03_t6  1
-    x_R06_T1_A3  cap_T1_A3  1
+    x_R06_T1_A3  seq_R04_R06_t5  -1
+    x_R06_T1_A3  seq_R04_R06_t6  -1
+    x_R06_T1_A3  seq_R06_R09_t5  1
+    x_R06_T1_A3  seq_R06_R09_t6  1
     x_R06_T1_B3  Obj       2800.3709611609756
     x_R06_T1_B3  once_R06  1
     x_R06_T1_B3  slot_T1_B3  1
-    x_R06_T1_B3  seq_R05_R06_t5  -1
-    x_R06_T1_B3  seq_R05_R06_t6  -1
-    x_R06_T1_B3  seq_R05_R06_t7  -1
-    x_R06_T1_B3  seq_R06_R03_t5  1
-    x_R06_T1_B3  seq_R06_R03_t6  1
-    x_R06_T1_B3  seq_R06_R03_t7  1
+    x_R06_T1_B3  seq_R04_R06_t5  -1
+    x_R06_T1_B3  seq_R04_R06_t6  -1
+    x_R06_T1_B3  seq_R04_R06_t7  -1
+    x_R06_T1_B3  seq_R06_R09_t5  1
+    x_R06_T1_B3  seq_R06_R09_t6  1
+    x_R06_T1_B3  seq_R06_R09_t7  1
     x_R06_T1_A4  Obj       3200.4239556125435
     x_R06_T1_A4  once_R06  1
     x_R06_T1_A4  slot_T1_A4  1
-    x_R06_T1_A4  seq_R05_R06_t5  -1
-    x_R06_T1_A4  seq_R05_R06_t6  -1
-    x_R06_T1_A4  seq_R05_R06_t7  -1
-    x_R06_T1_A4  seq_R05_R06_t8  -1
-    x_R06_T1_A4  seq_R06_R03_t5  1
-    x_R06_T1_A4  seq_R06_R03_t6  1
-    x_R06_T1_A4  seq_R06_R03_t7  1
-    x_R06_T1_A4  seq_R06_R03_t8  1
-    x_R06_T1_A4  cap_T1_A3  1
+    x_R06_T1_A4  seq_R04_R06_t5  -1
+    x_R06_T1_A4  seq_R04_R06_t6  -1
+    x_R06_T1_A4  seq_R04_R06_t7  -1
+    x_R06_T1_A4  seq_R04_R06_t8  -1
+    x_R06_T1_A4  seq_R06_R09_t5  1
+    x_R06_T1_A4  seq_R06_R09_t6  1
+    x_R06_T1_A4  seq_R06_R09_t7  1
+    x_R06_T1_A4  seq_R06_R09_t8  1
     x_R06_T1_A4  cap_T1_A4  1
     x_R06_T1_B4  Obj       3600.4769500641114
     x_R06_T1_B4  once_R06  1
     x_R06_T1_B4  slot_T1_B4  1
-    x_R06_T1_B4  seq_R05_R06_t5  -1
-    x_R06_T1_B4  seq_R05_R06_t6  -1
-    x_R06_T1_B4  seq_R05_R06_t7  -1
-    x_R06_T1_B4  seq_R05_R06_t8  -1
-    x_R06_T1_B4  seq_R05_R06_t9  -1
-    x_R06_T1_B4  seq_R06_R03_t5  1
-    x_R06_T1_B4  seq_R06_R03_t6  1
-    x_R06_T1_B4  seq_R06_R03_t7  1
-    x_R06_T1_B4  seq_R06_R03_t8  1
-    x_R06_T1_B4  seq_R06_R03_t9  1
+    x_R06_T1_B4  seq_R04_R06_t5  -1
+    x_R06_T1_B4  seq_R04_R06_t6  -1
+    x_R06_T1_B4  seq_R04_R06_t7  -1
+    x_R06_T1_B4  seq_R04_R06_t8  -1
+    x_R06_T1_B4  seq_R04_R06_t9  -1
+    x_R06_T1_B4  seq_R06_R09_t5  1
+    x_R06_T1_B4  seq_R06_R09_t6  1
+    x_R06_T1_B4  seq_R06_R09_t7  1
+    x_R06_T1_B4  seq_R06_R09_t8  1
+    x_R06_T1_B4  seq_R06_R09_t9  1
     x_R06_T1_B4  cap_T1_B4  1
     x_R06_T1_A5  Obj       4000.5299445156793
     x_R06_T1_A5  once_R06  1
     x_R06_T1_A5  slot_T1_A5  1
-    x_R06_T1_A5  seq_R05_R06_t5  -1
-    x_R06_T1_A5  seq_R05_R06_t6  -1
-    x_R06_T1_A5  seq_R05_R06_t7  -1
-    x_R06_T1_A5  seq_R05_R06_t8  -1
-    x_R06_T1_A5  seq_R05_R06_t9  -1
-    x_R06_T1_A5  seq_R05_R06_t10  -1
-    x_R06_T1_A5  seq_R06_R03_t5  1
-    x_R06_T1_A5  seq_R06_R03_t6  1
-    x_R06_T1_A5  seq_R06_R03_t7  1
-    x_R06_T1_A5  seq_R06_R03_t8  1
-    x_R06_T1_A5  seq_R06_R03_t9  1
-    x_R06_T1_A5  seq_R06_R03_t10  1
-    x_R06_T1_A5  cap_T1_A3  1
+    x_R06_T1_A5  seq_R04_R06_t5  -1
+    x_R06_T1_A5  seq_R04_R06_t6  -1
+    x_R06_T1_A5  seq_R04_R06_t7  -1
+    x_R06_T1_A5  seq_R04_R06_t8  -1
+    x_R06_T1_A5  seq_R04_R06_t9  -1
+    x_R06_T1_A5  seq_R04_R06_t10  -1
+    x_R06_T1_A5  seq_R06_R09_t5  1
+    x_R06_T1_A5  seq_R06_R09_t6  1
+    x_R06_T1_A5  seq_R06_R09_t7  1
+    x_R06_T1_A5  seq_R06_R09_t8  1
+    x_R06_T1_A5  seq_R06_R09_t9  1
+    x_R06_T1_A5  seq_R06_R09_t10  1
     x_R06_T1_A5  cap_T1_A4  1
     x_R06_T1_A5  cap_T1_A5  1
     x_R06_T1_B5  Obj       4400.5829389672472
     x_R06_T1_B5  once_R06  1
     x_R06_T1_B5  slot_T1_B5  1
-    x_R06_T1_B5  seq_R05_R06_t5  -1
-    x_R06_T1_B5  seq_R05_R06_t6  -1
-    x_R06_T1_B5  seq_R05_R06_t7  -1
-    x_R06_T1_B5  seq_R05_R06_t8  -1
-    x_R06_T1_B5  seq_R05_R06_t9  -1
-    x_R06_T1_B5  seq_R05_R06_t10  -1
-    x_R06_T1_B5  seq_R05_R06_t11  -1
-    x_R06_T1_B5  seq_R06_R03_t5  1
-    x_R06_T1_B5  seq_R06_R03_t6  1
-    x_R06_T1_B5  seq_R06_R03_t7  1
-    x_R06_T1_B5  seq_R06_R03_t8  1
-    x_R06_T1_B5  seq_R06_R03_t9  1
-    x_R06_T1_B5  seq_R06_R03_t10  1
-    x_R06_T1_B5  seq_R06_R03_t11  1
+    x_R06_T1_B5  seq_R04_R06_t5  -1
+    x_R06_T1_B5  seq_R04_R06_t6  -1
+    x_R06_T1_B5  seq_R04_R06_t7  -1
+    x_R06_T1_B5  seq_R04_R06_t8  -1
+    x_R06_T1_B5  seq_R04_R06_t9  -1
+    x_R06_T1_B5  seq_R04_R06_t10  -1
+    x_R06_T1_B5  seq_R04_R06_t11  -1
+    x_R06_T1_B5  seq_R06_R09_t5  1
+    x_R06_T1_B5  seq_R06_R09_t6  1
+    x_R06_T1_B5  seq_R06_R09_t7  1
+    x_R06_T1_B5  seq_R06_R09_t8  1
+    x_R06_T1_B5  seq_R06_R09_t9  1
+    x_R06_T1_B5  seq_R06_R09_t10  1
+    x_R06_T1_B5  seq_R06_R09_t11  1
     x_R06_T1_B5  cap_T1_B4  1
     x_R06_T1_B5  cap_T1_B5  1
     x_R06_T1_A6  Obj       4800.6359334188155
     x_R06_T1_A6  once_R06  1
     x_R06_T1_A6  slot_T1_A6  1
-    x_R06_T1_A6  seq_R05_R06_t5  -1
-    x_R06_T1_A6  seq_R05_R06_t6  -1
-    x_R06_T1_A6  seq_R05_R06_t7  -1
-    x_R06_T1_A6  seq_R05_R06_t8  -1
-    x_R06_T1_A6  seq_R05_R06_t9  -1
-    x_R06_T1_A6  seq_R05_R06_t10  -1
-    x_R06_T1_A6  seq_R05_R06_t11  -1
-    x_R06_T1_A6  seq_R05_R06_t12  -1
-    x_R06_T1_A6  seq_R06_R03_t5  1
-    x_R06_T1_A6  seq_R06_R03_t6  1
-    x_R06_T1_A6  seq_R06_R03_t7  1
-    x_R06_T1_A6  seq_R06_R03_t8  1
-    x_R06_T1_A6  seq_R06_R03_t9  1
-    x_R06_T1_A6  seq_R06_R03_t10  1
-    x_R06_T1_A6  seq_R06_R03_t11  1
-    x_R06_T1_A6  seq_R06_R03_t12  1
-    x_R06_T1_A6  cap_T1_A3  1
+    x_R06_T1_A6  seq_R04_R06_t5  -1
+    x_R06_T1_A6  seq_R04_R06_t6  -1
+    x_R06_T1_A6  seq_R04_R06_t7  -1
+    x_R06_T1_A6  seq_R04_R06_t8  -1
+    x_R06_T1_A6  seq_R04_R06_t9  -1
+    x_R06_T1_A6  seq_R04_R06_t10  -1
+    x_R06_T1_A6  seq_R04_R06_t11  -1
+    x_R06_T1_A6  seq_R04_R06_t12  -1
+    x_R06_T1_A6  seq_R06_R09_t5  1
+    x_R06_T1_A6  seq_R06_R09_t6  1
+    x_R06_T1_A6  seq_R06_R09_t7  1
+    x_R06_T1_A6  seq_R06_R09_t8  1
+    x_R06_T1_A6  seq_R06_R09_t9  1
+    x_R06_T1_A6  seq_R06_R09_t10  1
+    x_R06_T1_A6  seq_R06_R09_t11  1
+    x_R06_T1_A6  seq_R06_R09_t12  1
     x_R06_T1_A6  cap_T1_A4  1
     x_R06_T1_A6  cap_T1_A5  1
     x_R06_T1_A6  cap_T1_A6  1
     x_R06_T1_B6  Obj       5200.6889278703838
     x_R06_T1_B6  once_R06  1
     x_R06_T1_B6  slot_T1_B6  1
-    x_R06_T1_B6  seq_R05_R06_t5  -1
-    x_R06_T1_B6  seq_R05_R06_t6  -1
-    x_R06_T1_B6  seq_R05_R06_t7  -1
-    x_R06_T1_B6  seq_R05_R06_t8  -1
-    x_R06_T1_B6  seq_R05_R06_t9  -1
-    x_R06_T1_B6  seq_R05_R06_t10  -1
-    x_R06_T1_B6  seq_R05_R06_t11  -1
-    x_R06_T1_B6  seq_R05_R06_t12  -1
-    x_R06_T1_B6  seq_R05_R06_t13  -1
-    x_R06_T1_B6  seq_R06_R03_t5  1
-    x_R06_T1_B6  seq_R06_R03_t6  1
-    x_R06_T1_B6  seq_R06_R03_t7  1
-    x_R06_T1_B6  seq_R06_R03_t8  1
-    x_R06_T1_B6  seq_R06_R03_t9  1
-    x_R06_T1_B6  seq_R06_R03_t10  1
-    x_R06_T1_B6  seq_R06_R03_t11  1
-    x_R06_T1_B6  seq_R06_R03_t12  1
-    x_R06_T1_B6  seq_R06_R03_t13  1
+    x_R06_T1_B6  seq_R04_R06_t5  -1
+    x_R06_T1_B6  seq_R04_R06_t6  -1
+    x_R06_T1_B6  seq_R04_R06_t7  -1
+    x_R06_T1_B6  seq_R04_R06_t8  -1
+    x_R06_T1_B6  seq_R04_R06_t9  -1
+    x_R06_T1_B6  seq_R04_R06_t10  -1
+    x_R06_T1_B6  seq_R04_R06_t11  -1
+    x_R06_T1_B6  seq_R04_R06_t12  -1
+    x_R06_T1_B6  seq_R04_R06_t13  -1
+    x_R06_T1_B6  seq_R06_R09_t5  1
+    x_R06_T1_B6  seq_R06_R09_t6  1
+    x_R06_T1_B6  seq_R06_R09_t7  1
+    x_R06_T1_B6  seq_R06_R09_t8  1
+    x_R06_T1_B6  seq_R06_R09_t9  1
+    x_R06_T1_B6  seq_R06_R09_t10  1
+    x_R06_T1_B6  seq_R06_R09_t11  1
+    x_R06_T1_B6  seq_R06_R09_t12  1
+    x_R06_T1_B6  seq_R06_R09_t13  1
     x_R06_T1_B6  cap_T1_B4  1
     x_R06_T1_B6  cap_T1_B5  1
     x_R06_T1_A7  Obj       5600.7419223219513
     x_R06_T1_A7  once_R06  1
     x_R06_T1_A7  slot_T1_A7  1
-    x_R06_T1_A7  seq_R05_R06_t5  -1
-    x_R06_T1_A7  seq_R05_R06_t6  -1
-    x_R06_T1_A7  seq_R05_R06_t7  -1
-    x_R06_T1_A7  seq_R05_R06_t8  -1
-    x_R06_T1_A7  seq_R05_R06_t9  -1
-    x_R06_T1_A7  seq_R05_R06_t10  -1
-    x_R06_T1_A7  seq_R05_R06_t11  -1
-    x_R06_T1_A7  seq_R05_R06_t12  -1
-    x_R06_T1_A7  seq_R05_R06_t13  -1
-    x_R06_T1_A7  seq_R05_R06_t14  -1
-    x_R06_T1_A7  seq_R06_R03_t5  1
-    x_R06_T1_A7  seq_R06_R03_t6  1
-    x_R06_T1_A7  seq_R06_R03_t7  1
-    x_R06_T1_A7  seq_R06_R03_t8  1
-    x_R06_T1_A7  seq_R06_R03_t9  1
-    x_R06_T1_A7  seq_R06_R03_t10  1
-    x_R06_T1_A7  seq_R06_R03_t11  1
-    x_R06_T1_A7  seq_R06_R03_t12  1
-    x_R06_T1_A7  seq_R06_R03_t13  1
-    x_R06_T1_A7  seq_R06_R03_t14  1
-    x_R06_T1_A7  cap_T1_A3  1
+    x_R06_T1_A7  seq_R04_R06_t5  -1
+    x_R06_T1_A7  seq_R04_R06_t6  -1
+    x_R06_T1_A7  seq_R04_R06_t7  -1
+    x_R06_T1_A7  seq_R04_R06_t8  -1
+    x_R06_T1_A7  seq_R04_R06_t9  -1
+    x_R06_T1_A7  seq_R04_R06_t10  -1
+    x_R06_T1_A7  seq_R04_R06_t11  -1
+    x_R06_T1_A7  seq_R04_R06_t12  -1
+    x_R06_T1_A7  seq_R04_R06_t13  -1
+    x_R06_T1_A7  seq_R04_R06_t14  -1
+    x_R06_T1_A7  seq_R06_R09_t5  1
+    x_R06_T1_A7  seq_R06_R09_t6  1
+    x_R06_T1_A7  seq_R06_R09_t7  1
+    x_R06_T1_A7  seq_R06_R09_t8  1
+    x_R06_T1_A7  seq_R06_R09_t9  1
+    x_R06_T1_A7  seq_R06_R09_t10  1
+    x_R06_T1_A7  seq_R06_R09_t11  1
+    x_R06_T1_A7  seq_R06_R09_t12  1
+    x_R06_T1_A7  seq_R06_R09_t13  1
+    x_R06_T1_A7  seq_R06_R09_t14  1
     x_R06_T1_A7  cap_T1_A4  1
     x_R06_T1_A7  cap_T1_A5  1
     x_R06_T1_A7  cap_T1_A6  1
     x_R06_T1_B7  Obj       6000.7949167735196
     x_R06_T1_B7  once_R06  1
     x_R06_T1_B7  slot_T1_B7  1
-    x_R06_T1_B7  seq_R05_R06_t5  -1
-    x_R06_T1_B7  seq_R05_R06_t6  -1
-    x_R06_T1_B7  seq_R05_R06_t7  -1
-    x_R06_T1_B7  seq_R05_R06_t8  -1
-    x_R06_T1_B7  seq_R05_R06_t9  -1
-    x_R06_T1_B7  seq_R05_R06_t10  -1
-    x_R06_T1_B7  seq_R05_R06_t11  -1
-    x_R06_T1_B7  seq_R05_R06_t12  -1
-    x_R06_T1_B7  seq_R05_R06_t13  -1
-    x_R06_T1_B7  seq_R05_R06_t14  -1
-    x_R06_T1_B7  seq_R05_R06_t15  -1
-    x_R06_T1_B7  seq_R06_R03_t5  1
-    x_R06_T1_B7  seq_R06_R03_t6  1
-    x_R06_T1_B7  seq_R06_R03_t7  1
-    x_R06_T1_B7  seq_R06_R03_t8  1
-    x_R06_T1_B7  seq_R06_R03_t9  1
-    x_R06_T1_B7  seq_R06_R03_t10  1
-    x_R06_T1_B7  seq_R06_R03_t11  1
-    x_R06_T1_B7  seq_R06_R03_t12  1
-    x_R06_T1_B7  seq_R06_R03_t13  1
-    x_R06_T1_B7  seq_R06_R03_t14  1
-    x_R06_T1_B7  seq_R06_R03_t15  1
+    x_R06_T1_B7  seq_R04_R06_t5  -1
+    x_R06_T1_B7  seq_R04_R06_t6  -1
+    x_R06_T1_B7  seq_R04_R06_t7  -1
+    x_R06_T1_B7  seq_R04_R06_t8  -1
+    x_R06_T1_B7  seq_R04_R06_t9  -1
+    x_R06_T1_B7  seq_R04_R06_t10  -1
+    x_R06_T1_B7  seq_R04_R06_t11  -1
+    x_R06_T1_B7  seq_R04_R06_t12  -1
+    x_R06_T1_B7  seq_R04_R06_t13  -1
+    x_R06_T1_B7  seq_R04_R06_t14  -1
+    x_R06_T1_B7  seq_R04_R06_t15  -1
+    x_R06_T1_B7  seq_R06_R09_t5  1
+    x_R06_T1_B7  seq_R06_R09_t6  1
+    x_R06_T1_B7  seq_R06_R09_t7  1
+    x_R06_T1_B7  seq_R06_R09_t8  1
+    x_R06_T1_B7  seq_R06_R09_t9  1
+    x_R06_T1_B7  seq_R06_R09_t10  1
+    x_R06_T1_B7  seq_R06_R09_t11  1
+    x_R06_T1_B7  seq_R06_R09_t12  1
+    x_R06_T1_B7  seq_R06_R09_t13  1
+    x_R06_T1_B7  seq_R06_R09_t14  1
+    x_R06_T1_B7  seq_R06_R09_t15  1
     x_R06_T1_B7  cap_T1_B4  1
     x_R06_T1_B7  cap_T1_B5  1
     x_R06_T1_A8  Obj       6400.847911225087
     x_R06_T1_A8  once_R06  1
     x_R06_T1_A8  slot_T1_A8  1
-    x_R06_T1_A8  seq_R05_R06_t5  -1
-    x_R06_T1_A8  seq_R05_R06_t6  -1
-    x_R06_T1_A8  seq_R05_R06_t7  -1
-    x_R06_T1_A8  seq_R05_R06_t8  -1
-    x_R06_T1_A8  seq_R05_R06_t9  -1
-    x_R06_T1_A8  seq_R05_R06_t10  -1
-    x_R06_T1_A8  seq_R05_R06_t11  -1
-    x_R06_T1_A8  seq_R05_R06_t12  -1
-    x_R06_T1_A8  seq_R05_R06_t13  -1
-    x_R06_T1_A8  seq_R05_R06_t14  -1
-    x_R06_T1_A8  seq_R05_R06_t15  -1
-    x_R06_T1_A8  seq_R05_R06_t16  -1
-    x_R06_T1_A8  seq_R06_R03_t5  1
-    x_R06_T1_A8  seq_R06_R03_t6  1
-    x_R06_T1_A8  seq_R06_R03_t7  1
-    x_R06_T1_A8  seq_R06_R03_t8  1
-    x_R06_T1_A8  seq_R06_R03_t9  1
-    x_R06_T1_A8  seq_R06_R03_t10  1
-    x_R06_T1_A8  seq_R06_R03_t11  1
-    x_R06_T1_A8  seq_R06_R03_t12  1
-    x_R06_T1_A8  seq_R06_R03_t13  1
-    x_R06_T1_A8  seq_R06_R03_t14  1
-    x_R06_T1_A8  seq_R06_R03_t15  1
-    x_R06_T1_A8  seq_R06_R03_t16  1
-    x_R06_T1_A8  cap_T1_A3  1
+    x_R06_T1_A8  seq_R04_R06_t5  -1
+    x_R06_T1_A8  seq_R04_R06_t6  -1
+    x_R06_T1_A8  seq_R04_R06_t7  -1
+    x_R06_T1_A8  seq_R04_R06_t8  -1
+    x_R06_T1_A8  seq_R04_R06_t9  -1
+    x_R06_T1_A8  seq_R04_R06_t10  -1
+    x_R06_T1_A8  seq_R04_R06_t11  -1
+    x_R06_T1_A8  seq_R04_R06_t12  -1
+    x_R06_T1_A8  seq_R04_R06_t13  -1
+    x_R06_T1_A8  seq_R04_R06_t14  -1
+    x_R06_T1_A8  seq_R04_R06_t15  -1
+    x_R06_T1_A8  seq_R04_R06_t16  -1
+    x_R06_T1_A8  seq_R06_R09_t5  1
+    x_R06_T1_A8  seq_R06_R09_t6  1
+    x_R06_T1_A8  seq_R06_R09_t7  1
+    x_R06_T1_A8  seq_R06_R09_t8  1
+    x_R06_T1_A8  seq_R06_R09_t9  1
+    x_R06_T1_A8  seq_R06_R09_t10  1
+    x_R06_T1_A8  seq_R06_R09_t11  1
+    x_R06_T1_A8  seq_R06_R09_t12  1
+    x_R06_T1_A8  seq_R06_R09_t13  1
+    x_R06_T1_A8  seq_R06_R09_t14  1
+    x_R06_T1_A8  seq_R06_R09_t15  1
+    x_R06_T1_A8  seq_R06_R09_t16  1
     x_R06_T1_A8  cap_T1_A4  1
     x_R06_T1_A8  cap_T1_A5  1
     x_R06_T1_A8  cap_T1_A6  1
     x_R06_T1_B8  Obj       6800.9009056766554
     x_R06_T1_B8  once_R06  1
     x_R06_T1_B8  slot_T1_B8  1
-    x_R06_T1_B8  seq_R05_R06_t5  -1
-    x_R06_T1_B8  seq_R05_R06_t6  -1
-    x_R06_T1_B8  seq_R05_R06_t7  -1
-    x_R06_T1_B8  seq_R05_R06_t8  -1
-    x_R06_T1_B8  seq_R05_R06_t9  -1
-    x_R06_T1_B8  seq_R05_R06_t10  -1
-    x_R06_T1_B8  seq_R05_R06_t11  -1
-    x_R06_T1_B8  seq_R05_R06_t12  -1
-    x_R06_T1_B8  seq_R05_R06_t13  -1
-    x_R06_T1_B8  seq_R05_R06_t14  -1
-    x_R06_T1_B8  seq_R05_R06_t15  -1
-    x_R06_T1_B8  seq_R05_R06_t16  -1
-    x_R06_T1_B8  seq_R05_R06_t17  -1
-    x_R06_T1_B8  seq_R06_R03_t5  1
-    x_R06_T1_B8  seq_R06_R03_t6  1
-    x_R06_T1_B8  seq_R06_R03_t7  1
-    x_R06_T1_B8  seq_R06_R03_t8  1
-    x_R06_T1_B8  seq_R06_R03_t9  1
-    x_R06_T1_B8  seq_R06_R03_t10  1
-    x_R06_T1_B8  seq_R06_R03_t11  1
-    x_R06_T1_B8  seq_R06_R03_t12  1
-    x_R06_T1_B8  seq_R06_R03_t13  1
-    x_R06_T1_B8  seq_R06_R03_t14  1
-    x_R06_T1_B8  seq_R06_R03_t15  1
-    x_R06_T1_B8  seq_R06_R03_t16  1
-    x_R06_T1_B8  seq_R06_R03_t17  1
+    x_R06_T1_B8  seq_R04_R06_t5  -1
+    x_R06_T1_B8  seq_R04_R06_t6  -1
+    x_R06_T1_B8  seq_R04_R06_t7  -1
+    x_R06_T1_B8  seq_R04_R06_t8  -1
+    x_R06_T1_B8  seq_R04_R06_t9  -1
+    x_R06_T1_B8  seq_R04_R06_t10  -1
+    x_R06_T1_B8  seq_R04_R06_t11  -1
+    x_R06_T1_B8  seq_R04_R06_t12  -1
+    x_R06_T1_B8  seq_R04_R06_t13  -1
+    x_R06_T1_B8  seq_R04_R06_t14  -1
+    x_R06_T1_B8  seq_R04_R06_t15  -1
+    x_R06_T1_B8  seq_R04_R06_t16  -1
+    x_R06_T1_B8  seq_R04_R06_t17  -1
+    x_R06_T1_B8  seq_R06_R09_t5  1
+    x_R06_T1_B8  seq_R06_R09_t6  1
+    x_R06_T1_B8  seq_R06_R09_t7  1
+    x_R06_T1_B8  seq_R06_R09_t8  1
+    x_R06_T1_B8  seq_R06_R09_t9  1
+    x_R06_T1_B8  seq_R06_R09_t10  1
+    x_R06_T1_B8  seq_R06_R09_t11  1
+    x_R06_T1_B8  seq_R06_R09_t12  1
+    x_R06_T1_B8  seq_R06_R09_t13  1
+    x_R06_T1_B8  seq_R06_R09_t14  1
+    x_R06_T1_B8  seq_R06_R09_t15  1
+    x_R06_T1_B8  seq_R06_R09_t16  1
+    x_R06_T1_B8  seq_R06_R09_t17  1
     x_R06_T1_B8  cap_T1_B4  1
     x_R06_T1_B8  cap_T1_B5  1
     x_R06_T1_A9  Obj       7200.9539001282228
     x_R06_T1_A9  once_R06  1
     x_R06_T1_A9  slot_T1_A9  1
-    x_R06_T1_A9  seq_R05_R06_t5  -1
-    x_R06_T1_A9  seq_R05_R06_t6  -1
-    x_R06_T1_A9  seq_R05_R06_t7  -1
-    x_R06_T1_A9  seq_R05_R06_t8  -1
-    x_R06_T1_A9  seq_R05_R06_t9  -1
-    x_R06_T1_A9  seq_R05_R06_t10  -1
-    x_R06_T1_A9  seq_R05_R06_t11  -1
-    x_R06_T1_A9  seq_R05_R06_t12  -1
-    x_R06_T1_A9  seq_R05_R06_t13  -1
-    x_R06_T1_A9  seq_R05_R06_t14  -1
-    x_R06_T1_A9  seq_R05_R06_t15  -1
-    x_R06_T1_A9  seq_R05_R06_t16  -1
-    x_R06_T1_A9  seq_R05_R06_t17  -1
-    x_R06_T1_A9  seq_R05_R06_t18  -1
-    x_R06_T1_A9  seq_R06_R03_t5  1
-    x_R06_T1_A9  seq_R06_R03_t6  1
-    x_R06_T1_A9  seq_R06_R03_t7  1
-    x_R06_T1_A9  seq_R06_R03_t8  1
-    x_R06_T1_A9  seq_R06_R03_t9  1
-    x_R06_T1_A9  seq_R06_R03_t10  1
-    x_R06_T1_A9  seq_R06_R03_t11  1
-    x_R06_T1_A9  seq_R06_R03_t12  1
-    x_R06_T1_A9  seq_R06_R03_t13  1
-    x_R06_T1_A9  seq_R06_R03_t14  1
-    x_R06_T1_A9  seq_R06_R03_t15  1
-    x_R06_T1_A9  seq_R06_R03_t16  1
-    x_R06_T1_A9  seq_R06_R03_t17  1
-    x_R06_T1_A9  seq_R06_R03_t18  1
-    x_R06_T1_A9  cap_T1_A3  1
+    x_R06_T1_A9  seq_R04_R06_t5  -1
+    x_R06_T1_A9  seq_R04_R06_t6  -1
+    x_R06_T1_A9  seq_R04_R06_t7  -1
+    x_R06_T1_A9  seq_R04_R06_t8  -1
+    x_R06_T1_A9  seq_R04_R06_t9  -1
+    x_R06_T1_A9  seq_R04_R06_t10  -1
+    x_R06_T1_A9  seq_R04_R06_t11  -1
+    x_R06_T1_A9  seq_R04_R06_t12  -1
+    x_R06_T1_A9  seq_R04_R06_t13  -1
+    x_R06_T1_A9  seq_R04_R06_t14  -1
+    x_R06_T1_A9  seq_R04_R06_t15  -1
+    x_R06_T1_A9  seq_R04_R06_t16  -1
+    x_R06_T1_A9  seq_R04_R06_t17  -1
+    x_R06_T1_A9  seq_R04_R06_t18  -1
+    x_R06_T1_A9  seq_R06_R09_t5  1
+    x_R06_T1_A9  seq_R06_R09_t6  1
+    x_R06_T1_A9  seq_R06_R09_t7  1
+    x_R06_T1_A9  seq_R06_R09_t8  1
+    x_R06_T1_A9  seq_R06_R09_t9  1
+    x_R06_T1_A9  seq_R06_R09_t10  1
+    x_R06_T1_A9  seq_R06_R09_t11  1
+    x_R06_T1_A9  seq_R06_R09_t12  1
+    x_R06_T1_A9  seq_R06_R09_t13  1
+    x_R06_T1_A9  seq_R06_R09_t14  1
+    x_R06_T1_A9  seq_R06_R09_t15  1
+    x_R06_T1_A9  seq_R06_R09_t16  1
+    x_R06_T1_A9  seq_R06_R09_t17  1
+    x_R06_T1_A9  seq_R06_R09_t18  1
     x_R06_T1_A9  cap_T1_A4  1
     x_R06_T1_A9  cap_T1_A5  1
     x_R06_T1_A9  cap_T1_A6  1
     x_R06_T1_B9  Obj       7601.0068945797912
     x_R06_T1_B9  once_R06  1
     x_R06_T1_B9  slot_T1_B9  1
-    x_R06_T1_B9  seq_R05_R06_t5  -1
-    x_R06_T1_B9  seq_R05_R06_t6  -1
-    x_R06_T1_B9  seq_R05_R06_t7  -1
-    x_R06_T1_B9  seq_R05_R06_t8  -1
-    x_R06_T1_B9  seq_R05_R06_t9  -1
-    x_R06_T1_B9  seq_R05_R06_t10  -1
-    x_R06_T1_B9  seq_R05_R06_t11  -1
-    x_R06_T1_B9  seq_R05_R06_t12  -1
-    x_R06_T1_B9  seq_R05_R06_t13  -1
-    x_R06_T1_B9  seq_R05_R06_t14  -1
-    x_R06_T1_B9  seq_R05_R06_t15  -1
-    x_R06_T1_B9  seq_R05_R06_t16  -1
-    x_R06_T1_B9  seq_R05_R06_t17  -1
-    x_R06_T1_B9  seq_R05_R06_t18  -1
-    x_R06_T1_B9  seq_R05_R06_t19  -1
-    x_R06_T1_B9  seq_R06_R03_t5  1
-    x_R06_T1_B9  seq_R06_R03_t6  1
-    x_R06_T1_B9  seq_R06_R03_t7  1
-    x_R06_T1_B9  seq_R06_R03_t8  1
-    x_R06_T1_B9  seq_R06_R03_t9  1
-    x_R06_T1_B9  seq_R06_R03_t10  1
-    x_R06_T1_B9  seq_R06_R03_t11  1
-    x_R06_T1_B9  seq_R06_R03_t12  1
-    x_R06_T1_B9  seq_R06_R03_t13  1
-    x_R06_T1_B9  seq_R06_R03_t14  1
-    x_R06_T1_B9  seq_R06_R03_t15  1
-    x_R06_T1_B9  seq_R06_R03_t16  1
-    x_R06_T1_B9  seq_R06_R03_t17  1
-    x_R06_T1_B9  seq_R06_R03_t18  1
-    x_R06_T1_B9  seq_R06_R03_t19  1
+    x_R06_T1_B9  seq_R04_R06_t5  -1
+    x_R06_T1_B9  seq_R04_R06_t6  -1
+    x_R06_T1_B9  seq_R04_R06_t7  -1
+    x_R06_T1_B9  seq_R04_R06_t8  -1
+    x_R06_T1_B9  seq_R04_R06_t9  -1
+    x_R06_T1_B9  seq_R04_R06_t10  -1
+    x_R06_T1_B9  seq_R04_R06_t11  -1
+    x_R06_T1_B9  seq_R04_R06_t12  -1
+    x_R06_T1_B9  seq_R04_R06_t13  -1
+    x_R06_T1_B9  seq_R04_R06_t14  -1
+    x_R06_T1_B9  seq_R04_R06_t15  -1
+    x_R06_T1_B9  seq_R04_R06_t16  -1
+    x_R06_T1_B9  seq_R04_R06_t17  -1
+    x_R06_T1_B9  seq_R04_R06_t18  -1
+    x_R06_T1_B9  seq_R04_R06_t19  -1
+    x_R06_T1_B9  seq_R06_R09_t5  1
+    x_R06_T1_B9  seq_R06_R09_t6  1
+    x_R06_T1_B9  seq_R06_R09_t7  1
+    x_R06_T1_B9  seq_R06_R09_t8  1
+    x_R06_T1_B9  seq_R06_R09_t9  1
+    x_R06_T1_B9  seq_R06_R09_t10  1
+    x_R06_T1_B9  seq_R06_R09_t11  1
+    x_R06_T1_B9  seq_R06_R09_t12  1
+    x_R06_T1_B9  seq_R06_R09_t13  1
+    x_R06_T1_B9  seq_R06_R09_t14  1
+    x_R06_T1_B9  seq_R06_R09_t15  1
+    x_R06_T1_B9  seq_R06_R09_t16  1
+    x_R06_T1_B9  seq_R06_R09_t17  1
+    x_R06_T1_B9  seq_R06_R09_t18  1
+    x_R06_T1_B9  seq_R06_R09_t19  1
     x_R06_T1_B9  cap_T1_B4  1
     x_R06_T1_B9  cap_T1_B5  1
     x_R06_T1_A10  Obj       8001.0598890313586
     x_R06_T1_A10  once_R06  1
     x_R06_T1_A10  slot_T1_A10  1
-    x_R06_T1_A10  seq_R05_R06_t5  -1
-    x_R06_T1_A10  seq_R05_R06_t6  -1
-    x_R06_T1_A10  seq_R05_R06_t7  -1
-    x_R06_T1_A10  seq_R05_R06_t8  -1
-    x_R06_T1_A10  seq_R05_R06_t9  -1
-    x_R06_T1_A10  seq_R05_R06_t10  -1
-    x_R06_T1_A10  seq_R05_R06_t11  -1
-    x_R06_T1_A10  seq_R05_R06_t12  -1
-    x_R06_T1_A10  seq_R05_R06_t13  -1
-    x_R06_T1_A10  seq_R05_R06_t14  -1
-    x_R06_T1_A10  seq_R05_R06_t15  -1
-    x_R06_T1_A10  seq_R05_R06_t16  -1
-    x_R06_T1_A10  seq_R05_R06_t17  -1
-    x_R06_T1_A10  seq_R05_R06_t18  -1
-    x_R06_T1_A10  seq_R05_R06_t19  -1
-    x_R06_T1_A10  seq_R05_R06_t20  -1
-    x_R06_T1_A10  seq_R06_R03_t5  1
-    x_R06_T1_A10  seq_R06_R03_t6  1
-    x_R06_T1_A10  seq_R06_R03_t7  1
-    x_R06_T1_A10  seq_R06_R03_t8  1
-    x_R06_T1_A10  seq_R06_R03_t9  1
-    x_R06_T1_A10  seq_R06_R03_t10  1
-    x_R06_T1_A10  seq_R06_R03_t11  1
-    x_R06_T1_A10  seq_R06_R03_t12  1
-    x_R06_T1_A10  seq_R06_R03_t13  1
-    x_R06_T1_A10  seq_R06_R03_t14  1
-    x_R06_T1_A10  seq_R06_R03_t15  1
-    x_R06_T1_A10  seq_R06_R03_t16  1
-    x_R06_T1_A10  seq_R06_R03_t17  1
-    x_R06_T1_A10  seq_R06_R03_t18  1
-    x_R06_T1_A10  seq_R06_R03_t19  1
-    x_R06_T1_A10  seq_R06_R03_t20  1
-    x_R06_T1_A10  cap_T1_A3  1
+    x_R06_T1_A10  seq_R04_R06_t5  -1
+    x_R06_T1_A10  seq_R04_R06_t6  -1
+    x_R06_T1_A10  seq_R04_R06_t7  -1
+    x_R06_T1_A10  seq_R04_R06_t8  -1
+    x_R06_T1_A10  seq_R04_R06_t9  -1
+    x_R06_T1_A10  seq_R04_R06_t10  -1
+    x_R06_T1_A10  seq_R04_R06_t11  -1
+    x_R06_T1_A10  seq_R04_R06_t12  -1
+    x_R06_T1_A10  seq_R04_R06_t13  -1
+    x_R06_T1_A10  seq_R04_R06_t14  -1
+    x_R06_T1_A10  seq_R04_R06_t15  -1
+    x_R06_T1_A10  seq_R04_R06_t16  -1
+    x_R06_T1_A10  seq_R04_R06_t17  -1
+    x_R06_T1_A10  seq_R04_R06_t18  -1
+    x_R06_T1_A10  seq_R04_R06_t19  -1
+    x_R06_T1_A10  seq_R04_R06_t20  -1
+    x_R06_T1_A10  seq_R06_R09_t5  1
+    x_R06_T1_A10  seq_R06_R09_t6  1
+    x_R06_T1_A10  seq_R06_R09_t7  1
+    x_R06_T1_A10  seq_R06_R09_t8  1
+    x_R06_T1_A10  seq_R06_R09_t9  1
+    x_R06_T1_A10  seq_R06_R09_t10  1
+    x_R06_T1_A10  seq_R06_R09_t11  1
+    x_R06_T1_A10  seq_R06_R09_t12  1
+    x_R06_T1_A10  seq_R06_R09_t13  1
+    x_R06_T1_A10  seq_R06_R09_t14  1
+    x_R06_T1_A10  seq_R06_R09_t15  1
+    x_R06_T1_A10  seq_R06_R09_t16  1
+    x_R06_T1_A10  seq_R06_R09_t17  1
+    x_R06_T1_A10  seq_R06_R09_t18  1
+    x_R06_T1_A10  seq_R06_R09_t19  1
+    x_R06_T1_A10  seq_R06_R09_t20  1
     x_R06_T1_A10  cap_T1_A4  1
     x_R06_T1_A10  cap_T1_A5  1
     x_R06_T1_A10  cap_T1_A6  1
@@ -2326,38 +2199,17 @@ COLUMNS
     x_R07_T1_A8  cap_T1_A4  1
     x_R07_T1_A8  cap_T1_A5  1
     x_R07_T1_A8  cap_T1_A6  1
-    x_R07_T1_B8  Obj       6800.9009056766554
-    x_R07_T1_B8  once_R07  1
-    x_R07_T1_B8  slot_T1_B8  1
-    x_R07_T1_B8  seq_R07_R10_t5  1
-    x_R07_T1_B8  seq_R07_R10_t6  1
-    x_R07_T1_B8  seq_R07_R10_t7  1
-    x_R07_T1_B8  seq_R07_R10_t8  1
-    x_R07_T1_B8  seq_R07_R10_t9  1
-    x_R07_T1_B8  seq_R07_R10_t10  1
-    x_R07_T1_B8  seq_R07_R10_t11  1
-    x_R07_T1_B8  seq_R07_R10_t12  1
-    x_R07_T1_B8  seq_R07_R10_t13  1
-    x_R07_T1_B8  seq_R07_R10_t14  1
-    x_R07_T1_B8  seq_R07_R10_t15  1
-    x_R07_T1_B8  seq_R07_R10_t16  1
-    x_R07_T1_B8  seq_R07_R10_t17  1
-    x_R07_T1_B8  cap_T1_B4  1
-    x_R07_T1_B8  cap_T1_B5  1
     x_R08_T1_A2  Obj       1600.2119778062718
     x_R08_T1_A2  once_R08  1
     x_R08_T1_A2  slot_T1_A2  1
-    x_R08_T1_A2  seq_R08_R02_t4  1
     x_R08_T1_B2  Obj       2000.2649722578396
     x_R08_T1_B2  once_R08  1
     x_R08_T1_B2  slot_T1_B2  1
-    x_R08_T1_B2  seq_R08_R02_t4  1
     x_R08_T1_B2  seq_R08_R02_t5  1
     x_R08_T1_B2  seq_R11_R08_t5  -1
     x_R08_T1_A3  Obj       2400.3179667094078
     x_R08_T1_A3  once_R08  1
     x_R08_T1_A3  slot_T1_A3  1
-    x_R08_T1_A3  seq_R08_R02_t4  1
     x_R08_T1_A3  seq_R08_R02_t5  1
     x_R08_T1_A3  seq_R08_R02_t6  1
     x_R08_T1_A3  seq_R11_R08_t5  -1
@@ -2366,7 +2218,6 @@ COLUMNS
     x_R08_T1_B3  Obj       2800.3709611609756
     x_R08_T1_B3  once_R08  1
     x_R08_T1_B3  slot_T1_B3  1
-    x_R08_T1_B3  seq_R08_R02_t4  1
     x_R08_T1_B3  seq_R08_R02_t5  1
     x_R08_T1_B3  seq_R08_R02_t6  1
     x_R08_T1_B3  seq_R08_R02_t7  1
@@ -2377,7 +2228,6 @@ COLUMNS
     x_R08_T1_A4  Obj       3200.4239556125435
     x_R08_T1_A4  once_R08  1
     x_R08_T1_A4  slot_T1_A4  1
-    x_R08_T1_A4  seq_R08_R02_t4  1
     x_R08_T1_A4  seq_R08_R02_t5  1
     x_R08_T1_A4  seq_R08_R02_t6  1
     x_R08_T1_A4  seq_R08_R02_t7  1
@@ -2391,7 +2241,6 @@ COLUMNS
     x_R08_T1_B4  Obj       3600.4769500641114
     x_R08_T1_B4  once_R08  1
     x_R08_T1_B4  slot_T1_B4  1
-    x_R08_T1_B4  seq_R08_R02_t4  1
     x_R08_T1_B4  seq_R08_R02_t5  1
     x_R08_T1_B4  seq_R08_R02_t6  1
     x_R08_T1_B4  seq_R08_R02_t7  1
@@ -2407,7 +2256,6 @@ COLUMNS
     x_R08_T1_A5  Obj       4000.5299445156793
     x_R08_T1_A5  once_R08  1
     x_R08_T1_A5  slot_T1_A5  1
-    x_R08_T1_A5  seq_R08_R02_t4  1
     x_R08_T1_A5  seq_R08_R02_t5  1
     x_R08_T1_A5  seq_R08_R02_t6  1
     x_R08_T1_A5  seq_R08_R02_t7  1
@@ -2426,7 +2274,6 @@ COLUMNS
     x_R08_T1_B5  Obj       4400.5829389672472
     x_R08_T1_B5  once_R08  1
     x_R08_T1_B5  slot_T1_B5  1
-    x_R08_T1_B5  seq_R08_R02_t4  1
     x_R08_T1_B5  seq_R08_R02_t5  1
     x_R08_T1_B5  seq_R08_R02_t6  1
     x_R08_T1_B5  seq_R08_R02_t7  1
@@ -2447,7 +2294,6 @@ COLUMNS
     x_R08_T1_A6  Obj       4800.6359334188155
     x_R08_T1_A6  once_R08  1
     x_R08_T1_A6  slot_T1_A6  1
-    x_R08_T1_A6  seq_R08_R02_t4  1
     x_R08_T1_A6  seq_R08_R02_t5  1
     x_R08_T1_A6  seq_R08_R02_t6  1
     x_R08_T1_A6  seq_R08_R02_t7  1
@@ -2471,7 +2317,6 @@ COLUMNS
     x_R08_T1_B6  Obj       5200.6889278703838
     x_R08_T1_B6  once_R08  1
     x_R08_T1_B6  slot_T1_B6  1
-    x_R08_T1_B6  seq_R08_R02_t4  1
     x_R08_T1_B6  seq_R08_R02_t5  1
     x_R08_T1_B6  seq_R08_R02_t6  1
     x_R08_T1_B6  seq_R08_R02_t7  1
@@ -2496,7 +2341,6 @@ COLUMNS
     x_R08_T1_A7  Obj       5600.7419223219513
     x_R08_T1_A7  once_R08  1
     x_R08_T1_A7  slot_T1_A7  1
-    x_R08_T1_A7  seq_R08_R02_t4  1
     x_R08_T1_A7  seq_R08_R02_t5  1
     x_R08_T1_A7  seq_R08_R02_t6  1
     x_R08_T1_A7  seq_R08_R02_t7  1
@@ -2524,7 +2368,6 @@ COLUMNS
     x_R08_T1_B7  Obj       6000.7949167735196
     x_R08_T1_B7  once_R08  1
     x_R08_T1_B7  slot_T1_B7  1
-    x_R08_T1_B7  seq_R08_R02_t4  1
     x_R08_T1_B7  seq_R08_R02_t5  1
     x_R08_T1_B7  seq_R08_R02_t6  1
     x_R08_T1_B7  seq_R08_R02_t7  1
@@ -2553,7 +2396,6 @@ COLUMNS
     x_R08_T1_A8  Obj       6400.847911225087
     x_R08_T1_A8  once_R08  1
     x_R08_T1_A8  slot_T1_A8  1
-    x_R08_T1_A8  seq_R08_R02_t4  1
     x_R08_T1_A8  seq_R08_R02_t5  1
     x_R08_T1_A8  seq_R08_R02_t6  1
     x_R08_T1_A8  seq_R08_R02_t7  1
@@ -2585,7 +2427,6 @@ COLUMNS
     x_R08_T1_B8  Obj       6800.9009056766554
     x_R08_T1_B8  once_R08  1
     x_R08_T1_B8  slot_T1_B8  1
-    x_R08_T1_B8  seq_R08_R02_t4  1
     x_R08_T1_B8  seq_R08_R02_t5  1
     x_R08_T1_B8  seq_R08_R02_t6  1
     x_R08_T1_B8  seq_R08_R02_t7  1
@@ -2618,7 +2459,6 @@ COLUMNS
     x_R08_T1_A9  Obj       7200.9539001282228
     x_R08_T1_A9  once_R08  1
     x_R08_T1_A9  slot_T1_A9  1
-    x_R08_T1_A9  seq_R08_R02_t4  1
     x_R08_T1_A9  seq_R08_R02_t5  1
     x_R08_T1_A9  seq_R08_R02_t6  1
     x_R08_T1_A9  seq_R08_R02_t7  1
@@ -2654,7 +2494,6 @@ COLUMNS
     x_R08_T1_B9  Obj       7601.0068945797912
     x_R08_T1_B9  once_R08  1
     x_R08_T1_B9  slot_T1_B9  1
-    x_R08_T1_B9  seq_R08_R02_t4  1
     x_R08_T1_B9  seq_R08_R02_t5  1
     x_R08_T1_B9  seq_R08_R02_t6  1
     x_R08_T1_B9  seq_R08_R02_t7  1
@@ -2691,7 +2530,6 @@ COLUMNS
     x_R08_T1_A10  Obj       8001.0598890313586
     x_R08_T1_A10  once_R08  1
     x_R08_T1_A10  slot_T1_A10  1
-    x_R08_T1_A10  seq_R08_R02_t4  1
     x_R08_T1_A10  seq_R08_R02_t5  1
     x_R08_T1_A10  seq_R08_R02_t6  1
     x_R08_T1_A10  seq_R08_R02_t7  1
@@ -2728,129 +2566,117 @@ COLUMNS
     x_R08_T1_A10  cap_T1_A4  1
     x_R08_T1_A10  cap_T1_A5  1
     x_R08_T1_A10  cap_T1_A6  1
-    x_R09_T1_A1  Obj       800.10598890313588
-    x_R09_T1_A1  once_R09  1
-    x_R09_T1_A1  slot_T1_A1  1
     x_R09_T1_A2  Obj       1600.2119778062718
     x_R09_T1_A2  once_R09  1
     x_R09_T1_A2  slot_T1_A2  1
-    x_R09_T1_A2  seq_R04_R09_t4  -1
     x_R09_T1_B2  Obj       2000.2649722578396
     x_R09_T1_B2  once_R09  1
     x_R09_T1_B2  slot_T1_B2  1
-    x_R09_T1_B2  seq_R04_R09_t4  -1
-    x_R09_T1_B2  seq_R04_R09_t5  -1
-    x_R09_T1_B2  seq_R09_R05_t5  1
+    x_R09_T1_B2  seq_R06_R09_t5  -1
+    x_R09_T1_B2  seq_R09_R03_t5  1
     x_R09_T1_A3  Obj       2400.3179667094078
     x_R09_T1_A3  once_R09  1
     x_R09_T1_A3  slot_T1_A3  1
-    x_R09_T1_A3  seq_R04_R09_t4  -1
-    x_R09_T1_A3  seq_R04_R09_t5  -1
-    x_R09_T1_A3  seq_R04_R09_t6  -1
-    x_R09_T1_A3  seq_R09_R05_t5  1
-    x_R09_T1_A3  seq_R09_R05_t6  1
+    x_R09_T1_A3  seq_R06_R09_t5  -1
+    x_R09_T1_A3  seq_R06_R09_t6  -1
+    x_R09_T1_A3  seq_R09_R03_t5  1
+    x_R09_T1_A3  seq_R09_R03_t6  1
     x_R09_T1_A3  cap_T1_A3  1
     x_R09_T1_B3  Obj       2800.3709611609756
     x_R09_T1_B3  once_R09  1
     x_R09_T1_B3  slot_T1_B3  1
-    x_R09_T1_B3  seq_R04_R09_t4  -1
-    x_R09_T1_B3  seq_R04_R09_t5  -1
-    x_R09_T1_B3  seq_R04_R09_t6  -1
-    x_R09_T1_B3  seq_R04_R09_t7  -1
-    x_R09_T1_B3  seq_R09_R05_t5  1
-    x_R09_T1_B3  seq_R09_R05_t6  1
-    x_R09_T1_B3  seq_R09_R05_t7  1
+    x_R09_T1_B3  seq_R06_R09_t5  -1
+    x_R09_T1_B3  seq_R06_R09_t6  -1
+    x_R09_T1_B3  seq_R06_R09_t7  -1
+    x_R09_T1_B3  seq_R09_R03_t5  1
+    x_R09_T1_B3  seq_R09_R03_t6  1
+    x_R09_T1_B3  seq_R09_R03_t7  1
     x_R09_T1_B3  cap_T1_B3  1
     x_R09_T1_A4  Obj       3200.4239556125435
     x_R09_T1_A4  once_R09  1
     x_R09_T1_A4  slot_T1_A4  1
-    x_R09_T1_A4  seq_R04_R09_t4  -1
-    x_R09_T1_A4  seq_R04_R09_t5  -1
-    x_R09_T1_A4  seq_R04_R09_t6  -1
-    x_R09_T1_A4  seq_R04_R09_t7  -1
-    x_R09_T1_A4  seq_R04_R09_t8  -1
-    x_R09_T1_A4  seq_R09_R05_t5  1
-    x_R09_T1_A4  seq_R09_R05_t6  1
-    x_R09_T1_A4  seq_R09_R05_t7  1
-    x_R09_T1_A4  seq_R09_R05_t8  1
+    x_R09_T1_A4  seq_R06_R09_t5  -1
+    x_R09_T1_A4  seq_R06_R09_t6  -1
+    x_R09_T1_A4  seq_R06_R09_t7  -1
+    x_R09_T1_A4  seq_R06_R09_t8  -1
+    x_R09_T1_A4  seq_R09_R03_t5  1
+    x_R09_T1_A4  seq_R09_R03_t6  1
+    x_R09_T1_A4  seq_R09_R03_t7  1
+    x_R09_T1_A4  seq_R09_R03_t8  1
     x_R09_T1_A4  cap_T1_A3  1
     x_R09_T1_A4  cap_T1_A4  1
     x_R09_T1_B4  Obj       3600.4769500641114
     x_R09_T1_B4  once_R09  1
     x_R09_T1_B4  slot_T1_B4  1
-    x_R09_T1_B4  seq_R04_R09_t4  -1
-    x_R09_T1_B4  seq_R04_R09_t5  -1
-    x_R09_T1_B4  seq_R04_R09_t6  -1
-    x_R09_T1_B4  seq_R04_R09_t7  -1
-    x_R09_T1_B4  seq_R04_R09_t8  -1
-    x_R09_T1_B4  seq_R04_R09_t9  -1
-    x_R09_T1_B4  seq_R09_R05_t5  1
-    x_R09_T1_B4  seq_R09_R05_t6  1
-    x_R09_T1_B4  seq_R09_R05_t7  1
-    x_R09_T1_B4  seq_R09_R05_t8  1
-    x_R09_T1_B4  seq_R09_R05_t9  1
+    x_R09_T1_B4  seq_R06_R09_t5  -1
+    x_R09_T1_B4  seq_R06_R09_t6  -1
+    x_R09_T1_B4  seq_R06_R09_t7  -1
+    x_R09_T1_B4  seq_R06_R09_t8  -1
+    x_R09_T1_B4  seq_R06_R09_t9  -1
+    x_R09_T1_B4  seq_R09_R03_t5  1
+    x_R09_T1_B4  seq_R09_R03_t6  1
+    x_R09_T1_B4  seq_R09_R03_t7  1
+    x_R09_T1_B4  seq_R09_R03_t8  1
+    x_R09_T1_B4  seq_R09_R03_t9  1
     x_R09_T1_B4  cap_T1_B3  1
     x_R09_T1_B4  cap_T1_B4  1
     x_R09_T1_A5  Obj       4000.5299445156793
     x_R09_T1_A5  once_R09  1
     x_R09_T1_A5  slot_T1_A5  1
-    x_R09_T1_A5  seq_R04_R09_t4  -1
-    x_R09_T1_A5  seq_R04_R09_t5  -1
-    x_R09_T1_A5  seq_R04_R09_t6  -1
-    x_R09_T1_A5  seq_R04_R09_t7  -1
-    x_R09_T1_A5  seq_R04_R09_t8  -1
-    x_R09_T1_A5  seq_R04_R09_t9  -1
-    x_R09_T1_A5  seq_R04_R09_t10  -1
-    x_R09_T1_A5  seq_R09_R05_t5  1
-    x_R09_T1_A5  seq_R09_R05_t6  1
-    x_R09_T1_A5  seq_R09_R05_t7  1
-    x_R09_T1_A5  seq_R09_R05_t8  1
-    x_R09_T1_A5  seq_R09_R05_t9  1
-    x_R09_T1_A5  seq_R09_R05_t10  1
+    x_R09_T1_A5  seq_R06_R09_t5  -1
+    x_R09_T1_A5  seq_R06_R09_t6  -1
+    x_R09_T1_A5  seq_R06_R09_t7  -1
+    x_R09_T1_A5  seq_R06_R09_t8  -1
+    x_R09_T1_A5  seq_R06_R09_t9  -1
+    x_R09_T1_A5  seq_R06_R09_t10  -1
+    x_R09_T1_A5  seq_R09_R03_t5  1
+    x_R09_T1_A5  seq_R09_R03_t6  1
+    x_R09_T1_A5  seq_R09_R03_t7  1
+    x_R09_T1_A5  seq_R09_R03_t8  1
+    x_R09_T1_A5  seq_R09_R03_t9  1
+    x_R09_T1_A5  seq_R09_R03_t10  1
     x_R09_T1_A5  cap_T1_A3  1
     x_R09_T1_A5  cap_T1_A4  1
     x_R09_T1_A5  cap_T1_A5  1
     x_R09_T1_B5  Obj       4400.5829389672472
     x_R09_T1_B5  once_R09  1
     x_R09_T1_B5  slot_T1_B5  1
-    x_R09_T1_B5  seq_R04_R09_t4  -1
-    x_R09_T1_B5  seq_R04_R09_t5  -1
-    x_R09_T1_B5  seq_R04_R09_t6  -1
-    x_R09_T1_B5  seq_R04_R09_t7  -1
-    x_R09_T1_B5  seq_R04_R09_t8  -1
-    x_R09_T1_B5  seq_R04_R09_t9  -1
-    x_R09_T1_B5  seq_R04_R09_t10  -1
-    x_R09_T1_B5  seq_R04_R09_t11  -1
-    x_R09_T1_B5  seq_R09_R05_t5  1
-    x_R09_T1_B5  seq_R09_R05_t6  1
-    x_R09_T1_B5  seq_R09_R05_t7  1
-    x_R09_T1_B5  seq_R09_R05_t8  1
-    x_R09_T1_B5  seq_R09_R05_t9  1
-    x_R09_T1_B5  seq_R09_R05_t10  1
-    x_R09_T1_B5  seq_R09_R05_t11  1
+    x_R09_T1_B5  seq_R06_R09_t5  -1
+    x_R09_T1_B5  seq_R06_R09_t6  -1
+    x_R09_T1_B5  seq_R06_R09_t7  -1
+    x_R09_T1_B5  seq_R06_R09_t8  -1
+    x_R09_T1_B5  seq_R06_R09_t9  -1
+    x_R09_T1_B5  seq_R06_R09_t10  -1
+    x_R09_T1_B5  seq_R06_R09_t11  -1
+    x_R09_T1_B5  seq_R09_R03_t5  1
+    x_R09_T1_B5  seq_R09_R03_t6  1
+    x_R09_T1_B5  seq_R09_R03_t7  1
+    x_R09_T1_B5  seq_R09_R03_t8  1
+    x_R09_T1_B5  seq_R09_R03_t9  1
+    x_R09_T1_B5  seq_R09_R03_t10  1
+    x_R09_T1_B5  seq_R09_R03_t11  1
     x_R09_T1_B5  cap_T1_B3  1
     x_R09_T1_B5  cap_T1_B4  1
     x_R09_T1_B5  cap_T1_B5  1
     x_R09_T1_A6  Obj       4800.6359334188155
     x_R09_T1_A6  once_R09  1
     x_R09_T1_A6  slot_T1_A6  1
-    x_R09_T1_A6  seq_R04_R09_t4  -1
-    x_R09_T1_A6  seq_R04_R09_t5  -1
-    x_R09_T1_A6  seq_R04_R09_t6  -1
-    x_R09_T1_A6  seq_R04_R09_t7  -1
-    x_R09_T1_A6  seq_R04_R09_t8  -1
-    x_R09_T1_A6  seq_R04_R09_t9  -1
-    x_R09_T1_A6  seq_R04_R09_t10  -1
-    x_R09_T1_A6  seq_R04_R09_t11  -1
-    x_R09_T1_A6  seq_R04_R09_t12  -1
-    x_R09_T1_A6  seq_R09_R05_t5  1
-    x_R09_T1_A6  seq_R09_R05_t6  1
-    x_R09_T1_A6  seq_R09_R05_t7  1
-    x_R09_T1_A6  seq_R09_R05_t8  1
-    x_R09_T1_A6  seq_R09_R05_t9  1
-    x_R09_T1_A6  seq_R09_R05_t10  1
-    x_R09_T1_A6  seq_R09_R05_t11  1
-    x_R09_T1_A6  seq_R09_R05_t12  1
+    x_R09_T1_A6  seq_R06_R09_t5  -1
+    x_R09_T1_A6  seq_R06_R09_t6  -1
+    x_R09_T1_A6  seq_R06_R09_t7  -1
+    x_R09_T1_A6  seq_R06_R09_t8  -1
+    x_R09_T1_A6  seq_R06_R09_t9  -1
+    x_R09_T1_A6  seq_R06_R09_t10  -1
+    x_R09_T1_A6  seq_R06_R09_t11  -1
+    x_R09_T1_A6  seq_R06_R09_t12  -1
+    x_R09_T1_A6  seq_R09_R03_t5  1
+    x_R09_T1_A6  seq_R09_R03_t6  1
+    x_R09_T1_A6  seq_R09_R03_t7  1
+    x_R09_T1_A6  seq_R09_R03_t8  1
+    x_R09_T1_A6  seq_R09_R03_t9  1
+    x_R09_T1_A6  seq_R09_R03_t10  1
+    x_R09_T1_A6  seq_R09_R03_t11  1
+    x_R09_T1_A6  seq_R09_R03_t12  1
     x_R09_T1_A6  cap_T1_A3  1
     x_R09_T1_A6  cap_T1_A4  1
     x_R09_T1_A6  cap_T1_A5  1
@@ -2858,52 +2684,50 @@ COLUMNS
     x_R09_T1_B6  Obj       5200.6889278703838
     x_R09_T1_B6  once_R09  1
     x_R09_T1_B6  slot_T1_B6  1
-    x_R09_T1_B6  seq_R04_R09_t4  -1
-    x_R09_T1_B6  seq_R04_R09_t5  -1
-    x_R09_T1_B6  seq_R04_R09_t6  -1
-    x_R09_T1_B6  seq_R04_R09_t7  -1
-    x_R09_T1_B6  seq_R04_R09_t8  -1
-    x_R09_T1_B6  seq_R04_R09_t9  -1
-    x_R09_T1_B6  seq_R04_R09_t10  -1
-    x_R09_T1_B6  seq_R04_R09_t11  -1
-    x_R09_T1_B6  seq_R04_R09_t12  -1
-    x_R09_T1_B6  seq_R04_R09_t13  -1
-    x_R09_T1_B6  seq_R09_R05_t5  1
-    x_R09_T1_B6  seq_R09_R05_t6  1
-    x_R09_T1_B6  seq_R09_R05_t7  1
-    x_R09_T1_B6  seq_R09_R05_t8  1
-    x_R09_T1_B6  seq_R09_R05_t9  1
-    x_R09_T1_B6  seq_R09_R05_t10  1
-    x_R09_T1_B6  seq_R09_R05_t11  1
-    x_R09_T1_B6  seq_R09_R05_t12  1
-    x_R09_T1_B6  seq_R09_R05_t13  1
+    x_R09_T1_B6  seq_R06_R09_t5  -1
+    x_R09_T1_B6  seq_R06_R09_t6  -1
+    x_R09_T1_B6  seq_R06_R09_t7  -1
+    x_R09_T1_B6  seq_R06_R09_t8  -1
+    x_R09_T1_B6  seq_R06_R09_t9  -1
+    x_R09_T1_B6  seq_R06_R09_t10  -1
+    x_R09_T1_B6  seq_R06_R09_t11  -1
+    x_R09_T1_B6  seq_R06_R09_t12  -1
+    x_R09_T1_B6  seq_R06_R09_t13  -1
+    x_R09_T1_B6  seq_R09_R03_t5  1
+    x_R09_T1_B6  seq_R09_R03_t6  1
+    x_R09_T1_B6  seq_R09_R03_t7  1
+    x_R09_T1_B6  seq_R09_R03_t8  1
+    x_R09_T1_B6  seq_R09_R03_t9  1
+    x_R09_T1_B6  seq_R09_R03_t10  1
+    x_R09_T1_B6  seq_R09_R03_t11  1
+    x_R09_T1_B6  seq_R09_R03_t12  1
+    x_R09_T1_B6  seq_R09_R03_t13  1
     x_R09_T1_B6  cap_T1_B3  1
     x_R09_T1_B6  cap_T1_B4  1
     x_R09_T1_B6  cap_T1_B5  1
     x_R09_T1_A7  Obj       5600.7419223219513
     x_R09_T1_A7  once_R09  1
     x_R09_T1_A7  slot_T1_A7  1
-    x_R09_T1_A7  seq_R04_R09_t4  -1
-    x_R09_T1_A7  seq_R04_R09_t5  -1
-    x_R09_T1_A7  seq_R04_R09_t6  -1
-    x_R09_T1_A7  seq_R04_R09_t7  -1
-    x_R09_T1_A7  seq_R04_R09_t8  -1
-    x_R09_T1_A7  seq_R04_R09_t9  -1
-    x_R09_T1_A7  seq_R04_R09_t10  -1
-    x_R09_T1_A7  seq_R04_R09_t11  -1
-    x_R09_T1_A7  seq_R04_R09_t12  -1
-    x_R09_T1_A7  seq_R04_R09_t13  -1
-    x_R09_T1_A7  seq_R04_R09_t14  -1
-    x_R09_T1_A7  seq_R09_R05_t5  1
-    x_R09_T1_A7  seq_R09_R05_t6  1
-    x_R09_T1_A7  seq_R09_R05_t7  1
-    x_R09_T1_A7  seq_R09_R05_t8  1
-    x_R09_T1_A7  seq_R09_R05_t9  1
-    x_R09_T1_A7  seq_R09_R05_t10  1
-    x_R09_T1_A7  seq_R09_R05_t11  1
-    x_R09_T1_A7  seq_R09_R05_t12  1
-    x_R09_T1_A7  seq_R09_R05_t13  1
-    x_R09_T1_A7  seq_R09_R05_t14  1
+    x_R09_T1_A7  seq_R06_R09_t5  -1
+    x_R09_T1_A7  seq_R06_R09_t6  -1
+    x_R09_T1_A7  seq_R06_R09_t7  -1
+    x_R09_T1_A7  seq_R06_R09_t8  -1
+    x_R09_T1_A7  seq_R06_R09_t9  -1
+    x_R09_T1_A7  seq_R06_R09_t10  -1
+    x_R09_T1_A7  seq_R06_R09_t11  -1
+    x_R09_T1_A7  seq_R06_R09_t12  -1
+    x_R09_T1_A7  seq_R06_R09_t13  -1
+    x_R09_T1_A7  seq_R06_R09_t14  -1
+    x_R09_T1_A7  seq_R09_R03_t5  1
+    x_R09_T1_A7  seq_R09_R03_t6  1
+    x_R09_T1_A7  seq_R09_R03_t7  1
+    x_R09_T1_A7  seq_R09_R03_t8  1
+    x_R09_T1_A7  seq_R09_R03_t9  1
+    x_R09_T1_A7  seq_R09_R03_t10  1
+    x_R09_T1_A7  seq_R09_R03_t11  1
+    x_R09_T1_A7  seq_R09_R03_t12  1
+    x_R09_T1_A7  seq_R09_R03_t13  1
+    x_R09_T1_A7  seq_R09_R03_t14  1
     x_R09_T1_A7  cap_T1_A3  1
     x_R09_T1_A7  cap_T1_A4  1
     x_R09_T1_A7  cap_T1_A5  1
@@ -2911,60 +2735,58 @@ COLUMNS
     x_R09_T1_B7  Obj       6000.7949167735196
     x_R09_T1_B7  once_R09  1
     x_R09_T1_B7  slot_T1_B7  1
-    x_R09_T1_B7  seq_R04_R09_t4  -1
-    x_R09_T1_B7  seq_R04_R09_t5  -1
-    x_R09_T1_B7  seq_R04_R09_t6  -1
-    x_R09_T1_B7  seq_R04_R09_t7  -1
-    x_R09_T1_B7  seq_R04_R09_t8  -1
-    x_R09_T1_B7  seq_R04_R09_t9  -1
-    x_R09_T1_B7  seq_R04_R09_t10  -1
-    x_R09_T1_B7  seq_R04_R09_t11  -1
-    x_R09_T1_B7  seq_R04_R09_t12  -1
-    x_R09_T1_B7  seq_R04_R09_t13  -1
-    x_R09_T1_B7  seq_R04_R09_t14  -1
-    x_R09_T1_B7  seq_R04_R09_t15  -1
-    x_R09_T1_B7  seq_R09_R05_t5  1
-    x_R09_T1_B7  seq_R09_R05_t6  1
-    x_R09_T1_B7  seq_R09_R05_t7  1
-    x_R09_T1_B7  seq_R09_R05_t8  1
-    x_R09_T1_B7  seq_R09_R05_t9  1
-    x_R09_T1_B7  seq_R09_R05_t10  1
-    x_R09_T1_B7  seq_R09_R05_t11  1
-    x_R09_T1_B7  seq_R09_R05_t12  1
-    x_R09_T1_B7  seq_R09_R05_t13  1
-    x_R09_T1_B7  seq_R09_R05_t14  1
-    x_R09_T1_B7  seq_R09_R05_t15  1
+    x_R09_T1_B7  seq_R06_R09_t5  -1
+    x_R09_T1_B7  seq_R06_R09_t6  -1
+    x_R09_T1_B7  seq_R06_R09_t7  -1
+    x_R09_T1_B7  seq_R06_R09_t8  -1
+    x_R09_T1_B7  seq_R06_R09_t9  -1
+    x_R09_T1_B7  seq_R06_R09_t10  -1
+    x_R09_T1_B7  seq_R06_R09_t11  -1
+    x_R09_T1_B7  seq_R06_R09_t12  -1
+    x_R09_T1_B7  seq_R06_R09_t13  -1
+    x_R09_T1_B7  seq_R06_R09_t14  -1
+    x_R09_T1_B7  seq_R06_R09_t15  -1
+    x_R09_T1_B7  seq_R09_R03_t5  1
+    x_R09_T1_B7  seq_R09_R03_t6  1
+    x_R09_T1_B7  seq_R09_R03_t7  1
+    x_R09_T1_B7  seq_R09_R03_t8  1
+    x_R09_T1_B7  seq_R09_R03_t9  1
+    x_R09_T1_B7  seq_R09_R03_t10  1
+    x_R09_T1_B7  seq_R09_R03_t11  1
+    x_R09_T1_B7  seq_R09_R03_t12  1
+    x_R09_T1_B7  seq_R09_R03_t13  1
+    x_R09_T1_B7  seq_R09_R03_t14  1
+    x_R09_T1_B7  seq_R09_R03_t15  1
     x_R09_T1_B7  cap_T1_B3  1
     x_R09_T1_B7  cap_T1_B4  1
     x_R09_T1_B7  cap_T1_B5  1
     x_R09_T1_A8  Obj       6400.847911225087
     x_R09_T1_A8  once_R09  1
     x_R09_T1_A8  slot_T1_A8  1
-    x_R09_T1_A8  seq_R04_R09_t4  -1
-    x_R09_T1_A8  seq_R04_R09_t5  -1
-    x_R09_T1_A8  seq_R04_R09_t6  -1
-    x_R09_T1_A8  seq_R04_R09_t7  -1
-    x_R09_T1_A8  seq_R04_R09_t8  -1
-    x_R09_T1_A8  seq_R04_R09_t9  -1
-    x_R09_T1_A8  seq_R04_R09_t10  -1
-    x_R09_T1_A8  seq_R04_R09_t11  -1
-    x_R09_T1_A8  seq_R04_R09_t12  -1
-    x_R09_T1_A8  seq_R04_R09_t13  -1
-    x_R09_T1_A8  seq_R04_R09_t14  -1
-    x_R09_T1_A8  seq_R04_R09_t15  -1
-    x_R09_T1_A8  seq_R04_R09_t16  -1
-    x_R09_T1_A8  seq_R09_R05_t5  1
-    x_R09_T1_A8  seq_R09_R05_t6  1
-    x_R09_T1_A8  seq_R09_R05_t7  1
-    x_R09_T1_A8  seq_R09_R05_t8  1
-    x_R09_T1_A8  seq_R09_R05_t9  1
-    x_R09_T1_A8  seq_R09_R05_t10  1
-    x_R09_T1_A8  seq_R09_R05_t11  1
-    x_R09_T1_A8  seq_R09_R05_t12  1
-    x_R09_T1_A8  seq_R09_R05_t13  1
-    x_R09_T1_A8  seq_R09_R05_t14  1
-    x_R09_T1_A8  seq_R09_R05_t15  1
-    x_R09_T1_A8  seq_R09_R05_t16  1
+    x_R09_T1_A8  seq_R06_R09_t5  -1
+    x_R09_T1_A8  seq_R06_R09_t6  -1
+    x_R09_T1_A8  seq_R06_R09_t7  -1
+    x_R09_T1_A8  seq_R06_R09_t8  -1
+    x_R09_T1_A8  seq_R06_R09_t9  -1
+    x_R09_T1_A8  seq_R06_R09_t10  -1
+    x_R09_T1_A8  seq_R06_R09_t11  -1
+    x_R09_T1_A8  seq_R06_R09_t12  -1
+    x_R09_T1_A8  seq_R06_R09_t13  -1
+    x_R09_T1_A8  seq_R06_R09_t14  -1
+    x_R09_T1_A8  seq_R06_R09_t15  -1
+    x_R09_T1_A8  seq_R06_R09_t16  -1
+    x_R09_T1_A8  seq_R09_R03_t5  1
+    x_R09_T1_A8  seq_R09_R03_t6  1
+    x_R09_T1_A8  seq_R09_R03_t7  1
+    x_R09_T1_A8  seq_R09_R03_t8  1
+    x_R09_T1_A8  seq_R09_R03_t9  1
+    x_R09_T1_A8  seq_R09_R03_t10  1
+    x_R09_T1_A8  seq_R09_R03_t11  1
+    x_R09_T1_A8  seq_R09_R03_t12  1
+    x_R09_T1_A8  seq_R09_R03_t13  1
+    x_R09_T1_A8  seq_R09_R03_t14  1
+    x_R09_T1_A8  seq_R09_R03_t15  1
+    x_R09_T1_A8  seq_R09_R03_t16  1
     x_R09_T1_A8  cap_T1_A3  1
     x_R09_T1_A8  cap_T1_A4  1
     x_R09_T1_A8  cap_T1_A5  1
@@ -2972,68 +2794,66 @@ COLUMNS
     x_R09_T1_B8  Obj       6800.9009056766554
     x_R09_T1_B8  once_R09  1
     x_R09_T1_B8  slot_T1_B8  1
-    x_R09_T1_B8  seq_R04_R09_t4  -1
-    x_R09_T1_B8  seq_R04_R09_t5  -1
-    x_R09_T1_B8  seq_R04_R09_t6  -1
-    x_R09_T1_B8  seq_R04_R09_t7  -1
-    x_R09_T1_B8  seq_R04_R09_t8  -1
-    x_R09_T1_B8  seq_R04_R09_t9  -1
-    x_R09_T1_B8  seq_R04_R09_t10  -1
-    x_R09_T1_B8  seq_R04_R09_t11  -1
-    x_R09_T1_B8  seq_R04_R09_t12  -1
-    x_R09_T1_B8  seq_R04_R09_t13  -1
-    x_R09_T1_B8  seq_R04_R09_t14  -1
-    x_R09_T1_B8  seq_R04_R09_t15  -1
-    x_R09_T1_B8  seq_R04_R09_t16  -1
-    x_R09_T1_B8  seq_R04_R09_t17  -1
-    x_R09_T1_B8  seq_R09_R05_t5  1
-    x_R09_T1_B8  seq_R09_R05_t6  1
-    x_R09_T1_B8  seq_R09_R05_t7  1
-    x_R09_T1_B8  seq_R09_R05_t8  1
-    x_R09_T1_B8  seq_R09_R05_t9  1
-    x_R09_T1_B8  seq_R09_R05_t10  1
-    x_R09_T1_B8  seq_R09_R05_t11  1
-    x_R09_T1_B8  seq_R09_R05_t12  1
-    x_R09_T1_B8  seq_R09_R05_t13  1
-    x_R09_T1_B8  seq_R09_R05_t14  1
-    x_R09_T1_B8  seq_R09_R05_t15  1
-    x_R09_T1_B8  seq_R09_R05_t16  1
-    x_R09_T1_B8  seq_R09_R05_t17  1
+    x_R09_T1_B8  seq_R06_R09_t5  -1
+    x_R09_T1_B8  seq_R06_R09_t6  -1
+    x_R09_T1_B8  seq_R06_R09_t7  -1
+    x_R09_T1_B8  seq_R06_R09_t8  -1
+    x_R09_T1_B8  seq_R06_R09_t9  -1
+    x_R09_T1_B8  seq_R06_R09_t10  -1
+    x_R09_T1_B8  seq_R06_R09_t11  -1
+    x_R09_T1_B8  seq_R06_R09_t12  -1
+    x_R09_T1_B8  seq_R06_R09_t13  -1
+    x_R09_T1_B8  seq_R06_R09_t14  -1
+    x_R09_T1_B8  seq_R06_R09_t15  -1
+    x_R09_T1_B8  seq_R06_R09_t16  -1
+    x_R09_T1_B8  seq_R06_R09_t17  -1
+    x_R09_T1_B8  seq_R09_R03_t5  1
+    x_R09_T1_B8  seq_R09_R03_t6  1
+    x_R09_T1_B8  seq_R09_R03_t7  1
+    x_R09_T1_B8  seq_R09_R03_t8  1
+    x_R09_T1_B8  seq_R09_R03_t9  1
+    x_R09_T1_B8  seq_R09_R03_t10  1
+    x_R09_T1_B8  seq_R09_R03_t11  1
+    x_R09_T1_B8  seq_R09_R03_t12  1
+    x_R09_T1_B8  seq_R09_R03_t13  1
+    x_R09_T1_B8  seq_R09_R03_t14  1
+    x_R09_T1_B8  seq_R09_R03_t15  1
+    x_R09_T1_B8  seq_R09_R03_t16  1
+    x_R09_T1_B8  seq_R09_R03_t17  1
     x_R09_T1_B8  cap_T1_B3  1
     x_R09_T1_B8  cap_T1_B4  1
     x_R09_T1_B8  cap_T1_B5  1
     x_R09_T1_A9  Obj       7200.9539001282228
     x_R09_T1_A9  once_R09  1
     x_R09_T1_A9  slot_T1_A9  1
-    x_R09_T1_A9  seq_R04_R09_t4  -1
-    x_R09_T1_A9  seq_R04_R09_t5  -1
-    x_R09_T1_A9  seq_R04_R09_t6  -1
-    x_R09_T1_A9  seq_R04_R09_t7  -1
-    x_R09_T1_A9  seq_R04_R09_t8  -1
-    x_R09_T1_A9  seq_R04_R09_t9  -1
-    x_R09_T1_A9  seq_R04_R09_t10  -1
-    x_R09_T1_A9  seq_R04_R09_t11  -1
-    x_R09_T1_A9  seq_R04_R09_t12  -1
-    x_R09_T1_A9  seq_R04_R09_t13  -1
-    x_R09_T1_A9  seq_R04_R09_t14  -1
-    x_R09_T1_A9  seq_R04_R09_t15  -1
-    x_R09_T1_A9  seq_R04_R09_t16  -1
-    x_R09_T1_A9  seq_R04_R09_t17  -1
-    x_R09_T1_A9  seq_R04_R09_t18  -1
-    x_R09_T1_A9  seq_R09_R05_t5  1
-    x_R09_T1_A9  seq_R09_R05_t6  1
-    x_R09_T1_A9  seq_R09_R05_t7  1
-    x_R09_T1_A9  seq_R09_R05_t8  1
-    x_R09_T1_A9  seq_R09_R05_t9  1
-    x_R09_T1_A9  seq_R09_R05_t10  1
-    x_R09_T1_A9  seq_R09_R05_t11  1
-    x_R09_T1_A9  seq_R09_R05_t12  1
-    x_R09_T1_A9  seq_R09_R05_t13  1
-    x_R09_T1_A9  seq_R09_R05_t14  1
-    x_R09_T1_A9  seq_R09_R05_t15  1
-    x_R09_T1_A9  seq_R09_R05_t16  1
-    x_R09_T1_A9  seq_R09_R05_t17  1
-    x_R09_T1_A9  seq_R09_R05_t18  1
+    x_R09_T1_A9  seq_R06_R09_t5  -1
+    x_R09_T1_A9  seq_R06_R09_t6  -1
+    x_R09_T1_A9  seq_R06_R09_t7  -1
+    x_R09_T1_A9  seq_R06_R09_t8  -1
+    x_R09_T1_A9  seq_R06_R09_t9  -1
+    x_R09_T1_A9  seq_R06_R09_t10  -1
+    x_R09_T1_A9  seq_R06_R09_t11  -1
+    x_R09_T1_A9  seq_R06_R09_t12  -1
+    x_R09_T1_A9  seq_R06_R09_t13  -1
+    x_R09_T1_A9  seq_R06_R09_t14  -1
+    x_R09_T1_A9  seq_R06_R09_t15  -1
+    x_R09_T1_A9  seq_R06_R09_t16  -1
+    x_R09_T1_A9  seq_R06_R09_t17  -1
+    x_R09_T1_A9  seq_R06_R09_t18  -1
+    x_R09_T1_A9  seq_R09_R03_t5  1
+    x_R09_T1_A9  seq_R09_R03_t6  1
+    x_R09_T1_A9  seq_R09_R03_t7  1
+    x_R09_T1_A9  seq_R09_R03_t8  1
+    x_R09_T1_A9  seq_R09_R03_t9  1
+    x_R09_T1_A9  seq_R09_R03_t10  1
+    x_R09_T1_A9  seq_R09_R03_t11  1
+    x_R09_T1_A9  seq_R09_R03_t12  1
+    x_R09_T1_A9  seq_R09_R03_t13  1
+    x_R09_T1_A9  seq_R09_R03_t14  1
+    x_R09_T1_A9  seq_R09_R03_t15  1
+    x_R09_T1_A9  seq_R09_R03_t16  1
+    x_R09_T1_A9  seq_R09_R03_t17  1
+    x_R09_T1_A9  seq_R09_R03_t18  1
     x_R09_T1_A9  cap_T1_A3  1
     x_R09_T1_A9  cap_T1_A4  1
     x_R09_T1_A9  cap_T1_A5  1
@@ -3053,7 +2873,6 @@ COLUMNS
     x_R10_T1_A3  seq_R07_R10_t6  -1
     x_R10_T1_A3  seq_R10_R01_t5  1
     x_R10_T1_A3  seq_R10_R01_t6  1
-    x_R10_T1_A3  cap_T1_A3  1
     x_R10_T1_B3  Obj       2800.3709611609756
     x_R10_T1_B3  once_R10  1
     x_R10_T1_B3  slot_T1_B3  1
@@ -3074,7 +2893,6 @@ COLUMNS
     x_R10_T1_A4  seq_R10_R01_t6  1
     x_R10_T1_A4  seq_R10_R01_t7  1
     x_R10_T1_A4  seq_R10_R01_t8  1
-    x_R10_T1_A4  cap_T1_A3  1
     x_R10_T1_A4  cap_T1_A4  1
     x_R10_T1_B4  Obj       3600.4769500641114
     x_R10_T1_B4  once_R10  1
@@ -3105,7 +2923,6 @@ COLUMNS
     x_R10_T1_A5  seq_R10_R01_t8  1
     x_R10_T1_A5  seq_R10_R01_t9  1
     x_R10_T1_A5  seq_R10_R01_t10  1
-    x_R10_T1_A5  cap_T1_A3  1
     x_R10_T1_A5  cap_T1_A4  1
     x_R10_T1_A5  cap_T1_A5  1
     x_R10_T1_B5  Obj       4400.5829389672472
@@ -3146,7 +2963,6 @@ COLUMNS
     x_R10_T1_A6  seq_R10_R01_t10  1
     x_R10_T1_A6  seq_R10_R01_t11  1
     x_R10_T1_A6  seq_R10_R01_t12  1
-    x_R10_T1_A6  cap_T1_A3  1
     x_R10_T1_A6  cap_T1_A4  1
     x_R10_T1_A6  cap_T1_A5  1
     x_R10_T1_A6  cap_T1_A6  1
@@ -3196,7 +3012,6 @@ COLUMNS
     x_R10_T1_A7  seq_R10_R01_t12  1
     x_R10_T1_A7  seq_R10_R01_t13  1
     x_R10_T1_A7  seq_R10_R01_t14  1
-    x_R10_T1_A7  cap_T1_A3  1
     x_R10_T1_A7  cap_T1_A4  1
     x_R10_T1_A7  cap_T1_A5  1
     x_R10_T1_A7  cap_T1_A6  1
@@ -3254,7 +3069,6 @@ COLUMNS
     x_R10_T1_A8  seq_R10_R01_t14  1
     x_R10_T1_A8  seq_R10_R01_t15  1
     x_R10_T1_A8  seq_R10_R01_t16  1
-    x_R10_T1_A8  cap_T1_A3  1
     x_R10_T1_A8  cap_T1_A4  1
     x_R10_T1_A8  cap_T1_A5  1
     x_R10_T1_A8  cap_T1_A6  1
@@ -3273,7 +3087,6 @@ COLUMNS
     x_R10_T1_B8  seq_R07_R10_t14  -1
     x_R10_T1_B8  seq_R07_R10_t15  -1
     x_R10_T1_B8  seq_R07_R10_t16  -1
-    x_R10_T1_B8  seq_R07_R10_t17  -1
     x_R10_T1_B8  seq_R10_R01_t5  1
     x_R10_T1_B8  seq_R10_R01_t6  1
     x_R10_T1_B8  seq_R10_R01_t7  1
@@ -3304,7 +3117,6 @@ COLUMNS
     x_R10_T1_A9  seq_R07_R10_t14  -1
     x_R10_T1_A9  seq_R07_R10_t15  -1
     x_R10_T1_A9  seq_R07_R10_t16  -1
-    x_R10_T1_A9  seq_R07_R10_t17  -1
     x_R10_T1_A9  seq_R10_R01_t5  1
     x_R10_T1_A9  seq_R10_R01_t6  1
     x_R10_T1_A9  seq_R10_R01_t7  1
@@ -3319,7 +3131,6 @@ COLUMNS
     x_R10_T1_A9  seq_R10_R01_t16  1
     x_R10_T1_A9  seq_R10_R01_t17  1
     x_R10_T1_A9  seq_R10_R01_t18  1
-    x_R10_T1_A9  cap_T1_A3  1
     x_R10_T1_A9  cap_T1_A4  1
     x_R10_T1_A9  cap_T1_A5  1
     x_R10_T1_A9  cap_T1_A6  1
@@ -3632,7 +3443,6 @@ COLUMNS
     x_R11_T1_B9  seq_R03_R11_t16  -1
     x_R11_T1_B9  seq_R03_R11_t17  -1
     x_R11_T1_B9  seq_R03_R11_t18  -1
-    x_R11_T1_B9  seq_R03_R11_t19  -1
     x_R11_T1_B9  seq_R11_R08_t5  1
     x_R11_T1_B9  seq_R11_R08_t6  1
     x_R11_T1_B9  seq_R11_R08_t7  1
@@ -3668,7 +3478,6 @@ COLUMNS
     x_R11_T1_A10  seq_R03_R11_t16  -1
     x_R11_T1_A10  seq_R03_R11_t17  -1
     x_R11_T1_A10  seq_R03_R11_t18  -1
-    x_R11_T1_A10  seq_R03_R11_t19  -1
     x_R11_T1_A10  seq_R11_R08_t5  1
     x_R11_T1_A10  seq_R11_R08_t6  1
     x_R11_T1_A10  seq_R11_R08_t7  1
@@ -3702,7 +3511,6 @@ RHS
     RHS_V     once_R09  1
     RHS_V     once_R10  1
     RHS_V     once_R11  1
-    RHS_V     slot_T1_A1  1
     RHS_V     slot_T1_A2  1
     RHS_V     slot_T1_B2  1
     RHS_V     slot_T1_A3  1
@@ -3743,8 +3551,6 @@ BOUNDS
  BV BOUND     x_R01_T1_A8
  BV BOUND     x_R01_T1_B8
  BV BOUND     x_R01_T1_A9
- BV BOUND     x_R01_T1_B9
- BV BOUND     x_R02_T1_A1
  BV BOUND     x_R02_T1_A2
  BV BOUND     x_R02_T1_B2
  BV BOUND     x_R02_T1_A3
@@ -3777,7 +3583,6 @@ BOUNDS
  BV BOUND     x_R03_T1_A8
  BV BOUND     x_R03_T1_B8
  BV BOUND     x_R03_T1_A9
- BV BOUND     x_R03_T1_B9
  BV BOUND     x_R04_T1_A2
  BV BOUND     x_R04_T1_B2
  BV BOUND     x_R04_T1_A3
@@ -3842,7 +3647,6 @@ BOUNDS
  BV BOUND     x_R07_T1_A7
  BV BOUND     x_R07_T1_B7
  BV BOUND     x_R07_T1_A8
- BV BOUND     x_R07_T1_B8
  BV BOUND     x_R08_T1_A2
  BV BOUND     x_R08_T1_B2
  BV BOUND     x_R08_T1_A3
@@ -3860,7 +3664,6 @@ BOUNDS
  BV BOUND     x_R08_T1_A9
  BV BOUND     x_R08_T1_B9
  BV BOUND     x_R08_T1_A10
- BV BOUND     x_R09_T1_A1
  BV BOUND     x_R09_T1_A2
  BV BOUND     x_R09_T1_B2
  BV BOUND     x_R09_T1_A3

@@ -29,7 +29,6 @@ ROWS
  L  slot_T1_A9
  L  slot_T1_B9
  L  slot_T1_A10
- L  seq_R02_R06_t4
  L  seq_R02_R06_t5
  L  seq_R02_R06_t6
  L  seq_R02_R06_t7
@@ -45,7 +44,6 @@ ROWS
  L  seq_R02_R06_t17
  L  seq_R02_R06_t18
  L  seq_R02_R06_t19
- L  seq_R02_R06_t20
  L  seq_R03_R08_t5
  L  seq_R03_R08_t6
  L  seq_R03_R08_t7
@@ -88,36 +86,36 @@ ROWS
  L  seq_R05_R09_t16
  L  seq_R05_R09_t17
  L  seq_R05_R09_t18
- L  seq_R06_R01_t5
- L  seq_R06_R01_t6
- L  seq_R06_R01_t7
- L  seq_R06_R01_t8
- L  seq_R06_R01_t9
- L  seq_R06_R01_t10
- L  seq_R06_R01_t11
- L  seq_R06_R01_t12
- L  seq_R06_R01_t13
- L  seq_R06_R01_t14
- L  seq_R06_R01_t15
- L  seq_R06_R01_t16
- L  seq_R06_R01_t17
- L  seq_R06_R01_t18
- L  seq_R07_R11_t5
- L  seq_R07_R11_t6
- L  seq_R07_R11_t7
- L  seq_R07_R11_t8
- L  seq_R07_R11_t9
- L  seq_R07_R11_t10
- L  seq_R07_R11_t11
- L  seq_R07_R11_t12
- L  seq_R07_R11_t13
- L  seq_R07_R11_t14
- L  seq_R07_R11_t15
- L  seq_R07_R11_t16
- L  seq_R07_R11_t17
- L  seq_R07_R11_t18
- L  seq_R07_R11_t19
- L  seq_R07_R11_t20
+ L  seq_R06_R11_t5
+ L  seq_R06_R11_t6
+ L  seq_R06_R11_t7
+ L  seq_R06_R11_t8
+ L  seq_R06_R11_t9
+ L  seq_R06_R11_t10
+ L  seq_R06_R11_t11
+ L  seq_R06_R11_t12
+ L  seq_R06_R11_t13
+ L  seq_R06_R11_t14
+ L  seq_R06_R11_t15
+ L  seq_R06_R11_t16
+ L  seq_R06_R11_t17
+ L  seq_R06_R11_t18
+ L  seq_R07_R02_t5
+ L  seq_R07_R02_t6
+ L  seq_R07_R02_t7
+ L  seq_R07_R02_t8
+ L  seq_R07_R02_t9
+ L  seq_R07_R02_t10
+ L  seq_R07_R02_t11
+ L  seq_R07_R02_t12
+ L  seq_R07_R02_t13
+ L  seq_R07_R02_t14
+ L  seq_R07_R02_t15
+ L  seq_R07_R02_t16
+ L  seq_R07_R02_t17
+ L  seq_R07_R02_t18
+ L  seq_R07_R02_t19
+ L  seq_R07_R02_t20
  L  seq_R08_R07_t5
  L  seq_R08_R07_t6
  L  seq_R08_R07_t7
@@ -163,25 +161,24 @@ ROWS
  L  seq_R10_R05_t16
  L  seq_R10_R05_t17
  L  seq_R10_R05_t18
- L  seq_R11_R02_t5
- L  seq_R11_R02_t6
- L  seq_R11_R02_t7
- L  seq_R11_R02_t8
- L  seq_R11_R02_t9
- L  seq_R11_R02_t10
- L  seq_R11_R02_t11
- L  seq_R11_R02_t12
- L  seq_R11_R02_t13
- L  seq_R11_R02_t14
- L  seq_R11_R02_t15
- L  seq_R11_R02_t16
- L  seq_R11_R02_t17
- L  seq_R11_R02_t18
+ L  seq_R11_R01_t5
+ L  seq_R11_R01_t6
+ L  seq_R11_R01_t7
+ L  seq_R11_R01_t8
+ L  seq_R11_R01_t9
+ L  seq_R11_R01_t10
+ L  seq_R11_R01_t11
+ L  seq_R11_R01_t12
+ L  seq_R11_R01_t13
+ L  seq_R11_R01_t14
+ L  seq_R11_R01_t15
+ L  seq_R11_R01_t16
+ L  seq_R11_R01_t17
+ L  seq_R11_R01_t18
  L  cap_T1_A3
  L  cap_T1_A4
  L  cap_T1_A5
  L  cap_T1_A6
- L  cap_T1_B3
  L  cap_T1_B4
  L  cap_T1_B5
  L  cap_T1_B6
@@ -193,75 +190,72 @@ COLUMNS
     x_R01_T1_B2  Obj       2000.2649722578396
     x_R01_T1_B2  once_R01  1
     x_R01_T1_B2  slot_T1_B2  1
-    x_R01_T1_B2  seq_R06_R01_t5  -1
+    x_R01_T1_B2  seq_R11_R01_t5  -1
     x_R01_T1_A3  Obj       2400.3179667094078
     x_R01_T1_A3  once_R01  1
     x_R01_T1_A3  slot_T1_A3  1
-    x_R01_T1_A3  seq_R06_R01_t5  -1
-    x_R01_T1_A3  seq_R06_R01_t6  -1
+    x_R01_T1_A3  seq_R11_R01_t5  -1
+    x_R01_T1_A3  seq_R11_R01_t6  -1
     x_R01_T1_A3  cap_T1_A3  1
     x_R01_T1_B3  Obj       2800.3709611609756
     x_R01_T1_B3  once_R01  1
     x_R01_T1_B3  slot_T1_B3  1
-    x_R01_T1_B3  seq_R06_R01_t5  -1
-    x_R01_T1_B3  seq_R06_R01_t6  -1
-    x_R01_T1_B3  seq_R06_R01_t7  -1
-    x_R01_T1_B3  cap_T1_B3  1
+    x_R01_T1_B3  seq_R11_R01_t5  -1
+    x_R01_T1_B3  seq_R11_R01_t6  -1
+    x_R01_T1_B3  seq_R11_R01_t7  -1
     x_R01_T1_A4  Obj       3200.4239556125435
     x_R01_T1_A4  once_R01  1
     x_R01_T1_A4  slot_T1_A4  1
-    x_R01_T1_A4  seq_R06_R01_t5  -1
-    x_R01_T1_A4  seq_R06_R01_t6  -1
-    x_R01_T1_A4  seq_R06_R01_t7  -1
-    x_R01_T1_A4  seq_R06_R01_t8  -1
+    x_R01_T1_A4  seq_R11_R01_t5  -1
+    x_R01_T1_A4  seq_R11_R01_t6  -1
+    x_R01_T1_A4  seq_R11_R01_t7  -1
+    x_R01_T1_A4  seq_R11_R01_t8  -1
     x_R01_T1_A4  cap_T1_A3  1
     x_R01_T1_A4  cap_T1_A4  1
     x_R01_T1_B4  Obj       3600.4769500641114
     x_R01_T1_B4  once_R01  1
     x_R01_T1_B4  slot_T1_B4  1
-    x_R01_T1_B4  seq_R06_R01_t5  -1
-    x_R01_T1_B4  seq_R06_R01_t6  -1
-    x_R01_T1_B4  seq_R06_R01_t7  -1
-    x_R01_T1_B4  seq_R06_R01_t8  -1
-    x_R01_T1_B4  seq_R06_R01_t9  -1
-    x_R01_T1_B4  cap_T1_B3  1
+    x_R01_T1_B4  seq_R11_R01_t5  -1
+    x_R01_T1_B4  seq_R11_R01_t6  -1
+    x_R01_T1_B4  seq_R11_R01_t7  -1
+    x_R01_T1_B4  seq_R11_R01_t8  -1
+    x_R01_T1_B4  seq_R11_R01_t9  -1
     x_R01_T1_B4  cap_T1_B4  1
     x_R01_T1_A5  Obj       4000.5299445156793
     x_R01_T1_A5  once_R01  1
     x_R01_T1_A5  slot_T1_A5  1
-    x_R01_T1_A5  seq_R06_R01_t5  -1
-    x_R01_T1_A5  seq_R06_R01_t6  -1
-    x_R01_T1_A5  seq_R06_R01_t7  -1
-    x_R01_T1_A5  seq_R06_R01_t8  -1
-    x_R01_T1_A5  seq_R06_R01_t9  -1
-    x_R01_T1_A5  seq_R06_R01_t10  -1
+    x_R01_T1_A5  seq_R11_R01_t5  -1
+    x_R01_T1_A5  seq_R11_R01_t6  -1
+    x_R01_T1_A5  seq_R11_R01_t7  -1
+    x_R01_T1_A5  seq_R11_R01_t8  -1
+    x_R01_T1_A5  seq_R11_R01_t9  -1
+    x_R01_T1_A5  seq_R11_R01_t10  -1
     x_R01_T1_A5  cap_T1_A3  1
     x_R01_T1_A5  cap_T1_A4  1
     x_R01_T1_A5  cap_T1_A5  1
     x_R01_T1_B5  Obj       4400.5829389672472
     x_R01_T1_B5  once_R01  1
     x_R01_T1_B5  slot_T1_B5  1
-    x_R01_T1_B5  seq_R06_R01_t5  -1
-    x_R01_T1_B5  seq_R06_R01_t6  -1
-    x_R01_T1_B5  seq_R06_R01_t7  -1
-    x_R01_T1_B5  seq_R06_R01_t8  -1
-    x_R01_T1_B5  seq_R06_R01_t9  -1
-    x_R01_T1_B5  seq_R06_R01_t10  -1
-    x_R01_T1_B5  seq_R06_R01_t11  -1
-    x_R01_T1_B5  cap_T1_B3  1
+    x_R01_T1_B5  seq_R11_R01_t5  -1
+    x_R01_T1_B5  seq_R11_R01_t6  -1
+    x_R01_T1_B5  seq_R11_R01_t7  -1
+    x_R01_T1_B5  seq_R11_R01_t8  -1
+    x_R01_T1_B5  seq_R11_R01_t9  -1
+    x_R01_T1_B5  seq_R11_R01_t10  -1
+    x_R01_T1_B5  seq_R11_R01_t11  -1
     x_R01_T1_B5  cap_T1_B4  1
     x_R01_T1_B5  cap_T1_B5  1
     x_R01_T1_A6  Obj       4800.6359334188155
     x_R01_T1_A6  once_R01  1
     x_R01_T1_A6  slot_T1_A6  1
-    x_R01_T1_A6  seq_R06_R01_t5  -1
-    x_R01_T1_A6  seq_R06_R01_t6  -1
-    x_R01_T1_A6  seq_R06_R01_t7  -1
-    x_R01_T1_A6  seq_R06_R01_t8  -1
-    x_R01_T1_A6  seq_R06_R01_t9  -1
-    x_R01_T1_A6  seq_R06_R01_t10  -1
-    x_R01_T1_A6  seq_R06_R01_t11  -1
-    x_R01_T1_A6  seq_R06_R01_t12  -1
+    x_R01_T1_A6  seq_R11_R01_t5  -1
+    x_R01_T1_A6  seq_R11_R01_t6  -1
+    x_R01_T1_A6  seq_R11_R01_t7  -1
+    x_R01_T1_A6  seq_R11_R01_t8  -1
+    x_R01_T1_A6  seq_R11_R01_t9  -1
+    x_R01_T1_A6  seq_R11_R01_t10  -1
+    x_R01_T1_A6  seq_R11_R01_t11  -1
+    x_R01_T1_A6  seq_R11_R01_t12  -1
     x_R01_T1_A6  cap_T1_A3  1
     x_R01_T1_A6  cap_T1_A4  1
     x_R01_T1_A6  cap_T1_A5  1
@@ -269,32 +263,31 @@ COLUMNS
     x_R01_T1_B6  Obj       5200.6889278703838
     x_R01_T1_B6  once_R01  1
     x_R01_T1_B6  slot_T1_B6  1
-    x_R01_T1_B6  seq_R06_R01_t5  -1
-    x_R01_T1_B6  seq_R06_R01_t6  -1
-    x_R01_T1_B6  seq_R06_R01_t7  -1
-    x_R01_T1_B6  seq_R06_R01_t8  -1
-    x_R01_T1_B6  seq_R06_R01_t9  -1
-    x_R01_T1_B6  seq_R06_R01_t10  -1
-    x_R01_T1_B6  seq_R06_R01_t11  -1
-    x_R01_T1_B6  seq_R06_R01_t12  -1
-    x_R01_T1_B6  seq_R06_R01_t13  -1
-    x_R01_T1_B6  cap_T1_B3  1
+    x_R01_T1_B6  seq_R11_R01_t5  -1
+    x_R01_T1_B6  seq_R11_R01_t6  -1
+    x_R01_T1_B6  seq_R11_R01_t7  -1
+    x_R01_T1_B6  seq_R11_R01_t8  -1
+    x_R01_T1_B6  seq_R11_R01_t9  -1
+    x_R01_T1_B6  seq_R11_R01_t10  -1
+    x_R01_T1_B6  seq_R11_R01_t11  -1
+    x_R01_T1_B6  seq_R11_R01_t12  -1
+    x_R01_T1_B6  seq_R11_R01_t13  -1
     x_R01_T1_B6  cap_T1_B4  1
     x_R01_T1_B6  cap_T1_B5  1
     x_R01_T1_B6  cap_T1_B6  1
     x_R01_T1_A7  Obj       5600.7419223219513
     x_R01_T1_A7  once_R01  1
     x_R01_T1_A7  slot_T1_A7  1
-    x_R01_T1_A7  seq_R06_R01_t5  -1
-    x_R01_T1_A7  seq_R06_R01_t6  -1
-    x_R01_T1_A7  seq_R06_R01_t7  -1
-    x_R01_T1_A7  seq_R06_R01_t8  -1
-    x_R01_T1_A7  seq_R06_R01_t9  -1
-    x_R01_T1_A7  seq_R06_R01_t10  -1
-    x_R01_T1_A7  seq_R06_R01_t11  -1
-    x_R01_T1_A7  seq_R06_R01_t12  -1
-    x_R01_T1_A7  seq_R06_R01_t13  -1
-    x_R01_T1_A7  seq_R06_R01_t14  -1
+    x_R01_T1_A7  seq_R11_R01_t5  -1
+    x_R01_T1_A7  seq_R11_R01_t6  -1
+    x_R01_T1_A7  seq_R11_R01_t7  -1
+    x_R01_T1_A7  seq_R11_R01_t8  -1
+    x_R01_T1_A7  seq_R11_R01_t9  -1
+    x_R01_T1_A7  seq_R11_R01_t10  -1
+    x_R01_T1_A7  seq_R11_R01_t11  -1
+    x_R01_T1_A7  seq_R11_R01_t12  -1
+    x_R01_T1_A7  seq_R11_R01_t13  -1
+    x_R01_T1_A7  seq_R11_R01_t14  -1
     x_R01_T1_A7  cap_T1_A3  1
     x_R01_T1_A7  cap_T1_A4  1
     x_R01_T1_A7  cap_T1_A5  1
@@ -302,36 +295,35 @@ COLUMNS
     x_R01_T1_B7  Obj       6000.7949167735196
     x_R01_T1_B7  once_R01  1
     x_R01_T1_B7  slot_T1_B7  1
-    x_R01_T1_B7  seq_R06_R01_t5  -1
-    x_R01_T1_B7  seq_R06_R01_t6  -1
-    x_R01_T1_B7  seq_R06_R01_t7  -1
-    x_R01_T1_B7  seq_R06_R01_t8  -1
-    x_R01_T1_B7  seq_R06_R01_t9  -1
-    x_R01_T1_B7  seq_R06_R01_t10  -1
-    x_R01_T1_B7  seq_R06_R01_t11  -1
-    x_R01_T1_B7  seq_R06_R01_t12  -1
-    x_R01_T1_B7  seq_R06_R01_t13  -1
-    x_R01_T1_B7  seq_R06_R01_t14  -1
-    x_R01_T1_B7  seq_R06_R01_t15  -1
-    x_R01_T1_B7  cap_T1_B3  1
+    x_R01_T1_B7  seq_R11_R01_t5  -1
+    x_R01_T1_B7  seq_R11_R01_t6  -1
+    x_R01_T1_B7  seq_R11_R01_t7  -1
+    x_R01_T1_B7  seq_R11_R01_t8  -1
+    x_R01_T1_B7  seq_R11_R01_t9  -1
+    x_R01_T1_B7  seq_R11_R01_t10  -1
+    x_R01_T1_B7  seq_R11_R01_t11  -1
+    x_R01_T1_B7  seq_R11_R01_t12  -1
+    x_R01_T1_B7  seq_R11_R01_t13  -1
+    x_R01_T1_B7  seq_R11_R01_t14  -1
+    x_R01_T1_B7  seq_R11_R01_t15  -1
     x_R01_T1_B7  cap_T1_B4  1
     x_R01_T1_B7  cap_T1_B5  1
     x_R01_T1_B7  cap_T1_B6  1
     x_R01_T1_A8  Obj       6400.847911225087
     x_R01_T1_A8  once_R01  1
     x_R01_T1_A8  slot_T1_A8  1
-    x_R01_T1_A8  seq_R06_R01_t5  -1
-    x_R01_T1_A8  seq_R06_R01_t6  -1
-    x_R01_T1_A8  seq_R06_R01_t7  -1
-    x_R01_T1_A8  seq_R06_R01_t8  -1
-    x_R01_T1_A8  seq_R06_R01_t9  -1
-    x_R01_T1_A8  seq_R06_R01_t10  -1
-    x_R01_T1_A8  seq_R06_R01_t11  -1
-    x_R01_T1_A8  seq_R06_R01_t12  -1
-    x_R01_T1_A8  seq_R06_R01_t13  -1
-    x_R01_T1_A8  seq_R06_R01_t14  -1
-    x_R01_T1_A8  seq_R06_R01_t15  -1
-    x_R01_T1_A8  seq_R06_R01_t16  -1
+    x_R01_T1_A8  seq_R11_R01_t5  -1
+    x_R01_T1_A8  seq_R11_R01_t6  -1
+    x_R01_T1_A8  seq_R11_R01_t7  -1
+    x_R01_T1_A8  seq_R11_R01_t8  -1
+    x_R01_T1_A8  seq_R11_R01_t9  -1
+    x_R01_T1_A8  seq_R11_R01_t10  -1
+    x_R01_T1_A8  seq_R11_R01_t11  -1
+    x_R01_T1_A8  seq_R11_R01_t12  -1
+    x_R01_T1_A8  seq_R11_R01_t13  -1
+    x_R01_T1_A8  seq_R11_R01_t14  -1
+    x_R01_T1_A8  seq_R11_R01_t15  -1
+    x_R01_T1_A8  seq_R11_R01_t16  -1
     x_R01_T1_A8  cap_T1_A3  1
     x_R01_T1_A8  cap_T1_A4  1
     x_R01_T1_A8  cap_T1_A5  1
@@ -339,40 +331,39 @@ COLUMNS
     x_R01_T1_B8  Obj       6800.9009056766554
     x_R01_T1_B8  once_R01  1
     x_R01_T1_B8  slot_T1_B8  1
-    x_R01_T1_B8  seq_R06_R01_t5  -1
-    x_R01_T1_B8  seq_R06_R01_t6  -1
-    x_R01_T1_B8  seq_R06_R01_t7  -1
-    x_R01_T1_B8  seq_R06_R01_t8  -1
-    x_R01_T1_B8  seq_R06_R01_t9  -1
-    x_R01_T1_B8  seq_R06_R01_t10  -1
-    x_R01_T1_B8  seq_R06_R01_t11  -1
-    x_R01_T1_B8  seq_R06_R01_t12  -1
-    x_R01_T1_B8  seq_R06_R01_t13  -1
-    x_R01_T1_B8  seq_R06_R01_t14  -1
-    x_R01_T1_B8  seq_R06_R01_t15  -1
-    x_R01_T1_B8  seq_R06_R01_t16  -1
-    x_R01_T1_B8  seq_R06_R01_t17  -1
-    x_R01_T1_B8  cap_T1_B3  1
+    x_R01_T1_B8  seq_R11_R01_t5  -1
+    x_R01_T1_B8  seq_R11_R01_t6  -1
+    x_R01_T1_B8  seq_R11_R01_t7  -1
+    x_R01_T1_B8  seq_R11_R01_t8  -1
+    x_R01_T1_B8  seq_R11_R01_t9  -1
+    x_R01_T1_B8  seq_R11_R01_t10  -1
+    x_R01_T1_B8  seq_R11_R01_t11  -1
+    x_R01_T1_B8  seq_R11_R01_t12  -1
+    x_R01_T1_B8  seq_R11_R01_t13  -1
+    x_R01_T1_B8  seq_R11_R01_t14  -1
+    x_R01_T1_B8  seq_R11_R01_t15  -1
+    x_R01_T1_B8  seq_R11_R01_t16  -1
+    x_R01_T1_B8  seq_R11_R01_t17  -1
     x_R01_T1_B8  cap_T1_B4  1
     x_R01_T1_B8  cap_T1_B5  1
     x_R01_T1_B8  cap_T1_B6  1
     x_R01_T1_A9  Obj       7200.9539001282228
     x_R01_T1_A9  once_R01  1
     x_R01_T1_A9  slot_T1_A9  1
-    x_R01_T1_A9  seq_R06_R01_t5  -1
-    x_R01_T1_A9  seq_R06_R01_t6  -1
-    x_R01_T1_A9  seq_R06_R01_t7  -1
-    x_R01_T1_A9  seq_R06_R01_t8  -1
-    x_R01_T1_A9  seq_R06_R01_t9  -1
-    x_R01_T1_A9  seq_R06_R01_t10  -1
-    x_R01_T1_A9  seq_R06_R01_t11  -1
-    x_R01_T1_A9  seq_R06_R01_t12  -1
-    x_R01_T1_A9  seq_R06_R01_t13  -1
-    x_R01_T1_A9  seq_R06_R01_t14  -1
-    x_R01_T1_A9  seq_R06_R01_t15  -1
-    x_R01_T1_A9  seq_R06_R01_t16  -1
-    x_R01_T1_A9  seq_R06_R01_t17  -1
-    x_R01_T1_A9  seq_R06_R01_t18  -1
+    x_R01_T1_A9  seq_R11_R01_t5  -1
+    x_R01_T1_A9  seq_R11_R01_t6  -1
+    x_R01_T1_A9  seq_R11_R01_t7  -1
+    x_R01_T1_A9  seq_R11_R01_t8  -1
+    x_R01_T1_A9  seq_R11_R01_t9  -1
+    x_R01_T1_A9  seq_R11_R01_t10  -1
+    x_R01_T1_A9  seq_R11_R01_t11  -1
+    x_R01_T1_A9  seq_R11_R01_t12  -1
+    x_R01_T1_A9  seq_R11_R01_t13  -1
+    x_R01_T1_A9  seq_R11_R01_t14  -1
+    x_R01_T1_A9  seq_R11_R01_t15  -1
+    x_R01_T1_A9  seq_R11_R01_t16  -1
+    x_R01_T1_A9  seq_R11_R01_t17  -1
+    x_R01_T1_A9  seq_R11_R01_t18  -1
     x_R01_T1_A9  cap_T1_A3  1
     x_R01_T1_A9  cap_T1_A4  1
     x_R01_T1_A9  cap_T1_A5  1
@@ -380,148 +371,136 @@ COLUMNS
     x_R01_T1_B9  Obj       7601.0068945797912
     x_R01_T1_B9  once_R01  1
     x_R01_T1_B9  slot_T1_B9  1
-    x_R01_T1_B9  seq_R06_R01_t5  -1
-    x_R01_T1_B9  seq_R06_R01_t6  -1
-    x_R01_T1_B9  seq_R06_R01_t7  -1
-    x_R01_T1_B9  seq_R06_R01_t8  -1
-    x_R01_T1_B9  seq_R06_R01_t9  -1
-    x_R01_T1_B9  seq_R06_R01_t10  -1
-    x_R01_T1_B9  seq_R06_R01_t11  -1
-    x_R01_T1_B9  seq_R06_R01_t12  -1
-    x_R01_T1_B9  seq_R06_R01_t13  -1
-    x_R01_T1_B9  seq_R06_R01_t14  -1
-    x_R01_T1_B9  seq_R06_R01_t15  -1
-    x_R01_T1_B9  seq_R06_R01_t16  -1
-    x_R01_T1_B9  seq_R06_R01_t17  -1
-    x_R01_T1_B9  seq_R06_R01_t18  -1
-    x_R01_T1_B9  cap_T1_B3  1
+    x_R01_T1_B9  seq_R11_R01_t5  -1
+    x_R01_T1_B9  seq_R11_R01_t6  -1
+    x_R01_T1_B9  seq_R11_R01_t7  -1
+    x_R01_T1_B9  seq_R11_R01_t8  -1
+    x_R01_T1_B9  seq_R11_R01_t9  -1
+    x_R01_T1_B9  seq_R11_R01_t10  -1
+    x_R01_T1_B9  seq_R11_R01_t11  -1
+    x_R01_T1_B9  seq_R11_R01_t12  -1
+    x_R01_T1_B9  seq_R11_R01_t13  -1
+    x_R01_T1_B9  seq_R11_R01_t14  -1
+    x_R01_T1_B9  seq_R11_R01_t15  -1
+    x_R01_T1_B9  seq_R11_R01_t16  -1
+    x_R01_T1_B9  seq_R11_R01_t17  -1
+    x_R01_T1_B9  seq_R11_R01_t18  -1
     x_R01_T1_B9  cap_T1_B4  1
     x_R01_T1_B9  cap_T1_B5  1
     x_R01_T1_B9  cap_T1_B6  1
     x_R01_T1_A10  Obj       8001.0598890313586
     x_R01_T1_A10  once_R01  1
     x_R01_T1_A10  slot_T1_A10  1
-    x_R01_T1_A10  seq_R06_R01_t5  -1
-    x_R01_T1_A10  seq_R06_R01_t6  -1
-    x_R01_T1_A10  seq_R06_R01_t7  -1
-    x_R01_T1_A10  seq_R06_R01_t8  -1
-    x_R01_T1_A10  seq_R06_R01_t9  -1
-    x_R01_T1_A10  seq_R06_R01_t10  -1
-    x_R01_T1_A10  seq_R06_R01_t11  -1
-    x_R01_T1_A10  seq_R06_R01_t12  -1
-    x_R01_T1_A10  seq_R06_R01_t13  -1
-    x_R01_T1_A10  seq_R06_R01_t14  -1
-    x_R01_T1_A10  seq_R06_R01_t15  -1
-    x_R01_T1_A10  seq_R06_R01_t16  -1
-    x_R01_T1_A10  seq_R06_R01_t17  -1
-    x_R01_T1_A10  seq_R06_R01_t18  -1
+    x_R01_T1_A10  seq_R11_R01_t5  -1
+    x_R01_T1_A10  seq_R11_R01_t6  -1
+    x_R01_T1_A10  seq_R11_R01_t7  -1
+    x_R01_T1_A10  seq_R11_R01_t8  -1
+    x_R01_T1_A10  seq_R11_R01_t9  -1
+    x_R01_T1_A10  seq_R11_R01_t10  -1
+    x_R01_T1_A10  seq_R11_R01_t11  -1
+    x_R01_T1_A10  seq_R11_R01_t12  -1
+    x_R01_T1_A10  seq_R11_R01_t13  -1
+    x_R01_T1_A10  seq_R11_R01_t14  -1
+    x_R01_T1_A10  seq_R11_R01_t15  -1
+    x_R01_T1_A10  seq_R11_R01_t16  -1
+    x_R01_T1_A10  seq_R11_R01_t17  -1
+    x_R01_T1_A10  seq_R11_R01_t18  -1
     x_R01_T1_A10  cap_T1_A3  1
     x_R01_T1_A10  cap_T1_A4  1
     x_R01_T1_A10  cap_T1_A5  1
     x_R01_T1_A10  cap_T1_A6  1
     x_R01_T1_B10  Obj       8401.1128834829269
     x_R01_T1_B10  once_R01  1
-    x_R01_T1_B10  seq_R06_R01_t5  -1
-    x_R01_T1_B10  seq_R06_R01_t6  -1
-    x_R01_T1_B10  seq_R06_R01_t7  -1
-    x_R01_T1_B10  seq_R06_R01_t8  -1
-    x_R01_T1_B10  seq_R06_R01_t9  -1
-    x_R01_T1_B10  seq_R06_R01_t10  -1
-    x_R01_T1_B10  seq_R06_R01_t11  -1
-    x_R01_T1_B10  seq_R06_R01_t12  -1
-    x_R01_T1_B10  seq_R06_R01_t13  -1
-    x_R01_T1_B10  seq_R06_R01_t14  -1
-    x_R01_T1_B10  seq_R06_R01_t15  -1
-    x_R01_T1_B10  seq_R06_R01_t16  -1
-    x_R01_T1_B10  seq_R06_R01_t17  -1
-    x_R01_T1_B10  seq_R06_R01_t18  -1
-    x_R01_T1_B10  cap_T1_B3  1
+    x_R01_T1_B10  seq_R11_R01_t5  -1
+    x_R01_T1_B10  seq_R11_R01_t6  -1
+    x_R01_T1_B10  seq_R11_R01_t7  -1
+    x_R01_T1_B10  seq_R11_R01_t8  -1
+    x_R01_T1_B10  seq_R11_R01_t9  -1
+    x_R01_T1_B10  seq_R11_R01_t10  -1
+    x_R01_T1_B10  seq_R11_R01_t11  -1
+    x_R01_T1_B10  seq_R11_R01_t12  -1
+    x_R01_T1_B10  seq_R11_R01_t13  -1
+    x_R01_T1_B10  seq_R11_R01_t14  -1
+    x_R01_T1_B10  seq_R11_R01_t15  -1
+    x_R01_T1_B10  seq_R11_R01_t16  -1
+    x_R01_T1_B10  seq_R11_R01_t17  -1
+    x_R01_T1_B10  seq_R11_R01_t18  -1
     x_R01_T1_B10  cap_T1_B4  1
     x_R01_T1_B10  cap_T1_B5  1
     x_R01_T1_B10  cap_T1_B6  1
     x_R02_T1_A2  Obj       1600.2119778062718
     x_R02_T1_A2  once_R02  1
     x_R02_T1_A2  slot_T1_A2  1
-    x_R02_T1_A2  seq_R02_R06_t4  1
     x_R02_T1_B2  Obj       2000.2649722578396
     x_R02_T1_B2  once_R02  1
     x_R02_T1_B2  slot_T1_B2  1
-    x_R02_T1_B2  seq_R02_R06_t4  1
     x_R02_T1_B2  seq_R02_R06_t5  1
-    x_R02_T1_B2  seq_R11_R02_t5  -1
+    x_R02_T1_B2  seq_R07_R02_t5  -1
     x_R02_T1_A3  Obj       2400.3179667094078
     x_R02_T1_A3  once_R02  1
     x_R02_T1_A3  slot_T1_A3  1
-    x_R02_T1_A3  seq_R02_R06_t4  1
     x_R02_T1_A3  seq_R02_R06_t5  1
     x_R02_T1_A3  seq_R02_R06_t6  1
-    x_R02_T1_A3  seq_R11_R02_t5  -1
-    x_R02_T1_A3  seq_R11_R02_t6  -1
+    x_R02_T1_A3  seq_R07_R02_t5  -1
+    x_R02_T1_A3  seq_R07_R02_t6  -1
     x_R02_T1_A3  cap_T1_A3  1
     x_R02_T1_B3  Obj       2800.3709611609756
     x_R02_T1_B3  once_R02  1
     x_R02_T1_B3  slot_T1_B3  1
-    x_R02_T1_B3  seq_R02_R06_t4  1
     x_R02_T1_B3  seq_R02_R06_t5  1
     x_R02_T1_B3  seq_R02_R06_t6  1
     x_R02_T1_B3  seq_R02_R06_t7  1
-    x_R02_T1_B3  seq_R11_R02_t5  -1
-    x_R02_T1_B3  seq_R11_R02_t6  -1
-    x_R02_T1_B3  seq_R11_R02_t7  -1
-    x_R02_T1_B3  cap_T1_B3  1
+    x_R02_T1_B3  seq_R07_R02_t5  -1
+    x_R02_T1_B3  seq_R07_R02_t6  -1
+    x_R02_T1_B3  seq_R07_R02_t7  -1
     x_R02_T1_A4  Obj       3200.4239556125435
     x_R02_T1_A4  once_R02  1
     x_R02_T1_A4  slot_T1_A4  1
-    x_R02_T1_A4  seq_R02_R06_t4  1
     x_R02_T1_A4  seq_R02_R06_t5  1
     x_R02_T1_A4  seq_R02_R06_t6  1
     x_R02_T1_A4  seq_R02_R06_t7  1
     x_R02_T1_A4  seq_R02_R06_t8  1
-    x_R02_T1_A4  seq_R11_R02_t5  -1
-    x_R02_T1_A4  seq_R11_R02_t6  -1
-    x_R02_T1_A4  seq_R11_R02_t7  -1
-    x_R02_T1_A4  seq_R11_R02_t8  -1
+    x_R02_T1_A4  seq_R07_R02_t5  -1
+    x_R02_T1_A4  seq_R07_R02_t6  -1
+    x_R02_T1_A4  seq_R07_R02_t7  -1
+    x_R02_T1_A4  seq_R07_R02_t8  -1
     x_R02_T1_A4  cap_T1_A3  1
     x_R02_T1_A4  cap_T1_A4  1
     x_R02_T1_B4  Obj       3600.4769500641114
     x_R02_T1_B4  once_R02  1
     x_R02_T1_B4  slot_T1_B4  1
-    x_R02_T1_B4  seq_R02_R06_t4  1
     x_R02_T1_B4  seq_R02_R06_t5  1
     x_R02_T1_B4  seq_R02_R06_t6  1
     x_R02_T1_B4  seq_R02_R06_t7  1
     x_R02_T1_B4  seq_R02_R06_t8  1
     x_R02_T1_B4  seq_R02_R06_t9  1
-    x_R02_T1_B4  seq_R11_R02_t5  -1
-    x_R02_T1_B4  seq_R11_R02_t6  -1
-    x_R02_T1_B4  seq_R11_R02_t7  -1
-    x_R02_T1_B4  seq_R11_R02_t8  -1
-    x_R02_T1_B4  seq_R11_R02_t9  -1
-    x_R02_T1_B4  cap_T1_B3  1
+    x_R02_T1_B4  seq_R07_R02_t5  -1
+    x_R02_T1_B4  seq_R07_R02_t6  -1
+    x_R02_T1_B4  seq_R07_R02_t7  -1
+    x_R02_T1_B4  seq_R07_R02_t8  -1
+    x_R02_T1_B4  seq_R07_R02_t9  -1
     x_R02_T1_B4  cap_T1_B4  1
     x_R02_T1_A5  Obj       4000.5299445156793
     x_R02_T1_A5  once_R02  1
     x_R02_T1_A5  slot_T1_A5  1
-    x_R02_T1_A5  seq_R02_R06_t4  1
     x_R02_T1_A5  seq_R02_R06_t5  1
     x_R02_T1_A5  seq_R02_R06_t6  1
     x_R02_T1_A5  seq_R02_R06_t7  1
     x_R02_T1_A5  seq_R02_R06_t8  1
     x_R02_T1_A5  seq_R02_R06_t9  1
     x_R02_T1_A5  seq_R02_R06_t10  1
-    x_R02_T1_A5  seq_R11_R02_t5  -1
-    x_R02_T1_A5  seq_R11_R02_t6  -1
-    x_R02_T1_A5  seq_R11_R02_t7  -1
-    x_R02_T1_A5  seq_R11_R02_t8  -1
-    x_R02_T1_A5  seq_R11_R02_t9  -1
-    x_R02_T1_A5  seq_R11_R02_t10  -1
+    x_R02_T1_A5  seq_R07_R02_t5  -1
+    x_R02_T1_A5  seq_R07_R02_t6  -1
+    x_R02_T1_A5  seq_R07_R02_t7  -1
+    x_R02_T1_A5  seq_R07_R02_t8  -1
+    x_R02_T1_A5  seq_R07_R02_t9  -1
+    x_R02_T1_A5  seq_R07_R02_t10  -1
     x_R02_T1_A5  cap_T1_A3  1
     x_R02_T1_A5  cap_T1_A4  1
     x_R02_T1_A5  cap_T1_A5  1
     x_R02_T1_B5  Obj       4400.5829389672472
     x_R02_T1_B5  once_R02  1
     x_R02_T1_B5  slot_T1_B5  1
-    x_R02_T1_B5  seq_R02_R06_t4  1
     x_R02_T1_B5  seq_R02_R06_t5  1
     x_R02_T1_B5  seq_R02_R06_t6  1
     x_R02_T1_B5  seq_R02_R06_t7  1
@@ -529,20 +508,18 @@ COLUMNS
     x_R02_T1_B5  seq_R02_R06_t9  1
     x_R02_T1_B5  seq_R02_R06_t10  1
     x_R02_T1_B5  seq_R02_R06_t11  1
-    x_R02_T1_B5  seq_R11_R02_t5  -1
-    x_R02_T1_B5  seq_R11_R02_t6  -1
-    x_R02_T1_B5  seq_R11_R02_t7  -1
-    x_R02_T1_B5  seq_R11_R02_t8  -1
-    x_R02_T1_B5  seq_R11_R02_t9  -1
-    x_R02_T1_B5  seq_R11_R02_t10  -1
-    x_R02_T1_B5  seq_R11_R02_t11  -1
-    x_R02_T1_B5  cap_T1_B3  1
+    x_R02_T1_B5  seq_R07_R02_t5  -1
+    x_R02_T1_B5  seq_R07_R02_t6  -1
+    x_R02_T1_B5  seq_R07_R02_t7  -1
+    x_R02_T1_B5  seq_R07_R02_t8  -1
+    x_R02_T1_B5  seq_R07_R02_t9  -1
+    x_R02_T1_B5  seq_R07_R02_t10  -1
+    x_R02_T1_B5  seq_R07_R02_t11  -1
     x_R02_T1_B5  cap_T1_B4  1
     x_R02_T1_B5  cap_T1_B5  1
     x_R02_T1_A6  Obj       4800.6359334188155
     x_R02_T1_A6  once_R02  1
     x_R02_T1_A6  slot_T1_A6  1
-    x_R02_T1_A6  seq_R02_R06_t4  1
     x_R02_T1_A6  seq_R02_R06_t5  1
     x_R02_T1_A6  seq_R02_R06_t6  1
     x_R02_T1_A6  seq_R02_R06_t7  1
@@ -551,14 +528,14 @@ COLUMNS
     x_R02_T1_A6  seq_R02_R06_t10  1
     x_R02_T1_A6  seq_R02_R06_t11  1
     x_R02_T1_A6  seq_R02_R06_t12  1
-    x_R02_T1_A6  seq_R11_R02_t5  -1
-    x_R02_T1_A6  seq_R11_R02_t6  -1
-    x_R02_T1_A6  seq_R11_R02_t7  -1
-    x_R02_T1_A6  seq_R11_R02_t8  -1
-    x_R02_T1_A6  seq_R11_R02_t9  -1
-    x_R02_T1_A6  seq_R11_R02_t10  -1
-    x_R02_T1_A6  seq_R11_R02_t11  -1
-    x_R02_T1_A6  seq_R11_R02_t12  -1
+    x_R02_T1_A6  seq_R07_R02_t5  -1
+    x_R02_T1_A6  seq_R07_R02_t6  -1
+    x_R02_T1_A6  seq_R07_R02_t7  -1
+    x_R02_T1_A6  seq_R07_R02_t8  -1
+    x_R02_T1_A6  seq_R07_R02_t9  -1
+    x_R02_T1_A6  seq_R07_R02_t10  -1
+    x_R02_T1_A6  seq_R07_R02_t11  -1
+    x_R02_T1_A6  seq_R07_R02_t12  -1
     x_R02_T1_A6  cap_T1_A3  1
     x_R02_T1_A6  cap_T1_A4  1
     x_R02_T1_A6  cap_T1_A5  1
@@ -566,7 +543,6 @@ COLUMNS
     x_R02_T1_B6  Obj       5200.6889278703838
     x_R02_T1_B6  once_R02  1
     x_R02_T1_B6  slot_T1_B6  1
-    x_R02_T1_B6  seq_R02_R06_t4  1
     x_R02_T1_B6  seq_R02_R06_t5  1
     x_R02_T1_B6  seq_R02_R06_t6  1
     x_R02_T1_B6  seq_R02_R06_t7  1
@@ -576,23 +552,21 @@ COLUMNS
     x_R02_T1_B6  seq_R02_R06_t11  1
     x_R02_T1_B6  seq_R02_R06_t12  1
     x_R02_T1_B6  seq_R02_R06_t13  1
-    x_R02_T1_B6  seq_R11_R02_t5  -1
-    x_R02_T1_B6  seq_R11_R02_t6  -1
-    x_R02_T1_B6  seq_R11_R02_t7  -1
-    x_R02_T1_B6  seq_R11_R02_t8  -1
-    x_R02_T1_B6  seq_R11_R02_t9  -1
-    x_R02_T1_B6  seq_R11_R02_t10  -1
-    x_R02_T1_B6  seq_R11_R02_t11  -1
-    x_R02_T1_B6  seq_R11_R02_t12  -1
-    x_R02_T1_B6  seq_R11_R02_t13  -1
-    x_R02_T1_B6  cap_T1_B3  1
+    x_R02_T1_B6  seq_R07_R02_t5  -1
+    x_R02_T1_B6  seq_R07_R02_t6  -1
+    x_R02_T1_B6  seq_R07_R02_t7  -1
+    x_R02_T1_B6  seq_R07_R02_t8  -1
+    x_R02_T1_B6  seq_R07_R02_t9  -1
+    x_R02_T1_B6  seq_R07_R02_t10  -1
+    x_R02_T1_B6  seq_R07_R02_t11  -1
+    x_R02_T1_B6  seq_R07_R02_t12  -1
+    x_R02_T1_B6  seq_R07_R02_t13  -1
     x_R02_T1_B6  cap_T1_B4  1
     x_R02_T1_B6  cap_T1_B5  1
     x_R02_T1_B6  cap_T1_B6  1
     x_R02_T1_A7  Obj       5600.7419223219513
     x_R02_T1_A7  once_R02  1
     x_R02_T1_A7  slot_T1_A7  1
-    x_R02_T1_A7  seq_R02_R06_t4  1
     x_R02_T1_A7  seq_R02_R06_t5  1
     x_R02_T1_A7  seq_R02_R06_t6  1
     x_R02_T1_A7  seq_R02_R06_t7  1
@@ -603,16 +577,16 @@ COLUMNS
     x_R02_T1_A7  seq_R02_R06_t12  1
     x_R02_T1_A7  seq_R02_R06_t13  1
     x_R02_T1_A7  seq_R02_R06_t14  1
-    x_R02_T1_A7  seq_R11_R02_t5  -1
-    x_R02_T1_A7  seq_R11_R02_t6  -1
-    x_R02_T1_A7  seq_R11_R02_t7  -1
-    x_R02_T1_A7  seq_R11_R02_t8  -1
-    x_R02_T1_A7  seq_R11_R02_t9  -1
-    x_R02_T1_A7  seq_R11_R02_t10  -1
-    x_R02_T1_A7  seq_R11_R02_t11  -1
-    x_R02_T1_A7  seq_R11_R02_t12  -1
-    x_R02_T1_A7  seq_R11_R02_t13  -1
-    x_R02_T1_A7  seq_R11_R02_t14  -1
+    x_R02_T1_A7  seq_R07_R02_t5  -1
+    x_R02_T1_A7  seq_R07_R02_t6  -1
+    x_R02_T1_A7  seq_R07_R02_t7  -1
+    x_R02_T1_A7  seq_R07_R02_t8  -1
+    x_R02_T1_A7  seq_R07_R02_t9  -1
+    x_R02_T1_A7  seq_R07_R02_t10  -1
+    x_R02_T1_A7  seq_R07_R02_t11  -1
+    x_R02_T1_A7  seq_R07_R02_t12  -1
+    x_R02_T1_A7  seq_R07_R02_t13  -1
+    x_R02_T1_A7  seq_R07_R02_t14  -1
     x_R02_T1_A7  cap_T1_A3  1
     x_R02_T1_A7  cap_T1_A4  1
     x_R02_T1_A7  cap_T1_A5  1
@@ -620,7 +594,6 @@ COLUMNS
     x_R02_T1_B7  Obj       6000.7949167735196
     x_R02_T1_B7  once_R02  1
     x_R02_T1_B7  slot_T1_B7  1
-    x_R02_T1_B7  seq_R02_R06_t4  1
     x_R02_T1_B7  seq_R02_R06_t5  1
     x_R02_T1_B7  seq_R02_R06_t6  1
     x_R02_T1_B7  seq_R02_R06_t7  1
@@ -632,25 +605,23 @@ COLUMNS
     x_R02_T1_B7  seq_R02_R06_t13  1
     x_R02_T1_B7  seq_R02_R06_t14  1
     x_R02_T1_B7  seq_R02_R06_t15  1
-    x_R02_T1_B7  seq_R11_R02_t5  -1
-    x_R02_T1_B7  seq_R11_R02_t6  -1
-    x_R02_T1_B7  seq_R11_R02_t7  -1
-    x_R02_T1_B7  seq_R11_R02_t8  -1
-    x_R02_T1_B7  seq_R11_R02_t9  -1
-    x_R02_T1_B7  seq_R11_R02_t10  -1
-    x_R02_T1_B7  seq_R11_R02_t11  -1
-    x_R02_T1_B7  seq_R11_R02_t12  -1
-    x_R02_T1_B7  seq_R11_R02_t13  -1
-    x_R02_T1_B7  seq_R11_R02_t14  -1
-    x_R02_T1_B7  seq_R11_R02_t15  -1
-    x_R02_T1_B7  cap_T1_B3  1
+    x_R02_T1_B7  seq_R07_R02_t5  -1
+    x_R02_T1_B7  seq_R07_R02_t6  -1
+    x_R02_T1_B7  seq_R07_R02_t7  -1
+    x_R02_T1_B7  seq_R07_R02_t8  -1
+    x_R02_T1_B7  seq_R07_R02_t9  -1
+    x_R02_T1_B7  seq_R07_R02_t10  -1
+    x_R02_T1_B7  seq_R07_R02_t11  -1
+    x_R02_T1_B7  seq_R07_R02_t12  -1
+    x_R02_T1_B7  seq_R07_R02_t13  -1
+    x_R02_T1_B7  seq_R07_R02_t14  -1
+    x_R02_T1_B7  seq_R07_R02_t15  -1
     x_R02_T1_B7  cap_T1_B4  1
     x_R02_T1_B7  cap_T1_B5  1
     x_R02_T1_B7  cap_T1_B6  1
     x_R02_T1_A8  Obj       6400.847911225087
     x_R02_T1_A8  once_R02  1
     x_R02_T1_A8  slot_T1_A8  1
-    x_R02_T1_A8  seq_R02_R06_t4  1
     x_R02_T1_A8  seq_R02_R06_t5  1
     x_R02_T1_A8  seq_R02_R06_t6  1
     x_R02_T1_A8  seq_R02_R06_t7  1
@@ -663,18 +634,18 @@ COLUMNS
     x_R02_T1_A8  seq_R02_R06_t14  1
     x_R02_T1_A8  seq_R02_R06_t15  1
     x_R02_T1_A8  seq_R02_R06_t16  1
-    x_R02_T1_A8  seq_R11_R02_t5  -1
-    x_R02_T1_A8  seq_R11_R02_t6  -1
-    x_R02_T1_A8  seq_R11_R02_t7  -1
-    x_R02_T1_A8  seq_R11_R02_t8  -1
-    x_R02_T1_A8  seq_R11_R02_t9  -1
-    x_R02_T1_A8  seq_R11_R02_t10  -1
-    x_R02_T1_A8  seq_R11_R02_t11  -1
-    x_R02_T1_A8  seq_R11_R02_t12  -1
-    x_R02_T1_A8  seq_R11_R02_t13  -1
-    x_R02_T1_A8  seq_R11_R02_t14  -1
-    x_R02_T1_A8  seq_R11_R02_t15  -1
-    x_R02_T1_A8  seq_R11_R02_t16  -1
+    x_R02_T1_A8  seq_R07_R02_t5  -1
+    x_R02_T1_A8  seq_R07_R02_t6  -1
+    x_R02_T1_A8  seq_R07_R02_t7  -1
+    x_R02_T1_A8  seq_R07_R02_t8  -1
+    x_R02_T1_A8  seq_R07_R02_t9  -1
+    x_R02_T1_A8  seq_R07_R02_t10  -1
+    x_R02_T1_A8  seq_R07_R02_t11  -1
+    x_R02_T1_A8  seq_R07_R02_t12  -1
+    x_R02_T1_A8  seq_R07_R02_t13  -1
+    x_R02_T1_A8  seq_R07_R02_t14  -1
+    x_R02_T1_A8  seq_R07_R02_t15  -1
+    x_R02_T1_A8  seq_R07_R02_t16  -1
     x_R02_T1_A8  cap_T1_A3  1
     x_R02_T1_A8  cap_T1_A4  1
     x_R02_T1_A8  cap_T1_A5  1
@@ -682,7 +653,6 @@ COLUMNS
     x_R02_T1_B8  Obj       6800.9009056766554
     x_R02_T1_B8  once_R02  1
     x_R02_T1_B8  slot_T1_B8  1
-    x_R02_T1_B8  seq_R02_R06_t4  1
     x_R02_T1_B8  seq_R02_R06_t5  1
     x_R02_T1_B8  seq_R02_R06_t6  1
     x_R02_T1_B8  seq_R02_R06_t7  1
@@ -696,27 +666,25 @@ COLUMNS
     x_R02_T1_B8  seq_R02_R06_t15  1
     x_R02_T1_B8  seq_R02_R06_t16  1
     x_R02_T1_B8  seq_R02_R06_t17  1
-    x_R02_T1_B8  seq_R11_R02_t5  -1
-    x_R02_T1_B8  seq_R11_R02_t6  -1
-    x_R02_T1_B8  seq_R11_R02_t7  -1
-    x_R02_T1_B8  seq_R11_R02_t8  -1
-    x_R02_T1_B8  seq_R11_R02_t9  -1
-    x_R02_T1_B8  seq_R11_R02_t10  -1
-    x_R02_T1_B8  seq_R11_R02_t11  -1
-    x_R02_T1_B8  seq_R11_R02_t12  -1
-    x_R02_T1_B8  seq_R11_R02_t13  -1
-    x_R02_T1_B8  seq_R11_R02_t14  -1
-    x_R02_T1_B8  seq_R11_R02_t15  -1
-    x_R02_T1_B8  seq_R11_R02_t16  -1
-    x_R02_T1_B8  seq_R11_R02_t17  -1
-    x_R02_T1_B8  cap_T1_B3  1
+    x_R02_T1_B8  seq_R07_R02_t5  -1
+    x_R02_T1_B8  seq_R07_R02_t6  -1
+    x_R02_T1_B8  seq_R07_R02_t7  -1
+    x_R02_T1_B8  seq_R07_R02_t8  -1
+    x_R02_T1_B8  seq_R07_R02_t9  -1
+    x_R02_T1_B8  seq_R07_R02_t10  -1
+    x_R02_T1_B8  seq_R07_R02_t11  -1
+    x_R02_T1_B8  seq_R07_R02_t12  -1
+    x_R02_T1_B8  seq_R07_R02_t13  -1
+    x_R02_T1_B8  seq_R07_R02_t14  -1
+    x_R02_T1_B8  seq_R07_R02_t15  -1
+    x_R02_T1_B8  seq_R07_R02_t16  -1
+    x_R02_T1_B8  seq_R07_R02_t17  -1
     x_R02_T1_B8  cap_T1_B4  1
     x_R02_T1_B8  cap_T1_B5  1
     x_R02_T1_B8  cap_T1_B6  1
     x_R02_T1_A9  Obj       7200.9539001282228
     x_R02_T1_A9  once_R02  1
     x_R02_T1_A9  slot_T1_A9  1
-    x_R02_T1_A9  seq_R02_R06_t4  1
     x_R02_T1_A9  seq_R02_R06_t5  1
     x_R02_T1_A9  seq_R02_R06_t6  1
     x_R02_T1_A9  seq_R02_R06_t7  1
@@ -731,20 +699,20 @@ COLUMNS
     x_R02_T1_A9  seq_R02_R06_t16  1
     x_R02_T1_A9  seq_R02_R06_t17  1
     x_R02_T1_A9  seq_R02_R06_t18  1
-    x_R02_T1_A9  seq_R11_R02_t5  -1
-    x_R02_T1_A9  seq_R11_R02_t6  -1
-    x_R02_T1_A9  seq_R11_R02_t7  -1
-    x_R02_T1_A9  seq_R11_R02_t8  -1
-    x_R02_T1_A9  seq_R11_R02_t9  -1
-    x_R02_T1_A9  seq_R11_R02_t10  -1
-    x_R02_T1_A9  seq_R11_R02_t11  -1
-    x_R02_T1_A9  seq_R11_R02_t12  -1
-    x_R02_T1_A9  seq_R11_R02_t13  -1
-    x_R02_T1_A9  seq_R11_R02_t14  -1
-    x_R02_T1_A9  seq_R11_R02_t15  -1
-    x_R02_T1_A9  seq_R11_R02_t16  -1
-    x_R02_T1_A9  seq_R11_R02_t17  -1
-    x_R02_T1_A9  seq_R11_R02_t18  -1
+    x_R02_T1_A9  seq_R07_R02_t5  -1
+    x_R02_T1_A9  seq_R07_R02_t6  -1
+    x_R02_T1_A9  seq_R07_R02_t7  -1
+    x_R02_T1_A9  seq_R07_R02_t8  -1
+    x_R02_T1_A9  seq_R07_R02_t9  -1
+    x_R02_T1_A9  seq_R07_R02_t10  -1
+    x_R02_T1_A9  seq_R07_R02_t11  -1
+    x_R02_T1_A9  seq_R07_R02_t12  -1
+    x_R02_T1_A9  seq_R07_R02_t13  -1
+    x_R02_T1_A9  seq_R07_R02_t14  -1
+    x_R02_T1_A9  seq_R07_R02_t15  -1
+    x_R02_T1_A9  seq_R07_R02_t16  -1
+    x_R02_T1_A9  seq_R07_R02_t17  -1
+    x_R02_T1_A9  seq_R07_R02_t18  -1
     x_R02_T1_A9  cap_T1_A3  1
     x_R02_T1_A9  cap_T1_A4  1
     x_R02_T1_A9  cap_T1_A5  1
@@ -752,7 +720,6 @@ COLUMNS
     x_R02_T1_B9  Obj       7601.0068945797912
     x_R02_T1_B9  once_R02  1
     x_R02_T1_B9  slot_T1_B9  1
-    x_R02_T1_B9  seq_R02_R06_t4  1
     x_R02_T1_B9  seq_R02_R06_t5  1
     x_R02_T1_B9  seq_R02_R06_t6  1
     x_R02_T1_B9  seq_R02_R06_t7  1
@@ -768,62 +735,24 @@ COLUMNS
     x_R02_T1_B9  seq_R02_R06_t17  1
     x_R02_T1_B9  seq_R02_R06_t18  1
     x_R02_T1_B9  seq_R02_R06_t19  1
-    x_R02_T1_B9  seq_R11_R02_t5  -1
-    x_R02_T1_B9  seq_R11_R02_t6  -1
-    x_R02_T1_B9  seq_R11_R02_t7  -1
-    x_R02_T1_B9  seq_R11_R02_t8  -1
-    x_R02_T1_B9  seq_R11_R02_t9  -1
-    x_R02_T1_B9  seq_R11_R02_t10  -1
-    x_R02_T1_B9  seq_R11_R02_t11  -1
-    x_R02_T1_B9  seq_R11_R02_t12  -1
-    x_R02_T1_B9  seq_R11_R02_t13  -1
-    x_R02_T1_B9  seq_R11_R02_t14  -1
-    x_R02_T1_B9  seq_R11_R02_t15  -1
-    x_R02_T1_B9  seq_R11_R02_t16  -1
-    x_R02_T1_B9  seq_R11_R02_t17  -1
-    x_R02_T1_B9  seq_R11_R02_t18  -1
-    x_R02_T1_B9  cap_T1_B3  1
+    x_R02_T1_B9  seq_R07_R02_t5  -1
+    x_R02_T1_B9  seq_R07_R02_t6  -1
+    x_R02_T1_B9  seq_R07_R02_t7  -1
+    x_R02_T1_B9  seq_R07_R02_t8  -1
+    x_R02_T1_B9  seq_R07_R02_t9  -1
+    x_R02_T1_B9  seq_R07_R02_t10  -1
+    x_R02_T1_B9  seq_R07_R02_t11  -1
+    x_R02_T1_B9  seq_R07_R02_t12  -1
+    x_R02_T1_B9  seq_R07_R02_t13  -1
+    x_R02_T1_B9  seq_R07_R02_t14  -1
+    x_R02_T1_B9  seq_R07_R02_t15  -1
+    x_R02_T1_B9  seq_R07_R02_t16  -1
+    x_R02_T1_B9  seq_R07_R02_t17  -1
+    x_R02_T1_B9  seq_R07_R02_t18  -1
+    x_R02_T1_B9  seq_R07_R02_t19  -1
     x_R02_T1_B9  cap_T1_B4  1
     x_R02_T1_B9  cap_T1_B5  1
     x_R02_T1_B9  cap_T1_B6  1
-    x_R02_T1_A10  Obj       8001.0598890313586
-    x_R02_T1_A10  once_R02  1
-    x_R02_T1_A10  slot_T1_A10  1
-    x_R02_T1_A10  seq_R02_R06_t4  1
-    x_R02_T1_A10  seq_R02_R06_t5  1
-    x_R02_T1_A10  seq_R02_R06_t6  1
-    x_R02_T1_A10  seq_R02_R06_t7  1
-    x_R02_T1_A10  seq_R02_R06_t8  1
-    x_R02_T1_A10  seq_R02_R06_t9  1
-    x_R02_T1_A10  seq_R02_R06_t10  1
-    x_R02_T1_A10  seq_R02_R06_t11  1
-    x_R02_T1_A10  seq_R02_R06_t12  1
-    x_R02_T1_A10  seq_R02_R06_t13  1
-    x_R02_T1_A10  seq_R02_R06_t14  1
-    x_R02_T1_A10  seq_R02_R06_t15  1
-    x_R02_T1_A10  seq_R02_R06_t16  1
-    x_R02_T1_A10  seq_R02_R06_t17  1
-    x_R02_T1_A10  seq_R02_R06_t18  1
-    x_R02_T1_A10  seq_R02_R06_t19  1
-    x_R02_T1_A10  seq_R02_R06_t20  1
-    x_R02_T1_A10  seq_R11_R02_t5  -1
-    x_R02_T1_A10  seq_R11_R02_t6  -1
-    x_R02_T1_A10  seq_R11_R02_t7  -1
-    x_R02_T1_A10  seq_R11_R02_t8  -1
-    x_R02_T1_A10  seq_R11_R02_t9  -1
-    x_R02_T1_A10  seq_R11_R02_t10  -1
-    x_R02_T1_A10  seq_R11_R02_t11  -1
-    x_R02_T1_A10  seq_R11_R02_t12  -1
-    x_R02_T1_A10  seq_R11_R02_t13  -1
-    x_R02_T1_A10  seq_R11_R02_t14  -1
-    x_R02_T1_A10  seq_R11_R02_t15  -1
-    x_R02_T1_A10  seq_R11_R02_t16  -1
-    x_R02_T1_A10  seq_R11_R02_t17  -1
-    x_R02_T1_A10  seq_R11_R02_t18  -1
-    x_R02_T1_A10  cap_T1_A3  1
-    x_R02_T1_A10  cap_T1_A4  1
-    x_R02_T1_A10  cap_T1_A5  1
-    x_R02_T1_A10  cap_T1_A6  1
     x_R03_T1_A2  Obj       1600.2119778062718
     x_R03_T1_A2  once_R03  1
     x_R03_T1_A2  slot_T1_A2  1
@@ -849,7 +778,6 @@ COLUMNS
     x_R03_T1_B3  seq_R09_R03_t5  -1
     x_R03_T1_B3  seq_R09_R03_t6  -1
     x_R03_T1_B3  seq_R09_R03_t7  -1
-    x_R03_T1_B3  cap_T1_B3  1
     x_R03_T1_A4  Obj       3200.4239556125435
     x_R03_T1_A4  once_R03  1
     x_R03_T1_A4  slot_T1_A4  1
@@ -876,7 +804,6 @@ COLUMNS
     x_R03_T1_B4  seq_R09_R03_t7  -1
     x_R03_T1_B4  seq_R09_R03_t8  -1
     x_R03_T1_B4  seq_R09_R03_t9  -1
-    x_R03_T1_B4  cap_T1_B3  1
     x_R03_T1_B4  cap_T1_B4  1
     x_R03_T1_A5  Obj       4000.5299445156793
     x_R03_T1_A5  once_R03  1
@@ -913,7 +840,6 @@ COLUMNS
     x_R03_T1_B5  seq_R09_R03_t9  -1
     x_R03_T1_B5  seq_R09_R03_t10  -1
     x_R03_T1_B5  seq_R09_R03_t11  -1
-    x_R03_T1_B5  cap_T1_B3  1
     x_R03_T1_B5  cap_T1_B4  1
     x_R03_T1_B5  cap_T1_B5  1
     x_R03_T1_A6  Obj       4800.6359334188155
@@ -960,7 +886,6 @@ COLUMNS
     x_R03_T1_B6  seq_R09_R03_t11  -1
     x_R03_T1_B6  seq_R09_R03_t12  -1
     x_R03_T1_B6  seq_R09_R03_t13  -1
-    x_R03_T1_B6  cap_T1_B3  1
     x_R03_T1_B6  cap_T1_B4  1
     x_R03_T1_B6  cap_T1_B5  1
     x_R03_T1_B6  cap_T1_B6  1
@@ -1016,7 +941,6 @@ COLUMNS
     x_R03_T1_B7  seq_R09_R03_t13  -1
     x_R03_T1_B7  seq_R09_R03_t14  -1
     x_R03_T1_B7  seq_R09_R03_t15  -1
-    x_R03_T1_B7  cap_T1_B3  1
     x_R03_T1_B7  cap_T1_B4  1
     x_R03_T1_B7  cap_T1_B5  1
     x_R03_T1_B7  cap_T1_B6  1
@@ -1080,7 +1004,6 @@ COLUMNS
     x_R03_T1_B8  seq_R09_R03_t15  -1
     x_R03_T1_B8  seq_R09_R03_t16  -1
     x_R03_T1_B8  seq_R09_R03_t17  -1
-    x_R03_T1_B8  cap_T1_B3  1
     x_R03_T1_B8  cap_T1_B4  1
     x_R03_T1_B8  cap_T1_B5  1
     x_R03_T1_B8  cap_T1_B6  1
@@ -1131,7 +1054,6 @@ COLUMNS
     x_R04_T1_A3  slot_T1_A3  1
     x_R04_T1_A3  seq_R04_R10_t5  1
     x_R04_T1_A3  seq_R04_R10_t6  1
-    x_R04_T1_A3  cap_T1_A3  1
     x_R04_T1_B3  Obj       2800.3709611609756
     x_R04_T1_B3  once_R04  1
     x_R04_T1_B3  slot_T1_B3  1
@@ -1145,7 +1067,6 @@ COLUMNS
     x_R04_T1_A4  seq_R04_R10_t6  1
     x_R04_T1_A4  seq_R04_R10_t7  1
     x_R04_T1_A4  seq_R04_R10_t8  1
-    x_R04_T1_A4  cap_T1_A3  1
     x_R04_T1_A4  cap_T1_A4  1
     x_R04_T1_B4  Obj       3600.4769500641114
     x_R04_T1_B4  once_R04  1
@@ -1165,7 +1086,6 @@ COLUMNS
     x_R04_T1_A5  seq_R04_R10_t8  1
     x_R04_T1_A5  seq_R04_R10_t9  1
     x_R04_T1_A5  seq_R04_R10_t10  1
-    x_R04_T1_A5  cap_T1_A3  1
     x_R04_T1_A5  cap_T1_A4  1
     x_R04_T1_A5  cap_T1_A5  1
     x_R04_T1_B5  Obj       4400.5829389672472
@@ -1191,7 +1111,6 @@ COLUMNS
     x_R04_T1_A6  seq_R04_R10_t10  1
     x_R04_T1_A6  seq_R04_R10_t11  1
     x_R04_T1_A6  seq_R04_R10_t12  1
-    x_R04_T1_A6  cap_T1_A3  1
     x_R04_T1_A6  cap_T1_A4  1
     x_R04_T1_A6  cap_T1_A5  1
     x_R04_T1_A6  cap_T1_A6  1
@@ -1223,7 +1142,6 @@ COLUMNS
     x_R04_T1_A7  seq_R04_R10_t12  1
     x_R04_T1_A7  seq_R04_R10_t13  1
     x_R04_T1_A7  seq_R04_R10_t14  1
-    x_R04_T1_A7  cap_T1_A3  1
     x_R04_T1_A7  cap_T1_A4  1
     x_R04_T1_A7  cap_T1_A5  1
     x_R04_T1_A7  cap_T1_A6  1
@@ -1259,7 +1177,6 @@ COLUMNS
     x_R04_T1_A8  seq_R04_R10_t14  1
     x_R04_T1_A8  seq_R04_R10_t15  1
     x_R04_T1_A8  seq_R04_R10_t16  1
-    x_R04_T1_A8  cap_T1_A3  1
     x_R04_T1_A8  cap_T1_A4  1
     x_R04_T1_A8  cap_T1_A5  1
     x_R04_T1_A8  cap_T1_A6  1
@@ -1299,7 +1216,6 @@ COLUMNS
     x_R04_T1_A9  seq_R04_R10_t16  1
     x_R04_T1_A9  seq_R04_R10_t17  1
     x_R04_T1_A9  seq_R04_R10_t18  1
-    x_R04_T1_A9  cap_T1_A3  1
     x_R04_T1_A9  cap_T1_A4  1
     x_R04_T1_A9  cap_T1_A5  1
     x_R04_T1_A9  cap_T1_A6  1
@@ -1328,7 +1244,6 @@ COLUMNS
     x_R05_T1_B3  seq_R10_R05_t5  -1
     x_R05_T1_B3  seq_R10_R05_t6  -1
     x_R05_T1_B3  seq_R10_R05_t7  -1
-    x_R05_T1_B3  cap_T1_B3  1
     x_R05_T1_A4  Obj       3200.4239556125435
     x_R05_T1_A4  once_R05  1
     x_R05_T1_A4  slot_T1_A4  1
@@ -1355,7 +1270,6 @@ COLUMNS
     x_R05_T1_B4  seq_R10_R05_t7  -1
     x_R05_T1_B4  seq_R10_R05_t8  -1
     x_R05_T1_B4  seq_R10_R05_t9  -1
-    x_R05_T1_B4  cap_T1_B3  1
     x_R05_T1_B4  cap_T1_B4  1
     x_R05_T1_A5  Obj       4000.5299445156793
     x_R05_T1_A5  once_R05  1
@@ -1392,7 +1306,6 @@ COLUMNS
     x_R05_T1_B5  seq_R10_R05_t9  -1
     x_R05_T1_B5  seq_R10_R05_t10  -1
     x_R05_T1_B5  seq_R10_R05_t11  -1
-    x_R05_T1_B5  cap_T1_B3  1
     x_R05_T1_B5  cap_T1_B4  1
     x_R05_T1_B5  cap_T1_B5  1
     x_R05_T1_A6  Obj       4800.6359334188155
@@ -1439,7 +1352,6 @@ COLUMNS
     x_R05_T1_B6  seq_R10_R05_t11  -1
     x_R05_T1_B6  seq_R10_R05_t12  -1
     x_R05_T1_B6  seq_R10_R05_t13  -1
-    x_R05_T1_B6  cap_T1_B3  1
     x_R05_T1_B6  cap_T1_B4  1
     x_R05_T1_B6  cap_T1_B5  1
     x_R05_T1_B6  cap_T1_B6  1
@@ -1495,7 +1407,6 @@ COLUMNS
     x_R05_T1_B7  seq_R10_R05_t13  -1
     x_R05_T1_B7  seq_R10_R05_t14  -1
     x_R05_T1_B7  seq_R10_R05_t15  -1
-    x_R05_T1_B7  cap_T1_B3  1
     x_R05_T1_B7  cap_T1_B4  1
     x_R05_T1_B7  cap_T1_B5  1
     x_R05_T1_B7  cap_T1_B6  1
@@ -1559,7 +1470,6 @@ COLUMNS
     x_R05_T1_B8  seq_R10_R05_t15  -1
     x_R05_T1_B8  seq_R10_R05_t16  -1
     x_R05_T1_B8  seq_R10_R05_t17  -1
-    x_R05_T1_B8  cap_T1_B3  1
     x_R05_T1_B8  cap_T1_B4  1
     x_R05_T1_B8  cap_T1_B5  1
     x_R05_T1_B8  cap_T1_B6  1
@@ -1598,91 +1508,79 @@ COLUMNS
     x_R05_T1_A9  cap_T1_A4  1
     x_R05_T1_A9  cap_T1_A5  1
     x_R05_T1_A9  cap_T1_A6  1
-    x_R06_T1_A1  Obj       800.10598890313588
-    x_R06_T1_A1  once_R06  1
     x_R06_T1_A2  Obj       1600.2119778062718
     x_R06_T1_A2  once_R06  1
     x_R06_T1_A2  slot_T1_A2  1
-    x_R06_T1_A2  seq_R02_R06_t4  -1
     x_R06_T1_B2  Obj       2000.2649722578396
     x_R06_T1_B2  once_R06  1
     x_R06_T1_B2  slot_T1_B2  1
-    x_R06_T1_B2  seq_R02_R06_t4  -1
     x_R06_T1_B2  seq_R02_R06_t5  -1
-    x_R06_T1_B2  seq_R06_R01_t5  1
+    x_R06_T1_B2  seq_R06_R11_t5  1
     x_R06_T1_A3  Obj       2400.3179667094078
     x_R06_T1_A3  once_R06  1
     x_R06_T1_A3  slot_T1_A3  1
-    x_R06_T1_A3  seq_R02_R06_t4  -1
     x_R06_T1_A3  seq_R02_R06_t5  -1
     x_R06_T1_A3  seq_R02_R06_t6  -1
-    x_R06_T1_A3  seq_R06_R01_t5  1
-    x_R06_T1_A3  seq_R06_R01_t6  1
+    x_R06_T1_A3  seq_R06_R11_t5  1
+    x_R06_T1_A3  seq_R06_R11_t6  1
     x_R06_T1_A3  cap_T1_A3  1
     x_R06_T1_B3  Obj       2800.3709611609756
     x_R06_T1_B3  once_R06  1
     x_R06_T1_B3  slot_T1_B3  1
-    x_R06_T1_B3  seq_R02_R06_t4  -1
     x_R06_T1_B3  seq_R02_R06_t5  -1
     x_R06_T1_B3  seq_R02_R06_t6  -1
     x_R06_T1_B3  seq_R02_R06_t7  -1
-    x_R06_T1_B3  seq_R06_R01_t5  1
-    x_R06_T1_B3  seq_R06_R01_t6  1
-    x_R06_T1_B3  seq_R06_R01_t7  1
-    x_R06_T1_B3  cap_T1_B3  1
+    x_R06_T1_B3  seq_R06_R11_t5  1
+    x_R06_T1_B3  seq_R06_R11_t6  1
+    x_R06_T1_B3  seq_R06_R11_t7  1
     x_R06_T1_A4  Obj       3200.4239556125435
     x_R06_T1_A4  once_R06  1
     x_R06_T1_A4  slot_T1_A4  1
-    x_R06_T1_A4  seq_R02_R06_t4  -1
     x_R06_T1_A4  seq_R02_R06_t5  -1
     x_R06_T1_A4  seq_R02_R06_t6  -1
     x_R06_T1_A4  seq_R02_R06_t7  -1
     x_R06_T1_A4  seq_R02_R06_t8  -1
-    x_R06_T1_A4  seq_R06_R01_t5  1
-    x_R06_T1_A4  seq_R06_R01_t6  1
-    x_R06_T1_A4  seq_R06_R01_t7  1
-    x_R06_T1_A4  seq_R06_R01_t8  1
+    x_R06_T1_A4  seq_R06_R11_t5  1
+    x_R06_T1_A4  seq_R06_R11_t6  1
+    x_R06_T1_A4  seq_R06_R11_t7  1
+    x_R06_T1_A4  seq_R06_R11_t8  1
     x_R06_T1_A4  cap_T1_A3  1
     x_R06_T1_A4  cap_T1_A4  1
     x_R06_T1_B4  Obj       3600.4769500641114
     x_R06_T1_B4  once_R06  1
     x_R06_T1_B4  slot_T1_B4  1
-    x_R06_T1_B4  seq_R02_R06_t4  -1
     x_R06_T1_B4  seq_R02_R06_t5  -1
     x_R06_T1_B4  seq_R02_R06_t6  -1
     x_R06_T1_B4  seq_R02_R06_t7  -1
     x_R06_T1_B4  seq_R02_R06_t8  -1
     x_R06_T1_B4  seq_R02_R06_t9  -1
-    x_R06_T1_B4  seq_R06_R01_t5  1
-    x_R06_T1_B4  seq_R06_R01_t6  1
-    x_R06_T1_B4  seq_R06_R01_t7  1
-    x_R06_T1_B4  seq_R06_R01_t8  1
-    x_R06_T1_B4  seq_R06_R01_t9  1
-    x_R06_T1_B4  cap_T1_B3  1
+    x_R06_T1_B4  seq_R06_R11_t5  1
+    x_R06_T1_B4  seq_R06_R11_t6  1
+    x_R06_T1_B4  seq_R06_R11_t7  1
+    x_R06_T1_B4  seq_R06_R11_t8  1
+    x_R06_T1_B4  seq_R06_R11_t9  1
     x_R06_T1_B4  cap_T1_B4  1
     x_R06_T1_A5  Obj       4000.5299445156793
     x_R06_T1_A5  once_R06  1
     x_R06_T1_A5  slot_T1_A5  1
-    x_R06_T1_A5  seq_R02_R06_t4  -1
     x_R06_T1_A5  seq_R02_R06_t5  -1
     x_R06_T1_A5  seq_R02_R06_t6  -1
     x_R06_T1_A5  seq_R02_R06_t7  -1
     x_R06_T1_A5  seq_R02_R06_t8  -1
     x_R06_T1_A5  seq_R02_R06_t9  -1
     x_R06_T1_A5  seq_R02_R06_t10  -1
-    x_R06_T1_A5  seq_R06_R01_t5  1
-    x_R06_T1_A5  seq_R06_R01_t6  1
-    x_R06_T1_A5  seq_R06_R01_t7  1
-    x_R06_T1_A5  seq_R06_R01_t8  1
-    x_R06_T1_A5  seq_R06_R01_t9  1
-    x_R06_T1_A5  seq_R06_R01_t10  1
+    x_R06_T1_A5  seq_R06_R11_t5  1
+    x_R06_T1_A5  seq_R06_R11_t6  1
+    x_R06_T1_A5  seq_R06_R11_t7  1
+    x_R06_T1_A5  seq_R06_R11_t8  1
+    x_R06_T1_A5  seq_R06_R11_t9  1
+    x_R06_T1_A5  seq_R06_R11_t10  1
     x_R06_T1_A5  cap_T1_A3  1
     x_R06_T1_A5  cap_T1_A4  1
     x_R06_T1_A5  cap_T1_A5  1
     x_R06_T1_B5  Obj       4400.5829389672472
     x_R06_T1_B5  once_R06  1
     x_R06_T1_B5  slot_T1_B5  1
-    x_R06_T1_B5  seq_R02_R06_t4  -1
     x_R06_T1_B5  seq_R02_R06_t5  -1
     x_R06_T1_B5  seq_R02_R06_t6  -1
     x_R06_T1_B5  seq_R02_R06_t7  -1
@@ -1690,20 +1588,18 @@ COLUMNS
     x_R06_T1_B5  seq_R02_R06_t9  -1
     x_R06_T1_B5  seq_R02_R06_t10  -1
     x_R06_T1_B5  seq_R02_R06_t11  -1
-    x_R06_T1_B5  seq_R06_R01_t5  1
-    x_R06_T1_B5  seq_R06_R01_t6  1
-    x_R06_T1_B5  seq_R06_R01_t7  1
-    x_R06_T1_B5  seq_R06_R01_t8  1
-    x_R06_T1_B5  seq_R06_R01_t9  1
-    x_R06_T1_B5  seq_R06_R01_t10  1
-    x_R06_T1_B5  seq_R06_R01_t11  1
-    x_R06_T1_B5  cap_T1_B3  1
+    x_R06_T1_B5  seq_R06_R11_t5  1
+    x_R06_T1_B5  seq_R06_R11_t6  1
+    x_R06_T1_B5  seq_R06_R11_t7  1
+    x_R06_T1_B5  seq_R06_R11_t8  1
+    x_R06_T1_B5  seq_R06_R11_t9  1
+    x_R06_T1_B5  seq_R06_R11_t10  1
+    x_R06_T1_B5  seq_R06_R11_t11  1
     x_R06_T1_B5  cap_T1_B4  1
     x_R06_T1_B5  cap_T1_B5  1
     x_R06_T1_A6  Obj       4800.6359334188155
     x_R06_T1_A6  once_R06  1
     x_R06_T1_A6  slot_T1_A6  1
-    x_R06_T1_A6  seq_R02_R06_t4  -1
     x_R06_T1_A6  seq_R02_R06_t5  -1
     x_R06_T1_A6  seq_R02_R06_t6  -1
     x_R06_T1_A6  seq_R02_R06_t7  -1
@@ -1712,14 +1608,14 @@ COLUMNS
     x_R06_T1_A6  seq_R02_R06_t10  -1
     x_R06_T1_A6  seq_R02_R06_t11  -1
     x_R06_T1_A6  seq_R02_R06_t12  -1
-    x_R06_T1_A6  seq_R06_R01_t5  1
-    x_R06_T1_A6  seq_R06_R01_t6  1
-    x_R06_T1_A6  seq_R06_R01_t7  1
-    x_R06_T1_A6  seq_R06_R01_t8  1
-    x_R06_T1_A6  seq_R06_R01_t9  1
-    x_R06_T1_A6  seq_R06_R01_t10  1
-    x_R06_T1_A6  seq_R06_R01_t11  1
-    x_R06_T1_A6  seq_R06_R01_t12  1
+    x_R06_T1_A6  seq_R06_R11_t5  1
+    x_R06_T1_A6  seq_R06_R11_t6  1
+    x_R06_T1_A6  seq_R06_R11_t7  1
+    x_R06_T1_A6  seq_R06_R11_t8  1
+    x_R06_T1_A6  seq_R06_R11_t9  1
+    x_R06_T1_A6  seq_R06_R11_t10  1
+    x_R06_T1_A6  seq_R06_R11_t11  1
+    x_R06_T1_A6  seq_R06_R11_t12  1
     x_R06_T1_A6  cap_T1_A3  1
     x_R06_T1_A6  cap_T1_A4  1
     x_R06_T1_A6  cap_T1_A5  1
@@ -1727,7 +1623,6 @@ COLUMNS
     x_R06_T1_B6  Obj       5200.6889278703838
     x_R06_T1_B6  once_R06  1
     x_R06_T1_B6  slot_T1_B6  1
-    x_R06_T1_B6  seq_R02_R06_t4  -1
     x_R06_T1_B6  seq_R02_R06_t5  -1
     x_R06_T1_B6  seq_R02_R06_t6  -1
     x_R06_T1_B6  seq_R02_R06_t7  -1
@@ -1737,23 +1632,21 @@ COLUMNS
     x_R06_T1_B6  seq_R02_R06_t11  -1
     x_R06_T1_B6  seq_R02_R06_t12  -1
     x_R06_T1_B6  seq_R02_R06_t13  -1
-    x_R06_T1_B6  seq_R06_R01_t5  1
-    x_R06_T1_B6  seq_R06_R01_t6  1
-    x_R06_T1_B6  seq_R06_R01_t7  1
-    x_R06_T1_B6  seq_R06_R01_t8  1
-    x_R06_T1_B6  seq_R06_R01_t9  1
-    x_R06_T1_B6  seq_R06_R01_t10  1
-    x_R06_T1_B6  seq_R06_R01_t11  1
-    x_R06_T1_B6  seq_R06_R01_t12  1
-    x_R06_T1_B6  seq_R06_R01_t13  1
-    x_R06_T1_B6  cap_T1_B3  1
+    x_R06_T1_B6  seq_R06_R11_t5  1
+    x_R06_T1_B6  seq_R06_R11_t6  1
+    x_R06_T1_B6  seq_R06_R11_t7  1
+    x_R06_T1_B6  seq_R06_R11_t8  1
+    x_R06_T1_B6  seq_R06_R11_t9  1
+    x_R06_T1_B6  seq_R06_R11_t10  1
+    x_R06_T1_B6  seq_R06_R11_t11  1
+    x_R06_T1_B6  seq_R06_R11_t12  1
+    x_R06_T1_B6  seq_R06_R11_t13  1
     x_R06_T1_B6  cap_T1_B4  1
     x_R06_T1_B6  cap_T1_B5  1
     x_R06_T1_B6  cap_T1_B6  1
     x_R06_T1_A7  Obj       5600.7419223219513
     x_R06_T1_A7  once_R06  1
     x_R06_T1_A7  slot_T1_A7  1
-    x_R06_T1_A7  seq_R02_R06_t4  -1
     x_R06_T1_A7  seq_R02_R06_t5  -1
     x_R06_T1_A7  seq_R02_R06_t6  -1
     x_R06_T1_A7  seq_R02_R06_t7  -1
@@ -1764,16 +1657,16 @@ COLUMNS
     x_R06_T1_A7  seq_R02_R06_t12  -1
     x_R06_T1_A7  seq_R02_R06_t13  -1
     x_R06_T1_A7  seq_R02_R06_t14  -1
-    x_R06_T1_A7  seq_R06_R01_t5  1
-    x_R06_T1_A7  seq_R06_R01_t6  1
-    x_R06_T1_A7  seq_R06_R01_t7  1
-    x_R06_T1_A7  seq_R06_R01_t8  1
-    x_R06_T1_A7  seq_R06_R01_t9  1
-    x_R06_T1_A7  seq_R06_R01_t10  1
-    x_R06_T1_A7  seq_R06_R01_t11  1
-    x_R06_T1_A7  seq_R06_R01_t12  1
-    x_R06_T1_A7  seq_R06_R01_t13  1
-    x_R06_T1_A7  seq_R06_R01_t14  1
+    x_R06_T1_A7  seq_R06_R11_t5  1
+    x_R06_T1_A7  seq_R06_R11_t6  1
+    x_R06_T1_A7  seq_R06_R11_t7  1
+    x_R06_T1_A7  seq_R06_R11_t8  1
+    x_R06_T1_A7  seq_R06_R11_t9  1
+    x_R06_T1_A7  seq_R06_R11_t10  1
+    x_R06_T1_A7  seq_R06_R11_t11  1
+    x_R06_T1_A7  seq_R06_R11_t12  1
+    x_R06_T1_A7  seq_R06_R11_t13  1
+    x_R06_T1_A7  seq_R06_R11_t14  1
     x_R06_T1_A7  cap_T1_A3  1
     x_R06_T1_A7  cap_T1_A4  1
     x_R06_T1_A7  cap_T1_A5  1
@@ -1781,7 +1674,6 @@ COLUMNS
     x_R06_T1_B7  Obj       6000.7949167735196
     x_R06_T1_B7  once_R06  1
     x_R06_T1_B7  slot_T1_B7  1
-    x_R06_T1_B7  seq_R02_R06_t4  -1
     x_R06_T1_B7  seq_R02_R06_t5  -1
     x_R06_T1_B7  seq_R02_R06_t6  -1
     x_R06_T1_B7  seq_R02_R06_t7  -1
@@ -1793,25 +1685,23 @@ COLUMNS
     x_R06_T1_B7  seq_R02_R06_t13  -1
     x_R06_T1_B7  seq_R02_R06_t14  -1
     x_R06_T1_B7  seq_R02_R06_t15  -1
-    x_R06_T1_B7  seq_R06_R01_t5  1
-    x_R06_T1_B7  seq_R06_R01_t6  1
-    x_R06_T1_B7  seq_R06_R01_t7  1
-    x_R06_T1_B7  seq_R06_R01_t8  1
-    x_R06_T1_B7  seq_R06_R01_t9  1
-    x_R06_T1_B7  seq_R06_R01_t10  1
-    x_R06_T1_B7  seq_R06_R01_t11  1
-    x_R06_T1_B7  seq_R06_R01_t12  1
-    x_R06_T1_B7  seq_R06_R01_t13  1
-    x_R06_T1_B7  seq_R06_R01_t14  1
-    x_R06_T1_B7  seq_R06_R01_t15  1
-    x_R06_T1_B7  cap_T1_B3  1
+    x_R06_T1_B7  seq_R06_R11_t5  1
+    x_R06_T1_B7  seq_R06_R11_t6  1
+    x_R06_T1_B7  seq_R06_R11_t7  1
+    x_R06_T1_B7  seq_R06_R11_t8  1
+    x_R06_T1_B7  seq_R06_R11_t9  1
+    x_R06_T1_B7  seq_R06_R11_t10  1
+    x_R06_T1_B7  seq_R06_R11_t11  1
+    x_R06_T1_B7  seq_R06_R11_t12  1
+    x_R06_T1_B7  seq_R06_R11_t13  1
+    x_R06_T1_B7  seq_R06_R11_t14  1
+    x_R06_T1_B7  seq_R06_R11_t15  1
     x_R06_T1_B7  cap_T1_B4  1
     x_R06_T1_B7  cap_T1_B5  1
     x_R06_T1_B7  cap_T1_B6  1
     x_R06_T1_A8  Obj       6400.847911225087
     x_R06_T1_A8  once_R06  1
     x_R06_T1_A8  slot_T1_A8  1
-    x_R06_T1_A8  seq_R02_R06_t4  -1
     x_R06_T1_A8  seq_R02_R06_t5  -1
     x_R06_T1_A8  seq_R02_R06_t6  -1
     x_R06_T1_A8  seq_R02_R06_t7  -1
@@ -1824,18 +1714,18 @@ COLUMNS
     x_R06_T1_A8  seq_R02_R06_t14  -1
     x_R06_T1_A8  seq_R02_R06_t15  -1
     x_R06_T1_A8  seq_R02_R06_t16  -1
-    x_R06_T1_A8  seq_R06_R01_t5  1
-    x_R06_T1_A8  seq_R06_R01_t6  1
-    x_R06_T1_A8  seq_R06_R01_t7  1
-    x_R06_T1_A8  seq_R06_R01_t8  1
-    x_R06_T1_A8  seq_R06_R01_t9  1
-    x_R06_T1_A8  seq_R06_R01_t10  1
-    x_R06_T1_A8  seq_R06_R01_t11  1
-    x_R06_T1_A8  seq_R06_R01_t12  1
-    x_R06_T1_A8  seq_R06_R01_t13  1
-    x_R06_T1_A8  seq_R06_R01_t14  1
-    x_R06_T1_A8  seq_R06_R01_t15  1
-    x_R06_T1_A8  seq_R06_R01_t16  1
+    x_R06_T1_A8  seq_R06_R11_t5  1
+    x_R06_T1_A8  seq_R06_R11_t6  1
+    x_R06_T1_A8  seq_R06_R11_t7  1
+    x_R06_T1_A8  seq_R06_R11_t8  1
+    x_R06_T1_A8  seq_R06_R11_t9  1
+    x_R06_T1_A8  seq_R06_R11_t10  1
+    x_R06_T1_A8  seq_R06_R11_t11  1
+    x_R06_T1_A8  seq_R06_R11_t12  1
+    x_R06_T1_A8  seq_R06_R11_t13  1
+    x_R06_T1_A8  seq_R06_R11_t14  1
+    x_R06_T1_A8  seq_R06_R11_t15  1
+    x_R06_T1_A8  seq_R06_R11_t16  1
     x_R06_T1_A8  cap_T1_A3  1
     x_R06_T1_A8  cap_T1_A4  1
     x_R06_T1_A8  cap_T1_A5  1
@@ -1843,7 +1733,6 @@ COLUMNS
     x_R06_T1_B8  Obj       6800.9009056766554
     x_R06_T1_B8  once_R06  1
     x_R06_T1_B8  slot_T1_B8  1
-    x_R06_T1_B8  seq_R02_R06_t4  -1
     x_R06_T1_B8  seq_R02_R06_t5  -1
     x_R06_T1_B8  seq_R02_R06_t6  -1
     x_R06_T1_B8  seq_R02_R06_t7  -1
@@ -1857,27 +1746,25 @@ COLUMNS
     x_R06_T1_B8  seq_R02_R06_t15  -1
     x_R06_T1_B8  seq_R02_R06_t16  -1
     x_R06_T1_B8  seq_R02_R06_t17  -1
-    x_R06_T1_B8  seq_R06_R01_t5  1
-    x_R06_T1_B8  seq_R06_R01_t6  1
-    x_R06_T1_B8  seq_R06_R01_t7  1
-    x_R06_T1_B8  seq_R06_R01_t8  1
-    x_R06_T1_B8  seq_R06_R01_t9  1
-    x_R06_T1_B8  seq_R06_R01_t10  1
-    x_R06_T1_B8  seq_R06_R01_t11  1
-    x_R06_T1_B8  seq_R06_R01_t12  1
-    x_R06_T1_B8  seq_R06_R01_t13  1
-    x_R06_T1_B8  seq_R06_R01_t14  1
-    x_R06_T1_B8  seq_R06_R01_t15  1
-    x_R06_T1_B8  seq_R06_R01_t16  1
-    x_R06_T1_B8  seq_R06_R01_t17  1
-    x_R06_T1_B8  cap_T1_B3  1
+    x_R06_T1_B8  seq_R06_R11_t5  1
+    x_R06_T1_B8  seq_R06_R11_t6  1
+    x_R06_T1_B8  seq_R06_R11_t7  1
+    x_R06_T1_B8  seq_R06_R11_t8  1
+    x_R06_T1_B8  seq_R06_R11_t9  1
+    x_R06_T1_B8  seq_R06_R11_t10  1
+    x_R06_T1_B8  seq_R06_R11_t11  1
+    x_R06_T1_B8  seq_R06_R11_t12  1
+    x_R06_T1_B8  seq_R06_R11_t13  1
+    x_R06_T1_B8  seq_R06_R11_t14  1
+    x_R06_T1_B8  seq_R06_R11_t15  1
+    x_R06_T1_B8  seq_R06_R11_t16  1
+    x_R06_T1_B8  seq_R06_R11_t17  1
     x_R06_T1_B8  cap_T1_B4  1
     x_R06_T1_B8  cap_T1_B5  1
     x_R06_T1_B8  cap_T1_B6  1
     x_R06_T1_A9  Obj       7200.9539001282228
     x_R06_T1_A9  once_R06  1
     x_R06_T1_A9  slot_T1_A9  1
-    x_R06_T1_A9  seq_R02_R06_t4  -1
     x_R06_T1_A9  seq_R02_R06_t5  -1
     x_R06_T1_A9  seq_R02_R06_t6  -1
     x_R06_T1_A9  seq_R02_R06_t7  -1
@@ -1892,20 +1779,20 @@ COLUMNS
     x_R06_T1_A9  seq_R02_R06_t16  -1
     x_R06_T1_A9  seq_R02_R06_t17  -1
     x_R06_T1_A9  seq_R02_R06_t18  -1
-    x_R06_T1_A9  seq_R06_R01_t5  1
-    x_R06_T1_A9  seq_R06_R01_t6  1
-    x_R06_T1_A9  seq_R06_R01_t7  1
-    x_R06_T1_A9  seq_R06_R01_t8  1
-    x_R06_T1_A9  seq_R06_R01_t9  1
-    x_R06_T1_A9  seq_R06_R01_t10  1
-    x_R06_T1_A9  seq_R06_R01_t11  1
-    x_R06_T1_A9  seq_R06_R01_t12  1
-    x_R06_T1_A9  seq_R06_R01_t13  1
-    x_R06_T1_A9  seq_R06_R01_t14  1
-    x_R06_T1_A9  seq_R06_R01_t15  1
-    x_R06_T1_A9  seq_R06_R01_t16  1
-    x_R06_T1_A9  seq_R06_R01_t17  1
-    x_R06_T1_A9  seq_R06_R01_t18  1
+    x_R06_T1_A9  seq_R06_R11_t5  1
+    x_R06_T1_A9  seq_R06_R11_t6  1
+    x_R06_T1_A9  seq_R06_R11_t7  1
+    x_R06_T1_A9  seq_R06_R11_t8  1
+    x_R06_T1_A9  seq_R06_R11_t9  1
+    x_R06_T1_A9  seq_R06_R11_t10  1
+    x_R06_T1_A9  seq_R06_R11_t11  1
+    x_R06_T1_A9  seq_R06_R11_t12  1
+    x_R06_T1_A9  seq_R06_R11_t13  1
+    x_R06_T1_A9  seq_R06_R11_t14  1
+    x_R06_T1_A9  seq_R06_R11_t15  1
+    x_R06_T1_A9  seq_R06_R11_t16  1
+    x_R06_T1_A9  seq_R06_R11_t17  1
+    x_R06_T1_A9  seq_R06_R11_t18  1
     x_R06_T1_A9  cap_T1_A3  1
     x_R06_T1_A9  cap_T1_A4  1
     x_R06_T1_A9  cap_T1_A5  1
@@ -1916,32 +1803,32 @@ COLUMNS
     x_R07_T1_B2  Obj       2000.2649722578396
     x_R07_T1_B2  once_R07  1
     x_R07_T1_B2  slot_T1_B2  1
-    x_R07_T1_B2  seq_R07_R11_t5  1
+    x_R07_T1_B2  seq_R07_R02_t5  1
     x_R07_T1_B2  seq_R08_R07_t5  -1
     x_R07_T1_A3  Obj       2400.3179667094078
     x_R07_T1_A3  once_R07  1
     x_R07_T1_A3  slot_T1_A3  1
-    x_R07_T1_A3  seq_R07_R11_t5  1
-    x_R07_T1_A3  seq_R07_R11_t6  1
+    x_R07_T1_A3  seq_R07_R02_t5  1
+    x_R07_T1_A3  seq_R07_R02_t6  1
     x_R07_T1_A3  seq_R08_R07_t5  -1
     x_R07_T1_A3  seq_R08_R07_t6  -1
     x_R07_T1_A3  cap_T1_A3  1
     x_R07_T1_B3  Obj       2800.3709611609756
     x_R07_T1_B3  once_R07  1
     x_R07_T1_B3  slot_T1_B3  1
-    x_R07_T1_B3  seq_R07_R11_t5  1
-    x_R07_T1_B3  seq_R07_R11_t6  1
-    x_R07_T1_B3  seq_R07_R11_t7  1
+    x_R07_T1_B3  seq_R07_R02_t5  1
+    x_R07_T1_B3  seq_R07_R02_t6  1
+    x_R07_T1_B3  seq_R07_R02_t7  1
     x_R07_T1_B3  seq_R08_R07_t5  -1
     x_R07_T1_B3  seq_R08_R07_t6  -1
     x_R07_T1_B3  seq_R08_R07_t7  -1
     x_R07_T1_A4  Obj       3200.4239556125435
     x_R07_T1_A4  once_R07  1
     x_R07_T1_A4  slot_T1_A4  1
-    x_R07_T1_A4  seq_R07_R11_t5  1
-    x_R07_T1_A4  seq_R07_R11_t6  1
-    x_R07_T1_A4  seq_R07_R11_t7  1
-    x_R07_T1_A4  seq_R07_R11_t8  1
+    x_R07_T1_A4  seq_R07_R02_t5  1
+    x_R07_T1_A4  seq_R07_R02_t6  1
+    x_R07_T1_A4  seq_R07_R02_t7  1
+    x_R07_T1_A4  seq_R07_R02_t8  1
     x_R07_T1_A4  seq_R08_R07_t5  -1
     x_R07_T1_A4  seq_R08_R07_t6  -1
     x_R07_T1_A4  seq_R08_R07_t7  -1
@@ -1951,11 +1838,11 @@ COLUMNS
     x_R07_T1_B4  Obj       3600.4769500641114
     x_R07_T1_B4  once_R07  1
     x_R07_T1_B4  slot_T1_B4  1
-    x_R07_T1_B4  seq_R07_R11_t5  1
-    x_R07_T1_B4  seq_R07_R11_t6  1
-    x_R07_T1_B4  seq_R07_R11_t7  1
-    x_R07_T1_B4  seq_R07_R11_t8  1
-    x_R07_T1_B4  seq_R07_R11_t9  1
+    x_R07_T1_B4  seq_R07_R02_t5  1
+    x_R07_T1_B4  seq_R07_R02_t6  1
+    x_R07_T1_B4  seq_R07_R02_t7  1
+    x_R07_T1_B4  seq_R07_R02_t8  1
+    x_R07_T1_B4  seq_R07_R02_t9  1
     x_R07_T1_B4  seq_R08_R07_t5  -1
     x_R07_T1_B4  seq_R08_R07_t6  -1
     x_R07_T1_B4  seq_R08_R07_t7  -1
@@ -1965,12 +1852,12 @@ COLUMNS
     x_R07_T1_A5  Obj       4000.5299445156793
     x_R07_T1_A5  once_R07  1
     x_R07_T1_A5  slot_T1_A5  1
-    x_R07_T1_A5  seq_R07_R11_t5  1
-    x_R07_T1_A5  seq_R07_R11_t6  1
-    x_R07_T1_A5  seq_R07_R11_t7  1
-    x_R07_T1_A5  seq_R07_R11_t8  1
-    x_R07_T1_A5  seq_R07_R11_t9  1
-    x_R07_T1_A5  seq_R07_R11_t10  1
+    x_R07_T1_A5  seq_R07_R02_t5  1
+    x_R07_T1_A5  seq_R07_R02_t6  1
+    x_R07_T1_A5  seq_R07_R02_t7  1
+    x_R07_T1_A5  seq_R07_R02_t8  1
+    x_R07_T1_A5  seq_R07_R02_t9  1
+    x_R07_T1_A5  seq_R07_R02_t10  1
     x_R07_T1_A5  seq_R08_R07_t5  -1
     x_R07_T1_A5  seq_R08_R07_t6  -1
     x_R07_T1_A5  seq_R08_R07_t7  -1
@@ -1983,13 +1870,13 @@ COLUMNS
     x_R07_T1_B5  Obj       4400.5829389672472
     x_R07_T1_B5  once_R07  1
     x_R07_T1_B5  slot_T1_B5  1
-    x_R07_T1_B5  seq_R07_R11_t5  1
-    x_R07_T1_B5  seq_R07_R11_t6  1
-    x_R07_T1_B5  seq_R07_R11_t7  1
-    x_R07_T1_B5  seq_R07_R11_t8  1
-    x_R07_T1_B5  seq_R07_R11_t9  1
-    x_R07_T1_B5  seq_R07_R11_t10  1
-    x_R07_T1_B5  seq_R07_R11_t11  1
+    x_R07_T1_B5  seq_R07_R02_t5  1
+    x_R07_T1_B5  seq_R07_R02_t6  1
+    x_R07_T1_B5  seq_R07_R02_t7  1
+    x_R07_T1_B5  seq_R07_R02_t8  1
+    x_R07_T1_B5  seq_R07_R02_t9  1
+    x_R07_T1_B5  seq_R07_R02_t10  1
+    x_R07_T1_B5  seq_R07_R02_t11  1
     x_R07_T1_B5  seq_R08_R07_t5  -1
     x_R07_T1_B5  seq_R08_R07_t6  -1
     x_R07_T1_B5  seq_R08_R07_t7  -1
@@ -2002,14 +1889,14 @@ COLUMNS
     x_R07_T1_A6  Obj       4800.6359334188155
     x_R07_T1_A6  once_R07  1
     x_R07_T1_A6  slot_T1_A6  1
-    x_R07_T1_A6  seq_R07_R11_t5  1
-    x_R07_T1_A6  seq_R07_R11_t6  1
-    x_R07_T1_A6  seq_R07_R11_t7  1
-    x_R07_T1_A6  seq_R07_R11_t8  1
-    x_R07_T1_A6  seq_R07_R11_t9  1
-    x_R07_T1_A6  seq_R07_R11_t10  1
-    x_R07_T1_A6  seq_R07_R11_t11  1
-    x_R07_T1_A6  seq_R07_R11_t12  1
+    x_R07_T1_A6  seq_R07_R02_t5  1
+    x_R07_T1_A6  seq_R07_R02_t6  1
+    x_R07_T1_A6  seq_R07_R02_t7  1
+    x_R07_T1_A6  seq_R07_R02_t8  1
+    x_R07_T1_A6  seq_R07_R02_t9  1
+    x_R07_T1_A6  seq_R07_R02_t10  1
+    x_R07_T1_A6  seq_R07_R02_t11  1
+    x_R07_T1_A6  seq_R07_R02_t12  1
     x_R07_T1_A6  seq_R08_R07_t5  -1
     x_R07_T1_A6  seq_R08_R07_t6  -1
     x_R07_T1_A6  seq_R08_R07_t7  -1
@@ -2025,15 +1912,15 @@ COLUMNS
     x_R07_T1_B6  Obj       5200.6889278703838
     x_R07_T1_B6  once_R07  1
     x_R07_T1_B6  slot_T1_B6  1
-    x_R07_T1_B6  seq_R07_R11_t5  1
-    x_R07_T1_B6  seq_R07_R11_t6  1
-    x_R07_T1_B6  seq_R07_R11_t7  1
-    x_R07_T1_B6  seq_R07_R11_t8  1
-    x_R07_T1_B6  seq_R07_R11_t9  1
-    x_R07_T1_B6  seq_R07_R11_t10  1
-    x_R07_T1_B6  seq_R07_R11_t11  1
-    x_R07_T1_B6  seq_R07_R11_t12  1
-    x_R07_T1_B6  seq_R07_R11_t13  1
+    x_R07_T1_B6  seq_R07_R02_t5  1
+    x_R07_T1_B6  seq_R07_R02_t6  1
+    x_R07_T1_B6  seq_R07_R02_t7  1
+    x_R07_T1_B6  seq_R07_R02_t8  1
+    x_R07_T1_B6  seq_R07_R02_t9  1
+    x_R07_T1_B6  seq_R07_R02_t10  1
+    x_R07_T1_B6  seq_R07_R02_t11  1
+    x_R07_T1_B6  seq_R07_R02_t12  1
+    x_R07_T1_B6  seq_R07_R02_t13  1
     x_R07_T1_B6  seq_R08_R07_t5  -1
     x_R07_T1_B6  seq_R08_R07_t6  -1
     x_R07_T1_B6  seq_R08_R07_t7  -1
@@ -2049,16 +1936,16 @@ COLUMNS
     x_R07_T1_A7  Obj       5600.7419223219513
     x_R07_T1_A7  once_R07  1
     x_R07_T1_A7  slot_T1_A7  1
-    x_R07_T1_A7  seq_R07_R11_t5  1
-    x_R07_T1_A7  seq_R07_R11_t6  1
-    x_R07_T1_A7  seq_R07_R11_t7  1
-    x_R07_T1_A7  seq_R07_R11_t8  1
-    x_R07_T1_A7  seq_R07_R11_t9  1
-    x_R07_T1_A7  seq_R07_R11_t10  1
-    x_R07_T1_A7  seq_R07_R11_t11  1
-    x_R07_T1_A7  seq_R07_R11_t12  1
-    x_R07_T1_A7  seq_R07_R11_t13  1
-    x_R07_T1_A7  seq_R07_R11_t14  1
+    x_R07_T1_A7  seq_R07_R02_t5  1
+    x_R07_T1_A7  seq_R07_R02_t6  1
+    x_R07_T1_A7  seq_R07_R02_t7  1
+    x_R07_T1_A7  seq_R07_R02_t8  1
+    x_R07_T1_A7  seq_R07_R02_t9  1
+    x_R07_T1_A7  seq_R07_R02_t10  1
+    x_R07_T1_A7  seq_R07_R02_t11  1
+    x_R07_T1_A7  seq_R07_R02_t12  1
+    x_R07_T1_A7  seq_R07_R02_t13  1
+    x_R07_T1_A7  seq_R07_R02_t14  1
     x_R07_T1_A7  seq_R08_R07_t5  -1
     x_R07_T1_A7  seq_R08_R07_t6  -1
     x_R07_T1_A7  seq_R08_R07_t7  -1
@@ -2076,17 +1963,17 @@ COLUMNS
     x_R07_T1_B7  Obj       6000.7949167735196
     x_R07_T1_B7  once_R07  1
     x_R07_T1_B7  slot_T1_B7  1
-    x_R07_T1_B7  seq_R07_R11_t5  1
-    x_R07_T1_B7  seq_R07_R11_t6  1
-    x_R07_T1_B7  seq_R07_R11_t7  1
-    x_R07_T1_B7  seq_R07_R11_t8  1
-    x_R07_T1_B7  seq_R07_R11_t9  1
-    x_R07_T1_B7  seq_R07_R11_t10  1
-    x_R07_T1_B7  seq_R07_R11_t11  1
-    x_R07_T1_B7  seq_R07_R11_t12  1
-    x_R07_T1_B7  seq_R07_R11_t13  1
-    x_R07_T1_B7  seq_R07_R11_t14  1
-    x_R07_T1_B7  seq_R07_R11_t15  1
+    x_R07_T1_B7  seq_R07_R02_t5  1
+    x_R07_T1_B7  seq_R07_R02_t6  1
+    x_R07_T1_B7  seq_R07_R02_t7  1
+    x_R07_T1_B7  seq_R07_R02_t8  1
+    x_R07_T1_B7  seq_R07_R02_t9  1
+    x_R07_T1_B7  seq_R07_R02_t10  1
+    x_R07_T1_B7  seq_R07_R02_t11  1
+    x_R07_T1_B7  seq_R07_R02_t12  1
+    x_R07_T1_B7  seq_R07_R02_t13  1
+    x_R07_T1_B7  seq_R07_R02_t14  1
+    x_R07_T1_B7  seq_R07_R02_t15  1
     x_R07_T1_B7  seq_R08_R07_t5  -1
     x_R07_T1_B7  seq_R08_R07_t6  -1
     x_R07_T1_B7  seq_R08_R07_t7  -1
@@ -2104,18 +1991,18 @@ COLUMNS
     x_R07_T1_A8  Obj       6400.847911225087
     x_R07_T1_A8  once_R07  1
     x_R07_T1_A8  slot_T1_A8  1
-    x_R07_T1_A8  seq_R07_R11_t5  1
-    x_R07_T1_A8  seq_R07_R11_t6  1
-    x_R07_T1_A8  seq_R07_R11_t7  1
-    x_R07_T1_A8  seq_R07_R11_t8  1
-    x_R07_T1_A8  seq_R07_R11_t9  1
-    x_R07_T1_A8  seq_R07_R11_t10  1
-    x_R07_T1_A8  seq_R07_R11_t11  1
-    x_R07_T1_A8  seq_R07_R11_t12  1
-    x_R07_T1_A8  seq_R07_R11_t13  1
-    x_R07_T1_A8  seq_R07_R11_t14  1
-    x_R07_T1_A8  seq_R07_R11_t15  1
-    x_R07_T1_A8  seq_R07_R11_t16  1
+    x_R07_T1_A8  seq_R07_R02_t5  1
+    x_R07_T1_A8  seq_R07_R02_t6  1
+    x_R07_T1_A8  seq_R07_R02_t7  1
+    x_R07_T1_A8  seq_R07_R02_t8  1
+    x_R07_T1_A8  seq_R07_R02_t9  1
+    x_R07_T1_A8  seq_R07_R02_t10  1
+    x_R07_T1_A8  seq_R07_R02_t11  1
+    x_R07_T1_A8  seq_R07_R02_t12  1
+    x_R07_T1_A8  seq_R07_R02_t13  1
+    x_R07_T1_A8  seq_R07_R02_t14  1
+    x_R07_T1_A8  seq_R07_R02_t15  1
+    x_R07_T1_A8  seq_R07_R02_t16  1
     x_R07_T1_A8  seq_R08_R07_t5  -1
     x_R07_T1_A8  seq_R08_R07_t6  -1
     x_R07_T1_A8  seq_R08_R07_t7  -1
@@ -2135,19 +2022,19 @@ COLUMNS
     x_R07_T1_B8  Obj       6800.9009056766554
     x_R07_T1_B8  once_R07  1
     x_R07_T1_B8  slot_T1_B8  1
-    x_R07_T1_B8  seq_R07_R11_t5  1
-    x_R07_T1_B8  seq_R07_R11_t6  1
-    x_R07_T1_B8  seq_R07_R11_t7  1
-    x_R07_T1_B8  seq_R07_R11_t8  1
-    x_R07_T1_B8  seq_R07_R11_t9  1
-    x_R07_T1_B8  seq_R07_R11_t10  1
-    x_R07_T1_B8  seq_R07_R11_t11  1
-    x_R07_T1_B8  seq_R07_R11_t12  1
-    x_R07_T1_B8  seq_R07_R11_t13  1
-    x_R07_T1_B8  seq_R07_R11_t14  1
-    x_R07_T1_B8  seq_R07_R11_t15  1
-    x_R07_T1_B8  seq_R07_R11_t16  1
-    x_R07_T1_B8  seq_R07_R11_t17  1
+    x_R07_T1_B8  seq_R07_R02_t5  1
+    x_R07_T1_B8  seq_R07_R02_t6  1
+    x_R07_T1_B8  seq_R07_R02_t7  1
+    x_R07_T1_B8  seq_R07_R02_t8  1
+    x_R07_T1_B8  seq_R07_R02_t9  1
+    x_R07_T1_B8  seq_R07_R02_t10  1
+    x_R07_T1_B8  seq_R07_R02_t11  1
+    x_R07_T1_B8  seq_R07_R02_t12  1
+    x_R07_T1_B8  seq_R07_R02_t13  1
+    x_R07_T1_B8  seq_R07_R02_t14  1
+    x_R07_T1_B8  seq_R07_R02_t15  1
+    x_R07_T1_B8  seq_R07_R02_t16  1
+    x_R07_T1_B8  seq_R07_R02_t17  1
     x_R07_T1_B8  seq_R08_R07_t5  -1
     x_R07_T1_B8  seq_R08_R07_t6  -1
     x_R07_T1_B8  seq_R08_R07_t7  -1
@@ -2167,20 +2054,20 @@ COLUMNS
     x_R07_T1_A9  Obj       7200.9539001282228
     x_R07_T1_A9  once_R07  1
     x_R07_T1_A9  slot_T1_A9  1
-    x_R07_T1_A9  seq_R07_R11_t5  1
-    x_R07_T1_A9  seq_R07_R11_t6  1
-    x_R07_T1_A9  seq_R07_R11_t7  1
-    x_R07_T1_A9  seq_R07_R11_t8  1
-    x_R07_T1_A9  seq_R07_R11_t9  1
-    x_R07_T1_A9  seq_R07_R11_t10  1
-    x_R07_T1_A9  seq_R07_R11_t11  1
-    x_R07_T1_A9  seq_R07_R11_t12  1
-    x_R07_T1_A9  seq_R07_R11_t13  1
-    x_R07_T1_A9  seq_R07_R11_t14  1
-    x_R07_T1_A9  seq_R07_R11_t15  1
-    x_R07_T1_A9  seq_R07_R11_t16  1
-    x_R07_T1_A9  seq_R07_R11_t17  1
-    x_R07_T1_A9  seq_R07_R11_t18  1
+    x_R07_T1_A9  seq_R07_R02_t5  1
+    x_R07_T1_A9  seq_R07_R02_t6  1
+    x_R07_T1_A9  seq_R07_R02_t7  1
+    x_R07_T1_A9  seq_R07_R02_t8  1
+    x_R07_T1_A9  seq_R07_R02_t9  1
+    x_R07_T1_A9  seq_R07_R02_t10  1
+    x_R07_T1_A9  seq_R07_R02_t11  1
+    x_R07_T1_A9  seq_R07_R02_t12  1
+    x_R07_T1_A9  seq_R07_R02_t13  1
+    x_R07_T1_A9  seq_R07_R02_t14  1
+    x_R07_T1_A9  seq_R07_R02_t15  1
+    x_R07_T1_A9  seq_R07_R02_t16  1
+    x_R07_T1_A9  seq_R07_R02_t17  1
+    x_R07_T1_A9  seq_R07_R02_t18  1
     x_R07_T1_A9  seq_R08_R07_t5  -1
     x_R07_T1_A9  seq_R08_R07_t6  -1
     x_R07_T1_A9  seq_R08_R07_t7  -1
@@ -2202,21 +2089,21 @@ COLUMNS
     x_R07_T1_B9  Obj       7601.0068945797912
     x_R07_T1_B9  once_R07  1
     x_R07_T1_B9  slot_T1_B9  1
-    x_R07_T1_B9  seq_R07_R11_t5  1
-    x_R07_T1_B9  seq_R07_R11_t6  1
-    x_R07_T1_B9  seq_R07_R11_t7  1
-    x_R07_T1_B9  seq_R07_R11_t8  1
-    x_R07_T1_B9  seq_R07_R11_t9  1
-    x_R07_T1_B9  seq_R07_R11_t10  1
-    x_R07_T1_B9  seq_R07_R11_t11  1
-    x_R07_T1_B9  seq_R07_R11_t12  1
-    x_R07_T1_B9  seq_R07_R11_t13  1
-    x_R07_T1_B9  seq_R07_R11_t14  1
-    x_R07_T1_B9  seq_R07_R11_t15  1
-    x_R07_T1_B9  seq_R07_R11_t16  1
-    x_R07_T1_B9  seq_R07_R11_t17  1
-    x_R07_T1_B9  seq_R07_R11_t18  1
-    x_R07_T1_B9  seq_R07_R11_t19  1
+    x_R07_T1_B9  seq_R07_R02_t5  1
+    x_R07_T1_B9  seq_R07_R02_t6  1
+    x_R07_T1_B9  seq_R07_R02_t7  1
+    x_R07_T1_B9  seq_R07_R02_t8  1
+    x_R07_T1_B9  seq_R07_R02_t9  1
+    x_R07_T1_B9  seq_R07_R02_t10  1
+    x_R07_T1_B9  seq_R07_R02_t11  1
+    x_R07_T1_B9  seq_R07_R02_t12  1
+    x_R07_T1_B9  seq_R07_R02_t13  1
+    x_R07_T1_B9  seq_R07_R02_t14  1
+    x_R07_T1_B9  seq_R07_R02_t15  1
+    x_R07_T1_B9  seq_R07_R02_t16  1
+    x_R07_T1_B9  seq_R07_R02_t17  1
+    x_R07_T1_B9  seq_R07_R02_t18  1
+    x_R07_T1_B9  seq_R07_R02_t19  1
     x_R07_T1_B9  seq_R08_R07_t5  -1
     x_R07_T1_B9  seq_R08_R07_t6  -1
     x_R07_T1_B9  seq_R08_R07_t7  -1
@@ -2238,22 +2125,22 @@ COLUMNS
     x_R07_T1_A10  Obj       8001.0598890313586
     x_R07_T1_A10  once_R07  1
     x_R07_T1_A10  slot_T1_A10  1
-    x_R07_T1_A10  seq_R07_R11_t5  1
-    x_R07_T1_A10  seq_R07_R11_t6  1
-    x_R07_T1_A10  seq_R07_R11_t7  1
-    x_R07_T1_A10  seq_R07_R11_t8  1
-    x_R07_T1_A10  seq_R07_R11_t9  1
-    x_R07_T1_A10  seq_R07_R11_t10  1
-    x_R07_T1_A10  seq_R07_R11_t11  1
-    x_R07_T1_A10  seq_R07_R11_t12  1
-    x_R07_T1_A10  seq_R07_R11_t13  1
-    x_R07_T1_A10  seq_R07_R11_t14  1
-    x_R07_T1_A10  seq_R07_R11_t15  1
-    x_R07_T1_A10  seq_R07_R11_t16  1
-    x_R07_T1_A10  seq_R07_R11_t17  1
-    x_R07_T1_A10  seq_R07_R11_t18  1
-    x_R07_T1_A10  seq_R07_R11_t19  1
-    x_R07_T1_A10  seq_R07_R11_t20  1
+    x_R07_T1_A10  seq_R07_R02_t5  1
+    x_R07_T1_A10  seq_R07_R02_t6  1
+    x_R07_T1_A10  seq_R07_R02_t7  1
+    x_R07_T1_A10  seq_R07_R02_t8  1
+    x_R07_T1_A10  seq_R07_R02_t9  1
+    x_R07_T1_A10  seq_R07_R02_t10  1
+    x_R07_T1_A10  seq_R07_R02_t11  1
+    x_R07_T1_A10  seq_R07_R02_t12  1
+    x_R07_T1_A10  seq_R07_R02_t13  1
+    x_R07_T1_A10  seq_R07_R02_t14  1
+    x_R07_T1_A10  seq_R07_R02_t15  1
+    x_R07_T1_A10  seq_R07_R02_t16  1
+    x_R07_T1_A10  seq_R07_R02_t17  1
+    x_R07_T1_A10  seq_R07_R02_t18  1
+    x_R07_T1_A10  seq_R07_R02_t19  1
+    x_R07_T1_A10  seq_R07_R02_t20  1
     x_R07_T1_A10  seq_R08_R07_t5  -1
     x_R07_T1_A10  seq_R08_R07_t6  -1
     x_R07_T1_A10  seq_R08_R07_t7  -1
@@ -2289,7 +2176,6 @@ COLUMNS
     x_R08_T1_A3  seq_R03_R08_t6  -1
     x_R08_T1_A3  seq_R08_R07_t5  1
     x_R08_T1_A3  seq_R08_R07_t6  1
-    x_R08_T1_A3  cap_T1_A3  1
     x_R08_T1_B3  Obj       2800.3709611609756
     x_R08_T1_B3  once_R08  1
     x_R08_T1_B3  slot_T1_B3  1
@@ -2310,7 +2196,6 @@ COLUMNS
     x_R08_T1_A4  seq_R08_R07_t6  1
     x_R08_T1_A4  seq_R08_R07_t7  1
     x_R08_T1_A4  seq_R08_R07_t8  1
-    x_R08_T1_A4  cap_T1_A3  1
     x_R08_T1_A4  cap_T1_A4  1
     x_R08_T1_B4  Obj       3600.4769500641114
     x_R08_T1_B4  once_R08  1
@@ -2341,7 +2226,6 @@ COLUMNS
     x_R08_T1_A5  seq_R08_R07_t8  1
     x_R08_T1_A5  seq_R08_R07_t9  1
     x_R08_T1_A5  seq_R08_R07_t10  1
-    x_R08_T1_A5  cap_T1_A3  1
     x_R08_T1_A5  cap_T1_A4  1
     x_R08_T1_A5  cap_T1_A5  1
     x_R08_T1_B5  Obj       4400.5829389672472
@@ -2382,7 +2266,6 @@ COLUMNS
     x_R08_T1_A6  seq_R08_R07_t10  1
     x_R08_T1_A6  seq_R08_R07_t11  1
     x_R08_T1_A6  seq_R08_R07_t12  1
-    x_R08_T1_A6  cap_T1_A3  1
     x_R08_T1_A6  cap_T1_A4  1
     x_R08_T1_A6  cap_T1_A5  1
     x_R08_T1_A6  cap_T1_A6  1
@@ -2433,7 +2316,6 @@ COLUMNS
     x_R08_T1_A7  seq_R08_R07_t12  1
     x_R08_T1_A7  seq_R08_R07_t13  1
     x_R08_T1_A7  seq_R08_R07_t14  1
-    x_R08_T1_A7  cap_T1_A3  1
     x_R08_T1_A7  cap_T1_A4  1
     x_R08_T1_A7  cap_T1_A5  1
     x_R08_T1_A7  cap_T1_A6  1
@@ -2492,7 +2374,6 @@ COLUMNS
     x_R08_T1_A8  seq_R08_R07_t14  1
     x_R08_T1_A8  seq_R08_R07_t15  1
     x_R08_T1_A8  seq_R08_R07_t16  1
-    x_R08_T1_A8  cap_T1_A3  1
     x_R08_T1_A8  cap_T1_A4  1
     x_R08_T1_A8  cap_T1_A5  1
     x_R08_T1_A8  cap_T1_A6  1
@@ -2559,7 +2440,6 @@ COLUMNS
     x_R08_T1_A9  seq_R08_R07_t16  1
     x_R08_T1_A9  seq_R08_R07_t17  1
     x_R08_T1_A9  seq_R08_R07_t18  1
-    x_R08_T1_A9  cap_T1_A3  1
     x_R08_T1_A9  cap_T1_A4  1
     x_R08_T1_A9  cap_T1_A5  1
     x_R08_T1_A9  cap_T1_A6  1
@@ -2631,7 +2511,6 @@ COLUMNS
     x_R08_T1_A10  seq_R08_R07_t18  1
     x_R08_T1_A10  seq_R08_R07_t19  1
     x_R08_T1_A10  seq_R08_R07_t20  1
-    x_R08_T1_A10  cap_T1_A3  1
     x_R08_T1_A10  cap_T1_A4  1
     x_R08_T1_A10  cap_T1_A5  1
     x_R08_T1_A10  cap_T1_A6  1
@@ -2650,7 +2529,6 @@ COLUMNS
     x_R09_T1_A3  seq_R05_R09_t6  -1
     x_R09_T1_A3  seq_R09_R03_t5  1
     x_R09_T1_A3  seq_R09_R03_t6  1
-    x_R09_T1_A3  cap_T1_A3  1
     x_R09_T1_B3  Obj       2800.3709611609756
     x_R09_T1_B3  once_R09  1
     x_R09_T1_B3  slot_T1_B3  1
@@ -2671,7 +2549,6 @@ COLUMNS
     x_R09_T1_A4  seq_R09_R03_t6  1
     x_R09_T1_A4  seq_R09_R03_t7  1
     x_R09_T1_A4  seq_R09_R03_t8  1
-    x_R09_T1_A4  cap_T1_A3  1
     x_R09_T1_A4  cap_T1_A4  1
     x_R09_T1_B4  Obj       3600.4769500641114
     x_R09_T1_B4  once_R09  1
@@ -2702,7 +2579,6 @@ COLUMNS
     x_R09_T1_A5  seq_R09_R03_t8  1
     x_R09_T1_A5  seq_R09_R03_t9  1
     x_R09_T1_A5  seq_R09_R03_t10  1
-    x_R09_T1_A5  cap_T1_A3  1
     x_R09_T1_A5  cap_T1_A4  1
     x_R09_T1_A5  cap_T1_A5  1
     x_R09_T1_B5  Obj       4400.5829389672472
@@ -2743,7 +2619,6 @@ COLUMNS
     x_R09_T1_A6  seq_R09_R03_t10  1
     x_R09_T1_A6  seq_R09_R03_t11  1
     x_R09_T1_A6  seq_R09_R03_t12  1
-    x_R09_T1_A6  cap_T1_A3  1
     x_R09_T1_A6  cap_T1_A4  1
     x_R09_T1_A6  cap_T1_A5  1
     x_R09_T1_A6  cap_T1_A6  1
@@ -2794,7 +2669,6 @@ COLUMNS
     x_R09_T1_A7  seq_R09_R03_t12  1
     x_R09_T1_A7  seq_R09_R03_t13  1
     x_R09_T1_A7  seq_R09_R03_t14  1
-    x_R09_T1_A7  cap_T1_A3  1
     x_R09_T1_A7  cap_T1_A4  1
     x_R09_T1_A7  cap_T1_A5  1
     x_R09_T1_A7  cap_T1_A6  1
@@ -2853,7 +2727,6 @@ COLUMNS
     x_R09_T1_A8  seq_R09_R03_t14  1
     x_R09_T1_A8  seq_R09_R03_t15  1
     x_R09_T1_A8  seq_R09_R03_t16  1
-    x_R09_T1_A8  cap_T1_A3  1
     x_R09_T1_A8  cap_T1_A4  1
     x_R09_T1_A8  cap_T1_A5  1
     x_R09_T1_A8  cap_T1_A6  1
@@ -2920,7 +2793,6 @@ COLUMNS
     x_R09_T1_A9  seq_R09_R03_t16  1
     x_R09_T1_A9  seq_R09_R03_t17  1
     x_R09_T1_A9  seq_R09_R03_t18  1
-    x_R09_T1_A9  cap_T1_A3  1
     x_R09_T1_A9  cap_T1_A4  1
     x_R09_T1_A9  cap_T1_A5  1
     x_R09_T1_A9  cap_T1_A6  1
@@ -2974,7 +2846,6 @@ COLUMNS
     x_R10_T1_A3  seq_R04_R10_t6  -1
     x_R10_T1_A3  seq_R10_R05_t5  1
     x_R10_T1_A3  seq_R10_R05_t6  1
-    x_R10_T1_A3  cap_T1_A3  1
     x_R10_T1_B3  Obj       2800.3709611609756
     x_R10_T1_B3  once_R10  1
     x_R10_T1_B3  slot_T1_B3  1
@@ -2995,7 +2866,6 @@ COLUMNS
     x_R10_T1_A4  seq_R10_R05_t6  1
     x_R10_T1_A4  seq_R10_R05_t7  1
     x_R10_T1_A4  seq_R10_R05_t8  1
-    x_R10_T1_A4  cap_T1_A3  1
     x_R10_T1_A4  cap_T1_A4  1
     x_R10_T1_B4  Obj       3600.4769500641114
     x_R10_T1_B4  once_R10  1
@@ -3026,7 +2896,6 @@ COLUMNS
     x_R10_T1_A5  seq_R10_R05_t8  1
     x_R10_T1_A5  seq_R10_R05_t9  1
     x_R10_T1_A5  seq_R10_R05_t10  1
-    x_R10_T1_A5  cap_T1_A3  1
     x_R10_T1_A5  cap_T1_A4  1
     x_R10_T1_A5  cap_T1_A5  1
     x_R10_T1_B5  Obj       4400.5829389672472
@@ -3067,7 +2936,6 @@ COLUMNS
     x_R10_T1_A6  seq_R10_R05_t10  1
     x_R10_T1_A6  seq_R10_R05_t11  1
     x_R10_T1_A6  seq_R10_R05_t12  1
-    x_R10_T1_A6  cap_T1_A3  1
     x_R10_T1_A6  cap_T1_A4  1
     x_R10_T1_A6  cap_T1_A5  1
     x_R10_T1_A6  cap_T1_A6  1
@@ -3118,7 +2986,6 @@ COLUMNS
     x_R10_T1_A7  seq_R10_R05_t12  1
     x_R10_T1_A7  seq_R10_R05_t13  1
     x_R10_T1_A7  seq_R10_R05_t14  1
-    x_R10_T1_A7  cap_T1_A3  1
     x_R10_T1_A7  cap_T1_A4  1
     x_R10_T1_A7  cap_T1_A5  1
     x_R10_T1_A7  cap_T1_A6  1
@@ -3177,7 +3044,6 @@ COLUMNS
     x_R10_T1_A8  seq_R10_R05_t14  1
     x_R10_T1_A8  seq_R10_R05_t15  1
     x_R10_T1_A8  seq_R10_R05_t16  1
-    x_R10_T1_A8  cap_T1_A3  1
     x_R10_T1_A8  cap_T1_A4  1
     x_R10_T1_A8  cap_T1_A5  1
     x_R10_T1_A8  cap_T1_A6  1
@@ -3244,7 +3110,6 @@ COLUMNS
     x_R10_T1_A9  seq_R10_R05_t16  1
     x_R10_T1_A9  seq_R10_R05_t17  1
     x_R10_T1_A9  seq_R10_R05_t18  1
-    x_R10_T1_A9  cap_T1_A3  1
     x_R10_T1_A9  cap_T1_A4  1
     x_R10_T1_A9  cap_T1_A5  1
     x_R10_T1_A9  cap_T1_A6  1
@@ -3254,111 +3119,108 @@ COLUMNS
     x_R11_T1_B2  Obj       2000.2649722578396
     x_R11_T1_B2  once_R11  1
     x_R11_T1_B2  slot_T1_B2  1
-    x_R11_T1_B2  seq_R07_R11_t5  -1
-    x_R11_T1_B2  seq_R11_R02_t5  1
+    x_R11_T1_B2  seq_R06_R11_t5  -1
+    x_R11_T1_B2  seq_R11_R01_t5  1
     x_R11_T1_A3  Obj       2400.3179667094078
     x_R11_T1_A3  once_R11  1
     x_R11_T1_A3  slot_T1_A3  1
-    x_R11_T1_A3  seq_R07_R11_t5  -1
-    x_R11_T1_A3  seq_R07_R11_t6  -1
-    x_R11_T1_A3  seq_R11_R02_t5  1
-    x_R11_T1_A3  seq_R11_R02_t6  1
+    x_R11_T1_A3  seq_R06_R11_t5  -1
+    x_R11_T1_A3  seq_R06_R11_t6  -1
+    x_R11_T1_A3  seq_R11_R01_t5  1
+    x_R11_T1_A3  seq_R11_R01_t6  1
     x_R11_T1_A3  cap_T1_A3  1
     x_R11_T1_B3  Obj       2800.3709611609756
     x_R11_T1_B3  once_R11  1
     x_R11_T1_B3  slot_T1_B3  1
-    x_R11_T1_B3  seq_R07_R11_t5  -1
-    x_R11_T1_B3  seq_R07_R11_t6  -1
-    x_R11_T1_B3  seq_R07_R11_t7  -1
-    x_R11_T1_B3  seq_R11_R02_t5  1
-    x_R11_T1_B3  seq_R11_R02_t6  1
-    x_R11_T1_B3  seq_R11_R02_t7  1
-    x_R11_T1_B3  cap_T1_B3  1
+    x_R11_T1_B3  seq_R06_R11_t5  -1
+    x_R11_T1_B3  seq_R06_R11_t6  -1
+    x_R11_T1_B3  seq_R06_R11_t7  -1
+    x_R11_T1_B3  seq_R11_R01_t5  1
+    x_R11_T1_B3  seq_R11_R01_t6  1
+    x_R11_T1_B3  seq_R11_R01_t7  1
     x_R11_T1_A4  Obj       3200.4239556125435
     x_R11_T1_A4  once_R11  1
     x_R11_T1_A4  slot_T1_A4  1
-    x_R11_T1_A4  seq_R07_R11_t5  -1
-    x_R11_T1_A4  seq_R07_R11_t6  -1
-    x_R11_T1_A4  seq_R07_R11_t7  -1
-    x_R11_T1_A4  seq_R07_R11_t8  -1
-    x_R11_T1_A4  seq_R11_R02_t5  1
-    x_R11_T1_A4  seq_R11_R02_t6  1
-    x_R11_T1_A4  seq_R11_R02_t7  1
-    x_R11_T1_A4  seq_R11_R02_t8  1
+    x_R11_T1_A4  seq_R06_R11_t5  -1
+    x_R11_T1_A4  seq_R06_R11_t6  -1
+    x_R11_T1_A4  seq_R06_R11_t7  -1
+    x_R11_T1_A4  seq_R06_R11_t8  -1
+    x_R11_T1_A4  seq_R11_R01_t5  1
+    x_R11_T1_A4  seq_R11_R01_t6  1
+    x_R11_T1_A4  seq_R11_R01_t7  1
+    x_R11_T1_A4  seq_R11_R01_t8  1
     x_R11_T1_A4  cap_T1_A3  1
     x_R11_T1_A4  cap_T1_A4  1
     x_R11_T1_B4  Obj       3600.4769500641114
     x_R11_T1_B4  once_R11  1
     x_R11_T1_B4  slot_T1_B4  1
-    x_R11_T1_B4  seq_R07_R11_t5  -1
-    x_R11_T1_B4  seq_R07_R11_t6  -1
-    x_R11_T1_B4  seq_R07_R11_t7  -1
-    x_R11_T1_B4  seq_R07_R11_t8  -1
-    x_R11_T1_B4  seq_R07_R11_t9  -1
-    x_R11_T1_B4  seq_R11_R02_t5  1
-    x_R11_T1_B4  seq_R11_R02_t6  1
-    x_R11_T1_B4  seq_R11_R02_t7  1
-    x_R11_T1_B4  seq_R11_R02_t8  1
-    x_R11_T1_B4  seq_R11_R02_t9  1
-    x_R11_T1_B4  cap_T1_B3  1
+    x_R11_T1_B4  seq_R06_R11_t5  -1
+    x_R11_T1_B4  seq_R06_R11_t6  -1
+    x_R11_T1_B4  seq_R06_R11_t7  -1
+    x_R11_T1_B4  seq_R06_R11_t8  -1
+    x_R11_T1_B4  seq_R06_R11_t9  -1
+    x_R11_T1_B4  seq_R11_R01_t5  1
+    x_R11_T1_B4  seq_R11_R01_t6  1
+    x_R11_T1_B4  seq_R11_R01_t7  1
+    x_R11_T1_B4  seq_R11_R01_t8  1
+    x_R11_T1_B4  seq_R11_R01_t9  1
     x_R11_T1_B4  cap_T1_B4  1
     x_R11_T1_A5  Obj       4000.5299445156793
     x_R11_T1_A5  once_R11  1
     x_R11_T1_A5  slot_T1_A5  1
-    x_R11_T1_A5  seq_R07_R11_t5  -1
-    x_R11_T1_A5  seq_R07_R11_t6  -1
-    x_R11_T1_A5  seq_R07_R11_t7  -1
-    x_R11_T1_A5  seq_R07_R11_t8  -1
-    x_R11_T1_A5  seq_R07_R11_t9  -1
-    x_R11_T1_A5  seq_R07_R11_t10  -1
-    x_R11_T1_A5  seq_R11_R02_t5  1
-    x_R11_T1_A5  seq_R11_R02_t6  1
-    x_R11_T1_A5  seq_R11_R02_t7  1
-    x_R11_T1_A5  seq_R11_R02_t8  1
-    x_R11_T1_A5  seq_R11_R02_t9  1
-    x_R11_T1_A5  seq_R11_R02_t10  1
+    x_R11_T1_A5  seq_R06_R11_t5  -1
+    x_R11_T1_A5  seq_R06_R11_t6  -1
+    x_R11_T1_A5  seq_R06_R11_t7  -1
+    x_R11_T1_A5  seq_R06_R11_t8  -1
+    x_R11_T1_A5  seq_R06_R11_t9  -1
+    x_R11_T1_A5  seq_R06_R11_t10  -1
+    x_R11_T1_A5  seq_R11_R01_t5  1
+    x_R11_T1_A5  seq_R11_R01_t6  1
+    x_R11_T1_A5  seq_R11_R01_t7  1
+    x_R11_T1_A5  seq_R11_R01_t8  1
+    x_R11_T1_A5  seq_R11_R01_t9  1
+    x_R11_T1_A5  seq_R11_R01_t10  1
     x_R11_T1_A5  cap_T1_A3  1
     x_R11_T1_A5  cap_T1_A4  1
     x_R11_T1_A5  cap_T1_A5  1
     x_R11_T1_B5  Obj       4400.5829389672472
     x_R11_T1_B5  once_R11  1
     x_R11_T1_B5  slot_T1_B5  1
-    x_R11_T1_B5  seq_R07_R11_t5  -1
-    x_R11_T1_B5  seq_R07_R11_t6  -1
-    x_R11_T1_B5  seq_R07_R11_t7  -1
-    x_R11_T1_B5  seq_R07_R11_t8  -1
-    x_R11_T1_B5  seq_R07_R11_t9  -1
-    x_R11_T1_B5  seq_R07_R11_t10  -1
-    x_R11_T1_B5  seq_R07_R11_t11  -1
-    x_R11_T1_B5  seq_R11_R02_t5  1
-    x_R11_T1_B5  seq_R11_R02_t6  1
-    x_R11_T1_B5  seq_R11_R02_t7  1
-    x_R11_T1_B5  seq_R11_R02_t8  1
-    x_R11_T1_B5  seq_R11_R02_t9  1
-    x_R11_T1_B5  seq_R11_R02_t10  1
-    x_R11_T1_B5  seq_R11_R02_t11  1
-    x_R11_T1_B5  cap_T1_B3  1
+    x_R11_T1_B5  seq_R06_R11_t5  -1
+    x_R11_T1_B5  seq_R06_R11_t6  -1
+    x_R11_T1_B5  seq_R06_R11_t7  -1
+    x_R11_T1_B5  seq_R06_R11_t8  -1
+    x_R11_T1_B5  seq_R06_R11_t9  -1
+    x_R11_T1_B5  seq_R06_R11_t10  -1
+    x_R11_T1_B5  seq_R06_R11_t11  -1
+    x_R11_T1_B5  seq_R11_R01_t5  1
+    x_R11_T1_B5  seq_R11_R01_t6  1
+    x_R11_T1_B5  seq_R11_R01_t7  1
+    x_R11_T1_B5  seq_R11_R01_t8  1
+    x_R11_T1_B5  seq_R11_R01_t9  1
+    x_R11_T1_B5  seq_R11_R01_t10  1
+    x_R11_T1_B5  seq_R11_R01_t11  1
     x_R11_T1_B5  cap_T1_B4  1
     x_R11_T1_B5  cap_T1_B5  1
     x_R11_T1_A6  Obj       4800.6359334188155
     x_R11_T1_A6  once_R11  1
     x_R11_T1_A6  slot_T1_A6  1
-    x_R11_T1_A6  seq_R07_R11_t5  -1
-    x_R11_T1_A6  seq_R07_R11_t6  -1
-    x_R11_T1_A6  seq_R07_R11_t7  -1
-    x_R11_T1_A6  seq_R07_R11_t8  -1
-    x_R11_T1_A6  seq_R07_R11_t9  -1
-    x_R11_T1_A6  seq_R07_R11_t10  -1
-    x_R11_T1_A6  seq_R07_R11_t11  -1
-    x_R11_T1_A6  seq_R07_R11_t12  -1
-    x_R11_T1_A6  seq_R11_R02_t5  1
-    x_R11_T1_A6  seq_R11_R02_t6  1
-    x_R11_T1_A6  seq_R11_R02_t7  1
-    x_R11_T1_A6  seq_R11_R02_t8  1
-    x_R11_T1_A6  seq_R11_R02_t9  1
-    x_R11_T1_A6  seq_R11_R02_t10  1
-    x_R11_T1_A6  seq_R11_R02_t11  1
-    x_R11_T1_A6  seq_R11_R02_t12  1
+    x_R11_T1_A6  seq_R06_R11_t5  -1
+    x_R11_T1_A6  seq_R06_R11_t6  -1
+    x_R11_T1_A6  seq_R06_R11_t7  -1
+    x_R11_T1_A6  seq_R06_R11_t8  -1
+    x_R11_T1_A6  seq_R06_R11_t9  -1
+    x_R11_T1_A6  seq_R06_R11_t10  -1
+    x_R11_T1_A6  seq_R06_R11_t11  -1
+    x_R11_T1_A6  seq_R06_R11_t12  -1
+    x_R11_T1_A6  seq_R11_R01_t5  1
+    x_R11_T1_A6  seq_R11_R01_t6  1
+    x_R11_T1_A6  seq_R11_R01_t7  1
+    x_R11_T1_A6  seq_R11_R01_t8  1
+    x_R11_T1_A6  seq_R11_R01_t9  1
+    x_R11_T1_A6  seq_R11_R01_t10  1
+    x_R11_T1_A6  seq_R11_R01_t11  1
+    x_R11_T1_A6  seq_R11_R01_t12  1
     x_R11_T1_A6  cap_T1_A3  1
     x_R11_T1_A6  cap_T1_A4  1
     x_R11_T1_A6  cap_T1_A5  1
@@ -3366,51 +3228,50 @@ COLUMNS
     x_R11_T1_B6  Obj       5200.6889278703838
     x_R11_T1_B6  once_R11  1
     x_R11_T1_B6  slot_T1_B6  1
-    x_R11_T1_B6  seq_R07_R11_t5  -1
-    x_R11_T1_B6  seq_R07_R11_t6  -1
-    x_R11_T1_B6  seq_R07_R11_t7  -1
-    x_R11_T1_B6  seq_R07_R11_t8  -1
-    x_R11_T1_B6  seq_R07_R11_t9  -1
-    x_R11_T1_B6  seq_R07_R11_t10  -1
-    x_R11_T1_B6  seq_R07_R11_t11  -1
-    x_R11_T1_B6  seq_R07_R11_t12  -1
-    x_R11_T1_B6  seq_R07_R11_t13  -1
-    x_R11_T1_B6  seq_R11_R02_t5  1
-    x_R11_T1_B6  seq_R11_R02_t6  1
-    x_R11_T1_B6  seq_R11_R02_t7  1
-    x_R11_T1_B6  seq_R11_R02_t8  1
-    x_R11_T1_B6  seq_R11_R02_t9  1
-    x_R11_T1_B6  seq_R11_R02_t10  1
-    x_R11_T1_B6  seq_R11_R02_t11  1
-    x_R11_T1_B6  seq_R11_R02_t12  1
-    x_R11_T1_B6  seq_R11_R02_t13  1
-    x_R11_T1_B6  cap_T1_B3  1
+    x_R11_T1_B6  seq_R06_R11_t5  -1
+    x_R11_T1_B6  seq_R06_R11_t6  -1
+    x_R11_T1_B6  seq_R06_R11_t7  -1
+    x_R11_T1_B6  seq_R06_R11_t8  -1
+    x_R11_T1_B6  seq_R06_R11_t9  -1
+    x_R11_T1_B6  seq_R06_R11_t10  -1
+    x_R11_T1_B6  seq_R06_R11_t11  -1
+    x_R11_T1_B6  seq_R06_R11_t12  -1
+    x_R11_T1_B6  seq_R06_R11_t13  -1
+    x_R11_T1_B6  seq_R11_R01_t5  1
+    x_R11_T1_B6  seq_R11_R01_t6  1
+    x_R11_T1_B6  seq_R11_R01_t7  1
+    x_R11_T1_B6  seq_R11_R01_t8  1
+    x_R11_T1_B6  seq_R11_R01_t9  1
+    x_R11_T1_B6  seq_R11_R01_t10  1
+    x_R11_T1_B6  seq_R11_R01_t11  1
+    x_R11_T1_B6  seq_R11_R01_t12  1
+    x_R11_T1_B6  seq_R11_R01_t13  1
     x_R11_T1_B6  cap_T1_B4  1
     x_R11_T1_B6  cap_T1_B5  1
     x_R11_T1_B6  cap_T1_B6  1
     x_R11_T1_A7  Obj       5600.7419223219513
     x_R11_T1_A7  once_R11  1
     x_R11_T1_A7  slot_T1_A7  1
-    x_R11_T1_A7  seq_R07_R11_t5  -1
-    x_R11_T1_A7  seq_R07_R11_t6  -1
-    x_R11_T1_A7  seq_R07_R11_t7  -1
-    x_R11_T1_A7  seq_R07_R11_t8  -1
-    x_R11_T1_A7  seq_R07_R11_t9  -1
-    x_R11_T1_A7  seq_R07_R11_t10  -1
-    x_R11_T1_A7  seq_R07_R11_t11  -1
-    x_R11_T1_A7  seq_R07_R11_t12  -1
-    x_R11_T1_A7  seq_R07_R11_t13  -1
-    x_R11_T1_A7  seq_R07_R11_t14  -1
-    x_R11_T1_A7  seq_R11_R02_t5  1
-    x_R11_T1_A7  seq_R11_R02_t6  1
-    x_R11_T1_A7  seq_R11_R02_t7  1
-    x_R11_T1_A7  seq_R11_R02_t8  1
-    x_R11_T1_A7  seq_R11_R02_t9  1
-    x_R11_T1_A7  seq_R11_R02_t10  1
-    x_R11_T1_A7  seq_R11_R02_t11  1
-    x_R11_T1_A7  seq_R11_R02_t12  1
-    x_R11_T1_A7  seq_R11_R02_t13  1
-    x_R11_T1_A7  seq_R11_R02_t14  1
+    x_R11_T1_A7  seq_R06_R11_t5  -1
+    x_R11_T1_A7  seq_R06_R11_t6  -1
+    x_R11_T1_A7  seq_R06_R11_t7  -1
+    x_R11_T1_A7  seq_R06_R11_t8  -1
+    x_R11_T1_A7  seq_R06_R11_t9  -1
+    x_R11_T1_A7  seq_R06_R11_t10  -1
+    x_R11_T1_A7  seq_R06_R11_t11  -1
+    x_R11_T1_A7  seq_R06_R11_t12  -1
+    x_R11_T1_A7  seq_R06_R11_t13  -1
+    x_R11_T1_A7  seq_R06_R11_t14  -1
+    x_R11_T1_A7  seq_R11_R01_t5  1
+    x_R11_T1_A7  seq_R11_R01_t6  1
+    x_R11_T1_A7  seq_R11_R01_t7  1
+    x_R11_T1_A7  seq_R11_R01_t8  1
+    x_R11_T1_A7  seq_R11_R01_t9  1
+    x_R11_T1_A7  seq_R11_R01_t10  1
+    x_R11_T1_A7  seq_R11_R01_t11  1
+    x_R11_T1_A7  seq_R11_R01_t12  1
+    x_R11_T1_A7  seq_R11_R01_t13  1
+    x_R11_T1_A7  seq_R11_R01_t14  1
     x_R11_T1_A7  cap_T1_A3  1
     x_R11_T1_A7  cap_T1_A4  1
     x_R11_T1_A7  cap_T1_A5  1
@@ -3418,59 +3279,58 @@ COLUMNS
     x_R11_T1_B7  Obj       6000.7949167735196
     x_R11_T1_B7  once_R11  1
     x_R11_T1_B7  slot_T1_B7  1
-    x_R11_T1_B7  seq_R07_R11_t5  -1
-    x_R11_T1_B7  seq_R07_R11_t6  -1
-    x_R11_T1_B7  seq_R07_R11_t7  -1
-    x_R11_T1_B7  seq_R07_R11_t8  -1
-    x_R11_T1_B7  seq_R07_R11_t9  -1
-    x_R11_T1_B7  seq_R07_R11_t10  -1
-    x_R11_T1_B7  seq_R07_R11_t11  -1
-    x_R11_T1_B7  seq_R07_R11_t12  -1
-    x_R11_T1_B7  seq_R07_R11_t13  -1
-    x_R11_T1_B7  seq_R07_R11_t14  -1
-    x_R11_T1_B7  seq_R07_R11_t15  -1
-    x_R11_T1_B7  seq_R11_R02_t5  1
-    x_R11_T1_B7  seq_R11_R02_t6  1
-    x_R11_T1_B7  seq_R11_R02_t7  1
-    x_R11_T1_B7  seq_R11_R02_t8  1
-    x_R11_T1_B7  seq_R11_R02_t9  1
-    x_R11_T1_B7  seq_R11_R02_t10  1
-    x_R11_T1_B7  seq_R11_R02_t11  1
-    x_R11_T1_B7  seq_R11_R02_t12  1
-    x_R11_T1_B7  seq_R11_R02_t13  1
-    x_R11_T1_B7  seq_R11_R02_t14  1
-    x_R11_T1_B7  seq_R11_R02_t15  1
-    x_R11_T1_B7  cap_T1_B3  1
+    x_R11_T1_B7  seq_R06_R11_t5  -1
+    x_R11_T1_B7  seq_R06_R11_t6  -1
+    x_R11_T1_B7  seq_R06_R11_t7  -1
+    x_R11_T1_B7  seq_R06_R11_t8  -1
+    x_R11_T1_B7  seq_R06_R11_t9  -1
+    x_R11_T1_B7  seq_R06_R11_t10  -1
+    x_R11_T1_B7  seq_R06_R11_t11  -1
+    x_R11_T1_B7  seq_R06_R11_t12  -1
+    x_R11_T1_B7  seq_R06_R11_t13  -1
+    x_R11_T1_B7  seq_R06_R11_t14  -1
+    x_R11_T1_B7  seq_R06_R11_t15  -1
+    x_R11_T1_B7  seq_R11_R01_t5  1
+    x_R11_T1_B7  seq_R11_R01_t6  1
+    x_R11_T1_B7  seq_R11_R01_t7  1
+    x_R11_T1_B7  seq_R11_R01_t8  1
+    x_R11_T1_B7  seq_R11_R01_t9  1
+    x_R11_T1_B7  seq_R11_R01_t10  1
+    x_R11_T1_B7  seq_R11_R01_t11  1
+    x_R11_T1_B7  seq_R11_R01_t12  1
+    x_R11_T1_B7  seq_R11_R01_t13  1
+    x_R11_T1_B7  seq_R11_R01_t14  1
+    x_R11_T1_B7  seq_R11_R01_t15  1
     x_R11_T1_B7  cap_T1_B4  1
     x_R11_T1_B7  cap_T1_B5  1
     x_R11_T1_B7  cap_T1_B6  1
     x_R11_T1_A8  Obj       6400.847911225087
     x_R11_T1_A8  once_R11  1
     x_R11_T1_A8  slot_T1_A8  1
-    x_R11_T1_A8  seq_R07_R11_t5  -1
-    x_R11_T1_A8  seq_R07_R11_t6  -1
-    x_R11_T1_A8  seq_R07_R11_t7  -1
-    x_R11_T1_A8  seq_R07_R11_t8  -1
-    x_R11_T1_A8  seq_R07_R11_t9  -1
-    x_R11_T1_A8  seq_R07_R11_t10  -1
-    x_R11_T1_A8  seq_R07_R11_t11  -1
-    x_R11_T1_A8  seq_R07_R11_t12  -1
-    x_R11_T1_A8  seq_R07_R11_t13  -1
-    x_R11_T1_A8  seq_R07_R11_t14  -1
-    x_R11_T1_A8  seq_R07_R11_t15  -1
-    x_R11_T1_A8  seq_R07_R11_t16  -1
-    x_R11_T1_A8  seq_R11_R02_t5  1
-    x_R11_T1_A8  seq_R11_R02_t6  1
-    x_R11_T1_A8  seq_R11_R02_t7  1
-    x_R11_T1_A8  seq_R11_R02_t8  1
-    x_R11_T1_A8  seq_R11_R02_t9  1
-    x_R11_T1_A8  seq_R11_R02_t10  1
-    x_R11_T1_A8  seq_R11_R02_t11  1
-    x_R11_T1_A8  seq_R11_R02_t12  1
-    x_R11_T1_A8  seq_R11_R02_t13  1
-    x_R11_T1_A8  seq_R11_R02_t14  1
-    x_R11_T1_A8  seq_R11_R02_t15  1
-    x_R11_T1_A8  seq_R11_R02_t16  1
+    x_R11_T1_A8  seq_R06_R11_t5  -1
+    x_R11_T1_A8  seq_R06_R11_t6  -1
+    x_R11_T1_A8  seq_R06_R11_t7  -1
+    x_R11_T1_A8  seq_R06_R11_t8  -1
+    x_R11_T1_A8  seq_R06_R11_t9  -1
+    x_R11_T1_A8  seq_R06_R11_t10  -1
+    x_R11_T1_A8  seq_R06_R11_t11  -1
+    x_R11_T1_A8  seq_R06_R11_t12  -1
+    x_R11_T1_A8  seq_R06_R11_t13  -1
+    x_R11_T1_A8  seq_R06_R11_t14  -1
+    x_R11_T1_A8  seq_R06_R11_t15  -1
+    x_R11_T1_A8  seq_R06_R11_t16  -1
+    x_R11_T1_A8  seq_R11_R01_t5  1
+    x_R11_T1_A8  seq_R11_R01_t6  1
+    x_R11_T1_A8  seq_R11_R01_t7  1
+    x_R11_T1_A8  seq_R11_R01_t8  1
+    x_R11_T1_A8  seq_R11_R01_t9  1
+    x_R11_T1_A8  seq_R11_R01_t10  1
+    x_R11_T1_A8  seq_R11_R01_t11  1
+    x_R11_T1_A8  seq_R11_R01_t12  1
+    x_R11_T1_A8  seq_R11_R01_t13  1
+    x_R11_T1_A8  seq_R11_R01_t14  1
+    x_R11_T1_A8  seq_R11_R01_t15  1
+    x_R11_T1_A8  seq_R11_R01_t16  1
     x_R11_T1_A8  cap_T1_A3  1
     x_R11_T1_A8  cap_T1_A4  1
     x_R11_T1_A8  cap_T1_A5  1
@@ -3478,67 +3338,66 @@ COLUMNS
     x_R11_T1_B8  Obj       6800.9009056766554
     x_R11_T1_B8  once_R11  1
     x_R11_T1_B8  slot_T1_B8  1
-    x_R11_T1_B8  seq_R07_R11_t5  -1
-    x_R11_T1_B8  seq_R07_R11_t6  -1
-    x_R11_T1_B8  seq_R07_R11_t7  -1
-    x_R11_T1_B8  seq_R07_R11_t8  -1
-    x_R11_T1_B8  seq_R07_R11_t9  -1
-    x_R11_T1_B8  seq_R07_R11_t10  -1
-    x_R11_T1_B8  seq_R07_R11_t11  -1
-    x_R11_T1_B8  seq_R07_R11_t12  -1
-    x_R11_T1_B8  seq_R07_R11_t13  -1
-    x_R11_T1_B8  seq_R07_R11_t14  -1
-    x_R11_T1_B8  seq_R07_R11_t15  -1
-    x_R11_T1_B8  seq_R07_R11_t16  -1
-    x_R11_T1_B8  seq_R07_R11_t17  -1
-    x_R11_T1_B8  seq_R11_R02_t5  1
-    x_R11_T1_B8  seq_R11_R02_t6  1
-    x_R11_T1_B8  seq_R11_R02_t7  1
-    x_R11_T1_B8  seq_R11_R02_t8  1
-    x_R11_T1_B8  seq_R11_R02_t9  1
-    x_R11_T1_B8  seq_R11_R02_t10  1
-    x_R11_T1_B8  seq_R11_R02_t11  1
-    x_R11_T1_B8  seq_R11_R02_t12  1
-    x_R11_T1_B8  seq_R11_R02_t13  1
-    x_R11_T1_B8  seq_R11_R02_t14  1
-    x_R11_T1_B8  seq_R11_R02_t15  1
-    x_R11_T1_B8  seq_R11_R02_t16  1
-    x_R11_T1_B8  seq_R11_R02_t17  1
-    x_R11_T1_B8  cap_T1_B3  1
+    x_R11_T1_B8  seq_R06_R11_t5  -1
+    x_R11_T1_B8  seq_R06_R11_t6  -1
+    x_R11_T1_B8  seq_R06_R11_t7  -1
+    x_R11_T1_B8  seq_R06_R11_t8  -1
+    x_R11_T1_B8  seq_R06_R11_t9  -1
+    x_R11_T1_B8  seq_R06_R11_t10  -1
+    x_R11_T1_B8  seq_R06_R11_t11  -1
+    x_R11_T1_B8  seq_R06_R11_t12  -1
+    x_R11_T1_B8  seq_R06_R11_t13  -1
+    x_R11_T1_B8  seq_R06_R11_t14  -1
+    x_R11_T1_B8  seq_R06_R11_t15  -1
+    x_R11_T1_B8  seq_R06_R11_t16  -1
+    x_R11_T1_B8  seq_R06_R11_t17  -1
+    x_R11_T1_B8  seq_R11_R01_t5  1
+    x_R11_T1_B8  seq_R11_R01_t6  1
+    x_R11_T1_B8  seq_R11_R01_t7  1
+    x_R11_T1_B8  seq_R11_R01_t8  1
+    x_R11_T1_B8  seq_R11_R01_t9  1
+    x_R11_T1_B8  seq_R11_R01_t10  1
+    x_R11_T1_B8  seq_R11_R01_t11  1
+    x_R11_T1_B8  seq_R11_R01_t12  1
+    x_R11_T1_B8  seq_R11_R01_t13  1
+    x_R11_T1_B8  seq_R11_R01_t14  1
+    x_R11_T1_B8  seq_R11_R01_t15  1
+    x_R11_T1_B8  seq_R11_R01_t16  1
+    x_R11_T1_B8  seq_R11_R01_t17  1
     x_R11_T1_B8  cap_T1_B4  1
     x_R11_T1_B8  cap_T1_B5  1
     x_R11_T1_B8  cap_T1_B6  1
     x_R11_T1_A9  Obj       7200.9539001282228
     x_R11_T1_A9  once_R11  1
     x_R11_T1_A9  slot_T1_A9  1
-    x_R11_T1_A9  seq_R07_R11_t5  -1
-    x_R11_T1_A9  seq_R07_R11_t6  -1
-    x_R11_T1_A9  seq_R07_R11_t7  -1
-    x_R11_T1_A9  seq_R07_R11_t8  -1
-    x_R11_T1_A9  seq_R07_R11_t9  -1
-    x_R11_T1_A9  seq_R07_R11_t10  -1
-    x_R11_T1_A9  seq_R07_R11_t11  -1
-    x_R11_T1_A9  seq_R07_R11_t12  -1
-    x_R11_T1_A9  seq_R07_R11_t13  -1
-    x_R11_T1_A9  seq_R07_R11_t14  -1
-    x_R11_T1_A9  seq_R07_R11_t15  -1
-    x_R11_T1_A9  seq_R07_R11_t16  -1
-    x_R11_T1_A9  seq_R07_R11_t17  -1
-    x_R11_T1_A9  seq_R07_R11_t18  -1
-    x_R11_T1_A9  seq_R11_R02_t5  1
-    x_R11_T1_A9  seq_R11_R02_t6  1
-    x_R11_T1_A9  seq_R11_R02_t7  1
-    x_R11_T1_A9  seq_R11_R02_t8  1
-    x_R11_T1_A9  seq_R11_R02_t9  1
-    x_R11_T1_A9  seq_R11_R02_t10  1
-    x_R11_T1_A9  seq_R11_R02_t11  1
-    x_R11_T1_A9  seq_R11_R02_t12  1
-    x_R11_T1_A9  seq_R11_R02_t13  1
-    x_R11_T1_A9  seq_R11_R02_t14  1
-    x_R11_T1_A9  seq_R11_R02_t15  1
-    x_R11_T1_A9  seq_R11_R02_t16  1
-    x_R11_T1_A9  seq_R11_R02_t17  1
-    x_R11_T1_A9  seq_R11_R02_t18  1
+    x_R11_T1_A9  seq_R06_R11_t5  -1
+    x_R11_T1_A9  seq_R06_R11_t6  -1
+    x_R11_T1_A9  seq_R06_R11_t7  -1
+    x_R11_T1_A9  seq_R06_R11_t8  -1
+    x_R11_T1_A9  seq_R06_R11_t9  -1
+    x_R11_T1_A9  seq_R06_R11_t10  -1
+    x_R11_T1_A9  seq_R06_R11_t11  -1
+    x_R11_T1_A9  seq_R06_R11_t12  -1
+    x_R11_T1_A9  seq_R06_R11_t13  -1
+    x_R11_T1_A9  seq_R06_R11_t14  -1
+    x_R11_T1_A9  seq_R06_R11_t15  -1
+    x_R11_T1_A9  seq_R06_R11_t16  -1
+    x_R11_T1_A9  seq_R06_R11_t17  -1
+    x_R11_T1_A9  seq_R06_R11_t18  -1
+    x_R11_T1_A9  seq_R11_R01_t5  1
+    x_R11_T1_A9  seq_R11_R01_t6  1
+    x_R11_T1_A9  seq_R11_R01_t7  1
+    x_R11_T1_A9  seq_R11_R01_t8  1
+    x_R11_T1_A9  seq_R11_R01_t9  1
+    x_R11_T1_A9  seq_R11_R01_t10  1
+    x_R11_T1_A9  seq_R11_R01_t11  1
+    x_R11_T1_A9  seq_R11_R01_t12  1
+    x_R11_T1_A9  seq_R11_R01_t13  1
+    x_R11_T1_A9  seq_R11_R01_t14  1
+    x_R11_T1_A9  seq_R11_R01_t15  1
+    x_R11_T1_A9  seq_R11_R01_t16  1
+    x_R11_T1_A9  seq_R11_R01_t17  1
+    x_R11_T1_A9  seq_R11_R01_t18  1
     x_R11_T1_A9  cap_T1_A3  1
     x_R11_T1_A9  cap_T1_A4  1
     x_R11_T1_A9  cap_T1_A5  1
@@ -3577,7 +3436,6 @@ RHS
     RHS_V     cap_T1_A4  4
     RHS_V     cap_T1_A5  4
     RHS_V     cap_T1_A6  4
-    RHS_V     cap_T1_B3  4
     RHS_V     cap_T1_B4  4
     RHS_V     cap_T1_B5  4
     RHS_V     cap_T1_B6  4
@@ -3616,7 +3474,6 @@ BOUNDS
  BV BOUND     x_R02_T1_B8
  BV BOUND     x_R02_T1_A9
  BV BOUND     x_R02_T1_B9
- BV BOUND     x_R02_T1_A10
  BV BOUND     x_R03_T1_A2
  BV BOUND     x_R03_T1_B2
  BV BOUND     x_R03_T1_A3
@@ -3662,7 +3519,6 @@ BOUNDS
  BV BOUND     x_R05_T1_A8
  BV BOUND     x_R05_T1_B8
  BV BOUND     x_R05_T1_A9
- BV BOUND     x_R06_T1_A1
  BV BOUND     x_R06_T1_A2
  BV BOUND     x_R06_T1_B2
  BV BOUND     x_R06_T1_A3

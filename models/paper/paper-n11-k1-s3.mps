@@ -12,7 +12,6 @@ ROWS
  E  once_R09
  E  once_R10
  E  once_R11
- L  slot_T1_A1
  L  slot_T1_A2
  L  slot_T1_B2
  L  slot_T1_A3
@@ -30,31 +29,30 @@ ROWS
  L  slot_T1_A9
  L  slot_T1_B9
  L  slot_T1_A10
- L  seq_R01_R02_t5
- L  seq_R01_R02_t6
- L  seq_R01_R02_t7
- L  seq_R01_R02_t8
- L  seq_R01_R02_t9
- L  seq_R01_R02_t10
- L  seq_R01_R02_t11
- L  seq_R01_R02_t12
- L  seq_R01_R02_t13
- L  seq_R01_R02_t14
- L  seq_R01_R02_t15
- L  seq_R01_R02_t16
- L  seq_R02_R04_t5
- L  seq_R02_R04_t6
- L  seq_R02_R04_t7
- L  seq_R02_R04_t8
- L  seq_R02_R04_t9
- L  seq_R02_R04_t10
- L  seq_R02_R04_t11
- L  seq_R02_R04_t12
- L  seq_R02_R04_t13
- L  seq_R02_R04_t14
- L  seq_R02_R04_t15
- L  seq_R02_R04_t16
- L  seq_R03_R07_t4
+ L  seq_R01_R05_t5
+ L  seq_R01_R05_t6
+ L  seq_R01_R05_t7
+ L  seq_R01_R05_t8
+ L  seq_R01_R05_t9
+ L  seq_R01_R05_t10
+ L  seq_R01_R05_t11
+ L  seq_R01_R05_t12
+ L  seq_R01_R05_t13
+ L  seq_R01_R05_t14
+ L  seq_R01_R05_t15
+ L  seq_R01_R05_t16
+ L  seq_R02_R08_t5
+ L  seq_R02_R08_t6
+ L  seq_R02_R08_t7
+ L  seq_R02_R08_t8
+ L  seq_R02_R08_t9
+ L  seq_R02_R08_t10
+ L  seq_R02_R08_t11
+ L  seq_R02_R08_t12
+ L  seq_R02_R08_t13
+ L  seq_R02_R08_t14
+ L  seq_R02_R08_t15
+ L  seq_R02_R08_t16
  L  seq_R03_R07_t5
  L  seq_R03_R07_t6
  L  seq_R03_R07_t7
@@ -70,33 +68,32 @@ ROWS
  L  seq_R03_R07_t17
  L  seq_R03_R07_t18
  L  seq_R03_R07_t19
- L  seq_R04_R05_t5
- L  seq_R04_R05_t6
- L  seq_R04_R05_t7
- L  seq_R04_R05_t8
- L  seq_R04_R05_t9
- L  seq_R04_R05_t10
- L  seq_R04_R05_t11
- L  seq_R04_R05_t12
- L  seq_R04_R05_t13
- L  seq_R04_R05_t14
- L  seq_R04_R05_t15
- L  seq_R04_R05_t16
- L  seq_R04_R05_t17
- L  seq_R05_R08_t5
- L  seq_R05_R08_t6
- L  seq_R05_R08_t7
- L  seq_R05_R08_t8
- L  seq_R05_R08_t9
- L  seq_R05_R08_t10
- L  seq_R05_R08_t11
- L  seq_R05_R08_t12
- L  seq_R05_R08_t13
- L  seq_R05_R08_t14
- L  seq_R05_R08_t15
- L  seq_R05_R08_t16
- L  seq_R05_R08_t17
- L  seq_R05_R08_t18
+ L  seq_R04_R01_t5
+ L  seq_R04_R01_t6
+ L  seq_R04_R01_t7
+ L  seq_R04_R01_t8
+ L  seq_R04_R01_t9
+ L  seq_R04_R01_t10
+ L  seq_R04_R01_t11
+ L  seq_R04_R01_t12
+ L  seq_R04_R01_t13
+ L  seq_R04_R01_t14
+ L  seq_R04_R01_t15
+ L  seq_R04_R01_t16
+ L  seq_R05_R02_t5
+ L  seq_R05_R02_t6
+ L  seq_R05_R02_t7
+ L  seq_R05_R02_t8
+ L  seq_R05_R02_t9
+ L  seq_R05_R02_t10
+ L  seq_R05_R02_t11
+ L  seq_R05_R02_t12
+ L  seq_R05_R02_t13
+ L  seq_R05_R02_t14
+ L  seq_R05_R02_t15
+ L  seq_R05_R02_t16
+ L  seq_R05_R02_t17
+ L  seq_R05_R02_t18
  L  seq_R06_R03_t5
  L  seq_R06_R03_t6
  L  seq_R06_R03_t7
@@ -111,20 +108,20 @@ ROWS
  L  seq_R06_R03_t16
  L  seq_R06_R03_t17
  L  seq_R06_R03_t18
- L  seq_R07_R09_t5
- L  seq_R07_R09_t6
- L  seq_R07_R09_t7
- L  seq_R07_R09_t8
- L  seq_R07_R09_t9
- L  seq_R07_R09_t10
- L  seq_R07_R09_t11
- L  seq_R07_R09_t12
- L  seq_R07_R09_t13
- L  seq_R07_R09_t14
- L  seq_R07_R09_t15
- L  seq_R07_R09_t16
- L  seq_R07_R09_t17
- L  seq_R07_R09_t18
+ L  seq_R07_R10_t5
+ L  seq_R07_R10_t6
+ L  seq_R07_R10_t7
+ L  seq_R07_R10_t8
+ L  seq_R07_R10_t9
+ L  seq_R07_R10_t10
+ L  seq_R07_R10_t11
+ L  seq_R07_R10_t12
+ L  seq_R07_R10_t13
+ L  seq_R07_R10_t14
+ L  seq_R07_R10_t15
+ L  seq_R07_R10_t16
+ L  seq_R07_R10_t17
+ L  seq_R07_R10_t18
  L  seq_R08_R06_t5
  L  seq_R08_R06_t6
  L  seq_R08_R06_t7
@@ -138,39 +135,38 @@ ROWS
  L  seq_R08_R06_t15
  L  seq_R08_R06_t16
  L  seq_R08_R06_t17
- L  seq_R09_R10_t5
- L  seq_R09_R10_t6
- L  seq_R09_R10_t7
- L  seq_R09_R10_t8
- L  seq_R09_R10_t9
- L  seq_R09_R10_t10
- L  seq_R09_R10_t11
- L  seq_R09_R10_t12
- L  seq_R09_R10_t13
- L  seq_R09_R10_t14
- L  seq_R09_R10_t15
- L  seq_R09_R10_t16
- L  seq_R09_R10_t17
- L  seq_R09_R10_t18
- L  seq_R09_R10_t19
- L  seq_R09_R10_t20
- L  seq_R10_R11_t4
- L  seq_R10_R11_t5
- L  seq_R10_R11_t6
- L  seq_R10_R11_t7
- L  seq_R10_R11_t8
- L  seq_R10_R11_t9
- L  seq_R10_R11_t10
- L  seq_R10_R11_t11
- L  seq_R10_R11_t12
- L  seq_R10_R11_t13
- L  seq_R10_R11_t14
- L  seq_R10_R11_t15
- L  seq_R10_R11_t16
- L  seq_R10_R11_t17
- L  seq_R10_R11_t18
- L  seq_R10_R11_t19
- L  seq_R10_R11_t20
+ L  seq_R09_R11_t5
+ L  seq_R09_R11_t6
+ L  seq_R09_R11_t7
+ L  seq_R09_R11_t8
+ L  seq_R09_R11_t9
+ L  seq_R09_R11_t10
+ L  seq_R09_R11_t11
+ L  seq_R09_R11_t12
+ L  seq_R09_R11_t13
+ L  seq_R09_R11_t14
+ L  seq_R09_R11_t15
+ L  seq_R09_R11_t16
+ L  seq_R09_R11_t17
+ L  seq_R09_R11_t18
+ L  seq_R09_R11_t19
+ L  seq_R09_R11_t20
+ L  seq_R10_R09_t5
+ L  seq_R10_R09_t6
+ L  seq_R10_R09_t7
+ L  seq_R10_R09_t8
+ L  seq_R10_R09_t9
+ L  seq_R10_R09_t10
+ L  seq_R10_R09_t11
+ L  seq_R10_R09_t12
+ L  seq_R10_R09_t13
+ L  seq_R10_R09_t14
+ L  seq_R10_R09_t15
+ L  seq_R10_R09_t16
+ L  seq_R10_R09_t17
+ L  seq_R10_R09_t18
+ L  seq_R10_R09_t19
+ L  seq_R10_R09_t20
  L  cap_T1_A3
  L  cap_T1_A4
  L  cap_T1_A5
@@ -185,72 +181,108 @@ COLUMNS
     x_R01_T1_B2  Obj       2000.2649722578396
     x_R01_T1_B2  once_R01  1
     x_R01_T1_B2  slot_T1_B2  1
-    x_R01_T1_B2  seq_R01_R02_t5  1
+    x_R01_T1_B2  seq_R01_R05_t5  1
+    x_R01_T1_B2  seq_R04_R01_t5  -1
     x_R01_T1_A3  Obj       2400.3179667094078
     x_R01_T1_A3  once_R01  1
     x_R01_T1_A3  slot_T1_A3  1
-    x_R01_T1_A3  seq_R01_R02_t5  1
-    x_R01_T1_A3  seq_R01_R02_t6  1
+    x_R01_T1_A3  seq_R01_R05_t5  1
+    x_R01_T1_A3  seq_R01_R05_t6  1
+    x_R01_T1_A3  seq_R04_R01_t5  -1
+    x_R01_T1_A3  seq_R04_R01_t6  -1
     x_R01_T1_A3  cap_T1_A3  1
     x_R01_T1_B3  Obj       2800.3709611609756
     x_R01_T1_B3  once_R01  1
     x_R01_T1_B3  slot_T1_B3  1
-    x_R01_T1_B3  seq_R01_R02_t5  1
-    x_R01_T1_B3  seq_R01_R02_t6  1
-    x_R01_T1_B3  seq_R01_R02_t7  1
+    x_R01_T1_B3  seq_R01_R05_t5  1
+    x_R01_T1_B3  seq_R01_R05_t6  1
+    x_R01_T1_B3  seq_R01_R05_t7  1
+    x_R01_T1_B3  seq_R04_R01_t5  -1
+    x_R01_T1_B3  seq_R04_R01_t6  -1
+    x_R01_T1_B3  seq_R04_R01_t7  -1
     x_R01_T1_A4  Obj       3200.4239556125435
     x_R01_T1_A4  once_R01  1
     x_R01_T1_A4  slot_T1_A4  1
-    x_R01_T1_A4  seq_R01_R02_t5  1
-    x_R01_T1_A4  seq_R01_R02_t6  1
-    x_R01_T1_A4  seq_R01_R02_t7  1
-    x_R01_T1_A4  seq_R01_R02_t8  1
+    x_R01_T1_A4  seq_R01_R05_t5  1
+    x_R01_T1_A4  seq_R01_R05_t6  1
+    x_R01_T1_A4  seq_R01_R05_t7  1
+    x_R01_T1_A4  seq_R01_R05_t8  1
+    x_R01_T1_A4  seq_R04_R01_t5  -1
+    x_R01_T1_A4  seq_R04_R01_t6  -1
+    x_R01_T1_A4  seq_R04_R01_t7  -1
+    x_R01_T1_A4  seq_R04_R01_t8  -1
     x_R01_T1_A4  cap_T1_A3  1
     x_R01_T1_A4  cap_T1_A4  1
     x_R01_T1_B4  Obj       3600.4769500641114
     x_R01_T1_B4  once_R01  1
     x_R01_T1_B4  slot_T1_B4  1
-    x_R01_T1_B4  seq_R01_R02_t5  1
-    x_R01_T1_B4  seq_R01_R02_t6  1
-    x_R01_T1_B4  seq_R01_R02_t7  1
-    x_R01_T1_B4  seq_R01_R02_t8  1
-    x_R01_T1_B4  seq_R01_R02_t9  1
+    x_R01_T1_B4  seq_R01_R05_t5  1
+    x_R01_T1_B4  seq_R01_R05_t6  1
+    x_R01_T1_B4  seq_R01_R05_t7  1
+    x_R01_T1_B4  seq_R01_R05_t8  1
+    x_R01_T1_B4  seq_R01_R05_t9  1
+    x_R01_T1_B4  seq_R04_R01_t5  -1
+    x_R01_T1_B4  seq_R04_R01_t6  -1
+    x_R01_T1_B4  seq_R04_R01_t7  -1
+    x_R01_T1_B4  seq_R04_R01_t8  -1
+    x_R01_T1_B4  seq_R04_R01_t9  -1
     x_R01_T1_B4  cap_T1_B4  1
     x_R01_T1_A5  Obj       4000.5299445156793
     x_R01_T1_A5  once_R01  1
     x_R01_T1_A5  slot_T1_A5  1
-    x_R01_T1_A5  seq_R01_R02_t5  1
-    x_R01_T1_A5  seq_R01_R02_t6  1
-    x_R01_T1_A5  seq_R01_R02_t7  1
-    x_R01_T1_A5  seq_R01_R02_t8  1
-    x_R01_T1_A5  seq_R01_R02_t9  1
-    x_R01_T1_A5  seq_R01_R02_t10  1
+    x_R01_T1_A5  seq_R01_R05_t5  1
+    x_R01_T1_A5  seq_R01_R05_t6  1
+    x_R01_T1_A5  seq_R01_R05_t7  1
+    x_R01_T1_A5  seq_R01_R05_t8  1
+    x_R01_T1_A5  seq_R01_R05_t9  1
+    x_R01_T1_A5  seq_R01_R05_t10  1
+    x_R01_T1_A5  seq_R04_R01_t5  -1
+    x_R01_T1_A5  seq_R04_R01_t6  -1
+    x_R01_T1_A5  seq_R04_R01_t7  -1
+    x_R01_T1_A5  seq_R04_R01_t8  -1
+    x_R01_T1_A5  seq_R04_R01_t9  -1
+    x_R01_T1_A5  seq_R04_R01_t10  -1
     x_R01_T1_A5  cap_T1_A3  1
     x_R01_T1_A5  cap_T1_A4  1
     x_R01_T1_A5  cap_T1_A5  1
     x_R01_T1_B5  Obj       4400.5829389672472
     x_R01_T1_B5  once_R01  1
     x_R01_T1_B5  slot_T1_B5  1
-    x_R01_T1_B5  seq_R01_R02_t5  1
-    x_R01_T1_B5  seq_R01_R02_t6  1
-    x_R01_T1_B5  seq_R01_R02_t7  1
-    x_R01_T1_B5  seq_R01_R02_t8  1
-    x_R01_T1_B5  seq_R01_R02_t9  1
-    x_R01_T1_B5  seq_R01_R02_t10  1
-    x_R01_T1_B5  seq_R01_R02_t11  1
+    x_R01_T1_B5  seq_R01_R05_t5  1
+    x_R01_T1_B5  seq_R01_R05_t6  1
+    x_R01_T1_B5  seq_R01_R05_t7  1
+    x_R01_T1_B5  seq_R01_R05_t8  1
+    x_R01_T1_B5  seq_R01_R05_t9  1
+    x_R01_T1_B5  seq_R01_R05_t10  1
+    x_R01_T1_B5  seq_R01_R05_t11  1
+    x_R01_T1_B5  seq_R04_R01_t5  -1
+    x_R01_T1_B5  seq_R04_R01_t6  -1
+    x_R01_T1_B5  seq_R04_R01_t7  -1
+    x_R01_T1_B5  seq_R04_R01_t8  -1
+    x_R01_T1_B5  seq_R04_R01_t9  -1
+    x_R01_T1_B5  seq_R04_R01_t10  -1
+    x_R01_T1_B5  seq_R04_R01_t11  -1
     x_R01_T1_B5  cap_T1_B4  1
     x_R01_T1_B5  cap_T1_B5  1
     x_R01_T1_A6  Obj       4800.6359334188155
     x_R01_T1_A6  once_R01  1
     x_R01_T1_A6  slot_T1_A6  1
-    x_R01_T1_A6  seq_R01_R02_t5  1
-    x_R01_T1_A6  seq_R01_R02_t6  1
-    x_R01_T1_A6  seq_R01_R02_t7  1
-    x_R01_T1_A6  seq_R01_R02_t8  1
-    x_R01_T1_A6  seq_R01_R02_t9  1
-    x_R01_T1_A6  seq_R01_R02_t10  1
-    x_R01_T1_A6  seq_R01_R02_t11  1
-    x_R01_T1_A6  seq_R01_R02_t12  1
+    x_R01_T1_A6  seq_R01_R05_t5  1
+    x_R01_T1_A6  seq_R01_R05_t6  1
+    x_R01_T1_A6  seq_R01_R05_t7  1
+    x_R01_T1_A6  seq_R01_R05_t8  1
+    x_R01_T1_A6  seq_R01_R05_t9  1
+    x_R01_T1_A6  seq_R01_R05_t10  1
+    x_R01_T1_A6  seq_R01_R05_t11  1
+    x_R01_T1_A6  seq_R01_R05_t12  1
+    x_R01_T1_A6  seq_R04_R01_t5  -1
+    x_R01_T1_A6  seq_R04_R01_t6  -1
+    x_R01_T1_A6  seq_R04_R01_t7  -1
+    x_R01_T1_A6  seq_R04_R01_t8  -1
+    x_R01_T1_A6  seq_R04_R01_t9  -1
+    x_R01_T1_A6  seq_R04_R01_t10  -1
+    x_R01_T1_A6  seq_R04_R01_t11  -1
+    x_R01_T1_A6  seq_R04_R01_t12  -1
     x_R01_T1_A6  cap_T1_A3  1
     x_R01_T1_A6  cap_T1_A4  1
     x_R01_T1_A6  cap_T1_A5  1
@@ -258,30 +290,49 @@ COLUMNS
     x_R01_T1_B6  Obj       5200.6889278703838
     x_R01_T1_B6  once_R01  1
     x_R01_T1_B6  slot_T1_B6  1
-    x_R01_T1_B6  seq_R01_R02_t5  1
-    x_R01_T1_B6  seq_R01_R02_t6  1
-    x_R01_T1_B6  seq_R01_R02_t7  1
-    x_R01_T1_B6  seq_R01_R02_t8  1
-    x_R01_T1_B6  seq_R01_R02_t9  1
-    x_R01_T1_B6  seq_R01_R02_t10  1
-    x_R01_T1_B6  seq_R01_R02_t11  1
-    x_R01_T1_B6  seq_R01_R02_t12  1
-    x_R01_T1_B6  seq_R01_R02_t13  1
+    x_R01_T1_B6  seq_R01_R05_t5  1
+    x_R01_T1_B6  seq_R01_R05_t6  1
+    x_R01_T1_B6  seq_R01_R05_t7  1
+    x_R01_T1_B6  seq_R01_R05_t8  1
+    x_R01_T1_B6  seq_R01_R05_t9  1
+    x_R01_T1_B6  seq_R01_R05_t10  1
+    x_R01_T1_B6  seq_R01_R05_t11  1
+    x_R01_T1_B6  seq_R01_R05_t12  1
+    x_R01_T1_B6  seq_R01_R05_t13  1
+    x_R01_T1_B6  seq_R04_R01_t5  -1
+    x_R01_T1_B6  seq_R04_R01_t6  -1
+    x_R01_T1_B6  seq_R04_R01_t7  -1
+    x_R01_T1_B6  seq_R04_R01_t8  -1
+    x_R01_T1_B6  seq_R04_R01_t9  -1
+    x_R01_T1_B6  seq_R04_R01_t10  -1
+    x_R01_T1_B6  seq_R04_R01_t11  -1
+    x_R01_T1_B6  seq_R04_R01_t12  -1
+    x_R01_T1_B6  seq_R04_R01_t13  -1
     x_R01_T1_B6  cap_T1_B4  1
     x_R01_T1_B6  cap_T1_B5  1
     x_R01_T1_A7  Obj       5600.7419223219513
     x_R01_T1_A7  once_R01  1
     x_R01_T1_A7  slot_T1_A7  1
-    x_R01_T1_A7  seq_R01_R02_t5  1
-    x_R01_T1_A7  seq_R01_R02_t6  1
-    x_R01_T1_A7  seq_R01_R02_t7  1
-    x_R01_T1_A7  seq_R01_R02_t8  1
-    x_R01_T1_A7  seq_R01_R02_t9  1
-    x_R01_T1_A7  seq_R01_R02_t10  1
-    x_R01_T1_A7  seq_R01_R02_t11  1
-    x_R01_T1_A7  seq_R01_R02_t12  1
-    x_R01_T1_A7  seq_R01_R02_t13  1
-    x_R01_T1_A7  seq_R01_R02_t14  1
+    x_R01_T1_A7  seq_R01_R05_t5  1
+    x_R01_T1_A7  seq_R01_R05_t6  1
+    x_R01_T1_A7  seq_R01_R05_t7  1
+    x_R01_T1_A7  seq_R01_R05_t8  1
+    x_R01_T1_A7  seq_R01_R05_t9  1
+    x_R01_T1_A7  seq_R01_R05_t10  1
+    x_R01_T1_A7  seq_R01_R05_t11  1
+    x_R01_T1_A7  seq_R01_R05_t12  1
+    x_R01_T1_A7  seq_R01_R05_t13  1
+    x_R01_T1_A7  seq_R01_R05_t14  1
+    x_R01_T1_A7  seq_R04_R01_t5  -1
+    x_R01_T1_A7  seq_R04_R01_t6  -1
+    x_R01_T1_A7  seq_R04_R01_t7  -1
+    x_R01_T1_A7  seq_R04_R01_t8  -1
+    x_R01_T1_A7  seq_R04_R01_t9  -1
+    x_R01_T1_A7  seq_R04_R01_t10  -1
+    x_R01_T1_A7  seq_R04_R01_t11  -1
+    x_R01_T1_A7  seq_R04_R01_t12  -1
+    x_R01_T1_A7  seq_R04_R01_t13  -1
+    x_R01_T1_A7  seq_R04_R01_t14  -1
     x_R01_T1_A7  cap_T1_A3  1
     x_R01_T1_A7  cap_T1_A4  1
     x_R01_T1_A7  cap_T1_A5  1
@@ -289,34 +340,57 @@ COLUMNS
     x_R01_T1_B7  Obj       6000.7949167735196
     x_R01_T1_B7  once_R01  1
     x_R01_T1_B7  slot_T1_B7  1
-    x_R01_T1_B7  seq_R01_R02_t5  1
-    x_R01_T1_B7  seq_R01_R02_t6  1
-    x_R01_T1_B7  seq_R01_R02_t7  1
-    x_R01_T1_B7  seq_R01_R02_t8  1
-    x_R01_T1_B7  seq_R01_R02_t9  1
-    x_R01_T1_B7  seq_R01_R02_t10  1
-    x_R01_T1_B7  seq_R01_R02_t11  1
-    x_R01_T1_B7  seq_R01_R02_t12  1
-    x_R01_T1_B7  seq_R01_R02_t13  1
-    x_R01_T1_B7  seq_R01_R02_t14  1
-    x_R01_T1_B7  seq_R01_R02_t15  1
+    x_R01_T1_B7  seq_R01_R05_t5  1
+    x_R01_T1_B7  seq_R01_R05_t6  1
+    x_R01_T1_B7  seq_R01_R05_t7  1
+    x_R01_T1_B7  seq_R01_R05_t8  1
+    x_R01_T1_B7  seq_R01_R05_t9  1
+    x_R01_T1_B7  seq_R01_R05_t10  1
+    x_R01_T1_B7  seq_R01_R05_t11  1
+    x_R01_T1_B7  seq_R01_R05_t12  1
+    x_R01_T1_B7  seq_R01_R05_t13  1
+    x_R01_T1_B7  seq_R01_R05_t14  1
+    x_R01_T1_B7  seq_R01_R05_t15  1
+    x_R01_T1_B7  seq_R04_R01_t5  -1
+    x_R01_T1_B7  seq_R04_R01_t6  -1
+    x_R01_T1_B7  seq_R04_R01_t7  -1
+    x_R01_T1_B7  seq_R04_R01_t8  -1
+    x_R01_T1_B7  seq_R04_R01_t9  -1
+    x_R01_T1_B7  seq_R04_R01_t10  -1
+    x_R01_T1_B7  seq_R04_R01_t11  -1
+    x_R01_T1_B7  seq_R04_R01_t12  -1
+    x_R01_T1_B7  seq_R04_R01_t13  -1
+    x_R01_T1_B7  seq_R04_R01_t14  -1
+    x_R01_T1_B7  seq_R04_R01_t15  -1
     x_R01_T1_B7  cap_T1_B4  1
     x_R01_T1_B7  cap_T1_B5  1
     x_R01_T1_A8  Obj       6400.847911225087
     x_R01_T1_A8  once_R01  1
     x_R01_T1_A8  slot_T1_A8  1
-    x_R01_T1_A8  seq_R01_R02_t5  1
-    x_R01_T1_A8  seq_R01_R02_t6  1
-    x_R01_T1_A8  seq_R01_R02_t7  1
-    x_R01_T1_A8  seq_R01_R02_t8  1
-    x_R01_T1_A8  seq_R01_R02_t9  1
-    x_R01_T1_A8  seq_R01_R02_t10  1
-    x_R01_T1_A8  seq_R01_R02_t11  1
-    x_R01_T1_A8  seq_R01_R02_t12  1
-    x_R01_T1_A8  seq_R01_R02_t13  1
-    x_R01_T1_A8  seq_R01_R02_t14  1
-    x_R01_T1_A8  seq_R01_R02_t15  1
-    x_R01_T1_A8  seq_R01_R02_t16  1
+    x_R01_T1_A8  seq_R01_R05_t5  1
+    x_R01_T1_A8  seq_R01_R05_t6  1
+    x_R01_T1_A8  seq_R01_R05_t7  1
+    x_R01_T1_A8  seq_R01_R05_t8  1
+    x_R01_T1_A8  seq_R01_R05_t9  1
+    x_R01_T1_A8  seq_R01_R05_t10  1
+    x_R01_T1_A8  seq_R01_R05_t11  1
+    x_R01_T1_A8  seq_R01_R05_t12  1
+    x_R01_T1_A8  seq_R01_R05_t13  1
+    x_R01_T1_A8  seq_R01_R05_t14  1
+    x_R01_T1_A8  seq_R01_R05_t15  1
+    x_R01_T1_A8  seq_R01_R05_t16  1
+    x_R01_T1_A8  seq_R04_R01_t5  -1
+    x_R01_T1_A8  seq_R04_R01_t6  -1
+    x_R01_T1_A8  seq_R04_R01_t7  -1
+    x_R01_T1_A8  seq_R04_R01_t8  -1
+    x_R01_T1_A8  seq_R04_R01_t9  -1
+    x_R01_T1_A8  seq_R04_R01_t10  -1
+    x_R01_T1_A8  seq_R04_R01_t11  -1
+    x_R01_T1_A8  seq_R04_R01_t12  -1
+    x_R01_T1_A8  seq_R04_R01_t13  -1
+    x_R01_T1_A8  seq_R04_R01_t14  -1
+    x_R01_T1_A8  seq_R04_R01_t15  -1
+    x_R01_T1_A8  seq_R04_R01_t16  -1
     x_R01_T1_A8  cap_T1_A3  1
     x_R01_T1_A8  cap_T1_A4  1
     x_R01_T1_A8  cap_T1_A5  1
@@ -327,108 +401,108 @@ COLUMNS
     x_R02_T1_B2  Obj       2000.2649722578396
     x_R02_T1_B2  once_R02  1
     x_R02_T1_B2  slot_T1_B2  1
-    x_R02_T1_B2  seq_R01_R02_t5  -1
-    x_R02_T1_B2  seq_R02_R04_t5  1
+    x_R02_T1_B2  seq_R02_R08_t5  1
+    x_R02_T1_B2  seq_R05_R02_t5  -1
     x_R02_T1_A3  Obj       2400.3179667094078
     x_R02_T1_A3  once_R02  1
     x_R02_T1_A3  slot_T1_A3  1
-    x_R02_T1_A3  seq_R01_R02_t5  -1
-    x_R02_T1_A3  seq_R01_R02_t6  -1
-    x_R02_T1_A3  seq_R02_R04_t5  1
-    x_R02_T1_A3  seq_R02_R04_t6  1
+    x_R02_T1_A3  seq_R02_R08_t5  1
+    x_R02_T1_A3  seq_R02_R08_t6  1
+    x_R02_T1_A3  seq_R05_R02_t5  -1
+    x_R02_T1_A3  seq_R05_R02_t6  -1
     x_R02_T1_A3  cap_T1_A3  1
     x_R02_T1_B3  Obj       2800.3709611609756
     x_R02_T1_B3  once_R02  1
     x_R02_T1_B3  slot_T1_B3  1
-    x_R02_T1_B3  seq_R01_R02_t5  -1
-    x_R02_T1_B3  seq_R01_R02_t6  -1
-    x_R02_T1_B3  seq_R01_R02_t7  -1
-    x_R02_T1_B3  seq_R02_R04_t5  1
-    x_R02_T1_B3  seq_R02_R04_t6  1
-    x_R02_T1_B3  seq_R02_R04_t7  1
+    x_R02_T1_B3  seq_R02_R08_t5  1
+    x_R02_T1_B3  seq_R02_R08_t6  1
+    x_R02_T1_B3  seq_R02_R08_t7  1
+    x_R02_T1_B3  seq_R05_R02_t5  -1
+    x_R02_T1_B3  seq_R05_R02_t6  -1
+    x_R02_T1_B3  seq_R05_R02_t7  -1
     x_R02_T1_A4  Obj       3200.4239556125435
     x_R02_T1_A4  once_R02  1
     x_R02_T1_A4  slot_T1_A4  1
-    x_R02_T1_A4  seq_R01_R02_t5  -1
-    x_R02_T1_A4  seq_R01_R02_t6  -1
-    x_R02_T1_A4  seq_R01_R02_t7  -1
-    x_R02_T1_A4  seq_R01_R02_t8  -1
-    x_R02_T1_A4  seq_R02_R04_t5  1
-    x_R02_T1_A4  seq_R02_R04_t6  1
-    x_R02_T1_A4  seq_R02_R04_t7  1
-    x_R02_T1_A4  seq_R02_R04_t8  1
+    x_R02_T1_A4  seq_R02_R08_t5  1
+    x_R02_T1_A4  seq_R02_R08_t6  1
+    x_R02_T1_A4  seq_R02_R08_t7  1
+    x_R02_T1_A4  seq_R02_R08_t8  1
+    x_R02_T1_A4  seq_R05_R02_t5  -1
+    x_R02_T1_A4  seq_R05_R02_t6  -1
+    x_R02_T1_A4  seq_R05_R02_t7  -1
+    x_R02_T1_A4  seq_R05_R02_t8  -1
     x_R02_T1_A4  cap_T1_A3  1
     x_R02_T1_A4  cap_T1_A4  1
     x_R02_T1_B4  Obj       3600.4769500641114
     x_R02_T1_B4  once_R02  1
     x_R02_T1_B4  slot_T1_B4  1
-    x_R02_T1_B4  seq_R01_R02_t5  -1
-    x_R02_T1_B4  seq_R01_R02_t6  -1
-    x_R02_T1_B4  seq_R01_R02_t7  -1
-    x_R02_T1_B4  seq_R01_R02_t8  -1
-    x_R02_T1_B4  seq_R01_R02_t9  -1
-    x_R02_T1_B4  seq_R02_R04_t5  1
-    x_R02_T1_B4  seq_R02_R04_t6  1
-    x_R02_T1_B4  seq_R02_R04_t7  1
-    x_R02_T1_B4  seq_R02_R04_t8  1
-    x_R02_T1_B4  seq_R02_R04_t9  1
+    x_R02_T1_B4  seq_R02_R08_t5  1
+    x_R02_T1_B4  seq_R02_R08_t6  1
+    x_R02_T1_B4  seq_R02_R08_t7  1
+    x_R02_T1_B4  seq_R02_R08_t8  1
+    x_R02_T1_B4  seq_R02_R08_t9  1
+    x_R02_T1_B4  seq_R05_R02_t5  -1
+    x_R02_T1_B4  seq_R05_R02_t6  -1
+    x_R02_T1_B4  seq_R05_R02_t7  -1
+    x_R02_T1_B4  seq_R05_R02_t8  -1
+    x_R02_T1_B4  seq_R05_R02_t9  -1
     x_R02_T1_B4  cap_T1_B4  1
     x_R02_T1_A5  Obj       4000.5299445156793
     x_R02_T1_A5  once_R02  1
     x_R02_T1_A5  slot_T1_A5  1
-    x_R02_T1_A5  seq_R01_R02_t5  -1
-    x_R02_T1_A5  seq_R01_R02_t6  -1
-    x_R02_T1_A5  seq_R01_R02_t7  -1
-    x_R02_T1_A5  seq_R01_R02_t8  -1
-    x_R02_T1_A5  seq_R01_R02_t9  -1
-    x_R02_T1_A5  seq_R01_R02_t10  -1
-    x_R02_T1_A5  seq_R02_R04_t5  1
-    x_R02_T1_A5  seq_R02_R04_t6  1
-    x_R02_T1_A5  seq_R02_R04_t7  1
-    x_R02_T1_A5  seq_R02_R04_t8  1
-    x_R02_T1_A5  seq_R02_R04_t9  1
-    x_R02_T1_A5  seq_R02_R04_t10  1
+    x_R02_T1_A5  seq_R02_R08_t5  1
+    x_R02_T1_A5  seq_R02_R08_t6  1
+    x_R02_T1_A5  seq_R02_R08_t7  1
+    x_R02_T1_A5  seq_R02_R08_t8  1
+    x_R02_T1_A5  seq_R02_R08_t9  1
+    x_R02_T1_A5  seq_R02_R08_t10  1
+    x_R02_T1_A5  seq_R05_R02_t5  -1
+    x_R02_T1_A5  seq_R05_R02_t6  -1
+    x_R02_T1_A5  seq_R05_R02_t7  -1
+    x_R02_T1_A5  seq_R05_R02_t8  -1
+    x_R02_T1_A5  seq_R05_R02_t9  -1
+    x_R02_T1_A5  seq_R05_R02_t10  -1
     x_R02_T1_A5  cap_T1_A3  1
     x_R02_T1_A5  cap_T1_A4  1
     x_R02_T1_A5  cap_T1_A5  1
     x_R02_T1_B5  Obj       4400.5829389672472
     x_R02_T1_B5  once_R02  1
     x_R02_T1_B5  slot_T1_B5  1
-    x_R02_T1_B5  seq_R01_R02_t5  -1
-    x_R02_T1_B5  seq_R01_R02_t6  -1
-    x_R02_T1_B5  seq_R01_R02_t7  -1
-    x_R02_T1_B5  seq_R01_R02_t8  -1
-    x_R02_T1_B5  seq_R01_R02_t9  -1
-    x_R02_T1_B5  seq_R01_R02_t10  -1
-    x_R02_T1_B5  seq_R01_R02_t11  -1
-    x_R02_T1_B5  seq_R02_R04_t5  1
-    x_R02_T1_B5  seq_R02_R04_t6  1
-    x_R02_T1_B5  seq_R02_R04_t7  1
-    x_R02_T1_B5  seq_R02_R04_t8  1
-    x_R02_T1_B5  seq_R02_R04_t9  1
-    x_R02_T1_B5  seq_R02_R04_t10  1
-    x_R02_T1_B5  seq_R02_R04_t11  1
+    x_R02_T1_B5  seq_R02_R08_t5  1
+    x_R02_T1_B5  seq_R02_R08_t6  1
+    x_R02_T1_B5  seq_R02_R08_t7  1
+    x_R02_T1_B5  seq_R02_R08_t8  1
+    x_R02_T1_B5  seq_R02_R08_t9  1
+    x_R02_T1_B5  seq_R02_R08_t10  1
+    x_R02_T1_B5  seq_R02_R08_t11  1
+    x_R02_T1_B5  seq_R05_R02_t5  -1
+    x_R02_T1_B5  seq_R05_R02_t6  -1
+    x_R02_T1_B5  seq_R05_R02_t7  -1
+    x_R02_T1_B5  seq_R05_R02_t8  -1
+    x_R02_T1_B5  seq_R05_R02_t9  -1
+    x_R02_T1_B5  seq_R05_R02_t10  -1
+    x_R02_T1_B5  seq_R05_R02_t11  -1
     x_R02_T1_B5  cap_T1_B4  1
     x_R02_T1_B5  cap_T1_B5  1
     x_R02_T1_A6  Obj       4800.6359334188155
     x_R02_T1_A6  once_R02  1
     x_R02_T1_A6  slot_T1_A6  1
-    x_R02_T1_A6  seq_R01_R02_t5  -1
-    x_R02_T1_A6  seq_R01_R02_t6  -1
-    x_R02_T1_A6  seq_R01_R02_t7  -1
-    x_R02_T1_A6  seq_R01_R02_t8  -1
-    x_R02_T1_A6  seq_R01_R02_t9  -1
-    x_R02_T1_A6  seq_R01_R02_t10  -1
-    x_R02_T1_A6  seq_R01_R02_t11  -1
-    x_R02_T1_A6  seq_R01_R02_t12  -1
-    x_R02_T1_A6  seq_R02_R04_t5  1
-    x_R02_T1_A6  seq_R02_R04_t6  1
-    x_R02_T1_A6  seq_R02_R04_t7  1
-    x_R02_T1_A6  seq_R02_R04_t8  1
-    x_R02_T1_A6  seq_R02_R04_t9  1
-    x_R02_T1_A6  seq_R02_R04_t10  1
-    x_R02_T1_A6  seq_R02_R04_t11  1
-    x_R02_T1_A6  seq_R02_R04_t12  1
+    x_R02_T1_A6  seq_R02_R08_t5  1
+    x_R02_T1_A6  seq_R02_R08_t6  1
+    x_R02_T1_A6  seq_R02_R08_t7  1
+    x_R02_T1_A6  seq_R02_R08_t8  1
+    x_R02_T1_A6  seq_R02_R08_t9  1
+    x_R02_T1_A6  seq_R02_R08_t10  1
+    x_R02_T1_A6  seq_R02_R08_t11  1
+    x_R02_T1_A6  seq_R02_R08_t12  1
+    x_R02_T1_A6  seq_R05_R02_t5  -1
+    x_R02_T1_A6  seq_R05_R02_t6  -1
+    x_R02_T1_A6  seq_R05_R02_t7  -1
+    x_R02_T1_A6  seq_R05_R02_t8  -1
+    x_R02_T1_A6  seq_R05_R02_t9  -1
+    x_R02_T1_A6  seq_R05_R02_t10  -1
+    x_R02_T1_A6  seq_R05_R02_t11  -1
+    x_R02_T1_A6  seq_R05_R02_t12  -1
     x_R02_T1_A6  cap_T1_A3  1
     x_R02_T1_A6  cap_T1_A4  1
     x_R02_T1_A6  cap_T1_A5  1
@@ -436,49 +510,49 @@ COLUMNS
     x_R02_T1_B6  Obj       5200.6889278703838
     x_R02_T1_B6  once_R02  1
     x_R02_T1_B6  slot_T1_B6  1
-    x_R02_T1_B6  seq_R01_R02_t5  -1
-    x_R02_T1_B6  seq_R01_R02_t6  -1
-    x_R02_T1_B6  seq_R01_R02_t7  -1
-    x_R02_T1_B6  seq_R01_R02_t8  -1
-    x_R02_T1_B6  seq_R01_R02_t9  -1
-    x_R02_T1_B6  seq_R01_R02_t10  -1
-    x_R02_T1_B6  seq_R01_R02_t11  -1
-    x_R02_T1_B6  seq_R01_R02_t12  -1
-    x_R02_T1_B6  seq_R01_R02_t13  -1
-    x_R02_T1_B6  seq_R02_R04_t5  1
-    x_R02_T1_B6  seq_R02_R04_t6  1
-    x_R02_T1_B6  seq_R02_R04_t7  1
-    x_R02_T1_B6  seq_R02_R04_t8  1
-    x_R02_T1_B6  seq_R02_R04_t9  1
-    x_R02_T1_B6  seq_R02_R04_t10  1
-    x_R02_T1_B6  seq_R02_R04_t11  1
-    x_R02_T1_B6  seq_R02_R04_t12  1
-    x_R02_T1_B6  seq_R02_R04_t13  1
+    x_R02_T1_B6  seq_R02_R08_t5  1
+    x_R02_T1_B6  seq_R02_R08_t6  1
+    x_R02_T1_B6  seq_R02_R08_t7  1
+    x_R02_T1_B6  seq_R02_R08_t8  1
+    x_R02_T1_B6  seq_R02_R08_t9  1
+    x_R02_T1_B6  seq_R02_R08_t10  1
+    x_R02_T1_B6  seq_R02_R08_t11  1
+    x_R02_T1_B6  seq_R02_R08_t12  1
+    x_R02_T1_B6  seq_R02_R08_t13  1
+    x_R02_T1_B6  seq_R05_R02_t5  -1
+    x_R02_T1_B6  seq_R05_R02_t6  -1
+    x_R02_T1_B6  seq_R05_R02_t7  -1
+    x_R02_T1_B6  seq_R05_R02_t8  -1
+    x_R02_T1_B6  seq_R05_R02_t9  -1
+    x_R02_T1_B6  seq_R05_R02_t10  -1
+    x_R02_T1_B6  seq_R05_R02_t11  -1
+    x_R02_T1_B6  seq_R05_R02_t12  -1
+    x_R02_T1_B6  seq_R05_R02_t13  -1
     x_R02_T1_B6  cap_T1_B4  1
     x_R02_T1_B6  cap_T1_B5  1
     x_R02_T1_A7  Obj       5600.7419223219513
     x_R02_T1_A7  once_R02  1
     x_R02_T1_A7  slot_T1_A7  1
-    x_R02_T1_A7  seq_R01_R02_t5  -1
-    x_R02_T1_A7  seq_R01_R02_t6  -1
-    x_R02_T1_A7  seq_R01_R02_t7  -1
-    x_R02_T1_A7  seq_R01_R02_t8  -1
-    x_R02_T1_A7  seq_R01_R02_t9  -1
-    x_R02_T1_A7  seq_R01_R02_t10  -1
-    x_R02_T1_A7  seq_R01_R02_t11  -1
-    x_R02_T1_A7  seq_R01_R02_t12  -1
-    x_R02_T1_A7  seq_R01_R02_t13  -1
-    x_R02_T1_A7  seq_R01_R02_t14  -1
-    x_R02_T1_A7  seq_R02_R04_t5  1
-    x_R02_T1_A7  seq_R02_R04_t6  1
-    x_R02_T1_A7  seq_R02_R04_t7  1
-    x_R02_T1_A7  seq_R02_R04_t8  1
-    x_R02_T1_A7  seq_R02_R04_t9  1
-    x_R02_T1_A7  seq_R02_R04_t10  1
-    x_R02_T1_A7  seq_R02_R04_t11  1
-    x_R02_T1_A7  seq_R02_R04_t12  1
-    x_R02_T1_A7  seq_R02_R04_t13  1
-    x_R02_T1_A7  seq_R02_R04_t14  1
+    x_R02_T1_A7  seq_R02_R08_t5  1
+    x_R02_T1_A7  seq_R02_R08_t6  1
+    x_R02_T1_A7  seq_R02_R08_t7  1
+    x_R02_T1_A7  seq_R02_R08_t8  1
+    x_R02_T1_A7  seq_R02_R08_t9  1
+    x_R02_T1_A7  seq_R02_R08_t10  1
+    x_R02_T1_A7  seq_R02_R08_t11  1
+    x_R02_T1_A7  seq_R02_R08_t12  1
+    x_R02_T1_A7  seq_R02_R08_t13  1
+    x_R02_T1_A7  seq_R02_R08_t14  1
+    x_R02_T1_A7  seq_R05_R02_t5  -1
+    x_R02_T1_A7  seq_R05_R02_t6  -1
+    x_R02_T1_A7  seq_R05_R02_t7  -1
+    x_R02_T1_A7  seq_R05_R02_t8  -1
+    x_R02_T1_A7  seq_R05_R02_t9  -1
+    x_R02_T1_A7  seq_R05_R02_t10  -1
+    x_R02_T1_A7  seq_R05_R02_t11  -1
+    x_R02_T1_A7  seq_R05_R02_t12  -1
+    x_R02_T1_A7  seq_R05_R02_t13  -1
+    x_R02_T1_A7  seq_R05_R02_t14  -1
     x_R02_T1_A7  cap_T1_A3  1
     x_R02_T1_A7  cap_T1_A4  1
     x_R02_T1_A7  cap_T1_A5  1
@@ -486,57 +560,57 @@ COLUMNS
     x_R02_T1_B7  Obj       6000.7949167735196
     x_R02_T1_B7  once_R02  1
     x_R02_T1_B7  slot_T1_B7  1
-    x_R02_T1_B7  seq_R01_R02_t5  -1
-    x_R02_T1_B7  seq_R01_R02_t6  -1
-    x_R02_T1_B7  seq_R01_R02_t7  -1
-    x_R02_T1_B7  seq_R01_R02_t8  -1
-    x_R02_T1_B7  seq_R01_R02_t9  -1
-    x_R02_T1_B7  seq_R01_R02_t10  -1
-    x_R02_T1_B7  seq_R01_R02_t11  -1
-    x_R02_T1_B7  seq_R01_R02_t12  -1
-    x_R02_T1_B7  seq_R01_R02_t13  -1
-    x_R02_T1_B7  seq_R01_R02_t14  -1
-    x_R02_T1_B7  seq_R01_R02_t15  -1
-    x_R02_T1_B7  seq_R02_R04_t5  1
-    x_R02_T1_B7  seq_R02_R04_t6  1
-    x_R02_T1_B7  seq_R02_R04_t7  1
-    x_R02_T1_B7  seq_R02_R04_t8  1
-    x_R02_T1_B7  seq_R02_R04_t9  1
-    x_R02_T1_B7  seq_R02_R04_t10  1
-    x_R02_T1_B7  seq_R02_R04_t11  1
-    x_R02_T1_B7  seq_R02_R04_t12  1
-    x_R02_T1_B7  seq_R02_R04_t13  1
-    x_R02_T1_B7  seq_R02_R04_t14  1
-    x_R02_T1_B7  seq_R02_R04_t15  1
+    x_R02_T1_B7  seq_R02_R08_t5  1
+    x_R02_T1_B7  seq_R02_R08_t6  1
+    x_R02_T1_B7  seq_R02_R08_t7  1
+    x_R02_T1_B7  seq_R02_R08_t8  1
+    x_R02_T1_B7  seq_R02_R08_t9  1
+    x_R02_T1_B7  seq_R02_R08_t10  1
+    x_R02_T1_B7  seq_R02_R08_t11  1
+    x_R02_T1_B7  seq_R02_R08_t12  1
+    x_R02_T1_B7  seq_R02_R08_t13  1
+    x_R02_T1_B7  seq_R02_R08_t14  1
+    x_R02_T1_B7  seq_R02_R08_t15  1
+    x_R02_T1_B7  seq_R05_R02_t5  -1
+    x_R02_T1_B7  seq_R05_R02_t6  -1
+    x_R02_T1_B7  seq_R05_R02_t7  -1
+    x_R02_T1_B7  seq_R05_R02_t8  -1
+    x_R02_T1_B7  seq_R05_R02_t9  -1
+    x_R02_T1_B7  seq_R05_R02_t10  -1
+    x_R02_T1_B7  seq_R05_R02_t11  -1
+    x_R02_T1_B7  seq_R05_R02_t12  -1
+    x_R02_T1_B7  seq_R05_R02_t13  -1
+    x_R02_T1_B7  seq_R05_R02_t14  -1
+    x_R02_T1_B7  seq_R05_R02_t15  -1
     x_R02_T1_B7  cap_T1_B4  1
     x_R02_T1_B7  cap_T1_B5  1
     x_R02_T1_A8  Obj       6400.847911225087
     x_R02_T1_A8  once_R02  1
     x_R02_T1_A8  slot_T1_A8  1
-    x_R02_T1_A8  seq_R01_R02_t5  -1
-    x_R02_T1_A8  seq_R01_R02_t6  -1
-    x_R02_T1_A8  seq_R01_R02_t7  -1
-    x_R02_T1_A8  seq_R01_R02_t8  -1
-    x_R02_T1_A8  seq_R01_R02_t9  -1
-    x_R02_T1_A8  seq_R01_R02_t10  -1
-    x_R02_T1_A8  seq_R01_R02_t11  -1
-    x_R02_T1_A8  seq_R01_R02_t12  -1
-    x_R02_T1_A8  seq_R01_R02_t13  -1
-    x_R02_T1_A8  seq_R01_R02_t14  -1
-    x_R02_T1_A8  seq_R01_R02_t15  -1
-    x_R02_T1_A8  seq_R01_R02_t16  -1
-    x_R02_T1_A8  seq_R02_R04_t5  1
-    x_R02_T1_A8  seq_R02_R04_t6  1
-    x_R02_T1_A8  seq_R02_R04_t7  1
-    x_R02_T1_A8  seq_R02_R04_t8  1
-    x_R02_T1_A8  seq_R02_R04_t9  1
-    x_R02_T1_A8  seq_R02_R04_t10  1
-    x_R02_T1_A8  seq_R02_R04_t11  1
-    x_R02_T1_A8  seq_R02_R04_t12  1
-    x_R02_T1_A8  seq_R02_R04_t13  1
-    x_R02_T1_A8  seq_R02_R04_t14  1
-    x_R02_T1_A8  seq_R02_R04_t15  1
-    x_R02_T1_A8  seq_R02_R04_t16  1
+    x_R02_T1_A8  seq_R02_R08_t5  1
+    x_R02_T1_A8  seq_R02_R08_t6  1
+    x_R02_T1_A8  seq_R02_R08_t7  1
+    x_R02_T1_A8  seq_R02_R08_t8  1
+    x_R02_T1_A8  seq_R02_R08_t9  1
+    x_R02_T1_A8  seq_R02_R08_t10  1
+    x_R02_T1_A8  seq_R02_R08_t11  1
+    x_R02_T1_A8  seq_R02_R08_t12  1
+    x_R02_T1_A8  seq_R02_R08_t13  1
+    x_R02_T1_A8  seq_R02_R08_t14  1
+    x_R02_T1_A8  seq_R02_R08_t15  1
+    x_R02_T1_A8  seq_R02_R08_t16  1
+    x_R02_T1_A8  seq_R05_R02_t5  -1
+    x_R02_T1_A8  seq_R05_R02_t6  -1
+    x_R02_T1_A8  seq_R05_R02_t7  -1
+    x_R02_T1_A8  seq_R05_R02_t8  -1
+    x_R02_T1_A8  seq_R05_R02_t9  -1
+    x_R02_T1_A8  seq_R05_R02_t10  -1
+    x_R02_T1_A8  seq_R05_R02_t11  -1
+    x_R02_T1_A8  seq_R05_R02_t12  -1
+    x_R02_T1_A8  seq_R05_R02_t13  -1
+    x_R02_T1_A8  seq_R05_R02_t14  -1
+    x_R02_T1_A8  seq_R05_R02_t15  -1
+    x_R02_T1_A8  seq_R05_R02_t16  -1
     x_R02_T1_A8  cap_T1_A3  1
     x_R02_T1_A8  cap_T1_A4  1
     x_R02_T1_A8  cap_T1_A5  1
@@ -544,17 +618,14 @@ COLUMNS
     x_R03_T1_A2  Obj       1600.2119778062718
     x_R03_T1_A2  once_R03  1
     x_R03_T1_A2  slot_T1_A2  1
-    x_R03_T1_A2  seq_R03_R07_t4  1
     x_R03_T1_B2  Obj       2000.2649722578396
     x_R03_T1_B2  once_R03  1
     x_R03_T1_B2  slot_T1_B2  1
-    x_R03_T1_B2  seq_R03_R07_t4  1
     x_R03_T1_B2  seq_R03_R07_t5  1
     x_R03_T1_B2  seq_R06_R03_t5  -1
     x_R03_T1_A3  Obj       2400.3179667094078
     x_R03_T1_A3  once_R03  1
     x_R03_T1_A3  slot_T1_A3  1
-    x_R03_T1_A3  seq_R03_R07_t4  1
     x_R03_T1_A3  seq_R03_R07_t5  1
     x_R03_T1_A3  seq_R03_R07_t6  1
     x_R03_T1_A3  seq_R06_R03_t5  -1
@@ -563,7 +634,6 @@ COLUMNS
     x_R03_T1_B3  Obj       2800.3709611609756
     x_R03_T1_B3  once_R03  1
     x_R03_T1_B3  slot_T1_B3  1
-    x_R03_T1_B3  seq_R03_R07_t4  1
     x_R03_T1_B3  seq_R03_R07_t5  1
     x_R03_T1_B3  seq_R03_R07_t6  1
     x_R03_T1_B3  seq_R03_R07_t7  1
@@ -573,7 +643,6 @@ COLUMNS
     x_R03_T1_A4  Obj       3200.4239556125435
     x_R03_T1_A4  once_R03  1
     x_R03_T1_A4  slot_T1_A4  1
-    x_R03_T1_A4  seq_R03_R07_t4  1
     x_R03_T1_A4  seq_R03_R07_t5  1
     x_R03_T1_A4  seq_R03_R07_t6  1
     x_R03_T1_A4  seq_R03_R07_t7  1
@@ -587,7 +656,6 @@ COLUMNS
     x_R03_T1_B4  Obj       3600.4769500641114
     x_R03_T1_B4  once_R03  1
     x_R03_T1_B4  slot_T1_B4  1
-    x_R03_T1_B4  seq_R03_R07_t4  1
     x_R03_T1_B4  seq_R03_R07_t5  1
     x_R03_T1_B4  seq_R03_R07_t6  1
     x_R03_T1_B4  seq_R03_R07_t7  1
@@ -602,7 +670,6 @@ COLUMNS
     x_R03_T1_A5  Obj       4000.5299445156793
     x_R03_T1_A5  once_R03  1
     x_R03_T1_A5  slot_T1_A5  1
-    x_R03_T1_A5  seq_R03_R07_t4  1
     x_R03_T1_A5  seq_R03_R07_t5  1
     x_R03_T1_A5  seq_R03_R07_t6  1
     x_R03_T1_A5  seq_R03_R07_t7  1
@@ -621,7 +688,6 @@ COLUMNS
     x_R03_T1_B5  Obj       4400.5829389672472
     x_R03_T1_B5  once_R03  1
     x_R03_T1_B5  slot_T1_B5  1
-    x_R03_T1_B5  seq_R03_R07_t4  1
     x_R03_T1_B5  seq_R03_R07_t5  1
     x_R03_T1_B5  seq_R03_R07_t6  1
     x_R03_T1_B5  seq_R03_R07_t7  1
@@ -641,7 +707,6 @@ COLUMNS
     x_R03_T1_A6  Obj       4800.6359334188155
     x_R03_T1_A6  once_R03  1
     x_R03_T1_A6  slot_T1_A6  1
-    x_R03_T1_A6  seq_R03_R07_t4  1
     x_R03_T1_A6  seq_R03_R07_t5  1
     x_R03_T1_A6  seq_R03_R07_t6  1
     x_R03_T1_A6  seq_R03_R07_t7  1
@@ -665,7 +730,6 @@ COLUMNS
     x_R03_T1_B6  Obj       5200.6889278703838
     x_R03_T1_B6  once_R03  1
     x_R03_T1_B6  slot_T1_B6  1
-    x_R03_T1_B6  seq_R03_R07_t4  1
     x_R03_T1_B6  seq_R03_R07_t5  1
     x_R03_T1_B6  seq_R03_R07_t6  1
     x_R03_T1_B6  seq_R03_R07_t7  1
@@ -689,7 +753,6 @@ COLUMNS
     x_R03_T1_A7  Obj       5600.7419223219513
     x_R03_T1_A7  once_R03  1
     x_R03_T1_A7  slot_T1_A7  1
-    x_R03_T1_A7  seq_R03_R07_t4  1
     x_R03_T1_A7  seq_R03_R07_t5  1
     x_R03_T1_A7  seq_R03_R07_t6  1
     x_R03_T1_A7  seq_R03_R07_t7  1
@@ -717,7 +780,6 @@ COLUMNS
     x_R03_T1_B7  Obj       6000.7949167735196
     x_R03_T1_B7  once_R03  1
     x_R03_T1_B7  slot_T1_B7  1
-    x_R03_T1_B7  seq_R03_R07_t4  1
     x_R03_T1_B7  seq_R03_R07_t5  1
     x_R03_T1_B7  seq_R03_R07_t6  1
     x_R03_T1_B7  seq_R03_R07_t7  1
@@ -745,7 +807,6 @@ COLUMNS
     x_R03_T1_A8  Obj       6400.847911225087
     x_R03_T1_A8  once_R03  1
     x_R03_T1_A8  slot_T1_A8  1
-    x_R03_T1_A8  seq_R03_R07_t4  1
     x_R03_T1_A8  seq_R03_R07_t5  1
     x_R03_T1_A8  seq_R03_R07_t6  1
     x_R03_T1_A8  seq_R03_R07_t7  1
@@ -777,7 +838,6 @@ COLUMNS
     x_R03_T1_B8  Obj       6800.9009056766554
     x_R03_T1_B8  once_R03  1
     x_R03_T1_B8  slot_T1_B8  1
-    x_R03_T1_B8  seq_R03_R07_t4  1
     x_R03_T1_B8  seq_R03_R07_t5  1
     x_R03_T1_B8  seq_R03_R07_t6  1
     x_R03_T1_B8  seq_R03_R07_t7  1
@@ -809,7 +869,6 @@ COLUMNS
     x_R03_T1_A9  Obj       7200.9539001282228
     x_R03_T1_A9  once_R03  1
     x_R03_T1_A9  slot_T1_A9  1
-    x_R03_T1_A9  seq_R03_R07_t4  1
     x_R03_T1_A9  seq_R03_R07_t5  1
     x_R03_T1_A9  seq_R03_R07_t6  1
     x_R03_T1_A9  seq_R03_R07_t7  1
@@ -845,7 +904,6 @@ COLUMNS
     x_R03_T1_B9  Obj       7601.0068945797912
     x_R03_T1_B9  once_R03  1
     x_R03_T1_B9  slot_T1_B9  1
-    x_R03_T1_B9  seq_R03_R07_t4  1
     x_R03_T1_B9  seq_R03_R07_t5  1
     x_R03_T1_B9  seq_R03_R07_t6  1
     x_R03_T1_B9  seq_R03_R07_t7  1
@@ -883,108 +941,72 @@ COLUMNS
     x_R04_T1_B2  Obj       2000.2649722578396
     x_R04_T1_B2  once_R04  1
     x_R04_T1_B2  slot_T1_B2  1
-    x_R04_T1_B2  seq_R02_R04_t5  -1
-    x_R04_T1_B2  seq_R04_R05_t5  1
+    x_R04_T1_B2  seq_R04_R01_t5  1
     x_R04_T1_A3  Obj       2400.3179667094078
     x_R04_T1_A3  once_R04  1
     x_R04_T1_A3  slot_T1_A3  1
-    x_R04_T1_A3  seq_R02_R04_t5  -1
-    x_R04_T1_A3  seq_R02_R04_t6  -1
-    x_R04_T1_A3  seq_R04_R05_t5  1
-    x_R04_T1_A3  seq_R04_R05_t6  1
+    x_R04_T1_A3  seq_R04_R01_t5  1
+    x_R04_T1_A3  seq_R04_R01_t6  1
     x_R04_T1_A3  cap_T1_A3  1
     x_R04_T1_B3  Obj       2800.3709611609756
     x_R04_T1_B3  once_R04  1
     x_R04_T1_B3  slot_T1_B3  1
-    x_R04_T1_B3  seq_R02_R04_t5  -1
-    x_R04_T1_B3  seq_R02_R04_t6  -1
-    x_R04_T1_B3  seq_R02_R04_t7  -1
-    x_R04_T1_B3  seq_R04_R05_t5  1
-    x_R04_T1_B3  seq_R04_R05_t6  1
-    x_R04_T1_B3  seq_R04_R05_t7  1
+    x_R04_T1_B3  seq_R04_R01_t5  1
+    x_R04_T1_B3  seq_R04_R01_t6  1
+    x_R04_T1_B3  seq_R04_R01_t7  1
     x_R04_T1_A4  Obj       3200.4239556125435
     x_R04_T1_A4  once_R04  1
     x_R04_T1_A4  slot_T1_A4  1
-    x_R04_T1_A4  seq_R02_R04_t5  -1
-    x_R04_T1_A4  seq_R02_R04_t6  -1
-    x_R04_T1_A4  seq_R02_R04_t7  -1
-    x_R04_T1_A4  seq_R02_R04_t8  -1
-    x_R04_T1_A4  seq_R04_R05_t5  1
-    x_R04_T1_A4  seq_R04_R05_t6  1
-    x_R04_T1_A4  seq_R04_R05_t7  1
-    x_R04_T1_A4  seq_R04_R05_t8  1
+    x_R04_T1_A4  seq_R04_R01_t5  1
+    x_R04_T1_A4  seq_R04_R01_t6  1
+    x_R04_T1_A4  seq_R04_R01_t7  1
+    x_R04_T1_A4  seq_R04_R01_t8  1
     x_R04_T1_A4  cap_T1_A3  1
     x_R04_T1_A4  cap_T1_A4  1
     x_R04_T1_B4  Obj       3600.4769500641114
     x_R04_T1_B4  once_R04  1
     x_R04_T1_B4  slot_T1_B4  1
-    x_R04_T1_B4  seq_R02_R04_t5  -1
-    x_R04_T1_B4  seq_R02_R04_t6  -1
-    x_R04_T1_B4  seq_R02_R04_t7  -1
-    x_R04_T1_B4  seq_R02_R04_t8  -1
-    x_R04_T1_B4  seq_R02_R04_t9  -1
-    x_R04_T1_B4  seq_R04_R05_t5  1
-    x_R04_T1_B4  seq_R04_R05_t6  1
-    x_R04_T1_B4  seq_R04_R05_t7  1
-    x_R04_T1_B4  seq_R04_R05_t8  1
-    x_R04_T1_B4  seq_R04_R05_t9  1
+    x_R04_T1_B4  seq_R04_R01_t5  1
+    x_R04_T1_B4  seq_R04_R01_t6  1
+    x_R04_T1_B4  seq_R04_R01_t7  1
+    x_R04_T1_B4  seq_R04_R01_t8  1
+    x_R04_T1_B4  seq_R04_R01_t9  1
     x_R04_T1_B4  cap_T1_B4  1
     x_R04_T1_A5  Obj       4000.5299445156793
     x_R04_T1_A5  once_R04  1
     x_R04_T1_A5  slot_T1_A5  1
-    x_R04_T1_A5  seq_R02_R04_t5  -1
-    x_R04_T1_A5  seq_R02_R04_t6  -1
-    x_R04_T1_A5  seq_R02_R04_t7  -1
-    x_R04_T1_A5  seq_R02_R04_t8  -1
-    x_R04_T1_A5  seq_R02_R04_t9  -1
-    x_R04_T1_A5  seq_R02_R04_t10  -1
-    x_R04_T1_A5  seq_R04_R05_t5  1
-    x_R04_T1_A5  seq_R04_R05_t6  1
-    x_R04_T1_A5  seq_R04_R05_t7  1
-    x_R04_T1_A5  seq_R04_R05_t8  1
-    x_R04_T1_A5  seq_R04_R05_t9  1
-    x_R04_T1_A5  seq_R04_R05_t10  1
+    x_R04_T1_A5  seq_R04_R01_t5  1
+    x_R04_T1_A5  seq_R04_R01_t6  1
+    x_R04_T1_A5  seq_R04_R01_t7  1
+    x_R04_T1_A5  seq_R04_R01_t8  1
+    x_R04_T1_A5  seq_R04_R01_t9  1
+    x_R04_T1_A5  seq_R04_R01_t10  1
     x_R04_T1_A5  cap_T1_A3  1
     x_R04_T1_A5  cap_T1_A4  1
     x_R04_T1_A5  cap_T1_A5  1
     x_R04_T1_B5  Obj       4400.5829389672472
     x_R04_T1_B5  once_R04  1
     x_R04_T1_B5  slot_T1_B5  1
-    x_R04_T1_B5  seq_R02_R04_t5  -1
-    x_R04_T1_B5  seq_R02_R04_t6  -1
-    x_R04_T1_B5  seq_R02_R04_t7  -1
-    x_R04_T1_B5  seq_R02_R04_t8  -1
-    x_R04_T1_B5  seq_R02_R04_t9  -1
-    x_R04_T1_B5  seq_R02_R04_t10  -1
-    x_R04_T1_B5  seq_R02_R04_t11  -1
-    x_R04_T1_B5  seq_R04_R05_t5  1
-    x_R04_T1_B5  seq_R04_R05_t6  1
-    x_R04_T1_B5  seq_R04_R05_t7  1
-    x_R04_T1_B5  seq_R04_R05_t8  1
-    x_R04_T1_B5  seq_R04_R05_t9  1
-    x_R04_T1_B5  seq_R04_R05_t10  1
-    x_R04_T1_B5  seq_R04_R05_t11  1
+    x_R04_T1_B5  seq_R04_R01_t5  1
+    x_R04_T1_B5  seq_R04_R01_t6  1
+    x_R04_T1_B5  seq_R04_R01_t7  1
+    x_R04_T1_B5  seq_R04_R01_t8  1
+    x_R04_T1_B5  seq_R04_R01_t9  1
+    x_R04_T1_B5  seq_R04_R01_t10  1
+    x_R04_T1_B5  seq_R04_R01_t11  1
     x_R04_T1_B5  cap_T1_B4  1
     x_R04_T1_B5  cap_T1_B5  1
     x_R04_T1_A6  Obj       4800.6359334188155
     x_R04_T1_A6  once_R04  1
     x_R04_T1_A6  slot_T1_A6  1
-    x_R04_T1_A6  seq_R02_R04_t5  -1
-    x_R04_T1_A6  seq_R02_R04_t6  -1
-    x_R04_T1_A6  seq_R02_R04_t7  -1
-    x_R04_T1_A6  seq_R02_R04_t8  -1
-    x_R04_T1_A6  seq_R02_R04_t9  -1
-    x_R04_T1_A6  seq_R02_R04_t10  -1
-    x_R04_T1_A6  seq_R02_R04_t11  -1
-    x_R04_T1_A6  seq_R02_R04_t12  -1
-    x_R04_T1_A6  seq_R04_R05_t5  1
-    x_R04_T1_A6  seq_R04_R05_t6  1
-    x_R04_T1_A6  seq_R04_R05_t7  1
-    x_R04_T1_A6  seq_R04_R05_t8  1
-    x_R04_T1_A6  seq_R04_R05_t9  1
-    x_R04_T1_A6  seq_R04_R05_t10  1
-    x_R04_T1_A6  seq_R04_R05_t11  1
-    x_R04_T1_A6  seq_R04_R05_t12  1
+    x_R04_T1_A6  seq_R04_R01_t5  1
+    x_R04_T1_A6  seq_R04_R01_t6  1
+    x_R04_T1_A6  seq_R04_R01_t7  1
+    x_R04_T1_A6  seq_R04_R01_t8  1
+    x_R04_T1_A6  seq_R04_R01_t9  1
+    x_R04_T1_A6  seq_R04_R01_t10  1
+    x_R04_T1_A6  seq_R04_R01_t11  1
+    x_R04_T1_A6  seq_R04_R01_t12  1
     x_R04_T1_A6  cap_T1_A3  1
     x_R04_T1_A6  cap_T1_A4  1
     x_R04_T1_A6  cap_T1_A5  1
@@ -992,49 +1014,30 @@ COLUMNS
     x_R04_T1_B6  Obj       5200.6889278703838
     x_R04_T1_B6  once_R04  1
     x_R04_T1_B6  slot_T1_B6  1
-    x_R04_T1_B6  seq_R02_R04_t5  -1
-    x_R04_T1_B6  seq_R02_R04_t6  -1
-    x_R04_T1_B6  seq_R02_R04_t7  -1
-    x_R04_T1_B6  seq_R02_R04_t8  -1
-    x_R04_T1_B6  seq_R02_R04_t9  -1
-    x_R04_T1_B6  seq_R02_R04_t10  -1
-    x_R04_T1_B6  seq_R02_R04_t11  -1
-    x_R04_T1_B6  seq_R02_R04_t12  -1
-    x_R04_T1_B6  seq_R02_R04_t13  -1
-    x_R04_T1_B6  seq_R04_R05_t5  1
-    x_R04_T1_B6  seq_R04_R05_t6  1
-    x_R04_T1_B6  seq_R04_R05_t7  1
-    x_R04_T1_B6  seq_R04_R05_t8  1
-    x_R04_T1_B6  seq_R04_R05_t9  1
-    x_R04_T1_B6  seq_R04_R05_t10  1
-    x_R04_T1_B6  seq_R04_R05_t11  1
-    x_R04_T1_B6  seq_R04_R05_t12  1
-    x_R04_T1_B6  seq_R04_R05_t13  1
+    x_R04_T1_B6  seq_R04_R01_t5  1
+    x_R04_T1_B6  seq_R04_R01_t6  1
+    x_R04_T1_B6  seq_R04_R01_t7  1
+    x_R04_T1_B6  seq_R04_R01_t8  1
+    x_R04_T1_B6  seq_R04_R01_t9  1
+    x_R04_T1_B6  seq_R04_R01_t10  1
+    x_R04_T1_B6  seq_R04_R01_t11  1
+    x_R04_T1_B6  seq_R04_R01_t12  1
+    x_R04_T1_B6  seq_R04_R01_t13  1
     x_R04_T1_B6  cap_T1_B4  1
     x_R04_T1_B6  cap_T1_B5  1
     x_R04_T1_A7  Obj       5600.7419223219513
     x_R04_T1_A7  once_R04  1
     x_R04_T1_A7  slot_T1_A7  1
-    x_R04_T1_A7  seq_R02_R04_t5  -1
-    x_R04_T1_A7  seq_R02_R04_t6  -1
-    x_R04_T1_A7  seq_R02_R04_t7  -1
-    x_R04_T1_A7  seq_R02_R04_t8  -1
-    x_R04_T1_A7  seq_R02_R04_t9  -1
-    x_R04_T1_A7  seq_R02_R04_t10  -1
-    x_R04_T1_A7  seq_R02_R04_t11  -1
-    x_R04_T1_A7  seq_R02_R04_t12  -1
-    x_R04_T1_A7  seq_R02_R04_t13  -1
-    x_R04_T1_A7  seq_R02_R04_t14  -1
-    x_R04_T1_A7  seq_R04_R05_t5  1
-    x_R04_T1_A7  seq_R04_R05_t6  1
-    x_R04_T1_A7  seq_R04_R05_t7  1
-    x_R04_T1_A7  seq_R04_R05_t8  1
-    x_R04_T1_A7  seq_R04_R05_t9  1
-    x_R04_T1_A7  seq_R04_R05_t10  1
-    x_R04_T1_A7  seq_R04_R05_t11  1
-    x_R04_T1_A7  seq_R04_R05_t12  1
-    x_R04_T1_A7  seq_R04_R05_t13  1
-    x_R04_T1_A7  seq_R04_R05_t14  1
+    x_R04_T1_A7  seq_R04_R01_t5  1
+    x_R04_T1_A7  seq_R04_R01_t6  1
+    x_R04_T1_A7  seq_R04_R01_t7  1
+    x_R04_T1_A7  seq_R04_R01_t8  1
+    x_R04_T1_A7  seq_R04_R01_t9  1
+    x_R04_T1_A7  seq_R04_R01_t10  1
+    x_R04_T1_A7  seq_R04_R01_t11  1
+    x_R04_T1_A7  seq_R04_R01_t12  1
+    x_R04_T1_A7  seq_R04_R01_t13  1
+    x_R04_T1_A7  seq_R04_R01_t14  1
     x_R04_T1_A7  cap_T1_A3  1
     x_R04_T1_A7  cap_T1_A4  1
     x_R04_T1_A7  cap_T1_A5  1
@@ -1042,373 +1045,311 @@ COLUMNS
     x_R04_T1_B7  Obj       6000.7949167735196
     x_R04_T1_B7  once_R04  1
     x_R04_T1_B7  slot_T1_B7  1
-    x_R04_T1_B7  seq_R02_R04_t5  -1
-    x_R04_T1_B7  seq_R02_R04_t6  -1
-    x_R04_T1_B7  seq_R02_R04_t7  -1
-    x_R04_T1_B7  seq_R02_R04_t8  -1
-    x_R04_T1_B7  seq_R02_R04_t9  -1
-    x_R04_T1_B7  seq_R02_R04_t10  -1
-    x_R04_T1_B7  seq_R02_R04_t11  -1
-    x_R04_T1_B7  seq_R02_R04_t12  -1
-    x_R04_T1_B7  seq_R02_R04_t13  -1
-    x_R04_T1_B7  seq_R02_R04_t14  -1
-    x_R04_T1_B7  seq_R02_R04_t15  -1
-    x_R04_T1_B7  seq_R04_R05_t5  1
-    x_R04_T1_B7  seq_R04_R05_t6  1
-    x_R04_T1_B7  seq_R04_R05_t7  1
-    x_R04_T1_B7  seq_R04_R05_t8  1
-    x_R04_T1_B7  seq_R04_R05_t9  1
-    x_R04_T1_B7  seq_R04_R05_t10  1
-    x_R04_T1_B7  seq_R04_R05_t11  1
-    x_R04_T1_B7  seq_R04_R05_t12  1
-    x_R04_T1_B7  seq_R04_R05_t13  1
-    x_R04_T1_B7  seq_R04_R05_t14  1
-    x_R04_T1_B7  seq_R04_R05_t15  1
+    x_R04_T1_B7  seq_R04_R01_t5  1
+    x_R04_T1_B7  seq_R04_R01_t6  1
+    x_R04_T1_B7  seq_R04_R01_t7  1
+    x_R04_T1_B7  seq_R04_R01_t8  1
+    x_R04_T1_B7  seq_R04_R01_t9  1
+    x_R04_T1_B7  seq_R04_R01_t10  1
+    x_R04_T1_B7  seq_R04_R01_t11  1
+    x_R04_T1_B7  seq_R04_R01_t12  1
+    x_R04_T1_B7  seq_R04_R01_t13  1
+    x_R04_T1_B7  seq_R04_R01_t14  1
+    x_R04_T1_B7  seq_R04_R01_t15  1
     x_R04_T1_B7  cap_T1_B4  1
     x_R04_T1_B7  cap_T1_B5  1
     x_R04_T1_A8  Obj       6400.847911225087
     x_R04_T1_A8  once_R04  1
     x_R04_T1_A8  slot_T1_A8  1
-    x_R04_T1_A8  seq_R02_R04_t5  -1
-    x_R04_T1_A8  seq_R02_R04_t6  -1
-    x_R04_T1_A8  seq_R02_R04_t7  -1
-    x_R04_T1_A8  seq_R02_R04_t8  -1
-    x_R04_T1_A8  seq_R02_R04_t9  -1
-    x_R04_T1_A8  seq_R02_R04_t10  -1
-    x_R04_T1_A8  seq_R02_R04_t11  -1
-    x_R04_T1_A8  seq_R02_R04_t12  -1
-    x_R04_T1_A8  seq_R02_R04_t13  -1
-    x_R04_T1_A8  seq_R02_R04_t14  -1
-    x_R04_T1_A8  seq_R02_R04_t15  -1
-    x_R04_T1_A8  seq_R02_R04_t16  -1
-    x_R04_T1_A8  seq_R04_R05_t5  1
-    x_R04_T1_A8  seq_R04_R05_t6  1
-    x_R04_T1_A8  seq_R04_R05_t7  1
-    x_R04_T1_A8  seq_R04_R05_t8  1
-    x_R04_T1_A8  seq_R04_R05_t9  1
-    x_R04_T1_A8  seq_R04_R05_t10  1
-    x_R04_T1_A8  seq_R04_R05_t11  1
-    x_R04_T1_A8  seq_R04_R05_t12  1
-    x_R04_T1_A8  seq_R04_R05_t13  1
-    x_R04_T1_A8  seq_R04_R05_t14  1
-    x_R04_T1_A8  seq_R04_R05_t15  1
-    x_R04_T1_A8  seq_R04_R05_t16  1
+    x_R04_T1_A8  seq_R04_R01_t5  1
+    x_R04_T1_A8  seq_R04_R01_t6  1
+    x_R04_T1_A8  seq_R04_R01_t7  1
+    x_R04_T1_A8  seq_R04_R01_t8  1
+    x_R04_T1_A8  seq_R04_R01_t9  1
+    x_R04_T1_A8  seq_R04_R01_t10  1
+    x_R04_T1_A8  seq_R04_R01_t11  1
+    x_R04_T1_A8  seq_R04_R01_t12  1
+    x_R04_T1_A8  seq_R04_R01_t13  1
+    x_R04_T1_A8  seq_R04_R01_t14  1
+    x_R04_T1_A8  seq_R04_R01_t15  1
+    x_R04_T1_A8  seq_R04_R01_t16  1
     x_R04_T1_A8  cap_T1_A3  1
     x_R04_T1_A8  cap_T1_A4  1
     x_R04_T1_A8  cap_T1_A5  1
     x_R04_T1_A8  cap_T1_A6  1
-    x_R04_T1_B8  Obj       6800.9009056766554
-    x_R04_T1_B8  once_R04  1
-    x_R04_T1_B8  slot_T1_B8  1
-    x_R04_T1_B8  seq_R02_R04_t5  -1
-    x_R04_T1_B8  seq_R02_R04_t6  -1
-    x_R04_T1_B8  seq_R02_R04_t7  -1
-    x_R04_T1_B8  seq_R02_R04_t8  -1
-    x_R04_T1_B8  seq_R02_R04_t9  -1
-    x_R04_T1_B8  seq_R02_R04_t10  -1
-    x_R04_T1_B8  seq_R02_R04_t11  -1
-    x_R04_T1_B8  seq_R02_R04_t12  -1
-    x_R04_T1_B8  seq_R02_R04_t13  -1
-    x_R04_T1_B8  seq_R02_R04_t14  -1
-    x_R04_T1_B8  seq_R02_R04_t15  -1
-    x_R04_T1_B8  seq_R02_R04_t16  -1
-    x_R04_T1_B8  seq_R04_R05_t5  1
-    x_R04_T1_B8  seq_R04_R05_t6  1
-    x_R04_T1_B8  seq_R04_R05_t7  1
-    x_R04_T1_B8  seq_R04_R05_t8  1
-    x_R04_T1_B8  seq_R04_R05_t9  1
-    x_R04_T1_B8  seq_R04_R05_t10  1
-    x_R04_T1_B8  seq_R04_R05_t11  1
-    x_R04_T1_B8  seq_R04_R05_t12  1
-    x_R04_T1_B8  seq_R04_R05_t13  1
-    x_R04_T1_B8  seq_R04_R05_t14  1
-    x_R04_T1_B8  seq_R04_R05_t15  1
-    x_R04_T1_B8  seq_R04_R05_t16  1
-    x_R04_T1_B8  seq_R04_R05_t17  1
-    x_R04_T1_B8  cap_T1_B4  1
-    x_R04_T1_B8  cap_T1_B5  1
     x_R05_T1_A2  Obj       1600.2119778062718
     x_R05_T1_A2  once_R05  1
     x_R05_T1_A2  slot_T1_A2  1
     x_R05_T1_B2  Obj       2000.2649722578396
     x_R05_T1_B2  once_R05  1
     x_R05_T1_B2  slot_T1_B2  1
-    x_R05_T1_B2  seq_R04_R05_t5  -1
-    x_R05_T1_B2  seq_R05_R08_t5  1
+    x_R05_T1_B2  seq_R01_R05_t5  -1
+    x_R05_T1_B2  seq_R05_R02_t5  1
     x_R05_T1_A3  Obj       2400.3179667094078
     x_R05_T1_A3  once_R05  1
     x_R05_T1_A3  slot_T1_A3  1
-    x_R05_T1_A3  seq_R04_R05_t5  -1
-    x_R05_T1_A3  seq_R04_R05_t6  -1
-    x_R05_T1_A3  seq_R05_R08_t5  1
-    x_R05_T1_A3  seq_R05_R08_t6  1
-    x_R05_T1_A3  cap_T1_A3  1
+    x_R05_T1_A3  seq_R01_R05_t5  -1
+    x_R05_T1_A3  seq_R01_R05_t6  -1
+    x_R05_T1_A3  seq_R05_R02_t5  1
+    x_R05_T1_A3  seq_R05_R02_t6  1
     x_R05_T1_B3  Obj       2800.3709611609756
     x_R05_T1_B3  once_R05  1
     x_R05_T1_B3  slot_T1_B3  1
-    x_R05_T1_B3  seq_R04_R05_t5  -1
-    x_R05_T1_B3  seq_R04_R05_t6  -1
-    x_R05_T1_B3  seq_R04_R05_t7  -1
-    x_R05_T1_B3  seq_R05_R08_t5  1
-    x_R05_T1_B3  seq_R05_R08_t6  1
-    x_R05_T1_B3  seq_R05_R08_t7  1
+    x_R05_T1_B3  seq_R01_R05_t5  -1
+    x_R05_T1_B3  seq_R01_R05_t6  -1
+    x_R05_T1_B3  seq_R01_R05_t7  -1
+    x_R05_T1_B3  seq_R05_R02_t5  1
+    x_R05_T1_B3  seq_R05_R02_t6  1
+    x_R05_T1_B3  seq_R05_R02_t7  1
     x_R05_T1_A4  Obj       3200.4239556125435
     x_R05_T1_A4  once_R05  1
     x_R05_T1_A4  slot_T1_A4  1
-    x_R05_T1_A4  seq_R04_R05_t5  -1
-    x_R05_T1_A4  seq_R04_R05_t6  -1
-    x_R05_T1_A4  seq_R04_R05_t7  -1
-    x_R05_T1_A4  seq_R04_R05_t8  -1
-    x_R05_T1_A4  seq_R05_R08_t5  1
-    x_R05_T1_A4  seq_R05_R08_t6  1
-    x_R05_T1_A4  seq_R05_R08_t7  1
-    x_R05_T1_A4  seq_R05_R08_t8  1
-    x_R05_T1_A4  cap_T1_A3  1
+    x_R05_T1_A4  seq_R01_R05_t5  -1
+    x_R05_T1_A4  seq_R01_R05_t6  -1
+    x_R05_T1_A4  seq_R01_R05_t7  -1
+    x_R05_T1_A4  seq_R01_R05_t8  -1
+    x_R05_T1_A4  seq_R05_R02_t5  1
+    x_R05_T1_A4  seq_R05_R02_t6  1
+    x_R05_T1_A4  seq_R05_R02_t7  1
+    x_R05_T1_A4  seq_R05_R02_t8  1
     x_R05_T1_A4  cap_T1_A4  1
     x_R05_T1_B4  Obj       3600.4769500641114
     x_R05_T1_B4  once_R05  1
     x_R05_T1_B4  slot_T1_B4  1
-    x_R05_T1_B4  seq_R04_R05_t5  -1
-    x_R05_T1_B4  seq_R04_R05_t6  -1
-    x_R05_T1_B4  seq_R04_R05_t7  -1
-    x_R05_T1_B4  seq_R04_R05_t8  -1
-    x_R05_T1_B4  seq_R04_R05_t9  -1
-    x_R05_T1_B4  seq_R05_R08_t5  1
-    x_R05_T1_B4  seq_R05_R08_t6  1
-    x_R05_T1_B4  seq_R05_R08_t7  1
-    x_R05_T1_B4  seq_R05_R08_t8  1
-    x_R05_T1_B4  seq_R05_R08_t9  1
+    x_R05_T1_B4  seq_R01_R05_t5  -1
+    x_R05_T1_B4  seq_R01_R05_t6  -1
+    x_R05_T1_B4  seq_R01_R05_t7  -1
+    x_R05_T1_B4  seq_R01_R05_t8  -1
+    x_R05_T1_B4  seq_R01_R05_t9  -1
+    x_R05_T1_B4  seq_R05_R02_t5  1
+    x_R05_T1_B4  seq_R05_R02_t6  1
+    x_R05_T1_B4  seq_R05_R02_t7  1
+    x_R05_T1_B4  seq_R05_R02_t8  1
+    x_R05_T1_B4  seq_R05_R02_t9  1
     x_R05_T1_B4  cap_T1_B4  1
     x_R05_T1_A5  Obj       4000.5299445156793
     x_R05_T1_A5  once_R05  1
     x_R05_T1_A5  slot_T1_A5  1
-    x_R05_T1_A5  seq_R04_R05_t5  -1
-    x_R05_T1_A5  seq_R04_R05_t6  -1
-    x_R05_T1_A5  seq_R04_R05_t7  -1
-    x_R05_T1_A5  seq_R04_R05_t8  -1
-    x_R05_T1_A5  seq_R04_R05_t9  -1
-    x_R05_T1_A5  seq_R04_R05_t10  -1
-    x_R05_T1_A5  seq_R05_R08_t5  1
-    x_R05_T1_A5  seq_R05_R08_t6  1
-    x_R05_T1_A5  seq_R05_R08_t7  1
-    x_R05_T1_A5  seq_R05_R08_t8  1
-    x_R05_T1_A5  seq_R05_R08_t9  1
-    x_R05_T1_A5  seq_R05_R08_t10  1
-    x_R05_T1_A5  cap_T1_A3  1
+    x_R05_T1_A5  seq_R01_R05_t5  -1
+    x_R05_T1_A5  seq_R01_R05_t6  -1
+    x_R05_T1_A5  seq_R01_R05_t7  -1
+    x_R05_T1_A5  seq_R01_R05_t8  -1
+    x_R05_T1_A5  seq_R01_R05_t9  -1
+    x_R05_T1_A5  seq_R01_R05_t10  -1
+    x_R05_T1_A5  seq_R05_R02_t5  1
+    x_R05_T1_A5  seq_R05_R02_t6  1
+    x_R05_T1_A5  seq_R05_R02_t7  1
+    x_R05_T1_A5  seq_R05_R02_t8  1
+    x_R05_T1_A5  seq_R05_R02_t9  1
+    x_R05_T1_A5  seq_R05_R02_t10  1
     x_R05_T1_A5  cap_T1_A4  1
     x_R05_T1_A5  cap_T1_A5  1
     x_R05_T1_B5  Obj       4400.5829389672472
     x_R05_T1_B5  once_R05  1
     x_R05_T1_B5  slot_T1_B5  1
-    x_R05_T1_B5  seq_R04_R05_t5  -1
-    x_R05_T1_B5  seq_R04_R05_t6  -1
-    x_R05_T1_B5  seq_R04_R05_t7  -1
-    x_R05_T1_B5  seq_R04_R05_t8  -1
-    x_R05_T1_B5  seq_R04_R05_t9  -1
-    x_R05_T1_B5  seq_R04_R05_t10  -1
-    x_R05_T1_B5  seq_R04_R05_t11  -1
-    x_R05_T1_B5  seq_R05_R08_t5  1
-    x_R05_T1_B5  seq_R05_R08_t6  1
-    x_R05_T1_B5  seq_R05_R08_t7  1
-    x_R05_T1_B5  seq_R05_R08_t8  1
-    x_R05_T1_B5  seq_R05_R08_t9  1
-    x_R05_T1_B5  seq_R05_R08_t10  1
-    x_R05_T1_B5  seq_R05_R08_t11  1
+    x_R05_T1_B5  seq_R01_R05_t5  -1
+    x_R05_T1_B5  seq_R01_R05_t6  -1
+    x_R05_T1_B5  seq_R01_R05_t7  -1
+    x_R05_T1_B5  seq_R01_R05_t8  -1
+    x_R05_T1_B5  seq_R01_R05_t9  -1
+    x_R05_T1_B5  seq_R01_R05_t10  -1
+    x_R05_T1_B5  seq_R01_R05_t11  -1
+    x_R05_T1_B5  seq_R05_R02_t5  1
+    x_R05_T1_B5  seq_R05_R02_t6  1
+    x_R05_T1_B5  seq_R05_R02_t7  1
+    x_R05_T1_B5  seq_R05_R02_t8  1
+    x_R05_T1_B5  seq_R05_R02_t9  1
+    x_R05_T1_B5  seq_R05_R02_t10  1
+    x_R05_T1_B5  seq_R05_R02_t11  1
     x_R05_T1_B5  cap_T1_B4  1
     x_R05_T1_B5  cap_T1_B5  1
     x_R05_T1_A6  Obj       4800.6359334188155
     x_R05_T1_A6  once_R05  1
     x_R05_T1_A6  slot_T1_A6  1
-    x_R05_T1_A6  seq_R04_R05_t5  -1
-    x_R05_T1_A6  seq_R04_R05_t6  -1
-    x_R05_T1_A6  seq_R04_R05_t7  -1
-    x_R05_T1_A6  seq_R04_R05_t8  -1
-    x_R05_T1_A6  seq_R04_R05_t9  -1
-    x_R05_T1_A6  seq_R04_R05_t10  -1
-    x_R05_T1_A6  seq_R04_R05_t11  -1
-    x_R05_T1_A6  seq_R04_R05_t12  -1
-    x_R05_T1_A6  seq_R05_R08_t5  1
-    x_R05_T1_A6  seq_R05_R08_t6  1
-    x_R05_T1_A6  seq_R05_R08_t7  1
-    x_R05_T1_A6  seq_R05_R08_t8  1
-    x_R05_T1_A6  seq_R05_R08_t9  1
-    x_R05_T1_A6  seq_R05_R08_t10  1
-    x_R05_T1_A6  seq_R05_R08_t11  1
-    x_R05_T1_A6  seq_R05_R08_t12  1
-    x_R05_T1_A6  cap_T1_A3  1
+    x_R05_T1_A6  seq_R01_R05_t5  -1
+    x_R05_T1_A6  seq_R01_R05_t6  -1
+    x_R05_T1_A6  seq_R01_R05_t7  -1
+    x_R05_T1_A6  seq_R01_R05_t8  -1
+    x_R05_T1_A6  seq_R01_R05_t9  -1
+    x_R05_T1_A6  seq_R01_R05_t10  -1
+    x_R05_T1_A6  seq_R01_R05_t11  -1
+    x_R05_T1_A6  seq_R01_R05_t12  -1
+    x_R05_T1_A6  seq_R05_R02_t5  1
+    x_R05_T1_A6  seq_R05_R02_t6  1
+    x_R05_T1_A6  seq_R05_R02_t7  1
+    x_R05_T1_A6  seq_R05_R02_t8  1
+    x_R05_T1_A6  seq_R05_R02_t9  1
+    x_R05_T1_A6  seq_R05_R02_t10  1
+    x_R05_T1_A6  seq_R05_R02_t11  1
+    x_R05_T1_A6  seq_R05_R02_t12  1
     x_R05_T1_A6  cap_T1_A4  1
     x_R05_T1_A6  cap_T1_A5  1
     x_R05_T1_A6  cap_T1_A6  1
     x_R05_T1_B6  Obj       5200.6889278703838
     x_R05_T1_B6  once_R05  1
     x_R05_T1_B6  slot_T1_B6  1
-    x_R05_T1_B6  seq_R04_R05_t5  -1
-    x_R05_T1_B6  seq_R04_R05_t6  -1
-    x_R05_T1_B6  seq_R04_R05_t7  -1
-    x_R05_T1_B6  seq_R04_R05_t8  -1
-    x_R05_T1_B6  seq_R04_R05_t9  -1
-    x_R05_T1_B6  seq_R04_R05_t10  -1
-    x_R05_T1_B6  seq_R04_R05_t11  -1
-    x_R05_T1_B6  seq_R04_R05_t12  -1
-    x_R05_T1_B6  seq_R04_R05_t13  -1
-    x_R05_T1_B6  seq_R05_R08_t5  1
-    x_R05_T1_B6  seq_R05_R08_t6  1
-    x_R05_T1_B6  seq_R05_R08_t7  1
-    x_R05_T1_B6  seq_R05_R08_t8  1
-    x_R05_T1_B6  seq_R05_R08_t9  1
-    x_R05_T1_B6  seq_R05_R08_t10  1
-    x_R05_T1_B6  seq_R05_R08_t11  1
-    x_R05_T1_B6  seq_R05_R08_t12  1
-    x_R05_T1_B6  seq_R05_R08_t13  1
+    x_R05_T1_B6  seq_R01_R05_t5  -1
+    x_R05_T1_B6  seq_R01_R05_t6  -1
+    x_R05_T1_B6  seq_R01_R05_t7  -1
+    x_R05_T1_B6  seq_R01_R05_t8  -1
+    x_R05_T1_B6  seq_R01_R05_t9  -1
+    x_R05_T1_B6  seq_R01_R05_t10  -1
+    x_R05_T1_B6  seq_R01_R05_t11  -1
+    x_R05_T1_B6  seq_R01_R05_t12  -1
+    x_R05_T1_B6  seq_R01_R05_t13  -1
+    x_R05_T1_B6  seq_R05_R02_t5  1
+    x_R05_T1_B6  seq_R05_R02_t6  1
+    x_R05_T1_B6  seq_R05_R02_t7  1
+    x_R05_T1_B6  seq_R05_R02_t8  1
+    x_R05_T1_B6  seq_R05_R02_t9  1
+    x_R05_T1_B6  seq_R05_R02_t10  1
+    x_R05_T1_B6  seq_R05_R02_t11  1
+    x_R05_T1_B6  seq_R05_R02_t12  1
+    x_R05_T1_B6  seq_R05_R02_t13  1
     x_R05_T1_B6  cap_T1_B4  1
     x_R05_T1_B6  cap_T1_B5  1
     x_R05_T1_A7  Obj       5600.7419223219513
     x_R05_T1_A7  once_R05  1
     x_R05_T1_A7  slot_T1_A7  1
-    x_R05_T1_A7  seq_R04_R05_t5  -1
-    x_R05_T1_A7  seq_R04_R05_t6  -1
-    x_R05_T1_A7  seq_R04_R05_t7  -1
-    x_R05_T1_A7  seq_R04_R05_t8  -1
-    x_R05_T1_A7  seq_R04_R05_t9  -1
-    x_R05_T1_A7  seq_R04_R05_t10  -1
-    x_R05_T1_A7  seq_R04_R05_t11  -1
-    x_R05_T1_A7  seq_R04_R05_t12  -1
-    x_R05_T1_A7  seq_R04_R05_t13  -1
-    x_R05_T1_A7  seq_R04_R05_t14  -1
-    x_R05_T1_A7  seq_R05_R08_t5  1
-    x_R05_T1_A7  seq_R05_R08_t6  1
-    x_R05_T1_A7  seq_R05_R08_t7  1
-    x_R05_T1_A7  seq_R05_R08_t8  1
-    x_R05_T1_A7  seq_R05_R08_t9  1
-    x_R05_T1_A7  seq_R05_R08_t10  1
-    x_R05_T1_A7  seq_R05_R08_t11  1
-    x_R05_T1_A7  seq_R05_R08_t12  1
-    x_R05_T1_A7  seq_R05_R08_t13  1
-    x_R05_T1_A7  seq_R05_R08_t14  1
-    x_R05_T1_A7  cap_T1_A3  1
+    x_R05_T1_A7  seq_R01_R05_t5  -1
+    x_R05_T1_A7  seq_R01_R05_t6  -1
+    x_R05_T1_A7  seq_R01_R05_t7  -1
+    x_R05_T1_A7  seq_R01_R05_t8  -1
+    x_R05_T1_A7  seq_R01_R05_t9  -1
+    x_R05_T1_A7  seq_R01_R05_t10  -1
+    x_R05_T1_A7  seq_R01_R05_t11  -1
+    x_R05_T1_A7  seq_R01_R05_t12  -1
+    x_R05_T1_A7  seq_R01_R05_t13  -1
+    x_R05_T1_A7  seq_R01_R05_t14  -1
+    x_R05_T1_A7  seq_R05_R02_t5  1
+    x_R05_T1_A7  seq_R05_R02_t6  1
+    x_R05_T1_A7  seq_R05_R02_t7  1
+    x_R05_T1_A7  seq_R05_R02_t8  1
+    x_R05_T1_A7  seq_R05_R02_t9  1
+    x_R05_T1_A7  seq_R05_R02_t10  1
+    x_R05_T1_A7  seq_R05_R02_t11  1
+    x_R05_T1_A7  seq_R05_R02_t12  1
+    x_R05_T1_A7  seq_R05_R02_t13  1
+    x_R05_T1_A7  seq_R05_R02_t14  1
     x_R05_T1_A7  cap_T1_A4  1
     x_R05_T1_A7  cap_T1_A5  1
     x_R05_T1_A7  cap_T1_A6  1
     x_R05_T1_B7  Obj       6000.7949167735196
     x_R05_T1_B7  once_R05  1
     x_R05_T1_B7  slot_T1_B7  1
-    x_R05_T1_B7  seq_R04_R05_t5  -1
-    x_R05_T1_B7  seq_R04_R05_t6  -1
-    x_R05_T1_B7  seq_R04_R05_t7  -1
-    x_R05_T1_B7  seq_R04_R05_t8  -1
-    x_R05_T1_B7  seq_R04_R05_t9  -1
-    x_R05_T1_B7  seq_R04_R05_t10  -1
-    x_R05_T1_B7  seq_R04_R05_t11  -1
-    x_R05_T1_B7  seq_R04_R05_t12  -1
-    x_R05_T1_B7  seq_R04_R05_t13  -1
-    x_R05_T1_B7  seq_R04_R05_t14  -1
-    x_R05_T1_B7  seq_R04_R05_t15  -1
-    x_R05_T1_B7  seq_R05_R08_t5  1
-    x_R05_T1_B7  seq_R05_R08_t6  1
-    x_R05_T1_B7  seq_R05_R08_t7  1
-    x_R05_T1_B7  seq_R05_R08_t8  1
-    x_R05_T1_B7  seq_R05_R08_t9  1
-    x_R05_T1_B7  seq_R05_R08_t10  1
-    x_R05_T1_B7  seq_R05_R08_t11  1
-    x_R05_T1_B7  seq_R05_R08_t12  1
-    x_R05_T1_B7  seq_R05_R08_t13  1
-    x_R05_T1_B7  seq_R05_R08_t14  1
-    x_R05_T1_B7  seq_R05_R08_t15  1
+    x_R05_T1_B7  seq_R01_R05_t5  -1
+    x_R05_T1_B7  seq_R01_R05_t6  -1
+    x_R05_T1_B7  seq_R01_R05_t7  -1
+    x_R05_T1_B7  seq_R01_R05_t8  -1
+    x_R05_T1_B7  seq_R01_R05_t9  -1
+    x_R05_T1_B7  seq_R01_R05_t10  -1
+    x_R05_T1_B7  seq_R01_R05_t11  -1
+    x_R05_T1_B7  seq_R01_R05_t12  -1
+    x_R05_T1_B7  seq_R01_R05_t13  -1
+    x_R05_T1_B7  seq_R01_R05_t14  -1
+    x_R05_T1_B7  seq_R01_R05_t15  -1
+    x_R05_T1_B7  seq_R05_R02_t5  1
+    x_R05_T1_B7  seq_R05_R02_t6  1
+    x_R05_T1_B7  seq_R05_R02_t7  1
+    x_R05_T1_B7  seq_R05_R02_t8  1
+    x_R05_T1_B7  seq_R05_R02_t9  1
+    x_R05_T1_B7  seq_R05_R02_t10  1
+    x_R05_T1_B7  seq_R05_R02_t11  1
+    x_R05_T1_B7  seq_R05_R02_t12  1
+    x_R05_T1_B7  seq_R05_R02_t13  1
+    x_R05_T1_B7  seq_R05_R02_t14  1
+    x_R05_T1_B7  seq_R05_R02_t15  1
     x_R05_T1_B7  cap_T1_B4  1
     x_R05_T1_B7  cap_T1_B5  1
     x_R05_T1_A8  Obj       6400.847911225087
     x_R05_T1_A8  once_R05  1
     x_R05_T1_A8  slot_T1_A8  1
-    x_R05_T1_A8  seq_R04_R05_t5  -1
-    x_R05_T1_A8  seq_R04_R05_t6  -1
-    x_R05_T1_A8  seq_R04_R05_t7  -1
-    x_R05_T1_A8  seq_R04_R05_t8  -1
-    x_R05_T1_A8  seq_R04_R05_t9  -1
-    x_R05_T1_A8  seq_R04_R05_t10  -1
-    x_R05_T1_A8  seq_R04_R05_t11  -1
-    x_R05_T1_A8  seq_R04_R05_t12  -1
-    x_R05_T1_A8  seq_R04_R05_t13  -1
-    x_R05_T1_A8  seq_R04_R05_t14  -1
-    x_R05_T1_A8  seq_R04_R05_t15  -1
-    x_R05_T1_A8  seq_R04_R05_t16  -1
-    x_R05_T1_A8  seq_R05_R08_t5  1
-    x_R05_T1_A8  seq_R05_R08_t6  1
-    x_R05_T1_A8  seq_R05_R08_t7  1
-    x_R05_T1_A8  seq_R05_R08_t8  1
-    x_R05_T1_A8  seq_R05_R08_t9  1
-    x_R05_T1_A8  seq_R05_R08_t10  1
-    x_R05_T1_A8  seq_R05_R08_t11  1
-    x_R05_T1_A8  seq_R05_R08_t12  1
-    x_R05_T1_A8  seq_R05_R08_t13  1
-    x_R05_T1_A8  seq_R05_R08_t14  1
-    x_R05_T1_A8  seq_R05_R08_t15  1
-    x_R05_T1_A8  seq_R05_R08_t16  1
-    x_R05_T1_A8  cap_T1_A3  1
+    x_R05_T1_A8  seq_R01_R05_t5  -1
+    x_R05_T1_A8  seq_R01_R05_t6  -1
+    x_R05_T1_A8  seq_R01_R05_t7  -1
+    x_R05_T1_A8  seq_R01_R05_t8  -1
+    x_R05_T1_A8  seq_R01_R05_t9  -1
+    x_R05_T1_A8  seq_R01_R05_t10  -1
+    x_R05_T1_A8  seq_R01_R05_t11  -1
+    x_R05_T1_A8  seq_R01_R05_t12  -1
+    x_R05_T1_A8  seq_R01_R05_t13  -1
+    x_R05_T1_A8  seq_R01_R05_t14  -1
+    x_R05_T1_A8  seq_R01_R05_t15  -1
+    x_R05_T1_A8  seq_R01_R05_t16  -1
+    x_R05_T1_A8  seq_R05_R02_t5  1
+    x_R05_T1_A8  seq_R05_R02_t6  1
+    x_R05_T1_A8  seq_R05_R02_t7  1
+    x_R05_T1_A8  seq_R05_R02_t8  1
+    x_R05_T1_A8  seq_R05_R02_t9  1
+    x_R05_T1_A8  seq_R05_R02_t10  1
+    x_R05_T1_A8  seq_R05_R02_t11  1
+    x_R05_T1_A8  seq_R05_R02_t12  1
+    x_R05_T1_A8  seq_R05_R02_t13  1
+    x_R05_T1_A8  seq_R05_R02_t14  1
+    x_R05_T1_A8  seq_R05_R02_t15  1
+    x_R05_T1_A8  seq_R05_R02_t16  1
     x_R05_T1_A8  cap_T1_A4  1
     x_R05_T1_A8  cap_T1_A5  1
     x_R05_T1_A8  cap_T1_A6  1
     x_R05_T1_B8  Obj       6800.9009056766554
     x_R05_T1_B8  once_R05  1
     x_R05_T1_B8  slot_T1_B8  1
-    x_R05_T1_B8  seq_R04_R05_t5  -1
-    x_R05_T1_B8  seq_R04_R05_t6  -1
-    x_R05_T1_B8  seq_R04_R05_t7  -1
-    x_R05_T1_B8  seq_R04_R05_t8  -1
-    x_R05_T1_B8  seq_R04_R05_t9  -1
-    x_R05_T1_B8  seq_R04_R05_t10  -1
-    x_R05_T1_B8  seq_R04_R05_t11  -1
-    x_R05_T1_B8  seq_R04_R05_t12  -1
-    x_R05_T1_B8  seq_R04_R05_t13  -1
-    x_R05_T1_B8  seq_R04_R05_t14  -1
-    x_R05_T1_B8  seq_R04_R05_t15  -1
-    x_R05_T1_B8  seq_R04_R05_t16  -1
-    x_R05_T1_B8  seq_R04_R05_t17  -1
-    x_R05_T1_B8  seq_R05_R08_t5  1
-    x_R05_T1_B8  seq_R05_R08_t6  1
-    x_R05_T1_B8  seq_R05_R08_t7  1
-    x_R05_T1_B8  seq_R05_R08_t8  1
-    x_R05_T1_B8  seq_R05_R08_t9  1
-    x_R05_T1_B8  seq_R05_R08_t10  1
-    x_R05_T1_B8  seq_R05_R08_t11  1
-    x_R05_T1_B8  seq_R05_R08_t12  1
-    x_R05_T1_B8  seq_R05_R08_t13  1
-    x_R05_T1_B8  seq_R05_R08_t14  1
-    x_R05_T1_B8  seq_R05_R08_t15  1
-    x_R05_T1_B8  seq_R05_R08_t16  1
-    x_R05_T1_B8  seq_R05_R08_t17  1
+    x_R05_T1_B8  seq_R01_R05_t5  -1
+    x_R05_T1_B8  seq_R01_R05_t6  -1
+    x_R05_T1_B8  seq_R01_R05_t7  -1
+    x_R05_T1_B8  seq_R01_R05_t8  -1
+    x_R05_T1_B8  seq_R01_R05_t9  -1
+    x_R05_T1_B8  seq_R01_R05_t10  -1
+    x_R05_T1_B8  seq_R01_R05_t11  -1
+    x_R05_T1_B8  seq_R01_R05_t12  -1
+    x_R05_T1_B8  seq_R01_R05_t13  -1
+    x_R05_T1_B8  seq_R01_R05_t14  -1
+    x_R05_T1_B8  seq_R01_R05_t15  -1
+    x_R05_T1_B8  seq_R01_R05_t16  -1
+    x_R05_T1_B8  seq_R05_R02_t5  1
+    x_R05_T1_B8  seq_R05_R02_t6  1
+    x_R05_T1_B8  seq_R05_R02_t7  1
+    x_R05_T1_B8  seq_R05_R02_t8  1
+    x_R05_T1_B8  seq_R05_R02_t9  1
+    x_R05_T1_B8  seq_R05_R02_t10  1
+    x_R05_T1_B8  seq_R05_R02_t11  1
+    x_R05_T1_B8  seq_R05_R02_t12  1
+    x_R05_T1_B8  seq_R05_R02_t13  1
+    x_R05_T1_B8  seq_R05_R02_t14  1
+    x_R05_T1_B8  seq_R05_R02_t15  1
+    x_R05_T1_B8  seq_R05_R02_t16  1
+    x_R05_T1_B8  seq_R05_R02_t17  1
     x_R05_T1_B8  cap_T1_B4  1
     x_R05_T1_B8  cap_T1_B5  1
     x_R05_T1_A9  Obj       7200.9539001282228
     x_R05_T1_A9  once_R05  1
     x_R05_T1_A9  slot_T1_A9  1
-    x_R05_T1_A9  seq_R04_R05_t5  -1
-    x_R05_T1_A9  seq_R04_R05_t6  -1
-    x_R05_T1_A9  seq_R04_R05_t7  -1
-    x_R05_T1_A9  seq_R04_R05_t8  -1
-    x_R05_T1_A9  seq_R04_R05_t9  -1
-    x_R05_T1_A9  seq_R04_R05_t10  -1
-    x_R05_T1_A9  seq_R04_R05_t11  -1
-    x_R05_T1_A9  seq_R04_R05_t12  -1
-    x_R05_T1_A9  seq_R04_R05_t13  -1
-    x_R05_T1_A9  seq_R04_R05_t14  -1
-    x_R05_T1_A9  seq_R04_R05_t15  -1
-    x_R05_T1_A9  seq_R04_R05_t16  -1
-    x_R05_T1_A9  seq_R04_R05_t17  -1
-    x_R05_T1_A9  seq_R05_R08_t5  1
-    x_R05_T1_A9  seq_R05_R08_t6  1
-    x_R05_T1_A9  seq_R05_R08_t7  1
-    x_R05_T1_A9  seq_R05_R08_t8  1
-    x_R05_T1_A9  seq_R05_R08_t9  1
-    x_R05_T1_A9  seq_R05_R08_t10  1
-    x_R05_T1_A9  seq_R05_R08_t11  1
-    x_R05_T1_A9  seq_R05_R08_t12  1
-    x_R05_T1_A9  seq_R05_R08_t13  1
-    x_R05_T1_A9  seq_R05_R08_t14  1
-    x_R05_T1_A9  seq_R05_R08_t15  1
-    x_R05_T1_A9  seq_R05_R08_t16  1
-    x_R05_T1_A9  seq_R05_R08_t17  1
-    x_R05_T1_A9  seq_R05_R08_t18  1
-    x_R05_T1_A9  cap_T1_A3  1
+    x_R05_T1_A9  seq_R01_R05_t5  -1
+    x_R05_T1_A9  seq_R01_R05_t6  -1
+    x_R05_T1_A9  seq_R01_R05_t7  -1
+    x_R05_T1_A9  seq_R01_R05_t8  -1
+    x_R05_T1_A9  seq_R01_R05_t9  -1
+    x_R05_T1_A9  seq_R01_R05_t10  -1
+    x_R05_T1_A9  seq_R01_R05_t11  -1
+    x_R05_T1_A9  seq_R01_R05_t12  -1
+    x_R05_T1_A9  seq_R01_R05_t13  -1
+    x_R05_T1_A9  seq_R01_R05_t14  -1
+    x_R05_T1_A9  seq_R01_R05_t15  -1
+    x_R05_T1_A9  seq_R01_R05_t16  -1
+    x_R05_T1_A9  seq_R05_R02_t5  1
+    x_R05_T1_A9  seq_R05_R02_t6  1
+    x_R05_T1_A9  seq_R05_R02_t7  1
+    x_R05_T1_A9  seq_R05_R02_t8  1
+    x_R05_T1_A9  seq_R05_R02_t9  1
+    x_R05_T1_A9  seq_R05_R02_t10  1
+    x_R05_T1_A9  seq_R05_R02_t11  1
+    x_R05_T1_A9  seq_R05_R02_t12  1
+    x_R05_T1_A9  seq_R05_R02_t13  1
+    x_R05_T1_A9  seq_R05_R02_t14  1
+    x_R05_T1_A9  seq_R05_R02_t15  1
+    x_R05_T1_A9  seq_R05_R02_t16  1
+    x_R05_T1_A9  seq_R05_R02_t17  1
+    x_R05_T1_A9  seq_R05_R02_t18  1
     x_R05_T1_A9  cap_T1_A4  1
     x_R05_T1_A9  cap_T1_A5  1
     x_R05_T1_A9  cap_T1_A6  1
@@ -1690,90 +1631,79 @@ COLUMNS
     x_R06_T1_A9  cap_T1_A4  1
     x_R06_T1_A9  cap_T1_A5  1
     x_R06_T1_A9  cap_T1_A6  1
-    x_R07_T1_A1  Obj       800.10598890313588
-    x_R07_T1_A1  once_R07  1
-    x_R07_T1_A1  slot_T1_A1  1
     x_R07_T1_A2  Obj       1600.2119778062718
     x_R07_T1_A2  once_R07  1
     x_R07_T1_A2  slot_T1_A2  1
-    x_R07_T1_A2  seq_R03_R07_t4  -1
     x_R07_T1_B2  Obj       2000.2649722578396
     x_R07_T1_B2  once_R07  1
     x_R07_T1_B2  slot_T1_B2  1
-    x_R07_T1_B2  seq_R03_R07_t4  -1
     x_R07_T1_B2  seq_R03_R07_t5  -1
-    x_R07_T1_B2  seq_R07_R09_t5  1
+    x_R07_T1_B2  seq_R07_R10_t5  1
     x_R07_T1_A3  Obj       2400.3179667094078
     x_R07_T1_A3  once_R07  1
     x_R07_T1_A3  slot_T1_A3  1
-    x_R07_T1_A3  seq_R03_R07_t4  -1
     x_R07_T1_A3  seq_R03_R07_t5  -1
     x_R07_T1_A3  seq_R03_R07_t6  -1
-    x_R07_T1_A3  seq_R07_R09_t5  1
-    x_R07_T1_A3  seq_R07_R09_t6  1
+    x_R07_T1_A3  seq_R07_R10_t5  1
+    x_R07_T1_A3  seq_R07_R10_t6  1
     x_R07_T1_A3  cap_T1_A3  1
     x_R07_T1_B3  Obj       2800.3709611609756
     x_R07_T1_B3  once_R07  1
     x_R07_T1_B3  slot_T1_B3  1
-    x_R07_T1_B3  seq_R03_R07_t4  -1
     x_R07_T1_B3  seq_R03_R07_t5  -1
     x_R07_T1_B3  seq_R03_R07_t6  -1
     x_R07_T1_B3  seq_R03_R07_t7  -1
-    x_R07_T1_B3  seq_R07_R09_t5  1
-    x_R07_T1_B3  seq_R07_R09_t6  1
-    x_R07_T1_B3  seq_R07_R09_t7  1
+    x_R07_T1_B3  seq_R07_R10_t5  1
+    x_R07_T1_B3  seq_R07_R10_t6  1
+    x_R07_T1_B3  seq_R07_R10_t7  1
     x_R07_T1_A4  Obj       3200.4239556125435
     x_R07_T1_A4  once_R07  1
     x_R07_T1_A4  slot_T1_A4  1
-    x_R07_T1_A4  seq_R03_R07_t4  -1
     x_R07_T1_A4  seq_R03_R07_t5  -1
     x_R07_T1_A4  seq_R03_R07_t6  -1
     x_R07_T1_A4  seq_R03_R07_t7  -1
     x_R07_T1_A4  seq_R03_R07_t8  -1
-    x_R07_T1_A4  seq_R07_R09_t5  1
-    x_R07_T1_A4  seq_R07_R09_t6  1
-    x_R07_T1_A4  seq_R07_R09_t7  1
-    x_R07_T1_A4  seq_R07_R09_t8  1
+    x_R07_T1_A4  seq_R07_R10_t5  1
+    x_R07_T1_A4  seq_R07_R10_t6  1
+    x_R07_T1_A4  seq_R07_R10_t7  1
+    x_R07_T1_A4  seq_R07_R10_t8  1
     x_R07_T1_A4  cap_T1_A3  1
     x_R07_T1_A4  cap_T1_A4  1
     x_R07_T1_B4  Obj       3600.4769500641114
     x_R07_T1_B4  once_R07  1
     x_R07_T1_B4  slot_T1_B4  1
-    x_R07_T1_B4  seq_R03_R07_t4  -1
     x_R07_T1_B4  seq_R03_R07_t5  -1
     x_R07_T1_B4  seq_R03_R07_t6  -1
     x_R07_T1_B4  seq_R03_R07_t7  -1
     x_R07_T1_B4  seq_R03_R07_t8  -1
     x_R07_T1_B4  seq_R03_R07_t9  -1
-    x_R07_T1_B4  seq_R07_R09_t5  1
-    x_R07_T1_B4  seq_R07_R09_t6  1
-    x_R07_T1_B4  seq_R07_R09_t7  1
-    x_R07_T1_B4  seq_R07_R09_t8  1
-    x_R07_T1_B4  seq_R07_R09_t9  1
+    x_R07_T1_B4  seq_R07_R10_t5  1
+    x_R07_T1_B4  seq_R07_R10_t6  1
+    x_R07_T1_B4  seq_R07_R10_t7  1
+    x_R07_T1_B4  seq_R07_R10_t8  1
+    x_R07_T1_B4  seq_R07_R10_t9  1
     x_R07_T1_B4  cap_T1_B4  1
     x_R07_T1_A5  Obj       4000.5299445156793
     x_R07_T1_A5  once_R07  1
     x_R07_T1_A5  slot_T1_A5  1
-    x_R07_T1_A5  seq_R03_R07_t4  -1
     x_R07_T1_A5  seq_R03_R07_t5  -1
     x_R07_T1_A5  seq_R03_R07_t6  -1
     x_R07_T1_A5  seq_R03_R07_t7  -1
     x_R07_T1_A5  seq_R03_R07_t8  -1
     x_R07_T1_A5  seq_R03_R07_t9  -1
     x_R07_T1_A5  seq_R03_R07_t10  -1
-    x_R07_T1_A5  seq_R07_R09_t5  1
-    x_R07_T1_A5  seq_R07_R09_t6  1
-    x_R07_T1_A5  seq_R07_R09_t7  1
-    x_R07_T1_A5  seq_R07_R09_t8  1
-    x_R07_T1_A5  seq_R07_R09_t9  1
-    x_R07_T1_A5  seq_R07_R09_t10  1
+    x_R07_T1_A5  seq_R07_R10_t5  1
+    x_R07_T1_A5  seq_R07_R10_t6  1
+    x_R07_T1_A5  seq_R07_R10_t7  1
+    x_R07_T1_A5  seq_R07_R10_t8  1
+    x_R07_T1_A5  seq_R07_R10_t9  1
+    x_R07_T1_A5  seq_R07_R10_t10  1
     x_R07_T1_A5  cap_T1_A3  1
     x_R07_T1_A5  cap_T1_A4  1
     x_R07_T1_A5  cap_T1_A5  1
     x_R07_T1_B5  Obj       4400.5829389672472
     x_R07_T1_B5  once_R07  1
     x_R07_T1_B5  slot_T1_B5  1
-    x_R07_T1_B5  seq_R03_R07_t4  -1
     x_R07_T1_B5  seq_R03_R07_t5  -1
     x_R07_T1_B5  seq_R03_R07_t6  -1
     x_R07_T1_B5  seq_R03_R07_t7  -1
@@ -1781,19 +1711,18 @@ COLUMNS
     x_R07_T1_B5  seq_R03_R07_t9  -1
     x_R07_T1_B5  seq_R03_R07_t10  -1
     x_R07_T1_B5  seq_R03_R07_t11  -1
-    x_R07_T1_B5  seq_R07_R09_t5  1
-    x_R07_T1_B5  seq_R07_R09_t6  1
-    x_R07_T1_B5  seq_R07_R09_t7  1
-    x_R07_T1_B5  seq_R07_R09_t8  1
-    x_R07_T1_B5  seq_R07_R09_t9  1
-    x_R07_T1_B5  seq_R07_R09_t10  1
-    x_R07_T1_B5  seq_R07_R09_t11  1
+    x_R07_T1_B5  seq_R07_R10_t5  1
+    x_R07_T1_B5  seq_R07_R10_t6  1
+    x_R07_T1_B5  seq_R07_R10_t7  1
+    x_R07_T1_B5  seq_R07_R10_t8  1
+    x_R07_T1_B5  seq_R07_R10_t9  1
+    x_R07_T1_B5  seq_R07_R10_t10  1
+    x_R07_T1_B5  seq_R07_R10_t11  1
     x_R07_T1_B5  cap_T1_B4  1
     x_R07_T1_B5  cap_T1_B5  1
     x_R07_T1_A6  Obj       4800.6359334188155
     x_R07_T1_A6  once_R07  1
     x_R07_T1_A6  slot_T1_A6  1
-    x_R07_T1_A6  seq_R03_R07_t4  -1
     x_R07_T1_A6  seq_R03_R07_t5  -1
     x_R07_T1_A6  seq_R03_R07_t6  -1
     x_R07_T1_A6  seq_R03_R07_t7  -1
@@ -1802,14 +1731,14 @@ COLUMNS
     x_R07_T1_A6  seq_R03_R07_t10  -1
     x_R07_T1_A6  seq_R03_R07_t11  -1
     x_R07_T1_A6  seq_R03_R07_t12  -1
-    x_R07_T1_A6  seq_R07_R09_t5  1
-    x_R07_T1_A6  seq_R07_R09_t6  1
-    x_R07_T1_A6  seq_R07_R09_t7  1
-    x_R07_T1_A6  seq_R07_R09_t8  1
-    x_R07_T1_A6  seq_R07_R09_t9  1
-    x_R07_T1_A6  seq_R07_R09_t10  1
-    x_R07_T1_A6  seq_R07_R09_t11  1
-    x_R07_T1_A6  seq_R07_R09_t12  1
+    x_R07_T1_A6  seq_R07_R10_t5  1
+    x_R07_T1_A6  seq_R07_R10_t6  1
+    x_R07_T1_A6  seq_R07_R10_t7  1
+    x_R07_T1_A6  seq_R07_R10_t8  1
+    x_R07_T1_A6  seq_R07_R10_t9  1
+    x_R07_T1_A6  seq_R07_R10_t10  1
+    x_R07_T1_A6  seq_R07_R10_t11  1
+    x_R07_T1_A6  seq_R07_R10_t12  1
     x_R07_T1_A6  cap_T1_A3  1
     x_R07_T1_A6  cap_T1_A4  1
     x_R07_T1_A6  cap_T1_A5  1
@@ -1817,7 +1746,6 @@ COLUMNS
     x_R07_T1_B6  Obj       5200.6889278703838
     x_R07_T1_B6  once_R07  1
     x_R07_T1_B6  slot_T1_B6  1
-    x_R07_T1_B6  seq_R03_R07_t4  -1
     x_R07_T1_B6  seq_R03_R07_t5  -1
     x_R07_T1_B6  seq_R03_R07_t6  -1
     x_R07_T1_B6  seq_R03_R07_t7  -1
@@ -1827,21 +1755,20 @@ COLUMNS
     x_R07_T1_B6  seq_R03_R07_t11  -1
     x_R07_T1_B6  seq_R03_R07_t12  -1
     x_R07_T1_B6  seq_R03_R07_t13  -1
-    x_R07_T1_B6  seq_R07_R09_t5  1
-    x_R07_T1_B6  seq_R07_R09_t6  1
-    x_R07_T1_B6  seq_R07_R09_t7  1
-    x_R07_T1_B6  seq_R07_R09_t8  1
-    x_R07_T1_B6  seq_R07_R09_t9  1
-    x_R07_T1_B6  seq_R07_R09_t10  1
-    x_R07_T1_B6  seq_R07_R09_t11  1
-    x_R07_T1_B6  seq_R07_R09_t12  1
-    x_R07_T1_B6  seq_R07_R09_t13  1
+    x_R07_T1_B6  seq_R07_R10_t5  1
+    x_R07_T1_B6  seq_R07_R10_t6  1
+    x_R07_T1_B6  seq_R07_R10_t7  1
+    x_R07_T1_B6  seq_R07_R10_t8  1
+    x_R07_T1_B6  seq_R07_R10_t9  1
+    x_R07_T1_B6  seq_R07_R10_t10  1
+    x_R07_T1_B6  seq_R07_R10_t11  1
+    x_R07_T1_B6  seq_R07_R10_t12  1
+    x_R07_T1_B6  seq_R07_R10_t13  1
     x_R07_T1_B6  cap_T1_B4  1
     x_R07_T1_B6  cap_T1_B5  1
     x_R07_T1_A7  Obj       5600.7419223219513
     x_R07_T1_A7  once_R07  1
     x_R07_T1_A7  slot_T1_A7  1
-    x_R07_T1_A7  seq_R03_R07_t4  -1
     x_R07_T1_A7  seq_R03_R07_t5  -1
     x_R07_T1_A7  seq_R03_R07_t6  -1
     x_R07_T1_A7  seq_R03_R07_t7  -1
@@ -1852,16 +1779,16 @@ COLUMNS
     x_R07_T1_A7  seq_R03_R07_t12  -1
     x_R07_T1_A7  seq_R03_R07_t13  -1
     x_R07_T1_A7  seq_R03_R07_t14  -1
-    x_R07_T1_A7  seq_R07_R09_t5  1
-    x_R07_T1_A7  seq_R07_R09_t6  1
-    x_R07_T1_A7  seq_R07_R09_t7  1
-    x_R07_T1_A7  seq_R07_R09_t8  1
-    x_R07_T1_A7  seq_R07_R09_t9  1
-    x_R07_T1_A7  seq_R07_R09_t10  1
-    x_R07_T1_A7  seq_R07_R09_t11  1
-    x_R07_T1_A7  seq_R07_R09_t12  1
-    x_R07_T1_A7  seq_R07_R09_t13  1
-    x_R07_T1_A7  seq_R07_R09_t14  1
+    x_R07_T1_A7  seq_R07_R10_t5  1
+    x_R07_T1_A7  seq_R07_R10_t6  1
+    x_R07_T1_A7  seq_R07_R10_t7  1
+    x_R07_T1_A7  seq_R07_R10_t8  1
+    x_R07_T1_A7  seq_R07_R10_t9  1
+    x_R07_T1_A7  seq_R07_R10_t10  1
+    x_R07_T1_A7  seq_R07_R10_t11  1
+    x_R07_T1_A7  seq_R07_R10_t12  1
+    x_R07_T1_A7  seq_R07_R10_t13  1
+    x_R07_T1_A7  seq_R07_R10_t14  1
     x_R07_T1_A7  cap_T1_A3  1
     x_R07_T1_A7  cap_T1_A4  1
     x_R07_T1_A7  cap_T1_A5  1
@@ -1869,7 +1796,6 @@ COLUMNS
     x_R07_T1_B7  Obj       6000.7949167735196
     x_R07_T1_B7  once_R07  1
     x_R07_T1_B7  slot_T1_B7  1
-    x_R07_T1_B7  seq_R03_R07_t4  -1
     x_R07_T1_B7  seq_R03_R07_t5  -1
     x_R07_T1_B7  seq_R03_R07_t6  -1
     x_R07_T1_B7  seq_R03_R07_t7  -1
@@ -1881,23 +1807,22 @@ COLUMNS
     x_R07_T1_B7  seq_R03_R07_t13  -1
     x_R07_T1_B7  seq_R03_R07_t14  -1
     x_R07_T1_B7  seq_R03_R07_t15  -1
-    x_R07_T1_B7  seq_R07_R09_t5  1
-    x_R07_T1_B7  seq_R07_R09_t6  1
-    x_R07_T1_B7  seq_R07_R09_t7  1
-    x_R07_T1_B7  seq_R07_R09_t8  1
-    x_R07_T1_B7  seq_R07_R09_t9  1
-    x_R07_T1_B7  seq_R07_R09_t10  1
-    x_R07_T1_B7  seq_R07_R09_t11  1
-    x_R07_T1_B7  seq_R07_R09_t12  1
-    x_R07_T1_B7  seq_R07_R09_t13  1
-    x_R07_T1_B7  seq_R07_R09_t14  1
-    x_R07_T1_B7  seq_R07_R09_t15  1
+    x_R07_T1_B7  seq_R07_R10_t5  1
+    x_R07_T1_B7  seq_R07_R10_t6  1
+    x_R07_T1_B7  seq_R07_R10_t7  1
+    x_R07_T1_B7  seq_R07_R10_t8  1
+    x_R07_T1_B7  seq_R07_R10_t9  1
+    x_R07_T1_B7  seq_R07_R10_t10  1
+    x_R07_T1_B7  seq_R07_R10_t11  1
+    x_R07_T1_B7  seq_R07_R10_t12  1
+    x_R07_T1_B7  seq_R07_R10_t13  1
+    x_R07_T1_B7  seq_R07_R10_t14  1
+    x_R07_T1_B7  seq_R07_R10_t15  1
     x_R07_T1_B7  cap_T1_B4  1
     x_R07_T1_B7  cap_T1_B5  1
     x_R07_T1_A8  Obj       6400.847911225087
     x_R07_T1_A8  once_R07  1
     x_R07_T1_A8  slot_T1_A8  1
-    x_R07_T1_A8  seq_R03_R07_t4  -1
     x_R07_T1_A8  seq_R03_R07_t5  -1
     x_R07_T1_A8  seq_R03_R07_t6  -1
     x_R07_T1_A8  seq_R03_R07_t7  -1
@@ -1910,18 +1835,18 @@ COLUMNS
     x_R07_T1_A8  seq_R03_R07_t14  -1
     x_R07_T1_A8  seq_R03_R07_t15  -1
     x_R07_T1_A8  seq_R03_R07_t16  -1
-    x_R07_T1_A8  seq_R07_R09_t5  1
-    x_R07_T1_A8  seq_R07_R09_t6  1
-    x_R07_T1_A8  seq_R07_R09_t7  1
-    x_R07_T1_A8  seq_R07_R09_t8  1
-    x_R07_T1_A8  seq_R07_R09_t9  1
-    x_R07_T1_A8  seq_R07_R09_t10  1
-    x_R07_T1_A8  seq_R07_R09_t11  1
-    x_R07_T1_A8  seq_R07_R09_t12  1
-    x_R07_T1_A8  seq_R07_R09_t13  1
-    x_R07_T1_A8  seq_R07_R09_t14  1
-    x_R07_T1_A8  seq_R07_R09_t15  1
-    x_R07_T1_A8  seq_R07_R09_t16  1
+    x_R07_T1_A8  seq_R07_R10_t5  1
+    x_R07_T1_A8  seq_R07_R10_t6  1
+    x_R07_T1_A8  seq_R07_R10_t7  1
+    x_R07_T1_A8  seq_R07_R10_t8  1
+    x_R07_T1_A8  seq_R07_R10_t9  1
+    x_R07_T1_A8  seq_R07_R10_t10  1
+    x_R07_T1_A8  seq_R07_R10_t11  1
+    x_R07_T1_A8  seq_R07_R10_t12  1
+    x_R07_T1_A8  seq_R07_R10_t13  1
+    x_R07_T1_A8  seq_R07_R10_t14  1
+    x_R07_T1_A8  seq_R07_R10_t15  1
+    x_R07_T1_A8  seq_R07_R10_t16  1
     x_R07_T1_A8  cap_T1_A3  1
     x_R07_T1_A8  cap_T1_A4  1
     x_R07_T1_A8  cap_T1_A5  1
@@ -1929,7 +1854,6 @@ COLUMNS
     x_R07_T1_B8  Obj       6800.9009056766554
     x_R07_T1_B8  once_R07  1
     x_R07_T1_B8  slot_T1_B8  1
-    x_R07_T1_B8  seq_R03_R07_t4  -1
     x_R07_T1_B8  seq_R03_R07_t5  -1
     x_R07_T1_B8  seq_R03_R07_t6  -1
     x_R07_T1_B8  seq_R03_R07_t7  -1
@@ -1943,25 +1867,24 @@ COLUMNS
     x_R07_T1_B8  seq_R03_R07_t15  -1
     x_R07_T1_B8  seq_R03_R07_t16  -1
     x_R07_T1_B8  seq_R03_R07_t17  -1
-    x_R07_T1_B8  seq_R07_R09_t5  1
-    x_R07_T1_B8  seq_R07_R09_t6  1
-    x_R07_T1_B8  seq_R07_R09_t7  1
-    x_R07_T1_B8  seq_R07_R09_t8  1
-    x_R07_T1_B8  seq_R07_R09_t9  1
-    x_R07_T1_B8  seq_R07_R09_t10  1
-    x_R07_T1_B8  seq_R07_R09_t11  1
-    x_R07_T1_B8  seq_R07_R09_t12  1
-    x_R07_T1_B8  seq_R07_R09_t13  1
-    x_R07_T1_B8  seq_R07_R09_t14  1
-    x_R07_T1_B8  seq_R07_R09_t15  1
-    x_R07_T1_B8  seq_R07_R09_t16  1
-    x_R07_T1_B8  seq_R07_R09_t17  1
+    x_R07_T1_B8  seq_R07_R10_t5  1
+    x_R07_T1_B8  seq_R07_R10_t6  1
+    x_R07_T1_B8  seq_R07_R10_t7  1
+    x_R07_T1_B8  seq_R07_R10_t8  1
+    x_R07_T1_B8  seq_R07_R10_t9  1
+    x_R07_T1_B8  seq_R07_R10_t10  1
+    x_R07_T1_B8  seq_R07_R10_t11  1
+    x_R07_T1_B8  seq_R07_R10_t12  1
+    x_R07_T1_B8  seq_R07_R10_t13  1
+    x_R07_T1_B8  seq_R07_R10_t14  1
+    x_R07_T1_B8  seq_R07_R10_t15  1
+    x_R07_T1_B8  seq_R07_R10_t16  1
+    x_R07_T1_B8  seq_R07_R10_t17  1
     x_R07_T1_B8  cap_T1_B4  1
     x_R07_T1_B8  cap_T1_B5  1
     x_R07_T1_A9  Obj       7200.9539001282228
     x_R07_T1_A9  once_R07  1
     x_R07_T1_A9  slot_T1_A9  1
-    x_R07_T1_A9  seq_R03_R07_t4  -1
     x_R07_T1_A9  seq_R03_R07_t5  -1
     x_R07_T1_A9  seq_R03_R07_t6  -1
     x_R07_T1_A9  seq_R03_R07_t7  -1
@@ -1976,20 +1899,20 @@ COLUMNS
     x_R07_T1_A9  seq_R03_R07_t16  -1
     x_R07_T1_A9  seq_R03_R07_t17  -1
     x_R07_T1_A9  seq_R03_R07_t18  -1
-    x_R07_T1_A9  seq_R07_R09_t5  1
-    x_R07_T1_A9  seq_R07_R09_t6  1
-    x_R07_T1_A9  seq_R07_R09_t7  1
-    x_R07_T1_A9  seq_R07_R09_t8  1
-    x_R07_T1_A9  seq_R07_R09_t9  1
-    x_R07_T1_A9  seq_R07_R09_t10  1
-    x_R07_T1_A9  seq_R07_R09_t11  1
-    x_R07_T1_A9  seq_R07_R09_t12  1
-    x_R07_T1_A9  seq_R07_R09_t13  1
-    x_R07_T1_A9  seq_R07_R09_t14  1
-    x_R07_T1_A9  seq_R07_R09_t15  1
-    x_R07_T1_A9  seq_R07_R09_t16  1
-    x_R07_T1_A9  seq_R07_R09_t17  1
-    x_R07_T1_A9  seq_R07_R09_t18  1
+    x_R07_T1_A9  seq_R07_R10_t5  1
+    x_R07_T1_A9  seq_R07_R10_t6  1
+    x_R07_T1_A9  seq_R07_R10_t7  1
+    x_R07_T1_A9  seq_R07_R10_t8  1
+    x_R07_T1_A9  seq_R07_R10_t9  1
+    x_R07_T1_A9  seq_R07_R10_t10  1
+    x_R07_T1_A9  seq_R07_R10_t11  1
+    x_R07_T1_A9  seq_R07_R10_t12  1
+    x_R07_T1_A9  seq_R07_R10_t13  1
+    x_R07_T1_A9  seq_R07_R10_t14  1
+    x_R07_T1_A9  seq_R07_R10_t15  1
+    x_R07_T1_A9  seq_R07_R10_t16  1
+    x_R07_T1_A9  seq_R07_R10_t17  1
+    x_R07_T1_A9  seq_R07_R10_t18  1
     x_R07_T1_A9  cap_T1_A3  1
     x_R07_T1_A9  cap_T1_A4  1
     x_R07_T1_A9  cap_T1_A5  1
@@ -2000,32 +1923,32 @@ COLUMNS
     x_R08_T1_B2  Obj       2000.2649722578396
     x_R08_T1_B2  once_R08  1
     x_R08_T1_B2  slot_T1_B2  1
-    x_R08_T1_B2  seq_R05_R08_t5  -1
+    x_R08_T1_B2  seq_R02_R08_t5  -1
     x_R08_T1_B2  seq_R08_R06_t5  1
     x_R08_T1_A3  Obj       2400.3179667094078
     x_R08_T1_A3  once_R08  1
     x_R08_T1_A3  slot_T1_A3  1
-    x_R08_T1_A3  seq_R05_R08_t5  -1
-    x_R08_T1_A3  seq_R05_R08_t6  -1
+    x_R08_T1_A3  seq_R02_R08_t5  -1
+    x_R08_T1_A3  seq_R02_R08_t6  -1
     x_R08_T1_A3  seq_R08_R06_t5  1
     x_R08_T1_A3  seq_R08_R06_t6  1
     x_R08_T1_A3  cap_T1_A3  1
     x_R08_T1_B3  Obj       2800.3709611609756
     x_R08_T1_B3  once_R08  1
     x_R08_T1_B3  slot_T1_B3  1
-    x_R08_T1_B3  seq_R05_R08_t5  -1
-    x_R08_T1_B3  seq_R05_R08_t6  -1
-    x_R08_T1_B3  seq_R05_R08_t7  -1
+    x_R08_T1_B3  seq_R02_R08_t5  -1
+    x_R08_T1_B3  seq_R02_R08_t6  -1
+    x_R08_T1_B3  seq_R02_R08_t7  -1
     x_R08_T1_B3  seq_R08_R06_t5  1
     x_R08_T1_B3  seq_R08_R06_t6  1
     x_R08_T1_B3  seq_R08_R06_t7  1
     x_R08_T1_A4  Obj       3200.4239556125435
     x_R08_T1_A4  once_R08  1
     x_R08_T1_A4  slot_T1_A4  1
-    x_R08_T1_A4  seq_R05_R08_t5  -1
-    x_R08_T1_A4  seq_R05_R08_t6  -1
-    x_R08_T1_A4  seq_R05_R08_t7  -1
-    x_R08_T1_A4  seq_R05_R08_t8  -1
+    x_R08_T1_A4  seq_R02_R08_t5  -1
+    x_R08_T1_A4  seq_R02_R08_t6  -1
+    x_R08_T1_A4  seq_R02_R08_t7  -1
+    x_R08_T1_A4  seq_R02_R08_t8  -1
     x_R08_T1_A4  seq_R08_R06_t5  1
     x_R08_T1_A4  seq_R08_R06_t6  1
     x_R08_T1_A4  seq_R08_R06_t7  1
@@ -2035,11 +1958,11 @@ COLUMNS
     x_R08_T1_B4  Obj       3600.4769500641114
     x_R08_T1_B4  once_R08  1
     x_R08_T1_B4  slot_T1_B4  1
-    x_R08_T1_B4  seq_R05_R08_t5  -1
-    x_R08_T1_B4  seq_R05_R08_t6  -1
-    x_R08_T1_B4  seq_R05_R08_t7  -1
-    x_R08_T1_B4  seq_R05_R08_t8  -1
-    x_R08_T1_B4  seq_R05_R08_t9  -1
+    x_R08_T1_B4  seq_R02_R08_t5  -1
+    x_R08_T1_B4  seq_R02_R08_t6  -1
+    x_R08_T1_B4  seq_R02_R08_t7  -1
+    x_R08_T1_B4  seq_R02_R08_t8  -1
+    x_R08_T1_B4  seq_R02_R08_t9  -1
     x_R08_T1_B4  seq_R08_R06_t5  1
     x_R08_T1_B4  seq_R08_R06_t6  1
     x_R08_T1_B4  seq_R08_R06_t7  1
@@ -2049,12 +1972,12 @@ COLUMNS
     x_R08_T1_A5  Obj       4000.5299445156793
     x_R08_T1_A5  once_R08  1
     x_R08_T1_A5  slot_T1_A5  1
-    x_R08_T1_A5  seq_R05_R08_t5  -1
-    x_R08_T1_A5  seq_R05_R08_t6  -1
-    x_R08_T1_A5  seq_R05_R08_t7  -1
-    x_R08_T1_A5  seq_R05_R08_t8  -1
-    x_R08_T1_A5  seq_R05_R08_t9  -1
-    x_R08_T1_A5  seq_R05_R08_t10  -1
+    x_R08_T1_A5  seq_R02_R08_t5  -1
+    x_R08_T1_A5  seq_R02_R08_t6  -1
+    x_R08_T1_A5  seq_R02_R08_t7  -1
+    x_R08_T1_A5  seq_R02_R08_t8  -1
+    x_R08_T1_A5  seq_R02_R08_t9  -1
+    x_R08_T1_A5  seq_R02_R08_t10  -1
     x_R08_T1_A5  seq_R08_R06_t5  1
     x_R08_T1_A5  seq_R08_R06_t6  1
     x_R08_T1_A5  seq_R08_R06_t7  1
@@ -2067,13 +1990,13 @@ COLUMNS
     x_R08_T1_B5  Obj       4400.5829389672472
     x_R08_T1_B5  once_R08  1
     x_R08_T1_B5  slot_T1_B5  1
-    x_R08_T1_B5  seq_R05_R08_t5  -1
-    x_R08_T1_B5  seq_R05_R08_t6  -1
-    x_R08_T1_B5  seq_R05_R08_t7  -1
-    x_R08_T1_B5  seq_R05_R08_t8  -1
-    x_R08_T1_B5  seq_R05_R08_t9  -1
-    x_R08_T1_B5  seq_R05_R08_t10  -1
-    x_R08_T1_B5  seq_R05_R08_t11  -1
+    x_R08_T1_B5  seq_R02_R08_t5  -1
+    x_R08_T1_B5  seq_R02_R08_t6  -1
+    x_R08_T1_B5  seq_R02_R08_t7  -1
+    x_R08_T1_B5  seq_R02_R08_t8  -1
+    x_R08_T1_B5  seq_R02_R08_t9  -1
+    x_R08_T1_B5  seq_R02_R08_t10  -1
+    x_R08_T1_B5  seq_R02_R08_t11  -1
     x_R08_T1_B5  seq_R08_R06_t5  1
     x_R08_T1_B5  seq_R08_R06_t6  1
     x_R08_T1_B5  seq_R08_R06_t7  1
@@ -2086,14 +2009,14 @@ COLUMNS
     x_R08_T1_A6  Obj       4800.6359334188155
     x_R08_T1_A6  once_R08  1
     x_R08_T1_A6  slot_T1_A6  1
-    x_R08_T1_A6  seq_R05_R08_t5  -1
-    x_R08_T1_A6  seq_R05_R08_t6  -1
-    x_R08_T1_A6  seq_R05_R08_t7  -1
-    x_R08_T1_A6  seq_R05_R08_t8  -1
-    x_R08_T1_A6  seq_R05_R08_t9  -1
-    x_R08_T1_A6  seq_R05_R08_t10  -1
-    x_R08_T1_A6  seq_R05_R08_t11  -1
-    x_R08_T1_A6  seq_R05_R08_t12  -1
+    x_R08_T1_A6  seq_R02_R08_t5  -1
+    x_R08_T1_A6  seq_R02_R08_t6  -1
+    x_R08_T1_A6  seq_R02_R08_t7  -1
+    x_R08_T1_A6  seq_R02_R08_t8  -1
+    x_R08_T1_A6  seq_R02_R08_t9  -1
+    x_R08_T1_A6  seq_R02_R08_t10  -1
+    x_R08_T1_A6  seq_R02_R08_t11  -1
+    x_R08_T1_A6  seq_R02_R08_t12  -1
     x_R08_T1_A6  seq_R08_R06_t5  1
     x_R08_T1_A6  seq_R08_R06_t6  1
     x_R08_T1_A6  seq_R08_R06_t7  1
@@ -2109,15 +2032,15 @@ COLUMNS
     x_R08_T1_B6  Obj       5200.6889278703838
     x_R08_T1_B6  once_R08  1
     x_R08_T1_B6  slot_T1_B6  1
-    x_R08_T1_B6  seq_R05_R08_t5  -1
-    x_R08_T1_B6  seq_R05_R08_t6  -1
-    x_R08_T1_B6  seq_R05_R08_t7  -1
-    x_R08_T1_B6  seq_R05_R08_t8  -1
-    x_R08_T1_B6  seq_R05_R08_t9  -1
-    x_R08_T1_B6  seq_R05_R08_t10  -1
-    x_R08_T1_B6  seq_R05_R08_t11  -1
-    x_R08_T1_B6  seq_R05_R08_t12  -1
-    x_R08_T1_B6  seq_R05_R08_t13  -1
+    x_R08_T1_B6  seq_R02_R08_t5  -1
+    x_R08_T1_B6  seq_R02_R08_t6  -1
+    x_R08_T1_B6  seq_R02_R08_t7  -1
+    x_R08_T1_B6  seq_R02_R08_t8  -1
+    x_R08_T1_B6  seq_R02_R08_t9  -1
+    x_R08_T1_B6  seq_R02_R08_t10  -1
+    x_R08_T1_B6  seq_R02_R08_t11  -1
+    x_R08_T1_B6  seq_R02_R08_t12  -1
+    x_R08_T1_B6  seq_R02_R08_t13  -1
     x_R08_T1_B6  seq_R08_R06_t5  1
     x_R08_T1_B6  seq_R08_R06_t6  1
     x_R08_T1_B6  seq_R08_R06_t7  1
@@ -2132,16 +2055,16 @@ COLUMNS
     x_R08_T1_A7  Obj       5600.7419223219513
     x_R08_T1_A7  once_R08  1
     x_R08_T1_A7  slot_T1_A7  1
-    x_R08_T1_A7  seq_R05_R08_t5  -1
-    x_R08_T1_A7  seq_R05_R08_t6  -1
-    x_R08_T1_A7  seq_R05_R08_t7  -1
-    x_R08_T1_A7  seq_R05_R08_t8  -1
-    x_R08_T1_A7  seq_R05_R08_t9  -1
-    x_R08_T1_A7  seq_R05_R08_t10  -1
-    x_R08_T1_A7  seq_R05_R08_t11  -1
-    x_R08_T1_A7  seq_R05_R08_t12  -1
-    x_R08_T1_A7  seq_R05_R08_t13  -1
-    x_R08_T1_A7  seq_R05_R08_t14  -1
+    x_R08_T1_A7  seq_R02_R08_t5  -1
+    x_R08_T1_A7  seq_R02_R08_t6  -1
+    x_R08_T1_A7  seq_R02_R08_t7  -1
+    x_R08_T1_A7  seq_R02_R08_t8  -1
+    x_R08_T1_A7  seq_R02_R08_t9  -1
+    x_R08_T1_A7  seq_R02_R08_t10  -1
+    x_R08_T1_A7  seq_R02_R08_t11  -1
+    x_R08_T1_A7  seq_R02_R08_t12  -1
+    x_R08_T1_A7  seq_R02_R08_t13  -1
+    x_R08_T1_A7  seq_R02_R08_t14  -1
     x_R08_T1_A7  seq_R08_R06_t5  1
     x_R08_T1_A7  seq_R08_R06_t6  1
     x_R08_T1_A7  seq_R08_R06_t7  1
@@ -2159,17 +2082,17 @@ COLUMNS
     x_R08_T1_B7  Obj       6000.7949167735196
     x_R08_T1_B7  once_R08  1
     x_R08_T1_B7  slot_T1_B7  1
-    x_R08_T1_B7  seq_R05_R08_t5  -1
-    x_R08_T1_B7  seq_R05_R08_t6  -1
-    x_R08_T1_B7  seq_R05_R08_t7  -1
-    x_R08_T1_B7  seq_R05_R08_t8  -1
-    x_R08_T1_B7  seq_R05_R08_t9  -1
-    x_R08_T1_B7  seq_R05_R08_t10  -1
-    x_R08_T1_B7  seq_R05_R08_t11  -1
-    x_R08_T1_B7  seq_R05_R08_t12  -1
-    x_R08_T1_B7  seq_R05_R08_t13  -1
-    x_R08_T1_B7  seq_R05_R08_t14  -1
-    x_R08_T1_B7  seq_R05_R08_t15  -1
+    x_R08_T1_B7  seq_R02_R08_t5  -1
+    x_R08_T1_B7  seq_R02_R08_t6  -1
+    x_R08_T1_B7  seq_R02_R08_t7  -1
+    x_R08_T1_B7  seq_R02_R08_t8  -1
+    x_R08_T1_B7  seq_R02_R08_t9  -1
+    x_R08_T1_B7  seq_R02_R08_t10  -1
+    x_R08_T1_B7  seq_R02_R08_t11  -1
+    x_R08_T1_B7  seq_R02_R08_t12  -1
+    x_R08_T1_B7  seq_R02_R08_t13  -1
+    x_R08_T1_B7  seq_R02_R08_t14  -1
+    x_R08_T1_B7  seq_R02_R08_t15  -1
     x_R08_T1_B7  seq_R08_R06_t5  1
     x_R08_T1_B7  seq_R08_R06_t6  1
     x_R08_T1_B7  seq_R08_R06_t7  1
@@ -2186,18 +2109,18 @@ COLUMNS
     x_R08_T1_A8  Obj       6400.847911225087
     x_R08_T1_A8  once_R08  1
     x_R08_T1_A8  slot_T1_A8  1
-    x_R08_T1_A8  seq_R05_R08_t5  -1
-    x_R08_T1_A8  seq_R05_R08_t6  -1
-    x_R08_T1_A8  seq_R05_R08_t7  -1
-    x_R08_T1_A8  seq_R05_R08_t8  -1
-    x_R08_T1_A8  seq_R05_R08_t9  -1
-    x_R08_T1_A8  seq_R05_R08_t10  -1
-    x_R08_T1_A8  seq_R05_R08_t11  -1
-    x_R08_T1_A8  seq_R05_R08_t12  -1
-    x_R08_T1_A8  seq_R05_R08_t13  -1
-    x_R08_T1_A8  seq_R05_R08_t14  -1
-    x_R08_T1_A8  seq_R05_R08_t15  -1
-    x_R08_T1_A8  seq_R05_R08_t16  -1
+    x_R08_T1_A8  seq_R02_R08_t5  -1
+    x_R08_T1_A8  seq_R02_R08_t6  -1
+    x_R08_T1_A8  seq_R02_R08_t7  -1
+    x_R08_T1_A8  seq_R02_R08_t8  -1
+    x_R08_T1_A8  seq_R02_R08_t9  -1
+    x_R08_T1_A8  seq_R02_R08_t10  -1
+    x_R08_T1_A8  seq_R02_R08_t11  -1
+    x_R08_T1_A8  seq_R02_R08_t12  -1
+    x_R08_T1_A8  seq_R02_R08_t13  -1
+    x_R08_T1_A8  seq_R02_R08_t14  -1
+    x_R08_T1_A8  seq_R02_R08_t15  -1
+    x_R08_T1_A8  seq_R02_R08_t16  -1
     x_R08_T1_A8  seq_R08_R06_t5  1
     x_R08_T1_A8  seq_R08_R06_t6  1
     x_R08_T1_A8  seq_R08_R06_t7  1
@@ -2217,19 +2140,18 @@ COLUMNS
     x_R08_T1_B8  Obj       6800.9009056766554
     x_R08_T1_B8  once_R08  1
     x_R08_T1_B8  slot_T1_B8  1
-    x_R08_T1_B8  seq_R05_R08_t5  -1
-    x_R08_T1_B8  seq_R05_R08_t6  -1
-    x_R08_T1_B8  seq_R05_R08_t7  -1
-    x_R08_T1_B8  seq_R05_R08_t8  -1
-    x_R08_T1_B8  seq_R05_R08_t9  -1
-    x_R08_T1_B8  seq_R05_R08_t10  -1
-    x_R08_T1_B8  seq_R05_R08_t11  -1
-    x_R08_T1_B8  seq_R05_R08_t12  -1
-    x_R08_T1_B8  seq_R05_R08_t13  -1
-    x_R08_T1_B8  seq_R05_R08_t14  -1
-    x_R08_T1_B8  seq_R05_R08_t15  -1
-    x_R08_T1_B8  seq_R05_R08_t16  -1
-    x_R08_T1_B8  seq_R05_R08_t17  -1
+    x_R08_T1_B8  seq_R02_R08_t5  -1
+    x_R08_T1_B8  seq_R02_R08_t6  -1
+    x_R08_T1_B8  seq_R02_R08_t7  -1
+    x_R08_T1_B8  seq_R02_R08_t8  -1
+    x_R08_T1_B8  seq_R02_R08_t9  -1
+    x_R08_T1_B8  seq_R02_R08_t10  -1
+    x_R08_T1_B8  seq_R02_R08_t11  -1
+    x_R08_T1_B8  seq_R02_R08_t12  -1
+    x_R08_T1_B8  seq_R02_R08_t13  -1
+    x_R08_T1_B8  seq_R02_R08_t14  -1
+    x_R08_T1_B8  seq_R02_R08_t15  -1
+    x_R08_T1_B8  seq_R02_R08_t16  -1
     x_R08_T1_B8  seq_R08_R06_t5  1
     x_R08_T1_B8  seq_R08_R06_t6  1
     x_R08_T1_B8  seq_R08_R06_t7  1
@@ -2251,108 +2173,108 @@ COLUMNS
     x_R09_T1_B2  Obj       2000.2649722578396
     x_R09_T1_B2  once_R09  1
     x_R09_T1_B2  slot_T1_B2  1
-    x_R09_T1_B2  seq_R07_R09_t5  -1
-    x_R09_T1_B2  seq_R09_R10_t5  1
+    x_R09_T1_B2  seq_R09_R11_t5  1
+    x_R09_T1_B2  seq_R10_R09_t5  -1
     x_R09_T1_A3  Obj       2400.3179667094078
     x_R09_T1_A3  once_R09  1
     x_R09_T1_A3  slot_T1_A3  1
-    x_R09_T1_A3  seq_R07_R09_t5  -1
-    x_R09_T1_A3  seq_R07_R09_t6  -1
-    x_R09_T1_A3  seq_R09_R10_t5  1
-    x_R09_T1_A3  seq_R09_R10_t6  1
+    x_R09_T1_A3  seq_R09_R11_t5  1
+    x_R09_T1_A3  seq_R09_R11_t6  1
+    x_R09_T1_A3  seq_R10_R09_t5  -1
+    x_R09_T1_A3  seq_R10_R09_t6  -1
     x_R09_T1_A3  cap_T1_A3  1
     x_R09_T1_B3  Obj       2800.3709611609756
     x_R09_T1_B3  once_R09  1
     x_R09_T1_B3  slot_T1_B3  1
-    x_R09_T1_B3  seq_R07_R09_t5  -1
-    x_R09_T1_B3  seq_R07_R09_t6  -1
-    x_R09_T1_B3  seq_R07_R09_t7  -1
-    x_R09_T1_B3  seq_R09_R10_t5  1
-    x_R09_T1_B3  seq_R09_R10_t6  1
-    x_R09_T1_B3  seq_R09_R10_t7  1
+    x_R09_T1_B3  seq_R09_R11_t5  1
+    x_R09_T1_B3  seq_R09_R11_t6  1
+    x_R09_T1_B3  seq_R09_R11_t7  1
+    x_R09_T1_B3  seq_R10_R09_t5  -1
+    x_R09_T1_B3  seq_R10_R09_t6  -1
+    x_R09_T1_B3  seq_R10_R09_t7  -1
     x_R09_T1_A4  Obj       3200.4239556125435
     x_R09_T1_A4  once_R09  1
     x_R09_T1_A4  slot_T1_A4  1
-    x_R09_T1_A4  seq_R07_R09_t5  -1
-    x_R09_T1_A4  seq_R07_R09_t6  -1
-    x_R09_T1_A4  seq_R07_R09_t7  -1
-    x_R09_T1_A4  seq_R07_R09_t8  -1
-    x_R09_T1_A4  seq_R09_R10_t5  1
-    x_R09_T1_A4  seq_R09_R10_t6  1
-    x_R09_T1_A4  seq_R09_R10_t7  1
-    x_R09_T1_A4  seq_R09_R10_t8  1
+    x_R09_T1_A4  seq_R09_R11_t5  1
+    x_R09_T1_A4  seq_R09_R11_t6  1
+    x_R09_T1_A4  seq_R09_R11_t7  1
+    x_R09_T1_A4  seq_R09_R11_t8  1
+    x_R09_T1_A4  seq_R10_R09_t5  -1
+    x_R09_T1_A4  seq_R10_R09_t6  -1
+    x_R09_T1_A4  seq_R10_R09_t7  -1
+    x_R09_T1_A4  seq_R10_R09_t8  -1
     x_R09_T1_A4  cap_T1_A3  1
     x_R09_T1_A4  cap_T1_A4  1
     x_R09_T1_B4  Obj       3600.4769500641114
     x_R09_T1_B4  once_R09  1
     x_R09_T1_B4  slot_T1_B4  1
-    x_R09_T1_B4  seq_R07_R09_t5  -1
-    x_R09_T1_B4  seq_R07_R09_t6  -1
-    x_R09_T1_B4  seq_R07_R09_t7  -1
-    x_R09_T1_B4  seq_R07_R09_t8  -1
-    x_R09_T1_B4  seq_R07_R09_t9  -1
-    x_R09_T1_B4  seq_R09_R10_t5  1
-    x_R09_T1_B4  seq_R09_R10_t6  1
-    x_R09_T1_B4  seq_R09_R10_t7  1
-    x_R09_T1_B4  seq_R09_R10_t8  1
-    x_R09_T1_B4  seq_R09_R10_t9  1
+    x_R09_T1_B4  seq_R09_R11_t5  1
+    x_R09_T1_B4  seq_R09_R11_t6  1
+    x_R09_T1_B4  seq_R09_R11_t7  1
+    x_R09_T1_B4  seq_R09_R11_t8  1
+    x_R09_T1_B4  seq_R09_R11_t9  1
+    x_R09_T1_B4  seq_R10_R09_t5  -1
+    x_R09_T1_B4  seq_R10_R09_t6  -1
+    x_R09_T1_B4  seq_R10_R09_t7  -1
+    x_R09_T1_B4  seq_R10_R09_t8  -1
+    x_R09_T1_B4  seq_R10_R09_t9  -1
     x_R09_T1_B4  cap_T1_B4  1
     x_R09_T1_A5  Obj       4000.5299445156793
     x_R09_T1_A5  once_R09  1
     x_R09_T1_A5  slot_T1_A5  1
-    x_R09_T1_A5  seq_R07_R09_t5  -1
-    x_R09_T1_A5  seq_R07_R09_t6  -1
-    x_R09_T1_A5  seq_R07_R09_t7  -1
-    x_R09_T1_A5  seq_R07_R09_t8  -1
-    x_R09_T1_A5  seq_R07_R09_t9  -1
-    x_R09_T1_A5  seq_R07_R09_t10  -1
-    x_R09_T1_A5  seq_R09_R10_t5  1
-    x_R09_T1_A5  seq_R09_R10_t6  1
-    x_R09_T1_A5  seq_R09_R10_t7  1
-    x_R09_T1_A5  seq_R09_R10_t8  1
-    x_R09_T1_A5  seq_R09_R10_t9  1
-    x_R09_T1_A5  seq_R09_R10_t10  1
+    x_R09_T1_A5  seq_R09_R11_t5  1
+    x_R09_T1_A5  seq_R09_R11_t6  1
+    x_R09_T1_A5  seq_R09_R11_t7  1
+    x_R09_T1_A5  seq_R09_R11_t8  1
+    x_R09_T1_A5  seq_R09_R11_t9  1
+    x_R09_T1_A5  seq_R09_R11_t10  1
+    x_R09_T1_A5  seq_R10_R09_t5  -1
+    x_R09_T1_A5  seq_R10_R09_t6  -1
+    x_R09_T1_A5  seq_R10_R09_t7  -1
+    x_R09_T1_A5  seq_R10_R09_t8  -1
+    x_R09_T1_A5  seq_R10_R09_t9  -1
+    x_R09_T1_A5  seq_R10_R09_t10  -1
     x_R09_T1_A5  cap_T1_A3  1
     x_R09_T1_A5  cap_T1_A4  1
     x_R09_T1_A5  cap_T1_A5  1
     x_R09_T1_B5  Obj       4400.5829389672472
     x_R09_T1_B5  once_R09  1
     x_R09_T1_B5  slot_T1_B5  1
-    x_R09_T1_B5  seq_R07_R09_t5  -1
-    x_R09_T1_B5  seq_R07_R09_t6  -1
-    x_R09_T1_B5  seq_R07_R09_t7  -1
-    x_R09_T1_B5  seq_R07_R09_t8  -1
-    x_R09_T1_B5  seq_R07_R09_t9  -1
-    x_R09_T1_B5  seq_R07_R09_t10  -1
-    x_R09_T1_B5  seq_R07_R09_t11  -1
-    x_R09_T1_B5  seq_R09_R10_t5  1
-    x_R09_T1_B5  seq_R09_R10_t6  1
-    x_R09_T1_B5  seq_R09_R10_t7  1
-    x_R09_T1_B5  seq_R09_R10_t8  1
-    x_R09_T1_B5  seq_R09_R10_t9  1
-    x_R09_T1_B5  seq_R09_R10_t10  1
-    x_R09_T1_B5  seq_R09_R10_t11  1
+    x_R09_T1_B5  seq_R09_R11_t5  1
+    x_R09_T1_B5  seq_R09_R11_t6  1
+    x_R09_T1_B5  seq_R09_R11_t7  1
+    x_R09_T1_B5  seq_R09_R11_t8  1
+    x_R09_T1_B5  seq_R09_R11_t9  1
+    x_R09_T1_B5  seq_R09_R11_t10  1
+    x_R09_T1_B5  seq_R09_R11_t11  1
+    x_R09_T1_B5  seq_R10_R09_t5  -1
+    x_R09_T1_B5  seq_R10_R09_t6  -1
+    x_R09_T1_B5  seq_R10_R09_t7  -1
+    x_R09_T1_B5  seq_R10_R09_t8  -1
+    x_R09_T1_B5  seq_R10_R09_t9  -1
+    x_R09_T1_B5  seq_R10_R09_t10  -1
+    x_R09_T1_B5  seq_R10_R09_t11  -1
     x_R09_T1_B5  cap_T1_B4  1
     x_R09_T1_B5  cap_T1_B5  1
     x_R09_T1_A6  Obj       4800.6359334188155
     x_R09_T1_A6  once_R09  1
     x_R09_T1_A6  slot_T1_A6  1
-    x_R09_T1_A6  seq_R07_R09_t5  -1
-    x_R09_T1_A6  seq_R07_R09_t6  -1
-    x_R09_T1_A6  seq_R07_R09_t7  -1
-    x_R09_T1_A6  seq_R07_R09_t8  -1
-    x_R09_T1_A6  seq_R07_R09_t9  -1
-    x_R09_T1_A6  seq_R07_R09_t10  -1
-    x_R09_T1_A6  seq_R07_R09_t11  -1
-    x_R09_T1_A6  seq_R07_R09_t12  -1
-    x_R09_T1_A6  seq_R09_R10_t5  1
-    x_R09_T1_A6  seq_R09_R10_t6  1
-    x_R09_T1_A6  seq_R09_R10_t7  1
-    x_R09_T1_A6  seq_R09_R10_t8  1
-    x_R09_T1_A6  seq_R09_R10_t9  1
-    x_R09_T1_A6  seq_R09_R10_t10  1
-    x_R09_T1_A6  seq_R09_R10_t11  1
-    x_R09_T1_A6  seq_R09_R10_t12  1
+    x_R09_T1_A6  seq_R09_R11_t5  1
+    x_R09_T1_A6  seq_R09_R11_t6  1
+    x_R09_T1_A6  seq_R09_R11_t7  1
+    x_R09_T1_A6  seq_R09_R11_t8  1
+    x_R09_T1_A6  seq_R09_R11_t9  1
+    x_R09_T1_A6  seq_R09_R11_t10  1
+    x_R09_T1_A6  seq_R09_R11_t11  1
+    x_R09_T1_A6  seq_R09_R11_t12  1
+    x_R09_T1_A6  seq_R10_R09_t5  -1
+    x_R09_T1_A6  seq_R10_R09_t6  -1
+    x_R09_T1_A6  seq_R10_R09_t7  -1
+    x_R09_T1_A6  seq_R10_R09_t8  -1
+    x_R09_T1_A6  seq_R10_R09_t9  -1
+    x_R09_T1_A6  seq_R10_R09_t10  -1
+    x_R09_T1_A6  seq_R10_R09_t11  -1
+    x_R09_T1_A6  seq_R10_R09_t12  -1
     x_R09_T1_A6  cap_T1_A3  1
     x_R09_T1_A6  cap_T1_A4  1
     x_R09_T1_A6  cap_T1_A5  1
@@ -2360,49 +2282,49 @@ COLUMNS
     x_R09_T1_B6  Obj       5200.6889278703838
     x_R09_T1_B6  once_R09  1
     x_R09_T1_B6  slot_T1_B6  1
-    x_R09_T1_B6  seq_R07_R09_t5  -1
-    x_R09_T1_B6  seq_R07_R09_t6  -1
-    x_R09_T1_B6  seq_R07_R09_t7  -1
-    x_R09_T1_B6  seq_R07_R09_t8  -1
-    x_R09_T1_B6  seq_R07_R09_t9  -1
-    x_R09_T1_B6  seq_R07_R09_t10  -1
-    x_R09_T1_B6  seq_R07_R09_t11  -1
-    x_R09_T1_B6  seq_R07_R09_t12  -1
-    x_R09_T1_B6  seq_R07_R09_t13  -1
-    x_R09_T1_B6  seq_R09_R10_t5  1
-    x_R09_T1_B6  seq_R09_R10_t6  1
-    x_R09_T1_B6  seq_R09_R10_t7  1
-    x_R09_T1_B6  seq_R09_R10_t8  1
-    x_R09_T1_B6  seq_R09_R10_t9  1
-    x_R09_T1_B6  seq_R09_R10_t10  1
-    x_R09_T1_B6  seq_R09_R10_t11  1
-    x_R09_T1_B6  seq_R09_R10_t12  1
-    x_R09_T1_B6  seq_R09_R10_t13  1
+    x_R09_T1_B6  seq_R09_R11_t5  1
+    x_R09_T1_B6  seq_R09_R11_t6  1
+    x_R09_T1_B6  seq_R09_R11_t7  1
+    x_R09_T1_B6  seq_R09_R11_t8  1
+    x_R09_T1_B6  seq_R09_R11_t9  1
+    x_R09_T1_B6  seq_R09_R11_t10  1
+    x_R09_T1_B6  seq_R09_R11_t11  1
+    x_R09_T1_B6  seq_R09_R11_t12  1
+    x_R09_T1_B6  seq_R09_R11_t13  1
+    x_R09_T1_B6  seq_R10_R09_t5  -1
+    x_R09_T1_B6  seq_R10_R09_t6  -1
+    x_R09_T1_B6  seq_R10_R09_t7  -1
+    x_R09_T1_B6  seq_R10_R09_t8  -1
+    x_R09_T1_B6  seq_R10_R09_t9  -1
+    x_R09_T1_B6  seq_R10_R09_t10  -1
+    x_R09_T1_B6  seq_R10_R09_t11  -1
+    x_R09_T1_B6  seq_R10_R09_t12  -1
+    x_R09_T1_B6  seq_R10_R09_t13  -1
     x_R09_T1_B6  cap_T1_B4  1
     x_R09_T1_B6  cap_T1_B5  1
     x_R09_T1_A7  Obj       5600.7419223219513
     x_R09_T1_A7  once_R09  1
     x_R09_T1_A7  slot_T1_A7  1
-    x_R09_T1_A7  seq_R07_R09_t5  -1
-    x_R09_T1_A7  seq_R07_R09_t6  -1
-    x_R09_T1_A7  seq_R07_R09_t7  -1
-    x_R09_T1_A7  seq_R07_R09_t8  -1
-    x_R09_T1_A7  seq_R07_R09_t9  -1
-    x_R09_T1_A7  seq_R07_R09_t10  -1
-    x_R09_T1_A7  seq_R07_R09_t11  -1
-    x_R09_T1_A7  seq_R07_R09_t12  -1
-    x_R09_T1_A7  seq_R07_R09_t13  -1
-    x_R09_T1_A7  seq_R07_R09_t14  -1
-    x_R09_T1_A7  seq_R09_R10_t5  1
-    x_R09_T1_A7  seq_R09_R10_t6  1
-    x_R09_T1_A7  seq_R09_R10_t7  1
-    x_R09_T1_A7  seq_R09_R10_t8  1
-    x_R09_T1_A7  seq_R09_R10_t9  1
-    x_R09_T1_A7  seq_R09_R10_t10  1
-    x_R09_T1_A7  seq_R09_R10_t11  1
-    x_R09_T1_A7  seq_R09_R10_t12  1
-    x_R09_T1_A7  seq_R09_R10_t13  1
-    x_R09_T1_A7  seq_R09_R10_t14  1
+    x_R09_T1_A7  seq_R09_R11_t5  1
+    x_R09_T1_A7  seq_R09_R11_t6  1
+    x_R09_T1_A7  seq_R09_R11_t7  1
+    x_R09_T1_A7  seq_R09_R11_t8  1
+    x_R09_T1_A7  seq_R09_R11_t9  1
+    x_R09_T1_A7  seq_R09_R11_t10  1
+    x_R09_T1_A7  seq_R09_R11_t11  1
+    x_R09_T1_A7  seq_R09_R11_t12  1
+    x_R09_T1_A7  seq_R09_R11_t13  1
+    x_R09_T1_A7  seq_R09_R11_t14  1
+    x_R09_T1_A7  seq_R10_R09_t5  -1
+    x_R09_T1_A7  seq_R10_R09_t6  -1
+    x_R09_T1_A7  seq_R10_R09_t7  -1
+    x_R09_T1_A7  seq_R10_R09_t8  -1
+    x_R09_T1_A7  seq_R10_R09_t9  -1
+    x_R09_T1_A7  seq_R10_R09_t10  -1
+    x_R09_T1_A7  seq_R10_R09_t11  -1
+    x_R09_T1_A7  seq_R10_R09_t12  -1
+    x_R09_T1_A7  seq_R10_R09_t13  -1
+    x_R09_T1_A7  seq_R10_R09_t14  -1
     x_R09_T1_A7  cap_T1_A3  1
     x_R09_T1_A7  cap_T1_A4  1
     x_R09_T1_A7  cap_T1_A5  1
@@ -2410,57 +2332,57 @@ COLUMNS
     x_R09_T1_B7  Obj       6000.7949167735196
     x_R09_T1_B7  once_R09  1
     x_R09_T1_B7  slot_T1_B7  1
-    x_R09_T1_B7  seq_R07_R09_t5  -1
-    x_R09_T1_B7  seq_R07_R09_t6  -1
-    x_R09_T1_B7  seq_R07_R09_t7  -1
-    x_R09_T1_B7  seq_R07_R09_t8  -1
-    x_R09_T1_B7  seq_R07_R09_t9  -1
-    x_R09_T1_B7  seq_R07_R09_t10  -1
-    x_R09_T1_B7  seq_R07_R09_t11  -1
-    x_R09_T1_B7  seq_R07_R09_t12  -1
-    x_R09_T1_B7  seq_R07_R09_t13  -1
-    x_R09_T1_B7  seq_R07_R09_t14  -1
-    x_R09_T1_B7  seq_R07_R09_t15  -1
-    x_R09_T1_B7  seq_R09_R10_t5  1
-    x_R09_T1_B7  seq_R09_R10_t6  1
-    x_R09_T1_B7  seq_R09_R10_t7  1
-    x_R09_T1_B7  seq_R09_R10_t8  1
-    x_R09_T1_B7  seq_R09_R10_t9  1
-    x_R09_T1_B7  seq_R09_R10_t10  1
-    x_R09_T1_B7  seq_R09_R10_t11  1
-    x_R09_T1_B7  seq_R09_R10_t12  1
-    x_R09_T1_B7  seq_R09_R10_t13  1
-    x_R09_T1_B7  seq_R09_R10_t14  1
-    x_R09_T1_B7  seq_R09_R10_t15  1
+    x_R09_T1_B7  seq_R09_R11_t5  1
+    x_R09_T1_B7  seq_R09_R11_t6  1
+    x_R09_T1_B7  seq_R09_R11_t7  1
+    x_R09_T1_B7  seq_R09_R11_t8  1
+    x_R09_T1_B7  seq_R09_R11_t9  1
+    x_R09_T1_B7  seq_R09_R11_t10  1
+    x_R09_T1_B7  seq_R09_R11_t11  1
+    x_R09_T1_B7  seq_R09_R11_t12  1
+    x_R09_T1_B7  seq_R09_R11_t13  1
+    x_R09_T1_B7  seq_R09_R11_t14  1
+    x_R09_T1_B7  seq_R09_R11_t15  1
+    x_R09_T1_B7  seq_R10_R09_t5  -1
+    x_R09_T1_B7  seq_R10_R09_t6  -1
+    x_R09_T1_B7  seq_R10_R09_t7  -1
+    x_R09_T1_B7  seq_R10_R09_t8  -1
+    x_R09_T1_B7  seq_R10_R09_t9  -1
+    x_R09_T1_B7  seq_R10_R09_t10  -1
+    x_R09_T1_B7  seq_R10_R09_t11  -1
+    x_R09_T1_B7  seq_R10_R09_t12  -1
+    x_R09_T1_B7  seq_R10_R09_t13  -1
+    x_R09_T1_B7  seq_R10_R09_t14  -1
+    x_R09_T1_B7  seq_R10_R09_t15  -1
     x_R09_T1_B7  cap_T1_B4  1
     x_R09_T1_B7  cap_T1_B5  1
     x_R09_T1_A8  Obj       6400.847911225087
     x_R09_T1_A8  once_R09  1
     x_R09_T1_A8  slot_T1_A8  1
-    x_R09_T1_A8  seq_R07_R09_t5  -1
-    x_R09_T1_A8  seq_R07_R09_t6  -1
-    x_R09_T1_A8  seq_R07_R09_t7  -1
-    x_R09_T1_A8  seq_R07_R09_t8  -1
-    x_R09_T1_A8  seq_R07_R09_t9  -1
-    x_R09_T1_A8  seq_R07_R09_t10  -1
-    x_R09_T1_A8  seq_R07_R09_t11  -1
-    x_R09_T1_A8  seq_R07_R09_t12  -1
-    x_R09_T1_A8  seq_R07_R09_t13  -1
-    x_R09_T1_A8  seq_R07_R09_t14  -1
-    x_R09_T1_A8  seq_R07_R09_t15  -1
-    x_R09_T1_A8  seq_R07_R09_t16  -1
-    x_R09_T1_A8  seq_R09_R10_t5  1
-    x_R09_T1_A8  seq_R09_R10_t6  1
-    x_R09_T1_A8  seq_R09_R10_t7  1
-    x_R09_T1_A8  seq_R09_R10_t8  1
-    x_R09_T1_A8  seq_R09_R10_t9  1
-    x_R09_T1_A8  seq_R09_R10_t10  1
-    x_R09_T1_A8  seq_R09_R10_t11  1
-    x_R09_T1_A8  seq_R09_R10_t12  1
-    x_R09_T1_A8  seq_R09_R10_t13  1
-    x_R09_T1_A8  seq_R09_R10_t14  1
-    x_R09_T1_A8  seq_R09_R10_t15  1
-    x_R09_T1_A8  seq_R09_R10_t16  1
+    x_R09_T1_A8  seq_R09_R11_t5  1
+    x_R09_T1_A8  seq_R09_R11_t6  1
+    x_R09_T1_A8  seq_R09_R11_t7  1
+    x_R09_T1_A8  seq_R09_R11_t8  1
+    x_R09_T1_A8  seq_R09_R11_t9  1
+    x_R09_T1_A8  seq_R09_R11_t10  1
+    x_R09_T1_A8  seq_R09_R11_t11  1
+    x_R09_T1_A8  seq_R09_R11_t12  1
+    x_R09_T1_A8  seq_R09_R11_t13  1
+    x_R09_T1_A8  seq_R09_R11_t14  1
+    x_R09_T1_A8  seq_R09_R11_t15  1
+    x_R09_T1_A8  seq_R09_R11_t16  1
+    x_R09_T1_A8  seq_R10_R09_t5  -1
+    x_R09_T1_A8  seq_R10_R09_t6  -1
+    x_R09_T1_A8  seq_R10_R09_t7  -1
+    x_R09_T1_A8  seq_R10_R09_t8  -1
+    x_R09_T1_A8  seq_R10_R09_t9  -1
+    x_R09_T1_A8  seq_R10_R09_t10  -1
+    x_R09_T1_A8  seq_R10_R09_t11  -1
+    x_R09_T1_A8  seq_R10_R09_t12  -1
+    x_R09_T1_A8  seq_R10_R09_t13  -1
+    x_R09_T1_A8  seq_R10_R09_t14  -1
+    x_R09_T1_A8  seq_R10_R09_t15  -1
+    x_R09_T1_A8  seq_R10_R09_t16  -1
     x_R09_T1_A8  cap_T1_A3  1
     x_R09_T1_A8  cap_T1_A4  1
     x_R09_T1_A8  cap_T1_A5  1
@@ -2468,65 +2390,65 @@ COLUMNS
     x_R09_T1_B8  Obj       6800.9009056766554
     x_R09_T1_B8  once_R09  1
     x_R09_T1_B8  slot_T1_B8  1
-    x_R09_T1_B8  seq_R07_R09_t5  -1
-    x_R09_T1_B8  seq_R07_R09_t6  -1
-    x_R09_T1_B8  seq_R07_R09_t7  -1
-    x_R09_T1_B8  seq_R07_R09_t8  -1
-    x_R09_T1_B8  seq_R07_R09_t9  -1
-    x_R09_T1_B8  seq_R07_R09_t10  -1
-    x_R09_T1_B8  seq_R07_R09_t11  -1
-    x_R09_T1_B8  seq_R07_R09_t12  -1
-    x_R09_T1_B8  seq_R07_R09_t13  -1
-    x_R09_T1_B8  seq_R07_R09_t14  -1
-    x_R09_T1_B8  seq_R07_R09_t15  -1
-    x_R09_T1_B8  seq_R07_R09_t16  -1
-    x_R09_T1_B8  seq_R07_R09_t17  -1
-    x_R09_T1_B8  seq_R09_R10_t5  1
-    x_R09_T1_B8  seq_R09_R10_t6  1
-    x_R09_T1_B8  seq_R09_R10_t7  1
-    x_R09_T1_B8  seq_R09_R10_t8  1
-    x_R09_T1_B8  seq_R09_R10_t9  1
-    x_R09_T1_B8  seq_R09_R10_t10  1
-    x_R09_T1_B8  seq_R09_R10_t11  1
-    x_R09_T1_B8  seq_R09_R10_t12  1
-    x_R09_T1_B8  seq_R09_R10_t13  1
-    x_R09_T1_B8  seq_R09_R10_t14  1
-    x_R09_T1_B8  seq_R09_R10_t15  1
-    x_R09_T1_B8  seq_R09_R10_t16  1
-    x_R09_T1_B8  seq_R09_R10_t17  1
+    x_R09_T1_B8  seq_R09_R11_t5  1
+    x_R09_T1_B8  seq_R09_R11_t6  1
+    x_R09_T1_B8  seq_R09_R11_t7  1
+    x_R09_T1_B8  seq_R09_R11_t8  1
+    x_R09_T1_B8  seq_R09_R11_t9  1
+    x_R09_T1_B8  seq_R09_R11_t10  1
+    x_R09_T1_B8  seq_R09_R11_t11  1
+    x_R09_T1_B8  seq_R09_R11_t12  1
+    x_R09_T1_B8  seq_R09_R11_t13  1
+    x_R09_T1_B8  seq_R09_R11_t14  1
+    x_R09_T1_B8  seq_R09_R11_t15  1
+    x_R09_T1_B8  seq_R09_R11_t16  1
+    x_R09_T1_B8  seq_R09_R11_t17  1
+    x_R09_T1_B8  seq_R10_R09_t5  -1
+    x_R09_T1_B8  seq_R10_R09_t6  -1
+    x_R09_T1_B8  seq_R10_R09_t7  -1
+    x_R09_T1_B8  seq_R10_R09_t8  -1
+    x_R09_T1_B8  seq_R10_R09_t9  -1
+    x_R09_T1_B8  seq_R10_R09_t10  -1
+    x_R09_T1_B8  seq_R10_R09_t11  -1
+    x_R09_T1_B8  seq_R10_R09_t12  -1
+    x_R09_T1_B8  seq_R10_R09_t13  -1
+    x_R09_T1_B8  seq_R10_R09_t14  -1
+    x_R09_T1_B8  seq_R10_R09_t15  -1
+    x_R09_T1_B8  seq_R10_R09_t16  -1
+    x_R09_T1_B8  seq_R10_R09_t17  -1
     x_R09_T1_B8  cap_T1_B4  1
     x_R09_T1_B8  cap_T1_B5  1
     x_R09_T1_A9  Obj       7200.9539001282228
     x_R09_T1_A9  once_R09  1
     x_R09_T1_A9  slot_T1_A9  1
-    x_R09_T1_A9  seq_R07_R09_t5  -1
-    x_R09_T1_A9  seq_R07_R09_t6  -1
-    x_R09_T1_A9  seq_R07_R09_t7  -1
-    x_R09_T1_A9  seq_R07_R09_t8  -1
-    x_R09_T1_A9  seq_R07_R09_t9  -1
-    x_R09_T1_A9  seq_R07_R09_t10  -1
-    x_R09_T1_A9  seq_R07_R09_t11  -1
-    x_R09_T1_A9  seq_R07_R09_t12  -1
-    x_R09_T1_A9  seq_R07_R09_t13  -1
-    x_R09_T1_A9  seq_R07_R09_t14  -1
-    x_R09_T1_A9  seq_R07_R09_t15  -1
-    x_R09_T1_A9  seq_R07_R09_t16  -1
-    x_R09_T1_A9  seq_R07_R09_t17  -1
-    x_R09_T1_A9  seq_R07_R09_t18  -1
-    x_R09_T1_A9  seq_R09_R10_t5  1
-    x_R09_T1_A9  seq_R09_R10_t6  1
-    x_R09_T1_A9  seq_R09_R10_t7  1
-    x_R09_T1_A9  seq_R09_R10_t8  1
-    x_R09_T1_A9  seq_R09_R10_t9  1
-    x_R09_T1_A9  seq_R09_R10_t10  1
-    x_R09_T1_A9  seq_R09_R10_t11  1
-    x_R09_T1_A9  seq_R09_R10_t12  1
-    x_R09_T1_A9  seq_R09_R10_t13  1
-    x_R09_T1_A9  seq_R09_R10_t14  1
-    x_R09_T1_A9  seq_R09_R10_t15  1
-    x_R09_T1_A9  seq_R09_R10_t16  1
-    x_R09_T1_A9  seq_R09_R10_t17  1
-    x_R09_T1_A9  seq_R09_R10_t18  1
+    x_R09_T1_A9  seq_R09_R11_t5  1
+    x_R09_T1_A9  seq_R09_R11_t6  1
+    x_R09_T1_A9  seq_R09_R11_t7  1
+    x_R09_T1_A9  seq_R09_R11_t8  1
+    x_R09_T1_A9  seq_R09_R11_t9  1
+    x_R09_T1_A9  seq_R09_R11_t10  1
+    x_R09_T1_A9  seq_R09_R11_t11  1
+    x_R09_T1_A9  seq_R09_R11_t12  1
+    x_R09_T1_A9  seq_R09_R11_t13  1
+    x_R09_T1_A9  seq_R09_R11_t14  1
+    x_R09_T1_A9  seq_R09_R11_t15  1
+    x_R09_T1_A9  seq_R09_R11_t16  1
+    x_R09_T1_A9  seq_R09_R11_t17  1
+    x_R09_T1_A9  seq_R09_R11_t18  1
+    x_R09_T1_A9  seq_R10_R09_t5  -1
+    x_R09_T1_A9  seq_R10_R09_t6  -1
+    x_R09_T1_A9  seq_R10_R09_t7  -1
+    x_R09_T1_A9  seq_R10_R09_t8  -1
+    x_R09_T1_A9  seq_R10_R09_t9  -1
+    x_R09_T1_A9  seq_R10_R09_t10  -1
+    x_R09_T1_A9  seq_R10_R09_t11  -1
+    x_R09_T1_A9  seq_R10_R09_t12  -1
+    x_R09_T1_A9  seq_R10_R09_t13  -1
+    x_R09_T1_A9  seq_R10_R09_t14  -1
+    x_R09_T1_A9  seq_R10_R09_t15  -1
+    x_R09_T1_A9  seq_R10_R09_t16  -1
+    x_R09_T1_A9  seq_R10_R09_t17  -1
+    x_R09_T1_A9  seq_R10_R09_t18  -1
     x_R09_T1_A9  cap_T1_A3  1
     x_R09_T1_A9  cap_T1_A4  1
     x_R09_T1_A9  cap_T1_A5  1
@@ -2534,70 +2456,73 @@ COLUMNS
     x_R09_T1_B9  Obj       7601.0068945797912
     x_R09_T1_B9  once_R09  1
     x_R09_T1_B9  slot_T1_B9  1
-    x_R09_T1_B9  seq_R07_R09_t5  -1
-    x_R09_T1_B9  seq_R07_R09_t6  -1
-    x_R09_T1_B9  seq_R07_R09_t7  -1
-    x_R09_T1_B9  seq_R07_R09_t8  -1
-    x_R09_T1_B9  seq_R07_R09_t9  -1
-    x_R09_T1_B9  seq_R07_R09_t10  -1
-    x_R09_T1_B9  seq_R07_R09_t11  -1
-    x_R09_T1_B9  seq_R07_R09_t12  -1
-    x_R09_T1_B9  seq_R07_R09_t13  -1
-    x_R09_T1_B9  seq_R07_R09_t14  -1
-    x_R09_T1_B9  seq_R07_R09_t15  -1
-    x_R09_T1_B9  seq_R07_R09_t16  -1
-    x_R09_T1_B9  seq_R07_R09_t17  -1
-    x_R09_T1_B9  seq_R07_R09_t18  -1
-    x_R09_T1_B9  seq_R09_R10_t5  1
-    x_R09_T1_B9  seq_R09_R10_t6  1
-    x_R09_T1_B9  seq_R09_R10_t7  1
-    x_R09_T1_B9  seq_R09_R10_t8  1
-    x_R09_T1_B9  seq_R09_R10_t9  1
-    x_R09_T1_B9  seq_R09_R10_t10  1
-    x_R09_T1_B9  seq_R09_R10_t11  1
-    x_R09_T1_B9  seq_R09_R10_t12  1
-    x_R09_T1_B9  seq_R09_R10_t13  1
-    x_R09_T1_B9  seq_R09_R10_t14  1
-    x_R09_T1_B9  seq_R09_R10_t15  1
-    x_R09_T1_B9  seq_R09_R10_t16  1
-    x_R09_T1_B9  seq_R09_R10_t17  1
-    x_R09_T1_B9  seq_R09_R10_t18  1
-    x_R09_T1_B9  seq_R09_R10_t19  1
+    x_R09_T1_B9  seq_R09_R11_t5  1
+    x_R09_T1_B9  seq_R09_R11_t6  1
+    x_R09_T1_B9  seq_R09_R11_t7  1
+    x_R09_T1_B9  seq_R09_R11_t8  1
+    x_R09_T1_B9  seq_R09_R11_t9  1
+    x_R09_T1_B9  seq_R09_R11_t10  1
+    x_R09_T1_B9  seq_R09_R11_t11  1
+    x_R09_T1_B9  seq_R09_R11_t12  1
+    x_R09_T1_B9  seq_R09_R11_t13  1
+    x_R09_T1_B9  seq_R09_R11_t14  1
+    x_R09_T1_B9  seq_R09_R11_t15  1
+    x_R09_T1_B9  seq_R09_R11_t16  1
+    x_R09_T1_B9  seq_R09_R11_t17  1
+    x_R09_T1_B9  seq_R09_R11_t18  1
+    x_R09_T1_B9  seq_R09_R11_t19  1
+    x_R09_T1_B9  seq_R10_R09_t5  -1
+    x_R09_T1_B9  seq_R10_R09_t6  -1
+    x_R09_T1_B9  seq_R10_R09_t7  -1
+    x_R09_T1_B9  seq_R10_R09_t8  -1
+    x_R09_T1_B9  seq_R10_R09_t9  -1
+    x_R09_T1_B9  seq_R10_R09_t10  -1
+    x_R09_T1_B9  seq_R10_R09_t11  -1
+    x_R09_T1_B9  seq_R10_R09_t12  -1
+    x_R09_T1_B9  seq_R10_R09_t13  -1
+    x_R09_T1_B9  seq_R10_R09_t14  -1
+    x_R09_T1_B9  seq_R10_R09_t15  -1
+    x_R09_T1_B9  seq_R10_R09_t16  -1
+    x_R09_T1_B9  seq_R10_R09_t17  -1
+    x_R09_T1_B9  seq_R10_R09_t18  -1
+    x_R09_T1_B9  seq_R10_R09_t19  -1
     x_R09_T1_B9  cap_T1_B4  1
     x_R09_T1_B9  cap_T1_B5  1
     x_R09_T1_A10  Obj       8001.0598890313586
     x_R09_T1_A10  once_R09  1
     x_R09_T1_A10  slot_T1_A10  1
-    x_R09_T1_A10  seq_R07_R09_t5  -1
-    x_R09_T1_A10  seq_R07_R09_t6  -1
-    x_R09_T1_A10  seq_R07_R09_t7  -1
-    x_R09_T1_A10  seq_R07_R09_t8  -1
-    x_R09_T1_A10  seq_R07_R09_t9  -1
-    x_R09_T1_A10  seq_R07_R09_t10  -1
-    x_R09_T1_A10  seq_R07_R09_t11  -1
-    x_R09_T1_A10  seq_R07_R09_t12  -1
-    x_R09_T1_A10  seq_R07_R09_t13  -1
-    x_R09_T1_A10  seq_R07_R09_t14  -1
-    x_R09_T1_A10  seq_R07_R09_t15  -1
-    x_R09_T1_A10  seq_R07_R09_t16  -1
-    x_R09_T1_A10  seq_R07_R09_t17  -1
-    x_R09_T1_A10  seq_R07_R09_t18  -1
-    x_R09_T1_A10  seq_R09_R10_t5  1
-    x_R09_T1_A10  seq_R09_R10_t6  1
-    x_R09_T1_A10  seq_R09_R10_t7  1
-    x_R09_T1_A10  seq_R09_R10_t8  1
-    x_R09_T1_A10  seq_R09_R10_t9  1
-    x_R09_T1_A10  seq_R09_R10_t10  1
-    x_R09_T1_A10  seq_R09_R10_t11  1
-    x_R09_T1_A10  seq_R09_R10_t12  1
-    x_R09_T1_A10  seq_R09_R10_t13  1
-    x_R09_T1_A10  seq_R09_R10_t14  1
-    x_R09_T1_A10  seq_R09_R10_t15  1
-    x_R09_T1_A10  seq_R09_R10_t16  1
-    x_R09_T1_A10  seq_R09_R10_t17  1
-    x_R09_T1_A10  seq_R09_R10_t18  1
-    x_R09_T1_A10  seq_R09_R10_t19  1
-    x_R09_T1_A10  seq_R09_R10_t20  1
+    x_R09_T1_A10  seq_R09_R11_t5  1
+    x_R09_T1_A10  seq_R09_R11_t6  1
+    x_R09_T1_A10  seq_R09_R11_t7  1
+    x_R09_T1_A10  seq_R09_R11_t8  1
+    x_R09_T1_A10  seq_R09_R11_t9  1
+    x_R09_T1_A10  seq_R09_R11_t10  1
+    x_R09_T1_A10  seq_R09_R11_t11  1
+    x_R09_T1_A10  seq_R09_R11_t12  1
+    x_R09_T1_A10  seq_R09_R11_t13  1
+    x_R09_T1_A10  seq_R09_R11_t14  1
+    x_R09_T1_A10  seq_R09_R11_t15  1
+    x_R09_T1_A10  seq_R09_R11_t16  1
+    x_R09_T1_A10  seq_R09_R11_t17  1
+    x_R09_T1_A10  seq_R09_R11_t18  1
+    x_R09_T1_A10  seq_R09_R11_t19  1
+    x_R09_T1_A10  seq_R09_R11_t20  1
+    x_R09_T1_A10  seq_R10_R09_t5  -1
+    x_R09_T1_A10  seq_R10_R09_t6  -1
+    x_R09_T1_A10  seq_R10_R09_t7  -1
+    x_R09_T1_A10  seq_R10_R09_t8  -1
+    x_R09_T1_A10  seq_R10_R09_t9  -1
+    x_R09_T1_A10  seq_R10_R09_t10  -1
+    x_R09_T1_A10  seq_R10_R09_t11  -1
+    x_R09_T1_A10  seq_R10_R09_t12  -1
+    x_R09_T1_A10  seq_R10_R09_t13  -1
+    x_R09_T1_A10  seq_R10_R09_t14  -1
+    x_R09_T1_A10  seq_R10_R09_t15  -1
+    x_R09_T1_A10  seq_R10_R09_t16  -1
+    x_R09_T1_A10  seq_R10_R09_t17  -1
+    x_R09_T1_A10  seq_R10_R09_t18  -1
+    x_R09_T1_A10  seq_R10_R09_t19  -1
+    x_R09_T1_A10  seq_R10_R09_t20  -1
     x_R09_T1_A10  cap_T1_A3  1
     x_R09_T1_A10  cap_T1_A4  1
     x_R09_T1_A10  cap_T1_A5  1
@@ -2605,120 +2530,111 @@ COLUMNS
     x_R10_T1_A2  Obj       1600.2119778062718
     x_R10_T1_A2  once_R10  1
     x_R10_T1_A2  slot_T1_A2  1
-    x_R10_T1_A2  seq_R10_R11_t4  1
     x_R10_T1_B2  Obj       2000.2649722578396
     x_R10_T1_B2  once_R10  1
     x_R10_T1_B2  slot_T1_B2  1
-    x_R10_T1_B2  seq_R09_R10_t5  -1
-    x_R10_T1_B2  seq_R10_R11_t4  1
-    x_R10_T1_B2  seq_R10_R11_t5  1
+    x_R10_T1_B2  seq_R07_R10_t5  -1
+    x_R10_T1_B2  seq_R10_R09_t5  1
     x_R10_T1_A3  Obj       2400.3179667094078
     x_R10_T1_A3  once_R10  1
     x_R10_T1_A3  slot_T1_A3  1
-    x_R10_T1_A3  seq_R09_R10_t5  -1
-    x_R10_T1_A3  seq_R09_R10_t6  -1
-    x_R10_T1_A3  seq_R10_R11_t4  1
-    x_R10_T1_A3  seq_R10_R11_t5  1
-    x_R10_T1_A3  seq_R10_R11_t6  1
+    x_R10_T1_A3  seq_R07_R10_t5  -1
+    x_R10_T1_A3  seq_R07_R10_t6  -1
+    x_R10_T1_A3  seq_R10_R09_t5  1
+    x_R10_T1_A3  seq_R10_R09_t6  1
     x_R10_T1_A3  cap_T1_A3  1
     x_R10_T1_B3  Obj       2800.3709611609756
     x_R10_T1_B3  once_R10  1
     x_R10_T1_B3  slot_T1_B3  1
-    x_R10_T1_B3  seq_R09_R10_t5  -1
-    x_R10_T1_B3  seq_R09_R10_t6  -1
-    x_R10_T1_B3  seq_R09_R10_t7  -1
-    x_R10_T1_B3  seq_R10_R11_t4  1
-    x_R10_T1_B3  seq_R10_R11_t5  1
-    x_R10_T1_B3  seq_R10_R11_t6  1
-    x_R10_T1_B3  seq_R10_R11_t7  1
+    x_R10_T1_B3  seq_R07_R10_t5  -1
+    x_R10_T1_B3  seq_R07_R10_t6  -1
+    x_R10_T1_B3  seq_R07_R10_t7  -1
+    x_R10_T1_B3  seq_R10_R09_t5  1
+    x_R10_T1_B3  seq_R10_R09_t6  1
+    x_R10_T1_B3  seq_R10_R09_t7  1
     x_R10_T1_A4  Obj       3200.4239556125435
     x_R10_T1_A4  once_R10  1
     x_R10_T1_A4  slot_T1_A4  1
-    x_R10_T1_A4  seq_R09_R10_t5  -1
-    x_R10_T1_A4  seq_R09_R10_t6  -1
-    x_R10_T1_A4  seq_R09_R10_t7  -1
-    x_R10_T1_A4  seq_R09_R10_t8  -1
-    x_R10_T1_A4  seq_R10_R11_t4  1
-    x_R10_T1_A4  seq_R10_R11_t5  1
-    x_R10_T1_A4  seq_R10_R11_t6  1
-    x_R10_T1_A4  seq_R10_R11_t7  1
-    x_R10_T1_A4  seq_R10_R11_t8  1
+    x_R10_T1_A4  seq_R07_R10_t5  -1
+    x_R10_T1_A4  seq_R07_R10_t6  -1
+    x_R10_T1_A4  seq_R07_R10_t7  -1
+    x_R10_T1_A4  seq_R07_R10_t8  -1
+    x_R10_T1_A4  seq_R10_R09_t5  1
+    x_R10_T1_A4  seq_R10_R09_t6  1
+    x_R10_T1_A4  seq_R10_R09_t7  1
+    x_R10_T1_A4  seq_R10_R09_t8  1
     x_R10_T1_A4  cap_T1_A3  1
     x_R10_T1_A4  cap_T1_A4  1
     x_R10_T1_B4  Obj       3600.4769500641114
     x_R10_T1_B4  once_R10  1
     x_R10_T1_B4  slot_T1_B4  1
-    x_R10_T1_B4  seq_R09_R10_t5  -1
-    x_R10_T1_B4  seq_R09_R10_t6  -1
-    x_R10_T1_B4  seq_R09_R10_t7  -1
-    x_R10_T1_B4  seq_R09_R10_t8  -1
-    x_R10_T1_B4  seq_R09_R10_t9  -1
-    x_R10_T1_B4  seq_R10_R11_t4  1
-    x_R10_T1_B4  seq_R10_R11_t5  1
-    x_R10_T1_B4  seq_R10_R11_t6  1
-    x_R10_T1_B4  seq_R10_R11_t7  1
-    x_R10_T1_B4  seq_R10_R11_t8  1
-    x_R10_T1_B4  seq_R10_R11_t9  1
+    x_R10_T1_B4  seq_R07_R10_t5  -1
+    x_R10_T1_B4  seq_R07_R10_t6  -1
+    x_R10_T1_B4  seq_R07_R10_t7  -1
+    x_R10_T1_B4  seq_R07_R10_t8  -1
+    x_R10_T1_B4  seq_R07_R10_t9  -1
+    x_R10_T1_B4  seq_R10_R09_t5  1
+    x_R10_T1_B4  seq_R10_R09_t6  1
+    x_R10_T1_B4  seq_R10_R09_t7  1
+    x_R10_T1_B4  seq_R10_R09_t8  1
+    x_R10_T1_B4  seq_R10_R09_t9  1
     x_R10_T1_B4  cap_T1_B4  1
     x_R10_T1_A5  Obj       4000.5299445156793
     x_R10_T1_A5  once_R10  1
     x_R10_T1_A5  slot_T1_A5  1
-    x_R10_T1_A5  seq_R09_R10_t5  -1
-    x_R10_T1_A5  seq_R09_R10_t6  -1
-    x_R10_T1_A5  seq_R09_R10_t7  -1
-    x_R10_T1_A5  seq_R09_R10_t8  -1
-    x_R10_T1_A5  seq_R09_R10_t9  -1
-    x_R10_T1_A5  seq_R09_R10_t10  -1
-    x_R10_T1_A5  seq_R10_R11_t4  1
-    x_R10_T1_A5  seq_R10_R11_t5  1
-    x_R10_T1_A5  seq_R10_R11_t6  1
-    x_R10_T1_A5  seq_R10_R11_t7  1
-    x_R10_T1_A5  seq_R10_R11_t8  1
-    x_R10_T1_A5  seq_R10_R11_t9  1
-    x_R10_T1_A5  seq_R10_R11_t10  1
+    x_R10_T1_A5  seq_R07_R10_t5  -1
+    x_R10_T1_A5  seq_R07_R10_t6  -1
+    x_R10_T1_A5  seq_R07_R10_t7  -1
+    x_R10_T1_A5  seq_R07_R10_t8  -1
+    x_R10_T1_A5  seq_R07_R10_t9  -1
+    x_R10_T1_A5  seq_R07_R10_t10  -1
+    x_R10_T1_A5  seq_R10_R09_t5  1
+    x_R10_T1_A5  seq_R10_R09_t6  1
+    x_R10_T1_A5  seq_R10_R09_t7  1
+    x_R10_T1_A5  seq_R10_R09_t8  1
+    x_R10_T1_A5  seq_R10_R09_t9  1
+    x_R10_T1_A5  seq_R10_R09_t10  1
     x_R10_T1_A5  cap_T1_A3  1
     x_R10_T1_A5  cap_T1_A4  1
     x_R10_T1_A5  cap_T1_A5  1
     x_R10_T1_B5  Obj       4400.5829389672472
     x_R10_T1_B5  once_R10  1
     x_R10_T1_B5  slot_T1_B5  1
-    x_R10_T1_B5  seq_R09_R10_t5  -1
-    x_R10_T1_B5  seq_R09_R10_t6  -1
-    x_R10_T1_B5  seq_R09_R10_t7  -1
-    x_R10_T1_B5  seq_R09_R10_t8  -1
-    x_R10_T1_B5  seq_R09_R10_t9  -1
-    x_R10_T1_B5  seq_R09_R10_t10  -1
-    x_R10_T1_B5  seq_R09_R10_t11  -1
-    x_R10_T1_B5  seq_R10_R11_t4  1
-    x_R10_T1_B5  seq_R10_R11_t5  1
-    x_R10_T1_B5  seq_R10_R11_t6  1
-    x_R10_T1_B5  seq_R10_R11_t7  1
-    x_R10_T1_B5  seq_R10_R11_t8  1
-    x_R10_T1_B5  seq_R10_R11_t9  1
-    x_R10_T1_B5  seq_R10_R11_t10  1
-    x_R10_T1_B5  seq_R10_R11_t11  1
+    x_R10_T1_B5  seq_R07_R10_t5  -1
+    x_R10_T1_B5  seq_R07_R10_t6  -1
+    x_R10_T1_B5  seq_R07_R10_t7  -1
+    x_R10_T1_B5  seq_R07_R10_t8  -1
+    x_R10_T1_B5  seq_R07_R10_t9  -1
+    x_R10_T1_B5  seq_R07_R10_t10  -1
+    x_R10_T1_B5  seq_R07_R10_t11  -1
+    x_R10_T1_B5  seq_R10_R09_t5  1
+    x_R10_T1_B5  seq_R10_R09_t6  1
+    x_R10_T1_B5  seq_R10_R09_t7  1
+    x_R10_T1_B5  seq_R10_R09_t8  1
+    x_R10_T1_B5  seq_R10_R09_t9  1
+    x_R10_T1_B5  seq_R10_R09_t10  1
+    x_R10_T1_B5  seq_R10_R09_t11  1
     x_R10_T1_B5  cap_T1_B4  1
     x_R10_T1_B5  cap_T1_B5  1
     x_R10_T1_A6  Obj       4800.6359334188155
     x_R10_T1_A6  once_R10  1
     x_R10_T1_A6  slot_T1_A6  1
-    x_R10_T1_A6  seq_R09_R10_t5  -1
-    x_R10_T1_A6  seq_R09_R10_t6  -1
-    x_R10_T1_A6  seq_R09_R10_t7  -1
-    x_R10_T1_A6  seq_R09_R10_t8  -1
-    x_R10_T1_A6  seq_R09_R10_t9  -1
-    x_R10_T1_A6  seq_R09_R10_t10  -1
-    x_R10_T1_A6  seq_R09_R10_t11  -1
-    x_R10_T1_A6  seq_R09_R10_t12  -1
-    x_R10_T1_A6  seq_R10_R11_t4  1
-    x_R10_T1_A6  seq_R10_R11_t5  1
-    x_R10_T1_A6  seq_R10_R11_t6  1
-    x_R10_T1_A6  seq_R10_R11_t7  1
-    x_R10_T1_A6  seq_R10_R11_t8  1
-    x_R10_T1_A6  seq_R10_R11_t9  1
-    x_R10_T1_A6  seq_R10_R11_t10  1
-    x_R10_T1_A6  seq_R10_R11_t11  1
-    x_R10_T1_A6  seq_R10_R11_t12  1
+    x_R10_T1_A6  seq_R07_R10_t5  -1
+    x_R10_T1_A6  seq_R07_R10_t6  -1
+    x_R10_T1_A6  seq_R07_R10_t7  -1
+    x_R10_T1_A6  seq_R07_R10_t8  -1
+    x_R10_T1_A6  seq_R07_R10_t9  -1
+    x_R10_T1_A6  seq_R07_R10_t10  -1
+    x_R10_T1_A6  seq_R07_R10_t11  -1
+    x_R10_T1_A6  seq_R07_R10_t12  -1
+    x_R10_T1_A6  seq_R10_R09_t5  1
+    x_R10_T1_A6  seq_R10_R09_t6  1
+    x_R10_T1_A6  seq_R10_R09_t7  1
+    x_R10_T1_A6  seq_R10_R09_t8  1
+    x_R10_T1_A6  seq_R10_R09_t9  1
+    x_R10_T1_A6  seq_R10_R09_t10  1
+    x_R10_T1_A6  seq_R10_R09_t11  1
+    x_R10_T1_A6  seq_R10_R09_t12  1
     x_R10_T1_A6  cap_T1_A3  1
     x_R10_T1_A6  cap_T1_A4  1
     x_R10_T1_A6  cap_T1_A5  1
@@ -2726,51 +2642,49 @@ COLUMNS
     x_R10_T1_B6  Obj       5200.6889278703838
     x_R10_T1_B6  once_R10  1
     x_R10_T1_B6  slot_T1_B6  1
-    x_R10_T1_B6  seq_R09_R10_t5  -1
-    x_R10_T1_B6  seq_R09_R10_t6  -1
-    x_R10_T1_B6  seq_R09_R10_t7  -1
-    x_R10_T1_B6  seq_R09_R10_t8  -1
-    x_R10_T1_B6  seq_R09_R10_t9  -1
-    x_R10_T1_B6  seq_R09_R10_t10  -1
-    x_R10_T1_B6  seq_R09_R10_t11  -1
-    x_R10_T1_B6  seq_R09_R10_t12  -1
-    x_R10_T1_B6  seq_R09_R10_t13  -1
-    x_R10_T1_B6  seq_R10_R11_t4  1
-    x_R10_T1_B6  seq_R10_R11_t5  1
-    x_R10_T1_B6  seq_R10_R11_t6  1
-    x_R10_T1_B6  seq_R10_R11_t7  1
-    x_R10_T1_B6  seq_R10_R11_t8  1
-    x_R10_T1_B6  seq_R10_R11_t9  1
-    x_R10_T1_B6  seq_R10_R11_t10  1
-    x_R10_T1_B6  seq_R10_R11_t11  1
-    x_R10_T1_B6  seq_R10_R11_t12  1
-    x_R10_T1_B6  seq_R10_R11_t13  1
+    x_R10_T1_B6  seq_R07_R10_t5  -1
+    x_R10_T1_B6  seq_R07_R10_t6  -1
+    x_R10_T1_B6  seq_R07_R10_t7  -1
+    x_R10_T1_B6  seq_R07_R10_t8  -1
+    x_R10_T1_B6  seq_R07_R10_t9  -1
+    x_R10_T1_B6  seq_R07_R10_t10  -1
+    x_R10_T1_B6  seq_R07_R10_t11  -1
+    x_R10_T1_B6  seq_R07_R10_t12  -1
+    x_R10_T1_B6  seq_R07_R10_t13  -1
+    x_R10_T1_B6  seq_R10_R09_t5  1
+    x_R10_T1_B6  seq_R10_R09_t6  1
+    x_R10_T1_B6  seq_R10_R09_t7  1
+    x_R10_T1_B6  seq_R10_R09_t8  1
+    x_R10_T1_B6  seq_R10_R09_t9  1
+    x_R10_T1_B6  seq_R10_R09_t10  1
+    x_R10_T1_B6  seq_R10_R09_t11  1
+    x_R10_T1_B6  seq_R10_R09_t12  1
+    x_R10_T1_B6  seq_R10_R09_t13  1
     x_R10_T1_B6  cap_T1_B4  1
     x_R10_T1_B6  cap_T1_B5  1
     x_R10_T1_A7  Obj       5600.7419223219513
     x_R10_T1_A7  once_R10  1
     x_R10_T1_A7  slot_T1_A7  1
-    x_R10_T1_A7  seq_R09_R10_t5  -1
-    x_R10_T1_A7  seq_R09_R10_t6  -1
-    x_R10_T1_A7  seq_R09_R10_t7  -1
-    x_R10_T1_A7  seq_R09_R10_t8  -1
-    x_R10_T1_A7  seq_R09_R10_t9  -1
-    x_R10_T1_A7  seq_R09_R10_t10  -1
-    x_R10_T1_A7  seq_R09_R10_t11  -1
-    x_R10_T1_A7  seq_R09_R10_t12  -1
-    x_R10_T1_A7  seq_R09_R10_t13  -1
-    x_R10_T1_A7  seq_R09_R10_t14  -1
-    x_R10_T1_A7  seq_R10_R11_t4  1
-    x_R10_T1_A7  seq_R10_R11_t5  1
-    x_R10_T1_A7  seq_R10_R11_t6  1
-    x_R10_T1_A7  seq_R10_R11_t7  1
-    x_R10_T1_A7  seq_R10_R11_t8  1
-    x_R10_T1_A7  seq_R10_R11_t9  1
-    x_R10_T1_A7  seq_R10_R11_t10  1
-    x_R10_T1_A7  seq_R10_R11_t11  1
-    x_R10_T1_A7  seq_R10_R11_t12  1
-    x_R10_T1_A7  seq_R10_R11_t13  1
-    x_R10_T1_A7  seq_R10_R11_t14  1
+    x_R10_T1_A7  seq_R07_R10_t5  -1
+    x_R10_T1_A7  seq_R07_R10_t6  -1
+    x_R10_T1_A7  seq_R07_R10_t7  -1
+    x_R10_T1_A7  seq_R07_R10_t8  -1
+    x_R10_T1_A7  seq_R07_R10_t9  -1
+    x_R10_T1_A7  seq_R07_R10_t10  -1
+    x_R10_T1_A7  seq_R07_R10_t11  -1
+    x_R10_T1_A7  seq_R07_R10_t12  -1
+    x_R10_T1_A7  seq_R07_R10_t13  -1
+    x_R10_T1_A7  seq_R07_R10_t14  -1
+    x_R10_T1_A7  seq_R10_R09_t5  1
+    x_R10_T1_A7  seq_R10_R09_t6  1
+    x_R10_T1_A7  seq_R10_R09_t7  1
+    x_R10_T1_A7  seq_R10_R09_t8  1
+    x_R10_T1_A7  seq_R10_R09_t9  1
+    x_R10_T1_A7  seq_R10_R09_t10  1
+    x_R10_T1_A7  seq_R10_R09_t11  1
+    x_R10_T1_A7  seq_R10_R09_t12  1
+    x_R10_T1_A7  seq_R10_R09_t13  1
+    x_R10_T1_A7  seq_R10_R09_t14  1
     x_R10_T1_A7  cap_T1_A3  1
     x_R10_T1_A7  cap_T1_A4  1
     x_R10_T1_A7  cap_T1_A5  1
@@ -2778,59 +2692,57 @@ COLUMNS
     x_R10_T1_B7  Obj       6000.7949167735196
     x_R10_T1_B7  once_R10  1
     x_R10_T1_B7  slot_T1_B7  1
-    x_R10_T1_B7  seq_R09_R10_t5  -1
-    x_R10_T1_B7  seq_R09_R10_t6  -1
-    x_R10_T1_B7  seq_R09_R10_t7  -1
-    x_R10_T1_B7  seq_R09_R10_t8  -1
-    x_R10_T1_B7  seq_R09_R10_t9  -1
-    x_R10_T1_B7  seq_R09_R10_t10  -1
-    x_R10_T1_B7  seq_R09_R10_t11  -1
-    x_R10_T1_B7  seq_R09_R10_t12  -1
-    x_R10_T1_B7  seq_R09_R10_t13  -1
-    x_R10_T1_B7  seq_R09_R10_t14  -1
-    x_R10_T1_B7  seq_R09_R10_t15  -1
-    x_R10_T1_B7  seq_R10_R11_t4  1
-    x_R10_T1_B7  seq_R10_R11_t5  1
-    x_R10_T1_B7  seq_R10_R11_t6  1
-    x_R10_T1_B7  seq_R10_R11_t7  1
-    x_R10_T1_B7  seq_R10_R11_t8  1
-    x_R10_T1_B7  seq_R10_R11_t9  1
-    x_R10_T1_B7  seq_R10_R11_t10  1
-    x_R10_T1_B7  seq_R10_R11_t11  1
-    x_R10_T1_B7  seq_R10_R11_t12  1
-    x_R10_T1_B7  seq_R10_R11_t13  1
-    x_R10_T1_B7  seq_R10_R11_t14  1
-    x_R10_T1_B7  seq_R10_R11_t15  1
+    x_R10_T1_B7  seq_R07_R10_t5  -1
+    x_R10_T1_B7  seq_R07_R10_t6  -1
+    x_R10_T1_B7  seq_R07_R10_t7  -1
+    x_R10_T1_B7  seq_R07_R10_t8  -1
+    x_R10_T1_B7  seq_R07_R10_t9  -1
+    x_R10_T1_B7  seq_R07_R10_t10  -1
+    x_R10_T1_B7  seq_R07_R10_t11  -1
+    x_R10_T1_B7  seq_R07_R10_t12  -1
+    x_R10_T1_B7  seq_R07_R10_t13  -1
+    x_R10_T1_B7  seq_R07_R10_t14  -1
+    x_R10_T1_B7  seq_R07_R10_t15  -1
+    x_R10_T1_B7  seq_R10_R09_t5  1
+    x_R10_T1_B7  seq_R10_R09_t6  1
+    x_R10_T1_B7  seq_R10_R09_t7  1
+    x_R10_T1_B7  seq_R10_R09_t8  1
+    x_R10_T1_B7  seq_R10_R09_t9  1
+    x_R10_T1_B7  seq_R10_R09_t10  1
+    x_R10_T1_B7  seq_R10_R09_t11  1
+    x_R10_T1_B7  seq_R10_R09_t12  1
+    x_R10_T1_B7  seq_R10_R09_t13  1
+    x_R10_T1_B7  seq_R10_R09_t14  1
+    x_R10_T1_B7  seq_R10_R09_t15  1
     x_R10_T1_B7  cap_T1_B4  1
     x_R10_T1_B7  cap_T1_B5  1
     x_R10_T1_A8  Obj       6400.847911225087
     x_R10_T1_A8  once_R10  1
     x_R10_T1_A8  slot_T1_A8  1
-    x_R10_T1_A8  seq_R09_R10_t5  -1
-    x_R10_T1_A8  seq_R09_R10_t6  -1
-    x_R10_T1_A8  seq_R09_R10_t7  -1
-    x_R10_T1_A8  seq_R09_R10_t8  -1
-    x_R10_T1_A8  seq_R09_R10_t9  -1
-    x_R10_T1_A8  seq_R09_R10_t10  -1
-    x_R10_T1_A8  seq_R09_R10_t11  -1
-    x_R10_T1_A8  seq_R09_R10_t12  -1
-    x_R10_T1_A8  seq_R09_R10_t13  -1
-    x_R10_T1_A8  seq_R09_R10_t14  -1
-    x_R10_T1_A8  seq_R09_R10_t15  -1
-    x_R10_T1_A8  seq_R09_R10_t16  -1
-    x_R10_T1_A8  seq_R10_R11_t4  1
-    x_R10_T1_A8  seq_R10_R11_t5  1
-    x_R10_T1_A8  seq_R10_R11_t6  1
-    x_R10_T1_A8  seq_R10_R11_t7  1
-    x_R10_T1_A8  seq_R10_R11_t8  1
-    x_R10_T1_A8  seq_R10_R11_t9  1
-    x_R10_T1_A8  seq_R10_R11_t10  1
-    x_R10_T1_A8  seq_R10_R11_t11  1
-    x_R10_T1_A8  seq_R10_R11_t12  1
-    x_R10_T1_A8  seq_R10_R11_t13  1
-    x_R10_T1_A8  seq_R10_R11_t14  1
-    x_R10_T1_A8  seq_R10_R11_t15  1
-    x_R10_T1_A8  seq_R10_R11_t16  1
+    x_R10_T1_A8  seq_R07_R10_t5  -1
+    x_R10_T1_A8  seq_R07_R10_t6  -1
+    x_R10_T1_A8  seq_R07_R10_t7  -1
+    x_R10_T1_A8  seq_R07_R10_t8  -1
+    x_R10_T1_A8  seq_R07_R10_t9  -1
+    x_R10_T1_A8  seq_R07_R10_t10  -1
+    x_R10_T1_A8  seq_R07_R10_t11  -1
+    x_R10_T1_A8  seq_R07_R10_t12  -1
+    x_R10_T1_A8  seq_R07_R10_t13  -1
+    x_R10_T1_A8  seq_R07_R10_t14  -1
+    x_R10_T1_A8  seq_R07_R10_t15  -1
+    x_R10_T1_A8  seq_R07_R10_t16  -1
+    x_R10_T1_A8  seq_R10_R09_t5  1
+    x_R10_T1_A8  seq_R10_R09_t6  1
+    x_R10_T1_A8  seq_R10_R09_t7  1
+    x_R10_T1_A8  seq_R10_R09_t8  1
+    x_R10_T1_A8  seq_R10_R09_t9  1
+    x_R10_T1_A8  seq_R10_R09_t10  1
+    x_R10_T1_A8  seq_R10_R09_t11  1
+    x_R10_T1_A8  seq_R10_R09_t12  1
+    x_R10_T1_A8  seq_R10_R09_t13  1
+    x_R10_T1_A8  seq_R10_R09_t14  1
+    x_R10_T1_A8  seq_R10_R09_t15  1
+    x_R10_T1_A8  seq_R10_R09_t16  1
     x_R10_T1_A8  cap_T1_A3  1
     x_R10_T1_A8  cap_T1_A4  1
     x_R10_T1_A8  cap_T1_A5  1
@@ -2838,67 +2750,65 @@ COLUMNS
     x_R10_T1_B8  Obj       6800.9009056766554
     x_R10_T1_B8  once_R10  1
     x_R10_T1_B8  slot_T1_B8  1
-    x_R10_T1_B8  seq_R09_R10_t5  -1
-    x_R10_T1_B8  seq_R09_R10_t6  -1
-    x_R10_T1_B8  seq_R09_R10_t7  -1
-    x_R10_T1_B8  seq_R09_R10_t8  -1
-    x_R10_T1_B8  seq_R09_R10_t9  -1
-    x_R10_T1_B8  seq_R09_R10_t10  -1
-    x_R10_T1_B8  seq_R09_R10_t11  -1
-    x_R10_T1_B8  seq_R09_R10_t12  -1
-    x_R10_T1_B8  seq_R09_R10_t13  -1
-    x_R10_T1_B8  seq_R09_R10_t14  -1
-    x_R10_T1_B8  seq_R09_R10_t15  -1
-    x_R10_T1_B8  seq_R09_R10_t16  -1
-    x_R10_T1_B8  seq_R09_R10_t17  -1
-    x_R10_T1_B8  seq_R10_R11_t4  1
-    x_R10_T1_B8  seq_R10_R11_t5  1
-    x_R10_T1_B8  seq_R10_R11_t6  1
-    x_R10_T1_B8  seq_R10_R11_t7  1
-    x_R10_T1_B8  seq_R10_R11_t8  1
-    x_R10_T1_B8  seq_R10_R11_t9  1
-    x_R10_T1_B8  seq_R10_R11_t10  1
-    x_R10_T1_B8  seq_R10_R11_t11  1
-    x_R10_T1_B8  seq_R10_R11_t12  1
-    x_R10_T1_B8  seq_R10_R11_t13  1
-    x_R10_T1_B8  seq_R10_R11_t14  1
-    x_R10_T1_B8  seq_R10_R11_t15  1
-    x_R10_T1_B8  seq_R10_R11_t16  1
-    x_R10_T1_B8  seq_R10_R11_t17  1
+    x_R10_T1_B8  seq_R07_R10_t5  -1
+    x_R10_T1_B8  seq_R07_R10_t6  -1
+    x_R10_T1_B8  seq_R07_R10_t7  -1
+    x_R10_T1_B8  seq_R07_R10_t8  -1
+    x_R10_T1_B8  seq_R07_R10_t9  -1
+    x_R10_T1_B8  seq_R07_R10_t10  -1
+    x_R10_T1_B8  seq_R07_R10_t11  -1
+    x_R10_T1_B8  seq_R07_R10_t12  -1
+    x_R10_T1_B8  seq_R07_R10_t13  -1
+    x_R10_T1_B8  seq_R07_R10_t14  -1
+    x_R10_T1_B8  seq_R07_R10_t15  -1
+    x_R10_T1_B8  seq_R07_R10_t16  -1
+    x_R10_T1_B8  seq_R07_R10_t17  -1
+    x_R10_T1_B8  seq_R10_R09_t5  1
+    x_R10_T1_B8  seq_R10_R09_t6  1
+    x_R10_T1_B8  seq_R10_R09_t7  1
+    x_R10_T1_B8  seq_R10_R09_t8  1
+    x_R10_T1_B8  seq_R10_R09_t9  1
+    x_R10_T1_B8  seq_R10_R09_t10  1
+    x_R10_T1_B8  seq_R10_R09_t11  1
+    x_R10_T1_B8  seq_R10_R09_t12  1
+    x_R10_T1_B8  seq_R10_R09_t13  1
+    x_R10_T1_B8  seq_R10_R09_t14  1
+    x_R10_T1_B8  seq_R10_R09_t15  1
+    x_R10_T1_B8  seq_R10_R09_t16  1
+    x_R10_T1_B8  seq_R10_R09_t17  1
     x_R10_T1_B8  cap_T1_B4  1
     x_R10_T1_B8  cap_T1_B5  1
     x_R10_T1_A9  Obj       7200.9539001282228
     x_R10_T1_A9  once_R10  1
     x_R10_T1_A9  slot_T1_A9  1
-    x_R10_T1_A9  seq_R09_R10_t5  -1
-    x_R10_T1_A9  seq_R09_R10_t6  -1
-    x_R10_T1_A9  seq_R09_R10_t7  -1
-    x_R10_T1_A9  seq_R09_R10_t8  -1
-    x_R10_T1_A9  seq_R09_R10_t9  -1
-    x_R10_T1_A9  seq_R09_R10_t10  -1
-    x_R10_T1_A9  seq_R09_R10_t11  -1
-    x_R10_T1_A9  seq_R09_R10_t12  -1
-    x_R10_T1_A9  seq_R09_R10_t13  -1
-    x_R10_T1_A9  seq_R09_R10_t14  -1
-    x_R10_T1_A9  seq_R09_R10_t15  -1
-    x_R10_T1_A9  seq_R09_R10_t16  -1
-    x_R10_T1_A9  seq_R09_R10_t17  -1
-    x_R10_T1_A9  seq_R09_R10_t18  -1
-    x_R10_T1_A9  seq_R10_R11_t4  1
-    x_R10_T1_A9  seq_R10_R11_t5  1
-    x_R10_T1_A9  seq_R10_R11_t6  1
-    x_R10_T1_A9  seq_R10_R11_t7  1
-    x_R10_T1_A9  seq_R10_R11_t8  1
-    x_R10_T1_A9  seq_R10_R11_t9  1
-    x_R10_T1_A9  seq_R10_R11_t10  1
-    x_R10_T1_A9  seq_R10_R11_t11  1
-    x_R10_T1_A9  seq_R10_R11_t12  1
-    x_R10_T1_A9  seq_R10_R11_t13  1
-    x_R10_T1_A9  seq_R10_R11_t14  1
-    x_R10_T1_A9  seq_R10_R11_t15  1
-    x_R10_T1_A9  seq_R10_R11_t16  1
-    x_R10_T1_A9  seq_R10_R11_t17  1
-    x_R10_T1_A9  seq_R10_R11_t18  1
+    x_R10_T1_A9  seq_R07_R10_t5  -1
+    x_R10_T1_A9  seq_R07_R10_t6  -1
+    x_R10_T1_A9  seq_R07_R10_t7  -1
+    x_R10_T1_A9  seq_R07_R10_t8  -1
+    x_R10_T1_A9  seq_R07_R10_t9  -1
+    x_R10_T1_A9  seq_R07_R10_t10  -1
+    x_R10_T1_A9  seq_R07_R10_t11  -1
+    x_R10_T1_A9  seq_R07_R10_t12  -1
+    x_R10_T1_A9  seq_R07_R10_t13  -1
+    x_R10_T1_A9  seq_R07_R10_t14  -1
+    x_R10_T1_A9  seq_R07_R10_t15  -1
+    x_R10_T1_A9  seq_R07_R10_t16  -1
+    x_R10_T1_A9  seq_R07_R10_t17  -1
+    x_R10_T1_A9  seq_R07_R10_t18  -1
+    x_R10_T1_A9  seq_R10_R09_t5  1
+    x_R10_T1_A9  seq_R10_R09_t6  1
+    x_R10_T1_A9  seq_R10_R09_t7  1
+    x_R10_T1_A9  seq_R10_R09_t8  1
+    x_R10_T1_A9  seq_R10_R09_t9  1
+    x_R10_T1_A9  seq_R10_R09_t10  1
+    x_R10_T1_A9  seq_R10_R09_t11  1
+    x_R10_T1_A9  seq_R10_R09_t12  1
+    x_R10_T1_A9  seq_R10_R09_t13  1
+    x_R10_T1_A9  seq_R10_R09_t14  1
+    x_R10_T1_A9  seq_R10_R09_t15  1
+    x_R10_T1_A9  seq_R10_R09_t16  1
+    x_R10_T1_A9  seq_R10_R09_t17  1
+    x_R10_T1_A9  seq_R10_R09_t18  1
     x_R10_T1_A9  cap_T1_A3  1
     x_R10_T1_A9  cap_T1_A4  1
     x_R10_T1_A9  cap_T1_A5  1
@@ -2906,163 +2816,146 @@ COLUMNS
     x_R10_T1_B9  Obj       7601.0068945797912
     x_R10_T1_B9  once_R10  1
     x_R10_T1_B9  slot_T1_B9  1
-    x_R10_T1_B9  seq_R09_R10_t5  -1
-    x_R10_T1_B9  seq_R09_R10_t6  -1
-    x_R10_T1_B9  seq_R09_R10_t7  -1
-    x_R10_T1_B9  seq_R09_R10_t8  -1
-    x_R10_T1_B9  seq_R09_R10_t9  -1
-    x_R10_T1_B9  seq_R09_R10_t10  -1
-    x_R10_T1_B9  seq_R09_R10_t11  -1
-    x_R10_T1_B9  seq_R09_R10_t12  -1
-    x_R10_T1_B9  seq_R09_R10_t13  -1
-    x_R10_T1_B9  seq_R09_R10_t14  -1
-    x_R10_T1_B9  seq_R09_R10_t15  -1
-    x_R10_T1_B9  seq_R09_R10_t16  -1
-    x_R10_T1_B9  seq_R09_R10_t17  -1
-    x_R10_T1_B9  seq_R09_R10_t18  -1
-    x_R10_T1_B9  seq_R09_R10_t19  -1
-    x_R10_T1_B9  seq_R10_R11_t4  1
-    x_R10_T1_B9  seq_R10_R11_t5  1
-    x_R10_T1_B9  seq_R10_R11_t6  1
-    x_R10_T1_B9  seq_R10_R11_t7  1
-    x_R10_T1_B9  seq_R10_R11_t8  1
-    x_R10_T1_B9  seq_R10_R11_t9  1
-    x_R10_T1_B9  seq_R10_R11_t10  1
-    x_R10_T1_B9  seq_R10_R11_t11  1
-    x_R10_T1_B9  seq_R10_R11_t12  1
-    x_R10_T1_B9  seq_R10_R11_t13  1
-    x_R10_T1_B9  seq_R10_R11_t14  1
-    x_R10_T1_B9  seq_R10_R11_t15  1
-    x_R10_T1_B9  seq_R10_R11_t16  1
-    x_R10_T1_B9  seq_R10_R11_t17  1
-    x_R10_T1_B9  seq_R10_R11_t18  1
-    x_R10_T1_B9  seq_R10_R11_t19  1
+    x_R10_T1_B9  seq_R07_R10_t5  -1
+    x_R10_T1_B9  seq_R07_R10_t6  -1
+    x_R10_T1_B9  seq_R07_R10_t7  -1
+    x_R10_T1_B9  seq_R07_R10_t8  -1
+    x_R10_T1_B9  seq_R07_R10_t9  -1
+    x_R10_T1_B9  seq_R07_R10_t10  -1
+    x_R10_T1_B9  seq_R07_R10_t11  -1
+    x_R10_T1_B9  seq_R07_R10_t12  -1
+    x_R10_T1_B9  seq_R07_R10_t13  -1
+    x_R10_T1_B9  seq_R07_R10_t14  -1
+    x_R10_T1_B9  seq_R07_R10_t15  -1
+    x_R10_T1_B9  seq_R07_R10_t16  -1
+    x_R10_T1_B9  seq_R07_R10_t17  -1
+    x_R10_T1_B9  seq_R07_R10_t18  -1
+    x_R10_T1_B9  seq_R10_R09_t5  1
+    x_R10_T1_B9  seq_R10_R09_t6  1
+    x_R10_T1_B9  seq_R10_R09_t7  1
+    x_R10_T1_B9  seq_R10_R09_t8  1
+    x_R10_T1_B9  seq_R10_R09_t9  1
+    x_R10_T1_B9  seq_R10_R09_t10  1
+    x_R10_T1_B9  seq_R10_R09_t11  1
+    x_R10_T1_B9  seq_R10_R09_t12  1
+    x_R10_T1_B9  seq_R10_R09_t13  1
+    x_R10_T1_B9  seq_R10_R09_t14  1
+    x_R10_T1_B9  seq_R10_R09_t15  1
+    x_R10_T1_B9  seq_R10_R09_t16  1
+    x_R10_T1_B9  seq_R10_R09_t17  1
+    x_R10_T1_B9  seq_R10_R09_t18  1
+    x_R10_T1_B9  seq_R10_R09_t19  1
     x_R10_T1_B9  cap_T1_B4  1
     x_R10_T1_B9  cap_T1_B5  1
     x_R10_T1_A10  Obj       8001.0598890313586
     x_R10_T1_A10  once_R10  1
     x_R10_T1_A10  slot_T1_A10  1
-    x_R10_T1_A10  seq_R09_R10_t5  -1
-    x_R10_T1_A10  seq_R09_R10_t6  -1
-    x_R10_T1_A10  seq_R09_R10_t7  -1
-    x_R10_T1_A10  seq_R09_R10_t8  -1
-    x_R10_T1_A10  seq_R09_R10_t9  -1
-    x_R10_T1_A10  seq_R09_R10_t10  -1
-    x_R10_T1_A10  seq_R09_R10_t11  -1
-    x_R10_T1_A10  seq_R09_R10_t12  -1
-    x_R10_T1_A10  seq_R09_R10_t13  -1
-    x_R10_T1_A10  seq_R09_R10_t14  -1
-    x_R10_T1_A10  seq_R09_R10_t15  -1
-    x_R10_T1_A10  seq_R09_R10_t16  -1
-    x_R10_T1_A10  seq_R09_R10_t17  -1
-    x_R10_T1_A10  seq_R09_R10_t18  -1
-    x_R10_T1_A10  seq_R09_R10_t19  -1
-    x_R10_T1_A10  seq_R09_R10_t20  -1
-    x_R10_T1_A10  seq_R10_R11_t4  1
-    x_R10_T1_A10  seq_R10_R11_t5  1
-    x_R10_T1_A10  seq_R10_R11_t6  1
-    x_R10_T1_A10  seq_R10_R11_t7  1
-    x_R10_T1_A10  seq_R10_R11_t8  1
-    x_R10_T1_A10  seq_R10_R11_t9  1
-    x_R10_T1_A10  seq_R10_R11_t10  1
-    x_R10_T1_A10  seq_R10_R11_t11  1
-    x_R10_T1_A10  seq_R10_R11_t12  1
-    x_R10_T1_A10  seq_R10_R11_t13  1
-    x_R10_T1_A10  seq_R10_R11_t14  1
-    x_R10_T1_A10  seq_R10_R11_t15  1
-    x_R10_T1_A10  seq_R10_R11_t16  1
-    x_R10_T1_A10  seq_R10_R11_t17  1
-    x_R10_T1_A10  seq_R10_R11_t18  1
-    x_R10_T1_A10  seq_R10_R11_t19  1
-    x_R10_T1_A10  seq_R10_R11_t20  1
+    x_R10_T1_A10  seq_R07_R10_t5  -1
+    x_R10_T1_A10  seq_R07_R10_t6  -1
+    x_R10_T1_A10  seq_R07_R10_t7  -1
+    x_R10_T1_A10  seq_R07_R10_t8  -1
+    x_R10_T1_A10  seq_R07_R10_t9  -1
+    x_R10_T1_A10  seq_R07_R10_t10  -1
+    x_R10_T1_A10  seq_R07_R10_t11  -1
+    x_R10_T1_A10  seq_R07_R10_t12  -1
+    x_R10_T1_A10  seq_R07_R10_t13  -1
+    x_R10_T1_A10  seq_R07_R10_t14  -1
+    x_R10_T1_A10  seq_R07_R10_t15  -1
+    x_R10_T1_A10  seq_R07_R10_t16  -1
+    x_R10_T1_A10  seq_R07_R10_t17  -1
+    x_R10_T1_A10  seq_R07_R10_t18  -1
+    x_R10_T1_A10  seq_R10_R09_t5  1
+    x_R10_T1_A10  seq_R10_R09_t6  1
+    x_R10_T1_A10  seq_R10_R09_t7  1
+    x_R10_T1_A10  seq_R10_R09_t8  1
+    x_R10_T1_A10  seq_R10_R09_t9  1
+    x_R10_T1_A10  seq_R10_R09_t10  1
+    x_R10_T1_A10  seq_R10_R09_t11  1
+    x_R10_T1_A10  seq_R10_R09_t12  1
+    x_R10_T1_A10  seq_R10_R09_t13  1
+    x_R10_T1_A10  seq_R10_R09_t14  1
+    x_R10_T1_A10  seq_R10_R09_t15  1
+    x_R10_T1_A10  seq_R10_R09_t16  1
+    x_R10_T1_A10  seq_R10_R09_t17  1
+    x_R10_T1_A10  seq_R10_R09_t18  1
+    x_R10_T1_A10  seq_R10_R09_t19  1
+    x_R10_T1_A10  seq_R10_R09_t20  1
     x_R10_T1_A10  cap_T1_A3  1
     x_R10_T1_A10  cap_T1_A4  1
     x_R10_T1_A10  cap_T1_A5  1
     x_R10_T1_A10  cap_T1_A6  1
-    x_R11_T1_A1  Obj       800.10598890313588
-    x_R11_T1_A1  once_R11  1
-    x_R11_T1_A1  slot_T1_A1  1
     x_R11_T1_A2  Obj       1600.2119778062718
     x_R11_T1_A2  once_R11  1
     x_R11_T1_A2  slot_T1_A2  1
-    x_R11_T1_A2  seq_R10_R11_t4  -1
     x_R11_T1_B2  Obj       2000.2649722578396
     x_R11_T1_B2  once_R11  1
     x_R11_T1_B2  slot_T1_B2  1
-    x_R11_T1_B2  seq_R10_R11_t4  -1
-    x_R11_T1_B2  seq_R10_R11_t5  -1
+    x_R11_T1_B2  seq_R09_R11_t5  -1
     x_R11_T1_A3  Obj       2400.3179667094078
     x_R11_T1_A3  once_R11  1
     x_R11_T1_A3  slot_T1_A3  1
-    x_R11_T1_A3  seq_R10_R11_t4  -1
-    x_R11_T1_A3  seq_R10_R11_t5  -1
-    x_R11_T1_A3  seq_R10_R11_t6  -1
+    x_R11_T1_A3  seq_R09_R11_t5  -1
+    x_R11_T1_A3  seq_R09_R11_t6  -1
     x_R11_T1_A3  cap_T1_A3  1
     x_R11_T1_B3  Obj       2800.3709611609756
     x_R11_T1_B3  once_R11  1
     x_R11_T1_B3  slot_T1_B3  1
-    x_R11_T1_B3  seq_R10_R11_t4  -1
-    x_R11_T1_B3  seq_R10_R11_t5  -1
-    x_R11_T1_B3  seq_R10_R11_t6  -1
-    x_R11_T1_B3  seq_R10_R11_t7  -1
+    x_R11_T1_B3  seq_R09_R11_t5  -1
+    x_R11_T1_B3  seq_R09_R11_t6  -1
+    x_R11_T1_B3  seq_R09_R11_t7  -1
     x_R11_T1_A4  Obj       3200.4239556125435
     x_R11_T1_A4  once_R11  1
     x_R11_T1_A4  slot_T1_A4  1
-    x_R11_T1_A4  seq_R10_R11_t4  -1
-    x_R11_T1_A4  seq_R10_R11_t5  -1
-    x_R11_T1_A4  seq_R10_R11_t6  -1
-    x_R11_T1_A4  seq_R10_R11_t7  -1
-    x_R11_T1_A4  seq_R10_R11_t8  -1
+    x_R11_T1_A4  seq_R09_R11_t5  -1
+    x_R11_T1_A4  seq_R09_R11_t6  -1
+    x_R11_T1_A4  seq_R09_R11_t7  -1
+    x_R11_T1_A4  seq_R09_R11_t8  -1
     x_R11_T1_A4  cap_T1_A3  1
     x_R11_T1_A4  cap_T1_A4  1
     x_R11_T1_B4  Obj       3600.4769500641114
     x_R11_T1_B4  once_R11  1
     x_R11_T1_B4  slot_T1_B4  1
-    x_R11_T1_B4  seq_R10_R11_t4  -1
-    x_R11_T1_B4  seq_R10_R11_t5  -1
-    x_R11_T1_B4  seq_R10_R11_t6  -1
-    x_R11_T1_B4  seq_R10_R11_t7  -1
-    x_R11_T1_B4  seq_R10_R11_t8  -1
-    x_R11_T1_B4  seq_R10_R11_t9  -1
+    x_R11_T1_B4  seq_R09_R11_t5  -1
+    x_R11_T1_B4  seq_R09_R11_t6  -1
+    x_R11_T1_B4  seq_R09_R11_t7  -1
+    x_R11_T1_B4  seq_R09_R11_t8  -1
+    x_R11_T1_B4  seq_R09_R11_t9  -1
     x_R11_T1_B4  cap_T1_B4  1
     x_R11_T1_A5  Obj       4000.5299445156793
     x_R11_T1_A5  once_R11  1
     x_R11_T1_A5  slot_T1_A5  1
-    x_R11_T1_A5  seq_R10_R11_t4  -1
-    x_R11_T1_A5  seq_R10_R11_t5  -1
-    x_R11_T1_A5  seq_R10_R11_t6  -1
-    x_R11_T1_A5  seq_R10_R11_t7  -1
-    x_R11_T1_A5  seq_R10_R11_t8  -1
-    x_R11_T1_A5  seq_R10_R11_t9  -1
-    x_R11_T1_A5  seq_R10_R11_t10  -1
+    x_R11_T1_A5  seq_R09_R11_t5  -1
+    x_R11_T1_A5  seq_R09_R11_t6  -1
+    x_R11_T1_A5  seq_R09_R11_t7  -1
+    x_R11_T1_A5  seq_R09_R11_t8  -1
+    x_R11_T1_A5  seq_R09_R11_t9  -1
+    x_R11_T1_A5  seq_R09_R11_t10  -1
     x_R11_T1_A5  cap_T1_A3  1
     x_R11_T1_A5  cap_T1_A4  1
     x_R11_T1_A5  cap_T1_A5  1
     x_R11_T1_B5  Obj       4400.5829389672472
     x_R11_T1_B5  once_R11  1
     x_R11_T1_B5  slot_T1_B5  1
-    x_R11_T1_B5  seq_R10_R11_t4  -1
-    x_R11_T1_B5  seq_R10_R11_t5  -1
-    x_R11_T1_B5  seq_R10_R11_t6  -1
-    x_R11_T1_B5  seq_R10_R11_t7  -1
-    x_R11_T1_B5  seq_R10_R11_t8  -1
-    x_R11_T1_B5  seq_R10_R11_t9  -1
-    x_R11_T1_B5  seq_R10_R11_t10  -1
-    x_R11_T1_B5  seq_R10_R11_t11  -1
+    x_R11_T1_B5  seq_R09_R11_t5  -1
+    x_R11_T1_B5  seq_R09_R11_t6  -1
+    x_R11_T1_B5  seq_R09_R11_t7  -1
+    x_R11_T1_B5  seq_R09_R11_t8  -1
+    x_R11_T1_B5  seq_R09_R11_t9  -1
+    x_R11_T1_B5  seq_R09_R11_t10  -1
+    x_R11_T1_B5  seq_R09_R11_t11  -1
     x_R11_T1_B5  cap_T1_B4  1
     x_R11_T1_B5  cap_T1_B5  1
     x_R11_T1_A6  Obj       4800.6359334188155
     x_R11_T1_A6  once_R11  1
     x_R11_T1_A6  slot_T1_A6  1
-    x_R11_T1_A6  seq_R10_R11_t4  -1
-    x_R11_T1_A6  seq_R10_R11_t5  -1
-    x_R11_T1_A6  seq_R10_R11_t6  -1
-    x_R11_T1_A6  seq_R10_R11_t7  -1
-    x_R11_T1_A6  seq_R10_R11_t8  -1
-    x_R11_T1_A6  seq_R10_R11_t9  -1
-    x_R11_T1_A6  seq_R10_R11_t10  -1
-    x_R11_T1_A6  seq_R10_R11_t11  -1
-    x_R11_T1_A6  seq_R10_R11_t12  -1
+    x_R11_T1_A6  seq_R09_R11_t5  -1
+    x_R11_T1_A6  seq_R09_R11_t6  -1
+    x_R11_T1_A6  seq_R09_R11_t7  -1
+    x_R11_T1_A6  seq_R09_R11_t8  -1
+    x_R11_T1_A6  seq_R09_R11_t9  -1
+    x_R11_T1_A6  seq_R09_R11_t10  -1
+    x_R11_T1_A6  seq_R09_R11_t11  -1
+    x_R11_T1_A6  seq_R09_R11_t12  -1
     x_R11_T1_A6  cap_T1_A3  1
     x_R11_T1_A6  cap_T1_A4  1
     x_R11_T1_A6  cap_T1_A5  1
@@ -3070,32 +2963,30 @@ COLUMNS
     x_R11_T1_B6  Obj       5200.6889278703838
     x_R11_T1_B6  once_R11  1
     x_R11_T1_B6  slot_T1_B6  1
-    x_R11_T1_B6  seq_R10_R11_t4  -1
-    x_R11_T1_B6  seq_R10_R11_t5  -1
-    x_R11_T1_B6  seq_R10_R11_t6  -1
-    x_R11_T1_B6  seq_R10_R11_t7  -1
-    x_R11_T1_B6  seq_R10_R11_t8  -1
-    x_R11_T1_B6  seq_R10_R11_t9  -1
-    x_R11_T1_B6  seq_R10_R11_t10  -1
-    x_R11_T1_B6  seq_R10_R11_t11  -1
-    x_R11_T1_B6  seq_R10_R11_t12  -1
-    x_R11_T1_B6  seq_R10_R11_t13  -1
+    x_R11_T1_B6  seq_R09_R11_t5  -1
+    x_R11_T1_B6  seq_R09_R11_t6  -1
+    x_R11_T1_B6  seq_R09_R11_t7  -1
+    x_R11_T1_B6  seq_R09_R11_t8  -1
+    x_R11_T1_B6  seq_R09_R11_t9  -1
+    x_R11_T1_B6  seq_R09_R11_t10  -1
+    x_R11_T1_B6  seq_R09_R11_t11  -1
+    x_R11_T1_B6  seq_R09_R11_t12  -1
+    x_R11_T1_B6  seq_R09_R11_t13  -1
     x_R11_T1_B6  cap_T1_B4  1
     x_R11_T1_B6  cap_T1_B5  1
     x_R11_T1_A7  Obj       5600.7419223219513
     x_R11_T1_A7  once_R11  1
     x_R11_T1_A7  slot_T1_A7  1
-    x_R11_T1_A7  seq_R10_R11_t4  -1
-    x_R11_T1_A7  seq_R10_R11_t5  -1
-    x_R11_T1_A7  seq_R10_R11_t6  -1
-    x_R11_T1_A7  seq_R10_R11_t7  -1
-    x_R11_T1_A7  seq_R10_R11_t8  -1
-    x_R11_T1_A7  seq_R10_R11_t9  -1
-    x_R11_T1_A7  seq_R10_R11_t10  -1
-    x_R11_T1_A7  seq_R10_R11_t11  -1
-    x_R11_T1_A7  seq_R10_R11_t12  -1
-    x_R11_T1_A7  seq_R10_R11_t13  -1
-    x_R11_T1_A7  seq_R10_R11_t14  -1
+    x_R11_T1_A7  seq_R09_R11_t5  -1
+    x_R11_T1_A7  seq_R09_R11_t6  -1
+    x_R11_T1_A7  seq_R09_R11_t7  -1
+    x_R11_T1_A7  seq_R09_R11_t8  -1
+    x_R11_T1_A7  seq_R09_R11_t9  -1
+    x_R11_T1_A7  seq_R09_R11_t10  -1
+    x_R11_T1_A7  seq_R09_R11_t11  -1
+    x_R11_T1_A7  seq_R09_R11_t12  -1
+    x_R11_T1_A7  seq_R09_R11_t13  -1
+    x_R11_T1_A7  seq_R09_R11_t14  -1
     x_R11_T1_A7  cap_T1_A3  1
     x_R11_T1_A7  cap_T1_A4  1
     x_R11_T1_A7  cap_T1_A5  1
@@ -3103,36 +2994,34 @@ COLUMNS
     x_R11_T1_B7  Obj       6000.7949167735196
     x_R11_T1_B7  once_R11  1
     x_R11_T1_B7  slot_T1_B7  1
-    x_R11_T1_B7  seq_R10_R11_t4  -1
-    x_R11_T1_B7  seq_R10_R11_t5  -1
-    x_R11_T1_B7  seq_R10_R11_t6  -1
-    x_R11_T1_B7  seq_R10_R11_t7  -1
-    x_R11_T1_B7  seq_R10_R11_t8  -1
-    x_R11_T1_B7  seq_R10_R11_t9  -1
-    x_R11_T1_B7  seq_R10_R11_t10  -1
-    x_R11_T1_B7  seq_R10_R11_t11  -1
-    x_R11_T1_B7  seq_R10_R11_t12  -1
-    x_R11_T1_B7  seq_R10_R11_t13  -1
-    x_R11_T1_B7  seq_R10_R11_t14  -1
-    x_R11_T1_B7  seq_R10_R11_t15  -1
+    x_R11_T1_B7  seq_R09_R11_t5  -1
+    x_R11_T1_B7  seq_R09_R11_t6  -1
+    x_R11_T1_B7  seq_R09_R11_t7  -1
+    x_R11_T1_B7  seq_R09_R11_t8  -1
+    x_R11_T1_B7  seq_R09_R11_t9  -1
+    x_R11_T1_B7  seq_R09_R11_t10  -1
+    x_R11_T1_B7  seq_R09_R11_t11  -1
+    x_R11_T1_B7  seq_R09_R11_t12  -1
+    x_R11_T1_B7  seq_R09_R11_t13  -1
+    x_R11_T1_B7  seq_R09_R11_t14  -1
+    x_R11_T1_B7  seq_R09_R11_t15  -1
     x_R11_T1_B7  cap_T1_B4  1
     x_R11_T1_B7  cap_T1_B5  1
     x_R11_T1_A8  Obj       6400.847911225087
     x_R11_T1_A8  once_R11  1
     x_R11_T1_A8  slot_T1_A8  1
-    x_R11_T1_A8  seq_R10_R11_t4  -1
-    x_R11_T1_A8  seq_R10_R11_t5  -1
-    x_R11_T1_A8  seq_R10_R11_t6  -1
-    x_R11_T1_A8  seq_R10_R11_t7  -1
-    x_R11_T1_A8  seq_R10_R11_t8  -1
-    x_R11_T1_A8  seq_R10_R11_t9  -1
-    x_R11_T1_A8  seq_R10_R11_t10  -1
-    x_R11_T1_A8  seq_R10_R11_t11  -1
-    x_R11_T1_A8  seq_R10_R11_t12  -1
-    x_R11_T1_A8  seq_R10_R11_t13  -1
-    x_R11_T1_A8  seq_R10_R11_t14  -1
-    x_R11_T1_A8  seq_R10_R11_t15  -1
-    x_R11_T1_A8  seq_R10_R11_t16  -1
+    x_R11_T1_A8  seq_R09_R11_t5  -1
+    x_R11_T1_A8  seq_R09_R11_t6  -1
+    x_R11_T1_A8  seq_R09_R11_t7  -1
+    x_R11_T1_A8  seq_R09_R11_t8  -1
+    x_R11_T1_A8  seq_R09_R11_t9  -1
+    x_R11_T1_A8  seq_R09_R11_t10  -1
+    x_R11_T1_A8  seq_R09_R11_t11  -1
+    x_R11_T1_A8  seq_R09_R11_t12  -1
+    x_R11_T1_A8  seq_R09_R11_t13  -1
+    x_R11_T1_A8  seq_R09_R11_t14  -1
+    x_R11_T1_A8  seq_R09_R11_t15  -1
+    x_R11_T1_A8  seq_R09_R11_t16  -1
     x_R11_T1_A8  cap_T1_A3  1
     x_R11_T1_A8  cap_T1_A4  1
     x_R11_T1_A8  cap_T1_A5  1
@@ -3140,40 +3029,38 @@ COLUMNS
     x_R11_T1_B8  Obj       6800.9009056766554
     x_R11_T1_B8  once_R11  1
     x_R11_T1_B8  slot_T1_B8  1
-    x_R11_T1_B8  seq_R10_R11_t4  -1
-    x_R11_T1_B8  seq_R10_R11_t5  -1
-    x_R11_T1_B8  seq_R10_R11_t6  -1
-    x_R11_T1_B8  seq_R10_R11_t7  -1
-    x_R11_T1_B8  seq_R10_R11_t8  -1
-    x_R11_T1_B8  seq_R10_R11_t9  -1
-    x_R11_T1_B8  seq_R10_R11_t10  -1
-    x_R11_T1_B8  seq_R10_R11_t11  -1
-    x_R11_T1_B8  seq_R10_R11_t12  -1
-    x_R11_T1_B8  seq_R10_R11_t13  -1
-    x_R11_T1_B8  seq_R10_R11_t14  -1
-    x_R11_T1_B8  seq_R10_R11_t15  -1
-    x_R11_T1_B8  seq_R10_R11_t16  -1
-    x_R11_T1_B8  seq_R10_R11_t17  -1
+    x_R11_T1_B8  seq_R09_R11_t5  -1
+    x_R11_T1_B8  seq_R09_R11_t6  -1
+    x_R11_T1_B8  seq_R09_R11_t7  -1
+    x_R11_T1_B8  seq_R09_R11_t8  -1
+    x_R11_T1_B8  seq_R09_R11_t9  -1
+    x_R11_T1_B8  seq_R09_R11_t10  -1
+    x_R11_T1_B8  seq_R09_R11_t11  -1
+    x_R11_T1_B8  seq_R09_R11_t12  -1
+    x_R11_T1_B8  seq_R09_R11_t13  -1
+    x_R11_T1_B8  seq_R09_R11_t14  -1
+    x_R11_T1_B8  seq_R09_R11_t15  -1
+    x_R11_T1_B8  seq_R09_R11_t16  -1
+    x_R11_T1_B8  seq_R09_R11_t17  -1
     x_R11_T1_B8  cap_T1_B4  1
     x_R11_T1_B8  cap_T1_B5  1
     x_R11_T1_A9  Obj       7200.9539001282228
     x_R11_T1_A9  once_R11  1
     x_R11_T1_A9  slot_T1_A9  1
-    x_R11_T1_A9  seq_R10_R11_t4  -1
-    x_R11_T1_A9  seq_R10_R11_t5  -1
-    x_R11_T1_A9  seq_R10_R11_t6  -1
-    x_R11_T1_A9  seq_R10_R11_t7  -1
-    x_R11_T1_A9  seq_R10_R11_t8  -1
-    x_R11_T1_A9  seq_R10_R11_t9  -1
-    x_R11_T1_A9  seq_R10_R11_t10  -1
-    x_R11_T1_A9  seq_R10_R11_t11  -1
-    x_R11_T1_A9  seq_R10_R11_t12  -1
-    x_R11_T1_A9  seq_R10_R11_t13  -1
-    x_R11_T1_A9  seq_R10_R11_t14  -1
-    x_R11_T1_A9  seq_R10_R11_t15  -1
-    x_R11_T1_A9  seq_R10_R11_t16  -1
-    x_R11_T1_A9  seq_R10_R11_t17  -1
-    x_R11_T1_A9  seq_R10_R11_t18  -1
+    x_R11_T1_A9  seq_R09_R11_t5  -1
+    x_R11_T1_A9  seq_R09_R11_t6  -1
+    x_R11_T1_A9  seq_R09_R11_t7  -1
+    x_R11_T1_A9  seq_R09_R11_t8  -1
+    x_R11_T1_A9  seq_R09_R11_t9  -1
+    x_R11_T1_A9  seq_R09_R11_t10  -1
+    x_R11_T1_A9  seq_R09_R11_t11  -1
+    x_R11_T1_A9  seq_R09_R11_t12  -1
+    x_R11_T1_A9  seq_R09_R11_t13  -1
+    x_R11_T1_A9  seq_R09_R11_t14  -1
+    x_R11_T1_A9  seq_R09_R11_t15  -1
+    x_R11_T1_A9  seq_R09_R11_t16  -1
+    x_R11_T1_A9  seq_R09_R11_t17  -1
+    x_R11_T1_A9  seq_R09_R11_t18  -1
     x_R11_T1_A9  cap_T1_A3  1
     x_R11_T1_A9  cap_T1_A4  1
     x_R11_T1_A9  cap_T1_A5  1
@@ -3181,44 +3068,42 @@ COLUMNS
     x_R11_T1_B9  Obj       7601.0068945797912
     x_R11_T1_B9  once_R11  1
     x_R11_T1_B9  slot_T1_B9  1
-    x_R11_T1_B9  seq_R10_R11_t4  -1
-    x_R11_T1_B9  seq_R10_R11_t5  -1
-    x_R11_T1_B9  seq_R10_R11_t6  -1
-    x_R11_T1_B9  seq_R10_R11_t7  -1
-    x_R11_T1_B9  seq_R10_R11_t8  -1
-    x_R11_T1_B9  seq_R10_R11_t9  -1
-    x_R11_T1_B9  seq_R10_R11_t10  -1
-    x_R11_T1_B9  seq_R10_R11_t11  -1
-    x_R11_T1_B9  seq_R10_R11_t12  -1
-    x_R11_T1_B9  seq_R10_R11_t13  -1
-    x_R11_T1_B9  seq_R10_R11_t14  -1
-    x_R11_T1_B9  seq_R10_R11_t15  -1
-    x_R11_T1_B9  seq_R10_R11_t16  -1
-    x_R11_T1_B9  seq_R10_R11_t17  -1
-    x_R11_T1_B9  seq_R10_R11_t18  -1
-    x_R11_T1_B9  seq_R10_R11_t19  -1
+    x_R11_T1_B9  seq_R09_R11_t5  -1
+    x_R11_T1_B9  seq_R09_R11_t6  -1
+    x_R11_T1_B9  seq_R09_R11_t7  -1
+    x_R11_T1_B9  seq_R09_R11_t8  -1
+    x_R11_T1_B9  seq_R09_R11_t9  -1
+    x_R11_T1_B9  seq_R09_R11_t10  -1
+    x_R11_T1_B9  seq_R09_R11_t11  -1
+    x_R11_T1_B9  seq_R09_R11_t12  -1
+    x_R11_T1_B9  seq_R09_R11_t13  -1
+    x_R11_T1_B9  seq_R09_R11_t14  -1
+    x_R11_T1_B9  seq_R09_R11_t15  -1
+    x_R11_T1_B9  seq_R09_R11_t16  -1
+    x_R11_T1_B9  seq_R09_R11_t17  -1
+    x_R11_T1_B9  seq_R09_R11_t18  -1
+    x_R11_T1_B9  seq_R09_R11_t19  -1
     x_R11_T1_B9  cap_T1_B4  1
     x_R11_T1_B9  cap_T1_B5  1
     x_R11_T1_A10  Obj       8001.0598890313586
     x_R11_T1_A10  once_R11  1
     x_R11_T1_A10  slot_T1_A10  1
-    x_R11_T1_A10  seq_R10_R11_t4  -1
-    x_R11_T1_A10  seq_R10_R11_t5  -1
-    x_R11_T1_A10  seq_R10_R11_t6  -1
-    x_R11_T1_A10  seq_R10_R11_t7  -1
-    x_R11_T1_A10  seq_R10_R11_t8  -1
-    x_R11_T1_A10  seq_R10_R11_t9  -1
-    x_R11_T1_A10  seq_R10_R11_t10  -1
-    x_R11_T1_A10  seq_R10_R11_t11  -1
-    x_R11_T1_A10  seq_R10_R11_t12  -1
-    x_R11_T1_A10  seq_R10_R11_t13  -1
-    x_R11_T1_A10  seq_R10_R11_t14  -1
-    x_R11_T1_A10  seq_R10_R11_t15  -1
-    x_R11_T1_A10  seq_R10_R11_t16  -1
-    x_R11_T1_A10  seq_R10_R11_t17  -1
-    x_R11_T1_A10  seq_R10_R11_t18  -1
-    x_R11_T1_A10  seq_R10_R11_t19  -1
-    x_R11_T1_A10  seq_R10_R11_t20  -1
+    x_R11_T1_A10  seq_R09_R11_t5  -1
+    x_R11_T1_A10  seq_R09_R11_t6  -1
+    x_R11_T1_A10  seq_R09_R11_t7  -1
+    x_R11_T1_A10  seq_R09_R11_t8  -1
+    x_R11_T1_A10  seq_R09_R11_t9  -1
+    x_R11_T1_A10  seq_R09_R11_t10  -1
+    x_R11_T1_A10  seq_R09_R11_t11  -1
+    x_R11_T1_A10  seq_R09_R11_t12  -1
+    x_R11_T1_A10  seq_R09_R11_t13  -1
+    x_R11_T1_A10  seq_R09_R11_t14  -1
+    x_R11_T1_A10  seq_R09_R11_t15  -1
+    x_R11_T1_A10  seq_R09_R11_t16  -1
+    x_R11_T1_A10  seq_R09_R11_t17  -1
+    x_R11_T1_A10  seq_R09_R11_t18  -1
+    x_R11_T1_A10  seq_R09_R11_t19  -1
+    x_R11_T1_A10  seq_R09_R11_t20  -1
     x_R11_T1_A10  cap_T1_A3  1
     x_R11_T1_A10  cap_T1_A4  1
     x_R11_T1_A10  cap_T1_A5  1
@@ -3236,7 +3121,6 @@ RHS
     RHS_V     once_R09  1
     RHS_V     once_R10  1
     RHS_V     once_R11  1
-    RHS_V     slot_T1_A1  1
     RHS_V     slot_T1_A2  1
     RHS_V     slot_T1_B2  1
     RHS_V     slot_T1_A3  1
@@ -3316,7 +3200,6 @@ BOUNDS
  BV BOUND     x_R04_T1_A7
  BV BOUND     x_R04_T1_B7
  BV BOUND     x_R04_T1_A8
- BV BOUND     x_R04_T1_B8
  BV BOUND     x_R05_T1_A2
  BV BOUND     x_R05_T1_B2
  BV BOUND     x_R05_T1_A3
@@ -3347,7 +3230,6 @@ BOUNDS
  BV BOUND     x_R06_T1_A8
  BV BOUND     x_R06_T1_B8
  BV BOUND     x_R06_T1_A9
- BV BOUND     x_R07_T1_A1
  BV BOUND     x_R07_T1_A2
  BV BOUND     x_R07_T1_B2
  BV BOUND     x_R07_T1_A3
@@ -3411,7 +3293,6 @@ BOUNDS
  BV BOUND     x_R10_T1_A9
  BV BOUND     x_R10_T1_B9
  BV BOUND     x_R10_T1_A10
- BV BOUND     x_R11_T1_A1
  BV BOUND     x_R11_T1_A2
  BV BOUND     x_R11_T1_B2
  BV BOUND     x_R11_T1_A3

@@ -92,22 +92,22 @@ ROWS
  L  seq_R04_R01_t18
  L  seq_R04_R01_t19
  L  seq_R04_R01_t20
- L  seq_R05_R10_t5
- L  seq_R05_R10_t6
- L  seq_R05_R10_t7
- L  seq_R05_R10_t8
- L  seq_R05_R10_t9
- L  seq_R05_R10_t10
- L  seq_R05_R10_t11
- L  seq_R05_R10_t12
- L  seq_R05_R10_t13
- L  seq_R05_R10_t14
- L  seq_R05_R10_t15
- L  seq_R05_R10_t16
- L  seq_R05_R10_t17
- L  seq_R05_R10_t18
- L  seq_R05_R10_t19
- L  seq_R05_R10_t20
+ L  seq_R05_R11_t5
+ L  seq_R05_R11_t6
+ L  seq_R05_R11_t7
+ L  seq_R05_R11_t8
+ L  seq_R05_R11_t9
+ L  seq_R05_R11_t10
+ L  seq_R05_R11_t11
+ L  seq_R05_R11_t12
+ L  seq_R05_R11_t13
+ L  seq_R05_R11_t14
+ L  seq_R05_R11_t15
+ L  seq_R05_R11_t16
+ L  seq_R05_R11_t17
+ L  seq_R05_R11_t18
+ L  seq_R05_R11_t19
+ L  seq_R05_R11_t20
  L  seq_R06_R03_t5
  L  seq_R06_R03_t6
  L  seq_R06_R03_t7
@@ -166,28 +166,26 @@ ROWS
  L  seq_R09_R05_t18
  L  seq_R09_R05_t19
  L  seq_R09_R05_t20
- L  seq_R10_R11_t4
- L  seq_R10_R11_t5
- L  seq_R10_R11_t6
- L  seq_R10_R11_t7
- L  seq_R10_R11_t8
- L  seq_R10_R11_t9
- L  seq_R10_R11_t10
- L  seq_R10_R11_t11
- L  seq_R10_R11_t12
- L  seq_R10_R11_t13
- L  seq_R10_R11_t14
- L  seq_R10_R11_t15
- L  seq_R10_R11_t16
- L  seq_R10_R11_t17
- L  seq_R10_R11_t18
- L  seq_R10_R11_t19
- L  seq_R10_R11_t20
+ L  seq_R11_R10_t5
+ L  seq_R11_R10_t6
+ L  seq_R11_R10_t7
+ L  seq_R11_R10_t8
+ L  seq_R11_R10_t9
+ L  seq_R11_R10_t10
+ L  seq_R11_R10_t11
+ L  seq_R11_R10_t12
+ L  seq_R11_R10_t13
+ L  seq_R11_R10_t14
+ L  seq_R11_R10_t15
+ L  seq_R11_R10_t16
+ L  seq_R11_R10_t17
+ L  seq_R11_R10_t18
+ L  seq_R11_R10_t19
+ L  seq_R11_R10_t20
  L  cap_T1_A3
  L  cap_T1_A4
  L  cap_T1_A5
  L  cap_T1_A6
- L  cap_T1_B3
  L  cap_T1_B4
  L  cap_T1_B5
 COLUMNS
@@ -577,7 +575,6 @@ COLUMNS
     x_R02_T1_B3  seq_R02_R09_t5  1
     x_R02_T1_B3  seq_R02_R09_t6  1
     x_R02_T1_B3  seq_R02_R09_t7  1
-    x_R02_T1_B3  cap_T1_B3  1
     x_R02_T1_A4  Obj       3200.4239556125435
     x_R02_T1_A4  once_R02  1
     x_R02_T1_A4  slot_T1_A4  1
@@ -604,7 +601,6 @@ COLUMNS
     x_R02_T1_B4  seq_R02_R09_t7  1
     x_R02_T1_B4  seq_R02_R09_t8  1
     x_R02_T1_B4  seq_R02_R09_t9  1
-    x_R02_T1_B4  cap_T1_B3  1
     x_R02_T1_B4  cap_T1_B4  1
     x_R02_T1_A5  Obj       4000.5299445156793
     x_R02_T1_A5  once_R02  1
@@ -641,7 +637,6 @@ COLUMNS
     x_R02_T1_B5  seq_R02_R09_t9  1
     x_R02_T1_B5  seq_R02_R09_t10  1
     x_R02_T1_B5  seq_R02_R09_t11  1
-    x_R02_T1_B5  cap_T1_B3  1
     x_R02_T1_B5  cap_T1_B4  1
     x_R02_T1_B5  cap_T1_B5  1
     x_R02_T1_A6  Obj       4800.6359334188155
@@ -688,7 +683,6 @@ COLUMNS
     x_R02_T1_B6  seq_R02_R09_t11  1
     x_R02_T1_B6  seq_R02_R09_t12  1
     x_R02_T1_B6  seq_R02_R09_t13  1
-    x_R02_T1_B6  cap_T1_B3  1
     x_R02_T1_B6  cap_T1_B4  1
     x_R02_T1_B6  cap_T1_B5  1
     x_R02_T1_A7  Obj       5600.7419223219513
@@ -743,7 +737,6 @@ COLUMNS
     x_R02_T1_B7  seq_R02_R09_t13  1
     x_R02_T1_B7  seq_R02_R09_t14  1
     x_R02_T1_B7  seq_R02_R09_t15  1
-    x_R02_T1_B7  cap_T1_B3  1
     x_R02_T1_B7  cap_T1_B4  1
     x_R02_T1_B7  cap_T1_B5  1
     x_R02_T1_A8  Obj       6400.847911225087
@@ -806,7 +799,6 @@ COLUMNS
     x_R02_T1_B8  seq_R02_R09_t15  1
     x_R02_T1_B8  seq_R02_R09_t16  1
     x_R02_T1_B8  seq_R02_R09_t17  1
-    x_R02_T1_B8  cap_T1_B3  1
     x_R02_T1_B8  cap_T1_B4  1
     x_R02_T1_B8  cap_T1_B5  1
     x_R02_T1_A9  Obj       7200.9539001282228
@@ -877,7 +869,6 @@ COLUMNS
     x_R02_T1_B9  seq_R02_R09_t17  1
     x_R02_T1_B9  seq_R02_R09_t18  1
     x_R02_T1_B9  seq_R02_R09_t19  1
-    x_R02_T1_B9  cap_T1_B3  1
     x_R02_T1_B9  cap_T1_B4  1
     x_R02_T1_B9  cap_T1_B5  1
     x_R02_T1_A10  Obj       8001.0598890313586
@@ -1247,7 +1238,6 @@ COLUMNS
     x_R04_T1_A3  seq_R04_R01_t6  1
     x_R04_T1_A3  seq_R08_R04_t5  -1
     x_R04_T1_A3  seq_R08_R04_t6  -1
-    x_R04_T1_A3  cap_T1_A3  1
     x_R04_T1_B3  Obj       2800.3709611609756
     x_R04_T1_B3  once_R04  1
     x_R04_T1_B3  slot_T1_B3  1
@@ -1268,7 +1258,6 @@ COLUMNS
     x_R04_T1_A4  seq_R08_R04_t6  -1
     x_R04_T1_A4  seq_R08_R04_t7  -1
     x_R04_T1_A4  seq_R08_R04_t8  -1
-    x_R04_T1_A4  cap_T1_A3  1
     x_R04_T1_A4  cap_T1_A4  1
     x_R04_T1_B4  Obj       3600.4769500641114
     x_R04_T1_B4  once_R04  1
@@ -1299,7 +1288,6 @@ COLUMNS
     x_R04_T1_A5  seq_R08_R04_t8  -1
     x_R04_T1_A5  seq_R08_R04_t9  -1
     x_R04_T1_A5  seq_R08_R04_t10  -1
-    x_R04_T1_A5  cap_T1_A3  1
     x_R04_T1_A5  cap_T1_A4  1
     x_R04_T1_A5  cap_T1_A5  1
     x_R04_T1_B5  Obj       4400.5829389672472
@@ -1340,7 +1328,6 @@ COLUMNS
     x_R04_T1_A6  seq_R08_R04_t10  -1
     x_R04_T1_A6  seq_R08_R04_t11  -1
     x_R04_T1_A6  seq_R08_R04_t12  -1
-    x_R04_T1_A6  cap_T1_A3  1
     x_R04_T1_A6  cap_T1_A4  1
     x_R04_T1_A6  cap_T1_A5  1
     x_R04_T1_A6  cap_T1_A6  1
@@ -1390,7 +1377,6 @@ COLUMNS
     x_R04_T1_A7  seq_R08_R04_t12  -1
     x_R04_T1_A7  seq_R08_R04_t13  -1
     x_R04_T1_A7  seq_R08_R04_t14  -1
-    x_R04_T1_A7  cap_T1_A3  1
     x_R04_T1_A7  cap_T1_A4  1
     x_R04_T1_A7  cap_T1_A5  1
     x_R04_T1_A7  cap_T1_A6  1
@@ -1448,7 +1434,6 @@ COLUMNS
     x_R04_T1_A8  seq_R08_R04_t14  -1
     x_R04_T1_A8  seq_R08_R04_t15  -1
     x_R04_T1_A8  seq_R08_R04_t16  -1
-    x_R04_T1_A8  cap_T1_A3  1
     x_R04_T1_A8  cap_T1_A4  1
     x_R04_T1_A8  cap_T1_A5  1
     x_R04_T1_A8  cap_T1_A6  1
@@ -1514,7 +1499,6 @@ COLUMNS
     x_R04_T1_A9  seq_R08_R04_t16  -1
     x_R04_T1_A9  seq_R08_R04_t17  -1
     x_R04_T1_A9  seq_R08_R04_t18  -1
-    x_R04_T1_A9  cap_T1_A3  1
     x_R04_T1_A9  cap_T1_A4  1
     x_R04_T1_A9  cap_T1_A5  1
     x_R04_T1_A9  cap_T1_A6  1
@@ -1585,7 +1569,6 @@ COLUMNS
     x_R04_T1_A10  seq_R08_R04_t16  -1
     x_R04_T1_A10  seq_R08_R04_t17  -1
     x_R04_T1_A10  seq_R08_R04_t18  -1
-    x_R04_T1_A10  cap_T1_A3  1
     x_R04_T1_A10  cap_T1_A4  1
     x_R04_T1_A10  cap_T1_A5  1
     x_R04_T1_A10  cap_T1_A6  1
@@ -1595,33 +1578,32 @@ COLUMNS
     x_R05_T1_B2  Obj       2000.2649722578396
     x_R05_T1_B2  once_R05  1
     x_R05_T1_B2  slot_T1_B2  1
-    x_R05_T1_B2  seq_R05_R10_t5  1
+    x_R05_T1_B2  seq_R05_R11_t5  1
     x_R05_T1_B2  seq_R09_R05_t5  -1
     x_R05_T1_A3  Obj       2400.3179667094078
     x_R05_T1_A3  once_R05  1
     x_R05_T1_A3  slot_T1_A3  1
-    x_R05_T1_A3  seq_R05_R10_t5  1
-    x_R05_T1_A3  seq_R05_R10_t6  1
+    x_R05_T1_A3  seq_R05_R11_t5  1
+    x_R05_T1_A3  seq_R05_R11_t6  1
     x_R05_T1_A3  seq_R09_R05_t5  -1
     x_R05_T1_A3  seq_R09_R05_t6  -1
     x_R05_T1_A3  cap_T1_A3  1
     x_R05_T1_B3  Obj       2800.3709611609756
     x_R05_T1_B3  once_R05  1
     x_R05_T1_B3  slot_T1_B3  1
-    x_R05_T1_B3  seq_R05_R10_t5  1
-    x_R05_T1_B3  seq_R05_R10_t6  1
-    x_R05_T1_B3  seq_R05_R10_t7  1
+    x_R05_T1_B3  seq_R05_R11_t5  1
+    x_R05_T1_B3  seq_R05_R11_t6  1
+    x_R05_T1_B3  seq_R05_R11_t7  1
     x_R05_T1_B3  seq_R09_R05_t5  -1
     x_R05_T1_B3  seq_R09_R05_t6  -1
     x_R05_T1_B3  seq_R09_R05_t7  -1
-    x_R05_T1_B3  cap_T1_B3  1
     x_R05_T1_A4  Obj       3200.4239556125435
     x_R05_T1_A4  once_R05  1
     x_R05_T1_A4  slot_T1_A4  1
-    x_R05_T1_A4  seq_R05_R10_t5  1
-    x_R05_T1_A4  seq_R05_R10_t6  1
-    x_R05_T1_A4  seq_R05_R10_t7  1
-    x_R05_T1_A4  seq_R05_R10_t8  1
+    x_R05_T1_A4  seq_R05_R11_t5  1
+    x_R05_T1_A4  seq_R05_R11_t6  1
+    x_R05_T1_A4  seq_R05_R11_t7  1
+    x_R05_T1_A4  seq_R05_R11_t8  1
     x_R05_T1_A4  seq_R09_R05_t5  -1
     x_R05_T1_A4  seq_R09_R05_t6  -1
     x_R05_T1_A4  seq_R09_R05_t7  -1
@@ -1631,27 +1613,26 @@ COLUMNS
     x_R05_T1_B4  Obj       3600.4769500641114
     x_R05_T1_B4  once_R05  1
     x_R05_T1_B4  slot_T1_B4  1
-    x_R05_T1_B4  seq_R05_R10_t5  1
-    x_R05_T1_B4  seq_R05_R10_t6  1
-    x_R05_T1_B4  seq_R05_R10_t7  1
-    x_R05_T1_B4  seq_R05_R10_t8  1
-    x_R05_T1_B4  seq_R05_R10_t9  1
+    x_R05_T1_B4  seq_R05_R11_t5  1
+    x_R05_T1_B4  seq_R05_R11_t6  1
+    x_R05_T1_B4  seq_R05_R11_t7  1
+    x_R05_T1_B4  seq_R05_R11_t8  1
+    x_R05_T1_B4  seq_R05_R11_t9  1
     x_R05_T1_B4  seq_R09_R05_t5  -1
     x_R05_T1_B4  seq_R09_R05_t6  -1
     x_R05_T1_B4  seq_R09_R05_t7  -1
     x_R05_T1_B4  seq_R09_R05_t8  -1
     x_R05_T1_B4  seq_R09_R05_t9  -1
-    x_R05_T1_B4  cap_T1_B3  1
     x_R05_T1_B4  cap_T1_B4  1
     x_R05_T1_A5  Obj       4000.5299445156793
     x_R05_T1_A5  once_R05  1
     x_R05_T1_A5  slot_T1_A5  1
-    x_R05_T1_A5  seq_R05_R10_t5  1
-    x_R05_T1_A5  seq_R05_R10_t6  1
-    x_R05_T1_A5  seq_R05_R10_t7  1
-    x_R05_T1_A5  seq_R05_R10_t8  1
-    x_R05_T1_A5  seq_R05_R10_t9  1
-    x_R05_T1_A5  seq_R05_R10_t10  1
+    x_R05_T1_A5  seq_R05_R11_t5  1
+    x_R05_T1_A5  seq_R05_R11_t6  1
+    x_R05_T1_A5  seq_R05_R11_t7  1
+    x_R05_T1_A5  seq_R05_R11_t8  1
+    x_R05_T1_A5  seq_R05_R11_t9  1
+    x_R05_T1_A5  seq_R05_R11_t10  1
     x_R05_T1_A5  seq_R09_R05_t5  -1
     x_R05_T1_A5  seq_R09_R05_t6  -1
     x_R05_T1_A5  seq_R09_R05_t7  -1
@@ -1664,13 +1645,13 @@ COLUMNS
     x_R05_T1_B5  Obj       4400.5829389672472
     x_R05_T1_B5  once_R05  1
     x_R05_T1_B5  slot_T1_B5  1
-    x_R05_T1_B5  seq_R05_R10_t5  1
-    x_R05_T1_B5  seq_R05_R10_t6  1
-    x_R05_T1_B5  seq_R05_R10_t7  1
-    x_R05_T1_B5  seq_R05_R10_t8  1
-    x_R05_T1_B5  seq_R05_R10_t9  1
-    x_R05_T1_B5  seq_R05_R10_t10  1
-    x_R05_T1_B5  seq_R05_R10_t11  1
+    x_R05_T1_B5  seq_R05_R11_t5  1
+    x_R05_T1_B5  seq_R05_R11_t6  1
+    x_R05_T1_B5  seq_R05_R11_t7  1
+    x_R05_T1_B5  seq_R05_R11_t8  1
+    x_R05_T1_B5  seq_R05_R11_t9  1
+    x_R05_T1_B5  seq_R05_R11_t10  1
+    x_R05_T1_B5  seq_R05_R11_t11  1
     x_R05_T1_B5  seq_R09_R05_t5  -1
     x_R05_T1_B5  seq_R09_R05_t6  -1
     x_R05_T1_B5  seq_R09_R05_t7  -1
@@ -1678,20 +1659,19 @@ COLUMNS
     x_R05_T1_B5  seq_R09_R05_t9  -1
     x_R05_T1_B5  seq_R09_R05_t10  -1
     x_R05_T1_B5  seq_R09_R05_t11  -1
-    x_R05_T1_B5  cap_T1_B3  1
     x_R05_T1_B5  cap_T1_B4  1
     x_R05_T1_B5  cap_T1_B5  1
     x_R05_T1_A6  Obj       4800.6359334188155
     x_R05_T1_A6  once_R05  1
     x_R05_T1_A6  slot_T1_A6  1
-    x_R05_T1_A6  seq_R05_R10_t5  1
-    x_R05_T1_A6  seq_R05_R10_t6  1
-    x_R05_T1_A6  seq_R05_R10_t7  1
-    x_R05_T1_A6  seq_R05_R10_t8  1
-    x_R05_T1_A6  seq_R05_R10_t9  1
-    x_R05_T1_A6  seq_R05_R10_t10  1
-    x_R05_T1_A6  seq_R05_R10_t11  1
-    x_R05_T1_A6  seq_R05_R10_t12  1
+    x_R05_T1_A6  seq_R05_R11_t5  1
+    x_R05_T1_A6  seq_R05_R11_t6  1
+    x_R05_T1_A6  seq_R05_R11_t7  1
+    x_R05_T1_A6  seq_R05_R11_t8  1
+    x_R05_T1_A6  seq_R05_R11_t9  1
+    x_R05_T1_A6  seq_R05_R11_t10  1
+    x_R05_T1_A6  seq_R05_R11_t11  1
+    x_R05_T1_A6  seq_R05_R11_t12  1
     x_R05_T1_A6  seq_R09_R05_t5  -1
     x_R05_T1_A6  seq_R09_R05_t6  -1
     x_R05_T1_A6  seq_R09_R05_t7  -1
@@ -1707,15 +1687,15 @@ COLUMNS
     x_R05_T1_B6  Obj       5200.6889278703838
     x_R05_T1_B6  once_R05  1
     x_R05_T1_B6  slot_T1_B6  1
-    x_R05_T1_B6  seq_R05_R10_t5  1
-    x_R05_T1_B6  seq_R05_R10_t6  1
-    x_R05_T1_B6  seq_R05_R10_t7  1
-    x_R05_T1_B6  seq_R05_R10_t8  1
-    x_R05_T1_B6  seq_R05_R10_t9  1
-    x_R05_T1_B6  seq_R05_R10_t10  1
-    x_R05_T1_B6  seq_R05_R10_t11  1
-    x_R05_T1_B6  seq_R05_R10_t12  1
-    x_R05_T1_B6  seq_R05_R10_t13  1
+    x_R05_T1_B6  seq_R05_R11_t5  1
+    x_R05_T1_B6  seq_R05_R11_t6  1
+    x_R05_T1_B6  seq_R05_R11_t7  1
+    x_R05_T1_B6  seq_R05_R11_t8  1
+    x_R05_T1_B6  seq_R05_R11_t9  1
+    x_R05_T1_B6  seq_R05_R11_t10  1
+    x_R05_T1_B6  seq_R05_R11_t11  1
+    x_R05_T1_B6  seq_R05_R11_t12  1
+    x_R05_T1_B6  seq_R05_R11_t13  1
     x_R05_T1_B6  seq_R09_R05_t5  -1
     x_R05_T1_B6  seq_R09_R05_t6  -1
     x_R05_T1_B6  seq_R09_R05_t7  -1
@@ -1725,22 +1705,21 @@ COLUMNS
     x_R05_T1_B6  seq_R09_R05_t11  -1
     x_R05_T1_B6  seq_R09_R05_t12  -1
     x_R05_T1_B6  seq_R09_R05_t13  -1
-    x_R05_T1_B6  cap_T1_B3  1
     x_R05_T1_B6  cap_T1_B4  1
     x_R05_T1_B6  cap_T1_B5  1
     x_R05_T1_A7  Obj       5600.7419223219513
     x_R05_T1_A7  once_R05  1
     x_R05_T1_A7  slot_T1_A7  1
-    x_R05_T1_A7  seq_R05_R10_t5  1
-    x_R05_T1_A7  seq_R05_R10_t6  1
-    x_R05_T1_A7  seq_R05_R10_t7  1
-    x_R05_T1_A7  seq_R05_R10_t8  1
-    x_R05_T1_A7  seq_R05_R10_t9  1
-    x_R05_T1_A7  seq_R05_R10_t10  1
-    x_R05_T1_A7  seq_R05_R10_t11  1
-    x_R05_T1_A7  seq_R05_R10_t12  1
-    x_R05_T1_A7  seq_R05_R10_t13  1
-    x_R05_T1_A7  seq_R05_R10_t14  1
+    x_R05_T1_A7  seq_R05_R11_t5  1
+    x_R05_T1_A7  seq_R05_R11_t6  1
+    x_R05_T1_A7  seq_R05_R11_t7  1
+    x_R05_T1_A7  seq_R05_R11_t8  1
+    x_R05_T1_A7  seq_R05_R11_t9  1
+    x_R05_T1_A7  seq_R05_R11_t10  1
+    x_R05_T1_A7  seq_R05_R11_t11  1
+    x_R05_T1_A7  seq_R05_R11_t12  1
+    x_R05_T1_A7  seq_R05_R11_t13  1
+    x_R05_T1_A7  seq_R05_R11_t14  1
     x_R05_T1_A7  seq_R09_R05_t5  -1
     x_R05_T1_A7  seq_R09_R05_t6  -1
     x_R05_T1_A7  seq_R09_R05_t7  -1
@@ -1758,17 +1737,17 @@ COLUMNS
     x_R05_T1_B7  Obj       6000.7949167735196
     x_R05_T1_B7  once_R05  1
     x_R05_T1_B7  slot_T1_B7  1
-    x_R05_T1_B7  seq_R05_R10_t5  1
-    x_R05_T1_B7  seq_R05_R10_t6  1
-    x_R05_T1_B7  seq_R05_R10_t7  1
-    x_R05_T1_B7  seq_R05_R10_t8  1
-    x_R05_T1_B7  seq_R05_R10_t9  1
-    x_R05_T1_B7  seq_R05_R10_t10  1
-    x_R05_T1_B7  seq_R05_R10_t11  1
-    x_R05_T1_B7  seq_R05_R10_t12  1
-    x_R05_T1_B7  seq_R05_R10_t13  1
-    x_R05_T1_B7  seq_R05_R10_t14  1
-    x_R05_T1_B7  seq_R05_R10_t15  1
+    x_R05_T1_B7  seq_R05_R11_t5  1
+    x_R05_T1_B7  seq_R05_R11_t6  1
+    x_R05_T1_B7  seq_R05_R11_t7  1
+    x_R05_T1_B7  seq_R05_R11_t8  1
+    x_R05_T1_B7  seq_R05_R11_t9  1
+    x_R05_T1_B7  seq_R05_R11_t10  1
+    x_R05_T1_B7  seq_R05_R11_t11  1
+    x_R05_T1_B7  seq_R05_R11_t12  1
+    x_R05_T1_B7  seq_R05_R11_t13  1
+    x_R05_T1_B7  seq_R05_R11_t14  1
+    x_R05_T1_B7  seq_R05_R11_t15  1
     x_R05_T1_B7  seq_R09_R05_t5  -1
     x_R05_T1_B7  seq_R09_R05_t6  -1
     x_R05_T1_B7  seq_R09_R05_t7  -1
@@ -1780,24 +1759,23 @@ COLUMNS
     x_R05_T1_B7  seq_R09_R05_t13  -1
     x_R05_T1_B7  seq_R09_R05_t14  -1
     x_R05_T1_B7  seq_R09_R05_t15  -1
-    x_R05_T1_B7  cap_T1_B3  1
     x_R05_T1_B7  cap_T1_B4  1
     x_R05_T1_B7  cap_T1_B5  1
     x_R05_T1_A8  Obj       6400.847911225087
     x_R05_T1_A8  once_R05  1
     x_R05_T1_A8  slot_T1_A8  1
-    x_R05_T1_A8  seq_R05_R10_t5  1
-    x_R05_T1_A8  seq_R05_R10_t6  1
-    x_R05_T1_A8  seq_R05_R10_t7  1
-    x_R05_T1_A8  seq_R05_R10_t8  1
-    x_R05_T1_A8  seq_R05_R10_t9  1
-    x_R05_T1_A8  seq_R05_R10_t10  1
-    x_R05_T1_A8  seq_R05_R10_t11  1
-    x_R05_T1_A8  seq_R05_R10_t12  1
-    x_R05_T1_A8  seq_R05_R10_t13  1
-    x_R05_T1_A8  seq_R05_R10_t14  1
-    x_R05_T1_A8  seq_R05_R10_t15  1
-    x_R05_T1_A8  seq_R05_R10_t16  1
+    x_R05_T1_A8  seq_R05_R11_t5  1
+    x_R05_T1_A8  seq_R05_R11_t6  1
+    x_R05_T1_A8  seq_R05_R11_t7  1
+    x_R05_T1_A8  seq_R05_R11_t8  1
+    x_R05_T1_A8  seq_R05_R11_t9  1
+    x_R05_T1_A8  seq_R05_R11_t10  1
+    x_R05_T1_A8  seq_R05_R11_t11  1
+    x_R05_T1_A8  seq_R05_R11_t12  1
+    x_R05_T1_A8  seq_R05_R11_t13  1
+    x_R05_T1_A8  seq_R05_R11_t14  1
+    x_R05_T1_A8  seq_R05_R11_t15  1
+    x_R05_T1_A8  seq_R05_R11_t16  1
     x_R05_T1_A8  seq_R09_R05_t5  -1
     x_R05_T1_A8  seq_R09_R05_t6  -1
     x_R05_T1_A8  seq_R09_R05_t7  -1
@@ -1817,19 +1795,19 @@ COLUMNS
     x_R05_T1_B8  Obj       6800.9009056766554
     x_R05_T1_B8  once_R05  1
     x_R05_T1_B8  slot_T1_B8  1
-    x_R05_T1_B8  seq_R05_R10_t5  1
-    x_R05_T1_B8  seq_R05_R10_t6  1
-    x_R05_T1_B8  seq_R05_R10_t7  1
-    x_R05_T1_B8  seq_R05_R10_t8  1
-    x_R05_T1_B8  seq_R05_R10_t9  1
-    x_R05_T1_B8  seq_R05_R10_t10  1
-    x_R05_T1_B8  seq_R05_R10_t11  1
-    x_R05_T1_B8  seq_R05_R10_t12  1
-    x_R05_T1_B8  seq_R05_R10_t13  1
-    x_R05_T1_B8  seq_R05_R10_t14  1
-    x_R05_T1_B8  seq_R05_R10_t15  1
-    x_R05_T1_B8  seq_R05_R10_t16  1
-    x_R05_T1_B8  seq_R05_R10_t17  1
+    x_R05_T1_B8  seq_R05_R11_t5  1
+    x_R05_T1_B8  seq_R05_R11_t6  1
+    x_R05_T1_B8  seq_R05_R11_t7  1
+    x_R05_T1_B8  seq_R05_R11_t8  1
+    x_R05_T1_B8  seq_R05_R11_t9  1
+    x_R05_T1_B8  seq_R05_R11_t10  1
+    x_R05_T1_B8  seq_R05_R11_t11  1
+    x_R05_T1_B8  seq_R05_R11_t12  1
+    x_R05_T1_B8  seq_R05_R11_t13  1
+    x_R05_T1_B8  seq_R05_R11_t14  1
+    x_R05_T1_B8  seq_R05_R11_t15  1
+    x_R05_T1_B8  seq_R05_R11_t16  1
+    x_R05_T1_B8  seq_R05_R11_t17  1
     x_R05_T1_B8  seq_R09_R05_t5  -1
     x_R05_T1_B8  seq_R09_R05_t6  -1
     x_R05_T1_B8  seq_R09_R05_t7  -1
@@ -1843,26 +1821,25 @@ COLUMNS
     x_R05_T1_B8  seq_R09_R05_t15  -1
     x_R05_T1_B8  seq_R09_R05_t16  -1
     x_R05_T1_B8  seq_R09_R05_t17  -1
-    x_R05_T1_B8  cap_T1_B3  1
     x_R05_T1_B8  cap_T1_B4  1
     x_R05_T1_B8  cap_T1_B5  1
     x_R05_T1_A9  Obj       7200.9539001282228
     x_R05_T1_A9  once_R05  1
     x_R05_T1_A9  slot_T1_A9  1
-    x_R05_T1_A9  seq_R05_R10_t5  1
-    x_R05_T1_A9  seq_R05_R10_t6  1
-    x_R05_T1_A9  seq_R05_R10_t7  1
-    x_R05_T1_A9  seq_R05_R10_t8  1
-    x_R05_T1_A9  seq_R05_R10_t9  1
-    x_R05_T1_A9  seq_R05_R10_t10  1
-    x_R05_T1_A9  seq_R05_R10_t11  1
-    x_R05_T1_A9  seq_R05_R10_t12  1
-    x_R05_T1_A9  seq_R05_R10_t13  1
-    x_R05_T1_A9  seq_R05_R10_t14  1
-    x_R05_T1_A9  seq_R05_R10_t15  1
-    x_R05_T1_A9  seq_R05_R10_t16  1
-    x_R05_T1_A9  seq_R05_R10_t17  1
-    x_R05_T1_A9  seq_R05_R10_t18  1
+    x_R05_T1_A9  seq_R05_R11_t5  1
+    x_R05_T1_A9  seq_R05_R11_t6  1
+    x_R05_T1_A9  seq_R05_R11_t7  1
+    x_R05_T1_A9  seq_R05_R11_t8  1
+    x_R05_T1_A9  seq_R05_R11_t9  1
+    x_R05_T1_A9  seq_R05_R11_t10  1
+    x_R05_T1_A9  seq_R05_R11_t11  1
+    x_R05_T1_A9  seq_R05_R11_t12  1
+    x_R05_T1_A9  seq_R05_R11_t13  1
+    x_R05_T1_A9  seq_R05_R11_t14  1
+    x_R05_T1_A9  seq_R05_R11_t15  1
+    x_R05_T1_A9  seq_R05_R11_t16  1
+    x_R05_T1_A9  seq_R05_R11_t17  1
+    x_R05_T1_A9  seq_R05_R11_t18  1
     x_R05_T1_A9  seq_R09_R05_t5  -1
     x_R05_T1_A9  seq_R09_R05_t6  -1
     x_R05_T1_A9  seq_R09_R05_t7  -1
@@ -1884,21 +1861,21 @@ COLUMNS
     x_R05_T1_B9  Obj       7601.0068945797912
     x_R05_T1_B9  once_R05  1
     x_R05_T1_B9  slot_T1_B9  1
-    x_R05_T1_B9  seq_R05_R10_t5  1
-    x_R05_T1_B9  seq_R05_R10_t6  1
-    x_R05_T1_B9  seq_R05_R10_t7  1
-    x_R05_T1_B9  seq_R05_R10_t8  1
-    x_R05_T1_B9  seq_R05_R10_t9  1
-    x_R05_T1_B9  seq_R05_R10_t10  1
-    x_R05_T1_B9  seq_R05_R10_t11  1
-    x_R05_T1_B9  seq_R05_R10_t12  1
-    x_R05_T1_B9  seq_R05_R10_t13  1
-    x_R05_T1_B9  seq_R05_R10_t14  1
-    x_R05_T1_B9  seq_R05_R10_t15  1
-    x_R05_T1_B9  seq_R05_R10_t16  1
-    x_R05_T1_B9  seq_R05_R10_t17  1
-    x_R05_T1_B9  seq_R05_R10_t18  1
-    x_R05_T1_B9  seq_R05_R10_t19  1
+    x_R05_T1_B9  seq_R05_R11_t5  1
+    x_R05_T1_B9  seq_R05_R11_t6  1
+    x_R05_T1_B9  seq_R05_R11_t7  1
+    x_R05_T1_B9  seq_R05_R11_t8  1
+    x_R05_T1_B9  seq_R05_R11_t9  1
+    x_R05_T1_B9  seq_R05_R11_t10  1
+    x_R05_T1_B9  seq_R05_R11_t11  1
+    x_R05_T1_B9  seq_R05_R11_t12  1
+    x_R05_T1_B9  seq_R05_R11_t13  1
+    x_R05_T1_B9  seq_R05_R11_t14  1
+    x_R05_T1_B9  seq_R05_R11_t15  1
+    x_R05_T1_B9  seq_R05_R11_t16  1
+    x_R05_T1_B9  seq_R05_R11_t17  1
+    x_R05_T1_B9  seq_R05_R11_t18  1
+    x_R05_T1_B9  seq_R05_R11_t19  1
     x_R05_T1_B9  seq_R09_R05_t5  -1
     x_R05_T1_B9  seq_R09_R05_t6  -1
     x_R05_T1_B9  seq_R09_R05_t7  -1
@@ -1914,28 +1891,27 @@ COLUMNS
     x_R05_T1_B9  seq_R09_R05_t17  -1
     x_R05_T1_B9  seq_R09_R05_t18  -1
     x_R05_T1_B9  seq_R09_R05_t19  -1
-    x_R05_T1_B9  cap_T1_B3  1
     x_R05_T1_B9  cap_T1_B4  1
     x_R05_T1_B9  cap_T1_B5  1
     x_R05_T1_A10  Obj       8001.0598890313586
     x_R05_T1_A10  once_R05  1
     x_R05_T1_A10  slot_T1_A10  1
-    x_R05_T1_A10  seq_R05_R10_t5  1
-    x_R05_T1_A10  seq_R05_R10_t6  1
-    x_R05_T1_A10  seq_R05_R10_t7  1
-    x_R05_T1_A10  seq_R05_R10_t8  1
-    x_R05_T1_A10  seq_R05_R10_t9  1
-    x_R05_T1_A10  seq_R05_R10_t10  1
-    x_R05_T1_A10  seq_R05_R10_t11  1
-    x_R05_T1_A10  seq_R05_R10_t12  1
-    x_R05_T1_A10  seq_R05_R10_t13  1
-    x_R05_T1_A10  seq_R05_R10_t14  1
-    x_R05_T1_A10  seq_R05_R10_t15  1
-    x_R05_T1_A10  seq_R05_R10_t16  1
-    x_R05_T1_A10  seq_R05_R10_t17  1
-    x_R05_T1_A10  seq_R05_R10_t18  1
-    x_R05_T1_A10  seq_R05_R10_t19  1
-    x_R05_T1_A10  seq_R05_R10_t20  1
+    x_R05_T1_A10  seq_R05_R11_t5  1
+    x_R05_T1_A10  seq_R05_R11_t6  1
+    x_R05_T1_A10  seq_R05_R11_t7  1
+    x_R05_T1_A10  seq_R05_R11_t8  1
+    x_R05_T1_A10  seq_R05_R11_t9  1
+    x_R05_T1_A10  seq_R05_R11_t10  1
+    x_R05_T1_A10  seq_R05_R11_t11  1
+    x_R05_T1_A10  seq_R05_R11_t12  1
+    x_R05_T1_A10  seq_R05_R11_t13  1
+    x_R05_T1_A10  seq_R05_R11_t14  1
+    x_R05_T1_A10  seq_R05_R11_t15  1
+    x_R05_T1_A10  seq_R05_R11_t16  1
+    x_R05_T1_A10  seq_R05_R11_t17  1
+    x_R05_T1_A10  seq_R05_R11_t18  1
+    x_R05_T1_A10  seq_R05_R11_t19  1
+    x_R05_T1_A10  seq_R05_R11_t20  1
     x_R05_T1_A10  seq_R09_R05_t5  -1
     x_R05_T1_A10  seq_R09_R05_t6  -1
     x_R05_T1_A10  seq_R09_R05_t7  -1
@@ -1968,7 +1944,6 @@ COLUMNS
     x_R06_T1_A3  slot_T1_A3  1
     x_R06_T1_A3  seq_R06_R03_t5  1
     x_R06_T1_A3  seq_R06_R03_t6  1
-    x_R06_T1_A3  cap_T1_A3  1
     x_R06_T1_B3  Obj       2800.3709611609756
     x_R06_T1_B3  once_R06  1
     x_R06_T1_B3  slot_T1_B3  1
@@ -1982,7 +1957,6 @@ COLUMNS
     x_R06_T1_A4  seq_R06_R03_t6  1
     x_R06_T1_A4  seq_R06_R03_t7  1
     x_R06_T1_A4  seq_R06_R03_t8  1
-    x_R06_T1_A4  cap_T1_A3  1
     x_R06_T1_A4  cap_T1_A4  1
     x_R06_T1_B4  Obj       3600.4769500641114
     x_R06_T1_B4  once_R06  1
@@ -2002,7 +1976,6 @@ COLUMNS
     x_R06_T1_A5  seq_R06_R03_t8  1
     x_R06_T1_A5  seq_R06_R03_t9  1
     x_R06_T1_A5  seq_R06_R03_t10  1
-    x_R06_T1_A5  cap_T1_A3  1
     x_R06_T1_A5  cap_T1_A4  1
     x_R06_T1_A5  cap_T1_A5  1
     x_R06_T1_B5  Obj       4400.5829389672472
@@ -2028,7 +2001,6 @@ COLUMNS
     x_R06_T1_A6  seq_R06_R03_t10  1
     x_R06_T1_A6  seq_R06_R03_t11  1
     x_R06_T1_A6  seq_R06_R03_t12  1
-    x_R06_T1_A6  cap_T1_A3  1
     x_R06_T1_A6  cap_T1_A4  1
     x_R06_T1_A6  cap_T1_A5  1
     x_R06_T1_A6  cap_T1_A6  1
@@ -2059,7 +2031,6 @@ COLUMNS
     x_R06_T1_A7  seq_R06_R03_t12  1
     x_R06_T1_A7  seq_R06_R03_t13  1
     x_R06_T1_A7  seq_R06_R03_t14  1
-    x_R06_T1_A7  cap_T1_A3  1
     x_R06_T1_A7  cap_T1_A4  1
     x_R06_T1_A7  cap_T1_A5  1
     x_R06_T1_A7  cap_T1_A6  1
@@ -2094,7 +2065,6 @@ COLUMNS
     x_R06_T1_A8  seq_R06_R03_t14  1
     x_R06_T1_A8  seq_R06_R03_t15  1
     x_R06_T1_A8  seq_R06_R03_t16  1
-    x_R06_T1_A8  cap_T1_A3  1
     x_R06_T1_A8  cap_T1_A4  1
     x_R06_T1_A8  cap_T1_A5  1
     x_R06_T1_A8  cap_T1_A6  1
@@ -2133,7 +2103,6 @@ COLUMNS
     x_R06_T1_A9  seq_R06_R03_t16  1
     x_R06_T1_A9  seq_R06_R03_t17  1
     x_R06_T1_A9  seq_R06_R03_t18  1
-    x_R06_T1_A9  cap_T1_A3  1
     x_R06_T1_A9  cap_T1_A4  1
     x_R06_T1_A9  cap_T1_A5  1
     x_R06_T1_A9  cap_T1_A6  1
@@ -2162,7 +2131,6 @@ COLUMNS
     x_R07_T1_B3  seq_R07_R08_t5  1
     x_R07_T1_B3  seq_R07_R08_t6  1
     x_R07_T1_B3  seq_R07_R08_t7  1
-    x_R07_T1_B3  cap_T1_B3  1
     x_R07_T1_A4  Obj       3200.4239556125435
     x_R07_T1_A4  once_R07  1
     x_R07_T1_A4  slot_T1_A4  1
@@ -2189,7 +2157,6 @@ COLUMNS
     x_R07_T1_B4  seq_R07_R08_t7  1
     x_R07_T1_B4  seq_R07_R08_t8  1
     x_R07_T1_B4  seq_R07_R08_t9  1
-    x_R07_T1_B4  cap_T1_B3  1
     x_R07_T1_B4  cap_T1_B4  1
     x_R07_T1_A5  Obj       4000.5299445156793
     x_R07_T1_A5  once_R07  1
@@ -2226,7 +2193,6 @@ COLUMNS
     x_R07_T1_B5  seq_R07_R08_t9  1
     x_R07_T1_B5  seq_R07_R08_t10  1
     x_R07_T1_B5  seq_R07_R08_t11  1
-    x_R07_T1_B5  cap_T1_B3  1
     x_R07_T1_B5  cap_T1_B4  1
     x_R07_T1_B5  cap_T1_B5  1
     x_R07_T1_A6  Obj       4800.6359334188155
@@ -2273,7 +2239,6 @@ COLUMNS
     x_R07_T1_B6  seq_R07_R08_t11  1
     x_R07_T1_B6  seq_R07_R08_t12  1
     x_R07_T1_B6  seq_R07_R08_t13  1
-    x_R07_T1_B6  cap_T1_B3  1
     x_R07_T1_B6  cap_T1_B4  1
     x_R07_T1_B6  cap_T1_B5  1
     x_R07_T1_A7  Obj       5600.7419223219513
@@ -2328,7 +2293,6 @@ COLUMNS
     x_R07_T1_B7  seq_R07_R08_t13  1
     x_R07_T1_B7  seq_R07_R08_t14  1
     x_R07_T1_B7  seq_R07_R08_t15  1
-    x_R07_T1_B7  cap_T1_B3  1
     x_R07_T1_B7  cap_T1_B4  1
     x_R07_T1_B7  cap_T1_B5  1
     x_R07_T1_A8  Obj       6400.847911225087
@@ -2391,7 +2355,6 @@ COLUMNS
     x_R07_T1_B8  seq_R07_R08_t15  1
     x_R07_T1_B8  seq_R07_R08_t16  1
     x_R07_T1_B8  seq_R07_R08_t17  1
-    x_R07_T1_B8  cap_T1_B3  1
     x_R07_T1_B8  cap_T1_B4  1
     x_R07_T1_B8  cap_T1_B5  1
     x_R07_T1_A9  Obj       7200.9539001282228
@@ -2454,7 +2417,6 @@ COLUMNS
     x_R08_T1_B3  seq_R08_R04_t5  1
     x_R08_T1_B3  seq_R08_R04_t6  1
     x_R08_T1_B3  seq_R08_R04_t7  1
-    x_R08_T1_B3  cap_T1_B3  1
     x_R08_T1_A4  Obj       3200.4239556125435
     x_R08_T1_A4  once_R08  1
     x_R08_T1_A4  slot_T1_A4  1
@@ -2481,7 +2443,6 @@ COLUMNS
     x_R08_T1_B4  seq_R08_R04_t7  1
     x_R08_T1_B4  seq_R08_R04_t8  1
     x_R08_T1_B4  seq_R08_R04_t9  1
-    x_R08_T1_B4  cap_T1_B3  1
     x_R08_T1_B4  cap_T1_B4  1
     x_R08_T1_A5  Obj       4000.5299445156793
     x_R08_T1_A5  once_R08  1
@@ -2518,7 +2479,6 @@ COLUMNS
     x_R08_T1_B5  seq_R08_R04_t9  1
     x_R08_T1_B5  seq_R08_R04_t10  1
     x_R08_T1_B5  seq_R08_R04_t11  1
-    x_R08_T1_B5  cap_T1_B3  1
     x_R08_T1_B5  cap_T1_B4  1
     x_R08_T1_B5  cap_T1_B5  1
     x_R08_T1_A6  Obj       4800.6359334188155
@@ -2565,7 +2525,6 @@ COLUMNS
     x_R08_T1_B6  seq_R08_R04_t11  1
     x_R08_T1_B6  seq_R08_R04_t12  1
     x_R08_T1_B6  seq_R08_R04_t13  1
-    x_R08_T1_B6  cap_T1_B3  1
     x_R08_T1_B6  cap_T1_B4  1
     x_R08_T1_B6  cap_T1_B5  1
     x_R08_T1_A7  Obj       5600.7419223219513
@@ -2620,7 +2579,6 @@ COLUMNS
     x_R08_T1_B7  seq_R08_R04_t13  1
     x_R08_T1_B7  seq_R08_R04_t14  1
     x_R08_T1_B7  seq_R08_R04_t15  1
-    x_R08_T1_B7  cap_T1_B3  1
     x_R08_T1_B7  cap_T1_B4  1
     x_R08_T1_B7  cap_T1_B5  1
     x_R08_T1_A8  Obj       6400.847911225087
@@ -2683,7 +2641,6 @@ COLUMNS
     x_R08_T1_B8  seq_R08_R04_t15  1
     x_R08_T1_B8  seq_R08_R04_t16  1
     x_R08_T1_B8  seq_R08_R04_t17  1
-    x_R08_T1_B8  cap_T1_B3  1
     x_R08_T1_B8  cap_T1_B4  1
     x_R08_T1_B8  cap_T1_B5  1
     x_R08_T1_A9  Obj       7200.9539001282228
@@ -3084,123 +3041,75 @@ COLUMNS
     x_R10_T1_A2  Obj       1600.2119778062718
     x_R10_T1_A2  once_R10  1
     x_R10_T1_A2  slot_T1_A2  1
-    x_R10_T1_A2  seq_R10_R11_t4  1
     x_R10_T1_B2  Obj       2000.2649722578396
     x_R10_T1_B2  once_R10  1
     x_R10_T1_B2  slot_T1_B2  1
-    x_R10_T1_B2  seq_R05_R10_t5  -1
-    x_R10_T1_B2  seq_R10_R11_t4  1
-    x_R10_T1_B2  seq_R10_R11_t5  1
+    x_R10_T1_B2  seq_R11_R10_t5  -1
     x_R10_T1_A3  Obj       2400.3179667094078
     x_R10_T1_A3  once_R10  1
     x_R10_T1_A3  slot_T1_A3  1
-    x_R10_T1_A3  seq_R05_R10_t5  -1
-    x_R10_T1_A3  seq_R05_R10_t6  -1
-    x_R10_T1_A3  seq_R10_R11_t4  1
-    x_R10_T1_A3  seq_R10_R11_t5  1
-    x_R10_T1_A3  seq_R10_R11_t6  1
+    x_R10_T1_A3  seq_R11_R10_t5  -1
+    x_R10_T1_A3  seq_R11_R10_t6  -1
     x_R10_T1_A3  cap_T1_A3  1
     x_R10_T1_B3  Obj       2800.3709611609756
     x_R10_T1_B3  once_R10  1
     x_R10_T1_B3  slot_T1_B3  1
-    x_R10_T1_B3  seq_R05_R10_t5  -1
-    x_R10_T1_B3  seq_R05_R10_t6  -1
-    x_R10_T1_B3  seq_R05_R10_t7  -1
-    x_R10_T1_B3  seq_R10_R11_t4  1
-    x_R10_T1_B3  seq_R10_R11_t5  1
-    x_R10_T1_B3  seq_R10_R11_t6  1
-    x_R10_T1_B3  seq_R10_R11_t7  1
-    x_R10_T1_B3  cap_T1_B3  1
+    x_R10_T1_B3  seq_R11_R10_t5  -1
+    x_R10_T1_B3  seq_R11_R10_t6  -1
+    x_R10_T1_B3  seq_R11_R10_t7  -1
     x_R10_T1_A4  Obj       3200.4239556125435
     x_R10_T1_A4  once_R10  1
     x_R10_T1_A4  slot_T1_A4  1
-    x_R10_T1_A4  seq_R05_R10_t5  -1
-    x_R10_T1_A4  seq_R05_R10_t6  -1
-    x_R10_T1_A4  seq_R05_R10_t7  -1
-    x_R10_T1_A4  seq_R05_R10_t8  -1
-    x_R10_T1_A4  seq_R10_R11_t4  1
-    x_R10_T1_A4  seq_R10_R11_t5  1
-    x_R10_T1_A4  seq_R10_R11_t6  1
-    x_R10_T1_A4  seq_R10_R11_t7  1
-    x_R10_T1_A4  seq_R10_R11_t8  1
+    x_R10_T1_A4  seq_R11_R10_t5  -1
+    x_R10_T1_A4  seq_R11_R10_t6  -1
+    x_R10_T1_A4  seq_R11_R10_t7  -1
+    x_R10_T1_A4  seq_R11_R10_t8  -1
     x_R10_T1_A4  cap_T1_A3  1
     x_R10_T1_A4  cap_T1_A4  1
     x_R10_T1_B4  Obj       3600.4769500641114
     x_R10_T1_B4  once_R10  1
     x_R10_T1_B4  slot_T1_B4  1
-    x_R10_T1_B4  seq_R05_R10_t5  -1
-    x_R10_T1_B4  seq_R05_R10_t6  -1
-    x_R10_T1_B4  seq_R05_R10_t7  -1
-    x_R10_T1_B4  seq_R05_R10_t8  -1
-    x_R10_T1_B4  seq_R05_R10_t9  -1
-    x_R10_T1_B4  seq_R10_R11_t4  1
-    x_R10_T1_B4  seq_R10_R11_t5  1
-    x_R10_T1_B4  seq_R10_R11_t6  1
-    x_R10_T1_B4  seq_R10_R11_t7  1
-    x_R10_T1_B4  seq_R10_R11_t8  1
-    x_R10_T1_B4  seq_R10_R11_t9  1
-    x_R10_T1_B4  cap_T1_B3  1
+    x_R10_T1_B4  seq_R11_R10_t5  -1
+    x_R10_T1_B4  seq_R11_R10_t6  -1
+    x_R10_T1_B4  seq_R11_R10_t7  -1
+    x_R10_T1_B4  seq_R11_R10_t8  -1
+    x_R10_T1_B4  seq_R11_R10_t9  -1
     x_R10_T1_B4  cap_T1_B4  1
     x_R10_T1_A5  Obj       4000.5299445156793
     x_R10_T1_A5  once_R10  1
     x_R10_T1_A5  slot_T1_A5  1
-    x_R10_T1_A5  seq_R05_R10_t5  -1
-    x_R10_T1_A5  seq_R05_R10_t6  -1
-    x_R10_T1_A5  seq_R05_R10_t7  -1
-    x_R10_T1_A5  seq_R05_R10_t8  -1
-    x_R10_T1_A5  seq_R05_R10_t9  -1
-    x_R10_T1_A5  seq_R05_R10_t10  -1
-    x_R10_T1_A5  seq_R10_R11_t4  1
-    x_R10_T1_A5  seq_R10_R11_t5  1
-    x_R10_T1_A5  seq_R10_R11_t6  1
-    x_R10_T1_A5  seq_R10_R11_t7  1
-    x_R10_T1_A5  seq_R10_R11_t8  1
-    x_R10_T1_A5  seq_R10_R11_t9  1
-    x_R10_T1_A5  seq_R10_R11_t10  1
+    x_R10_T1_A5  seq_R11_R10_t5  -1
+    x_R10_T1_A5  seq_R11_R10_t6  -1
+    x_R10_T1_A5  seq_R11_R10_t7  -1
+    x_R10_T1_A5  seq_R11_R10_t8  -1
+    x_R10_T1_A5  seq_R11_R10_t9  -1
+    x_R10_T1_A5  seq_R11_R10_t10  -1
     x_R10_T1_A5  cap_T1_A3  1
     x_R10_T1_A5  cap_T1_A4  1
     x_R10_T1_A5  cap_T1_A5  1
     x_R10_T1_B5  Obj       4400.5829389672472
     x_R10_T1_B5  once_R10  1
     x_R10_T1_B5  slot_T1_B5  1
-    x_R10_T1_B5  seq_R05_R10_t5  -1
-    x_R10_T1_B5  seq_R05_R10_t6  -1
-    x_R10_T1_B5  seq_R05_R10_t7  -1
-    x_R10_T1_B5  seq_R05_R10_t8  -1
-    x_R10_T1_B5  seq_R05_R10_t9  -1
-    x_R10_T1_B5  seq_R05_R10_t10  -1
-    x_R10_T1_B5  seq_R05_R10_t11  -1
-    x_R10_T1_B5  seq_R10_R11_t4  1
-    x_R10_T1_B5  seq_R10_R11_t5  1
-    x_R10_T1_B5  seq_R10_R11_t6  1
-    x_R10_T1_B5  seq_R10_R11_t7  1
-    x_R10_T1_B5  seq_R10_R11_t8  1
-    x_R10_T1_B5  seq_R10_R11_t9  1
-    x_R10_T1_B5  seq_R10_R11_t10  1
-    x_R10_T1_B5  seq_R10_R11_t11  1
-    x_R10_T1_B5  cap_T1_B3  1
+    x_R10_T1_B5  seq_R11_R10_t5  -1
+    x_R10_T1_B5  seq_R11_R10_t6  -1
+    x_R10_T1_B5  seq_R11_R10_t7  -1
+    x_R10_T1_B5  seq_R11_R10_t8  -1
+    x_R10_T1_B5  seq_R11_R10_t9  -1
+    x_R10_T1_B5  seq_R11_R10_t10  -1
+    x_R10_T1_B5  seq_R11_R10_t11  -1
     x_R10_T1_B5  cap_T1_B4  1
     x_R10_T1_B5  cap_T1_B5  1
     x_R10_T1_A6  Obj       4800.6359334188155
     x_R10_T1_A6  once_R10  1
     x_R10_T1_A6  slot_T1_A6  1
-    x_R10_T1_A6  seq_R05_R10_t5  -1
-    x_R10_T1_A6  seq_R05_R10_t6  -1
-    x_R10_T1_A6  seq_R05_R10_t7  -1
-    x_R10_T1_A6  seq_R05_R10_t8  -1
-    x_R10_T1_A6  seq_R05_R10_t9  -1
-    x_R10_T1_A6  seq_R05_R10_t10  -1
-    x_R10_T1_A6  seq_R05_R10_t11  -1
-    x_R10_T1_A6  seq_R05_R10_t12  -1
-    x_R10_T1_A6  seq_R10_R11_t4  1
-    x_R10_T1_A6  seq_R10_R11_t5  1
-    x_R10_T1_A6  seq_R10_R11_t6  1
-    x_R10_T1_A6  seq_R10_R11_t7  1
-    x_R10_T1_A6  seq_R10_R11_t8  1
-    x_R10_T1_A6  seq_R10_R11_t9  1
-    x_R10_T1_A6  seq_R10_R11_t10  1
-    x_R10_T1_A6  seq_R10_R11_t11  1
-    x_R10_T1_A6  seq_R10_R11_t12  1
+    x_R10_T1_A6  seq_R11_R10_t5  -1
+    x_R10_T1_A6  seq_R11_R10_t6  -1
+    x_R10_T1_A6  seq_R11_R10_t7  -1
+    x_R10_T1_A6  seq_R11_R10_t8  -1
+    x_R10_T1_A6  seq_R11_R10_t9  -1
+    x_R10_T1_A6  seq_R11_R10_t10  -1
+    x_R10_T1_A6  seq_R11_R10_t11  -1
+    x_R10_T1_A6  seq_R11_R10_t12  -1
     x_R10_T1_A6  cap_T1_A3  1
     x_R10_T1_A6  cap_T1_A4  1
     x_R10_T1_A6  cap_T1_A5  1
@@ -3208,52 +3117,30 @@ COLUMNS
     x_R10_T1_B6  Obj       5200.6889278703838
     x_R10_T1_B6  once_R10  1
     x_R10_T1_B6  slot_T1_B6  1
-    x_R10_T1_B6  seq_R05_R10_t5  -1
-    x_R10_T1_B6  seq_R05_R10_t6  -1
-    x_R10_T1_B6  seq_R05_R10_t7  -1
-    x_R10_T1_B6  seq_R05_R10_t8  -1
-    x_R10_T1_B6  seq_R05_R10_t9  -1
-    x_R10_T1_B6  seq_R05_R10_t10  -1
-    x_R10_T1_B6  seq_R05_R10_t11  -1
-    x_R10_T1_B6  seq_R05_R10_t12  -1
-    x_R10_T1_B6  seq_R05_R10_t13  -1
-    x_R10_T1_B6  seq_R10_R11_t4  1
-    x_R10_T1_B6  seq_R10_R11_t5  1
-    x_R10_T1_B6  seq_R10_R11_t6  1
-    x_R10_T1_B6  seq_R10_R11_t7  1
-    x_R10_T1_B6  seq_R10_R11_t8  1
-    x_R10_T1_B6  seq_R10_R11_t9  1
-    x_R10_T1_B6  seq_R10_R11_t10  1
-    x_R10_T1_B6  seq_R10_R11_t11  1
-    x_R10_T1_B6  seq_R10_R11_t12  1
-    x_R10_T1_B6  seq_R10_R11_t13  1
-    x_R10_T1_B6  cap_T1_B3  1
+    x_R10_T1_B6  seq_R11_R10_t5  -1
+    x_R10_T1_B6  seq_R11_R10_t6  -1
+    x_R10_T1_B6  seq_R11_R10_t7  -1
+    x_R10_T1_B6  seq_R11_R10_t8  -1
+    x_R10_T1_B6  seq_R11_R10_t9  -1
+    x_R10_T1_B6  seq_R11_R10_t10  -1
+    x_R10_T1_B6  seq_R11_R10_t11  -1
+    x_R10_T1_B6  seq_R11_R10_t12  -1
+    x_R10_T1_B6  seq_R11_R10_t13  -1
     x_R10_T1_B6  cap_T1_B4  1
     x_R10_T1_B6  cap_T1_B5  1
     x_R10_T1_A7  Obj       5600.7419223219513
     x_R10_T1_A7  once_R10  1
     x_R10_T1_A7  slot_T1_A7  1
-    x_R10_T1_A7  seq_R05_R10_t5  -1
-    x_R10_T1_A7  seq_R05_R10_t6  -1
-    x_R10_T1_A7  seq_R05_R10_t7  -1
-    x_R10_T1_A7  seq_R05_R10_t8  -1
-    x_R10_T1_A7  seq_R05_R10_t9  -1
-    x_R10_T1_A7  seq_R05_R10_t10  -1
-    x_R10_T1_A7  seq_R05_R10_t11  -1
-    x_R10_T1_A7  seq_R05_R10_t12  -1
-    x_R10_T1_A7  seq_R05_R10_t13  -1
-    x_R10_T1_A7  seq_R05_R10_t14  -1
-    x_R10_T1_A7  seq_R10_R11_t4  1
-    x_R10_T1_A7  seq_R10_R11_t5  1
-    x_R10_T1_A7  seq_R10_R11_t6  1
-    x_R10_T1_A7  seq_R10_R11_t7  1
-    x_R10_T1_A7  seq_R10_R11_t8  1
-    x_R10_T1_A7  seq_R10_R11_t9  1
-    x_R10_T1_A7  seq_R10_R11_t10  1
-    x_R10_T1_A7  seq_R10_R11_t11  1
-    x_R10_T1_A7  seq_R10_R11_t12  1
-    x_R10_T1_A7  seq_R10_R11_t13  1
-    x_R10_T1_A7  seq_R10_R11_t14  1
+    x_R10_T1_A7  seq_R11_R10_t5  -1
+    x_R10_T1_A7  seq_R11_R10_t6  -1
+    x_R10_T1_A7  seq_R11_R10_t7  -1
+    x_R10_T1_A7  seq_R11_R10_t8  -1
+    x_R10_T1_A7  seq_R11_R10_t9  -1
+    x_R10_T1_A7  seq_R11_R10_t10  -1
+    x_R10_T1_A7  seq_R11_R10_t11  -1
+    x_R10_T1_A7  seq_R11_R10_t12  -1
+    x_R10_T1_A7  seq_R11_R10_t13  -1
+    x_R10_T1_A7  seq_R11_R10_t14  -1
     x_R10_T1_A7  cap_T1_A3  1
     x_R10_T1_A7  cap_T1_A4  1
     x_R10_T1_A7  cap_T1_A5  1
@@ -3261,60 +3148,34 @@ COLUMNS
     x_R10_T1_B7  Obj       6000.7949167735196
     x_R10_T1_B7  once_R10  1
     x_R10_T1_B7  slot_T1_B7  1
-    x_R10_T1_B7  seq_R05_R10_t5  -1
-    x_R10_T1_B7  seq_R05_R10_t6  -1
-    x_R10_T1_B7  seq_R05_R10_t7  -1
-    x_R10_T1_B7  seq_R05_R10_t8  -1
-    x_R10_T1_B7  seq_R05_R10_t9  -1
-    x_R10_T1_B7  seq_R05_R10_t10  -1
-    x_R10_T1_B7  seq_R05_R10_t11  -1
-    x_R10_T1_B7  seq_R05_R10_t12  -1
-    x_R10_T1_B7  seq_R05_R10_t13  -1
-    x_R10_T1_B7  seq_R05_R10_t14  -1
-    x_R10_T1_B7  seq_R05_R10_t15  -1
-    x_R10_T1_B7  seq_R10_R11_t4  1
-    x_R10_T1_B7  seq_R10_R11_t5  1
-    x_R10_T1_B7  seq_R10_R11_t6  1
-    x_R10_T1_B7  seq_R10_R11_t7  1
-    x_R10_T1_B7  seq_R10_R11_t8  1
-    x_R10_T1_B7  seq_R10_R11_t9  1
-    x_R10_T1_B7  seq_R10_R11_t10  1
-    x_R10_T1_B7  seq_R10_R11_t11  1
-    x_R10_T1_B7  seq_R10_R11_t12  1
-    x_R10_T1_B7  seq_R10_R11_t13  1
-    x_R10_T1_B7  seq_R10_R11_t14  1
-    x_R10_T1_B7  seq_R10_R11_t15  1
-    x_R10_T1_B7  cap_T1_B3  1
+    x_R10_T1_B7  seq_R11_R10_t5  -1
+    x_R10_T1_B7  seq_R11_R10_t6  -1
+    x_R10_T1_B7  seq_R11_R10_t7  -1
+    x_R10_T1_B7  seq_R11_R10_t8  -1
+    x_R10_T1_B7  seq_R11_R10_t9  -1
+    x_R10_T1_B7  seq_R11_R10_t10  -1
+    x_R10_T1_B7  seq_R11_R10_t11  -1
+    x_R10_T1_B7  seq_R11_R10_t12  -1
+    x_R10_T1_B7  seq_R11_R10_t13  -1
+    x_R10_T1_B7  seq_R11_R10_t14  -1
+    x_R10_T1_B7  seq_R11_R10_t15  -1
     x_R10_T1_B7  cap_T1_B4  1
     x_R10_T1_B7  cap_T1_B5  1
     x_R10_T1_A8  Obj       6400.847911225087
     x_R10_T1_A8  once_R10  1
     x_R10_T1_A8  slot_T1_A8  1
-    x_R10_T1_A8  seq_R05_R10_t5  -1
-    x_R10_T1_A8  seq_R05_R10_t6  -1
-    x_R10_T1_A8  seq_R05_R10_t7  -1
-    x_R10_T1_A8  seq_R05_R10_t8  -1
-    x_R10_T1_A8  seq_R05_R10_t9  -1
-    x_R10_T1_A8  seq_R05_R10_t10  -1
-    x_R10_T1_A8  seq_R05_R10_t11  -1
-    x_R10_T1_A8  seq_R05_R10_t12  -1
-    x_R10_T1_A8  seq_R05_R10_t13  -1
-    x_R10_T1_A8  seq_R05_R10_t14  -1
-    x_R10_T1_A8  seq_R05_R10_t15  -1
-    x_R10_T1_A8  seq_R05_R10_t16  -1
-    x_R10_T1_A8  seq_R10_R11_t4  1
-    x_R10_T1_A8  seq_R10_R11_t5  1
-    x_R10_T1_A8  seq_R10_R11_t6  1
-    x_R10_T1_A8  seq_R10_R11_t7  1
-    x_R10_T1_A8  seq_R10_R11_t8  1
-    x_R10_T1_A8  seq_R10_R11_t9  1
-    x_R10_T1_A8  seq_R10_R11_t10  1
-    x_R10_T1_A8  seq_R10_R11_t11  1
-    x_R10_T1_A8  seq_R10_R11_t12  1
-    x_R10_T1_A8  seq_R10_R11_t13  1
-    x_R10_T1_A8  seq_R10_R11_t14  1
-    x_R10_T1_A8  seq_R10_R11_t15  1
-    x_R10_T1_A8  seq_R10_R11_t16  1
+    x_R10_T1_A8  seq_R11_R10_t5  -1
+    x_R10_T1_A8  seq_R11_R10_t6  -1
+    x_R10_T1_A8  seq_R11_R10_t7  -1
+    x_R10_T1_A8  seq_R11_R10_t8  -1
+    x_R10_T1_A8  seq_R11_R10_t9  -1
+    x_R10_T1_A8  seq_R11_R10_t10  -1
+    x_R10_T1_A8  seq_R11_R10_t11  -1
+    x_R10_T1_A8  seq_R11_R10_t12  -1
+    x_R10_T1_A8  seq_R11_R10_t13  -1
+    x_R10_T1_A8  seq_R11_R10_t14  -1
+    x_R10_T1_A8  seq_R11_R10_t15  -1
+    x_R10_T1_A8  seq_R11_R10_t16  -1
     x_R10_T1_A8  cap_T1_A3  1
     x_R10_T1_A8  cap_T1_A4  1
     x_R10_T1_A8  cap_T1_A5  1
@@ -3322,68 +3183,38 @@ COLUMNS
     x_R10_T1_B8  Obj       6800.9009056766554
     x_R10_T1_B8  once_R10  1
     x_R10_T1_B8  slot_T1_B8  1
-    x_R10_T1_B8  seq_R05_R10_t5  -1
-    x_R10_T1_B8  seq_R05_R10_t6  -1
-    x_R10_T1_B8  seq_R05_R10_t7  -1
-    x_R10_T1_B8  seq_R05_R10_t8  -1
-    x_R10_T1_B8  seq_R05_R10_t9  -1
-    x_R10_T1_B8  seq_R05_R10_t10  -1
-    x_R10_T1_B8  seq_R05_R10_t11  -1
-    x_R10_T1_B8  seq_R05_R10_t12  -1
-    x_R10_T1_B8  seq_R05_R10_t13  -1
-    x_R10_T1_B8  seq_R05_R10_t14  -1
-    x_R10_T1_B8  seq_R05_R10_t15  -1
-    x_R10_T1_B8  seq_R05_R10_t16  -1
-    x_R10_T1_B8  seq_R05_R10_t17  -1
-    x_R10_T1_B8  seq_R10_R11_t4  1
-    x_R10_T1_B8  seq_R10_R11_t5  1
-    x_R10_T1_B8  seq_R10_R11_t6  1
-    x_R10_T1_B8  seq_R10_R11_t7  1
-    x_R10_T1_B8  seq_R10_R11_t8  1
-    x_R10_T1_B8  seq_R10_R11_t9  1
-    x_R10_T1_B8  seq_R10_R11_t10  1
-    x_R10_T1_B8  seq_R10_R11_t11  1
-    x_R10_T1_B8  seq_R10_R11_t12  1
-    x_R10_T1_B8  seq_R10_R11_t13  1
-    x_R10_T1_B8  seq_R10_R11_t14  1
-    x_R10_T1_B8  seq_R10_R11_t15  1
-    x_R10_T1_B8  seq_R10_R11_t16  1
-    x_R10_T1_B8  seq_R10_R11_t17  1
-    x_R10_T1_B8  cap_T1_B3  1
+    x_R10_T1_B8  seq_R11_R10_t5  -1
+    x_R10_T1_B8  seq_R11_R10_t6  -1
+    x_R10_T1_B8  seq_R11_R10_t7  -1
+    x_R10_T1_B8  seq_R11_R10_t8  -1
+    x_R10_T1_B8  seq_R11_R10_t9  -1
+    x_R10_T1_B8  seq_R11_R10_t10  -1
+    x_R10_T1_B8  seq_R11_R10_t11  -1
+    x_R10_T1_B8  seq_R11_R10_t12  -1
+    x_R10_T1_B8  seq_R11_R10_t13  -1
+    x_R10_T1_B8  seq_R11_R10_t14  -1
+    x_R10_T1_B8  seq_R11_R10_t15  -1
+    x_R10_T1_B8  seq_R11_R10_t16  -1
+    x_R10_T1_B8  seq_R11_R10_t17  -1
     x_R10_T1_B8  cap_T1_B4  1
     x_R10_T1_B8  cap_T1_B5  1
     x_R10_T1_A9  Obj       7200.9539001282228
     x_R10_T1_A9  once_R10  1
     x_R10_T1_A9  slot_T1_A9  1
-    x_R10_T1_A9  seq_R05_R10_t5  -1
-    x_R10_T1_A9  seq_R05_R10_t6  -1
-    x_R10_T1_A9  seq_R05_R10_t7  -1
-    x_R10_T1_A9  seq_R05_R10_t8  -1
-    x_R10_T1_A9  seq_R05_R10_t9  -1
-    x_R10_T1_A9  seq_R05_R10_t10  -1
-    x_R10_T1_A9  seq_R05_R10_t11  -1
-    x_R10_T1_A9  seq_R05_R10_t12  -1
-    x_R10_T1_A9  seq_R05_R10_t13  -1
-    x_R10_T1_A9  seq_R05_R10_t14  -1
-    x_R10_T1_A9  seq_R05_R10_t15  -1
-    x_R10_T1_A9  seq_R05_R10_t16  -1
-    x_R10_T1_A9  seq_R05_R10_t17  -1
-    x_R10_T1_A9  seq_R05_R10_t18  -1
-    x_R10_T1_A9  seq_R10_R11_t4  1
-    x_R10_T1_A9  seq_R10_R11_t5  1
-    x_R10_T1_A9  seq_R10_R11_t6  1
-    x_R10_T1_A9  seq_R10_R11_t7  1
-    x_R10_T1_A9  seq_R10_R11_t8  1
-    x_R10_T1_A9  seq_R10_R11_t9  1
-    x_R10_T1_A9  seq_R10_R11_t10  1
-    x_R10_T1_A9  seq_R10_R11_t11  1
-    x_R10_T1_A9  seq_R10_R11_t12  1
-    x_R10_T1_A9  seq_R10_R11_t13  1
-    x_R10_T1_A9  seq_R10_R11_t14  1
-    x_R10_T1_A9  seq_R10_R11_t15  1
-    x_R10_T1_A9  seq_R10_R11_t16  1
-    x_R10_T1_A9  seq_R10_R11_t17  1
-    x_R10_T1_A9  seq_R10_R11_t18  1
+    x_R10_T1_A9  seq_R11_R10_t5  -1
+    x_R10_T1_A9  seq_R11_R10_t6  -1
+    x_R10_T1_A9  seq_R11_R10_t7  -1
+    x_R10_T1_A9  seq_R11_R10_t8  -1
+    x_R10_T1_A9  seq_R11_R10_t9  -1
+    x_R10_T1_A9  seq_R11_R10_t10  -1
+    x_R10_T1_A9  seq_R11_R10_t11  -1
+    x_R10_T1_A9  seq_R11_R10_t12  -1
+    x_R10_T1_A9  seq_R11_R10_t13  -1
+    x_R10_T1_A9  seq_R11_R10_t14  -1
+    x_R10_T1_A9  seq_R11_R10_t15  -1
+    x_R10_T1_A9  seq_R11_R10_t16  -1
+    x_R10_T1_A9  seq_R11_R10_t17  -1
+    x_R10_T1_A9  seq_R11_R10_t18  -1
     x_R10_T1_A9  cap_T1_A3  1
     x_R10_T1_A9  cap_T1_A4  1
     x_R10_T1_A9  cap_T1_A5  1
@@ -3391,168 +3222,154 @@ COLUMNS
     x_R10_T1_B9  Obj       7601.0068945797912
     x_R10_T1_B9  once_R10  1
     x_R10_T1_B9  slot_T1_B9  1
-    x_R10_T1_B9  seq_R05_R10_t5  -1
-    x_R10_T1_B9  seq_R05_R10_t6  -1
-    x_R10_T1_B9  seq_R05_R10_t7  -1
-    x_R10_T1_B9  seq_R05_R10_t8  -1
-    x_R10_T1_B9  seq_R05_R10_t9  -1
-    x_R10_T1_B9  seq_R05_R10_t10  -1
-    x_R10_T1_B9  seq_R05_R10_t11  -1
-    x_R10_T1_B9  seq_R05_R10_t12  -1
-    x_R10_T1_B9  seq_R05_R10_t13  -1
-    x_R10_T1_B9  seq_R05_R10_t14  -1
-    x_R10_T1_B9  seq_R05_R10_t15  -1
-    x_R10_T1_B9  seq_R05_R10_t16  -1
-    x_R10_T1_B9  seq_R05_R10_t17  -1
-    x_R10_T1_B9  seq_R05_R10_t18  -1
-    x_R10_T1_B9  seq_R05_R10_t19  -1
-    x_R10_T1_B9  seq_R10_R11_t4  1
-    x_R10_T1_B9  seq_R10_R11_t5  1
-    x_R10_T1_B9  seq_R10_R11_t6  1
-    x_R10_T1_B9  seq_R10_R11_t7  1
-    x_R10_T1_B9  seq_R10_R11_t8  1
-    x_R10_T1_B9  seq_R10_R11_t9  1
-    x_R10_T1_B9  seq_R10_R11_t10  1
-    x_R10_T1_B9  seq_R10_R11_t11  1
-    x_R10_T1_B9  seq_R10_R11_t12  1
-    x_R10_T1_B9  seq_R10_R11_t13  1
-    x_R10_T1_B9  seq_R10_R11_t14  1
-    x_R10_T1_B9  seq_R10_R11_t15  1
-    x_R10_T1_B9  seq_R10_R11_t16  1
-    x_R10_T1_B9  seq_R10_R11_t17  1
-    x_R10_T1_B9  seq_R10_R11_t18  1
-    x_R10_T1_B9  seq_R10_R11_t19  1
-    x_R10_T1_B9  cap_T1_B3  1
+    x_R10_T1_B9  seq_R11_R10_t5  -1
+    x_R10_T1_B9  seq_R11_R10_t6  -1
+    x_R10_T1_B9  seq_R11_R10_t7  -1
+    x_R10_T1_B9  seq_R11_R10_t8  -1
+    x_R10_T1_B9  seq_R11_R10_t9  -1
+    x_R10_T1_B9  seq_R11_R10_t10  -1
+    x_R10_T1_B9  seq_R11_R10_t11  -1
+    x_R10_T1_B9  seq_R11_R10_t12  -1
+    x_R10_T1_B9  seq_R11_R10_t13  -1
+    x_R10_T1_B9  seq_R11_R10_t14  -1
+    x_R10_T1_B9  seq_R11_R10_t15  -1
+    x_R10_T1_B9  seq_R11_R10_t16  -1
+    x_R10_T1_B9  seq_R11_R10_t17  -1
+    x_R10_T1_B9  seq_R11_R10_t18  -1
+    x_R10_T1_B9  seq_R11_R10_t19  -1
     x_R10_T1_B9  cap_T1_B4  1
     x_R10_T1_B9  cap_T1_B5  1
     x_R10_T1_A10  Obj       8001.0598890313586
     x_R10_T1_A10  once_R10  1
     x_R10_T1_A10  slot_T1_A10  1
-    x_R10_T1_A10  seq_R05_R10_t5  -1
-    x_R10_T1_A10  seq_R05_R10_t6  -1
-    x_R10_T1_A10  seq_R05_R10_t7  -1
-    x_R10_T1_A10  seq_R05_R10_t8  -1
-    x_R10_T1_A10  seq_R05_R10_t9  -1
-    x_R10_T1_A10  seq_R05_R10_t10  -1
-    x_R10_T1_A10  seq_R05_R10_t11  -1
-    x_R10_T1_A10  seq_R05_R10_t12  -1
-    x_R10_T1_A10  seq_R05_R10_t13  -1
-    x_R10_T1_A10  seq_R05_R10_t14  -1
-    x_R10_T1_A10  seq_R05_R10_t15  -1
-    x_R10_T1_A10  seq_R05_R10_t16  -1
-    x_R10_T1_A10  seq_R05_R10_t17  -1
-    x_R10_T1_A10  seq_R05_R10_t18  -1
-    x_R10_T1_A10  seq_R05_R10_t19  -1
-    x_R10_T1_A10  seq_R05_R10_t20  -1
-    x_R10_T1_A10  seq_R10_R11_t4  1
-    x_R10_T1_A10  seq_R10_R11_t5  1
-    x_R10_T1_A10  seq_R10_R11_t6  1
-    x_R10_T1_A10  seq_R10_R11_t7  1
-    x_R10_T1_A10  seq_R10_R11_t8  1
-    x_R10_T1_A10  seq_R10_R11_t9  1
-    x_R10_T1_A10  seq_R10_R11_t10  1
-    x_R10_T1_A10  seq_R10_R11_t11  1
-    x_R10_T1_A10  seq_R10_R11_t12  1
-    x_R10_T1_A10  seq_R10_R11_t13  1
-    x_R10_T1_A10  seq_R10_R11_t14  1
-    x_R10_T1_A10  seq_R10_R11_t15  1
-    x_R10_T1_A10  seq_R10_R11_t16  1
-    x_R10_T1_A10  seq_R10_R11_t17  1
-    x_R10_T1_A10  seq_R10_R11_t18  1
-    x_R10_T1_A10  seq_R10_R11_t19  1
-    x_R10_T1_A10  seq_R10_R11_t20  1
+    x_R10_T1_A10  seq_R11_R10_t5  -1
+    x_R10_T1_A10  seq_R11_R10_t6  -1
+    x_R10_T1_A10  seq_R11_R10_t7  -1
+    x_R10_T1_A10  seq_R11_R10_t8  -1
+    x_R10_T1_A10  seq_R11_R10_t9  -1
+    x_R10_T1_A10  seq_R11_R10_t10  -1
+    x_R10_T1_A10  seq_R11_R10_t11  -1
+    x_R10_T1_A10  seq_R11_R10_t12  -1
+    x_R10_T1_A10  seq_R11_R10_t13  -1
+    x_R10_T1_A10  seq_R11_R10_t14  -1
+    x_R10_T1_A10  seq_R11_R10_t15  -1
+    x_R10_T1_A10  seq_R11_R10_t16  -1
+    x_R10_T1_A10  seq_R11_R10_t17  -1
+    x_R10_T1_A10  seq_R11_R10_t18  -1
+    x_R10_T1_A10  seq_R11_R10_t19  -1
+    x_R10_T1_A10  seq_R11_R10_t20  -1
     x_R10_T1_A10  cap_T1_A3  1
     x_R10_T1_A10  cap_T1_A4  1
     x_R10_T1_A10  cap_T1_A5  1
     x_R10_T1_A10  cap_T1_A6  1
-    x_R11_T1_A1  Obj       800.10598890313588
-    x_R11_T1_A1  once_R11  1
-    x_R11_T1_B1  Obj       1200.1589833547039
-    x_R11_T1_B1  once_R11  1
     x_R11_T1_A2  Obj       1600.2119778062718
     x_R11_T1_A2  once_R11  1
     x_R11_T1_A2  slot_T1_A2  1
-    x_R11_T1_A2  seq_R10_R11_t4  -1
     x_R11_T1_B2  Obj       2000.2649722578396
     x_R11_T1_B2  once_R11  1
     x_R11_T1_B2  slot_T1_B2  1
-    x_R11_T1_B2  seq_R10_R11_t4  -1
-    x_R11_T1_B2  seq_R10_R11_t5  -1
+    x_R11_T1_B2  seq_R05_R11_t5  -1
+    x_R11_T1_B2  seq_R11_R10_t5  1
     x_R11_T1_A3  Obj       2400.3179667094078
     x_R11_T1_A3  once_R11  1
     x_R11_T1_A3  slot_T1_A3  1
-    x_R11_T1_A3  seq_R10_R11_t4  -1
-    x_R11_T1_A3  seq_R10_R11_t5  -1
-    x_R11_T1_A3  seq_R10_R11_t6  -1
+    x_R11_T1_A3  seq_R05_R11_t5  -1
+    x_R11_T1_A3  seq_R05_R11_t6  -1
+    x_R11_T1_A3  seq_R11_R10_t5  1
+    x_R11_T1_A3  seq_R11_R10_t6  1
     x_R11_T1_A3  cap_T1_A3  1
     x_R11_T1_B3  Obj       2800.3709611609756
     x_R11_T1_B3  once_R11  1
     x_R11_T1_B3  slot_T1_B3  1
-    x_R11_T1_B3  seq_R10_R11_t4  -1
-    x_R11_T1_B3  seq_R10_R11_t5  -1
-    x_R11_T1_B3  seq_R10_R11_t6  -1
-    x_R11_T1_B3  seq_R10_R11_t7  -1
-    x_R11_T1_B3  cap_T1_B3  1
+    x_R11_T1_B3  seq_R05_R11_t5  -1
+    x_R11_T1_B3  seq_R05_R11_t6  -1
+    x_R11_T1_B3  seq_R05_R11_t7  -1
+    x_R11_T1_B3  seq_R11_R10_t5  1
+    x_R11_T1_B3  seq_R11_R10_t6  1
+    x_R11_T1_B3  seq_R11_R10_t7  1
     x_R11_T1_A4  Obj       3200.4239556125435
     x_R11_T1_A4  once_R11  1
     x_R11_T1_A4  slot_T1_A4  1
-    x_R11_T1_A4  seq_R10_R11_t4  -1
-    x_R11_T1_A4  seq_R10_R11_t5  -1
-    x_R11_T1_A4  seq_R10_R11_t6  -1
-    x_R11_T1_A4  seq_R10_R11_t7  -1
-    x_R11_T1_A4  seq_R10_R11_t8  -1
+    x_R11_T1_A4  seq_R05_R11_t5  -1
+    x_R11_T1_A4  seq_R05_R11_t6  -1
+    x_R11_T1_A4  seq_R05_R11_t7  -1
+    x_R11_T1_A4  seq_R05_R11_t8  -1
+    x_R11_T1_A4  seq_R11_R10_t5  1
+    x_R11_T1_A4  seq_R11_R10_t6  1
+    x_R11_T1_A4  seq_R11_R10_t7  1
+    x_R11_T1_A4  seq_R11_R10_t8  1
     x_R11_T1_A4  cap_T1_A3  1
     x_R11_T1_A4  cap_T1_A4  1
     x_R11_T1_B4  Obj       3600.4769500641114
     x_R11_T1_B4  once_R11  1
     x_R11_T1_B4  slot_T1_B4  1
-    x_R11_T1_B4  seq_R10_R11_t4  -1
-    x_R11_T1_B4  seq_R10_R11_t5  -1
-    x_R11_T1_B4  seq_R10_R11_t6  -1
-    x_R11_T1_B4  seq_R10_R11_t7  -1
-    x_R11_T1_B4  seq_R10_R11_t8  -1
-    x_R11_T1_B4  seq_R10_R11_t9  -1
-    x_R11_T1_B4  cap_T1_B3  1
+    x_R11_T1_B4  seq_R05_R11_t5  -1
+    x_R11_T1_B4  seq_R05_R11_t6  -1
+    x_R11_T1_B4  seq_R05_R11_t7  -1
+    x_R11_T1_B4  seq_R05_R11_t8  -1
+    x_R11_T1_B4  seq_R05_R11_t9  -1
+    x_R11_T1_B4  seq_R11_R10_t5  1
+    x_R11_T1_B4  seq_R11_R10_t6  1
+    x_R11_T1_B4  seq_R11_R10_t7  1
+    x_R11_T1_B4  seq_R11_R10_t8  1
+    x_R11_T1_B4  seq_R11_R10_t9  1
     x_R11_T1_B4  cap_T1_B4  1
     x_R11_T1_A5  Obj       4000.5299445156793
     x_R11_T1_A5  once_R11  1
     x_R11_T1_A5  slot_T1_A5  1
-    x_R11_T1_A5  seq_R10_R11_t4  -1
-    x_R11_T1_A5  seq_R10_R11_t5  -1
-    x_R11_T1_A5  seq_R10_R11_t6  -1
-    x_R11_T1_A5  seq_R10_R11_t7  -1
-    x_R11_T1_A5  seq_R10_R11_t8  -1
-    x_R11_T1_A5  seq_R10_R11_t9  -1
-    x_R11_T1_A5  seq_R10_R11_t10  -1
+    x_R11_T1_A5  seq_R05_R11_t5  -1
+    x_R11_T1_A5  seq_R05_R11_t6  -1
+    x_R11_T1_A5  seq_R05_R11_t7  -1
+    x_R11_T1_A5  seq_R05_R11_t8  -1
+    x_R11_T1_A5  seq_R05_R11_t9  -1
+    x_R11_T1_A5  seq_R05_R11_t10  -1
+    x_R11_T1_A5  seq_R11_R10_t5  1
+    x_R11_T1_A5  seq_R11_R10_t6  1
+    x_R11_T1_A5  seq_R11_R10_t7  1
+    x_R11_T1_A5  seq_R11_R10_t8  1
+    x_R11_T1_A5  seq_R11_R10_t9  1
+    x_R11_T1_A5  seq_R11_R10_t10  1
     x_R11_T1_A5  cap_T1_A3  1
     x_R11_T1_A5  cap_T1_A4  1
     x_R11_T1_A5  cap_T1_A5  1
     x_R11_T1_B5  Obj       4400.5829389672472
     x_R11_T1_B5  once_R11  1
     x_R11_T1_B5  slot_T1_B5  1
-    x_R11_T1_B5  seq_R10_R11_t4  -1
-    x_R11_T1_B5  seq_R10_R11_t5  -1
-    x_R11_T1_B5  seq_R10_R11_t6  -1
-    x_R11_T1_B5  seq_R10_R11_t7  -1
-    x_R11_T1_B5  seq_R10_R11_t8  -1
-    x_R11_T1_B5  seq_R10_R11_t9  -1
-    x_R11_T1_B5  seq_R10_R11_t10  -1
-    x_R11_T1_B5  seq_R10_R11_t11  -1
-    x_R11_T1_B5  cap_T1_B3  1
+    x_R11_T1_B5  seq_R05_R11_t5  -1
+    x_R11_T1_B5  seq_R05_R11_t6  -1
+    x_R11_T1_B5  seq_R05_R11_t7  -1
+    x_R11_T1_B5  seq_R05_R11_t8  -1
+    x_R11_T1_B5  seq_R05_R11_t9  -1
+    x_R11_T1_B5  seq_R05_R11_t10  -1
+    x_R11_T1_B5  seq_R05_R11_t11  -1
+    x_R11_T1_B5  seq_R11_R10_t5  1
+    x_R11_T1_B5  seq_R11_R10_t6  1
+    x_R11_T1_B5  seq_R11_R10_t7  1
+    x_R11_T1_B5  seq_R11_R10_t8  1
+    x_R11_T1_B5  seq_R11_R10_t9  1
+    x_R11_T1_B5  seq_R11_R10_t10  1
+    x_R11_T1_B5  seq_R11_R10_t11  1
     x_R11_T1_B5  cap_T1_B4  1
     x_R11_T1_B5  cap_T1_B5  1
     x_R11_T1_A6  Obj       4800.6359334188155
     x_R11_T1_A6  once_R11  1
     x_R11_T1_A6  slot_T1_A6  1
-    x_R11_T1_A6  seq_R10_R11_t4  -1
-    x_R11_T1_A6  seq_R10_R11_t5  -1
-    x_R11_T1_A6  seq_R10_R11_t6  -1
-    x_R11_T1_A6  seq_R10_R11_t7  -1
-    x_R11_T1_A6  seq_R10_R11_t8  -1
-    x_R11_T1_A6  seq_R10_R11_t9  -1
-    x_R11_T1_A6  seq_R10_R11_t10  -1
-    x_R11_T1_A6  seq_R10_R11_t11  -1
-    x_R11_T1_A6  seq_R10_R11_t12  -1
+    x_R11_T1_A6  seq_R05_R11_t5  -1
+    x_R11_T1_A6  seq_R05_R11_t6  -1
+    x_R11_T1_A6  seq_R05_R11_t7  -1
+    x_R11_T1_A6  seq_R05_R11_t8  -1
+    x_R11_T1_A6  seq_R05_R11_t9  -1
+    x_R11_T1_A6  seq_R05_R11_t10  -1
+    x_R11_T1_A6  seq_R05_R11_t11  -1
+    x_R11_T1_A6  seq_R05_R11_t12  -1
+    x_R11_T1_A6  seq_R11_R10_t5  1
+    x_R11_T1_A6  seq_R11_R10_t6  1
+    x_R11_T1_A6  seq_R11_R10_t7  1
+    x_R11_T1_A6  seq_R11_R10_t8  1
+    x_R11_T1_A6  seq_R11_R10_t9  1
+    x_R11_T1_A6  seq_R11_R10_t10  1
+    x_R11_T1_A6  seq_R11_R10_t11  1
+    x_R11_T1_A6  seq_R11_R10_t12  1
     x_R11_T1_A6  cap_T1_A3  1
     x_R11_T1_A6  cap_T1_A4  1
     x_R11_T1_A6  cap_T1_A5  1
@@ -3560,33 +3377,49 @@ COLUMNS
     x_R11_T1_B6  Obj       5200.6889278703838
     x_R11_T1_B6  once_R11  1
     x_R11_T1_B6  slot_T1_B6  1
-    x_R11_T1_B6  seq_R10_R11_t4  -1
-    x_R11_T1_B6  seq_R10_R11_t5  -1
-    x_R11_T1_B6  seq_R10_R11_t6  -1
-    x_R11_T1_B6  seq_R10_R11_t7  -1
-    x_R11_T1_B6  seq_R10_R11_t8  -1
-    x_R11_T1_B6  seq_R10_R11_t9  -1
-    x_R11_T1_B6  seq_R10_R11_t10  -1
-    x_R11_T1_B6  seq_R10_R11_t11  -1
-    x_R11_T1_B6  seq_R10_R11_t12  -1
-    x_R11_T1_B6  seq_R10_R11_t13  -1
-    x_R11_T1_B6  cap_T1_B3  1
+    x_R11_T1_B6  seq_R05_R11_t5  -1
+    x_R11_T1_B6  seq_R05_R11_t6  -1
+    x_R11_T1_B6  seq_R05_R11_t7  -1
+    x_R11_T1_B6  seq_R05_R11_t8  -1
+    x_R11_T1_B6  seq_R05_R11_t9  -1
+    x_R11_T1_B6  seq_R05_R11_t10  -1
+    x_R11_T1_B6  seq_R05_R11_t11  -1
+    x_R11_T1_B6  seq_R05_R11_t12  -1
+    x_R11_T1_B6  seq_R05_R11_t13  -1
+    x_R11_T1_B6  seq_R11_R10_t5  1
+    x_R11_T1_B6  seq_R11_R10_t6  1
+    x_R11_T1_B6  seq_R11_R10_t7  1
+    x_R11_T1_B6  seq_R11_R10_t8  1
+    x_R11_T1_B6  seq_R11_R10_t9  1
+    x_R11_T1_B6  seq_R11_R10_t10  1
+    x_R11_T1_B6  seq_R11_R10_t11  1
+    x_R11_T1_B6  seq_R11_R10_t12  1
+    x_R11_T1_B6  seq_R11_R10_t13  1
     x_R11_T1_B6  cap_T1_B4  1
     x_R11_T1_B6  cap_T1_B5  1
     x_R11_T1_A7  Obj       5600.7419223219513
     x_R11_T1_A7  once_R11  1
     x_R11_T1_A7  slot_T1_A7  1
-    x_R11_T1_A7  seq_R10_R11_t4  -1
-    x_R11_T1_A7  seq_R10_R11_t5  -1
-    x_R11_T1_A7  seq_R10_R11_t6  -1
-    x_R11_T1_A7  seq_R10_R11_t7  -1
-    x_R11_T1_A7  seq_R10_R11_t8  -1
-    x_R11_T1_A7  seq_R10_R11_t9  -1
-    x_R11_T1_A7  seq_R10_R11_t10  -1
-    x_R11_T1_A7  seq_R10_R11_t11  -1
-    x_R11_T1_A7  seq_R10_R11_t12  -1
-    x_R11_T1_A7  seq_R10_R11_t13  -1
-    x_R11_T1_A7  seq_R10_R11_t14  -1
+    x_R11_T1_A7  seq_R05_R11_t5  -1
+    x_R11_T1_A7  seq_R05_R11_t6  -1
+    x_R11_T1_A7  seq_R05_R11_t7  -1
+    x_R11_T1_A7  seq_R05_R11_t8  -1
+    x_R11_T1_A7  seq_R05_R11_t9  -1
+    x_R11_T1_A7  seq_R05_R11_t10  -1
+    x_R11_T1_A7  seq_R05_R11_t11  -1
+    x_R11_T1_A7  seq_R05_R11_t12  -1
+    x_R11_T1_A7  seq_R05_R11_t13  -1
+    x_R11_T1_A7  seq_R05_R11_t14  -1
+    x_R11_T1_A7  seq_R11_R10_t5  1
+    x_R11_T1_A7  seq_R11_R10_t6  1
+    x_R11_T1_A7  seq_R11_R10_t7  1
+    x_R11_T1_A7  seq_R11_R10_t8  1
+    x_R11_T1_A7  seq_R11_R10_t9  1
+    x_R11_T1_A7  seq_R11_R10_t10  1
+    x_R11_T1_A7  seq_R11_R10_t11  1
+    x_R11_T1_A7  seq_R11_R10_t12  1
+    x_R11_T1_A7  seq_R11_R10_t13  1
+    x_R11_T1_A7  seq_R11_R10_t14  1
     x_R11_T1_A7  cap_T1_A3  1
     x_R11_T1_A7  cap_T1_A4  1
     x_R11_T1_A7  cap_T1_A5  1
@@ -3594,37 +3427,57 @@ COLUMNS
     x_R11_T1_B7  Obj       6000.7949167735196
     x_R11_T1_B7  once_R11  1
     x_R11_T1_B7  slot_T1_B7  1
-    x_R11_T1_B7  seq_R10_R11_t4  -1
-    x_R11_T1_B7  seq_R10_R11_t5  -1
-    x_R11_T1_B7  seq_R10_R11_t6  -1
-    x_R11_T1_B7  seq_R10_R11_t7  -1
-    x_R11_T1_B7  seq_R10_R11_t8  -1
-    x_R11_T1_B7  seq_R10_R11_t9  -1
-    x_R11_T1_B7  seq_R10_R11_t10  -1
-    x_R11_T1_B7  seq_R10_R11_t11  -1
-    x_R11_T1_B7  seq_R10_R11_t12  -1
-    x_R11_T1_B7  seq_R10_R11_t13  -1
-    x_R11_T1_B7  seq_R10_R11_t14  -1
-    x_R11_T1_B7  seq_R10_R11_t15  -1
-    x_R11_T1_B7  cap_T1_B3  1
+    x_R11_T1_B7  seq_R05_R11_t5  -1
+    x_R11_T1_B7  seq_R05_R11_t6  -1
+    x_R11_T1_B7  seq_R05_R11_t7  -1
+    x_R11_T1_B7  seq_R05_R11_t8  -1
+    x_R11_T1_B7  seq_R05_R11_t9  -1
+    x_R11_T1_B7  seq_R05_R11_t10  -1
+    x_R11_T1_B7  seq_R05_R11_t11  -1
+    x_R11_T1_B7  seq_R05_R11_t12  -1
+    x_R11_T1_B7  seq_R05_R11_t13  -1
+    x_R11_T1_B7  seq_R05_R11_t14  -1
+    x_R11_T1_B7  seq_R05_R11_t15  -1
+    x_R11_T1_B7  seq_R11_R10_t5  1
+    x_R11_T1_B7  seq_R11_R10_t6  1
+    x_R11_T1_B7  seq_R11_R10_t7  1
+    x_R11_T1_B7  seq_R11_R10_t8  1
+    x_R11_T1_B7  seq_R11_R10_t9  1
+    x_R11_T1_B7  seq_R11_R10_t10  1
+    x_R11_T1_B7  seq_R11_R10_t11  1
+    x_R11_T1_B7  seq_R11_R10_t12  1
+    x_R11_T1_B7  seq_R11_R10_t13  1
+    x_R11_T1_B7  seq_R11_R10_t14  1
+    x_R11_T1_B7  seq_R11_R10_t15  1
     x_R11_T1_B7  cap_T1_B4  1
     x_R11_T1_B7  cap_T1_B5  1
     x_R11_T1_A8  Obj       6400.847911225087
     x_R11_T1_A8  once_R11  1
     x_R11_T1_A8  slot_T1_A8  1
-    x_R11_T1_A8  seq_R10_R11_t4  -1
-    x_R11_T1_A8  seq_R10_R11_t5  -1
-    x_R11_T1_A8  seq_R10_R11_t6  -1
-    x_R11_T1_A8  seq_R10_R11_t7  -1
-    x_R11_T1_A8  seq_R10_R11_t8  -1
-    x_R11_T1_A8  seq_R10_R11_t9  -1
-    x_R11_T1_A8  seq_R10_R11_t10  -1
-    x_R11_T1_A8  seq_R10_R11_t11  -1
-    x_R11_T1_A8  seq_R10_R11_t12  -1
-    x_R11_T1_A8  seq_R10_R11_t13  -1
-    x_R11_T1_A8  seq_R10_R11_t14  -1
-    x_R11_T1_A8  seq_R10_R11_t15  -1
-    x_R11_T1_A8  seq_R10_R11_t16  -1
+    x_R11_T1_A8  seq_R05_R11_t5  -1
+    x_R11_T1_A8  seq_R05_R11_t6  -1
+    x_R11_T1_A8  seq_R05_R11_t7  -1
+    x_R11_T1_A8  seq_R05_R11_t8  -1
+    x_R11_T1_A8  seq_R05_R11_t9  -1
+    x_R11_T1_A8  seq_R05_R11_t10  -1
+    x_R11_T1_A8  seq_R05_R11_t11  -1
+    x_R11_T1_A8  seq_R05_R11_t12  -1
+    x_R11_T1_A8  seq_R05_R11_t13  -1
+    x_R11_T1_A8  seq_R05_R11_t14  -1
+    x_R11_T1_A8  seq_R05_R11_t15  -1
+    x_R11_T1_A8  seq_R05_R11_t16  -1
+    x_R11_T1_A8  seq_R11_R10_t5  1
+    x_R11_T1_A8  seq_R11_R10_t6  1
+    x_R11_T1_A8  seq_R11_R10_t7  1
+    x_R11_T1_A8  seq_R11_R10_t8  1
+    x_R11_T1_A8  seq_R11_R10_t9  1
+    x_R11_T1_A8  seq_R11_R10_t10  1
+    x_R11_T1_A8  seq_R11_R10_t11  1
+    x_R11_T1_A8  seq_R11_R10_t12  1
+    x_R11_T1_A8  seq_R11_R10_t13  1
+    x_R11_T1_A8  seq_R11_R10_t14  1
+    x_R11_T1_A8  seq_R11_R10_t15  1
+    x_R11_T1_A8  seq_R11_R10_t16  1
     x_R11_T1_A8  cap_T1_A3  1
     x_R11_T1_A8  cap_T1_A4  1
     x_R11_T1_A8  cap_T1_A5  1
@@ -3632,41 +3485,65 @@ COLUMNS
     x_R11_T1_B8  Obj       6800.9009056766554
     x_R11_T1_B8  once_R11  1
     x_R11_T1_B8  slot_T1_B8  1
-    x_R11_T1_B8  seq_R10_R11_t4  -1
-    x_R11_T1_B8  seq_R10_R11_t5  -1
-    x_R11_T1_B8  seq_R10_R11_t6  -1
-    x_R11_T1_B8  seq_R10_R11_t7  -1
-    x_R11_T1_B8  seq_R10_R11_t8  -1
-    x_R11_T1_B8  seq_R10_R11_t9  -1
-    x_R11_T1_B8  seq_R10_R11_t10  -1
-    x_R11_T1_B8  seq_R10_R11_t11  -1
-    x_R11_T1_B8  seq_R10_R11_t12  -1
-    x_R11_T1_B8  seq_R10_R11_t13  -1
-    x_R11_T1_B8  seq_R10_R11_t14  -1
-    x_R11_T1_B8  seq_R10_R11_t15  -1
-    x_R11_T1_B8  seq_R10_R11_t16  -1
-    x_R11_T1_B8  seq_R10_R11_t17  -1
-    x_R11_T1_B8  cap_T1_B3  1
+    x_R11_T1_B8  seq_R05_R11_t5  -1
+    x_R11_T1_B8  seq_R05_R11_t6  -1
+    x_R11_T1_B8  seq_R05_R11_t7  -1
+    x_R11_T1_B8  seq_R05_R11_t8  -1
+    x_R11_T1_B8  seq_R05_R11_t9  -1
+    x_R11_T1_B8  seq_R05_R11_t10  -1
+    x_R11_T1_B8  seq_R05_R11_t11  -1
+    x_R11_T1_B8  seq_R05_R11_t12  -1
+    x_R11_T1_B8  seq_R05_R11_t13  -1
+    x_R11_T1_B8  seq_R05_R11_t14  -1
+    x_R11_T1_B8  seq_R05_R11_t15  -1
+    x_R11_T1_B8  seq_R05_R11_t16  -1
+    x_R11_T1_B8  seq_R05_R11_t17  -1
+    x_R11_T1_B8  seq_R11_R10_t5  1
+    x_R11_T1_B8  seq_R11_R10_t6  1
+    x_R11_T1_B8  seq_R11_R10_t7  1
+    x_R11_T1_B8  seq_R11_R10_t8  1
+    x_R11_T1_B8  seq_R11_R10_t9  1
+    x_R11_T1_B8  seq_R11_R10_t10  1
+    x_R11_T1_B8  seq_R11_R10_t11  1
+    x_R11_T1_B8  seq_R11_R10_t12  1
+    x_R11_T1_B8  seq_R11_R10_t13  1
+    x_R11_T1_B8  seq_R11_R10_t14  1
+    x_R11_T1_B8  seq_R11_R10_t15  1
+    x_R11_T1_B8  seq_R11_R10_t16  1
+    x_R11_T1_B8  seq_R11_R10_t17  1
     x_R11_T1_B8  cap_T1_B4  1
     x_R11_T1_B8  cap_T1_B5  1
     x_R11_T1_A9  Obj       7200.9539001282228
     x_R11_T1_A9  once_R11  1
     x_R11_T1_A9  slot_T1_A9  1
-    x_R11_T1_A9  seq_R10_R11_t4  -1
-    x_R11_T1_A9  seq_R10_R11_t5  -1
-    x_R11_T1_A9  seq_R10_R11_t6  -1
-    x_R11_T1_A9  seq_R10_R11_t7  -1
-    x_R11_T1_A9  seq_R10_R11_t8  -1
-    x_R11_T1_A9  seq_R10_R11_t9  -1
-    x_R11_T1_A9  seq_R10_R11_t10  -1
-    x_R11_T1_A9  seq_R10_R11_t11  -1
-    x_R11_T1_A9  seq_R10_R11_t12  -1
-    x_R11_T1_A9  seq_R10_R11_t13  -1
-    x_R11_T1_A9  seq_R10_R11_t14  -1
-    x_R11_T1_A9  seq_R10_R11_t15  -1
-    x_R11_T1_A9  seq_R10_R11_t16  -1
-    x_R11_T1_A9  seq_R10_R11_t17  -1
-    x_R11_T1_A9  seq_R10_R11_t18  -1
+    x_R11_T1_A9  seq_R05_R11_t5  -1
+    x_R11_T1_A9  seq_R05_R11_t6  -1
+    x_R11_T1_A9  seq_R05_R11_t7  -1
+    x_R11_T1_A9  seq_R05_R11_t8  -1
+    x_R11_T1_A9  seq_R05_R11_t9  -1
+    x_R11_T1_A9  seq_R05_R11_t10  -1
+    x_R11_T1_A9  seq_R05_R11_t11  -1
+    x_R11_T1_A9  seq_R05_R11_t12  -1
+    x_R11_T1_A9  seq_R05_R11_t13  -1
+    x_R11_T1_A9  seq_R05_R11_t14  -1
+    x_R11_T1_A9  seq_R05_R11_t15  -1
+    x_R11_T1_A9  seq_R05_R11_t16  -1
+    x_R11_T1_A9  seq_R05_R11_t17  -1
+    x_R11_T1_A9  seq_R05_R11_t18  -1
+    x_R11_T1_A9  seq_R11_R10_t5  1
+    x_R11_T1_A9  seq_R11_R10_t6  1
+    x_R11_T1_A9  seq_R11_R10_t7  1
+    x_R11_T1_A9  seq_R11_R10_t8  1
+    x_R11_T1_A9  seq_R11_R10_t9  1
+    x_R11_T1_A9  seq_R11_R10_t10  1
+    x_R11_T1_A9  seq_R11_R10_t11  1
+    x_R11_T1_A9  seq_R11_R10_t12  1
+    x_R11_T1_A9  seq_R11_R10_t13  1
+    x_R11_T1_A9  seq_R11_R10_t14  1
+    x_R11_T1_A9  seq_R11_R10_t15  1
+    x_R11_T1_A9  seq_R11_R10_t16  1
+    x_R11_T1_A9  seq_R11_R10_t17  1
+    x_R11_T1_A9  seq_R11_R10_t18  1
     x_R11_T1_A9  cap_T1_A3  1
     x_R11_T1_A9  cap_T1_A4  1
     x_R11_T1_A9  cap_T1_A5  1
@@ -3674,45 +3551,73 @@ COLUMNS
     x_R11_T1_B9  Obj       7601.0068945797912
     x_R11_T1_B9  once_R11  1
     x_R11_T1_B9  slot_T1_B9  1
-    x_R11_T1_B9  seq_R10_R11_t4  -1
-    x_R11_T1_B9  seq_R10_R11_t5  -1
-    x_R11_T1_B9  seq_R10_R11_t6  -1
-    x_R11_T1_B9  seq_R10_R11_t7  -1
-    x_R11_T1_B9  seq_R10_R11_t8  -1
-    x_R11_T1_B9  seq_R10_R11_t9  -1
-    x_R11_T1_B9  seq_R10_R11_t10  -1
-    x_R11_T1_B9  seq_R10_R11_t11  -1
-    x_R11_T1_B9  seq_R10_R11_t12  -1
-    x_R11_T1_B9  seq_R10_R11_t13  -1
-    x_R11_T1_B9  seq_R10_R11_t14  -1
-    x_R11_T1_B9  seq_R10_R11_t15  -1
-    x_R11_T1_B9  seq_R10_R11_t16  -1
-    x_R11_T1_B9  seq_R10_R11_t17  -1
-    x_R11_T1_B9  seq_R10_R11_t18  -1
-    x_R11_T1_B9  seq_R10_R11_t19  -1
-    x_R11_T1_B9  cap_T1_B3  1
+    x_R11_T1_B9  seq_R05_R11_t5  -1
+    x_R11_T1_B9  seq_R05_R11_t6  -1
+    x_R11_T1_B9  seq_R05_R11_t7  -1
+    x_R11_T1_B9  seq_R05_R11_t8  -1
+    x_R11_T1_B9  seq_R05_R11_t9  -1
+    x_R11_T1_B9  seq_R05_R11_t10  -1
+    x_R11_T1_B9  seq_R05_R11_t11  -1
+    x_R11_T1_B9  seq_R05_R11_t12  -1
+    x_R11_T1_B9  seq_R05_R11_t13  -1
+    x_R11_T1_B9  seq_R05_R11_t14  -1
+    x_R11_T1_B9  seq_R05_R11_t15  -1
+    x_R11_T1_B9  seq_R05_R11_t16  -1
+    x_R11_T1_B9  seq_R05_R11_t17  -1
+    x_R11_T1_B9  seq_R05_R11_t18  -1
+    x_R11_T1_B9  seq_R05_R11_t19  -1
+    x_R11_T1_B9  seq_R11_R10_t5  1
+    x_R11_T1_B9  seq_R11_R10_t6  1
+    x_R11_T1_B9  seq_R11_R10_t7  1
+    x_R11_T1_B9  seq_R11_R10_t8  1
+    x_R11_T1_B9  seq_R11_R10_t9  1
+    x_R11_T1_B9  seq_R11_R10_t10  1
+    x_R11_T1_B9  seq_R11_R10_t11  1
+    x_R11_T1_B9  seq_R11_R10_t12  1
+    x_R11_T1_B9  seq_R11_R10_t13  1
+    x_R11_T1_B9  seq_R11_R10_t14  1
+    x_R11_T1_B9  seq_R11_R10_t15  1
+    x_R11_T1_B9  seq_R11_R10_t16  1
+    x_R11_T1_B9  seq_R11_R10_t17  1
+    x_R11_T1_B9  seq_R11_R10_t18  1
+    x_R11_T1_B9  seq_R11_R10_t19  1
     x_R11_T1_B9  cap_T1_B4  1
     x_R11_T1_B9  cap_T1_B5  1
     x_R11_T1_A10  Obj       8001.0598890313586
     x_R11_T1_A10  once_R11  1
     x_R11_T1_A10  slot_T1_A10  1
-    x_R11_T1_A10  seq_R10_R11_t4  -1
-    x_R11_T1_A10  seq_R10_R11_t5  -1
-    x_R11_T1_A10  seq_R10_R11_t6  -1
-    x_R11_T1_A10  seq_R10_R11_t7  -1
-    x_R11_T1_A10  seq_R10_R11_t8  -1
-    x_R11_T1_A10  seq_R10_R11_t9  -1
-    x_R11_T1_A10  seq_R10_R11_t10  -1
-    x_R11_T1_A10  seq_R10_R11_t11  -1
-    x_R11_T1_A10  seq_R10_R11_t12  -1
-    x_R11_T1_A10  seq_R10_R11_t13  -1
-    x_R11_T1_A10  seq_R10_R11_t14  -1
-    x_R11_T1_A10  seq_R10_R11_t15  -1
-    x_R11_T1_A10  seq_R10_R11_t16  -1
-    x_R11_T1_A10  seq_R10_R11_t17  -1
-    x_R11_T1_A10  seq_R10_R11_t18  -1
-    x_R11_T1_A10  seq_R10_R11_t19  -1
-    x_R11_T1_A10  seq_R10_R11_t20  -1
+    x_R11_T1_A10  seq_R05_R11_t5  -1
+    x_R11_T1_A10  seq_R05_R11_t6  -1
+    x_R11_T1_A10  seq_R05_R11_t7  -1
+    x_R11_T1_A10  seq_R05_R11_t8  -1
+    x_R11_T1_A10  seq_R05_R11_t9  -1
+    x_R11_T1_A10  seq_R05_R11_t10  -1
+    x_R11_T1_A10  seq_R05_R11_t11  -1
+    x_R11_T1_A10  seq_R05_R11_t12  -1
+    x_R11_T1_A10  seq_R05_R11_t13  -1
+    x_R11_T1_A10  seq_R05_R11_t14  -1
+    x_R11_T1_A10  seq_R05_R11_t15  -1
+    x_R11_T1_A10  seq_R05_R11_t16  -1
+    x_R11_T1_A10  seq_R05_R11_t17  -1
+    x_R11_T1_A10  seq_R05_R11_t18  -1
+    x_R11_T1_A10  seq_R05_R11_t19  -1
+    x_R11_T1_A10  seq_R05_R11_t20  -1
+    x_R11_T1_A10  seq_R11_R10_t5  1
+    x_R11_T1_A10  seq_R11_R10_t6  1
+    x_R11_T1_A10  seq_R11_R10_t7  1
+    x_R11_T1_A10  seq_R11_R10_t8  1
+    x_R11_T1_A10  seq_R11_R10_t9  1
+    x_R11_T1_A10  seq_R11_R10_t10  1
+    x_R11_T1_A10  seq_R11_R10_t11  1
+    x_R11_T1_A10  seq_R11_R10_t12  1
+    x_R11_T1_A10  seq_R11_R10_t13  1
+    x_R11_T1_A10  seq_R11_R10_t14  1
+    x_R11_T1_A10  seq_R11_R10_t15  1
+    x_R11_T1_A10  seq_R11_R10_t16  1
+    x_R11_T1_A10  seq_R11_R10_t17  1
+    x_R11_T1_A10  seq_R11_R10_t18  1
+    x_R11_T1_A10  seq_R11_R10_t19  1
+    x_R11_T1_A10  seq_R11_R10_t20  1
     x_R11_T1_A10  cap_T1_A3  1
     x_R11_T1_A10  cap_T1_A4  1
     x_R11_T1_A10  cap_T1_A5  1
@@ -3751,7 +3656,6 @@ RHS
     RHS_V     cap_T1_A4  4
     RHS_V     cap_T1_A5  4
     RHS_V     cap_T1_A6  4
-    RHS_V     cap_T1_B3  4
     RHS_V     cap_T1_B4  4
     RHS_V     cap_T1_B5  4
 BOUNDS
@@ -3918,8 +3822,6 @@ BOUNDS
  BV BOUND     x_R10_T1_A9
  BV BOUND     x_R10_T1_B9
  BV BOUND     x_R10_T1_A10
- BV BOUND     x_R11_T1_A1
- BV BOUND     x_R11_T1_B1
  BV BOUND     x_R11_T1_A2
  BV BOUND     x_R11_T1_B2
  BV BOUND     x_R11_T1_A3

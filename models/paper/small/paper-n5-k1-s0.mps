@@ -37,55 +37,54 @@ ROWS
  L  seq_R1_R3_t16
  L  seq_R1_R3_t17
  L  seq_R1_R3_t18
- L  seq_R3_R5_t5
- L  seq_R3_R5_t6
- L  seq_R3_R5_t7
- L  seq_R3_R5_t8
- L  seq_R3_R5_t9
- L  seq_R3_R5_t10
- L  seq_R3_R5_t11
- L  seq_R3_R5_t12
- L  seq_R3_R5_t13
- L  seq_R3_R5_t14
- L  seq_R3_R5_t15
- L  seq_R3_R5_t16
- L  seq_R3_R5_t17
- L  seq_R3_R5_t18
- L  seq_R3_R5_t19
- L  seq_R3_R5_t20
- L  seq_R4_R2_t5
- L  seq_R4_R2_t6
- L  seq_R4_R2_t7
- L  seq_R4_R2_t8
- L  seq_R4_R2_t9
- L  seq_R4_R2_t10
- L  seq_R4_R2_t11
- L  seq_R4_R2_t12
- L  seq_R4_R2_t13
- L  seq_R4_R2_t14
- L  seq_R4_R2_t15
- L  seq_R4_R2_t16
- L  seq_R4_R2_t17
- L  seq_R4_R2_t18
- L  seq_R4_R2_t19
- L  seq_R4_R2_t20
- L  seq_R5_R4_t5
- L  seq_R5_R4_t6
- L  seq_R5_R4_t7
- L  seq_R5_R4_t8
- L  seq_R5_R4_t9
- L  seq_R5_R4_t10
- L  seq_R5_R4_t11
- L  seq_R5_R4_t12
- L  seq_R5_R4_t13
- L  seq_R5_R4_t14
- L  seq_R5_R4_t15
- L  seq_R5_R4_t16
- L  seq_R5_R4_t17
- L  seq_R5_R4_t18
- L  seq_R5_R4_t19
- L  seq_R5_R4_t20
- L  cap_T1_A3
+ L  seq_R3_R4_t5
+ L  seq_R3_R4_t6
+ L  seq_R3_R4_t7
+ L  seq_R3_R4_t8
+ L  seq_R3_R4_t9
+ L  seq_R3_R4_t10
+ L  seq_R3_R4_t11
+ L  seq_R3_R4_t12
+ L  seq_R3_R4_t13
+ L  seq_R3_R4_t14
+ L  seq_R3_R4_t15
+ L  seq_R3_R4_t16
+ L  seq_R3_R4_t17
+ L  seq_R3_R4_t18
+ L  seq_R3_R4_t19
+ L  seq_R3_R4_t20
+ L  seq_R4_R5_t5
+ L  seq_R4_R5_t6
+ L  seq_R4_R5_t7
+ L  seq_R4_R5_t8
+ L  seq_R4_R5_t9
+ L  seq_R4_R5_t10
+ L  seq_R4_R5_t11
+ L  seq_R4_R5_t12
+ L  seq_R4_R5_t13
+ L  seq_R4_R5_t14
+ L  seq_R4_R5_t15
+ L  seq_R4_R5_t16
+ L  seq_R4_R5_t17
+ L  seq_R4_R5_t18
+ L  seq_R4_R5_t19
+ L  seq_R4_R5_t20
+ L  seq_R5_R2_t5
+ L  seq_R5_R2_t6
+ L  seq_R5_R2_t7
+ L  seq_R5_R2_t8
+ L  seq_R5_R2_t9
+ L  seq_R5_R2_t10
+ L  seq_R5_R2_t11
+ L  seq_R5_R2_t12
+ L  seq_R5_R2_t13
+ L  seq_R5_R2_t14
+ L  seq_R5_R2_t15
+ L  seq_R5_R2_t16
+ L  seq_R5_R2_t17
+ L  seq_R5_R2_t18
+ L  seq_R5_R2_t19
+ L  seq_R5_R2_t20
  L  cap_T1_A4
  L  cap_T1_A5
  L  cap_T1_A6
@@ -105,7 +104,6 @@ COLUMNS
     x_R1_T1_A3  slot_T1_A3  1
     x_R1_T1_A3  seq_R1_R3_t5  1
     x_R1_T1_A3  seq_R1_R3_t6  1
-    x_R1_T1_A3  cap_T1_A3  1
     x_R1_T1_B3  Obj       2800.3709611609756
     x_R1_T1_B3  once_R1   1
     x_R1_T1_B3  slot_T1_B3  1
@@ -119,7 +117,6 @@ COLUMNS
     x_R1_T1_A4  seq_R1_R3_t6  1
     x_R1_T1_A4  seq_R1_R3_t7  1
     x_R1_T1_A4  seq_R1_R3_t8  1
-    x_R1_T1_A4  cap_T1_A3  1
     x_R1_T1_A4  cap_T1_A4  1
     x_R1_T1_B4  Obj       3600.4769500641114
     x_R1_T1_B4  once_R1   1
@@ -139,7 +136,6 @@ COLUMNS
     x_R1_T1_A5  seq_R1_R3_t8  1
     x_R1_T1_A5  seq_R1_R3_t9  1
     x_R1_T1_A5  seq_R1_R3_t10  1
-    x_R1_T1_A5  cap_T1_A3  1
     x_R1_T1_A5  cap_T1_A4  1
     x_R1_T1_A5  cap_T1_A5  1
     x_R1_T1_B5  Obj       4400.5829389672472
@@ -165,7 +161,6 @@ COLUMNS
     x_R1_T1_A6  seq_R1_R3_t10  1
     x_R1_T1_A6  seq_R1_R3_t11  1
     x_R1_T1_A6  seq_R1_R3_t12  1
-    x_R1_T1_A6  cap_T1_A3  1
     x_R1_T1_A6  cap_T1_A4  1
     x_R1_T1_A6  cap_T1_A5  1
     x_R1_T1_A6  cap_T1_A6  1
@@ -196,7 +191,6 @@ COLUMNS
     x_R1_T1_A7  seq_R1_R3_t12  1
     x_R1_T1_A7  seq_R1_R3_t13  1
     x_R1_T1_A7  seq_R1_R3_t14  1
-    x_R1_T1_A7  cap_T1_A3  1
     x_R1_T1_A7  cap_T1_A4  1
     x_R1_T1_A7  cap_T1_A5  1
     x_R1_T1_A7  cap_T1_A6  1
@@ -231,7 +225,6 @@ COLUMNS
     x_R1_T1_A8  seq_R1_R3_t14  1
     x_R1_T1_A8  seq_R1_R3_t15  1
     x_R1_T1_A8  seq_R1_R3_t16  1
-    x_R1_T1_A8  cap_T1_A3  1
     x_R1_T1_A8  cap_T1_A4  1
     x_R1_T1_A8  cap_T1_A5  1
     x_R1_T1_A8  cap_T1_A6  1
@@ -270,7 +263,6 @@ COLUMNS
     x_R1_T1_A9  seq_R1_R3_t16  1
     x_R1_T1_A9  seq_R1_R3_t17  1
     x_R1_T1_A9  seq_R1_R3_t18  1
-    x_R1_T1_A9  cap_T1_A3  1
     x_R1_T1_A9  cap_T1_A4  1
     x_R1_T1_A9  cap_T1_A5  1
     x_R1_T1_A9  cap_T1_A6  1
@@ -280,221 +272,213 @@ COLUMNS
     x_R2_T1_B2  Obj       2000.2649722578396
     x_R2_T1_B2  once_R2   1
     x_R2_T1_B2  slot_T1_B2  1
-    x_R2_T1_B2  seq_R4_R2_t5  -1
+    x_R2_T1_B2  seq_R5_R2_t5  -1
     x_R2_T1_A3  Obj       2400.3179667094078
     x_R2_T1_A3  once_R2   1
     x_R2_T1_A3  slot_T1_A3  1
-    x_R2_T1_A3  seq_R4_R2_t5  -1
-    x_R2_T1_A3  seq_R4_R2_t6  -1
-    x_R2_T1_A3  cap_T1_A3  1
+    x_R2_T1_A3  seq_R5_R2_t5  -1
+    x_R2_T1_A3  seq_R5_R2_t6  -1
     x_R2_T1_B3  Obj       2800.3709611609756
     x_R2_T1_B3  once_R2   1
     x_R2_T1_B3  slot_T1_B3  1
-    x_R2_T1_B3  seq_R4_R2_t5  -1
-    x_R2_T1_B3  seq_R4_R2_t6  -1
-    x_R2_T1_B3  seq_R4_R2_t7  -1
+    x_R2_T1_B3  seq_R5_R2_t5  -1
+    x_R2_T1_B3  seq_R5_R2_t6  -1
+    x_R2_T1_B3  seq_R5_R2_t7  -1
     x_R2_T1_A4  Obj       3200.4239556125435
     x_R2_T1_A4  once_R2   1
     x_R2_T1_A4  slot_T1_A4  1
-    x_R2_T1_A4  seq_R4_R2_t5  -1
-    x_R2_T1_A4  seq_R4_R2_t6  -1
-    x_R2_T1_A4  seq_R4_R2_t7  -1
-    x_R2_T1_A4  seq_R4_R2_t8  -1
-    x_R2_T1_A4  cap_T1_A3  1
+    x_R2_T1_A4  seq_R5_R2_t5  -1
+    x_R2_T1_A4  seq_R5_R2_t6  -1
+    x_R2_T1_A4  seq_R5_R2_t7  -1
+    x_R2_T1_A4  seq_R5_R2_t8  -1
     x_R2_T1_A4  cap_T1_A4  1
     x_R2_T1_B4  Obj       3600.4769500641114
     x_R2_T1_B4  once_R2   1
     x_R2_T1_B4  slot_T1_B4  1
-    x_R2_T1_B4  seq_R4_R2_t5  -1
-    x_R2_T1_B4  seq_R4_R2_t6  -1
-    x_R2_T1_B4  seq_R4_R2_t7  -1
-    x_R2_T1_B4  seq_R4_R2_t8  -1
-    x_R2_T1_B4  seq_R4_R2_t9  -1
+    x_R2_T1_B4  seq_R5_R2_t5  -1
+    x_R2_T1_B4  seq_R5_R2_t6  -1
+    x_R2_T1_B4  seq_R5_R2_t7  -1
+    x_R2_T1_B4  seq_R5_R2_t8  -1
+    x_R2_T1_B4  seq_R5_R2_t9  -1
     x_R2_T1_B4  cap_T1_B4  1
     x_R2_T1_A5  Obj       4000.5299445156793
     x_R2_T1_A5  once_R2   1
     x_R2_T1_A5  slot_T1_A5  1
-    x_R2_T1_A5  seq_R4_R2_t5  -1
-    x_R2_T1_A5  seq_R4_R2_t6  -1
-    x_R2_T1_A5  seq_R4_R2_t7  -1
-    x_R2_T1_A5  seq_R4_R2_t8  -1
-    x_R2_T1_A5  seq_R4_R2_t9  -1
-    x_R2_T1_A5  seq_R4_R2_t10  -1
-    x_R2_T1_A5  cap_T1_A3  1
+    x_R2_T1_A5  seq_R5_R2_t5  -1
+    x_R2_T1_A5  seq_R5_R2_t6  -1
+    x_R2_T1_A5  seq_R5_R2_t7  -1
+    x_R2_T1_A5  seq_R5_R2_t8  -1
+    x_R2_T1_A5  seq_R5_R2_t9  -1
+    x_R2_T1_A5  seq_R5_R2_t10  -1
     x_R2_T1_A5  cap_T1_A4  1
     x_R2_T1_A5  cap_T1_A5  1
     x_R2_T1_B5  Obj       4400.5829389672472
     x_R2_T1_B5  once_R2   1
     x_R2_T1_B5  slot_T1_B5  1
-    x_R2_T1_B5  seq_R4_R2_t5  -1
-    x_R2_T1_B5  seq_R4_R2_t6  -1
-    x_R2_T1_B5  seq_R4_R2_t7  -1
-    x_R2_T1_B5  seq_R4_R2_t8  -1
-    x_R2_T1_B5  seq_R4_R2_t9  -1
-    x_R2_T1_B5  seq_R4_R2_t10  -1
-    x_R2_T1_B5  seq_R4_R2_t11  -1
+    x_R2_T1_B5  seq_R5_R2_t5  -1
+    x_R2_T1_B5  seq_R5_R2_t6  -1
+    x_R2_T1_B5  seq_R5_R2_t7  -1
+    x_R2_T1_B5  seq_R5_R2_t8  -1
+    x_R2_T1_B5  seq_R5_R2_t9  -1
+    x_R2_T1_B5  seq_R5_R2_t10  -1
+    x_R2_T1_B5  seq_R5_R2_t11  -1
     x_R2_T1_B5  cap_T1_B4  1
     x_R2_T1_B5  cap_T1_B5  1
     x_R2_T1_A6  Obj       4800.6359334188155
     x_R2_T1_A6  once_R2   1
     x_R2_T1_A6  slot_T1_A6  1
-    x_R2_T1_A6  seq_R4_R2_t5  -1
-    x_R2_T1_A6  seq_R4_R2_t6  -1
-    x_R2_T1_A6  seq_R4_R2_t7  -1
-    x_R2_T1_A6  seq_R4_R2_t8  -1
-    x_R2_T1_A6  seq_R4_R2_t9  -1
-    x_R2_T1_A6  seq_R4_R2_t10  -1
-    x_R2_T1_A6  seq_R4_R2_t11  -1
-    x_R2_T1_A6  seq_R4_R2_t12  -1
-    x_R2_T1_A6  cap_T1_A3  1
+    x_R2_T1_A6  seq_R5_R2_t5  -1
+    x_R2_T1_A6  seq_R5_R2_t6  -1
+    x_R2_T1_A6  seq_R5_R2_t7  -1
+    x_R2_T1_A6  seq_R5_R2_t8  -1
+    x_R2_T1_A6  seq_R5_R2_t9  -1
+    x_R2_T1_A6  seq_R5_R2_t10  -1
+    x_R2_T1_A6  seq_R5_R2_t11  -1
+    x_R2_T1_A6  seq_R5_R2_t12  -1
     x_R2_T1_A6  cap_T1_A4  1
     x_R2_T1_A6  cap_T1_A5  1
     x_R2_T1_A6  cap_T1_A6  1
     x_R2_T1_B6  Obj       5200.6889278703838
     x_R2_T1_B6  once_R2   1
     x_R2_T1_B6  slot_T1_B6  1
-    x_R2_T1_B6  seq_R4_R2_t5  -1
-    x_R2_T1_B6  seq_R4_R2_t6  -1
-    x_R2_T1_B6  seq_R4_R2_t7  -1
-    x_R2_T1_B6  seq_R4_R2_t8  -1
-    x_R2_T1_B6  seq_R4_R2_t9  -1
-    x_R2_T1_B6  seq_R4_R2_t10  -1
-    x_R2_T1_B6  seq_R4_R2_t11  -1
-    x_R2_T1_B6  seq_R4_R2_t12  -1
-    x_R2_T1_B6  seq_R4_R2_t13  -1
+    x_R2_T1_B6  seq_R5_R2_t5  -1
+    x_R2_T1_B6  seq_R5_R2_t6  -1
+    x_R2_T1_B6  seq_R5_R2_t7  -1
+    x_R2_T1_B6  seq_R5_R2_t8  -1
+    x_R2_T1_B6  seq_R5_R2_t9  -1
+    x_R2_T1_B6  seq_R5_R2_t10  -1
+    x_R2_T1_B6  seq_R5_R2_t11  -1
+    x_R2_T1_B6  seq_R5_R2_t12  -1
+    x_R2_T1_B6  seq_R5_R2_t13  -1
     x_R2_T1_B6  cap_T1_B4  1
     x_R2_T1_B6  cap_T1_B5  1
     x_R2_T1_A7  Obj       5600.7419223219513
     x_R2_T1_A7  once_R2   1
     x_R2_T1_A7  slot_T1_A7  1
-    x_R2_T1_A7  seq_R4_R2_t5  -1
-    x_R2_T1_A7  seq_R4_R2_t6  -1
-    x_R2_T1_A7  seq_R4_R2_t7  -1
-    x_R2_T1_A7  seq_R4_R2_t8  -1
-    x_R2_T1_A7  seq_R4_R2_t9  -1
-    x_R2_T1_A7  seq_R4_R2_t10  -1
-    x_R2_T1_A7  seq_R4_R2_t11  -1
-    x_R2_T1_A7  seq_R4_R2_t12  -1
-    x_R2_T1_A7  seq_R4_R2_t13  -1
-    x_R2_T1_A7  seq_R4_R2_t14  -1
-    x_R2_T1_A7  cap_T1_A3  1
+    x_R2_T1_A7  seq_R5_R2_t5  -1
+    x_R2_T1_A7  seq_R5_R2_t6  -1
+    x_R2_T1_A7  seq_R5_R2_t7  -1
+    x_R2_T1_A7  seq_R5_R2_t8  -1
+    x_R2_T1_A7  seq_R5_R2_t9  -1
+    x_R2_T1_A7  seq_R5_R2_t10  -1
+    x_R2_T1_A7  seq_R5_R2_t11  -1
+    x_R2_T1_A7  seq_R5_R2_t12  -1
+    x_R2_T1_A7  seq_R5_R2_t13  -1
+    x_R2_T1_A7  seq_R5_R2_t14  -1
     x_R2_T1_A7  cap_T1_A4  1
     x_R2_T1_A7  cap_T1_A5  1
     x_R2_T1_A7  cap_T1_A6  1
     x_R2_T1_B7  Obj       6000.7949167735196
     x_R2_T1_B7  once_R2   1
     x_R2_T1_B7  slot_T1_B7  1
-    x_R2_T1_B7  seq_R4_R2_t5  -1
-    x_R2_T1_B7  seq_R4_R2_t6  -1
-    x_R2_T1_B7  seq_R4_R2_t7  -1
-    x_R2_T1_B7  seq_R4_R2_t8  -1
-    x_R2_T1_B7  seq_R4_R2_t9  -1
-    x_R2_T1_B7  seq_R4_R2_t10  -1
-    x_R2_T1_B7  seq_R4_R2_t11  -1
-    x_R2_T1_B7  seq_R4_R2_t12  -1
-    x_R2_T1_B7  seq_R4_R2_t13  -1
-    x_R2_T1_B7  seq_R4_R2_t14  -1
-    x_R2_T1_B7  seq_R4_R2_t15  -1
+    x_R2_T1_B7  seq_R5_R2_t5  -1
+    x_R2_T1_B7  seq_R5_R2_t6  -1
+    x_R2_T1_B7  seq_R5_R2_t7  -1
+    x_R2_T1_B7  seq_R5_R2_t8  -1
+    x_R2_T1_B7  seq_R5_R2_t9  -1
+    x_R2_T1_B7  seq_R5_R2_t10  -1
+    x_R2_T1_B7  seq_R5_R2_t11  -1
+    x_R2_T1_B7  seq_R5_R2_t12  -1
+    x_R2_T1_B7  seq_R5_R2_t13  -1
+    x_R2_T1_B7  seq_R5_R2_t14  -1
+    x_R2_T1_B7  seq_R5_R2_t15  -1
     x_R2_T1_B7  cap_T1_B4  1
     x_R2_T1_B7  cap_T1_B5  1
     x_R2_T1_A8  Obj       6400.847911225087
     x_R2_T1_A8  once_R2   1
     x_R2_T1_A8  slot_T1_A8  1
-    x_R2_T1_A8  seq_R4_R2_t5  -1
-    x_R2_T1_A8  seq_R4_R2_t6  -1
-    x_R2_T1_A8  seq_R4_R2_t7  -1
-    x_R2_T1_A8  seq_R4_R2_t8  -1
-    x_R2_T1_A8  seq_R4_R2_t9  -1
-    x_R2_T1_A8  seq_R4_R2_t10  -1
-    x_R2_T1_A8  seq_R4_R2_t11  -1
-    x_R2_T1_A8  seq_R4_R2_t12  -1
-    x_R2_T1_A8  seq_R4_R2_t13  -1
-    x_R2_T1_A8  seq_R4_R2_t14  -1
-    x_R2_T1_A8  seq_R4_R2_t15  -1
-    x_R2_T1_A8  seq_R4_R2_t16  -1
-    x_R2_T1_A8  cap_T1_A3  1
+    x_R2_T1_A8  seq_R5_R2_t5  -1
+    x_R2_T1_A8  seq_R5_R2_t6  -1
+    x_R2_T1_A8  seq_R5_R2_t7  -1
+    x_R2_T1_A8  seq_R5_R2_t8  -1
+    x_R2_T1_A8  seq_R5_R2_t9  -1
+    x_R2_T1_A8  seq_R5_R2_t10  -1
+    x_R2_T1_A8  seq_R5_R2_t11  -1
+    x_R2_T1_A8  seq_R5_R2_t12  -1
+    x_R2_T1_A8  seq_R5_R2_t13  -1
+    x_R2_T1_A8  seq_R5_R2_t14  -1
+    x_R2_T1_A8  seq_R5_R2_t15  -1
+    x_R2_T1_A8  seq_R5_R2_t16  -1
     x_R2_T1_A8  cap_T1_A4  1
     x_R2_T1_A8  cap_T1_A5  1
     x_R2_T1_A8  cap_T1_A6  1
     x_R2_T1_B8  Obj       6800.9009056766554
     x_R2_T1_B8  once_R2   1
     x_R2_T1_B8  slot_T1_B8  1
-    x_R2_T1_B8  seq_R4_R2_t5  -1
-    x_R2_T1_B8  seq_R4_R2_t6  -1
-    x_R2_T1_B8  seq_R4_R2_t7  -1
-    x_R2_T1_B8  seq_R4_R2_t8  -1
-    x_R2_T1_B8  seq_R4_R2_t9  -1
-    x_R2_T1_B8  seq_R4_R2_t10  -1
-    x_R2_T1_B8  seq_R4_R2_t11  -1
-    x_R2_T1_B8  seq_R4_R2_t12  -1
-    x_R2_T1_B8  seq_R4_R2_t13  -1
-    x_R2_T1_B8  seq_R4_R2_t14  -1
-    x_R2_T1_B8  seq_R4_R2_t15  -1
-    x_R2_T1_B8  seq_R4_R2_t16  -1
-    x_R2_T1_B8  seq_R4_R2_t17  -1
+    x_R2_T1_B8  seq_R5_R2_t5  -1
+    x_R2_T1_B8  seq_R5_R2_t6  -1
+    x_R2_T1_B8  seq_R5_R2_t7  -1
+    x_R2_T1_B8  seq_R5_R2_t8  -1
+    x_R2_T1_B8  seq_R5_R2_t9  -1
+    x_R2_T1_B8  seq_R5_R2_t10  -1
+    x_R2_T1_B8  seq_R5_R2_t11  -1
+    x_R2_T1_B8  seq_R5_R2_t12  -1
+    x_R2_T1_B8  seq_R5_R2_t13  -1
+    x_R2_T1_B8  seq_R5_R2_t14  -1
+    x_R2_T1_B8  seq_R5_R2_t15  -1
+    x_R2_T1_B8  seq_R5_R2_t16  -1
+    x_R2_T1_B8  seq_R5_R2_t17  -1
     x_R2_T1_B8  cap_T1_B4  1
     x_R2_T1_B8  cap_T1_B5  1
     x_R2_T1_A9  Obj       7200.9539001282228
     x_R2_T1_A9  once_R2   1
     x_R2_T1_A9  slot_T1_A9  1
-    x_R2_T1_A9  seq_R4_R2_t5  -1
-    x_R2_T1_A9  seq_R4_R2_t6  -1
-    x_R2_T1_A9  seq_R4_R2_t7  -1
-    x_R2_T1_A9  seq_R4_R2_t8  -1
-    x_R2_T1_A9  seq_R4_R2_t9  -1
-    x_R2_T1_A9  seq_R4_R2_t10  -1
-    x_R2_T1_A9  seq_R4_R2_t11  -1
-    x_R2_T1_A9  seq_R4_R2_t12  -1
-    x_R2_T1_A9  seq_R4_R2_t13  -1
-    x_R2_T1_A9  seq_R4_R2_t14  -1
-    x_R2_T1_A9  seq_R4_R2_t15  -1
-    x_R2_T1_A9  seq_R4_R2_t16  -1
-    x_R2_T1_A9  seq_R4_R2_t17  -1
-    x_R2_T1_A9  seq_R4_R2_t18  -1
-    x_R2_T1_A9  cap_T1_A3  1
+    x_R2_T1_A9  seq_R5_R2_t5  -1
+    x_R2_T1_A9  seq_R5_R2_t6  -1
+    x_R2_T1_A9  seq_R5_R2_t7  -1
+    x_R2_T1_A9  seq_R5_R2_t8  -1
+    x_R2_T1_A9  seq_R5_R2_t9  -1
+    x_R2_T1_A9  seq_R5_R2_t10  -1
+    x_R2_T1_A9  seq_R5_R2_t11  -1
+    x_R2_T1_A9  seq_R5_R2_t12  -1
+    x_R2_T1_A9  seq_R5_R2_t13  -1
+    x_R2_T1_A9  seq_R5_R2_t14  -1
+    x_R2_T1_A9  seq_R5_R2_t15  -1
+    x_R2_T1_A9  seq_R5_R2_t16  -1
+    x_R2_T1_A9  seq_R5_R2_t17  -1
+    x_R2_T1_A9  seq_R5_R2_t18  -1
     x_R2_T1_A9  cap_T1_A4  1
     x_R2_T1_A9  cap_T1_A5  1
     x_R2_T1_A9  cap_T1_A6  1
     x_R2_T1_B9  Obj       7601.0068945797912
     x_R2_T1_B9  once_R2   1
     x_R2_T1_B9  slot_T1_B9  1
-    x_R2_T1_B9  seq_R4_R2_t5  -1
-    x_R2_T1_B9  seq_R4_R2_t6  -1
-    x_R2_T1_B9  seq_R4_R2_t7  -1
-    x_R2_T1_B9  seq_R4_R2_t8  -1
-    x_R2_T1_B9  seq_R4_R2_t9  -1
-    x_R2_T1_B9  seq_R4_R2_t10  -1
-    x_R2_T1_B9  seq_R4_R2_t11  -1
-    x_R2_T1_B9  seq_R4_R2_t12  -1
-    x_R2_T1_B9  seq_R4_R2_t13  -1
-    x_R2_T1_B9  seq_R4_R2_t14  -1
-    x_R2_T1_B9  seq_R4_R2_t15  -1
-    x_R2_T1_B9  seq_R4_R2_t16  -1
-    x_R2_T1_B9  seq_R4_R2_t17  -1
-    x_R2_T1_B9  seq_R4_R2_t18  -1
-    x_R2_T1_B9  seq_R4_R2_t19  -1
+    x_R2_T1_B9  seq_R5_R2_t5  -1
+    x_R2_T1_B9  seq_R5_R2_t6  -1
+    x_R2_T1_B9  seq_R5_R2_t7  -1
+    x_R2_T1_B9  seq_R5_R2_t8  -1
+    x_R2_T1_B9  seq_R5_R2_t9  -1
+    x_R2_T1_B9  seq_R5_R2_t10  -1
+    x_R2_T1_B9  seq_R5_R2_t11  -1
+    x_R2_T1_B9  seq_R5_R2_t12  -1
+    x_R2_T1_B9  seq_R5_R2_t13  -1
+    x_R2_T1_B9  seq_R5_R2_t14  -1
+    x_R2_T1_B9  seq_R5_R2_t15  -1
+    x_R2_T1_B9  seq_R5_R2_t16  -1
+    x_R2_T1_B9  seq_R5_R2_t17  -1
+    x_R2_T1_B9  seq_R5_R2_t18  -1
+    x_R2_T1_B9  seq_R5_R2_t19  -1
     x_R2_T1_B9  cap_T1_B4  1
     x_R2_T1_B9  cap_T1_B5  1
     x_R2_T1_A10  Obj       8001.0598890313586
     x_R2_T1_A10  once_R2   1
     x_R2_T1_A10  slot_T1_A10  1
-    x_R2_T1_A10  seq_R4_R2_t5  -1
-    x_R2_T1_A10  seq_R4_R2_t6  -1
-    x_R2_T1_A10  seq_R4_R2_t7  -1
-    x_R2_T1_A10  seq_R4_R2_t8  -1
-    x_R2_T1_A10  seq_R4_R2_t9  -1
-    x_R2_T1_A10  seq_R4_R2_t10  -1
-    x_R2_T1_A10  seq_R4_R2_t11  -1
-    x_R2_T1_A10  seq_R4_R2_t12  -1
-    x_R2_T1_A10  seq_R4_R2_t13  -1
-    x_R2_T1_A10  seq_R4_R2_t14  -1
-    x_R2_T1_A10  seq_R4_R2_t15  -1
-    x_R2_T1_A10  seq_R4_R2_t16  -1
-    x_R2_T1_A10  seq_R4_R2_t17  -1
-    x_R2_T1_A10  seq_R4_R2_t18  -1
-    x_R2_T1_A10  seq_R4_R2_t19  -1
-    x_R2_T1_A10  seq_R4_R2_t20  -1
-    x_R2_T1_A10  cap_T1_A3  1
+    x_R2_T1_A10  seq_R5_R2_t5  -1
+    x_R2_T1_A10  seq_R5_R2_t6  -1
+    x_R2_T1_A10  seq_R5_R2_t7  -1
+    x_R2_T1_A10  seq_R5_R2_t8  -1
+    x_R2_T1_A10  seq_R5_R2_t9  -1
+    x_R2_T1_A10  seq_R5_R2_t10  -1
+    x_R2_T1_A10  seq_R5_R2_t11  -1
+    x_R2_T1_A10  seq_R5_R2_t12  -1
+    x_R2_T1_A10  seq_R5_R2_t13  -1
+    x_R2_T1_A10  seq_R5_R2_t14  -1
+    x_R2_T1_A10  seq_R5_R2_t15  -1
+    x_R2_T1_A10  seq_R5_R2_t16  -1
+    x_R2_T1_A10  seq_R5_R2_t17  -1
+    x_R2_T1_A10  seq_R5_R2_t18  -1
+    x_R2_T1_A10  seq_R5_R2_t19  -1
+    x_R2_T1_A10  seq_R5_R2_t20  -1
     x_R2_T1_A10  cap_T1_A4  1
     x_R2_T1_A10  cap_T1_A5  1
     x_R2_T1_A10  cap_T1_A6  1
@@ -505,24 +489,23 @@ COLUMNS
     x_R3_T1_B2  once_R3   1
     x_R3_T1_B2  slot_T1_B2  1
     x_R3_T1_B2  seq_R1_R3_t5  -1
-    x_R3_T1_B2  seq_R3_R5_t5  1
+    x_R3_T1_B2  seq_R3_R4_t5  1
     x_R3_T1_A3  Obj       2400.3179667094078
     x_R3_T1_A3  once_R3   1
     x_R3_T1_A3  slot_T1_A3  1
     x_R3_T1_A3  seq_R1_R3_t5  -1
     x_R3_T1_A3  seq_R1_R3_t6  -1
-    x_R3_T1_A3  seq_R3_R5_t5  1
-    x_R3_T1_A3  seq_R3_R5_t6  1
-    x_R3_T1_A3  cap_T1_A3  1
+    x_R3_T1_A3  seq_R3_R4_t5  1
+    x_R3_T1_A3  seq_R3_R4_t6  1
     x_R3_T1_B3  Obj       2800.3709611609756
     x_R3_T1_B3  once_R3   1
     x_R3_T1_B3  slot_T1_B3  1
     x_R3_T1_B3  seq_R1_R3_t5  -1
     x_R3_T1_B3  seq_R1_R3_t6  -1
     x_R3_T1_B3  seq_R1_R3_t7  -1
-    x_R3_T1_B3  seq_R3_R5_t5  1
-    x_R3_T1_B3  seq_R3_R5_t6  1
-    x_R3_T1_B3  seq_R3_R5_t7  1
+    x_R3_T1_B3  seq_R3_R4_t5  1
+    x_R3_T1_B3  seq_R3_R4_t6  1
+    x_R3_T1_B3  seq_R3_R4_t7  1
     x_R3_T1_A4  Obj       3200.4239556125435
     x_R3_T1_A4  once_R3   1
     x_R3_T1_A4  slot_T1_A4  1
@@ -530,11 +513,10 @@ COLUMNS
     x_R3_T1_A4  seq_R1_R3_t6  -1
     x_R3_T1_A4  seq_R1_R3_t7  -1
     x_R3_T1_A4  seq_R1_R3_t8  -1
-    x_R3_T1_A4  seq_R3_R5_t5  1
-    x_R3_T1_A4  seq_R3_R5_t6  1
-    x_R3_T1_A4  seq_R3_R5_t7  1
-    x_R3_T1_A4  seq_R3_R5_t8  1
-    x_R3_T1_A4  cap_T1_A3  1
+    x_R3_T1_A4  seq_R3_R4_t5  1
+    x_R3_T1_A4  seq_R3_R4_t6  1
+    x_R3_T1_A4  seq_R3_R4_t7  1
+    x_R3_T1_A4  seq_R3_R4_t8  1
     x_R3_T1_A4  cap_T1_A4  1
     x_R3_T1_B4  Obj       3600.4769500641114
     x_R3_T1_B4  once_R3   1
@@ -544,11 +526,11 @@ COLUMNS
     x_R3_T1_B4  seq_R1_R3_t7  -1
     x_R3_T1_B4  seq_R1_R3_t8  -1
     x_R3_T1_B4  seq_R1_R3_t9  -1
-    x_R3_T1_B4  seq_R3_R5_t5  1
-    x_R3_T1_B4  seq_R3_R5_t6  1
-    x_R3_T1_B4  seq_R3_R5_t7  1
-    x_R3_T1_B4  seq_R3_R5_t8  1
-    x_R3_T1_B4  seq_R3_R5_t9  1
+    x_R3_T1_B4  seq_R3_R4_t5  1
+    x_R3_T1_B4  seq_R3_R4_t6  1
+    x_R3_T1_B4  seq_R3_R4_t7  1
+    x_R3_T1_B4  seq_R3_R4_t8  1
+    x_R3_T1_B4  seq_R3_R4_t9  1
     x_R3_T1_B4  cap_T1_B4  1
     x_R3_T1_A5  Obj       4000.5299445156793
     x_R3_T1_A5  once_R3   1
@@ -559,13 +541,12 @@ COLUMNS
     x_R3_T1_A5  seq_R1_R3_t8  -1
     x_R3_T1_A5  seq_R1_R3_t9  -1
     x_R3_T1_A5  seq_R1_R3_t10  -1
-    x_R3_T1_A5  seq_R3_R5_t5  1
-    x_R3_T1_A5  seq_R3_R5_t6  1
-    x_R3_T1_A5  seq_R3_R5_t7  1
-    x_R3_T1_A5  seq_R3_R5_t8  1
-    x_R3_T1_A5  seq_R3_R5_t9  1
-    x_R3_T1_A5  seq_R3_R5_t10  1
-    x_R3_T1_A5  cap_T1_A3  1
+    x_R3_T1_A5  seq_R3_R4_t5  1
+    x_R3_T1_A5  seq_R3_R4_t6  1
+    x_R3_T1_A5  seq_R3_R4_t7  1
+    x_R3_T1_A5  seq_R3_R4_t8  1
+    x_R3_T1_A5  seq_R3_R4_t9  1
+    x_R3_T1_A5  seq_R3_R4_t10  1
     x_R3_T1_A5  cap_T1_A4  1
     x_R3_T1_A5  cap_T1_A5  1
     x_R3_T1_B5  Obj       4400.5829389672472
@@ -578,13 +559,13 @@ COLUMNS
     x_R3_T1_B5  seq_R1_R3_t9  -1
     x_R3_T1_B5  seq_R1_R3_t10  -1
     x_R3_T1_B5  seq_R1_R3_t11  -1
-    x_R3_T1_B5  seq_R3_R5_t5  1
-    x_R3_T1_B5  seq_R3_R5_t6  1
-    x_R3_T1_B5  seq_R3_R5_t7  1
-    x_R3_T1_B5  seq_R3_R5_t8  1
-    x_R3_T1_B5  seq_R3_R5_t9  1
-    x_R3_T1_B5  seq_R3_R5_t10  1
-    x_R3_T1_B5  seq_R3_R5_t11  1
+    x_R3_T1_B5  seq_R3_R4_t5  1
+    x_R3_T1_B5  seq_R3_R4_t6  1
+    x_R3_T1_B5  seq_R3_R4_t7  1
+    x_R3_T1_B5  seq_R3_R4_t8  1
+    x_R3_T1_B5  seq_R3_R4_t9  1
+    x_R3_T1_B5  seq_R3_R4_t10  1
+    x_R3_T1_B5  seq_R3_R4_t11  1
     x_R3_T1_B5  cap_T1_B4  1
     x_R3_T1_B5  cap_T1_B5  1
     x_R3_T1_A6  Obj       4800.6359334188155
@@ -598,15 +579,14 @@ COLUMNS
     x_R3_T1_A6  seq_R1_R3_t10  -1
     x_R3_T1_A6  seq_R1_R3_t11  -1
     x_R3_T1_A6  seq_R1_R3_t12  -1
-    x_R3_T1_A6  seq_R3_R5_t5  1
-    x_R3_T1_A6  seq_R3_R5_t6  1
-    x_R3_T1_A6  seq_R3_R5_t7  1
-    x_R3_T1_A6  seq_R3_R5_t8  1
-    x_R3_T1_A6  seq_R3_R5_t9  1
-    x_R3_T1_A6  seq_R3_R5_t10  1
-    x_R3_T1_A6  seq_R3_R5_t11  1
-    x_R3_T1_A6  seq_R3_R5_t12  1
-    x_R3_T1_A6  cap_T1_A3  1
+    x_R3_T1_A6  seq_R3_R4_t5  1
+    x_R3_T1_A6  seq_R3_R4_t6  1
+    x_R3_T1_A6  seq_R3_R4_t7  1
+    x_R3_T1_A6  seq_R3_R4_t8  1
+    x_R3_T1_A6  seq_R3_R4_t9  1
+    x_R3_T1_A6  seq_R3_R4_t10  1
+    x_R3_T1_A6  seq_R3_R4_t11  1
+    x_R3_T1_A6  seq_R3_R4_t12  1
     x_R3_T1_A6  cap_T1_A4  1
     x_R3_T1_A6  cap_T1_A5  1
     x_R3_T1_A6  cap_T1_A6  1
@@ -622,15 +602,15 @@ COLUMNS
     x_R3_T1_B6  seq_R1_R3_t11  -1
     x_R3_T1_B6  seq_R1_R3_t12  -1
     x_R3_T1_B6  seq_R1_R3_t13  -1
-    x_R3_T1_B6  seq_R3_R5_t5  1
-    x_R3_T1_B6  seq_R3_R5_t6  1
-    x_R3_T1_B6  seq_R3_R5_t7  1
-    x_R3_T1_B6  seq_R3_R5_t8  1
-    x_R3_T1_B6  seq_R3_R5_t9  1
-    x_R3_T1_B6  seq_R3_R5_t10  1
-    x_R3_T1_B6  seq_R3_R5_t11  1
-    x_R3_T1_B6  seq_R3_R5_t12  1
-    x_R3_T1_B6  seq_R3_R5_t13  1
+    x_R3_T1_B6  seq_R3_R4_t5  1
+    x_R3_T1_B6  seq_R3_R4_t6  1
+    x_R3_T1_B6  seq_R3_R4_t7  1
+    x_R3_T1_B6  seq_R3_R4_t8  1
+    x_R3_T1_B6  seq_R3_R4_t9  1
+    x_R3_T1_B6  seq_R3_R4_t10  1
+    x_R3_T1_B6  seq_R3_R4_t11  1
+    x_R3_T1_B6  seq_R3_R4_t12  1
+    x_R3_T1_B6  seq_R3_R4_t13  1
     x_R3_T1_B6  cap_T1_B4  1
     x_R3_T1_B6  cap_T1_B5  1
     x_R3_T1_A7  Obj       5600.7419223219513
@@ -646,17 +626,16 @@ COLUMNS
     x_R3_T1_A7  seq_R1_R3_t12  -1
     x_R3_T1_A7  seq_R1_R3_t13  -1
     x_R3_T1_A7  seq_R1_R3_t14  -1
-    x_R3_T1_A7  seq_R3_R5_t5  1
-    x_R3_T1_A7  seq_R3_R5_t6  1
-    x_R3_T1_A7  seq_R3_R5_t7  1
-    x_R3_T1_A7  seq_R3_R5_t8  1
-    x_R3_T1_A7  seq_R3_R5_t9  1
-    x_R3_T1_A7  seq_R3_R5_t10  1
-    x_R3_T1_A7  seq_R3_R5_t11  1
-    x_R3_T1_A7  seq_R3_R5_t12  1
-    x_R3_T1_A7  seq_R3_R5_t13  1
-    x_R3_T1_A7  seq_R3_R5_t14  1
-    x_R3_T1_A7  cap_T1_A3  1
+    x_R3_T1_A7  seq_R3_R4_t5  1
+    x_R3_T1_A7  seq_R3_R4_t6  1
+    x_R3_T1_A7  seq_R3_R4_t7  1
+    x_R3_T1_A7  seq_R3_R4_t8  1
+    x_R3_T1_A7  seq_R3_R4_t9  1
+    x_R3_T1_A7  seq_R3_R4_t10  1
+    x_R3_T1_A7  seq_R3_R4_t11  1
+    x_R3_T1_A7  seq_R3_R4_t12  1
+    x_R3_T1_A7  seq_R3_R4_t13  1
+    x_R3_T1_A7  seq_R3_R4_t14  1
     x_R3_T1_A7  cap_T1_A4  1
     x_R3_T1_A7  cap_T1_A5  1
     x_R3_T1_A7  cap_T1_A6  1
@@ -674,17 +653,17 @@ COLUMNS
     x_R3_T1_B7  seq_R1_R3_t13  -1
     x_R3_T1_B7  seq_R1_R3_t14  -1
     x_R3_T1_B7  seq_R1_R3_t15  -1
-    x_R3_T1_B7  seq_R3_R5_t5  1
-    x_R3_T1_B7  seq_R3_R5_t6  1
-    x_R3_T1_B7  seq_R3_R5_t7  1
-    x_R3_T1_B7  seq_R3_R5_t8  1
-    x_R3_T1_B7  seq_R3_R5_t9  1
-    x_R3_T1_B7  seq_R3_R5_t10  1
-    x_R3_T1_B7  seq_R3_R5_t11  1
-    x_R3_T1_B7  seq_R3_R5_t12  1
-    x_R3_T1_B7  seq_R3_R5_t13  1
-    x_R3_T1_B7  seq_R3_R5_t14  1
-    x_R3_T1_B7  seq_R3_R5_t15  1
+    x_R3_T1_B7  seq_R3_R4_t5  1
+    x_R3_T1_B7  seq_R3_R4_t6  1
+    x_R3_T1_B7  seq_R3_R4_t7  1
+    x_R3_T1_B7  seq_R3_R4_t8  1
+    x_R3_T1_B7  seq_R3_R4_t9  1
+    x_R3_T1_B7  seq_R3_R4_t10  1
+    x_R3_T1_B7  seq_R3_R4_t11  1
+    x_R3_T1_B7  seq_R3_R4_t12  1
+    x_R3_T1_B7  seq_R3_R4_t13  1
+    x_R3_T1_B7  seq_R3_R4_t14  1
+    x_R3_T1_B7  seq_R3_R4_t15  1
     x_R3_T1_B7  cap_T1_B4  1
     x_R3_T1_B7  cap_T1_B5  1
     x_R3_T1_A8  Obj       6400.847911225087
@@ -702,19 +681,18 @@ COLUMNS
     x_R3_T1_A8  seq_R1_R3_t14  -1
     x_R3_T1_A8  seq_R1_R3_t15  -1
     x_R3_T1_A8  seq_R1_R3_t16  -1
-    x_R3_T1_A8  seq_R3_R5_t5  1
-    x_R3_T1_A8  seq_R3_R5_t6  1
-    x_R3_T1_A8  seq_R3_R5_t7  1
-    x_R3_T1_A8  seq_R3_R5_t8  1
-    x_R3_T1_A8  seq_R3_R5_t9  1
-    x_R3_T1_A8  seq_R3_R5_t10  1
-    x_R3_T1_A8  seq_R3_R5_t11  1
-    x_R3_T1_A8  seq_R3_R5_t12  1
-    x_R3_T1_A8  seq_R3_R5_t13  1
-    x_R3_T1_A8  seq_R3_R5_t14  1
-    x_R3_T1_A8  seq_R3_R5_t15  1
-    x_R3_T1_A8  seq_R3_R5_t16  1
-    x_R3_T1_A8  cap_T1_A3  1
+    x_R3_T1_A8  seq_R3_R4_t5  1
+    x_R3_T1_A8  seq_R3_R4_t6  1
+    x_R3_T1_A8  seq_R3_R4_t7  1
+    x_R3_T1_A8  seq_R3_R4_t8  1
+    x_R3_T1_A8  seq_R3_R4_t9  1
+    x_R3_T1_A8  seq_R3_R4_t10  1
+    x_R3_T1_A8  seq_R3_R4_t11  1
+    x_R3_T1_A8  seq_R3_R4_t12  1
+    x_R3_T1_A8  seq_R3_R4_t13  1
+    x_R3_T1_A8  seq_R3_R4_t14  1
+    x_R3_T1_A8  seq_R3_R4_t15  1
+    x_R3_T1_A8  seq_R3_R4_t16  1
     x_R3_T1_A8  cap_T1_A4  1
     x_R3_T1_A8  cap_T1_A5  1
     x_R3_T1_A8  cap_T1_A6  1
@@ -734,19 +712,19 @@ COLUMNS
     x_R3_T1_B8  seq_R1_R3_t15  -1
     x_R3_T1_B8  seq_R1_R3_t16  -1
     x_R3_T1_B8  seq_R1_R3_t17  -1
-    x_R3_T1_B8  seq_R3_R5_t5  1
-    x_R3_T1_B8  seq_R3_R5_t6  1
-    x_R3_T1_B8  seq_R3_R5_t7  1
-    x_R3_T1_B8  seq_R3_R5_t8  1
-    x_R3_T1_B8  seq_R3_R5_t9  1
-    x_R3_T1_B8  seq_R3_R5_t10  1
-    x_R3_T1_B8  seq_R3_R5_t11  1
-    x_R3_T1_B8  seq_R3_R5_t12  1
-    x_R3_T1_B8  seq_R3_R5_t13  1
-    x_R3_T1_B8  seq_R3_R5_t14  1
-    x_R3_T1_B8  seq_R3_R5_t15  1
-    x_R3_T1_B8  seq_R3_R5_t16  1
-    x_R3_T1_B8  seq_R3_R5_t17  1
+    x_R3_T1_B8  seq_R3_R4_t5  1
+    x_R3_T1_B8  seq_R3_R4_t6  1
+    x_R3_T1_B8  seq_R3_R4_t7  1
+    x_R3_T1_B8  seq_R3_R4_t8  1
+    x_R3_T1_B8  seq_R3_R4_t9  1
+    x_R3_T1_B8  seq_R3_R4_t10  1
+    x_R3_T1_B8  seq_R3_R4_t11  1
+    x_R3_T1_B8  seq_R3_R4_t12  1
+    x_R3_T1_B8  seq_R3_R4_t13  1
+    x_R3_T1_B8  seq_R3_R4_t14  1
+    x_R3_T1_B8  seq_R3_R4_t15  1
+    x_R3_T1_B8  seq_R3_R4_t16  1
+    x_R3_T1_B8  seq_R3_R4_t17  1
     x_R3_T1_B8  cap_T1_B4  1
     x_R3_T1_B8  cap_T1_B5  1
     x_R3_T1_A9  Obj       7200.9539001282228
@@ -766,21 +744,20 @@ COLUMNS
     x_R3_T1_A9  seq_R1_R3_t16  -1
     x_R3_T1_A9  seq_R1_R3_t17  -1
     x_R3_T1_A9  seq_R1_R3_t18  -1
-    x_R3_T1_A9  seq_R3_R5_t5  1
-    x_R3_T1_A9  seq_R3_R5_t6  1
-    x_R3_T1_A9  seq_R3_R5_t7  1
-    x_R3_T1_A9  seq_R3_R5_t8  1
-    x_R3_T1_A9  seq_R3_R5_t9  1
-    x_R3_T1_A9  seq_R3_R5_t10  1
-    x_R3_T1_A9  seq_R3_R5_t11  1
-    x_R3_T1_A9  seq_R3_R5_t12  1
-    x_R3_T1_A9  seq_R3_R5_t13  1
-    x_R3_T1_A9  seq_R3_R5_t14  1
-    x_R3_T1_A9  seq_R3_R5_t15  1
-    x_R3_T1_A9  seq_R3_R5_t16  1
-    x_R3_T1_A9  seq_R3_R5_t17  1
-    x_R3_T1_A9  seq_R3_R5_t18  1
-    x_R3_T1_A9  cap_T1_A3  1
+    x_R3_T1_A9  seq_R3_R4_t5  1
+    x_R3_T1_A9  seq_R3_R4_t6  1
+    x_R3_T1_A9  seq_R3_R4_t7  1
+    x_R3_T1_A9  seq_R3_R4_t8  1
+    x_R3_T1_A9  seq_R3_R4_t9  1
+    x_R3_T1_A9  seq_R3_R4_t10  1
+    x_R3_T1_A9  seq_R3_R4_t11  1
+    x_R3_T1_A9  seq_R3_R4_t12  1
+    x_R3_T1_A9  seq_R3_R4_t13  1
+    x_R3_T1_A9  seq_R3_R4_t14  1
+    x_R3_T1_A9  seq_R3_R4_t15  1
+    x_R3_T1_A9  seq_R3_R4_t16  1
+    x_R3_T1_A9  seq_R3_R4_t17  1
+    x_R3_T1_A9  seq_R3_R4_t18  1
     x_R3_T1_A9  cap_T1_A4  1
     x_R3_T1_A9  cap_T1_A5  1
     x_R3_T1_A9  cap_T1_A6  1
@@ -801,21 +778,21 @@ COLUMNS
     x_R3_T1_B9  seq_R1_R3_t16  -1
     x_R3_T1_B9  seq_R1_R3_t17  -1
     x_R3_T1_B9  seq_R1_R3_t18  -1
-    x_R3_T1_B9  seq_R3_R5_t5  1
-    x_R3_T1_B9  seq_R3_R5_t6  1
-    x_R3_T1_B9  seq_R3_R5_t7  1
-    x_R3_T1_B9  seq_R3_R5_t8  1
-    x_R3_T1_B9  seq_R3_R5_t9  1
-    x_R3_T1_B9  seq_R3_R5_t10  1
-    x_R3_T1_B9  seq_R3_R5_t11  1
-    x_R3_T1_B9  seq_R3_R5_t12  1
-    x_R3_T1_B9  seq_R3_R5_t13  1
-    x_R3_T1_B9  seq_R3_R5_t14  1
-    x_R3_T1_B9  seq_R3_R5_t15  1
-    x_R3_T1_B9  seq_R3_R5_t16  1
-    x_R3_T1_B9  seq_R3_R5_t17  1
-    x_R3_T1_B9  seq_R3_R5_t18  1
-    x_R3_T1_B9  seq_R3_R5_t19  1
+    x_R3_T1_B9  seq_R3_R4_t5  1
+    x_R3_T1_B9  seq_R3_R4_t6  1
+    x_R3_T1_B9  seq_R3_R4_t7  1
+    x_R3_T1_B9  seq_R3_R4_t8  1
+    x_R3_T1_B9  seq_R3_R4_t9  1
+    x_R3_T1_B9  seq_R3_R4_t10  1
+    x_R3_T1_B9  seq_R3_R4_t11  1
+    x_R3_T1_B9  seq_R3_R4_t12  1
+    x_R3_T1_B9  seq_R3_R4_t13  1
+    x_R3_T1_B9  seq_R3_R4_t14  1
+    x_R3_T1_B9  seq_R3_R4_t15  1
+    x_R3_T1_B9  seq_R3_R4_t16  1
+    x_R3_T1_B9  seq_R3_R4_t17  1
+    x_R3_T1_B9  seq_R3_R4_t18  1
+    x_R3_T1_B9  seq_R3_R4_t19  1
     x_R3_T1_B9  cap_T1_B4  1
     x_R3_T1_B9  cap_T1_B5  1
     x_R3_T1_A10  Obj       8001.0598890313586
@@ -835,23 +812,22 @@ COLUMNS
     x_R3_T1_A10  seq_R1_R3_t16  -1
     x_R3_T1_A10  seq_R1_R3_t17  -1
     x_R3_T1_A10  seq_R1_R3_t18  -1
-    x_R3_T1_A10  seq_R3_R5_t5  1
-    x_R3_T1_A10  seq_R3_R5_t6  1
-    x_R3_T1_A10  seq_R3_R5_t7  1
-    x_R3_T1_A10  seq_R3_R5_t8  1
-    x_R3_T1_A10  seq_R3_R5_t9  1
-    x_R3_T1_A10  seq_R3_R5_t10  1
-    x_R3_T1_A10  seq_R3_R5_t11  1
-    x_R3_T1_A10  seq_R3_R5_t12  1
-    x_R3_T1_A10  seq_R3_R5_t13  1
-    x_R3_T1_A10  seq_R3_R5_t14  1
-    x_R3_T1_A10  seq_R3_R5_t15  1
-    x_R3_T1_A10  seq_R3_R5_t16  1
-    x_R3_T1_A10  seq_R3_R5_t17  1
-    x_R3_T1_A10  seq_R3_R5_t18  1
-    x_R3_T1_A10  seq_R3_R5_t19  1
-    x_R3_T1_A10  seq_R3_R5_t20  1
-    x_R3_T1_A10  cap_T1_A3  1
+    x_R3_T1_A10  seq_R3_R4_t5  1
+    x_R3_T1_A10  seq_R3_R4_t6  1
+    x_R3_T1_A10  seq_R3_R4_t7  1
+    x_R3_T1_A10  seq_R3_R4_t8  1
+    x_R3_T1_A10  seq_R3_R4_t9  1
+    x_R3_T1_A10  seq_R3_R4_t10  1
+    x_R3_T1_A10  seq_R3_R4_t11  1
+    x_R3_T1_A10  seq_R3_R4_t12  1
+    x_R3_T1_A10  seq_R3_R4_t13  1
+    x_R3_T1_A10  seq_R3_R4_t14  1
+    x_R3_T1_A10  seq_R3_R4_t15  1
+    x_R3_T1_A10  seq_R3_R4_t16  1
+    x_R3_T1_A10  seq_R3_R4_t17  1
+    x_R3_T1_A10  seq_R3_R4_t18  1
+    x_R3_T1_A10  seq_R3_R4_t19  1
+    x_R3_T1_A10  seq_R3_R4_t20  1
     x_R3_T1_A10  cap_T1_A4  1
     x_R3_T1_A10  cap_T1_A5  1
     x_R3_T1_A10  cap_T1_A6  1
@@ -861,357 +837,349 @@ COLUMNS
     x_R4_T1_B2  Obj       2000.2649722578396
     x_R4_T1_B2  once_R4   1
     x_R4_T1_B2  slot_T1_B2  1
-    x_R4_T1_B2  seq_R4_R2_t5  1
-    x_R4_T1_B2  seq_R5_R4_t5  -1
+    x_R4_T1_B2  seq_R3_R4_t5  -1
+    x_R4_T1_B2  seq_R4_R5_t5  1
     x_R4_T1_A3  Obj       2400.3179667094078
     x_R4_T1_A3  once_R4   1
     x_R4_T1_A3  slot_T1_A3  1
-    x_R4_T1_A3  seq_R4_R2_t5  1
-    x_R4_T1_A3  seq_R4_R2_t6  1
-    x_R4_T1_A3  seq_R5_R4_t5  -1
-    x_R4_T1_A3  seq_R5_R4_t6  -1
-    x_R4_T1_A3  cap_T1_A3  1
+    x_R4_T1_A3  seq_R3_R4_t5  -1
+    x_R4_T1_A3  seq_R3_R4_t6  -1
+    x_R4_T1_A3  seq_R4_R5_t5  1
+    x_R4_T1_A3  seq_R4_R5_t6  1
     x_R4_T1_B3  Obj       2800.3709611609756
     x_R4_T1_B3  once_R4   1
     x_R4_T1_B3  slot_T1_B3  1
-    x_R4_T1_B3  seq_R4_R2_t5  1
-    x_R4_T1_B3  seq_R4_R2_t6  1
-    x_R4_T1_B3  seq_R4_R2_t7  1
-    x_R4_T1_B3  seq_R5_R4_t5  -1
-    x_R4_T1_B3  seq_R5_R4_t6  -1
-    x_R4_T1_B3  seq_R5_R4_t7  -1
+    x_R4_T1_B3  seq_R3_R4_t5  -1
+    x_R4_T1_B3  seq_R3_R4_t6  -1
+    x_R4_T1_B3  seq_R3_R4_t7  -1
+    x_R4_T1_B3  seq_R4_R5_t5  1
+    x_R4_T1_B3  seq_R4_R5_t6  1
+    x_R4_T1_B3  seq_R4_R5_t7  1
     x_R4_T1_A4  Obj       3200.4239556125435
     x_R4_T1_A4  once_R4   1
     x_R4_T1_A4  slot_T1_A4  1
-    x_R4_T1_A4  seq_R4_R2_t5  1
-    x_R4_T1_A4  seq_R4_R2_t6  1
-    x_R4_T1_A4  seq_R4_R2_t7  1
-    x_R4_T1_A4  seq_R4_R2_t8  1
-    x_R4_T1_A4  seq_R5_R4_t5  -1
-    x_R4_T1_A4  seq_R5_R4_t6  -1
-    x_R4_T1_A4  seq_R5_R4_t7  -1
-    x_R4_T1_A4  seq_R5_R4_t8  -1
-    x_R4_T1_A4  cap_T1_A3  1
+    x_R4_T1_A4  seq_R3_R4_t5  -1
+    x_R4_T1_A4  seq_R3_R4_t6  -1
+    x_R4_T1_A4  seq_R3_R4_t7  -1
+    x_R4_T1_A4  seq_R3_R4_t8  -1
+    x_R4_T1_A4  seq_R4_R5_t5  1
+    x_R4_T1_A4  seq_R4_R5_t6  1
+    x_R4_T1_A4  seq_R4_R5_t7  1
+    x_R4_T1_A4  seq_R4_R5_t8  1
     x_R4_T1_A4  cap_T1_A4  1
     x_R4_T1_B4  Obj       3600.4769500641114
     x_R4_T1_B4  once_R4   1
     x_R4_T1_B4  slot_T1_B4  1
-    x_R4_T1_B4  seq_R4_R2_t5  1
-    x_R4_T1_B4  seq_R4_R2_t6  1
-    x_R4_T1_B4  seq_R4_R2_t7  1
-    x_R4_T1_B4  seq_R4_R2_t8  1
-    x_R4_T1_B4  seq_R4_R2_t9  1
-    x_R4_T1_B4  seq_R5_R4_t5  -1
-    x_R4_T1_B4  seq_R5_R4_t6  -1
-    x_R4_T1_B4  seq_R5_R4_t7  -1
-    x_R4_T1_B4  seq_R5_R4_t8  -1
-    x_R4_T1_B4  seq_R5_R4_t9  -1
+    x_R4_T1_B4  seq_R3_R4_t5  -1
+    x_R4_T1_B4  seq_R3_R4_t6  -1
+    x_R4_T1_B4  seq_R3_R4_t7  -1
+    x_R4_T1_B4  seq_R3_R4_t8  -1
+    x_R4_T1_B4  seq_R3_R4_t9  -1
+    x_R4_T1_B4  seq_R4_R5_t5  1
+    x_R4_T1_B4  seq_R4_R5_t6  1
+    x_R4_T1_B4  seq_R4_R5_t7  1
+    x_R4_T1_B4  seq_R4_R5_t8  1
+    x_R4_T1_B4  seq_R4_R5_t9  1
     x_R4_T1_B4  cap_T1_B4  1
     x_R4_T1_A5  Obj       4000.5299445156793
     x_R4_T1_A5  once_R4   1
     x_R4_T1_A5  slot_T1_A5  1
-    x_R4_T1_A5  seq_R4_R2_t5  1
-    x_R4_T1_A5  seq_R4_R2_t6  1
-    x_R4_T1_A5  seq_R4_R2_t7  1
-    x_R4_T1_A5  seq_R4_R2_t8  1
-    x_R4_T1_A5  seq_R4_R2_t9  1
-    x_R4_T1_A5  seq_R4_R2_t10  1
-    x_R4_T1_A5  seq_R5_R4_t5  -1
-    x_R4_T1_A5  seq_R5_R4_t6  -1
-    x_R4_T1_A5  seq_R5_R4_t7  -1
-    x_R4_T1_A5  seq_R5_R4_t8  -1
-    x_R4_T1_A5  seq_R5_R4_t9  -1
-    x_R4_T1_A5  seq_R5_R4_t10  -1
-    x_R4_T1_A5  cap_T1_A3  1
+    x_R4_T1_A5  seq_R3_R4_t5  -1
+    x_R4_T1_A5  seq_R3_R4_t6  -1
+    x_R4_T1_A5  seq_R3_R4_t7  -1
+    x_R4_T1_A5  seq_R3_R4_t8  -1
+    x_R4_T1_A5  seq_R3_R4_t9  -1
+    x_R4_T1_A5  seq_R3_R4_t10  -1
+    x_R4_T1_A5  seq_R4_R5_t5  1
+    x_R4_T1_A5  seq_R4_R5_t6  1
+    x_R4_T1_A5  seq_R4_R5_t7  1
+    x_R4_T1_A5  seq_R4_R5_t8  1
+    x_R4_T1_A5  seq_R4_R5_t9  1
+    x_R4_T1_A5  seq_R4_R5_t10  1
     x_R4_T1_A5  cap_T1_A4  1
     x_R4_T1_A5  cap_T1_A5  1
     x_R4_T1_B5  Obj       4400.5829389672472
     x_R4_T1_B5  once_R4   1
     x_R4_T1_B5  slot_T1_B5  1
-    x_R4_T1_B5  seq_R4_R2_t5  1
-    x_R4_T1_B5  seq_R4_R2_t6  1
-    x_R4_T1_B5  seq_R4_R2_t7  1
-    x_R4_T1_B5  seq_R4_R2_t8  1
-    x_R4_T1_B5  seq_R4_R2_t9  1
-    x_R4_T1_B5  seq_R4_R2_t10  1
-    x_R4_T1_B5  seq_R4_R2_t11  1
-    x_R4_T1_B5  seq_R5_R4_t5  -1
-    x_R4_T1_B5  seq_R5_R4_t6  -1
-    x_R4_T1_B5  seq_R5_R4_t7  -1
-    x_R4_T1_B5  seq_R5_R4_t8  -1
-    x_R4_T1_B5  seq_R5_R4_t9  -1
-    x_R4_T1_B5  seq_R5_R4_t10  -1
-    x_R4_T1_B5  seq_R5_R4_t11  -1
+    x_R4_T1_B5  seq_R3_R4_t5  -1
+    x_R4_T1_B5  seq_R3_R4_t6  -1
+    x_R4_T1_B5  seq_R3_R4_t7  -1
+    x_R4_T1_B5  seq_R3_R4_t8  -1
+    x_R4_T1_B5  seq_R3_R4_t9  -1
+    x_R4_T1_B5  seq_R3_R4_t10  -1
+    x_R4_T1_B5  seq_R3_R4_t11  -1
+    x_R4_T1_B5  seq_R4_R5_t5  1
+    x_R4_T1_B5  seq_R4_R5_t6  1
+    x_R4_T1_B5  seq_R4_R5_t7  1
+    x_R4_T1_B5  seq_R4_R5_t8  1
+    x_R4_T1_B5  seq_R4_R5_t9  1
+    x_R4_T1_B5  seq_R4_R5_t10  1
+    x_R4_T1_B5  seq_R4_R5_t11  1
     x_R4_T1_B5  cap_T1_B4  1
     x_R4_T1_B5  cap_T1_B5  1
     x_R4_T1_A6  Obj       4800.6359334188155
     x_R4_T1_A6  once_R4   1
     x_R4_T1_A6  slot_T1_A6  1
-    x_R4_T1_A6  seq_R4_R2_t5  1
-    x_R4_T1_A6  seq_R4_R2_t6  1
-    x_R4_T1_A6  seq_R4_R2_t7  1
-    x_R4_T1_A6  seq_R4_R2_t8  1
-    x_R4_T1_A6  seq_R4_R2_t9  1
-    x_R4_T1_A6  seq_R4_R2_t10  1
-    x_R4_T1_A6  seq_R4_R2_t11  1
-    x_R4_T1_A6  seq_R4_R2_t12  1
-    x_R4_T1_A6  seq_R5_R4_t5  -1
-    x_R4_T1_A6  seq_R5_R4_t6  -1
-    x_R4_T1_A6  seq_R5_R4_t7  -1
-    x_R4_T1_A6  seq_R5_R4_t8  -1
-    x_R4_T1_A6  seq_R5_R4_t9  -1
-    x_R4_T1_A6  seq_R5_R4_t10  -1
-    x_R4_T1_A6  seq_R5_R4_t11  -1
-    x_R4_T1_A6  seq_R5_R4_t12  -1
-    x_R4_T1_A6  cap_T1_A3  1
+    x_R4_T1_A6  seq_R3_R4_t5  -1
+    x_R4_T1_A6  seq_R3_R4_t6  -1
+    x_R4_T1_A6  seq_R3_R4_t7  -1
+    x_R4_T1_A6  seq_R3_R4_t8  -1
+    x_R4_T1_A6  seq_R3_R4_t9  -1
+    x_R4_T1_A6  seq_R3_R4_t10  -1
+    x_R4_T1_A6  seq_R3_R4_t11  -1
+    x_R4_T1_A6  seq_R3_R4_t12  -1
+    x_R4_T1_A6  seq_R4_R5_t5  1
+    x_R4_T1_A6  seq_R4_R5_t6  1
+    x_R4_T1_A6  seq_R4_R5_t7  1
+    x_R4_T1_A6  seq_R4_R5_t8  1
+    x_R4_T1_A6  seq_R4_R5_t9  1
+    x_R4_T1_A6  seq_R4_R5_t10  1
+    x_R4_T1_A6  seq_R4_R5_t11  1
+    x_R4_T1_A6  seq_R4_R5_t12  1
     x_R4_T1_A6  cap_T1_A4  1
     x_R4_T1_A6  cap_T1_A5  1
     x_R4_T1_A6  cap_T1_A6  1
     x_R4_T1_B6  Obj       5200.6889278703838
     x_R4_T1_B6  once_R4   1
     x_R4_T1_B6  slot_T1_B6  1
-    x_R4_T1_B6  seq_R4_R2_t5  1
-    x_R4_T1_B6  seq_R4_R2_t6  1
-    x_R4_T1_B6  seq_R4_R2_t7  1
-    x_R4_T1_B6  seq_R4_R2_t8  1
-    x_R4_T1_B6  seq_R4_R2_t9  1
-    x_R4_T1_B6  seq_R4_R2_t10  1
-    x_R4_T1_B6  seq_R4_R2_t11  1
-    x_R4_T1_B6  seq_R4_R2_t12  1
-    x_R4_T1_B6  seq_R4_R2_t13  1
-    x_R4_T1_B6  seq_R5_R4_t5  -1
-    x_R4_T1_B6  seq_R5_R4_t6  -1
-    x_R4_T1_B6  seq_R5_R4_t7  -1
-    x_R4_T1_B6  seq_R5_R4_t8  -1
-    x_R4_T1_B6  seq_R5_R4_t9  -1
-    x_R4_T1_B6  seq_R5_R4_t10  -1
-    x_R4_T1_B6  seq_R5_R4_t11  -1
-    x_R4_T1_B6  seq_R5_R4_t12  -1
-    x_R4_T1_B6  seq_R5_R4_t13  -1
+    x_R4_T1_B6  seq_R3_R4_t5  -1
+    x_R4_T1_B6  seq_R3_R4_t6  -1
+    x_R4_T1_B6  seq_R3_R4_t7  -1
+    x_R4_T1_B6  seq_R3_R4_t8  -1
+    x_R4_T1_B6  seq_R3_R4_t9  -1
+    x_R4_T1_B6  seq_R3_R4_t10  -1
+    x_R4_T1_B6  seq_R3_R4_t11  -1
+    x_R4_T1_B6  seq_R3_R4_t12  -1
+    x_R4_T1_B6  seq_R3_R4_t13  -1
+    x_R4_T1_B6  seq_R4_R5_t5  1
+    x_R4_T1_B6  seq_R4_R5_t6  1
+    x_R4_T1_B6  seq_R4_R5_t7  1
+    x_R4_T1_B6  seq_R4_R5_t8  1
+    x_R4_T1_B6  seq_R4_R5_t9  1
+    x_R4_T1_B6  seq_R4_R5_t10  1
+    x_R4_T1_B6  seq_R4_R5_t11  1
+    x_R4_T1_B6  seq_R4_R5_t12  1
+    x_R4_T1_B6  seq_R4_R5_t13  1
     x_R4_T1_B6  cap_T1_B4  1
     x_R4_T1_B6  cap_T1_B5  1
     x_R4_T1_A7  Obj       5600.7419223219513
     x_R4_T1_A7  once_R4   1
     x_R4_T1_A7  slot_T1_A7  1
-    x_R4_T1_A7  seq_R4_R2_t5  1
-    x_R4_T1_A7  seq_R4_R2_t6  1
-    x_R4_T1_A7  seq_R4_R2_t7  1
-    x_R4_T1_A7  seq_R4_R2_t8  1
-    x_R4_T1_A7  seq_R4_R2_t9  1
-    x_R4_T1_A7  seq_R4_R2_t10  1
-    x_R4_T1_A7  seq_R4_R2_t11  1
-    x_R4_T1_A7  seq_R4_R2_t12  1
-    x_R4_T1_A7  seq_R4_R2_t13  1
-    x_R4_T1_A7  seq_R4_R2_t14  1
-    x_R4_T1_A7  seq_R5_R4_t5  -1
-    x_R4_T1_A7  seq_R5_R4_t6  -1
-    x_R4_T1_A7  seq_R5_R4_t7  -1
-    x_R4_T1_A7  seq_R5_R4_t8  -1
-    x_R4_T1_A7  seq_R5_R4_t9  -1
-    x_R4_T1_A7  seq_R5_R4_t10  -1
-    x_R4_T1_A7  seq_R5_R4_t11  -1
-    x_R4_T1_A7  seq_R5_R4_t12  -1
-    x_R4_T1_A7  seq_R5_R4_t13  -1
-    x_R4_T1_A7  seq_R5_R4_t14  -1
-    x_R4_T1_A7  cap_T1_A3  1
+    x_R4_T1_A7  seq_R3_R4_t5  -1
+    x_R4_T1_A7  seq_R3_R4_t6  -1
+    x_R4_T1_A7  seq_R3_R4_t7  -1
+    x_R4_T1_A7  seq_R3_R4_t8  -1
+    x_R4_T1_A7  seq_R3_R4_t9  -1
+    x_R4_T1_A7  seq_R3_R4_t10  -1
+    x_R4_T1_A7  seq_R3_R4_t11  -1
+    x_R4_T1_A7  seq_R3_R4_t12  -1
+    x_R4_T1_A7  seq_R3_R4_t13  -1
+    x_R4_T1_A7  seq_R3_R4_t14  -1
+    x_R4_T1_A7  seq_R4_R5_t5  1
+    x_R4_T1_A7  seq_R4_R5_t6  1
+    x_R4_T1_A7  seq_R4_R5_t7  1
+    x_R4_T1_A7  seq_R4_R5_t8  1
+    x_R4_T1_A7  seq_R4_R5_t9  1
+    x_R4_T1_A7  seq_R4_R5_t10  1
+    x_R4_T1_A7  seq_R4_R5_t11  1
+    x_R4_T1_A7  seq_R4_R5_t12  1
+    x_R4_T1_A7  seq_R4_R5_t13  1
+    x_R4_T1_A7  seq_R4_R5_t14  1
     x_R4_T1_A7  cap_T1_A4  1
     x_R4_T1_A7  cap_T1_A5  1
     x_R4_T1_A7  cap_T1_A6  1
     x_R4_T1_B7  Obj       6000.7949167735196
     x_R4_T1_B7  once_R4   1
     x_R4_T1_B7  slot_T1_B7  1
-    x_R4_T1_B7  seq_R4_R2_t5  1
-    x_R4_T1_B7  seq_R4_R2_t6  1
-    x_R4_T1_B7  seq_R4_R2_t7  1
-    x_R4_T1_B7  seq_R4_R2_t8  1
-    x_R4_T1_B7  seq_R4_R2_t9  1
-    x_R4_T1_B7  seq_R4_R2_t10  1
-    x_R4_T1_B7  seq_R4_R2_t11  1
-    x_R4_T1_B7  seq_R4_R2_t12  1
-    x_R4_T1_B7  seq_R4_R2_t13  1
-    x_R4_T1_B7  seq_R4_R2_t14  1
-    x_R4_T1_B7  seq_R4_R2_t15  1
-    x_R4_T1_B7  seq_R5_R4_t5  -1
-    x_R4_T1_B7  seq_R5_R4_t6  -1
-    x_R4_T1_B7  seq_R5_R4_t7  -1
-    x_R4_T1_B7  seq_R5_R4_t8  -1
-    x_R4_T1_B7  seq_R5_R4_t9  -1
-    x_R4_T1_B7  seq_R5_R4_t10  -1
-    x_R4_T1_B7  seq_R5_R4_t11  -1
-    x_R4_T1_B7  seq_R5_R4_t12  -1
-    x_R4_T1_B7  seq_R5_R4_t13  -1
-    x_R4_T1_B7  seq_R5_R4_t14  -1
-    x_R4_T1_B7  seq_R5_R4_t15  -1
+    x_R4_T1_B7  seq_R3_R4_t5  -1
+    x_R4_T1_B7  seq_R3_R4_t6  -1
+    x_R4_T1_B7  seq_R3_R4_t7  -1
+    x_R4_T1_B7  seq_R3_R4_t8  -1
+    x_R4_T1_B7  seq_R3_R4_t9  -1
+    x_R4_T1_B7  seq_R3_R4_t10  -1
+    x_R4_T1_B7  seq_R3_R4_t11  -1
+    x_R4_T1_B7  seq_R3_R4_t12  -1
+    x_R4_T1_B7  seq_R3_R4_t13  -1
+    x_R4_T1_B7  seq_R3_R4_t14  -1
+    x_R4_T1_B7  seq_R3_R4_t15  -1
+    x_R4_T1_B7  seq_R4_R5_t5  1
+    x_R4_T1_B7  seq_R4_R5_t6  1
+    x_R4_T1_B7  seq_R4_R5_t7  1
+    x_R4_T1_B7  seq_R4_R5_t8  1
+    x_R4_T1_B7  seq_R4_R5_t9  1
+    x_R4_T1_B7  seq_R4_R5_t10  1
+    x_R4_T1_B7  seq_R4_R5_t11  1
+    x_R4_T1_B7  seq_R4_R5_t12  1
+    x_R4_T1_B7  seq_R4_R5_t13  1
+    x_R4_T1_B7  seq_R4_R5_t14  1
+    x_R4_T1_B7  seq_R4_R5_t15  1
     x_R4_T1_B7  cap_T1_B4  1
     x_R4_T1_B7  cap_T1_B5  1
     x_R4_T1_A8  Obj       6400.847911225087
     x_R4_T1_A8  once_R4   1
     x_R4_T1_A8  slot_T1_A8  1
-    x_R4_T1_A8  seq_R4_R2_t5  1
-    x_R4_T1_A8  seq_R4_R2_t6  1
-    x_R4_T1_A8  seq_R4_R2_t7  1
-    x_R4_T1_A8  seq_R4_R2_t8  1
-    x_R4_T1_A8  seq_R4_R2_t9  1
-    x_R4_T1_A8  seq_R4_R2_t10  1
-    x_R4_T1_A8  seq_R4_R2_t11  1
-    x_R4_T1_A8  seq_R4_R2_t12  1
-    x_R4_T1_A8  seq_R4_R2_t13  1
-    x_R4_T1_A8  seq_R4_R2_t14  1
-    x_R4_T1_A8  seq_R4_R2_t15  1
-    x_R4_T1_A8  seq_R4_R2_t16  1
-    x_R4_T1_A8  seq_R5_R4_t5  -1
-    x_R4_T1_A8  seq_R5_R4_t6  -1
-    x_R4_T1_A8  seq_R5_R4_t7  -1
-    x_R4_T1_A8  seq_R5_R4_t8  -1
-    x_R4_T1_A8  seq_R5_R4_t9  -1
-    x_R4_T1_A8  seq_R5_R4_t10  -1
-    x_R4_T1_A8  seq_R5_R4_t11  -1
-    x_R4_T1_A8  seq_R5_R4_t12  -1
-    x_R4_T1_A8  seq_R5_R4_t13  -1
-    x_R4_T1_A8  seq_R5_R4_t14  -1
-    x_R4_T1_A8  seq_R5_R4_t15  -1
-    x_R4_T1_A8  seq_R5_R4_t16  -1
-    x_R4_T1_A8  cap_T1_A3  1
+    x_R4_T1_A8  seq_R3_R4_t5  -1
+    x_R4_T1_A8  seq_R3_R4_t6  -1
+    x_R4_T1_A8  seq_R3_R4_t7  -1
+    x_R4_T1_A8  seq_R3_R4_t8  -1
+    x_R4_T1_A8  seq_R3_R4_t9  -1
+    x_R4_T1_A8  seq_R3_R4_t10  -1
+    x_R4_T1_A8  seq_R3_R4_t11  -1
+    x_R4_T1_A8  seq_R3_R4_t12  -1
+    x_R4_T1_A8  seq_R3_R4_t13  -1
+    x_R4_T1_A8  seq_R3_R4_t14  -1
+    x_R4_T1_A8  seq_R3_R4_t15  -1
+    x_R4_T1_A8  seq_R3_R4_t16  -1
+    x_R4_T1_A8  seq_R4_R5_t5  1
+    x_R4_T1_A8  seq_R4_R5_t6  1
+    x_R4_T1_A8  seq_R4_R5_t7  1
+    x_R4_T1_A8  seq_R4_R5_t8  1
+    x_R4_T1_A8  seq_R4_R5_t9  1
+    x_R4_T1_A8  seq_R4_R5_t10  1
+    x_R4_T1_A8  seq_R4_R5_t11  1
+    x_R4_T1_A8  seq_R4_R5_t12  1
+    x_R4_T1_A8  seq_R4_R5_t13  1
+    x_R4_T1_A8  seq_R4_R5_t14  1
+    x_R4_T1_A8  seq_R4_R5_t15  1
+    x_R4_T1_A8  seq_R4_R5_t16  1
     x_R4_T1_A8  cap_T1_A4  1
     x_R4_T1_A8  cap_T1_A5  1
     x_R4_T1_A8  cap_T1_A6  1
     x_R4_T1_B8  Obj       6800.9009056766554
     x_R4_T1_B8  once_R4   1
     x_R4_T1_B8  slot_T1_B8  1
-    x_R4_T1_B8  seq_R4_R2_t5  1
-    x_R4_T1_B8  seq_R4_R2_t6  1
-    x_R4_T1_B8  seq_R4_R2_t7  1
-    x_R4_T1_B8  seq_R4_R2_t8  1
-    x_R4_T1_B8  seq_R4_R2_t9  1
-    x_R4_T1_B8  seq_R4_R2_t10  1
-    x_R4_T1_B8  seq_R4_R2_t11  1
-    x_R4_T1_B8  seq_R4_R2_t12  1
-    x_R4_T1_B8  seq_R4_R2_t13  1
-    x_R4_T1_B8  seq_R4_R2_t14  1
-    x_R4_T1_B8  seq_R4_R2_t15  1
-    x_R4_T1_B8  seq_R4_R2_t16  1
-    x_R4_T1_B8  seq_R4_R2_t17  1
-    x_R4_T1_B8  seq_R5_R4_t5  -1
-    x_R4_T1_B8  seq_R5_R4_t6  -1
-    x_R4_T1_B8  seq_R5_R4_t7  -1
-    x_R4_T1_B8  seq_R5_R4_t8  -1
-    x_R4_T1_B8  seq_R5_R4_t9  -1
-    x_R4_T1_B8  seq_R5_R4_t10  -1
-    x_R4_T1_B8  seq_R5_R4_t11  -1
-    x_R4_T1_B8  seq_R5_R4_t12  -1
-    x_R4_T1_B8  seq_R5_R4_t13  -1
-    x_R4_T1_B8  seq_R5_R4_t14  -1
-    x_R4_T1_B8  seq_R5_R4_t15  -1
-    x_R4_T1_B8  seq_R5_R4_t16  -1
-    x_R4_T1_B8  seq_R5_R4_t17  -1
+    x_R4_T1_B8  seq_R3_R4_t5  -1
+    x_R4_T1_B8  seq_R3_R4_t6  -1
+    x_R4_T1_B8  seq_R3_R4_t7  -1
+    x_R4_T1_B8  seq_R3_R4_t8  -1
+    x_R4_T1_B8  seq_R3_R4_t9  -1
+    x_R4_T1_B8  seq_R3_R4_t10  -1
+    x_R4_T1_B8  seq_R3_R4_t11  -1
+    x_R4_T1_B8  seq_R3_R4_t12  -1
+    x_R4_T1_B8  seq_R3_R4_t13  -1
+    x_R4_T1_B8  seq_R3_R4_t14  -1
+    x_R4_T1_B8  seq_R3_R4_t15  -1
+    x_R4_T1_B8  seq_R3_R4_t16  -1
+    x_R4_T1_B8  seq_R3_R4_t17  -1
+    x_R4_T1_B8  seq_R4_R5_t5  1
+    x_R4_T1_B8  seq_R4_R5_t6  1
+    x_R4_T1_B8  seq_R4_R5_t7  1
+    x_R4_T1_B8  seq_R4_R5_t8  1
+    x_R4_T1_B8  seq_R4_R5_t9  1
+    x_R4_T1_B8  seq_R4_R5_t10  1
+    x_R4_T1_B8  seq_R4_R5_t11  1
+    x_R4_T1_B8  seq_R4_R5_t12  1
+    x_R4_T1_B8  seq_R4_R5_t13  1
+    x_R4_T1_B8  seq_R4_R5_t14  1
+    x_R4_T1_B8  seq_R4_R5_t15  1
+    x_R4_T1_B8  seq_R4_R5_t16  1
+    x_R4_T1_B8  seq_R4_R5_t17  1
     x_R4_T1_B8  cap_T1_B4  1
     x_R4_T1_B8  cap_T1_B5  1
     x_R4_T1_A9  Obj       7200.9539001282228
     x_R4_T1_A9  once_R4   1
     x_R4_T1_A9  slot_T1_A9  1
-    x_R4_T1_A9  seq_R4_R2_t5  1
-    x_R4_T1_A9  seq_R4_R2_t6  1
-    x_R4_T1_A9  seq_R4_R2_t7  1
-    x_R4_T1_A9  seq_R4_R2_t8  1
-    x_R4_T1_A9  seq_R4_R2_t9  1
-    x_R4_T1_A9  seq_R4_R2_t10  1
-    x_R4_T1_A9  seq_R4_R2_t11  1
-    x_R4_T1_A9  seq_R4_R2_t12  1
-    x_R4_T1_A9  seq_R4_R2_t13  1
-    x_R4_T1_A9  seq_R4_R2_t14  1
-    x_R4_T1_A9  seq_R4_R2_t15  1
-    x_R4_T1_A9  seq_R4_R2_t16  1
-    x_R4_T1_A9  seq_R4_R2_t17  1
-    x_R4_T1_A9  seq_R4_R2_t18  1
-    x_R4_T1_A9  seq_R5_R4_t5  -1
-    x_R4_T1_A9  seq_R5_R4_t6  -1
-    x_R4_T1_A9  seq_R5_R4_t7  -1
-    x_R4_T1_A9  seq_R5_R4_t8  -1
-    x_R4_T1_A9  seq_R5_R4_t9  -1
-    x_R4_T1_A9  seq_R5_R4_t10  -1
-    x_R4_T1_A9  seq_R5_R4_t11  -1
-    x_R4_T1_A9  seq_R5_R4_t12  -1
-    x_R4_T1_A9  seq_R5_R4_t13  -1
-    x_R4_T1_A9  seq_R5_R4_t14  -1
-    x_R4_T1_A9  seq_R5_R4_t15  -1
-    x_R4_T1_A9  seq_R5_R4_t16  -1
-    x_R4_T1_A9  seq_R5_R4_t17  -1
-    x_R4_T1_A9  seq_R5_R4_t18  -1
-    x_R4_T1_A9  cap_T1_A3  1
+    x_R4_T1_A9  seq_R3_R4_t5  -1
+    x_R4_T1_A9  seq_R3_R4_t6  -1
+    x_R4_T1_A9  seq_R3_R4_t7  -1
+    x_R4_T1_A9  seq_R3_R4_t8  -1
+    x_R4_T1_A9  seq_R3_R4_t9  -1
+    x_R4_T1_A9  seq_R3_R4_t10  -1
+    x_R4_T1_A9  seq_R3_R4_t11  -1
+    x_R4_T1_A9  seq_R3_R4_t12  -1
+    x_R4_T1_A9  seq_R3_R4_t13  -1
+    x_R4_T1_A9  seq_R3_R4_t14  -1
+    x_R4_T1_A9  seq_R3_R4_t15  -1
+    x_R4_T1_A9  seq_R3_R4_t16  -1
+    x_R4_T1_A9  seq_R3_R4_t17  -1
+    x_R4_T1_A9  seq_R3_R4_t18  -1
+    x_R4_T1_A9  seq_R4_R5_t5  1
+    x_R4_T1_A9  seq_R4_R5_t6  1
+    x_R4_T1_A9  seq_R4_R5_t7  1
+    x_R4_T1_A9  seq_R4_R5_t8  1
+    x_R4_T1_A9  seq_R4_R5_t9  1
+    x_R4_T1_A9  seq_R4_R5_t10  1
+    x_R4_T1_A9  seq_R4_R5_t11  1
+    x_R4_T1_A9  seq_R4_R5_t12  1
+    x_R4_T1_A9  seq_R4_R5_t13  1
+    x_R4_T1_A9  seq_R4_R5_t14  1
+    x_R4_T1_A9  seq_R4_R5_t15  1
+    x_R4_T1_A9  seq_R4_R5_t16  1
+    x_R4_T1_A9  seq_R4_R5_t17  1
+    x_R4_T1_A9  seq_R4_R5_t18  1
     x_R4_T1_A9  cap_T1_A4  1
     x_R4_T1_A9  cap_T1_A5  1
     x_R4_T1_A9  cap_T1_A6  1
     x_R4_T1_B9  Obj       7601.0068945797912
     x_R4_T1_B9  once_R4   1
     x_R4_T1_B9  slot_T1_B9  1
-    x_R4_T1_B9  seq_R4_R2_t5  1
-    x_R4_T1_B9  seq_R4_R2_t6  1
-    x_R4_T1_B9  seq_R4_R2_t7  1
-    x_R4_T1_B9  seq_R4_R2_t8  1
-    x_R4_T1_B9  seq_R4_R2_t9  1
-    x_R4_T1_B9  seq_R4_R2_t10  1
-    x_R4_T1_B9  seq_R4_R2_t11  1
-    x_R4_T1_B9  seq_R4_R2_t12  1
-    x_R4_T1_B9  seq_R4_R2_t13  1
-    x_R4_T1_B9  seq_R4_R2_t14  1
-    x_R4_T1_B9  seq_R4_R2_t15  1
-    x_R4_T1_B9  seq_R4_R2_t16  1
-    x_R4_T1_B9  seq_R4_R2_t17  1
-    x_R4_T1_B9  seq_R4_R2_t18  1
-    x_R4_T1_B9  seq_R4_R2_t19  1
-    x_R4_T1_B9  seq_R5_R4_t5  -1
-    x_R4_T1_B9  seq_R5_R4_t6  -1
-    x_R4_T1_B9  seq_R5_R4_t7  -1
-    x_R4_T1_B9  seq_R5_R4_t8  -1
-    x_R4_T1_B9  seq_R5_R4_t9  -1
-    x_R4_T1_B9  seq_R5_R4_t10  -1
-    x_R4_T1_B9  seq_R5_R4_t11  -1
-    x_R4_T1_B9  seq_R5_R4_t12  -1
-    x_R4_T1_B9  seq_R5_R4_t13  -1
-    x_R4_T1_B9  seq_R5_R4_t14  -1
-    x_R4_T1_B9  seq_R5_R4_t15  -1
-    x_R4_T1_B9  seq_R5_R4_t16  -1
-    x_R4_T1_B9  seq_R5_R4_t17  -1
-    x_R4_T1_B9  seq_R5_R4_t18  -1
-    x_R4_T1_B9  seq_R5_R4_t19  -1
+    x_R4_T1_B9  seq_R3_R4_t5  -1
+    x_R4_T1_B9  seq_R3_R4_t6  -1
+    x_R4_T1_B9  seq_R3_R4_t7  -1
+    x_R4_T1_B9  seq_R3_R4_t8  -1
+    x_R4_T1_B9  seq_R3_R4_t9  -1
+    x_R4_T1_B9  seq_R3_R4_t10  -1
+    x_R4_T1_B9  seq_R3_R4_t11  -1
+    x_R4_T1_B9  seq_R3_R4_t12  -1
+    x_R4_T1_B9  seq_R3_R4_t13  -1
+    x_R4_T1_B9  seq_R3_R4_t14  -1
+    x_R4_T1_B9  seq_R3_R4_t15  -1
+    x_R4_T1_B9  seq_R3_R4_t16  -1
+    x_R4_T1_B9  seq_R3_R4_t17  -1
+    x_R4_T1_B9  seq_R3_R4_t18  -1
+    x_R4_T1_B9  seq_R3_R4_t19  -1
+    x_R4_T1_B9  seq_R4_R5_t5  1
+    x_R4_T1_B9  seq_R4_R5_t6  1
+    x_R4_T1_B9  seq_R4_R5_t7  1
+    x_R4_T1_B9  seq_R4_R5_t8  1
+    x_R4_T1_B9  seq_R4_R5_t9  1
+    x_R4_T1_B9  seq_R4_R5_t10  1
+    x_R4_T1_B9  seq_R4_R5_t11  1
+    x_R4_T1_B9  seq_R4_R5_t12  1
+    x_R4_T1_B9  seq_R4_R5_t13  1
+    x_R4_T1_B9  seq_R4_R5_t14  1
+    x_R4_T1_B9  seq_R4_R5_t15  1
+    x_R4_T1_B9  seq_R4_R5_t16  1
+    x_R4_T1_B9  seq_R4_R5_t17  1
+    x_R4_T1_B9  seq_R4_R5_t18  1
+    x_R4_T1_B9  seq_R4_R5_t19  1
     x_R4_T1_B9  cap_T1_B4  1
     x_R4_T1_B9  cap_T1_B5  1
     x_R4_T1_A10  Obj       8001.0598890313586
     x_R4_T1_A10  once_R4   1
     x_R4_T1_A10  slot_T1_A10  1
-    x_R4_T1_A10  seq_R4_R2_t5  1
-    x_R4_T1_A10  seq_R4_R2_t6  1
-    x_R4_T1_A10  seq_R4_R2_t7  1
-    x_R4_T1_A10  seq_R4_R2_t8  1
-    x_R4_T1_A10  seq_R4_R2_t9  1
-    x_R4_T1_A10  seq_R4_R2_t10  1
-    x_R4_T1_A10  seq_R4_R2_t11  1
-    x_R4_T1_A10  seq_R4_R2_t12  1
-    x_R4_T1_A10  seq_R4_R2_t13  1
-    x_R4_T1_A10  seq_R4_R2_t14  1
-    x_R4_T1_A10  seq_R4_R2_t15  1
-    x_R4_T1_A10  seq_R4_R2_t16  1
-    x_R4_T1_A10  seq_R4_R2_t17  1
-    x_R4_T1_A10  seq_R4_R2_t18  1
-    x_R4_T1_A10  seq_R4_R2_t19  1
-    x_R4_T1_A10  seq_R4_R2_t20  1
-    x_R4_T1_A10  seq_R5_R4_t5  -1
-    x_R4_T1_A10  seq_R5_R4_t6  -1
-    x_R4_T1_A10  seq_R5_R4_t7  -1
-    x_R4_T1_A10  seq_R5_R4_t8  -1
-    x_R4_T1_A10  seq_R5_R4_t9  -1
-    x_R4_T1_A10  seq_R5_R4_t10  -1
-    x_R4_T1_A10  seq_R5_R4_t11  -1
-    x_R4_T1_A10  seq_R5_R4_t12  -1
-    x_R4_T1_A10  seq_R5_R4_t13  -1
-    x_R4_T1_A10  seq_R5_R4_t14  -1
-    x_R4_T1_A10  seq_R5_R4_t15  -1
-    x_R4_T1_A10  seq_R5_R4_t16  -1
-    x_R4_T1_A10  seq_R5_R4_t17  -1
-    x_R4_T1_A10  seq_R5_R4_t18  -1
-    x_R4_T1_A10  seq_R5_R4_t19  -1
-    x_R4_T1_A10  seq_R5_R4_t20  -1
-    x_R4_T1_A10  cap_T1_A3  1
+    x_R4_T1_A10  seq_R3_R4_t5  -1
+    x_R4_T1_A10  seq_R3_R4_t6  -1
+    x_R4_T1_A10  seq_R3_R4_t7  -1
+    x_R4_T1_A10  seq_R3_R4_t8  -1
+    x_R4_T1_A10  seq_R3_R4_t9  -1
+    x_R4_T1_A10  seq_R3_R4_t10  -1
+    x_R4_T1_A10  seq_R3_R4_t11  -1
+    x_R4_T1_A10  seq_R3_R4_t12  -1
+    x_R4_T1_A10  seq_R3_R4_t13  -1
+    x_R4_T1_A10  seq_R3_R4_t14  -1
+    x_R4_T1_A10  seq_R3_R4_t15  -1
+    x_R4_T1_A10  seq_R3_R4_t16  -1
+    x_R4_T1_A10  seq_R3_R4_t17  -1
+    x_R4_T1_A10  seq_R3_R4_t18  -1
+    x_R4_T1_A10  seq_R3_R4_t19  -1
+    x_R4_T1_A10  seq_R3_R4_t20  -1
+    x_R4_T1_A10  seq_R4_R5_t5  1
+    x_R4_T1_A10  seq_R4_R5_t6  1
+    x_R4_T1_A10  seq_R4_R5_t7  1
+    x_R4_T1_A10  seq_R4_R5_t8  1
+    x_R4_T1_A10  seq_R4_R5_t9  1
+    x_R4_T1_A10  seq_R4_R5_t10  1
+    x_R4_T1_A10  seq_R4_R5_t11  1
+    x_R4_T1_A10  seq_R4_R5_t12  1
+    x_R4_T1_A10  seq_R4_R5_t13  1
+    x_R4_T1_A10  seq_R4_R5_t14  1
+    x_R4_T1_A10  seq_R4_R5_t15  1
+    x_R4_T1_A10  seq_R4_R5_t16  1
+    x_R4_T1_A10  seq_R4_R5_t17  1
+    x_R4_T1_A10  seq_R4_R5_t18  1
+    x_R4_T1_A10  seq_R4_R5_t19  1
+    x_R4_T1_A10  seq_R4_R5_t20  1
     x_R4_T1_A10  cap_T1_A4  1
     x_R4_T1_A10  cap_T1_A5  1
     x_R4_T1_A10  cap_T1_A6  1
@@ -1221,357 +1189,349 @@ COLUMNS
     x_R5_T1_B2  Obj       2000.2649722578396
     x_R5_T1_B2  once_R5   1
     x_R5_T1_B2  slot_T1_B2  1
-    x_R5_T1_B2  seq_R3_R5_t5  -1
-    x_R5_T1_B2  seq_R5_R4_t5  1
+    x_R5_T1_B2  seq_R4_R5_t5  -1
+    x_R5_T1_B2  seq_R5_R2_t5  1
     x_R5_T1_A3  Obj       2400.3179667094078
     x_R5_T1_A3  once_R5   1
     x_R5_T1_A3  slot_T1_A3  1
-    x_R5_T1_A3  seq_R3_R5_t5  -1
-    x_R5_T1_A3  seq_R3_R5_t6  -1
-    x_R5_T1_A3  seq_R5_R4_t5  1
-    x_R5_T1_A3  seq_R5_R4_t6  1
-    x_R5_T1_A3  cap_T1_A3  1
+    x_R5_T1_A3  seq_R4_R5_t5  -1
+    x_R5_T1_A3  seq_R4_R5_t6  -1
+    x_R5_T1_A3  seq_R5_R2_t5  1
+    x_R5_T1_A3  seq_R5_R2_t6  1
     x_R5_T1_B3  Obj       2800.3709611609756
     x_R5_T1_B3  once_R5   1
     x_R5_T1_B3  slot_T1_B3  1
-    x_R5_T1_B3  seq_R3_R5_t5  -1
-    x_R5_T1_B3  seq_R3_R5_t6  -1
-    x_R5_T1_B3  seq_R3_R5_t7  -1
-    x_R5_T1_B3  seq_R5_R4_t5  1
-    x_R5_T1_B3  seq_R5_R4_t6  1
-    x_R5_T1_B3  seq_R5_R4_t7  1
+    x_R5_T1_B3  seq_R4_R5_t5  -1
+    x_R5_T1_B3  seq_R4_R5_t6  -1
+    x_R5_T1_B3  seq_R4_R5_t7  -1
+    x_R5_T1_B3  seq_R5_R2_t5  1
+    x_R5_T1_B3  seq_R5_R2_t6  1
+    x_R5_T1_B3  seq_R5_R2_t7  1
     x_R5_T1_A4  Obj       3200.4239556125435
     x_R5_T1_A4  once_R5   1
     x_R5_T1_A4  slot_T1_A4  1
-    x_R5_T1_A4  seq_R3_R5_t5  -1
-    x_R5_T1_A4  seq_R3_R5_t6  -1
-    x_R5_T1_A4  seq_R3_R5_t7  -1
-    x_R5_T1_A4  seq_R3_R5_t8  -1
-    x_R5_T1_A4  seq_R5_R4_t5  1
-    x_R5_T1_A4  seq_R5_R4_t6  1
-    x_R5_T1_A4  seq_R5_R4_t7  1
-    x_R5_T1_A4  seq_R5_R4_t8  1
-    x_R5_T1_A4  cap_T1_A3  1
+    x_R5_T1_A4  seq_R4_R5_t5  -1
+    x_R5_T1_A4  seq_R4_R5_t6  -1
+    x_R5_T1_A4  seq_R4_R5_t7  -1
+    x_R5_T1_A4  seq_R4_R5_t8  -1
+    x_R5_T1_A4  seq_R5_R2_t5  1
+    x_R5_T1_A4  seq_R5_R2_t6  1
+    x_R5_T1_A4  seq_R5_R2_t7  1
+    x_R5_T1_A4  seq_R5_R2_t8  1
     x_R5_T1_A4  cap_T1_A4  1
     x_R5_T1_B4  Obj       3600.4769500641114
     x_R5_T1_B4  once_R5   1
     x_R5_T1_B4  slot_T1_B4  1
-    x_R5_T1_B4  seq_R3_R5_t5  -1
-    x_R5_T1_B4  seq_R3_R5_t6  -1
-    x_R5_T1_B4  seq_R3_R5_t7  -1
-    x_R5_T1_B4  seq_R3_R5_t8  -1
-    x_R5_T1_B4  seq_R3_R5_t9  -1
-    x_R5_T1_B4  seq_R5_R4_t5  1
-    x_R5_T1_B4  seq_R5_R4_t6  1
-    x_R5_T1_B4  seq_R5_R4_t7  1
-    x_R5_T1_B4  seq_R5_R4_t8  1
-    x_R5_T1_B4  seq_R5_R4_t9  1
+    x_R5_T1_B4  seq_R4_R5_t5  -1
+    x_R5_T1_B4  seq_R4_R5_t6  -1
+    x_R5_T1_B4  seq_R4_R5_t7  -1
+    x_R5_T1_B4  seq_R4_R5_t8  -1
+    x_R5_T1_B4  seq_R4_R5_t9  -1
+    x_R5_T1_B4  seq_R5_R2_t5  1
+    x_R5_T1_B4  seq_R5_R2_t6  1
+    x_R5_T1_B4  seq_R5_R2_t7  1
+    x_R5_T1_B4  seq_R5_R2_t8  1
+    x_R5_T1_B4  seq_R5_R2_t9  1
     x_R5_T1_B4  cap_T1_B4  1
     x_R5_T1_A5  Obj       4000.5299445156793
     x_R5_T1_A5  once_R5   1
     x_R5_T1_A5  slot_T1_A5  1
-    x_R5_T1_A5  seq_R3_R5_t5  -1
-    x_R5_T1_A5  seq_R3_R5_t6  -1
-    x_R5_T1_A5  seq_R3_R5_t7  -1
-    x_R5_T1_A5  seq_R3_R5_t8  -1
-    x_R5_T1_A5  seq_R3_R5_t9  -1
-    x_R5_T1_A5  seq_R3_R5_t10  -1
-    x_R5_T1_A5  seq_R5_R4_t5  1
-    x_R5_T1_A5  seq_R5_R4_t6  1
-    x_R5_T1_A5  seq_R5_R4_t7  1
-    x_R5_T1_A5  seq_R5_R4_t8  1
-    x_R5_T1_A5  seq_R5_R4_t9  1
-    x_R5_T1_A5  seq_R5_R4_t10  1
-    x_R5_T1_A5  cap_T1_A3  1
+    x_R5_T1_A5  seq_R4_R5_t5  -1
+    x_R5_T1_A5  seq_R4_R5_t6  -1
+    x_R5_T1_A5  seq_R4_R5_t7  -1
+    x_R5_T1_A5  seq_R4_R5_t8  -1
+    x_R5_T1_A5  seq_R4_R5_t9  -1
+    x_R5_T1_A5  seq_R4_R5_t10  -1
+    x_R5_T1_A5  seq_R5_R2_t5  1
+    x_R5_T1_A5  seq_R5_R2_t6  1
+    x_R5_T1_A5  seq_R5_R2_t7  1
+    x_R5_T1_A5  seq_R5_R2_t8  1
+    x_R5_T1_A5  seq_R5_R2_t9  1
+    x_R5_T1_A5  seq_R5_R2_t10  1
     x_R5_T1_A5  cap_T1_A4  1
     x_R5_T1_A5  cap_T1_A5  1
     x_R5_T1_B5  Obj       4400.5829389672472
     x_R5_T1_B5  once_R5   1
     x_R5_T1_B5  slot_T1_B5  1
-    x_R5_T1_B5  seq_R3_R5_t5  -1
-    x_R5_T1_B5  seq_R3_R5_t6  -1
-    x_R5_T1_B5  seq_R3_R5_t7  -1
-    x_R5_T1_B5  seq_R3_R5_t8  -1
-    x_R5_T1_B5  seq_R3_R5_t9  -1
-    x_R5_T1_B5  seq_R3_R5_t10  -1
-    x_R5_T1_B5  seq_R3_R5_t11  -1
-    x_R5_T1_B5  seq_R5_R4_t5  1
-    x_R5_T1_B5  seq_R5_R4_t6  1
-    x_R5_T1_B5  seq_R5_R4_t7  1
-    x_R5_T1_B5  seq_R5_R4_t8  1
-    x_R5_T1_B5  seq_R5_R4_t9  1
-    x_R5_T1_B5  seq_R5_R4_t10  1
-    x_R5_T1_B5  seq_R5_R4_t11  1
+    x_R5_T1_B5  seq_R4_R5_t5  -1
+    x_R5_T1_B5  seq_R4_R5_t6  -1
+    x_R5_T1_B5  seq_R4_R5_t7  -1
+    x_R5_T1_B5  seq_R4_R5_t8  -1
+    x_R5_T1_B5  seq_R4_R5_t9  -1
+    x_R5_T1_B5  seq_R4_R5_t10  -1
+    x_R5_T1_B5  seq_R4_R5_t11  -1
+    x_R5_T1_B5  seq_R5_R2_t5  1
+    x_R5_T1_B5  seq_R5_R2_t6  1
+    x_R5_T1_B5  seq_R5_R2_t7  1
+    x_R5_T1_B5  seq_R5_R2_t8  1
+    x_R5_T1_B5  seq_R5_R2_t9  1
+    x_R5_T1_B5  seq_R5_R2_t10  1
+    x_R5_T1_B5  seq_R5_R2_t11  1
     x_R5_T1_B5  cap_T1_B4  1
     x_R5_T1_B5  cap_T1_B5  1
     x_R5_T1_A6  Obj       4800.6359334188155
     x_R5_T1_A6  once_R5   1
     x_R5_T1_A6  slot_T1_A6  1
-    x_R5_T1_A6  seq_R3_R5_t5  -1
-    x_R5_T1_A6  seq_R3_R5_t6  -1
-    x_R5_T1_A6  seq_R3_R5_t7  -1
-    x_R5_T1_A6  seq_R3_R5_t8  -1
-    x_R5_T1_A6  seq_R3_R5_t9  -1
-    x_R5_T1_A6  seq_R3_R5_t10  -1
-    x_R5_T1_A6  seq_R3_R5_t11  -1
-    x_R5_T1_A6  seq_R3_R5_t12  -1
-    x_R5_T1_A6  seq_R5_R4_t5  1
-    x_R5_T1_A6  seq_R5_R4_t6  1
-    x_R5_T1_A6  seq_R5_R4_t7  1
-    x_R5_T1_A6  seq_R5_R4_t8  1
-    x_R5_T1_A6  seq_R5_R4_t9  1
-    x_R5_T1_A6  seq_R5_R4_t10  1
-    x_R5_T1_A6  seq_R5_R4_t11  1
-    x_R5_T1_A6  seq_R5_R4_t12  1
-    x_R5_T1_A6  cap_T1_A3  1
+    x_R5_T1_A6  seq_R4_R5_t5  -1
+    x_R5_T1_A6  seq_R4_R5_t6  -1
+    x_R5_T1_A6  seq_R4_R5_t7  -1
+    x_R5_T1_A6  seq_R4_R5_t8  -1
+    x_R5_T1_A6  seq_R4_R5_t9  -1
+    x_R5_T1_A6  seq_R4_R5_t10  -1
+    x_R5_T1_A6  seq_R4_R5_t11  -1
+    x_R5_T1_A6  seq_R4_R5_t12  -1
+    x_R5_T1_A6  seq_R5_R2_t5  1
+    x_R5_T1_A6  seq_R5_R2_t6  1
+    x_R5_T1_A6  seq_R5_R2_t7  1
+    x_R5_T1_A6  seq_R5_R2_t8  1
+    x_R5_T1_A6  seq_R5_R2_t9  1
+    x_R5_T1_A6  seq_R5_R2_t10  1
+    x_R5_T1_A6  seq_R5_R2_t11  1
+    x_R5_T1_A6  seq_R5_R2_t12  1
     x_R5_T1_A6  cap_T1_A4  1
     x_R5_T1_A6  cap_T1_A5  1
     x_R5_T1_A6  cap_T1_A6  1
     x_R5_T1_B6  Obj       5200.6889278703838
     x_R5_T1_B6  once_R5   1
     x_R5_T1_B6  slot_T1_B6  1
-    x_R5_T1_B6  seq_R3_R5_t5  -1
-    x_R5_T1_B6  seq_R3_R5_t6  -1
-    x_R5_T1_B6  seq_R3_R5_t7  -1
-    x_R5_T1_B6  seq_R3_R5_t8  -1
-    x_R5_T1_B6  seq_R3_R5_t9  -1
-    x_R5_T1_B6  seq_R3_R5_t10  -1
-    x_R5_T1_B6  seq_R3_R5_t11  -1
-    x_R5_T1_B6  seq_R3_R5_t12  -1
-    x_R5_T1_B6  seq_R3_R5_t13  -1
-    x_R5_T1_B6  seq_R5_R4_t5  1
-    x_R5_T1_B6  seq_R5_R4_t6  1
-    x_R5_T1_B6  seq_R5_R4_t7  1
-    x_R5_T1_B6  seq_R5_R4_t8  1
-    x_R5_T1_B6  seq_R5_R4_t9  1
-    x_R5_T1_B6  seq_R5_R4_t10  1
-    x_R5_T1_B6  seq_R5_R4_t11  1
-    x_R5_T1_B6  seq_R5_R4_t12  1
-    x_R5_T1_B6  seq_R5_R4_t13  1
+    x_R5_T1_B6  seq_R4_R5_t5  -1
+    x_R5_T1_B6  seq_R4_R5_t6  -1
+    x_R5_T1_B6  seq_R4_R5_t7  -1
+    x_R5_T1_B6  seq_R4_R5_t8  -1
+    x_R5_T1_B6  seq_R4_R5_t9  -1
+    x_R5_T1_B6  seq_R4_R5_t10  -1
+    x_R5_T1_B6  seq_R4_R5_t11  -1
+    x_R5_T1_B6  seq_R4_R5_t12  -1
+    x_R5_T1_B6  seq_R4_R5_t13  -1
+    x_R5_T1_B6  seq_R5_R2_t5  1
+    x_R5_T1_B6  seq_R5_R2_t6  1
+    x_R5_T1_B6  seq_R5_R2_t7  1
+    x_R5_T1_B6  seq_R5_R2_t8  1
+    x_R5_T1_B6  seq_R5_R2_t9  1
+    x_R5_T1_B6  seq_R5_R2_t10  1
+    x_R5_T1_B6  seq_R5_R2_t11  1
+    x_R5_T1_B6  seq_R5_R2_t12  1
+    x_R5_T1_B6  seq_R5_R2_t13  1
     x_R5_T1_B6  cap_T1_B4  1
     x_R5_T1_B6  cap_T1_B5  1
     x_R5_T1_A7  Obj       5600.7419223219513
     x_R5_T1_A7  once_R5   1
     x_R5_T1_A7  slot_T1_A7  1
-    x_R5_T1_A7  seq_R3_R5_t5  -1
-    x_R5_T1_A7  seq_R3_R5_t6  -1
-    x_R5_T1_A7  seq_R3_R5_t7  -1
-    x_R5_T1_A7  seq_R3_R5_t8  -1
-    x_R5_T1_A7  seq_R3_R5_t9  -1
-    x_R5_T1_A7  seq_R3_R5_t10  -1
-    x_R5_T1_A7  seq_R3_R5_t11  -1
-    x_R5_T1_A7  seq_R3_R5_t12  -1
-    x_R5_T1_A7  seq_R3_R5_t13  -1
-    x_R5_T1_A7  seq_R3_R5_t14  -1
-    x_R5_T1_A7  seq_R5_R4_t5  1
-    x_R5_T1_A7  seq_R5_R4_t6  1
-    x_R5_T1_A7  seq_R5_R4_t7  1
-    x_R5_T1_A7  seq_R5_R4_t8  1
-    x_R5_T1_A7  seq_R5_R4_t9  1
-    x_R5_T1_A7  seq_R5_R4_t10  1
-    x_R5_T1_A7  seq_R5_R4_t11  1
-    x_R5_T1_A7  seq_R5_R4_t12  1
-    x_R5_T1_A7  seq_R5_R4_t13  1
-    x_R5_T1_A7  seq_R5_R4_t14  1
-    x_R5_T1_A7  cap_T1_A3  1
+    x_R5_T1_A7  seq_R4_R5_t5  -1
+    x_R5_T1_A7  seq_R4_R5_t6  -1
+    x_R5_T1_A7  seq_R4_R5_t7  -1
+    x_R5_T1_A7  seq_R4_R5_t8  -1
+    x_R5_T1_A7  seq_R4_R5_t9  -1
+    x_R5_T1_A7  seq_R4_R5_t10  -1
+    x_R5_T1_A7  seq_R4_R5_t11  -1
+    x_R5_T1_A7  seq_R4_R5_t12  -1
+    x_R5_T1_A7  seq_R4_R5_t13  -1
+    x_R5_T1_A7  seq_R4_R5_t14  -1
+    x_R5_T1_A7  seq_R5_R2_t5  1
+    x_R5_T1_A7  seq_R5_R2_t6  1
+    x_R5_T1_A7  seq_R5_R2_t7  1
+    x_R5_T1_A7  seq_R5_R2_t8  1
+    x_R5_T1_A7  seq_R5_R2_t9  1
+    x_R5_T1_A7  seq_R5_R2_t10  1
+    x_R5_T1_A7  seq_R5_R2_t11  1
+    x_R5_T1_A7  seq_R5_R2_t12  1
+    x_R5_T1_A7  seq_R5_R2_t13  1
+    x_R5_T1_A7  seq_R5_R2_t14  1
     x_R5_T1_A7  cap_T1_A4  1
     x_R5_T1_A7  cap_T1_A5  1
     x_R5_T1_A7  cap_T1_A6  1
     x_R5_T1_B7  Obj       6000.7949167735196
     x_R5_T1_B7  once_R5   1
     x_R5_T1_B7  slot_T1_B7  1
-    x_R5_T1_B7  seq_R3_R5_t5  -1
-    x_R5_T1_B7  seq_R3_R5_t6  -1
-    x_R5_T1_B7  seq_R3_R5_t7  -1
-    x_R5_T1_B7  seq_R3_R5_t8  -1
-    x_R5_T1_B7  seq_R3_R5_t9  -1
-    x_R5_T1_B7  seq_R3_R5_t10  -1
-    x_R5_T1_B7  seq_R3_R5_t11  -1
-    x_R5_T1_B7  seq_R3_R5_t12  -1
-    x_R5_T1_B7  seq_R3_R5_t13  -1
-    x_R5_T1_B7  seq_R3_R5_t14  -1
-    x_R5_T1_B7  seq_R3_R5_t15  -1
-    x_R5_T1_B7  seq_R5_R4_t5  1
-    x_R5_T1_B7  seq_R5_R4_t6  1
-    x_R5_T1_B7  seq_R5_R4_t7  1
-    x_R5_T1_B7  seq_R5_R4_t8  1
-    x_R5_T1_B7  seq_R5_R4_t9  1
-    x_R5_T1_B7  seq_R5_R4_t10  1
-    x_R5_T1_B7  seq_R5_R4_t11  1
-    x_R5_T1_B7  seq_R5_R4_t12  1
-    x_R5_T1_B7  seq_R5_R4_t13  1
-    x_R5_T1_B7  seq_R5_R4_t14  1
-    x_R5_T1_B7  seq_R5_R4_t15  1
+    x_R5_T1_B7  seq_R4_R5_t5  -1
+    x_R5_T1_B7  seq_R4_R5_t6  -1
+    x_R5_T1_B7  seq_R4_R5_t7  -1
+    x_R5_T1_B7  seq_R4_R5_t8  -1
+    x_R5_T1_B7  seq_R4_R5_t9  -1
+    x_R5_T1_B7  seq_R4_R5_t10  -1
+    x_R5_T1_B7  seq_R4_R5_t11  -1
+    x_R5_T1_B7  seq_R4_R5_t12  -1
+    x_R5_T1_B7  seq_R4_R5_t13  -1
+    x_R5_T1_B7  seq_R4_R5_t14  -1
+    x_R5_T1_B7  seq_R4_R5_t15  -1
+    x_R5_T1_B7  seq_R5_R2_t5  1
+    x_R5_T1_B7  seq_R5_R2_t6  1
+    x_R5_T1_B7  seq_R5_R2_t7  1
+    x_R5_T1_B7  seq_R5_R2_t8  1
+    x_R5_T1_B7  seq_R5_R2_t9  1
+    x_R5_T1_B7  seq_R5_R2_t10  1
+    x_R5_T1_B7  seq_R5_R2_t11  1
+    x_R5_T1_B7  seq_R5_R2_t12  1
+    x_R5_T1_B7  seq_R5_R2_t13  1
+    x_R5_T1_B7  seq_R5_R2_t14  1
+    x_R5_T1_B7  seq_R5_R2_t15  1
     x_R5_T1_B7  cap_T1_B4  1
     x_R5_T1_B7  cap_T1_B5  1
     x_R5_T1_A8  Obj       6400.847911225087
     x_R5_T1_A8  once_R5   1
     x_R5_T1_A8  slot_T1_A8  1
-    x_R5_T1_A8  seq_R3_R5_t5  -1
-    x_R5_T1_A8  seq_R3_R5_t6  -1
-    x_R5_T1_A8  seq_R3_R5_t7  -1
-    x_R5_T1_A8  seq_R3_R5_t8  -1
-    x_R5_T1_A8  seq_R3_R5_t9  -1
-    x_R5_T1_A8  seq_R3_R5_t10  -1
-    x_R5_T1_A8  seq_R3_R5_t11  -1
-    x_R5_T1_A8  seq_R3_R5_t12  -1
-    x_R5_T1_A8  seq_R3_R5_t13  -1
-    x_R5_T1_A8  seq_R3_R5_t14  -1
-    x_R5_T1_A8  seq_R3_R5_t15  -1
-    x_R5_T1_A8  seq_R3_R5_t16  -1
-    x_R5_T1_A8  seq_R5_R4_t5  1
-    x_R5_T1_A8  seq_R5_R4_t6  1
-    x_R5_T1_A8  seq_R5_R4_t7  1
-    x_R5_T1_A8  seq_R5_R4_t8  1
-    x_R5_T1_A8  seq_R5_R4_t9  1
-    x_R5_T1_A8  seq_R5_R4_t10  1
-    x_R5_T1_A8  seq_R5_R4_t11  1
-    x_R5_T1_A8  seq_R5_R4_t12  1
-    x_R5_T1_A8  seq_R5_R4_t13  1
-    x_R5_T1_A8  seq_R5_R4_t14  1
-    x_R5_T1_A8  seq_R5_R4_t15  1
-    x_R5_T1_A8  seq_R5_R4_t16  1
-    x_R5_T1_A8  cap_T1_A3  1
+    x_R5_T1_A8  seq_R4_R5_t5  -1
+    x_R5_T1_A8  seq_R4_R5_t6  -1
+    x_R5_T1_A8  seq_R4_R5_t7  -1
+    x_R5_T1_A8  seq_R4_R5_t8  -1
+    x_R5_T1_A8  seq_R4_R5_t9  -1
+    x_R5_T1_A8  seq_R4_R5_t10  -1
+    x_R5_T1_A8  seq_R4_R5_t11  -1
+    x_R5_T1_A8  seq_R4_R5_t12  -1
+    x_R5_T1_A8  seq_R4_R5_t13  -1
+    x_R5_T1_A8  seq_R4_R5_t14  -1
+    x_R5_T1_A8  seq_R4_R5_t15  -1
+    x_R5_T1_A8  seq_R4_R5_t16  -1
+    x_R5_T1_A8  seq_R5_R2_t5  1
+    x_R5_T1_A8  seq_R5_R2_t6  1
+    x_R5_T1_A8  seq_R5_R2_t7  1
+    x_R5_T1_A8  seq_R5_R2_t8  1
+    x_R5_T1_A8  seq_R5_R2_t9  1
+    x_R5_T1_A8  seq_R5_R2_t10  1
+    x_R5_T1_A8  seq_R5_R2_t11  1
+    x_R5_T1_A8  seq_R5_R2_t12  1
+    x_R5_T1_A8  seq_R5_R2_t13  1
+    x_R5_T1_A8  seq_R5_R2_t14  1
+    x_R5_T1_A8  seq_R5_R2_t15  1
+    x_R5_T1_A8  seq_R5_R2_t16  1
     x_R5_T1_A8  cap_T1_A4  1
     x_R5_T1_A8  cap_T1_A5  1
     x_R5_T1_A8  cap_T1_A6  1
     x_R5_T1_B8  Obj       6800.9009056766554
     x_R5_T1_B8  once_R5   1
     x_R5_T1_B8  slot_T1_B8  1
-    x_R5_T1_B8  seq_R3_R5_t5  -1
-    x_R5_T1_B8  seq_R3_R5_t6  -1
-    x_R5_T1_B8  seq_R3_R5_t7  -1
-    x_R5_T1_B8  seq_R3_R5_t8  -1
-    x_R5_T1_B8  seq_R3_R5_t9  -1
-    x_R5_T1_B8  seq_R3_R5_t10  -1
-    x_R5_T1_B8  seq_R3_R5_t11  -1
-    x_R5_T1_B8  seq_R3_R5_t12  -1
-    x_R5_T1_B8  seq_R3_R5_t13  -1
-    x_R5_T1_B8  seq_R3_R5_t14  -1
-    x_R5_T1_B8  seq_R3_R5_t15  -1
-    x_R5_T1_B8  seq_R3_R5_t16  -1
-    x_R5_T1_B8  seq_R3_R5_t17  -1
-    x_R5_T1_B8  seq_R5_R4_t5  1
-    x_R5_T1_B8  seq_R5_R4_t6  1
-    x_R5_T1_B8  seq_R5_R4_t7  1
-    x_R5_T1_B8  seq_R5_R4_t8  1
-    x_R5_T1_B8  seq_R5_R4_t9  1
-    x_R5_T1_B8  seq_R5_R4_t10  1
-    x_R5_T1_B8  seq_R5_R4_t11  1
-    x_R5_T1_B8  seq_R5_R4_t12  1
-    x_R5_T1_B8  seq_R5_R4_t13  1
-    x_R5_T1_B8  seq_R5_R4_t14  1
-    x_R5_T1_B8  seq_R5_R4_t15  1
-    x_R5_T1_B8  seq_R5_R4_t16  1
-    x_R5_T1_B8  seq_R5_R4_t17  1
+    x_R5_T1_B8  seq_R4_R5_t5  -1
+    x_R5_T1_B8  seq_R4_R5_t6  -1
+    x_R5_T1_B8  seq_R4_R5_t7  -1
+    x_R5_T1_B8  seq_R4_R5_t8  -1
+    x_R5_T1_B8  seq_R4_R5_t9  -1
+    x_R5_T1_B8  seq_R4_R5_t10  -1
+    x_R5_T1_B8  seq_R4_R5_t11  -1
+    x_R5_T1_B8  seq_R4_R5_t12  -1
+    x_R5_T1_B8  seq_R4_R5_t13  -1
+    x_R5_T1_B8  seq_R4_R5_t14  -1
+    x_R5_T1_B8  seq_R4_R5_t15  -1
+    x_R5_T1_B8  seq_R4_R5_t16  -1
+    x_R5_T1_B8  seq_R4_R5_t17  -1
+    x_R5_T1_B8  seq_R5_R2_t5  1
+    x_R5_T1_B8  seq_R5_R2_t6  1
+    x_R5_T1_B8  seq_R5_R2_t7  1
+    x_R5_T1_B8  seq_R5_R2_t8  1
+    x_R5_T1_B8  seq_R5_R2_t9  1
+    x_R5_T1_B8  seq_R5_R2_t10  1
+    x_R5_T1_B8  seq_R5_R2_t11  1
+    x_R5_T1_B8  seq_R5_R2_t12  1
+    x_R5_T1_B8  seq_R5_R2_t13  1
+    x_R5_T1_B8  seq_R5_R2_t14  1
+    x_R5_T1_B8  seq_R5_R2_t15  1
+    x_R5_T1_B8  seq_R5_R2_t16  1
+    x_R5_T1_B8  seq_R5_R2_t17  1
     x_R5_T1_B8  cap_T1_B4  1
     x_R5_T1_B8  cap_T1_B5  1
     x_R5_T1_A9  Obj       7200.9539001282228
     x_R5_T1_A9  once_R5   1
     x_R5_T1_A9  slot_T1_A9  1
-    x_R5_T1_A9  seq_R3_R5_t5  -1
-    x_R5_T1_A9  seq_R3_R5_t6  -1
-    x_R5_T1_A9  seq_R3_R5_t7  -1
-    x_R5_T1_A9  seq_R3_R5_t8  -1
-    x_R5_T1_A9  seq_R3_R5_t9  -1
-    x_R5_T1_A9  seq_R3_R5_t10  -1
-    x_R5_T1_A9  seq_R3_R5_t11  -1
-    x_R5_T1_A9  seq_R3_R5_t12  -1
-    x_R5_T1_A9  seq_R3_R5_t13  -1
-    x_R5_T1_A9  seq_R3_R5_t14  -1
-    x_R5_T1_A9  seq_R3_R5_t15  -1
-    x_R5_T1_A9  seq_R3_R5_t16  -1
-    x_R5_T1_A9  seq_R3_R5_t17  -1
-    x_R5_T1_A9  seq_R3_R5_t18  -1
-    x_R5_T1_A9  seq_R5_R4_t5  1
-    x_R5_T1_A9  seq_R5_R4_t6  1
-    x_R5_T1_A9  seq_R5_R4_t7  1
-    x_R5_T1_A9  seq_R5_R4_t8  1
-    x_R5_T1_A9  seq_R5_R4_t9  1
-    x_R5_T1_A9  seq_R5_R4_t10  1
-    x_R5_T1_A9  seq_R5_R4_t11  1
-    x_R5_T1_A9  seq_R5_R4_t12  1
-    x_R5_T1_A9  seq_R5_R4_t13  1
-    x_R5_T1_A9  seq_R5_R4_t14  1
-    x_R5_T1_A9  seq_R5_R4_t15  1
-    x_R5_T1_A9  seq_R5_R4_t16  1
-    x_R5_T1_A9  seq_R5_R4_t17  1
-    x_R5_T1_A9  seq_R5_R4_t18  1
-    x_R5_T1_A9  cap_T1_A3  1
+    x_R5_T1_A9  seq_R4_R5_t5  -1
+    x_R5_T1_A9  seq_R4_R5_t6  -1
+    x_R5_T1_A9  seq_R4_R5_t7  -1
+    x_R5_T1_A9  seq_R4_R5_t8  -1
+    x_R5_T1_A9  seq_R4_R5_t9  -1
+    x_R5_T1_A9  seq_R4_R5_t10  -1
+    x_R5_T1_A9  seq_R4_R5_t11  -1
+    x_R5_T1_A9  seq_R4_R5_t12  -1
+    x_R5_T1_A9  seq_R4_R5_t13  -1
+    x_R5_T1_A9  seq_R4_R5_t14  -1
+    x_R5_T1_A9  seq_R4_R5_t15  -1
+    x_R5_T1_A9  seq_R4_R5_t16  -1
+    x_R5_T1_A9  seq_R4_R5_t17  -1
+    x_R5_T1_A9  seq_R4_R5_t18  -1
+    x_R5_T1_A9  seq_R5_R2_t5  1
+    x_R5_T1_A9  seq_R5_R2_t6  1
+    x_R5_T1_A9  seq_R5_R2_t7  1
+    x_R5_T1_A9  seq_R5_R2_t8  1
+    x_R5_T1_A9  seq_R5_R2_t9  1
+    x_R5_T1_A9  seq_R5_R2_t10  1
+    x_R5_T1_A9  seq_R5_R2_t11  1
+    x_R5_T1_A9  seq_R5_R2_t12  1
+    x_R5_T1_A9  seq_R5_R2_t13  1
+    x_R5_T1_A9  seq_R5_R2_t14  1
+    x_R5_T1_A9  seq_R5_R2_t15  1
+    x_R5_T1_A9  seq_R5_R2_t16  1
+    x_R5_T1_A9  seq_R5_R2_t17  1
+    x_R5_T1_A9  seq_R5_R2_t18  1
     x_R5_T1_A9  cap_T1_A4  1
     x_R5_T1_A9  cap_T1_A5  1
     x_R5_T1_A9  cap_T1_A6  1
     x_R5_T1_B9  Obj       7601.0068945797912
     x_R5_T1_B9  once_R5   1
     x_R5_T1_B9  slot_T1_B9  1
-    x_R5_T1_B9  seq_R3_R5_t5  -1
-    x_R5_T1_B9  seq_R3_R5_t6  -1
-    x_R5_T1_B9  seq_R3_R5_t7  -1
-    x_R5_T1_B9  seq_R3_R5_t8  -1
-    x_R5_T1_B9  seq_R3_R5_t9  -1
-    x_R5_T1_B9  seq_R3_R5_t10  -1
-    x_R5_T1_B9  seq_R3_R5_t11  -1
-    x_R5_T1_B9  seq_R3_R5_t12  -1
-    x_R5_T1_B9  seq_R3_R5_t13  -1
-    x_R5_T1_B9  seq_R3_R5_t14  -1
-    x_R5_T1_B9  seq_R3_R5_t15  -1
-    x_R5_T1_B9  seq_R3_R5_t16  -1
-    x_R5_T1_B9  seq_R3_R5_t17  -1
-    x_R5_T1_B9  seq_R3_R5_t18  -1
-    x_R5_T1_B9  seq_R3_R5_t19  -1
-    x_R5_T1_B9  seq_R5_R4_t5  1
-    x_R5_T1_B9  seq_R5_R4_t6  1
-    x_R5_T1_B9  seq_R5_R4_t7  1
-    x_R5_T1_B9  seq_R5_R4_t8  1
-    x_R5_T1_B9  seq_R5_R4_t9  1
-    x_R5_T1_B9  seq_R5_R4_t10  1
-    x_R5_T1_B9  seq_R5_R4_t11  1
-    x_R5_T1_B9  seq_R5_R4_t12  1
-    x_R5_T1_B9  seq_R5_R4_t13  1
-    x_R5_T1_B9  seq_R5_R4_t14  1
-    x_R5_T1_B9  seq_R5_R4_t15  1
-    x_R5_T1_B9  seq_R5_R4_t16  1
-    x_R5_T1_B9  seq_R5_R4_t17  1
-    x_R5_T1_B9  seq_R5_R4_t18  1
-    x_R5_T1_B9  seq_R5_R4_t19  1
+    x_R5_T1_B9  seq_R4_R5_t5  -1
+    x_R5_T1_B9  seq_R4_R5_t6  -1
+    x_R5_T1_B9  seq_R4_R5_t7  -1
+    x_R5_T1_B9  seq_R4_R5_t8  -1
+    x_R5_T1_B9  seq_R4_R5_t9  -1
+    x_R5_T1_B9  seq_R4_R5_t10  -1
+    x_R5_T1_B9  seq_R4_R5_t11  -1
+    x_R5_T1_B9  seq_R4_R5_t12  -1
+    x_R5_T1_B9  seq_R4_R5_t13  -1
+    x_R5_T1_B9  seq_R4_R5_t14  -1
+    x_R5_T1_B9  seq_R4_R5_t15  -1
+    x_R5_T1_B9  seq_R4_R5_t16  -1
+    x_R5_T1_B9  seq_R4_R5_t17  -1
+    x_R5_T1_B9  seq_R4_R5_t18  -1
+    x_R5_T1_B9  seq_R4_R5_t19  -1
+    x_R5_T1_B9  seq_R5_R2_t5  1
+    x_R5_T1_B9  seq_R5_R2_t6  1
+    x_R5_T1_B9  seq_R5_R2_t7  1
+    x_R5_T1_B9  seq_R5_R2_t8  1
+    x_R5_T1_B9  seq_R5_R2_t9  1
+    x_R5_T1_B9  seq_R5_R2_t10  1
+    x_R5_T1_B9  seq_R5_R2_t11  1
+    x_R5_T1_B9  seq_R5_R2_t12  1
+    x_R5_T1_B9  seq_R5_R2_t13  1
+    x_R5_T1_B9  seq_R5_R2_t14  1
+    x_R5_T1_B9  seq_R5_R2_t15  1
+    x_R5_T1_B9  seq_R5_R2_t16  1
+    x_R5_T1_B9  seq_R5_R2_t17  1
+    x_R5_T1_B9  seq_R5_R2_t18  1
+    x_R5_T1_B9  seq_R5_R2_t19  1
     x_R5_T1_B9  cap_T1_B4  1
     x_R5_T1_B9  cap_T1_B5  1
     x_R5_T1_A10  Obj       8001.0598890313586
     x_R5_T1_A10  once_R5   1
     x_R5_T1_A10  slot_T1_A10  1
-    x_R5_T1_A10  seq_R3_R5_t5  -1
-    x_R5_T1_A10  seq_R3_R5_t6  -1
-    x_R5_T1_A10  seq_R3_R5_t7  -1
-    x_R5_T1_A10  seq_R3_R5_t8  -1
-    x_R5_T1_A10  seq_R3_R5_t9  -1
-    x_R5_T1_A10  seq_R3_R5_t10  -1
-    x_R5_T1_A10  seq_R3_R5_t11  -1
-    x_R5_T1_A10  seq_R3_R5_t12  -1
-    x_R5_T1_A10  seq_R3_R5_t13  -1
-    x_R5_T1_A10  seq_R3_R5_t14  -1
-    x_R5_T1_A10  seq_R3_R5_t15  -1
-    x_R5_T1_A10  seq_R3_R5_t16  -1
-    x_R5_T1_A10  seq_R3_R5_t17  -1
-    x_R5_T1_A10  seq_R3_R5_t18  -1
-    x_R5_T1_A10  seq_R3_R5_t19  -1
-    x_R5_T1_A10  seq_R3_R5_t20  -1
-    x_R5_T1_A10  seq_R5_R4_t5  1
-    x_R5_T1_A10  seq_R5_R4_t6  1
-    x_R5_T1_A10  seq_R5_R4_t7  1
-    x_R5_T1_A10  seq_R5_R4_t8  1
-    x_R5_T1_A10  seq_R5_R4_t9  1
-    x_R5_T1_A10  seq_R5_R4_t10  1
-    x_R5_T1_A10  seq_R5_R4_t11  1
-    x_R5_T1_A10  seq_R5_R4_t12  1
-    x_R5_T1_A10  seq_R5_R4_t13  1
-    x_R5_T1_A10  seq_R5_R4_t14  1
-    x_R5_T1_A10  seq_R5_R4_t15  1
-    x_R5_T1_A10  seq_R5_R4_t16  1
-    x_R5_T1_A10  seq_R5_R4_t17  1
-    x_R5_T1_A10  seq_R5_R4_t18  1
-    x_R5_T1_A10  seq_R5_R4_t19  1
-    x_R5_T1_A10  seq_R5_R4_t20  1
-    x_R5_T1_A10  cap_T1_A3  1
+    x_R5_T1_A10  seq_R4_R5_t5  -1
+    x_R5_T1_A10  seq_R4_R5_t6  -1
+    x_R5_T1_A10  seq_R4_R5_t7  -1
+    x_R5_T1_A10  seq_R4_R5_t8  -1
+    x_R5_T1_A10  seq_R4_R5_t9  -1
+    x_R5_T1_A10  seq_R4_R5_t10  -1
+    x_R5_T1_A10  seq_R4_R5_t11  -1
+    x_R5_T1_A10  seq_R4_R5_t12  -1
+    x_R5_T1_A10  seq_R4_R5_t13  -1
+    x_R5_T1_A10  seq_R4_R5_t14  -1
+    x_R5_T1_A10  seq_R4_R5_t15  -1
+    x_R5_T1_A10  seq_R4_R5_t16  -1
+    x_R5_T1_A10  seq_R4_R5_t17  -1
+    x_R5_T1_A10  seq_R4_R5_t18  -1
+    x_R5_T1_A10  seq_R4_R5_t19  -1
+    x_R5_T1_A10  seq_R4_R5_t20  -1
+    x_R5_T1_A10  seq_R5_R2_t5  1
+    x_R5_T1_A10  seq_R5_R2_t6  1
+    x_R5_T1_A10  seq_R5_R2_t7  1
+    x_R5_T1_A10  seq_R5_R2_t8  1
+    x_R5_T1_A10  seq_R5_R2_t9  1
+    x_R5_T1_A10  seq_R5_R2_t10  1
+    x_R5_T1_A10  seq_R5_R2_t11  1
+    x_R5_T1_A10  seq_R5_R2_t12  1
+    x_R5_T1_A10  seq_R5_R2_t13  1
+    x_R5_T1_A10  seq_R5_R2_t14  1
+    x_R5_T1_A10  seq_R5_R2_t15  1
+    x_R5_T1_A10  seq_R5_R2_t16  1
+    x_R5_T1_A10  seq_R5_R2_t17  1
+    x_R5_T1_A10  seq_R5_R2_t18  1
+    x_R5_T1_A10  seq_R5_R2_t19  1
+    x_R5_T1_A10  seq_R5_R2_t20  1
     x_R5_T1_A10  cap_T1_A4  1
     x_R5_T1_A10  cap_T1_A5  1
     x_R5_T1_A10  cap_T1_A6  1
@@ -1599,7 +1559,6 @@ RHS
     RHS_V     slot_T1_A9  1
     RHS_V     slot_T1_B9  1
     RHS_V     slot_T1_A10  1
-    RHS_V     cap_T1_A3  4
     RHS_V     cap_T1_A4  4
     RHS_V     cap_T1_A5  4
     RHS_V     cap_T1_A6  4

@@ -7,7 +7,6 @@ ROWS
  E  once_R4 
  E  once_R5 
  E  once_R6 
- L  slot_T1_A1
  L  slot_T1_A2
  L  slot_T1_B2
  L  slot_T1_A3
@@ -25,54 +24,52 @@ ROWS
  L  slot_T1_A9
  L  slot_T1_B9
  L  slot_T1_A10
- L  seq_R1_R5_t4
- L  seq_R1_R5_t5
- L  seq_R1_R5_t6
- L  seq_R1_R5_t7
- L  seq_R1_R5_t8
- L  seq_R1_R5_t9
- L  seq_R1_R5_t10
- L  seq_R1_R5_t11
- L  seq_R1_R5_t12
- L  seq_R1_R5_t13
- L  seq_R1_R5_t14
- L  seq_R1_R5_t15
- L  seq_R1_R5_t16
- L  seq_R1_R5_t17
- L  seq_R1_R5_t18
- L  seq_R1_R5_t19
- L  seq_R2_R3_t5
- L  seq_R2_R3_t6
- L  seq_R2_R3_t7
- L  seq_R2_R3_t8
- L  seq_R2_R3_t9
- L  seq_R2_R3_t10
- L  seq_R2_R3_t11
- L  seq_R2_R3_t12
- L  seq_R2_R3_t13
- L  seq_R2_R3_t14
- L  seq_R2_R3_t15
- L  seq_R2_R3_t16
- L  seq_R2_R3_t17
- L  seq_R2_R3_t18
- L  seq_R3_R1_t4
- L  seq_R3_R1_t5
- L  seq_R3_R1_t6
- L  seq_R3_R1_t7
- L  seq_R3_R1_t8
- L  seq_R3_R1_t9
- L  seq_R3_R1_t10
- L  seq_R3_R1_t11
- L  seq_R3_R1_t12
- L  seq_R3_R1_t13
- L  seq_R3_R1_t14
- L  seq_R3_R1_t15
- L  seq_R3_R1_t16
- L  seq_R3_R1_t17
- L  seq_R3_R1_t18
- L  seq_R3_R1_t19
- L  seq_R3_R1_t20
- L  seq_R5_R4_t4
+ L  seq_R1_R3_t5
+ L  seq_R1_R3_t6
+ L  seq_R1_R3_t7
+ L  seq_R1_R3_t8
+ L  seq_R1_R3_t9
+ L  seq_R1_R3_t10
+ L  seq_R1_R3_t11
+ L  seq_R1_R3_t12
+ L  seq_R1_R3_t13
+ L  seq_R1_R3_t14
+ L  seq_R1_R3_t15
+ L  seq_R1_R3_t16
+ L  seq_R1_R3_t17
+ L  seq_R1_R3_t18
+ L  seq_R1_R3_t19
+ L  seq_R2_R1_t5
+ L  seq_R2_R1_t6
+ L  seq_R2_R1_t7
+ L  seq_R2_R1_t8
+ L  seq_R2_R1_t9
+ L  seq_R2_R1_t10
+ L  seq_R2_R1_t11
+ L  seq_R2_R1_t12
+ L  seq_R2_R1_t13
+ L  seq_R2_R1_t14
+ L  seq_R2_R1_t15
+ L  seq_R2_R1_t16
+ L  seq_R2_R1_t17
+ L  seq_R2_R1_t18
+ L  seq_R3_R5_t4
+ L  seq_R3_R5_t5
+ L  seq_R3_R5_t6
+ L  seq_R3_R5_t7
+ L  seq_R3_R5_t8
+ L  seq_R3_R5_t9
+ L  seq_R3_R5_t10
+ L  seq_R3_R5_t11
+ L  seq_R3_R5_t12
+ L  seq_R3_R5_t13
+ L  seq_R3_R5_t14
+ L  seq_R3_R5_t15
+ L  seq_R3_R5_t16
+ L  seq_R3_R5_t17
+ L  seq_R3_R5_t18
+ L  seq_R3_R5_t19
+ L  seq_R3_R5_t20
  L  seq_R5_R4_t5
  L  seq_R5_R4_t6
  L  seq_R5_R4_t7
@@ -108,143 +105,118 @@ ROWS
  L  cap_T1_A4
  L  cap_T1_A5
  L  cap_T1_A6
- L  cap_T1_B3
  L  cap_T1_B4
  L  cap_T1_B5
 COLUMNS
     MARK0000  'MARKER'                 'INTORG'
-    x_R1_T1_A1  Obj       800.10598890313588
-    x_R1_T1_A1  once_R1   1
-    x_R1_T1_A1  slot_T1_A1  1
     x_R1_T1_A2  Obj       1600.2119778062718
     x_R1_T1_A2  once_R1   1
     x_R1_T1_A2  slot_T1_A2  1
-    x_R1_T1_A2  seq_R1_R5_t4  1
-    x_R1_T1_A2  seq_R3_R1_t4  -1
     x_R1_T1_B2  Obj       2000.2649722578396
     x_R1_T1_B2  once_R1   1
     x_R1_T1_B2  slot_T1_B2  1
-    x_R1_T1_B2  seq_R1_R5_t4  1
-    x_R1_T1_B2  seq_R1_R5_t5  1
-    x_R1_T1_B2  seq_R3_R1_t4  -1
-    x_R1_T1_B2  seq_R3_R1_t5  -1
+    x_R1_T1_B2  seq_R1_R3_t5  1
+    x_R1_T1_B2  seq_R2_R1_t5  -1
     x_R1_T1_A3  Obj       2400.3179667094078
     x_R1_T1_A3  once_R1   1
     x_R1_T1_A3  slot_T1_A3  1
-    x_R1_T1_A3  seq_R1_R5_t4  1
-    x_R1_T1_A3  seq_R1_R5_t5  1
-    x_R1_T1_A3  seq_R1_R5_t6  1
-    x_R1_T1_A3  seq_R3_R1_t4  -1
-    x_R1_T1_A3  seq_R3_R1_t5  -1
-    x_R1_T1_A3  seq_R3_R1_t6  -1
+    x_R1_T1_A3  seq_R1_R3_t5  1
+    x_R1_T1_A3  seq_R1_R3_t6  1
+    x_R1_T1_A3  seq_R2_R1_t5  -1
+    x_R1_T1_A3  seq_R2_R1_t6  -1
     x_R1_T1_A3  cap_T1_A3  1
     x_R1_T1_B3  Obj       2800.3709611609756
     x_R1_T1_B3  once_R1   1
     x_R1_T1_B3  slot_T1_B3  1
-    x_R1_T1_B3  seq_R1_R5_t4  1
-    x_R1_T1_B3  seq_R1_R5_t5  1
-    x_R1_T1_B3  seq_R1_R5_t6  1
-    x_R1_T1_B3  seq_R1_R5_t7  1
-    x_R1_T1_B3  seq_R3_R1_t4  -1
-    x_R1_T1_B3  seq_R3_R1_t5  -1
-    x_R1_T1_B3  seq_R3_R1_t6  -1
-    x_R1_T1_B3  seq_R3_R1_t7  -1
-    x_R1_T1_B3  cap_T1_B3  1
+    x_R1_T1_B3  seq_R1_R3_t5  1
+    x_R1_T1_B3  seq_R1_R3_t6  1
+    x_R1_T1_B3  seq_R1_R3_t7  1
+    x_R1_T1_B3  seq_R2_R1_t5  -1
+    x_R1_T1_B3  seq_R2_R1_t6  -1
+    x_R1_T1_B3  seq_R2_R1_t7  -1
     x_R1_T1_A4  Obj       3200.4239556125435
     x_R1_T1_A4  once_R1   1
     x_R1_T1_A4  slot_T1_A4  1
-    x_R1_T1_A4  seq_R1_R5_t4  1
-    x_R1_T1_A4  seq_R1_R5_t5  1
-    x_R1_T1_A4  seq_R1_R5_t6  1
-    x_R1_T1_A4  seq_R1_R5_t7  1
-    x_R1_T1_A4  seq_R1_R5_t8  1
-    x_R1_T1_A4  seq_R3_R1_t4  -1
-    x_R1_T1_A4  seq_R3_R1_t5  -1
-    x_R1_T1_A4  seq_R3_R1_t6  -1
-    x_R1_T1_A4  seq_R3_R1_t7  -1
-    x_R1_T1_A4  seq_R3_R1_t8  -1
+    x_R1_T1_A4  seq_R1_R3_t5  1
+    x_R1_T1_A4  seq_R1_R3_t6  1
+    x_R1_T1_A4  seq_R1_R3_t7  1
+    x_R1_T1_A4  seq_R1_R3_t8  1
+    x_R1_T1_A4  seq_R2_R1_t5  -1
+    x_R1_T1_A4  seq_R2_R1_t6  -1
+    x_R1_T1_A4  seq_R2_R1_t7  -1
+    x_R1_T1_A4  seq_R2_R1_t8  -1
     x_R1_T1_A4  cap_T1_A3  1
     x_R1_T1_A4  cap_T1_A4  1
     x_R1_T1_B4  Obj       3600.4769500641114
     x_R1_T1_B4  once_R1   1
     x_R1_T1_B4  slot_T1_B4  1
-    x_R1_T1_B4  seq_R1_R5_t4  1
-    x_R1_T1_B4  seq_R1_R5_t5  1
-    x_R1_T1_B4  seq_R1_R5_t6  1
-    x_R1_T1_B4  seq_R1_R5_t7  1
-    x_R1_T1_B4  seq_R1_R5_t8  1
-    x_R1_T1_B4  seq_R1_R5_t9  1
-    x_R1_T1_B4  seq_R3_R1_t4  -1
-    x_R1_T1_B4  seq_R3_R1_t5  -1
-    x_R1_T1_B4  seq_R3_R1_t6  -1
-    x_R1_T1_B4  seq_R3_R1_t7  -1
-    x_R1_T1_B4  seq_R3_R1_t8  -1
-    x_R1_T1_B4  seq_R3_R1_t9  -1
-    x_R1_T1_B4  cap_T1_B3  1
+    x_R1_T1_B4  seq_R1_R3_t5  1
+    x_R1_T1_B4  seq_R1_R3_t6  1
+    x_R1_T1_B4  seq_R1_R3_t7  1
+    x_R1_T1_B4  seq_R1_R3_t8  1
+    x_R1_T1_B4  seq_R1_R3_t9  1
+    x_R1_T1_B4  seq_R2_R1_t5  -1
+    x_R1_T1_B4  seq_R2_R1_t6  -1
+    x_R1_T1_B4  seq_R2_R1_t7  -1
+    x_R1_T1_B4  seq_R2_R1_t8  -1
+    x_R1_T1_B4  seq_R2_R1_t9  -1
     x_R1_T1_B4  cap_T1_B4  1
     x_R1_T1_A5  Obj       4000.5299445156793
     x_R1_T1_A5  once_R1   1
     x_R1_T1_A5  slot_T1_A5  1
-    x_R1_T1_A5  seq_R1_R5_t4  1
-    x_R1_T1_A5  seq_R1_R5_t5  1
-    x_R1_T1_A5  seq_R1_R5_t6  1
-    x_R1_T1_A5  seq_R1_R5_t7  1
-    x_R1_T1_A5  seq_R1_R5_t8  1
-    x_R1_T1_A5  seq_R1_R5_t9  1
-    x_R1_T1_A5  seq_R1_R5_t10  1
-    x_R1_T1_A5  seq_R3_R1_t4  -1
-    x_R1_T1_A5  seq_R3_R1_t5  -1
-    x_R1_T1_A5  seq_R3_R1_t6  -1
-    x_R1_T1_A5  seq_R3_R1_t7  -1
-    x_R1_T1_A5  seq_R3_R1_t8  -1
-    x_R1_T1_A5  seq_R3_R1_t9  -1
-    x_R1_T1_A5  seq_R3_R1_t10  -1
+    x_R1_T1_A5  seq_R1_R3_t5  1
+    x_R1_T1_A5  seq_R1_R3_t6  1
+    x_R1_T1_A5  seq_R1_R3_t7  1
+    x_R1_T1_A5  seq_R1_R3_t8  1
+    x_R1_T1_A5  seq_R1_R3_t9  1
+    x_R1_T1_A5  seq_R1_R3_t10  1
+    x_R1_T1_A5  seq_R2_R1_t5  -1
+    x_R1_T1_A5  seq_R2_R1_t6  -1
+    x_R1_T1_A5  seq_R2_R1_t7  -1
+    x_R1_T1_A5  seq_R2_R1_t8  -1
+    x_R1_T1_A5  seq_R2_R1_t9  -1
+    x_R1_T1_A5  seq_R2_R1_t10  -1
     x_R1_T1_A5  cap_T1_A3  1
     x_R1_T1_A5  cap_T1_A4  1
     x_R1_T1_A5  cap_T1_A5  1
     x_R1_T1_B5  Obj       4400.5829389672472
     x_R1_T1_B5  once_R1   1
     x_R1_T1_B5  slot_T1_B5  1
-    x_R1_T1_B5  seq_R1_R5_t4  1
-    x_R1_T1_B5  seq_R1_R5_t5  1
-    x_R1_T1_B5  seq_R1_R5_t6  1
-    x_R1_T1_B5  seq_R1_R5_t7  1
-    x_R1_T1_B5  seq_R1_R5_t8  1
-    x_R1_T1_B5  seq_R1_R5_t9  1
-    x_R1_T1_B5  seq_R1_R5_t10  1
-    x_R1_T1_B5  seq_R1_R5_t11  1
-    x_R1_T1_B5  seq_R3_R1_t4  -1
-    x_R1_T1_B5  seq_R3_R1_t5  -1
-    x_R1_T1_B5  seq_R3_R1_t6  -1
-    x_R1_T1_B5  seq_R3_R1_t7  -1
-    x_R1_T1_B5  seq_R3_R1_t8  -1
-    x_R1_T1_B5  seq_R3_R1_t9  -1
-    x_R1_T1_B5  seq_R3_R1_t10  -1
-    x_R1_T1_B5  seq_R3_R1_t11  -1
-    x_R1_T1_B5  cap_T1_B3  1
+    x_R1_T1_B5  seq_R1_R3_t5  1
+    x_R1_T1_B5  seq_R1_R3_t6  1
+    x_R1_T1_B5  seq_R1_R3_t7  1
+    x_R1_T1_B5  seq_R1_R3_t8  1
+    x_R1_T1_B5  seq_R1_R3_t9  1
+    x_R1_T1_B5  seq_R1_R3_t10  1
+    x_R1_T1_B5  seq_R1_R3_t11  1
+    x_R1_T1_B5  seq_R2_R1_t5  -1
+    x_R1_T1_B5  seq_R2_R1_t6  -1
+    x_R1_T1_B5  seq_R2_R1_t7  -1
+    x_R1_T1_B5  seq_R2_R1_t8  -1
+    x_R1_T1_B5  seq_R2_R1_t9  -1
+    x_R1_T1_B5  seq_R2_R1_t10  -1
+    x_R1_T1_B5  seq_R2_R1_t11  -1
     x_R1_T1_B5  cap_T1_B4  1
     x_R1_T1_B5  cap_T1_B5  1
     x_R1_T1_A6  Obj       4800.6359334188155
     x_R1_T1_A6  once_R1   1
     x_R1_T1_A6  slot_T1_A6  1
-    x_R1_T1_A6  seq_R1_R5_t4  1
-    x_R1_T1_A6  seq_R1_R5_t5  1
-    x_R1_T1_A6  seq_R1_R5_t6  1
-    x_R1_T1_A6  seq_R1_R5_t7  1
-    x_R1_T1_A6  seq_R1_R5_t8  1
-    x_R1_T1_A6  seq_R1_R5_t9  1
-    x_R1_T1_A6  seq_R1_R5_t10  1
-    x_R1_T1_A6  seq_R1_R5_t11  1
-    x_R1_T1_A6  seq_R1_R5_t12  1
-    x_R1_T1_A6  seq_R3_R1_t4  -1
-    x_R1_T1_A6  seq_R3_R1_t5  -1
-    x_R1_T1_A6  seq_R3_R1_t6  -1
-    x_R1_T1_A6  seq_R3_R1_t7  -1
-    x_R1_T1_A6  seq_R3_R1_t8  -1
-    x_R1_T1_A6  seq_R3_R1_t9  -1
-    x_R1_T1_A6  seq_R3_R1_t10  -1
-    x_R1_T1_A6  seq_R3_R1_t11  -1
-    x_R1_T1_A6  seq_R3_R1_t12  -1
+    x_R1_T1_A6  seq_R1_R3_t5  1
+    x_R1_T1_A6  seq_R1_R3_t6  1
+    x_R1_T1_A6  seq_R1_R3_t7  1
+    x_R1_T1_A6  seq_R1_R3_t8  1
+    x_R1_T1_A6  seq_R1_R3_t9  1
+    x_R1_T1_A6  seq_R1_R3_t10  1
+    x_R1_T1_A6  seq_R1_R3_t11  1
+    x_R1_T1_A6  seq_R1_R3_t12  1
+    x_R1_T1_A6  seq_R2_R1_t5  -1
+    x_R1_T1_A6  seq_R2_R1_t6  -1
+    x_R1_T1_A6  seq_R2_R1_t7  -1
+    x_R1_T1_A6  seq_R2_R1_t8  -1
+    x_R1_T1_A6  seq_R2_R1_t9  -1
+    x_R1_T1_A6  seq_R2_R1_t10  -1
+    x_R1_T1_A6  seq_R2_R1_t11  -1
+    x_R1_T1_A6  seq_R2_R1_t12  -1
     x_R1_T1_A6  cap_T1_A3  1
     x_R1_T1_A6  cap_T1_A4  1
     x_R1_T1_A6  cap_T1_A5  1
@@ -252,54 +224,49 @@ COLUMNS
     x_R1_T1_B6  Obj       5200.6889278703838
     x_R1_T1_B6  once_R1   1
     x_R1_T1_B6  slot_T1_B6  1
-    x_R1_T1_B6  seq_R1_R5_t4  1
-    x_R1_T1_B6  seq_R1_R5_t5  1
-    x_R1_T1_B6  seq_R1_R5_t6  1
-    x_R1_T1_B6  seq_R1_R5_t7  1
-    x_R1_T1_B6  seq_R1_R5_t8  1
-    x_R1_T1_B6  seq_R1_R5_t9  1
-    x_R1_T1_B6  seq_R1_R5_t10  1
-    x_R1_T1_B6  seq_R1_R5_t11  1
-    x_R1_T1_B6  seq_R1_R5_t12  1
-    x_R1_T1_B6  seq_R1_R5_t13  1
-    x_R1_T1_B6  seq_R3_R1_t4  -1
-    x_R1_T1_B6  seq_R3_R1_t5  -1
-    x_R1_T1_B6  seq_R3_R1_t6  -1
-    x_R1_T1_B6  seq_R3_R1_t7  -1
-    x_R1_T1_B6  seq_R3_R1_t8  -1
-    x_R1_T1_B6  seq_R3_R1_t9  -1
-    x_R1_T1_B6  seq_R3_R1_t10  -1
-    x_R1_T1_B6  seq_R3_R1_t11  -1
-    x_R1_T1_B6  seq_R3_R1_t12  -1
-    x_R1_T1_B6  seq_R3_R1_t13  -1
-    x_R1_T1_B6  cap_T1_B3  1
+    x_R1_T1_B6  seq_R1_R3_t5  1
+    x_R1_T1_B6  seq_R1_R3_t6  1
+    x_R1_T1_B6  seq_R1_R3_t7  1
+    x_R1_T1_B6  seq_R1_R3_t8  1
+    x_R1_T1_B6  seq_R1_R3_t9  1
+    x_R1_T1_B6  seq_R1_R3_t10  1
+    x_R1_T1_B6  seq_R1_R3_t11  1
+    x_R1_T1_B6  seq_R1_R3_t12  1
+    x_R1_T1_B6  seq_R1_R3_t13  1
+    x_R1_T1_B6  seq_R2_R1_t5  -1
+    x_R1_T1_B6  seq_R2_R1_t6  -1
+    x_R1_T1_B6  seq_R2_R1_t7  -1
+    x_R1_T1_B6  seq_R2_R1_t8  -1
+    x_R1_T1_B6  seq_R2_R1_t9  -1
+    x_R1_T1_B6  seq_R2_R1_t10  -1
+    x_R1_T1_B6  seq_R2_R1_t11  -1
+    x_R1_T1_B6  seq_R2_R1_t12  -1
+    x_R1_T1_B6  seq_R2_R1_t13  -1
     x_R1_T1_B6  cap_T1_B4  1
     x_R1_T1_B6  cap_T1_B5  1
     x_R1_T1_A7  Obj       5600.7419223219513
     x_R1_T1_A7  once_R1   1
     x_R1_T1_A7  slot_T1_A7  1
-    x_R1_T1_A7  seq_R1_R5_t4  1
-    x_R1_T1_A7  seq_R1_R5_t5  1
-    x_R1_T1_A7  seq_R1_R5_t6  1
-    x_R1_T1_A7  seq_R1_R5_t7  1
-    x_R1_T1_A7  seq_R1_R5_t8  1
-    x_R1_T1_A7  seq_R1_R5_t9  1
-    x_R1_T1_A7  seq_R1_R5_t10  1
-    x_R1_T1_A7  seq_R1_R5_t11  1
-    x_R1_T1_A7  seq_R1_R5_t12  1
-    x_R1_T1_A7  seq_R1_R5_t13  1
-    x_R1_T1_A7  seq_R1_R5_t14  1
-    x_R1_T1_A7  seq_R3_R1_t4  -1
-    x_R1_T1_A7  seq_R3_R1_t5  -1
-    x_R1_T1_A7  seq_R3_R1_t6  -1
-    x_R1_T1_A7  seq_R3_R1_t7  -1
-    x_R1_T1_A7  seq_R3_R1_t8  -1
-    x_R1_T1_A7  seq_R3_R1_t9  -1
-    x_R1_T1_A7  seq_R3_R1_t10  -1
-    x_R1_T1_A7  seq_R3_R1_t11  -1
-    x_R1_T1_A7  seq_R3_R1_t12  -1
-    x_R1_T1_A7  seq_R3_R1_t13  -1
-    x_R1_T1_A7  seq_R3_R1_t14  -1
+    x_R1_T1_A7  seq_R1_R3_t5  1
+    x_R1_T1_A7  seq_R1_R3_t6  1
+    x_R1_T1_A7  seq_R1_R3_t7  1
+    x_R1_T1_A7  seq_R1_R3_t8  1
+    x_R1_T1_A7  seq_R1_R3_t9  1
+    x_R1_T1_A7  seq_R1_R3_t10  1
+    x_R1_T1_A7  seq_R1_R3_t11  1
+    x_R1_T1_A7  seq_R1_R3_t12  1
+    x_R1_T1_A7  seq_R1_R3_t13  1
+    x_R1_T1_A7  seq_R1_R3_t14  1
+    x_R1_T1_A7  seq_R2_R1_t5  -1
+    x_R1_T1_A7  seq_R2_R1_t6  -1
+    x_R1_T1_A7  seq_R2_R1_t7  -1
+    x_R1_T1_A7  seq_R2_R1_t8  -1
+    x_R1_T1_A7  seq_R2_R1_t9  -1
+    x_R1_T1_A7  seq_R2_R1_t10  -1
+    x_R1_T1_A7  seq_R2_R1_t11  -1
+    x_R1_T1_A7  seq_R2_R1_t12  -1
+    x_R1_T1_A7  seq_R2_R1_t13  -1
+    x_R1_T1_A7  seq_R2_R1_t14  -1
     x_R1_T1_A7  cap_T1_A3  1
     x_R1_T1_A7  cap_T1_A4  1
     x_R1_T1_A7  cap_T1_A5  1
@@ -307,62 +274,57 @@ COLUMNS
     x_R1_T1_B7  Obj       6000.7949167735196
     x_R1_T1_B7  once_R1   1
     x_R1_T1_B7  slot_T1_B7  1
-    x_R1_T1_B7  seq_R1_R5_t4  1
-    x_R1_T1_B7  seq_R1_R5_t5  1
-    x_R1_T1_B7  seq_R1_R5_t6  1
-    x_R1_T1_B7  seq_R1_R5_t7  1
-    x_R1_T1_B7  seq_R1_R5_t8  1
-    x_R1_T1_B7  seq_R1_R5_t9  1
-    x_R1_T1_B7  seq_R1_R5_t10  1
-    x_R1_T1_B7  seq_R1_R5_t11  1
-    x_R1_T1_B7  seq_R1_R5_t12  1
-    x_R1_T1_B7  seq_R1_R5_t13  1
-    x_R1_T1_B7  seq_R1_R5_t14  1
-    x_R1_T1_B7  seq_R1_R5_t15  1
-    x_R1_T1_B7  seq_R3_R1_t4  -1
-    x_R1_T1_B7  seq_R3_R1_t5  -1
-    x_R1_T1_B7  seq_R3_R1_t6  -1
-    x_R1_T1_B7  seq_R3_R1_t7  -1
-    x_R1_T1_B7  seq_R3_R1_t8  -1
-    x_R1_T1_B7  seq_R3_R1_t9  -1
-    x_R1_T1_B7  seq_R3_R1_t10  -1
-    x_R1_T1_B7  seq_R3_R1_t11  -1
-    x_R1_T1_B7  seq_R3_R1_t12  -1
-    x_R1_T1_B7  seq_R3_R1_t13  -1
-    x_R1_T1_B7  seq_R3_R1_t14  -1
-    x_R1_T1_B7  seq_R3_R1_t15  -1
-    x_R1_T1_B7  cap_T1_B3  1
+    x_R1_T1_B7  seq_R1_R3_t5  1
+    x_R1_T1_B7  seq_R1_R3_t6  1
+    x_R1_T1_B7  seq_R1_R3_t7  1
+    x_R1_T1_B7  seq_R1_R3_t8  1
+    x_R1_T1_B7  seq_R1_R3_t9  1
+    x_R1_T1_B7  seq_R1_R3_t10  1
+    x_R1_T1_B7  seq_R1_R3_t11  1
+    x_R1_T1_B7  seq_R1_R3_t12  1
+    x_R1_T1_B7  seq_R1_R3_t13  1
+    x_R1_T1_B7  seq_R1_R3_t14  1
+    x_R1_T1_B7  seq_R1_R3_t15  1
+    x_R1_T1_B7  seq_R2_R1_t5  -1
+    x_R1_T1_B7  seq_R2_R1_t6  -1
+    x_R1_T1_B7  seq_R2_R1_t7  -1
+    x_R1_T1_B7  seq_R2_R1_t8  -1
+    x_R1_T1_B7  seq_R2_R1_t9  -1
+    x_R1_T1_B7  seq_R2_R1_t10  -1
+    x_R1_T1_B7  seq_R2_R1_t11  -1
+    x_R1_T1_B7  seq_R2_R1_t12  -1
+    x_R1_T1_B7  seq_R2_R1_t13  -1
+    x_R1_T1_B7  seq_R2_R1_t14  -1
+    x_R1_T1_B7  seq_R2_R1_t15  -1
     x_R1_T1_B7  cap_T1_B4  1
     x_R1_T1_B7  cap_T1_B5  1
     x_R1_T1_A8  Obj       6400.847911225087
     x_R1_T1_A8  once_R1   1
     x_R1_T1_A8  slot_T1_A8  1
-    x_R1_T1_A8  seq_R1_R5_t4  1
-    x_R1_T1_A8  seq_R1_R5_t5  1
-    x_R1_T1_A8  seq_R1_R5_t6  1
-    x_R1_T1_A8  seq_R1_R5_t7  1
-    x_R1_T1_A8  seq_R1_R5_t8  1
-    x_R1_T1_A8  seq_R1_R5_t9  1
-    x_R1_T1_A8  seq_R1_R5_t10  1
-    x_R1_T1_A8  seq_R1_R5_t11  1
-    x_R1_T1_A8  seq_R1_R5_t12  1
-    x_R1_T1_A8  seq_R1_R5_t13  1
-    x_R1_T1_A8  seq_R1_R5_t14  1
-    x_R1_T1_A8  seq_R1_R5_t15  1
-    x_R1_T1_A8  seq_R1_R5_t16  1
-    x_R1_T1_A8  seq_R3_R1_t4  -1
-    x_R1_T1_A8  seq_R3_R1_t5  -1
-    x_R1_T1_A8  seq_R3_R1_t6  -1
-    x_R1_T1_A8  seq_R3_R1_t7  -1
-    x_R1_T1_A8  seq_R3_R1_t8  -1
-    x_R1_T1_A8  seq_R3_R1_t9  -1
-    x_R1_T1_A8  seq_R3_R1_t10  -1
-    x_R1_T1_A8  seq_R3_R1_t11  -1
-    x_R1_T1_A8  seq_R3_R1_t12  -1
-    x_R1_T1_A8  seq_R3_R1_t13  -1
-    x_R1_T1_A8  seq_R3_R1_t14  -1
-    x_R1_T1_A8  seq_R3_R1_t15  -1
-    x_R1_T1_A8  seq_R3_R1_t16  -1
+    x_R1_T1_A8  seq_R1_R3_t5  1
+    x_R1_T1_A8  seq_R1_R3_t6  1
+    x_R1_T1_A8  seq_R1_R3_t7  1
+    x_R1_T1_A8  seq_R1_R3_t8  1
+    x_R1_T1_A8  seq_R1_R3_t9  1
+    x_R1_T1_A8  seq_R1_R3_t10  1
+    x_R1_T1_A8  seq_R1_R3_t11  1
+    x_R1_T1_A8  seq_R1_R3_t12  1
+    x_R1_T1_A8  seq_R1_R3_t13  1
+    x_R1_T1_A8  seq_R1_R3_t14  1
+    x_R1_T1_A8  seq_R1_R3_t15  1
+    x_R1_T1_A8  seq_R1_R3_t16  1
+    x_R1_T1_A8  seq_R2_R1_t5  -1
+    x_R1_T1_A8  seq_R2_R1_t6  -1
+    x_R1_T1_A8  seq_R2_R1_t7  -1
+    x_R1_T1_A8  seq_R2_R1_t8  -1
+    x_R1_T1_A8  seq_R2_R1_t9  -1
+    x_R1_T1_A8  seq_R2_R1_t10  -1
+    x_R1_T1_A8  seq_R2_R1_t11  -1
+    x_R1_T1_A8  seq_R2_R1_t12  -1
+    x_R1_T1_A8  seq_R2_R1_t13  -1
+    x_R1_T1_A8  seq_R2_R1_t14  -1
+    x_R1_T1_A8  seq_R2_R1_t15  -1
+    x_R1_T1_A8  seq_R2_R1_t16  -1
     x_R1_T1_A8  cap_T1_A3  1
     x_R1_T1_A8  cap_T1_A4  1
     x_R1_T1_A8  cap_T1_A5  1
@@ -370,70 +332,65 @@ COLUMNS
     x_R1_T1_B8  Obj       6800.9009056766554
     x_R1_T1_B8  once_R1   1
     x_R1_T1_B8  slot_T1_B8  1
-    x_R1_T1_B8  seq_R1_R5_t4  1
-    x_R1_T1_B8  seq_R1_R5_t5  1
-    x_R1_T1_B8  seq_R1_R5_t6  1
-    x_R1_T1_B8  seq_R1_R5_t7  1
-    x_R1_T1_B8  seq_R1_R5_t8  1
-    x_R1_T1_B8  seq_R1_R5_t9  1
-    x_R1_T1_B8  seq_R1_R5_t10  1
-    x_R1_T1_B8  seq_R1_R5_t11  1
-    x_R1_T1_B8  seq_R1_R5_t12  1
-    x_R1_T1_B8  seq_R1_R5_t13  1
-    x_R1_T1_B8  seq_R1_R5_t14  1
-    x_R1_T1_B8  seq_R1_R5_t15  1
-    x_R1_T1_B8  seq_R1_R5_t16  1
-    x_R1_T1_B8  seq_R1_R5_t17  1
-    x_R1_T1_B8  seq_R3_R1_t4  -1
-    x_R1_T1_B8  seq_R3_R1_t5  -1
-    x_R1_T1_B8  seq_R3_R1_t6  -1
-    x_R1_T1_B8  seq_R3_R1_t7  -1
-    x_R1_T1_B8  seq_R3_R1_t8  -1
-    x_R1_T1_B8  seq_R3_R1_t9  -1
-    x_R1_T1_B8  seq_R3_R1_t10  -1
-    x_R1_T1_B8  seq_R3_R1_t11  -1
-    x_R1_T1_B8  seq_R3_R1_t12  -1
-    x_R1_T1_B8  seq_R3_R1_t13  -1
-    x_R1_T1_B8  seq_R3_R1_t14  -1
-    x_R1_T1_B8  seq_R3_R1_t15  -1
-    x_R1_T1_B8  seq_R3_R1_t16  -1
-    x_R1_T1_B8  seq_R3_R1_t17  -1
-    x_R1_T1_B8  cap_T1_B3  1
+    x_R1_T1_B8  seq_R1_R3_t5  1
+    x_R1_T1_B8  seq_R1_R3_t6  1
+    x_R1_T1_B8  seq_R1_R3_t7  1
+    x_R1_T1_B8  seq_R1_R3_t8  1
+    x_R1_T1_B8  seq_R1_R3_t9  1
+    x_R1_T1_B8  seq_R1_R3_t10  1
+    x_R1_T1_B8  seq_R1_R3_t11  1
+    x_R1_T1_B8  seq_R1_R3_t12  1
+    x_R1_T1_B8  seq_R1_R3_t13  1
+    x_R1_T1_B8  seq_R1_R3_t14  1
+    x_R1_T1_B8  seq_R1_R3_t15  1
+    x_R1_T1_B8  seq_R1_R3_t16  1
+    x_R1_T1_B8  seq_R1_R3_t17  1
+    x_R1_T1_B8  seq_R2_R1_t5  -1
+    x_R1_T1_B8  seq_R2_R1_t6  -1
+    x_R1_T1_B8  seq_R2_R1_t7  -1
+    x_R1_T1_B8  seq_R2_R1_t8  -1
+    x_R1_T1_B8  seq_R2_R1_t9  -1
+    x_R1_T1_B8  seq_R2_R1_t10  -1
+    x_R1_T1_B8  seq_R2_R1_t11  -1
+    x_R1_T1_B8  seq_R2_R1_t12  -1
+    x_R1_T1_B8  seq_R2_R1_t13  -1
+    x_R1_T1_B8  seq_R2_R1_t14  -1
+    x_R1_T1_B8  seq_R2_R1_t15  -1
+    x_R1_T1_B8  seq_R2_R1_t16  -1
+    x_R1_T1_B8  seq_R2_R1_t17  -1
     x_R1_T1_B8  cap_T1_B4  1
     x_R1_T1_B8  cap_T1_B5  1
     x_R1_T1_A9  Obj       7200.9539001282228
     x_R1_T1_A9  once_R1   1
     x_R1_T1_A9  slot_T1_A9  1
-    x_R1_T1_A9  seq_R1_R5_t4  1
-    x_R1_T1_A9  seq_R1_R5_t5  1
-    x_R1_T1_A9  seq_R1_R5_t6  1
-    x_R1_T1_A9  seq_R1_R5_t7  1
-    x_R1_T1_A9  seq_R1_R5_t8  1
-    x_R1_T1_A9  seq_R1_R5_t9  1
-    x_R1_T1_A9  seq_R1_R5_t10  1
-    x_R1_T1_A9  seq_R1_R5_t11  1
-    x_R1_T1_A9  seq_R1_R5_t12  1
-    x_R1_T1_A9  seq_R1_R5_t13  1
-    x_R1_T1_A9  seq_R1_R5_t14  1
-    x_R1_T1_A9  seq_R1_R5_t15  1
-    x_R1_T1_A9  seq_R1_R5_t16  1
-    x_R1_T1_A9  seq_R1_R5_t17  1
-    x_R1_T1_A9  seq_R1_R5_t18  1
-    x_R1_T1_A9  seq_R3_R1_t4  -1
-    x_R1_T1_A9  seq_R3_R1_t5  -1
-    x_R1_T1_A9  seq_R3_R1_t6  -1
-    x_R1_T1_A9  seq_R3_R1_t7  -1
-    x_R1_T1_A9  seq_R3_R1_t8  -1
-    x_R1_T1_A9  seq_R3_R1_t9  -1
-    x_R1_T1_A9  seq_R3_R1_t10  -1
-    x_R1_T1_A9  seq_R3_R1_t11  -1
-    x_R1_T1_A9  seq_R3_R1_t12  -1
-    x_R1_T1_A9  seq_R3_R1_t13  -1
-    x_R1_T1_A9  seq_R3_R1_t14  -1
-    x_R1_T1_A9  seq_R3_R1_t15  -1
-    x_R1_T1_A9  seq_R3_R1_t16  -1
-    x_R1_T1_A9  seq_R3_R1_t17  -1
-    x_R1_T1_A9  seq_R3_R1_t18  -1
+    x_R1_T1_A9  seq_R1_R3_t5  1
+    x_R1_T1_A9  seq_R1_R3_t6  1
+    x_R1_T1_A9  seq_R1_R3_t7  1
+    x_R1_T1_A9  seq_R1_R3_t8  1
+    x_R1_T1_A9  seq_R1_R3_t9  1
+    x_R1_T1_A9  seq_R1_R3_t10  1
+    x_R1_T1_A9  seq_R1_R3_t11  1
+    x_R1_T1_A9  seq_R1_R3_t12  1
+    x_R1_T1_A9  seq_R1_R3_t13  1
+    x_R1_T1_A9  seq_R1_R3_t14  1
+    x_R1_T1_A9  seq_R1_R3_t15  1
+    x_R1_T1_A9  seq_R1_R3_t16  1
+    x_R1_T1_A9  seq_R1_R3_t17  1
+    x_R1_T1_A9  seq_R1_R3_t18  1
+    x_R1_T1_A9  seq_R2_R1_t5  -1
+    x_R1_T1_A9  seq_R2_R1_t6  -1
+    x_R1_T1_A9  seq_R2_R1_t7  -1
+    x_R1_T1_A9  seq_R2_R1_t8  -1
+    x_R1_T1_A9  seq_R2_R1_t9  -1
+    x_R1_T1_A9  seq_R2_R1_t10  -1
+    x_R1_T1_A9  seq_R2_R1_t11  -1
+    x_R1_T1_A9  seq_R2_R1_t12  -1
+    x_R1_T1_A9  seq_R2_R1_t13  -1
+    x_R1_T1_A9  seq_R2_R1_t14  -1
+    x_R1_T1_A9  seq_R2_R1_t15  -1
+    x_R1_T1_A9  seq_R2_R1_t16  -1
+    x_R1_T1_A9  seq_R2_R1_t17  -1
+    x_R1_T1_A9  seq_R2_R1_t18  -1
     x_R1_T1_A9  cap_T1_A3  1
     x_R1_T1_A9  cap_T1_A4  1
     x_R1_T1_A9  cap_T1_A5  1
@@ -441,39 +398,35 @@ COLUMNS
     x_R1_T1_B9  Obj       7601.0068945797912
     x_R1_T1_B9  once_R1   1
     x_R1_T1_B9  slot_T1_B9  1
-    x_R1_T1_B9  seq_R1_R5_t4  1
-    x_R1_T1_B9  seq_R1_R5_t5  1
-    x_R1_T1_B9  seq_R1_R5_t6  1
-    x_R1_T1_B9  seq_R1_R5_t7  1
-    x_R1_T1_B9  seq_R1_R5_t8  1
-    x_R1_T1_B9  seq_R1_R5_t9  1
-    x_R1_T1_B9  seq_R1_R5_t10  1
-    x_R1_T1_B9  seq_R1_R5_t11  1
-    x_R1_T1_B9  seq_R1_R5_t12  1
-    x_R1_T1_B9  seq_R1_R5_t13  1
-    x_R1_T1_B9  seq_R1_R5_t14  1
-    x_R1_T1_B9  seq_R1_R5_t15  1
-    x_R1_T1_B9  seq_R1_R5_t16  1
-    x_R1_T1_B9  seq_R1_R5_t17  1
-    x_R1_T1_B9  seq_R1_R5_t18  1
-    x_R1_T1_B9  seq_R1_R5_t19  1
-    x_R1_T1_B9  seq_R3_R1_t4  -1
-    x_R1_T1_B9  seq_R3_R1_t5  -1
-    x_R1_T1_B9  seq_R3_R1_t6  -1
-    x_R1_T1_B9  seq_R3_R1_t7  -1
-    x_R1_T1_B9  seq_R3_R1_t8  -1
-    x_R1_T1_B9  seq_R3_R1_t9  -1
-    x_R1_T1_B9  seq_R3_R1_t10  -1
-    x_R1_T1_B9  seq_R3_R1_t11  -1
-    x_R1_T1_B9  seq_R3_R1_t12  -1
-    x_R1_T1_B9  seq_R3_R1_t13  -1
-    x_R1_T1_B9  seq_R3_R1_t14  -1
-    x_R1_T1_B9  seq_R3_R1_t15  -1
-    x_R1_T1_B9  seq_R3_R1_t16  -1
-    x_R1_T1_B9  seq_R3_R1_t17  -1
-    x_R1_T1_B9  seq_R3_R1_t18  -1
-    x_R1_T1_B9  seq_R3_R1_t19  -1
-    x_R1_T1_B9  cap_T1_B3  1
+    x_R1_T1_B9  seq_R1_R3_t5  1
+    x_R1_T1_B9  seq_R1_R3_t6  1
+    x_R1_T1_B9  seq_R1_R3_t7  1
+    x_R1_T1_B9  seq_R1_R3_t8  1
+    x_R1_T1_B9  seq_R1_R3_t9  1
+    x_R1_T1_B9  seq_R1_R3_t10  1
+    x_R1_T1_B9  seq_R1_R3_t11  1
+    x_R1_T1_B9  seq_R1_R3_t12  1
+    x_R1_T1_B9  seq_R1_R3_t13  1
+    x_R1_T1_B9  seq_R1_R3_t14  1
+    x_R1_T1_B9  seq_R1_R3_t15  1
+    x_R1_T1_B9  seq_R1_R3_t16  1
+    x_R1_T1_B9  seq_R1_R3_t17  1
+    x_R1_T1_B9  seq_R1_R3_t18  1
+    x_R1_T1_B9  seq_R1_R3_t19  1
+    x_R1_T1_B9  seq_R2_R1_t5  -1
+    x_R1_T1_B9  seq_R2_R1_t6  -1
+    x_R1_T1_B9  seq_R2_R1_t7  -1
+    x_R1_T1_B9  seq_R2_R1_t8  -1
+    x_R1_T1_B9  seq_R2_R1_t9  -1
+    x_R1_T1_B9  seq_R2_R1_t10  -1
+    x_R1_T1_B9  seq_R2_R1_t11  -1
+    x_R1_T1_B9  seq_R2_R1_t12  -1
+    x_R1_T1_B9  seq_R2_R1_t13  -1
+    x_R1_T1_B9  seq_R2_R1_t14  -1
+    x_R1_T1_B9  seq_R2_R1_t15  -1
+    x_R1_T1_B9  seq_R2_R1_t16  -1
+    x_R1_T1_B9  seq_R2_R1_t17  -1
+    x_R1_T1_B9  seq_R2_R1_t18  -1
     x_R1_T1_B9  cap_T1_B4  1
     x_R1_T1_B9  cap_T1_B5  1
     x_R2_T1_A2  Obj       1600.2119778062718
@@ -482,33 +435,32 @@ COLUMNS
     x_R2_T1_B2  Obj       2000.2649722578396
     x_R2_T1_B2  once_R2   1
     x_R2_T1_B2  slot_T1_B2  1
-    x_R2_T1_B2  seq_R2_R3_t5  1
+    x_R2_T1_B2  seq_R2_R1_t5  1
     x_R2_T1_B2  seq_R6_R2_t5  -1
     x_R2_T1_A3  Obj       2400.3179667094078
     x_R2_T1_A3  once_R2   1
     x_R2_T1_A3  slot_T1_A3  1
-    x_R2_T1_A3  seq_R2_R3_t5  1
-    x_R2_T1_A3  seq_R2_R3_t6  1
+    x_R2_T1_A3  seq_R2_R1_t5  1
+    x_R2_T1_A3  seq_R2_R1_t6  1
     x_R2_T1_A3  seq_R6_R2_t5  -1
     x_R2_T1_A3  seq_R6_R2_t6  -1
     x_R2_T1_A3  cap_T1_A3  1
     x_R2_T1_B3  Obj       2800.3709611609756
     x_R2_T1_B3  once_R2   1
     x_R2_T1_B3  slot_T1_B3  1
-    x_R2_T1_B3  seq_R2_R3_t5  1
-    x_R2_T1_B3  seq_R2_R3_t6  1
-    x_R2_T1_B3  seq_R2_R3_t7  1
+    x_R2_T1_B3  seq_R2_R1_t5  1
+    x_R2_T1_B3  seq_R2_R1_t6  1
+    x_R2_T1_B3  seq_R2_R1_t7  1
     x_R2_T1_B3  seq_R6_R2_t5  -1
     x_R2_T1_B3  seq_R6_R2_t6  -1
     x_R2_T1_B3  seq_R6_R2_t7  -1
-    x_R2_T1_B3  cap_T1_B3  1
     x_R2_T1_A4  Obj       3200.4239556125435
     x_R2_T1_A4  once_R2   1
     x_R2_T1_A4  slot_T1_A4  1
-    x_R2_T1_A4  seq_R2_R3_t5  1
-    x_R2_T1_A4  seq_R2_R3_t6  1
-    x_R2_T1_A4  seq_R2_R3_t7  1
-    x_R2_T1_A4  seq_R2_R3_t8  1
+    x_R2_T1_A4  seq_R2_R1_t5  1
+    x_R2_T1_A4  seq_R2_R1_t6  1
+    x_R2_T1_A4  seq_R2_R1_t7  1
+    x_R2_T1_A4  seq_R2_R1_t8  1
     x_R2_T1_A4  seq_R6_R2_t5  -1
     x_R2_T1_A4  seq_R6_R2_t6  -1
     x_R2_T1_A4  seq_R6_R2_t7  -1
@@ -518,27 +470,26 @@ COLUMNS
     x_R2_T1_B4  Obj       3600.4769500641114
     x_R2_T1_B4  once_R2   1
     x_R2_T1_B4  slot_T1_B4  1
-    x_R2_T1_B4  seq_R2_R3_t5  1
-    x_R2_T1_B4  seq_R2_R3_t6  1
-    x_R2_T1_B4  seq_R2_R3_t7  1
-    x_R2_T1_B4  seq_R2_R3_t8  1
-    x_R2_T1_B4  seq_R2_R3_t9  1
+    x_R2_T1_B4  seq_R2_R1_t5  1
+    x_R2_T1_B4  seq_R2_R1_t6  1
+    x_R2_T1_B4  seq_R2_R1_t7  1
+    x_R2_T1_B4  seq_R2_R1_t8  1
+    x_R2_T1_B4  seq_R2_R1_t9  1
     x_R2_T1_B4  seq_R6_R2_t5  -1
     x_R2_T1_B4  seq_R6_R2_t6  -1
     x_R2_T1_B4  seq_R6_R2_t7  -1
     x_R2_T1_B4  seq_R6_R2_t8  -1
     x_R2_T1_B4  seq_R6_R2_t9  -1
-    x_R2_T1_B4  cap_T1_B3  1
     x_R2_T1_B4  cap_T1_B4  1
     x_R2_T1_A5  Obj       4000.5299445156793
     x_R2_T1_A5  once_R2   1
     x_R2_T1_A5  slot_T1_A5  1
-    x_R2_T1_A5  seq_R2_R3_t5  1
-    x_R2_T1_A5  seq_R2_R3_t6  1
-    x_R2_T1_A5  seq_R2_R3_t7  1
-    x_R2_T1_A5  seq_R2_R3_t8  1
-    x_R2_T1_A5  seq_R2_R3_t9  1
-    x_R2_T1_A5  seq_R2_R3_t10  1
+    x_R2_T1_A5  seq_R2_R1_t5  1
+    x_R2_T1_A5  seq_R2_R1_t6  1
+    x_R2_T1_A5  seq_R2_R1_t7  1
+    x_R2_T1_A5  seq_R2_R1_t8  1
+    x_R2_T1_A5  seq_R2_R1_t9  1
+    x_R2_T1_A5  seq_R2_R1_t10  1
     x_R2_T1_A5  seq_R6_R2_t5  -1
     x_R2_T1_A5  seq_R6_R2_t6  -1
     x_R2_T1_A5  seq_R6_R2_t7  -1
@@ -551,13 +502,13 @@ COLUMNS
     x_R2_T1_B5  Obj       4400.5829389672472
     x_R2_T1_B5  once_R2   1
     x_R2_T1_B5  slot_T1_B5  1
-    x_R2_T1_B5  seq_R2_R3_t5  1
-    x_R2_T1_B5  seq_R2_R3_t6  1
-    x_R2_T1_B5  seq_R2_R3_t7  1
-    x_R2_T1_B5  seq_R2_R3_t8  1
-    x_R2_T1_B5  seq_R2_R3_t9  1
-    x_R2_T1_B5  seq_R2_R3_t10  1
-    x_R2_T1_B5  seq_R2_R3_t11  1
+    x_R2_T1_B5  seq_R2_R1_t5  1
+    x_R2_T1_B5  seq_R2_R1_t6  1
+    x_R2_T1_B5  seq_R2_R1_t7  1
+    x_R2_T1_B5  seq_R2_R1_t8  1
+    x_R2_T1_B5  seq_R2_R1_t9  1
+    x_R2_T1_B5  seq_R2_R1_t10  1
+    x_R2_T1_B5  seq_R2_R1_t11  1
     x_R2_T1_B5  seq_R6_R2_t5  -1
     x_R2_T1_B5  seq_R6_R2_t6  -1
     x_R2_T1_B5  seq_R6_R2_t7  -1
@@ -565,20 +516,19 @@ COLUMNS
     x_R2_T1_B5  seq_R6_R2_t9  -1
     x_R2_T1_B5  seq_R6_R2_t10  -1
     x_R2_T1_B5  seq_R6_R2_t11  -1
-    x_R2_T1_B5  cap_T1_B3  1
     x_R2_T1_B5  cap_T1_B4  1
     x_R2_T1_B5  cap_T1_B5  1
     x_R2_T1_A6  Obj       4800.6359334188155
     x_R2_T1_A6  once_R2   1
     x_R2_T1_A6  slot_T1_A6  1
-    x_R2_T1_A6  seq_R2_R3_t5  1
-    x_R2_T1_A6  seq_R2_R3_t6  1
-    x_R2_T1_A6  seq_R2_R3_t7  1
-    x_R2_T1_A6  seq_R2_R3_t8  1
-    x_R2_T1_A6  seq_R2_R3_t9  1
-    x_R2_T1_A6  seq_R2_R3_t10  1
-    x_R2_T1_A6  seq_R2_R3_t11  1
-    x_R2_T1_A6  seq_R2_R3_t12  1
+    x_R2_T1_A6  seq_R2_R1_t5  1
+    x_R2_T1_A6  seq_R2_R1_t6  1
+    x_R2_T1_A6  seq_R2_R1_t7  1
+    x_R2_T1_A6  seq_R2_R1_t8  1
+    x_R2_T1_A6  seq_R2_R1_t9  1
+    x_R2_T1_A6  seq_R2_R1_t10  1
+    x_R2_T1_A6  seq_R2_R1_t11  1
+    x_R2_T1_A6  seq_R2_R1_t12  1
     x_R2_T1_A6  seq_R6_R2_t5  -1
     x_R2_T1_A6  seq_R6_R2_t6  -1
     x_R2_T1_A6  seq_R6_R2_t7  -1
@@ -594,15 +544,15 @@ COLUMNS
     x_R2_T1_B6  Obj       5200.6889278703838
     x_R2_T1_B6  once_R2   1
     x_R2_T1_B6  slot_T1_B6  1
-    x_R2_T1_B6  seq_R2_R3_t5  1
-    x_R2_T1_B6  seq_R2_R3_t6  1
-    x_R2_T1_B6  seq_R2_R3_t7  1
-    x_R2_T1_B6  seq_R2_R3_t8  1
-    x_R2_T1_B6  seq_R2_R3_t9  1
-    x_R2_T1_B6  seq_R2_R3_t10  1
-    x_R2_T1_B6  seq_R2_R3_t11  1
-    x_R2_T1_B6  seq_R2_R3_t12  1
-    x_R2_T1_B6  seq_R2_R3_t13  1
+    x_R2_T1_B6  seq_R2_R1_t5  1
+    x_R2_T1_B6  seq_R2_R1_t6  1
+    x_R2_T1_B6  seq_R2_R1_t7  1
+    x_R2_T1_B6  seq_R2_R1_t8  1
+    x_R2_T1_B6  seq_R2_R1_t9  1
+    x_R2_T1_B6  seq_R2_R1_t10  1
+    x_R2_T1_B6  seq_R2_R1_t11  1
+    x_R2_T1_B6  seq_R2_R1_t12  1
+    x_R2_T1_B6  seq_R2_R1_t13  1
     x_R2_T1_B6  seq_R6_R2_t5  -1
     x_R2_T1_B6  seq_R6_R2_t6  -1
     x_R2_T1_B6  seq_R6_R2_t7  -1
@@ -612,22 +562,21 @@ COLUMNS
     x_R2_T1_B6  seq_R6_R2_t11  -1
     x_R2_T1_B6  seq_R6_R2_t12  -1
     x_R2_T1_B6  seq_R6_R2_t13  -1
-    x_R2_T1_B6  cap_T1_B3  1
     x_R2_T1_B6  cap_T1_B4  1
     x_R2_T1_B6  cap_T1_B5  1
     x_R2_T1_A7  Obj       5600.7419223219513
     x_R2_T1_A7  once_R2   1
     x_R2_T1_A7  slot_T1_A7  1
-    x_R2_T1_A7  seq_R2_R3_t5  1
-    x_R2_T1_A7  seq_R2_R3_t6  1
-    x_R2_T1_A7  seq_R2_R3_t7  1
-    x_R2_T1_A7  seq_R2_R3_t8  1
-    x_R2_T1_A7  seq_R2_R3_t9  1
-    x_R2_T1_A7  seq_R2_R3_t10  1
-    x_R2_T1_A7  seq_R2_R3_t11  1
-    x_R2_T1_A7  seq_R2_R3_t12  1
-    x_R2_T1_A7  seq_R2_R3_t13  1
-    x_R2_T1_A7  seq_R2_R3_t14  1
+    x_R2_T1_A7  seq_R2_R1_t5  1
+    x_R2_T1_A7  seq_R2_R1_t6  1
+    x_R2_T1_A7  seq_R2_R1_t7  1
+    x_R2_T1_A7  seq_R2_R1_t8  1
+    x_R2_T1_A7  seq_R2_R1_t9  1
+    x_R2_T1_A7  seq_R2_R1_t10  1
+    x_R2_T1_A7  seq_R2_R1_t11  1
+    x_R2_T1_A7  seq_R2_R1_t12  1
+    x_R2_T1_A7  seq_R2_R1_t13  1
+    x_R2_T1_A7  seq_R2_R1_t14  1
     x_R2_T1_A7  seq_R6_R2_t5  -1
     x_R2_T1_A7  seq_R6_R2_t6  -1
     x_R2_T1_A7  seq_R6_R2_t7  -1
@@ -645,17 +594,17 @@ COLUMNS
     x_R2_T1_B7  Obj       6000.7949167735196
     x_R2_T1_B7  once_R2   1
     x_R2_T1_B7  slot_T1_B7  1
-    x_R2_T1_B7  seq_R2_R3_t5  1
-    x_R2_T1_B7  seq_R2_R3_t6  1
-    x_R2_T1_B7  seq_R2_R3_t7  1
-    x_R2_T1_B7  seq_R2_R3_t8  1
-    x_R2_T1_B7  seq_R2_R3_t9  1
-    x_R2_T1_B7  seq_R2_R3_t10  1
-    x_R2_T1_B7  seq_R2_R3_t11  1
-    x_R2_T1_B7  seq_R2_R3_t12  1
-    x_R2_T1_B7  seq_R2_R3_t13  1
-    x_R2_T1_B7  seq_R2_R3_t14  1
-    x_R2_T1_B7  seq_R2_R3_t15  1
+    x_R2_T1_B7  seq_R2_R1_t5  1
+    x_R2_T1_B7  seq_R2_R1_t6  1
+    x_R2_T1_B7  seq_R2_R1_t7  1
+    x_R2_T1_B7  seq_R2_R1_t8  1
+    x_R2_T1_B7  seq_R2_R1_t9  1
+    x_R2_T1_B7  seq_R2_R1_t10  1
+    x_R2_T1_B7  seq_R2_R1_t11  1
+    x_R2_T1_B7  seq_R2_R1_t12  1
+    x_R2_T1_B7  seq_R2_R1_t13  1
+    x_R2_T1_B7  seq_R2_R1_t14  1
+    x_R2_T1_B7  seq_R2_R1_t15  1
     x_R2_T1_B7  seq_R6_R2_t5  -1
     x_R2_T1_B7  seq_R6_R2_t6  -1
     x_R2_T1_B7  seq_R6_R2_t7  -1
@@ -667,24 +616,23 @@ COLUMNS
     x_R2_T1_B7  seq_R6_R2_t13  -1
     x_R2_T1_B7  seq_R6_R2_t14  -1
     x_R2_T1_B7  seq_R6_R2_t15  -1
-    x_R2_T1_B7  cap_T1_B3  1
     x_R2_T1_B7  cap_T1_B4  1
     x_R2_T1_B7  cap_T1_B5  1
     x_R2_T1_A8  Obj       6400.847911225087
     x_R2_T1_A8  once_R2   1
     x_R2_T1_A8  slot_T1_A8  1
-    x_R2_T1_A8  seq_R2_R3_t5  1
-    x_R2_T1_A8  seq_R2_R3_t6  1
-    x_R2_T1_A8  seq_R2_R3_t7  1
-    x_R2_T1_A8  seq_R2_R3_t8  1
-    x_R2_T1_A8  seq_R2_R3_t9  1
-    x_R2_T1_A8  seq_R2_R3_t10  1
-    x_R2_T1_A8  seq_R2_R3_t11  1
-    x_R2_T1_A8  seq_R2_R3_t12  1
-    x_R2_T1_A8  seq_R2_R3_t13  1
-    x_R2_T1_A8  seq_R2_R3_t14  1
-    x_R2_T1_A8  seq_R2_R3_t15  1
-    x_R2_T1_A8  seq_R2_R3_t16  1
+    x_R2_T1_A8  seq_R2_R1_t5  1
+    x_R2_T1_A8  seq_R2_R1_t6  1
+    x_R2_T1_A8  seq_R2_R1_t7  1
+    x_R2_T1_A8  seq_R2_R1_t8  1
+    x_R2_T1_A8  seq_R2_R1_t9  1
+    x_R2_T1_A8  seq_R2_R1_t10  1
+    x_R2_T1_A8  seq_R2_R1_t11  1
+    x_R2_T1_A8  seq_R2_R1_t12  1
+    x_R2_T1_A8  seq_R2_R1_t13  1
+    x_R2_T1_A8  seq_R2_R1_t14  1
+    x_R2_T1_A8  seq_R2_R1_t15  1
+    x_R2_T1_A8  seq_R2_R1_t16  1
     x_R2_T1_A8  seq_R6_R2_t5  -1
     x_R2_T1_A8  seq_R6_R2_t6  -1
     x_R2_T1_A8  seq_R6_R2_t7  -1
@@ -704,19 +652,19 @@ COLUMNS
     x_R2_T1_B8  Obj       6800.9009056766554
     x_R2_T1_B8  once_R2   1
     x_R2_T1_B8  slot_T1_B8  1
-    x_R2_T1_B8  seq_R2_R3_t5  1
-    x_R2_T1_B8  seq_R2_R3_t6  1
-    x_R2_T1_B8  seq_R2_R3_t7  1
-    x_R2_T1_B8  seq_R2_R3_t8  1
-    x_R2_T1_B8  seq_R2_R3_t9  1
-    x_R2_T1_B8  seq_R2_R3_t10  1
-    x_R2_T1_B8  seq_R2_R3_t11  1
-    x_R2_T1_B8  seq_R2_R3_t12  1
-    x_R2_T1_B8  seq_R2_R3_t13  1
-    x_R2_T1_B8  seq_R2_R3_t14  1
-    x_R2_T1_B8  seq_R2_R3_t15  1
-    x_R2_T1_B8  seq_R2_R3_t16  1
-    x_R2_T1_B8  seq_R2_R3_t17  1
+    x_R2_T1_B8  seq_R2_R1_t5  1
+    x_R2_T1_B8  seq_R2_R1_t6  1
+    x_R2_T1_B8  seq_R2_R1_t7  1
+    x_R2_T1_B8  seq_R2_R1_t8  1
+    x_R2_T1_B8  seq_R2_R1_t9  1
+    x_R2_T1_B8  seq_R2_R1_t10  1
+    x_R2_T1_B8  seq_R2_R1_t11  1
+    x_R2_T1_B8  seq_R2_R1_t12  1
+    x_R2_T1_B8  seq_R2_R1_t13  1
+    x_R2_T1_B8  seq_R2_R1_t14  1
+    x_R2_T1_B8  seq_R2_R1_t15  1
+    x_R2_T1_B8  seq_R2_R1_t16  1
+    x_R2_T1_B8  seq_R2_R1_t17  1
     x_R2_T1_B8  seq_R6_R2_t5  -1
     x_R2_T1_B8  seq_R6_R2_t6  -1
     x_R2_T1_B8  seq_R6_R2_t7  -1
@@ -730,26 +678,25 @@ COLUMNS
     x_R2_T1_B8  seq_R6_R2_t15  -1
     x_R2_T1_B8  seq_R6_R2_t16  -1
     x_R2_T1_B8  seq_R6_R2_t17  -1
-    x_R2_T1_B8  cap_T1_B3  1
     x_R2_T1_B8  cap_T1_B4  1
     x_R2_T1_B8  cap_T1_B5  1
     x_R2_T1_A9  Obj       7200.9539001282228
     x_R2_T1_A9  once_R2   1
     x_R2_T1_A9  slot_T1_A9  1
-    x_R2_T1_A9  seq_R2_R3_t5  1
-    x_R2_T1_A9  seq_R2_R3_t6  1
-    x_R2_T1_A9  seq_R2_R3_t7  1
-    x_R2_T1_A9  seq_R2_R3_t8  1
-    x_R2_T1_A9  seq_R2_R3_t9  1
-    x_R2_T1_A9  seq_R2_R3_t10  1
-    x_R2_T1_A9  seq_R2_R3_t11  1
-    x_R2_T1_A9  seq_R2_R3_t12  1
-    x_R2_T1_A9  seq_R2_R3_t13  1
-    x_R2_T1_A9  seq_R2_R3_t14  1
-    x_R2_T1_A9  seq_R2_R3_t15  1
-    x_R2_T1_A9  seq_R2_R3_t16  1
-    x_R2_T1_A9  seq_R2_R3_t17  1
-    x_R2_T1_A9  seq_R2_R3_t18  1
+    x_R2_T1_A9  seq_R2_R1_t5  1
+    x_R2_T1_A9  seq_R2_R1_t6  1
+    x_R2_T1_A9  seq_R2_R1_t7  1
+    x_R2_T1_A9  seq_R2_R1_t8  1
+    x_R2_T1_A9  seq_R2_R1_t9  1
+    x_R2_T1_A9  seq_R2_R1_t10  1
+    x_R2_T1_A9  seq_R2_R1_t11  1
+    x_R2_T1_A9  seq_R2_R1_t12  1
+    x_R2_T1_A9  seq_R2_R1_t13  1
+    x_R2_T1_A9  seq_R2_R1_t14  1
+    x_R2_T1_A9  seq_R2_R1_t15  1
+    x_R2_T1_A9  seq_R2_R1_t16  1
+    x_R2_T1_A9  seq_R2_R1_t17  1
+    x_R2_T1_A9  seq_R2_R1_t18  1
     x_R2_T1_A9  seq_R6_R2_t5  -1
     x_R2_T1_A9  seq_R6_R2_t6  -1
     x_R2_T1_A9  seq_R6_R2_t7  -1
@@ -771,123 +718,120 @@ COLUMNS
     x_R3_T1_A2  Obj       1600.2119778062718
     x_R3_T1_A2  once_R3   1
     x_R3_T1_A2  slot_T1_A2  1
-    x_R3_T1_A2  seq_R3_R1_t4  1
+    x_R3_T1_A2  seq_R3_R5_t4  1
     x_R3_T1_B2  Obj       2000.2649722578396
     x_R3_T1_B2  once_R3   1
     x_R3_T1_B2  slot_T1_B2  1
-    x_R3_T1_B2  seq_R2_R3_t5  -1
-    x_R3_T1_B2  seq_R3_R1_t4  1
-    x_R3_T1_B2  seq_R3_R1_t5  1
+    x_R3_T1_B2  seq_R1_R3_t5  -1
+    x_R3_T1_B2  seq_R3_R5_t4  1
+    x_R3_T1_B2  seq_R3_R5_t5  1
     x_R3_T1_A3  Obj       2400.3179667094078
     x_R3_T1_A3  once_R3   1
     x_R3_T1_A3  slot_T1_A3  1
-    x_R3_T1_A3  seq_R2_R3_t5  -1
-    x_R3_T1_A3  seq_R2_R3_t6  -1
-    x_R3_T1_A3  seq_R3_R1_t4  1
-    x_R3_T1_A3  seq_R3_R1_t5  1
-    x_R3_T1_A3  seq_R3_R1_t6  1
+    x_R3_T1_A3  seq_R1_R3_t5  -1
+    x_R3_T1_A3  seq_R1_R3_t6  -1
+    x_R3_T1_A3  seq_R3_R5_t4  1
+    x_R3_T1_A3  seq_R3_R5_t5  1
+    x_R3_T1_A3  seq_R3_R5_t6  1
     x_R3_T1_A3  cap_T1_A3  1
     x_R3_T1_B3  Obj       2800.3709611609756
     x_R3_T1_B3  once_R3   1
     x_R3_T1_B3  slot_T1_B3  1
-    x_R3_T1_B3  seq_R2_R3_t5  -1
-    x_R3_T1_B3  seq_R2_R3_t6  -1
-    x_R3_T1_B3  seq_R2_R3_t7  -1
-    x_R3_T1_B3  seq_R3_R1_t4  1
-    x_R3_T1_B3  seq_R3_R1_t5  1
-    x_R3_T1_B3  seq_R3_R1_t6  1
-    x_R3_T1_B3  seq_R3_R1_t7  1
-    x_R3_T1_B3  cap_T1_B3  1
+    x_R3_T1_B3  seq_R1_R3_t5  -1
+    x_R3_T1_B3  seq_R1_R3_t6  -1
+    x_R3_T1_B3  seq_R1_R3_t7  -1
+    x_R3_T1_B3  seq_R3_R5_t4  1
+    x_R3_T1_B3  seq_R3_R5_t5  1
+    x_R3_T1_B3  seq_R3_R5_t6  1
+    x_R3_T1_B3  seq_R3_R5_t7  1
     x_R3_T1_A4  Obj       3200.4239556125435
     x_R3_T1_A4  once_R3   1
     x_R3_T1_A4  slot_T1_A4  1
-    x_R3_T1_A4  seq_R2_R3_t5  -1
-    x_R3_T1_A4  seq_R2_R3_t6  -1
-    x_R3_T1_A4  seq_R2_R3_t7  -1
-    x_R3_T1_A4  seq_R2_R3_t8  -1
-    x_R3_T1_A4  seq_R3_R1_t4  1
-    x_R3_T1_A4  seq_R3_R1_t5  1
-    x_R3_T1_A4  seq_R3_R1_t6  1
-    x_R3_T1_A4  seq_R3_R1_t7  1
-    x_R3_T1_A4  seq_R3_R1_t8  1
+    x_R3_T1_A4  seq_R1_R3_t5  -1
+    x_R3_T1_A4  seq_R1_R3_t6  -1
+    x_R3_T1_A4  seq_R1_R3_t7  -1
+    x_R3_T1_A4  seq_R1_R3_t8  -1
+    x_R3_T1_A4  seq_R3_R5_t4  1
+    x_R3_T1_A4  seq_R3_R5_t5  1
+    x_R3_T1_A4  seq_R3_R5_t6  1
+    x_R3_T1_A4  seq_R3_R5_t7  1
+    x_R3_T1_A4  seq_R3_R5_t8  1
     x_R3_T1_A4  cap_T1_A3  1
     x_R3_T1_A4  cap_T1_A4  1
     x_R3_T1_B4  Obj       3600.4769500641114
     x_R3_T1_B4  once_R3   1
     x_R3_T1_B4  slot_T1_B4  1
-    x_R3_T1_B4  seq_R2_R3_t5  -1
-    x_R3_T1_B4  seq_R2_R3_t6  -1
-    x_R3_T1_B4  seq_R2_R3_t7  -1
-    x_R3_T1_B4  seq_R2_R3_t8  -1
-    x_R3_T1_B4  seq_R2_R3_t9  -1
-    x_R3_T1_B4  seq_R3_R1_t4  1
-    x_R3_T1_B4  seq_R3_R1_t5  1
-    x_R3_T1_B4  seq_R3_R1_t6  1
-    x_R3_T1_B4  seq_R3_R1_t7  1
-    x_R3_T1_B4  seq_R3_R1_t8  1
-    x_R3_T1_B4  seq_R3_R1_t9  1
-    x_R3_T1_B4  cap_T1_B3  1
+    x_R3_T1_B4  seq_R1_R3_t5  -1
+    x_R3_T1_B4  seq_R1_R3_t6  -1
+    x_R3_T1_B4  seq_R1_R3_t7  -1
+    x_R3_T1_B4  seq_R1_R3_t8  -1
+    x_R3_T1_B4  seq_R1_R3_t9  -1
+    x_R3_T1_B4  seq_R3_R5_t4  1
+    x_R3_T1_B4  seq_R3_R5_t5  1
+    x_R3_T1_B4  seq_R3_R5_t6  1
+    x_R3_T1_B4  seq_R3_R5_t7  1
+    x_R3_T1_B4  seq_R3_R5_t8  1
+    x_R3_T1_B4  seq_R3_R5_t9  1
     x_R3_T1_B4  cap_T1_B4  1
     x_R3_T1_A5  Obj       4000.5299445156793
     x_R3_T1_A5  once_R3   1
     x_R3_T1_A5  slot_T1_A5  1
-    x_R3_T1_A5  seq_R2_R3_t5  -1
-    x_R3_T1_A5  seq_R2_R3_t6  -1
-    x_R3_T1_A5  seq_R2_R3_t7  -1
-    x_R3_T1_A5  seq_R2_R3_t8  -1
-    x_R3_T1_A5  seq_R2_R3_t9  -1
-    x_R3_T1_A5  seq_R2_R3_t10  -1
-    x_R3_T1_A5  seq_R3_R1_t4  1
-    x_R3_T1_A5  seq_R3_R1_t5  1
-    x_R3_T1_A5  seq_R3_R1_t6  1
-    x_R3_T1_A5  seq_R3_R1_t7  1
-    x_R3_T1_A5  seq_R3_R1_t8  1
-    x_R3_T1_A5  seq_R3_R1_t9  1
-    x_R3_T1_A5  seq_R3_R1_t10  1
+    x_R3_T1_A5  seq_R1_R3_t5  -1
+    x_R3_T1_A5  seq_R1_R3_t6  -1
+    x_R3_T1_A5  seq_R1_R3_t7  -1
+    x_R3_T1_A5  seq_R1_R3_t8  -1
+    x_R3_T1_A5  seq_R1_R3_t9  -1
+    x_R3_T1_A5  seq_R1_R3_t10  -1
+    x_R3_T1_A5  seq_R3_R5_t4  1
+    x_R3_T1_A5  seq_R3_R5_t5  1
+    x_R3_T1_A5  seq_R3_R5_t6  1
+    x_R3_T1_A5  seq_R3_R5_t7  1
+    x_R3_T1_A5  seq_R3_R5_t8  1
+    x_R3_T1_A5  seq_R3_R5_t9  1
+    x_R3_T1_A5  seq_R3_R5_t10  1
     x_R3_T1_A5  cap_T1_A3  1
     x_R3_T1_A5  cap_T1_A4  1
     x_R3_T1_A5  cap_T1_A5  1
     x_R3_T1_B5  Obj       4400.5829389672472
     x_R3_T1_B5  once_R3   1
     x_R3_T1_B5  slot_T1_B5  1
-    x_R3_T1_B5  seq_R2_R3_t5  -1
-    x_R3_T1_B5  seq_R2_R3_t6  -1
-    x_R3_T1_B5  seq_R2_R3_t7  -1
-    x_R3_T1_B5  seq_R2_R3_t8  -1
-    x_R3_T1_B5  seq_R2_R3_t9  -1
-    x_R3_T1_B5  seq_R2_R3_t10  -1
-    x_R3_T1_B5  seq_R2_R3_t11  -1
-    x_R3_T1_B5  seq_R3_R1_t4  1
-    x_R3_T1_B5  seq_R3_R1_t5  1
-    x_R3_T1_B5  seq_R3_R1_t6  1
-    x_R3_T1_B5  seq_R3_R1_t7  1
-    x_R3_T1_B5  seq_R3_R1_t8  1
-    x_R3_T1_B5  seq_R3_R1_t9  1
-    x_R3_T1_B5  seq_R3_R1_t10  1
-    x_R3_T1_B5  seq_R3_R1_t11  1
-    x_R3_T1_B5  cap_T1_B3  1
+    x_R3_T1_B5  seq_R1_R3_t5  -1
+    x_R3_T1_B5  seq_R1_R3_t6  -1
+    x_R3_T1_B5  seq_R1_R3_t7  -1
+    x_R3_T1_B5  seq_R1_R3_t8  -1
+    x_R3_T1_B5  seq_R1_R3_t9  -1
+    x_R3_T1_B5  seq_R1_R3_t10  -1
+    x_R3_T1_B5  seq_R1_R3_t11  -1
+    x_R3_T1_B5  seq_R3_R5_t4  1
+    x_R3_T1_B5  seq_R3_R5_t5  1
+    x_R3_T1_B5  seq_R3_R5_t6  1
+    x_R3_T1_B5  seq_R3_R5_t7  1
+    x_R3_T1_B5  seq_R3_R5_t8  1
+    x_R3_T1_B5  seq_R3_R5_t9  1
+    x_R3_T1_B5  seq_R3_R5_t10  1
+    x_R3_T1_B5  seq_R3_R5_t11  1
     x_R3_T1_B5  cap_T1_B4  1
     x_R3_T1_B5  cap_T1_B5  1
     x_R3_T1_A6  Obj       4800.6359334188155
     x_R3_T1_A6  once_R3   1
     x_R3_T1_A6  slot_T1_A6  1
-    x_R3_T1_A6  seq_R2_R3_t5  -1
-    x_R3_T1_A6  seq_R2_R3_t6  -1
-    x_R3_T1_A6  seq_R2_R3_t7  -1
-    x_R3_T1_A6  seq_R2_R3_t8  -1
-    x_R3_T1_A6  seq_R2_R3_t9  -1
-    x_R3_T1_A6  seq_R2_R3_t10  -1
-    x_R3_T1_A6  seq_R2_R3_t11  -1
-    x_R3_T1_A6  seq_R2_R3_t12  -1
-    x_R3_T1_A6  seq_R3_R1_t4  1
-    x_R3_T1_A6  seq_R3_R1_t5  1
-    x_R3_T1_A6  seq_R3_R1_t6  1
-    x_R3_T1_A6  seq_R3_R1_t7  1
-    x_R3_T1_A6  seq_R3_R1_t8  1
-    x_R3_T1_A6  seq_R3_R1_t9  1
-    x_R3_T1_A6  seq_R3_R1_t10  1
-    x_R3_T1_A6  seq_R3_R1_t11  1
-    x_R3_T1_A6  seq_R3_R1_t12  1
+    x_R3_T1_A6  seq_R1_R3_t5  -1
+    x_R3_T1_A6  seq_R1_R3_t6  -1
+    x_R3_T1_A6  seq_R1_R3_t7  -1
+    x_R3_T1_A6  seq_R1_R3_t8  -1
+    x_R3_T1_A6  seq_R1_R3_t9  -1
+    x_R3_T1_A6  seq_R1_R3_t10  -1
+    x_R3_T1_A6  seq_R1_R3_t11  -1
+    x_R3_T1_A6  seq_R1_R3_t12  -1
+    x_R3_T1_A6  seq_R3_R5_t4  1
+    x_R3_T1_A6  seq_R3_R5_t5  1
+    x_R3_T1_A6  seq_R3_R5_t6  1
+    x_R3_T1_A6  seq_R3_R5_t7  1
+    x_R3_T1_A6  seq_R3_R5_t8  1
+    x_R3_T1_A6  seq_R3_R5_t9  1
+    x_R3_T1_A6  seq_R3_R5_t10  1
+    x_R3_T1_A6  seq_R3_R5_t11  1
+    x_R3_T1_A6  seq_R3_R5_t12  1
     x_R3_T1_A6  cap_T1_A3  1
     x_R3_T1_A6  cap_T1_A4  1
     x_R3_T1_A6  cap_T1_A5  1
@@ -895,52 +839,51 @@ COLUMNS
     x_R3_T1_B6  Obj       5200.6889278703838
     x_R3_T1_B6  once_R3   1
     x_R3_T1_B6  slot_T1_B6  1
-    x_R3_T1_B6  seq_R2_R3_t5  -1
-    x_R3_T1_B6  seq_R2_R3_t6  -1
-    x_R3_T1_B6  seq_R2_R3_t7  -1
-    x_R3_T1_B6  seq_R2_R3_t8  -1
-    x_R3_T1_B6  seq_R2_R3_t9  -1
-    x_R3_T1_B6  seq_R2_R3_t10  -1
-    x_R3_T1_B6  seq_R2_R3_t11  -1
-    x_R3_T1_B6  seq_R2_R3_t12  -1
-    x_R3_T1_B6  seq_R2_R3_t13  -1
-    x_R3_T1_B6  seq_R3_R1_t4  1
-    x_R3_T1_B6  seq_R3_R1_t5  1
-    x_R3_T1_B6  seq_R3_R1_t6  1
-    x_R3_T1_B6  seq_R3_R1_t7  1
-    x_R3_T1_B6  seq_R3_R1_t8  1
-    x_R3_T1_B6  seq_R3_R1_t9  1
-    x_R3_T1_B6  seq_R3_R1_t10  1
-    x_R3_T1_B6  seq_R3_R1_t11  1
-    x_R3_T1_B6  seq_R3_R1_t12  1
-    x_R3_T1_B6  seq_R3_R1_t13  1
-    x_R3_T1_B6  cap_T1_B3  1
+    x_R3_T1_B6  seq_R1_R3_t5  -1
+    x_R3_T1_B6  seq_R1_R3_t6  -1
+    x_R3_T1_B6  seq_R1_R3_t7  -1
+    x_R3_T1_B6  seq_R1_R3_t8  -1
+    x_R3_T1_B6  seq_R1_R3_t9  -1
+    x_R3_T1_B6  seq_R1_R3_t10  -1
+    x_R3_T1_B6  seq_R1_R3_t11  -1
+    x_R3_T1_B6  seq_R1_R3_t12  -1
+    x_R3_T1_B6  seq_R1_R3_t13  -1
+    x_R3_T1_B6  seq_R3_R5_t4  1
+    x_R3_T1_B6  seq_R3_R5_t5  1
+    x_R3_T1_B6  seq_R3_R5_t6  1
+    x_R3_T1_B6  seq_R3_R5_t7  1
+    x_R3_T1_B6  seq_R3_R5_t8  1
+    x_R3_T1_B6  seq_R3_R5_t9  1
+    x_R3_T1_B6  seq_R3_R5_t10  1
+    x_R3_T1_B6  seq_R3_R5_t11  1
+    x_R3_T1_B6  seq_R3_R5_t12  1
+    x_R3_T1_B6  seq_R3_R5_t13  1
     x_R3_T1_B6  cap_T1_B4  1
     x_R3_T1_B6  cap_T1_B5  1
     x_R3_T1_A7  Obj       5600.7419223219513
     x_R3_T1_A7  once_R3   1
     x_R3_T1_A7  slot_T1_A7  1
-    x_R3_T1_A7  seq_R2_R3_t5  -1
-    x_R3_T1_A7  seq_R2_R3_t6  -1
-    x_R3_T1_A7  seq_R2_R3_t7  -1
-    x_R3_T1_A7  seq_R2_R3_t8  -1
-    x_R3_T1_A7  seq_R2_R3_t9  -1
-    x_R3_T1_A7  seq_R2_R3_t10  -1
-    x_R3_T1_A7  seq_R2_R3_t11  -1
-    x_R3_T1_A7  seq_R2_R3_t12  -1
-    x_R3_T1_A7  seq_R2_R3_t13  -1
-    x_R3_T1_A7  seq_R2_R3_t14  -1
-    x_R3_T1_A7  seq_R3_R1_t4  1
-    x_R3_T1_A7  seq_R3_R1_t5  1
-    x_R3_T1_A7  seq_R3_R1_t6  1
-    x_R3_T1_A7  seq_R3_R1_t7  1
-    x_R3_T1_A7  seq_R3_R1_t8  1
-    x_R3_T1_A7  seq_R3_R1_t9  1
-    x_R3_T1_A7  seq_R3_R1_t10  1
-    x_R3_T1_A7  seq_R3_R1_t11  1
-    x_R3_T1_A7  seq_R3_R1_t12  1
-    x_R3_T1_A7  seq_R3_R1_t13  1
-    x_R3_T1_A7  seq_R3_R1_t14  1
+    x_R3_T1_A7  seq_R1_R3_t5  -1
+    x_R3_T1_A7  seq_R1_R3_t6  -1
+    x_R3_T1_A7  seq_R1_R3_t7  -1
+    x_R3_T1_A7  seq_R1_R3_t8  -1
+    x_R3_T1_A7  seq_R1_R3_t9  -1
+    x_R3_T1_A7  seq_R1_R3_t10  -1
+    x_R3_T1_A7  seq_R1_R3_t11  -1
+    x_R3_T1_A7  seq_R1_R3_t12  -1
+    x_R3_T1_A7  seq_R1_R3_t13  -1
+    x_R3_T1_A7  seq_R1_R3_t14  -1
+    x_R3_T1_A7  seq_R3_R5_t4  1
+    x_R3_T1_A7  seq_R3_R5_t5  1
+    x_R3_T1_A7  seq_R3_R5_t6  1
+    x_R3_T1_A7  seq_R3_R5_t7  1
+    x_R3_T1_A7  seq_R3_R5_t8  1
+    x_R3_T1_A7  seq_R3_R5_t9  1
+    x_R3_T1_A7  seq_R3_R5_t10  1
+    x_R3_T1_A7  seq_R3_R5_t11  1
+    x_R3_T1_A7  seq_R3_R5_t12  1
+    x_R3_T1_A7  seq_R3_R5_t13  1
+    x_R3_T1_A7  seq_R3_R5_t14  1
     x_R3_T1_A7  cap_T1_A3  1
     x_R3_T1_A7  cap_T1_A4  1
     x_R3_T1_A7  cap_T1_A5  1
@@ -948,60 +891,59 @@ COLUMNS
     x_R3_T1_B7  Obj       6000.7949167735196
     x_R3_T1_B7  once_R3   1
     x_R3_T1_B7  slot_T1_B7  1
-    x_R3_T1_B7  seq_R2_R3_t5  -1
-    x_R3_T1_B7  seq_R2_R3_t6  -1
-    x_R3_T1_B7  seq_R2_R3_t7  -1
-    x_R3_T1_B7  seq_R2_R3_t8  -1
-    x_R3_T1_B7  seq_R2_R3_t9  -1
-    x_R3_T1_B7  seq_R2_R3_t10  -1
-    x_R3_T1_B7  seq_R2_R3_t11  -1
-    x_R3_T1_B7  seq_R2_R3_t12  -1
-    x_R3_T1_B7  seq_R2_R3_t13  -1
-    x_R3_T1_B7  seq_R2_R3_t14  -1
-    x_R3_T1_B7  seq_R2_R3_t15  -1
-    x_R3_T1_B7  seq_R3_R1_t4  1
-    x_R3_T1_B7  seq_R3_R1_t5  1
-    x_R3_T1_B7  seq_R3_R1_t6  1
-    x_R3_T1_B7  seq_R3_R1_t7  1
-    x_R3_T1_B7  seq_R3_R1_t8  1
-    x_R3_T1_B7  seq_R3_R1_t9  1
-    x_R3_T1_B7  seq_R3_R1_t10  1
-    x_R3_T1_B7  seq_R3_R1_t11  1
-    x_R3_T1_B7  seq_R3_R1_t12  1
-    x_R3_T1_B7  seq_R3_R1_t13  1
-    x_R3_T1_B7  seq_R3_R1_t14  1
-    x_R3_T1_B7  seq_R3_R1_t15  1
-    x_R3_T1_B7  cap_T1_B3  1
+    x_R3_T1_B7  seq_R1_R3_t5  -1
+    x_R3_T1_B7  seq_R1_R3_t6  -1
+    x_R3_T1_B7  seq_R1_R3_t7  -1
+    x_R3_T1_B7  seq_R1_R3_t8  -1
+    x_R3_T1_B7  seq_R1_R3_t9  -1
+    x_R3_T1_B7  seq_R1_R3_t10  -1
+    x_R3_T1_B7  seq_R1_R3_t11  -1
+    x_R3_T1_B7  seq_R1_R3_t12  -1
+    x_R3_T1_B7  seq_R1_R3_t13  -1
+    x_R3_T1_B7  seq_R1_R3_t14  -1
+    x_R3_T1_B7  seq_R1_R3_t15  -1
+    x_R3_T1_B7  seq_R3_R5_t4  1
+    x_R3_T1_B7  seq_R3_R5_t5  1
+    x_R3_T1_B7  seq_R3_R5_t6  1
+    x_R3_T1_B7  seq_R3_R5_t7  1
+    x_R3_T1_B7  seq_R3_R5_t8  1
+    x_R3_T1_B7  seq_R3_R5_t9  1
+    x_R3_T1_B7  seq_R3_R5_t10  1
+    x_R3_T1_B7  seq_R3_R5_t11  1
+    x_R3_T1_B7  seq_R3_R5_t12  1
+    x_R3_T1_B7  seq_R3_R5_t13  1
+    x_R3_T1_B7  seq_R3_R5_t14  1
+    x_R3_T1_B7  seq_R3_R5_t15  1
     x_R3_T1_B7  cap_T1_B4  1
     x_R3_T1_B7  cap_T1_B5  1
     x_R3_T1_A8  Obj       6400.847911225087
     x_R3_T1_A8  once_R3   1
     x_R3_T1_A8  slot_T1_A8  1
-    x_R3_T1_A8  seq_R2_R3_t5  -1
-    x_R3_T1_A8  seq_R2_R3_t6  -1
-    x_R3_T1_A8  seq_R2_R3_t7  -1
-    x_R3_T1_A8  seq_R2_R3_t8  -1
-    x_R3_T1_A8  seq_R2_R3_t9  -1
-    x_R3_T1_A8  seq_R2_R3_t10  -1
-    x_R3_T1_A8  seq_R2_R3_t11  -1
-    x_R3_T1_A8  seq_R2_R3_t12  -1
-    x_R3_T1_A8  seq_R2_R3_t13  -1
-    x_R3_T1_A8  seq_R2_R3_t14  -1
-    x_R3_T1_A8  seq_R2_R3_t15  -1
-    x_R3_T1_A8  seq_R2_R3_t16  -1
-    x_R3_T1_A8  seq_R3_R1_t4  1
-    x_R3_T1_A8  seq_R3_R1_t5  1
-    x_R3_T1_A8  seq_R3_R1_t6  1
-    x_R3_T1_A8  seq_R3_R1_t7  1
-    x_R3_T1_A8  seq_R3_R1_t8  1
-    x_R3_T1_A8  seq_R3_R1_t9  1
-    x_R3_T1_A8  seq_R3_R1_t10  1
-    x_R3_T1_A8  seq_R3_R1_t11  1
-    x_R3_T1_A8  seq_R3_R1_t12  1
-    x_R3_T1_A8  seq_R3_R1_t13  1
-    x_R3_T1_A8  seq_R3_R1_t14  1
-    x_R3_T1_A8  seq_R3_R1_t15  1
-    x_R3_T1_A8  seq_R3_R1_t16  1
+    x_R3_T1_A8  seq_R1_R3_t5  -1
+    x_R3_T1_A8  seq_R1_R3_t6  -1
+    x_R3_T1_A8  seq_R1_R3_t7  -1
+    x_R3_T1_A8  seq_R1_R3_t8  -1
+    x_R3_T1_A8  seq_R1_R3_t9  -1
+    x_R3_T1_A8  seq_R1_R3_t10  -1
+    x_R3_T1_A8  seq_R1_R3_t11  -1
+    x_R3_T1_A8  seq_R1_R3_t12  -1
+    x_R3_T1_A8  seq_R1_R3_t13  -1
+    x_R3_T1_A8  seq_R1_R3_t14  -1
+    x_R3_T1_A8  seq_R1_R3_t15  -1
+    x_R3_T1_A8  seq_R1_R3_t16  -1
+    x_R3_T1_A8  seq_R3_R5_t4  1
+    x_R3_T1_A8  seq_R3_R5_t5  1
+    x_R3_T1_A8  seq_R3_R5_t6  1
+    x_R3_T1_A8  seq_R3_R5_t7  1
+    x_R3_T1_A8  seq_R3_R5_t8  1
+    x_R3_T1_A8  seq_R3_R5_t9  1
+    x_R3_T1_A8  seq_R3_R5_t10  1
+    x_R3_T1_A8  seq_R3_R5_t11  1
+    x_R3_T1_A8  seq_R3_R5_t12  1
+    x_R3_T1_A8  seq_R3_R5_t13  1
+    x_R3_T1_A8  seq_R3_R5_t14  1
+    x_R3_T1_A8  seq_R3_R5_t15  1
+    x_R3_T1_A8  seq_R3_R5_t16  1
     x_R3_T1_A8  cap_T1_A3  1
     x_R3_T1_A8  cap_T1_A4  1
     x_R3_T1_A8  cap_T1_A5  1
@@ -1009,68 +951,67 @@ COLUMNS
     x_R3_T1_B8  Obj       6800.9009056766554
     x_R3_T1_B8  once_R3   1
     x_R3_T1_B8  slot_T1_B8  1
-    x_R3_T1_B8  seq_R2_R3_t5  -1
-    x_R3_T1_B8  seq_R2_R3_t6  -1
-    x_R3_T1_B8  seq_R2_R3_t7  -1
-    x_R3_T1_B8  seq_R2_R3_t8  -1
-    x_R3_T1_B8  seq_R2_R3_t9  -1
-    x_R3_T1_B8  seq_R2_R3_t10  -1
-    x_R3_T1_B8  seq_R2_R3_t11  -1
-    x_R3_T1_B8  seq_R2_R3_t12  -1
-    x_R3_T1_B8  seq_R2_R3_t13  -1
-    x_R3_T1_B8  seq_R2_R3_t14  -1
-    x_R3_T1_B8  seq_R2_R3_t15  -1
-    x_R3_T1_B8  seq_R2_R3_t16  -1
-    x_R3_T1_B8  seq_R2_R3_t17  -1
-    x_R3_T1_B8  seq_R3_R1_t4  1
-    x_R3_T1_B8  seq_R3_R1_t5  1
-    x_R3_T1_B8  seq_R3_R1_t6  1
-    x_R3_T1_B8  seq_R3_R1_t7  1
-    x_R3_T1_B8  seq_R3_R1_t8  1
-    x_R3_T1_B8  seq_R3_R1_t9  1
-    x_R3_T1_B8  seq_R3_R1_t10  1
-    x_R3_T1_B8  seq_R3_R1_t11  1
-    x_R3_T1_B8  seq_R3_R1_t12  1
-    x_R3_T1_B8  seq_R3_R1_t13  1
-    x_R3_T1_B8  seq_R3_R1_t14  1
-    x_R3_T1_B8  seq_R3_R1_t15  1
-    x_R3_T1_B8  seq_R3_R1_t16  1
-    x_R3_T1_B8  seq_R3_R1_t17  1
-    x_R3_T1_B8  cap_T1_B3  1
+    x_R3_T1_B8  seq_R1_R3_t5  -1
+    x_R3_T1_B8  seq_R1_R3_t6  -1
+    x_R3_T1_B8  seq_R1_R3_t7  -1
+    x_R3_T1_B8  seq_R1_R3_t8  -1
+    x_R3_T1_B8  seq_R1_R3_t9  -1
+    x_R3_T1_B8  seq_R1_R3_t10  -1
+    x_R3_T1_B8  seq_R1_R3_t11  -1
+    x_R3_T1_B8  seq_R1_R3_t12  -1
+    x_R3_T1_B8  seq_R1_R3_t13  -1
+    x_R3_T1_B8  seq_R1_R3_t14  -1
+    x_R3_T1_B8  seq_R1_R3_t15  -1
+    x_R3_T1_B8  seq_R1_R3_t16  -1
+    x_R3_T1_B8  seq_R1_R3_t17  -1
+    x_R3_T1_B8  seq_R3_R5_t4  1
+    x_R3_T1_B8  seq_R3_R5_t5  1
+    x_R3_T1_B8  seq_R3_R5_t6  1
+    x_R3_T1_B8  seq_R3_R5_t7  1
+    x_R3_T1_B8  seq_R3_R5_t8  1
+    x_R3_T1_B8  seq_R3_R5_t9  1
+    x_R3_T1_B8  seq_R3_R5_t10  1
+    x_R3_T1_B8  seq_R3_R5_t11  1
+    x_R3_T1_B8  seq_R3_R5_t12  1
+    x_R3_T1_B8  seq_R3_R5_t13  1
+    x_R3_T1_B8  seq_R3_R5_t14  1
+    x_R3_T1_B8  seq_R3_R5_t15  1
+    x_R3_T1_B8  seq_R3_R5_t16  1
+    x_R3_T1_B8  seq_R3_R5_t17  1
     x_R3_T1_B8  cap_T1_B4  1
     x_R3_T1_B8  cap_T1_B5  1
     x_R3_T1_A9  Obj       7200.9539001282228
     x_R3_T1_A9  once_R3   1
     x_R3_T1_A9  slot_T1_A9  1
-    x_R3_T1_A9  seq_R2_R3_t5  -1
-    x_R3_T1_A9  seq_R2_R3_t6  -1
-    x_R3_T1_A9  seq_R2_R3_t7  -1
-    x_R3_T1_A9  seq_R2_R3_t8  -1
-    x_R3_T1_A9  seq_R2_R3_t9  -1
-    x_R3_T1_A9  seq_R2_R3_t10  -1
-    x_R3_T1_A9  seq_R2_R3_t11  -1
-    x_R3_T1_A9  seq_R2_R3_t12  -1
-    x_R3_T1_A9  seq_R2_R3_t13  -1
-    x_R3_T1_A9  seq_R2_R3_t14  -1
-    x_R3_T1_A9  seq_R2_R3_t15  -1
-    x_R3_T1_A9  seq_R2_R3_t16  -1
-    x_R3_T1_A9  seq_R2_R3_t17  -1
-    x_R3_T1_A9  seq_R2_R3_t18  -1
-    x_R3_T1_A9  seq_R3_R1_t4  1
-    x_R3_T1_A9  seq_R3_R1_t5  1
-    x_R3_T1_A9  seq_R3_R1_t6  1
-    x_R3_T1_A9  seq_R3_R1_t7  1
-    x_R3_T1_A9  seq_R3_R1_t8  1
-    x_R3_T1_A9  seq_R3_R1_t9  1
-    x_R3_T1_A9  seq_R3_R1_t10  1
-    x_R3_T1_A9  seq_R3_R1_t11  1
-    x_R3_T1_A9  seq_R3_R1_t12  1
-    x_R3_T1_A9  seq_R3_R1_t13  1
-    x_R3_T1_A9  seq_R3_R1_t14  1
-    x_R3_T1_A9  seq_R3_R1_t15  1
-    x_R3_T1_A9  seq_R3_R1_t16  1
-    x_R3_T1_A9  seq_R3_R1_t17  1
-    x_R3_T1_A9  seq_R3_R1_t18  1
+    x_R3_T1_A9  seq_R1_R3_t5  -1
+    x_R3_T1_A9  seq_R1_R3_t6  -1
+    x_R3_T1_A9  seq_R1_R3_t7  -1
+    x_R3_T1_A9  seq_R1_R3_t8  -1
+    x_R3_T1_A9  seq_R1_R3_t9  -1
+    x_R3_T1_A9  seq_R1_R3_t10  -1
+    x_R3_T1_A9  seq_R1_R3_t11  -1
+    x_R3_T1_A9  seq_R1_R3_t12  -1
+    x_R3_T1_A9  seq_R1_R3_t13  -1
+    x_R3_T1_A9  seq_R1_R3_t14  -1
+    x_R3_T1_A9  seq_R1_R3_t15  -1
+    x_R3_T1_A9  seq_R1_R3_t16  -1
+    x_R3_T1_A9  seq_R1_R3_t17  -1
+    x_R3_T1_A9  seq_R1_R3_t18  -1
+    x_R3_T1_A9  seq_R3_R5_t4  1
+    x_R3_T1_A9  seq_R3_R5_t5  1
+    x_R3_T1_A9  seq_R3_R5_t6  1
+    x_R3_T1_A9  seq_R3_R5_t7  1
+    x_R3_T1_A9  seq_R3_R5_t8  1
+    x_R3_T1_A9  seq_R3_R5_t9  1
+    x_R3_T1_A9  seq_R3_R5_t10  1
+    x_R3_T1_A9  seq_R3_R5_t11  1
+    x_R3_T1_A9  seq_R3_R5_t12  1
+    x_R3_T1_A9  seq_R3_R5_t13  1
+    x_R3_T1_A9  seq_R3_R5_t14  1
+    x_R3_T1_A9  seq_R3_R5_t15  1
+    x_R3_T1_A9  seq_R3_R5_t16  1
+    x_R3_T1_A9  seq_R3_R5_t17  1
+    x_R3_T1_A9  seq_R3_R5_t18  1
     x_R3_T1_A9  cap_T1_A3  1
     x_R3_T1_A9  cap_T1_A4  1
     x_R3_T1_A9  cap_T1_A5  1
@@ -1078,108 +1019,100 @@ COLUMNS
     x_R3_T1_B9  Obj       7601.0068945797912
     x_R3_T1_B9  once_R3   1
     x_R3_T1_B9  slot_T1_B9  1
-    x_R3_T1_B9  seq_R2_R3_t5  -1
-    x_R3_T1_B9  seq_R2_R3_t6  -1
-    x_R3_T1_B9  seq_R2_R3_t7  -1
-    x_R3_T1_B9  seq_R2_R3_t8  -1
-    x_R3_T1_B9  seq_R2_R3_t9  -1
-    x_R3_T1_B9  seq_R2_R3_t10  -1
-    x_R3_T1_B9  seq_R2_R3_t11  -1
-    x_R3_T1_B9  seq_R2_R3_t12  -1
-    x_R3_T1_B9  seq_R2_R3_t13  -1
-    x_R3_T1_B9  seq_R2_R3_t14  -1
-    x_R3_T1_B9  seq_R2_R3_t15  -1
-    x_R3_T1_B9  seq_R2_R3_t16  -1
-    x_R3_T1_B9  seq_R2_R3_t17  -1
-    x_R3_T1_B9  seq_R2_R3_t18  -1
-    x_R3_T1_B9  seq_R3_R1_t4  1
-    x_R3_T1_B9  seq_R3_R1_t5  1
-    x_R3_T1_B9  seq_R3_R1_t6  1
-    x_R3_T1_B9  seq_R3_R1_t7  1
-    x_R3_T1_B9  seq_R3_R1_t8  1
-    x_R3_T1_B9  seq_R3_R1_t9  1
-    x_R3_T1_B9  seq_R3_R1_t10  1
-    x_R3_T1_B9  seq_R3_R1_t11  1
-    x_R3_T1_B9  seq_R3_R1_t12  1
-    x_R3_T1_B9  seq_R3_R1_t13  1
-    x_R3_T1_B9  seq_R3_R1_t14  1
-    x_R3_T1_B9  seq_R3_R1_t15  1
-    x_R3_T1_B9  seq_R3_R1_t16  1
-    x_R3_T1_B9  seq_R3_R1_t17  1
-    x_R3_T1_B9  seq_R3_R1_t18  1
-    x_R3_T1_B9  seq_R3_R1_t19  1
-    x_R3_T1_B9  cap_T1_B3  1
+    x_R3_T1_B9  seq_R1_R3_t5  -1
+    x_R3_T1_B9  seq_R1_R3_t6  -1
+    x_R3_T1_B9  seq_R1_R3_t7  -1
+    x_R3_T1_B9  seq_R1_R3_t8  -1
+    x_R3_T1_B9  seq_R1_R3_t9  -1
+    x_R3_T1_B9  seq_R1_R3_t10  -1
+    x_R3_T1_B9  seq_R1_R3_t11  -1
+    x_R3_T1_B9  seq_R1_R3_t12  -1
+    x_R3_T1_B9  seq_R1_R3_t13  -1
+    x_R3_T1_B9  seq_R1_R3_t14  -1
+    x_R3_T1_B9  seq_R1_R3_t15  -1
+    x_R3_T1_B9  seq_R1_R3_t16  -1
+    x_R3_T1_B9  seq_R1_R3_t17  -1
+    x_R3_T1_B9  seq_R1_R3_t18  -1
+    x_R3_T1_B9  seq_R1_R3_t19  -1
+    x_R3_T1_B9  seq_R3_R5_t4  1
+    x_R3_T1_B9  seq_R3_R5_t5  1
+    x_R3_T1_B9  seq_R3_R5_t6  1
+    x_R3_T1_B9  seq_R3_R5_t7  1
+    x_R3_T1_B9  seq_R3_R5_t8  1
+    x_R3_T1_B9  seq_R3_R5_t9  1
+    x_R3_T1_B9  seq_R3_R5_t10  1
+    x_R3_T1_B9  seq_R3_R5_t11  1
+    x_R3_T1_B9  seq_R3_R5_t12  1
+    x_R3_T1_B9  seq_R3_R5_t13  1
+    x_R3_T1_B9  seq_R3_R5_t14  1
+    x_R3_T1_B9  seq_R3_R5_t15  1
+    x_R3_T1_B9  seq_R3_R5_t16  1
+    x_R3_T1_B9  seq_R3_R5_t17  1
+    x_R3_T1_B9  seq_R3_R5_t18  1
+    x_R3_T1_B9  seq_R3_R5_t19  1
     x_R3_T1_B9  cap_T1_B4  1
     x_R3_T1_B9  cap_T1_B5  1
     x_R3_T1_A10  Obj       8001.0598890313586
     x_R3_T1_A10  once_R3   1
     x_R3_T1_A10  slot_T1_A10  1
-    x_R3_T1_A10  seq_R2_R3_t5  -1
-    x_R3_T1_A10  seq_R2_R3_t6  -1
-    x_R3_T1_A10  seq_R2_R3_t7  -1
-    x_R3_T1_A10  seq_R2_R3_t8  -1
-    x_R3_T1_A10  seq_R2_R3_t9  -1
-    x_R3_T1_A10  seq_R2_R3_t10  -1
-    x_R3_T1_A10  seq_R2_R3_t11  -1
-    x_R3_T1_A10  seq_R2_R3_t12  -1
-    x_R3_T1_A10  seq_R2_R3_t13  -1
-    x_R3_T1_A10  seq_R2_R3_t14  -1
-    x_R3_T1_A10  seq_R2_R3_t15  -1
-    x_R3_T1_A10  seq_R2_R3_t16  -1
-    x_R3_T1_A10  seq_R2_R3_t17  -1
-    x_R3_T1_A10  seq_R2_R3_t18  -1
-    x_R3_T1_A10  seq_R3_R1_t4  1
-    x_R3_T1_A10  seq_R3_R1_t5  1
-    x_R3_T1_A10  seq_R3_R1_t6  1
-    x_R3_T1_A10  seq_R3_R1_t7  1
-    x_R3_T1_A10  seq_R3_R1_t8  1
-    x_R3_T1_A10  seq_R3_R1_t9  1
-    x_R3_T1_A10  seq_R3_R1_t10  1
-    x_R3_T1_A10  seq_R3_R1_t11  1
-    x_R3_T1_A10  seq_R3_R1_t12  1
-    x_R3_T1_A10  seq_R3_R1_t13  1
-    x_R3_T1_A10  seq_R3_R1_t14  1
-    x_R3_T1_A10  seq_R3_R1_t15  1
-    x_R3_T1_A10  seq_R3_R1_t16  1
-    x_R3_T1_A10  seq_R3_R1_t17  1
-    x_R3_T1_A10  seq_R3_R1_t18  1
-    x_R3_T1_A10  seq_R3_R1_t19  1
-    x_R3_T1_A10  seq_R3_R1_t20  1
+    x_R3_T1_A10  seq_R1_R3_t5  -1
+    x_R3_T1_A10  seq_R1_R3_t6  -1
+    x_R3_T1_A10  seq_R1_R3_t7  -1
+    x_R3_T1_A10  seq_R1_R3_t8  -1
+    x_R3_T1_A10  seq_R1_R3_t9  -1
+    x_R3_T1_A10  seq_R1_R3_t10  -1
+    x_R3_T1_A10  seq_R1_R3_t11  -1
+    x_R3_T1_A10  seq_R1_R3_t12  -1
+    x_R3_T1_A10  seq_R1_R3_t13  -1
+    x_R3_T1_A10  seq_R1_R3_t14  -1
+    x_R3_T1_A10  seq_R1_R3_t15  -1
+    x_R3_T1_A10  seq_R1_R3_t16  -1
+    x_R3_T1_A10  seq_R1_R3_t17  -1
+    x_R3_T1_A10  seq_R1_R3_t18  -1
+    x_R3_T1_A10  seq_R1_R3_t19  -1
+    x_R3_T1_A10  seq_R3_R5_t4  1
+    x_R3_T1_A10  seq_R3_R5_t5  1
+    x_R3_T1_A10  seq_R3_R5_t6  1
+    x_R3_T1_A10  seq_R3_R5_t7  1
+    x_R3_T1_A10  seq_R3_R5_t8  1
+    x_R3_T1_A10  seq_R3_R5_t9  1
+    x_R3_T1_A10  seq_R3_R5_t10  1
+    x_R3_T1_A10  seq_R3_R5_t11  1
+    x_R3_T1_A10  seq_R3_R5_t12  1
+    x_R3_T1_A10  seq_R3_R5_t13  1
+    x_R3_T1_A10  seq_R3_R5_t14  1
+    x_R3_T1_A10  seq_R3_R5_t15  1
+    x_R3_T1_A10  seq_R3_R5_t16  1
+    x_R3_T1_A10  seq_R3_R5_t17  1
+    x_R3_T1_A10  seq_R3_R5_t18  1
+    x_R3_T1_A10  seq_R3_R5_t19  1
+    x_R3_T1_A10  seq_R3_R5_t20  1
     x_R3_T1_A10  cap_T1_A3  1
     x_R3_T1_A10  cap_T1_A4  1
     x_R3_T1_A10  cap_T1_A5  1
     x_R3_T1_A10  cap_T1_A6  1
-    x_R4_T1_A1  Obj       800.10598890313588
-    x_R4_T1_A1  once_R4   1
-    x_R4_T1_A1  slot_T1_A1  1
     x_R4_T1_A2  Obj       1600.2119778062718
     x_R4_T1_A2  once_R4   1
     x_R4_T1_A2  slot_T1_A2  1
-    x_R4_T1_A2  seq_R5_R4_t4  -1
     x_R4_T1_B2  Obj       2000.2649722578396
     x_R4_T1_B2  once_R4   1
     x_R4_T1_B2  slot_T1_B2  1
-    x_R4_T1_B2  seq_R5_R4_t4  -1
     x_R4_T1_B2  seq_R5_R4_t5  -1
     x_R4_T1_A3  Obj       2400.3179667094078
     x_R4_T1_A3  once_R4   1
     x_R4_T1_A3  slot_T1_A3  1
-    x_R4_T1_A3  seq_R5_R4_t4  -1
     x_R4_T1_A3  seq_R5_R4_t5  -1
     x_R4_T1_A3  seq_R5_R4_t6  -1
     x_R4_T1_A3  cap_T1_A3  1
     x_R4_T1_B3  Obj       2800.3709611609756
     x_R4_T1_B3  once_R4   1
     x_R4_T1_B3  slot_T1_B3  1
-    x_R4_T1_B3  seq_R5_R4_t4  -1
     x_R4_T1_B3  seq_R5_R4_t5  -1
     x_R4_T1_B3  seq_R5_R4_t6  -1
     x_R4_T1_B3  seq_R5_R4_t7  -1
-    x_R4_T1_B3  cap_T1_B3  1
     x_R4_T1_A4  Obj       3200.4239556125435
     x_R4_T1_A4  once_R4   1
     x_R4_T1_A4  slot_T1_A4  1
-    x_R4_T1_A4  seq_R5_R4_t4  -1
     x_R4_T1_A4  seq_R5_R4_t5  -1
     x_R4_T1_A4  seq_R5_R4_t6  -1
     x_R4_T1_A4  seq_R5_R4_t7  -1
@@ -1189,18 +1122,15 @@ COLUMNS
     x_R4_T1_B4  Obj       3600.4769500641114
     x_R4_T1_B4  once_R4   1
     x_R4_T1_B4  slot_T1_B4  1
-    x_R4_T1_B4  seq_R5_R4_t4  -1
     x_R4_T1_B4  seq_R5_R4_t5  -1
     x_R4_T1_B4  seq_R5_R4_t6  -1
     x_R4_T1_B4  seq_R5_R4_t7  -1
     x_R4_T1_B4  seq_R5_R4_t8  -1
     x_R4_T1_B4  seq_R5_R4_t9  -1
-    x_R4_T1_B4  cap_T1_B3  1
     x_R4_T1_B4  cap_T1_B4  1
     x_R4_T1_A5  Obj       4000.5299445156793
     x_R4_T1_A5  once_R4   1
     x_R4_T1_A5  slot_T1_A5  1
-    x_R4_T1_A5  seq_R5_R4_t4  -1
     x_R4_T1_A5  seq_R5_R4_t5  -1
     x_R4_T1_A5  seq_R5_R4_t6  -1
     x_R4_T1_A5  seq_R5_R4_t7  -1
@@ -1213,7 +1143,6 @@ COLUMNS
     x_R4_T1_B5  Obj       4400.5829389672472
     x_R4_T1_B5  once_R4   1
     x_R4_T1_B5  slot_T1_B5  1
-    x_R4_T1_B5  seq_R5_R4_t4  -1
     x_R4_T1_B5  seq_R5_R4_t5  -1
     x_R4_T1_B5  seq_R5_R4_t6  -1
     x_R4_T1_B5  seq_R5_R4_t7  -1
@@ -1221,13 +1150,11 @@ COLUMNS
     x_R4_T1_B5  seq_R5_R4_t9  -1
     x_R4_T1_B5  seq_R5_R4_t10  -1
     x_R4_T1_B5  seq_R5_R4_t11  -1
-    x_R4_T1_B5  cap_T1_B3  1
     x_R4_T1_B5  cap_T1_B4  1
     x_R4_T1_B5  cap_T1_B5  1
     x_R4_T1_A6  Obj       4800.6359334188155
     x_R4_T1_A6  once_R4   1
     x_R4_T1_A6  slot_T1_A6  1
-    x_R4_T1_A6  seq_R5_R4_t4  -1
     x_R4_T1_A6  seq_R5_R4_t5  -1
     x_R4_T1_A6  seq_R5_R4_t6  -1
     x_R4_T1_A6  seq_R5_R4_t7  -1
@@ -1243,7 +1170,6 @@ COLUMNS
     x_R4_T1_B6  Obj       5200.6889278703838
     x_R4_T1_B6  once_R4   1
     x_R4_T1_B6  slot_T1_B6  1
-    x_R4_T1_B6  seq_R5_R4_t4  -1
     x_R4_T1_B6  seq_R5_R4_t5  -1
     x_R4_T1_B6  seq_R5_R4_t6  -1
     x_R4_T1_B6  seq_R5_R4_t7  -1
@@ -1253,13 +1179,11 @@ COLUMNS
     x_R4_T1_B6  seq_R5_R4_t11  -1
     x_R4_T1_B6  seq_R5_R4_t12  -1
     x_R4_T1_B6  seq_R5_R4_t13  -1
-    x_R4_T1_B6  cap_T1_B3  1
     x_R4_T1_B6  cap_T1_B4  1
     x_R4_T1_B6  cap_T1_B5  1
     x_R4_T1_A7  Obj       5600.7419223219513
     x_R4_T1_A7  once_R4   1
     x_R4_T1_A7  slot_T1_A7  1
-    x_R4_T1_A7  seq_R5_R4_t4  -1
     x_R4_T1_A7  seq_R5_R4_t5  -1
     x_R4_T1_A7  seq_R5_R4_t6  -1
     x_R4_T1_A7  seq_R5_R4_t7  -1
@@ -1277,7 +1201,6 @@ COLUMNS
     x_R4_T1_B7  Obj       6000.7949167735196
     x_R4_T1_B7  once_R4   1
     x_R4_T1_B7  slot_T1_B7  1
-    x_R4_T1_B7  seq_R5_R4_t4  -1
     x_R4_T1_B7  seq_R5_R4_t5  -1
     x_R4_T1_B7  seq_R5_R4_t6  -1
     x_R4_T1_B7  seq_R5_R4_t7  -1
@@ -1289,13 +1212,11 @@ COLUMNS
     x_R4_T1_B7  seq_R5_R4_t13  -1
     x_R4_T1_B7  seq_R5_R4_t14  -1
     x_R4_T1_B7  seq_R5_R4_t15  -1
-    x_R4_T1_B7  cap_T1_B3  1
     x_R4_T1_B7  cap_T1_B4  1
     x_R4_T1_B7  cap_T1_B5  1
     x_R4_T1_A8  Obj       6400.847911225087
     x_R4_T1_A8  once_R4   1
     x_R4_T1_A8  slot_T1_A8  1
-    x_R4_T1_A8  seq_R5_R4_t4  -1
     x_R4_T1_A8  seq_R5_R4_t5  -1
     x_R4_T1_A8  seq_R5_R4_t6  -1
     x_R4_T1_A8  seq_R5_R4_t7  -1
@@ -1315,7 +1236,6 @@ COLUMNS
     x_R4_T1_B8  Obj       6800.9009056766554
     x_R4_T1_B8  once_R4   1
     x_R4_T1_B8  slot_T1_B8  1
-    x_R4_T1_B8  seq_R5_R4_t4  -1
     x_R4_T1_B8  seq_R5_R4_t5  -1
     x_R4_T1_B8  seq_R5_R4_t6  -1
     x_R4_T1_B8  seq_R5_R4_t7  -1
@@ -1329,13 +1249,11 @@ COLUMNS
     x_R4_T1_B8  seq_R5_R4_t15  -1
     x_R4_T1_B8  seq_R5_R4_t16  -1
     x_R4_T1_B8  seq_R5_R4_t17  -1
-    x_R4_T1_B8  cap_T1_B3  1
     x_R4_T1_B8  cap_T1_B4  1
     x_R4_T1_B8  cap_T1_B5  1
     x_R4_T1_A9  Obj       7200.9539001282228
     x_R4_T1_A9  once_R4   1
     x_R4_T1_A9  slot_T1_A9  1
-    x_R4_T1_A9  seq_R5_R4_t4  -1
     x_R4_T1_A9  seq_R5_R4_t5  -1
     x_R4_T1_A9  seq_R5_R4_t6  -1
     x_R4_T1_A9  seq_R5_R4_t7  -1
@@ -1357,7 +1275,6 @@ COLUMNS
     x_R4_T1_B9  Obj       7601.0068945797912
     x_R4_T1_B9  once_R4   1
     x_R4_T1_B9  slot_T1_B9  1
-    x_R4_T1_B9  seq_R5_R4_t4  -1
     x_R4_T1_B9  seq_R5_R4_t5  -1
     x_R4_T1_B9  seq_R5_R4_t6  -1
     x_R4_T1_B9  seq_R5_R4_t7  -1
@@ -1373,13 +1290,11 @@ COLUMNS
     x_R4_T1_B9  seq_R5_R4_t17  -1
     x_R4_T1_B9  seq_R5_R4_t18  -1
     x_R4_T1_B9  seq_R5_R4_t19  -1
-    x_R4_T1_B9  cap_T1_B3  1
     x_R4_T1_B9  cap_T1_B4  1
     x_R4_T1_B9  cap_T1_B5  1
     x_R4_T1_A10  Obj       8001.0598890313586
     x_R4_T1_A10  once_R4   1
     x_R4_T1_A10  slot_T1_A10  1
-    x_R4_T1_A10  seq_R5_R4_t4  -1
     x_R4_T1_A10  seq_R5_R4_t5  -1
     x_R4_T1_A10  seq_R5_R4_t6  -1
     x_R4_T1_A10  seq_R5_R4_t7  -1
@@ -1402,50 +1317,43 @@ COLUMNS
     x_R4_T1_A10  cap_T1_A6  1
     x_R5_T1_A1  Obj       800.10598890313588
     x_R5_T1_A1  once_R5   1
-    x_R5_T1_A1  slot_T1_A1  1
     x_R5_T1_A2  Obj       1600.2119778062718
     x_R5_T1_A2  once_R5   1
     x_R5_T1_A2  slot_T1_A2  1
-    x_R5_T1_A2  seq_R1_R5_t4  -1
-    x_R5_T1_A2  seq_R5_R4_t4  1
+    x_R5_T1_A2  seq_R3_R5_t4  -1
     x_R5_T1_B2  Obj       2000.2649722578396
     x_R5_T1_B2  once_R5   1
     x_R5_T1_B2  slot_T1_B2  1
-    x_R5_T1_B2  seq_R1_R5_t4  -1
-    x_R5_T1_B2  seq_R1_R5_t5  -1
-    x_R5_T1_B2  seq_R5_R4_t4  1
+    x_R5_T1_B2  seq_R3_R5_t4  -1
+    x_R5_T1_B2  seq_R3_R5_t5  -1
     x_R5_T1_B2  seq_R5_R4_t5  1
     x_R5_T1_A3  Obj       2400.3179667094078
     x_R5_T1_A3  once_R5   1
     x_R5_T1_A3  slot_T1_A3  1
-    x_R5_T1_A3  seq_R1_R5_t4  -1
-    x_R5_T1_A3  seq_R1_R5_t5  -1
-    x_R5_T1_A3  seq_R1_R5_t6  -1
-    x_R5_T1_A3  seq_R5_R4_t4  1
+    x_R5_T1_A3  seq_R3_R5_t4  -1
+    x_R5_T1_A3  seq_R3_R5_t5  -1
+    x_R5_T1_A3  seq_R3_R5_t6  -1
     x_R5_T1_A3  seq_R5_R4_t5  1
     x_R5_T1_A3  seq_R5_R4_t6  1
     x_R5_T1_A3  cap_T1_A3  1
     x_R5_T1_B3  Obj       2800.3709611609756
     x_R5_T1_B3  once_R5   1
     x_R5_T1_B3  slot_T1_B3  1
-    x_R5_T1_B3  seq_R1_R5_t4  -1
-    x_R5_T1_B3  seq_R1_R5_t5  -1
-    x_R5_T1_B3  seq_R1_R5_t6  -1
-    x_R5_T1_B3  seq_R1_R5_t7  -1
-    x_R5_T1_B3  seq_R5_R4_t4  1
+    x_R5_T1_B3  seq_R3_R5_t4  -1
+    x_R5_T1_B3  seq_R3_R5_t5  -1
+    x_R5_T1_B3  seq_R3_R5_t6  -1
+    x_R5_T1_B3  seq_R3_R5_t7  -1
     x_R5_T1_B3  seq_R5_R4_t5  1
     x_R5_T1_B3  seq_R5_R4_t6  1
     x_R5_T1_B3  seq_R5_R4_t7  1
-    x_R5_T1_B3  cap_T1_B3  1
     x_R5_T1_A4  Obj       3200.4239556125435
     x_R5_T1_A4  once_R5   1
     x_R5_T1_A4  slot_T1_A4  1
-    x_R5_T1_A4  seq_R1_R5_t4  -1
-    x_R5_T1_A4  seq_R1_R5_t5  -1
-    x_R5_T1_A4  seq_R1_R5_t6  -1
-    x_R5_T1_A4  seq_R1_R5_t7  -1
-    x_R5_T1_A4  seq_R1_R5_t8  -1
-    x_R5_T1_A4  seq_R5_R4_t4  1
+    x_R5_T1_A4  seq_R3_R5_t4  -1
+    x_R5_T1_A4  seq_R3_R5_t5  -1
+    x_R5_T1_A4  seq_R3_R5_t6  -1
+    x_R5_T1_A4  seq_R3_R5_t7  -1
+    x_R5_T1_A4  seq_R3_R5_t8  -1
     x_R5_T1_A4  seq_R5_R4_t5  1
     x_R5_T1_A4  seq_R5_R4_t6  1
     x_R5_T1_A4  seq_R5_R4_t7  1
@@ -1455,31 +1363,28 @@ COLUMNS
     x_R5_T1_B4  Obj       3600.4769500641114
     x_R5_T1_B4  once_R5   1
     x_R5_T1_B4  slot_T1_B4  1
-    x_R5_T1_B4  seq_R1_R5_t4  -1
-    x_R5_T1_B4  seq_R1_R5_t5  -1
-    x_R5_T1_B4  seq_R1_R5_t6  -1
-    x_R5_T1_B4  seq_R1_R5_t7  -1
-    x_R5_T1_B4  seq_R1_R5_t8  -1
-    x_R5_T1_B4  seq_R1_R5_t9  -1
-    x_R5_T1_B4  seq_R5_R4_t4  1
+    x_R5_T1_B4  seq_R3_R5_t4  -1
+    x_R5_T1_B4  seq_R3_R5_t5  -1
+    x_R5_T1_B4  seq_R3_R5_t6  -1
+    x_R5_T1_B4  seq_R3_R5_t7  -1
+    x_R5_T1_B4  seq_R3_R5_t8  -1
+    x_R5_T1_B4  seq_R3_R5_t9  -1
     x_R5_T1_B4  seq_R5_R4_t5  1
     x_R5_T1_B4  seq_R5_R4_t6  1
     x_R5_T1_B4  seq_R5_R4_t7  1
     x_R5_T1_B4  seq_R5_R4_t8  1
     x_R5_T1_B4  seq_R5_R4_t9  1
-    x_R5_T1_B4  cap_T1_B3  1
     x_R5_T1_B4  cap_T1_B4  1
     x_R5_T1_A5  Obj       4000.5299445156793
     x_R5_T1_A5  once_R5   1
     x_R5_T1_A5  slot_T1_A5  1
-    x_R5_T1_A5  seq_R1_R5_t4  -1
-    x_R5_T1_A5  seq_R1_R5_t5  -1
-    x_R5_T1_A5  seq_R1_R5_t6  -1
-    x_R5_T1_A5  seq_R1_R5_t7  -1
-    x_R5_T1_A5  seq_R1_R5_t8  -1
-    x_R5_T1_A5  seq_R1_R5_t9  -1
-    x_R5_T1_A5  seq_R1_R5_t10  -1
-    x_R5_T1_A5  seq_R5_R4_t4  1
+    x_R5_T1_A5  seq_R3_R5_t4  -1
+    x_R5_T1_A5  seq_R3_R5_t5  -1
+    x_R5_T1_A5  seq_R3_R5_t6  -1
+    x_R5_T1_A5  seq_R3_R5_t7  -1
+    x_R5_T1_A5  seq_R3_R5_t8  -1
+    x_R5_T1_A5  seq_R3_R5_t9  -1
+    x_R5_T1_A5  seq_R3_R5_t10  -1
     x_R5_T1_A5  seq_R5_R4_t5  1
     x_R5_T1_A5  seq_R5_R4_t6  1
     x_R5_T1_A5  seq_R5_R4_t7  1
@@ -1492,15 +1397,14 @@ COLUMNS
     x_R5_T1_B5  Obj       4400.5829389672472
     x_R5_T1_B5  once_R5   1
     x_R5_T1_B5  slot_T1_B5  1
-    x_R5_T1_B5  seq_R1_R5_t4  -1
-    x_R5_T1_B5  seq_R1_R5_t5  -1
-    x_R5_T1_B5  seq_R1_R5_t6  -1
-    x_R5_T1_B5  seq_R1_R5_t7  -1
-    x_R5_T1_B5  seq_R1_R5_t8  -1
-    x_R5_T1_B5  seq_R1_R5_t9  -1
-    x_R5_T1_B5  seq_R1_R5_t10  -1
-    x_R5_T1_B5  seq_R1_R5_t11  -1
-    x_R5_T1_B5  seq_R5_R4_t4  1
+    x_R5_T1_B5  seq_R3_R5_t4  -1
+    x_R5_T1_B5  seq_R3_R5_t5  -1
+    x_R5_T1_B5  seq_R3_R5_t6  -1
+    x_R5_T1_B5  seq_R3_R5_t7  -1
+    x_R5_T1_B5  seq_R3_R5_t8  -1
+    x_R5_T1_B5  seq_R3_R5_t9  -1
+    x_R5_T1_B5  seq_R3_R5_t10  -1
+    x_R5_T1_B5  seq_R3_R5_t11  -1
     x_R5_T1_B5  seq_R5_R4_t5  1
     x_R5_T1_B5  seq_R5_R4_t6  1
     x_R5_T1_B5  seq_R5_R4_t7  1
@@ -1508,22 +1412,20 @@ COLUMNS
     x_R5_T1_B5  seq_R5_R4_t9  1
     x_R5_T1_B5  seq_R5_R4_t10  1
     x_R5_T1_B5  seq_R5_R4_t11  1
-    x_R5_T1_B5  cap_T1_B3  1
     x_R5_T1_B5  cap_T1_B4  1
     x_R5_T1_B5  cap_T1_B5  1
     x_R5_T1_A6  Obj       4800.6359334188155
     x_R5_T1_A6  once_R5   1
     x_R5_T1_A6  slot_T1_A6  1
-    x_R5_T1_A6  seq_R1_R5_t4  -1
-    x_R5_T1_A6  seq_R1_R5_t5  -1
-    x_R5_T1_A6  seq_R1_R5_t6  -1
-    x_R5_T1_A6  seq_R1_R5_t7  -1
-    x_R5_T1_A6  seq_R1_R5_t8  -1
-    x_R5_T1_A6  seq_R1_R5_t9  -1
-    x_R5_T1_A6  seq_R1_R5_t10  -1
-    x_R5_T1_A6  seq_R1_R5_t11  -1
-    x_R5_T1_A6  seq_R1_R5_t12  -1
-    x_R5_T1_A6  seq_R5_R4_t4  1
+    x_R5_T1_A6  seq_R3_R5_t4  -1
+    x_R5_T1_A6  seq_R3_R5_t5  -1
+    x_R5_T1_A6  seq_R3_R5_t6  -1
+    x_R5_T1_A6  seq_R3_R5_t7  -1
+    x_R5_T1_A6  seq_R3_R5_t8  -1
+    x_R5_T1_A6  seq_R3_R5_t9  -1
+    x_R5_T1_A6  seq_R3_R5_t10  -1
+    x_R5_T1_A6  seq_R3_R5_t11  -1
+    x_R5_T1_A6  seq_R3_R5_t12  -1
     x_R5_T1_A6  seq_R5_R4_t5  1
     x_R5_T1_A6  seq_R5_R4_t6  1
     x_R5_T1_A6  seq_R5_R4_t7  1
@@ -1539,17 +1441,16 @@ COLUMNS
     x_R5_T1_B6  Obj       5200.6889278703838
     x_R5_T1_B6  once_R5   1
     x_R5_T1_B6  slot_T1_B6  1
-    x_R5_T1_B6  seq_R1_R5_t4  -1
-    x_R5_T1_B6  seq_R1_R5_t5  -1
-    x_R5_T1_B6  seq_R1_R5_t6  -1
-    x_R5_T1_B6  seq_R1_R5_t7  -1
-    x_R5_T1_B6  seq_R1_R5_t8  -1
-    x_R5_T1_B6  seq_R1_R5_t9  -1
-    x_R5_T1_B6  seq_R1_R5_t10  -1
-    x_R5_T1_B6  seq_R1_R5_t11  -1
-    x_R5_T1_B6  seq_R1_R5_t12  -1
-    x_R5_T1_B6  seq_R1_R5_t13  -1
-    x_R5_T1_B6  seq_R5_R4_t4  1
+    x_R5_T1_B6  seq_R3_R5_t4  -1
+    x_R5_T1_B6  seq_R3_R5_t5  -1
+    x_R5_T1_B6  seq_R3_R5_t6  -1
+    x_R5_T1_B6  seq_R3_R5_t7  -1
+    x_R5_T1_B6  seq_R3_R5_t8  -1
+    x_R5_T1_B6  seq_R3_R5_t9  -1
+    x_R5_T1_B6  seq_R3_R5_t10  -1
+    x_R5_T1_B6  seq_R3_R5_t11  -1
+    x_R5_T1_B6  seq_R3_R5_t12  -1
+    x_R5_T1_B6  seq_R3_R5_t13  -1
     x_R5_T1_B6  seq_R5_R4_t5  1
     x_R5_T1_B6  seq_R5_R4_t6  1
     x_R5_T1_B6  seq_R5_R4_t7  1
@@ -1559,24 +1460,22 @@ COLUMNS
     x_R5_T1_B6  seq_R5_R4_t11  1
     x_R5_T1_B6  seq_R5_R4_t12  1
     x_R5_T1_B6  seq_R5_R4_t13  1
-    x_R5_T1_B6  cap_T1_B3  1
     x_R5_T1_B6  cap_T1_B4  1
     x_R5_T1_B6  cap_T1_B5  1
     x_R5_T1_A7  Obj       5600.7419223219513
     x_R5_T1_A7  once_R5   1
     x_R5_T1_A7  slot_T1_A7  1
-    x_R5_T1_A7  seq_R1_R5_t4  -1
-    x_R5_T1_A7  seq_R1_R5_t5  -1
-    x_R5_T1_A7  seq_R1_R5_t6  -1
-    x_R5_T1_A7  seq_R1_R5_t7  -1
-    x_R5_T1_A7  seq_R1_R5_t8  -1
-    x_R5_T1_A7  seq_R1_R5_t9  -1
-    x_R5_T1_A7  seq_R1_R5_t10  -1
-    x_R5_T1_A7  seq_R1_R5_t11  -1
-    x_R5_T1_A7  seq_R1_R5_t12  -1
-    x_R5_T1_A7  seq_R1_R5_t13  -1
-    x_R5_T1_A7  seq_R1_R5_t14  -1
-    x_R5_T1_A7  seq_R5_R4_t4  1
+    x_R5_T1_A7  seq_R3_R5_t4  -1
+    x_R5_T1_A7  seq_R3_R5_t5  -1
+    x_R5_T1_A7  seq_R3_R5_t6  -1
+    x_R5_T1_A7  seq_R3_R5_t7  -1
+    x_R5_T1_A7  seq_R3_R5_t8  -1
+    x_R5_T1_A7  seq_R3_R5_t9  -1
+    x_R5_T1_A7  seq_R3_R5_t10  -1
+    x_R5_T1_A7  seq_R3_R5_t11  -1
+    x_R5_T1_A7  seq_R3_R5_t12  -1
+    x_R5_T1_A7  seq_R3_R5_t13  -1
+    x_R5_T1_A7  seq_R3_R5_t14  -1
     x_R5_T1_A7  seq_R5_R4_t5  1
     x_R5_T1_A7  seq_R5_R4_t6  1
     x_R5_T1_A7  seq_R5_R4_t7  1
@@ -1594,19 +1493,18 @@ COLUMNS
     x_R5_T1_B7  Obj       6000.7949167735196
     x_R5_T1_B7  once_R5   1
     x_R5_T1_B7  slot_T1_B7  1
-    x_R5_T1_B7  seq_R1_R5_t4  -1
-    x_R5_T1_B7  seq_R1_R5_t5  -1
-    x_R5_T1_B7  seq_R1_R5_t6  -1
-    x_R5_T1_B7  seq_R1_R5_t7  -1
-    x_R5_T1_B7  seq_R1_R5_t8  -1
-    x_R5_T1_B7  seq_R1_R5_t9  -1
-    x_R5_T1_B7  seq_R1_R5_t10  -1
-    x_R5_T1_B7  seq_R1_R5_t11  -1
-    x_R5_T1_B7  seq_R1_R5_t12  -1
-    x_R5_T1_B7  seq_R1_R5_t13  -1
-    x_R5_T1_B7  seq_R1_R5_t14  -1
-    x_R5_T1_B7  seq_R1_R5_t15  -1
-    x_R5_T1_B7  seq_R5_R4_t4  1
+    x_R5_T1_B7  seq_R3_R5_t4  -1
+    x_R5_T1_B7  seq_R3_R5_t5  -1
+    x_R5_T1_B7  seq_R3_R5_t6  -1
+    x_R5_T1_B7  seq_R3_R5_t7  -1
+    x_R5_T1_B7  seq_R3_R5_t8  -1
+    x_R5_T1_B7  seq_R3_R5_t9  -1
+    x_R5_T1_B7  seq_R3_R5_t10  -1
+    x_R5_T1_B7  seq_R3_R5_t11  -1
+    x_R5_T1_B7  seq_R3_R5_t12  -1
+    x_R5_T1_B7  seq_R3_R5_t13  -1
+    x_R5_T1_B7  seq_R3_R5_t14  -1
+    x_R5_T1_B7  seq_R3_R5_t15  -1
     x_R5_T1_B7  seq_R5_R4_t5  1
     x_R5_T1_B7  seq_R5_R4_t6  1
     x_R5_T1_B7  seq_R5_R4_t7  1
@@ -1618,26 +1516,24 @@ COLUMNS
     x_R5_T1_B7  seq_R5_R4_t13  1
     x_R5_T1_B7  seq_R5_R4_t14  1
     x_R5_T1_B7  seq_R5_R4_t15  1
-    x_R5_T1_B7  cap_T1_B3  1
     x_R5_T1_B7  cap_T1_B4  1
     x_R5_T1_B7  cap_T1_B5  1
     x_R5_T1_A8  Obj       6400.847911225087
     x_R5_T1_A8  once_R5   1
     x_R5_T1_A8  slot_T1_A8  1
-    x_R5_T1_A8  seq_R1_R5_t4  -1
-    x_R5_T1_A8  seq_R1_R5_t5  -1
-    x_R5_T1_A8  seq_R1_R5_t6  -1
-    x_R5_T1_A8  seq_R1_R5_t7  -1
-    x_R5_T1_A8  seq_R1_R5_t8  -1
-    x_R5_T1_A8  seq_R1_R5_t9  -1
-    x_R5_T1_A8  seq_R1_R5_t10  -1
-    x_R5_T1_A8  seq_R1_R5_t11  -1
-    x_R5_T1_A8  seq_R1_R5_t12  -1
-    x_R5_T1_A8  seq_R1_R5_t13  -1
-    x_R5_T1_A8  seq_R1_R5_t14  -1
-    x_R5_T1_A8  seq_R1_R5_t15  -1
-    x_R5_T1_A8  seq_R1_R5_t16  -1
-    x_R5_T1_A8  seq_R5_R4_t4  1
+    x_R5_T1_A8  seq_R3_R5_t4  -1
+    x_R5_T1_A8  seq_R3_R5_t5  -1
+    x_R5_T1_A8  seq_R3_R5_t6  -1
+    x_R5_T1_A8  seq_R3_R5_t7  -1
+    x_R5_T1_A8  seq_R3_R5_t8  -1
+    x_R5_T1_A8  seq_R3_R5_t9  -1
+    x_R5_T1_A8  seq_R3_R5_t10  -1
+    x_R5_T1_A8  seq_R3_R5_t11  -1
+    x_R5_T1_A8  seq_R3_R5_t12  -1
+    x_R5_T1_A8  seq_R3_R5_t13  -1
+    x_R5_T1_A8  seq_R3_R5_t14  -1
+    x_R5_T1_A8  seq_R3_R5_t15  -1
+    x_R5_T1_A8  seq_R3_R5_t16  -1
     x_R5_T1_A8  seq_R5_R4_t5  1
     x_R5_T1_A8  seq_R5_R4_t6  1
     x_R5_T1_A8  seq_R5_R4_t7  1
@@ -1657,21 +1553,20 @@ COLUMNS
     x_R5_T1_B8  Obj       6800.9009056766554
     x_R5_T1_B8  once_R5   1
     x_R5_T1_B8  slot_T1_B8  1
-    x_R5_T1_B8  seq_R1_R5_t4  -1
-    x_R5_T1_B8  seq_R1_R5_t5  -1
-    x_R5_T1_B8  seq_R1_R5_t6  -1
-    x_R5_T1_B8  seq_R1_R5_t7  -1
-    x_R5_T1_B8  seq_R1_R5_t8  -1
-    x_R5_T1_B8  seq_R1_R5_t9  -1
-    x_R5_T1_B8  seq_R1_R5_t10  -1
-    x_R5_T1_B8  seq_R1_R5_t11  -1
-    x_R5_T1_B8  seq_R1_R5_t12  -1
-    x_R5_T1_B8  seq_R1_R5_t13  -1
-    x_R5_T1_B8  seq_R1_R5_t14  -1
-    x_R5_T1_B8  seq_R1_R5_t15  -1
-    x_R5_T1_B8  seq_R1_R5_t16  -1
-    x_R5_T1_B8  seq_R1_R5_t17  -1
-    x_R5_T1_B8  seq_R5_R4_t4  1
+    x_R5_T1_B8  seq_R3_R5_t4  -1
+    x_R5_T1_B8  seq_R3_R5_t5  -1
+    x_R5_T1_B8  seq_R3_R5_t6  -1
+    x_R5_T1_B8  seq_R3_R5_t7  -1
+    x_R5_T1_B8  seq_R3_R5_t8  -1
+    x_R5_T1_B8  seq_R3_R5_t9  -1
+    x_R5_T1_B8  seq_R3_R5_t10  -1
+    x_R5_T1_B8  seq_R3_R5_t11  -1
+    x_R5_T1_B8  seq_R3_R5_t12  -1
+    x_R5_T1_B8  seq_R3_R5_t13  -1
+    x_R5_T1_B8  seq_R3_R5_t14  -1
+    x_R5_T1_B8  seq_R3_R5_t15  -1
+    x_R5_T1_B8  seq_R3_R5_t16  -1
+    x_R5_T1_B8  seq_R3_R5_t17  -1
     x_R5_T1_B8  seq_R5_R4_t5  1
     x_R5_T1_B8  seq_R5_R4_t6  1
     x_R5_T1_B8  seq_R5_R4_t7  1
@@ -1685,28 +1580,26 @@ COLUMNS
     x_R5_T1_B8  seq_R5_R4_t15  1
     x_R5_T1_B8  seq_R5_R4_t16  1
     x_R5_T1_B8  seq_R5_R4_t17  1
-    x_R5_T1_B8  cap_T1_B3  1
     x_R5_T1_B8  cap_T1_B4  1
     x_R5_T1_B8  cap_T1_B5  1
     x_R5_T1_A9  Obj       7200.9539001282228
     x_R5_T1_A9  once_R5   1
     x_R5_T1_A9  slot_T1_A9  1
-    x_R5_T1_A9  seq_R1_R5_t4  -1
-    x_R5_T1_A9  seq_R1_R5_t5  -1
-    x_R5_T1_A9  seq_R1_R5_t6  -1
-    x_R5_T1_A9  seq_R1_R5_t7  -1
-    x_R5_T1_A9  seq_R1_R5_t8  -1
-    x_R5_T1_A9  seq_R1_R5_t9  -1
-    x_R5_T1_A9  seq_R1_R5_t10  -1
-    x_R5_T1_A9  seq_R1_R5_t11  -1
-    x_R5_T1_A9  seq_R1_R5_t12  -1
-    x_R5_T1_A9  seq_R1_R5_t13  -1
-    x_R5_T1_A9  seq_R1_R5_t14  -1
-    x_R5_T1_A9  seq_R1_R5_t15  -1
-    x_R5_T1_A9  seq_R1_R5_t16  -1
-    x_R5_T1_A9  seq_R1_R5_t17  -1
-    x_R5_T1_A9  seq_R1_R5_t18  -1
-    x_R5_T1_A9  seq_R5_R4_t4  1
+    x_R5_T1_A9  seq_R3_R5_t4  -1
+    x_R5_T1_A9  seq_R3_R5_t5  -1
+    x_R5_T1_A9  seq_R3_R5_t6  -1
+    x_R5_T1_A9  seq_R3_R5_t7  -1
+    x_R5_T1_A9  seq_R3_R5_t8  -1
+    x_R5_T1_A9  seq_R3_R5_t9  -1
+    x_R5_T1_A9  seq_R3_R5_t10  -1
+    x_R5_T1_A9  seq_R3_R5_t11  -1
+    x_R5_T1_A9  seq_R3_R5_t12  -1
+    x_R5_T1_A9  seq_R3_R5_t13  -1
+    x_R5_T1_A9  seq_R3_R5_t14  -1
+    x_R5_T1_A9  seq_R3_R5_t15  -1
+    x_R5_T1_A9  seq_R3_R5_t16  -1
+    x_R5_T1_A9  seq_R3_R5_t17  -1
+    x_R5_T1_A9  seq_R3_R5_t18  -1
     x_R5_T1_A9  seq_R5_R4_t5  1
     x_R5_T1_A9  seq_R5_R4_t6  1
     x_R5_T1_A9  seq_R5_R4_t7  1
@@ -1728,23 +1621,22 @@ COLUMNS
     x_R5_T1_B9  Obj       7601.0068945797912
     x_R5_T1_B9  once_R5   1
     x_R5_T1_B9  slot_T1_B9  1
-    x_R5_T1_B9  seq_R1_R5_t4  -1
-    x_R5_T1_B9  seq_R1_R5_t5  -1
-    x_R5_T1_B9  seq_R1_R5_t6  -1
-    x_R5_T1_B9  seq_R1_R5_t7  -1
-    x_R5_T1_B9  seq_R1_R5_t8  -1
-    x_R5_T1_B9  seq_R1_R5_t9  -1
-    x_R5_T1_B9  seq_R1_R5_t10  -1
-    x_R5_T1_B9  seq_R1_R5_t11  -1
-    x_R5_T1_B9  seq_R1_R5_t12  -1
-    x_R5_T1_B9  seq_R1_R5_t13  -1
-    x_R5_T1_B9  seq_R1_R5_t14  -1
-    x_R5_T1_B9  seq_R1_R5_t15  -1
-    x_R5_T1_B9  seq_R1_R5_t16  -1
-    x_R5_T1_B9  seq_R1_R5_t17  -1
-    x_R5_T1_B9  seq_R1_R5_t18  -1
-    x_R5_T1_B9  seq_R1_R5_t19  -1
-    x_R5_T1_B9  seq_R5_R4_t4  1
+    x_R5_T1_B9  seq_R3_R5_t4  -1
+    x_R5_T1_B9  seq_R3_R5_t5  -1
+    x_R5_T1_B9  seq_R3_R5_t6  -1
+    x_R5_T1_B9  seq_R3_R5_t7  -1
+    x_R5_T1_B9  seq_R3_R5_t8  -1
+    x_R5_T1_B9  seq_R3_R5_t9  -1
+    x_R5_T1_B9  seq_R3_R5_t10  -1
+    x_R5_T1_B9  seq_R3_R5_t11  -1
+    x_R5_T1_B9  seq_R3_R5_t12  -1
+    x_R5_T1_B9  seq_R3_R5_t13  -1
+    x_R5_T1_B9  seq_R3_R5_t14  -1
+    x_R5_T1_B9  seq_R3_R5_t15  -1
+    x_R5_T1_B9  seq_R3_R5_t16  -1
+    x_R5_T1_B9  seq_R3_R5_t17  -1
+    x_R5_T1_B9  seq_R3_R5_t18  -1
+    x_R5_T1_B9  seq_R3_R5_t19  -1
     x_R5_T1_B9  seq_R5_R4_t5  1
     x_R5_T1_B9  seq_R5_R4_t6  1
     x_R5_T1_B9  seq_R5_R4_t7  1
@@ -1760,29 +1652,28 @@ COLUMNS
     x_R5_T1_B9  seq_R5_R4_t17  1
     x_R5_T1_B9  seq_R5_R4_t18  1
     x_R5_T1_B9  seq_R5_R4_t19  1
-    x_R5_T1_B9  cap_T1_B3  1
     x_R5_T1_B9  cap_T1_B4  1
     x_R5_T1_B9  cap_T1_B5  1
     x_R5_T1_A10  Obj       8001.0598890313586
     x_R5_T1_A10  once_R5   1
     x_R5_T1_A10  slot_T1_A10  1
-    x_R5_T1_A10  seq_R1_R5_t4  -1
-    x_R5_T1_A10  seq_R1_R5_t5  -1
-    x_R5_T1_A10  seq_R1_R5_t6  -1
-    x_R5_T1_A10  seq_R1_R5_t7  -1
-    x_R5_T1_A10  seq_R1_R5_t8  -1
-    x_R5_T1_A10  seq_R1_R5_t9  -1
-    x_R5_T1_A10  seq_R1_R5_t10  -1
-    x_R5_T1_A10  seq_R1_R5_t11  -1
-    x_R5_T1_A10  seq_R1_R5_t12  -1
-    x_R5_T1_A10  seq_R1_R5_t13  -1
-    x_R5_T1_A10  seq_R1_R5_t14  -1
-    x_R5_T1_A10  seq_R1_R5_t15  -1
-    x_R5_T1_A10  seq_R1_R5_t16  -1
-    x_R5_T1_A10  seq_R1_R5_t17  -1
-    x_R5_T1_A10  seq_R1_R5_t18  -1
-    x_R5_T1_A10  seq_R1_R5_t19  -1
-    x_R5_T1_A10  seq_R5_R4_t4  1
+    x_R5_T1_A10  seq_R3_R5_t4  -1
+    x_R5_T1_A10  seq_R3_R5_t5  -1
+    x_R5_T1_A10  seq_R3_R5_t6  -1
+    x_R5_T1_A10  seq_R3_R5_t7  -1
+    x_R5_T1_A10  seq_R3_R5_t8  -1
+    x_R5_T1_A10  seq_R3_R5_t9  -1
+    x_R5_T1_A10  seq_R3_R5_t10  -1
+    x_R5_T1_A10  seq_R3_R5_t11  -1
+    x_R5_T1_A10  seq_R3_R5_t12  -1
+    x_R5_T1_A10  seq_R3_R5_t13  -1
+    x_R5_T1_A10  seq_R3_R5_t14  -1
+    x_R5_T1_A10  seq_R3_R5_t15  -1
+    x_R5_T1_A10  seq_R3_R5_t16  -1
+    x_R5_T1_A10  seq_R3_R5_t17  -1
+    x_R5_T1_A10  seq_R3_R5_t18  -1
+    x_R5_T1_A10  seq_R3_R5_t19  -1
+    x_R5_T1_A10  seq_R3_R5_t20  -1
     x_R5_T1_A10  seq_R5_R4_t5  1
     x_R5_T1_A10  seq_R5_R4_t6  1
     x_R5_T1_A10  seq_R5_R4_t7  1
@@ -1815,7 +1706,6 @@ COLUMNS
     x_R6_T1_A3  slot_T1_A3  1
     x_R6_T1_A3  seq_R6_R2_t5  1
     x_R6_T1_A3  seq_R6_R2_t6  1
-    x_R6_T1_A3  cap_T1_A3  1
     x_R6_T1_B3  Obj       2800.3709611609756
     x_R6_T1_B3  once_R6   1
     x_R6_T1_B3  slot_T1_B3  1
@@ -1829,7 +1719,6 @@ COLUMNS
     x_R6_T1_A4  seq_R6_R2_t6  1
     x_R6_T1_A4  seq_R6_R2_t7  1
     x_R6_T1_A4  seq_R6_R2_t8  1
-    x_R6_T1_A4  cap_T1_A3  1
     x_R6_T1_A4  cap_T1_A4  1
     x_R6_T1_B4  Obj       3600.4769500641114
     x_R6_T1_B4  once_R6   1
@@ -1849,7 +1738,6 @@ COLUMNS
     x_R6_T1_A5  seq_R6_R2_t8  1
     x_R6_T1_A5  seq_R6_R2_t9  1
     x_R6_T1_A5  seq_R6_R2_t10  1
-    x_R6_T1_A5  cap_T1_A3  1
     x_R6_T1_A5  cap_T1_A4  1
     x_R6_T1_A5  cap_T1_A5  1
     x_R6_T1_B5  Obj       4400.5829389672472
@@ -1875,7 +1763,6 @@ COLUMNS
     x_R6_T1_A6  seq_R6_R2_t10  1
     x_R6_T1_A6  seq_R6_R2_t11  1
     x_R6_T1_A6  seq_R6_R2_t12  1
-    x_R6_T1_A6  cap_T1_A3  1
     x_R6_T1_A6  cap_T1_A4  1
     x_R6_T1_A6  cap_T1_A5  1
     x_R6_T1_A6  cap_T1_A6  1
@@ -1906,7 +1793,6 @@ COLUMNS
     x_R6_T1_A7  seq_R6_R2_t12  1
     x_R6_T1_A7  seq_R6_R2_t13  1
     x_R6_T1_A7  seq_R6_R2_t14  1
-    x_R6_T1_A7  cap_T1_A3  1
     x_R6_T1_A7  cap_T1_A4  1
     x_R6_T1_A7  cap_T1_A5  1
     x_R6_T1_A7  cap_T1_A6  1
@@ -1941,7 +1827,6 @@ COLUMNS
     x_R6_T1_A8  seq_R6_R2_t14  1
     x_R6_T1_A8  seq_R6_R2_t15  1
     x_R6_T1_A8  seq_R6_R2_t16  1
-    x_R6_T1_A8  cap_T1_A3  1
     x_R6_T1_A8  cap_T1_A4  1
     x_R6_T1_A8  cap_T1_A5  1
     x_R6_T1_A8  cap_T1_A6  1
@@ -1980,7 +1865,6 @@ COLUMNS
     x_R6_T1_A9  seq_R6_R2_t16  1
     x_R6_T1_A9  seq_R6_R2_t17  1
     x_R6_T1_A9  seq_R6_R2_t18  1
-    x_R6_T1_A9  cap_T1_A3  1
     x_R6_T1_A9  cap_T1_A4  1
     x_R6_T1_A9  cap_T1_A5  1
     x_R6_T1_A9  cap_T1_A6  1
@@ -2012,7 +1896,6 @@ RHS
     RHS_V     once_R4   1
     RHS_V     once_R5   1
     RHS_V     once_R6   1
-    RHS_V     slot_T1_A1  1
     RHS_V     slot_T1_A2  1
     RHS_V     slot_T1_B2  1
     RHS_V     slot_T1_A3  1
@@ -2034,11 +1917,9 @@ RHS
     RHS_V     cap_T1_A4  4
     RHS_V     cap_T1_A5  4
     RHS_V     cap_T1_A6  4
-    RHS_V     cap_T1_B3  4
     RHS_V     cap_T1_B4  4
     RHS_V     cap_T1_B5  4
 BOUNDS
- BV BOUND     x_R1_T1_A1
  BV BOUND     x_R1_T1_A2
  BV BOUND     x_R1_T1_B2
  BV BOUND     x_R1_T1_A3
@@ -2087,7 +1968,6 @@ BOUNDS
  BV BOUND     x_R3_T1_A9
  BV BOUND     x_R3_T1_B9
  BV BOUND     x_R3_T1_A10
- BV BOUND     x_R4_T1_A1
  BV BOUND     x_R4_T1_A2
  BV BOUND     x_R4_T1_B2
  BV BOUND     x_R4_T1_A3

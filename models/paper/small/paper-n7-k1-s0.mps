@@ -8,7 +8,6 @@ ROWS
  E  once_R5 
  E  once_R6 
  E  once_R7 
- L  slot_T1_A1
  L  slot_T1_A2
  L  slot_T1_B2
  L  slot_T1_A3
@@ -42,52 +41,50 @@ ROWS
  L  seq_R1_R5_t18
  L  seq_R1_R5_t19
  L  seq_R1_R5_t20
- L  seq_R3_R4_t4
- L  seq_R3_R4_t5
- L  seq_R3_R4_t6
- L  seq_R3_R4_t7
- L  seq_R3_R4_t8
- L  seq_R3_R4_t9
- L  seq_R3_R4_t10
- L  seq_R3_R4_t11
- L  seq_R3_R4_t12
- L  seq_R3_R4_t13
- L  seq_R3_R4_t14
- L  seq_R3_R4_t15
- L  seq_R3_R4_t16
- L  seq_R3_R4_t17
- L  seq_R3_R4_t18
- L  seq_R4_R6_t5
- L  seq_R4_R6_t6
- L  seq_R4_R6_t7
- L  seq_R4_R6_t8
- L  seq_R4_R6_t9
- L  seq_R4_R6_t10
- L  seq_R4_R6_t11
- L  seq_R4_R6_t12
- L  seq_R4_R6_t13
- L  seq_R4_R6_t14
- L  seq_R4_R6_t15
- L  seq_R4_R6_t16
- L  seq_R4_R6_t17
- L  seq_R4_R6_t18
- L  seq_R5_R3_t4
- L  seq_R5_R3_t5
- L  seq_R5_R3_t6
- L  seq_R5_R3_t7
- L  seq_R5_R3_t8
- L  seq_R5_R3_t9
- L  seq_R5_R3_t10
- L  seq_R5_R3_t11
- L  seq_R5_R3_t12
- L  seq_R5_R3_t13
- L  seq_R5_R3_t14
- L  seq_R5_R3_t15
- L  seq_R5_R3_t16
- L  seq_R5_R3_t17
- L  seq_R5_R3_t18
- L  seq_R5_R3_t19
- L  seq_R5_R3_t20
+ L  seq_R3_R6_t5
+ L  seq_R3_R6_t6
+ L  seq_R3_R6_t7
+ L  seq_R3_R6_t8
+ L  seq_R3_R6_t9
+ L  seq_R3_R6_t10
+ L  seq_R3_R6_t11
+ L  seq_R3_R6_t12
+ L  seq_R3_R6_t13
+ L  seq_R3_R6_t14
+ L  seq_R3_R6_t15
+ L  seq_R3_R6_t16
+ L  seq_R3_R6_t17
+ L  seq_R3_R6_t18
+ L  seq_R4_R3_t5
+ L  seq_R4_R3_t6
+ L  seq_R4_R3_t7
+ L  seq_R4_R3_t8
+ L  seq_R4_R3_t9
+ L  seq_R4_R3_t10
+ L  seq_R4_R3_t11
+ L  seq_R4_R3_t12
+ L  seq_R4_R3_t13
+ L  seq_R4_R3_t14
+ L  seq_R4_R3_t15
+ L  seq_R4_R3_t16
+ L  seq_R4_R3_t17
+ L  seq_R4_R3_t18
+ L  seq_R5_R4_t5
+ L  seq_R5_R4_t6
+ L  seq_R5_R4_t7
+ L  seq_R5_R4_t8
+ L  seq_R5_R4_t9
+ L  seq_R5_R4_t10
+ L  seq_R5_R4_t11
+ L  seq_R5_R4_t12
+ L  seq_R5_R4_t13
+ L  seq_R5_R4_t14
+ L  seq_R5_R4_t15
+ L  seq_R5_R4_t16
+ L  seq_R5_R4_t17
+ L  seq_R5_R4_t18
+ L  seq_R5_R4_t19
+ L  seq_R5_R4_t20
  L  seq_R6_R2_t5
  L  seq_R6_R2_t6
  L  seq_R6_R2_t7
@@ -117,7 +114,6 @@ ROWS
  L  seq_R7_R1_t15
  L  seq_R7_R1_t16
  L  seq_R7_R1_t17
- L  seq_R7_R1_t18
  L  cap_T1_A3
  L  cap_T1_A4
  L  cap_T1_A5
@@ -401,7 +397,6 @@ COLUMNS
     x_R1_T1_A9  seq_R7_R1_t15  -1
     x_R1_T1_A9  seq_R7_R1_t16  -1
     x_R1_T1_A9  seq_R7_R1_t17  -1
-    x_R1_T1_A9  seq_R7_R1_t18  -1
     x_R1_T1_A9  cap_T1_A4  1
     x_R1_T1_A9  cap_T1_A5  1
     x_R1_T1_A9  cap_T1_A6  1
@@ -436,7 +431,6 @@ COLUMNS
     x_R1_T1_B9  seq_R7_R1_t15  -1
     x_R1_T1_B9  seq_R7_R1_t16  -1
     x_R1_T1_B9  seq_R7_R1_t17  -1
-    x_R1_T1_B9  seq_R7_R1_t18  -1
     x_R1_T1_B9  cap_T1_B4  1
     x_R1_T1_B9  cap_T1_B5  1
     x_R1_T1_A10  Obj       8001.0598890313586
@@ -471,7 +465,6 @@ COLUMNS
     x_R1_T1_A10  seq_R7_R1_t15  -1
     x_R1_T1_A10  seq_R7_R1_t16  -1
     x_R1_T1_A10  seq_R7_R1_t17  -1
-    x_R1_T1_A10  seq_R7_R1_t18  -1
     x_R1_T1_A10  cap_T1_A4  1
     x_R1_T1_A10  cap_T1_A5  1
     x_R1_T1_A10  cap_T1_A6  1
@@ -699,135 +692,114 @@ COLUMNS
     x_R2_T1_A10  cap_T1_A4  1
     x_R2_T1_A10  cap_T1_A5  1
     x_R2_T1_A10  cap_T1_A6  1
-    x_R3_T1_A1  Obj       800.10598890313588
-    x_R3_T1_A1  once_R3   1
-    x_R3_T1_A1  slot_T1_A1  1
     x_R3_T1_A2  Obj       1600.2119778062718
     x_R3_T1_A2  once_R3   1
     x_R3_T1_A2  slot_T1_A2  1
-    x_R3_T1_A2  seq_R3_R4_t4  1
-    x_R3_T1_A2  seq_R5_R3_t4  -1
     x_R3_T1_B2  Obj       2000.2649722578396
     x_R3_T1_B2  once_R3   1
     x_R3_T1_B2  slot_T1_B2  1
-    x_R3_T1_B2  seq_R3_R4_t4  1
-    x_R3_T1_B2  seq_R3_R4_t5  1
-    x_R3_T1_B2  seq_R5_R3_t4  -1
-    x_R3_T1_B2  seq_R5_R3_t5  -1
+    x_R3_T1_B2  seq_R3_R6_t5  1
+    x_R3_T1_B2  seq_R4_R3_t5  -1
     x_R3_T1_A3  Obj       2400.3179667094078
     x_R3_T1_A3  once_R3   1
     x_R3_T1_A3  slot_T1_A3  1
-    x_R3_T1_A3  seq_R3_R4_t4  1
-    x_R3_T1_A3  seq_R3_R4_t5  1
-    x_R3_T1_A3  seq_R3_R4_t6  1
-    x_R3_T1_A3  seq_R5_R3_t4  -1
-    x_R3_T1_A3  seq_R5_R3_t5  -1
-    x_R3_T1_A3  seq_R5_R3_t6  -1
+    x_R3_T1_A3  seq_R3_R6_t5  1
+    x_R3_T1_A3  seq_R3_R6_t6  1
+    x_R3_T1_A3  seq_R4_R3_t5  -1
+    x_R3_T1_A3  seq_R4_R3_t6  -1
     x_R3_T1_A3  cap_T1_A3  1
     x_R3_T1_B3  Obj       2800.3709611609756
     x_R3_T1_B3  once_R3   1
     x_R3_T1_B3  slot_T1_B3  1
-    x_R3_T1_B3  seq_R3_R4_t4  1
-    x_R3_T1_B3  seq_R3_R4_t5  1
-    x_R3_T1_B3  seq_R3_R4_t6  1
-    x_R3_T1_B3  seq_R3_R4_t7  1
-    x_R3_T1_B3  seq_R5_R3_t4  -1
-    x_R3_T1_B3  seq_R5_R3_t5  -1
-    x_R3_T1_B3  seq_R5_R3_t6  -1
-    x_R3_T1_B3  seq_R5_R3_t7  -1
+    x_R3_T1_B3  seq_R3_R6_t5  1
+    x_R3_T1_B3  seq_R3_R6_t6  1
+    x_R3_T1_B3  seq_R3_R6_t7  1
+    x_R3_T1_B3  seq_R4_R3_t5  -1
+    x_R3_T1_B3  seq_R4_R3_t6  -1
+    x_R3_T1_B3  seq_R4_R3_t7  -1
     x_R3_T1_A4  Obj       3200.4239556125435
     x_R3_T1_A4  once_R3   1
     x_R3_T1_A4  slot_T1_A4  1
-    x_R3_T1_A4  seq_R3_R4_t4  1
-    x_R3_T1_A4  seq_R3_R4_t5  1
-    x_R3_T1_A4  seq_R3_R4_t6  1
-    x_R3_T1_A4  seq_R3_R4_t7  1
-    x_R3_T1_A4  seq_R3_R4_t8  1
-    x_R3_T1_A4  seq_R5_R3_t4  -1
-    x_R3_T1_A4  seq_R5_R3_t5  -1
-    x_R3_T1_A4  seq_R5_R3_t6  -1
-    x_R3_T1_A4  seq_R5_R3_t7  -1
-    x_R3_T1_A4  seq_R5_R3_t8  -1
+    x_R3_T1_A4  seq_R3_R6_t5  1
+    x_R3_T1_A4  seq_R3_R6_t6  1
+    x_R3_T1_A4  seq_R3_R6_t7  1
+    x_R3_T1_A4  seq_R3_R6_t8  1
+    x_R3_T1_A4  seq_R4_R3_t5  -1
+    x_R3_T1_A4  seq_R4_R3_t6  -1
+    x_R3_T1_A4  seq_R4_R3_t7  -1
+    x_R3_T1_A4  seq_R4_R3_t8  -1
     x_R3_T1_A4  cap_T1_A3  1
     x_R3_T1_A4  cap_T1_A4  1
     x_R3_T1_B4  Obj       3600.4769500641114
     x_R3_T1_B4  once_R3   1
     x_R3_T1_B4  slot_T1_B4  1
-    x_R3_T1_B4  seq_R3_R4_t4  1
-    x_R3_T1_B4  seq_R3_R4_t5  1
-    x_R3_T1_B4  seq_R3_R4_t6  1
-    x_R3_T1_B4  seq_R3_R4_t7  1
-    x_R3_T1_B4  seq_R3_R4_t8  1
-    x_R3_T1_B4  seq_R3_R4_t9  1
-    x_R3_T1_B4  seq_R5_R3_t4  -1
-    x_R3_T1_B4  seq_R5_R3_t5  -1
-    x_R3_T1_B4  seq_R5_R3_t6  -1
-    x_R3_T1_B4  seq_R5_R3_t7  -1
-    x_R3_T1_B4  seq_R5_R3_t8  -1
-    x_R3_T1_B4  seq_R5_R3_t9  -1
+    x_R3_T1_B4  seq_R3_R6_t5  1
+    x_R3_T1_B4  seq_R3_R6_t6  1
+    x_R3_T1_B4  seq_R3_R6_t7  1
+    x_R3_T1_B4  seq_R3_R6_t8  1
+    x_R3_T1_B4  seq_R3_R6_t9  1
+    x_R3_T1_B4  seq_R4_R3_t5  -1
+    x_R3_T1_B4  seq_R4_R3_t6  -1
+    x_R3_T1_B4  seq_R4_R3_t7  -1
+    x_R3_T1_B4  seq_R4_R3_t8  -1
+    x_R3_T1_B4  seq_R4_R3_t9  -1
     x_R3_T1_B4  cap_T1_B4  1
     x_R3_T1_A5  Obj       4000.5299445156793
     x_R3_T1_A5  once_R3   1
     x_R3_T1_A5  slot_T1_A5  1
-    x_R3_T1_A5  seq_R3_R4_t4  1
-    x_R3_T1_A5  seq_R3_R4_t5  1
-    x_R3_T1_A5  seq_R3_R4_t6  1
-    x_R3_T1_A5  seq_R3_R4_t7  1
-    x_R3_T1_A5  seq_R3_R4_t8  1
-    x_R3_T1_A5  seq_R3_R4_t9  1
-    x_R3_T1_A5  seq_R3_R4_t10  1
-    x_R3_T1_A5  seq_R5_R3_t4  -1
-    x_R3_T1_A5  seq_R5_R3_t5  -1
-    x_R3_T1_A5  seq_R5_R3_t6  -1
-    x_R3_T1_A5  seq_R5_R3_t7  -1
-    x_R3_T1_A5  seq_R5_R3_t8  -1
-    x_R3_T1_A5  seq_R5_R3_t9  -1
-    x_R3_T1_A5  seq_R5_R3_t10  -1
+    x_R3_T1_A5  seq_R3_R6_t5  1
+    x_R3_T1_A5  seq_R3_R6_t6  1
+    x_R3_T1_A5  seq_R3_R6_t7  1
+    x_R3_T1_A5  seq_R3_R6_t8  1
+    x_R3_T1_A5  seq_R3_R6_t9  1
+    x_R3_T1_A5  seq_R3_R6_t10  1
+    x_R3_T1_A5  seq_R4_R3_t5  -1
+    x_R3_T1_A5  seq_R4_R3_t6  -1
+    x_R3_T1_A5  seq_R4_R3_t7  -1
+    x_R3_T1_A5  seq_R4_R3_t8  -1
+    x_R3_T1_A5  seq_R4_R3_t9  -1
+    x_R3_T1_A5  seq_R4_R3_t10  -1
     x_R3_T1_A5  cap_T1_A3  1
     x_R3_T1_A5  cap_T1_A4  1
     x_R3_T1_A5  cap_T1_A5  1
     x_R3_T1_B5  Obj       4400.5829389672472
     x_R3_T1_B5  once_R3   1
     x_R3_T1_B5  slot_T1_B5  1
-    x_R3_T1_B5  seq_R3_R4_t4  1
-    x_R3_T1_B5  seq_R3_R4_t5  1
-    x_R3_T1_B5  seq_R3_R4_t6  1
-    x_R3_T1_B5  seq_R3_R4_t7  1
-    x_R3_T1_B5  seq_R3_R4_t8  1
-    x_R3_T1_B5  seq_R3_R4_t9  1
-    x_R3_T1_B5  seq_R3_R4_t10  1
-    x_R3_T1_B5  seq_R3_R4_t11  1
-    x_R3_T1_B5  seq_R5_R3_t4  -1
-    x_R3_T1_B5  seq_R5_R3_t5  -1
-    x_R3_T1_B5  seq_R5_R3_t6  -1
-    x_R3_T1_B5  seq_R5_R3_t7  -1
-    x_R3_T1_B5  seq_R5_R3_t8  -1
-    x_R3_T1_B5  seq_R5_R3_t9  -1
-    x_R3_T1_B5  seq_R5_R3_t10  -1
-    x_R3_T1_B5  seq_R5_R3_t11  -1
+    x_R3_T1_B5  seq_R3_R6_t5  1
+    x_R3_T1_B5  seq_R3_R6_t6  1
+    x_R3_T1_B5  seq_R3_R6_t7  1
+    x_R3_T1_B5  seq_R3_R6_t8  1
+    x_R3_T1_B5  seq_R3_R6_t9  1
+    x_R3_T1_B5  seq_R3_R6_t10  1
+    x_R3_T1_B5  seq_R3_R6_t11  1
+    x_R3_T1_B5  seq_R4_R3_t5  -1
+    x_R3_T1_B5  seq_R4_R3_t6  -1
+    x_R3_T1_B5  seq_R4_R3_t7  -1
+    x_R3_T1_B5  seq_R4_R3_t8  -1
+    x_R3_T1_B5  seq_R4_R3_t9  -1
+    x_R3_T1_B5  seq_R4_R3_t10  -1
+    x_R3_T1_B5  seq_R4_R3_t11  -1
     x_R3_T1_B5  cap_T1_B4  1
     x_R3_T1_B5  cap_T1_B5  1
     x_R3_T1_A6  Obj       4800.6359334188155
     x_R3_T1_A6  once_R3   1
     x_R3_T1_A6  slot_T1_A6  1
-    x_R3_T1_A6  seq_R3_R4_t4  1
-    x_R3_T1_A6  seq_R3_R4_t5  1
-    x_R3_T1_A6  seq_R3_R4_t6  1
-    x_R3_T1_A6  seq_R3_R4_t7  1
-    x_R3_T1_A6  seq_R3_R4_t8  1
-    x_R3_T1_A6  seq_R3_R4_t9  1
-    x_R3_T1_A6  seq_R3_R4_t10  1
-    x_R3_T1_A6  seq_R3_R4_t11  1
-    x_R3_T1_A6  seq_R3_R4_t12  1
-    x_R3_T1_A6  seq_R5_R3_t4  -1
-    x_R3_T1_A6  seq_R5_R3_t5  -1
-    x_R3_T1_A6  seq_R5_R3_t6  -1
-    x_R3_T1_A6  seq_R5_R3_t7  -1
-    x_R3_T1_A6  seq_R5_R3_t8  -1
-    x_R3_T1_A6  seq_R5_R3_t9  -1
-    x_R3_T1_A6  seq_R5_R3_t10  -1
-    x_R3_T1_A6  seq_R5_R3_t11  -1
-    x_R3_T1_A6  seq_R5_R3_t12  -1
+    x_R3_T1_A6  seq_R3_R6_t5  1
+    x_R3_T1_A6  seq_R3_R6_t6  1
+    x_R3_T1_A6  seq_R3_R6_t7  1
+    x_R3_T1_A6  seq_R3_R6_t8  1
+    x_R3_T1_A6  seq_R3_R6_t9  1
+    x_R3_T1_A6  seq_R3_R6_t10  1
+    x_R3_T1_A6  seq_R3_R6_t11  1
+    x_R3_T1_A6  seq_R3_R6_t12  1
+    x_R3_T1_A6  seq_R4_R3_t5  -1
+    x_R3_T1_A6  seq_R4_R3_t6  -1
+    x_R3_T1_A6  seq_R4_R3_t7  -1
+    x_R3_T1_A6  seq_R4_R3_t8  -1
+    x_R3_T1_A6  seq_R4_R3_t9  -1
+    x_R3_T1_A6  seq_R4_R3_t10  -1
+    x_R3_T1_A6  seq_R4_R3_t11  -1
+    x_R3_T1_A6  seq_R4_R3_t12  -1
     x_R3_T1_A6  cap_T1_A3  1
     x_R3_T1_A6  cap_T1_A4  1
     x_R3_T1_A6  cap_T1_A5  1
@@ -835,53 +807,49 @@ COLUMNS
     x_R3_T1_B6  Obj       5200.6889278703838
     x_R3_T1_B6  once_R3   1
     x_R3_T1_B6  slot_T1_B6  1
-    x_R3_T1_B6  seq_R3_R4_t4  1
-    x_R3_T1_B6  seq_R3_R4_t5  1
-    x_R3_T1_B6  seq_R3_R4_t6  1
-    x_R3_T1_B6  seq_R3_R4_t7  1
-    x_R3_T1_B6  seq_R3_R4_t8  1
-    x_R3_T1_B6  seq_R3_R4_t9  1
-    x_R3_T1_B6  seq_R3_R4_t10  1
-    x_R3_T1_B6  seq_R3_R4_t11  1
-    x_R3_T1_B6  seq_R3_R4_t12  1
-    x_R3_T1_B6  seq_R3_R4_t13  1
-    x_R3_T1_B6  seq_R5_R3_t4  -1
-    x_R3_T1_B6  seq_R5_R3_t5  -1
-    x_R3_T1_B6  seq_R5_R3_t6  -1
-    x_R3_T1_B6  seq_R5_R3_t7  -1
-    x_R3_T1_B6  seq_R5_R3_t8  -1
-    x_R3_T1_B6  seq_R5_R3_t9  -1
-    x_R3_T1_B6  seq_R5_R3_t10  -1
-    x_R3_T1_B6  seq_R5_R3_t11  -1
-    x_R3_T1_B6  seq_R5_R3_t12  -1
-    x_R3_T1_B6  seq_R5_R3_t13  -1
+    x_R3_T1_B6  seq_R3_R6_t5  1
+    x_R3_T1_B6  seq_R3_R6_t6  1
+    x_R3_T1_B6  seq_R3_R6_t7  1
+    x_R3_T1_B6  seq_R3_R6_t8  1
+    x_R3_T1_B6  seq_R3_R6_t9  1
+    x_R3_T1_B6  seq_R3_R6_t10  1
+    x_R3_T1_B6  seq_R3_R6_t11  1
+    x_R3_T1_B6  seq_R3_R6_t12  1
+    x_R3_T1_B6  seq_R3_R6_t13  1
+    x_R3_T1_B6  seq_R4_R3_t5  -1
+    x_R3_T1_B6  seq_R4_R3_t6  -1
+    x_R3_T1_B6  seq_R4_R3_t7  -1
+    x_R3_T1_B6  seq_R4_R3_t8  -1
+    x_R3_T1_B6  seq_R4_R3_t9  -1
+    x_R3_T1_B6  seq_R4_R3_t10  -1
+    x_R3_T1_B6  seq_R4_R3_t11  -1
+    x_R3_T1_B6  seq_R4_R3_t12  -1
+    x_R3_T1_B6  seq_R4_R3_t13  -1
     x_R3_T1_B6  cap_T1_B4  1
     x_R3_T1_B6  cap_T1_B5  1
     x_R3_T1_A7  Obj       5600.7419223219513
     x_R3_T1_A7  once_R3   1
     x_R3_T1_A7  slot_T1_A7  1
-    x_R3_T1_A7  seq_R3_R4_t4  1
-    x_R3_T1_A7  seq_R3_R4_t5  1
-    x_R3_T1_A7  seq_R3_R4_t6  1
-    x_R3_T1_A7  seq_R3_R4_t7  1
-    x_R3_T1_A7  seq_R3_R4_t8  1
-    x_R3_T1_A7  seq_R3_R4_t9  1
-    x_R3_T1_A7  seq_R3_R4_t10  1
-    x_R3_T1_A7  seq_R3_R4_t11  1
-    x_R3_T1_A7  seq_R3_R4_t12  1
-    x_R3_T1_A7  seq_R3_R4_t13  1
-    x_R3_T1_A7  seq_R3_R4_t14  1
-    x_R3_T1_A7  seq_R5_R3_t4  -1
-    x_R3_T1_A7  seq_R5_R3_t5  -1
-    x_R3_T1_A7  seq_R5_R3_t6  -1
-    x_R3_T1_A7  seq_R5_R3_t7  -1
-    x_R3_T1_A7  seq_R5_R3_t8  -1
-    x_R3_T1_A7  seq_R5_R3_t9  -1
-    x_R3_T1_A7  seq_R5_R3_t10  -1
-    x_R3_T1_A7  seq_R5_R3_t11  -1
-    x_R3_T1_A7  seq_R5_R3_t12  -1
-    x_R3_T1_A7  seq_R5_R3_t13  -1
-    x_R3_T1_A7  seq_R5_R3_t14  -1
+    x_R3_T1_A7  seq_R3_R6_t5  1
+    x_R3_T1_A7  seq_R3_R6_t6  1
+    x_R3_T1_A7  seq_R3_R6_t7  1
+    x_R3_T1_A7  seq_R3_R6_t8  1
+    x_R3_T1_A7  seq_R3_R6_t9  1
+    x_R3_T1_A7  seq_R3_R6_t10  1
+    x_R3_T1_A7  seq_R3_R6_t11  1
+    x_R3_T1_A7  seq_R3_R6_t12  1
+    x_R3_T1_A7  seq_R3_R6_t13  1
+    x_R3_T1_A7  seq_R3_R6_t14  1
+    x_R3_T1_A7  seq_R4_R3_t5  -1
+    x_R3_T1_A7  seq_R4_R3_t6  -1
+    x_R3_T1_A7  seq_R4_R3_t7  -1
+    x_R3_T1_A7  seq_R4_R3_t8  -1
+    x_R3_T1_A7  seq_R4_R3_t9  -1
+    x_R3_T1_A7  seq_R4_R3_t10  -1
+    x_R3_T1_A7  seq_R4_R3_t11  -1
+    x_R3_T1_A7  seq_R4_R3_t12  -1
+    x_R3_T1_A7  seq_R4_R3_t13  -1
+    x_R3_T1_A7  seq_R4_R3_t14  -1
     x_R3_T1_A7  cap_T1_A3  1
     x_R3_T1_A7  cap_T1_A4  1
     x_R3_T1_A7  cap_T1_A5  1
@@ -889,61 +857,57 @@ COLUMNS
     x_R3_T1_B7  Obj       6000.7949167735196
     x_R3_T1_B7  once_R3   1
     x_R3_T1_B7  slot_T1_B7  1
-    x_R3_T1_B7  seq_R3_R4_t4  1
-    x_R3_T1_B7  seq_R3_R4_t5  1
-    x_R3_T1_B7  seq_R3_R4_t6  1
-    x_R3_T1_B7  seq_R3_R4_t7  1
-    x_R3_T1_B7  seq_R3_R4_t8  1
-    x_R3_T1_B7  seq_R3_R4_t9  1
-    x_R3_T1_B7  seq_R3_R4_t10  1
-    x_R3_T1_B7  seq_R3_R4_t11  1
-    x_R3_T1_B7  seq_R3_R4_t12  1
-    x_R3_T1_B7  seq_R3_R4_t13  1
-    x_R3_T1_B7  seq_R3_R4_t14  1
-    x_R3_T1_B7  seq_R3_R4_t15  1
-    x_R3_T1_B7  seq_R5_R3_t4  -1
-    x_R3_T1_B7  seq_R5_R3_t5  -1
-    x_R3_T1_B7  seq_R5_R3_t6  -1
-    x_R3_T1_B7  seq_R5_R3_t7  -1
-    x_R3_T1_B7  seq_R5_R3_t8  -1
-    x_R3_T1_B7  seq_R5_R3_t9  -1
-    x_R3_T1_B7  seq_R5_R3_t10  -1
-    x_R3_T1_B7  seq_R5_R3_t11  -1
-    x_R3_T1_B7  seq_R5_R3_t12  -1
-    x_R3_T1_B7  seq_R5_R3_t13  -1
-    x_R3_T1_B7  seq_R5_R3_t14  -1
-    x_R3_T1_B7  seq_R5_R3_t15  -1
+    x_R3_T1_B7  seq_R3_R6_t5  1
+    x_R3_T1_B7  seq_R3_R6_t6  1
+    x_R3_T1_B7  seq_R3_R6_t7  1
+    x_R3_T1_B7  seq_R3_R6_t8  1
+    x_R3_T1_B7  seq_R3_R6_t9  1
+    x_R3_T1_B7  seq_R3_R6_t10  1
+    x_R3_T1_B7  seq_R3_R6_t11  1
+    x_R3_T1_B7  seq_R3_R6_t12  1
+    x_R3_T1_B7  seq_R3_R6_t13  1
+    x_R3_T1_B7  seq_R3_R6_t14  1
+    x_R3_T1_B7  seq_R3_R6_t15  1
+    x_R3_T1_B7  seq_R4_R3_t5  -1
+    x_R3_T1_B7  seq_R4_R3_t6  -1
+    x_R3_T1_B7  seq_R4_R3_t7  -1
+    x_R3_T1_B7  seq_R4_R3_t8  -1
+    x_R3_T1_B7  seq_R4_R3_t9  -1
+    x_R3_T1_B7  seq_R4_R3_t10  -1
+    x_R3_T1_B7  seq_R4_R3_t11  -1
+    x_R3_T1_B7  seq_R4_R3_t12  -1
+    x_R3_T1_B7  seq_R4_R3_t13  -1
+    x_R3_T1_B7  seq_R4_R3_t14  -1
+    x_R3_T1_B7  seq_R4_R3_t15  -1
     x_R3_T1_B7  cap_T1_B4  1
     x_R3_T1_B7  cap_T1_B5  1
     x_R3_T1_A8  Obj       6400.847911225087
     x_R3_T1_A8  once_R3   1
     x_R3_T1_A8  slot_T1_A8  1
-    x_R3_T1_A8  seq_R3_R4_t4  1
-    x_R3_T1_A8  seq_R3_R4_t5  1
-    x_R3_T1_A8  seq_R3_R4_t6  1
-    x_R3_T1_A8  seq_R3_R4_t7  1
-    x_R3_T1_A8  seq_R3_R4_t8  1
-    x_R3_T1_A8  seq_R3_R4_t9  1
-    x_R3_T1_A8  seq_R3_R4_t10  1
-    x_R3_T1_A8  seq_R3_R4_t11  1
-    x_R3_T1_A8  seq_R3_R4_t12  1
-    x_R3_T1_A8  seq_R3_R4_t13  1
-    x_R3_T1_A8  seq_R3_R4_t14  1
-    x_R3_T1_A8  seq_R3_R4_t15  1
-    x_R3_T1_A8  seq_R3_R4_t16  1
-    x_R3_T1_A8  seq_R5_R3_t4  -1
-    x_R3_T1_A8  seq_R5_R3_t5  -1
-    x_R3_T1_A8  seq_R5_R3_t6  -1
-    x_R3_T1_A8  seq_R5_R3_t7  -1
-    x_R3_T1_A8  seq_R5_R3_t8  -1
-    x_R3_T1_A8  seq_R5_R3_t9  -1
-    x_R3_T1_A8  seq_R5_R3_t10  -1
-    x_R3_T1_A8  seq_R5_R3_t11  -1
-    x_R3_T1_A8  seq_R5_R3_t12  -1
-    x_R3_T1_A8  seq_R5_R3_t13  -1
-    x_R3_T1_A8  seq_R5_R3_t14  -1
-    x_R3_T1_A8  seq_R5_R3_t15  -1
-    x_R3_T1_A8  seq_R5_R3_t16  -1
+    x_R3_T1_A8  seq_R3_R6_t5  1
+    x_R3_T1_A8  seq_R3_R6_t6  1
+    x_R3_T1_A8  seq_R3_R6_t7  1
+    x_R3_T1_A8  seq_R3_R6_t8  1
+    x_R3_T1_A8  seq_R3_R6_t9  1
+    x_R3_T1_A8  seq_R3_R6_t10  1
+    x_R3_T1_A8  seq_R3_R6_t11  1
+    x_R3_T1_A8  seq_R3_R6_t12  1
+    x_R3_T1_A8  seq_R3_R6_t13  1
+    x_R3_T1_A8  seq_R3_R6_t14  1
+    x_R3_T1_A8  seq_R3_R6_t15  1
+    x_R3_T1_A8  seq_R3_R6_t16  1
+    x_R3_T1_A8  seq_R4_R3_t5  -1
+    x_R3_T1_A8  seq_R4_R3_t6  -1
+    x_R3_T1_A8  seq_R4_R3_t7  -1
+    x_R3_T1_A8  seq_R4_R3_t8  -1
+    x_R3_T1_A8  seq_R4_R3_t9  -1
+    x_R3_T1_A8  seq_R4_R3_t10  -1
+    x_R3_T1_A8  seq_R4_R3_t11  -1
+    x_R3_T1_A8  seq_R4_R3_t12  -1
+    x_R3_T1_A8  seq_R4_R3_t13  -1
+    x_R3_T1_A8  seq_R4_R3_t14  -1
+    x_R3_T1_A8  seq_R4_R3_t15  -1
+    x_R3_T1_A8  seq_R4_R3_t16  -1
     x_R3_T1_A8  cap_T1_A3  1
     x_R3_T1_A8  cap_T1_A4  1
     x_R3_T1_A8  cap_T1_A5  1
@@ -951,195 +915,177 @@ COLUMNS
     x_R3_T1_B8  Obj       6800.9009056766554
     x_R3_T1_B8  once_R3   1
     x_R3_T1_B8  slot_T1_B8  1
-    x_R3_T1_B8  seq_R3_R4_t4  1
-    x_R3_T1_B8  seq_R3_R4_t5  1
-    x_R3_T1_B8  seq_R3_R4_t6  1
-    x_R3_T1_B8  seq_R3_R4_t7  1
-    x_R3_T1_B8  seq_R3_R4_t8  1
-    x_R3_T1_B8  seq_R3_R4_t9  1
-    x_R3_T1_B8  seq_R3_R4_t10  1
-    x_R3_T1_B8  seq_R3_R4_t11  1
-    x_R3_T1_B8  seq_R3_R4_t12  1
-    x_R3_T1_B8  seq_R3_R4_t13  1
-    x_R3_T1_B8  seq_R3_R4_t14  1
-    x_R3_T1_B8  seq_R3_R4_t15  1
-    x_R3_T1_B8  seq_R3_R4_t16  1
-    x_R3_T1_B8  seq_R3_R4_t17  1
-    x_R3_T1_B8  seq_R5_R3_t4  -1
-    x_R3_T1_B8  seq_R5_R3_t5  -1
-    x_R3_T1_B8  seq_R5_R3_t6  -1
-    x_R3_T1_B8  seq_R5_R3_t7  -1
-    x_R3_T1_B8  seq_R5_R3_t8  -1
-    x_R3_T1_B8  seq_R5_R3_t9  -1
-    x_R3_T1_B8  seq_R5_R3_t10  -1
-    x_R3_T1_B8  seq_R5_R3_t11  -1
-    x_R3_T1_B8  seq_R5_R3_t12  -1
-    x_R3_T1_B8  seq_R5_R3_t13  -1
-    x_R3_T1_B8  seq_R5_R3_t14  -1
-    x_R3_T1_B8  seq_R5_R3_t15  -1
-    x_R3_T1_B8  seq_R5_R3_t16  -1
-    x_R3_T1_B8  seq_R5_R3_t17  -1
+    x_R3_T1_B8  seq_R3_R6_t5  1
+    x_R3_T1_B8  seq_R3_R6_t6  1
+    x_R3_T1_B8  seq_R3_R6_t7  1
+    x_R3_T1_B8  seq_R3_R6_t8  1
+    x_R3_T1_B8  seq_R3_R6_t9  1
+    x_R3_T1_B8  seq_R3_R6_t10  1
+    x_R3_T1_B8  seq_R3_R6_t11  1
+    x_R3_T1_B8  seq_R3_R6_t12  1
+    x_R3_T1_B8  seq_R3_R6_t13  1
+    x_R3_T1_B8  seq_R3_R6_t14  1
+    x_R3_T1_B8  seq_R3_R6_t15  1
+    x_R3_T1_B8  seq_R3_R6_t16  1
+    x_R3_T1_B8  seq_R3_R6_t17  1
+    x_R3_T1_B8  seq_R4_R3_t5  -1
+    x_R3_T1_B8  seq_R4_R3_t6  -1
+    x_R3_T1_B8  seq_R4_R3_t7  -1
+    x_R3_T1_B8  seq_R4_R3_t8  -1
+    x_R3_T1_B8  seq_R4_R3_t9  -1
+    x_R3_T1_B8  seq_R4_R3_t10  -1
+    x_R3_T1_B8  seq_R4_R3_t11  -1
+    x_R3_T1_B8  seq_R4_R3_t12  -1
+    x_R3_T1_B8  seq_R4_R3_t13  -1
+    x_R3_T1_B8  seq_R4_R3_t14  -1
+    x_R3_T1_B8  seq_R4_R3_t15  -1
+    x_R3_T1_B8  seq_R4_R3_t16  -1
+    x_R3_T1_B8  seq_R4_R3_t17  -1
     x_R3_T1_B8  cap_T1_B4  1
     x_R3_T1_B8  cap_T1_B5  1
     x_R3_T1_A9  Obj       7200.9539001282228
     x_R3_T1_A9  once_R3   1
     x_R3_T1_A9  slot_T1_A9  1
-    x_R3_T1_A9  seq_R3_R4_t4  1
-    x_R3_T1_A9  seq_R3_R4_t5  1
-    x_R3_T1_A9  seq_R3_R4_t6  1
-    x_R3_T1_A9  seq_R3_R4_t7  1
-    x_R3_T1_A9  seq_R3_R4_t8  1
-    x_R3_T1_A9  seq_R3_R4_t9  1
-    x_R3_T1_A9  seq_R3_R4_t10  1
-    x_R3_T1_A9  seq_R3_R4_t11  1
-    x_R3_T1_A9  seq_R3_R4_t12  1
-    x_R3_T1_A9  seq_R3_R4_t13  1
-    x_R3_T1_A9  seq_R3_R4_t14  1
-    x_R3_T1_A9  seq_R3_R4_t15  1
-    x_R3_T1_A9  seq_R3_R4_t16  1
-    x_R3_T1_A9  seq_R3_R4_t17  1
-    x_R3_T1_A9  seq_R3_R4_t18  1
-    x_R3_T1_A9  seq_R5_R3_t4  -1
-    x_R3_T1_A9  seq_R5_R3_t5  -1
-    x_R3_T1_A9  seq_R5_R3_t6  -1
-    x_R3_T1_A9  seq_R5_R3_t7  -1
-    x_R3_T1_A9  seq_R5_R3_t8  -1
-    x_R3_T1_A9  seq_R5_R3_t9  -1
-    x_R3_T1_A9  seq_R5_R3_t10  -1
-    x_R3_T1_A9  seq_R5_R3_t11  -1
-    x_R3_T1_A9  seq_R5_R3_t12  -1
-    x_R3_T1_A9  seq_R5_R3_t13  -1
-    x_R3_T1_A9  seq_R5_R3_t14  -1
-    x_R3_T1_A9  seq_R5_R3_t15  -1
-    x_R3_T1_A9  seq_R5_R3_t16  -1
-    x_R3_T1_A9  seq_R5_R3_t17  -1
-    x_R3_T1_A9  seq_R5_R3_t18  -1
+    x_R3_T1_A9  seq_R3_R6_t5  1
+    x_R3_T1_A9  seq_R3_R6_t6  1
+    x_R3_T1_A9  seq_R3_R6_t7  1
+    x_R3_T1_A9  seq_R3_R6_t8  1
+    x_R3_T1_A9  seq_R3_R6_t9  1
+    x_R3_T1_A9  seq_R3_R6_t10  1
+    x_R3_T1_A9  seq_R3_R6_t11  1
+    x_R3_T1_A9  seq_R3_R6_t12  1
+    x_R3_T1_A9  seq_R3_R6_t13  1
+    x_R3_T1_A9  seq_R3_R6_t14  1
+    x_R3_T1_A9  seq_R3_R6_t15  1
+    x_R3_T1_A9  seq_R3_R6_t16  1
+    x_R3_T1_A9  seq_R3_R6_t17  1
+    x_R3_T1_A9  seq_R3_R6_t18  1
+    x_R3_T1_A9  seq_R4_R3_t5  -1
+    x_R3_T1_A9  seq_R4_R3_t6  -1
+    x_R3_T1_A9  seq_R4_R3_t7  -1
+    x_R3_T1_A9  seq_R4_R3_t8  -1
+    x_R3_T1_A9  seq_R4_R3_t9  -1
+    x_R3_T1_A9  seq_R4_R3_t10  -1
+    x_R3_T1_A9  seq_R4_R3_t11  -1
+    x_R3_T1_A9  seq_R4_R3_t12  -1
+    x_R3_T1_A9  seq_R4_R3_t13  -1
+    x_R3_T1_A9  seq_R4_R3_t14  -1
+    x_R3_T1_A9  seq_R4_R3_t15  -1
+    x_R3_T1_A9  seq_R4_R3_t16  -1
+    x_R3_T1_A9  seq_R4_R3_t17  -1
+    x_R3_T1_A9  seq_R4_R3_t18  -1
     x_R3_T1_A9  cap_T1_A3  1
     x_R3_T1_A9  cap_T1_A4  1
     x_R3_T1_A9  cap_T1_A5  1
     x_R3_T1_A9  cap_T1_A6  1
-    x_R4_T1_A1  Obj       800.10598890313588
-    x_R4_T1_A1  once_R4   1
-    x_R4_T1_A1  slot_T1_A1  1
-    x_R4_T1_B1  Obj       1200.1589833547039
-    x_R4_T1_B1  once_R4   1
     x_R4_T1_A2  Obj       1600.2119778062718
     x_R4_T1_A2  once_R4   1
     x_R4_T1_A2  slot_T1_A2  1
-    x_R4_T1_A2  seq_R3_R4_t4  -1
     x_R4_T1_B2  Obj       2000.2649722578396
     x_R4_T1_B2  once_R4   1
     x_R4_T1_B2  slot_T1_B2  1
-    x_R4_T1_B2  seq_R3_R4_t4  -1
-    x_R4_T1_B2  seq_R3_R4_t5  -1
-    x_R4_T1_B2  seq_R4_R6_t5  1
+    x_R4_T1_B2  seq_R4_R3_t5  1
+    x_R4_T1_B2  seq_R5_R4_t5  -1
     x_R4_T1_A3  Obj       2400.3179667094078
     x_R4_T1_A3  once_R4   1
     x_R4_T1_A3  slot_T1_A3  1
-    x_R4_T1_A3  seq_R3_R4_t4  -1
-    x_R4_T1_A3  seq_R3_R4_t5  -1
-    x_R4_T1_A3  seq_R3_R4_t6  -1
-    x_R4_T1_A3  seq_R4_R6_t5  1
-    x_R4_T1_A3  seq_R4_R6_t6  1
+    x_R4_T1_A3  seq_R4_R3_t5  1
+    x_R4_T1_A3  seq_R4_R3_t6  1
+    x_R4_T1_A3  seq_R5_R4_t5  -1
+    x_R4_T1_A3  seq_R5_R4_t6  -1
     x_R4_T1_A3  cap_T1_A3  1
     x_R4_T1_B3  Obj       2800.3709611609756
     x_R4_T1_B3  once_R4   1
     x_R4_T1_B3  slot_T1_B3  1
-    x_R4_T1_B3  seq_R3_R4_t4  -1
-    x_R4_T1_B3  seq_R3_R4_t5  -1
-    x_R4_T1_B3  seq_R3_R4_t6  -1
-    x_R4_T1_B3  seq_R3_R4_t7  -1
-    x_R4_T1_B3  seq_R4_R6_t5  1
-    x_R4_T1_B3  seq_R4_R6_t6  1
-    x_R4_T1_B3  seq_R4_R6_t7  1
+    x_R4_T1_B3  seq_R4_R3_t5  1
+    x_R4_T1_B3  seq_R4_R3_t6  1
+    x_R4_T1_B3  seq_R4_R3_t7  1
+    x_R4_T1_B3  seq_R5_R4_t5  -1
+    x_R4_T1_B3  seq_R5_R4_t6  -1
+    x_R4_T1_B3  seq_R5_R4_t7  -1
     x_R4_T1_A4  Obj       3200.4239556125435
     x_R4_T1_A4  once_R4   1
     x_R4_T1_A4  slot_T1_A4  1
-    x_R4_T1_A4  seq_R3_R4_t4  -1
-    x_R4_T1_A4  seq_R3_R4_t5  -1
-    x_R4_T1_A4  seq_R3_R4_t6  -1
-    x_R4_T1_A4  seq_R3_R4_t7  -1
-    x_R4_T1_A4  seq_R3_R4_t8  -1
-    x_R4_T1_A4  seq_R4_R6_t5  1
-    x_R4_T1_A4  seq_R4_R6_t6  1
-    x_R4_T1_A4  seq_R4_R6_t7  1
-    x_R4_T1_A4  seq_R4_R6_t8  1
+    x_R4_T1_A4  seq_R4_R3_t5  1
+    x_R4_T1_A4  seq_R4_R3_t6  1
+    x_R4_T1_A4  seq_R4_R3_t7  1
+    x_R4_T1_A4  seq_R4_R3_t8  1
+    x_R4_T1_A4  seq_R5_R4_t5  -1
+    x_R4_T1_A4  seq_R5_R4_t6  -1
+    x_R4_T1_A4  seq_R5_R4_t7  -1
+    x_R4_T1_A4  seq_R5_R4_t8  -1
     x_R4_T1_A4  cap_T1_A3  1
     x_R4_T1_A4  cap_T1_A4  1
     x_R4_T1_B4  Obj       3600.4769500641114
     x_R4_T1_B4  once_R4   1
     x_R4_T1_B4  slot_T1_B4  1
-    x_R4_T1_B4  seq_R3_R4_t4  -1
-    x_R4_T1_B4  seq_R3_R4_t5  -1
-    x_R4_T1_B4  seq_R3_R4_t6  -1
-    x_R4_T1_B4  seq_R3_R4_t7  -1
-    x_R4_T1_B4  seq_R3_R4_t8  -1
-    x_R4_T1_B4  seq_R3_R4_t9  -1
-    x_R4_T1_B4  seq_R4_R6_t5  1
-    x_R4_T1_B4  seq_R4_R6_t6  1
-    x_R4_T1_B4  seq_R4_R6_t7  1
-    x_R4_T1_B4  seq_R4_R6_t8  1
-    x_R4_T1_B4  seq_R4_R6_t9  1
+    x_R4_T1_B4  seq_R4_R3_t5  1
+    x_R4_T1_B4  seq_R4_R3_t6  1
+    x_R4_T1_B4  seq_R4_R3_t7  1
+    x_R4_T1_B4  seq_R4_R3_t8  1
+    x_R4_T1_B4  seq_R4_R3_t9  1
+    x_R4_T1_B4  seq_R5_R4_t5  -1
+    x_R4_T1_B4  seq_R5_R4_t6  -1
+    x_R4_T1_B4  seq_R5_R4_t7  -1
+    x_R4_T1_B4  seq_R5_R4_t8  -1
+    x_R4_T1_B4  seq_R5_R4_t9  -1
     x_R4_T1_B4  cap_T1_B4  1
     x_R4_T1_A5  Obj       4000.5299445156793
     x_R4_T1_A5  once_R4   1
     x_R4_T1_A5  slot_T1_A5  1
-    x_R4_T1_A5  seq_R3_R4_t4  -1
-    x_R4_T1_A5  seq_R3_R4_t5  -1
-    x_R4_T1_A5  seq_R3_R4_t6  -1
-    x_R4_T1_A5  seq_R3_R4_t7  -1
-    x_R4_T1_A5  seq_R3_R4_t8  -1
-    x_R4_T1_A5  seq_R3_R4_t9  -1
-    x_R4_T1_A5  seq_R3_R4_t10  -1
-    x_R4_T1_A5  seq_R4_R6_t5  1
-    x_R4_T1_A5  seq_R4_R6_t6  1
-    x_R4_T1_A5  seq_R4_R6_t7  1
-    x_R4_T1_A5  seq_R4_R6_t8  1
-    x_R4_T1_A5  seq_R4_R6_t9  1
-    x_R4_T1_A5  seq_R4_R6_t10  1
+    x_R4_T1_A5  seq_R4_R3_t5  1
+    x_R4_T1_A5  seq_R4_R3_t6  1
+    x_R4_T1_A5  seq_R4_R3_t7  1
+    x_R4_T1_A5  seq_R4_R3_t8  1
+    x_R4_T1_A5  seq_R4_R3_t9  1
+    x_R4_T1_A5  seq_R4_R3_t10  1
+    x_R4_T1_A5  seq_R5_R4_t5  -1
+    x_R4_T1_A5  seq_R5_R4_t6  -1
+    x_R4_T1_A5  seq_R5_R4_t7  -1
+    x_R4_T1_A5  seq_R5_R4_t8  -1
+    x_R4_T1_A5  seq_R5_R4_t9  -1
+    x_R4_T1_A5  seq_R5_R4_t10  -1
     x_R4_T1_A5  cap_T1_A3  1
     x_R4_T1_A5  cap_T1_A4  1
     x_R4_T1_A5  cap_T1_A5  1
     x_R4_T1_B5  Obj       4400.5829389672472
     x_R4_T1_B5  once_R4   1
     x_R4_T1_B5  slot_T1_B5  1
-    x_R4_T1_B5  seq_R3_R4_t4  -1
-    x_R4_T1_B5  seq_R3_R4_t5  -1
-    x_R4_T1_B5  seq_R3_R4_t6  -1
-    x_R4_T1_B5  seq_R3_R4_t7  -1
-    x_R4_T1_B5  seq_R3_R4_t8  -1
-    x_R4_T1_B5  seq_R3_R4_t9  -1
-    x_R4_T1_B5  seq_R3_R4_t10  -1
-    x_R4_T1_B5  seq_R3_R4_t11  -1
-    x_R4_T1_B5  seq_R4_R6_t5  1
-    x_R4_T1_B5  seq_R4_R6_t6  1
-    x_R4_T1_B5  seq_R4_R6_t7  1
-    x_R4_T1_B5  seq_R4_R6_t8  1
-    x_R4_T1_B5  seq_R4_R6_t9  1
-    x_R4_T1_B5  seq_R4_R6_t10  1
-    x_R4_T1_B5  seq_R4_R6_t11  1
+    x_R4_T1_B5  seq_R4_R3_t5  1
+    x_R4_T1_B5  seq_R4_R3_t6  1
+    x_R4_T1_B5  seq_R4_R3_t7  1
+    x_R4_T1_B5  seq_R4_R3_t8  1
+    x_R4_T1_B5  seq_R4_R3_t9  1
+    x_R4_T1_B5  seq_R4_R3_t10  1
+    x_R4_T1_B5  seq_R4_R3_t11  1
+    x_R4_T1_B5  seq_R5_R4_t5  -1
+    x_R4_T1_B5  seq_R5_R4_t6  -1
+    x_R4_T1_B5  seq_R5_R4_t7  -1
+    x_R4_T1_B5  seq_R5_R4_t8  -1
+    x_R4_T1_B5  seq_R5_R4_t9  -1
+    x_R4_T1_B5  seq_R5_R4_t10  -1
+    x_R4_T1_B5  seq_R5_R4_t11  -1
     x_R4_T1_B5  cap_T1_B4  1
     x_R4_T1_B5  cap_T1_B5  1
     x_R4_T1_A6  Obj       4800.6359334188155
     x_R4_T1_A6  once_R4   1
     x_R4_T1_A6  slot_T1_A6  1
-    x_R4_T1_A6  seq_R3_R4_t4  -1
-    x_R4_T1_A6  seq_R3_R4_t5  -1
-    x_R4_T1_A6  seq_R3_R4_t6  -1
-    x_R4_T1_A6  seq_R3_R4_t7  -1
-    x_R4_T1_A6  seq_R3_R4_t8  -1
-    x_R4_T1_A6  seq_R3_R4_t9  -1
-    x_R4_T1_A6  seq_R3_R4_t10  -1
-    x_R4_T1_A6  seq_R3_R4_t11  -1
-    x_R4_T1_A6  seq_R3_R4_t12  -1
-    x_R4_T1_A6  seq_R4_R6_t5  1
-    x_R4_T1_A6  seq_R4_R6_t6  1
-    x_R4_T1_A6  seq_R4_R6_t7  1
-    x_R4_T1_A6  seq_R4_R6_t8  1
-    x_R4_T1_A6  seq_R4_R6_t9  1
-    x_R4_T1_A6  seq_R4_R6_t10  1
-    x_R4_T1_A6  seq_R4_R6_t11  1
-    x_R4_T1_A6  seq_R4_R6_t12  1
+    x_R4_T1_A6  seq_R4_R3_t5  1
+    x_R4_T1_A6  seq_R4_R3_t6  1
+    x_R4_T1_A6  seq_R4_R3_t7  1
+    x_R4_T1_A6  seq_R4_R3_t8  1
+    x_R4_T1_A6  seq_R4_R3_t9  1
+    x_R4_T1_A6  seq_R4_R3_t10  1
+    x_R4_T1_A6  seq_R4_R3_t11  1
+    x_R4_T1_A6  seq_R4_R3_t12  1
+    x_R4_T1_A6  seq_R5_R4_t5  -1
+    x_R4_T1_A6  seq_R5_R4_t6  -1
+    x_R4_T1_A6  seq_R5_R4_t7  -1
+    x_R4_T1_A6  seq_R5_R4_t8  -1
+    x_R4_T1_A6  seq_R5_R4_t9  -1
+    x_R4_T1_A6  seq_R5_R4_t10  -1
+    x_R4_T1_A6  seq_R5_R4_t11  -1
+    x_R4_T1_A6  seq_R5_R4_t12  -1
     x_R4_T1_A6  cap_T1_A3  1
     x_R4_T1_A6  cap_T1_A4  1
     x_R4_T1_A6  cap_T1_A5  1
@@ -1147,51 +1093,49 @@ COLUMNS
     x_R4_T1_B6  Obj       5200.6889278703838
     x_R4_T1_B6  once_R4   1
     x_R4_T1_B6  slot_T1_B6  1
-    x_R4_T1_B6  seq_R3_R4_t4  -1
-    x_R4_T1_B6  seq_R3_R4_t5  -1
-    x_R4_T1_B6  seq_R3_R4_t6  -1
-    x_R4_T1_B6  seq_R3_R4_t7  -1
-    x_R4_T1_B6  seq_R3_R4_t8  -1
-    x_R4_T1_B6  seq_R3_R4_t9  -1
-    x_R4_T1_B6  seq_R3_R4_t10  -1
-    x_R4_T1_B6  seq_R3_R4_t11  -1
-    x_R4_T1_B6  seq_R3_R4_t12  -1
-    x_R4_T1_B6  seq_R3_R4_t13  -1
-    x_R4_T1_B6  seq_R4_R6_t5  1
-    x_R4_T1_B6  seq_R4_R6_t6  1
-    x_R4_T1_B6  seq_R4_R6_t7  1
-    x_R4_T1_B6  seq_R4_R6_t8  1
-    x_R4_T1_B6  seq_R4_R6_t9  1
-    x_R4_T1_B6  seq_R4_R6_t10  1
-    x_R4_T1_B6  seq_R4_R6_t11  1
-    x_R4_T1_B6  seq_R4_R6_t12  1
-    x_R4_T1_B6  seq_R4_R6_t13  1
+    x_R4_T1_B6  seq_R4_R3_t5  1
+    x_R4_T1_B6  seq_R4_R3_t6  1
+    x_R4_T1_B6  seq_R4_R3_t7  1
+    x_R4_T1_B6  seq_R4_R3_t8  1
+    x_R4_T1_B6  seq_R4_R3_t9  1
+    x_R4_T1_B6  seq_R4_R3_t10  1
+    x_R4_T1_B6  seq_R4_R3_t11  1
+    x_R4_T1_B6  seq_R4_R3_t12  1
+    x_R4_T1_B6  seq_R4_R3_t13  1
+    x_R4_T1_B6  seq_R5_R4_t5  -1
+    x_R4_T1_B6  seq_R5_R4_t6  -1
+    x_R4_T1_B6  seq_R5_R4_t7  -1
+    x_R4_T1_B6  seq_R5_R4_t8  -1
+    x_R4_T1_B6  seq_R5_R4_t9  -1
+    x_R4_T1_B6  seq_R5_R4_t10  -1
+    x_R4_T1_B6  seq_R5_R4_t11  -1
+    x_R4_T1_B6  seq_R5_R4_t12  -1
+    x_R4_T1_B6  seq_R5_R4_t13  -1
     x_R4_T1_B6  cap_T1_B4  1
     x_R4_T1_B6  cap_T1_B5  1
     x_R4_T1_A7  Obj       5600.7419223219513
     x_R4_T1_A7  once_R4   1
     x_R4_T1_A7  slot_T1_A7  1
-    x_R4_T1_A7  seq_R3_R4_t4  -1
-    x_R4_T1_A7  seq_R3_R4_t5  -1
-    x_R4_T1_A7  seq_R3_R4_t6  -1
-    x_R4_T1_A7  seq_R3_R4_t7  -1
-    x_R4_T1_A7  seq_R3_R4_t8  -1
-    x_R4_T1_A7  seq_R3_R4_t9  -1
-    x_R4_T1_A7  seq_R3_R4_t10  -1
-    x_R4_T1_A7  seq_R3_R4_t11  -1
-    x_R4_T1_A7  seq_R3_R4_t12  -1
-    x_R4_T1_A7  seq_R3_R4_t13  -1
-    x_R4_T1_A7  seq_R3_R4_t14  -1
-    x_R4_T1_A7  seq_R4_R6_t5  1
-    x_R4_T1_A7  seq_R4_R6_t6  1
-    x_R4_T1_A7  seq_R4_R6_t7  1
-    x_R4_T1_A7  seq_R4_R6_t8  1
-    x_R4_T1_A7  seq_R4_R6_t9  1
-    x_R4_T1_A7  seq_R4_R6_t10  1
-    x_R4_T1_A7  seq_R4_R6_t11  1
-    x_R4_T1_A7  seq_R4_R6_t12  1
-    x_R4_T1_A7  seq_R4_R6_t13  1
-    x_R4_T1_A7  seq_R4_R6_t14  1
+    x_R4_T1_A7  seq_R4_R3_t5  1
+    x_R4_T1_A7  seq_R4_R3_t6  1
+    x_R4_T1_A7  seq_R4_R3_t7  1
+    x_R4_T1_A7  seq_R4_R3_t8  1
+    x_R4_T1_A7  seq_R4_R3_t9  1
+    x_R4_T1_A7  seq_R4_R3_t10  1
+    x_R4_T1_A7  seq_R4_R3_t11  1
+    x_R4_T1_A7  seq_R4_R3_t12  1
+    x_R4_T1_A7  seq_R4_R3_t13  1
+    x_R4_T1_A7  seq_R4_R3_t14  1
+    x_R4_T1_A7  seq_R5_R4_t5  -1
+    x_R4_T1_A7  seq_R5_R4_t6  -1
+    x_R4_T1_A7  seq_R5_R4_t7  -1
+    x_R4_T1_A7  seq_R5_R4_t8  -1
+    x_R4_T1_A7  seq_R5_R4_t9  -1
+    x_R4_T1_A7  seq_R5_R4_t10  -1
+    x_R4_T1_A7  seq_R5_R4_t11  -1
+    x_R4_T1_A7  seq_R5_R4_t12  -1
+    x_R4_T1_A7  seq_R5_R4_t13  -1
+    x_R4_T1_A7  seq_R5_R4_t14  -1
     x_R4_T1_A7  cap_T1_A3  1
     x_R4_T1_A7  cap_T1_A4  1
     x_R4_T1_A7  cap_T1_A5  1
@@ -1199,59 +1143,57 @@ COLUMNS
     x_R4_T1_B7  Obj       6000.7949167735196
     x_R4_T1_B7  once_R4   1
     x_R4_T1_B7  slot_T1_B7  1
-    x_R4_T1_B7  seq_R3_R4_t4  -1
-    x_R4_T1_B7  seq_R3_R4_t5  -1
-    x_R4_T1_B7  seq_R3_R4_t6  -1
-    x_R4_T1_B7  seq_R3_R4_t7  -1
-    x_R4_T1_B7  seq_R3_R4_t8  -1
-    x_R4_T1_B7  seq_R3_R4_t9  -1
-    x_R4_T1_B7  seq_R3_R4_t10  -1
-    x_R4_T1_B7  seq_R3_R4_t11  -1
-    x_R4_T1_B7  seq_R3_R4_t12  -1
-    x_R4_T1_B7  seq_R3_R4_t13  -1
-    x_R4_T1_B7  seq_R3_R4_t14  -1
-    x_R4_T1_B7  seq_R3_R4_t15  -1
-    x_R4_T1_B7  seq_R4_R6_t5  1
-    x_R4_T1_B7  seq_R4_R6_t6  1
-    x_R4_T1_B7  seq_R4_R6_t7  1
-    x_R4_T1_B7  seq_R4_R6_t8  1
-    x_R4_T1_B7  seq_R4_R6_t9  1
-    x_R4_T1_B7  seq_R4_R6_t10  1
-    x_R4_T1_B7  seq_R4_R6_t11  1
-    x_R4_T1_B7  seq_R4_R6_t12  1
-    x_R4_T1_B7  seq_R4_R6_t13  1
-    x_R4_T1_B7  seq_R4_R6_t14  1
-    x_R4_T1_B7  seq_R4_R6_t15  1
+    x_R4_T1_B7  seq_R4_R3_t5  1
+    x_R4_T1_B7  seq_R4_R3_t6  1
+    x_R4_T1_B7  seq_R4_R3_t7  1
+    x_R4_T1_B7  seq_R4_R3_t8  1
+    x_R4_T1_B7  seq_R4_R3_t9  1
+    x_R4_T1_B7  seq_R4_R3_t10  1
+    x_R4_T1_B7  seq_R4_R3_t11  1
+    x_R4_T1_B7  seq_R4_R3_t12  1
+    x_R4_T1_B7  seq_R4_R3_t13  1
+    x_R4_T1_B7  seq_R4_R3_t14  1
+    x_R4_T1_B7  seq_R4_R3_t15  1
+    x_R4_T1_B7  seq_R5_R4_t5  -1
+    x_R4_T1_B7  seq_R5_R4_t6  -1
+    x_R4_T1_B7  seq_R5_R4_t7  -1
+    x_R4_T1_B7  seq_R5_R4_t8  -1
+    x_R4_T1_B7  seq_R5_R4_t9  -1
+    x_R4_T1_B7  seq_R5_R4_t10  -1
+    x_R4_T1_B7  seq_R5_R4_t11  -1
+    x_R4_T1_B7  seq_R5_R4_t12  -1
+    x_R4_T1_B7  seq_R5_R4_t13  -1
+    x_R4_T1_B7  seq_R5_R4_t14  -1
+    x_R4_T1_B7  seq_R5_R4_t15  -1
     x_R4_T1_B7  cap_T1_B4  1
     x_R4_T1_B7  cap_T1_B5  1
     x_R4_T1_A8  Obj       6400.847911225087
     x_R4_T1_A8  once_R4   1
     x_R4_T1_A8  slot_T1_A8  1
-    x_R4_T1_A8  seq_R3_R4_t4  -1
-    x_R4_T1_A8  seq_R3_R4_t5  -1
-    x_R4_T1_A8  seq_R3_R4_t6  -1
-    x_R4_T1_A8  seq_R3_R4_t7  -1
-    x_R4_T1_A8  seq_R3_R4_t8  -1
-    x_R4_T1_A8  seq_R3_R4_t9  -1
-    x_R4_T1_A8  seq_R3_R4_t10  -1
-    x_R4_T1_A8  seq_R3_R4_t11  -1
-    x_R4_T1_A8  seq_R3_R4_t12  -1
-    x_R4_T1_A8  seq_R3_R4_t13  -1
-    x_R4_T1_A8  seq_R3_R4_t14  -1
-    x_R4_T1_A8  seq_R3_R4_t15  -1
-    x_R4_T1_A8  seq_R3_R4_t16  -1
-    x_R4_T1_A8  seq_R4_R6_t5  1
-    x_R4_T1_A8  seq_R4_R6_t6  1
-    x_R4_T1_A8  seq_R4_R6_t7  1
-    x_R4_T1_A8  seq_R4_R6_t8  1
-    x_R4_T1_A8  seq_R4_R6_t9  1
-    x_R4_T1_A8  seq_R4_R6_t10  1
-    x_R4_T1_A8  seq_R4_R6_t11  1
-    x_R4_T1_A8  seq_R4_R6_t12  1
-    x_R4_T1_A8  seq_R4_R6_t13  1
-    x_R4_T1_A8  seq_R4_R6_t14  1
-    x_R4_T1_A8  seq_R4_R6_t15  1
-    x_R4_T1_A8  seq_R4_R6_t16  1
+    x_R4_T1_A8  seq_R4_R3_t5  1
+    x_R4_T1_A8  seq_R4_R3_t6  1
+    x_R4_T1_A8  seq_R4_R3_t7  1
+    x_R4_T1_A8  seq_R4_R3_t8  1
+    x_R4_T1_A8  seq_R4_R3_t9  1
+    x_R4_T1_A8  seq_R4_R3_t10  1
+    x_R4_T1_A8  seq_R4_R3_t11  1
+    x_R4_T1_A8  seq_R4_R3_t12  1
+    x_R4_T1_A8  seq_R4_R3_t13  1
+    x_R4_T1_A8  seq_R4_R3_t14  1
+    x_R4_T1_A8  seq_R4_R3_t15  1
+    x_R4_T1_A8  seq_R4_R3_t16  1
+    x_R4_T1_A8  seq_R5_R4_t5  -1
+    x_R4_T1_A8  seq_R5_R4_t6  -1
+    x_R4_T1_A8  seq_R5_R4_t7  -1
+    x_R4_T1_A8  seq_R5_R4_t8  -1
+    x_R4_T1_A8  seq_R5_R4_t9  -1
+    x_R4_T1_A8  seq_R5_R4_t10  -1
+    x_R4_T1_A8  seq_R5_R4_t11  -1
+    x_R4_T1_A8  seq_R5_R4_t12  -1
+    x_R4_T1_A8  seq_R5_R4_t13  -1
+    x_R4_T1_A8  seq_R5_R4_t14  -1
+    x_R4_T1_A8  seq_R5_R4_t15  -1
+    x_R4_T1_A8  seq_R5_R4_t16  -1
     x_R4_T1_A8  cap_T1_A3  1
     x_R4_T1_A8  cap_T1_A4  1
     x_R4_T1_A8  cap_T1_A5  1
@@ -1259,67 +1201,65 @@ COLUMNS
     x_R4_T1_B8  Obj       6800.9009056766554
     x_R4_T1_B8  once_R4   1
     x_R4_T1_B8  slot_T1_B8  1
-    x_R4_T1_B8  seq_R3_R4_t4  -1
-    x_R4_T1_B8  seq_R3_R4_t5  -1
-    x_R4_T1_B8  seq_R3_R4_t6  -1
-    x_R4_T1_B8  seq_R3_R4_t7  -1
-    x_R4_T1_B8  seq_R3_R4_t8  -1
-    x_R4_T1_B8  seq_R3_R4_t9  -1
-    x_R4_T1_B8  seq_R3_R4_t10  -1
-    x_R4_T1_B8  seq_R3_R4_t11  -1
-    x_R4_T1_B8  seq_R3_R4_t12  -1
-    x_R4_T1_B8  seq_R3_R4_t13  -1
-    x_R4_T1_B8  seq_R3_R4_t14  -1
-    x_R4_T1_B8  seq_R3_R4_t15  -1
-    x_R4_T1_B8  seq_R3_R4_t16  -1
-    x_R4_T1_B8  seq_R3_R4_t17  -1
-    x_R4_T1_B8  seq_R4_R6_t5  1
-    x_R4_T1_B8  seq_R4_R6_t6  1
-    x_R4_T1_B8  seq_R4_R6_t7  1
-    x_R4_T1_B8  seq_R4_R6_t8  1
-    x_R4_T1_B8  seq_R4_R6_t9  1
-    x_R4_T1_B8  seq_R4_R6_t10  1
-    x_R4_T1_B8  seq_R4_R6_t11  1
-    x_R4_T1_B8  seq_R4_R6_t12  1
-    x_R4_T1_B8  seq_R4_R6_t13  1
-    x_R4_T1_B8  seq_R4_R6_t14  1
-    x_R4_T1_B8  seq_R4_R6_t15  1
-    x_R4_T1_B8  seq_R4_R6_t16  1
-    x_R4_T1_B8  seq_R4_R6_t17  1
+    x_R4_T1_B8  seq_R4_R3_t5  1
+    x_R4_T1_B8  seq_R4_R3_t6  1
+    x_R4_T1_B8  seq_R4_R3_t7  1
+    x_R4_T1_B8  seq_R4_R3_t8  1
+    x_R4_T1_B8  seq_R4_R3_t9  1
+    x_R4_T1_B8  seq_R4_R3_t10  1
+    x_R4_T1_B8  seq_R4_R3_t11  1
+    x_R4_T1_B8  seq_R4_R3_t12  1
+    x_R4_T1_B8  seq_R4_R3_t13  1
+    x_R4_T1_B8  seq_R4_R3_t14  1
+    x_R4_T1_B8  seq_R4_R3_t15  1
+    x_R4_T1_B8  seq_R4_R3_t16  1
+    x_R4_T1_B8  seq_R4_R3_t17  1
+    x_R4_T1_B8  seq_R5_R4_t5  -1
+    x_R4_T1_B8  seq_R5_R4_t6  -1
+    x_R4_T1_B8  seq_R5_R4_t7  -1
+    x_R4_T1_B8  seq_R5_R4_t8  -1
+    x_R4_T1_B8  seq_R5_R4_t9  -1
+    x_R4_T1_B8  seq_R5_R4_t10  -1
+    x_R4_T1_B8  seq_R5_R4_t11  -1
+    x_R4_T1_B8  seq_R5_R4_t12  -1
+    x_R4_T1_B8  seq_R5_R4_t13  -1
+    x_R4_T1_B8  seq_R5_R4_t14  -1
+    x_R4_T1_B8  seq_R5_R4_t15  -1
+    x_R4_T1_B8  seq_R5_R4_t16  -1
+    x_R4_T1_B8  seq_R5_R4_t17  -1
     x_R4_T1_B8  cap_T1_B4  1
     x_R4_T1_B8  cap_T1_B5  1
     x_R4_T1_A9  Obj       7200.9539001282228
     x_R4_T1_A9  once_R4   1
     x_R4_T1_A9  slot_T1_A9  1
-    x_R4_T1_A9  seq_R3_R4_t4  -1
-    x_R4_T1_A9  seq_R3_R4_t5  -1
-    x_R4_T1_A9  seq_R3_R4_t6  -1
-    x_R4_T1_A9  seq_R3_R4_t7  -1
-    x_R4_T1_A9  seq_R3_R4_t8  -1
-    x_R4_T1_A9  seq_R3_R4_t9  -1
-    x_R4_T1_A9  seq_R3_R4_t10  -1
-    x_R4_T1_A9  seq_R3_R4_t11  -1
-    x_R4_T1_A9  seq_R3_R4_t12  -1
-    x_R4_T1_A9  seq_R3_R4_t13  -1
-    x_R4_T1_A9  seq_R3_R4_t14  -1
-    x_R4_T1_A9  seq_R3_R4_t15  -1
-    x_R4_T1_A9  seq_R3_R4_t16  -1
-    x_R4_T1_A9  seq_R3_R4_t17  -1
-    x_R4_T1_A9  seq_R3_R4_t18  -1
-    x_R4_T1_A9  seq_R4_R6_t5  1
-    x_R4_T1_A9  seq_R4_R6_t6  1
-    x_R4_T1_A9  seq_R4_R6_t7  1
-    x_R4_T1_A9  seq_R4_R6_t8  1
-    x_R4_T1_A9  seq_R4_R6_t9  1
-    x_R4_T1_A9  seq_R4_R6_t10  1
-    x_R4_T1_A9  seq_R4_R6_t11  1
-    x_R4_T1_A9  seq_R4_R6_t12  1
-    x_R4_T1_A9  seq_R4_R6_t13  1
-    x_R4_T1_A9  seq_R4_R6_t14  1
-    x_R4_T1_A9  seq_R4_R6_t15  1
-    x_R4_T1_A9  seq_R4_R6_t16  1
-    x_R4_T1_A9  seq_R4_R6_t17  1
-    x_R4_T1_A9  seq_R4_R6_t18  1
+    x_R4_T1_A9  seq_R4_R3_t5  1
+    x_R4_T1_A9  seq_R4_R3_t6  1
+    x_R4_T1_A9  seq_R4_R3_t7  1
+    x_R4_T1_A9  seq_R4_R3_t8  1
+    x_R4_T1_A9  seq_R4_R3_t9  1
+    x_R4_T1_A9  seq_R4_R3_t10  1
+    x_R4_T1_A9  seq_R4_R3_t11  1
+    x_R4_T1_A9  seq_R4_R3_t12  1
+    x_R4_T1_A9  seq_R4_R3_t13  1
+    x_R4_T1_A9  seq_R4_R3_t14  1
+    x_R4_T1_A9  seq_R4_R3_t15  1
+    x_R4_T1_A9  seq_R4_R3_t16  1
+    x_R4_T1_A9  seq_R4_R3_t17  1
+    x_R4_T1_A9  seq_R4_R3_t18  1
+    x_R4_T1_A9  seq_R5_R4_t5  -1
+    x_R4_T1_A9  seq_R5_R4_t6  -1
+    x_R4_T1_A9  seq_R5_R4_t7  -1
+    x_R4_T1_A9  seq_R5_R4_t8  -1
+    x_R4_T1_A9  seq_R5_R4_t9  -1
+    x_R4_T1_A9  seq_R5_R4_t10  -1
+    x_R4_T1_A9  seq_R5_R4_t11  -1
+    x_R4_T1_A9  seq_R5_R4_t12  -1
+    x_R4_T1_A9  seq_R5_R4_t13  -1
+    x_R4_T1_A9  seq_R5_R4_t14  -1
+    x_R4_T1_A9  seq_R5_R4_t15  -1
+    x_R4_T1_A9  seq_R5_R4_t16  -1
+    x_R4_T1_A9  seq_R5_R4_t17  -1
+    x_R4_T1_A9  seq_R5_R4_t18  -1
     x_R4_T1_A9  cap_T1_A3  1
     x_R4_T1_A9  cap_T1_A4  1
     x_R4_T1_A9  cap_T1_A5  1
@@ -1327,32 +1267,27 @@ COLUMNS
     x_R5_T1_A2  Obj       1600.2119778062718
     x_R5_T1_A2  once_R5   1
     x_R5_T1_A2  slot_T1_A2  1
-    x_R5_T1_A2  seq_R5_R3_t4  1
     x_R5_T1_B2  Obj       2000.2649722578396
     x_R5_T1_B2  once_R5   1
     x_R5_T1_B2  slot_T1_B2  1
     x_R5_T1_B2  seq_R1_R5_t5  -1
-    x_R5_T1_B2  seq_R5_R3_t4  1
-    x_R5_T1_B2  seq_R5_R3_t5  1
+    x_R5_T1_B2  seq_R5_R4_t5  1
     x_R5_T1_A3  Obj       2400.3179667094078
     x_R5_T1_A3  once_R5   1
     x_R5_T1_A3  slot_T1_A3  1
     x_R5_T1_A3  seq_R1_R5_t5  -1
     x_R5_T1_A3  seq_R1_R5_t6  -1
-    x_R5_T1_A3  seq_R5_R3_t4  1
-    x_R5_T1_A3  seq_R5_R3_t5  1
-    x_R5_T1_A3  seq_R5_R3_t6  1
-    x_R5_T1_A3  cap_T1_A3  1
+    x_R5_T1_A3  seq_R5_R4_t5  1
+    x_R5_T1_A3  seq_R5_R4_t6  1
     x_R5_T1_B3  Obj       2800.3709611609756
     x_R5_T1_B3  once_R5   1
     x_R5_T1_B3  slot_T1_B3  1
     x_R5_T1_B3  seq_R1_R5_t5  -1
     x_R5_T1_B3  seq_R1_R5_t6  -1
     x_R5_T1_B3  seq_R1_R5_t7  -1
-    x_R5_T1_B3  seq_R5_R3_t4  1
-    x_R5_T1_B3  seq_R5_R3_t5  1
-    x_R5_T1_B3  seq_R5_R3_t6  1
-    x_R5_T1_B3  seq_R5_R3_t7  1
+    x_R5_T1_B3  seq_R5_R4_t5  1
+    x_R5_T1_B3  seq_R5_R4_t6  1
+    x_R5_T1_B3  seq_R5_R4_t7  1
     x_R5_T1_A4  Obj       3200.4239556125435
     x_R5_T1_A4  once_R5   1
     x_R5_T1_A4  slot_T1_A4  1
@@ -1360,12 +1295,10 @@ COLUMNS
     x_R5_T1_A4  seq_R1_R5_t6  -1
     x_R5_T1_A4  seq_R1_R5_t7  -1
     x_R5_T1_A4  seq_R1_R5_t8  -1
-    x_R5_T1_A4  seq_R5_R3_t4  1
-    x_R5_T1_A4  seq_R5_R3_t5  1
-    x_R5_T1_A4  seq_R5_R3_t6  1
-    x_R5_T1_A4  seq_R5_R3_t7  1
-    x_R5_T1_A4  seq_R5_R3_t8  1
-    x_R5_T1_A4  cap_T1_A3  1
+    x_R5_T1_A4  seq_R5_R4_t5  1
+    x_R5_T1_A4  seq_R5_R4_t6  1
+    x_R5_T1_A4  seq_R5_R4_t7  1
+    x_R5_T1_A4  seq_R5_R4_t8  1
     x_R5_T1_A4  cap_T1_A4  1
     x_R5_T1_B4  Obj       3600.4769500641114
     x_R5_T1_B4  once_R5   1
@@ -1375,12 +1308,11 @@ COLUMNS
     x_R5_T1_B4  seq_R1_R5_t7  -1
     x_R5_T1_B4  seq_R1_R5_t8  -1
     x_R5_T1_B4  seq_R1_R5_t9  -1
-    x_R5_T1_B4  seq_R5_R3_t4  1
-    x_R5_T1_B4  seq_R5_R3_t5  1
-    x_R5_T1_B4  seq_R5_R3_t6  1
-    x_R5_T1_B4  seq_R5_R3_t7  1
-    x_R5_T1_B4  seq_R5_R3_t8  1
-    x_R5_T1_B4  seq_R5_R3_t9  1
+    x_R5_T1_B4  seq_R5_R4_t5  1
+    x_R5_T1_B4  seq_R5_R4_t6  1
+    x_R5_T1_B4  seq_R5_R4_t7  1
+    x_R5_T1_B4  seq_R5_R4_t8  1
+    x_R5_T1_B4  seq_R5_R4_t9  1
     x_R5_T1_B4  cap_T1_B4  1
     x_R5_T1_A5  Obj       4000.5299445156793
     x_R5_T1_A5  once_R5   1
@@ -1391,14 +1323,12 @@ COLUMNS
     x_R5_T1_A5  seq_R1_R5_t8  -1
     x_R5_T1_A5  seq_R1_R5_t9  -1
     x_R5_T1_A5  seq_R1_R5_t10  -1
-    x_R5_T1_A5  seq_R5_R3_t4  1
-    x_R5_T1_A5  seq_R5_R3_t5  1
-    x_R5_T1_A5  seq_R5_R3_t6  1
-    x_R5_T1_A5  seq_R5_R3_t7  1
-    x_R5_T1_A5  seq_R5_R3_t8  1
-    x_R5_T1_A5  seq_R5_R3_t9  1
-    x_R5_T1_A5  seq_R5_R3_t10  1
-    x_R5_T1_A5  cap_T1_A3  1
+    x_R5_T1_A5  seq_R5_R4_t5  1
+    x_R5_T1_A5  seq_R5_R4_t6  1
+    x_R5_T1_A5  seq_R5_R4_t7  1
+    x_R5_T1_A5  seq_R5_R4_t8  1
+    x_R5_T1_A5  seq_R5_R4_t9  1
+    x_R5_T1_A5  seq_R5_R4_t10  1
     x_R5_T1_A5  cap_T1_A4  1
     x_R5_T1_A5  cap_T1_A5  1
     x_R5_T1_B5  Obj       4400.5829389672472
@@ -1411,14 +1341,13 @@ COLUMNS
     x_R5_T1_B5  seq_R1_R5_t9  -1
     x_R5_T1_B5  seq_R1_R5_t10  -1
     x_R5_T1_B5  seq_R1_R5_t11  -1
-    x_R5_T1_B5  seq_R5_R3_t4  1
-    x_R5_T1_B5  seq_R5_R3_t5  1
-    x_R5_T1_B5  seq_R5_R3_t6  1
-    x_R5_T1_B5  seq_R5_R3_t7  1
-    x_R5_T1_B5  seq_R5_R3_t8  1
-    x_R5_T1_B5  seq_R5_R3_t9  1
-    x_R5_T1_B5  seq_R5_R3_t10  1
-    x_R5_T1_B5  seq_R5_R3_t11  1
+    x_R5_T1_B5  seq_R5_R4_t5  1
+    x_R5_T1_B5  seq_R5_R4_t6  1
+    x_R5_T1_B5  seq_R5_R4_t7  1
+    x_R5_T1_B5  seq_R5_R4_t8  1
+    x_R5_T1_B5  seq_R5_R4_t9  1
+    x_R5_T1_B5  seq_R5_R4_t10  1
+    x_R5_T1_B5  seq_R5_R4_t11  1
     x_R5_T1_B5  cap_T1_B4  1
     x_R5_T1_B5  cap_T1_B5  1
     x_R5_T1_A6  Obj       4800.6359334188155
@@ -1432,16 +1361,14 @@ COLUMNS
     x_R5_T1_A6  seq_R1_R5_t10  -1
     x_R5_T1_A6  seq_R1_R5_t11  -1
     x_R5_T1_A6  seq_R1_R5_t12  -1
-    x_R5_T1_A6  seq_R5_R3_t4  1
-    x_R5_T1_A6  seq_R5_R3_t5  1
-    x_R5_T1_A6  seq_R5_R3_t6  1
-    x_R5_T1_A6  seq_R5_R3_t7  1
-    x_R5_T1_A6  seq_R5_R3_t8  1
-    x_R5_T1_A6  seq_R5_R3_t9  1
-    x_R5_T1_A6  seq_R5_R3_t10  1
-    x_R5_T1_A6  seq_R5_R3_t11  1
-    x_R5_T1_A6  seq_R5_R3_t12  1
-    x_R5_T1_A6  cap_T1_A3  1
+    x_R5_T1_A6  seq_R5_R4_t5  1
+    x_R5_T1_A6  seq_R5_R4_t6  1
+    x_R5_T1_A6  seq_R5_R4_t7  1
+    x_R5_T1_A6  seq_R5_R4_t8  1
+    x_R5_T1_A6  seq_R5_R4_t9  1
+    x_R5_T1_A6  seq_R5_R4_t10  1
+    x_R5_T1_A6  seq_R5_R4_t11  1
+    x_R5_T1_A6  seq_R5_R4_t12  1
     x_R5_T1_A6  cap_T1_A4  1
     x_R5_T1_A6  cap_T1_A5  1
     x_R5_T1_A6  cap_T1_A6  1
@@ -1457,16 +1384,15 @@ COLUMNS
     x_R5_T1_B6  seq_R1_R5_t11  -1
     x_R5_T1_B6  seq_R1_R5_t12  -1
     x_R5_T1_B6  seq_R1_R5_t13  -1
-    x_R5_T1_B6  seq_R5_R3_t4  1
-    x_R5_T1_B6  seq_R5_R3_t5  1
-    x_R5_T1_B6  seq_R5_R3_t6  1
-    x_R5_T1_B6  seq_R5_R3_t7  1
-    x_R5_T1_B6  seq_R5_R3_t8  1
-    x_R5_T1_B6  seq_R5_R3_t9  1
-    x_R5_T1_B6  seq_R5_R3_t10  1
-    x_R5_T1_B6  seq_R5_R3_t11  1
-    x_R5_T1_B6  seq_R5_R3_t12  1
-    x_R5_T1_B6  seq_R5_R3_t13  1
+    x_R5_T1_B6  seq_R5_R4_t5  1
+    x_R5_T1_B6  seq_R5_R4_t6  1
+    x_R5_T1_B6  seq_R5_R4_t7  1
+    x_R5_T1_B6  seq_R5_R4_t8  1
+    x_R5_T1_B6  seq_R5_R4_t9  1
+    x_R5_T1_B6  seq_R5_R4_t10  1
+    x_R5_T1_B6  seq_R5_R4_t11  1
+    x_R5_T1_B6  seq_R5_R4_t12  1
+    x_R5_T1_B6  seq_R5_R4_t13  1
     x_R5_T1_B6  cap_T1_B4  1
     x_R5_T1_B6  cap_T1_B5  1
     x_R5_T1_A7  Obj       5600.7419223219513
@@ -1482,18 +1408,16 @@ COLUMNS
     x_R5_T1_A7  seq_R1_R5_t12  -1
     x_R5_T1_A7  seq_R1_R5_t13  -1
     x_R5_T1_A7  seq_R1_R5_t14  -1
-    x_R5_T1_A7  seq_R5_R3_t4  1
-    x_R5_T1_A7  seq_R5_R3_t5  1
-    x_R5_T1_A7  seq_R5_R3_t6  1
-    x_R5_T1_A7  seq_R5_R3_t7  1
-    x_R5_T1_A7  seq_R5_R3_t8  1
-    x_R5_T1_A7  seq_R5_R3_t9  1
-    x_R5_T1_A7  seq_R5_R3_t10  1
-    x_R5_T1_A7  seq_R5_R3_t11  1
-    x_R5_T1_A7  seq_R5_R3_t12  1
-    x_R5_T1_A7  seq_R5_R3_t13  1
-    x_R5_T1_A7  seq_R5_R3_t14  1
-    x_R5_T1_A7  cap_T1_A3  1
+    x_R5_T1_A7  seq_R5_R4_t5  1
+    x_R5_T1_A7  seq_R5_R4_t6  1
+    x_R5_T1_A7  seq_R5_R4_t7  1
+    x_R5_T1_A7  seq_R5_R4_t8  1
+    x_R5_T1_A7  seq_R5_R4_t9  1
+    x_R5_T1_A7  seq_R5_R4_t10  1
+    x_R5_T1_A7  seq_R5_R4_t11  1
+    x_R5_T1_A7  seq_R5_R4_t12  1
+    x_R5_T1_A7  seq_R5_R4_t13  1
+    x_R5_T1_A7  seq_R5_R4_t14  1
     x_R5_T1_A7  cap_T1_A4  1
     x_R5_T1_A7  cap_T1_A5  1
     x_R5_T1_A7  cap_T1_A6  1
@@ -1511,18 +1435,17 @@ COLUMNS
     x_R5_T1_B7  seq_R1_R5_t13  -1
     x_R5_T1_B7  seq_R1_R5_t14  -1
     x_R5_T1_B7  seq_R1_R5_t15  -1
-    x_R5_T1_B7  seq_R5_R3_t4  1
-    x_R5_T1_B7  seq_R5_R3_t5  1
-    x_R5_T1_B7  seq_R5_R3_t6  1
-    x_R5_T1_B7  seq_R5_R3_t7  1
-    x_R5_T1_B7  seq_R5_R3_t8  1
-    x_R5_T1_B7  seq_R5_R3_t9  1
-    x_R5_T1_B7  seq_R5_R3_t10  1
-    x_R5_T1_B7  seq_R5_R3_t11  1
-    x_R5_T1_B7  seq_R5_R3_t12  1
-    x_R5_T1_B7  seq_R5_R3_t13  1
-    x_R5_T1_B7  seq_R5_R3_t14  1
-    x_R5_T1_B7  seq_R5_R3_t15  1
+    x_R5_T1_B7  seq_R5_R4_t5  1
+    x_R5_T1_B7  seq_R5_R4_t6  1
+    x_R5_T1_B7  seq_R5_R4_t7  1
+    x_R5_T1_B7  seq_R5_R4_t8  1
+    x_R5_T1_B7  seq_R5_R4_t9  1
+    x_R5_T1_B7  seq_R5_R4_t10  1
+    x_R5_T1_B7  seq_R5_R4_t11  1
+    x_R5_T1_B7  seq_R5_R4_t12  1
+    x_R5_T1_B7  seq_R5_R4_t13  1
+    x_R5_T1_B7  seq_R5_R4_t14  1
+    x_R5_T1_B7  seq_R5_R4_t15  1
     x_R5_T1_B7  cap_T1_B4  1
     x_R5_T1_B7  cap_T1_B5  1
     x_R5_T1_A8  Obj       6400.847911225087
@@ -1540,20 +1463,18 @@ COLUMNS
     x_R5_T1_A8  seq_R1_R5_t14  -1
     x_R5_T1_A8  seq_R1_R5_t15  -1
     x_R5_T1_A8  seq_R1_R5_t16  -1
-    x_R5_T1_A8  seq_R5_R3_t4  1
-    x_R5_T1_A8  seq_R5_R3_t5  1
-    x_R5_T1_A8  seq_R5_R3_t6  1
-    x_R5_T1_A8  seq_R5_R3_t7  1
-    x_R5_T1_A8  seq_R5_R3_t8  1
-    x_R5_T1_A8  seq_R5_R3_t9  1
-    x_R5_T1_A8  seq_R5_R3_t10  1
-    x_R5_T1_A8  seq_R5_R3_t11  1
-    x_R5_T1_A8  seq_R5_R3_t12  1
-    x_R5_T1_A8  seq_R5_R3_t13  1
-    x_R5_T1_A8  seq_R5_R3_t14  1
-    x_R5_T1_A8  seq_R5_R3_t15  1
-    x_R5_T1_A8  seq_R5_R3_t16  1
-    x_R5_T1_A8  cap_T1_A3  1
+    x_R5_T1_A8  seq_R5_R4_t5  1
+    x_R5_T1_A8  seq_R5_R4_t6  1
+    x_R5_T1_A8  seq_R5_R4_t7  1
+    x_R5_T1_A8  seq_R5_R4_t8  1
+    x_R5_T1_A8  seq_R5_R4_t9  1
+    x_R5_T1_A8  seq_R5_R4_t10  1
+    x_R5_T1_A8  seq_R5_R4_t11  1
+    x_R5_T1_A8  seq_R5_R4_t12  1
+    x_R5_T1_A8  seq_R5_R4_t13  1
+    x_R5_T1_A8  seq_R5_R4_t14  1
+    x_R5_T1_A8  seq_R5_R4_t15  1
+    x_R5_T1_A8  seq_R5_R4_t16  1
     x_R5_T1_A8  cap_T1_A4  1
     x_R5_T1_A8  cap_T1_A5  1
     x_R5_T1_A8  cap_T1_A6  1
@@ -1573,20 +1494,19 @@ COLUMNS
     x_R5_T1_B8  seq_R1_R5_t15  -1
     x_R5_T1_B8  seq_R1_R5_t16  -1
     x_R5_T1_B8  seq_R1_R5_t17  -1
-    x_R5_T1_B8  seq_R5_R3_t4  1
-    x_R5_T1_B8  seq_R5_R3_t5  1
-    x_R5_T1_B8  seq_R5_R3_t6  1
-    x_R5_T1_B8  seq_R5_R3_t7  1
-    x_R5_T1_B8  seq_R5_R3_t8  1
-    x_R5_T1_B8  seq_R5_R3_t9  1
-    x_R5_T1_B8  seq_R5_R3_t10  1
-    x_R5_T1_B8  seq_R5_R3_t11  1
-    x_R5_T1_B8  seq_R5_R3_t12  1
-    x_R5_T1_B8  seq_R5_R3_t13  1
-    x_R5_T1_B8  seq_R5_R3_t14  1
-    x_R5_T1_B8  seq_R5_R3_t15  1
-    x_R5_T1_B8  seq_R5_R3_t16  1
-    x_R5_T1_B8  seq_R5_R3_t17  1
+    x_R5_T1_B8  seq_R5_R4_t5  1
+    x_R5_T1_B8  seq_R5_R4_t6  1
+    x_R5_T1_B8  seq_R5_R4_t7  1
+    x_R5_T1_B8  seq_R5_R4_t8  1
+    x_R5_T1_B8  seq_R5_R4_t9  1
+    x_R5_T1_B8  seq_R5_R4_t10  1
+    x_R5_T1_B8  seq_R5_R4_t11  1
+    x_R5_T1_B8  seq_R5_R4_t12  1
+    x_R5_T1_B8  seq_R5_R4_t13  1
+    x_R5_T1_B8  seq_R5_R4_t14  1
+    x_R5_T1_B8  seq_R5_R4_t15  1
+    x_R5_T1_B8  seq_R5_R4_t16  1
+    x_R5_T1_B8  seq_R5_R4_t17  1
     x_R5_T1_B8  cap_T1_B4  1
     x_R5_T1_B8  cap_T1_B5  1
     x_R5_T1_A9  Obj       7200.9539001282228
@@ -1606,22 +1526,20 @@ COLUMNS
     x_R5_T1_A9  seq_R1_R5_t16  -1
     x_R5_T1_A9  seq_R1_R5_t17  -1
     x_R5_T1_A9  seq_R1_R5_t18  -1
-    x_R5_T1_A9  seq_R5_R3_t4  1
-    x_R5_T1_A9  seq_R5_R3_t5  1
-    x_R5_T1_A9  seq_R5_R3_t6  1
-    x_R5_T1_A9  seq_R5_R3_t7  1
-    x_R5_T1_A9  seq_R5_R3_t8  1
-    x_R5_T1_A9  seq_R5_R3_t9  1
-    x_R5_T1_A9  seq_R5_R3_t10  1
-    x_R5_T1_A9  seq_R5_R3_t11  1
-    x_R5_T1_A9  seq_R5_R3_t12  1
-    x_R5_T1_A9  seq_R5_R3_t13  1
-    x_R5_T1_A9  seq_R5_R3_t14  1
-    x_R5_T1_A9  seq_R5_R3_t15  1
-    x_R5_T1_A9  seq_R5_R3_t16  1
-    x_R5_T1_A9  seq_R5_R3_t17  1
-    x_R5_T1_A9  seq_R5_R3_t18  1
-    x_R5_T1_A9  cap_T1_A3  1
+    x_R5_T1_A9  seq_R5_R4_t5  1
+    x_R5_T1_A9  seq_R5_R4_t6  1
+    x_R5_T1_A9  seq_R5_R4_t7  1
+    x_R5_T1_A9  seq_R5_R4_t8  1
+    x_R5_T1_A9  seq_R5_R4_t9  1
+    x_R5_T1_A9  seq_R5_R4_t10  1
+    x_R5_T1_A9  seq_R5_R4_t11  1
+    x_R5_T1_A9  seq_R5_R4_t12  1
+    x_R5_T1_A9  seq_R5_R4_t13  1
+    x_R5_T1_A9  seq_R5_R4_t14  1
+    x_R5_T1_A9  seq_R5_R4_t15  1
+    x_R5_T1_A9  seq_R5_R4_t16  1
+    x_R5_T1_A9  seq_R5_R4_t17  1
+    x_R5_T1_A9  seq_R5_R4_t18  1
     x_R5_T1_A9  cap_T1_A4  1
     x_R5_T1_A9  cap_T1_A5  1
     x_R5_T1_A9  cap_T1_A6  1
@@ -1643,22 +1561,21 @@ COLUMNS
     x_R5_T1_B9  seq_R1_R5_t17  -1
     x_R5_T1_B9  seq_R1_R5_t18  -1
     x_R5_T1_B9  seq_R1_R5_t19  -1
-    x_R5_T1_B9  seq_R5_R3_t4  1
-    x_R5_T1_B9  seq_R5_R3_t5  1
-    x_R5_T1_B9  seq_R5_R3_t6  1
-    x_R5_T1_B9  seq_R5_R3_t7  1
-    x_R5_T1_B9  seq_R5_R3_t8  1
-    x_R5_T1_B9  seq_R5_R3_t9  1
-    x_R5_T1_B9  seq_R5_R3_t10  1
-    x_R5_T1_B9  seq_R5_R3_t11  1
-    x_R5_T1_B9  seq_R5_R3_t12  1
-    x_R5_T1_B9  seq_R5_R3_t13  1
-    x_R5_T1_B9  seq_R5_R3_t14  1
-    x_R5_T1_B9  seq_R5_R3_t15  1
-    x_R5_T1_B9  seq_R5_R3_t16  1
-    x_R5_T1_B9  seq_R5_R3_t17  1
-    x_R5_T1_B9  seq_R5_R3_t18  1
-    x_R5_T1_B9  seq_R5_R3_t19  1
+    x_R5_T1_B9  seq_R5_R4_t5  1
+    x_R5_T1_B9  seq_R5_R4_t6  1
+    x_R5_T1_B9  seq_R5_R4_t7  1
+    x_R5_T1_B9  seq_R5_R4_t8  1
+    x_R5_T1_B9  seq_R5_R4_t9  1
+    x_R5_T1_B9  seq_R5_R4_t10  1
+    x_R5_T1_B9  seq_R5_R4_t11  1
+    x_R5_T1_B9  seq_R5_R4_t12  1
+    x_R5_T1_B9  seq_R5_R4_t13  1
+    x_R5_T1_B9  seq_R5_R4_t14  1
+    x_R5_T1_B9  seq_R5_R4_t15  1
+    x_R5_T1_B9  seq_R5_R4_t16  1
+    x_R5_T1_B9  seq_R5_R4_t17  1
+    x_R5_T1_B9  seq_R5_R4_t18  1
+    x_R5_T1_B9  seq_R5_R4_t19  1
     x_R5_T1_B9  cap_T1_B4  1
     x_R5_T1_B9  cap_T1_B5  1
     x_R5_T1_A10  Obj       8001.0598890313586
@@ -1680,24 +1597,22 @@ COLUMNS
     x_R5_T1_A10  seq_R1_R5_t18  -1
     x_R5_T1_A10  seq_R1_R5_t19  -1
     x_R5_T1_A10  seq_R1_R5_t20  -1
-    x_R5_T1_A10  seq_R5_R3_t4  1
-    x_R5_T1_A10  seq_R5_R3_t5  1
-    x_R5_T1_A10  seq_R5_R3_t6  1
-    x_R5_T1_A10  seq_R5_R3_t7  1
-    x_R5_T1_A10  seq_R5_R3_t8  1
-    x_R5_T1_A10  seq_R5_R3_t9  1
-    x_R5_T1_A10  seq_R5_R3_t10  1
-    x_R5_T1_A10  seq_R5_R3_t11  1
-    x_R5_T1_A10  seq_R5_R3_t12  1
-    x_R5_T1_A10  seq_R5_R3_t13  1
-    x_R5_T1_A10  seq_R5_R3_t14  1
-    x_R5_T1_A10  seq_R5_R3_t15  1
-    x_R5_T1_A10  seq_R5_R3_t16  1
-    x_R5_T1_A10  seq_R5_R3_t17  1
-    x_R5_T1_A10  seq_R5_R3_t18  1
-    x_R5_T1_A10  seq_R5_R3_t19  1
-    x_R5_T1_A10  seq_R5_R3_t20  1
-    x_R5_T1_A10  cap_T1_A3  1
+    x_R5_T1_A10  seq_R5_R4_t5  1
+    x_R5_T1_A10  seq_R5_R4_t6  1
+    x_R5_T1_A10  seq_R5_R4_t7  1
+    x_R5_T1_A10  seq_R5_R4_t8  1
+    x_R5_T1_A10  seq_R5_R4_t9  1
+    x_R5_T1_A10  seq_R5_R4_t10  1
+    x_R5_T1_A10  seq_R5_R4_t11  1
+    x_R5_T1_A10  seq_R5_R4_t12  1
+    x_R5_T1_A10  seq_R5_R4_t13  1
+    x_R5_T1_A10  seq_R5_R4_t14  1
+    x_R5_T1_A10  seq_R5_R4_t15  1
+    x_R5_T1_A10  seq_R5_R4_t16  1
+    x_R5_T1_A10  seq_R5_R4_t17  1
+    x_R5_T1_A10  seq_R5_R4_t18  1
+    x_R5_T1_A10  seq_R5_R4_t19  1
+    x_R5_T1_A10  seq_R5_R4_t20  1
     x_R5_T1_A10  cap_T1_A4  1
     x_R5_T1_A10  cap_T1_A5  1
     x_R5_T1_A10  cap_T1_A6  1
@@ -1707,32 +1622,32 @@ COLUMNS
     x_R6_T1_B2  Obj       2000.2649722578396
     x_R6_T1_B2  once_R6   1
     x_R6_T1_B2  slot_T1_B2  1
-    x_R6_T1_B2  seq_R4_R6_t5  -1
+    x_R6_T1_B2  seq_R3_R6_t5  -1
     x_R6_T1_B2  seq_R6_R2_t5  1
     x_R6_T1_A3  Obj       2400.3179667094078
     x_R6_T1_A3  once_R6   1
     x_R6_T1_A3  slot_T1_A3  1
-    x_R6_T1_A3  seq_R4_R6_t5  -1
-    x_R6_T1_A3  seq_R4_R6_t6  -1
+    x_R6_T1_A3  seq_R3_R6_t5  -1
+    x_R6_T1_A3  seq_R3_R6_t6  -1
     x_R6_T1_A3  seq_R6_R2_t5  1
     x_R6_T1_A3  seq_R6_R2_t6  1
     x_R6_T1_A3  cap_T1_A3  1
     x_R6_T1_B3  Obj       2800.3709611609756
     x_R6_T1_B3  once_R6   1
     x_R6_T1_B3  slot_T1_B3  1
-    x_R6_T1_B3  seq_R4_R6_t5  -1
-    x_R6_T1_B3  seq_R4_R6_t6  -1
-    x_R6_T1_B3  seq_R4_R6_t7  -1
+    x_R6_T1_B3  seq_R3_R6_t5  -1
+    x_R6_T1_B3  seq_R3_R6_t6  -1
+    x_R6_T1_B3  seq_R3_R6_t7  -1
     x_R6_T1_B3  seq_R6_R2_t5  1
     x_R6_T1_B3  seq_R6_R2_t6  1
     x_R6_T1_B3  seq_R6_R2_t7  1
     x_R6_T1_A4  Obj       3200.4239556125435
     x_R6_T1_A4  once_R6   1
     x_R6_T1_A4  slot_T1_A4  1
-    x_R6_T1_A4  seq_R4_R6_t5  -1
-    x_R6_T1_A4  seq_R4_R6_t6  -1
-    x_R6_T1_A4  seq_R4_R6_t7  -1
-    x_R6_T1_A4  seq_R4_R6_t8  -1
+    x_R6_T1_A4  seq_R3_R6_t5  -1
+    x_R6_T1_A4  seq_R3_R6_t6  -1
+    x_R6_T1_A4  seq_R3_R6_t7  -1
+    x_R6_T1_A4  seq_R3_R6_t8  -1
     x_R6_T1_A4  seq_R6_R2_t5  1
     x_R6_T1_A4  seq_R6_R2_t6  1
     x_R6_T1_A4  seq_R6_R2_t7  1
@@ -1742,11 +1657,11 @@ COLUMNS
     x_R6_T1_B4  Obj       3600.4769500641114
     x_R6_T1_B4  once_R6   1
     x_R6_T1_B4  slot_T1_B4  1
-    x_R6_T1_B4  seq_R4_R6_t5  -1
-    x_R6_T1_B4  seq_R4_R6_t6  -1
-    x_R6_T1_B4  seq_R4_R6_t7  -1
-    x_R6_T1_B4  seq_R4_R6_t8  -1
-    x_R6_T1_B4  seq_R4_R6_t9  -1
+    x_R6_T1_B4  seq_R3_R6_t5  -1
+    x_R6_T1_B4  seq_R3_R6_t6  -1
+    x_R6_T1_B4  seq_R3_R6_t7  -1
+    x_R6_T1_B4  seq_R3_R6_t8  -1
+    x_R6_T1_B4  seq_R3_R6_t9  -1
     x_R6_T1_B4  seq_R6_R2_t5  1
     x_R6_T1_B4  seq_R6_R2_t6  1
     x_R6_T1_B4  seq_R6_R2_t7  1
@@ -1756,12 +1671,12 @@ COLUMNS
     x_R6_T1_A5  Obj       4000.5299445156793
     x_R6_T1_A5  once_R6   1
     x_R6_T1_A5  slot_T1_A5  1
-    x_R6_T1_A5  seq_R4_R6_t5  -1
-    x_R6_T1_A5  seq_R4_R6_t6  -1
-    x_R6_T1_A5  seq_R4_R6_t7  -1
-    x_R6_T1_A5  seq_R4_R6_t8  -1
-    x_R6_T1_A5  seq_R4_R6_t9  -1
-    x_R6_T1_A5  seq_R4_R6_t10  -1
+    x_R6_T1_A5  seq_R3_R6_t5  -1
+    x_R6_T1_A5  seq_R3_R6_t6  -1
+    x_R6_T1_A5  seq_R3_R6_t7  -1
+    x_R6_T1_A5  seq_R3_R6_t8  -1
+    x_R6_T1_A5  seq_R3_R6_t9  -1
+    x_R6_T1_A5  seq_R3_R6_t10  -1
     x_R6_T1_A5  seq_R6_R2_t5  1
     x_R6_T1_A5  seq_R6_R2_t6  1
     x_R6_T1_A5  seq_R6_R2_t7  1
@@ -1774,13 +1689,13 @@ COLUMNS
     x_R6_T1_B5  Obj       4400.5829389672472
     x_R6_T1_B5  once_R6   1
     x_R6_T1_B5  slot_T1_B5  1
-    x_R6_T1_B5  seq_R4_R6_t5  -1
-    x_R6_T1_B5  seq_R4_R6_t6  -1
-    x_R6_T1_B5  seq_R4_R6_t7  -1
-    x_R6_T1_B5  seq_R4_R6_t8  -1
-    x_R6_T1_B5  seq_R4_R6_t9  -1
-    x_R6_T1_B5  seq_R4_R6_t10  -1
-    x_R6_T1_B5  seq_R4_R6_t11  -1
+    x_R6_T1_B5  seq_R3_R6_t5  -1
+    x_R6_T1_B5  seq_R3_R6_t6  -1
+    x_R6_T1_B5  seq_R3_R6_t7  -1
+    x_R6_T1_B5  seq_R3_R6_t8  -1
+    x_R6_T1_B5  seq_R3_R6_t9  -1
+    x_R6_T1_B5  seq_R3_R6_t10  -1
+    x_R6_T1_B5  seq_R3_R6_t11  -1
     x_R6_T1_B5  seq_R6_R2_t5  1
     x_R6_T1_B5  seq_R6_R2_t6  1
     x_R6_T1_B5  seq_R6_R2_t7  1
@@ -1793,14 +1708,14 @@ COLUMNS
     x_R6_T1_A6  Obj       4800.6359334188155
     x_R6_T1_A6  once_R6   1
     x_R6_T1_A6  slot_T1_A6  1
-    x_R6_T1_A6  seq_R4_R6_t5  -1
-    x_R6_T1_A6  seq_R4_R6_t6  -1
-    x_R6_T1_A6  seq_R4_R6_t7  -1
-    x_R6_T1_A6  seq_R4_R6_t8  -1
-    x_R6_T1_A6  seq_R4_R6_t9  -1
-    x_R6_T1_A6  seq_R4_R6_t10  -1
-    x_R6_T1_A6  seq_R4_R6_t11  -1
-    x_R6_T1_A6  seq_R4_R6_t12  -1
+    x_R6_T1_A6  seq_R3_R6_t5  -1
+    x_R6_T1_A6  seq_R3_R6_t6  -1
+    x_R6_T1_A6  seq_R3_R6_t7  -1
+    x_R6_T1_A6  seq_R3_R6_t8  -1
+    x_R6_T1_A6  seq_R3_R6_t9  -1
+    x_R6_T1_A6  seq_R3_R6_t10  -1
+    x_R6_T1_A6  seq_R3_R6_t11  -1
+    x_R6_T1_A6  seq_R3_R6_t12  -1
     x_R6_T1_A6  seq_R6_R2_t5  1
     x_R6_T1_A6  seq_R6_R2_t6  1
     x_R6_T1_A6  seq_R6_R2_t7  1
@@ -1816,15 +1731,15 @@ COLUMNS
     x_R6_T1_B6  Obj       5200.6889278703838
     x_R6_T1_B6  once_R6   1
     x_R6_T1_B6  slot_T1_B6  1
-    x_R6_T1_B6  seq_R4_R6_t5  -1
-    x_R6_T1_B6  seq_R4_R6_t6  -1
-    x_R6_T1_B6  seq_R4_R6_t7  -1
-    x_R6_T1_B6  seq_R4_R6_t8  -1
-    x_R6_T1_B6  seq_R4_R6_t9  -1
-    x_R6_T1_B6  seq_R4_R6_t10  -1
-    x_R6_T1_B6  seq_R4_R6_t11  -1
-    x_R6_T1_B6  seq_R4_R6_t12  -1
-    x_R6_T1_B6  seq_R4_R6_t13  -1
+    x_R6_T1_B6  seq_R3_R6_t5  -1
+    x_R6_T1_B6  seq_R3_R6_t6  -1
+    x_R6_T1_B6  seq_R3_R6_t7  -1
+    x_R6_T1_B6  seq_R3_R6_t8  -1
+    x_R6_T1_B6  seq_R3_R6_t9  -1
+    x_R6_T1_B6  seq_R3_R6_t10  -1
+    x_R6_T1_B6  seq_R3_R6_t11  -1
+    x_R6_T1_B6  seq_R3_R6_t12  -1
+    x_R6_T1_B6  seq_R3_R6_t13  -1
     x_R6_T1_B6  seq_R6_R2_t5  1
     x_R6_T1_B6  seq_R6_R2_t6  1
     x_R6_T1_B6  seq_R6_R2_t7  1
@@ -1839,16 +1754,16 @@ COLUMNS
     x_R6_T1_A7  Obj       5600.7419223219513
     x_R6_T1_A7  once_R6   1
     x_R6_T1_A7  slot_T1_A7  1
-    x_R6_T1_A7  seq_R4_R6_t5  -1
-    x_R6_T1_A7  seq_R4_R6_t6  -1
-    x_R6_T1_A7  seq_R4_R6_t7  -1
-    x_R6_T1_A7  seq_R4_R6_t8  -1
-    x_R6_T1_A7  seq_R4_R6_t9  -1
-    x_R6_T1_A7  seq_R4_R6_t10  -1
-    x_R6_T1_A7  seq_R4_R6_t11  -1
-    x_R6_T1_A7  seq_R4_R6_t12  -1
-    x_R6_T1_A7  seq_R4_R6_t13  -1
-    x_R6_T1_A7  seq_R4_R6_t14  -1
+    x_R6_T1_A7  seq_R3_R6_t5  -1
+    x_R6_T1_A7  seq_R3_R6_t6  -1
+    x_R6_T1_A7  seq_R3_R6_t7  -1
+    x_R6_T1_A7  seq_R3_R6_t8  -1
+    x_R6_T1_A7  seq_R3_R6_t9  -1
+    x_R6_T1_A7  seq_R3_R6_t10  -1
+    x_R6_T1_A7  seq_R3_R6_t11  -1
+    x_R6_T1_A7  seq_R3_R6_t12  -1
+    x_R6_T1_A7  seq_R3_R6_t13  -1
+    x_R6_T1_A7  seq_R3_R6_t14  -1
     x_R6_T1_A7  seq_R6_R2_t5  1
     x_R6_T1_A7  seq_R6_R2_t6  1
     x_R6_T1_A7  seq_R6_R2_t7  1
@@ -1866,17 +1781,17 @@ COLUMNS
     x_R6_T1_B7  Obj       6000.7949167735196
     x_R6_T1_B7  once_R6   1
     x_R6_T1_B7  slot_T1_B7  1
-    x_R6_T1_B7  seq_R4_R6_t5  -1
-    x_R6_T1_B7  seq_R4_R6_t6  -1
-    x_R6_T1_B7  seq_R4_R6_t7  -1
-    x_R6_T1_B7  seq_R4_R6_t8  -1
-    x_R6_T1_B7  seq_R4_R6_t9  -1
-    x_R6_T1_B7  seq_R4_R6_t10  -1
-    x_R6_T1_B7  seq_R4_R6_t11  -1
-    x_R6_T1_B7  seq_R4_R6_t12  -1
-    x_R6_T1_B7  seq_R4_R6_t13  -1
-    x_R6_T1_B7  seq_R4_R6_t14  -1
-    x_R6_T1_B7  seq_R4_R6_t15  -1
+    x_R6_T1_B7  seq_R3_R6_t5  -1
+    x_R6_T1_B7  seq_R3_R6_t6  -1
+    x_R6_T1_B7  seq_R3_R6_t7  -1
+    x_R6_T1_B7  seq_R3_R6_t8  -1
+    x_R6_T1_B7  seq_R3_R6_t9  -1
+    x_R6_T1_B7  seq_R3_R6_t10  -1
+    x_R6_T1_B7  seq_R3_R6_t11  -1
+    x_R6_T1_B7  seq_R3_R6_t12  -1
+    x_R6_T1_B7  seq_R3_R6_t13  -1
+    x_R6_T1_B7  seq_R3_R6_t14  -1
+    x_R6_T1_B7  seq_R3_R6_t15  -1
     x_R6_T1_B7  seq_R6_R2_t5  1
     x_R6_T1_B7  seq_R6_R2_t6  1
     x_R6_T1_B7  seq_R6_R2_t7  1
@@ -1893,18 +1808,18 @@ COLUMNS
     x_R6_T1_A8  Obj       6400.847911225087
     x_R6_T1_A8  once_R6   1
     x_R6_T1_A8  slot_T1_A8  1
-    x_R6_T1_A8  seq_R4_R6_t5  -1
-    x_R6_T1_A8  seq_R4_R6_t6  -1
-    x_R6_T1_A8  seq_R4_R6_t7  -1
-    x_R6_T1_A8  seq_R4_R6_t8  -1
-    x_R6_T1_A8  seq_R4_R6_t9  -1
-    x_R6_T1_A8  seq_R4_R6_t10  -1
-    x_R6_T1_A8  seq_R4_R6_t11  -1
-    x_R6_T1_A8  seq_R4_R6_t12  -1
-    x_R6_T1_A8  seq_R4_R6_t13  -1
-    x_R6_T1_A8  seq_R4_R6_t14  -1
-    x_R6_T1_A8  seq_R4_R6_t15  -1
-    x_R6_T1_A8  seq_R4_R6_t16  -1
+    x_R6_T1_A8  seq_R3_R6_t5  -1
+    x_R6_T1_A8  seq_R3_R6_t6  -1
+    x_R6_T1_A8  seq_R3_R6_t7  -1
+    x_R6_T1_A8  seq_R3_R6_t8  -1
+    x_R6_T1_A8  seq_R3_R6_t9  -1
+    x_R6_T1_A8  seq_R3_R6_t10  -1
+    x_R6_T1_A8  seq_R3_R6_t11  -1
+    x_R6_T1_A8  seq_R3_R6_t12  -1
+    x_R6_T1_A8  seq_R3_R6_t13  -1
+    x_R6_T1_A8  seq_R3_R6_t14  -1
+    x_R6_T1_A8  seq_R3_R6_t15  -1
+    x_R6_T1_A8  seq_R3_R6_t16  -1
     x_R6_T1_A8  seq_R6_R2_t5  1
     x_R6_T1_A8  seq_R6_R2_t6  1
     x_R6_T1_A8  seq_R6_R2_t7  1
@@ -1924,19 +1839,19 @@ COLUMNS
     x_R6_T1_B8  Obj       6800.9009056766554
     x_R6_T1_B8  once_R6   1
     x_R6_T1_B8  slot_T1_B8  1
-    x_R6_T1_B8  seq_R4_R6_t5  -1
-    x_R6_T1_B8  seq_R4_R6_t6  -1
-    x_R6_T1_B8  seq_R4_R6_t7  -1
-    x_R6_T1_B8  seq_R4_R6_t8  -1
-    x_R6_T1_B8  seq_R4_R6_t9  -1
-    x_R6_T1_B8  seq_R4_R6_t10  -1
-    x_R6_T1_B8  seq_R4_R6_t11  -1
-    x_R6_T1_B8  seq_R4_R6_t12  -1
-    x_R6_T1_B8  seq_R4_R6_t13  -1
-    x_R6_T1_B8  seq_R4_R6_t14  -1
-    x_R6_T1_B8  seq_R4_R6_t15  -1
-    x_R6_T1_B8  seq_R4_R6_t16  -1
-    x_R6_T1_B8  seq_R4_R6_t17  -1
+    x_R6_T1_B8  seq_R3_R6_t5  -1
+    x_R6_T1_B8  seq_R3_R6_t6  -1
+    x_R6_T1_B8  seq_R3_R6_t7  -1
+    x_R6_T1_B8  seq_R3_R6_t8  -1
+    x_R6_T1_B8  seq_R3_R6_t9  -1
+    x_R6_T1_B8  seq_R3_R6_t10  -1
+    x_R6_T1_B8  seq_R3_R6_t11  -1
+    x_R6_T1_B8  seq_R3_R6_t12  -1
+    x_R6_T1_B8  seq_R3_R6_t13  -1
+    x_R6_T1_B8  seq_R3_R6_t14  -1
+    x_R6_T1_B8  seq_R3_R6_t15  -1
+    x_R6_T1_B8  seq_R3_R6_t16  -1
+    x_R6_T1_B8  seq_R3_R6_t17  -1
     x_R6_T1_B8  seq_R6_R2_t5  1
     x_R6_T1_B8  seq_R6_R2_t6  1
     x_R6_T1_B8  seq_R6_R2_t7  1
@@ -1955,20 +1870,20 @@ COLUMNS
     x_R6_T1_A9  Obj       7200.9539001282228
     x_R6_T1_A9  once_R6   1
     x_R6_T1_A9  slot_T1_A9  1
-    x_R6_T1_A9  seq_R4_R6_t5  -1
-    x_R6_T1_A9  seq_R4_R6_t6  -1
-    x_R6_T1_A9  seq_R4_R6_t7  -1
-    x_R6_T1_A9  seq_R4_R6_t8  -1
-    x_R6_T1_A9  seq_R4_R6_t9  -1
-    x_R6_T1_A9  seq_R4_R6_t10  -1
-    x_R6_T1_A9  seq_R4_R6_t11  -1
-    x_R6_T1_A9  seq_R4_R6_t12  -1
-    x_R6_T1_A9  seq_R4_R6_t13  -1
-    x_R6_T1_A9  seq_R4_R6_t14  -1
-    x_R6_T1_A9  seq_R4_R6_t15  -1
-    x_R6_T1_A9  seq_R4_R6_t16  -1
-    x_R6_T1_A9  seq_R4_R6_t17  -1
-    x_R6_T1_A9  seq_R4_R6_t18  -1
+    x_R6_T1_A9  seq_R3_R6_t5  -1
+    x_R6_T1_A9  seq_R3_R6_t6  -1
+    x_R6_T1_A9  seq_R3_R6_t7  -1
+    x_R6_T1_A9  seq_R3_R6_t8  -1
+    x_R6_T1_A9  seq_R3_R6_t9  -1
+    x_R6_T1_A9  seq_R3_R6_t10  -1
+    x_R6_T1_A9  seq_R3_R6_t11  -1
+    x_R6_T1_A9  seq_R3_R6_t12  -1
+    x_R6_T1_A9  seq_R3_R6_t13  -1
+    x_R6_T1_A9  seq_R3_R6_t14  -1
+    x_R6_T1_A9  seq_R3_R6_t15  -1
+    x_R6_T1_A9  seq_R3_R6_t16  -1
+    x_R6_T1_A9  seq_R3_R6_t17  -1
+    x_R6_T1_A9  seq_R3_R6_t18  -1
     x_R6_T1_A9  seq_R6_R2_t5  1
     x_R6_T1_A9  seq_R6_R2_t6  1
     x_R6_T1_A9  seq_R6_R2_t7  1
@@ -1990,20 +1905,20 @@ COLUMNS
     x_R6_T1_B9  Obj       7601.0068945797912
     x_R6_T1_B9  once_R6   1
     x_R6_T1_B9  slot_T1_B9  1
-    x_R6_T1_B9  seq_R4_R6_t5  -1
-    x_R6_T1_B9  seq_R4_R6_t6  -1
-    x_R6_T1_B9  seq_R4_R6_t7  -1
-    x_R6_T1_B9  seq_R4_R6_t8  -1
-    x_R6_T1_B9  seq_R4_R6_t9  -1
-    x_R6_T1_B9  seq_R4_R6_t10  -1
-    x_R6_T1_B9  seq_R4_R6_t11  -1
-    x_R6_T1_B9  seq_R4_R6_t12  -1
-    x_R6_T1_B9  seq_R4_R6_t13  -1
-    x_R6_T1_B9  seq_R4_R6_t14  -1
-    x_R6_T1_B9  seq_R4_R6_t15  -1
-    x_R6_T1_B9  seq_R4_R6_t16  -1
-    x_R6_T1_B9  seq_R4_R6_t17  -1
-    x_R6_T1_B9  seq_R4_R6_t18  -1
+    x_R6_T1_B9  seq_R3_R6_t5  -1
+    x_R6_T1_B9  seq_R3_R6_t6  -1
+    x_R6_T1_B9  seq_R3_R6_t7  -1
+    x_R6_T1_B9  seq_R3_R6_t8  -1
+    x_R6_T1_B9  seq_R3_R6_t9  -1
+    x_R6_T1_B9  seq_R3_R6_t10  -1
+    x_R6_T1_B9  seq_R3_R6_t11  -1
+    x_R6_T1_B9  seq_R3_R6_t12  -1
+    x_R6_T1_B9  seq_R3_R6_t13  -1
+    x_R6_T1_B9  seq_R3_R6_t14  -1
+    x_R6_T1_B9  seq_R3_R6_t15  -1
+    x_R6_T1_B9  seq_R3_R6_t16  -1
+    x_R6_T1_B9  seq_R3_R6_t17  -1
+    x_R6_T1_B9  seq_R3_R6_t18  -1
     x_R6_T1_B9  seq_R6_R2_t5  1
     x_R6_T1_B9  seq_R6_R2_t6  1
     x_R6_T1_B9  seq_R6_R2_t7  1
@@ -2024,20 +1939,20 @@ COLUMNS
     x_R6_T1_A10  Obj       8001.0598890313586
     x_R6_T1_A10  once_R6   1
     x_R6_T1_A10  slot_T1_A10  1
-    x_R6_T1_A10  seq_R4_R6_t5  -1
-    x_R6_T1_A10  seq_R4_R6_t6  -1
-    x_R6_T1_A10  seq_R4_R6_t7  -1
-    x_R6_T1_A10  seq_R4_R6_t8  -1
-    x_R6_T1_A10  seq_R4_R6_t9  -1
-    x_R6_T1_A10  seq_R4_R6_t10  -1
-    x_R6_T1_A10  seq_R4_R6_t11  -1
-    x_R6_T1_A10  seq_R4_R6_t12  -1
-    x_R6_T1_A10  seq_R4_R6_t13  -1
-    x_R6_T1_A10  seq_R4_R6_t14  -1
-    x_R6_T1_A10  seq_R4_R6_t15  -1
-    x_R6_T1_A10  seq_R4_R6_t16  -1
-    x_R6_T1_A10  seq_R4_R6_t17  -1
-    x_R6_T1_A10  seq_R4_R6_t18  -1
+    x_R6_T1_A10  seq_R3_R6_t5  -1
+    x_R6_T1_A10  seq_R3_R6_t6  -1
+    x_R6_T1_A10  seq_R3_R6_t7  -1
+    x_R6_T1_A10  seq_R3_R6_t8  -1
+    x_R6_T1_A10  seq_R3_R6_t9  -1
+    x_R6_T1_A10  seq_R3_R6_t10  -1
+    x_R6_T1_A10  seq_R3_R6_t11  -1
+    x_R6_T1_A10  seq_R3_R6_t12  -1
+    x_R6_T1_A10  seq_R3_R6_t13  -1
+    x_R6_T1_A10  seq_R3_R6_t14  -1
+    x_R6_T1_A10  seq_R3_R6_t15  -1
+    x_R6_T1_A10  seq_R3_R6_t16  -1
+    x_R6_T1_A10  seq_R3_R6_t17  -1
+    x_R6_T1_A10  seq_R3_R6_t18  -1
     x_R6_T1_A10  seq_R6_R2_t5  1
     x_R6_T1_A10  seq_R6_R2_t6  1
     x_R6_T1_A10  seq_R6_R2_t7  1
@@ -2218,27 +2133,6 @@ COLUMNS
     x_R7_T1_B8  seq_R7_R1_t17  1
     x_R7_T1_B8  cap_T1_B4  1
     x_R7_T1_B8  cap_T1_B5  1
-    x_R7_T1_A9  Obj       7200.9539001282228
-    x_R7_T1_A9  once_R7   1
-    x_R7_T1_A9  slot_T1_A9  1
-    x_R7_T1_A9  seq_R7_R1_t5  1
-    x_R7_T1_A9  seq_R7_R1_t6  1
-    x_R7_T1_A9  seq_R7_R1_t7  1
-    x_R7_T1_A9  seq_R7_R1_t8  1
-    x_R7_T1_A9  seq_R7_R1_t9  1
-    x_R7_T1_A9  seq_R7_R1_t10  1
-    x_R7_T1_A9  seq_R7_R1_t11  1
-    x_R7_T1_A9  seq_R7_R1_t12  1
-    x_R7_T1_A9  seq_R7_R1_t13  1
-    x_R7_T1_A9  seq_R7_R1_t14  1
-    x_R7_T1_A9  seq_R7_R1_t15  1
-    x_R7_T1_A9  seq_R7_R1_t16  1
-    x_R7_T1_A9  seq_R7_R1_t17  1
-    x_R7_T1_A9  seq_R7_R1_t18  1
-    x_R7_T1_A9  cap_T1_A3  1
-    x_R7_T1_A9  cap_T1_A4  1
-    x_R7_T1_A9  cap_T1_A5  1
-    x_R7_T1_A9  cap_T1_A6  1
     MARK0001  'MARKER'                 'INTEND'
 RHS
     RHS_V     once_R1   1
@@ -2248,7 +2142,6 @@ RHS
     RHS_V     once_R5   1
     RHS_V     once_R6   1
     RHS_V     once_R7   1
-    RHS_V     slot_T1_A1  1
     RHS_V     slot_T1_A2  1
     RHS_V     slot_T1_B2  1
     RHS_V     slot_T1_A3  1
@@ -2307,7 +2200,6 @@ BOUNDS
  BV BOUND     x_R2_T1_A9
  BV BOUND     x_R2_T1_B9
  BV BOUND     x_R2_T1_A10
- BV BOUND     x_R3_T1_A1
  BV BOUND     x_R3_T1_A2
  BV BOUND     x_R3_T1_B2
  BV BOUND     x_R3_T1_A3
@@ -2323,8 +2215,6 @@ BOUNDS
  BV BOUND     x_R3_T1_A8
  BV BOUND     x_R3_T1_B8
  BV BOUND     x_R3_T1_A9
- BV BOUND     x_R4_T1_A1
- BV BOUND     x_R4_T1_B1
  BV BOUND     x_R4_T1_A2
  BV BOUND     x_R4_T1_B2
  BV BOUND     x_R4_T1_A3
@@ -2388,5 +2278,4 @@ BOUNDS
  BV BOUND     x_R7_T1_B7
  BV BOUND     x_R7_T1_A8
  BV BOUND     x_R7_T1_B8
- BV BOUND     x_R7_T1_A9
 ENDATA

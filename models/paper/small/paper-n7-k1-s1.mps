@@ -8,7 +8,6 @@ ROWS
  E  once_R5 
  E  once_R6 
  E  once_R7 
- L  slot_T1_A1
  L  slot_T1_A2
  L  slot_T1_B2
  L  slot_T1_A3
@@ -54,7 +53,6 @@ ROWS
  L  seq_R2_R6_t16
  L  seq_R2_R6_t17
  L  seq_R2_R6_t18
- L  seq_R3_R7_t4
  L  seq_R3_R7_t5
  L  seq_R3_R7_t6
  L  seq_R3_R7_t7
@@ -71,7 +69,6 @@ ROWS
  L  seq_R3_R7_t18
  L  seq_R3_R7_t19
  L  seq_R3_R7_t20
- L  seq_R4_R1_t4
  L  seq_R4_R1_t5
  L  seq_R4_R1_t6
  L  seq_R4_R1_t7
@@ -118,33 +115,24 @@ ROWS
  L  cap_T1_A4
  L  cap_T1_A5
  L  cap_T1_A6
- L  cap_T1_B3
  L  cap_T1_B4
  L  cap_T1_B5
  L  cap_T1_B6
 COLUMNS
     MARK0000  'MARKER'                 'INTORG'
-    x_R1_T1_A1  Obj       800.10598890313588
-    x_R1_T1_A1  once_R1   1
-    x_R1_T1_A1  slot_T1_A1  1
-    x_R1_T1_B1  Obj       1200.1589833547039
-    x_R1_T1_B1  once_R1   1
     x_R1_T1_A2  Obj       1600.2119778062718
     x_R1_T1_A2  once_R1   1
     x_R1_T1_A2  slot_T1_A2  1
-    x_R1_T1_A2  seq_R4_R1_t4  -1
     x_R1_T1_B2  Obj       2000.2649722578396
     x_R1_T1_B2  once_R1   1
     x_R1_T1_B2  slot_T1_B2  1
     x_R1_T1_B2  seq_R1_R3_t5  1
-    x_R1_T1_B2  seq_R4_R1_t4  -1
     x_R1_T1_B2  seq_R4_R1_t5  -1
     x_R1_T1_A3  Obj       2400.3179667094078
     x_R1_T1_A3  once_R1   1
     x_R1_T1_A3  slot_T1_A3  1
     x_R1_T1_A3  seq_R1_R3_t5  1
     x_R1_T1_A3  seq_R1_R3_t6  1
-    x_R1_T1_A3  seq_R4_R1_t4  -1
     x_R1_T1_A3  seq_R4_R1_t5  -1
     x_R1_T1_A3  seq_R4_R1_t6  -1
     x_R1_T1_A3  cap_T1_A3  1
@@ -154,11 +142,9 @@ COLUMNS
     x_R1_T1_B3  seq_R1_R3_t5  1
     x_R1_T1_B3  seq_R1_R3_t6  1
     x_R1_T1_B3  seq_R1_R3_t7  1
-    x_R1_T1_B3  seq_R4_R1_t4  -1
     x_R1_T1_B3  seq_R4_R1_t5  -1
     x_R1_T1_B3  seq_R4_R1_t6  -1
     x_R1_T1_B3  seq_R4_R1_t7  -1
-    x_R1_T1_B3  cap_T1_B3  1
     x_R1_T1_A4  Obj       3200.4239556125435
     x_R1_T1_A4  once_R1   1
     x_R1_T1_A4  slot_T1_A4  1
@@ -166,7 +152,6 @@ COLUMNS
     x_R1_T1_A4  seq_R1_R3_t6  1
     x_R1_T1_A4  seq_R1_R3_t7  1
     x_R1_T1_A4  seq_R1_R3_t8  1
-    x_R1_T1_A4  seq_R4_R1_t4  -1
     x_R1_T1_A4  seq_R4_R1_t5  -1
     x_R1_T1_A4  seq_R4_R1_t6  -1
     x_R1_T1_A4  seq_R4_R1_t7  -1
@@ -181,13 +166,11 @@ COLUMNS
     x_R1_T1_B4  seq_R1_R3_t7  1
     x_R1_T1_B4  seq_R1_R3_t8  1
     x_R1_T1_B4  seq_R1_R3_t9  1
-    x_R1_T1_B4  seq_R4_R1_t4  -1
     x_R1_T1_B4  seq_R4_R1_t5  -1
     x_R1_T1_B4  seq_R4_R1_t6  -1
     x_R1_T1_B4  seq_R4_R1_t7  -1
     x_R1_T1_B4  seq_R4_R1_t8  -1
     x_R1_T1_B4  seq_R4_R1_t9  -1
-    x_R1_T1_B4  cap_T1_B3  1
     x_R1_T1_B4  cap_T1_B4  1
     x_R1_T1_A5  Obj       4000.5299445156793
     x_R1_T1_A5  once_R1   1
@@ -198,7 +181,6 @@ COLUMNS
     x_R1_T1_A5  seq_R1_R3_t8  1
     x_R1_T1_A5  seq_R1_R3_t9  1
     x_R1_T1_A5  seq_R1_R3_t10  1
-    x_R1_T1_A5  seq_R4_R1_t4  -1
     x_R1_T1_A5  seq_R4_R1_t5  -1
     x_R1_T1_A5  seq_R4_R1_t6  -1
     x_R1_T1_A5  seq_R4_R1_t7  -1
@@ -218,7 +200,6 @@ COLUMNS
     x_R1_T1_B5  seq_R1_R3_t9  1
     x_R1_T1_B5  seq_R1_R3_t10  1
     x_R1_T1_B5  seq_R1_R3_t11  1
-    x_R1_T1_B5  seq_R4_R1_t4  -1
     x_R1_T1_B5  seq_R4_R1_t5  -1
     x_R1_T1_B5  seq_R4_R1_t6  -1
     x_R1_T1_B5  seq_R4_R1_t7  -1
@@ -226,7 +207,6 @@ COLUMNS
     x_R1_T1_B5  seq_R4_R1_t9  -1
     x_R1_T1_B5  seq_R4_R1_t10  -1
     x_R1_T1_B5  seq_R4_R1_t11  -1
-    x_R1_T1_B5  cap_T1_B3  1
     x_R1_T1_B5  cap_T1_B4  1
     x_R1_T1_B5  cap_T1_B5  1
     x_R1_T1_A6  Obj       4800.6359334188155
@@ -240,7 +220,6 @@ COLUMNS
     x_R1_T1_A6  seq_R1_R3_t10  1
     x_R1_T1_A6  seq_R1_R3_t11  1
     x_R1_T1_A6  seq_R1_R3_t12  1
-    x_R1_T1_A6  seq_R4_R1_t4  -1
     x_R1_T1_A6  seq_R4_R1_t5  -1
     x_R1_T1_A6  seq_R4_R1_t6  -1
     x_R1_T1_A6  seq_R4_R1_t7  -1
@@ -265,7 +244,6 @@ COLUMNS
     x_R1_T1_B6  seq_R1_R3_t11  1
     x_R1_T1_B6  seq_R1_R3_t12  1
     x_R1_T1_B6  seq_R1_R3_t13  1
-    x_R1_T1_B6  seq_R4_R1_t4  -1
     x_R1_T1_B6  seq_R4_R1_t5  -1
     x_R1_T1_B6  seq_R4_R1_t6  -1
     x_R1_T1_B6  seq_R4_R1_t7  -1
@@ -275,7 +253,6 @@ COLUMNS
     x_R1_T1_B6  seq_R4_R1_t11  -1
     x_R1_T1_B6  seq_R4_R1_t12  -1
     x_R1_T1_B6  seq_R4_R1_t13  -1
-    x_R1_T1_B6  cap_T1_B3  1
     x_R1_T1_B6  cap_T1_B4  1
     x_R1_T1_B6  cap_T1_B5  1
     x_R1_T1_B6  cap_T1_B6  1
@@ -292,7 +269,6 @@ COLUMNS
     x_R1_T1_A7  seq_R1_R3_t12  1
     x_R1_T1_A7  seq_R1_R3_t13  1
     x_R1_T1_A7  seq_R1_R3_t14  1
-    x_R1_T1_A7  seq_R4_R1_t4  -1
     x_R1_T1_A7  seq_R4_R1_t5  -1
     x_R1_T1_A7  seq_R4_R1_t6  -1
     x_R1_T1_A7  seq_R4_R1_t7  -1
@@ -321,7 +297,6 @@ COLUMNS
     x_R1_T1_B7  seq_R1_R3_t13  1
     x_R1_T1_B7  seq_R1_R3_t14  1
     x_R1_T1_B7  seq_R1_R3_t15  1
-    x_R1_T1_B7  seq_R4_R1_t4  -1
     x_R1_T1_B7  seq_R4_R1_t5  -1
     x_R1_T1_B7  seq_R4_R1_t6  -1
     x_R1_T1_B7  seq_R4_R1_t7  -1
@@ -333,7 +308,6 @@ COLUMNS
     x_R1_T1_B7  seq_R4_R1_t13  -1
     x_R1_T1_B7  seq_R4_R1_t14  -1
     x_R1_T1_B7  seq_R4_R1_t15  -1
-    x_R1_T1_B7  cap_T1_B3  1
     x_R1_T1_B7  cap_T1_B4  1
     x_R1_T1_B7  cap_T1_B5  1
     x_R1_T1_B7  cap_T1_B6  1
@@ -352,7 +326,6 @@ COLUMNS
     x_R1_T1_A8  seq_R1_R3_t14  1
     x_R1_T1_A8  seq_R1_R3_t15  1
     x_R1_T1_A8  seq_R1_R3_t16  1
-    x_R1_T1_A8  seq_R4_R1_t4  -1
     x_R1_T1_A8  seq_R4_R1_t5  -1
     x_R1_T1_A8  seq_R4_R1_t6  -1
     x_R1_T1_A8  seq_R4_R1_t7  -1
@@ -385,7 +358,6 @@ COLUMNS
     x_R1_T1_B8  seq_R1_R3_t15  1
     x_R1_T1_B8  seq_R1_R3_t16  1
     x_R1_T1_B8  seq_R1_R3_t17  1
-    x_R1_T1_B8  seq_R4_R1_t4  -1
     x_R1_T1_B8  seq_R4_R1_t5  -1
     x_R1_T1_B8  seq_R4_R1_t6  -1
     x_R1_T1_B8  seq_R4_R1_t7  -1
@@ -399,7 +371,6 @@ COLUMNS
     x_R1_T1_B8  seq_R4_R1_t15  -1
     x_R1_T1_B8  seq_R4_R1_t16  -1
     x_R1_T1_B8  seq_R4_R1_t17  -1
-    x_R1_T1_B8  cap_T1_B3  1
     x_R1_T1_B8  cap_T1_B4  1
     x_R1_T1_B8  cap_T1_B5  1
     x_R1_T1_B8  cap_T1_B6  1
@@ -420,7 +391,6 @@ COLUMNS
     x_R1_T1_A9  seq_R1_R3_t16  1
     x_R1_T1_A9  seq_R1_R3_t17  1
     x_R1_T1_A9  seq_R1_R3_t18  1
-    x_R1_T1_A9  seq_R4_R1_t4  -1
     x_R1_T1_A9  seq_R4_R1_t5  -1
     x_R1_T1_A9  seq_R4_R1_t6  -1
     x_R1_T1_A9  seq_R4_R1_t7  -1
@@ -731,19 +701,16 @@ COLUMNS
     x_R3_T1_A2  Obj       1600.2119778062718
     x_R3_T1_A2  once_R3   1
     x_R3_T1_A2  slot_T1_A2  1
-    x_R3_T1_A2  seq_R3_R7_t4  1
     x_R3_T1_B2  Obj       2000.2649722578396
     x_R3_T1_B2  once_R3   1
     x_R3_T1_B2  slot_T1_B2  1
     x_R3_T1_B2  seq_R1_R3_t5  -1
-    x_R3_T1_B2  seq_R3_R7_t4  1
     x_R3_T1_B2  seq_R3_R7_t5  1
     x_R3_T1_A3  Obj       2400.3179667094078
     x_R3_T1_A3  once_R3   1
     x_R3_T1_A3  slot_T1_A3  1
     x_R3_T1_A3  seq_R1_R3_t5  -1
     x_R3_T1_A3  seq_R1_R3_t6  -1
-    x_R3_T1_A3  seq_R3_R7_t4  1
     x_R3_T1_A3  seq_R3_R7_t5  1
     x_R3_T1_A3  seq_R3_R7_t6  1
     x_R3_T1_A3  cap_T1_A3  1
@@ -753,11 +720,9 @@ COLUMNS
     x_R3_T1_B3  seq_R1_R3_t5  -1
     x_R3_T1_B3  seq_R1_R3_t6  -1
     x_R3_T1_B3  seq_R1_R3_t7  -1
-    x_R3_T1_B3  seq_R3_R7_t4  1
     x_R3_T1_B3  seq_R3_R7_t5  1
     x_R3_T1_B3  seq_R3_R7_t6  1
     x_R3_T1_B3  seq_R3_R7_t7  1
-    x_R3_T1_B3  cap_T1_B3  1
     x_R3_T1_A4  Obj       3200.4239556125435
     x_R3_T1_A4  once_R3   1
     x_R3_T1_A4  slot_T1_A4  1
@@ -765,7 +730,6 @@ COLUMNS
     x_R3_T1_A4  seq_R1_R3_t6  -1
     x_R3_T1_A4  seq_R1_R3_t7  -1
     x_R3_T1_A4  seq_R1_R3_t8  -1
-    x_R3_T1_A4  seq_R3_R7_t4  1
     x_R3_T1_A4  seq_R3_R7_t5  1
     x_R3_T1_A4  seq_R3_R7_t6  1
     x_R3_T1_A4  seq_R3_R7_t7  1
@@ -780,13 +744,11 @@ COLUMNS
     x_R3_T1_B4  seq_R1_R3_t7  -1
     x_R3_T1_B4  seq_R1_R3_t8  -1
     x_R3_T1_B4  seq_R1_R3_t9  -1
-    x_R3_T1_B4  seq_R3_R7_t4  1
     x_R3_T1_B4  seq_R3_R7_t5  1
     x_R3_T1_B4  seq_R3_R7_t6  1
     x_R3_T1_B4  seq_R3_R7_t7  1
     x_R3_T1_B4  seq_R3_R7_t8  1
     x_R3_T1_B4  seq_R3_R7_t9  1
-    x_R3_T1_B4  cap_T1_B3  1
     x_R3_T1_B4  cap_T1_B4  1
     x_R3_T1_A5  Obj       4000.5299445156793
     x_R3_T1_A5  once_R3   1
@@ -797,7 +759,6 @@ COLUMNS
     x_R3_T1_A5  seq_R1_R3_t8  -1
     x_R3_T1_A5  seq_R1_R3_t9  -1
     x_R3_T1_A5  seq_R1_R3_t10  -1
-    x_R3_T1_A5  seq_R3_R7_t4  1
     x_R3_T1_A5  seq_R3_R7_t5  1
     x_R3_T1_A5  seq_R3_R7_t6  1
     x_R3_T1_A5  seq_R3_R7_t7  1
@@ -817,7 +778,6 @@ COLUMNS
     x_R3_T1_B5  seq_R1_R3_t9  -1
     x_R3_T1_B5  seq_R1_R3_t10  -1
     x_R3_T1_B5  seq_R1_R3_t11  -1
-    x_R3_T1_B5  seq_R3_R7_t4  1
     x_R3_T1_B5  seq_R3_R7_t5  1
     x_R3_T1_B5  seq_R3_R7_t6  1
     x_R3_T1_B5  seq_R3_R7_t7  1
@@ -825,7 +785,6 @@ COLUMNS
     x_R3_T1_B5  seq_R3_R7_t9  1
     x_R3_T1_B5  seq_R3_R7_t10  1
     x_R3_T1_B5  seq_R3_R7_t11  1
-    x_R3_T1_B5  cap_T1_B3  1
     x_R3_T1_B5  cap_T1_B4  1
     x_R3_T1_B5  cap_T1_B5  1
     x_R3_T1_A6  Obj       4800.6359334188155
@@ -839,7 +798,6 @@ COLUMNS
     x_R3_T1_A6  seq_R1_R3_t10  -1
     x_R3_T1_A6  seq_R1_R3_t11  -1
     x_R3_T1_A6  seq_R1_R3_t12  -1
-    x_R3_T1_A6  seq_R3_R7_t4  1
     x_R3_T1_A6  seq_R3_R7_t5  1
     x_R3_T1_A6  seq_R3_R7_t6  1
     x_R3_T1_A6  seq_R3_R7_t7  1
@@ -864,7 +822,6 @@ COLUMNS
     x_R3_T1_B6  seq_R1_R3_t11  -1
     x_R3_T1_B6  seq_R1_R3_t12  -1
     x_R3_T1_B6  seq_R1_R3_t13  -1
-    x_R3_T1_B6  seq_R3_R7_t4  1
     x_R3_T1_B6  seq_R3_R7_t5  1
     x_R3_T1_B6  seq_R3_R7_t6  1
     x_R3_T1_B6  seq_R3_R7_t7  1
@@ -874,7 +831,6 @@ COLUMNS
     x_R3_T1_B6  seq_R3_R7_t11  1
     x_R3_T1_B6  seq_R3_R7_t12  1
     x_R3_T1_B6  seq_R3_R7_t13  1
-    x_R3_T1_B6  cap_T1_B3  1
     x_R3_T1_B6  cap_T1_B4  1
     x_R3_T1_B6  cap_T1_B5  1
     x_R3_T1_B6  cap_T1_B6  1
@@ -891,7 +847,6 @@ COLUMNS
     x_R3_T1_A7  seq_R1_R3_t12  -1
     x_R3_T1_A7  seq_R1_R3_t13  -1
     x_R3_T1_A7  seq_R1_R3_t14  -1
-    x_R3_T1_A7  seq_R3_R7_t4  1
     x_R3_T1_A7  seq_R3_R7_t5  1
     x_R3_T1_A7  seq_R3_R7_t6  1
     x_R3_T1_A7  seq_R3_R7_t7  1
@@ -920,7 +875,6 @@ COLUMNS
     x_R3_T1_B7  seq_R1_R3_t13  -1
     x_R3_T1_B7  seq_R1_R3_t14  -1
     x_R3_T1_B7  seq_R1_R3_t15  -1
-    x_R3_T1_B7  seq_R3_R7_t4  1
     x_R3_T1_B7  seq_R3_R7_t5  1
     x_R3_T1_B7  seq_R3_R7_t6  1
     x_R3_T1_B7  seq_R3_R7_t7  1
@@ -932,7 +886,6 @@ COLUMNS
     x_R3_T1_B7  seq_R3_R7_t13  1
     x_R3_T1_B7  seq_R3_R7_t14  1
     x_R3_T1_B7  seq_R3_R7_t15  1
-    x_R3_T1_B7  cap_T1_B3  1
     x_R3_T1_B7  cap_T1_B4  1
     x_R3_T1_B7  cap_T1_B5  1
     x_R3_T1_B7  cap_T1_B6  1
@@ -951,7 +904,6 @@ COLUMNS
     x_R3_T1_A8  seq_R1_R3_t14  -1
     x_R3_T1_A8  seq_R1_R3_t15  -1
     x_R3_T1_A8  seq_R1_R3_t16  -1
-    x_R3_T1_A8  seq_R3_R7_t4  1
     x_R3_T1_A8  seq_R3_R7_t5  1
     x_R3_T1_A8  seq_R3_R7_t6  1
     x_R3_T1_A8  seq_R3_R7_t7  1
@@ -984,7 +936,6 @@ COLUMNS
     x_R3_T1_B8  seq_R1_R3_t15  -1
     x_R3_T1_B8  seq_R1_R3_t16  -1
     x_R3_T1_B8  seq_R1_R3_t17  -1
-    x_R3_T1_B8  seq_R3_R7_t4  1
     x_R3_T1_B8  seq_R3_R7_t5  1
     x_R3_T1_B8  seq_R3_R7_t6  1
     x_R3_T1_B8  seq_R3_R7_t7  1
@@ -998,7 +949,6 @@ COLUMNS
     x_R3_T1_B8  seq_R3_R7_t15  1
     x_R3_T1_B8  seq_R3_R7_t16  1
     x_R3_T1_B8  seq_R3_R7_t17  1
-    x_R3_T1_B8  cap_T1_B3  1
     x_R3_T1_B8  cap_T1_B4  1
     x_R3_T1_B8  cap_T1_B5  1
     x_R3_T1_B8  cap_T1_B6  1
@@ -1019,7 +969,6 @@ COLUMNS
     x_R3_T1_A9  seq_R1_R3_t16  -1
     x_R3_T1_A9  seq_R1_R3_t17  -1
     x_R3_T1_A9  seq_R1_R3_t18  -1
-    x_R3_T1_A9  seq_R3_R7_t4  1
     x_R3_T1_A9  seq_R3_R7_t5  1
     x_R3_T1_A9  seq_R3_R7_t6  1
     x_R3_T1_A9  seq_R3_R7_t7  1
@@ -1055,7 +1004,6 @@ COLUMNS
     x_R3_T1_B9  seq_R1_R3_t16  -1
     x_R3_T1_B9  seq_R1_R3_t17  -1
     x_R3_T1_B9  seq_R1_R3_t18  -1
-    x_R3_T1_B9  seq_R3_R7_t4  1
     x_R3_T1_B9  seq_R3_R7_t5  1
     x_R3_T1_B9  seq_R3_R7_t6  1
     x_R3_T1_B9  seq_R3_R7_t7  1
@@ -1071,7 +1019,6 @@ COLUMNS
     x_R3_T1_B9  seq_R3_R7_t17  1
     x_R3_T1_B9  seq_R3_R7_t18  1
     x_R3_T1_B9  seq_R3_R7_t19  1
-    x_R3_T1_B9  cap_T1_B3  1
     x_R3_T1_B9  cap_T1_B4  1
     x_R3_T1_B9  cap_T1_B5  1
     x_R3_T1_B9  cap_T1_B6  1
@@ -1092,7 +1039,6 @@ COLUMNS
     x_R3_T1_A10  seq_R1_R3_t16  -1
     x_R3_T1_A10  seq_R1_R3_t17  -1
     x_R3_T1_A10  seq_R1_R3_t18  -1
-    x_R3_T1_A10  seq_R3_R7_t4  1
     x_R3_T1_A10  seq_R3_R7_t5  1
     x_R3_T1_A10  seq_R3_R7_t6  1
     x_R3_T1_A10  seq_R3_R7_t7  1
@@ -1116,17 +1062,14 @@ COLUMNS
     x_R4_T1_A2  Obj       1600.2119778062718
     x_R4_T1_A2  once_R4   1
     x_R4_T1_A2  slot_T1_A2  1
-    x_R4_T1_A2  seq_R4_R1_t4  1
     x_R4_T1_B2  Obj       2000.2649722578396
     x_R4_T1_B2  once_R4   1
     x_R4_T1_B2  slot_T1_B2  1
-    x_R4_T1_B2  seq_R4_R1_t4  1
     x_R4_T1_B2  seq_R4_R1_t5  1
     x_R4_T1_B2  seq_R6_R4_t5  -1
     x_R4_T1_A3  Obj       2400.3179667094078
     x_R4_T1_A3  once_R4   1
     x_R4_T1_A3  slot_T1_A3  1
-    x_R4_T1_A3  seq_R4_R1_t4  1
     x_R4_T1_A3  seq_R4_R1_t5  1
     x_R4_T1_A3  seq_R4_R1_t6  1
     x_R4_T1_A3  seq_R6_R4_t5  -1
@@ -1135,18 +1078,15 @@ COLUMNS
     x_R4_T1_B3  Obj       2800.3709611609756
     x_R4_T1_B3  once_R4   1
     x_R4_T1_B3  slot_T1_B3  1
-    x_R4_T1_B3  seq_R4_R1_t4  1
     x_R4_T1_B3  seq_R4_R1_t5  1
     x_R4_T1_B3  seq_R4_R1_t6  1
     x_R4_T1_B3  seq_R4_R1_t7  1
     x_R4_T1_B3  seq_R6_R4_t5  -1
     x_R4_T1_B3  seq_R6_R4_t6  -1
     x_R4_T1_B3  seq_R6_R4_t7  -1
-    x_R4_T1_B3  cap_T1_B3  1
     x_R4_T1_A4  Obj       3200.4239556125435
     x_R4_T1_A4  once_R4   1
     x_R4_T1_A4  slot_T1_A4  1
-    x_R4_T1_A4  seq_R4_R1_t4  1
     x_R4_T1_A4  seq_R4_R1_t5  1
     x_R4_T1_A4  seq_R4_R1_t6  1
     x_R4_T1_A4  seq_R4_R1_t7  1
@@ -1160,7 +1100,6 @@ COLUMNS
     x_R4_T1_B4  Obj       3600.4769500641114
     x_R4_T1_B4  once_R4   1
     x_R4_T1_B4  slot_T1_B4  1
-    x_R4_T1_B4  seq_R4_R1_t4  1
     x_R4_T1_B4  seq_R4_R1_t5  1
     x_R4_T1_B4  seq_R4_R1_t6  1
     x_R4_T1_B4  seq_R4_R1_t7  1
@@ -1171,12 +1110,10 @@ COLUMNS
     x_R4_T1_B4  seq_R6_R4_t7  -1
     x_R4_T1_B4  seq_R6_R4_t8  -1
     x_R4_T1_B4  seq_R6_R4_t9  -1
-    x_R4_T1_B4  cap_T1_B3  1
     x_R4_T1_B4  cap_T1_B4  1
     x_R4_T1_A5  Obj       4000.5299445156793
     x_R4_T1_A5  once_R4   1
     x_R4_T1_A5  slot_T1_A5  1
-    x_R4_T1_A5  seq_R4_R1_t4  1
     x_R4_T1_A5  seq_R4_R1_t5  1
     x_R4_T1_A5  seq_R4_R1_t6  1
     x_R4_T1_A5  seq_R4_R1_t7  1
@@ -1195,7 +1132,6 @@ COLUMNS
     x_R4_T1_B5  Obj       4400.5829389672472
     x_R4_T1_B5  once_R4   1
     x_R4_T1_B5  slot_T1_B5  1
-    x_R4_T1_B5  seq_R4_R1_t4  1
     x_R4_T1_B5  seq_R4_R1_t5  1
     x_R4_T1_B5  seq_R4_R1_t6  1
     x_R4_T1_B5  seq_R4_R1_t7  1
@@ -1210,13 +1146,11 @@ COLUMNS
     x_R4_T1_B5  seq_R6_R4_t9  -1
     x_R4_T1_B5  seq_R6_R4_t10  -1
     x_R4_T1_B5  seq_R6_R4_t11  -1
-    x_R4_T1_B5  cap_T1_B3  1
     x_R4_T1_B5  cap_T1_B4  1
     x_R4_T1_B5  cap_T1_B5  1
     x_R4_T1_A6  Obj       4800.6359334188155
     x_R4_T1_A6  once_R4   1
     x_R4_T1_A6  slot_T1_A6  1
-    x_R4_T1_A6  seq_R4_R1_t4  1
     x_R4_T1_A6  seq_R4_R1_t5  1
     x_R4_T1_A6  seq_R4_R1_t6  1
     x_R4_T1_A6  seq_R4_R1_t7  1
@@ -1240,7 +1174,6 @@ COLUMNS
     x_R4_T1_B6  Obj       5200.6889278703838
     x_R4_T1_B6  once_R4   1
     x_R4_T1_B6  slot_T1_B6  1
-    x_R4_T1_B6  seq_R4_R1_t4  1
     x_R4_T1_B6  seq_R4_R1_t5  1
     x_R4_T1_B6  seq_R4_R1_t6  1
     x_R4_T1_B6  seq_R4_R1_t7  1
@@ -1259,14 +1192,12 @@ COLUMNS
     x_R4_T1_B6  seq_R6_R4_t11  -1
     x_R4_T1_B6  seq_R6_R4_t12  -1
     x_R4_T1_B6  seq_R6_R4_t13  -1
-    x_R4_T1_B6  cap_T1_B3  1
     x_R4_T1_B6  cap_T1_B4  1
     x_R4_T1_B6  cap_T1_B5  1
     x_R4_T1_B6  cap_T1_B6  1
     x_R4_T1_A7  Obj       5600.7419223219513
     x_R4_T1_A7  once_R4   1
     x_R4_T1_A7  slot_T1_A7  1
-    x_R4_T1_A7  seq_R4_R1_t4  1
     x_R4_T1_A7  seq_R4_R1_t5  1
     x_R4_T1_A7  seq_R4_R1_t6  1
     x_R4_T1_A7  seq_R4_R1_t7  1
@@ -1294,7 +1225,6 @@ COLUMNS
     x_R4_T1_B7  Obj       6000.7949167735196
     x_R4_T1_B7  once_R4   1
     x_R4_T1_B7  slot_T1_B7  1
-    x_R4_T1_B7  seq_R4_R1_t4  1
     x_R4_T1_B7  seq_R4_R1_t5  1
     x_R4_T1_B7  seq_R4_R1_t6  1
     x_R4_T1_B7  seq_R4_R1_t7  1
@@ -1317,14 +1247,12 @@ COLUMNS
     x_R4_T1_B7  seq_R6_R4_t13  -1
     x_R4_T1_B7  seq_R6_R4_t14  -1
     x_R4_T1_B7  seq_R6_R4_t15  -1
-    x_R4_T1_B7  cap_T1_B3  1
     x_R4_T1_B7  cap_T1_B4  1
     x_R4_T1_B7  cap_T1_B5  1
     x_R4_T1_B7  cap_T1_B6  1
     x_R4_T1_A8  Obj       6400.847911225087
     x_R4_T1_A8  once_R4   1
     x_R4_T1_A8  slot_T1_A8  1
-    x_R4_T1_A8  seq_R4_R1_t4  1
     x_R4_T1_A8  seq_R4_R1_t5  1
     x_R4_T1_A8  seq_R4_R1_t6  1
     x_R4_T1_A8  seq_R4_R1_t7  1
@@ -1356,7 +1284,6 @@ COLUMNS
     x_R4_T1_B8  Obj       6800.9009056766554
     x_R4_T1_B8  once_R4   1
     x_R4_T1_B8  slot_T1_B8  1
-    x_R4_T1_B8  seq_R4_R1_t4  1
     x_R4_T1_B8  seq_R4_R1_t5  1
     x_R4_T1_B8  seq_R4_R1_t6  1
     x_R4_T1_B8  seq_R4_R1_t7  1
@@ -1383,14 +1310,12 @@ COLUMNS
     x_R4_T1_B8  seq_R6_R4_t15  -1
     x_R4_T1_B8  seq_R6_R4_t16  -1
     x_R4_T1_B8  seq_R6_R4_t17  -1
-    x_R4_T1_B8  cap_T1_B3  1
     x_R4_T1_B8  cap_T1_B4  1
     x_R4_T1_B8  cap_T1_B5  1
     x_R4_T1_B8  cap_T1_B6  1
     x_R4_T1_A9  Obj       7200.9539001282228
     x_R4_T1_A9  once_R4   1
     x_R4_T1_A9  slot_T1_A9  1
-    x_R4_T1_A9  seq_R4_R1_t4  1
     x_R4_T1_A9  seq_R4_R1_t5  1
     x_R4_T1_A9  seq_R4_R1_t6  1
     x_R4_T1_A9  seq_R4_R1_t7  1
@@ -1632,7 +1557,6 @@ COLUMNS
     x_R6_T1_B3  seq_R6_R4_t5  1
     x_R6_T1_B3  seq_R6_R4_t6  1
     x_R6_T1_B3  seq_R6_R4_t7  1
-    x_R6_T1_B3  cap_T1_B3  1
     x_R6_T1_A4  Obj       3200.4239556125435
     x_R6_T1_A4  once_R6   1
     x_R6_T1_A4  slot_T1_A4  1
@@ -1659,7 +1583,6 @@ COLUMNS
     x_R6_T1_B4  seq_R6_R4_t7  1
     x_R6_T1_B4  seq_R6_R4_t8  1
     x_R6_T1_B4  seq_R6_R4_t9  1
-    x_R6_T1_B4  cap_T1_B3  1
     x_R6_T1_B4  cap_T1_B4  1
     x_R6_T1_A5  Obj       4000.5299445156793
     x_R6_T1_A5  once_R6   1
@@ -1696,7 +1619,6 @@ COLUMNS
     x_R6_T1_B5  seq_R6_R4_t9  1
     x_R6_T1_B5  seq_R6_R4_t10  1
     x_R6_T1_B5  seq_R6_R4_t11  1
-    x_R6_T1_B5  cap_T1_B3  1
     x_R6_T1_B5  cap_T1_B4  1
     x_R6_T1_B5  cap_T1_B5  1
     x_R6_T1_A6  Obj       4800.6359334188155
@@ -1743,7 +1665,6 @@ COLUMNS
     x_R6_T1_B6  seq_R6_R4_t11  1
     x_R6_T1_B6  seq_R6_R4_t12  1
     x_R6_T1_B6  seq_R6_R4_t13  1
-    x_R6_T1_B6  cap_T1_B3  1
     x_R6_T1_B6  cap_T1_B4  1
     x_R6_T1_B6  cap_T1_B5  1
     x_R6_T1_B6  cap_T1_B6  1
@@ -1799,7 +1720,6 @@ COLUMNS
     x_R6_T1_B7  seq_R6_R4_t13  1
     x_R6_T1_B7  seq_R6_R4_t14  1
     x_R6_T1_B7  seq_R6_R4_t15  1
-    x_R6_T1_B7  cap_T1_B3  1
     x_R6_T1_B7  cap_T1_B4  1
     x_R6_T1_B7  cap_T1_B5  1
     x_R6_T1_B7  cap_T1_B6  1
@@ -1863,7 +1783,6 @@ COLUMNS
     x_R6_T1_B8  seq_R6_R4_t15  1
     x_R6_T1_B8  seq_R6_R4_t16  1
     x_R6_T1_B8  seq_R6_R4_t17  1
-    x_R6_T1_B8  cap_T1_B3  1
     x_R6_T1_B8  cap_T1_B4  1
     x_R6_T1_B8  cap_T1_B5  1
     x_R6_T1_B8  cap_T1_B6  1
@@ -1902,37 +1821,28 @@ COLUMNS
     x_R6_T1_A9  cap_T1_A4  1
     x_R6_T1_A9  cap_T1_A5  1
     x_R6_T1_A9  cap_T1_A6  1
-    x_R7_T1_A1  Obj       800.10598890313588
-    x_R7_T1_A1  once_R7   1
-    x_R7_T1_A1  slot_T1_A1  1
     x_R7_T1_A2  Obj       1600.2119778062718
     x_R7_T1_A2  once_R7   1
     x_R7_T1_A2  slot_T1_A2  1
-    x_R7_T1_A2  seq_R3_R7_t4  -1
     x_R7_T1_B2  Obj       2000.2649722578396
     x_R7_T1_B2  once_R7   1
     x_R7_T1_B2  slot_T1_B2  1
-    x_R7_T1_B2  seq_R3_R7_t4  -1
     x_R7_T1_B2  seq_R3_R7_t5  -1
     x_R7_T1_A3  Obj       2400.3179667094078
     x_R7_T1_A3  once_R7   1
     x_R7_T1_A3  slot_T1_A3  1
-    x_R7_T1_A3  seq_R3_R7_t4  -1
     x_R7_T1_A3  seq_R3_R7_t5  -1
     x_R7_T1_A3  seq_R3_R7_t6  -1
     x_R7_T1_A3  cap_T1_A3  1
     x_R7_T1_B3  Obj       2800.3709611609756
     x_R7_T1_B3  once_R7   1
     x_R7_T1_B3  slot_T1_B3  1
-    x_R7_T1_B3  seq_R3_R7_t4  -1
     x_R7_T1_B3  seq_R3_R7_t5  -1
     x_R7_T1_B3  seq_R3_R7_t6  -1
     x_R7_T1_B3  seq_R3_R7_t7  -1
-    x_R7_T1_B3  cap_T1_B3  1
     x_R7_T1_A4  Obj       3200.4239556125435
     x_R7_T1_A4  once_R7   1
     x_R7_T1_A4  slot_T1_A4  1
-    x_R7_T1_A4  seq_R3_R7_t4  -1
     x_R7_T1_A4  seq_R3_R7_t5  -1
     x_R7_T1_A4  seq_R3_R7_t6  -1
     x_R7_T1_A4  seq_R3_R7_t7  -1
@@ -1942,18 +1852,15 @@ COLUMNS
     x_R7_T1_B4  Obj       3600.4769500641114
     x_R7_T1_B4  once_R7   1
     x_R7_T1_B4  slot_T1_B4  1
-    x_R7_T1_B4  seq_R3_R7_t4  -1
     x_R7_T1_B4  seq_R3_R7_t5  -1
     x_R7_T1_B4  seq_R3_R7_t6  -1
     x_R7_T1_B4  seq_R3_R7_t7  -1
     x_R7_T1_B4  seq_R3_R7_t8  -1
     x_R7_T1_B4  seq_R3_R7_t9  -1
-    x_R7_T1_B4  cap_T1_B3  1
     x_R7_T1_B4  cap_T1_B4  1
     x_R7_T1_A5  Obj       4000.5299445156793
     x_R7_T1_A5  once_R7   1
     x_R7_T1_A5  slot_T1_A5  1
-    x_R7_T1_A5  seq_R3_R7_t4  -1
     x_R7_T1_A5  seq_R3_R7_t5  -1
     x_R7_T1_A5  seq_R3_R7_t6  -1
     x_R7_T1_A5  seq_R3_R7_t7  -1
@@ -1966,7 +1873,6 @@ COLUMNS
     x_R7_T1_B5  Obj       4400.5829389672472
     x_R7_T1_B5  once_R7   1
     x_R7_T1_B5  slot_T1_B5  1
-    x_R7_T1_B5  seq_R3_R7_t4  -1
     x_R7_T1_B5  seq_R3_R7_t5  -1
     x_R7_T1_B5  seq_R3_R7_t6  -1
     x_R7_T1_B5  seq_R3_R7_t7  -1
@@ -1974,13 +1880,11 @@ COLUMNS
     x_R7_T1_B5  seq_R3_R7_t9  -1
     x_R7_T1_B5  seq_R3_R7_t10  -1
     x_R7_T1_B5  seq_R3_R7_t11  -1
-    x_R7_T1_B5  cap_T1_B3  1
     x_R7_T1_B5  cap_T1_B4  1
     x_R7_T1_B5  cap_T1_B5  1
     x_R7_T1_A6  Obj       4800.6359334188155
     x_R7_T1_A6  once_R7   1
     x_R7_T1_A6  slot_T1_A6  1
-    x_R7_T1_A6  seq_R3_R7_t4  -1
     x_R7_T1_A6  seq_R3_R7_t5  -1
     x_R7_T1_A6  seq_R3_R7_t6  -1
     x_R7_T1_A6  seq_R3_R7_t7  -1
@@ -1996,7 +1900,6 @@ COLUMNS
     x_R7_T1_B6  Obj       5200.6889278703838
     x_R7_T1_B6  once_R7   1
     x_R7_T1_B6  slot_T1_B6  1
-    x_R7_T1_B6  seq_R3_R7_t4  -1
     x_R7_T1_B6  seq_R3_R7_t5  -1
     x_R7_T1_B6  seq_R3_R7_t6  -1
     x_R7_T1_B6  seq_R3_R7_t7  -1
@@ -2006,14 +1909,12 @@ COLUMNS
     x_R7_T1_B6  seq_R3_R7_t11  -1
     x_R7_T1_B6  seq_R3_R7_t12  -1
     x_R7_T1_B6  seq_R3_R7_t13  -1
-    x_R7_T1_B6  cap_T1_B3  1
     x_R7_T1_B6  cap_T1_B4  1
     x_R7_T1_B6  cap_T1_B5  1
     x_R7_T1_B6  cap_T1_B6  1
     x_R7_T1_A7  Obj       5600.7419223219513
     x_R7_T1_A7  once_R7   1
     x_R7_T1_A7  slot_T1_A7  1
-    x_R7_T1_A7  seq_R3_R7_t4  -1
     x_R7_T1_A7  seq_R3_R7_t5  -1
     x_R7_T1_A7  seq_R3_R7_t6  -1
     x_R7_T1_A7  seq_R3_R7_t7  -1
@@ -2031,7 +1932,6 @@ COLUMNS
     x_R7_T1_B7  Obj       6000.7949167735196
     x_R7_T1_B7  once_R7   1
     x_R7_T1_B7  slot_T1_B7  1
-    x_R7_T1_B7  seq_R3_R7_t4  -1
     x_R7_T1_B7  seq_R3_R7_t5  -1
     x_R7_T1_B7  seq_R3_R7_t6  -1
     x_R7_T1_B7  seq_R3_R7_t7  -1
@@ -2043,14 +1943,12 @@ COLUMNS
     x_R7_T1_B7  seq_R3_R7_t13  -1
     x_R7_T1_B7  seq_R3_R7_t14  -1
     x_R7_T1_B7  seq_R3_R7_t15  -1
-    x_R7_T1_B7  cap_T1_B3  1
     x_R7_T1_B7  cap_T1_B4  1
     x_R7_T1_B7  cap_T1_B5  1
     x_R7_T1_B7  cap_T1_B6  1
     x_R7_T1_A8  Obj       6400.847911225087
     x_R7_T1_A8  once_R7   1
     x_R7_T1_A8  slot_T1_A8  1
-    x_R7_T1_A8  seq_R3_R7_t4  -1
     x_R7_T1_A8  seq_R3_R7_t5  -1
     x_R7_T1_A8  seq_R3_R7_t6  -1
     x_R7_T1_A8  seq_R3_R7_t7  -1
@@ -2070,7 +1968,6 @@ COLUMNS
     x_R7_T1_B8  Obj       6800.9009056766554
     x_R7_T1_B8  once_R7   1
     x_R7_T1_B8  slot_T1_B8  1
-    x_R7_T1_B8  seq_R3_R7_t4  -1
     x_R7_T1_B8  seq_R3_R7_t5  -1
     x_R7_T1_B8  seq_R3_R7_t6  -1
     x_R7_T1_B8  seq_R3_R7_t7  -1
@@ -2084,14 +1981,12 @@ COLUMNS
     x_R7_T1_B8  seq_R3_R7_t15  -1
     x_R7_T1_B8  seq_R3_R7_t16  -1
     x_R7_T1_B8  seq_R3_R7_t17  -1
-    x_R7_T1_B8  cap_T1_B3  1
     x_R7_T1_B8  cap_T1_B4  1
     x_R7_T1_B8  cap_T1_B5  1
     x_R7_T1_B8  cap_T1_B6  1
     x_R7_T1_A9  Obj       7200.9539001282228
     x_R7_T1_A9  once_R7   1
     x_R7_T1_A9  slot_T1_A9  1
-    x_R7_T1_A9  seq_R3_R7_t4  -1
     x_R7_T1_A9  seq_R3_R7_t5  -1
     x_R7_T1_A9  seq_R3_R7_t6  -1
     x_R7_T1_A9  seq_R3_R7_t7  -1
@@ -2113,7 +2008,6 @@ COLUMNS
     x_R7_T1_B9  Obj       7601.0068945797912
     x_R7_T1_B9  once_R7   1
     x_R7_T1_B9  slot_T1_B9  1
-    x_R7_T1_B9  seq_R3_R7_t4  -1
     x_R7_T1_B9  seq_R3_R7_t5  -1
     x_R7_T1_B9  seq_R3_R7_t6  -1
     x_R7_T1_B9  seq_R3_R7_t7  -1
@@ -2129,14 +2023,12 @@ COLUMNS
     x_R7_T1_B9  seq_R3_R7_t17  -1
     x_R7_T1_B9  seq_R3_R7_t18  -1
     x_R7_T1_B9  seq_R3_R7_t19  -1
-    x_R7_T1_B9  cap_T1_B3  1
     x_R7_T1_B9  cap_T1_B4  1
     x_R7_T1_B9  cap_T1_B5  1
     x_R7_T1_B9  cap_T1_B6  1
     x_R7_T1_A10  Obj       8001.0598890313586
     x_R7_T1_A10  once_R7   1
     x_R7_T1_A10  slot_T1_A10  1
-    x_R7_T1_A10  seq_R3_R7_t4  -1
     x_R7_T1_A10  seq_R3_R7_t5  -1
     x_R7_T1_A10  seq_R3_R7_t6  -1
     x_R7_T1_A10  seq_R3_R7_t7  -1
@@ -2159,7 +2051,6 @@ COLUMNS
     x_R7_T1_A10  cap_T1_A6  1
     x_R7_T1_B10  Obj       8401.1128834829269
     x_R7_T1_B10  once_R7   1
-    x_R7_T1_B10  seq_R3_R7_t4  -1
     x_R7_T1_B10  seq_R3_R7_t5  -1
     x_R7_T1_B10  seq_R3_R7_t6  -1
     x_R7_T1_B10  seq_R3_R7_t7  -1
@@ -2176,7 +2067,6 @@ COLUMNS
     x_R7_T1_B10  seq_R3_R7_t18  -1
     x_R7_T1_B10  seq_R3_R7_t19  -1
     x_R7_T1_B10  seq_R3_R7_t20  -1
-    x_R7_T1_B10  cap_T1_B3  1
     x_R7_T1_B10  cap_T1_B4  1
     x_R7_T1_B10  cap_T1_B5  1
     x_R7_T1_B10  cap_T1_B6  1
@@ -2189,7 +2079,6 @@ RHS
     RHS_V     once_R5   1
     RHS_V     once_R6   1
     RHS_V     once_R7   1
-    RHS_V     slot_T1_A1  1
     RHS_V     slot_T1_A2  1
     RHS_V     slot_T1_B2  1
     RHS_V     slot_T1_A3  1
@@ -2211,13 +2100,10 @@ RHS
     RHS_V     cap_T1_A4  4
     RHS_V     cap_T1_A5  4
     RHS_V     cap_T1_A6  4
-    RHS_V     cap_T1_B3  4
     RHS_V     cap_T1_B4  4
     RHS_V     cap_T1_B5  4
     RHS_V     cap_T1_B6  4
 BOUNDS
- BV BOUND     x_R1_T1_A1
- BV BOUND     x_R1_T1_B1
  BV BOUND     x_R1_T1_A2
  BV BOUND     x_R1_T1_B2
  BV BOUND     x_R1_T1_A3
@@ -2310,7 +2196,6 @@ BOUNDS
  BV BOUND     x_R6_T1_A8
  BV BOUND     x_R6_T1_B8
  BV BOUND     x_R6_T1_A9
- BV BOUND     x_R7_T1_A1
  BV BOUND     x_R7_T1_A2
  BV BOUND     x_R7_T1_B2
  BV BOUND     x_R7_T1_A3

@@ -8,8 +8,6 @@ ROWS
  E  once_R5 
  E  once_R6 
  E  once_R7 
- L  slot_T1_A1
- L  slot_T2_A1
  L  slot_T1_A2
  L  slot_T2_A2
  L  slot_T1_B2
@@ -74,7 +72,6 @@ ROWS
  L  seq_R2_R3_t17
  L  seq_R2_R3_t18
  L  seq_R2_R3_t19
- L  seq_R2_R3_t20
  L  seq_R3_R7_t5
  L  seq_R3_R7_t6
  L  seq_R3_R7_t7
@@ -89,9 +86,6 @@ ROWS
  L  seq_R3_R7_t16
  L  seq_R3_R7_t17
  L  seq_R3_R7_t18
- L  seq_R3_R7_t19
- L  seq_R4_R5_t3
- L  seq_R4_R5_t4
  L  seq_R4_R5_t5
  L  seq_R4_R5_t6
  L  seq_R4_R5_t7
@@ -139,23 +133,18 @@ ROWS
  L  seq_R7_R1_t16
  L  seq_R7_R1_t17
  L  seq_R7_R1_t18
- L  seq_R7_R1_t19
  L  cap_T1_A3
  L  cap_T1_A4
  L  cap_T1_A5
  L  cap_T1_A6
- L  cap_T1_B3
  L  cap_T1_B4
  L  cap_T1_B5
- L  cap_T1_B6
  L  cap_T2_A3
  L  cap_T2_A4
  L  cap_T2_A5
  L  cap_T2_A6
- L  cap_T2_B3
  L  cap_T2_B4
  L  cap_T2_B5
- L  cap_T2_B6
 COLUMNS
     MARK0000  'MARKER'                 'INTORG'
     x_R1_T1_A2  Obj       1600.2119778062718
@@ -199,7 +188,6 @@ COLUMNS
     x_R1_T1_B3  seq_R7_R1_t5  -1
     x_R1_T1_B3  seq_R7_R1_t6  -1
     x_R1_T1_B3  seq_R7_R1_t7  -1
-    x_R1_T1_B3  cap_T1_B3  1
     x_R1_T2_B3  Obj       2800.3709611609756
     x_R1_T2_B3  once_R1   1
     x_R1_T2_B3  slot_T2_B3  1
@@ -209,7 +197,6 @@ COLUMNS
     x_R1_T2_B3  seq_R7_R1_t5  -1
     x_R1_T2_B3  seq_R7_R1_t6  -1
     x_R1_T2_B3  seq_R7_R1_t7  -1
-    x_R1_T2_B3  cap_T2_B3  1
     x_R1_T1_A4  Obj       3200.4239556125435
     x_R1_T1_A4  once_R1   1
     x_R1_T1_A4  slot_T1_A4  1
@@ -249,7 +236,6 @@ COLUMNS
     x_R1_T1_B4  seq_R7_R1_t7  -1
     x_R1_T1_B4  seq_R7_R1_t8  -1
     x_R1_T1_B4  seq_R7_R1_t9  -1
-    x_R1_T1_B4  cap_T1_B3  1
     x_R1_T1_B4  cap_T1_B4  1
     x_R1_T2_B4  Obj       3600.4769500641114
     x_R1_T2_B4  once_R1   1
@@ -264,7 +250,6 @@ COLUMNS
     x_R1_T2_B4  seq_R7_R1_t7  -1
     x_R1_T2_B4  seq_R7_R1_t8  -1
     x_R1_T2_B4  seq_R7_R1_t9  -1
-    x_R1_T2_B4  cap_T2_B3  1
     x_R1_T2_B4  cap_T2_B4  1
     x_R1_T1_A5  Obj       4000.5299445156793
     x_R1_T1_A5  once_R1   1
@@ -319,7 +304,6 @@ COLUMNS
     x_R1_T1_B5  seq_R7_R1_t9  -1
     x_R1_T1_B5  seq_R7_R1_t10  -1
     x_R1_T1_B5  seq_R7_R1_t11  -1
-    x_R1_T1_B5  cap_T1_B3  1
     x_R1_T1_B5  cap_T1_B4  1
     x_R1_T1_B5  cap_T1_B5  1
     x_R1_T2_B5  Obj       4400.5829389672472
@@ -339,7 +323,6 @@ COLUMNS
     x_R1_T2_B5  seq_R7_R1_t9  -1
     x_R1_T2_B5  seq_R7_R1_t10  -1
     x_R1_T2_B5  seq_R7_R1_t11  -1
-    x_R1_T2_B5  cap_T2_B3  1
     x_R1_T2_B5  cap_T2_B4  1
     x_R1_T2_B5  cap_T2_B5  1
     x_R1_T1_A6  Obj       4800.6359334188155
@@ -409,10 +392,8 @@ COLUMNS
     x_R1_T1_B6  seq_R7_R1_t11  -1
     x_R1_T1_B6  seq_R7_R1_t12  -1
     x_R1_T1_B6  seq_R7_R1_t13  -1
-    x_R1_T1_B6  cap_T1_B3  1
     x_R1_T1_B6  cap_T1_B4  1
     x_R1_T1_B6  cap_T1_B5  1
-    x_R1_T1_B6  cap_T1_B6  1
     x_R1_T2_B6  Obj       5200.6889278703838
     x_R1_T2_B6  once_R1   1
     x_R1_T2_B6  slot_T2_B6  1
@@ -434,10 +415,8 @@ COLUMNS
     x_R1_T2_B6  seq_R7_R1_t11  -1
     x_R1_T2_B6  seq_R7_R1_t12  -1
     x_R1_T2_B6  seq_R7_R1_t13  -1
-    x_R1_T2_B6  cap_T2_B3  1
     x_R1_T2_B6  cap_T2_B4  1
     x_R1_T2_B6  cap_T2_B5  1
-    x_R1_T2_B6  cap_T2_B6  1
     x_R1_T1_A7  Obj       5600.7419223219513
     x_R1_T1_A7  once_R1   1
     x_R1_T1_A7  slot_T1_A7  1
@@ -517,10 +496,8 @@ COLUMNS
     x_R1_T1_B7  seq_R7_R1_t13  -1
     x_R1_T1_B7  seq_R7_R1_t14  -1
     x_R1_T1_B7  seq_R7_R1_t15  -1
-    x_R1_T1_B7  cap_T1_B3  1
     x_R1_T1_B7  cap_T1_B4  1
     x_R1_T1_B7  cap_T1_B5  1
-    x_R1_T1_B7  cap_T1_B6  1
     x_R1_T2_B7  Obj       6000.7949167735196
     x_R1_T2_B7  once_R1   1
     x_R1_T2_B7  slot_T2_B7  1
@@ -546,10 +523,8 @@ COLUMNS
     x_R1_T2_B7  seq_R7_R1_t13  -1
     x_R1_T2_B7  seq_R7_R1_t14  -1
     x_R1_T2_B7  seq_R7_R1_t15  -1
-    x_R1_T2_B7  cap_T2_B3  1
     x_R1_T2_B7  cap_T2_B4  1
     x_R1_T2_B7  cap_T2_B5  1
-    x_R1_T2_B7  cap_T2_B6  1
     x_R1_T1_A8  Obj       6400.847911225087
     x_R1_T1_A8  once_R1   1
     x_R1_T1_A8  slot_T1_A8  1
@@ -641,10 +616,8 @@ COLUMNS
     x_R1_T1_B8  seq_R7_R1_t15  -1
     x_R1_T1_B8  seq_R7_R1_t16  -1
     x_R1_T1_B8  seq_R7_R1_t17  -1
-    x_R1_T1_B8  cap_T1_B3  1
     x_R1_T1_B8  cap_T1_B4  1
     x_R1_T1_B8  cap_T1_B5  1
-    x_R1_T1_B8  cap_T1_B6  1
     x_R1_T2_B8  Obj       6800.9009056766554
     x_R1_T2_B8  once_R1   1
     x_R1_T2_B8  slot_T2_B8  1
@@ -674,10 +647,8 @@ COLUMNS
     x_R1_T2_B8  seq_R7_R1_t15  -1
     x_R1_T2_B8  seq_R7_R1_t16  -1
     x_R1_T2_B8  seq_R7_R1_t17  -1
-    x_R1_T2_B8  cap_T2_B3  1
     x_R1_T2_B8  cap_T2_B4  1
     x_R1_T2_B8  cap_T2_B5  1
-    x_R1_T2_B8  cap_T2_B6  1
     x_R1_T1_A9  Obj       7200.9539001282228
     x_R1_T1_A9  once_R1   1
     x_R1_T1_A9  slot_T1_A9  1
@@ -748,43 +719,6 @@ COLUMNS
     x_R1_T2_A9  cap_T2_A4  1
     x_R1_T2_A9  cap_T2_A5  1
     x_R1_T2_A9  cap_T2_A6  1
-    x_R1_T1_B9  Obj       7601.0068945797912
-    x_R1_T1_B9  once_R1   1
-    x_R1_T1_B9  slot_T1_B9  1
-    x_R1_T1_B9  seq_R1_R6_t5  1
-    x_R1_T1_B9  seq_R1_R6_t6  1
-    x_R1_T1_B9  seq_R1_R6_t7  1
-    x_R1_T1_B9  seq_R1_R6_t8  1
-    x_R1_T1_B9  seq_R1_R6_t9  1
-    x_R1_T1_B9  seq_R1_R6_t10  1
-    x_R1_T1_B9  seq_R1_R6_t11  1
-    x_R1_T1_B9  seq_R1_R6_t12  1
-    x_R1_T1_B9  seq_R1_R6_t13  1
-    x_R1_T1_B9  seq_R1_R6_t14  1
-    x_R1_T1_B9  seq_R1_R6_t15  1
-    x_R1_T1_B9  seq_R1_R6_t16  1
-    x_R1_T1_B9  seq_R1_R6_t17  1
-    x_R1_T1_B9  seq_R1_R6_t18  1
-    x_R1_T1_B9  seq_R1_R6_t19  1
-    x_R1_T1_B9  seq_R7_R1_t5  -1
-    x_R1_T1_B9  seq_R7_R1_t6  -1
-    x_R1_T1_B9  seq_R7_R1_t7  -1
-    x_R1_T1_B9  seq_R7_R1_t8  -1
-    x_R1_T1_B9  seq_R7_R1_t9  -1
-    x_R1_T1_B9  seq_R7_R1_t10  -1
-    x_R1_T1_B9  seq_R7_R1_t11  -1
-    x_R1_T1_B9  seq_R7_R1_t12  -1
-    x_R1_T1_B9  seq_R7_R1_t13  -1
-    x_R1_T1_B9  seq_R7_R1_t14  -1
-    x_R1_T1_B9  seq_R7_R1_t15  -1
-    x_R1_T1_B9  seq_R7_R1_t16  -1
-    x_R1_T1_B9  seq_R7_R1_t17  -1
-    x_R1_T1_B9  seq_R7_R1_t18  -1
-    x_R1_T1_B9  seq_R7_R1_t19  -1
-    x_R1_T1_B9  cap_T1_B3  1
-    x_R1_T1_B9  cap_T1_B4  1
-    x_R1_T1_B9  cap_T1_B5  1
-    x_R1_T1_B9  cap_T1_B6  1
     x_R1_T2_B9  Obj       7601.0068945797912
     x_R1_T2_B9  once_R1   1
     x_R1_T2_B9  slot_T2_B9  1
@@ -817,11 +751,8 @@ COLUMNS
     x_R1_T2_B9  seq_R7_R1_t16  -1
     x_R1_T2_B9  seq_R7_R1_t17  -1
     x_R1_T2_B9  seq_R7_R1_t18  -1
-    x_R1_T2_B9  seq_R7_R1_t19  -1
-    x_R1_T2_B9  cap_T2_B3  1
     x_R1_T2_B9  cap_T2_B4  1
     x_R1_T2_B9  cap_T2_B5  1
-    x_R1_T2_B9  cap_T2_B6  1
     x_R2_T1_A2  Obj       1600.2119778062718
     x_R2_T1_A2  once_R2   1
     x_R2_T1_A2  slot_T1_A2  1
@@ -988,7 +919,6 @@ COLUMNS
     x_R2_T1_B6  seq_R2_R3_t13  1
     x_R2_T1_B6  cap_T1_B4  1
     x_R2_T1_B6  cap_T1_B5  1
-    x_R2_T1_B6  cap_T1_B6  1
     x_R2_T2_B6  Obj       5200.6889278703838
     x_R2_T2_B6  once_R2   1
     x_R2_T2_B6  slot_T2_B6  1
@@ -1003,7 +933,6 @@ COLUMNS
     x_R2_T2_B6  seq_R2_R3_t13  1
     x_R2_T2_B6  cap_T2_B4  1
     x_R2_T2_B6  cap_T2_B5  1
-    x_R2_T2_B6  cap_T2_B6  1
     x_R2_T1_A7  Obj       5600.7419223219513
     x_R2_T1_A7  once_R2   1
     x_R2_T1_A7  slot_T1_A7  1
@@ -1054,7 +983,6 @@ COLUMNS
     x_R2_T1_B7  seq_R2_R3_t15  1
     x_R2_T1_B7  cap_T1_B4  1
     x_R2_T1_B7  cap_T1_B5  1
-    x_R2_T1_B7  cap_T1_B6  1
     x_R2_T2_B7  Obj       6000.7949167735196
     x_R2_T2_B7  once_R2   1
     x_R2_T2_B7  slot_T2_B7  1
@@ -1071,7 +999,6 @@ COLUMNS
     x_R2_T2_B7  seq_R2_R3_t15  1
     x_R2_T2_B7  cap_T2_B4  1
     x_R2_T2_B7  cap_T2_B5  1
-    x_R2_T2_B7  cap_T2_B6  1
     x_R2_T1_A8  Obj       6400.847911225087
     x_R2_T1_A8  once_R2   1
     x_R2_T1_A8  slot_T1_A8  1
@@ -1128,7 +1055,6 @@ COLUMNS
     x_R2_T1_B8  seq_R2_R3_t17  1
     x_R2_T1_B8  cap_T1_B4  1
     x_R2_T1_B8  cap_T1_B5  1
-    x_R2_T1_B8  cap_T1_B6  1
     x_R2_T2_B8  Obj       6800.9009056766554
     x_R2_T2_B8  once_R2   1
     x_R2_T2_B8  slot_T2_B8  1
@@ -1147,7 +1073,6 @@ COLUMNS
     x_R2_T2_B8  seq_R2_R3_t17  1
     x_R2_T2_B8  cap_T2_B4  1
     x_R2_T2_B8  cap_T2_B5  1
-    x_R2_T2_B8  cap_T2_B6  1
     x_R2_T1_A9  Obj       7200.9539001282228
     x_R2_T1_A9  once_R2   1
     x_R2_T1_A9  slot_T1_A9  1
@@ -1210,7 +1135,6 @@ COLUMNS
     x_R2_T1_B9  seq_R2_R3_t19  1
     x_R2_T1_B9  cap_T1_B4  1
     x_R2_T1_B9  cap_T1_B5  1
-    x_R2_T1_B9  cap_T1_B6  1
     x_R2_T2_B9  Obj       7601.0068945797912
     x_R2_T2_B9  once_R2   1
     x_R2_T2_B9  slot_T2_B9  1
@@ -1231,30 +1155,6 @@ COLUMNS
     x_R2_T2_B9  seq_R2_R3_t19  1
     x_R2_T2_B9  cap_T2_B4  1
     x_R2_T2_B9  cap_T2_B5  1
-    x_R2_T2_B9  cap_T2_B6  1
-    x_R2_T1_A10  Obj       8001.0598890313586
-    x_R2_T1_A10  once_R2   1
-    x_R2_T1_A10  slot_T1_A10  1
-    x_R2_T1_A10  seq_R2_R3_t5  1
-    x_R2_T1_A10  seq_R2_R3_t6  1
-    x_R2_T1_A10  seq_R2_R3_t7  1
-    x_R2_T1_A10  seq_R2_R3_t8  1
-    x_R2_T1_A10  seq_R2_R3_t9  1
-    x_R2_T1_A10  seq_R2_R3_t10  1
-    x_R2_T1_A10  seq_R2_R3_t11  1
-    x_R2_T1_A10  seq_R2_R3_t12  1
-    x_R2_T1_A10  seq_R2_R3_t13  1
-    x_R2_T1_A10  seq_R2_R3_t14  1
-    x_R2_T1_A10  seq_R2_R3_t15  1
-    x_R2_T1_A10  seq_R2_R3_t16  1
-    x_R2_T1_A10  seq_R2_R3_t17  1
-    x_R2_T1_A10  seq_R2_R3_t18  1
-    x_R2_T1_A10  seq_R2_R3_t19  1
-    x_R2_T1_A10  seq_R2_R3_t20  1
-    x_R2_T1_A10  cap_T1_A3  1
-    x_R2_T1_A10  cap_T1_A4  1
-    x_R2_T1_A10  cap_T1_A5  1
-    x_R2_T1_A10  cap_T1_A6  1
     x_R3_T1_A2  Obj       1600.2119778062718
     x_R3_T1_A2  once_R3   1
     x_R3_T1_A2  slot_T1_A2  1
@@ -1296,7 +1196,6 @@ COLUMNS
     x_R3_T1_B3  seq_R3_R7_t5  1
     x_R3_T1_B3  seq_R3_R7_t6  1
     x_R3_T1_B3  seq_R3_R7_t7  1
-    x_R3_T1_B3  cap_T1_B3  1
     x_R3_T2_B3  Obj       2800.3709611609756
     x_R3_T2_B3  once_R3   1
     x_R3_T2_B3  slot_T2_B3  1
@@ -1306,7 +1205,6 @@ COLUMNS
     x_R3_T2_B3  seq_R3_R7_t5  1
     x_R3_T2_B3  seq_R3_R7_t6  1
     x_R3_T2_B3  seq_R3_R7_t7  1
-    x_R3_T2_B3  cap_T2_B3  1
     x_R3_T1_A4  Obj       3200.4239556125435
     x_R3_T1_A4  once_R3   1
     x_R3_T1_A4  slot_T1_A4  1
@@ -1346,7 +1244,6 @@ COLUMNS
     x_R3_T1_B4  seq_R3_R7_t7  1
     x_R3_T1_B4  seq_R3_R7_t8  1
     x_R3_T1_B4  seq_R3_R7_t9  1
-    x_R3_T1_B4  cap_T1_B3  1
     x_R3_T1_B4  cap_T1_B4  1
     x_R3_T2_B4  Obj       3600.4769500641114
     x_R3_T2_B4  once_R3   1
@@ -1361,7 +1258,6 @@ COLUMNS
     x_R3_T2_B4  seq_R3_R7_t7  1
     x_R3_T2_B4  seq_R3_R7_t8  1
     x_R3_T2_B4  seq_R3_R7_t9  1
-    x_R3_T2_B4  cap_T2_B3  1
     x_R3_T2_B4  cap_T2_B4  1
     x_R3_T1_A5  Obj       4000.5299445156793
     x_R3_T1_A5  once_R3   1
@@ -1416,7 +1312,6 @@ COLUMNS
     x_R3_T1_B5  seq_R3_R7_t9  1
     x_R3_T1_B5  seq_R3_R7_t10  1
     x_R3_T1_B5  seq_R3_R7_t11  1
-    x_R3_T1_B5  cap_T1_B3  1
     x_R3_T1_B5  cap_T1_B4  1
     x_R3_T1_B5  cap_T1_B5  1
     x_R3_T2_B5  Obj       4400.5829389672472
@@ -1436,7 +1331,6 @@ COLUMNS
     x_R3_T2_B5  seq_R3_R7_t9  1
     x_R3_T2_B5  seq_R3_R7_t10  1
     x_R3_T2_B5  seq_R3_R7_t11  1
-    x_R3_T2_B5  cap_T2_B3  1
     x_R3_T2_B5  cap_T2_B4  1
     x_R3_T2_B5  cap_T2_B5  1
     x_R3_T1_A6  Obj       4800.6359334188155
@@ -1506,10 +1400,8 @@ COLUMNS
     x_R3_T1_B6  seq_R3_R7_t11  1
     x_R3_T1_B6  seq_R3_R7_t12  1
     x_R3_T1_B6  seq_R3_R7_t13  1
-    x_R3_T1_B6  cap_T1_B3  1
     x_R3_T1_B6  cap_T1_B4  1
     x_R3_T1_B6  cap_T1_B5  1
-    x_R3_T1_B6  cap_T1_B6  1
     x_R3_T2_B6  Obj       5200.6889278703838
     x_R3_T2_B6  once_R3   1
     x_R3_T2_B6  slot_T2_B6  1
@@ -1531,10 +1423,8 @@ COLUMNS
     x_R3_T2_B6  seq_R3_R7_t11  1
     x_R3_T2_B6  seq_R3_R7_t12  1
     x_R3_T2_B6  seq_R3_R7_t13  1
-    x_R3_T2_B6  cap_T2_B3  1
     x_R3_T2_B6  cap_T2_B4  1
     x_R3_T2_B6  cap_T2_B5  1
-    x_R3_T2_B6  cap_T2_B6  1
     x_R3_T1_A7  Obj       5600.7419223219513
     x_R3_T1_A7  once_R3   1
     x_R3_T1_A7  slot_T1_A7  1
@@ -1614,10 +1504,8 @@ COLUMNS
     x_R3_T1_B7  seq_R3_R7_t13  1
     x_R3_T1_B7  seq_R3_R7_t14  1
     x_R3_T1_B7  seq_R3_R7_t15  1
-    x_R3_T1_B7  cap_T1_B3  1
     x_R3_T1_B7  cap_T1_B4  1
     x_R3_T1_B7  cap_T1_B5  1
-    x_R3_T1_B7  cap_T1_B6  1
     x_R3_T2_B7  Obj       6000.7949167735196
     x_R3_T2_B7  once_R3   1
     x_R3_T2_B7  slot_T2_B7  1
@@ -1643,10 +1531,8 @@ COLUMNS
     x_R3_T2_B7  seq_R3_R7_t13  1
     x_R3_T2_B7  seq_R3_R7_t14  1
     x_R3_T2_B7  seq_R3_R7_t15  1
-    x_R3_T2_B7  cap_T2_B3  1
     x_R3_T2_B7  cap_T2_B4  1
     x_R3_T2_B7  cap_T2_B5  1
-    x_R3_T2_B7  cap_T2_B6  1
     x_R3_T1_A8  Obj       6400.847911225087
     x_R3_T1_A8  once_R3   1
     x_R3_T1_A8  slot_T1_A8  1
@@ -1738,10 +1624,8 @@ COLUMNS
     x_R3_T1_B8  seq_R3_R7_t15  1
     x_R3_T1_B8  seq_R3_R7_t16  1
     x_R3_T1_B8  seq_R3_R7_t17  1
-    x_R3_T1_B8  cap_T1_B3  1
     x_R3_T1_B8  cap_T1_B4  1
     x_R3_T1_B8  cap_T1_B5  1
-    x_R3_T1_B8  cap_T1_B6  1
     x_R3_T2_B8  Obj       6800.9009056766554
     x_R3_T2_B8  once_R3   1
     x_R3_T2_B8  slot_T2_B8  1
@@ -1771,10 +1655,8 @@ COLUMNS
     x_R3_T2_B8  seq_R3_R7_t15  1
     x_R3_T2_B8  seq_R3_R7_t16  1
     x_R3_T2_B8  seq_R3_R7_t17  1
-    x_R3_T2_B8  cap_T2_B3  1
     x_R3_T2_B8  cap_T2_B4  1
     x_R3_T2_B8  cap_T2_B5  1
-    x_R3_T2_B8  cap_T2_B6  1
     x_R3_T1_A9  Obj       7200.9539001282228
     x_R3_T1_A9  once_R3   1
     x_R3_T1_A9  slot_T1_A9  1
@@ -1845,122 +1727,33 @@ COLUMNS
     x_R3_T2_A9  cap_T2_A4  1
     x_R3_T2_A9  cap_T2_A5  1
     x_R3_T2_A9  cap_T2_A6  1
-    x_R3_T1_B9  Obj       7601.0068945797912
-    x_R3_T1_B9  once_R3   1
-    x_R3_T1_B9  slot_T1_B9  1
-    x_R3_T1_B9  seq_R2_R3_t5  -1
-    x_R3_T1_B9  seq_R2_R3_t6  -1
-    x_R3_T1_B9  seq_R2_R3_t7  -1
-    x_R3_T1_B9  seq_R2_R3_t8  -1
-    x_R3_T1_B9  seq_R2_R3_t9  -1
-    x_R3_T1_B9  seq_R2_R3_t10  -1
-    x_R3_T1_B9  seq_R2_R3_t11  -1
-    x_R3_T1_B9  seq_R2_R3_t12  -1
-    x_R3_T1_B9  seq_R2_R3_t13  -1
-    x_R3_T1_B9  seq_R2_R3_t14  -1
-    x_R3_T1_B9  seq_R2_R3_t15  -1
-    x_R3_T1_B9  seq_R2_R3_t16  -1
-    x_R3_T1_B9  seq_R2_R3_t17  -1
-    x_R3_T1_B9  seq_R2_R3_t18  -1
-    x_R3_T1_B9  seq_R2_R3_t19  -1
-    x_R3_T1_B9  seq_R3_R7_t5  1
-    x_R3_T1_B9  seq_R3_R7_t6  1
-    x_R3_T1_B9  seq_R3_R7_t7  1
-    x_R3_T1_B9  seq_R3_R7_t8  1
-    x_R3_T1_B9  seq_R3_R7_t9  1
-    x_R3_T1_B9  seq_R3_R7_t10  1
-    x_R3_T1_B9  seq_R3_R7_t11  1
-    x_R3_T1_B9  seq_R3_R7_t12  1
-    x_R3_T1_B9  seq_R3_R7_t13  1
-    x_R3_T1_B9  seq_R3_R7_t14  1
-    x_R3_T1_B9  seq_R3_R7_t15  1
-    x_R3_T1_B9  seq_R3_R7_t16  1
-    x_R3_T1_B9  seq_R3_R7_t17  1
-    x_R3_T1_B9  seq_R3_R7_t18  1
-    x_R3_T1_B9  seq_R3_R7_t19  1
-    x_R3_T1_B9  cap_T1_B3  1
-    x_R3_T1_B9  cap_T1_B4  1
-    x_R3_T1_B9  cap_T1_B5  1
-    x_R3_T1_B9  cap_T1_B6  1
-    x_R3_T2_B9  Obj       7601.0068945797912
-    x_R3_T2_B9  once_R3   1
-    x_R3_T2_B9  slot_T2_B9  1
-    x_R3_T2_B9  seq_R2_R3_t5  -1
-    x_R3_T2_B9  seq_R2_R3_t6  -1
-    x_R3_T2_B9  seq_R2_R3_t7  -1
-    x_R3_T2_B9  seq_R2_R3_t8  -1
-    x_R3_T2_B9  seq_R2_R3_t9  -1
-    x_R3_T2_B9  seq_R2_R3_t10  -1
-    x_R3_T2_B9  seq_R2_R3_t11  -1
-    x_R3_T2_B9  seq_R2_R3_t12  -1
-    x_R3_T2_B9  seq_R2_R3_t13  -1
-    x_R3_T2_B9  seq_R2_R3_t14  -1
-    x_R3_T2_B9  seq_R2_R3_t15  -1
-    x_R3_T2_B9  seq_R2_R3_t16  -1
-    x_R3_T2_B9  seq_R2_R3_t17  -1
-    x_R3_T2_B9  seq_R2_R3_t18  -1
-    x_R3_T2_B9  seq_R2_R3_t19  -1
-    x_R3_T2_B9  seq_R3_R7_t5  1
-    x_R3_T2_B9  seq_R3_R7_t6  1
-    x_R3_T2_B9  seq_R3_R7_t7  1
-    x_R3_T2_B9  seq_R3_R7_t8  1
-    x_R3_T2_B9  seq_R3_R7_t9  1
-    x_R3_T2_B9  seq_R3_R7_t10  1
-    x_R3_T2_B9  seq_R3_R7_t11  1
-    x_R3_T2_B9  seq_R3_R7_t12  1
-    x_R3_T2_B9  seq_R3_R7_t13  1
-    x_R3_T2_B9  seq_R3_R7_t14  1
-    x_R3_T2_B9  seq_R3_R7_t15  1
-    x_R3_T2_B9  seq_R3_R7_t16  1
-    x_R3_T2_B9  seq_R3_R7_t17  1
-    x_R3_T2_B9  seq_R3_R7_t18  1
-    x_R3_T2_B9  seq_R3_R7_t19  1
-    x_R3_T2_B9  cap_T2_B3  1
-    x_R3_T2_B9  cap_T2_B4  1
-    x_R3_T2_B9  cap_T2_B5  1
-    x_R3_T2_B9  cap_T2_B6  1
     x_R4_T1_A1  Obj       800.10598890313588
     x_R4_T1_A1  once_R4   1
-    x_R4_T1_A1  slot_T1_A1  1
     x_R4_T2_A1  Obj       800.10598890313588
     x_R4_T2_A1  once_R4   1
-    x_R4_T2_A1  slot_T2_A1  1
-    x_R4_T1_B1  Obj       1200.1589833547039
-    x_R4_T1_B1  once_R4   1
-    x_R4_T1_B1  seq_R4_R5_t3  1
     x_R4_T1_A2  Obj       1600.2119778062718
     x_R4_T1_A2  once_R4   1
     x_R4_T1_A2  slot_T1_A2  1
-    x_R4_T1_A2  seq_R4_R5_t3  1
-    x_R4_T1_A2  seq_R4_R5_t4  1
     x_R4_T1_A2  seq_R6_R4_t4  -1
     x_R4_T2_A2  Obj       1600.2119778062718
     x_R4_T2_A2  once_R4   1
     x_R4_T2_A2  slot_T2_A2  1
-    x_R4_T2_A2  seq_R4_R5_t3  1
-    x_R4_T2_A2  seq_R4_R5_t4  1
     x_R4_T2_A2  seq_R6_R4_t4  -1
     x_R4_T1_B2  Obj       2000.2649722578396
     x_R4_T1_B2  once_R4   1
     x_R4_T1_B2  slot_T1_B2  1
-    x_R4_T1_B2  seq_R4_R5_t3  1
-    x_R4_T1_B2  seq_R4_R5_t4  1
     x_R4_T1_B2  seq_R4_R5_t5  1
     x_R4_T1_B2  seq_R6_R4_t4  -1
     x_R4_T1_B2  seq_R6_R4_t5  -1
     x_R4_T2_B2  Obj       2000.2649722578396
     x_R4_T2_B2  once_R4   1
     x_R4_T2_B2  slot_T2_B2  1
-    x_R4_T2_B2  seq_R4_R5_t3  1
-    x_R4_T2_B2  seq_R4_R5_t4  1
     x_R4_T2_B2  seq_R4_R5_t5  1
     x_R4_T2_B2  seq_R6_R4_t4  -1
     x_R4_T2_B2  seq_R6_R4_t5  -1
     x_R4_T1_A3  Obj       2400.3179667094078
     x_R4_T1_A3  once_R4   1
     x_R4_T1_A3  slot_T1_A3  1
-    x_R4_T1_A3  seq_R4_R5_t3  1
-    x_R4_T1_A3  seq_R4_R5_t4  1
     x_R4_T1_A3  seq_R4_R5_t5  1
     x_R4_T1_A3  seq_R4_R5_t6  1
     x_R4_T1_A3  seq_R6_R4_t4  -1
@@ -1970,8 +1763,6 @@ COLUMNS
     x_R4_T2_A3  Obj       2400.3179667094078
     x_R4_T2_A3  once_R4   1
     x_R4_T2_A3  slot_T2_A3  1
-    x_R4_T2_A3  seq_R4_R5_t3  1
-    x_R4_T2_A3  seq_R4_R5_t4  1
     x_R4_T2_A3  seq_R4_R5_t5  1
     x_R4_T2_A3  seq_R4_R5_t6  1
     x_R4_T2_A3  seq_R6_R4_t4  -1
@@ -1981,8 +1772,6 @@ COLUMNS
     x_R4_T1_B3  Obj       2800.3709611609756
     x_R4_T1_B3  once_R4   1
     x_R4_T1_B3  slot_T1_B3  1
-    x_R4_T1_B3  seq_R4_R5_t3  1
-    x_R4_T1_B3  seq_R4_R5_t4  1
     x_R4_T1_B3  seq_R4_R5_t5  1
     x_R4_T1_B3  seq_R4_R5_t6  1
     x_R4_T1_B3  seq_R4_R5_t7  1
@@ -1990,12 +1779,9 @@ COLUMNS
     x_R4_T1_B3  seq_R6_R4_t5  -1
     x_R4_T1_B3  seq_R6_R4_t6  -1
     x_R4_T1_B3  seq_R6_R4_t7  -1
-    x_R4_T1_B3  cap_T1_B3  1
     x_R4_T2_B3  Obj       2800.3709611609756
     x_R4_T2_B3  once_R4   1
     x_R4_T2_B3  slot_T2_B3  1
-    x_R4_T2_B3  seq_R4_R5_t3  1
-    x_R4_T2_B3  seq_R4_R5_t4  1
     x_R4_T2_B3  seq_R4_R5_t5  1
     x_R4_T2_B3  seq_R4_R5_t6  1
     x_R4_T2_B3  seq_R4_R5_t7  1
@@ -2003,12 +1789,9 @@ COLUMNS
     x_R4_T2_B3  seq_R6_R4_t5  -1
     x_R4_T2_B3  seq_R6_R4_t6  -1
     x_R4_T2_B3  seq_R6_R4_t7  -1
-    x_R4_T2_B3  cap_T2_B3  1
     x_R4_T1_A4  Obj       3200.4239556125435
     x_R4_T1_A4  once_R4   1
     x_R4_T1_A4  slot_T1_A4  1
-    x_R4_T1_A4  seq_R4_R5_t3  1
-    x_R4_T1_A4  seq_R4_R5_t4  1
     x_R4_T1_A4  seq_R4_R5_t5  1
     x_R4_T1_A4  seq_R4_R5_t6  1
     x_R4_T1_A4  seq_R4_R5_t7  1
@@ -2023,8 +1806,6 @@ COLUMNS
     x_R4_T2_A4  Obj       3200.4239556125435
     x_R4_T2_A4  once_R4   1
     x_R4_T2_A4  slot_T2_A4  1
-    x_R4_T2_A4  seq_R4_R5_t3  1
-    x_R4_T2_A4  seq_R4_R5_t4  1
     x_R4_T2_A4  seq_R4_R5_t5  1
     x_R4_T2_A4  seq_R4_R5_t6  1
     x_R4_T2_A4  seq_R4_R5_t7  1
@@ -2039,8 +1820,6 @@ COLUMNS
     x_R4_T1_B4  Obj       3600.4769500641114
     x_R4_T1_B4  once_R4   1
     x_R4_T1_B4  slot_T1_B4  1
-    x_R4_T1_B4  seq_R4_R5_t3  1
-    x_R4_T1_B4  seq_R4_R5_t4  1
     x_R4_T1_B4  seq_R4_R5_t5  1
     x_R4_T1_B4  seq_R4_R5_t6  1
     x_R4_T1_B4  seq_R4_R5_t7  1
@@ -2052,13 +1831,10 @@ COLUMNS
     x_R4_T1_B4  seq_R6_R4_t7  -1
     x_R4_T1_B4  seq_R6_R4_t8  -1
     x_R4_T1_B4  seq_R6_R4_t9  -1
-    x_R4_T1_B4  cap_T1_B3  1
     x_R4_T1_B4  cap_T1_B4  1
     x_R4_T2_B4  Obj       3600.4769500641114
     x_R4_T2_B4  once_R4   1
     x_R4_T2_B4  slot_T2_B4  1
-    x_R4_T2_B4  seq_R4_R5_t3  1
-    x_R4_T2_B4  seq_R4_R5_t4  1
     x_R4_T2_B4  seq_R4_R5_t5  1
     x_R4_T2_B4  seq_R4_R5_t6  1
     x_R4_T2_B4  seq_R4_R5_t7  1
@@ -2070,13 +1846,10 @@ COLUMNS
     x_R4_T2_B4  seq_R6_R4_t7  -1
     x_R4_T2_B4  seq_R6_R4_t8  -1
     x_R4_T2_B4  seq_R6_R4_t9  -1
-    x_R4_T2_B4  cap_T2_B3  1
     x_R4_T2_B4  cap_T2_B4  1
     x_R4_T1_A5  Obj       4000.5299445156793
     x_R4_T1_A5  once_R4   1
     x_R4_T1_A5  slot_T1_A5  1
-    x_R4_T1_A5  seq_R4_R5_t3  1
-    x_R4_T1_A5  seq_R4_R5_t4  1
     x_R4_T1_A5  seq_R4_R5_t5  1
     x_R4_T1_A5  seq_R4_R5_t6  1
     x_R4_T1_A5  seq_R4_R5_t7  1
@@ -2096,8 +1869,6 @@ COLUMNS
     x_R4_T2_A5  Obj       4000.5299445156793
     x_R4_T2_A5  once_R4   1
     x_R4_T2_A5  slot_T2_A5  1
-    x_R4_T2_A5  seq_R4_R5_t3  1
-    x_R4_T2_A5  seq_R4_R5_t4  1
     x_R4_T2_A5  seq_R4_R5_t5  1
     x_R4_T2_A5  seq_R4_R5_t6  1
     x_R4_T2_A5  seq_R4_R5_t7  1
@@ -2117,8 +1888,6 @@ COLUMNS
     x_R4_T1_B5  Obj       4400.5829389672472
     x_R4_T1_B5  once_R4   1
     x_R4_T1_B5  slot_T1_B5  1
-    x_R4_T1_B5  seq_R4_R5_t3  1
-    x_R4_T1_B5  seq_R4_R5_t4  1
     x_R4_T1_B5  seq_R4_R5_t5  1
     x_R4_T1_B5  seq_R4_R5_t6  1
     x_R4_T1_B5  seq_R4_R5_t7  1
@@ -2134,14 +1903,11 @@ COLUMNS
     x_R4_T1_B5  seq_R6_R4_t9  -1
     x_R4_T1_B5  seq_R6_R4_t10  -1
     x_R4_T1_B5  seq_R6_R4_t11  -1
-    x_R4_T1_B5  cap_T1_B3  1
     x_R4_T1_B5  cap_T1_B4  1
     x_R4_T1_B5  cap_T1_B5  1
     x_R4_T2_B5  Obj       4400.5829389672472
     x_R4_T2_B5  once_R4   1
     x_R4_T2_B5  slot_T2_B5  1
-    x_R4_T2_B5  seq_R4_R5_t3  1
-    x_R4_T2_B5  seq_R4_R5_t4  1
     x_R4_T2_B5  seq_R4_R5_t5  1
     x_R4_T2_B5  seq_R4_R5_t6  1
     x_R4_T2_B5  seq_R4_R5_t7  1
@@ -2157,14 +1923,11 @@ COLUMNS
     x_R4_T2_B5  seq_R6_R4_t9  -1
     x_R4_T2_B5  seq_R6_R4_t10  -1
     x_R4_T2_B5  seq_R6_R4_t11  -1
-    x_R4_T2_B5  cap_T2_B3  1
     x_R4_T2_B5  cap_T2_B4  1
     x_R4_T2_B5  cap_T2_B5  1
     x_R4_T1_A6  Obj       4800.6359334188155
     x_R4_T1_A6  once_R4   1
     x_R4_T1_A6  slot_T1_A6  1
-    x_R4_T1_A6  seq_R4_R5_t3  1
-    x_R4_T1_A6  seq_R4_R5_t4  1
     x_R4_T1_A6  seq_R4_R5_t5  1
     x_R4_T1_A6  seq_R4_R5_t6  1
     x_R4_T1_A6  seq_R4_R5_t7  1
@@ -2189,8 +1952,6 @@ COLUMNS
     x_R4_T2_A6  Obj       4800.6359334188155
     x_R4_T2_A6  once_R4   1
     x_R4_T2_A6  slot_T2_A6  1
-    x_R4_T2_A6  seq_R4_R5_t3  1
-    x_R4_T2_A6  seq_R4_R5_t4  1
     x_R4_T2_A6  seq_R4_R5_t5  1
     x_R4_T2_A6  seq_R4_R5_t6  1
     x_R4_T2_A6  seq_R4_R5_t7  1
@@ -2215,8 +1976,6 @@ COLUMNS
     x_R4_T1_B6  Obj       5200.6889278703838
     x_R4_T1_B6  once_R4   1
     x_R4_T1_B6  slot_T1_B6  1
-    x_R4_T1_B6  seq_R4_R5_t3  1
-    x_R4_T1_B6  seq_R4_R5_t4  1
     x_R4_T1_B6  seq_R4_R5_t5  1
     x_R4_T1_B6  seq_R4_R5_t6  1
     x_R4_T1_B6  seq_R4_R5_t7  1
@@ -2236,15 +1995,11 @@ COLUMNS
     x_R4_T1_B6  seq_R6_R4_t11  -1
     x_R4_T1_B6  seq_R6_R4_t12  -1
     x_R4_T1_B6  seq_R6_R4_t13  -1
-    x_R4_T1_B6  cap_T1_B3  1
     x_R4_T1_B6  cap_T1_B4  1
     x_R4_T1_B6  cap_T1_B5  1
-    x_R4_T1_B6  cap_T1_B6  1
     x_R4_T2_B6  Obj       5200.6889278703838
     x_R4_T2_B6  once_R4   1
     x_R4_T2_B6  slot_T2_B6  1
-    x_R4_T2_B6  seq_R4_R5_t3  1
-    x_R4_T2_B6  seq_R4_R5_t4  1
     x_R4_T2_B6  seq_R4_R5_t5  1
     x_R4_T2_B6  seq_R4_R5_t6  1
     x_R4_T2_B6  seq_R4_R5_t7  1
@@ -2264,15 +2019,11 @@ COLUMNS
     x_R4_T2_B6  seq_R6_R4_t11  -1
     x_R4_T2_B6  seq_R6_R4_t12  -1
     x_R4_T2_B6  seq_R6_R4_t13  -1
-    x_R4_T2_B6  cap_T2_B3  1
     x_R4_T2_B6  cap_T2_B4  1
     x_R4_T2_B6  cap_T2_B5  1
-    x_R4_T2_B6  cap_T2_B6  1
     x_R4_T1_A7  Obj       5600.7419223219513
     x_R4_T1_A7  once_R4   1
     x_R4_T1_A7  slot_T1_A7  1
-    x_R4_T1_A7  seq_R4_R5_t3  1
-    x_R4_T1_A7  seq_R4_R5_t4  1
     x_R4_T1_A7  seq_R4_R5_t5  1
     x_R4_T1_A7  seq_R4_R5_t6  1
     x_R4_T1_A7  seq_R4_R5_t7  1
@@ -2301,8 +2052,6 @@ COLUMNS
     x_R4_T2_A7  Obj       5600.7419223219513
     x_R4_T2_A7  once_R4   1
     x_R4_T2_A7  slot_T2_A7  1
-    x_R4_T2_A7  seq_R4_R5_t3  1
-    x_R4_T2_A7  seq_R4_R5_t4  1
     x_R4_T2_A7  seq_R4_R5_t5  1
     x_R4_T2_A7  seq_R4_R5_t6  1
     x_R4_T2_A7  seq_R4_R5_t7  1
@@ -2331,8 +2080,6 @@ COLUMNS
     x_R4_T1_B7  Obj       6000.7949167735196
     x_R4_T1_B7  once_R4   1
     x_R4_T1_B7  slot_T1_B7  1
-    x_R4_T1_B7  seq_R4_R5_t3  1
-    x_R4_T1_B7  seq_R4_R5_t4  1
     x_R4_T1_B7  seq_R4_R5_t5  1
     x_R4_T1_B7  seq_R4_R5_t6  1
     x_R4_T1_B7  seq_R4_R5_t7  1
@@ -2356,15 +2103,11 @@ COLUMNS
     x_R4_T1_B7  seq_R6_R4_t13  -1
     x_R4_T1_B7  seq_R6_R4_t14  -1
     x_R4_T1_B7  seq_R6_R4_t15  -1
-    x_R4_T1_B7  cap_T1_B3  1
     x_R4_T1_B7  cap_T1_B4  1
     x_R4_T1_B7  cap_T1_B5  1
-    x_R4_T1_B7  cap_T1_B6  1
     x_R4_T2_B7  Obj       6000.7949167735196
     x_R4_T2_B7  once_R4   1
     x_R4_T2_B7  slot_T2_B7  1
-    x_R4_T2_B7  seq_R4_R5_t3  1
-    x_R4_T2_B7  seq_R4_R5_t4  1
     x_R4_T2_B7  seq_R4_R5_t5  1
     x_R4_T2_B7  seq_R4_R5_t6  1
     x_R4_T2_B7  seq_R4_R5_t7  1
@@ -2388,15 +2131,11 @@ COLUMNS
     x_R4_T2_B7  seq_R6_R4_t13  -1
     x_R4_T2_B7  seq_R6_R4_t14  -1
     x_R4_T2_B7  seq_R6_R4_t15  -1
-    x_R4_T2_B7  cap_T2_B3  1
     x_R4_T2_B7  cap_T2_B4  1
     x_R4_T2_B7  cap_T2_B5  1
-    x_R4_T2_B7  cap_T2_B6  1
     x_R4_T1_A8  Obj       6400.847911225087
     x_R4_T1_A8  once_R4   1
     x_R4_T1_A8  slot_T1_A8  1
-    x_R4_T1_A8  seq_R4_R5_t3  1
-    x_R4_T1_A8  seq_R4_R5_t4  1
     x_R4_T1_A8  seq_R4_R5_t5  1
     x_R4_T1_A8  seq_R4_R5_t6  1
     x_R4_T1_A8  seq_R4_R5_t7  1
@@ -2429,8 +2168,6 @@ COLUMNS
     x_R4_T2_A8  Obj       6400.847911225087
     x_R4_T2_A8  once_R4   1
     x_R4_T2_A8  slot_T2_A8  1
-    x_R4_T2_A8  seq_R4_R5_t3  1
-    x_R4_T2_A8  seq_R4_R5_t4  1
     x_R4_T2_A8  seq_R4_R5_t5  1
     x_R4_T2_A8  seq_R4_R5_t6  1
     x_R4_T2_A8  seq_R4_R5_t7  1
@@ -2463,8 +2200,6 @@ COLUMNS
     x_R4_T1_B8  Obj       6800.9009056766554
     x_R4_T1_B8  once_R4   1
     x_R4_T1_B8  slot_T1_B8  1
-    x_R4_T1_B8  seq_R4_R5_t3  1
-    x_R4_T1_B8  seq_R4_R5_t4  1
     x_R4_T1_B8  seq_R4_R5_t5  1
     x_R4_T1_B8  seq_R4_R5_t6  1
     x_R4_T1_B8  seq_R4_R5_t7  1
@@ -2492,15 +2227,11 @@ COLUMNS
     x_R4_T1_B8  seq_R6_R4_t15  -1
     x_R4_T1_B8  seq_R6_R4_t16  -1
     x_R4_T1_B8  seq_R6_R4_t17  -1
-    x_R4_T1_B8  cap_T1_B3  1
     x_R4_T1_B8  cap_T1_B4  1
     x_R4_T1_B8  cap_T1_B5  1
-    x_R4_T1_B8  cap_T1_B6  1
     x_R4_T2_B8  Obj       6800.9009056766554
     x_R4_T2_B8  once_R4   1
     x_R4_T2_B8  slot_T2_B8  1
-    x_R4_T2_B8  seq_R4_R5_t3  1
-    x_R4_T2_B8  seq_R4_R5_t4  1
     x_R4_T2_B8  seq_R4_R5_t5  1
     x_R4_T2_B8  seq_R4_R5_t6  1
     x_R4_T2_B8  seq_R4_R5_t7  1
@@ -2528,15 +2259,11 @@ COLUMNS
     x_R4_T2_B8  seq_R6_R4_t15  -1
     x_R4_T2_B8  seq_R6_R4_t16  -1
     x_R4_T2_B8  seq_R6_R4_t17  -1
-    x_R4_T2_B8  cap_T2_B3  1
     x_R4_T2_B8  cap_T2_B4  1
     x_R4_T2_B8  cap_T2_B5  1
-    x_R4_T2_B8  cap_T2_B6  1
     x_R4_T1_A9  Obj       7200.9539001282228
     x_R4_T1_A9  once_R4   1
     x_R4_T1_A9  slot_T1_A9  1
-    x_R4_T1_A9  seq_R4_R5_t3  1
-    x_R4_T1_A9  seq_R4_R5_t4  1
     x_R4_T1_A9  seq_R4_R5_t5  1
     x_R4_T1_A9  seq_R4_R5_t6  1
     x_R4_T1_A9  seq_R4_R5_t7  1
@@ -2573,8 +2300,6 @@ COLUMNS
     x_R4_T2_A9  Obj       7200.9539001282228
     x_R4_T2_A9  once_R4   1
     x_R4_T2_A9  slot_T2_A9  1
-    x_R4_T2_A9  seq_R4_R5_t3  1
-    x_R4_T2_A9  seq_R4_R5_t4  1
     x_R4_T2_A9  seq_R4_R5_t5  1
     x_R4_T2_A9  seq_R4_R5_t6  1
     x_R4_T2_A9  seq_R4_R5_t7  1
@@ -2611,8 +2336,6 @@ COLUMNS
     x_R4_T1_B9  Obj       7601.0068945797912
     x_R4_T1_B9  once_R4   1
     x_R4_T1_B9  slot_T1_B9  1
-    x_R4_T1_B9  seq_R4_R5_t3  1
-    x_R4_T1_B9  seq_R4_R5_t4  1
     x_R4_T1_B9  seq_R4_R5_t5  1
     x_R4_T1_B9  seq_R4_R5_t6  1
     x_R4_T1_B9  seq_R4_R5_t7  1
@@ -2644,15 +2367,11 @@ COLUMNS
     x_R4_T1_B9  seq_R6_R4_t17  -1
     x_R4_T1_B9  seq_R6_R4_t18  -1
     x_R4_T1_B9  seq_R6_R4_t19  -1
-    x_R4_T1_B9  cap_T1_B3  1
     x_R4_T1_B9  cap_T1_B4  1
     x_R4_T1_B9  cap_T1_B5  1
-    x_R4_T1_B9  cap_T1_B6  1
     x_R4_T2_B9  Obj       7601.0068945797912
     x_R4_T2_B9  once_R4   1
     x_R4_T2_B9  slot_T2_B9  1
-    x_R4_T2_B9  seq_R4_R5_t3  1
-    x_R4_T2_B9  seq_R4_R5_t4  1
     x_R4_T2_B9  seq_R4_R5_t5  1
     x_R4_T2_B9  seq_R4_R5_t6  1
     x_R4_T2_B9  seq_R4_R5_t7  1
@@ -2684,15 +2403,11 @@ COLUMNS
     x_R4_T2_B9  seq_R6_R4_t17  -1
     x_R4_T2_B9  seq_R6_R4_t18  -1
     x_R4_T2_B9  seq_R6_R4_t19  -1
-    x_R4_T2_B9  cap_T2_B3  1
     x_R4_T2_B9  cap_T2_B4  1
     x_R4_T2_B9  cap_T2_B5  1
-    x_R4_T2_B9  cap_T2_B6  1
     x_R4_T1_A10  Obj       8001.0598890313586
     x_R4_T1_A10  once_R4   1
     x_R4_T1_A10  slot_T1_A10  1
-    x_R4_T1_A10  seq_R4_R5_t3  1
-    x_R4_T1_A10  seq_R4_R5_t4  1
     x_R4_T1_A10  seq_R4_R5_t5  1
     x_R4_T1_A10  seq_R4_R5_t6  1
     x_R4_T1_A10  seq_R4_R5_t7  1
@@ -2733,8 +2448,6 @@ COLUMNS
     x_R4_T2_A10  Obj       8001.0598890313586
     x_R4_T2_A10  once_R4   1
     x_R4_T2_A10  slot_T2_A10  1
-    x_R4_T2_A10  seq_R4_R5_t3  1
-    x_R4_T2_A10  seq_R4_R5_t4  1
     x_R4_T2_A10  seq_R4_R5_t5  1
     x_R4_T2_A10  seq_R4_R5_t6  1
     x_R4_T2_A10  seq_R4_R5_t7  1
@@ -2772,73 +2485,47 @@ COLUMNS
     x_R4_T2_A10  cap_T2_A4  1
     x_R4_T2_A10  cap_T2_A5  1
     x_R4_T2_A10  cap_T2_A6  1
-    x_R5_T1_A1  Obj       800.10598890313588
-    x_R5_T1_A1  once_R5   1
-    x_R5_T1_A1  slot_T1_A1  1
-    x_R5_T2_A1  Obj       800.10598890313588
-    x_R5_T2_A1  once_R5   1
-    x_R5_T2_A1  slot_T2_A1  1
     x_R5_T1_A2  Obj       1600.2119778062718
     x_R5_T1_A2  once_R5   1
     x_R5_T1_A2  slot_T1_A2  1
-    x_R5_T1_A2  seq_R4_R5_t3  -1
-    x_R5_T1_A2  seq_R4_R5_t4  -1
     x_R5_T2_A2  Obj       1600.2119778062718
     x_R5_T2_A2  once_R5   1
     x_R5_T2_A2  slot_T2_A2  1
-    x_R5_T2_A2  seq_R4_R5_t3  -1
-    x_R5_T2_A2  seq_R4_R5_t4  -1
     x_R5_T1_B2  Obj       2000.2649722578396
     x_R5_T1_B2  once_R5   1
     x_R5_T1_B2  slot_T1_B2  1
-    x_R5_T1_B2  seq_R4_R5_t3  -1
-    x_R5_T1_B2  seq_R4_R5_t4  -1
     x_R5_T1_B2  seq_R4_R5_t5  -1
     x_R5_T2_B2  Obj       2000.2649722578396
     x_R5_T2_B2  once_R5   1
     x_R5_T2_B2  slot_T2_B2  1
-    x_R5_T2_B2  seq_R4_R5_t3  -1
-    x_R5_T2_B2  seq_R4_R5_t4  -1
     x_R5_T2_B2  seq_R4_R5_t5  -1
     x_R5_T1_A3  Obj       2400.3179667094078
     x_R5_T1_A3  once_R5   1
     x_R5_T1_A3  slot_T1_A3  1
-    x_R5_T1_A3  seq_R4_R5_t3  -1
-    x_R5_T1_A3  seq_R4_R5_t4  -1
     x_R5_T1_A3  seq_R4_R5_t5  -1
     x_R5_T1_A3  seq_R4_R5_t6  -1
     x_R5_T1_A3  cap_T1_A3  1
     x_R5_T2_A3  Obj       2400.3179667094078
     x_R5_T2_A3  once_R5   1
     x_R5_T2_A3  slot_T2_A3  1
-    x_R5_T2_A3  seq_R4_R5_t3  -1
-    x_R5_T2_A3  seq_R4_R5_t4  -1
     x_R5_T2_A3  seq_R4_R5_t5  -1
     x_R5_T2_A3  seq_R4_R5_t6  -1
     x_R5_T2_A3  cap_T2_A3  1
     x_R5_T1_B3  Obj       2800.3709611609756
     x_R5_T1_B3  once_R5   1
     x_R5_T1_B3  slot_T1_B3  1
-    x_R5_T1_B3  seq_R4_R5_t3  -1
-    x_R5_T1_B3  seq_R4_R5_t4  -1
     x_R5_T1_B3  seq_R4_R5_t5  -1
     x_R5_T1_B3  seq_R4_R5_t6  -1
     x_R5_T1_B3  seq_R4_R5_t7  -1
-    x_R5_T1_B3  cap_T1_B3  1
     x_R5_T2_B3  Obj       2800.3709611609756
     x_R5_T2_B3  once_R5   1
     x_R5_T2_B3  slot_T2_B3  1
-    x_R5_T2_B3  seq_R4_R5_t3  -1
-    x_R5_T2_B3  seq_R4_R5_t4  -1
     x_R5_T2_B3  seq_R4_R5_t5  -1
     x_R5_T2_B3  seq_R4_R5_t6  -1
     x_R5_T2_B3  seq_R4_R5_t7  -1
-    x_R5_T2_B3  cap_T2_B3  1
     x_R5_T1_A4  Obj       3200.4239556125435
     x_R5_T1_A4  once_R5   1
     x_R5_T1_A4  slot_T1_A4  1
-    x_R5_T1_A4  seq_R4_R5_t3  -1
-    x_R5_T1_A4  seq_R4_R5_t4  -1
     x_R5_T1_A4  seq_R4_R5_t5  -1
     x_R5_T1_A4  seq_R4_R5_t6  -1
     x_R5_T1_A4  seq_R4_R5_t7  -1
@@ -2848,8 +2535,6 @@ COLUMNS
     x_R5_T2_A4  Obj       3200.4239556125435
     x_R5_T2_A4  once_R5   1
     x_R5_T2_A4  slot_T2_A4  1
-    x_R5_T2_A4  seq_R4_R5_t3  -1
-    x_R5_T2_A4  seq_R4_R5_t4  -1
     x_R5_T2_A4  seq_R4_R5_t5  -1
     x_R5_T2_A4  seq_R4_R5_t6  -1
     x_R5_T2_A4  seq_R4_R5_t7  -1
@@ -2859,32 +2544,24 @@ COLUMNS
     x_R5_T1_B4  Obj       3600.4769500641114
     x_R5_T1_B4  once_R5   1
     x_R5_T1_B4  slot_T1_B4  1
-    x_R5_T1_B4  seq_R4_R5_t3  -1
-    x_R5_T1_B4  seq_R4_R5_t4  -1
     x_R5_T1_B4  seq_R4_R5_t5  -1
     x_R5_T1_B4  seq_R4_R5_t6  -1
     x_R5_T1_B4  seq_R4_R5_t7  -1
     x_R5_T1_B4  seq_R4_R5_t8  -1
     x_R5_T1_B4  seq_R4_R5_t9  -1
-    x_R5_T1_B4  cap_T1_B3  1
     x_R5_T1_B4  cap_T1_B4  1
     x_R5_T2_B4  Obj       3600.4769500641114
     x_R5_T2_B4  once_R5   1
     x_R5_T2_B4  slot_T2_B4  1
-    x_R5_T2_B4  seq_R4_R5_t3  -1
-    x_R5_T2_B4  seq_R4_R5_t4  -1
     x_R5_T2_B4  seq_R4_R5_t5  -1
     x_R5_T2_B4  seq_R4_R5_t6  -1
     x_R5_T2_B4  seq_R4_R5_t7  -1
     x_R5_T2_B4  seq_R4_R5_t8  -1
     x_R5_T2_B4  seq_R4_R5_t9  -1
-    x_R5_T2_B4  cap_T2_B3  1
     x_R5_T2_B4  cap_T2_B4  1
     x_R5_T1_A5  Obj       4000.5299445156793
     x_R5_T1_A5  once_R5   1
     x_R5_T1_A5  slot_T1_A5  1
-    x_R5_T1_A5  seq_R4_R5_t3  -1
-    x_R5_T1_A5  seq_R4_R5_t4  -1
     x_R5_T1_A5  seq_R4_R5_t5  -1
     x_R5_T1_A5  seq_R4_R5_t6  -1
     x_R5_T1_A5  seq_R4_R5_t7  -1
@@ -2897,8 +2574,6 @@ COLUMNS
     x_R5_T2_A5  Obj       4000.5299445156793
     x_R5_T2_A5  once_R5   1
     x_R5_T2_A5  slot_T2_A5  1
-    x_R5_T2_A5  seq_R4_R5_t3  -1
-    x_R5_T2_A5  seq_R4_R5_t4  -1
     x_R5_T2_A5  seq_R4_R5_t5  -1
     x_R5_T2_A5  seq_R4_R5_t6  -1
     x_R5_T2_A5  seq_R4_R5_t7  -1
@@ -2911,8 +2586,6 @@ COLUMNS
     x_R5_T1_B5  Obj       4400.5829389672472
     x_R5_T1_B5  once_R5   1
     x_R5_T1_B5  slot_T1_B5  1
-    x_R5_T1_B5  seq_R4_R5_t3  -1
-    x_R5_T1_B5  seq_R4_R5_t4  -1
     x_R5_T1_B5  seq_R4_R5_t5  -1
     x_R5_T1_B5  seq_R4_R5_t6  -1
     x_R5_T1_B5  seq_R4_R5_t7  -1
@@ -2920,14 +2593,11 @@ COLUMNS
     x_R5_T1_B5  seq_R4_R5_t9  -1
     x_R5_T1_B5  seq_R4_R5_t10  -1
     x_R5_T1_B5  seq_R4_R5_t11  -1
-    x_R5_T1_B5  cap_T1_B3  1
     x_R5_T1_B5  cap_T1_B4  1
     x_R5_T1_B5  cap_T1_B5  1
     x_R5_T2_B5  Obj       4400.5829389672472
     x_R5_T2_B5  once_R5   1
     x_R5_T2_B5  slot_T2_B5  1
-    x_R5_T2_B5  seq_R4_R5_t3  -1
-    x_R5_T2_B5  seq_R4_R5_t4  -1
     x_R5_T2_B5  seq_R4_R5_t5  -1
     x_R5_T2_B5  seq_R4_R5_t6  -1
     x_R5_T2_B5  seq_R4_R5_t7  -1
@@ -2935,14 +2605,11 @@ COLUMNS
     x_R5_T2_B5  seq_R4_R5_t9  -1
     x_R5_T2_B5  seq_R4_R5_t10  -1
     x_R5_T2_B5  seq_R4_R5_t11  -1
-    x_R5_T2_B5  cap_T2_B3  1
     x_R5_T2_B5  cap_T2_B4  1
     x_R5_T2_B5  cap_T2_B5  1
     x_R5_T1_A6  Obj       4800.6359334188155
     x_R5_T1_A6  once_R5   1
     x_R5_T1_A6  slot_T1_A6  1
-    x_R5_T1_A6  seq_R4_R5_t3  -1
-    x_R5_T1_A6  seq_R4_R5_t4  -1
     x_R5_T1_A6  seq_R4_R5_t5  -1
     x_R5_T1_A6  seq_R4_R5_t6  -1
     x_R5_T1_A6  seq_R4_R5_t7  -1
@@ -2958,8 +2625,6 @@ COLUMNS
     x_R5_T2_A6  Obj       4800.6359334188155
     x_R5_T2_A6  once_R5   1
     x_R5_T2_A6  slot_T2_A6  1
-    x_R5_T2_A6  seq_R4_R5_t3  -1
-    x_R5_T2_A6  seq_R4_R5_t4  -1
     x_R5_T2_A6  seq_R4_R5_t5  -1
     x_R5_T2_A6  seq_R4_R5_t6  -1
     x_R5_T2_A6  seq_R4_R5_t7  -1
@@ -2975,8 +2640,6 @@ COLUMNS
     x_R5_T1_B6  Obj       5200.6889278703838
     x_R5_T1_B6  once_R5   1
     x_R5_T1_B6  slot_T1_B6  1
-    x_R5_T1_B6  seq_R4_R5_t3  -1
-    x_R5_T1_B6  seq_R4_R5_t4  -1
     x_R5_T1_B6  seq_R4_R5_t5  -1
     x_R5_T1_B6  seq_R4_R5_t6  -1
     x_R5_T1_B6  seq_R4_R5_t7  -1
@@ -2986,15 +2649,11 @@ COLUMNS
     x_R5_T1_B6  seq_R4_R5_t11  -1
     x_R5_T1_B6  seq_R4_R5_t12  -1
     x_R5_T1_B6  seq_R4_R5_t13  -1
-    x_R5_T1_B6  cap_T1_B3  1
     x_R5_T1_B6  cap_T1_B4  1
     x_R5_T1_B6  cap_T1_B5  1
-    x_R5_T1_B6  cap_T1_B6  1
     x_R5_T2_B6  Obj       5200.6889278703838
     x_R5_T2_B6  once_R5   1
     x_R5_T2_B6  slot_T2_B6  1
-    x_R5_T2_B6  seq_R4_R5_t3  -1
-    x_R5_T2_B6  seq_R4_R5_t4  -1
     x_R5_T2_B6  seq_R4_R5_t5  -1
     x_R5_T2_B6  seq_R4_R5_t6  -1
     x_R5_T2_B6  seq_R4_R5_t7  -1
@@ -3004,15 +2663,11 @@ COLUMNS
     x_R5_T2_B6  seq_R4_R5_t11  -1
     x_R5_T2_B6  seq_R4_R5_t12  -1
     x_R5_T2_B6  seq_R4_R5_t13  -1
-    x_R5_T2_B6  cap_T2_B3  1
     x_R5_T2_B6  cap_T2_B4  1
     x_R5_T2_B6  cap_T2_B5  1
-    x_R5_T2_B6  cap_T2_B6  1
     x_R5_T1_A7  Obj       5600.7419223219513
     x_R5_T1_A7  once_R5   1
     x_R5_T1_A7  slot_T1_A7  1
-    x_R5_T1_A7  seq_R4_R5_t3  -1
-    x_R5_T1_A7  seq_R4_R5_t4  -1
     x_R5_T1_A7  seq_R4_R5_t5  -1
     x_R5_T1_A7  seq_R4_R5_t6  -1
     x_R5_T1_A7  seq_R4_R5_t7  -1
@@ -3030,8 +2685,6 @@ COLUMNS
     x_R5_T2_A7  Obj       5600.7419223219513
     x_R5_T2_A7  once_R5   1
     x_R5_T2_A7  slot_T2_A7  1
-    x_R5_T2_A7  seq_R4_R5_t3  -1
-    x_R5_T2_A7  seq_R4_R5_t4  -1
     x_R5_T2_A7  seq_R4_R5_t5  -1
     x_R5_T2_A7  seq_R4_R5_t6  -1
     x_R5_T2_A7  seq_R4_R5_t7  -1
@@ -3049,8 +2702,6 @@ COLUMNS
     x_R5_T1_B7  Obj       6000.7949167735196
     x_R5_T1_B7  once_R5   1
     x_R5_T1_B7  slot_T1_B7  1
-    x_R5_T1_B7  seq_R4_R5_t3  -1
-    x_R5_T1_B7  seq_R4_R5_t4  -1
     x_R5_T1_B7  seq_R4_R5_t5  -1
     x_R5_T1_B7  seq_R4_R5_t6  -1
     x_R5_T1_B7  seq_R4_R5_t7  -1
@@ -3062,15 +2713,11 @@ COLUMNS
     x_R5_T1_B7  seq_R4_R5_t13  -1
     x_R5_T1_B7  seq_R4_R5_t14  -1
     x_R5_T1_B7  seq_R4_R5_t15  -1
-    x_R5_T1_B7  cap_T1_B3  1
     x_R5_T1_B7  cap_T1_B4  1
     x_R5_T1_B7  cap_T1_B5  1
-    x_R5_T1_B7  cap_T1_B6  1
     x_R5_T2_B7  Obj       6000.7949167735196
     x_R5_T2_B7  once_R5   1
     x_R5_T2_B7  slot_T2_B7  1
-    x_R5_T2_B7  seq_R4_R5_t3  -1
-    x_R5_T2_B7  seq_R4_R5_t4  -1
     x_R5_T2_B7  seq_R4_R5_t5  -1
     x_R5_T2_B7  seq_R4_R5_t6  -1
     x_R5_T2_B7  seq_R4_R5_t7  -1
@@ -3082,15 +2729,11 @@ COLUMNS
     x_R5_T2_B7  seq_R4_R5_t13  -1
     x_R5_T2_B7  seq_R4_R5_t14  -1
     x_R5_T2_B7  seq_R4_R5_t15  -1
-    x_R5_T2_B7  cap_T2_B3  1
     x_R5_T2_B7  cap_T2_B4  1
     x_R5_T2_B7  cap_T2_B5  1
-    x_R5_T2_B7  cap_T2_B6  1
     x_R5_T1_A8  Obj       6400.847911225087
     x_R5_T1_A8  once_R5   1
     x_R5_T1_A8  slot_T1_A8  1
-    x_R5_T1_A8  seq_R4_R5_t3  -1
-    x_R5_T1_A8  seq_R4_R5_t4  -1
     x_R5_T1_A8  seq_R4_R5_t5  -1
     x_R5_T1_A8  seq_R4_R5_t6  -1
     x_R5_T1_A8  seq_R4_R5_t7  -1
@@ -3110,8 +2753,6 @@ COLUMNS
     x_R5_T2_A8  Obj       6400.847911225087
     x_R5_T2_A8  once_R5   1
     x_R5_T2_A8  slot_T2_A8  1
-    x_R5_T2_A8  seq_R4_R5_t3  -1
-    x_R5_T2_A8  seq_R4_R5_t4  -1
     x_R5_T2_A8  seq_R4_R5_t5  -1
     x_R5_T2_A8  seq_R4_R5_t6  -1
     x_R5_T2_A8  seq_R4_R5_t7  -1
@@ -3131,8 +2772,6 @@ COLUMNS
     x_R5_T1_B8  Obj       6800.9009056766554
     x_R5_T1_B8  once_R5   1
     x_R5_T1_B8  slot_T1_B8  1
-    x_R5_T1_B8  seq_R4_R5_t3  -1
-    x_R5_T1_B8  seq_R4_R5_t4  -1
     x_R5_T1_B8  seq_R4_R5_t5  -1
     x_R5_T1_B8  seq_R4_R5_t6  -1
     x_R5_T1_B8  seq_R4_R5_t7  -1
@@ -3146,15 +2785,11 @@ COLUMNS
     x_R5_T1_B8  seq_R4_R5_t15  -1
     x_R5_T1_B8  seq_R4_R5_t16  -1
     x_R5_T1_B8  seq_R4_R5_t17  -1
-    x_R5_T1_B8  cap_T1_B3  1
     x_R5_T1_B8  cap_T1_B4  1
     x_R5_T1_B8  cap_T1_B5  1
-    x_R5_T1_B8  cap_T1_B6  1
     x_R5_T2_B8  Obj       6800.9009056766554
     x_R5_T2_B8  once_R5   1
     x_R5_T2_B8  slot_T2_B8  1
-    x_R5_T2_B8  seq_R4_R5_t3  -1
-    x_R5_T2_B8  seq_R4_R5_t4  -1
     x_R5_T2_B8  seq_R4_R5_t5  -1
     x_R5_T2_B8  seq_R4_R5_t6  -1
     x_R5_T2_B8  seq_R4_R5_t7  -1
@@ -3168,15 +2803,11 @@ COLUMNS
     x_R5_T2_B8  seq_R4_R5_t15  -1
     x_R5_T2_B8  seq_R4_R5_t16  -1
     x_R5_T2_B8  seq_R4_R5_t17  -1
-    x_R5_T2_B8  cap_T2_B3  1
     x_R5_T2_B8  cap_T2_B4  1
     x_R5_T2_B8  cap_T2_B5  1
-    x_R5_T2_B8  cap_T2_B6  1
     x_R5_T1_A9  Obj       7200.9539001282228
     x_R5_T1_A9  once_R5   1
     x_R5_T1_A9  slot_T1_A9  1
-    x_R5_T1_A9  seq_R4_R5_t3  -1
-    x_R5_T1_A9  seq_R4_R5_t4  -1
     x_R5_T1_A9  seq_R4_R5_t5  -1
     x_R5_T1_A9  seq_R4_R5_t6  -1
     x_R5_T1_A9  seq_R4_R5_t7  -1
@@ -3198,8 +2829,6 @@ COLUMNS
     x_R5_T2_A9  Obj       7200.9539001282228
     x_R5_T2_A9  once_R5   1
     x_R5_T2_A9  slot_T2_A9  1
-    x_R5_T2_A9  seq_R4_R5_t3  -1
-    x_R5_T2_A9  seq_R4_R5_t4  -1
     x_R5_T2_A9  seq_R4_R5_t5  -1
     x_R5_T2_A9  seq_R4_R5_t6  -1
     x_R5_T2_A9  seq_R4_R5_t7  -1
@@ -3221,8 +2850,6 @@ COLUMNS
     x_R5_T1_B9  Obj       7601.0068945797912
     x_R5_T1_B9  once_R5   1
     x_R5_T1_B9  slot_T1_B9  1
-    x_R5_T1_B9  seq_R4_R5_t3  -1
-    x_R5_T1_B9  seq_R4_R5_t4  -1
     x_R5_T1_B9  seq_R4_R5_t5  -1
     x_R5_T1_B9  seq_R4_R5_t6  -1
     x_R5_T1_B9  seq_R4_R5_t7  -1
@@ -3238,15 +2865,11 @@ COLUMNS
     x_R5_T1_B9  seq_R4_R5_t17  -1
     x_R5_T1_B9  seq_R4_R5_t18  -1
     x_R5_T1_B9  seq_R4_R5_t19  -1
-    x_R5_T1_B9  cap_T1_B3  1
     x_R5_T1_B9  cap_T1_B4  1
     x_R5_T1_B9  cap_T1_B5  1
-    x_R5_T1_B9  cap_T1_B6  1
     x_R5_T2_B9  Obj       7601.0068945797912
     x_R5_T2_B9  once_R5   1
     x_R5_T2_B9  slot_T2_B9  1
-    x_R5_T2_B9  seq_R4_R5_t3  -1
-    x_R5_T2_B9  seq_R4_R5_t4  -1
     x_R5_T2_B9  seq_R4_R5_t5  -1
     x_R5_T2_B9  seq_R4_R5_t6  -1
     x_R5_T2_B9  seq_R4_R5_t7  -1
@@ -3262,15 +2885,11 @@ COLUMNS
     x_R5_T2_B9  seq_R4_R5_t17  -1
     x_R5_T2_B9  seq_R4_R5_t18  -1
     x_R5_T2_B9  seq_R4_R5_t19  -1
-    x_R5_T2_B9  cap_T2_B3  1
     x_R5_T2_B9  cap_T2_B4  1
     x_R5_T2_B9  cap_T2_B5  1
-    x_R5_T2_B9  cap_T2_B6  1
     x_R5_T1_A10  Obj       8001.0598890313586
     x_R5_T1_A10  once_R5   1
     x_R5_T1_A10  slot_T1_A10  1
-    x_R5_T1_A10  seq_R4_R5_t3  -1
-    x_R5_T1_A10  seq_R4_R5_t4  -1
     x_R5_T1_A10  seq_R4_R5_t5  -1
     x_R5_T1_A10  seq_R4_R5_t6  -1
     x_R5_T1_A10  seq_R4_R5_t7  -1
@@ -3294,8 +2913,6 @@ COLUMNS
     x_R5_T2_A10  Obj       8001.0598890313586
     x_R5_T2_A10  once_R5   1
     x_R5_T2_A10  slot_T2_A10  1
-    x_R5_T2_A10  seq_R4_R5_t3  -1
-    x_R5_T2_A10  seq_R4_R5_t4  -1
     x_R5_T2_A10  seq_R4_R5_t5  -1
     x_R5_T2_A10  seq_R4_R5_t6  -1
     x_R5_T2_A10  seq_R4_R5_t7  -1
@@ -3316,54 +2933,6 @@ COLUMNS
     x_R5_T2_A10  cap_T2_A4  1
     x_R5_T2_A10  cap_T2_A5  1
     x_R5_T2_A10  cap_T2_A6  1
-    x_R5_T1_B10  Obj       8401.1128834829269
-    x_R5_T1_B10  once_R5   1
-    x_R5_T1_B10  seq_R4_R5_t3  -1
-    x_R5_T1_B10  seq_R4_R5_t4  -1
-    x_R5_T1_B10  seq_R4_R5_t5  -1
-    x_R5_T1_B10  seq_R4_R5_t6  -1
-    x_R5_T1_B10  seq_R4_R5_t7  -1
-    x_R5_T1_B10  seq_R4_R5_t8  -1
-    x_R5_T1_B10  seq_R4_R5_t9  -1
-    x_R5_T1_B10  seq_R4_R5_t10  -1
-    x_R5_T1_B10  seq_R4_R5_t11  -1
-    x_R5_T1_B10  seq_R4_R5_t12  -1
-    x_R5_T1_B10  seq_R4_R5_t13  -1
-    x_R5_T1_B10  seq_R4_R5_t14  -1
-    x_R5_T1_B10  seq_R4_R5_t15  -1
-    x_R5_T1_B10  seq_R4_R5_t16  -1
-    x_R5_T1_B10  seq_R4_R5_t17  -1
-    x_R5_T1_B10  seq_R4_R5_t18  -1
-    x_R5_T1_B10  seq_R4_R5_t19  -1
-    x_R5_T1_B10  seq_R4_R5_t20  -1
-    x_R5_T1_B10  cap_T1_B3  1
-    x_R5_T1_B10  cap_T1_B4  1
-    x_R5_T1_B10  cap_T1_B5  1
-    x_R5_T1_B10  cap_T1_B6  1
-    x_R5_T2_B10  Obj       8401.1128834829269
-    x_R5_T2_B10  once_R5   1
-    x_R5_T2_B10  seq_R4_R5_t3  -1
-    x_R5_T2_B10  seq_R4_R5_t4  -1
-    x_R5_T2_B10  seq_R4_R5_t5  -1
-    x_R5_T2_B10  seq_R4_R5_t6  -1
-    x_R5_T2_B10  seq_R4_R5_t7  -1
-    x_R5_T2_B10  seq_R4_R5_t8  -1
-    x_R5_T2_B10  seq_R4_R5_t9  -1
-    x_R5_T2_B10  seq_R4_R5_t10  -1
-    x_R5_T2_B10  seq_R4_R5_t11  -1
-    x_R5_T2_B10  seq_R4_R5_t12  -1
-    x_R5_T2_B10  seq_R4_R5_t13  -1
-    x_R5_T2_B10  seq_R4_R5_t14  -1
-    x_R5_T2_B10  seq_R4_R5_t15  -1
-    x_R5_T2_B10  seq_R4_R5_t16  -1
-    x_R5_T2_B10  seq_R4_R5_t17  -1
-    x_R5_T2_B10  seq_R4_R5_t18  -1
-    x_R5_T2_B10  seq_R4_R5_t19  -1
-    x_R5_T2_B10  seq_R4_R5_t20  -1
-    x_R5_T2_B10  cap_T2_B3  1
-    x_R5_T2_B10  cap_T2_B4  1
-    x_R5_T2_B10  cap_T2_B5  1
-    x_R5_T2_B10  cap_T2_B6  1
     x_R6_T1_A2  Obj       1600.2119778062718
     x_R6_T1_A2  once_R6   1
     x_R6_T1_A2  slot_T1_A2  1
@@ -3412,7 +2981,6 @@ COLUMNS
     x_R6_T1_B3  seq_R6_R4_t5  1
     x_R6_T1_B3  seq_R6_R4_t6  1
     x_R6_T1_B3  seq_R6_R4_t7  1
-    x_R6_T1_B3  cap_T1_B3  1
     x_R6_T2_B3  Obj       2800.3709611609756
     x_R6_T2_B3  once_R6   1
     x_R6_T2_B3  slot_T2_B3  1
@@ -3423,7 +2991,6 @@ COLUMNS
     x_R6_T2_B3  seq_R6_R4_t5  1
     x_R6_T2_B3  seq_R6_R4_t6  1
     x_R6_T2_B3  seq_R6_R4_t7  1
-    x_R6_T2_B3  cap_T2_B3  1
     x_R6_T1_A4  Obj       3200.4239556125435
     x_R6_T1_A4  once_R6   1
     x_R6_T1_A4  slot_T1_A4  1
@@ -3466,7 +3033,6 @@ COLUMNS
     x_R6_T1_B4  seq_R6_R4_t7  1
     x_R6_T1_B4  seq_R6_R4_t8  1
     x_R6_T1_B4  seq_R6_R4_t9  1
-    x_R6_T1_B4  cap_T1_B3  1
     x_R6_T1_B4  cap_T1_B4  1
     x_R6_T2_B4  Obj       3600.4769500641114
     x_R6_T2_B4  once_R6   1
@@ -3482,7 +3048,6 @@ COLUMNS
     x_R6_T2_B4  seq_R6_R4_t7  1
     x_R6_T2_B4  seq_R6_R4_t8  1
     x_R6_T2_B4  seq_R6_R4_t9  1
-    x_R6_T2_B4  cap_T2_B3  1
     x_R6_T2_B4  cap_T2_B4  1
     x_R6_T1_A5  Obj       4000.5299445156793
     x_R6_T1_A5  once_R6   1
@@ -3540,7 +3105,6 @@ COLUMNS
     x_R6_T1_B5  seq_R6_R4_t9  1
     x_R6_T1_B5  seq_R6_R4_t10  1
     x_R6_T1_B5  seq_R6_R4_t11  1
-    x_R6_T1_B5  cap_T1_B3  1
     x_R6_T1_B5  cap_T1_B4  1
     x_R6_T1_B5  cap_T1_B5  1
     x_R6_T2_B5  Obj       4400.5829389672472
@@ -3561,7 +3125,6 @@ COLUMNS
     x_R6_T2_B5  seq_R6_R4_t9  1
     x_R6_T2_B5  seq_R6_R4_t10  1
     x_R6_T2_B5  seq_R6_R4_t11  1
-    x_R6_T2_B5  cap_T2_B3  1
     x_R6_T2_B5  cap_T2_B4  1
     x_R6_T2_B5  cap_T2_B5  1
     x_R6_T1_A6  Obj       4800.6359334188155
@@ -3634,10 +3197,8 @@ COLUMNS
     x_R6_T1_B6  seq_R6_R4_t11  1
     x_R6_T1_B6  seq_R6_R4_t12  1
     x_R6_T1_B6  seq_R6_R4_t13  1
-    x_R6_T1_B6  cap_T1_B3  1
     x_R6_T1_B6  cap_T1_B4  1
     x_R6_T1_B6  cap_T1_B5  1
-    x_R6_T1_B6  cap_T1_B6  1
     x_R6_T2_B6  Obj       5200.6889278703838
     x_R6_T2_B6  once_R6   1
     x_R6_T2_B6  slot_T2_B6  1
@@ -3660,10 +3221,8 @@ COLUMNS
     x_R6_T2_B6  seq_R6_R4_t11  1
     x_R6_T2_B6  seq_R6_R4_t12  1
     x_R6_T2_B6  seq_R6_R4_t13  1
-    x_R6_T2_B6  cap_T2_B3  1
     x_R6_T2_B6  cap_T2_B4  1
     x_R6_T2_B6  cap_T2_B5  1
-    x_R6_T2_B6  cap_T2_B6  1
     x_R6_T1_A7  Obj       5600.7419223219513
     x_R6_T1_A7  once_R6   1
     x_R6_T1_A7  slot_T1_A7  1
@@ -3746,10 +3305,8 @@ COLUMNS
     x_R6_T1_B7  seq_R6_R4_t13  1
     x_R6_T1_B7  seq_R6_R4_t14  1
     x_R6_T1_B7  seq_R6_R4_t15  1
-    x_R6_T1_B7  cap_T1_B3  1
     x_R6_T1_B7  cap_T1_B4  1
     x_R6_T1_B7  cap_T1_B5  1
-    x_R6_T1_B7  cap_T1_B6  1
     x_R6_T2_B7  Obj       6000.7949167735196
     x_R6_T2_B7  once_R6   1
     x_R6_T2_B7  slot_T2_B7  1
@@ -3776,10 +3333,8 @@ COLUMNS
     x_R6_T2_B7  seq_R6_R4_t13  1
     x_R6_T2_B7  seq_R6_R4_t14  1
     x_R6_T2_B7  seq_R6_R4_t15  1
-    x_R6_T2_B7  cap_T2_B3  1
     x_R6_T2_B7  cap_T2_B4  1
     x_R6_T2_B7  cap_T2_B5  1
-    x_R6_T2_B7  cap_T2_B6  1
     x_R6_T1_A8  Obj       6400.847911225087
     x_R6_T1_A8  once_R6   1
     x_R6_T1_A8  slot_T1_A8  1
@@ -3874,10 +3429,8 @@ COLUMNS
     x_R6_T1_B8  seq_R6_R4_t15  1
     x_R6_T1_B8  seq_R6_R4_t16  1
     x_R6_T1_B8  seq_R6_R4_t17  1
-    x_R6_T1_B8  cap_T1_B3  1
     x_R6_T1_B8  cap_T1_B4  1
     x_R6_T1_B8  cap_T1_B5  1
-    x_R6_T1_B8  cap_T1_B6  1
     x_R6_T2_B8  Obj       6800.9009056766554
     x_R6_T2_B8  once_R6   1
     x_R6_T2_B8  slot_T2_B8  1
@@ -3908,10 +3461,8 @@ COLUMNS
     x_R6_T2_B8  seq_R6_R4_t15  1
     x_R6_T2_B8  seq_R6_R4_t16  1
     x_R6_T2_B8  seq_R6_R4_t17  1
-    x_R6_T2_B8  cap_T2_B3  1
     x_R6_T2_B8  cap_T2_B4  1
     x_R6_T2_B8  cap_T2_B5  1
-    x_R6_T2_B8  cap_T2_B6  1
     x_R6_T1_A9  Obj       7200.9539001282228
     x_R6_T1_A9  once_R6   1
     x_R6_T1_A9  slot_T1_A9  1
@@ -4018,10 +3569,8 @@ COLUMNS
     x_R6_T1_B9  seq_R6_R4_t17  1
     x_R6_T1_B9  seq_R6_R4_t18  1
     x_R6_T1_B9  seq_R6_R4_t19  1
-    x_R6_T1_B9  cap_T1_B3  1
     x_R6_T1_B9  cap_T1_B4  1
     x_R6_T1_B9  cap_T1_B5  1
-    x_R6_T1_B9  cap_T1_B6  1
     x_R6_T2_B9  Obj       7601.0068945797912
     x_R6_T2_B9  once_R6   1
     x_R6_T2_B9  slot_T2_B9  1
@@ -4056,10 +3605,8 @@ COLUMNS
     x_R6_T2_B9  seq_R6_R4_t17  1
     x_R6_T2_B9  seq_R6_R4_t18  1
     x_R6_T2_B9  seq_R6_R4_t19  1
-    x_R6_T2_B9  cap_T2_B3  1
     x_R6_T2_B9  cap_T2_B4  1
     x_R6_T2_B9  cap_T2_B5  1
-    x_R6_T2_B9  cap_T2_B6  1
     x_R6_T1_A10  Obj       8001.0598890313586
     x_R6_T1_A10  once_R6   1
     x_R6_T1_A10  slot_T1_A10  1
@@ -4179,7 +3726,6 @@ COLUMNS
     x_R7_T1_B3  seq_R7_R1_t5  1
     x_R7_T1_B3  seq_R7_R1_t6  1
     x_R7_T1_B3  seq_R7_R1_t7  1
-    x_R7_T1_B3  cap_T1_B3  1
     x_R7_T2_B3  Obj       2800.3709611609756
     x_R7_T2_B3  once_R7   1
     x_R7_T2_B3  slot_T2_B3  1
@@ -4189,7 +3735,6 @@ COLUMNS
     x_R7_T2_B3  seq_R7_R1_t5  1
     x_R7_T2_B3  seq_R7_R1_t6  1
     x_R7_T2_B3  seq_R7_R1_t7  1
-    x_R7_T2_B3  cap_T2_B3  1
     x_R7_T1_A4  Obj       3200.4239556125435
     x_R7_T1_A4  once_R7   1
     x_R7_T1_A4  slot_T1_A4  1
@@ -4229,7 +3774,6 @@ COLUMNS
     x_R7_T1_B4  seq_R7_R1_t7  1
     x_R7_T1_B4  seq_R7_R1_t8  1
     x_R7_T1_B4  seq_R7_R1_t9  1
-    x_R7_T1_B4  cap_T1_B3  1
     x_R7_T1_B4  cap_T1_B4  1
     x_R7_T2_B4  Obj       3600.4769500641114
     x_R7_T2_B4  once_R7   1
@@ -4244,7 +3788,6 @@ COLUMNS
     x_R7_T2_B4  seq_R7_R1_t7  1
     x_R7_T2_B4  seq_R7_R1_t8  1
     x_R7_T2_B4  seq_R7_R1_t9  1
-    x_R7_T2_B4  cap_T2_B3  1
     x_R7_T2_B4  cap_T2_B4  1
     x_R7_T1_A5  Obj       4000.5299445156793
     x_R7_T1_A5  once_R7   1
@@ -4299,7 +3842,6 @@ COLUMNS
     x_R7_T1_B5  seq_R7_R1_t9  1
     x_R7_T1_B5  seq_R7_R1_t10  1
     x_R7_T1_B5  seq_R7_R1_t11  1
-    x_R7_T1_B5  cap_T1_B3  1
     x_R7_T1_B5  cap_T1_B4  1
     x_R7_T1_B5  cap_T1_B5  1
     x_R7_T2_B5  Obj       4400.5829389672472
@@ -4319,7 +3861,6 @@ COLUMNS
     x_R7_T2_B5  seq_R7_R1_t9  1
     x_R7_T2_B5  seq_R7_R1_t10  1
     x_R7_T2_B5  seq_R7_R1_t11  1
-    x_R7_T2_B5  cap_T2_B3  1
     x_R7_T2_B5  cap_T2_B4  1
     x_R7_T2_B5  cap_T2_B5  1
     x_R7_T1_A6  Obj       4800.6359334188155
@@ -4389,10 +3930,8 @@ COLUMNS
     x_R7_T1_B6  seq_R7_R1_t11  1
     x_R7_T1_B6  seq_R7_R1_t12  1
     x_R7_T1_B6  seq_R7_R1_t13  1
-    x_R7_T1_B6  cap_T1_B3  1
     x_R7_T1_B6  cap_T1_B4  1
     x_R7_T1_B6  cap_T1_B5  1
-    x_R7_T1_B6  cap_T1_B6  1
     x_R7_T2_B6  Obj       5200.6889278703838
     x_R7_T2_B6  once_R7   1
     x_R7_T2_B6  slot_T2_B6  1
@@ -4414,10 +3953,8 @@ COLUMNS
     x_R7_T2_B6  seq_R7_R1_t11  1
     x_R7_T2_B6  seq_R7_R1_t12  1
     x_R7_T2_B6  seq_R7_R1_t13  1
-    x_R7_T2_B6  cap_T2_B3  1
     x_R7_T2_B6  cap_T2_B4  1
     x_R7_T2_B6  cap_T2_B5  1
-    x_R7_T2_B6  cap_T2_B6  1
     x_R7_T1_A7  Obj       5600.7419223219513
     x_R7_T1_A7  once_R7   1
     x_R7_T1_A7  slot_T1_A7  1
@@ -4497,10 +4034,8 @@ COLUMNS
     x_R7_T1_B7  seq_R7_R1_t13  1
     x_R7_T1_B7  seq_R7_R1_t14  1
     x_R7_T1_B7  seq_R7_R1_t15  1
-    x_R7_T1_B7  cap_T1_B3  1
     x_R7_T1_B7  cap_T1_B4  1
     x_R7_T1_B7  cap_T1_B5  1
-    x_R7_T1_B7  cap_T1_B6  1
     x_R7_T2_B7  Obj       6000.7949167735196
     x_R7_T2_B7  once_R7   1
     x_R7_T2_B7  slot_T2_B7  1
@@ -4526,10 +4061,8 @@ COLUMNS
     x_R7_T2_B7  seq_R7_R1_t13  1
     x_R7_T2_B7  seq_R7_R1_t14  1
     x_R7_T2_B7  seq_R7_R1_t15  1
-    x_R7_T2_B7  cap_T2_B3  1
     x_R7_T2_B7  cap_T2_B4  1
     x_R7_T2_B7  cap_T2_B5  1
-    x_R7_T2_B7  cap_T2_B6  1
     x_R7_T1_A8  Obj       6400.847911225087
     x_R7_T1_A8  once_R7   1
     x_R7_T1_A8  slot_T1_A8  1
@@ -4621,10 +4154,8 @@ COLUMNS
     x_R7_T1_B8  seq_R7_R1_t15  1
     x_R7_T1_B8  seq_R7_R1_t16  1
     x_R7_T1_B8  seq_R7_R1_t17  1
-    x_R7_T1_B8  cap_T1_B3  1
     x_R7_T1_B8  cap_T1_B4  1
     x_R7_T1_B8  cap_T1_B5  1
-    x_R7_T1_B8  cap_T1_B6  1
     x_R7_T2_B8  Obj       6800.9009056766554
     x_R7_T2_B8  once_R7   1
     x_R7_T2_B8  slot_T2_B8  1
@@ -4654,10 +4185,8 @@ COLUMNS
     x_R7_T2_B8  seq_R7_R1_t15  1
     x_R7_T2_B8  seq_R7_R1_t16  1
     x_R7_T2_B8  seq_R7_R1_t17  1
-    x_R7_T2_B8  cap_T2_B3  1
     x_R7_T2_B8  cap_T2_B4  1
     x_R7_T2_B8  cap_T2_B5  1
-    x_R7_T2_B8  cap_T2_B6  1
     x_R7_T1_A9  Obj       7200.9539001282228
     x_R7_T1_A9  once_R7   1
     x_R7_T1_A9  slot_T1_A9  1
@@ -4728,80 +4257,6 @@ COLUMNS
     x_R7_T2_A9  cap_T2_A4  1
     x_R7_T2_A9  cap_T2_A5  1
     x_R7_T2_A9  cap_T2_A6  1
-    x_R7_T1_B9  Obj       7601.0068945797912
-    x_R7_T1_B9  once_R7   1
-    x_R7_T1_B9  slot_T1_B9  1
-    x_R7_T1_B9  seq_R3_R7_t5  -1
-    x_R7_T1_B9  seq_R3_R7_t6  -1
-    x_R7_T1_B9  seq_R3_R7_t7  -1
-    x_R7_T1_B9  seq_R3_R7_t8  -1
-    x_R7_T1_B9  seq_R3_R7_t9  -1
-    x_R7_T1_B9  seq_R3_R7_t10  -1
-    x_R7_T1_B9  seq_R3_R7_t11  -1
-    x_R7_T1_B9  seq_R3_R7_t12  -1
-    x_R7_T1_B9  seq_R3_R7_t13  -1
-    x_R7_T1_B9  seq_R3_R7_t14  -1
-    x_R7_T1_B9  seq_R3_R7_t15  -1
-    x_R7_T1_B9  seq_R3_R7_t16  -1
-    x_R7_T1_B9  seq_R3_R7_t17  -1
-    x_R7_T1_B9  seq_R3_R7_t18  -1
-    x_R7_T1_B9  seq_R3_R7_t19  -1
-    x_R7_T1_B9  seq_R7_R1_t5  1
-    x_R7_T1_B9  seq_R7_R1_t6  1
-    x_R7_T1_B9  seq_R7_R1_t7  1
-    x_R7_T1_B9  seq_R7_R1_t8  1
-    x_R7_T1_B9  seq_R7_R1_t9  1
-    x_R7_T1_B9  seq_R7_R1_t10  1
-    x_R7_T1_B9  seq_R7_R1_t11  1
-    x_R7_T1_B9  seq_R7_R1_t12  1
-    x_R7_T1_B9  seq_R7_R1_t13  1
-    x_R7_T1_B9  seq_R7_R1_t14  1
-    x_R7_T1_B9  seq_R7_R1_t15  1
-    x_R7_T1_B9  seq_R7_R1_t16  1
-    x_R7_T1_B9  seq_R7_R1_t17  1
-    x_R7_T1_B9  seq_R7_R1_t18  1
-    x_R7_T1_B9  seq_R7_R1_t19  1
-    x_R7_T1_B9  cap_T1_B3  1
-    x_R7_T1_B9  cap_T1_B4  1
-    x_R7_T1_B9  cap_T1_B5  1
-    x_R7_T1_B9  cap_T1_B6  1
-    x_R7_T2_B9  Obj       7601.0068945797912
-    x_R7_T2_B9  once_R7   1
-    x_R7_T2_B9  slot_T2_B9  1
-    x_R7_T2_B9  seq_R3_R7_t5  -1
-    x_R7_T2_B9  seq_R3_R7_t6  -1
-    x_R7_T2_B9  seq_R3_R7_t7  -1
-    x_R7_T2_B9  seq_R3_R7_t8  -1
-    x_R7_T2_B9  seq_R3_R7_t9  -1
-    x_R7_T2_B9  seq_R3_R7_t10  -1
-    x_R7_T2_B9  seq_R3_R7_t11  -1
-    x_R7_T2_B9  seq_R3_R7_t12  -1
-    x_R7_T2_B9  seq_R3_R7_t13  -1
-    x_R7_T2_B9  seq_R3_R7_t14  -1
-    x_R7_T2_B9  seq_R3_R7_t15  -1
-    x_R7_T2_B9  seq_R3_R7_t16  -1
-    x_R7_T2_B9  seq_R3_R7_t17  -1
-    x_R7_T2_B9  seq_R3_R7_t18  -1
-    x_R7_T2_B9  seq_R3_R7_t19  -1
-    x_R7_T2_B9  seq_R7_R1_t5  1
-    x_R7_T2_B9  seq_R7_R1_t6  1
-    x_R7_T2_B9  seq_R7_R1_t7  1
-    x_R7_T2_B9  seq_R7_R1_t8  1
-    x_R7_T2_B9  seq_R7_R1_t9  1
-    x_R7_T2_B9  seq_R7_R1_t10  1
-    x_R7_T2_B9  seq_R7_R1_t11  1
-    x_R7_T2_B9  seq_R7_R1_t12  1
-    x_R7_T2_B9  seq_R7_R1_t13  1
-    x_R7_T2_B9  seq_R7_R1_t14  1
-    x_R7_T2_B9  seq_R7_R1_t15  1
-    x_R7_T2_B9  seq_R7_R1_t16  1
-    x_R7_T2_B9  seq_R7_R1_t17  1
-    x_R7_T2_B9  seq_R7_R1_t18  1
-    x_R7_T2_B9  seq_R7_R1_t19  1
-    x_R7_T2_B9  cap_T2_B3  1
-    x_R7_T2_B9  cap_T2_B4  1
-    x_R7_T2_B9  cap_T2_B5  1
-    x_R7_T2_B9  cap_T2_B6  1
     MARK0001  'MARKER'                 'INTEND'
 RHS
     RHS_V     once_R1   1
@@ -4811,8 +4266,6 @@ RHS
     RHS_V     once_R5   1
     RHS_V     once_R6   1
     RHS_V     once_R7   1
-    RHS_V     slot_T1_A1  1
-    RHS_V     slot_T2_A1  1
     RHS_V     slot_T1_A2  1
     RHS_V     slot_T2_A2  1
     RHS_V     slot_T1_B2  1
@@ -4851,18 +4304,14 @@ RHS
     RHS_V     cap_T1_A4  4
     RHS_V     cap_T1_A5  4
     RHS_V     cap_T1_A6  4
-    RHS_V     cap_T1_B3  4
     RHS_V     cap_T1_B4  4
     RHS_V     cap_T1_B5  4
-    RHS_V     cap_T1_B6  4
     RHS_V     cap_T2_A3  4
     RHS_V     cap_T2_A4  4
     RHS_V     cap_T2_A5  4
     RHS_V     cap_T2_A6  4
-    RHS_V     cap_T2_B3  4
     RHS_V     cap_T2_B4  4
     RHS_V     cap_T2_B5  4
-    RHS_V     cap_T2_B6  4
 BOUNDS
  BV BOUND     x_R1_T1_A2
  BV BOUND     x_R1_T2_A2
@@ -4894,7 +4343,6 @@ BOUNDS
  BV BOUND     x_R1_T2_B8
  BV BOUND     x_R1_T1_A9
  BV BOUND     x_R1_T2_A9
- BV BOUND     x_R1_T1_B9
  BV BOUND     x_R1_T2_B9
  BV BOUND     x_R2_T1_A2
  BV BOUND     x_R2_T2_A2
@@ -4928,7 +4376,6 @@ BOUNDS
  BV BOUND     x_R2_T2_A9
  BV BOUND     x_R2_T1_B9
  BV BOUND     x_R2_T2_B9
- BV BOUND     x_R2_T1_A10
  BV BOUND     x_R3_T1_A2
  BV BOUND     x_R3_T2_A2
  BV BOUND     x_R3_T1_B2
@@ -4959,11 +4406,8 @@ BOUNDS
  BV BOUND     x_R3_T2_B8
  BV BOUND     x_R3_T1_A9
  BV BOUND     x_R3_T2_A9
- BV BOUND     x_R3_T1_B9
- BV BOUND     x_R3_T2_B9
  BV BOUND     x_R4_T1_A1
  BV BOUND     x_R4_T2_A1
- BV BOUND     x_R4_T1_B1
  BV BOUND     x_R4_T1_A2
  BV BOUND     x_R4_T2_A2
  BV BOUND     x_R4_T1_B2
@@ -4998,8 +4442,6 @@ BOUNDS
  BV BOUND     x_R4_T2_B9
  BV BOUND     x_R4_T1_A10
  BV BOUND     x_R4_T2_A10
- BV BOUND     x_R5_T1_A1
- BV BOUND     x_R5_T2_A1
  BV BOUND     x_R5_T1_A2
  BV BOUND     x_R5_T2_A2
  BV BOUND     x_R5_T1_B2
@@ -5034,8 +4476,6 @@ BOUNDS
  BV BOUND     x_R5_T2_B9
  BV BOUND     x_R5_T1_A10
  BV BOUND     x_R5_T2_A10
- BV BOUND     x_R5_T1_B10
- BV BOUND     x_R5_T2_B10
  BV BOUND     x_R6_T1_A2
  BV BOUND     x_R6_T2_A2
  BV BOUND     x_R6_T1_B2
@@ -5100,6 +4540,4 @@ BOUNDS
  BV BOUND     x_R7_T2_B8
  BV BOUND     x_R7_T1_A9
  BV BOUND     x_R7_T2_A9
- BV BOUND     x_R7_T1_B9
- BV BOUND     x_R7_T2_B9
 ENDATA

@@ -8,10 +8,6 @@ ROWS
  E  once_R5 
  E  once_R6 
  E  once_R7 
- L  slot_T1_A1
- L  slot_T2_A1
- L  slot_T1_B1
- L  slot_T2_B1
  L  slot_T1_A2
  L  slot_T2_A2
  L  slot_T1_B2
@@ -62,22 +58,22 @@ ROWS
  L  seq_R1_R7_t18
  L  seq_R1_R7_t19
  L  seq_R1_R7_t20
- L  seq_R2_R5_t5
- L  seq_R2_R5_t6
- L  seq_R2_R5_t7
- L  seq_R2_R5_t8
- L  seq_R2_R5_t9
- L  seq_R2_R5_t10
- L  seq_R2_R5_t11
- L  seq_R2_R5_t12
- L  seq_R2_R5_t13
- L  seq_R2_R5_t14
- L  seq_R2_R5_t15
- L  seq_R2_R5_t16
- L  seq_R2_R5_t17
- L  seq_R2_R5_t18
- L  seq_R2_R5_t19
- L  seq_R2_R5_t20
+ L  seq_R2_R6_t5
+ L  seq_R2_R6_t6
+ L  seq_R2_R6_t7
+ L  seq_R2_R6_t8
+ L  seq_R2_R6_t9
+ L  seq_R2_R6_t10
+ L  seq_R2_R6_t11
+ L  seq_R2_R6_t12
+ L  seq_R2_R6_t13
+ L  seq_R2_R6_t14
+ L  seq_R2_R6_t15
+ L  seq_R2_R6_t16
+ L  seq_R2_R6_t17
+ L  seq_R2_R6_t18
+ L  seq_R2_R6_t19
+ L  seq_R2_R6_t20
  L  seq_R3_R1_t5
  L  seq_R3_R1_t6
  L  seq_R3_R1_t7
@@ -92,40 +88,37 @@ ROWS
  L  seq_R3_R1_t16
  L  seq_R3_R1_t17
  L  seq_R3_R1_t18
- L  seq_R5_R6_t4
- L  seq_R5_R6_t5
- L  seq_R5_R6_t6
- L  seq_R5_R6_t7
- L  seq_R5_R6_t8
- L  seq_R5_R6_t9
- L  seq_R5_R6_t10
- L  seq_R5_R6_t11
- L  seq_R5_R6_t12
- L  seq_R5_R6_t13
- L  seq_R5_R6_t14
- L  seq_R5_R6_t15
- L  seq_R5_R6_t16
- L  seq_R5_R6_t17
- L  seq_R5_R6_t18
- L  seq_R5_R6_t19
- L  seq_R5_R6_t20
- L  seq_R6_R3_t3
- L  seq_R6_R3_t4
- L  seq_R6_R3_t5
- L  seq_R6_R3_t6
- L  seq_R6_R3_t7
- L  seq_R6_R3_t8
- L  seq_R6_R3_t9
- L  seq_R6_R3_t10
- L  seq_R6_R3_t11
- L  seq_R6_R3_t12
- L  seq_R6_R3_t13
- L  seq_R6_R3_t14
- L  seq_R6_R3_t15
- L  seq_R6_R3_t16
- L  seq_R6_R3_t17
- L  seq_R6_R3_t18
- L  seq_R7_R4_t4
+ L  seq_R5_R3_t4
+ L  seq_R5_R3_t5
+ L  seq_R5_R3_t6
+ L  seq_R5_R3_t7
+ L  seq_R5_R3_t8
+ L  seq_R5_R3_t9
+ L  seq_R5_R3_t10
+ L  seq_R5_R3_t11
+ L  seq_R5_R3_t12
+ L  seq_R5_R3_t13
+ L  seq_R5_R3_t14
+ L  seq_R5_R3_t15
+ L  seq_R5_R3_t16
+ L  seq_R5_R3_t17
+ L  seq_R5_R3_t18
+ L  seq_R5_R3_t19
+ L  seq_R5_R3_t20
+ L  seq_R6_R5_t5
+ L  seq_R6_R5_t6
+ L  seq_R6_R5_t7
+ L  seq_R6_R5_t8
+ L  seq_R6_R5_t9
+ L  seq_R6_R5_t10
+ L  seq_R6_R5_t11
+ L  seq_R6_R5_t12
+ L  seq_R6_R5_t13
+ L  seq_R6_R5_t14
+ L  seq_R6_R5_t15
+ L  seq_R6_R5_t16
+ L  seq_R6_R5_t17
+ L  seq_R6_R5_t18
  L  seq_R7_R4_t5
  L  seq_R7_R4_t6
  L  seq_R7_R4_t7
@@ -146,7 +139,6 @@ ROWS
  L  cap_T1_A4
  L  cap_T1_A5
  L  cap_T1_A6
- L  cap_T1_B3
  L  cap_T1_B4
  L  cap_T1_B5
  L  cap_T2_A3
@@ -198,7 +190,6 @@ COLUMNS
     x_R1_T1_B3  seq_R3_R1_t5  -1
     x_R1_T1_B3  seq_R3_R1_t6  -1
     x_R1_T1_B3  seq_R3_R1_t7  -1
-    x_R1_T1_B3  cap_T1_B3  1
     x_R1_T2_B3  Obj       2800.3709611609756
     x_R1_T2_B3  once_R1   1
     x_R1_T2_B3  slot_T2_B3  1
@@ -247,7 +238,6 @@ COLUMNS
     x_R1_T1_B4  seq_R3_R1_t7  -1
     x_R1_T1_B4  seq_R3_R1_t8  -1
     x_R1_T1_B4  seq_R3_R1_t9  -1
-    x_R1_T1_B4  cap_T1_B3  1
     x_R1_T1_B4  cap_T1_B4  1
     x_R1_T2_B4  Obj       3600.4769500641114
     x_R1_T2_B4  once_R1   1
@@ -316,7 +306,6 @@ COLUMNS
     x_R1_T1_B5  seq_R3_R1_t9  -1
     x_R1_T1_B5  seq_R3_R1_t10  -1
     x_R1_T1_B5  seq_R3_R1_t11  -1
-    x_R1_T1_B5  cap_T1_B3  1
     x_R1_T1_B5  cap_T1_B4  1
     x_R1_T1_B5  cap_T1_B5  1
     x_R1_T2_B5  Obj       4400.5829389672472
@@ -405,7 +394,6 @@ COLUMNS
     x_R1_T1_B6  seq_R3_R1_t11  -1
     x_R1_T1_B6  seq_R3_R1_t12  -1
     x_R1_T1_B6  seq_R3_R1_t13  -1
-    x_R1_T1_B6  cap_T1_B3  1
     x_R1_T1_B6  cap_T1_B4  1
     x_R1_T1_B6  cap_T1_B5  1
     x_R1_T2_B6  Obj       5200.6889278703838
@@ -510,7 +498,6 @@ COLUMNS
     x_R1_T1_B7  seq_R3_R1_t13  -1
     x_R1_T1_B7  seq_R3_R1_t14  -1
     x_R1_T1_B7  seq_R3_R1_t15  -1
-    x_R1_T1_B7  cap_T1_B3  1
     x_R1_T1_B7  cap_T1_B4  1
     x_R1_T1_B7  cap_T1_B5  1
     x_R1_T2_B7  Obj       6000.7949167735196
@@ -631,7 +618,6 @@ COLUMNS
     x_R1_T1_B8  seq_R3_R1_t15  -1
     x_R1_T1_B8  seq_R3_R1_t16  -1
     x_R1_T1_B8  seq_R3_R1_t17  -1
-    x_R1_T1_B8  cap_T1_B3  1
     x_R1_T1_B8  cap_T1_B4  1
     x_R1_T1_B8  cap_T1_B5  1
     x_R1_T2_B8  Obj       6800.9009056766554
@@ -767,7 +753,6 @@ COLUMNS
     x_R1_T1_B9  seq_R3_R1_t16  -1
     x_R1_T1_B9  seq_R3_R1_t17  -1
     x_R1_T1_B9  seq_R3_R1_t18  -1
-    x_R1_T1_B9  cap_T1_B3  1
     x_R1_T1_B9  cap_T1_B4  1
     x_R1_T1_B9  cap_T1_B5  1
     x_R1_T2_B9  Obj       7601.0068945797912
@@ -887,494 +872,468 @@ COLUMNS
     x_R2_T1_B2  Obj       2000.2649722578396
     x_R2_T1_B2  once_R2   1
     x_R2_T1_B2  slot_T1_B2  1
-    x_R2_T1_B2  seq_R2_R5_t5  1
+    x_R2_T1_B2  seq_R2_R6_t5  1
     x_R2_T2_B2  Obj       2000.2649722578396
     x_R2_T2_B2  once_R2   1
     x_R2_T2_B2  slot_T2_B2  1
-    x_R2_T2_B2  seq_R2_R5_t5  1
+    x_R2_T2_B2  seq_R2_R6_t5  1
     x_R2_T1_A3  Obj       2400.3179667094078
     x_R2_T1_A3  once_R2   1
     x_R2_T1_A3  slot_T1_A3  1
-    x_R2_T1_A3  seq_R2_R5_t5  1
-    x_R2_T1_A3  seq_R2_R5_t6  1
-    x_R2_T1_A3  cap_T1_A3  1
+    x_R2_T1_A3  seq_R2_R6_t5  1
+    x_R2_T1_A3  seq_R2_R6_t6  1
     x_R2_T2_A3  Obj       2400.3179667094078
     x_R2_T2_A3  once_R2   1
     x_R2_T2_A3  slot_T2_A3  1
-    x_R2_T2_A3  seq_R2_R5_t5  1
-    x_R2_T2_A3  seq_R2_R5_t6  1
+    x_R2_T2_A3  seq_R2_R6_t5  1
+    x_R2_T2_A3  seq_R2_R6_t6  1
     x_R2_T1_B3  Obj       2800.3709611609756
     x_R2_T1_B3  once_R2   1
     x_R2_T1_B3  slot_T1_B3  1
-    x_R2_T1_B3  seq_R2_R5_t5  1
-    x_R2_T1_B3  seq_R2_R5_t6  1
-    x_R2_T1_B3  seq_R2_R5_t7  1
+    x_R2_T1_B3  seq_R2_R6_t5  1
+    x_R2_T1_B3  seq_R2_R6_t6  1
+    x_R2_T1_B3  seq_R2_R6_t7  1
     x_R2_T2_B3  Obj       2800.3709611609756
     x_R2_T2_B3  once_R2   1
     x_R2_T2_B3  slot_T2_B3  1
-    x_R2_T2_B3  seq_R2_R5_t5  1
-    x_R2_T2_B3  seq_R2_R5_t6  1
-    x_R2_T2_B3  seq_R2_R5_t7  1
+    x_R2_T2_B3  seq_R2_R6_t5  1
+    x_R2_T2_B3  seq_R2_R6_t6  1
+    x_R2_T2_B3  seq_R2_R6_t7  1
     x_R2_T1_A4  Obj       3200.4239556125435
     x_R2_T1_A4  once_R2   1
     x_R2_T1_A4  slot_T1_A4  1
-    x_R2_T1_A4  seq_R2_R5_t5  1
-    x_R2_T1_A4  seq_R2_R5_t6  1
-    x_R2_T1_A4  seq_R2_R5_t7  1
-    x_R2_T1_A4  seq_R2_R5_t8  1
-    x_R2_T1_A4  cap_T1_A3  1
+    x_R2_T1_A4  seq_R2_R6_t5  1
+    x_R2_T1_A4  seq_R2_R6_t6  1
+    x_R2_T1_A4  seq_R2_R6_t7  1
+    x_R2_T1_A4  seq_R2_R6_t8  1
     x_R2_T1_A4  cap_T1_A4  1
     x_R2_T2_A4  Obj       3200.4239556125435
     x_R2_T2_A4  once_R2   1
     x_R2_T2_A4  slot_T2_A4  1
-    x_R2_T2_A4  seq_R2_R5_t5  1
-    x_R2_T2_A4  seq_R2_R5_t6  1
-    x_R2_T2_A4  seq_R2_R5_t7  1
-    x_R2_T2_A4  seq_R2_R5_t8  1
+    x_R2_T2_A4  seq_R2_R6_t5  1
+    x_R2_T2_A4  seq_R2_R6_t6  1
+    x_R2_T2_A4  seq_R2_R6_t7  1
+    x_R2_T2_A4  seq_R2_R6_t8  1
     x_R2_T2_A4  cap_T2_A4  1
     x_R2_T1_B4  Obj       3600.4769500641114
     x_R2_T1_B4  once_R2   1
     x_R2_T1_B4  slot_T1_B4  1
-    x_R2_T1_B4  seq_R2_R5_t5  1
-    x_R2_T1_B4  seq_R2_R5_t6  1
-    x_R2_T1_B4  seq_R2_R5_t7  1
-    x_R2_T1_B4  seq_R2_R5_t8  1
-    x_R2_T1_B4  seq_R2_R5_t9  1
+    x_R2_T1_B4  seq_R2_R6_t5  1
+    x_R2_T1_B4  seq_R2_R6_t6  1
+    x_R2_T1_B4  seq_R2_R6_t7  1
+    x_R2_T1_B4  seq_R2_R6_t8  1
+    x_R2_T1_B4  seq_R2_R6_t9  1
     x_R2_T1_B4  cap_T1_B4  1
     x_R2_T2_B4  Obj       3600.4769500641114
     x_R2_T2_B4  once_R2   1
     x_R2_T2_B4  slot_T2_B4  1
-    x_R2_T2_B4  seq_R2_R5_t5  1
-    x_R2_T2_B4  seq_R2_R5_t6  1
-    x_R2_T2_B4  seq_R2_R5_t7  1
-    x_R2_T2_B4  seq_R2_R5_t8  1
-    x_R2_T2_B4  seq_R2_R5_t9  1
+    x_R2_T2_B4  seq_R2_R6_t5  1
+    x_R2_T2_B4  seq_R2_R6_t6  1
+    x_R2_T2_B4  seq_R2_R6_t7  1
+    x_R2_T2_B4  seq_R2_R6_t8  1
+    x_R2_T2_B4  seq_R2_R6_t9  1
     x_R2_T2_B4  cap_T2_B4  1
     x_R2_T1_A5  Obj       4000.5299445156793
     x_R2_T1_A5  once_R2   1
     x_R2_T1_A5  slot_T1_A5  1
-    x_R2_T1_A5  seq_R2_R5_t5  1
-    x_R2_T1_A5  seq_R2_R5_t6  1
-    x_R2_T1_A5  seq_R2_R5_t7  1
-    x_R2_T1_A5  seq_R2_R5_t8  1
-    x_R2_T1_A5  seq_R2_R5_t9  1
-    x_R2_T1_A5  seq_R2_R5_t10  1
-    x_R2_T1_A5  cap_T1_A3  1
+    x_R2_T1_A5  seq_R2_R6_t5  1
+    x_R2_T1_A5  seq_R2_R6_t6  1
+    x_R2_T1_A5  seq_R2_R6_t7  1
+    x_R2_T1_A5  seq_R2_R6_t8  1
+    x_R2_T1_A5  seq_R2_R6_t9  1
+    x_R2_T1_A5  seq_R2_R6_t10  1
     x_R2_T1_A5  cap_T1_A4  1
     x_R2_T1_A5  cap_T1_A5  1
     x_R2_T2_A5  Obj       4000.5299445156793
     x_R2_T2_A5  once_R2   1
     x_R2_T2_A5  slot_T2_A5  1
-    x_R2_T2_A5  seq_R2_R5_t5  1
-    x_R2_T2_A5  seq_R2_R5_t6  1
-    x_R2_T2_A5  seq_R2_R5_t7  1
-    x_R2_T2_A5  seq_R2_R5_t8  1
-    x_R2_T2_A5  seq_R2_R5_t9  1
-    x_R2_T2_A5  seq_R2_R5_t10  1
+    x_R2_T2_A5  seq_R2_R6_t5  1
+    x_R2_T2_A5  seq_R2_R6_t6  1
+    x_R2_T2_A5  seq_R2_R6_t7  1
+    x_R2_T2_A5  seq_R2_R6_t8  1
+    x_R2_T2_A5  seq_R2_R6_t9  1
+    x_R2_T2_A5  seq_R2_R6_t10  1
     x_R2_T2_A5  cap_T2_A4  1
     x_R2_T2_A5  cap_T2_A5  1
     x_R2_T1_B5  Obj       4400.5829389672472
     x_R2_T1_B5  once_R2   1
     x_R2_T1_B5  slot_T1_B5  1
-    x_R2_T1_B5  seq_R2_R5_t5  1
-    x_R2_T1_B5  seq_R2_R5_t6  1
-    x_R2_T1_B5  seq_R2_R5_t7  1
-    x_R2_T1_B5  seq_R2_R5_t8  1
-    x_R2_T1_B5  seq_R2_R5_t9  1
-    x_R2_T1_B5  seq_R2_R5_t10  1
-    x_R2_T1_B5  seq_R2_R5_t11  1
+    x_R2_T1_B5  seq_R2_R6_t5  1
+    x_R2_T1_B5  seq_R2_R6_t6  1
+    x_R2_T1_B5  seq_R2_R6_t7  1
+    x_R2_T1_B5  seq_R2_R6_t8  1
+    x_R2_T1_B5  seq_R2_R6_t9  1
+    x_R2_T1_B5  seq_R2_R6_t10  1
+    x_R2_T1_B5  seq_R2_R6_t11  1
     x_R2_T1_B5  cap_T1_B4  1
     x_R2_T1_B5  cap_T1_B5  1
     x_R2_T2_B5  Obj       4400.5829389672472
     x_R2_T2_B5  once_R2   1
     x_R2_T2_B5  slot_T2_B5  1
-    x_R2_T2_B5  seq_R2_R5_t5  1
-    x_R2_T2_B5  seq_R2_R5_t6  1
-    x_R2_T2_B5  seq_R2_R5_t7  1
-    x_R2_T2_B5  seq_R2_R5_t8  1
-    x_R2_T2_B5  seq_R2_R5_t9  1
-    x_R2_T2_B5  seq_R2_R5_t10  1
-    x_R2_T2_B5  seq_R2_R5_t11  1
+    x_R2_T2_B5  seq_R2_R6_t5  1
+    x_R2_T2_B5  seq_R2_R6_t6  1
+    x_R2_T2_B5  seq_R2_R6_t7  1
+    x_R2_T2_B5  seq_R2_R6_t8  1
+    x_R2_T2_B5  seq_R2_R6_t9  1
+    x_R2_T2_B5  seq_R2_R6_t10  1
+    x_R2_T2_B5  seq_R2_R6_t11  1
     x_R2_T2_B5  cap_T2_B4  1
     x_R2_T2_B5  cap_T2_B5  1
     x_R2_T1_A6  Obj       4800.6359334188155
     x_R2_T1_A6  once_R2   1
     x_R2_T1_A6  slot_T1_A6  1
-    x_R2_T1_A6  seq_R2_R5_t5  1
-    x_R2_T1_A6  seq_R2_R5_t6  1
-    x_R2_T1_A6  seq_R2_R5_t7  1
-    x_R2_T1_A6  seq_R2_R5_t8  1
-    x_R2_T1_A6  seq_R2_R5_t9  1
-    x_R2_T1_A6  seq_R2_R5_t10  1
-    x_R2_T1_A6  seq_R2_R5_t11  1
-    x_R2_T1_A6  seq_R2_R5_t12  1
-    x_R2_T1_A6  cap_T1_A3  1
+    x_R2_T1_A6  seq_R2_R6_t5  1
+    x_R2_T1_A6  seq_R2_R6_t6  1
+    x_R2_T1_A6  seq_R2_R6_t7  1
+    x_R2_T1_A6  seq_R2_R6_t8  1
+    x_R2_T1_A6  seq_R2_R6_t9  1
+    x_R2_T1_A6  seq_R2_R6_t10  1
+    x_R2_T1_A6  seq_R2_R6_t11  1
+    x_R2_T1_A6  seq_R2_R6_t12  1
     x_R2_T1_A6  cap_T1_A4  1
     x_R2_T1_A6  cap_T1_A5  1
     x_R2_T1_A6  cap_T1_A6  1
     x_R2_T2_A6  Obj       4800.6359334188155
     x_R2_T2_A6  once_R2   1
     x_R2_T2_A6  slot_T2_A6  1
-    x_R2_T2_A6  seq_R2_R5_t5  1
-    x_R2_T2_A6  seq_R2_R5_t6  1
-    x_R2_T2_A6  seq_R2_R5_t7  1
-    x_R2_T2_A6  seq_R2_R5_t8  1
-    x_R2_T2_A6  seq_R2_R5_t9  1
-    x_R2_T2_A6  seq_R2_R5_t10  1
-    x_R2_T2_A6  seq_R2_R5_t11  1
-    x_R2_T2_A6  seq_R2_R5_t12  1
+    x_R2_T2_A6  seq_R2_R6_t5  1
+    x_R2_T2_A6  seq_R2_R6_t6  1
+    x_R2_T2_A6  seq_R2_R6_t7  1
+    x_R2_T2_A6  seq_R2_R6_t8  1
+    x_R2_T2_A6  seq_R2_R6_t9  1
+    x_R2_T2_A6  seq_R2_R6_t10  1
+    x_R2_T2_A6  seq_R2_R6_t11  1
+    x_R2_T2_A6  seq_R2_R6_t12  1
     x_R2_T2_A6  cap_T2_A4  1
     x_R2_T2_A6  cap_T2_A5  1
     x_R2_T2_A6  cap_T2_A6  1
     x_R2_T1_B6  Obj       5200.6889278703838
     x_R2_T1_B6  once_R2   1
     x_R2_T1_B6  slot_T1_B6  1
-    x_R2_T1_B6  seq_R2_R5_t5  1
-    x_R2_T1_B6  seq_R2_R5_t6  1
-    x_R2_T1_B6  seq_R2_R5_t7  1
-    x_R2_T1_B6  seq_R2_R5_t8  1
-    x_R2_T1_B6  seq_R2_R5_t9  1
-    x_R2_T1_B6  seq_R2_R5_t10  1
-    x_R2_T1_B6  seq_R2_R5_t11  1
-    x_R2_T1_B6  seq_R2_R5_t12  1
-    x_R2_T1_B6  seq_R2_R5_t13  1
+    x_R2_T1_B6  seq_R2_R6_t5  1
+    x_R2_T1_B6  seq_R2_R6_t6  1
+    x_R2_T1_B6  seq_R2_R6_t7  1
+    x_R2_T1_B6  seq_R2_R6_t8  1
+    x_R2_T1_B6  seq_R2_R6_t9  1
+    x_R2_T1_B6  seq_R2_R6_t10  1
+    x_R2_T1_B6  seq_R2_R6_t11  1
+    x_R2_T1_B6  seq_R2_R6_t12  1
+    x_R2_T1_B6  seq_R2_R6_t13  1
     x_R2_T1_B6  cap_T1_B4  1
     x_R2_T1_B6  cap_T1_B5  1
     x_R2_T2_B6  Obj       5200.6889278703838
     x_R2_T2_B6  once_R2   1
     x_R2_T2_B6  slot_T2_B6  1
-    x_R2_T2_B6  seq_R2_R5_t5  1
-    x_R2_T2_B6  seq_R2_R5_t6  1
-    x_R2_T2_B6  seq_R2_R5_t7  1
-    x_R2_T2_B6  seq_R2_R5_t8  1
-    x_R2_T2_B6  seq_R2_R5_t9  1
-    x_R2_T2_B6  seq_R2_R5_t10  1
-    x_R2_T2_B6  seq_R2_R5_t11  1
-    x_R2_T2_B6  seq_R2_R5_t12  1
-    x_R2_T2_B6  seq_R2_R5_t13  1
+    x_R2_T2_B6  seq_R2_R6_t5  1
+    x_R2_T2_B6  seq_R2_R6_t6  1
+    x_R2_T2_B6  seq_R2_R6_t7  1
+    x_R2_T2_B6  seq_R2_R6_t8  1
+    x_R2_T2_B6  seq_R2_R6_t9  1
+    x_R2_T2_B6  seq_R2_R6_t10  1
+    x_R2_T2_B6  seq_R2_R6_t11  1
+    x_R2_T2_B6  seq_R2_R6_t12  1
+    x_R2_T2_B6  seq_R2_R6_t13  1
     x_R2_T2_B6  cap_T2_B4  1
     x_R2_T2_B6  cap_T2_B5  1
     x_R2_T1_A7  Obj       5600.7419223219513
     x_R2_T1_A7  once_R2   1
     x_R2_T1_A7  slot_T1_A7  1
-    x_R2_T1_A7  seq_R2_R5_t5  1
-    x_R2_T1_A7  seq_R2_R5_t6  1
-    x_R2_T1_A7  seq_R2_R5_t7  1
-    x_R2_T1_A7  seq_R2_R5_t8  1
-    x_R2_T1_A7  seq_R2_R5_t9  1
-    x_R2_T1_A7  seq_R2_R5_t10  1
-    x_R2_T1_A7  seq_R2_R5_t11  1
-    x_R2_T1_A7  seq_R2_R5_t12  1
-    x_R2_T1_A7  seq_R2_R5_t13  1
-    x_R2_T1_A7  seq_R2_R5_t14  1
-    x_R2_T1_A7  cap_T1_A3  1
+    x_R2_T1_A7  seq_R2_R6_t5  1
+    x_R2_T1_A7  seq_R2_R6_t6  1
+    x_R2_T1_A7  seq_R2_R6_t7  1
+    x_R2_T1_A7  seq_R2_R6_t8  1
+    x_R2_T1_A7  seq_R2_R6_t9  1
+    x_R2_T1_A7  seq_R2_R6_t10  1
+    x_R2_T1_A7  seq_R2_R6_t11  1
+    x_R2_T1_A7  seq_R2_R6_t12  1
+    x_R2_T1_A7  seq_R2_R6_t13  1
+    x_R2_T1_A7  seq_R2_R6_t14  1
     x_R2_T1_A7  cap_T1_A4  1
     x_R2_T1_A7  cap_T1_A5  1
     x_R2_T1_A7  cap_T1_A6  1
     x_R2_T2_A7  Obj       5600.7419223219513
     x_R2_T2_A7  once_R2   1
     x_R2_T2_A7  slot_T2_A7  1
-    x_R2_T2_A7  seq_R2_R5_t5  1
-    x_R2_T2_A7  seq_R2_R5_t6  1
-    x_R2_T2_A7  seq_R2_R5_t7  1
-    x_R2_T2_A7  seq_R2_R5_t8  1
-    x_R2_T2_A7  seq_R2_R5_t9  1
-    x_R2_T2_A7  seq_R2_R5_t10  1
-    x_R2_T2_A7  seq_R2_R5_t11  1
-    x_R2_T2_A7  seq_R2_R5_t12  1
-    x_R2_T2_A7  seq_R2_R5_t13  1
-    x_R2_T2_A7  seq_R2_R5_t14  1
+    x_R2_T2_A7  seq_R2_R6_t5  1
+    x_R2_T2_A7  seq_R2_R6_t6  1
+    x_R2_T2_A7  seq_R2_R6_t7  1
+    x_R2_T2_A7  seq_R2_R6_t8  1
+    x_R2_T2_A7  seq_R2_R6_t9  1
+    x_R2_T2_A7  seq_R2_R6_t10  1
+    x_R2_T2_A7  seq_R2_R6_t11  1
+    x_R2_T2_A7  seq_R2_R6_t12  1
+    x_R2_T2_A7  seq_R2_R6_t13  1
+    x_R2_T2_A7  seq_R2_R6_t14  1
     x_R2_T2_A7  cap_T2_A4  1
     x_R2_T2_A7  cap_T2_A5  1
     x_R2_T2_A7  cap_T2_A6  1
     x_R2_T1_B7  Obj       6000.7949167735196
     x_R2_T1_B7  once_R2   1
     x_R2_T1_B7  slot_T1_B7  1
-    x_R2_T1_B7  seq_R2_R5_t5  1
-    x_R2_T1_B7  seq_R2_R5_t6  1
-    x_R2_T1_B7  seq_R2_R5_t7  1
-    x_R2_T1_B7  seq_R2_R5_t8  1
-    x_R2_T1_B7  seq_R2_R5_t9  1
-    x_R2_T1_B7  seq_R2_R5_t10  1
-    x_R2_T1_B7  seq_R2_R5_t11  1
-    x_R2_T1_B7  seq_R2_R5_t12  1
-    x_R2_T1_B7  seq_R2_R5_t13  1
-    x_R2_T1_B7  seq_R2_R5_t14  1
-    x_R2_T1_B7  seq_R2_R5_t15  1
+    x_R2_T1_B7  seq_R2_R6_t5  1
+    x_R2_T1_B7  seq_R2_R6_t6  1
+    x_R2_T1_B7  seq_R2_R6_t7  1
+    x_R2_T1_B7  seq_R2_R6_t8  1
+    x_R2_T1_B7  seq_R2_R6_t9  1
+    x_R2_T1_B7  seq_R2_R6_t10  1
+    x_R2_T1_B7  seq_R2_R6_t11  1
+    x_R2_T1_B7  seq_R2_R6_t12  1
+    x_R2_T1_B7  seq_R2_R6_t13  1
+    x_R2_T1_B7  seq_R2_R6_t14  1
+    x_R2_T1_B7  seq_R2_R6_t15  1
     x_R2_T1_B7  cap_T1_B4  1
     x_R2_T1_B7  cap_T1_B5  1
     x_R2_T2_B7  Obj       6000.7949167735196
     x_R2_T2_B7  once_R2   1
     x_R2_T2_B7  slot_T2_B7  1
-    x_R2_T2_B7  seq_R2_R5_t5  1
-    x_R2_T2_B7  seq_R2_R5_t6  1
-    x_R2_T2_B7  seq_R2_R5_t7  1
-    x_R2_T2_B7  seq_R2_R5_t8  1
-    x_R2_T2_B7  seq_R2_R5_t9  1
-    x_R2_T2_B7  seq_R2_R5_t10  1
-    x_R2_T2_B7  seq_R2_R5_t11  1
-    x_R2_T2_B7  seq_R2_R5_t12  1
-    x_R2_T2_B7  seq_R2_R5_t13  1
-    x_R2_T2_B7  seq_R2_R5_t14  1
-    x_R2_T2_B7  seq_R2_R5_t15  1
+    x_R2_T2_B7  seq_R2_R6_t5  1
+    x_R2_T2_B7  seq_R2_R6_t6  1
+    x_R2_T2_B7  seq_R2_R6_t7  1
+    x_R2_T2_B7  seq_R2_R6_t8  1
+    x_R2_T2_B7  seq_R2_R6_t9  1
+    x_R2_T2_B7  seq_R2_R6_t10  1
+    x_R2_T2_B7  seq_R2_R6_t11  1
+    x_R2_T2_B7  seq_R2_R6_t12  1
+    x_R2_T2_B7  seq_R2_R6_t13  1
+    x_R2_T2_B7  seq_R2_R6_t14  1
+    x_R2_T2_B7  seq_R2_R6_t15  1
     x_R2_T2_B7  cap_T2_B4  1
     x_R2_T2_B7  cap_T2_B5  1
     x_R2_T1_A8  Obj       6400.847911225087
     x_R2_T1_A8  once_R2   1
     x_R2_T1_A8  slot_T1_A8  1
-    x_R2_T1_A8  seq_R2_R5_t5  1
-    x_R2_T1_A8  seq_R2_R5_t6  1
-    x_R2_T1_A8  seq_R2_R5_t7  1
-    x_R2_T1_A8  seq_R2_R5_t8  1
-    x_R2_T1_A8  seq_R2_R5_t9  1
-    x_R2_T1_A8  seq_R2_R5_t10  1
-    x_R2_T1_A8  seq_R2_R5_t11  1
-    x_R2_T1_A8  seq_R2_R5_t12  1
-    x_R2_T1_A8  seq_R2_R5_t13  1
-    x_R2_T1_A8  seq_R2_R5_t14  1
-    x_R2_T1_A8  seq_R2_R5_t15  1
-    x_R2_T1_A8  seq_R2_R5_t16  1
-    x_R2_T1_A8  cap_T1_A3  1
+    x_R2_T1_A8  seq_R2_R6_t5  1
+    x_R2_T1_A8  seq_R2_R6_t6  1
+    x_R2_T1_A8  seq_R2_R6_t7  1
+    x_R2_T1_A8  seq_R2_R6_t8  1
+    x_R2_T1_A8  seq_R2_R6_t9  1
+    x_R2_T1_A8  seq_R2_R6_t10  1
+    x_R2_T1_A8  seq_R2_R6_t11  1
+    x_R2_T1_A8  seq_R2_R6_t12  1
+    x_R2_T1_A8  seq_R2_R6_t13  1
+    x_R2_T1_A8  seq_R2_R6_t14  1
+    x_R2_T1_A8  seq_R2_R6_t15  1
+    x_R2_T1_A8  seq_R2_R6_t16  1
     x_R2_T1_A8  cap_T1_A4  1
     x_R2_T1_A8  cap_T1_A5  1
     x_R2_T1_A8  cap_T1_A6  1
     x_R2_T2_A8  Obj       6400.847911225087
     x_R2_T2_A8  once_R2   1
     x_R2_T2_A8  slot_T2_A8  1
-    x_R2_T2_A8  seq_R2_R5_t5  1
-    x_R2_T2_A8  seq_R2_R5_t6  1
-    x_R2_T2_A8  seq_R2_R5_t7  1
-    x_R2_T2_A8  seq_R2_R5_t8  1
-    x_R2_T2_A8  seq_R2_R5_t9  1
-    x_R2_T2_A8  seq_R2_R5_t10  1
-    x_R2_T2_A8  seq_R2_R5_t11  1
-    x_R2_T2_A8  seq_R2_R5_t12  1
-    x_R2_T2_A8  seq_R2_R5_t13  1
-    x_R2_T2_A8  seq_R2_R5_t14  1
-    x_R2_T2_A8  seq_R2_R5_t15  1
-    x_R2_T2_A8  seq_R2_R5_t16  1
+    x_R2_T2_A8  seq_R2_R6_t5  1
+    x_R2_T2_A8  seq_R2_R6_t6  1
+    x_R2_T2_A8  seq_R2_R6_t7  1
+    x_R2_T2_A8  seq_R2_R6_t8  1
+    x_R2_T2_A8  seq_R2_R6_t9  1
+    x_R2_T2_A8  seq_R2_R6_t10  1
+    x_R2_T2_A8  seq_R2_R6_t11  1
+    x_R2_T2_A8  seq_R2_R6_t12  1
+    x_R2_T2_A8  seq_R2_R6_t13  1
+    x_R2_T2_A8  seq_R2_R6_t14  1
+    x_R2_T2_A8  seq_R2_R6_t15  1
+    x_R2_T2_A8  seq_R2_R6_t16  1
     x_R2_T2_A8  cap_T2_A4  1
     x_R2_T2_A8  cap_T2_A5  1
     x_R2_T2_A8  cap_T2_A6  1
     x_R2_T1_B8  Obj       6800.9009056766554
     x_R2_T1_B8  once_R2   1
     x_R2_T1_B8  slot_T1_B8  1
-    x_R2_T1_B8  seq_R2_R5_t5  1
-    x_R2_T1_B8  seq_R2_R5_t6  1
-    x_R2_T1_B8  seq_R2_R5_t7  1
-    x_R2_T1_B8  seq_R2_R5_t8  1
-    x_R2_T1_B8  seq_R2_R5_t9  1
-    x_R2_T1_B8  seq_R2_R5_t10  1
-    x_R2_T1_B8  seq_R2_R5_t11  1
-    x_R2_T1_B8  seq_R2_R5_t12  1
-    x_R2_T1_B8  seq_R2_R5_t13  1
-    x_R2_T1_B8  seq_R2_R5_t14  1
-    x_R2_T1_B8  seq_R2_R5_t15  1
-    x_R2_T1_B8  seq_R2_R5_t16  1
-    x_R2_T1_B8  seq_R2_R5_t17  1
+    x_R2_T1_B8  seq_R2_R6_t5  1
+    x_R2_T1_B8  seq_R2_R6_t6  1
+    x_R2_T1_B8  seq_R2_R6_t7  1
+    x_R2_T1_B8  seq_R2_R6_t8  1
+    x_R2_T1_B8  seq_R2_R6_t9  1
+    x_R2_T1_B8  seq_R2_R6_t10  1
+    x_R2_T1_B8  seq_R2_R6_t11  1
+    x_R2_T1_B8  seq_R2_R6_t12  1
+    x_R2_T1_B8  seq_R2_R6_t13  1
+    x_R2_T1_B8  seq_R2_R6_t14  1
+    x_R2_T1_B8  seq_R2_R6_t15  1
+    x_R2_T1_B8  seq_R2_R6_t16  1
+    x_R2_T1_B8  seq_R2_R6_t17  1
     x_R2_T1_B8  cap_T1_B4  1
     x_R2_T1_B8  cap_T1_B5  1
     x_R2_T2_B8  Obj       6800.9009056766554
     x_R2_T2_B8  once_R2   1
     x_R2_T2_B8  slot_T2_B8  1
-    x_R2_T2_B8  seq_R2_R5_t5  1
-    x_R2_T2_B8  seq_R2_R5_t6  1
-    x_R2_T2_B8  seq_R2_R5_t7  1
-    x_R2_T2_B8  seq_R2_R5_t8  1
-    x_R2_T2_B8  seq_R2_R5_t9  1
-    x_R2_T2_B8  seq_R2_R5_t10  1
-    x_R2_T2_B8  seq_R2_R5_t11  1
-    x_R2_T2_B8  seq_R2_R5_t12  1
-    x_R2_T2_B8  seq_R2_R5_t13  1
-    x_R2_T2_B8  seq_R2_R5_t14  1
-    x_R2_T2_B8  seq_R2_R5_t15  1
-    x_R2_T2_B8  seq_R2_R5_t16  1
-    x_R2_T2_B8  seq_R2_R5_t17  1
+    x_R2_T2_B8  seq_R2_R6_t5  1
+    x_R2_T2_B8  seq_R2_R6_t6  1
+    x_R2_T2_B8  seq_R2_R6_t7  1
+    x_R2_T2_B8  seq_R2_R6_t8  1
+    x_R2_T2_B8  seq_R2_R6_t9  1
+    x_R2_T2_B8  seq_R2_R6_t10  1
+    x_R2_T2_B8  seq_R2_R6_t11  1
+    x_R2_T2_B8  seq_R2_R6_t12  1
+    x_R2_T2_B8  seq_R2_R6_t13  1
+    x_R2_T2_B8  seq_R2_R6_t14  1
+    x_R2_T2_B8  seq_R2_R6_t15  1
+    x_R2_T2_B8  seq_R2_R6_t16  1
+    x_R2_T2_B8  seq_R2_R6_t17  1
     x_R2_T2_B8  cap_T2_B4  1
     x_R2_T2_B8  cap_T2_B5  1
     x_R2_T1_A9  Obj       7200.9539001282228
     x_R2_T1_A9  once_R2   1
     x_R2_T1_A9  slot_T1_A9  1
-    x_R2_T1_A9  seq_R2_R5_t5  1
-    x_R2_T1_A9  seq_R2_R5_t6  1
-    x_R2_T1_A9  seq_R2_R5_t7  1
-    x_R2_T1_A9  seq_R2_R5_t8  1
-    x_R2_T1_A9  seq_R2_R5_t9  1
-    x_R2_T1_A9  seq_R2_R5_t10  1
-    x_R2_T1_A9  seq_R2_R5_t11  1
-    x_R2_T1_A9  seq_R2_R5_t12  1
-    x_R2_T1_A9  seq_R2_R5_t13  1
-    x_R2_T1_A9  seq_R2_R5_t14  1
-    x_R2_T1_A9  seq_R2_R5_t15  1
-    x_R2_T1_A9  seq_R2_R5_t16  1
-    x_R2_T1_A9  seq_R2_R5_t17  1
-    x_R2_T1_A9  seq_R2_R5_t18  1
-    x_R2_T1_A9  cap_T1_A3  1
+    x_R2_T1_A9  seq_R2_R6_t5  1
+    x_R2_T1_A9  seq_R2_R6_t6  1
+    x_R2_T1_A9  seq_R2_R6_t7  1
+    x_R2_T1_A9  seq_R2_R6_t8  1
+    x_R2_T1_A9  seq_R2_R6_t9  1
+    x_R2_T1_A9  seq_R2_R6_t10  1
+    x_R2_T1_A9  seq_R2_R6_t11  1
+    x_R2_T1_A9  seq_R2_R6_t12  1
+    x_R2_T1_A9  seq_R2_R6_t13  1
+    x_R2_T1_A9  seq_R2_R6_t14  1
+    x_R2_T1_A9  seq_R2_R6_t15  1
+    x_R2_T1_A9  seq_R2_R6_t16  1
+    x_R2_T1_A9  seq_R2_R6_t17  1
+    x_R2_T1_A9  seq_R2_R6_t18  1
     x_R2_T1_A9  cap_T1_A4  1
     x_R2_T1_A9  cap_T1_A5  1
     x_R2_T1_A9  cap_T1_A6  1
     x_R2_T2_A9  Obj       7200.9539001282228
     x_R2_T2_A9  once_R2   1
     x_R2_T2_A9  slot_T2_A9  1
-    x_R2_T2_A9  seq_R2_R5_t5  1
-    x_R2_T2_A9  seq_R2_R5_t6  1
-    x_R2_T2_A9  seq_R2_R5_t7  1
-    x_R2_T2_A9  seq_R2_R5_t8  1
-    x_R2_T2_A9  seq_R2_R5_t9  1
-    x_R2_T2_A9  seq_R2_R5_t10  1
-    x_R2_T2_A9  seq_R2_R5_t11  1
-    x_R2_T2_A9  seq_R2_R5_t12  1
-    x_R2_T2_A9  seq_R2_R5_t13  1
-    x_R2_T2_A9  seq_R2_R5_t14  1
-    x_R2_T2_A9  seq_R2_R5_t15  1
-    x_R2_T2_A9  seq_R2_R5_t16  1
-    x_R2_T2_A9  seq_R2_R5_t17  1
-    x_R2_T2_A9  seq_R2_R5_t18  1
+    x_R2_T2_A9  seq_R2_R6_t5  1
+    x_R2_T2_A9  seq_R2_R6_t6  1
+    x_R2_T2_A9  seq_R2_R6_t7  1
+    x_R2_T2_A9  seq_R2_R6_t8  1
+    x_R2_T2_A9  seq_R2_R6_t9  1
+    x_R2_T2_A9  seq_R2_R6_t10  1
+    x_R2_T2_A9  seq_R2_R6_t11  1
+    x_R2_T2_A9  seq_R2_R6_t12  1
+    x_R2_T2_A9  seq_R2_R6_t13  1
+    x_R2_T2_A9  seq_R2_R6_t14  1
+    x_R2_T2_A9  seq_R2_R6_t15  1
+    x_R2_T2_A9  seq_R2_R6_t16  1
+    x_R2_T2_A9  seq_R2_R6_t17  1
+    x_R2_T2_A9  seq_R2_R6_t18  1
     x_R2_T2_A9  cap_T2_A4  1
     x_R2_T2_A9  cap_T2_A5  1
     x_R2_T2_A9  cap_T2_A6  1
     x_R2_T1_B9  Obj       7601.0068945797912
     x_R2_T1_B9  once_R2   1
     x_R2_T1_B9  slot_T1_B9  1
-    x_R2_T1_B9  seq_R2_R5_t5  1
-    x_R2_T1_B9  seq_R2_R5_t6  1
-    x_R2_T1_B9  seq_R2_R5_t7  1
-    x_R2_T1_B9  seq_R2_R5_t8  1
-    x_R2_T1_B9  seq_R2_R5_t9  1
-    x_R2_T1_B9  seq_R2_R5_t10  1
-    x_R2_T1_B9  seq_R2_R5_t11  1
-    x_R2_T1_B9  seq_R2_R5_t12  1
-    x_R2_T1_B9  seq_R2_R5_t13  1
-    x_R2_T1_B9  seq_R2_R5_t14  1
-    x_R2_T1_B9  seq_R2_R5_t15  1
-    x_R2_T1_B9  seq_R2_R5_t16  1
-    x_R2_T1_B9  seq_R2_R5_t17  1
-    x_R2_T1_B9  seq_R2_R5_t18  1
-    x_R2_T1_B9  seq_R2_R5_t19  1
+    x_R2_T1_B9  seq_R2_R6_t5  1
+    x_R2_T1_B9  seq_R2_R6_t6  1
+    x_R2_T1_B9  seq_R2_R6_t7  1
+    x_R2_T1_B9  seq_R2_R6_t8  1
+    x_R2_T1_B9  seq_R2_R6_t9  1
+    x_R2_T1_B9  seq_R2_R6_t10  1
+    x_R2_T1_B9  seq_R2_R6_t11  1
+    x_R2_T1_B9  seq_R2_R6_t12  1
+    x_R2_T1_B9  seq_R2_R6_t13  1
+    x_R2_T1_B9  seq_R2_R6_t14  1
+    x_R2_T1_B9  seq_R2_R6_t15  1
+    x_R2_T1_B9  seq_R2_R6_t16  1
+    x_R2_T1_B9  seq_R2_R6_t17  1
+    x_R2_T1_B9  seq_R2_R6_t18  1
+    x_R2_T1_B9  seq_R2_R6_t19  1
     x_R2_T1_B9  cap_T1_B4  1
     x_R2_T1_B9  cap_T1_B5  1
     x_R2_T2_B9  Obj       7601.0068945797912
     x_R2_T2_B9  once_R2   1
     x_R2_T2_B9  slot_T2_B9  1
-    x_R2_T2_B9  seq_R2_R5_t5  1
-    x_R2_T2_B9  seq_R2_R5_t6  1
-    x_R2_T2_B9  seq_R2_R5_t7  1
-    x_R2_T2_B9  seq_R2_R5_t8  1
-    x_R2_T2_B9  seq_R2_R5_t9  1
-    x_R2_T2_B9  seq_R2_R5_t10  1
-    x_R2_T2_B9  seq_R2_R5_t11  1
-    x_R2_T2_B9  seq_R2_R5_t12  1
-    x_R2_T2_B9  seq_R2_R5_t13  1
-    x_R2_T2_B9  seq_R2_R5_t14  1
-    x_R2_T2_B9  seq_R2_R5_t15  1
-    x_R2_T2_B9  seq_R2_R5_t16  1
-    x_R2_T2_B9  seq_R2_R5_t17  1
-    x_R2_T2_B9  seq_R2_R5_t18  1
-    x_R2_T2_B9  seq_R2_R5_t19  1
+    x_R2_T2_B9  seq_R2_R6_t5  1
+    x_R2_T2_B9  seq_R2_R6_t6  1
+    x_R2_T2_B9  seq_R2_R6_t7  1
+    x_R2_T2_B9  seq_R2_R6_t8  1
+    x_R2_T2_B9  seq_R2_R6_t9  1
+    x_R2_T2_B9  seq_R2_R6_t10  1
+    x_R2_T2_B9  seq_R2_R6_t11  1
+    x_R2_T2_B9  seq_R2_R6_t12  1
+    x_R2_T2_B9  seq_R2_R6_t13  1
+    x_R2_T2_B9  seq_R2_R6_t14  1
+    x_R2_T2_B9  seq_R2_R6_t15  1
+    x_R2_T2_B9  seq_R2_R6_t16  1
+    x_R2_T2_B9  seq_R2_R6_t17  1
+    x_R2_T2_B9  seq_R2_R6_t18  1
+    x_R2_T2_B9  seq_R2_R6_t19  1
     x_R2_T2_B9  cap_T2_B4  1
     x_R2_T2_B9  cap_T2_B5  1
     x_R2_T1_A10  Obj       8001.0598890313586
     x_R2_T1_A10  once_R2   1
     x_R2_T1_A10  slot_T1_A10  1
-    x_R2_T1_A10  seq_R2_R5_t5  1
-    x_R2_T1_A10  seq_R2_R5_t6  1
-    x_R2_T1_A10  seq_R2_R5_t7  1
-    x_R2_T1_A10  seq_R2_R5_t8  1
-    x_R2_T1_A10  seq_R2_R5_t9  1
-    x_R2_T1_A10  seq_R2_R5_t10  1
-    x_R2_T1_A10  seq_R2_R5_t11  1
-    x_R2_T1_A10  seq_R2_R5_t12  1
-    x_R2_T1_A10  seq_R2_R5_t13  1
-    x_R2_T1_A10  seq_R2_R5_t14  1
-    x_R2_T1_A10  seq_R2_R5_t15  1
-    x_R2_T1_A10  seq_R2_R5_t16  1
-    x_R2_T1_A10  seq_R2_R5_t17  1
-    x_R2_T1_A10  seq_R2_R5_t18  1
-    x_R2_T1_A10  seq_R2_R5_t19  1
-    x_R2_T1_A10  seq_R2_R5_t20  1
-    x_R2_T1_A10  cap_T1_A3  1
+    x_R2_T1_A10  seq_R2_R6_t5  1
+    x_R2_T1_A10  seq_R2_R6_t6  1
+    x_R2_T1_A10  seq_R2_R6_t7  1
+    x_R2_T1_A10  seq_R2_R6_t8  1
+    x_R2_T1_A10  seq_R2_R6_t9  1
+    x_R2_T1_A10  seq_R2_R6_t10  1
+    x_R2_T1_A10  seq_R2_R6_t11  1
+    x_R2_T1_A10  seq_R2_R6_t12  1
+    x_R2_T1_A10  seq_R2_R6_t13  1
+    x_R2_T1_A10  seq_R2_R6_t14  1
+    x_R2_T1_A10  seq_R2_R6_t15  1
+    x_R2_T1_A10  seq_R2_R6_t16  1
+    x_R2_T1_A10  seq_R2_R6_t17  1
+    x_R2_T1_A10  seq_R2_R6_t18  1
+    x_R2_T1_A10  seq_R2_R6_t19  1
+    x_R2_T1_A10  seq_R2_R6_t20  1
     x_R2_T1_A10  cap_T1_A4  1
     x_R2_T1_A10  cap_T1_A5  1
     x_R2_T1_A10  cap_T1_A6  1
     x_R2_T2_A10  Obj       8001.0598890313586
     x_R2_T2_A10  once_R2   1
     x_R2_T2_A10  slot_T2_A10  1
-    x_R2_T2_A10  seq_R2_R5_t5  1
-    x_R2_T2_A10  seq_R2_R5_t6  1
-    x_R2_T2_A10  seq_R2_R5_t7  1
-    x_R2_T2_A10  seq_R2_R5_t8  1
-    x_R2_T2_A10  seq_R2_R5_t9  1
-    x_R2_T2_A10  seq_R2_R5_t10  1
-    x_R2_T2_A10  seq_R2_R5_t11  1
-    x_R2_T2_A10  seq_R2_R5_t12  1
-    x_R2_T2_A10  seq_R2_R5_t13  1
-    x_R2_T2_A10  seq_R2_R5_t14  1
-    x_R2_T2_A10  seq_R2_R5_t15  1
-    x_R2_T2_A10  seq_R2_R5_t16  1
-    x_R2_T2_A10  seq_R2_R5_t17  1
-    x_R2_T2_A10  seq_R2_R5_t18  1
-    x_R2_T2_A10  seq_R2_R5_t19  1
-    x_R2_T2_A10  seq_R2_R5_t20  1
+    x_R2_T2_A10  seq_R2_R6_t5  1
+    x_R2_T2_A10  seq_R2_R6_t6  1
+    x_R2_T2_A10  seq_R2_R6_t7  1
+    x_R2_T2_A10  seq_R2_R6_t8  1
+    x_R2_T2_A10  seq_R2_R6_t9  1
+    x_R2_T2_A10  seq_R2_R6_t10  1
+    x_R2_T2_A10  seq_R2_R6_t11  1
+    x_R2_T2_A10  seq_R2_R6_t12  1
+    x_R2_T2_A10  seq_R2_R6_t13  1
+    x_R2_T2_A10  seq_R2_R6_t14  1
+    x_R2_T2_A10  seq_R2_R6_t15  1
+    x_R2_T2_A10  seq_R2_R6_t16  1
+    x_R2_T2_A10  seq_R2_R6_t17  1
+    x_R2_T2_A10  seq_R2_R6_t18  1
+    x_R2_T2_A10  seq_R2_R6_t19  1
+    x_R2_T2_A10  seq_R2_R6_t20  1
     x_R2_T2_A10  cap_T2_A4  1
     x_R2_T2_A10  cap_T2_A5  1
     x_R2_T2_A10  cap_T2_A6  1
-    x_R3_T1_A1  Obj       800.10598890313588
-    x_R3_T1_A1  once_R3   1
-    x_R3_T1_A1  slot_T1_A1  1
     x_R3_T2_A1  Obj       800.10598890313588
     x_R3_T2_A1  once_R3   1
-    x_R3_T2_A1  slot_T2_A1  1
-    x_R3_T1_B1  Obj       1200.1589833547039
-    x_R3_T1_B1  once_R3   1
-    x_R3_T1_B1  slot_T1_B1  1
-    x_R3_T1_B1  seq_R6_R3_t3  -1
-    x_R3_T2_B1  Obj       1200.1589833547039
-    x_R3_T2_B1  once_R3   1
-    x_R3_T2_B1  slot_T2_B1  1
-    x_R3_T2_B1  seq_R6_R3_t3  -1
     x_R3_T1_A2  Obj       1600.2119778062718
     x_R3_T1_A2  once_R3   1
     x_R3_T1_A2  slot_T1_A2  1
-    x_R3_T1_A2  seq_R6_R3_t3  -1
-    x_R3_T1_A2  seq_R6_R3_t4  -1
+    x_R3_T1_A2  seq_R5_R3_t4  -1
     x_R3_T2_A2  Obj       1600.2119778062718
     x_R3_T2_A2  once_R3   1
     x_R3_T2_A2  slot_T2_A2  1
-    x_R3_T2_A2  seq_R6_R3_t3  -1
-    x_R3_T2_A2  seq_R6_R3_t4  -1
+    x_R3_T2_A2  seq_R5_R3_t4  -1
     x_R3_T1_B2  Obj       2000.2649722578396
     x_R3_T1_B2  once_R3   1
     x_R3_T1_B2  slot_T1_B2  1
     x_R3_T1_B2  seq_R3_R1_t5  1
-    x_R3_T1_B2  seq_R6_R3_t3  -1
-    x_R3_T1_B2  seq_R6_R3_t4  -1
-    x_R3_T1_B2  seq_R6_R3_t5  -1
+    x_R3_T1_B2  seq_R5_R3_t4  -1
+    x_R3_T1_B2  seq_R5_R3_t5  -1
     x_R3_T2_B2  Obj       2000.2649722578396
     x_R3_T2_B2  once_R3   1
     x_R3_T2_B2  slot_T2_B2  1
     x_R3_T2_B2  seq_R3_R1_t5  1
-    x_R3_T2_B2  seq_R6_R3_t3  -1
-    x_R3_T2_B2  seq_R6_R3_t4  -1
-    x_R3_T2_B2  seq_R6_R3_t5  -1
+    x_R3_T2_B2  seq_R5_R3_t4  -1
+    x_R3_T2_B2  seq_R5_R3_t5  -1
     x_R3_T1_A3  Obj       2400.3179667094078
     x_R3_T1_A3  once_R3   1
     x_R3_T1_A3  slot_T1_A3  1
     x_R3_T1_A3  seq_R3_R1_t5  1
     x_R3_T1_A3  seq_R3_R1_t6  1
-    x_R3_T1_A3  seq_R6_R3_t3  -1
-    x_R3_T1_A3  seq_R6_R3_t4  -1
-    x_R3_T1_A3  seq_R6_R3_t5  -1
-    x_R3_T1_A3  seq_R6_R3_t6  -1
+    x_R3_T1_A3  seq_R5_R3_t4  -1
+    x_R3_T1_A3  seq_R5_R3_t5  -1
+    x_R3_T1_A3  seq_R5_R3_t6  -1
     x_R3_T1_A3  cap_T1_A3  1
     x_R3_T2_A3  Obj       2400.3179667094078
     x_R3_T2_A3  once_R3   1
     x_R3_T2_A3  slot_T2_A3  1
     x_R3_T2_A3  seq_R3_R1_t5  1
     x_R3_T2_A3  seq_R3_R1_t6  1
-    x_R3_T2_A3  seq_R6_R3_t3  -1
-    x_R3_T2_A3  seq_R6_R3_t4  -1
-    x_R3_T2_A3  seq_R6_R3_t5  -1
-    x_R3_T2_A3  seq_R6_R3_t6  -1
+    x_R3_T2_A3  seq_R5_R3_t4  -1
+    x_R3_T2_A3  seq_R5_R3_t5  -1
+    x_R3_T2_A3  seq_R5_R3_t6  -1
     x_R3_T2_A3  cap_T2_A3  1
     x_R3_T1_B3  Obj       2800.3709611609756
     x_R3_T1_B3  once_R3   1
@@ -1382,23 +1341,20 @@ COLUMNS
     x_R3_T1_B3  seq_R3_R1_t5  1
     x_R3_T1_B3  seq_R3_R1_t6  1
     x_R3_T1_B3  seq_R3_R1_t7  1
-    x_R3_T1_B3  seq_R6_R3_t3  -1
-    x_R3_T1_B3  seq_R6_R3_t4  -1
-    x_R3_T1_B3  seq_R6_R3_t5  -1
-    x_R3_T1_B3  seq_R6_R3_t6  -1
-    x_R3_T1_B3  seq_R6_R3_t7  -1
-    x_R3_T1_B3  cap_T1_B3  1
+    x_R3_T1_B3  seq_R5_R3_t4  -1
+    x_R3_T1_B3  seq_R5_R3_t5  -1
+    x_R3_T1_B3  seq_R5_R3_t6  -1
+    x_R3_T1_B3  seq_R5_R3_t7  -1
     x_R3_T2_B3  Obj       2800.3709611609756
     x_R3_T2_B3  once_R3   1
     x_R3_T2_B3  slot_T2_B3  1
     x_R3_T2_B3  seq_R3_R1_t5  1
     x_R3_T2_B3  seq_R3_R1_t6  1
     x_R3_T2_B3  seq_R3_R1_t7  1
-    x_R3_T2_B3  seq_R6_R3_t3  -1
-    x_R3_T2_B3  seq_R6_R3_t4  -1
-    x_R3_T2_B3  seq_R6_R3_t5  -1
-    x_R3_T2_B3  seq_R6_R3_t6  -1
-    x_R3_T2_B3  seq_R6_R3_t7  -1
+    x_R3_T2_B3  seq_R5_R3_t4  -1
+    x_R3_T2_B3  seq_R5_R3_t5  -1
+    x_R3_T2_B3  seq_R5_R3_t6  -1
+    x_R3_T2_B3  seq_R5_R3_t7  -1
     x_R3_T1_A4  Obj       3200.4239556125435
     x_R3_T1_A4  once_R3   1
     x_R3_T1_A4  slot_T1_A4  1
@@ -1406,12 +1362,11 @@ COLUMNS
     x_R3_T1_A4  seq_R3_R1_t6  1
     x_R3_T1_A4  seq_R3_R1_t7  1
     x_R3_T1_A4  seq_R3_R1_t8  1
-    x_R3_T1_A4  seq_R6_R3_t3  -1
-    x_R3_T1_A4  seq_R6_R3_t4  -1
-    x_R3_T1_A4  seq_R6_R3_t5  -1
-    x_R3_T1_A4  seq_R6_R3_t6  -1
-    x_R3_T1_A4  seq_R6_R3_t7  -1
-    x_R3_T1_A4  seq_R6_R3_t8  -1
+    x_R3_T1_A4  seq_R5_R3_t4  -1
+    x_R3_T1_A4  seq_R5_R3_t5  -1
+    x_R3_T1_A4  seq_R5_R3_t6  -1
+    x_R3_T1_A4  seq_R5_R3_t7  -1
+    x_R3_T1_A4  seq_R5_R3_t8  -1
     x_R3_T1_A4  cap_T1_A3  1
     x_R3_T1_A4  cap_T1_A4  1
     x_R3_T2_A4  Obj       3200.4239556125435
@@ -1421,12 +1376,11 @@ COLUMNS
     x_R3_T2_A4  seq_R3_R1_t6  1
     x_R3_T2_A4  seq_R3_R1_t7  1
     x_R3_T2_A4  seq_R3_R1_t8  1
-    x_R3_T2_A4  seq_R6_R3_t3  -1
-    x_R3_T2_A4  seq_R6_R3_t4  -1
-    x_R3_T2_A4  seq_R6_R3_t5  -1
-    x_R3_T2_A4  seq_R6_R3_t6  -1
-    x_R3_T2_A4  seq_R6_R3_t7  -1
-    x_R3_T2_A4  seq_R6_R3_t8  -1
+    x_R3_T2_A4  seq_R5_R3_t4  -1
+    x_R3_T2_A4  seq_R5_R3_t5  -1
+    x_R3_T2_A4  seq_R5_R3_t6  -1
+    x_R3_T2_A4  seq_R5_R3_t7  -1
+    x_R3_T2_A4  seq_R5_R3_t8  -1
     x_R3_T2_A4  cap_T2_A3  1
     x_R3_T2_A4  cap_T2_A4  1
     x_R3_T1_B4  Obj       3600.4769500641114
@@ -1437,14 +1391,12 @@ COLUMNS
     x_R3_T1_B4  seq_R3_R1_t7  1
     x_R3_T1_B4  seq_R3_R1_t8  1
     x_R3_T1_B4  seq_R3_R1_t9  1
-    x_R3_T1_B4  seq_R6_R3_t3  -1
-    x_R3_T1_B4  seq_R6_R3_t4  -1
-    x_R3_T1_B4  seq_R6_R3_t5  -1
-    x_R3_T1_B4  seq_R6_R3_t6  -1
-    x_R3_T1_B4  seq_R6_R3_t7  -1
-    x_R3_T1_B4  seq_R6_R3_t8  -1
-    x_R3_T1_B4  seq_R6_R3_t9  -1
-    x_R3_T1_B4  cap_T1_B3  1
+    x_R3_T1_B4  seq_R5_R3_t4  -1
+    x_R3_T1_B4  seq_R5_R3_t5  -1
+    x_R3_T1_B4  seq_R5_R3_t6  -1
+    x_R3_T1_B4  seq_R5_R3_t7  -1
+    x_R3_T1_B4  seq_R5_R3_t8  -1
+    x_R3_T1_B4  seq_R5_R3_t9  -1
     x_R3_T1_B4  cap_T1_B4  1
     x_R3_T2_B4  Obj       3600.4769500641114
     x_R3_T2_B4  once_R3   1
@@ -1454,13 +1406,12 @@ COLUMNS
     x_R3_T2_B4  seq_R3_R1_t7  1
     x_R3_T2_B4  seq_R3_R1_t8  1
     x_R3_T2_B4  seq_R3_R1_t9  1
-    x_R3_T2_B4  seq_R6_R3_t3  -1
-    x_R3_T2_B4  seq_R6_R3_t4  -1
-    x_R3_T2_B4  seq_R6_R3_t5  -1
-    x_R3_T2_B4  seq_R6_R3_t6  -1
-    x_R3_T2_B4  seq_R6_R3_t7  -1
-    x_R3_T2_B4  seq_R6_R3_t8  -1
-    x_R3_T2_B4  seq_R6_R3_t9  -1
+    x_R3_T2_B4  seq_R5_R3_t4  -1
+    x_R3_T2_B4  seq_R5_R3_t5  -1
+    x_R3_T2_B4  seq_R5_R3_t6  -1
+    x_R3_T2_B4  seq_R5_R3_t7  -1
+    x_R3_T2_B4  seq_R5_R3_t8  -1
+    x_R3_T2_B4  seq_R5_R3_t9  -1
     x_R3_T2_B4  cap_T2_B4  1
     x_R3_T1_A5  Obj       4000.5299445156793
     x_R3_T1_A5  once_R3   1
@@ -1471,14 +1422,13 @@ COLUMNS
     x_R3_T1_A5  seq_R3_R1_t8  1
     x_R3_T1_A5  seq_R3_R1_t9  1
     x_R3_T1_A5  seq_R3_R1_t10  1
-    x_R3_T1_A5  seq_R6_R3_t3  -1
-    x_R3_T1_A5  seq_R6_R3_t4  -1
-    x_R3_T1_A5  seq_R6_R3_t5  -1
-    x_R3_T1_A5  seq_R6_R3_t6  -1
-    x_R3_T1_A5  seq_R6_R3_t7  -1
-    x_R3_T1_A5  seq_R6_R3_t8  -1
-    x_R3_T1_A5  seq_R6_R3_t9  -1
-    x_R3_T1_A5  seq_R6_R3_t10  -1
+    x_R3_T1_A5  seq_R5_R3_t4  -1
+    x_R3_T1_A5  seq_R5_R3_t5  -1
+    x_R3_T1_A5  seq_R5_R3_t6  -1
+    x_R3_T1_A5  seq_R5_R3_t7  -1
+    x_R3_T1_A5  seq_R5_R3_t8  -1
+    x_R3_T1_A5  seq_R5_R3_t9  -1
+    x_R3_T1_A5  seq_R5_R3_t10  -1
     x_R3_T1_A5  cap_T1_A3  1
     x_R3_T1_A5  cap_T1_A4  1
     x_R3_T1_A5  cap_T1_A5  1
@@ -1491,14 +1441,13 @@ COLUMNS
     x_R3_T2_A5  seq_R3_R1_t8  1
     x_R3_T2_A5  seq_R3_R1_t9  1
     x_R3_T2_A5  seq_R3_R1_t10  1
-    x_R3_T2_A5  seq_R6_R3_t3  -1
-    x_R3_T2_A5  seq_R6_R3_t4  -1
-    x_R3_T2_A5  seq_R6_R3_t5  -1
-    x_R3_T2_A5  seq_R6_R3_t6  -1
-    x_R3_T2_A5  seq_R6_R3_t7  -1
-    x_R3_T2_A5  seq_R6_R3_t8  -1
-    x_R3_T2_A5  seq_R6_R3_t9  -1
-    x_R3_T2_A5  seq_R6_R3_t10  -1
+    x_R3_T2_A5  seq_R5_R3_t4  -1
+    x_R3_T2_A5  seq_R5_R3_t5  -1
+    x_R3_T2_A5  seq_R5_R3_t6  -1
+    x_R3_T2_A5  seq_R5_R3_t7  -1
+    x_R3_T2_A5  seq_R5_R3_t8  -1
+    x_R3_T2_A5  seq_R5_R3_t9  -1
+    x_R3_T2_A5  seq_R5_R3_t10  -1
     x_R3_T2_A5  cap_T2_A3  1
     x_R3_T2_A5  cap_T2_A4  1
     x_R3_T2_A5  cap_T2_A5  1
@@ -1512,16 +1461,14 @@ COLUMNS
     x_R3_T1_B5  seq_R3_R1_t9  1
     x_R3_T1_B5  seq_R3_R1_t10  1
     x_R3_T1_B5  seq_R3_R1_t11  1
-    x_R3_T1_B5  seq_R6_R3_t3  -1
-    x_R3_T1_B5  seq_R6_R3_t4  -1
-    x_R3_T1_B5  seq_R6_R3_t5  -1
-    x_R3_T1_B5  seq_R6_R3_t6  -1
-    x_R3_T1_B5  seq_R6_R3_t7  -1
-    x_R3_T1_B5  seq_R6_R3_t8  -1
-    x_R3_T1_B5  seq_R6_R3_t9  -1
-    x_R3_T1_B5  seq_R6_R3_t10  -1
-    x_R3_T1_B5  seq_R6_R3_t11  -1
-    x_R3_T1_B5  cap_T1_B3  1
+    x_R3_T1_B5  seq_R5_R3_t4  -1
+    x_R3_T1_B5  seq_R5_R3_t5  -1
+    x_R3_T1_B5  seq_R5_R3_t6  -1
+    x_R3_T1_B5  seq_R5_R3_t7  -1
+    x_R3_T1_B5  seq_R5_R3_t8  -1
+    x_R3_T1_B5  seq_R5_R3_t9  -1
+    x_R3_T1_B5  seq_R5_R3_t10  -1
+    x_R3_T1_B5  seq_R5_R3_t11  -1
     x_R3_T1_B5  cap_T1_B4  1
     x_R3_T1_B5  cap_T1_B5  1
     x_R3_T2_B5  Obj       4400.5829389672472
@@ -1534,15 +1481,14 @@ COLUMNS
     x_R3_T2_B5  seq_R3_R1_t9  1
     x_R3_T2_B5  seq_R3_R1_t10  1
     x_R3_T2_B5  seq_R3_R1_t11  1
-    x_R3_T2_B5  seq_R6_R3_t3  -1
-    x_R3_T2_B5  seq_R6_R3_t4  -1
-    x_R3_T2_B5  seq_R6_R3_t5  -1
-    x_R3_T2_B5  seq_R6_R3_t6  -1
-    x_R3_T2_B5  seq_R6_R3_t7  -1
-    x_R3_T2_B5  seq_R6_R3_t8  -1
-    x_R3_T2_B5  seq_R6_R3_t9  -1
-    x_R3_T2_B5  seq_R6_R3_t10  -1
-    x_R3_T2_B5  seq_R6_R3_t11  -1
+    x_R3_T2_B5  seq_R5_R3_t4  -1
+    x_R3_T2_B5  seq_R5_R3_t5  -1
+    x_R3_T2_B5  seq_R5_R3_t6  -1
+    x_R3_T2_B5  seq_R5_R3_t7  -1
+    x_R3_T2_B5  seq_R5_R3_t8  -1
+    x_R3_T2_B5  seq_R5_R3_t9  -1
+    x_R3_T2_B5  seq_R5_R3_t10  -1
+    x_R3_T2_B5  seq_R5_R3_t11  -1
     x_R3_T2_B5  cap_T2_B4  1
     x_R3_T2_B5  cap_T2_B5  1
     x_R3_T1_A6  Obj       4800.6359334188155
@@ -1556,16 +1502,15 @@ COLUMNS
     x_R3_T1_A6  seq_R3_R1_t10  1
     x_R3_T1_A6  seq_R3_R1_t11  1
     x_R3_T1_A6  seq_R3_R1_t12  1
-    x_R3_T1_A6  seq_R6_R3_t3  -1
-    x_R3_T1_A6  seq_R6_R3_t4  -1
-    x_R3_T1_A6  seq_R6_R3_t5  -1
-    x_R3_T1_A6  seq_R6_R3_t6  -1
-    x_R3_T1_A6  seq_R6_R3_t7  -1
-    x_R3_T1_A6  seq_R6_R3_t8  -1
-    x_R3_T1_A6  seq_R6_R3_t9  -1
-    x_R3_T1_A6  seq_R6_R3_t10  -1
-    x_R3_T1_A6  seq_R6_R3_t11  -1
-    x_R3_T1_A6  seq_R6_R3_t12  -1
+    x_R3_T1_A6  seq_R5_R3_t4  -1
+    x_R3_T1_A6  seq_R5_R3_t5  -1
+    x_R3_T1_A6  seq_R5_R3_t6  -1
+    x_R3_T1_A6  seq_R5_R3_t7  -1
+    x_R3_T1_A6  seq_R5_R3_t8  -1
+    x_R3_T1_A6  seq_R5_R3_t9  -1
+    x_R3_T1_A6  seq_R5_R3_t10  -1
+    x_R3_T1_A6  seq_R5_R3_t11  -1
+    x_R3_T1_A6  seq_R5_R3_t12  -1
     x_R3_T1_A6  cap_T1_A3  1
     x_R3_T1_A6  cap_T1_A4  1
     x_R3_T1_A6  cap_T1_A5  1
@@ -1581,16 +1526,15 @@ COLUMNS
     x_R3_T2_A6  seq_R3_R1_t10  1
     x_R3_T2_A6  seq_R3_R1_t11  1
     x_R3_T2_A6  seq_R3_R1_t12  1
-    x_R3_T2_A6  seq_R6_R3_t3  -1
-    x_R3_T2_A6  seq_R6_R3_t4  -1
-    x_R3_T2_A6  seq_R6_R3_t5  -1
-    x_R3_T2_A6  seq_R6_R3_t6  -1
-    x_R3_T2_A6  seq_R6_R3_t7  -1
-    x_R3_T2_A6  seq_R6_R3_t8  -1
-    x_R3_T2_A6  seq_R6_R3_t9  -1
-    x_R3_T2_A6  seq_R6_R3_t10  -1
-    x_R3_T2_A6  seq_R6_R3_t11  -1
-    x_R3_T2_A6  seq_R6_R3_t12  -1
+    x_R3_T2_A6  seq_R5_R3_t4  -1
+    x_R3_T2_A6  seq_R5_R3_t5  -1
+    x_R3_T2_A6  seq_R5_R3_t6  -1
+    x_R3_T2_A6  seq_R5_R3_t7  -1
+    x_R3_T2_A6  seq_R5_R3_t8  -1
+    x_R3_T2_A6  seq_R5_R3_t9  -1
+    x_R3_T2_A6  seq_R5_R3_t10  -1
+    x_R3_T2_A6  seq_R5_R3_t11  -1
+    x_R3_T2_A6  seq_R5_R3_t12  -1
     x_R3_T2_A6  cap_T2_A3  1
     x_R3_T2_A6  cap_T2_A4  1
     x_R3_T2_A6  cap_T2_A5  1
@@ -1607,18 +1551,16 @@ COLUMNS
     x_R3_T1_B6  seq_R3_R1_t11  1
     x_R3_T1_B6  seq_R3_R1_t12  1
     x_R3_T1_B6  seq_R3_R1_t13  1
-    x_R3_T1_B6  seq_R6_R3_t3  -1
-    x_R3_T1_B6  seq_R6_R3_t4  -1
-    x_R3_T1_B6  seq_R6_R3_t5  -1
-    x_R3_T1_B6  seq_R6_R3_t6  -1
-    x_R3_T1_B6  seq_R6_R3_t7  -1
-    x_R3_T1_B6  seq_R6_R3_t8  -1
-    x_R3_T1_B6  seq_R6_R3_t9  -1
-    x_R3_T1_B6  seq_R6_R3_t10  -1
-    x_R3_T1_B6  seq_R6_R3_t11  -1
-    x_R3_T1_B6  seq_R6_R3_t12  -1
-    x_R3_T1_B6  seq_R6_R3_t13  -1
-    x_R3_T1_B6  cap_T1_B3  1
+    x_R3_T1_B6  seq_R5_R3_t4  -1
+    x_R3_T1_B6  seq_R5_R3_t5  -1
+    x_R3_T1_B6  seq_R5_R3_t6  -1
+    x_R3_T1_B6  seq_R5_R3_t7  -1
+    x_R3_T1_B6  seq_R5_R3_t8  -1
+    x_R3_T1_B6  seq_R5_R3_t9  -1
+    x_R3_T1_B6  seq_R5_R3_t10  -1
+    x_R3_T1_B6  seq_R5_R3_t11  -1
+    x_R3_T1_B6  seq_R5_R3_t12  -1
+    x_R3_T1_B6  seq_R5_R3_t13  -1
     x_R3_T1_B6  cap_T1_B4  1
     x_R3_T1_B6  cap_T1_B5  1
     x_R3_T2_B6  Obj       5200.6889278703838
@@ -1633,17 +1575,16 @@ COLUMNS
     x_R3_T2_B6  seq_R3_R1_t11  1
     x_R3_T2_B6  seq_R3_R1_t12  1
     x_R3_T2_B6  seq_R3_R1_t13  1
-    x_R3_T2_B6  seq_R6_R3_t3  -1
-    x_R3_T2_B6  seq_R6_R3_t4  -1
-    x_R3_T2_B6  seq_R6_R3_t5  -1
-    x_R3_T2_B6  seq_R6_R3_t6  -1
-    x_R3_T2_B6  seq_R6_R3_t7  -1
-    x_R3_T2_B6  seq_R6_R3_t8  -1
-    x_R3_T2_B6  seq_R6_R3_t9  -1
-    x_R3_T2_B6  seq_R6_R3_t10  -1
-    x_R3_T2_B6  seq_R6_R3_t11  -1
-    x_R3_T2_B6  seq_R6_R3_t12  -1
-    x_R3_T2_B6  seq_R6_R3_t13  -1
+    x_R3_T2_B6  seq_R5_R3_t4  -1
+    x_R3_T2_B6  seq_R5_R3_t5  -1
+    x_R3_T2_B6  seq_R5_R3_t6  -1
+    x_R3_T2_B6  seq_R5_R3_t7  -1
+    x_R3_T2_B6  seq_R5_R3_t8  -1
+    x_R3_T2_B6  seq_R5_R3_t9  -1
+    x_R3_T2_B6  seq_R5_R3_t10  -1
+    x_R3_T2_B6  seq_R5_R3_t11  -1
+    x_R3_T2_B6  seq_R5_R3_t12  -1
+    x_R3_T2_B6  seq_R5_R3_t13  -1
     x_R3_T2_B6  cap_T2_B4  1
     x_R3_T2_B6  cap_T2_B5  1
     x_R3_T1_A7  Obj       5600.7419223219513
@@ -1659,18 +1600,17 @@ COLUMNS
     x_R3_T1_A7  seq_R3_R1_t12  1
     x_R3_T1_A7  seq_R3_R1_t13  1
     x_R3_T1_A7  seq_R3_R1_t14  1
-    x_R3_T1_A7  seq_R6_R3_t3  -1
-    x_R3_T1_A7  seq_R6_R3_t4  -1
-    x_R3_T1_A7  seq_R6_R3_t5  -1
-    x_R3_T1_A7  seq_R6_R3_t6  -1
-    x_R3_T1_A7  seq_R6_R3_t7  -1
-    x_R3_T1_A7  seq_R6_R3_t8  -1
-    x_R3_T1_A7  seq_R6_R3_t9  -1
-    x_R3_T1_A7  seq_R6_R3_t10  -1
-    x_R3_T1_A7  seq_R6_R3_t11  -1
-    x_R3_T1_A7  seq_R6_R3_t12  -1
-    x_R3_T1_A7  seq_R6_R3_t13  -1
-    x_R3_T1_A7  seq_R6_R3_t14  -1
+    x_R3_T1_A7  seq_R5_R3_t4  -1
+    x_R3_T1_A7  seq_R5_R3_t5  -1
+    x_R3_T1_A7  seq_R5_R3_t6  -1
+    x_R3_T1_A7  seq_R5_R3_t7  -1
+    x_R3_T1_A7  seq_R5_R3_t8  -1
+    x_R3_T1_A7  seq_R5_R3_t9  -1
+    x_R3_T1_A7  seq_R5_R3_t10  -1
+    x_R3_T1_A7  seq_R5_R3_t11  -1
+    x_R3_T1_A7  seq_R5_R3_t12  -1
+    x_R3_T1_A7  seq_R5_R3_t13  -1
+    x_R3_T1_A7  seq_R5_R3_t14  -1
     x_R3_T1_A7  cap_T1_A3  1
     x_R3_T1_A7  cap_T1_A4  1
     x_R3_T1_A7  cap_T1_A5  1
@@ -1688,18 +1628,17 @@ COLUMNS
     x_R3_T2_A7  seq_R3_R1_t12  1
     x_R3_T2_A7  seq_R3_R1_t13  1
     x_R3_T2_A7  seq_R3_R1_t14  1
-    x_R3_T2_A7  seq_R6_R3_t3  -1
-    x_R3_T2_A7  seq_R6_R3_t4  -1
-    x_R3_T2_A7  seq_R6_R3_t5  -1
-    x_R3_T2_A7  seq_R6_R3_t6  -1
-    x_R3_T2_A7  seq_R6_R3_t7  -1
-    x_R3_T2_A7  seq_R6_R3_t8  -1
-    x_R3_T2_A7  seq_R6_R3_t9  -1
-    x_R3_T2_A7  seq_R6_R3_t10  -1
-    x_R3_T2_A7  seq_R6_R3_t11  -1
-    x_R3_T2_A7  seq_R6_R3_t12  -1
-    x_R3_T2_A7  seq_R6_R3_t13  -1
-    x_R3_T2_A7  seq_R6_R3_t14  -1
+    x_R3_T2_A7  seq_R5_R3_t4  -1
+    x_R3_T2_A7  seq_R5_R3_t5  -1
+    x_R3_T2_A7  seq_R5_R3_t6  -1
+    x_R3_T2_A7  seq_R5_R3_t7  -1
+    x_R3_T2_A7  seq_R5_R3_t8  -1
+    x_R3_T2_A7  seq_R5_R3_t9  -1
+    x_R3_T2_A7  seq_R5_R3_t10  -1
+    x_R3_T2_A7  seq_R5_R3_t11  -1
+    x_R3_T2_A7  seq_R5_R3_t12  -1
+    x_R3_T2_A7  seq_R5_R3_t13  -1
+    x_R3_T2_A7  seq_R5_R3_t14  -1
     x_R3_T2_A7  cap_T2_A3  1
     x_R3_T2_A7  cap_T2_A4  1
     x_R3_T2_A7  cap_T2_A5  1
@@ -1718,20 +1657,18 @@ COLUMNS
     x_R3_T1_B7  seq_R3_R1_t13  1
     x_R3_T1_B7  seq_R3_R1_t14  1
     x_R3_T1_B7  seq_R3_R1_t15  1
-    x_R3_T1_B7  seq_R6_R3_t3  -1
-    x_R3_T1_B7  seq_R6_R3_t4  -1
-    x_R3_T1_B7  seq_R6_R3_t5  -1
-    x_R3_T1_B7  seq_R6_R3_t6  -1
-    x_R3_T1_B7  seq_R6_R3_t7  -1
-    x_R3_T1_B7  seq_R6_R3_t8  -1
-    x_R3_T1_B7  seq_R6_R3_t9  -1
-    x_R3_T1_B7  seq_R6_R3_t10  -1
-    x_R3_T1_B7  seq_R6_R3_t11  -1
-    x_R3_T1_B7  seq_R6_R3_t12  -1
-    x_R3_T1_B7  seq_R6_R3_t13  -1
-    x_R3_T1_B7  seq_R6_R3_t14  -1
-    x_R3_T1_B7  seq_R6_R3_t15  -1
-    x_R3_T1_B7  cap_T1_B3  1
+    x_R3_T1_B7  seq_R5_R3_t4  -1
+    x_R3_T1_B7  seq_R5_R3_t5  -1
+    x_R3_T1_B7  seq_R5_R3_t6  -1
+    x_R3_T1_B7  seq_R5_R3_t7  -1
+    x_R3_T1_B7  seq_R5_R3_t8  -1
+    x_R3_T1_B7  seq_R5_R3_t9  -1
+    x_R3_T1_B7  seq_R5_R3_t10  -1
+    x_R3_T1_B7  seq_R5_R3_t11  -1
+    x_R3_T1_B7  seq_R5_R3_t12  -1
+    x_R3_T1_B7  seq_R5_R3_t13  -1
+    x_R3_T1_B7  seq_R5_R3_t14  -1
+    x_R3_T1_B7  seq_R5_R3_t15  -1
     x_R3_T1_B7  cap_T1_B4  1
     x_R3_T1_B7  cap_T1_B5  1
     x_R3_T2_B7  Obj       6000.7949167735196
@@ -1748,19 +1685,18 @@ COLUMNS
     x_R3_T2_B7  seq_R3_R1_t13  1
     x_R3_T2_B7  seq_R3_R1_t14  1
     x_R3_T2_B7  seq_R3_R1_t15  1
-    x_R3_T2_B7  seq_R6_R3_t3  -1
-    x_R3_T2_B7  seq_R6_R3_t4  -1
-    x_R3_T2_B7  seq_R6_R3_t5  -1
-    x_R3_T2_B7  seq_R6_R3_t6  -1
-    x_R3_T2_B7  seq_R6_R3_t7  -1
-    x_R3_T2_B7  seq_R6_R3_t8  -1
-    x_R3_T2_B7  seq_R6_R3_t9  -1
-    x_R3_T2_B7  seq_R6_R3_t10  -1
-    x_R3_T2_B7  seq_R6_R3_t11  -1
-    x_R3_T2_B7  seq_R6_R3_t12  -1
-    x_R3_T2_B7  seq_R6_R3_t13  -1
-    x_R3_T2_B7  seq_R6_R3_t14  -1
-    x_R3_T2_B7  seq_R6_R3_t15  -1
+    x_R3_T2_B7  seq_R5_R3_t4  -1
+    x_R3_T2_B7  seq_R5_R3_t5  -1
+    x_R3_T2_B7  seq_R5_R3_t6  -1
+    x_R3_T2_B7  seq_R5_R3_t7  -1
+    x_R3_T2_B7  seq_R5_R3_t8  -1
+    x_R3_T2_B7  seq_R5_R3_t9  -1
+    x_R3_T2_B7  seq_R5_R3_t10  -1
+    x_R3_T2_B7  seq_R5_R3_t11  -1
+    x_R3_T2_B7  seq_R5_R3_t12  -1
+    x_R3_T2_B7  seq_R5_R3_t13  -1
+    x_R3_T2_B7  seq_R5_R3_t14  -1
+    x_R3_T2_B7  seq_R5_R3_t15  -1
     x_R3_T2_B7  cap_T2_B4  1
     x_R3_T2_B7  cap_T2_B5  1
     x_R3_T1_A8  Obj       6400.847911225087
@@ -1778,20 +1714,19 @@ COLUMNS
     x_R3_T1_A8  seq_R3_R1_t14  1
     x_R3_T1_A8  seq_R3_R1_t15  1
     x_R3_T1_A8  seq_R3_R1_t16  1
-    x_R3_T1_A8  seq_R6_R3_t3  -1
-    x_R3_T1_A8  seq_R6_R3_t4  -1
-    x_R3_T1_A8  seq_R6_R3_t5  -1
-    x_R3_T1_A8  seq_R6_R3_t6  -1
-    x_R3_T1_A8  seq_R6_R3_t7  -1
-    x_R3_T1_A8  seq_R6_R3_t8  -1
-    x_R3_T1_A8  seq_R6_R3_t9  -1
-    x_R3_T1_A8  seq_R6_R3_t10  -1
-    x_R3_T1_A8  seq_R6_R3_t11  -1
-    x_R3_T1_A8  seq_R6_R3_t12  -1
-    x_R3_T1_A8  seq_R6_R3_t13  -1
-    x_R3_T1_A8  seq_R6_R3_t14  -1
-    x_R3_T1_A8  seq_R6_R3_t15  -1
-    x_R3_T1_A8  seq_R6_R3_t16  -1
+    x_R3_T1_A8  seq_R5_R3_t4  -1
+    x_R3_T1_A8  seq_R5_R3_t5  -1
+    x_R3_T1_A8  seq_R5_R3_t6  -1
+    x_R3_T1_A8  seq_R5_R3_t7  -1
+    x_R3_T1_A8  seq_R5_R3_t8  -1
+    x_R3_T1_A8  seq_R5_R3_t9  -1
+    x_R3_T1_A8  seq_R5_R3_t10  -1
+    x_R3_T1_A8  seq_R5_R3_t11  -1
+    x_R3_T1_A8  seq_R5_R3_t12  -1
+    x_R3_T1_A8  seq_R5_R3_t13  -1
+    x_R3_T1_A8  seq_R5_R3_t14  -1
+    x_R3_T1_A8  seq_R5_R3_t15  -1
+    x_R3_T1_A8  seq_R5_R3_t16  -1
     x_R3_T1_A8  cap_T1_A3  1
     x_R3_T1_A8  cap_T1_A4  1
     x_R3_T1_A8  cap_T1_A5  1
@@ -1811,20 +1746,19 @@ COLUMNS
     x_R3_T2_A8  seq_R3_R1_t14  1
     x_R3_T2_A8  seq_R3_R1_t15  1
     x_R3_T2_A8  seq_R3_R1_t16  1
-    x_R3_T2_A8  seq_R6_R3_t3  -1
-    x_R3_T2_A8  seq_R6_R3_t4  -1
-    x_R3_T2_A8  seq_R6_R3_t5  -1
-    x_R3_T2_A8  seq_R6_R3_t6  -1
-    x_R3_T2_A8  seq_R6_R3_t7  -1
-    x_R3_T2_A8  seq_R6_R3_t8  -1
-    x_R3_T2_A8  seq_R6_R3_t9  -1
-    x_R3_T2_A8  seq_R6_R3_t10  -1
-    x_R3_T2_A8  seq_R6_R3_t11  -1
-    x_R3_T2_A8  seq_R6_R3_t12  -1
-    x_R3_T2_A8  seq_R6_R3_t13  -1
-    x_R3_T2_A8  seq_R6_R3_t14  -1
-    x_R3_T2_A8  seq_R6_R3_t15  -1
-    x_R3_T2_A8  seq_R6_R3_t16  -1
+    x_R3_T2_A8  seq_R5_R3_t4  -1
+    x_R3_T2_A8  seq_R5_R3_t5  -1
+    x_R3_T2_A8  seq_R5_R3_t6  -1
+    x_R3_T2_A8  seq_R5_R3_t7  -1
+    x_R3_T2_A8  seq_R5_R3_t8  -1
+    x_R3_T2_A8  seq_R5_R3_t9  -1
+    x_R3_T2_A8  seq_R5_R3_t10  -1
+    x_R3_T2_A8  seq_R5_R3_t11  -1
+    x_R3_T2_A8  seq_R5_R3_t12  -1
+    x_R3_T2_A8  seq_R5_R3_t13  -1
+    x_R3_T2_A8  seq_R5_R3_t14  -1
+    x_R3_T2_A8  seq_R5_R3_t15  -1
+    x_R3_T2_A8  seq_R5_R3_t16  -1
     x_R3_T2_A8  cap_T2_A3  1
     x_R3_T2_A8  cap_T2_A4  1
     x_R3_T2_A8  cap_T2_A5  1
@@ -1845,22 +1779,20 @@ COLUMNS
     x_R3_T1_B8  seq_R3_R1_t15  1
     x_R3_T1_B8  seq_R3_R1_t16  1
     x_R3_T1_B8  seq_R3_R1_t17  1
-    x_R3_T1_B8  seq_R6_R3_t3  -1
-    x_R3_T1_B8  seq_R6_R3_t4  -1
-    x_R3_T1_B8  seq_R6_R3_t5  -1
-    x_R3_T1_B8  seq_R6_R3_t6  -1
-    x_R3_T1_B8  seq_R6_R3_t7  -1
-    x_R3_T1_B8  seq_R6_R3_t8  -1
-    x_R3_T1_B8  seq_R6_R3_t9  -1
-    x_R3_T1_B8  seq_R6_R3_t10  -1
-    x_R3_T1_B8  seq_R6_R3_t11  -1
-    x_R3_T1_B8  seq_R6_R3_t12  -1
-    x_R3_T1_B8  seq_R6_R3_t13  -1
-    x_R3_T1_B8  seq_R6_R3_t14  -1
-    x_R3_T1_B8  seq_R6_R3_t15  -1
-    x_R3_T1_B8  seq_R6_R3_t16  -1
-    x_R3_T1_B8  seq_R6_R3_t17  -1
-    x_R3_T1_B8  cap_T1_B3  1
+    x_R3_T1_B8  seq_R5_R3_t4  -1
+    x_R3_T1_B8  seq_R5_R3_t5  -1
+    x_R3_T1_B8  seq_R5_R3_t6  -1
+    x_R3_T1_B8  seq_R5_R3_t7  -1
+    x_R3_T1_B8  seq_R5_R3_t8  -1
+    x_R3_T1_B8  seq_R5_R3_t9  -1
+    x_R3_T1_B8  seq_R5_R3_t10  -1
+    x_R3_T1_B8  seq_R5_R3_t11  -1
+    x_R3_T1_B8  seq_R5_R3_t12  -1
+    x_R3_T1_B8  seq_R5_R3_t13  -1
+    x_R3_T1_B8  seq_R5_R3_t14  -1
+    x_R3_T1_B8  seq_R5_R3_t15  -1
+    x_R3_T1_B8  seq_R5_R3_t16  -1
+    x_R3_T1_B8  seq_R5_R3_t17  -1
     x_R3_T1_B8  cap_T1_B4  1
     x_R3_T1_B8  cap_T1_B5  1
     x_R3_T2_B8  Obj       6800.9009056766554
@@ -1879,21 +1811,20 @@ COLUMNS
     x_R3_T2_B8  seq_R3_R1_t15  1
     x_R3_T2_B8  seq_R3_R1_t16  1
     x_R3_T2_B8  seq_R3_R1_t17  1
-    x_R3_T2_B8  seq_R6_R3_t3  -1
-    x_R3_T2_B8  seq_R6_R3_t4  -1
-    x_R3_T2_B8  seq_R6_R3_t5  -1
-    x_R3_T2_B8  seq_R6_R3_t6  -1
-    x_R3_T2_B8  seq_R6_R3_t7  -1
-    x_R3_T2_B8  seq_R6_R3_t8  -1
-    x_R3_T2_B8  seq_R6_R3_t9  -1
-    x_R3_T2_B8  seq_R6_R3_t10  -1
-    x_R3_T2_B8  seq_R6_R3_t11  -1
-    x_R3_T2_B8  seq_R6_R3_t12  -1
-    x_R3_T2_B8  seq_R6_R3_t13  -1
-    x_R3_T2_B8  seq_R6_R3_t14  -1
-    x_R3_T2_B8  seq_R6_R3_t15  -1
-    x_R3_T2_B8  seq_R6_R3_t16  -1
-    x_R3_T2_B8  seq_R6_R3_t17  -1
+    x_R3_T2_B8  seq_R5_R3_t4  -1
+    x_R3_T2_B8  seq_R5_R3_t5  -1
+    x_R3_T2_B8  seq_R5_R3_t6  -1
+    x_R3_T2_B8  seq_R5_R3_t7  -1
+    x_R3_T2_B8  seq_R5_R3_t8  -1
+    x_R3_T2_B8  seq_R5_R3_t9  -1
+    x_R3_T2_B8  seq_R5_R3_t10  -1
+    x_R3_T2_B8  seq_R5_R3_t11  -1
+    x_R3_T2_B8  seq_R5_R3_t12  -1
+    x_R3_T2_B8  seq_R5_R3_t13  -1
+    x_R3_T2_B8  seq_R5_R3_t14  -1
+    x_R3_T2_B8  seq_R5_R3_t15  -1
+    x_R3_T2_B8  seq_R5_R3_t16  -1
+    x_R3_T2_B8  seq_R5_R3_t17  -1
     x_R3_T2_B8  cap_T2_B4  1
     x_R3_T2_B8  cap_T2_B5  1
     x_R3_T1_A9  Obj       7200.9539001282228
@@ -1913,22 +1844,21 @@ COLUMNS
     x_R3_T1_A9  seq_R3_R1_t16  1
     x_R3_T1_A9  seq_R3_R1_t17  1
     x_R3_T1_A9  seq_R3_R1_t18  1
-    x_R3_T1_A9  seq_R6_R3_t3  -1
-    x_R3_T1_A9  seq_R6_R3_t4  -1
-    x_R3_T1_A9  seq_R6_R3_t5  -1
-    x_R3_T1_A9  seq_R6_R3_t6  -1
-    x_R3_T1_A9  seq_R6_R3_t7  -1
-    x_R3_T1_A9  seq_R6_R3_t8  -1
-    x_R3_T1_A9  seq_R6_R3_t9  -1
-    x_R3_T1_A9  seq_R6_R3_t10  -1
-    x_R3_T1_A9  seq_R6_R3_t11  -1
-    x_R3_T1_A9  seq_R6_R3_t12  -1
-    x_R3_T1_A9  seq_R6_R3_t13  -1
-    x_R3_T1_A9  seq_R6_R3_t14  -1
-    x_R3_T1_A9  seq_R6_R3_t15  -1
-    x_R3_T1_A9  seq_R6_R3_t16  -1
-    x_R3_T1_A9  seq_R6_R3_t17  -1
-    x_R3_T1_A9  seq_R6_R3_t18  -1
+    x_R3_T1_A9  seq_R5_R3_t4  -1
+    x_R3_T1_A9  seq_R5_R3_t5  -1
+    x_R3_T1_A9  seq_R5_R3_t6  -1
+    x_R3_T1_A9  seq_R5_R3_t7  -1
+    x_R3_T1_A9  seq_R5_R3_t8  -1
+    x_R3_T1_A9  seq_R5_R3_t9  -1
+    x_R3_T1_A9  seq_R5_R3_t10  -1
+    x_R3_T1_A9  seq_R5_R3_t11  -1
+    x_R3_T1_A9  seq_R5_R3_t12  -1
+    x_R3_T1_A9  seq_R5_R3_t13  -1
+    x_R3_T1_A9  seq_R5_R3_t14  -1
+    x_R3_T1_A9  seq_R5_R3_t15  -1
+    x_R3_T1_A9  seq_R5_R3_t16  -1
+    x_R3_T1_A9  seq_R5_R3_t17  -1
+    x_R3_T1_A9  seq_R5_R3_t18  -1
     x_R3_T1_A9  cap_T1_A3  1
     x_R3_T1_A9  cap_T1_A4  1
     x_R3_T1_A9  cap_T1_A5  1
@@ -1950,89 +1880,66 @@ COLUMNS
     x_R3_T2_A9  seq_R3_R1_t16  1
     x_R3_T2_A9  seq_R3_R1_t17  1
     x_R3_T2_A9  seq_R3_R1_t18  1
-    x_R3_T2_A9  seq_R6_R3_t3  -1
-    x_R3_T2_A9  seq_R6_R3_t4  -1
-    x_R3_T2_A9  seq_R6_R3_t5  -1
-    x_R3_T2_A9  seq_R6_R3_t6  -1
-    x_R3_T2_A9  seq_R6_R3_t7  -1
-    x_R3_T2_A9  seq_R6_R3_t8  -1
-    x_R3_T2_A9  seq_R6_R3_t9  -1
-    x_R3_T2_A9  seq_R6_R3_t10  -1
-    x_R3_T2_A9  seq_R6_R3_t11  -1
-    x_R3_T2_A9  seq_R6_R3_t12  -1
-    x_R3_T2_A9  seq_R6_R3_t13  -1
-    x_R3_T2_A9  seq_R6_R3_t14  -1
-    x_R3_T2_A9  seq_R6_R3_t15  -1
-    x_R3_T2_A9  seq_R6_R3_t16  -1
-    x_R3_T2_A9  seq_R6_R3_t17  -1
-    x_R3_T2_A9  seq_R6_R3_t18  -1
+    x_R3_T2_A9  seq_R5_R3_t4  -1
+    x_R3_T2_A9  seq_R5_R3_t5  -1
+    x_R3_T2_A9  seq_R5_R3_t6  -1
+    x_R3_T2_A9  seq_R5_R3_t7  -1
+    x_R3_T2_A9  seq_R5_R3_t8  -1
+    x_R3_T2_A9  seq_R5_R3_t9  -1
+    x_R3_T2_A9  seq_R5_R3_t10  -1
+    x_R3_T2_A9  seq_R5_R3_t11  -1
+    x_R3_T2_A9  seq_R5_R3_t12  -1
+    x_R3_T2_A9  seq_R5_R3_t13  -1
+    x_R3_T2_A9  seq_R5_R3_t14  -1
+    x_R3_T2_A9  seq_R5_R3_t15  -1
+    x_R3_T2_A9  seq_R5_R3_t16  -1
+    x_R3_T2_A9  seq_R5_R3_t17  -1
+    x_R3_T2_A9  seq_R5_R3_t18  -1
     x_R3_T2_A9  cap_T2_A3  1
     x_R3_T2_A9  cap_T2_A4  1
     x_R3_T2_A9  cap_T2_A5  1
     x_R3_T2_A9  cap_T2_A6  1
-    x_R4_T1_A1  Obj       800.10598890313588
-    x_R4_T1_A1  once_R4   1
-    x_R4_T1_A1  slot_T1_A1  1
-    x_R4_T2_A1  Obj       800.10598890313588
-    x_R4_T2_A1  once_R4   1
-    x_R4_T2_A1  slot_T2_A1  1
-    x_R4_T1_B1  Obj       1200.1589833547039
-    x_R4_T1_B1  once_R4   1
-    x_R4_T1_B1  slot_T1_B1  1
-    x_R4_T2_B1  Obj       1200.1589833547039
-    x_R4_T2_B1  once_R4   1
-    x_R4_T2_B1  slot_T2_B1  1
     x_R4_T1_A2  Obj       1600.2119778062718
     x_R4_T1_A2  once_R4   1
     x_R4_T1_A2  slot_T1_A2  1
-    x_R4_T1_A2  seq_R7_R4_t4  -1
     x_R4_T2_A2  Obj       1600.2119778062718
     x_R4_T2_A2  once_R4   1
     x_R4_T2_A2  slot_T2_A2  1
-    x_R4_T2_A2  seq_R7_R4_t4  -1
     x_R4_T1_B2  Obj       2000.2649722578396
     x_R4_T1_B2  once_R4   1
     x_R4_T1_B2  slot_T1_B2  1
-    x_R4_T1_B2  seq_R7_R4_t4  -1
     x_R4_T1_B2  seq_R7_R4_t5  -1
     x_R4_T2_B2  Obj       2000.2649722578396
     x_R4_T2_B2  once_R4   1
     x_R4_T2_B2  slot_T2_B2  1
-    x_R4_T2_B2  seq_R7_R4_t4  -1
     x_R4_T2_B2  seq_R7_R4_t5  -1
     x_R4_T1_A3  Obj       2400.3179667094078
     x_R4_T1_A3  once_R4   1
     x_R4_T1_A3  slot_T1_A3  1
-    x_R4_T1_A3  seq_R7_R4_t4  -1
     x_R4_T1_A3  seq_R7_R4_t5  -1
     x_R4_T1_A3  seq_R7_R4_t6  -1
     x_R4_T1_A3  cap_T1_A3  1
     x_R4_T2_A3  Obj       2400.3179667094078
     x_R4_T2_A3  once_R4   1
     x_R4_T2_A3  slot_T2_A3  1
-    x_R4_T2_A3  seq_R7_R4_t4  -1
     x_R4_T2_A3  seq_R7_R4_t5  -1
     x_R4_T2_A3  seq_R7_R4_t6  -1
     x_R4_T2_A3  cap_T2_A3  1
     x_R4_T1_B3  Obj       2800.3709611609756
     x_R4_T1_B3  once_R4   1
     x_R4_T1_B3  slot_T1_B3  1
-    x_R4_T1_B3  seq_R7_R4_t4  -1
     x_R4_T1_B3  seq_R7_R4_t5  -1
     x_R4_T1_B3  seq_R7_R4_t6  -1
     x_R4_T1_B3  seq_R7_R4_t7  -1
-    x_R4_T1_B3  cap_T1_B3  1
     x_R4_T2_B3  Obj       2800.3709611609756
     x_R4_T2_B3  once_R4   1
     x_R4_T2_B3  slot_T2_B3  1
-    x_R4_T2_B3  seq_R7_R4_t4  -1
     x_R4_T2_B3  seq_R7_R4_t5  -1
     x_R4_T2_B3  seq_R7_R4_t6  -1
     x_R4_T2_B3  seq_R7_R4_t7  -1
     x_R4_T1_A4  Obj       3200.4239556125435
     x_R4_T1_A4  once_R4   1
     x_R4_T1_A4  slot_T1_A4  1
-    x_R4_T1_A4  seq_R7_R4_t4  -1
     x_R4_T1_A4  seq_R7_R4_t5  -1
     x_R4_T1_A4  seq_R7_R4_t6  -1
     x_R4_T1_A4  seq_R7_R4_t7  -1
@@ -2042,7 +1949,6 @@ COLUMNS
     x_R4_T2_A4  Obj       3200.4239556125435
     x_R4_T2_A4  once_R4   1
     x_R4_T2_A4  slot_T2_A4  1
-    x_R4_T2_A4  seq_R7_R4_t4  -1
     x_R4_T2_A4  seq_R7_R4_t5  -1
     x_R4_T2_A4  seq_R7_R4_t6  -1
     x_R4_T2_A4  seq_R7_R4_t7  -1
@@ -2052,18 +1958,15 @@ COLUMNS
     x_R4_T1_B4  Obj       3600.4769500641114
     x_R4_T1_B4  once_R4   1
     x_R4_T1_B4  slot_T1_B4  1
-    x_R4_T1_B4  seq_R7_R4_t4  -1
     x_R4_T1_B4  seq_R7_R4_t5  -1
     x_R4_T1_B4  seq_R7_R4_t6  -1
     x_R4_T1_B4  seq_R7_R4_t7  -1
     x_R4_T1_B4  seq_R7_R4_t8  -1
     x_R4_T1_B4  seq_R7_R4_t9  -1
-    x_R4_T1_B4  cap_T1_B3  1
     x_R4_T1_B4  cap_T1_B4  1
     x_R4_T2_B4  Obj       3600.4769500641114
     x_R4_T2_B4  once_R4   1
     x_R4_T2_B4  slot_T2_B4  1
-    x_R4_T2_B4  seq_R7_R4_t4  -1
     x_R4_T2_B4  seq_R7_R4_t5  -1
     x_R4_T2_B4  seq_R7_R4_t6  -1
     x_R4_T2_B4  seq_R7_R4_t7  -1
@@ -2073,7 +1976,6 @@ COLUMNS
     x_R4_T1_A5  Obj       4000.5299445156793
     x_R4_T1_A5  once_R4   1
     x_R4_T1_A5  slot_T1_A5  1
-    x_R4_T1_A5  seq_R7_R4_t4  -1
     x_R4_T1_A5  seq_R7_R4_t5  -1
     x_R4_T1_A5  seq_R7_R4_t6  -1
     x_R4_T1_A5  seq_R7_R4_t7  -1
@@ -2086,7 +1988,6 @@ COLUMNS
     x_R4_T2_A5  Obj       4000.5299445156793
     x_R4_T2_A5  once_R4   1
     x_R4_T2_A5  slot_T2_A5  1
-    x_R4_T2_A5  seq_R7_R4_t4  -1
     x_R4_T2_A5  seq_R7_R4_t5  -1
     x_R4_T2_A5  seq_R7_R4_t6  -1
     x_R4_T2_A5  seq_R7_R4_t7  -1
@@ -2099,7 +2000,6 @@ COLUMNS
     x_R4_T1_B5  Obj       4400.5829389672472
     x_R4_T1_B5  once_R4   1
     x_R4_T1_B5  slot_T1_B5  1
-    x_R4_T1_B5  seq_R7_R4_t4  -1
     x_R4_T1_B5  seq_R7_R4_t5  -1
     x_R4_T1_B5  seq_R7_R4_t6  -1
     x_R4_T1_B5  seq_R7_R4_t7  -1
@@ -2107,13 +2007,11 @@ COLUMNS
     x_R4_T1_B5  seq_R7_R4_t9  -1
     x_R4_T1_B5  seq_R7_R4_t10  -1
     x_R4_T1_B5  seq_R7_R4_t11  -1
-    x_R4_T1_B5  cap_T1_B3  1
     x_R4_T1_B5  cap_T1_B4  1
     x_R4_T1_B5  cap_T1_B5  1
     x_R4_T2_B5  Obj       4400.5829389672472
     x_R4_T2_B5  once_R4   1
     x_R4_T2_B5  slot_T2_B5  1
-    x_R4_T2_B5  seq_R7_R4_t4  -1
     x_R4_T2_B5  seq_R7_R4_t5  -1
     x_R4_T2_B5  seq_R7_R4_t6  -1
     x_R4_T2_B5  seq_R7_R4_t7  -1
@@ -2126,7 +2024,6 @@ COLUMNS
     x_R4_T1_A6  Obj       4800.6359334188155
     x_R4_T1_A6  once_R4   1
     x_R4_T1_A6  slot_T1_A6  1
-    x_R4_T1_A6  seq_R7_R4_t4  -1
     x_R4_T1_A6  seq_R7_R4_t5  -1
     x_R4_T1_A6  seq_R7_R4_t6  -1
     x_R4_T1_A6  seq_R7_R4_t7  -1
@@ -2142,7 +2039,6 @@ COLUMNS
     x_R4_T2_A6  Obj       4800.6359334188155
     x_R4_T2_A6  once_R4   1
     x_R4_T2_A6  slot_T2_A6  1
-    x_R4_T2_A6  seq_R7_R4_t4  -1
     x_R4_T2_A6  seq_R7_R4_t5  -1
     x_R4_T2_A6  seq_R7_R4_t6  -1
     x_R4_T2_A6  seq_R7_R4_t7  -1
@@ -2158,7 +2054,6 @@ COLUMNS
     x_R4_T1_B6  Obj       5200.6889278703838
     x_R4_T1_B6  once_R4   1
     x_R4_T1_B6  slot_T1_B6  1
-    x_R4_T1_B6  seq_R7_R4_t4  -1
     x_R4_T1_B6  seq_R7_R4_t5  -1
     x_R4_T1_B6  seq_R7_R4_t6  -1
     x_R4_T1_B6  seq_R7_R4_t7  -1
@@ -2168,13 +2063,11 @@ COLUMNS
     x_R4_T1_B6  seq_R7_R4_t11  -1
     x_R4_T1_B6  seq_R7_R4_t12  -1
     x_R4_T1_B6  seq_R7_R4_t13  -1
-    x_R4_T1_B6  cap_T1_B3  1
     x_R4_T1_B6  cap_T1_B4  1
     x_R4_T1_B6  cap_T1_B5  1
     x_R4_T2_B6  Obj       5200.6889278703838
     x_R4_T2_B6  once_R4   1
     x_R4_T2_B6  slot_T2_B6  1
-    x_R4_T2_B6  seq_R7_R4_t4  -1
     x_R4_T2_B6  seq_R7_R4_t5  -1
     x_R4_T2_B6  seq_R7_R4_t6  -1
     x_R4_T2_B6  seq_R7_R4_t7  -1
@@ -2189,7 +2082,6 @@ COLUMNS
     x_R4_T1_A7  Obj       5600.7419223219513
     x_R4_T1_A7  once_R4   1
     x_R4_T1_A7  slot_T1_A7  1
-    x_R4_T1_A7  seq_R7_R4_t4  -1
     x_R4_T1_A7  seq_R7_R4_t5  -1
     x_R4_T1_A7  seq_R7_R4_t6  -1
     x_R4_T1_A7  seq_R7_R4_t7  -1
@@ -2207,7 +2099,6 @@ COLUMNS
     x_R4_T2_A7  Obj       5600.7419223219513
     x_R4_T2_A7  once_R4   1
     x_R4_T2_A7  slot_T2_A7  1
-    x_R4_T2_A7  seq_R7_R4_t4  -1
     x_R4_T2_A7  seq_R7_R4_t5  -1
     x_R4_T2_A7  seq_R7_R4_t6  -1
     x_R4_T2_A7  seq_R7_R4_t7  -1
@@ -2225,7 +2116,6 @@ COLUMNS
     x_R4_T1_B7  Obj       6000.7949167735196
     x_R4_T1_B7  once_R4   1
     x_R4_T1_B7  slot_T1_B7  1
-    x_R4_T1_B7  seq_R7_R4_t4  -1
     x_R4_T1_B7  seq_R7_R4_t5  -1
     x_R4_T1_B7  seq_R7_R4_t6  -1
     x_R4_T1_B7  seq_R7_R4_t7  -1
@@ -2237,13 +2127,11 @@ COLUMNS
     x_R4_T1_B7  seq_R7_R4_t13  -1
     x_R4_T1_B7  seq_R7_R4_t14  -1
     x_R4_T1_B7  seq_R7_R4_t15  -1
-    x_R4_T1_B7  cap_T1_B3  1
     x_R4_T1_B7  cap_T1_B4  1
     x_R4_T1_B7  cap_T1_B5  1
     x_R4_T2_B7  Obj       6000.7949167735196
     x_R4_T2_B7  once_R4   1
     x_R4_T2_B7  slot_T2_B7  1
-    x_R4_T2_B7  seq_R7_R4_t4  -1
     x_R4_T2_B7  seq_R7_R4_t5  -1
     x_R4_T2_B7  seq_R7_R4_t6  -1
     x_R4_T2_B7  seq_R7_R4_t7  -1
@@ -2260,7 +2148,6 @@ COLUMNS
     x_R4_T1_A8  Obj       6400.847911225087
     x_R4_T1_A8  once_R4   1
     x_R4_T1_A8  slot_T1_A8  1
-    x_R4_T1_A8  seq_R7_R4_t4  -1
     x_R4_T1_A8  seq_R7_R4_t5  -1
     x_R4_T1_A8  seq_R7_R4_t6  -1
     x_R4_T1_A8  seq_R7_R4_t7  -1
@@ -2280,7 +2167,6 @@ COLUMNS
     x_R4_T2_A8  Obj       6400.847911225087
     x_R4_T2_A8  once_R4   1
     x_R4_T2_A8  slot_T2_A8  1
-    x_R4_T2_A8  seq_R7_R4_t4  -1
     x_R4_T2_A8  seq_R7_R4_t5  -1
     x_R4_T2_A8  seq_R7_R4_t6  -1
     x_R4_T2_A8  seq_R7_R4_t7  -1
@@ -2300,7 +2186,6 @@ COLUMNS
     x_R4_T1_B8  Obj       6800.9009056766554
     x_R4_T1_B8  once_R4   1
     x_R4_T1_B8  slot_T1_B8  1
-    x_R4_T1_B8  seq_R7_R4_t4  -1
     x_R4_T1_B8  seq_R7_R4_t5  -1
     x_R4_T1_B8  seq_R7_R4_t6  -1
     x_R4_T1_B8  seq_R7_R4_t7  -1
@@ -2314,13 +2199,11 @@ COLUMNS
     x_R4_T1_B8  seq_R7_R4_t15  -1
     x_R4_T1_B8  seq_R7_R4_t16  -1
     x_R4_T1_B8  seq_R7_R4_t17  -1
-    x_R4_T1_B8  cap_T1_B3  1
     x_R4_T1_B8  cap_T1_B4  1
     x_R4_T1_B8  cap_T1_B5  1
     x_R4_T2_B8  Obj       6800.9009056766554
     x_R4_T2_B8  once_R4   1
     x_R4_T2_B8  slot_T2_B8  1
-    x_R4_T2_B8  seq_R7_R4_t4  -1
     x_R4_T2_B8  seq_R7_R4_t5  -1
     x_R4_T2_B8  seq_R7_R4_t6  -1
     x_R4_T2_B8  seq_R7_R4_t7  -1
@@ -2339,7 +2222,6 @@ COLUMNS
     x_R4_T1_A9  Obj       7200.9539001282228
     x_R4_T1_A9  once_R4   1
     x_R4_T1_A9  slot_T1_A9  1
-    x_R4_T1_A9  seq_R7_R4_t4  -1
     x_R4_T1_A9  seq_R7_R4_t5  -1
     x_R4_T1_A9  seq_R7_R4_t6  -1
     x_R4_T1_A9  seq_R7_R4_t7  -1
@@ -2361,7 +2243,6 @@ COLUMNS
     x_R4_T2_A9  Obj       7200.9539001282228
     x_R4_T2_A9  once_R4   1
     x_R4_T2_A9  slot_T2_A9  1
-    x_R4_T2_A9  seq_R7_R4_t4  -1
     x_R4_T2_A9  seq_R7_R4_t5  -1
     x_R4_T2_A9  seq_R7_R4_t6  -1
     x_R4_T2_A9  seq_R7_R4_t7  -1
@@ -2383,7 +2264,6 @@ COLUMNS
     x_R4_T1_B9  Obj       7601.0068945797912
     x_R4_T1_B9  once_R4   1
     x_R4_T1_B9  slot_T1_B9  1
-    x_R4_T1_B9  seq_R7_R4_t4  -1
     x_R4_T1_B9  seq_R7_R4_t5  -1
     x_R4_T1_B9  seq_R7_R4_t6  -1
     x_R4_T1_B9  seq_R7_R4_t7  -1
@@ -2399,13 +2279,11 @@ COLUMNS
     x_R4_T1_B9  seq_R7_R4_t17  -1
     x_R4_T1_B9  seq_R7_R4_t18  -1
     x_R4_T1_B9  seq_R7_R4_t19  -1
-    x_R4_T1_B9  cap_T1_B3  1
     x_R4_T1_B9  cap_T1_B4  1
     x_R4_T1_B9  cap_T1_B5  1
     x_R4_T2_B9  Obj       7601.0068945797912
     x_R4_T2_B9  once_R4   1
     x_R4_T2_B9  slot_T2_B9  1
-    x_R4_T2_B9  seq_R7_R4_t4  -1
     x_R4_T2_B9  seq_R7_R4_t5  -1
     x_R4_T2_B9  seq_R7_R4_t6  -1
     x_R4_T2_B9  seq_R7_R4_t7  -1
@@ -2426,7 +2304,6 @@ COLUMNS
     x_R4_T1_A10  Obj       8001.0598890313586
     x_R4_T1_A10  once_R4   1
     x_R4_T1_A10  slot_T1_A10  1
-    x_R4_T1_A10  seq_R7_R4_t4  -1
     x_R4_T1_A10  seq_R7_R4_t5  -1
     x_R4_T1_A10  seq_R7_R4_t6  -1
     x_R4_T1_A10  seq_R7_R4_t7  -1
@@ -2450,7 +2327,6 @@ COLUMNS
     x_R4_T2_A10  Obj       8001.0598890313586
     x_R4_T2_A10  once_R4   1
     x_R4_T2_A10  slot_T2_A10  1
-    x_R4_T2_A10  seq_R7_R4_t4  -1
     x_R4_T2_A10  seq_R7_R4_t5  -1
     x_R4_T2_A10  seq_R7_R4_t6  -1
     x_R4_T2_A10  seq_R7_R4_t7  -1
@@ -2474,217 +2350,217 @@ COLUMNS
     x_R5_T1_A2  Obj       1600.2119778062718
     x_R5_T1_A2  once_R5   1
     x_R5_T1_A2  slot_T1_A2  1
-    x_R5_T1_A2  seq_R5_R6_t4  1
+    x_R5_T1_A2  seq_R5_R3_t4  1
     x_R5_T2_A2  Obj       1600.2119778062718
     x_R5_T2_A2  once_R5   1
     x_R5_T2_A2  slot_T2_A2  1
-    x_R5_T2_A2  seq_R5_R6_t4  1
+    x_R5_T2_A2  seq_R5_R3_t4  1
     x_R5_T1_B2  Obj       2000.2649722578396
     x_R5_T1_B2  once_R5   1
     x_R5_T1_B2  slot_T1_B2  1
-    x_R5_T1_B2  seq_R2_R5_t5  -1
-    x_R5_T1_B2  seq_R5_R6_t4  1
-    x_R5_T1_B2  seq_R5_R6_t5  1
+    x_R5_T1_B2  seq_R5_R3_t4  1
+    x_R5_T1_B2  seq_R5_R3_t5  1
+    x_R5_T1_B2  seq_R6_R5_t5  -1
     x_R5_T2_B2  Obj       2000.2649722578396
     x_R5_T2_B2  once_R5   1
     x_R5_T2_B2  slot_T2_B2  1
-    x_R5_T2_B2  seq_R2_R5_t5  -1
-    x_R5_T2_B2  seq_R5_R6_t4  1
-    x_R5_T2_B2  seq_R5_R6_t5  1
+    x_R5_T2_B2  seq_R5_R3_t4  1
+    x_R5_T2_B2  seq_R5_R3_t5  1
+    x_R5_T2_B2  seq_R6_R5_t5  -1
     x_R5_T1_A3  Obj       2400.3179667094078
     x_R5_T1_A3  once_R5   1
     x_R5_T1_A3  slot_T1_A3  1
-    x_R5_T1_A3  seq_R2_R5_t5  -1
-    x_R5_T1_A3  seq_R2_R5_t6  -1
-    x_R5_T1_A3  seq_R5_R6_t4  1
-    x_R5_T1_A3  seq_R5_R6_t5  1
-    x_R5_T1_A3  seq_R5_R6_t6  1
+    x_R5_T1_A3  seq_R5_R3_t4  1
+    x_R5_T1_A3  seq_R5_R3_t5  1
+    x_R5_T1_A3  seq_R5_R3_t6  1
+    x_R5_T1_A3  seq_R6_R5_t5  -1
+    x_R5_T1_A3  seq_R6_R5_t6  -1
     x_R5_T1_A3  cap_T1_A3  1
     x_R5_T2_A3  Obj       2400.3179667094078
     x_R5_T2_A3  once_R5   1
     x_R5_T2_A3  slot_T2_A3  1
-    x_R5_T2_A3  seq_R2_R5_t5  -1
-    x_R5_T2_A3  seq_R2_R5_t6  -1
-    x_R5_T2_A3  seq_R5_R6_t4  1
-    x_R5_T2_A3  seq_R5_R6_t5  1
-    x_R5_T2_A3  seq_R5_R6_t6  1
+    x_R5_T2_A3  seq_R5_R3_t4  1
+    x_R5_T2_A3  seq_R5_R3_t5  1
+    x_R5_T2_A3  seq_R5_R3_t6  1
+    x_R5_T2_A3  seq_R6_R5_t5  -1
+    x_R5_T2_A3  seq_R6_R5_t6  -1
     x_R5_T2_A3  cap_T2_A3  1
     x_R5_T1_B3  Obj       2800.3709611609756
     x_R5_T1_B3  once_R5   1
     x_R5_T1_B3  slot_T1_B3  1
-    x_R5_T1_B3  seq_R2_R5_t5  -1
-    x_R5_T1_B3  seq_R2_R5_t6  -1
-    x_R5_T1_B3  seq_R2_R5_t7  -1
-    x_R5_T1_B3  seq_R5_R6_t4  1
-    x_R5_T1_B3  seq_R5_R6_t5  1
-    x_R5_T1_B3  seq_R5_R6_t6  1
-    x_R5_T1_B3  seq_R5_R6_t7  1
+    x_R5_T1_B3  seq_R5_R3_t4  1
+    x_R5_T1_B3  seq_R5_R3_t5  1
+    x_R5_T1_B3  seq_R5_R3_t6  1
+    x_R5_T1_B3  seq_R5_R3_t7  1
+    x_R5_T1_B3  seq_R6_R5_t5  -1
+    x_R5_T1_B3  seq_R6_R5_t6  -1
+    x_R5_T1_B3  seq_R6_R5_t7  -1
     x_R5_T2_B3  Obj       2800.3709611609756
     x_R5_T2_B3  once_R5   1
     x_R5_T2_B3  slot_T2_B3  1
-    x_R5_T2_B3  seq_R2_R5_t5  -1
-    x_R5_T2_B3  seq_R2_R5_t6  -1
-    x_R5_T2_B3  seq_R2_R5_t7  -1
-    x_R5_T2_B3  seq_R5_R6_t4  1
-    x_R5_T2_B3  seq_R5_R6_t5  1
-    x_R5_T2_B3  seq_R5_R6_t6  1
-    x_R5_T2_B3  seq_R5_R6_t7  1
+    x_R5_T2_B3  seq_R5_R3_t4  1
+    x_R5_T2_B3  seq_R5_R3_t5  1
+    x_R5_T2_B3  seq_R5_R3_t6  1
+    x_R5_T2_B3  seq_R5_R3_t7  1
+    x_R5_T2_B3  seq_R6_R5_t5  -1
+    x_R5_T2_B3  seq_R6_R5_t6  -1
+    x_R5_T2_B3  seq_R6_R5_t7  -1
     x_R5_T1_A4  Obj       3200.4239556125435
     x_R5_T1_A4  once_R5   1
     x_R5_T1_A4  slot_T1_A4  1
-    x_R5_T1_A4  seq_R2_R5_t5  -1
-    x_R5_T1_A4  seq_R2_R5_t6  -1
-    x_R5_T1_A4  seq_R2_R5_t7  -1
-    x_R5_T1_A4  seq_R2_R5_t8  -1
-    x_R5_T1_A4  seq_R5_R6_t4  1
-    x_R5_T1_A4  seq_R5_R6_t5  1
-    x_R5_T1_A4  seq_R5_R6_t6  1
-    x_R5_T1_A4  seq_R5_R6_t7  1
-    x_R5_T1_A4  seq_R5_R6_t8  1
+    x_R5_T1_A4  seq_R5_R3_t4  1
+    x_R5_T1_A4  seq_R5_R3_t5  1
+    x_R5_T1_A4  seq_R5_R3_t6  1
+    x_R5_T1_A4  seq_R5_R3_t7  1
+    x_R5_T1_A4  seq_R5_R3_t8  1
+    x_R5_T1_A4  seq_R6_R5_t5  -1
+    x_R5_T1_A4  seq_R6_R5_t6  -1
+    x_R5_T1_A4  seq_R6_R5_t7  -1
+    x_R5_T1_A4  seq_R6_R5_t8  -1
     x_R5_T1_A4  cap_T1_A3  1
     x_R5_T1_A4  cap_T1_A4  1
     x_R5_T2_A4  Obj       3200.4239556125435
     x_R5_T2_A4  once_R5   1
     x_R5_T2_A4  slot_T2_A4  1
-    x_R5_T2_A4  seq_R2_R5_t5  -1
-    x_R5_T2_A4  seq_R2_R5_t6  -1
-    x_R5_T2_A4  seq_R2_R5_t7  -1
-    x_R5_T2_A4  seq_R2_R5_t8  -1
-    x_R5_T2_A4  seq_R5_R6_t4  1
-    x_R5_T2_A4  seq_R5_R6_t5  1
-    x_R5_T2_A4  seq_R5_R6_t6  1
-    x_R5_T2_A4  seq_R5_R6_t7  1
-    x_R5_T2_A4  seq_R5_R6_t8  1
+    x_R5_T2_A4  seq_R5_R3_t4  1
+    x_R5_T2_A4  seq_R5_R3_t5  1
+    x_R5_T2_A4  seq_R5_R3_t6  1
+    x_R5_T2_A4  seq_R5_R3_t7  1
+    x_R5_T2_A4  seq_R5_R3_t8  1
+    x_R5_T2_A4  seq_R6_R5_t5  -1
+    x_R5_T2_A4  seq_R6_R5_t6  -1
+    x_R5_T2_A4  seq_R6_R5_t7  -1
+    x_R5_T2_A4  seq_R6_R5_t8  -1
     x_R5_T2_A4  cap_T2_A3  1
     x_R5_T2_A4  cap_T2_A4  1
     x_R5_T1_B4  Obj       3600.4769500641114
     x_R5_T1_B4  once_R5   1
     x_R5_T1_B4  slot_T1_B4  1
-    x_R5_T1_B4  seq_R2_R5_t5  -1
-    x_R5_T1_B4  seq_R2_R5_t6  -1
-    x_R5_T1_B4  seq_R2_R5_t7  -1
-    x_R5_T1_B4  seq_R2_R5_t8  -1
-    x_R5_T1_B4  seq_R2_R5_t9  -1
-    x_R5_T1_B4  seq_R5_R6_t4  1
-    x_R5_T1_B4  seq_R5_R6_t5  1
-    x_R5_T1_B4  seq_R5_R6_t6  1
-    x_R5_T1_B4  seq_R5_R6_t7  1
-    x_R5_T1_B4  seq_R5_R6_t8  1
-    x_R5_T1_B4  seq_R5_R6_t9  1
+    x_R5_T1_B4  seq_R5_R3_t4  1
+    x_R5_T1_B4  seq_R5_R3_t5  1
+    x_R5_T1_B4  seq_R5_R3_t6  1
+    x_R5_T1_B4  seq_R5_R3_t7  1
+    x_R5_T1_B4  seq_R5_R3_t8  1
+    x_R5_T1_B4  seq_R5_R3_t9  1
+    x_R5_T1_B4  seq_R6_R5_t5  -1
+    x_R5_T1_B4  seq_R6_R5_t6  -1
+    x_R5_T1_B4  seq_R6_R5_t7  -1
+    x_R5_T1_B4  seq_R6_R5_t8  -1
+    x_R5_T1_B4  seq_R6_R5_t9  -1
     x_R5_T1_B4  cap_T1_B4  1
     x_R5_T2_B4  Obj       3600.4769500641114
     x_R5_T2_B4  once_R5   1
     x_R5_T2_B4  slot_T2_B4  1
-    x_R5_T2_B4  seq_R2_R5_t5  -1
-    x_R5_T2_B4  seq_R2_R5_t6  -1
-    x_R5_T2_B4  seq_R2_R5_t7  -1
-    x_R5_T2_B4  seq_R2_R5_t8  -1
-    x_R5_T2_B4  seq_R2_R5_t9  -1
-    x_R5_T2_B4  seq_R5_R6_t4  1
-    x_R5_T2_B4  seq_R5_R6_t5  1
-    x_R5_T2_B4  seq_R5_R6_t6  1
-    x_R5_T2_B4  seq_R5_R6_t7  1
-    x_R5_T2_B4  seq_R5_R6_t8  1
-    x_R5_T2_B4  seq_R5_R6_t9  1
+    x_R5_T2_B4  seq_R5_R3_t4  1
+    x_R5_T2_B4  seq_R5_R3_t5  1
+    x_R5_T2_B4  seq_R5_R3_t6  1
+    x_R5_T2_B4  seq_R5_R3_t7  1
+    x_R5_T2_B4  seq_R5_R3_t8  1
+    x_R5_T2_B4  seq_R5_R3_t9  1
+    x_R5_T2_B4  seq_R6_R5_t5  -1
+    x_R5_T2_B4  seq_R6_R5_t6  -1
+    x_R5_T2_B4  seq_R6_R5_t7  -1
+    x_R5_T2_B4  seq_R6_R5_t8  -1
+    x_R5_T2_B4  seq_R6_R5_t9  -1
     x_R5_T2_B4  cap_T2_B4  1
     x_R5_T1_A5  Obj       4000.5299445156793
     x_R5_T1_A5  once_R5   1
     x_R5_T1_A5  slot_T1_A5  1
-    x_R5_T1_A5  seq_R2_R5_t5  -1
-    x_R5_T1_A5  seq_R2_R5_t6  -1
-    x_R5_T1_A5  seq_R2_R5_t7  -1
-    x_R5_T1_A5  seq_R2_R5_t8  -1
-    x_R5_T1_A5  seq_R2_R5_t9  -1
-    x_R5_T1_A5  seq_R2_R5_t10  -1
-    x_R5_T1_A5  seq_R5_R6_t4  1
-    x_R5_T1_A5  seq_R5_R6_t5  1
-    x_R5_T1_A5  seq_R5_R6_t6  1
-    x_R5_T1_A5  seq_R5_R6_t7  1
-    x_R5_T1_A5  seq_R5_R6_t8  1
-    x_R5_T1_A5  seq_R5_R6_t9  1
-    x_R5_T1_A5  seq_R5_R6_t10  1
+    x_R5_T1_A5  seq_R5_R3_t4  1
+    x_R5_T1_A5  seq_R5_R3_t5  1
+    x_R5_T1_A5  seq_R5_R3_t6  1
+    x_R5_T1_A5  seq_R5_R3_t7  1
+    x_R5_T1_A5  seq_R5_R3_t8  1
+    x_R5_T1_A5  seq_R5_R3_t9  1
+    x_R5_T1_A5  seq_R5_R3_t10  1
+    x_R5_T1_A5  seq_R6_R5_t5  -1
+    x_R5_T1_A5  seq_R6_R5_t6  -1
+    x_R5_T1_A5  seq_R6_R5_t7  -1
+    x_R5_T1_A5  seq_R6_R5_t8  -1
+    x_R5_T1_A5  seq_R6_R5_t9  -1
+    x_R5_T1_A5  seq_R6_R5_t10  -1
     x_R5_T1_A5  cap_T1_A3  1
     x_R5_T1_A5  cap_T1_A4  1
     x_R5_T1_A5  cap_T1_A5  1
     x_R5_T2_A5  Obj       4000.5299445156793
     x_R5_T2_A5  once_R5   1
     x_R5_T2_A5  slot_T2_A5  1
-    x_R5_T2_A5  seq_R2_R5_t5  -1
-    x_R5_T2_A5  seq_R2_R5_t6  -1
-    x_R5_T2_A5  seq_R2_R5_t7  -1
-    x_R5_T2_A5  seq_R2_R5_t8  -1
-    x_R5_T2_A5  seq_R2_R5_t9  -1
-    x_R5_T2_A5  seq_R2_R5_t10  -1
-    x_R5_T2_A5  seq_R5_R6_t4  1
-    x_R5_T2_A5  seq_R5_R6_t5  1
-    x_R5_T2_A5  seq_R5_R6_t6  1
-    x_R5_T2_A5  seq_R5_R6_t7  1
-    x_R5_T2_A5  seq_R5_R6_t8  1
-    x_R5_T2_A5  seq_R5_R6_t9  1
-    x_R5_T2_A5  seq_R5_R6_t10  1
+    x_R5_T2_A5  seq_R5_R3_t4  1
+    x_R5_T2_A5  seq_R5_R3_t5  1
+    x_R5_T2_A5  seq_R5_R3_t6  1
+    x_R5_T2_A5  seq_R5_R3_t7  1
+    x_R5_T2_A5  seq_R5_R3_t8  1
+    x_R5_T2_A5  seq_R5_R3_t9  1
+    x_R5_T2_A5  seq_R5_R3_t10  1
+    x_R5_T2_A5  seq_R6_R5_t5  -1
+    x_R5_T2_A5  seq_R6_R5_t6  -1
+    x_R5_T2_A5  seq_R6_R5_t7  -1
+    x_R5_T2_A5  seq_R6_R5_t8  -1
+    x_R5_T2_A5  seq_R6_R5_t9  -1
+    x_R5_T2_A5  seq_R6_R5_t10  -1
     x_R5_T2_A5  cap_T2_A3  1
     x_R5_T2_A5  cap_T2_A4  1
     x_R5_T2_A5  cap_T2_A5  1
     x_R5_T1_B5  Obj       4400.5829389672472
     x_R5_T1_B5  once_R5   1
     x_R5_T1_B5  slot_T1_B5  1
-    x_R5_T1_B5  seq_R2_R5_t5  -1
-    x_R5_T1_B5  seq_R2_R5_t6  -1
-    x_R5_T1_B5  seq_R2_R5_t7  -1
-    x_R5_T1_B5  seq_R2_R5_t8  -1
-    x_R5_T1_B5  seq_R2_R5_t9  -1
-    x_R5_T1_B5  seq_R2_R5_t10  -1
-    x_R5_T1_B5  seq_R2_R5_t11  -1
-    x_R5_T1_B5  seq_R5_R6_t4  1
-    x_R5_T1_B5  seq_R5_R6_t5  1
-    x_R5_T1_B5  seq_R5_R6_t6  1
-    x_R5_T1_B5  seq_R5_R6_t7  1
-    x_R5_T1_B5  seq_R5_R6_t8  1
-    x_R5_T1_B5  seq_R5_R6_t9  1
-    x_R5_T1_B5  seq_R5_R6_t10  1
-    x_R5_T1_B5  seq_R5_R6_t11  1
+    x_R5_T1_B5  seq_R5_R3_t4  1
+    x_R5_T1_B5  seq_R5_R3_t5  1
+    x_R5_T1_B5  seq_R5_R3_t6  1
+    x_R5_T1_B5  seq_R5_R3_t7  1
+    x_R5_T1_B5  seq_R5_R3_t8  1
+    x_R5_T1_B5  seq_R5_R3_t9  1
+    x_R5_T1_B5  seq_R5_R3_t10  1
+    x_R5_T1_B5  seq_R5_R3_t11  1
+    x_R5_T1_B5  seq_R6_R5_t5  -1
+    x_R5_T1_B5  seq_R6_R5_t6  -1
+    x_R5_T1_B5  seq_R6_R5_t7  -1
+    x_R5_T1_B5  seq_R6_R5_t8  -1
+    x_R5_T1_B5  seq_R6_R5_t9  -1
+    x_R5_T1_B5  seq_R6_R5_t10  -1
+    x_R5_T1_B5  seq_R6_R5_t11  -1
     x_R5_T1_B5  cap_T1_B4  1
     x_R5_T1_B5  cap_T1_B5  1
     x_R5_T2_B5  Obj       4400.5829389672472
     x_R5_T2_B5  once_R5   1
     x_R5_T2_B5  slot_T2_B5  1
-    x_R5_T2_B5  seq_R2_R5_t5  -1
-    x_R5_T2_B5  seq_R2_R5_t6  -1
-    x_R5_T2_B5  seq_R2_R5_t7  -1
-    x_R5_T2_B5  seq_R2_R5_t8  -1
-    x_R5_T2_B5  seq_R2_R5_t9  -1
-    x_R5_T2_B5  seq_R2_R5_t10  -1
-    x_R5_T2_B5  seq_R2_R5_t11  -1
-    x_R5_T2_B5  seq_R5_R6_t4  1
-    x_R5_T2_B5  seq_R5_R6_t5  1
-    x_R5_T2_B5  seq_R5_R6_t6  1
-    x_R5_T2_B5  seq_R5_R6_t7  1
-    x_R5_T2_B5  seq_R5_R6_t8  1
-    x_R5_T2_B5  seq_R5_R6_t9  1
-    x_R5_T2_B5  seq_R5_R6_t10  1
-    x_R5_T2_B5  seq_R5_R6_t11  1
+    x_R5_T2_B5  seq_R5_R3_t4  1
+    x_R5_T2_B5  seq_R5_R3_t5  1
+    x_R5_T2_B5  seq_R5_R3_t6  1
+    x_R5_T2_B5  seq_R5_R3_t7  1
+    x_R5_T2_B5  seq_R5_R3_t8  1
+    x_R5_T2_B5  seq_R5_R3_t9  1
+    x_R5_T2_B5  seq_R5_R3_t10  1
+    x_R5_T2_B5  seq_R5_R3_t11  1
+    x_R5_T2_B5  seq_R6_R5_t5  -1
+    x_R5_T2_B5  seq_R6_R5_t6  -1
+    x_R5_T2_B5  seq_R6_R5_t7  -1
+    x_R5_T2_B5  seq_R6_R5_t8  -1
+    x_R5_T2_B5  seq_R6_R5_t9  -1
+    x_R5_T2_B5  seq_R6_R5_t10  -1
+    x_R5_T2_B5  seq_R6_R5_t11  -1
     x_R5_T2_B5  cap_T2_B4  1
     x_R5_T2_B5  cap_T2_B5  1
     x_R5_T1_A6  Obj       4800.6359334188155
     x_R5_T1_A6  once_R5   1
     x_R5_T1_A6  slot_T1_A6  1
-    x_R5_T1_A6  seq_R2_R5_t5  -1
-    x_R5_T1_A6  seq_R2_R5_t6  -1
-    x_R5_T1_A6  seq_R2_R5_t7  -1
-    x_R5_T1_A6  seq_R2_R5_t8  -1
-    x_R5_T1_A6  seq_R2_R5_t9  -1
-    x_R5_T1_A6  seq_R2_R5_t10  -1
-    x_R5_T1_A6  seq_R2_R5_t11  -1
-    x_R5_T1_A6  seq_R2_R5_t12  -1
-    x_R5_T1_A6  seq_R5_R6_t4  1
-    x_R5_T1_A6  seq_R5_R6_t5  1
-    x_R5_T1_A6  seq_R5_R6_t6  1
-    x_R5_T1_A6  seq_R5_R6_t7  1
-    x_R5_T1_A6  seq_R5_R6_t8  1
-    x_R5_T1_A6  seq_R5_R6_t9  1
-    x_R5_T1_A6  seq_R5_R6_t10  1
-    x_R5_T1_A6  seq_R5_R6_t11  1
-    x_R5_T1_A6  seq_R5_R6_t12  1
+    x_R5_T1_A6  seq_R5_R3_t4  1
+    x_R5_T1_A6  seq_R5_R3_t5  1
+    x_R5_T1_A6  seq_R5_R3_t6  1
+    x_R5_T1_A6  seq_R5_R3_t7  1
+    x_R5_T1_A6  seq_R5_R3_t8  1
+    x_R5_T1_A6  seq_R5_R3_t9  1
+    x_R5_T1_A6  seq_R5_R3_t10  1
+    x_R5_T1_A6  seq_R5_R3_t11  1
+    x_R5_T1_A6  seq_R5_R3_t12  1
+    x_R5_T1_A6  seq_R6_R5_t5  -1
+    x_R5_T1_A6  seq_R6_R5_t6  -1
+    x_R5_T1_A6  seq_R6_R5_t7  -1
+    x_R5_T1_A6  seq_R6_R5_t8  -1
+    x_R5_T1_A6  seq_R6_R5_t9  -1
+    x_R5_T1_A6  seq_R6_R5_t10  -1
+    x_R5_T1_A6  seq_R6_R5_t11  -1
+    x_R5_T1_A6  seq_R6_R5_t12  -1
     x_R5_T1_A6  cap_T1_A3  1
     x_R5_T1_A6  cap_T1_A4  1
     x_R5_T1_A6  cap_T1_A5  1
@@ -2692,23 +2568,23 @@ COLUMNS
     x_R5_T2_A6  Obj       4800.6359334188155
     x_R5_T2_A6  once_R5   1
     x_R5_T2_A6  slot_T2_A6  1
-    x_R5_T2_A6  seq_R2_R5_t5  -1
-    x_R5_T2_A6  seq_R2_R5_t6  -1
-    x_R5_T2_A6  seq_R2_R5_t7  -1
-    x_R5_T2_A6  seq_R2_R5_t8  -1
-    x_R5_T2_A6  seq_R2_R5_t9  -1
-    x_R5_T2_A6  seq_R2_R5_t10  -1
-    x_R5_T2_A6  seq_R2_R5_t11  -1
-    x_R5_T2_A6  seq_R2_R5_t12  -1
-    x_R5_T2_A6  seq_R5_R6_t4  1
-    x_R5_T2_A6  seq_R5_R6_t5  1
-    x_R5_T2_A6  seq_R5_R6_t6  1
-    x_R5_T2_A6  seq_R5_R6_t7  1
-    x_R5_T2_A6  seq_R5_R6_t8  1
-    x_R5_T2_A6  seq_R5_R6_t9  1
-    x_R5_T2_A6  seq_R5_R6_t10  1
-    x_R5_T2_A6  seq_R5_R6_t11  1
-    x_R5_T2_A6  seq_R5_R6_t12  1
+    x_R5_T2_A6  seq_R5_R3_t4  1
+    x_R5_T2_A6  seq_R5_R3_t5  1
+    x_R5_T2_A6  seq_R5_R3_t6  1
+    x_R5_T2_A6  seq_R5_R3_t7  1
+    x_R5_T2_A6  seq_R5_R3_t8  1
+    x_R5_T2_A6  seq_R5_R3_t9  1
+    x_R5_T2_A6  seq_R5_R3_t10  1
+    x_R5_T2_A6  seq_R5_R3_t11  1
+    x_R5_T2_A6  seq_R5_R3_t12  1
+    x_R5_T2_A6  seq_R6_R5_t5  -1
+    x_R5_T2_A6  seq_R6_R5_t6  -1
+    x_R5_T2_A6  seq_R6_R5_t7  -1
+    x_R5_T2_A6  seq_R6_R5_t8  -1
+    x_R5_T2_A6  seq_R6_R5_t9  -1
+    x_R5_T2_A6  seq_R6_R5_t10  -1
+    x_R5_T2_A6  seq_R6_R5_t11  -1
+    x_R5_T2_A6  seq_R6_R5_t12  -1
     x_R5_T2_A6  cap_T2_A3  1
     x_R5_T2_A6  cap_T2_A4  1
     x_R5_T2_A6  cap_T2_A5  1
@@ -2716,75 +2592,75 @@ COLUMNS
     x_R5_T1_B6  Obj       5200.6889278703838
     x_R5_T1_B6  once_R5   1
     x_R5_T1_B6  slot_T1_B6  1
-    x_R5_T1_B6  seq_R2_R5_t5  -1
-    x_R5_T1_B6  seq_R2_R5_t6  -1
-    x_R5_T1_B6  seq_R2_R5_t7  -1
-    x_R5_T1_B6  seq_R2_R5_t8  -1
-    x_R5_T1_B6  seq_R2_R5_t9  -1
-    x_R5_T1_B6  seq_R2_R5_t10  -1
-    x_R5_T1_B6  seq_R2_R5_t11  -1
-    x_R5_T1_B6  seq_R2_R5_t12  -1
-    x_R5_T1_B6  seq_R2_R5_t13  -1
-    x_R5_T1_B6  seq_R5_R6_t4  1
-    x_R5_T1_B6  seq_R5_R6_t5  1
-    x_R5_T1_B6  seq_R5_R6_t6  1
-    x_R5_T1_B6  seq_R5_R6_t7  1
-    x_R5_T1_B6  seq_R5_R6_t8  1
-    x_R5_T1_B6  seq_R5_R6_t9  1
-    x_R5_T1_B6  seq_R5_R6_t10  1
-    x_R5_T1_B6  seq_R5_R6_t11  1
-    x_R5_T1_B6  seq_R5_R6_t12  1
-    x_R5_T1_B6  seq_R5_R6_t13  1
+    x_R5_T1_B6  seq_R5_R3_t4  1
+    x_R5_T1_B6  seq_R5_R3_t5  1
+    x_R5_T1_B6  seq_R5_R3_t6  1
+    x_R5_T1_B6  seq_R5_R3_t7  1
+    x_R5_T1_B6  seq_R5_R3_t8  1
+    x_R5_T1_B6  seq_R5_R3_t9  1
+    x_R5_T1_B6  seq_R5_R3_t10  1
+    x_R5_T1_B6  seq_R5_R3_t11  1
+    x_R5_T1_B6  seq_R5_R3_t12  1
+    x_R5_T1_B6  seq_R5_R3_t13  1
+    x_R5_T1_B6  seq_R6_R5_t5  -1
+    x_R5_T1_B6  seq_R6_R5_t6  -1
+    x_R5_T1_B6  seq_R6_R5_t7  -1
+    x_R5_T1_B6  seq_R6_R5_t8  -1
+    x_R5_T1_B6  seq_R6_R5_t9  -1
+    x_R5_T1_B6  seq_R6_R5_t10  -1
+    x_R5_T1_B6  seq_R6_R5_t11  -1
+    x_R5_T1_B6  seq_R6_R5_t12  -1
+    x_R5_T1_B6  seq_R6_R5_t13  -1
     x_R5_T1_B6  cap_T1_B4  1
     x_R5_T1_B6  cap_T1_B5  1
     x_R5_T2_B6  Obj       5200.6889278703838
     x_R5_T2_B6  once_R5   1
     x_R5_T2_B6  slot_T2_B6  1
-    x_R5_T2_B6  seq_R2_R5_t5  -1
-    x_R5_T2_B6  seq_R2_R5_t6  -1
-    x_R5_T2_B6  seq_R2_R5_t7  -1
-    x_R5_T2_B6  seq_R2_R5_t8  -1
-    x_R5_T2_B6  seq_R2_R5_t9  -1
-    x_R5_T2_B6  seq_R2_R5_t10  -1
-    x_R5_T2_B6  seq_R2_R5_t11  -1
-    x_R5_T2_B6  seq_R2_R5_t12  -1
-    x_R5_T2_B6  seq_R2_R5_t13  -1
-    x_R5_T2_B6  seq_R5_R6_t4  1
-    x_R5_T2_B6  seq_R5_R6_t5  1
-    x_R5_T2_B6  seq_R5_R6_t6  1
-    x_R5_T2_B6  seq_R5_R6_t7  1
-    x_R5_T2_B6  seq_R5_R6_t8  1
-    x_R5_T2_B6  seq_R5_R6_t9  1
-    x_R5_T2_B6  seq_R5_R6_t10  1
-    x_R5_T2_B6  seq_R5_R6_t11  1
-    x_R5_T2_B6  seq_R5_R6_t12  1
-    x_R5_T2_B6  seq_R5_R6_t13  1
+    x_R5_T2_B6  seq_R5_R3_t4  1
+    x_R5_T2_B6  seq_R5_R3_t5  1
+    x_R5_T2_B6  seq_R5_R3_t6  1
+    x_R5_T2_B6  seq_R5_R3_t7  1
+    x_R5_T2_B6  seq_R5_R3_t8  1
+    x_R5_T2_B6  seq_R5_R3_t9  1
+    x_R5_T2_B6  seq_R5_R3_t10  1
+    x_R5_T2_B6  seq_R5_R3_t11  1
+    x_R5_T2_B6  seq_R5_R3_t12  1
+    x_R5_T2_B6  seq_R5_R3_t13  1
+    x_R5_T2_B6  seq_R6_R5_t5  -1
+    x_R5_T2_B6  seq_R6_R5_t6  -1
+    x_R5_T2_B6  seq_R6_R5_t7  -1
+    x_R5_T2_B6  seq_R6_R5_t8  -1
+    x_R5_T2_B6  seq_R6_R5_t9  -1
+    x_R5_T2_B6  seq_R6_R5_t10  -1
+    x_R5_T2_B6  seq_R6_R5_t11  -1
+    x_R5_T2_B6  seq_R6_R5_t12  -1
+    x_R5_T2_B6  seq_R6_R5_t13  -1
     x_R5_T2_B6  cap_T2_B4  1
     x_R5_T2_B6  cap_T2_B5  1
     x_R5_T1_A7  Obj       5600.7419223219513
     x_R5_T1_A7  once_R5   1
     x_R5_T1_A7  slot_T1_A7  1
-    x_R5_T1_A7  seq_R2_R5_t5  -1
-    x_R5_T1_A7  seq_R2_R5_t6  -1
-    x_R5_T1_A7  seq_R2_R5_t7  -1
-    x_R5_T1_A7  seq_R2_R5_t8  -1
-    x_R5_T1_A7  seq_R2_R5_t9  -1
-    x_R5_T1_A7  seq_R2_R5_t10  -1
-    x_R5_T1_A7  seq_R2_R5_t11  -1
-    x_R5_T1_A7  seq_R2_R5_t12  -1
-    x_R5_T1_A7  seq_R2_R5_t13  -1
-    x_R5_T1_A7  seq_R2_R5_t14  -1
-    x_R5_T1_A7  seq_R5_R6_t4  1
-    x_R5_T1_A7  seq_R5_R6_t5  1
-    x_R5_T1_A7  seq_R5_R6_t6  1
-    x_R5_T1_A7  seq_R5_R6_t7  1
-    x_R5_T1_A7  seq_R5_R6_t8  1
-    x_R5_T1_A7  seq_R5_R6_t9  1
-    x_R5_T1_A7  seq_R5_R6_t10  1
-    x_R5_T1_A7  seq_R5_R6_t11  1
-    x_R5_T1_A7  seq_R5_R6_t12  1
-    x_R5_T1_A7  seq_R5_R6_t13  1
-    x_R5_T1_A7  seq_R5_R6_t14  1
+    x_R5_T1_A7  seq_R5_R3_t4  1
+    x_R5_T1_A7  seq_R5_R3_t5  1
+    x_R5_T1_A7  seq_R5_R3_t6  1
+    x_R5_T1_A7  seq_R5_R3_t7  1
+    x_R5_T1_A7  seq_R5_R3_t8  1
+    x_R5_T1_A7  seq_R5_R3_t9  1
+    x_R5_T1_A7  seq_R5_R3_t10  1
+    x_R5_T1_A7  seq_R5_R3_t11  1
+    x_R5_T1_A7  seq_R5_R3_t12  1
+    x_R5_T1_A7  seq_R5_R3_t13  1
+    x_R5_T1_A7  seq_R5_R3_t14  1
+    x_R5_T1_A7  seq_R6_R5_t5  -1
+    x_R5_T1_A7  seq_R6_R5_t6  -1
+    x_R5_T1_A7  seq_R6_R5_t7  -1
+    x_R5_T1_A7  seq_R6_R5_t8  -1
+    x_R5_T1_A7  seq_R6_R5_t9  -1
+    x_R5_T1_A7  seq_R6_R5_t10  -1
+    x_R5_T1_A7  seq_R6_R5_t11  -1
+    x_R5_T1_A7  seq_R6_R5_t12  -1
+    x_R5_T1_A7  seq_R6_R5_t13  -1
+    x_R5_T1_A7  seq_R6_R5_t14  -1
     x_R5_T1_A7  cap_T1_A3  1
     x_R5_T1_A7  cap_T1_A4  1
     x_R5_T1_A7  cap_T1_A5  1
@@ -2792,27 +2668,27 @@ COLUMNS
     x_R5_T2_A7  Obj       5600.7419223219513
     x_R5_T2_A7  once_R5   1
     x_R5_T2_A7  slot_T2_A7  1
-    x_R5_T2_A7  seq_R2_R5_t5  -1
-    x_R5_T2_A7  seq_R2_R5_t6  -1
-    x_R5_T2_A7  seq_R2_R5_t7  -1
-    x_R5_T2_A7  seq_R2_R5_t8  -1
-    x_R5_T2_A7  seq_R2_R5_t9  -1
-    x_R5_T2_A7  seq_R2_R5_t10  -1
-    x_R5_T2_A7  seq_R2_R5_t11  -1
-    x_R5_T2_A7  seq_R2_R5_t12  -1
-    x_R5_T2_A7  seq_R2_R5_t13  -1
-    x_R5_T2_A7  seq_R2_R5_t14  -1
-    x_R5_T2_A7  seq_R5_R6_t4  1
-    x_R5_T2_A7  seq_R5_R6_t5  1
-    x_R5_T2_A7  seq_R5_R6_t6  1
-    x_R5_T2_A7  seq_R5_R6_t7  1
-    x_R5_T2_A7  seq_R5_R6_t8  1
-    x_R5_T2_A7  seq_R5_R6_t9  1
-    x_R5_T2_A7  seq_R5_R6_t10  1
-    x_R5_T2_A7  seq_R5_R6_t11  1
-    x_R5_T2_A7  seq_R5_R6_t12  1
-    x_R5_T2_A7  seq_R5_R6_t13  1
-    x_R5_T2_A7  seq_R5_R6_t14  1
+    x_R5_T2_A7  seq_R5_R3_t4  1
+    x_R5_T2_A7  seq_R5_R3_t5  1
+    x_R5_T2_A7  seq_R5_R3_t6  1
+    x_R5_T2_A7  seq_R5_R3_t7  1
+    x_R5_T2_A7  seq_R5_R3_t8  1
+    x_R5_T2_A7  seq_R5_R3_t9  1
+    x_R5_T2_A7  seq_R5_R3_t10  1
+    x_R5_T2_A7  seq_R5_R3_t11  1
+    x_R5_T2_A7  seq_R5_R3_t12  1
+    x_R5_T2_A7  seq_R5_R3_t13  1
+    x_R5_T2_A7  seq_R5_R3_t14  1
+    x_R5_T2_A7  seq_R6_R5_t5  -1
+    x_R5_T2_A7  seq_R6_R5_t6  -1
+    x_R5_T2_A7  seq_R6_R5_t7  -1
+    x_R5_T2_A7  seq_R6_R5_t8  -1
+    x_R5_T2_A7  seq_R6_R5_t9  -1
+    x_R5_T2_A7  seq_R6_R5_t10  -1
+    x_R5_T2_A7  seq_R6_R5_t11  -1
+    x_R5_T2_A7  seq_R6_R5_t12  -1
+    x_R5_T2_A7  seq_R6_R5_t13  -1
+    x_R5_T2_A7  seq_R6_R5_t14  -1
     x_R5_T2_A7  cap_T2_A3  1
     x_R5_T2_A7  cap_T2_A4  1
     x_R5_T2_A7  cap_T2_A5  1
@@ -2820,87 +2696,87 @@ COLUMNS
     x_R5_T1_B7  Obj       6000.7949167735196
     x_R5_T1_B7  once_R5   1
     x_R5_T1_B7  slot_T1_B7  1
-    x_R5_T1_B7  seq_R2_R5_t5  -1
-    x_R5_T1_B7  seq_R2_R5_t6  -1
-    x_R5_T1_B7  seq_R2_R5_t7  -1
-    x_R5_T1_B7  seq_R2_R5_t8  -1
-    x_R5_T1_B7  seq_R2_R5_t9  -1
-    x_R5_T1_B7  seq_R2_R5_t10  -1
-    x_R5_T1_B7  seq_R2_R5_t11  -1
-    x_R5_T1_B7  seq_R2_R5_t12  -1
-    x_R5_T1_B7  seq_R2_R5_t13  -1
-    x_R5_T1_B7  seq_R2_R5_t14  -1
-    x_R5_T1_B7  seq_R2_R5_t15  -1
-    x_R5_T1_B7  seq_R5_R6_t4  1
-    x_R5_T1_B7  seq_R5_R6_t5  1
-    x_R5_T1_B7  seq_R5_R6_t6  1
-    x_R5_T1_B7  seq_R5_R6_t7  1
-    x_R5_T1_B7  seq_R5_R6_t8  1
-    x_R5_T1_B7  seq_R5_R6_t9  1
-    x_R5_T1_B7  seq_R5_R6_t10  1
-    x_R5_T1_B7  seq_R5_R6_t11  1
-    x_R5_T1_B7  seq_R5_R6_t12  1
-    x_R5_T1_B7  seq_R5_R6_t13  1
-    x_R5_T1_B7  seq_R5_R6_t14  1
-    x_R5_T1_B7  seq_R5_R6_t15  1
+    x_R5_T1_B7  seq_R5_R3_t4  1
+    x_R5_T1_B7  seq_R5_R3_t5  1
+    x_R5_T1_B7  seq_R5_R3_t6  1
+    x_R5_T1_B7  seq_R5_R3_t7  1
+    x_R5_T1_B7  seq_R5_R3_t8  1
+    x_R5_T1_B7  seq_R5_R3_t9  1
+    x_R5_T1_B7  seq_R5_R3_t10  1
+    x_R5_T1_B7  seq_R5_R3_t11  1
+    x_R5_T1_B7  seq_R5_R3_t12  1
+    x_R5_T1_B7  seq_R5_R3_t13  1
+    x_R5_T1_B7  seq_R5_R3_t14  1
+    x_R5_T1_B7  seq_R5_R3_t15  1
+    x_R5_T1_B7  seq_R6_R5_t5  -1
+    x_R5_T1_B7  seq_R6_R5_t6  -1
+    x_R5_T1_B7  seq_R6_R5_t7  -1
+    x_R5_T1_B7  seq_R6_R5_t8  -1
+    x_R5_T1_B7  seq_R6_R5_t9  -1
+    x_R5_T1_B7  seq_R6_R5_t10  -1
+    x_R5_T1_B7  seq_R6_R5_t11  -1
+    x_R5_T1_B7  seq_R6_R5_t12  -1
+    x_R5_T1_B7  seq_R6_R5_t13  -1
+    x_R5_T1_B7  seq_R6_R5_t14  -1
+    x_R5_T1_B7  seq_R6_R5_t15  -1
     x_R5_T1_B7  cap_T1_B4  1
     x_R5_T1_B7  cap_T1_B5  1
     x_R5_T2_B7  Obj       6000.7949167735196
     x_R5_T2_B7  once_R5   1
     x_R5_T2_B7  slot_T2_B7  1
-    x_R5_T2_B7  seq_R2_R5_t5  -1
-    x_R5_T2_B7  seq_R2_R5_t6  -1
-    x_R5_T2_B7  seq_R2_R5_t7  -1
-    x_R5_T2_B7  seq_R2_R5_t8  -1
-    x_R5_T2_B7  seq_R2_R5_t9  -1
-    x_R5_T2_B7  seq_R2_R5_t10  -1
-    x_R5_T2_B7  seq_R2_R5_t11  -1
-    x_R5_T2_B7  seq_R2_R5_t12  -1
-    x_R5_T2_B7  seq_R2_R5_t13  -1
-    x_R5_T2_B7  seq_R2_R5_t14  -1
-    x_R5_T2_B7  seq_R2_R5_t15  -1
-    x_R5_T2_B7  seq_R5_R6_t4  1
-    x_R5_T2_B7  seq_R5_R6_t5  1
-    x_R5_T2_B7  seq_R5_R6_t6  1
-    x_R5_T2_B7  seq_R5_R6_t7  1
-    x_R5_T2_B7  seq_R5_R6_t8  1
-    x_R5_T2_B7  seq_R5_R6_t9  1
-    x_R5_T2_B7  seq_R5_R6_t10  1
-    x_R5_T2_B7  seq_R5_R6_t11  1
-    x_R5_T2_B7  seq_R5_R6_t12  1
-    x_R5_T2_B7  seq_R5_R6_t13  1
-    x_R5_T2_B7  seq_R5_R6_t14  1
-    x_R5_T2_B7  seq_R5_R6_t15  1
+    x_R5_T2_B7  seq_R5_R3_t4  1
+    x_R5_T2_B7  seq_R5_R3_t5  1
+    x_R5_T2_B7  seq_R5_R3_t6  1
+    x_R5_T2_B7  seq_R5_R3_t7  1
+    x_R5_T2_B7  seq_R5_R3_t8  1
+    x_R5_T2_B7  seq_R5_R3_t9  1
+    x_R5_T2_B7  seq_R5_R3_t10  1
+    x_R5_T2_B7  seq_R5_R3_t11  1
+    x_R5_T2_B7  seq_R5_R3_t12  1
+    x_R5_T2_B7  seq_R5_R3_t13  1
+    x_R5_T2_B7  seq_R5_R3_t14  1
+    x_R5_T2_B7  seq_R5_R3_t15  1
+    x_R5_T2_B7  seq_R6_R5_t5  -1
+    x_R5_T2_B7  seq_R6_R5_t6  -1
+    x_R5_T2_B7  seq_R6_R5_t7  -1
+    x_R5_T2_B7  seq_R6_R5_t8  -1
+    x_R5_T2_B7  seq_R6_R5_t9  -1
+    x_R5_T2_B7  seq_R6_R5_t10  -1
+    x_R5_T2_B7  seq_R6_R5_t11  -1
+    x_R5_T2_B7  seq_R6_R5_t12  -1
+    x_R5_T2_B7  seq_R6_R5_t13  -1
+    x_R5_T2_B7  seq_R6_R5_t14  -1
+    x_R5_T2_B7  seq_R6_R5_t15  -1
     x_R5_T2_B7  cap_T2_B4  1
     x_R5_T2_B7  cap_T2_B5  1
     x_R5_T1_A8  Obj       6400.847911225087
     x_R5_T1_A8  once_R5   1
     x_R5_T1_A8  slot_T1_A8  1
-    x_R5_T1_A8  seq_R2_R5_t5  -1
-    x_R5_T1_A8  seq_R2_R5_t6  -1
-    x_R5_T1_A8  seq_R2_R5_t7  -1
-    x_R5_T1_A8  seq_R2_R5_t8  -1
-    x_R5_T1_A8  seq_R2_R5_t9  -1
-    x_R5_T1_A8  seq_R2_R5_t10  -1
-    x_R5_T1_A8  seq_R2_R5_t11  -1
-    x_R5_T1_A8  seq_R2_R5_t12  -1
-    x_R5_T1_A8  seq_R2_R5_t13  -1
-    x_R5_T1_A8  seq_R2_R5_t14  -1
-    x_R5_T1_A8  seq_R2_R5_t15  -1
-    x_R5_T1_A8  seq_R2_R5_t16  -1
-    x_R5_T1_A8  seq_R5_R6_t4  1
-    x_R5_T1_A8  seq_R5_R6_t5  1
-    x_R5_T1_A8  seq_R5_R6_t6  1
-    x_R5_T1_A8  seq_R5_R6_t7  1
-    x_R5_T1_A8  seq_R5_R6_t8  1
-    x_R5_T1_A8  seq_R5_R6_t9  1
-    x_R5_T1_A8  seq_R5_R6_t10  1
-    x_R5_T1_A8  seq_R5_R6_t11  1
-    x_R5_T1_A8  seq_R5_R6_t12  1
-    x_R5_T1_A8  seq_R5_R6_t13  1
-    x_R5_T1_A8  seq_R5_R6_t14  1
-    x_R5_T1_A8  seq_R5_R6_t15  1
-    x_R5_T1_A8  seq_R5_R6_t16  1
+    x_R5_T1_A8  seq_R5_R3_t4  1
+    x_R5_T1_A8  seq_R5_R3_t5  1
+    x_R5_T1_A8  seq_R5_R3_t6  1
+    x_R5_T1_A8  seq_R5_R3_t7  1
+    x_R5_T1_A8  seq_R5_R3_t8  1
+    x_R5_T1_A8  seq_R5_R3_t9  1
+    x_R5_T1_A8  seq_R5_R3_t10  1
+    x_R5_T1_A8  seq_R5_R3_t11  1
+    x_R5_T1_A8  seq_R5_R3_t12  1
+    x_R5_T1_A8  seq_R5_R3_t13  1
+    x_R5_T1_A8  seq_R5_R3_t14  1
+    x_R5_T1_A8  seq_R5_R3_t15  1
+    x_R5_T1_A8  seq_R5_R3_t16  1
+    x_R5_T1_A8  seq_R6_R5_t5  -1
+    x_R5_T1_A8  seq_R6_R5_t6  -1
+    x_R5_T1_A8  seq_R6_R5_t7  -1
+    x_R5_T1_A8  seq_R6_R5_t8  -1
+    x_R5_T1_A8  seq_R6_R5_t9  -1
+    x_R5_T1_A8  seq_R6_R5_t10  -1
+    x_R5_T1_A8  seq_R6_R5_t11  -1
+    x_R5_T1_A8  seq_R6_R5_t12  -1
+    x_R5_T1_A8  seq_R6_R5_t13  -1
+    x_R5_T1_A8  seq_R6_R5_t14  -1
+    x_R5_T1_A8  seq_R6_R5_t15  -1
+    x_R5_T1_A8  seq_R6_R5_t16  -1
     x_R5_T1_A8  cap_T1_A3  1
     x_R5_T1_A8  cap_T1_A4  1
     x_R5_T1_A8  cap_T1_A5  1
@@ -2908,31 +2784,31 @@ COLUMNS
     x_R5_T2_A8  Obj       6400.847911225087
     x_R5_T2_A8  once_R5   1
     x_R5_T2_A8  slot_T2_A8  1
-    x_R5_T2_A8  seq_R2_R5_t5  -1
-    x_R5_T2_A8  seq_R2_R5_t6  -1
-    x_R5_T2_A8  seq_R2_R5_t7  -1
-    x_R5_T2_A8  seq_R2_R5_t8  -1
-    x_R5_T2_A8  seq_R2_R5_t9  -1
-    x_R5_T2_A8  seq_R2_R5_t10  -1
-    x_R5_T2_A8  seq_R2_R5_t11  -1
-    x_R5_T2_A8  seq_R2_R5_t12  -1
-    x_R5_T2_A8  seq_R2_R5_t13  -1
-    x_R5_T2_A8  seq_R2_R5_t14  -1
-    x_R5_T2_A8  seq_R2_R5_t15  -1
-    x_R5_T2_A8  seq_R2_R5_t16  -1
-    x_R5_T2_A8  seq_R5_R6_t4  1
-    x_R5_T2_A8  seq_R5_R6_t5  1
-    x_R5_T2_A8  seq_R5_R6_t6  1
-    x_R5_T2_A8  seq_R5_R6_t7  1
-    x_R5_T2_A8  seq_R5_R6_t8  1
-    x_R5_T2_A8  seq_R5_R6_t9  1
-    x_R5_T2_A8  seq_R5_R6_t10  1
-    x_R5_T2_A8  seq_R5_R6_t11  1
-    x_R5_T2_A8  seq_R5_R6_t12  1
-    x_R5_T2_A8  seq_R5_R6_t13  1
-    x_R5_T2_A8  seq_R5_R6_t14  1
-    x_R5_T2_A8  seq_R5_R6_t15  1
-    x_R5_T2_A8  seq_R5_R6_t16  1
+    x_R5_T2_A8  seq_R5_R3_t4  1
+    x_R5_T2_A8  seq_R5_R3_t5  1
+    x_R5_T2_A8  seq_R5_R3_t6  1
+    x_R5_T2_A8  seq_R5_R3_t7  1
+    x_R5_T2_A8  seq_R5_R3_t8  1
+    x_R5_T2_A8  seq_R5_R3_t9  1
+    x_R5_T2_A8  seq_R5_R3_t10  1
+    x_R5_T2_A8  seq_R5_R3_t11  1
+    x_R5_T2_A8  seq_R5_R3_t12  1
+    x_R5_T2_A8  seq_R5_R3_t13  1
+    x_R5_T2_A8  seq_R5_R3_t14  1
+    x_R5_T2_A8  seq_R5_R3_t15  1
+    x_R5_T2_A8  seq_R5_R3_t16  1
+    x_R5_T2_A8  seq_R6_R5_t5  -1
+    x_R5_T2_A8  seq_R6_R5_t6  -1
+    x_R5_T2_A8  seq_R6_R5_t7  -1
+    x_R5_T2_A8  seq_R6_R5_t8  -1
+    x_R5_T2_A8  seq_R6_R5_t9  -1
+    x_R5_T2_A8  seq_R6_R5_t10  -1
+    x_R5_T2_A8  seq_R6_R5_t11  -1
+    x_R5_T2_A8  seq_R6_R5_t12  -1
+    x_R5_T2_A8  seq_R6_R5_t13  -1
+    x_R5_T2_A8  seq_R6_R5_t14  -1
+    x_R5_T2_A8  seq_R6_R5_t15  -1
+    x_R5_T2_A8  seq_R6_R5_t16  -1
     x_R5_T2_A8  cap_T2_A3  1
     x_R5_T2_A8  cap_T2_A4  1
     x_R5_T2_A8  cap_T2_A5  1
@@ -2940,99 +2816,99 @@ COLUMNS
     x_R5_T1_B8  Obj       6800.9009056766554
     x_R5_T1_B8  once_R5   1
     x_R5_T1_B8  slot_T1_B8  1
-    x_R5_T1_B8  seq_R2_R5_t5  -1
-    x_R5_T1_B8  seq_R2_R5_t6  -1
-    x_R5_T1_B8  seq_R2_R5_t7  -1
-    x_R5_T1_B8  seq_R2_R5_t8  -1
-    x_R5_T1_B8  seq_R2_R5_t9  -1
-    x_R5_T1_B8  seq_R2_R5_t10  -1
-    x_R5_T1_B8  seq_R2_R5_t11  -1
-    x_R5_T1_B8  seq_R2_R5_t12  -1
-    x_R5_T1_B8  seq_R2_R5_t13  -1
-    x_R5_T1_B8  seq_R2_R5_t14  -1
-    x_R5_T1_B8  seq_R2_R5_t15  -1
-    x_R5_T1_B8  seq_R2_R5_t16  -1
-    x_R5_T1_B8  seq_R2_R5_t17  -1
-    x_R5_T1_B8  seq_R5_R6_t4  1
-    x_R5_T1_B8  seq_R5_R6_t5  1
-    x_R5_T1_B8  seq_R5_R6_t6  1
-    x_R5_T1_B8  seq_R5_R6_t7  1
-    x_R5_T1_B8  seq_R5_R6_t8  1
-    x_R5_T1_B8  seq_R5_R6_t9  1
-    x_R5_T1_B8  seq_R5_R6_t10  1
-    x_R5_T1_B8  seq_R5_R6_t11  1
-    x_R5_T1_B8  seq_R5_R6_t12  1
-    x_R5_T1_B8  seq_R5_R6_t13  1
-    x_R5_T1_B8  seq_R5_R6_t14  1
-    x_R5_T1_B8  seq_R5_R6_t15  1
-    x_R5_T1_B8  seq_R5_R6_t16  1
-    x_R5_T1_B8  seq_R5_R6_t17  1
+    x_R5_T1_B8  seq_R5_R3_t4  1
+    x_R5_T1_B8  seq_R5_R3_t5  1
+    x_R5_T1_B8  seq_R5_R3_t6  1
+    x_R5_T1_B8  seq_R5_R3_t7  1
+    x_R5_T1_B8  seq_R5_R3_t8  1
+    x_R5_T1_B8  seq_R5_R3_t9  1
+    x_R5_T1_B8  seq_R5_R3_t10  1
+    x_R5_T1_B8  seq_R5_R3_t11  1
+    x_R5_T1_B8  seq_R5_R3_t12  1
+    x_R5_T1_B8  seq_R5_R3_t13  1
+    x_R5_T1_B8  seq_R5_R3_t14  1
+    x_R5_T1_B8  seq_R5_R3_t15  1
+    x_R5_T1_B8  seq_R5_R3_t16  1
+    x_R5_T1_B8  seq_R5_R3_t17  1
+    x_R5_T1_B8  seq_R6_R5_t5  -1
+    x_R5_T1_B8  seq_R6_R5_t6  -1
+    x_R5_T1_B8  seq_R6_R5_t7  -1
+    x_R5_T1_B8  seq_R6_R5_t8  -1
+    x_R5_T1_B8  seq_R6_R5_t9  -1
+    x_R5_T1_B8  seq_R6_R5_t10  -1
+    x_R5_T1_B8  seq_R6_R5_t11  -1
+    x_R5_T1_B8  seq_R6_R5_t12  -1
+    x_R5_T1_B8  seq_R6_R5_t13  -1
+    x_R5_T1_B8  seq_R6_R5_t14  -1
+    x_R5_T1_B8  seq_R6_R5_t15  -1
+    x_R5_T1_B8  seq_R6_R5_t16  -1
+    x_R5_T1_B8  seq_R6_R5_t17  -1
     x_R5_T1_B8  cap_T1_B4  1
     x_R5_T1_B8  cap_T1_B5  1
     x_R5_T2_B8  Obj       6800.9009056766554
     x_R5_T2_B8  once_R5   1
     x_R5_T2_B8  slot_T2_B8  1
-    x_R5_T2_B8  seq_R2_R5_t5  -1
-    x_R5_T2_B8  seq_R2_R5_t6  -1
-    x_R5_T2_B8  seq_R2_R5_t7  -1
-    x_R5_T2_B8  seq_R2_R5_t8  -1
-    x_R5_T2_B8  seq_R2_R5_t9  -1
-    x_R5_T2_B8  seq_R2_R5_t10  -1
-    x_R5_T2_B8  seq_R2_R5_t11  -1
-    x_R5_T2_B8  seq_R2_R5_t12  -1
-    x_R5_T2_B8  seq_R2_R5_t13  -1
-    x_R5_T2_B8  seq_R2_R5_t14  -1
-    x_R5_T2_B8  seq_R2_R5_t15  -1
-    x_R5_T2_B8  seq_R2_R5_t16  -1
-    x_R5_T2_B8  seq_R2_R5_t17  -1
-    x_R5_T2_B8  seq_R5_R6_t4  1
-    x_R5_T2_B8  seq_R5_R6_t5  1
-    x_R5_T2_B8  seq_R5_R6_t6  1
-    x_R5_T2_B8  seq_R5_R6_t7  1
-    x_R5_T2_B8  seq_R5_R6_t8  1
-    x_R5_T2_B8  seq_R5_R6_t9  1
-    x_R5_T2_B8  seq_R5_R6_t10  1
-    x_R5_T2_B8  seq_R5_R6_t11  1
-    x_R5_T2_B8  seq_R5_R6_t12  1
-    x_R5_T2_B8  seq_R5_R6_t13  1
-    x_R5_T2_B8  seq_R5_R6_t14  1
-    x_R5_T2_B8  seq_R5_R6_t15  1
-    x_R5_T2_B8  seq_R5_R6_t16  1
-    x_R5_T2_B8  seq_R5_R6_t17  1
+    x_R5_T2_B8  seq_R5_R3_t4  1
+    x_R5_T2_B8  seq_R5_R3_t5  1
+    x_R5_T2_B8  seq_R5_R3_t6  1
+    x_R5_T2_B8  seq_R5_R3_t7  1
+    x_R5_T2_B8  seq_R5_R3_t8  1
+    x_R5_T2_B8  seq_R5_R3_t9  1
+    x_R5_T2_B8  seq_R5_R3_t10  1
+    x_R5_T2_B8  seq_R5_R3_t11  1
+    x_R5_T2_B8  seq_R5_R3_t12  1
+    x_R5_T2_B8  seq_R5_R3_t13  1
+    x_R5_T2_B8  seq_R5_R3_t14  1
+    x_R5_T2_B8  seq_R5_R3_t15  1
+    x_R5_T2_B8  seq_R5_R3_t16  1
+    x_R5_T2_B8  seq_R5_R3_t17  1
+    x_R5_T2_B8  seq_R6_R5_t5  -1
+    x_R5_T2_B8  seq_R6_R5_t6  -1
+    x_R5_T2_B8  seq_R6_R5_t7  -1
+    x_R5_T2_B8  seq_R6_R5_t8  -1
+    x_R5_T2_B8  seq_R6_R5_t9  -1
+    x_R5_T2_B8  seq_R6_R5_t10  -1
+    x_R5_T2_B8  seq_R6_R5_t11  -1
+    x_R5_T2_B8  seq_R6_R5_t12  -1
+    x_R5_T2_B8  seq_R6_R5_t13  -1
+    x_R5_T2_B8  seq_R6_R5_t14  -1
+    x_R5_T2_B8  seq_R6_R5_t15  -1
+    x_R5_T2_B8  seq_R6_R5_t16  -1
+    x_R5_T2_B8  seq_R6_R5_t17  -1
     x_R5_T2_B8  cap_T2_B4  1
     x_R5_T2_B8  cap_T2_B5  1
     x_R5_T1_A9  Obj       7200.9539001282228
     x_R5_T1_A9  once_R5   1
     x_R5_T1_A9  slot_T1_A9  1
-    x_R5_T1_A9  seq_R2_R5_t5  -1
-    x_R5_T1_A9  seq_R2_R5_t6  -1
-    x_R5_T1_A9  seq_R2_R5_t7  -1
-    x_R5_T1_A9  seq_R2_R5_t8  -1
-    x_R5_T1_A9  seq_R2_R5_t9  -1
-    x_R5_T1_A9  seq_R2_R5_t10  -1
-    x_R5_T1_A9  seq_R2_R5_t11  -1
-    x_R5_T1_A9  seq_R2_R5_t12  -1
-    x_R5_T1_A9  seq_R2_R5_t13  -1
-    x_R5_T1_A9  seq_R2_R5_t14  -1
-    x_R5_T1_A9  seq_R2_R5_t15  -1
-    x_R5_T1_A9  seq_R2_R5_t16  -1
-    x_R5_T1_A9  seq_R2_R5_t17  -1
-    x_R5_T1_A9  seq_R2_R5_t18  -1
-    x_R5_T1_A9  seq_R5_R6_t4  1
-    x_R5_T1_A9  seq_R5_R6_t5  1
-    x_R5_T1_A9  seq_R5_R6_t6  1
-    x_R5_T1_A9  seq_R5_R6_t7  1
-    x_R5_T1_A9  seq_R5_R6_t8  1
-    x_R5_T1_A9  seq_R5_R6_t9  1
-    x_R5_T1_A9  seq_R5_R6_t10  1
-    x_R5_T1_A9  seq_R5_R6_t11  1
-    x_R5_T1_A9  seq_R5_R6_t12  1
-    x_R5_T1_A9  seq_R5_R6_t13  1
-    x_R5_T1_A9  seq_R5_R6_t14  1
-    x_R5_T1_A9  seq_R5_R6_t15  1
-    x_R5_T1_A9  seq_R5_R6_t16  1
-    x_R5_T1_A9  seq_R5_R6_t17  1
-    x_R5_T1_A9  seq_R5_R6_t18  1
+    x_R5_T1_A9  seq_R5_R3_t4  1
+    x_R5_T1_A9  seq_R5_R3_t5  1
+    x_R5_T1_A9  seq_R5_R3_t6  1
+    x_R5_T1_A9  seq_R5_R3_t7  1
+    x_R5_T1_A9  seq_R5_R3_t8  1
+    x_R5_T1_A9  seq_R5_R3_t9  1
+    x_R5_T1_A9  seq_R5_R3_t10  1
+    x_R5_T1_A9  seq_R5_R3_t11  1
+    x_R5_T1_A9  seq_R5_R3_t12  1
+    x_R5_T1_A9  seq_R5_R3_t13  1
+    x_R5_T1_A9  seq_R5_R3_t14  1
+    x_R5_T1_A9  seq_R5_R3_t15  1
+    x_R5_T1_A9  seq_R5_R3_t16  1
+    x_R5_T1_A9  seq_R5_R3_t17  1
+    x_R5_T1_A9  seq_R5_R3_t18  1
+    x_R5_T1_A9  seq_R6_R5_t5  -1
+    x_R5_T1_A9  seq_R6_R5_t6  -1
+    x_R5_T1_A9  seq_R6_R5_t7  -1
+    x_R5_T1_A9  seq_R6_R5_t8  -1
+    x_R5_T1_A9  seq_R6_R5_t9  -1
+    x_R5_T1_A9  seq_R6_R5_t10  -1
+    x_R5_T1_A9  seq_R6_R5_t11  -1
+    x_R5_T1_A9  seq_R6_R5_t12  -1
+    x_R5_T1_A9  seq_R6_R5_t13  -1
+    x_R5_T1_A9  seq_R6_R5_t14  -1
+    x_R5_T1_A9  seq_R6_R5_t15  -1
+    x_R5_T1_A9  seq_R6_R5_t16  -1
+    x_R5_T1_A9  seq_R6_R5_t17  -1
+    x_R5_T1_A9  seq_R6_R5_t18  -1
     x_R5_T1_A9  cap_T1_A3  1
     x_R5_T1_A9  cap_T1_A4  1
     x_R5_T1_A9  cap_T1_A5  1
@@ -3040,35 +2916,35 @@ COLUMNS
     x_R5_T2_A9  Obj       7200.9539001282228
     x_R5_T2_A9  once_R5   1
     x_R5_T2_A9  slot_T2_A9  1
-    x_R5_T2_A9  seq_R2_R5_t5  -1
-    x_R5_T2_A9  seq_R2_R5_t6  -1
-    x_R5_T2_A9  seq_R2_R5_t7  -1
-    x_R5_T2_A9  seq_R2_R5_t8  -1
-    x_R5_T2_A9  seq_R2_R5_t9  -1
-    x_R5_T2_A9  seq_R2_R5_t10  -1
-    x_R5_T2_A9  seq_R2_R5_t11  -1
-    x_R5_T2_A9  seq_R2_R5_t12  -1
-    x_R5_T2_A9  seq_R2_R5_t13  -1
-    x_R5_T2_A9  seq_R2_R5_t14  -1
-    x_R5_T2_A9  seq_R2_R5_t15  -1
-    x_R5_T2_A9  seq_R2_R5_t16  -1
-    x_R5_T2_A9  seq_R2_R5_t17  -1
-    x_R5_T2_A9  seq_R2_R5_t18  -1
-    x_R5_T2_A9  seq_R5_R6_t4  1
-    x_R5_T2_A9  seq_R5_R6_t5  1
-    x_R5_T2_A9  seq_R5_R6_t6  1
-    x_R5_T2_A9  seq_R5_R6_t7  1
-    x_R5_T2_A9  seq_R5_R6_t8  1
-    x_R5_T2_A9  seq_R5_R6_t9  1
-    x_R5_T2_A9  seq_R5_R6_t10  1
-    x_R5_T2_A9  seq_R5_R6_t11  1
-    x_R5_T2_A9  seq_R5_R6_t12  1
-    x_R5_T2_A9  seq_R5_R6_t13  1
-    x_R5_T2_A9  seq_R5_R6_t14  1
-    x_R5_T2_A9  seq_R5_R6_t15  1
-    x_R5_T2_A9  seq_R5_R6_t16  1
-    x_R5_T2_A9  seq_R5_R6_t17  1
-    x_R5_T2_A9  seq_R5_R6_t18  1
+    x_R5_T2_A9  seq_R5_R3_t4  1
+    x_R5_T2_A9  seq_R5_R3_t5  1
+    x_R5_T2_A9  seq_R5_R3_t6  1
+    x_R5_T2_A9  seq_R5_R3_t7  1
+    x_R5_T2_A9  seq_R5_R3_t8  1
+    x_R5_T2_A9  seq_R5_R3_t9  1
+    x_R5_T2_A9  seq_R5_R3_t10  1
+    x_R5_T2_A9  seq_R5_R3_t11  1
+    x_R5_T2_A9  seq_R5_R3_t12  1
+    x_R5_T2_A9  seq_R5_R3_t13  1
+    x_R5_T2_A9  seq_R5_R3_t14  1
+    x_R5_T2_A9  seq_R5_R3_t15  1
+    x_R5_T2_A9  seq_R5_R3_t16  1
+    x_R5_T2_A9  seq_R5_R3_t17  1
+    x_R5_T2_A9  seq_R5_R3_t18  1
+    x_R5_T2_A9  seq_R6_R5_t5  -1
+    x_R5_T2_A9  seq_R6_R5_t6  -1
+    x_R5_T2_A9  seq_R6_R5_t7  -1
+    x_R5_T2_A9  seq_R6_R5_t8  -1
+    x_R5_T2_A9  seq_R6_R5_t9  -1
+    x_R5_T2_A9  seq_R6_R5_t10  -1
+    x_R5_T2_A9  seq_R6_R5_t11  -1
+    x_R5_T2_A9  seq_R6_R5_t12  -1
+    x_R5_T2_A9  seq_R6_R5_t13  -1
+    x_R5_T2_A9  seq_R6_R5_t14  -1
+    x_R5_T2_A9  seq_R6_R5_t15  -1
+    x_R5_T2_A9  seq_R6_R5_t16  -1
+    x_R5_T2_A9  seq_R6_R5_t17  -1
+    x_R5_T2_A9  seq_R6_R5_t18  -1
     x_R5_T2_A9  cap_T2_A3  1
     x_R5_T2_A9  cap_T2_A4  1
     x_R5_T2_A9  cap_T2_A5  1
@@ -3076,111 +2952,107 @@ COLUMNS
     x_R5_T1_B9  Obj       7601.0068945797912
     x_R5_T1_B9  once_R5   1
     x_R5_T1_B9  slot_T1_B9  1
-    x_R5_T1_B9  seq_R2_R5_t5  -1
-    x_R5_T1_B9  seq_R2_R5_t6  -1
-    x_R5_T1_B9  seq_R2_R5_t7  -1
-    x_R5_T1_B9  seq_R2_R5_t8  -1
-    x_R5_T1_B9  seq_R2_R5_t9  -1
-    x_R5_T1_B9  seq_R2_R5_t10  -1
-    x_R5_T1_B9  seq_R2_R5_t11  -1
-    x_R5_T1_B9  seq_R2_R5_t12  -1
-    x_R5_T1_B9  seq_R2_R5_t13  -1
-    x_R5_T1_B9  seq_R2_R5_t14  -1
-    x_R5_T1_B9  seq_R2_R5_t15  -1
-    x_R5_T1_B9  seq_R2_R5_t16  -1
-    x_R5_T1_B9  seq_R2_R5_t17  -1
-    x_R5_T1_B9  seq_R2_R5_t18  -1
-    x_R5_T1_B9  seq_R2_R5_t19  -1
-    x_R5_T1_B9  seq_R5_R6_t4  1
-    x_R5_T1_B9  seq_R5_R6_t5  1
-    x_R5_T1_B9  seq_R5_R6_t6  1
-    x_R5_T1_B9  seq_R5_R6_t7  1
-    x_R5_T1_B9  seq_R5_R6_t8  1
-    x_R5_T1_B9  seq_R5_R6_t9  1
-    x_R5_T1_B9  seq_R5_R6_t10  1
-    x_R5_T1_B9  seq_R5_R6_t11  1
-    x_R5_T1_B9  seq_R5_R6_t12  1
-    x_R5_T1_B9  seq_R5_R6_t13  1
-    x_R5_T1_B9  seq_R5_R6_t14  1
-    x_R5_T1_B9  seq_R5_R6_t15  1
-    x_R5_T1_B9  seq_R5_R6_t16  1
-    x_R5_T1_B9  seq_R5_R6_t17  1
-    x_R5_T1_B9  seq_R5_R6_t18  1
-    x_R5_T1_B9  seq_R5_R6_t19  1
+    x_R5_T1_B9  seq_R5_R3_t4  1
+    x_R5_T1_B9  seq_R5_R3_t5  1
+    x_R5_T1_B9  seq_R5_R3_t6  1
+    x_R5_T1_B9  seq_R5_R3_t7  1
+    x_R5_T1_B9  seq_R5_R3_t8  1
+    x_R5_T1_B9  seq_R5_R3_t9  1
+    x_R5_T1_B9  seq_R5_R3_t10  1
+    x_R5_T1_B9  seq_R5_R3_t11  1
+    x_R5_T1_B9  seq_R5_R3_t12  1
+    x_R5_T1_B9  seq_R5_R3_t13  1
+    x_R5_T1_B9  seq_R5_R3_t14  1
+    x_R5_T1_B9  seq_R5_R3_t15  1
+    x_R5_T1_B9  seq_R5_R3_t16  1
+    x_R5_T1_B9  seq_R5_R3_t17  1
+    x_R5_T1_B9  seq_R5_R3_t18  1
+    x_R5_T1_B9  seq_R5_R3_t19  1
+    x_R5_T1_B9  seq_R6_R5_t5  -1
+    x_R5_T1_B9  seq_R6_R5_t6  -1
+    x_R5_T1_B9  seq_R6_R5_t7  -1
+    x_R5_T1_B9  seq_R6_R5_t8  -1
+    x_R5_T1_B9  seq_R6_R5_t9  -1
+    x_R5_T1_B9  seq_R6_R5_t10  -1
+    x_R5_T1_B9  seq_R6_R5_t11  -1
+    x_R5_T1_B9  seq_R6_R5_t12  -1
+    x_R5_T1_B9  seq_R6_R5_t13  -1
+    x_R5_T1_B9  seq_R6_R5_t14  -1
+    x_R5_T1_B9  seq_R6_R5_t15  -1
+    x_R5_T1_B9  seq_R6_R5_t16  -1
+    x_R5_T1_B9  seq_R6_R5_t17  -1
+    x_R5_T1_B9  seq_R6_R5_t18  -1
     x_R5_T1_B9  cap_T1_B4  1
     x_R5_T1_B9  cap_T1_B5  1
     x_R5_T2_B9  Obj       7601.0068945797912
     x_R5_T2_B9  once_R5   1
     x_R5_T2_B9  slot_T2_B9  1
-    x_R5_T2_B9  seq_R2_R5_t5  -1
-    x_R5_T2_B9  seq_R2_R5_t6  -1
-    x_R5_T2_B9  seq_R2_R5_t7  -1
-    x_R5_T2_B9  seq_R2_R5_t8  -1
-    x_R5_T2_B9  seq_R2_R5_t9  -1
-    x_R5_T2_B9  seq_R2_R5_t10  -1
-    x_R5_T2_B9  seq_R2_R5_t11  -1
-    x_R5_T2_B9  seq_R2_R5_t12  -1
-    x_R5_T2_B9  seq_R2_R5_t13  -1
-    x_R5_T2_B9  seq_R2_R5_t14  -1
-    x_R5_T2_B9  seq_R2_R5_t15  -1
-    x_R5_T2_B9  seq_R2_R5_t16  -1
-    x_R5_T2_B9  seq_R2_R5_t17  -1
-    x_R5_T2_B9  seq_R2_R5_t18  -1
-    x_R5_T2_B9  seq_R2_R5_t19  -1
-    x_R5_T2_B9  seq_R5_R6_t4  1
-    x_R5_T2_B9  seq_R5_R6_t5  1
-    x_R5_T2_B9  seq_R5_R6_t6  1
-    x_R5_T2_B9  seq_R5_R6_t7  1
-    x_R5_T2_B9  seq_R5_R6_t8  1
-    x_R5_T2_B9  seq_R5_R6_t9  1
-    x_R5_T2_B9  seq_R5_R6_t10  1
-    x_R5_T2_B9  seq_R5_R6_t11  1
-    x_R5_T2_B9  seq_R5_R6_t12  1
-    x_R5_T2_B9  seq_R5_R6_t13  1
-    x_R5_T2_B9  seq_R5_R6_t14  1
-    x_R5_T2_B9  seq_R5_R6_t15  1
-    x_R5_T2_B9  seq_R5_R6_t16  1
-    x_R5_T2_B9  seq_R5_R6_t17  1
-    x_R5_T2_B9  seq_R5_R6_t18  1
-    x_R5_T2_B9  seq_R5_R6_t19  1
+    x_R5_T2_B9  seq_R5_R3_t4  1
+    x_R5_T2_B9  seq_R5_R3_t5  1
+    x_R5_T2_B9  seq_R5_R3_t6  1
+    x_R5_T2_B9  seq_R5_R3_t7  1
+    x_R5_T2_B9  seq_R5_R3_t8  1
+    x_R5_T2_B9  seq_R5_R3_t9  1
+    x_R5_T2_B9  seq_R5_R3_t10  1
+    x_R5_T2_B9  seq_R5_R3_t11  1
+    x_R5_T2_B9  seq_R5_R3_t12  1
+    x_R5_T2_B9  seq_R5_R3_t13  1
+    x_R5_T2_B9  seq_R5_R3_t14  1
+    x_R5_T2_B9  seq_R5_R3_t15  1
+    x_R5_T2_B9  seq_R5_R3_t16  1
+    x_R5_T2_B9  seq_R5_R3_t17  1
+    x_R5_T2_B9  seq_R5_R3_t18  1
+    x_R5_T2_B9  seq_R5_R3_t19  1
+    x_R5_T2_B9  seq_R6_R5_t5  -1
+    x_R5_T2_B9  seq_R6_R5_t6  -1
+    x_R5_T2_B9  seq_R6_R5_t7  -1
+    x_R5_T2_B9  seq_R6_R5_t8  -1
+    x_R5_T2_B9  seq_R6_R5_t9  -1
+    x_R5_T2_B9  seq_R6_R5_t10  -1
+    x_R5_T2_B9  seq_R6_R5_t11  -1
+    x_R5_T2_B9  seq_R6_R5_t12  -1
+    x_R5_T2_B9  seq_R6_R5_t13  -1
+    x_R5_T2_B9  seq_R6_R5_t14  -1
+    x_R5_T2_B9  seq_R6_R5_t15  -1
+    x_R5_T2_B9  seq_R6_R5_t16  -1
+    x_R5_T2_B9  seq_R6_R5_t17  -1
+    x_R5_T2_B9  seq_R6_R5_t18  -1
     x_R5_T2_B9  cap_T2_B4  1
     x_R5_T2_B9  cap_T2_B5  1
     x_R5_T1_A10  Obj       8001.0598890313586
     x_R5_T1_A10  once_R5   1
     x_R5_T1_A10  slot_T1_A10  1
-    x_R5_T1_A10  seq_R2_R5_t5  -1
-    x_R5_T1_A10  seq_R2_R5_t6  -1
-    x_R5_T1_A10  seq_R2_R5_t7  -1
-    x_R5_T1_A10  seq_R2_R5_t8  -1
-    x_R5_T1_A10  seq_R2_R5_t9  -1
-    x_R5_T1_A10  seq_R2_R5_t10  -1
-    x_R5_T1_A10  seq_R2_R5_t11  -1
-    x_R5_T1_A10  seq_R2_R5_t12  -1
-    x_R5_T1_A10  seq_R2_R5_t13  -1
-    x_R5_T1_A10  seq_R2_R5_t14  -1
-    x_R5_T1_A10  seq_R2_R5_t15  -1
-    x_R5_T1_A10  seq_R2_R5_t16  -1
-    x_R5_T1_A10  seq_R2_R5_t17  -1
-    x_R5_T1_A10  seq_R2_R5_t18  -1
-    x_R5_T1_A10  seq_R2_R5_t19  -1
-    x_R5_T1_A10  seq_R2_R5_t20  -1
-    x_R5_T1_A10  seq_R5_R6_t4  1
-    x_R5_T1_A10  seq_R5_R6_t5  1
-    x_R5_T1_A10  seq_R5_R6_t6  1
-    x_R5_T1_A10  seq_R5_R6_t7  1
-    x_R5_T1_A10  seq_R5_R6_t8  1
-    x_R5_T1_A10  seq_R5_R6_t9  1
-    x_R5_T1_A10  seq_R5_R6_t10  1
-    x_R5_T1_A10  seq_R5_R6_t11  1
-    x_R5_T1_A10  seq_R5_R6_t12  1
-    x_R5_T1_A10  seq_R5_R6_t13  1
-    x_R5_T1_A10  seq_R5_R6_t14  1
-    x_R5_T1_A10  seq_R5_R6_t15  1
-    x_R5_T1_A10  seq_R5_R6_t16  1
-    x_R5_T1_A10  seq_R5_R6_t17  1
-    x_R5_T1_A10  seq_R5_R6_t18  1
-    x_R5_T1_A10  seq_R5_R6_t19  1
-    x_R5_T1_A10  seq_R5_R6_t20  1
+    x_R5_T1_A10  seq_R5_R3_t4  1
+    x_R5_T1_A10  seq_R5_R3_t5  1
+    x_R5_T1_A10  seq_R5_R3_t6  1
+    x_R5_T1_A10  seq_R5_R3_t7  1
+    x_R5_T1_A10  seq_R5_R3_t8  1
+    x_R5_T1_A10  seq_R5_R3_t9  1
+    x_R5_T1_A10  seq_R5_R3_t10  1
+    x_R5_T1_A10  seq_R5_R3_t11  1
+    x_R5_T1_A10  seq_R5_R3_t12  1
+    x_R5_T1_A10  seq_R5_R3_t13  1
+    x_R5_T1_A10  seq_R5_R3_t14  1
+    x_R5_T1_A10  seq_R5_R3_t15  1
+    x_R5_T1_A10  seq_R5_R3_t16  1
+    x_R5_T1_A10  seq_R5_R3_t17  1
+    x_R5_T1_A10  seq_R5_R3_t18  1
+    x_R5_T1_A10  seq_R5_R3_t19  1
+    x_R5_T1_A10  seq_R5_R3_t20  1
+    x_R5_T1_A10  seq_R6_R5_t5  -1
+    x_R5_T1_A10  seq_R6_R5_t6  -1
+    x_R5_T1_A10  seq_R6_R5_t7  -1
+    x_R5_T1_A10  seq_R6_R5_t8  -1
+    x_R5_T1_A10  seq_R6_R5_t9  -1
+    x_R5_T1_A10  seq_R6_R5_t10  -1
+    x_R5_T1_A10  seq_R6_R5_t11  -1
+    x_R5_T1_A10  seq_R6_R5_t12  -1
+    x_R5_T1_A10  seq_R6_R5_t13  -1
+    x_R5_T1_A10  seq_R6_R5_t14  -1
+    x_R5_T1_A10  seq_R6_R5_t15  -1
+    x_R5_T1_A10  seq_R6_R5_t16  -1
+    x_R5_T1_A10  seq_R6_R5_t17  -1
+    x_R5_T1_A10  seq_R6_R5_t18  -1
     x_R5_T1_A10  cap_T1_A3  1
     x_R5_T1_A10  cap_T1_A4  1
     x_R5_T1_A10  cap_T1_A5  1
@@ -3188,301 +3060,238 @@ COLUMNS
     x_R5_T2_A10  Obj       8001.0598890313586
     x_R5_T2_A10  once_R5   1
     x_R5_T2_A10  slot_T2_A10  1
-    x_R5_T2_A10  seq_R2_R5_t5  -1
-    x_R5_T2_A10  seq_R2_R5_t6  -1
-    x_R5_T2_A10  seq_R2_R5_t7  -1
-    x_R5_T2_A10  seq_R2_R5_t8  -1
-    x_R5_T2_A10  seq_R2_R5_t9  -1
-    x_R5_T2_A10  seq_R2_R5_t10  -1
-    x_R5_T2_A10  seq_R2_R5_t11  -1
-    x_R5_T2_A10  seq_R2_R5_t12  -1
-    x_R5_T2_A10  seq_R2_R5_t13  -1
-    x_R5_T2_A10  seq_R2_R5_t14  -1
-    x_R5_T2_A10  seq_R2_R5_t15  -1
-    x_R5_T2_A10  seq_R2_R5_t16  -1
-    x_R5_T2_A10  seq_R2_R5_t17  -1
-    x_R5_T2_A10  seq_R2_R5_t18  -1
-    x_R5_T2_A10  seq_R2_R5_t19  -1
-    x_R5_T2_A10  seq_R2_R5_t20  -1
-    x_R5_T2_A10  seq_R5_R6_t4  1
-    x_R5_T2_A10  seq_R5_R6_t5  1
-    x_R5_T2_A10  seq_R5_R6_t6  1
-    x_R5_T2_A10  seq_R5_R6_t7  1
-    x_R5_T2_A10  seq_R5_R6_t8  1
-    x_R5_T2_A10  seq_R5_R6_t9  1
-    x_R5_T2_A10  seq_R5_R6_t10  1
-    x_R5_T2_A10  seq_R5_R6_t11  1
-    x_R5_T2_A10  seq_R5_R6_t12  1
-    x_R5_T2_A10  seq_R5_R6_t13  1
-    x_R5_T2_A10  seq_R5_R6_t14  1
-    x_R5_T2_A10  seq_R5_R6_t15  1
-    x_R5_T2_A10  seq_R5_R6_t16  1
-    x_R5_T2_A10  seq_R5_R6_t17  1
-    x_R5_T2_A10  seq_R5_R6_t18  1
-    x_R5_T2_A10  seq_R5_R6_t19  1
-    x_R5_T2_A10  seq_R5_R6_t20  1
+    x_R5_T2_A10  seq_R5_R3_t4  1
+    x_R5_T2_A10  seq_R5_R3_t5  1
+    x_R5_T2_A10  seq_R5_R3_t6  1
+    x_R5_T2_A10  seq_R5_R3_t7  1
+    x_R5_T2_A10  seq_R5_R3_t8  1
+    x_R5_T2_A10  seq_R5_R3_t9  1
+    x_R5_T2_A10  seq_R5_R3_t10  1
+    x_R5_T2_A10  seq_R5_R3_t11  1
+    x_R5_T2_A10  seq_R5_R3_t12  1
+    x_R5_T2_A10  seq_R5_R3_t13  1
+    x_R5_T2_A10  seq_R5_R3_t14  1
+    x_R5_T2_A10  seq_R5_R3_t15  1
+    x_R5_T2_A10  seq_R5_R3_t16  1
+    x_R5_T2_A10  seq_R5_R3_t17  1
+    x_R5_T2_A10  seq_R5_R3_t18  1
+    x_R5_T2_A10  seq_R5_R3_t19  1
+    x_R5_T2_A10  seq_R5_R3_t20  1
+    x_R5_T2_A10  seq_R6_R5_t5  -1
+    x_R5_T2_A10  seq_R6_R5_t6  -1
+    x_R5_T2_A10  seq_R6_R5_t7  -1
+    x_R5_T2_A10  seq_R6_R5_t8  -1
+    x_R5_T2_A10  seq_R6_R5_t9  -1
+    x_R5_T2_A10  seq_R6_R5_t10  -1
+    x_R5_T2_A10  seq_R6_R5_t11  -1
+    x_R5_T2_A10  seq_R6_R5_t12  -1
+    x_R5_T2_A10  seq_R6_R5_t13  -1
+    x_R5_T2_A10  seq_R6_R5_t14  -1
+    x_R5_T2_A10  seq_R6_R5_t15  -1
+    x_R5_T2_A10  seq_R6_R5_t16  -1
+    x_R5_T2_A10  seq_R6_R5_t17  -1
+    x_R5_T2_A10  seq_R6_R5_t18  -1
     x_R5_T2_A10  cap_T2_A3  1
     x_R5_T2_A10  cap_T2_A4  1
     x_R5_T2_A10  cap_T2_A5  1
     x_R5_T2_A10  cap_T2_A6  1
-    x_R6_T2_A1  Obj       800.10598890313588
-    x_R6_T2_A1  once_R6   1
-    x_R6_T2_A1  slot_T2_A1  1
-    x_R6_T2_B1  Obj       1200.1589833547039
-    x_R6_T2_B1  once_R6   1
-    x_R6_T2_B1  slot_T2_B1  1
-    x_R6_T2_B1  seq_R6_R3_t3  1
     x_R6_T1_A2  Obj       1600.2119778062718
     x_R6_T1_A2  once_R6   1
     x_R6_T1_A2  slot_T1_A2  1
-    x_R6_T1_A2  seq_R5_R6_t4  -1
-    x_R6_T1_A2  seq_R6_R3_t3  1
-    x_R6_T1_A2  seq_R6_R3_t4  1
     x_R6_T2_A2  Obj       1600.2119778062718
     x_R6_T2_A2  once_R6   1
     x_R6_T2_A2  slot_T2_A2  1
-    x_R6_T2_A2  seq_R5_R6_t4  -1
-    x_R6_T2_A2  seq_R6_R3_t3  1
-    x_R6_T2_A2  seq_R6_R3_t4  1
     x_R6_T1_B2  Obj       2000.2649722578396
     x_R6_T1_B2  once_R6   1
     x_R6_T1_B2  slot_T1_B2  1
-    x_R6_T1_B2  seq_R5_R6_t4  -1
-    x_R6_T1_B2  seq_R5_R6_t5  -1
-    x_R6_T1_B2  seq_R6_R3_t3  1
-    x_R6_T1_B2  seq_R6_R3_t4  1
-    x_R6_T1_B2  seq_R6_R3_t5  1
+    x_R6_T1_B2  seq_R2_R6_t5  -1
+    x_R6_T1_B2  seq_R6_R5_t5  1
     x_R6_T2_B2  Obj       2000.2649722578396
     x_R6_T2_B2  once_R6   1
     x_R6_T2_B2  slot_T2_B2  1
-    x_R6_T2_B2  seq_R5_R6_t4  -1
-    x_R6_T2_B2  seq_R5_R6_t5  -1
-    x_R6_T2_B2  seq_R6_R3_t3  1
-    x_R6_T2_B2  seq_R6_R3_t4  1
-    x_R6_T2_B2  seq_R6_R3_t5  1
+    x_R6_T2_B2  seq_R2_R6_t5  -1
+    x_R6_T2_B2  seq_R6_R5_t5  1
     x_R6_T1_A3  Obj       2400.3179667094078
     x_R6_T1_A3  once_R6   1
     x_R6_T1_A3  slot_T1_A3  1
-    x_R6_T1_A3  seq_R5_R6_t4  -1
-    x_R6_T1_A3  seq_R5_R6_t5  -1
-    x_R6_T1_A3  seq_R5_R6_t6  -1
-    x_R6_T1_A3  seq_R6_R3_t3  1
-    x_R6_T1_A3  seq_R6_R3_t4  1
-    x_R6_T1_A3  seq_R6_R3_t5  1
-    x_R6_T1_A3  seq_R6_R3_t6  1
+    x_R6_T1_A3  seq_R2_R6_t5  -1
+    x_R6_T1_A3  seq_R2_R6_t6  -1
+    x_R6_T1_A3  seq_R6_R5_t5  1
+    x_R6_T1_A3  seq_R6_R5_t6  1
     x_R6_T1_A3  cap_T1_A3  1
     x_R6_T2_A3  Obj       2400.3179667094078
     x_R6_T2_A3  once_R6   1
     x_R6_T2_A3  slot_T2_A3  1
-    x_R6_T2_A3  seq_R5_R6_t4  -1
-    x_R6_T2_A3  seq_R5_R6_t5  -1
-    x_R6_T2_A3  seq_R5_R6_t6  -1
-    x_R6_T2_A3  seq_R6_R3_t3  1
-    x_R6_T2_A3  seq_R6_R3_t4  1
-    x_R6_T2_A3  seq_R6_R3_t5  1
-    x_R6_T2_A3  seq_R6_R3_t6  1
+    x_R6_T2_A3  seq_R2_R6_t5  -1
+    x_R6_T2_A3  seq_R2_R6_t6  -1
+    x_R6_T2_A3  seq_R6_R5_t5  1
+    x_R6_T2_A3  seq_R6_R5_t6  1
     x_R6_T2_A3  cap_T2_A3  1
     x_R6_T1_B3  Obj       2800.3709611609756
     x_R6_T1_B3  once_R6   1
     x_R6_T1_B3  slot_T1_B3  1
-    x_R6_T1_B3  seq_R5_R6_t4  -1
-    x_R6_T1_B3  seq_R5_R6_t5  -1
-    x_R6_T1_B3  seq_R5_R6_t6  -1
-    x_R6_T1_B3  seq_R5_R6_t7  -1
-    x_R6_T1_B3  seq_R6_R3_t3  1
-    x_R6_T1_B3  seq_R6_R3_t4  1
-    x_R6_T1_B3  seq_R6_R3_t5  1
-    x_R6_T1_B3  seq_R6_R3_t6  1
-    x_R6_T1_B3  seq_R6_R3_t7  1
-    x_R6_T1_B3  cap_T1_B3  1
+    x_R6_T1_B3  seq_R2_R6_t5  -1
+    x_R6_T1_B3  seq_R2_R6_t6  -1
+    x_R6_T1_B3  seq_R2_R6_t7  -1
+    x_R6_T1_B3  seq_R6_R5_t5  1
+    x_R6_T1_B3  seq_R6_R5_t6  1
+    x_R6_T1_B3  seq_R6_R5_t7  1
     x_R6_T2_B3  Obj       2800.3709611609756
     x_R6_T2_B3  once_R6   1
     x_R6_T2_B3  slot_T2_B3  1
-    x_R6_T2_B3  seq_R5_R6_t4  -1
-    x_R6_T2_B3  seq_R5_R6_t5  -1
-    x_R6_T2_B3  seq_R5_R6_t6  -1
-    x_R6_T2_B3  seq_R5_R6_t7  -1
-    x_R6_T2_B3  seq_R6_R3_t3  1
-    x_R6_T2_B3  seq_R6_R3_t4  1
-    x_R6_T2_B3  seq_R6_R3_t5  1
-    x_R6_T2_B3  seq_R6_R3_t6  1
-    x_R6_T2_B3  seq_R6_R3_t7  1
+    x_R6_T2_B3  seq_R2_R6_t5  -1
+    x_R6_T2_B3  seq_R2_R6_t6  -1
+    x_R6_T2_B3  seq_R2_R6_t7  -1
+    x_R6_T2_B3  seq_R6_R5_t5  1
+    x_R6_T2_B3  seq_R6_R5_t6  1
+    x_R6_T2_B3  seq_R6_R5_t7  1
     x_R6_T1_A4  Obj       3200.4239556125435
     x_R6_T1_A4  once_R6   1
     x_R6_T1_A4  slot_T1_A4  1
-    x_R6_T1_A4  seq_R5_R6_t4  -1
-    x_R6_T1_A4  seq_R5_R6_t5  -1
-    x_R6_T1_A4  seq_R5_R6_t6  -1
-    x_R6_T1_A4  seq_R5_R6_t7  -1
-    x_R6_T1_A4  seq_R5_R6_t8  -1
-    x_R6_T1_A4  seq_R6_R3_t3  1
-    x_R6_T1_A4  seq_R6_R3_t4  1
-    x_R6_T1_A4  seq_R6_R3_t5  1
-    x_R6_T1_A4  seq_R6_R3_t6  1
-    x_R6_T1_A4  seq_R6_R3_t7  1
-    x_R6_T1_A4  seq_R6_R3_t8  1
+    x_R6_T1_A4  seq_R2_R6_t5  -1
+    x_R6_T1_A4  seq_R2_R6_t6  -1
+    x_R6_T1_A4  seq_R2_R6_t7  -1
+    x_R6_T1_A4  seq_R2_R6_t8  -1
+    x_R6_T1_A4  seq_R6_R5_t5  1
+    x_R6_T1_A4  seq_R6_R5_t6  1
+    x_R6_T1_A4  seq_R6_R5_t7  1
+    x_R6_T1_A4  seq_R6_R5_t8  1
     x_R6_T1_A4  cap_T1_A3  1
     x_R6_T1_A4  cap_T1_A4  1
     x_R6_T2_A4  Obj       3200.4239556125435
     x_R6_T2_A4  once_R6   1
     x_R6_T2_A4  slot_T2_A4  1
-    x_R6_T2_A4  seq_R5_R6_t4  -1
-    x_R6_T2_A4  seq_R5_R6_t5  -1
-    x_R6_T2_A4  seq_R5_R6_t6  -1
-    x_R6_T2_A4  seq_R5_R6_t7  -1
-    x_R6_T2_A4  seq_R5_R6_t8  -1
-    x_R6_T2_A4  seq_R6_R3_t3  1
-    x_R6_T2_A4  seq_R6_R3_t4  1
-    x_R6_T2_A4  seq_R6_R3_t5  1
-    x_R6_T2_A4  seq_R6_R3_t6  1
-    x_R6_T2_A4  seq_R6_R3_t7  1
-    x_R6_T2_A4  seq_R6_R3_t8  1
+    x_R6_T2_A4  seq_R2_R6_t5  -1
+    x_R6_T2_A4  seq_R2_R6_t6  -1
+    x_R6_T2_A4  seq_R2_R6_t7  -1
+    x_R6_T2_A4  seq_R2_R6_t8  -1
+    x_R6_T2_A4  seq_R6_R5_t5  1
+    x_R6_T2_A4  seq_R6_R5_t6  1
+    x_R6_T2_A4  seq_R6_R5_t7  1
+    x_R6_T2_A4  seq_R6_R5_t8  1
     x_R6_T2_A4  cap_T2_A3  1
     x_R6_T2_A4  cap_T2_A4  1
     x_R6_T1_B4  Obj       3600.4769500641114
     x_R6_T1_B4  once_R6   1
     x_R6_T1_B4  slot_T1_B4  1
-    x_R6_T1_B4  seq_R5_R6_t4  -1
-    x_R6_T1_B4  seq_R5_R6_t5  -1
-    x_R6_T1_B4  seq_R5_R6_t6  -1
-    x_R6_T1_B4  seq_R5_R6_t7  -1
-    x_R6_T1_B4  seq_R5_R6_t8  -1
-    x_R6_T1_B4  seq_R5_R6_t9  -1
-    x_R6_T1_B4  seq_R6_R3_t3  1
-    x_R6_T1_B4  seq_R6_R3_t4  1
-    x_R6_T1_B4  seq_R6_R3_t5  1
-    x_R6_T1_B4  seq_R6_R3_t6  1
-    x_R6_T1_B4  seq_R6_R3_t7  1
-    x_R6_T1_B4  seq_R6_R3_t8  1
-    x_R6_T1_B4  seq_R6_R3_t9  1
-    x_R6_T1_B4  cap_T1_B3  1
+    x_R6_T1_B4  seq_R2_R6_t5  -1
+    x_R6_T1_B4  seq_R2_R6_t6  -1
+    x_R6_T1_B4  seq_R2_R6_t7  -1
+    x_R6_T1_B4  seq_R2_R6_t8  -1
+    x_R6_T1_B4  seq_R2_R6_t9  -1
+    x_R6_T1_B4  seq_R6_R5_t5  1
+    x_R6_T1_B4  seq_R6_R5_t6  1
+    x_R6_T1_B4  seq_R6_R5_t7  1
+    x_R6_T1_B4  seq_R6_R5_t8  1
+    x_R6_T1_B4  seq_R6_R5_t9  1
     x_R6_T1_B4  cap_T1_B4  1
     x_R6_T2_B4  Obj       3600.4769500641114
     x_R6_T2_B4  once_R6   1
     x_R6_T2_B4  slot_T2_B4  1
-    x_R6_T2_B4  seq_R5_R6_t4  -1
-    x_R6_T2_B4  seq_R5_R6_t5  -1
-    x_R6_T2_B4  seq_R5_R6_t6  -1
-    x_R6_T2_B4  seq_R5_R6_t7  -1
-    x_R6_T2_B4  seq_R5_R6_t8  -1
-    x_R6_T2_B4  seq_R5_R6_t9  -1
-    x_R6_T2_B4  seq_R6_R3_t3  1
-    x_R6_T2_B4  seq_R6_R3_t4  1
-    x_R6_T2_B4  seq_R6_R3_t5  1
-    x_R6_T2_B4  seq_R6_R3_t6  1
-    x_R6_T2_B4  seq_R6_R3_t7  1
-    x_R6_T2_B4  seq_R6_R3_t8  1
-    x_R6_T2_B4  seq_R6_R3_t9  1
+    x_R6_T2_B4  seq_R2_R6_t5  -1
+    x_R6_T2_B4  seq_R2_R6_t6  -1
+    x_R6_T2_B4  seq_R2_R6_t7  -1
+    x_R6_T2_B4  seq_R2_R6_t8  -1
+    x_R6_T2_B4  seq_R2_R6_t9  -1
+    x_R6_T2_B4  seq_R6_R5_t5  1
+    x_R6_T2_B4  seq_R6_R5_t6  1
+    x_R6_T2_B4  seq_R6_R5_t7  1
+    x_R6_T2_B4  seq_R6_R5_t8  1
+    x_R6_T2_B4  seq_R6_R5_t9  1
     x_R6_T2_B4  cap_T2_B4  1
     x_R6_T1_A5  Obj       4000.5299445156793
     x_R6_T1_A5  once_R6   1
     x_R6_T1_A5  slot_T1_A5  1
-    x_R6_T1_A5  seq_R5_R6_t4  -1
-    x_R6_T1_A5  seq_R5_R6_t5  -1
-    x_R6_T1_A5  seq_R5_R6_t6  -1
-    x_R6_T1_A5  seq_R5_R6_t7  -1
-    x_R6_T1_A5  seq_R5_R6_t8  -1
-    x_R6_T1_A5  seq_R5_R6_t9  -1
-    x_R6_T1_A5  seq_R5_R6_t10  -1
-    x_R6_T1_A5  seq_R6_R3_t3  1
-    x_R6_T1_A5  seq_R6_R3_t4  1
-    x_R6_T1_A5  seq_R6_R3_t5  1
-    x_R6_T1_A5  seq_R6_R3_t6  1
-    x_R6_T1_A5  seq_R6_R3_t7  1
-    x_R6_T1_A5  seq_R6_R3_t8  1
-    x_R6_T1_A5  seq_R6_R3_t9  1
-    x_R6_T1_A5  seq_R6_R3_t10  1
+    x_R6_T1_A5  seq_R2_R6_t5  -1
+    x_R6_T1_A5  seq_R2_R6_t6  -1
+    x_R6_T1_A5  seq_R2_R6_t7  -1
+    x_R6_T1_A5  seq_R2_R6_t8  -1
+    x_R6_T1_A5  seq_R2_R6_t9  -1
+    x_R6_T1_A5  seq_R2_R6_t10  -1
+    x_R6_T1_A5  seq_R6_R5_t5  1
+    x_R6_T1_A5  seq_R6_R5_t6  1
+    x_R6_T1_A5  seq_R6_R5_t7  1
+    x_R6_T1_A5  seq_R6_R5_t8  1
+    x_R6_T1_A5  seq_R6_R5_t9  1
+    x_R6_T1_A5  seq_R6_R5_t10  1
     x_R6_T1_A5  cap_T1_A3  1
     x_R6_T1_A5  cap_T1_A4  1
     x_R6_T1_A5  cap_T1_A5  1
     x_R6_T2_A5  Obj       4000.5299445156793
     x_R6_T2_A5  once_R6   1
     x_R6_T2_A5  slot_T2_A5  1
-    x_R6_T2_A5  seq_R5_R6_t4  -1
-    x_R6_T2_A5  seq_R5_R6_t5  -1
-    x_R6_T2_A5  seq_R5_R6_t6  -1
-    x_R6_T2_A5  seq_R5_R6_t7  -1
-    x_R6_T2_A5  seq_R5_R6_t8  -1
-    x_R6_T2_A5  seq_R5_R6_t9  -1
-    x_R6_T2_A5  seq_R5_R6_t10  -1
-    x_R6_T2_A5  seq_R6_R3_t3  1
-    x_R6_T2_A5  seq_R6_R3_t4  1
-    x_R6_T2_A5  seq_R6_R3_t5  1
-    x_R6_T2_A5  seq_R6_R3_t6  1
-    x_R6_T2_A5  seq_R6_R3_t7  1
-    x_R6_T2_A5  seq_R6_R3_t8  1
-    x_R6_T2_A5  seq_R6_R3_t9  1
-    x_R6_T2_A5  seq_R6_R3_t10  1
+    x_R6_T2_A5  seq_R2_R6_t5  -1
+    x_R6_T2_A5  seq_R2_R6_t6  -1
+    x_R6_T2_A5  seq_R2_R6_t7  -1
+    x_R6_T2_A5  seq_R2_R6_t8  -1
+    x_R6_T2_A5  seq_R2_R6_t9  -1
+    x_R6_T2_A5  seq_R2_R6_t10  -1
+    x_R6_T2_A5  seq_R6_R5_t5  1
+    x_R6_T2_A5  seq_R6_R5_t6  1
+    x_R6_T2_A5  seq_R6_R5_t7  1
+    x_R6_T2_A5  seq_R6_R5_t8  1
+    x_R6_T2_A5  seq_R6_R5_t9  1
+    x_R6_T2_A5  seq_R6_R5_t10  1
     x_R6_T2_A5  cap_T2_A3  1
     x_R6_T2_A5  cap_T2_A4  1
     x_R6_T2_A5  cap_T2_A5  1
     x_R6_T1_B5  Obj       4400.5829389672472
     x_R6_T1_B5  once_R6   1
     x_R6_T1_B5  slot_T1_B5  1
-    x_R6_T1_B5  seq_R5_R6_t4  -1
-    x_R6_T1_B5  seq_R5_R6_t5  -1
-    x_R6_T1_B5  seq_R5_R6_t6  -1
-    x_R6_T1_B5  seq_R5_R6_t7  -1
-    x_R6_T1_B5  seq_R5_R6_t8  -1
-    x_R6_T1_B5  seq_R5_R6_t9  -1
-    x_R6_T1_B5  seq_R5_R6_t10  -1
-    x_R6_T1_B5  seq_R5_R6_t11  -1
-    x_R6_T1_B5  seq_R6_R3_t3  1
-    x_R6_T1_B5  seq_R6_R3_t4  1
-    x_R6_T1_B5  seq_R6_R3_t5  1
-    x_R6_T1_B5  seq_R6_R3_t6  1
-    x_R6_T1_B5  seq_R6_R3_t7  1
-    x_R6_T1_B5  seq_R6_R3_t8  1
-    x_R6_T1_B5  seq_R6_R3_t9  1
-    x_R6_T1_B5  seq_R6_R3_t10  1
-    x_R6_T1_B5  seq_R6_R3_t11  1
-    x_R6_T1_B5  cap_T1_B3  1
+    x_R6_T1_B5  seq_R2_R6_t5  -1
+    x_R6_T1_B5  seq_R2_R6_t6  -1
+    x_R6_T1_B5  seq_R2_R6_t7  -1
+    x_R6_T1_B5  seq_R2_R6_t8  -1
+    x_R6_T1_B5  seq_R2_R6_t9  -1
+    x_R6_T1_B5  seq_R2_R6_t10  -1
+    x_R6_T1_B5  seq_R2_R6_t11  -1
+    x_R6_T1_B5  seq_R6_R5_t5  1
+    x_R6_T1_B5  seq_R6_R5_t6  1
+    x_R6_T1_B5  seq_R6_R5_t7  1
+    x_R6_T1_B5  seq_R6_R5_t8  1
+    x_R6_T1_B5  seq_R6_R5_t9  1
+    x_R6_T1_B5  seq_R6_R5_t10  1
+    x_R6_T1_B5  seq_R6_R5_t11  1
     x_R6_T1_B5  cap_T1_B4  1
     x_R6_T1_B5  cap_T1_B5  1
     x_R6_T2_B5  Obj       4400.5829389672472
     x_R6_T2_B5  once_R6   1
     x_R6_T2_B5  slot_T2_B5  1
-    x_R6_T2_B5  seq_R5_R6_t4  -1
-    x_R6_T2_B5  seq_R5_R6_t5  -1
-    x_R6_T2_B5  seq_R5_R6_t6  -1
-    x_R6_T2_B5  seq_R5_R6_t7  -1
-    x_R6_T2_B5  seq_R5_R6_t8  -1
-    x_R6_T2_B5  seq_R5_R6_t9  -1
-    x_R6_T2_B5  seq_R5_R6_t10  -1
-    x_R6_T2_B5  seq_R5_R6_t11  -1
-    x_R6_T2_B5  seq_R6_R3_t3  1
-    x_R6_T2_B5  seq_R6_R3_t4  1
-    x_R6_T2_B5  seq_R6_R3_t5  1
-    x_R6_T2_B5  seq_R6_R3_t6  1
-    x_R6_T2_B5  seq_R6_R3_t7  1
-    x_R6_T2_B5  seq_R6_R3_t8  1
-    x_R6_T2_B5  seq_R6_R3_t9  1
-    x_R6_T2_B5  seq_R6_R3_t10  1
-    x_R6_T2_B5  seq_R6_R3_t11  1
+    x_R6_T2_B5  seq_R2_R6_t5  -1
+    x_R6_T2_B5  seq_R2_R6_t6  -1
+    x_R6_T2_B5  seq_R2_R6_t7  -1
+    x_R6_T2_B5  seq_R2_R6_t8  -1
+    x_R6_T2_B5  seq_R2_R6_t9  -1
+    x_R6_T2_B5  seq_R2_R6_t10  -1
+    x_R6_T2_B5  seq_R2_R6_t11  -1
+    x_R6_T2_B5  seq_R6_R5_t5  1
+    x_R6_T2_B5  seq_R6_R5_t6  1
+    x_R6_T2_B5  seq_R6_R5_t7  1
+    x_R6_T2_B5  seq_R6_R5_t8  1
+    x_R6_T2_B5  seq_R6_R5_t9  1
+    x_R6_T2_B5  seq_R6_R5_t10  1
+    x_R6_T2_B5  seq_R6_R5_t11  1
     x_R6_T2_B5  cap_T2_B4  1
     x_R6_T2_B5  cap_T2_B5  1
     x_R6_T1_A6  Obj       4800.6359334188155
     x_R6_T1_A6  once_R6   1
     x_R6_T1_A6  slot_T1_A6  1
-    x_R6_T1_A6  seq_R5_R6_t4  -1
-    x_R6_T1_A6  seq_R5_R6_t5  -1
-    x_R6_T1_A6  seq_R5_R6_t6  -1
-    x_R6_T1_A6  seq_R5_R6_t7  -1
-    x_R6_T1_A6  seq_R5_R6_t8  -1
-    x_R6_T1_A6  seq_R5_R6_t9  -1
-    x_R6_T1_A6  seq_R5_R6_t10  -1
-    x_R6_T1_A6  seq_R5_R6_t11  -1
-    x_R6_T1_A6  seq_R5_R6_t12  -1
-    x_R6_T1_A6  seq_R6_R3_t3  1
-    x_R6_T1_A6  seq_R6_R3_t4  1
-    x_R6_T1_A6  seq_R6_R3_t5  1
-    x_R6_T1_A6  seq_R6_R3_t6  1
-    x_R6_T1_A6  seq_R6_R3_t7  1
-    x_R6_T1_A6  seq_R6_R3_t8  1
-    x_R6_T1_A6  seq_R6_R3_t9  1
-    x_R6_T1_A6  seq_R6_R3_t10  1
-    x_R6_T1_A6  seq_R6_R3_t11  1
-    x_R6_T1_A6  seq_R6_R3_t12  1
+    x_R6_T1_A6  seq_R2_R6_t5  -1
+    x_R6_T1_A6  seq_R2_R6_t6  -1
+    x_R6_T1_A6  seq_R2_R6_t7  -1
+    x_R6_T1_A6  seq_R2_R6_t8  -1
+    x_R6_T1_A6  seq_R2_R6_t9  -1
+    x_R6_T1_A6  seq_R2_R6_t10  -1
+    x_R6_T1_A6  seq_R2_R6_t11  -1
+    x_R6_T1_A6  seq_R2_R6_t12  -1
+    x_R6_T1_A6  seq_R6_R5_t5  1
+    x_R6_T1_A6  seq_R6_R5_t6  1
+    x_R6_T1_A6  seq_R6_R5_t7  1
+    x_R6_T1_A6  seq_R6_R5_t8  1
+    x_R6_T1_A6  seq_R6_R5_t9  1
+    x_R6_T1_A6  seq_R6_R5_t10  1
+    x_R6_T1_A6  seq_R6_R5_t11  1
+    x_R6_T1_A6  seq_R6_R5_t12  1
     x_R6_T1_A6  cap_T1_A3  1
     x_R6_T1_A6  cap_T1_A4  1
     x_R6_T1_A6  cap_T1_A5  1
@@ -3490,25 +3299,22 @@ COLUMNS
     x_R6_T2_A6  Obj       4800.6359334188155
     x_R6_T2_A6  once_R6   1
     x_R6_T2_A6  slot_T2_A6  1
-    x_R6_T2_A6  seq_R5_R6_t4  -1
-    x_R6_T2_A6  seq_R5_R6_t5  -1
-    x_R6_T2_A6  seq_R5_R6_t6  -1
-    x_R6_T2_A6  seq_R5_R6_t7  -1
-    x_R6_T2_A6  seq_R5_R6_t8  -1
-    x_R6_T2_A6  seq_R5_R6_t9  -1
-    x_R6_T2_A6  seq_R5_R6_t10  -1
-    x_R6_T2_A6  seq_R5_R6_t11  -1
-    x_R6_T2_A6  seq_R5_R6_t12  -1
-    x_R6_T2_A6  seq_R6_R3_t3  1
-    x_R6_T2_A6  seq_R6_R3_t4  1
-    x_R6_T2_A6  seq_R6_R3_t5  1
-    x_R6_T2_A6  seq_R6_R3_t6  1
-    x_R6_T2_A6  seq_R6_R3_t7  1
-    x_R6_T2_A6  seq_R6_R3_t8  1
-    x_R6_T2_A6  seq_R6_R3_t9  1
-    x_R6_T2_A6  seq_R6_R3_t10  1
-    x_R6_T2_A6  seq_R6_R3_t11  1
-    x_R6_T2_A6  seq_R6_R3_t12  1
+    x_R6_T2_A6  seq_R2_R6_t5  -1
+    x_R6_T2_A6  seq_R2_R6_t6  -1
+    x_R6_T2_A6  seq_R2_R6_t7  -1
+    x_R6_T2_A6  seq_R2_R6_t8  -1
+    x_R6_T2_A6  seq_R2_R6_t9  -1
+    x_R6_T2_A6  seq_R2_R6_t10  -1
+    x_R6_T2_A6  seq_R2_R6_t11  -1
+    x_R6_T2_A6  seq_R2_R6_t12  -1
+    x_R6_T2_A6  seq_R6_R5_t5  1
+    x_R6_T2_A6  seq_R6_R5_t6  1
+    x_R6_T2_A6  seq_R6_R5_t7  1
+    x_R6_T2_A6  seq_R6_R5_t8  1
+    x_R6_T2_A6  seq_R6_R5_t9  1
+    x_R6_T2_A6  seq_R6_R5_t10  1
+    x_R6_T2_A6  seq_R6_R5_t11  1
+    x_R6_T2_A6  seq_R6_R5_t12  1
     x_R6_T2_A6  cap_T2_A3  1
     x_R6_T2_A6  cap_T2_A4  1
     x_R6_T2_A6  cap_T2_A5  1
@@ -3516,82 +3322,72 @@ COLUMNS
     x_R6_T1_B6  Obj       5200.6889278703838
     x_R6_T1_B6  once_R6   1
     x_R6_T1_B6  slot_T1_B6  1
-    x_R6_T1_B6  seq_R5_R6_t4  -1
-    x_R6_T1_B6  seq_R5_R6_t5  -1
-    x_R6_T1_B6  seq_R5_R6_t6  -1
-    x_R6_T1_B6  seq_R5_R6_t7  -1
-    x_R6_T1_B6  seq_R5_R6_t8  -1
-    x_R6_T1_B6  seq_R5_R6_t9  -1
-    x_R6_T1_B6  seq_R5_R6_t10  -1
-    x_R6_T1_B6  seq_R5_R6_t11  -1
-    x_R6_T1_B6  seq_R5_R6_t12  -1
-    x_R6_T1_B6  seq_R5_R6_t13  -1
-    x_R6_T1_B6  seq_R6_R3_t3  1
-    x_R6_T1_B6  seq_R6_R3_t4  1
-    x_R6_T1_B6  seq_R6_R3_t5  1
-    x_R6_T1_B6  seq_R6_R3_t6  1
-    x_R6_T1_B6  seq_R6_R3_t7  1
-    x_R6_T1_B6  seq_R6_R3_t8  1
-    x_R6_T1_B6  seq_R6_R3_t9  1
-    x_R6_T1_B6  seq_R6_R3_t10  1
-    x_R6_T1_B6  seq_R6_R3_t11  1
-    x_R6_T1_B6  seq_R6_R3_t12  1
-    x_R6_T1_B6  seq_R6_R3_t13  1
-    x_R6_T1_B6  cap_T1_B3  1
+    x_R6_T1_B6  seq_R2_R6_t5  -1
+    x_R6_T1_B6  seq_R2_R6_t6  -1
+    x_R6_T1_B6  seq_R2_R6_t7  -1
+    x_R6_T1_B6  seq_R2_R6_t8  -1
+    x_R6_T1_B6  seq_R2_R6_t9  -1
+    x_R6_T1_B6  seq_R2_R6_t10  -1
+    x_R6_T1_B6  seq_R2_R6_t11  -1
+    x_R6_T1_B6  seq_R2_R6_t12  -1
+    x_R6_T1_B6  seq_R2_R6_t13  -1
+    x_R6_T1_B6  seq_R6_R5_t5  1
+    x_R6_T1_B6  seq_R6_R5_t6  1
+    x_R6_T1_B6  seq_R6_R5_t7  1
+    x_R6_T1_B6  seq_R6_R5_t8  1
+    x_R6_T1_B6  seq_R6_R5_t9  1
+    x_R6_T1_B6  seq_R6_R5_t10  1
+    x_R6_T1_B6  seq_R6_R5_t11  1
+    x_R6_T1_B6  seq_R6_R5_t12  1
+    x_R6_T1_B6  seq_R6_R5_t13  1
     x_R6_T1_B6  cap_T1_B4  1
     x_R6_T1_B6  cap_T1_B5  1
     x_R6_T2_B6  Obj       5200.6889278703838
     x_R6_T2_B6  once_R6   1
     x_R6_T2_B6  slot_T2_B6  1
-    x_R6_T2_B6  seq_R5_R6_t4  -1
-    x_R6_T2_B6  seq_R5_R6_t5  -1
-    x_R6_T2_B6  seq_R5_R6_t6  -1
-    x_R6_T2_B6  seq_R5_R6_t7  -1
-    x_R6_T2_B6  seq_R5_R6_t8  -1
-    x_R6_T2_B6  seq_R5_R6_t9  -1
-    x_R6_T2_B6  seq_R5_R6_t10  -1
-    x_R6_T2_B6  seq_R5_R6_t11  -1
-    x_R6_T2_B6  seq_R5_R6_t12  -1
-    x_R6_T2_B6  seq_R5_R6_t13  -1
-    x_R6_T2_B6  seq_R6_R3_t3  1
-    x_R6_T2_B6  seq_R6_R3_t4  1
-    x_R6_T2_B6  seq_R6_R3_t5  1
-    x_R6_T2_B6  seq_R6_R3_t6  1
-    x_R6_T2_B6  seq_R6_R3_t7  1
-    x_R6_T2_B6  seq_R6_R3_t8  1
-    x_R6_T2_B6  seq_R6_R3_t9  1
-    x_R6_T2_B6  seq_R6_R3_t10  1
-    x_R6_T2_B6  seq_R6_R3_t11  1
-    x_R6_T2_B6  seq_R6_R3_t12  1
-    x_R6_T2_B6  seq_R6_R3_t13  1
+    x_R6_T2_B6  seq_R2_R6_t5  -1
+    x_R6_T2_B6  seq_R2_R6_t6  -1
+    x_R6_T2_B6  seq_R2_R6_t7  -1
+    x_R6_T2_B6  seq_R2_R6_t8  -1
+    x_R6_T2_B6  seq_R2_R6_t9  -1
+    x_R6_T2_B6  seq_R2_R6_t10  -1
+    x_R6_T2_B6  seq_R2_R6_t11  -1
+    x_R6_T2_B6  seq_R2_R6_t12  -1
+    x_R6_T2_B6  seq_R2_R6_t13  -1
+    x_R6_T2_B6  seq_R6_R5_t5  1
+    x_R6_T2_B6  seq_R6_R5_t6  1
+    x_R6_T2_B6  seq_R6_R5_t7  1
+    x_R6_T2_B6  seq_R6_R5_t8  1
+    x_R6_T2_B6  seq_R6_R5_t9  1
+    x_R6_T2_B6  seq_R6_R5_t10  1
+    x_R6_T2_B6  seq_R6_R5_t11  1
+    x_R6_T2_B6  seq_R6_R5_t12  1
+    x_R6_T2_B6  seq_R6_R5_t13  1
     x_R6_T2_B6  cap_T2_B4  1
     x_R6_T2_B6  cap_T2_B5  1
     x_R6_T1_A7  Obj       5600.7419223219513
     x_R6_T1_A7  once_R6   1
     x_R6_T1_A7  slot_T1_A7  1
-    x_R6_T1_A7  seq_R5_R6_t4  -1
-    x_R6_T1_A7  seq_R5_R6_t5  -1
-    x_R6_T1_A7  seq_R5_R6_t6  -1
-    x_R6_T1_A7  seq_R5_R6_t7  -1
-    x_R6_T1_A7  seq_R5_R6_t8  -1
-    x_R6_T1_A7  seq_R5_R6_t9  -1
-    x_R6_T1_A7  seq_R5_R6_t10  -1
-    x_R6_T1_A7  seq_R5_R6_t11  -1
-    x_R6_T1_A7  seq_R5_R6_t12  -1
-    x_R6_T1_A7  seq_R5_R6_t13  -1
-    x_R6_T1_A7  seq_R5_R6_t14  -1
-    x_R6_T1_A7  seq_R6_R3_t3  1
-    x_R6_T1_A7  seq_R6_R3_t4  1
-    x_R6_T1_A7  seq_R6_R3_t5  1
-    x_R6_T1_A7  seq_R6_R3_t6  1
-    x_R6_T1_A7  seq_R6_R3_t7  1
-    x_R6_T1_A7  seq_R6_R3_t8  1
-    x_R6_T1_A7  seq_R6_R3_t9  1
-    x_R6_T1_A7  seq_R6_R3_t10  1
-    x_R6_T1_A7  seq_R6_R3_t11  1
-    x_R6_T1_A7  seq_R6_R3_t12  1
-    x_R6_T1_A7  seq_R6_R3_t13  1
-    x_R6_T1_A7  seq_R6_R3_t14  1
+    x_R6_T1_A7  seq_R2_R6_t5  -1
+    x_R6_T1_A7  seq_R2_R6_t6  -1
+    x_R6_T1_A7  seq_R2_R6_t7  -1
+    x_R6_T1_A7  seq_R2_R6_t8  -1
+    x_R6_T1_A7  seq_R2_R6_t9  -1
+    x_R6_T1_A7  seq_R2_R6_t10  -1
+    x_R6_T1_A7  seq_R2_R6_t11  -1
+    x_R6_T1_A7  seq_R2_R6_t12  -1
+    x_R6_T1_A7  seq_R2_R6_t13  -1
+    x_R6_T1_A7  seq_R2_R6_t14  -1
+    x_R6_T1_A7  seq_R6_R5_t5  1
+    x_R6_T1_A7  seq_R6_R5_t6  1
+    x_R6_T1_A7  seq_R6_R5_t7  1
+    x_R6_T1_A7  seq_R6_R5_t8  1
+    x_R6_T1_A7  seq_R6_R5_t9  1
+    x_R6_T1_A7  seq_R6_R5_t10  1
+    x_R6_T1_A7  seq_R6_R5_t11  1
+    x_R6_T1_A7  seq_R6_R5_t12  1
+    x_R6_T1_A7  seq_R6_R5_t13  1
+    x_R6_T1_A7  seq_R6_R5_t14  1
     x_R6_T1_A7  cap_T1_A3  1
     x_R6_T1_A7  cap_T1_A4  1
     x_R6_T1_A7  cap_T1_A5  1
@@ -3599,29 +3395,26 @@ COLUMNS
     x_R6_T2_A7  Obj       5600.7419223219513
     x_R6_T2_A7  once_R6   1
     x_R6_T2_A7  slot_T2_A7  1
-    x_R6_T2_A7  seq_R5_R6_t4  -1
-    x_R6_T2_A7  seq_R5_R6_t5  -1
-    x_R6_T2_A7  seq_R5_R6_t6  -1
-    x_R6_T2_A7  seq_R5_R6_t7  -1
-    x_R6_T2_A7  seq_R5_R6_t8  -1
-    x_R6_T2_A7  seq_R5_R6_t9  -1
-    x_R6_T2_A7  seq_R5_R6_t10  -1
-    x_R6_T2_A7  seq_R5_R6_t11  -1
-    x_R6_T2_A7  seq_R5_R6_t12  -1
-    x_R6_T2_A7  seq_R5_R6_t13  -1
-    x_R6_T2_A7  seq_R5_R6_t14  -1
-    x_R6_T2_A7  seq_R6_R3_t3  1
-    x_R6_T2_A7  seq_R6_R3_t4  1
-    x_R6_T2_A7  seq_R6_R3_t5  1
-    x_R6_T2_A7  seq_R6_R3_t6  1
-    x_R6_T2_A7  seq_R6_R3_t7  1
-    x_R6_T2_A7  seq_R6_R3_t8  1
-    x_R6_T2_A7  seq_R6_R3_t9  1
-    x_R6_T2_A7  seq_R6_R3_t10  1
-    x_R6_T2_A7  seq_R6_R3_t11  1
-    x_R6_T2_A7  seq_R6_R3_t12  1
-    x_R6_T2_A7  seq_R6_R3_t13  1
-    x_R6_T2_A7  seq_R6_R3_t14  1
+    x_R6_T2_A7  seq_R2_R6_t5  -1
+    x_R6_T2_A7  seq_R2_R6_t6  -1
+    x_R6_T2_A7  seq_R2_R6_t7  -1
+    x_R6_T2_A7  seq_R2_R6_t8  -1
+    x_R6_T2_A7  seq_R2_R6_t9  -1
+    x_R6_T2_A7  seq_R2_R6_t10  -1
+    x_R6_T2_A7  seq_R2_R6_t11  -1
+    x_R6_T2_A7  seq_R2_R6_t12  -1
+    x_R6_T2_A7  seq_R2_R6_t13  -1
+    x_R6_T2_A7  seq_R2_R6_t14  -1
+    x_R6_T2_A7  seq_R6_R5_t5  1
+    x_R6_T2_A7  seq_R6_R5_t6  1
+    x_R6_T2_A7  seq_R6_R5_t7  1
+    x_R6_T2_A7  seq_R6_R5_t8  1
+    x_R6_T2_A7  seq_R6_R5_t9  1
+    x_R6_T2_A7  seq_R6_R5_t10  1
+    x_R6_T2_A7  seq_R6_R5_t11  1
+    x_R6_T2_A7  seq_R6_R5_t12  1
+    x_R6_T2_A7  seq_R6_R5_t13  1
+    x_R6_T2_A7  seq_R6_R5_t14  1
     x_R6_T2_A7  cap_T2_A3  1
     x_R6_T2_A7  cap_T2_A4  1
     x_R6_T2_A7  cap_T2_A5  1
@@ -3629,94 +3422,84 @@ COLUMNS
     x_R6_T1_B7  Obj       6000.7949167735196
     x_R6_T1_B7  once_R6   1
     x_R6_T1_B7  slot_T1_B7  1
-    x_R6_T1_B7  seq_R5_R6_t4  -1
-    x_R6_T1_B7  seq_R5_R6_t5  -1
-    x_R6_T1_B7  seq_R5_R6_t6  -1
-    x_R6_T1_B7  seq_R5_R6_t7  -1
-    x_R6_T1_B7  seq_R5_R6_t8  -1
-    x_R6_T1_B7  seq_R5_R6_t9  -1
-    x_R6_T1_B7  seq_R5_R6_t10  -1
-    x_R6_T1_B7  seq_R5_R6_t11  -1
-    x_R6_T1_B7  seq_R5_R6_t12  -1
-    x_R6_T1_B7  seq_R5_R6_t13  -1
-    x_R6_T1_B7  seq_R5_R6_t14  -1
-    x_R6_T1_B7  seq_R5_R6_t15  -1
-    x_R6_T1_B7  seq_R6_R3_t3  1
-    x_R6_T1_B7  seq_R6_R3_t4  1
-    x_R6_T1_B7  seq_R6_R3_t5  1
-    x_R6_T1_B7  seq_R6_R3_t6  1
-    x_R6_T1_B7  seq_R6_R3_t7  1
-    x_R6_T1_B7  seq_R6_R3_t8  1
-    x_R6_T1_B7  seq_R6_R3_t9  1
-    x_R6_T1_B7  seq_R6_R3_t10  1
-    x_R6_T1_B7  seq_R6_R3_t11  1
-    x_R6_T1_B7  seq_R6_R3_t12  1
-    x_R6_T1_B7  seq_R6_R3_t13  1
-    x_R6_T1_B7  seq_R6_R3_t14  1
-    x_R6_T1_B7  seq_R6_R3_t15  1
-    x_R6_T1_B7  cap_T1_B3  1
+    x_R6_T1_B7  seq_R2_R6_t5  -1
+    x_R6_T1_B7  seq_R2_R6_t6  -1
+    x_R6_T1_B7  seq_R2_R6_t7  -1
+    x_R6_T1_B7  seq_R2_R6_t8  -1
+    x_R6_T1_B7  seq_R2_R6_t9  -1
+    x_R6_T1_B7  seq_R2_R6_t10  -1
+    x_R6_T1_B7  seq_R2_R6_t11  -1
+    x_R6_T1_B7  seq_R2_R6_t12  -1
+    x_R6_T1_B7  seq_R2_R6_t13  -1
+    x_R6_T1_B7  seq_R2_R6_t14  -1
+    x_R6_T1_B7  seq_R2_R6_t15  -1
+    x_R6_T1_B7  seq_R6_R5_t5  1
+    x_R6_T1_B7  seq_R6_R5_t6  1
+    x_R6_T1_B7  seq_R6_R5_t7  1
+    x_R6_T1_B7  seq_R6_R5_t8  1
+    x_R6_T1_B7  seq_R6_R5_t9  1
+    x_R6_T1_B7  seq_R6_R5_t10  1
+    x_R6_T1_B7  seq_R6_R5_t11  1
+    x_R6_T1_B7  seq_R6_R5_t12  1
+    x_R6_T1_B7  seq_R6_R5_t13  1
+    x_R6_T1_B7  seq_R6_R5_t14  1
+    x_R6_T1_B7  seq_R6_R5_t15  1
     x_R6_T1_B7  cap_T1_B4  1
     x_R6_T1_B7  cap_T1_B5  1
     x_R6_T2_B7  Obj       6000.7949167735196
     x_R6_T2_B7  once_R6   1
     x_R6_T2_B7  slot_T2_B7  1
-    x_R6_T2_B7  seq_R5_R6_t4  -1
-    x_R6_T2_B7  seq_R5_R6_t5  -1
-    x_R6_T2_B7  seq_R5_R6_t6  -1
-    x_R6_T2_B7  seq_R5_R6_t7  -1
-    x_R6_T2_B7  seq_R5_R6_t8  -1
-    x_R6_T2_B7  seq_R5_R6_t9  -1
-    x_R6_T2_B7  seq_R5_R6_t10  -1
-    x_R6_T2_B7  seq_R5_R6_t11  -1
-    x_R6_T2_B7  seq_R5_R6_t12  -1
-    x_R6_T2_B7  seq_R5_R6_t13  -1
-    x_R6_T2_B7  seq_R5_R6_t14  -1
-    x_R6_T2_B7  seq_R5_R6_t15  -1
-    x_R6_T2_B7  seq_R6_R3_t3  1
-    x_R6_T2_B7  seq_R6_R3_t4  1
-    x_R6_T2_B7  seq_R6_R3_t5  1
-    x_R6_T2_B7  seq_R6_R3_t6  1
-    x_R6_T2_B7  seq_R6_R3_t7  1
-    x_R6_T2_B7  seq_R6_R3_t8  1
-    x_R6_T2_B7  seq_R6_R3_t9  1
-    x_R6_T2_B7  seq_R6_R3_t10  1
-    x_R6_T2_B7  seq_R6_R3_t11  1
-    x_R6_T2_B7  seq_R6_R3_t12  1
-    x_R6_T2_B7  seq_R6_R3_t13  1
-    x_R6_T2_B7  seq_R6_R3_t14  1
-    x_R6_T2_B7  seq_R6_R3_t15  1
+    x_R6_T2_B7  seq_R2_R6_t5  -1
+    x_R6_T2_B7  seq_R2_R6_t6  -1
+    x_R6_T2_B7  seq_R2_R6_t7  -1
+    x_R6_T2_B7  seq_R2_R6_t8  -1
+    x_R6_T2_B7  seq_R2_R6_t9  -1
+    x_R6_T2_B7  seq_R2_R6_t10  -1
+    x_R6_T2_B7  seq_R2_R6_t11  -1
+    x_R6_T2_B7  seq_R2_R6_t12  -1
+    x_R6_T2_B7  seq_R2_R6_t13  -1
+    x_R6_T2_B7  seq_R2_R6_t14  -1
+    x_R6_T2_B7  seq_R2_R6_t15  -1
+    x_R6_T2_B7  seq_R6_R5_t5  1
+    x_R6_T2_B7  seq_R6_R5_t6  1
+    x_R6_T2_B7  seq_R6_R5_t7  1
+    x_R6_T2_B7  seq_R6_R5_t8  1
+    x_R6_T2_B7  seq_R6_R5_t9  1
+    x_R6_T2_B7  seq_R6_R5_t10  1
+    x_R6_T2_B7  seq_R6_R5_t11  1
+    x_R6_T2_B7  seq_R6_R5_t12  1
+    x_R6_T2_B7  seq_R6_R5_t13  1
+    x_R6_T2_B7  seq_R6_R5_t14  1
+    x_R6_T2_B7  seq_R6_R5_t15  1
     x_R6_T2_B7  cap_T2_B4  1
     x_R6_T2_B7  cap_T2_B5  1
     x_R6_T1_A8  Obj       6400.847911225087
     x_R6_T1_A8  once_R6   1
     x_R6_T1_A8  slot_T1_A8  1
-    x_R6_T1_A8  seq_R5_R6_t4  -1
-    x_R6_T1_A8  seq_R5_R6_t5  -1
-    x_R6_T1_A8  seq_R5_R6_t6  -1
-    x_R6_T1_A8  seq_R5_R6_t7  -1
-    x_R6_T1_A8  seq_R5_R6_t8  -1
-    x_R6_T1_A8  seq_R5_R6_t9  -1
-    x_R6_T1_A8  seq_R5_R6_t10  -1
-    x_R6_T1_A8  seq_R5_R6_t11  -1
-    x_R6_T1_A8  seq_R5_R6_t12  -1
-    x_R6_T1_A8  seq_R5_R6_t13  -1
-    x_R6_T1_A8  seq_R5_R6_t14  -1
-    x_R6_T1_A8  seq_R5_R6_t15  -1
-    x_R6_T1_A8  seq_R5_R6_t16  -1
-    x_R6_T1_A8  seq_R6_R3_t3  1
-    x_R6_T1_A8  seq_R6_R3_t4  1
-    x_R6_T1_A8  seq_R6_R3_t5  1
-    x_R6_T1_A8  seq_R6_R3_t6  1
-    x_R6_T1_A8  seq_R6_R3_t7  1
-    x_R6_T1_A8  seq_R6_R3_t8  1
-    x_R6_T1_A8  seq_R6_R3_t9  1
-    x_R6_T1_A8  seq_R6_R3_t10  1
-    x_R6_T1_A8  seq_R6_R3_t11  1
-    x_R6_T1_A8  seq_R6_R3_t12  1
-    x_R6_T1_A8  seq_R6_R3_t13  1
-    x_R6_T1_A8  seq_R6_R3_t14  1
-    x_R6_T1_A8  seq_R6_R3_t15  1
-    x_R6_T1_A8  seq_R6_R3_t16  1
+    x_R6_T1_A8  seq_R2_R6_t5  -1
+    x_R6_T1_A8  seq_R2_R6_t6  -1
+    x_R6_T1_A8  seq_R2_R6_t7  -1
+    x_R6_T1_A8  seq_R2_R6_t8  -1
+    x_R6_T1_A8  seq_R2_R6_t9  -1
+    x_R6_T1_A8  seq_R2_R6_t10  -1
+    x_R6_T1_A8  seq_R2_R6_t11  -1
+    x_R6_T1_A8  seq_R2_R6_t12  -1
+    x_R6_T1_A8  seq_R2_R6_t13  -1
+    x_R6_T1_A8  seq_R2_R6_t14  -1
+    x_R6_T1_A8  seq_R2_R6_t15  -1
+    x_R6_T1_A8  seq_R2_R6_t16  -1
+    x_R6_T1_A8  seq_R6_R5_t5  1
+    x_R6_T1_A8  seq_R6_R5_t6  1
+    x_R6_T1_A8  seq_R6_R5_t7  1
+    x_R6_T1_A8  seq_R6_R5_t8  1
+    x_R6_T1_A8  seq_R6_R5_t9  1
+    x_R6_T1_A8  seq_R6_R5_t10  1
+    x_R6_T1_A8  seq_R6_R5_t11  1
+    x_R6_T1_A8  seq_R6_R5_t12  1
+    x_R6_T1_A8  seq_R6_R5_t13  1
+    x_R6_T1_A8  seq_R6_R5_t14  1
+    x_R6_T1_A8  seq_R6_R5_t15  1
+    x_R6_T1_A8  seq_R6_R5_t16  1
     x_R6_T1_A8  cap_T1_A3  1
     x_R6_T1_A8  cap_T1_A4  1
     x_R6_T1_A8  cap_T1_A5  1
@@ -3724,33 +3507,30 @@ COLUMNS
     x_R6_T2_A8  Obj       6400.847911225087
     x_R6_T2_A8  once_R6   1
     x_R6_T2_A8  slot_T2_A8  1
-    x_R6_T2_A8  seq_R5_R6_t4  -1
-    x_R6_T2_A8  seq_R5_R6_t5  -1
-    x_R6_T2_A8  seq_R5_R6_t6  -1
-    x_R6_T2_A8  seq_R5_R6_t7  -1
-    x_R6_T2_A8  seq_R5_R6_t8  -1
-    x_R6_T2_A8  seq_R5_R6_t9  -1
-    x_R6_T2_A8  seq_R5_R6_t10  -1
-    x_R6_T2_A8  seq_R5_R6_t11  -1
-    x_R6_T2_A8  seq_R5_R6_t12  -1
-    x_R6_T2_A8  seq_R5_R6_t13  -1
-    x_R6_T2_A8  seq_R5_R6_t14  -1
-    x_R6_T2_A8  seq_R5_R6_t15  -1
-    x_R6_T2_A8  seq_R5_R6_t16  -1
-    x_R6_T2_A8  seq_R6_R3_t3  1
-    x_R6_T2_A8  seq_R6_R3_t4  1
-    x_R6_T2_A8  seq_R6_R3_t5  1
-    x_R6_T2_A8  seq_R6_R3_t6  1
-    x_R6_T2_A8  seq_R6_R3_t7  1
-    x_R6_T2_A8  seq_R6_R3_t8  1
-    x_R6_T2_A8  seq_R6_R3_t9  1
-    x_R6_T2_A8  seq_R6_R3_t10  1
-    x_R6_T2_A8  seq_R6_R3_t11  1
-    x_R6_T2_A8  seq_R6_R3_t12  1
-    x_R6_T2_A8  seq_R6_R3_t13  1
-    x_R6_T2_A8  seq_R6_R3_t14  1
-    x_R6_T2_A8  seq_R6_R3_t15  1
-    x_R6_T2_A8  seq_R6_R3_t16  1
+    x_R6_T2_A8  seq_R2_R6_t5  -1
+    x_R6_T2_A8  seq_R2_R6_t6  -1
+    x_R6_T2_A8  seq_R2_R6_t7  -1
+    x_R6_T2_A8  seq_R2_R6_t8  -1
+    x_R6_T2_A8  seq_R2_R6_t9  -1
+    x_R6_T2_A8  seq_R2_R6_t10  -1
+    x_R6_T2_A8  seq_R2_R6_t11  -1
+    x_R6_T2_A8  seq_R2_R6_t12  -1
+    x_R6_T2_A8  seq_R2_R6_t13  -1
+    x_R6_T2_A8  seq_R2_R6_t14  -1
+    x_R6_T2_A8  seq_R2_R6_t15  -1
+    x_R6_T2_A8  seq_R2_R6_t16  -1
+    x_R6_T2_A8  seq_R6_R5_t5  1
+    x_R6_T2_A8  seq_R6_R5_t6  1
+    x_R6_T2_A8  seq_R6_R5_t7  1
+    x_R6_T2_A8  seq_R6_R5_t8  1
+    x_R6_T2_A8  seq_R6_R5_t9  1
+    x_R6_T2_A8  seq_R6_R5_t10  1
+    x_R6_T2_A8  seq_R6_R5_t11  1
+    x_R6_T2_A8  seq_R6_R5_t12  1
+    x_R6_T2_A8  seq_R6_R5_t13  1
+    x_R6_T2_A8  seq_R6_R5_t14  1
+    x_R6_T2_A8  seq_R6_R5_t15  1
+    x_R6_T2_A8  seq_R6_R5_t16  1
     x_R6_T2_A8  cap_T2_A3  1
     x_R6_T2_A8  cap_T2_A4  1
     x_R6_T2_A8  cap_T2_A5  1
@@ -3758,106 +3538,96 @@ COLUMNS
     x_R6_T1_B8  Obj       6800.9009056766554
     x_R6_T1_B8  once_R6   1
     x_R6_T1_B8  slot_T1_B8  1
-    x_R6_T1_B8  seq_R5_R6_t4  -1
-    x_R6_T1_B8  seq_R5_R6_t5  -1
-    x_R6_T1_B8  seq_R5_R6_t6  -1
-    x_R6_T1_B8  seq_R5_R6_t7  -1
-    x_R6_T1_B8  seq_R5_R6_t8  -1
-    x_R6_T1_B8  seq_R5_R6_t9  -1
-    x_R6_T1_B8  seq_R5_R6_t10  -1
-    x_R6_T1_B8  seq_R5_R6_t11  -1
-    x_R6_T1_B8  seq_R5_R6_t12  -1
-    x_R6_T1_B8  seq_R5_R6_t13  -1
-    x_R6_T1_B8  seq_R5_R6_t14  -1
-    x_R6_T1_B8  seq_R5_R6_t15  -1
-    x_R6_T1_B8  seq_R5_R6_t16  -1
-    x_R6_T1_B8  seq_R5_R6_t17  -1
-    x_R6_T1_B8  seq_R6_R3_t3  1
-    x_R6_T1_B8  seq_R6_R3_t4  1
-    x_R6_T1_B8  seq_R6_R3_t5  1
-    x_R6_T1_B8  seq_R6_R3_t6  1
-    x_R6_T1_B8  seq_R6_R3_t7  1
-    x_R6_T1_B8  seq_R6_R3_t8  1
-    x_R6_T1_B8  seq_R6_R3_t9  1
-    x_R6_T1_B8  seq_R6_R3_t10  1
-    x_R6_T1_B8  seq_R6_R3_t11  1
-    x_R6_T1_B8  seq_R6_R3_t12  1
-    x_R6_T1_B8  seq_R6_R3_t13  1
-    x_R6_T1_B8  seq_R6_R3_t14  1
-    x_R6_T1_B8  seq_R6_R3_t15  1
-    x_R6_T1_B8  seq_R6_R3_t16  1
-    x_R6_T1_B8  seq_R6_R3_t17  1
-    x_R6_T1_B8  cap_T1_B3  1
+    x_R6_T1_B8  seq_R2_R6_t5  -1
+    x_R6_T1_B8  seq_R2_R6_t6  -1
+    x_R6_T1_B8  seq_R2_R6_t7  -1
+    x_R6_T1_B8  seq_R2_R6_t8  -1
+    x_R6_T1_B8  seq_R2_R6_t9  -1
+    x_R6_T1_B8  seq_R2_R6_t10  -1
+    x_R6_T1_B8  seq_R2_R6_t11  -1
+    x_R6_T1_B8  seq_R2_R6_t12  -1
+    x_R6_T1_B8  seq_R2_R6_t13  -1
+    x_R6_T1_B8  seq_R2_R6_t14  -1
+    x_R6_T1_B8  seq_R2_R6_t15  -1
+    x_R6_T1_B8  seq_R2_R6_t16  -1
+    x_R6_T1_B8  seq_R2_R6_t17  -1
+    x_R6_T1_B8  seq_R6_R5_t5  1
+    x_R6_T1_B8  seq_R6_R5_t6  1
+    x_R6_T1_B8  seq_R6_R5_t7  1
+    x_R6_T1_B8  seq_R6_R5_t8  1
+    x_R6_T1_B8  seq_R6_R5_t9  1
+    x_R6_T1_B8  seq_R6_R5_t10  1
+    x_R6_T1_B8  seq_R6_R5_t11  1
+    x_R6_T1_B8  seq_R6_R5_t12  1
+    x_R6_T1_B8  seq_R6_R5_t13  1
+    x_R6_T1_B8  seq_R6_R5_t14  1
+    x_R6_T1_B8  seq_R6_R5_t15  1
+    x_R6_T1_B8  seq_R6_R5_t16  1
+    x_R6_T1_B8  seq_R6_R5_t17  1
     x_R6_T1_B8  cap_T1_B4  1
     x_R6_T1_B8  cap_T1_B5  1
     x_R6_T2_B8  Obj       6800.9009056766554
     x_R6_T2_B8  once_R6   1
     x_R6_T2_B8  slot_T2_B8  1
-    x_R6_T2_B8  seq_R5_R6_t4  -1
-    x_R6_T2_B8  seq_R5_R6_t5  -1
-    x_R6_T2_B8  seq_R5_R6_t6  -1
-    x_R6_T2_B8  seq_R5_R6_t7  -1
-    x_R6_T2_B8  seq_R5_R6_t8  -1
-    x_R6_T2_B8  seq_R5_R6_t9  -1
-    x_R6_T2_B8  seq_R5_R6_t10  -1
-    x_R6_T2_B8  seq_R5_R6_t11  -1
-    x_R6_T2_B8  seq_R5_R6_t12  -1
-    x_R6_T2_B8  seq_R5_R6_t13  -1
-    x_R6_T2_B8  seq_R5_R6_t14  -1
-    x_R6_T2_B8  seq_R5_R6_t15  -1
-    x_R6_T2_B8  seq_R5_R6_t16  -1
-    x_R6_T2_B8  seq_R5_R6_t17  -1
-    x_R6_T2_B8  seq_R6_R3_t3  1
-    x_R6_T2_B8  seq_R6_R3_t4  1
-    x_R6_T2_B8  seq_R6_R3_t5  1
-    x_R6_T2_B8  seq_R6_R3_t6  1
-    x_R6_T2_B8  seq_R6_R3_t7  1
-    x_R6_T2_B8  seq_R6_R3_t8  1
-    x_R6_T2_B8  seq_R6_R3_t9  1
-    x_R6_T2_B8  seq_R6_R3_t10  1
-    x_R6_T2_B8  seq_R6_R3_t11  1
-    x_R6_T2_B8  seq_R6_R3_t12  1
-    x_R6_T2_B8  seq_R6_R3_t13  1
-    x_R6_T2_B8  seq_R6_R3_t14  1
-    x_R6_T2_B8  seq_R6_R3_t15  1
-    x_R6_T2_B8  seq_R6_R3_t16  1
-    x_R6_T2_B8  seq_R6_R3_t17  1
+    x_R6_T2_B8  seq_R2_R6_t5  -1
+    x_R6_T2_B8  seq_R2_R6_t6  -1
+    x_R6_T2_B8  seq_R2_R6_t7  -1
+    x_R6_T2_B8  seq_R2_R6_t8  -1
+    x_R6_T2_B8  seq_R2_R6_t9  -1
+    x_R6_T2_B8  seq_R2_R6_t10  -1
+    x_R6_T2_B8  seq_R2_R6_t11  -1
+    x_R6_T2_B8  seq_R2_R6_t12  -1
+    x_R6_T2_B8  seq_R2_R6_t13  -1
+    x_R6_T2_B8  seq_R2_R6_t14  -1
+    x_R6_T2_B8  seq_R2_R6_t15  -1
+    x_R6_T2_B8  seq_R2_R6_t16  -1
+    x_R6_T2_B8  seq_R2_R6_t17  -1
+    x_R6_T2_B8  seq_R6_R5_t5  1
+    x_R6_T2_B8  seq_R6_R5_t6  1
+    x_R6_T2_B8  seq_R6_R5_t7  1
+    x_R6_T2_B8  seq_R6_R5_t8  1
+    x_R6_T2_B8  seq_R6_R5_t9  1
+    x_R6_T2_B8  seq_R6_R5_t10  1
+    x_R6_T2_B8  seq_R6_R5_t11  1
+    x_R6_T2_B8  seq_R6_R5_t12  1
+    x_R6_T2_B8  seq_R6_R5_t13  1
+    x_R6_T2_B8  seq_R6_R5_t14  1
+    x_R6_T2_B8  seq_R6_R5_t15  1
+    x_R6_T2_B8  seq_R6_R5_t16  1
+    x_R6_T2_B8  seq_R6_R5_t17  1
     x_R6_T2_B8  cap_T2_B4  1
     x_R6_T2_B8  cap_T2_B5  1
     x_R6_T1_A9  Obj       7200.9539001282228
     x_R6_T1_A9  once_R6   1
     x_R6_T1_A9  slot_T1_A9  1
-    x_R6_T1_A9  seq_R5_R6_t4  -1
-    x_R6_T1_A9  seq_R5_R6_t5  -1
-    x_R6_T1_A9  seq_R5_R6_t6  -1
-    x_R6_T1_A9  seq_R5_R6_t7  -1
-    x_R6_T1_A9  seq_R5_R6_t8  -1
-    x_R6_T1_A9  seq_R5_R6_t9  -1
-    x_R6_T1_A9  seq_R5_R6_t10  -1
-    x_R6_T1_A9  seq_R5_R6_t11  -1
-    x_R6_T1_A9  seq_R5_R6_t12  -1
-    x_R6_T1_A9  seq_R5_R6_t13  -1
-    x_R6_T1_A9  seq_R5_R6_t14  -1
-    x_R6_T1_A9  seq_R5_R6_t15  -1
-    x_R6_T1_A9  seq_R5_R6_t16  -1
-    x_R6_T1_A9  seq_R5_R6_t17  -1
-    x_R6_T1_A9  seq_R5_R6_t18  -1
-    x_R6_T1_A9  seq_R6_R3_t3  1
-    x_R6_T1_A9  seq_R6_R3_t4  1
-    x_R6_T1_A9  seq_R6_R3_t5  1
-    x_R6_T1_A9  seq_R6_R3_t6  1
-    x_R6_T1_A9  seq_R6_R3_t7  1
-    x_R6_T1_A9  seq_R6_R3_t8  1
-    x_R6_T1_A9  seq_R6_R3_t9  1
-    x_R6_T1_A9  seq_R6_R3_t10  1
-    x_R6_T1_A9  seq_R6_R3_t11  1
-    x_R6_T1_A9  seq_R6_R3_t12  1
-    x_R6_T1_A9  seq_R6_R3_t13  1
-    x_R6_T1_A9  seq_R6_R3_t14  1
-    x_R6_T1_A9  seq_R6_R3_t15  1
-    x_R6_T1_A9  seq_R6_R3_t16  1
-    x_R6_T1_A9  seq_R6_R3_t17  1
-    x_R6_T1_A9  seq_R6_R3_t18  1
+    x_R6_T1_A9  seq_R2_R6_t5  -1
+    x_R6_T1_A9  seq_R2_R6_t6  -1
+    x_R6_T1_A9  seq_R2_R6_t7  -1
+    x_R6_T1_A9  seq_R2_R6_t8  -1
+    x_R6_T1_A9  seq_R2_R6_t9  -1
+    x_R6_T1_A9  seq_R2_R6_t10  -1
+    x_R6_T1_A9  seq_R2_R6_t11  -1
+    x_R6_T1_A9  seq_R2_R6_t12  -1
+    x_R6_T1_A9  seq_R2_R6_t13  -1
+    x_R6_T1_A9  seq_R2_R6_t14  -1
+    x_R6_T1_A9  seq_R2_R6_t15  -1
+    x_R6_T1_A9  seq_R2_R6_t16  -1
+    x_R6_T1_A9  seq_R2_R6_t17  -1
+    x_R6_T1_A9  seq_R2_R6_t18  -1
+    x_R6_T1_A9  seq_R6_R5_t5  1
+    x_R6_T1_A9  seq_R6_R5_t6  1
+    x_R6_T1_A9  seq_R6_R5_t7  1
+    x_R6_T1_A9  seq_R6_R5_t8  1
+    x_R6_T1_A9  seq_R6_R5_t9  1
+    x_R6_T1_A9  seq_R6_R5_t10  1
+    x_R6_T1_A9  seq_R6_R5_t11  1
+    x_R6_T1_A9  seq_R6_R5_t12  1
+    x_R6_T1_A9  seq_R6_R5_t13  1
+    x_R6_T1_A9  seq_R6_R5_t14  1
+    x_R6_T1_A9  seq_R6_R5_t15  1
+    x_R6_T1_A9  seq_R6_R5_t16  1
+    x_R6_T1_A9  seq_R6_R5_t17  1
+    x_R6_T1_A9  seq_R6_R5_t18  1
     x_R6_T1_A9  cap_T1_A3  1
     x_R6_T1_A9  cap_T1_A4  1
     x_R6_T1_A9  cap_T1_A5  1
@@ -3865,37 +3635,34 @@ COLUMNS
     x_R6_T2_A9  Obj       7200.9539001282228
     x_R6_T2_A9  once_R6   1
     x_R6_T2_A9  slot_T2_A9  1
-    x_R6_T2_A9  seq_R5_R6_t4  -1
-    x_R6_T2_A9  seq_R5_R6_t5  -1
-    x_R6_T2_A9  seq_R5_R6_t6  -1
-    x_R6_T2_A9  seq_R5_R6_t7  -1
-    x_R6_T2_A9  seq_R5_R6_t8  -1
-    x_R6_T2_A9  seq_R5_R6_t9  -1
-    x_R6_T2_A9  seq_R5_R6_t10  -1
-    x_R6_T2_A9  seq_R5_R6_t11  -1
-    x_R6_T2_A9  seq_R5_R6_t12  -1
-    x_R6_T2_A9  seq_R5_R6_t13  -1
-    x_R6_T2_A9  seq_R5_R6_t14  -1
-    x_R6_T2_A9  seq_R5_R6_t15  -1
-    x_R6_T2_A9  seq_R5_R6_t16  -1
-    x_R6_T2_A9  seq_R5_R6_t17  -1
-    x_R6_T2_A9  seq_R5_R6_t18  -1
-    x_R6_T2_A9  seq_R6_R3_t3  1
-    x_R6_T2_A9  seq_R6_R3_t4  1
-    x_R6_T2_A9  seq_R6_R3_t5  1
-    x_R6_T2_A9  seq_R6_R3_t6  1
-    x_R6_T2_A9  seq_R6_R3_t7  1
-    x_R6_T2_A9  seq_R6_R3_t8  1
-    x_R6_T2_A9  seq_R6_R3_t9  1
-    x_R6_T2_A9  seq_R6_R3_t10  1
-    x_R6_T2_A9  seq_R6_R3_t11  1
-    x_R6_T2_A9  seq_R6_R3_t12  1
-    x_R6_T2_A9  seq_R6_R3_t13  1
-    x_R6_T2_A9  seq_R6_R3_t14  1
-    x_R6_T2_A9  seq_R6_R3_t15  1
-    x_R6_T2_A9  seq_R6_R3_t16  1
-    x_R6_T2_A9  seq_R6_R3_t17  1
-    x_R6_T2_A9  seq_R6_R3_t18  1
+    x_R6_T2_A9  seq_R2_R6_t5  -1
+    x_R6_T2_A9  seq_R2_R6_t6  -1
+    x_R6_T2_A9  seq_R2_R6_t7  -1
+    x_R6_T2_A9  seq_R2_R6_t8  -1
+    x_R6_T2_A9  seq_R2_R6_t9  -1
+    x_R6_T2_A9  seq_R2_R6_t10  -1
+    x_R6_T2_A9  seq_R2_R6_t11  -1
+    x_R6_T2_A9  seq_R2_R6_t12  -1
+    x_R6_T2_A9  seq_R2_R6_t13  -1
+    x_R6_T2_A9  seq_R2_R6_t14  -1
+    x_R6_T2_A9  seq_R2_R6_t15  -1
+    x_R6_T2_A9  seq_R2_R6_t16  -1
+    x_R6_T2_A9  seq_R2_R6_t17  -1
+    x_R6_T2_A9  seq_R2_R6_t18  -1
+    x_R6_T2_A9  seq_R6_R5_t5  1
+    x_R6_T2_A9  seq_R6_R5_t6  1
+    x_R6_T2_A9  seq_R6_R5_t7  1
+    x_R6_T2_A9  seq_R6_R5_t8  1
+    x_R6_T2_A9  seq_R6_R5_t9  1
+    x_R6_T2_A9  seq_R6_R5_t10  1
+    x_R6_T2_A9  seq_R6_R5_t11  1
+    x_R6_T2_A9  seq_R6_R5_t12  1
+    x_R6_T2_A9  seq_R6_R5_t13  1
+    x_R6_T2_A9  seq_R6_R5_t14  1
+    x_R6_T2_A9  seq_R6_R5_t15  1
+    x_R6_T2_A9  seq_R6_R5_t16  1
+    x_R6_T2_A9  seq_R6_R5_t17  1
+    x_R6_T2_A9  seq_R6_R5_t18  1
     x_R6_T2_A9  cap_T2_A3  1
     x_R6_T2_A9  cap_T2_A4  1
     x_R6_T2_A9  cap_T2_A5  1
@@ -3903,29 +3670,24 @@ COLUMNS
     x_R7_T1_A2  Obj       1600.2119778062718
     x_R7_T1_A2  once_R7   1
     x_R7_T1_A2  slot_T1_A2  1
-    x_R7_T1_A2  seq_R7_R4_t4  1
     x_R7_T2_A2  Obj       1600.2119778062718
     x_R7_T2_A2  once_R7   1
     x_R7_T2_A2  slot_T2_A2  1
-    x_R7_T2_A2  seq_R7_R4_t4  1
     x_R7_T1_B2  Obj       2000.2649722578396
     x_R7_T1_B2  once_R7   1
     x_R7_T1_B2  slot_T1_B2  1
     x_R7_T1_B2  seq_R1_R7_t5  -1
-    x_R7_T1_B2  seq_R7_R4_t4  1
     x_R7_T1_B2  seq_R7_R4_t5  1
     x_R7_T2_B2  Obj       2000.2649722578396
     x_R7_T2_B2  once_R7   1
     x_R7_T2_B2  slot_T2_B2  1
     x_R7_T2_B2  seq_R1_R7_t5  -1
-    x_R7_T2_B2  seq_R7_R4_t4  1
     x_R7_T2_B2  seq_R7_R4_t5  1
     x_R7_T1_A3  Obj       2400.3179667094078
     x_R7_T1_A3  once_R7   1
     x_R7_T1_A3  slot_T1_A3  1
     x_R7_T1_A3  seq_R1_R7_t5  -1
     x_R7_T1_A3  seq_R1_R7_t6  -1
-    x_R7_T1_A3  seq_R7_R4_t4  1
     x_R7_T1_A3  seq_R7_R4_t5  1
     x_R7_T1_A3  seq_R7_R4_t6  1
     x_R7_T1_A3  cap_T1_A3  1
@@ -3934,7 +3696,6 @@ COLUMNS
     x_R7_T2_A3  slot_T2_A3  1
     x_R7_T2_A3  seq_R1_R7_t5  -1
     x_R7_T2_A3  seq_R1_R7_t6  -1
-    x_R7_T2_A3  seq_R7_R4_t4  1
     x_R7_T2_A3  seq_R7_R4_t5  1
     x_R7_T2_A3  seq_R7_R4_t6  1
     x_R7_T2_A3  cap_T2_A3  1
@@ -3944,18 +3705,15 @@ COLUMNS
     x_R7_T1_B3  seq_R1_R7_t5  -1
     x_R7_T1_B3  seq_R1_R7_t6  -1
     x_R7_T1_B3  seq_R1_R7_t7  -1
-    x_R7_T1_B3  seq_R7_R4_t4  1
     x_R7_T1_B3  seq_R7_R4_t5  1
     x_R7_T1_B3  seq_R7_R4_t6  1
     x_R7_T1_B3  seq_R7_R4_t7  1
-    x_R7_T1_B3  cap_T1_B3  1
     x_R7_T2_B3  Obj       2800.3709611609756
     x_R7_T2_B3  once_R7   1
     x_R7_T2_B3  slot_T2_B3  1
     x_R7_T2_B3  seq_R1_R7_t5  -1
     x_R7_T2_B3  seq_R1_R7_t6  -1
     x_R7_T2_B3  seq_R1_R7_t7  -1
-    x_R7_T2_B3  seq_R7_R4_t4  1
     x_R7_T2_B3  seq_R7_R4_t5  1
     x_R7_T2_B3  seq_R7_R4_t6  1
     x_R7_T2_B3  seq_R7_R4_t7  1
@@ -3966,7 +3724,6 @@ COLUMNS
     x_R7_T1_A4  seq_R1_R7_t6  -1
     x_R7_T1_A4  seq_R1_R7_t7  -1
     x_R7_T1_A4  seq_R1_R7_t8  -1
-    x_R7_T1_A4  seq_R7_R4_t4  1
     x_R7_T1_A4  seq_R7_R4_t5  1
     x_R7_T1_A4  seq_R7_R4_t6  1
     x_R7_T1_A4  seq_R7_R4_t7  1
@@ -3980,7 +3737,6 @@ COLUMNS
     x_R7_T2_A4  seq_R1_R7_t6  -1
     x_R7_T2_A4  seq_R1_R7_t7  -1
     x_R7_T2_A4  seq_R1_R7_t8  -1
-    x_R7_T2_A4  seq_R7_R4_t4  1
     x_R7_T2_A4  seq_R7_R4_t5  1
     x_R7_T2_A4  seq_R7_R4_t6  1
     x_R7_T2_A4  seq_R7_R4_t7  1
@@ -3995,13 +3751,11 @@ COLUMNS
     x_R7_T1_B4  seq_R1_R7_t7  -1
     x_R7_T1_B4  seq_R1_R7_t8  -1
     x_R7_T1_B4  seq_R1_R7_t9  -1
-    x_R7_T1_B4  seq_R7_R4_t4  1
     x_R7_T1_B4  seq_R7_R4_t5  1
     x_R7_T1_B4  seq_R7_R4_t6  1
     x_R7_T1_B4  seq_R7_R4_t7  1
     x_R7_T1_B4  seq_R7_R4_t8  1
     x_R7_T1_B4  seq_R7_R4_t9  1
-    x_R7_T1_B4  cap_T1_B3  1
     x_R7_T1_B4  cap_T1_B4  1
     x_R7_T2_B4  Obj       3600.4769500641114
     x_R7_T2_B4  once_R7   1
@@ -4011,7 +3765,6 @@ COLUMNS
     x_R7_T2_B4  seq_R1_R7_t7  -1
     x_R7_T2_B4  seq_R1_R7_t8  -1
     x_R7_T2_B4  seq_R1_R7_t9  -1
-    x_R7_T2_B4  seq_R7_R4_t4  1
     x_R7_T2_B4  seq_R7_R4_t5  1
     x_R7_T2_B4  seq_R7_R4_t6  1
     x_R7_T2_B4  seq_R7_R4_t7  1
@@ -4027,7 +3780,6 @@ COLUMNS
     x_R7_T1_A5  seq_R1_R7_t8  -1
     x_R7_T1_A5  seq_R1_R7_t9  -1
     x_R7_T1_A5  seq_R1_R7_t10  -1
-    x_R7_T1_A5  seq_R7_R4_t4  1
     x_R7_T1_A5  seq_R7_R4_t5  1
     x_R7_T1_A5  seq_R7_R4_t6  1
     x_R7_T1_A5  seq_R7_R4_t7  1
@@ -4046,7 +3798,6 @@ COLUMNS
     x_R7_T2_A5  seq_R1_R7_t8  -1
     x_R7_T2_A5  seq_R1_R7_t9  -1
     x_R7_T2_A5  seq_R1_R7_t10  -1
-    x_R7_T2_A5  seq_R7_R4_t4  1
     x_R7_T2_A5  seq_R7_R4_t5  1
     x_R7_T2_A5  seq_R7_R4_t6  1
     x_R7_T2_A5  seq_R7_R4_t7  1
@@ -4066,7 +3817,6 @@ COLUMNS
     x_R7_T1_B5  seq_R1_R7_t9  -1
     x_R7_T1_B5  seq_R1_R7_t10  -1
     x_R7_T1_B5  seq_R1_R7_t11  -1
-    x_R7_T1_B5  seq_R7_R4_t4  1
     x_R7_T1_B5  seq_R7_R4_t5  1
     x_R7_T1_B5  seq_R7_R4_t6  1
     x_R7_T1_B5  seq_R7_R4_t7  1
@@ -4074,7 +3824,6 @@ COLUMNS
     x_R7_T1_B5  seq_R7_R4_t9  1
     x_R7_T1_B5  seq_R7_R4_t10  1
     x_R7_T1_B5  seq_R7_R4_t11  1
-    x_R7_T1_B5  cap_T1_B3  1
     x_R7_T1_B5  cap_T1_B4  1
     x_R7_T1_B5  cap_T1_B5  1
     x_R7_T2_B5  Obj       4400.5829389672472
@@ -4087,7 +3836,6 @@ COLUMNS
     x_R7_T2_B5  seq_R1_R7_t9  -1
     x_R7_T2_B5  seq_R1_R7_t10  -1
     x_R7_T2_B5  seq_R1_R7_t11  -1
-    x_R7_T2_B5  seq_R7_R4_t4  1
     x_R7_T2_B5  seq_R7_R4_t5  1
     x_R7_T2_B5  seq_R7_R4_t6  1
     x_R7_T2_B5  seq_R7_R4_t7  1
@@ -4108,7 +3856,6 @@ COLUMNS
     x_R7_T1_A6  seq_R1_R7_t10  -1
     x_R7_T1_A6  seq_R1_R7_t11  -1
     x_R7_T1_A6  seq_R1_R7_t12  -1
-    x_R7_T1_A6  seq_R7_R4_t4  1
     x_R7_T1_A6  seq_R7_R4_t5  1
     x_R7_T1_A6  seq_R7_R4_t6  1
     x_R7_T1_A6  seq_R7_R4_t7  1
@@ -4132,7 +3879,6 @@ COLUMNS
     x_R7_T2_A6  seq_R1_R7_t10  -1
     x_R7_T2_A6  seq_R1_R7_t11  -1
     x_R7_T2_A6  seq_R1_R7_t12  -1
-    x_R7_T2_A6  seq_R7_R4_t4  1
     x_R7_T2_A6  seq_R7_R4_t5  1
     x_R7_T2_A6  seq_R7_R4_t6  1
     x_R7_T2_A6  seq_R7_R4_t7  1
@@ -4157,7 +3903,6 @@ COLUMNS
     x_R7_T1_B6  seq_R1_R7_t11  -1
     x_R7_T1_B6  seq_R1_R7_t12  -1
     x_R7_T1_B6  seq_R1_R7_t13  -1
-    x_R7_T1_B6  seq_R7_R4_t4  1
     x_R7_T1_B6  seq_R7_R4_t5  1
     x_R7_T1_B6  seq_R7_R4_t6  1
     x_R7_T1_B6  seq_R7_R4_t7  1
@@ -4167,7 +3912,6 @@ COLUMNS
     x_R7_T1_B6  seq_R7_R4_t11  1
     x_R7_T1_B6  seq_R7_R4_t12  1
     x_R7_T1_B6  seq_R7_R4_t13  1
-    x_R7_T1_B6  cap_T1_B3  1
     x_R7_T1_B6  cap_T1_B4  1
     x_R7_T1_B6  cap_T1_B5  1
     x_R7_T2_B6  Obj       5200.6889278703838
@@ -4182,7 +3926,6 @@ COLUMNS
     x_R7_T2_B6  seq_R1_R7_t11  -1
     x_R7_T2_B6  seq_R1_R7_t12  -1
     x_R7_T2_B6  seq_R1_R7_t13  -1
-    x_R7_T2_B6  seq_R7_R4_t4  1
     x_R7_T2_B6  seq_R7_R4_t5  1
     x_R7_T2_B6  seq_R7_R4_t6  1
     x_R7_T2_B6  seq_R7_R4_t7  1
@@ -4207,7 +3950,6 @@ COLUMNS
     x_R7_T1_A7  seq_R1_R7_t12  -1
     x_R7_T1_A7  seq_R1_R7_t13  -1
     x_R7_T1_A7  seq_R1_R7_t14  -1
-    x_R7_T1_A7  seq_R7_R4_t4  1
     x_R7_T1_A7  seq_R7_R4_t5  1
     x_R7_T1_A7  seq_R7_R4_t6  1
     x_R7_T1_A7  seq_R7_R4_t7  1
@@ -4235,7 +3977,6 @@ COLUMNS
     x_R7_T2_A7  seq_R1_R7_t12  -1
     x_R7_T2_A7  seq_R1_R7_t13  -1
     x_R7_T2_A7  seq_R1_R7_t14  -1
-    x_R7_T2_A7  seq_R7_R4_t4  1
     x_R7_T2_A7  seq_R7_R4_t5  1
     x_R7_T2_A7  seq_R7_R4_t6  1
     x_R7_T2_A7  seq_R7_R4_t7  1
@@ -4264,7 +4005,6 @@ COLUMNS
     x_R7_T1_B7  seq_R1_R7_t13  -1
     x_R7_T1_B7  seq_R1_R7_t14  -1
     x_R7_T1_B7  seq_R1_R7_t15  -1
-    x_R7_T1_B7  seq_R7_R4_t4  1
     x_R7_T1_B7  seq_R7_R4_t5  1
     x_R7_T1_B7  seq_R7_R4_t6  1
     x_R7_T1_B7  seq_R7_R4_t7  1
@@ -4276,7 +4016,6 @@ COLUMNS
     x_R7_T1_B7  seq_R7_R4_t13  1
     x_R7_T1_B7  seq_R7_R4_t14  1
     x_R7_T1_B7  seq_R7_R4_t15  1
-    x_R7_T1_B7  cap_T1_B3  1
     x_R7_T1_B7  cap_T1_B4  1
     x_R7_T1_B7  cap_T1_B5  1
     x_R7_T2_B7  Obj       6000.7949167735196
@@ -4293,7 +4032,6 @@ COLUMNS
     x_R7_T2_B7  seq_R1_R7_t13  -1
     x_R7_T2_B7  seq_R1_R7_t14  -1
     x_R7_T2_B7  seq_R1_R7_t15  -1
-    x_R7_T2_B7  seq_R7_R4_t4  1
     x_R7_T2_B7  seq_R7_R4_t5  1
     x_R7_T2_B7  seq_R7_R4_t6  1
     x_R7_T2_B7  seq_R7_R4_t7  1
@@ -4322,7 +4060,6 @@ COLUMNS
     x_R7_T1_A8  seq_R1_R7_t14  -1
     x_R7_T1_A8  seq_R1_R7_t15  -1
     x_R7_T1_A8  seq_R1_R7_t16  -1
-    x_R7_T1_A8  seq_R7_R4_t4  1
     x_R7_T1_A8  seq_R7_R4_t5  1
     x_R7_T1_A8  seq_R7_R4_t6  1
     x_R7_T1_A8  seq_R7_R4_t7  1
@@ -4354,7 +4091,6 @@ COLUMNS
     x_R7_T2_A8  seq_R1_R7_t14  -1
     x_R7_T2_A8  seq_R1_R7_t15  -1
     x_R7_T2_A8  seq_R1_R7_t16  -1
-    x_R7_T2_A8  seq_R7_R4_t4  1
     x_R7_T2_A8  seq_R7_R4_t5  1
     x_R7_T2_A8  seq_R7_R4_t6  1
     x_R7_T2_A8  seq_R7_R4_t7  1
@@ -4387,7 +4123,6 @@ COLUMNS
     x_R7_T1_B8  seq_R1_R7_t15  -1
     x_R7_T1_B8  seq_R1_R7_t16  -1
     x_R7_T1_B8  seq_R1_R7_t17  -1
-    x_R7_T1_B8  seq_R7_R4_t4  1
     x_R7_T1_B8  seq_R7_R4_t5  1
     x_R7_T1_B8  seq_R7_R4_t6  1
     x_R7_T1_B8  seq_R7_R4_t7  1
@@ -4401,7 +4136,6 @@ COLUMNS
     x_R7_T1_B8  seq_R7_R4_t15  1
     x_R7_T1_B8  seq_R7_R4_t16  1
     x_R7_T1_B8  seq_R7_R4_t17  1
-    x_R7_T1_B8  cap_T1_B3  1
     x_R7_T1_B8  cap_T1_B4  1
     x_R7_T1_B8  cap_T1_B5  1
     x_R7_T2_B8  Obj       6800.9009056766554
@@ -4420,7 +4154,6 @@ COLUMNS
     x_R7_T2_B8  seq_R1_R7_t15  -1
     x_R7_T2_B8  seq_R1_R7_t16  -1
     x_R7_T2_B8  seq_R1_R7_t17  -1
-    x_R7_T2_B8  seq_R7_R4_t4  1
     x_R7_T2_B8  seq_R7_R4_t5  1
     x_R7_T2_B8  seq_R7_R4_t6  1
     x_R7_T2_B8  seq_R7_R4_t7  1
@@ -4453,7 +4186,6 @@ COLUMNS
     x_R7_T1_A9  seq_R1_R7_t16  -1
     x_R7_T1_A9  seq_R1_R7_t17  -1
     x_R7_T1_A9  seq_R1_R7_t18  -1
-    x_R7_T1_A9  seq_R7_R4_t4  1
     x_R7_T1_A9  seq_R7_R4_t5  1
     x_R7_T1_A9  seq_R7_R4_t6  1
     x_R7_T1_A9  seq_R7_R4_t7  1
@@ -4489,7 +4221,6 @@ COLUMNS
     x_R7_T2_A9  seq_R1_R7_t16  -1
     x_R7_T2_A9  seq_R1_R7_t17  -1
     x_R7_T2_A9  seq_R1_R7_t18  -1
-    x_R7_T2_A9  seq_R7_R4_t4  1
     x_R7_T2_A9  seq_R7_R4_t5  1
     x_R7_T2_A9  seq_R7_R4_t6  1
     x_R7_T2_A9  seq_R7_R4_t7  1
@@ -4526,7 +4257,6 @@ COLUMNS
     x_R7_T1_B9  seq_R1_R7_t17  -1
     x_R7_T1_B9  seq_R1_R7_t18  -1
     x_R7_T1_B9  seq_R1_R7_t19  -1
-    x_R7_T1_B9  seq_R7_R4_t4  1
     x_R7_T1_B9  seq_R7_R4_t5  1
     x_R7_T1_B9  seq_R7_R4_t6  1
     x_R7_T1_B9  seq_R7_R4_t7  1
@@ -4542,7 +4272,6 @@ COLUMNS
     x_R7_T1_B9  seq_R7_R4_t17  1
     x_R7_T1_B9  seq_R7_R4_t18  1
     x_R7_T1_B9  seq_R7_R4_t19  1
-    x_R7_T1_B9  cap_T1_B3  1
     x_R7_T1_B9  cap_T1_B4  1
     x_R7_T1_B9  cap_T1_B5  1
     x_R7_T2_B9  Obj       7601.0068945797912
@@ -4563,7 +4292,6 @@ COLUMNS
     x_R7_T2_B9  seq_R1_R7_t17  -1
     x_R7_T2_B9  seq_R1_R7_t18  -1
     x_R7_T2_B9  seq_R1_R7_t19  -1
-    x_R7_T2_B9  seq_R7_R4_t4  1
     x_R7_T2_B9  seq_R7_R4_t5  1
     x_R7_T2_B9  seq_R7_R4_t6  1
     x_R7_T2_B9  seq_R7_R4_t7  1
@@ -4600,7 +4328,6 @@ COLUMNS
     x_R7_T1_A10  seq_R1_R7_t18  -1
     x_R7_T1_A10  seq_R1_R7_t19  -1
     x_R7_T1_A10  seq_R1_R7_t20  -1
-    x_R7_T1_A10  seq_R7_R4_t4  1
     x_R7_T1_A10  seq_R7_R4_t5  1
     x_R7_T1_A10  seq_R7_R4_t6  1
     x_R7_T1_A10  seq_R7_R4_t7  1
@@ -4640,7 +4367,6 @@ COLUMNS
     x_R7_T2_A10  seq_R1_R7_t18  -1
     x_R7_T2_A10  seq_R1_R7_t19  -1
     x_R7_T2_A10  seq_R1_R7_t20  -1
-    x_R7_T2_A10  seq_R7_R4_t4  1
     x_R7_T2_A10  seq_R7_R4_t5  1
     x_R7_T2_A10  seq_R7_R4_t6  1
     x_R7_T2_A10  seq_R7_R4_t7  1
@@ -4670,10 +4396,6 @@ RHS
     RHS_V     once_R5   1
     RHS_V     once_R6   1
     RHS_V     once_R7   1
-    RHS_V     slot_T1_A1  1
-    RHS_V     slot_T2_A1  1
-    RHS_V     slot_T1_B1  1
-    RHS_V     slot_T2_B1  1
     RHS_V     slot_T1_A2  1
     RHS_V     slot_T2_A2  1
     RHS_V     slot_T1_B2  1
@@ -4712,7 +4434,6 @@ RHS
     RHS_V     cap_T1_A4  4
     RHS_V     cap_T1_A5  4
     RHS_V     cap_T1_A6  4
-    RHS_V     cap_T1_B3  4
     RHS_V     cap_T1_B4  4
     RHS_V     cap_T1_B5  4
     RHS_V     cap_T2_A3  4
@@ -4790,10 +4511,7 @@ BOUNDS
  BV BOUND     x_R2_T2_B9
  BV BOUND     x_R2_T1_A10
  BV BOUND     x_R2_T2_A10
- BV BOUND     x_R3_T1_A1
  BV BOUND     x_R3_T2_A1
- BV BOUND     x_R3_T1_B1
- BV BOUND     x_R3_T2_B1
  BV BOUND     x_R3_T1_A2
  BV BOUND     x_R3_T2_A2
  BV BOUND     x_R3_T1_B2
@@ -4824,10 +4542,6 @@ BOUNDS
  BV BOUND     x_R3_T2_B8
  BV BOUND     x_R3_T1_A9
  BV BOUND     x_R3_T2_A9
- BV BOUND     x_R4_T1_A1
- BV BOUND     x_R4_T2_A1
- BV BOUND     x_R4_T1_B1
- BV BOUND     x_R4_T2_B1
  BV BOUND     x_R4_T1_A2
  BV BOUND     x_R4_T2_A2
  BV BOUND     x_R4_T1_B2
@@ -4896,8 +4610,6 @@ BOUNDS
  BV BOUND     x_R5_T2_B9
  BV BOUND     x_R5_T1_A10
  BV BOUND     x_R5_T2_A10
- BV BOUND     x_R6_T2_A1
- BV BOUND     x_R6_T2_B1
  BV BOUND     x_R6_T1_A2
  BV BOUND     x_R6_T2_A2
  BV BOUND     x_R6_T1_B2

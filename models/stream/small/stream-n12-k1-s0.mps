@@ -31,6 +31,7 @@ ROWS
  L  slot_T1_B14
  L  seq_R01_R02_t16
  L  seq_R01_R02_t17
+ L  seq_R01_R02_t18
  L  seq_R02_R03_t15
  L  seq_R02_R03_t16
  L  seq_R02_R03_t17
@@ -40,7 +41,6 @@ ROWS
  L  seq_R04_R05_t19
  L  seq_R04_R05_t20
  L  seq_R04_R05_t21
- L  seq_R05_R06_t20
  L  seq_R05_R06_t21
  L  seq_R06_R07_t22
  L  seq_R06_R07_t23
@@ -54,6 +54,7 @@ ROWS
  L  seq_R08_R09_t26
  L  seq_R08_R09_t27
  L  seq_R08_R09_t28
+ L  seq_R08_R09_t29
  L  seq_R09_R10_t24
  L  seq_R09_R10_t25
  L  seq_R09_R10_t26
@@ -67,32 +68,38 @@ ROWS
  L  cap_T1_B10
 COLUMNS
     MARK0000  'MARKER'                 'INTORG'
-    x_R01_T1_A7  Obj       788.14192232195091
+    x_R01_T1_A7  Obj       958.9419223219511
     x_R01_T1_A7  once_R01  1
     x_R01_T1_A7  slot_T1_A7  1
-    x_R01_T1_B7  Obj       1188.1949167735193
+    x_R01_T1_B7  Obj       1358.9949167735194
     x_R01_T1_B7  once_R01  1
     x_R01_T1_B7  slot_T1_B7  1
-    x_R01_T1_A8  Obj       1588.2479112250867
+    x_R01_T1_A8  Obj       1759.0479112250869
     x_R01_T1_A8  once_R01  1
     x_R01_T1_A8  slot_T1_A8  1
     x_R01_T1_A8  seq_R01_R02_t16  1
-    x_R01_T1_B8  Obj       1988.300905676655
+    x_R01_T1_B8  Obj       2159.1009056766552
     x_R01_T1_B8  once_R01  1
     x_R01_T1_B8  slot_T1_B8  1
     x_R01_T1_B8  seq_R01_R02_t16  1
     x_R01_T1_B8  seq_R01_R02_t17  1
-    x_R02_T1_B7  Obj       1350.89491677352
+    x_R01_T1_A9  Obj       2559.1539001282226
+    x_R01_T1_A9  once_R01  1
+    x_R01_T1_A9  slot_T1_A9  1
+    x_R01_T1_A9  seq_R01_R02_t16  1
+    x_R01_T1_A9  seq_R01_R02_t17  1
+    x_R01_T1_A9  seq_R01_R02_t18  1
+    x_R02_T1_B7  Obj       1355.0949167735198
     x_R02_T1_B7  once_R02  1
     x_R02_T1_B7  slot_T1_B7  1
     x_R02_T1_B7  seq_R02_R03_t15  1
-    x_R02_T1_A8  Obj       1750.9479112250874
+    x_R02_T1_A8  Obj       1755.1479112250872
     x_R02_T1_A8  once_R02  1
     x_R02_T1_A8  slot_T1_A8  1
     x_R02_T1_A8  seq_R01_R02_t16  -1
     x_R02_T1_A8  seq_R02_R03_t15  1
     x_R02_T1_A8  seq_R02_R03_t16  1
-    x_R02_T1_B8  Obj       2151.0009056766557
+    x_R02_T1_B8  Obj       2155.2009056766556
     x_R02_T1_B8  once_R02  1
     x_R02_T1_B8  slot_T1_B8  1
     x_R02_T1_B8  seq_R01_R02_t16  -1
@@ -100,48 +107,50 @@ COLUMNS
     x_R02_T1_B8  seq_R02_R03_t15  1
     x_R02_T1_B8  seq_R02_R03_t16  1
     x_R02_T1_B8  seq_R02_R03_t17  1
-    x_R02_T1_A9  Obj       2551.0539001282232
+    x_R02_T1_A9  Obj       2555.253900128223
     x_R02_T1_A9  once_R02  1
     x_R02_T1_A9  slot_T1_A9  1
     x_R02_T1_A9  seq_R01_R02_t16  -1
     x_R02_T1_A9  seq_R01_R02_t17  -1
+    x_R02_T1_A9  seq_R01_R02_t18  -1
     x_R02_T1_A9  seq_R02_R03_t15  1
     x_R02_T1_A9  seq_R02_R03_t16  1
     x_R02_T1_A9  seq_R02_R03_t17  1
     x_R02_T1_A9  seq_R02_R03_t18  1
-    x_R02_T1_B9  Obj       2951.1068945797915
+    x_R02_T1_B9  Obj       2955.3068945797913
     x_R02_T1_B9  once_R02  1
     x_R02_T1_B9  slot_T1_B9  1
     x_R02_T1_B9  seq_R01_R02_t16  -1
     x_R02_T1_B9  seq_R01_R02_t17  -1
+    x_R02_T1_B9  seq_R01_R02_t18  -1
     x_R02_T1_B9  seq_R02_R03_t15  1
     x_R02_T1_B9  seq_R02_R03_t16  1
     x_R02_T1_B9  seq_R02_R03_t17  1
     x_R02_T1_B9  seq_R02_R03_t18  1
     x_R02_T1_B9  seq_R02_R03_t19  1
-    x_R03_T1_A6  Obj       1213.0359334188156
+    x_R03_T1_A6  Obj       1217.4359334188157
     x_R03_T1_A6  once_R03  1
-    x_R03_T1_B6  Obj       1613.0889278703839
+    x_R03_T1_B6  Obj       1617.488927870384
     x_R03_T1_B6  once_R03  1
-    x_R03_T1_A7  Obj       2013.1419223219514
+    x_R03_T1_A7  Obj       2017.5419223219515
     x_R03_T1_A7  once_R03  1
     x_R03_T1_A7  slot_T1_A7  1
-    x_R03_T1_B7  Obj       2413.1949167735197
+    x_R03_T1_B7  Obj       2417.5949167735198
     x_R03_T1_B7  once_R03  1
     x_R03_T1_B7  slot_T1_B7  1
     x_R03_T1_B7  seq_R02_R03_t15  -1
-    x_R03_T1_A8  Obj       2813.2479112250871
+    x_R03_T1_A8  Obj       2817.6479112250872
     x_R03_T1_A8  once_R03  1
     x_R03_T1_A8  slot_T1_A8  1
     x_R03_T1_A8  seq_R02_R03_t15  -1
     x_R03_T1_A8  seq_R02_R03_t16  -1
-    x_R03_T1_B8  Obj       3213.3009056766555
+    x_R03_T1_B8  Obj       3217.7009056766556
     x_R03_T1_B8  once_R03  1
     x_R03_T1_B8  slot_T1_B8  1
     x_R03_T1_B8  seq_R02_R03_t15  -1
     x_R03_T1_B8  seq_R02_R03_t16  -1
     x_R03_T1_B8  seq_R02_R03_t17  -1
-    x_R03_T1_A9  Obj       3613.3539001282229
+    x_R03_T1_A9  Obj       3617.753900128223
     x_R03_T1_A9  once_R03  1
     x_R03_T1_A9  slot_T1_A9  1
     x_R03_T1_A9  seq_R02_R03_t15  -1
@@ -149,25 +158,25 @@ COLUMNS
     x_R03_T1_A9  seq_R02_R03_t17  -1
     x_R03_T1_A9  seq_R02_R03_t18  -1
     x_R03_T1_A9  seq_R03_R04_t18  1
-    x_R04_T1_B8  Obj       1053.9009056766554
+    x_R04_T1_B8  Obj       1060.300905676655
     x_R04_T1_B8  once_R04  1
     x_R04_T1_B8  slot_T1_B8  1
-    x_R04_T1_A9  Obj       1453.9539001282228
+    x_R04_T1_A9  Obj       1460.3539001282224
     x_R04_T1_A9  once_R04  1
     x_R04_T1_A9  slot_T1_A9  1
     x_R04_T1_A9  seq_R03_R04_t18  -1
-    x_R04_T1_B9  Obj       1854.0068945797912
+    x_R04_T1_B9  Obj       1860.4068945797908
     x_R04_T1_B9  once_R04  1
     x_R04_T1_B9  slot_T1_B9  1
     x_R04_T1_B9  seq_R03_R04_t18  -1
     x_R04_T1_B9  seq_R04_R05_t19  1
-    x_R04_T1_A10  Obj       2254.0598890313586
+    x_R04_T1_A10  Obj       2260.4598890313582
     x_R04_T1_A10  once_R04  1
     x_R04_T1_A10  slot_T1_A10  1
     x_R04_T1_A10  seq_R03_R04_t18  -1
     x_R04_T1_A10  seq_R04_R05_t19  1
     x_R04_T1_A10  seq_R04_R05_t20  1
-    x_R04_T1_B10  Obj       2654.1128834829269
+    x_R04_T1_B10  Obj       2660.5128834829266
     x_R04_T1_B10  once_R04  1
     x_R04_T1_B10  slot_T1_B10  1
     x_R04_T1_B10  seq_R03_R04_t18  -1
@@ -175,89 +184,78 @@ COLUMNS
     x_R04_T1_B10  seq_R04_R05_t20  1
     x_R04_T1_B10  seq_R04_R05_t21  1
     x_R04_T1_B10  cap_T1_B10  1
-    x_R05_T1_A9  Obj       1516.753900128223
+    x_R05_T1_A9  Obj       1532.6539001282226
     x_R05_T1_A9  once_R05  1
     x_R05_T1_A9  slot_T1_A9  1
-    x_R05_T1_B9  Obj       1916.8068945797913
+    x_R05_T1_B9  Obj       1932.706894579791
     x_R05_T1_B9  once_R05  1
     x_R05_T1_B9  slot_T1_B9  1
     x_R05_T1_B9  seq_R04_R05_t19  -1
-    x_R05_T1_A10  Obj       2316.8598890313588
+    x_R05_T1_A10  Obj       2332.7598890313584
     x_R05_T1_A10  once_R05  1
     x_R05_T1_A10  slot_T1_A10  1
     x_R05_T1_A10  seq_R04_R05_t19  -1
     x_R05_T1_A10  seq_R04_R05_t20  -1
-    x_R05_T1_A10  seq_R05_R06_t20  1
-    x_R05_T1_B10  Obj       2716.9128834829271
+    x_R05_T1_B10  Obj       2732.8128834829267
     x_R05_T1_B10  once_R05  1
     x_R05_T1_B10  slot_T1_B10  1
     x_R05_T1_B10  seq_R04_R05_t19  -1
     x_R05_T1_B10  seq_R04_R05_t20  -1
     x_R05_T1_B10  seq_R04_R05_t21  -1
-    x_R05_T1_B10  seq_R05_R06_t20  1
     x_R05_T1_B10  seq_R05_R06_t21  1
     x_R05_T1_B10  cap_T1_B10  1
-    x_R06_T1_B9  Obj       456.50689457979115
-    x_R06_T1_B9  once_R06  1
-    x_R06_T1_B9  slot_T1_B9  1
-    x_R06_T1_A10  Obj       856.55988903135858
+    x_R06_T1_A10  Obj       916.2598890313584
     x_R06_T1_A10  once_R06  1
     x_R06_T1_A10  slot_T1_A10  1
-    x_R06_T1_A10  seq_R05_R06_t20  -1
-    x_R06_T1_B10  Obj       1256.6128834829269
+    x_R06_T1_B10  Obj       1316.3128834829267
     x_R06_T1_B10  once_R06  1
     x_R06_T1_B10  slot_T1_B10  1
-    x_R06_T1_B10  seq_R05_R06_t20  -1
     x_R06_T1_B10  seq_R05_R06_t21  -1
     x_R06_T1_B10  cap_T1_B10  1
-    x_R06_T1_A11  Obj       1656.6658779344943
+    x_R06_T1_A11  Obj       1716.3658779344942
     x_R06_T1_A11  once_R06  1
     x_R06_T1_A11  slot_T1_A11  1
-    x_R06_T1_A11  seq_R05_R06_t20  -1
     x_R06_T1_A11  seq_R05_R06_t21  -1
     x_R06_T1_A11  seq_R06_R07_t22  1
-    x_R06_T1_B11  Obj       2056.7188723860618
+    x_R06_T1_B11  Obj       2116.4188723860616
     x_R06_T1_B11  once_R06  1
     x_R06_T1_B11  slot_T1_B11  1
-    x_R06_T1_B11  seq_R05_R06_t20  -1
     x_R06_T1_B11  seq_R05_R06_t21  -1
     x_R06_T1_B11  seq_R06_R07_t22  1
     x_R06_T1_B11  seq_R06_R07_t23  1
     x_R06_T1_B11  cap_T1_B10  1
-    x_R06_T1_A12  Obj       2456.771866837631
+    x_R06_T1_A12  Obj       2516.4718668376308
     x_R06_T1_A12  once_R06  1
     x_R06_T1_A12  slot_T1_A12  1
-    x_R06_T1_A12  seq_R05_R06_t20  -1
     x_R06_T1_A12  seq_R05_R06_t21  -1
     x_R06_T1_A12  seq_R06_R07_t22  1
     x_R06_T1_A12  seq_R06_R07_t23  1
     x_R06_T1_A12  seq_R06_R07_t24  1
-    x_R06_T1_B12  Obj       2856.8248612891985
+    x_R06_T1_B12  Obj       2916.5248612891983
     x_R06_T1_B12  once_R06  1
     x_R06_T1_B12  slot_T1_B12  1
-    x_R06_T1_B12  seq_R05_R06_t20  -1
     x_R06_T1_B12  seq_R05_R06_t21  -1
     x_R06_T1_B12  seq_R06_R07_t22  1
     x_R06_T1_B12  seq_R06_R07_t23  1
     x_R06_T1_B12  seq_R06_R07_t24  1
     x_R06_T1_B12  seq_R06_R07_t25  1
     x_R06_T1_B12  cap_T1_B10  1
-    x_R07_T1_B10  Obj       1114.9128834829271
+    x_R07_T1_B10  Obj       1279.2128834829273
     x_R07_T1_B10  once_R07  1
     x_R07_T1_B10  slot_T1_B10  1
-    x_R07_T1_A11  Obj       1514.9658779344945
+    x_R07_T1_A11  Obj       1679.2658779344947
     x_R07_T1_A11  once_R07  1
     x_R07_T1_A11  slot_T1_A11  1
     x_R07_T1_A11  seq_R06_R07_t22  -1
     x_R07_T1_A11  seq_R07_R08_t22  1
-    x_R07_T1_B11  Obj       1915.018872386062
+    x_R07_T1_B11  Obj       2079.3188723860621
     x_R07_T1_B11  once_R07  1
     x_R07_T1_B11  slot_T1_B11  1
     x_R07_T1_B11  seq_R06_R07_t22  -1
     x_R07_T1_B11  seq_R06_R07_t23  -1
     x_R07_T1_B11  seq_R07_R08_t22  1
     x_R07_T1_B11  seq_R07_R08_t23  1
-    x_R07_T1_A12  Obj       2315.0718668376312
+    x_R07_T1_A12  Obj       2479.3718668376314
     x_R07_T1_A12  once_R07  1
     x_R07_T1_A12  slot_T1_A12  1
     x_R07_T1_A12  seq_R06_R07_t22  -1
@@ -266,7 +264,7 @@ COLUMNS
     x_R07_T1_A12  seq_R07_R08_t22  1
     x_R07_T1_A12  seq_R07_R08_t23  1
     x_R07_T1_A12  seq_R07_R08_t24  1
-    x_R07_T1_B12  Obj       2715.1248612891986
+    x_R07_T1_B12  Obj       2879.4248612891988
     x_R07_T1_B12  once_R07  1
     x_R07_T1_B12  slot_T1_B12  1
     x_R07_T1_B12  seq_R06_R07_t22  -1
@@ -277,27 +275,27 @@ COLUMNS
     x_R07_T1_B12  seq_R07_R08_t23  1
     x_R07_T1_B12  seq_R07_R08_t24  1
     x_R07_T1_B12  seq_R07_R08_t25  1
-    x_R08_T1_B10  Obj       779.21288348292728
+    x_R08_T1_B10  Obj       944.01288348292655
     x_R08_T1_B10  once_R08  1
     x_R08_T1_B10  slot_T1_B10  1
     x_R08_T1_B10  cap_T1_B10  1
-    x_R08_T1_A11  Obj       1179.2658779344947
+    x_R08_T1_A11  Obj       1344.065877934494
     x_R08_T1_A11  once_R08  1
     x_R08_T1_A11  slot_T1_A11  1
     x_R08_T1_A11  seq_R07_R08_t22  -1
-    x_R08_T1_B11  Obj       1579.3188723860621
+    x_R08_T1_B11  Obj       1744.1188723860614
     x_R08_T1_B11  once_R08  1
     x_R08_T1_B11  slot_T1_B11  1
     x_R08_T1_B11  seq_R07_R08_t22  -1
     x_R08_T1_B11  seq_R07_R08_t23  -1
     x_R08_T1_B11  cap_T1_B10  1
-    x_R08_T1_A12  Obj       1979.3718668376314
+    x_R08_T1_A12  Obj       2144.1718668376307
     x_R08_T1_A12  once_R08  1
     x_R08_T1_A12  slot_T1_A12  1
     x_R08_T1_A12  seq_R07_R08_t22  -1
     x_R08_T1_A12  seq_R07_R08_t23  -1
     x_R08_T1_A12  seq_R07_R08_t24  -1
-    x_R08_T1_B12  Obj       2379.4248612891988
+    x_R08_T1_B12  Obj       2544.2248612891981
     x_R08_T1_B12  once_R08  1
     x_R08_T1_B12  slot_T1_B12  1
     x_R08_T1_B12  seq_R07_R08_t22  -1
@@ -306,7 +304,7 @@ COLUMNS
     x_R08_T1_B12  seq_R07_R08_t25  -1
     x_R08_T1_B12  seq_R08_R09_t25  1
     x_R08_T1_B12  cap_T1_B10  1
-    x_R08_T1_A13  Obj       2779.4778557407662
+    x_R08_T1_A13  Obj       2944.2778557407655
     x_R08_T1_A13  once_R08  1
     x_R08_T1_A13  slot_T1_A13  1
     x_R08_T1_A13  seq_R07_R08_t22  -1
@@ -315,7 +313,7 @@ COLUMNS
     x_R08_T1_A13  seq_R07_R08_t25  -1
     x_R08_T1_A13  seq_R08_R09_t25  1
     x_R08_T1_A13  seq_R08_R09_t26  1
-    x_R08_T1_B13  Obj       3179.5308501923337
+    x_R08_T1_B13  Obj       3344.3308501923329
     x_R08_T1_B13  once_R08  1
     x_R08_T1_B13  slot_T1_B13  1
     x_R08_T1_B13  seq_R07_R08_t22  -1
@@ -326,7 +324,7 @@ COLUMNS
     x_R08_T1_B13  seq_R08_R09_t26  1
     x_R08_T1_B13  seq_R08_R09_t27  1
     x_R08_T1_B13  cap_T1_B10  1
-    x_R08_T1_A14  Obj       3579.5838446439029
+    x_R08_T1_A14  Obj       3744.3838446439022
     x_R08_T1_A14  once_R08  1
     x_R08_T1_A14  slot_T1_A14  1
     x_R08_T1_A14  seq_R07_R08_t22  -1
@@ -337,17 +335,30 @@ COLUMNS
     x_R08_T1_A14  seq_R08_R09_t26  1
     x_R08_T1_A14  seq_R08_R09_t27  1
     x_R08_T1_A14  seq_R08_R09_t28  1
-    x_R09_T1_A12  Obj       614.5718668376303
+    x_R08_T1_B14  Obj       4144.4368390954696
+    x_R08_T1_B14  once_R08  1
+    x_R08_T1_B14  slot_T1_B14  1
+    x_R08_T1_B14  seq_R07_R08_t22  -1
+    x_R08_T1_B14  seq_R07_R08_t23  -1
+    x_R08_T1_B14  seq_R07_R08_t24  -1
+    x_R08_T1_B14  seq_R07_R08_t25  -1
+    x_R08_T1_B14  seq_R08_R09_t25  1
+    x_R08_T1_B14  seq_R08_R09_t26  1
+    x_R08_T1_B14  seq_R08_R09_t27  1
+    x_R08_T1_B14  seq_R08_R09_t28  1
+    x_R08_T1_B14  seq_R08_R09_t29  1
+    x_R08_T1_B14  cap_T1_B10  1
+    x_R09_T1_A12  Obj       635.77186683763102
     x_R09_T1_A12  once_R09  1
     x_R09_T1_A12  slot_T1_A12  1
     x_R09_T1_A12  seq_R09_R10_t24  1
-    x_R09_T1_B12  Obj       1014.6248612891977
+    x_R09_T1_B12  Obj       1035.8248612891985
     x_R09_T1_B12  once_R09  1
     x_R09_T1_B12  slot_T1_B12  1
     x_R09_T1_B12  seq_R08_R09_t25  -1
     x_R09_T1_B12  seq_R09_R10_t24  1
     x_R09_T1_B12  seq_R09_R10_t25  1
-    x_R09_T1_A13  Obj       1414.6778557407652
+    x_R09_T1_A13  Obj       1435.8778557407659
     x_R09_T1_A13  once_R09  1
     x_R09_T1_A13  slot_T1_A13  1
     x_R09_T1_A13  seq_R08_R09_t25  -1
@@ -355,7 +366,7 @@ COLUMNS
     x_R09_T1_A13  seq_R09_R10_t24  1
     x_R09_T1_A13  seq_R09_R10_t25  1
     x_R09_T1_A13  seq_R09_R10_t26  1
-    x_R09_T1_B13  Obj       1814.7308501923326
+    x_R09_T1_B13  Obj       1835.9308501923333
     x_R09_T1_B13  once_R09  1
     x_R09_T1_B13  slot_T1_B13  1
     x_R09_T1_B13  seq_R08_R09_t25  -1
@@ -365,7 +376,7 @@ COLUMNS
     x_R09_T1_B13  seq_R09_R10_t25  1
     x_R09_T1_B13  seq_R09_R10_t26  1
     x_R09_T1_B13  seq_R09_R10_t27  1
-    x_R09_T1_A14  Obj       2214.7838446439018
+    x_R09_T1_A14  Obj       2235.9838446439026
     x_R09_T1_A14  once_R09  1
     x_R09_T1_A14  slot_T1_A14  1
     x_R09_T1_A14  seq_R08_R09_t25  -1
@@ -377,25 +388,25 @@ COLUMNS
     x_R09_T1_A14  seq_R09_R10_t26  1
     x_R09_T1_A14  seq_R09_R10_t27  1
     x_R09_T1_A14  seq_R09_R10_t28  1
-    x_R10_T1_B11  Obj       1531.3188723860621
+    x_R10_T1_B11  Obj       1581.2188723860618
     x_R10_T1_B11  once_R10  1
     x_R10_T1_B11  slot_T1_B11  1
-    x_R10_T1_A12  Obj       1931.3718668376314
+    x_R10_T1_A12  Obj       1981.271866837631
     x_R10_T1_A12  once_R10  1
     x_R10_T1_A12  slot_T1_A12  1
     x_R10_T1_A12  seq_R09_R10_t24  -1
-    x_R10_T1_B12  Obj       2331.4248612891988
+    x_R10_T1_B12  Obj       2381.3248612891985
     x_R10_T1_B12  once_R10  1
     x_R10_T1_B12  slot_T1_B12  1
     x_R10_T1_B12  seq_R09_R10_t24  -1
     x_R10_T1_B12  seq_R09_R10_t25  -1
-    x_R10_T1_A13  Obj       2731.4778557407662
+    x_R10_T1_A13  Obj       2781.3778557407659
     x_R10_T1_A13  once_R10  1
     x_R10_T1_A13  slot_T1_A13  1
     x_R10_T1_A13  seq_R09_R10_t24  -1
     x_R10_T1_A13  seq_R09_R10_t25  -1
     x_R10_T1_A13  seq_R09_R10_t26  -1
-    x_R10_T1_B13  Obj       3131.5308501923337
+    x_R10_T1_B13  Obj       3181.4308501923333
     x_R10_T1_B13  once_R10  1
     x_R10_T1_B13  slot_T1_B13  1
     x_R10_T1_B13  seq_R09_R10_t24  -1
@@ -403,47 +414,47 @@ COLUMNS
     x_R10_T1_B13  seq_R09_R10_t26  -1
     x_R10_T1_B13  seq_R09_R10_t27  -1
     x_R10_T1_B13  seq_R10_R11_t27  1
-    x_R11_T1_A13  Obj       1043.3778557407659
+    x_R11_T1_A13  Obj       1139.0778557407666
     x_R11_T1_A13  once_R11  1
     x_R11_T1_A13  slot_T1_A13  1
-    x_R11_T1_B13  Obj       1443.4308501923333
+    x_R11_T1_B13  Obj       1539.130850192334
     x_R11_T1_B13  once_R11  1
     x_R11_T1_B13  slot_T1_B13  1
     x_R11_T1_B13  seq_R10_R11_t27  -1
     x_R11_T1_B13  seq_R11_R12_t27  1
-    x_R11_T1_A14  Obj       1843.4838446439026
+    x_R11_T1_A14  Obj       1939.1838446439033
     x_R11_T1_A14  once_R11  1
     x_R11_T1_A14  slot_T1_A14  1
     x_R11_T1_A14  seq_R10_R11_t27  -1
     x_R11_T1_A14  seq_R11_R12_t27  1
     x_R11_T1_A14  seq_R11_R12_t28  1
-    x_R11_T1_B14  Obj       2243.53683909547
+    x_R11_T1_B14  Obj       2339.2368390954707
     x_R11_T1_B14  once_R11  1
     x_R11_T1_B14  slot_T1_B14  1
     x_R11_T1_B14  seq_R10_R11_t27  -1
     x_R11_T1_B14  seq_R11_R12_t27  1
     x_R11_T1_B14  seq_R11_R12_t28  1
     x_R11_T1_B14  seq_R11_R12_t29  1
-    x_R11_T1_A15  Obj       2643.5898335470374
+    x_R11_T1_A15  Obj       2739.2898335470381
     x_R11_T1_A15  once_R11  1
     x_R11_T1_A15  seq_R10_R11_t27  -1
     x_R11_T1_A15  seq_R11_R12_t27  1
     x_R11_T1_A15  seq_R11_R12_t28  1
     x_R11_T1_A15  seq_R11_R12_t29  1
     x_R11_T1_A15  seq_R11_R12_t30  1
-    x_R12_T1_A13  Obj       774.87785574076588
+    x_R12_T1_A13  Obj       926.77785574076552
     x_R12_T1_A13  once_R12  1
     x_R12_T1_A13  slot_T1_A13  1
-    x_R12_T1_B13  Obj       1174.9308501923333
+    x_R12_T1_B13  Obj       1326.8308501923329
     x_R12_T1_B13  once_R12  1
     x_R12_T1_B13  slot_T1_B13  1
     x_R12_T1_B13  seq_R11_R12_t27  -1
-    x_R12_T1_A14  Obj       1574.9838446439026
+    x_R12_T1_A14  Obj       1726.8838446439022
     x_R12_T1_A14  once_R12  1
     x_R12_T1_A14  slot_T1_A14  1
     x_R12_T1_A14  seq_R11_R12_t27  -1
     x_R12_T1_A14  seq_R11_R12_t28  -1
-    x_R12_T1_B14  Obj       1975.03683909547
+    x_R12_T1_B14  Obj       2126.9368390954696
     x_R12_T1_B14  once_R12  1
     x_R12_T1_B14  slot_T1_B14  1
     x_R12_T1_B14  seq_R11_R12_t27  -1
@@ -485,6 +496,7 @@ BOUNDS
  BV BOUND     x_R01_T1_B7
  BV BOUND     x_R01_T1_A8
  BV BOUND     x_R01_T1_B8
+ BV BOUND     x_R01_T1_A9
  BV BOUND     x_R02_T1_B7
  BV BOUND     x_R02_T1_A8
  BV BOUND     x_R02_T1_B8
@@ -506,7 +518,6 @@ BOUNDS
  BV BOUND     x_R05_T1_B9
  BV BOUND     x_R05_T1_A10
  BV BOUND     x_R05_T1_B10
- BV BOUND     x_R06_T1_B9
  BV BOUND     x_R06_T1_A10
  BV BOUND     x_R06_T1_B10
  BV BOUND     x_R06_T1_A11
@@ -526,6 +537,7 @@ BOUNDS
  BV BOUND     x_R08_T1_A13
  BV BOUND     x_R08_T1_B13
  BV BOUND     x_R08_T1_A14
+ BV BOUND     x_R08_T1_B14
  BV BOUND     x_R09_T1_A12
  BV BOUND     x_R09_T1_B12
  BV BOUND     x_R09_T1_A13

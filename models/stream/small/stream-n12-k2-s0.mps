@@ -13,6 +13,7 @@ ROWS
  E  once_R10
  E  once_R11
  E  once_R12
+ L  slot_T1_B5
  L  slot_T1_A6
  L  slot_T1_B6
  L  slot_T2_B6
@@ -48,6 +49,7 @@ ROWS
  L  seq_R02_R03_t32
  L  seq_R02_R03_t33
  L  seq_R02_R03_t34
+ L  seq_R02_R03_t38
  L  seq_R03_R04_t31
  L  seq_R03_R04_t32
  L  seq_R03_R04_t33
@@ -61,8 +63,10 @@ ROWS
  L  seq_R03_R04_t41
  L  seq_R03_R04_t42
  L  seq_R04_R05_t32
+ L  seq_R04_R05_t33
  L  seq_R04_R05_t34
  L  seq_R04_R05_t36
+ L  seq_R04_R05_t37
  L  seq_R04_R05_t38
  L  seq_R05_R06_t35
  L  seq_R05_R06_t37
@@ -99,29 +103,29 @@ ROWS
  L  seq_R10_R11_t42
  L  seq_R10_R11_t44
  L  seq_R10_R11_t46
- L  seq_R11_R12_t39
+ L  seq_R10_R11_t48
  L  seq_R11_R12_t41
  L  seq_R11_R12_t43
  L  cap_T1_B8
  L  cap_T2_A8
 COLUMNS
     MARK0000  'MARKER'                 'INTORG'
-    x_R01_T2_B6  Obj       1188.6154250961672
+    x_R01_T2_B6  Obj       1218.1154250961672
     x_R01_T2_B6  once_R01  1
     x_R01_T2_B6  slot_T2_B6  1
     x_R01_T2_B6  seq_R01_R02_t27  1
-    x_R01_T2_A7  Obj       1588.6684195477346
+    x_R01_T2_A7  Obj       1618.1684195477346
     x_R01_T2_A7  once_R01  1
     x_R01_T2_A7  slot_T2_A7  1
     x_R01_T2_A7  seq_R01_R02_t27  1
     x_R01_T2_A7  seq_R01_R02_t29  1
-    x_R01_T2_B7  Obj       1988.721413999303
+    x_R01_T2_B7  Obj       2018.221413999303
     x_R01_T2_B7  once_R01  1
     x_R01_T2_B7  slot_T2_B7  1
     x_R01_T2_B7  seq_R01_R02_t27  1
     x_R01_T2_B7  seq_R01_R02_t29  1
     x_R01_T2_B7  seq_R01_R02_t31  1
-    x_R01_T2_A8  Obj       2388.7744084508704
+    x_R01_T2_A8  Obj       2418.2744084508704
     x_R01_T2_A8  once_R01  1
     x_R01_T2_A8  slot_T2_A8  1
     x_R01_T2_A8  seq_R01_R02_t27  1
@@ -129,7 +133,7 @@ COLUMNS
     x_R01_T2_A8  seq_R01_R02_t31  1
     x_R01_T2_A8  seq_R01_R02_t33  1
     x_R01_T2_A8  cap_T2_A8  1
-    x_R01_T2_B8  Obj       2788.8274029024387
+    x_R01_T2_B8  Obj       2818.3274029024387
     x_R01_T2_B8  once_R01  1
     x_R01_T2_B8  slot_T2_B8  1
     x_R01_T2_B8  seq_R01_R02_t27  1
@@ -137,7 +141,7 @@ COLUMNS
     x_R01_T2_B8  seq_R01_R02_t31  1
     x_R01_T2_B8  seq_R01_R02_t33  1
     x_R01_T2_B8  seq_R01_R02_t35  1
-    x_R01_T2_A9  Obj       3188.8803973540062
+    x_R01_T2_A9  Obj       3218.3803973540062
     x_R01_T2_A9  once_R01  1
     x_R01_T2_A9  slot_T2_A9  1
     x_R01_T2_A9  seq_R01_R02_t27  1
@@ -147,25 +151,28 @@ COLUMNS
     x_R01_T2_A9  seq_R01_R02_t35  1
     x_R01_T2_A9  seq_R01_R02_t37  1
     x_R01_T2_A9  cap_T2_A8  1
-    x_R02_T1_A6  Obj       1337.7359334188154
+    x_R02_T1_B5  Obj       1134.0829389672472
+    x_R02_T1_B5  once_R02  1
+    x_R02_T1_B5  slot_T1_B5  1
+    x_R02_T1_A6  Obj       1534.1359334188155
     x_R02_T1_A6  once_R02  1
     x_R02_T1_A6  slot_T1_A6  1
-    x_R02_T1_B6  Obj       1737.7889278703838
+    x_R02_T1_B6  Obj       1934.1889278703838
     x_R02_T1_B6  once_R02  1
     x_R02_T1_B6  slot_T1_B6  1
-    x_R02_T1_A7  Obj       2137.8419223219512
+    x_R02_T1_A7  Obj       2334.2419223219513
     x_R02_T1_A7  once_R02  1
     x_R02_T1_A7  slot_T1_A7  1
     x_R02_T1_A7  seq_R01_R02_t27  -1
     x_R02_T1_A7  seq_R02_R03_t28  1
-    x_R02_T2_A7  Obj       2337.8684195477349
+    x_R02_T2_A7  Obj       2534.268419547735
     x_R02_T2_A7  once_R02  1
     x_R02_T2_A7  slot_T2_A7  1
     x_R02_T2_A7  seq_R01_R02_t27  -1
     x_R02_T2_A7  seq_R01_R02_t29  -1
     x_R02_T2_A7  seq_R02_R03_t28  1
     x_R02_T2_A7  seq_R02_R03_t29  1
-    x_R02_T1_B7  Obj       2537.8949167735195
+    x_R02_T1_B7  Obj       2734.2949167735196
     x_R02_T1_B7  once_R02  1
     x_R02_T1_B7  slot_T1_B7  1
     x_R02_T1_B7  seq_R01_R02_t27  -1
@@ -173,7 +180,7 @@ COLUMNS
     x_R02_T1_B7  seq_R02_R03_t28  1
     x_R02_T1_B7  seq_R02_R03_t29  1
     x_R02_T1_B7  seq_R02_R03_t30  1
-    x_R02_T1_A8  Obj       2937.947911225087
+    x_R02_T1_A8  Obj       3134.347911225087
     x_R02_T1_A8  once_R02  1
     x_R02_T1_A8  slot_T1_A8  1
     x_R02_T1_A8  seq_R01_R02_t27  -1
@@ -183,7 +190,7 @@ COLUMNS
     x_R02_T1_A8  seq_R02_R03_t29  1
     x_R02_T1_A8  seq_R02_R03_t30  1
     x_R02_T1_A8  seq_R02_R03_t32  1
-    x_R02_T2_A8  Obj       3137.9744084508707
+    x_R02_T2_A8  Obj       3334.3744084508708
     x_R02_T2_A8  once_R02  1
     x_R02_T2_A8  slot_T2_A8  1
     x_R02_T2_A8  seq_R01_R02_t27  -1
@@ -196,7 +203,7 @@ COLUMNS
     x_R02_T2_A8  seq_R02_R03_t32  1
     x_R02_T2_A8  seq_R02_R03_t33  1
     x_R02_T2_A8  cap_T2_A8  1
-    x_R02_T1_B8  Obj       3338.0009056766553
+    x_R02_T1_B8  Obj       3534.4009056766554
     x_R02_T1_B8  once_R02  1
     x_R02_T1_B8  slot_T1_B8  1
     x_R02_T1_B8  seq_R01_R02_t27  -1
@@ -210,28 +217,45 @@ COLUMNS
     x_R02_T1_B8  seq_R02_R03_t33  1
     x_R02_T1_B8  seq_R02_R03_t34  1
     x_R02_T1_B8  cap_T1_B8  1
-    x_R03_T1_B6  Obj       846.98892787038403
+    x_R02_T1_B9  Obj       4334.5068945797912
+    x_R02_T1_B9  once_R02  1
+    x_R02_T1_B9  slot_T1_B9  1
+    x_R02_T1_B9  seq_R01_R02_t27  -1
+    x_R02_T1_B9  seq_R01_R02_t29  -1
+    x_R02_T1_B9  seq_R01_R02_t31  -1
+    x_R02_T1_B9  seq_R01_R02_t33  -1
+    x_R02_T1_B9  seq_R01_R02_t35  -1
+    x_R02_T1_B9  seq_R01_R02_t37  -1
+    x_R02_T1_B9  seq_R02_R03_t28  1
+    x_R02_T1_B9  seq_R02_R03_t29  1
+    x_R02_T1_B9  seq_R02_R03_t30  1
+    x_R02_T1_B9  seq_R02_R03_t32  1
+    x_R02_T1_B9  seq_R02_R03_t33  1
+    x_R02_T1_B9  seq_R02_R03_t34  1
+    x_R02_T1_B9  seq_R02_R03_t38  1
+    x_R02_T1_B9  cap_T1_B8  1
+    x_R03_T1_B6  Obj       952.38892787038367
     x_R03_T1_B6  once_R03  1
     x_R03_T1_B6  slot_T1_B6  1
-    x_R03_T2_A7  Obj       1447.0684195477352
+    x_R03_T2_A7  Obj       1552.4684195477348
     x_R03_T2_A7  once_R03  1
     x_R03_T2_A7  slot_T2_A7  1
     x_R03_T2_A7  seq_R02_R03_t28  -1
     x_R03_T2_A7  seq_R02_R03_t29  -1
-    x_R03_T1_B7  Obj       1647.0949167735198
+    x_R03_T1_B7  Obj       1752.4949167735194
     x_R03_T1_B7  once_R03  1
     x_R03_T1_B7  slot_T1_B7  1
     x_R03_T1_B7  seq_R02_R03_t28  -1
     x_R03_T1_B7  seq_R02_R03_t29  -1
     x_R03_T1_B7  seq_R02_R03_t30  -1
-    x_R03_T2_B7  Obj       1847.1214139993035
+    x_R03_T2_B7  Obj       1952.5214139993031
     x_R03_T2_B7  once_R03  1
     x_R03_T2_B7  slot_T2_B7  1
     x_R03_T2_B7  seq_R02_R03_t28  -1
     x_R03_T2_B7  seq_R02_R03_t29  -1
     x_R03_T2_B7  seq_R02_R03_t30  -1
     x_R03_T2_B7  seq_R03_R04_t31  1
-    x_R03_T1_A8  Obj       2047.1479112250872
+    x_R03_T1_A8  Obj       2152.5479112250869
     x_R03_T1_A8  once_R03  1
     x_R03_T1_A8  slot_T1_A8  1
     x_R03_T1_A8  seq_R02_R03_t28  -1
@@ -240,7 +264,7 @@ COLUMNS
     x_R03_T1_A8  seq_R02_R03_t32  -1
     x_R03_T1_A8  seq_R03_R04_t31  1
     x_R03_T1_A8  seq_R03_R04_t32  1
-    x_R03_T2_A8  Obj       2247.1744084508709
+    x_R03_T2_A8  Obj       2352.5744084508706
     x_R03_T2_A8  once_R03  1
     x_R03_T2_A8  slot_T2_A8  1
     x_R03_T2_A8  seq_R02_R03_t28  -1
@@ -252,7 +276,7 @@ COLUMNS
     x_R03_T2_A8  seq_R03_R04_t32  1
     x_R03_T2_A8  seq_R03_R04_t33  1
     x_R03_T2_A8  cap_T2_A8  1
-    x_R03_T1_B8  Obj       2447.2009056766556
+    x_R03_T1_B8  Obj       2552.6009056766552
     x_R03_T1_B8  once_R03  1
     x_R03_T1_B8  slot_T1_B8  1
     x_R03_T1_B8  seq_R02_R03_t28  -1
@@ -266,7 +290,7 @@ COLUMNS
     x_R03_T1_B8  seq_R03_R04_t33  1
     x_R03_T1_B8  seq_R03_R04_t34  1
     x_R03_T1_B8  cap_T1_B8  1
-    x_R03_T2_B8  Obj       2647.2274029024393
+    x_R03_T2_B8  Obj       2752.6274029024389
     x_R03_T2_B8  once_R03  1
     x_R03_T2_B8  slot_T2_B8  1
     x_R03_T2_B8  seq_R02_R03_t28  -1
@@ -280,7 +304,7 @@ COLUMNS
     x_R03_T2_B8  seq_R03_R04_t33  1
     x_R03_T2_B8  seq_R03_R04_t34  1
     x_R03_T2_B8  seq_R03_R04_t35  1
-    x_R03_T1_A9  Obj       2847.253900128223
+    x_R03_T1_A9  Obj       2952.6539001282226
     x_R03_T1_A9  once_R03  1
     x_R03_T1_A9  slot_T1_A9  1
     x_R03_T1_A9  seq_R02_R03_t28  -1
@@ -295,7 +319,7 @@ COLUMNS
     x_R03_T1_A9  seq_R03_R04_t34  1
     x_R03_T1_A9  seq_R03_R04_t35  1
     x_R03_T1_A9  seq_R03_R04_t36  1
-    x_R03_T2_A9  Obj       3047.2803973540067
+    x_R03_T2_A9  Obj       3152.6803973540063
     x_R03_T2_A9  once_R03  1
     x_R03_T2_A9  slot_T2_A9  1
     x_R03_T2_A9  seq_R02_R03_t28  -1
@@ -312,7 +336,7 @@ COLUMNS
     x_R03_T2_A9  seq_R03_R04_t36  1
     x_R03_T2_A9  seq_R03_R04_t37  1
     x_R03_T2_A9  cap_T2_A8  1
-    x_R03_T1_B9  Obj       3247.3068945797913
+    x_R03_T1_B9  Obj       3352.706894579791
     x_R03_T1_B9  once_R03  1
     x_R03_T1_B9  slot_T1_B9  1
     x_R03_T1_B9  seq_R02_R03_t28  -1
@@ -321,6 +345,7 @@ COLUMNS
     x_R03_T1_B9  seq_R02_R03_t32  -1
     x_R03_T1_B9  seq_R02_R03_t33  -1
     x_R03_T1_B9  seq_R02_R03_t34  -1
+    x_R03_T1_B9  seq_R02_R03_t38  -1
     x_R03_T1_B9  seq_R03_R04_t31  1
     x_R03_T1_B9  seq_R03_R04_t32  1
     x_R03_T1_B9  seq_R03_R04_t33  1
@@ -330,7 +355,7 @@ COLUMNS
     x_R03_T1_B9  seq_R03_R04_t37  1
     x_R03_T1_B9  seq_R03_R04_t38  1
     x_R03_T1_B9  cap_T1_B8  1
-    x_R03_T2_B9  Obj       3447.333391805575
+    x_R03_T2_B9  Obj       3552.7333918055747
     x_R03_T2_B9  once_R03  1
     x_R03_T2_B9  slot_T2_B9  1
     x_R03_T2_B9  seq_R02_R03_t28  -1
@@ -339,6 +364,7 @@ COLUMNS
     x_R03_T2_B9  seq_R02_R03_t32  -1
     x_R03_T2_B9  seq_R02_R03_t33  -1
     x_R03_T2_B9  seq_R02_R03_t34  -1
+    x_R03_T2_B9  seq_R02_R03_t38  -1
     x_R03_T2_B9  seq_R03_R04_t31  1
     x_R03_T2_B9  seq_R03_R04_t32  1
     x_R03_T2_B9  seq_R03_R04_t33  1
@@ -348,7 +374,7 @@ COLUMNS
     x_R03_T2_B9  seq_R03_R04_t37  1
     x_R03_T2_B9  seq_R03_R04_t38  1
     x_R03_T2_B9  seq_R03_R04_t39  1
-    x_R03_T1_A10  Obj       3647.3598890313588
+    x_R03_T1_A10  Obj       3752.7598890313584
     x_R03_T1_A10  once_R03  1
     x_R03_T1_A10  slot_T1_A10  1
     x_R03_T1_A10  seq_R02_R03_t28  -1
@@ -357,6 +383,7 @@ COLUMNS
     x_R03_T1_A10  seq_R02_R03_t32  -1
     x_R03_T1_A10  seq_R02_R03_t33  -1
     x_R03_T1_A10  seq_R02_R03_t34  -1
+    x_R03_T1_A10  seq_R02_R03_t38  -1
     x_R03_T1_A10  seq_R03_R04_t31  1
     x_R03_T1_A10  seq_R03_R04_t32  1
     x_R03_T1_A10  seq_R03_R04_t33  1
@@ -367,7 +394,7 @@ COLUMNS
     x_R03_T1_A10  seq_R03_R04_t38  1
     x_R03_T1_A10  seq_R03_R04_t39  1
     x_R03_T1_A10  seq_R03_R04_t40  1
-    x_R03_T2_A10  Obj       3847.3863862571425
+    x_R03_T2_A10  Obj       3952.7863862571421
     x_R03_T2_A10  once_R03  1
     x_R03_T2_A10  slot_T2_A10  1
     x_R03_T2_A10  seq_R02_R03_t28  -1
@@ -376,6 +403,7 @@ COLUMNS
     x_R03_T2_A10  seq_R02_R03_t32  -1
     x_R03_T2_A10  seq_R02_R03_t33  -1
     x_R03_T2_A10  seq_R02_R03_t34  -1
+    x_R03_T2_A10  seq_R02_R03_t38  -1
     x_R03_T2_A10  seq_R03_R04_t31  1
     x_R03_T2_A10  seq_R03_R04_t32  1
     x_R03_T2_A10  seq_R03_R04_t33  1
@@ -388,7 +416,7 @@ COLUMNS
     x_R03_T2_A10  seq_R03_R04_t40  1
     x_R03_T2_A10  seq_R03_R04_t41  1
     x_R03_T2_A10  cap_T2_A8  1
-    x_R03_T1_B10  Obj       4047.4128834829271
+    x_R03_T1_B10  Obj       4152.8128834829267
     x_R03_T1_B10  once_R03  1
     x_R03_T1_B10  slot_T1_B10  1
     x_R03_T1_B10  seq_R02_R03_t28  -1
@@ -397,6 +425,7 @@ COLUMNS
     x_R03_T1_B10  seq_R02_R03_t32  -1
     x_R03_T1_B10  seq_R02_R03_t33  -1
     x_R03_T1_B10  seq_R02_R03_t34  -1
+    x_R03_T1_B10  seq_R02_R03_t38  -1
     x_R03_T1_B10  seq_R03_R04_t31  1
     x_R03_T1_B10  seq_R03_R04_t32  1
     x_R03_T1_B10  seq_R03_R04_t33  1
@@ -410,16 +439,24 @@ COLUMNS
     x_R03_T1_B10  seq_R03_R04_t41  1
     x_R03_T1_B10  seq_R03_R04_t42  1
     x_R03_T1_B10  cap_T1_B8  1
-    x_R04_T1_B7  Obj       1025.2949167735196
+    x_R04_T1_B7  Obj       1217.9949167735194
     x_R04_T1_B7  once_R04  1
     x_R04_T1_B7  slot_T1_B7  1
-    x_R04_T1_A8  Obj       1425.347911225087
+    x_R04_T1_A8  Obj       1618.0479112250869
     x_R04_T1_A8  once_R04  1
     x_R04_T1_A8  slot_T1_A8  1
     x_R04_T1_A8  seq_R03_R04_t31  -1
     x_R04_T1_A8  seq_R03_R04_t32  -1
     x_R04_T1_A8  seq_R04_R05_t32  1
-    x_R04_T1_B8  Obj       1825.4009056766554
+    x_R04_T2_A8  Obj       1818.0744084508706
+    x_R04_T2_A8  once_R04  1
+    x_R04_T2_A8  slot_T2_A8  1
+    x_R04_T2_A8  seq_R03_R04_t31  -1
+    x_R04_T2_A8  seq_R03_R04_t32  -1
+    x_R04_T2_A8  seq_R03_R04_t33  -1
+    x_R04_T2_A8  seq_R04_R05_t32  1
+    x_R04_T2_A8  seq_R04_R05_t33  1
+    x_R04_T1_B8  Obj       2018.1009056766552
     x_R04_T1_B8  once_R04  1
     x_R04_T1_B8  slot_T1_B8  1
     x_R04_T1_B8  seq_R03_R04_t31  -1
@@ -427,9 +464,10 @@ COLUMNS
     x_R04_T1_B8  seq_R03_R04_t33  -1
     x_R04_T1_B8  seq_R03_R04_t34  -1
     x_R04_T1_B8  seq_R04_R05_t32  1
+    x_R04_T1_B8  seq_R04_R05_t33  1
     x_R04_T1_B8  seq_R04_R05_t34  1
     x_R04_T1_B8  cap_T1_B8  1
-    x_R04_T1_A9  Obj       2225.4539001282228
+    x_R04_T1_A9  Obj       2418.1539001282226
     x_R04_T1_A9  once_R04  1
     x_R04_T1_A9  slot_T1_A9  1
     x_R04_T1_A9  seq_R03_R04_t31  -1
@@ -439,9 +477,25 @@ COLUMNS
     x_R04_T1_A9  seq_R03_R04_t35  -1
     x_R04_T1_A9  seq_R03_R04_t36  -1
     x_R04_T1_A9  seq_R04_R05_t32  1
+    x_R04_T1_A9  seq_R04_R05_t33  1
     x_R04_T1_A9  seq_R04_R05_t34  1
     x_R04_T1_A9  seq_R04_R05_t36  1
-    x_R04_T1_B9  Obj       2625.5068945797912
+    x_R04_T2_A9  Obj       2618.1803973540063
+    x_R04_T2_A9  once_R04  1
+    x_R04_T2_A9  slot_T2_A9  1
+    x_R04_T2_A9  seq_R03_R04_t31  -1
+    x_R04_T2_A9  seq_R03_R04_t32  -1
+    x_R04_T2_A9  seq_R03_R04_t33  -1
+    x_R04_T2_A9  seq_R03_R04_t34  -1
+    x_R04_T2_A9  seq_R03_R04_t35  -1
+    x_R04_T2_A9  seq_R03_R04_t36  -1
+    x_R04_T2_A9  seq_R03_R04_t37  -1
+    x_R04_T2_A9  seq_R04_R05_t32  1
+    x_R04_T2_A9  seq_R04_R05_t33  1
+    x_R04_T2_A9  seq_R04_R05_t34  1
+    x_R04_T2_A9  seq_R04_R05_t36  1
+    x_R04_T2_A9  seq_R04_R05_t37  1
+    x_R04_T1_B9  Obj       2818.206894579791
     x_R04_T1_B9  once_R04  1
     x_R04_T1_B9  slot_T1_B9  1
     x_R04_T1_B9  seq_R03_R04_t31  -1
@@ -453,81 +507,90 @@ COLUMNS
     x_R04_T1_B9  seq_R03_R04_t37  -1
     x_R04_T1_B9  seq_R03_R04_t38  -1
     x_R04_T1_B9  seq_R04_R05_t32  1
+    x_R04_T1_B9  seq_R04_R05_t33  1
     x_R04_T1_B9  seq_R04_R05_t34  1
     x_R04_T1_B9  seq_R04_R05_t36  1
+    x_R04_T1_B9  seq_R04_R05_t37  1
     x_R04_T1_B9  seq_R04_R05_t38  1
     x_R04_T1_B9  cap_T1_B8  1
-    x_R05_T2_B7  Obj       783.52141399930315
+    x_R05_T2_B7  Obj       813.52141399930315
     x_R05_T2_B7  once_R05  1
     x_R05_T2_B7  slot_T2_B7  1
-    x_R05_T2_A8  Obj       1183.5744084508706
+    x_R05_T2_A8  Obj       1213.5744084508706
     x_R05_T2_A8  once_R05  1
     x_R05_T2_A8  slot_T2_A8  1
     x_R05_T2_A8  seq_R04_R05_t32  -1
-    x_R05_T2_A8  cap_T2_A8  1
-    x_R05_T2_B8  Obj       1583.6274029024389
+    x_R05_T2_A8  seq_R04_R05_t33  -1
+    x_R05_T2_B8  Obj       1613.6274029024389
     x_R05_T2_B8  once_R05  1
     x_R05_T2_B8  slot_T2_B8  1
     x_R05_T2_B8  seq_R04_R05_t32  -1
+    x_R05_T2_B8  seq_R04_R05_t33  -1
     x_R05_T2_B8  seq_R04_R05_t34  -1
     x_R05_T2_B8  seq_R05_R06_t35  1
-    x_R05_T2_A9  Obj       1983.6803973540063
+    x_R05_T2_A9  Obj       2013.6803973540063
     x_R05_T2_A9  once_R05  1
     x_R05_T2_A9  slot_T2_A9  1
     x_R05_T2_A9  seq_R04_R05_t32  -1
+    x_R05_T2_A9  seq_R04_R05_t33  -1
     x_R05_T2_A9  seq_R04_R05_t34  -1
     x_R05_T2_A9  seq_R04_R05_t36  -1
+    x_R05_T2_A9  seq_R04_R05_t37  -1
     x_R05_T2_A9  seq_R05_R06_t35  1
     x_R05_T2_A9  seq_R05_R06_t37  1
-    x_R05_T2_A9  cap_T2_A8  1
-    x_R05_T2_B9  Obj       2383.7333918055747
+    x_R05_T2_B9  Obj       2413.7333918055747
     x_R05_T2_B9  once_R05  1
     x_R05_T2_B9  slot_T2_B9  1
     x_R05_T2_B9  seq_R04_R05_t32  -1
+    x_R05_T2_B9  seq_R04_R05_t33  -1
     x_R05_T2_B9  seq_R04_R05_t34  -1
     x_R05_T2_B9  seq_R04_R05_t36  -1
+    x_R05_T2_B9  seq_R04_R05_t37  -1
     x_R05_T2_B9  seq_R04_R05_t38  -1
     x_R05_T2_B9  seq_R05_R06_t35  1
     x_R05_T2_B9  seq_R05_R06_t37  1
     x_R05_T2_B9  seq_R05_R06_t39  1
-    x_R05_T2_A10  Obj       2783.7863862571421
+    x_R05_T2_A10  Obj       2813.7863862571421
     x_R05_T2_A10  once_R05  1
     x_R05_T2_A10  slot_T2_A10  1
     x_R05_T2_A10  seq_R04_R05_t32  -1
+    x_R05_T2_A10  seq_R04_R05_t33  -1
     x_R05_T2_A10  seq_R04_R05_t34  -1
     x_R05_T2_A10  seq_R04_R05_t36  -1
+    x_R05_T2_A10  seq_R04_R05_t37  -1
     x_R05_T2_A10  seq_R04_R05_t38  -1
     x_R05_T2_A10  seq_R05_R06_t35  1
     x_R05_T2_A10  seq_R05_R06_t37  1
     x_R05_T2_A10  seq_R05_R06_t39  1
     x_R05_T2_A10  seq_R05_R06_t41  1
-    x_R05_T2_A10  cap_T2_A8  1
-    x_R05_T2_B10  Obj       3183.8393807087095
+    x_R05_T2_B10  Obj       3213.8393807087095
     x_R05_T2_B10  once_R05  1
     x_R05_T2_B10  slot_T2_B10  1
     x_R05_T2_B10  seq_R04_R05_t32  -1
+    x_R05_T2_B10  seq_R04_R05_t33  -1
     x_R05_T2_B10  seq_R04_R05_t34  -1
     x_R05_T2_B10  seq_R04_R05_t36  -1
+    x_R05_T2_B10  seq_R04_R05_t37  -1
     x_R05_T2_B10  seq_R04_R05_t38  -1
     x_R05_T2_B10  seq_R05_R06_t35  1
     x_R05_T2_B10  seq_R05_R06_t37  1
     x_R05_T2_B10  seq_R05_R06_t39  1
     x_R05_T2_B10  seq_R05_R06_t41  1
     x_R05_T2_B10  seq_R05_R06_t43  1
-    x_R06_T2_A8  Obj       588.47440845087112
+    x_R06_T2_A8  Obj       599.37440845087076
     x_R06_T2_A8  once_R06  1
     x_R06_T2_A8  slot_T2_A8  1
-    x_R06_T2_B8  Obj       988.52740290243946
+    x_R06_T2_B8  Obj       999.4274029024391
     x_R06_T2_B8  once_R06  1
     x_R06_T2_B8  slot_T2_B8  1
     x_R06_T2_B8  seq_R05_R06_t35  -1
-    x_R06_T2_A9  Obj       1388.5803973540069
+    x_R06_T2_A9  Obj       1399.4803973540065
     x_R06_T2_A9  once_R06  1
     x_R06_T2_A9  slot_T2_A9  1
     x_R06_T2_A9  seq_R05_R06_t35  -1
     x_R06_T2_A9  seq_R05_R06_t37  -1
     x_R06_T2_A9  seq_R06_R07_t37  1
-    x_R06_T2_B9  Obj       1788.6333918055752
+    x_R06_T2_B9  Obj       1799.5333918055749
     x_R06_T2_B9  once_R06  1
     x_R06_T2_B9  slot_T2_B9  1
     x_R06_T2_B9  seq_R05_R06_t35  -1
@@ -535,22 +598,22 @@ COLUMNS
     x_R06_T2_B9  seq_R05_R06_t39  -1
     x_R06_T2_B9  seq_R06_R07_t37  1
     x_R06_T2_B9  seq_R06_R07_t39  1
-    x_R07_T2_B8  Obj       859.32740290243873
+    x_R07_T2_B8  Obj       871.52740290243946
     x_R07_T2_B8  once_R07  1
     x_R07_T2_B8  slot_T2_B8  1
-    x_R07_T2_A9  Obj       1259.3803973540062
+    x_R07_T2_A9  Obj       1271.5803973540069
     x_R07_T2_A9  once_R07  1
     x_R07_T2_A9  slot_T2_A9  1
     x_R07_T2_A9  seq_R06_R07_t37  -1
     x_R07_T2_A9  seq_R07_R08_t37  1
-    x_R07_T2_B9  Obj       1659.4333918055745
+    x_R07_T2_B9  Obj       1671.6333918055752
     x_R07_T2_B9  once_R07  1
     x_R07_T2_B9  slot_T2_B9  1
     x_R07_T2_B9  seq_R06_R07_t37  -1
     x_R07_T2_B9  seq_R06_R07_t39  -1
     x_R07_T2_B9  seq_R07_R08_t37  1
     x_R07_T2_B9  seq_R07_R08_t39  1
-    x_R07_T2_A10  Obj       2059.4863862571419
+    x_R07_T2_A10  Obj       2071.6863862571427
     x_R07_T2_A10  once_R07  1
     x_R07_T2_A10  slot_T2_A10  1
     x_R07_T2_A10  seq_R06_R07_t37  -1
@@ -558,7 +621,7 @@ COLUMNS
     x_R07_T2_A10  seq_R07_R08_t37  1
     x_R07_T2_A10  seq_R07_R08_t39  1
     x_R07_T2_A10  seq_R07_R08_t41  1
-    x_R07_T2_B10  Obj       2459.5393807087094
+    x_R07_T2_B10  Obj       2471.7393807087101
     x_R07_T2_B10  once_R07  1
     x_R07_T2_B10  slot_T2_B10  1
     x_R07_T2_B10  seq_R06_R07_t37  -1
@@ -567,7 +630,7 @@ COLUMNS
     x_R07_T2_B10  seq_R07_R08_t39  1
     x_R07_T2_B10  seq_R07_R08_t41  1
     x_R07_T2_B10  seq_R07_R08_t43  1
-    x_R07_T2_A11  Obj       2859.5923751602786
+    x_R07_T2_A11  Obj       2871.7923751602793
     x_R07_T2_A11  once_R07  1
     x_R07_T2_A11  slot_T2_A11  1
     x_R07_T2_A11  seq_R06_R07_t37  -1
@@ -577,17 +640,17 @@ COLUMNS
     x_R07_T2_A11  seq_R07_R08_t41  1
     x_R07_T2_A11  seq_R07_R08_t43  1
     x_R07_T2_A11  seq_R07_R08_t45  1
-    x_R08_T1_A9  Obj       976.55390012822318
+    x_R08_T1_A9  Obj       1149.9539001282228
     x_R08_T1_A9  once_R08  1
     x_R08_T1_A9  slot_T1_A9  1
     x_R08_T1_A9  seq_R08_R09_t36  1
-    x_R08_T1_B9  Obj       1376.6068945797915
+    x_R08_T1_B9  Obj       1550.0068945797912
     x_R08_T1_B9  once_R08  1
     x_R08_T1_B9  slot_T1_B9  1
     x_R08_T1_B9  seq_R07_R08_t37  -1
     x_R08_T1_B9  seq_R08_R09_t36  1
     x_R08_T1_B9  seq_R08_R09_t38  1
-    x_R08_T1_A10  Obj       1776.6598890313589
+    x_R08_T1_A10  Obj       1950.0598890313586
     x_R08_T1_A10  once_R08  1
     x_R08_T1_A10  slot_T1_A10  1
     x_R08_T1_A10  seq_R07_R08_t37  -1
@@ -595,7 +658,7 @@ COLUMNS
     x_R08_T1_A10  seq_R08_R09_t36  1
     x_R08_T1_A10  seq_R08_R09_t38  1
     x_R08_T1_A10  seq_R08_R09_t40  1
-    x_R08_T1_B10  Obj       2176.7128834829273
+    x_R08_T1_B10  Obj       2350.1128834829269
     x_R08_T1_B10  once_R08  1
     x_R08_T1_B10  slot_T1_B10  1
     x_R08_T1_B10  seq_R07_R08_t37  -1
@@ -605,7 +668,7 @@ COLUMNS
     x_R08_T1_B10  seq_R08_R09_t38  1
     x_R08_T1_B10  seq_R08_R09_t40  1
     x_R08_T1_B10  seq_R08_R09_t42  1
-    x_R08_T1_A11  Obj       2576.7658779344947
+    x_R08_T1_A11  Obj       2750.1658779344943
     x_R08_T1_A11  once_R08  1
     x_R08_T1_A11  slot_T1_A11  1
     x_R08_T1_A11  seq_R07_R08_t37  -1
@@ -617,7 +680,7 @@ COLUMNS
     x_R08_T1_A11  seq_R08_R09_t40  1
     x_R08_T1_A11  seq_R08_R09_t42  1
     x_R08_T1_A11  seq_R08_R09_t44  1
-    x_R08_T1_B11  Obj       2976.8188723860621
+    x_R08_T1_B11  Obj       3150.2188723860618
     x_R08_T1_B11  once_R08  1
     x_R08_T1_B11  slot_T1_B11  1
     x_R08_T1_B11  seq_R07_R08_t37  -1
@@ -631,7 +694,7 @@ COLUMNS
     x_R08_T1_B11  seq_R08_R09_t42  1
     x_R08_T1_B11  seq_R08_R09_t44  1
     x_R08_T1_B11  seq_R08_R09_t46  1
-    x_R08_T1_A12  Obj       3376.8718668376314
+    x_R08_T1_A12  Obj       3550.271866837631
     x_R08_T1_A12  once_R08  1
     x_R08_T1_A12  slot_T1_A12  1
     x_R08_T1_A12  seq_R07_R08_t37  -1
@@ -646,56 +709,57 @@ COLUMNS
     x_R08_T1_A12  seq_R08_R09_t44  1
     x_R08_T1_A12  seq_R08_R09_t46  1
     x_R08_T1_A12  seq_R08_R09_t48  1
-    x_R09_T1_B5  Obj       1058.5829389672472
+    x_R09_T1_B5  Obj       1196.9829389672473
     x_R09_T1_B5  once_R09  1
-    x_R09_T1_A6  Obj       1458.6359334188155
+    x_R09_T1_B5  slot_T1_B5  1
+    x_R09_T1_A6  Obj       1597.0359334188156
     x_R09_T1_A6  once_R09  1
     x_R09_T1_A6  slot_T1_A6  1
-    x_R09_T2_A6  Obj       1658.6624306445992
+    x_R09_T2_A6  Obj       1797.0624306445993
     x_R09_T2_A6  once_R09  1
-    x_R09_T1_B6  Obj       1858.6889278703838
+    x_R09_T1_B6  Obj       1997.0889278703839
     x_R09_T1_B6  once_R09  1
     x_R09_T1_B6  slot_T1_B6  1
-    x_R09_T2_B6  Obj       2058.7154250961676
+    x_R09_T2_B6  Obj       2197.1154250961677
     x_R09_T2_B6  once_R09  1
     x_R09_T2_B6  slot_T2_B6  1
-    x_R09_T1_A7  Obj       2258.7419223219513
+    x_R09_T1_A7  Obj       2397.1419223219514
     x_R09_T1_A7  once_R09  1
     x_R09_T1_A7  slot_T1_A7  1
-    x_R09_T2_A7  Obj       2458.768419547735
+    x_R09_T2_A7  Obj       2597.1684195477351
     x_R09_T2_A7  once_R09  1
     x_R09_T2_A7  slot_T2_A7  1
-    x_R09_T1_B7  Obj       2658.7949167735196
+    x_R09_T1_B7  Obj       2797.1949167735197
     x_R09_T1_B7  once_R09  1
     x_R09_T1_B7  slot_T1_B7  1
-    x_R09_T2_B7  Obj       2858.8214139993033
+    x_R09_T2_B7  Obj       2997.2214139993034
     x_R09_T2_B7  once_R09  1
     x_R09_T2_B7  slot_T2_B7  1
-    x_R09_T1_A8  Obj       3058.847911225087
+    x_R09_T1_A8  Obj       3197.2479112250871
     x_R09_T1_A8  once_R09  1
     x_R09_T1_A8  slot_T1_A8  1
-    x_R09_T2_A8  Obj       3258.8744084508708
+    x_R09_T2_A8  Obj       3397.2744084508709
     x_R09_T2_A8  once_R09  1
     x_R09_T2_A8  slot_T2_A8  1
     x_R09_T2_A8  cap_T2_A8  1
-    x_R09_T1_B8  Obj       3458.9009056766554
+    x_R09_T1_B8  Obj       3597.3009056766555
     x_R09_T1_B8  once_R09  1
     x_R09_T1_B8  slot_T1_B8  1
     x_R09_T1_B8  cap_T1_B8  1
-    x_R09_T2_B8  Obj       3658.9274029024391
+    x_R09_T2_B8  Obj       3797.3274029024392
     x_R09_T2_B8  once_R09  1
     x_R09_T2_B8  slot_T2_B8  1
-    x_R09_T1_A9  Obj       3858.9539001282228
+    x_R09_T1_A9  Obj       3997.3539001282229
     x_R09_T1_A9  once_R09  1
     x_R09_T1_A9  slot_T1_A9  1
     x_R09_T1_A9  seq_R08_R09_t36  -1
-    x_R09_T2_A9  Obj       4058.9803973540065
+    x_R09_T2_A9  Obj       4197.3803973540071
     x_R09_T2_A9  once_R09  1
     x_R09_T2_A9  slot_T2_A9  1
     x_R09_T2_A9  seq_R08_R09_t36  -1
     x_R09_T2_A9  seq_R09_R10_t37  1
     x_R09_T2_A9  cap_T2_A8  1
-    x_R09_T1_B9  Obj       4259.0068945797912
+    x_R09_T1_B9  Obj       4397.4068945797917
     x_R09_T1_B9  once_R09  1
     x_R09_T1_B9  slot_T1_B9  1
     x_R09_T1_B9  seq_R08_R09_t36  -1
@@ -703,7 +767,7 @@ COLUMNS
     x_R09_T1_B9  seq_R09_R10_t37  1
     x_R09_T1_B9  seq_R09_R10_t38  1
     x_R09_T1_B9  cap_T1_B8  1
-    x_R09_T2_B9  Obj       4459.0333918055749
+    x_R09_T2_B9  Obj       4597.4333918055745
     x_R09_T2_B9  once_R09  1
     x_R09_T2_B9  slot_T2_B9  1
     x_R09_T2_B9  seq_R08_R09_t36  -1
@@ -711,7 +775,7 @@ COLUMNS
     x_R09_T2_B9  seq_R09_R10_t37  1
     x_R09_T2_B9  seq_R09_R10_t38  1
     x_R09_T2_B9  seq_R09_R10_t39  1
-    x_R09_T1_A10  Obj       4659.0598890313586
+    x_R09_T1_A10  Obj       4797.4598890313591
     x_R09_T1_A10  once_R09  1
     x_R09_T1_A10  slot_T1_A10  1
     x_R09_T1_A10  seq_R08_R09_t36  -1
@@ -721,7 +785,7 @@ COLUMNS
     x_R09_T1_A10  seq_R09_R10_t38  1
     x_R09_T1_A10  seq_R09_R10_t39  1
     x_R09_T1_A10  seq_R09_R10_t40  1
-    x_R09_T2_A10  Obj       4859.0863862571423
+    x_R09_T2_A10  Obj       4997.4863862571419
     x_R09_T2_A10  once_R09  1
     x_R09_T2_A10  slot_T2_A10  1
     x_R09_T2_A10  seq_R08_R09_t36  -1
@@ -733,7 +797,7 @@ COLUMNS
     x_R09_T2_A10  seq_R09_R10_t40  1
     x_R09_T2_A10  seq_R09_R10_t41  1
     x_R09_T2_A10  cap_T2_A8  1
-    x_R09_T1_B10  Obj       5059.1128834829269
+    x_R09_T1_B10  Obj       5197.5128834829266
     x_R09_T1_B10  once_R09  1
     x_R09_T1_B10  slot_T1_B10  1
     x_R09_T1_B10  seq_R08_R09_t36  -1
@@ -747,7 +811,7 @@ COLUMNS
     x_R09_T1_B10  seq_R09_R10_t41  1
     x_R09_T1_B10  seq_R09_R10_t42  1
     x_R09_T1_B10  cap_T1_B8  1
-    x_R09_T2_B10  Obj       5259.1393807087097
+    x_R09_T2_B10  Obj       5397.5393807087094
     x_R09_T2_B10  once_R09  1
     x_R09_T2_B10  slot_T2_B10  1
     x_R09_T2_B10  seq_R08_R09_t36  -1
@@ -761,7 +825,7 @@ COLUMNS
     x_R09_T2_B10  seq_R09_R10_t41  1
     x_R09_T2_B10  seq_R09_R10_t42  1
     x_R09_T2_B10  seq_R09_R10_t43  1
-    x_R09_T1_A11  Obj       5459.1658779344943
+    x_R09_T1_A11  Obj       5597.565877934494
     x_R09_T1_A11  once_R09  1
     x_R09_T1_A11  slot_T1_A11  1
     x_R09_T1_A11  seq_R08_R09_t36  -1
@@ -777,7 +841,7 @@ COLUMNS
     x_R09_T1_A11  seq_R09_R10_t42  1
     x_R09_T1_A11  seq_R09_R10_t43  1
     x_R09_T1_A11  seq_R09_R10_t44  1
-    x_R09_T2_A11  Obj       5659.192375160279
+    x_R09_T2_A11  Obj       5797.5923751602786
     x_R09_T2_A11  once_R09  1
     x_R09_T2_A11  slot_T2_A11  1
     x_R09_T2_A11  seq_R08_R09_t36  -1
@@ -795,7 +859,7 @@ COLUMNS
     x_R09_T2_A11  seq_R09_R10_t44  1
     x_R09_T2_A11  seq_R09_R10_t45  1
     x_R09_T2_A11  cap_T2_A8  1
-    x_R09_T1_B11  Obj       5859.2188723860618
+    x_R09_T1_B11  Obj       5997.6188723860614
     x_R09_T1_B11  once_R09  1
     x_R09_T1_B11  slot_T1_B11  1
     x_R09_T1_B11  seq_R08_R09_t36  -1
@@ -815,18 +879,18 @@ COLUMNS
     x_R09_T1_B11  seq_R09_R10_t45  1
     x_R09_T1_B11  seq_R09_R10_t46  1
     x_R09_T1_B11  cap_T1_B8  1
-    x_R10_T1_A9  Obj       939.95390012822281
+    x_R10_T1_A9  Obj       1105.253900128223
     x_R10_T1_A9  once_R10  1
     x_R10_T1_A9  slot_T1_A9  1
     x_R10_T1_A9  seq_R10_R11_t36  1
-    x_R10_T1_B9  Obj       1340.0068945797912
+    x_R10_T1_B9  Obj       1505.3068945797913
     x_R10_T1_B9  once_R10  1
     x_R10_T1_B9  slot_T1_B9  1
     x_R10_T1_B9  seq_R09_R10_t37  -1
     x_R10_T1_B9  seq_R09_R10_t38  -1
     x_R10_T1_B9  seq_R10_R11_t36  1
     x_R10_T1_B9  seq_R10_R11_t38  1
-    x_R10_T1_A10  Obj       1740.0598890313586
+    x_R10_T1_A10  Obj       1905.3598890313588
     x_R10_T1_A10  once_R10  1
     x_R10_T1_A10  slot_T1_A10  1
     x_R10_T1_A10  seq_R09_R10_t37  -1
@@ -836,7 +900,7 @@ COLUMNS
     x_R10_T1_A10  seq_R10_R11_t36  1
     x_R10_T1_A10  seq_R10_R11_t38  1
     x_R10_T1_A10  seq_R10_R11_t40  1
-    x_R10_T1_B10  Obj       2140.1128834829269
+    x_R10_T1_B10  Obj       2305.4128834829271
     x_R10_T1_B10  once_R10  1
     x_R10_T1_B10  slot_T1_B10  1
     x_R10_T1_B10  seq_R09_R10_t37  -1
@@ -849,7 +913,7 @@ COLUMNS
     x_R10_T1_B10  seq_R10_R11_t38  1
     x_R10_T1_B10  seq_R10_R11_t40  1
     x_R10_T1_B10  seq_R10_R11_t42  1
-    x_R10_T1_A11  Obj       2540.1658779344943
+    x_R10_T1_A11  Obj       2705.4658779344945
     x_R10_T1_A11  once_R10  1
     x_R10_T1_A11  slot_T1_A11  1
     x_R10_T1_A11  seq_R09_R10_t37  -1
@@ -865,7 +929,7 @@ COLUMNS
     x_R10_T1_A11  seq_R10_R11_t40  1
     x_R10_T1_A11  seq_R10_R11_t42  1
     x_R10_T1_A11  seq_R10_R11_t44  1
-    x_R10_T1_B11  Obj       2940.2188723860618
+    x_R10_T1_B11  Obj       3105.518872386062
     x_R10_T1_B11  once_R10  1
     x_R10_T1_B11  slot_T1_B11  1
     x_R10_T1_B11  seq_R09_R10_t37  -1
@@ -884,84 +948,91 @@ COLUMNS
     x_R10_T1_B11  seq_R10_R11_t42  1
     x_R10_T1_B11  seq_R10_R11_t44  1
     x_R10_T1_B11  seq_R10_R11_t46  1
-    x_R11_T2_B6  Obj       1122.6154250961672
+    x_R10_T1_A12  Obj       3505.5718668376312
+    x_R10_T1_A12  once_R10  1
+    x_R10_T1_A12  slot_T1_A12  1
+    x_R10_T1_A12  seq_R09_R10_t37  -1
+    x_R10_T1_A12  seq_R09_R10_t38  -1
+    x_R10_T1_A12  seq_R09_R10_t39  -1
+    x_R10_T1_A12  seq_R09_R10_t40  -1
+    x_R10_T1_A12  seq_R09_R10_t41  -1
+    x_R10_T1_A12  seq_R09_R10_t42  -1
+    x_R10_T1_A12  seq_R09_R10_t43  -1
+    x_R10_T1_A12  seq_R09_R10_t44  -1
+    x_R10_T1_A12  seq_R09_R10_t45  -1
+    x_R10_T1_A12  seq_R09_R10_t46  -1
+    x_R10_T1_A12  seq_R10_R11_t36  1
+    x_R10_T1_A12  seq_R10_R11_t38  1
+    x_R10_T1_A12  seq_R10_R11_t40  1
+    x_R10_T1_A12  seq_R10_R11_t42  1
+    x_R10_T1_A12  seq_R10_R11_t44  1
+    x_R10_T1_A12  seq_R10_R11_t46  1
+    x_R10_T1_A12  seq_R10_R11_t48  1
+    x_R11_T2_B6  Obj       1397.8154250961675
     x_R11_T2_B6  once_R11  1
     x_R11_T2_B6  slot_T2_B6  1
-    x_R11_T2_A7  Obj       1522.6684195477346
+    x_R11_T2_A7  Obj       1797.8684195477349
     x_R11_T2_A7  once_R11  1
     x_R11_T2_A7  slot_T2_A7  1
-    x_R11_T2_B7  Obj       1922.721413999303
+    x_R11_T2_B7  Obj       2197.9214139993032
     x_R11_T2_B7  once_R11  1
     x_R11_T2_B7  slot_T2_B7  1
-    x_R11_T2_A8  Obj       2322.7744084508704
+    x_R11_T2_A8  Obj       2597.9744084508707
     x_R11_T2_A8  once_R11  1
     x_R11_T2_A8  slot_T2_A8  1
-    x_R11_T2_B8  Obj       2722.8274029024387
+    x_R11_T2_A8  cap_T2_A8  1
+    x_R11_T2_B8  Obj       2998.027402902439
     x_R11_T2_B8  once_R11  1
     x_R11_T2_B8  slot_T2_B8  1
-    x_R11_T2_A9  Obj       3122.8803973540062
+    x_R11_T2_A9  Obj       3398.0803973540064
     x_R11_T2_A9  once_R11  1
     x_R11_T2_A9  slot_T2_A9  1
     x_R11_T2_A9  seq_R10_R11_t36  -1
-    x_R11_T2_B9  Obj       3522.9333918055745
+    x_R11_T2_A9  cap_T2_A8  1
+    x_R11_T2_B9  Obj       3798.1333918055748
     x_R11_T2_B9  once_R11  1
     x_R11_T2_B9  slot_T2_B9  1
     x_R11_T2_B9  seq_R10_R11_t36  -1
     x_R11_T2_B9  seq_R10_R11_t38  -1
-    x_R11_T2_B9  seq_R11_R12_t39  1
-    x_R11_T2_A10  Obj       3922.9863862571419
+    x_R11_T2_A10  Obj       4198.1863862571427
     x_R11_T2_A10  once_R11  1
     x_R11_T2_A10  slot_T2_A10  1
     x_R11_T2_A10  seq_R10_R11_t36  -1
     x_R11_T2_A10  seq_R10_R11_t38  -1
     x_R11_T2_A10  seq_R10_R11_t40  -1
-    x_R11_T2_A10  seq_R11_R12_t39  1
     x_R11_T2_A10  seq_R11_R12_t41  1
-    x_R11_T2_B10  Obj       4323.0393807087094
+    x_R11_T2_A10  cap_T2_A8  1
+    x_R11_T2_B10  Obj       4598.2393807087101
     x_R11_T2_B10  once_R11  1
     x_R11_T2_B10  slot_T2_B10  1
     x_R11_T2_B10  seq_R10_R11_t36  -1
     x_R11_T2_B10  seq_R10_R11_t38  -1
     x_R11_T2_B10  seq_R10_R11_t40  -1
     x_R11_T2_B10  seq_R10_R11_t42  -1
-    x_R11_T2_B10  seq_R11_R12_t39  1
     x_R11_T2_B10  seq_R11_R12_t41  1
     x_R11_T2_B10  seq_R11_R12_t43  1
-    x_R12_T1_B9  Obj       242.40689457979079
-    x_R12_T1_B9  once_R12  1
-    x_R12_T1_B9  slot_T1_B9  1
-    x_R12_T1_A10  Obj       642.45988903135822
+    x_R12_T1_A10  Obj       742.05988903135858
     x_R12_T1_A10  once_R12  1
     x_R12_T1_A10  slot_T1_A10  1
-    x_R12_T1_A10  seq_R11_R12_t39  -1
-    x_R12_T1_B10  Obj       1042.5128834829266
+    x_R12_T1_B10  Obj       1142.1128834829269
     x_R12_T1_B10  once_R12  1
     x_R12_T1_B10  slot_T1_B10  1
-    x_R12_T1_B10  seq_R11_R12_t39  -1
     x_R12_T1_B10  seq_R11_R12_t41  -1
-    x_R12_T1_A11  Obj       1442.565877934494
+    x_R12_T1_A11  Obj       1542.1658779344943
     x_R12_T1_A11  once_R12  1
     x_R12_T1_A11  slot_T1_A11  1
-    x_R12_T1_A11  seq_R11_R12_t39  -1
     x_R12_T1_A11  seq_R11_R12_t41  -1
     x_R12_T1_A11  seq_R11_R12_t43  -1
-    x_R12_T1_B11  Obj       1842.6188723860614
+    x_R12_T1_B11  Obj       1942.2188723860618
     x_R12_T1_B11  once_R12  1
     x_R12_T1_B11  slot_T1_B11  1
-    x_R12_T1_B11  seq_R11_R12_t39  -1
     x_R12_T1_B11  seq_R11_R12_t41  -1
     x_R12_T1_B11  seq_R11_R12_t43  -1
-    x_R12_T1_A12  Obj       2242.6718668376307
+    x_R12_T1_A12  Obj       2342.271866837631
     x_R12_T1_A12  once_R12  1
     x_R12_T1_A12  slot_T1_A12  1
-    x_R12_T1_A12  seq_R11_R12_t39  -1
     x_R12_T1_A12  seq_R11_R12_t41  -1
     x_R12_T1_A12  seq_R11_R12_t43  -1
-    x_R12_T1_B12  Obj       2642.7248612891981
-    x_R12_T1_B12  once_R12  1
-    x_R12_T1_B12  seq_R11_R12_t39  -1
-    x_R12_T1_B12  seq_R11_R12_t41  -1
-    x_R12_T1_B12  seq_R11_R12_t43  -1
     MARK0001  'MARKER'                 'INTEND'
 RHS
     RHS_V     once_R01  1
@@ -976,6 +1047,7 @@ RHS
     RHS_V     once_R10  1
     RHS_V     once_R11  1
     RHS_V     once_R12  1
+    RHS_V     slot_T1_B5  1
     RHS_V     slot_T1_A6  1
     RHS_V     slot_T1_B6  1
     RHS_V     slot_T2_B6  1
@@ -1008,6 +1080,7 @@ BOUNDS
  BV BOUND     x_R01_T2_A8
  BV BOUND     x_R01_T2_B8
  BV BOUND     x_R01_T2_A9
+ BV BOUND     x_R02_T1_B5
  BV BOUND     x_R02_T1_A6
  BV BOUND     x_R02_T1_B6
  BV BOUND     x_R02_T1_A7
@@ -1016,6 +1089,7 @@ BOUNDS
  BV BOUND     x_R02_T1_A8
  BV BOUND     x_R02_T2_A8
  BV BOUND     x_R02_T1_B8
+ BV BOUND     x_R02_T1_B9
  BV BOUND     x_R03_T1_B6
  BV BOUND     x_R03_T2_A7
  BV BOUND     x_R03_T1_B7
@@ -1033,8 +1107,10 @@ BOUNDS
  BV BOUND     x_R03_T1_B10
  BV BOUND     x_R04_T1_B7
  BV BOUND     x_R04_T1_A8
+ BV BOUND     x_R04_T2_A8
  BV BOUND     x_R04_T1_B8
  BV BOUND     x_R04_T1_A9
+ BV BOUND     x_R04_T2_A9
  BV BOUND     x_R04_T1_B9
  BV BOUND     x_R05_T2_B7
  BV BOUND     x_R05_T2_A8
@@ -1090,6 +1166,7 @@ BOUNDS
  BV BOUND     x_R10_T1_B10
  BV BOUND     x_R10_T1_A11
  BV BOUND     x_R10_T1_B11
+ BV BOUND     x_R10_T1_A12
  BV BOUND     x_R11_T2_B6
  BV BOUND     x_R11_T2_A7
  BV BOUND     x_R11_T2_B7
@@ -1099,11 +1176,9 @@ BOUNDS
  BV BOUND     x_R11_T2_B9
  BV BOUND     x_R11_T2_A10
  BV BOUND     x_R11_T2_B10
- BV BOUND     x_R12_T1_B9
  BV BOUND     x_R12_T1_A10
  BV BOUND     x_R12_T1_B10
  BV BOUND     x_R12_T1_A11
  BV BOUND     x_R12_T1_B11
  BV BOUND     x_R12_T1_A12
- BV BOUND     x_R12_T1_B12
 ENDATA

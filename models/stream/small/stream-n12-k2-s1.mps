@@ -85,6 +85,7 @@ ROWS
  L  seq_R07_R08_t38
  L  seq_R07_R08_t40
  L  seq_R07_R08_t42
+ L  seq_R08_R09_t32
  L  seq_R08_R09_t34
  L  seq_R08_R09_t36
  L  seq_R08_R09_t38
@@ -102,58 +103,58 @@ ROWS
  L  seq_R10_R11_t44
  L  seq_R10_R11_t46
  L  seq_R10_R11_t48
+ L  seq_R11_R12_t35
  L  seq_R11_R12_t37
  L  seq_R11_R12_t39
  L  seq_R11_R12_t41
  L  seq_R11_R12_t43
- L  cap_T1_A7
  L  cap_T1_A8
+ L  cap_T1_B7
 COLUMNS
     MARK0000  'MARKER'                 'INTORG'
-    x_R01_T2_A4  Obj       1084.6504528383275
+    x_R01_T2_A4  Obj       1217.1504528383275
     x_R01_T2_A4  once_R01  1
-    x_R01_T1_B4  Obj       1284.6769500641112
+    x_R01_T1_B4  Obj       1417.1769500641112
     x_R01_T1_B4  once_R01  1
     x_R01_T1_B4  slot_T1_B4  1
-    x_R01_T2_B4  Obj       1484.7034472898954
+    x_R01_T2_B4  Obj       1617.2034472898954
     x_R01_T2_B4  once_R01  1
-    x_R01_T1_A5  Obj       1684.7299445156791
+    x_R01_T1_A5  Obj       1817.2299445156791
     x_R01_T1_A5  once_R01  1
     x_R01_T1_A5  slot_T1_A5  1
-    x_R01_T2_A5  Obj       1884.7564417414633
+    x_R01_T2_A5  Obj       2017.2564417414633
     x_R01_T2_A5  once_R01  1
-    x_R01_T1_B5  Obj       2084.782938967247
+    x_R01_T1_B5  Obj       2217.282938967247
     x_R01_T1_B5  once_R01  1
     x_R01_T1_B5  slot_T1_B5  1
-    x_R01_T2_B5  Obj       2284.8094361930307
+    x_R01_T2_B5  Obj       2417.3094361930307
     x_R01_T2_B5  once_R01  1
-    x_R01_T1_A6  Obj       2484.8359334188153
+    x_R01_T1_A6  Obj       2617.3359334188153
     x_R01_T1_A6  once_R01  1
     x_R01_T1_A6  slot_T1_A6  1
-    x_R01_T2_A6  Obj       2684.862430644599
+    x_R01_T2_A6  Obj       2817.362430644599
     x_R01_T2_A6  once_R01  1
     x_R01_T2_A6  slot_T2_A6  1
     x_R01_T2_A6  seq_R01_R02_t25  1
-    x_R01_T1_B6  Obj       2884.8889278703837
+    x_R01_T1_B6  Obj       3017.3889278703837
     x_R01_T1_B6  once_R01  1
     x_R01_T1_B6  slot_T1_B6  1
     x_R01_T1_B6  seq_R01_R02_t25  1
     x_R01_T1_B6  seq_R01_R02_t26  1
-    x_R01_T2_B6  Obj       3084.9154250961674
+    x_R01_T2_B6  Obj       3217.4154250961674
     x_R01_T2_B6  once_R01  1
     x_R01_T2_B6  slot_T2_B6  1
     x_R01_T2_B6  seq_R01_R02_t25  1
     x_R01_T2_B6  seq_R01_R02_t26  1
     x_R01_T2_B6  seq_R01_R02_t27  1
-    x_R01_T1_A7  Obj       3284.9419223219511
+    x_R01_T1_A7  Obj       3417.4419223219511
     x_R01_T1_A7  once_R01  1
     x_R01_T1_A7  slot_T1_A7  1
     x_R01_T1_A7  seq_R01_R02_t25  1
     x_R01_T1_A7  seq_R01_R02_t26  1
     x_R01_T1_A7  seq_R01_R02_t27  1
     x_R01_T1_A7  seq_R01_R02_t28  1
-    x_R01_T1_A7  cap_T1_A7  1
-    x_R01_T2_A7  Obj       3484.9684195477348
+    x_R01_T2_A7  Obj       3617.4684195477348
     x_R01_T2_A7  once_R01  1
     x_R01_T2_A7  slot_T2_A7  1
     x_R01_T2_A7  seq_R01_R02_t25  1
@@ -161,7 +162,7 @@ COLUMNS
     x_R01_T2_A7  seq_R01_R02_t27  1
     x_R01_T2_A7  seq_R01_R02_t28  1
     x_R01_T2_A7  seq_R01_R02_t29  1
-    x_R01_T1_B7  Obj       3684.9949167735194
+    x_R01_T1_B7  Obj       3817.4949167735194
     x_R01_T1_B7  once_R01  1
     x_R01_T1_B7  slot_T1_B7  1
     x_R01_T1_B7  seq_R01_R02_t25  1
@@ -170,7 +171,8 @@ COLUMNS
     x_R01_T1_B7  seq_R01_R02_t28  1
     x_R01_T1_B7  seq_R01_R02_t29  1
     x_R01_T1_B7  seq_R01_R02_t30  1
-    x_R01_T2_B7  Obj       3885.0214139993031
+    x_R01_T1_B7  cap_T1_B7  1
+    x_R01_T2_B7  Obj       4017.5214139993031
     x_R01_T2_B7  once_R01  1
     x_R01_T2_B7  slot_T2_B7  1
     x_R01_T2_B7  seq_R01_R02_t25  1
@@ -180,7 +182,7 @@ COLUMNS
     x_R01_T2_B7  seq_R01_R02_t29  1
     x_R01_T2_B7  seq_R01_R02_t30  1
     x_R01_T2_B7  seq_R01_R02_t31  1
-    x_R01_T1_A8  Obj       4085.0479112250869
+    x_R01_T1_A8  Obj       4217.5479112250869
     x_R01_T1_A8  once_R01  1
     x_R01_T1_A8  slot_T1_A8  1
     x_R01_T1_A8  seq_R01_R02_t25  1
@@ -191,9 +193,8 @@ COLUMNS
     x_R01_T1_A8  seq_R01_R02_t30  1
     x_R01_T1_A8  seq_R01_R02_t31  1
     x_R01_T1_A8  seq_R01_R02_t32  1
-    x_R01_T1_A8  cap_T1_A7  1
     x_R01_T1_A8  cap_T1_A8  1
-    x_R01_T2_A8  Obj       4285.0744084508706
+    x_R01_T2_A8  Obj       4417.5744084508706
     x_R01_T2_A8  once_R01  1
     x_R01_T2_A8  slot_T2_A8  1
     x_R01_T2_A8  seq_R01_R02_t25  1
@@ -205,7 +206,7 @@ COLUMNS
     x_R01_T2_A8  seq_R01_R02_t31  1
     x_R01_T2_A8  seq_R01_R02_t32  1
     x_R01_T2_A8  seq_R01_R02_t33  1
-    x_R01_T1_B8  Obj       4485.1009056766552
+    x_R01_T1_B8  Obj       4617.6009056766552
     x_R01_T1_B8  once_R01  1
     x_R01_T1_B8  slot_T1_B8  1
     x_R01_T1_B8  seq_R01_R02_t25  1
@@ -218,7 +219,8 @@ COLUMNS
     x_R01_T1_B8  seq_R01_R02_t32  1
     x_R01_T1_B8  seq_R01_R02_t33  1
     x_R01_T1_B8  seq_R01_R02_t34  1
-    x_R01_T2_B8  Obj       4685.1274029024389
+    x_R01_T1_B8  cap_T1_B7  1
+    x_R01_T2_B8  Obj       4817.6274029024389
     x_R01_T2_B8  once_R01  1
     x_R01_T2_B8  slot_T2_B8  1
     x_R01_T2_B8  seq_R01_R02_t25  1
@@ -232,22 +234,22 @@ COLUMNS
     x_R01_T2_B8  seq_R01_R02_t33  1
     x_R01_T2_B8  seq_R01_R02_t34  1
     x_R01_T2_B8  seq_R01_R02_t35  1
-    x_R02_T1_A6  Obj       1450.6359334188155
+    x_R02_T1_A6  Obj       1561.4359334188157
     x_R02_T1_A6  once_R02  1
     x_R02_T1_A6  slot_T1_A6  1
-    x_R02_T1_B6  Obj       1850.6889278703838
+    x_R02_T1_B6  Obj       1961.488927870384
     x_R02_T1_B6  once_R02  1
     x_R02_T1_B6  slot_T1_B6  1
     x_R02_T1_B6  seq_R01_R02_t25  -1
     x_R02_T1_B6  seq_R01_R02_t26  -1
-    x_R02_T1_A7  Obj       2250.7419223219513
+    x_R02_T1_A7  Obj       2361.5419223219515
     x_R02_T1_A7  once_R02  1
     x_R02_T1_A7  slot_T1_A7  1
     x_R02_T1_A7  seq_R01_R02_t25  -1
     x_R02_T1_A7  seq_R01_R02_t26  -1
     x_R02_T1_A7  seq_R01_R02_t27  -1
     x_R02_T1_A7  seq_R01_R02_t28  -1
-    x_R02_T1_B7  Obj       2650.7949167735196
+    x_R02_T1_B7  Obj       2761.5949167735198
     x_R02_T1_B7  once_R02  1
     x_R02_T1_B7  slot_T1_B7  1
     x_R02_T1_B7  seq_R01_R02_t25  -1
@@ -257,7 +259,7 @@ COLUMNS
     x_R02_T1_B7  seq_R01_R02_t29  -1
     x_R02_T1_B7  seq_R01_R02_t30  -1
     x_R02_T1_B7  seq_R02_R03_t30  1
-    x_R02_T1_A8  Obj       3050.847911225087
+    x_R02_T1_A8  Obj       3161.6479112250872
     x_R02_T1_A8  once_R02  1
     x_R02_T1_A8  slot_T1_A8  1
     x_R02_T1_A8  seq_R01_R02_t25  -1
@@ -271,7 +273,7 @@ COLUMNS
     x_R02_T1_A8  seq_R02_R03_t30  1
     x_R02_T1_A8  seq_R02_R03_t32  1
     x_R02_T1_A8  cap_T1_A8  1
-    x_R02_T1_B8  Obj       3450.9009056766554
+    x_R02_T1_B8  Obj       3561.7009056766556
     x_R02_T1_B8  once_R02  1
     x_R02_T1_B8  slot_T1_B8  1
     x_R02_T1_B8  seq_R01_R02_t25  -1
@@ -287,7 +289,7 @@ COLUMNS
     x_R02_T1_B8  seq_R02_R03_t30  1
     x_R02_T1_B8  seq_R02_R03_t32  1
     x_R02_T1_B8  seq_R02_R03_t34  1
-    x_R02_T1_A9  Obj       3850.9539001282228
+    x_R02_T1_A9  Obj       3961.753900128223
     x_R02_T1_A9  once_R02  1
     x_R02_T1_A9  slot_T1_A9  1
     x_R02_T1_A9  seq_R01_R02_t25  -1
@@ -306,46 +308,49 @@ COLUMNS
     x_R02_T1_A9  seq_R02_R03_t34  1
     x_R02_T1_A9  seq_R02_R03_t36  1
     x_R02_T1_A9  cap_T1_A8  1
-    x_R03_T2_A7  Obj       652.76841954773499
+    x_R03_T2_A7  Obj       751.96841954773481
     x_R03_T2_A7  once_R03  1
     x_R03_T2_A7  slot_T2_A7  1
     x_R03_T2_A7  seq_R03_R04_t29  1
-    x_R03_T2_A8  Obj       1452.8744084508708
+    x_R03_T2_A8  Obj       1552.0744084508706
     x_R03_T2_A8  once_R03  1
     x_R03_T2_A8  slot_T2_A8  1
     x_R03_T2_A8  seq_R02_R03_t30  -1
     x_R03_T2_A8  seq_R02_R03_t32  -1
     x_R03_T2_A8  seq_R03_R04_t29  1
     x_R03_T2_A8  seq_R03_R04_t33  1
-    x_R04_T1_A6  Obj       935.63593341881551
+    x_R04_T1_B5  Obj       783.78293896724699
+    x_R04_T1_B5  once_R04  1
+    x_R04_T1_B5  slot_T1_B5  1
+    x_R04_T1_A6  Obj       1183.8359334188153
     x_R04_T1_A6  once_R04  1
     x_R04_T1_A6  slot_T1_A6  1
-    x_R04_T1_B6  Obj       1335.6889278703838
+    x_R04_T1_B6  Obj       1583.8889278703837
     x_R04_T1_B6  once_R04  1
     x_R04_T1_B6  slot_T1_B6  1
-    x_R04_T1_A7  Obj       1735.7419223219513
+    x_R04_T1_A7  Obj       1983.9419223219511
     x_R04_T1_A7  once_R04  1
     x_R04_T1_A7  slot_T1_A7  1
-    x_R04_T1_A7  cap_T1_A7  1
-    x_R04_T1_B7  Obj       2135.7949167735196
+    x_R04_T1_B7  Obj       2383.9949167735194
     x_R04_T1_B7  once_R04  1
     x_R04_T1_B7  slot_T1_B7  1
     x_R04_T1_B7  seq_R03_R04_t29  -1
-    x_R04_T1_A8  Obj       2535.847911225087
+    x_R04_T1_B7  cap_T1_B7  1
+    x_R04_T1_A8  Obj       2784.0479112250869
     x_R04_T1_A8  once_R04  1
     x_R04_T1_A8  slot_T1_A8  1
     x_R04_T1_A8  seq_R03_R04_t29  -1
     x_R04_T1_A8  seq_R04_R05_t32  1
-    x_R04_T1_A8  cap_T1_A7  1
     x_R04_T1_A8  cap_T1_A8  1
-    x_R04_T1_B8  Obj       2935.9009056766554
+    x_R04_T1_B8  Obj       3184.1009056766552
     x_R04_T1_B8  once_R04  1
     x_R04_T1_B8  slot_T1_B8  1
     x_R04_T1_B8  seq_R03_R04_t29  -1
     x_R04_T1_B8  seq_R03_R04_t33  -1
     x_R04_T1_B8  seq_R04_R05_t32  1
     x_R04_T1_B8  seq_R04_R05_t34  1
-    x_R04_T1_A9  Obj       3335.9539001282228
+    x_R04_T1_B8  cap_T1_B7  1
+    x_R04_T1_A9  Obj       3584.1539001282226
     x_R04_T1_A9  once_R04  1
     x_R04_T1_A9  slot_T1_A9  1
     x_R04_T1_A9  seq_R03_R04_t29  -1
@@ -353,19 +358,18 @@ COLUMNS
     x_R04_T1_A9  seq_R04_R05_t32  1
     x_R04_T1_A9  seq_R04_R05_t34  1
     x_R04_T1_A9  seq_R04_R05_t36  1
-    x_R04_T1_A9  cap_T1_A7  1
     x_R04_T1_A9  cap_T1_A8  1
-    x_R05_T2_B7  Obj       837.02141399930315
+    x_R05_T2_B7  Obj       888.72141399930297
     x_R05_T2_B7  once_R05  1
     x_R05_T2_B7  slot_T2_B7  1
     x_R05_T2_B7  seq_R05_R06_t31  1
-    x_R05_T2_A8  Obj       1237.0744084508706
+    x_R05_T2_A8  Obj       1288.7744084508704
     x_R05_T2_A8  once_R05  1
     x_R05_T2_A8  slot_T2_A8  1
     x_R05_T2_A8  seq_R04_R05_t32  -1
     x_R05_T2_A8  seq_R05_R06_t31  1
     x_R05_T2_A8  seq_R05_R06_t33  1
-    x_R05_T2_B8  Obj       1637.1274029024389
+    x_R05_T2_B8  Obj       1688.8274029024387
     x_R05_T2_B8  once_R05  1
     x_R05_T2_B8  slot_T2_B8  1
     x_R05_T2_B8  seq_R04_R05_t32  -1
@@ -373,7 +377,7 @@ COLUMNS
     x_R05_T2_B8  seq_R05_R06_t31  1
     x_R05_T2_B8  seq_R05_R06_t33  1
     x_R05_T2_B8  seq_R05_R06_t35  1
-    x_R05_T2_A9  Obj       2037.1803973540063
+    x_R05_T2_A9  Obj       2088.8803973540062
     x_R05_T2_A9  once_R05  1
     x_R05_T2_A9  slot_T2_A9  1
     x_R05_T2_A9  seq_R04_R05_t32  -1
@@ -383,7 +387,7 @@ COLUMNS
     x_R05_T2_A9  seq_R05_R06_t33  1
     x_R05_T2_A9  seq_R05_R06_t35  1
     x_R05_T2_A9  seq_R05_R06_t37  1
-    x_R05_T2_B9  Obj       2437.2333918055747
+    x_R05_T2_B9  Obj       2488.9333918055745
     x_R05_T2_B9  once_R05  1
     x_R05_T2_B9  slot_T2_B9  1
     x_R05_T2_B9  seq_R04_R05_t32  -1
@@ -394,7 +398,7 @@ COLUMNS
     x_R05_T2_B9  seq_R05_R06_t35  1
     x_R05_T2_B9  seq_R05_R06_t37  1
     x_R05_T2_B9  seq_R05_R06_t39  1
-    x_R05_T2_A10  Obj       2837.2863862571421
+    x_R05_T2_A10  Obj       2888.9863862571419
     x_R05_T2_A10  once_R05  1
     x_R05_T2_A10  slot_T2_A10  1
     x_R05_T2_A10  seq_R04_R05_t32  -1
@@ -406,17 +410,17 @@ COLUMNS
     x_R05_T2_A10  seq_R05_R06_t37  1
     x_R05_T2_A10  seq_R05_R06_t39  1
     x_R05_T2_A10  seq_R05_R06_t41  1
-    x_R06_T1_B7  Obj       973.39491677351998
+    x_R06_T1_B7  Obj       1130.6949167735193
     x_R06_T1_B7  once_R06  1
     x_R06_T1_B7  slot_T1_B7  1
     x_R06_T1_B7  seq_R06_R07_t30  1
-    x_R06_T1_A8  Obj       1373.4479112250874
+    x_R06_T1_A8  Obj       1530.7479112250867
     x_R06_T1_A8  once_R06  1
     x_R06_T1_A8  slot_T1_A8  1
     x_R06_T1_A8  seq_R05_R06_t31  -1
     x_R06_T1_A8  seq_R06_R07_t30  1
     x_R06_T1_A8  seq_R06_R07_t32  1
-    x_R06_T2_A8  Obj       1573.4744084508711
+    x_R06_T2_A8  Obj       1730.7744084508704
     x_R06_T2_A8  once_R06  1
     x_R06_T2_A8  slot_T2_A8  1
     x_R06_T2_A8  seq_R05_R06_t31  -1
@@ -424,7 +428,7 @@ COLUMNS
     x_R06_T2_A8  seq_R06_R07_t30  1
     x_R06_T2_A8  seq_R06_R07_t32  1
     x_R06_T2_A8  seq_R06_R07_t33  1
-    x_R06_T1_B8  Obj       1773.5009056766557
+    x_R06_T1_B8  Obj       1930.800905676655
     x_R06_T1_B8  once_R06  1
     x_R06_T1_B8  slot_T1_B8  1
     x_R06_T1_B8  seq_R05_R06_t31  -1
@@ -433,7 +437,7 @@ COLUMNS
     x_R06_T1_B8  seq_R06_R07_t32  1
     x_R06_T1_B8  seq_R06_R07_t33  1
     x_R06_T1_B8  seq_R06_R07_t34  1
-    x_R06_T1_A9  Obj       2173.5539001282232
+    x_R06_T1_A9  Obj       2330.8539001282224
     x_R06_T1_A9  once_R06  1
     x_R06_T1_A9  slot_T1_A9  1
     x_R06_T1_A9  seq_R05_R06_t31  -1
@@ -444,7 +448,7 @@ COLUMNS
     x_R06_T1_A9  seq_R06_R07_t33  1
     x_R06_T1_A9  seq_R06_R07_t34  1
     x_R06_T1_A9  seq_R06_R07_t36  1
-    x_R06_T2_A9  Obj       2373.5803973540069
+    x_R06_T2_A9  Obj       2530.8803973540062
     x_R06_T2_A9  once_R06  1
     x_R06_T2_A9  slot_T2_A9  1
     x_R06_T2_A9  seq_R05_R06_t31  -1
@@ -457,7 +461,7 @@ COLUMNS
     x_R06_T2_A9  seq_R06_R07_t34  1
     x_R06_T2_A9  seq_R06_R07_t36  1
     x_R06_T2_A9  seq_R06_R07_t37  1
-    x_R06_T1_B9  Obj       2573.6068945797915
+    x_R06_T1_B9  Obj       2730.9068945797908
     x_R06_T1_B9  once_R06  1
     x_R06_T1_B9  slot_T1_B9  1
     x_R06_T1_B9  seq_R05_R06_t31  -1
@@ -471,7 +475,7 @@ COLUMNS
     x_R06_T1_B9  seq_R06_R07_t36  1
     x_R06_T1_B9  seq_R06_R07_t37  1
     x_R06_T1_B9  seq_R06_R07_t38  1
-    x_R06_T1_A10  Obj       2973.6598890313589
+    x_R06_T1_A10  Obj       3130.9598890313582
     x_R06_T1_A10  once_R06  1
     x_R06_T1_A10  slot_T1_A10  1
     x_R06_T1_A10  seq_R05_R06_t31  -1
@@ -487,7 +491,7 @@ COLUMNS
     x_R06_T1_A10  seq_R06_R07_t37  1
     x_R06_T1_A10  seq_R06_R07_t38  1
     x_R06_T1_A10  seq_R06_R07_t40  1
-    x_R06_T2_A10  Obj       3173.6863862571427
+    x_R06_T2_A10  Obj       3330.9863862571419
     x_R06_T2_A10  once_R06  1
     x_R06_T2_A10  slot_T2_A10  1
     x_R06_T2_A10  seq_R05_R06_t31  -1
@@ -505,7 +509,7 @@ COLUMNS
     x_R06_T2_A10  seq_R06_R07_t38  1
     x_R06_T2_A10  seq_R06_R07_t40  1
     x_R06_T2_A10  seq_R06_R07_t41  1
-    x_R06_T1_B10  Obj       3373.7128834829273
+    x_R06_T1_B10  Obj       3531.0128834829266
     x_R06_T1_B10  once_R06  1
     x_R06_T1_B10  slot_T1_B10  1
     x_R06_T1_B10  seq_R05_R06_t31  -1
@@ -524,49 +528,49 @@ COLUMNS
     x_R06_T1_B10  seq_R06_R07_t40  1
     x_R06_T1_B10  seq_R06_R07_t41  1
     x_R06_T1_B10  seq_R06_R07_t42  1
-    x_R07_T1_B4  Obj       821.47695006411141
+    x_R07_T1_B4  Obj       908.77695006411159
     x_R07_T1_B4  once_R07  1
     x_R07_T1_B4  slot_T1_B4  1
-    x_R07_T1_A5  Obj       1221.5299445156793
+    x_R07_T1_A5  Obj       1308.8299445156795
     x_R07_T1_A5  once_R07  1
     x_R07_T1_A5  slot_T1_A5  1
-    x_R07_T1_B5  Obj       1621.5829389672472
+    x_R07_T1_B5  Obj       1708.8829389672474
     x_R07_T1_B5  once_R07  1
     x_R07_T1_B5  slot_T1_B5  1
-    x_R07_T1_A6  Obj       2021.6359334188155
+    x_R07_T1_A6  Obj       2108.9359334188157
     x_R07_T1_A6  once_R07  1
     x_R07_T1_A6  slot_T1_A6  1
-    x_R07_T2_A6  Obj       2221.6624306445992
+    x_R07_T2_A6  Obj       2308.9624306445994
     x_R07_T2_A6  once_R07  1
     x_R07_T2_A6  slot_T2_A6  1
-    x_R07_T1_B6  Obj       2421.6889278703838
+    x_R07_T1_B6  Obj       2508.988927870384
     x_R07_T1_B6  once_R07  1
     x_R07_T1_B6  slot_T1_B6  1
-    x_R07_T2_B6  Obj       2621.7154250961676
+    x_R07_T2_B6  Obj       2709.0154250961677
     x_R07_T2_B6  once_R07  1
     x_R07_T2_B6  slot_T2_B6  1
-    x_R07_T1_A7  Obj       2821.7419223219513
+    x_R07_T1_A7  Obj       2909.0419223219515
     x_R07_T1_A7  once_R07  1
     x_R07_T1_A7  slot_T1_A7  1
-    x_R07_T1_A7  cap_T1_A7  1
-    x_R07_T2_A7  Obj       3021.768419547735
+    x_R07_T2_A7  Obj       3109.0684195477352
     x_R07_T2_A7  once_R07  1
     x_R07_T2_A7  slot_T2_A7  1
     x_R07_T2_A7  seq_R07_R08_t29  1
-    x_R07_T1_B7  Obj       3221.7949167735196
+    x_R07_T1_B7  Obj       3309.0949167735198
     x_R07_T1_B7  once_R07  1
     x_R07_T1_B7  slot_T1_B7  1
     x_R07_T1_B7  seq_R06_R07_t30  -1
     x_R07_T1_B7  seq_R07_R08_t29  1
     x_R07_T1_B7  seq_R07_R08_t30  1
-    x_R07_T2_B7  Obj       3421.8214139993033
+    x_R07_T1_B7  cap_T1_B7  1
+    x_R07_T2_B7  Obj       3509.1214139993035
     x_R07_T2_B7  once_R07  1
     x_R07_T2_B7  slot_T2_B7  1
     x_R07_T2_B7  seq_R06_R07_t30  -1
     x_R07_T2_B7  seq_R07_R08_t29  1
     x_R07_T2_B7  seq_R07_R08_t30  1
     x_R07_T2_B7  seq_R07_R08_t31  1
-    x_R07_T1_A8  Obj       3621.847911225087
+    x_R07_T1_A8  Obj       3709.1479112250872
     x_R07_T1_A8  once_R07  1
     x_R07_T1_A8  slot_T1_A8  1
     x_R07_T1_A8  seq_R06_R07_t30  -1
@@ -575,9 +579,8 @@ COLUMNS
     x_R07_T1_A8  seq_R07_R08_t30  1
     x_R07_T1_A8  seq_R07_R08_t31  1
     x_R07_T1_A8  seq_R07_R08_t32  1
-    x_R07_T1_A8  cap_T1_A7  1
     x_R07_T1_A8  cap_T1_A8  1
-    x_R07_T2_A8  Obj       3821.8744084508708
+    x_R07_T2_A8  Obj       3909.1744084508709
     x_R07_T2_A8  once_R07  1
     x_R07_T2_A8  slot_T2_A8  1
     x_R07_T2_A8  seq_R06_R07_t30  -1
@@ -588,7 +591,7 @@ COLUMNS
     x_R07_T2_A8  seq_R07_R08_t31  1
     x_R07_T2_A8  seq_R07_R08_t32  1
     x_R07_T2_A8  seq_R07_R08_t33  1
-    x_R07_T1_B8  Obj       4021.9009056766554
+    x_R07_T1_B8  Obj       4109.2009056766556
     x_R07_T1_B8  once_R07  1
     x_R07_T1_B8  slot_T1_B8  1
     x_R07_T1_B8  seq_R06_R07_t30  -1
@@ -601,7 +604,8 @@ COLUMNS
     x_R07_T1_B8  seq_R07_R08_t32  1
     x_R07_T1_B8  seq_R07_R08_t33  1
     x_R07_T1_B8  seq_R07_R08_t34  1
-    x_R07_T2_B8  Obj       4221.9274029024391
+    x_R07_T1_B8  cap_T1_B7  1
+    x_R07_T2_B8  Obj       4309.2274029024393
     x_R07_T2_B8  once_R07  1
     x_R07_T2_B8  slot_T2_B8  1
     x_R07_T2_B8  seq_R06_R07_t30  -1
@@ -615,7 +619,7 @@ COLUMNS
     x_R07_T2_B8  seq_R07_R08_t33  1
     x_R07_T2_B8  seq_R07_R08_t34  1
     x_R07_T2_B8  seq_R07_R08_t35  1
-    x_R07_T1_A9  Obj       4421.9539001282228
+    x_R07_T1_A9  Obj       4509.253900128223
     x_R07_T1_A9  once_R07  1
     x_R07_T1_A9  slot_T1_A9  1
     x_R07_T1_A9  seq_R06_R07_t30  -1
@@ -631,9 +635,8 @@ COLUMNS
     x_R07_T1_A9  seq_R07_R08_t34  1
     x_R07_T1_A9  seq_R07_R08_t35  1
     x_R07_T1_A9  seq_R07_R08_t36  1
-    x_R07_T1_A9  cap_T1_A7  1
     x_R07_T1_A9  cap_T1_A8  1
-    x_R07_T2_A9  Obj       4621.9803973540065
+    x_R07_T2_A9  Obj       4709.2803973540067
     x_R07_T2_A9  once_R07  1
     x_R07_T2_A9  slot_T2_A9  1
     x_R07_T2_A9  seq_R06_R07_t30  -1
@@ -651,7 +654,7 @@ COLUMNS
     x_R07_T2_A9  seq_R07_R08_t35  1
     x_R07_T2_A9  seq_R07_R08_t36  1
     x_R07_T2_A9  seq_R07_R08_t37  1
-    x_R07_T1_B9  Obj       4822.0068945797912
+    x_R07_T1_B9  Obj       4909.3068945797913
     x_R07_T1_B9  once_R07  1
     x_R07_T1_B9  slot_T1_B9  1
     x_R07_T1_B9  seq_R06_R07_t30  -1
@@ -671,7 +674,8 @@ COLUMNS
     x_R07_T1_B9  seq_R07_R08_t36  1
     x_R07_T1_B9  seq_R07_R08_t37  1
     x_R07_T1_B9  seq_R07_R08_t38  1
-    x_R07_T1_A10  Obj       5222.0598890313586
+    x_R07_T1_B9  cap_T1_B7  1
+    x_R07_T1_A10  Obj       5309.3598890313588
     x_R07_T1_A10  once_R07  1
     x_R07_T1_A10  slot_T1_A10  1
     x_R07_T1_A10  seq_R06_R07_t30  -1
@@ -693,9 +697,8 @@ COLUMNS
     x_R07_T1_A10  seq_R07_R08_t37  1
     x_R07_T1_A10  seq_R07_R08_t38  1
     x_R07_T1_A10  seq_R07_R08_t40  1
-    x_R07_T1_A10  cap_T1_A7  1
     x_R07_T1_A10  cap_T1_A8  1
-    x_R07_T1_B10  Obj       5622.1128834829269
+    x_R07_T1_B10  Obj       5709.4128834829271
     x_R07_T1_B10  once_R07  1
     x_R07_T1_B10  slot_T1_B10  1
     x_R07_T1_B10  seq_R06_R07_t30  -1
@@ -720,25 +723,26 @@ COLUMNS
     x_R07_T1_B10  seq_R07_R08_t38  1
     x_R07_T1_B10  seq_R07_R08_t40  1
     x_R07_T1_B10  seq_R07_R08_t42  1
-    x_R08_T1_A7  Obj       705.14192232195091
+    x_R07_T1_B10  cap_T1_B7  1
+    x_R08_T1_A7  Obj       896.64192232195091
     x_R08_T1_A7  once_R08  1
     x_R08_T1_A7  slot_T1_A7  1
-    x_R08_T1_A7  cap_T1_A7  1
-    x_R08_T1_B7  Obj       1105.1949167735193
+    x_R08_T1_B7  Obj       1296.6949167735193
     x_R08_T1_B7  once_R08  1
     x_R08_T1_B7  slot_T1_B7  1
     x_R08_T1_B7  seq_R07_R08_t29  -1
     x_R08_T1_B7  seq_R07_R08_t30  -1
-    x_R08_T1_A8  Obj       1505.2479112250867
+    x_R08_T1_B7  cap_T1_B7  1
+    x_R08_T1_A8  Obj       1696.7479112250867
     x_R08_T1_A8  once_R08  1
     x_R08_T1_A8  slot_T1_A8  1
     x_R08_T1_A8  seq_R07_R08_t29  -1
     x_R08_T1_A8  seq_R07_R08_t30  -1
     x_R08_T1_A8  seq_R07_R08_t31  -1
     x_R08_T1_A8  seq_R07_R08_t32  -1
-    x_R08_T1_A8  cap_T1_A7  1
+    x_R08_T1_A8  seq_R08_R09_t32  1
     x_R08_T1_A8  cap_T1_A8  1
-    x_R08_T1_B8  Obj       1905.300905676655
+    x_R08_T1_B8  Obj       2096.800905676655
     x_R08_T1_B8  once_R08  1
     x_R08_T1_B8  slot_T1_B8  1
     x_R08_T1_B8  seq_R07_R08_t29  -1
@@ -747,8 +751,10 @@ COLUMNS
     x_R08_T1_B8  seq_R07_R08_t32  -1
     x_R08_T1_B8  seq_R07_R08_t33  -1
     x_R08_T1_B8  seq_R07_R08_t34  -1
+    x_R08_T1_B8  seq_R08_R09_t32  1
     x_R08_T1_B8  seq_R08_R09_t34  1
-    x_R08_T1_A9  Obj       2305.3539001282224
+    x_R08_T1_B8  cap_T1_B7  1
+    x_R08_T1_A9  Obj       2496.8539001282224
     x_R08_T1_A9  once_R08  1
     x_R08_T1_A9  slot_T1_A9  1
     x_R08_T1_A9  seq_R07_R08_t29  -1
@@ -759,11 +765,11 @@ COLUMNS
     x_R08_T1_A9  seq_R07_R08_t34  -1
     x_R08_T1_A9  seq_R07_R08_t35  -1
     x_R08_T1_A9  seq_R07_R08_t36  -1
+    x_R08_T1_A9  seq_R08_R09_t32  1
     x_R08_T1_A9  seq_R08_R09_t34  1
     x_R08_T1_A9  seq_R08_R09_t36  1
-    x_R08_T1_A9  cap_T1_A7  1
     x_R08_T1_A9  cap_T1_A8  1
-    x_R08_T1_B9  Obj       2705.4068945797908
+    x_R08_T1_B9  Obj       2896.9068945797908
     x_R08_T1_B9  once_R08  1
     x_R08_T1_B9  slot_T1_B9  1
     x_R08_T1_B9  seq_R07_R08_t29  -1
@@ -776,10 +782,12 @@ COLUMNS
     x_R08_T1_B9  seq_R07_R08_t36  -1
     x_R08_T1_B9  seq_R07_R08_t37  -1
     x_R08_T1_B9  seq_R07_R08_t38  -1
+    x_R08_T1_B9  seq_R08_R09_t32  1
     x_R08_T1_B9  seq_R08_R09_t34  1
     x_R08_T1_B9  seq_R08_R09_t36  1
     x_R08_T1_B9  seq_R08_R09_t38  1
-    x_R08_T1_A10  Obj       3105.4598890313582
+    x_R08_T1_B9  cap_T1_B7  1
+    x_R08_T1_A10  Obj       3296.9598890313582
     x_R08_T1_A10  once_R08  1
     x_R08_T1_A10  slot_T1_A10  1
     x_R08_T1_A10  seq_R07_R08_t29  -1
@@ -793,13 +801,13 @@ COLUMNS
     x_R08_T1_A10  seq_R07_R08_t37  -1
     x_R08_T1_A10  seq_R07_R08_t38  -1
     x_R08_T1_A10  seq_R07_R08_t40  -1
+    x_R08_T1_A10  seq_R08_R09_t32  1
     x_R08_T1_A10  seq_R08_R09_t34  1
     x_R08_T1_A10  seq_R08_R09_t36  1
     x_R08_T1_A10  seq_R08_R09_t38  1
     x_R08_T1_A10  seq_R08_R09_t40  1
-    x_R08_T1_A10  cap_T1_A7  1
     x_R08_T1_A10  cap_T1_A8  1
-    x_R08_T1_B10  Obj       3505.5128834829266
+    x_R08_T1_B10  Obj       3697.0128834829266
     x_R08_T1_B10  once_R08  1
     x_R08_T1_B10  slot_T1_B10  1
     x_R08_T1_B10  seq_R07_R08_t29  -1
@@ -814,12 +822,14 @@ COLUMNS
     x_R08_T1_B10  seq_R07_R08_t38  -1
     x_R08_T1_B10  seq_R07_R08_t40  -1
     x_R08_T1_B10  seq_R07_R08_t42  -1
+    x_R08_T1_B10  seq_R08_R09_t32  1
     x_R08_T1_B10  seq_R08_R09_t34  1
     x_R08_T1_B10  seq_R08_R09_t36  1
     x_R08_T1_B10  seq_R08_R09_t38  1
     x_R08_T1_B10  seq_R08_R09_t40  1
     x_R08_T1_B10  seq_R08_R09_t42  1
-    x_R08_T1_A11  Obj       3905.565877934494
+    x_R08_T1_B10  cap_T1_B7  1
+    x_R08_T1_A11  Obj       4097.065877934494
     x_R08_T1_A11  once_R08  1
     x_R08_T1_A11  slot_T1_A11  1
     x_R08_T1_A11  seq_R07_R08_t29  -1
@@ -834,38 +844,46 @@ COLUMNS
     x_R08_T1_A11  seq_R07_R08_t38  -1
     x_R08_T1_A11  seq_R07_R08_t40  -1
     x_R08_T1_A11  seq_R07_R08_t42  -1
+    x_R08_T1_A11  seq_R08_R09_t32  1
     x_R08_T1_A11  seq_R08_R09_t34  1
     x_R08_T1_A11  seq_R08_R09_t36  1
     x_R08_T1_A11  seq_R08_R09_t38  1
     x_R08_T1_A11  seq_R08_R09_t40  1
     x_R08_T1_A11  seq_R08_R09_t42  1
     x_R08_T1_A11  seq_R08_R09_t44  1
-    x_R08_T1_A11  cap_T1_A7  1
     x_R08_T1_A11  cap_T1_A8  1
-    x_R09_T2_A8  Obj       448.7744084508704
+    x_R09_T2_B7  Obj       187.82141399930333
+    x_R09_T2_B7  once_R09  1
+    x_R09_T2_B7  slot_T2_B7  1
+    x_R09_T2_A8  Obj       587.87440845087076
     x_R09_T2_A8  once_R09  1
     x_R09_T2_A8  slot_T2_A8  1
-    x_R09_T2_B8  Obj       848.82740290243873
+    x_R09_T2_A8  seq_R08_R09_t32  -1
+    x_R09_T2_B8  Obj       987.9274029024391
     x_R09_T2_B8  once_R09  1
     x_R09_T2_B8  slot_T2_B8  1
+    x_R09_T2_B8  seq_R08_R09_t32  -1
     x_R09_T2_B8  seq_R08_R09_t34  -1
-    x_R09_T2_A9  Obj       1248.8803973540062
+    x_R09_T2_A9  Obj       1387.9803973540065
     x_R09_T2_A9  once_R09  1
     x_R09_T2_A9  slot_T2_A9  1
+    x_R09_T2_A9  seq_R08_R09_t32  -1
     x_R09_T2_A9  seq_R08_R09_t34  -1
     x_R09_T2_A9  seq_R08_R09_t36  -1
     x_R09_T2_A9  seq_R09_R10_t37  1
-    x_R09_T2_B9  Obj       1648.9333918055745
+    x_R09_T2_B9  Obj       1788.0333918055749
     x_R09_T2_B9  once_R09  1
     x_R09_T2_B9  slot_T2_B9  1
+    x_R09_T2_B9  seq_R08_R09_t32  -1
     x_R09_T2_B9  seq_R08_R09_t34  -1
     x_R09_T2_B9  seq_R08_R09_t36  -1
     x_R09_T2_B9  seq_R08_R09_t38  -1
     x_R09_T2_B9  seq_R09_R10_t37  1
     x_R09_T2_B9  seq_R09_R10_t39  1
-    x_R09_T2_A10  Obj       2048.9863862571419
+    x_R09_T2_A10  Obj       2188.0863862571423
     x_R09_T2_A10  once_R09  1
     x_R09_T2_A10  slot_T2_A10  1
+    x_R09_T2_A10  seq_R08_R09_t32  -1
     x_R09_T2_A10  seq_R08_R09_t34  -1
     x_R09_T2_A10  seq_R08_R09_t36  -1
     x_R09_T2_A10  seq_R08_R09_t38  -1
@@ -873,9 +891,10 @@ COLUMNS
     x_R09_T2_A10  seq_R09_R10_t37  1
     x_R09_T2_A10  seq_R09_R10_t39  1
     x_R09_T2_A10  seq_R09_R10_t41  1
-    x_R09_T2_B10  Obj       2449.0393807087094
+    x_R09_T2_B10  Obj       2588.1393807087097
     x_R09_T2_B10  once_R09  1
     x_R09_T2_B10  slot_T2_B10  1
+    x_R09_T2_B10  seq_R08_R09_t32  -1
     x_R09_T2_B10  seq_R08_R09_t34  -1
     x_R09_T2_B10  seq_R08_R09_t36  -1
     x_R09_T2_B10  seq_R08_R09_t38  -1
@@ -885,17 +904,17 @@ COLUMNS
     x_R09_T2_B10  seq_R09_R10_t39  1
     x_R09_T2_B10  seq_R09_R10_t41  1
     x_R09_T2_B10  seq_R09_R10_t43  1
-    x_R10_T1_A9  Obj       764.05390012822318
+    x_R10_T1_A9  Obj       925.55390012822318
     x_R10_T1_A9  once_R10  1
     x_R10_T1_A9  slot_T1_A9  1
     x_R10_T1_A9  seq_R10_R11_t36  1
-    x_R10_T1_B9  Obj       1164.1068945797915
+    x_R10_T1_B9  Obj       1325.6068945797915
     x_R10_T1_B9  once_R10  1
     x_R10_T1_B9  slot_T1_B9  1
     x_R10_T1_B9  seq_R09_R10_t37  -1
     x_R10_T1_B9  seq_R10_R11_t36  1
     x_R10_T1_B9  seq_R10_R11_t38  1
-    x_R10_T1_A10  Obj       1564.1598890313589
+    x_R10_T1_A10  Obj       1725.6598890313589
     x_R10_T1_A10  once_R10  1
     x_R10_T1_A10  slot_T1_A10  1
     x_R10_T1_A10  seq_R09_R10_t37  -1
@@ -903,7 +922,7 @@ COLUMNS
     x_R10_T1_A10  seq_R10_R11_t36  1
     x_R10_T1_A10  seq_R10_R11_t38  1
     x_R10_T1_A10  seq_R10_R11_t40  1
-    x_R10_T1_B10  Obj       1964.2128834829273
+    x_R10_T1_B10  Obj       2125.7128834829273
     x_R10_T1_B10  once_R10  1
     x_R10_T1_B10  slot_T1_B10  1
     x_R10_T1_B10  seq_R09_R10_t37  -1
@@ -913,7 +932,7 @@ COLUMNS
     x_R10_T1_B10  seq_R10_R11_t38  1
     x_R10_T1_B10  seq_R10_R11_t40  1
     x_R10_T1_B10  seq_R10_R11_t42  1
-    x_R10_T1_A11  Obj       2364.2658779344947
+    x_R10_T1_A11  Obj       2525.7658779344947
     x_R10_T1_A11  once_R10  1
     x_R10_T1_A11  slot_T1_A11  1
     x_R10_T1_A11  seq_R09_R10_t37  -1
@@ -925,7 +944,7 @@ COLUMNS
     x_R10_T1_A11  seq_R10_R11_t40  1
     x_R10_T1_A11  seq_R10_R11_t42  1
     x_R10_T1_A11  seq_R10_R11_t44  1
-    x_R10_T1_B11  Obj       2764.3188723860621
+    x_R10_T1_B11  Obj       2925.8188723860621
     x_R10_T1_B11  once_R10  1
     x_R10_T1_B11  seq_R09_R10_t37  -1
     x_R10_T1_B11  seq_R09_R10_t39  -1
@@ -937,7 +956,7 @@ COLUMNS
     x_R10_T1_B11  seq_R10_R11_t42  1
     x_R10_T1_B11  seq_R10_R11_t44  1
     x_R10_T1_B11  seq_R10_R11_t46  1
-    x_R10_T1_A12  Obj       3164.3718668376314
+    x_R10_T1_A12  Obj       3325.8718668376314
     x_R10_T1_A12  once_R10  1
     x_R10_T1_A12  seq_R09_R10_t37  -1
     x_R10_T1_A12  seq_R09_R10_t39  -1
@@ -950,71 +969,84 @@ COLUMNS
     x_R10_T1_A12  seq_R10_R11_t44  1
     x_R10_T1_A12  seq_R10_R11_t46  1
     x_R10_T1_A12  seq_R10_R11_t48  1
-    x_R11_T2_A7  Obj       968.96841954773481
+    x_R11_T2_A7  Obj       1124.1684195477346
     x_R11_T2_A7  once_R11  1
     x_R11_T2_A7  slot_T2_A7  1
-    x_R11_T2_B7  Obj       1369.0214139993031
+    x_R11_T2_B7  Obj       1524.221413999303
     x_R11_T2_B7  once_R11  1
     x_R11_T2_B7  slot_T2_B7  1
-    x_R11_T2_A8  Obj       1769.0744084508706
+    x_R11_T2_A8  Obj       1924.2744084508704
     x_R11_T2_A8  once_R11  1
     x_R11_T2_A8  slot_T2_A8  1
-    x_R11_T2_B8  Obj       2169.1274029024389
+    x_R11_T2_B8  Obj       2324.3274029024387
     x_R11_T2_B8  once_R11  1
     x_R11_T2_B8  slot_T2_B8  1
-    x_R11_T2_A9  Obj       2569.1803973540063
+    x_R11_T2_B8  seq_R11_R12_t35  1
+    x_R11_T2_A9  Obj       2724.3803973540062
     x_R11_T2_A9  once_R11  1
     x_R11_T2_A9  slot_T2_A9  1
     x_R11_T2_A9  seq_R10_R11_t36  -1
+    x_R11_T2_A9  seq_R11_R12_t35  1
     x_R11_T2_A9  seq_R11_R12_t37  1
-    x_R11_T2_B9  Obj       2969.2333918055747
+    x_R11_T2_B9  Obj       3124.4333918055745
     x_R11_T2_B9  once_R11  1
     x_R11_T2_B9  slot_T2_B9  1
     x_R11_T2_B9  seq_R10_R11_t36  -1
     x_R11_T2_B9  seq_R10_R11_t38  -1
+    x_R11_T2_B9  seq_R11_R12_t35  1
     x_R11_T2_B9  seq_R11_R12_t37  1
     x_R11_T2_B9  seq_R11_R12_t39  1
-    x_R11_T2_A10  Obj       3369.2863862571421
+    x_R11_T2_A10  Obj       3524.4863862571419
     x_R11_T2_A10  once_R11  1
     x_R11_T2_A10  slot_T2_A10  1
     x_R11_T2_A10  seq_R10_R11_t36  -1
     x_R11_T2_A10  seq_R10_R11_t38  -1
     x_R11_T2_A10  seq_R10_R11_t40  -1
+    x_R11_T2_A10  seq_R11_R12_t35  1
     x_R11_T2_A10  seq_R11_R12_t37  1
     x_R11_T2_A10  seq_R11_R12_t39  1
     x_R11_T2_A10  seq_R11_R12_t41  1
-    x_R11_T2_B10  Obj       3769.3393807087095
+    x_R11_T2_B10  Obj       3924.5393807087094
     x_R11_T2_B10  once_R11  1
     x_R11_T2_B10  slot_T2_B10  1
     x_R11_T2_B10  seq_R10_R11_t36  -1
     x_R11_T2_B10  seq_R10_R11_t38  -1
     x_R11_T2_B10  seq_R10_R11_t40  -1
     x_R11_T2_B10  seq_R10_R11_t42  -1
+    x_R11_T2_B10  seq_R11_R12_t35  1
     x_R11_T2_B10  seq_R11_R12_t37  1
     x_R11_T2_B10  seq_R11_R12_t39  1
     x_R11_T2_B10  seq_R11_R12_t41  1
     x_R11_T2_B10  seq_R11_R12_t43  1
-    x_R12_T1_A9  Obj       1228.5539001282232
+    x_R12_T1_B8  Obj       995.6009056766552
+    x_R12_T1_B8  once_R12  1
+    x_R12_T1_B8  slot_T1_B8  1
+    x_R12_T1_A9  Obj       1395.6539001282226
     x_R12_T1_A9  once_R12  1
     x_R12_T1_A9  slot_T1_A9  1
-    x_R12_T1_B9  Obj       1628.6068945797915
+    x_R12_T1_A9  seq_R11_R12_t35  -1
+    x_R12_T1_B9  Obj       1795.706894579791
     x_R12_T1_B9  once_R12  1
     x_R12_T1_B9  slot_T1_B9  1
+    x_R12_T1_B9  seq_R11_R12_t35  -1
     x_R12_T1_B9  seq_R11_R12_t37  -1
-    x_R12_T1_A10  Obj       2028.6598890313589
+    x_R12_T1_A10  Obj       2195.7598890313584
     x_R12_T1_A10  once_R12  1
     x_R12_T1_A10  slot_T1_A10  1
+    x_R12_T1_A10  seq_R11_R12_t35  -1
     x_R12_T1_A10  seq_R11_R12_t37  -1
     x_R12_T1_A10  seq_R11_R12_t39  -1
-    x_R12_T1_B10  Obj       2428.7128834829273
+    x_R12_T1_B10  Obj       2595.8128834829267
     x_R12_T1_B10  once_R12  1
     x_R12_T1_B10  slot_T1_B10  1
+    x_R12_T1_B10  seq_R11_R12_t35  -1
     x_R12_T1_B10  seq_R11_R12_t37  -1
     x_R12_T1_B10  seq_R11_R12_t39  -1
     x_R12_T1_B10  seq_R11_R12_t41  -1
-    x_R12_T1_A11  Obj       2828.7658779344947
+    x_R12_T1_A11  Obj       2995.8658779344942
     x_R12_T1_A11  once_R12  1
     x_R12_T1_A11  slot_T1_A11  1
+    x_R12_T1_A11  seq_R11_R12_t35  -1
     x_R12_T1_A11  seq_R11_R12_t37  -1
     x_R12_T1_A11  seq_R11_R12_t39  -1
     x_R12_T1_A11  seq_R11_R12_t41  -1
@@ -1057,8 +1089,8 @@ RHS
     RHS_V     slot_T1_B10  1
     RHS_V     slot_T2_B10  1
     RHS_V     slot_T1_A11  1
-    RHS_V     cap_T1_A7  3
     RHS_V     cap_T1_A8  3
+    RHS_V     cap_T1_B7  3
 BOUNDS
  BV BOUND     x_R01_T2_A4
  BV BOUND     x_R01_T1_B4
@@ -1088,6 +1120,7 @@ BOUNDS
  BV BOUND     x_R02_T1_A9
  BV BOUND     x_R03_T2_A7
  BV BOUND     x_R03_T2_A8
+ BV BOUND     x_R04_T1_B5
  BV BOUND     x_R04_T1_A6
  BV BOUND     x_R04_T1_B6
  BV BOUND     x_R04_T1_A7
@@ -1140,6 +1173,7 @@ BOUNDS
  BV BOUND     x_R08_T1_A10
  BV BOUND     x_R08_T1_B10
  BV BOUND     x_R08_T1_A11
+ BV BOUND     x_R09_T2_B7
  BV BOUND     x_R09_T2_A8
  BV BOUND     x_R09_T2_B8
  BV BOUND     x_R09_T2_A9
@@ -1161,6 +1195,7 @@ BOUNDS
  BV BOUND     x_R11_T2_B9
  BV BOUND     x_R11_T2_A10
  BV BOUND     x_R11_T2_B10
+ BV BOUND     x_R12_T1_B8
  BV BOUND     x_R12_T1_A9
  BV BOUND     x_R12_T1_B9
  BV BOUND     x_R12_T1_A10

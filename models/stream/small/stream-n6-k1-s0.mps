@@ -44,32 +44,31 @@ ROWS
  L  seq_R5_R6_t21
  L  seq_R5_R6_t22
  L  seq_R5_R6_t23
- L  cap_T1_A9
 COLUMNS
     MARK0000  'MARKER'                 'INTORG'
-    x_R1_T1_B6  Obj       1769.7889278703838
+    x_R1_T1_B6  Obj       1876.3889278703837
     x_R1_T1_B6  once_R1   1
     x_R1_T1_B6  slot_T1_B6  1
     x_R1_T1_B6  seq_R1_R2_t13  1
-    x_R1_T1_A7  Obj       2169.8419223219512
+    x_R1_T1_A7  Obj       2276.4419223219511
     x_R1_T1_A7  once_R1   1
     x_R1_T1_A7  slot_T1_A7  1
     x_R1_T1_A7  seq_R1_R2_t13  1
     x_R1_T1_A7  seq_R1_R2_t14  1
-    x_R1_T1_B7  Obj       2569.8949167735195
+    x_R1_T1_B7  Obj       2676.4949167735194
     x_R1_T1_B7  once_R1   1
     x_R1_T1_B7  slot_T1_B7  1
     x_R1_T1_B7  seq_R1_R2_t13  1
     x_R1_T1_B7  seq_R1_R2_t14  1
     x_R1_T1_B7  seq_R1_R2_t15  1
-    x_R1_T1_A8  Obj       2969.947911225087
+    x_R1_T1_A8  Obj       3076.5479112250869
     x_R1_T1_A8  once_R1   1
     x_R1_T1_A8  slot_T1_A8  1
     x_R1_T1_A8  seq_R1_R2_t13  1
     x_R1_T1_A8  seq_R1_R2_t14  1
     x_R1_T1_A8  seq_R1_R2_t15  1
     x_R1_T1_A8  seq_R1_R2_t16  1
-    x_R1_T1_B8  Obj       3370.0009056766553
+    x_R1_T1_B8  Obj       3476.6009056766552
     x_R1_T1_B8  once_R1   1
     x_R1_T1_B8  slot_T1_B8  1
     x_R1_T1_B8  seq_R1_R2_t13  1
@@ -77,7 +76,7 @@ COLUMNS
     x_R1_T1_B8  seq_R1_R2_t15  1
     x_R1_T1_B8  seq_R1_R2_t16  1
     x_R1_T1_B8  seq_R1_R2_t17  1
-    x_R1_T1_A9  Obj       3770.0539001282227
+    x_R1_T1_A9  Obj       3876.6539001282226
     x_R1_T1_A9  once_R1   1
     x_R1_T1_A9  slot_T1_A9  1
     x_R1_T1_A9  seq_R1_R2_t13  1
@@ -86,8 +85,7 @@ COLUMNS
     x_R1_T1_A9  seq_R1_R2_t16  1
     x_R1_T1_A9  seq_R1_R2_t17  1
     x_R1_T1_A9  seq_R1_R2_t18  1
-    x_R1_T1_A9  cap_T1_A9  1
-    x_R1_T1_B9  Obj       4170.1068945797906
+    x_R1_T1_B9  Obj       4276.706894579791
     x_R1_T1_B9  once_R1   1
     x_R1_T1_B9  slot_T1_B9  1
     x_R1_T1_B9  seq_R1_R2_t13  1
@@ -97,31 +95,33 @@ COLUMNS
     x_R1_T1_B9  seq_R1_R2_t17  1
     x_R1_T1_B9  seq_R1_R2_t18  1
     x_R1_T1_B9  seq_R1_R2_t19  1
-    x_R2_T1_A6  Obj       759.93593341881569
+    x_R2_T1_B5  Obj       599.48293896724726
+    x_R2_T1_B5  once_R2   1
+    x_R2_T1_A6  Obj       999.5359334188156
     x_R2_T1_A6  once_R2   1
-    x_R2_T1_B6  Obj       1159.988927870384
+    x_R2_T1_B6  Obj       1399.5889278703839
     x_R2_T1_B6  once_R2   1
     x_R2_T1_B6  slot_T1_B6  1
     x_R2_T1_B6  seq_R1_R2_t13  -1
-    x_R2_T1_A7  Obj       1560.0419223219515
+    x_R2_T1_A7  Obj       1799.6419223219514
     x_R2_T1_A7  once_R2   1
     x_R2_T1_A7  slot_T1_A7  1
     x_R2_T1_A7  seq_R1_R2_t13  -1
     x_R2_T1_A7  seq_R1_R2_t14  -1
-    x_R2_T1_B7  Obj       1960.0949167735198
+    x_R2_T1_B7  Obj       2199.6949167735197
     x_R2_T1_B7  once_R2   1
     x_R2_T1_B7  slot_T1_B7  1
     x_R2_T1_B7  seq_R1_R2_t13  -1
     x_R2_T1_B7  seq_R1_R2_t14  -1
     x_R2_T1_B7  seq_R1_R2_t15  -1
-    x_R2_T1_A8  Obj       2360.1479112250872
+    x_R2_T1_A8  Obj       2599.7479112250871
     x_R2_T1_A8  once_R2   1
     x_R2_T1_A8  slot_T1_A8  1
     x_R2_T1_A8  seq_R1_R2_t13  -1
     x_R2_T1_A8  seq_R1_R2_t14  -1
     x_R2_T1_A8  seq_R1_R2_t15  -1
     x_R2_T1_A8  seq_R1_R2_t16  -1
-    x_R2_T1_B8  Obj       2760.2009056766556
+    x_R2_T1_B8  Obj       2999.8009056766555
     x_R2_T1_B8  once_R2   1
     x_R2_T1_B8  slot_T1_B8  1
     x_R2_T1_B8  seq_R1_R2_t13  -1
@@ -130,29 +130,28 @@ COLUMNS
     x_R2_T1_B8  seq_R1_R2_t16  -1
     x_R2_T1_B8  seq_R1_R2_t17  -1
     x_R2_T1_B8  seq_R2_R3_t17  1
-    x_R3_T1_A8  Obj       1726.5479112250869
+    x_R3_T1_A8  Obj       1900.9479112250874
     x_R3_T1_A8  once_R3   1
     x_R3_T1_A8  slot_T1_A8  1
-    x_R3_T1_B8  Obj       2126.6009056766552
+    x_R3_T1_B8  Obj       2301.0009056766557
     x_R3_T1_B8  once_R3   1
     x_R3_T1_B8  slot_T1_B8  1
     x_R3_T1_B8  seq_R2_R3_t17  -1
     x_R3_T1_B8  seq_R3_R4_t17  1
-    x_R3_T1_A9  Obj       2526.6539001282226
+    x_R3_T1_A9  Obj       2701.0539001282232
     x_R3_T1_A9  once_R3   1
     x_R3_T1_A9  slot_T1_A9  1
     x_R3_T1_A9  seq_R2_R3_t17  -1
     x_R3_T1_A9  seq_R3_R4_t17  1
     x_R3_T1_A9  seq_R3_R4_t18  1
-    x_R3_T1_A9  cap_T1_A9  1
-    x_R3_T1_B9  Obj       2926.706894579791
+    x_R3_T1_B9  Obj       3101.1068945797915
     x_R3_T1_B9  once_R3   1
     x_R3_T1_B9  slot_T1_B9  1
     x_R3_T1_B9  seq_R2_R3_t17  -1
     x_R3_T1_B9  seq_R3_R4_t17  1
     x_R3_T1_B9  seq_R3_R4_t18  1
     x_R3_T1_B9  seq_R3_R4_t19  1
-    x_R3_T1_A10  Obj       3326.7598890313584
+    x_R3_T1_A10  Obj       3501.1598890313589
     x_R3_T1_A10  once_R3   1
     x_R3_T1_A10  slot_T1_A10  1
     x_R3_T1_A10  seq_R2_R3_t17  -1
@@ -160,8 +159,7 @@ COLUMNS
     x_R3_T1_A10  seq_R3_R4_t18  1
     x_R3_T1_A10  seq_R3_R4_t19  1
     x_R3_T1_A10  seq_R3_R4_t20  1
-    x_R3_T1_A10  cap_T1_A9  1
-    x_R3_T1_B10  Obj       3726.8128834829267
+    x_R3_T1_B10  Obj       3901.2128834829273
     x_R3_T1_B10  once_R3   1
     x_R3_T1_B10  slot_T1_B10  1
     x_R3_T1_B10  seq_R2_R3_t17  -1
@@ -170,7 +168,7 @@ COLUMNS
     x_R3_T1_B10  seq_R3_R4_t19  1
     x_R3_T1_B10  seq_R3_R4_t20  1
     x_R3_T1_B10  seq_R3_R4_t21  1
-    x_R3_T1_A11  Obj       4126.8658779344942
+    x_R3_T1_A11  Obj       4301.2658779344947
     x_R3_T1_A11  once_R3   1
     x_R3_T1_A11  slot_T1_A11  1
     x_R3_T1_A11  seq_R2_R3_t17  -1
@@ -180,8 +178,7 @@ COLUMNS
     x_R3_T1_A11  seq_R3_R4_t20  1
     x_R3_T1_A11  seq_R3_R4_t21  1
     x_R3_T1_A11  seq_R3_R4_t22  1
-    x_R3_T1_A11  cap_T1_A9  1
-    x_R3_T1_B11  Obj       4526.9188723860616
+    x_R3_T1_B11  Obj       4701.3188723860621
     x_R3_T1_B11  once_R3   1
     x_R3_T1_B11  slot_T1_B11  1
     x_R3_T1_B11  seq_R2_R3_t17  -1
@@ -192,26 +189,25 @@ COLUMNS
     x_R3_T1_B11  seq_R3_R4_t21  1
     x_R3_T1_B11  seq_R3_R4_t22  1
     x_R3_T1_B11  seq_R3_R4_t23  1
-    x_R4_T1_A8  Obj       1111.847911225087
+    x_R4_T1_A8  Obj       1339.847911225087
     x_R4_T1_A8  once_R4   1
     x_R4_T1_A8  slot_T1_A8  1
-    x_R4_T1_B8  Obj       1511.9009056766554
+    x_R4_T1_B8  Obj       1739.9009056766554
     x_R4_T1_B8  once_R4   1
     x_R4_T1_B8  slot_T1_B8  1
     x_R4_T1_B8  seq_R3_R4_t17  -1
-    x_R4_T1_A9  Obj       1911.9539001282228
+    x_R4_T1_A9  Obj       2139.9539001282228
     x_R4_T1_A9  once_R4   1
     x_R4_T1_A9  slot_T1_A9  1
     x_R4_T1_A9  seq_R3_R4_t17  -1
     x_R4_T1_A9  seq_R3_R4_t18  -1
-    x_R4_T1_A9  cap_T1_A9  1
-    x_R4_T1_B9  Obj       2312.0068945797912
+    x_R4_T1_B9  Obj       2540.0068945797912
     x_R4_T1_B9  once_R4   1
     x_R4_T1_B9  slot_T1_B9  1
     x_R4_T1_B9  seq_R3_R4_t17  -1
     x_R4_T1_B9  seq_R3_R4_t18  -1
     x_R4_T1_B9  seq_R3_R4_t19  -1
-    x_R4_T1_A10  Obj       2712.0598890313586
+    x_R4_T1_A10  Obj       2940.0598890313586
     x_R4_T1_A10  once_R4   1
     x_R4_T1_A10  slot_T1_A10  1
     x_R4_T1_A10  seq_R3_R4_t17  -1
@@ -219,8 +215,7 @@ COLUMNS
     x_R4_T1_A10  seq_R3_R4_t19  -1
     x_R4_T1_A10  seq_R3_R4_t20  -1
     x_R4_T1_A10  seq_R4_R5_t20  1
-    x_R4_T1_A10  cap_T1_A9  1
-    x_R4_T1_B10  Obj       3112.1128834829269
+    x_R4_T1_B10  Obj       3340.1128834829269
     x_R4_T1_B10  once_R4   1
     x_R4_T1_B10  slot_T1_B10  1
     x_R4_T1_B10  seq_R3_R4_t17  -1
@@ -230,7 +225,7 @@ COLUMNS
     x_R4_T1_B10  seq_R3_R4_t21  -1
     x_R4_T1_B10  seq_R4_R5_t20  1
     x_R4_T1_B10  seq_R4_R5_t21  1
-    x_R4_T1_A11  Obj       3512.1658779344943
+    x_R4_T1_A11  Obj       3740.1658779344943
     x_R4_T1_A11  once_R4   1
     x_R4_T1_A11  slot_T1_A11  1
     x_R4_T1_A11  seq_R3_R4_t17  -1
@@ -242,8 +237,7 @@ COLUMNS
     x_R4_T1_A11  seq_R4_R5_t20  1
     x_R4_T1_A11  seq_R4_R5_t21  1
     x_R4_T1_A11  seq_R4_R5_t22  1
-    x_R4_T1_A11  cap_T1_A9  1
-    x_R4_T1_B11  Obj       3912.2188723860618
+    x_R4_T1_B11  Obj       4140.2188723860618
     x_R4_T1_B11  once_R4   1
     x_R4_T1_B11  slot_T1_B11  1
     x_R4_T1_B11  seq_R3_R4_t17  -1
@@ -257,7 +251,7 @@ COLUMNS
     x_R4_T1_B11  seq_R4_R5_t21  1
     x_R4_T1_B11  seq_R4_R5_t22  1
     x_R4_T1_B11  seq_R4_R5_t23  1
-    x_R4_T1_A12  Obj       4312.271866837631
+    x_R4_T1_A12  Obj       4540.271866837631
     x_R4_T1_A12  once_R4   1
     x_R4_T1_A12  slot_T1_A12  1
     x_R4_T1_A12  seq_R3_R4_t17  -1
@@ -272,18 +266,17 @@ COLUMNS
     x_R4_T1_A12  seq_R4_R5_t22  1
     x_R4_T1_A12  seq_R4_R5_t23  1
     x_R4_T1_A12  seq_R4_R5_t24  1
-    x_R4_T1_A12  cap_T1_A9  1
-    x_R5_T1_B9  Obj       686.70689457979097
+    x_R5_T1_B9  Obj       691.80689457979133
     x_R5_T1_B9  once_R5   1
     x_R5_T1_B9  slot_T1_B9  1
     x_R5_T1_B9  seq_R5_R6_t19  1
-    x_R5_T1_A10  Obj       1086.7598890313584
+    x_R5_T1_A10  Obj       1091.8598890313588
     x_R5_T1_A10  once_R5   1
     x_R5_T1_A10  slot_T1_A10  1
     x_R5_T1_A10  seq_R4_R5_t20  -1
     x_R5_T1_A10  seq_R5_R6_t19  1
     x_R5_T1_A10  seq_R5_R6_t20  1
-    x_R5_T1_B10  Obj       1486.8128834829267
+    x_R5_T1_B10  Obj       1491.9128834829271
     x_R5_T1_B10  once_R5   1
     x_R5_T1_B10  slot_T1_B10  1
     x_R5_T1_B10  seq_R4_R5_t20  -1
@@ -291,7 +284,7 @@ COLUMNS
     x_R5_T1_B10  seq_R5_R6_t19  1
     x_R5_T1_B10  seq_R5_R6_t20  1
     x_R5_T1_B10  seq_R5_R6_t21  1
-    x_R5_T1_A11  Obj       1886.8658779344942
+    x_R5_T1_A11  Obj       1891.9658779344945
     x_R5_T1_A11  once_R5   1
     x_R5_T1_A11  slot_T1_A11  1
     x_R5_T1_A11  seq_R4_R5_t20  -1
@@ -301,7 +294,7 @@ COLUMNS
     x_R5_T1_A11  seq_R5_R6_t20  1
     x_R5_T1_A11  seq_R5_R6_t21  1
     x_R5_T1_A11  seq_R5_R6_t22  1
-    x_R5_T1_B11  Obj       2286.9188723860616
+    x_R5_T1_B11  Obj       2292.018872386062
     x_R5_T1_B11  once_R5   1
     x_R5_T1_B11  slot_T1_B11  1
     x_R5_T1_B11  seq_R4_R5_t20  -1
@@ -313,35 +306,32 @@ COLUMNS
     x_R5_T1_B11  seq_R5_R6_t21  1
     x_R5_T1_B11  seq_R5_R6_t22  1
     x_R5_T1_B11  seq_R5_R6_t23  1
-    x_R6_T1_A9  Obj       903.95390012822281
+    x_R6_T1_A9  Obj       934.75390012822299
     x_R6_T1_A9  once_R6   1
     x_R6_T1_A9  slot_T1_A9  1
-    x_R6_T1_A9  cap_T1_A9  1
-    x_R6_T1_B9  Obj       1304.0068945797912
+    x_R6_T1_B9  Obj       1334.8068945797913
     x_R6_T1_B9  once_R6   1
     x_R6_T1_B9  slot_T1_B9  1
     x_R6_T1_B9  seq_R5_R6_t19  -1
-    x_R6_T1_A10  Obj       1704.0598890313586
+    x_R6_T1_A10  Obj       1734.8598890313588
     x_R6_T1_A10  once_R6   1
     x_R6_T1_A10  slot_T1_A10  1
     x_R6_T1_A10  seq_R5_R6_t19  -1
     x_R6_T1_A10  seq_R5_R6_t20  -1
-    x_R6_T1_A10  cap_T1_A9  1
-    x_R6_T1_B10  Obj       2104.1128834829269
+    x_R6_T1_B10  Obj       2134.9128834829271
     x_R6_T1_B10  once_R6   1
     x_R6_T1_B10  slot_T1_B10  1
     x_R6_T1_B10  seq_R5_R6_t19  -1
     x_R6_T1_B10  seq_R5_R6_t20  -1
     x_R6_T1_B10  seq_R5_R6_t21  -1
-    x_R6_T1_A11  Obj       2504.1658779344943
+    x_R6_T1_A11  Obj       2534.9658779344945
     x_R6_T1_A11  once_R6   1
     x_R6_T1_A11  slot_T1_A11  1
     x_R6_T1_A11  seq_R5_R6_t19  -1
     x_R6_T1_A11  seq_R5_R6_t20  -1
     x_R6_T1_A11  seq_R5_R6_t21  -1
     x_R6_T1_A11  seq_R5_R6_t22  -1
-    x_R6_T1_A11  cap_T1_A9  1
-    x_R6_T1_B11  Obj       2904.2188723860618
+    x_R6_T1_B11  Obj       2935.018872386062
     x_R6_T1_B11  once_R6   1
     x_R6_T1_B11  slot_T1_B11  1
     x_R6_T1_B11  seq_R5_R6_t19  -1
@@ -349,7 +339,7 @@ COLUMNS
     x_R6_T1_B11  seq_R5_R6_t21  -1
     x_R6_T1_B11  seq_R5_R6_t22  -1
     x_R6_T1_B11  seq_R5_R6_t23  -1
-    x_R6_T1_A12  Obj       3304.271866837631
+    x_R6_T1_A12  Obj       3335.0718668376312
     x_R6_T1_A12  once_R6   1
     x_R6_T1_A12  slot_T1_A12  1
     x_R6_T1_A12  seq_R5_R6_t19  -1
@@ -357,7 +347,6 @@ COLUMNS
     x_R6_T1_A12  seq_R5_R6_t21  -1
     x_R6_T1_A12  seq_R5_R6_t22  -1
     x_R6_T1_A12  seq_R5_R6_t23  -1
-    x_R6_T1_A12  cap_T1_A9  1
     MARK0001  'MARKER'                 'INTEND'
 RHS
     RHS_V     once_R1   1
@@ -378,7 +367,6 @@ RHS
     RHS_V     slot_T1_A11  1
     RHS_V     slot_T1_B11  1
     RHS_V     slot_T1_A12  1
-    RHS_V     cap_T1_A9  3
 BOUNDS
  BV BOUND     x_R1_T1_B6
  BV BOUND     x_R1_T1_A7
@@ -387,6 +375,7 @@ BOUNDS
  BV BOUND     x_R1_T1_B8
  BV BOUND     x_R1_T1_A9
  BV BOUND     x_R1_T1_B9
+ BV BOUND     x_R2_T1_B5
  BV BOUND     x_R2_T1_A6
  BV BOUND     x_R2_T1_B6
  BV BOUND     x_R2_T1_A7

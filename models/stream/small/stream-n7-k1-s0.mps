@@ -31,7 +31,6 @@ ROWS
  L  seq_R4_R5_t20
  L  seq_R4_R5_t21
  L  seq_R4_R5_t22
- L  seq_R4_R5_t23
  L  seq_R5_R6_t16
  L  seq_R5_R6_t17
  L  seq_R5_R6_t18
@@ -54,51 +53,51 @@ ROWS
  L  cap_T1_B9
 COLUMNS
     MARK0000  'MARKER'                 'INTORG'
-    x_R1_T1_A5  Obj       1480.7299445156791
+    x_R1_T1_A5  Obj       1486.6299445156792
     x_R1_T1_A5  once_R1   1
-    x_R1_T1_B5  Obj       1880.782938967247
+    x_R1_T1_B5  Obj       1886.6829389672471
     x_R1_T1_B5  once_R1   1
-    x_R1_T1_A6  Obj       2280.8359334188153
+    x_R1_T1_A6  Obj       2286.7359334188154
     x_R1_T1_A6  once_R1   1
-    x_R1_T1_B6  Obj       2680.8889278703837
+    x_R1_T1_B6  Obj       2686.7889278703838
     x_R1_T1_B6  once_R1   1
-    x_R1_T1_A7  Obj       3080.9419223219511
+    x_R1_T1_A7  Obj       3086.8419223219512
     x_R1_T1_A7  once_R1   1
     x_R1_T1_A7  slot_T1_A7  1
-    x_R1_T1_B7  Obj       3480.9949167735194
+    x_R1_T1_B7  Obj       3486.8949167735195
     x_R1_T1_B7  once_R1   1
     x_R1_T1_B7  slot_T1_B7  1
-    x_R1_T1_A8  Obj       3881.0479112250869
+    x_R1_T1_A8  Obj       3886.947911225087
     x_R1_T1_A8  once_R1   1
     x_R1_T1_A8  slot_T1_A8  1
     x_R1_T1_A8  seq_R1_R2_t16  1
-    x_R1_T1_B8  Obj       4281.1009056766552
+    x_R1_T1_B8  Obj       4287.0009056766557
     x_R1_T1_B8  once_R1   1
     x_R1_T1_B8  slot_T1_B8  1
     x_R1_T1_B8  seq_R1_R2_t16  1
     x_R1_T1_B8  seq_R1_R2_t17  1
     x_R1_T1_B8  cap_T1_B8  1
-    x_R1_T1_A9  Obj       4681.1539001282226
+    x_R1_T1_A9  Obj       4687.0539001282232
     x_R1_T1_A9  once_R1   1
     x_R1_T1_A9  slot_T1_A9  1
     x_R1_T1_A9  seq_R1_R2_t16  1
     x_R1_T1_A9  seq_R1_R2_t17  1
     x_R1_T1_A9  seq_R1_R2_t18  1
     x_R1_T1_A9  cap_T1_A9  1
-    x_R2_T1_B7  Obj       469.49491677351944
+    x_R2_T1_B7  Obj       694.89491677351998
     x_R2_T1_B7  once_R2   1
     x_R2_T1_B7  slot_T1_B7  1
-    x_R2_T1_A8  Obj       869.54791122508686
+    x_R2_T1_A8  Obj       1094.9479112250874
     x_R2_T1_A8  once_R2   1
     x_R2_T1_A8  slot_T1_A8  1
     x_R2_T1_A8  seq_R1_R2_t16  -1
-    x_R2_T1_B8  Obj       1269.6009056766552
+    x_R2_T1_B8  Obj       1495.0009056766557
     x_R2_T1_B8  once_R2   1
     x_R2_T1_B8  slot_T1_B8  1
     x_R2_T1_B8  seq_R1_R2_t16  -1
     x_R2_T1_B8  seq_R1_R2_t17  -1
     x_R2_T1_B8  cap_T1_B8  1
-    x_R2_T1_A9  Obj       1669.6539001282226
+    x_R2_T1_A9  Obj       1895.0539001282232
     x_R2_T1_A9  once_R2   1
     x_R2_T1_A9  slot_T1_A9  1
     x_R2_T1_A9  seq_R1_R2_t16  -1
@@ -106,7 +105,7 @@ COLUMNS
     x_R2_T1_A9  seq_R1_R2_t18  -1
     x_R2_T1_A9  seq_R2_R3_t18  1
     x_R2_T1_A9  cap_T1_A9  1
-    x_R2_T1_B9  Obj       2069.706894579791
+    x_R2_T1_B9  Obj       2295.1068945797915
     x_R2_T1_B9  once_R2   1
     x_R2_T1_B9  slot_T1_B9  1
     x_R2_T1_B9  seq_R1_R2_t16  -1
@@ -116,34 +115,34 @@ COLUMNS
     x_R2_T1_B9  seq_R2_R3_t19  1
     x_R2_T1_B9  cap_T1_B8  1
     x_R2_T1_B9  cap_T1_B9  1
-    x_R3_T1_B8  Obj       492.6009056766552
+    x_R3_T1_B8  Obj       532.70090567665557
     x_R3_T1_B8  once_R3   1
     x_R3_T1_B8  slot_T1_B8  1
-    x_R3_T1_B9  Obj       1292.706894579791
+    x_R3_T1_B9  Obj       1332.8068945797913
     x_R3_T1_B9  once_R3   1
     x_R3_T1_B9  slot_T1_B9  1
     x_R3_T1_B9  seq_R2_R3_t18  -1
     x_R3_T1_B9  seq_R2_R3_t19  -1
     x_R3_T1_B9  seq_R3_R4_t19  1
     x_R3_T1_B9  cap_T1_B9  1
-    x_R3_T1_A10  Obj       1692.7598890313584
+    x_R3_T1_A10  Obj       1732.8598890313588
     x_R3_T1_A10  once_R3   1
     x_R3_T1_A10  slot_T1_A10  1
     x_R3_T1_A10  seq_R2_R3_t18  -1
     x_R3_T1_A10  seq_R2_R3_t19  -1
     x_R3_T1_A10  seq_R3_R4_t19  1
     x_R3_T1_A10  seq_R3_R4_t20  1
-    x_R4_T1_A9  Obj       404.75390012822299
+    x_R4_T1_A9  Obj       412.65390012822263
     x_R4_T1_A9  once_R4   1
     x_R4_T1_A9  slot_T1_A9  1
     x_R4_T1_A9  seq_R4_R5_t18  1
-    x_R4_T1_B9  Obj       804.80689457979133
+    x_R4_T1_B9  Obj       812.70689457979097
     x_R4_T1_B9  once_R4   1
     x_R4_T1_B9  slot_T1_B9  1
     x_R4_T1_B9  seq_R3_R4_t19  -1
     x_R4_T1_B9  seq_R4_R5_t18  1
     x_R4_T1_B9  seq_R4_R5_t19  1
-    x_R4_T1_A10  Obj       1204.8598890313588
+    x_R4_T1_A10  Obj       1212.7598890313584
     x_R4_T1_A10  once_R4   1
     x_R4_T1_A10  slot_T1_A10  1
     x_R4_T1_A10  seq_R3_R4_t19  -1
@@ -151,7 +150,7 @@ COLUMNS
     x_R4_T1_A10  seq_R4_R5_t18  1
     x_R4_T1_A10  seq_R4_R5_t19  1
     x_R4_T1_A10  seq_R4_R5_t20  1
-    x_R4_T1_B10  Obj       1604.9128834829271
+    x_R4_T1_B10  Obj       1612.8128834829267
     x_R4_T1_B10  once_R4   1
     x_R4_T1_B10  slot_T1_B10  1
     x_R4_T1_B10  seq_R3_R4_t19  -1
@@ -160,7 +159,7 @@ COLUMNS
     x_R4_T1_B10  seq_R4_R5_t19  1
     x_R4_T1_B10  seq_R4_R5_t20  1
     x_R4_T1_B10  seq_R4_R5_t21  1
-    x_R4_T1_A11  Obj       2004.9658779344945
+    x_R4_T1_A11  Obj       2012.8658779344942
     x_R4_T1_A11  once_R4   1
     x_R4_T1_A11  slot_T1_A11  1
     x_R4_T1_A11  seq_R3_R4_t19  -1
@@ -170,34 +169,23 @@ COLUMNS
     x_R4_T1_A11  seq_R4_R5_t20  1
     x_R4_T1_A11  seq_R4_R5_t21  1
     x_R4_T1_A11  seq_R4_R5_t22  1
-    x_R4_T1_B11  Obj       2405.018872386062
-    x_R4_T1_B11  once_R4   1
-    x_R4_T1_B11  slot_T1_B11  1
-    x_R4_T1_B11  seq_R3_R4_t19  -1
-    x_R4_T1_B11  seq_R3_R4_t20  -1
-    x_R4_T1_B11  seq_R4_R5_t18  1
-    x_R4_T1_B11  seq_R4_R5_t19  1
-    x_R4_T1_B11  seq_R4_R5_t20  1
-    x_R4_T1_B11  seq_R4_R5_t21  1
-    x_R4_T1_B11  seq_R4_R5_t22  1
-    x_R4_T1_B11  seq_R4_R5_t23  1
-    x_R5_T1_A7  Obj       1398.7419223219513
+    x_R5_T1_A7  Obj       1477.3419223219516
     x_R5_T1_A7  once_R5   1
     x_R5_T1_A7  slot_T1_A7  1
-    x_R5_T1_B7  Obj       1798.7949167735196
+    x_R5_T1_B7  Obj       1877.39491677352
     x_R5_T1_B7  once_R5   1
     x_R5_T1_B7  slot_T1_B7  1
-    x_R5_T1_A8  Obj       2198.847911225087
+    x_R5_T1_A8  Obj       2277.4479112250874
     x_R5_T1_A8  once_R5   1
     x_R5_T1_A8  slot_T1_A8  1
     x_R5_T1_A8  seq_R5_R6_t16  1
-    x_R5_T1_B8  Obj       2598.9009056766554
+    x_R5_T1_B8  Obj       2677.5009056766557
     x_R5_T1_B8  once_R5   1
     x_R5_T1_B8  slot_T1_B8  1
     x_R5_T1_B8  seq_R5_R6_t16  1
     x_R5_T1_B8  seq_R5_R6_t17  1
     x_R5_T1_B8  cap_T1_B8  1
-    x_R5_T1_A9  Obj       2998.9539001282228
+    x_R5_T1_A9  Obj       3077.5539001282232
     x_R5_T1_A9  once_R5   1
     x_R5_T1_A9  slot_T1_A9  1
     x_R5_T1_A9  seq_R4_R5_t18  -1
@@ -205,7 +193,7 @@ COLUMNS
     x_R5_T1_A9  seq_R5_R6_t17  1
     x_R5_T1_A9  seq_R5_R6_t18  1
     x_R5_T1_A9  cap_T1_A9  1
-    x_R5_T1_B9  Obj       3399.0068945797912
+    x_R5_T1_B9  Obj       3477.6068945797915
     x_R5_T1_B9  once_R5   1
     x_R5_T1_B9  slot_T1_B9  1
     x_R5_T1_B9  seq_R4_R5_t18  -1
@@ -216,7 +204,7 @@ COLUMNS
     x_R5_T1_B9  seq_R5_R6_t19  1
     x_R5_T1_B9  cap_T1_B8  1
     x_R5_T1_B9  cap_T1_B9  1
-    x_R5_T1_A10  Obj       3799.0598890313586
+    x_R5_T1_A10  Obj       3877.6598890313589
     x_R5_T1_A10  once_R5   1
     x_R5_T1_A10  slot_T1_A10  1
     x_R5_T1_A10  seq_R4_R5_t18  -1
@@ -228,7 +216,7 @@ COLUMNS
     x_R5_T1_A10  seq_R5_R6_t19  1
     x_R5_T1_A10  seq_R5_R6_t20  1
     x_R5_T1_A10  cap_T1_A9  1
-    x_R5_T1_B10  Obj       4199.1128834829269
+    x_R5_T1_B10  Obj       4277.7128834829273
     x_R5_T1_B10  once_R5   1
     x_R5_T1_B10  slot_T1_B10  1
     x_R5_T1_B10  seq_R4_R5_t18  -1
@@ -243,7 +231,7 @@ COLUMNS
     x_R5_T1_B10  seq_R5_R6_t21  1
     x_R5_T1_B10  cap_T1_B8  1
     x_R5_T1_B10  cap_T1_B9  1
-    x_R5_T1_A11  Obj       4599.1658779344943
+    x_R5_T1_A11  Obj       4677.7658779344947
     x_R5_T1_A11  once_R5   1
     x_R5_T1_A11  slot_T1_A11  1
     x_R5_T1_A11  seq_R4_R5_t18  -1
@@ -259,7 +247,7 @@ COLUMNS
     x_R5_T1_A11  seq_R5_R6_t21  1
     x_R5_T1_A11  seq_R5_R6_t22  1
     x_R5_T1_A11  cap_T1_A9  1
-    x_R5_T1_B11  Obj       4999.2188723860618
+    x_R5_T1_B11  Obj       5077.8188723860621
     x_R5_T1_B11  once_R5   1
     x_R5_T1_B11  slot_T1_B11  1
     x_R5_T1_B11  seq_R4_R5_t18  -1
@@ -267,7 +255,6 @@ COLUMNS
     x_R5_T1_B11  seq_R4_R5_t20  -1
     x_R5_T1_B11  seq_R4_R5_t21  -1
     x_R5_T1_B11  seq_R4_R5_t22  -1
-    x_R5_T1_B11  seq_R4_R5_t23  -1
     x_R5_T1_B11  seq_R5_R6_t16  1
     x_R5_T1_B11  seq_R5_R6_t17  1
     x_R5_T1_B11  seq_R5_R6_t18  1
@@ -278,21 +265,21 @@ COLUMNS
     x_R5_T1_B11  seq_R5_R6_t23  1
     x_R5_T1_B11  cap_T1_B8  1
     x_R5_T1_B11  cap_T1_B9  1
-    x_R6_T1_B7  Obj       971.0949167735198
+    x_R6_T1_B7  Obj       1164.89491677352
     x_R6_T1_B7  once_R6   1
     x_R6_T1_B7  slot_T1_B7  1
-    x_R6_T1_A8  Obj       1371.1479112250872
+    x_R6_T1_A8  Obj       1564.9479112250874
     x_R6_T1_A8  once_R6   1
     x_R6_T1_A8  slot_T1_A8  1
     x_R6_T1_A8  seq_R5_R6_t16  -1
-    x_R6_T1_B8  Obj       1771.2009056766556
+    x_R6_T1_B8  Obj       1965.0009056766557
     x_R6_T1_B8  once_R6   1
     x_R6_T1_B8  slot_T1_B8  1
     x_R6_T1_B8  seq_R5_R6_t16  -1
     x_R6_T1_B8  seq_R5_R6_t17  -1
     x_R6_T1_B8  seq_R6_R7_t17  1
     x_R6_T1_B8  cap_T1_B8  1
-    x_R6_T1_A9  Obj       2171.253900128223
+    x_R6_T1_A9  Obj       2365.0539001282232
     x_R6_T1_A9  once_R6   1
     x_R6_T1_A9  slot_T1_A9  1
     x_R6_T1_A9  seq_R5_R6_t16  -1
@@ -301,7 +288,7 @@ COLUMNS
     x_R6_T1_A9  seq_R6_R7_t17  1
     x_R6_T1_A9  seq_R6_R7_t18  1
     x_R6_T1_A9  cap_T1_A9  1
-    x_R6_T1_B9  Obj       2571.3068945797913
+    x_R6_T1_B9  Obj       2765.1068945797915
     x_R6_T1_B9  once_R6   1
     x_R6_T1_B9  slot_T1_B9  1
     x_R6_T1_B9  seq_R5_R6_t16  -1
@@ -313,7 +300,7 @@ COLUMNS
     x_R6_T1_B9  seq_R6_R7_t19  1
     x_R6_T1_B9  cap_T1_B8  1
     x_R6_T1_B9  cap_T1_B9  1
-    x_R6_T1_A10  Obj       2971.3598890313588
+    x_R6_T1_A10  Obj       3165.1598890313589
     x_R6_T1_A10  once_R6   1
     x_R6_T1_A10  slot_T1_A10  1
     x_R6_T1_A10  seq_R5_R6_t16  -1
@@ -326,7 +313,7 @@ COLUMNS
     x_R6_T1_A10  seq_R6_R7_t19  1
     x_R6_T1_A10  seq_R6_R7_t20  1
     x_R6_T1_A10  cap_T1_A9  1
-    x_R6_T1_B10  Obj       3371.4128834829271
+    x_R6_T1_B10  Obj       3565.2128834829273
     x_R6_T1_B10  once_R6   1
     x_R6_T1_B10  slot_T1_B10  1
     x_R6_T1_B10  seq_R5_R6_t16  -1
@@ -342,7 +329,7 @@ COLUMNS
     x_R6_T1_B10  seq_R6_R7_t21  1
     x_R6_T1_B10  cap_T1_B8  1
     x_R6_T1_B10  cap_T1_B9  1
-    x_R6_T1_A11  Obj       3771.4658779344945
+    x_R6_T1_A11  Obj       3965.2658779344947
     x_R6_T1_A11  once_R6   1
     x_R6_T1_A11  slot_T1_A11  1
     x_R6_T1_A11  seq_R5_R6_t16  -1
@@ -359,7 +346,7 @@ COLUMNS
     x_R6_T1_A11  seq_R6_R7_t21  1
     x_R6_T1_A11  seq_R6_R7_t22  1
     x_R6_T1_A11  cap_T1_A9  1
-    x_R6_T1_B11  Obj       4171.518872386062
+    x_R6_T1_B11  Obj       4365.3188723860621
     x_R6_T1_B11  once_R6   1
     x_R6_T1_B11  slot_T1_B11  1
     x_R6_T1_B11  seq_R5_R6_t16  -1
@@ -379,7 +366,7 @@ COLUMNS
     x_R6_T1_B11  seq_R6_R7_t23  1
     x_R6_T1_B11  cap_T1_B8  1
     x_R6_T1_B11  cap_T1_B9  1
-    x_R6_T1_A12  Obj       4571.5718668376312
+    x_R6_T1_A12  Obj       4765.3718668376314
     x_R6_T1_A12  once_R6   1
     x_R6_T1_A12  slot_T1_A12  1
     x_R6_T1_A12  seq_R5_R6_t16  -1
@@ -399,7 +386,7 @@ COLUMNS
     x_R6_T1_A12  seq_R6_R7_t23  1
     x_R6_T1_A12  seq_R6_R7_t24  1
     x_R6_T1_A12  cap_T1_A9  1
-    x_R6_T1_B12  Obj       4971.6248612891986
+    x_R6_T1_B12  Obj       5165.4248612891988
     x_R6_T1_B12  once_R6   1
     x_R6_T1_B12  seq_R5_R6_t16  -1
     x_R6_T1_B12  seq_R5_R6_t17  -1
@@ -420,27 +407,26 @@ COLUMNS
     x_R6_T1_B12  seq_R6_R7_t25  1
     x_R6_T1_B12  cap_T1_B8  1
     x_R6_T1_B12  cap_T1_B9  1
-    x_R7_T1_A8  Obj       1292.1479112250872
+    x_R7_T1_A8  Obj       1420.5479112250869
     x_R7_T1_A8  once_R7   1
     x_R7_T1_A8  slot_T1_A8  1
-    x_R7_T1_B8  Obj       1692.2009056766556
+    x_R7_T1_B8  Obj       1820.6009056766552
     x_R7_T1_B8  once_R7   1
     x_R7_T1_B8  slot_T1_B8  1
     x_R7_T1_B8  seq_R6_R7_t17  -1
-    x_R7_T1_A9  Obj       2092.253900128223
+    x_R7_T1_A9  Obj       2220.6539001282226
     x_R7_T1_A9  once_R7   1
     x_R7_T1_A9  slot_T1_A9  1
     x_R7_T1_A9  seq_R6_R7_t17  -1
     x_R7_T1_A9  seq_R6_R7_t18  -1
     x_R7_T1_A9  cap_T1_A9  1
-    x_R7_T1_B9  Obj       2492.3068945797913
+    x_R7_T1_B9  Obj       2620.706894579791
     x_R7_T1_B9  once_R7   1
     x_R7_T1_B9  slot_T1_B9  1
     x_R7_T1_B9  seq_R6_R7_t17  -1
     x_R7_T1_B9  seq_R6_R7_t18  -1
     x_R7_T1_B9  seq_R6_R7_t19  -1
-    x_R7_T1_B9  cap_T1_B9  1
-    x_R7_T1_A10  Obj       2892.3598890313588
+    x_R7_T1_A10  Obj       3020.7598890313584
     x_R7_T1_A10  once_R7   1
     x_R7_T1_A10  slot_T1_A10  1
     x_R7_T1_A10  seq_R6_R7_t17  -1
@@ -448,7 +434,7 @@ COLUMNS
     x_R7_T1_A10  seq_R6_R7_t19  -1
     x_R7_T1_A10  seq_R6_R7_t20  -1
     x_R7_T1_A10  cap_T1_A9  1
-    x_R7_T1_B10  Obj       3292.4128834829271
+    x_R7_T1_B10  Obj       3420.8128834829267
     x_R7_T1_B10  once_R7   1
     x_R7_T1_B10  slot_T1_B10  1
     x_R7_T1_B10  seq_R6_R7_t17  -1
@@ -456,8 +442,7 @@ COLUMNS
     x_R7_T1_B10  seq_R6_R7_t19  -1
     x_R7_T1_B10  seq_R6_R7_t20  -1
     x_R7_T1_B10  seq_R6_R7_t21  -1
-    x_R7_T1_B10  cap_T1_B9  1
-    x_R7_T1_A11  Obj       3692.4658779344945
+    x_R7_T1_A11  Obj       3820.8658779344942
     x_R7_T1_A11  once_R7   1
     x_R7_T1_A11  slot_T1_A11  1
     x_R7_T1_A11  seq_R6_R7_t17  -1
@@ -467,7 +452,7 @@ COLUMNS
     x_R7_T1_A11  seq_R6_R7_t21  -1
     x_R7_T1_A11  seq_R6_R7_t22  -1
     x_R7_T1_A11  cap_T1_A9  1
-    x_R7_T1_B11  Obj       4092.518872386062
+    x_R7_T1_B11  Obj       4220.9188723860616
     x_R7_T1_B11  once_R7   1
     x_R7_T1_B11  slot_T1_B11  1
     x_R7_T1_B11  seq_R6_R7_t17  -1
@@ -477,8 +462,7 @@ COLUMNS
     x_R7_T1_B11  seq_R6_R7_t21  -1
     x_R7_T1_B11  seq_R6_R7_t22  -1
     x_R7_T1_B11  seq_R6_R7_t23  -1
-    x_R7_T1_B11  cap_T1_B9  1
-    x_R7_T1_A12  Obj       4492.5718668376312
+    x_R7_T1_A12  Obj       4620.9718668376308
     x_R7_T1_A12  once_R7   1
     x_R7_T1_A12  slot_T1_A12  1
     x_R7_T1_A12  seq_R6_R7_t17  -1
@@ -536,7 +520,6 @@ BOUNDS
  BV BOUND     x_R4_T1_A10
  BV BOUND     x_R4_T1_B10
  BV BOUND     x_R4_T1_A11
- BV BOUND     x_R4_T1_B11
  BV BOUND     x_R5_T1_A7
  BV BOUND     x_R5_T1_B7
  BV BOUND     x_R5_T1_A8

@@ -25,17 +25,12 @@ ROWS
  L  slot_T2_A3
  L  seq_R01_R03_t3
  L  seq_R01_R03_t4
- L  seq_R02_R01_t3
  L  seq_R02_R01_t4
- L  seq_R03_R04_t3
  L  seq_R03_R04_t4
  L  seq_R03_R04_t5
- L  seq_R04_R05_t3
- L  seq_R04_R05_t4
  L  seq_R04_R05_t5
  L  seq_R05_R06_t5
  L  seq_R05_R06_t6
- L  seq_R06_R07_t4
  L  seq_R06_R07_t5
  L  seq_R06_R07_t6
  L  seq_R08_R09_t3
@@ -51,45 +46,30 @@ COLUMNS
     x_R01_T1_B1  once_R01  1
     x_R01_T1_B1  slot_T1_B1  1
     x_R01_T1_B1  seq_R01_R03_t3  1
-    x_R01_T1_B1  seq_R02_R01_t3  -1
-    x_R01_T2_B1  Obj       1193.3589833547039
-    x_R01_T2_B1  once_R01  1
-    x_R01_T2_B1  slot_T2_B1  1
-    x_R01_T2_B1  seq_R01_R03_t3  1
-    x_R01_T2_B1  seq_R02_R01_t3  -1
     x_R01_T1_A2  Obj       1593.4119778062718
     x_R01_T1_A2  once_R01  1
     x_R01_T1_A2  slot_T1_A2  1
     x_R01_T1_A2  seq_R01_R03_t3  1
     x_R01_T1_A2  seq_R01_R03_t4  1
-    x_R01_T1_A2  seq_R02_R01_t3  -1
     x_R01_T1_A2  seq_R02_R01_t4  -1
     x_R01_T2_A2  Obj       1593.4119778062718
     x_R01_T2_A2  once_R01  1
     x_R01_T2_A2  slot_T2_A2  1
     x_R01_T2_A2  seq_R01_R03_t3  1
     x_R01_T2_A2  seq_R01_R03_t4  1
-    x_R01_T2_A2  seq_R02_R01_t3  -1
     x_R01_T2_A2  seq_R02_R01_t4  -1
     x_R02_T1_A1  Obj       793.30598890313593
     x_R02_T1_A1  once_R02  1
     x_R02_T1_A1  slot_T1_A1  1
-    x_R02_T1_B1  Obj       1193.3589833547039
-    x_R02_T1_B1  once_R02  1
-    x_R02_T1_B1  slot_T1_B1  1
-    x_R02_T1_B1  seq_R02_R01_t3  1
-    x_R02_T1_B1  seq_R09_R02_t3  -1
     x_R02_T1_A2  Obj       1593.4119778062718
     x_R02_T1_A2  once_R02  1
     x_R02_T1_A2  slot_T1_A2  1
-    x_R02_T1_A2  seq_R02_R01_t3  1
     x_R02_T1_A2  seq_R02_R01_t4  1
     x_R02_T1_A2  seq_R09_R02_t3  -1
     x_R02_T1_A2  seq_R09_R02_t4  -1
     x_R02_T2_A2  Obj       1593.4119778062718
     x_R02_T2_A2  once_R02  1
     x_R02_T2_A2  slot_T2_A2  1
-    x_R02_T2_A2  seq_R02_R01_t3  1
     x_R02_T2_A2  seq_R02_R01_t4  1
     x_R02_T2_A2  seq_R09_R02_t3  -1
     x_R02_T2_A2  seq_R09_R02_t4  -1
@@ -100,146 +80,97 @@ COLUMNS
     x_R03_T1_B1  once_R03  1
     x_R03_T1_B1  slot_T1_B1  1
     x_R03_T1_B1  seq_R01_R03_t3  -1
-    x_R03_T1_B1  seq_R03_R04_t3  1
-    x_R03_T2_B1  Obj       1193.3589833547039
-    x_R03_T2_B1  once_R03  1
-    x_R03_T2_B1  slot_T2_B1  1
-    x_R03_T2_B1  seq_R01_R03_t3  -1
-    x_R03_T2_B1  seq_R03_R04_t3  1
     x_R03_T1_A2  Obj       1593.4119778062718
     x_R03_T1_A2  once_R03  1
     x_R03_T1_A2  slot_T1_A2  1
     x_R03_T1_A2  seq_R01_R03_t3  -1
     x_R03_T1_A2  seq_R01_R03_t4  -1
-    x_R03_T1_A2  seq_R03_R04_t3  1
     x_R03_T1_A2  seq_R03_R04_t4  1
     x_R03_T2_A2  Obj       1593.4119778062718
     x_R03_T2_A2  once_R03  1
     x_R03_T2_A2  slot_T2_A2  1
     x_R03_T2_A2  seq_R01_R03_t3  -1
     x_R03_T2_A2  seq_R01_R03_t4  -1
-    x_R03_T2_A2  seq_R03_R04_t3  1
     x_R03_T2_A2  seq_R03_R04_t4  1
     x_R03_T1_B2  Obj       1993.4649722578397
     x_R03_T1_B2  once_R03  1
     x_R03_T1_B2  slot_T1_B2  1
     x_R03_T1_B2  seq_R01_R03_t3  -1
     x_R03_T1_B2  seq_R01_R03_t4  -1
-    x_R03_T1_B2  seq_R03_R04_t3  1
     x_R03_T1_B2  seq_R03_R04_t4  1
     x_R03_T1_B2  seq_R03_R04_t5  1
-    x_R03_T2_B2  Obj       1993.4649722578397
-    x_R03_T2_B2  once_R03  1
-    x_R03_T2_B2  slot_T2_B2  1
-    x_R03_T2_B2  seq_R01_R03_t3  -1
-    x_R03_T2_B2  seq_R01_R03_t4  -1
-    x_R03_T2_B2  seq_R03_R04_t3  1
-    x_R03_T2_B2  seq_R03_R04_t4  1
-    x_R03_T2_B2  seq_R03_R04_t5  1
-    x_R04_T2_A1  Obj       736.7059889031359
-    x_R04_T2_A1  once_R04  1
-    x_R04_T2_A1  slot_T2_A1  1
     x_R04_T2_B1  Obj       1136.7589833547038
     x_R04_T2_B1  once_R04  1
     x_R04_T2_B1  slot_T2_B1  1
-    x_R04_T2_B1  seq_R03_R04_t3  -1
-    x_R04_T2_B1  seq_R04_R05_t3  1
     x_R04_T1_A2  Obj       1536.8119778062717
     x_R04_T1_A2  once_R04  1
     x_R04_T1_A2  slot_T1_A2  1
-    x_R04_T1_A2  seq_R03_R04_t3  -1
     x_R04_T1_A2  seq_R03_R04_t4  -1
-    x_R04_T1_A2  seq_R04_R05_t3  1
-    x_R04_T1_A2  seq_R04_R05_t4  1
     x_R04_T2_A2  Obj       1536.8119778062717
     x_R04_T2_A2  once_R04  1
     x_R04_T2_A2  slot_T2_A2  1
-    x_R04_T2_A2  seq_R03_R04_t3  -1
     x_R04_T2_A2  seq_R03_R04_t4  -1
-    x_R04_T2_A2  seq_R04_R05_t3  1
-    x_R04_T2_A2  seq_R04_R05_t4  1
+    x_R04_T1_B2  Obj       1936.8649722578396
+    x_R04_T1_B2  once_R04  1
+    x_R04_T1_B2  slot_T1_B2  1
+    x_R04_T1_B2  seq_R03_R04_t4  -1
+    x_R04_T1_B2  seq_R03_R04_t5  -1
+    x_R04_T1_B2  seq_R04_R05_t5  1
     x_R04_T2_B2  Obj       1936.8649722578396
     x_R04_T2_B2  once_R04  1
     x_R04_T2_B2  slot_T2_B2  1
-    x_R04_T2_B2  seq_R03_R04_t3  -1
     x_R04_T2_B2  seq_R03_R04_t4  -1
     x_R04_T2_B2  seq_R03_R04_t5  -1
-    x_R04_T2_B2  seq_R04_R05_t3  1
-    x_R04_T2_B2  seq_R04_R05_t4  1
     x_R04_T2_B2  seq_R04_R05_t5  1
-    x_R05_T2_A1  Obj       736.7059889031359
-    x_R05_T2_A1  once_R05  1
-    x_R05_T2_A1  slot_T2_A1  1
-    x_R05_T2_B1  Obj       1136.7589833547038
-    x_R05_T2_B1  once_R05  1
-    x_R05_T2_B1  slot_T2_B1  1
-    x_R05_T2_B1  seq_R04_R05_t3  -1
     x_R05_T1_A2  Obj       1536.8119778062717
     x_R05_T1_A2  once_R05  1
     x_R05_T1_A2  slot_T1_A2  1
-    x_R05_T1_A2  seq_R04_R05_t3  -1
-    x_R05_T1_A2  seq_R04_R05_t4  -1
     x_R05_T2_A2  Obj       1536.8119778062717
     x_R05_T2_A2  once_R05  1
     x_R05_T2_A2  slot_T2_A2  1
-    x_R05_T2_A2  seq_R04_R05_t3  -1
-    x_R05_T2_A2  seq_R04_R05_t4  -1
     x_R05_T1_B2  Obj       1936.8649722578396
     x_R05_T1_B2  once_R05  1
     x_R05_T1_B2  slot_T1_B2  1
-    x_R05_T1_B2  seq_R04_R05_t3  -1
-    x_R05_T1_B2  seq_R04_R05_t4  -1
     x_R05_T1_B2  seq_R04_R05_t5  -1
     x_R05_T1_B2  seq_R05_R06_t5  1
     x_R05_T2_B2  Obj       1936.8649722578396
     x_R05_T2_B2  once_R05  1
     x_R05_T2_B2  slot_T2_B2  1
-    x_R05_T2_B2  seq_R04_R05_t3  -1
-    x_R05_T2_B2  seq_R04_R05_t4  -1
     x_R05_T2_B2  seq_R04_R05_t5  -1
     x_R05_T2_B2  seq_R05_R06_t5  1
     x_R05_T1_A3  Obj       2336.9179667094077
     x_R05_T1_A3  once_R05  1
     x_R05_T1_A3  slot_T1_A3  1
-    x_R05_T1_A3  seq_R04_R05_t3  -1
-    x_R05_T1_A3  seq_R04_R05_t4  -1
     x_R05_T1_A3  seq_R04_R05_t5  -1
     x_R05_T1_A3  seq_R05_R06_t5  1
     x_R05_T1_A3  seq_R05_R06_t6  1
     x_R05_T2_A3  Obj       2336.9179667094077
     x_R05_T2_A3  once_R05  1
     x_R05_T2_A3  slot_T2_A3  1
-    x_R05_T2_A3  seq_R04_R05_t3  -1
-    x_R05_T2_A3  seq_R04_R05_t4  -1
     x_R05_T2_A3  seq_R04_R05_t5  -1
     x_R05_T2_A3  seq_R05_R06_t5  1
     x_R05_T2_A3  seq_R05_R06_t6  1
     x_R06_T1_A2  Obj       1469.3119778062717
     x_R06_T1_A2  once_R06  1
     x_R06_T1_A2  slot_T1_A2  1
-    x_R06_T1_A2  seq_R06_R07_t4  1
     x_R06_T2_A2  Obj       1469.3119778062717
     x_R06_T2_A2  once_R06  1
     x_R06_T2_A2  slot_T2_A2  1
-    x_R06_T2_A2  seq_R06_R07_t4  1
     x_R06_T1_B2  Obj       1869.3649722578396
     x_R06_T1_B2  once_R06  1
     x_R06_T1_B2  slot_T1_B2  1
     x_R06_T1_B2  seq_R05_R06_t5  -1
-    x_R06_T1_B2  seq_R06_R07_t4  1
     x_R06_T1_B2  seq_R06_R07_t5  1
     x_R06_T2_B2  Obj       1869.3649722578396
     x_R06_T2_B2  once_R06  1
     x_R06_T2_B2  slot_T2_B2  1
     x_R06_T2_B2  seq_R05_R06_t5  -1
-    x_R06_T2_B2  seq_R06_R07_t4  1
     x_R06_T2_B2  seq_R06_R07_t5  1
     x_R06_T1_A3  Obj       2269.4179667094077
     x_R06_T1_A3  once_R06  1
     x_R06_T1_A3  slot_T1_A3  1
     x_R06_T1_A3  seq_R05_R06_t5  -1
     x_R06_T1_A3  seq_R05_R06_t6  -1
-    x_R06_T1_A3  seq_R06_R07_t4  1
     x_R06_T1_A3  seq_R06_R07_t5  1
     x_R06_T1_A3  seq_R06_R07_t6  1
     x_R06_T2_A3  Obj       2269.4179667094077
@@ -247,50 +178,38 @@ COLUMNS
     x_R06_T2_A3  slot_T2_A3  1
     x_R06_T2_A3  seq_R05_R06_t5  -1
     x_R06_T2_A3  seq_R05_R06_t6  -1
-    x_R06_T2_A3  seq_R06_R07_t4  1
     x_R06_T2_A3  seq_R06_R07_t5  1
     x_R06_T2_A3  seq_R06_R07_t6  1
-    x_R07_T1_B1  Obj       1069.2589833547038
-    x_R07_T1_B1  once_R07  1
-    x_R07_T1_B1  slot_T1_B1  1
     x_R07_T1_A2  Obj       1469.3119778062717
     x_R07_T1_A2  once_R07  1
     x_R07_T1_A2  slot_T1_A2  1
-    x_R07_T1_A2  seq_R06_R07_t4  -1
     x_R07_T2_A2  Obj       1469.3119778062717
     x_R07_T2_A2  once_R07  1
     x_R07_T2_A2  slot_T2_A2  1
-    x_R07_T2_A2  seq_R06_R07_t4  -1
     x_R07_T1_B2  Obj       1869.3649722578396
     x_R07_T1_B2  once_R07  1
     x_R07_T1_B2  slot_T1_B2  1
-    x_R07_T1_B2  seq_R06_R07_t4  -1
     x_R07_T1_B2  seq_R06_R07_t5  -1
     x_R07_T2_B2  Obj       1869.3649722578396
     x_R07_T2_B2  once_R07  1
     x_R07_T2_B2  slot_T2_B2  1
-    x_R07_T2_B2  seq_R06_R07_t4  -1
     x_R07_T2_B2  seq_R06_R07_t5  -1
     x_R07_T1_A3  Obj       2269.4179667094077
     x_R07_T1_A3  once_R07  1
     x_R07_T1_A3  slot_T1_A3  1
-    x_R07_T1_A3  seq_R06_R07_t4  -1
     x_R07_T1_A3  seq_R06_R07_t5  -1
     x_R07_T1_A3  seq_R06_R07_t6  -1
     x_R07_T2_A3  Obj       2269.4179667094077
     x_R07_T2_A3  once_R07  1
     x_R07_T2_A3  slot_T2_A3  1
-    x_R07_T2_A3  seq_R06_R07_t4  -1
     x_R07_T2_A3  seq_R06_R07_t5  -1
     x_R07_T2_A3  seq_R06_R07_t6  -1
     x_R07_T1_B3  Obj       2669.4709611609755
     x_R07_T1_B3  once_R07  1
-    x_R07_T1_B3  seq_R06_R07_t4  -1
     x_R07_T1_B3  seq_R06_R07_t5  -1
     x_R07_T1_B3  seq_R06_R07_t6  -1
     x_R07_T2_B3  Obj       2669.4709611609755
     x_R07_T2_B3  once_R07  1
-    x_R07_T2_B3  seq_R06_R07_t4  -1
     x_R07_T2_B3  seq_R06_R07_t5  -1
     x_R07_T2_B3  seq_R06_R07_t6  -1
     x_R08_T1_A1  Obj       779.50598890313586
@@ -394,27 +313,21 @@ RHS
 BOUNDS
  BV BOUND     x_R01_T1_A1
  BV BOUND     x_R01_T1_B1
- BV BOUND     x_R01_T2_B1
  BV BOUND     x_R01_T1_A2
  BV BOUND     x_R01_T2_A2
  BV BOUND     x_R02_T1_A1
- BV BOUND     x_R02_T1_B1
  BV BOUND     x_R02_T1_A2
  BV BOUND     x_R02_T2_A2
  BV BOUND     x_R03_T1_A1
  BV BOUND     x_R03_T1_B1
- BV BOUND     x_R03_T2_B1
  BV BOUND     x_R03_T1_A2
  BV BOUND     x_R03_T2_A2
  BV BOUND     x_R03_T1_B2
- BV BOUND     x_R03_T2_B2
- BV BOUND     x_R04_T2_A1
  BV BOUND     x_R04_T2_B1
  BV BOUND     x_R04_T1_A2
  BV BOUND     x_R04_T2_A2
+ BV BOUND     x_R04_T1_B2
  BV BOUND     x_R04_T2_B2
- BV BOUND     x_R05_T2_A1
- BV BOUND     x_R05_T2_B1
  BV BOUND     x_R05_T1_A2
  BV BOUND     x_R05_T2_A2
  BV BOUND     x_R05_T1_B2
@@ -427,7 +340,6 @@ BOUNDS
  BV BOUND     x_R06_T2_B2
  BV BOUND     x_R06_T1_A3
  BV BOUND     x_R06_T2_A3
- BV BOUND     x_R07_T1_B1
  BV BOUND     x_R07_T1_A2
  BV BOUND     x_R07_T2_A2
  BV BOUND     x_R07_T1_B2

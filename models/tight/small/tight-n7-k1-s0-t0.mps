@@ -14,7 +14,6 @@ ROWS
  L  slot_T1_B3
  L  slot_T1_A4
  L  slot_T1_B4
- L  seq_R1_R6_t8
  L  seq_R2_R1_t5
  L  seq_R2_R1_t6
  L  seq_R2_R1_t7
@@ -23,6 +22,7 @@ ROWS
  L  seq_R4_R2_t6
  L  seq_R5_R4_t5
  L  seq_R5_R4_t6
+ L  seq_R5_R4_t7
  L  seq_R6_R7_t9
 COLUMNS
     MARK0000  'MARKER'                 'INTORG'
@@ -47,7 +47,6 @@ COLUMNS
     x_R1_T1_A4  Obj       2827.6239556125433
     x_R1_T1_A4  once_R1   1
     x_R1_T1_A4  slot_T1_A4  1
-    x_R1_T1_A4  seq_R1_R6_t8  1
     x_R1_T1_A4  seq_R2_R1_t5  -1
     x_R1_T1_A4  seq_R2_R1_t6  -1
     x_R1_T1_A4  seq_R2_R1_t7  -1
@@ -114,17 +113,16 @@ COLUMNS
     x_R5_T1_A3  slot_T1_A3  1
     x_R5_T1_A3  seq_R5_R4_t5  1
     x_R5_T1_A3  seq_R5_R4_t6  1
-    x_R6_T1_B3  Obj       766.77096116097573
-    x_R6_T1_B3  once_R6   1
-    x_R6_T1_B3  slot_T1_B3  1
+    x_R5_T1_B3  Obj       2735.3709611609756
+    x_R5_T1_B3  once_R5   1
+    x_R5_T1_B3  slot_T1_B3  1
+    x_R5_T1_B3  seq_R5_R4_t5  1
+    x_R5_T1_B3  seq_R5_R4_t6  1
+    x_R5_T1_B3  seq_R5_R4_t7  1
     x_R6_T1_B4  Obj       1566.8769500641115
     x_R6_T1_B4  once_R6   1
     x_R6_T1_B4  slot_T1_B4  1
-    x_R6_T1_B4  seq_R1_R6_t8  -1
     x_R6_T1_B4  seq_R6_R7_t9  1
-    x_R7_T1_B3  Obj       766.77096116097573
-    x_R7_T1_B3  once_R7   1
-    x_R7_T1_B3  slot_T1_B3  1
     x_R7_T1_A4  Obj       1166.8239556125436
     x_R7_T1_A4  once_R7   1
     x_R7_T1_A4  slot_T1_A4  1
@@ -168,9 +166,8 @@ BOUNDS
  BV BOUND     x_R5_T1_A2
  BV BOUND     x_R5_T1_B2
  BV BOUND     x_R5_T1_A3
- BV BOUND     x_R6_T1_B3
+ BV BOUND     x_R5_T1_B3
  BV BOUND     x_R6_T1_B4
- BV BOUND     x_R7_T1_B3
  BV BOUND     x_R7_T1_A4
  BV BOUND     x_R7_T1_B4
  BV BOUND     x_R7_T1_A5

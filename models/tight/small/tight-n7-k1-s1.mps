@@ -22,7 +22,6 @@ ROWS
  L  seq_R3_R2_t7
  L  seq_R3_R2_t8
  L  seq_R3_R2_t9
- L  seq_R4_R5_t5
  L  seq_R5_R6_t5
  L  seq_R6_R7_t4
  L  seq_R6_R7_t5
@@ -150,14 +149,9 @@ COLUMNS
     x_R4_T1_B2  Obj       1675.6649722578395
     x_R4_T1_B2  once_R4   1
     x_R4_T1_B2  slot_T1_B2  1
-    x_R4_T1_B2  seq_R4_R5_t5  1
-    x_R5_T1_B1  Obj       875.55898335470386
-    x_R5_T1_B1  once_R5   1
-    x_R5_T1_B1  slot_T1_B1  1
     x_R5_T1_B2  Obj       1675.6649722578395
     x_R5_T1_B2  once_R5   1
     x_R5_T1_B2  slot_T1_B2  1
-    x_R5_T1_B2  seq_R4_R5_t5  -1
     x_R5_T1_B2  seq_R5_R6_t5  1
     x_R6_T1_B1  Obj       875.55898335470386
     x_R6_T1_B1  once_R6   1
@@ -248,7 +242,6 @@ BOUNDS
  BV BOUND     x_R3_T1_B4
  BV BOUND     x_R4_T1_B1
  BV BOUND     x_R4_T1_B2
- BV BOUND     x_R5_T1_B1
  BV BOUND     x_R5_T1_B2
  BV BOUND     x_R6_T1_B1
  BV BOUND     x_R6_T1_A2

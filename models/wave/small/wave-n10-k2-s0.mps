@@ -14,7 +14,6 @@ ROWS
  L  slot_T1_A1
  L  slot_T2_A1
  L  slot_T1_B1
- L  slot_T2_B1
  L  slot_T1_A2
  L  slot_T2_A2
  L  slot_T1_B2
@@ -74,8 +73,6 @@ ROWS
  L  seq_R02_R01_t20
  L  seq_R02_R01_t21
  L  seq_R02_R01_t22
- L  seq_R02_R01_t24
- L  seq_R03_R02_t4
  L  seq_R03_R02_t5
  L  seq_R03_R02_t6
  L  seq_R03_R02_t7
@@ -118,7 +115,6 @@ ROWS
  L  seq_R05_R04_t14
  L  seq_R05_R04_t15
  L  seq_R05_R04_t16
- L  seq_R06_R09_t3
  L  seq_R06_R09_t4
  L  seq_R06_R09_t5
  L  seq_R06_R09_t6
@@ -137,7 +133,6 @@ ROWS
  L  seq_R06_R09_t19
  L  seq_R06_R09_t20
  L  seq_R06_R09_t21
- L  seq_R07_R08_t3
  L  seq_R07_R08_t4
  L  seq_R07_R08_t5
  L  seq_R07_R08_t6
@@ -159,7 +154,6 @@ ROWS
  L  seq_R07_R08_t22
  L  seq_R07_R08_t23
  L  seq_R07_R08_t24
- L  seq_R08_R03_t3
  L  seq_R08_R03_t4
  L  seq_R08_R03_t5
  L  seq_R08_R03_t6
@@ -201,8 +195,6 @@ ROWS
  L  seq_R09_R07_t18
  L  seq_R09_R07_t19
  L  seq_R09_R07_t20
- L  seq_R10_R05_t3
- L  seq_R10_R05_t4
  L  seq_R10_R05_t5
  L  seq_R10_R05_t6
  L  seq_R10_R05_t7
@@ -227,7 +219,6 @@ ROWS
  L  cap_T1_A9
  L  cap_T1_A10
  L  cap_T1_A11
- L  cap_T1_B2
  L  cap_T1_B3
  L  cap_T1_B4
  L  cap_T1_B5
@@ -267,7 +258,6 @@ COLUMNS
     x_R01_T1_B2  once_R01  1
     x_R01_T1_B2  slot_T1_B2  1
     x_R01_T1_B2  seq_R02_R01_t5  -1
-    x_R01_T1_B2  cap_T1_B2  1
     x_R01_T2_B2  Obj       1737.8649722578398
     x_R01_T2_B2  once_R01  1
     x_R01_T2_B2  slot_T2_B2  1
@@ -292,7 +282,6 @@ COLUMNS
     x_R01_T1_B3  seq_R02_R01_t5  -1
     x_R01_T1_B3  seq_R02_R01_t6  -1
     x_R01_T1_B3  seq_R02_R01_t7  -1
-    x_R01_T1_B3  cap_T1_B2  1
     x_R01_T1_B3  cap_T1_B3  1
     x_R01_T2_B3  Obj       2537.9709611609755
     x_R01_T2_B3  once_R01  1
@@ -329,7 +318,6 @@ COLUMNS
     x_R01_T1_B4  seq_R02_R01_t7  -1
     x_R01_T1_B4  seq_R02_R01_t8  -1
     x_R01_T1_B4  seq_R02_R01_t9  -1
-    x_R01_T1_B4  cap_T1_B2  1
     x_R01_T1_B4  cap_T1_B3  1
     x_R01_T1_B4  cap_T1_B4  1
     x_R01_T2_B4  Obj       3338.0769500641113
@@ -378,7 +366,6 @@ COLUMNS
     x_R01_T1_B5  seq_R02_R01_t9  -1
     x_R01_T1_B5  seq_R02_R01_t10  -1
     x_R01_T1_B5  seq_R02_R01_t11  -1
-    x_R01_T1_B5  cap_T1_B2  1
     x_R01_T1_B5  cap_T1_B3  1
     x_R01_T1_B5  cap_T1_B4  1
     x_R01_T1_B5  cap_T1_B5  1
@@ -439,7 +426,6 @@ COLUMNS
     x_R01_T1_B6  seq_R02_R01_t11  -1
     x_R01_T1_B6  seq_R02_R01_t12  -1
     x_R01_T1_B6  seq_R02_R01_t13  -1
-    x_R01_T1_B6  cap_T1_B2  1
     x_R01_T1_B6  cap_T1_B3  1
     x_R01_T1_B6  cap_T1_B4  1
     x_R01_T1_B6  cap_T1_B5  1
@@ -512,7 +498,6 @@ COLUMNS
     x_R01_T1_B7  seq_R02_R01_t13  -1
     x_R01_T1_B7  seq_R02_R01_t14  -1
     x_R01_T1_B7  seq_R02_R01_t15  -1
-    x_R01_T1_B7  cap_T1_B2  1
     x_R01_T1_B7  cap_T1_B3  1
     x_R01_T1_B7  cap_T1_B4  1
     x_R01_T1_B7  cap_T1_B5  1
@@ -597,7 +582,6 @@ COLUMNS
     x_R01_T1_B8  seq_R02_R01_t15  -1
     x_R01_T1_B8  seq_R02_R01_t16  -1
     x_R01_T1_B8  seq_R02_R01_t17  -1
-    x_R01_T1_B8  cap_T1_B2  1
     x_R01_T1_B8  cap_T1_B3  1
     x_R01_T1_B8  cap_T1_B4  1
     x_R01_T1_B8  cap_T1_B5  1
@@ -694,7 +678,6 @@ COLUMNS
     x_R01_T1_B9  seq_R02_R01_t17  -1
     x_R01_T1_B9  seq_R02_R01_t18  -1
     x_R01_T1_B9  seq_R02_R01_t19  -1
-    x_R01_T1_B9  cap_T1_B2  1
     x_R01_T1_B9  cap_T1_B3  1
     x_R01_T1_B9  cap_T1_B4  1
     x_R01_T1_B9  cap_T1_B5  1
@@ -783,41 +766,29 @@ COLUMNS
     x_R01_T2_A10  cap_T2_A8  1
     x_R01_T2_A10  cap_T2_A9  1
     x_R01_T2_A10  cap_T2_A10  1
-    x_R02_T1_A1  Obj       537.7059889031359
-    x_R02_T1_A1  once_R02  1
-    x_R02_T1_A1  slot_T1_A1  1
-    x_R02_T2_A1  Obj       537.7059889031359
-    x_R02_T2_A1  once_R02  1
-    x_R02_T2_A1  slot_T2_A1  1
     x_R02_T1_A2  Obj       1337.8119778062719
     x_R02_T1_A2  once_R02  1
     x_R02_T1_A2  slot_T1_A2  1
-    x_R02_T1_A2  seq_R03_R02_t4  -1
     x_R02_T1_A2  cap_T1_A2  1
     x_R02_T2_A2  Obj       1337.8119778062719
     x_R02_T2_A2  once_R02  1
     x_R02_T2_A2  slot_T2_A2  1
-    x_R02_T2_A2  seq_R03_R02_t4  -1
     x_R02_T2_A2  cap_T2_A2  1
     x_R02_T1_B2  Obj       1737.8649722578398
     x_R02_T1_B2  once_R02  1
     x_R02_T1_B2  slot_T1_B2  1
     x_R02_T1_B2  seq_R02_R01_t5  1
-    x_R02_T1_B2  seq_R03_R02_t4  -1
     x_R02_T1_B2  seq_R03_R02_t5  -1
-    x_R02_T1_B2  cap_T1_B2  1
     x_R02_T2_B2  Obj       1737.8649722578398
     x_R02_T2_B2  once_R02  1
     x_R02_T2_B2  slot_T2_B2  1
     x_R02_T2_B2  seq_R02_R01_t5  1
-    x_R02_T2_B2  seq_R03_R02_t4  -1
     x_R02_T2_B2  seq_R03_R02_t5  -1
     x_R02_T1_A3  Obj       2137.9179667094077
     x_R02_T1_A3  once_R02  1
     x_R02_T1_A3  slot_T1_A3  1
     x_R02_T1_A3  seq_R02_R01_t5  1
     x_R02_T1_A3  seq_R02_R01_t6  1
-    x_R02_T1_A3  seq_R03_R02_t4  -1
     x_R02_T1_A3  seq_R03_R02_t5  -1
     x_R02_T1_A3  seq_R03_R02_t6  -1
     x_R02_T1_A3  cap_T1_A2  1
@@ -827,7 +798,6 @@ COLUMNS
     x_R02_T2_A3  slot_T2_A3  1
     x_R02_T2_A3  seq_R02_R01_t5  1
     x_R02_T2_A3  seq_R02_R01_t6  1
-    x_R02_T2_A3  seq_R03_R02_t4  -1
     x_R02_T2_A3  seq_R03_R02_t5  -1
     x_R02_T2_A3  seq_R03_R02_t6  -1
     x_R02_T2_A3  cap_T2_A2  1
@@ -838,11 +808,9 @@ COLUMNS
     x_R02_T1_B3  seq_R02_R01_t5  1
     x_R02_T1_B3  seq_R02_R01_t6  1
     x_R02_T1_B3  seq_R02_R01_t7  1
-    x_R02_T1_B3  seq_R03_R02_t4  -1
     x_R02_T1_B3  seq_R03_R02_t5  -1
     x_R02_T1_B3  seq_R03_R02_t6  -1
     x_R02_T1_B3  seq_R03_R02_t7  -1
-    x_R02_T1_B3  cap_T1_B2  1
     x_R02_T1_B3  cap_T1_B3  1
     x_R02_T2_B3  Obj       2537.9709611609755
     x_R02_T2_B3  once_R02  1
@@ -850,7 +818,6 @@ COLUMNS
     x_R02_T2_B3  seq_R02_R01_t5  1
     x_R02_T2_B3  seq_R02_R01_t6  1
     x_R02_T2_B3  seq_R02_R01_t7  1
-    x_R02_T2_B3  seq_R03_R02_t4  -1
     x_R02_T2_B3  seq_R03_R02_t5  -1
     x_R02_T2_B3  seq_R03_R02_t6  -1
     x_R02_T2_B3  seq_R03_R02_t7  -1
@@ -862,7 +829,6 @@ COLUMNS
     x_R02_T1_A4  seq_R02_R01_t6  1
     x_R02_T1_A4  seq_R02_R01_t7  1
     x_R02_T1_A4  seq_R02_R01_t8  1
-    x_R02_T1_A4  seq_R03_R02_t4  -1
     x_R02_T1_A4  seq_R03_R02_t5  -1
     x_R02_T1_A4  seq_R03_R02_t6  -1
     x_R02_T1_A4  seq_R03_R02_t7  -1
@@ -877,7 +843,6 @@ COLUMNS
     x_R02_T2_A4  seq_R02_R01_t6  1
     x_R02_T2_A4  seq_R02_R01_t7  1
     x_R02_T2_A4  seq_R02_R01_t8  1
-    x_R02_T2_A4  seq_R03_R02_t4  -1
     x_R02_T2_A4  seq_R03_R02_t5  -1
     x_R02_T2_A4  seq_R03_R02_t6  -1
     x_R02_T2_A4  seq_R03_R02_t7  -1
@@ -893,13 +858,11 @@ COLUMNS
     x_R02_T1_B4  seq_R02_R01_t7  1
     x_R02_T1_B4  seq_R02_R01_t8  1
     x_R02_T1_B4  seq_R02_R01_t9  1
-    x_R02_T1_B4  seq_R03_R02_t4  -1
     x_R02_T1_B4  seq_R03_R02_t5  -1
     x_R02_T1_B4  seq_R03_R02_t6  -1
     x_R02_T1_B4  seq_R03_R02_t7  -1
     x_R02_T1_B4  seq_R03_R02_t8  -1
     x_R02_T1_B4  seq_R03_R02_t9  -1
-    x_R02_T1_B4  cap_T1_B2  1
     x_R02_T1_B4  cap_T1_B3  1
     x_R02_T1_B4  cap_T1_B4  1
     x_R02_T2_B4  Obj       3338.0769500641113
@@ -910,7 +873,6 @@ COLUMNS
     x_R02_T2_B4  seq_R02_R01_t7  1
     x_R02_T2_B4  seq_R02_R01_t8  1
     x_R02_T2_B4  seq_R02_R01_t9  1
-    x_R02_T2_B4  seq_R03_R02_t4  -1
     x_R02_T2_B4  seq_R03_R02_t5  -1
     x_R02_T2_B4  seq_R03_R02_t6  -1
     x_R02_T2_B4  seq_R03_R02_t7  -1
@@ -927,7 +889,6 @@ COLUMNS
     x_R02_T1_A5  seq_R02_R01_t8  1
     x_R02_T1_A5  seq_R02_R01_t9  1
     x_R02_T1_A5  seq_R02_R01_t10  1
-    x_R02_T1_A5  seq_R03_R02_t4  -1
     x_R02_T1_A5  seq_R03_R02_t5  -1
     x_R02_T1_A5  seq_R03_R02_t6  -1
     x_R02_T1_A5  seq_R03_R02_t7  -1
@@ -947,7 +908,6 @@ COLUMNS
     x_R02_T2_A5  seq_R02_R01_t8  1
     x_R02_T2_A5  seq_R02_R01_t9  1
     x_R02_T2_A5  seq_R02_R01_t10  1
-    x_R02_T2_A5  seq_R03_R02_t4  -1
     x_R02_T2_A5  seq_R03_R02_t5  -1
     x_R02_T2_A5  seq_R03_R02_t6  -1
     x_R02_T2_A5  seq_R03_R02_t7  -1
@@ -968,7 +928,6 @@ COLUMNS
     x_R02_T1_B5  seq_R02_R01_t9  1
     x_R02_T1_B5  seq_R02_R01_t10  1
     x_R02_T1_B5  seq_R02_R01_t11  1
-    x_R02_T1_B5  seq_R03_R02_t4  -1
     x_R02_T1_B5  seq_R03_R02_t5  -1
     x_R02_T1_B5  seq_R03_R02_t6  -1
     x_R02_T1_B5  seq_R03_R02_t7  -1
@@ -976,7 +935,6 @@ COLUMNS
     x_R02_T1_B5  seq_R03_R02_t9  -1
     x_R02_T1_B5  seq_R03_R02_t10  -1
     x_R02_T1_B5  seq_R03_R02_t11  -1
-    x_R02_T1_B5  cap_T1_B2  1
     x_R02_T1_B5  cap_T1_B3  1
     x_R02_T1_B5  cap_T1_B4  1
     x_R02_T1_B5  cap_T1_B5  1
@@ -990,7 +948,6 @@ COLUMNS
     x_R02_T2_B5  seq_R02_R01_t9  1
     x_R02_T2_B5  seq_R02_R01_t10  1
     x_R02_T2_B5  seq_R02_R01_t11  1
-    x_R02_T2_B5  seq_R03_R02_t4  -1
     x_R02_T2_B5  seq_R03_R02_t5  -1
     x_R02_T2_B5  seq_R03_R02_t6  -1
     x_R02_T2_B5  seq_R03_R02_t7  -1
@@ -1012,7 +969,6 @@ COLUMNS
     x_R02_T1_A6  seq_R02_R01_t10  1
     x_R02_T1_A6  seq_R02_R01_t11  1
     x_R02_T1_A6  seq_R02_R01_t12  1
-    x_R02_T1_A6  seq_R03_R02_t4  -1
     x_R02_T1_A6  seq_R03_R02_t5  -1
     x_R02_T1_A6  seq_R03_R02_t6  -1
     x_R02_T1_A6  seq_R03_R02_t7  -1
@@ -1037,7 +993,6 @@ COLUMNS
     x_R02_T2_A6  seq_R02_R01_t10  1
     x_R02_T2_A6  seq_R02_R01_t11  1
     x_R02_T2_A6  seq_R02_R01_t12  1
-    x_R02_T2_A6  seq_R03_R02_t4  -1
     x_R02_T2_A6  seq_R03_R02_t5  -1
     x_R02_T2_A6  seq_R03_R02_t6  -1
     x_R02_T2_A6  seq_R03_R02_t7  -1
@@ -1063,7 +1018,6 @@ COLUMNS
     x_R02_T1_B6  seq_R02_R01_t11  1
     x_R02_T1_B6  seq_R02_R01_t12  1
     x_R02_T1_B6  seq_R02_R01_t13  1
-    x_R02_T1_B6  seq_R03_R02_t4  -1
     x_R02_T1_B6  seq_R03_R02_t5  -1
     x_R02_T1_B6  seq_R03_R02_t6  -1
     x_R02_T1_B6  seq_R03_R02_t7  -1
@@ -1073,7 +1027,6 @@ COLUMNS
     x_R02_T1_B6  seq_R03_R02_t11  -1
     x_R02_T1_B6  seq_R03_R02_t12  -1
     x_R02_T1_B6  seq_R03_R02_t13  -1
-    x_R02_T1_B6  cap_T1_B2  1
     x_R02_T1_B6  cap_T1_B3  1
     x_R02_T1_B6  cap_T1_B4  1
     x_R02_T1_B6  cap_T1_B5  1
@@ -1090,7 +1043,6 @@ COLUMNS
     x_R02_T2_B6  seq_R02_R01_t11  1
     x_R02_T2_B6  seq_R02_R01_t12  1
     x_R02_T2_B6  seq_R02_R01_t13  1
-    x_R02_T2_B6  seq_R03_R02_t4  -1
     x_R02_T2_B6  seq_R03_R02_t5  -1
     x_R02_T2_B6  seq_R03_R02_t6  -1
     x_R02_T2_B6  seq_R03_R02_t7  -1
@@ -1117,7 +1069,6 @@ COLUMNS
     x_R02_T1_A7  seq_R02_R01_t12  1
     x_R02_T1_A7  seq_R02_R01_t13  1
     x_R02_T1_A7  seq_R02_R01_t14  1
-    x_R02_T1_A7  seq_R03_R02_t4  -1
     x_R02_T1_A7  seq_R03_R02_t5  -1
     x_R02_T1_A7  seq_R03_R02_t6  -1
     x_R02_T1_A7  seq_R03_R02_t7  -1
@@ -1147,7 +1098,6 @@ COLUMNS
     x_R02_T2_A7  seq_R02_R01_t12  1
     x_R02_T2_A7  seq_R02_R01_t13  1
     x_R02_T2_A7  seq_R02_R01_t14  1
-    x_R02_T2_A7  seq_R03_R02_t4  -1
     x_R02_T2_A7  seq_R03_R02_t5  -1
     x_R02_T2_A7  seq_R03_R02_t6  -1
     x_R02_T2_A7  seq_R03_R02_t7  -1
@@ -1178,7 +1128,6 @@ COLUMNS
     x_R02_T1_B7  seq_R02_R01_t13  1
     x_R02_T1_B7  seq_R02_R01_t14  1
     x_R02_T1_B7  seq_R02_R01_t15  1
-    x_R02_T1_B7  seq_R03_R02_t4  -1
     x_R02_T1_B7  seq_R03_R02_t5  -1
     x_R02_T1_B7  seq_R03_R02_t6  -1
     x_R02_T1_B7  seq_R03_R02_t7  -1
@@ -1190,7 +1139,6 @@ COLUMNS
     x_R02_T1_B7  seq_R03_R02_t13  -1
     x_R02_T1_B7  seq_R03_R02_t14  -1
     x_R02_T1_B7  seq_R03_R02_t15  -1
-    x_R02_T1_B7  cap_T1_B2  1
     x_R02_T1_B7  cap_T1_B3  1
     x_R02_T1_B7  cap_T1_B4  1
     x_R02_T1_B7  cap_T1_B5  1
@@ -1210,7 +1158,6 @@ COLUMNS
     x_R02_T2_B7  seq_R02_R01_t13  1
     x_R02_T2_B7  seq_R02_R01_t14  1
     x_R02_T2_B7  seq_R02_R01_t15  1
-    x_R02_T2_B7  seq_R03_R02_t4  -1
     x_R02_T2_B7  seq_R03_R02_t5  -1
     x_R02_T2_B7  seq_R03_R02_t6  -1
     x_R02_T2_B7  seq_R03_R02_t7  -1
@@ -1242,7 +1189,6 @@ COLUMNS
     x_R02_T1_A8  seq_R02_R01_t14  1
     x_R02_T1_A8  seq_R02_R01_t15  1
     x_R02_T1_A8  seq_R02_R01_t16  1
-    x_R02_T1_A8  seq_R03_R02_t4  -1
     x_R02_T1_A8  seq_R03_R02_t5  -1
     x_R02_T1_A8  seq_R03_R02_t6  -1
     x_R02_T1_A8  seq_R03_R02_t7  -1
@@ -1277,7 +1223,6 @@ COLUMNS
     x_R02_T2_A8  seq_R02_R01_t14  1
     x_R02_T2_A8  seq_R02_R01_t15  1
     x_R02_T2_A8  seq_R02_R01_t16  1
-    x_R02_T2_A8  seq_R03_R02_t4  -1
     x_R02_T2_A8  seq_R03_R02_t5  -1
     x_R02_T2_A8  seq_R03_R02_t6  -1
     x_R02_T2_A8  seq_R03_R02_t7  -1
@@ -1313,7 +1258,6 @@ COLUMNS
     x_R02_T1_B8  seq_R02_R01_t15  1
     x_R02_T1_B8  seq_R02_R01_t16  1
     x_R02_T1_B8  seq_R02_R01_t17  1
-    x_R02_T1_B8  seq_R03_R02_t4  -1
     x_R02_T1_B8  seq_R03_R02_t5  -1
     x_R02_T1_B8  seq_R03_R02_t6  -1
     x_R02_T1_B8  seq_R03_R02_t7  -1
@@ -1327,7 +1271,6 @@ COLUMNS
     x_R02_T1_B8  seq_R03_R02_t15  -1
     x_R02_T1_B8  seq_R03_R02_t16  -1
     x_R02_T1_B8  seq_R03_R02_t17  -1
-    x_R02_T1_B8  cap_T1_B2  1
     x_R02_T1_B8  cap_T1_B3  1
     x_R02_T1_B8  cap_T1_B4  1
     x_R02_T1_B8  cap_T1_B5  1
@@ -1350,7 +1293,6 @@ COLUMNS
     x_R02_T2_B8  seq_R02_R01_t15  1
     x_R02_T2_B8  seq_R02_R01_t16  1
     x_R02_T2_B8  seq_R02_R01_t17  1
-    x_R02_T2_B8  seq_R03_R02_t4  -1
     x_R02_T2_B8  seq_R03_R02_t5  -1
     x_R02_T2_B8  seq_R03_R02_t6  -1
     x_R02_T2_B8  seq_R03_R02_t7  -1
@@ -1387,7 +1329,6 @@ COLUMNS
     x_R02_T1_A9  seq_R02_R01_t16  1
     x_R02_T1_A9  seq_R02_R01_t17  1
     x_R02_T1_A9  seq_R02_R01_t18  1
-    x_R02_T1_A9  seq_R03_R02_t4  -1
     x_R02_T1_A9  seq_R03_R02_t5  -1
     x_R02_T1_A9  seq_R03_R02_t6  -1
     x_R02_T1_A9  seq_R03_R02_t7  -1
@@ -1427,7 +1368,6 @@ COLUMNS
     x_R02_T2_A9  seq_R02_R01_t16  1
     x_R02_T2_A9  seq_R02_R01_t17  1
     x_R02_T2_A9  seq_R02_R01_t18  1
-    x_R02_T2_A9  seq_R03_R02_t4  -1
     x_R02_T2_A9  seq_R03_R02_t5  -1
     x_R02_T2_A9  seq_R03_R02_t6  -1
     x_R02_T2_A9  seq_R03_R02_t7  -1
@@ -1468,7 +1408,6 @@ COLUMNS
     x_R02_T1_B9  seq_R02_R01_t17  1
     x_R02_T1_B9  seq_R02_R01_t18  1
     x_R02_T1_B9  seq_R02_R01_t19  1
-    x_R02_T1_B9  seq_R03_R02_t4  -1
     x_R02_T1_B9  seq_R03_R02_t5  -1
     x_R02_T1_B9  seq_R03_R02_t6  -1
     x_R02_T1_B9  seq_R03_R02_t7  -1
@@ -1484,7 +1423,6 @@ COLUMNS
     x_R02_T1_B9  seq_R03_R02_t17  -1
     x_R02_T1_B9  seq_R03_R02_t18  -1
     x_R02_T1_B9  seq_R03_R02_t19  -1
-    x_R02_T1_B9  cap_T1_B2  1
     x_R02_T1_B9  cap_T1_B3  1
     x_R02_T1_B9  cap_T1_B4  1
     x_R02_T1_B9  cap_T1_B5  1
@@ -1510,7 +1448,6 @@ COLUMNS
     x_R02_T2_B9  seq_R02_R01_t17  1
     x_R02_T2_B9  seq_R02_R01_t18  1
     x_R02_T2_B9  seq_R02_R01_t19  1
-    x_R02_T2_B9  seq_R03_R02_t4  -1
     x_R02_T2_B9  seq_R03_R02_t5  -1
     x_R02_T2_B9  seq_R03_R02_t6  -1
     x_R02_T2_B9  seq_R03_R02_t7  -1
@@ -1552,7 +1489,6 @@ COLUMNS
     x_R02_T1_A10  seq_R02_R01_t18  1
     x_R02_T1_A10  seq_R02_R01_t19  1
     x_R02_T1_A10  seq_R02_R01_t20  1
-    x_R02_T1_A10  seq_R03_R02_t4  -1
     x_R02_T1_A10  seq_R03_R02_t5  -1
     x_R02_T1_A10  seq_R03_R02_t6  -1
     x_R02_T1_A10  seq_R03_R02_t7  -1
@@ -1596,7 +1532,6 @@ COLUMNS
     x_R02_T2_A10  seq_R02_R01_t18  1
     x_R02_T2_A10  seq_R02_R01_t19  1
     x_R02_T2_A10  seq_R02_R01_t20  1
-    x_R02_T2_A10  seq_R03_R02_t4  -1
     x_R02_T2_A10  seq_R03_R02_t5  -1
     x_R02_T2_A10  seq_R03_R02_t6  -1
     x_R02_T2_A10  seq_R03_R02_t7  -1
@@ -1641,7 +1576,6 @@ COLUMNS
     x_R02_T1_B10  seq_R02_R01_t19  1
     x_R02_T1_B10  seq_R02_R01_t20  1
     x_R02_T1_B10  seq_R02_R01_t21  1
-    x_R02_T1_B10  seq_R03_R02_t4  -1
     x_R02_T1_B10  seq_R03_R02_t5  -1
     x_R02_T1_B10  seq_R03_R02_t6  -1
     x_R02_T1_B10  seq_R03_R02_t7  -1
@@ -1657,7 +1591,6 @@ COLUMNS
     x_R02_T1_B10  seq_R03_R02_t17  -1
     x_R02_T1_B10  seq_R03_R02_t18  -1
     x_R02_T1_B10  seq_R03_R02_t19  -1
-    x_R02_T1_B10  cap_T1_B2  1
     x_R02_T1_B10  cap_T1_B3  1
     x_R02_T1_B10  cap_T1_B4  1
     x_R02_T1_B10  cap_T1_B5  1
@@ -1686,7 +1619,6 @@ COLUMNS
     x_R02_T2_B10  seq_R02_R01_t19  1
     x_R02_T2_B10  seq_R02_R01_t20  1
     x_R02_T2_B10  seq_R02_R01_t21  1
-    x_R02_T2_B10  seq_R03_R02_t4  -1
     x_R02_T2_B10  seq_R03_R02_t5  -1
     x_R02_T2_B10  seq_R03_R02_t6  -1
     x_R02_T2_B10  seq_R03_R02_t7  -1
@@ -1731,7 +1663,6 @@ COLUMNS
     x_R02_T1_A11  seq_R02_R01_t20  1
     x_R02_T1_A11  seq_R02_R01_t21  1
     x_R02_T1_A11  seq_R02_R01_t22  1
-    x_R02_T1_A11  seq_R03_R02_t4  -1
     x_R02_T1_A11  seq_R03_R02_t5  -1
     x_R02_T1_A11  seq_R03_R02_t6  -1
     x_R02_T1_A11  seq_R03_R02_t7  -1
@@ -1778,7 +1709,6 @@ COLUMNS
     x_R02_T2_A11  seq_R02_R01_t20  1
     x_R02_T2_A11  seq_R02_R01_t21  1
     x_R02_T2_A11  seq_R02_R01_t22  1
-    x_R02_T2_A11  seq_R03_R02_t4  -1
     x_R02_T2_A11  seq_R03_R02_t5  -1
     x_R02_T2_A11  seq_R03_R02_t6  -1
     x_R02_T2_A11  seq_R03_R02_t7  -1
@@ -1803,54 +1733,6 @@ COLUMNS
     x_R02_T2_A11  cap_T2_A8  1
     x_R02_T2_A11  cap_T2_A9  1
     x_R02_T2_A11  cap_T2_A10  1
-    x_R02_T1_A12  Obj       9338.8718668376314
-    x_R02_T1_A12  once_R02  1
-    x_R02_T1_A12  slot_T1_A12  1
-    x_R02_T1_A12  seq_R02_R01_t5  1
-    x_R02_T1_A12  seq_R02_R01_t6  1
-    x_R02_T1_A12  seq_R02_R01_t7  1
-    x_R02_T1_A12  seq_R02_R01_t8  1
-    x_R02_T1_A12  seq_R02_R01_t9  1
-    x_R02_T1_A12  seq_R02_R01_t10  1
-    x_R02_T1_A12  seq_R02_R01_t11  1
-    x_R02_T1_A12  seq_R02_R01_t12  1
-    x_R02_T1_A12  seq_R02_R01_t13  1
-    x_R02_T1_A12  seq_R02_R01_t14  1
-    x_R02_T1_A12  seq_R02_R01_t15  1
-    x_R02_T1_A12  seq_R02_R01_t16  1
-    x_R02_T1_A12  seq_R02_R01_t17  1
-    x_R02_T1_A12  seq_R02_R01_t18  1
-    x_R02_T1_A12  seq_R02_R01_t19  1
-    x_R02_T1_A12  seq_R02_R01_t20  1
-    x_R02_T1_A12  seq_R02_R01_t21  1
-    x_R02_T1_A12  seq_R02_R01_t22  1
-    x_R02_T1_A12  seq_R02_R01_t24  1
-    x_R02_T1_A12  seq_R03_R02_t4  -1
-    x_R02_T1_A12  seq_R03_R02_t5  -1
-    x_R02_T1_A12  seq_R03_R02_t6  -1
-    x_R02_T1_A12  seq_R03_R02_t7  -1
-    x_R02_T1_A12  seq_R03_R02_t8  -1
-    x_R02_T1_A12  seq_R03_R02_t9  -1
-    x_R02_T1_A12  seq_R03_R02_t10  -1
-    x_R02_T1_A12  seq_R03_R02_t11  -1
-    x_R02_T1_A12  seq_R03_R02_t12  -1
-    x_R02_T1_A12  seq_R03_R02_t13  -1
-    x_R02_T1_A12  seq_R03_R02_t14  -1
-    x_R02_T1_A12  seq_R03_R02_t15  -1
-    x_R02_T1_A12  seq_R03_R02_t16  -1
-    x_R02_T1_A12  seq_R03_R02_t17  -1
-    x_R02_T1_A12  seq_R03_R02_t18  -1
-    x_R02_T1_A12  seq_R03_R02_t19  -1
-    x_R02_T1_A12  cap_T1_A2  1
-    x_R02_T1_A12  cap_T1_A3  1
-    x_R02_T1_A12  cap_T1_A4  1
-    x_R02_T1_A12  cap_T1_A5  1
-    x_R02_T1_A12  cap_T1_A6  1
-    x_R02_T1_A12  cap_T1_A7  1
-    x_R02_T1_A12  cap_T1_A8  1
-    x_R02_T1_A12  cap_T1_A9  1
-    x_R02_T1_A12  cap_T1_A10  1
-    x_R02_T1_A12  cap_T1_A11  1
     x_R03_T1_A1  Obj       537.7059889031359
     x_R03_T1_A1  once_R03  1
     x_R03_T1_A1  slot_T1_A1  1
@@ -1860,40 +1742,30 @@ COLUMNS
     x_R03_T1_A2  Obj       1337.8119778062719
     x_R03_T1_A2  once_R03  1
     x_R03_T1_A2  slot_T1_A2  1
-    x_R03_T1_A2  seq_R03_R02_t4  1
-    x_R03_T1_A2  seq_R08_R03_t3  -1
     x_R03_T1_A2  seq_R08_R03_t4  -1
     x_R03_T1_A2  cap_T1_A2  1
     x_R03_T2_A2  Obj       1337.8119778062719
     x_R03_T2_A2  once_R03  1
     x_R03_T2_A2  slot_T2_A2  1
-    x_R03_T2_A2  seq_R03_R02_t4  1
-    x_R03_T2_A2  seq_R08_R03_t3  -1
     x_R03_T2_A2  seq_R08_R03_t4  -1
     x_R03_T2_A2  cap_T2_A2  1
     x_R03_T1_B2  Obj       1737.8649722578398
     x_R03_T1_B2  once_R03  1
     x_R03_T1_B2  slot_T1_B2  1
-    x_R03_T1_B2  seq_R03_R02_t4  1
     x_R03_T1_B2  seq_R03_R02_t5  1
-    x_R03_T1_B2  seq_R08_R03_t3  -1
     x_R03_T1_B2  seq_R08_R03_t4  -1
     x_R03_T1_B2  seq_R08_R03_t5  -1
     x_R03_T2_B2  Obj       1737.8649722578398
     x_R03_T2_B2  once_R03  1
     x_R03_T2_B2  slot_T2_B2  1
-    x_R03_T2_B2  seq_R03_R02_t4  1
     x_R03_T2_B2  seq_R03_R02_t5  1
-    x_R03_T2_B2  seq_R08_R03_t3  -1
     x_R03_T2_B2  seq_R08_R03_t4  -1
     x_R03_T2_B2  seq_R08_R03_t5  -1
     x_R03_T1_A3  Obj       2137.9179667094077
     x_R03_T1_A3  once_R03  1
     x_R03_T1_A3  slot_T1_A3  1
-    x_R03_T1_A3  seq_R03_R02_t4  1
     x_R03_T1_A3  seq_R03_R02_t5  1
     x_R03_T1_A3  seq_R03_R02_t6  1
-    x_R03_T1_A3  seq_R08_R03_t3  -1
     x_R03_T1_A3  seq_R08_R03_t4  -1
     x_R03_T1_A3  seq_R08_R03_t5  -1
     x_R03_T1_A3  seq_R08_R03_t6  -1
@@ -1902,10 +1774,8 @@ COLUMNS
     x_R03_T2_A3  Obj       2137.9179667094077
     x_R03_T2_A3  once_R03  1
     x_R03_T2_A3  slot_T2_A3  1
-    x_R03_T2_A3  seq_R03_R02_t4  1
     x_R03_T2_A3  seq_R03_R02_t5  1
     x_R03_T2_A3  seq_R03_R02_t6  1
-    x_R03_T2_A3  seq_R08_R03_t3  -1
     x_R03_T2_A3  seq_R08_R03_t4  -1
     x_R03_T2_A3  seq_R08_R03_t5  -1
     x_R03_T2_A3  seq_R08_R03_t6  -1
@@ -1914,11 +1784,9 @@ COLUMNS
     x_R03_T1_B3  Obj       2537.9709611609755
     x_R03_T1_B3  once_R03  1
     x_R03_T1_B3  slot_T1_B3  1
-    x_R03_T1_B3  seq_R03_R02_t4  1
     x_R03_T1_B3  seq_R03_R02_t5  1
     x_R03_T1_B3  seq_R03_R02_t6  1
     x_R03_T1_B3  seq_R03_R02_t7  1
-    x_R03_T1_B3  seq_R08_R03_t3  -1
     x_R03_T1_B3  seq_R08_R03_t4  -1
     x_R03_T1_B3  seq_R08_R03_t5  -1
     x_R03_T1_B3  seq_R08_R03_t6  -1
@@ -1927,11 +1795,9 @@ COLUMNS
     x_R03_T2_B3  Obj       2537.9709611609755
     x_R03_T2_B3  once_R03  1
     x_R03_T2_B3  slot_T2_B3  1
-    x_R03_T2_B3  seq_R03_R02_t4  1
     x_R03_T2_B3  seq_R03_R02_t5  1
     x_R03_T2_B3  seq_R03_R02_t6  1
     x_R03_T2_B3  seq_R03_R02_t7  1
-    x_R03_T2_B3  seq_R08_R03_t3  -1
     x_R03_T2_B3  seq_R08_R03_t4  -1
     x_R03_T2_B3  seq_R08_R03_t5  -1
     x_R03_T2_B3  seq_R08_R03_t6  -1
@@ -1940,12 +1806,10 @@ COLUMNS
     x_R03_T1_A4  Obj       2938.0239556125434
     x_R03_T1_A4  once_R03  1
     x_R03_T1_A4  slot_T1_A4  1
-    x_R03_T1_A4  seq_R03_R02_t4  1
     x_R03_T1_A4  seq_R03_R02_t5  1
     x_R03_T1_A4  seq_R03_R02_t6  1
     x_R03_T1_A4  seq_R03_R02_t7  1
     x_R03_T1_A4  seq_R03_R02_t8  1
-    x_R03_T1_A4  seq_R08_R03_t3  -1
     x_R03_T1_A4  seq_R08_R03_t4  -1
     x_R03_T1_A4  seq_R08_R03_t5  -1
     x_R03_T1_A4  seq_R08_R03_t6  -1
@@ -1957,12 +1821,10 @@ COLUMNS
     x_R03_T2_A4  Obj       2938.0239556125434
     x_R03_T2_A4  once_R03  1
     x_R03_T2_A4  slot_T2_A4  1
-    x_R03_T2_A4  seq_R03_R02_t4  1
     x_R03_T2_A4  seq_R03_R02_t5  1
     x_R03_T2_A4  seq_R03_R02_t6  1
     x_R03_T2_A4  seq_R03_R02_t7  1
     x_R03_T2_A4  seq_R03_R02_t8  1
-    x_R03_T2_A4  seq_R08_R03_t3  -1
     x_R03_T2_A4  seq_R08_R03_t4  -1
     x_R03_T2_A4  seq_R08_R03_t5  -1
     x_R03_T2_A4  seq_R08_R03_t6  -1
@@ -1974,13 +1836,11 @@ COLUMNS
     x_R03_T1_B4  Obj       3338.0769500641113
     x_R03_T1_B4  once_R03  1
     x_R03_T1_B4  slot_T1_B4  1
-    x_R03_T1_B4  seq_R03_R02_t4  1
     x_R03_T1_B4  seq_R03_R02_t5  1
     x_R03_T1_B4  seq_R03_R02_t6  1
     x_R03_T1_B4  seq_R03_R02_t7  1
     x_R03_T1_B4  seq_R03_R02_t8  1
     x_R03_T1_B4  seq_R03_R02_t9  1
-    x_R03_T1_B4  seq_R08_R03_t3  -1
     x_R03_T1_B4  seq_R08_R03_t4  -1
     x_R03_T1_B4  seq_R08_R03_t5  -1
     x_R03_T1_B4  seq_R08_R03_t6  -1
@@ -1992,13 +1852,11 @@ COLUMNS
     x_R03_T2_B4  Obj       3338.0769500641113
     x_R03_T2_B4  once_R03  1
     x_R03_T2_B4  slot_T2_B4  1
-    x_R03_T2_B4  seq_R03_R02_t4  1
     x_R03_T2_B4  seq_R03_R02_t5  1
     x_R03_T2_B4  seq_R03_R02_t6  1
     x_R03_T2_B4  seq_R03_R02_t7  1
     x_R03_T2_B4  seq_R03_R02_t8  1
     x_R03_T2_B4  seq_R03_R02_t9  1
-    x_R03_T2_B4  seq_R08_R03_t3  -1
     x_R03_T2_B4  seq_R08_R03_t4  -1
     x_R03_T2_B4  seq_R08_R03_t5  -1
     x_R03_T2_B4  seq_R08_R03_t6  -1
@@ -2010,14 +1868,12 @@ COLUMNS
     x_R03_T1_A5  Obj       3738.1299445156792
     x_R03_T1_A5  once_R03  1
     x_R03_T1_A5  slot_T1_A5  1
-    x_R03_T1_A5  seq_R03_R02_t4  1
     x_R03_T1_A5  seq_R03_R02_t5  1
     x_R03_T1_A5  seq_R03_R02_t6  1
     x_R03_T1_A5  seq_R03_R02_t7  1
     x_R03_T1_A5  seq_R03_R02_t8  1
     x_R03_T1_A5  seq_R03_R02_t9  1
     x_R03_T1_A5  seq_R03_R02_t10  1
-    x_R03_T1_A5  seq_R08_R03_t3  -1
     x_R03_T1_A5  seq_R08_R03_t4  -1
     x_R03_T1_A5  seq_R08_R03_t5  -1
     x_R03_T1_A5  seq_R08_R03_t6  -1
@@ -2032,14 +1888,12 @@ COLUMNS
     x_R03_T2_A5  Obj       3738.1299445156792
     x_R03_T2_A5  once_R03  1
     x_R03_T2_A5  slot_T2_A5  1
-    x_R03_T2_A5  seq_R03_R02_t4  1
     x_R03_T2_A5  seq_R03_R02_t5  1
     x_R03_T2_A5  seq_R03_R02_t6  1
     x_R03_T2_A5  seq_R03_R02_t7  1
     x_R03_T2_A5  seq_R03_R02_t8  1
     x_R03_T2_A5  seq_R03_R02_t9  1
     x_R03_T2_A5  seq_R03_R02_t10  1
-    x_R03_T2_A5  seq_R08_R03_t3  -1
     x_R03_T2_A5  seq_R08_R03_t4  -1
     x_R03_T2_A5  seq_R08_R03_t5  -1
     x_R03_T2_A5  seq_R08_R03_t6  -1
@@ -2054,7 +1908,6 @@ COLUMNS
     x_R03_T1_B5  Obj       4138.1829389672475
     x_R03_T1_B5  once_R03  1
     x_R03_T1_B5  slot_T1_B5  1
-    x_R03_T1_B5  seq_R03_R02_t4  1
     x_R03_T1_B5  seq_R03_R02_t5  1
     x_R03_T1_B5  seq_R03_R02_t6  1
     x_R03_T1_B5  seq_R03_R02_t7  1
@@ -2062,7 +1915,6 @@ COLUMNS
     x_R03_T1_B5  seq_R03_R02_t9  1
     x_R03_T1_B5  seq_R03_R02_t10  1
     x_R03_T1_B5  seq_R03_R02_t11  1
-    x_R03_T1_B5  seq_R08_R03_t3  -1
     x_R03_T1_B5  seq_R08_R03_t4  -1
     x_R03_T1_B5  seq_R08_R03_t5  -1
     x_R03_T1_B5  seq_R08_R03_t6  -1
@@ -2077,7 +1929,6 @@ COLUMNS
     x_R03_T2_B5  Obj       4138.1829389672475
     x_R03_T2_B5  once_R03  1
     x_R03_T2_B5  slot_T2_B5  1
-    x_R03_T2_B5  seq_R03_R02_t4  1
     x_R03_T2_B5  seq_R03_R02_t5  1
     x_R03_T2_B5  seq_R03_R02_t6  1
     x_R03_T2_B5  seq_R03_R02_t7  1
@@ -2085,7 +1936,6 @@ COLUMNS
     x_R03_T2_B5  seq_R03_R02_t9  1
     x_R03_T2_B5  seq_R03_R02_t10  1
     x_R03_T2_B5  seq_R03_R02_t11  1
-    x_R03_T2_B5  seq_R08_R03_t3  -1
     x_R03_T2_B5  seq_R08_R03_t4  -1
     x_R03_T2_B5  seq_R08_R03_t5  -1
     x_R03_T2_B5  seq_R08_R03_t6  -1
@@ -2100,7 +1950,6 @@ COLUMNS
     x_R03_T1_A6  Obj       4538.2359334188159
     x_R03_T1_A6  once_R03  1
     x_R03_T1_A6  slot_T1_A6  1
-    x_R03_T1_A6  seq_R03_R02_t4  1
     x_R03_T1_A6  seq_R03_R02_t5  1
     x_R03_T1_A6  seq_R03_R02_t6  1
     x_R03_T1_A6  seq_R03_R02_t7  1
@@ -2109,7 +1958,6 @@ COLUMNS
     x_R03_T1_A6  seq_R03_R02_t10  1
     x_R03_T1_A6  seq_R03_R02_t11  1
     x_R03_T1_A6  seq_R03_R02_t12  1
-    x_R03_T1_A6  seq_R08_R03_t3  -1
     x_R03_T1_A6  seq_R08_R03_t4  -1
     x_R03_T1_A6  seq_R08_R03_t5  -1
     x_R03_T1_A6  seq_R08_R03_t6  -1
@@ -2127,7 +1975,6 @@ COLUMNS
     x_R03_T2_A6  Obj       4538.2359334188159
     x_R03_T2_A6  once_R03  1
     x_R03_T2_A6  slot_T2_A6  1
-    x_R03_T2_A6  seq_R03_R02_t4  1
     x_R03_T2_A6  seq_R03_R02_t5  1
     x_R03_T2_A6  seq_R03_R02_t6  1
     x_R03_T2_A6  seq_R03_R02_t7  1
@@ -2136,7 +1983,6 @@ COLUMNS
     x_R03_T2_A6  seq_R03_R02_t10  1
     x_R03_T2_A6  seq_R03_R02_t11  1
     x_R03_T2_A6  seq_R03_R02_t12  1
-    x_R03_T2_A6  seq_R08_R03_t3  -1
     x_R03_T2_A6  seq_R08_R03_t4  -1
     x_R03_T2_A6  seq_R08_R03_t5  -1
     x_R03_T2_A6  seq_R08_R03_t6  -1
@@ -2154,7 +2000,6 @@ COLUMNS
     x_R03_T1_B6  Obj       4938.2889278703842
     x_R03_T1_B6  once_R03  1
     x_R03_T1_B6  slot_T1_B6  1
-    x_R03_T1_B6  seq_R03_R02_t4  1
     x_R03_T1_B6  seq_R03_R02_t5  1
     x_R03_T1_B6  seq_R03_R02_t6  1
     x_R03_T1_B6  seq_R03_R02_t7  1
@@ -2164,7 +2009,6 @@ COLUMNS
     x_R03_T1_B6  seq_R03_R02_t11  1
     x_R03_T1_B6  seq_R03_R02_t12  1
     x_R03_T1_B6  seq_R03_R02_t13  1
-    x_R03_T1_B6  seq_R08_R03_t3  -1
     x_R03_T1_B6  seq_R08_R03_t4  -1
     x_R03_T1_B6  seq_R08_R03_t5  -1
     x_R03_T1_B6  seq_R08_R03_t6  -1
@@ -2182,7 +2026,6 @@ COLUMNS
     x_R03_T2_B6  Obj       4938.2889278703842
     x_R03_T2_B6  once_R03  1
     x_R03_T2_B6  slot_T2_B6  1
-    x_R03_T2_B6  seq_R03_R02_t4  1
     x_R03_T2_B6  seq_R03_R02_t5  1
     x_R03_T2_B6  seq_R03_R02_t6  1
     x_R03_T2_B6  seq_R03_R02_t7  1
@@ -2192,7 +2035,6 @@ COLUMNS
     x_R03_T2_B6  seq_R03_R02_t11  1
     x_R03_T2_B6  seq_R03_R02_t12  1
     x_R03_T2_B6  seq_R03_R02_t13  1
-    x_R03_T2_B6  seq_R08_R03_t3  -1
     x_R03_T2_B6  seq_R08_R03_t4  -1
     x_R03_T2_B6  seq_R08_R03_t5  -1
     x_R03_T2_B6  seq_R08_R03_t6  -1
@@ -2210,7 +2052,6 @@ COLUMNS
     x_R03_T1_A7  Obj       5338.3419223219516
     x_R03_T1_A7  once_R03  1
     x_R03_T1_A7  slot_T1_A7  1
-    x_R03_T1_A7  seq_R03_R02_t4  1
     x_R03_T1_A7  seq_R03_R02_t5  1
     x_R03_T1_A7  seq_R03_R02_t6  1
     x_R03_T1_A7  seq_R03_R02_t7  1
@@ -2221,7 +2062,6 @@ COLUMNS
     x_R03_T1_A7  seq_R03_R02_t12  1
     x_R03_T1_A7  seq_R03_R02_t13  1
     x_R03_T1_A7  seq_R03_R02_t14  1
-    x_R03_T1_A7  seq_R08_R03_t3  -1
     x_R03_T1_A7  seq_R08_R03_t4  -1
     x_R03_T1_A7  seq_R08_R03_t5  -1
     x_R03_T1_A7  seq_R08_R03_t6  -1
@@ -2242,7 +2082,6 @@ COLUMNS
     x_R03_T2_A7  Obj       5338.3419223219516
     x_R03_T2_A7  once_R03  1
     x_R03_T2_A7  slot_T2_A7  1
-    x_R03_T2_A7  seq_R03_R02_t4  1
     x_R03_T2_A7  seq_R03_R02_t5  1
     x_R03_T2_A7  seq_R03_R02_t6  1
     x_R03_T2_A7  seq_R03_R02_t7  1
@@ -2253,7 +2092,6 @@ COLUMNS
     x_R03_T2_A7  seq_R03_R02_t12  1
     x_R03_T2_A7  seq_R03_R02_t13  1
     x_R03_T2_A7  seq_R03_R02_t14  1
-    x_R03_T2_A7  seq_R08_R03_t3  -1
     x_R03_T2_A7  seq_R08_R03_t4  -1
     x_R03_T2_A7  seq_R08_R03_t5  -1
     x_R03_T2_A7  seq_R08_R03_t6  -1
@@ -2274,7 +2112,6 @@ COLUMNS
     x_R03_T1_B7  Obj       5738.39491677352
     x_R03_T1_B7  once_R03  1
     x_R03_T1_B7  slot_T1_B7  1
-    x_R03_T1_B7  seq_R03_R02_t4  1
     x_R03_T1_B7  seq_R03_R02_t5  1
     x_R03_T1_B7  seq_R03_R02_t6  1
     x_R03_T1_B7  seq_R03_R02_t7  1
@@ -2286,7 +2123,6 @@ COLUMNS
     x_R03_T1_B7  seq_R03_R02_t13  1
     x_R03_T1_B7  seq_R03_R02_t14  1
     x_R03_T1_B7  seq_R03_R02_t15  1
-    x_R03_T1_B7  seq_R08_R03_t3  -1
     x_R03_T1_B7  seq_R08_R03_t4  -1
     x_R03_T1_B7  seq_R08_R03_t5  -1
     x_R03_T1_B7  seq_R08_R03_t6  -1
@@ -2307,7 +2143,6 @@ COLUMNS
     x_R03_T2_B7  Obj       5738.39491677352
     x_R03_T2_B7  once_R03  1
     x_R03_T2_B7  slot_T2_B7  1
-    x_R03_T2_B7  seq_R03_R02_t4  1
     x_R03_T2_B7  seq_R03_R02_t5  1
     x_R03_T2_B7  seq_R03_R02_t6  1
     x_R03_T2_B7  seq_R03_R02_t7  1
@@ -2319,7 +2154,6 @@ COLUMNS
     x_R03_T2_B7  seq_R03_R02_t13  1
     x_R03_T2_B7  seq_R03_R02_t14  1
     x_R03_T2_B7  seq_R03_R02_t15  1
-    x_R03_T2_B7  seq_R08_R03_t3  -1
     x_R03_T2_B7  seq_R08_R03_t4  -1
     x_R03_T2_B7  seq_R08_R03_t5  -1
     x_R03_T2_B7  seq_R08_R03_t6  -1
@@ -2340,7 +2174,6 @@ COLUMNS
     x_R03_T1_A8  Obj       6138.4479112250874
     x_R03_T1_A8  once_R03  1
     x_R03_T1_A8  slot_T1_A8  1
-    x_R03_T1_A8  seq_R03_R02_t4  1
     x_R03_T1_A8  seq_R03_R02_t5  1
     x_R03_T1_A8  seq_R03_R02_t6  1
     x_R03_T1_A8  seq_R03_R02_t7  1
@@ -2353,7 +2186,6 @@ COLUMNS
     x_R03_T1_A8  seq_R03_R02_t14  1
     x_R03_T1_A8  seq_R03_R02_t15  1
     x_R03_T1_A8  seq_R03_R02_t16  1
-    x_R03_T1_A8  seq_R08_R03_t3  -1
     x_R03_T1_A8  seq_R08_R03_t4  -1
     x_R03_T1_A8  seq_R08_R03_t5  -1
     x_R03_T1_A8  seq_R08_R03_t6  -1
@@ -2377,7 +2209,6 @@ COLUMNS
     x_R03_T2_A8  Obj       6138.4479112250874
     x_R03_T2_A8  once_R03  1
     x_R03_T2_A8  slot_T2_A8  1
-    x_R03_T2_A8  seq_R03_R02_t4  1
     x_R03_T2_A8  seq_R03_R02_t5  1
     x_R03_T2_A8  seq_R03_R02_t6  1
     x_R03_T2_A8  seq_R03_R02_t7  1
@@ -2390,7 +2221,6 @@ COLUMNS
     x_R03_T2_A8  seq_R03_R02_t14  1
     x_R03_T2_A8  seq_R03_R02_t15  1
     x_R03_T2_A8  seq_R03_R02_t16  1
-    x_R03_T2_A8  seq_R08_R03_t3  -1
     x_R03_T2_A8  seq_R08_R03_t4  -1
     x_R03_T2_A8  seq_R08_R03_t5  -1
     x_R03_T2_A8  seq_R08_R03_t6  -1
@@ -2414,7 +2244,6 @@ COLUMNS
     x_R03_T1_B8  Obj       6538.5009056766557
     x_R03_T1_B8  once_R03  1
     x_R03_T1_B8  slot_T1_B8  1
-    x_R03_T1_B8  seq_R03_R02_t4  1
     x_R03_T1_B8  seq_R03_R02_t5  1
     x_R03_T1_B8  seq_R03_R02_t6  1
     x_R03_T1_B8  seq_R03_R02_t7  1
@@ -2428,7 +2257,6 @@ COLUMNS
     x_R03_T1_B8  seq_R03_R02_t15  1
     x_R03_T1_B8  seq_R03_R02_t16  1
     x_R03_T1_B8  seq_R03_R02_t17  1
-    x_R03_T1_B8  seq_R08_R03_t3  -1
     x_R03_T1_B8  seq_R08_R03_t4  -1
     x_R03_T1_B8  seq_R08_R03_t5  -1
     x_R03_T1_B8  seq_R08_R03_t6  -1
@@ -2452,7 +2280,6 @@ COLUMNS
     x_R03_T2_B8  Obj       6538.5009056766557
     x_R03_T2_B8  once_R03  1
     x_R03_T2_B8  slot_T2_B8  1
-    x_R03_T2_B8  seq_R03_R02_t4  1
     x_R03_T2_B8  seq_R03_R02_t5  1
     x_R03_T2_B8  seq_R03_R02_t6  1
     x_R03_T2_B8  seq_R03_R02_t7  1
@@ -2466,7 +2293,6 @@ COLUMNS
     x_R03_T2_B8  seq_R03_R02_t15  1
     x_R03_T2_B8  seq_R03_R02_t16  1
     x_R03_T2_B8  seq_R03_R02_t17  1
-    x_R03_T2_B8  seq_R08_R03_t3  -1
     x_R03_T2_B8  seq_R08_R03_t4  -1
     x_R03_T2_B8  seq_R08_R03_t5  -1
     x_R03_T2_B8  seq_R08_R03_t6  -1
@@ -2490,7 +2316,6 @@ COLUMNS
     x_R03_T1_A9  Obj       6938.5539001282232
     x_R03_T1_A9  once_R03  1
     x_R03_T1_A9  slot_T1_A9  1
-    x_R03_T1_A9  seq_R03_R02_t4  1
     x_R03_T1_A9  seq_R03_R02_t5  1
     x_R03_T1_A9  seq_R03_R02_t6  1
     x_R03_T1_A9  seq_R03_R02_t7  1
@@ -2505,7 +2330,6 @@ COLUMNS
     x_R03_T1_A9  seq_R03_R02_t16  1
     x_R03_T1_A9  seq_R03_R02_t17  1
     x_R03_T1_A9  seq_R03_R02_t18  1
-    x_R03_T1_A9  seq_R08_R03_t3  -1
     x_R03_T1_A9  seq_R08_R03_t4  -1
     x_R03_T1_A9  seq_R08_R03_t5  -1
     x_R03_T1_A9  seq_R08_R03_t6  -1
@@ -2532,7 +2356,6 @@ COLUMNS
     x_R03_T2_A9  Obj       6938.5539001282232
     x_R03_T2_A9  once_R03  1
     x_R03_T2_A9  slot_T2_A9  1
-    x_R03_T2_A9  seq_R03_R02_t4  1
     x_R03_T2_A9  seq_R03_R02_t5  1
     x_R03_T2_A9  seq_R03_R02_t6  1
     x_R03_T2_A9  seq_R03_R02_t7  1
@@ -2547,7 +2370,6 @@ COLUMNS
     x_R03_T2_A9  seq_R03_R02_t16  1
     x_R03_T2_A9  seq_R03_R02_t17  1
     x_R03_T2_A9  seq_R03_R02_t18  1
-    x_R03_T2_A9  seq_R08_R03_t3  -1
     x_R03_T2_A9  seq_R08_R03_t4  -1
     x_R03_T2_A9  seq_R08_R03_t5  -1
     x_R03_T2_A9  seq_R08_R03_t6  -1
@@ -2574,7 +2396,6 @@ COLUMNS
     x_R03_T1_B9  Obj       7338.6068945797915
     x_R03_T1_B9  once_R03  1
     x_R03_T1_B9  slot_T1_B9  1
-    x_R03_T1_B9  seq_R03_R02_t4  1
     x_R03_T1_B9  seq_R03_R02_t5  1
     x_R03_T1_B9  seq_R03_R02_t6  1
     x_R03_T1_B9  seq_R03_R02_t7  1
@@ -2590,7 +2411,6 @@ COLUMNS
     x_R03_T1_B9  seq_R03_R02_t17  1
     x_R03_T1_B9  seq_R03_R02_t18  1
     x_R03_T1_B9  seq_R03_R02_t19  1
-    x_R03_T1_B9  seq_R08_R03_t3  -1
     x_R03_T1_B9  seq_R08_R03_t4  -1
     x_R03_T1_B9  seq_R08_R03_t5  -1
     x_R03_T1_B9  seq_R08_R03_t6  -1
@@ -2617,7 +2437,6 @@ COLUMNS
     x_R03_T2_B9  Obj       7338.6068945797915
     x_R03_T2_B9  once_R03  1
     x_R03_T2_B9  slot_T2_B9  1
-    x_R03_T2_B9  seq_R03_R02_t4  1
     x_R03_T2_B9  seq_R03_R02_t5  1
     x_R03_T2_B9  seq_R03_R02_t6  1
     x_R03_T2_B9  seq_R03_R02_t7  1
@@ -2633,7 +2452,6 @@ COLUMNS
     x_R03_T2_B9  seq_R03_R02_t17  1
     x_R03_T2_B9  seq_R03_R02_t18  1
     x_R03_T2_B9  seq_R03_R02_t19  1
-    x_R03_T2_B9  seq_R08_R03_t3  -1
     x_R03_T2_B9  seq_R08_R03_t4  -1
     x_R03_T2_B9  seq_R08_R03_t5  -1
     x_R03_T2_B9  seq_R08_R03_t6  -1
@@ -3260,39 +3078,27 @@ COLUMNS
     x_R04_T2_B8  cap_T2_B6  1
     x_R04_T2_B8  cap_T2_B7  1
     x_R04_T2_B8  cap_T2_B8  1
-    x_R05_T1_A1  Obj       545.40598890313595
-    x_R05_T1_A1  once_R05  1
-    x_R05_T1_A1  slot_T1_A1  1
     x_R05_T1_A2  Obj       1345.5119778062717
     x_R05_T1_A2  once_R05  1
     x_R05_T1_A2  slot_T1_A2  1
     x_R05_T1_A2  seq_R05_R04_t4  1
-    x_R05_T1_A2  seq_R10_R05_t3  -1
-    x_R05_T1_A2  seq_R10_R05_t4  -1
     x_R05_T1_A2  cap_T1_A2  1
     x_R05_T2_A2  Obj       1345.5119778062717
     x_R05_T2_A2  once_R05  1
     x_R05_T2_A2  slot_T2_A2  1
     x_R05_T2_A2  seq_R05_R04_t4  1
-    x_R05_T2_A2  seq_R10_R05_t3  -1
-    x_R05_T2_A2  seq_R10_R05_t4  -1
     x_R05_T2_A2  cap_T2_A2  1
     x_R05_T1_B2  Obj       1745.5649722578396
     x_R05_T1_B2  once_R05  1
     x_R05_T1_B2  slot_T1_B2  1
     x_R05_T1_B2  seq_R05_R04_t4  1
     x_R05_T1_B2  seq_R05_R04_t5  1
-    x_R05_T1_B2  seq_R10_R05_t3  -1
-    x_R05_T1_B2  seq_R10_R05_t4  -1
     x_R05_T1_B2  seq_R10_R05_t5  -1
-    x_R05_T1_B2  cap_T1_B2  1
     x_R05_T2_B2  Obj       1745.5649722578396
     x_R05_T2_B2  once_R05  1
     x_R05_T2_B2  slot_T2_B2  1
     x_R05_T2_B2  seq_R05_R04_t4  1
     x_R05_T2_B2  seq_R05_R04_t5  1
-    x_R05_T2_B2  seq_R10_R05_t3  -1
-    x_R05_T2_B2  seq_R10_R05_t4  -1
     x_R05_T2_B2  seq_R10_R05_t5  -1
     x_R05_T1_A3  Obj       2145.6179667094079
     x_R05_T1_A3  once_R05  1
@@ -3300,8 +3106,6 @@ COLUMNS
     x_R05_T1_A3  seq_R05_R04_t4  1
     x_R05_T1_A3  seq_R05_R04_t5  1
     x_R05_T1_A3  seq_R05_R04_t6  1
-    x_R05_T1_A3  seq_R10_R05_t3  -1
-    x_R05_T1_A3  seq_R10_R05_t4  -1
     x_R05_T1_A3  seq_R10_R05_t5  -1
     x_R05_T1_A3  seq_R10_R05_t6  -1
     x_R05_T1_A3  cap_T1_A2  1
@@ -3312,8 +3116,6 @@ COLUMNS
     x_R05_T2_A3  seq_R05_R04_t4  1
     x_R05_T2_A3  seq_R05_R04_t5  1
     x_R05_T2_A3  seq_R05_R04_t6  1
-    x_R05_T2_A3  seq_R10_R05_t3  -1
-    x_R05_T2_A3  seq_R10_R05_t4  -1
     x_R05_T2_A3  seq_R10_R05_t5  -1
     x_R05_T2_A3  seq_R10_R05_t6  -1
     x_R05_T2_A3  cap_T2_A2  1
@@ -3325,12 +3127,9 @@ COLUMNS
     x_R05_T1_B3  seq_R05_R04_t5  1
     x_R05_T1_B3  seq_R05_R04_t6  1
     x_R05_T1_B3  seq_R05_R04_t7  1
-    x_R05_T1_B3  seq_R10_R05_t3  -1
-    x_R05_T1_B3  seq_R10_R05_t4  -1
     x_R05_T1_B3  seq_R10_R05_t5  -1
     x_R05_T1_B3  seq_R10_R05_t6  -1
     x_R05_T1_B3  seq_R10_R05_t7  -1
-    x_R05_T1_B3  cap_T1_B2  1
     x_R05_T1_B3  cap_T1_B3  1
     x_R05_T2_B3  Obj       2545.6709611609758
     x_R05_T2_B3  once_R05  1
@@ -3339,8 +3138,6 @@ COLUMNS
     x_R05_T2_B3  seq_R05_R04_t5  1
     x_R05_T2_B3  seq_R05_R04_t6  1
     x_R05_T2_B3  seq_R05_R04_t7  1
-    x_R05_T2_B3  seq_R10_R05_t3  -1
-    x_R05_T2_B3  seq_R10_R05_t4  -1
     x_R05_T2_B3  seq_R10_R05_t5  -1
     x_R05_T2_B3  seq_R10_R05_t6  -1
     x_R05_T2_B3  seq_R10_R05_t7  -1
@@ -3353,8 +3150,6 @@ COLUMNS
     x_R05_T1_A4  seq_R05_R04_t6  1
     x_R05_T1_A4  seq_R05_R04_t7  1
     x_R05_T1_A4  seq_R05_R04_t8  1
-    x_R05_T1_A4  seq_R10_R05_t3  -1
-    x_R05_T1_A4  seq_R10_R05_t4  -1
     x_R05_T1_A4  seq_R10_R05_t5  -1
     x_R05_T1_A4  seq_R10_R05_t6  -1
     x_R05_T1_A4  seq_R10_R05_t7  -1
@@ -3370,8 +3165,6 @@ COLUMNS
     x_R05_T2_A4  seq_R05_R04_t6  1
     x_R05_T2_A4  seq_R05_R04_t7  1
     x_R05_T2_A4  seq_R05_R04_t8  1
-    x_R05_T2_A4  seq_R10_R05_t3  -1
-    x_R05_T2_A4  seq_R10_R05_t4  -1
     x_R05_T2_A4  seq_R10_R05_t5  -1
     x_R05_T2_A4  seq_R10_R05_t6  -1
     x_R05_T2_A4  seq_R10_R05_t7  -1
@@ -3388,14 +3181,11 @@ COLUMNS
     x_R05_T1_B4  seq_R05_R04_t7  1
     x_R05_T1_B4  seq_R05_R04_t8  1
     x_R05_T1_B4  seq_R05_R04_t9  1
-    x_R05_T1_B4  seq_R10_R05_t3  -1
-    x_R05_T1_B4  seq_R10_R05_t4  -1
     x_R05_T1_B4  seq_R10_R05_t5  -1
     x_R05_T1_B4  seq_R10_R05_t6  -1
     x_R05_T1_B4  seq_R10_R05_t7  -1
     x_R05_T1_B4  seq_R10_R05_t8  -1
     x_R05_T1_B4  seq_R10_R05_t9  -1
-    x_R05_T1_B4  cap_T1_B2  1
     x_R05_T1_B4  cap_T1_B3  1
     x_R05_T1_B4  cap_T1_B4  1
     x_R05_T2_B4  Obj       3345.7769500641116
@@ -3407,8 +3197,6 @@ COLUMNS
     x_R05_T2_B4  seq_R05_R04_t7  1
     x_R05_T2_B4  seq_R05_R04_t8  1
     x_R05_T2_B4  seq_R05_R04_t9  1
-    x_R05_T2_B4  seq_R10_R05_t3  -1
-    x_R05_T2_B4  seq_R10_R05_t4  -1
     x_R05_T2_B4  seq_R10_R05_t5  -1
     x_R05_T2_B4  seq_R10_R05_t6  -1
     x_R05_T2_B4  seq_R10_R05_t7  -1
@@ -3426,8 +3214,6 @@ COLUMNS
     x_R05_T1_A5  seq_R05_R04_t8  1
     x_R05_T1_A5  seq_R05_R04_t9  1
     x_R05_T1_A5  seq_R05_R04_t10  1
-    x_R05_T1_A5  seq_R10_R05_t3  -1
-    x_R05_T1_A5  seq_R10_R05_t4  -1
     x_R05_T1_A5  seq_R10_R05_t5  -1
     x_R05_T1_A5  seq_R10_R05_t6  -1
     x_R05_T1_A5  seq_R10_R05_t7  -1
@@ -3448,8 +3234,6 @@ COLUMNS
     x_R05_T2_A5  seq_R05_R04_t8  1
     x_R05_T2_A5  seq_R05_R04_t9  1
     x_R05_T2_A5  seq_R05_R04_t10  1
-    x_R05_T2_A5  seq_R10_R05_t3  -1
-    x_R05_T2_A5  seq_R10_R05_t4  -1
     x_R05_T2_A5  seq_R10_R05_t5  -1
     x_R05_T2_A5  seq_R10_R05_t6  -1
     x_R05_T2_A5  seq_R10_R05_t7  -1
@@ -3471,8 +3255,6 @@ COLUMNS
     x_R05_T1_B5  seq_R05_R04_t9  1
     x_R05_T1_B5  seq_R05_R04_t10  1
     x_R05_T1_B5  seq_R05_R04_t11  1
-    x_R05_T1_B5  seq_R10_R05_t3  -1
-    x_R05_T1_B5  seq_R10_R05_t4  -1
     x_R05_T1_B5  seq_R10_R05_t5  -1
     x_R05_T1_B5  seq_R10_R05_t6  -1
     x_R05_T1_B5  seq_R10_R05_t7  -1
@@ -3480,7 +3262,6 @@ COLUMNS
     x_R05_T1_B5  seq_R10_R05_t9  -1
     x_R05_T1_B5  seq_R10_R05_t10  -1
     x_R05_T1_B5  seq_R10_R05_t11  -1
-    x_R05_T1_B5  cap_T1_B2  1
     x_R05_T1_B5  cap_T1_B3  1
     x_R05_T1_B5  cap_T1_B4  1
     x_R05_T1_B5  cap_T1_B5  1
@@ -3495,8 +3276,6 @@ COLUMNS
     x_R05_T2_B5  seq_R05_R04_t9  1
     x_R05_T2_B5  seq_R05_R04_t10  1
     x_R05_T2_B5  seq_R05_R04_t11  1
-    x_R05_T2_B5  seq_R10_R05_t3  -1
-    x_R05_T2_B5  seq_R10_R05_t4  -1
     x_R05_T2_B5  seq_R10_R05_t5  -1
     x_R05_T2_B5  seq_R10_R05_t6  -1
     x_R05_T2_B5  seq_R10_R05_t7  -1
@@ -3519,8 +3298,6 @@ COLUMNS
     x_R05_T1_A6  seq_R05_R04_t10  1
     x_R05_T1_A6  seq_R05_R04_t11  1
     x_R05_T1_A6  seq_R05_R04_t12  1
-    x_R05_T1_A6  seq_R10_R05_t3  -1
-    x_R05_T1_A6  seq_R10_R05_t4  -1
     x_R05_T1_A6  seq_R10_R05_t5  -1
     x_R05_T1_A6  seq_R10_R05_t6  -1
     x_R05_T1_A6  seq_R10_R05_t7  -1
@@ -3546,8 +3323,6 @@ COLUMNS
     x_R05_T2_A6  seq_R05_R04_t10  1
     x_R05_T2_A6  seq_R05_R04_t11  1
     x_R05_T2_A6  seq_R05_R04_t12  1
-    x_R05_T2_A6  seq_R10_R05_t3  -1
-    x_R05_T2_A6  seq_R10_R05_t4  -1
     x_R05_T2_A6  seq_R10_R05_t5  -1
     x_R05_T2_A6  seq_R10_R05_t6  -1
     x_R05_T2_A6  seq_R10_R05_t7  -1
@@ -3574,8 +3349,6 @@ COLUMNS
     x_R05_T1_B6  seq_R05_R04_t11  1
     x_R05_T1_B6  seq_R05_R04_t12  1
     x_R05_T1_B6  seq_R05_R04_t13  1
-    x_R05_T1_B6  seq_R10_R05_t3  -1
-    x_R05_T1_B6  seq_R10_R05_t4  -1
     x_R05_T1_B6  seq_R10_R05_t5  -1
     x_R05_T1_B6  seq_R10_R05_t6  -1
     x_R05_T1_B6  seq_R10_R05_t7  -1
@@ -3585,7 +3358,6 @@ COLUMNS
     x_R05_T1_B6  seq_R10_R05_t11  -1
     x_R05_T1_B6  seq_R10_R05_t12  -1
     x_R05_T1_B6  seq_R10_R05_t13  -1
-    x_R05_T1_B6  cap_T1_B2  1
     x_R05_T1_B6  cap_T1_B3  1
     x_R05_T1_B6  cap_T1_B4  1
     x_R05_T1_B6  cap_T1_B5  1
@@ -3603,8 +3375,6 @@ COLUMNS
     x_R05_T2_B6  seq_R05_R04_t11  1
     x_R05_T2_B6  seq_R05_R04_t12  1
     x_R05_T2_B6  seq_R05_R04_t13  1
-    x_R05_T2_B6  seq_R10_R05_t3  -1
-    x_R05_T2_B6  seq_R10_R05_t4  -1
     x_R05_T2_B6  seq_R10_R05_t5  -1
     x_R05_T2_B6  seq_R10_R05_t6  -1
     x_R05_T2_B6  seq_R10_R05_t7  -1
@@ -3632,8 +3402,6 @@ COLUMNS
     x_R05_T1_A7  seq_R05_R04_t12  1
     x_R05_T1_A7  seq_R05_R04_t13  1
     x_R05_T1_A7  seq_R05_R04_t14  1
-    x_R05_T1_A7  seq_R10_R05_t3  -1
-    x_R05_T1_A7  seq_R10_R05_t4  -1
     x_R05_T1_A7  seq_R10_R05_t5  -1
     x_R05_T1_A7  seq_R10_R05_t6  -1
     x_R05_T1_A7  seq_R10_R05_t7  -1
@@ -3664,8 +3432,6 @@ COLUMNS
     x_R05_T2_A7  seq_R05_R04_t12  1
     x_R05_T2_A7  seq_R05_R04_t13  1
     x_R05_T2_A7  seq_R05_R04_t14  1
-    x_R05_T2_A7  seq_R10_R05_t3  -1
-    x_R05_T2_A7  seq_R10_R05_t4  -1
     x_R05_T2_A7  seq_R10_R05_t5  -1
     x_R05_T2_A7  seq_R10_R05_t6  -1
     x_R05_T2_A7  seq_R10_R05_t7  -1
@@ -3697,8 +3463,6 @@ COLUMNS
     x_R05_T1_B7  seq_R05_R04_t13  1
     x_R05_T1_B7  seq_R05_R04_t14  1
     x_R05_T1_B7  seq_R05_R04_t15  1
-    x_R05_T1_B7  seq_R10_R05_t3  -1
-    x_R05_T1_B7  seq_R10_R05_t4  -1
     x_R05_T1_B7  seq_R10_R05_t5  -1
     x_R05_T1_B7  seq_R10_R05_t6  -1
     x_R05_T1_B7  seq_R10_R05_t7  -1
@@ -3710,7 +3474,6 @@ COLUMNS
     x_R05_T1_B7  seq_R10_R05_t13  -1
     x_R05_T1_B7  seq_R10_R05_t14  -1
     x_R05_T1_B7  seq_R10_R05_t15  -1
-    x_R05_T1_B7  cap_T1_B2  1
     x_R05_T1_B7  cap_T1_B3  1
     x_R05_T1_B7  cap_T1_B4  1
     x_R05_T1_B7  cap_T1_B5  1
@@ -3731,8 +3494,6 @@ COLUMNS
     x_R05_T2_B7  seq_R05_R04_t13  1
     x_R05_T2_B7  seq_R05_R04_t14  1
     x_R05_T2_B7  seq_R05_R04_t15  1
-    x_R05_T2_B7  seq_R10_R05_t3  -1
-    x_R05_T2_B7  seq_R10_R05_t4  -1
     x_R05_T2_B7  seq_R10_R05_t5  -1
     x_R05_T2_B7  seq_R10_R05_t6  -1
     x_R05_T2_B7  seq_R10_R05_t7  -1
@@ -3765,8 +3526,6 @@ COLUMNS
     x_R05_T1_A8  seq_R05_R04_t14  1
     x_R05_T1_A8  seq_R05_R04_t15  1
     x_R05_T1_A8  seq_R05_R04_t16  1
-    x_R05_T1_A8  seq_R10_R05_t3  -1
-    x_R05_T1_A8  seq_R10_R05_t4  -1
     x_R05_T1_A8  seq_R10_R05_t5  -1
     x_R05_T1_A8  seq_R10_R05_t6  -1
     x_R05_T1_A8  seq_R10_R05_t7  -1
@@ -3802,8 +3561,6 @@ COLUMNS
     x_R05_T2_A8  seq_R05_R04_t14  1
     x_R05_T2_A8  seq_R05_R04_t15  1
     x_R05_T2_A8  seq_R05_R04_t16  1
-    x_R05_T2_A8  seq_R10_R05_t3  -1
-    x_R05_T2_A8  seq_R10_R05_t4  -1
     x_R05_T2_A8  seq_R10_R05_t5  -1
     x_R05_T2_A8  seq_R10_R05_t6  -1
     x_R05_T2_A8  seq_R10_R05_t7  -1
@@ -3826,22 +3583,16 @@ COLUMNS
     x_R06_T1_A1  Obj       545.40598890313595
     x_R06_T1_A1  once_R06  1
     x_R06_T1_A1  slot_T1_A1  1
-    x_R06_T1_B1  Obj       945.45898335470383
-    x_R06_T1_B1  once_R06  1
-    x_R06_T1_B1  slot_T1_B1  1
-    x_R06_T1_B1  seq_R06_R09_t3  1
     x_R06_T1_A2  Obj       1345.5119778062717
     x_R06_T1_A2  once_R06  1
     x_R06_T1_A2  slot_T1_A2  1
     x_R06_T1_A2  seq_R04_R06_t4  -1
-    x_R06_T1_A2  seq_R06_R09_t3  1
     x_R06_T1_A2  seq_R06_R09_t4  1
     x_R06_T1_A2  cap_T1_A2  1
     x_R06_T2_A2  Obj       1345.5119778062717
     x_R06_T2_A2  once_R06  1
     x_R06_T2_A2  slot_T2_A2  1
     x_R06_T2_A2  seq_R04_R06_t4  -1
-    x_R06_T2_A2  seq_R06_R09_t3  1
     x_R06_T2_A2  seq_R06_R09_t4  1
     x_R06_T2_A2  cap_T2_A2  1
     x_R06_T1_B2  Obj       1745.5649722578396
@@ -3849,16 +3600,13 @@ COLUMNS
     x_R06_T1_B2  slot_T1_B2  1
     x_R06_T1_B2  seq_R04_R06_t4  -1
     x_R06_T1_B2  seq_R04_R06_t5  -1
-    x_R06_T1_B2  seq_R06_R09_t3  1
     x_R06_T1_B2  seq_R06_R09_t4  1
     x_R06_T1_B2  seq_R06_R09_t5  1
-    x_R06_T1_B2  cap_T1_B2  1
     x_R06_T2_B2  Obj       1745.5649722578396
     x_R06_T2_B2  once_R06  1
     x_R06_T2_B2  slot_T2_B2  1
     x_R06_T2_B2  seq_R04_R06_t4  -1
     x_R06_T2_B2  seq_R04_R06_t5  -1
-    x_R06_T2_B2  seq_R06_R09_t3  1
     x_R06_T2_B2  seq_R06_R09_t4  1
     x_R06_T2_B2  seq_R06_R09_t5  1
     x_R06_T1_A3  Obj       2145.6179667094079
@@ -3867,7 +3615,6 @@ COLUMNS
     x_R06_T1_A3  seq_R04_R06_t4  -1
     x_R06_T1_A3  seq_R04_R06_t5  -1
     x_R06_T1_A3  seq_R04_R06_t6  -1
-    x_R06_T1_A3  seq_R06_R09_t3  1
     x_R06_T1_A3  seq_R06_R09_t4  1
     x_R06_T1_A3  seq_R06_R09_t5  1
     x_R06_T1_A3  seq_R06_R09_t6  1
@@ -3879,7 +3626,6 @@ COLUMNS
     x_R06_T2_A3  seq_R04_R06_t4  -1
     x_R06_T2_A3  seq_R04_R06_t5  -1
     x_R06_T2_A3  seq_R04_R06_t6  -1
-    x_R06_T2_A3  seq_R06_R09_t3  1
     x_R06_T2_A3  seq_R06_R09_t4  1
     x_R06_T2_A3  seq_R06_R09_t5  1
     x_R06_T2_A3  seq_R06_R09_t6  1
@@ -3892,12 +3638,10 @@ COLUMNS
     x_R06_T1_B3  seq_R04_R06_t5  -1
     x_R06_T1_B3  seq_R04_R06_t6  -1
     x_R06_T1_B3  seq_R04_R06_t7  -1
-    x_R06_T1_B3  seq_R06_R09_t3  1
     x_R06_T1_B3  seq_R06_R09_t4  1
     x_R06_T1_B3  seq_R06_R09_t5  1
     x_R06_T1_B3  seq_R06_R09_t6  1
     x_R06_T1_B3  seq_R06_R09_t7  1
-    x_R06_T1_B3  cap_T1_B2  1
     x_R06_T1_B3  cap_T1_B3  1
     x_R06_T2_B3  Obj       2545.6709611609758
     x_R06_T2_B3  once_R06  1
@@ -3906,7 +3650,6 @@ COLUMNS
     x_R06_T2_B3  seq_R04_R06_t5  -1
     x_R06_T2_B3  seq_R04_R06_t6  -1
     x_R06_T2_B3  seq_R04_R06_t7  -1
-    x_R06_T2_B3  seq_R06_R09_t3  1
     x_R06_T2_B3  seq_R06_R09_t4  1
     x_R06_T2_B3  seq_R06_R09_t5  1
     x_R06_T2_B3  seq_R06_R09_t6  1
@@ -3920,7 +3663,6 @@ COLUMNS
     x_R06_T1_A4  seq_R04_R06_t6  -1
     x_R06_T1_A4  seq_R04_R06_t7  -1
     x_R06_T1_A4  seq_R04_R06_t8  -1
-    x_R06_T1_A4  seq_R06_R09_t3  1
     x_R06_T1_A4  seq_R06_R09_t4  1
     x_R06_T1_A4  seq_R06_R09_t5  1
     x_R06_T1_A4  seq_R06_R09_t6  1
@@ -3937,7 +3679,6 @@ COLUMNS
     x_R06_T2_A4  seq_R04_R06_t6  -1
     x_R06_T2_A4  seq_R04_R06_t7  -1
     x_R06_T2_A4  seq_R04_R06_t8  -1
-    x_R06_T2_A4  seq_R06_R09_t3  1
     x_R06_T2_A4  seq_R06_R09_t4  1
     x_R06_T2_A4  seq_R06_R09_t5  1
     x_R06_T2_A4  seq_R06_R09_t6  1
@@ -3955,14 +3696,12 @@ COLUMNS
     x_R06_T1_B4  seq_R04_R06_t7  -1
     x_R06_T1_B4  seq_R04_R06_t8  -1
     x_R06_T1_B4  seq_R04_R06_t9  -1
-    x_R06_T1_B4  seq_R06_R09_t3  1
     x_R06_T1_B4  seq_R06_R09_t4  1
     x_R06_T1_B4  seq_R06_R09_t5  1
     x_R06_T1_B4  seq_R06_R09_t6  1
     x_R06_T1_B4  seq_R06_R09_t7  1
     x_R06_T1_B4  seq_R06_R09_t8  1
     x_R06_T1_B4  seq_R06_R09_t9  1
-    x_R06_T1_B4  cap_T1_B2  1
     x_R06_T1_B4  cap_T1_B3  1
     x_R06_T1_B4  cap_T1_B4  1
     x_R06_T2_B4  Obj       3345.7769500641116
@@ -3974,7 +3713,6 @@ COLUMNS
     x_R06_T2_B4  seq_R04_R06_t7  -1
     x_R06_T2_B4  seq_R04_R06_t8  -1
     x_R06_T2_B4  seq_R04_R06_t9  -1
-    x_R06_T2_B4  seq_R06_R09_t3  1
     x_R06_T2_B4  seq_R06_R09_t4  1
     x_R06_T2_B4  seq_R06_R09_t5  1
     x_R06_T2_B4  seq_R06_R09_t6  1
@@ -3993,7 +3731,6 @@ COLUMNS
     x_R06_T1_A5  seq_R04_R06_t8  -1
     x_R06_T1_A5  seq_R04_R06_t9  -1
     x_R06_T1_A5  seq_R04_R06_t10  -1
-    x_R06_T1_A5  seq_R06_R09_t3  1
     x_R06_T1_A5  seq_R06_R09_t4  1
     x_R06_T1_A5  seq_R06_R09_t5  1
     x_R06_T1_A5  seq_R06_R09_t6  1
@@ -4015,7 +3752,6 @@ COLUMNS
     x_R06_T2_A5  seq_R04_R06_t8  -1
     x_R06_T2_A5  seq_R04_R06_t9  -1
     x_R06_T2_A5  seq_R04_R06_t10  -1
-    x_R06_T2_A5  seq_R06_R09_t3  1
     x_R06_T2_A5  seq_R06_R09_t4  1
     x_R06_T2_A5  seq_R06_R09_t5  1
     x_R06_T2_A5  seq_R06_R09_t6  1
@@ -4038,7 +3774,6 @@ COLUMNS
     x_R06_T1_B5  seq_R04_R06_t9  -1
     x_R06_T1_B5  seq_R04_R06_t10  -1
     x_R06_T1_B5  seq_R04_R06_t11  -1
-    x_R06_T1_B5  seq_R06_R09_t3  1
     x_R06_T1_B5  seq_R06_R09_t4  1
     x_R06_T1_B5  seq_R06_R09_t5  1
     x_R06_T1_B5  seq_R06_R09_t6  1
@@ -4047,7 +3782,6 @@ COLUMNS
     x_R06_T1_B5  seq_R06_R09_t9  1
     x_R06_T1_B5  seq_R06_R09_t10  1
     x_R06_T1_B5  seq_R06_R09_t11  1
-    x_R06_T1_B5  cap_T1_B2  1
     x_R06_T1_B5  cap_T1_B3  1
     x_R06_T1_B5  cap_T1_B4  1
     x_R06_T1_B5  cap_T1_B5  1
@@ -4062,7 +3796,6 @@ COLUMNS
     x_R06_T2_B5  seq_R04_R06_t9  -1
     x_R06_T2_B5  seq_R04_R06_t10  -1
     x_R06_T2_B5  seq_R04_R06_t11  -1
-    x_R06_T2_B5  seq_R06_R09_t3  1
     x_R06_T2_B5  seq_R06_R09_t4  1
     x_R06_T2_B5  seq_R06_R09_t5  1
     x_R06_T2_B5  seq_R06_R09_t6  1
@@ -4086,7 +3819,6 @@ COLUMNS
     x_R06_T1_A6  seq_R04_R06_t10  -1
     x_R06_T1_A6  seq_R04_R06_t11  -1
     x_R06_T1_A6  seq_R04_R06_t12  -1
-    x_R06_T1_A6  seq_R06_R09_t3  1
     x_R06_T1_A6  seq_R06_R09_t4  1
     x_R06_T1_A6  seq_R06_R09_t5  1
     x_R06_T1_A6  seq_R06_R09_t6  1
@@ -4113,7 +3845,6 @@ COLUMNS
     x_R06_T2_A6  seq_R04_R06_t10  -1
     x_R06_T2_A6  seq_R04_R06_t11  -1
     x_R06_T2_A6  seq_R04_R06_t12  -1
-    x_R06_T2_A6  seq_R06_R09_t3  1
     x_R06_T2_A6  seq_R06_R09_t4  1
     x_R06_T2_A6  seq_R06_R09_t5  1
     x_R06_T2_A6  seq_R06_R09_t6  1
@@ -4141,7 +3872,6 @@ COLUMNS
     x_R06_T1_B6  seq_R04_R06_t11  -1
     x_R06_T1_B6  seq_R04_R06_t12  -1
     x_R06_T1_B6  seq_R04_R06_t13  -1
-    x_R06_T1_B6  seq_R06_R09_t3  1
     x_R06_T1_B6  seq_R06_R09_t4  1
     x_R06_T1_B6  seq_R06_R09_t5  1
     x_R06_T1_B6  seq_R06_R09_t6  1
@@ -4152,7 +3882,6 @@ COLUMNS
     x_R06_T1_B6  seq_R06_R09_t11  1
     x_R06_T1_B6  seq_R06_R09_t12  1
     x_R06_T1_B6  seq_R06_R09_t13  1
-    x_R06_T1_B6  cap_T1_B2  1
     x_R06_T1_B6  cap_T1_B3  1
     x_R06_T1_B6  cap_T1_B4  1
     x_R06_T1_B6  cap_T1_B5  1
@@ -4170,7 +3899,6 @@ COLUMNS
     x_R06_T2_B6  seq_R04_R06_t11  -1
     x_R06_T2_B6  seq_R04_R06_t12  -1
     x_R06_T2_B6  seq_R04_R06_t13  -1
-    x_R06_T2_B6  seq_R06_R09_t3  1
     x_R06_T2_B6  seq_R06_R09_t4  1
     x_R06_T2_B6  seq_R06_R09_t5  1
     x_R06_T2_B6  seq_R06_R09_t6  1
@@ -4199,7 +3927,6 @@ COLUMNS
     x_R06_T1_A7  seq_R04_R06_t12  -1
     x_R06_T1_A7  seq_R04_R06_t13  -1
     x_R06_T1_A7  seq_R04_R06_t14  -1
-    x_R06_T1_A7  seq_R06_R09_t3  1
     x_R06_T1_A7  seq_R06_R09_t4  1
     x_R06_T1_A7  seq_R06_R09_t5  1
     x_R06_T1_A7  seq_R06_R09_t6  1
@@ -4231,7 +3958,6 @@ COLUMNS
     x_R06_T2_A7  seq_R04_R06_t12  -1
     x_R06_T2_A7  seq_R04_R06_t13  -1
     x_R06_T2_A7  seq_R04_R06_t14  -1
-    x_R06_T2_A7  seq_R06_R09_t3  1
     x_R06_T2_A7  seq_R06_R09_t4  1
     x_R06_T2_A7  seq_R06_R09_t5  1
     x_R06_T2_A7  seq_R06_R09_t6  1
@@ -4264,7 +3990,6 @@ COLUMNS
     x_R06_T1_B7  seq_R04_R06_t13  -1
     x_R06_T1_B7  seq_R04_R06_t14  -1
     x_R06_T1_B7  seq_R04_R06_t15  -1
-    x_R06_T1_B7  seq_R06_R09_t3  1
     x_R06_T1_B7  seq_R06_R09_t4  1
     x_R06_T1_B7  seq_R06_R09_t5  1
     x_R06_T1_B7  seq_R06_R09_t6  1
@@ -4277,7 +4002,6 @@ COLUMNS
     x_R06_T1_B7  seq_R06_R09_t13  1
     x_R06_T1_B7  seq_R06_R09_t14  1
     x_R06_T1_B7  seq_R06_R09_t15  1
-    x_R06_T1_B7  cap_T1_B2  1
     x_R06_T1_B7  cap_T1_B3  1
     x_R06_T1_B7  cap_T1_B4  1
     x_R06_T1_B7  cap_T1_B5  1
@@ -4298,7 +4022,6 @@ COLUMNS
     x_R06_T2_B7  seq_R04_R06_t13  -1
     x_R06_T2_B7  seq_R04_R06_t14  -1
     x_R06_T2_B7  seq_R04_R06_t15  -1
-    x_R06_T2_B7  seq_R06_R09_t3  1
     x_R06_T2_B7  seq_R06_R09_t4  1
     x_R06_T2_B7  seq_R06_R09_t5  1
     x_R06_T2_B7  seq_R06_R09_t6  1
@@ -4332,7 +4055,6 @@ COLUMNS
     x_R06_T1_A8  seq_R04_R06_t14  -1
     x_R06_T1_A8  seq_R04_R06_t15  -1
     x_R06_T1_A8  seq_R04_R06_t16  -1
-    x_R06_T1_A8  seq_R06_R09_t3  1
     x_R06_T1_A8  seq_R06_R09_t4  1
     x_R06_T1_A8  seq_R06_R09_t5  1
     x_R06_T1_A8  seq_R06_R09_t6  1
@@ -4369,7 +4091,6 @@ COLUMNS
     x_R06_T2_A8  seq_R04_R06_t14  -1
     x_R06_T2_A8  seq_R04_R06_t15  -1
     x_R06_T2_A8  seq_R04_R06_t16  -1
-    x_R06_T2_A8  seq_R06_R09_t3  1
     x_R06_T2_A8  seq_R06_R09_t4  1
     x_R06_T2_A8  seq_R06_R09_t5  1
     x_R06_T2_A8  seq_R06_R09_t6  1
@@ -4407,7 +4128,6 @@ COLUMNS
     x_R06_T1_B8  seq_R04_R06_t15  -1
     x_R06_T1_B8  seq_R04_R06_t16  -1
     x_R06_T1_B8  seq_R04_R06_t17  -1
-    x_R06_T1_B8  seq_R06_R09_t3  1
     x_R06_T1_B8  seq_R06_R09_t4  1
     x_R06_T1_B8  seq_R06_R09_t5  1
     x_R06_T1_B8  seq_R06_R09_t6  1
@@ -4422,7 +4142,6 @@ COLUMNS
     x_R06_T1_B8  seq_R06_R09_t15  1
     x_R06_T1_B8  seq_R06_R09_t16  1
     x_R06_T1_B8  seq_R06_R09_t17  1
-    x_R06_T1_B8  cap_T1_B2  1
     x_R06_T1_B8  cap_T1_B3  1
     x_R06_T1_B8  cap_T1_B4  1
     x_R06_T1_B8  cap_T1_B5  1
@@ -4446,7 +4165,6 @@ COLUMNS
     x_R06_T2_B8  seq_R04_R06_t15  -1
     x_R06_T2_B8  seq_R04_R06_t16  -1
     x_R06_T2_B8  seq_R04_R06_t17  -1
-    x_R06_T2_B8  seq_R06_R09_t3  1
     x_R06_T2_B8  seq_R06_R09_t4  1
     x_R06_T2_B8  seq_R06_R09_t5  1
     x_R06_T2_B8  seq_R06_R09_t6  1
@@ -4484,7 +4202,6 @@ COLUMNS
     x_R06_T1_A9  seq_R04_R06_t15  -1
     x_R06_T1_A9  seq_R04_R06_t16  -1
     x_R06_T1_A9  seq_R04_R06_t17  -1
-    x_R06_T1_A9  seq_R06_R09_t3  1
     x_R06_T1_A9  seq_R06_R09_t4  1
     x_R06_T1_A9  seq_R06_R09_t5  1
     x_R06_T1_A9  seq_R06_R09_t6  1
@@ -4525,7 +4242,6 @@ COLUMNS
     x_R06_T2_A9  seq_R04_R06_t15  -1
     x_R06_T2_A9  seq_R04_R06_t16  -1
     x_R06_T2_A9  seq_R04_R06_t17  -1
-    x_R06_T2_A9  seq_R06_R09_t3  1
     x_R06_T2_A9  seq_R06_R09_t4  1
     x_R06_T2_A9  seq_R06_R09_t5  1
     x_R06_T2_A9  seq_R06_R09_t6  1
@@ -4566,7 +4282,6 @@ COLUMNS
     x_R06_T1_B9  seq_R04_R06_t15  -1
     x_R06_T1_B9  seq_R04_R06_t16  -1
     x_R06_T1_B9  seq_R04_R06_t17  -1
-    x_R06_T1_B9  seq_R06_R09_t3  1
     x_R06_T1_B9  seq_R06_R09_t4  1
     x_R06_T1_B9  seq_R06_R09_t5  1
     x_R06_T1_B9  seq_R06_R09_t6  1
@@ -4583,7 +4298,6 @@ COLUMNS
     x_R06_T1_B9  seq_R06_R09_t17  1
     x_R06_T1_B9  seq_R06_R09_t18  1
     x_R06_T1_B9  seq_R06_R09_t19  1
-    x_R06_T1_B9  cap_T1_B2  1
     x_R06_T1_B9  cap_T1_B3  1
     x_R06_T1_B9  cap_T1_B4  1
     x_R06_T1_B9  cap_T1_B5  1
@@ -4608,7 +4322,6 @@ COLUMNS
     x_R06_T2_B9  seq_R04_R06_t15  -1
     x_R06_T2_B9  seq_R04_R06_t16  -1
     x_R06_T2_B9  seq_R04_R06_t17  -1
-    x_R06_T2_B9  seq_R06_R09_t3  1
     x_R06_T2_B9  seq_R06_R09_t4  1
     x_R06_T2_B9  seq_R06_R09_t5  1
     x_R06_T2_B9  seq_R06_R09_t6  1
@@ -4649,7 +4362,6 @@ COLUMNS
     x_R06_T1_A10  seq_R04_R06_t15  -1
     x_R06_T1_A10  seq_R04_R06_t16  -1
     x_R06_T1_A10  seq_R04_R06_t17  -1
-    x_R06_T1_A10  seq_R06_R09_t3  1
     x_R06_T1_A10  seq_R06_R09_t4  1
     x_R06_T1_A10  seq_R06_R09_t5  1
     x_R06_T1_A10  seq_R06_R09_t6  1
@@ -4693,7 +4405,6 @@ COLUMNS
     x_R06_T2_A10  seq_R04_R06_t15  -1
     x_R06_T2_A10  seq_R04_R06_t16  -1
     x_R06_T2_A10  seq_R04_R06_t17  -1
-    x_R06_T2_A10  seq_R06_R09_t3  1
     x_R06_T2_A10  seq_R06_R09_t4  1
     x_R06_T2_A10  seq_R06_R09_t5  1
     x_R06_T2_A10  seq_R06_R09_t6  1
@@ -4737,7 +4448,6 @@ COLUMNS
     x_R06_T1_B10  seq_R04_R06_t15  -1
     x_R06_T1_B10  seq_R04_R06_t16  -1
     x_R06_T1_B10  seq_R04_R06_t17  -1
-    x_R06_T1_B10  seq_R06_R09_t3  1
     x_R06_T1_B10  seq_R06_R09_t4  1
     x_R06_T1_B10  seq_R06_R09_t5  1
     x_R06_T1_B10  seq_R06_R09_t6  1
@@ -4756,7 +4466,6 @@ COLUMNS
     x_R06_T1_B10  seq_R06_R09_t19  1
     x_R06_T1_B10  seq_R06_R09_t20  1
     x_R06_T1_B10  seq_R06_R09_t21  1
-    x_R06_T1_B10  cap_T1_B2  1
     x_R06_T1_B10  cap_T1_B3  1
     x_R06_T1_B10  cap_T1_B4  1
     x_R06_T1_B10  cap_T1_B5  1
@@ -4782,7 +4491,6 @@ COLUMNS
     x_R06_T2_B10  seq_R04_R06_t15  -1
     x_R06_T2_B10  seq_R04_R06_t16  -1
     x_R06_T2_B10  seq_R04_R06_t17  -1
-    x_R06_T2_B10  seq_R06_R09_t3  1
     x_R06_T2_B10  seq_R06_R09_t4  1
     x_R06_T2_B10  seq_R06_R09_t5  1
     x_R06_T2_B10  seq_R06_R09_t6  1
@@ -4812,15 +4520,9 @@ COLUMNS
     x_R07_T1_A1  Obj       551.2059889031359
     x_R07_T1_A1  once_R07  1
     x_R07_T1_A1  slot_T1_A1  1
-    x_R07_T1_B1  Obj       951.2589833547039
-    x_R07_T1_B1  once_R07  1
-    x_R07_T1_B1  slot_T1_B1  1
-    x_R07_T1_B1  seq_R07_R08_t3  1
-    x_R07_T1_B1  seq_R09_R07_t3  -1
     x_R07_T1_A2  Obj       1351.3119778062717
     x_R07_T1_A2  once_R07  1
     x_R07_T1_A2  slot_T1_A2  1
-    x_R07_T1_A2  seq_R07_R08_t3  1
     x_R07_T1_A2  seq_R07_R08_t4  1
     x_R07_T1_A2  seq_R09_R07_t3  -1
     x_R07_T1_A2  seq_R09_R07_t4  -1
@@ -4828,7 +4530,6 @@ COLUMNS
     x_R07_T2_A2  Obj       1351.3119778062717
     x_R07_T2_A2  once_R07  1
     x_R07_T2_A2  slot_T2_A2  1
-    x_R07_T2_A2  seq_R07_R08_t3  1
     x_R07_T2_A2  seq_R07_R08_t4  1
     x_R07_T2_A2  seq_R09_R07_t3  -1
     x_R07_T2_A2  seq_R09_R07_t4  -1
@@ -4836,17 +4537,14 @@ COLUMNS
     x_R07_T1_B2  Obj       1751.3649722578396
     x_R07_T1_B2  once_R07  1
     x_R07_T1_B2  slot_T1_B2  1
-    x_R07_T1_B2  seq_R07_R08_t3  1
     x_R07_T1_B2  seq_R07_R08_t4  1
     x_R07_T1_B2  seq_R07_R08_t5  1
     x_R07_T1_B2  seq_R09_R07_t3  -1
     x_R07_T1_B2  seq_R09_R07_t4  -1
     x_R07_T1_B2  seq_R09_R07_t5  -1
-    x_R07_T1_B2  cap_T1_B2  1
     x_R07_T2_B2  Obj       1751.3649722578396
     x_R07_T2_B2  once_R07  1
     x_R07_T2_B2  slot_T2_B2  1
-    x_R07_T2_B2  seq_R07_R08_t3  1
     x_R07_T2_B2  seq_R07_R08_t4  1
     x_R07_T2_B2  seq_R07_R08_t5  1
     x_R07_T2_B2  seq_R09_R07_t3  -1
@@ -4855,7 +4553,6 @@ COLUMNS
     x_R07_T1_A3  Obj       2151.4179667094077
     x_R07_T1_A3  once_R07  1
     x_R07_T1_A3  slot_T1_A3  1
-    x_R07_T1_A3  seq_R07_R08_t3  1
     x_R07_T1_A3  seq_R07_R08_t4  1
     x_R07_T1_A3  seq_R07_R08_t5  1
     x_R07_T1_A3  seq_R07_R08_t6  1
@@ -4868,7 +4565,6 @@ COLUMNS
     x_R07_T2_A3  Obj       2151.4179667094077
     x_R07_T2_A3  once_R07  1
     x_R07_T2_A3  slot_T2_A3  1
-    x_R07_T2_A3  seq_R07_R08_t3  1
     x_R07_T2_A3  seq_R07_R08_t4  1
     x_R07_T2_A3  seq_R07_R08_t5  1
     x_R07_T2_A3  seq_R07_R08_t6  1
@@ -4881,7 +4577,6 @@ COLUMNS
     x_R07_T1_B3  Obj       2551.4709611609755
     x_R07_T1_B3  once_R07  1
     x_R07_T1_B3  slot_T1_B3  1
-    x_R07_T1_B3  seq_R07_R08_t3  1
     x_R07_T1_B3  seq_R07_R08_t4  1
     x_R07_T1_B3  seq_R07_R08_t5  1
     x_R07_T1_B3  seq_R07_R08_t6  1
@@ -4891,12 +4586,10 @@ COLUMNS
     x_R07_T1_B3  seq_R09_R07_t5  -1
     x_R07_T1_B3  seq_R09_R07_t6  -1
     x_R07_T1_B3  seq_R09_R07_t7  -1
-    x_R07_T1_B3  cap_T1_B2  1
     x_R07_T1_B3  cap_T1_B3  1
     x_R07_T2_B3  Obj       2551.4709611609755
     x_R07_T2_B3  once_R07  1
     x_R07_T2_B3  slot_T2_B3  1
-    x_R07_T2_B3  seq_R07_R08_t3  1
     x_R07_T2_B3  seq_R07_R08_t4  1
     x_R07_T2_B3  seq_R07_R08_t5  1
     x_R07_T2_B3  seq_R07_R08_t6  1
@@ -4910,7 +4603,6 @@ COLUMNS
     x_R07_T1_A4  Obj       2951.5239556125434
     x_R07_T1_A4  once_R07  1
     x_R07_T1_A4  slot_T1_A4  1
-    x_R07_T1_A4  seq_R07_R08_t3  1
     x_R07_T1_A4  seq_R07_R08_t4  1
     x_R07_T1_A4  seq_R07_R08_t5  1
     x_R07_T1_A4  seq_R07_R08_t6  1
@@ -4928,7 +4620,6 @@ COLUMNS
     x_R07_T2_A4  Obj       2951.5239556125434
     x_R07_T2_A4  once_R07  1
     x_R07_T2_A4  slot_T2_A4  1
-    x_R07_T2_A4  seq_R07_R08_t3  1
     x_R07_T2_A4  seq_R07_R08_t4  1
     x_R07_T2_A4  seq_R07_R08_t5  1
     x_R07_T2_A4  seq_R07_R08_t6  1
@@ -4946,7 +4637,6 @@ COLUMNS
     x_R07_T1_B4  Obj       3351.5769500641113
     x_R07_T1_B4  once_R07  1
     x_R07_T1_B4  slot_T1_B4  1
-    x_R07_T1_B4  seq_R07_R08_t3  1
     x_R07_T1_B4  seq_R07_R08_t4  1
     x_R07_T1_B4  seq_R07_R08_t5  1
     x_R07_T1_B4  seq_R07_R08_t6  1
@@ -4960,13 +4650,11 @@ COLUMNS
     x_R07_T1_B4  seq_R09_R07_t7  -1
     x_R07_T1_B4  seq_R09_R07_t8  -1
     x_R07_T1_B4  seq_R09_R07_t9  -1
-    x_R07_T1_B4  cap_T1_B2  1
     x_R07_T1_B4  cap_T1_B3  1
     x_R07_T1_B4  cap_T1_B4  1
     x_R07_T2_B4  Obj       3351.5769500641113
     x_R07_T2_B4  once_R07  1
     x_R07_T2_B4  slot_T2_B4  1
-    x_R07_T2_B4  seq_R07_R08_t3  1
     x_R07_T2_B4  seq_R07_R08_t4  1
     x_R07_T2_B4  seq_R07_R08_t5  1
     x_R07_T2_B4  seq_R07_R08_t6  1
@@ -4985,7 +4673,6 @@ COLUMNS
     x_R07_T1_A5  Obj       3751.6299445156792
     x_R07_T1_A5  once_R07  1
     x_R07_T1_A5  slot_T1_A5  1
-    x_R07_T1_A5  seq_R07_R08_t3  1
     x_R07_T1_A5  seq_R07_R08_t4  1
     x_R07_T1_A5  seq_R07_R08_t5  1
     x_R07_T1_A5  seq_R07_R08_t6  1
@@ -5008,7 +4695,6 @@ COLUMNS
     x_R07_T2_A5  Obj       3751.6299445156792
     x_R07_T2_A5  once_R07  1
     x_R07_T2_A5  slot_T2_A5  1
-    x_R07_T2_A5  seq_R07_R08_t3  1
     x_R07_T2_A5  seq_R07_R08_t4  1
     x_R07_T2_A5  seq_R07_R08_t5  1
     x_R07_T2_A5  seq_R07_R08_t6  1
@@ -5031,7 +4717,6 @@ COLUMNS
     x_R07_T1_B5  Obj       4151.6829389672475
     x_R07_T1_B5  once_R07  1
     x_R07_T1_B5  slot_T1_B5  1
-    x_R07_T1_B5  seq_R07_R08_t3  1
     x_R07_T1_B5  seq_R07_R08_t4  1
     x_R07_T1_B5  seq_R07_R08_t5  1
     x_R07_T1_B5  seq_R07_R08_t6  1
@@ -5049,14 +4734,12 @@ COLUMNS
     x_R07_T1_B5  seq_R09_R07_t9  -1
     x_R07_T1_B5  seq_R09_R07_t10  -1
     x_R07_T1_B5  seq_R09_R07_t11  -1
-    x_R07_T1_B5  cap_T1_B2  1
     x_R07_T1_B5  cap_T1_B3  1
     x_R07_T1_B5  cap_T1_B4  1
     x_R07_T1_B5  cap_T1_B5  1
     x_R07_T2_B5  Obj       4151.6829389672475
     x_R07_T2_B5  once_R07  1
     x_R07_T2_B5  slot_T2_B5  1
-    x_R07_T2_B5  seq_R07_R08_t3  1
     x_R07_T2_B5  seq_R07_R08_t4  1
     x_R07_T2_B5  seq_R07_R08_t5  1
     x_R07_T2_B5  seq_R07_R08_t6  1
@@ -5080,7 +4763,6 @@ COLUMNS
     x_R07_T1_A6  Obj       4551.7359334188159
     x_R07_T1_A6  once_R07  1
     x_R07_T1_A6  slot_T1_A6  1
-    x_R07_T1_A6  seq_R07_R08_t3  1
     x_R07_T1_A6  seq_R07_R08_t4  1
     x_R07_T1_A6  seq_R07_R08_t5  1
     x_R07_T1_A6  seq_R07_R08_t6  1
@@ -5108,7 +4790,6 @@ COLUMNS
     x_R07_T2_A6  Obj       4551.7359334188159
     x_R07_T2_A6  once_R07  1
     x_R07_T2_A6  slot_T2_A6  1
-    x_R07_T2_A6  seq_R07_R08_t3  1
     x_R07_T2_A6  seq_R07_R08_t4  1
     x_R07_T2_A6  seq_R07_R08_t5  1
     x_R07_T2_A6  seq_R07_R08_t6  1
@@ -5136,7 +4817,6 @@ COLUMNS
     x_R07_T1_B6  Obj       4951.7889278703842
     x_R07_T1_B6  once_R07  1
     x_R07_T1_B6  slot_T1_B6  1
-    x_R07_T1_B6  seq_R07_R08_t3  1
     x_R07_T1_B6  seq_R07_R08_t4  1
     x_R07_T1_B6  seq_R07_R08_t5  1
     x_R07_T1_B6  seq_R07_R08_t6  1
@@ -5158,7 +4838,6 @@ COLUMNS
     x_R07_T1_B6  seq_R09_R07_t11  -1
     x_R07_T1_B6  seq_R09_R07_t12  -1
     x_R07_T1_B6  seq_R09_R07_t13  -1
-    x_R07_T1_B6  cap_T1_B2  1
     x_R07_T1_B6  cap_T1_B3  1
     x_R07_T1_B6  cap_T1_B4  1
     x_R07_T1_B6  cap_T1_B5  1
@@ -5166,7 +4845,6 @@ COLUMNS
     x_R07_T2_B6  Obj       4951.7889278703842
     x_R07_T2_B6  once_R07  1
     x_R07_T2_B6  slot_T2_B6  1
-    x_R07_T2_B6  seq_R07_R08_t3  1
     x_R07_T2_B6  seq_R07_R08_t4  1
     x_R07_T2_B6  seq_R07_R08_t5  1
     x_R07_T2_B6  seq_R07_R08_t6  1
@@ -5195,7 +4873,6 @@ COLUMNS
     x_R07_T1_A7  Obj       5351.8419223219516
     x_R07_T1_A7  once_R07  1
     x_R07_T1_A7  slot_T1_A7  1
-    x_R07_T1_A7  seq_R07_R08_t3  1
     x_R07_T1_A7  seq_R07_R08_t4  1
     x_R07_T1_A7  seq_R07_R08_t5  1
     x_R07_T1_A7  seq_R07_R08_t6  1
@@ -5228,7 +4905,6 @@ COLUMNS
     x_R07_T2_A7  Obj       5351.8419223219516
     x_R07_T2_A7  once_R07  1
     x_R07_T2_A7  slot_T2_A7  1
-    x_R07_T2_A7  seq_R07_R08_t3  1
     x_R07_T2_A7  seq_R07_R08_t4  1
     x_R07_T2_A7  seq_R07_R08_t5  1
     x_R07_T2_A7  seq_R07_R08_t6  1
@@ -5261,7 +4937,6 @@ COLUMNS
     x_R07_T1_B7  Obj       5751.89491677352
     x_R07_T1_B7  once_R07  1
     x_R07_T1_B7  slot_T1_B7  1
-    x_R07_T1_B7  seq_R07_R08_t3  1
     x_R07_T1_B7  seq_R07_R08_t4  1
     x_R07_T1_B7  seq_R07_R08_t5  1
     x_R07_T1_B7  seq_R07_R08_t6  1
@@ -5287,7 +4962,6 @@ COLUMNS
     x_R07_T1_B7  seq_R09_R07_t13  -1
     x_R07_T1_B7  seq_R09_R07_t14  -1
     x_R07_T1_B7  seq_R09_R07_t15  -1
-    x_R07_T1_B7  cap_T1_B2  1
     x_R07_T1_B7  cap_T1_B3  1
     x_R07_T1_B7  cap_T1_B4  1
     x_R07_T1_B7  cap_T1_B5  1
@@ -5296,7 +4970,6 @@ COLUMNS
     x_R07_T2_B7  Obj       5751.89491677352
     x_R07_T2_B7  once_R07  1
     x_R07_T2_B7  slot_T2_B7  1
-    x_R07_T2_B7  seq_R07_R08_t3  1
     x_R07_T2_B7  seq_R07_R08_t4  1
     x_R07_T2_B7  seq_R07_R08_t5  1
     x_R07_T2_B7  seq_R07_R08_t6  1
@@ -5330,7 +5003,6 @@ COLUMNS
     x_R07_T1_A8  Obj       6151.9479112250874
     x_R07_T1_A8  once_R07  1
     x_R07_T1_A8  slot_T1_A8  1
-    x_R07_T1_A8  seq_R07_R08_t3  1
     x_R07_T1_A8  seq_R07_R08_t4  1
     x_R07_T1_A8  seq_R07_R08_t5  1
     x_R07_T1_A8  seq_R07_R08_t6  1
@@ -5368,7 +5040,6 @@ COLUMNS
     x_R07_T2_A8  Obj       6151.9479112250874
     x_R07_T2_A8  once_R07  1
     x_R07_T2_A8  slot_T2_A8  1
-    x_R07_T2_A8  seq_R07_R08_t3  1
     x_R07_T2_A8  seq_R07_R08_t4  1
     x_R07_T2_A8  seq_R07_R08_t5  1
     x_R07_T2_A8  seq_R07_R08_t6  1
@@ -5406,7 +5077,6 @@ COLUMNS
     x_R07_T1_B8  Obj       6552.0009056766557
     x_R07_T1_B8  once_R07  1
     x_R07_T1_B8  slot_T1_B8  1
-    x_R07_T1_B8  seq_R07_R08_t3  1
     x_R07_T1_B8  seq_R07_R08_t4  1
     x_R07_T1_B8  seq_R07_R08_t5  1
     x_R07_T1_B8  seq_R07_R08_t6  1
@@ -5436,7 +5106,6 @@ COLUMNS
     x_R07_T1_B8  seq_R09_R07_t15  -1
     x_R07_T1_B8  seq_R09_R07_t16  -1
     x_R07_T1_B8  seq_R09_R07_t17  -1
-    x_R07_T1_B8  cap_T1_B2  1
     x_R07_T1_B8  cap_T1_B3  1
     x_R07_T1_B8  cap_T1_B4  1
     x_R07_T1_B8  cap_T1_B5  1
@@ -5446,7 +5115,6 @@ COLUMNS
     x_R07_T2_B8  Obj       6552.0009056766557
     x_R07_T2_B8  once_R07  1
     x_R07_T2_B8  slot_T2_B8  1
-    x_R07_T2_B8  seq_R07_R08_t3  1
     x_R07_T2_B8  seq_R07_R08_t4  1
     x_R07_T2_B8  seq_R07_R08_t5  1
     x_R07_T2_B8  seq_R07_R08_t6  1
@@ -5485,7 +5153,6 @@ COLUMNS
     x_R07_T1_A9  Obj       6952.0539001282232
     x_R07_T1_A9  once_R07  1
     x_R07_T1_A9  slot_T1_A9  1
-    x_R07_T1_A9  seq_R07_R08_t3  1
     x_R07_T1_A9  seq_R07_R08_t4  1
     x_R07_T1_A9  seq_R07_R08_t5  1
     x_R07_T1_A9  seq_R07_R08_t6  1
@@ -5528,7 +5195,6 @@ COLUMNS
     x_R07_T2_A9  Obj       6952.0539001282232
     x_R07_T2_A9  once_R07  1
     x_R07_T2_A9  slot_T2_A9  1
-    x_R07_T2_A9  seq_R07_R08_t3  1
     x_R07_T2_A9  seq_R07_R08_t4  1
     x_R07_T2_A9  seq_R07_R08_t5  1
     x_R07_T2_A9  seq_R07_R08_t6  1
@@ -5571,7 +5237,6 @@ COLUMNS
     x_R07_T1_B9  Obj       7352.1068945797915
     x_R07_T1_B9  once_R07  1
     x_R07_T1_B9  slot_T1_B9  1
-    x_R07_T1_B9  seq_R07_R08_t3  1
     x_R07_T1_B9  seq_R07_R08_t4  1
     x_R07_T1_B9  seq_R07_R08_t5  1
     x_R07_T1_B9  seq_R07_R08_t6  1
@@ -5605,7 +5270,6 @@ COLUMNS
     x_R07_T1_B9  seq_R09_R07_t17  -1
     x_R07_T1_B9  seq_R09_R07_t18  -1
     x_R07_T1_B9  seq_R09_R07_t19  -1
-    x_R07_T1_B9  cap_T1_B2  1
     x_R07_T1_B9  cap_T1_B3  1
     x_R07_T1_B9  cap_T1_B4  1
     x_R07_T1_B9  cap_T1_B5  1
@@ -5616,7 +5280,6 @@ COLUMNS
     x_R07_T2_B9  Obj       7352.1068945797915
     x_R07_T2_B9  once_R07  1
     x_R07_T2_B9  slot_T2_B9  1
-    x_R07_T2_B9  seq_R07_R08_t3  1
     x_R07_T2_B9  seq_R07_R08_t4  1
     x_R07_T2_B9  seq_R07_R08_t5  1
     x_R07_T2_B9  seq_R07_R08_t6  1
@@ -5660,7 +5323,6 @@ COLUMNS
     x_R07_T1_A10  Obj       7752.1598890313589
     x_R07_T1_A10  once_R07  1
     x_R07_T1_A10  slot_T1_A10  1
-    x_R07_T1_A10  seq_R07_R08_t3  1
     x_R07_T1_A10  seq_R07_R08_t4  1
     x_R07_T1_A10  seq_R07_R08_t5  1
     x_R07_T1_A10  seq_R07_R08_t6  1
@@ -5708,7 +5370,6 @@ COLUMNS
     x_R07_T2_A10  Obj       7752.1598890313589
     x_R07_T2_A10  once_R07  1
     x_R07_T2_A10  slot_T2_A10  1
-    x_R07_T2_A10  seq_R07_R08_t3  1
     x_R07_T2_A10  seq_R07_R08_t4  1
     x_R07_T2_A10  seq_R07_R08_t5  1
     x_R07_T2_A10  seq_R07_R08_t6  1
@@ -5756,7 +5417,6 @@ COLUMNS
     x_R07_T1_B10  Obj       8152.2128834829273
     x_R07_T1_B10  once_R07  1
     x_R07_T1_B10  slot_T1_B10  1
-    x_R07_T1_B10  seq_R07_R08_t3  1
     x_R07_T1_B10  seq_R07_R08_t4  1
     x_R07_T1_B10  seq_R07_R08_t5  1
     x_R07_T1_B10  seq_R07_R08_t6  1
@@ -5793,7 +5453,6 @@ COLUMNS
     x_R07_T1_B10  seq_R09_R07_t18  -1
     x_R07_T1_B10  seq_R09_R07_t19  -1
     x_R07_T1_B10  seq_R09_R07_t20  -1
-    x_R07_T1_B10  cap_T1_B2  1
     x_R07_T1_B10  cap_T1_B3  1
     x_R07_T1_B10  cap_T1_B4  1
     x_R07_T1_B10  cap_T1_B5  1
@@ -5805,7 +5464,6 @@ COLUMNS
     x_R07_T2_B10  Obj       8152.2128834829273
     x_R07_T2_B10  once_R07  1
     x_R07_T2_B10  slot_T2_B10  1
-    x_R07_T2_B10  seq_R07_R08_t3  1
     x_R07_T2_B10  seq_R07_R08_t4  1
     x_R07_T2_B10  seq_R07_R08_t5  1
     x_R07_T2_B10  seq_R07_R08_t6  1
@@ -5853,7 +5511,6 @@ COLUMNS
     x_R07_T1_A11  Obj       8552.2658779344947
     x_R07_T1_A11  once_R07  1
     x_R07_T1_A11  slot_T1_A11  1
-    x_R07_T1_A11  seq_R07_R08_t3  1
     x_R07_T1_A11  seq_R07_R08_t4  1
     x_R07_T1_A11  seq_R07_R08_t5  1
     x_R07_T1_A11  seq_R07_R08_t6  1
@@ -5904,7 +5561,6 @@ COLUMNS
     x_R07_T2_A11  Obj       8552.2658779344947
     x_R07_T2_A11  once_R07  1
     x_R07_T2_A11  slot_T2_A11  1
-    x_R07_T2_A11  seq_R07_R08_t3  1
     x_R07_T2_A11  seq_R07_R08_t4  1
     x_R07_T2_A11  seq_R07_R08_t5  1
     x_R07_T2_A11  seq_R07_R08_t6  1
@@ -5954,7 +5610,6 @@ COLUMNS
     x_R07_T1_B11  Obj       8952.3188723860621
     x_R07_T1_B11  once_R07  1
     x_R07_T1_B11  slot_T1_B11  1
-    x_R07_T1_B11  seq_R07_R08_t3  1
     x_R07_T1_B11  seq_R07_R08_t4  1
     x_R07_T1_B11  seq_R07_R08_t5  1
     x_R07_T1_B11  seq_R07_R08_t6  1
@@ -5993,7 +5648,6 @@ COLUMNS
     x_R07_T1_B11  seq_R09_R07_t18  -1
     x_R07_T1_B11  seq_R09_R07_t19  -1
     x_R07_T1_B11  seq_R09_R07_t20  -1
-    x_R07_T1_B11  cap_T1_B2  1
     x_R07_T1_B11  cap_T1_B3  1
     x_R07_T1_B11  cap_T1_B4  1
     x_R07_T1_B11  cap_T1_B5  1
@@ -6005,7 +5659,6 @@ COLUMNS
     x_R07_T2_B11  Obj       8952.3188723860621
     x_R07_T2_B11  once_R07  1
     x_R07_T2_B11  slot_T2_B11  1
-    x_R07_T2_B11  seq_R07_R08_t3  1
     x_R07_T2_B11  seq_R07_R08_t4  1
     x_R07_T2_B11  seq_R07_R08_t5  1
     x_R07_T2_B11  seq_R07_R08_t6  1
@@ -6055,7 +5708,6 @@ COLUMNS
     x_R07_T1_A12  Obj       9352.3718668376314
     x_R07_T1_A12  once_R07  1
     x_R07_T1_A12  slot_T1_A12  1
-    x_R07_T1_A12  seq_R07_R08_t3  1
     x_R07_T1_A12  seq_R07_R08_t4  1
     x_R07_T1_A12  seq_R07_R08_t5  1
     x_R07_T1_A12  seq_R07_R08_t6  1
@@ -6108,59 +5760,38 @@ COLUMNS
     x_R08_T1_A1  Obj       551.2059889031359
     x_R08_T1_A1  once_R08  1
     x_R08_T1_A1  slot_T1_A1  1
-    x_R08_T1_B1  Obj       951.2589833547039
-    x_R08_T1_B1  once_R08  1
-    x_R08_T1_B1  slot_T1_B1  1
-    x_R08_T1_B1  seq_R07_R08_t3  -1
-    x_R08_T1_B1  seq_R08_R03_t3  1
-    x_R08_T2_B1  Obj       951.2589833547039
-    x_R08_T2_B1  once_R08  1
-    x_R08_T2_B1  slot_T2_B1  1
-    x_R08_T2_B1  seq_R07_R08_t3  -1
-    x_R08_T2_B1  seq_R08_R03_t3  1
     x_R08_T1_A2  Obj       1351.3119778062717
     x_R08_T1_A2  once_R08  1
     x_R08_T1_A2  slot_T1_A2  1
-    x_R08_T1_A2  seq_R07_R08_t3  -1
     x_R08_T1_A2  seq_R07_R08_t4  -1
-    x_R08_T1_A2  seq_R08_R03_t3  1
     x_R08_T1_A2  seq_R08_R03_t4  1
     x_R08_T1_A2  cap_T1_A2  1
     x_R08_T2_A2  Obj       1351.3119778062717
     x_R08_T2_A2  once_R08  1
     x_R08_T2_A2  slot_T2_A2  1
-    x_R08_T2_A2  seq_R07_R08_t3  -1
     x_R08_T2_A2  seq_R07_R08_t4  -1
-    x_R08_T2_A2  seq_R08_R03_t3  1
     x_R08_T2_A2  seq_R08_R03_t4  1
     x_R08_T2_A2  cap_T2_A2  1
     x_R08_T1_B2  Obj       1751.3649722578396
     x_R08_T1_B2  once_R08  1
     x_R08_T1_B2  slot_T1_B2  1
-    x_R08_T1_B2  seq_R07_R08_t3  -1
     x_R08_T1_B2  seq_R07_R08_t4  -1
     x_R08_T1_B2  seq_R07_R08_t5  -1
-    x_R08_T1_B2  seq_R08_R03_t3  1
     x_R08_T1_B2  seq_R08_R03_t4  1
     x_R08_T1_B2  seq_R08_R03_t5  1
-    x_R08_T1_B2  cap_T1_B2  1
     x_R08_T2_B2  Obj       1751.3649722578396
     x_R08_T2_B2  once_R08  1
     x_R08_T2_B2  slot_T2_B2  1
-    x_R08_T2_B2  seq_R07_R08_t3  -1
     x_R08_T2_B2  seq_R07_R08_t4  -1
     x_R08_T2_B2  seq_R07_R08_t5  -1
-    x_R08_T2_B2  seq_R08_R03_t3  1
     x_R08_T2_B2  seq_R08_R03_t4  1
     x_R08_T2_B2  seq_R08_R03_t5  1
     x_R08_T1_A3  Obj       2151.4179667094077
     x_R08_T1_A3  once_R08  1
     x_R08_T1_A3  slot_T1_A3  1
-    x_R08_T1_A3  seq_R07_R08_t3  -1
     x_R08_T1_A3  seq_R07_R08_t4  -1
     x_R08_T1_A3  seq_R07_R08_t5  -1
     x_R08_T1_A3  seq_R07_R08_t6  -1
-    x_R08_T1_A3  seq_R08_R03_t3  1
     x_R08_T1_A3  seq_R08_R03_t4  1
     x_R08_T1_A3  seq_R08_R03_t5  1
     x_R08_T1_A3  seq_R08_R03_t6  1
@@ -6169,11 +5800,9 @@ COLUMNS
     x_R08_T2_A3  Obj       2151.4179667094077
     x_R08_T2_A3  once_R08  1
     x_R08_T2_A3  slot_T2_A3  1
-    x_R08_T2_A3  seq_R07_R08_t3  -1
     x_R08_T2_A3  seq_R07_R08_t4  -1
     x_R08_T2_A3  seq_R07_R08_t5  -1
     x_R08_T2_A3  seq_R07_R08_t6  -1
-    x_R08_T2_A3  seq_R08_R03_t3  1
     x_R08_T2_A3  seq_R08_R03_t4  1
     x_R08_T2_A3  seq_R08_R03_t5  1
     x_R08_T2_A3  seq_R08_R03_t6  1
@@ -6182,27 +5811,22 @@ COLUMNS
     x_R08_T1_B3  Obj       2551.4709611609755
     x_R08_T1_B3  once_R08  1
     x_R08_T1_B3  slot_T1_B3  1
-    x_R08_T1_B3  seq_R07_R08_t3  -1
     x_R08_T1_B3  seq_R07_R08_t4  -1
     x_R08_T1_B3  seq_R07_R08_t5  -1
     x_R08_T1_B3  seq_R07_R08_t6  -1
     x_R08_T1_B3  seq_R07_R08_t7  -1
-    x_R08_T1_B3  seq_R08_R03_t3  1
     x_R08_T1_B3  seq_R08_R03_t4  1
     x_R08_T1_B3  seq_R08_R03_t5  1
     x_R08_T1_B3  seq_R08_R03_t6  1
     x_R08_T1_B3  seq_R08_R03_t7  1
-    x_R08_T1_B3  cap_T1_B2  1
     x_R08_T1_B3  cap_T1_B3  1
     x_R08_T2_B3  Obj       2551.4709611609755
     x_R08_T2_B3  once_R08  1
     x_R08_T2_B3  slot_T2_B3  1
-    x_R08_T2_B3  seq_R07_R08_t3  -1
     x_R08_T2_B3  seq_R07_R08_t4  -1
     x_R08_T2_B3  seq_R07_R08_t5  -1
     x_R08_T2_B3  seq_R07_R08_t6  -1
     x_R08_T2_B3  seq_R07_R08_t7  -1
-    x_R08_T2_B3  seq_R08_R03_t3  1
     x_R08_T2_B3  seq_R08_R03_t4  1
     x_R08_T2_B3  seq_R08_R03_t5  1
     x_R08_T2_B3  seq_R08_R03_t6  1
@@ -6211,13 +5835,11 @@ COLUMNS
     x_R08_T1_A4  Obj       2951.5239556125434
     x_R08_T1_A4  once_R08  1
     x_R08_T1_A4  slot_T1_A4  1
-    x_R08_T1_A4  seq_R07_R08_t3  -1
     x_R08_T1_A4  seq_R07_R08_t4  -1
     x_R08_T1_A4  seq_R07_R08_t5  -1
     x_R08_T1_A4  seq_R07_R08_t6  -1
     x_R08_T1_A4  seq_R07_R08_t7  -1
     x_R08_T1_A4  seq_R07_R08_t8  -1
-    x_R08_T1_A4  seq_R08_R03_t3  1
     x_R08_T1_A4  seq_R08_R03_t4  1
     x_R08_T1_A4  seq_R08_R03_t5  1
     x_R08_T1_A4  seq_R08_R03_t6  1
@@ -6229,13 +5851,11 @@ COLUMNS
     x_R08_T2_A4  Obj       2951.5239556125434
     x_R08_T2_A4  once_R08  1
     x_R08_T2_A4  slot_T2_A4  1
-    x_R08_T2_A4  seq_R07_R08_t3  -1
     x_R08_T2_A4  seq_R07_R08_t4  -1
     x_R08_T2_A4  seq_R07_R08_t5  -1
     x_R08_T2_A4  seq_R07_R08_t6  -1
     x_R08_T2_A4  seq_R07_R08_t7  -1
     x_R08_T2_A4  seq_R07_R08_t8  -1
-    x_R08_T2_A4  seq_R08_R03_t3  1
     x_R08_T2_A4  seq_R08_R03_t4  1
     x_R08_T2_A4  seq_R08_R03_t5  1
     x_R08_T2_A4  seq_R08_R03_t6  1
@@ -6247,34 +5867,29 @@ COLUMNS
     x_R08_T1_B4  Obj       3351.5769500641113
     x_R08_T1_B4  once_R08  1
     x_R08_T1_B4  slot_T1_B4  1
-    x_R08_T1_B4  seq_R07_R08_t3  -1
     x_R08_T1_B4  seq_R07_R08_t4  -1
     x_R08_T1_B4  seq_R07_R08_t5  -1
     x_R08_T1_B4  seq_R07_R08_t6  -1
     x_R08_T1_B4  seq_R07_R08_t7  -1
     x_R08_T1_B4  seq_R07_R08_t8  -1
     x_R08_T1_B4  seq_R07_R08_t9  -1
-    x_R08_T1_B4  seq_R08_R03_t3  1
     x_R08_T1_B4  seq_R08_R03_t4  1
     x_R08_T1_B4  seq_R08_R03_t5  1
     x_R08_T1_B4  seq_R08_R03_t6  1
     x_R08_T1_B4  seq_R08_R03_t7  1
     x_R08_T1_B4  seq_R08_R03_t8  1
     x_R08_T1_B4  seq_R08_R03_t9  1
-    x_R08_T1_B4  cap_T1_B2  1
     x_R08_T1_B4  cap_T1_B3  1
     x_R08_T1_B4  cap_T1_B4  1
     x_R08_T2_B4  Obj       3351.5769500641113
     x_R08_T2_B4  once_R08  1
     x_R08_T2_B4  slot_T2_B4  1
-    x_R08_T2_B4  seq_R07_R08_t3  -1
     x_R08_T2_B4  seq_R07_R08_t4  -1
     x_R08_T2_B4  seq_R07_R08_t5  -1
     x_R08_T2_B4  seq_R07_R08_t6  -1
     x_R08_T2_B4  seq_R07_R08_t7  -1
     x_R08_T2_B4  seq_R07_R08_t8  -1
     x_R08_T2_B4  seq_R07_R08_t9  -1
-    x_R08_T2_B4  seq_R08_R03_t3  1
     x_R08_T2_B4  seq_R08_R03_t4  1
     x_R08_T2_B4  seq_R08_R03_t5  1
     x_R08_T2_B4  seq_R08_R03_t6  1
@@ -6286,7 +5901,6 @@ COLUMNS
     x_R08_T1_A5  Obj       3751.6299445156792
     x_R08_T1_A5  once_R08  1
     x_R08_T1_A5  slot_T1_A5  1
-    x_R08_T1_A5  seq_R07_R08_t3  -1
     x_R08_T1_A5  seq_R07_R08_t4  -1
     x_R08_T1_A5  seq_R07_R08_t5  -1
     x_R08_T1_A5  seq_R07_R08_t6  -1
@@ -6294,7 +5908,6 @@ COLUMNS
     x_R08_T1_A5  seq_R07_R08_t8  -1
     x_R08_T1_A5  seq_R07_R08_t9  -1
     x_R08_T1_A5  seq_R07_R08_t10  -1
-    x_R08_T1_A5  seq_R08_R03_t3  1
     x_R08_T1_A5  seq_R08_R03_t4  1
     x_R08_T1_A5  seq_R08_R03_t5  1
     x_R08_T1_A5  seq_R08_R03_t6  1
@@ -6309,7 +5922,6 @@ COLUMNS
     x_R08_T2_A5  Obj       3751.6299445156792
     x_R08_T2_A5  once_R08  1
     x_R08_T2_A5  slot_T2_A5  1
-    x_R08_T2_A5  seq_R07_R08_t3  -1
     x_R08_T2_A5  seq_R07_R08_t4  -1
     x_R08_T2_A5  seq_R07_R08_t5  -1
     x_R08_T2_A5  seq_R07_R08_t6  -1
@@ -6317,7 +5929,6 @@ COLUMNS
     x_R08_T2_A5  seq_R07_R08_t8  -1
     x_R08_T2_A5  seq_R07_R08_t9  -1
     x_R08_T2_A5  seq_R07_R08_t10  -1
-    x_R08_T2_A5  seq_R08_R03_t3  1
     x_R08_T2_A5  seq_R08_R03_t4  1
     x_R08_T2_A5  seq_R08_R03_t5  1
     x_R08_T2_A5  seq_R08_R03_t6  1
@@ -6332,7 +5943,6 @@ COLUMNS
     x_R08_T1_B5  Obj       4151.6829389672475
     x_R08_T1_B5  once_R08  1
     x_R08_T1_B5  slot_T1_B5  1
-    x_R08_T1_B5  seq_R07_R08_t3  -1
     x_R08_T1_B5  seq_R07_R08_t4  -1
     x_R08_T1_B5  seq_R07_R08_t5  -1
     x_R08_T1_B5  seq_R07_R08_t6  -1
@@ -6341,7 +5951,6 @@ COLUMNS
     x_R08_T1_B5  seq_R07_R08_t9  -1
     x_R08_T1_B5  seq_R07_R08_t10  -1
     x_R08_T1_B5  seq_R07_R08_t11  -1
-    x_R08_T1_B5  seq_R08_R03_t3  1
     x_R08_T1_B5  seq_R08_R03_t4  1
     x_R08_T1_B5  seq_R08_R03_t5  1
     x_R08_T1_B5  seq_R08_R03_t6  1
@@ -6350,14 +5959,12 @@ COLUMNS
     x_R08_T1_B5  seq_R08_R03_t9  1
     x_R08_T1_B5  seq_R08_R03_t10  1
     x_R08_T1_B5  seq_R08_R03_t11  1
-    x_R08_T1_B5  cap_T1_B2  1
     x_R08_T1_B5  cap_T1_B3  1
     x_R08_T1_B5  cap_T1_B4  1
     x_R08_T1_B5  cap_T1_B5  1
     x_R08_T2_B5  Obj       4151.6829389672475
     x_R08_T2_B5  once_R08  1
     x_R08_T2_B5  slot_T2_B5  1
-    x_R08_T2_B5  seq_R07_R08_t3  -1
     x_R08_T2_B5  seq_R07_R08_t4  -1
     x_R08_T2_B5  seq_R07_R08_t5  -1
     x_R08_T2_B5  seq_R07_R08_t6  -1
@@ -6366,7 +5973,6 @@ COLUMNS
     x_R08_T2_B5  seq_R07_R08_t9  -1
     x_R08_T2_B5  seq_R07_R08_t10  -1
     x_R08_T2_B5  seq_R07_R08_t11  -1
-    x_R08_T2_B5  seq_R08_R03_t3  1
     x_R08_T2_B5  seq_R08_R03_t4  1
     x_R08_T2_B5  seq_R08_R03_t5  1
     x_R08_T2_B5  seq_R08_R03_t6  1
@@ -6381,7 +5987,6 @@ COLUMNS
     x_R08_T1_A6  Obj       4551.7359334188159
     x_R08_T1_A6  once_R08  1
     x_R08_T1_A6  slot_T1_A6  1
-    x_R08_T1_A6  seq_R07_R08_t3  -1
     x_R08_T1_A6  seq_R07_R08_t4  -1
     x_R08_T1_A6  seq_R07_R08_t5  -1
     x_R08_T1_A6  seq_R07_R08_t6  -1
@@ -6391,7 +5996,6 @@ COLUMNS
     x_R08_T1_A6  seq_R07_R08_t10  -1
     x_R08_T1_A6  seq_R07_R08_t11  -1
     x_R08_T1_A6  seq_R07_R08_t12  -1
-    x_R08_T1_A6  seq_R08_R03_t3  1
     x_R08_T1_A6  seq_R08_R03_t4  1
     x_R08_T1_A6  seq_R08_R03_t5  1
     x_R08_T1_A6  seq_R08_R03_t6  1
@@ -6409,7 +6013,6 @@ COLUMNS
     x_R08_T2_A6  Obj       4551.7359334188159
     x_R08_T2_A6  once_R08  1
     x_R08_T2_A6  slot_T2_A6  1
-    x_R08_T2_A6  seq_R07_R08_t3  -1
     x_R08_T2_A6  seq_R07_R08_t4  -1
     x_R08_T2_A6  seq_R07_R08_t5  -1
     x_R08_T2_A6  seq_R07_R08_t6  -1
@@ -6419,7 +6022,6 @@ COLUMNS
     x_R08_T2_A6  seq_R07_R08_t10  -1
     x_R08_T2_A6  seq_R07_R08_t11  -1
     x_R08_T2_A6  seq_R07_R08_t12  -1
-    x_R08_T2_A6  seq_R08_R03_t3  1
     x_R08_T2_A6  seq_R08_R03_t4  1
     x_R08_T2_A6  seq_R08_R03_t5  1
     x_R08_T2_A6  seq_R08_R03_t6  1
@@ -6437,7 +6039,6 @@ COLUMNS
     x_R08_T1_B6  Obj       4951.7889278703842
     x_R08_T1_B6  once_R08  1
     x_R08_T1_B6  slot_T1_B6  1
-    x_R08_T1_B6  seq_R07_R08_t3  -1
     x_R08_T1_B6  seq_R07_R08_t4  -1
     x_R08_T1_B6  seq_R07_R08_t5  -1
     x_R08_T1_B6  seq_R07_R08_t6  -1
@@ -6448,7 +6049,6 @@ COLUMNS
     x_R08_T1_B6  seq_R07_R08_t11  -1
     x_R08_T1_B6  seq_R07_R08_t12  -1
     x_R08_T1_B6  seq_R07_R08_t13  -1
-    x_R08_T1_B6  seq_R08_R03_t3  1
     x_R08_T1_B6  seq_R08_R03_t4  1
     x_R08_T1_B6  seq_R08_R03_t5  1
     x_R08_T1_B6  seq_R08_R03_t6  1
@@ -6459,7 +6059,6 @@ COLUMNS
     x_R08_T1_B6  seq_R08_R03_t11  1
     x_R08_T1_B6  seq_R08_R03_t12  1
     x_R08_T1_B6  seq_R08_R03_t13  1
-    x_R08_T1_B6  cap_T1_B2  1
     x_R08_T1_B6  cap_T1_B3  1
     x_R08_T1_B6  cap_T1_B4  1
     x_R08_T1_B6  cap_T1_B5  1
@@ -6467,7 +6066,6 @@ COLUMNS
     x_R08_T2_B6  Obj       4951.7889278703842
     x_R08_T2_B6  once_R08  1
     x_R08_T2_B6  slot_T2_B6  1
-    x_R08_T2_B6  seq_R07_R08_t3  -1
     x_R08_T2_B6  seq_R07_R08_t4  -1
     x_R08_T2_B6  seq_R07_R08_t5  -1
     x_R08_T2_B6  seq_R07_R08_t6  -1
@@ -6478,7 +6076,6 @@ COLUMNS
     x_R08_T2_B6  seq_R07_R08_t11  -1
     x_R08_T2_B6  seq_R07_R08_t12  -1
     x_R08_T2_B6  seq_R07_R08_t13  -1
-    x_R08_T2_B6  seq_R08_R03_t3  1
     x_R08_T2_B6  seq_R08_R03_t4  1
     x_R08_T2_B6  seq_R08_R03_t5  1
     x_R08_T2_B6  seq_R08_R03_t6  1
@@ -6496,7 +6093,6 @@ COLUMNS
     x_R08_T1_A7  Obj       5351.8419223219516
     x_R08_T1_A7  once_R08  1
     x_R08_T1_A7  slot_T1_A7  1
-    x_R08_T1_A7  seq_R07_R08_t3  -1
     x_R08_T1_A7  seq_R07_R08_t4  -1
     x_R08_T1_A7  seq_R07_R08_t5  -1
     x_R08_T1_A7  seq_R07_R08_t6  -1
@@ -6508,7 +6104,6 @@ COLUMNS
     x_R08_T1_A7  seq_R07_R08_t12  -1
     x_R08_T1_A7  seq_R07_R08_t13  -1
     x_R08_T1_A7  seq_R07_R08_t14  -1
-    x_R08_T1_A7  seq_R08_R03_t3  1
     x_R08_T1_A7  seq_R08_R03_t4  1
     x_R08_T1_A7  seq_R08_R03_t5  1
     x_R08_T1_A7  seq_R08_R03_t6  1
@@ -6529,7 +6124,6 @@ COLUMNS
     x_R08_T2_A7  Obj       5351.8419223219516
     x_R08_T2_A7  once_R08  1
     x_R08_T2_A7  slot_T2_A7  1
-    x_R08_T2_A7  seq_R07_R08_t3  -1
     x_R08_T2_A7  seq_R07_R08_t4  -1
     x_R08_T2_A7  seq_R07_R08_t5  -1
     x_R08_T2_A7  seq_R07_R08_t6  -1
@@ -6541,7 +6135,6 @@ COLUMNS
     x_R08_T2_A7  seq_R07_R08_t12  -1
     x_R08_T2_A7  seq_R07_R08_t13  -1
     x_R08_T2_A7  seq_R07_R08_t14  -1
-    x_R08_T2_A7  seq_R08_R03_t3  1
     x_R08_T2_A7  seq_R08_R03_t4  1
     x_R08_T2_A7  seq_R08_R03_t5  1
     x_R08_T2_A7  seq_R08_R03_t6  1
@@ -6562,7 +6155,6 @@ COLUMNS
     x_R08_T1_B7  Obj       5751.89491677352
     x_R08_T1_B7  once_R08  1
     x_R08_T1_B7  slot_T1_B7  1
-    x_R08_T1_B7  seq_R07_R08_t3  -1
     x_R08_T1_B7  seq_R07_R08_t4  -1
     x_R08_T1_B7  seq_R07_R08_t5  -1
     x_R08_T1_B7  seq_R07_R08_t6  -1
@@ -6575,7 +6167,6 @@ COLUMNS
     x_R08_T1_B7  seq_R07_R08_t13  -1
     x_R08_T1_B7  seq_R07_R08_t14  -1
     x_R08_T1_B7  seq_R07_R08_t15  -1
-    x_R08_T1_B7  seq_R08_R03_t3  1
     x_R08_T1_B7  seq_R08_R03_t4  1
     x_R08_T1_B7  seq_R08_R03_t5  1
     x_R08_T1_B7  seq_R08_R03_t6  1
@@ -6588,7 +6179,6 @@ COLUMNS
     x_R08_T1_B7  seq_R08_R03_t13  1
     x_R08_T1_B7  seq_R08_R03_t14  1
     x_R08_T1_B7  seq_R08_R03_t15  1
-    x_R08_T1_B7  cap_T1_B2  1
     x_R08_T1_B7  cap_T1_B3  1
     x_R08_T1_B7  cap_T1_B4  1
     x_R08_T1_B7  cap_T1_B5  1
@@ -6597,7 +6187,6 @@ COLUMNS
     x_R08_T2_B7  Obj       5751.89491677352
     x_R08_T2_B7  once_R08  1
     x_R08_T2_B7  slot_T2_B7  1
-    x_R08_T2_B7  seq_R07_R08_t3  -1
     x_R08_T2_B7  seq_R07_R08_t4  -1
     x_R08_T2_B7  seq_R07_R08_t5  -1
     x_R08_T2_B7  seq_R07_R08_t6  -1
@@ -6610,7 +6199,6 @@ COLUMNS
     x_R08_T2_B7  seq_R07_R08_t13  -1
     x_R08_T2_B7  seq_R07_R08_t14  -1
     x_R08_T2_B7  seq_R07_R08_t15  -1
-    x_R08_T2_B7  seq_R08_R03_t3  1
     x_R08_T2_B7  seq_R08_R03_t4  1
     x_R08_T2_B7  seq_R08_R03_t5  1
     x_R08_T2_B7  seq_R08_R03_t6  1
@@ -6631,7 +6219,6 @@ COLUMNS
     x_R08_T1_A8  Obj       6151.9479112250874
     x_R08_T1_A8  once_R08  1
     x_R08_T1_A8  slot_T1_A8  1
-    x_R08_T1_A8  seq_R07_R08_t3  -1
     x_R08_T1_A8  seq_R07_R08_t4  -1
     x_R08_T1_A8  seq_R07_R08_t5  -1
     x_R08_T1_A8  seq_R07_R08_t6  -1
@@ -6645,7 +6232,6 @@ COLUMNS
     x_R08_T1_A8  seq_R07_R08_t14  -1
     x_R08_T1_A8  seq_R07_R08_t15  -1
     x_R08_T1_A8  seq_R07_R08_t16  -1
-    x_R08_T1_A8  seq_R08_R03_t3  1
     x_R08_T1_A8  seq_R08_R03_t4  1
     x_R08_T1_A8  seq_R08_R03_t5  1
     x_R08_T1_A8  seq_R08_R03_t6  1
@@ -6669,7 +6255,6 @@ COLUMNS
     x_R08_T2_A8  Obj       6151.9479112250874
     x_R08_T2_A8  once_R08  1
     x_R08_T2_A8  slot_T2_A8  1
-    x_R08_T2_A8  seq_R07_R08_t3  -1
     x_R08_T2_A8  seq_R07_R08_t4  -1
     x_R08_T2_A8  seq_R07_R08_t5  -1
     x_R08_T2_A8  seq_R07_R08_t6  -1
@@ -6683,7 +6268,6 @@ COLUMNS
     x_R08_T2_A8  seq_R07_R08_t14  -1
     x_R08_T2_A8  seq_R07_R08_t15  -1
     x_R08_T2_A8  seq_R07_R08_t16  -1
-    x_R08_T2_A8  seq_R08_R03_t3  1
     x_R08_T2_A8  seq_R08_R03_t4  1
     x_R08_T2_A8  seq_R08_R03_t5  1
     x_R08_T2_A8  seq_R08_R03_t6  1
@@ -6707,7 +6291,6 @@ COLUMNS
     x_R08_T1_B8  Obj       6552.0009056766557
     x_R08_T1_B8  once_R08  1
     x_R08_T1_B8  slot_T1_B8  1
-    x_R08_T1_B8  seq_R07_R08_t3  -1
     x_R08_T1_B8  seq_R07_R08_t4  -1
     x_R08_T1_B8  seq_R07_R08_t5  -1
     x_R08_T1_B8  seq_R07_R08_t6  -1
@@ -6722,7 +6305,6 @@ COLUMNS
     x_R08_T1_B8  seq_R07_R08_t15  -1
     x_R08_T1_B8  seq_R07_R08_t16  -1
     x_R08_T1_B8  seq_R07_R08_t17  -1
-    x_R08_T1_B8  seq_R08_R03_t3  1
     x_R08_T1_B8  seq_R08_R03_t4  1
     x_R08_T1_B8  seq_R08_R03_t5  1
     x_R08_T1_B8  seq_R08_R03_t6  1
@@ -6737,7 +6319,6 @@ COLUMNS
     x_R08_T1_B8  seq_R08_R03_t15  1
     x_R08_T1_B8  seq_R08_R03_t16  1
     x_R08_T1_B8  seq_R08_R03_t17  1
-    x_R08_T1_B8  cap_T1_B2  1
     x_R08_T1_B8  cap_T1_B3  1
     x_R08_T1_B8  cap_T1_B4  1
     x_R08_T1_B8  cap_T1_B5  1
@@ -6747,7 +6328,6 @@ COLUMNS
     x_R08_T2_B8  Obj       6552.0009056766557
     x_R08_T2_B8  once_R08  1
     x_R08_T2_B8  slot_T2_B8  1
-    x_R08_T2_B8  seq_R07_R08_t3  -1
     x_R08_T2_B8  seq_R07_R08_t4  -1
     x_R08_T2_B8  seq_R07_R08_t5  -1
     x_R08_T2_B8  seq_R07_R08_t6  -1
@@ -6762,7 +6342,6 @@ COLUMNS
     x_R08_T2_B8  seq_R07_R08_t15  -1
     x_R08_T2_B8  seq_R07_R08_t16  -1
     x_R08_T2_B8  seq_R07_R08_t17  -1
-    x_R08_T2_B8  seq_R08_R03_t3  1
     x_R08_T2_B8  seq_R08_R03_t4  1
     x_R08_T2_B8  seq_R08_R03_t5  1
     x_R08_T2_B8  seq_R08_R03_t6  1
@@ -6786,7 +6365,6 @@ COLUMNS
     x_R08_T1_A9  Obj       6952.0539001282232
     x_R08_T1_A9  once_R08  1
     x_R08_T1_A9  slot_T1_A9  1
-    x_R08_T1_A9  seq_R07_R08_t3  -1
     x_R08_T1_A9  seq_R07_R08_t4  -1
     x_R08_T1_A9  seq_R07_R08_t5  -1
     x_R08_T1_A9  seq_R07_R08_t6  -1
@@ -6802,7 +6380,6 @@ COLUMNS
     x_R08_T1_A9  seq_R07_R08_t16  -1
     x_R08_T1_A9  seq_R07_R08_t17  -1
     x_R08_T1_A9  seq_R07_R08_t18  -1
-    x_R08_T1_A9  seq_R08_R03_t3  1
     x_R08_T1_A9  seq_R08_R03_t4  1
     x_R08_T1_A9  seq_R08_R03_t5  1
     x_R08_T1_A9  seq_R08_R03_t6  1
@@ -6829,7 +6406,6 @@ COLUMNS
     x_R08_T2_A9  Obj       6952.0539001282232
     x_R08_T2_A9  once_R08  1
     x_R08_T2_A9  slot_T2_A9  1
-    x_R08_T2_A9  seq_R07_R08_t3  -1
     x_R08_T2_A9  seq_R07_R08_t4  -1
     x_R08_T2_A9  seq_R07_R08_t5  -1
     x_R08_T2_A9  seq_R07_R08_t6  -1
@@ -6845,7 +6421,6 @@ COLUMNS
     x_R08_T2_A9  seq_R07_R08_t16  -1
     x_R08_T2_A9  seq_R07_R08_t17  -1
     x_R08_T2_A9  seq_R07_R08_t18  -1
-    x_R08_T2_A9  seq_R08_R03_t3  1
     x_R08_T2_A9  seq_R08_R03_t4  1
     x_R08_T2_A9  seq_R08_R03_t5  1
     x_R08_T2_A9  seq_R08_R03_t6  1
@@ -6872,7 +6447,6 @@ COLUMNS
     x_R08_T1_B9  Obj       7352.1068945797915
     x_R08_T1_B9  once_R08  1
     x_R08_T1_B9  slot_T1_B9  1
-    x_R08_T1_B9  seq_R07_R08_t3  -1
     x_R08_T1_B9  seq_R07_R08_t4  -1
     x_R08_T1_B9  seq_R07_R08_t5  -1
     x_R08_T1_B9  seq_R07_R08_t6  -1
@@ -6889,7 +6463,6 @@ COLUMNS
     x_R08_T1_B9  seq_R07_R08_t17  -1
     x_R08_T1_B9  seq_R07_R08_t18  -1
     x_R08_T1_B9  seq_R07_R08_t19  -1
-    x_R08_T1_B9  seq_R08_R03_t3  1
     x_R08_T1_B9  seq_R08_R03_t4  1
     x_R08_T1_B9  seq_R08_R03_t5  1
     x_R08_T1_B9  seq_R08_R03_t6  1
@@ -6906,7 +6479,6 @@ COLUMNS
     x_R08_T1_B9  seq_R08_R03_t17  1
     x_R08_T1_B9  seq_R08_R03_t18  1
     x_R08_T1_B9  seq_R08_R03_t19  1
-    x_R08_T1_B9  cap_T1_B2  1
     x_R08_T1_B9  cap_T1_B3  1
     x_R08_T1_B9  cap_T1_B4  1
     x_R08_T1_B9  cap_T1_B5  1
@@ -6917,7 +6489,6 @@ COLUMNS
     x_R08_T2_B9  Obj       7352.1068945797915
     x_R08_T2_B9  once_R08  1
     x_R08_T2_B9  slot_T2_B9  1
-    x_R08_T2_B9  seq_R07_R08_t3  -1
     x_R08_T2_B9  seq_R07_R08_t4  -1
     x_R08_T2_B9  seq_R07_R08_t5  -1
     x_R08_T2_B9  seq_R07_R08_t6  -1
@@ -6934,7 +6505,6 @@ COLUMNS
     x_R08_T2_B9  seq_R07_R08_t17  -1
     x_R08_T2_B9  seq_R07_R08_t18  -1
     x_R08_T2_B9  seq_R07_R08_t19  -1
-    x_R08_T2_B9  seq_R08_R03_t3  1
     x_R08_T2_B9  seq_R08_R03_t4  1
     x_R08_T2_B9  seq_R08_R03_t5  1
     x_R08_T2_B9  seq_R08_R03_t6  1
@@ -6961,7 +6531,6 @@ COLUMNS
     x_R08_T1_A10  Obj       7752.1598890313589
     x_R08_T1_A10  once_R08  1
     x_R08_T1_A10  slot_T1_A10  1
-    x_R08_T1_A10  seq_R07_R08_t3  -1
     x_R08_T1_A10  seq_R07_R08_t4  -1
     x_R08_T1_A10  seq_R07_R08_t5  -1
     x_R08_T1_A10  seq_R07_R08_t6  -1
@@ -6979,7 +6548,6 @@ COLUMNS
     x_R08_T1_A10  seq_R07_R08_t18  -1
     x_R08_T1_A10  seq_R07_R08_t19  -1
     x_R08_T1_A10  seq_R07_R08_t20  -1
-    x_R08_T1_A10  seq_R08_R03_t3  1
     x_R08_T1_A10  seq_R08_R03_t4  1
     x_R08_T1_A10  seq_R08_R03_t5  1
     x_R08_T1_A10  seq_R08_R03_t6  1
@@ -7009,7 +6577,6 @@ COLUMNS
     x_R08_T2_A10  Obj       7752.1598890313589
     x_R08_T2_A10  once_R08  1
     x_R08_T2_A10  slot_T2_A10  1
-    x_R08_T2_A10  seq_R07_R08_t3  -1
     x_R08_T2_A10  seq_R07_R08_t4  -1
     x_R08_T2_A10  seq_R07_R08_t5  -1
     x_R08_T2_A10  seq_R07_R08_t6  -1
@@ -7027,7 +6594,6 @@ COLUMNS
     x_R08_T2_A10  seq_R07_R08_t18  -1
     x_R08_T2_A10  seq_R07_R08_t19  -1
     x_R08_T2_A10  seq_R07_R08_t20  -1
-    x_R08_T2_A10  seq_R08_R03_t3  1
     x_R08_T2_A10  seq_R08_R03_t4  1
     x_R08_T2_A10  seq_R08_R03_t5  1
     x_R08_T2_A10  seq_R08_R03_t6  1
@@ -7057,7 +6623,6 @@ COLUMNS
     x_R08_T1_B10  Obj       8152.2128834829273
     x_R08_T1_B10  once_R08  1
     x_R08_T1_B10  slot_T1_B10  1
-    x_R08_T1_B10  seq_R07_R08_t3  -1
     x_R08_T1_B10  seq_R07_R08_t4  -1
     x_R08_T1_B10  seq_R07_R08_t5  -1
     x_R08_T1_B10  seq_R07_R08_t6  -1
@@ -7076,7 +6641,6 @@ COLUMNS
     x_R08_T1_B10  seq_R07_R08_t19  -1
     x_R08_T1_B10  seq_R07_R08_t20  -1
     x_R08_T1_B10  seq_R07_R08_t21  -1
-    x_R08_T1_B10  seq_R08_R03_t3  1
     x_R08_T1_B10  seq_R08_R03_t4  1
     x_R08_T1_B10  seq_R08_R03_t5  1
     x_R08_T1_B10  seq_R08_R03_t6  1
@@ -7095,7 +6659,6 @@ COLUMNS
     x_R08_T1_B10  seq_R08_R03_t19  1
     x_R08_T1_B10  seq_R08_R03_t20  1
     x_R08_T1_B10  seq_R08_R03_t21  1
-    x_R08_T1_B10  cap_T1_B2  1
     x_R08_T1_B10  cap_T1_B3  1
     x_R08_T1_B10  cap_T1_B4  1
     x_R08_T1_B10  cap_T1_B5  1
@@ -7107,7 +6670,6 @@ COLUMNS
     x_R08_T2_B10  Obj       8152.2128834829273
     x_R08_T2_B10  once_R08  1
     x_R08_T2_B10  slot_T2_B10  1
-    x_R08_T2_B10  seq_R07_R08_t3  -1
     x_R08_T2_B10  seq_R07_R08_t4  -1
     x_R08_T2_B10  seq_R07_R08_t5  -1
     x_R08_T2_B10  seq_R07_R08_t6  -1
@@ -7126,7 +6688,6 @@ COLUMNS
     x_R08_T2_B10  seq_R07_R08_t19  -1
     x_R08_T2_B10  seq_R07_R08_t20  -1
     x_R08_T2_B10  seq_R07_R08_t21  -1
-    x_R08_T2_B10  seq_R08_R03_t3  1
     x_R08_T2_B10  seq_R08_R03_t4  1
     x_R08_T2_B10  seq_R08_R03_t5  1
     x_R08_T2_B10  seq_R08_R03_t6  1
@@ -7156,7 +6717,6 @@ COLUMNS
     x_R08_T1_A11  Obj       8552.2658779344947
     x_R08_T1_A11  once_R08  1
     x_R08_T1_A11  slot_T1_A11  1
-    x_R08_T1_A11  seq_R07_R08_t3  -1
     x_R08_T1_A11  seq_R07_R08_t4  -1
     x_R08_T1_A11  seq_R07_R08_t5  -1
     x_R08_T1_A11  seq_R07_R08_t6  -1
@@ -7176,7 +6736,6 @@ COLUMNS
     x_R08_T1_A11  seq_R07_R08_t20  -1
     x_R08_T1_A11  seq_R07_R08_t21  -1
     x_R08_T1_A11  seq_R07_R08_t22  -1
-    x_R08_T1_A11  seq_R08_R03_t3  1
     x_R08_T1_A11  seq_R08_R03_t4  1
     x_R08_T1_A11  seq_R08_R03_t5  1
     x_R08_T1_A11  seq_R08_R03_t6  1
@@ -7209,7 +6768,6 @@ COLUMNS
     x_R08_T2_A11  Obj       8552.2658779344947
     x_R08_T2_A11  once_R08  1
     x_R08_T2_A11  slot_T2_A11  1
-    x_R08_T2_A11  seq_R07_R08_t3  -1
     x_R08_T2_A11  seq_R07_R08_t4  -1
     x_R08_T2_A11  seq_R07_R08_t5  -1
     x_R08_T2_A11  seq_R07_R08_t6  -1
@@ -7229,7 +6787,6 @@ COLUMNS
     x_R08_T2_A11  seq_R07_R08_t20  -1
     x_R08_T2_A11  seq_R07_R08_t21  -1
     x_R08_T2_A11  seq_R07_R08_t22  -1
-    x_R08_T2_A11  seq_R08_R03_t3  1
     x_R08_T2_A11  seq_R08_R03_t4  1
     x_R08_T2_A11  seq_R08_R03_t5  1
     x_R08_T2_A11  seq_R08_R03_t6  1
@@ -7261,7 +6818,6 @@ COLUMNS
     x_R08_T1_B11  Obj       8952.3188723860621
     x_R08_T1_B11  once_R08  1
     x_R08_T1_B11  slot_T1_B11  1
-    x_R08_T1_B11  seq_R07_R08_t3  -1
     x_R08_T1_B11  seq_R07_R08_t4  -1
     x_R08_T1_B11  seq_R07_R08_t5  -1
     x_R08_T1_B11  seq_R07_R08_t6  -1
@@ -7282,7 +6838,6 @@ COLUMNS
     x_R08_T1_B11  seq_R07_R08_t21  -1
     x_R08_T1_B11  seq_R07_R08_t22  -1
     x_R08_T1_B11  seq_R07_R08_t23  -1
-    x_R08_T1_B11  seq_R08_R03_t3  1
     x_R08_T1_B11  seq_R08_R03_t4  1
     x_R08_T1_B11  seq_R08_R03_t5  1
     x_R08_T1_B11  seq_R08_R03_t6  1
@@ -7303,7 +6858,6 @@ COLUMNS
     x_R08_T1_B11  seq_R08_R03_t21  1
     x_R08_T1_B11  seq_R08_R03_t22  1
     x_R08_T1_B11  seq_R08_R03_t23  1
-    x_R08_T1_B11  cap_T1_B2  1
     x_R08_T1_B11  cap_T1_B3  1
     x_R08_T1_B11  cap_T1_B4  1
     x_R08_T1_B11  cap_T1_B5  1
@@ -7315,7 +6869,6 @@ COLUMNS
     x_R08_T2_B11  Obj       8952.3188723860621
     x_R08_T2_B11  once_R08  1
     x_R08_T2_B11  slot_T2_B11  1
-    x_R08_T2_B11  seq_R07_R08_t3  -1
     x_R08_T2_B11  seq_R07_R08_t4  -1
     x_R08_T2_B11  seq_R07_R08_t5  -1
     x_R08_T2_B11  seq_R07_R08_t6  -1
@@ -7336,7 +6889,6 @@ COLUMNS
     x_R08_T2_B11  seq_R07_R08_t21  -1
     x_R08_T2_B11  seq_R07_R08_t22  -1
     x_R08_T2_B11  seq_R07_R08_t23  -1
-    x_R08_T2_B11  seq_R08_R03_t3  1
     x_R08_T2_B11  seq_R08_R03_t4  1
     x_R08_T2_B11  seq_R08_R03_t5  1
     x_R08_T2_B11  seq_R08_R03_t6  1
@@ -7368,7 +6920,6 @@ COLUMNS
     x_R08_T1_A12  Obj       9352.3718668376314
     x_R08_T1_A12  once_R08  1
     x_R08_T1_A12  slot_T1_A12  1
-    x_R08_T1_A12  seq_R07_R08_t3  -1
     x_R08_T1_A12  seq_R07_R08_t4  -1
     x_R08_T1_A12  seq_R07_R08_t5  -1
     x_R08_T1_A12  seq_R07_R08_t6  -1
@@ -7390,7 +6941,6 @@ COLUMNS
     x_R08_T1_A12  seq_R07_R08_t22  -1
     x_R08_T1_A12  seq_R07_R08_t23  -1
     x_R08_T1_A12  seq_R07_R08_t24  -1
-    x_R08_T1_A12  seq_R08_R03_t3  1
     x_R08_T1_A12  seq_R08_R03_t4  1
     x_R08_T1_A12  seq_R08_R03_t5  1
     x_R08_T1_A12  seq_R08_R03_t6  1
@@ -7424,7 +6974,6 @@ COLUMNS
     x_R08_T1_A12  cap_T1_A11  1
     x_R08_T2_A12  Obj       9352.3718668376314
     x_R08_T2_A12  once_R08  1
-    x_R08_T2_A12  seq_R07_R08_t3  -1
     x_R08_T2_A12  seq_R07_R08_t4  -1
     x_R08_T2_A12  seq_R07_R08_t5  -1
     x_R08_T2_A12  seq_R07_R08_t6  -1
@@ -7446,7 +6995,6 @@ COLUMNS
     x_R08_T2_A12  seq_R07_R08_t22  -1
     x_R08_T2_A12  seq_R07_R08_t23  -1
     x_R08_T2_A12  seq_R07_R08_t24  -1
-    x_R08_T2_A12  seq_R08_R03_t3  1
     x_R08_T2_A12  seq_R08_R03_t4  1
     x_R08_T2_A12  seq_R08_R03_t5  1
     x_R08_T2_A12  seq_R08_R03_t6  1
@@ -7479,7 +7027,6 @@ COLUMNS
     x_R08_T2_A12  cap_T2_A10  1
     x_R08_T1_B12  Obj       9752.4248612891988
     x_R08_T1_B12  once_R08  1
-    x_R08_T1_B12  seq_R07_R08_t3  -1
     x_R08_T1_B12  seq_R07_R08_t4  -1
     x_R08_T1_B12  seq_R07_R08_t5  -1
     x_R08_T1_B12  seq_R07_R08_t6  -1
@@ -7501,7 +7048,6 @@ COLUMNS
     x_R08_T1_B12  seq_R07_R08_t22  -1
     x_R08_T1_B12  seq_R07_R08_t23  -1
     x_R08_T1_B12  seq_R07_R08_t24  -1
-    x_R08_T1_B12  seq_R08_R03_t3  1
     x_R08_T1_B12  seq_R08_R03_t4  1
     x_R08_T1_B12  seq_R08_R03_t5  1
     x_R08_T1_B12  seq_R08_R03_t6  1
@@ -7524,7 +7070,6 @@ COLUMNS
     x_R08_T1_B12  seq_R08_R03_t23  1
     x_R08_T1_B12  seq_R08_R03_t24  1
     x_R08_T1_B12  seq_R08_R03_t25  1
-    x_R08_T1_B12  cap_T1_B2  1
     x_R08_T1_B12  cap_T1_B3  1
     x_R08_T1_B12  cap_T1_B4  1
     x_R08_T1_B12  cap_T1_B5  1
@@ -7535,7 +7080,6 @@ COLUMNS
     x_R08_T1_B12  cap_T1_B10  1
     x_R08_T2_B12  Obj       9752.4248612891988
     x_R08_T2_B12  once_R08  1
-    x_R08_T2_B12  seq_R07_R08_t3  -1
     x_R08_T2_B12  seq_R07_R08_t4  -1
     x_R08_T2_B12  seq_R07_R08_t5  -1
     x_R08_T2_B12  seq_R07_R08_t6  -1
@@ -7557,7 +7101,6 @@ COLUMNS
     x_R08_T2_B12  seq_R07_R08_t22  -1
     x_R08_T2_B12  seq_R07_R08_t23  -1
     x_R08_T2_B12  seq_R07_R08_t24  -1
-    x_R08_T2_B12  seq_R08_R03_t3  1
     x_R08_T2_B12  seq_R08_R03_t4  1
     x_R08_T2_B12  seq_R08_R03_t5  1
     x_R08_T2_B12  seq_R08_R03_t6  1
@@ -7590,7 +7133,6 @@ COLUMNS
     x_R08_T2_B12  cap_T2_B10  1
     x_R08_T1_A13  Obj       10152.477855740766
     x_R08_T1_A13  once_R08  1
-    x_R08_T1_A13  seq_R07_R08_t3  -1
     x_R08_T1_A13  seq_R07_R08_t4  -1
     x_R08_T1_A13  seq_R07_R08_t5  -1
     x_R08_T1_A13  seq_R07_R08_t6  -1
@@ -7612,7 +7154,6 @@ COLUMNS
     x_R08_T1_A13  seq_R07_R08_t22  -1
     x_R08_T1_A13  seq_R07_R08_t23  -1
     x_R08_T1_A13  seq_R07_R08_t24  -1
-    x_R08_T1_A13  seq_R08_R03_t3  1
     x_R08_T1_A13  seq_R08_R03_t4  1
     x_R08_T1_A13  seq_R08_R03_t5  1
     x_R08_T1_A13  seq_R08_R03_t6  1
@@ -7652,17 +7193,10 @@ COLUMNS
     x_R09_T1_B1  Obj       951.2589833547039
     x_R09_T1_B1  once_R09  1
     x_R09_T1_B1  slot_T1_B1  1
-    x_R09_T1_B1  seq_R06_R09_t3  -1
     x_R09_T1_B1  seq_R09_R07_t3  1
-    x_R09_T2_B1  Obj       951.2589833547039
-    x_R09_T2_B1  once_R09  1
-    x_R09_T2_B1  slot_T2_B1  1
-    x_R09_T2_B1  seq_R06_R09_t3  -1
-    x_R09_T2_B1  seq_R09_R07_t3  1
     x_R09_T1_A2  Obj       1351.3119778062717
     x_R09_T1_A2  once_R09  1
     x_R09_T1_A2  slot_T1_A2  1
-    x_R09_T1_A2  seq_R06_R09_t3  -1
     x_R09_T1_A2  seq_R06_R09_t4  -1
     x_R09_T1_A2  seq_R09_R07_t3  1
     x_R09_T1_A2  seq_R09_R07_t4  1
@@ -7670,7 +7204,6 @@ COLUMNS
     x_R09_T2_A2  Obj       1351.3119778062717
     x_R09_T2_A2  once_R09  1
     x_R09_T2_A2  slot_T2_A2  1
-    x_R09_T2_A2  seq_R06_R09_t3  -1
     x_R09_T2_A2  seq_R06_R09_t4  -1
     x_R09_T2_A2  seq_R09_R07_t3  1
     x_R09_T2_A2  seq_R09_R07_t4  1
@@ -7678,17 +7211,14 @@ COLUMNS
     x_R09_T1_B2  Obj       1751.3649722578396
     x_R09_T1_B2  once_R09  1
     x_R09_T1_B2  slot_T1_B2  1
-    x_R09_T1_B2  seq_R06_R09_t3  -1
     x_R09_T1_B2  seq_R06_R09_t4  -1
     x_R09_T1_B2  seq_R06_R09_t5  -1
     x_R09_T1_B2  seq_R09_R07_t3  1
     x_R09_T1_B2  seq_R09_R07_t4  1
     x_R09_T1_B2  seq_R09_R07_t5  1
-    x_R09_T1_B2  cap_T1_B2  1
     x_R09_T2_B2  Obj       1751.3649722578396
     x_R09_T2_B2  once_R09  1
     x_R09_T2_B2  slot_T2_B2  1
-    x_R09_T2_B2  seq_R06_R09_t3  -1
     x_R09_T2_B2  seq_R06_R09_t4  -1
     x_R09_T2_B2  seq_R06_R09_t5  -1
     x_R09_T2_B2  seq_R09_R07_t3  1
@@ -7697,7 +7227,6 @@ COLUMNS
     x_R09_T1_A3  Obj       2151.4179667094077
     x_R09_T1_A3  once_R09  1
     x_R09_T1_A3  slot_T1_A3  1
-    x_R09_T1_A3  seq_R06_R09_t3  -1
     x_R09_T1_A3  seq_R06_R09_t4  -1
     x_R09_T1_A3  seq_R06_R09_t5  -1
     x_R09_T1_A3  seq_R06_R09_t6  -1
@@ -7710,7 +7239,6 @@ COLUMNS
     x_R09_T2_A3  Obj       2151.4179667094077
     x_R09_T2_A3  once_R09  1
     x_R09_T2_A3  slot_T2_A3  1
-    x_R09_T2_A3  seq_R06_R09_t3  -1
     x_R09_T2_A3  seq_R06_R09_t4  -1
     x_R09_T2_A3  seq_R06_R09_t5  -1
     x_R09_T2_A3  seq_R06_R09_t6  -1
@@ -7723,7 +7251,6 @@ COLUMNS
     x_R09_T1_B3  Obj       2551.4709611609755
     x_R09_T1_B3  once_R09  1
     x_R09_T1_B3  slot_T1_B3  1
-    x_R09_T1_B3  seq_R06_R09_t3  -1
     x_R09_T1_B3  seq_R06_R09_t4  -1
     x_R09_T1_B3  seq_R06_R09_t5  -1
     x_R09_T1_B3  seq_R06_R09_t6  -1
@@ -7733,12 +7260,10 @@ COLUMNS
     x_R09_T1_B3  seq_R09_R07_t5  1
     x_R09_T1_B3  seq_R09_R07_t6  1
     x_R09_T1_B3  seq_R09_R07_t7  1
-    x_R09_T1_B3  cap_T1_B2  1
     x_R09_T1_B3  cap_T1_B3  1
     x_R09_T2_B3  Obj       2551.4709611609755
     x_R09_T2_B3  once_R09  1
     x_R09_T2_B3  slot_T2_B3  1
-    x_R09_T2_B3  seq_R06_R09_t3  -1
     x_R09_T2_B3  seq_R06_R09_t4  -1
     x_R09_T2_B3  seq_R06_R09_t5  -1
     x_R09_T2_B3  seq_R06_R09_t6  -1
@@ -7752,7 +7277,6 @@ COLUMNS
     x_R09_T1_A4  Obj       2951.5239556125434
     x_R09_T1_A4  once_R09  1
     x_R09_T1_A4  slot_T1_A4  1
-    x_R09_T1_A4  seq_R06_R09_t3  -1
     x_R09_T1_A4  seq_R06_R09_t4  -1
     x_R09_T1_A4  seq_R06_R09_t5  -1
     x_R09_T1_A4  seq_R06_R09_t6  -1
@@ -7770,7 +7294,6 @@ COLUMNS
     x_R09_T2_A4  Obj       2951.5239556125434
     x_R09_T2_A4  once_R09  1
     x_R09_T2_A4  slot_T2_A4  1
-    x_R09_T2_A4  seq_R06_R09_t3  -1
     x_R09_T2_A4  seq_R06_R09_t4  -1
     x_R09_T2_A4  seq_R06_R09_t5  -1
     x_R09_T2_A4  seq_R06_R09_t6  -1
@@ -7788,7 +7311,6 @@ COLUMNS
     x_R09_T1_B4  Obj       3351.5769500641113
     x_R09_T1_B4  once_R09  1
     x_R09_T1_B4  slot_T1_B4  1
-    x_R09_T1_B4  seq_R06_R09_t3  -1
     x_R09_T1_B4  seq_R06_R09_t4  -1
     x_R09_T1_B4  seq_R06_R09_t5  -1
     x_R09_T1_B4  seq_R06_R09_t6  -1
@@ -7802,13 +7324,11 @@ COLUMNS
     x_R09_T1_B4  seq_R09_R07_t7  1
     x_R09_T1_B4  seq_R09_R07_t8  1
     x_R09_T1_B4  seq_R09_R07_t9  1
-    x_R09_T1_B4  cap_T1_B2  1
     x_R09_T1_B4  cap_T1_B3  1
     x_R09_T1_B4  cap_T1_B4  1
     x_R09_T2_B4  Obj       3351.5769500641113
     x_R09_T2_B4  once_R09  1
     x_R09_T2_B4  slot_T2_B4  1
-    x_R09_T2_B4  seq_R06_R09_t3  -1
     x_R09_T2_B4  seq_R06_R09_t4  -1
     x_R09_T2_B4  seq_R06_R09_t5  -1
     x_R09_T2_B4  seq_R06_R09_t6  -1
@@ -7827,7 +7347,6 @@ COLUMNS
     x_R09_T1_A5  Obj       3751.6299445156792
     x_R09_T1_A5  once_R09  1
     x_R09_T1_A5  slot_T1_A5  1
-    x_R09_T1_A5  seq_R06_R09_t3  -1
     x_R09_T1_A5  seq_R06_R09_t4  -1
     x_R09_T1_A5  seq_R06_R09_t5  -1
     x_R09_T1_A5  seq_R06_R09_t6  -1
@@ -7850,7 +7369,6 @@ COLUMNS
     x_R09_T2_A5  Obj       3751.6299445156792
     x_R09_T2_A5  once_R09  1
     x_R09_T2_A5  slot_T2_A5  1
-    x_R09_T2_A5  seq_R06_R09_t3  -1
     x_R09_T2_A5  seq_R06_R09_t4  -1
     x_R09_T2_A5  seq_R06_R09_t5  -1
     x_R09_T2_A5  seq_R06_R09_t6  -1
@@ -7873,7 +7391,6 @@ COLUMNS
     x_R09_T1_B5  Obj       4151.6829389672475
     x_R09_T1_B5  once_R09  1
     x_R09_T1_B5  slot_T1_B5  1
-    x_R09_T1_B5  seq_R06_R09_t3  -1
     x_R09_T1_B5  seq_R06_R09_t4  -1
     x_R09_T1_B5  seq_R06_R09_t5  -1
     x_R09_T1_B5  seq_R06_R09_t6  -1
@@ -7891,14 +7408,12 @@ COLUMNS
     x_R09_T1_B5  seq_R09_R07_t9  1
     x_R09_T1_B5  seq_R09_R07_t10  1
     x_R09_T1_B5  seq_R09_R07_t11  1
-    x_R09_T1_B5  cap_T1_B2  1
     x_R09_T1_B5  cap_T1_B3  1
     x_R09_T1_B5  cap_T1_B4  1
     x_R09_T1_B5  cap_T1_B5  1
     x_R09_T2_B5  Obj       4151.6829389672475
     x_R09_T2_B5  once_R09  1
     x_R09_T2_B5  slot_T2_B5  1
-    x_R09_T2_B5  seq_R06_R09_t3  -1
     x_R09_T2_B5  seq_R06_R09_t4  -1
     x_R09_T2_B5  seq_R06_R09_t5  -1
     x_R09_T2_B5  seq_R06_R09_t6  -1
@@ -7922,7 +7437,6 @@ COLUMNS
     x_R09_T1_A6  Obj       4551.7359334188159
     x_R09_T1_A6  once_R09  1
     x_R09_T1_A6  slot_T1_A6  1
-    x_R09_T1_A6  seq_R06_R09_t3  -1
     x_R09_T1_A6  seq_R06_R09_t4  -1
     x_R09_T1_A6  seq_R06_R09_t5  -1
     x_R09_T1_A6  seq_R06_R09_t6  -1
@@ -7950,7 +7464,6 @@ COLUMNS
     x_R09_T2_A6  Obj       4551.7359334188159
     x_R09_T2_A6  once_R09  1
     x_R09_T2_A6  slot_T2_A6  1
-    x_R09_T2_A6  seq_R06_R09_t3  -1
     x_R09_T2_A6  seq_R06_R09_t4  -1
     x_R09_T2_A6  seq_R06_R09_t5  -1
     x_R09_T2_A6  seq_R06_R09_t6  -1
@@ -7978,7 +7491,6 @@ COLUMNS
     x_R09_T1_B6  Obj       4951.7889278703842
     x_R09_T1_B6  once_R09  1
     x_R09_T1_B6  slot_T1_B6  1
-    x_R09_T1_B6  seq_R06_R09_t3  -1
     x_R09_T1_B6  seq_R06_R09_t4  -1
     x_R09_T1_B6  seq_R06_R09_t5  -1
     x_R09_T1_B6  seq_R06_R09_t6  -1
@@ -8000,7 +7512,6 @@ COLUMNS
     x_R09_T1_B6  seq_R09_R07_t11  1
     x_R09_T1_B6  seq_R09_R07_t12  1
     x_R09_T1_B6  seq_R09_R07_t13  1
-    x_R09_T1_B6  cap_T1_B2  1
     x_R09_T1_B6  cap_T1_B3  1
     x_R09_T1_B6  cap_T1_B4  1
     x_R09_T1_B6  cap_T1_B5  1
@@ -8008,7 +7519,6 @@ COLUMNS
     x_R09_T2_B6  Obj       4951.7889278703842
     x_R09_T2_B6  once_R09  1
     x_R09_T2_B6  slot_T2_B6  1
-    x_R09_T2_B6  seq_R06_R09_t3  -1
     x_R09_T2_B6  seq_R06_R09_t4  -1
     x_R09_T2_B6  seq_R06_R09_t5  -1
     x_R09_T2_B6  seq_R06_R09_t6  -1
@@ -8037,7 +7547,6 @@ COLUMNS
     x_R09_T1_A7  Obj       5351.8419223219516
     x_R09_T1_A7  once_R09  1
     x_R09_T1_A7  slot_T1_A7  1
-    x_R09_T1_A7  seq_R06_R09_t3  -1
     x_R09_T1_A7  seq_R06_R09_t4  -1
     x_R09_T1_A7  seq_R06_R09_t5  -1
     x_R09_T1_A7  seq_R06_R09_t6  -1
@@ -8070,7 +7579,6 @@ COLUMNS
     x_R09_T2_A7  Obj       5351.8419223219516
     x_R09_T2_A7  once_R09  1
     x_R09_T2_A7  slot_T2_A7  1
-    x_R09_T2_A7  seq_R06_R09_t3  -1
     x_R09_T2_A7  seq_R06_R09_t4  -1
     x_R09_T2_A7  seq_R06_R09_t5  -1
     x_R09_T2_A7  seq_R06_R09_t6  -1
@@ -8103,7 +7611,6 @@ COLUMNS
     x_R09_T1_B7  Obj       5751.89491677352
     x_R09_T1_B7  once_R09  1
     x_R09_T1_B7  slot_T1_B7  1
-    x_R09_T1_B7  seq_R06_R09_t3  -1
     x_R09_T1_B7  seq_R06_R09_t4  -1
     x_R09_T1_B7  seq_R06_R09_t5  -1
     x_R09_T1_B7  seq_R06_R09_t6  -1
@@ -8129,7 +7636,6 @@ COLUMNS
     x_R09_T1_B7  seq_R09_R07_t13  1
     x_R09_T1_B7  seq_R09_R07_t14  1
     x_R09_T1_B7  seq_R09_R07_t15  1
-    x_R09_T1_B7  cap_T1_B2  1
     x_R09_T1_B7  cap_T1_B3  1
     x_R09_T1_B7  cap_T1_B4  1
     x_R09_T1_B7  cap_T1_B5  1
@@ -8138,7 +7644,6 @@ COLUMNS
     x_R09_T2_B7  Obj       5751.89491677352
     x_R09_T2_B7  once_R09  1
     x_R09_T2_B7  slot_T2_B7  1
-    x_R09_T2_B7  seq_R06_R09_t3  -1
     x_R09_T2_B7  seq_R06_R09_t4  -1
     x_R09_T2_B7  seq_R06_R09_t5  -1
     x_R09_T2_B7  seq_R06_R09_t6  -1
@@ -8172,7 +7677,6 @@ COLUMNS
     x_R09_T1_A8  Obj       6151.9479112250874
     x_R09_T1_A8  once_R09  1
     x_R09_T1_A8  slot_T1_A8  1
-    x_R09_T1_A8  seq_R06_R09_t3  -1
     x_R09_T1_A8  seq_R06_R09_t4  -1
     x_R09_T1_A8  seq_R06_R09_t5  -1
     x_R09_T1_A8  seq_R06_R09_t6  -1
@@ -8210,7 +7714,6 @@ COLUMNS
     x_R09_T2_A8  Obj       6151.9479112250874
     x_R09_T2_A8  once_R09  1
     x_R09_T2_A8  slot_T2_A8  1
-    x_R09_T2_A8  seq_R06_R09_t3  -1
     x_R09_T2_A8  seq_R06_R09_t4  -1
     x_R09_T2_A8  seq_R06_R09_t5  -1
     x_R09_T2_A8  seq_R06_R09_t6  -1
@@ -8248,7 +7751,6 @@ COLUMNS
     x_R09_T1_B8  Obj       6552.0009056766557
     x_R09_T1_B8  once_R09  1
     x_R09_T1_B8  slot_T1_B8  1
-    x_R09_T1_B8  seq_R06_R09_t3  -1
     x_R09_T1_B8  seq_R06_R09_t4  -1
     x_R09_T1_B8  seq_R06_R09_t5  -1
     x_R09_T1_B8  seq_R06_R09_t6  -1
@@ -8278,7 +7780,6 @@ COLUMNS
     x_R09_T1_B8  seq_R09_R07_t15  1
     x_R09_T1_B8  seq_R09_R07_t16  1
     x_R09_T1_B8  seq_R09_R07_t17  1
-    x_R09_T1_B8  cap_T1_B2  1
     x_R09_T1_B8  cap_T1_B3  1
     x_R09_T1_B8  cap_T1_B4  1
     x_R09_T1_B8  cap_T1_B5  1
@@ -8288,7 +7789,6 @@ COLUMNS
     x_R09_T2_B8  Obj       6552.0009056766557
     x_R09_T2_B8  once_R09  1
     x_R09_T2_B8  slot_T2_B8  1
-    x_R09_T2_B8  seq_R06_R09_t3  -1
     x_R09_T2_B8  seq_R06_R09_t4  -1
     x_R09_T2_B8  seq_R06_R09_t5  -1
     x_R09_T2_B8  seq_R06_R09_t6  -1
@@ -8327,7 +7827,6 @@ COLUMNS
     x_R09_T1_A9  Obj       6952.0539001282232
     x_R09_T1_A9  once_R09  1
     x_R09_T1_A9  slot_T1_A9  1
-    x_R09_T1_A9  seq_R06_R09_t3  -1
     x_R09_T1_A9  seq_R06_R09_t4  -1
     x_R09_T1_A9  seq_R06_R09_t5  -1
     x_R09_T1_A9  seq_R06_R09_t6  -1
@@ -8370,7 +7869,6 @@ COLUMNS
     x_R09_T2_A9  Obj       6952.0539001282232
     x_R09_T2_A9  once_R09  1
     x_R09_T2_A9  slot_T2_A9  1
-    x_R09_T2_A9  seq_R06_R09_t3  -1
     x_R09_T2_A9  seq_R06_R09_t4  -1
     x_R09_T2_A9  seq_R06_R09_t5  -1
     x_R09_T2_A9  seq_R06_R09_t6  -1
@@ -8413,7 +7911,6 @@ COLUMNS
     x_R09_T1_B9  Obj       7352.1068945797915
     x_R09_T1_B9  once_R09  1
     x_R09_T1_B9  slot_T1_B9  1
-    x_R09_T1_B9  seq_R06_R09_t3  -1
     x_R09_T1_B9  seq_R06_R09_t4  -1
     x_R09_T1_B9  seq_R06_R09_t5  -1
     x_R09_T1_B9  seq_R06_R09_t6  -1
@@ -8447,7 +7944,6 @@ COLUMNS
     x_R09_T1_B9  seq_R09_R07_t17  1
     x_R09_T1_B9  seq_R09_R07_t18  1
     x_R09_T1_B9  seq_R09_R07_t19  1
-    x_R09_T1_B9  cap_T1_B2  1
     x_R09_T1_B9  cap_T1_B3  1
     x_R09_T1_B9  cap_T1_B4  1
     x_R09_T1_B9  cap_T1_B5  1
@@ -8458,7 +7954,6 @@ COLUMNS
     x_R09_T2_B9  Obj       7352.1068945797915
     x_R09_T2_B9  once_R09  1
     x_R09_T2_B9  slot_T2_B9  1
-    x_R09_T2_B9  seq_R06_R09_t3  -1
     x_R09_T2_B9  seq_R06_R09_t4  -1
     x_R09_T2_B9  seq_R06_R09_t5  -1
     x_R09_T2_B9  seq_R06_R09_t6  -1
@@ -8502,7 +7997,6 @@ COLUMNS
     x_R09_T1_A10  Obj       7752.1598890313589
     x_R09_T1_A10  once_R09  1
     x_R09_T1_A10  slot_T1_A10  1
-    x_R09_T1_A10  seq_R06_R09_t3  -1
     x_R09_T1_A10  seq_R06_R09_t4  -1
     x_R09_T1_A10  seq_R06_R09_t5  -1
     x_R09_T1_A10  seq_R06_R09_t6  -1
@@ -8550,7 +8044,6 @@ COLUMNS
     x_R09_T2_A10  Obj       7752.1598890313589
     x_R09_T2_A10  once_R09  1
     x_R09_T2_A10  slot_T2_A10  1
-    x_R09_T2_A10  seq_R06_R09_t3  -1
     x_R09_T2_A10  seq_R06_R09_t4  -1
     x_R09_T2_A10  seq_R06_R09_t5  -1
     x_R09_T2_A10  seq_R06_R09_t6  -1
@@ -8604,41 +8097,25 @@ COLUMNS
     x_R10_T1_B1  Obj       987.35898335470392
     x_R10_T1_B1  once_R10  1
     x_R10_T1_B1  slot_T1_B1  1
-    x_R10_T1_B1  seq_R10_R05_t3  1
-    x_R10_T2_B1  Obj       987.35898335470392
-    x_R10_T2_B1  once_R10  1
-    x_R10_T2_B1  slot_T2_B1  1
-    x_R10_T2_B1  seq_R10_R05_t3  1
     x_R10_T1_A2  Obj       1387.4119778062718
     x_R10_T1_A2  once_R10  1
     x_R10_T1_A2  slot_T1_A2  1
-    x_R10_T1_A2  seq_R10_R05_t3  1
-    x_R10_T1_A2  seq_R10_R05_t4  1
     x_R10_T1_A2  cap_T1_A2  1
     x_R10_T2_A2  Obj       1387.4119778062718
     x_R10_T2_A2  once_R10  1
     x_R10_T2_A2  slot_T2_A2  1
-    x_R10_T2_A2  seq_R10_R05_t3  1
-    x_R10_T2_A2  seq_R10_R05_t4  1
     x_R10_T2_A2  cap_T2_A2  1
     x_R10_T1_B2  Obj       1787.4649722578397
     x_R10_T1_B2  once_R10  1
     x_R10_T1_B2  slot_T1_B2  1
-    x_R10_T1_B2  seq_R10_R05_t3  1
-    x_R10_T1_B2  seq_R10_R05_t4  1
     x_R10_T1_B2  seq_R10_R05_t5  1
-    x_R10_T1_B2  cap_T1_B2  1
     x_R10_T2_B2  Obj       1787.4649722578397
     x_R10_T2_B2  once_R10  1
     x_R10_T2_B2  slot_T2_B2  1
-    x_R10_T2_B2  seq_R10_R05_t3  1
-    x_R10_T2_B2  seq_R10_R05_t4  1
     x_R10_T2_B2  seq_R10_R05_t5  1
     x_R10_T1_A3  Obj       2187.5179667094076
     x_R10_T1_A3  once_R10  1
     x_R10_T1_A3  slot_T1_A3  1
-    x_R10_T1_A3  seq_R10_R05_t3  1
-    x_R10_T1_A3  seq_R10_R05_t4  1
     x_R10_T1_A3  seq_R10_R05_t5  1
     x_R10_T1_A3  seq_R10_R05_t6  1
     x_R10_T1_A3  cap_T1_A2  1
@@ -8646,8 +8123,6 @@ COLUMNS
     x_R10_T2_A3  Obj       2187.5179667094076
     x_R10_T2_A3  once_R10  1
     x_R10_T2_A3  slot_T2_A3  1
-    x_R10_T2_A3  seq_R10_R05_t3  1
-    x_R10_T2_A3  seq_R10_R05_t4  1
     x_R10_T2_A3  seq_R10_R05_t5  1
     x_R10_T2_A3  seq_R10_R05_t6  1
     x_R10_T2_A3  cap_T2_A2  1
@@ -8655,18 +8130,13 @@ COLUMNS
     x_R10_T1_B3  Obj       2587.5709611609755
     x_R10_T1_B3  once_R10  1
     x_R10_T1_B3  slot_T1_B3  1
-    x_R10_T1_B3  seq_R10_R05_t3  1
-    x_R10_T1_B3  seq_R10_R05_t4  1
     x_R10_T1_B3  seq_R10_R05_t5  1
     x_R10_T1_B3  seq_R10_R05_t6  1
     x_R10_T1_B3  seq_R10_R05_t7  1
-    x_R10_T1_B3  cap_T1_B2  1
     x_R10_T1_B3  cap_T1_B3  1
     x_R10_T2_B3  Obj       2587.5709611609755
     x_R10_T2_B3  once_R10  1
     x_R10_T2_B3  slot_T2_B3  1
-    x_R10_T2_B3  seq_R10_R05_t3  1
-    x_R10_T2_B3  seq_R10_R05_t4  1
     x_R10_T2_B3  seq_R10_R05_t5  1
     x_R10_T2_B3  seq_R10_R05_t6  1
     x_R10_T2_B3  seq_R10_R05_t7  1
@@ -8674,8 +8144,6 @@ COLUMNS
     x_R10_T1_A4  Obj       2987.6239556125433
     x_R10_T1_A4  once_R10  1
     x_R10_T1_A4  slot_T1_A4  1
-    x_R10_T1_A4  seq_R10_R05_t3  1
-    x_R10_T1_A4  seq_R10_R05_t4  1
     x_R10_T1_A4  seq_R10_R05_t5  1
     x_R10_T1_A4  seq_R10_R05_t6  1
     x_R10_T1_A4  seq_R10_R05_t7  1
@@ -8686,8 +8154,6 @@ COLUMNS
     x_R10_T2_A4  Obj       2987.6239556125433
     x_R10_T2_A4  once_R10  1
     x_R10_T2_A4  slot_T2_A4  1
-    x_R10_T2_A4  seq_R10_R05_t3  1
-    x_R10_T2_A4  seq_R10_R05_t4  1
     x_R10_T2_A4  seq_R10_R05_t5  1
     x_R10_T2_A4  seq_R10_R05_t6  1
     x_R10_T2_A4  seq_R10_R05_t7  1
@@ -8698,21 +8164,16 @@ COLUMNS
     x_R10_T1_B4  Obj       3387.6769500641112
     x_R10_T1_B4  once_R10  1
     x_R10_T1_B4  slot_T1_B4  1
-    x_R10_T1_B4  seq_R10_R05_t3  1
-    x_R10_T1_B4  seq_R10_R05_t4  1
     x_R10_T1_B4  seq_R10_R05_t5  1
     x_R10_T1_B4  seq_R10_R05_t6  1
     x_R10_T1_B4  seq_R10_R05_t7  1
     x_R10_T1_B4  seq_R10_R05_t8  1
     x_R10_T1_B4  seq_R10_R05_t9  1
-    x_R10_T1_B4  cap_T1_B2  1
     x_R10_T1_B4  cap_T1_B3  1
     x_R10_T1_B4  cap_T1_B4  1
     x_R10_T2_B4  Obj       3387.6769500641112
     x_R10_T2_B4  once_R10  1
     x_R10_T2_B4  slot_T2_B4  1
-    x_R10_T2_B4  seq_R10_R05_t3  1
-    x_R10_T2_B4  seq_R10_R05_t4  1
     x_R10_T2_B4  seq_R10_R05_t5  1
     x_R10_T2_B4  seq_R10_R05_t6  1
     x_R10_T2_B4  seq_R10_R05_t7  1
@@ -8723,8 +8184,6 @@ COLUMNS
     x_R10_T1_A5  Obj       3787.7299445156791
     x_R10_T1_A5  once_R10  1
     x_R10_T1_A5  slot_T1_A5  1
-    x_R10_T1_A5  seq_R10_R05_t3  1
-    x_R10_T1_A5  seq_R10_R05_t4  1
     x_R10_T1_A5  seq_R10_R05_t5  1
     x_R10_T1_A5  seq_R10_R05_t6  1
     x_R10_T1_A5  seq_R10_R05_t7  1
@@ -8738,8 +8197,6 @@ COLUMNS
     x_R10_T2_A5  Obj       3787.7299445156791
     x_R10_T2_A5  once_R10  1
     x_R10_T2_A5  slot_T2_A5  1
-    x_R10_T2_A5  seq_R10_R05_t3  1
-    x_R10_T2_A5  seq_R10_R05_t4  1
     x_R10_T2_A5  seq_R10_R05_t5  1
     x_R10_T2_A5  seq_R10_R05_t6  1
     x_R10_T2_A5  seq_R10_R05_t7  1
@@ -8753,8 +8210,6 @@ COLUMNS
     x_R10_T1_B5  Obj       4187.782938967247
     x_R10_T1_B5  once_R10  1
     x_R10_T1_B5  slot_T1_B5  1
-    x_R10_T1_B5  seq_R10_R05_t3  1
-    x_R10_T1_B5  seq_R10_R05_t4  1
     x_R10_T1_B5  seq_R10_R05_t5  1
     x_R10_T1_B5  seq_R10_R05_t6  1
     x_R10_T1_B5  seq_R10_R05_t7  1
@@ -8762,15 +8217,12 @@ COLUMNS
     x_R10_T1_B5  seq_R10_R05_t9  1
     x_R10_T1_B5  seq_R10_R05_t10  1
     x_R10_T1_B5  seq_R10_R05_t11  1
-    x_R10_T1_B5  cap_T1_B2  1
     x_R10_T1_B5  cap_T1_B3  1
     x_R10_T1_B5  cap_T1_B4  1
     x_R10_T1_B5  cap_T1_B5  1
     x_R10_T2_B5  Obj       4187.782938967247
     x_R10_T2_B5  once_R10  1
     x_R10_T2_B5  slot_T2_B5  1
-    x_R10_T2_B5  seq_R10_R05_t3  1
-    x_R10_T2_B5  seq_R10_R05_t4  1
     x_R10_T2_B5  seq_R10_R05_t5  1
     x_R10_T2_B5  seq_R10_R05_t6  1
     x_R10_T2_B5  seq_R10_R05_t7  1
@@ -8784,8 +8236,6 @@ COLUMNS
     x_R10_T1_A6  Obj       4587.8359334188153
     x_R10_T1_A6  once_R10  1
     x_R10_T1_A6  slot_T1_A6  1
-    x_R10_T1_A6  seq_R10_R05_t3  1
-    x_R10_T1_A6  seq_R10_R05_t4  1
     x_R10_T1_A6  seq_R10_R05_t5  1
     x_R10_T1_A6  seq_R10_R05_t6  1
     x_R10_T1_A6  seq_R10_R05_t7  1
@@ -8802,8 +8252,6 @@ COLUMNS
     x_R10_T2_A6  Obj       4587.8359334188153
     x_R10_T2_A6  once_R10  1
     x_R10_T2_A6  slot_T2_A6  1
-    x_R10_T2_A6  seq_R10_R05_t3  1
-    x_R10_T2_A6  seq_R10_R05_t4  1
     x_R10_T2_A6  seq_R10_R05_t5  1
     x_R10_T2_A6  seq_R10_R05_t6  1
     x_R10_T2_A6  seq_R10_R05_t7  1
@@ -8820,8 +8268,6 @@ COLUMNS
     x_R10_T1_B6  Obj       4987.8889278703837
     x_R10_T1_B6  once_R10  1
     x_R10_T1_B6  slot_T1_B6  1
-    x_R10_T1_B6  seq_R10_R05_t3  1
-    x_R10_T1_B6  seq_R10_R05_t4  1
     x_R10_T1_B6  seq_R10_R05_t5  1
     x_R10_T1_B6  seq_R10_R05_t6  1
     x_R10_T1_B6  seq_R10_R05_t7  1
@@ -8831,7 +8277,6 @@ COLUMNS
     x_R10_T1_B6  seq_R10_R05_t11  1
     x_R10_T1_B6  seq_R10_R05_t12  1
     x_R10_T1_B6  seq_R10_R05_t13  1
-    x_R10_T1_B6  cap_T1_B2  1
     x_R10_T1_B6  cap_T1_B3  1
     x_R10_T1_B6  cap_T1_B4  1
     x_R10_T1_B6  cap_T1_B5  1
@@ -8839,8 +8284,6 @@ COLUMNS
     x_R10_T2_B6  Obj       4987.8889278703837
     x_R10_T2_B6  once_R10  1
     x_R10_T2_B6  slot_T2_B6  1
-    x_R10_T2_B6  seq_R10_R05_t3  1
-    x_R10_T2_B6  seq_R10_R05_t4  1
     x_R10_T2_B6  seq_R10_R05_t5  1
     x_R10_T2_B6  seq_R10_R05_t6  1
     x_R10_T2_B6  seq_R10_R05_t7  1
@@ -8857,8 +8300,6 @@ COLUMNS
     x_R10_T1_A7  Obj       5387.9419223219511
     x_R10_T1_A7  once_R10  1
     x_R10_T1_A7  slot_T1_A7  1
-    x_R10_T1_A7  seq_R10_R05_t3  1
-    x_R10_T1_A7  seq_R10_R05_t4  1
     x_R10_T1_A7  seq_R10_R05_t5  1
     x_R10_T1_A7  seq_R10_R05_t6  1
     x_R10_T1_A7  seq_R10_R05_t7  1
@@ -8878,8 +8319,6 @@ COLUMNS
     x_R10_T2_A7  Obj       5387.9419223219511
     x_R10_T2_A7  once_R10  1
     x_R10_T2_A7  slot_T2_A7  1
-    x_R10_T2_A7  seq_R10_R05_t3  1
-    x_R10_T2_A7  seq_R10_R05_t4  1
     x_R10_T2_A7  seq_R10_R05_t5  1
     x_R10_T2_A7  seq_R10_R05_t6  1
     x_R10_T2_A7  seq_R10_R05_t7  1
@@ -8899,8 +8338,6 @@ COLUMNS
     x_R10_T1_B7  Obj       5787.9949167735194
     x_R10_T1_B7  once_R10  1
     x_R10_T1_B7  slot_T1_B7  1
-    x_R10_T1_B7  seq_R10_R05_t3  1
-    x_R10_T1_B7  seq_R10_R05_t4  1
     x_R10_T1_B7  seq_R10_R05_t5  1
     x_R10_T1_B7  seq_R10_R05_t6  1
     x_R10_T1_B7  seq_R10_R05_t7  1
@@ -8912,7 +8349,6 @@ COLUMNS
     x_R10_T1_B7  seq_R10_R05_t13  1
     x_R10_T1_B7  seq_R10_R05_t14  1
     x_R10_T1_B7  seq_R10_R05_t15  1
-    x_R10_T1_B7  cap_T1_B2  1
     x_R10_T1_B7  cap_T1_B3  1
     x_R10_T1_B7  cap_T1_B4  1
     x_R10_T1_B7  cap_T1_B5  1
@@ -8921,8 +8357,6 @@ COLUMNS
     x_R10_T2_B7  Obj       5787.9949167735194
     x_R10_T2_B7  once_R10  1
     x_R10_T2_B7  slot_T2_B7  1
-    x_R10_T2_B7  seq_R10_R05_t3  1
-    x_R10_T2_B7  seq_R10_R05_t4  1
     x_R10_T2_B7  seq_R10_R05_t5  1
     x_R10_T2_B7  seq_R10_R05_t6  1
     x_R10_T2_B7  seq_R10_R05_t7  1
@@ -8942,8 +8376,6 @@ COLUMNS
     x_R10_T1_A8  Obj       6188.0479112250869
     x_R10_T1_A8  once_R10  1
     x_R10_T1_A8  slot_T1_A8  1
-    x_R10_T1_A8  seq_R10_R05_t3  1
-    x_R10_T1_A8  seq_R10_R05_t4  1
     x_R10_T1_A8  seq_R10_R05_t5  1
     x_R10_T1_A8  seq_R10_R05_t6  1
     x_R10_T1_A8  seq_R10_R05_t7  1
@@ -8966,8 +8398,6 @@ COLUMNS
     x_R10_T2_A8  Obj       6188.0479112250869
     x_R10_T2_A8  once_R10  1
     x_R10_T2_A8  slot_T2_A8  1
-    x_R10_T2_A8  seq_R10_R05_t3  1
-    x_R10_T2_A8  seq_R10_R05_t4  1
     x_R10_T2_A8  seq_R10_R05_t5  1
     x_R10_T2_A8  seq_R10_R05_t6  1
     x_R10_T2_A8  seq_R10_R05_t7  1
@@ -8990,8 +8420,6 @@ COLUMNS
     x_R10_T1_B8  Obj       6588.1009056766552
     x_R10_T1_B8  once_R10  1
     x_R10_T1_B8  slot_T1_B8  1
-    x_R10_T1_B8  seq_R10_R05_t3  1
-    x_R10_T1_B8  seq_R10_R05_t4  1
     x_R10_T1_B8  seq_R10_R05_t5  1
     x_R10_T1_B8  seq_R10_R05_t6  1
     x_R10_T1_B8  seq_R10_R05_t7  1
@@ -9005,7 +8433,6 @@ COLUMNS
     x_R10_T1_B8  seq_R10_R05_t15  1
     x_R10_T1_B8  seq_R10_R05_t16  1
     x_R10_T1_B8  seq_R10_R05_t17  1
-    x_R10_T1_B8  cap_T1_B2  1
     x_R10_T1_B8  cap_T1_B3  1
     x_R10_T1_B8  cap_T1_B4  1
     x_R10_T1_B8  cap_T1_B5  1
@@ -9015,8 +8442,6 @@ COLUMNS
     x_R10_T2_B8  Obj       6588.1009056766552
     x_R10_T2_B8  once_R10  1
     x_R10_T2_B8  slot_T2_B8  1
-    x_R10_T2_B8  seq_R10_R05_t3  1
-    x_R10_T2_B8  seq_R10_R05_t4  1
     x_R10_T2_B8  seq_R10_R05_t5  1
     x_R10_T2_B8  seq_R10_R05_t6  1
     x_R10_T2_B8  seq_R10_R05_t7  1
@@ -9039,8 +8464,6 @@ COLUMNS
     x_R10_T1_A9  Obj       6988.1539001282226
     x_R10_T1_A9  once_R10  1
     x_R10_T1_A9  slot_T1_A9  1
-    x_R10_T1_A9  seq_R10_R05_t3  1
-    x_R10_T1_A9  seq_R10_R05_t4  1
     x_R10_T1_A9  seq_R10_R05_t5  1
     x_R10_T1_A9  seq_R10_R05_t6  1
     x_R10_T1_A9  seq_R10_R05_t7  1
@@ -9066,8 +8489,6 @@ COLUMNS
     x_R10_T2_A9  Obj       6988.1539001282226
     x_R10_T2_A9  once_R10  1
     x_R10_T2_A9  slot_T2_A9  1
-    x_R10_T2_A9  seq_R10_R05_t3  1
-    x_R10_T2_A9  seq_R10_R05_t4  1
     x_R10_T2_A9  seq_R10_R05_t5  1
     x_R10_T2_A9  seq_R10_R05_t6  1
     x_R10_T2_A9  seq_R10_R05_t7  1
@@ -9105,7 +8526,6 @@ RHS
     RHS_V     slot_T1_A1  1
     RHS_V     slot_T2_A1  1
     RHS_V     slot_T1_B1  1
-    RHS_V     slot_T2_B1  1
     RHS_V     slot_T1_A2  1
     RHS_V     slot_T2_A2  1
     RHS_V     slot_T1_B2  1
@@ -9157,7 +8577,6 @@ RHS
     RHS_V     cap_T1_A9  2
     RHS_V     cap_T1_A10  2
     RHS_V     cap_T1_A11  2
-    RHS_V     cap_T1_B2  2
     RHS_V     cap_T1_B3  2
     RHS_V     cap_T1_B4  2
     RHS_V     cap_T1_B5  2
@@ -9218,8 +8637,6 @@ BOUNDS
  BV BOUND     x_R01_T2_B9
  BV BOUND     x_R01_T1_A10
  BV BOUND     x_R01_T2_A10
- BV BOUND     x_R02_T1_A1
- BV BOUND     x_R02_T2_A1
  BV BOUND     x_R02_T1_A2
  BV BOUND     x_R02_T2_A2
  BV BOUND     x_R02_T1_B2
@@ -9258,7 +8675,6 @@ BOUNDS
  BV BOUND     x_R02_T2_B10
  BV BOUND     x_R02_T1_A11
  BV BOUND     x_R02_T2_A11
- BV BOUND     x_R02_T1_A12
  BV BOUND     x_R03_T1_A1
  BV BOUND     x_R03_T2_A1
  BV BOUND     x_R03_T1_A2
@@ -9322,7 +8738,6 @@ BOUNDS
  BV BOUND     x_R04_T2_A8
  BV BOUND     x_R04_T1_B8
  BV BOUND     x_R04_T2_B8
- BV BOUND     x_R05_T1_A1
  BV BOUND     x_R05_T1_A2
  BV BOUND     x_R05_T2_A2
  BV BOUND     x_R05_T1_B2
@@ -9350,7 +8765,6 @@ BOUNDS
  BV BOUND     x_R05_T1_A8
  BV BOUND     x_R05_T2_A8
  BV BOUND     x_R06_T1_A1
- BV BOUND     x_R06_T1_B1
  BV BOUND     x_R06_T1_A2
  BV BOUND     x_R06_T2_A2
  BV BOUND     x_R06_T1_B2
@@ -9388,7 +8802,6 @@ BOUNDS
  BV BOUND     x_R06_T1_B10
  BV BOUND     x_R06_T2_B10
  BV BOUND     x_R07_T1_A1
- BV BOUND     x_R07_T1_B1
  BV BOUND     x_R07_T1_A2
  BV BOUND     x_R07_T2_A2
  BV BOUND     x_R07_T1_B2
@@ -9431,8 +8844,6 @@ BOUNDS
  BV BOUND     x_R07_T2_B11
  BV BOUND     x_R07_T1_A12
  BV BOUND     x_R08_T1_A1
- BV BOUND     x_R08_T1_B1
- BV BOUND     x_R08_T2_B1
  BV BOUND     x_R08_T1_A2
  BV BOUND     x_R08_T2_A2
  BV BOUND     x_R08_T1_B2
@@ -9480,7 +8891,6 @@ BOUNDS
  BV BOUND     x_R08_T1_A13
  BV BOUND     x_R09_T1_A1
  BV BOUND     x_R09_T1_B1
- BV BOUND     x_R09_T2_B1
  BV BOUND     x_R09_T1_A2
  BV BOUND     x_R09_T2_A2
  BV BOUND     x_R09_T1_B2
@@ -9518,7 +8928,6 @@ BOUNDS
  BV BOUND     x_R10_T1_A1
  BV BOUND     x_R10_T2_A1
  BV BOUND     x_R10_T1_B1
- BV BOUND     x_R10_T2_B1
  BV BOUND     x_R10_T1_A2
  BV BOUND     x_R10_T2_A2
  BV BOUND     x_R10_T1_B2

@@ -40,37 +40,46 @@ ROWS
  L  slot_T1_B13
  L  slot_T1_A14
  L  slot_T1_B14
- L  seq_R01_R02_t4
- L  seq_R01_R02_t5
- L  seq_R01_R02_t6
- L  seq_R01_R02_t7
- L  seq_R01_R02_t8
- L  seq_R01_R02_t9
- L  seq_R01_R02_t10
- L  seq_R01_R02_t11
- L  seq_R01_R02_t12
- L  seq_R01_R02_t13
- L  seq_R01_R02_t14
- L  seq_R01_R02_t15
- L  seq_R01_R02_t16
- L  seq_R01_R02_t17
- L  seq_R01_R02_t18
- L  seq_R01_R02_t19
- L  seq_R02_R03_t4
- L  seq_R02_R03_t5
- L  seq_R02_R03_t6
- L  seq_R02_R03_t7
- L  seq_R02_R03_t8
- L  seq_R02_R03_t9
- L  seq_R02_R03_t10
- L  seq_R02_R03_t11
- L  seq_R02_R03_t12
- L  seq_R02_R03_t13
- L  seq_R02_R03_t14
- L  seq_R02_R03_t15
- L  seq_R02_R03_t16
- L  seq_R02_R03_t17
- L  seq_R02_R03_t18
+ L  slot_T1_A15
+ L  slot_T1_B15
+ L  seq_R01_R08_t5
+ L  seq_R01_R08_t6
+ L  seq_R01_R08_t7
+ L  seq_R01_R08_t8
+ L  seq_R01_R08_t9
+ L  seq_R01_R08_t10
+ L  seq_R01_R08_t11
+ L  seq_R01_R08_t12
+ L  seq_R01_R08_t13
+ L  seq_R01_R08_t14
+ L  seq_R01_R08_t15
+ L  seq_R01_R08_t16
+ L  seq_R01_R08_t17
+ L  seq_R01_R08_t18
+ L  seq_R01_R08_t19
+ L  seq_R01_R08_t20
+ L  seq_R01_R08_t21
+ L  seq_R01_R08_t22
+ L  seq_R01_R08_t23
+ L  seq_R02_R01_t4
+ L  seq_R02_R01_t5
+ L  seq_R02_R01_t6
+ L  seq_R02_R01_t7
+ L  seq_R02_R01_t8
+ L  seq_R02_R01_t9
+ L  seq_R02_R01_t10
+ L  seq_R02_R01_t11
+ L  seq_R02_R01_t12
+ L  seq_R02_R01_t13
+ L  seq_R02_R01_t14
+ L  seq_R02_R01_t15
+ L  seq_R02_R01_t16
+ L  seq_R02_R01_t17
+ L  seq_R02_R01_t18
+ L  seq_R02_R01_t19
+ L  seq_R02_R01_t20
+ L  seq_R02_R01_t21
+ L  seq_R02_R01_t22
  L  seq_R03_R04_t4
  L  seq_R03_R04_t5
  L  seq_R03_R04_t6
@@ -84,26 +93,28 @@ ROWS
  L  seq_R03_R04_t14
  L  seq_R03_R04_t15
  L  seq_R03_R04_t16
- L  seq_R03_R04_t17
- L  seq_R03_R04_t18
- L  seq_R03_R04_t19
- L  seq_R03_R04_t20
- L  seq_R03_R04_t21
- L  seq_R04_R08_t12
- L  seq_R04_R08_t13
- L  seq_R04_R08_t14
- L  seq_R04_R08_t15
- L  seq_R04_R08_t16
- L  seq_R04_R08_t17
- L  seq_R04_R08_t18
- L  seq_R04_R08_t19
- L  seq_R04_R08_t20
- L  seq_R04_R08_t21
- L  seq_R04_R08_t22
- L  seq_R04_R08_t23
- L  seq_R04_R08_t24
- L  seq_R04_R08_t25
- L  seq_R05_R06_t4
+ L  seq_R04_R02_t5
+ L  seq_R04_R02_t6
+ L  seq_R04_R02_t7
+ L  seq_R04_R02_t8
+ L  seq_R04_R02_t9
+ L  seq_R04_R02_t10
+ L  seq_R04_R02_t11
+ L  seq_R04_R02_t12
+ L  seq_R04_R02_t13
+ L  seq_R04_R02_t14
+ L  seq_R04_R02_t15
+ L  seq_R04_R02_t16
+ L  seq_R04_R02_t17
+ L  seq_R04_R02_t18
+ L  seq_R04_R02_t19
+ L  seq_R04_R02_t20
+ L  seq_R04_R02_t21
+ L  seq_R04_R02_t22
+ L  seq_R04_R02_t23
+ L  seq_R04_R02_t24
+ L  seq_R04_R02_t25
+ L  seq_R04_R02_t26
  L  seq_R05_R06_t5
  L  seq_R05_R06_t6
  L  seq_R05_R06_t7
@@ -116,7 +127,13 @@ ROWS
  L  seq_R05_R06_t14
  L  seq_R05_R06_t15
  L  seq_R05_R06_t16
- L  seq_R06_R07_t4
+ L  seq_R05_R06_t17
+ L  seq_R05_R06_t18
+ L  seq_R05_R06_t19
+ L  seq_R05_R06_t20
+ L  seq_R05_R06_t21
+ L  seq_R05_R06_t22
+ L  seq_R05_R06_t23
  L  seq_R06_R07_t5
  L  seq_R06_R07_t6
  L  seq_R06_R07_t7
@@ -131,35 +148,40 @@ ROWS
  L  seq_R06_R07_t16
  L  seq_R06_R07_t17
  L  seq_R06_R07_t18
- L  seq_R07_R01_t4
- L  seq_R07_R01_t5
- L  seq_R07_R01_t6
- L  seq_R07_R01_t7
- L  seq_R07_R01_t8
- L  seq_R07_R01_t9
- L  seq_R07_R01_t10
- L  seq_R07_R01_t11
- L  seq_R07_R01_t12
- L  seq_R07_R01_t13
- L  seq_R07_R01_t14
- L  seq_R07_R01_t15
- L  seq_R07_R01_t16
- L  seq_R07_R01_t17
- L  seq_R07_R01_t18
- L  seq_R07_R01_t19
- L  seq_R08_R11_t12
- L  seq_R08_R11_t13
- L  seq_R08_R11_t14
- L  seq_R08_R11_t15
- L  seq_R08_R11_t16
- L  seq_R08_R11_t17
- L  seq_R08_R11_t18
- L  seq_R08_R11_t19
- L  seq_R08_R11_t20
- L  seq_R08_R11_t21
- L  seq_R08_R11_t22
- L  seq_R08_R11_t23
- L  seq_R08_R11_t24
+ L  seq_R06_R07_t19
+ L  seq_R06_R07_t20
+ L  seq_R06_R07_t21
+ L  seq_R06_R07_t22
+ L  seq_R07_R09_t12
+ L  seq_R07_R09_t13
+ L  seq_R07_R09_t14
+ L  seq_R07_R09_t15
+ L  seq_R07_R09_t16
+ L  seq_R07_R09_t17
+ L  seq_R07_R09_t18
+ L  seq_R07_R09_t19
+ L  seq_R07_R09_t20
+ L  seq_R07_R09_t21
+ L  seq_R07_R09_t22
+ L  seq_R07_R09_t23
+ L  seq_R08_R05_t5
+ L  seq_R08_R05_t6
+ L  seq_R08_R05_t7
+ L  seq_R08_R05_t8
+ L  seq_R08_R05_t9
+ L  seq_R08_R05_t10
+ L  seq_R08_R05_t11
+ L  seq_R08_R05_t12
+ L  seq_R08_R05_t13
+ L  seq_R08_R05_t14
+ L  seq_R08_R05_t15
+ L  seq_R08_R05_t16
+ L  seq_R08_R05_t17
+ L  seq_R08_R05_t18
+ L  seq_R08_R05_t19
+ L  seq_R08_R05_t20
+ L  seq_R08_R05_t21
+ L  seq_R08_R05_t22
  L  seq_R09_R10_t12
  L  seq_R09_R10_t13
  L  seq_R09_R10_t14
@@ -172,16 +194,7 @@ ROWS
  L  seq_R09_R10_t21
  L  seq_R09_R10_t22
  L  seq_R09_R10_t23
- L  seq_R09_R10_t24
- L  seq_R09_R10_t25
- L  seq_R09_R10_t26
- L  seq_R09_R10_t27
- L  seq_R09_R10_t28
- L  seq_R09_R10_t29
- L  seq_R09_R10_t30
- L  seq_R09_R10_t31
- L  seq_R09_R10_t32
- L  seq_R09_R10_t33
+ L  seq_R10_R12_t11
  L  seq_R10_R12_t12
  L  seq_R10_R12_t13
  L  seq_R10_R12_t14
@@ -200,22 +213,28 @@ ROWS
  L  seq_R10_R12_t27
  L  seq_R10_R12_t28
  L  seq_R10_R12_t29
- L  seq_R11_R09_t12
- L  seq_R11_R09_t13
- L  seq_R11_R09_t14
- L  seq_R11_R09_t15
- L  seq_R11_R09_t16
- L  seq_R11_R09_t17
- L  seq_R11_R09_t18
- L  seq_R11_R09_t19
- L  seq_R11_R09_t20
- L  seq_R11_R09_t21
- L  seq_R11_R09_t22
- L  seq_R11_R09_t23
- L  seq_R11_R09_t24
- L  seq_R11_R09_t25
- L  seq_R11_R09_t26
- L  seq_R11_R09_t27
+ L  seq_R10_R12_t30
+ L  seq_R10_R12_t31
+ L  seq_R12_R11_t11
+ L  seq_R12_R11_t12
+ L  seq_R12_R11_t13
+ L  seq_R12_R11_t14
+ L  seq_R12_R11_t15
+ L  seq_R12_R11_t16
+ L  seq_R12_R11_t17
+ L  seq_R12_R11_t18
+ L  seq_R12_R11_t19
+ L  seq_R12_R11_t20
+ L  seq_R12_R11_t21
+ L  seq_R12_R11_t22
+ L  seq_R12_R11_t23
+ L  seq_R12_R11_t24
+ L  seq_R12_R11_t25
+ L  seq_R12_R11_t26
+ L  seq_R12_R11_t27
+ L  seq_R12_R11_t28
+ L  seq_R12_R11_t29
+ L  cap_T1_A2
  L  cap_T1_A3
  L  cap_T1_A4
  L  cap_T1_A5
@@ -227,7 +246,7 @@ ROWS
  L  cap_T1_A11
  L  cap_T1_A12
  L  cap_T1_A13
- L  cap_T1_B2
+ L  cap_T1_A14
  L  cap_T1_B3
  L  cap_T1_B4
  L  cap_T1_B5
@@ -239,381 +258,372 @@ ROWS
  L  cap_T1_B11
  L  cap_T1_B12
  L  cap_T1_B13
+ L  cap_T1_B14
 COLUMNS
     MARK0000  'MARKER'                 'INTORG'
-    x_R01_T1_B1  Obj       936.65898335470388
-    x_R01_T1_B1  once_R01  1
-    x_R01_T1_B1  slot_T1_B1  1
-    x_R01_T1_A2  Obj       1336.7119778062718
+    x_R01_T1_A1  Obj       499.30598890313587
+    x_R01_T1_A1  once_R01  1
+    x_R01_T1_A2  Obj       1299.4119778062718
     x_R01_T1_A2  once_R01  1
     x_R01_T1_A2  slot_T1_A2  1
-    x_R01_T1_A2  seq_R01_R02_t4  1
-    x_R01_T1_A2  seq_R07_R01_t4  -1
-    x_R01_T1_B2  Obj       1736.7649722578396
+    x_R01_T1_A2  seq_R02_R01_t4  -1
+    x_R01_T1_A2  cap_T1_A2  1
+    x_R01_T1_B2  Obj       1699.4649722578397
     x_R01_T1_B2  once_R01  1
     x_R01_T1_B2  slot_T1_B2  1
-    x_R01_T1_B2  seq_R01_R02_t4  1
-    x_R01_T1_B2  seq_R01_R02_t5  1
-    x_R01_T1_B2  seq_R07_R01_t4  -1
-    x_R01_T1_B2  seq_R07_R01_t5  -1
-    x_R01_T1_B2  cap_T1_B2  1
-    x_R01_T1_A3  Obj       2136.8179667094078
+    x_R01_T1_B2  seq_R01_R08_t5  1
+    x_R01_T1_B2  seq_R02_R01_t4  -1
+    x_R01_T1_B2  seq_R02_R01_t5  -1
+    x_R01_T1_A3  Obj       2099.5179667094076
     x_R01_T1_A3  once_R01  1
     x_R01_T1_A3  slot_T1_A3  1
-    x_R01_T1_A3  seq_R01_R02_t4  1
-    x_R01_T1_A3  seq_R01_R02_t5  1
-    x_R01_T1_A3  seq_R01_R02_t6  1
-    x_R01_T1_A3  seq_R07_R01_t4  -1
-    x_R01_T1_A3  seq_R07_R01_t5  -1
-    x_R01_T1_A3  seq_R07_R01_t6  -1
-    x_R01_T1_B3  Obj       2536.8709611609756
+    x_R01_T1_A3  seq_R01_R08_t5  1
+    x_R01_T1_A3  seq_R01_R08_t6  1
+    x_R01_T1_A3  seq_R02_R01_t4  -1
+    x_R01_T1_A3  seq_R02_R01_t5  -1
+    x_R01_T1_A3  seq_R02_R01_t6  -1
+    x_R01_T1_A3  cap_T1_A2  1
+    x_R01_T1_A3  cap_T1_A3  1
+    x_R01_T1_B3  Obj       2499.5709611609755
     x_R01_T1_B3  once_R01  1
     x_R01_T1_B3  slot_T1_B3  1
-    x_R01_T1_B3  seq_R01_R02_t4  1
-    x_R01_T1_B3  seq_R01_R02_t5  1
-    x_R01_T1_B3  seq_R01_R02_t6  1
-    x_R01_T1_B3  seq_R01_R02_t7  1
-    x_R01_T1_B3  seq_R07_R01_t4  -1
-    x_R01_T1_B3  seq_R07_R01_t5  -1
-    x_R01_T1_B3  seq_R07_R01_t6  -1
-    x_R01_T1_B3  seq_R07_R01_t7  -1
-    x_R01_T1_B3  cap_T1_B2  1
+    x_R01_T1_B3  seq_R01_R08_t5  1
+    x_R01_T1_B3  seq_R01_R08_t6  1
+    x_R01_T1_B3  seq_R01_R08_t7  1
+    x_R01_T1_B3  seq_R02_R01_t4  -1
+    x_R01_T1_B3  seq_R02_R01_t5  -1
+    x_R01_T1_B3  seq_R02_R01_t6  -1
+    x_R01_T1_B3  seq_R02_R01_t7  -1
     x_R01_T1_B3  cap_T1_B3  1
-    x_R01_T1_A4  Obj       2936.9239556125435
+    x_R01_T1_A4  Obj       2899.6239556125433
     x_R01_T1_A4  once_R01  1
     x_R01_T1_A4  slot_T1_A4  1
-    x_R01_T1_A4  seq_R01_R02_t4  1
-    x_R01_T1_A4  seq_R01_R02_t5  1
-    x_R01_T1_A4  seq_R01_R02_t6  1
-    x_R01_T1_A4  seq_R01_R02_t7  1
-    x_R01_T1_A4  seq_R01_R02_t8  1
-    x_R01_T1_A4  seq_R07_R01_t4  -1
-    x_R01_T1_A4  seq_R07_R01_t5  -1
-    x_R01_T1_A4  seq_R07_R01_t6  -1
-    x_R01_T1_A4  seq_R07_R01_t7  -1
-    x_R01_T1_A4  seq_R07_R01_t8  -1
+    x_R01_T1_A4  seq_R01_R08_t5  1
+    x_R01_T1_A4  seq_R01_R08_t6  1
+    x_R01_T1_A4  seq_R01_R08_t7  1
+    x_R01_T1_A4  seq_R01_R08_t8  1
+    x_R01_T1_A4  seq_R02_R01_t4  -1
+    x_R01_T1_A4  seq_R02_R01_t5  -1
+    x_R01_T1_A4  seq_R02_R01_t6  -1
+    x_R01_T1_A4  seq_R02_R01_t7  -1
+    x_R01_T1_A4  seq_R02_R01_t8  -1
+    x_R01_T1_A4  cap_T1_A2  1
+    x_R01_T1_A4  cap_T1_A3  1
     x_R01_T1_A4  cap_T1_A4  1
-    x_R01_T1_B4  Obj       3336.9769500641114
+    x_R01_T1_B4  Obj       3299.6769500641112
     x_R01_T1_B4  once_R01  1
     x_R01_T1_B4  slot_T1_B4  1
-    x_R01_T1_B4  seq_R01_R02_t4  1
-    x_R01_T1_B4  seq_R01_R02_t5  1
-    x_R01_T1_B4  seq_R01_R02_t6  1
-    x_R01_T1_B4  seq_R01_R02_t7  1
-    x_R01_T1_B4  seq_R01_R02_t8  1
-    x_R01_T1_B4  seq_R01_R02_t9  1
-    x_R01_T1_B4  seq_R07_R01_t4  -1
-    x_R01_T1_B4  seq_R07_R01_t5  -1
-    x_R01_T1_B4  seq_R07_R01_t6  -1
-    x_R01_T1_B4  seq_R07_R01_t7  -1
-    x_R01_T1_B4  seq_R07_R01_t8  -1
-    x_R01_T1_B4  seq_R07_R01_t9  -1
-    x_R01_T1_B4  cap_T1_B2  1
+    x_R01_T1_B4  seq_R01_R08_t5  1
+    x_R01_T1_B4  seq_R01_R08_t6  1
+    x_R01_T1_B4  seq_R01_R08_t7  1
+    x_R01_T1_B4  seq_R01_R08_t8  1
+    x_R01_T1_B4  seq_R01_R08_t9  1
+    x_R01_T1_B4  seq_R02_R01_t4  -1
+    x_R01_T1_B4  seq_R02_R01_t5  -1
+    x_R01_T1_B4  seq_R02_R01_t6  -1
+    x_R01_T1_B4  seq_R02_R01_t7  -1
+    x_R01_T1_B4  seq_R02_R01_t8  -1
+    x_R01_T1_B4  seq_R02_R01_t9  -1
     x_R01_T1_B4  cap_T1_B3  1
     x_R01_T1_B4  cap_T1_B4  1
-    x_R01_T1_A5  Obj       3737.0299445156793
+    x_R01_T1_A5  Obj       3699.7299445156791
     x_R01_T1_A5  once_R01  1
     x_R01_T1_A5  slot_T1_A5  1
-    x_R01_T1_A5  seq_R01_R02_t4  1
-    x_R01_T1_A5  seq_R01_R02_t5  1
-    x_R01_T1_A5  seq_R01_R02_t6  1
-    x_R01_T1_A5  seq_R01_R02_t7  1
-    x_R01_T1_A5  seq_R01_R02_t8  1
-    x_R01_T1_A5  seq_R01_R02_t9  1
-    x_R01_T1_A5  seq_R01_R02_t10  1
-    x_R01_T1_A5  seq_R07_R01_t4  -1
-    x_R01_T1_A5  seq_R07_R01_t5  -1
-    x_R01_T1_A5  seq_R07_R01_t6  -1
-    x_R01_T1_A5  seq_R07_R01_t7  -1
-    x_R01_T1_A5  seq_R07_R01_t8  -1
-    x_R01_T1_A5  seq_R07_R01_t9  -1
-    x_R01_T1_A5  seq_R07_R01_t10  -1
+    x_R01_T1_A5  seq_R01_R08_t5  1
+    x_R01_T1_A5  seq_R01_R08_t6  1
+    x_R01_T1_A5  seq_R01_R08_t7  1
+    x_R01_T1_A5  seq_R01_R08_t8  1
+    x_R01_T1_A5  seq_R01_R08_t9  1
+    x_R01_T1_A5  seq_R01_R08_t10  1
+    x_R01_T1_A5  seq_R02_R01_t4  -1
+    x_R01_T1_A5  seq_R02_R01_t5  -1
+    x_R01_T1_A5  seq_R02_R01_t6  -1
+    x_R01_T1_A5  seq_R02_R01_t7  -1
+    x_R01_T1_A5  seq_R02_R01_t8  -1
+    x_R01_T1_A5  seq_R02_R01_t9  -1
+    x_R01_T1_A5  seq_R02_R01_t10  -1
+    x_R01_T1_A5  cap_T1_A2  1
+    x_R01_T1_A5  cap_T1_A3  1
     x_R01_T1_A5  cap_T1_A4  1
     x_R01_T1_A5  cap_T1_A5  1
-    x_R01_T1_B5  Obj       4137.0829389672472
+    x_R01_T1_B5  Obj       4099.782938967247
     x_R01_T1_B5  once_R01  1
     x_R01_T1_B5  slot_T1_B5  1
-    x_R01_T1_B5  seq_R01_R02_t4  1
-    x_R01_T1_B5  seq_R01_R02_t5  1
-    x_R01_T1_B5  seq_R01_R02_t6  1
-    x_R01_T1_B5  seq_R01_R02_t7  1
-    x_R01_T1_B5  seq_R01_R02_t8  1
-    x_R01_T1_B5  seq_R01_R02_t9  1
-    x_R01_T1_B5  seq_R01_R02_t10  1
-    x_R01_T1_B5  seq_R01_R02_t11  1
-    x_R01_T1_B5  seq_R07_R01_t4  -1
-    x_R01_T1_B5  seq_R07_R01_t5  -1
-    x_R01_T1_B5  seq_R07_R01_t6  -1
-    x_R01_T1_B5  seq_R07_R01_t7  -1
-    x_R01_T1_B5  seq_R07_R01_t8  -1
-    x_R01_T1_B5  seq_R07_R01_t9  -1
-    x_R01_T1_B5  seq_R07_R01_t10  -1
-    x_R01_T1_B5  seq_R07_R01_t11  -1
-    x_R01_T1_B5  cap_T1_B2  1
+    x_R01_T1_B5  seq_R01_R08_t5  1
+    x_R01_T1_B5  seq_R01_R08_t6  1
+    x_R01_T1_B5  seq_R01_R08_t7  1
+    x_R01_T1_B5  seq_R01_R08_t8  1
+    x_R01_T1_B5  seq_R01_R08_t9  1
+    x_R01_T1_B5  seq_R01_R08_t10  1
+    x_R01_T1_B5  seq_R01_R08_t11  1
+    x_R01_T1_B5  seq_R02_R01_t4  -1
+    x_R01_T1_B5  seq_R02_R01_t5  -1
+    x_R01_T1_B5  seq_R02_R01_t6  -1
+    x_R01_T1_B5  seq_R02_R01_t7  -1
+    x_R01_T1_B5  seq_R02_R01_t8  -1
+    x_R01_T1_B5  seq_R02_R01_t9  -1
+    x_R01_T1_B5  seq_R02_R01_t10  -1
+    x_R01_T1_B5  seq_R02_R01_t11  -1
     x_R01_T1_B5  cap_T1_B3  1
     x_R01_T1_B5  cap_T1_B4  1
     x_R01_T1_B5  cap_T1_B5  1
-    x_R01_T1_A6  Obj       4537.1359334188155
+    x_R01_T1_A6  Obj       4499.8359334188153
     x_R01_T1_A6  once_R01  1
     x_R01_T1_A6  slot_T1_A6  1
-    x_R01_T1_A6  seq_R01_R02_t4  1
-    x_R01_T1_A6  seq_R01_R02_t5  1
-    x_R01_T1_A6  seq_R01_R02_t6  1
-    x_R01_T1_A6  seq_R01_R02_t7  1
-    x_R01_T1_A6  seq_R01_R02_t8  1
-    x_R01_T1_A6  seq_R01_R02_t9  1
-    x_R01_T1_A6  seq_R01_R02_t10  1
-    x_R01_T1_A6  seq_R01_R02_t11  1
-    x_R01_T1_A6  seq_R01_R02_t12  1
-    x_R01_T1_A6  seq_R07_R01_t4  -1
-    x_R01_T1_A6  seq_R07_R01_t5  -1
-    x_R01_T1_A6  seq_R07_R01_t6  -1
-    x_R01_T1_A6  seq_R07_R01_t7  -1
-    x_R01_T1_A6  seq_R07_R01_t8  -1
-    x_R01_T1_A6  seq_R07_R01_t9  -1
-    x_R01_T1_A6  seq_R07_R01_t10  -1
-    x_R01_T1_A6  seq_R07_R01_t11  -1
-    x_R01_T1_A6  seq_R07_R01_t12  -1
+    x_R01_T1_A6  seq_R01_R08_t5  1
+    x_R01_T1_A6  seq_R01_R08_t6  1
+    x_R01_T1_A6  seq_R01_R08_t7  1
+    x_R01_T1_A6  seq_R01_R08_t8  1
+    x_R01_T1_A6  seq_R01_R08_t9  1
+    x_R01_T1_A6  seq_R01_R08_t10  1
+    x_R01_T1_A6  seq_R01_R08_t11  1
+    x_R01_T1_A6  seq_R01_R08_t12  1
+    x_R01_T1_A6  seq_R02_R01_t4  -1
+    x_R01_T1_A6  seq_R02_R01_t5  -1
+    x_R01_T1_A6  seq_R02_R01_t6  -1
+    x_R01_T1_A6  seq_R02_R01_t7  -1
+    x_R01_T1_A6  seq_R02_R01_t8  -1
+    x_R01_T1_A6  seq_R02_R01_t9  -1
+    x_R01_T1_A6  seq_R02_R01_t10  -1
+    x_R01_T1_A6  seq_R02_R01_t11  -1
+    x_R01_T1_A6  seq_R02_R01_t12  -1
+    x_R01_T1_A6  cap_T1_A2  1
+    x_R01_T1_A6  cap_T1_A3  1
     x_R01_T1_A6  cap_T1_A4  1
     x_R01_T1_A6  cap_T1_A5  1
     x_R01_T1_A6  cap_T1_A6  1
-    x_R01_T1_B6  Obj       4937.1889278703838
+    x_R01_T1_B6  Obj       4899.8889278703837
     x_R01_T1_B6  once_R01  1
     x_R01_T1_B6  slot_T1_B6  1
-    x_R01_T1_B6  seq_R01_R02_t4  1
-    x_R01_T1_B6  seq_R01_R02_t5  1
-    x_R01_T1_B6  seq_R01_R02_t6  1
-    x_R01_T1_B6  seq_R01_R02_t7  1
-    x_R01_T1_B6  seq_R01_R02_t8  1
-    x_R01_T1_B6  seq_R01_R02_t9  1
-    x_R01_T1_B6  seq_R01_R02_t10  1
-    x_R01_T1_B6  seq_R01_R02_t11  1
-    x_R01_T1_B6  seq_R01_R02_t12  1
-    x_R01_T1_B6  seq_R01_R02_t13  1
-    x_R01_T1_B6  seq_R07_R01_t4  -1
-    x_R01_T1_B6  seq_R07_R01_t5  -1
-    x_R01_T1_B6  seq_R07_R01_t6  -1
-    x_R01_T1_B6  seq_R07_R01_t7  -1
-    x_R01_T1_B6  seq_R07_R01_t8  -1
-    x_R01_T1_B6  seq_R07_R01_t9  -1
-    x_R01_T1_B6  seq_R07_R01_t10  -1
-    x_R01_T1_B6  seq_R07_R01_t11  -1
-    x_R01_T1_B6  seq_R07_R01_t12  -1
-    x_R01_T1_B6  seq_R07_R01_t13  -1
-    x_R01_T1_B6  cap_T1_B2  1
+    x_R01_T1_B6  seq_R01_R08_t5  1
+    x_R01_T1_B6  seq_R01_R08_t6  1
+    x_R01_T1_B6  seq_R01_R08_t7  1
+    x_R01_T1_B6  seq_R01_R08_t8  1
+    x_R01_T1_B6  seq_R01_R08_t9  1
+    x_R01_T1_B6  seq_R01_R08_t10  1
+    x_R01_T1_B6  seq_R01_R08_t11  1
+    x_R01_T1_B6  seq_R01_R08_t12  1
+    x_R01_T1_B6  seq_R01_R08_t13  1
+    x_R01_T1_B6  seq_R02_R01_t4  -1
+    x_R01_T1_B6  seq_R02_R01_t5  -1
+    x_R01_T1_B6  seq_R02_R01_t6  -1
+    x_R01_T1_B6  seq_R02_R01_t7  -1
+    x_R01_T1_B6  seq_R02_R01_t8  -1
+    x_R01_T1_B6  seq_R02_R01_t9  -1
+    x_R01_T1_B6  seq_R02_R01_t10  -1
+    x_R01_T1_B6  seq_R02_R01_t11  -1
+    x_R01_T1_B6  seq_R02_R01_t12  -1
+    x_R01_T1_B6  seq_R02_R01_t13  -1
     x_R01_T1_B6  cap_T1_B3  1
     x_R01_T1_B6  cap_T1_B4  1
     x_R01_T1_B6  cap_T1_B5  1
     x_R01_T1_B6  cap_T1_B6  1
-    x_R01_T1_A7  Obj       5337.2419223219513
+    x_R01_T1_A7  Obj       5299.9419223219511
     x_R01_T1_A7  once_R01  1
     x_R01_T1_A7  slot_T1_A7  1
-    x_R01_T1_A7  seq_R01_R02_t4  1
-    x_R01_T1_A7  seq_R01_R02_t5  1
-    x_R01_T1_A7  seq_R01_R02_t6  1
-    x_R01_T1_A7  seq_R01_R02_t7  1
-    x_R01_T1_A7  seq_R01_R02_t8  1
-    x_R01_T1_A7  seq_R01_R02_t9  1
-    x_R01_T1_A7  seq_R01_R02_t10  1
-    x_R01_T1_A7  seq_R01_R02_t11  1
-    x_R01_T1_A7  seq_R01_R02_t12  1
-    x_R01_T1_A7  seq_R01_R02_t13  1
-    x_R01_T1_A7  seq_R01_R02_t14  1
-    x_R01_T1_A7  seq_R07_R01_t4  -1
-    x_R01_T1_A7  seq_R07_R01_t5  -1
-    x_R01_T1_A7  seq_R07_R01_t6  -1
-    x_R01_T1_A7  seq_R07_R01_t7  -1
-    x_R01_T1_A7  seq_R07_R01_t8  -1
-    x_R01_T1_A7  seq_R07_R01_t9  -1
-    x_R01_T1_A7  seq_R07_R01_t10  -1
-    x_R01_T1_A7  seq_R07_R01_t11  -1
-    x_R01_T1_A7  seq_R07_R01_t12  -1
-    x_R01_T1_A7  seq_R07_R01_t13  -1
-    x_R01_T1_A7  seq_R07_R01_t14  -1
+    x_R01_T1_A7  seq_R01_R08_t5  1
+    x_R01_T1_A7  seq_R01_R08_t6  1
+    x_R01_T1_A7  seq_R01_R08_t7  1
+    x_R01_T1_A7  seq_R01_R08_t8  1
+    x_R01_T1_A7  seq_R01_R08_t9  1
+    x_R01_T1_A7  seq_R01_R08_t10  1
+    x_R01_T1_A7  seq_R01_R08_t11  1
+    x_R01_T1_A7  seq_R01_R08_t12  1
+    x_R01_T1_A7  seq_R01_R08_t13  1
+    x_R01_T1_A7  seq_R01_R08_t14  1
+    x_R01_T1_A7  seq_R02_R01_t4  -1
+    x_R01_T1_A7  seq_R02_R01_t5  -1
+    x_R01_T1_A7  seq_R02_R01_t6  -1
+    x_R01_T1_A7  seq_R02_R01_t7  -1
+    x_R01_T1_A7  seq_R02_R01_t8  -1
+    x_R01_T1_A7  seq_R02_R01_t9  -1
+    x_R01_T1_A7  seq_R02_R01_t10  -1
+    x_R01_T1_A7  seq_R02_R01_t11  -1
+    x_R01_T1_A7  seq_R02_R01_t12  -1
+    x_R01_T1_A7  seq_R02_R01_t13  -1
+    x_R01_T1_A7  seq_R02_R01_t14  -1
+    x_R01_T1_A7  cap_T1_A2  1
+    x_R01_T1_A7  cap_T1_A3  1
     x_R01_T1_A7  cap_T1_A4  1
     x_R01_T1_A7  cap_T1_A5  1
     x_R01_T1_A7  cap_T1_A6  1
     x_R01_T1_A7  cap_T1_A7  1
-    x_R01_T1_B7  Obj       5737.2949167735196
+    x_R01_T1_B7  Obj       5699.9949167735194
     x_R01_T1_B7  once_R01  1
     x_R01_T1_B7  slot_T1_B7  1
-    x_R01_T1_B7  seq_R01_R02_t4  1
-    x_R01_T1_B7  seq_R01_R02_t5  1
-    x_R01_T1_B7  seq_R01_R02_t6  1
-    x_R01_T1_B7  seq_R01_R02_t7  1
-    x_R01_T1_B7  seq_R01_R02_t8  1
-    x_R01_T1_B7  seq_R01_R02_t9  1
-    x_R01_T1_B7  seq_R01_R02_t10  1
-    x_R01_T1_B7  seq_R01_R02_t11  1
-    x_R01_T1_B7  seq_R01_R02_t12  1
-    x_R01_T1_B7  seq_R01_R02_t13  1
-    x_R01_T1_B7  seq_R01_R02_t14  1
-    x_R01_T1_B7  seq_R01_R02_t15  1
-    x_R01_T1_B7  seq_R07_R01_t4  -1
-    x_R01_T1_B7  seq_R07_R01_t5  -1
-    x_R01_T1_B7  seq_R07_R01_t6  -1
-    x_R01_T1_B7  seq_R07_R01_t7  -1
-    x_R01_T1_B7  seq_R07_R01_t8  -1
-    x_R01_T1_B7  seq_R07_R01_t9  -1
-    x_R01_T1_B7  seq_R07_R01_t10  -1
-    x_R01_T1_B7  seq_R07_R01_t11  -1
-    x_R01_T1_B7  seq_R07_R01_t12  -1
-    x_R01_T1_B7  seq_R07_R01_t13  -1
-    x_R01_T1_B7  seq_R07_R01_t14  -1
-    x_R01_T1_B7  seq_R07_R01_t15  -1
-    x_R01_T1_B7  cap_T1_B2  1
+    x_R01_T1_B7  seq_R01_R08_t5  1
+    x_R01_T1_B7  seq_R01_R08_t6  1
+    x_R01_T1_B7  seq_R01_R08_t7  1
+    x_R01_T1_B7  seq_R01_R08_t8  1
+    x_R01_T1_B7  seq_R01_R08_t9  1
+    x_R01_T1_B7  seq_R01_R08_t10  1
+    x_R01_T1_B7  seq_R01_R08_t11  1
+    x_R01_T1_B7  seq_R01_R08_t12  1
+    x_R01_T1_B7  seq_R01_R08_t13  1
+    x_R01_T1_B7  seq_R01_R08_t14  1
+    x_R01_T1_B7  seq_R01_R08_t15  1
+    x_R01_T1_B7  seq_R02_R01_t4  -1
+    x_R01_T1_B7  seq_R02_R01_t5  -1
+    x_R01_T1_B7  seq_R02_R01_t6  -1
+    x_R01_T1_B7  seq_R02_R01_t7  -1
+    x_R01_T1_B7  seq_R02_R01_t8  -1
+    x_R01_T1_B7  seq_R02_R01_t9  -1
+    x_R01_T1_B7  seq_R02_R01_t10  -1
+    x_R01_T1_B7  seq_R02_R01_t11  -1
+    x_R01_T1_B7  seq_R02_R01_t12  -1
+    x_R01_T1_B7  seq_R02_R01_t13  -1
+    x_R01_T1_B7  seq_R02_R01_t14  -1
+    x_R01_T1_B7  seq_R02_R01_t15  -1
     x_R01_T1_B7  cap_T1_B3  1
     x_R01_T1_B7  cap_T1_B4  1
     x_R01_T1_B7  cap_T1_B5  1
     x_R01_T1_B7  cap_T1_B6  1
     x_R01_T1_B7  cap_T1_B7  1
-    x_R01_T1_A8  Obj       6137.347911225087
+    x_R01_T1_A8  Obj       6100.0479112250869
     x_R01_T1_A8  once_R01  1
     x_R01_T1_A8  slot_T1_A8  1
-    x_R01_T1_A8  seq_R01_R02_t4  1
-    x_R01_T1_A8  seq_R01_R02_t5  1
-    x_R01_T1_A8  seq_R01_R02_t6  1
-    x_R01_T1_A8  seq_R01_R02_t7  1
-    x_R01_T1_A8  seq_R01_R02_t8  1
-    x_R01_T1_A8  seq_R01_R02_t9  1
-    x_R01_T1_A8  seq_R01_R02_t10  1
-    x_R01_T1_A8  seq_R01_R02_t11  1
-    x_R01_T1_A8  seq_R01_R02_t12  1
-    x_R01_T1_A8  seq_R01_R02_t13  1
-    x_R01_T1_A8  seq_R01_R02_t14  1
-    x_R01_T1_A8  seq_R01_R02_t15  1
-    x_R01_T1_A8  seq_R01_R02_t16  1
-    x_R01_T1_A8  seq_R07_R01_t4  -1
-    x_R01_T1_A8  seq_R07_R01_t5  -1
-    x_R01_T1_A8  seq_R07_R01_t6  -1
-    x_R01_T1_A8  seq_R07_R01_t7  -1
-    x_R01_T1_A8  seq_R07_R01_t8  -1
-    x_R01_T1_A8  seq_R07_R01_t9  -1
-    x_R01_T1_A8  seq_R07_R01_t10  -1
-    x_R01_T1_A8  seq_R07_R01_t11  -1
-    x_R01_T1_A8  seq_R07_R01_t12  -1
-    x_R01_T1_A8  seq_R07_R01_t13  -1
-    x_R01_T1_A8  seq_R07_R01_t14  -1
-    x_R01_T1_A8  seq_R07_R01_t15  -1
-    x_R01_T1_A8  seq_R07_R01_t16  -1
+    x_R01_T1_A8  seq_R01_R08_t5  1
+    x_R01_T1_A8  seq_R01_R08_t6  1
+    x_R01_T1_A8  seq_R01_R08_t7  1
+    x_R01_T1_A8  seq_R01_R08_t8  1
+    x_R01_T1_A8  seq_R01_R08_t9  1
+    x_R01_T1_A8  seq_R01_R08_t10  1
+    x_R01_T1_A8  seq_R01_R08_t11  1
+    x_R01_T1_A8  seq_R01_R08_t12  1
+    x_R01_T1_A8  seq_R01_R08_t13  1
+    x_R01_T1_A8  seq_R01_R08_t14  1
+    x_R01_T1_A8  seq_R01_R08_t15  1
+    x_R01_T1_A8  seq_R01_R08_t16  1
+    x_R01_T1_A8  seq_R02_R01_t4  -1
+    x_R01_T1_A8  seq_R02_R01_t5  -1
+    x_R01_T1_A8  seq_R02_R01_t6  -1
+    x_R01_T1_A8  seq_R02_R01_t7  -1
+    x_R01_T1_A8  seq_R02_R01_t8  -1
+    x_R01_T1_A8  seq_R02_R01_t9  -1
+    x_R01_T1_A8  seq_R02_R01_t10  -1
+    x_R01_T1_A8  seq_R02_R01_t11  -1
+    x_R01_T1_A8  seq_R02_R01_t12  -1
+    x_R01_T1_A8  seq_R02_R01_t13  -1
+    x_R01_T1_A8  seq_R02_R01_t14  -1
+    x_R01_T1_A8  seq_R02_R01_t15  -1
+    x_R01_T1_A8  seq_R02_R01_t16  -1
+    x_R01_T1_A8  cap_T1_A2  1
+    x_R01_T1_A8  cap_T1_A3  1
     x_R01_T1_A8  cap_T1_A4  1
     x_R01_T1_A8  cap_T1_A5  1
     x_R01_T1_A8  cap_T1_A6  1
     x_R01_T1_A8  cap_T1_A7  1
     x_R01_T1_A8  cap_T1_A8  1
-    x_R01_T1_B8  Obj       6537.4009056766554
+    x_R01_T1_B8  Obj       6500.1009056766552
     x_R01_T1_B8  once_R01  1
     x_R01_T1_B8  slot_T1_B8  1
-    x_R01_T1_B8  seq_R01_R02_t4  1
-    x_R01_T1_B8  seq_R01_R02_t5  1
-    x_R01_T1_B8  seq_R01_R02_t6  1
-    x_R01_T1_B8  seq_R01_R02_t7  1
-    x_R01_T1_B8  seq_R01_R02_t8  1
-    x_R01_T1_B8  seq_R01_R02_t9  1
-    x_R01_T1_B8  seq_R01_R02_t10  1
-    x_R01_T1_B8  seq_R01_R02_t11  1
-    x_R01_T1_B8  seq_R01_R02_t12  1
-    x_R01_T1_B8  seq_R01_R02_t13  1
-    x_R01_T1_B8  seq_R01_R02_t14  1
-    x_R01_T1_B8  seq_R01_R02_t15  1
-    x_R01_T1_B8  seq_R01_R02_t16  1
-    x_R01_T1_B8  seq_R01_R02_t17  1
-    x_R01_T1_B8  seq_R07_R01_t4  -1
-    x_R01_T1_B8  seq_R07_R01_t5  -1
-    x_R01_T1_B8  seq_R07_R01_t6  -1
-    x_R01_T1_B8  seq_R07_R01_t7  -1
-    x_R01_T1_B8  seq_R07_R01_t8  -1
-    x_R01_T1_B8  seq_R07_R01_t9  -1
-    x_R01_T1_B8  seq_R07_R01_t10  -1
-    x_R01_T1_B8  seq_R07_R01_t11  -1
-    x_R01_T1_B8  seq_R07_R01_t12  -1
-    x_R01_T1_B8  seq_R07_R01_t13  -1
-    x_R01_T1_B8  seq_R07_R01_t14  -1
-    x_R01_T1_B8  seq_R07_R01_t15  -1
-    x_R01_T1_B8  seq_R07_R01_t16  -1
-    x_R01_T1_B8  seq_R07_R01_t17  -1
-    x_R01_T1_B8  cap_T1_B2  1
+    x_R01_T1_B8  seq_R01_R08_t5  1
+    x_R01_T1_B8  seq_R01_R08_t6  1
+    x_R01_T1_B8  seq_R01_R08_t7  1
+    x_R01_T1_B8  seq_R01_R08_t8  1
+    x_R01_T1_B8  seq_R01_R08_t9  1
+    x_R01_T1_B8  seq_R01_R08_t10  1
+    x_R01_T1_B8  seq_R01_R08_t11  1
+    x_R01_T1_B8  seq_R01_R08_t12  1
+    x_R01_T1_B8  seq_R01_R08_t13  1
+    x_R01_T1_B8  seq_R01_R08_t14  1
+    x_R01_T1_B8  seq_R01_R08_t15  1
+    x_R01_T1_B8  seq_R01_R08_t16  1
+    x_R01_T1_B8  seq_R01_R08_t17  1
+    x_R01_T1_B8  seq_R02_R01_t4  -1
+    x_R01_T1_B8  seq_R02_R01_t5  -1
+    x_R01_T1_B8  seq_R02_R01_t6  -1
+    x_R01_T1_B8  seq_R02_R01_t7  -1
+    x_R01_T1_B8  seq_R02_R01_t8  -1
+    x_R01_T1_B8  seq_R02_R01_t9  -1
+    x_R01_T1_B8  seq_R02_R01_t10  -1
+    x_R01_T1_B8  seq_R02_R01_t11  -1
+    x_R01_T1_B8  seq_R02_R01_t12  -1
+    x_R01_T1_B8  seq_R02_R01_t13  -1
+    x_R01_T1_B8  seq_R02_R01_t14  -1
+    x_R01_T1_B8  seq_R02_R01_t15  -1
+    x_R01_T1_B8  seq_R02_R01_t16  -1
+    x_R01_T1_B8  seq_R02_R01_t17  -1
     x_R01_T1_B8  cap_T1_B3  1
     x_R01_T1_B8  cap_T1_B4  1
     x_R01_T1_B8  cap_T1_B5  1
     x_R01_T1_B8  cap_T1_B6  1
     x_R01_T1_B8  cap_T1_B7  1
     x_R01_T1_B8  cap_T1_B8  1
-    x_R01_T1_A9  Obj       6937.4539001282228
+    x_R01_T1_A9  Obj       6900.1539001282226
     x_R01_T1_A9  once_R01  1
     x_R01_T1_A9  slot_T1_A9  1
-    x_R01_T1_A9  seq_R01_R02_t4  1
-    x_R01_T1_A9  seq_R01_R02_t5  1
-    x_R01_T1_A9  seq_R01_R02_t6  1
-    x_R01_T1_A9  seq_R01_R02_t7  1
-    x_R01_T1_A9  seq_R01_R02_t8  1
-    x_R01_T1_A9  seq_R01_R02_t9  1
-    x_R01_T1_A9  seq_R01_R02_t10  1
-    x_R01_T1_A9  seq_R01_R02_t11  1
-    x_R01_T1_A9  seq_R01_R02_t12  1
-    x_R01_T1_A9  seq_R01_R02_t13  1
-    x_R01_T1_A9  seq_R01_R02_t14  1
-    x_R01_T1_A9  seq_R01_R02_t15  1
-    x_R01_T1_A9  seq_R01_R02_t16  1
-    x_R01_T1_A9  seq_R01_R02_t17  1
-    x_R01_T1_A9  seq_R01_R02_t18  1
-    x_R01_T1_A9  seq_R07_R01_t4  -1
-    x_R01_T1_A9  seq_R07_R01_t5  -1
-    x_R01_T1_A9  seq_R07_R01_t6  -1
-    x_R01_T1_A9  seq_R07_R01_t7  -1
-    x_R01_T1_A9  seq_R07_R01_t8  -1
-    x_R01_T1_A9  seq_R07_R01_t9  -1
-    x_R01_T1_A9  seq_R07_R01_t10  -1
-    x_R01_T1_A9  seq_R07_R01_t11  -1
-    x_R01_T1_A9  seq_R07_R01_t12  -1
-    x_R01_T1_A9  seq_R07_R01_t13  -1
-    x_R01_T1_A9  seq_R07_R01_t14  -1
-    x_R01_T1_A9  seq_R07_R01_t15  -1
-    x_R01_T1_A9  seq_R07_R01_t16  -1
-    x_R01_T1_A9  seq_R07_R01_t17  -1
-    x_R01_T1_A9  seq_R07_R01_t18  -1
+    x_R01_T1_A9  seq_R01_R08_t5  1
+    x_R01_T1_A9  seq_R01_R08_t6  1
+    x_R01_T1_A9  seq_R01_R08_t7  1
+    x_R01_T1_A9  seq_R01_R08_t8  1
+    x_R01_T1_A9  seq_R01_R08_t9  1
+    x_R01_T1_A9  seq_R01_R08_t10  1
+    x_R01_T1_A9  seq_R01_R08_t11  1
+    x_R01_T1_A9  seq_R01_R08_t12  1
+    x_R01_T1_A9  seq_R01_R08_t13  1
+    x_R01_T1_A9  seq_R01_R08_t14  1
+    x_R01_T1_A9  seq_R01_R08_t15  1
+    x_R01_T1_A9  seq_R01_R08_t16  1
+    x_R01_T1_A9  seq_R01_R08_t17  1
+    x_R01_T1_A9  seq_R01_R08_t18  1
+    x_R01_T1_A9  seq_R02_R01_t4  -1
+    x_R01_T1_A9  seq_R02_R01_t5  -1
+    x_R01_T1_A9  seq_R02_R01_t6  -1
+    x_R01_T1_A9  seq_R02_R01_t7  -1
+    x_R01_T1_A9  seq_R02_R01_t8  -1
+    x_R01_T1_A9  seq_R02_R01_t9  -1
+    x_R01_T1_A9  seq_R02_R01_t10  -1
+    x_R01_T1_A9  seq_R02_R01_t11  -1
+    x_R01_T1_A9  seq_R02_R01_t12  -1
+    x_R01_T1_A9  seq_R02_R01_t13  -1
+    x_R01_T1_A9  seq_R02_R01_t14  -1
+    x_R01_T1_A9  seq_R02_R01_t15  -1
+    x_R01_T1_A9  seq_R02_R01_t16  -1
+    x_R01_T1_A9  seq_R02_R01_t17  -1
+    x_R01_T1_A9  seq_R02_R01_t18  -1
+    x_R01_T1_A9  cap_T1_A2  1
+    x_R01_T1_A9  cap_T1_A3  1
     x_R01_T1_A9  cap_T1_A4  1
     x_R01_T1_A9  cap_T1_A5  1
     x_R01_T1_A9  cap_T1_A6  1
     x_R01_T1_A9  cap_T1_A7  1
     x_R01_T1_A9  cap_T1_A8  1
     x_R01_T1_A9  cap_T1_A9  1
-    x_R01_T1_B9  Obj       7337.5068945797912
+    x_R01_T1_B9  Obj       7300.206894579791
     x_R01_T1_B9  once_R01  1
     x_R01_T1_B9  slot_T1_B9  1
-    x_R01_T1_B9  seq_R01_R02_t4  1
-    x_R01_T1_B9  seq_R01_R02_t5  1
-    x_R01_T1_B9  seq_R01_R02_t6  1
-    x_R01_T1_B9  seq_R01_R02_t7  1
-    x_R01_T1_B9  seq_R01_R02_t8  1
-    x_R01_T1_B9  seq_R01_R02_t9  1
-    x_R01_T1_B9  seq_R01_R02_t10  1
-    x_R01_T1_B9  seq_R01_R02_t11  1
-    x_R01_T1_B9  seq_R01_R02_t12  1
-    x_R01_T1_B9  seq_R01_R02_t13  1
-    x_R01_T1_B9  seq_R01_R02_t14  1
-    x_R01_T1_B9  seq_R01_R02_t15  1
-    x_R01_T1_B9  seq_R01_R02_t16  1
-    x_R01_T1_B9  seq_R01_R02_t17  1
-    x_R01_T1_B9  seq_R01_R02_t18  1
-    x_R01_T1_B9  seq_R01_R02_t19  1
-    x_R01_T1_B9  seq_R07_R01_t4  -1
-    x_R01_T1_B9  seq_R07_R01_t5  -1
-    x_R01_T1_B9  seq_R07_R01_t6  -1
-    x_R01_T1_B9  seq_R07_R01_t7  -1
-    x_R01_T1_B9  seq_R07_R01_t8  -1
-    x_R01_T1_B9  seq_R07_R01_t9  -1
-    x_R01_T1_B9  seq_R07_R01_t10  -1
-    x_R01_T1_B9  seq_R07_R01_t11  -1
-    x_R01_T1_B9  seq_R07_R01_t12  -1
-    x_R01_T1_B9  seq_R07_R01_t13  -1
-    x_R01_T1_B9  seq_R07_R01_t14  -1
-    x_R01_T1_B9  seq_R07_R01_t15  -1
-    x_R01_T1_B9  seq_R07_R01_t16  -1
-    x_R01_T1_B9  seq_R07_R01_t17  -1
-    x_R01_T1_B9  seq_R07_R01_t18  -1
-    x_R01_T1_B9  seq_R07_R01_t19  -1
-    x_R01_T1_B9  cap_T1_B2  1
+    x_R01_T1_B9  seq_R01_R08_t5  1
+    x_R01_T1_B9  seq_R01_R08_t6  1
+    x_R01_T1_B9  seq_R01_R08_t7  1
+    x_R01_T1_B9  seq_R01_R08_t8  1
+    x_R01_T1_B9  seq_R01_R08_t9  1
+    x_R01_T1_B9  seq_R01_R08_t10  1
+    x_R01_T1_B9  seq_R01_R08_t11  1
+    x_R01_T1_B9  seq_R01_R08_t12  1
+    x_R01_T1_B9  seq_R01_R08_t13  1
+    x_R01_T1_B9  seq_R01_R08_t14  1
+    x_R01_T1_B9  seq_R01_R08_t15  1
+    x_R01_T1_B9  seq_R01_R08_t16  1
+    x_R01_T1_B9  seq_R01_R08_t17  1
+    x_R01_T1_B9  seq_R01_R08_t18  1
+    x_R01_T1_B9  seq_R01_R08_t19  1
+    x_R01_T1_B9  seq_R02_R01_t4  -1
+    x_R01_T1_B9  seq_R02_R01_t5  -1
+    x_R01_T1_B9  seq_R02_R01_t6  -1
+    x_R01_T1_B9  seq_R02_R01_t7  -1
+    x_R01_T1_B9  seq_R02_R01_t8  -1
+    x_R01_T1_B9  seq_R02_R01_t9  -1
+    x_R01_T1_B9  seq_R02_R01_t10  -1
+    x_R01_T1_B9  seq_R02_R01_t11  -1
+    x_R01_T1_B9  seq_R02_R01_t12  -1
+    x_R01_T1_B9  seq_R02_R01_t13  -1
+    x_R01_T1_B9  seq_R02_R01_t14  -1
+    x_R01_T1_B9  seq_R02_R01_t15  -1
+    x_R01_T1_B9  seq_R02_R01_t16  -1
+    x_R01_T1_B9  seq_R02_R01_t17  -1
+    x_R01_T1_B9  seq_R02_R01_t18  -1
+    x_R01_T1_B9  seq_R02_R01_t19  -1
     x_R01_T1_B9  cap_T1_B3  1
     x_R01_T1_B9  cap_T1_B4  1
     x_R01_T1_B9  cap_T1_B5  1
@@ -621,423 +631,760 @@ COLUMNS
     x_R01_T1_B9  cap_T1_B7  1
     x_R01_T1_B9  cap_T1_B8  1
     x_R01_T1_B9  cap_T1_B9  1
-    x_R02_T1_B1  Obj       936.65898335470388
-    x_R02_T1_B1  once_R02  1
-    x_R02_T1_B1  slot_T1_B1  1
-    x_R02_T1_A2  Obj       1336.7119778062718
+    x_R01_T1_A10  Obj       7700.2598890313584
+    x_R01_T1_A10  once_R01  1
+    x_R01_T1_A10  slot_T1_A10  1
+    x_R01_T1_A10  seq_R01_R08_t5  1
+    x_R01_T1_A10  seq_R01_R08_t6  1
+    x_R01_T1_A10  seq_R01_R08_t7  1
+    x_R01_T1_A10  seq_R01_R08_t8  1
+    x_R01_T1_A10  seq_R01_R08_t9  1
+    x_R01_T1_A10  seq_R01_R08_t10  1
+    x_R01_T1_A10  seq_R01_R08_t11  1
+    x_R01_T1_A10  seq_R01_R08_t12  1
+    x_R01_T1_A10  seq_R01_R08_t13  1
+    x_R01_T1_A10  seq_R01_R08_t14  1
+    x_R01_T1_A10  seq_R01_R08_t15  1
+    x_R01_T1_A10  seq_R01_R08_t16  1
+    x_R01_T1_A10  seq_R01_R08_t17  1
+    x_R01_T1_A10  seq_R01_R08_t18  1
+    x_R01_T1_A10  seq_R01_R08_t19  1
+    x_R01_T1_A10  seq_R01_R08_t20  1
+    x_R01_T1_A10  seq_R02_R01_t4  -1
+    x_R01_T1_A10  seq_R02_R01_t5  -1
+    x_R01_T1_A10  seq_R02_R01_t6  -1
+    x_R01_T1_A10  seq_R02_R01_t7  -1
+    x_R01_T1_A10  seq_R02_R01_t8  -1
+    x_R01_T1_A10  seq_R02_R01_t9  -1
+    x_R01_T1_A10  seq_R02_R01_t10  -1
+    x_R01_T1_A10  seq_R02_R01_t11  -1
+    x_R01_T1_A10  seq_R02_R01_t12  -1
+    x_R01_T1_A10  seq_R02_R01_t13  -1
+    x_R01_T1_A10  seq_R02_R01_t14  -1
+    x_R01_T1_A10  seq_R02_R01_t15  -1
+    x_R01_T1_A10  seq_R02_R01_t16  -1
+    x_R01_T1_A10  seq_R02_R01_t17  -1
+    x_R01_T1_A10  seq_R02_R01_t18  -1
+    x_R01_T1_A10  seq_R02_R01_t19  -1
+    x_R01_T1_A10  seq_R02_R01_t20  -1
+    x_R01_T1_A10  cap_T1_A2  1
+    x_R01_T1_A10  cap_T1_A3  1
+    x_R01_T1_A10  cap_T1_A4  1
+    x_R01_T1_A10  cap_T1_A5  1
+    x_R01_T1_A10  cap_T1_A6  1
+    x_R01_T1_A10  cap_T1_A7  1
+    x_R01_T1_A10  cap_T1_A8  1
+    x_R01_T1_A10  cap_T1_A9  1
+    x_R01_T1_A10  cap_T1_A10  1
+    x_R01_T1_B10  Obj       8100.3128834829267
+    x_R01_T1_B10  once_R01  1
+    x_R01_T1_B10  slot_T1_B10  1
+    x_R01_T1_B10  seq_R01_R08_t5  1
+    x_R01_T1_B10  seq_R01_R08_t6  1
+    x_R01_T1_B10  seq_R01_R08_t7  1
+    x_R01_T1_B10  seq_R01_R08_t8  1
+    x_R01_T1_B10  seq_R01_R08_t9  1
+    x_R01_T1_B10  seq_R01_R08_t10  1
+    x_R01_T1_B10  seq_R01_R08_t11  1
+    x_R01_T1_B10  seq_R01_R08_t12  1
+    x_R01_T1_B10  seq_R01_R08_t13  1
+    x_R01_T1_B10  seq_R01_R08_t14  1
+    x_R01_T1_B10  seq_R01_R08_t15  1
+    x_R01_T1_B10  seq_R01_R08_t16  1
+    x_R01_T1_B10  seq_R01_R08_t17  1
+    x_R01_T1_B10  seq_R01_R08_t18  1
+    x_R01_T1_B10  seq_R01_R08_t19  1
+    x_R01_T1_B10  seq_R01_R08_t20  1
+    x_R01_T1_B10  seq_R01_R08_t21  1
+    x_R01_T1_B10  seq_R02_R01_t4  -1
+    x_R01_T1_B10  seq_R02_R01_t5  -1
+    x_R01_T1_B10  seq_R02_R01_t6  -1
+    x_R01_T1_B10  seq_R02_R01_t7  -1
+    x_R01_T1_B10  seq_R02_R01_t8  -1
+    x_R01_T1_B10  seq_R02_R01_t9  -1
+    x_R01_T1_B10  seq_R02_R01_t10  -1
+    x_R01_T1_B10  seq_R02_R01_t11  -1
+    x_R01_T1_B10  seq_R02_R01_t12  -1
+    x_R01_T1_B10  seq_R02_R01_t13  -1
+    x_R01_T1_B10  seq_R02_R01_t14  -1
+    x_R01_T1_B10  seq_R02_R01_t15  -1
+    x_R01_T1_B10  seq_R02_R01_t16  -1
+    x_R01_T1_B10  seq_R02_R01_t17  -1
+    x_R01_T1_B10  seq_R02_R01_t18  -1
+    x_R01_T1_B10  seq_R02_R01_t19  -1
+    x_R01_T1_B10  seq_R02_R01_t20  -1
+    x_R01_T1_B10  seq_R02_R01_t21  -1
+    x_R01_T1_B10  cap_T1_B3  1
+    x_R01_T1_B10  cap_T1_B4  1
+    x_R01_T1_B10  cap_T1_B5  1
+    x_R01_T1_B10  cap_T1_B6  1
+    x_R01_T1_B10  cap_T1_B7  1
+    x_R01_T1_B10  cap_T1_B8  1
+    x_R01_T1_B10  cap_T1_B9  1
+    x_R01_T1_B10  cap_T1_B10  1
+    x_R01_T1_A11  Obj       8500.3658779344951
+    x_R01_T1_A11  once_R01  1
+    x_R01_T1_A11  slot_T1_A11  1
+    x_R01_T1_A11  seq_R01_R08_t5  1
+    x_R01_T1_A11  seq_R01_R08_t6  1
+    x_R01_T1_A11  seq_R01_R08_t7  1
+    x_R01_T1_A11  seq_R01_R08_t8  1
+    x_R01_T1_A11  seq_R01_R08_t9  1
+    x_R01_T1_A11  seq_R01_R08_t10  1
+    x_R01_T1_A11  seq_R01_R08_t11  1
+    x_R01_T1_A11  seq_R01_R08_t12  1
+    x_R01_T1_A11  seq_R01_R08_t13  1
+    x_R01_T1_A11  seq_R01_R08_t14  1
+    x_R01_T1_A11  seq_R01_R08_t15  1
+    x_R01_T1_A11  seq_R01_R08_t16  1
+    x_R01_T1_A11  seq_R01_R08_t17  1
+    x_R01_T1_A11  seq_R01_R08_t18  1
+    x_R01_T1_A11  seq_R01_R08_t19  1
+    x_R01_T1_A11  seq_R01_R08_t20  1
+    x_R01_T1_A11  seq_R01_R08_t21  1
+    x_R01_T1_A11  seq_R01_R08_t22  1
+    x_R01_T1_A11  seq_R02_R01_t4  -1
+    x_R01_T1_A11  seq_R02_R01_t5  -1
+    x_R01_T1_A11  seq_R02_R01_t6  -1
+    x_R01_T1_A11  seq_R02_R01_t7  -1
+    x_R01_T1_A11  seq_R02_R01_t8  -1
+    x_R01_T1_A11  seq_R02_R01_t9  -1
+    x_R01_T1_A11  seq_R02_R01_t10  -1
+    x_R01_T1_A11  seq_R02_R01_t11  -1
+    x_R01_T1_A11  seq_R02_R01_t12  -1
+    x_R01_T1_A11  seq_R02_R01_t13  -1
+    x_R01_T1_A11  seq_R02_R01_t14  -1
+    x_R01_T1_A11  seq_R02_R01_t15  -1
+    x_R01_T1_A11  seq_R02_R01_t16  -1
+    x_R01_T1_A11  seq_R02_R01_t17  -1
+    x_R01_T1_A11  seq_R02_R01_t18  -1
+    x_R01_T1_A11  seq_R02_R01_t19  -1
+    x_R01_T1_A11  seq_R02_R01_t20  -1
+    x_R01_T1_A11  seq_R02_R01_t21  -1
+    x_R01_T1_A11  seq_R02_R01_t22  -1
+    x_R01_T1_A11  cap_T1_A2  1
+    x_R01_T1_A11  cap_T1_A3  1
+    x_R01_T1_A11  cap_T1_A4  1
+    x_R01_T1_A11  cap_T1_A5  1
+    x_R01_T1_A11  cap_T1_A6  1
+    x_R01_T1_A11  cap_T1_A7  1
+    x_R01_T1_A11  cap_T1_A8  1
+    x_R01_T1_A11  cap_T1_A9  1
+    x_R01_T1_A11  cap_T1_A10  1
+    x_R01_T1_A11  cap_T1_A11  1
+    x_R01_T1_B11  Obj       8900.4188723860625
+    x_R01_T1_B11  once_R01  1
+    x_R01_T1_B11  slot_T1_B11  1
+    x_R01_T1_B11  seq_R01_R08_t5  1
+    x_R01_T1_B11  seq_R01_R08_t6  1
+    x_R01_T1_B11  seq_R01_R08_t7  1
+    x_R01_T1_B11  seq_R01_R08_t8  1
+    x_R01_T1_B11  seq_R01_R08_t9  1
+    x_R01_T1_B11  seq_R01_R08_t10  1
+    x_R01_T1_B11  seq_R01_R08_t11  1
+    x_R01_T1_B11  seq_R01_R08_t12  1
+    x_R01_T1_B11  seq_R01_R08_t13  1
+    x_R01_T1_B11  seq_R01_R08_t14  1
+    x_R01_T1_B11  seq_R01_R08_t15  1
+    x_R01_T1_B11  seq_R01_R08_t16  1
+    x_R01_T1_B11  seq_R01_R08_t17  1
+    x_R01_T1_B11  seq_R01_R08_t18  1
+    x_R01_T1_B11  seq_R01_R08_t19  1
+    x_R01_T1_B11  seq_R01_R08_t20  1
+    x_R01_T1_B11  seq_R01_R08_t21  1
+    x_R01_T1_B11  seq_R01_R08_t22  1
+    x_R01_T1_B11  seq_R01_R08_t23  1
+    x_R01_T1_B11  seq_R02_R01_t4  -1
+    x_R01_T1_B11  seq_R02_R01_t5  -1
+    x_R01_T1_B11  seq_R02_R01_t6  -1
+    x_R01_T1_B11  seq_R02_R01_t7  -1
+    x_R01_T1_B11  seq_R02_R01_t8  -1
+    x_R01_T1_B11  seq_R02_R01_t9  -1
+    x_R01_T1_B11  seq_R02_R01_t10  -1
+    x_R01_T1_B11  seq_R02_R01_t11  -1
+    x_R01_T1_B11  seq_R02_R01_t12  -1
+    x_R01_T1_B11  seq_R02_R01_t13  -1
+    x_R01_T1_B11  seq_R02_R01_t14  -1
+    x_R01_T1_B11  seq_R02_R01_t15  -1
+    x_R01_T1_B11  seq_R02_R01_t16  -1
+    x_R01_T1_B11  seq_R02_R01_t17  -1
+    x_R01_T1_B11  seq_R02_R01_t18  -1
+    x_R01_T1_B11  seq_R02_R01_t19  -1
+    x_R01_T1_B11  seq_R02_R01_t20  -1
+    x_R01_T1_B11  seq_R02_R01_t21  -1
+    x_R01_T1_B11  seq_R02_R01_t22  -1
+    x_R01_T1_B11  cap_T1_B3  1
+    x_R01_T1_B11  cap_T1_B4  1
+    x_R01_T1_B11  cap_T1_B5  1
+    x_R01_T1_B11  cap_T1_B6  1
+    x_R01_T1_B11  cap_T1_B7  1
+    x_R01_T1_B11  cap_T1_B8  1
+    x_R01_T1_B11  cap_T1_B9  1
+    x_R01_T1_B11  cap_T1_B10  1
+    x_R01_T1_B11  cap_T1_B11  1
+    x_R02_T1_A2  Obj       1299.4119778062718
     x_R02_T1_A2  once_R02  1
     x_R02_T1_A2  slot_T1_A2  1
-    x_R02_T1_A2  seq_R01_R02_t4  -1
-    x_R02_T1_A2  seq_R02_R03_t4  1
-    x_R02_T1_B2  Obj       1736.7649722578396
+    x_R02_T1_A2  seq_R02_R01_t4  1
+    x_R02_T1_A2  cap_T1_A2  1
+    x_R02_T1_B2  Obj       1699.4649722578397
     x_R02_T1_B2  once_R02  1
     x_R02_T1_B2  slot_T1_B2  1
-    x_R02_T1_B2  seq_R01_R02_t4  -1
-    x_R02_T1_B2  seq_R01_R02_t5  -1
-    x_R02_T1_B2  seq_R02_R03_t4  1
-    x_R02_T1_B2  seq_R02_R03_t5  1
-    x_R02_T1_B2  cap_T1_B2  1
-    x_R02_T1_A3  Obj       2136.8179667094078
+    x_R02_T1_B2  seq_R02_R01_t4  1
+    x_R02_T1_B2  seq_R02_R01_t5  1
+    x_R02_T1_B2  seq_R04_R02_t5  -1
+    x_R02_T1_A3  Obj       2099.5179667094076
     x_R02_T1_A3  once_R02  1
     x_R02_T1_A3  slot_T1_A3  1
-    x_R02_T1_A3  seq_R01_R02_t4  -1
-    x_R02_T1_A3  seq_R01_R02_t5  -1
-    x_R02_T1_A3  seq_R01_R02_t6  -1
-    x_R02_T1_A3  seq_R02_R03_t4  1
-    x_R02_T1_A3  seq_R02_R03_t5  1
-    x_R02_T1_A3  seq_R02_R03_t6  1
-    x_R02_T1_B3  Obj       2536.8709611609756
+    x_R02_T1_A3  seq_R02_R01_t4  1
+    x_R02_T1_A3  seq_R02_R01_t5  1
+    x_R02_T1_A3  seq_R02_R01_t6  1
+    x_R02_T1_A3  seq_R04_R02_t5  -1
+    x_R02_T1_A3  seq_R04_R02_t6  -1
+    x_R02_T1_A3  cap_T1_A2  1
+    x_R02_T1_A3  cap_T1_A3  1
+    x_R02_T1_B3  Obj       2499.5709611609755
     x_R02_T1_B3  once_R02  1
     x_R02_T1_B3  slot_T1_B3  1
-    x_R02_T1_B3  seq_R01_R02_t4  -1
-    x_R02_T1_B3  seq_R01_R02_t5  -1
-    x_R02_T1_B3  seq_R01_R02_t6  -1
-    x_R02_T1_B3  seq_R01_R02_t7  -1
-    x_R02_T1_B3  seq_R02_R03_t4  1
-    x_R02_T1_B3  seq_R02_R03_t5  1
-    x_R02_T1_B3  seq_R02_R03_t6  1
-    x_R02_T1_B3  seq_R02_R03_t7  1
-    x_R02_T1_B3  cap_T1_B2  1
+    x_R02_T1_B3  seq_R02_R01_t4  1
+    x_R02_T1_B3  seq_R02_R01_t5  1
+    x_R02_T1_B3  seq_R02_R01_t6  1
+    x_R02_T1_B3  seq_R02_R01_t7  1
+    x_R02_T1_B3  seq_R04_R02_t5  -1
+    x_R02_T1_B3  seq_R04_R02_t6  -1
+    x_R02_T1_B3  seq_R04_R02_t7  -1
     x_R02_T1_B3  cap_T1_B3  1
-    x_R02_T1_A4  Obj       2936.9239556125435
+    x_R02_T1_A4  Obj       2899.6239556125433
     x_R02_T1_A4  once_R02  1
     x_R02_T1_A4  slot_T1_A4  1
-    x_R02_T1_A4  seq_R01_R02_t4  -1
-    x_R02_T1_A4  seq_R01_R02_t5  -1
-    x_R02_T1_A4  seq_R01_R02_t6  -1
-    x_R02_T1_A4  seq_R01_R02_t7  -1
-    x_R02_T1_A4  seq_R01_R02_t8  -1
-    x_R02_T1_A4  seq_R02_R03_t4  1
-    x_R02_T1_A4  seq_R02_R03_t5  1
-    x_R02_T1_A4  seq_R02_R03_t6  1
-    x_R02_T1_A4  seq_R02_R03_t7  1
-    x_R02_T1_A4  seq_R02_R03_t8  1
+    x_R02_T1_A4  seq_R02_R01_t4  1
+    x_R02_T1_A4  seq_R02_R01_t5  1
+    x_R02_T1_A4  seq_R02_R01_t6  1
+    x_R02_T1_A4  seq_R02_R01_t7  1
+    x_R02_T1_A4  seq_R02_R01_t8  1
+    x_R02_T1_A4  seq_R04_R02_t5  -1
+    x_R02_T1_A4  seq_R04_R02_t6  -1
+    x_R02_T1_A4  seq_R04_R02_t7  -1
+    x_R02_T1_A4  seq_R04_R02_t8  -1
+    x_R02_T1_A4  cap_T1_A2  1
+    x_R02_T1_A4  cap_T1_A3  1
     x_R02_T1_A4  cap_T1_A4  1
-    x_R02_T1_B4  Obj       3336.9769500641114
+    x_R02_T1_B4  Obj       3299.6769500641112
     x_R02_T1_B4  once_R02  1
     x_R02_T1_B4  slot_T1_B4  1
-    x_R02_T1_B4  seq_R01_R02_t4  -1
-    x_R02_T1_B4  seq_R01_R02_t5  -1
-    x_R02_T1_B4  seq_R01_R02_t6  -1
-    x_R02_T1_B4  seq_R01_R02_t7  -1
-    x_R02_T1_B4  seq_R01_R02_t8  -1
-    x_R02_T1_B4  seq_R01_R02_t9  -1
-    x_R02_T1_B4  seq_R02_R03_t4  1
-    x_R02_T1_B4  seq_R02_R03_t5  1
-    x_R02_T1_B4  seq_R02_R03_t6  1
-    x_R02_T1_B4  seq_R02_R03_t7  1
-    x_R02_T1_B4  seq_R02_R03_t8  1
-    x_R02_T1_B4  seq_R02_R03_t9  1
-    x_R02_T1_B4  cap_T1_B2  1
+    x_R02_T1_B4  seq_R02_R01_t4  1
+    x_R02_T1_B4  seq_R02_R01_t5  1
+    x_R02_T1_B4  seq_R02_R01_t6  1
+    x_R02_T1_B4  seq_R02_R01_t7  1
+    x_R02_T1_B4  seq_R02_R01_t8  1
+    x_R02_T1_B4  seq_R02_R01_t9  1
+    x_R02_T1_B4  seq_R04_R02_t5  -1
+    x_R02_T1_B4  seq_R04_R02_t6  -1
+    x_R02_T1_B4  seq_R04_R02_t7  -1
+    x_R02_T1_B4  seq_R04_R02_t8  -1
+    x_R02_T1_B4  seq_R04_R02_t9  -1
     x_R02_T1_B4  cap_T1_B3  1
     x_R02_T1_B4  cap_T1_B4  1
-    x_R02_T1_A5  Obj       3737.0299445156793
+    x_R02_T1_A5  Obj       3699.7299445156791
     x_R02_T1_A5  once_R02  1
     x_R02_T1_A5  slot_T1_A5  1
-    x_R02_T1_A5  seq_R01_R02_t4  -1
-    x_R02_T1_A5  seq_R01_R02_t5  -1
-    x_R02_T1_A5  seq_R01_R02_t6  -1
-    x_R02_T1_A5  seq_R01_R02_t7  -1
-    x_R02_T1_A5  seq_R01_R02_t8  -1
-    x_R02_T1_A5  seq_R01_R02_t9  -1
-    x_R02_T1_A5  seq_R01_R02_t10  -1
-    x_R02_T1_A5  seq_R02_R03_t4  1
-    x_R02_T1_A5  seq_R02_R03_t5  1
-    x_R02_T1_A5  seq_R02_R03_t6  1
-    x_R02_T1_A5  seq_R02_R03_t7  1
-    x_R02_T1_A5  seq_R02_R03_t8  1
-    x_R02_T1_A5  seq_R02_R03_t9  1
-    x_R02_T1_A5  seq_R02_R03_t10  1
+    x_R02_T1_A5  seq_R02_R01_t4  1
+    x_R02_T1_A5  seq_R02_R01_t5  1
+    x_R02_T1_A5  seq_R02_R01_t6  1
+    x_R02_T1_A5  seq_R02_R01_t7  1
+    x_R02_T1_A5  seq_R02_R01_t8  1
+    x_R02_T1_A5  seq_R02_R01_t9  1
+    x_R02_T1_A5  seq_R02_R01_t10  1
+    x_R02_T1_A5  seq_R04_R02_t5  -1
+    x_R02_T1_A5  seq_R04_R02_t6  -1
+    x_R02_T1_A5  seq_R04_R02_t7  -1
+    x_R02_T1_A5  seq_R04_R02_t8  -1
+    x_R02_T1_A5  seq_R04_R02_t9  -1
+    x_R02_T1_A5  seq_R04_R02_t10  -1
+    x_R02_T1_A5  cap_T1_A2  1
+    x_R02_T1_A5  cap_T1_A3  1
     x_R02_T1_A5  cap_T1_A4  1
     x_R02_T1_A5  cap_T1_A5  1
-    x_R02_T1_B5  Obj       4137.0829389672472
+    x_R02_T1_B5  Obj       4099.782938967247
     x_R02_T1_B5  once_R02  1
     x_R02_T1_B5  slot_T1_B5  1
-    x_R02_T1_B5  seq_R01_R02_t4  -1
-    x_R02_T1_B5  seq_R01_R02_t5  -1
-    x_R02_T1_B5  seq_R01_R02_t6  -1
-    x_R02_T1_B5  seq_R01_R02_t7  -1
-    x_R02_T1_B5  seq_R01_R02_t8  -1
-    x_R02_T1_B5  seq_R01_R02_t9  -1
-    x_R02_T1_B5  seq_R01_R02_t10  -1
-    x_R02_T1_B5  seq_R01_R02_t11  -1
-    x_R02_T1_B5  seq_R02_R03_t4  1
-    x_R02_T1_B5  seq_R02_R03_t5  1
-    x_R02_T1_B5  seq_R02_R03_t6  1
-    x_R02_T1_B5  seq_R02_R03_t7  1
-    x_R02_T1_B5  seq_R02_R03_t8  1
-    x_R02_T1_B5  seq_R02_R03_t9  1
-    x_R02_T1_B5  seq_R02_R03_t10  1
-    x_R02_T1_B5  seq_R02_R03_t11  1
-    x_R02_T1_B5  cap_T1_B2  1
+    x_R02_T1_B5  seq_R02_R01_t4  1
+    x_R02_T1_B5  seq_R02_R01_t5  1
+    x_R02_T1_B5  seq_R02_R01_t6  1
+    x_R02_T1_B5  seq_R02_R01_t7  1
+    x_R02_T1_B5  seq_R02_R01_t8  1
+    x_R02_T1_B5  seq_R02_R01_t9  1
+    x_R02_T1_B5  seq_R02_R01_t10  1
+    x_R02_T1_B5  seq_R02_R01_t11  1
+    x_R02_T1_B5  seq_R04_R02_t5  -1
+    x_R02_T1_B5  seq_R04_R02_t6  -1
+    x_R02_T1_B5  seq_R04_R02_t7  -1
+    x_R02_T1_B5  seq_R04_R02_t8  -1
+    x_R02_T1_B5  seq_R04_R02_t9  -1
+    x_R02_T1_B5  seq_R04_R02_t10  -1
+    x_R02_T1_B5  seq_R04_R02_t11  -1
     x_R02_T1_B5  cap_T1_B3  1
     x_R02_T1_B5  cap_T1_B4  1
     x_R02_T1_B5  cap_T1_B5  1
-    x_R02_T1_A6  Obj       4537.1359334188155
+    x_R02_T1_A6  Obj       4499.8359334188153
     x_R02_T1_A6  once_R02  1
     x_R02_T1_A6  slot_T1_A6  1
-    x_R02_T1_A6  seq_R01_R02_t4  -1
-    x_R02_T1_A6  seq_R01_R02_t5  -1
-    x_R02_T1_A6  seq_R01_R02_t6  -1
-    x_R02_T1_A6  seq_R01_R02_t7  -1
-    x_R02_T1_A6  seq_R01_R02_t8  -1
-    x_R02_T1_A6  seq_R01_R02_t9  -1
-    x_R02_T1_A6  seq_R01_R02_t10  -1
-    x_R02_T1_A6  seq_R01_R02_t11  -1
-    x_R02_T1_A6  seq_R01_R02_t12  -1
-    x_R02_T1_A6  seq_R02_R03_t4  1
-    x_R02_T1_A6  seq_R02_R03_t5  1
-    x_R02_T1_A6  seq_R02_R03_t6  1
-    x_R02_T1_A6  seq_R02_R03_t7  1
-    x_R02_T1_A6  seq_R02_R03_t8  1
-    x_R02_T1_A6  seq_R02_R03_t9  1
-    x_R02_T1_A6  seq_R02_R03_t10  1
-    x_R02_T1_A6  seq_R02_R03_t11  1
-    x_R02_T1_A6  seq_R02_R03_t12  1
+    x_R02_T1_A6  seq_R02_R01_t4  1
+    x_R02_T1_A6  seq_R02_R01_t5  1
+    x_R02_T1_A6  seq_R02_R01_t6  1
+    x_R02_T1_A6  seq_R02_R01_t7  1
+    x_R02_T1_A6  seq_R02_R01_t8  1
+    x_R02_T1_A6  seq_R02_R01_t9  1
+    x_R02_T1_A6  seq_R02_R01_t10  1
+    x_R02_T1_A6  seq_R02_R01_t11  1
+    x_R02_T1_A6  seq_R02_R01_t12  1
+    x_R02_T1_A6  seq_R04_R02_t5  -1
+    x_R02_T1_A6  seq_R04_R02_t6  -1
+    x_R02_T1_A6  seq_R04_R02_t7  -1
+    x_R02_T1_A6  seq_R04_R02_t8  -1
+    x_R02_T1_A6  seq_R04_R02_t9  -1
+    x_R02_T1_A6  seq_R04_R02_t10  -1
+    x_R02_T1_A6  seq_R04_R02_t11  -1
+    x_R02_T1_A6  seq_R04_R02_t12  -1
+    x_R02_T1_A6  cap_T1_A2  1
+    x_R02_T1_A6  cap_T1_A3  1
     x_R02_T1_A6  cap_T1_A4  1
     x_R02_T1_A6  cap_T1_A5  1
     x_R02_T1_A6  cap_T1_A6  1
-    x_R02_T1_B6  Obj       4937.1889278703838
+    x_R02_T1_B6  Obj       4899.8889278703837
     x_R02_T1_B6  once_R02  1
     x_R02_T1_B6  slot_T1_B6  1
-    x_R02_T1_B6  seq_R01_R02_t4  -1
-    x_R02_T1_B6  seq_R01_R02_t5  -1
-    x_R02_T1_B6  seq_R01_R02_t6  -1
-    x_R02_T1_B6  seq_R01_R02_t7  -1
-    x_R02_T1_B6  seq_R01_R02_t8  -1
-    x_R02_T1_B6  seq_R01_R02_t9  -1
-    x_R02_T1_B6  seq_R01_R02_t10  -1
-    x_R02_T1_B6  seq_R01_R02_t11  -1
-    x_R02_T1_B6  seq_R01_R02_t12  -1
-    x_R02_T1_B6  seq_R01_R02_t13  -1
-    x_R02_T1_B6  seq_R02_R03_t4  1
-    x_R02_T1_B6  seq_R02_R03_t5  1
-    x_R02_T1_B6  seq_R02_R03_t6  1
-    x_R02_T1_B6  seq_R02_R03_t7  1
-    x_R02_T1_B6  seq_R02_R03_t8  1
-    x_R02_T1_B6  seq_R02_R03_t9  1
-    x_R02_T1_B6  seq_R02_R03_t10  1
-    x_R02_T1_B6  seq_R02_R03_t11  1
-    x_R02_T1_B6  seq_R02_R03_t12  1
-    x_R02_T1_B6  seq_R02_R03_t13  1
-    x_R02_T1_B6  cap_T1_B2  1
+    x_R02_T1_B6  seq_R02_R01_t4  1
+    x_R02_T1_B6  seq_R02_R01_t5  1
+    x_R02_T1_B6  seq_R02_R01_t6  1
+    x_R02_T1_B6  seq_R02_R01_t7  1
+    x_R02_T1_B6  seq_R02_R01_t8  1
+    x_R02_T1_B6  seq_R02_R01_t9  1
+    x_R02_T1_B6  seq_R02_R01_t10  1
+    x_R02_T1_B6  seq_R02_R01_t11  1
+    x_R02_T1_B6  seq_R02_R01_t12  1
+    x_R02_T1_B6  seq_R02_R01_t13  1
+    x_R02_T1_B6  seq_R04_R02_t5  -1
+    x_R02_T1_B6  seq_R04_R02_t6  -1
+    x_R02_T1_B6  seq_R04_R02_t7  -1
+    x_R02_T1_B6  seq_R04_R02_t8  -1
+    x_R02_T1_B6  seq_R04_R02_t9  -1
+    x_R02_T1_B6  seq_R04_R02_t10  -1
+    x_R02_T1_B6  seq_R04_R02_t11  -1
+    x_R02_T1_B6  seq_R04_R02_t12  -1
+    x_R02_T1_B6  seq_R04_R02_t13  -1
     x_R02_T1_B6  cap_T1_B3  1
     x_R02_T1_B6  cap_T1_B4  1
     x_R02_T1_B6  cap_T1_B5  1
     x_R02_T1_B6  cap_T1_B6  1
-    x_R02_T1_A7  Obj       5337.2419223219513
+    x_R02_T1_A7  Obj       5299.9419223219511
     x_R02_T1_A7  once_R02  1
     x_R02_T1_A7  slot_T1_A7  1
-    x_R02_T1_A7  seq_R01_R02_t4  -1
-    x_R02_T1_A7  seq_R01_R02_t5  -1
-    x_R02_T1_A7  seq_R01_R02_t6  -1
-    x_R02_T1_A7  seq_R01_R02_t7  -1
-    x_R02_T1_A7  seq_R01_R02_t8  -1
-    x_R02_T1_A7  seq_R01_R02_t9  -1
-    x_R02_T1_A7  seq_R01_R02_t10  -1
-    x_R02_T1_A7  seq_R01_R02_t11  -1
-    x_R02_T1_A7  seq_R01_R02_t12  -1
-    x_R02_T1_A7  seq_R01_R02_t13  -1
-    x_R02_T1_A7  seq_R01_R02_t14  -1
-    x_R02_T1_A7  seq_R02_R03_t4  1
-    x_R02_T1_A7  seq_R02_R03_t5  1
-    x_R02_T1_A7  seq_R02_R03_t6  1
-    x_R02_T1_A7  seq_R02_R03_t7  1
-    x_R02_T1_A7  seq_R02_R03_t8  1
-    x_R02_T1_A7  seq_R02_R03_t9  1
-    x_R02_T1_A7  seq_R02_R03_t10  1
-    x_R02_T1_A7  seq_R02_R03_t11  1
-    x_R02_T1_A7  seq_R02_R03_t12  1
-    x_R02_T1_A7  seq_R02_R03_t13  1
-    x_R02_T1_A7  seq_R02_R03_t14  1
+    x_R02_T1_A7  seq_R02_R01_t4  1
+    x_R02_T1_A7  seq_R02_R01_t5  1
+    x_R02_T1_A7  seq_R02_R01_t6  1
+    x_R02_T1_A7  seq_R02_R01_t7  1
+    x_R02_T1_A7  seq_R02_R01_t8  1
+    x_R02_T1_A7  seq_R02_R01_t9  1
+    x_R02_T1_A7  seq_R02_R01_t10  1
+    x_R02_T1_A7  seq_R02_R01_t11  1
+    x_R02_T1_A7  seq_R02_R01_t12  1
+    x_R02_T1_A7  seq_R02_R01_t13  1
+    x_R02_T1_A7  seq_R02_R01_t14  1
+    x_R02_T1_A7  seq_R04_R02_t5  -1
+    x_R02_T1_A7  seq_R04_R02_t6  -1
+    x_R02_T1_A7  seq_R04_R02_t7  -1
+    x_R02_T1_A7  seq_R04_R02_t8  -1
+    x_R02_T1_A7  seq_R04_R02_t9  -1
+    x_R02_T1_A7  seq_R04_R02_t10  -1
+    x_R02_T1_A7  seq_R04_R02_t11  -1
+    x_R02_T1_A7  seq_R04_R02_t12  -1
+    x_R02_T1_A7  seq_R04_R02_t13  -1
+    x_R02_T1_A7  seq_R04_R02_t14  -1
+    x_R02_T1_A7  cap_T1_A2  1
+    x_R02_T1_A7  cap_T1_A3  1
     x_R02_T1_A7  cap_T1_A4  1
     x_R02_T1_A7  cap_T1_A5  1
     x_R02_T1_A7  cap_T1_A6  1
     x_R02_T1_A7  cap_T1_A7  1
-    x_R02_T1_B7  Obj       5737.2949167735196
+    x_R02_T1_B7  Obj       5699.9949167735194
     x_R02_T1_B7  once_R02  1
     x_R02_T1_B7  slot_T1_B7  1
-    x_R02_T1_B7  seq_R01_R02_t4  -1
-    x_R02_T1_B7  seq_R01_R02_t5  -1
-    x_R02_T1_B7  seq_R01_R02_t6  -1
-    x_R02_T1_B7  seq_R01_R02_t7  -1
-    x_R02_T1_B7  seq_R01_R02_t8  -1
-    x_R02_T1_B7  seq_R01_R02_t9  -1
-    x_R02_T1_B7  seq_R01_R02_t10  -1
-    x_R02_T1_B7  seq_R01_R02_t11  -1
-    x_R02_T1_B7  seq_R01_R02_t12  -1
-    x_R02_T1_B7  seq_R01_R02_t13  -1
-    x_R02_T1_B7  seq_R01_R02_t14  -1
-    x_R02_T1_B7  seq_R01_R02_t15  -1
-    x_R02_T1_B7  seq_R02_R03_t4  1
-    x_R02_T1_B7  seq_R02_R03_t5  1
-    x_R02_T1_B7  seq_R02_R03_t6  1
-    x_R02_T1_B7  seq_R02_R03_t7  1
-    x_R02_T1_B7  seq_R02_R03_t8  1
-    x_R02_T1_B7  seq_R02_R03_t9  1
-    x_R02_T1_B7  seq_R02_R03_t10  1
-    x_R02_T1_B7  seq_R02_R03_t11  1
-    x_R02_T1_B7  seq_R02_R03_t12  1
-    x_R02_T1_B7  seq_R02_R03_t13  1
-    x_R02_T1_B7  seq_R02_R03_t14  1
-    x_R02_T1_B7  seq_R02_R03_t15  1
-    x_R02_T1_B7  cap_T1_B2  1
+    x_R02_T1_B7  seq_R02_R01_t4  1
+    x_R02_T1_B7  seq_R02_R01_t5  1
+    x_R02_T1_B7  seq_R02_R01_t6  1
+    x_R02_T1_B7  seq_R02_R01_t7  1
+    x_R02_T1_B7  seq_R02_R01_t8  1
+    x_R02_T1_B7  seq_R02_R01_t9  1
+    x_R02_T1_B7  seq_R02_R01_t10  1
+    x_R02_T1_B7  seq_R02_R01_t11  1
+    x_R02_T1_B7  seq_R02_R01_t12  1
+    x_R02_T1_B7  seq_R02_R01_t13  1
+    x_R02_T1_B7  seq_R02_R01_t14  1
+    x_R02_T1_B7  seq_R02_R01_t15  1
+    x_R02_T1_B7  seq_R04_R02_t5  -1
+    x_R02_T1_B7  seq_R04_R02_t6  -1
+    x_R02_T1_B7  seq_R04_R02_t7  -1
+    x_R02_T1_B7  seq_R04_R02_t8  -1
+    x_R02_T1_B7  seq_R04_R02_t9  -1
+    x_R02_T1_B7  seq_R04_R02_t10  -1
+    x_R02_T1_B7  seq_R04_R02_t11  -1
+    x_R02_T1_B7  seq_R04_R02_t12  -1
+    x_R02_T1_B7  seq_R04_R02_t13  -1
+    x_R02_T1_B7  seq_R04_R02_t14  -1
+    x_R02_T1_B7  seq_R04_R02_t15  -1
     x_R02_T1_B7  cap_T1_B3  1
     x_R02_T1_B7  cap_T1_B4  1
     x_R02_T1_B7  cap_T1_B5  1
     x_R02_T1_B7  cap_T1_B6  1
     x_R02_T1_B7  cap_T1_B7  1
-    x_R02_T1_A8  Obj       6137.347911225087
+    x_R02_T1_A8  Obj       6100.0479112250869
     x_R02_T1_A8  once_R02  1
     x_R02_T1_A8  slot_T1_A8  1
-    x_R02_T1_A8  seq_R01_R02_t4  -1
-    x_R02_T1_A8  seq_R01_R02_t5  -1
-    x_R02_T1_A8  seq_R01_R02_t6  -1
-    x_R02_T1_A8  seq_R01_R02_t7  -1
-    x_R02_T1_A8  seq_R01_R02_t8  -1
-    x_R02_T1_A8  seq_R01_R02_t9  -1
-    x_R02_T1_A8  seq_R01_R02_t10  -1
-    x_R02_T1_A8  seq_R01_R02_t11  -1
-    x_R02_T1_A8  seq_R01_R02_t12  -1
-    x_R02_T1_A8  seq_R01_R02_t13  -1
-    x_R02_T1_A8  seq_R01_R02_t14  -1
-    x_R02_T1_A8  seq_R01_R02_t15  -1
-    x_R02_T1_A8  seq_R01_R02_t16  -1
-    x_R02_T1_A8  seq_R02_R03_t4  1
-    x_R02_T1_A8  seq_R02_R03_t5  1
-    x_R02_T1_A8  seq_R02_R03_t6  1
-    x_R02_T1_A8  seq_R02_R03_t7  1
-    x_R02_T1_A8  seq_R02_R03_t8  1
-    x_R02_T1_A8  seq_R02_R03_t9  1
-    x_R02_T1_A8  seq_R02_R03_t10  1
-    x_R02_T1_A8  seq_R02_R03_t11  1
-    x_R02_T1_A8  seq_R02_R03_t12  1
-    x_R02_T1_A8  seq_R02_R03_t13  1
-    x_R02_T1_A8  seq_R02_R03_t14  1
-    x_R02_T1_A8  seq_R02_R03_t15  1
-    x_R02_T1_A8  seq_R02_R03_t16  1
+    x_R02_T1_A8  seq_R02_R01_t4  1
+    x_R02_T1_A8  seq_R02_R01_t5  1
+    x_R02_T1_A8  seq_R02_R01_t6  1
+    x_R02_T1_A8  seq_R02_R01_t7  1
+    x_R02_T1_A8  seq_R02_R01_t8  1
+    x_R02_T1_A8  seq_R02_R01_t9  1
+    x_R02_T1_A8  seq_R02_R01_t10  1
+    x_R02_T1_A8  seq_R02_R01_t11  1
+    x_R02_T1_A8  seq_R02_R01_t12  1
+    x_R02_T1_A8  seq_R02_R01_t13  1
+    x_R02_T1_A8  seq_R02_R01_t14  1
+    x_R02_T1_A8  seq_R02_R01_t15  1
+    x_R02_T1_A8  seq_R02_R01_t16  1
+    x_R02_T1_A8  seq_R04_R02_t5  -1
+    x_R02_T1_A8  seq_R04_R02_t6  -1
+    x_R02_T1_A8  seq_R04_R02_t7  -1
+    x_R02_T1_A8  seq_R04_R02_t8  -1
+    x_R02_T1_A8  seq_R04_R02_t9  -1
+    x_R02_T1_A8  seq_R04_R02_t10  -1
+    x_R02_T1_A8  seq_R04_R02_t11  -1
+    x_R02_T1_A8  seq_R04_R02_t12  -1
+    x_R02_T1_A8  seq_R04_R02_t13  -1
+    x_R02_T1_A8  seq_R04_R02_t14  -1
+    x_R02_T1_A8  seq_R04_R02_t15  -1
+    x_R02_T1_A8  seq_R04_R02_t16  -1
+    x_R02_T1_A8  cap_T1_A2  1
+    x_R02_T1_A8  cap_T1_A3  1
     x_R02_T1_A8  cap_T1_A4  1
     x_R02_T1_A8  cap_T1_A5  1
     x_R02_T1_A8  cap_T1_A6  1
     x_R02_T1_A8  cap_T1_A7  1
     x_R02_T1_A8  cap_T1_A8  1
-    x_R02_T1_B8  Obj       6537.4009056766554
+    x_R02_T1_B8  Obj       6500.1009056766552
     x_R02_T1_B8  once_R02  1
     x_R02_T1_B8  slot_T1_B8  1
-    x_R02_T1_B8  seq_R01_R02_t4  -1
-    x_R02_T1_B8  seq_R01_R02_t5  -1
-    x_R02_T1_B8  seq_R01_R02_t6  -1
-    x_R02_T1_B8  seq_R01_R02_t7  -1
-    x_R02_T1_B8  seq_R01_R02_t8  -1
-    x_R02_T1_B8  seq_R01_R02_t9  -1
-    x_R02_T1_B8  seq_R01_R02_t10  -1
-    x_R02_T1_B8  seq_R01_R02_t11  -1
-    x_R02_T1_B8  seq_R01_R02_t12  -1
-    x_R02_T1_B8  seq_R01_R02_t13  -1
-    x_R02_T1_B8  seq_R01_R02_t14  -1
-    x_R02_T1_B8  seq_R01_R02_t15  -1
-    x_R02_T1_B8  seq_R01_R02_t16  -1
-    x_R02_T1_B8  seq_R01_R02_t17  -1
-    x_R02_T1_B8  seq_R02_R03_t4  1
-    x_R02_T1_B8  seq_R02_R03_t5  1
-    x_R02_T1_B8  seq_R02_R03_t6  1
-    x_R02_T1_B8  seq_R02_R03_t7  1
-    x_R02_T1_B8  seq_R02_R03_t8  1
-    x_R02_T1_B8  seq_R02_R03_t9  1
-    x_R02_T1_B8  seq_R02_R03_t10  1
-    x_R02_T1_B8  seq_R02_R03_t11  1
-    x_R02_T1_B8  seq_R02_R03_t12  1
-    x_R02_T1_B8  seq_R02_R03_t13  1
-    x_R02_T1_B8  seq_R02_R03_t14  1
-    x_R02_T1_B8  seq_R02_R03_t15  1
-    x_R02_T1_B8  seq_R02_R03_t16  1
-    x_R02_T1_B8  seq_R02_R03_t17  1
-    x_R02_T1_B8  cap_T1_B2  1
+    x_R02_T1_B8  seq_R02_R01_t4  1
+    x_R02_T1_B8  seq_R02_R01_t5  1
+    x_R02_T1_B8  seq_R02_R01_t6  1
+    x_R02_T1_B8  seq_R02_R01_t7  1
+    x_R02_T1_B8  seq_R02_R01_t8  1
+    x_R02_T1_B8  seq_R02_R01_t9  1
+    x_R02_T1_B8  seq_R02_R01_t10  1
+    x_R02_T1_B8  seq_R02_R01_t11  1
+    x_R02_T1_B8  seq_R02_R01_t12  1
+    x_R02_T1_B8  seq_R02_R01_t13  1
+    x_R02_T1_B8  seq_R02_R01_t14  1
+    x_R02_T1_B8  seq_R02_R01_t15  1
+    x_R02_T1_B8  seq_R02_R01_t16  1
+    x_R02_T1_B8  seq_R02_R01_t17  1
+    x_R02_T1_B8  seq_R04_R02_t5  -1
+    x_R02_T1_B8  seq_R04_R02_t6  -1
+    x_R02_T1_B8  seq_R04_R02_t7  -1
+    x_R02_T1_B8  seq_R04_R02_t8  -1
+    x_R02_T1_B8  seq_R04_R02_t9  -1
+    x_R02_T1_B8  seq_R04_R02_t10  -1
+    x_R02_T1_B8  seq_R04_R02_t11  -1
+    x_R02_T1_B8  seq_R04_R02_t12  -1
+    x_R02_T1_B8  seq_R04_R02_t13  -1
+    x_R02_T1_B8  seq_R04_R02_t14  -1
+    x_R02_T1_B8  seq_R04_R02_t15  -1
+    x_R02_T1_B8  seq_R04_R02_t16  -1
+    x_R02_T1_B8  seq_R04_R02_t17  -1
     x_R02_T1_B8  cap_T1_B3  1
     x_R02_T1_B8  cap_T1_B4  1
     x_R02_T1_B8  cap_T1_B5  1
     x_R02_T1_B8  cap_T1_B6  1
     x_R02_T1_B8  cap_T1_B7  1
     x_R02_T1_B8  cap_T1_B8  1
-    x_R02_T1_A9  Obj       6937.4539001282228
+    x_R02_T1_A9  Obj       6900.1539001282226
     x_R02_T1_A9  once_R02  1
     x_R02_T1_A9  slot_T1_A9  1
-    x_R02_T1_A9  seq_R01_R02_t4  -1
-    x_R02_T1_A9  seq_R01_R02_t5  -1
-    x_R02_T1_A9  seq_R01_R02_t6  -1
-    x_R02_T1_A9  seq_R01_R02_t7  -1
-    x_R02_T1_A9  seq_R01_R02_t8  -1
-    x_R02_T1_A9  seq_R01_R02_t9  -1
-    x_R02_T1_A9  seq_R01_R02_t10  -1
-    x_R02_T1_A9  seq_R01_R02_t11  -1
-    x_R02_T1_A9  seq_R01_R02_t12  -1
-    x_R02_T1_A9  seq_R01_R02_t13  -1
-    x_R02_T1_A9  seq_R01_R02_t14  -1
-    x_R02_T1_A9  seq_R01_R02_t15  -1
-    x_R02_T1_A9  seq_R01_R02_t16  -1
-    x_R02_T1_A9  seq_R01_R02_t17  -1
-    x_R02_T1_A9  seq_R01_R02_t18  -1
-    x_R02_T1_A9  seq_R02_R03_t4  1
-    x_R02_T1_A9  seq_R02_R03_t5  1
-    x_R02_T1_A9  seq_R02_R03_t6  1
-    x_R02_T1_A9  seq_R02_R03_t7  1
-    x_R02_T1_A9  seq_R02_R03_t8  1
-    x_R02_T1_A9  seq_R02_R03_t9  1
-    x_R02_T1_A9  seq_R02_R03_t10  1
-    x_R02_T1_A9  seq_R02_R03_t11  1
-    x_R02_T1_A9  seq_R02_R03_t12  1
-    x_R02_T1_A9  seq_R02_R03_t13  1
-    x_R02_T1_A9  seq_R02_R03_t14  1
-    x_R02_T1_A9  seq_R02_R03_t15  1
-    x_R02_T1_A9  seq_R02_R03_t16  1
-    x_R02_T1_A9  seq_R02_R03_t17  1
-    x_R02_T1_A9  seq_R02_R03_t18  1
+    x_R02_T1_A9  seq_R02_R01_t4  1
+    x_R02_T1_A9  seq_R02_R01_t5  1
+    x_R02_T1_A9  seq_R02_R01_t6  1
+    x_R02_T1_A9  seq_R02_R01_t7  1
+    x_R02_T1_A9  seq_R02_R01_t8  1
+    x_R02_T1_A9  seq_R02_R01_t9  1
+    x_R02_T1_A9  seq_R02_R01_t10  1
+    x_R02_T1_A9  seq_R02_R01_t11  1
+    x_R02_T1_A9  seq_R02_R01_t12  1
+    x_R02_T1_A9  seq_R02_R01_t13  1
+    x_R02_T1_A9  seq_R02_R01_t14  1
+    x_R02_T1_A9  seq_R02_R01_t15  1
+    x_R02_T1_A9  seq_R02_R01_t16  1
+    x_R02_T1_A9  seq_R02_R01_t17  1
+    x_R02_T1_A9  seq_R02_R01_t18  1
+    x_R02_T1_A9  seq_R04_R02_t5  -1
+    x_R02_T1_A9  seq_R04_R02_t6  -1
+    x_R02_T1_A9  seq_R04_R02_t7  -1
+    x_R02_T1_A9  seq_R04_R02_t8  -1
+    x_R02_T1_A9  seq_R04_R02_t9  -1
+    x_R02_T1_A9  seq_R04_R02_t10  -1
+    x_R02_T1_A9  seq_R04_R02_t11  -1
+    x_R02_T1_A9  seq_R04_R02_t12  -1
+    x_R02_T1_A9  seq_R04_R02_t13  -1
+    x_R02_T1_A9  seq_R04_R02_t14  -1
+    x_R02_T1_A9  seq_R04_R02_t15  -1
+    x_R02_T1_A9  seq_R04_R02_t16  -1
+    x_R02_T1_A9  seq_R04_R02_t17  -1
+    x_R02_T1_A9  seq_R04_R02_t18  -1
+    x_R02_T1_A9  cap_T1_A2  1
+    x_R02_T1_A9  cap_T1_A3  1
     x_R02_T1_A9  cap_T1_A4  1
     x_R02_T1_A9  cap_T1_A5  1
     x_R02_T1_A9  cap_T1_A6  1
     x_R02_T1_A9  cap_T1_A7  1
     x_R02_T1_A9  cap_T1_A8  1
     x_R02_T1_A9  cap_T1_A9  1
-    x_R03_T1_B1  Obj       936.65898335470388
+    x_R02_T1_B9  Obj       7300.206894579791
+    x_R02_T1_B9  once_R02  1
+    x_R02_T1_B9  slot_T1_B9  1
+    x_R02_T1_B9  seq_R02_R01_t4  1
+    x_R02_T1_B9  seq_R02_R01_t5  1
+    x_R02_T1_B9  seq_R02_R01_t6  1
+    x_R02_T1_B9  seq_R02_R01_t7  1
+    x_R02_T1_B9  seq_R02_R01_t8  1
+    x_R02_T1_B9  seq_R02_R01_t9  1
+    x_R02_T1_B9  seq_R02_R01_t10  1
+    x_R02_T1_B9  seq_R02_R01_t11  1
+    x_R02_T1_B9  seq_R02_R01_t12  1
+    x_R02_T1_B9  seq_R02_R01_t13  1
+    x_R02_T1_B9  seq_R02_R01_t14  1
+    x_R02_T1_B9  seq_R02_R01_t15  1
+    x_R02_T1_B9  seq_R02_R01_t16  1
+    x_R02_T1_B9  seq_R02_R01_t17  1
+    x_R02_T1_B9  seq_R02_R01_t18  1
+    x_R02_T1_B9  seq_R02_R01_t19  1
+    x_R02_T1_B9  seq_R04_R02_t5  -1
+    x_R02_T1_B9  seq_R04_R02_t6  -1
+    x_R02_T1_B9  seq_R04_R02_t7  -1
+    x_R02_T1_B9  seq_R04_R02_t8  -1
+    x_R02_T1_B9  seq_R04_R02_t9  -1
+    x_R02_T1_B9  seq_R04_R02_t10  -1
+    x_R02_T1_B9  seq_R04_R02_t11  -1
+    x_R02_T1_B9  seq_R04_R02_t12  -1
+    x_R02_T1_B9  seq_R04_R02_t13  -1
+    x_R02_T1_B9  seq_R04_R02_t14  -1
+    x_R02_T1_B9  seq_R04_R02_t15  -1
+    x_R02_T1_B9  seq_R04_R02_t16  -1
+    x_R02_T1_B9  seq_R04_R02_t17  -1
+    x_R02_T1_B9  seq_R04_R02_t18  -1
+    x_R02_T1_B9  seq_R04_R02_t19  -1
+    x_R02_T1_B9  cap_T1_B3  1
+    x_R02_T1_B9  cap_T1_B4  1
+    x_R02_T1_B9  cap_T1_B5  1
+    x_R02_T1_B9  cap_T1_B6  1
+    x_R02_T1_B9  cap_T1_B7  1
+    x_R02_T1_B9  cap_T1_B8  1
+    x_R02_T1_B9  cap_T1_B9  1
+    x_R02_T1_A10  Obj       7700.2598890313584
+    x_R02_T1_A10  once_R02  1
+    x_R02_T1_A10  slot_T1_A10  1
+    x_R02_T1_A10  seq_R02_R01_t4  1
+    x_R02_T1_A10  seq_R02_R01_t5  1
+    x_R02_T1_A10  seq_R02_R01_t6  1
+    x_R02_T1_A10  seq_R02_R01_t7  1
+    x_R02_T1_A10  seq_R02_R01_t8  1
+    x_R02_T1_A10  seq_R02_R01_t9  1
+    x_R02_T1_A10  seq_R02_R01_t10  1
+    x_R02_T1_A10  seq_R02_R01_t11  1
+    x_R02_T1_A10  seq_R02_R01_t12  1
+    x_R02_T1_A10  seq_R02_R01_t13  1
+    x_R02_T1_A10  seq_R02_R01_t14  1
+    x_R02_T1_A10  seq_R02_R01_t15  1
+    x_R02_T1_A10  seq_R02_R01_t16  1
+    x_R02_T1_A10  seq_R02_R01_t17  1
+    x_R02_T1_A10  seq_R02_R01_t18  1
+    x_R02_T1_A10  seq_R02_R01_t19  1
+    x_R02_T1_A10  seq_R02_R01_t20  1
+    x_R02_T1_A10  seq_R04_R02_t5  -1
+    x_R02_T1_A10  seq_R04_R02_t6  -1
+    x_R02_T1_A10  seq_R04_R02_t7  -1
+    x_R02_T1_A10  seq_R04_R02_t8  -1
+    x_R02_T1_A10  seq_R04_R02_t9  -1
+    x_R02_T1_A10  seq_R04_R02_t10  -1
+    x_R02_T1_A10  seq_R04_R02_t11  -1
+    x_R02_T1_A10  seq_R04_R02_t12  -1
+    x_R02_T1_A10  seq_R04_R02_t13  -1
+    x_R02_T1_A10  seq_R04_R02_t14  -1
+    x_R02_T1_A10  seq_R04_R02_t15  -1
+    x_R02_T1_A10  seq_R04_R02_t16  -1
+    x_R02_T1_A10  seq_R04_R02_t17  -1
+    x_R02_T1_A10  seq_R04_R02_t18  -1
+    x_R02_T1_A10  seq_R04_R02_t19  -1
+    x_R02_T1_A10  seq_R04_R02_t20  -1
+    x_R02_T1_A10  cap_T1_A2  1
+    x_R02_T1_A10  cap_T1_A3  1
+    x_R02_T1_A10  cap_T1_A4  1
+    x_R02_T1_A10  cap_T1_A5  1
+    x_R02_T1_A10  cap_T1_A6  1
+    x_R02_T1_A10  cap_T1_A7  1
+    x_R02_T1_A10  cap_T1_A8  1
+    x_R02_T1_A10  cap_T1_A9  1
+    x_R02_T1_A10  cap_T1_A10  1
+    x_R02_T1_B10  Obj       8100.3128834829267
+    x_R02_T1_B10  once_R02  1
+    x_R02_T1_B10  slot_T1_B10  1
+    x_R02_T1_B10  seq_R02_R01_t4  1
+    x_R02_T1_B10  seq_R02_R01_t5  1
+    x_R02_T1_B10  seq_R02_R01_t6  1
+    x_R02_T1_B10  seq_R02_R01_t7  1
+    x_R02_T1_B10  seq_R02_R01_t8  1
+    x_R02_T1_B10  seq_R02_R01_t9  1
+    x_R02_T1_B10  seq_R02_R01_t10  1
+    x_R02_T1_B10  seq_R02_R01_t11  1
+    x_R02_T1_B10  seq_R02_R01_t12  1
+    x_R02_T1_B10  seq_R02_R01_t13  1
+    x_R02_T1_B10  seq_R02_R01_t14  1
+    x_R02_T1_B10  seq_R02_R01_t15  1
+    x_R02_T1_B10  seq_R02_R01_t16  1
+    x_R02_T1_B10  seq_R02_R01_t17  1
+    x_R02_T1_B10  seq_R02_R01_t18  1
+    x_R02_T1_B10  seq_R02_R01_t19  1
+    x_R02_T1_B10  seq_R02_R01_t20  1
+    x_R02_T1_B10  seq_R02_R01_t21  1
+    x_R02_T1_B10  seq_R04_R02_t5  -1
+    x_R02_T1_B10  seq_R04_R02_t6  -1
+    x_R02_T1_B10  seq_R04_R02_t7  -1
+    x_R02_T1_B10  seq_R04_R02_t8  -1
+    x_R02_T1_B10  seq_R04_R02_t9  -1
+    x_R02_T1_B10  seq_R04_R02_t10  -1
+    x_R02_T1_B10  seq_R04_R02_t11  -1
+    x_R02_T1_B10  seq_R04_R02_t12  -1
+    x_R02_T1_B10  seq_R04_R02_t13  -1
+    x_R02_T1_B10  seq_R04_R02_t14  -1
+    x_R02_T1_B10  seq_R04_R02_t15  -1
+    x_R02_T1_B10  seq_R04_R02_t16  -1
+    x_R02_T1_B10  seq_R04_R02_t17  -1
+    x_R02_T1_B10  seq_R04_R02_t18  -1
+    x_R02_T1_B10  seq_R04_R02_t19  -1
+    x_R02_T1_B10  seq_R04_R02_t20  -1
+    x_R02_T1_B10  seq_R04_R02_t21  -1
+    x_R02_T1_B10  cap_T1_B3  1
+    x_R02_T1_B10  cap_T1_B4  1
+    x_R02_T1_B10  cap_T1_B5  1
+    x_R02_T1_B10  cap_T1_B6  1
+    x_R02_T1_B10  cap_T1_B7  1
+    x_R02_T1_B10  cap_T1_B8  1
+    x_R02_T1_B10  cap_T1_B9  1
+    x_R02_T1_B10  cap_T1_B10  1
+    x_R02_T1_A11  Obj       8500.3658779344951
+    x_R02_T1_A11  once_R02  1
+    x_R02_T1_A11  slot_T1_A11  1
+    x_R02_T1_A11  seq_R02_R01_t4  1
+    x_R02_T1_A11  seq_R02_R01_t5  1
+    x_R02_T1_A11  seq_R02_R01_t6  1
+    x_R02_T1_A11  seq_R02_R01_t7  1
+    x_R02_T1_A11  seq_R02_R01_t8  1
+    x_R02_T1_A11  seq_R02_R01_t9  1
+    x_R02_T1_A11  seq_R02_R01_t10  1
+    x_R02_T1_A11  seq_R02_R01_t11  1
+    x_R02_T1_A11  seq_R02_R01_t12  1
+    x_R02_T1_A11  seq_R02_R01_t13  1
+    x_R02_T1_A11  seq_R02_R01_t14  1
+    x_R02_T1_A11  seq_R02_R01_t15  1
+    x_R02_T1_A11  seq_R02_R01_t16  1
+    x_R02_T1_A11  seq_R02_R01_t17  1
+    x_R02_T1_A11  seq_R02_R01_t18  1
+    x_R02_T1_A11  seq_R02_R01_t19  1
+    x_R02_T1_A11  seq_R02_R01_t20  1
+    x_R02_T1_A11  seq_R02_R01_t21  1
+    x_R02_T1_A11  seq_R02_R01_t22  1
+    x_R02_T1_A11  seq_R04_R02_t5  -1
+    x_R02_T1_A11  seq_R04_R02_t6  -1
+    x_R02_T1_A11  seq_R04_R02_t7  -1
+    x_R02_T1_A11  seq_R04_R02_t8  -1
+    x_R02_T1_A11  seq_R04_R02_t9  -1
+    x_R02_T1_A11  seq_R04_R02_t10  -1
+    x_R02_T1_A11  seq_R04_R02_t11  -1
+    x_R02_T1_A11  seq_R04_R02_t12  -1
+    x_R02_T1_A11  seq_R04_R02_t13  -1
+    x_R02_T1_A11  seq_R04_R02_t14  -1
+    x_R02_T1_A11  seq_R04_R02_t15  -1
+    x_R02_T1_A11  seq_R04_R02_t16  -1
+    x_R02_T1_A11  seq_R04_R02_t17  -1
+    x_R02_T1_A11  seq_R04_R02_t18  -1
+    x_R02_T1_A11  seq_R04_R02_t19  -1
+    x_R02_T1_A11  seq_R04_R02_t20  -1
+    x_R02_T1_A11  seq_R04_R02_t21  -1
+    x_R02_T1_A11  seq_R04_R02_t22  -1
+    x_R02_T1_A11  cap_T1_A2  1
+    x_R02_T1_A11  cap_T1_A3  1
+    x_R02_T1_A11  cap_T1_A4  1
+    x_R02_T1_A11  cap_T1_A5  1
+    x_R02_T1_A11  cap_T1_A6  1
+    x_R02_T1_A11  cap_T1_A7  1
+    x_R02_T1_A11  cap_T1_A8  1
+    x_R02_T1_A11  cap_T1_A9  1
+    x_R02_T1_A11  cap_T1_A10  1
+    x_R02_T1_A11  cap_T1_A11  1
+    x_R03_T1_B1  Obj       1175.058983354704
     x_R03_T1_B1  once_R03  1
     x_R03_T1_B1  slot_T1_B1  1
-    x_R03_T1_A2  Obj       1336.7119778062718
+    x_R03_T1_A2  Obj       1575.1119778062719
     x_R03_T1_A2  once_R03  1
     x_R03_T1_A2  slot_T1_A2  1
-    x_R03_T1_A2  seq_R02_R03_t4  -1
     x_R03_T1_A2  seq_R03_R04_t4  1
-    x_R03_T1_B2  Obj       1736.7649722578396
+    x_R03_T1_A2  cap_T1_A2  1
+    x_R03_T1_B2  Obj       1975.1649722578397
     x_R03_T1_B2  once_R03  1
     x_R03_T1_B2  slot_T1_B2  1
-    x_R03_T1_B2  seq_R02_R03_t4  -1
-    x_R03_T1_B2  seq_R02_R03_t5  -1
     x_R03_T1_B2  seq_R03_R04_t4  1
     x_R03_T1_B2  seq_R03_R04_t5  1
-    x_R03_T1_B2  cap_T1_B2  1
-    x_R03_T1_A3  Obj       2136.8179667094078
+    x_R03_T1_A3  Obj       2375.2179667094078
     x_R03_T1_A3  once_R03  1
     x_R03_T1_A3  slot_T1_A3  1
-    x_R03_T1_A3  seq_R02_R03_t4  -1
-    x_R03_T1_A3  seq_R02_R03_t5  -1
-    x_R03_T1_A3  seq_R02_R03_t6  -1
     x_R03_T1_A3  seq_R03_R04_t4  1
     x_R03_T1_A3  seq_R03_R04_t5  1
     x_R03_T1_A3  seq_R03_R04_t6  1
-    x_R03_T1_B3  Obj       2536.8709611609756
+    x_R03_T1_A3  cap_T1_A2  1
+    x_R03_T1_A3  cap_T1_A3  1
+    x_R03_T1_B3  Obj       2775.2709611609757
     x_R03_T1_B3  once_R03  1
     x_R03_T1_B3  slot_T1_B3  1
-    x_R03_T1_B3  seq_R02_R03_t4  -1
-    x_R03_T1_B3  seq_R02_R03_t5  -1
-    x_R03_T1_B3  seq_R02_R03_t6  -1
-    x_R03_T1_B3  seq_R02_R03_t7  -1
     x_R03_T1_B3  seq_R03_R04_t4  1
     x_R03_T1_B3  seq_R03_R04_t5  1
     x_R03_T1_B3  seq_R03_R04_t6  1
     x_R03_T1_B3  seq_R03_R04_t7  1
-    x_R03_T1_B3  cap_T1_B2  1
     x_R03_T1_B3  cap_T1_B3  1
-    x_R03_T1_A4  Obj       2936.9239556125435
+    x_R03_T1_A4  Obj       3175.3239556125436
     x_R03_T1_A4  once_R03  1
     x_R03_T1_A4  slot_T1_A4  1
-    x_R03_T1_A4  seq_R02_R03_t4  -1
-    x_R03_T1_A4  seq_R02_R03_t5  -1
-    x_R03_T1_A4  seq_R02_R03_t6  -1
-    x_R03_T1_A4  seq_R02_R03_t7  -1
-    x_R03_T1_A4  seq_R02_R03_t8  -1
     x_R03_T1_A4  seq_R03_R04_t4  1
     x_R03_T1_A4  seq_R03_R04_t5  1
     x_R03_T1_A4  seq_R03_R04_t6  1
     x_R03_T1_A4  seq_R03_R04_t7  1
     x_R03_T1_A4  seq_R03_R04_t8  1
+    x_R03_T1_A4  cap_T1_A2  1
+    x_R03_T1_A4  cap_T1_A3  1
     x_R03_T1_A4  cap_T1_A4  1
-    x_R03_T1_B4  Obj       3336.9769500641114
+    x_R03_T1_B4  Obj       3575.3769500641115
     x_R03_T1_B4  once_R03  1
     x_R03_T1_B4  slot_T1_B4  1
-    x_R03_T1_B4  seq_R02_R03_t4  -1
-    x_R03_T1_B4  seq_R02_R03_t5  -1
-    x_R03_T1_B4  seq_R02_R03_t6  -1
-    x_R03_T1_B4  seq_R02_R03_t7  -1
-    x_R03_T1_B4  seq_R02_R03_t8  -1
-    x_R03_T1_B4  seq_R02_R03_t9  -1
     x_R03_T1_B4  seq_R03_R04_t4  1
     x_R03_T1_B4  seq_R03_R04_t5  1
     x_R03_T1_B4  seq_R03_R04_t6  1
     x_R03_T1_B4  seq_R03_R04_t7  1
     x_R03_T1_B4  seq_R03_R04_t8  1
     x_R03_T1_B4  seq_R03_R04_t9  1
-    x_R03_T1_B4  cap_T1_B2  1
     x_R03_T1_B4  cap_T1_B3  1
     x_R03_T1_B4  cap_T1_B4  1
-    x_R03_T1_A5  Obj       3737.0299445156793
+    x_R03_T1_A5  Obj       3975.4299445156794
     x_R03_T1_A5  once_R03  1
     x_R03_T1_A5  slot_T1_A5  1
-    x_R03_T1_A5  seq_R02_R03_t4  -1
-    x_R03_T1_A5  seq_R02_R03_t5  -1
-    x_R03_T1_A5  seq_R02_R03_t6  -1
-    x_R03_T1_A5  seq_R02_R03_t7  -1
-    x_R03_T1_A5  seq_R02_R03_t8  -1
-    x_R03_T1_A5  seq_R02_R03_t9  -1
-    x_R03_T1_A5  seq_R02_R03_t10  -1
     x_R03_T1_A5  seq_R03_R04_t4  1
     x_R03_T1_A5  seq_R03_R04_t5  1
     x_R03_T1_A5  seq_R03_R04_t6  1
@@ -1045,19 +1392,13 @@ COLUMNS
     x_R03_T1_A5  seq_R03_R04_t8  1
     x_R03_T1_A5  seq_R03_R04_t9  1
     x_R03_T1_A5  seq_R03_R04_t10  1
+    x_R03_T1_A5  cap_T1_A2  1
+    x_R03_T1_A5  cap_T1_A3  1
     x_R03_T1_A5  cap_T1_A4  1
     x_R03_T1_A5  cap_T1_A5  1
-    x_R03_T1_B5  Obj       4137.0829389672472
+    x_R03_T1_B5  Obj       4375.4829389672468
     x_R03_T1_B5  once_R03  1
     x_R03_T1_B5  slot_T1_B5  1
-    x_R03_T1_B5  seq_R02_R03_t4  -1
-    x_R03_T1_B5  seq_R02_R03_t5  -1
-    x_R03_T1_B5  seq_R02_R03_t6  -1
-    x_R03_T1_B5  seq_R02_R03_t7  -1
-    x_R03_T1_B5  seq_R02_R03_t8  -1
-    x_R03_T1_B5  seq_R02_R03_t9  -1
-    x_R03_T1_B5  seq_R02_R03_t10  -1
-    x_R03_T1_B5  seq_R02_R03_t11  -1
     x_R03_T1_B5  seq_R03_R04_t4  1
     x_R03_T1_B5  seq_R03_R04_t5  1
     x_R03_T1_B5  seq_R03_R04_t6  1
@@ -1066,22 +1407,12 @@ COLUMNS
     x_R03_T1_B5  seq_R03_R04_t9  1
     x_R03_T1_B5  seq_R03_R04_t10  1
     x_R03_T1_B5  seq_R03_R04_t11  1
-    x_R03_T1_B5  cap_T1_B2  1
     x_R03_T1_B5  cap_T1_B3  1
     x_R03_T1_B5  cap_T1_B4  1
     x_R03_T1_B5  cap_T1_B5  1
-    x_R03_T1_A6  Obj       4537.1359334188155
+    x_R03_T1_A6  Obj       4775.5359334188151
     x_R03_T1_A6  once_R03  1
     x_R03_T1_A6  slot_T1_A6  1
-    x_R03_T1_A6  seq_R02_R03_t4  -1
-    x_R03_T1_A6  seq_R02_R03_t5  -1
-    x_R03_T1_A6  seq_R02_R03_t6  -1
-    x_R03_T1_A6  seq_R02_R03_t7  -1
-    x_R03_T1_A6  seq_R02_R03_t8  -1
-    x_R03_T1_A6  seq_R02_R03_t9  -1
-    x_R03_T1_A6  seq_R02_R03_t10  -1
-    x_R03_T1_A6  seq_R02_R03_t11  -1
-    x_R03_T1_A6  seq_R02_R03_t12  -1
     x_R03_T1_A6  seq_R03_R04_t4  1
     x_R03_T1_A6  seq_R03_R04_t5  1
     x_R03_T1_A6  seq_R03_R04_t6  1
@@ -1091,22 +1422,14 @@ COLUMNS
     x_R03_T1_A6  seq_R03_R04_t10  1
     x_R03_T1_A6  seq_R03_R04_t11  1
     x_R03_T1_A6  seq_R03_R04_t12  1
+    x_R03_T1_A6  cap_T1_A2  1
+    x_R03_T1_A6  cap_T1_A3  1
     x_R03_T1_A6  cap_T1_A4  1
     x_R03_T1_A6  cap_T1_A5  1
     x_R03_T1_A6  cap_T1_A6  1
-    x_R03_T1_B6  Obj       4937.1889278703838
+    x_R03_T1_B6  Obj       5175.5889278703835
     x_R03_T1_B6  once_R03  1
     x_R03_T1_B6  slot_T1_B6  1
-    x_R03_T1_B6  seq_R02_R03_t4  -1
-    x_R03_T1_B6  seq_R02_R03_t5  -1
-    x_R03_T1_B6  seq_R02_R03_t6  -1
-    x_R03_T1_B6  seq_R02_R03_t7  -1
-    x_R03_T1_B6  seq_R02_R03_t8  -1
-    x_R03_T1_B6  seq_R02_R03_t9  -1
-    x_R03_T1_B6  seq_R02_R03_t10  -1
-    x_R03_T1_B6  seq_R02_R03_t11  -1
-    x_R03_T1_B6  seq_R02_R03_t12  -1
-    x_R03_T1_B6  seq_R02_R03_t13  -1
     x_R03_T1_B6  seq_R03_R04_t4  1
     x_R03_T1_B6  seq_R03_R04_t5  1
     x_R03_T1_B6  seq_R03_R04_t6  1
@@ -1117,25 +1440,13 @@ COLUMNS
     x_R03_T1_B6  seq_R03_R04_t11  1
     x_R03_T1_B6  seq_R03_R04_t12  1
     x_R03_T1_B6  seq_R03_R04_t13  1
-    x_R03_T1_B6  cap_T1_B2  1
     x_R03_T1_B6  cap_T1_B3  1
     x_R03_T1_B6  cap_T1_B4  1
     x_R03_T1_B6  cap_T1_B5  1
     x_R03_T1_B6  cap_T1_B6  1
-    x_R03_T1_A7  Obj       5337.2419223219513
+    x_R03_T1_A7  Obj       5575.6419223219509
     x_R03_T1_A7  once_R03  1
     x_R03_T1_A7  slot_T1_A7  1
-    x_R03_T1_A7  seq_R02_R03_t4  -1
-    x_R03_T1_A7  seq_R02_R03_t5  -1
-    x_R03_T1_A7  seq_R02_R03_t6  -1
-    x_R03_T1_A7  seq_R02_R03_t7  -1
-    x_R03_T1_A7  seq_R02_R03_t8  -1
-    x_R03_T1_A7  seq_R02_R03_t9  -1
-    x_R03_T1_A7  seq_R02_R03_t10  -1
-    x_R03_T1_A7  seq_R02_R03_t11  -1
-    x_R03_T1_A7  seq_R02_R03_t12  -1
-    x_R03_T1_A7  seq_R02_R03_t13  -1
-    x_R03_T1_A7  seq_R02_R03_t14  -1
     x_R03_T1_A7  seq_R03_R04_t4  1
     x_R03_T1_A7  seq_R03_R04_t5  1
     x_R03_T1_A7  seq_R03_R04_t6  1
@@ -1147,25 +1458,15 @@ COLUMNS
     x_R03_T1_A7  seq_R03_R04_t12  1
     x_R03_T1_A7  seq_R03_R04_t13  1
     x_R03_T1_A7  seq_R03_R04_t14  1
+    x_R03_T1_A7  cap_T1_A2  1
+    x_R03_T1_A7  cap_T1_A3  1
     x_R03_T1_A7  cap_T1_A4  1
     x_R03_T1_A7  cap_T1_A5  1
     x_R03_T1_A7  cap_T1_A6  1
     x_R03_T1_A7  cap_T1_A7  1
-    x_R03_T1_B7  Obj       5737.2949167735196
+    x_R03_T1_B7  Obj       5975.6949167735193
     x_R03_T1_B7  once_R03  1
     x_R03_T1_B7  slot_T1_B7  1
-    x_R03_T1_B7  seq_R02_R03_t4  -1
-    x_R03_T1_B7  seq_R02_R03_t5  -1
-    x_R03_T1_B7  seq_R02_R03_t6  -1
-    x_R03_T1_B7  seq_R02_R03_t7  -1
-    x_R03_T1_B7  seq_R02_R03_t8  -1
-    x_R03_T1_B7  seq_R02_R03_t9  -1
-    x_R03_T1_B7  seq_R02_R03_t10  -1
-    x_R03_T1_B7  seq_R02_R03_t11  -1
-    x_R03_T1_B7  seq_R02_R03_t12  -1
-    x_R03_T1_B7  seq_R02_R03_t13  -1
-    x_R03_T1_B7  seq_R02_R03_t14  -1
-    x_R03_T1_B7  seq_R02_R03_t15  -1
     x_R03_T1_B7  seq_R03_R04_t4  1
     x_R03_T1_B7  seq_R03_R04_t5  1
     x_R03_T1_B7  seq_R03_R04_t6  1
@@ -1178,28 +1479,14 @@ COLUMNS
     x_R03_T1_B7  seq_R03_R04_t13  1
     x_R03_T1_B7  seq_R03_R04_t14  1
     x_R03_T1_B7  seq_R03_R04_t15  1
-    x_R03_T1_B7  cap_T1_B2  1
     x_R03_T1_B7  cap_T1_B3  1
     x_R03_T1_B7  cap_T1_B4  1
     x_R03_T1_B7  cap_T1_B5  1
     x_R03_T1_B7  cap_T1_B6  1
     x_R03_T1_B7  cap_T1_B7  1
-    x_R03_T1_A8  Obj       6137.347911225087
+    x_R03_T1_A8  Obj       6375.7479112250867
     x_R03_T1_A8  once_R03  1
     x_R03_T1_A8  slot_T1_A8  1
-    x_R03_T1_A8  seq_R02_R03_t4  -1
-    x_R03_T1_A8  seq_R02_R03_t5  -1
-    x_R03_T1_A8  seq_R02_R03_t6  -1
-    x_R03_T1_A8  seq_R02_R03_t7  -1
-    x_R03_T1_A8  seq_R02_R03_t8  -1
-    x_R03_T1_A8  seq_R02_R03_t9  -1
-    x_R03_T1_A8  seq_R02_R03_t10  -1
-    x_R03_T1_A8  seq_R02_R03_t11  -1
-    x_R03_T1_A8  seq_R02_R03_t12  -1
-    x_R03_T1_A8  seq_R02_R03_t13  -1
-    x_R03_T1_A8  seq_R02_R03_t14  -1
-    x_R03_T1_A8  seq_R02_R03_t15  -1
-    x_R03_T1_A8  seq_R02_R03_t16  -1
     x_R03_T1_A8  seq_R03_R04_t4  1
     x_R03_T1_A8  seq_R03_R04_t5  1
     x_R03_T1_A8  seq_R03_R04_t6  1
@@ -1213,246 +1500,49 @@ COLUMNS
     x_R03_T1_A8  seq_R03_R04_t14  1
     x_R03_T1_A8  seq_R03_R04_t15  1
     x_R03_T1_A8  seq_R03_R04_t16  1
+    x_R03_T1_A8  cap_T1_A2  1
+    x_R03_T1_A8  cap_T1_A3  1
     x_R03_T1_A8  cap_T1_A4  1
     x_R03_T1_A8  cap_T1_A5  1
     x_R03_T1_A8  cap_T1_A6  1
     x_R03_T1_A8  cap_T1_A7  1
     x_R03_T1_A8  cap_T1_A8  1
-    x_R03_T1_B8  Obj       6537.4009056766554
-    x_R03_T1_B8  once_R03  1
-    x_R03_T1_B8  slot_T1_B8  1
-    x_R03_T1_B8  seq_R02_R03_t4  -1
-    x_R03_T1_B8  seq_R02_R03_t5  -1
-    x_R03_T1_B8  seq_R02_R03_t6  -1
-    x_R03_T1_B8  seq_R02_R03_t7  -1
-    x_R03_T1_B8  seq_R02_R03_t8  -1
-    x_R03_T1_B8  seq_R02_R03_t9  -1
-    x_R03_T1_B8  seq_R02_R03_t10  -1
-    x_R03_T1_B8  seq_R02_R03_t11  -1
-    x_R03_T1_B8  seq_R02_R03_t12  -1
-    x_R03_T1_B8  seq_R02_R03_t13  -1
-    x_R03_T1_B8  seq_R02_R03_t14  -1
-    x_R03_T1_B8  seq_R02_R03_t15  -1
-    x_R03_T1_B8  seq_R02_R03_t16  -1
-    x_R03_T1_B8  seq_R02_R03_t17  -1
-    x_R03_T1_B8  seq_R03_R04_t4  1
-    x_R03_T1_B8  seq_R03_R04_t5  1
-    x_R03_T1_B8  seq_R03_R04_t6  1
-    x_R03_T1_B8  seq_R03_R04_t7  1
-    x_R03_T1_B8  seq_R03_R04_t8  1
-    x_R03_T1_B8  seq_R03_R04_t9  1
-    x_R03_T1_B8  seq_R03_R04_t10  1
-    x_R03_T1_B8  seq_R03_R04_t11  1
-    x_R03_T1_B8  seq_R03_R04_t12  1
-    x_R03_T1_B8  seq_R03_R04_t13  1
-    x_R03_T1_B8  seq_R03_R04_t14  1
-    x_R03_T1_B8  seq_R03_R04_t15  1
-    x_R03_T1_B8  seq_R03_R04_t16  1
-    x_R03_T1_B8  seq_R03_R04_t17  1
-    x_R03_T1_B8  cap_T1_B2  1
-    x_R03_T1_B8  cap_T1_B3  1
-    x_R03_T1_B8  cap_T1_B4  1
-    x_R03_T1_B8  cap_T1_B5  1
-    x_R03_T1_B8  cap_T1_B6  1
-    x_R03_T1_B8  cap_T1_B7  1
-    x_R03_T1_B8  cap_T1_B8  1
-    x_R03_T1_A9  Obj       6937.4539001282228
-    x_R03_T1_A9  once_R03  1
-    x_R03_T1_A9  slot_T1_A9  1
-    x_R03_T1_A9  seq_R02_R03_t4  -1
-    x_R03_T1_A9  seq_R02_R03_t5  -1
-    x_R03_T1_A9  seq_R02_R03_t6  -1
-    x_R03_T1_A9  seq_R02_R03_t7  -1
-    x_R03_T1_A9  seq_R02_R03_t8  -1
-    x_R03_T1_A9  seq_R02_R03_t9  -1
-    x_R03_T1_A9  seq_R02_R03_t10  -1
-    x_R03_T1_A9  seq_R02_R03_t11  -1
-    x_R03_T1_A9  seq_R02_R03_t12  -1
-    x_R03_T1_A9  seq_R02_R03_t13  -1
-    x_R03_T1_A9  seq_R02_R03_t14  -1
-    x_R03_T1_A9  seq_R02_R03_t15  -1
-    x_R03_T1_A9  seq_R02_R03_t16  -1
-    x_R03_T1_A9  seq_R02_R03_t17  -1
-    x_R03_T1_A9  seq_R02_R03_t18  -1
-    x_R03_T1_A9  seq_R03_R04_t4  1
-    x_R03_T1_A9  seq_R03_R04_t5  1
-    x_R03_T1_A9  seq_R03_R04_t6  1
-    x_R03_T1_A9  seq_R03_R04_t7  1
-    x_R03_T1_A9  seq_R03_R04_t8  1
-    x_R03_T1_A9  seq_R03_R04_t9  1
-    x_R03_T1_A9  seq_R03_R04_t10  1
-    x_R03_T1_A9  seq_R03_R04_t11  1
-    x_R03_T1_A9  seq_R03_R04_t12  1
-    x_R03_T1_A9  seq_R03_R04_t13  1
-    x_R03_T1_A9  seq_R03_R04_t14  1
-    x_R03_T1_A9  seq_R03_R04_t15  1
-    x_R03_T1_A9  seq_R03_R04_t16  1
-    x_R03_T1_A9  seq_R03_R04_t17  1
-    x_R03_T1_A9  seq_R03_R04_t18  1
-    x_R03_T1_A9  cap_T1_A4  1
-    x_R03_T1_A9  cap_T1_A5  1
-    x_R03_T1_A9  cap_T1_A6  1
-    x_R03_T1_A9  cap_T1_A7  1
-    x_R03_T1_A9  cap_T1_A8  1
-    x_R03_T1_A9  cap_T1_A9  1
-    x_R03_T1_B9  Obj       7337.5068945797912
-    x_R03_T1_B9  once_R03  1
-    x_R03_T1_B9  slot_T1_B9  1
-    x_R03_T1_B9  seq_R02_R03_t4  -1
-    x_R03_T1_B9  seq_R02_R03_t5  -1
-    x_R03_T1_B9  seq_R02_R03_t6  -1
-    x_R03_T1_B9  seq_R02_R03_t7  -1
-    x_R03_T1_B9  seq_R02_R03_t8  -1
-    x_R03_T1_B9  seq_R02_R03_t9  -1
-    x_R03_T1_B9  seq_R02_R03_t10  -1
-    x_R03_T1_B9  seq_R02_R03_t11  -1
-    x_R03_T1_B9  seq_R02_R03_t12  -1
-    x_R03_T1_B9  seq_R02_R03_t13  -1
-    x_R03_T1_B9  seq_R02_R03_t14  -1
-    x_R03_T1_B9  seq_R02_R03_t15  -1
-    x_R03_T1_B9  seq_R02_R03_t16  -1
-    x_R03_T1_B9  seq_R02_R03_t17  -1
-    x_R03_T1_B9  seq_R02_R03_t18  -1
-    x_R03_T1_B9  seq_R03_R04_t4  1
-    x_R03_T1_B9  seq_R03_R04_t5  1
-    x_R03_T1_B9  seq_R03_R04_t6  1
-    x_R03_T1_B9  seq_R03_R04_t7  1
-    x_R03_T1_B9  seq_R03_R04_t8  1
-    x_R03_T1_B9  seq_R03_R04_t9  1
-    x_R03_T1_B9  seq_R03_R04_t10  1
-    x_R03_T1_B9  seq_R03_R04_t11  1
-    x_R03_T1_B9  seq_R03_R04_t12  1
-    x_R03_T1_B9  seq_R03_R04_t13  1
-    x_R03_T1_B9  seq_R03_R04_t14  1
-    x_R03_T1_B9  seq_R03_R04_t15  1
-    x_R03_T1_B9  seq_R03_R04_t16  1
-    x_R03_T1_B9  seq_R03_R04_t17  1
-    x_R03_T1_B9  seq_R03_R04_t18  1
-    x_R03_T1_B9  seq_R03_R04_t19  1
-    x_R03_T1_B9  cap_T1_B2  1
-    x_R03_T1_B9  cap_T1_B3  1
-    x_R03_T1_B9  cap_T1_B4  1
-    x_R03_T1_B9  cap_T1_B5  1
-    x_R03_T1_B9  cap_T1_B6  1
-    x_R03_T1_B9  cap_T1_B7  1
-    x_R03_T1_B9  cap_T1_B8  1
-    x_R03_T1_B9  cap_T1_B9  1
-    x_R03_T1_A10  Obj       7737.5598890313586
-    x_R03_T1_A10  once_R03  1
-    x_R03_T1_A10  slot_T1_A10  1
-    x_R03_T1_A10  seq_R02_R03_t4  -1
-    x_R03_T1_A10  seq_R02_R03_t5  -1
-    x_R03_T1_A10  seq_R02_R03_t6  -1
-    x_R03_T1_A10  seq_R02_R03_t7  -1
-    x_R03_T1_A10  seq_R02_R03_t8  -1
-    x_R03_T1_A10  seq_R02_R03_t9  -1
-    x_R03_T1_A10  seq_R02_R03_t10  -1
-    x_R03_T1_A10  seq_R02_R03_t11  -1
-    x_R03_T1_A10  seq_R02_R03_t12  -1
-    x_R03_T1_A10  seq_R02_R03_t13  -1
-    x_R03_T1_A10  seq_R02_R03_t14  -1
-    x_R03_T1_A10  seq_R02_R03_t15  -1
-    x_R03_T1_A10  seq_R02_R03_t16  -1
-    x_R03_T1_A10  seq_R02_R03_t17  -1
-    x_R03_T1_A10  seq_R02_R03_t18  -1
-    x_R03_T1_A10  seq_R03_R04_t4  1
-    x_R03_T1_A10  seq_R03_R04_t5  1
-    x_R03_T1_A10  seq_R03_R04_t6  1
-    x_R03_T1_A10  seq_R03_R04_t7  1
-    x_R03_T1_A10  seq_R03_R04_t8  1
-    x_R03_T1_A10  seq_R03_R04_t9  1
-    x_R03_T1_A10  seq_R03_R04_t10  1
-    x_R03_T1_A10  seq_R03_R04_t11  1
-    x_R03_T1_A10  seq_R03_R04_t12  1
-    x_R03_T1_A10  seq_R03_R04_t13  1
-    x_R03_T1_A10  seq_R03_R04_t14  1
-    x_R03_T1_A10  seq_R03_R04_t15  1
-    x_R03_T1_A10  seq_R03_R04_t16  1
-    x_R03_T1_A10  seq_R03_R04_t17  1
-    x_R03_T1_A10  seq_R03_R04_t18  1
-    x_R03_T1_A10  seq_R03_R04_t19  1
-    x_R03_T1_A10  seq_R03_R04_t20  1
-    x_R03_T1_A10  cap_T1_A4  1
-    x_R03_T1_A10  cap_T1_A5  1
-    x_R03_T1_A10  cap_T1_A6  1
-    x_R03_T1_A10  cap_T1_A7  1
-    x_R03_T1_A10  cap_T1_A8  1
-    x_R03_T1_A10  cap_T1_A9  1
-    x_R03_T1_A10  cap_T1_A10  1
-    x_R03_T1_B10  Obj       8137.6128834829269
-    x_R03_T1_B10  once_R03  1
-    x_R03_T1_B10  slot_T1_B10  1
-    x_R03_T1_B10  seq_R02_R03_t4  -1
-    x_R03_T1_B10  seq_R02_R03_t5  -1
-    x_R03_T1_B10  seq_R02_R03_t6  -1
-    x_R03_T1_B10  seq_R02_R03_t7  -1
-    x_R03_T1_B10  seq_R02_R03_t8  -1
-    x_R03_T1_B10  seq_R02_R03_t9  -1
-    x_R03_T1_B10  seq_R02_R03_t10  -1
-    x_R03_T1_B10  seq_R02_R03_t11  -1
-    x_R03_T1_B10  seq_R02_R03_t12  -1
-    x_R03_T1_B10  seq_R02_R03_t13  -1
-    x_R03_T1_B10  seq_R02_R03_t14  -1
-    x_R03_T1_B10  seq_R02_R03_t15  -1
-    x_R03_T1_B10  seq_R02_R03_t16  -1
-    x_R03_T1_B10  seq_R02_R03_t17  -1
-    x_R03_T1_B10  seq_R02_R03_t18  -1
-    x_R03_T1_B10  seq_R03_R04_t4  1
-    x_R03_T1_B10  seq_R03_R04_t5  1
-    x_R03_T1_B10  seq_R03_R04_t6  1
-    x_R03_T1_B10  seq_R03_R04_t7  1
-    x_R03_T1_B10  seq_R03_R04_t8  1
-    x_R03_T1_B10  seq_R03_R04_t9  1
-    x_R03_T1_B10  seq_R03_R04_t10  1
-    x_R03_T1_B10  seq_R03_R04_t11  1
-    x_R03_T1_B10  seq_R03_R04_t12  1
-    x_R03_T1_B10  seq_R03_R04_t13  1
-    x_R03_T1_B10  seq_R03_R04_t14  1
-    x_R03_T1_B10  seq_R03_R04_t15  1
-    x_R03_T1_B10  seq_R03_R04_t16  1
-    x_R03_T1_B10  seq_R03_R04_t17  1
-    x_R03_T1_B10  seq_R03_R04_t18  1
-    x_R03_T1_B10  seq_R03_R04_t19  1
-    x_R03_T1_B10  seq_R03_R04_t20  1
-    x_R03_T1_B10  seq_R03_R04_t21  1
-    x_R03_T1_B10  cap_T1_B2  1
-    x_R03_T1_B10  cap_T1_B3  1
-    x_R03_T1_B10  cap_T1_B4  1
-    x_R03_T1_B10  cap_T1_B5  1
-    x_R03_T1_B10  cap_T1_B6  1
-    x_R03_T1_B10  cap_T1_B7  1
-    x_R03_T1_B10  cap_T1_B8  1
-    x_R03_T1_B10  cap_T1_B9  1
-    x_R03_T1_B10  cap_T1_B10  1
-    x_R04_T1_B1  Obj       936.65898335470388
+    x_R04_T1_B1  Obj       1175.058983354704
     x_R04_T1_B1  once_R04  1
     x_R04_T1_B1  slot_T1_B1  1
-    x_R04_T1_A2  Obj       1336.7119778062718
+    x_R04_T1_A2  Obj       1575.1119778062719
     x_R04_T1_A2  once_R04  1
     x_R04_T1_A2  slot_T1_A2  1
     x_R04_T1_A2  seq_R03_R04_t4  -1
-    x_R04_T1_B2  Obj       1736.7649722578396
+    x_R04_T1_A2  cap_T1_A2  1
+    x_R04_T1_B2  Obj       1975.1649722578397
     x_R04_T1_B2  once_R04  1
     x_R04_T1_B2  slot_T1_B2  1
     x_R04_T1_B2  seq_R03_R04_t4  -1
     x_R04_T1_B2  seq_R03_R04_t5  -1
-    x_R04_T1_B2  cap_T1_B2  1
-    x_R04_T1_A3  Obj       2136.8179667094078
+    x_R04_T1_B2  seq_R04_R02_t5  1
+    x_R04_T1_A3  Obj       2375.2179667094078
     x_R04_T1_A3  once_R04  1
     x_R04_T1_A3  slot_T1_A3  1
     x_R04_T1_A3  seq_R03_R04_t4  -1
     x_R04_T1_A3  seq_R03_R04_t5  -1
     x_R04_T1_A3  seq_R03_R04_t6  -1
-    x_R04_T1_B3  Obj       2536.8709611609756
+    x_R04_T1_A3  seq_R04_R02_t5  1
+    x_R04_T1_A3  seq_R04_R02_t6  1
+    x_R04_T1_A3  cap_T1_A2  1
+    x_R04_T1_A3  cap_T1_A3  1
+    x_R04_T1_B3  Obj       2775.2709611609757
     x_R04_T1_B3  once_R04  1
     x_R04_T1_B3  slot_T1_B3  1
     x_R04_T1_B3  seq_R03_R04_t4  -1
     x_R04_T1_B3  seq_R03_R04_t5  -1
     x_R04_T1_B3  seq_R03_R04_t6  -1
     x_R04_T1_B3  seq_R03_R04_t7  -1
-    x_R04_T1_B3  cap_T1_B2  1
+    x_R04_T1_B3  seq_R04_R02_t5  1
+    x_R04_T1_B3  seq_R04_R02_t6  1
+    x_R04_T1_B3  seq_R04_R02_t7  1
     x_R04_T1_B3  cap_T1_B3  1
-    x_R04_T1_A4  Obj       2936.9239556125435
+    x_R04_T1_A4  Obj       3175.3239556125436
     x_R04_T1_A4  once_R04  1
     x_R04_T1_A4  slot_T1_A4  1
     x_R04_T1_A4  seq_R03_R04_t4  -1
@@ -1460,8 +1550,14 @@ COLUMNS
     x_R04_T1_A4  seq_R03_R04_t6  -1
     x_R04_T1_A4  seq_R03_R04_t7  -1
     x_R04_T1_A4  seq_R03_R04_t8  -1
+    x_R04_T1_A4  seq_R04_R02_t5  1
+    x_R04_T1_A4  seq_R04_R02_t6  1
+    x_R04_T1_A4  seq_R04_R02_t7  1
+    x_R04_T1_A4  seq_R04_R02_t8  1
+    x_R04_T1_A4  cap_T1_A2  1
+    x_R04_T1_A4  cap_T1_A3  1
     x_R04_T1_A4  cap_T1_A4  1
-    x_R04_T1_B4  Obj       3336.9769500641114
+    x_R04_T1_B4  Obj       3575.3769500641115
     x_R04_T1_B4  once_R04  1
     x_R04_T1_B4  slot_T1_B4  1
     x_R04_T1_B4  seq_R03_R04_t4  -1
@@ -1470,10 +1566,14 @@ COLUMNS
     x_R04_T1_B4  seq_R03_R04_t7  -1
     x_R04_T1_B4  seq_R03_R04_t8  -1
     x_R04_T1_B4  seq_R03_R04_t9  -1
-    x_R04_T1_B4  cap_T1_B2  1
+    x_R04_T1_B4  seq_R04_R02_t5  1
+    x_R04_T1_B4  seq_R04_R02_t6  1
+    x_R04_T1_B4  seq_R04_R02_t7  1
+    x_R04_T1_B4  seq_R04_R02_t8  1
+    x_R04_T1_B4  seq_R04_R02_t9  1
     x_R04_T1_B4  cap_T1_B3  1
     x_R04_T1_B4  cap_T1_B4  1
-    x_R04_T1_A5  Obj       3737.0299445156793
+    x_R04_T1_A5  Obj       3975.4299445156794
     x_R04_T1_A5  once_R04  1
     x_R04_T1_A5  slot_T1_A5  1
     x_R04_T1_A5  seq_R03_R04_t4  -1
@@ -1483,9 +1583,17 @@ COLUMNS
     x_R04_T1_A5  seq_R03_R04_t8  -1
     x_R04_T1_A5  seq_R03_R04_t9  -1
     x_R04_T1_A5  seq_R03_R04_t10  -1
+    x_R04_T1_A5  seq_R04_R02_t5  1
+    x_R04_T1_A5  seq_R04_R02_t6  1
+    x_R04_T1_A5  seq_R04_R02_t7  1
+    x_R04_T1_A5  seq_R04_R02_t8  1
+    x_R04_T1_A5  seq_R04_R02_t9  1
+    x_R04_T1_A5  seq_R04_R02_t10  1
+    x_R04_T1_A5  cap_T1_A2  1
+    x_R04_T1_A5  cap_T1_A3  1
     x_R04_T1_A5  cap_T1_A4  1
     x_R04_T1_A5  cap_T1_A5  1
-    x_R04_T1_B5  Obj       4137.0829389672472
+    x_R04_T1_B5  Obj       4375.4829389672468
     x_R04_T1_B5  once_R04  1
     x_R04_T1_B5  slot_T1_B5  1
     x_R04_T1_B5  seq_R03_R04_t4  -1
@@ -1496,11 +1604,17 @@ COLUMNS
     x_R04_T1_B5  seq_R03_R04_t9  -1
     x_R04_T1_B5  seq_R03_R04_t10  -1
     x_R04_T1_B5  seq_R03_R04_t11  -1
-    x_R04_T1_B5  cap_T1_B2  1
+    x_R04_T1_B5  seq_R04_R02_t5  1
+    x_R04_T1_B5  seq_R04_R02_t6  1
+    x_R04_T1_B5  seq_R04_R02_t7  1
+    x_R04_T1_B5  seq_R04_R02_t8  1
+    x_R04_T1_B5  seq_R04_R02_t9  1
+    x_R04_T1_B5  seq_R04_R02_t10  1
+    x_R04_T1_B5  seq_R04_R02_t11  1
     x_R04_T1_B5  cap_T1_B3  1
     x_R04_T1_B5  cap_T1_B4  1
     x_R04_T1_B5  cap_T1_B5  1
-    x_R04_T1_A6  Obj       4537.1359334188155
+    x_R04_T1_A6  Obj       4775.5359334188151
     x_R04_T1_A6  once_R04  1
     x_R04_T1_A6  slot_T1_A6  1
     x_R04_T1_A6  seq_R03_R04_t4  -1
@@ -1512,11 +1626,20 @@ COLUMNS
     x_R04_T1_A6  seq_R03_R04_t10  -1
     x_R04_T1_A6  seq_R03_R04_t11  -1
     x_R04_T1_A6  seq_R03_R04_t12  -1
-    x_R04_T1_A6  seq_R04_R08_t12  1
+    x_R04_T1_A6  seq_R04_R02_t5  1
+    x_R04_T1_A6  seq_R04_R02_t6  1
+    x_R04_T1_A6  seq_R04_R02_t7  1
+    x_R04_T1_A6  seq_R04_R02_t8  1
+    x_R04_T1_A6  seq_R04_R02_t9  1
+    x_R04_T1_A6  seq_R04_R02_t10  1
+    x_R04_T1_A6  seq_R04_R02_t11  1
+    x_R04_T1_A6  seq_R04_R02_t12  1
+    x_R04_T1_A6  cap_T1_A2  1
+    x_R04_T1_A6  cap_T1_A3  1
     x_R04_T1_A6  cap_T1_A4  1
     x_R04_T1_A6  cap_T1_A5  1
     x_R04_T1_A6  cap_T1_A6  1
-    x_R04_T1_B6  Obj       4937.1889278703838
+    x_R04_T1_B6  Obj       5175.5889278703835
     x_R04_T1_B6  once_R04  1
     x_R04_T1_B6  slot_T1_B6  1
     x_R04_T1_B6  seq_R03_R04_t4  -1
@@ -1529,14 +1652,20 @@ COLUMNS
     x_R04_T1_B6  seq_R03_R04_t11  -1
     x_R04_T1_B6  seq_R03_R04_t12  -1
     x_R04_T1_B6  seq_R03_R04_t13  -1
-    x_R04_T1_B6  seq_R04_R08_t12  1
-    x_R04_T1_B6  seq_R04_R08_t13  1
-    x_R04_T1_B6  cap_T1_B2  1
+    x_R04_T1_B6  seq_R04_R02_t5  1
+    x_R04_T1_B6  seq_R04_R02_t6  1
+    x_R04_T1_B6  seq_R04_R02_t7  1
+    x_R04_T1_B6  seq_R04_R02_t8  1
+    x_R04_T1_B6  seq_R04_R02_t9  1
+    x_R04_T1_B6  seq_R04_R02_t10  1
+    x_R04_T1_B6  seq_R04_R02_t11  1
+    x_R04_T1_B6  seq_R04_R02_t12  1
+    x_R04_T1_B6  seq_R04_R02_t13  1
     x_R04_T1_B6  cap_T1_B3  1
     x_R04_T1_B6  cap_T1_B4  1
     x_R04_T1_B6  cap_T1_B5  1
     x_R04_T1_B6  cap_T1_B6  1
-    x_R04_T1_A7  Obj       5337.2419223219513
+    x_R04_T1_A7  Obj       5575.6419223219509
     x_R04_T1_A7  once_R04  1
     x_R04_T1_A7  slot_T1_A7  1
     x_R04_T1_A7  seq_R03_R04_t4  -1
@@ -1550,14 +1679,23 @@ COLUMNS
     x_R04_T1_A7  seq_R03_R04_t12  -1
     x_R04_T1_A7  seq_R03_R04_t13  -1
     x_R04_T1_A7  seq_R03_R04_t14  -1
-    x_R04_T1_A7  seq_R04_R08_t12  1
-    x_R04_T1_A7  seq_R04_R08_t13  1
-    x_R04_T1_A7  seq_R04_R08_t14  1
+    x_R04_T1_A7  seq_R04_R02_t5  1
+    x_R04_T1_A7  seq_R04_R02_t6  1
+    x_R04_T1_A7  seq_R04_R02_t7  1
+    x_R04_T1_A7  seq_R04_R02_t8  1
+    x_R04_T1_A7  seq_R04_R02_t9  1
+    x_R04_T1_A7  seq_R04_R02_t10  1
+    x_R04_T1_A7  seq_R04_R02_t11  1
+    x_R04_T1_A7  seq_R04_R02_t12  1
+    x_R04_T1_A7  seq_R04_R02_t13  1
+    x_R04_T1_A7  seq_R04_R02_t14  1
+    x_R04_T1_A7  cap_T1_A2  1
+    x_R04_T1_A7  cap_T1_A3  1
     x_R04_T1_A7  cap_T1_A4  1
     x_R04_T1_A7  cap_T1_A5  1
     x_R04_T1_A7  cap_T1_A6  1
     x_R04_T1_A7  cap_T1_A7  1
-    x_R04_T1_B7  Obj       5737.2949167735196
+    x_R04_T1_B7  Obj       5975.6949167735193
     x_R04_T1_B7  once_R04  1
     x_R04_T1_B7  slot_T1_B7  1
     x_R04_T1_B7  seq_R03_R04_t4  -1
@@ -1572,17 +1710,23 @@ COLUMNS
     x_R04_T1_B7  seq_R03_R04_t13  -1
     x_R04_T1_B7  seq_R03_R04_t14  -1
     x_R04_T1_B7  seq_R03_R04_t15  -1
-    x_R04_T1_B7  seq_R04_R08_t12  1
-    x_R04_T1_B7  seq_R04_R08_t13  1
-    x_R04_T1_B7  seq_R04_R08_t14  1
-    x_R04_T1_B7  seq_R04_R08_t15  1
-    x_R04_T1_B7  cap_T1_B2  1
+    x_R04_T1_B7  seq_R04_R02_t5  1
+    x_R04_T1_B7  seq_R04_R02_t6  1
+    x_R04_T1_B7  seq_R04_R02_t7  1
+    x_R04_T1_B7  seq_R04_R02_t8  1
+    x_R04_T1_B7  seq_R04_R02_t9  1
+    x_R04_T1_B7  seq_R04_R02_t10  1
+    x_R04_T1_B7  seq_R04_R02_t11  1
+    x_R04_T1_B7  seq_R04_R02_t12  1
+    x_R04_T1_B7  seq_R04_R02_t13  1
+    x_R04_T1_B7  seq_R04_R02_t14  1
+    x_R04_T1_B7  seq_R04_R02_t15  1
     x_R04_T1_B7  cap_T1_B3  1
     x_R04_T1_B7  cap_T1_B4  1
     x_R04_T1_B7  cap_T1_B5  1
     x_R04_T1_B7  cap_T1_B6  1
     x_R04_T1_B7  cap_T1_B7  1
-    x_R04_T1_A8  Obj       6137.347911225087
+    x_R04_T1_A8  Obj       6375.7479112250867
     x_R04_T1_A8  once_R04  1
     x_R04_T1_A8  slot_T1_A8  1
     x_R04_T1_A8  seq_R03_R04_t4  -1
@@ -1598,17 +1742,26 @@ COLUMNS
     x_R04_T1_A8  seq_R03_R04_t14  -1
     x_R04_T1_A8  seq_R03_R04_t15  -1
     x_R04_T1_A8  seq_R03_R04_t16  -1
-    x_R04_T1_A8  seq_R04_R08_t12  1
-    x_R04_T1_A8  seq_R04_R08_t13  1
-    x_R04_T1_A8  seq_R04_R08_t14  1
-    x_R04_T1_A8  seq_R04_R08_t15  1
-    x_R04_T1_A8  seq_R04_R08_t16  1
+    x_R04_T1_A8  seq_R04_R02_t5  1
+    x_R04_T1_A8  seq_R04_R02_t6  1
+    x_R04_T1_A8  seq_R04_R02_t7  1
+    x_R04_T1_A8  seq_R04_R02_t8  1
+    x_R04_T1_A8  seq_R04_R02_t9  1
+    x_R04_T1_A8  seq_R04_R02_t10  1
+    x_R04_T1_A8  seq_R04_R02_t11  1
+    x_R04_T1_A8  seq_R04_R02_t12  1
+    x_R04_T1_A8  seq_R04_R02_t13  1
+    x_R04_T1_A8  seq_R04_R02_t14  1
+    x_R04_T1_A8  seq_R04_R02_t15  1
+    x_R04_T1_A8  seq_R04_R02_t16  1
+    x_R04_T1_A8  cap_T1_A2  1
+    x_R04_T1_A8  cap_T1_A3  1
     x_R04_T1_A8  cap_T1_A4  1
     x_R04_T1_A8  cap_T1_A5  1
     x_R04_T1_A8  cap_T1_A6  1
     x_R04_T1_A8  cap_T1_A7  1
     x_R04_T1_A8  cap_T1_A8  1
-    x_R04_T1_B8  Obj       6537.4009056766554
+    x_R04_T1_B8  Obj       6775.800905676655
     x_R04_T1_B8  once_R04  1
     x_R04_T1_B8  slot_T1_B8  1
     x_R04_T1_B8  seq_R03_R04_t4  -1
@@ -1624,21 +1777,26 @@ COLUMNS
     x_R04_T1_B8  seq_R03_R04_t14  -1
     x_R04_T1_B8  seq_R03_R04_t15  -1
     x_R04_T1_B8  seq_R03_R04_t16  -1
-    x_R04_T1_B8  seq_R03_R04_t17  -1
-    x_R04_T1_B8  seq_R04_R08_t12  1
-    x_R04_T1_B8  seq_R04_R08_t13  1
-    x_R04_T1_B8  seq_R04_R08_t14  1
-    x_R04_T1_B8  seq_R04_R08_t15  1
-    x_R04_T1_B8  seq_R04_R08_t16  1
-    x_R04_T1_B8  seq_R04_R08_t17  1
-    x_R04_T1_B8  cap_T1_B2  1
+    x_R04_T1_B8  seq_R04_R02_t5  1
+    x_R04_T1_B8  seq_R04_R02_t6  1
+    x_R04_T1_B8  seq_R04_R02_t7  1
+    x_R04_T1_B8  seq_R04_R02_t8  1
+    x_R04_T1_B8  seq_R04_R02_t9  1
+    x_R04_T1_B8  seq_R04_R02_t10  1
+    x_R04_T1_B8  seq_R04_R02_t11  1
+    x_R04_T1_B8  seq_R04_R02_t12  1
+    x_R04_T1_B8  seq_R04_R02_t13  1
+    x_R04_T1_B8  seq_R04_R02_t14  1
+    x_R04_T1_B8  seq_R04_R02_t15  1
+    x_R04_T1_B8  seq_R04_R02_t16  1
+    x_R04_T1_B8  seq_R04_R02_t17  1
     x_R04_T1_B8  cap_T1_B3  1
     x_R04_T1_B8  cap_T1_B4  1
     x_R04_T1_B8  cap_T1_B5  1
     x_R04_T1_B8  cap_T1_B6  1
     x_R04_T1_B8  cap_T1_B7  1
     x_R04_T1_B8  cap_T1_B8  1
-    x_R04_T1_A9  Obj       6937.4539001282228
+    x_R04_T1_A9  Obj       7175.8539001282224
     x_R04_T1_A9  once_R04  1
     x_R04_T1_A9  slot_T1_A9  1
     x_R04_T1_A9  seq_R03_R04_t4  -1
@@ -1654,22 +1812,29 @@ COLUMNS
     x_R04_T1_A9  seq_R03_R04_t14  -1
     x_R04_T1_A9  seq_R03_R04_t15  -1
     x_R04_T1_A9  seq_R03_R04_t16  -1
-    x_R04_T1_A9  seq_R03_R04_t17  -1
-    x_R04_T1_A9  seq_R03_R04_t18  -1
-    x_R04_T1_A9  seq_R04_R08_t12  1
-    x_R04_T1_A9  seq_R04_R08_t13  1
-    x_R04_T1_A9  seq_R04_R08_t14  1
-    x_R04_T1_A9  seq_R04_R08_t15  1
-    x_R04_T1_A9  seq_R04_R08_t16  1
-    x_R04_T1_A9  seq_R04_R08_t17  1
-    x_R04_T1_A9  seq_R04_R08_t18  1
+    x_R04_T1_A9  seq_R04_R02_t5  1
+    x_R04_T1_A9  seq_R04_R02_t6  1
+    x_R04_T1_A9  seq_R04_R02_t7  1
+    x_R04_T1_A9  seq_R04_R02_t8  1
+    x_R04_T1_A9  seq_R04_R02_t9  1
+    x_R04_T1_A9  seq_R04_R02_t10  1
+    x_R04_T1_A9  seq_R04_R02_t11  1
+    x_R04_T1_A9  seq_R04_R02_t12  1
+    x_R04_T1_A9  seq_R04_R02_t13  1
+    x_R04_T1_A9  seq_R04_R02_t14  1
+    x_R04_T1_A9  seq_R04_R02_t15  1
+    x_R04_T1_A9  seq_R04_R02_t16  1
+    x_R04_T1_A9  seq_R04_R02_t17  1
+    x_R04_T1_A9  seq_R04_R02_t18  1
+    x_R04_T1_A9  cap_T1_A2  1
+    x_R04_T1_A9  cap_T1_A3  1
     x_R04_T1_A9  cap_T1_A4  1
     x_R04_T1_A9  cap_T1_A5  1
     x_R04_T1_A9  cap_T1_A6  1
     x_R04_T1_A9  cap_T1_A7  1
     x_R04_T1_A9  cap_T1_A8  1
     x_R04_T1_A9  cap_T1_A9  1
-    x_R04_T1_B9  Obj       7337.5068945797912
+    x_R04_T1_B9  Obj       7575.9068945797908
     x_R04_T1_B9  once_R04  1
     x_R04_T1_B9  slot_T1_B9  1
     x_R04_T1_B9  seq_R03_R04_t4  -1
@@ -1685,18 +1850,21 @@ COLUMNS
     x_R04_T1_B9  seq_R03_R04_t14  -1
     x_R04_T1_B9  seq_R03_R04_t15  -1
     x_R04_T1_B9  seq_R03_R04_t16  -1
-    x_R04_T1_B9  seq_R03_R04_t17  -1
-    x_R04_T1_B9  seq_R03_R04_t18  -1
-    x_R04_T1_B9  seq_R03_R04_t19  -1
-    x_R04_T1_B9  seq_R04_R08_t12  1
-    x_R04_T1_B9  seq_R04_R08_t13  1
-    x_R04_T1_B9  seq_R04_R08_t14  1
-    x_R04_T1_B9  seq_R04_R08_t15  1
-    x_R04_T1_B9  seq_R04_R08_t16  1
-    x_R04_T1_B9  seq_R04_R08_t17  1
-    x_R04_T1_B9  seq_R04_R08_t18  1
-    x_R04_T1_B9  seq_R04_R08_t19  1
-    x_R04_T1_B9  cap_T1_B2  1
+    x_R04_T1_B9  seq_R04_R02_t5  1
+    x_R04_T1_B9  seq_R04_R02_t6  1
+    x_R04_T1_B9  seq_R04_R02_t7  1
+    x_R04_T1_B9  seq_R04_R02_t8  1
+    x_R04_T1_B9  seq_R04_R02_t9  1
+    x_R04_T1_B9  seq_R04_R02_t10  1
+    x_R04_T1_B9  seq_R04_R02_t11  1
+    x_R04_T1_B9  seq_R04_R02_t12  1
+    x_R04_T1_B9  seq_R04_R02_t13  1
+    x_R04_T1_B9  seq_R04_R02_t14  1
+    x_R04_T1_B9  seq_R04_R02_t15  1
+    x_R04_T1_B9  seq_R04_R02_t16  1
+    x_R04_T1_B9  seq_R04_R02_t17  1
+    x_R04_T1_B9  seq_R04_R02_t18  1
+    x_R04_T1_B9  seq_R04_R02_t19  1
     x_R04_T1_B9  cap_T1_B3  1
     x_R04_T1_B9  cap_T1_B4  1
     x_R04_T1_B9  cap_T1_B5  1
@@ -1704,7 +1872,7 @@ COLUMNS
     x_R04_T1_B9  cap_T1_B7  1
     x_R04_T1_B9  cap_T1_B8  1
     x_R04_T1_B9  cap_T1_B9  1
-    x_R04_T1_A10  Obj       7737.5598890313586
+    x_R04_T1_A10  Obj       7975.9598890313582
     x_R04_T1_A10  once_R04  1
     x_R04_T1_A10  slot_T1_A10  1
     x_R04_T1_A10  seq_R03_R04_t4  -1
@@ -1720,19 +1888,24 @@ COLUMNS
     x_R04_T1_A10  seq_R03_R04_t14  -1
     x_R04_T1_A10  seq_R03_R04_t15  -1
     x_R04_T1_A10  seq_R03_R04_t16  -1
-    x_R04_T1_A10  seq_R03_R04_t17  -1
-    x_R04_T1_A10  seq_R03_R04_t18  -1
-    x_R04_T1_A10  seq_R03_R04_t19  -1
-    x_R04_T1_A10  seq_R03_R04_t20  -1
-    x_R04_T1_A10  seq_R04_R08_t12  1
-    x_R04_T1_A10  seq_R04_R08_t13  1
-    x_R04_T1_A10  seq_R04_R08_t14  1
-    x_R04_T1_A10  seq_R04_R08_t15  1
-    x_R04_T1_A10  seq_R04_R08_t16  1
-    x_R04_T1_A10  seq_R04_R08_t17  1
-    x_R04_T1_A10  seq_R04_R08_t18  1
-    x_R04_T1_A10  seq_R04_R08_t19  1
-    x_R04_T1_A10  seq_R04_R08_t20  1
+    x_R04_T1_A10  seq_R04_R02_t5  1
+    x_R04_T1_A10  seq_R04_R02_t6  1
+    x_R04_T1_A10  seq_R04_R02_t7  1
+    x_R04_T1_A10  seq_R04_R02_t8  1
+    x_R04_T1_A10  seq_R04_R02_t9  1
+    x_R04_T1_A10  seq_R04_R02_t10  1
+    x_R04_T1_A10  seq_R04_R02_t11  1
+    x_R04_T1_A10  seq_R04_R02_t12  1
+    x_R04_T1_A10  seq_R04_R02_t13  1
+    x_R04_T1_A10  seq_R04_R02_t14  1
+    x_R04_T1_A10  seq_R04_R02_t15  1
+    x_R04_T1_A10  seq_R04_R02_t16  1
+    x_R04_T1_A10  seq_R04_R02_t17  1
+    x_R04_T1_A10  seq_R04_R02_t18  1
+    x_R04_T1_A10  seq_R04_R02_t19  1
+    x_R04_T1_A10  seq_R04_R02_t20  1
+    x_R04_T1_A10  cap_T1_A2  1
+    x_R04_T1_A10  cap_T1_A3  1
     x_R04_T1_A10  cap_T1_A4  1
     x_R04_T1_A10  cap_T1_A5  1
     x_R04_T1_A10  cap_T1_A6  1
@@ -1740,7 +1913,7 @@ COLUMNS
     x_R04_T1_A10  cap_T1_A8  1
     x_R04_T1_A10  cap_T1_A9  1
     x_R04_T1_A10  cap_T1_A10  1
-    x_R04_T1_B10  Obj       8137.6128834829269
+    x_R04_T1_B10  Obj       8376.0128834829266
     x_R04_T1_B10  once_R04  1
     x_R04_T1_B10  slot_T1_B10  1
     x_R04_T1_B10  seq_R03_R04_t4  -1
@@ -1756,22 +1929,23 @@ COLUMNS
     x_R04_T1_B10  seq_R03_R04_t14  -1
     x_R04_T1_B10  seq_R03_R04_t15  -1
     x_R04_T1_B10  seq_R03_R04_t16  -1
-    x_R04_T1_B10  seq_R03_R04_t17  -1
-    x_R04_T1_B10  seq_R03_R04_t18  -1
-    x_R04_T1_B10  seq_R03_R04_t19  -1
-    x_R04_T1_B10  seq_R03_R04_t20  -1
-    x_R04_T1_B10  seq_R03_R04_t21  -1
-    x_R04_T1_B10  seq_R04_R08_t12  1
-    x_R04_T1_B10  seq_R04_R08_t13  1
-    x_R04_T1_B10  seq_R04_R08_t14  1
-    x_R04_T1_B10  seq_R04_R08_t15  1
-    x_R04_T1_B10  seq_R04_R08_t16  1
-    x_R04_T1_B10  seq_R04_R08_t17  1
-    x_R04_T1_B10  seq_R04_R08_t18  1
-    x_R04_T1_B10  seq_R04_R08_t19  1
-    x_R04_T1_B10  seq_R04_R08_t20  1
-    x_R04_T1_B10  seq_R04_R08_t21  1
-    x_R04_T1_B10  cap_T1_B2  1
+    x_R04_T1_B10  seq_R04_R02_t5  1
+    x_R04_T1_B10  seq_R04_R02_t6  1
+    x_R04_T1_B10  seq_R04_R02_t7  1
+    x_R04_T1_B10  seq_R04_R02_t8  1
+    x_R04_T1_B10  seq_R04_R02_t9  1
+    x_R04_T1_B10  seq_R04_R02_t10  1
+    x_R04_T1_B10  seq_R04_R02_t11  1
+    x_R04_T1_B10  seq_R04_R02_t12  1
+    x_R04_T1_B10  seq_R04_R02_t13  1
+    x_R04_T1_B10  seq_R04_R02_t14  1
+    x_R04_T1_B10  seq_R04_R02_t15  1
+    x_R04_T1_B10  seq_R04_R02_t16  1
+    x_R04_T1_B10  seq_R04_R02_t17  1
+    x_R04_T1_B10  seq_R04_R02_t18  1
+    x_R04_T1_B10  seq_R04_R02_t19  1
+    x_R04_T1_B10  seq_R04_R02_t20  1
+    x_R04_T1_B10  seq_R04_R02_t21  1
     x_R04_T1_B10  cap_T1_B3  1
     x_R04_T1_B10  cap_T1_B4  1
     x_R04_T1_B10  cap_T1_B5  1
@@ -1780,7 +1954,7 @@ COLUMNS
     x_R04_T1_B10  cap_T1_B8  1
     x_R04_T1_B10  cap_T1_B9  1
     x_R04_T1_B10  cap_T1_B10  1
-    x_R04_T1_A11  Obj       8537.6658779344943
+    x_R04_T1_A11  Obj       8776.065877934494
     x_R04_T1_A11  once_R04  1
     x_R04_T1_A11  slot_T1_A11  1
     x_R04_T1_A11  seq_R03_R04_t4  -1
@@ -1796,22 +1970,26 @@ COLUMNS
     x_R04_T1_A11  seq_R03_R04_t14  -1
     x_R04_T1_A11  seq_R03_R04_t15  -1
     x_R04_T1_A11  seq_R03_R04_t16  -1
-    x_R04_T1_A11  seq_R03_R04_t17  -1
-    x_R04_T1_A11  seq_R03_R04_t18  -1
-    x_R04_T1_A11  seq_R03_R04_t19  -1
-    x_R04_T1_A11  seq_R03_R04_t20  -1
-    x_R04_T1_A11  seq_R03_R04_t21  -1
-    x_R04_T1_A11  seq_R04_R08_t12  1
-    x_R04_T1_A11  seq_R04_R08_t13  1
-    x_R04_T1_A11  seq_R04_R08_t14  1
-    x_R04_T1_A11  seq_R04_R08_t15  1
-    x_R04_T1_A11  seq_R04_R08_t16  1
-    x_R04_T1_A11  seq_R04_R08_t17  1
-    x_R04_T1_A11  seq_R04_R08_t18  1
-    x_R04_T1_A11  seq_R04_R08_t19  1
-    x_R04_T1_A11  seq_R04_R08_t20  1
-    x_R04_T1_A11  seq_R04_R08_t21  1
-    x_R04_T1_A11  seq_R04_R08_t22  1
+    x_R04_T1_A11  seq_R04_R02_t5  1
+    x_R04_T1_A11  seq_R04_R02_t6  1
+    x_R04_T1_A11  seq_R04_R02_t7  1
+    x_R04_T1_A11  seq_R04_R02_t8  1
+    x_R04_T1_A11  seq_R04_R02_t9  1
+    x_R04_T1_A11  seq_R04_R02_t10  1
+    x_R04_T1_A11  seq_R04_R02_t11  1
+    x_R04_T1_A11  seq_R04_R02_t12  1
+    x_R04_T1_A11  seq_R04_R02_t13  1
+    x_R04_T1_A11  seq_R04_R02_t14  1
+    x_R04_T1_A11  seq_R04_R02_t15  1
+    x_R04_T1_A11  seq_R04_R02_t16  1
+    x_R04_T1_A11  seq_R04_R02_t17  1
+    x_R04_T1_A11  seq_R04_R02_t18  1
+    x_R04_T1_A11  seq_R04_R02_t19  1
+    x_R04_T1_A11  seq_R04_R02_t20  1
+    x_R04_T1_A11  seq_R04_R02_t21  1
+    x_R04_T1_A11  seq_R04_R02_t22  1
+    x_R04_T1_A11  cap_T1_A2  1
+    x_R04_T1_A11  cap_T1_A3  1
     x_R04_T1_A11  cap_T1_A4  1
     x_R04_T1_A11  cap_T1_A5  1
     x_R04_T1_A11  cap_T1_A6  1
@@ -1820,7 +1998,7 @@ COLUMNS
     x_R04_T1_A11  cap_T1_A9  1
     x_R04_T1_A11  cap_T1_A10  1
     x_R04_T1_A11  cap_T1_A11  1
-    x_R04_T1_B11  Obj       8937.7188723860618
+    x_R04_T1_B11  Obj       9176.1188723860614
     x_R04_T1_B11  once_R04  1
     x_R04_T1_B11  slot_T1_B11  1
     x_R04_T1_B11  seq_R03_R04_t4  -1
@@ -1836,24 +2014,25 @@ COLUMNS
     x_R04_T1_B11  seq_R03_R04_t14  -1
     x_R04_T1_B11  seq_R03_R04_t15  -1
     x_R04_T1_B11  seq_R03_R04_t16  -1
-    x_R04_T1_B11  seq_R03_R04_t17  -1
-    x_R04_T1_B11  seq_R03_R04_t18  -1
-    x_R04_T1_B11  seq_R03_R04_t19  -1
-    x_R04_T1_B11  seq_R03_R04_t20  -1
-    x_R04_T1_B11  seq_R03_R04_t21  -1
-    x_R04_T1_B11  seq_R04_R08_t12  1
-    x_R04_T1_B11  seq_R04_R08_t13  1
-    x_R04_T1_B11  seq_R04_R08_t14  1
-    x_R04_T1_B11  seq_R04_R08_t15  1
-    x_R04_T1_B11  seq_R04_R08_t16  1
-    x_R04_T1_B11  seq_R04_R08_t17  1
-    x_R04_T1_B11  seq_R04_R08_t18  1
-    x_R04_T1_B11  seq_R04_R08_t19  1
-    x_R04_T1_B11  seq_R04_R08_t20  1
-    x_R04_T1_B11  seq_R04_R08_t21  1
-    x_R04_T1_B11  seq_R04_R08_t22  1
-    x_R04_T1_B11  seq_R04_R08_t23  1
-    x_R04_T1_B11  cap_T1_B2  1
+    x_R04_T1_B11  seq_R04_R02_t5  1
+    x_R04_T1_B11  seq_R04_R02_t6  1
+    x_R04_T1_B11  seq_R04_R02_t7  1
+    x_R04_T1_B11  seq_R04_R02_t8  1
+    x_R04_T1_B11  seq_R04_R02_t9  1
+    x_R04_T1_B11  seq_R04_R02_t10  1
+    x_R04_T1_B11  seq_R04_R02_t11  1
+    x_R04_T1_B11  seq_R04_R02_t12  1
+    x_R04_T1_B11  seq_R04_R02_t13  1
+    x_R04_T1_B11  seq_R04_R02_t14  1
+    x_R04_T1_B11  seq_R04_R02_t15  1
+    x_R04_T1_B11  seq_R04_R02_t16  1
+    x_R04_T1_B11  seq_R04_R02_t17  1
+    x_R04_T1_B11  seq_R04_R02_t18  1
+    x_R04_T1_B11  seq_R04_R02_t19  1
+    x_R04_T1_B11  seq_R04_R02_t20  1
+    x_R04_T1_B11  seq_R04_R02_t21  1
+    x_R04_T1_B11  seq_R04_R02_t22  1
+    x_R04_T1_B11  seq_R04_R02_t23  1
     x_R04_T1_B11  cap_T1_B3  1
     x_R04_T1_B11  cap_T1_B4  1
     x_R04_T1_B11  cap_T1_B5  1
@@ -1863,7 +2042,7 @@ COLUMNS
     x_R04_T1_B11  cap_T1_B9  1
     x_R04_T1_B11  cap_T1_B10  1
     x_R04_T1_B11  cap_T1_B11  1
-    x_R04_T1_A12  Obj       9337.771866837631
+    x_R04_T1_A12  Obj       9576.1718668376307
     x_R04_T1_A12  once_R04  1
     x_R04_T1_A12  slot_T1_A12  1
     x_R04_T1_A12  seq_R03_R04_t4  -1
@@ -1879,24 +2058,28 @@ COLUMNS
     x_R04_T1_A12  seq_R03_R04_t14  -1
     x_R04_T1_A12  seq_R03_R04_t15  -1
     x_R04_T1_A12  seq_R03_R04_t16  -1
-    x_R04_T1_A12  seq_R03_R04_t17  -1
-    x_R04_T1_A12  seq_R03_R04_t18  -1
-    x_R04_T1_A12  seq_R03_R04_t19  -1
-    x_R04_T1_A12  seq_R03_R04_t20  -1
-    x_R04_T1_A12  seq_R03_R04_t21  -1
-    x_R04_T1_A12  seq_R04_R08_t12  1
-    x_R04_T1_A12  seq_R04_R08_t13  1
-    x_R04_T1_A12  seq_R04_R08_t14  1
-    x_R04_T1_A12  seq_R04_R08_t15  1
-    x_R04_T1_A12  seq_R04_R08_t16  1
-    x_R04_T1_A12  seq_R04_R08_t17  1
-    x_R04_T1_A12  seq_R04_R08_t18  1
-    x_R04_T1_A12  seq_R04_R08_t19  1
-    x_R04_T1_A12  seq_R04_R08_t20  1
-    x_R04_T1_A12  seq_R04_R08_t21  1
-    x_R04_T1_A12  seq_R04_R08_t22  1
-    x_R04_T1_A12  seq_R04_R08_t23  1
-    x_R04_T1_A12  seq_R04_R08_t24  1
+    x_R04_T1_A12  seq_R04_R02_t5  1
+    x_R04_T1_A12  seq_R04_R02_t6  1
+    x_R04_T1_A12  seq_R04_R02_t7  1
+    x_R04_T1_A12  seq_R04_R02_t8  1
+    x_R04_T1_A12  seq_R04_R02_t9  1
+    x_R04_T1_A12  seq_R04_R02_t10  1
+    x_R04_T1_A12  seq_R04_R02_t11  1
+    x_R04_T1_A12  seq_R04_R02_t12  1
+    x_R04_T1_A12  seq_R04_R02_t13  1
+    x_R04_T1_A12  seq_R04_R02_t14  1
+    x_R04_T1_A12  seq_R04_R02_t15  1
+    x_R04_T1_A12  seq_R04_R02_t16  1
+    x_R04_T1_A12  seq_R04_R02_t17  1
+    x_R04_T1_A12  seq_R04_R02_t18  1
+    x_R04_T1_A12  seq_R04_R02_t19  1
+    x_R04_T1_A12  seq_R04_R02_t20  1
+    x_R04_T1_A12  seq_R04_R02_t21  1
+    x_R04_T1_A12  seq_R04_R02_t22  1
+    x_R04_T1_A12  seq_R04_R02_t23  1
+    x_R04_T1_A12  seq_R04_R02_t24  1
+    x_R04_T1_A12  cap_T1_A2  1
+    x_R04_T1_A12  cap_T1_A3  1
     x_R04_T1_A12  cap_T1_A4  1
     x_R04_T1_A12  cap_T1_A5  1
     x_R04_T1_A12  cap_T1_A6  1
@@ -1906,7 +2089,7 @@ COLUMNS
     x_R04_T1_A12  cap_T1_A10  1
     x_R04_T1_A12  cap_T1_A11  1
     x_R04_T1_A12  cap_T1_A12  1
-    x_R04_T1_B12  Obj       9737.8248612891985
+    x_R04_T1_B12  Obj       9976.2248612891981
     x_R04_T1_B12  once_R04  1
     x_R04_T1_B12  slot_T1_B12  1
     x_R04_T1_B12  seq_R03_R04_t4  -1
@@ -1922,26 +2105,27 @@ COLUMNS
     x_R04_T1_B12  seq_R03_R04_t14  -1
     x_R04_T1_B12  seq_R03_R04_t15  -1
     x_R04_T1_B12  seq_R03_R04_t16  -1
-    x_R04_T1_B12  seq_R03_R04_t17  -1
-    x_R04_T1_B12  seq_R03_R04_t18  -1
-    x_R04_T1_B12  seq_R03_R04_t19  -1
-    x_R04_T1_B12  seq_R03_R04_t20  -1
-    x_R04_T1_B12  seq_R03_R04_t21  -1
-    x_R04_T1_B12  seq_R04_R08_t12  1
-    x_R04_T1_B12  seq_R04_R08_t13  1
-    x_R04_T1_B12  seq_R04_R08_t14  1
-    x_R04_T1_B12  seq_R04_R08_t15  1
-    x_R04_T1_B12  seq_R04_R08_t16  1
-    x_R04_T1_B12  seq_R04_R08_t17  1
-    x_R04_T1_B12  seq_R04_R08_t18  1
-    x_R04_T1_B12  seq_R04_R08_t19  1
-    x_R04_T1_B12  seq_R04_R08_t20  1
-    x_R04_T1_B12  seq_R04_R08_t21  1
-    x_R04_T1_B12  seq_R04_R08_t22  1
-    x_R04_T1_B12  seq_R04_R08_t23  1
-    x_R04_T1_B12  seq_R04_R08_t24  1
-    x_R04_T1_B12  seq_R04_R08_t25  1
-    x_R04_T1_B12  cap_T1_B2  1
+    x_R04_T1_B12  seq_R04_R02_t5  1
+    x_R04_T1_B12  seq_R04_R02_t6  1
+    x_R04_T1_B12  seq_R04_R02_t7  1
+    x_R04_T1_B12  seq_R04_R02_t8  1
+    x_R04_T1_B12  seq_R04_R02_t9  1
+    x_R04_T1_B12  seq_R04_R02_t10  1
+    x_R04_T1_B12  seq_R04_R02_t11  1
+    x_R04_T1_B12  seq_R04_R02_t12  1
+    x_R04_T1_B12  seq_R04_R02_t13  1
+    x_R04_T1_B12  seq_R04_R02_t14  1
+    x_R04_T1_B12  seq_R04_R02_t15  1
+    x_R04_T1_B12  seq_R04_R02_t16  1
+    x_R04_T1_B12  seq_R04_R02_t17  1
+    x_R04_T1_B12  seq_R04_R02_t18  1
+    x_R04_T1_B12  seq_R04_R02_t19  1
+    x_R04_T1_B12  seq_R04_R02_t20  1
+    x_R04_T1_B12  seq_R04_R02_t21  1
+    x_R04_T1_B12  seq_R04_R02_t22  1
+    x_R04_T1_B12  seq_R04_R02_t23  1
+    x_R04_T1_B12  seq_R04_R02_t24  1
+    x_R04_T1_B12  seq_R04_R02_t25  1
     x_R04_T1_B12  cap_T1_B3  1
     x_R04_T1_B12  cap_T1_B4  1
     x_R04_T1_B12  cap_T1_B5  1
@@ -1952,74 +2136,131 @@ COLUMNS
     x_R04_T1_B12  cap_T1_B10  1
     x_R04_T1_B12  cap_T1_B11  1
     x_R04_T1_B12  cap_T1_B12  1
-    x_R05_T1_B1  Obj       1140.2589833547038
-    x_R05_T1_B1  once_R05  1
-    x_R05_T1_B1  slot_T1_B1  1
-    x_R05_T1_A2  Obj       1540.3119778062717
+    x_R04_T1_A13  Obj       10376.277855740766
+    x_R04_T1_A13  once_R04  1
+    x_R04_T1_A13  slot_T1_A13  1
+    x_R04_T1_A13  seq_R03_R04_t4  -1
+    x_R04_T1_A13  seq_R03_R04_t5  -1
+    x_R04_T1_A13  seq_R03_R04_t6  -1
+    x_R04_T1_A13  seq_R03_R04_t7  -1
+    x_R04_T1_A13  seq_R03_R04_t8  -1
+    x_R04_T1_A13  seq_R03_R04_t9  -1
+    x_R04_T1_A13  seq_R03_R04_t10  -1
+    x_R04_T1_A13  seq_R03_R04_t11  -1
+    x_R04_T1_A13  seq_R03_R04_t12  -1
+    x_R04_T1_A13  seq_R03_R04_t13  -1
+    x_R04_T1_A13  seq_R03_R04_t14  -1
+    x_R04_T1_A13  seq_R03_R04_t15  -1
+    x_R04_T1_A13  seq_R03_R04_t16  -1
+    x_R04_T1_A13  seq_R04_R02_t5  1
+    x_R04_T1_A13  seq_R04_R02_t6  1
+    x_R04_T1_A13  seq_R04_R02_t7  1
+    x_R04_T1_A13  seq_R04_R02_t8  1
+    x_R04_T1_A13  seq_R04_R02_t9  1
+    x_R04_T1_A13  seq_R04_R02_t10  1
+    x_R04_T1_A13  seq_R04_R02_t11  1
+    x_R04_T1_A13  seq_R04_R02_t12  1
+    x_R04_T1_A13  seq_R04_R02_t13  1
+    x_R04_T1_A13  seq_R04_R02_t14  1
+    x_R04_T1_A13  seq_R04_R02_t15  1
+    x_R04_T1_A13  seq_R04_R02_t16  1
+    x_R04_T1_A13  seq_R04_R02_t17  1
+    x_R04_T1_A13  seq_R04_R02_t18  1
+    x_R04_T1_A13  seq_R04_R02_t19  1
+    x_R04_T1_A13  seq_R04_R02_t20  1
+    x_R04_T1_A13  seq_R04_R02_t21  1
+    x_R04_T1_A13  seq_R04_R02_t22  1
+    x_R04_T1_A13  seq_R04_R02_t23  1
+    x_R04_T1_A13  seq_R04_R02_t24  1
+    x_R04_T1_A13  seq_R04_R02_t25  1
+    x_R04_T1_A13  seq_R04_R02_t26  1
+    x_R04_T1_A13  cap_T1_A2  1
+    x_R04_T1_A13  cap_T1_A3  1
+    x_R04_T1_A13  cap_T1_A4  1
+    x_R04_T1_A13  cap_T1_A5  1
+    x_R04_T1_A13  cap_T1_A6  1
+    x_R04_T1_A13  cap_T1_A7  1
+    x_R04_T1_A13  cap_T1_A8  1
+    x_R04_T1_A13  cap_T1_A9  1
+    x_R04_T1_A13  cap_T1_A10  1
+    x_R04_T1_A13  cap_T1_A11  1
+    x_R04_T1_A13  cap_T1_A12  1
+    x_R04_T1_A13  cap_T1_A13  1
+    x_R05_T1_A2  Obj       1381.9119778062718
     x_R05_T1_A2  once_R05  1
     x_R05_T1_A2  slot_T1_A2  1
-    x_R05_T1_A2  seq_R05_R06_t4  1
-    x_R05_T1_B2  Obj       1940.3649722578396
+    x_R05_T1_B2  Obj       1781.9649722578397
     x_R05_T1_B2  once_R05  1
     x_R05_T1_B2  slot_T1_B2  1
-    x_R05_T1_B2  seq_R05_R06_t4  1
     x_R05_T1_B2  seq_R05_R06_t5  1
-    x_R05_T1_B2  cap_T1_B2  1
-    x_R05_T1_A3  Obj       2340.4179667094077
+    x_R05_T1_B2  seq_R08_R05_t5  -1
+    x_R05_T1_A3  Obj       2182.0179667094076
     x_R05_T1_A3  once_R05  1
     x_R05_T1_A3  slot_T1_A3  1
-    x_R05_T1_A3  seq_R05_R06_t4  1
     x_R05_T1_A3  seq_R05_R06_t5  1
     x_R05_T1_A3  seq_R05_R06_t6  1
+    x_R05_T1_A3  seq_R08_R05_t5  -1
+    x_R05_T1_A3  seq_R08_R05_t6  -1
     x_R05_T1_A3  cap_T1_A3  1
-    x_R05_T1_B3  Obj       2740.4709611609755
+    x_R05_T1_B3  Obj       2582.0709611609755
     x_R05_T1_B3  once_R05  1
     x_R05_T1_B3  slot_T1_B3  1
-    x_R05_T1_B3  seq_R05_R06_t4  1
     x_R05_T1_B3  seq_R05_R06_t5  1
     x_R05_T1_B3  seq_R05_R06_t6  1
     x_R05_T1_B3  seq_R05_R06_t7  1
-    x_R05_T1_B3  cap_T1_B2  1
+    x_R05_T1_B3  seq_R08_R05_t5  -1
+    x_R05_T1_B3  seq_R08_R05_t6  -1
+    x_R05_T1_B3  seq_R08_R05_t7  -1
     x_R05_T1_B3  cap_T1_B3  1
-    x_R05_T1_A4  Obj       3140.5239556125434
+    x_R05_T1_A4  Obj       2982.1239556125433
     x_R05_T1_A4  once_R05  1
     x_R05_T1_A4  slot_T1_A4  1
-    x_R05_T1_A4  seq_R05_R06_t4  1
     x_R05_T1_A4  seq_R05_R06_t5  1
     x_R05_T1_A4  seq_R05_R06_t6  1
     x_R05_T1_A4  seq_R05_R06_t7  1
     x_R05_T1_A4  seq_R05_R06_t8  1
+    x_R05_T1_A4  seq_R08_R05_t5  -1
+    x_R05_T1_A4  seq_R08_R05_t6  -1
+    x_R05_T1_A4  seq_R08_R05_t7  -1
+    x_R05_T1_A4  seq_R08_R05_t8  -1
     x_R05_T1_A4  cap_T1_A3  1
     x_R05_T1_A4  cap_T1_A4  1
-    x_R05_T1_B4  Obj       3540.5769500641113
+    x_R05_T1_B4  Obj       3382.1769500641112
     x_R05_T1_B4  once_R05  1
     x_R05_T1_B4  slot_T1_B4  1
-    x_R05_T1_B4  seq_R05_R06_t4  1
     x_R05_T1_B4  seq_R05_R06_t5  1
     x_R05_T1_B4  seq_R05_R06_t6  1
     x_R05_T1_B4  seq_R05_R06_t7  1
     x_R05_T1_B4  seq_R05_R06_t8  1
     x_R05_T1_B4  seq_R05_R06_t9  1
-    x_R05_T1_B4  cap_T1_B2  1
+    x_R05_T1_B4  seq_R08_R05_t5  -1
+    x_R05_T1_B4  seq_R08_R05_t6  -1
+    x_R05_T1_B4  seq_R08_R05_t7  -1
+    x_R05_T1_B4  seq_R08_R05_t8  -1
+    x_R05_T1_B4  seq_R08_R05_t9  -1
     x_R05_T1_B4  cap_T1_B3  1
     x_R05_T1_B4  cap_T1_B4  1
-    x_R05_T1_A5  Obj       3940.6299445156792
+    x_R05_T1_A5  Obj       3782.2299445156791
     x_R05_T1_A5  once_R05  1
     x_R05_T1_A5  slot_T1_A5  1
-    x_R05_T1_A5  seq_R05_R06_t4  1
     x_R05_T1_A5  seq_R05_R06_t5  1
     x_R05_T1_A5  seq_R05_R06_t6  1
     x_R05_T1_A5  seq_R05_R06_t7  1
     x_R05_T1_A5  seq_R05_R06_t8  1
     x_R05_T1_A5  seq_R05_R06_t9  1
     x_R05_T1_A5  seq_R05_R06_t10  1
+    x_R05_T1_A5  seq_R08_R05_t5  -1
+    x_R05_T1_A5  seq_R08_R05_t6  -1
+    x_R05_T1_A5  seq_R08_R05_t7  -1
+    x_R05_T1_A5  seq_R08_R05_t8  -1
+    x_R05_T1_A5  seq_R08_R05_t9  -1
+    x_R05_T1_A5  seq_R08_R05_t10  -1
     x_R05_T1_A5  cap_T1_A3  1
     x_R05_T1_A5  cap_T1_A4  1
     x_R05_T1_A5  cap_T1_A5  1
-    x_R05_T1_B5  Obj       4340.6829389672475
+    x_R05_T1_B5  Obj       4182.282938967247
     x_R05_T1_B5  once_R05  1
     x_R05_T1_B5  slot_T1_B5  1
-    x_R05_T1_B5  seq_R05_R06_t4  1
     x_R05_T1_B5  seq_R05_R06_t5  1
     x_R05_T1_B5  seq_R05_R06_t6  1
     x_R05_T1_B5  seq_R05_R06_t7  1
@@ -2027,14 +2268,19 @@ COLUMNS
     x_R05_T1_B5  seq_R05_R06_t9  1
     x_R05_T1_B5  seq_R05_R06_t10  1
     x_R05_T1_B5  seq_R05_R06_t11  1
-    x_R05_T1_B5  cap_T1_B2  1
+    x_R05_T1_B5  seq_R08_R05_t5  -1
+    x_R05_T1_B5  seq_R08_R05_t6  -1
+    x_R05_T1_B5  seq_R08_R05_t7  -1
+    x_R05_T1_B5  seq_R08_R05_t8  -1
+    x_R05_T1_B5  seq_R08_R05_t9  -1
+    x_R05_T1_B5  seq_R08_R05_t10  -1
+    x_R05_T1_B5  seq_R08_R05_t11  -1
     x_R05_T1_B5  cap_T1_B3  1
     x_R05_T1_B5  cap_T1_B4  1
     x_R05_T1_B5  cap_T1_B5  1
-    x_R05_T1_A6  Obj       4740.7359334188159
+    x_R05_T1_A6  Obj       4582.3359334188153
     x_R05_T1_A6  once_R05  1
     x_R05_T1_A6  slot_T1_A6  1
-    x_R05_T1_A6  seq_R05_R06_t4  1
     x_R05_T1_A6  seq_R05_R06_t5  1
     x_R05_T1_A6  seq_R05_R06_t6  1
     x_R05_T1_A6  seq_R05_R06_t7  1
@@ -2043,14 +2289,21 @@ COLUMNS
     x_R05_T1_A6  seq_R05_R06_t10  1
     x_R05_T1_A6  seq_R05_R06_t11  1
     x_R05_T1_A6  seq_R05_R06_t12  1
+    x_R05_T1_A6  seq_R08_R05_t5  -1
+    x_R05_T1_A6  seq_R08_R05_t6  -1
+    x_R05_T1_A6  seq_R08_R05_t7  -1
+    x_R05_T1_A6  seq_R08_R05_t8  -1
+    x_R05_T1_A6  seq_R08_R05_t9  -1
+    x_R05_T1_A6  seq_R08_R05_t10  -1
+    x_R05_T1_A6  seq_R08_R05_t11  -1
+    x_R05_T1_A6  seq_R08_R05_t12  -1
     x_R05_T1_A6  cap_T1_A3  1
     x_R05_T1_A6  cap_T1_A4  1
     x_R05_T1_A6  cap_T1_A5  1
     x_R05_T1_A6  cap_T1_A6  1
-    x_R05_T1_B6  Obj       5140.7889278703842
+    x_R05_T1_B6  Obj       4982.3889278703837
     x_R05_T1_B6  once_R05  1
     x_R05_T1_B6  slot_T1_B6  1
-    x_R05_T1_B6  seq_R05_R06_t4  1
     x_R05_T1_B6  seq_R05_R06_t5  1
     x_R05_T1_B6  seq_R05_R06_t6  1
     x_R05_T1_B6  seq_R05_R06_t7  1
@@ -2060,15 +2313,22 @@ COLUMNS
     x_R05_T1_B6  seq_R05_R06_t11  1
     x_R05_T1_B6  seq_R05_R06_t12  1
     x_R05_T1_B6  seq_R05_R06_t13  1
-    x_R05_T1_B6  cap_T1_B2  1
+    x_R05_T1_B6  seq_R08_R05_t5  -1
+    x_R05_T1_B6  seq_R08_R05_t6  -1
+    x_R05_T1_B6  seq_R08_R05_t7  -1
+    x_R05_T1_B6  seq_R08_R05_t8  -1
+    x_R05_T1_B6  seq_R08_R05_t9  -1
+    x_R05_T1_B6  seq_R08_R05_t10  -1
+    x_R05_T1_B6  seq_R08_R05_t11  -1
+    x_R05_T1_B6  seq_R08_R05_t12  -1
+    x_R05_T1_B6  seq_R08_R05_t13  -1
     x_R05_T1_B6  cap_T1_B3  1
     x_R05_T1_B6  cap_T1_B4  1
     x_R05_T1_B6  cap_T1_B5  1
     x_R05_T1_B6  cap_T1_B6  1
-    x_R05_T1_A7  Obj       5540.8419223219516
+    x_R05_T1_A7  Obj       5382.4419223219511
     x_R05_T1_A7  once_R05  1
     x_R05_T1_A7  slot_T1_A7  1
-    x_R05_T1_A7  seq_R05_R06_t4  1
     x_R05_T1_A7  seq_R05_R06_t5  1
     x_R05_T1_A7  seq_R05_R06_t6  1
     x_R05_T1_A7  seq_R05_R06_t7  1
@@ -2079,15 +2339,24 @@ COLUMNS
     x_R05_T1_A7  seq_R05_R06_t12  1
     x_R05_T1_A7  seq_R05_R06_t13  1
     x_R05_T1_A7  seq_R05_R06_t14  1
+    x_R05_T1_A7  seq_R08_R05_t5  -1
+    x_R05_T1_A7  seq_R08_R05_t6  -1
+    x_R05_T1_A7  seq_R08_R05_t7  -1
+    x_R05_T1_A7  seq_R08_R05_t8  -1
+    x_R05_T1_A7  seq_R08_R05_t9  -1
+    x_R05_T1_A7  seq_R08_R05_t10  -1
+    x_R05_T1_A7  seq_R08_R05_t11  -1
+    x_R05_T1_A7  seq_R08_R05_t12  -1
+    x_R05_T1_A7  seq_R08_R05_t13  -1
+    x_R05_T1_A7  seq_R08_R05_t14  -1
     x_R05_T1_A7  cap_T1_A3  1
     x_R05_T1_A7  cap_T1_A4  1
     x_R05_T1_A7  cap_T1_A5  1
     x_R05_T1_A7  cap_T1_A6  1
     x_R05_T1_A7  cap_T1_A7  1
-    x_R05_T1_B7  Obj       5940.89491677352
+    x_R05_T1_B7  Obj       5782.4949167735194
     x_R05_T1_B7  once_R05  1
     x_R05_T1_B7  slot_T1_B7  1
-    x_R05_T1_B7  seq_R05_R06_t4  1
     x_R05_T1_B7  seq_R05_R06_t5  1
     x_R05_T1_B7  seq_R05_R06_t6  1
     x_R05_T1_B7  seq_R05_R06_t7  1
@@ -2099,16 +2368,25 @@ COLUMNS
     x_R05_T1_B7  seq_R05_R06_t13  1
     x_R05_T1_B7  seq_R05_R06_t14  1
     x_R05_T1_B7  seq_R05_R06_t15  1
-    x_R05_T1_B7  cap_T1_B2  1
+    x_R05_T1_B7  seq_R08_R05_t5  -1
+    x_R05_T1_B7  seq_R08_R05_t6  -1
+    x_R05_T1_B7  seq_R08_R05_t7  -1
+    x_R05_T1_B7  seq_R08_R05_t8  -1
+    x_R05_T1_B7  seq_R08_R05_t9  -1
+    x_R05_T1_B7  seq_R08_R05_t10  -1
+    x_R05_T1_B7  seq_R08_R05_t11  -1
+    x_R05_T1_B7  seq_R08_R05_t12  -1
+    x_R05_T1_B7  seq_R08_R05_t13  -1
+    x_R05_T1_B7  seq_R08_R05_t14  -1
+    x_R05_T1_B7  seq_R08_R05_t15  -1
     x_R05_T1_B7  cap_T1_B3  1
     x_R05_T1_B7  cap_T1_B4  1
     x_R05_T1_B7  cap_T1_B5  1
     x_R05_T1_B7  cap_T1_B6  1
     x_R05_T1_B7  cap_T1_B7  1
-    x_R05_T1_A8  Obj       6340.9479112250874
+    x_R05_T1_A8  Obj       6182.5479112250869
     x_R05_T1_A8  once_R05  1
     x_R05_T1_A8  slot_T1_A8  1
-    x_R05_T1_A8  seq_R05_R06_t4  1
     x_R05_T1_A8  seq_R05_R06_t5  1
     x_R05_T1_A8  seq_R05_R06_t6  1
     x_R05_T1_A8  seq_R05_R06_t7  1
@@ -2121,95 +2399,385 @@ COLUMNS
     x_R05_T1_A8  seq_R05_R06_t14  1
     x_R05_T1_A8  seq_R05_R06_t15  1
     x_R05_T1_A8  seq_R05_R06_t16  1
+    x_R05_T1_A8  seq_R08_R05_t5  -1
+    x_R05_T1_A8  seq_R08_R05_t6  -1
+    x_R05_T1_A8  seq_R08_R05_t7  -1
+    x_R05_T1_A8  seq_R08_R05_t8  -1
+    x_R05_T1_A8  seq_R08_R05_t9  -1
+    x_R05_T1_A8  seq_R08_R05_t10  -1
+    x_R05_T1_A8  seq_R08_R05_t11  -1
+    x_R05_T1_A8  seq_R08_R05_t12  -1
+    x_R05_T1_A8  seq_R08_R05_t13  -1
+    x_R05_T1_A8  seq_R08_R05_t14  -1
+    x_R05_T1_A8  seq_R08_R05_t15  -1
+    x_R05_T1_A8  seq_R08_R05_t16  -1
     x_R05_T1_A8  cap_T1_A3  1
     x_R05_T1_A8  cap_T1_A4  1
     x_R05_T1_A8  cap_T1_A5  1
     x_R05_T1_A8  cap_T1_A6  1
     x_R05_T1_A8  cap_T1_A7  1
     x_R05_T1_A8  cap_T1_A8  1
-    x_R06_T1_B1  Obj       1140.2589833547038
-    x_R06_T1_B1  once_R06  1
-    x_R06_T1_B1  slot_T1_B1  1
-    x_R06_T1_A2  Obj       1540.3119778062717
+    x_R05_T1_B8  Obj       6582.6009056766552
+    x_R05_T1_B8  once_R05  1
+    x_R05_T1_B8  slot_T1_B8  1
+    x_R05_T1_B8  seq_R05_R06_t5  1
+    x_R05_T1_B8  seq_R05_R06_t6  1
+    x_R05_T1_B8  seq_R05_R06_t7  1
+    x_R05_T1_B8  seq_R05_R06_t8  1
+    x_R05_T1_B8  seq_R05_R06_t9  1
+    x_R05_T1_B8  seq_R05_R06_t10  1
+    x_R05_T1_B8  seq_R05_R06_t11  1
+    x_R05_T1_B8  seq_R05_R06_t12  1
+    x_R05_T1_B8  seq_R05_R06_t13  1
+    x_R05_T1_B8  seq_R05_R06_t14  1
+    x_R05_T1_B8  seq_R05_R06_t15  1
+    x_R05_T1_B8  seq_R05_R06_t16  1
+    x_R05_T1_B8  seq_R05_R06_t17  1
+    x_R05_T1_B8  seq_R08_R05_t5  -1
+    x_R05_T1_B8  seq_R08_R05_t6  -1
+    x_R05_T1_B8  seq_R08_R05_t7  -1
+    x_R05_T1_B8  seq_R08_R05_t8  -1
+    x_R05_T1_B8  seq_R08_R05_t9  -1
+    x_R05_T1_B8  seq_R08_R05_t10  -1
+    x_R05_T1_B8  seq_R08_R05_t11  -1
+    x_R05_T1_B8  seq_R08_R05_t12  -1
+    x_R05_T1_B8  seq_R08_R05_t13  -1
+    x_R05_T1_B8  seq_R08_R05_t14  -1
+    x_R05_T1_B8  seq_R08_R05_t15  -1
+    x_R05_T1_B8  seq_R08_R05_t16  -1
+    x_R05_T1_B8  seq_R08_R05_t17  -1
+    x_R05_T1_B8  cap_T1_B3  1
+    x_R05_T1_B8  cap_T1_B4  1
+    x_R05_T1_B8  cap_T1_B5  1
+    x_R05_T1_B8  cap_T1_B6  1
+    x_R05_T1_B8  cap_T1_B7  1
+    x_R05_T1_B8  cap_T1_B8  1
+    x_R05_T1_A9  Obj       6982.6539001282226
+    x_R05_T1_A9  once_R05  1
+    x_R05_T1_A9  slot_T1_A9  1
+    x_R05_T1_A9  seq_R05_R06_t5  1
+    x_R05_T1_A9  seq_R05_R06_t6  1
+    x_R05_T1_A9  seq_R05_R06_t7  1
+    x_R05_T1_A9  seq_R05_R06_t8  1
+    x_R05_T1_A9  seq_R05_R06_t9  1
+    x_R05_T1_A9  seq_R05_R06_t10  1
+    x_R05_T1_A9  seq_R05_R06_t11  1
+    x_R05_T1_A9  seq_R05_R06_t12  1
+    x_R05_T1_A9  seq_R05_R06_t13  1
+    x_R05_T1_A9  seq_R05_R06_t14  1
+    x_R05_T1_A9  seq_R05_R06_t15  1
+    x_R05_T1_A9  seq_R05_R06_t16  1
+    x_R05_T1_A9  seq_R05_R06_t17  1
+    x_R05_T1_A9  seq_R05_R06_t18  1
+    x_R05_T1_A9  seq_R08_R05_t5  -1
+    x_R05_T1_A9  seq_R08_R05_t6  -1
+    x_R05_T1_A9  seq_R08_R05_t7  -1
+    x_R05_T1_A9  seq_R08_R05_t8  -1
+    x_R05_T1_A9  seq_R08_R05_t9  -1
+    x_R05_T1_A9  seq_R08_R05_t10  -1
+    x_R05_T1_A9  seq_R08_R05_t11  -1
+    x_R05_T1_A9  seq_R08_R05_t12  -1
+    x_R05_T1_A9  seq_R08_R05_t13  -1
+    x_R05_T1_A9  seq_R08_R05_t14  -1
+    x_R05_T1_A9  seq_R08_R05_t15  -1
+    x_R05_T1_A9  seq_R08_R05_t16  -1
+    x_R05_T1_A9  seq_R08_R05_t17  -1
+    x_R05_T1_A9  seq_R08_R05_t18  -1
+    x_R05_T1_A9  cap_T1_A3  1
+    x_R05_T1_A9  cap_T1_A4  1
+    x_R05_T1_A9  cap_T1_A5  1
+    x_R05_T1_A9  cap_T1_A6  1
+    x_R05_T1_A9  cap_T1_A7  1
+    x_R05_T1_A9  cap_T1_A8  1
+    x_R05_T1_A9  cap_T1_A9  1
+    x_R05_T1_B9  Obj       7382.706894579791
+    x_R05_T1_B9  once_R05  1
+    x_R05_T1_B9  slot_T1_B9  1
+    x_R05_T1_B9  seq_R05_R06_t5  1
+    x_R05_T1_B9  seq_R05_R06_t6  1
+    x_R05_T1_B9  seq_R05_R06_t7  1
+    x_R05_T1_B9  seq_R05_R06_t8  1
+    x_R05_T1_B9  seq_R05_R06_t9  1
+    x_R05_T1_B9  seq_R05_R06_t10  1
+    x_R05_T1_B9  seq_R05_R06_t11  1
+    x_R05_T1_B9  seq_R05_R06_t12  1
+    x_R05_T1_B9  seq_R05_R06_t13  1
+    x_R05_T1_B9  seq_R05_R06_t14  1
+    x_R05_T1_B9  seq_R05_R06_t15  1
+    x_R05_T1_B9  seq_R05_R06_t16  1
+    x_R05_T1_B9  seq_R05_R06_t17  1
+    x_R05_T1_B9  seq_R05_R06_t18  1
+    x_R05_T1_B9  seq_R05_R06_t19  1
+    x_R05_T1_B9  seq_R08_R05_t5  -1
+    x_R05_T1_B9  seq_R08_R05_t6  -1
+    x_R05_T1_B9  seq_R08_R05_t7  -1
+    x_R05_T1_B9  seq_R08_R05_t8  -1
+    x_R05_T1_B9  seq_R08_R05_t9  -1
+    x_R05_T1_B9  seq_R08_R05_t10  -1
+    x_R05_T1_B9  seq_R08_R05_t11  -1
+    x_R05_T1_B9  seq_R08_R05_t12  -1
+    x_R05_T1_B9  seq_R08_R05_t13  -1
+    x_R05_T1_B9  seq_R08_R05_t14  -1
+    x_R05_T1_B9  seq_R08_R05_t15  -1
+    x_R05_T1_B9  seq_R08_R05_t16  -1
+    x_R05_T1_B9  seq_R08_R05_t17  -1
+    x_R05_T1_B9  seq_R08_R05_t18  -1
+    x_R05_T1_B9  seq_R08_R05_t19  -1
+    x_R05_T1_B9  cap_T1_B3  1
+    x_R05_T1_B9  cap_T1_B4  1
+    x_R05_T1_B9  cap_T1_B5  1
+    x_R05_T1_B9  cap_T1_B6  1
+    x_R05_T1_B9  cap_T1_B7  1
+    x_R05_T1_B9  cap_T1_B8  1
+    x_R05_T1_B9  cap_T1_B9  1
+    x_R05_T1_A10  Obj       7782.7598890313584
+    x_R05_T1_A10  once_R05  1
+    x_R05_T1_A10  slot_T1_A10  1
+    x_R05_T1_A10  seq_R05_R06_t5  1
+    x_R05_T1_A10  seq_R05_R06_t6  1
+    x_R05_T1_A10  seq_R05_R06_t7  1
+    x_R05_T1_A10  seq_R05_R06_t8  1
+    x_R05_T1_A10  seq_R05_R06_t9  1
+    x_R05_T1_A10  seq_R05_R06_t10  1
+    x_R05_T1_A10  seq_R05_R06_t11  1
+    x_R05_T1_A10  seq_R05_R06_t12  1
+    x_R05_T1_A10  seq_R05_R06_t13  1
+    x_R05_T1_A10  seq_R05_R06_t14  1
+    x_R05_T1_A10  seq_R05_R06_t15  1
+    x_R05_T1_A10  seq_R05_R06_t16  1
+    x_R05_T1_A10  seq_R05_R06_t17  1
+    x_R05_T1_A10  seq_R05_R06_t18  1
+    x_R05_T1_A10  seq_R05_R06_t19  1
+    x_R05_T1_A10  seq_R05_R06_t20  1
+    x_R05_T1_A10  seq_R08_R05_t5  -1
+    x_R05_T1_A10  seq_R08_R05_t6  -1
+    x_R05_T1_A10  seq_R08_R05_t7  -1
+    x_R05_T1_A10  seq_R08_R05_t8  -1
+    x_R05_T1_A10  seq_R08_R05_t9  -1
+    x_R05_T1_A10  seq_R08_R05_t10  -1
+    x_R05_T1_A10  seq_R08_R05_t11  -1
+    x_R05_T1_A10  seq_R08_R05_t12  -1
+    x_R05_T1_A10  seq_R08_R05_t13  -1
+    x_R05_T1_A10  seq_R08_R05_t14  -1
+    x_R05_T1_A10  seq_R08_R05_t15  -1
+    x_R05_T1_A10  seq_R08_R05_t16  -1
+    x_R05_T1_A10  seq_R08_R05_t17  -1
+    x_R05_T1_A10  seq_R08_R05_t18  -1
+    x_R05_T1_A10  seq_R08_R05_t19  -1
+    x_R05_T1_A10  seq_R08_R05_t20  -1
+    x_R05_T1_A10  cap_T1_A3  1
+    x_R05_T1_A10  cap_T1_A4  1
+    x_R05_T1_A10  cap_T1_A5  1
+    x_R05_T1_A10  cap_T1_A6  1
+    x_R05_T1_A10  cap_T1_A7  1
+    x_R05_T1_A10  cap_T1_A8  1
+    x_R05_T1_A10  cap_T1_A9  1
+    x_R05_T1_A10  cap_T1_A10  1
+    x_R05_T1_B10  Obj       8182.8128834829267
+    x_R05_T1_B10  once_R05  1
+    x_R05_T1_B10  slot_T1_B10  1
+    x_R05_T1_B10  seq_R05_R06_t5  1
+    x_R05_T1_B10  seq_R05_R06_t6  1
+    x_R05_T1_B10  seq_R05_R06_t7  1
+    x_R05_T1_B10  seq_R05_R06_t8  1
+    x_R05_T1_B10  seq_R05_R06_t9  1
+    x_R05_T1_B10  seq_R05_R06_t10  1
+    x_R05_T1_B10  seq_R05_R06_t11  1
+    x_R05_T1_B10  seq_R05_R06_t12  1
+    x_R05_T1_B10  seq_R05_R06_t13  1
+    x_R05_T1_B10  seq_R05_R06_t14  1
+    x_R05_T1_B10  seq_R05_R06_t15  1
+    x_R05_T1_B10  seq_R05_R06_t16  1
+    x_R05_T1_B10  seq_R05_R06_t17  1
+    x_R05_T1_B10  seq_R05_R06_t18  1
+    x_R05_T1_B10  seq_R05_R06_t19  1
+    x_R05_T1_B10  seq_R05_R06_t20  1
+    x_R05_T1_B10  seq_R05_R06_t21  1
+    x_R05_T1_B10  seq_R08_R05_t5  -1
+    x_R05_T1_B10  seq_R08_R05_t6  -1
+    x_R05_T1_B10  seq_R08_R05_t7  -1
+    x_R05_T1_B10  seq_R08_R05_t8  -1
+    x_R05_T1_B10  seq_R08_R05_t9  -1
+    x_R05_T1_B10  seq_R08_R05_t10  -1
+    x_R05_T1_B10  seq_R08_R05_t11  -1
+    x_R05_T1_B10  seq_R08_R05_t12  -1
+    x_R05_T1_B10  seq_R08_R05_t13  -1
+    x_R05_T1_B10  seq_R08_R05_t14  -1
+    x_R05_T1_B10  seq_R08_R05_t15  -1
+    x_R05_T1_B10  seq_R08_R05_t16  -1
+    x_R05_T1_B10  seq_R08_R05_t17  -1
+    x_R05_T1_B10  seq_R08_R05_t18  -1
+    x_R05_T1_B10  seq_R08_R05_t19  -1
+    x_R05_T1_B10  seq_R08_R05_t20  -1
+    x_R05_T1_B10  seq_R08_R05_t21  -1
+    x_R05_T1_B10  cap_T1_B3  1
+    x_R05_T1_B10  cap_T1_B4  1
+    x_R05_T1_B10  cap_T1_B5  1
+    x_R05_T1_B10  cap_T1_B6  1
+    x_R05_T1_B10  cap_T1_B7  1
+    x_R05_T1_B10  cap_T1_B8  1
+    x_R05_T1_B10  cap_T1_B9  1
+    x_R05_T1_B10  cap_T1_B10  1
+    x_R05_T1_A11  Obj       8582.8658779344951
+    x_R05_T1_A11  once_R05  1
+    x_R05_T1_A11  slot_T1_A11  1
+    x_R05_T1_A11  seq_R05_R06_t5  1
+    x_R05_T1_A11  seq_R05_R06_t6  1
+    x_R05_T1_A11  seq_R05_R06_t7  1
+    x_R05_T1_A11  seq_R05_R06_t8  1
+    x_R05_T1_A11  seq_R05_R06_t9  1
+    x_R05_T1_A11  seq_R05_R06_t10  1
+    x_R05_T1_A11  seq_R05_R06_t11  1
+    x_R05_T1_A11  seq_R05_R06_t12  1
+    x_R05_T1_A11  seq_R05_R06_t13  1
+    x_R05_T1_A11  seq_R05_R06_t14  1
+    x_R05_T1_A11  seq_R05_R06_t15  1
+    x_R05_T1_A11  seq_R05_R06_t16  1
+    x_R05_T1_A11  seq_R05_R06_t17  1
+    x_R05_T1_A11  seq_R05_R06_t18  1
+    x_R05_T1_A11  seq_R05_R06_t19  1
+    x_R05_T1_A11  seq_R05_R06_t20  1
+    x_R05_T1_A11  seq_R05_R06_t21  1
+    x_R05_T1_A11  seq_R05_R06_t22  1
+    x_R05_T1_A11  seq_R08_R05_t5  -1
+    x_R05_T1_A11  seq_R08_R05_t6  -1
+    x_R05_T1_A11  seq_R08_R05_t7  -1
+    x_R05_T1_A11  seq_R08_R05_t8  -1
+    x_R05_T1_A11  seq_R08_R05_t9  -1
+    x_R05_T1_A11  seq_R08_R05_t10  -1
+    x_R05_T1_A11  seq_R08_R05_t11  -1
+    x_R05_T1_A11  seq_R08_R05_t12  -1
+    x_R05_T1_A11  seq_R08_R05_t13  -1
+    x_R05_T1_A11  seq_R08_R05_t14  -1
+    x_R05_T1_A11  seq_R08_R05_t15  -1
+    x_R05_T1_A11  seq_R08_R05_t16  -1
+    x_R05_T1_A11  seq_R08_R05_t17  -1
+    x_R05_T1_A11  seq_R08_R05_t18  -1
+    x_R05_T1_A11  seq_R08_R05_t19  -1
+    x_R05_T1_A11  seq_R08_R05_t20  -1
+    x_R05_T1_A11  seq_R08_R05_t21  -1
+    x_R05_T1_A11  seq_R08_R05_t22  -1
+    x_R05_T1_A11  cap_T1_A3  1
+    x_R05_T1_A11  cap_T1_A4  1
+    x_R05_T1_A11  cap_T1_A5  1
+    x_R05_T1_A11  cap_T1_A6  1
+    x_R05_T1_A11  cap_T1_A7  1
+    x_R05_T1_A11  cap_T1_A8  1
+    x_R05_T1_A11  cap_T1_A9  1
+    x_R05_T1_A11  cap_T1_A10  1
+    x_R05_T1_A11  cap_T1_A11  1
+    x_R05_T1_B11  Obj       8982.9188723860625
+    x_R05_T1_B11  once_R05  1
+    x_R05_T1_B11  slot_T1_B11  1
+    x_R05_T1_B11  seq_R05_R06_t5  1
+    x_R05_T1_B11  seq_R05_R06_t6  1
+    x_R05_T1_B11  seq_R05_R06_t7  1
+    x_R05_T1_B11  seq_R05_R06_t8  1
+    x_R05_T1_B11  seq_R05_R06_t9  1
+    x_R05_T1_B11  seq_R05_R06_t10  1
+    x_R05_T1_B11  seq_R05_R06_t11  1
+    x_R05_T1_B11  seq_R05_R06_t12  1
+    x_R05_T1_B11  seq_R05_R06_t13  1
+    x_R05_T1_B11  seq_R05_R06_t14  1
+    x_R05_T1_B11  seq_R05_R06_t15  1
+    x_R05_T1_B11  seq_R05_R06_t16  1
+    x_R05_T1_B11  seq_R05_R06_t17  1
+    x_R05_T1_B11  seq_R05_R06_t18  1
+    x_R05_T1_B11  seq_R05_R06_t19  1
+    x_R05_T1_B11  seq_R05_R06_t20  1
+    x_R05_T1_B11  seq_R05_R06_t21  1
+    x_R05_T1_B11  seq_R05_R06_t22  1
+    x_R05_T1_B11  seq_R05_R06_t23  1
+    x_R05_T1_B11  seq_R08_R05_t5  -1
+    x_R05_T1_B11  seq_R08_R05_t6  -1
+    x_R05_T1_B11  seq_R08_R05_t7  -1
+    x_R05_T1_B11  seq_R08_R05_t8  -1
+    x_R05_T1_B11  seq_R08_R05_t9  -1
+    x_R05_T1_B11  seq_R08_R05_t10  -1
+    x_R05_T1_B11  seq_R08_R05_t11  -1
+    x_R05_T1_B11  seq_R08_R05_t12  -1
+    x_R05_T1_B11  seq_R08_R05_t13  -1
+    x_R05_T1_B11  seq_R08_R05_t14  -1
+    x_R05_T1_B11  seq_R08_R05_t15  -1
+    x_R05_T1_B11  seq_R08_R05_t16  -1
+    x_R05_T1_B11  seq_R08_R05_t17  -1
+    x_R05_T1_B11  seq_R08_R05_t18  -1
+    x_R05_T1_B11  seq_R08_R05_t19  -1
+    x_R05_T1_B11  seq_R08_R05_t20  -1
+    x_R05_T1_B11  seq_R08_R05_t21  -1
+    x_R05_T1_B11  seq_R08_R05_t22  -1
+    x_R05_T1_B11  cap_T1_B3  1
+    x_R05_T1_B11  cap_T1_B4  1
+    x_R05_T1_B11  cap_T1_B5  1
+    x_R05_T1_B11  cap_T1_B6  1
+    x_R05_T1_B11  cap_T1_B7  1
+    x_R05_T1_B11  cap_T1_B8  1
+    x_R05_T1_B11  cap_T1_B9  1
+    x_R05_T1_B11  cap_T1_B10  1
+    x_R05_T1_B11  cap_T1_B11  1
+    x_R06_T1_A2  Obj       1381.9119778062718
     x_R06_T1_A2  once_R06  1
     x_R06_T1_A2  slot_T1_A2  1
-    x_R06_T1_A2  seq_R05_R06_t4  -1
-    x_R06_T1_A2  seq_R06_R07_t4  1
-    x_R06_T1_B2  Obj       1940.3649722578396
+    x_R06_T1_B2  Obj       1781.9649722578397
     x_R06_T1_B2  once_R06  1
     x_R06_T1_B2  slot_T1_B2  1
-    x_R06_T1_B2  seq_R05_R06_t4  -1
     x_R06_T1_B2  seq_R05_R06_t5  -1
-    x_R06_T1_B2  seq_R06_R07_t4  1
     x_R06_T1_B2  seq_R06_R07_t5  1
-    x_R06_T1_B2  cap_T1_B2  1
-    x_R06_T1_A3  Obj       2340.4179667094077
+    x_R06_T1_A3  Obj       2182.0179667094076
     x_R06_T1_A3  once_R06  1
     x_R06_T1_A3  slot_T1_A3  1
-    x_R06_T1_A3  seq_R05_R06_t4  -1
     x_R06_T1_A3  seq_R05_R06_t5  -1
     x_R06_T1_A3  seq_R05_R06_t6  -1
-    x_R06_T1_A3  seq_R06_R07_t4  1
     x_R06_T1_A3  seq_R06_R07_t5  1
     x_R06_T1_A3  seq_R06_R07_t6  1
     x_R06_T1_A3  cap_T1_A3  1
-    x_R06_T1_B3  Obj       2740.4709611609755
+    x_R06_T1_B3  Obj       2582.0709611609755
     x_R06_T1_B3  once_R06  1
     x_R06_T1_B3  slot_T1_B3  1
-    x_R06_T1_B3  seq_R05_R06_t4  -1
     x_R06_T1_B3  seq_R05_R06_t5  -1
     x_R06_T1_B3  seq_R05_R06_t6  -1
     x_R06_T1_B3  seq_R05_R06_t7  -1
-    x_R06_T1_B3  seq_R06_R07_t4  1
     x_R06_T1_B3  seq_R06_R07_t5  1
     x_R06_T1_B3  seq_R06_R07_t6  1
     x_R06_T1_B3  seq_R06_R07_t7  1
-    x_R06_T1_B3  cap_T1_B2  1
     x_R06_T1_B3  cap_T1_B3  1
-    x_R06_T1_A4  Obj       3140.5239556125434
+    x_R06_T1_A4  Obj       2982.1239556125433
     x_R06_T1_A4  once_R06  1
     x_R06_T1_A4  slot_T1_A4  1
-    x_R06_T1_A4  seq_R05_R06_t4  -1
     x_R06_T1_A4  seq_R05_R06_t5  -1
     x_R06_T1_A4  seq_R05_R06_t6  -1
     x_R06_T1_A4  seq_R05_R06_t7  -1
     x_R06_T1_A4  seq_R05_R06_t8  -1
-    x_R06_T1_A4  seq_R06_R07_t4  1
     x_R06_T1_A4  seq_R06_R07_t5  1
     x_R06_T1_A4  seq_R06_R07_t6  1
     x_R06_T1_A4  seq_R06_R07_t7  1
     x_R06_T1_A4  seq_R06_R07_t8  1
     x_R06_T1_A4  cap_T1_A3  1
     x_R06_T1_A4  cap_T1_A4  1
-    x_R06_T1_B4  Obj       3540.5769500641113
+    x_R06_T1_B4  Obj       3382.1769500641112
     x_R06_T1_B4  once_R06  1
     x_R06_T1_B4  slot_T1_B4  1
-    x_R06_T1_B4  seq_R05_R06_t4  -1
     x_R06_T1_B4  seq_R05_R06_t5  -1
     x_R06_T1_B4  seq_R05_R06_t6  -1
     x_R06_T1_B4  seq_R05_R06_t7  -1
     x_R06_T1_B4  seq_R05_R06_t8  -1
     x_R06_T1_B4  seq_R05_R06_t9  -1
-    x_R06_T1_B4  seq_R06_R07_t4  1
     x_R06_T1_B4  seq_R06_R07_t5  1
     x_R06_T1_B4  seq_R06_R07_t6  1
     x_R06_T1_B4  seq_R06_R07_t7  1
     x_R06_T1_B4  seq_R06_R07_t8  1
     x_R06_T1_B4  seq_R06_R07_t9  1
-    x_R06_T1_B4  cap_T1_B2  1
     x_R06_T1_B4  cap_T1_B3  1
     x_R06_T1_B4  cap_T1_B4  1
-    x_R06_T1_A5  Obj       3940.6299445156792
+    x_R06_T1_A5  Obj       3782.2299445156791
     x_R06_T1_A5  once_R06  1
     x_R06_T1_A5  slot_T1_A5  1
-    x_R06_T1_A5  seq_R05_R06_t4  -1
     x_R06_T1_A5  seq_R05_R06_t5  -1
     x_R06_T1_A5  seq_R05_R06_t6  -1
     x_R06_T1_A5  seq_R05_R06_t7  -1
     x_R06_T1_A5  seq_R05_R06_t8  -1
     x_R06_T1_A5  seq_R05_R06_t9  -1
     x_R06_T1_A5  seq_R05_R06_t10  -1
-    x_R06_T1_A5  seq_R06_R07_t4  1
     x_R06_T1_A5  seq_R06_R07_t5  1
     x_R06_T1_A5  seq_R06_R07_t6  1
     x_R06_T1_A5  seq_R06_R07_t7  1
@@ -2219,10 +2787,9 @@ COLUMNS
     x_R06_T1_A5  cap_T1_A3  1
     x_R06_T1_A5  cap_T1_A4  1
     x_R06_T1_A5  cap_T1_A5  1
-    x_R06_T1_B5  Obj       4340.6829389672475
+    x_R06_T1_B5  Obj       4182.282938967247
     x_R06_T1_B5  once_R06  1
     x_R06_T1_B5  slot_T1_B5  1
-    x_R06_T1_B5  seq_R05_R06_t4  -1
     x_R06_T1_B5  seq_R05_R06_t5  -1
     x_R06_T1_B5  seq_R05_R06_t6  -1
     x_R06_T1_B5  seq_R05_R06_t7  -1
@@ -2230,7 +2797,6 @@ COLUMNS
     x_R06_T1_B5  seq_R05_R06_t9  -1
     x_R06_T1_B5  seq_R05_R06_t10  -1
     x_R06_T1_B5  seq_R05_R06_t11  -1
-    x_R06_T1_B5  seq_R06_R07_t4  1
     x_R06_T1_B5  seq_R06_R07_t5  1
     x_R06_T1_B5  seq_R06_R07_t6  1
     x_R06_T1_B5  seq_R06_R07_t7  1
@@ -2238,14 +2804,12 @@ COLUMNS
     x_R06_T1_B5  seq_R06_R07_t9  1
     x_R06_T1_B5  seq_R06_R07_t10  1
     x_R06_T1_B5  seq_R06_R07_t11  1
-    x_R06_T1_B5  cap_T1_B2  1
     x_R06_T1_B5  cap_T1_B3  1
     x_R06_T1_B5  cap_T1_B4  1
     x_R06_T1_B5  cap_T1_B5  1
-    x_R06_T1_A6  Obj       4740.7359334188159
+    x_R06_T1_A6  Obj       4582.3359334188153
     x_R06_T1_A6  once_R06  1
     x_R06_T1_A6  slot_T1_A6  1
-    x_R06_T1_A6  seq_R05_R06_t4  -1
     x_R06_T1_A6  seq_R05_R06_t5  -1
     x_R06_T1_A6  seq_R05_R06_t6  -1
     x_R06_T1_A6  seq_R05_R06_t7  -1
@@ -2254,7 +2818,6 @@ COLUMNS
     x_R06_T1_A6  seq_R05_R06_t10  -1
     x_R06_T1_A6  seq_R05_R06_t11  -1
     x_R06_T1_A6  seq_R05_R06_t12  -1
-    x_R06_T1_A6  seq_R06_R07_t4  1
     x_R06_T1_A6  seq_R06_R07_t5  1
     x_R06_T1_A6  seq_R06_R07_t6  1
     x_R06_T1_A6  seq_R06_R07_t7  1
@@ -2267,10 +2830,9 @@ COLUMNS
     x_R06_T1_A6  cap_T1_A4  1
     x_R06_T1_A6  cap_T1_A5  1
     x_R06_T1_A6  cap_T1_A6  1
-    x_R06_T1_B6  Obj       5140.7889278703842
+    x_R06_T1_B6  Obj       4982.3889278703837
     x_R06_T1_B6  once_R06  1
     x_R06_T1_B6  slot_T1_B6  1
-    x_R06_T1_B6  seq_R05_R06_t4  -1
     x_R06_T1_B6  seq_R05_R06_t5  -1
     x_R06_T1_B6  seq_R05_R06_t6  -1
     x_R06_T1_B6  seq_R05_R06_t7  -1
@@ -2280,7 +2842,6 @@ COLUMNS
     x_R06_T1_B6  seq_R05_R06_t11  -1
     x_R06_T1_B6  seq_R05_R06_t12  -1
     x_R06_T1_B6  seq_R05_R06_t13  -1
-    x_R06_T1_B6  seq_R06_R07_t4  1
     x_R06_T1_B6  seq_R06_R07_t5  1
     x_R06_T1_B6  seq_R06_R07_t6  1
     x_R06_T1_B6  seq_R06_R07_t7  1
@@ -2290,15 +2851,13 @@ COLUMNS
     x_R06_T1_B6  seq_R06_R07_t11  1
     x_R06_T1_B6  seq_R06_R07_t12  1
     x_R06_T1_B6  seq_R06_R07_t13  1
-    x_R06_T1_B6  cap_T1_B2  1
     x_R06_T1_B6  cap_T1_B3  1
     x_R06_T1_B6  cap_T1_B4  1
     x_R06_T1_B6  cap_T1_B5  1
     x_R06_T1_B6  cap_T1_B6  1
-    x_R06_T1_A7  Obj       5540.8419223219516
+    x_R06_T1_A7  Obj       5382.4419223219511
     x_R06_T1_A7  once_R06  1
     x_R06_T1_A7  slot_T1_A7  1
-    x_R06_T1_A7  seq_R05_R06_t4  -1
     x_R06_T1_A7  seq_R05_R06_t5  -1
     x_R06_T1_A7  seq_R05_R06_t6  -1
     x_R06_T1_A7  seq_R05_R06_t7  -1
@@ -2309,7 +2868,6 @@ COLUMNS
     x_R06_T1_A7  seq_R05_R06_t12  -1
     x_R06_T1_A7  seq_R05_R06_t13  -1
     x_R06_T1_A7  seq_R05_R06_t14  -1
-    x_R06_T1_A7  seq_R06_R07_t4  1
     x_R06_T1_A7  seq_R06_R07_t5  1
     x_R06_T1_A7  seq_R06_R07_t6  1
     x_R06_T1_A7  seq_R06_R07_t7  1
@@ -2325,10 +2883,9 @@ COLUMNS
     x_R06_T1_A7  cap_T1_A5  1
     x_R06_T1_A7  cap_T1_A6  1
     x_R06_T1_A7  cap_T1_A7  1
-    x_R06_T1_B7  Obj       5940.89491677352
+    x_R06_T1_B7  Obj       5782.4949167735194
     x_R06_T1_B7  once_R06  1
     x_R06_T1_B7  slot_T1_B7  1
-    x_R06_T1_B7  seq_R05_R06_t4  -1
     x_R06_T1_B7  seq_R05_R06_t5  -1
     x_R06_T1_B7  seq_R05_R06_t6  -1
     x_R06_T1_B7  seq_R05_R06_t7  -1
@@ -2340,7 +2897,6 @@ COLUMNS
     x_R06_T1_B7  seq_R05_R06_t13  -1
     x_R06_T1_B7  seq_R05_R06_t14  -1
     x_R06_T1_B7  seq_R05_R06_t15  -1
-    x_R06_T1_B7  seq_R06_R07_t4  1
     x_R06_T1_B7  seq_R06_R07_t5  1
     x_R06_T1_B7  seq_R06_R07_t6  1
     x_R06_T1_B7  seq_R06_R07_t7  1
@@ -2352,16 +2908,14 @@ COLUMNS
     x_R06_T1_B7  seq_R06_R07_t13  1
     x_R06_T1_B7  seq_R06_R07_t14  1
     x_R06_T1_B7  seq_R06_R07_t15  1
-    x_R06_T1_B7  cap_T1_B2  1
     x_R06_T1_B7  cap_T1_B3  1
     x_R06_T1_B7  cap_T1_B4  1
     x_R06_T1_B7  cap_T1_B5  1
     x_R06_T1_B7  cap_T1_B6  1
     x_R06_T1_B7  cap_T1_B7  1
-    x_R06_T1_A8  Obj       6340.9479112250874
+    x_R06_T1_A8  Obj       6182.5479112250869
     x_R06_T1_A8  once_R06  1
     x_R06_T1_A8  slot_T1_A8  1
-    x_R06_T1_A8  seq_R05_R06_t4  -1
     x_R06_T1_A8  seq_R05_R06_t5  -1
     x_R06_T1_A8  seq_R05_R06_t6  -1
     x_R06_T1_A8  seq_R05_R06_t7  -1
@@ -2374,7 +2928,6 @@ COLUMNS
     x_R06_T1_A8  seq_R05_R06_t14  -1
     x_R06_T1_A8  seq_R05_R06_t15  -1
     x_R06_T1_A8  seq_R05_R06_t16  -1
-    x_R06_T1_A8  seq_R06_R07_t4  1
     x_R06_T1_A8  seq_R06_R07_t5  1
     x_R06_T1_A8  seq_R06_R07_t6  1
     x_R06_T1_A8  seq_R06_R07_t7  1
@@ -2393,10 +2946,9 @@ COLUMNS
     x_R06_T1_A8  cap_T1_A6  1
     x_R06_T1_A8  cap_T1_A7  1
     x_R06_T1_A8  cap_T1_A8  1
-    x_R06_T1_B8  Obj       6741.0009056766557
+    x_R06_T1_B8  Obj       6582.6009056766552
     x_R06_T1_B8  once_R06  1
     x_R06_T1_B8  slot_T1_B8  1
-    x_R06_T1_B8  seq_R05_R06_t4  -1
     x_R06_T1_B8  seq_R05_R06_t5  -1
     x_R06_T1_B8  seq_R05_R06_t6  -1
     x_R06_T1_B8  seq_R05_R06_t7  -1
@@ -2409,7 +2961,7 @@ COLUMNS
     x_R06_T1_B8  seq_R05_R06_t14  -1
     x_R06_T1_B8  seq_R05_R06_t15  -1
     x_R06_T1_B8  seq_R05_R06_t16  -1
-    x_R06_T1_B8  seq_R06_R07_t4  1
+    x_R06_T1_B8  seq_R05_R06_t17  -1
     x_R06_T1_B8  seq_R06_R07_t5  1
     x_R06_T1_B8  seq_R06_R07_t6  1
     x_R06_T1_B8  seq_R06_R07_t7  1
@@ -2423,17 +2975,15 @@ COLUMNS
     x_R06_T1_B8  seq_R06_R07_t15  1
     x_R06_T1_B8  seq_R06_R07_t16  1
     x_R06_T1_B8  seq_R06_R07_t17  1
-    x_R06_T1_B8  cap_T1_B2  1
     x_R06_T1_B8  cap_T1_B3  1
     x_R06_T1_B8  cap_T1_B4  1
     x_R06_T1_B8  cap_T1_B5  1
     x_R06_T1_B8  cap_T1_B6  1
     x_R06_T1_B8  cap_T1_B7  1
     x_R06_T1_B8  cap_T1_B8  1
-    x_R06_T1_A9  Obj       7141.0539001282232
+    x_R06_T1_A9  Obj       6982.6539001282226
     x_R06_T1_A9  once_R06  1
     x_R06_T1_A9  slot_T1_A9  1
-    x_R06_T1_A9  seq_R05_R06_t4  -1
     x_R06_T1_A9  seq_R05_R06_t5  -1
     x_R06_T1_A9  seq_R05_R06_t6  -1
     x_R06_T1_A9  seq_R05_R06_t7  -1
@@ -2446,7 +2996,8 @@ COLUMNS
     x_R06_T1_A9  seq_R05_R06_t14  -1
     x_R06_T1_A9  seq_R05_R06_t15  -1
     x_R06_T1_A9  seq_R05_R06_t16  -1
-    x_R06_T1_A9  seq_R06_R07_t4  1
+    x_R06_T1_A9  seq_R05_R06_t17  -1
+    x_R06_T1_A9  seq_R05_R06_t18  -1
     x_R06_T1_A9  seq_R06_R07_t5  1
     x_R06_T1_A9  seq_R06_R07_t6  1
     x_R06_T1_A9  seq_R06_R07_t7  1
@@ -2468,102 +3019,236 @@ COLUMNS
     x_R06_T1_A9  cap_T1_A7  1
     x_R06_T1_A9  cap_T1_A8  1
     x_R06_T1_A9  cap_T1_A9  1
-    x_R07_T1_B1  Obj       1140.2589833547038
-    x_R07_T1_B1  once_R07  1
-    x_R07_T1_B1  slot_T1_B1  1
-    x_R07_T1_A2  Obj       1540.3119778062717
+    x_R06_T1_B9  Obj       7382.706894579791
+    x_R06_T1_B9  once_R06  1
+    x_R06_T1_B9  slot_T1_B9  1
+    x_R06_T1_B9  seq_R05_R06_t5  -1
+    x_R06_T1_B9  seq_R05_R06_t6  -1
+    x_R06_T1_B9  seq_R05_R06_t7  -1
+    x_R06_T1_B9  seq_R05_R06_t8  -1
+    x_R06_T1_B9  seq_R05_R06_t9  -1
+    x_R06_T1_B9  seq_R05_R06_t10  -1
+    x_R06_T1_B9  seq_R05_R06_t11  -1
+    x_R06_T1_B9  seq_R05_R06_t12  -1
+    x_R06_T1_B9  seq_R05_R06_t13  -1
+    x_R06_T1_B9  seq_R05_R06_t14  -1
+    x_R06_T1_B9  seq_R05_R06_t15  -1
+    x_R06_T1_B9  seq_R05_R06_t16  -1
+    x_R06_T1_B9  seq_R05_R06_t17  -1
+    x_R06_T1_B9  seq_R05_R06_t18  -1
+    x_R06_T1_B9  seq_R05_R06_t19  -1
+    x_R06_T1_B9  seq_R06_R07_t5  1
+    x_R06_T1_B9  seq_R06_R07_t6  1
+    x_R06_T1_B9  seq_R06_R07_t7  1
+    x_R06_T1_B9  seq_R06_R07_t8  1
+    x_R06_T1_B9  seq_R06_R07_t9  1
+    x_R06_T1_B9  seq_R06_R07_t10  1
+    x_R06_T1_B9  seq_R06_R07_t11  1
+    x_R06_T1_B9  seq_R06_R07_t12  1
+    x_R06_T1_B9  seq_R06_R07_t13  1
+    x_R06_T1_B9  seq_R06_R07_t14  1
+    x_R06_T1_B9  seq_R06_R07_t15  1
+    x_R06_T1_B9  seq_R06_R07_t16  1
+    x_R06_T1_B9  seq_R06_R07_t17  1
+    x_R06_T1_B9  seq_R06_R07_t18  1
+    x_R06_T1_B9  seq_R06_R07_t19  1
+    x_R06_T1_B9  cap_T1_B3  1
+    x_R06_T1_B9  cap_T1_B4  1
+    x_R06_T1_B9  cap_T1_B5  1
+    x_R06_T1_B9  cap_T1_B6  1
+    x_R06_T1_B9  cap_T1_B7  1
+    x_R06_T1_B9  cap_T1_B8  1
+    x_R06_T1_B9  cap_T1_B9  1
+    x_R06_T1_A10  Obj       7782.7598890313584
+    x_R06_T1_A10  once_R06  1
+    x_R06_T1_A10  slot_T1_A10  1
+    x_R06_T1_A10  seq_R05_R06_t5  -1
+    x_R06_T1_A10  seq_R05_R06_t6  -1
+    x_R06_T1_A10  seq_R05_R06_t7  -1
+    x_R06_T1_A10  seq_R05_R06_t8  -1
+    x_R06_T1_A10  seq_R05_R06_t9  -1
+    x_R06_T1_A10  seq_R05_R06_t10  -1
+    x_R06_T1_A10  seq_R05_R06_t11  -1
+    x_R06_T1_A10  seq_R05_R06_t12  -1
+    x_R06_T1_A10  seq_R05_R06_t13  -1
+    x_R06_T1_A10  seq_R05_R06_t14  -1
+    x_R06_T1_A10  seq_R05_R06_t15  -1
+    x_R06_T1_A10  seq_R05_R06_t16  -1
+    x_R06_T1_A10  seq_R05_R06_t17  -1
+    x_R06_T1_A10  seq_R05_R06_t18  -1
+    x_R06_T1_A10  seq_R05_R06_t19  -1
+    x_R06_T1_A10  seq_R05_R06_t20  -1
+    x_R06_T1_A10  seq_R06_R07_t5  1
+    x_R06_T1_A10  seq_R06_R07_t6  1
+    x_R06_T1_A10  seq_R06_R07_t7  1
+    x_R06_T1_A10  seq_R06_R07_t8  1
+    x_R06_T1_A10  seq_R06_R07_t9  1
+    x_R06_T1_A10  seq_R06_R07_t10  1
+    x_R06_T1_A10  seq_R06_R07_t11  1
+    x_R06_T1_A10  seq_R06_R07_t12  1
+    x_R06_T1_A10  seq_R06_R07_t13  1
+    x_R06_T1_A10  seq_R06_R07_t14  1
+    x_R06_T1_A10  seq_R06_R07_t15  1
+    x_R06_T1_A10  seq_R06_R07_t16  1
+    x_R06_T1_A10  seq_R06_R07_t17  1
+    x_R06_T1_A10  seq_R06_R07_t18  1
+    x_R06_T1_A10  seq_R06_R07_t19  1
+    x_R06_T1_A10  seq_R06_R07_t20  1
+    x_R06_T1_A10  cap_T1_A3  1
+    x_R06_T1_A10  cap_T1_A4  1
+    x_R06_T1_A10  cap_T1_A5  1
+    x_R06_T1_A10  cap_T1_A6  1
+    x_R06_T1_A10  cap_T1_A7  1
+    x_R06_T1_A10  cap_T1_A8  1
+    x_R06_T1_A10  cap_T1_A9  1
+    x_R06_T1_A10  cap_T1_A10  1
+    x_R06_T1_B10  Obj       8182.8128834829267
+    x_R06_T1_B10  once_R06  1
+    x_R06_T1_B10  slot_T1_B10  1
+    x_R06_T1_B10  seq_R05_R06_t5  -1
+    x_R06_T1_B10  seq_R05_R06_t6  -1
+    x_R06_T1_B10  seq_R05_R06_t7  -1
+    x_R06_T1_B10  seq_R05_R06_t8  -1
+    x_R06_T1_B10  seq_R05_R06_t9  -1
+    x_R06_T1_B10  seq_R05_R06_t10  -1
+    x_R06_T1_B10  seq_R05_R06_t11  -1
+    x_R06_T1_B10  seq_R05_R06_t12  -1
+    x_R06_T1_B10  seq_R05_R06_t13  -1
+    x_R06_T1_B10  seq_R05_R06_t14  -1
+    x_R06_T1_B10  seq_R05_R06_t15  -1
+    x_R06_T1_B10  seq_R05_R06_t16  -1
+    x_R06_T1_B10  seq_R05_R06_t17  -1
+    x_R06_T1_B10  seq_R05_R06_t18  -1
+    x_R06_T1_B10  seq_R05_R06_t19  -1
+    x_R06_T1_B10  seq_R05_R06_t20  -1
+    x_R06_T1_B10  seq_R05_R06_t21  -1
+    x_R06_T1_B10  seq_R06_R07_t5  1
+    x_R06_T1_B10  seq_R06_R07_t6  1
+    x_R06_T1_B10  seq_R06_R07_t7  1
+    x_R06_T1_B10  seq_R06_R07_t8  1
+    x_R06_T1_B10  seq_R06_R07_t9  1
+    x_R06_T1_B10  seq_R06_R07_t10  1
+    x_R06_T1_B10  seq_R06_R07_t11  1
+    x_R06_T1_B10  seq_R06_R07_t12  1
+    x_R06_T1_B10  seq_R06_R07_t13  1
+    x_R06_T1_B10  seq_R06_R07_t14  1
+    x_R06_T1_B10  seq_R06_R07_t15  1
+    x_R06_T1_B10  seq_R06_R07_t16  1
+    x_R06_T1_B10  seq_R06_R07_t17  1
+    x_R06_T1_B10  seq_R06_R07_t18  1
+    x_R06_T1_B10  seq_R06_R07_t19  1
+    x_R06_T1_B10  seq_R06_R07_t20  1
+    x_R06_T1_B10  seq_R06_R07_t21  1
+    x_R06_T1_B10  cap_T1_B3  1
+    x_R06_T1_B10  cap_T1_B4  1
+    x_R06_T1_B10  cap_T1_B5  1
+    x_R06_T1_B10  cap_T1_B6  1
+    x_R06_T1_B10  cap_T1_B7  1
+    x_R06_T1_B10  cap_T1_B8  1
+    x_R06_T1_B10  cap_T1_B9  1
+    x_R06_T1_B10  cap_T1_B10  1
+    x_R06_T1_A11  Obj       8582.8658779344951
+    x_R06_T1_A11  once_R06  1
+    x_R06_T1_A11  slot_T1_A11  1
+    x_R06_T1_A11  seq_R05_R06_t5  -1
+    x_R06_T1_A11  seq_R05_R06_t6  -1
+    x_R06_T1_A11  seq_R05_R06_t7  -1
+    x_R06_T1_A11  seq_R05_R06_t8  -1
+    x_R06_T1_A11  seq_R05_R06_t9  -1
+    x_R06_T1_A11  seq_R05_R06_t10  -1
+    x_R06_T1_A11  seq_R05_R06_t11  -1
+    x_R06_T1_A11  seq_R05_R06_t12  -1
+    x_R06_T1_A11  seq_R05_R06_t13  -1
+    x_R06_T1_A11  seq_R05_R06_t14  -1
+    x_R06_T1_A11  seq_R05_R06_t15  -1
+    x_R06_T1_A11  seq_R05_R06_t16  -1
+    x_R06_T1_A11  seq_R05_R06_t17  -1
+    x_R06_T1_A11  seq_R05_R06_t18  -1
+    x_R06_T1_A11  seq_R05_R06_t19  -1
+    x_R06_T1_A11  seq_R05_R06_t20  -1
+    x_R06_T1_A11  seq_R05_R06_t21  -1
+    x_R06_T1_A11  seq_R05_R06_t22  -1
+    x_R06_T1_A11  seq_R06_R07_t5  1
+    x_R06_T1_A11  seq_R06_R07_t6  1
+    x_R06_T1_A11  seq_R06_R07_t7  1
+    x_R06_T1_A11  seq_R06_R07_t8  1
+    x_R06_T1_A11  seq_R06_R07_t9  1
+    x_R06_T1_A11  seq_R06_R07_t10  1
+    x_R06_T1_A11  seq_R06_R07_t11  1
+    x_R06_T1_A11  seq_R06_R07_t12  1
+    x_R06_T1_A11  seq_R06_R07_t13  1
+    x_R06_T1_A11  seq_R06_R07_t14  1
+    x_R06_T1_A11  seq_R06_R07_t15  1
+    x_R06_T1_A11  seq_R06_R07_t16  1
+    x_R06_T1_A11  seq_R06_R07_t17  1
+    x_R06_T1_A11  seq_R06_R07_t18  1
+    x_R06_T1_A11  seq_R06_R07_t19  1
+    x_R06_T1_A11  seq_R06_R07_t20  1
+    x_R06_T1_A11  seq_R06_R07_t21  1
+    x_R06_T1_A11  seq_R06_R07_t22  1
+    x_R06_T1_A11  cap_T1_A3  1
+    x_R06_T1_A11  cap_T1_A4  1
+    x_R06_T1_A11  cap_T1_A5  1
+    x_R06_T1_A11  cap_T1_A6  1
+    x_R06_T1_A11  cap_T1_A7  1
+    x_R06_T1_A11  cap_T1_A8  1
+    x_R06_T1_A11  cap_T1_A9  1
+    x_R06_T1_A11  cap_T1_A10  1
+    x_R06_T1_A11  cap_T1_A11  1
+    x_R07_T1_A2  Obj       1381.9119778062718
     x_R07_T1_A2  once_R07  1
     x_R07_T1_A2  slot_T1_A2  1
-    x_R07_T1_A2  seq_R06_R07_t4  -1
-    x_R07_T1_A2  seq_R07_R01_t4  1
-    x_R07_T1_B2  Obj       1940.3649722578396
+    x_R07_T1_B2  Obj       1781.9649722578397
     x_R07_T1_B2  once_R07  1
     x_R07_T1_B2  slot_T1_B2  1
-    x_R07_T1_B2  seq_R06_R07_t4  -1
     x_R07_T1_B2  seq_R06_R07_t5  -1
-    x_R07_T1_B2  seq_R07_R01_t4  1
-    x_R07_T1_B2  seq_R07_R01_t5  1
-    x_R07_T1_B2  cap_T1_B2  1
-    x_R07_T1_A3  Obj       2340.4179667094077
+    x_R07_T1_A3  Obj       2182.0179667094076
     x_R07_T1_A3  once_R07  1
     x_R07_T1_A3  slot_T1_A3  1
-    x_R07_T1_A3  seq_R06_R07_t4  -1
     x_R07_T1_A3  seq_R06_R07_t5  -1
     x_R07_T1_A3  seq_R06_R07_t6  -1
-    x_R07_T1_A3  seq_R07_R01_t4  1
-    x_R07_T1_A3  seq_R07_R01_t5  1
-    x_R07_T1_A3  seq_R07_R01_t6  1
     x_R07_T1_A3  cap_T1_A3  1
-    x_R07_T1_B3  Obj       2740.4709611609755
+    x_R07_T1_B3  Obj       2582.0709611609755
     x_R07_T1_B3  once_R07  1
     x_R07_T1_B3  slot_T1_B3  1
-    x_R07_T1_B3  seq_R06_R07_t4  -1
     x_R07_T1_B3  seq_R06_R07_t5  -1
     x_R07_T1_B3  seq_R06_R07_t6  -1
     x_R07_T1_B3  seq_R06_R07_t7  -1
-    x_R07_T1_B3  seq_R07_R01_t4  1
-    x_R07_T1_B3  seq_R07_R01_t5  1
-    x_R07_T1_B3  seq_R07_R01_t6  1
-    x_R07_T1_B3  seq_R07_R01_t7  1
-    x_R07_T1_B3  cap_T1_B2  1
     x_R07_T1_B3  cap_T1_B3  1
-    x_R07_T1_A4  Obj       3140.5239556125434
+    x_R07_T1_A4  Obj       2982.1239556125433
     x_R07_T1_A4  once_R07  1
     x_R07_T1_A4  slot_T1_A4  1
-    x_R07_T1_A4  seq_R06_R07_t4  -1
     x_R07_T1_A4  seq_R06_R07_t5  -1
     x_R07_T1_A4  seq_R06_R07_t6  -1
     x_R07_T1_A4  seq_R06_R07_t7  -1
     x_R07_T1_A4  seq_R06_R07_t8  -1
-    x_R07_T1_A4  seq_R07_R01_t4  1
-    x_R07_T1_A4  seq_R07_R01_t5  1
-    x_R07_T1_A4  seq_R07_R01_t6  1
-    x_R07_T1_A4  seq_R07_R01_t7  1
-    x_R07_T1_A4  seq_R07_R01_t8  1
     x_R07_T1_A4  cap_T1_A3  1
     x_R07_T1_A4  cap_T1_A4  1
-    x_R07_T1_B4  Obj       3540.5769500641113
+    x_R07_T1_B4  Obj       3382.1769500641112
     x_R07_T1_B4  once_R07  1
     x_R07_T1_B4  slot_T1_B4  1
-    x_R07_T1_B4  seq_R06_R07_t4  -1
     x_R07_T1_B4  seq_R06_R07_t5  -1
     x_R07_T1_B4  seq_R06_R07_t6  -1
     x_R07_T1_B4  seq_R06_R07_t7  -1
     x_R07_T1_B4  seq_R06_R07_t8  -1
     x_R07_T1_B4  seq_R06_R07_t9  -1
-    x_R07_T1_B4  seq_R07_R01_t4  1
-    x_R07_T1_B4  seq_R07_R01_t5  1
-    x_R07_T1_B4  seq_R07_R01_t6  1
-    x_R07_T1_B4  seq_R07_R01_t7  1
-    x_R07_T1_B4  seq_R07_R01_t8  1
-    x_R07_T1_B4  seq_R07_R01_t9  1
-    x_R07_T1_B4  cap_T1_B2  1
     x_R07_T1_B4  cap_T1_B3  1
     x_R07_T1_B4  cap_T1_B4  1
-    x_R07_T1_A5  Obj       3940.6299445156792
+    x_R07_T1_A5  Obj       3782.2299445156791
     x_R07_T1_A5  once_R07  1
     x_R07_T1_A5  slot_T1_A5  1
-    x_R07_T1_A5  seq_R06_R07_t4  -1
     x_R07_T1_A5  seq_R06_R07_t5  -1
     x_R07_T1_A5  seq_R06_R07_t6  -1
     x_R07_T1_A5  seq_R06_R07_t7  -1
     x_R07_T1_A5  seq_R06_R07_t8  -1
     x_R07_T1_A5  seq_R06_R07_t9  -1
     x_R07_T1_A5  seq_R06_R07_t10  -1
-    x_R07_T1_A5  seq_R07_R01_t4  1
-    x_R07_T1_A5  seq_R07_R01_t5  1
-    x_R07_T1_A5  seq_R07_R01_t6  1
-    x_R07_T1_A5  seq_R07_R01_t7  1
-    x_R07_T1_A5  seq_R07_R01_t8  1
-    x_R07_T1_A5  seq_R07_R01_t9  1
-    x_R07_T1_A5  seq_R07_R01_t10  1
     x_R07_T1_A5  cap_T1_A3  1
     x_R07_T1_A5  cap_T1_A4  1
     x_R07_T1_A5  cap_T1_A5  1
-    x_R07_T1_B5  Obj       4340.6829389672475
+    x_R07_T1_B5  Obj       4182.282938967247
     x_R07_T1_B5  once_R07  1
     x_R07_T1_B5  slot_T1_B5  1
-    x_R07_T1_B5  seq_R06_R07_t4  -1
     x_R07_T1_B5  seq_R06_R07_t5  -1
     x_R07_T1_B5  seq_R06_R07_t6  -1
     x_R07_T1_B5  seq_R06_R07_t7  -1
@@ -2571,22 +3256,12 @@ COLUMNS
     x_R07_T1_B5  seq_R06_R07_t9  -1
     x_R07_T1_B5  seq_R06_R07_t10  -1
     x_R07_T1_B5  seq_R06_R07_t11  -1
-    x_R07_T1_B5  seq_R07_R01_t4  1
-    x_R07_T1_B5  seq_R07_R01_t5  1
-    x_R07_T1_B5  seq_R07_R01_t6  1
-    x_R07_T1_B5  seq_R07_R01_t7  1
-    x_R07_T1_B5  seq_R07_R01_t8  1
-    x_R07_T1_B5  seq_R07_R01_t9  1
-    x_R07_T1_B5  seq_R07_R01_t10  1
-    x_R07_T1_B5  seq_R07_R01_t11  1
-    x_R07_T1_B5  cap_T1_B2  1
     x_R07_T1_B5  cap_T1_B3  1
     x_R07_T1_B5  cap_T1_B4  1
     x_R07_T1_B5  cap_T1_B5  1
-    x_R07_T1_A6  Obj       4740.7359334188159
+    x_R07_T1_A6  Obj       4582.3359334188153
     x_R07_T1_A6  once_R07  1
     x_R07_T1_A6  slot_T1_A6  1
-    x_R07_T1_A6  seq_R06_R07_t4  -1
     x_R07_T1_A6  seq_R06_R07_t5  -1
     x_R07_T1_A6  seq_R06_R07_t6  -1
     x_R07_T1_A6  seq_R06_R07_t7  -1
@@ -2595,23 +3270,14 @@ COLUMNS
     x_R07_T1_A6  seq_R06_R07_t10  -1
     x_R07_T1_A6  seq_R06_R07_t11  -1
     x_R07_T1_A6  seq_R06_R07_t12  -1
-    x_R07_T1_A6  seq_R07_R01_t4  1
-    x_R07_T1_A6  seq_R07_R01_t5  1
-    x_R07_T1_A6  seq_R07_R01_t6  1
-    x_R07_T1_A6  seq_R07_R01_t7  1
-    x_R07_T1_A6  seq_R07_R01_t8  1
-    x_R07_T1_A6  seq_R07_R01_t9  1
-    x_R07_T1_A6  seq_R07_R01_t10  1
-    x_R07_T1_A6  seq_R07_R01_t11  1
-    x_R07_T1_A6  seq_R07_R01_t12  1
+    x_R07_T1_A6  seq_R07_R09_t12  1
     x_R07_T1_A6  cap_T1_A3  1
     x_R07_T1_A6  cap_T1_A4  1
     x_R07_T1_A6  cap_T1_A5  1
     x_R07_T1_A6  cap_T1_A6  1
-    x_R07_T1_B6  Obj       5140.7889278703842
+    x_R07_T1_B6  Obj       4982.3889278703837
     x_R07_T1_B6  once_R07  1
     x_R07_T1_B6  slot_T1_B6  1
-    x_R07_T1_B6  seq_R06_R07_t4  -1
     x_R07_T1_B6  seq_R06_R07_t5  -1
     x_R07_T1_B6  seq_R06_R07_t6  -1
     x_R07_T1_B6  seq_R06_R07_t7  -1
@@ -2621,25 +3287,15 @@ COLUMNS
     x_R07_T1_B6  seq_R06_R07_t11  -1
     x_R07_T1_B6  seq_R06_R07_t12  -1
     x_R07_T1_B6  seq_R06_R07_t13  -1
-    x_R07_T1_B6  seq_R07_R01_t4  1
-    x_R07_T1_B6  seq_R07_R01_t5  1
-    x_R07_T1_B6  seq_R07_R01_t6  1
-    x_R07_T1_B6  seq_R07_R01_t7  1
-    x_R07_T1_B6  seq_R07_R01_t8  1
-    x_R07_T1_B6  seq_R07_R01_t9  1
-    x_R07_T1_B6  seq_R07_R01_t10  1
-    x_R07_T1_B6  seq_R07_R01_t11  1
-    x_R07_T1_B6  seq_R07_R01_t12  1
-    x_R07_T1_B6  seq_R07_R01_t13  1
-    x_R07_T1_B6  cap_T1_B2  1
+    x_R07_T1_B6  seq_R07_R09_t12  1
+    x_R07_T1_B6  seq_R07_R09_t13  1
     x_R07_T1_B6  cap_T1_B3  1
     x_R07_T1_B6  cap_T1_B4  1
     x_R07_T1_B6  cap_T1_B5  1
     x_R07_T1_B6  cap_T1_B6  1
-    x_R07_T1_A7  Obj       5540.8419223219516
+    x_R07_T1_A7  Obj       5382.4419223219511
     x_R07_T1_A7  once_R07  1
     x_R07_T1_A7  slot_T1_A7  1
-    x_R07_T1_A7  seq_R06_R07_t4  -1
     x_R07_T1_A7  seq_R06_R07_t5  -1
     x_R07_T1_A7  seq_R06_R07_t6  -1
     x_R07_T1_A7  seq_R06_R07_t7  -1
@@ -2650,26 +3306,17 @@ COLUMNS
     x_R07_T1_A7  seq_R06_R07_t12  -1
     x_R07_T1_A7  seq_R06_R07_t13  -1
     x_R07_T1_A7  seq_R06_R07_t14  -1
-    x_R07_T1_A7  seq_R07_R01_t4  1
-    x_R07_T1_A7  seq_R07_R01_t5  1
-    x_R07_T1_A7  seq_R07_R01_t6  1
-    x_R07_T1_A7  seq_R07_R01_t7  1
-    x_R07_T1_A7  seq_R07_R01_t8  1
-    x_R07_T1_A7  seq_R07_R01_t9  1
-    x_R07_T1_A7  seq_R07_R01_t10  1
-    x_R07_T1_A7  seq_R07_R01_t11  1
-    x_R07_T1_A7  seq_R07_R01_t12  1
-    x_R07_T1_A7  seq_R07_R01_t13  1
-    x_R07_T1_A7  seq_R07_R01_t14  1
+    x_R07_T1_A7  seq_R07_R09_t12  1
+    x_R07_T1_A7  seq_R07_R09_t13  1
+    x_R07_T1_A7  seq_R07_R09_t14  1
     x_R07_T1_A7  cap_T1_A3  1
     x_R07_T1_A7  cap_T1_A4  1
     x_R07_T1_A7  cap_T1_A5  1
     x_R07_T1_A7  cap_T1_A6  1
     x_R07_T1_A7  cap_T1_A7  1
-    x_R07_T1_B7  Obj       5940.89491677352
+    x_R07_T1_B7  Obj       5782.4949167735194
     x_R07_T1_B7  once_R07  1
     x_R07_T1_B7  slot_T1_B7  1
-    x_R07_T1_B7  seq_R06_R07_t4  -1
     x_R07_T1_B7  seq_R06_R07_t5  -1
     x_R07_T1_B7  seq_R06_R07_t6  -1
     x_R07_T1_B7  seq_R06_R07_t7  -1
@@ -2681,28 +3328,18 @@ COLUMNS
     x_R07_T1_B7  seq_R06_R07_t13  -1
     x_R07_T1_B7  seq_R06_R07_t14  -1
     x_R07_T1_B7  seq_R06_R07_t15  -1
-    x_R07_T1_B7  seq_R07_R01_t4  1
-    x_R07_T1_B7  seq_R07_R01_t5  1
-    x_R07_T1_B7  seq_R07_R01_t6  1
-    x_R07_T1_B7  seq_R07_R01_t7  1
-    x_R07_T1_B7  seq_R07_R01_t8  1
-    x_R07_T1_B7  seq_R07_R01_t9  1
-    x_R07_T1_B7  seq_R07_R01_t10  1
-    x_R07_T1_B7  seq_R07_R01_t11  1
-    x_R07_T1_B7  seq_R07_R01_t12  1
-    x_R07_T1_B7  seq_R07_R01_t13  1
-    x_R07_T1_B7  seq_R07_R01_t14  1
-    x_R07_T1_B7  seq_R07_R01_t15  1
-    x_R07_T1_B7  cap_T1_B2  1
+    x_R07_T1_B7  seq_R07_R09_t12  1
+    x_R07_T1_B7  seq_R07_R09_t13  1
+    x_R07_T1_B7  seq_R07_R09_t14  1
+    x_R07_T1_B7  seq_R07_R09_t15  1
     x_R07_T1_B7  cap_T1_B3  1
     x_R07_T1_B7  cap_T1_B4  1
     x_R07_T1_B7  cap_T1_B5  1
     x_R07_T1_B7  cap_T1_B6  1
     x_R07_T1_B7  cap_T1_B7  1
-    x_R07_T1_A8  Obj       6340.9479112250874
+    x_R07_T1_A8  Obj       6182.5479112250869
     x_R07_T1_A8  once_R07  1
     x_R07_T1_A8  slot_T1_A8  1
-    x_R07_T1_A8  seq_R06_R07_t4  -1
     x_R07_T1_A8  seq_R06_R07_t5  -1
     x_R07_T1_A8  seq_R06_R07_t6  -1
     x_R07_T1_A8  seq_R06_R07_t7  -1
@@ -2715,29 +3352,20 @@ COLUMNS
     x_R07_T1_A8  seq_R06_R07_t14  -1
     x_R07_T1_A8  seq_R06_R07_t15  -1
     x_R07_T1_A8  seq_R06_R07_t16  -1
-    x_R07_T1_A8  seq_R07_R01_t4  1
-    x_R07_T1_A8  seq_R07_R01_t5  1
-    x_R07_T1_A8  seq_R07_R01_t6  1
-    x_R07_T1_A8  seq_R07_R01_t7  1
-    x_R07_T1_A8  seq_R07_R01_t8  1
-    x_R07_T1_A8  seq_R07_R01_t9  1
-    x_R07_T1_A8  seq_R07_R01_t10  1
-    x_R07_T1_A8  seq_R07_R01_t11  1
-    x_R07_T1_A8  seq_R07_R01_t12  1
-    x_R07_T1_A8  seq_R07_R01_t13  1
-    x_R07_T1_A8  seq_R07_R01_t14  1
-    x_R07_T1_A8  seq_R07_R01_t15  1
-    x_R07_T1_A8  seq_R07_R01_t16  1
+    x_R07_T1_A8  seq_R07_R09_t12  1
+    x_R07_T1_A8  seq_R07_R09_t13  1
+    x_R07_T1_A8  seq_R07_R09_t14  1
+    x_R07_T1_A8  seq_R07_R09_t15  1
+    x_R07_T1_A8  seq_R07_R09_t16  1
     x_R07_T1_A8  cap_T1_A3  1
     x_R07_T1_A8  cap_T1_A4  1
     x_R07_T1_A8  cap_T1_A5  1
     x_R07_T1_A8  cap_T1_A6  1
     x_R07_T1_A8  cap_T1_A7  1
     x_R07_T1_A8  cap_T1_A8  1
-    x_R07_T1_B8  Obj       6741.0009056766557
+    x_R07_T1_B8  Obj       6582.6009056766552
     x_R07_T1_B8  once_R07  1
     x_R07_T1_B8  slot_T1_B8  1
-    x_R07_T1_B8  seq_R06_R07_t4  -1
     x_R07_T1_B8  seq_R06_R07_t5  -1
     x_R07_T1_B8  seq_R06_R07_t6  -1
     x_R07_T1_B8  seq_R06_R07_t7  -1
@@ -2751,31 +3379,21 @@ COLUMNS
     x_R07_T1_B8  seq_R06_R07_t15  -1
     x_R07_T1_B8  seq_R06_R07_t16  -1
     x_R07_T1_B8  seq_R06_R07_t17  -1
-    x_R07_T1_B8  seq_R07_R01_t4  1
-    x_R07_T1_B8  seq_R07_R01_t5  1
-    x_R07_T1_B8  seq_R07_R01_t6  1
-    x_R07_T1_B8  seq_R07_R01_t7  1
-    x_R07_T1_B8  seq_R07_R01_t8  1
-    x_R07_T1_B8  seq_R07_R01_t9  1
-    x_R07_T1_B8  seq_R07_R01_t10  1
-    x_R07_T1_B8  seq_R07_R01_t11  1
-    x_R07_T1_B8  seq_R07_R01_t12  1
-    x_R07_T1_B8  seq_R07_R01_t13  1
-    x_R07_T1_B8  seq_R07_R01_t14  1
-    x_R07_T1_B8  seq_R07_R01_t15  1
-    x_R07_T1_B8  seq_R07_R01_t16  1
-    x_R07_T1_B8  seq_R07_R01_t17  1
-    x_R07_T1_B8  cap_T1_B2  1
+    x_R07_T1_B8  seq_R07_R09_t12  1
+    x_R07_T1_B8  seq_R07_R09_t13  1
+    x_R07_T1_B8  seq_R07_R09_t14  1
+    x_R07_T1_B8  seq_R07_R09_t15  1
+    x_R07_T1_B8  seq_R07_R09_t16  1
+    x_R07_T1_B8  seq_R07_R09_t17  1
     x_R07_T1_B8  cap_T1_B3  1
     x_R07_T1_B8  cap_T1_B4  1
     x_R07_T1_B8  cap_T1_B5  1
     x_R07_T1_B8  cap_T1_B6  1
     x_R07_T1_B8  cap_T1_B7  1
     x_R07_T1_B8  cap_T1_B8  1
-    x_R07_T1_A9  Obj       7141.0539001282232
+    x_R07_T1_A9  Obj       6982.6539001282226
     x_R07_T1_A9  once_R07  1
     x_R07_T1_A9  slot_T1_A9  1
-    x_R07_T1_A9  seq_R06_R07_t4  -1
     x_R07_T1_A9  seq_R06_R07_t5  -1
     x_R07_T1_A9  seq_R06_R07_t6  -1
     x_R07_T1_A9  seq_R06_R07_t7  -1
@@ -2790,21 +3408,13 @@ COLUMNS
     x_R07_T1_A9  seq_R06_R07_t16  -1
     x_R07_T1_A9  seq_R06_R07_t17  -1
     x_R07_T1_A9  seq_R06_R07_t18  -1
-    x_R07_T1_A9  seq_R07_R01_t4  1
-    x_R07_T1_A9  seq_R07_R01_t5  1
-    x_R07_T1_A9  seq_R07_R01_t6  1
-    x_R07_T1_A9  seq_R07_R01_t7  1
-    x_R07_T1_A9  seq_R07_R01_t8  1
-    x_R07_T1_A9  seq_R07_R01_t9  1
-    x_R07_T1_A9  seq_R07_R01_t10  1
-    x_R07_T1_A9  seq_R07_R01_t11  1
-    x_R07_T1_A9  seq_R07_R01_t12  1
-    x_R07_T1_A9  seq_R07_R01_t13  1
-    x_R07_T1_A9  seq_R07_R01_t14  1
-    x_R07_T1_A9  seq_R07_R01_t15  1
-    x_R07_T1_A9  seq_R07_R01_t16  1
-    x_R07_T1_A9  seq_R07_R01_t17  1
-    x_R07_T1_A9  seq_R07_R01_t18  1
+    x_R07_T1_A9  seq_R07_R09_t12  1
+    x_R07_T1_A9  seq_R07_R09_t13  1
+    x_R07_T1_A9  seq_R07_R09_t14  1
+    x_R07_T1_A9  seq_R07_R09_t15  1
+    x_R07_T1_A9  seq_R07_R09_t16  1
+    x_R07_T1_A9  seq_R07_R09_t17  1
+    x_R07_T1_A9  seq_R07_R09_t18  1
     x_R07_T1_A9  cap_T1_A3  1
     x_R07_T1_A9  cap_T1_A4  1
     x_R07_T1_A9  cap_T1_A5  1
@@ -2812,10 +3422,9 @@ COLUMNS
     x_R07_T1_A9  cap_T1_A7  1
     x_R07_T1_A9  cap_T1_A8  1
     x_R07_T1_A9  cap_T1_A9  1
-    x_R07_T1_B9  Obj       7541.1068945797915
+    x_R07_T1_B9  Obj       7382.706894579791
     x_R07_T1_B9  once_R07  1
     x_R07_T1_B9  slot_T1_B9  1
-    x_R07_T1_B9  seq_R06_R07_t4  -1
     x_R07_T1_B9  seq_R06_R07_t5  -1
     x_R07_T1_B9  seq_R06_R07_t6  -1
     x_R07_T1_B9  seq_R06_R07_t7  -1
@@ -2830,23 +3439,15 @@ COLUMNS
     x_R07_T1_B9  seq_R06_R07_t16  -1
     x_R07_T1_B9  seq_R06_R07_t17  -1
     x_R07_T1_B9  seq_R06_R07_t18  -1
-    x_R07_T1_B9  seq_R07_R01_t4  1
-    x_R07_T1_B9  seq_R07_R01_t5  1
-    x_R07_T1_B9  seq_R07_R01_t6  1
-    x_R07_T1_B9  seq_R07_R01_t7  1
-    x_R07_T1_B9  seq_R07_R01_t8  1
-    x_R07_T1_B9  seq_R07_R01_t9  1
-    x_R07_T1_B9  seq_R07_R01_t10  1
-    x_R07_T1_B9  seq_R07_R01_t11  1
-    x_R07_T1_B9  seq_R07_R01_t12  1
-    x_R07_T1_B9  seq_R07_R01_t13  1
-    x_R07_T1_B9  seq_R07_R01_t14  1
-    x_R07_T1_B9  seq_R07_R01_t15  1
-    x_R07_T1_B9  seq_R07_R01_t16  1
-    x_R07_T1_B9  seq_R07_R01_t17  1
-    x_R07_T1_B9  seq_R07_R01_t18  1
-    x_R07_T1_B9  seq_R07_R01_t19  1
-    x_R07_T1_B9  cap_T1_B2  1
+    x_R07_T1_B9  seq_R06_R07_t19  -1
+    x_R07_T1_B9  seq_R07_R09_t12  1
+    x_R07_T1_B9  seq_R07_R09_t13  1
+    x_R07_T1_B9  seq_R07_R09_t14  1
+    x_R07_T1_B9  seq_R07_R09_t15  1
+    x_R07_T1_B9  seq_R07_R09_t16  1
+    x_R07_T1_B9  seq_R07_R09_t17  1
+    x_R07_T1_B9  seq_R07_R09_t18  1
+    x_R07_T1_B9  seq_R07_R09_t19  1
     x_R07_T1_B9  cap_T1_B3  1
     x_R07_T1_B9  cap_T1_B4  1
     x_R07_T1_B9  cap_T1_B5  1
@@ -2854,357 +3455,721 @@ COLUMNS
     x_R07_T1_B9  cap_T1_B7  1
     x_R07_T1_B9  cap_T1_B8  1
     x_R07_T1_B9  cap_T1_B9  1
-    x_R08_T1_B5  Obj       1316.5829389672472
+    x_R07_T1_A10  Obj       7782.7598890313584
+    x_R07_T1_A10  once_R07  1
+    x_R07_T1_A10  slot_T1_A10  1
+    x_R07_T1_A10  seq_R06_R07_t5  -1
+    x_R07_T1_A10  seq_R06_R07_t6  -1
+    x_R07_T1_A10  seq_R06_R07_t7  -1
+    x_R07_T1_A10  seq_R06_R07_t8  -1
+    x_R07_T1_A10  seq_R06_R07_t9  -1
+    x_R07_T1_A10  seq_R06_R07_t10  -1
+    x_R07_T1_A10  seq_R06_R07_t11  -1
+    x_R07_T1_A10  seq_R06_R07_t12  -1
+    x_R07_T1_A10  seq_R06_R07_t13  -1
+    x_R07_T1_A10  seq_R06_R07_t14  -1
+    x_R07_T1_A10  seq_R06_R07_t15  -1
+    x_R07_T1_A10  seq_R06_R07_t16  -1
+    x_R07_T1_A10  seq_R06_R07_t17  -1
+    x_R07_T1_A10  seq_R06_R07_t18  -1
+    x_R07_T1_A10  seq_R06_R07_t19  -1
+    x_R07_T1_A10  seq_R06_R07_t20  -1
+    x_R07_T1_A10  seq_R07_R09_t12  1
+    x_R07_T1_A10  seq_R07_R09_t13  1
+    x_R07_T1_A10  seq_R07_R09_t14  1
+    x_R07_T1_A10  seq_R07_R09_t15  1
+    x_R07_T1_A10  seq_R07_R09_t16  1
+    x_R07_T1_A10  seq_R07_R09_t17  1
+    x_R07_T1_A10  seq_R07_R09_t18  1
+    x_R07_T1_A10  seq_R07_R09_t19  1
+    x_R07_T1_A10  seq_R07_R09_t20  1
+    x_R07_T1_A10  cap_T1_A3  1
+    x_R07_T1_A10  cap_T1_A4  1
+    x_R07_T1_A10  cap_T1_A5  1
+    x_R07_T1_A10  cap_T1_A6  1
+    x_R07_T1_A10  cap_T1_A7  1
+    x_R07_T1_A10  cap_T1_A8  1
+    x_R07_T1_A10  cap_T1_A9  1
+    x_R07_T1_A10  cap_T1_A10  1
+    x_R07_T1_B10  Obj       8182.8128834829267
+    x_R07_T1_B10  once_R07  1
+    x_R07_T1_B10  slot_T1_B10  1
+    x_R07_T1_B10  seq_R06_R07_t5  -1
+    x_R07_T1_B10  seq_R06_R07_t6  -1
+    x_R07_T1_B10  seq_R06_R07_t7  -1
+    x_R07_T1_B10  seq_R06_R07_t8  -1
+    x_R07_T1_B10  seq_R06_R07_t9  -1
+    x_R07_T1_B10  seq_R06_R07_t10  -1
+    x_R07_T1_B10  seq_R06_R07_t11  -1
+    x_R07_T1_B10  seq_R06_R07_t12  -1
+    x_R07_T1_B10  seq_R06_R07_t13  -1
+    x_R07_T1_B10  seq_R06_R07_t14  -1
+    x_R07_T1_B10  seq_R06_R07_t15  -1
+    x_R07_T1_B10  seq_R06_R07_t16  -1
+    x_R07_T1_B10  seq_R06_R07_t17  -1
+    x_R07_T1_B10  seq_R06_R07_t18  -1
+    x_R07_T1_B10  seq_R06_R07_t19  -1
+    x_R07_T1_B10  seq_R06_R07_t20  -1
+    x_R07_T1_B10  seq_R06_R07_t21  -1
+    x_R07_T1_B10  seq_R07_R09_t12  1
+    x_R07_T1_B10  seq_R07_R09_t13  1
+    x_R07_T1_B10  seq_R07_R09_t14  1
+    x_R07_T1_B10  seq_R07_R09_t15  1
+    x_R07_T1_B10  seq_R07_R09_t16  1
+    x_R07_T1_B10  seq_R07_R09_t17  1
+    x_R07_T1_B10  seq_R07_R09_t18  1
+    x_R07_T1_B10  seq_R07_R09_t19  1
+    x_R07_T1_B10  seq_R07_R09_t20  1
+    x_R07_T1_B10  seq_R07_R09_t21  1
+    x_R07_T1_B10  cap_T1_B3  1
+    x_R07_T1_B10  cap_T1_B4  1
+    x_R07_T1_B10  cap_T1_B5  1
+    x_R07_T1_B10  cap_T1_B6  1
+    x_R07_T1_B10  cap_T1_B7  1
+    x_R07_T1_B10  cap_T1_B8  1
+    x_R07_T1_B10  cap_T1_B9  1
+    x_R07_T1_B10  cap_T1_B10  1
+    x_R07_T1_A11  Obj       8582.8658779344951
+    x_R07_T1_A11  once_R07  1
+    x_R07_T1_A11  slot_T1_A11  1
+    x_R07_T1_A11  seq_R06_R07_t5  -1
+    x_R07_T1_A11  seq_R06_R07_t6  -1
+    x_R07_T1_A11  seq_R06_R07_t7  -1
+    x_R07_T1_A11  seq_R06_R07_t8  -1
+    x_R07_T1_A11  seq_R06_R07_t9  -1
+    x_R07_T1_A11  seq_R06_R07_t10  -1
+    x_R07_T1_A11  seq_R06_R07_t11  -1
+    x_R07_T1_A11  seq_R06_R07_t12  -1
+    x_R07_T1_A11  seq_R06_R07_t13  -1
+    x_R07_T1_A11  seq_R06_R07_t14  -1
+    x_R07_T1_A11  seq_R06_R07_t15  -1
+    x_R07_T1_A11  seq_R06_R07_t16  -1
+    x_R07_T1_A11  seq_R06_R07_t17  -1
+    x_R07_T1_A11  seq_R06_R07_t18  -1
+    x_R07_T1_A11  seq_R06_R07_t19  -1
+    x_R07_T1_A11  seq_R06_R07_t20  -1
+    x_R07_T1_A11  seq_R06_R07_t21  -1
+    x_R07_T1_A11  seq_R06_R07_t22  -1
+    x_R07_T1_A11  seq_R07_R09_t12  1
+    x_R07_T1_A11  seq_R07_R09_t13  1
+    x_R07_T1_A11  seq_R07_R09_t14  1
+    x_R07_T1_A11  seq_R07_R09_t15  1
+    x_R07_T1_A11  seq_R07_R09_t16  1
+    x_R07_T1_A11  seq_R07_R09_t17  1
+    x_R07_T1_A11  seq_R07_R09_t18  1
+    x_R07_T1_A11  seq_R07_R09_t19  1
+    x_R07_T1_A11  seq_R07_R09_t20  1
+    x_R07_T1_A11  seq_R07_R09_t21  1
+    x_R07_T1_A11  seq_R07_R09_t22  1
+    x_R07_T1_A11  cap_T1_A3  1
+    x_R07_T1_A11  cap_T1_A4  1
+    x_R07_T1_A11  cap_T1_A5  1
+    x_R07_T1_A11  cap_T1_A6  1
+    x_R07_T1_A11  cap_T1_A7  1
+    x_R07_T1_A11  cap_T1_A8  1
+    x_R07_T1_A11  cap_T1_A9  1
+    x_R07_T1_A11  cap_T1_A10  1
+    x_R07_T1_A11  cap_T1_A11  1
+    x_R07_T1_B11  Obj       8982.9188723860625
+    x_R07_T1_B11  once_R07  1
+    x_R07_T1_B11  slot_T1_B11  1
+    x_R07_T1_B11  seq_R06_R07_t5  -1
+    x_R07_T1_B11  seq_R06_R07_t6  -1
+    x_R07_T1_B11  seq_R06_R07_t7  -1
+    x_R07_T1_B11  seq_R06_R07_t8  -1
+    x_R07_T1_B11  seq_R06_R07_t9  -1
+    x_R07_T1_B11  seq_R06_R07_t10  -1
+    x_R07_T1_B11  seq_R06_R07_t11  -1
+    x_R07_T1_B11  seq_R06_R07_t12  -1
+    x_R07_T1_B11  seq_R06_R07_t13  -1
+    x_R07_T1_B11  seq_R06_R07_t14  -1
+    x_R07_T1_B11  seq_R06_R07_t15  -1
+    x_R07_T1_B11  seq_R06_R07_t16  -1
+    x_R07_T1_B11  seq_R06_R07_t17  -1
+    x_R07_T1_B11  seq_R06_R07_t18  -1
+    x_R07_T1_B11  seq_R06_R07_t19  -1
+    x_R07_T1_B11  seq_R06_R07_t20  -1
+    x_R07_T1_B11  seq_R06_R07_t21  -1
+    x_R07_T1_B11  seq_R06_R07_t22  -1
+    x_R07_T1_B11  seq_R07_R09_t12  1
+    x_R07_T1_B11  seq_R07_R09_t13  1
+    x_R07_T1_B11  seq_R07_R09_t14  1
+    x_R07_T1_B11  seq_R07_R09_t15  1
+    x_R07_T1_B11  seq_R07_R09_t16  1
+    x_R07_T1_B11  seq_R07_R09_t17  1
+    x_R07_T1_B11  seq_R07_R09_t18  1
+    x_R07_T1_B11  seq_R07_R09_t19  1
+    x_R07_T1_B11  seq_R07_R09_t20  1
+    x_R07_T1_B11  seq_R07_R09_t21  1
+    x_R07_T1_B11  seq_R07_R09_t22  1
+    x_R07_T1_B11  seq_R07_R09_t23  1
+    x_R07_T1_B11  cap_T1_B3  1
+    x_R07_T1_B11  cap_T1_B4  1
+    x_R07_T1_B11  cap_T1_B5  1
+    x_R07_T1_B11  cap_T1_B6  1
+    x_R07_T1_B11  cap_T1_B7  1
+    x_R07_T1_B11  cap_T1_B8  1
+    x_R07_T1_B11  cap_T1_B9  1
+    x_R07_T1_B11  cap_T1_B10  1
+    x_R07_T1_B11  cap_T1_B11  1
+    x_R08_T1_A2  Obj       1381.9119778062718
+    x_R08_T1_A2  once_R08  1
+    x_R08_T1_A2  slot_T1_A2  1
+    x_R08_T1_B2  Obj       1781.9649722578397
+    x_R08_T1_B2  once_R08  1
+    x_R08_T1_B2  slot_T1_B2  1
+    x_R08_T1_B2  seq_R01_R08_t5  -1
+    x_R08_T1_B2  seq_R08_R05_t5  1
+    x_R08_T1_A3  Obj       2182.0179667094076
+    x_R08_T1_A3  once_R08  1
+    x_R08_T1_A3  slot_T1_A3  1
+    x_R08_T1_A3  seq_R01_R08_t5  -1
+    x_R08_T1_A3  seq_R01_R08_t6  -1
+    x_R08_T1_A3  seq_R08_R05_t5  1
+    x_R08_T1_A3  seq_R08_R05_t6  1
+    x_R08_T1_A3  cap_T1_A3  1
+    x_R08_T1_B3  Obj       2582.0709611609755
+    x_R08_T1_B3  once_R08  1
+    x_R08_T1_B3  slot_T1_B3  1
+    x_R08_T1_B3  seq_R01_R08_t5  -1
+    x_R08_T1_B3  seq_R01_R08_t6  -1
+    x_R08_T1_B3  seq_R01_R08_t7  -1
+    x_R08_T1_B3  seq_R08_R05_t5  1
+    x_R08_T1_B3  seq_R08_R05_t6  1
+    x_R08_T1_B3  seq_R08_R05_t7  1
+    x_R08_T1_A4  Obj       2982.1239556125433
+    x_R08_T1_A4  once_R08  1
+    x_R08_T1_A4  slot_T1_A4  1
+    x_R08_T1_A4  seq_R01_R08_t5  -1
+    x_R08_T1_A4  seq_R01_R08_t6  -1
+    x_R08_T1_A4  seq_R01_R08_t7  -1
+    x_R08_T1_A4  seq_R01_R08_t8  -1
+    x_R08_T1_A4  seq_R08_R05_t5  1
+    x_R08_T1_A4  seq_R08_R05_t6  1
+    x_R08_T1_A4  seq_R08_R05_t7  1
+    x_R08_T1_A4  seq_R08_R05_t8  1
+    x_R08_T1_A4  cap_T1_A3  1
+    x_R08_T1_A4  cap_T1_A4  1
+    x_R08_T1_B4  Obj       3382.1769500641112
+    x_R08_T1_B4  once_R08  1
+    x_R08_T1_B4  slot_T1_B4  1
+    x_R08_T1_B4  seq_R01_R08_t5  -1
+    x_R08_T1_B4  seq_R01_R08_t6  -1
+    x_R08_T1_B4  seq_R01_R08_t7  -1
+    x_R08_T1_B4  seq_R01_R08_t8  -1
+    x_R08_T1_B4  seq_R01_R08_t9  -1
+    x_R08_T1_B4  seq_R08_R05_t5  1
+    x_R08_T1_B4  seq_R08_R05_t6  1
+    x_R08_T1_B4  seq_R08_R05_t7  1
+    x_R08_T1_B4  seq_R08_R05_t8  1
+    x_R08_T1_B4  seq_R08_R05_t9  1
+    x_R08_T1_B4  cap_T1_B4  1
+    x_R08_T1_A5  Obj       3782.2299445156791
+    x_R08_T1_A5  once_R08  1
+    x_R08_T1_A5  slot_T1_A5  1
+    x_R08_T1_A5  seq_R01_R08_t5  -1
+    x_R08_T1_A5  seq_R01_R08_t6  -1
+    x_R08_T1_A5  seq_R01_R08_t7  -1
+    x_R08_T1_A5  seq_R01_R08_t8  -1
+    x_R08_T1_A5  seq_R01_R08_t9  -1
+    x_R08_T1_A5  seq_R01_R08_t10  -1
+    x_R08_T1_A5  seq_R08_R05_t5  1
+    x_R08_T1_A5  seq_R08_R05_t6  1
+    x_R08_T1_A5  seq_R08_R05_t7  1
+    x_R08_T1_A5  seq_R08_R05_t8  1
+    x_R08_T1_A5  seq_R08_R05_t9  1
+    x_R08_T1_A5  seq_R08_R05_t10  1
+    x_R08_T1_A5  cap_T1_A3  1
+    x_R08_T1_A5  cap_T1_A4  1
+    x_R08_T1_A5  cap_T1_A5  1
+    x_R08_T1_B5  Obj       4182.282938967247
     x_R08_T1_B5  once_R08  1
     x_R08_T1_B5  slot_T1_B5  1
-    x_R08_T1_A6  Obj       1716.6359334188155
+    x_R08_T1_B5  seq_R01_R08_t5  -1
+    x_R08_T1_B5  seq_R01_R08_t6  -1
+    x_R08_T1_B5  seq_R01_R08_t7  -1
+    x_R08_T1_B5  seq_R01_R08_t8  -1
+    x_R08_T1_B5  seq_R01_R08_t9  -1
+    x_R08_T1_B5  seq_R01_R08_t10  -1
+    x_R08_T1_B5  seq_R01_R08_t11  -1
+    x_R08_T1_B5  seq_R08_R05_t5  1
+    x_R08_T1_B5  seq_R08_R05_t6  1
+    x_R08_T1_B5  seq_R08_R05_t7  1
+    x_R08_T1_B5  seq_R08_R05_t8  1
+    x_R08_T1_B5  seq_R08_R05_t9  1
+    x_R08_T1_B5  seq_R08_R05_t10  1
+    x_R08_T1_B5  seq_R08_R05_t11  1
+    x_R08_T1_B5  cap_T1_B4  1
+    x_R08_T1_B5  cap_T1_B5  1
+    x_R08_T1_A6  Obj       4582.3359334188153
     x_R08_T1_A6  once_R08  1
     x_R08_T1_A6  slot_T1_A6  1
-    x_R08_T1_A6  seq_R04_R08_t12  -1
-    x_R08_T1_A6  seq_R08_R11_t12  1
+    x_R08_T1_A6  seq_R01_R08_t5  -1
+    x_R08_T1_A6  seq_R01_R08_t6  -1
+    x_R08_T1_A6  seq_R01_R08_t7  -1
+    x_R08_T1_A6  seq_R01_R08_t8  -1
+    x_R08_T1_A6  seq_R01_R08_t9  -1
+    x_R08_T1_A6  seq_R01_R08_t10  -1
+    x_R08_T1_A6  seq_R01_R08_t11  -1
+    x_R08_T1_A6  seq_R01_R08_t12  -1
+    x_R08_T1_A6  seq_R08_R05_t5  1
+    x_R08_T1_A6  seq_R08_R05_t6  1
+    x_R08_T1_A6  seq_R08_R05_t7  1
+    x_R08_T1_A6  seq_R08_R05_t8  1
+    x_R08_T1_A6  seq_R08_R05_t9  1
+    x_R08_T1_A6  seq_R08_R05_t10  1
+    x_R08_T1_A6  seq_R08_R05_t11  1
+    x_R08_T1_A6  seq_R08_R05_t12  1
+    x_R08_T1_A6  cap_T1_A3  1
+    x_R08_T1_A6  cap_T1_A4  1
+    x_R08_T1_A6  cap_T1_A5  1
     x_R08_T1_A6  cap_T1_A6  1
-    x_R08_T1_B6  Obj       2116.6889278703838
+    x_R08_T1_B6  Obj       4982.3889278703837
     x_R08_T1_B6  once_R08  1
     x_R08_T1_B6  slot_T1_B6  1
-    x_R08_T1_B6  seq_R04_R08_t12  -1
-    x_R08_T1_B6  seq_R04_R08_t13  -1
-    x_R08_T1_B6  seq_R08_R11_t12  1
-    x_R08_T1_B6  seq_R08_R11_t13  1
+    x_R08_T1_B6  seq_R01_R08_t5  -1
+    x_R08_T1_B6  seq_R01_R08_t6  -1
+    x_R08_T1_B6  seq_R01_R08_t7  -1
+    x_R08_T1_B6  seq_R01_R08_t8  -1
+    x_R08_T1_B6  seq_R01_R08_t9  -1
+    x_R08_T1_B6  seq_R01_R08_t10  -1
+    x_R08_T1_B6  seq_R01_R08_t11  -1
+    x_R08_T1_B6  seq_R01_R08_t12  -1
+    x_R08_T1_B6  seq_R01_R08_t13  -1
+    x_R08_T1_B6  seq_R08_R05_t5  1
+    x_R08_T1_B6  seq_R08_R05_t6  1
+    x_R08_T1_B6  seq_R08_R05_t7  1
+    x_R08_T1_B6  seq_R08_R05_t8  1
+    x_R08_T1_B6  seq_R08_R05_t9  1
+    x_R08_T1_B6  seq_R08_R05_t10  1
+    x_R08_T1_B6  seq_R08_R05_t11  1
+    x_R08_T1_B6  seq_R08_R05_t12  1
+    x_R08_T1_B6  seq_R08_R05_t13  1
+    x_R08_T1_B6  cap_T1_B4  1
+    x_R08_T1_B6  cap_T1_B5  1
     x_R08_T1_B6  cap_T1_B6  1
-    x_R08_T1_A7  Obj       2516.7419223219513
+    x_R08_T1_A7  Obj       5382.4419223219511
     x_R08_T1_A7  once_R08  1
     x_R08_T1_A7  slot_T1_A7  1
-    x_R08_T1_A7  seq_R04_R08_t12  -1
-    x_R08_T1_A7  seq_R04_R08_t13  -1
-    x_R08_T1_A7  seq_R04_R08_t14  -1
-    x_R08_T1_A7  seq_R08_R11_t12  1
-    x_R08_T1_A7  seq_R08_R11_t13  1
-    x_R08_T1_A7  seq_R08_R11_t14  1
+    x_R08_T1_A7  seq_R01_R08_t5  -1
+    x_R08_T1_A7  seq_R01_R08_t6  -1
+    x_R08_T1_A7  seq_R01_R08_t7  -1
+    x_R08_T1_A7  seq_R01_R08_t8  -1
+    x_R08_T1_A7  seq_R01_R08_t9  -1
+    x_R08_T1_A7  seq_R01_R08_t10  -1
+    x_R08_T1_A7  seq_R01_R08_t11  -1
+    x_R08_T1_A7  seq_R01_R08_t12  -1
+    x_R08_T1_A7  seq_R01_R08_t13  -1
+    x_R08_T1_A7  seq_R01_R08_t14  -1
+    x_R08_T1_A7  seq_R08_R05_t5  1
+    x_R08_T1_A7  seq_R08_R05_t6  1
+    x_R08_T1_A7  seq_R08_R05_t7  1
+    x_R08_T1_A7  seq_R08_R05_t8  1
+    x_R08_T1_A7  seq_R08_R05_t9  1
+    x_R08_T1_A7  seq_R08_R05_t10  1
+    x_R08_T1_A7  seq_R08_R05_t11  1
+    x_R08_T1_A7  seq_R08_R05_t12  1
+    x_R08_T1_A7  seq_R08_R05_t13  1
+    x_R08_T1_A7  seq_R08_R05_t14  1
+    x_R08_T1_A7  cap_T1_A3  1
+    x_R08_T1_A7  cap_T1_A4  1
+    x_R08_T1_A7  cap_T1_A5  1
     x_R08_T1_A7  cap_T1_A6  1
     x_R08_T1_A7  cap_T1_A7  1
-    x_R08_T1_B7  Obj       2916.7949167735196
+    x_R08_T1_B7  Obj       5782.4949167735194
     x_R08_T1_B7  once_R08  1
     x_R08_T1_B7  slot_T1_B7  1
-    x_R08_T1_B7  seq_R04_R08_t12  -1
-    x_R08_T1_B7  seq_R04_R08_t13  -1
-    x_R08_T1_B7  seq_R04_R08_t14  -1
-    x_R08_T1_B7  seq_R04_R08_t15  -1
-    x_R08_T1_B7  seq_R08_R11_t12  1
-    x_R08_T1_B7  seq_R08_R11_t13  1
-    x_R08_T1_B7  seq_R08_R11_t14  1
-    x_R08_T1_B7  seq_R08_R11_t15  1
+    x_R08_T1_B7  seq_R01_R08_t5  -1
+    x_R08_T1_B7  seq_R01_R08_t6  -1
+    x_R08_T1_B7  seq_R01_R08_t7  -1
+    x_R08_T1_B7  seq_R01_R08_t8  -1
+    x_R08_T1_B7  seq_R01_R08_t9  -1
+    x_R08_T1_B7  seq_R01_R08_t10  -1
+    x_R08_T1_B7  seq_R01_R08_t11  -1
+    x_R08_T1_B7  seq_R01_R08_t12  -1
+    x_R08_T1_B7  seq_R01_R08_t13  -1
+    x_R08_T1_B7  seq_R01_R08_t14  -1
+    x_R08_T1_B7  seq_R01_R08_t15  -1
+    x_R08_T1_B7  seq_R08_R05_t5  1
+    x_R08_T1_B7  seq_R08_R05_t6  1
+    x_R08_T1_B7  seq_R08_R05_t7  1
+    x_R08_T1_B7  seq_R08_R05_t8  1
+    x_R08_T1_B7  seq_R08_R05_t9  1
+    x_R08_T1_B7  seq_R08_R05_t10  1
+    x_R08_T1_B7  seq_R08_R05_t11  1
+    x_R08_T1_B7  seq_R08_R05_t12  1
+    x_R08_T1_B7  seq_R08_R05_t13  1
+    x_R08_T1_B7  seq_R08_R05_t14  1
+    x_R08_T1_B7  seq_R08_R05_t15  1
+    x_R08_T1_B7  cap_T1_B4  1
+    x_R08_T1_B7  cap_T1_B5  1
     x_R08_T1_B7  cap_T1_B6  1
     x_R08_T1_B7  cap_T1_B7  1
-    x_R08_T1_A8  Obj       3316.847911225087
+    x_R08_T1_A8  Obj       6182.5479112250869
     x_R08_T1_A8  once_R08  1
     x_R08_T1_A8  slot_T1_A8  1
-    x_R08_T1_A8  seq_R04_R08_t12  -1
-    x_R08_T1_A8  seq_R04_R08_t13  -1
-    x_R08_T1_A8  seq_R04_R08_t14  -1
-    x_R08_T1_A8  seq_R04_R08_t15  -1
-    x_R08_T1_A8  seq_R04_R08_t16  -1
-    x_R08_T1_A8  seq_R08_R11_t12  1
-    x_R08_T1_A8  seq_R08_R11_t13  1
-    x_R08_T1_A8  seq_R08_R11_t14  1
-    x_R08_T1_A8  seq_R08_R11_t15  1
-    x_R08_T1_A8  seq_R08_R11_t16  1
+    x_R08_T1_A8  seq_R01_R08_t5  -1
+    x_R08_T1_A8  seq_R01_R08_t6  -1
+    x_R08_T1_A8  seq_R01_R08_t7  -1
+    x_R08_T1_A8  seq_R01_R08_t8  -1
+    x_R08_T1_A8  seq_R01_R08_t9  -1
+    x_R08_T1_A8  seq_R01_R08_t10  -1
+    x_R08_T1_A8  seq_R01_R08_t11  -1
+    x_R08_T1_A8  seq_R01_R08_t12  -1
+    x_R08_T1_A8  seq_R01_R08_t13  -1
+    x_R08_T1_A8  seq_R01_R08_t14  -1
+    x_R08_T1_A8  seq_R01_R08_t15  -1
+    x_R08_T1_A8  seq_R01_R08_t16  -1
+    x_R08_T1_A8  seq_R08_R05_t5  1
+    x_R08_T1_A8  seq_R08_R05_t6  1
+    x_R08_T1_A8  seq_R08_R05_t7  1
+    x_R08_T1_A8  seq_R08_R05_t8  1
+    x_R08_T1_A8  seq_R08_R05_t9  1
+    x_R08_T1_A8  seq_R08_R05_t10  1
+    x_R08_T1_A8  seq_R08_R05_t11  1
+    x_R08_T1_A8  seq_R08_R05_t12  1
+    x_R08_T1_A8  seq_R08_R05_t13  1
+    x_R08_T1_A8  seq_R08_R05_t14  1
+    x_R08_T1_A8  seq_R08_R05_t15  1
+    x_R08_T1_A8  seq_R08_R05_t16  1
+    x_R08_T1_A8  cap_T1_A3  1
+    x_R08_T1_A8  cap_T1_A4  1
+    x_R08_T1_A8  cap_T1_A5  1
     x_R08_T1_A8  cap_T1_A6  1
     x_R08_T1_A8  cap_T1_A7  1
     x_R08_T1_A8  cap_T1_A8  1
-    x_R08_T1_B8  Obj       3716.9009056766554
+    x_R08_T1_B8  Obj       6582.6009056766552
     x_R08_T1_B8  once_R08  1
     x_R08_T1_B8  slot_T1_B8  1
-    x_R08_T1_B8  seq_R04_R08_t12  -1
-    x_R08_T1_B8  seq_R04_R08_t13  -1
-    x_R08_T1_B8  seq_R04_R08_t14  -1
-    x_R08_T1_B8  seq_R04_R08_t15  -1
-    x_R08_T1_B8  seq_R04_R08_t16  -1
-    x_R08_T1_B8  seq_R04_R08_t17  -1
-    x_R08_T1_B8  seq_R08_R11_t12  1
-    x_R08_T1_B8  seq_R08_R11_t13  1
-    x_R08_T1_B8  seq_R08_R11_t14  1
-    x_R08_T1_B8  seq_R08_R11_t15  1
-    x_R08_T1_B8  seq_R08_R11_t16  1
-    x_R08_T1_B8  seq_R08_R11_t17  1
+    x_R08_T1_B8  seq_R01_R08_t5  -1
+    x_R08_T1_B8  seq_R01_R08_t6  -1
+    x_R08_T1_B8  seq_R01_R08_t7  -1
+    x_R08_T1_B8  seq_R01_R08_t8  -1
+    x_R08_T1_B8  seq_R01_R08_t9  -1
+    x_R08_T1_B8  seq_R01_R08_t10  -1
+    x_R08_T1_B8  seq_R01_R08_t11  -1
+    x_R08_T1_B8  seq_R01_R08_t12  -1
+    x_R08_T1_B8  seq_R01_R08_t13  -1
+    x_R08_T1_B8  seq_R01_R08_t14  -1
+    x_R08_T1_B8  seq_R01_R08_t15  -1
+    x_R08_T1_B8  seq_R01_R08_t16  -1
+    x_R08_T1_B8  seq_R01_R08_t17  -1
+    x_R08_T1_B8  seq_R08_R05_t5  1
+    x_R08_T1_B8  seq_R08_R05_t6  1
+    x_R08_T1_B8  seq_R08_R05_t7  1
+    x_R08_T1_B8  seq_R08_R05_t8  1
+    x_R08_T1_B8  seq_R08_R05_t9  1
+    x_R08_T1_B8  seq_R08_R05_t10  1
+    x_R08_T1_B8  seq_R08_R05_t11  1
+    x_R08_T1_B8  seq_R08_R05_t12  1
+    x_R08_T1_B8  seq_R08_R05_t13  1
+    x_R08_T1_B8  seq_R08_R05_t14  1
+    x_R08_T1_B8  seq_R08_R05_t15  1
+    x_R08_T1_B8  seq_R08_R05_t16  1
+    x_R08_T1_B8  seq_R08_R05_t17  1
+    x_R08_T1_B8  cap_T1_B4  1
+    x_R08_T1_B8  cap_T1_B5  1
     x_R08_T1_B8  cap_T1_B6  1
     x_R08_T1_B8  cap_T1_B7  1
     x_R08_T1_B8  cap_T1_B8  1
-    x_R08_T1_A9  Obj       4116.9539001282228
+    x_R08_T1_A9  Obj       6982.6539001282226
     x_R08_T1_A9  once_R08  1
     x_R08_T1_A9  slot_T1_A9  1
-    x_R08_T1_A9  seq_R04_R08_t12  -1
-    x_R08_T1_A9  seq_R04_R08_t13  -1
-    x_R08_T1_A9  seq_R04_R08_t14  -1
-    x_R08_T1_A9  seq_R04_R08_t15  -1
-    x_R08_T1_A9  seq_R04_R08_t16  -1
-    x_R08_T1_A9  seq_R04_R08_t17  -1
-    x_R08_T1_A9  seq_R04_R08_t18  -1
-    x_R08_T1_A9  seq_R08_R11_t12  1
-    x_R08_T1_A9  seq_R08_R11_t13  1
-    x_R08_T1_A9  seq_R08_R11_t14  1
-    x_R08_T1_A9  seq_R08_R11_t15  1
-    x_R08_T1_A9  seq_R08_R11_t16  1
-    x_R08_T1_A9  seq_R08_R11_t17  1
-    x_R08_T1_A9  seq_R08_R11_t18  1
+    x_R08_T1_A9  seq_R01_R08_t5  -1
+    x_R08_T1_A9  seq_R01_R08_t6  -1
+    x_R08_T1_A9  seq_R01_R08_t7  -1
+    x_R08_T1_A9  seq_R01_R08_t8  -1
+    x_R08_T1_A9  seq_R01_R08_t9  -1
+    x_R08_T1_A9  seq_R01_R08_t10  -1
+    x_R08_T1_A9  seq_R01_R08_t11  -1
+    x_R08_T1_A9  seq_R01_R08_t12  -1
+    x_R08_T1_A9  seq_R01_R08_t13  -1
+    x_R08_T1_A9  seq_R01_R08_t14  -1
+    x_R08_T1_A9  seq_R01_R08_t15  -1
+    x_R08_T1_A9  seq_R01_R08_t16  -1
+    x_R08_T1_A9  seq_R01_R08_t17  -1
+    x_R08_T1_A9  seq_R01_R08_t18  -1
+    x_R08_T1_A9  seq_R08_R05_t5  1
+    x_R08_T1_A9  seq_R08_R05_t6  1
+    x_R08_T1_A9  seq_R08_R05_t7  1
+    x_R08_T1_A9  seq_R08_R05_t8  1
+    x_R08_T1_A9  seq_R08_R05_t9  1
+    x_R08_T1_A9  seq_R08_R05_t10  1
+    x_R08_T1_A9  seq_R08_R05_t11  1
+    x_R08_T1_A9  seq_R08_R05_t12  1
+    x_R08_T1_A9  seq_R08_R05_t13  1
+    x_R08_T1_A9  seq_R08_R05_t14  1
+    x_R08_T1_A9  seq_R08_R05_t15  1
+    x_R08_T1_A9  seq_R08_R05_t16  1
+    x_R08_T1_A9  seq_R08_R05_t17  1
+    x_R08_T1_A9  seq_R08_R05_t18  1
+    x_R08_T1_A9  cap_T1_A3  1
+    x_R08_T1_A9  cap_T1_A4  1
+    x_R08_T1_A9  cap_T1_A5  1
     x_R08_T1_A9  cap_T1_A6  1
     x_R08_T1_A9  cap_T1_A7  1
     x_R08_T1_A9  cap_T1_A8  1
     x_R08_T1_A9  cap_T1_A9  1
-    x_R08_T1_B9  Obj       4517.0068945797912
+    x_R08_T1_B9  Obj       7382.706894579791
     x_R08_T1_B9  once_R08  1
     x_R08_T1_B9  slot_T1_B9  1
-    x_R08_T1_B9  seq_R04_R08_t12  -1
-    x_R08_T1_B9  seq_R04_R08_t13  -1
-    x_R08_T1_B9  seq_R04_R08_t14  -1
-    x_R08_T1_B9  seq_R04_R08_t15  -1
-    x_R08_T1_B9  seq_R04_R08_t16  -1
-    x_R08_T1_B9  seq_R04_R08_t17  -1
-    x_R08_T1_B9  seq_R04_R08_t18  -1
-    x_R08_T1_B9  seq_R04_R08_t19  -1
-    x_R08_T1_B9  seq_R08_R11_t12  1
-    x_R08_T1_B9  seq_R08_R11_t13  1
-    x_R08_T1_B9  seq_R08_R11_t14  1
-    x_R08_T1_B9  seq_R08_R11_t15  1
-    x_R08_T1_B9  seq_R08_R11_t16  1
-    x_R08_T1_B9  seq_R08_R11_t17  1
-    x_R08_T1_B9  seq_R08_R11_t18  1
-    x_R08_T1_B9  seq_R08_R11_t19  1
+    x_R08_T1_B9  seq_R01_R08_t5  -1
+    x_R08_T1_B9  seq_R01_R08_t6  -1
+    x_R08_T1_B9  seq_R01_R08_t7  -1
+    x_R08_T1_B9  seq_R01_R08_t8  -1
+    x_R08_T1_B9  seq_R01_R08_t9  -1
+    x_R08_T1_B9  seq_R01_R08_t10  -1
+    x_R08_T1_B9  seq_R01_R08_t11  -1
+    x_R08_T1_B9  seq_R01_R08_t12  -1
+    x_R08_T1_B9  seq_R01_R08_t13  -1
+    x_R08_T1_B9  seq_R01_R08_t14  -1
+    x_R08_T1_B9  seq_R01_R08_t15  -1
+    x_R08_T1_B9  seq_R01_R08_t16  -1
+    x_R08_T1_B9  seq_R01_R08_t17  -1
+    x_R08_T1_B9  seq_R01_R08_t18  -1
+    x_R08_T1_B9  seq_R01_R08_t19  -1
+    x_R08_T1_B9  seq_R08_R05_t5  1
+    x_R08_T1_B9  seq_R08_R05_t6  1
+    x_R08_T1_B9  seq_R08_R05_t7  1
+    x_R08_T1_B9  seq_R08_R05_t8  1
+    x_R08_T1_B9  seq_R08_R05_t9  1
+    x_R08_T1_B9  seq_R08_R05_t10  1
+    x_R08_T1_B9  seq_R08_R05_t11  1
+    x_R08_T1_B9  seq_R08_R05_t12  1
+    x_R08_T1_B9  seq_R08_R05_t13  1
+    x_R08_T1_B9  seq_R08_R05_t14  1
+    x_R08_T1_B9  seq_R08_R05_t15  1
+    x_R08_T1_B9  seq_R08_R05_t16  1
+    x_R08_T1_B9  seq_R08_R05_t17  1
+    x_R08_T1_B9  seq_R08_R05_t18  1
+    x_R08_T1_B9  seq_R08_R05_t19  1
+    x_R08_T1_B9  cap_T1_B4  1
+    x_R08_T1_B9  cap_T1_B5  1
     x_R08_T1_B9  cap_T1_B6  1
     x_R08_T1_B9  cap_T1_B7  1
     x_R08_T1_B9  cap_T1_B8  1
     x_R08_T1_B9  cap_T1_B9  1
-    x_R08_T1_A10  Obj       4917.0598890313586
+    x_R08_T1_A10  Obj       7782.7598890313584
     x_R08_T1_A10  once_R08  1
     x_R08_T1_A10  slot_T1_A10  1
-    x_R08_T1_A10  seq_R04_R08_t12  -1
-    x_R08_T1_A10  seq_R04_R08_t13  -1
-    x_R08_T1_A10  seq_R04_R08_t14  -1
-    x_R08_T1_A10  seq_R04_R08_t15  -1
-    x_R08_T1_A10  seq_R04_R08_t16  -1
-    x_R08_T1_A10  seq_R04_R08_t17  -1
-    x_R08_T1_A10  seq_R04_R08_t18  -1
-    x_R08_T1_A10  seq_R04_R08_t19  -1
-    x_R08_T1_A10  seq_R04_R08_t20  -1
-    x_R08_T1_A10  seq_R08_R11_t12  1
-    x_R08_T1_A10  seq_R08_R11_t13  1
-    x_R08_T1_A10  seq_R08_R11_t14  1
-    x_R08_T1_A10  seq_R08_R11_t15  1
-    x_R08_T1_A10  seq_R08_R11_t16  1
-    x_R08_T1_A10  seq_R08_R11_t17  1
-    x_R08_T1_A10  seq_R08_R11_t18  1
-    x_R08_T1_A10  seq_R08_R11_t19  1
-    x_R08_T1_A10  seq_R08_R11_t20  1
+    x_R08_T1_A10  seq_R01_R08_t5  -1
+    x_R08_T1_A10  seq_R01_R08_t6  -1
+    x_R08_T1_A10  seq_R01_R08_t7  -1
+    x_R08_T1_A10  seq_R01_R08_t8  -1
+    x_R08_T1_A10  seq_R01_R08_t9  -1
+    x_R08_T1_A10  seq_R01_R08_t10  -1
+    x_R08_T1_A10  seq_R01_R08_t11  -1
+    x_R08_T1_A10  seq_R01_R08_t12  -1
+    x_R08_T1_A10  seq_R01_R08_t13  -1
+    x_R08_T1_A10  seq_R01_R08_t14  -1
+    x_R08_T1_A10  seq_R01_R08_t15  -1
+    x_R08_T1_A10  seq_R01_R08_t16  -1
+    x_R08_T1_A10  seq_R01_R08_t17  -1
+    x_R08_T1_A10  seq_R01_R08_t18  -1
+    x_R08_T1_A10  seq_R01_R08_t19  -1
+    x_R08_T1_A10  seq_R01_R08_t20  -1
+    x_R08_T1_A10  seq_R08_R05_t5  1
+    x_R08_T1_A10  seq_R08_R05_t6  1
+    x_R08_T1_A10  seq_R08_R05_t7  1
+    x_R08_T1_A10  seq_R08_R05_t8  1
+    x_R08_T1_A10  seq_R08_R05_t9  1
+    x_R08_T1_A10  seq_R08_R05_t10  1
+    x_R08_T1_A10  seq_R08_R05_t11  1
+    x_R08_T1_A10  seq_R08_R05_t12  1
+    x_R08_T1_A10  seq_R08_R05_t13  1
+    x_R08_T1_A10  seq_R08_R05_t14  1
+    x_R08_T1_A10  seq_R08_R05_t15  1
+    x_R08_T1_A10  seq_R08_R05_t16  1
+    x_R08_T1_A10  seq_R08_R05_t17  1
+    x_R08_T1_A10  seq_R08_R05_t18  1
+    x_R08_T1_A10  seq_R08_R05_t19  1
+    x_R08_T1_A10  seq_R08_R05_t20  1
+    x_R08_T1_A10  cap_T1_A3  1
+    x_R08_T1_A10  cap_T1_A4  1
+    x_R08_T1_A10  cap_T1_A5  1
     x_R08_T1_A10  cap_T1_A6  1
     x_R08_T1_A10  cap_T1_A7  1
     x_R08_T1_A10  cap_T1_A8  1
     x_R08_T1_A10  cap_T1_A9  1
     x_R08_T1_A10  cap_T1_A10  1
-    x_R08_T1_B10  Obj       5317.1128834829269
+    x_R08_T1_B10  Obj       8182.8128834829267
     x_R08_T1_B10  once_R08  1
     x_R08_T1_B10  slot_T1_B10  1
-    x_R08_T1_B10  seq_R04_R08_t12  -1
-    x_R08_T1_B10  seq_R04_R08_t13  -1
-    x_R08_T1_B10  seq_R04_R08_t14  -1
-    x_R08_T1_B10  seq_R04_R08_t15  -1
-    x_R08_T1_B10  seq_R04_R08_t16  -1
-    x_R08_T1_B10  seq_R04_R08_t17  -1
-    x_R08_T1_B10  seq_R04_R08_t18  -1
-    x_R08_T1_B10  seq_R04_R08_t19  -1
-    x_R08_T1_B10  seq_R04_R08_t20  -1
-    x_R08_T1_B10  seq_R04_R08_t21  -1
-    x_R08_T1_B10  seq_R08_R11_t12  1
-    x_R08_T1_B10  seq_R08_R11_t13  1
-    x_R08_T1_B10  seq_R08_R11_t14  1
-    x_R08_T1_B10  seq_R08_R11_t15  1
-    x_R08_T1_B10  seq_R08_R11_t16  1
-    x_R08_T1_B10  seq_R08_R11_t17  1
-    x_R08_T1_B10  seq_R08_R11_t18  1
-    x_R08_T1_B10  seq_R08_R11_t19  1
-    x_R08_T1_B10  seq_R08_R11_t20  1
-    x_R08_T1_B10  seq_R08_R11_t21  1
+    x_R08_T1_B10  seq_R01_R08_t5  -1
+    x_R08_T1_B10  seq_R01_R08_t6  -1
+    x_R08_T1_B10  seq_R01_R08_t7  -1
+    x_R08_T1_B10  seq_R01_R08_t8  -1
+    x_R08_T1_B10  seq_R01_R08_t9  -1
+    x_R08_T1_B10  seq_R01_R08_t10  -1
+    x_R08_T1_B10  seq_R01_R08_t11  -1
+    x_R08_T1_B10  seq_R01_R08_t12  -1
+    x_R08_T1_B10  seq_R01_R08_t13  -1
+    x_R08_T1_B10  seq_R01_R08_t14  -1
+    x_R08_T1_B10  seq_R01_R08_t15  -1
+    x_R08_T1_B10  seq_R01_R08_t16  -1
+    x_R08_T1_B10  seq_R01_R08_t17  -1
+    x_R08_T1_B10  seq_R01_R08_t18  -1
+    x_R08_T1_B10  seq_R01_R08_t19  -1
+    x_R08_T1_B10  seq_R01_R08_t20  -1
+    x_R08_T1_B10  seq_R01_R08_t21  -1
+    x_R08_T1_B10  seq_R08_R05_t5  1
+    x_R08_T1_B10  seq_R08_R05_t6  1
+    x_R08_T1_B10  seq_R08_R05_t7  1
+    x_R08_T1_B10  seq_R08_R05_t8  1
+    x_R08_T1_B10  seq_R08_R05_t9  1
+    x_R08_T1_B10  seq_R08_R05_t10  1
+    x_R08_T1_B10  seq_R08_R05_t11  1
+    x_R08_T1_B10  seq_R08_R05_t12  1
+    x_R08_T1_B10  seq_R08_R05_t13  1
+    x_R08_T1_B10  seq_R08_R05_t14  1
+    x_R08_T1_B10  seq_R08_R05_t15  1
+    x_R08_T1_B10  seq_R08_R05_t16  1
+    x_R08_T1_B10  seq_R08_R05_t17  1
+    x_R08_T1_B10  seq_R08_R05_t18  1
+    x_R08_T1_B10  seq_R08_R05_t19  1
+    x_R08_T1_B10  seq_R08_R05_t20  1
+    x_R08_T1_B10  seq_R08_R05_t21  1
+    x_R08_T1_B10  cap_T1_B4  1
+    x_R08_T1_B10  cap_T1_B5  1
     x_R08_T1_B10  cap_T1_B6  1
     x_R08_T1_B10  cap_T1_B7  1
     x_R08_T1_B10  cap_T1_B8  1
     x_R08_T1_B10  cap_T1_B9  1
     x_R08_T1_B10  cap_T1_B10  1
-    x_R08_T1_A11  Obj       5717.1658779344943
+    x_R08_T1_A11  Obj       8582.8658779344951
     x_R08_T1_A11  once_R08  1
     x_R08_T1_A11  slot_T1_A11  1
-    x_R08_T1_A11  seq_R04_R08_t12  -1
-    x_R08_T1_A11  seq_R04_R08_t13  -1
-    x_R08_T1_A11  seq_R04_R08_t14  -1
-    x_R08_T1_A11  seq_R04_R08_t15  -1
-    x_R08_T1_A11  seq_R04_R08_t16  -1
-    x_R08_T1_A11  seq_R04_R08_t17  -1
-    x_R08_T1_A11  seq_R04_R08_t18  -1
-    x_R08_T1_A11  seq_R04_R08_t19  -1
-    x_R08_T1_A11  seq_R04_R08_t20  -1
-    x_R08_T1_A11  seq_R04_R08_t21  -1
-    x_R08_T1_A11  seq_R04_R08_t22  -1
-    x_R08_T1_A11  seq_R08_R11_t12  1
-    x_R08_T1_A11  seq_R08_R11_t13  1
-    x_R08_T1_A11  seq_R08_R11_t14  1
-    x_R08_T1_A11  seq_R08_R11_t15  1
-    x_R08_T1_A11  seq_R08_R11_t16  1
-    x_R08_T1_A11  seq_R08_R11_t17  1
-    x_R08_T1_A11  seq_R08_R11_t18  1
-    x_R08_T1_A11  seq_R08_R11_t19  1
-    x_R08_T1_A11  seq_R08_R11_t20  1
-    x_R08_T1_A11  seq_R08_R11_t21  1
-    x_R08_T1_A11  seq_R08_R11_t22  1
+    x_R08_T1_A11  seq_R01_R08_t5  -1
+    x_R08_T1_A11  seq_R01_R08_t6  -1
+    x_R08_T1_A11  seq_R01_R08_t7  -1
+    x_R08_T1_A11  seq_R01_R08_t8  -1
+    x_R08_T1_A11  seq_R01_R08_t9  -1
+    x_R08_T1_A11  seq_R01_R08_t10  -1
+    x_R08_T1_A11  seq_R01_R08_t11  -1
+    x_R08_T1_A11  seq_R01_R08_t12  -1
+    x_R08_T1_A11  seq_R01_R08_t13  -1
+    x_R08_T1_A11  seq_R01_R08_t14  -1
+    x_R08_T1_A11  seq_R01_R08_t15  -1
+    x_R08_T1_A11  seq_R01_R08_t16  -1
+    x_R08_T1_A11  seq_R01_R08_t17  -1
+    x_R08_T1_A11  seq_R01_R08_t18  -1
+    x_R08_T1_A11  seq_R01_R08_t19  -1
+    x_R08_T1_A11  seq_R01_R08_t20  -1
+    x_R08_T1_A11  seq_R01_R08_t21  -1
+    x_R08_T1_A11  seq_R01_R08_t22  -1
+    x_R08_T1_A11  seq_R08_R05_t5  1
+    x_R08_T1_A11  seq_R08_R05_t6  1
+    x_R08_T1_A11  seq_R08_R05_t7  1
+    x_R08_T1_A11  seq_R08_R05_t8  1
+    x_R08_T1_A11  seq_R08_R05_t9  1
+    x_R08_T1_A11  seq_R08_R05_t10  1
+    x_R08_T1_A11  seq_R08_R05_t11  1
+    x_R08_T1_A11  seq_R08_R05_t12  1
+    x_R08_T1_A11  seq_R08_R05_t13  1
+    x_R08_T1_A11  seq_R08_R05_t14  1
+    x_R08_T1_A11  seq_R08_R05_t15  1
+    x_R08_T1_A11  seq_R08_R05_t16  1
+    x_R08_T1_A11  seq_R08_R05_t17  1
+    x_R08_T1_A11  seq_R08_R05_t18  1
+    x_R08_T1_A11  seq_R08_R05_t19  1
+    x_R08_T1_A11  seq_R08_R05_t20  1
+    x_R08_T1_A11  seq_R08_R05_t21  1
+    x_R08_T1_A11  seq_R08_R05_t22  1
+    x_R08_T1_A11  cap_T1_A3  1
+    x_R08_T1_A11  cap_T1_A4  1
+    x_R08_T1_A11  cap_T1_A5  1
     x_R08_T1_A11  cap_T1_A6  1
     x_R08_T1_A11  cap_T1_A7  1
     x_R08_T1_A11  cap_T1_A8  1
     x_R08_T1_A11  cap_T1_A9  1
     x_R08_T1_A11  cap_T1_A10  1
     x_R08_T1_A11  cap_T1_A11  1
-    x_R08_T1_B11  Obj       6117.2188723860618
-    x_R08_T1_B11  once_R08  1
-    x_R08_T1_B11  slot_T1_B11  1
-    x_R08_T1_B11  seq_R04_R08_t12  -1
-    x_R08_T1_B11  seq_R04_R08_t13  -1
-    x_R08_T1_B11  seq_R04_R08_t14  -1
-    x_R08_T1_B11  seq_R04_R08_t15  -1
-    x_R08_T1_B11  seq_R04_R08_t16  -1
-    x_R08_T1_B11  seq_R04_R08_t17  -1
-    x_R08_T1_B11  seq_R04_R08_t18  -1
-    x_R08_T1_B11  seq_R04_R08_t19  -1
-    x_R08_T1_B11  seq_R04_R08_t20  -1
-    x_R08_T1_B11  seq_R04_R08_t21  -1
-    x_R08_T1_B11  seq_R04_R08_t22  -1
-    x_R08_T1_B11  seq_R04_R08_t23  -1
-    x_R08_T1_B11  seq_R08_R11_t12  1
-    x_R08_T1_B11  seq_R08_R11_t13  1
-    x_R08_T1_B11  seq_R08_R11_t14  1
-    x_R08_T1_B11  seq_R08_R11_t15  1
-    x_R08_T1_B11  seq_R08_R11_t16  1
-    x_R08_T1_B11  seq_R08_R11_t17  1
-    x_R08_T1_B11  seq_R08_R11_t18  1
-    x_R08_T1_B11  seq_R08_R11_t19  1
-    x_R08_T1_B11  seq_R08_R11_t20  1
-    x_R08_T1_B11  seq_R08_R11_t21  1
-    x_R08_T1_B11  seq_R08_R11_t22  1
-    x_R08_T1_B11  seq_R08_R11_t23  1
-    x_R08_T1_B11  cap_T1_B6  1
-    x_R08_T1_B11  cap_T1_B7  1
-    x_R08_T1_B11  cap_T1_B8  1
-    x_R08_T1_B11  cap_T1_B9  1
-    x_R08_T1_B11  cap_T1_B10  1
-    x_R08_T1_B11  cap_T1_B11  1
-    x_R08_T1_A12  Obj       6517.271866837631
-    x_R08_T1_A12  once_R08  1
-    x_R08_T1_A12  slot_T1_A12  1
-    x_R08_T1_A12  seq_R04_R08_t12  -1
-    x_R08_T1_A12  seq_R04_R08_t13  -1
-    x_R08_T1_A12  seq_R04_R08_t14  -1
-    x_R08_T1_A12  seq_R04_R08_t15  -1
-    x_R08_T1_A12  seq_R04_R08_t16  -1
-    x_R08_T1_A12  seq_R04_R08_t17  -1
-    x_R08_T1_A12  seq_R04_R08_t18  -1
-    x_R08_T1_A12  seq_R04_R08_t19  -1
-    x_R08_T1_A12  seq_R04_R08_t20  -1
-    x_R08_T1_A12  seq_R04_R08_t21  -1
-    x_R08_T1_A12  seq_R04_R08_t22  -1
-    x_R08_T1_A12  seq_R04_R08_t23  -1
-    x_R08_T1_A12  seq_R04_R08_t24  -1
-    x_R08_T1_A12  seq_R08_R11_t12  1
-    x_R08_T1_A12  seq_R08_R11_t13  1
-    x_R08_T1_A12  seq_R08_R11_t14  1
-    x_R08_T1_A12  seq_R08_R11_t15  1
-    x_R08_T1_A12  seq_R08_R11_t16  1
-    x_R08_T1_A12  seq_R08_R11_t17  1
-    x_R08_T1_A12  seq_R08_R11_t18  1
-    x_R08_T1_A12  seq_R08_R11_t19  1
-    x_R08_T1_A12  seq_R08_R11_t20  1
-    x_R08_T1_A12  seq_R08_R11_t21  1
-    x_R08_T1_A12  seq_R08_R11_t22  1
-    x_R08_T1_A12  seq_R08_R11_t23  1
-    x_R08_T1_A12  seq_R08_R11_t24  1
-    x_R08_T1_A12  cap_T1_A6  1
-    x_R08_T1_A12  cap_T1_A7  1
-    x_R08_T1_A12  cap_T1_A8  1
-    x_R08_T1_A12  cap_T1_A9  1
-    x_R08_T1_A12  cap_T1_A10  1
-    x_R08_T1_A12  cap_T1_A11  1
-    x_R08_T1_A12  cap_T1_A12  1
-    x_R09_T1_B5  Obj       1316.5829389672472
+    x_R09_T1_B5  Obj       1418.282938967247
     x_R09_T1_B5  once_R09  1
     x_R09_T1_B5  slot_T1_B5  1
-    x_R09_T1_A6  Obj       1716.6359334188155
+    x_R09_T1_B5  cap_T1_B5  1
+    x_R09_T1_A6  Obj       1818.3359334188153
     x_R09_T1_A6  once_R09  1
     x_R09_T1_A6  slot_T1_A6  1
+    x_R09_T1_A6  seq_R07_R09_t12  -1
     x_R09_T1_A6  seq_R09_R10_t12  1
-    x_R09_T1_A6  seq_R11_R09_t12  -1
-    x_R09_T1_A6  cap_T1_A6  1
-    x_R09_T1_B6  Obj       2116.6889278703838
+    x_R09_T1_B6  Obj       2218.3889278703837
     x_R09_T1_B6  once_R09  1
     x_R09_T1_B6  slot_T1_B6  1
+    x_R09_T1_B6  seq_R07_R09_t12  -1
+    x_R09_T1_B6  seq_R07_R09_t13  -1
     x_R09_T1_B6  seq_R09_R10_t12  1
     x_R09_T1_B6  seq_R09_R10_t13  1
-    x_R09_T1_B6  seq_R11_R09_t12  -1
-    x_R09_T1_B6  seq_R11_R09_t13  -1
+    x_R09_T1_B6  cap_T1_B5  1
     x_R09_T1_B6  cap_T1_B6  1
-    x_R09_T1_A7  Obj       2516.7419223219513
+    x_R09_T1_A7  Obj       2618.4419223219511
     x_R09_T1_A7  once_R09  1
     x_R09_T1_A7  slot_T1_A7  1
+    x_R09_T1_A7  seq_R07_R09_t12  -1
+    x_R09_T1_A7  seq_R07_R09_t13  -1
+    x_R09_T1_A7  seq_R07_R09_t14  -1
     x_R09_T1_A7  seq_R09_R10_t12  1
     x_R09_T1_A7  seq_R09_R10_t13  1
     x_R09_T1_A7  seq_R09_R10_t14  1
-    x_R09_T1_A7  seq_R11_R09_t12  -1
-    x_R09_T1_A7  seq_R11_R09_t13  -1
-    x_R09_T1_A7  seq_R11_R09_t14  -1
-    x_R09_T1_A7  cap_T1_A6  1
     x_R09_T1_A7  cap_T1_A7  1
-    x_R09_T1_B7  Obj       2916.7949167735196
+    x_R09_T1_B7  Obj       3018.4949167735194
     x_R09_T1_B7  once_R09  1
     x_R09_T1_B7  slot_T1_B7  1
+    x_R09_T1_B7  seq_R07_R09_t12  -1
+    x_R09_T1_B7  seq_R07_R09_t13  -1
+    x_R09_T1_B7  seq_R07_R09_t14  -1
+    x_R09_T1_B7  seq_R07_R09_t15  -1
     x_R09_T1_B7  seq_R09_R10_t12  1
     x_R09_T1_B7  seq_R09_R10_t13  1
     x_R09_T1_B7  seq_R09_R10_t14  1
     x_R09_T1_B7  seq_R09_R10_t15  1
-    x_R09_T1_B7  seq_R11_R09_t12  -1
-    x_R09_T1_B7  seq_R11_R09_t13  -1
-    x_R09_T1_B7  seq_R11_R09_t14  -1
-    x_R09_T1_B7  seq_R11_R09_t15  -1
+    x_R09_T1_B7  cap_T1_B5  1
     x_R09_T1_B7  cap_T1_B6  1
     x_R09_T1_B7  cap_T1_B7  1
-    x_R09_T1_A8  Obj       3316.847911225087
+    x_R09_T1_A8  Obj       3418.5479112250869
     x_R09_T1_A8  once_R09  1
     x_R09_T1_A8  slot_T1_A8  1
+    x_R09_T1_A8  seq_R07_R09_t12  -1
+    x_R09_T1_A8  seq_R07_R09_t13  -1
+    x_R09_T1_A8  seq_R07_R09_t14  -1
+    x_R09_T1_A8  seq_R07_R09_t15  -1
+    x_R09_T1_A8  seq_R07_R09_t16  -1
     x_R09_T1_A8  seq_R09_R10_t12  1
     x_R09_T1_A8  seq_R09_R10_t13  1
     x_R09_T1_A8  seq_R09_R10_t14  1
     x_R09_T1_A8  seq_R09_R10_t15  1
     x_R09_T1_A8  seq_R09_R10_t16  1
-    x_R09_T1_A8  seq_R11_R09_t12  -1
-    x_R09_T1_A8  seq_R11_R09_t13  -1
-    x_R09_T1_A8  seq_R11_R09_t14  -1
-    x_R09_T1_A8  seq_R11_R09_t15  -1
-    x_R09_T1_A8  seq_R11_R09_t16  -1
-    x_R09_T1_A8  cap_T1_A6  1
     x_R09_T1_A8  cap_T1_A7  1
     x_R09_T1_A8  cap_T1_A8  1
-    x_R09_T1_B8  Obj       3716.9009056766554
+    x_R09_T1_B8  Obj       3818.6009056766552
     x_R09_T1_B8  once_R09  1
     x_R09_T1_B8  slot_T1_B8  1
+    x_R09_T1_B8  seq_R07_R09_t12  -1
+    x_R09_T1_B8  seq_R07_R09_t13  -1
+    x_R09_T1_B8  seq_R07_R09_t14  -1
+    x_R09_T1_B8  seq_R07_R09_t15  -1
+    x_R09_T1_B8  seq_R07_R09_t16  -1
+    x_R09_T1_B8  seq_R07_R09_t17  -1
     x_R09_T1_B8  seq_R09_R10_t12  1
     x_R09_T1_B8  seq_R09_R10_t13  1
     x_R09_T1_B8  seq_R09_R10_t14  1
     x_R09_T1_B8  seq_R09_R10_t15  1
     x_R09_T1_B8  seq_R09_R10_t16  1
     x_R09_T1_B8  seq_R09_R10_t17  1
-    x_R09_T1_B8  seq_R11_R09_t12  -1
-    x_R09_T1_B8  seq_R11_R09_t13  -1
-    x_R09_T1_B8  seq_R11_R09_t14  -1
-    x_R09_T1_B8  seq_R11_R09_t15  -1
-    x_R09_T1_B8  seq_R11_R09_t16  -1
-    x_R09_T1_B8  seq_R11_R09_t17  -1
+    x_R09_T1_B8  cap_T1_B5  1
     x_R09_T1_B8  cap_T1_B6  1
     x_R09_T1_B8  cap_T1_B7  1
     x_R09_T1_B8  cap_T1_B8  1
-    x_R09_T1_A9  Obj       4116.9539001282228
+    x_R09_T1_A9  Obj       4218.6539001282226
     x_R09_T1_A9  once_R09  1
     x_R09_T1_A9  slot_T1_A9  1
+    x_R09_T1_A9  seq_R07_R09_t12  -1
+    x_R09_T1_A9  seq_R07_R09_t13  -1
+    x_R09_T1_A9  seq_R07_R09_t14  -1
+    x_R09_T1_A9  seq_R07_R09_t15  -1
+    x_R09_T1_A9  seq_R07_R09_t16  -1
+    x_R09_T1_A9  seq_R07_R09_t17  -1
+    x_R09_T1_A9  seq_R07_R09_t18  -1
     x_R09_T1_A9  seq_R09_R10_t12  1
     x_R09_T1_A9  seq_R09_R10_t13  1
     x_R09_T1_A9  seq_R09_R10_t14  1
@@ -3212,20 +4177,20 @@ COLUMNS
     x_R09_T1_A9  seq_R09_R10_t16  1
     x_R09_T1_A9  seq_R09_R10_t17  1
     x_R09_T1_A9  seq_R09_R10_t18  1
-    x_R09_T1_A9  seq_R11_R09_t12  -1
-    x_R09_T1_A9  seq_R11_R09_t13  -1
-    x_R09_T1_A9  seq_R11_R09_t14  -1
-    x_R09_T1_A9  seq_R11_R09_t15  -1
-    x_R09_T1_A9  seq_R11_R09_t16  -1
-    x_R09_T1_A9  seq_R11_R09_t17  -1
-    x_R09_T1_A9  seq_R11_R09_t18  -1
-    x_R09_T1_A9  cap_T1_A6  1
     x_R09_T1_A9  cap_T1_A7  1
     x_R09_T1_A9  cap_T1_A8  1
     x_R09_T1_A9  cap_T1_A9  1
-    x_R09_T1_B9  Obj       4517.0068945797912
+    x_R09_T1_B9  Obj       4618.706894579791
     x_R09_T1_B9  once_R09  1
     x_R09_T1_B9  slot_T1_B9  1
+    x_R09_T1_B9  seq_R07_R09_t12  -1
+    x_R09_T1_B9  seq_R07_R09_t13  -1
+    x_R09_T1_B9  seq_R07_R09_t14  -1
+    x_R09_T1_B9  seq_R07_R09_t15  -1
+    x_R09_T1_B9  seq_R07_R09_t16  -1
+    x_R09_T1_B9  seq_R07_R09_t17  -1
+    x_R09_T1_B9  seq_R07_R09_t18  -1
+    x_R09_T1_B9  seq_R07_R09_t19  -1
     x_R09_T1_B9  seq_R09_R10_t12  1
     x_R09_T1_B9  seq_R09_R10_t13  1
     x_R09_T1_B9  seq_R09_R10_t14  1
@@ -3234,21 +4199,23 @@ COLUMNS
     x_R09_T1_B9  seq_R09_R10_t17  1
     x_R09_T1_B9  seq_R09_R10_t18  1
     x_R09_T1_B9  seq_R09_R10_t19  1
-    x_R09_T1_B9  seq_R11_R09_t12  -1
-    x_R09_T1_B9  seq_R11_R09_t13  -1
-    x_R09_T1_B9  seq_R11_R09_t14  -1
-    x_R09_T1_B9  seq_R11_R09_t15  -1
-    x_R09_T1_B9  seq_R11_R09_t16  -1
-    x_R09_T1_B9  seq_R11_R09_t17  -1
-    x_R09_T1_B9  seq_R11_R09_t18  -1
-    x_R09_T1_B9  seq_R11_R09_t19  -1
+    x_R09_T1_B9  cap_T1_B5  1
     x_R09_T1_B9  cap_T1_B6  1
     x_R09_T1_B9  cap_T1_B7  1
     x_R09_T1_B9  cap_T1_B8  1
     x_R09_T1_B9  cap_T1_B9  1
-    x_R09_T1_A10  Obj       4917.0598890313586
+    x_R09_T1_A10  Obj       5018.7598890313584
     x_R09_T1_A10  once_R09  1
     x_R09_T1_A10  slot_T1_A10  1
+    x_R09_T1_A10  seq_R07_R09_t12  -1
+    x_R09_T1_A10  seq_R07_R09_t13  -1
+    x_R09_T1_A10  seq_R07_R09_t14  -1
+    x_R09_T1_A10  seq_R07_R09_t15  -1
+    x_R09_T1_A10  seq_R07_R09_t16  -1
+    x_R09_T1_A10  seq_R07_R09_t17  -1
+    x_R09_T1_A10  seq_R07_R09_t18  -1
+    x_R09_T1_A10  seq_R07_R09_t19  -1
+    x_R09_T1_A10  seq_R07_R09_t20  -1
     x_R09_T1_A10  seq_R09_R10_t12  1
     x_R09_T1_A10  seq_R09_R10_t13  1
     x_R09_T1_A10  seq_R09_R10_t14  1
@@ -3258,23 +4225,23 @@ COLUMNS
     x_R09_T1_A10  seq_R09_R10_t18  1
     x_R09_T1_A10  seq_R09_R10_t19  1
     x_R09_T1_A10  seq_R09_R10_t20  1
-    x_R09_T1_A10  seq_R11_R09_t12  -1
-    x_R09_T1_A10  seq_R11_R09_t13  -1
-    x_R09_T1_A10  seq_R11_R09_t14  -1
-    x_R09_T1_A10  seq_R11_R09_t15  -1
-    x_R09_T1_A10  seq_R11_R09_t16  -1
-    x_R09_T1_A10  seq_R11_R09_t17  -1
-    x_R09_T1_A10  seq_R11_R09_t18  -1
-    x_R09_T1_A10  seq_R11_R09_t19  -1
-    x_R09_T1_A10  seq_R11_R09_t20  -1
-    x_R09_T1_A10  cap_T1_A6  1
     x_R09_T1_A10  cap_T1_A7  1
     x_R09_T1_A10  cap_T1_A8  1
     x_R09_T1_A10  cap_T1_A9  1
     x_R09_T1_A10  cap_T1_A10  1
-    x_R09_T1_B10  Obj       5317.1128834829269
+    x_R09_T1_B10  Obj       5418.8128834829267
     x_R09_T1_B10  once_R09  1
     x_R09_T1_B10  slot_T1_B10  1
+    x_R09_T1_B10  seq_R07_R09_t12  -1
+    x_R09_T1_B10  seq_R07_R09_t13  -1
+    x_R09_T1_B10  seq_R07_R09_t14  -1
+    x_R09_T1_B10  seq_R07_R09_t15  -1
+    x_R09_T1_B10  seq_R07_R09_t16  -1
+    x_R09_T1_B10  seq_R07_R09_t17  -1
+    x_R09_T1_B10  seq_R07_R09_t18  -1
+    x_R09_T1_B10  seq_R07_R09_t19  -1
+    x_R09_T1_B10  seq_R07_R09_t20  -1
+    x_R09_T1_B10  seq_R07_R09_t21  -1
     x_R09_T1_B10  seq_R09_R10_t12  1
     x_R09_T1_B10  seq_R09_R10_t13  1
     x_R09_T1_B10  seq_R09_R10_t14  1
@@ -3285,24 +4252,26 @@ COLUMNS
     x_R09_T1_B10  seq_R09_R10_t19  1
     x_R09_T1_B10  seq_R09_R10_t20  1
     x_R09_T1_B10  seq_R09_R10_t21  1
-    x_R09_T1_B10  seq_R11_R09_t12  -1
-    x_R09_T1_B10  seq_R11_R09_t13  -1
-    x_R09_T1_B10  seq_R11_R09_t14  -1
-    x_R09_T1_B10  seq_R11_R09_t15  -1
-    x_R09_T1_B10  seq_R11_R09_t16  -1
-    x_R09_T1_B10  seq_R11_R09_t17  -1
-    x_R09_T1_B10  seq_R11_R09_t18  -1
-    x_R09_T1_B10  seq_R11_R09_t19  -1
-    x_R09_T1_B10  seq_R11_R09_t20  -1
-    x_R09_T1_B10  seq_R11_R09_t21  -1
+    x_R09_T1_B10  cap_T1_B5  1
     x_R09_T1_B10  cap_T1_B6  1
     x_R09_T1_B10  cap_T1_B7  1
     x_R09_T1_B10  cap_T1_B8  1
     x_R09_T1_B10  cap_T1_B9  1
     x_R09_T1_B10  cap_T1_B10  1
-    x_R09_T1_A11  Obj       5717.1658779344943
+    x_R09_T1_A11  Obj       5818.8658779344942
     x_R09_T1_A11  once_R09  1
     x_R09_T1_A11  slot_T1_A11  1
+    x_R09_T1_A11  seq_R07_R09_t12  -1
+    x_R09_T1_A11  seq_R07_R09_t13  -1
+    x_R09_T1_A11  seq_R07_R09_t14  -1
+    x_R09_T1_A11  seq_R07_R09_t15  -1
+    x_R09_T1_A11  seq_R07_R09_t16  -1
+    x_R09_T1_A11  seq_R07_R09_t17  -1
+    x_R09_T1_A11  seq_R07_R09_t18  -1
+    x_R09_T1_A11  seq_R07_R09_t19  -1
+    x_R09_T1_A11  seq_R07_R09_t20  -1
+    x_R09_T1_A11  seq_R07_R09_t21  -1
+    x_R09_T1_A11  seq_R07_R09_t22  -1
     x_R09_T1_A11  seq_R09_R10_t12  1
     x_R09_T1_A11  seq_R09_R10_t13  1
     x_R09_T1_A11  seq_R09_R10_t14  1
@@ -3314,26 +4283,26 @@ COLUMNS
     x_R09_T1_A11  seq_R09_R10_t20  1
     x_R09_T1_A11  seq_R09_R10_t21  1
     x_R09_T1_A11  seq_R09_R10_t22  1
-    x_R09_T1_A11  seq_R11_R09_t12  -1
-    x_R09_T1_A11  seq_R11_R09_t13  -1
-    x_R09_T1_A11  seq_R11_R09_t14  -1
-    x_R09_T1_A11  seq_R11_R09_t15  -1
-    x_R09_T1_A11  seq_R11_R09_t16  -1
-    x_R09_T1_A11  seq_R11_R09_t17  -1
-    x_R09_T1_A11  seq_R11_R09_t18  -1
-    x_R09_T1_A11  seq_R11_R09_t19  -1
-    x_R09_T1_A11  seq_R11_R09_t20  -1
-    x_R09_T1_A11  seq_R11_R09_t21  -1
-    x_R09_T1_A11  seq_R11_R09_t22  -1
-    x_R09_T1_A11  cap_T1_A6  1
     x_R09_T1_A11  cap_T1_A7  1
     x_R09_T1_A11  cap_T1_A8  1
     x_R09_T1_A11  cap_T1_A9  1
     x_R09_T1_A11  cap_T1_A10  1
     x_R09_T1_A11  cap_T1_A11  1
-    x_R09_T1_B11  Obj       6117.2188723860618
+    x_R09_T1_B11  Obj       6218.9188723860616
     x_R09_T1_B11  once_R09  1
     x_R09_T1_B11  slot_T1_B11  1
+    x_R09_T1_B11  seq_R07_R09_t12  -1
+    x_R09_T1_B11  seq_R07_R09_t13  -1
+    x_R09_T1_B11  seq_R07_R09_t14  -1
+    x_R09_T1_B11  seq_R07_R09_t15  -1
+    x_R09_T1_B11  seq_R07_R09_t16  -1
+    x_R09_T1_B11  seq_R07_R09_t17  -1
+    x_R09_T1_B11  seq_R07_R09_t18  -1
+    x_R09_T1_B11  seq_R07_R09_t19  -1
+    x_R09_T1_B11  seq_R07_R09_t20  -1
+    x_R09_T1_B11  seq_R07_R09_t21  -1
+    x_R09_T1_B11  seq_R07_R09_t22  -1
+    x_R09_T1_B11  seq_R07_R09_t23  -1
     x_R09_T1_B11  seq_R09_R10_t12  1
     x_R09_T1_B11  seq_R09_R10_t13  1
     x_R09_T1_B11  seq_R09_R10_t14  1
@@ -3346,499 +4315,61 @@ COLUMNS
     x_R09_T1_B11  seq_R09_R10_t21  1
     x_R09_T1_B11  seq_R09_R10_t22  1
     x_R09_T1_B11  seq_R09_R10_t23  1
-    x_R09_T1_B11  seq_R11_R09_t12  -1
-    x_R09_T1_B11  seq_R11_R09_t13  -1
-    x_R09_T1_B11  seq_R11_R09_t14  -1
-    x_R09_T1_B11  seq_R11_R09_t15  -1
-    x_R09_T1_B11  seq_R11_R09_t16  -1
-    x_R09_T1_B11  seq_R11_R09_t17  -1
-    x_R09_T1_B11  seq_R11_R09_t18  -1
-    x_R09_T1_B11  seq_R11_R09_t19  -1
-    x_R09_T1_B11  seq_R11_R09_t20  -1
-    x_R09_T1_B11  seq_R11_R09_t21  -1
-    x_R09_T1_B11  seq_R11_R09_t22  -1
-    x_R09_T1_B11  seq_R11_R09_t23  -1
+    x_R09_T1_B11  cap_T1_B5  1
     x_R09_T1_B11  cap_T1_B6  1
     x_R09_T1_B11  cap_T1_B7  1
     x_R09_T1_B11  cap_T1_B8  1
     x_R09_T1_B11  cap_T1_B9  1
     x_R09_T1_B11  cap_T1_B10  1
     x_R09_T1_B11  cap_T1_B11  1
-    x_R09_T1_A12  Obj       6517.271866837631
-    x_R09_T1_A12  once_R09  1
-    x_R09_T1_A12  slot_T1_A12  1
-    x_R09_T1_A12  seq_R09_R10_t12  1
-    x_R09_T1_A12  seq_R09_R10_t13  1
-    x_R09_T1_A12  seq_R09_R10_t14  1
-    x_R09_T1_A12  seq_R09_R10_t15  1
-    x_R09_T1_A12  seq_R09_R10_t16  1
-    x_R09_T1_A12  seq_R09_R10_t17  1
-    x_R09_T1_A12  seq_R09_R10_t18  1
-    x_R09_T1_A12  seq_R09_R10_t19  1
-    x_R09_T1_A12  seq_R09_R10_t20  1
-    x_R09_T1_A12  seq_R09_R10_t21  1
-    x_R09_T1_A12  seq_R09_R10_t22  1
-    x_R09_T1_A12  seq_R09_R10_t23  1
-    x_R09_T1_A12  seq_R09_R10_t24  1
-    x_R09_T1_A12  seq_R11_R09_t12  -1
-    x_R09_T1_A12  seq_R11_R09_t13  -1
-    x_R09_T1_A12  seq_R11_R09_t14  -1
-    x_R09_T1_A12  seq_R11_R09_t15  -1
-    x_R09_T1_A12  seq_R11_R09_t16  -1
-    x_R09_T1_A12  seq_R11_R09_t17  -1
-    x_R09_T1_A12  seq_R11_R09_t18  -1
-    x_R09_T1_A12  seq_R11_R09_t19  -1
-    x_R09_T1_A12  seq_R11_R09_t20  -1
-    x_R09_T1_A12  seq_R11_R09_t21  -1
-    x_R09_T1_A12  seq_R11_R09_t22  -1
-    x_R09_T1_A12  seq_R11_R09_t23  -1
-    x_R09_T1_A12  seq_R11_R09_t24  -1
-    x_R09_T1_A12  cap_T1_A6  1
-    x_R09_T1_A12  cap_T1_A7  1
-    x_R09_T1_A12  cap_T1_A8  1
-    x_R09_T1_A12  cap_T1_A9  1
-    x_R09_T1_A12  cap_T1_A10  1
-    x_R09_T1_A12  cap_T1_A11  1
-    x_R09_T1_A12  cap_T1_A12  1
-    x_R09_T1_B12  Obj       6917.3248612891985
-    x_R09_T1_B12  once_R09  1
-    x_R09_T1_B12  slot_T1_B12  1
-    x_R09_T1_B12  seq_R09_R10_t12  1
-    x_R09_T1_B12  seq_R09_R10_t13  1
-    x_R09_T1_B12  seq_R09_R10_t14  1
-    x_R09_T1_B12  seq_R09_R10_t15  1
-    x_R09_T1_B12  seq_R09_R10_t16  1
-    x_R09_T1_B12  seq_R09_R10_t17  1
-    x_R09_T1_B12  seq_R09_R10_t18  1
-    x_R09_T1_B12  seq_R09_R10_t19  1
-    x_R09_T1_B12  seq_R09_R10_t20  1
-    x_R09_T1_B12  seq_R09_R10_t21  1
-    x_R09_T1_B12  seq_R09_R10_t22  1
-    x_R09_T1_B12  seq_R09_R10_t23  1
-    x_R09_T1_B12  seq_R09_R10_t24  1
-    x_R09_T1_B12  seq_R09_R10_t25  1
-    x_R09_T1_B12  seq_R11_R09_t12  -1
-    x_R09_T1_B12  seq_R11_R09_t13  -1
-    x_R09_T1_B12  seq_R11_R09_t14  -1
-    x_R09_T1_B12  seq_R11_R09_t15  -1
-    x_R09_T1_B12  seq_R11_R09_t16  -1
-    x_R09_T1_B12  seq_R11_R09_t17  -1
-    x_R09_T1_B12  seq_R11_R09_t18  -1
-    x_R09_T1_B12  seq_R11_R09_t19  -1
-    x_R09_T1_B12  seq_R11_R09_t20  -1
-    x_R09_T1_B12  seq_R11_R09_t21  -1
-    x_R09_T1_B12  seq_R11_R09_t22  -1
-    x_R09_T1_B12  seq_R11_R09_t23  -1
-    x_R09_T1_B12  seq_R11_R09_t24  -1
-    x_R09_T1_B12  seq_R11_R09_t25  -1
-    x_R09_T1_B12  cap_T1_B6  1
-    x_R09_T1_B12  cap_T1_B7  1
-    x_R09_T1_B12  cap_T1_B8  1
-    x_R09_T1_B12  cap_T1_B9  1
-    x_R09_T1_B12  cap_T1_B10  1
-    x_R09_T1_B12  cap_T1_B11  1
-    x_R09_T1_B12  cap_T1_B12  1
-    x_R09_T1_A13  Obj       7317.3778557407659
-    x_R09_T1_A13  once_R09  1
-    x_R09_T1_A13  slot_T1_A13  1
-    x_R09_T1_A13  seq_R09_R10_t12  1
-    x_R09_T1_A13  seq_R09_R10_t13  1
-    x_R09_T1_A13  seq_R09_R10_t14  1
-    x_R09_T1_A13  seq_R09_R10_t15  1
-    x_R09_T1_A13  seq_R09_R10_t16  1
-    x_R09_T1_A13  seq_R09_R10_t17  1
-    x_R09_T1_A13  seq_R09_R10_t18  1
-    x_R09_T1_A13  seq_R09_R10_t19  1
-    x_R09_T1_A13  seq_R09_R10_t20  1
-    x_R09_T1_A13  seq_R09_R10_t21  1
-    x_R09_T1_A13  seq_R09_R10_t22  1
-    x_R09_T1_A13  seq_R09_R10_t23  1
-    x_R09_T1_A13  seq_R09_R10_t24  1
-    x_R09_T1_A13  seq_R09_R10_t25  1
-    x_R09_T1_A13  seq_R09_R10_t26  1
-    x_R09_T1_A13  seq_R11_R09_t12  -1
-    x_R09_T1_A13  seq_R11_R09_t13  -1
-    x_R09_T1_A13  seq_R11_R09_t14  -1
-    x_R09_T1_A13  seq_R11_R09_t15  -1
-    x_R09_T1_A13  seq_R11_R09_t16  -1
-    x_R09_T1_A13  seq_R11_R09_t17  -1
-    x_R09_T1_A13  seq_R11_R09_t18  -1
-    x_R09_T1_A13  seq_R11_R09_t19  -1
-    x_R09_T1_A13  seq_R11_R09_t20  -1
-    x_R09_T1_A13  seq_R11_R09_t21  -1
-    x_R09_T1_A13  seq_R11_R09_t22  -1
-    x_R09_T1_A13  seq_R11_R09_t23  -1
-    x_R09_T1_A13  seq_R11_R09_t24  -1
-    x_R09_T1_A13  seq_R11_R09_t25  -1
-    x_R09_T1_A13  seq_R11_R09_t26  -1
-    x_R09_T1_A13  cap_T1_A6  1
-    x_R09_T1_A13  cap_T1_A7  1
-    x_R09_T1_A13  cap_T1_A8  1
-    x_R09_T1_A13  cap_T1_A9  1
-    x_R09_T1_A13  cap_T1_A10  1
-    x_R09_T1_A13  cap_T1_A11  1
-    x_R09_T1_A13  cap_T1_A12  1
-    x_R09_T1_A13  cap_T1_A13  1
-    x_R09_T1_B13  Obj       7717.4308501923333
-    x_R09_T1_B13  once_R09  1
-    x_R09_T1_B13  slot_T1_B13  1
-    x_R09_T1_B13  seq_R09_R10_t12  1
-    x_R09_T1_B13  seq_R09_R10_t13  1
-    x_R09_T1_B13  seq_R09_R10_t14  1
-    x_R09_T1_B13  seq_R09_R10_t15  1
-    x_R09_T1_B13  seq_R09_R10_t16  1
-    x_R09_T1_B13  seq_R09_R10_t17  1
-    x_R09_T1_B13  seq_R09_R10_t18  1
-    x_R09_T1_B13  seq_R09_R10_t19  1
-    x_R09_T1_B13  seq_R09_R10_t20  1
-    x_R09_T1_B13  seq_R09_R10_t21  1
-    x_R09_T1_B13  seq_R09_R10_t22  1
-    x_R09_T1_B13  seq_R09_R10_t23  1
-    x_R09_T1_B13  seq_R09_R10_t24  1
-    x_R09_T1_B13  seq_R09_R10_t25  1
-    x_R09_T1_B13  seq_R09_R10_t26  1
-    x_R09_T1_B13  seq_R09_R10_t27  1
-    x_R09_T1_B13  seq_R11_R09_t12  -1
-    x_R09_T1_B13  seq_R11_R09_t13  -1
-    x_R09_T1_B13  seq_R11_R09_t14  -1
-    x_R09_T1_B13  seq_R11_R09_t15  -1
-    x_R09_T1_B13  seq_R11_R09_t16  -1
-    x_R09_T1_B13  seq_R11_R09_t17  -1
-    x_R09_T1_B13  seq_R11_R09_t18  -1
-    x_R09_T1_B13  seq_R11_R09_t19  -1
-    x_R09_T1_B13  seq_R11_R09_t20  -1
-    x_R09_T1_B13  seq_R11_R09_t21  -1
-    x_R09_T1_B13  seq_R11_R09_t22  -1
-    x_R09_T1_B13  seq_R11_R09_t23  -1
-    x_R09_T1_B13  seq_R11_R09_t24  -1
-    x_R09_T1_B13  seq_R11_R09_t25  -1
-    x_R09_T1_B13  seq_R11_R09_t26  -1
-    x_R09_T1_B13  seq_R11_R09_t27  -1
-    x_R09_T1_B13  cap_T1_B6  1
-    x_R09_T1_B13  cap_T1_B7  1
-    x_R09_T1_B13  cap_T1_B8  1
-    x_R09_T1_B13  cap_T1_B9  1
-    x_R09_T1_B13  cap_T1_B10  1
-    x_R09_T1_B13  cap_T1_B11  1
-    x_R09_T1_B13  cap_T1_B12  1
-    x_R09_T1_B13  cap_T1_B13  1
-    x_R09_T1_A14  Obj       8117.4838446439026
-    x_R09_T1_A14  once_R09  1
-    x_R09_T1_A14  slot_T1_A14  1
-    x_R09_T1_A14  seq_R09_R10_t12  1
-    x_R09_T1_A14  seq_R09_R10_t13  1
-    x_R09_T1_A14  seq_R09_R10_t14  1
-    x_R09_T1_A14  seq_R09_R10_t15  1
-    x_R09_T1_A14  seq_R09_R10_t16  1
-    x_R09_T1_A14  seq_R09_R10_t17  1
-    x_R09_T1_A14  seq_R09_R10_t18  1
-    x_R09_T1_A14  seq_R09_R10_t19  1
-    x_R09_T1_A14  seq_R09_R10_t20  1
-    x_R09_T1_A14  seq_R09_R10_t21  1
-    x_R09_T1_A14  seq_R09_R10_t22  1
-    x_R09_T1_A14  seq_R09_R10_t23  1
-    x_R09_T1_A14  seq_R09_R10_t24  1
-    x_R09_T1_A14  seq_R09_R10_t25  1
-    x_R09_T1_A14  seq_R09_R10_t26  1
-    x_R09_T1_A14  seq_R09_R10_t27  1
-    x_R09_T1_A14  seq_R09_R10_t28  1
-    x_R09_T1_A14  seq_R11_R09_t12  -1
-    x_R09_T1_A14  seq_R11_R09_t13  -1
-    x_R09_T1_A14  seq_R11_R09_t14  -1
-    x_R09_T1_A14  seq_R11_R09_t15  -1
-    x_R09_T1_A14  seq_R11_R09_t16  -1
-    x_R09_T1_A14  seq_R11_R09_t17  -1
-    x_R09_T1_A14  seq_R11_R09_t18  -1
-    x_R09_T1_A14  seq_R11_R09_t19  -1
-    x_R09_T1_A14  seq_R11_R09_t20  -1
-    x_R09_T1_A14  seq_R11_R09_t21  -1
-    x_R09_T1_A14  seq_R11_R09_t22  -1
-    x_R09_T1_A14  seq_R11_R09_t23  -1
-    x_R09_T1_A14  seq_R11_R09_t24  -1
-    x_R09_T1_A14  seq_R11_R09_t25  -1
-    x_R09_T1_A14  seq_R11_R09_t26  -1
-    x_R09_T1_A14  seq_R11_R09_t27  -1
-    x_R09_T1_A14  cap_T1_A6  1
-    x_R09_T1_A14  cap_T1_A7  1
-    x_R09_T1_A14  cap_T1_A8  1
-    x_R09_T1_A14  cap_T1_A9  1
-    x_R09_T1_A14  cap_T1_A10  1
-    x_R09_T1_A14  cap_T1_A11  1
-    x_R09_T1_A14  cap_T1_A12  1
-    x_R09_T1_A14  cap_T1_A13  1
-    x_R09_T1_B14  Obj       8517.53683909547
-    x_R09_T1_B14  once_R09  1
-    x_R09_T1_B14  slot_T1_B14  1
-    x_R09_T1_B14  seq_R09_R10_t12  1
-    x_R09_T1_B14  seq_R09_R10_t13  1
-    x_R09_T1_B14  seq_R09_R10_t14  1
-    x_R09_T1_B14  seq_R09_R10_t15  1
-    x_R09_T1_B14  seq_R09_R10_t16  1
-    x_R09_T1_B14  seq_R09_R10_t17  1
-    x_R09_T1_B14  seq_R09_R10_t18  1
-    x_R09_T1_B14  seq_R09_R10_t19  1
-    x_R09_T1_B14  seq_R09_R10_t20  1
-    x_R09_T1_B14  seq_R09_R10_t21  1
-    x_R09_T1_B14  seq_R09_R10_t22  1
-    x_R09_T1_B14  seq_R09_R10_t23  1
-    x_R09_T1_B14  seq_R09_R10_t24  1
-    x_R09_T1_B14  seq_R09_R10_t25  1
-    x_R09_T1_B14  seq_R09_R10_t26  1
-    x_R09_T1_B14  seq_R09_R10_t27  1
-    x_R09_T1_B14  seq_R09_R10_t28  1
-    x_R09_T1_B14  seq_R09_R10_t29  1
-    x_R09_T1_B14  seq_R11_R09_t12  -1
-    x_R09_T1_B14  seq_R11_R09_t13  -1
-    x_R09_T1_B14  seq_R11_R09_t14  -1
-    x_R09_T1_B14  seq_R11_R09_t15  -1
-    x_R09_T1_B14  seq_R11_R09_t16  -1
-    x_R09_T1_B14  seq_R11_R09_t17  -1
-    x_R09_T1_B14  seq_R11_R09_t18  -1
-    x_R09_T1_B14  seq_R11_R09_t19  -1
-    x_R09_T1_B14  seq_R11_R09_t20  -1
-    x_R09_T1_B14  seq_R11_R09_t21  -1
-    x_R09_T1_B14  seq_R11_R09_t22  -1
-    x_R09_T1_B14  seq_R11_R09_t23  -1
-    x_R09_T1_B14  seq_R11_R09_t24  -1
-    x_R09_T1_B14  seq_R11_R09_t25  -1
-    x_R09_T1_B14  seq_R11_R09_t26  -1
-    x_R09_T1_B14  seq_R11_R09_t27  -1
-    x_R09_T1_B14  cap_T1_B6  1
-    x_R09_T1_B14  cap_T1_B7  1
-    x_R09_T1_B14  cap_T1_B8  1
-    x_R09_T1_B14  cap_T1_B9  1
-    x_R09_T1_B14  cap_T1_B10  1
-    x_R09_T1_B14  cap_T1_B11  1
-    x_R09_T1_B14  cap_T1_B12  1
-    x_R09_T1_B14  cap_T1_B13  1
-    x_R09_T1_A15  Obj       8917.5898335470374
-    x_R09_T1_A15  once_R09  1
-    x_R09_T1_A15  seq_R09_R10_t12  1
-    x_R09_T1_A15  seq_R09_R10_t13  1
-    x_R09_T1_A15  seq_R09_R10_t14  1
-    x_R09_T1_A15  seq_R09_R10_t15  1
-    x_R09_T1_A15  seq_R09_R10_t16  1
-    x_R09_T1_A15  seq_R09_R10_t17  1
-    x_R09_T1_A15  seq_R09_R10_t18  1
-    x_R09_T1_A15  seq_R09_R10_t19  1
-    x_R09_T1_A15  seq_R09_R10_t20  1
-    x_R09_T1_A15  seq_R09_R10_t21  1
-    x_R09_T1_A15  seq_R09_R10_t22  1
-    x_R09_T1_A15  seq_R09_R10_t23  1
-    x_R09_T1_A15  seq_R09_R10_t24  1
-    x_R09_T1_A15  seq_R09_R10_t25  1
-    x_R09_T1_A15  seq_R09_R10_t26  1
-    x_R09_T1_A15  seq_R09_R10_t27  1
-    x_R09_T1_A15  seq_R09_R10_t28  1
-    x_R09_T1_A15  seq_R09_R10_t29  1
-    x_R09_T1_A15  seq_R09_R10_t30  1
-    x_R09_T1_A15  seq_R11_R09_t12  -1
-    x_R09_T1_A15  seq_R11_R09_t13  -1
-    x_R09_T1_A15  seq_R11_R09_t14  -1
-    x_R09_T1_A15  seq_R11_R09_t15  -1
-    x_R09_T1_A15  seq_R11_R09_t16  -1
-    x_R09_T1_A15  seq_R11_R09_t17  -1
-    x_R09_T1_A15  seq_R11_R09_t18  -1
-    x_R09_T1_A15  seq_R11_R09_t19  -1
-    x_R09_T1_A15  seq_R11_R09_t20  -1
-    x_R09_T1_A15  seq_R11_R09_t21  -1
-    x_R09_T1_A15  seq_R11_R09_t22  -1
-    x_R09_T1_A15  seq_R11_R09_t23  -1
-    x_R09_T1_A15  seq_R11_R09_t24  -1
-    x_R09_T1_A15  seq_R11_R09_t25  -1
-    x_R09_T1_A15  seq_R11_R09_t26  -1
-    x_R09_T1_A15  seq_R11_R09_t27  -1
-    x_R09_T1_A15  cap_T1_A6  1
-    x_R09_T1_A15  cap_T1_A7  1
-    x_R09_T1_A15  cap_T1_A8  1
-    x_R09_T1_A15  cap_T1_A9  1
-    x_R09_T1_A15  cap_T1_A10  1
-    x_R09_T1_A15  cap_T1_A11  1
-    x_R09_T1_A15  cap_T1_A12  1
-    x_R09_T1_A15  cap_T1_A13  1
-    x_R09_T1_B15  Obj       9317.6428279986048
-    x_R09_T1_B15  once_R09  1
-    x_R09_T1_B15  seq_R09_R10_t12  1
-    x_R09_T1_B15  seq_R09_R10_t13  1
-    x_R09_T1_B15  seq_R09_R10_t14  1
-    x_R09_T1_B15  seq_R09_R10_t15  1
-    x_R09_T1_B15  seq_R09_R10_t16  1
-    x_R09_T1_B15  seq_R09_R10_t17  1
-    x_R09_T1_B15  seq_R09_R10_t18  1
-    x_R09_T1_B15  seq_R09_R10_t19  1
-    x_R09_T1_B15  seq_R09_R10_t20  1
-    x_R09_T1_B15  seq_R09_R10_t21  1
-    x_R09_T1_B15  seq_R09_R10_t22  1
-    x_R09_T1_B15  seq_R09_R10_t23  1
-    x_R09_T1_B15  seq_R09_R10_t24  1
-    x_R09_T1_B15  seq_R09_R10_t25  1
-    x_R09_T1_B15  seq_R09_R10_t26  1
-    x_R09_T1_B15  seq_R09_R10_t27  1
-    x_R09_T1_B15  seq_R09_R10_t28  1
-    x_R09_T1_B15  seq_R09_R10_t29  1
-    x_R09_T1_B15  seq_R09_R10_t30  1
-    x_R09_T1_B15  seq_R09_R10_t31  1
-    x_R09_T1_B15  seq_R11_R09_t12  -1
-    x_R09_T1_B15  seq_R11_R09_t13  -1
-    x_R09_T1_B15  seq_R11_R09_t14  -1
-    x_R09_T1_B15  seq_R11_R09_t15  -1
-    x_R09_T1_B15  seq_R11_R09_t16  -1
-    x_R09_T1_B15  seq_R11_R09_t17  -1
-    x_R09_T1_B15  seq_R11_R09_t18  -1
-    x_R09_T1_B15  seq_R11_R09_t19  -1
-    x_R09_T1_B15  seq_R11_R09_t20  -1
-    x_R09_T1_B15  seq_R11_R09_t21  -1
-    x_R09_T1_B15  seq_R11_R09_t22  -1
-    x_R09_T1_B15  seq_R11_R09_t23  -1
-    x_R09_T1_B15  seq_R11_R09_t24  -1
-    x_R09_T1_B15  seq_R11_R09_t25  -1
-    x_R09_T1_B15  seq_R11_R09_t26  -1
-    x_R09_T1_B15  seq_R11_R09_t27  -1
-    x_R09_T1_B15  cap_T1_B6  1
-    x_R09_T1_B15  cap_T1_B7  1
-    x_R09_T1_B15  cap_T1_B8  1
-    x_R09_T1_B15  cap_T1_B9  1
-    x_R09_T1_B15  cap_T1_B10  1
-    x_R09_T1_B15  cap_T1_B11  1
-    x_R09_T1_B15  cap_T1_B12  1
-    x_R09_T1_B15  cap_T1_B13  1
-    x_R09_T1_A16  Obj       9717.6958224501741
-    x_R09_T1_A16  once_R09  1
-    x_R09_T1_A16  seq_R09_R10_t12  1
-    x_R09_T1_A16  seq_R09_R10_t13  1
-    x_R09_T1_A16  seq_R09_R10_t14  1
-    x_R09_T1_A16  seq_R09_R10_t15  1
-    x_R09_T1_A16  seq_R09_R10_t16  1
-    x_R09_T1_A16  seq_R09_R10_t17  1
-    x_R09_T1_A16  seq_R09_R10_t18  1
-    x_R09_T1_A16  seq_R09_R10_t19  1
-    x_R09_T1_A16  seq_R09_R10_t20  1
-    x_R09_T1_A16  seq_R09_R10_t21  1
-    x_R09_T1_A16  seq_R09_R10_t22  1
-    x_R09_T1_A16  seq_R09_R10_t23  1
-    x_R09_T1_A16  seq_R09_R10_t24  1
-    x_R09_T1_A16  seq_R09_R10_t25  1
-    x_R09_T1_A16  seq_R09_R10_t26  1
-    x_R09_T1_A16  seq_R09_R10_t27  1
-    x_R09_T1_A16  seq_R09_R10_t28  1
-    x_R09_T1_A16  seq_R09_R10_t29  1
-    x_R09_T1_A16  seq_R09_R10_t30  1
-    x_R09_T1_A16  seq_R09_R10_t31  1
-    x_R09_T1_A16  seq_R09_R10_t32  1
-    x_R09_T1_A16  seq_R11_R09_t12  -1
-    x_R09_T1_A16  seq_R11_R09_t13  -1
-    x_R09_T1_A16  seq_R11_R09_t14  -1
-    x_R09_T1_A16  seq_R11_R09_t15  -1
-    x_R09_T1_A16  seq_R11_R09_t16  -1
-    x_R09_T1_A16  seq_R11_R09_t17  -1
-    x_R09_T1_A16  seq_R11_R09_t18  -1
-    x_R09_T1_A16  seq_R11_R09_t19  -1
-    x_R09_T1_A16  seq_R11_R09_t20  -1
-    x_R09_T1_A16  seq_R11_R09_t21  -1
-    x_R09_T1_A16  seq_R11_R09_t22  -1
-    x_R09_T1_A16  seq_R11_R09_t23  -1
-    x_R09_T1_A16  seq_R11_R09_t24  -1
-    x_R09_T1_A16  seq_R11_R09_t25  -1
-    x_R09_T1_A16  seq_R11_R09_t26  -1
-    x_R09_T1_A16  seq_R11_R09_t27  -1
-    x_R09_T1_A16  cap_T1_A6  1
-    x_R09_T1_A16  cap_T1_A7  1
-    x_R09_T1_A16  cap_T1_A8  1
-    x_R09_T1_A16  cap_T1_A9  1
-    x_R09_T1_A16  cap_T1_A10  1
-    x_R09_T1_A16  cap_T1_A11  1
-    x_R09_T1_A16  cap_T1_A12  1
-    x_R09_T1_A16  cap_T1_A13  1
-    x_R09_T1_B16  Obj       10117.748816901742
-    x_R09_T1_B16  once_R09  1
-    x_R09_T1_B16  seq_R09_R10_t12  1
-    x_R09_T1_B16  seq_R09_R10_t13  1
-    x_R09_T1_B16  seq_R09_R10_t14  1
-    x_R09_T1_B16  seq_R09_R10_t15  1
-    x_R09_T1_B16  seq_R09_R10_t16  1
-    x_R09_T1_B16  seq_R09_R10_t17  1
-    x_R09_T1_B16  seq_R09_R10_t18  1
-    x_R09_T1_B16  seq_R09_R10_t19  1
-    x_R09_T1_B16  seq_R09_R10_t20  1
-    x_R09_T1_B16  seq_R09_R10_t21  1
-    x_R09_T1_B16  seq_R09_R10_t22  1
-    x_R09_T1_B16  seq_R09_R10_t23  1
-    x_R09_T1_B16  seq_R09_R10_t24  1
-    x_R09_T1_B16  seq_R09_R10_t25  1
-    x_R09_T1_B16  seq_R09_R10_t26  1
-    x_R09_T1_B16  seq_R09_R10_t27  1
-    x_R09_T1_B16  seq_R09_R10_t28  1
-    x_R09_T1_B16  seq_R09_R10_t29  1
-    x_R09_T1_B16  seq_R09_R10_t30  1
-    x_R09_T1_B16  seq_R09_R10_t31  1
-    x_R09_T1_B16  seq_R09_R10_t32  1
-    x_R09_T1_B16  seq_R09_R10_t33  1
-    x_R09_T1_B16  seq_R11_R09_t12  -1
-    x_R09_T1_B16  seq_R11_R09_t13  -1
-    x_R09_T1_B16  seq_R11_R09_t14  -1
-    x_R09_T1_B16  seq_R11_R09_t15  -1
-    x_R09_T1_B16  seq_R11_R09_t16  -1
-    x_R09_T1_B16  seq_R11_R09_t17  -1
-    x_R09_T1_B16  seq_R11_R09_t18  -1
-    x_R09_T1_B16  seq_R11_R09_t19  -1
-    x_R09_T1_B16  seq_R11_R09_t20  -1
-    x_R09_T1_B16  seq_R11_R09_t21  -1
-    x_R09_T1_B16  seq_R11_R09_t22  -1
-    x_R09_T1_B16  seq_R11_R09_t23  -1
-    x_R09_T1_B16  seq_R11_R09_t24  -1
-    x_R09_T1_B16  seq_R11_R09_t25  -1
-    x_R09_T1_B16  seq_R11_R09_t26  -1
-    x_R09_T1_B16  seq_R11_R09_t27  -1
-    x_R09_T1_B16  cap_T1_B6  1
-    x_R09_T1_B16  cap_T1_B7  1
-    x_R09_T1_B16  cap_T1_B8  1
-    x_R09_T1_B16  cap_T1_B9  1
-    x_R09_T1_B16  cap_T1_B10  1
-    x_R09_T1_B16  cap_T1_B11  1
-    x_R09_T1_B16  cap_T1_B12  1
-    x_R09_T1_B16  cap_T1_B13  1
-    x_R10_T1_B5  Obj       1316.5829389672472
+    x_R10_T1_B5  Obj       1418.282938967247
     x_R10_T1_B5  once_R10  1
     x_R10_T1_B5  slot_T1_B5  1
-    x_R10_T1_A6  Obj       1716.6359334188155
+    x_R10_T1_B5  seq_R10_R12_t11  1
+    x_R10_T1_B5  cap_T1_B5  1
+    x_R10_T1_A6  Obj       1818.3359334188153
     x_R10_T1_A6  once_R10  1
     x_R10_T1_A6  slot_T1_A6  1
     x_R10_T1_A6  seq_R09_R10_t12  -1
+    x_R10_T1_A6  seq_R10_R12_t11  1
     x_R10_T1_A6  seq_R10_R12_t12  1
-    x_R10_T1_A6  cap_T1_A6  1
-    x_R10_T1_B6  Obj       2116.6889278703838
+    x_R10_T1_B6  Obj       2218.3889278703837
     x_R10_T1_B6  once_R10  1
     x_R10_T1_B6  slot_T1_B6  1
     x_R10_T1_B6  seq_R09_R10_t12  -1
     x_R10_T1_B6  seq_R09_R10_t13  -1
+    x_R10_T1_B6  seq_R10_R12_t11  1
     x_R10_T1_B6  seq_R10_R12_t12  1
     x_R10_T1_B6  seq_R10_R12_t13  1
+    x_R10_T1_B6  cap_T1_B5  1
     x_R10_T1_B6  cap_T1_B6  1
-    x_R10_T1_A7  Obj       2516.7419223219513
+    x_R10_T1_A7  Obj       2618.4419223219511
     x_R10_T1_A7  once_R10  1
     x_R10_T1_A7  slot_T1_A7  1
     x_R10_T1_A7  seq_R09_R10_t12  -1
     x_R10_T1_A7  seq_R09_R10_t13  -1
     x_R10_T1_A7  seq_R09_R10_t14  -1
+    x_R10_T1_A7  seq_R10_R12_t11  1
     x_R10_T1_A7  seq_R10_R12_t12  1
     x_R10_T1_A7  seq_R10_R12_t13  1
     x_R10_T1_A7  seq_R10_R12_t14  1
-    x_R10_T1_A7  cap_T1_A6  1
     x_R10_T1_A7  cap_T1_A7  1
-    x_R10_T1_B7  Obj       2916.7949167735196
+    x_R10_T1_B7  Obj       3018.4949167735194
     x_R10_T1_B7  once_R10  1
     x_R10_T1_B7  slot_T1_B7  1
     x_R10_T1_B7  seq_R09_R10_t12  -1
     x_R10_T1_B7  seq_R09_R10_t13  -1
     x_R10_T1_B7  seq_R09_R10_t14  -1
     x_R10_T1_B7  seq_R09_R10_t15  -1
+    x_R10_T1_B7  seq_R10_R12_t11  1
     x_R10_T1_B7  seq_R10_R12_t12  1
     x_R10_T1_B7  seq_R10_R12_t13  1
     x_R10_T1_B7  seq_R10_R12_t14  1
     x_R10_T1_B7  seq_R10_R12_t15  1
+    x_R10_T1_B7  cap_T1_B5  1
     x_R10_T1_B7  cap_T1_B6  1
     x_R10_T1_B7  cap_T1_B7  1
-    x_R10_T1_A8  Obj       3316.847911225087
+    x_R10_T1_A8  Obj       3418.5479112250869
     x_R10_T1_A8  once_R10  1
     x_R10_T1_A8  slot_T1_A8  1
     x_R10_T1_A8  seq_R09_R10_t12  -1
@@ -3846,15 +4377,15 @@ COLUMNS
     x_R10_T1_A8  seq_R09_R10_t14  -1
     x_R10_T1_A8  seq_R09_R10_t15  -1
     x_R10_T1_A8  seq_R09_R10_t16  -1
+    x_R10_T1_A8  seq_R10_R12_t11  1
     x_R10_T1_A8  seq_R10_R12_t12  1
     x_R10_T1_A8  seq_R10_R12_t13  1
     x_R10_T1_A8  seq_R10_R12_t14  1
     x_R10_T1_A8  seq_R10_R12_t15  1
     x_R10_T1_A8  seq_R10_R12_t16  1
-    x_R10_T1_A8  cap_T1_A6  1
     x_R10_T1_A8  cap_T1_A7  1
     x_R10_T1_A8  cap_T1_A8  1
-    x_R10_T1_B8  Obj       3716.9009056766554
+    x_R10_T1_B8  Obj       3818.6009056766552
     x_R10_T1_B8  once_R10  1
     x_R10_T1_B8  slot_T1_B8  1
     x_R10_T1_B8  seq_R09_R10_t12  -1
@@ -3863,16 +4394,18 @@ COLUMNS
     x_R10_T1_B8  seq_R09_R10_t15  -1
     x_R10_T1_B8  seq_R09_R10_t16  -1
     x_R10_T1_B8  seq_R09_R10_t17  -1
+    x_R10_T1_B8  seq_R10_R12_t11  1
     x_R10_T1_B8  seq_R10_R12_t12  1
     x_R10_T1_B8  seq_R10_R12_t13  1
     x_R10_T1_B8  seq_R10_R12_t14  1
     x_R10_T1_B8  seq_R10_R12_t15  1
     x_R10_T1_B8  seq_R10_R12_t16  1
     x_R10_T1_B8  seq_R10_R12_t17  1
+    x_R10_T1_B8  cap_T1_B5  1
     x_R10_T1_B8  cap_T1_B6  1
     x_R10_T1_B8  cap_T1_B7  1
     x_R10_T1_B8  cap_T1_B8  1
-    x_R10_T1_A9  Obj       4116.9539001282228
+    x_R10_T1_A9  Obj       4218.6539001282226
     x_R10_T1_A9  once_R10  1
     x_R10_T1_A9  slot_T1_A9  1
     x_R10_T1_A9  seq_R09_R10_t12  -1
@@ -3882,6 +4415,7 @@ COLUMNS
     x_R10_T1_A9  seq_R09_R10_t16  -1
     x_R10_T1_A9  seq_R09_R10_t17  -1
     x_R10_T1_A9  seq_R09_R10_t18  -1
+    x_R10_T1_A9  seq_R10_R12_t11  1
     x_R10_T1_A9  seq_R10_R12_t12  1
     x_R10_T1_A9  seq_R10_R12_t13  1
     x_R10_T1_A9  seq_R10_R12_t14  1
@@ -3889,11 +4423,10 @@ COLUMNS
     x_R10_T1_A9  seq_R10_R12_t16  1
     x_R10_T1_A9  seq_R10_R12_t17  1
     x_R10_T1_A9  seq_R10_R12_t18  1
-    x_R10_T1_A9  cap_T1_A6  1
     x_R10_T1_A9  cap_T1_A7  1
     x_R10_T1_A9  cap_T1_A8  1
     x_R10_T1_A9  cap_T1_A9  1
-    x_R10_T1_B9  Obj       4517.0068945797912
+    x_R10_T1_B9  Obj       4618.706894579791
     x_R10_T1_B9  once_R10  1
     x_R10_T1_B9  slot_T1_B9  1
     x_R10_T1_B9  seq_R09_R10_t12  -1
@@ -3904,6 +4437,7 @@ COLUMNS
     x_R10_T1_B9  seq_R09_R10_t17  -1
     x_R10_T1_B9  seq_R09_R10_t18  -1
     x_R10_T1_B9  seq_R09_R10_t19  -1
+    x_R10_T1_B9  seq_R10_R12_t11  1
     x_R10_T1_B9  seq_R10_R12_t12  1
     x_R10_T1_B9  seq_R10_R12_t13  1
     x_R10_T1_B9  seq_R10_R12_t14  1
@@ -3912,11 +4446,12 @@ COLUMNS
     x_R10_T1_B9  seq_R10_R12_t17  1
     x_R10_T1_B9  seq_R10_R12_t18  1
     x_R10_T1_B9  seq_R10_R12_t19  1
+    x_R10_T1_B9  cap_T1_B5  1
     x_R10_T1_B9  cap_T1_B6  1
     x_R10_T1_B9  cap_T1_B7  1
     x_R10_T1_B9  cap_T1_B8  1
     x_R10_T1_B9  cap_T1_B9  1
-    x_R10_T1_A10  Obj       4917.0598890313586
+    x_R10_T1_A10  Obj       5018.7598890313584
     x_R10_T1_A10  once_R10  1
     x_R10_T1_A10  slot_T1_A10  1
     x_R10_T1_A10  seq_R09_R10_t12  -1
@@ -3928,6 +4463,7 @@ COLUMNS
     x_R10_T1_A10  seq_R09_R10_t18  -1
     x_R10_T1_A10  seq_R09_R10_t19  -1
     x_R10_T1_A10  seq_R09_R10_t20  -1
+    x_R10_T1_A10  seq_R10_R12_t11  1
     x_R10_T1_A10  seq_R10_R12_t12  1
     x_R10_T1_A10  seq_R10_R12_t13  1
     x_R10_T1_A10  seq_R10_R12_t14  1
@@ -3937,12 +4473,11 @@ COLUMNS
     x_R10_T1_A10  seq_R10_R12_t18  1
     x_R10_T1_A10  seq_R10_R12_t19  1
     x_R10_T1_A10  seq_R10_R12_t20  1
-    x_R10_T1_A10  cap_T1_A6  1
     x_R10_T1_A10  cap_T1_A7  1
     x_R10_T1_A10  cap_T1_A8  1
     x_R10_T1_A10  cap_T1_A9  1
     x_R10_T1_A10  cap_T1_A10  1
-    x_R10_T1_B10  Obj       5317.1128834829269
+    x_R10_T1_B10  Obj       5418.8128834829267
     x_R10_T1_B10  once_R10  1
     x_R10_T1_B10  slot_T1_B10  1
     x_R10_T1_B10  seq_R09_R10_t12  -1
@@ -3955,6 +4490,7 @@ COLUMNS
     x_R10_T1_B10  seq_R09_R10_t19  -1
     x_R10_T1_B10  seq_R09_R10_t20  -1
     x_R10_T1_B10  seq_R09_R10_t21  -1
+    x_R10_T1_B10  seq_R10_R12_t11  1
     x_R10_T1_B10  seq_R10_R12_t12  1
     x_R10_T1_B10  seq_R10_R12_t13  1
     x_R10_T1_B10  seq_R10_R12_t14  1
@@ -3965,12 +4501,13 @@ COLUMNS
     x_R10_T1_B10  seq_R10_R12_t19  1
     x_R10_T1_B10  seq_R10_R12_t20  1
     x_R10_T1_B10  seq_R10_R12_t21  1
+    x_R10_T1_B10  cap_T1_B5  1
     x_R10_T1_B10  cap_T1_B6  1
     x_R10_T1_B10  cap_T1_B7  1
     x_R10_T1_B10  cap_T1_B8  1
     x_R10_T1_B10  cap_T1_B9  1
     x_R10_T1_B10  cap_T1_B10  1
-    x_R10_T1_A11  Obj       5717.1658779344943
+    x_R10_T1_A11  Obj       5818.8658779344942
     x_R10_T1_A11  once_R10  1
     x_R10_T1_A11  slot_T1_A11  1
     x_R10_T1_A11  seq_R09_R10_t12  -1
@@ -3984,6 +4521,7 @@ COLUMNS
     x_R10_T1_A11  seq_R09_R10_t20  -1
     x_R10_T1_A11  seq_R09_R10_t21  -1
     x_R10_T1_A11  seq_R09_R10_t22  -1
+    x_R10_T1_A11  seq_R10_R12_t11  1
     x_R10_T1_A11  seq_R10_R12_t12  1
     x_R10_T1_A11  seq_R10_R12_t13  1
     x_R10_T1_A11  seq_R10_R12_t14  1
@@ -3995,13 +4533,12 @@ COLUMNS
     x_R10_T1_A11  seq_R10_R12_t20  1
     x_R10_T1_A11  seq_R10_R12_t21  1
     x_R10_T1_A11  seq_R10_R12_t22  1
-    x_R10_T1_A11  cap_T1_A6  1
     x_R10_T1_A11  cap_T1_A7  1
     x_R10_T1_A11  cap_T1_A8  1
     x_R10_T1_A11  cap_T1_A9  1
     x_R10_T1_A11  cap_T1_A10  1
     x_R10_T1_A11  cap_T1_A11  1
-    x_R10_T1_B11  Obj       6117.2188723860618
+    x_R10_T1_B11  Obj       6218.9188723860616
     x_R10_T1_B11  once_R10  1
     x_R10_T1_B11  slot_T1_B11  1
     x_R10_T1_B11  seq_R09_R10_t12  -1
@@ -4016,6 +4553,7 @@ COLUMNS
     x_R10_T1_B11  seq_R09_R10_t21  -1
     x_R10_T1_B11  seq_R09_R10_t22  -1
     x_R10_T1_B11  seq_R09_R10_t23  -1
+    x_R10_T1_B11  seq_R10_R12_t11  1
     x_R10_T1_B11  seq_R10_R12_t12  1
     x_R10_T1_B11  seq_R10_R12_t13  1
     x_R10_T1_B11  seq_R10_R12_t14  1
@@ -4028,13 +4566,14 @@ COLUMNS
     x_R10_T1_B11  seq_R10_R12_t21  1
     x_R10_T1_B11  seq_R10_R12_t22  1
     x_R10_T1_B11  seq_R10_R12_t23  1
+    x_R10_T1_B11  cap_T1_B5  1
     x_R10_T1_B11  cap_T1_B6  1
     x_R10_T1_B11  cap_T1_B7  1
     x_R10_T1_B11  cap_T1_B8  1
     x_R10_T1_B11  cap_T1_B9  1
     x_R10_T1_B11  cap_T1_B10  1
     x_R10_T1_B11  cap_T1_B11  1
-    x_R10_T1_A12  Obj       6517.271866837631
+    x_R10_T1_A12  Obj       6618.9718668376308
     x_R10_T1_A12  once_R10  1
     x_R10_T1_A12  slot_T1_A12  1
     x_R10_T1_A12  seq_R09_R10_t12  -1
@@ -4049,7 +4588,7 @@ COLUMNS
     x_R10_T1_A12  seq_R09_R10_t21  -1
     x_R10_T1_A12  seq_R09_R10_t22  -1
     x_R10_T1_A12  seq_R09_R10_t23  -1
-    x_R10_T1_A12  seq_R09_R10_t24  -1
+    x_R10_T1_A12  seq_R10_R12_t11  1
     x_R10_T1_A12  seq_R10_R12_t12  1
     x_R10_T1_A12  seq_R10_R12_t13  1
     x_R10_T1_A12  seq_R10_R12_t14  1
@@ -4063,14 +4602,13 @@ COLUMNS
     x_R10_T1_A12  seq_R10_R12_t22  1
     x_R10_T1_A12  seq_R10_R12_t23  1
     x_R10_T1_A12  seq_R10_R12_t24  1
-    x_R10_T1_A12  cap_T1_A6  1
     x_R10_T1_A12  cap_T1_A7  1
     x_R10_T1_A12  cap_T1_A8  1
     x_R10_T1_A12  cap_T1_A9  1
     x_R10_T1_A12  cap_T1_A10  1
     x_R10_T1_A12  cap_T1_A11  1
     x_R10_T1_A12  cap_T1_A12  1
-    x_R10_T1_B12  Obj       6917.3248612891985
+    x_R10_T1_B12  Obj       7019.0248612891983
     x_R10_T1_B12  once_R10  1
     x_R10_T1_B12  slot_T1_B12  1
     x_R10_T1_B12  seq_R09_R10_t12  -1
@@ -4085,8 +4623,7 @@ COLUMNS
     x_R10_T1_B12  seq_R09_R10_t21  -1
     x_R10_T1_B12  seq_R09_R10_t22  -1
     x_R10_T1_B12  seq_R09_R10_t23  -1
-    x_R10_T1_B12  seq_R09_R10_t24  -1
-    x_R10_T1_B12  seq_R09_R10_t25  -1
+    x_R10_T1_B12  seq_R10_R12_t11  1
     x_R10_T1_B12  seq_R10_R12_t12  1
     x_R10_T1_B12  seq_R10_R12_t13  1
     x_R10_T1_B12  seq_R10_R12_t14  1
@@ -4101,6 +4638,7 @@ COLUMNS
     x_R10_T1_B12  seq_R10_R12_t23  1
     x_R10_T1_B12  seq_R10_R12_t24  1
     x_R10_T1_B12  seq_R10_R12_t25  1
+    x_R10_T1_B12  cap_T1_B5  1
     x_R10_T1_B12  cap_T1_B6  1
     x_R10_T1_B12  cap_T1_B7  1
     x_R10_T1_B12  cap_T1_B8  1
@@ -4108,7 +4646,7 @@ COLUMNS
     x_R10_T1_B12  cap_T1_B10  1
     x_R10_T1_B12  cap_T1_B11  1
     x_R10_T1_B12  cap_T1_B12  1
-    x_R10_T1_A13  Obj       7317.3778557407659
+    x_R10_T1_A13  Obj       7419.0778557407657
     x_R10_T1_A13  once_R10  1
     x_R10_T1_A13  slot_T1_A13  1
     x_R10_T1_A13  seq_R09_R10_t12  -1
@@ -4123,9 +4661,7 @@ COLUMNS
     x_R10_T1_A13  seq_R09_R10_t21  -1
     x_R10_T1_A13  seq_R09_R10_t22  -1
     x_R10_T1_A13  seq_R09_R10_t23  -1
-    x_R10_T1_A13  seq_R09_R10_t24  -1
-    x_R10_T1_A13  seq_R09_R10_t25  -1
-    x_R10_T1_A13  seq_R09_R10_t26  -1
+    x_R10_T1_A13  seq_R10_R12_t11  1
     x_R10_T1_A13  seq_R10_R12_t12  1
     x_R10_T1_A13  seq_R10_R12_t13  1
     x_R10_T1_A13  seq_R10_R12_t14  1
@@ -4141,7 +4677,6 @@ COLUMNS
     x_R10_T1_A13  seq_R10_R12_t24  1
     x_R10_T1_A13  seq_R10_R12_t25  1
     x_R10_T1_A13  seq_R10_R12_t26  1
-    x_R10_T1_A13  cap_T1_A6  1
     x_R10_T1_A13  cap_T1_A7  1
     x_R10_T1_A13  cap_T1_A8  1
     x_R10_T1_A13  cap_T1_A9  1
@@ -4149,7 +4684,7 @@ COLUMNS
     x_R10_T1_A13  cap_T1_A11  1
     x_R10_T1_A13  cap_T1_A12  1
     x_R10_T1_A13  cap_T1_A13  1
-    x_R10_T1_B13  Obj       7717.4308501923333
+    x_R10_T1_B13  Obj       7819.1308501923331
     x_R10_T1_B13  once_R10  1
     x_R10_T1_B13  slot_T1_B13  1
     x_R10_T1_B13  seq_R09_R10_t12  -1
@@ -4164,10 +4699,7 @@ COLUMNS
     x_R10_T1_B13  seq_R09_R10_t21  -1
     x_R10_T1_B13  seq_R09_R10_t22  -1
     x_R10_T1_B13  seq_R09_R10_t23  -1
-    x_R10_T1_B13  seq_R09_R10_t24  -1
-    x_R10_T1_B13  seq_R09_R10_t25  -1
-    x_R10_T1_B13  seq_R09_R10_t26  -1
-    x_R10_T1_B13  seq_R09_R10_t27  -1
+    x_R10_T1_B13  seq_R10_R12_t11  1
     x_R10_T1_B13  seq_R10_R12_t12  1
     x_R10_T1_B13  seq_R10_R12_t13  1
     x_R10_T1_B13  seq_R10_R12_t14  1
@@ -4184,6 +4716,7 @@ COLUMNS
     x_R10_T1_B13  seq_R10_R12_t25  1
     x_R10_T1_B13  seq_R10_R12_t26  1
     x_R10_T1_B13  seq_R10_R12_t27  1
+    x_R10_T1_B13  cap_T1_B5  1
     x_R10_T1_B13  cap_T1_B6  1
     x_R10_T1_B13  cap_T1_B7  1
     x_R10_T1_B13  cap_T1_B8  1
@@ -4192,7 +4725,7 @@ COLUMNS
     x_R10_T1_B13  cap_T1_B11  1
     x_R10_T1_B13  cap_T1_B12  1
     x_R10_T1_B13  cap_T1_B13  1
-    x_R10_T1_A14  Obj       8117.4838446439026
+    x_R10_T1_A14  Obj       8219.1838446439033
     x_R10_T1_A14  once_R10  1
     x_R10_T1_A14  slot_T1_A14  1
     x_R10_T1_A14  seq_R09_R10_t12  -1
@@ -4207,11 +4740,7 @@ COLUMNS
     x_R10_T1_A14  seq_R09_R10_t21  -1
     x_R10_T1_A14  seq_R09_R10_t22  -1
     x_R10_T1_A14  seq_R09_R10_t23  -1
-    x_R10_T1_A14  seq_R09_R10_t24  -1
-    x_R10_T1_A14  seq_R09_R10_t25  -1
-    x_R10_T1_A14  seq_R09_R10_t26  -1
-    x_R10_T1_A14  seq_R09_R10_t27  -1
-    x_R10_T1_A14  seq_R09_R10_t28  -1
+    x_R10_T1_A14  seq_R10_R12_t11  1
     x_R10_T1_A14  seq_R10_R12_t12  1
     x_R10_T1_A14  seq_R10_R12_t13  1
     x_R10_T1_A14  seq_R10_R12_t14  1
@@ -4229,7 +4758,6 @@ COLUMNS
     x_R10_T1_A14  seq_R10_R12_t26  1
     x_R10_T1_A14  seq_R10_R12_t27  1
     x_R10_T1_A14  seq_R10_R12_t28  1
-    x_R10_T1_A14  cap_T1_A6  1
     x_R10_T1_A14  cap_T1_A7  1
     x_R10_T1_A14  cap_T1_A8  1
     x_R10_T1_A14  cap_T1_A9  1
@@ -4237,7 +4765,8 @@ COLUMNS
     x_R10_T1_A14  cap_T1_A11  1
     x_R10_T1_A14  cap_T1_A12  1
     x_R10_T1_A14  cap_T1_A13  1
-    x_R10_T1_B14  Obj       8517.53683909547
+    x_R10_T1_A14  cap_T1_A14  1
+    x_R10_T1_B14  Obj       8619.2368390954689
     x_R10_T1_B14  once_R10  1
     x_R10_T1_B14  slot_T1_B14  1
     x_R10_T1_B14  seq_R09_R10_t12  -1
@@ -4252,12 +4781,7 @@ COLUMNS
     x_R10_T1_B14  seq_R09_R10_t21  -1
     x_R10_T1_B14  seq_R09_R10_t22  -1
     x_R10_T1_B14  seq_R09_R10_t23  -1
-    x_R10_T1_B14  seq_R09_R10_t24  -1
-    x_R10_T1_B14  seq_R09_R10_t25  -1
-    x_R10_T1_B14  seq_R09_R10_t26  -1
-    x_R10_T1_B14  seq_R09_R10_t27  -1
-    x_R10_T1_B14  seq_R09_R10_t28  -1
-    x_R10_T1_B14  seq_R09_R10_t29  -1
+    x_R10_T1_B14  seq_R10_R12_t11  1
     x_R10_T1_B14  seq_R10_R12_t12  1
     x_R10_T1_B14  seq_R10_R12_t13  1
     x_R10_T1_B14  seq_R10_R12_t14  1
@@ -4276,6 +4800,7 @@ COLUMNS
     x_R10_T1_B14  seq_R10_R12_t27  1
     x_R10_T1_B14  seq_R10_R12_t28  1
     x_R10_T1_B14  seq_R10_R12_t29  1
+    x_R10_T1_B14  cap_T1_B5  1
     x_R10_T1_B14  cap_T1_B6  1
     x_R10_T1_B14  cap_T1_B7  1
     x_R10_T1_B14  cap_T1_B8  1
@@ -4284,340 +4809,333 @@ COLUMNS
     x_R10_T1_B14  cap_T1_B11  1
     x_R10_T1_B14  cap_T1_B12  1
     x_R10_T1_B14  cap_T1_B13  1
-    x_R11_T1_B5  Obj       1316.5829389672472
+    x_R10_T1_B14  cap_T1_B14  1
+    x_R10_T1_A15  Obj       9019.2898335470381
+    x_R10_T1_A15  once_R10  1
+    x_R10_T1_A15  slot_T1_A15  1
+    x_R10_T1_A15  seq_R09_R10_t12  -1
+    x_R10_T1_A15  seq_R09_R10_t13  -1
+    x_R10_T1_A15  seq_R09_R10_t14  -1
+    x_R10_T1_A15  seq_R09_R10_t15  -1
+    x_R10_T1_A15  seq_R09_R10_t16  -1
+    x_R10_T1_A15  seq_R09_R10_t17  -1
+    x_R10_T1_A15  seq_R09_R10_t18  -1
+    x_R10_T1_A15  seq_R09_R10_t19  -1
+    x_R10_T1_A15  seq_R09_R10_t20  -1
+    x_R10_T1_A15  seq_R09_R10_t21  -1
+    x_R10_T1_A15  seq_R09_R10_t22  -1
+    x_R10_T1_A15  seq_R09_R10_t23  -1
+    x_R10_T1_A15  seq_R10_R12_t11  1
+    x_R10_T1_A15  seq_R10_R12_t12  1
+    x_R10_T1_A15  seq_R10_R12_t13  1
+    x_R10_T1_A15  seq_R10_R12_t14  1
+    x_R10_T1_A15  seq_R10_R12_t15  1
+    x_R10_T1_A15  seq_R10_R12_t16  1
+    x_R10_T1_A15  seq_R10_R12_t17  1
+    x_R10_T1_A15  seq_R10_R12_t18  1
+    x_R10_T1_A15  seq_R10_R12_t19  1
+    x_R10_T1_A15  seq_R10_R12_t20  1
+    x_R10_T1_A15  seq_R10_R12_t21  1
+    x_R10_T1_A15  seq_R10_R12_t22  1
+    x_R10_T1_A15  seq_R10_R12_t23  1
+    x_R10_T1_A15  seq_R10_R12_t24  1
+    x_R10_T1_A15  seq_R10_R12_t25  1
+    x_R10_T1_A15  seq_R10_R12_t26  1
+    x_R10_T1_A15  seq_R10_R12_t27  1
+    x_R10_T1_A15  seq_R10_R12_t28  1
+    x_R10_T1_A15  seq_R10_R12_t29  1
+    x_R10_T1_A15  seq_R10_R12_t30  1
+    x_R10_T1_A15  cap_T1_A7  1
+    x_R10_T1_A15  cap_T1_A8  1
+    x_R10_T1_A15  cap_T1_A9  1
+    x_R10_T1_A15  cap_T1_A10  1
+    x_R10_T1_A15  cap_T1_A11  1
+    x_R10_T1_A15  cap_T1_A12  1
+    x_R10_T1_A15  cap_T1_A13  1
+    x_R10_T1_A15  cap_T1_A14  1
+    x_R10_T1_B15  Obj       9419.3428279986038
+    x_R10_T1_B15  once_R10  1
+    x_R10_T1_B15  slot_T1_B15  1
+    x_R10_T1_B15  seq_R09_R10_t12  -1
+    x_R10_T1_B15  seq_R09_R10_t13  -1
+    x_R10_T1_B15  seq_R09_R10_t14  -1
+    x_R10_T1_B15  seq_R09_R10_t15  -1
+    x_R10_T1_B15  seq_R09_R10_t16  -1
+    x_R10_T1_B15  seq_R09_R10_t17  -1
+    x_R10_T1_B15  seq_R09_R10_t18  -1
+    x_R10_T1_B15  seq_R09_R10_t19  -1
+    x_R10_T1_B15  seq_R09_R10_t20  -1
+    x_R10_T1_B15  seq_R09_R10_t21  -1
+    x_R10_T1_B15  seq_R09_R10_t22  -1
+    x_R10_T1_B15  seq_R09_R10_t23  -1
+    x_R10_T1_B15  seq_R10_R12_t11  1
+    x_R10_T1_B15  seq_R10_R12_t12  1
+    x_R10_T1_B15  seq_R10_R12_t13  1
+    x_R10_T1_B15  seq_R10_R12_t14  1
+    x_R10_T1_B15  seq_R10_R12_t15  1
+    x_R10_T1_B15  seq_R10_R12_t16  1
+    x_R10_T1_B15  seq_R10_R12_t17  1
+    x_R10_T1_B15  seq_R10_R12_t18  1
+    x_R10_T1_B15  seq_R10_R12_t19  1
+    x_R10_T1_B15  seq_R10_R12_t20  1
+    x_R10_T1_B15  seq_R10_R12_t21  1
+    x_R10_T1_B15  seq_R10_R12_t22  1
+    x_R10_T1_B15  seq_R10_R12_t23  1
+    x_R10_T1_B15  seq_R10_R12_t24  1
+    x_R10_T1_B15  seq_R10_R12_t25  1
+    x_R10_T1_B15  seq_R10_R12_t26  1
+    x_R10_T1_B15  seq_R10_R12_t27  1
+    x_R10_T1_B15  seq_R10_R12_t28  1
+    x_R10_T1_B15  seq_R10_R12_t29  1
+    x_R10_T1_B15  seq_R10_R12_t30  1
+    x_R10_T1_B15  seq_R10_R12_t31  1
+    x_R10_T1_B15  cap_T1_B5  1
+    x_R10_T1_B15  cap_T1_B6  1
+    x_R10_T1_B15  cap_T1_B7  1
+    x_R10_T1_B15  cap_T1_B8  1
+    x_R10_T1_B15  cap_T1_B9  1
+    x_R10_T1_B15  cap_T1_B10  1
+    x_R10_T1_B15  cap_T1_B11  1
+    x_R10_T1_B15  cap_T1_B12  1
+    x_R10_T1_B15  cap_T1_B13  1
+    x_R10_T1_B15  cap_T1_B14  1
+    x_R11_T1_A5  Obj       1159.5299445156793
+    x_R11_T1_A5  once_R11  1
+    x_R11_T1_A5  slot_T1_A5  1
+    x_R11_T1_B5  Obj       1559.5829389672472
     x_R11_T1_B5  once_R11  1
     x_R11_T1_B5  slot_T1_B5  1
-    x_R11_T1_A6  Obj       1716.6359334188155
+    x_R11_T1_B5  seq_R12_R11_t11  -1
+    x_R11_T1_A6  Obj       1959.6359334188155
     x_R11_T1_A6  once_R11  1
     x_R11_T1_A6  slot_T1_A6  1
-    x_R11_T1_A6  seq_R08_R11_t12  -1
-    x_R11_T1_A6  seq_R11_R09_t12  1
-    x_R11_T1_B6  Obj       2116.6889278703838
+    x_R11_T1_A6  seq_R12_R11_t11  -1
+    x_R11_T1_A6  seq_R12_R11_t12  -1
+    x_R11_T1_A6  cap_T1_A6  1
+    x_R11_T1_B6  Obj       2359.6889278703838
     x_R11_T1_B6  once_R11  1
     x_R11_T1_B6  slot_T1_B6  1
-    x_R11_T1_B6  seq_R08_R11_t12  -1
-    x_R11_T1_B6  seq_R08_R11_t13  -1
-    x_R11_T1_B6  seq_R11_R09_t12  1
-    x_R11_T1_B6  seq_R11_R09_t13  1
-    x_R11_T1_B6  cap_T1_B6  1
-    x_R11_T1_A7  Obj       2516.7419223219513
+    x_R11_T1_B6  seq_R12_R11_t11  -1
+    x_R11_T1_B6  seq_R12_R11_t12  -1
+    x_R11_T1_B6  seq_R12_R11_t13  -1
+    x_R11_T1_A7  Obj       2759.7419223219513
     x_R11_T1_A7  once_R11  1
     x_R11_T1_A7  slot_T1_A7  1
-    x_R11_T1_A7  seq_R08_R11_t12  -1
-    x_R11_T1_A7  seq_R08_R11_t13  -1
-    x_R11_T1_A7  seq_R08_R11_t14  -1
-    x_R11_T1_A7  seq_R11_R09_t12  1
-    x_R11_T1_A7  seq_R11_R09_t13  1
-    x_R11_T1_A7  seq_R11_R09_t14  1
+    x_R11_T1_A7  seq_R12_R11_t11  -1
+    x_R11_T1_A7  seq_R12_R11_t12  -1
+    x_R11_T1_A7  seq_R12_R11_t13  -1
+    x_R11_T1_A7  seq_R12_R11_t14  -1
+    x_R11_T1_A7  cap_T1_A6  1
     x_R11_T1_A7  cap_T1_A7  1
-    x_R11_T1_B7  Obj       2916.7949167735196
+    x_R11_T1_B7  Obj       3159.7949167735196
     x_R11_T1_B7  once_R11  1
     x_R11_T1_B7  slot_T1_B7  1
-    x_R11_T1_B7  seq_R08_R11_t12  -1
-    x_R11_T1_B7  seq_R08_R11_t13  -1
-    x_R11_T1_B7  seq_R08_R11_t14  -1
-    x_R11_T1_B7  seq_R08_R11_t15  -1
-    x_R11_T1_B7  seq_R11_R09_t12  1
-    x_R11_T1_B7  seq_R11_R09_t13  1
-    x_R11_T1_B7  seq_R11_R09_t14  1
-    x_R11_T1_B7  seq_R11_R09_t15  1
-    x_R11_T1_B7  cap_T1_B6  1
+    x_R11_T1_B7  seq_R12_R11_t11  -1
+    x_R11_T1_B7  seq_R12_R11_t12  -1
+    x_R11_T1_B7  seq_R12_R11_t13  -1
+    x_R11_T1_B7  seq_R12_R11_t14  -1
+    x_R11_T1_B7  seq_R12_R11_t15  -1
     x_R11_T1_B7  cap_T1_B7  1
-    x_R11_T1_A8  Obj       3316.847911225087
+    x_R11_T1_A8  Obj       3559.847911225087
     x_R11_T1_A8  once_R11  1
     x_R11_T1_A8  slot_T1_A8  1
-    x_R11_T1_A8  seq_R08_R11_t12  -1
-    x_R11_T1_A8  seq_R08_R11_t13  -1
-    x_R11_T1_A8  seq_R08_R11_t14  -1
-    x_R11_T1_A8  seq_R08_R11_t15  -1
-    x_R11_T1_A8  seq_R08_R11_t16  -1
-    x_R11_T1_A8  seq_R11_R09_t12  1
-    x_R11_T1_A8  seq_R11_R09_t13  1
-    x_R11_T1_A8  seq_R11_R09_t14  1
-    x_R11_T1_A8  seq_R11_R09_t15  1
-    x_R11_T1_A8  seq_R11_R09_t16  1
+    x_R11_T1_A8  seq_R12_R11_t11  -1
+    x_R11_T1_A8  seq_R12_R11_t12  -1
+    x_R11_T1_A8  seq_R12_R11_t13  -1
+    x_R11_T1_A8  seq_R12_R11_t14  -1
+    x_R11_T1_A8  seq_R12_R11_t15  -1
+    x_R11_T1_A8  seq_R12_R11_t16  -1
+    x_R11_T1_A8  cap_T1_A6  1
     x_R11_T1_A8  cap_T1_A7  1
     x_R11_T1_A8  cap_T1_A8  1
-    x_R11_T1_B8  Obj       3716.9009056766554
+    x_R11_T1_B8  Obj       3959.9009056766554
     x_R11_T1_B8  once_R11  1
     x_R11_T1_B8  slot_T1_B8  1
-    x_R11_T1_B8  seq_R08_R11_t12  -1
-    x_R11_T1_B8  seq_R08_R11_t13  -1
-    x_R11_T1_B8  seq_R08_R11_t14  -1
-    x_R11_T1_B8  seq_R08_R11_t15  -1
-    x_R11_T1_B8  seq_R08_R11_t16  -1
-    x_R11_T1_B8  seq_R08_R11_t17  -1
-    x_R11_T1_B8  seq_R11_R09_t12  1
-    x_R11_T1_B8  seq_R11_R09_t13  1
-    x_R11_T1_B8  seq_R11_R09_t14  1
-    x_R11_T1_B8  seq_R11_R09_t15  1
-    x_R11_T1_B8  seq_R11_R09_t16  1
-    x_R11_T1_B8  seq_R11_R09_t17  1
-    x_R11_T1_B8  cap_T1_B6  1
+    x_R11_T1_B8  seq_R12_R11_t11  -1
+    x_R11_T1_B8  seq_R12_R11_t12  -1
+    x_R11_T1_B8  seq_R12_R11_t13  -1
+    x_R11_T1_B8  seq_R12_R11_t14  -1
+    x_R11_T1_B8  seq_R12_R11_t15  -1
+    x_R11_T1_B8  seq_R12_R11_t16  -1
+    x_R11_T1_B8  seq_R12_R11_t17  -1
     x_R11_T1_B8  cap_T1_B7  1
     x_R11_T1_B8  cap_T1_B8  1
-    x_R11_T1_A9  Obj       4116.9539001282228
+    x_R11_T1_A9  Obj       4359.9539001282228
     x_R11_T1_A9  once_R11  1
     x_R11_T1_A9  slot_T1_A9  1
-    x_R11_T1_A9  seq_R08_R11_t12  -1
-    x_R11_T1_A9  seq_R08_R11_t13  -1
-    x_R11_T1_A9  seq_R08_R11_t14  -1
-    x_R11_T1_A9  seq_R08_R11_t15  -1
-    x_R11_T1_A9  seq_R08_R11_t16  -1
-    x_R11_T1_A9  seq_R08_R11_t17  -1
-    x_R11_T1_A9  seq_R08_R11_t18  -1
-    x_R11_T1_A9  seq_R11_R09_t12  1
-    x_R11_T1_A9  seq_R11_R09_t13  1
-    x_R11_T1_A9  seq_R11_R09_t14  1
-    x_R11_T1_A9  seq_R11_R09_t15  1
-    x_R11_T1_A9  seq_R11_R09_t16  1
-    x_R11_T1_A9  seq_R11_R09_t17  1
-    x_R11_T1_A9  seq_R11_R09_t18  1
+    x_R11_T1_A9  seq_R12_R11_t11  -1
+    x_R11_T1_A9  seq_R12_R11_t12  -1
+    x_R11_T1_A9  seq_R12_R11_t13  -1
+    x_R11_T1_A9  seq_R12_R11_t14  -1
+    x_R11_T1_A9  seq_R12_R11_t15  -1
+    x_R11_T1_A9  seq_R12_R11_t16  -1
+    x_R11_T1_A9  seq_R12_R11_t17  -1
+    x_R11_T1_A9  seq_R12_R11_t18  -1
+    x_R11_T1_A9  cap_T1_A6  1
     x_R11_T1_A9  cap_T1_A7  1
     x_R11_T1_A9  cap_T1_A8  1
     x_R11_T1_A9  cap_T1_A9  1
-    x_R11_T1_B9  Obj       4517.0068945797912
+    x_R11_T1_B9  Obj       4760.0068945797912
     x_R11_T1_B9  once_R11  1
     x_R11_T1_B9  slot_T1_B9  1
-    x_R11_T1_B9  seq_R08_R11_t12  -1
-    x_R11_T1_B9  seq_R08_R11_t13  -1
-    x_R11_T1_B9  seq_R08_R11_t14  -1
-    x_R11_T1_B9  seq_R08_R11_t15  -1
-    x_R11_T1_B9  seq_R08_R11_t16  -1
-    x_R11_T1_B9  seq_R08_R11_t17  -1
-    x_R11_T1_B9  seq_R08_R11_t18  -1
-    x_R11_T1_B9  seq_R08_R11_t19  -1
-    x_R11_T1_B9  seq_R11_R09_t12  1
-    x_R11_T1_B9  seq_R11_R09_t13  1
-    x_R11_T1_B9  seq_R11_R09_t14  1
-    x_R11_T1_B9  seq_R11_R09_t15  1
-    x_R11_T1_B9  seq_R11_R09_t16  1
-    x_R11_T1_B9  seq_R11_R09_t17  1
-    x_R11_T1_B9  seq_R11_R09_t18  1
-    x_R11_T1_B9  seq_R11_R09_t19  1
-    x_R11_T1_B9  cap_T1_B6  1
+    x_R11_T1_B9  seq_R12_R11_t11  -1
+    x_R11_T1_B9  seq_R12_R11_t12  -1
+    x_R11_T1_B9  seq_R12_R11_t13  -1
+    x_R11_T1_B9  seq_R12_R11_t14  -1
+    x_R11_T1_B9  seq_R12_R11_t15  -1
+    x_R11_T1_B9  seq_R12_R11_t16  -1
+    x_R11_T1_B9  seq_R12_R11_t17  -1
+    x_R11_T1_B9  seq_R12_R11_t18  -1
+    x_R11_T1_B9  seq_R12_R11_t19  -1
     x_R11_T1_B9  cap_T1_B7  1
     x_R11_T1_B9  cap_T1_B8  1
     x_R11_T1_B9  cap_T1_B9  1
-    x_R11_T1_A10  Obj       4917.0598890313586
+    x_R11_T1_A10  Obj       5160.0598890313586
     x_R11_T1_A10  once_R11  1
     x_R11_T1_A10  slot_T1_A10  1
-    x_R11_T1_A10  seq_R08_R11_t12  -1
-    x_R11_T1_A10  seq_R08_R11_t13  -1
-    x_R11_T1_A10  seq_R08_R11_t14  -1
-    x_R11_T1_A10  seq_R08_R11_t15  -1
-    x_R11_T1_A10  seq_R08_R11_t16  -1
-    x_R11_T1_A10  seq_R08_R11_t17  -1
-    x_R11_T1_A10  seq_R08_R11_t18  -1
-    x_R11_T1_A10  seq_R08_R11_t19  -1
-    x_R11_T1_A10  seq_R08_R11_t20  -1
-    x_R11_T1_A10  seq_R11_R09_t12  1
-    x_R11_T1_A10  seq_R11_R09_t13  1
-    x_R11_T1_A10  seq_R11_R09_t14  1
-    x_R11_T1_A10  seq_R11_R09_t15  1
-    x_R11_T1_A10  seq_R11_R09_t16  1
-    x_R11_T1_A10  seq_R11_R09_t17  1
-    x_R11_T1_A10  seq_R11_R09_t18  1
-    x_R11_T1_A10  seq_R11_R09_t19  1
-    x_R11_T1_A10  seq_R11_R09_t20  1
+    x_R11_T1_A10  seq_R12_R11_t11  -1
+    x_R11_T1_A10  seq_R12_R11_t12  -1
+    x_R11_T1_A10  seq_R12_R11_t13  -1
+    x_R11_T1_A10  seq_R12_R11_t14  -1
+    x_R11_T1_A10  seq_R12_R11_t15  -1
+    x_R11_T1_A10  seq_R12_R11_t16  -1
+    x_R11_T1_A10  seq_R12_R11_t17  -1
+    x_R11_T1_A10  seq_R12_R11_t18  -1
+    x_R11_T1_A10  seq_R12_R11_t19  -1
+    x_R11_T1_A10  seq_R12_R11_t20  -1
+    x_R11_T1_A10  cap_T1_A6  1
     x_R11_T1_A10  cap_T1_A7  1
     x_R11_T1_A10  cap_T1_A8  1
     x_R11_T1_A10  cap_T1_A9  1
     x_R11_T1_A10  cap_T1_A10  1
-    x_R11_T1_B10  Obj       5317.1128834829269
+    x_R11_T1_B10  Obj       5560.1128834829269
     x_R11_T1_B10  once_R11  1
     x_R11_T1_B10  slot_T1_B10  1
-    x_R11_T1_B10  seq_R08_R11_t12  -1
-    x_R11_T1_B10  seq_R08_R11_t13  -1
-    x_R11_T1_B10  seq_R08_R11_t14  -1
-    x_R11_T1_B10  seq_R08_R11_t15  -1
-    x_R11_T1_B10  seq_R08_R11_t16  -1
-    x_R11_T1_B10  seq_R08_R11_t17  -1
-    x_R11_T1_B10  seq_R08_R11_t18  -1
-    x_R11_T1_B10  seq_R08_R11_t19  -1
-    x_R11_T1_B10  seq_R08_R11_t20  -1
-    x_R11_T1_B10  seq_R08_R11_t21  -1
-    x_R11_T1_B10  seq_R11_R09_t12  1
-    x_R11_T1_B10  seq_R11_R09_t13  1
-    x_R11_T1_B10  seq_R11_R09_t14  1
-    x_R11_T1_B10  seq_R11_R09_t15  1
-    x_R11_T1_B10  seq_R11_R09_t16  1
-    x_R11_T1_B10  seq_R11_R09_t17  1
-    x_R11_T1_B10  seq_R11_R09_t18  1
-    x_R11_T1_B10  seq_R11_R09_t19  1
-    x_R11_T1_B10  seq_R11_R09_t20  1
-    x_R11_T1_B10  seq_R11_R09_t21  1
-    x_R11_T1_B10  cap_T1_B6  1
+    x_R11_T1_B10  seq_R12_R11_t11  -1
+    x_R11_T1_B10  seq_R12_R11_t12  -1
+    x_R11_T1_B10  seq_R12_R11_t13  -1
+    x_R11_T1_B10  seq_R12_R11_t14  -1
+    x_R11_T1_B10  seq_R12_R11_t15  -1
+    x_R11_T1_B10  seq_R12_R11_t16  -1
+    x_R11_T1_B10  seq_R12_R11_t17  -1
+    x_R11_T1_B10  seq_R12_R11_t18  -1
+    x_R11_T1_B10  seq_R12_R11_t19  -1
+    x_R11_T1_B10  seq_R12_R11_t20  -1
+    x_R11_T1_B10  seq_R12_R11_t21  -1
     x_R11_T1_B10  cap_T1_B7  1
     x_R11_T1_B10  cap_T1_B8  1
     x_R11_T1_B10  cap_T1_B9  1
     x_R11_T1_B10  cap_T1_B10  1
-    x_R11_T1_A11  Obj       5717.1658779344943
+    x_R11_T1_A11  Obj       5960.1658779344943
     x_R11_T1_A11  once_R11  1
     x_R11_T1_A11  slot_T1_A11  1
-    x_R11_T1_A11  seq_R08_R11_t12  -1
-    x_R11_T1_A11  seq_R08_R11_t13  -1
-    x_R11_T1_A11  seq_R08_R11_t14  -1
-    x_R11_T1_A11  seq_R08_R11_t15  -1
-    x_R11_T1_A11  seq_R08_R11_t16  -1
-    x_R11_T1_A11  seq_R08_R11_t17  -1
-    x_R11_T1_A11  seq_R08_R11_t18  -1
-    x_R11_T1_A11  seq_R08_R11_t19  -1
-    x_R11_T1_A11  seq_R08_R11_t20  -1
-    x_R11_T1_A11  seq_R08_R11_t21  -1
-    x_R11_T1_A11  seq_R08_R11_t22  -1
-    x_R11_T1_A11  seq_R11_R09_t12  1
-    x_R11_T1_A11  seq_R11_R09_t13  1
-    x_R11_T1_A11  seq_R11_R09_t14  1
-    x_R11_T1_A11  seq_R11_R09_t15  1
-    x_R11_T1_A11  seq_R11_R09_t16  1
-    x_R11_T1_A11  seq_R11_R09_t17  1
-    x_R11_T1_A11  seq_R11_R09_t18  1
-    x_R11_T1_A11  seq_R11_R09_t19  1
-    x_R11_T1_A11  seq_R11_R09_t20  1
-    x_R11_T1_A11  seq_R11_R09_t21  1
-    x_R11_T1_A11  seq_R11_R09_t22  1
+    x_R11_T1_A11  seq_R12_R11_t11  -1
+    x_R11_T1_A11  seq_R12_R11_t12  -1
+    x_R11_T1_A11  seq_R12_R11_t13  -1
+    x_R11_T1_A11  seq_R12_R11_t14  -1
+    x_R11_T1_A11  seq_R12_R11_t15  -1
+    x_R11_T1_A11  seq_R12_R11_t16  -1
+    x_R11_T1_A11  seq_R12_R11_t17  -1
+    x_R11_T1_A11  seq_R12_R11_t18  -1
+    x_R11_T1_A11  seq_R12_R11_t19  -1
+    x_R11_T1_A11  seq_R12_R11_t20  -1
+    x_R11_T1_A11  seq_R12_R11_t21  -1
+    x_R11_T1_A11  seq_R12_R11_t22  -1
+    x_R11_T1_A11  cap_T1_A6  1
     x_R11_T1_A11  cap_T1_A7  1
     x_R11_T1_A11  cap_T1_A8  1
     x_R11_T1_A11  cap_T1_A9  1
     x_R11_T1_A11  cap_T1_A10  1
     x_R11_T1_A11  cap_T1_A11  1
-    x_R11_T1_B11  Obj       6117.2188723860618
+    x_R11_T1_B11  Obj       6360.2188723860618
     x_R11_T1_B11  once_R11  1
     x_R11_T1_B11  slot_T1_B11  1
-    x_R11_T1_B11  seq_R08_R11_t12  -1
-    x_R11_T1_B11  seq_R08_R11_t13  -1
-    x_R11_T1_B11  seq_R08_R11_t14  -1
-    x_R11_T1_B11  seq_R08_R11_t15  -1
-    x_R11_T1_B11  seq_R08_R11_t16  -1
-    x_R11_T1_B11  seq_R08_R11_t17  -1
-    x_R11_T1_B11  seq_R08_R11_t18  -1
-    x_R11_T1_B11  seq_R08_R11_t19  -1
-    x_R11_T1_B11  seq_R08_R11_t20  -1
-    x_R11_T1_B11  seq_R08_R11_t21  -1
-    x_R11_T1_B11  seq_R08_R11_t22  -1
-    x_R11_T1_B11  seq_R08_R11_t23  -1
-    x_R11_T1_B11  seq_R11_R09_t12  1
-    x_R11_T1_B11  seq_R11_R09_t13  1
-    x_R11_T1_B11  seq_R11_R09_t14  1
-    x_R11_T1_B11  seq_R11_R09_t15  1
-    x_R11_T1_B11  seq_R11_R09_t16  1
-    x_R11_T1_B11  seq_R11_R09_t17  1
-    x_R11_T1_B11  seq_R11_R09_t18  1
-    x_R11_T1_B11  seq_R11_R09_t19  1
-    x_R11_T1_B11  seq_R11_R09_t20  1
-    x_R11_T1_B11  seq_R11_R09_t21  1
-    x_R11_T1_B11  seq_R11_R09_t22  1
-    x_R11_T1_B11  seq_R11_R09_t23  1
-    x_R11_T1_B11  cap_T1_B6  1
+    x_R11_T1_B11  seq_R12_R11_t11  -1
+    x_R11_T1_B11  seq_R12_R11_t12  -1
+    x_R11_T1_B11  seq_R12_R11_t13  -1
+    x_R11_T1_B11  seq_R12_R11_t14  -1
+    x_R11_T1_B11  seq_R12_R11_t15  -1
+    x_R11_T1_B11  seq_R12_R11_t16  -1
+    x_R11_T1_B11  seq_R12_R11_t17  -1
+    x_R11_T1_B11  seq_R12_R11_t18  -1
+    x_R11_T1_B11  seq_R12_R11_t19  -1
+    x_R11_T1_B11  seq_R12_R11_t20  -1
+    x_R11_T1_B11  seq_R12_R11_t21  -1
+    x_R11_T1_B11  seq_R12_R11_t22  -1
+    x_R11_T1_B11  seq_R12_R11_t23  -1
     x_R11_T1_B11  cap_T1_B7  1
     x_R11_T1_B11  cap_T1_B8  1
     x_R11_T1_B11  cap_T1_B9  1
     x_R11_T1_B11  cap_T1_B10  1
     x_R11_T1_B11  cap_T1_B11  1
-    x_R11_T1_A12  Obj       6517.271866837631
+    x_R11_T1_A12  Obj       6760.271866837631
     x_R11_T1_A12  once_R11  1
     x_R11_T1_A12  slot_T1_A12  1
-    x_R11_T1_A12  seq_R08_R11_t12  -1
-    x_R11_T1_A12  seq_R08_R11_t13  -1
-    x_R11_T1_A12  seq_R08_R11_t14  -1
-    x_R11_T1_A12  seq_R08_R11_t15  -1
-    x_R11_T1_A12  seq_R08_R11_t16  -1
-    x_R11_T1_A12  seq_R08_R11_t17  -1
-    x_R11_T1_A12  seq_R08_R11_t18  -1
-    x_R11_T1_A12  seq_R08_R11_t19  -1
-    x_R11_T1_A12  seq_R08_R11_t20  -1
-    x_R11_T1_A12  seq_R08_R11_t21  -1
-    x_R11_T1_A12  seq_R08_R11_t22  -1
-    x_R11_T1_A12  seq_R08_R11_t23  -1
-    x_R11_T1_A12  seq_R08_R11_t24  -1
-    x_R11_T1_A12  seq_R11_R09_t12  1
-    x_R11_T1_A12  seq_R11_R09_t13  1
-    x_R11_T1_A12  seq_R11_R09_t14  1
-    x_R11_T1_A12  seq_R11_R09_t15  1
-    x_R11_T1_A12  seq_R11_R09_t16  1
-    x_R11_T1_A12  seq_R11_R09_t17  1
-    x_R11_T1_A12  seq_R11_R09_t18  1
-    x_R11_T1_A12  seq_R11_R09_t19  1
-    x_R11_T1_A12  seq_R11_R09_t20  1
-    x_R11_T1_A12  seq_R11_R09_t21  1
-    x_R11_T1_A12  seq_R11_R09_t22  1
-    x_R11_T1_A12  seq_R11_R09_t23  1
-    x_R11_T1_A12  seq_R11_R09_t24  1
+    x_R11_T1_A12  seq_R12_R11_t11  -1
+    x_R11_T1_A12  seq_R12_R11_t12  -1
+    x_R11_T1_A12  seq_R12_R11_t13  -1
+    x_R11_T1_A12  seq_R12_R11_t14  -1
+    x_R11_T1_A12  seq_R12_R11_t15  -1
+    x_R11_T1_A12  seq_R12_R11_t16  -1
+    x_R11_T1_A12  seq_R12_R11_t17  -1
+    x_R11_T1_A12  seq_R12_R11_t18  -1
+    x_R11_T1_A12  seq_R12_R11_t19  -1
+    x_R11_T1_A12  seq_R12_R11_t20  -1
+    x_R11_T1_A12  seq_R12_R11_t21  -1
+    x_R11_T1_A12  seq_R12_R11_t22  -1
+    x_R11_T1_A12  seq_R12_R11_t23  -1
+    x_R11_T1_A12  seq_R12_R11_t24  -1
+    x_R11_T1_A12  cap_T1_A6  1
     x_R11_T1_A12  cap_T1_A7  1
     x_R11_T1_A12  cap_T1_A8  1
     x_R11_T1_A12  cap_T1_A9  1
     x_R11_T1_A12  cap_T1_A10  1
     x_R11_T1_A12  cap_T1_A11  1
     x_R11_T1_A12  cap_T1_A12  1
-    x_R11_T1_B12  Obj       6917.3248612891985
+    x_R11_T1_B12  Obj       7160.3248612891985
     x_R11_T1_B12  once_R11  1
     x_R11_T1_B12  slot_T1_B12  1
-    x_R11_T1_B12  seq_R08_R11_t12  -1
-    x_R11_T1_B12  seq_R08_R11_t13  -1
-    x_R11_T1_B12  seq_R08_R11_t14  -1
-    x_R11_T1_B12  seq_R08_R11_t15  -1
-    x_R11_T1_B12  seq_R08_R11_t16  -1
-    x_R11_T1_B12  seq_R08_R11_t17  -1
-    x_R11_T1_B12  seq_R08_R11_t18  -1
-    x_R11_T1_B12  seq_R08_R11_t19  -1
-    x_R11_T1_B12  seq_R08_R11_t20  -1
-    x_R11_T1_B12  seq_R08_R11_t21  -1
-    x_R11_T1_B12  seq_R08_R11_t22  -1
-    x_R11_T1_B12  seq_R08_R11_t23  -1
-    x_R11_T1_B12  seq_R08_R11_t24  -1
-    x_R11_T1_B12  seq_R11_R09_t12  1
-    x_R11_T1_B12  seq_R11_R09_t13  1
-    x_R11_T1_B12  seq_R11_R09_t14  1
-    x_R11_T1_B12  seq_R11_R09_t15  1
-    x_R11_T1_B12  seq_R11_R09_t16  1
-    x_R11_T1_B12  seq_R11_R09_t17  1
-    x_R11_T1_B12  seq_R11_R09_t18  1
-    x_R11_T1_B12  seq_R11_R09_t19  1
-    x_R11_T1_B12  seq_R11_R09_t20  1
-    x_R11_T1_B12  seq_R11_R09_t21  1
-    x_R11_T1_B12  seq_R11_R09_t22  1
-    x_R11_T1_B12  seq_R11_R09_t23  1
-    x_R11_T1_B12  seq_R11_R09_t24  1
-    x_R11_T1_B12  seq_R11_R09_t25  1
-    x_R11_T1_B12  cap_T1_B6  1
+    x_R11_T1_B12  seq_R12_R11_t11  -1
+    x_R11_T1_B12  seq_R12_R11_t12  -1
+    x_R11_T1_B12  seq_R12_R11_t13  -1
+    x_R11_T1_B12  seq_R12_R11_t14  -1
+    x_R11_T1_B12  seq_R12_R11_t15  -1
+    x_R11_T1_B12  seq_R12_R11_t16  -1
+    x_R11_T1_B12  seq_R12_R11_t17  -1
+    x_R11_T1_B12  seq_R12_R11_t18  -1
+    x_R11_T1_B12  seq_R12_R11_t19  -1
+    x_R11_T1_B12  seq_R12_R11_t20  -1
+    x_R11_T1_B12  seq_R12_R11_t21  -1
+    x_R11_T1_B12  seq_R12_R11_t22  -1
+    x_R11_T1_B12  seq_R12_R11_t23  -1
+    x_R11_T1_B12  seq_R12_R11_t24  -1
+    x_R11_T1_B12  seq_R12_R11_t25  -1
     x_R11_T1_B12  cap_T1_B7  1
     x_R11_T1_B12  cap_T1_B8  1
     x_R11_T1_B12  cap_T1_B9  1
     x_R11_T1_B12  cap_T1_B10  1
     x_R11_T1_B12  cap_T1_B11  1
     x_R11_T1_B12  cap_T1_B12  1
-    x_R11_T1_A13  Obj       7317.3778557407659
+    x_R11_T1_A13  Obj       7560.3778557407659
     x_R11_T1_A13  once_R11  1
     x_R11_T1_A13  slot_T1_A13  1
-    x_R11_T1_A13  seq_R08_R11_t12  -1
-    x_R11_T1_A13  seq_R08_R11_t13  -1
-    x_R11_T1_A13  seq_R08_R11_t14  -1
-    x_R11_T1_A13  seq_R08_R11_t15  -1
-    x_R11_T1_A13  seq_R08_R11_t16  -1
-    x_R11_T1_A13  seq_R08_R11_t17  -1
-    x_R11_T1_A13  seq_R08_R11_t18  -1
-    x_R11_T1_A13  seq_R08_R11_t19  -1
-    x_R11_T1_A13  seq_R08_R11_t20  -1
-    x_R11_T1_A13  seq_R08_R11_t21  -1
-    x_R11_T1_A13  seq_R08_R11_t22  -1
-    x_R11_T1_A13  seq_R08_R11_t23  -1
-    x_R11_T1_A13  seq_R08_R11_t24  -1
-    x_R11_T1_A13  seq_R11_R09_t12  1
-    x_R11_T1_A13  seq_R11_R09_t13  1
-    x_R11_T1_A13  seq_R11_R09_t14  1
-    x_R11_T1_A13  seq_R11_R09_t15  1
-    x_R11_T1_A13  seq_R11_R09_t16  1
-    x_R11_T1_A13  seq_R11_R09_t17  1
-    x_R11_T1_A13  seq_R11_R09_t18  1
-    x_R11_T1_A13  seq_R11_R09_t19  1
-    x_R11_T1_A13  seq_R11_R09_t20  1
-    x_R11_T1_A13  seq_R11_R09_t21  1
-    x_R11_T1_A13  seq_R11_R09_t22  1
-    x_R11_T1_A13  seq_R11_R09_t23  1
-    x_R11_T1_A13  seq_R11_R09_t24  1
-    x_R11_T1_A13  seq_R11_R09_t25  1
-    x_R11_T1_A13  seq_R11_R09_t26  1
+    x_R11_T1_A13  seq_R12_R11_t11  -1
+    x_R11_T1_A13  seq_R12_R11_t12  -1
+    x_R11_T1_A13  seq_R12_R11_t13  -1
+    x_R11_T1_A13  seq_R12_R11_t14  -1
+    x_R11_T1_A13  seq_R12_R11_t15  -1
+    x_R11_T1_A13  seq_R12_R11_t16  -1
+    x_R11_T1_A13  seq_R12_R11_t17  -1
+    x_R11_T1_A13  seq_R12_R11_t18  -1
+    x_R11_T1_A13  seq_R12_R11_t19  -1
+    x_R11_T1_A13  seq_R12_R11_t20  -1
+    x_R11_T1_A13  seq_R12_R11_t21  -1
+    x_R11_T1_A13  seq_R12_R11_t22  -1
+    x_R11_T1_A13  seq_R12_R11_t23  -1
+    x_R11_T1_A13  seq_R12_R11_t24  -1
+    x_R11_T1_A13  seq_R12_R11_t25  -1
+    x_R11_T1_A13  seq_R12_R11_t26  -1
+    x_R11_T1_A13  cap_T1_A6  1
     x_R11_T1_A13  cap_T1_A7  1
     x_R11_T1_A13  cap_T1_A8  1
     x_R11_T1_A13  cap_T1_A9  1
@@ -4625,39 +5143,26 @@ COLUMNS
     x_R11_T1_A13  cap_T1_A11  1
     x_R11_T1_A13  cap_T1_A12  1
     x_R11_T1_A13  cap_T1_A13  1
-    x_R11_T1_B13  Obj       7717.4308501923333
+    x_R11_T1_B13  Obj       7960.4308501923333
     x_R11_T1_B13  once_R11  1
     x_R11_T1_B13  slot_T1_B13  1
-    x_R11_T1_B13  seq_R08_R11_t12  -1
-    x_R11_T1_B13  seq_R08_R11_t13  -1
-    x_R11_T1_B13  seq_R08_R11_t14  -1
-    x_R11_T1_B13  seq_R08_R11_t15  -1
-    x_R11_T1_B13  seq_R08_R11_t16  -1
-    x_R11_T1_B13  seq_R08_R11_t17  -1
-    x_R11_T1_B13  seq_R08_R11_t18  -1
-    x_R11_T1_B13  seq_R08_R11_t19  -1
-    x_R11_T1_B13  seq_R08_R11_t20  -1
-    x_R11_T1_B13  seq_R08_R11_t21  -1
-    x_R11_T1_B13  seq_R08_R11_t22  -1
-    x_R11_T1_B13  seq_R08_R11_t23  -1
-    x_R11_T1_B13  seq_R08_R11_t24  -1
-    x_R11_T1_B13  seq_R11_R09_t12  1
-    x_R11_T1_B13  seq_R11_R09_t13  1
-    x_R11_T1_B13  seq_R11_R09_t14  1
-    x_R11_T1_B13  seq_R11_R09_t15  1
-    x_R11_T1_B13  seq_R11_R09_t16  1
-    x_R11_T1_B13  seq_R11_R09_t17  1
-    x_R11_T1_B13  seq_R11_R09_t18  1
-    x_R11_T1_B13  seq_R11_R09_t19  1
-    x_R11_T1_B13  seq_R11_R09_t20  1
-    x_R11_T1_B13  seq_R11_R09_t21  1
-    x_R11_T1_B13  seq_R11_R09_t22  1
-    x_R11_T1_B13  seq_R11_R09_t23  1
-    x_R11_T1_B13  seq_R11_R09_t24  1
-    x_R11_T1_B13  seq_R11_R09_t25  1
-    x_R11_T1_B13  seq_R11_R09_t26  1
-    x_R11_T1_B13  seq_R11_R09_t27  1
-    x_R11_T1_B13  cap_T1_B6  1
+    x_R11_T1_B13  seq_R12_R11_t11  -1
+    x_R11_T1_B13  seq_R12_R11_t12  -1
+    x_R11_T1_B13  seq_R12_R11_t13  -1
+    x_R11_T1_B13  seq_R12_R11_t14  -1
+    x_R11_T1_B13  seq_R12_R11_t15  -1
+    x_R11_T1_B13  seq_R12_R11_t16  -1
+    x_R11_T1_B13  seq_R12_R11_t17  -1
+    x_R11_T1_B13  seq_R12_R11_t18  -1
+    x_R11_T1_B13  seq_R12_R11_t19  -1
+    x_R11_T1_B13  seq_R12_R11_t20  -1
+    x_R11_T1_B13  seq_R12_R11_t21  -1
+    x_R11_T1_B13  seq_R12_R11_t22  -1
+    x_R11_T1_B13  seq_R12_R11_t23  -1
+    x_R11_T1_B13  seq_R12_R11_t24  -1
+    x_R11_T1_B13  seq_R12_R11_t25  -1
+    x_R11_T1_B13  seq_R12_R11_t26  -1
+    x_R11_T1_B13  seq_R12_R11_t27  -1
     x_R11_T1_B13  cap_T1_B7  1
     x_R11_T1_B13  cap_T1_B8  1
     x_R11_T1_B13  cap_T1_B9  1
@@ -4665,58 +5170,309 @@ COLUMNS
     x_R11_T1_B13  cap_T1_B11  1
     x_R11_T1_B13  cap_T1_B12  1
     x_R11_T1_B13  cap_T1_B13  1
-    x_R12_T1_B5  Obj       1255.6829389672471
+    x_R11_T1_A14  Obj       8360.4838446439026
+    x_R11_T1_A14  once_R11  1
+    x_R11_T1_A14  slot_T1_A14  1
+    x_R11_T1_A14  seq_R12_R11_t11  -1
+    x_R11_T1_A14  seq_R12_R11_t12  -1
+    x_R11_T1_A14  seq_R12_R11_t13  -1
+    x_R11_T1_A14  seq_R12_R11_t14  -1
+    x_R11_T1_A14  seq_R12_R11_t15  -1
+    x_R11_T1_A14  seq_R12_R11_t16  -1
+    x_R11_T1_A14  seq_R12_R11_t17  -1
+    x_R11_T1_A14  seq_R12_R11_t18  -1
+    x_R11_T1_A14  seq_R12_R11_t19  -1
+    x_R11_T1_A14  seq_R12_R11_t20  -1
+    x_R11_T1_A14  seq_R12_R11_t21  -1
+    x_R11_T1_A14  seq_R12_R11_t22  -1
+    x_R11_T1_A14  seq_R12_R11_t23  -1
+    x_R11_T1_A14  seq_R12_R11_t24  -1
+    x_R11_T1_A14  seq_R12_R11_t25  -1
+    x_R11_T1_A14  seq_R12_R11_t26  -1
+    x_R11_T1_A14  seq_R12_R11_t27  -1
+    x_R11_T1_A14  seq_R12_R11_t28  -1
+    x_R11_T1_A14  cap_T1_A6  1
+    x_R11_T1_A14  cap_T1_A7  1
+    x_R11_T1_A14  cap_T1_A8  1
+    x_R11_T1_A14  cap_T1_A9  1
+    x_R11_T1_A14  cap_T1_A10  1
+    x_R11_T1_A14  cap_T1_A11  1
+    x_R11_T1_A14  cap_T1_A12  1
+    x_R11_T1_A14  cap_T1_A13  1
+    x_R11_T1_A14  cap_T1_A14  1
+    x_R11_T1_B14  Obj       8760.53683909547
+    x_R11_T1_B14  once_R11  1
+    x_R11_T1_B14  slot_T1_B14  1
+    x_R11_T1_B14  seq_R12_R11_t11  -1
+    x_R11_T1_B14  seq_R12_R11_t12  -1
+    x_R11_T1_B14  seq_R12_R11_t13  -1
+    x_R11_T1_B14  seq_R12_R11_t14  -1
+    x_R11_T1_B14  seq_R12_R11_t15  -1
+    x_R11_T1_B14  seq_R12_R11_t16  -1
+    x_R11_T1_B14  seq_R12_R11_t17  -1
+    x_R11_T1_B14  seq_R12_R11_t18  -1
+    x_R11_T1_B14  seq_R12_R11_t19  -1
+    x_R11_T1_B14  seq_R12_R11_t20  -1
+    x_R11_T1_B14  seq_R12_R11_t21  -1
+    x_R11_T1_B14  seq_R12_R11_t22  -1
+    x_R11_T1_B14  seq_R12_R11_t23  -1
+    x_R11_T1_B14  seq_R12_R11_t24  -1
+    x_R11_T1_B14  seq_R12_R11_t25  -1
+    x_R11_T1_B14  seq_R12_R11_t26  -1
+    x_R11_T1_B14  seq_R12_R11_t27  -1
+    x_R11_T1_B14  seq_R12_R11_t28  -1
+    x_R11_T1_B14  seq_R12_R11_t29  -1
+    x_R11_T1_B14  cap_T1_B7  1
+    x_R11_T1_B14  cap_T1_B8  1
+    x_R11_T1_B14  cap_T1_B9  1
+    x_R11_T1_B14  cap_T1_B10  1
+    x_R11_T1_B14  cap_T1_B11  1
+    x_R11_T1_B14  cap_T1_B12  1
+    x_R11_T1_B14  cap_T1_B13  1
+    x_R11_T1_B14  cap_T1_B14  1
+    x_R11_T1_A15  Obj       9160.5898335470374
+    x_R11_T1_A15  once_R11  1
+    x_R11_T1_A15  slot_T1_A15  1
+    x_R11_T1_A15  seq_R12_R11_t11  -1
+    x_R11_T1_A15  seq_R12_R11_t12  -1
+    x_R11_T1_A15  seq_R12_R11_t13  -1
+    x_R11_T1_A15  seq_R12_R11_t14  -1
+    x_R11_T1_A15  seq_R12_R11_t15  -1
+    x_R11_T1_A15  seq_R12_R11_t16  -1
+    x_R11_T1_A15  seq_R12_R11_t17  -1
+    x_R11_T1_A15  seq_R12_R11_t18  -1
+    x_R11_T1_A15  seq_R12_R11_t19  -1
+    x_R11_T1_A15  seq_R12_R11_t20  -1
+    x_R11_T1_A15  seq_R12_R11_t21  -1
+    x_R11_T1_A15  seq_R12_R11_t22  -1
+    x_R11_T1_A15  seq_R12_R11_t23  -1
+    x_R11_T1_A15  seq_R12_R11_t24  -1
+    x_R11_T1_A15  seq_R12_R11_t25  -1
+    x_R11_T1_A15  seq_R12_R11_t26  -1
+    x_R11_T1_A15  seq_R12_R11_t27  -1
+    x_R11_T1_A15  seq_R12_R11_t28  -1
+    x_R11_T1_A15  seq_R12_R11_t29  -1
+    x_R11_T1_A15  cap_T1_A6  1
+    x_R11_T1_A15  cap_T1_A7  1
+    x_R11_T1_A15  cap_T1_A8  1
+    x_R11_T1_A15  cap_T1_A9  1
+    x_R11_T1_A15  cap_T1_A10  1
+    x_R11_T1_A15  cap_T1_A11  1
+    x_R11_T1_A15  cap_T1_A12  1
+    x_R11_T1_A15  cap_T1_A13  1
+    x_R11_T1_A15  cap_T1_A14  1
+    x_R11_T1_B15  Obj       9560.6428279986048
+    x_R11_T1_B15  once_R11  1
+    x_R11_T1_B15  slot_T1_B15  1
+    x_R11_T1_B15  seq_R12_R11_t11  -1
+    x_R11_T1_B15  seq_R12_R11_t12  -1
+    x_R11_T1_B15  seq_R12_R11_t13  -1
+    x_R11_T1_B15  seq_R12_R11_t14  -1
+    x_R11_T1_B15  seq_R12_R11_t15  -1
+    x_R11_T1_B15  seq_R12_R11_t16  -1
+    x_R11_T1_B15  seq_R12_R11_t17  -1
+    x_R11_T1_B15  seq_R12_R11_t18  -1
+    x_R11_T1_B15  seq_R12_R11_t19  -1
+    x_R11_T1_B15  seq_R12_R11_t20  -1
+    x_R11_T1_B15  seq_R12_R11_t21  -1
+    x_R11_T1_B15  seq_R12_R11_t22  -1
+    x_R11_T1_B15  seq_R12_R11_t23  -1
+    x_R11_T1_B15  seq_R12_R11_t24  -1
+    x_R11_T1_B15  seq_R12_R11_t25  -1
+    x_R11_T1_B15  seq_R12_R11_t26  -1
+    x_R11_T1_B15  seq_R12_R11_t27  -1
+    x_R11_T1_B15  seq_R12_R11_t28  -1
+    x_R11_T1_B15  seq_R12_R11_t29  -1
+    x_R11_T1_B15  cap_T1_B7  1
+    x_R11_T1_B15  cap_T1_B8  1
+    x_R11_T1_B15  cap_T1_B9  1
+    x_R11_T1_B15  cap_T1_B10  1
+    x_R11_T1_B15  cap_T1_B11  1
+    x_R11_T1_B15  cap_T1_B12  1
+    x_R11_T1_B15  cap_T1_B13  1
+    x_R11_T1_B15  cap_T1_B14  1
+    x_R11_T1_A16  Obj       9960.6958224501741
+    x_R11_T1_A16  once_R11  1
+    x_R11_T1_A16  seq_R12_R11_t11  -1
+    x_R11_T1_A16  seq_R12_R11_t12  -1
+    x_R11_T1_A16  seq_R12_R11_t13  -1
+    x_R11_T1_A16  seq_R12_R11_t14  -1
+    x_R11_T1_A16  seq_R12_R11_t15  -1
+    x_R11_T1_A16  seq_R12_R11_t16  -1
+    x_R11_T1_A16  seq_R12_R11_t17  -1
+    x_R11_T1_A16  seq_R12_R11_t18  -1
+    x_R11_T1_A16  seq_R12_R11_t19  -1
+    x_R11_T1_A16  seq_R12_R11_t20  -1
+    x_R11_T1_A16  seq_R12_R11_t21  -1
+    x_R11_T1_A16  seq_R12_R11_t22  -1
+    x_R11_T1_A16  seq_R12_R11_t23  -1
+    x_R11_T1_A16  seq_R12_R11_t24  -1
+    x_R11_T1_A16  seq_R12_R11_t25  -1
+    x_R11_T1_A16  seq_R12_R11_t26  -1
+    x_R11_T1_A16  seq_R12_R11_t27  -1
+    x_R11_T1_A16  seq_R12_R11_t28  -1
+    x_R11_T1_A16  seq_R12_R11_t29  -1
+    x_R11_T1_A16  cap_T1_A6  1
+    x_R11_T1_A16  cap_T1_A7  1
+    x_R11_T1_A16  cap_T1_A8  1
+    x_R11_T1_A16  cap_T1_A9  1
+    x_R11_T1_A16  cap_T1_A10  1
+    x_R11_T1_A16  cap_T1_A11  1
+    x_R11_T1_A16  cap_T1_A12  1
+    x_R11_T1_A16  cap_T1_A13  1
+    x_R11_T1_A16  cap_T1_A14  1
+    x_R11_T1_B16  Obj       10360.748816901742
+    x_R11_T1_B16  once_R11  1
+    x_R11_T1_B16  seq_R12_R11_t11  -1
+    x_R11_T1_B16  seq_R12_R11_t12  -1
+    x_R11_T1_B16  seq_R12_R11_t13  -1
+    x_R11_T1_B16  seq_R12_R11_t14  -1
+    x_R11_T1_B16  seq_R12_R11_t15  -1
+    x_R11_T1_B16  seq_R12_R11_t16  -1
+    x_R11_T1_B16  seq_R12_R11_t17  -1
+    x_R11_T1_B16  seq_R12_R11_t18  -1
+    x_R11_T1_B16  seq_R12_R11_t19  -1
+    x_R11_T1_B16  seq_R12_R11_t20  -1
+    x_R11_T1_B16  seq_R12_R11_t21  -1
+    x_R11_T1_B16  seq_R12_R11_t22  -1
+    x_R11_T1_B16  seq_R12_R11_t23  -1
+    x_R11_T1_B16  seq_R12_R11_t24  -1
+    x_R11_T1_B16  seq_R12_R11_t25  -1
+    x_R11_T1_B16  seq_R12_R11_t26  -1
+    x_R11_T1_B16  seq_R12_R11_t27  -1
+    x_R11_T1_B16  seq_R12_R11_t28  -1
+    x_R11_T1_B16  seq_R12_R11_t29  -1
+    x_R11_T1_B16  cap_T1_B7  1
+    x_R11_T1_B16  cap_T1_B8  1
+    x_R11_T1_B16  cap_T1_B9  1
+    x_R11_T1_B16  cap_T1_B10  1
+    x_R11_T1_B16  cap_T1_B11  1
+    x_R11_T1_B16  cap_T1_B12  1
+    x_R11_T1_B16  cap_T1_B13  1
+    x_R11_T1_B16  cap_T1_B14  1
+    x_R11_T1_A17  Obj       10760.801811353311
+    x_R11_T1_A17  once_R11  1
+    x_R11_T1_A17  seq_R12_R11_t11  -1
+    x_R11_T1_A17  seq_R12_R11_t12  -1
+    x_R11_T1_A17  seq_R12_R11_t13  -1
+    x_R11_T1_A17  seq_R12_R11_t14  -1
+    x_R11_T1_A17  seq_R12_R11_t15  -1
+    x_R11_T1_A17  seq_R12_R11_t16  -1
+    x_R11_T1_A17  seq_R12_R11_t17  -1
+    x_R11_T1_A17  seq_R12_R11_t18  -1
+    x_R11_T1_A17  seq_R12_R11_t19  -1
+    x_R11_T1_A17  seq_R12_R11_t20  -1
+    x_R11_T1_A17  seq_R12_R11_t21  -1
+    x_R11_T1_A17  seq_R12_R11_t22  -1
+    x_R11_T1_A17  seq_R12_R11_t23  -1
+    x_R11_T1_A17  seq_R12_R11_t24  -1
+    x_R11_T1_A17  seq_R12_R11_t25  -1
+    x_R11_T1_A17  seq_R12_R11_t26  -1
+    x_R11_T1_A17  seq_R12_R11_t27  -1
+    x_R11_T1_A17  seq_R12_R11_t28  -1
+    x_R11_T1_A17  seq_R12_R11_t29  -1
+    x_R11_T1_A17  cap_T1_A6  1
+    x_R11_T1_A17  cap_T1_A7  1
+    x_R11_T1_A17  cap_T1_A8  1
+    x_R11_T1_A17  cap_T1_A9  1
+    x_R11_T1_A17  cap_T1_A10  1
+    x_R11_T1_A17  cap_T1_A11  1
+    x_R11_T1_A17  cap_T1_A12  1
+    x_R11_T1_A17  cap_T1_A13  1
+    x_R11_T1_A17  cap_T1_A14  1
+    x_R12_T1_A5  Obj       1159.5299445156793
+    x_R12_T1_A5  once_R12  1
+    x_R12_T1_A5  slot_T1_A5  1
+    x_R12_T1_B5  Obj       1559.5829389672472
     x_R12_T1_B5  once_R12  1
     x_R12_T1_B5  slot_T1_B5  1
-    x_R12_T1_A6  Obj       1655.7359334188154
+    x_R12_T1_B5  seq_R10_R12_t11  -1
+    x_R12_T1_B5  seq_R12_R11_t11  1
+    x_R12_T1_A6  Obj       1959.6359334188155
     x_R12_T1_A6  once_R12  1
     x_R12_T1_A6  slot_T1_A6  1
+    x_R12_T1_A6  seq_R10_R12_t11  -1
     x_R12_T1_A6  seq_R10_R12_t12  -1
-    x_R12_T1_B6  Obj       2055.7889278703838
+    x_R12_T1_A6  seq_R12_R11_t11  1
+    x_R12_T1_A6  seq_R12_R11_t12  1
+    x_R12_T1_A6  cap_T1_A6  1
+    x_R12_T1_B6  Obj       2359.6889278703838
     x_R12_T1_B6  once_R12  1
     x_R12_T1_B6  slot_T1_B6  1
+    x_R12_T1_B6  seq_R10_R12_t11  -1
     x_R12_T1_B6  seq_R10_R12_t12  -1
     x_R12_T1_B6  seq_R10_R12_t13  -1
-    x_R12_T1_B6  cap_T1_B6  1
-    x_R12_T1_A7  Obj       2455.8419223219512
+    x_R12_T1_B6  seq_R12_R11_t11  1
+    x_R12_T1_B6  seq_R12_R11_t12  1
+    x_R12_T1_B6  seq_R12_R11_t13  1
+    x_R12_T1_A7  Obj       2759.7419223219513
     x_R12_T1_A7  once_R12  1
     x_R12_T1_A7  slot_T1_A7  1
+    x_R12_T1_A7  seq_R10_R12_t11  -1
     x_R12_T1_A7  seq_R10_R12_t12  -1
     x_R12_T1_A7  seq_R10_R12_t13  -1
     x_R12_T1_A7  seq_R10_R12_t14  -1
-    x_R12_T1_B7  Obj       2855.8949167735195
+    x_R12_T1_A7  seq_R12_R11_t11  1
+    x_R12_T1_A7  seq_R12_R11_t12  1
+    x_R12_T1_A7  seq_R12_R11_t13  1
+    x_R12_T1_A7  seq_R12_R11_t14  1
+    x_R12_T1_A7  cap_T1_A6  1
+    x_R12_T1_A7  cap_T1_A7  1
+    x_R12_T1_B7  Obj       3159.7949167735196
     x_R12_T1_B7  once_R12  1
     x_R12_T1_B7  slot_T1_B7  1
+    x_R12_T1_B7  seq_R10_R12_t11  -1
     x_R12_T1_B7  seq_R10_R12_t12  -1
     x_R12_T1_B7  seq_R10_R12_t13  -1
     x_R12_T1_B7  seq_R10_R12_t14  -1
     x_R12_T1_B7  seq_R10_R12_t15  -1
-    x_R12_T1_B7  cap_T1_B6  1
+    x_R12_T1_B7  seq_R12_R11_t11  1
+    x_R12_T1_B7  seq_R12_R11_t12  1
+    x_R12_T1_B7  seq_R12_R11_t13  1
+    x_R12_T1_B7  seq_R12_R11_t14  1
+    x_R12_T1_B7  seq_R12_R11_t15  1
     x_R12_T1_B7  cap_T1_B7  1
-    x_R12_T1_A8  Obj       3255.947911225087
+    x_R12_T1_A8  Obj       3559.847911225087
     x_R12_T1_A8  once_R12  1
     x_R12_T1_A8  slot_T1_A8  1
+    x_R12_T1_A8  seq_R10_R12_t11  -1
     x_R12_T1_A8  seq_R10_R12_t12  -1
     x_R12_T1_A8  seq_R10_R12_t13  -1
     x_R12_T1_A8  seq_R10_R12_t14  -1
     x_R12_T1_A8  seq_R10_R12_t15  -1
     x_R12_T1_A8  seq_R10_R12_t16  -1
+    x_R12_T1_A8  seq_R12_R11_t11  1
+    x_R12_T1_A8  seq_R12_R11_t12  1
+    x_R12_T1_A8  seq_R12_R11_t13  1
+    x_R12_T1_A8  seq_R12_R11_t14  1
+    x_R12_T1_A8  seq_R12_R11_t15  1
+    x_R12_T1_A8  seq_R12_R11_t16  1
+    x_R12_T1_A8  cap_T1_A6  1
+    x_R12_T1_A8  cap_T1_A7  1
     x_R12_T1_A8  cap_T1_A8  1
-    x_R12_T1_B8  Obj       3656.0009056766553
+    x_R12_T1_B8  Obj       3959.9009056766554
     x_R12_T1_B8  once_R12  1
     x_R12_T1_B8  slot_T1_B8  1
+    x_R12_T1_B8  seq_R10_R12_t11  -1
     x_R12_T1_B8  seq_R10_R12_t12  -1
     x_R12_T1_B8  seq_R10_R12_t13  -1
     x_R12_T1_B8  seq_R10_R12_t14  -1
     x_R12_T1_B8  seq_R10_R12_t15  -1
     x_R12_T1_B8  seq_R10_R12_t16  -1
     x_R12_T1_B8  seq_R10_R12_t17  -1
-    x_R12_T1_B8  cap_T1_B6  1
+    x_R12_T1_B8  seq_R12_R11_t11  1
+    x_R12_T1_B8  seq_R12_R11_t12  1
+    x_R12_T1_B8  seq_R12_R11_t13  1
+    x_R12_T1_B8  seq_R12_R11_t14  1
+    x_R12_T1_B8  seq_R12_R11_t15  1
+    x_R12_T1_B8  seq_R12_R11_t16  1
+    x_R12_T1_B8  seq_R12_R11_t17  1
     x_R12_T1_B8  cap_T1_B7  1
     x_R12_T1_B8  cap_T1_B8  1
-    x_R12_T1_A9  Obj       4056.0539001282227
+    x_R12_T1_A9  Obj       4359.9539001282228
     x_R12_T1_A9  once_R12  1
     x_R12_T1_A9  slot_T1_A9  1
+    x_R12_T1_A9  seq_R10_R12_t11  -1
     x_R12_T1_A9  seq_R10_R12_t12  -1
     x_R12_T1_A9  seq_R10_R12_t13  -1
     x_R12_T1_A9  seq_R10_R12_t14  -1
@@ -4724,11 +5480,22 @@ COLUMNS
     x_R12_T1_A9  seq_R10_R12_t16  -1
     x_R12_T1_A9  seq_R10_R12_t17  -1
     x_R12_T1_A9  seq_R10_R12_t18  -1
+    x_R12_T1_A9  seq_R12_R11_t11  1
+    x_R12_T1_A9  seq_R12_R11_t12  1
+    x_R12_T1_A9  seq_R12_R11_t13  1
+    x_R12_T1_A9  seq_R12_R11_t14  1
+    x_R12_T1_A9  seq_R12_R11_t15  1
+    x_R12_T1_A9  seq_R12_R11_t16  1
+    x_R12_T1_A9  seq_R12_R11_t17  1
+    x_R12_T1_A9  seq_R12_R11_t18  1
+    x_R12_T1_A9  cap_T1_A6  1
+    x_R12_T1_A9  cap_T1_A7  1
     x_R12_T1_A9  cap_T1_A8  1
     x_R12_T1_A9  cap_T1_A9  1
-    x_R12_T1_B9  Obj       4456.1068945797906
+    x_R12_T1_B9  Obj       4760.0068945797912
     x_R12_T1_B9  once_R12  1
     x_R12_T1_B9  slot_T1_B9  1
+    x_R12_T1_B9  seq_R10_R12_t11  -1
     x_R12_T1_B9  seq_R10_R12_t12  -1
     x_R12_T1_B9  seq_R10_R12_t13  -1
     x_R12_T1_B9  seq_R10_R12_t14  -1
@@ -4737,13 +5504,22 @@ COLUMNS
     x_R12_T1_B9  seq_R10_R12_t17  -1
     x_R12_T1_B9  seq_R10_R12_t18  -1
     x_R12_T1_B9  seq_R10_R12_t19  -1
-    x_R12_T1_B9  cap_T1_B6  1
+    x_R12_T1_B9  seq_R12_R11_t11  1
+    x_R12_T1_B9  seq_R12_R11_t12  1
+    x_R12_T1_B9  seq_R12_R11_t13  1
+    x_R12_T1_B9  seq_R12_R11_t14  1
+    x_R12_T1_B9  seq_R12_R11_t15  1
+    x_R12_T1_B9  seq_R12_R11_t16  1
+    x_R12_T1_B9  seq_R12_R11_t17  1
+    x_R12_T1_B9  seq_R12_R11_t18  1
+    x_R12_T1_B9  seq_R12_R11_t19  1
     x_R12_T1_B9  cap_T1_B7  1
     x_R12_T1_B9  cap_T1_B8  1
     x_R12_T1_B9  cap_T1_B9  1
-    x_R12_T1_A10  Obj       4856.159889031358
+    x_R12_T1_A10  Obj       5160.0598890313586
     x_R12_T1_A10  once_R12  1
     x_R12_T1_A10  slot_T1_A10  1
+    x_R12_T1_A10  seq_R10_R12_t11  -1
     x_R12_T1_A10  seq_R10_R12_t12  -1
     x_R12_T1_A10  seq_R10_R12_t13  -1
     x_R12_T1_A10  seq_R10_R12_t14  -1
@@ -4753,12 +5529,25 @@ COLUMNS
     x_R12_T1_A10  seq_R10_R12_t18  -1
     x_R12_T1_A10  seq_R10_R12_t19  -1
     x_R12_T1_A10  seq_R10_R12_t20  -1
+    x_R12_T1_A10  seq_R12_R11_t11  1
+    x_R12_T1_A10  seq_R12_R11_t12  1
+    x_R12_T1_A10  seq_R12_R11_t13  1
+    x_R12_T1_A10  seq_R12_R11_t14  1
+    x_R12_T1_A10  seq_R12_R11_t15  1
+    x_R12_T1_A10  seq_R12_R11_t16  1
+    x_R12_T1_A10  seq_R12_R11_t17  1
+    x_R12_T1_A10  seq_R12_R11_t18  1
+    x_R12_T1_A10  seq_R12_R11_t19  1
+    x_R12_T1_A10  seq_R12_R11_t20  1
+    x_R12_T1_A10  cap_T1_A6  1
+    x_R12_T1_A10  cap_T1_A7  1
     x_R12_T1_A10  cap_T1_A8  1
     x_R12_T1_A10  cap_T1_A9  1
     x_R12_T1_A10  cap_T1_A10  1
-    x_R12_T1_B10  Obj       5256.2128834829273
+    x_R12_T1_B10  Obj       5560.1128834829269
     x_R12_T1_B10  once_R12  1
     x_R12_T1_B10  slot_T1_B10  1
+    x_R12_T1_B10  seq_R10_R12_t11  -1
     x_R12_T1_B10  seq_R10_R12_t12  -1
     x_R12_T1_B10  seq_R10_R12_t13  -1
     x_R12_T1_B10  seq_R10_R12_t14  -1
@@ -4769,14 +5558,25 @@ COLUMNS
     x_R12_T1_B10  seq_R10_R12_t19  -1
     x_R12_T1_B10  seq_R10_R12_t20  -1
     x_R12_T1_B10  seq_R10_R12_t21  -1
-    x_R12_T1_B10  cap_T1_B6  1
+    x_R12_T1_B10  seq_R12_R11_t11  1
+    x_R12_T1_B10  seq_R12_R11_t12  1
+    x_R12_T1_B10  seq_R12_R11_t13  1
+    x_R12_T1_B10  seq_R12_R11_t14  1
+    x_R12_T1_B10  seq_R12_R11_t15  1
+    x_R12_T1_B10  seq_R12_R11_t16  1
+    x_R12_T1_B10  seq_R12_R11_t17  1
+    x_R12_T1_B10  seq_R12_R11_t18  1
+    x_R12_T1_B10  seq_R12_R11_t19  1
+    x_R12_T1_B10  seq_R12_R11_t20  1
+    x_R12_T1_B10  seq_R12_R11_t21  1
     x_R12_T1_B10  cap_T1_B7  1
     x_R12_T1_B10  cap_T1_B8  1
     x_R12_T1_B10  cap_T1_B9  1
     x_R12_T1_B10  cap_T1_B10  1
-    x_R12_T1_A11  Obj       5656.2658779344947
+    x_R12_T1_A11  Obj       5960.1658779344943
     x_R12_T1_A11  once_R12  1
     x_R12_T1_A11  slot_T1_A11  1
+    x_R12_T1_A11  seq_R10_R12_t11  -1
     x_R12_T1_A11  seq_R10_R12_t12  -1
     x_R12_T1_A11  seq_R10_R12_t13  -1
     x_R12_T1_A11  seq_R10_R12_t14  -1
@@ -4788,13 +5588,28 @@ COLUMNS
     x_R12_T1_A11  seq_R10_R12_t20  -1
     x_R12_T1_A11  seq_R10_R12_t21  -1
     x_R12_T1_A11  seq_R10_R12_t22  -1
+    x_R12_T1_A11  seq_R12_R11_t11  1
+    x_R12_T1_A11  seq_R12_R11_t12  1
+    x_R12_T1_A11  seq_R12_R11_t13  1
+    x_R12_T1_A11  seq_R12_R11_t14  1
+    x_R12_T1_A11  seq_R12_R11_t15  1
+    x_R12_T1_A11  seq_R12_R11_t16  1
+    x_R12_T1_A11  seq_R12_R11_t17  1
+    x_R12_T1_A11  seq_R12_R11_t18  1
+    x_R12_T1_A11  seq_R12_R11_t19  1
+    x_R12_T1_A11  seq_R12_R11_t20  1
+    x_R12_T1_A11  seq_R12_R11_t21  1
+    x_R12_T1_A11  seq_R12_R11_t22  1
+    x_R12_T1_A11  cap_T1_A6  1
+    x_R12_T1_A11  cap_T1_A7  1
     x_R12_T1_A11  cap_T1_A8  1
     x_R12_T1_A11  cap_T1_A9  1
     x_R12_T1_A11  cap_T1_A10  1
     x_R12_T1_A11  cap_T1_A11  1
-    x_R12_T1_B11  Obj       6056.3188723860621
+    x_R12_T1_B11  Obj       6360.2188723860618
     x_R12_T1_B11  once_R12  1
     x_R12_T1_B11  slot_T1_B11  1
+    x_R12_T1_B11  seq_R10_R12_t11  -1
     x_R12_T1_B11  seq_R10_R12_t12  -1
     x_R12_T1_B11  seq_R10_R12_t13  -1
     x_R12_T1_B11  seq_R10_R12_t14  -1
@@ -4807,15 +5622,28 @@ COLUMNS
     x_R12_T1_B11  seq_R10_R12_t21  -1
     x_R12_T1_B11  seq_R10_R12_t22  -1
     x_R12_T1_B11  seq_R10_R12_t23  -1
-    x_R12_T1_B11  cap_T1_B6  1
+    x_R12_T1_B11  seq_R12_R11_t11  1
+    x_R12_T1_B11  seq_R12_R11_t12  1
+    x_R12_T1_B11  seq_R12_R11_t13  1
+    x_R12_T1_B11  seq_R12_R11_t14  1
+    x_R12_T1_B11  seq_R12_R11_t15  1
+    x_R12_T1_B11  seq_R12_R11_t16  1
+    x_R12_T1_B11  seq_R12_R11_t17  1
+    x_R12_T1_B11  seq_R12_R11_t18  1
+    x_R12_T1_B11  seq_R12_R11_t19  1
+    x_R12_T1_B11  seq_R12_R11_t20  1
+    x_R12_T1_B11  seq_R12_R11_t21  1
+    x_R12_T1_B11  seq_R12_R11_t22  1
+    x_R12_T1_B11  seq_R12_R11_t23  1
     x_R12_T1_B11  cap_T1_B7  1
     x_R12_T1_B11  cap_T1_B8  1
     x_R12_T1_B11  cap_T1_B9  1
     x_R12_T1_B11  cap_T1_B10  1
     x_R12_T1_B11  cap_T1_B11  1
-    x_R12_T1_A12  Obj       6456.3718668376314
+    x_R12_T1_A12  Obj       6760.271866837631
     x_R12_T1_A12  once_R12  1
     x_R12_T1_A12  slot_T1_A12  1
+    x_R12_T1_A12  seq_R10_R12_t11  -1
     x_R12_T1_A12  seq_R10_R12_t12  -1
     x_R12_T1_A12  seq_R10_R12_t13  -1
     x_R12_T1_A12  seq_R10_R12_t14  -1
@@ -4829,14 +5657,31 @@ COLUMNS
     x_R12_T1_A12  seq_R10_R12_t22  -1
     x_R12_T1_A12  seq_R10_R12_t23  -1
     x_R12_T1_A12  seq_R10_R12_t24  -1
+    x_R12_T1_A12  seq_R12_R11_t11  1
+    x_R12_T1_A12  seq_R12_R11_t12  1
+    x_R12_T1_A12  seq_R12_R11_t13  1
+    x_R12_T1_A12  seq_R12_R11_t14  1
+    x_R12_T1_A12  seq_R12_R11_t15  1
+    x_R12_T1_A12  seq_R12_R11_t16  1
+    x_R12_T1_A12  seq_R12_R11_t17  1
+    x_R12_T1_A12  seq_R12_R11_t18  1
+    x_R12_T1_A12  seq_R12_R11_t19  1
+    x_R12_T1_A12  seq_R12_R11_t20  1
+    x_R12_T1_A12  seq_R12_R11_t21  1
+    x_R12_T1_A12  seq_R12_R11_t22  1
+    x_R12_T1_A12  seq_R12_R11_t23  1
+    x_R12_T1_A12  seq_R12_R11_t24  1
+    x_R12_T1_A12  cap_T1_A6  1
+    x_R12_T1_A12  cap_T1_A7  1
     x_R12_T1_A12  cap_T1_A8  1
     x_R12_T1_A12  cap_T1_A9  1
     x_R12_T1_A12  cap_T1_A10  1
     x_R12_T1_A12  cap_T1_A11  1
     x_R12_T1_A12  cap_T1_A12  1
-    x_R12_T1_B12  Obj       6856.4248612891988
+    x_R12_T1_B12  Obj       7160.3248612891985
     x_R12_T1_B12  once_R12  1
     x_R12_T1_B12  slot_T1_B12  1
+    x_R12_T1_B12  seq_R10_R12_t11  -1
     x_R12_T1_B12  seq_R10_R12_t12  -1
     x_R12_T1_B12  seq_R10_R12_t13  -1
     x_R12_T1_B12  seq_R10_R12_t14  -1
@@ -4851,13 +5696,211 @@ COLUMNS
     x_R12_T1_B12  seq_R10_R12_t23  -1
     x_R12_T1_B12  seq_R10_R12_t24  -1
     x_R12_T1_B12  seq_R10_R12_t25  -1
-    x_R12_T1_B12  cap_T1_B6  1
+    x_R12_T1_B12  seq_R12_R11_t11  1
+    x_R12_T1_B12  seq_R12_R11_t12  1
+    x_R12_T1_B12  seq_R12_R11_t13  1
+    x_R12_T1_B12  seq_R12_R11_t14  1
+    x_R12_T1_B12  seq_R12_R11_t15  1
+    x_R12_T1_B12  seq_R12_R11_t16  1
+    x_R12_T1_B12  seq_R12_R11_t17  1
+    x_R12_T1_B12  seq_R12_R11_t18  1
+    x_R12_T1_B12  seq_R12_R11_t19  1
+    x_R12_T1_B12  seq_R12_R11_t20  1
+    x_R12_T1_B12  seq_R12_R11_t21  1
+    x_R12_T1_B12  seq_R12_R11_t22  1
+    x_R12_T1_B12  seq_R12_R11_t23  1
+    x_R12_T1_B12  seq_R12_R11_t24  1
+    x_R12_T1_B12  seq_R12_R11_t25  1
     x_R12_T1_B12  cap_T1_B7  1
     x_R12_T1_B12  cap_T1_B8  1
     x_R12_T1_B12  cap_T1_B9  1
     x_R12_T1_B12  cap_T1_B10  1
     x_R12_T1_B12  cap_T1_B11  1
     x_R12_T1_B12  cap_T1_B12  1
+    x_R12_T1_A13  Obj       7560.3778557407659
+    x_R12_T1_A13  once_R12  1
+    x_R12_T1_A13  slot_T1_A13  1
+    x_R12_T1_A13  seq_R10_R12_t11  -1
+    x_R12_T1_A13  seq_R10_R12_t12  -1
+    x_R12_T1_A13  seq_R10_R12_t13  -1
+    x_R12_T1_A13  seq_R10_R12_t14  -1
+    x_R12_T1_A13  seq_R10_R12_t15  -1
+    x_R12_T1_A13  seq_R10_R12_t16  -1
+    x_R12_T1_A13  seq_R10_R12_t17  -1
+    x_R12_T1_A13  seq_R10_R12_t18  -1
+    x_R12_T1_A13  seq_R10_R12_t19  -1
+    x_R12_T1_A13  seq_R10_R12_t20  -1
+    x_R12_T1_A13  seq_R10_R12_t21  -1
+    x_R12_T1_A13  seq_R10_R12_t22  -1
+    x_R12_T1_A13  seq_R10_R12_t23  -1
+    x_R12_T1_A13  seq_R10_R12_t24  -1
+    x_R12_T1_A13  seq_R10_R12_t25  -1
+    x_R12_T1_A13  seq_R10_R12_t26  -1
+    x_R12_T1_A13  seq_R12_R11_t11  1
+    x_R12_T1_A13  seq_R12_R11_t12  1
+    x_R12_T1_A13  seq_R12_R11_t13  1
+    x_R12_T1_A13  seq_R12_R11_t14  1
+    x_R12_T1_A13  seq_R12_R11_t15  1
+    x_R12_T1_A13  seq_R12_R11_t16  1
+    x_R12_T1_A13  seq_R12_R11_t17  1
+    x_R12_T1_A13  seq_R12_R11_t18  1
+    x_R12_T1_A13  seq_R12_R11_t19  1
+    x_R12_T1_A13  seq_R12_R11_t20  1
+    x_R12_T1_A13  seq_R12_R11_t21  1
+    x_R12_T1_A13  seq_R12_R11_t22  1
+    x_R12_T1_A13  seq_R12_R11_t23  1
+    x_R12_T1_A13  seq_R12_R11_t24  1
+    x_R12_T1_A13  seq_R12_R11_t25  1
+    x_R12_T1_A13  seq_R12_R11_t26  1
+    x_R12_T1_A13  cap_T1_A6  1
+    x_R12_T1_A13  cap_T1_A7  1
+    x_R12_T1_A13  cap_T1_A8  1
+    x_R12_T1_A13  cap_T1_A9  1
+    x_R12_T1_A13  cap_T1_A10  1
+    x_R12_T1_A13  cap_T1_A11  1
+    x_R12_T1_A13  cap_T1_A12  1
+    x_R12_T1_A13  cap_T1_A13  1
+    x_R12_T1_B13  Obj       7960.4308501923333
+    x_R12_T1_B13  once_R12  1
+    x_R12_T1_B13  slot_T1_B13  1
+    x_R12_T1_B13  seq_R10_R12_t11  -1
+    x_R12_T1_B13  seq_R10_R12_t12  -1
+    x_R12_T1_B13  seq_R10_R12_t13  -1
+    x_R12_T1_B13  seq_R10_R12_t14  -1
+    x_R12_T1_B13  seq_R10_R12_t15  -1
+    x_R12_T1_B13  seq_R10_R12_t16  -1
+    x_R12_T1_B13  seq_R10_R12_t17  -1
+    x_R12_T1_B13  seq_R10_R12_t18  -1
+    x_R12_T1_B13  seq_R10_R12_t19  -1
+    x_R12_T1_B13  seq_R10_R12_t20  -1
+    x_R12_T1_B13  seq_R10_R12_t21  -1
+    x_R12_T1_B13  seq_R10_R12_t22  -1
+    x_R12_T1_B13  seq_R10_R12_t23  -1
+    x_R12_T1_B13  seq_R10_R12_t24  -1
+    x_R12_T1_B13  seq_R10_R12_t25  -1
+    x_R12_T1_B13  seq_R10_R12_t26  -1
+    x_R12_T1_B13  seq_R10_R12_t27  -1
+    x_R12_T1_B13  seq_R12_R11_t11  1
+    x_R12_T1_B13  seq_R12_R11_t12  1
+    x_R12_T1_B13  seq_R12_R11_t13  1
+    x_R12_T1_B13  seq_R12_R11_t14  1
+    x_R12_T1_B13  seq_R12_R11_t15  1
+    x_R12_T1_B13  seq_R12_R11_t16  1
+    x_R12_T1_B13  seq_R12_R11_t17  1
+    x_R12_T1_B13  seq_R12_R11_t18  1
+    x_R12_T1_B13  seq_R12_R11_t19  1
+    x_R12_T1_B13  seq_R12_R11_t20  1
+    x_R12_T1_B13  seq_R12_R11_t21  1
+    x_R12_T1_B13  seq_R12_R11_t22  1
+    x_R12_T1_B13  seq_R12_R11_t23  1
+    x_R12_T1_B13  seq_R12_R11_t24  1
+    x_R12_T1_B13  seq_R12_R11_t25  1
+    x_R12_T1_B13  seq_R12_R11_t26  1
+    x_R12_T1_B13  seq_R12_R11_t27  1
+    x_R12_T1_B13  cap_T1_B7  1
+    x_R12_T1_B13  cap_T1_B8  1
+    x_R12_T1_B13  cap_T1_B9  1
+    x_R12_T1_B13  cap_T1_B10  1
+    x_R12_T1_B13  cap_T1_B11  1
+    x_R12_T1_B13  cap_T1_B12  1
+    x_R12_T1_B13  cap_T1_B13  1
+    x_R12_T1_A14  Obj       8360.4838446439026
+    x_R12_T1_A14  once_R12  1
+    x_R12_T1_A14  slot_T1_A14  1
+    x_R12_T1_A14  seq_R10_R12_t11  -1
+    x_R12_T1_A14  seq_R10_R12_t12  -1
+    x_R12_T1_A14  seq_R10_R12_t13  -1
+    x_R12_T1_A14  seq_R10_R12_t14  -1
+    x_R12_T1_A14  seq_R10_R12_t15  -1
+    x_R12_T1_A14  seq_R10_R12_t16  -1
+    x_R12_T1_A14  seq_R10_R12_t17  -1
+    x_R12_T1_A14  seq_R10_R12_t18  -1
+    x_R12_T1_A14  seq_R10_R12_t19  -1
+    x_R12_T1_A14  seq_R10_R12_t20  -1
+    x_R12_T1_A14  seq_R10_R12_t21  -1
+    x_R12_T1_A14  seq_R10_R12_t22  -1
+    x_R12_T1_A14  seq_R10_R12_t23  -1
+    x_R12_T1_A14  seq_R10_R12_t24  -1
+    x_R12_T1_A14  seq_R10_R12_t25  -1
+    x_R12_T1_A14  seq_R10_R12_t26  -1
+    x_R12_T1_A14  seq_R10_R12_t27  -1
+    x_R12_T1_A14  seq_R10_R12_t28  -1
+    x_R12_T1_A14  seq_R12_R11_t11  1
+    x_R12_T1_A14  seq_R12_R11_t12  1
+    x_R12_T1_A14  seq_R12_R11_t13  1
+    x_R12_T1_A14  seq_R12_R11_t14  1
+    x_R12_T1_A14  seq_R12_R11_t15  1
+    x_R12_T1_A14  seq_R12_R11_t16  1
+    x_R12_T1_A14  seq_R12_R11_t17  1
+    x_R12_T1_A14  seq_R12_R11_t18  1
+    x_R12_T1_A14  seq_R12_R11_t19  1
+    x_R12_T1_A14  seq_R12_R11_t20  1
+    x_R12_T1_A14  seq_R12_R11_t21  1
+    x_R12_T1_A14  seq_R12_R11_t22  1
+    x_R12_T1_A14  seq_R12_R11_t23  1
+    x_R12_T1_A14  seq_R12_R11_t24  1
+    x_R12_T1_A14  seq_R12_R11_t25  1
+    x_R12_T1_A14  seq_R12_R11_t26  1
+    x_R12_T1_A14  seq_R12_R11_t27  1
+    x_R12_T1_A14  seq_R12_R11_t28  1
+    x_R12_T1_A14  cap_T1_A6  1
+    x_R12_T1_A14  cap_T1_A7  1
+    x_R12_T1_A14  cap_T1_A8  1
+    x_R12_T1_A14  cap_T1_A9  1
+    x_R12_T1_A14  cap_T1_A10  1
+    x_R12_T1_A14  cap_T1_A11  1
+    x_R12_T1_A14  cap_T1_A12  1
+    x_R12_T1_A14  cap_T1_A13  1
+    x_R12_T1_A14  cap_T1_A14  1
+    x_R12_T1_B14  Obj       8760.53683909547
+    x_R12_T1_B14  once_R12  1
+    x_R12_T1_B14  slot_T1_B14  1
+    x_R12_T1_B14  seq_R10_R12_t11  -1
+    x_R12_T1_B14  seq_R10_R12_t12  -1
+    x_R12_T1_B14  seq_R10_R12_t13  -1
+    x_R12_T1_B14  seq_R10_R12_t14  -1
+    x_R12_T1_B14  seq_R10_R12_t15  -1
+    x_R12_T1_B14  seq_R10_R12_t16  -1
+    x_R12_T1_B14  seq_R10_R12_t17  -1
+    x_R12_T1_B14  seq_R10_R12_t18  -1
+    x_R12_T1_B14  seq_R10_R12_t19  -1
+    x_R12_T1_B14  seq_R10_R12_t20  -1
+    x_R12_T1_B14  seq_R10_R12_t21  -1
+    x_R12_T1_B14  seq_R10_R12_t22  -1
+    x_R12_T1_B14  seq_R10_R12_t23  -1
+    x_R12_T1_B14  seq_R10_R12_t24  -1
+    x_R12_T1_B14  seq_R10_R12_t25  -1
+    x_R12_T1_B14  seq_R10_R12_t26  -1
+    x_R12_T1_B14  seq_R10_R12_t27  -1
+    x_R12_T1_B14  seq_R10_R12_t28  -1
+    x_R12_T1_B14  seq_R10_R12_t29  -1
+    x_R12_T1_B14  seq_R12_R11_t11  1
+    x_R12_T1_B14  seq_R12_R11_t12  1
+    x_R12_T1_B14  seq_R12_R11_t13  1
+    x_R12_T1_B14  seq_R12_R11_t14  1
+    x_R12_T1_B14  seq_R12_R11_t15  1
+    x_R12_T1_B14  seq_R12_R11_t16  1
+    x_R12_T1_B14  seq_R12_R11_t17  1
+    x_R12_T1_B14  seq_R12_R11_t18  1
+    x_R12_T1_B14  seq_R12_R11_t19  1
+    x_R12_T1_B14  seq_R12_R11_t20  1
+    x_R12_T1_B14  seq_R12_R11_t21  1
+    x_R12_T1_B14  seq_R12_R11_t22  1
+    x_R12_T1_B14  seq_R12_R11_t23  1
+    x_R12_T1_B14  seq_R12_R11_t24  1
+    x_R12_T1_B14  seq_R12_R11_t25  1
+    x_R12_T1_B14  seq_R12_R11_t26  1
+    x_R12_T1_B14  seq_R12_R11_t27  1
+    x_R12_T1_B14  seq_R12_R11_t28  1
+    x_R12_T1_B14  seq_R12_R11_t29  1
+    x_R12_T1_B14  cap_T1_B7  1
+    x_R12_T1_B14  cap_T1_B8  1
+    x_R12_T1_B14  cap_T1_B9  1
+    x_R12_T1_B14  cap_T1_B10  1
+    x_R12_T1_B14  cap_T1_B11  1
+    x_R12_T1_B14  cap_T1_B12  1
+    x_R12_T1_B14  cap_T1_B13  1
+    x_R12_T1_B14  cap_T1_B14  1
     MARK0001  'MARKER'                 'INTEND'
 RHS
     RHS_V     once_R01  1
@@ -4899,6 +5942,9 @@ RHS
     RHS_V     slot_T1_B13  1
     RHS_V     slot_T1_A14  1
     RHS_V     slot_T1_B14  1
+    RHS_V     slot_T1_A15  1
+    RHS_V     slot_T1_B15  1
+    RHS_V     cap_T1_A2  2
     RHS_V     cap_T1_A3  2
     RHS_V     cap_T1_A4  2
     RHS_V     cap_T1_A5  2
@@ -4910,7 +5956,7 @@ RHS
     RHS_V     cap_T1_A11  2
     RHS_V     cap_T1_A12  2
     RHS_V     cap_T1_A13  2
-    RHS_V     cap_T1_B2  2
+    RHS_V     cap_T1_A14  2
     RHS_V     cap_T1_B3  2
     RHS_V     cap_T1_B4  2
     RHS_V     cap_T1_B5  2
@@ -4922,8 +5968,9 @@ RHS
     RHS_V     cap_T1_B11  2
     RHS_V     cap_T1_B12  2
     RHS_V     cap_T1_B13  2
+    RHS_V     cap_T1_B14  2
 BOUNDS
- BV BOUND     x_R01_T1_B1
+ BV BOUND     x_R01_T1_A1
  BV BOUND     x_R01_T1_A2
  BV BOUND     x_R01_T1_B2
  BV BOUND     x_R01_T1_A3
@@ -4940,7 +5987,10 @@ BOUNDS
  BV BOUND     x_R01_T1_B8
  BV BOUND     x_R01_T1_A9
  BV BOUND     x_R01_T1_B9
- BV BOUND     x_R02_T1_B1
+ BV BOUND     x_R01_T1_A10
+ BV BOUND     x_R01_T1_B10
+ BV BOUND     x_R01_T1_A11
+ BV BOUND     x_R01_T1_B11
  BV BOUND     x_R02_T1_A2
  BV BOUND     x_R02_T1_B2
  BV BOUND     x_R02_T1_A3
@@ -4956,6 +6006,10 @@ BOUNDS
  BV BOUND     x_R02_T1_A8
  BV BOUND     x_R02_T1_B8
  BV BOUND     x_R02_T1_A9
+ BV BOUND     x_R02_T1_B9
+ BV BOUND     x_R02_T1_A10
+ BV BOUND     x_R02_T1_B10
+ BV BOUND     x_R02_T1_A11
  BV BOUND     x_R03_T1_B1
  BV BOUND     x_R03_T1_A2
  BV BOUND     x_R03_T1_B2
@@ -4970,11 +6024,6 @@ BOUNDS
  BV BOUND     x_R03_T1_A7
  BV BOUND     x_R03_T1_B7
  BV BOUND     x_R03_T1_A8
- BV BOUND     x_R03_T1_B8
- BV BOUND     x_R03_T1_A9
- BV BOUND     x_R03_T1_B9
- BV BOUND     x_R03_T1_A10
- BV BOUND     x_R03_T1_B10
  BV BOUND     x_R04_T1_B1
  BV BOUND     x_R04_T1_A2
  BV BOUND     x_R04_T1_B2
@@ -4998,7 +6047,7 @@ BOUNDS
  BV BOUND     x_R04_T1_B11
  BV BOUND     x_R04_T1_A12
  BV BOUND     x_R04_T1_B12
- BV BOUND     x_R05_T1_B1
+ BV BOUND     x_R04_T1_A13
  BV BOUND     x_R05_T1_A2
  BV BOUND     x_R05_T1_B2
  BV BOUND     x_R05_T1_A3
@@ -5012,7 +6061,13 @@ BOUNDS
  BV BOUND     x_R05_T1_A7
  BV BOUND     x_R05_T1_B7
  BV BOUND     x_R05_T1_A8
- BV BOUND     x_R06_T1_B1
+ BV BOUND     x_R05_T1_B8
+ BV BOUND     x_R05_T1_A9
+ BV BOUND     x_R05_T1_B9
+ BV BOUND     x_R05_T1_A10
+ BV BOUND     x_R05_T1_B10
+ BV BOUND     x_R05_T1_A11
+ BV BOUND     x_R05_T1_B11
  BV BOUND     x_R06_T1_A2
  BV BOUND     x_R06_T1_B2
  BV BOUND     x_R06_T1_A3
@@ -5028,7 +6083,10 @@ BOUNDS
  BV BOUND     x_R06_T1_A8
  BV BOUND     x_R06_T1_B8
  BV BOUND     x_R06_T1_A9
- BV BOUND     x_R07_T1_B1
+ BV BOUND     x_R06_T1_B9
+ BV BOUND     x_R06_T1_A10
+ BV BOUND     x_R06_T1_B10
+ BV BOUND     x_R06_T1_A11
  BV BOUND     x_R07_T1_A2
  BV BOUND     x_R07_T1_B2
  BV BOUND     x_R07_T1_A3
@@ -5045,6 +6103,17 @@ BOUNDS
  BV BOUND     x_R07_T1_B8
  BV BOUND     x_R07_T1_A9
  BV BOUND     x_R07_T1_B9
+ BV BOUND     x_R07_T1_A10
+ BV BOUND     x_R07_T1_B10
+ BV BOUND     x_R07_T1_A11
+ BV BOUND     x_R07_T1_B11
+ BV BOUND     x_R08_T1_A2
+ BV BOUND     x_R08_T1_B2
+ BV BOUND     x_R08_T1_A3
+ BV BOUND     x_R08_T1_B3
+ BV BOUND     x_R08_T1_A4
+ BV BOUND     x_R08_T1_B4
+ BV BOUND     x_R08_T1_A5
  BV BOUND     x_R08_T1_B5
  BV BOUND     x_R08_T1_A6
  BV BOUND     x_R08_T1_B6
@@ -5057,8 +6126,6 @@ BOUNDS
  BV BOUND     x_R08_T1_A10
  BV BOUND     x_R08_T1_B10
  BV BOUND     x_R08_T1_A11
- BV BOUND     x_R08_T1_B11
- BV BOUND     x_R08_T1_A12
  BV BOUND     x_R09_T1_B5
  BV BOUND     x_R09_T1_A6
  BV BOUND     x_R09_T1_B6
@@ -5072,16 +6139,6 @@ BOUNDS
  BV BOUND     x_R09_T1_B10
  BV BOUND     x_R09_T1_A11
  BV BOUND     x_R09_T1_B11
- BV BOUND     x_R09_T1_A12
- BV BOUND     x_R09_T1_B12
- BV BOUND     x_R09_T1_A13
- BV BOUND     x_R09_T1_B13
- BV BOUND     x_R09_T1_A14
- BV BOUND     x_R09_T1_B14
- BV BOUND     x_R09_T1_A15
- BV BOUND     x_R09_T1_B15
- BV BOUND     x_R09_T1_A16
- BV BOUND     x_R09_T1_B16
  BV BOUND     x_R10_T1_B5
  BV BOUND     x_R10_T1_A6
  BV BOUND     x_R10_T1_B6
@@ -5101,6 +6158,9 @@ BOUNDS
  BV BOUND     x_R10_T1_B13
  BV BOUND     x_R10_T1_A14
  BV BOUND     x_R10_T1_B14
+ BV BOUND     x_R10_T1_A15
+ BV BOUND     x_R10_T1_B15
+ BV BOUND     x_R11_T1_A5
  BV BOUND     x_R11_T1_B5
  BV BOUND     x_R11_T1_A6
  BV BOUND     x_R11_T1_B6
@@ -5118,6 +6178,14 @@ BOUNDS
  BV BOUND     x_R11_T1_B12
  BV BOUND     x_R11_T1_A13
  BV BOUND     x_R11_T1_B13
+ BV BOUND     x_R11_T1_A14
+ BV BOUND     x_R11_T1_B14
+ BV BOUND     x_R11_T1_A15
+ BV BOUND     x_R11_T1_B15
+ BV BOUND     x_R11_T1_A16
+ BV BOUND     x_R11_T1_B16
+ BV BOUND     x_R11_T1_A17
+ BV BOUND     x_R12_T1_A5
  BV BOUND     x_R12_T1_B5
  BV BOUND     x_R12_T1_A6
  BV BOUND     x_R12_T1_B6
@@ -5133,4 +6201,8 @@ BOUNDS
  BV BOUND     x_R12_T1_B11
  BV BOUND     x_R12_T1_A12
  BV BOUND     x_R12_T1_B12
+ BV BOUND     x_R12_T1_A13
+ BV BOUND     x_R12_T1_B13
+ BV BOUND     x_R12_T1_A14
+ BV BOUND     x_R12_T1_B14
 ENDATA

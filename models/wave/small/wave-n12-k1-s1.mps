@@ -38,21 +38,25 @@ ROWS
  L  slot_T1_B12
  L  slot_T1_A13
  L  slot_T1_B13
- L  seq_R01_R08_t10
- L  seq_R01_R08_t11
- L  seq_R01_R08_t12
- L  seq_R01_R08_t13
- L  seq_R01_R08_t14
- L  seq_R01_R08_t15
- L  seq_R01_R08_t16
- L  seq_R01_R08_t17
- L  seq_R01_R08_t18
- L  seq_R01_R08_t19
- L  seq_R01_R08_t20
- L  seq_R01_R08_t21
- L  seq_R01_R08_t22
- L  seq_R01_R08_t23
- L  seq_R01_R08_t24
+ L  slot_T1_A14
+ L  seq_R01_R12_t11
+ L  seq_R01_R12_t12
+ L  seq_R01_R12_t13
+ L  seq_R01_R12_t14
+ L  seq_R01_R12_t15
+ L  seq_R01_R12_t16
+ L  seq_R01_R12_t17
+ L  seq_R01_R12_t18
+ L  seq_R01_R12_t19
+ L  seq_R01_R12_t20
+ L  seq_R01_R12_t21
+ L  seq_R01_R12_t22
+ L  seq_R01_R12_t23
+ L  seq_R01_R12_t24
+ L  seq_R01_R12_t25
+ L  seq_R01_R12_t26
+ L  seq_R01_R12_t27
+ L  seq_R01_R12_t28
  L  seq_R02_R01_t5
  L  seq_R02_R01_t6
  L  seq_R02_R01_t7
@@ -70,26 +74,34 @@ ROWS
  L  seq_R02_R01_t19
  L  seq_R02_R01_t20
  L  seq_R02_R01_t21
- L  seq_R03_R06_t4
- L  seq_R03_R06_t5
- L  seq_R03_R06_t6
- L  seq_R03_R06_t7
- L  seq_R03_R06_t8
- L  seq_R03_R06_t9
- L  seq_R03_R06_t10
- L  seq_R03_R06_t11
- L  seq_R03_R06_t12
- L  seq_R03_R06_t13
- L  seq_R03_R06_t14
- L  seq_R03_R06_t15
- L  seq_R03_R06_t16
- L  seq_R03_R06_t17
- L  seq_R03_R06_t18
- L  seq_R03_R06_t19
- L  seq_R03_R06_t20
- L  seq_R03_R06_t21
- L  seq_R03_R06_t22
- L  seq_R03_R06_t23
+ L  seq_R02_R01_t22
+ L  seq_R02_R01_t23
+ L  seq_R02_R01_t24
+ L  seq_R02_R01_t25
+ L  seq_R02_R01_t26
+ L  seq_R02_R01_t27
+ L  seq_R03_R02_t4
+ L  seq_R03_R02_t5
+ L  seq_R03_R02_t6
+ L  seq_R03_R02_t7
+ L  seq_R03_R02_t8
+ L  seq_R03_R02_t9
+ L  seq_R03_R02_t10
+ L  seq_R03_R02_t11
+ L  seq_R03_R02_t12
+ L  seq_R03_R02_t13
+ L  seq_R03_R02_t14
+ L  seq_R03_R02_t15
+ L  seq_R03_R02_t16
+ L  seq_R03_R02_t17
+ L  seq_R03_R02_t18
+ L  seq_R03_R02_t19
+ L  seq_R03_R02_t20
+ L  seq_R03_R02_t21
+ L  seq_R03_R02_t22
+ L  seq_R03_R02_t23
+ L  seq_R03_R02_t24
+ L  seq_R03_R02_t25
  L  seq_R04_R03_t4
  L  seq_R04_R03_t5
  L  seq_R04_R03_t6
@@ -108,128 +120,121 @@ ROWS
  L  seq_R04_R03_t19
  L  seq_R04_R03_t20
  L  seq_R04_R03_t21
- L  seq_R04_R03_t22
- L  seq_R04_R03_t23
- L  seq_R04_R03_t24
- L  seq_R04_R03_t25
- L  seq_R04_R03_t26
- L  seq_R04_R03_t27
- L  seq_R05_R07_t4
- L  seq_R05_R07_t5
- L  seq_R05_R07_t6
- L  seq_R05_R07_t7
- L  seq_R05_R07_t8
- L  seq_R05_R07_t9
- L  seq_R05_R07_t10
- L  seq_R05_R07_t11
- L  seq_R05_R07_t12
- L  seq_R05_R07_t13
- L  seq_R05_R07_t14
- L  seq_R05_R07_t15
- L  seq_R05_R07_t16
- L  seq_R05_R07_t17
- L  seq_R05_R07_t18
- L  seq_R05_R07_t19
- L  seq_R05_R07_t20
- L  seq_R05_R07_t21
- L  seq_R05_R07_t22
- L  seq_R05_R07_t23
- L  seq_R06_R05_t4
- L  seq_R06_R05_t5
- L  seq_R06_R05_t6
- L  seq_R06_R05_t7
- L  seq_R06_R05_t8
- L  seq_R06_R05_t9
- L  seq_R06_R05_t10
- L  seq_R06_R05_t11
- L  seq_R06_R05_t12
- L  seq_R06_R05_t13
- L  seq_R06_R05_t14
- L  seq_R06_R05_t15
- L  seq_R06_R05_t16
- L  seq_R06_R05_t17
- L  seq_R06_R05_t18
- L  seq_R06_R05_t19
- L  seq_R06_R05_t20
- L  seq_R06_R05_t21
- L  seq_R06_R05_t22
- L  seq_R07_R02_t5
- L  seq_R07_R02_t6
- L  seq_R07_R02_t7
- L  seq_R07_R02_t8
- L  seq_R07_R02_t9
- L  seq_R07_R02_t10
- L  seq_R07_R02_t11
- L  seq_R07_R02_t12
- L  seq_R07_R02_t13
- L  seq_R07_R02_t14
- L  seq_R07_R02_t15
- L  seq_R07_R02_t16
- L  seq_R07_R02_t17
- L  seq_R07_R02_t18
- L  seq_R07_R02_t19
- L  seq_R07_R02_t20
- L  seq_R07_R02_t21
- L  seq_R08_R09_t11
- L  seq_R08_R09_t12
- L  seq_R08_R09_t13
- L  seq_R08_R09_t14
- L  seq_R08_R09_t15
- L  seq_R08_R09_t16
- L  seq_R08_R09_t17
- L  seq_R08_R09_t18
- L  seq_R08_R09_t19
- L  seq_R08_R09_t20
- L  seq_R08_R09_t21
- L  seq_R08_R09_t22
- L  seq_R08_R09_t23
- L  seq_R08_R09_t24
- L  seq_R08_R09_t25
- L  seq_R09_R11_t12
- L  seq_R09_R11_t13
- L  seq_R09_R11_t14
- L  seq_R09_R11_t15
- L  seq_R09_R11_t16
- L  seq_R09_R11_t17
- L  seq_R09_R11_t18
- L  seq_R09_R11_t19
- L  seq_R09_R11_t20
- L  seq_R09_R11_t21
- L  seq_R09_R11_t22
- L  seq_R09_R11_t23
- L  seq_R09_R11_t24
- L  seq_R09_R11_t25
- L  seq_R09_R11_t26
- L  seq_R10_R12_t12
- L  seq_R10_R12_t13
- L  seq_R10_R12_t14
- L  seq_R10_R12_t15
- L  seq_R10_R12_t16
- L  seq_R10_R12_t17
- L  seq_R10_R12_t18
- L  seq_R10_R12_t19
- L  seq_R10_R12_t20
- L  seq_R10_R12_t21
- L  seq_R10_R12_t22
- L  seq_R10_R12_t23
- L  seq_R10_R12_t24
- L  seq_R10_R12_t25
- L  seq_R11_R10_t12
- L  seq_R11_R10_t13
- L  seq_R11_R10_t14
- L  seq_R11_R10_t15
- L  seq_R11_R10_t16
- L  seq_R11_R10_t17
- L  seq_R11_R10_t18
- L  seq_R11_R10_t19
- L  seq_R11_R10_t20
- L  seq_R11_R10_t21
- L  seq_R11_R10_t22
- L  seq_R11_R10_t23
- L  seq_R11_R10_t24
- L  seq_R11_R10_t25
- L  seq_R11_R10_t26
- L  seq_R11_R10_t27
+ L  seq_R05_R04_t4
+ L  seq_R05_R04_t5
+ L  seq_R05_R04_t6
+ L  seq_R05_R04_t7
+ L  seq_R05_R04_t8
+ L  seq_R05_R04_t9
+ L  seq_R05_R04_t10
+ L  seq_R05_R04_t11
+ L  seq_R05_R04_t12
+ L  seq_R05_R04_t13
+ L  seq_R05_R04_t14
+ L  seq_R05_R04_t15
+ L  seq_R05_R04_t16
+ L  seq_R05_R04_t17
+ L  seq_R05_R04_t18
+ L  seq_R05_R04_t19
+ L  seq_R05_R04_t20
+ L  seq_R05_R04_t21
+ L  seq_R05_R04_t22
+ L  seq_R05_R04_t23
+ L  seq_R05_R04_t24
+ L  seq_R05_R04_t25
+ L  seq_R05_R04_t26
+ L  seq_R06_R07_t4
+ L  seq_R06_R07_t5
+ L  seq_R06_R07_t6
+ L  seq_R06_R07_t7
+ L  seq_R06_R07_t8
+ L  seq_R06_R07_t9
+ L  seq_R06_R07_t10
+ L  seq_R06_R07_t11
+ L  seq_R06_R07_t12
+ L  seq_R06_R07_t13
+ L  seq_R06_R07_t14
+ L  seq_R06_R07_t15
+ L  seq_R06_R07_t16
+ L  seq_R06_R07_t17
+ L  seq_R06_R07_t18
+ L  seq_R06_R07_t19
+ L  seq_R07_R05_t4
+ L  seq_R07_R05_t5
+ L  seq_R07_R05_t6
+ L  seq_R07_R05_t7
+ L  seq_R07_R05_t8
+ L  seq_R07_R05_t9
+ L  seq_R07_R05_t10
+ L  seq_R07_R05_t11
+ L  seq_R07_R05_t12
+ L  seq_R07_R05_t13
+ L  seq_R07_R05_t14
+ L  seq_R07_R05_t15
+ L  seq_R07_R05_t16
+ L  seq_R07_R05_t17
+ L  seq_R07_R05_t18
+ L  seq_R07_R05_t19
+ L  seq_R08_R10_t13
+ L  seq_R08_R10_t14
+ L  seq_R08_R10_t15
+ L  seq_R08_R10_t16
+ L  seq_R08_R10_t17
+ L  seq_R08_R10_t18
+ L  seq_R08_R10_t19
+ L  seq_R08_R10_t20
+ L  seq_R08_R10_t21
+ L  seq_R08_R10_t22
+ L  seq_R08_R10_t23
+ L  seq_R08_R10_t24
+ L  seq_R08_R10_t25
+ L  seq_R08_R10_t26
+ L  seq_R08_R10_t27
+ L  seq_R09_R08_t13
+ L  seq_R09_R08_t14
+ L  seq_R09_R08_t15
+ L  seq_R09_R08_t16
+ L  seq_R09_R08_t17
+ L  seq_R09_R08_t18
+ L  seq_R09_R08_t19
+ L  seq_R09_R08_t20
+ L  seq_R09_R08_t21
+ L  seq_R09_R08_t22
+ L  seq_R09_R08_t23
+ L  seq_R09_R08_t24
+ L  seq_R11_R09_t13
+ L  seq_R11_R09_t14
+ L  seq_R11_R09_t15
+ L  seq_R11_R09_t16
+ L  seq_R11_R09_t17
+ L  seq_R11_R09_t18
+ L  seq_R11_R09_t19
+ L  seq_R11_R09_t20
+ L  seq_R11_R09_t21
+ L  seq_R11_R09_t22
+ L  seq_R11_R09_t23
+ L  seq_R11_R09_t24
+ L  seq_R11_R09_t25
+ L  seq_R11_R09_t26
+ L  seq_R11_R09_t27
+ L  seq_R11_R09_t28
+ L  seq_R11_R09_t29
+ L  seq_R12_R11_t11
+ L  seq_R12_R11_t12
+ L  seq_R12_R11_t13
+ L  seq_R12_R11_t14
+ L  seq_R12_R11_t15
+ L  seq_R12_R11_t16
+ L  seq_R12_R11_t17
+ L  seq_R12_R11_t18
+ L  seq_R12_R11_t19
+ L  seq_R12_R11_t20
+ L  seq_R12_R11_t21
+ L  seq_R12_R11_t22
+ L  seq_R12_R11_t23
+ L  seq_R12_R11_t24
+ L  seq_R12_R11_t25
+ L  seq_R12_R11_t26
  L  cap_T1_A3
  L  cap_T1_A4
  L  cap_T1_A5
@@ -240,7 +245,6 @@ ROWS
  L  cap_T1_A10
  L  cap_T1_A11
  L  cap_T1_A12
- L  cap_T1_A13
  L  cap_T1_B2
  L  cap_T1_B3
  L  cap_T1_B4
@@ -252,38 +256,41 @@ ROWS
  L  cap_T1_B10
  L  cap_T1_B11
  L  cap_T1_B12
- L  cap_T1_B13
 COLUMNS
     MARK0000  'MARKER'                 'INTORG'
-    x_R01_T1_A2  Obj       1311.4119778062718
+    x_R01_T1_B1  Obj       893.55898335470386
+    x_R01_T1_B1  once_R01  1
+    x_R01_T1_B1  slot_T1_B1  1
+    x_R01_T1_A2  Obj       1293.6119778062716
     x_R01_T1_A2  once_R01  1
     x_R01_T1_A2  slot_T1_A2  1
-    x_R01_T1_B2  Obj       1711.4649722578397
+    x_R01_T1_B2  Obj       1693.6649722578395
     x_R01_T1_B2  once_R01  1
     x_R01_T1_B2  slot_T1_B2  1
     x_R01_T1_B2  seq_R02_R01_t5  -1
-    x_R01_T1_A3  Obj       2111.5179667094076
+    x_R01_T1_B2  cap_T1_B2  1
+    x_R01_T1_A3  Obj       2093.7179667094078
     x_R01_T1_A3  once_R01  1
     x_R01_T1_A3  slot_T1_A3  1
     x_R01_T1_A3  seq_R02_R01_t5  -1
     x_R01_T1_A3  seq_R02_R01_t6  -1
-    x_R01_T1_A3  cap_T1_A3  1
-    x_R01_T1_B3  Obj       2511.5709611609755
+    x_R01_T1_B3  Obj       2493.7709611609757
     x_R01_T1_B3  once_R01  1
     x_R01_T1_B3  slot_T1_B3  1
     x_R01_T1_B3  seq_R02_R01_t5  -1
     x_R01_T1_B3  seq_R02_R01_t6  -1
     x_R01_T1_B3  seq_R02_R01_t7  -1
-    x_R01_T1_A4  Obj       2911.6239556125433
+    x_R01_T1_B3  cap_T1_B2  1
+    x_R01_T1_B3  cap_T1_B3  1
+    x_R01_T1_A4  Obj       2893.8239556125436
     x_R01_T1_A4  once_R01  1
     x_R01_T1_A4  slot_T1_A4  1
     x_R01_T1_A4  seq_R02_R01_t5  -1
     x_R01_T1_A4  seq_R02_R01_t6  -1
     x_R01_T1_A4  seq_R02_R01_t7  -1
     x_R01_T1_A4  seq_R02_R01_t8  -1
-    x_R01_T1_A4  cap_T1_A3  1
     x_R01_T1_A4  cap_T1_A4  1
-    x_R01_T1_B4  Obj       3311.6769500641112
+    x_R01_T1_B4  Obj       3293.8769500641115
     x_R01_T1_B4  once_R01  1
     x_R01_T1_B4  slot_T1_B4  1
     x_R01_T1_B4  seq_R02_R01_t5  -1
@@ -291,25 +298,24 @@ COLUMNS
     x_R01_T1_B4  seq_R02_R01_t7  -1
     x_R01_T1_B4  seq_R02_R01_t8  -1
     x_R01_T1_B4  seq_R02_R01_t9  -1
+    x_R01_T1_B4  cap_T1_B2  1
+    x_R01_T1_B4  cap_T1_B3  1
     x_R01_T1_B4  cap_T1_B4  1
-    x_R01_T1_A5  Obj       3711.7299445156791
+    x_R01_T1_A5  Obj       3693.9299445156794
     x_R01_T1_A5  once_R01  1
     x_R01_T1_A5  slot_T1_A5  1
-    x_R01_T1_A5  seq_R01_R08_t10  1
     x_R01_T1_A5  seq_R02_R01_t5  -1
     x_R01_T1_A5  seq_R02_R01_t6  -1
     x_R01_T1_A5  seq_R02_R01_t7  -1
     x_R01_T1_A5  seq_R02_R01_t8  -1
     x_R01_T1_A5  seq_R02_R01_t9  -1
     x_R01_T1_A5  seq_R02_R01_t10  -1
-    x_R01_T1_A5  cap_T1_A3  1
     x_R01_T1_A5  cap_T1_A4  1
     x_R01_T1_A5  cap_T1_A5  1
-    x_R01_T1_B5  Obj       4111.782938967247
+    x_R01_T1_B5  Obj       4093.9829389672473
     x_R01_T1_B5  once_R01  1
     x_R01_T1_B5  slot_T1_B5  1
-    x_R01_T1_B5  seq_R01_R08_t10  1
-    x_R01_T1_B5  seq_R01_R08_t11  1
+    x_R01_T1_B5  seq_R01_R12_t11  1
     x_R01_T1_B5  seq_R02_R01_t5  -1
     x_R01_T1_B5  seq_R02_R01_t6  -1
     x_R01_T1_B5  seq_R02_R01_t7  -1
@@ -317,14 +323,15 @@ COLUMNS
     x_R01_T1_B5  seq_R02_R01_t9  -1
     x_R01_T1_B5  seq_R02_R01_t10  -1
     x_R01_T1_B5  seq_R02_R01_t11  -1
+    x_R01_T1_B5  cap_T1_B2  1
+    x_R01_T1_B5  cap_T1_B3  1
     x_R01_T1_B5  cap_T1_B4  1
     x_R01_T1_B5  cap_T1_B5  1
-    x_R01_T1_A6  Obj       4511.8359334188153
+    x_R01_T1_A6  Obj       4494.0359334188151
     x_R01_T1_A6  once_R01  1
     x_R01_T1_A6  slot_T1_A6  1
-    x_R01_T1_A6  seq_R01_R08_t10  1
-    x_R01_T1_A6  seq_R01_R08_t11  1
-    x_R01_T1_A6  seq_R01_R08_t12  1
+    x_R01_T1_A6  seq_R01_R12_t11  1
+    x_R01_T1_A6  seq_R01_R12_t12  1
     x_R01_T1_A6  seq_R02_R01_t5  -1
     x_R01_T1_A6  seq_R02_R01_t6  -1
     x_R01_T1_A6  seq_R02_R01_t7  -1
@@ -333,17 +340,15 @@ COLUMNS
     x_R01_T1_A6  seq_R02_R01_t10  -1
     x_R01_T1_A6  seq_R02_R01_t11  -1
     x_R01_T1_A6  seq_R02_R01_t12  -1
-    x_R01_T1_A6  cap_T1_A3  1
     x_R01_T1_A6  cap_T1_A4  1
     x_R01_T1_A6  cap_T1_A5  1
     x_R01_T1_A6  cap_T1_A6  1
-    x_R01_T1_B6  Obj       4911.8889278703837
+    x_R01_T1_B6  Obj       4894.0889278703835
     x_R01_T1_B6  once_R01  1
     x_R01_T1_B6  slot_T1_B6  1
-    x_R01_T1_B6  seq_R01_R08_t10  1
-    x_R01_T1_B6  seq_R01_R08_t11  1
-    x_R01_T1_B6  seq_R01_R08_t12  1
-    x_R01_T1_B6  seq_R01_R08_t13  1
+    x_R01_T1_B6  seq_R01_R12_t11  1
+    x_R01_T1_B6  seq_R01_R12_t12  1
+    x_R01_T1_B6  seq_R01_R12_t13  1
     x_R01_T1_B6  seq_R02_R01_t5  -1
     x_R01_T1_B6  seq_R02_R01_t6  -1
     x_R01_T1_B6  seq_R02_R01_t7  -1
@@ -353,17 +358,18 @@ COLUMNS
     x_R01_T1_B6  seq_R02_R01_t11  -1
     x_R01_T1_B6  seq_R02_R01_t12  -1
     x_R01_T1_B6  seq_R02_R01_t13  -1
+    x_R01_T1_B6  cap_T1_B2  1
+    x_R01_T1_B6  cap_T1_B3  1
     x_R01_T1_B6  cap_T1_B4  1
     x_R01_T1_B6  cap_T1_B5  1
     x_R01_T1_B6  cap_T1_B6  1
-    x_R01_T1_A7  Obj       5311.9419223219511
+    x_R01_T1_A7  Obj       5294.1419223219509
     x_R01_T1_A7  once_R01  1
     x_R01_T1_A7  slot_T1_A7  1
-    x_R01_T1_A7  seq_R01_R08_t10  1
-    x_R01_T1_A7  seq_R01_R08_t11  1
-    x_R01_T1_A7  seq_R01_R08_t12  1
-    x_R01_T1_A7  seq_R01_R08_t13  1
-    x_R01_T1_A7  seq_R01_R08_t14  1
+    x_R01_T1_A7  seq_R01_R12_t11  1
+    x_R01_T1_A7  seq_R01_R12_t12  1
+    x_R01_T1_A7  seq_R01_R12_t13  1
+    x_R01_T1_A7  seq_R01_R12_t14  1
     x_R01_T1_A7  seq_R02_R01_t5  -1
     x_R01_T1_A7  seq_R02_R01_t6  -1
     x_R01_T1_A7  seq_R02_R01_t7  -1
@@ -374,20 +380,18 @@ COLUMNS
     x_R01_T1_A7  seq_R02_R01_t12  -1
     x_R01_T1_A7  seq_R02_R01_t13  -1
     x_R01_T1_A7  seq_R02_R01_t14  -1
-    x_R01_T1_A7  cap_T1_A3  1
     x_R01_T1_A7  cap_T1_A4  1
     x_R01_T1_A7  cap_T1_A5  1
     x_R01_T1_A7  cap_T1_A6  1
     x_R01_T1_A7  cap_T1_A7  1
-    x_R01_T1_B7  Obj       5711.9949167735194
+    x_R01_T1_B7  Obj       5694.1949167735193
     x_R01_T1_B7  once_R01  1
     x_R01_T1_B7  slot_T1_B7  1
-    x_R01_T1_B7  seq_R01_R08_t10  1
-    x_R01_T1_B7  seq_R01_R08_t11  1
-    x_R01_T1_B7  seq_R01_R08_t12  1
-    x_R01_T1_B7  seq_R01_R08_t13  1
-    x_R01_T1_B7  seq_R01_R08_t14  1
-    x_R01_T1_B7  seq_R01_R08_t15  1
+    x_R01_T1_B7  seq_R01_R12_t11  1
+    x_R01_T1_B7  seq_R01_R12_t12  1
+    x_R01_T1_B7  seq_R01_R12_t13  1
+    x_R01_T1_B7  seq_R01_R12_t14  1
+    x_R01_T1_B7  seq_R01_R12_t15  1
     x_R01_T1_B7  seq_R02_R01_t5  -1
     x_R01_T1_B7  seq_R02_R01_t6  -1
     x_R01_T1_B7  seq_R02_R01_t7  -1
@@ -399,20 +403,21 @@ COLUMNS
     x_R01_T1_B7  seq_R02_R01_t13  -1
     x_R01_T1_B7  seq_R02_R01_t14  -1
     x_R01_T1_B7  seq_R02_R01_t15  -1
+    x_R01_T1_B7  cap_T1_B2  1
+    x_R01_T1_B7  cap_T1_B3  1
     x_R01_T1_B7  cap_T1_B4  1
     x_R01_T1_B7  cap_T1_B5  1
     x_R01_T1_B7  cap_T1_B6  1
     x_R01_T1_B7  cap_T1_B7  1
-    x_R01_T1_A8  Obj       6112.0479112250869
+    x_R01_T1_A8  Obj       6094.2479112250867
     x_R01_T1_A8  once_R01  1
     x_R01_T1_A8  slot_T1_A8  1
-    x_R01_T1_A8  seq_R01_R08_t10  1
-    x_R01_T1_A8  seq_R01_R08_t11  1
-    x_R01_T1_A8  seq_R01_R08_t12  1
-    x_R01_T1_A8  seq_R01_R08_t13  1
-    x_R01_T1_A8  seq_R01_R08_t14  1
-    x_R01_T1_A8  seq_R01_R08_t15  1
-    x_R01_T1_A8  seq_R01_R08_t16  1
+    x_R01_T1_A8  seq_R01_R12_t11  1
+    x_R01_T1_A8  seq_R01_R12_t12  1
+    x_R01_T1_A8  seq_R01_R12_t13  1
+    x_R01_T1_A8  seq_R01_R12_t14  1
+    x_R01_T1_A8  seq_R01_R12_t15  1
+    x_R01_T1_A8  seq_R01_R12_t16  1
     x_R01_T1_A8  seq_R02_R01_t5  -1
     x_R01_T1_A8  seq_R02_R01_t6  -1
     x_R01_T1_A8  seq_R02_R01_t7  -1
@@ -425,23 +430,21 @@ COLUMNS
     x_R01_T1_A8  seq_R02_R01_t14  -1
     x_R01_T1_A8  seq_R02_R01_t15  -1
     x_R01_T1_A8  seq_R02_R01_t16  -1
-    x_R01_T1_A8  cap_T1_A3  1
     x_R01_T1_A8  cap_T1_A4  1
     x_R01_T1_A8  cap_T1_A5  1
     x_R01_T1_A8  cap_T1_A6  1
     x_R01_T1_A8  cap_T1_A7  1
     x_R01_T1_A8  cap_T1_A8  1
-    x_R01_T1_B8  Obj       6512.1009056766552
+    x_R01_T1_B8  Obj       6494.300905676655
     x_R01_T1_B8  once_R01  1
     x_R01_T1_B8  slot_T1_B8  1
-    x_R01_T1_B8  seq_R01_R08_t10  1
-    x_R01_T1_B8  seq_R01_R08_t11  1
-    x_R01_T1_B8  seq_R01_R08_t12  1
-    x_R01_T1_B8  seq_R01_R08_t13  1
-    x_R01_T1_B8  seq_R01_R08_t14  1
-    x_R01_T1_B8  seq_R01_R08_t15  1
-    x_R01_T1_B8  seq_R01_R08_t16  1
-    x_R01_T1_B8  seq_R01_R08_t17  1
+    x_R01_T1_B8  seq_R01_R12_t11  1
+    x_R01_T1_B8  seq_R01_R12_t12  1
+    x_R01_T1_B8  seq_R01_R12_t13  1
+    x_R01_T1_B8  seq_R01_R12_t14  1
+    x_R01_T1_B8  seq_R01_R12_t15  1
+    x_R01_T1_B8  seq_R01_R12_t16  1
+    x_R01_T1_B8  seq_R01_R12_t17  1
     x_R01_T1_B8  seq_R02_R01_t5  -1
     x_R01_T1_B8  seq_R02_R01_t6  -1
     x_R01_T1_B8  seq_R02_R01_t7  -1
@@ -455,23 +458,24 @@ COLUMNS
     x_R01_T1_B8  seq_R02_R01_t15  -1
     x_R01_T1_B8  seq_R02_R01_t16  -1
     x_R01_T1_B8  seq_R02_R01_t17  -1
+    x_R01_T1_B8  cap_T1_B2  1
+    x_R01_T1_B8  cap_T1_B3  1
     x_R01_T1_B8  cap_T1_B4  1
     x_R01_T1_B8  cap_T1_B5  1
     x_R01_T1_B8  cap_T1_B6  1
     x_R01_T1_B8  cap_T1_B7  1
     x_R01_T1_B8  cap_T1_B8  1
-    x_R01_T1_A9  Obj       6912.1539001282226
+    x_R01_T1_A9  Obj       6894.3539001282224
     x_R01_T1_A9  once_R01  1
     x_R01_T1_A9  slot_T1_A9  1
-    x_R01_T1_A9  seq_R01_R08_t10  1
-    x_R01_T1_A9  seq_R01_R08_t11  1
-    x_R01_T1_A9  seq_R01_R08_t12  1
-    x_R01_T1_A9  seq_R01_R08_t13  1
-    x_R01_T1_A9  seq_R01_R08_t14  1
-    x_R01_T1_A9  seq_R01_R08_t15  1
-    x_R01_T1_A9  seq_R01_R08_t16  1
-    x_R01_T1_A9  seq_R01_R08_t17  1
-    x_R01_T1_A9  seq_R01_R08_t18  1
+    x_R01_T1_A9  seq_R01_R12_t11  1
+    x_R01_T1_A9  seq_R01_R12_t12  1
+    x_R01_T1_A9  seq_R01_R12_t13  1
+    x_R01_T1_A9  seq_R01_R12_t14  1
+    x_R01_T1_A9  seq_R01_R12_t15  1
+    x_R01_T1_A9  seq_R01_R12_t16  1
+    x_R01_T1_A9  seq_R01_R12_t17  1
+    x_R01_T1_A9  seq_R01_R12_t18  1
     x_R01_T1_A9  seq_R02_R01_t5  -1
     x_R01_T1_A9  seq_R02_R01_t6  -1
     x_R01_T1_A9  seq_R02_R01_t7  -1
@@ -486,26 +490,24 @@ COLUMNS
     x_R01_T1_A9  seq_R02_R01_t16  -1
     x_R01_T1_A9  seq_R02_R01_t17  -1
     x_R01_T1_A9  seq_R02_R01_t18  -1
-    x_R01_T1_A9  cap_T1_A3  1
     x_R01_T1_A9  cap_T1_A4  1
     x_R01_T1_A9  cap_T1_A5  1
     x_R01_T1_A9  cap_T1_A6  1
     x_R01_T1_A9  cap_T1_A7  1
     x_R01_T1_A9  cap_T1_A8  1
     x_R01_T1_A9  cap_T1_A9  1
-    x_R01_T1_B9  Obj       7312.206894579791
+    x_R01_T1_B9  Obj       7294.4068945797908
     x_R01_T1_B9  once_R01  1
     x_R01_T1_B9  slot_T1_B9  1
-    x_R01_T1_B9  seq_R01_R08_t10  1
-    x_R01_T1_B9  seq_R01_R08_t11  1
-    x_R01_T1_B9  seq_R01_R08_t12  1
-    x_R01_T1_B9  seq_R01_R08_t13  1
-    x_R01_T1_B9  seq_R01_R08_t14  1
-    x_R01_T1_B9  seq_R01_R08_t15  1
-    x_R01_T1_B9  seq_R01_R08_t16  1
-    x_R01_T1_B9  seq_R01_R08_t17  1
-    x_R01_T1_B9  seq_R01_R08_t18  1
-    x_R01_T1_B9  seq_R01_R08_t19  1
+    x_R01_T1_B9  seq_R01_R12_t11  1
+    x_R01_T1_B9  seq_R01_R12_t12  1
+    x_R01_T1_B9  seq_R01_R12_t13  1
+    x_R01_T1_B9  seq_R01_R12_t14  1
+    x_R01_T1_B9  seq_R01_R12_t15  1
+    x_R01_T1_B9  seq_R01_R12_t16  1
+    x_R01_T1_B9  seq_R01_R12_t17  1
+    x_R01_T1_B9  seq_R01_R12_t18  1
+    x_R01_T1_B9  seq_R01_R12_t19  1
     x_R01_T1_B9  seq_R02_R01_t5  -1
     x_R01_T1_B9  seq_R02_R01_t6  -1
     x_R01_T1_B9  seq_R02_R01_t7  -1
@@ -521,26 +523,27 @@ COLUMNS
     x_R01_T1_B9  seq_R02_R01_t17  -1
     x_R01_T1_B9  seq_R02_R01_t18  -1
     x_R01_T1_B9  seq_R02_R01_t19  -1
+    x_R01_T1_B9  cap_T1_B2  1
+    x_R01_T1_B9  cap_T1_B3  1
     x_R01_T1_B9  cap_T1_B4  1
     x_R01_T1_B9  cap_T1_B5  1
     x_R01_T1_B9  cap_T1_B6  1
     x_R01_T1_B9  cap_T1_B7  1
     x_R01_T1_B9  cap_T1_B8  1
     x_R01_T1_B9  cap_T1_B9  1
-    x_R01_T1_A10  Obj       7712.2598890313584
+    x_R01_T1_A10  Obj       7694.4598890313582
     x_R01_T1_A10  once_R01  1
     x_R01_T1_A10  slot_T1_A10  1
-    x_R01_T1_A10  seq_R01_R08_t10  1
-    x_R01_T1_A10  seq_R01_R08_t11  1
-    x_R01_T1_A10  seq_R01_R08_t12  1
-    x_R01_T1_A10  seq_R01_R08_t13  1
-    x_R01_T1_A10  seq_R01_R08_t14  1
-    x_R01_T1_A10  seq_R01_R08_t15  1
-    x_R01_T1_A10  seq_R01_R08_t16  1
-    x_R01_T1_A10  seq_R01_R08_t17  1
-    x_R01_T1_A10  seq_R01_R08_t18  1
-    x_R01_T1_A10  seq_R01_R08_t19  1
-    x_R01_T1_A10  seq_R01_R08_t20  1
+    x_R01_T1_A10  seq_R01_R12_t11  1
+    x_R01_T1_A10  seq_R01_R12_t12  1
+    x_R01_T1_A10  seq_R01_R12_t13  1
+    x_R01_T1_A10  seq_R01_R12_t14  1
+    x_R01_T1_A10  seq_R01_R12_t15  1
+    x_R01_T1_A10  seq_R01_R12_t16  1
+    x_R01_T1_A10  seq_R01_R12_t17  1
+    x_R01_T1_A10  seq_R01_R12_t18  1
+    x_R01_T1_A10  seq_R01_R12_t19  1
+    x_R01_T1_A10  seq_R01_R12_t20  1
     x_R01_T1_A10  seq_R02_R01_t5  -1
     x_R01_T1_A10  seq_R02_R01_t6  -1
     x_R01_T1_A10  seq_R02_R01_t7  -1
@@ -557,7 +560,6 @@ COLUMNS
     x_R01_T1_A10  seq_R02_R01_t18  -1
     x_R01_T1_A10  seq_R02_R01_t19  -1
     x_R01_T1_A10  seq_R02_R01_t20  -1
-    x_R01_T1_A10  cap_T1_A3  1
     x_R01_T1_A10  cap_T1_A4  1
     x_R01_T1_A10  cap_T1_A5  1
     x_R01_T1_A10  cap_T1_A6  1
@@ -565,21 +567,20 @@ COLUMNS
     x_R01_T1_A10  cap_T1_A8  1
     x_R01_T1_A10  cap_T1_A9  1
     x_R01_T1_A10  cap_T1_A10  1
-    x_R01_T1_B10  Obj       8112.3128834829267
+    x_R01_T1_B10  Obj       8094.5128834829266
     x_R01_T1_B10  once_R01  1
     x_R01_T1_B10  slot_T1_B10  1
-    x_R01_T1_B10  seq_R01_R08_t10  1
-    x_R01_T1_B10  seq_R01_R08_t11  1
-    x_R01_T1_B10  seq_R01_R08_t12  1
-    x_R01_T1_B10  seq_R01_R08_t13  1
-    x_R01_T1_B10  seq_R01_R08_t14  1
-    x_R01_T1_B10  seq_R01_R08_t15  1
-    x_R01_T1_B10  seq_R01_R08_t16  1
-    x_R01_T1_B10  seq_R01_R08_t17  1
-    x_R01_T1_B10  seq_R01_R08_t18  1
-    x_R01_T1_B10  seq_R01_R08_t19  1
-    x_R01_T1_B10  seq_R01_R08_t20  1
-    x_R01_T1_B10  seq_R01_R08_t21  1
+    x_R01_T1_B10  seq_R01_R12_t11  1
+    x_R01_T1_B10  seq_R01_R12_t12  1
+    x_R01_T1_B10  seq_R01_R12_t13  1
+    x_R01_T1_B10  seq_R01_R12_t14  1
+    x_R01_T1_B10  seq_R01_R12_t15  1
+    x_R01_T1_B10  seq_R01_R12_t16  1
+    x_R01_T1_B10  seq_R01_R12_t17  1
+    x_R01_T1_B10  seq_R01_R12_t18  1
+    x_R01_T1_B10  seq_R01_R12_t19  1
+    x_R01_T1_B10  seq_R01_R12_t20  1
+    x_R01_T1_B10  seq_R01_R12_t21  1
     x_R01_T1_B10  seq_R02_R01_t5  -1
     x_R01_T1_B10  seq_R02_R01_t6  -1
     x_R01_T1_B10  seq_R02_R01_t7  -1
@@ -597,6 +598,8 @@ COLUMNS
     x_R01_T1_B10  seq_R02_R01_t19  -1
     x_R01_T1_B10  seq_R02_R01_t20  -1
     x_R01_T1_B10  seq_R02_R01_t21  -1
+    x_R01_T1_B10  cap_T1_B2  1
+    x_R01_T1_B10  cap_T1_B3  1
     x_R01_T1_B10  cap_T1_B4  1
     x_R01_T1_B10  cap_T1_B5  1
     x_R01_T1_B10  cap_T1_B6  1
@@ -604,22 +607,21 @@ COLUMNS
     x_R01_T1_B10  cap_T1_B8  1
     x_R01_T1_B10  cap_T1_B9  1
     x_R01_T1_B10  cap_T1_B10  1
-    x_R01_T1_A11  Obj       8512.3658779344951
+    x_R01_T1_A11  Obj       8494.565877934494
     x_R01_T1_A11  once_R01  1
     x_R01_T1_A11  slot_T1_A11  1
-    x_R01_T1_A11  seq_R01_R08_t10  1
-    x_R01_T1_A11  seq_R01_R08_t11  1
-    x_R01_T1_A11  seq_R01_R08_t12  1
-    x_R01_T1_A11  seq_R01_R08_t13  1
-    x_R01_T1_A11  seq_R01_R08_t14  1
-    x_R01_T1_A11  seq_R01_R08_t15  1
-    x_R01_T1_A11  seq_R01_R08_t16  1
-    x_R01_T1_A11  seq_R01_R08_t17  1
-    x_R01_T1_A11  seq_R01_R08_t18  1
-    x_R01_T1_A11  seq_R01_R08_t19  1
-    x_R01_T1_A11  seq_R01_R08_t20  1
-    x_R01_T1_A11  seq_R01_R08_t21  1
-    x_R01_T1_A11  seq_R01_R08_t22  1
+    x_R01_T1_A11  seq_R01_R12_t11  1
+    x_R01_T1_A11  seq_R01_R12_t12  1
+    x_R01_T1_A11  seq_R01_R12_t13  1
+    x_R01_T1_A11  seq_R01_R12_t14  1
+    x_R01_T1_A11  seq_R01_R12_t15  1
+    x_R01_T1_A11  seq_R01_R12_t16  1
+    x_R01_T1_A11  seq_R01_R12_t17  1
+    x_R01_T1_A11  seq_R01_R12_t18  1
+    x_R01_T1_A11  seq_R01_R12_t19  1
+    x_R01_T1_A11  seq_R01_R12_t20  1
+    x_R01_T1_A11  seq_R01_R12_t21  1
+    x_R01_T1_A11  seq_R01_R12_t22  1
     x_R01_T1_A11  seq_R02_R01_t5  -1
     x_R01_T1_A11  seq_R02_R01_t6  -1
     x_R01_T1_A11  seq_R02_R01_t7  -1
@@ -637,7 +639,7 @@ COLUMNS
     x_R01_T1_A11  seq_R02_R01_t19  -1
     x_R01_T1_A11  seq_R02_R01_t20  -1
     x_R01_T1_A11  seq_R02_R01_t21  -1
-    x_R01_T1_A11  cap_T1_A3  1
+    x_R01_T1_A11  seq_R02_R01_t22  -1
     x_R01_T1_A11  cap_T1_A4  1
     x_R01_T1_A11  cap_T1_A5  1
     x_R01_T1_A11  cap_T1_A6  1
@@ -646,23 +648,22 @@ COLUMNS
     x_R01_T1_A11  cap_T1_A9  1
     x_R01_T1_A11  cap_T1_A10  1
     x_R01_T1_A11  cap_T1_A11  1
-    x_R01_T1_B11  Obj       8912.4188723860625
+    x_R01_T1_B11  Obj       8894.6188723860614
     x_R01_T1_B11  once_R01  1
     x_R01_T1_B11  slot_T1_B11  1
-    x_R01_T1_B11  seq_R01_R08_t10  1
-    x_R01_T1_B11  seq_R01_R08_t11  1
-    x_R01_T1_B11  seq_R01_R08_t12  1
-    x_R01_T1_B11  seq_R01_R08_t13  1
-    x_R01_T1_B11  seq_R01_R08_t14  1
-    x_R01_T1_B11  seq_R01_R08_t15  1
-    x_R01_T1_B11  seq_R01_R08_t16  1
-    x_R01_T1_B11  seq_R01_R08_t17  1
-    x_R01_T1_B11  seq_R01_R08_t18  1
-    x_R01_T1_B11  seq_R01_R08_t19  1
-    x_R01_T1_B11  seq_R01_R08_t20  1
-    x_R01_T1_B11  seq_R01_R08_t21  1
-    x_R01_T1_B11  seq_R01_R08_t22  1
-    x_R01_T1_B11  seq_R01_R08_t23  1
+    x_R01_T1_B11  seq_R01_R12_t11  1
+    x_R01_T1_B11  seq_R01_R12_t12  1
+    x_R01_T1_B11  seq_R01_R12_t13  1
+    x_R01_T1_B11  seq_R01_R12_t14  1
+    x_R01_T1_B11  seq_R01_R12_t15  1
+    x_R01_T1_B11  seq_R01_R12_t16  1
+    x_R01_T1_B11  seq_R01_R12_t17  1
+    x_R01_T1_B11  seq_R01_R12_t18  1
+    x_R01_T1_B11  seq_R01_R12_t19  1
+    x_R01_T1_B11  seq_R01_R12_t20  1
+    x_R01_T1_B11  seq_R01_R12_t21  1
+    x_R01_T1_B11  seq_R01_R12_t22  1
+    x_R01_T1_B11  seq_R01_R12_t23  1
     x_R01_T1_B11  seq_R02_R01_t5  -1
     x_R01_T1_B11  seq_R02_R01_t6  -1
     x_R01_T1_B11  seq_R02_R01_t7  -1
@@ -680,6 +681,10 @@ COLUMNS
     x_R01_T1_B11  seq_R02_R01_t19  -1
     x_R01_T1_B11  seq_R02_R01_t20  -1
     x_R01_T1_B11  seq_R02_R01_t21  -1
+    x_R01_T1_B11  seq_R02_R01_t22  -1
+    x_R01_T1_B11  seq_R02_R01_t23  -1
+    x_R01_T1_B11  cap_T1_B2  1
+    x_R01_T1_B11  cap_T1_B3  1
     x_R01_T1_B11  cap_T1_B4  1
     x_R01_T1_B11  cap_T1_B5  1
     x_R01_T1_B11  cap_T1_B6  1
@@ -688,24 +693,23 @@ COLUMNS
     x_R01_T1_B11  cap_T1_B9  1
     x_R01_T1_B11  cap_T1_B10  1
     x_R01_T1_B11  cap_T1_B11  1
-    x_R01_T1_A12  Obj       9312.4718668376318
+    x_R01_T1_A12  Obj       9294.6718668376307
     x_R01_T1_A12  once_R01  1
     x_R01_T1_A12  slot_T1_A12  1
-    x_R01_T1_A12  seq_R01_R08_t10  1
-    x_R01_T1_A12  seq_R01_R08_t11  1
-    x_R01_T1_A12  seq_R01_R08_t12  1
-    x_R01_T1_A12  seq_R01_R08_t13  1
-    x_R01_T1_A12  seq_R01_R08_t14  1
-    x_R01_T1_A12  seq_R01_R08_t15  1
-    x_R01_T1_A12  seq_R01_R08_t16  1
-    x_R01_T1_A12  seq_R01_R08_t17  1
-    x_R01_T1_A12  seq_R01_R08_t18  1
-    x_R01_T1_A12  seq_R01_R08_t19  1
-    x_R01_T1_A12  seq_R01_R08_t20  1
-    x_R01_T1_A12  seq_R01_R08_t21  1
-    x_R01_T1_A12  seq_R01_R08_t22  1
-    x_R01_T1_A12  seq_R01_R08_t23  1
-    x_R01_T1_A12  seq_R01_R08_t24  1
+    x_R01_T1_A12  seq_R01_R12_t11  1
+    x_R01_T1_A12  seq_R01_R12_t12  1
+    x_R01_T1_A12  seq_R01_R12_t13  1
+    x_R01_T1_A12  seq_R01_R12_t14  1
+    x_R01_T1_A12  seq_R01_R12_t15  1
+    x_R01_T1_A12  seq_R01_R12_t16  1
+    x_R01_T1_A12  seq_R01_R12_t17  1
+    x_R01_T1_A12  seq_R01_R12_t18  1
+    x_R01_T1_A12  seq_R01_R12_t19  1
+    x_R01_T1_A12  seq_R01_R12_t20  1
+    x_R01_T1_A12  seq_R01_R12_t21  1
+    x_R01_T1_A12  seq_R01_R12_t22  1
+    x_R01_T1_A12  seq_R01_R12_t23  1
+    x_R01_T1_A12  seq_R01_R12_t24  1
     x_R01_T1_A12  seq_R02_R01_t5  -1
     x_R01_T1_A12  seq_R02_R01_t6  -1
     x_R01_T1_A12  seq_R02_R01_t7  -1
@@ -723,7 +727,9 @@ COLUMNS
     x_R01_T1_A12  seq_R02_R01_t19  -1
     x_R01_T1_A12  seq_R02_R01_t20  -1
     x_R01_T1_A12  seq_R02_R01_t21  -1
-    x_R01_T1_A12  cap_T1_A3  1
+    x_R01_T1_A12  seq_R02_R01_t22  -1
+    x_R01_T1_A12  seq_R02_R01_t23  -1
+    x_R01_T1_A12  seq_R02_R01_t24  -1
     x_R01_T1_A12  cap_T1_A4  1
     x_R01_T1_A12  cap_T1_A5  1
     x_R01_T1_A12  cap_T1_A6  1
@@ -733,45 +739,257 @@ COLUMNS
     x_R01_T1_A12  cap_T1_A10  1
     x_R01_T1_A12  cap_T1_A11  1
     x_R01_T1_A12  cap_T1_A12  1
-    x_R02_T1_A2  Obj       1311.4119778062718
-    x_R02_T1_A2  once_R02  1
-    x_R02_T1_A2  slot_T1_A2  1
-    x_R02_T1_B2  Obj       1711.4649722578397
+    x_R01_T1_B12  Obj       9694.7248612891981
+    x_R01_T1_B12  once_R01  1
+    x_R01_T1_B12  slot_T1_B12  1
+    x_R01_T1_B12  seq_R01_R12_t11  1
+    x_R01_T1_B12  seq_R01_R12_t12  1
+    x_R01_T1_B12  seq_R01_R12_t13  1
+    x_R01_T1_B12  seq_R01_R12_t14  1
+    x_R01_T1_B12  seq_R01_R12_t15  1
+    x_R01_T1_B12  seq_R01_R12_t16  1
+    x_R01_T1_B12  seq_R01_R12_t17  1
+    x_R01_T1_B12  seq_R01_R12_t18  1
+    x_R01_T1_B12  seq_R01_R12_t19  1
+    x_R01_T1_B12  seq_R01_R12_t20  1
+    x_R01_T1_B12  seq_R01_R12_t21  1
+    x_R01_T1_B12  seq_R01_R12_t22  1
+    x_R01_T1_B12  seq_R01_R12_t23  1
+    x_R01_T1_B12  seq_R01_R12_t24  1
+    x_R01_T1_B12  seq_R01_R12_t25  1
+    x_R01_T1_B12  seq_R02_R01_t5  -1
+    x_R01_T1_B12  seq_R02_R01_t6  -1
+    x_R01_T1_B12  seq_R02_R01_t7  -1
+    x_R01_T1_B12  seq_R02_R01_t8  -1
+    x_R01_T1_B12  seq_R02_R01_t9  -1
+    x_R01_T1_B12  seq_R02_R01_t10  -1
+    x_R01_T1_B12  seq_R02_R01_t11  -1
+    x_R01_T1_B12  seq_R02_R01_t12  -1
+    x_R01_T1_B12  seq_R02_R01_t13  -1
+    x_R01_T1_B12  seq_R02_R01_t14  -1
+    x_R01_T1_B12  seq_R02_R01_t15  -1
+    x_R01_T1_B12  seq_R02_R01_t16  -1
+    x_R01_T1_B12  seq_R02_R01_t17  -1
+    x_R01_T1_B12  seq_R02_R01_t18  -1
+    x_R01_T1_B12  seq_R02_R01_t19  -1
+    x_R01_T1_B12  seq_R02_R01_t20  -1
+    x_R01_T1_B12  seq_R02_R01_t21  -1
+    x_R01_T1_B12  seq_R02_R01_t22  -1
+    x_R01_T1_B12  seq_R02_R01_t23  -1
+    x_R01_T1_B12  seq_R02_R01_t24  -1
+    x_R01_T1_B12  seq_R02_R01_t25  -1
+    x_R01_T1_B12  cap_T1_B2  1
+    x_R01_T1_B12  cap_T1_B3  1
+    x_R01_T1_B12  cap_T1_B4  1
+    x_R01_T1_B12  cap_T1_B5  1
+    x_R01_T1_B12  cap_T1_B6  1
+    x_R01_T1_B12  cap_T1_B7  1
+    x_R01_T1_B12  cap_T1_B8  1
+    x_R01_T1_B12  cap_T1_B9  1
+    x_R01_T1_B12  cap_T1_B10  1
+    x_R01_T1_B12  cap_T1_B11  1
+    x_R01_T1_B12  cap_T1_B12  1
+    x_R01_T1_A13  Obj       10094.777855740766
+    x_R01_T1_A13  once_R01  1
+    x_R01_T1_A13  slot_T1_A13  1
+    x_R01_T1_A13  seq_R01_R12_t11  1
+    x_R01_T1_A13  seq_R01_R12_t12  1
+    x_R01_T1_A13  seq_R01_R12_t13  1
+    x_R01_T1_A13  seq_R01_R12_t14  1
+    x_R01_T1_A13  seq_R01_R12_t15  1
+    x_R01_T1_A13  seq_R01_R12_t16  1
+    x_R01_T1_A13  seq_R01_R12_t17  1
+    x_R01_T1_A13  seq_R01_R12_t18  1
+    x_R01_T1_A13  seq_R01_R12_t19  1
+    x_R01_T1_A13  seq_R01_R12_t20  1
+    x_R01_T1_A13  seq_R01_R12_t21  1
+    x_R01_T1_A13  seq_R01_R12_t22  1
+    x_R01_T1_A13  seq_R01_R12_t23  1
+    x_R01_T1_A13  seq_R01_R12_t24  1
+    x_R01_T1_A13  seq_R01_R12_t25  1
+    x_R01_T1_A13  seq_R01_R12_t26  1
+    x_R01_T1_A13  seq_R02_R01_t5  -1
+    x_R01_T1_A13  seq_R02_R01_t6  -1
+    x_R01_T1_A13  seq_R02_R01_t7  -1
+    x_R01_T1_A13  seq_R02_R01_t8  -1
+    x_R01_T1_A13  seq_R02_R01_t9  -1
+    x_R01_T1_A13  seq_R02_R01_t10  -1
+    x_R01_T1_A13  seq_R02_R01_t11  -1
+    x_R01_T1_A13  seq_R02_R01_t12  -1
+    x_R01_T1_A13  seq_R02_R01_t13  -1
+    x_R01_T1_A13  seq_R02_R01_t14  -1
+    x_R01_T1_A13  seq_R02_R01_t15  -1
+    x_R01_T1_A13  seq_R02_R01_t16  -1
+    x_R01_T1_A13  seq_R02_R01_t17  -1
+    x_R01_T1_A13  seq_R02_R01_t18  -1
+    x_R01_T1_A13  seq_R02_R01_t19  -1
+    x_R01_T1_A13  seq_R02_R01_t20  -1
+    x_R01_T1_A13  seq_R02_R01_t21  -1
+    x_R01_T1_A13  seq_R02_R01_t22  -1
+    x_R01_T1_A13  seq_R02_R01_t23  -1
+    x_R01_T1_A13  seq_R02_R01_t24  -1
+    x_R01_T1_A13  seq_R02_R01_t25  -1
+    x_R01_T1_A13  seq_R02_R01_t26  -1
+    x_R01_T1_A13  cap_T1_A4  1
+    x_R01_T1_A13  cap_T1_A5  1
+    x_R01_T1_A13  cap_T1_A6  1
+    x_R01_T1_A13  cap_T1_A7  1
+    x_R01_T1_A13  cap_T1_A8  1
+    x_R01_T1_A13  cap_T1_A9  1
+    x_R01_T1_A13  cap_T1_A10  1
+    x_R01_T1_A13  cap_T1_A11  1
+    x_R01_T1_A13  cap_T1_A12  1
+    x_R01_T1_B13  Obj       10494.830850192333
+    x_R01_T1_B13  once_R01  1
+    x_R01_T1_B13  slot_T1_B13  1
+    x_R01_T1_B13  seq_R01_R12_t11  1
+    x_R01_T1_B13  seq_R01_R12_t12  1
+    x_R01_T1_B13  seq_R01_R12_t13  1
+    x_R01_T1_B13  seq_R01_R12_t14  1
+    x_R01_T1_B13  seq_R01_R12_t15  1
+    x_R01_T1_B13  seq_R01_R12_t16  1
+    x_R01_T1_B13  seq_R01_R12_t17  1
+    x_R01_T1_B13  seq_R01_R12_t18  1
+    x_R01_T1_B13  seq_R01_R12_t19  1
+    x_R01_T1_B13  seq_R01_R12_t20  1
+    x_R01_T1_B13  seq_R01_R12_t21  1
+    x_R01_T1_B13  seq_R01_R12_t22  1
+    x_R01_T1_B13  seq_R01_R12_t23  1
+    x_R01_T1_B13  seq_R01_R12_t24  1
+    x_R01_T1_B13  seq_R01_R12_t25  1
+    x_R01_T1_B13  seq_R01_R12_t26  1
+    x_R01_T1_B13  seq_R01_R12_t27  1
+    x_R01_T1_B13  seq_R02_R01_t5  -1
+    x_R01_T1_B13  seq_R02_R01_t6  -1
+    x_R01_T1_B13  seq_R02_R01_t7  -1
+    x_R01_T1_B13  seq_R02_R01_t8  -1
+    x_R01_T1_B13  seq_R02_R01_t9  -1
+    x_R01_T1_B13  seq_R02_R01_t10  -1
+    x_R01_T1_B13  seq_R02_R01_t11  -1
+    x_R01_T1_B13  seq_R02_R01_t12  -1
+    x_R01_T1_B13  seq_R02_R01_t13  -1
+    x_R01_T1_B13  seq_R02_R01_t14  -1
+    x_R01_T1_B13  seq_R02_R01_t15  -1
+    x_R01_T1_B13  seq_R02_R01_t16  -1
+    x_R01_T1_B13  seq_R02_R01_t17  -1
+    x_R01_T1_B13  seq_R02_R01_t18  -1
+    x_R01_T1_B13  seq_R02_R01_t19  -1
+    x_R01_T1_B13  seq_R02_R01_t20  -1
+    x_R01_T1_B13  seq_R02_R01_t21  -1
+    x_R01_T1_B13  seq_R02_R01_t22  -1
+    x_R01_T1_B13  seq_R02_R01_t23  -1
+    x_R01_T1_B13  seq_R02_R01_t24  -1
+    x_R01_T1_B13  seq_R02_R01_t25  -1
+    x_R01_T1_B13  seq_R02_R01_t26  -1
+    x_R01_T1_B13  seq_R02_R01_t27  -1
+    x_R01_T1_B13  cap_T1_B2  1
+    x_R01_T1_B13  cap_T1_B3  1
+    x_R01_T1_B13  cap_T1_B4  1
+    x_R01_T1_B13  cap_T1_B5  1
+    x_R01_T1_B13  cap_T1_B6  1
+    x_R01_T1_B13  cap_T1_B7  1
+    x_R01_T1_B13  cap_T1_B8  1
+    x_R01_T1_B13  cap_T1_B9  1
+    x_R01_T1_B13  cap_T1_B10  1
+    x_R01_T1_B13  cap_T1_B11  1
+    x_R01_T1_B13  cap_T1_B12  1
+    x_R01_T1_A14  Obj       10894.883844643902
+    x_R01_T1_A14  once_R01  1
+    x_R01_T1_A14  slot_T1_A14  1
+    x_R01_T1_A14  seq_R01_R12_t11  1
+    x_R01_T1_A14  seq_R01_R12_t12  1
+    x_R01_T1_A14  seq_R01_R12_t13  1
+    x_R01_T1_A14  seq_R01_R12_t14  1
+    x_R01_T1_A14  seq_R01_R12_t15  1
+    x_R01_T1_A14  seq_R01_R12_t16  1
+    x_R01_T1_A14  seq_R01_R12_t17  1
+    x_R01_T1_A14  seq_R01_R12_t18  1
+    x_R01_T1_A14  seq_R01_R12_t19  1
+    x_R01_T1_A14  seq_R01_R12_t20  1
+    x_R01_T1_A14  seq_R01_R12_t21  1
+    x_R01_T1_A14  seq_R01_R12_t22  1
+    x_R01_T1_A14  seq_R01_R12_t23  1
+    x_R01_T1_A14  seq_R01_R12_t24  1
+    x_R01_T1_A14  seq_R01_R12_t25  1
+    x_R01_T1_A14  seq_R01_R12_t26  1
+    x_R01_T1_A14  seq_R01_R12_t27  1
+    x_R01_T1_A14  seq_R01_R12_t28  1
+    x_R01_T1_A14  seq_R02_R01_t5  -1
+    x_R01_T1_A14  seq_R02_R01_t6  -1
+    x_R01_T1_A14  seq_R02_R01_t7  -1
+    x_R01_T1_A14  seq_R02_R01_t8  -1
+    x_R01_T1_A14  seq_R02_R01_t9  -1
+    x_R01_T1_A14  seq_R02_R01_t10  -1
+    x_R01_T1_A14  seq_R02_R01_t11  -1
+    x_R01_T1_A14  seq_R02_R01_t12  -1
+    x_R01_T1_A14  seq_R02_R01_t13  -1
+    x_R01_T1_A14  seq_R02_R01_t14  -1
+    x_R01_T1_A14  seq_R02_R01_t15  -1
+    x_R01_T1_A14  seq_R02_R01_t16  -1
+    x_R01_T1_A14  seq_R02_R01_t17  -1
+    x_R01_T1_A14  seq_R02_R01_t18  -1
+    x_R01_T1_A14  seq_R02_R01_t19  -1
+    x_R01_T1_A14  seq_R02_R01_t20  -1
+    x_R01_T1_A14  seq_R02_R01_t21  -1
+    x_R01_T1_A14  seq_R02_R01_t22  -1
+    x_R01_T1_A14  seq_R02_R01_t23  -1
+    x_R01_T1_A14  seq_R02_R01_t24  -1
+    x_R01_T1_A14  seq_R02_R01_t25  -1
+    x_R01_T1_A14  seq_R02_R01_t26  -1
+    x_R01_T1_A14  seq_R02_R01_t27  -1
+    x_R01_T1_A14  cap_T1_A4  1
+    x_R01_T1_A14  cap_T1_A5  1
+    x_R01_T1_A14  cap_T1_A6  1
+    x_R01_T1_A14  cap_T1_A7  1
+    x_R01_T1_A14  cap_T1_A8  1
+    x_R01_T1_A14  cap_T1_A9  1
+    x_R01_T1_A14  cap_T1_A10  1
+    x_R01_T1_A14  cap_T1_A11  1
+    x_R01_T1_A14  cap_T1_A12  1
+    x_R02_T1_B1  Obj       893.55898335470386
+    x_R02_T1_B1  once_R02  1
+    x_R02_T1_B1  slot_T1_B1  1
+    x_R02_T1_B2  Obj       1693.6649722578395
     x_R02_T1_B2  once_R02  1
     x_R02_T1_B2  slot_T1_B2  1
     x_R02_T1_B2  seq_R02_R01_t5  1
-    x_R02_T1_B2  seq_R07_R02_t5  -1
-    x_R02_T1_A3  Obj       2111.5179667094076
+    x_R02_T1_B2  seq_R03_R02_t4  -1
+    x_R02_T1_B2  seq_R03_R02_t5  -1
+    x_R02_T1_B2  cap_T1_B2  1
+    x_R02_T1_A3  Obj       2093.7179667094078
     x_R02_T1_A3  once_R02  1
     x_R02_T1_A3  slot_T1_A3  1
     x_R02_T1_A3  seq_R02_R01_t5  1
     x_R02_T1_A3  seq_R02_R01_t6  1
-    x_R02_T1_A3  seq_R07_R02_t5  -1
-    x_R02_T1_A3  seq_R07_R02_t6  -1
-    x_R02_T1_A3  cap_T1_A3  1
-    x_R02_T1_B3  Obj       2511.5709611609755
+    x_R02_T1_A3  seq_R03_R02_t4  -1
+    x_R02_T1_A3  seq_R03_R02_t5  -1
+    x_R02_T1_A3  seq_R03_R02_t6  -1
+    x_R02_T1_B3  Obj       2493.7709611609757
     x_R02_T1_B3  once_R02  1
     x_R02_T1_B3  slot_T1_B3  1
     x_R02_T1_B3  seq_R02_R01_t5  1
     x_R02_T1_B3  seq_R02_R01_t6  1
     x_R02_T1_B3  seq_R02_R01_t7  1
-    x_R02_T1_B3  seq_R07_R02_t5  -1
-    x_R02_T1_B3  seq_R07_R02_t6  -1
-    x_R02_T1_B3  seq_R07_R02_t7  -1
-    x_R02_T1_A4  Obj       2911.6239556125433
+    x_R02_T1_B3  seq_R03_R02_t4  -1
+    x_R02_T1_B3  seq_R03_R02_t5  -1
+    x_R02_T1_B3  seq_R03_R02_t6  -1
+    x_R02_T1_B3  seq_R03_R02_t7  -1
+    x_R02_T1_B3  cap_T1_B2  1
+    x_R02_T1_B3  cap_T1_B3  1
+    x_R02_T1_A4  Obj       2893.8239556125436
     x_R02_T1_A4  once_R02  1
     x_R02_T1_A4  slot_T1_A4  1
     x_R02_T1_A4  seq_R02_R01_t5  1
     x_R02_T1_A4  seq_R02_R01_t6  1
     x_R02_T1_A4  seq_R02_R01_t7  1
     x_R02_T1_A4  seq_R02_R01_t8  1
-    x_R02_T1_A4  seq_R07_R02_t5  -1
-    x_R02_T1_A4  seq_R07_R02_t6  -1
-    x_R02_T1_A4  seq_R07_R02_t7  -1
-    x_R02_T1_A4  seq_R07_R02_t8  -1
-    x_R02_T1_A4  cap_T1_A3  1
+    x_R02_T1_A4  seq_R03_R02_t4  -1
+    x_R02_T1_A4  seq_R03_R02_t5  -1
+    x_R02_T1_A4  seq_R03_R02_t6  -1
+    x_R02_T1_A4  seq_R03_R02_t7  -1
+    x_R02_T1_A4  seq_R03_R02_t8  -1
     x_R02_T1_A4  cap_T1_A4  1
-    x_R02_T1_B4  Obj       3311.6769500641112
+    x_R02_T1_B4  Obj       3293.8769500641115
     x_R02_T1_B4  once_R02  1
     x_R02_T1_B4  slot_T1_B4  1
     x_R02_T1_B4  seq_R02_R01_t5  1
@@ -779,13 +997,16 @@ COLUMNS
     x_R02_T1_B4  seq_R02_R01_t7  1
     x_R02_T1_B4  seq_R02_R01_t8  1
     x_R02_T1_B4  seq_R02_R01_t9  1
-    x_R02_T1_B4  seq_R07_R02_t5  -1
-    x_R02_T1_B4  seq_R07_R02_t6  -1
-    x_R02_T1_B4  seq_R07_R02_t7  -1
-    x_R02_T1_B4  seq_R07_R02_t8  -1
-    x_R02_T1_B4  seq_R07_R02_t9  -1
+    x_R02_T1_B4  seq_R03_R02_t4  -1
+    x_R02_T1_B4  seq_R03_R02_t5  -1
+    x_R02_T1_B4  seq_R03_R02_t6  -1
+    x_R02_T1_B4  seq_R03_R02_t7  -1
+    x_R02_T1_B4  seq_R03_R02_t8  -1
+    x_R02_T1_B4  seq_R03_R02_t9  -1
+    x_R02_T1_B4  cap_T1_B2  1
+    x_R02_T1_B4  cap_T1_B3  1
     x_R02_T1_B4  cap_T1_B4  1
-    x_R02_T1_A5  Obj       3711.7299445156791
+    x_R02_T1_A5  Obj       3693.9299445156794
     x_R02_T1_A5  once_R02  1
     x_R02_T1_A5  slot_T1_A5  1
     x_R02_T1_A5  seq_R02_R01_t5  1
@@ -794,16 +1015,16 @@ COLUMNS
     x_R02_T1_A5  seq_R02_R01_t8  1
     x_R02_T1_A5  seq_R02_R01_t9  1
     x_R02_T1_A5  seq_R02_R01_t10  1
-    x_R02_T1_A5  seq_R07_R02_t5  -1
-    x_R02_T1_A5  seq_R07_R02_t6  -1
-    x_R02_T1_A5  seq_R07_R02_t7  -1
-    x_R02_T1_A5  seq_R07_R02_t8  -1
-    x_R02_T1_A5  seq_R07_R02_t9  -1
-    x_R02_T1_A5  seq_R07_R02_t10  -1
-    x_R02_T1_A5  cap_T1_A3  1
+    x_R02_T1_A5  seq_R03_R02_t4  -1
+    x_R02_T1_A5  seq_R03_R02_t5  -1
+    x_R02_T1_A5  seq_R03_R02_t6  -1
+    x_R02_T1_A5  seq_R03_R02_t7  -1
+    x_R02_T1_A5  seq_R03_R02_t8  -1
+    x_R02_T1_A5  seq_R03_R02_t9  -1
+    x_R02_T1_A5  seq_R03_R02_t10  -1
     x_R02_T1_A5  cap_T1_A4  1
     x_R02_T1_A5  cap_T1_A5  1
-    x_R02_T1_B5  Obj       4111.782938967247
+    x_R02_T1_B5  Obj       4093.9829389672473
     x_R02_T1_B5  once_R02  1
     x_R02_T1_B5  slot_T1_B5  1
     x_R02_T1_B5  seq_R02_R01_t5  1
@@ -813,16 +1034,19 @@ COLUMNS
     x_R02_T1_B5  seq_R02_R01_t9  1
     x_R02_T1_B5  seq_R02_R01_t10  1
     x_R02_T1_B5  seq_R02_R01_t11  1
-    x_R02_T1_B5  seq_R07_R02_t5  -1
-    x_R02_T1_B5  seq_R07_R02_t6  -1
-    x_R02_T1_B5  seq_R07_R02_t7  -1
-    x_R02_T1_B5  seq_R07_R02_t8  -1
-    x_R02_T1_B5  seq_R07_R02_t9  -1
-    x_R02_T1_B5  seq_R07_R02_t10  -1
-    x_R02_T1_B5  seq_R07_R02_t11  -1
+    x_R02_T1_B5  seq_R03_R02_t4  -1
+    x_R02_T1_B5  seq_R03_R02_t5  -1
+    x_R02_T1_B5  seq_R03_R02_t6  -1
+    x_R02_T1_B5  seq_R03_R02_t7  -1
+    x_R02_T1_B5  seq_R03_R02_t8  -1
+    x_R02_T1_B5  seq_R03_R02_t9  -1
+    x_R02_T1_B5  seq_R03_R02_t10  -1
+    x_R02_T1_B5  seq_R03_R02_t11  -1
+    x_R02_T1_B5  cap_T1_B2  1
+    x_R02_T1_B5  cap_T1_B3  1
     x_R02_T1_B5  cap_T1_B4  1
     x_R02_T1_B5  cap_T1_B5  1
-    x_R02_T1_A6  Obj       4511.8359334188153
+    x_R02_T1_A6  Obj       4494.0359334188151
     x_R02_T1_A6  once_R02  1
     x_R02_T1_A6  slot_T1_A6  1
     x_R02_T1_A6  seq_R02_R01_t5  1
@@ -833,19 +1057,19 @@ COLUMNS
     x_R02_T1_A6  seq_R02_R01_t10  1
     x_R02_T1_A6  seq_R02_R01_t11  1
     x_R02_T1_A6  seq_R02_R01_t12  1
-    x_R02_T1_A6  seq_R07_R02_t5  -1
-    x_R02_T1_A6  seq_R07_R02_t6  -1
-    x_R02_T1_A6  seq_R07_R02_t7  -1
-    x_R02_T1_A6  seq_R07_R02_t8  -1
-    x_R02_T1_A6  seq_R07_R02_t9  -1
-    x_R02_T1_A6  seq_R07_R02_t10  -1
-    x_R02_T1_A6  seq_R07_R02_t11  -1
-    x_R02_T1_A6  seq_R07_R02_t12  -1
-    x_R02_T1_A6  cap_T1_A3  1
+    x_R02_T1_A6  seq_R03_R02_t4  -1
+    x_R02_T1_A6  seq_R03_R02_t5  -1
+    x_R02_T1_A6  seq_R03_R02_t6  -1
+    x_R02_T1_A6  seq_R03_R02_t7  -1
+    x_R02_T1_A6  seq_R03_R02_t8  -1
+    x_R02_T1_A6  seq_R03_R02_t9  -1
+    x_R02_T1_A6  seq_R03_R02_t10  -1
+    x_R02_T1_A6  seq_R03_R02_t11  -1
+    x_R02_T1_A6  seq_R03_R02_t12  -1
     x_R02_T1_A6  cap_T1_A4  1
     x_R02_T1_A6  cap_T1_A5  1
     x_R02_T1_A6  cap_T1_A6  1
-    x_R02_T1_B6  Obj       4911.8889278703837
+    x_R02_T1_B6  Obj       4894.0889278703835
     x_R02_T1_B6  once_R02  1
     x_R02_T1_B6  slot_T1_B6  1
     x_R02_T1_B6  seq_R02_R01_t5  1
@@ -857,19 +1081,22 @@ COLUMNS
     x_R02_T1_B6  seq_R02_R01_t11  1
     x_R02_T1_B6  seq_R02_R01_t12  1
     x_R02_T1_B6  seq_R02_R01_t13  1
-    x_R02_T1_B6  seq_R07_R02_t5  -1
-    x_R02_T1_B6  seq_R07_R02_t6  -1
-    x_R02_T1_B6  seq_R07_R02_t7  -1
-    x_R02_T1_B6  seq_R07_R02_t8  -1
-    x_R02_T1_B6  seq_R07_R02_t9  -1
-    x_R02_T1_B6  seq_R07_R02_t10  -1
-    x_R02_T1_B6  seq_R07_R02_t11  -1
-    x_R02_T1_B6  seq_R07_R02_t12  -1
-    x_R02_T1_B6  seq_R07_R02_t13  -1
+    x_R02_T1_B6  seq_R03_R02_t4  -1
+    x_R02_T1_B6  seq_R03_R02_t5  -1
+    x_R02_T1_B6  seq_R03_R02_t6  -1
+    x_R02_T1_B6  seq_R03_R02_t7  -1
+    x_R02_T1_B6  seq_R03_R02_t8  -1
+    x_R02_T1_B6  seq_R03_R02_t9  -1
+    x_R02_T1_B6  seq_R03_R02_t10  -1
+    x_R02_T1_B6  seq_R03_R02_t11  -1
+    x_R02_T1_B6  seq_R03_R02_t12  -1
+    x_R02_T1_B6  seq_R03_R02_t13  -1
+    x_R02_T1_B6  cap_T1_B2  1
+    x_R02_T1_B6  cap_T1_B3  1
     x_R02_T1_B6  cap_T1_B4  1
     x_R02_T1_B6  cap_T1_B5  1
     x_R02_T1_B6  cap_T1_B6  1
-    x_R02_T1_A7  Obj       5311.9419223219511
+    x_R02_T1_A7  Obj       5294.1419223219509
     x_R02_T1_A7  once_R02  1
     x_R02_T1_A7  slot_T1_A7  1
     x_R02_T1_A7  seq_R02_R01_t5  1
@@ -882,22 +1109,22 @@ COLUMNS
     x_R02_T1_A7  seq_R02_R01_t12  1
     x_R02_T1_A7  seq_R02_R01_t13  1
     x_R02_T1_A7  seq_R02_R01_t14  1
-    x_R02_T1_A7  seq_R07_R02_t5  -1
-    x_R02_T1_A7  seq_R07_R02_t6  -1
-    x_R02_T1_A7  seq_R07_R02_t7  -1
-    x_R02_T1_A7  seq_R07_R02_t8  -1
-    x_R02_T1_A7  seq_R07_R02_t9  -1
-    x_R02_T1_A7  seq_R07_R02_t10  -1
-    x_R02_T1_A7  seq_R07_R02_t11  -1
-    x_R02_T1_A7  seq_R07_R02_t12  -1
-    x_R02_T1_A7  seq_R07_R02_t13  -1
-    x_R02_T1_A7  seq_R07_R02_t14  -1
-    x_R02_T1_A7  cap_T1_A3  1
+    x_R02_T1_A7  seq_R03_R02_t4  -1
+    x_R02_T1_A7  seq_R03_R02_t5  -1
+    x_R02_T1_A7  seq_R03_R02_t6  -1
+    x_R02_T1_A7  seq_R03_R02_t7  -1
+    x_R02_T1_A7  seq_R03_R02_t8  -1
+    x_R02_T1_A7  seq_R03_R02_t9  -1
+    x_R02_T1_A7  seq_R03_R02_t10  -1
+    x_R02_T1_A7  seq_R03_R02_t11  -1
+    x_R02_T1_A7  seq_R03_R02_t12  -1
+    x_R02_T1_A7  seq_R03_R02_t13  -1
+    x_R02_T1_A7  seq_R03_R02_t14  -1
     x_R02_T1_A7  cap_T1_A4  1
     x_R02_T1_A7  cap_T1_A5  1
     x_R02_T1_A7  cap_T1_A6  1
     x_R02_T1_A7  cap_T1_A7  1
-    x_R02_T1_B7  Obj       5711.9949167735194
+    x_R02_T1_B7  Obj       5694.1949167735193
     x_R02_T1_B7  once_R02  1
     x_R02_T1_B7  slot_T1_B7  1
     x_R02_T1_B7  seq_R02_R01_t5  1
@@ -911,22 +1138,25 @@ COLUMNS
     x_R02_T1_B7  seq_R02_R01_t13  1
     x_R02_T1_B7  seq_R02_R01_t14  1
     x_R02_T1_B7  seq_R02_R01_t15  1
-    x_R02_T1_B7  seq_R07_R02_t5  -1
-    x_R02_T1_B7  seq_R07_R02_t6  -1
-    x_R02_T1_B7  seq_R07_R02_t7  -1
-    x_R02_T1_B7  seq_R07_R02_t8  -1
-    x_R02_T1_B7  seq_R07_R02_t9  -1
-    x_R02_T1_B7  seq_R07_R02_t10  -1
-    x_R02_T1_B7  seq_R07_R02_t11  -1
-    x_R02_T1_B7  seq_R07_R02_t12  -1
-    x_R02_T1_B7  seq_R07_R02_t13  -1
-    x_R02_T1_B7  seq_R07_R02_t14  -1
-    x_R02_T1_B7  seq_R07_R02_t15  -1
+    x_R02_T1_B7  seq_R03_R02_t4  -1
+    x_R02_T1_B7  seq_R03_R02_t5  -1
+    x_R02_T1_B7  seq_R03_R02_t6  -1
+    x_R02_T1_B7  seq_R03_R02_t7  -1
+    x_R02_T1_B7  seq_R03_R02_t8  -1
+    x_R02_T1_B7  seq_R03_R02_t9  -1
+    x_R02_T1_B7  seq_R03_R02_t10  -1
+    x_R02_T1_B7  seq_R03_R02_t11  -1
+    x_R02_T1_B7  seq_R03_R02_t12  -1
+    x_R02_T1_B7  seq_R03_R02_t13  -1
+    x_R02_T1_B7  seq_R03_R02_t14  -1
+    x_R02_T1_B7  seq_R03_R02_t15  -1
+    x_R02_T1_B7  cap_T1_B2  1
+    x_R02_T1_B7  cap_T1_B3  1
     x_R02_T1_B7  cap_T1_B4  1
     x_R02_T1_B7  cap_T1_B5  1
     x_R02_T1_B7  cap_T1_B6  1
     x_R02_T1_B7  cap_T1_B7  1
-    x_R02_T1_A8  Obj       6112.0479112250869
+    x_R02_T1_A8  Obj       6094.2479112250867
     x_R02_T1_A8  once_R02  1
     x_R02_T1_A8  slot_T1_A8  1
     x_R02_T1_A8  seq_R02_R01_t5  1
@@ -941,25 +1171,25 @@ COLUMNS
     x_R02_T1_A8  seq_R02_R01_t14  1
     x_R02_T1_A8  seq_R02_R01_t15  1
     x_R02_T1_A8  seq_R02_R01_t16  1
-    x_R02_T1_A8  seq_R07_R02_t5  -1
-    x_R02_T1_A8  seq_R07_R02_t6  -1
-    x_R02_T1_A8  seq_R07_R02_t7  -1
-    x_R02_T1_A8  seq_R07_R02_t8  -1
-    x_R02_T1_A8  seq_R07_R02_t9  -1
-    x_R02_T1_A8  seq_R07_R02_t10  -1
-    x_R02_T1_A8  seq_R07_R02_t11  -1
-    x_R02_T1_A8  seq_R07_R02_t12  -1
-    x_R02_T1_A8  seq_R07_R02_t13  -1
-    x_R02_T1_A8  seq_R07_R02_t14  -1
-    x_R02_T1_A8  seq_R07_R02_t15  -1
-    x_R02_T1_A8  seq_R07_R02_t16  -1
-    x_R02_T1_A8  cap_T1_A3  1
+    x_R02_T1_A8  seq_R03_R02_t4  -1
+    x_R02_T1_A8  seq_R03_R02_t5  -1
+    x_R02_T1_A8  seq_R03_R02_t6  -1
+    x_R02_T1_A8  seq_R03_R02_t7  -1
+    x_R02_T1_A8  seq_R03_R02_t8  -1
+    x_R02_T1_A8  seq_R03_R02_t9  -1
+    x_R02_T1_A8  seq_R03_R02_t10  -1
+    x_R02_T1_A8  seq_R03_R02_t11  -1
+    x_R02_T1_A8  seq_R03_R02_t12  -1
+    x_R02_T1_A8  seq_R03_R02_t13  -1
+    x_R02_T1_A8  seq_R03_R02_t14  -1
+    x_R02_T1_A8  seq_R03_R02_t15  -1
+    x_R02_T1_A8  seq_R03_R02_t16  -1
     x_R02_T1_A8  cap_T1_A4  1
     x_R02_T1_A8  cap_T1_A5  1
     x_R02_T1_A8  cap_T1_A6  1
     x_R02_T1_A8  cap_T1_A7  1
     x_R02_T1_A8  cap_T1_A8  1
-    x_R02_T1_B8  Obj       6512.1009056766552
+    x_R02_T1_B8  Obj       6494.300905676655
     x_R02_T1_B8  once_R02  1
     x_R02_T1_B8  slot_T1_B8  1
     x_R02_T1_B8  seq_R02_R01_t5  1
@@ -975,25 +1205,28 @@ COLUMNS
     x_R02_T1_B8  seq_R02_R01_t15  1
     x_R02_T1_B8  seq_R02_R01_t16  1
     x_R02_T1_B8  seq_R02_R01_t17  1
-    x_R02_T1_B8  seq_R07_R02_t5  -1
-    x_R02_T1_B8  seq_R07_R02_t6  -1
-    x_R02_T1_B8  seq_R07_R02_t7  -1
-    x_R02_T1_B8  seq_R07_R02_t8  -1
-    x_R02_T1_B8  seq_R07_R02_t9  -1
-    x_R02_T1_B8  seq_R07_R02_t10  -1
-    x_R02_T1_B8  seq_R07_R02_t11  -1
-    x_R02_T1_B8  seq_R07_R02_t12  -1
-    x_R02_T1_B8  seq_R07_R02_t13  -1
-    x_R02_T1_B8  seq_R07_R02_t14  -1
-    x_R02_T1_B8  seq_R07_R02_t15  -1
-    x_R02_T1_B8  seq_R07_R02_t16  -1
-    x_R02_T1_B8  seq_R07_R02_t17  -1
+    x_R02_T1_B8  seq_R03_R02_t4  -1
+    x_R02_T1_B8  seq_R03_R02_t5  -1
+    x_R02_T1_B8  seq_R03_R02_t6  -1
+    x_R02_T1_B8  seq_R03_R02_t7  -1
+    x_R02_T1_B8  seq_R03_R02_t8  -1
+    x_R02_T1_B8  seq_R03_R02_t9  -1
+    x_R02_T1_B8  seq_R03_R02_t10  -1
+    x_R02_T1_B8  seq_R03_R02_t11  -1
+    x_R02_T1_B8  seq_R03_R02_t12  -1
+    x_R02_T1_B8  seq_R03_R02_t13  -1
+    x_R02_T1_B8  seq_R03_R02_t14  -1
+    x_R02_T1_B8  seq_R03_R02_t15  -1
+    x_R02_T1_B8  seq_R03_R02_t16  -1
+    x_R02_T1_B8  seq_R03_R02_t17  -1
+    x_R02_T1_B8  cap_T1_B2  1
+    x_R02_T1_B8  cap_T1_B3  1
     x_R02_T1_B8  cap_T1_B4  1
     x_R02_T1_B8  cap_T1_B5  1
     x_R02_T1_B8  cap_T1_B6  1
     x_R02_T1_B8  cap_T1_B7  1
     x_R02_T1_B8  cap_T1_B8  1
-    x_R02_T1_A9  Obj       6912.1539001282226
+    x_R02_T1_A9  Obj       6894.3539001282224
     x_R02_T1_A9  once_R02  1
     x_R02_T1_A9  slot_T1_A9  1
     x_R02_T1_A9  seq_R02_R01_t5  1
@@ -1010,28 +1243,28 @@ COLUMNS
     x_R02_T1_A9  seq_R02_R01_t16  1
     x_R02_T1_A9  seq_R02_R01_t17  1
     x_R02_T1_A9  seq_R02_R01_t18  1
-    x_R02_T1_A9  seq_R07_R02_t5  -1
-    x_R02_T1_A9  seq_R07_R02_t6  -1
-    x_R02_T1_A9  seq_R07_R02_t7  -1
-    x_R02_T1_A9  seq_R07_R02_t8  -1
-    x_R02_T1_A9  seq_R07_R02_t9  -1
-    x_R02_T1_A9  seq_R07_R02_t10  -1
-    x_R02_T1_A9  seq_R07_R02_t11  -1
-    x_R02_T1_A9  seq_R07_R02_t12  -1
-    x_R02_T1_A9  seq_R07_R02_t13  -1
-    x_R02_T1_A9  seq_R07_R02_t14  -1
-    x_R02_T1_A9  seq_R07_R02_t15  -1
-    x_R02_T1_A9  seq_R07_R02_t16  -1
-    x_R02_T1_A9  seq_R07_R02_t17  -1
-    x_R02_T1_A9  seq_R07_R02_t18  -1
-    x_R02_T1_A9  cap_T1_A3  1
+    x_R02_T1_A9  seq_R03_R02_t4  -1
+    x_R02_T1_A9  seq_R03_R02_t5  -1
+    x_R02_T1_A9  seq_R03_R02_t6  -1
+    x_R02_T1_A9  seq_R03_R02_t7  -1
+    x_R02_T1_A9  seq_R03_R02_t8  -1
+    x_R02_T1_A9  seq_R03_R02_t9  -1
+    x_R02_T1_A9  seq_R03_R02_t10  -1
+    x_R02_T1_A9  seq_R03_R02_t11  -1
+    x_R02_T1_A9  seq_R03_R02_t12  -1
+    x_R02_T1_A9  seq_R03_R02_t13  -1
+    x_R02_T1_A9  seq_R03_R02_t14  -1
+    x_R02_T1_A9  seq_R03_R02_t15  -1
+    x_R02_T1_A9  seq_R03_R02_t16  -1
+    x_R02_T1_A9  seq_R03_R02_t17  -1
+    x_R02_T1_A9  seq_R03_R02_t18  -1
     x_R02_T1_A9  cap_T1_A4  1
     x_R02_T1_A9  cap_T1_A5  1
     x_R02_T1_A9  cap_T1_A6  1
     x_R02_T1_A9  cap_T1_A7  1
     x_R02_T1_A9  cap_T1_A8  1
     x_R02_T1_A9  cap_T1_A9  1
-    x_R02_T1_B9  Obj       7312.206894579791
+    x_R02_T1_B9  Obj       7294.4068945797908
     x_R02_T1_B9  once_R02  1
     x_R02_T1_B9  slot_T1_B9  1
     x_R02_T1_B9  seq_R02_R01_t5  1
@@ -1049,28 +1282,31 @@ COLUMNS
     x_R02_T1_B9  seq_R02_R01_t17  1
     x_R02_T1_B9  seq_R02_R01_t18  1
     x_R02_T1_B9  seq_R02_R01_t19  1
-    x_R02_T1_B9  seq_R07_R02_t5  -1
-    x_R02_T1_B9  seq_R07_R02_t6  -1
-    x_R02_T1_B9  seq_R07_R02_t7  -1
-    x_R02_T1_B9  seq_R07_R02_t8  -1
-    x_R02_T1_B9  seq_R07_R02_t9  -1
-    x_R02_T1_B9  seq_R07_R02_t10  -1
-    x_R02_T1_B9  seq_R07_R02_t11  -1
-    x_R02_T1_B9  seq_R07_R02_t12  -1
-    x_R02_T1_B9  seq_R07_R02_t13  -1
-    x_R02_T1_B9  seq_R07_R02_t14  -1
-    x_R02_T1_B9  seq_R07_R02_t15  -1
-    x_R02_T1_B9  seq_R07_R02_t16  -1
-    x_R02_T1_B9  seq_R07_R02_t17  -1
-    x_R02_T1_B9  seq_R07_R02_t18  -1
-    x_R02_T1_B9  seq_R07_R02_t19  -1
+    x_R02_T1_B9  seq_R03_R02_t4  -1
+    x_R02_T1_B9  seq_R03_R02_t5  -1
+    x_R02_T1_B9  seq_R03_R02_t6  -1
+    x_R02_T1_B9  seq_R03_R02_t7  -1
+    x_R02_T1_B9  seq_R03_R02_t8  -1
+    x_R02_T1_B9  seq_R03_R02_t9  -1
+    x_R02_T1_B9  seq_R03_R02_t10  -1
+    x_R02_T1_B9  seq_R03_R02_t11  -1
+    x_R02_T1_B9  seq_R03_R02_t12  -1
+    x_R02_T1_B9  seq_R03_R02_t13  -1
+    x_R02_T1_B9  seq_R03_R02_t14  -1
+    x_R02_T1_B9  seq_R03_R02_t15  -1
+    x_R02_T1_B9  seq_R03_R02_t16  -1
+    x_R02_T1_B9  seq_R03_R02_t17  -1
+    x_R02_T1_B9  seq_R03_R02_t18  -1
+    x_R02_T1_B9  seq_R03_R02_t19  -1
+    x_R02_T1_B9  cap_T1_B2  1
+    x_R02_T1_B9  cap_T1_B3  1
     x_R02_T1_B9  cap_T1_B4  1
     x_R02_T1_B9  cap_T1_B5  1
     x_R02_T1_B9  cap_T1_B6  1
     x_R02_T1_B9  cap_T1_B7  1
     x_R02_T1_B9  cap_T1_B8  1
     x_R02_T1_B9  cap_T1_B9  1
-    x_R02_T1_A10  Obj       7712.2598890313584
+    x_R02_T1_A10  Obj       7694.4598890313582
     x_R02_T1_A10  once_R02  1
     x_R02_T1_A10  slot_T1_A10  1
     x_R02_T1_A10  seq_R02_R01_t5  1
@@ -1089,23 +1325,23 @@ COLUMNS
     x_R02_T1_A10  seq_R02_R01_t18  1
     x_R02_T1_A10  seq_R02_R01_t19  1
     x_R02_T1_A10  seq_R02_R01_t20  1
-    x_R02_T1_A10  seq_R07_R02_t5  -1
-    x_R02_T1_A10  seq_R07_R02_t6  -1
-    x_R02_T1_A10  seq_R07_R02_t7  -1
-    x_R02_T1_A10  seq_R07_R02_t8  -1
-    x_R02_T1_A10  seq_R07_R02_t9  -1
-    x_R02_T1_A10  seq_R07_R02_t10  -1
-    x_R02_T1_A10  seq_R07_R02_t11  -1
-    x_R02_T1_A10  seq_R07_R02_t12  -1
-    x_R02_T1_A10  seq_R07_R02_t13  -1
-    x_R02_T1_A10  seq_R07_R02_t14  -1
-    x_R02_T1_A10  seq_R07_R02_t15  -1
-    x_R02_T1_A10  seq_R07_R02_t16  -1
-    x_R02_T1_A10  seq_R07_R02_t17  -1
-    x_R02_T1_A10  seq_R07_R02_t18  -1
-    x_R02_T1_A10  seq_R07_R02_t19  -1
-    x_R02_T1_A10  seq_R07_R02_t20  -1
-    x_R02_T1_A10  cap_T1_A3  1
+    x_R02_T1_A10  seq_R03_R02_t4  -1
+    x_R02_T1_A10  seq_R03_R02_t5  -1
+    x_R02_T1_A10  seq_R03_R02_t6  -1
+    x_R02_T1_A10  seq_R03_R02_t7  -1
+    x_R02_T1_A10  seq_R03_R02_t8  -1
+    x_R02_T1_A10  seq_R03_R02_t9  -1
+    x_R02_T1_A10  seq_R03_R02_t10  -1
+    x_R02_T1_A10  seq_R03_R02_t11  -1
+    x_R02_T1_A10  seq_R03_R02_t12  -1
+    x_R02_T1_A10  seq_R03_R02_t13  -1
+    x_R02_T1_A10  seq_R03_R02_t14  -1
+    x_R02_T1_A10  seq_R03_R02_t15  -1
+    x_R02_T1_A10  seq_R03_R02_t16  -1
+    x_R02_T1_A10  seq_R03_R02_t17  -1
+    x_R02_T1_A10  seq_R03_R02_t18  -1
+    x_R02_T1_A10  seq_R03_R02_t19  -1
+    x_R02_T1_A10  seq_R03_R02_t20  -1
     x_R02_T1_A10  cap_T1_A4  1
     x_R02_T1_A10  cap_T1_A5  1
     x_R02_T1_A10  cap_T1_A6  1
@@ -1113,7 +1349,7 @@ COLUMNS
     x_R02_T1_A10  cap_T1_A8  1
     x_R02_T1_A10  cap_T1_A9  1
     x_R02_T1_A10  cap_T1_A10  1
-    x_R02_T1_B10  Obj       8112.3128834829267
+    x_R02_T1_B10  Obj       8094.5128834829266
     x_R02_T1_B10  once_R02  1
     x_R02_T1_B10  slot_T1_B10  1
     x_R02_T1_B10  seq_R02_R01_t5  1
@@ -1133,23 +1369,26 @@ COLUMNS
     x_R02_T1_B10  seq_R02_R01_t19  1
     x_R02_T1_B10  seq_R02_R01_t20  1
     x_R02_T1_B10  seq_R02_R01_t21  1
-    x_R02_T1_B10  seq_R07_R02_t5  -1
-    x_R02_T1_B10  seq_R07_R02_t6  -1
-    x_R02_T1_B10  seq_R07_R02_t7  -1
-    x_R02_T1_B10  seq_R07_R02_t8  -1
-    x_R02_T1_B10  seq_R07_R02_t9  -1
-    x_R02_T1_B10  seq_R07_R02_t10  -1
-    x_R02_T1_B10  seq_R07_R02_t11  -1
-    x_R02_T1_B10  seq_R07_R02_t12  -1
-    x_R02_T1_B10  seq_R07_R02_t13  -1
-    x_R02_T1_B10  seq_R07_R02_t14  -1
-    x_R02_T1_B10  seq_R07_R02_t15  -1
-    x_R02_T1_B10  seq_R07_R02_t16  -1
-    x_R02_T1_B10  seq_R07_R02_t17  -1
-    x_R02_T1_B10  seq_R07_R02_t18  -1
-    x_R02_T1_B10  seq_R07_R02_t19  -1
-    x_R02_T1_B10  seq_R07_R02_t20  -1
-    x_R02_T1_B10  seq_R07_R02_t21  -1
+    x_R02_T1_B10  seq_R03_R02_t4  -1
+    x_R02_T1_B10  seq_R03_R02_t5  -1
+    x_R02_T1_B10  seq_R03_R02_t6  -1
+    x_R02_T1_B10  seq_R03_R02_t7  -1
+    x_R02_T1_B10  seq_R03_R02_t8  -1
+    x_R02_T1_B10  seq_R03_R02_t9  -1
+    x_R02_T1_B10  seq_R03_R02_t10  -1
+    x_R02_T1_B10  seq_R03_R02_t11  -1
+    x_R02_T1_B10  seq_R03_R02_t12  -1
+    x_R02_T1_B10  seq_R03_R02_t13  -1
+    x_R02_T1_B10  seq_R03_R02_t14  -1
+    x_R02_T1_B10  seq_R03_R02_t15  -1
+    x_R02_T1_B10  seq_R03_R02_t16  -1
+    x_R02_T1_B10  seq_R03_R02_t17  -1
+    x_R02_T1_B10  seq_R03_R02_t18  -1
+    x_R02_T1_B10  seq_R03_R02_t19  -1
+    x_R02_T1_B10  seq_R03_R02_t20  -1
+    x_R02_T1_B10  seq_R03_R02_t21  -1
+    x_R02_T1_B10  cap_T1_B2  1
+    x_R02_T1_B10  cap_T1_B3  1
     x_R02_T1_B10  cap_T1_B4  1
     x_R02_T1_B10  cap_T1_B5  1
     x_R02_T1_B10  cap_T1_B6  1
@@ -1157,69 +1396,392 @@ COLUMNS
     x_R02_T1_B10  cap_T1_B8  1
     x_R02_T1_B10  cap_T1_B9  1
     x_R02_T1_B10  cap_T1_B10  1
-    x_R03_T1_B1  Obj       833.55898335470386
+    x_R02_T1_A11  Obj       8494.565877934494
+    x_R02_T1_A11  once_R02  1
+    x_R02_T1_A11  slot_T1_A11  1
+    x_R02_T1_A11  seq_R02_R01_t5  1
+    x_R02_T1_A11  seq_R02_R01_t6  1
+    x_R02_T1_A11  seq_R02_R01_t7  1
+    x_R02_T1_A11  seq_R02_R01_t8  1
+    x_R02_T1_A11  seq_R02_R01_t9  1
+    x_R02_T1_A11  seq_R02_R01_t10  1
+    x_R02_T1_A11  seq_R02_R01_t11  1
+    x_R02_T1_A11  seq_R02_R01_t12  1
+    x_R02_T1_A11  seq_R02_R01_t13  1
+    x_R02_T1_A11  seq_R02_R01_t14  1
+    x_R02_T1_A11  seq_R02_R01_t15  1
+    x_R02_T1_A11  seq_R02_R01_t16  1
+    x_R02_T1_A11  seq_R02_R01_t17  1
+    x_R02_T1_A11  seq_R02_R01_t18  1
+    x_R02_T1_A11  seq_R02_R01_t19  1
+    x_R02_T1_A11  seq_R02_R01_t20  1
+    x_R02_T1_A11  seq_R02_R01_t21  1
+    x_R02_T1_A11  seq_R02_R01_t22  1
+    x_R02_T1_A11  seq_R03_R02_t4  -1
+    x_R02_T1_A11  seq_R03_R02_t5  -1
+    x_R02_T1_A11  seq_R03_R02_t6  -1
+    x_R02_T1_A11  seq_R03_R02_t7  -1
+    x_R02_T1_A11  seq_R03_R02_t8  -1
+    x_R02_T1_A11  seq_R03_R02_t9  -1
+    x_R02_T1_A11  seq_R03_R02_t10  -1
+    x_R02_T1_A11  seq_R03_R02_t11  -1
+    x_R02_T1_A11  seq_R03_R02_t12  -1
+    x_R02_T1_A11  seq_R03_R02_t13  -1
+    x_R02_T1_A11  seq_R03_R02_t14  -1
+    x_R02_T1_A11  seq_R03_R02_t15  -1
+    x_R02_T1_A11  seq_R03_R02_t16  -1
+    x_R02_T1_A11  seq_R03_R02_t17  -1
+    x_R02_T1_A11  seq_R03_R02_t18  -1
+    x_R02_T1_A11  seq_R03_R02_t19  -1
+    x_R02_T1_A11  seq_R03_R02_t20  -1
+    x_R02_T1_A11  seq_R03_R02_t21  -1
+    x_R02_T1_A11  seq_R03_R02_t22  -1
+    x_R02_T1_A11  cap_T1_A4  1
+    x_R02_T1_A11  cap_T1_A5  1
+    x_R02_T1_A11  cap_T1_A6  1
+    x_R02_T1_A11  cap_T1_A7  1
+    x_R02_T1_A11  cap_T1_A8  1
+    x_R02_T1_A11  cap_T1_A9  1
+    x_R02_T1_A11  cap_T1_A10  1
+    x_R02_T1_A11  cap_T1_A11  1
+    x_R02_T1_B11  Obj       8894.6188723860614
+    x_R02_T1_B11  once_R02  1
+    x_R02_T1_B11  slot_T1_B11  1
+    x_R02_T1_B11  seq_R02_R01_t5  1
+    x_R02_T1_B11  seq_R02_R01_t6  1
+    x_R02_T1_B11  seq_R02_R01_t7  1
+    x_R02_T1_B11  seq_R02_R01_t8  1
+    x_R02_T1_B11  seq_R02_R01_t9  1
+    x_R02_T1_B11  seq_R02_R01_t10  1
+    x_R02_T1_B11  seq_R02_R01_t11  1
+    x_R02_T1_B11  seq_R02_R01_t12  1
+    x_R02_T1_B11  seq_R02_R01_t13  1
+    x_R02_T1_B11  seq_R02_R01_t14  1
+    x_R02_T1_B11  seq_R02_R01_t15  1
+    x_R02_T1_B11  seq_R02_R01_t16  1
+    x_R02_T1_B11  seq_R02_R01_t17  1
+    x_R02_T1_B11  seq_R02_R01_t18  1
+    x_R02_T1_B11  seq_R02_R01_t19  1
+    x_R02_T1_B11  seq_R02_R01_t20  1
+    x_R02_T1_B11  seq_R02_R01_t21  1
+    x_R02_T1_B11  seq_R02_R01_t22  1
+    x_R02_T1_B11  seq_R02_R01_t23  1
+    x_R02_T1_B11  seq_R03_R02_t4  -1
+    x_R02_T1_B11  seq_R03_R02_t5  -1
+    x_R02_T1_B11  seq_R03_R02_t6  -1
+    x_R02_T1_B11  seq_R03_R02_t7  -1
+    x_R02_T1_B11  seq_R03_R02_t8  -1
+    x_R02_T1_B11  seq_R03_R02_t9  -1
+    x_R02_T1_B11  seq_R03_R02_t10  -1
+    x_R02_T1_B11  seq_R03_R02_t11  -1
+    x_R02_T1_B11  seq_R03_R02_t12  -1
+    x_R02_T1_B11  seq_R03_R02_t13  -1
+    x_R02_T1_B11  seq_R03_R02_t14  -1
+    x_R02_T1_B11  seq_R03_R02_t15  -1
+    x_R02_T1_B11  seq_R03_R02_t16  -1
+    x_R02_T1_B11  seq_R03_R02_t17  -1
+    x_R02_T1_B11  seq_R03_R02_t18  -1
+    x_R02_T1_B11  seq_R03_R02_t19  -1
+    x_R02_T1_B11  seq_R03_R02_t20  -1
+    x_R02_T1_B11  seq_R03_R02_t21  -1
+    x_R02_T1_B11  seq_R03_R02_t22  -1
+    x_R02_T1_B11  seq_R03_R02_t23  -1
+    x_R02_T1_B11  cap_T1_B2  1
+    x_R02_T1_B11  cap_T1_B3  1
+    x_R02_T1_B11  cap_T1_B4  1
+    x_R02_T1_B11  cap_T1_B5  1
+    x_R02_T1_B11  cap_T1_B6  1
+    x_R02_T1_B11  cap_T1_B7  1
+    x_R02_T1_B11  cap_T1_B8  1
+    x_R02_T1_B11  cap_T1_B9  1
+    x_R02_T1_B11  cap_T1_B10  1
+    x_R02_T1_B11  cap_T1_B11  1
+    x_R02_T1_A12  Obj       9294.6718668376307
+    x_R02_T1_A12  once_R02  1
+    x_R02_T1_A12  slot_T1_A12  1
+    x_R02_T1_A12  seq_R02_R01_t5  1
+    x_R02_T1_A12  seq_R02_R01_t6  1
+    x_R02_T1_A12  seq_R02_R01_t7  1
+    x_R02_T1_A12  seq_R02_R01_t8  1
+    x_R02_T1_A12  seq_R02_R01_t9  1
+    x_R02_T1_A12  seq_R02_R01_t10  1
+    x_R02_T1_A12  seq_R02_R01_t11  1
+    x_R02_T1_A12  seq_R02_R01_t12  1
+    x_R02_T1_A12  seq_R02_R01_t13  1
+    x_R02_T1_A12  seq_R02_R01_t14  1
+    x_R02_T1_A12  seq_R02_R01_t15  1
+    x_R02_T1_A12  seq_R02_R01_t16  1
+    x_R02_T1_A12  seq_R02_R01_t17  1
+    x_R02_T1_A12  seq_R02_R01_t18  1
+    x_R02_T1_A12  seq_R02_R01_t19  1
+    x_R02_T1_A12  seq_R02_R01_t20  1
+    x_R02_T1_A12  seq_R02_R01_t21  1
+    x_R02_T1_A12  seq_R02_R01_t22  1
+    x_R02_T1_A12  seq_R02_R01_t23  1
+    x_R02_T1_A12  seq_R02_R01_t24  1
+    x_R02_T1_A12  seq_R03_R02_t4  -1
+    x_R02_T1_A12  seq_R03_R02_t5  -1
+    x_R02_T1_A12  seq_R03_R02_t6  -1
+    x_R02_T1_A12  seq_R03_R02_t7  -1
+    x_R02_T1_A12  seq_R03_R02_t8  -1
+    x_R02_T1_A12  seq_R03_R02_t9  -1
+    x_R02_T1_A12  seq_R03_R02_t10  -1
+    x_R02_T1_A12  seq_R03_R02_t11  -1
+    x_R02_T1_A12  seq_R03_R02_t12  -1
+    x_R02_T1_A12  seq_R03_R02_t13  -1
+    x_R02_T1_A12  seq_R03_R02_t14  -1
+    x_R02_T1_A12  seq_R03_R02_t15  -1
+    x_R02_T1_A12  seq_R03_R02_t16  -1
+    x_R02_T1_A12  seq_R03_R02_t17  -1
+    x_R02_T1_A12  seq_R03_R02_t18  -1
+    x_R02_T1_A12  seq_R03_R02_t19  -1
+    x_R02_T1_A12  seq_R03_R02_t20  -1
+    x_R02_T1_A12  seq_R03_R02_t21  -1
+    x_R02_T1_A12  seq_R03_R02_t22  -1
+    x_R02_T1_A12  seq_R03_R02_t23  -1
+    x_R02_T1_A12  seq_R03_R02_t24  -1
+    x_R02_T1_A12  cap_T1_A4  1
+    x_R02_T1_A12  cap_T1_A5  1
+    x_R02_T1_A12  cap_T1_A6  1
+    x_R02_T1_A12  cap_T1_A7  1
+    x_R02_T1_A12  cap_T1_A8  1
+    x_R02_T1_A12  cap_T1_A9  1
+    x_R02_T1_A12  cap_T1_A10  1
+    x_R02_T1_A12  cap_T1_A11  1
+    x_R02_T1_A12  cap_T1_A12  1
+    x_R02_T1_B12  Obj       9694.7248612891981
+    x_R02_T1_B12  once_R02  1
+    x_R02_T1_B12  slot_T1_B12  1
+    x_R02_T1_B12  seq_R02_R01_t5  1
+    x_R02_T1_B12  seq_R02_R01_t6  1
+    x_R02_T1_B12  seq_R02_R01_t7  1
+    x_R02_T1_B12  seq_R02_R01_t8  1
+    x_R02_T1_B12  seq_R02_R01_t9  1
+    x_R02_T1_B12  seq_R02_R01_t10  1
+    x_R02_T1_B12  seq_R02_R01_t11  1
+    x_R02_T1_B12  seq_R02_R01_t12  1
+    x_R02_T1_B12  seq_R02_R01_t13  1
+    x_R02_T1_B12  seq_R02_R01_t14  1
+    x_R02_T1_B12  seq_R02_R01_t15  1
+    x_R02_T1_B12  seq_R02_R01_t16  1
+    x_R02_T1_B12  seq_R02_R01_t17  1
+    x_R02_T1_B12  seq_R02_R01_t18  1
+    x_R02_T1_B12  seq_R02_R01_t19  1
+    x_R02_T1_B12  seq_R02_R01_t20  1
+    x_R02_T1_B12  seq_R02_R01_t21  1
+    x_R02_T1_B12  seq_R02_R01_t22  1
+    x_R02_T1_B12  seq_R02_R01_t23  1
+    x_R02_T1_B12  seq_R02_R01_t24  1
+    x_R02_T1_B12  seq_R02_R01_t25  1
+    x_R02_T1_B12  seq_R03_R02_t4  -1
+    x_R02_T1_B12  seq_R03_R02_t5  -1
+    x_R02_T1_B12  seq_R03_R02_t6  -1
+    x_R02_T1_B12  seq_R03_R02_t7  -1
+    x_R02_T1_B12  seq_R03_R02_t8  -1
+    x_R02_T1_B12  seq_R03_R02_t9  -1
+    x_R02_T1_B12  seq_R03_R02_t10  -1
+    x_R02_T1_B12  seq_R03_R02_t11  -1
+    x_R02_T1_B12  seq_R03_R02_t12  -1
+    x_R02_T1_B12  seq_R03_R02_t13  -1
+    x_R02_T1_B12  seq_R03_R02_t14  -1
+    x_R02_T1_B12  seq_R03_R02_t15  -1
+    x_R02_T1_B12  seq_R03_R02_t16  -1
+    x_R02_T1_B12  seq_R03_R02_t17  -1
+    x_R02_T1_B12  seq_R03_R02_t18  -1
+    x_R02_T1_B12  seq_R03_R02_t19  -1
+    x_R02_T1_B12  seq_R03_R02_t20  -1
+    x_R02_T1_B12  seq_R03_R02_t21  -1
+    x_R02_T1_B12  seq_R03_R02_t22  -1
+    x_R02_T1_B12  seq_R03_R02_t23  -1
+    x_R02_T1_B12  seq_R03_R02_t24  -1
+    x_R02_T1_B12  seq_R03_R02_t25  -1
+    x_R02_T1_B12  cap_T1_B2  1
+    x_R02_T1_B12  cap_T1_B3  1
+    x_R02_T1_B12  cap_T1_B4  1
+    x_R02_T1_B12  cap_T1_B5  1
+    x_R02_T1_B12  cap_T1_B6  1
+    x_R02_T1_B12  cap_T1_B7  1
+    x_R02_T1_B12  cap_T1_B8  1
+    x_R02_T1_B12  cap_T1_B9  1
+    x_R02_T1_B12  cap_T1_B10  1
+    x_R02_T1_B12  cap_T1_B11  1
+    x_R02_T1_B12  cap_T1_B12  1
+    x_R02_T1_A13  Obj       10094.777855740766
+    x_R02_T1_A13  once_R02  1
+    x_R02_T1_A13  slot_T1_A13  1
+    x_R02_T1_A13  seq_R02_R01_t5  1
+    x_R02_T1_A13  seq_R02_R01_t6  1
+    x_R02_T1_A13  seq_R02_R01_t7  1
+    x_R02_T1_A13  seq_R02_R01_t8  1
+    x_R02_T1_A13  seq_R02_R01_t9  1
+    x_R02_T1_A13  seq_R02_R01_t10  1
+    x_R02_T1_A13  seq_R02_R01_t11  1
+    x_R02_T1_A13  seq_R02_R01_t12  1
+    x_R02_T1_A13  seq_R02_R01_t13  1
+    x_R02_T1_A13  seq_R02_R01_t14  1
+    x_R02_T1_A13  seq_R02_R01_t15  1
+    x_R02_T1_A13  seq_R02_R01_t16  1
+    x_R02_T1_A13  seq_R02_R01_t17  1
+    x_R02_T1_A13  seq_R02_R01_t18  1
+    x_R02_T1_A13  seq_R02_R01_t19  1
+    x_R02_T1_A13  seq_R02_R01_t20  1
+    x_R02_T1_A13  seq_R02_R01_t21  1
+    x_R02_T1_A13  seq_R02_R01_t22  1
+    x_R02_T1_A13  seq_R02_R01_t23  1
+    x_R02_T1_A13  seq_R02_R01_t24  1
+    x_R02_T1_A13  seq_R02_R01_t25  1
+    x_R02_T1_A13  seq_R02_R01_t26  1
+    x_R02_T1_A13  seq_R03_R02_t4  -1
+    x_R02_T1_A13  seq_R03_R02_t5  -1
+    x_R02_T1_A13  seq_R03_R02_t6  -1
+    x_R02_T1_A13  seq_R03_R02_t7  -1
+    x_R02_T1_A13  seq_R03_R02_t8  -1
+    x_R02_T1_A13  seq_R03_R02_t9  -1
+    x_R02_T1_A13  seq_R03_R02_t10  -1
+    x_R02_T1_A13  seq_R03_R02_t11  -1
+    x_R02_T1_A13  seq_R03_R02_t12  -1
+    x_R02_T1_A13  seq_R03_R02_t13  -1
+    x_R02_T1_A13  seq_R03_R02_t14  -1
+    x_R02_T1_A13  seq_R03_R02_t15  -1
+    x_R02_T1_A13  seq_R03_R02_t16  -1
+    x_R02_T1_A13  seq_R03_R02_t17  -1
+    x_R02_T1_A13  seq_R03_R02_t18  -1
+    x_R02_T1_A13  seq_R03_R02_t19  -1
+    x_R02_T1_A13  seq_R03_R02_t20  -1
+    x_R02_T1_A13  seq_R03_R02_t21  -1
+    x_R02_T1_A13  seq_R03_R02_t22  -1
+    x_R02_T1_A13  seq_R03_R02_t23  -1
+    x_R02_T1_A13  seq_R03_R02_t24  -1
+    x_R02_T1_A13  seq_R03_R02_t25  -1
+    x_R02_T1_A13  cap_T1_A4  1
+    x_R02_T1_A13  cap_T1_A5  1
+    x_R02_T1_A13  cap_T1_A6  1
+    x_R02_T1_A13  cap_T1_A7  1
+    x_R02_T1_A13  cap_T1_A8  1
+    x_R02_T1_A13  cap_T1_A9  1
+    x_R02_T1_A13  cap_T1_A10  1
+    x_R02_T1_A13  cap_T1_A11  1
+    x_R02_T1_A13  cap_T1_A12  1
+    x_R02_T1_B13  Obj       10494.830850192333
+    x_R02_T1_B13  once_R02  1
+    x_R02_T1_B13  slot_T1_B13  1
+    x_R02_T1_B13  seq_R02_R01_t5  1
+    x_R02_T1_B13  seq_R02_R01_t6  1
+    x_R02_T1_B13  seq_R02_R01_t7  1
+    x_R02_T1_B13  seq_R02_R01_t8  1
+    x_R02_T1_B13  seq_R02_R01_t9  1
+    x_R02_T1_B13  seq_R02_R01_t10  1
+    x_R02_T1_B13  seq_R02_R01_t11  1
+    x_R02_T1_B13  seq_R02_R01_t12  1
+    x_R02_T1_B13  seq_R02_R01_t13  1
+    x_R02_T1_B13  seq_R02_R01_t14  1
+    x_R02_T1_B13  seq_R02_R01_t15  1
+    x_R02_T1_B13  seq_R02_R01_t16  1
+    x_R02_T1_B13  seq_R02_R01_t17  1
+    x_R02_T1_B13  seq_R02_R01_t18  1
+    x_R02_T1_B13  seq_R02_R01_t19  1
+    x_R02_T1_B13  seq_R02_R01_t20  1
+    x_R02_T1_B13  seq_R02_R01_t21  1
+    x_R02_T1_B13  seq_R02_R01_t22  1
+    x_R02_T1_B13  seq_R02_R01_t23  1
+    x_R02_T1_B13  seq_R02_R01_t24  1
+    x_R02_T1_B13  seq_R02_R01_t25  1
+    x_R02_T1_B13  seq_R02_R01_t26  1
+    x_R02_T1_B13  seq_R02_R01_t27  1
+    x_R02_T1_B13  seq_R03_R02_t4  -1
+    x_R02_T1_B13  seq_R03_R02_t5  -1
+    x_R02_T1_B13  seq_R03_R02_t6  -1
+    x_R02_T1_B13  seq_R03_R02_t7  -1
+    x_R02_T1_B13  seq_R03_R02_t8  -1
+    x_R02_T1_B13  seq_R03_R02_t9  -1
+    x_R02_T1_B13  seq_R03_R02_t10  -1
+    x_R02_T1_B13  seq_R03_R02_t11  -1
+    x_R02_T1_B13  seq_R03_R02_t12  -1
+    x_R02_T1_B13  seq_R03_R02_t13  -1
+    x_R02_T1_B13  seq_R03_R02_t14  -1
+    x_R02_T1_B13  seq_R03_R02_t15  -1
+    x_R02_T1_B13  seq_R03_R02_t16  -1
+    x_R02_T1_B13  seq_R03_R02_t17  -1
+    x_R02_T1_B13  seq_R03_R02_t18  -1
+    x_R02_T1_B13  seq_R03_R02_t19  -1
+    x_R02_T1_B13  seq_R03_R02_t20  -1
+    x_R02_T1_B13  seq_R03_R02_t21  -1
+    x_R02_T1_B13  seq_R03_R02_t22  -1
+    x_R02_T1_B13  seq_R03_R02_t23  -1
+    x_R02_T1_B13  seq_R03_R02_t24  -1
+    x_R02_T1_B13  seq_R03_R02_t25  -1
+    x_R02_T1_B13  cap_T1_B2  1
+    x_R02_T1_B13  cap_T1_B3  1
+    x_R02_T1_B13  cap_T1_B4  1
+    x_R02_T1_B13  cap_T1_B5  1
+    x_R02_T1_B13  cap_T1_B6  1
+    x_R02_T1_B13  cap_T1_B7  1
+    x_R02_T1_B13  cap_T1_B8  1
+    x_R02_T1_B13  cap_T1_B9  1
+    x_R02_T1_B13  cap_T1_B10  1
+    x_R02_T1_B13  cap_T1_B11  1
+    x_R02_T1_B13  cap_T1_B12  1
+    x_R03_T1_B1  Obj       893.55898335470386
     x_R03_T1_B1  once_R03  1
     x_R03_T1_B1  slot_T1_B1  1
-    x_R03_T1_A2  Obj       1233.6119778062716
+    x_R03_T1_A2  Obj       1293.6119778062716
     x_R03_T1_A2  once_R03  1
     x_R03_T1_A2  slot_T1_A2  1
-    x_R03_T1_A2  seq_R03_R06_t4  1
+    x_R03_T1_A2  seq_R03_R02_t4  1
     x_R03_T1_A2  seq_R04_R03_t4  -1
-    x_R03_T1_B2  Obj       1633.6649722578395
+    x_R03_T1_B2  Obj       1693.6649722578395
     x_R03_T1_B2  once_R03  1
     x_R03_T1_B2  slot_T1_B2  1
-    x_R03_T1_B2  seq_R03_R06_t4  1
-    x_R03_T1_B2  seq_R03_R06_t5  1
+    x_R03_T1_B2  seq_R03_R02_t4  1
+    x_R03_T1_B2  seq_R03_R02_t5  1
     x_R03_T1_B2  seq_R04_R03_t4  -1
     x_R03_T1_B2  seq_R04_R03_t5  -1
     x_R03_T1_B2  cap_T1_B2  1
-    x_R03_T1_A3  Obj       2033.7179667094078
+    x_R03_T1_A3  Obj       2093.7179667094078
     x_R03_T1_A3  once_R03  1
     x_R03_T1_A3  slot_T1_A3  1
-    x_R03_T1_A3  seq_R03_R06_t4  1
-    x_R03_T1_A3  seq_R03_R06_t5  1
-    x_R03_T1_A3  seq_R03_R06_t6  1
+    x_R03_T1_A3  seq_R03_R02_t4  1
+    x_R03_T1_A3  seq_R03_R02_t5  1
+    x_R03_T1_A3  seq_R03_R02_t6  1
     x_R03_T1_A3  seq_R04_R03_t4  -1
     x_R03_T1_A3  seq_R04_R03_t5  -1
     x_R03_T1_A3  seq_R04_R03_t6  -1
-    x_R03_T1_A3  cap_T1_A3  1
-    x_R03_T1_B3  Obj       2433.7709611609757
+    x_R03_T1_B3  Obj       2493.7709611609757
     x_R03_T1_B3  once_R03  1
     x_R03_T1_B3  slot_T1_B3  1
-    x_R03_T1_B3  seq_R03_R06_t4  1
-    x_R03_T1_B3  seq_R03_R06_t5  1
-    x_R03_T1_B3  seq_R03_R06_t6  1
-    x_R03_T1_B3  seq_R03_R06_t7  1
+    x_R03_T1_B3  seq_R03_R02_t4  1
+    x_R03_T1_B3  seq_R03_R02_t5  1
+    x_R03_T1_B3  seq_R03_R02_t6  1
+    x_R03_T1_B3  seq_R03_R02_t7  1
     x_R03_T1_B3  seq_R04_R03_t4  -1
     x_R03_T1_B3  seq_R04_R03_t5  -1
     x_R03_T1_B3  seq_R04_R03_t6  -1
     x_R03_T1_B3  seq_R04_R03_t7  -1
     x_R03_T1_B3  cap_T1_B2  1
     x_R03_T1_B3  cap_T1_B3  1
-    x_R03_T1_A4  Obj       2833.8239556125436
+    x_R03_T1_A4  Obj       2893.8239556125436
     x_R03_T1_A4  once_R03  1
     x_R03_T1_A4  slot_T1_A4  1
-    x_R03_T1_A4  seq_R03_R06_t4  1
-    x_R03_T1_A4  seq_R03_R06_t5  1
-    x_R03_T1_A4  seq_R03_R06_t6  1
-    x_R03_T1_A4  seq_R03_R06_t7  1
-    x_R03_T1_A4  seq_R03_R06_t8  1
+    x_R03_T1_A4  seq_R03_R02_t4  1
+    x_R03_T1_A4  seq_R03_R02_t5  1
+    x_R03_T1_A4  seq_R03_R02_t6  1
+    x_R03_T1_A4  seq_R03_R02_t7  1
+    x_R03_T1_A4  seq_R03_R02_t8  1
     x_R03_T1_A4  seq_R04_R03_t4  -1
     x_R03_T1_A4  seq_R04_R03_t5  -1
     x_R03_T1_A4  seq_R04_R03_t6  -1
     x_R03_T1_A4  seq_R04_R03_t7  -1
     x_R03_T1_A4  seq_R04_R03_t8  -1
-    x_R03_T1_A4  cap_T1_A3  1
     x_R03_T1_A4  cap_T1_A4  1
-    x_R03_T1_B4  Obj       3233.8769500641115
+    x_R03_T1_B4  Obj       3293.8769500641115
     x_R03_T1_B4  once_R03  1
     x_R03_T1_B4  slot_T1_B4  1
-    x_R03_T1_B4  seq_R03_R06_t4  1
-    x_R03_T1_B4  seq_R03_R06_t5  1
-    x_R03_T1_B4  seq_R03_R06_t6  1
-    x_R03_T1_B4  seq_R03_R06_t7  1
-    x_R03_T1_B4  seq_R03_R06_t8  1
-    x_R03_T1_B4  seq_R03_R06_t9  1
+    x_R03_T1_B4  seq_R03_R02_t4  1
+    x_R03_T1_B4  seq_R03_R02_t5  1
+    x_R03_T1_B4  seq_R03_R02_t6  1
+    x_R03_T1_B4  seq_R03_R02_t7  1
+    x_R03_T1_B4  seq_R03_R02_t8  1
+    x_R03_T1_B4  seq_R03_R02_t9  1
     x_R03_T1_B4  seq_R04_R03_t4  -1
     x_R03_T1_B4  seq_R04_R03_t5  -1
     x_R03_T1_B4  seq_R04_R03_t6  -1
@@ -1229,16 +1791,16 @@ COLUMNS
     x_R03_T1_B4  cap_T1_B2  1
     x_R03_T1_B4  cap_T1_B3  1
     x_R03_T1_B4  cap_T1_B4  1
-    x_R03_T1_A5  Obj       3633.9299445156794
+    x_R03_T1_A5  Obj       3693.9299445156794
     x_R03_T1_A5  once_R03  1
     x_R03_T1_A5  slot_T1_A5  1
-    x_R03_T1_A5  seq_R03_R06_t4  1
-    x_R03_T1_A5  seq_R03_R06_t5  1
-    x_R03_T1_A5  seq_R03_R06_t6  1
-    x_R03_T1_A5  seq_R03_R06_t7  1
-    x_R03_T1_A5  seq_R03_R06_t8  1
-    x_R03_T1_A5  seq_R03_R06_t9  1
-    x_R03_T1_A5  seq_R03_R06_t10  1
+    x_R03_T1_A5  seq_R03_R02_t4  1
+    x_R03_T1_A5  seq_R03_R02_t5  1
+    x_R03_T1_A5  seq_R03_R02_t6  1
+    x_R03_T1_A5  seq_R03_R02_t7  1
+    x_R03_T1_A5  seq_R03_R02_t8  1
+    x_R03_T1_A5  seq_R03_R02_t9  1
+    x_R03_T1_A5  seq_R03_R02_t10  1
     x_R03_T1_A5  seq_R04_R03_t4  -1
     x_R03_T1_A5  seq_R04_R03_t5  -1
     x_R03_T1_A5  seq_R04_R03_t6  -1
@@ -1246,20 +1808,19 @@ COLUMNS
     x_R03_T1_A5  seq_R04_R03_t8  -1
     x_R03_T1_A5  seq_R04_R03_t9  -1
     x_R03_T1_A5  seq_R04_R03_t10  -1
-    x_R03_T1_A5  cap_T1_A3  1
     x_R03_T1_A5  cap_T1_A4  1
     x_R03_T1_A5  cap_T1_A5  1
-    x_R03_T1_B5  Obj       4033.9829389672473
+    x_R03_T1_B5  Obj       4093.9829389672473
     x_R03_T1_B5  once_R03  1
     x_R03_T1_B5  slot_T1_B5  1
-    x_R03_T1_B5  seq_R03_R06_t4  1
-    x_R03_T1_B5  seq_R03_R06_t5  1
-    x_R03_T1_B5  seq_R03_R06_t6  1
-    x_R03_T1_B5  seq_R03_R06_t7  1
-    x_R03_T1_B5  seq_R03_R06_t8  1
-    x_R03_T1_B5  seq_R03_R06_t9  1
-    x_R03_T1_B5  seq_R03_R06_t10  1
-    x_R03_T1_B5  seq_R03_R06_t11  1
+    x_R03_T1_B5  seq_R03_R02_t4  1
+    x_R03_T1_B5  seq_R03_R02_t5  1
+    x_R03_T1_B5  seq_R03_R02_t6  1
+    x_R03_T1_B5  seq_R03_R02_t7  1
+    x_R03_T1_B5  seq_R03_R02_t8  1
+    x_R03_T1_B5  seq_R03_R02_t9  1
+    x_R03_T1_B5  seq_R03_R02_t10  1
+    x_R03_T1_B5  seq_R03_R02_t11  1
     x_R03_T1_B5  seq_R04_R03_t4  -1
     x_R03_T1_B5  seq_R04_R03_t5  -1
     x_R03_T1_B5  seq_R04_R03_t6  -1
@@ -1272,18 +1833,18 @@ COLUMNS
     x_R03_T1_B5  cap_T1_B3  1
     x_R03_T1_B5  cap_T1_B4  1
     x_R03_T1_B5  cap_T1_B5  1
-    x_R03_T1_A6  Obj       4434.0359334188151
+    x_R03_T1_A6  Obj       4494.0359334188151
     x_R03_T1_A6  once_R03  1
     x_R03_T1_A6  slot_T1_A6  1
-    x_R03_T1_A6  seq_R03_R06_t4  1
-    x_R03_T1_A6  seq_R03_R06_t5  1
-    x_R03_T1_A6  seq_R03_R06_t6  1
-    x_R03_T1_A6  seq_R03_R06_t7  1
-    x_R03_T1_A6  seq_R03_R06_t8  1
-    x_R03_T1_A6  seq_R03_R06_t9  1
-    x_R03_T1_A6  seq_R03_R06_t10  1
-    x_R03_T1_A6  seq_R03_R06_t11  1
-    x_R03_T1_A6  seq_R03_R06_t12  1
+    x_R03_T1_A6  seq_R03_R02_t4  1
+    x_R03_T1_A6  seq_R03_R02_t5  1
+    x_R03_T1_A6  seq_R03_R02_t6  1
+    x_R03_T1_A6  seq_R03_R02_t7  1
+    x_R03_T1_A6  seq_R03_R02_t8  1
+    x_R03_T1_A6  seq_R03_R02_t9  1
+    x_R03_T1_A6  seq_R03_R02_t10  1
+    x_R03_T1_A6  seq_R03_R02_t11  1
+    x_R03_T1_A6  seq_R03_R02_t12  1
     x_R03_T1_A6  seq_R04_R03_t4  -1
     x_R03_T1_A6  seq_R04_R03_t5  -1
     x_R03_T1_A6  seq_R04_R03_t6  -1
@@ -1293,23 +1854,22 @@ COLUMNS
     x_R03_T1_A6  seq_R04_R03_t10  -1
     x_R03_T1_A6  seq_R04_R03_t11  -1
     x_R03_T1_A6  seq_R04_R03_t12  -1
-    x_R03_T1_A6  cap_T1_A3  1
     x_R03_T1_A6  cap_T1_A4  1
     x_R03_T1_A6  cap_T1_A5  1
     x_R03_T1_A6  cap_T1_A6  1
-    x_R03_T1_B6  Obj       4834.0889278703835
+    x_R03_T1_B6  Obj       4894.0889278703835
     x_R03_T1_B6  once_R03  1
     x_R03_T1_B6  slot_T1_B6  1
-    x_R03_T1_B6  seq_R03_R06_t4  1
-    x_R03_T1_B6  seq_R03_R06_t5  1
-    x_R03_T1_B6  seq_R03_R06_t6  1
-    x_R03_T1_B6  seq_R03_R06_t7  1
-    x_R03_T1_B6  seq_R03_R06_t8  1
-    x_R03_T1_B6  seq_R03_R06_t9  1
-    x_R03_T1_B6  seq_R03_R06_t10  1
-    x_R03_T1_B6  seq_R03_R06_t11  1
-    x_R03_T1_B6  seq_R03_R06_t12  1
-    x_R03_T1_B6  seq_R03_R06_t13  1
+    x_R03_T1_B6  seq_R03_R02_t4  1
+    x_R03_T1_B6  seq_R03_R02_t5  1
+    x_R03_T1_B6  seq_R03_R02_t6  1
+    x_R03_T1_B6  seq_R03_R02_t7  1
+    x_R03_T1_B6  seq_R03_R02_t8  1
+    x_R03_T1_B6  seq_R03_R02_t9  1
+    x_R03_T1_B6  seq_R03_R02_t10  1
+    x_R03_T1_B6  seq_R03_R02_t11  1
+    x_R03_T1_B6  seq_R03_R02_t12  1
+    x_R03_T1_B6  seq_R03_R02_t13  1
     x_R03_T1_B6  seq_R04_R03_t4  -1
     x_R03_T1_B6  seq_R04_R03_t5  -1
     x_R03_T1_B6  seq_R04_R03_t6  -1
@@ -1325,20 +1885,20 @@ COLUMNS
     x_R03_T1_B6  cap_T1_B4  1
     x_R03_T1_B6  cap_T1_B5  1
     x_R03_T1_B6  cap_T1_B6  1
-    x_R03_T1_A7  Obj       5234.1419223219509
+    x_R03_T1_A7  Obj       5294.1419223219509
     x_R03_T1_A7  once_R03  1
     x_R03_T1_A7  slot_T1_A7  1
-    x_R03_T1_A7  seq_R03_R06_t4  1
-    x_R03_T1_A7  seq_R03_R06_t5  1
-    x_R03_T1_A7  seq_R03_R06_t6  1
-    x_R03_T1_A7  seq_R03_R06_t7  1
-    x_R03_T1_A7  seq_R03_R06_t8  1
-    x_R03_T1_A7  seq_R03_R06_t9  1
-    x_R03_T1_A7  seq_R03_R06_t10  1
-    x_R03_T1_A7  seq_R03_R06_t11  1
-    x_R03_T1_A7  seq_R03_R06_t12  1
-    x_R03_T1_A7  seq_R03_R06_t13  1
-    x_R03_T1_A7  seq_R03_R06_t14  1
+    x_R03_T1_A7  seq_R03_R02_t4  1
+    x_R03_T1_A7  seq_R03_R02_t5  1
+    x_R03_T1_A7  seq_R03_R02_t6  1
+    x_R03_T1_A7  seq_R03_R02_t7  1
+    x_R03_T1_A7  seq_R03_R02_t8  1
+    x_R03_T1_A7  seq_R03_R02_t9  1
+    x_R03_T1_A7  seq_R03_R02_t10  1
+    x_R03_T1_A7  seq_R03_R02_t11  1
+    x_R03_T1_A7  seq_R03_R02_t12  1
+    x_R03_T1_A7  seq_R03_R02_t13  1
+    x_R03_T1_A7  seq_R03_R02_t14  1
     x_R03_T1_A7  seq_R04_R03_t4  -1
     x_R03_T1_A7  seq_R04_R03_t5  -1
     x_R03_T1_A7  seq_R04_R03_t6  -1
@@ -1350,26 +1910,25 @@ COLUMNS
     x_R03_T1_A7  seq_R04_R03_t12  -1
     x_R03_T1_A7  seq_R04_R03_t13  -1
     x_R03_T1_A7  seq_R04_R03_t14  -1
-    x_R03_T1_A7  cap_T1_A3  1
     x_R03_T1_A7  cap_T1_A4  1
     x_R03_T1_A7  cap_T1_A5  1
     x_R03_T1_A7  cap_T1_A6  1
     x_R03_T1_A7  cap_T1_A7  1
-    x_R03_T1_B7  Obj       5634.1949167735193
+    x_R03_T1_B7  Obj       5694.1949167735193
     x_R03_T1_B7  once_R03  1
     x_R03_T1_B7  slot_T1_B7  1
-    x_R03_T1_B7  seq_R03_R06_t4  1
-    x_R03_T1_B7  seq_R03_R06_t5  1
-    x_R03_T1_B7  seq_R03_R06_t6  1
-    x_R03_T1_B7  seq_R03_R06_t7  1
-    x_R03_T1_B7  seq_R03_R06_t8  1
-    x_R03_T1_B7  seq_R03_R06_t9  1
-    x_R03_T1_B7  seq_R03_R06_t10  1
-    x_R03_T1_B7  seq_R03_R06_t11  1
-    x_R03_T1_B7  seq_R03_R06_t12  1
-    x_R03_T1_B7  seq_R03_R06_t13  1
-    x_R03_T1_B7  seq_R03_R06_t14  1
-    x_R03_T1_B7  seq_R03_R06_t15  1
+    x_R03_T1_B7  seq_R03_R02_t4  1
+    x_R03_T1_B7  seq_R03_R02_t5  1
+    x_R03_T1_B7  seq_R03_R02_t6  1
+    x_R03_T1_B7  seq_R03_R02_t7  1
+    x_R03_T1_B7  seq_R03_R02_t8  1
+    x_R03_T1_B7  seq_R03_R02_t9  1
+    x_R03_T1_B7  seq_R03_R02_t10  1
+    x_R03_T1_B7  seq_R03_R02_t11  1
+    x_R03_T1_B7  seq_R03_R02_t12  1
+    x_R03_T1_B7  seq_R03_R02_t13  1
+    x_R03_T1_B7  seq_R03_R02_t14  1
+    x_R03_T1_B7  seq_R03_R02_t15  1
     x_R03_T1_B7  seq_R04_R03_t4  -1
     x_R03_T1_B7  seq_R04_R03_t5  -1
     x_R03_T1_B7  seq_R04_R03_t6  -1
@@ -1388,22 +1947,22 @@ COLUMNS
     x_R03_T1_B7  cap_T1_B5  1
     x_R03_T1_B7  cap_T1_B6  1
     x_R03_T1_B7  cap_T1_B7  1
-    x_R03_T1_A8  Obj       6034.2479112250867
+    x_R03_T1_A8  Obj       6094.2479112250867
     x_R03_T1_A8  once_R03  1
     x_R03_T1_A8  slot_T1_A8  1
-    x_R03_T1_A8  seq_R03_R06_t4  1
-    x_R03_T1_A8  seq_R03_R06_t5  1
-    x_R03_T1_A8  seq_R03_R06_t6  1
-    x_R03_T1_A8  seq_R03_R06_t7  1
-    x_R03_T1_A8  seq_R03_R06_t8  1
-    x_R03_T1_A8  seq_R03_R06_t9  1
-    x_R03_T1_A8  seq_R03_R06_t10  1
-    x_R03_T1_A8  seq_R03_R06_t11  1
-    x_R03_T1_A8  seq_R03_R06_t12  1
-    x_R03_T1_A8  seq_R03_R06_t13  1
-    x_R03_T1_A8  seq_R03_R06_t14  1
-    x_R03_T1_A8  seq_R03_R06_t15  1
-    x_R03_T1_A8  seq_R03_R06_t16  1
+    x_R03_T1_A8  seq_R03_R02_t4  1
+    x_R03_T1_A8  seq_R03_R02_t5  1
+    x_R03_T1_A8  seq_R03_R02_t6  1
+    x_R03_T1_A8  seq_R03_R02_t7  1
+    x_R03_T1_A8  seq_R03_R02_t8  1
+    x_R03_T1_A8  seq_R03_R02_t9  1
+    x_R03_T1_A8  seq_R03_R02_t10  1
+    x_R03_T1_A8  seq_R03_R02_t11  1
+    x_R03_T1_A8  seq_R03_R02_t12  1
+    x_R03_T1_A8  seq_R03_R02_t13  1
+    x_R03_T1_A8  seq_R03_R02_t14  1
+    x_R03_T1_A8  seq_R03_R02_t15  1
+    x_R03_T1_A8  seq_R03_R02_t16  1
     x_R03_T1_A8  seq_R04_R03_t4  -1
     x_R03_T1_A8  seq_R04_R03_t5  -1
     x_R03_T1_A8  seq_R04_R03_t6  -1
@@ -1417,29 +1976,28 @@ COLUMNS
     x_R03_T1_A8  seq_R04_R03_t14  -1
     x_R03_T1_A8  seq_R04_R03_t15  -1
     x_R03_T1_A8  seq_R04_R03_t16  -1
-    x_R03_T1_A8  cap_T1_A3  1
     x_R03_T1_A8  cap_T1_A4  1
     x_R03_T1_A8  cap_T1_A5  1
     x_R03_T1_A8  cap_T1_A6  1
     x_R03_T1_A8  cap_T1_A7  1
     x_R03_T1_A8  cap_T1_A8  1
-    x_R03_T1_B8  Obj       6434.300905676655
+    x_R03_T1_B8  Obj       6494.300905676655
     x_R03_T1_B8  once_R03  1
     x_R03_T1_B8  slot_T1_B8  1
-    x_R03_T1_B8  seq_R03_R06_t4  1
-    x_R03_T1_B8  seq_R03_R06_t5  1
-    x_R03_T1_B8  seq_R03_R06_t6  1
-    x_R03_T1_B8  seq_R03_R06_t7  1
-    x_R03_T1_B8  seq_R03_R06_t8  1
-    x_R03_T1_B8  seq_R03_R06_t9  1
-    x_R03_T1_B8  seq_R03_R06_t10  1
-    x_R03_T1_B8  seq_R03_R06_t11  1
-    x_R03_T1_B8  seq_R03_R06_t12  1
-    x_R03_T1_B8  seq_R03_R06_t13  1
-    x_R03_T1_B8  seq_R03_R06_t14  1
-    x_R03_T1_B8  seq_R03_R06_t15  1
-    x_R03_T1_B8  seq_R03_R06_t16  1
-    x_R03_T1_B8  seq_R03_R06_t17  1
+    x_R03_T1_B8  seq_R03_R02_t4  1
+    x_R03_T1_B8  seq_R03_R02_t5  1
+    x_R03_T1_B8  seq_R03_R02_t6  1
+    x_R03_T1_B8  seq_R03_R02_t7  1
+    x_R03_T1_B8  seq_R03_R02_t8  1
+    x_R03_T1_B8  seq_R03_R02_t9  1
+    x_R03_T1_B8  seq_R03_R02_t10  1
+    x_R03_T1_B8  seq_R03_R02_t11  1
+    x_R03_T1_B8  seq_R03_R02_t12  1
+    x_R03_T1_B8  seq_R03_R02_t13  1
+    x_R03_T1_B8  seq_R03_R02_t14  1
+    x_R03_T1_B8  seq_R03_R02_t15  1
+    x_R03_T1_B8  seq_R03_R02_t16  1
+    x_R03_T1_B8  seq_R03_R02_t17  1
     x_R03_T1_B8  seq_R04_R03_t4  -1
     x_R03_T1_B8  seq_R04_R03_t5  -1
     x_R03_T1_B8  seq_R04_R03_t6  -1
@@ -1461,24 +2019,24 @@ COLUMNS
     x_R03_T1_B8  cap_T1_B6  1
     x_R03_T1_B8  cap_T1_B7  1
     x_R03_T1_B8  cap_T1_B8  1
-    x_R03_T1_A9  Obj       6834.3539001282224
+    x_R03_T1_A9  Obj       6894.3539001282224
     x_R03_T1_A9  once_R03  1
     x_R03_T1_A9  slot_T1_A9  1
-    x_R03_T1_A9  seq_R03_R06_t4  1
-    x_R03_T1_A9  seq_R03_R06_t5  1
-    x_R03_T1_A9  seq_R03_R06_t6  1
-    x_R03_T1_A9  seq_R03_R06_t7  1
-    x_R03_T1_A9  seq_R03_R06_t8  1
-    x_R03_T1_A9  seq_R03_R06_t9  1
-    x_R03_T1_A9  seq_R03_R06_t10  1
-    x_R03_T1_A9  seq_R03_R06_t11  1
-    x_R03_T1_A9  seq_R03_R06_t12  1
-    x_R03_T1_A9  seq_R03_R06_t13  1
-    x_R03_T1_A9  seq_R03_R06_t14  1
-    x_R03_T1_A9  seq_R03_R06_t15  1
-    x_R03_T1_A9  seq_R03_R06_t16  1
-    x_R03_T1_A9  seq_R03_R06_t17  1
-    x_R03_T1_A9  seq_R03_R06_t18  1
+    x_R03_T1_A9  seq_R03_R02_t4  1
+    x_R03_T1_A9  seq_R03_R02_t5  1
+    x_R03_T1_A9  seq_R03_R02_t6  1
+    x_R03_T1_A9  seq_R03_R02_t7  1
+    x_R03_T1_A9  seq_R03_R02_t8  1
+    x_R03_T1_A9  seq_R03_R02_t9  1
+    x_R03_T1_A9  seq_R03_R02_t10  1
+    x_R03_T1_A9  seq_R03_R02_t11  1
+    x_R03_T1_A9  seq_R03_R02_t12  1
+    x_R03_T1_A9  seq_R03_R02_t13  1
+    x_R03_T1_A9  seq_R03_R02_t14  1
+    x_R03_T1_A9  seq_R03_R02_t15  1
+    x_R03_T1_A9  seq_R03_R02_t16  1
+    x_R03_T1_A9  seq_R03_R02_t17  1
+    x_R03_T1_A9  seq_R03_R02_t18  1
     x_R03_T1_A9  seq_R04_R03_t4  -1
     x_R03_T1_A9  seq_R04_R03_t5  -1
     x_R03_T1_A9  seq_R04_R03_t6  -1
@@ -1494,32 +2052,31 @@ COLUMNS
     x_R03_T1_A9  seq_R04_R03_t16  -1
     x_R03_T1_A9  seq_R04_R03_t17  -1
     x_R03_T1_A9  seq_R04_R03_t18  -1
-    x_R03_T1_A9  cap_T1_A3  1
     x_R03_T1_A9  cap_T1_A4  1
     x_R03_T1_A9  cap_T1_A5  1
     x_R03_T1_A9  cap_T1_A6  1
     x_R03_T1_A9  cap_T1_A7  1
     x_R03_T1_A9  cap_T1_A8  1
     x_R03_T1_A9  cap_T1_A9  1
-    x_R03_T1_B9  Obj       7234.4068945797908
+    x_R03_T1_B9  Obj       7294.4068945797908
     x_R03_T1_B9  once_R03  1
     x_R03_T1_B9  slot_T1_B9  1
-    x_R03_T1_B9  seq_R03_R06_t4  1
-    x_R03_T1_B9  seq_R03_R06_t5  1
-    x_R03_T1_B9  seq_R03_R06_t6  1
-    x_R03_T1_B9  seq_R03_R06_t7  1
-    x_R03_T1_B9  seq_R03_R06_t8  1
-    x_R03_T1_B9  seq_R03_R06_t9  1
-    x_R03_T1_B9  seq_R03_R06_t10  1
-    x_R03_T1_B9  seq_R03_R06_t11  1
-    x_R03_T1_B9  seq_R03_R06_t12  1
-    x_R03_T1_B9  seq_R03_R06_t13  1
-    x_R03_T1_B9  seq_R03_R06_t14  1
-    x_R03_T1_B9  seq_R03_R06_t15  1
-    x_R03_T1_B9  seq_R03_R06_t16  1
-    x_R03_T1_B9  seq_R03_R06_t17  1
-    x_R03_T1_B9  seq_R03_R06_t18  1
-    x_R03_T1_B9  seq_R03_R06_t19  1
+    x_R03_T1_B9  seq_R03_R02_t4  1
+    x_R03_T1_B9  seq_R03_R02_t5  1
+    x_R03_T1_B9  seq_R03_R02_t6  1
+    x_R03_T1_B9  seq_R03_R02_t7  1
+    x_R03_T1_B9  seq_R03_R02_t8  1
+    x_R03_T1_B9  seq_R03_R02_t9  1
+    x_R03_T1_B9  seq_R03_R02_t10  1
+    x_R03_T1_B9  seq_R03_R02_t11  1
+    x_R03_T1_B9  seq_R03_R02_t12  1
+    x_R03_T1_B9  seq_R03_R02_t13  1
+    x_R03_T1_B9  seq_R03_R02_t14  1
+    x_R03_T1_B9  seq_R03_R02_t15  1
+    x_R03_T1_B9  seq_R03_R02_t16  1
+    x_R03_T1_B9  seq_R03_R02_t17  1
+    x_R03_T1_B9  seq_R03_R02_t18  1
+    x_R03_T1_B9  seq_R03_R02_t19  1
     x_R03_T1_B9  seq_R04_R03_t4  -1
     x_R03_T1_B9  seq_R04_R03_t5  -1
     x_R03_T1_B9  seq_R04_R03_t6  -1
@@ -1544,26 +2101,26 @@ COLUMNS
     x_R03_T1_B9  cap_T1_B7  1
     x_R03_T1_B9  cap_T1_B8  1
     x_R03_T1_B9  cap_T1_B9  1
-    x_R03_T1_A10  Obj       7634.4598890313582
+    x_R03_T1_A10  Obj       7694.4598890313582
     x_R03_T1_A10  once_R03  1
     x_R03_T1_A10  slot_T1_A10  1
-    x_R03_T1_A10  seq_R03_R06_t4  1
-    x_R03_T1_A10  seq_R03_R06_t5  1
-    x_R03_T1_A10  seq_R03_R06_t6  1
-    x_R03_T1_A10  seq_R03_R06_t7  1
-    x_R03_T1_A10  seq_R03_R06_t8  1
-    x_R03_T1_A10  seq_R03_R06_t9  1
-    x_R03_T1_A10  seq_R03_R06_t10  1
-    x_R03_T1_A10  seq_R03_R06_t11  1
-    x_R03_T1_A10  seq_R03_R06_t12  1
-    x_R03_T1_A10  seq_R03_R06_t13  1
-    x_R03_T1_A10  seq_R03_R06_t14  1
-    x_R03_T1_A10  seq_R03_R06_t15  1
-    x_R03_T1_A10  seq_R03_R06_t16  1
-    x_R03_T1_A10  seq_R03_R06_t17  1
-    x_R03_T1_A10  seq_R03_R06_t18  1
-    x_R03_T1_A10  seq_R03_R06_t19  1
-    x_R03_T1_A10  seq_R03_R06_t20  1
+    x_R03_T1_A10  seq_R03_R02_t4  1
+    x_R03_T1_A10  seq_R03_R02_t5  1
+    x_R03_T1_A10  seq_R03_R02_t6  1
+    x_R03_T1_A10  seq_R03_R02_t7  1
+    x_R03_T1_A10  seq_R03_R02_t8  1
+    x_R03_T1_A10  seq_R03_R02_t9  1
+    x_R03_T1_A10  seq_R03_R02_t10  1
+    x_R03_T1_A10  seq_R03_R02_t11  1
+    x_R03_T1_A10  seq_R03_R02_t12  1
+    x_R03_T1_A10  seq_R03_R02_t13  1
+    x_R03_T1_A10  seq_R03_R02_t14  1
+    x_R03_T1_A10  seq_R03_R02_t15  1
+    x_R03_T1_A10  seq_R03_R02_t16  1
+    x_R03_T1_A10  seq_R03_R02_t17  1
+    x_R03_T1_A10  seq_R03_R02_t18  1
+    x_R03_T1_A10  seq_R03_R02_t19  1
+    x_R03_T1_A10  seq_R03_R02_t20  1
     x_R03_T1_A10  seq_R04_R03_t4  -1
     x_R03_T1_A10  seq_R04_R03_t5  -1
     x_R03_T1_A10  seq_R04_R03_t6  -1
@@ -1581,7 +2138,6 @@ COLUMNS
     x_R03_T1_A10  seq_R04_R03_t18  -1
     x_R03_T1_A10  seq_R04_R03_t19  -1
     x_R03_T1_A10  seq_R04_R03_t20  -1
-    x_R03_T1_A10  cap_T1_A3  1
     x_R03_T1_A10  cap_T1_A4  1
     x_R03_T1_A10  cap_T1_A5  1
     x_R03_T1_A10  cap_T1_A6  1
@@ -1589,27 +2145,27 @@ COLUMNS
     x_R03_T1_A10  cap_T1_A8  1
     x_R03_T1_A10  cap_T1_A9  1
     x_R03_T1_A10  cap_T1_A10  1
-    x_R03_T1_B10  Obj       8034.5128834829266
+    x_R03_T1_B10  Obj       8094.5128834829266
     x_R03_T1_B10  once_R03  1
     x_R03_T1_B10  slot_T1_B10  1
-    x_R03_T1_B10  seq_R03_R06_t4  1
-    x_R03_T1_B10  seq_R03_R06_t5  1
-    x_R03_T1_B10  seq_R03_R06_t6  1
-    x_R03_T1_B10  seq_R03_R06_t7  1
-    x_R03_T1_B10  seq_R03_R06_t8  1
-    x_R03_T1_B10  seq_R03_R06_t9  1
-    x_R03_T1_B10  seq_R03_R06_t10  1
-    x_R03_T1_B10  seq_R03_R06_t11  1
-    x_R03_T1_B10  seq_R03_R06_t12  1
-    x_R03_T1_B10  seq_R03_R06_t13  1
-    x_R03_T1_B10  seq_R03_R06_t14  1
-    x_R03_T1_B10  seq_R03_R06_t15  1
-    x_R03_T1_B10  seq_R03_R06_t16  1
-    x_R03_T1_B10  seq_R03_R06_t17  1
-    x_R03_T1_B10  seq_R03_R06_t18  1
-    x_R03_T1_B10  seq_R03_R06_t19  1
-    x_R03_T1_B10  seq_R03_R06_t20  1
-    x_R03_T1_B10  seq_R03_R06_t21  1
+    x_R03_T1_B10  seq_R03_R02_t4  1
+    x_R03_T1_B10  seq_R03_R02_t5  1
+    x_R03_T1_B10  seq_R03_R02_t6  1
+    x_R03_T1_B10  seq_R03_R02_t7  1
+    x_R03_T1_B10  seq_R03_R02_t8  1
+    x_R03_T1_B10  seq_R03_R02_t9  1
+    x_R03_T1_B10  seq_R03_R02_t10  1
+    x_R03_T1_B10  seq_R03_R02_t11  1
+    x_R03_T1_B10  seq_R03_R02_t12  1
+    x_R03_T1_B10  seq_R03_R02_t13  1
+    x_R03_T1_B10  seq_R03_R02_t14  1
+    x_R03_T1_B10  seq_R03_R02_t15  1
+    x_R03_T1_B10  seq_R03_R02_t16  1
+    x_R03_T1_B10  seq_R03_R02_t17  1
+    x_R03_T1_B10  seq_R03_R02_t18  1
+    x_R03_T1_B10  seq_R03_R02_t19  1
+    x_R03_T1_B10  seq_R03_R02_t20  1
+    x_R03_T1_B10  seq_R03_R02_t21  1
     x_R03_T1_B10  seq_R04_R03_t4  -1
     x_R03_T1_B10  seq_R04_R03_t5  -1
     x_R03_T1_B10  seq_R04_R03_t6  -1
@@ -1637,28 +2193,28 @@ COLUMNS
     x_R03_T1_B10  cap_T1_B8  1
     x_R03_T1_B10  cap_T1_B9  1
     x_R03_T1_B10  cap_T1_B10  1
-    x_R03_T1_A11  Obj       8434.565877934494
+    x_R03_T1_A11  Obj       8494.565877934494
     x_R03_T1_A11  once_R03  1
     x_R03_T1_A11  slot_T1_A11  1
-    x_R03_T1_A11  seq_R03_R06_t4  1
-    x_R03_T1_A11  seq_R03_R06_t5  1
-    x_R03_T1_A11  seq_R03_R06_t6  1
-    x_R03_T1_A11  seq_R03_R06_t7  1
-    x_R03_T1_A11  seq_R03_R06_t8  1
-    x_R03_T1_A11  seq_R03_R06_t9  1
-    x_R03_T1_A11  seq_R03_R06_t10  1
-    x_R03_T1_A11  seq_R03_R06_t11  1
-    x_R03_T1_A11  seq_R03_R06_t12  1
-    x_R03_T1_A11  seq_R03_R06_t13  1
-    x_R03_T1_A11  seq_R03_R06_t14  1
-    x_R03_T1_A11  seq_R03_R06_t15  1
-    x_R03_T1_A11  seq_R03_R06_t16  1
-    x_R03_T1_A11  seq_R03_R06_t17  1
-    x_R03_T1_A11  seq_R03_R06_t18  1
-    x_R03_T1_A11  seq_R03_R06_t19  1
-    x_R03_T1_A11  seq_R03_R06_t20  1
-    x_R03_T1_A11  seq_R03_R06_t21  1
-    x_R03_T1_A11  seq_R03_R06_t22  1
+    x_R03_T1_A11  seq_R03_R02_t4  1
+    x_R03_T1_A11  seq_R03_R02_t5  1
+    x_R03_T1_A11  seq_R03_R02_t6  1
+    x_R03_T1_A11  seq_R03_R02_t7  1
+    x_R03_T1_A11  seq_R03_R02_t8  1
+    x_R03_T1_A11  seq_R03_R02_t9  1
+    x_R03_T1_A11  seq_R03_R02_t10  1
+    x_R03_T1_A11  seq_R03_R02_t11  1
+    x_R03_T1_A11  seq_R03_R02_t12  1
+    x_R03_T1_A11  seq_R03_R02_t13  1
+    x_R03_T1_A11  seq_R03_R02_t14  1
+    x_R03_T1_A11  seq_R03_R02_t15  1
+    x_R03_T1_A11  seq_R03_R02_t16  1
+    x_R03_T1_A11  seq_R03_R02_t17  1
+    x_R03_T1_A11  seq_R03_R02_t18  1
+    x_R03_T1_A11  seq_R03_R02_t19  1
+    x_R03_T1_A11  seq_R03_R02_t20  1
+    x_R03_T1_A11  seq_R03_R02_t21  1
+    x_R03_T1_A11  seq_R03_R02_t22  1
     x_R03_T1_A11  seq_R04_R03_t4  -1
     x_R03_T1_A11  seq_R04_R03_t5  -1
     x_R03_T1_A11  seq_R04_R03_t6  -1
@@ -1677,8 +2233,6 @@ COLUMNS
     x_R03_T1_A11  seq_R04_R03_t19  -1
     x_R03_T1_A11  seq_R04_R03_t20  -1
     x_R03_T1_A11  seq_R04_R03_t21  -1
-    x_R03_T1_A11  seq_R04_R03_t22  -1
-    x_R03_T1_A11  cap_T1_A3  1
     x_R03_T1_A11  cap_T1_A4  1
     x_R03_T1_A11  cap_T1_A5  1
     x_R03_T1_A11  cap_T1_A6  1
@@ -1687,29 +2241,29 @@ COLUMNS
     x_R03_T1_A11  cap_T1_A9  1
     x_R03_T1_A11  cap_T1_A10  1
     x_R03_T1_A11  cap_T1_A11  1
-    x_R03_T1_B11  Obj       8834.6188723860614
+    x_R03_T1_B11  Obj       8894.6188723860614
     x_R03_T1_B11  once_R03  1
     x_R03_T1_B11  slot_T1_B11  1
-    x_R03_T1_B11  seq_R03_R06_t4  1
-    x_R03_T1_B11  seq_R03_R06_t5  1
-    x_R03_T1_B11  seq_R03_R06_t6  1
-    x_R03_T1_B11  seq_R03_R06_t7  1
-    x_R03_T1_B11  seq_R03_R06_t8  1
-    x_R03_T1_B11  seq_R03_R06_t9  1
-    x_R03_T1_B11  seq_R03_R06_t10  1
-    x_R03_T1_B11  seq_R03_R06_t11  1
-    x_R03_T1_B11  seq_R03_R06_t12  1
-    x_R03_T1_B11  seq_R03_R06_t13  1
-    x_R03_T1_B11  seq_R03_R06_t14  1
-    x_R03_T1_B11  seq_R03_R06_t15  1
-    x_R03_T1_B11  seq_R03_R06_t16  1
-    x_R03_T1_B11  seq_R03_R06_t17  1
-    x_R03_T1_B11  seq_R03_R06_t18  1
-    x_R03_T1_B11  seq_R03_R06_t19  1
-    x_R03_T1_B11  seq_R03_R06_t20  1
-    x_R03_T1_B11  seq_R03_R06_t21  1
-    x_R03_T1_B11  seq_R03_R06_t22  1
-    x_R03_T1_B11  seq_R03_R06_t23  1
+    x_R03_T1_B11  seq_R03_R02_t4  1
+    x_R03_T1_B11  seq_R03_R02_t5  1
+    x_R03_T1_B11  seq_R03_R02_t6  1
+    x_R03_T1_B11  seq_R03_R02_t7  1
+    x_R03_T1_B11  seq_R03_R02_t8  1
+    x_R03_T1_B11  seq_R03_R02_t9  1
+    x_R03_T1_B11  seq_R03_R02_t10  1
+    x_R03_T1_B11  seq_R03_R02_t11  1
+    x_R03_T1_B11  seq_R03_R02_t12  1
+    x_R03_T1_B11  seq_R03_R02_t13  1
+    x_R03_T1_B11  seq_R03_R02_t14  1
+    x_R03_T1_B11  seq_R03_R02_t15  1
+    x_R03_T1_B11  seq_R03_R02_t16  1
+    x_R03_T1_B11  seq_R03_R02_t17  1
+    x_R03_T1_B11  seq_R03_R02_t18  1
+    x_R03_T1_B11  seq_R03_R02_t19  1
+    x_R03_T1_B11  seq_R03_R02_t20  1
+    x_R03_T1_B11  seq_R03_R02_t21  1
+    x_R03_T1_B11  seq_R03_R02_t22  1
+    x_R03_T1_B11  seq_R03_R02_t23  1
     x_R03_T1_B11  seq_R04_R03_t4  -1
     x_R03_T1_B11  seq_R04_R03_t5  -1
     x_R03_T1_B11  seq_R04_R03_t6  -1
@@ -1728,8 +2282,6 @@ COLUMNS
     x_R03_T1_B11  seq_R04_R03_t19  -1
     x_R03_T1_B11  seq_R04_R03_t20  -1
     x_R03_T1_B11  seq_R04_R03_t21  -1
-    x_R03_T1_B11  seq_R04_R03_t22  -1
-    x_R03_T1_B11  seq_R04_R03_t23  -1
     x_R03_T1_B11  cap_T1_B2  1
     x_R03_T1_B11  cap_T1_B3  1
     x_R03_T1_B11  cap_T1_B4  1
@@ -1740,36 +2292,150 @@ COLUMNS
     x_R03_T1_B11  cap_T1_B9  1
     x_R03_T1_B11  cap_T1_B10  1
     x_R03_T1_B11  cap_T1_B11  1
-    x_R04_T1_B1  Obj       833.55898335470386
+    x_R03_T1_A12  Obj       9294.6718668376307
+    x_R03_T1_A12  once_R03  1
+    x_R03_T1_A12  slot_T1_A12  1
+    x_R03_T1_A12  seq_R03_R02_t4  1
+    x_R03_T1_A12  seq_R03_R02_t5  1
+    x_R03_T1_A12  seq_R03_R02_t6  1
+    x_R03_T1_A12  seq_R03_R02_t7  1
+    x_R03_T1_A12  seq_R03_R02_t8  1
+    x_R03_T1_A12  seq_R03_R02_t9  1
+    x_R03_T1_A12  seq_R03_R02_t10  1
+    x_R03_T1_A12  seq_R03_R02_t11  1
+    x_R03_T1_A12  seq_R03_R02_t12  1
+    x_R03_T1_A12  seq_R03_R02_t13  1
+    x_R03_T1_A12  seq_R03_R02_t14  1
+    x_R03_T1_A12  seq_R03_R02_t15  1
+    x_R03_T1_A12  seq_R03_R02_t16  1
+    x_R03_T1_A12  seq_R03_R02_t17  1
+    x_R03_T1_A12  seq_R03_R02_t18  1
+    x_R03_T1_A12  seq_R03_R02_t19  1
+    x_R03_T1_A12  seq_R03_R02_t20  1
+    x_R03_T1_A12  seq_R03_R02_t21  1
+    x_R03_T1_A12  seq_R03_R02_t22  1
+    x_R03_T1_A12  seq_R03_R02_t23  1
+    x_R03_T1_A12  seq_R03_R02_t24  1
+    x_R03_T1_A12  seq_R04_R03_t4  -1
+    x_R03_T1_A12  seq_R04_R03_t5  -1
+    x_R03_T1_A12  seq_R04_R03_t6  -1
+    x_R03_T1_A12  seq_R04_R03_t7  -1
+    x_R03_T1_A12  seq_R04_R03_t8  -1
+    x_R03_T1_A12  seq_R04_R03_t9  -1
+    x_R03_T1_A12  seq_R04_R03_t10  -1
+    x_R03_T1_A12  seq_R04_R03_t11  -1
+    x_R03_T1_A12  seq_R04_R03_t12  -1
+    x_R03_T1_A12  seq_R04_R03_t13  -1
+    x_R03_T1_A12  seq_R04_R03_t14  -1
+    x_R03_T1_A12  seq_R04_R03_t15  -1
+    x_R03_T1_A12  seq_R04_R03_t16  -1
+    x_R03_T1_A12  seq_R04_R03_t17  -1
+    x_R03_T1_A12  seq_R04_R03_t18  -1
+    x_R03_T1_A12  seq_R04_R03_t19  -1
+    x_R03_T1_A12  seq_R04_R03_t20  -1
+    x_R03_T1_A12  seq_R04_R03_t21  -1
+    x_R03_T1_A12  cap_T1_A4  1
+    x_R03_T1_A12  cap_T1_A5  1
+    x_R03_T1_A12  cap_T1_A6  1
+    x_R03_T1_A12  cap_T1_A7  1
+    x_R03_T1_A12  cap_T1_A8  1
+    x_R03_T1_A12  cap_T1_A9  1
+    x_R03_T1_A12  cap_T1_A10  1
+    x_R03_T1_A12  cap_T1_A11  1
+    x_R03_T1_A12  cap_T1_A12  1
+    x_R03_T1_B12  Obj       9694.7248612891981
+    x_R03_T1_B12  once_R03  1
+    x_R03_T1_B12  slot_T1_B12  1
+    x_R03_T1_B12  seq_R03_R02_t4  1
+    x_R03_T1_B12  seq_R03_R02_t5  1
+    x_R03_T1_B12  seq_R03_R02_t6  1
+    x_R03_T1_B12  seq_R03_R02_t7  1
+    x_R03_T1_B12  seq_R03_R02_t8  1
+    x_R03_T1_B12  seq_R03_R02_t9  1
+    x_R03_T1_B12  seq_R03_R02_t10  1
+    x_R03_T1_B12  seq_R03_R02_t11  1
+    x_R03_T1_B12  seq_R03_R02_t12  1
+    x_R03_T1_B12  seq_R03_R02_t13  1
+    x_R03_T1_B12  seq_R03_R02_t14  1
+    x_R03_T1_B12  seq_R03_R02_t15  1
+    x_R03_T1_B12  seq_R03_R02_t16  1
+    x_R03_T1_B12  seq_R03_R02_t17  1
+    x_R03_T1_B12  seq_R03_R02_t18  1
+    x_R03_T1_B12  seq_R03_R02_t19  1
+    x_R03_T1_B12  seq_R03_R02_t20  1
+    x_R03_T1_B12  seq_R03_R02_t21  1
+    x_R03_T1_B12  seq_R03_R02_t22  1
+    x_R03_T1_B12  seq_R03_R02_t23  1
+    x_R03_T1_B12  seq_R03_R02_t24  1
+    x_R03_T1_B12  seq_R03_R02_t25  1
+    x_R03_T1_B12  seq_R04_R03_t4  -1
+    x_R03_T1_B12  seq_R04_R03_t5  -1
+    x_R03_T1_B12  seq_R04_R03_t6  -1
+    x_R03_T1_B12  seq_R04_R03_t7  -1
+    x_R03_T1_B12  seq_R04_R03_t8  -1
+    x_R03_T1_B12  seq_R04_R03_t9  -1
+    x_R03_T1_B12  seq_R04_R03_t10  -1
+    x_R03_T1_B12  seq_R04_R03_t11  -1
+    x_R03_T1_B12  seq_R04_R03_t12  -1
+    x_R03_T1_B12  seq_R04_R03_t13  -1
+    x_R03_T1_B12  seq_R04_R03_t14  -1
+    x_R03_T1_B12  seq_R04_R03_t15  -1
+    x_R03_T1_B12  seq_R04_R03_t16  -1
+    x_R03_T1_B12  seq_R04_R03_t17  -1
+    x_R03_T1_B12  seq_R04_R03_t18  -1
+    x_R03_T1_B12  seq_R04_R03_t19  -1
+    x_R03_T1_B12  seq_R04_R03_t20  -1
+    x_R03_T1_B12  seq_R04_R03_t21  -1
+    x_R03_T1_B12  cap_T1_B2  1
+    x_R03_T1_B12  cap_T1_B3  1
+    x_R03_T1_B12  cap_T1_B4  1
+    x_R03_T1_B12  cap_T1_B5  1
+    x_R03_T1_B12  cap_T1_B6  1
+    x_R03_T1_B12  cap_T1_B7  1
+    x_R03_T1_B12  cap_T1_B8  1
+    x_R03_T1_B12  cap_T1_B9  1
+    x_R03_T1_B12  cap_T1_B10  1
+    x_R03_T1_B12  cap_T1_B11  1
+    x_R03_T1_B12  cap_T1_B12  1
+    x_R04_T1_B1  Obj       893.55898335470386
     x_R04_T1_B1  once_R04  1
     x_R04_T1_B1  slot_T1_B1  1
-    x_R04_T1_A2  Obj       1233.6119778062716
+    x_R04_T1_A2  Obj       1293.6119778062716
     x_R04_T1_A2  once_R04  1
     x_R04_T1_A2  slot_T1_A2  1
     x_R04_T1_A2  seq_R04_R03_t4  1
-    x_R04_T1_B2  Obj       1633.6649722578395
+    x_R04_T1_A2  seq_R05_R04_t4  -1
+    x_R04_T1_B2  Obj       1693.6649722578395
     x_R04_T1_B2  once_R04  1
     x_R04_T1_B2  slot_T1_B2  1
     x_R04_T1_B2  seq_R04_R03_t4  1
     x_R04_T1_B2  seq_R04_R03_t5  1
+    x_R04_T1_B2  seq_R05_R04_t4  -1
+    x_R04_T1_B2  seq_R05_R04_t5  -1
     x_R04_T1_B2  cap_T1_B2  1
-    x_R04_T1_A3  Obj       2033.7179667094078
+    x_R04_T1_A3  Obj       2093.7179667094078
     x_R04_T1_A3  once_R04  1
     x_R04_T1_A3  slot_T1_A3  1
     x_R04_T1_A3  seq_R04_R03_t4  1
     x_R04_T1_A3  seq_R04_R03_t5  1
     x_R04_T1_A3  seq_R04_R03_t6  1
-    x_R04_T1_A3  cap_T1_A3  1
-    x_R04_T1_B3  Obj       2433.7709611609757
+    x_R04_T1_A3  seq_R05_R04_t4  -1
+    x_R04_T1_A3  seq_R05_R04_t5  -1
+    x_R04_T1_A3  seq_R05_R04_t6  -1
+    x_R04_T1_B3  Obj       2493.7709611609757
     x_R04_T1_B3  once_R04  1
     x_R04_T1_B3  slot_T1_B3  1
     x_R04_T1_B3  seq_R04_R03_t4  1
     x_R04_T1_B3  seq_R04_R03_t5  1
     x_R04_T1_B3  seq_R04_R03_t6  1
     x_R04_T1_B3  seq_R04_R03_t7  1
+    x_R04_T1_B3  seq_R05_R04_t4  -1
+    x_R04_T1_B3  seq_R05_R04_t5  -1
+    x_R04_T1_B3  seq_R05_R04_t6  -1
+    x_R04_T1_B3  seq_R05_R04_t7  -1
     x_R04_T1_B3  cap_T1_B2  1
     x_R04_T1_B3  cap_T1_B3  1
-    x_R04_T1_A4  Obj       2833.8239556125436
+    x_R04_T1_A4  Obj       2893.8239556125436
     x_R04_T1_A4  once_R04  1
     x_R04_T1_A4  slot_T1_A4  1
     x_R04_T1_A4  seq_R04_R03_t4  1
@@ -1777,9 +2443,13 @@ COLUMNS
     x_R04_T1_A4  seq_R04_R03_t6  1
     x_R04_T1_A4  seq_R04_R03_t7  1
     x_R04_T1_A4  seq_R04_R03_t8  1
-    x_R04_T1_A4  cap_T1_A3  1
+    x_R04_T1_A4  seq_R05_R04_t4  -1
+    x_R04_T1_A4  seq_R05_R04_t5  -1
+    x_R04_T1_A4  seq_R05_R04_t6  -1
+    x_R04_T1_A4  seq_R05_R04_t7  -1
+    x_R04_T1_A4  seq_R05_R04_t8  -1
     x_R04_T1_A4  cap_T1_A4  1
-    x_R04_T1_B4  Obj       3233.8769500641115
+    x_R04_T1_B4  Obj       3293.8769500641115
     x_R04_T1_B4  once_R04  1
     x_R04_T1_B4  slot_T1_B4  1
     x_R04_T1_B4  seq_R04_R03_t4  1
@@ -1788,10 +2458,16 @@ COLUMNS
     x_R04_T1_B4  seq_R04_R03_t7  1
     x_R04_T1_B4  seq_R04_R03_t8  1
     x_R04_T1_B4  seq_R04_R03_t9  1
+    x_R04_T1_B4  seq_R05_R04_t4  -1
+    x_R04_T1_B4  seq_R05_R04_t5  -1
+    x_R04_T1_B4  seq_R05_R04_t6  -1
+    x_R04_T1_B4  seq_R05_R04_t7  -1
+    x_R04_T1_B4  seq_R05_R04_t8  -1
+    x_R04_T1_B4  seq_R05_R04_t9  -1
     x_R04_T1_B4  cap_T1_B2  1
     x_R04_T1_B4  cap_T1_B3  1
     x_R04_T1_B4  cap_T1_B4  1
-    x_R04_T1_A5  Obj       3633.9299445156794
+    x_R04_T1_A5  Obj       3693.9299445156794
     x_R04_T1_A5  once_R04  1
     x_R04_T1_A5  slot_T1_A5  1
     x_R04_T1_A5  seq_R04_R03_t4  1
@@ -1801,10 +2477,16 @@ COLUMNS
     x_R04_T1_A5  seq_R04_R03_t8  1
     x_R04_T1_A5  seq_R04_R03_t9  1
     x_R04_T1_A5  seq_R04_R03_t10  1
-    x_R04_T1_A5  cap_T1_A3  1
+    x_R04_T1_A5  seq_R05_R04_t4  -1
+    x_R04_T1_A5  seq_R05_R04_t5  -1
+    x_R04_T1_A5  seq_R05_R04_t6  -1
+    x_R04_T1_A5  seq_R05_R04_t7  -1
+    x_R04_T1_A5  seq_R05_R04_t8  -1
+    x_R04_T1_A5  seq_R05_R04_t9  -1
+    x_R04_T1_A5  seq_R05_R04_t10  -1
     x_R04_T1_A5  cap_T1_A4  1
     x_R04_T1_A5  cap_T1_A5  1
-    x_R04_T1_B5  Obj       4033.9829389672473
+    x_R04_T1_B5  Obj       4093.9829389672473
     x_R04_T1_B5  once_R04  1
     x_R04_T1_B5  slot_T1_B5  1
     x_R04_T1_B5  seq_R04_R03_t4  1
@@ -1815,11 +2497,19 @@ COLUMNS
     x_R04_T1_B5  seq_R04_R03_t9  1
     x_R04_T1_B5  seq_R04_R03_t10  1
     x_R04_T1_B5  seq_R04_R03_t11  1
+    x_R04_T1_B5  seq_R05_R04_t4  -1
+    x_R04_T1_B5  seq_R05_R04_t5  -1
+    x_R04_T1_B5  seq_R05_R04_t6  -1
+    x_R04_T1_B5  seq_R05_R04_t7  -1
+    x_R04_T1_B5  seq_R05_R04_t8  -1
+    x_R04_T1_B5  seq_R05_R04_t9  -1
+    x_R04_T1_B5  seq_R05_R04_t10  -1
+    x_R04_T1_B5  seq_R05_R04_t11  -1
     x_R04_T1_B5  cap_T1_B2  1
     x_R04_T1_B5  cap_T1_B3  1
     x_R04_T1_B5  cap_T1_B4  1
     x_R04_T1_B5  cap_T1_B5  1
-    x_R04_T1_A6  Obj       4434.0359334188151
+    x_R04_T1_A6  Obj       4494.0359334188151
     x_R04_T1_A6  once_R04  1
     x_R04_T1_A6  slot_T1_A6  1
     x_R04_T1_A6  seq_R04_R03_t4  1
@@ -1831,11 +2521,19 @@ COLUMNS
     x_R04_T1_A6  seq_R04_R03_t10  1
     x_R04_T1_A6  seq_R04_R03_t11  1
     x_R04_T1_A6  seq_R04_R03_t12  1
-    x_R04_T1_A6  cap_T1_A3  1
+    x_R04_T1_A6  seq_R05_R04_t4  -1
+    x_R04_T1_A6  seq_R05_R04_t5  -1
+    x_R04_T1_A6  seq_R05_R04_t6  -1
+    x_R04_T1_A6  seq_R05_R04_t7  -1
+    x_R04_T1_A6  seq_R05_R04_t8  -1
+    x_R04_T1_A6  seq_R05_R04_t9  -1
+    x_R04_T1_A6  seq_R05_R04_t10  -1
+    x_R04_T1_A6  seq_R05_R04_t11  -1
+    x_R04_T1_A6  seq_R05_R04_t12  -1
     x_R04_T1_A6  cap_T1_A4  1
     x_R04_T1_A6  cap_T1_A5  1
     x_R04_T1_A6  cap_T1_A6  1
-    x_R04_T1_B6  Obj       4834.0889278703835
+    x_R04_T1_B6  Obj       4894.0889278703835
     x_R04_T1_B6  once_R04  1
     x_R04_T1_B6  slot_T1_B6  1
     x_R04_T1_B6  seq_R04_R03_t4  1
@@ -1848,12 +2546,22 @@ COLUMNS
     x_R04_T1_B6  seq_R04_R03_t11  1
     x_R04_T1_B6  seq_R04_R03_t12  1
     x_R04_T1_B6  seq_R04_R03_t13  1
+    x_R04_T1_B6  seq_R05_R04_t4  -1
+    x_R04_T1_B6  seq_R05_R04_t5  -1
+    x_R04_T1_B6  seq_R05_R04_t6  -1
+    x_R04_T1_B6  seq_R05_R04_t7  -1
+    x_R04_T1_B6  seq_R05_R04_t8  -1
+    x_R04_T1_B6  seq_R05_R04_t9  -1
+    x_R04_T1_B6  seq_R05_R04_t10  -1
+    x_R04_T1_B6  seq_R05_R04_t11  -1
+    x_R04_T1_B6  seq_R05_R04_t12  -1
+    x_R04_T1_B6  seq_R05_R04_t13  -1
     x_R04_T1_B6  cap_T1_B2  1
     x_R04_T1_B6  cap_T1_B3  1
     x_R04_T1_B6  cap_T1_B4  1
     x_R04_T1_B6  cap_T1_B5  1
     x_R04_T1_B6  cap_T1_B6  1
-    x_R04_T1_A7  Obj       5234.1419223219509
+    x_R04_T1_A7  Obj       5294.1419223219509
     x_R04_T1_A7  once_R04  1
     x_R04_T1_A7  slot_T1_A7  1
     x_R04_T1_A7  seq_R04_R03_t4  1
@@ -1867,12 +2575,22 @@ COLUMNS
     x_R04_T1_A7  seq_R04_R03_t12  1
     x_R04_T1_A7  seq_R04_R03_t13  1
     x_R04_T1_A7  seq_R04_R03_t14  1
-    x_R04_T1_A7  cap_T1_A3  1
+    x_R04_T1_A7  seq_R05_R04_t4  -1
+    x_R04_T1_A7  seq_R05_R04_t5  -1
+    x_R04_T1_A7  seq_R05_R04_t6  -1
+    x_R04_T1_A7  seq_R05_R04_t7  -1
+    x_R04_T1_A7  seq_R05_R04_t8  -1
+    x_R04_T1_A7  seq_R05_R04_t9  -1
+    x_R04_T1_A7  seq_R05_R04_t10  -1
+    x_R04_T1_A7  seq_R05_R04_t11  -1
+    x_R04_T1_A7  seq_R05_R04_t12  -1
+    x_R04_T1_A7  seq_R05_R04_t13  -1
+    x_R04_T1_A7  seq_R05_R04_t14  -1
     x_R04_T1_A7  cap_T1_A4  1
     x_R04_T1_A7  cap_T1_A5  1
     x_R04_T1_A7  cap_T1_A6  1
     x_R04_T1_A7  cap_T1_A7  1
-    x_R04_T1_B7  Obj       5634.1949167735193
+    x_R04_T1_B7  Obj       5694.1949167735193
     x_R04_T1_B7  once_R04  1
     x_R04_T1_B7  slot_T1_B7  1
     x_R04_T1_B7  seq_R04_R03_t4  1
@@ -1887,13 +2605,25 @@ COLUMNS
     x_R04_T1_B7  seq_R04_R03_t13  1
     x_R04_T1_B7  seq_R04_R03_t14  1
     x_R04_T1_B7  seq_R04_R03_t15  1
+    x_R04_T1_B7  seq_R05_R04_t4  -1
+    x_R04_T1_B7  seq_R05_R04_t5  -1
+    x_R04_T1_B7  seq_R05_R04_t6  -1
+    x_R04_T1_B7  seq_R05_R04_t7  -1
+    x_R04_T1_B7  seq_R05_R04_t8  -1
+    x_R04_T1_B7  seq_R05_R04_t9  -1
+    x_R04_T1_B7  seq_R05_R04_t10  -1
+    x_R04_T1_B7  seq_R05_R04_t11  -1
+    x_R04_T1_B7  seq_R05_R04_t12  -1
+    x_R04_T1_B7  seq_R05_R04_t13  -1
+    x_R04_T1_B7  seq_R05_R04_t14  -1
+    x_R04_T1_B7  seq_R05_R04_t15  -1
     x_R04_T1_B7  cap_T1_B2  1
     x_R04_T1_B7  cap_T1_B3  1
     x_R04_T1_B7  cap_T1_B4  1
     x_R04_T1_B7  cap_T1_B5  1
     x_R04_T1_B7  cap_T1_B6  1
     x_R04_T1_B7  cap_T1_B7  1
-    x_R04_T1_A8  Obj       6034.2479112250867
+    x_R04_T1_A8  Obj       6094.2479112250867
     x_R04_T1_A8  once_R04  1
     x_R04_T1_A8  slot_T1_A8  1
     x_R04_T1_A8  seq_R04_R03_t4  1
@@ -1909,13 +2639,25 @@ COLUMNS
     x_R04_T1_A8  seq_R04_R03_t14  1
     x_R04_T1_A8  seq_R04_R03_t15  1
     x_R04_T1_A8  seq_R04_R03_t16  1
-    x_R04_T1_A8  cap_T1_A3  1
+    x_R04_T1_A8  seq_R05_R04_t4  -1
+    x_R04_T1_A8  seq_R05_R04_t5  -1
+    x_R04_T1_A8  seq_R05_R04_t6  -1
+    x_R04_T1_A8  seq_R05_R04_t7  -1
+    x_R04_T1_A8  seq_R05_R04_t8  -1
+    x_R04_T1_A8  seq_R05_R04_t9  -1
+    x_R04_T1_A8  seq_R05_R04_t10  -1
+    x_R04_T1_A8  seq_R05_R04_t11  -1
+    x_R04_T1_A8  seq_R05_R04_t12  -1
+    x_R04_T1_A8  seq_R05_R04_t13  -1
+    x_R04_T1_A8  seq_R05_R04_t14  -1
+    x_R04_T1_A8  seq_R05_R04_t15  -1
+    x_R04_T1_A8  seq_R05_R04_t16  -1
     x_R04_T1_A8  cap_T1_A4  1
     x_R04_T1_A8  cap_T1_A5  1
     x_R04_T1_A8  cap_T1_A6  1
     x_R04_T1_A8  cap_T1_A7  1
     x_R04_T1_A8  cap_T1_A8  1
-    x_R04_T1_B8  Obj       6434.300905676655
+    x_R04_T1_B8  Obj       6494.300905676655
     x_R04_T1_B8  once_R04  1
     x_R04_T1_B8  slot_T1_B8  1
     x_R04_T1_B8  seq_R04_R03_t4  1
@@ -1932,6 +2674,20 @@ COLUMNS
     x_R04_T1_B8  seq_R04_R03_t15  1
     x_R04_T1_B8  seq_R04_R03_t16  1
     x_R04_T1_B8  seq_R04_R03_t17  1
+    x_R04_T1_B8  seq_R05_R04_t4  -1
+    x_R04_T1_B8  seq_R05_R04_t5  -1
+    x_R04_T1_B8  seq_R05_R04_t6  -1
+    x_R04_T1_B8  seq_R05_R04_t7  -1
+    x_R04_T1_B8  seq_R05_R04_t8  -1
+    x_R04_T1_B8  seq_R05_R04_t9  -1
+    x_R04_T1_B8  seq_R05_R04_t10  -1
+    x_R04_T1_B8  seq_R05_R04_t11  -1
+    x_R04_T1_B8  seq_R05_R04_t12  -1
+    x_R04_T1_B8  seq_R05_R04_t13  -1
+    x_R04_T1_B8  seq_R05_R04_t14  -1
+    x_R04_T1_B8  seq_R05_R04_t15  -1
+    x_R04_T1_B8  seq_R05_R04_t16  -1
+    x_R04_T1_B8  seq_R05_R04_t17  -1
     x_R04_T1_B8  cap_T1_B2  1
     x_R04_T1_B8  cap_T1_B3  1
     x_R04_T1_B8  cap_T1_B4  1
@@ -1939,7 +2695,7 @@ COLUMNS
     x_R04_T1_B8  cap_T1_B6  1
     x_R04_T1_B8  cap_T1_B7  1
     x_R04_T1_B8  cap_T1_B8  1
-    x_R04_T1_A9  Obj       6834.3539001282224
+    x_R04_T1_A9  Obj       6894.3539001282224
     x_R04_T1_A9  once_R04  1
     x_R04_T1_A9  slot_T1_A9  1
     x_R04_T1_A9  seq_R04_R03_t4  1
@@ -1957,14 +2713,28 @@ COLUMNS
     x_R04_T1_A9  seq_R04_R03_t16  1
     x_R04_T1_A9  seq_R04_R03_t17  1
     x_R04_T1_A9  seq_R04_R03_t18  1
-    x_R04_T1_A9  cap_T1_A3  1
+    x_R04_T1_A9  seq_R05_R04_t4  -1
+    x_R04_T1_A9  seq_R05_R04_t5  -1
+    x_R04_T1_A9  seq_R05_R04_t6  -1
+    x_R04_T1_A9  seq_R05_R04_t7  -1
+    x_R04_T1_A9  seq_R05_R04_t8  -1
+    x_R04_T1_A9  seq_R05_R04_t9  -1
+    x_R04_T1_A9  seq_R05_R04_t10  -1
+    x_R04_T1_A9  seq_R05_R04_t11  -1
+    x_R04_T1_A9  seq_R05_R04_t12  -1
+    x_R04_T1_A9  seq_R05_R04_t13  -1
+    x_R04_T1_A9  seq_R05_R04_t14  -1
+    x_R04_T1_A9  seq_R05_R04_t15  -1
+    x_R04_T1_A9  seq_R05_R04_t16  -1
+    x_R04_T1_A9  seq_R05_R04_t17  -1
+    x_R04_T1_A9  seq_R05_R04_t18  -1
     x_R04_T1_A9  cap_T1_A4  1
     x_R04_T1_A9  cap_T1_A5  1
     x_R04_T1_A9  cap_T1_A6  1
     x_R04_T1_A9  cap_T1_A7  1
     x_R04_T1_A9  cap_T1_A8  1
     x_R04_T1_A9  cap_T1_A9  1
-    x_R04_T1_B9  Obj       7234.4068945797908
+    x_R04_T1_B9  Obj       7294.4068945797908
     x_R04_T1_B9  once_R04  1
     x_R04_T1_B9  slot_T1_B9  1
     x_R04_T1_B9  seq_R04_R03_t4  1
@@ -1983,6 +2753,22 @@ COLUMNS
     x_R04_T1_B9  seq_R04_R03_t17  1
     x_R04_T1_B9  seq_R04_R03_t18  1
     x_R04_T1_B9  seq_R04_R03_t19  1
+    x_R04_T1_B9  seq_R05_R04_t4  -1
+    x_R04_T1_B9  seq_R05_R04_t5  -1
+    x_R04_T1_B9  seq_R05_R04_t6  -1
+    x_R04_T1_B9  seq_R05_R04_t7  -1
+    x_R04_T1_B9  seq_R05_R04_t8  -1
+    x_R04_T1_B9  seq_R05_R04_t9  -1
+    x_R04_T1_B9  seq_R05_R04_t10  -1
+    x_R04_T1_B9  seq_R05_R04_t11  -1
+    x_R04_T1_B9  seq_R05_R04_t12  -1
+    x_R04_T1_B9  seq_R05_R04_t13  -1
+    x_R04_T1_B9  seq_R05_R04_t14  -1
+    x_R04_T1_B9  seq_R05_R04_t15  -1
+    x_R04_T1_B9  seq_R05_R04_t16  -1
+    x_R04_T1_B9  seq_R05_R04_t17  -1
+    x_R04_T1_B9  seq_R05_R04_t18  -1
+    x_R04_T1_B9  seq_R05_R04_t19  -1
     x_R04_T1_B9  cap_T1_B2  1
     x_R04_T1_B9  cap_T1_B3  1
     x_R04_T1_B9  cap_T1_B4  1
@@ -1991,7 +2777,7 @@ COLUMNS
     x_R04_T1_B9  cap_T1_B7  1
     x_R04_T1_B9  cap_T1_B8  1
     x_R04_T1_B9  cap_T1_B9  1
-    x_R04_T1_A10  Obj       7634.4598890313582
+    x_R04_T1_A10  Obj       7694.4598890313582
     x_R04_T1_A10  once_R04  1
     x_R04_T1_A10  slot_T1_A10  1
     x_R04_T1_A10  seq_R04_R03_t4  1
@@ -2011,7 +2797,23 @@ COLUMNS
     x_R04_T1_A10  seq_R04_R03_t18  1
     x_R04_T1_A10  seq_R04_R03_t19  1
     x_R04_T1_A10  seq_R04_R03_t20  1
-    x_R04_T1_A10  cap_T1_A3  1
+    x_R04_T1_A10  seq_R05_R04_t4  -1
+    x_R04_T1_A10  seq_R05_R04_t5  -1
+    x_R04_T1_A10  seq_R05_R04_t6  -1
+    x_R04_T1_A10  seq_R05_R04_t7  -1
+    x_R04_T1_A10  seq_R05_R04_t8  -1
+    x_R04_T1_A10  seq_R05_R04_t9  -1
+    x_R04_T1_A10  seq_R05_R04_t10  -1
+    x_R04_T1_A10  seq_R05_R04_t11  -1
+    x_R04_T1_A10  seq_R05_R04_t12  -1
+    x_R04_T1_A10  seq_R05_R04_t13  -1
+    x_R04_T1_A10  seq_R05_R04_t14  -1
+    x_R04_T1_A10  seq_R05_R04_t15  -1
+    x_R04_T1_A10  seq_R05_R04_t16  -1
+    x_R04_T1_A10  seq_R05_R04_t17  -1
+    x_R04_T1_A10  seq_R05_R04_t18  -1
+    x_R04_T1_A10  seq_R05_R04_t19  -1
+    x_R04_T1_A10  seq_R05_R04_t20  -1
     x_R04_T1_A10  cap_T1_A4  1
     x_R04_T1_A10  cap_T1_A5  1
     x_R04_T1_A10  cap_T1_A6  1
@@ -2019,7 +2821,7 @@ COLUMNS
     x_R04_T1_A10  cap_T1_A8  1
     x_R04_T1_A10  cap_T1_A9  1
     x_R04_T1_A10  cap_T1_A10  1
-    x_R04_T1_B10  Obj       8034.5128834829266
+    x_R04_T1_B10  Obj       8094.5128834829266
     x_R04_T1_B10  once_R04  1
     x_R04_T1_B10  slot_T1_B10  1
     x_R04_T1_B10  seq_R04_R03_t4  1
@@ -2040,6 +2842,24 @@ COLUMNS
     x_R04_T1_B10  seq_R04_R03_t19  1
     x_R04_T1_B10  seq_R04_R03_t20  1
     x_R04_T1_B10  seq_R04_R03_t21  1
+    x_R04_T1_B10  seq_R05_R04_t4  -1
+    x_R04_T1_B10  seq_R05_R04_t5  -1
+    x_R04_T1_B10  seq_R05_R04_t6  -1
+    x_R04_T1_B10  seq_R05_R04_t7  -1
+    x_R04_T1_B10  seq_R05_R04_t8  -1
+    x_R04_T1_B10  seq_R05_R04_t9  -1
+    x_R04_T1_B10  seq_R05_R04_t10  -1
+    x_R04_T1_B10  seq_R05_R04_t11  -1
+    x_R04_T1_B10  seq_R05_R04_t12  -1
+    x_R04_T1_B10  seq_R05_R04_t13  -1
+    x_R04_T1_B10  seq_R05_R04_t14  -1
+    x_R04_T1_B10  seq_R05_R04_t15  -1
+    x_R04_T1_B10  seq_R05_R04_t16  -1
+    x_R04_T1_B10  seq_R05_R04_t17  -1
+    x_R04_T1_B10  seq_R05_R04_t18  -1
+    x_R04_T1_B10  seq_R05_R04_t19  -1
+    x_R04_T1_B10  seq_R05_R04_t20  -1
+    x_R04_T1_B10  seq_R05_R04_t21  -1
     x_R04_T1_B10  cap_T1_B2  1
     x_R04_T1_B10  cap_T1_B3  1
     x_R04_T1_B10  cap_T1_B4  1
@@ -2049,507 +2869,303 @@ COLUMNS
     x_R04_T1_B10  cap_T1_B8  1
     x_R04_T1_B10  cap_T1_B9  1
     x_R04_T1_B10  cap_T1_B10  1
-    x_R04_T1_A11  Obj       8434.565877934494
-    x_R04_T1_A11  once_R04  1
-    x_R04_T1_A11  slot_T1_A11  1
-    x_R04_T1_A11  seq_R04_R03_t4  1
-    x_R04_T1_A11  seq_R04_R03_t5  1
-    x_R04_T1_A11  seq_R04_R03_t6  1
-    x_R04_T1_A11  seq_R04_R03_t7  1
-    x_R04_T1_A11  seq_R04_R03_t8  1
-    x_R04_T1_A11  seq_R04_R03_t9  1
-    x_R04_T1_A11  seq_R04_R03_t10  1
-    x_R04_T1_A11  seq_R04_R03_t11  1
-    x_R04_T1_A11  seq_R04_R03_t12  1
-    x_R04_T1_A11  seq_R04_R03_t13  1
-    x_R04_T1_A11  seq_R04_R03_t14  1
-    x_R04_T1_A11  seq_R04_R03_t15  1
-    x_R04_T1_A11  seq_R04_R03_t16  1
-    x_R04_T1_A11  seq_R04_R03_t17  1
-    x_R04_T1_A11  seq_R04_R03_t18  1
-    x_R04_T1_A11  seq_R04_R03_t19  1
-    x_R04_T1_A11  seq_R04_R03_t20  1
-    x_R04_T1_A11  seq_R04_R03_t21  1
-    x_R04_T1_A11  seq_R04_R03_t22  1
-    x_R04_T1_A11  cap_T1_A3  1
-    x_R04_T1_A11  cap_T1_A4  1
-    x_R04_T1_A11  cap_T1_A5  1
-    x_R04_T1_A11  cap_T1_A6  1
-    x_R04_T1_A11  cap_T1_A7  1
-    x_R04_T1_A11  cap_T1_A8  1
-    x_R04_T1_A11  cap_T1_A9  1
-    x_R04_T1_A11  cap_T1_A10  1
-    x_R04_T1_A11  cap_T1_A11  1
-    x_R04_T1_B11  Obj       8834.6188723860614
-    x_R04_T1_B11  once_R04  1
-    x_R04_T1_B11  slot_T1_B11  1
-    x_R04_T1_B11  seq_R04_R03_t4  1
-    x_R04_T1_B11  seq_R04_R03_t5  1
-    x_R04_T1_B11  seq_R04_R03_t6  1
-    x_R04_T1_B11  seq_R04_R03_t7  1
-    x_R04_T1_B11  seq_R04_R03_t8  1
-    x_R04_T1_B11  seq_R04_R03_t9  1
-    x_R04_T1_B11  seq_R04_R03_t10  1
-    x_R04_T1_B11  seq_R04_R03_t11  1
-    x_R04_T1_B11  seq_R04_R03_t12  1
-    x_R04_T1_B11  seq_R04_R03_t13  1
-    x_R04_T1_B11  seq_R04_R03_t14  1
-    x_R04_T1_B11  seq_R04_R03_t15  1
-    x_R04_T1_B11  seq_R04_R03_t16  1
-    x_R04_T1_B11  seq_R04_R03_t17  1
-    x_R04_T1_B11  seq_R04_R03_t18  1
-    x_R04_T1_B11  seq_R04_R03_t19  1
-    x_R04_T1_B11  seq_R04_R03_t20  1
-    x_R04_T1_B11  seq_R04_R03_t21  1
-    x_R04_T1_B11  seq_R04_R03_t22  1
-    x_R04_T1_B11  seq_R04_R03_t23  1
-    x_R04_T1_B11  cap_T1_B2  1
-    x_R04_T1_B11  cap_T1_B3  1
-    x_R04_T1_B11  cap_T1_B4  1
-    x_R04_T1_B11  cap_T1_B5  1
-    x_R04_T1_B11  cap_T1_B6  1
-    x_R04_T1_B11  cap_T1_B7  1
-    x_R04_T1_B11  cap_T1_B8  1
-    x_R04_T1_B11  cap_T1_B9  1
-    x_R04_T1_B11  cap_T1_B10  1
-    x_R04_T1_B11  cap_T1_B11  1
-    x_R04_T1_A12  Obj       9234.6718668376307
-    x_R04_T1_A12  once_R04  1
-    x_R04_T1_A12  slot_T1_A12  1
-    x_R04_T1_A12  seq_R04_R03_t4  1
-    x_R04_T1_A12  seq_R04_R03_t5  1
-    x_R04_T1_A12  seq_R04_R03_t6  1
-    x_R04_T1_A12  seq_R04_R03_t7  1
-    x_R04_T1_A12  seq_R04_R03_t8  1
-    x_R04_T1_A12  seq_R04_R03_t9  1
-    x_R04_T1_A12  seq_R04_R03_t10  1
-    x_R04_T1_A12  seq_R04_R03_t11  1
-    x_R04_T1_A12  seq_R04_R03_t12  1
-    x_R04_T1_A12  seq_R04_R03_t13  1
-    x_R04_T1_A12  seq_R04_R03_t14  1
-    x_R04_T1_A12  seq_R04_R03_t15  1
-    x_R04_T1_A12  seq_R04_R03_t16  1
-    x_R04_T1_A12  seq_R04_R03_t17  1
-    x_R04_T1_A12  seq_R04_R03_t18  1
-    x_R04_T1_A12  seq_R04_R03_t19  1
-    x_R04_T1_A12  seq_R04_R03_t20  1
-    x_R04_T1_A12  seq_R04_R03_t21  1
-    x_R04_T1_A12  seq_R04_R03_t22  1
-    x_R04_T1_A12  seq_R04_R03_t23  1
-    x_R04_T1_A12  seq_R04_R03_t24  1
-    x_R04_T1_A12  cap_T1_A3  1
-    x_R04_T1_A12  cap_T1_A4  1
-    x_R04_T1_A12  cap_T1_A5  1
-    x_R04_T1_A12  cap_T1_A6  1
-    x_R04_T1_A12  cap_T1_A7  1
-    x_R04_T1_A12  cap_T1_A8  1
-    x_R04_T1_A12  cap_T1_A9  1
-    x_R04_T1_A12  cap_T1_A10  1
-    x_R04_T1_A12  cap_T1_A11  1
-    x_R04_T1_A12  cap_T1_A12  1
-    x_R04_T1_B12  Obj       9634.7248612891981
-    x_R04_T1_B12  once_R04  1
-    x_R04_T1_B12  slot_T1_B12  1
-    x_R04_T1_B12  seq_R04_R03_t4  1
-    x_R04_T1_B12  seq_R04_R03_t5  1
-    x_R04_T1_B12  seq_R04_R03_t6  1
-    x_R04_T1_B12  seq_R04_R03_t7  1
-    x_R04_T1_B12  seq_R04_R03_t8  1
-    x_R04_T1_B12  seq_R04_R03_t9  1
-    x_R04_T1_B12  seq_R04_R03_t10  1
-    x_R04_T1_B12  seq_R04_R03_t11  1
-    x_R04_T1_B12  seq_R04_R03_t12  1
-    x_R04_T1_B12  seq_R04_R03_t13  1
-    x_R04_T1_B12  seq_R04_R03_t14  1
-    x_R04_T1_B12  seq_R04_R03_t15  1
-    x_R04_T1_B12  seq_R04_R03_t16  1
-    x_R04_T1_B12  seq_R04_R03_t17  1
-    x_R04_T1_B12  seq_R04_R03_t18  1
-    x_R04_T1_B12  seq_R04_R03_t19  1
-    x_R04_T1_B12  seq_R04_R03_t20  1
-    x_R04_T1_B12  seq_R04_R03_t21  1
-    x_R04_T1_B12  seq_R04_R03_t22  1
-    x_R04_T1_B12  seq_R04_R03_t23  1
-    x_R04_T1_B12  seq_R04_R03_t24  1
-    x_R04_T1_B12  seq_R04_R03_t25  1
-    x_R04_T1_B12  cap_T1_B2  1
-    x_R04_T1_B12  cap_T1_B3  1
-    x_R04_T1_B12  cap_T1_B4  1
-    x_R04_T1_B12  cap_T1_B5  1
-    x_R04_T1_B12  cap_T1_B6  1
-    x_R04_T1_B12  cap_T1_B7  1
-    x_R04_T1_B12  cap_T1_B8  1
-    x_R04_T1_B12  cap_T1_B9  1
-    x_R04_T1_B12  cap_T1_B10  1
-    x_R04_T1_B12  cap_T1_B11  1
-    x_R04_T1_B12  cap_T1_B12  1
-    x_R04_T1_A13  Obj       10034.777855740766
-    x_R04_T1_A13  once_R04  1
-    x_R04_T1_A13  slot_T1_A13  1
-    x_R04_T1_A13  seq_R04_R03_t4  1
-    x_R04_T1_A13  seq_R04_R03_t5  1
-    x_R04_T1_A13  seq_R04_R03_t6  1
-    x_R04_T1_A13  seq_R04_R03_t7  1
-    x_R04_T1_A13  seq_R04_R03_t8  1
-    x_R04_T1_A13  seq_R04_R03_t9  1
-    x_R04_T1_A13  seq_R04_R03_t10  1
-    x_R04_T1_A13  seq_R04_R03_t11  1
-    x_R04_T1_A13  seq_R04_R03_t12  1
-    x_R04_T1_A13  seq_R04_R03_t13  1
-    x_R04_T1_A13  seq_R04_R03_t14  1
-    x_R04_T1_A13  seq_R04_R03_t15  1
-    x_R04_T1_A13  seq_R04_R03_t16  1
-    x_R04_T1_A13  seq_R04_R03_t17  1
-    x_R04_T1_A13  seq_R04_R03_t18  1
-    x_R04_T1_A13  seq_R04_R03_t19  1
-    x_R04_T1_A13  seq_R04_R03_t20  1
-    x_R04_T1_A13  seq_R04_R03_t21  1
-    x_R04_T1_A13  seq_R04_R03_t22  1
-    x_R04_T1_A13  seq_R04_R03_t23  1
-    x_R04_T1_A13  seq_R04_R03_t24  1
-    x_R04_T1_A13  seq_R04_R03_t25  1
-    x_R04_T1_A13  seq_R04_R03_t26  1
-    x_R04_T1_A13  cap_T1_A3  1
-    x_R04_T1_A13  cap_T1_A4  1
-    x_R04_T1_A13  cap_T1_A5  1
-    x_R04_T1_A13  cap_T1_A6  1
-    x_R04_T1_A13  cap_T1_A7  1
-    x_R04_T1_A13  cap_T1_A8  1
-    x_R04_T1_A13  cap_T1_A9  1
-    x_R04_T1_A13  cap_T1_A10  1
-    x_R04_T1_A13  cap_T1_A11  1
-    x_R04_T1_A13  cap_T1_A12  1
-    x_R04_T1_A13  cap_T1_A13  1
-    x_R04_T1_B13  Obj       10434.830850192333
-    x_R04_T1_B13  once_R04  1
-    x_R04_T1_B13  slot_T1_B13  1
-    x_R04_T1_B13  seq_R04_R03_t4  1
-    x_R04_T1_B13  seq_R04_R03_t5  1
-    x_R04_T1_B13  seq_R04_R03_t6  1
-    x_R04_T1_B13  seq_R04_R03_t7  1
-    x_R04_T1_B13  seq_R04_R03_t8  1
-    x_R04_T1_B13  seq_R04_R03_t9  1
-    x_R04_T1_B13  seq_R04_R03_t10  1
-    x_R04_T1_B13  seq_R04_R03_t11  1
-    x_R04_T1_B13  seq_R04_R03_t12  1
-    x_R04_T1_B13  seq_R04_R03_t13  1
-    x_R04_T1_B13  seq_R04_R03_t14  1
-    x_R04_T1_B13  seq_R04_R03_t15  1
-    x_R04_T1_B13  seq_R04_R03_t16  1
-    x_R04_T1_B13  seq_R04_R03_t17  1
-    x_R04_T1_B13  seq_R04_R03_t18  1
-    x_R04_T1_B13  seq_R04_R03_t19  1
-    x_R04_T1_B13  seq_R04_R03_t20  1
-    x_R04_T1_B13  seq_R04_R03_t21  1
-    x_R04_T1_B13  seq_R04_R03_t22  1
-    x_R04_T1_B13  seq_R04_R03_t23  1
-    x_R04_T1_B13  seq_R04_R03_t24  1
-    x_R04_T1_B13  seq_R04_R03_t25  1
-    x_R04_T1_B13  seq_R04_R03_t26  1
-    x_R04_T1_B13  seq_R04_R03_t27  1
-    x_R04_T1_B13  cap_T1_B2  1
-    x_R04_T1_B13  cap_T1_B3  1
-    x_R04_T1_B13  cap_T1_B4  1
-    x_R04_T1_B13  cap_T1_B5  1
-    x_R04_T1_B13  cap_T1_B6  1
-    x_R04_T1_B13  cap_T1_B7  1
-    x_R04_T1_B13  cap_T1_B8  1
-    x_R04_T1_B13  cap_T1_B9  1
-    x_R04_T1_B13  cap_T1_B10  1
-    x_R04_T1_B13  cap_T1_B11  1
-    x_R04_T1_B13  cap_T1_B12  1
-    x_R04_T1_B13  cap_T1_B13  1
-    x_R05_T1_B1  Obj       964.35898335470392
+    x_R05_T1_B1  Obj       831.95898335470383
     x_R05_T1_B1  once_R05  1
     x_R05_T1_B1  slot_T1_B1  1
-    x_R05_T1_A2  Obj       1364.4119778062718
+    x_R05_T1_A2  Obj       1232.0119778062717
     x_R05_T1_A2  once_R05  1
     x_R05_T1_A2  slot_T1_A2  1
-    x_R05_T1_A2  seq_R05_R07_t4  1
-    x_R05_T1_A2  seq_R06_R05_t4  -1
-    x_R05_T1_B2  Obj       1764.4649722578397
+    x_R05_T1_A2  seq_R05_R04_t4  1
+    x_R05_T1_A2  seq_R07_R05_t4  -1
+    x_R05_T1_B2  Obj       1632.0649722578396
     x_R05_T1_B2  once_R05  1
     x_R05_T1_B2  slot_T1_B2  1
-    x_R05_T1_B2  seq_R05_R07_t4  1
-    x_R05_T1_B2  seq_R05_R07_t5  1
-    x_R05_T1_B2  seq_R06_R05_t4  -1
-    x_R05_T1_B2  seq_R06_R05_t5  -1
+    x_R05_T1_B2  seq_R05_R04_t4  1
+    x_R05_T1_B2  seq_R05_R04_t5  1
+    x_R05_T1_B2  seq_R07_R05_t4  -1
+    x_R05_T1_B2  seq_R07_R05_t5  -1
     x_R05_T1_B2  cap_T1_B2  1
-    x_R05_T1_A3  Obj       2164.5179667094076
+    x_R05_T1_A3  Obj       2032.1179667094077
     x_R05_T1_A3  once_R05  1
     x_R05_T1_A3  slot_T1_A3  1
-    x_R05_T1_A3  seq_R05_R07_t4  1
-    x_R05_T1_A3  seq_R05_R07_t5  1
-    x_R05_T1_A3  seq_R05_R07_t6  1
-    x_R05_T1_A3  seq_R06_R05_t4  -1
-    x_R05_T1_A3  seq_R06_R05_t5  -1
-    x_R05_T1_A3  seq_R06_R05_t6  -1
-    x_R05_T1_B3  Obj       2564.5709611609755
+    x_R05_T1_A3  seq_R05_R04_t4  1
+    x_R05_T1_A3  seq_R05_R04_t5  1
+    x_R05_T1_A3  seq_R05_R04_t6  1
+    x_R05_T1_A3  seq_R07_R05_t4  -1
+    x_R05_T1_A3  seq_R07_R05_t5  -1
+    x_R05_T1_A3  seq_R07_R05_t6  -1
+    x_R05_T1_A3  cap_T1_A3  1
+    x_R05_T1_B3  Obj       2432.1709611609758
     x_R05_T1_B3  once_R05  1
     x_R05_T1_B3  slot_T1_B3  1
-    x_R05_T1_B3  seq_R05_R07_t4  1
-    x_R05_T1_B3  seq_R05_R07_t5  1
-    x_R05_T1_B3  seq_R05_R07_t6  1
-    x_R05_T1_B3  seq_R05_R07_t7  1
-    x_R05_T1_B3  seq_R06_R05_t4  -1
-    x_R05_T1_B3  seq_R06_R05_t5  -1
-    x_R05_T1_B3  seq_R06_R05_t6  -1
-    x_R05_T1_B3  seq_R06_R05_t7  -1
+    x_R05_T1_B3  seq_R05_R04_t4  1
+    x_R05_T1_B3  seq_R05_R04_t5  1
+    x_R05_T1_B3  seq_R05_R04_t6  1
+    x_R05_T1_B3  seq_R05_R04_t7  1
+    x_R05_T1_B3  seq_R07_R05_t4  -1
+    x_R05_T1_B3  seq_R07_R05_t5  -1
+    x_R05_T1_B3  seq_R07_R05_t6  -1
+    x_R05_T1_B3  seq_R07_R05_t7  -1
     x_R05_T1_B3  cap_T1_B2  1
     x_R05_T1_B3  cap_T1_B3  1
-    x_R05_T1_A4  Obj       2964.6239556125433
+    x_R05_T1_A4  Obj       2832.2239556125437
     x_R05_T1_A4  once_R05  1
     x_R05_T1_A4  slot_T1_A4  1
-    x_R05_T1_A4  seq_R05_R07_t4  1
-    x_R05_T1_A4  seq_R05_R07_t5  1
-    x_R05_T1_A4  seq_R05_R07_t6  1
-    x_R05_T1_A4  seq_R05_R07_t7  1
-    x_R05_T1_A4  seq_R05_R07_t8  1
-    x_R05_T1_A4  seq_R06_R05_t4  -1
-    x_R05_T1_A4  seq_R06_R05_t5  -1
-    x_R05_T1_A4  seq_R06_R05_t6  -1
-    x_R05_T1_A4  seq_R06_R05_t7  -1
-    x_R05_T1_A4  seq_R06_R05_t8  -1
+    x_R05_T1_A4  seq_R05_R04_t4  1
+    x_R05_T1_A4  seq_R05_R04_t5  1
+    x_R05_T1_A4  seq_R05_R04_t6  1
+    x_R05_T1_A4  seq_R05_R04_t7  1
+    x_R05_T1_A4  seq_R05_R04_t8  1
+    x_R05_T1_A4  seq_R07_R05_t4  -1
+    x_R05_T1_A4  seq_R07_R05_t5  -1
+    x_R05_T1_A4  seq_R07_R05_t6  -1
+    x_R05_T1_A4  seq_R07_R05_t7  -1
+    x_R05_T1_A4  seq_R07_R05_t8  -1
+    x_R05_T1_A4  cap_T1_A3  1
     x_R05_T1_A4  cap_T1_A4  1
-    x_R05_T1_B4  Obj       3364.6769500641112
+    x_R05_T1_B4  Obj       3232.2769500641116
     x_R05_T1_B4  once_R05  1
     x_R05_T1_B4  slot_T1_B4  1
-    x_R05_T1_B4  seq_R05_R07_t4  1
-    x_R05_T1_B4  seq_R05_R07_t5  1
-    x_R05_T1_B4  seq_R05_R07_t6  1
-    x_R05_T1_B4  seq_R05_R07_t7  1
-    x_R05_T1_B4  seq_R05_R07_t8  1
-    x_R05_T1_B4  seq_R05_R07_t9  1
-    x_R05_T1_B4  seq_R06_R05_t4  -1
-    x_R05_T1_B4  seq_R06_R05_t5  -1
-    x_R05_T1_B4  seq_R06_R05_t6  -1
-    x_R05_T1_B4  seq_R06_R05_t7  -1
-    x_R05_T1_B4  seq_R06_R05_t8  -1
-    x_R05_T1_B4  seq_R06_R05_t9  -1
+    x_R05_T1_B4  seq_R05_R04_t4  1
+    x_R05_T1_B4  seq_R05_R04_t5  1
+    x_R05_T1_B4  seq_R05_R04_t6  1
+    x_R05_T1_B4  seq_R05_R04_t7  1
+    x_R05_T1_B4  seq_R05_R04_t8  1
+    x_R05_T1_B4  seq_R05_R04_t9  1
+    x_R05_T1_B4  seq_R07_R05_t4  -1
+    x_R05_T1_B4  seq_R07_R05_t5  -1
+    x_R05_T1_B4  seq_R07_R05_t6  -1
+    x_R05_T1_B4  seq_R07_R05_t7  -1
+    x_R05_T1_B4  seq_R07_R05_t8  -1
+    x_R05_T1_B4  seq_R07_R05_t9  -1
     x_R05_T1_B4  cap_T1_B2  1
     x_R05_T1_B4  cap_T1_B3  1
     x_R05_T1_B4  cap_T1_B4  1
-    x_R05_T1_A5  Obj       3764.7299445156791
+    x_R05_T1_A5  Obj       3632.3299445156795
     x_R05_T1_A5  once_R05  1
     x_R05_T1_A5  slot_T1_A5  1
-    x_R05_T1_A5  seq_R05_R07_t4  1
-    x_R05_T1_A5  seq_R05_R07_t5  1
-    x_R05_T1_A5  seq_R05_R07_t6  1
-    x_R05_T1_A5  seq_R05_R07_t7  1
-    x_R05_T1_A5  seq_R05_R07_t8  1
-    x_R05_T1_A5  seq_R05_R07_t9  1
-    x_R05_T1_A5  seq_R05_R07_t10  1
-    x_R05_T1_A5  seq_R06_R05_t4  -1
-    x_R05_T1_A5  seq_R06_R05_t5  -1
-    x_R05_T1_A5  seq_R06_R05_t6  -1
-    x_R05_T1_A5  seq_R06_R05_t7  -1
-    x_R05_T1_A5  seq_R06_R05_t8  -1
-    x_R05_T1_A5  seq_R06_R05_t9  -1
-    x_R05_T1_A5  seq_R06_R05_t10  -1
+    x_R05_T1_A5  seq_R05_R04_t4  1
+    x_R05_T1_A5  seq_R05_R04_t5  1
+    x_R05_T1_A5  seq_R05_R04_t6  1
+    x_R05_T1_A5  seq_R05_R04_t7  1
+    x_R05_T1_A5  seq_R05_R04_t8  1
+    x_R05_T1_A5  seq_R05_R04_t9  1
+    x_R05_T1_A5  seq_R05_R04_t10  1
+    x_R05_T1_A5  seq_R07_R05_t4  -1
+    x_R05_T1_A5  seq_R07_R05_t5  -1
+    x_R05_T1_A5  seq_R07_R05_t6  -1
+    x_R05_T1_A5  seq_R07_R05_t7  -1
+    x_R05_T1_A5  seq_R07_R05_t8  -1
+    x_R05_T1_A5  seq_R07_R05_t9  -1
+    x_R05_T1_A5  seq_R07_R05_t10  -1
+    x_R05_T1_A5  cap_T1_A3  1
     x_R05_T1_A5  cap_T1_A4  1
     x_R05_T1_A5  cap_T1_A5  1
-    x_R05_T1_B5  Obj       4164.782938967247
+    x_R05_T1_B5  Obj       4032.3829389672474
     x_R05_T1_B5  once_R05  1
     x_R05_T1_B5  slot_T1_B5  1
-    x_R05_T1_B5  seq_R05_R07_t4  1
-    x_R05_T1_B5  seq_R05_R07_t5  1
-    x_R05_T1_B5  seq_R05_R07_t6  1
-    x_R05_T1_B5  seq_R05_R07_t7  1
-    x_R05_T1_B5  seq_R05_R07_t8  1
-    x_R05_T1_B5  seq_R05_R07_t9  1
-    x_R05_T1_B5  seq_R05_R07_t10  1
-    x_R05_T1_B5  seq_R05_R07_t11  1
-    x_R05_T1_B5  seq_R06_R05_t4  -1
-    x_R05_T1_B5  seq_R06_R05_t5  -1
-    x_R05_T1_B5  seq_R06_R05_t6  -1
-    x_R05_T1_B5  seq_R06_R05_t7  -1
-    x_R05_T1_B5  seq_R06_R05_t8  -1
-    x_R05_T1_B5  seq_R06_R05_t9  -1
-    x_R05_T1_B5  seq_R06_R05_t10  -1
-    x_R05_T1_B5  seq_R06_R05_t11  -1
+    x_R05_T1_B5  seq_R05_R04_t4  1
+    x_R05_T1_B5  seq_R05_R04_t5  1
+    x_R05_T1_B5  seq_R05_R04_t6  1
+    x_R05_T1_B5  seq_R05_R04_t7  1
+    x_R05_T1_B5  seq_R05_R04_t8  1
+    x_R05_T1_B5  seq_R05_R04_t9  1
+    x_R05_T1_B5  seq_R05_R04_t10  1
+    x_R05_T1_B5  seq_R05_R04_t11  1
+    x_R05_T1_B5  seq_R07_R05_t4  -1
+    x_R05_T1_B5  seq_R07_R05_t5  -1
+    x_R05_T1_B5  seq_R07_R05_t6  -1
+    x_R05_T1_B5  seq_R07_R05_t7  -1
+    x_R05_T1_B5  seq_R07_R05_t8  -1
+    x_R05_T1_B5  seq_R07_R05_t9  -1
+    x_R05_T1_B5  seq_R07_R05_t10  -1
+    x_R05_T1_B5  seq_R07_R05_t11  -1
     x_R05_T1_B5  cap_T1_B2  1
     x_R05_T1_B5  cap_T1_B3  1
     x_R05_T1_B5  cap_T1_B4  1
     x_R05_T1_B5  cap_T1_B5  1
-    x_R05_T1_A6  Obj       4564.8359334188153
+    x_R05_T1_A6  Obj       4432.4359334188157
     x_R05_T1_A6  once_R05  1
     x_R05_T1_A6  slot_T1_A6  1
-    x_R05_T1_A6  seq_R05_R07_t4  1
-    x_R05_T1_A6  seq_R05_R07_t5  1
-    x_R05_T1_A6  seq_R05_R07_t6  1
-    x_R05_T1_A6  seq_R05_R07_t7  1
-    x_R05_T1_A6  seq_R05_R07_t8  1
-    x_R05_T1_A6  seq_R05_R07_t9  1
-    x_R05_T1_A6  seq_R05_R07_t10  1
-    x_R05_T1_A6  seq_R05_R07_t11  1
-    x_R05_T1_A6  seq_R05_R07_t12  1
-    x_R05_T1_A6  seq_R06_R05_t4  -1
-    x_R05_T1_A6  seq_R06_R05_t5  -1
-    x_R05_T1_A6  seq_R06_R05_t6  -1
-    x_R05_T1_A6  seq_R06_R05_t7  -1
-    x_R05_T1_A6  seq_R06_R05_t8  -1
-    x_R05_T1_A6  seq_R06_R05_t9  -1
-    x_R05_T1_A6  seq_R06_R05_t10  -1
-    x_R05_T1_A6  seq_R06_R05_t11  -1
-    x_R05_T1_A6  seq_R06_R05_t12  -1
+    x_R05_T1_A6  seq_R05_R04_t4  1
+    x_R05_T1_A6  seq_R05_R04_t5  1
+    x_R05_T1_A6  seq_R05_R04_t6  1
+    x_R05_T1_A6  seq_R05_R04_t7  1
+    x_R05_T1_A6  seq_R05_R04_t8  1
+    x_R05_T1_A6  seq_R05_R04_t9  1
+    x_R05_T1_A6  seq_R05_R04_t10  1
+    x_R05_T1_A6  seq_R05_R04_t11  1
+    x_R05_T1_A6  seq_R05_R04_t12  1
+    x_R05_T1_A6  seq_R07_R05_t4  -1
+    x_R05_T1_A6  seq_R07_R05_t5  -1
+    x_R05_T1_A6  seq_R07_R05_t6  -1
+    x_R05_T1_A6  seq_R07_R05_t7  -1
+    x_R05_T1_A6  seq_R07_R05_t8  -1
+    x_R05_T1_A6  seq_R07_R05_t9  -1
+    x_R05_T1_A6  seq_R07_R05_t10  -1
+    x_R05_T1_A6  seq_R07_R05_t11  -1
+    x_R05_T1_A6  seq_R07_R05_t12  -1
+    x_R05_T1_A6  cap_T1_A3  1
     x_R05_T1_A6  cap_T1_A4  1
     x_R05_T1_A6  cap_T1_A5  1
     x_R05_T1_A6  cap_T1_A6  1
-    x_R05_T1_B6  Obj       4964.8889278703837
+    x_R05_T1_B6  Obj       4832.488927870384
     x_R05_T1_B6  once_R05  1
     x_R05_T1_B6  slot_T1_B6  1
-    x_R05_T1_B6  seq_R05_R07_t4  1
-    x_R05_T1_B6  seq_R05_R07_t5  1
-    x_R05_T1_B6  seq_R05_R07_t6  1
-    x_R05_T1_B6  seq_R05_R07_t7  1
-    x_R05_T1_B6  seq_R05_R07_t8  1
-    x_R05_T1_B6  seq_R05_R07_t9  1
-    x_R05_T1_B6  seq_R05_R07_t10  1
-    x_R05_T1_B6  seq_R05_R07_t11  1
-    x_R05_T1_B6  seq_R05_R07_t12  1
-    x_R05_T1_B6  seq_R05_R07_t13  1
-    x_R05_T1_B6  seq_R06_R05_t4  -1
-    x_R05_T1_B6  seq_R06_R05_t5  -1
-    x_R05_T1_B6  seq_R06_R05_t6  -1
-    x_R05_T1_B6  seq_R06_R05_t7  -1
-    x_R05_T1_B6  seq_R06_R05_t8  -1
-    x_R05_T1_B6  seq_R06_R05_t9  -1
-    x_R05_T1_B6  seq_R06_R05_t10  -1
-    x_R05_T1_B6  seq_R06_R05_t11  -1
-    x_R05_T1_B6  seq_R06_R05_t12  -1
-    x_R05_T1_B6  seq_R06_R05_t13  -1
+    x_R05_T1_B6  seq_R05_R04_t4  1
+    x_R05_T1_B6  seq_R05_R04_t5  1
+    x_R05_T1_B6  seq_R05_R04_t6  1
+    x_R05_T1_B6  seq_R05_R04_t7  1
+    x_R05_T1_B6  seq_R05_R04_t8  1
+    x_R05_T1_B6  seq_R05_R04_t9  1
+    x_R05_T1_B6  seq_R05_R04_t10  1
+    x_R05_T1_B6  seq_R05_R04_t11  1
+    x_R05_T1_B6  seq_R05_R04_t12  1
+    x_R05_T1_B6  seq_R05_R04_t13  1
+    x_R05_T1_B6  seq_R07_R05_t4  -1
+    x_R05_T1_B6  seq_R07_R05_t5  -1
+    x_R05_T1_B6  seq_R07_R05_t6  -1
+    x_R05_T1_B6  seq_R07_R05_t7  -1
+    x_R05_T1_B6  seq_R07_R05_t8  -1
+    x_R05_T1_B6  seq_R07_R05_t9  -1
+    x_R05_T1_B6  seq_R07_R05_t10  -1
+    x_R05_T1_B6  seq_R07_R05_t11  -1
+    x_R05_T1_B6  seq_R07_R05_t12  -1
+    x_R05_T1_B6  seq_R07_R05_t13  -1
     x_R05_T1_B6  cap_T1_B2  1
     x_R05_T1_B6  cap_T1_B3  1
     x_R05_T1_B6  cap_T1_B4  1
     x_R05_T1_B6  cap_T1_B5  1
     x_R05_T1_B6  cap_T1_B6  1
-    x_R05_T1_A7  Obj       5364.9419223219511
+    x_R05_T1_A7  Obj       5232.5419223219515
     x_R05_T1_A7  once_R05  1
     x_R05_T1_A7  slot_T1_A7  1
-    x_R05_T1_A7  seq_R05_R07_t4  1
-    x_R05_T1_A7  seq_R05_R07_t5  1
-    x_R05_T1_A7  seq_R05_R07_t6  1
-    x_R05_T1_A7  seq_R05_R07_t7  1
-    x_R05_T1_A7  seq_R05_R07_t8  1
-    x_R05_T1_A7  seq_R05_R07_t9  1
-    x_R05_T1_A7  seq_R05_R07_t10  1
-    x_R05_T1_A7  seq_R05_R07_t11  1
-    x_R05_T1_A7  seq_R05_R07_t12  1
-    x_R05_T1_A7  seq_R05_R07_t13  1
-    x_R05_T1_A7  seq_R05_R07_t14  1
-    x_R05_T1_A7  seq_R06_R05_t4  -1
-    x_R05_T1_A7  seq_R06_R05_t5  -1
-    x_R05_T1_A7  seq_R06_R05_t6  -1
-    x_R05_T1_A7  seq_R06_R05_t7  -1
-    x_R05_T1_A7  seq_R06_R05_t8  -1
-    x_R05_T1_A7  seq_R06_R05_t9  -1
-    x_R05_T1_A7  seq_R06_R05_t10  -1
-    x_R05_T1_A7  seq_R06_R05_t11  -1
-    x_R05_T1_A7  seq_R06_R05_t12  -1
-    x_R05_T1_A7  seq_R06_R05_t13  -1
-    x_R05_T1_A7  seq_R06_R05_t14  -1
+    x_R05_T1_A7  seq_R05_R04_t4  1
+    x_R05_T1_A7  seq_R05_R04_t5  1
+    x_R05_T1_A7  seq_R05_R04_t6  1
+    x_R05_T1_A7  seq_R05_R04_t7  1
+    x_R05_T1_A7  seq_R05_R04_t8  1
+    x_R05_T1_A7  seq_R05_R04_t9  1
+    x_R05_T1_A7  seq_R05_R04_t10  1
+    x_R05_T1_A7  seq_R05_R04_t11  1
+    x_R05_T1_A7  seq_R05_R04_t12  1
+    x_R05_T1_A7  seq_R05_R04_t13  1
+    x_R05_T1_A7  seq_R05_R04_t14  1
+    x_R05_T1_A7  seq_R07_R05_t4  -1
+    x_R05_T1_A7  seq_R07_R05_t5  -1
+    x_R05_T1_A7  seq_R07_R05_t6  -1
+    x_R05_T1_A7  seq_R07_R05_t7  -1
+    x_R05_T1_A7  seq_R07_R05_t8  -1
+    x_R05_T1_A7  seq_R07_R05_t9  -1
+    x_R05_T1_A7  seq_R07_R05_t10  -1
+    x_R05_T1_A7  seq_R07_R05_t11  -1
+    x_R05_T1_A7  seq_R07_R05_t12  -1
+    x_R05_T1_A7  seq_R07_R05_t13  -1
+    x_R05_T1_A7  seq_R07_R05_t14  -1
+    x_R05_T1_A7  cap_T1_A3  1
     x_R05_T1_A7  cap_T1_A4  1
     x_R05_T1_A7  cap_T1_A5  1
     x_R05_T1_A7  cap_T1_A6  1
     x_R05_T1_A7  cap_T1_A7  1
-    x_R05_T1_B7  Obj       5764.9949167735194
+    x_R05_T1_B7  Obj       5632.5949167735198
     x_R05_T1_B7  once_R05  1
     x_R05_T1_B7  slot_T1_B7  1
-    x_R05_T1_B7  seq_R05_R07_t4  1
-    x_R05_T1_B7  seq_R05_R07_t5  1
-    x_R05_T1_B7  seq_R05_R07_t6  1
-    x_R05_T1_B7  seq_R05_R07_t7  1
-    x_R05_T1_B7  seq_R05_R07_t8  1
-    x_R05_T1_B7  seq_R05_R07_t9  1
-    x_R05_T1_B7  seq_R05_R07_t10  1
-    x_R05_T1_B7  seq_R05_R07_t11  1
-    x_R05_T1_B7  seq_R05_R07_t12  1
-    x_R05_T1_B7  seq_R05_R07_t13  1
-    x_R05_T1_B7  seq_R05_R07_t14  1
-    x_R05_T1_B7  seq_R05_R07_t15  1
-    x_R05_T1_B7  seq_R06_R05_t4  -1
-    x_R05_T1_B7  seq_R06_R05_t5  -1
-    x_R05_T1_B7  seq_R06_R05_t6  -1
-    x_R05_T1_B7  seq_R06_R05_t7  -1
-    x_R05_T1_B7  seq_R06_R05_t8  -1
-    x_R05_T1_B7  seq_R06_R05_t9  -1
-    x_R05_T1_B7  seq_R06_R05_t10  -1
-    x_R05_T1_B7  seq_R06_R05_t11  -1
-    x_R05_T1_B7  seq_R06_R05_t12  -1
-    x_R05_T1_B7  seq_R06_R05_t13  -1
-    x_R05_T1_B7  seq_R06_R05_t14  -1
-    x_R05_T1_B7  seq_R06_R05_t15  -1
+    x_R05_T1_B7  seq_R05_R04_t4  1
+    x_R05_T1_B7  seq_R05_R04_t5  1
+    x_R05_T1_B7  seq_R05_R04_t6  1
+    x_R05_T1_B7  seq_R05_R04_t7  1
+    x_R05_T1_B7  seq_R05_R04_t8  1
+    x_R05_T1_B7  seq_R05_R04_t9  1
+    x_R05_T1_B7  seq_R05_R04_t10  1
+    x_R05_T1_B7  seq_R05_R04_t11  1
+    x_R05_T1_B7  seq_R05_R04_t12  1
+    x_R05_T1_B7  seq_R05_R04_t13  1
+    x_R05_T1_B7  seq_R05_R04_t14  1
+    x_R05_T1_B7  seq_R05_R04_t15  1
+    x_R05_T1_B7  seq_R07_R05_t4  -1
+    x_R05_T1_B7  seq_R07_R05_t5  -1
+    x_R05_T1_B7  seq_R07_R05_t6  -1
+    x_R05_T1_B7  seq_R07_R05_t7  -1
+    x_R05_T1_B7  seq_R07_R05_t8  -1
+    x_R05_T1_B7  seq_R07_R05_t9  -1
+    x_R05_T1_B7  seq_R07_R05_t10  -1
+    x_R05_T1_B7  seq_R07_R05_t11  -1
+    x_R05_T1_B7  seq_R07_R05_t12  -1
+    x_R05_T1_B7  seq_R07_R05_t13  -1
+    x_R05_T1_B7  seq_R07_R05_t14  -1
+    x_R05_T1_B7  seq_R07_R05_t15  -1
     x_R05_T1_B7  cap_T1_B2  1
     x_R05_T1_B7  cap_T1_B3  1
     x_R05_T1_B7  cap_T1_B4  1
     x_R05_T1_B7  cap_T1_B5  1
     x_R05_T1_B7  cap_T1_B6  1
     x_R05_T1_B7  cap_T1_B7  1
-    x_R05_T1_A8  Obj       6165.0479112250869
+    x_R05_T1_A8  Obj       6032.6479112250872
     x_R05_T1_A8  once_R05  1
     x_R05_T1_A8  slot_T1_A8  1
-    x_R05_T1_A8  seq_R05_R07_t4  1
-    x_R05_T1_A8  seq_R05_R07_t5  1
-    x_R05_T1_A8  seq_R05_R07_t6  1
-    x_R05_T1_A8  seq_R05_R07_t7  1
-    x_R05_T1_A8  seq_R05_R07_t8  1
-    x_R05_T1_A8  seq_R05_R07_t9  1
-    x_R05_T1_A8  seq_R05_R07_t10  1
-    x_R05_T1_A8  seq_R05_R07_t11  1
-    x_R05_T1_A8  seq_R05_R07_t12  1
-    x_R05_T1_A8  seq_R05_R07_t13  1
-    x_R05_T1_A8  seq_R05_R07_t14  1
-    x_R05_T1_A8  seq_R05_R07_t15  1
-    x_R05_T1_A8  seq_R05_R07_t16  1
-    x_R05_T1_A8  seq_R06_R05_t4  -1
-    x_R05_T1_A8  seq_R06_R05_t5  -1
-    x_R05_T1_A8  seq_R06_R05_t6  -1
-    x_R05_T1_A8  seq_R06_R05_t7  -1
-    x_R05_T1_A8  seq_R06_R05_t8  -1
-    x_R05_T1_A8  seq_R06_R05_t9  -1
-    x_R05_T1_A8  seq_R06_R05_t10  -1
-    x_R05_T1_A8  seq_R06_R05_t11  -1
-    x_R05_T1_A8  seq_R06_R05_t12  -1
-    x_R05_T1_A8  seq_R06_R05_t13  -1
-    x_R05_T1_A8  seq_R06_R05_t14  -1
-    x_R05_T1_A8  seq_R06_R05_t15  -1
-    x_R05_T1_A8  seq_R06_R05_t16  -1
+    x_R05_T1_A8  seq_R05_R04_t4  1
+    x_R05_T1_A8  seq_R05_R04_t5  1
+    x_R05_T1_A8  seq_R05_R04_t6  1
+    x_R05_T1_A8  seq_R05_R04_t7  1
+    x_R05_T1_A8  seq_R05_R04_t8  1
+    x_R05_T1_A8  seq_R05_R04_t9  1
+    x_R05_T1_A8  seq_R05_R04_t10  1
+    x_R05_T1_A8  seq_R05_R04_t11  1
+    x_R05_T1_A8  seq_R05_R04_t12  1
+    x_R05_T1_A8  seq_R05_R04_t13  1
+    x_R05_T1_A8  seq_R05_R04_t14  1
+    x_R05_T1_A8  seq_R05_R04_t15  1
+    x_R05_T1_A8  seq_R05_R04_t16  1
+    x_R05_T1_A8  seq_R07_R05_t4  -1
+    x_R05_T1_A8  seq_R07_R05_t5  -1
+    x_R05_T1_A8  seq_R07_R05_t6  -1
+    x_R05_T1_A8  seq_R07_R05_t7  -1
+    x_R05_T1_A8  seq_R07_R05_t8  -1
+    x_R05_T1_A8  seq_R07_R05_t9  -1
+    x_R05_T1_A8  seq_R07_R05_t10  -1
+    x_R05_T1_A8  seq_R07_R05_t11  -1
+    x_R05_T1_A8  seq_R07_R05_t12  -1
+    x_R05_T1_A8  seq_R07_R05_t13  -1
+    x_R05_T1_A8  seq_R07_R05_t14  -1
+    x_R05_T1_A8  seq_R07_R05_t15  -1
+    x_R05_T1_A8  seq_R07_R05_t16  -1
+    x_R05_T1_A8  cap_T1_A3  1
     x_R05_T1_A8  cap_T1_A4  1
     x_R05_T1_A8  cap_T1_A5  1
     x_R05_T1_A8  cap_T1_A6  1
     x_R05_T1_A8  cap_T1_A7  1
     x_R05_T1_A8  cap_T1_A8  1
-    x_R05_T1_B8  Obj       6565.1009056766552
+    x_R05_T1_B8  Obj       6432.7009056766556
     x_R05_T1_B8  once_R05  1
     x_R05_T1_B8  slot_T1_B8  1
-    x_R05_T1_B8  seq_R05_R07_t4  1
-    x_R05_T1_B8  seq_R05_R07_t5  1
-    x_R05_T1_B8  seq_R05_R07_t6  1
-    x_R05_T1_B8  seq_R05_R07_t7  1
-    x_R05_T1_B8  seq_R05_R07_t8  1
-    x_R05_T1_B8  seq_R05_R07_t9  1
-    x_R05_T1_B8  seq_R05_R07_t10  1
-    x_R05_T1_B8  seq_R05_R07_t11  1
-    x_R05_T1_B8  seq_R05_R07_t12  1
-    x_R05_T1_B8  seq_R05_R07_t13  1
-    x_R05_T1_B8  seq_R05_R07_t14  1
-    x_R05_T1_B8  seq_R05_R07_t15  1
-    x_R05_T1_B8  seq_R05_R07_t16  1
-    x_R05_T1_B8  seq_R05_R07_t17  1
-    x_R05_T1_B8  seq_R06_R05_t4  -1
-    x_R05_T1_B8  seq_R06_R05_t5  -1
-    x_R05_T1_B8  seq_R06_R05_t6  -1
-    x_R05_T1_B8  seq_R06_R05_t7  -1
-    x_R05_T1_B8  seq_R06_R05_t8  -1
-    x_R05_T1_B8  seq_R06_R05_t9  -1
-    x_R05_T1_B8  seq_R06_R05_t10  -1
-    x_R05_T1_B8  seq_R06_R05_t11  -1
-    x_R05_T1_B8  seq_R06_R05_t12  -1
-    x_R05_T1_B8  seq_R06_R05_t13  -1
-    x_R05_T1_B8  seq_R06_R05_t14  -1
-    x_R05_T1_B8  seq_R06_R05_t15  -1
-    x_R05_T1_B8  seq_R06_R05_t16  -1
-    x_R05_T1_B8  seq_R06_R05_t17  -1
+    x_R05_T1_B8  seq_R05_R04_t4  1
+    x_R05_T1_B8  seq_R05_R04_t5  1
+    x_R05_T1_B8  seq_R05_R04_t6  1
+    x_R05_T1_B8  seq_R05_R04_t7  1
+    x_R05_T1_B8  seq_R05_R04_t8  1
+    x_R05_T1_B8  seq_R05_R04_t9  1
+    x_R05_T1_B8  seq_R05_R04_t10  1
+    x_R05_T1_B8  seq_R05_R04_t11  1
+    x_R05_T1_B8  seq_R05_R04_t12  1
+    x_R05_T1_B8  seq_R05_R04_t13  1
+    x_R05_T1_B8  seq_R05_R04_t14  1
+    x_R05_T1_B8  seq_R05_R04_t15  1
+    x_R05_T1_B8  seq_R05_R04_t16  1
+    x_R05_T1_B8  seq_R05_R04_t17  1
+    x_R05_T1_B8  seq_R07_R05_t4  -1
+    x_R05_T1_B8  seq_R07_R05_t5  -1
+    x_R05_T1_B8  seq_R07_R05_t6  -1
+    x_R05_T1_B8  seq_R07_R05_t7  -1
+    x_R05_T1_B8  seq_R07_R05_t8  -1
+    x_R05_T1_B8  seq_R07_R05_t9  -1
+    x_R05_T1_B8  seq_R07_R05_t10  -1
+    x_R05_T1_B8  seq_R07_R05_t11  -1
+    x_R05_T1_B8  seq_R07_R05_t12  -1
+    x_R05_T1_B8  seq_R07_R05_t13  -1
+    x_R05_T1_B8  seq_R07_R05_t14  -1
+    x_R05_T1_B8  seq_R07_R05_t15  -1
+    x_R05_T1_B8  seq_R07_R05_t16  -1
+    x_R05_T1_B8  seq_R07_R05_t17  -1
     x_R05_T1_B8  cap_T1_B2  1
     x_R05_T1_B8  cap_T1_B3  1
     x_R05_T1_B8  cap_T1_B4  1
@@ -2557,80 +3173,81 @@ COLUMNS
     x_R05_T1_B8  cap_T1_B6  1
     x_R05_T1_B8  cap_T1_B7  1
     x_R05_T1_B8  cap_T1_B8  1
-    x_R05_T1_A9  Obj       6965.1539001282226
+    x_R05_T1_A9  Obj       6832.753900128223
     x_R05_T1_A9  once_R05  1
     x_R05_T1_A9  slot_T1_A9  1
-    x_R05_T1_A9  seq_R05_R07_t4  1
-    x_R05_T1_A9  seq_R05_R07_t5  1
-    x_R05_T1_A9  seq_R05_R07_t6  1
-    x_R05_T1_A9  seq_R05_R07_t7  1
-    x_R05_T1_A9  seq_R05_R07_t8  1
-    x_R05_T1_A9  seq_R05_R07_t9  1
-    x_R05_T1_A9  seq_R05_R07_t10  1
-    x_R05_T1_A9  seq_R05_R07_t11  1
-    x_R05_T1_A9  seq_R05_R07_t12  1
-    x_R05_T1_A9  seq_R05_R07_t13  1
-    x_R05_T1_A9  seq_R05_R07_t14  1
-    x_R05_T1_A9  seq_R05_R07_t15  1
-    x_R05_T1_A9  seq_R05_R07_t16  1
-    x_R05_T1_A9  seq_R05_R07_t17  1
-    x_R05_T1_A9  seq_R05_R07_t18  1
-    x_R05_T1_A9  seq_R06_R05_t4  -1
-    x_R05_T1_A9  seq_R06_R05_t5  -1
-    x_R05_T1_A9  seq_R06_R05_t6  -1
-    x_R05_T1_A9  seq_R06_R05_t7  -1
-    x_R05_T1_A9  seq_R06_R05_t8  -1
-    x_R05_T1_A9  seq_R06_R05_t9  -1
-    x_R05_T1_A9  seq_R06_R05_t10  -1
-    x_R05_T1_A9  seq_R06_R05_t11  -1
-    x_R05_T1_A9  seq_R06_R05_t12  -1
-    x_R05_T1_A9  seq_R06_R05_t13  -1
-    x_R05_T1_A9  seq_R06_R05_t14  -1
-    x_R05_T1_A9  seq_R06_R05_t15  -1
-    x_R05_T1_A9  seq_R06_R05_t16  -1
-    x_R05_T1_A9  seq_R06_R05_t17  -1
-    x_R05_T1_A9  seq_R06_R05_t18  -1
+    x_R05_T1_A9  seq_R05_R04_t4  1
+    x_R05_T1_A9  seq_R05_R04_t5  1
+    x_R05_T1_A9  seq_R05_R04_t6  1
+    x_R05_T1_A9  seq_R05_R04_t7  1
+    x_R05_T1_A9  seq_R05_R04_t8  1
+    x_R05_T1_A9  seq_R05_R04_t9  1
+    x_R05_T1_A9  seq_R05_R04_t10  1
+    x_R05_T1_A9  seq_R05_R04_t11  1
+    x_R05_T1_A9  seq_R05_R04_t12  1
+    x_R05_T1_A9  seq_R05_R04_t13  1
+    x_R05_T1_A9  seq_R05_R04_t14  1
+    x_R05_T1_A9  seq_R05_R04_t15  1
+    x_R05_T1_A9  seq_R05_R04_t16  1
+    x_R05_T1_A9  seq_R05_R04_t17  1
+    x_R05_T1_A9  seq_R05_R04_t18  1
+    x_R05_T1_A9  seq_R07_R05_t4  -1
+    x_R05_T1_A9  seq_R07_R05_t5  -1
+    x_R05_T1_A9  seq_R07_R05_t6  -1
+    x_R05_T1_A9  seq_R07_R05_t7  -1
+    x_R05_T1_A9  seq_R07_R05_t8  -1
+    x_R05_T1_A9  seq_R07_R05_t9  -1
+    x_R05_T1_A9  seq_R07_R05_t10  -1
+    x_R05_T1_A9  seq_R07_R05_t11  -1
+    x_R05_T1_A9  seq_R07_R05_t12  -1
+    x_R05_T1_A9  seq_R07_R05_t13  -1
+    x_R05_T1_A9  seq_R07_R05_t14  -1
+    x_R05_T1_A9  seq_R07_R05_t15  -1
+    x_R05_T1_A9  seq_R07_R05_t16  -1
+    x_R05_T1_A9  seq_R07_R05_t17  -1
+    x_R05_T1_A9  seq_R07_R05_t18  -1
+    x_R05_T1_A9  cap_T1_A3  1
     x_R05_T1_A9  cap_T1_A4  1
     x_R05_T1_A9  cap_T1_A5  1
     x_R05_T1_A9  cap_T1_A6  1
     x_R05_T1_A9  cap_T1_A7  1
     x_R05_T1_A9  cap_T1_A8  1
     x_R05_T1_A9  cap_T1_A9  1
-    x_R05_T1_B9  Obj       7365.206894579791
+    x_R05_T1_B9  Obj       7232.8068945797913
     x_R05_T1_B9  once_R05  1
     x_R05_T1_B9  slot_T1_B9  1
-    x_R05_T1_B9  seq_R05_R07_t4  1
-    x_R05_T1_B9  seq_R05_R07_t5  1
-    x_R05_T1_B9  seq_R05_R07_t6  1
-    x_R05_T1_B9  seq_R05_R07_t7  1
-    x_R05_T1_B9  seq_R05_R07_t8  1
-    x_R05_T1_B9  seq_R05_R07_t9  1
-    x_R05_T1_B9  seq_R05_R07_t10  1
-    x_R05_T1_B9  seq_R05_R07_t11  1
-    x_R05_T1_B9  seq_R05_R07_t12  1
-    x_R05_T1_B9  seq_R05_R07_t13  1
-    x_R05_T1_B9  seq_R05_R07_t14  1
-    x_R05_T1_B9  seq_R05_R07_t15  1
-    x_R05_T1_B9  seq_R05_R07_t16  1
-    x_R05_T1_B9  seq_R05_R07_t17  1
-    x_R05_T1_B9  seq_R05_R07_t18  1
-    x_R05_T1_B9  seq_R05_R07_t19  1
-    x_R05_T1_B9  seq_R06_R05_t4  -1
-    x_R05_T1_B9  seq_R06_R05_t5  -1
-    x_R05_T1_B9  seq_R06_R05_t6  -1
-    x_R05_T1_B9  seq_R06_R05_t7  -1
-    x_R05_T1_B9  seq_R06_R05_t8  -1
-    x_R05_T1_B9  seq_R06_R05_t9  -1
-    x_R05_T1_B9  seq_R06_R05_t10  -1
-    x_R05_T1_B9  seq_R06_R05_t11  -1
-    x_R05_T1_B9  seq_R06_R05_t12  -1
-    x_R05_T1_B9  seq_R06_R05_t13  -1
-    x_R05_T1_B9  seq_R06_R05_t14  -1
-    x_R05_T1_B9  seq_R06_R05_t15  -1
-    x_R05_T1_B9  seq_R06_R05_t16  -1
-    x_R05_T1_B9  seq_R06_R05_t17  -1
-    x_R05_T1_B9  seq_R06_R05_t18  -1
-    x_R05_T1_B9  seq_R06_R05_t19  -1
+    x_R05_T1_B9  seq_R05_R04_t4  1
+    x_R05_T1_B9  seq_R05_R04_t5  1
+    x_R05_T1_B9  seq_R05_R04_t6  1
+    x_R05_T1_B9  seq_R05_R04_t7  1
+    x_R05_T1_B9  seq_R05_R04_t8  1
+    x_R05_T1_B9  seq_R05_R04_t9  1
+    x_R05_T1_B9  seq_R05_R04_t10  1
+    x_R05_T1_B9  seq_R05_R04_t11  1
+    x_R05_T1_B9  seq_R05_R04_t12  1
+    x_R05_T1_B9  seq_R05_R04_t13  1
+    x_R05_T1_B9  seq_R05_R04_t14  1
+    x_R05_T1_B9  seq_R05_R04_t15  1
+    x_R05_T1_B9  seq_R05_R04_t16  1
+    x_R05_T1_B9  seq_R05_R04_t17  1
+    x_R05_T1_B9  seq_R05_R04_t18  1
+    x_R05_T1_B9  seq_R05_R04_t19  1
+    x_R05_T1_B9  seq_R07_R05_t4  -1
+    x_R05_T1_B9  seq_R07_R05_t5  -1
+    x_R05_T1_B9  seq_R07_R05_t6  -1
+    x_R05_T1_B9  seq_R07_R05_t7  -1
+    x_R05_T1_B9  seq_R07_R05_t8  -1
+    x_R05_T1_B9  seq_R07_R05_t9  -1
+    x_R05_T1_B9  seq_R07_R05_t10  -1
+    x_R05_T1_B9  seq_R07_R05_t11  -1
+    x_R05_T1_B9  seq_R07_R05_t12  -1
+    x_R05_T1_B9  seq_R07_R05_t13  -1
+    x_R05_T1_B9  seq_R07_R05_t14  -1
+    x_R05_T1_B9  seq_R07_R05_t15  -1
+    x_R05_T1_B9  seq_R07_R05_t16  -1
+    x_R05_T1_B9  seq_R07_R05_t17  -1
+    x_R05_T1_B9  seq_R07_R05_t18  -1
+    x_R05_T1_B9  seq_R07_R05_t19  -1
     x_R05_T1_B9  cap_T1_B2  1
     x_R05_T1_B9  cap_T1_B3  1
     x_R05_T1_B9  cap_T1_B4  1
@@ -2639,43 +3256,43 @@ COLUMNS
     x_R05_T1_B9  cap_T1_B7  1
     x_R05_T1_B9  cap_T1_B8  1
     x_R05_T1_B9  cap_T1_B9  1
-    x_R05_T1_A10  Obj       7765.2598890313584
+    x_R05_T1_A10  Obj       7632.8598890313588
     x_R05_T1_A10  once_R05  1
     x_R05_T1_A10  slot_T1_A10  1
-    x_R05_T1_A10  seq_R05_R07_t4  1
-    x_R05_T1_A10  seq_R05_R07_t5  1
-    x_R05_T1_A10  seq_R05_R07_t6  1
-    x_R05_T1_A10  seq_R05_R07_t7  1
-    x_R05_T1_A10  seq_R05_R07_t8  1
-    x_R05_T1_A10  seq_R05_R07_t9  1
-    x_R05_T1_A10  seq_R05_R07_t10  1
-    x_R05_T1_A10  seq_R05_R07_t11  1
-    x_R05_T1_A10  seq_R05_R07_t12  1
-    x_R05_T1_A10  seq_R05_R07_t13  1
-    x_R05_T1_A10  seq_R05_R07_t14  1
-    x_R05_T1_A10  seq_R05_R07_t15  1
-    x_R05_T1_A10  seq_R05_R07_t16  1
-    x_R05_T1_A10  seq_R05_R07_t17  1
-    x_R05_T1_A10  seq_R05_R07_t18  1
-    x_R05_T1_A10  seq_R05_R07_t19  1
-    x_R05_T1_A10  seq_R05_R07_t20  1
-    x_R05_T1_A10  seq_R06_R05_t4  -1
-    x_R05_T1_A10  seq_R06_R05_t5  -1
-    x_R05_T1_A10  seq_R06_R05_t6  -1
-    x_R05_T1_A10  seq_R06_R05_t7  -1
-    x_R05_T1_A10  seq_R06_R05_t8  -1
-    x_R05_T1_A10  seq_R06_R05_t9  -1
-    x_R05_T1_A10  seq_R06_R05_t10  -1
-    x_R05_T1_A10  seq_R06_R05_t11  -1
-    x_R05_T1_A10  seq_R06_R05_t12  -1
-    x_R05_T1_A10  seq_R06_R05_t13  -1
-    x_R05_T1_A10  seq_R06_R05_t14  -1
-    x_R05_T1_A10  seq_R06_R05_t15  -1
-    x_R05_T1_A10  seq_R06_R05_t16  -1
-    x_R05_T1_A10  seq_R06_R05_t17  -1
-    x_R05_T1_A10  seq_R06_R05_t18  -1
-    x_R05_T1_A10  seq_R06_R05_t19  -1
-    x_R05_T1_A10  seq_R06_R05_t20  -1
+    x_R05_T1_A10  seq_R05_R04_t4  1
+    x_R05_T1_A10  seq_R05_R04_t5  1
+    x_R05_T1_A10  seq_R05_R04_t6  1
+    x_R05_T1_A10  seq_R05_R04_t7  1
+    x_R05_T1_A10  seq_R05_R04_t8  1
+    x_R05_T1_A10  seq_R05_R04_t9  1
+    x_R05_T1_A10  seq_R05_R04_t10  1
+    x_R05_T1_A10  seq_R05_R04_t11  1
+    x_R05_T1_A10  seq_R05_R04_t12  1
+    x_R05_T1_A10  seq_R05_R04_t13  1
+    x_R05_T1_A10  seq_R05_R04_t14  1
+    x_R05_T1_A10  seq_R05_R04_t15  1
+    x_R05_T1_A10  seq_R05_R04_t16  1
+    x_R05_T1_A10  seq_R05_R04_t17  1
+    x_R05_T1_A10  seq_R05_R04_t18  1
+    x_R05_T1_A10  seq_R05_R04_t19  1
+    x_R05_T1_A10  seq_R05_R04_t20  1
+    x_R05_T1_A10  seq_R07_R05_t4  -1
+    x_R05_T1_A10  seq_R07_R05_t5  -1
+    x_R05_T1_A10  seq_R07_R05_t6  -1
+    x_R05_T1_A10  seq_R07_R05_t7  -1
+    x_R05_T1_A10  seq_R07_R05_t8  -1
+    x_R05_T1_A10  seq_R07_R05_t9  -1
+    x_R05_T1_A10  seq_R07_R05_t10  -1
+    x_R05_T1_A10  seq_R07_R05_t11  -1
+    x_R05_T1_A10  seq_R07_R05_t12  -1
+    x_R05_T1_A10  seq_R07_R05_t13  -1
+    x_R05_T1_A10  seq_R07_R05_t14  -1
+    x_R05_T1_A10  seq_R07_R05_t15  -1
+    x_R05_T1_A10  seq_R07_R05_t16  -1
+    x_R05_T1_A10  seq_R07_R05_t17  -1
+    x_R05_T1_A10  seq_R07_R05_t18  -1
+    x_R05_T1_A10  seq_R07_R05_t19  -1
+    x_R05_T1_A10  cap_T1_A3  1
     x_R05_T1_A10  cap_T1_A4  1
     x_R05_T1_A10  cap_T1_A5  1
     x_R05_T1_A10  cap_T1_A6  1
@@ -2683,45 +3300,43 @@ COLUMNS
     x_R05_T1_A10  cap_T1_A8  1
     x_R05_T1_A10  cap_T1_A9  1
     x_R05_T1_A10  cap_T1_A10  1
-    x_R05_T1_B10  Obj       8165.3128834829267
+    x_R05_T1_B10  Obj       8032.9128834829271
     x_R05_T1_B10  once_R05  1
     x_R05_T1_B10  slot_T1_B10  1
-    x_R05_T1_B10  seq_R05_R07_t4  1
-    x_R05_T1_B10  seq_R05_R07_t5  1
-    x_R05_T1_B10  seq_R05_R07_t6  1
-    x_R05_T1_B10  seq_R05_R07_t7  1
-    x_R05_T1_B10  seq_R05_R07_t8  1
-    x_R05_T1_B10  seq_R05_R07_t9  1
-    x_R05_T1_B10  seq_R05_R07_t10  1
-    x_R05_T1_B10  seq_R05_R07_t11  1
-    x_R05_T1_B10  seq_R05_R07_t12  1
-    x_R05_T1_B10  seq_R05_R07_t13  1
-    x_R05_T1_B10  seq_R05_R07_t14  1
-    x_R05_T1_B10  seq_R05_R07_t15  1
-    x_R05_T1_B10  seq_R05_R07_t16  1
-    x_R05_T1_B10  seq_R05_R07_t17  1
-    x_R05_T1_B10  seq_R05_R07_t18  1
-    x_R05_T1_B10  seq_R05_R07_t19  1
-    x_R05_T1_B10  seq_R05_R07_t20  1
-    x_R05_T1_B10  seq_R05_R07_t21  1
-    x_R05_T1_B10  seq_R06_R05_t4  -1
-    x_R05_T1_B10  seq_R06_R05_t5  -1
-    x_R05_T1_B10  seq_R06_R05_t6  -1
-    x_R05_T1_B10  seq_R06_R05_t7  -1
-    x_R05_T1_B10  seq_R06_R05_t8  -1
-    x_R05_T1_B10  seq_R06_R05_t9  -1
-    x_R05_T1_B10  seq_R06_R05_t10  -1
-    x_R05_T1_B10  seq_R06_R05_t11  -1
-    x_R05_T1_B10  seq_R06_R05_t12  -1
-    x_R05_T1_B10  seq_R06_R05_t13  -1
-    x_R05_T1_B10  seq_R06_R05_t14  -1
-    x_R05_T1_B10  seq_R06_R05_t15  -1
-    x_R05_T1_B10  seq_R06_R05_t16  -1
-    x_R05_T1_B10  seq_R06_R05_t17  -1
-    x_R05_T1_B10  seq_R06_R05_t18  -1
-    x_R05_T1_B10  seq_R06_R05_t19  -1
-    x_R05_T1_B10  seq_R06_R05_t20  -1
-    x_R05_T1_B10  seq_R06_R05_t21  -1
+    x_R05_T1_B10  seq_R05_R04_t4  1
+    x_R05_T1_B10  seq_R05_R04_t5  1
+    x_R05_T1_B10  seq_R05_R04_t6  1
+    x_R05_T1_B10  seq_R05_R04_t7  1
+    x_R05_T1_B10  seq_R05_R04_t8  1
+    x_R05_T1_B10  seq_R05_R04_t9  1
+    x_R05_T1_B10  seq_R05_R04_t10  1
+    x_R05_T1_B10  seq_R05_R04_t11  1
+    x_R05_T1_B10  seq_R05_R04_t12  1
+    x_R05_T1_B10  seq_R05_R04_t13  1
+    x_R05_T1_B10  seq_R05_R04_t14  1
+    x_R05_T1_B10  seq_R05_R04_t15  1
+    x_R05_T1_B10  seq_R05_R04_t16  1
+    x_R05_T1_B10  seq_R05_R04_t17  1
+    x_R05_T1_B10  seq_R05_R04_t18  1
+    x_R05_T1_B10  seq_R05_R04_t19  1
+    x_R05_T1_B10  seq_R05_R04_t20  1
+    x_R05_T1_B10  seq_R05_R04_t21  1
+    x_R05_T1_B10  seq_R07_R05_t4  -1
+    x_R05_T1_B10  seq_R07_R05_t5  -1
+    x_R05_T1_B10  seq_R07_R05_t6  -1
+    x_R05_T1_B10  seq_R07_R05_t7  -1
+    x_R05_T1_B10  seq_R07_R05_t8  -1
+    x_R05_T1_B10  seq_R07_R05_t9  -1
+    x_R05_T1_B10  seq_R07_R05_t10  -1
+    x_R05_T1_B10  seq_R07_R05_t11  -1
+    x_R05_T1_B10  seq_R07_R05_t12  -1
+    x_R05_T1_B10  seq_R07_R05_t13  -1
+    x_R05_T1_B10  seq_R07_R05_t14  -1
+    x_R05_T1_B10  seq_R07_R05_t15  -1
+    x_R05_T1_B10  seq_R07_R05_t16  -1
+    x_R05_T1_B10  seq_R07_R05_t17  -1
+    x_R05_T1_B10  seq_R07_R05_t18  -1
+    x_R05_T1_B10  seq_R07_R05_t19  -1
     x_R05_T1_B10  cap_T1_B2  1
     x_R05_T1_B10  cap_T1_B3  1
     x_R05_T1_B10  cap_T1_B4  1
@@ -2731,47 +3346,45 @@ COLUMNS
     x_R05_T1_B10  cap_T1_B8  1
     x_R05_T1_B10  cap_T1_B9  1
     x_R05_T1_B10  cap_T1_B10  1
-    x_R05_T1_A11  Obj       8565.3658779344951
+    x_R05_T1_A11  Obj       8432.9658779344936
     x_R05_T1_A11  once_R05  1
     x_R05_T1_A11  slot_T1_A11  1
-    x_R05_T1_A11  seq_R05_R07_t4  1
-    x_R05_T1_A11  seq_R05_R07_t5  1
-    x_R05_T1_A11  seq_R05_R07_t6  1
-    x_R05_T1_A11  seq_R05_R07_t7  1
-    x_R05_T1_A11  seq_R05_R07_t8  1
-    x_R05_T1_A11  seq_R05_R07_t9  1
-    x_R05_T1_A11  seq_R05_R07_t10  1
-    x_R05_T1_A11  seq_R05_R07_t11  1
-    x_R05_T1_A11  seq_R05_R07_t12  1
-    x_R05_T1_A11  seq_R05_R07_t13  1
-    x_R05_T1_A11  seq_R05_R07_t14  1
-    x_R05_T1_A11  seq_R05_R07_t15  1
-    x_R05_T1_A11  seq_R05_R07_t16  1
-    x_R05_T1_A11  seq_R05_R07_t17  1
-    x_R05_T1_A11  seq_R05_R07_t18  1
-    x_R05_T1_A11  seq_R05_R07_t19  1
-    x_R05_T1_A11  seq_R05_R07_t20  1
-    x_R05_T1_A11  seq_R05_R07_t21  1
-    x_R05_T1_A11  seq_R05_R07_t22  1
-    x_R05_T1_A11  seq_R06_R05_t4  -1
-    x_R05_T1_A11  seq_R06_R05_t5  -1
-    x_R05_T1_A11  seq_R06_R05_t6  -1
-    x_R05_T1_A11  seq_R06_R05_t7  -1
-    x_R05_T1_A11  seq_R06_R05_t8  -1
-    x_R05_T1_A11  seq_R06_R05_t9  -1
-    x_R05_T1_A11  seq_R06_R05_t10  -1
-    x_R05_T1_A11  seq_R06_R05_t11  -1
-    x_R05_T1_A11  seq_R06_R05_t12  -1
-    x_R05_T1_A11  seq_R06_R05_t13  -1
-    x_R05_T1_A11  seq_R06_R05_t14  -1
-    x_R05_T1_A11  seq_R06_R05_t15  -1
-    x_R05_T1_A11  seq_R06_R05_t16  -1
-    x_R05_T1_A11  seq_R06_R05_t17  -1
-    x_R05_T1_A11  seq_R06_R05_t18  -1
-    x_R05_T1_A11  seq_R06_R05_t19  -1
-    x_R05_T1_A11  seq_R06_R05_t20  -1
-    x_R05_T1_A11  seq_R06_R05_t21  -1
-    x_R05_T1_A11  seq_R06_R05_t22  -1
+    x_R05_T1_A11  seq_R05_R04_t4  1
+    x_R05_T1_A11  seq_R05_R04_t5  1
+    x_R05_T1_A11  seq_R05_R04_t6  1
+    x_R05_T1_A11  seq_R05_R04_t7  1
+    x_R05_T1_A11  seq_R05_R04_t8  1
+    x_R05_T1_A11  seq_R05_R04_t9  1
+    x_R05_T1_A11  seq_R05_R04_t10  1
+    x_R05_T1_A11  seq_R05_R04_t11  1
+    x_R05_T1_A11  seq_R05_R04_t12  1
+    x_R05_T1_A11  seq_R05_R04_t13  1
+    x_R05_T1_A11  seq_R05_R04_t14  1
+    x_R05_T1_A11  seq_R05_R04_t15  1
+    x_R05_T1_A11  seq_R05_R04_t16  1
+    x_R05_T1_A11  seq_R05_R04_t17  1
+    x_R05_T1_A11  seq_R05_R04_t18  1
+    x_R05_T1_A11  seq_R05_R04_t19  1
+    x_R05_T1_A11  seq_R05_R04_t20  1
+    x_R05_T1_A11  seq_R05_R04_t21  1
+    x_R05_T1_A11  seq_R05_R04_t22  1
+    x_R05_T1_A11  seq_R07_R05_t4  -1
+    x_R05_T1_A11  seq_R07_R05_t5  -1
+    x_R05_T1_A11  seq_R07_R05_t6  -1
+    x_R05_T1_A11  seq_R07_R05_t7  -1
+    x_R05_T1_A11  seq_R07_R05_t8  -1
+    x_R05_T1_A11  seq_R07_R05_t9  -1
+    x_R05_T1_A11  seq_R07_R05_t10  -1
+    x_R05_T1_A11  seq_R07_R05_t11  -1
+    x_R05_T1_A11  seq_R07_R05_t12  -1
+    x_R05_T1_A11  seq_R07_R05_t13  -1
+    x_R05_T1_A11  seq_R07_R05_t14  -1
+    x_R05_T1_A11  seq_R07_R05_t15  -1
+    x_R05_T1_A11  seq_R07_R05_t16  -1
+    x_R05_T1_A11  seq_R07_R05_t17  -1
+    x_R05_T1_A11  seq_R07_R05_t18  -1
+    x_R05_T1_A11  seq_R07_R05_t19  -1
+    x_R05_T1_A11  cap_T1_A3  1
     x_R05_T1_A11  cap_T1_A4  1
     x_R05_T1_A11  cap_T1_A5  1
     x_R05_T1_A11  cap_T1_A6  1
@@ -2780,48 +3393,45 @@ COLUMNS
     x_R05_T1_A11  cap_T1_A9  1
     x_R05_T1_A11  cap_T1_A10  1
     x_R05_T1_A11  cap_T1_A11  1
-    x_R05_T1_B11  Obj       8965.4188723860625
+    x_R05_T1_B11  Obj       8833.018872386061
     x_R05_T1_B11  once_R05  1
     x_R05_T1_B11  slot_T1_B11  1
-    x_R05_T1_B11  seq_R05_R07_t4  1
-    x_R05_T1_B11  seq_R05_R07_t5  1
-    x_R05_T1_B11  seq_R05_R07_t6  1
-    x_R05_T1_B11  seq_R05_R07_t7  1
-    x_R05_T1_B11  seq_R05_R07_t8  1
-    x_R05_T1_B11  seq_R05_R07_t9  1
-    x_R05_T1_B11  seq_R05_R07_t10  1
-    x_R05_T1_B11  seq_R05_R07_t11  1
-    x_R05_T1_B11  seq_R05_R07_t12  1
-    x_R05_T1_B11  seq_R05_R07_t13  1
-    x_R05_T1_B11  seq_R05_R07_t14  1
-    x_R05_T1_B11  seq_R05_R07_t15  1
-    x_R05_T1_B11  seq_R05_R07_t16  1
-    x_R05_T1_B11  seq_R05_R07_t17  1
-    x_R05_T1_B11  seq_R05_R07_t18  1
-    x_R05_T1_B11  seq_R05_R07_t19  1
-    x_R05_T1_B11  seq_R05_R07_t20  1
-    x_R05_T1_B11  seq_R05_R07_t21  1
-    x_R05_T1_B11  seq_R05_R07_t22  1
-    x_R05_T1_B11  seq_R05_R07_t23  1
-    x_R05_T1_B11  seq_R06_R05_t4  -1
-    x_R05_T1_B11  seq_R06_R05_t5  -1
-    x_R05_T1_B11  seq_R06_R05_t6  -1
-    x_R05_T1_B11  seq_R06_R05_t7  -1
-    x_R05_T1_B11  seq_R06_R05_t8  -1
-    x_R05_T1_B11  seq_R06_R05_t9  -1
-    x_R05_T1_B11  seq_R06_R05_t10  -1
-    x_R05_T1_B11  seq_R06_R05_t11  -1
-    x_R05_T1_B11  seq_R06_R05_t12  -1
-    x_R05_T1_B11  seq_R06_R05_t13  -1
-    x_R05_T1_B11  seq_R06_R05_t14  -1
-    x_R05_T1_B11  seq_R06_R05_t15  -1
-    x_R05_T1_B11  seq_R06_R05_t16  -1
-    x_R05_T1_B11  seq_R06_R05_t17  -1
-    x_R05_T1_B11  seq_R06_R05_t18  -1
-    x_R05_T1_B11  seq_R06_R05_t19  -1
-    x_R05_T1_B11  seq_R06_R05_t20  -1
-    x_R05_T1_B11  seq_R06_R05_t21  -1
-    x_R05_T1_B11  seq_R06_R05_t22  -1
+    x_R05_T1_B11  seq_R05_R04_t4  1
+    x_R05_T1_B11  seq_R05_R04_t5  1
+    x_R05_T1_B11  seq_R05_R04_t6  1
+    x_R05_T1_B11  seq_R05_R04_t7  1
+    x_R05_T1_B11  seq_R05_R04_t8  1
+    x_R05_T1_B11  seq_R05_R04_t9  1
+    x_R05_T1_B11  seq_R05_R04_t10  1
+    x_R05_T1_B11  seq_R05_R04_t11  1
+    x_R05_T1_B11  seq_R05_R04_t12  1
+    x_R05_T1_B11  seq_R05_R04_t13  1
+    x_R05_T1_B11  seq_R05_R04_t14  1
+    x_R05_T1_B11  seq_R05_R04_t15  1
+    x_R05_T1_B11  seq_R05_R04_t16  1
+    x_R05_T1_B11  seq_R05_R04_t17  1
+    x_R05_T1_B11  seq_R05_R04_t18  1
+    x_R05_T1_B11  seq_R05_R04_t19  1
+    x_R05_T1_B11  seq_R05_R04_t20  1
+    x_R05_T1_B11  seq_R05_R04_t21  1
+    x_R05_T1_B11  seq_R05_R04_t22  1
+    x_R05_T1_B11  seq_R05_R04_t23  1
+    x_R05_T1_B11  seq_R07_R05_t4  -1
+    x_R05_T1_B11  seq_R07_R05_t5  -1
+    x_R05_T1_B11  seq_R07_R05_t6  -1
+    x_R05_T1_B11  seq_R07_R05_t7  -1
+    x_R05_T1_B11  seq_R07_R05_t8  -1
+    x_R05_T1_B11  seq_R07_R05_t9  -1
+    x_R05_T1_B11  seq_R07_R05_t10  -1
+    x_R05_T1_B11  seq_R07_R05_t11  -1
+    x_R05_T1_B11  seq_R07_R05_t12  -1
+    x_R05_T1_B11  seq_R07_R05_t13  -1
+    x_R05_T1_B11  seq_R07_R05_t14  -1
+    x_R05_T1_B11  seq_R07_R05_t15  -1
+    x_R05_T1_B11  seq_R07_R05_t16  -1
+    x_R05_T1_B11  seq_R07_R05_t17  -1
+    x_R05_T1_B11  seq_R07_R05_t18  -1
+    x_R05_T1_B11  seq_R07_R05_t19  -1
     x_R05_T1_B11  cap_T1_B2  1
     x_R05_T1_B11  cap_T1_B3  1
     x_R05_T1_B11  cap_T1_B4  1
@@ -2832,297 +3442,352 @@ COLUMNS
     x_R05_T1_B11  cap_T1_B9  1
     x_R05_T1_B11  cap_T1_B10  1
     x_R05_T1_B11  cap_T1_B11  1
-    x_R06_T1_B1  Obj       964.35898335470392
+    x_R05_T1_A12  Obj       9233.0718668376303
+    x_R05_T1_A12  once_R05  1
+    x_R05_T1_A12  slot_T1_A12  1
+    x_R05_T1_A12  seq_R05_R04_t4  1
+    x_R05_T1_A12  seq_R05_R04_t5  1
+    x_R05_T1_A12  seq_R05_R04_t6  1
+    x_R05_T1_A12  seq_R05_R04_t7  1
+    x_R05_T1_A12  seq_R05_R04_t8  1
+    x_R05_T1_A12  seq_R05_R04_t9  1
+    x_R05_T1_A12  seq_R05_R04_t10  1
+    x_R05_T1_A12  seq_R05_R04_t11  1
+    x_R05_T1_A12  seq_R05_R04_t12  1
+    x_R05_T1_A12  seq_R05_R04_t13  1
+    x_R05_T1_A12  seq_R05_R04_t14  1
+    x_R05_T1_A12  seq_R05_R04_t15  1
+    x_R05_T1_A12  seq_R05_R04_t16  1
+    x_R05_T1_A12  seq_R05_R04_t17  1
+    x_R05_T1_A12  seq_R05_R04_t18  1
+    x_R05_T1_A12  seq_R05_R04_t19  1
+    x_R05_T1_A12  seq_R05_R04_t20  1
+    x_R05_T1_A12  seq_R05_R04_t21  1
+    x_R05_T1_A12  seq_R05_R04_t22  1
+    x_R05_T1_A12  seq_R05_R04_t23  1
+    x_R05_T1_A12  seq_R05_R04_t24  1
+    x_R05_T1_A12  seq_R07_R05_t4  -1
+    x_R05_T1_A12  seq_R07_R05_t5  -1
+    x_R05_T1_A12  seq_R07_R05_t6  -1
+    x_R05_T1_A12  seq_R07_R05_t7  -1
+    x_R05_T1_A12  seq_R07_R05_t8  -1
+    x_R05_T1_A12  seq_R07_R05_t9  -1
+    x_R05_T1_A12  seq_R07_R05_t10  -1
+    x_R05_T1_A12  seq_R07_R05_t11  -1
+    x_R05_T1_A12  seq_R07_R05_t12  -1
+    x_R05_T1_A12  seq_R07_R05_t13  -1
+    x_R05_T1_A12  seq_R07_R05_t14  -1
+    x_R05_T1_A12  seq_R07_R05_t15  -1
+    x_R05_T1_A12  seq_R07_R05_t16  -1
+    x_R05_T1_A12  seq_R07_R05_t17  -1
+    x_R05_T1_A12  seq_R07_R05_t18  -1
+    x_R05_T1_A12  seq_R07_R05_t19  -1
+    x_R05_T1_A12  cap_T1_A3  1
+    x_R05_T1_A12  cap_T1_A4  1
+    x_R05_T1_A12  cap_T1_A5  1
+    x_R05_T1_A12  cap_T1_A6  1
+    x_R05_T1_A12  cap_T1_A7  1
+    x_R05_T1_A12  cap_T1_A8  1
+    x_R05_T1_A12  cap_T1_A9  1
+    x_R05_T1_A12  cap_T1_A10  1
+    x_R05_T1_A12  cap_T1_A11  1
+    x_R05_T1_A12  cap_T1_A12  1
+    x_R05_T1_B12  Obj       9633.1248612891977
+    x_R05_T1_B12  once_R05  1
+    x_R05_T1_B12  slot_T1_B12  1
+    x_R05_T1_B12  seq_R05_R04_t4  1
+    x_R05_T1_B12  seq_R05_R04_t5  1
+    x_R05_T1_B12  seq_R05_R04_t6  1
+    x_R05_T1_B12  seq_R05_R04_t7  1
+    x_R05_T1_B12  seq_R05_R04_t8  1
+    x_R05_T1_B12  seq_R05_R04_t9  1
+    x_R05_T1_B12  seq_R05_R04_t10  1
+    x_R05_T1_B12  seq_R05_R04_t11  1
+    x_R05_T1_B12  seq_R05_R04_t12  1
+    x_R05_T1_B12  seq_R05_R04_t13  1
+    x_R05_T1_B12  seq_R05_R04_t14  1
+    x_R05_T1_B12  seq_R05_R04_t15  1
+    x_R05_T1_B12  seq_R05_R04_t16  1
+    x_R05_T1_B12  seq_R05_R04_t17  1
+    x_R05_T1_B12  seq_R05_R04_t18  1
+    x_R05_T1_B12  seq_R05_R04_t19  1
+    x_R05_T1_B12  seq_R05_R04_t20  1
+    x_R05_T1_B12  seq_R05_R04_t21  1
+    x_R05_T1_B12  seq_R05_R04_t22  1
+    x_R05_T1_B12  seq_R05_R04_t23  1
+    x_R05_T1_B12  seq_R05_R04_t24  1
+    x_R05_T1_B12  seq_R05_R04_t25  1
+    x_R05_T1_B12  seq_R07_R05_t4  -1
+    x_R05_T1_B12  seq_R07_R05_t5  -1
+    x_R05_T1_B12  seq_R07_R05_t6  -1
+    x_R05_T1_B12  seq_R07_R05_t7  -1
+    x_R05_T1_B12  seq_R07_R05_t8  -1
+    x_R05_T1_B12  seq_R07_R05_t9  -1
+    x_R05_T1_B12  seq_R07_R05_t10  -1
+    x_R05_T1_B12  seq_R07_R05_t11  -1
+    x_R05_T1_B12  seq_R07_R05_t12  -1
+    x_R05_T1_B12  seq_R07_R05_t13  -1
+    x_R05_T1_B12  seq_R07_R05_t14  -1
+    x_R05_T1_B12  seq_R07_R05_t15  -1
+    x_R05_T1_B12  seq_R07_R05_t16  -1
+    x_R05_T1_B12  seq_R07_R05_t17  -1
+    x_R05_T1_B12  seq_R07_R05_t18  -1
+    x_R05_T1_B12  seq_R07_R05_t19  -1
+    x_R05_T1_B12  cap_T1_B2  1
+    x_R05_T1_B12  cap_T1_B3  1
+    x_R05_T1_B12  cap_T1_B4  1
+    x_R05_T1_B12  cap_T1_B5  1
+    x_R05_T1_B12  cap_T1_B6  1
+    x_R05_T1_B12  cap_T1_B7  1
+    x_R05_T1_B12  cap_T1_B8  1
+    x_R05_T1_B12  cap_T1_B9  1
+    x_R05_T1_B12  cap_T1_B10  1
+    x_R05_T1_B12  cap_T1_B11  1
+    x_R05_T1_B12  cap_T1_B12  1
+    x_R05_T1_A13  Obj       10033.177855740765
+    x_R05_T1_A13  once_R05  1
+    x_R05_T1_A13  slot_T1_A13  1
+    x_R05_T1_A13  seq_R05_R04_t4  1
+    x_R05_T1_A13  seq_R05_R04_t5  1
+    x_R05_T1_A13  seq_R05_R04_t6  1
+    x_R05_T1_A13  seq_R05_R04_t7  1
+    x_R05_T1_A13  seq_R05_R04_t8  1
+    x_R05_T1_A13  seq_R05_R04_t9  1
+    x_R05_T1_A13  seq_R05_R04_t10  1
+    x_R05_T1_A13  seq_R05_R04_t11  1
+    x_R05_T1_A13  seq_R05_R04_t12  1
+    x_R05_T1_A13  seq_R05_R04_t13  1
+    x_R05_T1_A13  seq_R05_R04_t14  1
+    x_R05_T1_A13  seq_R05_R04_t15  1
+    x_R05_T1_A13  seq_R05_R04_t16  1
+    x_R05_T1_A13  seq_R05_R04_t17  1
+    x_R05_T1_A13  seq_R05_R04_t18  1
+    x_R05_T1_A13  seq_R05_R04_t19  1
+    x_R05_T1_A13  seq_R05_R04_t20  1
+    x_R05_T1_A13  seq_R05_R04_t21  1
+    x_R05_T1_A13  seq_R05_R04_t22  1
+    x_R05_T1_A13  seq_R05_R04_t23  1
+    x_R05_T1_A13  seq_R05_R04_t24  1
+    x_R05_T1_A13  seq_R05_R04_t25  1
+    x_R05_T1_A13  seq_R05_R04_t26  1
+    x_R05_T1_A13  seq_R07_R05_t4  -1
+    x_R05_T1_A13  seq_R07_R05_t5  -1
+    x_R05_T1_A13  seq_R07_R05_t6  -1
+    x_R05_T1_A13  seq_R07_R05_t7  -1
+    x_R05_T1_A13  seq_R07_R05_t8  -1
+    x_R05_T1_A13  seq_R07_R05_t9  -1
+    x_R05_T1_A13  seq_R07_R05_t10  -1
+    x_R05_T1_A13  seq_R07_R05_t11  -1
+    x_R05_T1_A13  seq_R07_R05_t12  -1
+    x_R05_T1_A13  seq_R07_R05_t13  -1
+    x_R05_T1_A13  seq_R07_R05_t14  -1
+    x_R05_T1_A13  seq_R07_R05_t15  -1
+    x_R05_T1_A13  seq_R07_R05_t16  -1
+    x_R05_T1_A13  seq_R07_R05_t17  -1
+    x_R05_T1_A13  seq_R07_R05_t18  -1
+    x_R05_T1_A13  seq_R07_R05_t19  -1
+    x_R05_T1_A13  cap_T1_A3  1
+    x_R05_T1_A13  cap_T1_A4  1
+    x_R05_T1_A13  cap_T1_A5  1
+    x_R05_T1_A13  cap_T1_A6  1
+    x_R05_T1_A13  cap_T1_A7  1
+    x_R05_T1_A13  cap_T1_A8  1
+    x_R05_T1_A13  cap_T1_A9  1
+    x_R05_T1_A13  cap_T1_A10  1
+    x_R05_T1_A13  cap_T1_A11  1
+    x_R05_T1_A13  cap_T1_A12  1
+    x_R06_T1_B1  Obj       831.95898335470383
     x_R06_T1_B1  once_R06  1
     x_R06_T1_B1  slot_T1_B1  1
-    x_R06_T1_A2  Obj       1364.4119778062718
+    x_R06_T1_A2  Obj       1232.0119778062717
     x_R06_T1_A2  once_R06  1
     x_R06_T1_A2  slot_T1_A2  1
-    x_R06_T1_A2  seq_R03_R06_t4  -1
-    x_R06_T1_A2  seq_R06_R05_t4  1
-    x_R06_T1_B2  Obj       1764.4649722578397
+    x_R06_T1_A2  seq_R06_R07_t4  1
+    x_R06_T1_B2  Obj       1632.0649722578396
     x_R06_T1_B2  once_R06  1
     x_R06_T1_B2  slot_T1_B2  1
-    x_R06_T1_B2  seq_R03_R06_t4  -1
-    x_R06_T1_B2  seq_R03_R06_t5  -1
-    x_R06_T1_B2  seq_R06_R05_t4  1
-    x_R06_T1_B2  seq_R06_R05_t5  1
+    x_R06_T1_B2  seq_R06_R07_t4  1
+    x_R06_T1_B2  seq_R06_R07_t5  1
     x_R06_T1_B2  cap_T1_B2  1
-    x_R06_T1_A3  Obj       2164.5179667094076
+    x_R06_T1_A3  Obj       2032.1179667094077
     x_R06_T1_A3  once_R06  1
     x_R06_T1_A3  slot_T1_A3  1
-    x_R06_T1_A3  seq_R03_R06_t4  -1
-    x_R06_T1_A3  seq_R03_R06_t5  -1
-    x_R06_T1_A3  seq_R03_R06_t6  -1
-    x_R06_T1_A3  seq_R06_R05_t4  1
-    x_R06_T1_A3  seq_R06_R05_t5  1
-    x_R06_T1_A3  seq_R06_R05_t6  1
-    x_R06_T1_B3  Obj       2564.5709611609755
+    x_R06_T1_A3  seq_R06_R07_t4  1
+    x_R06_T1_A3  seq_R06_R07_t5  1
+    x_R06_T1_A3  seq_R06_R07_t6  1
+    x_R06_T1_A3  cap_T1_A3  1
+    x_R06_T1_B3  Obj       2432.1709611609758
     x_R06_T1_B3  once_R06  1
     x_R06_T1_B3  slot_T1_B3  1
-    x_R06_T1_B3  seq_R03_R06_t4  -1
-    x_R06_T1_B3  seq_R03_R06_t5  -1
-    x_R06_T1_B3  seq_R03_R06_t6  -1
-    x_R06_T1_B3  seq_R03_R06_t7  -1
-    x_R06_T1_B3  seq_R06_R05_t4  1
-    x_R06_T1_B3  seq_R06_R05_t5  1
-    x_R06_T1_B3  seq_R06_R05_t6  1
-    x_R06_T1_B3  seq_R06_R05_t7  1
+    x_R06_T1_B3  seq_R06_R07_t4  1
+    x_R06_T1_B3  seq_R06_R07_t5  1
+    x_R06_T1_B3  seq_R06_R07_t6  1
+    x_R06_T1_B3  seq_R06_R07_t7  1
     x_R06_T1_B3  cap_T1_B2  1
     x_R06_T1_B3  cap_T1_B3  1
-    x_R06_T1_A4  Obj       2964.6239556125433
+    x_R06_T1_A4  Obj       2832.2239556125437
     x_R06_T1_A4  once_R06  1
     x_R06_T1_A4  slot_T1_A4  1
-    x_R06_T1_A4  seq_R03_R06_t4  -1
-    x_R06_T1_A4  seq_R03_R06_t5  -1
-    x_R06_T1_A4  seq_R03_R06_t6  -1
-    x_R06_T1_A4  seq_R03_R06_t7  -1
-    x_R06_T1_A4  seq_R03_R06_t8  -1
-    x_R06_T1_A4  seq_R06_R05_t4  1
-    x_R06_T1_A4  seq_R06_R05_t5  1
-    x_R06_T1_A4  seq_R06_R05_t6  1
-    x_R06_T1_A4  seq_R06_R05_t7  1
-    x_R06_T1_A4  seq_R06_R05_t8  1
+    x_R06_T1_A4  seq_R06_R07_t4  1
+    x_R06_T1_A4  seq_R06_R07_t5  1
+    x_R06_T1_A4  seq_R06_R07_t6  1
+    x_R06_T1_A4  seq_R06_R07_t7  1
+    x_R06_T1_A4  seq_R06_R07_t8  1
+    x_R06_T1_A4  cap_T1_A3  1
     x_R06_T1_A4  cap_T1_A4  1
-    x_R06_T1_B4  Obj       3364.6769500641112
+    x_R06_T1_B4  Obj       3232.2769500641116
     x_R06_T1_B4  once_R06  1
     x_R06_T1_B4  slot_T1_B4  1
-    x_R06_T1_B4  seq_R03_R06_t4  -1
-    x_R06_T1_B4  seq_R03_R06_t5  -1
-    x_R06_T1_B4  seq_R03_R06_t6  -1
-    x_R06_T1_B4  seq_R03_R06_t7  -1
-    x_R06_T1_B4  seq_R03_R06_t8  -1
-    x_R06_T1_B4  seq_R03_R06_t9  -1
-    x_R06_T1_B4  seq_R06_R05_t4  1
-    x_R06_T1_B4  seq_R06_R05_t5  1
-    x_R06_T1_B4  seq_R06_R05_t6  1
-    x_R06_T1_B4  seq_R06_R05_t7  1
-    x_R06_T1_B4  seq_R06_R05_t8  1
-    x_R06_T1_B4  seq_R06_R05_t9  1
+    x_R06_T1_B4  seq_R06_R07_t4  1
+    x_R06_T1_B4  seq_R06_R07_t5  1
+    x_R06_T1_B4  seq_R06_R07_t6  1
+    x_R06_T1_B4  seq_R06_R07_t7  1
+    x_R06_T1_B4  seq_R06_R07_t8  1
+    x_R06_T1_B4  seq_R06_R07_t9  1
     x_R06_T1_B4  cap_T1_B2  1
     x_R06_T1_B4  cap_T1_B3  1
     x_R06_T1_B4  cap_T1_B4  1
-    x_R06_T1_A5  Obj       3764.7299445156791
+    x_R06_T1_A5  Obj       3632.3299445156795
     x_R06_T1_A5  once_R06  1
     x_R06_T1_A5  slot_T1_A5  1
-    x_R06_T1_A5  seq_R03_R06_t4  -1
-    x_R06_T1_A5  seq_R03_R06_t5  -1
-    x_R06_T1_A5  seq_R03_R06_t6  -1
-    x_R06_T1_A5  seq_R03_R06_t7  -1
-    x_R06_T1_A5  seq_R03_R06_t8  -1
-    x_R06_T1_A5  seq_R03_R06_t9  -1
-    x_R06_T1_A5  seq_R03_R06_t10  -1
-    x_R06_T1_A5  seq_R06_R05_t4  1
-    x_R06_T1_A5  seq_R06_R05_t5  1
-    x_R06_T1_A5  seq_R06_R05_t6  1
-    x_R06_T1_A5  seq_R06_R05_t7  1
-    x_R06_T1_A5  seq_R06_R05_t8  1
-    x_R06_T1_A5  seq_R06_R05_t9  1
-    x_R06_T1_A5  seq_R06_R05_t10  1
+    x_R06_T1_A5  seq_R06_R07_t4  1
+    x_R06_T1_A5  seq_R06_R07_t5  1
+    x_R06_T1_A5  seq_R06_R07_t6  1
+    x_R06_T1_A5  seq_R06_R07_t7  1
+    x_R06_T1_A5  seq_R06_R07_t8  1
+    x_R06_T1_A5  seq_R06_R07_t9  1
+    x_R06_T1_A5  seq_R06_R07_t10  1
+    x_R06_T1_A5  cap_T1_A3  1
     x_R06_T1_A5  cap_T1_A4  1
     x_R06_T1_A5  cap_T1_A5  1
-    x_R06_T1_B5  Obj       4164.782938967247
+    x_R06_T1_B5  Obj       4032.3829389672474
     x_R06_T1_B5  once_R06  1
     x_R06_T1_B5  slot_T1_B5  1
-    x_R06_T1_B5  seq_R03_R06_t4  -1
-    x_R06_T1_B5  seq_R03_R06_t5  -1
-    x_R06_T1_B5  seq_R03_R06_t6  -1
-    x_R06_T1_B5  seq_R03_R06_t7  -1
-    x_R06_T1_B5  seq_R03_R06_t8  -1
-    x_R06_T1_B5  seq_R03_R06_t9  -1
-    x_R06_T1_B5  seq_R03_R06_t10  -1
-    x_R06_T1_B5  seq_R03_R06_t11  -1
-    x_R06_T1_B5  seq_R06_R05_t4  1
-    x_R06_T1_B5  seq_R06_R05_t5  1
-    x_R06_T1_B5  seq_R06_R05_t6  1
-    x_R06_T1_B5  seq_R06_R05_t7  1
-    x_R06_T1_B5  seq_R06_R05_t8  1
-    x_R06_T1_B5  seq_R06_R05_t9  1
-    x_R06_T1_B5  seq_R06_R05_t10  1
-    x_R06_T1_B5  seq_R06_R05_t11  1
+    x_R06_T1_B5  seq_R06_R07_t4  1
+    x_R06_T1_B5  seq_R06_R07_t5  1
+    x_R06_T1_B5  seq_R06_R07_t6  1
+    x_R06_T1_B5  seq_R06_R07_t7  1
+    x_R06_T1_B5  seq_R06_R07_t8  1
+    x_R06_T1_B5  seq_R06_R07_t9  1
+    x_R06_T1_B5  seq_R06_R07_t10  1
+    x_R06_T1_B5  seq_R06_R07_t11  1
     x_R06_T1_B5  cap_T1_B2  1
     x_R06_T1_B5  cap_T1_B3  1
     x_R06_T1_B5  cap_T1_B4  1
     x_R06_T1_B5  cap_T1_B5  1
-    x_R06_T1_A6  Obj       4564.8359334188153
+    x_R06_T1_A6  Obj       4432.4359334188157
     x_R06_T1_A6  once_R06  1
     x_R06_T1_A6  slot_T1_A6  1
-    x_R06_T1_A6  seq_R03_R06_t4  -1
-    x_R06_T1_A6  seq_R03_R06_t5  -1
-    x_R06_T1_A6  seq_R03_R06_t6  -1
-    x_R06_T1_A6  seq_R03_R06_t7  -1
-    x_R06_T1_A6  seq_R03_R06_t8  -1
-    x_R06_T1_A6  seq_R03_R06_t9  -1
-    x_R06_T1_A6  seq_R03_R06_t10  -1
-    x_R06_T1_A6  seq_R03_R06_t11  -1
-    x_R06_T1_A6  seq_R03_R06_t12  -1
-    x_R06_T1_A6  seq_R06_R05_t4  1
-    x_R06_T1_A6  seq_R06_R05_t5  1
-    x_R06_T1_A6  seq_R06_R05_t6  1
-    x_R06_T1_A6  seq_R06_R05_t7  1
-    x_R06_T1_A6  seq_R06_R05_t8  1
-    x_R06_T1_A6  seq_R06_R05_t9  1
-    x_R06_T1_A6  seq_R06_R05_t10  1
-    x_R06_T1_A6  seq_R06_R05_t11  1
-    x_R06_T1_A6  seq_R06_R05_t12  1
+    x_R06_T1_A6  seq_R06_R07_t4  1
+    x_R06_T1_A6  seq_R06_R07_t5  1
+    x_R06_T1_A6  seq_R06_R07_t6  1
+    x_R06_T1_A6  seq_R06_R07_t7  1
+    x_R06_T1_A6  seq_R06_R07_t8  1
+    x_R06_T1_A6  seq_R06_R07_t9  1
+    x_R06_T1_A6  seq_R06_R07_t10  1
+    x_R06_T1_A6  seq_R06_R07_t11  1
+    x_R06_T1_A6  seq_R06_R07_t12  1
+    x_R06_T1_A6  cap_T1_A3  1
     x_R06_T1_A6  cap_T1_A4  1
     x_R06_T1_A6  cap_T1_A5  1
     x_R06_T1_A6  cap_T1_A6  1
-    x_R06_T1_B6  Obj       4964.8889278703837
+    x_R06_T1_B6  Obj       4832.488927870384
     x_R06_T1_B6  once_R06  1
     x_R06_T1_B6  slot_T1_B6  1
-    x_R06_T1_B6  seq_R03_R06_t4  -1
-    x_R06_T1_B6  seq_R03_R06_t5  -1
-    x_R06_T1_B6  seq_R03_R06_t6  -1
-    x_R06_T1_B6  seq_R03_R06_t7  -1
-    x_R06_T1_B6  seq_R03_R06_t8  -1
-    x_R06_T1_B6  seq_R03_R06_t9  -1
-    x_R06_T1_B6  seq_R03_R06_t10  -1
-    x_R06_T1_B6  seq_R03_R06_t11  -1
-    x_R06_T1_B6  seq_R03_R06_t12  -1
-    x_R06_T1_B6  seq_R03_R06_t13  -1
-    x_R06_T1_B6  seq_R06_R05_t4  1
-    x_R06_T1_B6  seq_R06_R05_t5  1
-    x_R06_T1_B6  seq_R06_R05_t6  1
-    x_R06_T1_B6  seq_R06_R05_t7  1
-    x_R06_T1_B6  seq_R06_R05_t8  1
-    x_R06_T1_B6  seq_R06_R05_t9  1
-    x_R06_T1_B6  seq_R06_R05_t10  1
-    x_R06_T1_B6  seq_R06_R05_t11  1
-    x_R06_T1_B6  seq_R06_R05_t12  1
-    x_R06_T1_B6  seq_R06_R05_t13  1
+    x_R06_T1_B6  seq_R06_R07_t4  1
+    x_R06_T1_B6  seq_R06_R07_t5  1
+    x_R06_T1_B6  seq_R06_R07_t6  1
+    x_R06_T1_B6  seq_R06_R07_t7  1
+    x_R06_T1_B6  seq_R06_R07_t8  1
+    x_R06_T1_B6  seq_R06_R07_t9  1
+    x_R06_T1_B6  seq_R06_R07_t10  1
+    x_R06_T1_B6  seq_R06_R07_t11  1
+    x_R06_T1_B6  seq_R06_R07_t12  1
+    x_R06_T1_B6  seq_R06_R07_t13  1
     x_R06_T1_B6  cap_T1_B2  1
     x_R06_T1_B6  cap_T1_B3  1
     x_R06_T1_B6  cap_T1_B4  1
     x_R06_T1_B6  cap_T1_B5  1
     x_R06_T1_B6  cap_T1_B6  1
-    x_R06_T1_A7  Obj       5364.9419223219511
+    x_R06_T1_A7  Obj       5232.5419223219515
     x_R06_T1_A7  once_R06  1
     x_R06_T1_A7  slot_T1_A7  1
-    x_R06_T1_A7  seq_R03_R06_t4  -1
-    x_R06_T1_A7  seq_R03_R06_t5  -1
-    x_R06_T1_A7  seq_R03_R06_t6  -1
-    x_R06_T1_A7  seq_R03_R06_t7  -1
-    x_R06_T1_A7  seq_R03_R06_t8  -1
-    x_R06_T1_A7  seq_R03_R06_t9  -1
-    x_R06_T1_A7  seq_R03_R06_t10  -1
-    x_R06_T1_A7  seq_R03_R06_t11  -1
-    x_R06_T1_A7  seq_R03_R06_t12  -1
-    x_R06_T1_A7  seq_R03_R06_t13  -1
-    x_R06_T1_A7  seq_R03_R06_t14  -1
-    x_R06_T1_A7  seq_R06_R05_t4  1
-    x_R06_T1_A7  seq_R06_R05_t5  1
-    x_R06_T1_A7  seq_R06_R05_t6  1
-    x_R06_T1_A7  seq_R06_R05_t7  1
-    x_R06_T1_A7  seq_R06_R05_t8  1
-    x_R06_T1_A7  seq_R06_R05_t9  1
-    x_R06_T1_A7  seq_R06_R05_t10  1
-    x_R06_T1_A7  seq_R06_R05_t11  1
-    x_R06_T1_A7  seq_R06_R05_t12  1
-    x_R06_T1_A7  seq_R06_R05_t13  1
-    x_R06_T1_A7  seq_R06_R05_t14  1
+    x_R06_T1_A7  seq_R06_R07_t4  1
+    x_R06_T1_A7  seq_R06_R07_t5  1
+    x_R06_T1_A7  seq_R06_R07_t6  1
+    x_R06_T1_A7  seq_R06_R07_t7  1
+    x_R06_T1_A7  seq_R06_R07_t8  1
+    x_R06_T1_A7  seq_R06_R07_t9  1
+    x_R06_T1_A7  seq_R06_R07_t10  1
+    x_R06_T1_A7  seq_R06_R07_t11  1
+    x_R06_T1_A7  seq_R06_R07_t12  1
+    x_R06_T1_A7  seq_R06_R07_t13  1
+    x_R06_T1_A7  seq_R06_R07_t14  1
+    x_R06_T1_A7  cap_T1_A3  1
     x_R06_T1_A7  cap_T1_A4  1
     x_R06_T1_A7  cap_T1_A5  1
     x_R06_T1_A7  cap_T1_A6  1
     x_R06_T1_A7  cap_T1_A7  1
-    x_R06_T1_B7  Obj       5764.9949167735194
+    x_R06_T1_B7  Obj       5632.5949167735198
     x_R06_T1_B7  once_R06  1
     x_R06_T1_B7  slot_T1_B7  1
-    x_R06_T1_B7  seq_R03_R06_t4  -1
-    x_R06_T1_B7  seq_R03_R06_t5  -1
-    x_R06_T1_B7  seq_R03_R06_t6  -1
-    x_R06_T1_B7  seq_R03_R06_t7  -1
-    x_R06_T1_B7  seq_R03_R06_t8  -1
-    x_R06_T1_B7  seq_R03_R06_t9  -1
-    x_R06_T1_B7  seq_R03_R06_t10  -1
-    x_R06_T1_B7  seq_R03_R06_t11  -1
-    x_R06_T1_B7  seq_R03_R06_t12  -1
-    x_R06_T1_B7  seq_R03_R06_t13  -1
-    x_R06_T1_B7  seq_R03_R06_t14  -1
-    x_R06_T1_B7  seq_R03_R06_t15  -1
-    x_R06_T1_B7  seq_R06_R05_t4  1
-    x_R06_T1_B7  seq_R06_R05_t5  1
-    x_R06_T1_B7  seq_R06_R05_t6  1
-    x_R06_T1_B7  seq_R06_R05_t7  1
-    x_R06_T1_B7  seq_R06_R05_t8  1
-    x_R06_T1_B7  seq_R06_R05_t9  1
-    x_R06_T1_B7  seq_R06_R05_t10  1
-    x_R06_T1_B7  seq_R06_R05_t11  1
-    x_R06_T1_B7  seq_R06_R05_t12  1
-    x_R06_T1_B7  seq_R06_R05_t13  1
-    x_R06_T1_B7  seq_R06_R05_t14  1
-    x_R06_T1_B7  seq_R06_R05_t15  1
+    x_R06_T1_B7  seq_R06_R07_t4  1
+    x_R06_T1_B7  seq_R06_R07_t5  1
+    x_R06_T1_B7  seq_R06_R07_t6  1
+    x_R06_T1_B7  seq_R06_R07_t7  1
+    x_R06_T1_B7  seq_R06_R07_t8  1
+    x_R06_T1_B7  seq_R06_R07_t9  1
+    x_R06_T1_B7  seq_R06_R07_t10  1
+    x_R06_T1_B7  seq_R06_R07_t11  1
+    x_R06_T1_B7  seq_R06_R07_t12  1
+    x_R06_T1_B7  seq_R06_R07_t13  1
+    x_R06_T1_B7  seq_R06_R07_t14  1
+    x_R06_T1_B7  seq_R06_R07_t15  1
     x_R06_T1_B7  cap_T1_B2  1
     x_R06_T1_B7  cap_T1_B3  1
     x_R06_T1_B7  cap_T1_B4  1
     x_R06_T1_B7  cap_T1_B5  1
     x_R06_T1_B7  cap_T1_B6  1
     x_R06_T1_B7  cap_T1_B7  1
-    x_R06_T1_A8  Obj       6165.0479112250869
+    x_R06_T1_A8  Obj       6032.6479112250872
     x_R06_T1_A8  once_R06  1
     x_R06_T1_A8  slot_T1_A8  1
-    x_R06_T1_A8  seq_R03_R06_t4  -1
-    x_R06_T1_A8  seq_R03_R06_t5  -1
-    x_R06_T1_A8  seq_R03_R06_t6  -1
-    x_R06_T1_A8  seq_R03_R06_t7  -1
-    x_R06_T1_A8  seq_R03_R06_t8  -1
-    x_R06_T1_A8  seq_R03_R06_t9  -1
-    x_R06_T1_A8  seq_R03_R06_t10  -1
-    x_R06_T1_A8  seq_R03_R06_t11  -1
-    x_R06_T1_A8  seq_R03_R06_t12  -1
-    x_R06_T1_A8  seq_R03_R06_t13  -1
-    x_R06_T1_A8  seq_R03_R06_t14  -1
-    x_R06_T1_A8  seq_R03_R06_t15  -1
-    x_R06_T1_A8  seq_R03_R06_t16  -1
-    x_R06_T1_A8  seq_R06_R05_t4  1
-    x_R06_T1_A8  seq_R06_R05_t5  1
-    x_R06_T1_A8  seq_R06_R05_t6  1
-    x_R06_T1_A8  seq_R06_R05_t7  1
-    x_R06_T1_A8  seq_R06_R05_t8  1
-    x_R06_T1_A8  seq_R06_R05_t9  1
-    x_R06_T1_A8  seq_R06_R05_t10  1
-    x_R06_T1_A8  seq_R06_R05_t11  1
-    x_R06_T1_A8  seq_R06_R05_t12  1
-    x_R06_T1_A8  seq_R06_R05_t13  1
-    x_R06_T1_A8  seq_R06_R05_t14  1
-    x_R06_T1_A8  seq_R06_R05_t15  1
-    x_R06_T1_A8  seq_R06_R05_t16  1
+    x_R06_T1_A8  seq_R06_R07_t4  1
+    x_R06_T1_A8  seq_R06_R07_t5  1
+    x_R06_T1_A8  seq_R06_R07_t6  1
+    x_R06_T1_A8  seq_R06_R07_t7  1
+    x_R06_T1_A8  seq_R06_R07_t8  1
+    x_R06_T1_A8  seq_R06_R07_t9  1
+    x_R06_T1_A8  seq_R06_R07_t10  1
+    x_R06_T1_A8  seq_R06_R07_t11  1
+    x_R06_T1_A8  seq_R06_R07_t12  1
+    x_R06_T1_A8  seq_R06_R07_t13  1
+    x_R06_T1_A8  seq_R06_R07_t14  1
+    x_R06_T1_A8  seq_R06_R07_t15  1
+    x_R06_T1_A8  seq_R06_R07_t16  1
+    x_R06_T1_A8  cap_T1_A3  1
     x_R06_T1_A8  cap_T1_A4  1
     x_R06_T1_A8  cap_T1_A5  1
     x_R06_T1_A8  cap_T1_A6  1
     x_R06_T1_A8  cap_T1_A7  1
     x_R06_T1_A8  cap_T1_A8  1
-    x_R06_T1_B8  Obj       6565.1009056766552
+    x_R06_T1_B8  Obj       6432.7009056766556
     x_R06_T1_B8  once_R06  1
     x_R06_T1_B8  slot_T1_B8  1
-    x_R06_T1_B8  seq_R03_R06_t4  -1
-    x_R06_T1_B8  seq_R03_R06_t5  -1
-    x_R06_T1_B8  seq_R03_R06_t6  -1
-    x_R06_T1_B8  seq_R03_R06_t7  -1
-    x_R06_T1_B8  seq_R03_R06_t8  -1
-    x_R06_T1_B8  seq_R03_R06_t9  -1
-    x_R06_T1_B8  seq_R03_R06_t10  -1
-    x_R06_T1_B8  seq_R03_R06_t11  -1
-    x_R06_T1_B8  seq_R03_R06_t12  -1
-    x_R06_T1_B8  seq_R03_R06_t13  -1
-    x_R06_T1_B8  seq_R03_R06_t14  -1
-    x_R06_T1_B8  seq_R03_R06_t15  -1
-    x_R06_T1_B8  seq_R03_R06_t16  -1
-    x_R06_T1_B8  seq_R03_R06_t17  -1
-    x_R06_T1_B8  seq_R06_R05_t4  1
-    x_R06_T1_B8  seq_R06_R05_t5  1
-    x_R06_T1_B8  seq_R06_R05_t6  1
-    x_R06_T1_B8  seq_R06_R05_t7  1
-    x_R06_T1_B8  seq_R06_R05_t8  1
-    x_R06_T1_B8  seq_R06_R05_t9  1
-    x_R06_T1_B8  seq_R06_R05_t10  1
-    x_R06_T1_B8  seq_R06_R05_t11  1
-    x_R06_T1_B8  seq_R06_R05_t12  1
-    x_R06_T1_B8  seq_R06_R05_t13  1
-    x_R06_T1_B8  seq_R06_R05_t14  1
-    x_R06_T1_B8  seq_R06_R05_t15  1
-    x_R06_T1_B8  seq_R06_R05_t16  1
-    x_R06_T1_B8  seq_R06_R05_t17  1
+    x_R06_T1_B8  seq_R06_R07_t4  1
+    x_R06_T1_B8  seq_R06_R07_t5  1
+    x_R06_T1_B8  seq_R06_R07_t6  1
+    x_R06_T1_B8  seq_R06_R07_t7  1
+    x_R06_T1_B8  seq_R06_R07_t8  1
+    x_R06_T1_B8  seq_R06_R07_t9  1
+    x_R06_T1_B8  seq_R06_R07_t10  1
+    x_R06_T1_B8  seq_R06_R07_t11  1
+    x_R06_T1_B8  seq_R06_R07_t12  1
+    x_R06_T1_B8  seq_R06_R07_t13  1
+    x_R06_T1_B8  seq_R06_R07_t14  1
+    x_R06_T1_B8  seq_R06_R07_t15  1
+    x_R06_T1_B8  seq_R06_R07_t16  1
+    x_R06_T1_B8  seq_R06_R07_t17  1
     x_R06_T1_B8  cap_T1_B2  1
     x_R06_T1_B8  cap_T1_B3  1
     x_R06_T1_B8  cap_T1_B4  1
@@ -3130,80 +3795,50 @@ COLUMNS
     x_R06_T1_B8  cap_T1_B6  1
     x_R06_T1_B8  cap_T1_B7  1
     x_R06_T1_B8  cap_T1_B8  1
-    x_R06_T1_A9  Obj       6965.1539001282226
+    x_R06_T1_A9  Obj       6832.753900128223
     x_R06_T1_A9  once_R06  1
     x_R06_T1_A9  slot_T1_A9  1
-    x_R06_T1_A9  seq_R03_R06_t4  -1
-    x_R06_T1_A9  seq_R03_R06_t5  -1
-    x_R06_T1_A9  seq_R03_R06_t6  -1
-    x_R06_T1_A9  seq_R03_R06_t7  -1
-    x_R06_T1_A9  seq_R03_R06_t8  -1
-    x_R06_T1_A9  seq_R03_R06_t9  -1
-    x_R06_T1_A9  seq_R03_R06_t10  -1
-    x_R06_T1_A9  seq_R03_R06_t11  -1
-    x_R06_T1_A9  seq_R03_R06_t12  -1
-    x_R06_T1_A9  seq_R03_R06_t13  -1
-    x_R06_T1_A9  seq_R03_R06_t14  -1
-    x_R06_T1_A9  seq_R03_R06_t15  -1
-    x_R06_T1_A9  seq_R03_R06_t16  -1
-    x_R06_T1_A9  seq_R03_R06_t17  -1
-    x_R06_T1_A9  seq_R03_R06_t18  -1
-    x_R06_T1_A9  seq_R06_R05_t4  1
-    x_R06_T1_A9  seq_R06_R05_t5  1
-    x_R06_T1_A9  seq_R06_R05_t6  1
-    x_R06_T1_A9  seq_R06_R05_t7  1
-    x_R06_T1_A9  seq_R06_R05_t8  1
-    x_R06_T1_A9  seq_R06_R05_t9  1
-    x_R06_T1_A9  seq_R06_R05_t10  1
-    x_R06_T1_A9  seq_R06_R05_t11  1
-    x_R06_T1_A9  seq_R06_R05_t12  1
-    x_R06_T1_A9  seq_R06_R05_t13  1
-    x_R06_T1_A9  seq_R06_R05_t14  1
-    x_R06_T1_A9  seq_R06_R05_t15  1
-    x_R06_T1_A9  seq_R06_R05_t16  1
-    x_R06_T1_A9  seq_R06_R05_t17  1
-    x_R06_T1_A9  seq_R06_R05_t18  1
+    x_R06_T1_A9  seq_R06_R07_t4  1
+    x_R06_T1_A9  seq_R06_R07_t5  1
+    x_R06_T1_A9  seq_R06_R07_t6  1
+    x_R06_T1_A9  seq_R06_R07_t7  1
+    x_R06_T1_A9  seq_R06_R07_t8  1
+    x_R06_T1_A9  seq_R06_R07_t9  1
+    x_R06_T1_A9  seq_R06_R07_t10  1
+    x_R06_T1_A9  seq_R06_R07_t11  1
+    x_R06_T1_A9  seq_R06_R07_t12  1
+    x_R06_T1_A9  seq_R06_R07_t13  1
+    x_R06_T1_A9  seq_R06_R07_t14  1
+    x_R06_T1_A9  seq_R06_R07_t15  1
+    x_R06_T1_A9  seq_R06_R07_t16  1
+    x_R06_T1_A9  seq_R06_R07_t17  1
+    x_R06_T1_A9  seq_R06_R07_t18  1
+    x_R06_T1_A9  cap_T1_A3  1
     x_R06_T1_A9  cap_T1_A4  1
     x_R06_T1_A9  cap_T1_A5  1
     x_R06_T1_A9  cap_T1_A6  1
     x_R06_T1_A9  cap_T1_A7  1
     x_R06_T1_A9  cap_T1_A8  1
     x_R06_T1_A9  cap_T1_A9  1
-    x_R06_T1_B9  Obj       7365.206894579791
+    x_R06_T1_B9  Obj       7232.8068945797913
     x_R06_T1_B9  once_R06  1
     x_R06_T1_B9  slot_T1_B9  1
-    x_R06_T1_B9  seq_R03_R06_t4  -1
-    x_R06_T1_B9  seq_R03_R06_t5  -1
-    x_R06_T1_B9  seq_R03_R06_t6  -1
-    x_R06_T1_B9  seq_R03_R06_t7  -1
-    x_R06_T1_B9  seq_R03_R06_t8  -1
-    x_R06_T1_B9  seq_R03_R06_t9  -1
-    x_R06_T1_B9  seq_R03_R06_t10  -1
-    x_R06_T1_B9  seq_R03_R06_t11  -1
-    x_R06_T1_B9  seq_R03_R06_t12  -1
-    x_R06_T1_B9  seq_R03_R06_t13  -1
-    x_R06_T1_B9  seq_R03_R06_t14  -1
-    x_R06_T1_B9  seq_R03_R06_t15  -1
-    x_R06_T1_B9  seq_R03_R06_t16  -1
-    x_R06_T1_B9  seq_R03_R06_t17  -1
-    x_R06_T1_B9  seq_R03_R06_t18  -1
-    x_R06_T1_B9  seq_R03_R06_t19  -1
-    x_R06_T1_B9  seq_R06_R05_t4  1
-    x_R06_T1_B9  seq_R06_R05_t5  1
-    x_R06_T1_B9  seq_R06_R05_t6  1
-    x_R06_T1_B9  seq_R06_R05_t7  1
-    x_R06_T1_B9  seq_R06_R05_t8  1
-    x_R06_T1_B9  seq_R06_R05_t9  1
-    x_R06_T1_B9  seq_R06_R05_t10  1
-    x_R06_T1_B9  seq_R06_R05_t11  1
-    x_R06_T1_B9  seq_R06_R05_t12  1
-    x_R06_T1_B9  seq_R06_R05_t13  1
-    x_R06_T1_B9  seq_R06_R05_t14  1
-    x_R06_T1_B9  seq_R06_R05_t15  1
-    x_R06_T1_B9  seq_R06_R05_t16  1
-    x_R06_T1_B9  seq_R06_R05_t17  1
-    x_R06_T1_B9  seq_R06_R05_t18  1
-    x_R06_T1_B9  seq_R06_R05_t19  1
+    x_R06_T1_B9  seq_R06_R07_t4  1
+    x_R06_T1_B9  seq_R06_R07_t5  1
+    x_R06_T1_B9  seq_R06_R07_t6  1
+    x_R06_T1_B9  seq_R06_R07_t7  1
+    x_R06_T1_B9  seq_R06_R07_t8  1
+    x_R06_T1_B9  seq_R06_R07_t9  1
+    x_R06_T1_B9  seq_R06_R07_t10  1
+    x_R06_T1_B9  seq_R06_R07_t11  1
+    x_R06_T1_B9  seq_R06_R07_t12  1
+    x_R06_T1_B9  seq_R06_R07_t13  1
+    x_R06_T1_B9  seq_R06_R07_t14  1
+    x_R06_T1_B9  seq_R06_R07_t15  1
+    x_R06_T1_B9  seq_R06_R07_t16  1
+    x_R06_T1_B9  seq_R06_R07_t17  1
+    x_R06_T1_B9  seq_R06_R07_t18  1
+    x_R06_T1_B9  seq_R06_R07_t19  1
     x_R06_T1_B9  cap_T1_B2  1
     x_R06_T1_B9  cap_T1_B3  1
     x_R06_T1_B9  cap_T1_B4  1
@@ -3212,424 +3847,303 @@ COLUMNS
     x_R06_T1_B9  cap_T1_B7  1
     x_R06_T1_B9  cap_T1_B8  1
     x_R06_T1_B9  cap_T1_B9  1
-    x_R06_T1_A10  Obj       7765.2598890313584
-    x_R06_T1_A10  once_R06  1
-    x_R06_T1_A10  slot_T1_A10  1
-    x_R06_T1_A10  seq_R03_R06_t4  -1
-    x_R06_T1_A10  seq_R03_R06_t5  -1
-    x_R06_T1_A10  seq_R03_R06_t6  -1
-    x_R06_T1_A10  seq_R03_R06_t7  -1
-    x_R06_T1_A10  seq_R03_R06_t8  -1
-    x_R06_T1_A10  seq_R03_R06_t9  -1
-    x_R06_T1_A10  seq_R03_R06_t10  -1
-    x_R06_T1_A10  seq_R03_R06_t11  -1
-    x_R06_T1_A10  seq_R03_R06_t12  -1
-    x_R06_T1_A10  seq_R03_R06_t13  -1
-    x_R06_T1_A10  seq_R03_R06_t14  -1
-    x_R06_T1_A10  seq_R03_R06_t15  -1
-    x_R06_T1_A10  seq_R03_R06_t16  -1
-    x_R06_T1_A10  seq_R03_R06_t17  -1
-    x_R06_T1_A10  seq_R03_R06_t18  -1
-    x_R06_T1_A10  seq_R03_R06_t19  -1
-    x_R06_T1_A10  seq_R03_R06_t20  -1
-    x_R06_T1_A10  seq_R06_R05_t4  1
-    x_R06_T1_A10  seq_R06_R05_t5  1
-    x_R06_T1_A10  seq_R06_R05_t6  1
-    x_R06_T1_A10  seq_R06_R05_t7  1
-    x_R06_T1_A10  seq_R06_R05_t8  1
-    x_R06_T1_A10  seq_R06_R05_t9  1
-    x_R06_T1_A10  seq_R06_R05_t10  1
-    x_R06_T1_A10  seq_R06_R05_t11  1
-    x_R06_T1_A10  seq_R06_R05_t12  1
-    x_R06_T1_A10  seq_R06_R05_t13  1
-    x_R06_T1_A10  seq_R06_R05_t14  1
-    x_R06_T1_A10  seq_R06_R05_t15  1
-    x_R06_T1_A10  seq_R06_R05_t16  1
-    x_R06_T1_A10  seq_R06_R05_t17  1
-    x_R06_T1_A10  seq_R06_R05_t18  1
-    x_R06_T1_A10  seq_R06_R05_t19  1
-    x_R06_T1_A10  seq_R06_R05_t20  1
-    x_R06_T1_A10  cap_T1_A4  1
-    x_R06_T1_A10  cap_T1_A5  1
-    x_R06_T1_A10  cap_T1_A6  1
-    x_R06_T1_A10  cap_T1_A7  1
-    x_R06_T1_A10  cap_T1_A8  1
-    x_R06_T1_A10  cap_T1_A9  1
-    x_R06_T1_A10  cap_T1_A10  1
-    x_R06_T1_B10  Obj       8165.3128834829267
-    x_R06_T1_B10  once_R06  1
-    x_R06_T1_B10  slot_T1_B10  1
-    x_R06_T1_B10  seq_R03_R06_t4  -1
-    x_R06_T1_B10  seq_R03_R06_t5  -1
-    x_R06_T1_B10  seq_R03_R06_t6  -1
-    x_R06_T1_B10  seq_R03_R06_t7  -1
-    x_R06_T1_B10  seq_R03_R06_t8  -1
-    x_R06_T1_B10  seq_R03_R06_t9  -1
-    x_R06_T1_B10  seq_R03_R06_t10  -1
-    x_R06_T1_B10  seq_R03_R06_t11  -1
-    x_R06_T1_B10  seq_R03_R06_t12  -1
-    x_R06_T1_B10  seq_R03_R06_t13  -1
-    x_R06_T1_B10  seq_R03_R06_t14  -1
-    x_R06_T1_B10  seq_R03_R06_t15  -1
-    x_R06_T1_B10  seq_R03_R06_t16  -1
-    x_R06_T1_B10  seq_R03_R06_t17  -1
-    x_R06_T1_B10  seq_R03_R06_t18  -1
-    x_R06_T1_B10  seq_R03_R06_t19  -1
-    x_R06_T1_B10  seq_R03_R06_t20  -1
-    x_R06_T1_B10  seq_R03_R06_t21  -1
-    x_R06_T1_B10  seq_R06_R05_t4  1
-    x_R06_T1_B10  seq_R06_R05_t5  1
-    x_R06_T1_B10  seq_R06_R05_t6  1
-    x_R06_T1_B10  seq_R06_R05_t7  1
-    x_R06_T1_B10  seq_R06_R05_t8  1
-    x_R06_T1_B10  seq_R06_R05_t9  1
-    x_R06_T1_B10  seq_R06_R05_t10  1
-    x_R06_T1_B10  seq_R06_R05_t11  1
-    x_R06_T1_B10  seq_R06_R05_t12  1
-    x_R06_T1_B10  seq_R06_R05_t13  1
-    x_R06_T1_B10  seq_R06_R05_t14  1
-    x_R06_T1_B10  seq_R06_R05_t15  1
-    x_R06_T1_B10  seq_R06_R05_t16  1
-    x_R06_T1_B10  seq_R06_R05_t17  1
-    x_R06_T1_B10  seq_R06_R05_t18  1
-    x_R06_T1_B10  seq_R06_R05_t19  1
-    x_R06_T1_B10  seq_R06_R05_t20  1
-    x_R06_T1_B10  seq_R06_R05_t21  1
-    x_R06_T1_B10  cap_T1_B2  1
-    x_R06_T1_B10  cap_T1_B3  1
-    x_R06_T1_B10  cap_T1_B4  1
-    x_R06_T1_B10  cap_T1_B5  1
-    x_R06_T1_B10  cap_T1_B6  1
-    x_R06_T1_B10  cap_T1_B7  1
-    x_R06_T1_B10  cap_T1_B8  1
-    x_R06_T1_B10  cap_T1_B9  1
-    x_R06_T1_B10  cap_T1_B10  1
-    x_R06_T1_A11  Obj       8565.3658779344951
-    x_R06_T1_A11  once_R06  1
-    x_R06_T1_A11  slot_T1_A11  1
-    x_R06_T1_A11  seq_R03_R06_t4  -1
-    x_R06_T1_A11  seq_R03_R06_t5  -1
-    x_R06_T1_A11  seq_R03_R06_t6  -1
-    x_R06_T1_A11  seq_R03_R06_t7  -1
-    x_R06_T1_A11  seq_R03_R06_t8  -1
-    x_R06_T1_A11  seq_R03_R06_t9  -1
-    x_R06_T1_A11  seq_R03_R06_t10  -1
-    x_R06_T1_A11  seq_R03_R06_t11  -1
-    x_R06_T1_A11  seq_R03_R06_t12  -1
-    x_R06_T1_A11  seq_R03_R06_t13  -1
-    x_R06_T1_A11  seq_R03_R06_t14  -1
-    x_R06_T1_A11  seq_R03_R06_t15  -1
-    x_R06_T1_A11  seq_R03_R06_t16  -1
-    x_R06_T1_A11  seq_R03_R06_t17  -1
-    x_R06_T1_A11  seq_R03_R06_t18  -1
-    x_R06_T1_A11  seq_R03_R06_t19  -1
-    x_R06_T1_A11  seq_R03_R06_t20  -1
-    x_R06_T1_A11  seq_R03_R06_t21  -1
-    x_R06_T1_A11  seq_R03_R06_t22  -1
-    x_R06_T1_A11  seq_R06_R05_t4  1
-    x_R06_T1_A11  seq_R06_R05_t5  1
-    x_R06_T1_A11  seq_R06_R05_t6  1
-    x_R06_T1_A11  seq_R06_R05_t7  1
-    x_R06_T1_A11  seq_R06_R05_t8  1
-    x_R06_T1_A11  seq_R06_R05_t9  1
-    x_R06_T1_A11  seq_R06_R05_t10  1
-    x_R06_T1_A11  seq_R06_R05_t11  1
-    x_R06_T1_A11  seq_R06_R05_t12  1
-    x_R06_T1_A11  seq_R06_R05_t13  1
-    x_R06_T1_A11  seq_R06_R05_t14  1
-    x_R06_T1_A11  seq_R06_R05_t15  1
-    x_R06_T1_A11  seq_R06_R05_t16  1
-    x_R06_T1_A11  seq_R06_R05_t17  1
-    x_R06_T1_A11  seq_R06_R05_t18  1
-    x_R06_T1_A11  seq_R06_R05_t19  1
-    x_R06_T1_A11  seq_R06_R05_t20  1
-    x_R06_T1_A11  seq_R06_R05_t21  1
-    x_R06_T1_A11  seq_R06_R05_t22  1
-    x_R06_T1_A11  cap_T1_A4  1
-    x_R06_T1_A11  cap_T1_A5  1
-    x_R06_T1_A11  cap_T1_A6  1
-    x_R06_T1_A11  cap_T1_A7  1
-    x_R06_T1_A11  cap_T1_A8  1
-    x_R06_T1_A11  cap_T1_A9  1
-    x_R06_T1_A11  cap_T1_A10  1
-    x_R06_T1_A11  cap_T1_A11  1
-    x_R07_T1_B1  Obj       964.35898335470392
+    x_R07_T1_B1  Obj       831.95898335470383
     x_R07_T1_B1  once_R07  1
     x_R07_T1_B1  slot_T1_B1  1
-    x_R07_T1_A2  Obj       1364.4119778062718
+    x_R07_T1_A2  Obj       1232.0119778062717
     x_R07_T1_A2  once_R07  1
     x_R07_T1_A2  slot_T1_A2  1
-    x_R07_T1_A2  seq_R05_R07_t4  -1
-    x_R07_T1_B2  Obj       1764.4649722578397
+    x_R07_T1_A2  seq_R06_R07_t4  -1
+    x_R07_T1_A2  seq_R07_R05_t4  1
+    x_R07_T1_B2  Obj       1632.0649722578396
     x_R07_T1_B2  once_R07  1
     x_R07_T1_B2  slot_T1_B2  1
-    x_R07_T1_B2  seq_R05_R07_t4  -1
-    x_R07_T1_B2  seq_R05_R07_t5  -1
-    x_R07_T1_B2  seq_R07_R02_t5  1
+    x_R07_T1_B2  seq_R06_R07_t4  -1
+    x_R07_T1_B2  seq_R06_R07_t5  -1
+    x_R07_T1_B2  seq_R07_R05_t4  1
+    x_R07_T1_B2  seq_R07_R05_t5  1
     x_R07_T1_B2  cap_T1_B2  1
-    x_R07_T1_A3  Obj       2164.5179667094076
+    x_R07_T1_A3  Obj       2032.1179667094077
     x_R07_T1_A3  once_R07  1
     x_R07_T1_A3  slot_T1_A3  1
-    x_R07_T1_A3  seq_R05_R07_t4  -1
-    x_R07_T1_A3  seq_R05_R07_t5  -1
-    x_R07_T1_A3  seq_R05_R07_t6  -1
-    x_R07_T1_A3  seq_R07_R02_t5  1
-    x_R07_T1_A3  seq_R07_R02_t6  1
-    x_R07_T1_B3  Obj       2564.5709611609755
+    x_R07_T1_A3  seq_R06_R07_t4  -1
+    x_R07_T1_A3  seq_R06_R07_t5  -1
+    x_R07_T1_A3  seq_R06_R07_t6  -1
+    x_R07_T1_A3  seq_R07_R05_t4  1
+    x_R07_T1_A3  seq_R07_R05_t5  1
+    x_R07_T1_A3  seq_R07_R05_t6  1
+    x_R07_T1_A3  cap_T1_A3  1
+    x_R07_T1_B3  Obj       2432.1709611609758
     x_R07_T1_B3  once_R07  1
     x_R07_T1_B3  slot_T1_B3  1
-    x_R07_T1_B3  seq_R05_R07_t4  -1
-    x_R07_T1_B3  seq_R05_R07_t5  -1
-    x_R07_T1_B3  seq_R05_R07_t6  -1
-    x_R07_T1_B3  seq_R05_R07_t7  -1
-    x_R07_T1_B3  seq_R07_R02_t5  1
-    x_R07_T1_B3  seq_R07_R02_t6  1
-    x_R07_T1_B3  seq_R07_R02_t7  1
+    x_R07_T1_B3  seq_R06_R07_t4  -1
+    x_R07_T1_B3  seq_R06_R07_t5  -1
+    x_R07_T1_B3  seq_R06_R07_t6  -1
+    x_R07_T1_B3  seq_R06_R07_t7  -1
+    x_R07_T1_B3  seq_R07_R05_t4  1
+    x_R07_T1_B3  seq_R07_R05_t5  1
+    x_R07_T1_B3  seq_R07_R05_t6  1
+    x_R07_T1_B3  seq_R07_R05_t7  1
     x_R07_T1_B3  cap_T1_B2  1
     x_R07_T1_B3  cap_T1_B3  1
-    x_R07_T1_A4  Obj       2964.6239556125433
+    x_R07_T1_A4  Obj       2832.2239556125437
     x_R07_T1_A4  once_R07  1
     x_R07_T1_A4  slot_T1_A4  1
-    x_R07_T1_A4  seq_R05_R07_t4  -1
-    x_R07_T1_A4  seq_R05_R07_t5  -1
-    x_R07_T1_A4  seq_R05_R07_t6  -1
-    x_R07_T1_A4  seq_R05_R07_t7  -1
-    x_R07_T1_A4  seq_R05_R07_t8  -1
-    x_R07_T1_A4  seq_R07_R02_t5  1
-    x_R07_T1_A4  seq_R07_R02_t6  1
-    x_R07_T1_A4  seq_R07_R02_t7  1
-    x_R07_T1_A4  seq_R07_R02_t8  1
+    x_R07_T1_A4  seq_R06_R07_t4  -1
+    x_R07_T1_A4  seq_R06_R07_t5  -1
+    x_R07_T1_A4  seq_R06_R07_t6  -1
+    x_R07_T1_A4  seq_R06_R07_t7  -1
+    x_R07_T1_A4  seq_R06_R07_t8  -1
+    x_R07_T1_A4  seq_R07_R05_t4  1
+    x_R07_T1_A4  seq_R07_R05_t5  1
+    x_R07_T1_A4  seq_R07_R05_t6  1
+    x_R07_T1_A4  seq_R07_R05_t7  1
+    x_R07_T1_A4  seq_R07_R05_t8  1
+    x_R07_T1_A4  cap_T1_A3  1
     x_R07_T1_A4  cap_T1_A4  1
-    x_R07_T1_B4  Obj       3364.6769500641112
+    x_R07_T1_B4  Obj       3232.2769500641116
     x_R07_T1_B4  once_R07  1
     x_R07_T1_B4  slot_T1_B4  1
-    x_R07_T1_B4  seq_R05_R07_t4  -1
-    x_R07_T1_B4  seq_R05_R07_t5  -1
-    x_R07_T1_B4  seq_R05_R07_t6  -1
-    x_R07_T1_B4  seq_R05_R07_t7  -1
-    x_R07_T1_B4  seq_R05_R07_t8  -1
-    x_R07_T1_B4  seq_R05_R07_t9  -1
-    x_R07_T1_B4  seq_R07_R02_t5  1
-    x_R07_T1_B4  seq_R07_R02_t6  1
-    x_R07_T1_B4  seq_R07_R02_t7  1
-    x_R07_T1_B4  seq_R07_R02_t8  1
-    x_R07_T1_B4  seq_R07_R02_t9  1
+    x_R07_T1_B4  seq_R06_R07_t4  -1
+    x_R07_T1_B4  seq_R06_R07_t5  -1
+    x_R07_T1_B4  seq_R06_R07_t6  -1
+    x_R07_T1_B4  seq_R06_R07_t7  -1
+    x_R07_T1_B4  seq_R06_R07_t8  -1
+    x_R07_T1_B4  seq_R06_R07_t9  -1
+    x_R07_T1_B4  seq_R07_R05_t4  1
+    x_R07_T1_B4  seq_R07_R05_t5  1
+    x_R07_T1_B4  seq_R07_R05_t6  1
+    x_R07_T1_B4  seq_R07_R05_t7  1
+    x_R07_T1_B4  seq_R07_R05_t8  1
+    x_R07_T1_B4  seq_R07_R05_t9  1
     x_R07_T1_B4  cap_T1_B2  1
     x_R07_T1_B4  cap_T1_B3  1
     x_R07_T1_B4  cap_T1_B4  1
-    x_R07_T1_A5  Obj       3764.7299445156791
+    x_R07_T1_A5  Obj       3632.3299445156795
     x_R07_T1_A5  once_R07  1
     x_R07_T1_A5  slot_T1_A5  1
-    x_R07_T1_A5  seq_R05_R07_t4  -1
-    x_R07_T1_A5  seq_R05_R07_t5  -1
-    x_R07_T1_A5  seq_R05_R07_t6  -1
-    x_R07_T1_A5  seq_R05_R07_t7  -1
-    x_R07_T1_A5  seq_R05_R07_t8  -1
-    x_R07_T1_A5  seq_R05_R07_t9  -1
-    x_R07_T1_A5  seq_R05_R07_t10  -1
-    x_R07_T1_A5  seq_R07_R02_t5  1
-    x_R07_T1_A5  seq_R07_R02_t6  1
-    x_R07_T1_A5  seq_R07_R02_t7  1
-    x_R07_T1_A5  seq_R07_R02_t8  1
-    x_R07_T1_A5  seq_R07_R02_t9  1
-    x_R07_T1_A5  seq_R07_R02_t10  1
+    x_R07_T1_A5  seq_R06_R07_t4  -1
+    x_R07_T1_A5  seq_R06_R07_t5  -1
+    x_R07_T1_A5  seq_R06_R07_t6  -1
+    x_R07_T1_A5  seq_R06_R07_t7  -1
+    x_R07_T1_A5  seq_R06_R07_t8  -1
+    x_R07_T1_A5  seq_R06_R07_t9  -1
+    x_R07_T1_A5  seq_R06_R07_t10  -1
+    x_R07_T1_A5  seq_R07_R05_t4  1
+    x_R07_T1_A5  seq_R07_R05_t5  1
+    x_R07_T1_A5  seq_R07_R05_t6  1
+    x_R07_T1_A5  seq_R07_R05_t7  1
+    x_R07_T1_A5  seq_R07_R05_t8  1
+    x_R07_T1_A5  seq_R07_R05_t9  1
+    x_R07_T1_A5  seq_R07_R05_t10  1
+    x_R07_T1_A5  cap_T1_A3  1
     x_R07_T1_A5  cap_T1_A4  1
     x_R07_T1_A5  cap_T1_A5  1
-    x_R07_T1_B5  Obj       4164.782938967247
+    x_R07_T1_B5  Obj       4032.3829389672474
     x_R07_T1_B5  once_R07  1
     x_R07_T1_B5  slot_T1_B5  1
-    x_R07_T1_B5  seq_R05_R07_t4  -1
-    x_R07_T1_B5  seq_R05_R07_t5  -1
-    x_R07_T1_B5  seq_R05_R07_t6  -1
-    x_R07_T1_B5  seq_R05_R07_t7  -1
-    x_R07_T1_B5  seq_R05_R07_t8  -1
-    x_R07_T1_B5  seq_R05_R07_t9  -1
-    x_R07_T1_B5  seq_R05_R07_t10  -1
-    x_R07_T1_B5  seq_R05_R07_t11  -1
-    x_R07_T1_B5  seq_R07_R02_t5  1
-    x_R07_T1_B5  seq_R07_R02_t6  1
-    x_R07_T1_B5  seq_R07_R02_t7  1
-    x_R07_T1_B5  seq_R07_R02_t8  1
-    x_R07_T1_B5  seq_R07_R02_t9  1
-    x_R07_T1_B5  seq_R07_R02_t10  1
-    x_R07_T1_B5  seq_R07_R02_t11  1
+    x_R07_T1_B5  seq_R06_R07_t4  -1
+    x_R07_T1_B5  seq_R06_R07_t5  -1
+    x_R07_T1_B5  seq_R06_R07_t6  -1
+    x_R07_T1_B5  seq_R06_R07_t7  -1
+    x_R07_T1_B5  seq_R06_R07_t8  -1
+    x_R07_T1_B5  seq_R06_R07_t9  -1
+    x_R07_T1_B5  seq_R06_R07_t10  -1
+    x_R07_T1_B5  seq_R06_R07_t11  -1
+    x_R07_T1_B5  seq_R07_R05_t4  1
+    x_R07_T1_B5  seq_R07_R05_t5  1
+    x_R07_T1_B5  seq_R07_R05_t6  1
+    x_R07_T1_B5  seq_R07_R05_t7  1
+    x_R07_T1_B5  seq_R07_R05_t8  1
+    x_R07_T1_B5  seq_R07_R05_t9  1
+    x_R07_T1_B5  seq_R07_R05_t10  1
+    x_R07_T1_B5  seq_R07_R05_t11  1
     x_R07_T1_B5  cap_T1_B2  1
     x_R07_T1_B5  cap_T1_B3  1
     x_R07_T1_B5  cap_T1_B4  1
     x_R07_T1_B5  cap_T1_B5  1
-    x_R07_T1_A6  Obj       4564.8359334188153
+    x_R07_T1_A6  Obj       4432.4359334188157
     x_R07_T1_A6  once_R07  1
     x_R07_T1_A6  slot_T1_A6  1
-    x_R07_T1_A6  seq_R05_R07_t4  -1
-    x_R07_T1_A6  seq_R05_R07_t5  -1
-    x_R07_T1_A6  seq_R05_R07_t6  -1
-    x_R07_T1_A6  seq_R05_R07_t7  -1
-    x_R07_T1_A6  seq_R05_R07_t8  -1
-    x_R07_T1_A6  seq_R05_R07_t9  -1
-    x_R07_T1_A6  seq_R05_R07_t10  -1
-    x_R07_T1_A6  seq_R05_R07_t11  -1
-    x_R07_T1_A6  seq_R05_R07_t12  -1
-    x_R07_T1_A6  seq_R07_R02_t5  1
-    x_R07_T1_A6  seq_R07_R02_t6  1
-    x_R07_T1_A6  seq_R07_R02_t7  1
-    x_R07_T1_A6  seq_R07_R02_t8  1
-    x_R07_T1_A6  seq_R07_R02_t9  1
-    x_R07_T1_A6  seq_R07_R02_t10  1
-    x_R07_T1_A6  seq_R07_R02_t11  1
-    x_R07_T1_A6  seq_R07_R02_t12  1
+    x_R07_T1_A6  seq_R06_R07_t4  -1
+    x_R07_T1_A6  seq_R06_R07_t5  -1
+    x_R07_T1_A6  seq_R06_R07_t6  -1
+    x_R07_T1_A6  seq_R06_R07_t7  -1
+    x_R07_T1_A6  seq_R06_R07_t8  -1
+    x_R07_T1_A6  seq_R06_R07_t9  -1
+    x_R07_T1_A6  seq_R06_R07_t10  -1
+    x_R07_T1_A6  seq_R06_R07_t11  -1
+    x_R07_T1_A6  seq_R06_R07_t12  -1
+    x_R07_T1_A6  seq_R07_R05_t4  1
+    x_R07_T1_A6  seq_R07_R05_t5  1
+    x_R07_T1_A6  seq_R07_R05_t6  1
+    x_R07_T1_A6  seq_R07_R05_t7  1
+    x_R07_T1_A6  seq_R07_R05_t8  1
+    x_R07_T1_A6  seq_R07_R05_t9  1
+    x_R07_T1_A6  seq_R07_R05_t10  1
+    x_R07_T1_A6  seq_R07_R05_t11  1
+    x_R07_T1_A6  seq_R07_R05_t12  1
+    x_R07_T1_A6  cap_T1_A3  1
     x_R07_T1_A6  cap_T1_A4  1
     x_R07_T1_A6  cap_T1_A5  1
     x_R07_T1_A6  cap_T1_A6  1
-    x_R07_T1_B6  Obj       4964.8889278703837
+    x_R07_T1_B6  Obj       4832.488927870384
     x_R07_T1_B6  once_R07  1
     x_R07_T1_B6  slot_T1_B6  1
-    x_R07_T1_B6  seq_R05_R07_t4  -1
-    x_R07_T1_B6  seq_R05_R07_t5  -1
-    x_R07_T1_B6  seq_R05_R07_t6  -1
-    x_R07_T1_B6  seq_R05_R07_t7  -1
-    x_R07_T1_B6  seq_R05_R07_t8  -1
-    x_R07_T1_B6  seq_R05_R07_t9  -1
-    x_R07_T1_B6  seq_R05_R07_t10  -1
-    x_R07_T1_B6  seq_R05_R07_t11  -1
-    x_R07_T1_B6  seq_R05_R07_t12  -1
-    x_R07_T1_B6  seq_R05_R07_t13  -1
-    x_R07_T1_B6  seq_R07_R02_t5  1
-    x_R07_T1_B6  seq_R07_R02_t6  1
-    x_R07_T1_B6  seq_R07_R02_t7  1
-    x_R07_T1_B6  seq_R07_R02_t8  1
-    x_R07_T1_B6  seq_R07_R02_t9  1
-    x_R07_T1_B6  seq_R07_R02_t10  1
-    x_R07_T1_B6  seq_R07_R02_t11  1
-    x_R07_T1_B6  seq_R07_R02_t12  1
-    x_R07_T1_B6  seq_R07_R02_t13  1
+    x_R07_T1_B6  seq_R06_R07_t4  -1
+    x_R07_T1_B6  seq_R06_R07_t5  -1
+    x_R07_T1_B6  seq_R06_R07_t6  -1
+    x_R07_T1_B6  seq_R06_R07_t7  -1
+    x_R07_T1_B6  seq_R06_R07_t8  -1
+    x_R07_T1_B6  seq_R06_R07_t9  -1
+    x_R07_T1_B6  seq_R06_R07_t10  -1
+    x_R07_T1_B6  seq_R06_R07_t11  -1
+    x_R07_T1_B6  seq_R06_R07_t12  -1
+    x_R07_T1_B6  seq_R06_R07_t13  -1
+    x_R07_T1_B6  seq_R07_R05_t4  1
+    x_R07_T1_B6  seq_R07_R05_t5  1
+    x_R07_T1_B6  seq_R07_R05_t6  1
+    x_R07_T1_B6  seq_R07_R05_t7  1
+    x_R07_T1_B6  seq_R07_R05_t8  1
+    x_R07_T1_B6  seq_R07_R05_t9  1
+    x_R07_T1_B6  seq_R07_R05_t10  1
+    x_R07_T1_B6  seq_R07_R05_t11  1
+    x_R07_T1_B6  seq_R07_R05_t12  1
+    x_R07_T1_B6  seq_R07_R05_t13  1
     x_R07_T1_B6  cap_T1_B2  1
     x_R07_T1_B6  cap_T1_B3  1
     x_R07_T1_B6  cap_T1_B4  1
     x_R07_T1_B6  cap_T1_B5  1
     x_R07_T1_B6  cap_T1_B6  1
-    x_R07_T1_A7  Obj       5364.9419223219511
+    x_R07_T1_A7  Obj       5232.5419223219515
     x_R07_T1_A7  once_R07  1
     x_R07_T1_A7  slot_T1_A7  1
-    x_R07_T1_A7  seq_R05_R07_t4  -1
-    x_R07_T1_A7  seq_R05_R07_t5  -1
-    x_R07_T1_A7  seq_R05_R07_t6  -1
-    x_R07_T1_A7  seq_R05_R07_t7  -1
-    x_R07_T1_A7  seq_R05_R07_t8  -1
-    x_R07_T1_A7  seq_R05_R07_t9  -1
-    x_R07_T1_A7  seq_R05_R07_t10  -1
-    x_R07_T1_A7  seq_R05_R07_t11  -1
-    x_R07_T1_A7  seq_R05_R07_t12  -1
-    x_R07_T1_A7  seq_R05_R07_t13  -1
-    x_R07_T1_A7  seq_R05_R07_t14  -1
-    x_R07_T1_A7  seq_R07_R02_t5  1
-    x_R07_T1_A7  seq_R07_R02_t6  1
-    x_R07_T1_A7  seq_R07_R02_t7  1
-    x_R07_T1_A7  seq_R07_R02_t8  1
-    x_R07_T1_A7  seq_R07_R02_t9  1
-    x_R07_T1_A7  seq_R07_R02_t10  1
-    x_R07_T1_A7  seq_R07_R02_t11  1
-    x_R07_T1_A7  seq_R07_R02_t12  1
-    x_R07_T1_A7  seq_R07_R02_t13  1
-    x_R07_T1_A7  seq_R07_R02_t14  1
+    x_R07_T1_A7  seq_R06_R07_t4  -1
+    x_R07_T1_A7  seq_R06_R07_t5  -1
+    x_R07_T1_A7  seq_R06_R07_t6  -1
+    x_R07_T1_A7  seq_R06_R07_t7  -1
+    x_R07_T1_A7  seq_R06_R07_t8  -1
+    x_R07_T1_A7  seq_R06_R07_t9  -1
+    x_R07_T1_A7  seq_R06_R07_t10  -1
+    x_R07_T1_A7  seq_R06_R07_t11  -1
+    x_R07_T1_A7  seq_R06_R07_t12  -1
+    x_R07_T1_A7  seq_R06_R07_t13  -1
+    x_R07_T1_A7  seq_R06_R07_t14  -1
+    x_R07_T1_A7  seq_R07_R05_t4  1
+    x_R07_T1_A7  seq_R07_R05_t5  1
+    x_R07_T1_A7  seq_R07_R05_t6  1
+    x_R07_T1_A7  seq_R07_R05_t7  1
+    x_R07_T1_A7  seq_R07_R05_t8  1
+    x_R07_T1_A7  seq_R07_R05_t9  1
+    x_R07_T1_A7  seq_R07_R05_t10  1
+    x_R07_T1_A7  seq_R07_R05_t11  1
+    x_R07_T1_A7  seq_R07_R05_t12  1
+    x_R07_T1_A7  seq_R07_R05_t13  1
+    x_R07_T1_A7  seq_R07_R05_t14  1
+    x_R07_T1_A7  cap_T1_A3  1
     x_R07_T1_A7  cap_T1_A4  1
     x_R07_T1_A7  cap_T1_A5  1
     x_R07_T1_A7  cap_T1_A6  1
     x_R07_T1_A7  cap_T1_A7  1
-    x_R07_T1_B7  Obj       5764.9949167735194
+    x_R07_T1_B7  Obj       5632.5949167735198
     x_R07_T1_B7  once_R07  1
     x_R07_T1_B7  slot_T1_B7  1
-    x_R07_T1_B7  seq_R05_R07_t4  -1
-    x_R07_T1_B7  seq_R05_R07_t5  -1
-    x_R07_T1_B7  seq_R05_R07_t6  -1
-    x_R07_T1_B7  seq_R05_R07_t7  -1
-    x_R07_T1_B7  seq_R05_R07_t8  -1
-    x_R07_T1_B7  seq_R05_R07_t9  -1
-    x_R07_T1_B7  seq_R05_R07_t10  -1
-    x_R07_T1_B7  seq_R05_R07_t11  -1
-    x_R07_T1_B7  seq_R05_R07_t12  -1
-    x_R07_T1_B7  seq_R05_R07_t13  -1
-    x_R07_T1_B7  seq_R05_R07_t14  -1
-    x_R07_T1_B7  seq_R05_R07_t15  -1
-    x_R07_T1_B7  seq_R07_R02_t5  1
-    x_R07_T1_B7  seq_R07_R02_t6  1
-    x_R07_T1_B7  seq_R07_R02_t7  1
-    x_R07_T1_B7  seq_R07_R02_t8  1
-    x_R07_T1_B7  seq_R07_R02_t9  1
-    x_R07_T1_B7  seq_R07_R02_t10  1
-    x_R07_T1_B7  seq_R07_R02_t11  1
-    x_R07_T1_B7  seq_R07_R02_t12  1
-    x_R07_T1_B7  seq_R07_R02_t13  1
-    x_R07_T1_B7  seq_R07_R02_t14  1
-    x_R07_T1_B7  seq_R07_R02_t15  1
+    x_R07_T1_B7  seq_R06_R07_t4  -1
+    x_R07_T1_B7  seq_R06_R07_t5  -1
+    x_R07_T1_B7  seq_R06_R07_t6  -1
+    x_R07_T1_B7  seq_R06_R07_t7  -1
+    x_R07_T1_B7  seq_R06_R07_t8  -1
+    x_R07_T1_B7  seq_R06_R07_t9  -1
+    x_R07_T1_B7  seq_R06_R07_t10  -1
+    x_R07_T1_B7  seq_R06_R07_t11  -1
+    x_R07_T1_B7  seq_R06_R07_t12  -1
+    x_R07_T1_B7  seq_R06_R07_t13  -1
+    x_R07_T1_B7  seq_R06_R07_t14  -1
+    x_R07_T1_B7  seq_R06_R07_t15  -1
+    x_R07_T1_B7  seq_R07_R05_t4  1
+    x_R07_T1_B7  seq_R07_R05_t5  1
+    x_R07_T1_B7  seq_R07_R05_t6  1
+    x_R07_T1_B7  seq_R07_R05_t7  1
+    x_R07_T1_B7  seq_R07_R05_t8  1
+    x_R07_T1_B7  seq_R07_R05_t9  1
+    x_R07_T1_B7  seq_R07_R05_t10  1
+    x_R07_T1_B7  seq_R07_R05_t11  1
+    x_R07_T1_B7  seq_R07_R05_t12  1
+    x_R07_T1_B7  seq_R07_R05_t13  1
+    x_R07_T1_B7  seq_R07_R05_t14  1
+    x_R07_T1_B7  seq_R07_R05_t15  1
     x_R07_T1_B7  cap_T1_B2  1
     x_R07_T1_B7  cap_T1_B3  1
     x_R07_T1_B7  cap_T1_B4  1
     x_R07_T1_B7  cap_T1_B5  1
     x_R07_T1_B7  cap_T1_B6  1
     x_R07_T1_B7  cap_T1_B7  1
-    x_R07_T1_A8  Obj       6165.0479112250869
+    x_R07_T1_A8  Obj       6032.6479112250872
     x_R07_T1_A8  once_R07  1
     x_R07_T1_A8  slot_T1_A8  1
-    x_R07_T1_A8  seq_R05_R07_t4  -1
-    x_R07_T1_A8  seq_R05_R07_t5  -1
-    x_R07_T1_A8  seq_R05_R07_t6  -1
-    x_R07_T1_A8  seq_R05_R07_t7  -1
-    x_R07_T1_A8  seq_R05_R07_t8  -1
-    x_R07_T1_A8  seq_R05_R07_t9  -1
-    x_R07_T1_A8  seq_R05_R07_t10  -1
-    x_R07_T1_A8  seq_R05_R07_t11  -1
-    x_R07_T1_A8  seq_R05_R07_t12  -1
-    x_R07_T1_A8  seq_R05_R07_t13  -1
-    x_R07_T1_A8  seq_R05_R07_t14  -1
-    x_R07_T1_A8  seq_R05_R07_t15  -1
-    x_R07_T1_A8  seq_R05_R07_t16  -1
-    x_R07_T1_A8  seq_R07_R02_t5  1
-    x_R07_T1_A8  seq_R07_R02_t6  1
-    x_R07_T1_A8  seq_R07_R02_t7  1
-    x_R07_T1_A8  seq_R07_R02_t8  1
-    x_R07_T1_A8  seq_R07_R02_t9  1
-    x_R07_T1_A8  seq_R07_R02_t10  1
-    x_R07_T1_A8  seq_R07_R02_t11  1
-    x_R07_T1_A8  seq_R07_R02_t12  1
-    x_R07_T1_A8  seq_R07_R02_t13  1
-    x_R07_T1_A8  seq_R07_R02_t14  1
-    x_R07_T1_A8  seq_R07_R02_t15  1
-    x_R07_T1_A8  seq_R07_R02_t16  1
+    x_R07_T1_A8  seq_R06_R07_t4  -1
+    x_R07_T1_A8  seq_R06_R07_t5  -1
+    x_R07_T1_A8  seq_R06_R07_t6  -1
+    x_R07_T1_A8  seq_R06_R07_t7  -1
+    x_R07_T1_A8  seq_R06_R07_t8  -1
+    x_R07_T1_A8  seq_R06_R07_t9  -1
+    x_R07_T1_A8  seq_R06_R07_t10  -1
+    x_R07_T1_A8  seq_R06_R07_t11  -1
+    x_R07_T1_A8  seq_R06_R07_t12  -1
+    x_R07_T1_A8  seq_R06_R07_t13  -1
+    x_R07_T1_A8  seq_R06_R07_t14  -1
+    x_R07_T1_A8  seq_R06_R07_t15  -1
+    x_R07_T1_A8  seq_R06_R07_t16  -1
+    x_R07_T1_A8  seq_R07_R05_t4  1
+    x_R07_T1_A8  seq_R07_R05_t5  1
+    x_R07_T1_A8  seq_R07_R05_t6  1
+    x_R07_T1_A8  seq_R07_R05_t7  1
+    x_R07_T1_A8  seq_R07_R05_t8  1
+    x_R07_T1_A8  seq_R07_R05_t9  1
+    x_R07_T1_A8  seq_R07_R05_t10  1
+    x_R07_T1_A8  seq_R07_R05_t11  1
+    x_R07_T1_A8  seq_R07_R05_t12  1
+    x_R07_T1_A8  seq_R07_R05_t13  1
+    x_R07_T1_A8  seq_R07_R05_t14  1
+    x_R07_T1_A8  seq_R07_R05_t15  1
+    x_R07_T1_A8  seq_R07_R05_t16  1
+    x_R07_T1_A8  cap_T1_A3  1
     x_R07_T1_A8  cap_T1_A4  1
     x_R07_T1_A8  cap_T1_A5  1
     x_R07_T1_A8  cap_T1_A6  1
     x_R07_T1_A8  cap_T1_A7  1
     x_R07_T1_A8  cap_T1_A8  1
-    x_R07_T1_B8  Obj       6565.1009056766552
+    x_R07_T1_B8  Obj       6432.7009056766556
     x_R07_T1_B8  once_R07  1
     x_R07_T1_B8  slot_T1_B8  1
-    x_R07_T1_B8  seq_R05_R07_t4  -1
-    x_R07_T1_B8  seq_R05_R07_t5  -1
-    x_R07_T1_B8  seq_R05_R07_t6  -1
-    x_R07_T1_B8  seq_R05_R07_t7  -1
-    x_R07_T1_B8  seq_R05_R07_t8  -1
-    x_R07_T1_B8  seq_R05_R07_t9  -1
-    x_R07_T1_B8  seq_R05_R07_t10  -1
-    x_R07_T1_B8  seq_R05_R07_t11  -1
-    x_R07_T1_B8  seq_R05_R07_t12  -1
-    x_R07_T1_B8  seq_R05_R07_t13  -1
-    x_R07_T1_B8  seq_R05_R07_t14  -1
-    x_R07_T1_B8  seq_R05_R07_t15  -1
-    x_R07_T1_B8  seq_R05_R07_t16  -1
-    x_R07_T1_B8  seq_R05_R07_t17  -1
-    x_R07_T1_B8  seq_R07_R02_t5  1
-    x_R07_T1_B8  seq_R07_R02_t6  1
-    x_R07_T1_B8  seq_R07_R02_t7  1
-    x_R07_T1_B8  seq_R07_R02_t8  1
-    x_R07_T1_B8  seq_R07_R02_t9  1
-    x_R07_T1_B8  seq_R07_R02_t10  1
-    x_R07_T1_B8  seq_R07_R02_t11  1
-    x_R07_T1_B8  seq_R07_R02_t12  1
-    x_R07_T1_B8  seq_R07_R02_t13  1
-    x_R07_T1_B8  seq_R07_R02_t14  1
-    x_R07_T1_B8  seq_R07_R02_t15  1
-    x_R07_T1_B8  seq_R07_R02_t16  1
-    x_R07_T1_B8  seq_R07_R02_t17  1
+    x_R07_T1_B8  seq_R06_R07_t4  -1
+    x_R07_T1_B8  seq_R06_R07_t5  -1
+    x_R07_T1_B8  seq_R06_R07_t6  -1
+    x_R07_T1_B8  seq_R06_R07_t7  -1
+    x_R07_T1_B8  seq_R06_R07_t8  -1
+    x_R07_T1_B8  seq_R06_R07_t9  -1
+    x_R07_T1_B8  seq_R06_R07_t10  -1
+    x_R07_T1_B8  seq_R06_R07_t11  -1
+    x_R07_T1_B8  seq_R06_R07_t12  -1
+    x_R07_T1_B8  seq_R06_R07_t13  -1
+    x_R07_T1_B8  seq_R06_R07_t14  -1
+    x_R07_T1_B8  seq_R06_R07_t15  -1
+    x_R07_T1_B8  seq_R06_R07_t16  -1
+    x_R07_T1_B8  seq_R06_R07_t17  -1
+    x_R07_T1_B8  seq_R07_R05_t4  1
+    x_R07_T1_B8  seq_R07_R05_t5  1
+    x_R07_T1_B8  seq_R07_R05_t6  1
+    x_R07_T1_B8  seq_R07_R05_t7  1
+    x_R07_T1_B8  seq_R07_R05_t8  1
+    x_R07_T1_B8  seq_R07_R05_t9  1
+    x_R07_T1_B8  seq_R07_R05_t10  1
+    x_R07_T1_B8  seq_R07_R05_t11  1
+    x_R07_T1_B8  seq_R07_R05_t12  1
+    x_R07_T1_B8  seq_R07_R05_t13  1
+    x_R07_T1_B8  seq_R07_R05_t14  1
+    x_R07_T1_B8  seq_R07_R05_t15  1
+    x_R07_T1_B8  seq_R07_R05_t16  1
+    x_R07_T1_B8  seq_R07_R05_t17  1
     x_R07_T1_B8  cap_T1_B2  1
     x_R07_T1_B8  cap_T1_B3  1
     x_R07_T1_B8  cap_T1_B4  1
@@ -3637,78 +4151,81 @@ COLUMNS
     x_R07_T1_B8  cap_T1_B6  1
     x_R07_T1_B8  cap_T1_B7  1
     x_R07_T1_B8  cap_T1_B8  1
-    x_R07_T1_A9  Obj       6965.1539001282226
+    x_R07_T1_A9  Obj       6832.753900128223
     x_R07_T1_A9  once_R07  1
     x_R07_T1_A9  slot_T1_A9  1
-    x_R07_T1_A9  seq_R05_R07_t4  -1
-    x_R07_T1_A9  seq_R05_R07_t5  -1
-    x_R07_T1_A9  seq_R05_R07_t6  -1
-    x_R07_T1_A9  seq_R05_R07_t7  -1
-    x_R07_T1_A9  seq_R05_R07_t8  -1
-    x_R07_T1_A9  seq_R05_R07_t9  -1
-    x_R07_T1_A9  seq_R05_R07_t10  -1
-    x_R07_T1_A9  seq_R05_R07_t11  -1
-    x_R07_T1_A9  seq_R05_R07_t12  -1
-    x_R07_T1_A9  seq_R05_R07_t13  -1
-    x_R07_T1_A9  seq_R05_R07_t14  -1
-    x_R07_T1_A9  seq_R05_R07_t15  -1
-    x_R07_T1_A9  seq_R05_R07_t16  -1
-    x_R07_T1_A9  seq_R05_R07_t17  -1
-    x_R07_T1_A9  seq_R05_R07_t18  -1
-    x_R07_T1_A9  seq_R07_R02_t5  1
-    x_R07_T1_A9  seq_R07_R02_t6  1
-    x_R07_T1_A9  seq_R07_R02_t7  1
-    x_R07_T1_A9  seq_R07_R02_t8  1
-    x_R07_T1_A9  seq_R07_R02_t9  1
-    x_R07_T1_A9  seq_R07_R02_t10  1
-    x_R07_T1_A9  seq_R07_R02_t11  1
-    x_R07_T1_A9  seq_R07_R02_t12  1
-    x_R07_T1_A9  seq_R07_R02_t13  1
-    x_R07_T1_A9  seq_R07_R02_t14  1
-    x_R07_T1_A9  seq_R07_R02_t15  1
-    x_R07_T1_A9  seq_R07_R02_t16  1
-    x_R07_T1_A9  seq_R07_R02_t17  1
-    x_R07_T1_A9  seq_R07_R02_t18  1
+    x_R07_T1_A9  seq_R06_R07_t4  -1
+    x_R07_T1_A9  seq_R06_R07_t5  -1
+    x_R07_T1_A9  seq_R06_R07_t6  -1
+    x_R07_T1_A9  seq_R06_R07_t7  -1
+    x_R07_T1_A9  seq_R06_R07_t8  -1
+    x_R07_T1_A9  seq_R06_R07_t9  -1
+    x_R07_T1_A9  seq_R06_R07_t10  -1
+    x_R07_T1_A9  seq_R06_R07_t11  -1
+    x_R07_T1_A9  seq_R06_R07_t12  -1
+    x_R07_T1_A9  seq_R06_R07_t13  -1
+    x_R07_T1_A9  seq_R06_R07_t14  -1
+    x_R07_T1_A9  seq_R06_R07_t15  -1
+    x_R07_T1_A9  seq_R06_R07_t16  -1
+    x_R07_T1_A9  seq_R06_R07_t17  -1
+    x_R07_T1_A9  seq_R06_R07_t18  -1
+    x_R07_T1_A9  seq_R07_R05_t4  1
+    x_R07_T1_A9  seq_R07_R05_t5  1
+    x_R07_T1_A9  seq_R07_R05_t6  1
+    x_R07_T1_A9  seq_R07_R05_t7  1
+    x_R07_T1_A9  seq_R07_R05_t8  1
+    x_R07_T1_A9  seq_R07_R05_t9  1
+    x_R07_T1_A9  seq_R07_R05_t10  1
+    x_R07_T1_A9  seq_R07_R05_t11  1
+    x_R07_T1_A9  seq_R07_R05_t12  1
+    x_R07_T1_A9  seq_R07_R05_t13  1
+    x_R07_T1_A9  seq_R07_R05_t14  1
+    x_R07_T1_A9  seq_R07_R05_t15  1
+    x_R07_T1_A9  seq_R07_R05_t16  1
+    x_R07_T1_A9  seq_R07_R05_t17  1
+    x_R07_T1_A9  seq_R07_R05_t18  1
+    x_R07_T1_A9  cap_T1_A3  1
     x_R07_T1_A9  cap_T1_A4  1
     x_R07_T1_A9  cap_T1_A5  1
     x_R07_T1_A9  cap_T1_A6  1
     x_R07_T1_A9  cap_T1_A7  1
     x_R07_T1_A9  cap_T1_A8  1
     x_R07_T1_A9  cap_T1_A9  1
-    x_R07_T1_B9  Obj       7365.206894579791
+    x_R07_T1_B9  Obj       7232.8068945797913
     x_R07_T1_B9  once_R07  1
     x_R07_T1_B9  slot_T1_B9  1
-    x_R07_T1_B9  seq_R05_R07_t4  -1
-    x_R07_T1_B9  seq_R05_R07_t5  -1
-    x_R07_T1_B9  seq_R05_R07_t6  -1
-    x_R07_T1_B9  seq_R05_R07_t7  -1
-    x_R07_T1_B9  seq_R05_R07_t8  -1
-    x_R07_T1_B9  seq_R05_R07_t9  -1
-    x_R07_T1_B9  seq_R05_R07_t10  -1
-    x_R07_T1_B9  seq_R05_R07_t11  -1
-    x_R07_T1_B9  seq_R05_R07_t12  -1
-    x_R07_T1_B9  seq_R05_R07_t13  -1
-    x_R07_T1_B9  seq_R05_R07_t14  -1
-    x_R07_T1_B9  seq_R05_R07_t15  -1
-    x_R07_T1_B9  seq_R05_R07_t16  -1
-    x_R07_T1_B9  seq_R05_R07_t17  -1
-    x_R07_T1_B9  seq_R05_R07_t18  -1
-    x_R07_T1_B9  seq_R05_R07_t19  -1
-    x_R07_T1_B9  seq_R07_R02_t5  1
-    x_R07_T1_B9  seq_R07_R02_t6  1
-    x_R07_T1_B9  seq_R07_R02_t7  1
-    x_R07_T1_B9  seq_R07_R02_t8  1
-    x_R07_T1_B9  seq_R07_R02_t9  1
-    x_R07_T1_B9  seq_R07_R02_t10  1
-    x_R07_T1_B9  seq_R07_R02_t11  1
-    x_R07_T1_B9  seq_R07_R02_t12  1
-    x_R07_T1_B9  seq_R07_R02_t13  1
-    x_R07_T1_B9  seq_R07_R02_t14  1
-    x_R07_T1_B9  seq_R07_R02_t15  1
-    x_R07_T1_B9  seq_R07_R02_t16  1
-    x_R07_T1_B9  seq_R07_R02_t17  1
-    x_R07_T1_B9  seq_R07_R02_t18  1
-    x_R07_T1_B9  seq_R07_R02_t19  1
+    x_R07_T1_B9  seq_R06_R07_t4  -1
+    x_R07_T1_B9  seq_R06_R07_t5  -1
+    x_R07_T1_B9  seq_R06_R07_t6  -1
+    x_R07_T1_B9  seq_R06_R07_t7  -1
+    x_R07_T1_B9  seq_R06_R07_t8  -1
+    x_R07_T1_B9  seq_R06_R07_t9  -1
+    x_R07_T1_B9  seq_R06_R07_t10  -1
+    x_R07_T1_B9  seq_R06_R07_t11  -1
+    x_R07_T1_B9  seq_R06_R07_t12  -1
+    x_R07_T1_B9  seq_R06_R07_t13  -1
+    x_R07_T1_B9  seq_R06_R07_t14  -1
+    x_R07_T1_B9  seq_R06_R07_t15  -1
+    x_R07_T1_B9  seq_R06_R07_t16  -1
+    x_R07_T1_B9  seq_R06_R07_t17  -1
+    x_R07_T1_B9  seq_R06_R07_t18  -1
+    x_R07_T1_B9  seq_R06_R07_t19  -1
+    x_R07_T1_B9  seq_R07_R05_t4  1
+    x_R07_T1_B9  seq_R07_R05_t5  1
+    x_R07_T1_B9  seq_R07_R05_t6  1
+    x_R07_T1_B9  seq_R07_R05_t7  1
+    x_R07_T1_B9  seq_R07_R05_t8  1
+    x_R07_T1_B9  seq_R07_R05_t9  1
+    x_R07_T1_B9  seq_R07_R05_t10  1
+    x_R07_T1_B9  seq_R07_R05_t11  1
+    x_R07_T1_B9  seq_R07_R05_t12  1
+    x_R07_T1_B9  seq_R07_R05_t13  1
+    x_R07_T1_B9  seq_R07_R05_t14  1
+    x_R07_T1_B9  seq_R07_R05_t15  1
+    x_R07_T1_B9  seq_R07_R05_t16  1
+    x_R07_T1_B9  seq_R07_R05_t17  1
+    x_R07_T1_B9  seq_R07_R05_t18  1
+    x_R07_T1_B9  seq_R07_R05_t19  1
     x_R07_T1_B9  cap_T1_B2  1
     x_R07_T1_B9  cap_T1_B3  1
     x_R07_T1_B9  cap_T1_B4  1
@@ -3717,1757 +4234,1603 @@ COLUMNS
     x_R07_T1_B9  cap_T1_B7  1
     x_R07_T1_B9  cap_T1_B8  1
     x_R07_T1_B9  cap_T1_B9  1
-    x_R07_T1_A10  Obj       7765.2598890313584
-    x_R07_T1_A10  once_R07  1
-    x_R07_T1_A10  slot_T1_A10  1
-    x_R07_T1_A10  seq_R05_R07_t4  -1
-    x_R07_T1_A10  seq_R05_R07_t5  -1
-    x_R07_T1_A10  seq_R05_R07_t6  -1
-    x_R07_T1_A10  seq_R05_R07_t7  -1
-    x_R07_T1_A10  seq_R05_R07_t8  -1
-    x_R07_T1_A10  seq_R05_R07_t9  -1
-    x_R07_T1_A10  seq_R05_R07_t10  -1
-    x_R07_T1_A10  seq_R05_R07_t11  -1
-    x_R07_T1_A10  seq_R05_R07_t12  -1
-    x_R07_T1_A10  seq_R05_R07_t13  -1
-    x_R07_T1_A10  seq_R05_R07_t14  -1
-    x_R07_T1_A10  seq_R05_R07_t15  -1
-    x_R07_T1_A10  seq_R05_R07_t16  -1
-    x_R07_T1_A10  seq_R05_R07_t17  -1
-    x_R07_T1_A10  seq_R05_R07_t18  -1
-    x_R07_T1_A10  seq_R05_R07_t19  -1
-    x_R07_T1_A10  seq_R05_R07_t20  -1
-    x_R07_T1_A10  seq_R07_R02_t5  1
-    x_R07_T1_A10  seq_R07_R02_t6  1
-    x_R07_T1_A10  seq_R07_R02_t7  1
-    x_R07_T1_A10  seq_R07_R02_t8  1
-    x_R07_T1_A10  seq_R07_R02_t9  1
-    x_R07_T1_A10  seq_R07_R02_t10  1
-    x_R07_T1_A10  seq_R07_R02_t11  1
-    x_R07_T1_A10  seq_R07_R02_t12  1
-    x_R07_T1_A10  seq_R07_R02_t13  1
-    x_R07_T1_A10  seq_R07_R02_t14  1
-    x_R07_T1_A10  seq_R07_R02_t15  1
-    x_R07_T1_A10  seq_R07_R02_t16  1
-    x_R07_T1_A10  seq_R07_R02_t17  1
-    x_R07_T1_A10  seq_R07_R02_t18  1
-    x_R07_T1_A10  seq_R07_R02_t19  1
-    x_R07_T1_A10  seq_R07_R02_t20  1
-    x_R07_T1_A10  cap_T1_A4  1
-    x_R07_T1_A10  cap_T1_A5  1
-    x_R07_T1_A10  cap_T1_A6  1
-    x_R07_T1_A10  cap_T1_A7  1
-    x_R07_T1_A10  cap_T1_A8  1
-    x_R07_T1_A10  cap_T1_A9  1
-    x_R07_T1_A10  cap_T1_A10  1
-    x_R07_T1_B10  Obj       8165.3128834829267
-    x_R07_T1_B10  once_R07  1
-    x_R07_T1_B10  slot_T1_B10  1
-    x_R07_T1_B10  seq_R05_R07_t4  -1
-    x_R07_T1_B10  seq_R05_R07_t5  -1
-    x_R07_T1_B10  seq_R05_R07_t6  -1
-    x_R07_T1_B10  seq_R05_R07_t7  -1
-    x_R07_T1_B10  seq_R05_R07_t8  -1
-    x_R07_T1_B10  seq_R05_R07_t9  -1
-    x_R07_T1_B10  seq_R05_R07_t10  -1
-    x_R07_T1_B10  seq_R05_R07_t11  -1
-    x_R07_T1_B10  seq_R05_R07_t12  -1
-    x_R07_T1_B10  seq_R05_R07_t13  -1
-    x_R07_T1_B10  seq_R05_R07_t14  -1
-    x_R07_T1_B10  seq_R05_R07_t15  -1
-    x_R07_T1_B10  seq_R05_R07_t16  -1
-    x_R07_T1_B10  seq_R05_R07_t17  -1
-    x_R07_T1_B10  seq_R05_R07_t18  -1
-    x_R07_T1_B10  seq_R05_R07_t19  -1
-    x_R07_T1_B10  seq_R05_R07_t20  -1
-    x_R07_T1_B10  seq_R05_R07_t21  -1
-    x_R07_T1_B10  seq_R07_R02_t5  1
-    x_R07_T1_B10  seq_R07_R02_t6  1
-    x_R07_T1_B10  seq_R07_R02_t7  1
-    x_R07_T1_B10  seq_R07_R02_t8  1
-    x_R07_T1_B10  seq_R07_R02_t9  1
-    x_R07_T1_B10  seq_R07_R02_t10  1
-    x_R07_T1_B10  seq_R07_R02_t11  1
-    x_R07_T1_B10  seq_R07_R02_t12  1
-    x_R07_T1_B10  seq_R07_R02_t13  1
-    x_R07_T1_B10  seq_R07_R02_t14  1
-    x_R07_T1_B10  seq_R07_R02_t15  1
-    x_R07_T1_B10  seq_R07_R02_t16  1
-    x_R07_T1_B10  seq_R07_R02_t17  1
-    x_R07_T1_B10  seq_R07_R02_t18  1
-    x_R07_T1_B10  seq_R07_R02_t19  1
-    x_R07_T1_B10  seq_R07_R02_t20  1
-    x_R07_T1_B10  seq_R07_R02_t21  1
-    x_R07_T1_B10  cap_T1_B2  1
-    x_R07_T1_B10  cap_T1_B3  1
-    x_R07_T1_B10  cap_T1_B4  1
-    x_R07_T1_B10  cap_T1_B5  1
-    x_R07_T1_B10  cap_T1_B6  1
-    x_R07_T1_B10  cap_T1_B7  1
-    x_R07_T1_B10  cap_T1_B8  1
-    x_R07_T1_B10  cap_T1_B9  1
-    x_R07_T1_B10  cap_T1_B10  1
-    x_R08_T1_B4  Obj       433.97695006411141
-    x_R08_T1_B4  once_R08  1
-    x_R08_T1_B4  slot_T1_B4  1
-    x_R08_T1_B5  Obj       1234.0829389672472
-    x_R08_T1_B5  once_R08  1
-    x_R08_T1_B5  slot_T1_B5  1
-    x_R08_T1_B5  seq_R01_R08_t10  -1
-    x_R08_T1_B5  seq_R01_R08_t11  -1
-    x_R08_T1_B5  seq_R08_R09_t11  1
-    x_R08_T1_B5  cap_T1_B5  1
-    x_R08_T1_A6  Obj       1634.1359334188155
+    x_R08_T1_A6  Obj       1677.6359334188155
     x_R08_T1_A6  once_R08  1
     x_R08_T1_A6  slot_T1_A6  1
-    x_R08_T1_A6  seq_R01_R08_t10  -1
-    x_R08_T1_A6  seq_R01_R08_t11  -1
-    x_R08_T1_A6  seq_R01_R08_t12  -1
-    x_R08_T1_A6  seq_R08_R09_t11  1
-    x_R08_T1_A6  seq_R08_R09_t12  1
-    x_R08_T1_A6  cap_T1_A6  1
-    x_R08_T1_B6  Obj       2034.1889278703838
+    x_R08_T1_B6  Obj       2077.6889278703838
     x_R08_T1_B6  once_R08  1
     x_R08_T1_B6  slot_T1_B6  1
-    x_R08_T1_B6  seq_R01_R08_t10  -1
-    x_R08_T1_B6  seq_R01_R08_t11  -1
-    x_R08_T1_B6  seq_R01_R08_t12  -1
-    x_R08_T1_B6  seq_R01_R08_t13  -1
-    x_R08_T1_B6  seq_R08_R09_t11  1
-    x_R08_T1_B6  seq_R08_R09_t12  1
-    x_R08_T1_B6  seq_R08_R09_t13  1
-    x_R08_T1_B6  cap_T1_B5  1
-    x_R08_T1_B6  cap_T1_B6  1
-    x_R08_T1_A7  Obj       2434.2419223219513
+    x_R08_T1_B6  seq_R08_R10_t13  1
+    x_R08_T1_B6  seq_R09_R08_t13  -1
+    x_R08_T1_A7  Obj       2477.7419223219513
     x_R08_T1_A7  once_R08  1
     x_R08_T1_A7  slot_T1_A7  1
-    x_R08_T1_A7  seq_R01_R08_t10  -1
-    x_R08_T1_A7  seq_R01_R08_t11  -1
-    x_R08_T1_A7  seq_R01_R08_t12  -1
-    x_R08_T1_A7  seq_R01_R08_t13  -1
-    x_R08_T1_A7  seq_R01_R08_t14  -1
-    x_R08_T1_A7  seq_R08_R09_t11  1
-    x_R08_T1_A7  seq_R08_R09_t12  1
-    x_R08_T1_A7  seq_R08_R09_t13  1
-    x_R08_T1_A7  seq_R08_R09_t14  1
-    x_R08_T1_A7  cap_T1_A6  1
+    x_R08_T1_A7  seq_R08_R10_t13  1
+    x_R08_T1_A7  seq_R08_R10_t14  1
+    x_R08_T1_A7  seq_R09_R08_t13  -1
+    x_R08_T1_A7  seq_R09_R08_t14  -1
     x_R08_T1_A7  cap_T1_A7  1
-    x_R08_T1_B7  Obj       2834.2949167735196
+    x_R08_T1_B7  Obj       2877.7949167735196
     x_R08_T1_B7  once_R08  1
     x_R08_T1_B7  slot_T1_B7  1
-    x_R08_T1_B7  seq_R01_R08_t10  -1
-    x_R08_T1_B7  seq_R01_R08_t11  -1
-    x_R08_T1_B7  seq_R01_R08_t12  -1
-    x_R08_T1_B7  seq_R01_R08_t13  -1
-    x_R08_T1_B7  seq_R01_R08_t14  -1
-    x_R08_T1_B7  seq_R01_R08_t15  -1
-    x_R08_T1_B7  seq_R08_R09_t11  1
-    x_R08_T1_B7  seq_R08_R09_t12  1
-    x_R08_T1_B7  seq_R08_R09_t13  1
-    x_R08_T1_B7  seq_R08_R09_t14  1
-    x_R08_T1_B7  seq_R08_R09_t15  1
-    x_R08_T1_B7  cap_T1_B5  1
-    x_R08_T1_B7  cap_T1_B6  1
+    x_R08_T1_B7  seq_R08_R10_t13  1
+    x_R08_T1_B7  seq_R08_R10_t14  1
+    x_R08_T1_B7  seq_R08_R10_t15  1
+    x_R08_T1_B7  seq_R09_R08_t13  -1
+    x_R08_T1_B7  seq_R09_R08_t14  -1
+    x_R08_T1_B7  seq_R09_R08_t15  -1
     x_R08_T1_B7  cap_T1_B7  1
-    x_R08_T1_A8  Obj       3234.347911225087
+    x_R08_T1_A8  Obj       3277.847911225087
     x_R08_T1_A8  once_R08  1
     x_R08_T1_A8  slot_T1_A8  1
-    x_R08_T1_A8  seq_R01_R08_t10  -1
-    x_R08_T1_A8  seq_R01_R08_t11  -1
-    x_R08_T1_A8  seq_R01_R08_t12  -1
-    x_R08_T1_A8  seq_R01_R08_t13  -1
-    x_R08_T1_A8  seq_R01_R08_t14  -1
-    x_R08_T1_A8  seq_R01_R08_t15  -1
-    x_R08_T1_A8  seq_R01_R08_t16  -1
-    x_R08_T1_A8  seq_R08_R09_t11  1
-    x_R08_T1_A8  seq_R08_R09_t12  1
-    x_R08_T1_A8  seq_R08_R09_t13  1
-    x_R08_T1_A8  seq_R08_R09_t14  1
-    x_R08_T1_A8  seq_R08_R09_t15  1
-    x_R08_T1_A8  seq_R08_R09_t16  1
-    x_R08_T1_A8  cap_T1_A6  1
+    x_R08_T1_A8  seq_R08_R10_t13  1
+    x_R08_T1_A8  seq_R08_R10_t14  1
+    x_R08_T1_A8  seq_R08_R10_t15  1
+    x_R08_T1_A8  seq_R08_R10_t16  1
+    x_R08_T1_A8  seq_R09_R08_t13  -1
+    x_R08_T1_A8  seq_R09_R08_t14  -1
+    x_R08_T1_A8  seq_R09_R08_t15  -1
+    x_R08_T1_A8  seq_R09_R08_t16  -1
     x_R08_T1_A8  cap_T1_A7  1
     x_R08_T1_A8  cap_T1_A8  1
-    x_R08_T1_B8  Obj       3634.4009056766554
+    x_R08_T1_B8  Obj       3677.9009056766554
     x_R08_T1_B8  once_R08  1
     x_R08_T1_B8  slot_T1_B8  1
-    x_R08_T1_B8  seq_R01_R08_t10  -1
-    x_R08_T1_B8  seq_R01_R08_t11  -1
-    x_R08_T1_B8  seq_R01_R08_t12  -1
-    x_R08_T1_B8  seq_R01_R08_t13  -1
-    x_R08_T1_B8  seq_R01_R08_t14  -1
-    x_R08_T1_B8  seq_R01_R08_t15  -1
-    x_R08_T1_B8  seq_R01_R08_t16  -1
-    x_R08_T1_B8  seq_R01_R08_t17  -1
-    x_R08_T1_B8  seq_R08_R09_t11  1
-    x_R08_T1_B8  seq_R08_R09_t12  1
-    x_R08_T1_B8  seq_R08_R09_t13  1
-    x_R08_T1_B8  seq_R08_R09_t14  1
-    x_R08_T1_B8  seq_R08_R09_t15  1
-    x_R08_T1_B8  seq_R08_R09_t16  1
-    x_R08_T1_B8  seq_R08_R09_t17  1
-    x_R08_T1_B8  cap_T1_B5  1
-    x_R08_T1_B8  cap_T1_B6  1
+    x_R08_T1_B8  seq_R08_R10_t13  1
+    x_R08_T1_B8  seq_R08_R10_t14  1
+    x_R08_T1_B8  seq_R08_R10_t15  1
+    x_R08_T1_B8  seq_R08_R10_t16  1
+    x_R08_T1_B8  seq_R08_R10_t17  1
+    x_R08_T1_B8  seq_R09_R08_t13  -1
+    x_R08_T1_B8  seq_R09_R08_t14  -1
+    x_R08_T1_B8  seq_R09_R08_t15  -1
+    x_R08_T1_B8  seq_R09_R08_t16  -1
+    x_R08_T1_B8  seq_R09_R08_t17  -1
     x_R08_T1_B8  cap_T1_B7  1
     x_R08_T1_B8  cap_T1_B8  1
-    x_R08_T1_A9  Obj       4034.4539001282228
+    x_R08_T1_A9  Obj       4077.9539001282228
     x_R08_T1_A9  once_R08  1
     x_R08_T1_A9  slot_T1_A9  1
-    x_R08_T1_A9  seq_R01_R08_t10  -1
-    x_R08_T1_A9  seq_R01_R08_t11  -1
-    x_R08_T1_A9  seq_R01_R08_t12  -1
-    x_R08_T1_A9  seq_R01_R08_t13  -1
-    x_R08_T1_A9  seq_R01_R08_t14  -1
-    x_R08_T1_A9  seq_R01_R08_t15  -1
-    x_R08_T1_A9  seq_R01_R08_t16  -1
-    x_R08_T1_A9  seq_R01_R08_t17  -1
-    x_R08_T1_A9  seq_R01_R08_t18  -1
-    x_R08_T1_A9  seq_R08_R09_t11  1
-    x_R08_T1_A9  seq_R08_R09_t12  1
-    x_R08_T1_A9  seq_R08_R09_t13  1
-    x_R08_T1_A9  seq_R08_R09_t14  1
-    x_R08_T1_A9  seq_R08_R09_t15  1
-    x_R08_T1_A9  seq_R08_R09_t16  1
-    x_R08_T1_A9  seq_R08_R09_t17  1
-    x_R08_T1_A9  seq_R08_R09_t18  1
-    x_R08_T1_A9  cap_T1_A6  1
+    x_R08_T1_A9  seq_R08_R10_t13  1
+    x_R08_T1_A9  seq_R08_R10_t14  1
+    x_R08_T1_A9  seq_R08_R10_t15  1
+    x_R08_T1_A9  seq_R08_R10_t16  1
+    x_R08_T1_A9  seq_R08_R10_t17  1
+    x_R08_T1_A9  seq_R08_R10_t18  1
+    x_R08_T1_A9  seq_R09_R08_t13  -1
+    x_R08_T1_A9  seq_R09_R08_t14  -1
+    x_R08_T1_A9  seq_R09_R08_t15  -1
+    x_R08_T1_A9  seq_R09_R08_t16  -1
+    x_R08_T1_A9  seq_R09_R08_t17  -1
+    x_R08_T1_A9  seq_R09_R08_t18  -1
     x_R08_T1_A9  cap_T1_A7  1
     x_R08_T1_A9  cap_T1_A8  1
     x_R08_T1_A9  cap_T1_A9  1
-    x_R08_T1_B9  Obj       4434.5068945797912
+    x_R08_T1_B9  Obj       4478.0068945797912
     x_R08_T1_B9  once_R08  1
     x_R08_T1_B9  slot_T1_B9  1
-    x_R08_T1_B9  seq_R01_R08_t10  -1
-    x_R08_T1_B9  seq_R01_R08_t11  -1
-    x_R08_T1_B9  seq_R01_R08_t12  -1
-    x_R08_T1_B9  seq_R01_R08_t13  -1
-    x_R08_T1_B9  seq_R01_R08_t14  -1
-    x_R08_T1_B9  seq_R01_R08_t15  -1
-    x_R08_T1_B9  seq_R01_R08_t16  -1
-    x_R08_T1_B9  seq_R01_R08_t17  -1
-    x_R08_T1_B9  seq_R01_R08_t18  -1
-    x_R08_T1_B9  seq_R01_R08_t19  -1
-    x_R08_T1_B9  seq_R08_R09_t11  1
-    x_R08_T1_B9  seq_R08_R09_t12  1
-    x_R08_T1_B9  seq_R08_R09_t13  1
-    x_R08_T1_B9  seq_R08_R09_t14  1
-    x_R08_T1_B9  seq_R08_R09_t15  1
-    x_R08_T1_B9  seq_R08_R09_t16  1
-    x_R08_T1_B9  seq_R08_R09_t17  1
-    x_R08_T1_B9  seq_R08_R09_t18  1
-    x_R08_T1_B9  seq_R08_R09_t19  1
-    x_R08_T1_B9  cap_T1_B5  1
-    x_R08_T1_B9  cap_T1_B6  1
+    x_R08_T1_B9  seq_R08_R10_t13  1
+    x_R08_T1_B9  seq_R08_R10_t14  1
+    x_R08_T1_B9  seq_R08_R10_t15  1
+    x_R08_T1_B9  seq_R08_R10_t16  1
+    x_R08_T1_B9  seq_R08_R10_t17  1
+    x_R08_T1_B9  seq_R08_R10_t18  1
+    x_R08_T1_B9  seq_R08_R10_t19  1
+    x_R08_T1_B9  seq_R09_R08_t13  -1
+    x_R08_T1_B9  seq_R09_R08_t14  -1
+    x_R08_T1_B9  seq_R09_R08_t15  -1
+    x_R08_T1_B9  seq_R09_R08_t16  -1
+    x_R08_T1_B9  seq_R09_R08_t17  -1
+    x_R08_T1_B9  seq_R09_R08_t18  -1
+    x_R08_T1_B9  seq_R09_R08_t19  -1
     x_R08_T1_B9  cap_T1_B7  1
     x_R08_T1_B9  cap_T1_B8  1
     x_R08_T1_B9  cap_T1_B9  1
-    x_R08_T1_A10  Obj       4834.5598890313586
+    x_R08_T1_A10  Obj       4878.0598890313586
     x_R08_T1_A10  once_R08  1
     x_R08_T1_A10  slot_T1_A10  1
-    x_R08_T1_A10  seq_R01_R08_t10  -1
-    x_R08_T1_A10  seq_R01_R08_t11  -1
-    x_R08_T1_A10  seq_R01_R08_t12  -1
-    x_R08_T1_A10  seq_R01_R08_t13  -1
-    x_R08_T1_A10  seq_R01_R08_t14  -1
-    x_R08_T1_A10  seq_R01_R08_t15  -1
-    x_R08_T1_A10  seq_R01_R08_t16  -1
-    x_R08_T1_A10  seq_R01_R08_t17  -1
-    x_R08_T1_A10  seq_R01_R08_t18  -1
-    x_R08_T1_A10  seq_R01_R08_t19  -1
-    x_R08_T1_A10  seq_R01_R08_t20  -1
-    x_R08_T1_A10  seq_R08_R09_t11  1
-    x_R08_T1_A10  seq_R08_R09_t12  1
-    x_R08_T1_A10  seq_R08_R09_t13  1
-    x_R08_T1_A10  seq_R08_R09_t14  1
-    x_R08_T1_A10  seq_R08_R09_t15  1
-    x_R08_T1_A10  seq_R08_R09_t16  1
-    x_R08_T1_A10  seq_R08_R09_t17  1
-    x_R08_T1_A10  seq_R08_R09_t18  1
-    x_R08_T1_A10  seq_R08_R09_t19  1
-    x_R08_T1_A10  seq_R08_R09_t20  1
-    x_R08_T1_A10  cap_T1_A6  1
+    x_R08_T1_A10  seq_R08_R10_t13  1
+    x_R08_T1_A10  seq_R08_R10_t14  1
+    x_R08_T1_A10  seq_R08_R10_t15  1
+    x_R08_T1_A10  seq_R08_R10_t16  1
+    x_R08_T1_A10  seq_R08_R10_t17  1
+    x_R08_T1_A10  seq_R08_R10_t18  1
+    x_R08_T1_A10  seq_R08_R10_t19  1
+    x_R08_T1_A10  seq_R08_R10_t20  1
+    x_R08_T1_A10  seq_R09_R08_t13  -1
+    x_R08_T1_A10  seq_R09_R08_t14  -1
+    x_R08_T1_A10  seq_R09_R08_t15  -1
+    x_R08_T1_A10  seq_R09_R08_t16  -1
+    x_R08_T1_A10  seq_R09_R08_t17  -1
+    x_R08_T1_A10  seq_R09_R08_t18  -1
+    x_R08_T1_A10  seq_R09_R08_t19  -1
+    x_R08_T1_A10  seq_R09_R08_t20  -1
     x_R08_T1_A10  cap_T1_A7  1
     x_R08_T1_A10  cap_T1_A8  1
     x_R08_T1_A10  cap_T1_A9  1
     x_R08_T1_A10  cap_T1_A10  1
-    x_R08_T1_B10  Obj       5234.6128834829269
+    x_R08_T1_B10  Obj       5278.1128834829269
     x_R08_T1_B10  once_R08  1
     x_R08_T1_B10  slot_T1_B10  1
-    x_R08_T1_B10  seq_R01_R08_t10  -1
-    x_R08_T1_B10  seq_R01_R08_t11  -1
-    x_R08_T1_B10  seq_R01_R08_t12  -1
-    x_R08_T1_B10  seq_R01_R08_t13  -1
-    x_R08_T1_B10  seq_R01_R08_t14  -1
-    x_R08_T1_B10  seq_R01_R08_t15  -1
-    x_R08_T1_B10  seq_R01_R08_t16  -1
-    x_R08_T1_B10  seq_R01_R08_t17  -1
-    x_R08_T1_B10  seq_R01_R08_t18  -1
-    x_R08_T1_B10  seq_R01_R08_t19  -1
-    x_R08_T1_B10  seq_R01_R08_t20  -1
-    x_R08_T1_B10  seq_R01_R08_t21  -1
-    x_R08_T1_B10  seq_R08_R09_t11  1
-    x_R08_T1_B10  seq_R08_R09_t12  1
-    x_R08_T1_B10  seq_R08_R09_t13  1
-    x_R08_T1_B10  seq_R08_R09_t14  1
-    x_R08_T1_B10  seq_R08_R09_t15  1
-    x_R08_T1_B10  seq_R08_R09_t16  1
-    x_R08_T1_B10  seq_R08_R09_t17  1
-    x_R08_T1_B10  seq_R08_R09_t18  1
-    x_R08_T1_B10  seq_R08_R09_t19  1
-    x_R08_T1_B10  seq_R08_R09_t20  1
-    x_R08_T1_B10  seq_R08_R09_t21  1
-    x_R08_T1_B10  cap_T1_B5  1
-    x_R08_T1_B10  cap_T1_B6  1
+    x_R08_T1_B10  seq_R08_R10_t13  1
+    x_R08_T1_B10  seq_R08_R10_t14  1
+    x_R08_T1_B10  seq_R08_R10_t15  1
+    x_R08_T1_B10  seq_R08_R10_t16  1
+    x_R08_T1_B10  seq_R08_R10_t17  1
+    x_R08_T1_B10  seq_R08_R10_t18  1
+    x_R08_T1_B10  seq_R08_R10_t19  1
+    x_R08_T1_B10  seq_R08_R10_t20  1
+    x_R08_T1_B10  seq_R08_R10_t21  1
+    x_R08_T1_B10  seq_R09_R08_t13  -1
+    x_R08_T1_B10  seq_R09_R08_t14  -1
+    x_R08_T1_B10  seq_R09_R08_t15  -1
+    x_R08_T1_B10  seq_R09_R08_t16  -1
+    x_R08_T1_B10  seq_R09_R08_t17  -1
+    x_R08_T1_B10  seq_R09_R08_t18  -1
+    x_R08_T1_B10  seq_R09_R08_t19  -1
+    x_R08_T1_B10  seq_R09_R08_t20  -1
+    x_R08_T1_B10  seq_R09_R08_t21  -1
     x_R08_T1_B10  cap_T1_B7  1
     x_R08_T1_B10  cap_T1_B8  1
     x_R08_T1_B10  cap_T1_B9  1
     x_R08_T1_B10  cap_T1_B10  1
-    x_R08_T1_A11  Obj       5634.6658779344943
+    x_R08_T1_A11  Obj       5678.1658779344943
     x_R08_T1_A11  once_R08  1
     x_R08_T1_A11  slot_T1_A11  1
-    x_R08_T1_A11  seq_R01_R08_t10  -1
-    x_R08_T1_A11  seq_R01_R08_t11  -1
-    x_R08_T1_A11  seq_R01_R08_t12  -1
-    x_R08_T1_A11  seq_R01_R08_t13  -1
-    x_R08_T1_A11  seq_R01_R08_t14  -1
-    x_R08_T1_A11  seq_R01_R08_t15  -1
-    x_R08_T1_A11  seq_R01_R08_t16  -1
-    x_R08_T1_A11  seq_R01_R08_t17  -1
-    x_R08_T1_A11  seq_R01_R08_t18  -1
-    x_R08_T1_A11  seq_R01_R08_t19  -1
-    x_R08_T1_A11  seq_R01_R08_t20  -1
-    x_R08_T1_A11  seq_R01_R08_t21  -1
-    x_R08_T1_A11  seq_R01_R08_t22  -1
-    x_R08_T1_A11  seq_R08_R09_t11  1
-    x_R08_T1_A11  seq_R08_R09_t12  1
-    x_R08_T1_A11  seq_R08_R09_t13  1
-    x_R08_T1_A11  seq_R08_R09_t14  1
-    x_R08_T1_A11  seq_R08_R09_t15  1
-    x_R08_T1_A11  seq_R08_R09_t16  1
-    x_R08_T1_A11  seq_R08_R09_t17  1
-    x_R08_T1_A11  seq_R08_R09_t18  1
-    x_R08_T1_A11  seq_R08_R09_t19  1
-    x_R08_T1_A11  seq_R08_R09_t20  1
-    x_R08_T1_A11  seq_R08_R09_t21  1
-    x_R08_T1_A11  seq_R08_R09_t22  1
-    x_R08_T1_A11  cap_T1_A6  1
+    x_R08_T1_A11  seq_R08_R10_t13  1
+    x_R08_T1_A11  seq_R08_R10_t14  1
+    x_R08_T1_A11  seq_R08_R10_t15  1
+    x_R08_T1_A11  seq_R08_R10_t16  1
+    x_R08_T1_A11  seq_R08_R10_t17  1
+    x_R08_T1_A11  seq_R08_R10_t18  1
+    x_R08_T1_A11  seq_R08_R10_t19  1
+    x_R08_T1_A11  seq_R08_R10_t20  1
+    x_R08_T1_A11  seq_R08_R10_t21  1
+    x_R08_T1_A11  seq_R08_R10_t22  1
+    x_R08_T1_A11  seq_R09_R08_t13  -1
+    x_R08_T1_A11  seq_R09_R08_t14  -1
+    x_R08_T1_A11  seq_R09_R08_t15  -1
+    x_R08_T1_A11  seq_R09_R08_t16  -1
+    x_R08_T1_A11  seq_R09_R08_t17  -1
+    x_R08_T1_A11  seq_R09_R08_t18  -1
+    x_R08_T1_A11  seq_R09_R08_t19  -1
+    x_R08_T1_A11  seq_R09_R08_t20  -1
+    x_R08_T1_A11  seq_R09_R08_t21  -1
+    x_R08_T1_A11  seq_R09_R08_t22  -1
     x_R08_T1_A11  cap_T1_A7  1
     x_R08_T1_A11  cap_T1_A8  1
     x_R08_T1_A11  cap_T1_A9  1
     x_R08_T1_A11  cap_T1_A10  1
     x_R08_T1_A11  cap_T1_A11  1
-    x_R08_T1_B11  Obj       6034.7188723860618
+    x_R08_T1_B11  Obj       6078.2188723860618
     x_R08_T1_B11  once_R08  1
     x_R08_T1_B11  slot_T1_B11  1
-    x_R08_T1_B11  seq_R01_R08_t10  -1
-    x_R08_T1_B11  seq_R01_R08_t11  -1
-    x_R08_T1_B11  seq_R01_R08_t12  -1
-    x_R08_T1_B11  seq_R01_R08_t13  -1
-    x_R08_T1_B11  seq_R01_R08_t14  -1
-    x_R08_T1_B11  seq_R01_R08_t15  -1
-    x_R08_T1_B11  seq_R01_R08_t16  -1
-    x_R08_T1_B11  seq_R01_R08_t17  -1
-    x_R08_T1_B11  seq_R01_R08_t18  -1
-    x_R08_T1_B11  seq_R01_R08_t19  -1
-    x_R08_T1_B11  seq_R01_R08_t20  -1
-    x_R08_T1_B11  seq_R01_R08_t21  -1
-    x_R08_T1_B11  seq_R01_R08_t22  -1
-    x_R08_T1_B11  seq_R01_R08_t23  -1
-    x_R08_T1_B11  seq_R08_R09_t11  1
-    x_R08_T1_B11  seq_R08_R09_t12  1
-    x_R08_T1_B11  seq_R08_R09_t13  1
-    x_R08_T1_B11  seq_R08_R09_t14  1
-    x_R08_T1_B11  seq_R08_R09_t15  1
-    x_R08_T1_B11  seq_R08_R09_t16  1
-    x_R08_T1_B11  seq_R08_R09_t17  1
-    x_R08_T1_B11  seq_R08_R09_t18  1
-    x_R08_T1_B11  seq_R08_R09_t19  1
-    x_R08_T1_B11  seq_R08_R09_t20  1
-    x_R08_T1_B11  seq_R08_R09_t21  1
-    x_R08_T1_B11  seq_R08_R09_t22  1
-    x_R08_T1_B11  seq_R08_R09_t23  1
-    x_R08_T1_B11  cap_T1_B5  1
-    x_R08_T1_B11  cap_T1_B6  1
+    x_R08_T1_B11  seq_R08_R10_t13  1
+    x_R08_T1_B11  seq_R08_R10_t14  1
+    x_R08_T1_B11  seq_R08_R10_t15  1
+    x_R08_T1_B11  seq_R08_R10_t16  1
+    x_R08_T1_B11  seq_R08_R10_t17  1
+    x_R08_T1_B11  seq_R08_R10_t18  1
+    x_R08_T1_B11  seq_R08_R10_t19  1
+    x_R08_T1_B11  seq_R08_R10_t20  1
+    x_R08_T1_B11  seq_R08_R10_t21  1
+    x_R08_T1_B11  seq_R08_R10_t22  1
+    x_R08_T1_B11  seq_R08_R10_t23  1
+    x_R08_T1_B11  seq_R09_R08_t13  -1
+    x_R08_T1_B11  seq_R09_R08_t14  -1
+    x_R08_T1_B11  seq_R09_R08_t15  -1
+    x_R08_T1_B11  seq_R09_R08_t16  -1
+    x_R08_T1_B11  seq_R09_R08_t17  -1
+    x_R08_T1_B11  seq_R09_R08_t18  -1
+    x_R08_T1_B11  seq_R09_R08_t19  -1
+    x_R08_T1_B11  seq_R09_R08_t20  -1
+    x_R08_T1_B11  seq_R09_R08_t21  -1
+    x_R08_T1_B11  seq_R09_R08_t22  -1
+    x_R08_T1_B11  seq_R09_R08_t23  -1
     x_R08_T1_B11  cap_T1_B7  1
     x_R08_T1_B11  cap_T1_B8  1
     x_R08_T1_B11  cap_T1_B9  1
     x_R08_T1_B11  cap_T1_B10  1
     x_R08_T1_B11  cap_T1_B11  1
-    x_R08_T1_A12  Obj       6434.771866837631
+    x_R08_T1_A12  Obj       6478.271866837631
     x_R08_T1_A12  once_R08  1
     x_R08_T1_A12  slot_T1_A12  1
-    x_R08_T1_A12  seq_R01_R08_t10  -1
-    x_R08_T1_A12  seq_R01_R08_t11  -1
-    x_R08_T1_A12  seq_R01_R08_t12  -1
-    x_R08_T1_A12  seq_R01_R08_t13  -1
-    x_R08_T1_A12  seq_R01_R08_t14  -1
-    x_R08_T1_A12  seq_R01_R08_t15  -1
-    x_R08_T1_A12  seq_R01_R08_t16  -1
-    x_R08_T1_A12  seq_R01_R08_t17  -1
-    x_R08_T1_A12  seq_R01_R08_t18  -1
-    x_R08_T1_A12  seq_R01_R08_t19  -1
-    x_R08_T1_A12  seq_R01_R08_t20  -1
-    x_R08_T1_A12  seq_R01_R08_t21  -1
-    x_R08_T1_A12  seq_R01_R08_t22  -1
-    x_R08_T1_A12  seq_R01_R08_t23  -1
-    x_R08_T1_A12  seq_R01_R08_t24  -1
-    x_R08_T1_A12  seq_R08_R09_t11  1
-    x_R08_T1_A12  seq_R08_R09_t12  1
-    x_R08_T1_A12  seq_R08_R09_t13  1
-    x_R08_T1_A12  seq_R08_R09_t14  1
-    x_R08_T1_A12  seq_R08_R09_t15  1
-    x_R08_T1_A12  seq_R08_R09_t16  1
-    x_R08_T1_A12  seq_R08_R09_t17  1
-    x_R08_T1_A12  seq_R08_R09_t18  1
-    x_R08_T1_A12  seq_R08_R09_t19  1
-    x_R08_T1_A12  seq_R08_R09_t20  1
-    x_R08_T1_A12  seq_R08_R09_t21  1
-    x_R08_T1_A12  seq_R08_R09_t22  1
-    x_R08_T1_A12  seq_R08_R09_t23  1
-    x_R08_T1_A12  seq_R08_R09_t24  1
-    x_R08_T1_A12  cap_T1_A6  1
+    x_R08_T1_A12  seq_R08_R10_t13  1
+    x_R08_T1_A12  seq_R08_R10_t14  1
+    x_R08_T1_A12  seq_R08_R10_t15  1
+    x_R08_T1_A12  seq_R08_R10_t16  1
+    x_R08_T1_A12  seq_R08_R10_t17  1
+    x_R08_T1_A12  seq_R08_R10_t18  1
+    x_R08_T1_A12  seq_R08_R10_t19  1
+    x_R08_T1_A12  seq_R08_R10_t20  1
+    x_R08_T1_A12  seq_R08_R10_t21  1
+    x_R08_T1_A12  seq_R08_R10_t22  1
+    x_R08_T1_A12  seq_R08_R10_t23  1
+    x_R08_T1_A12  seq_R08_R10_t24  1
+    x_R08_T1_A12  seq_R09_R08_t13  -1
+    x_R08_T1_A12  seq_R09_R08_t14  -1
+    x_R08_T1_A12  seq_R09_R08_t15  -1
+    x_R08_T1_A12  seq_R09_R08_t16  -1
+    x_R08_T1_A12  seq_R09_R08_t17  -1
+    x_R08_T1_A12  seq_R09_R08_t18  -1
+    x_R08_T1_A12  seq_R09_R08_t19  -1
+    x_R08_T1_A12  seq_R09_R08_t20  -1
+    x_R08_T1_A12  seq_R09_R08_t21  -1
+    x_R08_T1_A12  seq_R09_R08_t22  -1
+    x_R08_T1_A12  seq_R09_R08_t23  -1
+    x_R08_T1_A12  seq_R09_R08_t24  -1
     x_R08_T1_A12  cap_T1_A7  1
     x_R08_T1_A12  cap_T1_A8  1
     x_R08_T1_A12  cap_T1_A9  1
     x_R08_T1_A12  cap_T1_A10  1
     x_R08_T1_A12  cap_T1_A11  1
     x_R08_T1_A12  cap_T1_A12  1
-    x_R08_T1_B12  Obj       6834.8248612891985
+    x_R08_T1_B12  Obj       6878.3248612891985
     x_R08_T1_B12  once_R08  1
     x_R08_T1_B12  slot_T1_B12  1
-    x_R08_T1_B12  seq_R01_R08_t10  -1
-    x_R08_T1_B12  seq_R01_R08_t11  -1
-    x_R08_T1_B12  seq_R01_R08_t12  -1
-    x_R08_T1_B12  seq_R01_R08_t13  -1
-    x_R08_T1_B12  seq_R01_R08_t14  -1
-    x_R08_T1_B12  seq_R01_R08_t15  -1
-    x_R08_T1_B12  seq_R01_R08_t16  -1
-    x_R08_T1_B12  seq_R01_R08_t17  -1
-    x_R08_T1_B12  seq_R01_R08_t18  -1
-    x_R08_T1_B12  seq_R01_R08_t19  -1
-    x_R08_T1_B12  seq_R01_R08_t20  -1
-    x_R08_T1_B12  seq_R01_R08_t21  -1
-    x_R08_T1_B12  seq_R01_R08_t22  -1
-    x_R08_T1_B12  seq_R01_R08_t23  -1
-    x_R08_T1_B12  seq_R01_R08_t24  -1
-    x_R08_T1_B12  seq_R08_R09_t11  1
-    x_R08_T1_B12  seq_R08_R09_t12  1
-    x_R08_T1_B12  seq_R08_R09_t13  1
-    x_R08_T1_B12  seq_R08_R09_t14  1
-    x_R08_T1_B12  seq_R08_R09_t15  1
-    x_R08_T1_B12  seq_R08_R09_t16  1
-    x_R08_T1_B12  seq_R08_R09_t17  1
-    x_R08_T1_B12  seq_R08_R09_t18  1
-    x_R08_T1_B12  seq_R08_R09_t19  1
-    x_R08_T1_B12  seq_R08_R09_t20  1
-    x_R08_T1_B12  seq_R08_R09_t21  1
-    x_R08_T1_B12  seq_R08_R09_t22  1
-    x_R08_T1_B12  seq_R08_R09_t23  1
-    x_R08_T1_B12  seq_R08_R09_t24  1
-    x_R08_T1_B12  seq_R08_R09_t25  1
-    x_R08_T1_B12  cap_T1_B5  1
-    x_R08_T1_B12  cap_T1_B6  1
+    x_R08_T1_B12  seq_R08_R10_t13  1
+    x_R08_T1_B12  seq_R08_R10_t14  1
+    x_R08_T1_B12  seq_R08_R10_t15  1
+    x_R08_T1_B12  seq_R08_R10_t16  1
+    x_R08_T1_B12  seq_R08_R10_t17  1
+    x_R08_T1_B12  seq_R08_R10_t18  1
+    x_R08_T1_B12  seq_R08_R10_t19  1
+    x_R08_T1_B12  seq_R08_R10_t20  1
+    x_R08_T1_B12  seq_R08_R10_t21  1
+    x_R08_T1_B12  seq_R08_R10_t22  1
+    x_R08_T1_B12  seq_R08_R10_t23  1
+    x_R08_T1_B12  seq_R08_R10_t24  1
+    x_R08_T1_B12  seq_R08_R10_t25  1
+    x_R08_T1_B12  seq_R09_R08_t13  -1
+    x_R08_T1_B12  seq_R09_R08_t14  -1
+    x_R08_T1_B12  seq_R09_R08_t15  -1
+    x_R08_T1_B12  seq_R09_R08_t16  -1
+    x_R08_T1_B12  seq_R09_R08_t17  -1
+    x_R08_T1_B12  seq_R09_R08_t18  -1
+    x_R08_T1_B12  seq_R09_R08_t19  -1
+    x_R08_T1_B12  seq_R09_R08_t20  -1
+    x_R08_T1_B12  seq_R09_R08_t21  -1
+    x_R08_T1_B12  seq_R09_R08_t22  -1
+    x_R08_T1_B12  seq_R09_R08_t23  -1
+    x_R08_T1_B12  seq_R09_R08_t24  -1
     x_R08_T1_B12  cap_T1_B7  1
     x_R08_T1_B12  cap_T1_B8  1
     x_R08_T1_B12  cap_T1_B9  1
     x_R08_T1_B12  cap_T1_B10  1
     x_R08_T1_B12  cap_T1_B11  1
     x_R08_T1_B12  cap_T1_B12  1
-    x_R09_T1_B4  Obj       433.97695006411141
-    x_R09_T1_B4  once_R09  1
-    x_R09_T1_B4  slot_T1_B4  1
-    x_R09_T1_A5  Obj       834.02994451567929
-    x_R09_T1_A5  once_R09  1
-    x_R09_T1_A5  slot_T1_A5  1
-    x_R09_T1_B5  Obj       1234.0829389672472
-    x_R09_T1_B5  once_R09  1
-    x_R09_T1_B5  slot_T1_B5  1
-    x_R09_T1_B5  seq_R08_R09_t11  -1
-    x_R09_T1_B5  cap_T1_B5  1
-    x_R09_T1_A6  Obj       1634.1359334188155
+    x_R08_T1_A13  Obj       7278.3778557407659
+    x_R08_T1_A13  once_R08  1
+    x_R08_T1_A13  slot_T1_A13  1
+    x_R08_T1_A13  seq_R08_R10_t13  1
+    x_R08_T1_A13  seq_R08_R10_t14  1
+    x_R08_T1_A13  seq_R08_R10_t15  1
+    x_R08_T1_A13  seq_R08_R10_t16  1
+    x_R08_T1_A13  seq_R08_R10_t17  1
+    x_R08_T1_A13  seq_R08_R10_t18  1
+    x_R08_T1_A13  seq_R08_R10_t19  1
+    x_R08_T1_A13  seq_R08_R10_t20  1
+    x_R08_T1_A13  seq_R08_R10_t21  1
+    x_R08_T1_A13  seq_R08_R10_t22  1
+    x_R08_T1_A13  seq_R08_R10_t23  1
+    x_R08_T1_A13  seq_R08_R10_t24  1
+    x_R08_T1_A13  seq_R08_R10_t25  1
+    x_R08_T1_A13  seq_R08_R10_t26  1
+    x_R08_T1_A13  seq_R09_R08_t13  -1
+    x_R08_T1_A13  seq_R09_R08_t14  -1
+    x_R08_T1_A13  seq_R09_R08_t15  -1
+    x_R08_T1_A13  seq_R09_R08_t16  -1
+    x_R08_T1_A13  seq_R09_R08_t17  -1
+    x_R08_T1_A13  seq_R09_R08_t18  -1
+    x_R08_T1_A13  seq_R09_R08_t19  -1
+    x_R08_T1_A13  seq_R09_R08_t20  -1
+    x_R08_T1_A13  seq_R09_R08_t21  -1
+    x_R08_T1_A13  seq_R09_R08_t22  -1
+    x_R08_T1_A13  seq_R09_R08_t23  -1
+    x_R08_T1_A13  seq_R09_R08_t24  -1
+    x_R08_T1_A13  cap_T1_A7  1
+    x_R08_T1_A13  cap_T1_A8  1
+    x_R08_T1_A13  cap_T1_A9  1
+    x_R08_T1_A13  cap_T1_A10  1
+    x_R08_T1_A13  cap_T1_A11  1
+    x_R08_T1_A13  cap_T1_A12  1
+    x_R08_T1_B13  Obj       7678.4308501923333
+    x_R08_T1_B13  once_R08  1
+    x_R08_T1_B13  slot_T1_B13  1
+    x_R08_T1_B13  seq_R08_R10_t13  1
+    x_R08_T1_B13  seq_R08_R10_t14  1
+    x_R08_T1_B13  seq_R08_R10_t15  1
+    x_R08_T1_B13  seq_R08_R10_t16  1
+    x_R08_T1_B13  seq_R08_R10_t17  1
+    x_R08_T1_B13  seq_R08_R10_t18  1
+    x_R08_T1_B13  seq_R08_R10_t19  1
+    x_R08_T1_B13  seq_R08_R10_t20  1
+    x_R08_T1_B13  seq_R08_R10_t21  1
+    x_R08_T1_B13  seq_R08_R10_t22  1
+    x_R08_T1_B13  seq_R08_R10_t23  1
+    x_R08_T1_B13  seq_R08_R10_t24  1
+    x_R08_T1_B13  seq_R08_R10_t25  1
+    x_R08_T1_B13  seq_R08_R10_t26  1
+    x_R08_T1_B13  seq_R08_R10_t27  1
+    x_R08_T1_B13  seq_R09_R08_t13  -1
+    x_R08_T1_B13  seq_R09_R08_t14  -1
+    x_R08_T1_B13  seq_R09_R08_t15  -1
+    x_R08_T1_B13  seq_R09_R08_t16  -1
+    x_R08_T1_B13  seq_R09_R08_t17  -1
+    x_R08_T1_B13  seq_R09_R08_t18  -1
+    x_R08_T1_B13  seq_R09_R08_t19  -1
+    x_R08_T1_B13  seq_R09_R08_t20  -1
+    x_R08_T1_B13  seq_R09_R08_t21  -1
+    x_R08_T1_B13  seq_R09_R08_t22  -1
+    x_R08_T1_B13  seq_R09_R08_t23  -1
+    x_R08_T1_B13  seq_R09_R08_t24  -1
+    x_R08_T1_B13  cap_T1_B7  1
+    x_R08_T1_B13  cap_T1_B8  1
+    x_R08_T1_B13  cap_T1_B9  1
+    x_R08_T1_B13  cap_T1_B10  1
+    x_R08_T1_B13  cap_T1_B11  1
+    x_R08_T1_B13  cap_T1_B12  1
+    x_R09_T1_A6  Obj       1677.6359334188155
     x_R09_T1_A6  once_R09  1
     x_R09_T1_A6  slot_T1_A6  1
-    x_R09_T1_A6  seq_R08_R09_t11  -1
-    x_R09_T1_A6  seq_R08_R09_t12  -1
-    x_R09_T1_A6  seq_R09_R11_t12  1
-    x_R09_T1_A6  cap_T1_A6  1
-    x_R09_T1_B6  Obj       2034.1889278703838
+    x_R09_T1_B6  Obj       2077.6889278703838
     x_R09_T1_B6  once_R09  1
     x_R09_T1_B6  slot_T1_B6  1
-    x_R09_T1_B6  seq_R08_R09_t11  -1
-    x_R09_T1_B6  seq_R08_R09_t12  -1
-    x_R09_T1_B6  seq_R08_R09_t13  -1
-    x_R09_T1_B6  seq_R09_R11_t12  1
-    x_R09_T1_B6  seq_R09_R11_t13  1
-    x_R09_T1_B6  cap_T1_B5  1
-    x_R09_T1_B6  cap_T1_B6  1
-    x_R09_T1_A7  Obj       2434.2419223219513
+    x_R09_T1_B6  seq_R09_R08_t13  1
+    x_R09_T1_B6  seq_R11_R09_t13  -1
+    x_R09_T1_A7  Obj       2477.7419223219513
     x_R09_T1_A7  once_R09  1
     x_R09_T1_A7  slot_T1_A7  1
-    x_R09_T1_A7  seq_R08_R09_t11  -1
-    x_R09_T1_A7  seq_R08_R09_t12  -1
-    x_R09_T1_A7  seq_R08_R09_t13  -1
-    x_R09_T1_A7  seq_R08_R09_t14  -1
-    x_R09_T1_A7  seq_R09_R11_t12  1
-    x_R09_T1_A7  seq_R09_R11_t13  1
-    x_R09_T1_A7  seq_R09_R11_t14  1
-    x_R09_T1_A7  cap_T1_A6  1
+    x_R09_T1_A7  seq_R09_R08_t13  1
+    x_R09_T1_A7  seq_R09_R08_t14  1
+    x_R09_T1_A7  seq_R11_R09_t13  -1
+    x_R09_T1_A7  seq_R11_R09_t14  -1
     x_R09_T1_A7  cap_T1_A7  1
-    x_R09_T1_B7  Obj       2834.2949167735196
+    x_R09_T1_B7  Obj       2877.7949167735196
     x_R09_T1_B7  once_R09  1
     x_R09_T1_B7  slot_T1_B7  1
-    x_R09_T1_B7  seq_R08_R09_t11  -1
-    x_R09_T1_B7  seq_R08_R09_t12  -1
-    x_R09_T1_B7  seq_R08_R09_t13  -1
-    x_R09_T1_B7  seq_R08_R09_t14  -1
-    x_R09_T1_B7  seq_R08_R09_t15  -1
-    x_R09_T1_B7  seq_R09_R11_t12  1
-    x_R09_T1_B7  seq_R09_R11_t13  1
-    x_R09_T1_B7  seq_R09_R11_t14  1
-    x_R09_T1_B7  seq_R09_R11_t15  1
-    x_R09_T1_B7  cap_T1_B5  1
-    x_R09_T1_B7  cap_T1_B6  1
+    x_R09_T1_B7  seq_R09_R08_t13  1
+    x_R09_T1_B7  seq_R09_R08_t14  1
+    x_R09_T1_B7  seq_R09_R08_t15  1
+    x_R09_T1_B7  seq_R11_R09_t13  -1
+    x_R09_T1_B7  seq_R11_R09_t14  -1
+    x_R09_T1_B7  seq_R11_R09_t15  -1
     x_R09_T1_B7  cap_T1_B7  1
-    x_R09_T1_A8  Obj       3234.347911225087
+    x_R09_T1_A8  Obj       3277.847911225087
     x_R09_T1_A8  once_R09  1
     x_R09_T1_A8  slot_T1_A8  1
-    x_R09_T1_A8  seq_R08_R09_t11  -1
-    x_R09_T1_A8  seq_R08_R09_t12  -1
-    x_R09_T1_A8  seq_R08_R09_t13  -1
-    x_R09_T1_A8  seq_R08_R09_t14  -1
-    x_R09_T1_A8  seq_R08_R09_t15  -1
-    x_R09_T1_A8  seq_R08_R09_t16  -1
-    x_R09_T1_A8  seq_R09_R11_t12  1
-    x_R09_T1_A8  seq_R09_R11_t13  1
-    x_R09_T1_A8  seq_R09_R11_t14  1
-    x_R09_T1_A8  seq_R09_R11_t15  1
-    x_R09_T1_A8  seq_R09_R11_t16  1
-    x_R09_T1_A8  cap_T1_A6  1
+    x_R09_T1_A8  seq_R09_R08_t13  1
+    x_R09_T1_A8  seq_R09_R08_t14  1
+    x_R09_T1_A8  seq_R09_R08_t15  1
+    x_R09_T1_A8  seq_R09_R08_t16  1
+    x_R09_T1_A8  seq_R11_R09_t13  -1
+    x_R09_T1_A8  seq_R11_R09_t14  -1
+    x_R09_T1_A8  seq_R11_R09_t15  -1
+    x_R09_T1_A8  seq_R11_R09_t16  -1
     x_R09_T1_A8  cap_T1_A7  1
     x_R09_T1_A8  cap_T1_A8  1
-    x_R09_T1_B8  Obj       3634.4009056766554
+    x_R09_T1_B8  Obj       3677.9009056766554
     x_R09_T1_B8  once_R09  1
     x_R09_T1_B8  slot_T1_B8  1
-    x_R09_T1_B8  seq_R08_R09_t11  -1
-    x_R09_T1_B8  seq_R08_R09_t12  -1
-    x_R09_T1_B8  seq_R08_R09_t13  -1
-    x_R09_T1_B8  seq_R08_R09_t14  -1
-    x_R09_T1_B8  seq_R08_R09_t15  -1
-    x_R09_T1_B8  seq_R08_R09_t16  -1
-    x_R09_T1_B8  seq_R08_R09_t17  -1
-    x_R09_T1_B8  seq_R09_R11_t12  1
-    x_R09_T1_B8  seq_R09_R11_t13  1
-    x_R09_T1_B8  seq_R09_R11_t14  1
-    x_R09_T1_B8  seq_R09_R11_t15  1
-    x_R09_T1_B8  seq_R09_R11_t16  1
-    x_R09_T1_B8  seq_R09_R11_t17  1
-    x_R09_T1_B8  cap_T1_B5  1
-    x_R09_T1_B8  cap_T1_B6  1
+    x_R09_T1_B8  seq_R09_R08_t13  1
+    x_R09_T1_B8  seq_R09_R08_t14  1
+    x_R09_T1_B8  seq_R09_R08_t15  1
+    x_R09_T1_B8  seq_R09_R08_t16  1
+    x_R09_T1_B8  seq_R09_R08_t17  1
+    x_R09_T1_B8  seq_R11_R09_t13  -1
+    x_R09_T1_B8  seq_R11_R09_t14  -1
+    x_R09_T1_B8  seq_R11_R09_t15  -1
+    x_R09_T1_B8  seq_R11_R09_t16  -1
+    x_R09_T1_B8  seq_R11_R09_t17  -1
     x_R09_T1_B8  cap_T1_B7  1
     x_R09_T1_B8  cap_T1_B8  1
-    x_R09_T1_A9  Obj       4034.4539001282228
+    x_R09_T1_A9  Obj       4077.9539001282228
     x_R09_T1_A9  once_R09  1
     x_R09_T1_A9  slot_T1_A9  1
-    x_R09_T1_A9  seq_R08_R09_t11  -1
-    x_R09_T1_A9  seq_R08_R09_t12  -1
-    x_R09_T1_A9  seq_R08_R09_t13  -1
-    x_R09_T1_A9  seq_R08_R09_t14  -1
-    x_R09_T1_A9  seq_R08_R09_t15  -1
-    x_R09_T1_A9  seq_R08_R09_t16  -1
-    x_R09_T1_A9  seq_R08_R09_t17  -1
-    x_R09_T1_A9  seq_R08_R09_t18  -1
-    x_R09_T1_A9  seq_R09_R11_t12  1
-    x_R09_T1_A9  seq_R09_R11_t13  1
-    x_R09_T1_A9  seq_R09_R11_t14  1
-    x_R09_T1_A9  seq_R09_R11_t15  1
-    x_R09_T1_A9  seq_R09_R11_t16  1
-    x_R09_T1_A9  seq_R09_R11_t17  1
-    x_R09_T1_A9  seq_R09_R11_t18  1
-    x_R09_T1_A9  cap_T1_A6  1
+    x_R09_T1_A9  seq_R09_R08_t13  1
+    x_R09_T1_A9  seq_R09_R08_t14  1
+    x_R09_T1_A9  seq_R09_R08_t15  1
+    x_R09_T1_A9  seq_R09_R08_t16  1
+    x_R09_T1_A9  seq_R09_R08_t17  1
+    x_R09_T1_A9  seq_R09_R08_t18  1
+    x_R09_T1_A9  seq_R11_R09_t13  -1
+    x_R09_T1_A9  seq_R11_R09_t14  -1
+    x_R09_T1_A9  seq_R11_R09_t15  -1
+    x_R09_T1_A9  seq_R11_R09_t16  -1
+    x_R09_T1_A9  seq_R11_R09_t17  -1
+    x_R09_T1_A9  seq_R11_R09_t18  -1
     x_R09_T1_A9  cap_T1_A7  1
     x_R09_T1_A9  cap_T1_A8  1
     x_R09_T1_A9  cap_T1_A9  1
-    x_R09_T1_B9  Obj       4434.5068945797912
+    x_R09_T1_B9  Obj       4478.0068945797912
     x_R09_T1_B9  once_R09  1
     x_R09_T1_B9  slot_T1_B9  1
-    x_R09_T1_B9  seq_R08_R09_t11  -1
-    x_R09_T1_B9  seq_R08_R09_t12  -1
-    x_R09_T1_B9  seq_R08_R09_t13  -1
-    x_R09_T1_B9  seq_R08_R09_t14  -1
-    x_R09_T1_B9  seq_R08_R09_t15  -1
-    x_R09_T1_B9  seq_R08_R09_t16  -1
-    x_R09_T1_B9  seq_R08_R09_t17  -1
-    x_R09_T1_B9  seq_R08_R09_t18  -1
-    x_R09_T1_B9  seq_R08_R09_t19  -1
-    x_R09_T1_B9  seq_R09_R11_t12  1
-    x_R09_T1_B9  seq_R09_R11_t13  1
-    x_R09_T1_B9  seq_R09_R11_t14  1
-    x_R09_T1_B9  seq_R09_R11_t15  1
-    x_R09_T1_B9  seq_R09_R11_t16  1
-    x_R09_T1_B9  seq_R09_R11_t17  1
-    x_R09_T1_B9  seq_R09_R11_t18  1
-    x_R09_T1_B9  seq_R09_R11_t19  1
-    x_R09_T1_B9  cap_T1_B5  1
-    x_R09_T1_B9  cap_T1_B6  1
+    x_R09_T1_B9  seq_R09_R08_t13  1
+    x_R09_T1_B9  seq_R09_R08_t14  1
+    x_R09_T1_B9  seq_R09_R08_t15  1
+    x_R09_T1_B9  seq_R09_R08_t16  1
+    x_R09_T1_B9  seq_R09_R08_t17  1
+    x_R09_T1_B9  seq_R09_R08_t18  1
+    x_R09_T1_B9  seq_R09_R08_t19  1
+    x_R09_T1_B9  seq_R11_R09_t13  -1
+    x_R09_T1_B9  seq_R11_R09_t14  -1
+    x_R09_T1_B9  seq_R11_R09_t15  -1
+    x_R09_T1_B9  seq_R11_R09_t16  -1
+    x_R09_T1_B9  seq_R11_R09_t17  -1
+    x_R09_T1_B9  seq_R11_R09_t18  -1
+    x_R09_T1_B9  seq_R11_R09_t19  -1
     x_R09_T1_B9  cap_T1_B7  1
     x_R09_T1_B9  cap_T1_B8  1
     x_R09_T1_B9  cap_T1_B9  1
-    x_R09_T1_A10  Obj       4834.5598890313586
+    x_R09_T1_A10  Obj       4878.0598890313586
     x_R09_T1_A10  once_R09  1
     x_R09_T1_A10  slot_T1_A10  1
-    x_R09_T1_A10  seq_R08_R09_t11  -1
-    x_R09_T1_A10  seq_R08_R09_t12  -1
-    x_R09_T1_A10  seq_R08_R09_t13  -1
-    x_R09_T1_A10  seq_R08_R09_t14  -1
-    x_R09_T1_A10  seq_R08_R09_t15  -1
-    x_R09_T1_A10  seq_R08_R09_t16  -1
-    x_R09_T1_A10  seq_R08_R09_t17  -1
-    x_R09_T1_A10  seq_R08_R09_t18  -1
-    x_R09_T1_A10  seq_R08_R09_t19  -1
-    x_R09_T1_A10  seq_R08_R09_t20  -1
-    x_R09_T1_A10  seq_R09_R11_t12  1
-    x_R09_T1_A10  seq_R09_R11_t13  1
-    x_R09_T1_A10  seq_R09_R11_t14  1
-    x_R09_T1_A10  seq_R09_R11_t15  1
-    x_R09_T1_A10  seq_R09_R11_t16  1
-    x_R09_T1_A10  seq_R09_R11_t17  1
-    x_R09_T1_A10  seq_R09_R11_t18  1
-    x_R09_T1_A10  seq_R09_R11_t19  1
-    x_R09_T1_A10  seq_R09_R11_t20  1
-    x_R09_T1_A10  cap_T1_A6  1
+    x_R09_T1_A10  seq_R09_R08_t13  1
+    x_R09_T1_A10  seq_R09_R08_t14  1
+    x_R09_T1_A10  seq_R09_R08_t15  1
+    x_R09_T1_A10  seq_R09_R08_t16  1
+    x_R09_T1_A10  seq_R09_R08_t17  1
+    x_R09_T1_A10  seq_R09_R08_t18  1
+    x_R09_T1_A10  seq_R09_R08_t19  1
+    x_R09_T1_A10  seq_R09_R08_t20  1
+    x_R09_T1_A10  seq_R11_R09_t13  -1
+    x_R09_T1_A10  seq_R11_R09_t14  -1
+    x_R09_T1_A10  seq_R11_R09_t15  -1
+    x_R09_T1_A10  seq_R11_R09_t16  -1
+    x_R09_T1_A10  seq_R11_R09_t17  -1
+    x_R09_T1_A10  seq_R11_R09_t18  -1
+    x_R09_T1_A10  seq_R11_R09_t19  -1
+    x_R09_T1_A10  seq_R11_R09_t20  -1
     x_R09_T1_A10  cap_T1_A7  1
     x_R09_T1_A10  cap_T1_A8  1
     x_R09_T1_A10  cap_T1_A9  1
     x_R09_T1_A10  cap_T1_A10  1
-    x_R09_T1_B10  Obj       5234.6128834829269
+    x_R09_T1_B10  Obj       5278.1128834829269
     x_R09_T1_B10  once_R09  1
     x_R09_T1_B10  slot_T1_B10  1
-    x_R09_T1_B10  seq_R08_R09_t11  -1
-    x_R09_T1_B10  seq_R08_R09_t12  -1
-    x_R09_T1_B10  seq_R08_R09_t13  -1
-    x_R09_T1_B10  seq_R08_R09_t14  -1
-    x_R09_T1_B10  seq_R08_R09_t15  -1
-    x_R09_T1_B10  seq_R08_R09_t16  -1
-    x_R09_T1_B10  seq_R08_R09_t17  -1
-    x_R09_T1_B10  seq_R08_R09_t18  -1
-    x_R09_T1_B10  seq_R08_R09_t19  -1
-    x_R09_T1_B10  seq_R08_R09_t20  -1
-    x_R09_T1_B10  seq_R08_R09_t21  -1
-    x_R09_T1_B10  seq_R09_R11_t12  1
-    x_R09_T1_B10  seq_R09_R11_t13  1
-    x_R09_T1_B10  seq_R09_R11_t14  1
-    x_R09_T1_B10  seq_R09_R11_t15  1
-    x_R09_T1_B10  seq_R09_R11_t16  1
-    x_R09_T1_B10  seq_R09_R11_t17  1
-    x_R09_T1_B10  seq_R09_R11_t18  1
-    x_R09_T1_B10  seq_R09_R11_t19  1
-    x_R09_T1_B10  seq_R09_R11_t20  1
-    x_R09_T1_B10  seq_R09_R11_t21  1
-    x_R09_T1_B10  cap_T1_B5  1
-    x_R09_T1_B10  cap_T1_B6  1
+    x_R09_T1_B10  seq_R09_R08_t13  1
+    x_R09_T1_B10  seq_R09_R08_t14  1
+    x_R09_T1_B10  seq_R09_R08_t15  1
+    x_R09_T1_B10  seq_R09_R08_t16  1
+    x_R09_T1_B10  seq_R09_R08_t17  1
+    x_R09_T1_B10  seq_R09_R08_t18  1
+    x_R09_T1_B10  seq_R09_R08_t19  1
+    x_R09_T1_B10  seq_R09_R08_t20  1
+    x_R09_T1_B10  seq_R09_R08_t21  1
+    x_R09_T1_B10  seq_R11_R09_t13  -1
+    x_R09_T1_B10  seq_R11_R09_t14  -1
+    x_R09_T1_B10  seq_R11_R09_t15  -1
+    x_R09_T1_B10  seq_R11_R09_t16  -1
+    x_R09_T1_B10  seq_R11_R09_t17  -1
+    x_R09_T1_B10  seq_R11_R09_t18  -1
+    x_R09_T1_B10  seq_R11_R09_t19  -1
+    x_R09_T1_B10  seq_R11_R09_t20  -1
+    x_R09_T1_B10  seq_R11_R09_t21  -1
     x_R09_T1_B10  cap_T1_B7  1
     x_R09_T1_B10  cap_T1_B8  1
     x_R09_T1_B10  cap_T1_B9  1
     x_R09_T1_B10  cap_T1_B10  1
-    x_R09_T1_A11  Obj       5634.6658779344943
+    x_R09_T1_A11  Obj       5678.1658779344943
     x_R09_T1_A11  once_R09  1
     x_R09_T1_A11  slot_T1_A11  1
-    x_R09_T1_A11  seq_R08_R09_t11  -1
-    x_R09_T1_A11  seq_R08_R09_t12  -1
-    x_R09_T1_A11  seq_R08_R09_t13  -1
-    x_R09_T1_A11  seq_R08_R09_t14  -1
-    x_R09_T1_A11  seq_R08_R09_t15  -1
-    x_R09_T1_A11  seq_R08_R09_t16  -1
-    x_R09_T1_A11  seq_R08_R09_t17  -1
-    x_R09_T1_A11  seq_R08_R09_t18  -1
-    x_R09_T1_A11  seq_R08_R09_t19  -1
-    x_R09_T1_A11  seq_R08_R09_t20  -1
-    x_R09_T1_A11  seq_R08_R09_t21  -1
-    x_R09_T1_A11  seq_R08_R09_t22  -1
-    x_R09_T1_A11  seq_R09_R11_t12  1
-    x_R09_T1_A11  seq_R09_R11_t13  1
-    x_R09_T1_A11  seq_R09_R11_t14  1
-    x_R09_T1_A11  seq_R09_R11_t15  1
-    x_R09_T1_A11  seq_R09_R11_t16  1
-    x_R09_T1_A11  seq_R09_R11_t17  1
-    x_R09_T1_A11  seq_R09_R11_t18  1
-    x_R09_T1_A11  seq_R09_R11_t19  1
-    x_R09_T1_A11  seq_R09_R11_t20  1
-    x_R09_T1_A11  seq_R09_R11_t21  1
-    x_R09_T1_A11  seq_R09_R11_t22  1
-    x_R09_T1_A11  cap_T1_A6  1
+    x_R09_T1_A11  seq_R09_R08_t13  1
+    x_R09_T1_A11  seq_R09_R08_t14  1
+    x_R09_T1_A11  seq_R09_R08_t15  1
+    x_R09_T1_A11  seq_R09_R08_t16  1
+    x_R09_T1_A11  seq_R09_R08_t17  1
+    x_R09_T1_A11  seq_R09_R08_t18  1
+    x_R09_T1_A11  seq_R09_R08_t19  1
+    x_R09_T1_A11  seq_R09_R08_t20  1
+    x_R09_T1_A11  seq_R09_R08_t21  1
+    x_R09_T1_A11  seq_R09_R08_t22  1
+    x_R09_T1_A11  seq_R11_R09_t13  -1
+    x_R09_T1_A11  seq_R11_R09_t14  -1
+    x_R09_T1_A11  seq_R11_R09_t15  -1
+    x_R09_T1_A11  seq_R11_R09_t16  -1
+    x_R09_T1_A11  seq_R11_R09_t17  -1
+    x_R09_T1_A11  seq_R11_R09_t18  -1
+    x_R09_T1_A11  seq_R11_R09_t19  -1
+    x_R09_T1_A11  seq_R11_R09_t20  -1
+    x_R09_T1_A11  seq_R11_R09_t21  -1
+    x_R09_T1_A11  seq_R11_R09_t22  -1
     x_R09_T1_A11  cap_T1_A7  1
     x_R09_T1_A11  cap_T1_A8  1
     x_R09_T1_A11  cap_T1_A9  1
     x_R09_T1_A11  cap_T1_A10  1
     x_R09_T1_A11  cap_T1_A11  1
-    x_R09_T1_B11  Obj       6034.7188723860618
+    x_R09_T1_B11  Obj       6078.2188723860618
     x_R09_T1_B11  once_R09  1
     x_R09_T1_B11  slot_T1_B11  1
-    x_R09_T1_B11  seq_R08_R09_t11  -1
-    x_R09_T1_B11  seq_R08_R09_t12  -1
-    x_R09_T1_B11  seq_R08_R09_t13  -1
-    x_R09_T1_B11  seq_R08_R09_t14  -1
-    x_R09_T1_B11  seq_R08_R09_t15  -1
-    x_R09_T1_B11  seq_R08_R09_t16  -1
-    x_R09_T1_B11  seq_R08_R09_t17  -1
-    x_R09_T1_B11  seq_R08_R09_t18  -1
-    x_R09_T1_B11  seq_R08_R09_t19  -1
-    x_R09_T1_B11  seq_R08_R09_t20  -1
-    x_R09_T1_B11  seq_R08_R09_t21  -1
-    x_R09_T1_B11  seq_R08_R09_t22  -1
-    x_R09_T1_B11  seq_R08_R09_t23  -1
-    x_R09_T1_B11  seq_R09_R11_t12  1
-    x_R09_T1_B11  seq_R09_R11_t13  1
-    x_R09_T1_B11  seq_R09_R11_t14  1
-    x_R09_T1_B11  seq_R09_R11_t15  1
-    x_R09_T1_B11  seq_R09_R11_t16  1
-    x_R09_T1_B11  seq_R09_R11_t17  1
-    x_R09_T1_B11  seq_R09_R11_t18  1
-    x_R09_T1_B11  seq_R09_R11_t19  1
-    x_R09_T1_B11  seq_R09_R11_t20  1
-    x_R09_T1_B11  seq_R09_R11_t21  1
-    x_R09_T1_B11  seq_R09_R11_t22  1
-    x_R09_T1_B11  seq_R09_R11_t23  1
-    x_R09_T1_B11  cap_T1_B5  1
-    x_R09_T1_B11  cap_T1_B6  1
+    x_R09_T1_B11  seq_R09_R08_t13  1
+    x_R09_T1_B11  seq_R09_R08_t14  1
+    x_R09_T1_B11  seq_R09_R08_t15  1
+    x_R09_T1_B11  seq_R09_R08_t16  1
+    x_R09_T1_B11  seq_R09_R08_t17  1
+    x_R09_T1_B11  seq_R09_R08_t18  1
+    x_R09_T1_B11  seq_R09_R08_t19  1
+    x_R09_T1_B11  seq_R09_R08_t20  1
+    x_R09_T1_B11  seq_R09_R08_t21  1
+    x_R09_T1_B11  seq_R09_R08_t22  1
+    x_R09_T1_B11  seq_R09_R08_t23  1
+    x_R09_T1_B11  seq_R11_R09_t13  -1
+    x_R09_T1_B11  seq_R11_R09_t14  -1
+    x_R09_T1_B11  seq_R11_R09_t15  -1
+    x_R09_T1_B11  seq_R11_R09_t16  -1
+    x_R09_T1_B11  seq_R11_R09_t17  -1
+    x_R09_T1_B11  seq_R11_R09_t18  -1
+    x_R09_T1_B11  seq_R11_R09_t19  -1
+    x_R09_T1_B11  seq_R11_R09_t20  -1
+    x_R09_T1_B11  seq_R11_R09_t21  -1
+    x_R09_T1_B11  seq_R11_R09_t22  -1
+    x_R09_T1_B11  seq_R11_R09_t23  -1
     x_R09_T1_B11  cap_T1_B7  1
     x_R09_T1_B11  cap_T1_B8  1
     x_R09_T1_B11  cap_T1_B9  1
     x_R09_T1_B11  cap_T1_B10  1
     x_R09_T1_B11  cap_T1_B11  1
-    x_R09_T1_A12  Obj       6434.771866837631
+    x_R09_T1_A12  Obj       6478.271866837631
     x_R09_T1_A12  once_R09  1
     x_R09_T1_A12  slot_T1_A12  1
-    x_R09_T1_A12  seq_R08_R09_t11  -1
-    x_R09_T1_A12  seq_R08_R09_t12  -1
-    x_R09_T1_A12  seq_R08_R09_t13  -1
-    x_R09_T1_A12  seq_R08_R09_t14  -1
-    x_R09_T1_A12  seq_R08_R09_t15  -1
-    x_R09_T1_A12  seq_R08_R09_t16  -1
-    x_R09_T1_A12  seq_R08_R09_t17  -1
-    x_R09_T1_A12  seq_R08_R09_t18  -1
-    x_R09_T1_A12  seq_R08_R09_t19  -1
-    x_R09_T1_A12  seq_R08_R09_t20  -1
-    x_R09_T1_A12  seq_R08_R09_t21  -1
-    x_R09_T1_A12  seq_R08_R09_t22  -1
-    x_R09_T1_A12  seq_R08_R09_t23  -1
-    x_R09_T1_A12  seq_R08_R09_t24  -1
-    x_R09_T1_A12  seq_R09_R11_t12  1
-    x_R09_T1_A12  seq_R09_R11_t13  1
-    x_R09_T1_A12  seq_R09_R11_t14  1
-    x_R09_T1_A12  seq_R09_R11_t15  1
-    x_R09_T1_A12  seq_R09_R11_t16  1
-    x_R09_T1_A12  seq_R09_R11_t17  1
-    x_R09_T1_A12  seq_R09_R11_t18  1
-    x_R09_T1_A12  seq_R09_R11_t19  1
-    x_R09_T1_A12  seq_R09_R11_t20  1
-    x_R09_T1_A12  seq_R09_R11_t21  1
-    x_R09_T1_A12  seq_R09_R11_t22  1
-    x_R09_T1_A12  seq_R09_R11_t23  1
-    x_R09_T1_A12  seq_R09_R11_t24  1
-    x_R09_T1_A12  cap_T1_A6  1
+    x_R09_T1_A12  seq_R09_R08_t13  1
+    x_R09_T1_A12  seq_R09_R08_t14  1
+    x_R09_T1_A12  seq_R09_R08_t15  1
+    x_R09_T1_A12  seq_R09_R08_t16  1
+    x_R09_T1_A12  seq_R09_R08_t17  1
+    x_R09_T1_A12  seq_R09_R08_t18  1
+    x_R09_T1_A12  seq_R09_R08_t19  1
+    x_R09_T1_A12  seq_R09_R08_t20  1
+    x_R09_T1_A12  seq_R09_R08_t21  1
+    x_R09_T1_A12  seq_R09_R08_t22  1
+    x_R09_T1_A12  seq_R09_R08_t23  1
+    x_R09_T1_A12  seq_R09_R08_t24  1
+    x_R09_T1_A12  seq_R11_R09_t13  -1
+    x_R09_T1_A12  seq_R11_R09_t14  -1
+    x_R09_T1_A12  seq_R11_R09_t15  -1
+    x_R09_T1_A12  seq_R11_R09_t16  -1
+    x_R09_T1_A12  seq_R11_R09_t17  -1
+    x_R09_T1_A12  seq_R11_R09_t18  -1
+    x_R09_T1_A12  seq_R11_R09_t19  -1
+    x_R09_T1_A12  seq_R11_R09_t20  -1
+    x_R09_T1_A12  seq_R11_R09_t21  -1
+    x_R09_T1_A12  seq_R11_R09_t22  -1
+    x_R09_T1_A12  seq_R11_R09_t23  -1
+    x_R09_T1_A12  seq_R11_R09_t24  -1
     x_R09_T1_A12  cap_T1_A7  1
     x_R09_T1_A12  cap_T1_A8  1
     x_R09_T1_A12  cap_T1_A9  1
     x_R09_T1_A12  cap_T1_A10  1
     x_R09_T1_A12  cap_T1_A11  1
     x_R09_T1_A12  cap_T1_A12  1
-    x_R09_T1_B12  Obj       6834.8248612891985
-    x_R09_T1_B12  once_R09  1
-    x_R09_T1_B12  slot_T1_B12  1
-    x_R09_T1_B12  seq_R08_R09_t11  -1
-    x_R09_T1_B12  seq_R08_R09_t12  -1
-    x_R09_T1_B12  seq_R08_R09_t13  -1
-    x_R09_T1_B12  seq_R08_R09_t14  -1
-    x_R09_T1_B12  seq_R08_R09_t15  -1
-    x_R09_T1_B12  seq_R08_R09_t16  -1
-    x_R09_T1_B12  seq_R08_R09_t17  -1
-    x_R09_T1_B12  seq_R08_R09_t18  -1
-    x_R09_T1_B12  seq_R08_R09_t19  -1
-    x_R09_T1_B12  seq_R08_R09_t20  -1
-    x_R09_T1_B12  seq_R08_R09_t21  -1
-    x_R09_T1_B12  seq_R08_R09_t22  -1
-    x_R09_T1_B12  seq_R08_R09_t23  -1
-    x_R09_T1_B12  seq_R08_R09_t24  -1
-    x_R09_T1_B12  seq_R08_R09_t25  -1
-    x_R09_T1_B12  seq_R09_R11_t12  1
-    x_R09_T1_B12  seq_R09_R11_t13  1
-    x_R09_T1_B12  seq_R09_R11_t14  1
-    x_R09_T1_B12  seq_R09_R11_t15  1
-    x_R09_T1_B12  seq_R09_R11_t16  1
-    x_R09_T1_B12  seq_R09_R11_t17  1
-    x_R09_T1_B12  seq_R09_R11_t18  1
-    x_R09_T1_B12  seq_R09_R11_t19  1
-    x_R09_T1_B12  seq_R09_R11_t20  1
-    x_R09_T1_B12  seq_R09_R11_t21  1
-    x_R09_T1_B12  seq_R09_R11_t22  1
-    x_R09_T1_B12  seq_R09_R11_t23  1
-    x_R09_T1_B12  seq_R09_R11_t24  1
-    x_R09_T1_B12  seq_R09_R11_t25  1
-    x_R09_T1_B12  cap_T1_B5  1
-    x_R09_T1_B12  cap_T1_B6  1
-    x_R09_T1_B12  cap_T1_B7  1
-    x_R09_T1_B12  cap_T1_B8  1
-    x_R09_T1_B12  cap_T1_B9  1
-    x_R09_T1_B12  cap_T1_B10  1
-    x_R09_T1_B12  cap_T1_B11  1
-    x_R09_T1_B12  cap_T1_B12  1
-    x_R09_T1_A13  Obj       7234.8778557407659
-    x_R09_T1_A13  once_R09  1
-    x_R09_T1_A13  slot_T1_A13  1
-    x_R09_T1_A13  seq_R08_R09_t11  -1
-    x_R09_T1_A13  seq_R08_R09_t12  -1
-    x_R09_T1_A13  seq_R08_R09_t13  -1
-    x_R09_T1_A13  seq_R08_R09_t14  -1
-    x_R09_T1_A13  seq_R08_R09_t15  -1
-    x_R09_T1_A13  seq_R08_R09_t16  -1
-    x_R09_T1_A13  seq_R08_R09_t17  -1
-    x_R09_T1_A13  seq_R08_R09_t18  -1
-    x_R09_T1_A13  seq_R08_R09_t19  -1
-    x_R09_T1_A13  seq_R08_R09_t20  -1
-    x_R09_T1_A13  seq_R08_R09_t21  -1
-    x_R09_T1_A13  seq_R08_R09_t22  -1
-    x_R09_T1_A13  seq_R08_R09_t23  -1
-    x_R09_T1_A13  seq_R08_R09_t24  -1
-    x_R09_T1_A13  seq_R08_R09_t25  -1
-    x_R09_T1_A13  seq_R09_R11_t12  1
-    x_R09_T1_A13  seq_R09_R11_t13  1
-    x_R09_T1_A13  seq_R09_R11_t14  1
-    x_R09_T1_A13  seq_R09_R11_t15  1
-    x_R09_T1_A13  seq_R09_R11_t16  1
-    x_R09_T1_A13  seq_R09_R11_t17  1
-    x_R09_T1_A13  seq_R09_R11_t18  1
-    x_R09_T1_A13  seq_R09_R11_t19  1
-    x_R09_T1_A13  seq_R09_R11_t20  1
-    x_R09_T1_A13  seq_R09_R11_t21  1
-    x_R09_T1_A13  seq_R09_R11_t22  1
-    x_R09_T1_A13  seq_R09_R11_t23  1
-    x_R09_T1_A13  seq_R09_R11_t24  1
-    x_R09_T1_A13  seq_R09_R11_t25  1
-    x_R09_T1_A13  seq_R09_R11_t26  1
-    x_R09_T1_A13  cap_T1_A6  1
-    x_R09_T1_A13  cap_T1_A7  1
-    x_R09_T1_A13  cap_T1_A8  1
-    x_R09_T1_A13  cap_T1_A9  1
-    x_R09_T1_A13  cap_T1_A10  1
-    x_R09_T1_A13  cap_T1_A11  1
-    x_R09_T1_A13  cap_T1_A12  1
-    x_R09_T1_A13  cap_T1_A13  1
-    x_R10_T1_B5  Obj       1191.6829389672471
-    x_R10_T1_B5  once_R10  1
-    x_R10_T1_B5  slot_T1_B5  1
-    x_R10_T1_B5  cap_T1_B5  1
-    x_R10_T1_A6  Obj       1591.7359334188154
+    x_R10_T1_A6  Obj       1677.6359334188155
     x_R10_T1_A6  once_R10  1
     x_R10_T1_A6  slot_T1_A6  1
-    x_R10_T1_A6  seq_R10_R12_t12  1
-    x_R10_T1_A6  seq_R11_R10_t12  -1
-    x_R10_T1_A6  cap_T1_A6  1
-    x_R10_T1_B6  Obj       1991.7889278703838
+    x_R10_T1_B6  Obj       2077.6889278703838
     x_R10_T1_B6  once_R10  1
     x_R10_T1_B6  slot_T1_B6  1
-    x_R10_T1_B6  seq_R10_R12_t12  1
-    x_R10_T1_B6  seq_R10_R12_t13  1
-    x_R10_T1_B6  seq_R11_R10_t12  -1
-    x_R10_T1_B6  seq_R11_R10_t13  -1
-    x_R10_T1_B6  cap_T1_B5  1
-    x_R10_T1_B6  cap_T1_B6  1
-    x_R10_T1_A7  Obj       2391.8419223219512
+    x_R10_T1_B6  seq_R08_R10_t13  -1
+    x_R10_T1_A7  Obj       2477.7419223219513
     x_R10_T1_A7  once_R10  1
     x_R10_T1_A7  slot_T1_A7  1
-    x_R10_T1_A7  seq_R10_R12_t12  1
-    x_R10_T1_A7  seq_R10_R12_t13  1
-    x_R10_T1_A7  seq_R10_R12_t14  1
-    x_R10_T1_A7  seq_R11_R10_t12  -1
-    x_R10_T1_A7  seq_R11_R10_t13  -1
-    x_R10_T1_A7  seq_R11_R10_t14  -1
-    x_R10_T1_A7  cap_T1_A6  1
+    x_R10_T1_A7  seq_R08_R10_t13  -1
+    x_R10_T1_A7  seq_R08_R10_t14  -1
     x_R10_T1_A7  cap_T1_A7  1
-    x_R10_T1_B7  Obj       2791.8949167735195
+    x_R10_T1_B7  Obj       2877.7949167735196
     x_R10_T1_B7  once_R10  1
     x_R10_T1_B7  slot_T1_B7  1
-    x_R10_T1_B7  seq_R10_R12_t12  1
-    x_R10_T1_B7  seq_R10_R12_t13  1
-    x_R10_T1_B7  seq_R10_R12_t14  1
-    x_R10_T1_B7  seq_R10_R12_t15  1
-    x_R10_T1_B7  seq_R11_R10_t12  -1
-    x_R10_T1_B7  seq_R11_R10_t13  -1
-    x_R10_T1_B7  seq_R11_R10_t14  -1
-    x_R10_T1_B7  seq_R11_R10_t15  -1
-    x_R10_T1_B7  cap_T1_B5  1
-    x_R10_T1_B7  cap_T1_B6  1
+    x_R10_T1_B7  seq_R08_R10_t13  -1
+    x_R10_T1_B7  seq_R08_R10_t14  -1
+    x_R10_T1_B7  seq_R08_R10_t15  -1
     x_R10_T1_B7  cap_T1_B7  1
-    x_R10_T1_A8  Obj       3191.947911225087
+    x_R10_T1_A8  Obj       3277.847911225087
     x_R10_T1_A8  once_R10  1
     x_R10_T1_A8  slot_T1_A8  1
-    x_R10_T1_A8  seq_R10_R12_t12  1
-    x_R10_T1_A8  seq_R10_R12_t13  1
-    x_R10_T1_A8  seq_R10_R12_t14  1
-    x_R10_T1_A8  seq_R10_R12_t15  1
-    x_R10_T1_A8  seq_R10_R12_t16  1
-    x_R10_T1_A8  seq_R11_R10_t12  -1
-    x_R10_T1_A8  seq_R11_R10_t13  -1
-    x_R10_T1_A8  seq_R11_R10_t14  -1
-    x_R10_T1_A8  seq_R11_R10_t15  -1
-    x_R10_T1_A8  seq_R11_R10_t16  -1
-    x_R10_T1_A8  cap_T1_A6  1
+    x_R10_T1_A8  seq_R08_R10_t13  -1
+    x_R10_T1_A8  seq_R08_R10_t14  -1
+    x_R10_T1_A8  seq_R08_R10_t15  -1
+    x_R10_T1_A8  seq_R08_R10_t16  -1
     x_R10_T1_A8  cap_T1_A7  1
     x_R10_T1_A8  cap_T1_A8  1
-    x_R10_T1_B8  Obj       3592.0009056766553
+    x_R10_T1_B8  Obj       3677.9009056766554
     x_R10_T1_B8  once_R10  1
     x_R10_T1_B8  slot_T1_B8  1
-    x_R10_T1_B8  seq_R10_R12_t12  1
-    x_R10_T1_B8  seq_R10_R12_t13  1
-    x_R10_T1_B8  seq_R10_R12_t14  1
-    x_R10_T1_B8  seq_R10_R12_t15  1
-    x_R10_T1_B8  seq_R10_R12_t16  1
-    x_R10_T1_B8  seq_R10_R12_t17  1
-    x_R10_T1_B8  seq_R11_R10_t12  -1
-    x_R10_T1_B8  seq_R11_R10_t13  -1
-    x_R10_T1_B8  seq_R11_R10_t14  -1
-    x_R10_T1_B8  seq_R11_R10_t15  -1
-    x_R10_T1_B8  seq_R11_R10_t16  -1
-    x_R10_T1_B8  seq_R11_R10_t17  -1
-    x_R10_T1_B8  cap_T1_B5  1
-    x_R10_T1_B8  cap_T1_B6  1
+    x_R10_T1_B8  seq_R08_R10_t13  -1
+    x_R10_T1_B8  seq_R08_R10_t14  -1
+    x_R10_T1_B8  seq_R08_R10_t15  -1
+    x_R10_T1_B8  seq_R08_R10_t16  -1
+    x_R10_T1_B8  seq_R08_R10_t17  -1
     x_R10_T1_B8  cap_T1_B7  1
     x_R10_T1_B8  cap_T1_B8  1
-    x_R10_T1_A9  Obj       3992.0539001282227
+    x_R10_T1_A9  Obj       4077.9539001282228
     x_R10_T1_A9  once_R10  1
     x_R10_T1_A9  slot_T1_A9  1
-    x_R10_T1_A9  seq_R10_R12_t12  1
-    x_R10_T1_A9  seq_R10_R12_t13  1
-    x_R10_T1_A9  seq_R10_R12_t14  1
-    x_R10_T1_A9  seq_R10_R12_t15  1
-    x_R10_T1_A9  seq_R10_R12_t16  1
-    x_R10_T1_A9  seq_R10_R12_t17  1
-    x_R10_T1_A9  seq_R10_R12_t18  1
-    x_R10_T1_A9  seq_R11_R10_t12  -1
-    x_R10_T1_A9  seq_R11_R10_t13  -1
-    x_R10_T1_A9  seq_R11_R10_t14  -1
-    x_R10_T1_A9  seq_R11_R10_t15  -1
-    x_R10_T1_A9  seq_R11_R10_t16  -1
-    x_R10_T1_A9  seq_R11_R10_t17  -1
-    x_R10_T1_A9  seq_R11_R10_t18  -1
-    x_R10_T1_A9  cap_T1_A6  1
+    x_R10_T1_A9  seq_R08_R10_t13  -1
+    x_R10_T1_A9  seq_R08_R10_t14  -1
+    x_R10_T1_A9  seq_R08_R10_t15  -1
+    x_R10_T1_A9  seq_R08_R10_t16  -1
+    x_R10_T1_A9  seq_R08_R10_t17  -1
+    x_R10_T1_A9  seq_R08_R10_t18  -1
     x_R10_T1_A9  cap_T1_A7  1
     x_R10_T1_A9  cap_T1_A8  1
     x_R10_T1_A9  cap_T1_A9  1
-    x_R10_T1_B9  Obj       4392.1068945797906
+    x_R10_T1_B9  Obj       4478.0068945797912
     x_R10_T1_B9  once_R10  1
     x_R10_T1_B9  slot_T1_B9  1
-    x_R10_T1_B9  seq_R10_R12_t12  1
-    x_R10_T1_B9  seq_R10_R12_t13  1
-    x_R10_T1_B9  seq_R10_R12_t14  1
-    x_R10_T1_B9  seq_R10_R12_t15  1
-    x_R10_T1_B9  seq_R10_R12_t16  1
-    x_R10_T1_B9  seq_R10_R12_t17  1
-    x_R10_T1_B9  seq_R10_R12_t18  1
-    x_R10_T1_B9  seq_R10_R12_t19  1
-    x_R10_T1_B9  seq_R11_R10_t12  -1
-    x_R10_T1_B9  seq_R11_R10_t13  -1
-    x_R10_T1_B9  seq_R11_R10_t14  -1
-    x_R10_T1_B9  seq_R11_R10_t15  -1
-    x_R10_T1_B9  seq_R11_R10_t16  -1
-    x_R10_T1_B9  seq_R11_R10_t17  -1
-    x_R10_T1_B9  seq_R11_R10_t18  -1
-    x_R10_T1_B9  seq_R11_R10_t19  -1
-    x_R10_T1_B9  cap_T1_B5  1
-    x_R10_T1_B9  cap_T1_B6  1
+    x_R10_T1_B9  seq_R08_R10_t13  -1
+    x_R10_T1_B9  seq_R08_R10_t14  -1
+    x_R10_T1_B9  seq_R08_R10_t15  -1
+    x_R10_T1_B9  seq_R08_R10_t16  -1
+    x_R10_T1_B9  seq_R08_R10_t17  -1
+    x_R10_T1_B9  seq_R08_R10_t18  -1
+    x_R10_T1_B9  seq_R08_R10_t19  -1
     x_R10_T1_B9  cap_T1_B7  1
     x_R10_T1_B9  cap_T1_B8  1
     x_R10_T1_B9  cap_T1_B9  1
-    x_R10_T1_A10  Obj       4792.159889031358
+    x_R10_T1_A10  Obj       4878.0598890313586
     x_R10_T1_A10  once_R10  1
     x_R10_T1_A10  slot_T1_A10  1
-    x_R10_T1_A10  seq_R10_R12_t12  1
-    x_R10_T1_A10  seq_R10_R12_t13  1
-    x_R10_T1_A10  seq_R10_R12_t14  1
-    x_R10_T1_A10  seq_R10_R12_t15  1
-    x_R10_T1_A10  seq_R10_R12_t16  1
-    x_R10_T1_A10  seq_R10_R12_t17  1
-    x_R10_T1_A10  seq_R10_R12_t18  1
-    x_R10_T1_A10  seq_R10_R12_t19  1
-    x_R10_T1_A10  seq_R10_R12_t20  1
-    x_R10_T1_A10  seq_R11_R10_t12  -1
-    x_R10_T1_A10  seq_R11_R10_t13  -1
-    x_R10_T1_A10  seq_R11_R10_t14  -1
-    x_R10_T1_A10  seq_R11_R10_t15  -1
-    x_R10_T1_A10  seq_R11_R10_t16  -1
-    x_R10_T1_A10  seq_R11_R10_t17  -1
-    x_R10_T1_A10  seq_R11_R10_t18  -1
-    x_R10_T1_A10  seq_R11_R10_t19  -1
-    x_R10_T1_A10  seq_R11_R10_t20  -1
-    x_R10_T1_A10  cap_T1_A6  1
+    x_R10_T1_A10  seq_R08_R10_t13  -1
+    x_R10_T1_A10  seq_R08_R10_t14  -1
+    x_R10_T1_A10  seq_R08_R10_t15  -1
+    x_R10_T1_A10  seq_R08_R10_t16  -1
+    x_R10_T1_A10  seq_R08_R10_t17  -1
+    x_R10_T1_A10  seq_R08_R10_t18  -1
+    x_R10_T1_A10  seq_R08_R10_t19  -1
+    x_R10_T1_A10  seq_R08_R10_t20  -1
     x_R10_T1_A10  cap_T1_A7  1
     x_R10_T1_A10  cap_T1_A8  1
     x_R10_T1_A10  cap_T1_A9  1
     x_R10_T1_A10  cap_T1_A10  1
-    x_R10_T1_B10  Obj       5192.2128834829273
+    x_R10_T1_B10  Obj       5278.1128834829269
     x_R10_T1_B10  once_R10  1
     x_R10_T1_B10  slot_T1_B10  1
-    x_R10_T1_B10  seq_R10_R12_t12  1
-    x_R10_T1_B10  seq_R10_R12_t13  1
-    x_R10_T1_B10  seq_R10_R12_t14  1
-    x_R10_T1_B10  seq_R10_R12_t15  1
-    x_R10_T1_B10  seq_R10_R12_t16  1
-    x_R10_T1_B10  seq_R10_R12_t17  1
-    x_R10_T1_B10  seq_R10_R12_t18  1
-    x_R10_T1_B10  seq_R10_R12_t19  1
-    x_R10_T1_B10  seq_R10_R12_t20  1
-    x_R10_T1_B10  seq_R10_R12_t21  1
-    x_R10_T1_B10  seq_R11_R10_t12  -1
-    x_R10_T1_B10  seq_R11_R10_t13  -1
-    x_R10_T1_B10  seq_R11_R10_t14  -1
-    x_R10_T1_B10  seq_R11_R10_t15  -1
-    x_R10_T1_B10  seq_R11_R10_t16  -1
-    x_R10_T1_B10  seq_R11_R10_t17  -1
-    x_R10_T1_B10  seq_R11_R10_t18  -1
-    x_R10_T1_B10  seq_R11_R10_t19  -1
-    x_R10_T1_B10  seq_R11_R10_t20  -1
-    x_R10_T1_B10  seq_R11_R10_t21  -1
-    x_R10_T1_B10  cap_T1_B5  1
-    x_R10_T1_B10  cap_T1_B6  1
+    x_R10_T1_B10  seq_R08_R10_t13  -1
+    x_R10_T1_B10  seq_R08_R10_t14  -1
+    x_R10_T1_B10  seq_R08_R10_t15  -1
+    x_R10_T1_B10  seq_R08_R10_t16  -1
+    x_R10_T1_B10  seq_R08_R10_t17  -1
+    x_R10_T1_B10  seq_R08_R10_t18  -1
+    x_R10_T1_B10  seq_R08_R10_t19  -1
+    x_R10_T1_B10  seq_R08_R10_t20  -1
+    x_R10_T1_B10  seq_R08_R10_t21  -1
     x_R10_T1_B10  cap_T1_B7  1
     x_R10_T1_B10  cap_T1_B8  1
     x_R10_T1_B10  cap_T1_B9  1
     x_R10_T1_B10  cap_T1_B10  1
-    x_R10_T1_A11  Obj       5592.2658779344947
+    x_R10_T1_A11  Obj       5678.1658779344943
     x_R10_T1_A11  once_R10  1
     x_R10_T1_A11  slot_T1_A11  1
-    x_R10_T1_A11  seq_R10_R12_t12  1
-    x_R10_T1_A11  seq_R10_R12_t13  1
-    x_R10_T1_A11  seq_R10_R12_t14  1
-    x_R10_T1_A11  seq_R10_R12_t15  1
-    x_R10_T1_A11  seq_R10_R12_t16  1
-    x_R10_T1_A11  seq_R10_R12_t17  1
-    x_R10_T1_A11  seq_R10_R12_t18  1
-    x_R10_T1_A11  seq_R10_R12_t19  1
-    x_R10_T1_A11  seq_R10_R12_t20  1
-    x_R10_T1_A11  seq_R10_R12_t21  1
-    x_R10_T1_A11  seq_R10_R12_t22  1
-    x_R10_T1_A11  seq_R11_R10_t12  -1
-    x_R10_T1_A11  seq_R11_R10_t13  -1
-    x_R10_T1_A11  seq_R11_R10_t14  -1
-    x_R10_T1_A11  seq_R11_R10_t15  -1
-    x_R10_T1_A11  seq_R11_R10_t16  -1
-    x_R10_T1_A11  seq_R11_R10_t17  -1
-    x_R10_T1_A11  seq_R11_R10_t18  -1
-    x_R10_T1_A11  seq_R11_R10_t19  -1
-    x_R10_T1_A11  seq_R11_R10_t20  -1
-    x_R10_T1_A11  seq_R11_R10_t21  -1
-    x_R10_T1_A11  seq_R11_R10_t22  -1
-    x_R10_T1_A11  cap_T1_A6  1
+    x_R10_T1_A11  seq_R08_R10_t13  -1
+    x_R10_T1_A11  seq_R08_R10_t14  -1
+    x_R10_T1_A11  seq_R08_R10_t15  -1
+    x_R10_T1_A11  seq_R08_R10_t16  -1
+    x_R10_T1_A11  seq_R08_R10_t17  -1
+    x_R10_T1_A11  seq_R08_R10_t18  -1
+    x_R10_T1_A11  seq_R08_R10_t19  -1
+    x_R10_T1_A11  seq_R08_R10_t20  -1
+    x_R10_T1_A11  seq_R08_R10_t21  -1
+    x_R10_T1_A11  seq_R08_R10_t22  -1
     x_R10_T1_A11  cap_T1_A7  1
     x_R10_T1_A11  cap_T1_A8  1
     x_R10_T1_A11  cap_T1_A9  1
     x_R10_T1_A11  cap_T1_A10  1
     x_R10_T1_A11  cap_T1_A11  1
-    x_R10_T1_B11  Obj       5992.3188723860621
+    x_R10_T1_B11  Obj       6078.2188723860618
     x_R10_T1_B11  once_R10  1
     x_R10_T1_B11  slot_T1_B11  1
-    x_R10_T1_B11  seq_R10_R12_t12  1
-    x_R10_T1_B11  seq_R10_R12_t13  1
-    x_R10_T1_B11  seq_R10_R12_t14  1
-    x_R10_T1_B11  seq_R10_R12_t15  1
-    x_R10_T1_B11  seq_R10_R12_t16  1
-    x_R10_T1_B11  seq_R10_R12_t17  1
-    x_R10_T1_B11  seq_R10_R12_t18  1
-    x_R10_T1_B11  seq_R10_R12_t19  1
-    x_R10_T1_B11  seq_R10_R12_t20  1
-    x_R10_T1_B11  seq_R10_R12_t21  1
-    x_R10_T1_B11  seq_R10_R12_t22  1
-    x_R10_T1_B11  seq_R10_R12_t23  1
-    x_R10_T1_B11  seq_R11_R10_t12  -1
-    x_R10_T1_B11  seq_R11_R10_t13  -1
-    x_R10_T1_B11  seq_R11_R10_t14  -1
-    x_R10_T1_B11  seq_R11_R10_t15  -1
-    x_R10_T1_B11  seq_R11_R10_t16  -1
-    x_R10_T1_B11  seq_R11_R10_t17  -1
-    x_R10_T1_B11  seq_R11_R10_t18  -1
-    x_R10_T1_B11  seq_R11_R10_t19  -1
-    x_R10_T1_B11  seq_R11_R10_t20  -1
-    x_R10_T1_B11  seq_R11_R10_t21  -1
-    x_R10_T1_B11  seq_R11_R10_t22  -1
-    x_R10_T1_B11  seq_R11_R10_t23  -1
-    x_R10_T1_B11  cap_T1_B5  1
-    x_R10_T1_B11  cap_T1_B6  1
+    x_R10_T1_B11  seq_R08_R10_t13  -1
+    x_R10_T1_B11  seq_R08_R10_t14  -1
+    x_R10_T1_B11  seq_R08_R10_t15  -1
+    x_R10_T1_B11  seq_R08_R10_t16  -1
+    x_R10_T1_B11  seq_R08_R10_t17  -1
+    x_R10_T1_B11  seq_R08_R10_t18  -1
+    x_R10_T1_B11  seq_R08_R10_t19  -1
+    x_R10_T1_B11  seq_R08_R10_t20  -1
+    x_R10_T1_B11  seq_R08_R10_t21  -1
+    x_R10_T1_B11  seq_R08_R10_t22  -1
+    x_R10_T1_B11  seq_R08_R10_t23  -1
     x_R10_T1_B11  cap_T1_B7  1
     x_R10_T1_B11  cap_T1_B8  1
     x_R10_T1_B11  cap_T1_B9  1
     x_R10_T1_B11  cap_T1_B10  1
     x_R10_T1_B11  cap_T1_B11  1
-    x_R10_T1_A12  Obj       6392.3718668376314
+    x_R10_T1_A12  Obj       6478.271866837631
     x_R10_T1_A12  once_R10  1
     x_R10_T1_A12  slot_T1_A12  1
-    x_R10_T1_A12  seq_R10_R12_t12  1
-    x_R10_T1_A12  seq_R10_R12_t13  1
-    x_R10_T1_A12  seq_R10_R12_t14  1
-    x_R10_T1_A12  seq_R10_R12_t15  1
-    x_R10_T1_A12  seq_R10_R12_t16  1
-    x_R10_T1_A12  seq_R10_R12_t17  1
-    x_R10_T1_A12  seq_R10_R12_t18  1
-    x_R10_T1_A12  seq_R10_R12_t19  1
-    x_R10_T1_A12  seq_R10_R12_t20  1
-    x_R10_T1_A12  seq_R10_R12_t21  1
-    x_R10_T1_A12  seq_R10_R12_t22  1
-    x_R10_T1_A12  seq_R10_R12_t23  1
-    x_R10_T1_A12  seq_R10_R12_t24  1
-    x_R10_T1_A12  seq_R11_R10_t12  -1
-    x_R10_T1_A12  seq_R11_R10_t13  -1
-    x_R10_T1_A12  seq_R11_R10_t14  -1
-    x_R10_T1_A12  seq_R11_R10_t15  -1
-    x_R10_T1_A12  seq_R11_R10_t16  -1
-    x_R10_T1_A12  seq_R11_R10_t17  -1
-    x_R10_T1_A12  seq_R11_R10_t18  -1
-    x_R10_T1_A12  seq_R11_R10_t19  -1
-    x_R10_T1_A12  seq_R11_R10_t20  -1
-    x_R10_T1_A12  seq_R11_R10_t21  -1
-    x_R10_T1_A12  seq_R11_R10_t22  -1
-    x_R10_T1_A12  seq_R11_R10_t23  -1
-    x_R10_T1_A12  seq_R11_R10_t24  -1
-    x_R10_T1_A12  cap_T1_A6  1
+    x_R10_T1_A12  seq_R08_R10_t13  -1
+    x_R10_T1_A12  seq_R08_R10_t14  -1
+    x_R10_T1_A12  seq_R08_R10_t15  -1
+    x_R10_T1_A12  seq_R08_R10_t16  -1
+    x_R10_T1_A12  seq_R08_R10_t17  -1
+    x_R10_T1_A12  seq_R08_R10_t18  -1
+    x_R10_T1_A12  seq_R08_R10_t19  -1
+    x_R10_T1_A12  seq_R08_R10_t20  -1
+    x_R10_T1_A12  seq_R08_R10_t21  -1
+    x_R10_T1_A12  seq_R08_R10_t22  -1
+    x_R10_T1_A12  seq_R08_R10_t23  -1
+    x_R10_T1_A12  seq_R08_R10_t24  -1
     x_R10_T1_A12  cap_T1_A7  1
     x_R10_T1_A12  cap_T1_A8  1
     x_R10_T1_A12  cap_T1_A9  1
     x_R10_T1_A12  cap_T1_A10  1
     x_R10_T1_A12  cap_T1_A11  1
     x_R10_T1_A12  cap_T1_A12  1
-    x_R10_T1_B12  Obj       6792.4248612891988
+    x_R10_T1_B12  Obj       6878.3248612891985
     x_R10_T1_B12  once_R10  1
     x_R10_T1_B12  slot_T1_B12  1
-    x_R10_T1_B12  seq_R10_R12_t12  1
-    x_R10_T1_B12  seq_R10_R12_t13  1
-    x_R10_T1_B12  seq_R10_R12_t14  1
-    x_R10_T1_B12  seq_R10_R12_t15  1
-    x_R10_T1_B12  seq_R10_R12_t16  1
-    x_R10_T1_B12  seq_R10_R12_t17  1
-    x_R10_T1_B12  seq_R10_R12_t18  1
-    x_R10_T1_B12  seq_R10_R12_t19  1
-    x_R10_T1_B12  seq_R10_R12_t20  1
-    x_R10_T1_B12  seq_R10_R12_t21  1
-    x_R10_T1_B12  seq_R10_R12_t22  1
-    x_R10_T1_B12  seq_R10_R12_t23  1
-    x_R10_T1_B12  seq_R10_R12_t24  1
-    x_R10_T1_B12  seq_R10_R12_t25  1
-    x_R10_T1_B12  seq_R11_R10_t12  -1
-    x_R10_T1_B12  seq_R11_R10_t13  -1
-    x_R10_T1_B12  seq_R11_R10_t14  -1
-    x_R10_T1_B12  seq_R11_R10_t15  -1
-    x_R10_T1_B12  seq_R11_R10_t16  -1
-    x_R10_T1_B12  seq_R11_R10_t17  -1
-    x_R10_T1_B12  seq_R11_R10_t18  -1
-    x_R10_T1_B12  seq_R11_R10_t19  -1
-    x_R10_T1_B12  seq_R11_R10_t20  -1
-    x_R10_T1_B12  seq_R11_R10_t21  -1
-    x_R10_T1_B12  seq_R11_R10_t22  -1
-    x_R10_T1_B12  seq_R11_R10_t23  -1
-    x_R10_T1_B12  seq_R11_R10_t24  -1
-    x_R10_T1_B12  seq_R11_R10_t25  -1
-    x_R10_T1_B12  cap_T1_B5  1
-    x_R10_T1_B12  cap_T1_B6  1
+    x_R10_T1_B12  seq_R08_R10_t13  -1
+    x_R10_T1_B12  seq_R08_R10_t14  -1
+    x_R10_T1_B12  seq_R08_R10_t15  -1
+    x_R10_T1_B12  seq_R08_R10_t16  -1
+    x_R10_T1_B12  seq_R08_R10_t17  -1
+    x_R10_T1_B12  seq_R08_R10_t18  -1
+    x_R10_T1_B12  seq_R08_R10_t19  -1
+    x_R10_T1_B12  seq_R08_R10_t20  -1
+    x_R10_T1_B12  seq_R08_R10_t21  -1
+    x_R10_T1_B12  seq_R08_R10_t22  -1
+    x_R10_T1_B12  seq_R08_R10_t23  -1
+    x_R10_T1_B12  seq_R08_R10_t24  -1
+    x_R10_T1_B12  seq_R08_R10_t25  -1
     x_R10_T1_B12  cap_T1_B7  1
     x_R10_T1_B12  cap_T1_B8  1
     x_R10_T1_B12  cap_T1_B9  1
     x_R10_T1_B12  cap_T1_B10  1
     x_R10_T1_B12  cap_T1_B11  1
     x_R10_T1_B12  cap_T1_B12  1
-    x_R11_T1_B5  Obj       1191.6829389672471
+    x_R10_T1_A13  Obj       7278.3778557407659
+    x_R10_T1_A13  once_R10  1
+    x_R10_T1_A13  slot_T1_A13  1
+    x_R10_T1_A13  seq_R08_R10_t13  -1
+    x_R10_T1_A13  seq_R08_R10_t14  -1
+    x_R10_T1_A13  seq_R08_R10_t15  -1
+    x_R10_T1_A13  seq_R08_R10_t16  -1
+    x_R10_T1_A13  seq_R08_R10_t17  -1
+    x_R10_T1_A13  seq_R08_R10_t18  -1
+    x_R10_T1_A13  seq_R08_R10_t19  -1
+    x_R10_T1_A13  seq_R08_R10_t20  -1
+    x_R10_T1_A13  seq_R08_R10_t21  -1
+    x_R10_T1_A13  seq_R08_R10_t22  -1
+    x_R10_T1_A13  seq_R08_R10_t23  -1
+    x_R10_T1_A13  seq_R08_R10_t24  -1
+    x_R10_T1_A13  seq_R08_R10_t25  -1
+    x_R10_T1_A13  seq_R08_R10_t26  -1
+    x_R10_T1_A13  cap_T1_A7  1
+    x_R10_T1_A13  cap_T1_A8  1
+    x_R10_T1_A13  cap_T1_A9  1
+    x_R10_T1_A13  cap_T1_A10  1
+    x_R10_T1_A13  cap_T1_A11  1
+    x_R10_T1_A13  cap_T1_A12  1
+    x_R10_T1_B13  Obj       7678.4308501923333
+    x_R10_T1_B13  once_R10  1
+    x_R10_T1_B13  slot_T1_B13  1
+    x_R10_T1_B13  seq_R08_R10_t13  -1
+    x_R10_T1_B13  seq_R08_R10_t14  -1
+    x_R10_T1_B13  seq_R08_R10_t15  -1
+    x_R10_T1_B13  seq_R08_R10_t16  -1
+    x_R10_T1_B13  seq_R08_R10_t17  -1
+    x_R10_T1_B13  seq_R08_R10_t18  -1
+    x_R10_T1_B13  seq_R08_R10_t19  -1
+    x_R10_T1_B13  seq_R08_R10_t20  -1
+    x_R10_T1_B13  seq_R08_R10_t21  -1
+    x_R10_T1_B13  seq_R08_R10_t22  -1
+    x_R10_T1_B13  seq_R08_R10_t23  -1
+    x_R10_T1_B13  seq_R08_R10_t24  -1
+    x_R10_T1_B13  seq_R08_R10_t25  -1
+    x_R10_T1_B13  seq_R08_R10_t26  -1
+    x_R10_T1_B13  seq_R08_R10_t27  -1
+    x_R10_T1_B13  cap_T1_B7  1
+    x_R10_T1_B13  cap_T1_B8  1
+    x_R10_T1_B13  cap_T1_B9  1
+    x_R10_T1_B13  cap_T1_B10  1
+    x_R10_T1_B13  cap_T1_B11  1
+    x_R10_T1_B13  cap_T1_B12  1
+    x_R11_T1_A5  Obj       1118.2299445156791
+    x_R11_T1_A5  once_R11  1
+    x_R11_T1_A5  slot_T1_A5  1
+    x_R11_T1_B5  Obj       1518.282938967247
     x_R11_T1_B5  once_R11  1
     x_R11_T1_B5  slot_T1_B5  1
-    x_R11_T1_B5  cap_T1_B5  1
-    x_R11_T1_A6  Obj       1591.7359334188154
+    x_R11_T1_B5  seq_R12_R11_t11  -1
+    x_R11_T1_A6  Obj       1918.3359334188153
     x_R11_T1_A6  once_R11  1
     x_R11_T1_A6  slot_T1_A6  1
-    x_R11_T1_A6  seq_R09_R11_t12  -1
-    x_R11_T1_A6  seq_R11_R10_t12  1
-    x_R11_T1_B6  Obj       1991.7889278703838
+    x_R11_T1_A6  seq_R12_R11_t11  -1
+    x_R11_T1_A6  seq_R12_R11_t12  -1
+    x_R11_T1_A6  cap_T1_A6  1
+    x_R11_T1_B6  Obj       2318.3889278703837
     x_R11_T1_B6  once_R11  1
     x_R11_T1_B6  slot_T1_B6  1
-    x_R11_T1_B6  seq_R09_R11_t12  -1
-    x_R11_T1_B6  seq_R09_R11_t13  -1
-    x_R11_T1_B6  seq_R11_R10_t12  1
-    x_R11_T1_B6  seq_R11_R10_t13  1
-    x_R11_T1_B6  cap_T1_B5  1
-    x_R11_T1_B6  cap_T1_B6  1
-    x_R11_T1_A7  Obj       2391.8419223219512
+    x_R11_T1_B6  seq_R11_R09_t13  1
+    x_R11_T1_B6  seq_R12_R11_t11  -1
+    x_R11_T1_B6  seq_R12_R11_t12  -1
+    x_R11_T1_B6  seq_R12_R11_t13  -1
+    x_R11_T1_A7  Obj       2718.4419223219511
     x_R11_T1_A7  once_R11  1
     x_R11_T1_A7  slot_T1_A7  1
-    x_R11_T1_A7  seq_R09_R11_t12  -1
-    x_R11_T1_A7  seq_R09_R11_t13  -1
-    x_R11_T1_A7  seq_R09_R11_t14  -1
-    x_R11_T1_A7  seq_R11_R10_t12  1
-    x_R11_T1_A7  seq_R11_R10_t13  1
-    x_R11_T1_A7  seq_R11_R10_t14  1
+    x_R11_T1_A7  seq_R11_R09_t13  1
+    x_R11_T1_A7  seq_R11_R09_t14  1
+    x_R11_T1_A7  seq_R12_R11_t11  -1
+    x_R11_T1_A7  seq_R12_R11_t12  -1
+    x_R11_T1_A7  seq_R12_R11_t13  -1
+    x_R11_T1_A7  seq_R12_R11_t14  -1
+    x_R11_T1_A7  cap_T1_A6  1
     x_R11_T1_A7  cap_T1_A7  1
-    x_R11_T1_B7  Obj       2791.8949167735195
+    x_R11_T1_B7  Obj       3118.4949167735194
     x_R11_T1_B7  once_R11  1
     x_R11_T1_B7  slot_T1_B7  1
-    x_R11_T1_B7  seq_R09_R11_t12  -1
-    x_R11_T1_B7  seq_R09_R11_t13  -1
-    x_R11_T1_B7  seq_R09_R11_t14  -1
-    x_R11_T1_B7  seq_R09_R11_t15  -1
-    x_R11_T1_B7  seq_R11_R10_t12  1
-    x_R11_T1_B7  seq_R11_R10_t13  1
-    x_R11_T1_B7  seq_R11_R10_t14  1
-    x_R11_T1_B7  seq_R11_R10_t15  1
-    x_R11_T1_B7  cap_T1_B5  1
-    x_R11_T1_B7  cap_T1_B6  1
+    x_R11_T1_B7  seq_R11_R09_t13  1
+    x_R11_T1_B7  seq_R11_R09_t14  1
+    x_R11_T1_B7  seq_R11_R09_t15  1
+    x_R11_T1_B7  seq_R12_R11_t11  -1
+    x_R11_T1_B7  seq_R12_R11_t12  -1
+    x_R11_T1_B7  seq_R12_R11_t13  -1
+    x_R11_T1_B7  seq_R12_R11_t14  -1
+    x_R11_T1_B7  seq_R12_R11_t15  -1
     x_R11_T1_B7  cap_T1_B7  1
-    x_R11_T1_A8  Obj       3191.947911225087
+    x_R11_T1_A8  Obj       3518.5479112250869
     x_R11_T1_A8  once_R11  1
     x_R11_T1_A8  slot_T1_A8  1
-    x_R11_T1_A8  seq_R09_R11_t12  -1
-    x_R11_T1_A8  seq_R09_R11_t13  -1
-    x_R11_T1_A8  seq_R09_R11_t14  -1
-    x_R11_T1_A8  seq_R09_R11_t15  -1
-    x_R11_T1_A8  seq_R09_R11_t16  -1
-    x_R11_T1_A8  seq_R11_R10_t12  1
-    x_R11_T1_A8  seq_R11_R10_t13  1
-    x_R11_T1_A8  seq_R11_R10_t14  1
-    x_R11_T1_A8  seq_R11_R10_t15  1
-    x_R11_T1_A8  seq_R11_R10_t16  1
+    x_R11_T1_A8  seq_R11_R09_t13  1
+    x_R11_T1_A8  seq_R11_R09_t14  1
+    x_R11_T1_A8  seq_R11_R09_t15  1
+    x_R11_T1_A8  seq_R11_R09_t16  1
+    x_R11_T1_A8  seq_R12_R11_t11  -1
+    x_R11_T1_A8  seq_R12_R11_t12  -1
+    x_R11_T1_A8  seq_R12_R11_t13  -1
+    x_R11_T1_A8  seq_R12_R11_t14  -1
+    x_R11_T1_A8  seq_R12_R11_t15  -1
+    x_R11_T1_A8  seq_R12_R11_t16  -1
+    x_R11_T1_A8  cap_T1_A6  1
     x_R11_T1_A8  cap_T1_A7  1
     x_R11_T1_A8  cap_T1_A8  1
-    x_R11_T1_B8  Obj       3592.0009056766553
+    x_R11_T1_B8  Obj       3918.6009056766552
     x_R11_T1_B8  once_R11  1
     x_R11_T1_B8  slot_T1_B8  1
-    x_R11_T1_B8  seq_R09_R11_t12  -1
-    x_R11_T1_B8  seq_R09_R11_t13  -1
-    x_R11_T1_B8  seq_R09_R11_t14  -1
-    x_R11_T1_B8  seq_R09_R11_t15  -1
-    x_R11_T1_B8  seq_R09_R11_t16  -1
-    x_R11_T1_B8  seq_R09_R11_t17  -1
-    x_R11_T1_B8  seq_R11_R10_t12  1
-    x_R11_T1_B8  seq_R11_R10_t13  1
-    x_R11_T1_B8  seq_R11_R10_t14  1
-    x_R11_T1_B8  seq_R11_R10_t15  1
-    x_R11_T1_B8  seq_R11_R10_t16  1
-    x_R11_T1_B8  seq_R11_R10_t17  1
-    x_R11_T1_B8  cap_T1_B5  1
-    x_R11_T1_B8  cap_T1_B6  1
+    x_R11_T1_B8  seq_R11_R09_t13  1
+    x_R11_T1_B8  seq_R11_R09_t14  1
+    x_R11_T1_B8  seq_R11_R09_t15  1
+    x_R11_T1_B8  seq_R11_R09_t16  1
+    x_R11_T1_B8  seq_R11_R09_t17  1
+    x_R11_T1_B8  seq_R12_R11_t11  -1
+    x_R11_T1_B8  seq_R12_R11_t12  -1
+    x_R11_T1_B8  seq_R12_R11_t13  -1
+    x_R11_T1_B8  seq_R12_R11_t14  -1
+    x_R11_T1_B8  seq_R12_R11_t15  -1
+    x_R11_T1_B8  seq_R12_R11_t16  -1
+    x_R11_T1_B8  seq_R12_R11_t17  -1
     x_R11_T1_B8  cap_T1_B7  1
     x_R11_T1_B8  cap_T1_B8  1
-    x_R11_T1_A9  Obj       3992.0539001282227
+    x_R11_T1_A9  Obj       4318.6539001282226
     x_R11_T1_A9  once_R11  1
     x_R11_T1_A9  slot_T1_A9  1
-    x_R11_T1_A9  seq_R09_R11_t12  -1
-    x_R11_T1_A9  seq_R09_R11_t13  -1
-    x_R11_T1_A9  seq_R09_R11_t14  -1
-    x_R11_T1_A9  seq_R09_R11_t15  -1
-    x_R11_T1_A9  seq_R09_R11_t16  -1
-    x_R11_T1_A9  seq_R09_R11_t17  -1
-    x_R11_T1_A9  seq_R09_R11_t18  -1
-    x_R11_T1_A9  seq_R11_R10_t12  1
-    x_R11_T1_A9  seq_R11_R10_t13  1
-    x_R11_T1_A9  seq_R11_R10_t14  1
-    x_R11_T1_A9  seq_R11_R10_t15  1
-    x_R11_T1_A9  seq_R11_R10_t16  1
-    x_R11_T1_A9  seq_R11_R10_t17  1
-    x_R11_T1_A9  seq_R11_R10_t18  1
+    x_R11_T1_A9  seq_R11_R09_t13  1
+    x_R11_T1_A9  seq_R11_R09_t14  1
+    x_R11_T1_A9  seq_R11_R09_t15  1
+    x_R11_T1_A9  seq_R11_R09_t16  1
+    x_R11_T1_A9  seq_R11_R09_t17  1
+    x_R11_T1_A9  seq_R11_R09_t18  1
+    x_R11_T1_A9  seq_R12_R11_t11  -1
+    x_R11_T1_A9  seq_R12_R11_t12  -1
+    x_R11_T1_A9  seq_R12_R11_t13  -1
+    x_R11_T1_A9  seq_R12_R11_t14  -1
+    x_R11_T1_A9  seq_R12_R11_t15  -1
+    x_R11_T1_A9  seq_R12_R11_t16  -1
+    x_R11_T1_A9  seq_R12_R11_t17  -1
+    x_R11_T1_A9  seq_R12_R11_t18  -1
+    x_R11_T1_A9  cap_T1_A6  1
     x_R11_T1_A9  cap_T1_A7  1
     x_R11_T1_A9  cap_T1_A8  1
     x_R11_T1_A9  cap_T1_A9  1
-    x_R11_T1_B9  Obj       4392.1068945797906
+    x_R11_T1_B9  Obj       4718.706894579791
     x_R11_T1_B9  once_R11  1
     x_R11_T1_B9  slot_T1_B9  1
-    x_R11_T1_B9  seq_R09_R11_t12  -1
-    x_R11_T1_B9  seq_R09_R11_t13  -1
-    x_R11_T1_B9  seq_R09_R11_t14  -1
-    x_R11_T1_B9  seq_R09_R11_t15  -1
-    x_R11_T1_B9  seq_R09_R11_t16  -1
-    x_R11_T1_B9  seq_R09_R11_t17  -1
-    x_R11_T1_B9  seq_R09_R11_t18  -1
-    x_R11_T1_B9  seq_R09_R11_t19  -1
-    x_R11_T1_B9  seq_R11_R10_t12  1
-    x_R11_T1_B9  seq_R11_R10_t13  1
-    x_R11_T1_B9  seq_R11_R10_t14  1
-    x_R11_T1_B9  seq_R11_R10_t15  1
-    x_R11_T1_B9  seq_R11_R10_t16  1
-    x_R11_T1_B9  seq_R11_R10_t17  1
-    x_R11_T1_B9  seq_R11_R10_t18  1
-    x_R11_T1_B9  seq_R11_R10_t19  1
-    x_R11_T1_B9  cap_T1_B5  1
-    x_R11_T1_B9  cap_T1_B6  1
+    x_R11_T1_B9  seq_R11_R09_t13  1
+    x_R11_T1_B9  seq_R11_R09_t14  1
+    x_R11_T1_B9  seq_R11_R09_t15  1
+    x_R11_T1_B9  seq_R11_R09_t16  1
+    x_R11_T1_B9  seq_R11_R09_t17  1
+    x_R11_T1_B9  seq_R11_R09_t18  1
+    x_R11_T1_B9  seq_R11_R09_t19  1
+    x_R11_T1_B9  seq_R12_R11_t11  -1
+    x_R11_T1_B9  seq_R12_R11_t12  -1
+    x_R11_T1_B9  seq_R12_R11_t13  -1
+    x_R11_T1_B9  seq_R12_R11_t14  -1
+    x_R11_T1_B9  seq_R12_R11_t15  -1
+    x_R11_T1_B9  seq_R12_R11_t16  -1
+    x_R11_T1_B9  seq_R12_R11_t17  -1
+    x_R11_T1_B9  seq_R12_R11_t18  -1
+    x_R11_T1_B9  seq_R12_R11_t19  -1
     x_R11_T1_B9  cap_T1_B7  1
     x_R11_T1_B9  cap_T1_B8  1
     x_R11_T1_B9  cap_T1_B9  1
-    x_R11_T1_A10  Obj       4792.159889031358
+    x_R11_T1_A10  Obj       5118.7598890313584
     x_R11_T1_A10  once_R11  1
     x_R11_T1_A10  slot_T1_A10  1
-    x_R11_T1_A10  seq_R09_R11_t12  -1
-    x_R11_T1_A10  seq_R09_R11_t13  -1
-    x_R11_T1_A10  seq_R09_R11_t14  -1
-    x_R11_T1_A10  seq_R09_R11_t15  -1
-    x_R11_T1_A10  seq_R09_R11_t16  -1
-    x_R11_T1_A10  seq_R09_R11_t17  -1
-    x_R11_T1_A10  seq_R09_R11_t18  -1
-    x_R11_T1_A10  seq_R09_R11_t19  -1
-    x_R11_T1_A10  seq_R09_R11_t20  -1
-    x_R11_T1_A10  seq_R11_R10_t12  1
-    x_R11_T1_A10  seq_R11_R10_t13  1
-    x_R11_T1_A10  seq_R11_R10_t14  1
-    x_R11_T1_A10  seq_R11_R10_t15  1
-    x_R11_T1_A10  seq_R11_R10_t16  1
-    x_R11_T1_A10  seq_R11_R10_t17  1
-    x_R11_T1_A10  seq_R11_R10_t18  1
-    x_R11_T1_A10  seq_R11_R10_t19  1
-    x_R11_T1_A10  seq_R11_R10_t20  1
+    x_R11_T1_A10  seq_R11_R09_t13  1
+    x_R11_T1_A10  seq_R11_R09_t14  1
+    x_R11_T1_A10  seq_R11_R09_t15  1
+    x_R11_T1_A10  seq_R11_R09_t16  1
+    x_R11_T1_A10  seq_R11_R09_t17  1
+    x_R11_T1_A10  seq_R11_R09_t18  1
+    x_R11_T1_A10  seq_R11_R09_t19  1
+    x_R11_T1_A10  seq_R11_R09_t20  1
+    x_R11_T1_A10  seq_R12_R11_t11  -1
+    x_R11_T1_A10  seq_R12_R11_t12  -1
+    x_R11_T1_A10  seq_R12_R11_t13  -1
+    x_R11_T1_A10  seq_R12_R11_t14  -1
+    x_R11_T1_A10  seq_R12_R11_t15  -1
+    x_R11_T1_A10  seq_R12_R11_t16  -1
+    x_R11_T1_A10  seq_R12_R11_t17  -1
+    x_R11_T1_A10  seq_R12_R11_t18  -1
+    x_R11_T1_A10  seq_R12_R11_t19  -1
+    x_R11_T1_A10  seq_R12_R11_t20  -1
+    x_R11_T1_A10  cap_T1_A6  1
     x_R11_T1_A10  cap_T1_A7  1
     x_R11_T1_A10  cap_T1_A8  1
     x_R11_T1_A10  cap_T1_A9  1
     x_R11_T1_A10  cap_T1_A10  1
-    x_R11_T1_B10  Obj       5192.2128834829273
+    x_R11_T1_B10  Obj       5518.8128834829267
     x_R11_T1_B10  once_R11  1
     x_R11_T1_B10  slot_T1_B10  1
-    x_R11_T1_B10  seq_R09_R11_t12  -1
-    x_R11_T1_B10  seq_R09_R11_t13  -1
-    x_R11_T1_B10  seq_R09_R11_t14  -1
-    x_R11_T1_B10  seq_R09_R11_t15  -1
-    x_R11_T1_B10  seq_R09_R11_t16  -1
-    x_R11_T1_B10  seq_R09_R11_t17  -1
-    x_R11_T1_B10  seq_R09_R11_t18  -1
-    x_R11_T1_B10  seq_R09_R11_t19  -1
-    x_R11_T1_B10  seq_R09_R11_t20  -1
-    x_R11_T1_B10  seq_R09_R11_t21  -1
-    x_R11_T1_B10  seq_R11_R10_t12  1
-    x_R11_T1_B10  seq_R11_R10_t13  1
-    x_R11_T1_B10  seq_R11_R10_t14  1
-    x_R11_T1_B10  seq_R11_R10_t15  1
-    x_R11_T1_B10  seq_R11_R10_t16  1
-    x_R11_T1_B10  seq_R11_R10_t17  1
-    x_R11_T1_B10  seq_R11_R10_t18  1
-    x_R11_T1_B10  seq_R11_R10_t19  1
-    x_R11_T1_B10  seq_R11_R10_t20  1
-    x_R11_T1_B10  seq_R11_R10_t21  1
-    x_R11_T1_B10  cap_T1_B5  1
-    x_R11_T1_B10  cap_T1_B6  1
+    x_R11_T1_B10  seq_R11_R09_t13  1
+    x_R11_T1_B10  seq_R11_R09_t14  1
+    x_R11_T1_B10  seq_R11_R09_t15  1
+    x_R11_T1_B10  seq_R11_R09_t16  1
+    x_R11_T1_B10  seq_R11_R09_t17  1
+    x_R11_T1_B10  seq_R11_R09_t18  1
+    x_R11_T1_B10  seq_R11_R09_t19  1
+    x_R11_T1_B10  seq_R11_R09_t20  1
+    x_R11_T1_B10  seq_R11_R09_t21  1
+    x_R11_T1_B10  seq_R12_R11_t11  -1
+    x_R11_T1_B10  seq_R12_R11_t12  -1
+    x_R11_T1_B10  seq_R12_R11_t13  -1
+    x_R11_T1_B10  seq_R12_R11_t14  -1
+    x_R11_T1_B10  seq_R12_R11_t15  -1
+    x_R11_T1_B10  seq_R12_R11_t16  -1
+    x_R11_T1_B10  seq_R12_R11_t17  -1
+    x_R11_T1_B10  seq_R12_R11_t18  -1
+    x_R11_T1_B10  seq_R12_R11_t19  -1
+    x_R11_T1_B10  seq_R12_R11_t20  -1
+    x_R11_T1_B10  seq_R12_R11_t21  -1
     x_R11_T1_B10  cap_T1_B7  1
     x_R11_T1_B10  cap_T1_B8  1
     x_R11_T1_B10  cap_T1_B9  1
     x_R11_T1_B10  cap_T1_B10  1
-    x_R11_T1_A11  Obj       5592.2658779344947
+    x_R11_T1_A11  Obj       5918.8658779344942
     x_R11_T1_A11  once_R11  1
     x_R11_T1_A11  slot_T1_A11  1
-    x_R11_T1_A11  seq_R09_R11_t12  -1
-    x_R11_T1_A11  seq_R09_R11_t13  -1
-    x_R11_T1_A11  seq_R09_R11_t14  -1
-    x_R11_T1_A11  seq_R09_R11_t15  -1
-    x_R11_T1_A11  seq_R09_R11_t16  -1
-    x_R11_T1_A11  seq_R09_R11_t17  -1
-    x_R11_T1_A11  seq_R09_R11_t18  -1
-    x_R11_T1_A11  seq_R09_R11_t19  -1
-    x_R11_T1_A11  seq_R09_R11_t20  -1
-    x_R11_T1_A11  seq_R09_R11_t21  -1
-    x_R11_T1_A11  seq_R09_R11_t22  -1
-    x_R11_T1_A11  seq_R11_R10_t12  1
-    x_R11_T1_A11  seq_R11_R10_t13  1
-    x_R11_T1_A11  seq_R11_R10_t14  1
-    x_R11_T1_A11  seq_R11_R10_t15  1
-    x_R11_T1_A11  seq_R11_R10_t16  1
-    x_R11_T1_A11  seq_R11_R10_t17  1
-    x_R11_T1_A11  seq_R11_R10_t18  1
-    x_R11_T1_A11  seq_R11_R10_t19  1
-    x_R11_T1_A11  seq_R11_R10_t20  1
-    x_R11_T1_A11  seq_R11_R10_t21  1
-    x_R11_T1_A11  seq_R11_R10_t22  1
+    x_R11_T1_A11  seq_R11_R09_t13  1
+    x_R11_T1_A11  seq_R11_R09_t14  1
+    x_R11_T1_A11  seq_R11_R09_t15  1
+    x_R11_T1_A11  seq_R11_R09_t16  1
+    x_R11_T1_A11  seq_R11_R09_t17  1
+    x_R11_T1_A11  seq_R11_R09_t18  1
+    x_R11_T1_A11  seq_R11_R09_t19  1
+    x_R11_T1_A11  seq_R11_R09_t20  1
+    x_R11_T1_A11  seq_R11_R09_t21  1
+    x_R11_T1_A11  seq_R11_R09_t22  1
+    x_R11_T1_A11  seq_R12_R11_t11  -1
+    x_R11_T1_A11  seq_R12_R11_t12  -1
+    x_R11_T1_A11  seq_R12_R11_t13  -1
+    x_R11_T1_A11  seq_R12_R11_t14  -1
+    x_R11_T1_A11  seq_R12_R11_t15  -1
+    x_R11_T1_A11  seq_R12_R11_t16  -1
+    x_R11_T1_A11  seq_R12_R11_t17  -1
+    x_R11_T1_A11  seq_R12_R11_t18  -1
+    x_R11_T1_A11  seq_R12_R11_t19  -1
+    x_R11_T1_A11  seq_R12_R11_t20  -1
+    x_R11_T1_A11  seq_R12_R11_t21  -1
+    x_R11_T1_A11  seq_R12_R11_t22  -1
+    x_R11_T1_A11  cap_T1_A6  1
     x_R11_T1_A11  cap_T1_A7  1
     x_R11_T1_A11  cap_T1_A8  1
     x_R11_T1_A11  cap_T1_A9  1
     x_R11_T1_A11  cap_T1_A10  1
     x_R11_T1_A11  cap_T1_A11  1
-    x_R11_T1_B11  Obj       5992.3188723860621
+    x_R11_T1_B11  Obj       6318.9188723860616
     x_R11_T1_B11  once_R11  1
     x_R11_T1_B11  slot_T1_B11  1
-    x_R11_T1_B11  seq_R09_R11_t12  -1
-    x_R11_T1_B11  seq_R09_R11_t13  -1
-    x_R11_T1_B11  seq_R09_R11_t14  -1
-    x_R11_T1_B11  seq_R09_R11_t15  -1
-    x_R11_T1_B11  seq_R09_R11_t16  -1
-    x_R11_T1_B11  seq_R09_R11_t17  -1
-    x_R11_T1_B11  seq_R09_R11_t18  -1
-    x_R11_T1_B11  seq_R09_R11_t19  -1
-    x_R11_T1_B11  seq_R09_R11_t20  -1
-    x_R11_T1_B11  seq_R09_R11_t21  -1
-    x_R11_T1_B11  seq_R09_R11_t22  -1
-    x_R11_T1_B11  seq_R09_R11_t23  -1
-    x_R11_T1_B11  seq_R11_R10_t12  1
-    x_R11_T1_B11  seq_R11_R10_t13  1
-    x_R11_T1_B11  seq_R11_R10_t14  1
-    x_R11_T1_B11  seq_R11_R10_t15  1
-    x_R11_T1_B11  seq_R11_R10_t16  1
-    x_R11_T1_B11  seq_R11_R10_t17  1
-    x_R11_T1_B11  seq_R11_R10_t18  1
-    x_R11_T1_B11  seq_R11_R10_t19  1
-    x_R11_T1_B11  seq_R11_R10_t20  1
-    x_R11_T1_B11  seq_R11_R10_t21  1
-    x_R11_T1_B11  seq_R11_R10_t22  1
-    x_R11_T1_B11  seq_R11_R10_t23  1
-    x_R11_T1_B11  cap_T1_B5  1
-    x_R11_T1_B11  cap_T1_B6  1
+    x_R11_T1_B11  seq_R11_R09_t13  1
+    x_R11_T1_B11  seq_R11_R09_t14  1
+    x_R11_T1_B11  seq_R11_R09_t15  1
+    x_R11_T1_B11  seq_R11_R09_t16  1
+    x_R11_T1_B11  seq_R11_R09_t17  1
+    x_R11_T1_B11  seq_R11_R09_t18  1
+    x_R11_T1_B11  seq_R11_R09_t19  1
+    x_R11_T1_B11  seq_R11_R09_t20  1
+    x_R11_T1_B11  seq_R11_R09_t21  1
+    x_R11_T1_B11  seq_R11_R09_t22  1
+    x_R11_T1_B11  seq_R11_R09_t23  1
+    x_R11_T1_B11  seq_R12_R11_t11  -1
+    x_R11_T1_B11  seq_R12_R11_t12  -1
+    x_R11_T1_B11  seq_R12_R11_t13  -1
+    x_R11_T1_B11  seq_R12_R11_t14  -1
+    x_R11_T1_B11  seq_R12_R11_t15  -1
+    x_R11_T1_B11  seq_R12_R11_t16  -1
+    x_R11_T1_B11  seq_R12_R11_t17  -1
+    x_R11_T1_B11  seq_R12_R11_t18  -1
+    x_R11_T1_B11  seq_R12_R11_t19  -1
+    x_R11_T1_B11  seq_R12_R11_t20  -1
+    x_R11_T1_B11  seq_R12_R11_t21  -1
+    x_R11_T1_B11  seq_R12_R11_t22  -1
+    x_R11_T1_B11  seq_R12_R11_t23  -1
     x_R11_T1_B11  cap_T1_B7  1
     x_R11_T1_B11  cap_T1_B8  1
     x_R11_T1_B11  cap_T1_B9  1
     x_R11_T1_B11  cap_T1_B10  1
     x_R11_T1_B11  cap_T1_B11  1
-    x_R11_T1_A12  Obj       6392.3718668376314
+    x_R11_T1_A12  Obj       6718.9718668376308
     x_R11_T1_A12  once_R11  1
     x_R11_T1_A12  slot_T1_A12  1
-    x_R11_T1_A12  seq_R09_R11_t12  -1
-    x_R11_T1_A12  seq_R09_R11_t13  -1
-    x_R11_T1_A12  seq_R09_R11_t14  -1
-    x_R11_T1_A12  seq_R09_R11_t15  -1
-    x_R11_T1_A12  seq_R09_R11_t16  -1
-    x_R11_T1_A12  seq_R09_R11_t17  -1
-    x_R11_T1_A12  seq_R09_R11_t18  -1
-    x_R11_T1_A12  seq_R09_R11_t19  -1
-    x_R11_T1_A12  seq_R09_R11_t20  -1
-    x_R11_T1_A12  seq_R09_R11_t21  -1
-    x_R11_T1_A12  seq_R09_R11_t22  -1
-    x_R11_T1_A12  seq_R09_R11_t23  -1
-    x_R11_T1_A12  seq_R09_R11_t24  -1
-    x_R11_T1_A12  seq_R11_R10_t12  1
-    x_R11_T1_A12  seq_R11_R10_t13  1
-    x_R11_T1_A12  seq_R11_R10_t14  1
-    x_R11_T1_A12  seq_R11_R10_t15  1
-    x_R11_T1_A12  seq_R11_R10_t16  1
-    x_R11_T1_A12  seq_R11_R10_t17  1
-    x_R11_T1_A12  seq_R11_R10_t18  1
-    x_R11_T1_A12  seq_R11_R10_t19  1
-    x_R11_T1_A12  seq_R11_R10_t20  1
-    x_R11_T1_A12  seq_R11_R10_t21  1
-    x_R11_T1_A12  seq_R11_R10_t22  1
-    x_R11_T1_A12  seq_R11_R10_t23  1
-    x_R11_T1_A12  seq_R11_R10_t24  1
+    x_R11_T1_A12  seq_R11_R09_t13  1
+    x_R11_T1_A12  seq_R11_R09_t14  1
+    x_R11_T1_A12  seq_R11_R09_t15  1
+    x_R11_T1_A12  seq_R11_R09_t16  1
+    x_R11_T1_A12  seq_R11_R09_t17  1
+    x_R11_T1_A12  seq_R11_R09_t18  1
+    x_R11_T1_A12  seq_R11_R09_t19  1
+    x_R11_T1_A12  seq_R11_R09_t20  1
+    x_R11_T1_A12  seq_R11_R09_t21  1
+    x_R11_T1_A12  seq_R11_R09_t22  1
+    x_R11_T1_A12  seq_R11_R09_t23  1
+    x_R11_T1_A12  seq_R11_R09_t24  1
+    x_R11_T1_A12  seq_R12_R11_t11  -1
+    x_R11_T1_A12  seq_R12_R11_t12  -1
+    x_R11_T1_A12  seq_R12_R11_t13  -1
+    x_R11_T1_A12  seq_R12_R11_t14  -1
+    x_R11_T1_A12  seq_R12_R11_t15  -1
+    x_R11_T1_A12  seq_R12_R11_t16  -1
+    x_R11_T1_A12  seq_R12_R11_t17  -1
+    x_R11_T1_A12  seq_R12_R11_t18  -1
+    x_R11_T1_A12  seq_R12_R11_t19  -1
+    x_R11_T1_A12  seq_R12_R11_t20  -1
+    x_R11_T1_A12  seq_R12_R11_t21  -1
+    x_R11_T1_A12  seq_R12_R11_t22  -1
+    x_R11_T1_A12  seq_R12_R11_t23  -1
+    x_R11_T1_A12  seq_R12_R11_t24  -1
+    x_R11_T1_A12  cap_T1_A6  1
     x_R11_T1_A12  cap_T1_A7  1
     x_R11_T1_A12  cap_T1_A8  1
     x_R11_T1_A12  cap_T1_A9  1
     x_R11_T1_A12  cap_T1_A10  1
     x_R11_T1_A12  cap_T1_A11  1
     x_R11_T1_A12  cap_T1_A12  1
-    x_R11_T1_B12  Obj       6792.4248612891988
+    x_R11_T1_B12  Obj       7119.0248612891983
     x_R11_T1_B12  once_R11  1
     x_R11_T1_B12  slot_T1_B12  1
-    x_R11_T1_B12  seq_R09_R11_t12  -1
-    x_R11_T1_B12  seq_R09_R11_t13  -1
-    x_R11_T1_B12  seq_R09_R11_t14  -1
-    x_R11_T1_B12  seq_R09_R11_t15  -1
-    x_R11_T1_B12  seq_R09_R11_t16  -1
-    x_R11_T1_B12  seq_R09_R11_t17  -1
-    x_R11_T1_B12  seq_R09_R11_t18  -1
-    x_R11_T1_B12  seq_R09_R11_t19  -1
-    x_R11_T1_B12  seq_R09_R11_t20  -1
-    x_R11_T1_B12  seq_R09_R11_t21  -1
-    x_R11_T1_B12  seq_R09_R11_t22  -1
-    x_R11_T1_B12  seq_R09_R11_t23  -1
-    x_R11_T1_B12  seq_R09_R11_t24  -1
-    x_R11_T1_B12  seq_R09_R11_t25  -1
-    x_R11_T1_B12  seq_R11_R10_t12  1
-    x_R11_T1_B12  seq_R11_R10_t13  1
-    x_R11_T1_B12  seq_R11_R10_t14  1
-    x_R11_T1_B12  seq_R11_R10_t15  1
-    x_R11_T1_B12  seq_R11_R10_t16  1
-    x_R11_T1_B12  seq_R11_R10_t17  1
-    x_R11_T1_B12  seq_R11_R10_t18  1
-    x_R11_T1_B12  seq_R11_R10_t19  1
-    x_R11_T1_B12  seq_R11_R10_t20  1
-    x_R11_T1_B12  seq_R11_R10_t21  1
-    x_R11_T1_B12  seq_R11_R10_t22  1
-    x_R11_T1_B12  seq_R11_R10_t23  1
-    x_R11_T1_B12  seq_R11_R10_t24  1
-    x_R11_T1_B12  seq_R11_R10_t25  1
-    x_R11_T1_B12  cap_T1_B5  1
-    x_R11_T1_B12  cap_T1_B6  1
+    x_R11_T1_B12  seq_R11_R09_t13  1
+    x_R11_T1_B12  seq_R11_R09_t14  1
+    x_R11_T1_B12  seq_R11_R09_t15  1
+    x_R11_T1_B12  seq_R11_R09_t16  1
+    x_R11_T1_B12  seq_R11_R09_t17  1
+    x_R11_T1_B12  seq_R11_R09_t18  1
+    x_R11_T1_B12  seq_R11_R09_t19  1
+    x_R11_T1_B12  seq_R11_R09_t20  1
+    x_R11_T1_B12  seq_R11_R09_t21  1
+    x_R11_T1_B12  seq_R11_R09_t22  1
+    x_R11_T1_B12  seq_R11_R09_t23  1
+    x_R11_T1_B12  seq_R11_R09_t24  1
+    x_R11_T1_B12  seq_R11_R09_t25  1
+    x_R11_T1_B12  seq_R12_R11_t11  -1
+    x_R11_T1_B12  seq_R12_R11_t12  -1
+    x_R11_T1_B12  seq_R12_R11_t13  -1
+    x_R11_T1_B12  seq_R12_R11_t14  -1
+    x_R11_T1_B12  seq_R12_R11_t15  -1
+    x_R11_T1_B12  seq_R12_R11_t16  -1
+    x_R11_T1_B12  seq_R12_R11_t17  -1
+    x_R11_T1_B12  seq_R12_R11_t18  -1
+    x_R11_T1_B12  seq_R12_R11_t19  -1
+    x_R11_T1_B12  seq_R12_R11_t20  -1
+    x_R11_T1_B12  seq_R12_R11_t21  -1
+    x_R11_T1_B12  seq_R12_R11_t22  -1
+    x_R11_T1_B12  seq_R12_R11_t23  -1
+    x_R11_T1_B12  seq_R12_R11_t24  -1
+    x_R11_T1_B12  seq_R12_R11_t25  -1
     x_R11_T1_B12  cap_T1_B7  1
     x_R11_T1_B12  cap_T1_B8  1
     x_R11_T1_B12  cap_T1_B9  1
     x_R11_T1_B12  cap_T1_B10  1
     x_R11_T1_B12  cap_T1_B11  1
     x_R11_T1_B12  cap_T1_B12  1
-    x_R11_T1_A13  Obj       7192.4778557407662
+    x_R11_T1_A13  Obj       7519.0778557407657
     x_R11_T1_A13  once_R11  1
     x_R11_T1_A13  slot_T1_A13  1
-    x_R11_T1_A13  seq_R09_R11_t12  -1
-    x_R11_T1_A13  seq_R09_R11_t13  -1
-    x_R11_T1_A13  seq_R09_R11_t14  -1
-    x_R11_T1_A13  seq_R09_R11_t15  -1
-    x_R11_T1_A13  seq_R09_R11_t16  -1
-    x_R11_T1_A13  seq_R09_R11_t17  -1
-    x_R11_T1_A13  seq_R09_R11_t18  -1
-    x_R11_T1_A13  seq_R09_R11_t19  -1
-    x_R11_T1_A13  seq_R09_R11_t20  -1
-    x_R11_T1_A13  seq_R09_R11_t21  -1
-    x_R11_T1_A13  seq_R09_R11_t22  -1
-    x_R11_T1_A13  seq_R09_R11_t23  -1
-    x_R11_T1_A13  seq_R09_R11_t24  -1
-    x_R11_T1_A13  seq_R09_R11_t25  -1
-    x_R11_T1_A13  seq_R09_R11_t26  -1
-    x_R11_T1_A13  seq_R11_R10_t12  1
-    x_R11_T1_A13  seq_R11_R10_t13  1
-    x_R11_T1_A13  seq_R11_R10_t14  1
-    x_R11_T1_A13  seq_R11_R10_t15  1
-    x_R11_T1_A13  seq_R11_R10_t16  1
-    x_R11_T1_A13  seq_R11_R10_t17  1
-    x_R11_T1_A13  seq_R11_R10_t18  1
-    x_R11_T1_A13  seq_R11_R10_t19  1
-    x_R11_T1_A13  seq_R11_R10_t20  1
-    x_R11_T1_A13  seq_R11_R10_t21  1
-    x_R11_T1_A13  seq_R11_R10_t22  1
-    x_R11_T1_A13  seq_R11_R10_t23  1
-    x_R11_T1_A13  seq_R11_R10_t24  1
-    x_R11_T1_A13  seq_R11_R10_t25  1
-    x_R11_T1_A13  seq_R11_R10_t26  1
+    x_R11_T1_A13  seq_R11_R09_t13  1
+    x_R11_T1_A13  seq_R11_R09_t14  1
+    x_R11_T1_A13  seq_R11_R09_t15  1
+    x_R11_T1_A13  seq_R11_R09_t16  1
+    x_R11_T1_A13  seq_R11_R09_t17  1
+    x_R11_T1_A13  seq_R11_R09_t18  1
+    x_R11_T1_A13  seq_R11_R09_t19  1
+    x_R11_T1_A13  seq_R11_R09_t20  1
+    x_R11_T1_A13  seq_R11_R09_t21  1
+    x_R11_T1_A13  seq_R11_R09_t22  1
+    x_R11_T1_A13  seq_R11_R09_t23  1
+    x_R11_T1_A13  seq_R11_R09_t24  1
+    x_R11_T1_A13  seq_R11_R09_t25  1
+    x_R11_T1_A13  seq_R11_R09_t26  1
+    x_R11_T1_A13  seq_R12_R11_t11  -1
+    x_R11_T1_A13  seq_R12_R11_t12  -1
+    x_R11_T1_A13  seq_R12_R11_t13  -1
+    x_R11_T1_A13  seq_R12_R11_t14  -1
+    x_R11_T1_A13  seq_R12_R11_t15  -1
+    x_R11_T1_A13  seq_R12_R11_t16  -1
+    x_R11_T1_A13  seq_R12_R11_t17  -1
+    x_R11_T1_A13  seq_R12_R11_t18  -1
+    x_R11_T1_A13  seq_R12_R11_t19  -1
+    x_R11_T1_A13  seq_R12_R11_t20  -1
+    x_R11_T1_A13  seq_R12_R11_t21  -1
+    x_R11_T1_A13  seq_R12_R11_t22  -1
+    x_R11_T1_A13  seq_R12_R11_t23  -1
+    x_R11_T1_A13  seq_R12_R11_t24  -1
+    x_R11_T1_A13  seq_R12_R11_t25  -1
+    x_R11_T1_A13  seq_R12_R11_t26  -1
+    x_R11_T1_A13  cap_T1_A6  1
     x_R11_T1_A13  cap_T1_A7  1
     x_R11_T1_A13  cap_T1_A8  1
     x_R11_T1_A13  cap_T1_A9  1
     x_R11_T1_A13  cap_T1_A10  1
     x_R11_T1_A13  cap_T1_A11  1
     x_R11_T1_A13  cap_T1_A12  1
-    x_R11_T1_A13  cap_T1_A13  1
-    x_R11_T1_B13  Obj       7592.5308501923337
+    x_R11_T1_B13  Obj       7919.1308501923331
     x_R11_T1_B13  once_R11  1
     x_R11_T1_B13  slot_T1_B13  1
-    x_R11_T1_B13  seq_R09_R11_t12  -1
-    x_R11_T1_B13  seq_R09_R11_t13  -1
-    x_R11_T1_B13  seq_R09_R11_t14  -1
-    x_R11_T1_B13  seq_R09_R11_t15  -1
-    x_R11_T1_B13  seq_R09_R11_t16  -1
-    x_R11_T1_B13  seq_R09_R11_t17  -1
-    x_R11_T1_B13  seq_R09_R11_t18  -1
-    x_R11_T1_B13  seq_R09_R11_t19  -1
-    x_R11_T1_B13  seq_R09_R11_t20  -1
-    x_R11_T1_B13  seq_R09_R11_t21  -1
-    x_R11_T1_B13  seq_R09_R11_t22  -1
-    x_R11_T1_B13  seq_R09_R11_t23  -1
-    x_R11_T1_B13  seq_R09_R11_t24  -1
-    x_R11_T1_B13  seq_R09_R11_t25  -1
-    x_R11_T1_B13  seq_R09_R11_t26  -1
-    x_R11_T1_B13  seq_R11_R10_t12  1
-    x_R11_T1_B13  seq_R11_R10_t13  1
-    x_R11_T1_B13  seq_R11_R10_t14  1
-    x_R11_T1_B13  seq_R11_R10_t15  1
-    x_R11_T1_B13  seq_R11_R10_t16  1
-    x_R11_T1_B13  seq_R11_R10_t17  1
-    x_R11_T1_B13  seq_R11_R10_t18  1
-    x_R11_T1_B13  seq_R11_R10_t19  1
-    x_R11_T1_B13  seq_R11_R10_t20  1
-    x_R11_T1_B13  seq_R11_R10_t21  1
-    x_R11_T1_B13  seq_R11_R10_t22  1
-    x_R11_T1_B13  seq_R11_R10_t23  1
-    x_R11_T1_B13  seq_R11_R10_t24  1
-    x_R11_T1_B13  seq_R11_R10_t25  1
-    x_R11_T1_B13  seq_R11_R10_t26  1
-    x_R11_T1_B13  seq_R11_R10_t27  1
-    x_R11_T1_B13  cap_T1_B5  1
-    x_R11_T1_B13  cap_T1_B6  1
+    x_R11_T1_B13  seq_R11_R09_t13  1
+    x_R11_T1_B13  seq_R11_R09_t14  1
+    x_R11_T1_B13  seq_R11_R09_t15  1
+    x_R11_T1_B13  seq_R11_R09_t16  1
+    x_R11_T1_B13  seq_R11_R09_t17  1
+    x_R11_T1_B13  seq_R11_R09_t18  1
+    x_R11_T1_B13  seq_R11_R09_t19  1
+    x_R11_T1_B13  seq_R11_R09_t20  1
+    x_R11_T1_B13  seq_R11_R09_t21  1
+    x_R11_T1_B13  seq_R11_R09_t22  1
+    x_R11_T1_B13  seq_R11_R09_t23  1
+    x_R11_T1_B13  seq_R11_R09_t24  1
+    x_R11_T1_B13  seq_R11_R09_t25  1
+    x_R11_T1_B13  seq_R11_R09_t26  1
+    x_R11_T1_B13  seq_R11_R09_t27  1
+    x_R11_T1_B13  seq_R12_R11_t11  -1
+    x_R11_T1_B13  seq_R12_R11_t12  -1
+    x_R11_T1_B13  seq_R12_R11_t13  -1
+    x_R11_T1_B13  seq_R12_R11_t14  -1
+    x_R11_T1_B13  seq_R12_R11_t15  -1
+    x_R11_T1_B13  seq_R12_R11_t16  -1
+    x_R11_T1_B13  seq_R12_R11_t17  -1
+    x_R11_T1_B13  seq_R12_R11_t18  -1
+    x_R11_T1_B13  seq_R12_R11_t19  -1
+    x_R11_T1_B13  seq_R12_R11_t20  -1
+    x_R11_T1_B13  seq_R12_R11_t21  -1
+    x_R11_T1_B13  seq_R12_R11_t22  -1
+    x_R11_T1_B13  seq_R12_R11_t23  -1
+    x_R11_T1_B13  seq_R12_R11_t24  -1
+    x_R11_T1_B13  seq_R12_R11_t25  -1
+    x_R11_T1_B13  seq_R12_R11_t26  -1
     x_R11_T1_B13  cap_T1_B7  1
     x_R11_T1_B13  cap_T1_B8  1
     x_R11_T1_B13  cap_T1_B9  1
     x_R11_T1_B13  cap_T1_B10  1
     x_R11_T1_B13  cap_T1_B11  1
     x_R11_T1_B13  cap_T1_B12  1
-    x_R11_T1_B13  cap_T1_B13  1
-    x_R12_T1_B5  Obj       1191.6829389672471
+    x_R11_T1_A14  Obj       8319.1838446439033
+    x_R11_T1_A14  once_R11  1
+    x_R11_T1_A14  slot_T1_A14  1
+    x_R11_T1_A14  seq_R11_R09_t13  1
+    x_R11_T1_A14  seq_R11_R09_t14  1
+    x_R11_T1_A14  seq_R11_R09_t15  1
+    x_R11_T1_A14  seq_R11_R09_t16  1
+    x_R11_T1_A14  seq_R11_R09_t17  1
+    x_R11_T1_A14  seq_R11_R09_t18  1
+    x_R11_T1_A14  seq_R11_R09_t19  1
+    x_R11_T1_A14  seq_R11_R09_t20  1
+    x_R11_T1_A14  seq_R11_R09_t21  1
+    x_R11_T1_A14  seq_R11_R09_t22  1
+    x_R11_T1_A14  seq_R11_R09_t23  1
+    x_R11_T1_A14  seq_R11_R09_t24  1
+    x_R11_T1_A14  seq_R11_R09_t25  1
+    x_R11_T1_A14  seq_R11_R09_t26  1
+    x_R11_T1_A14  seq_R11_R09_t27  1
+    x_R11_T1_A14  seq_R11_R09_t28  1
+    x_R11_T1_A14  seq_R12_R11_t11  -1
+    x_R11_T1_A14  seq_R12_R11_t12  -1
+    x_R11_T1_A14  seq_R12_R11_t13  -1
+    x_R11_T1_A14  seq_R12_R11_t14  -1
+    x_R11_T1_A14  seq_R12_R11_t15  -1
+    x_R11_T1_A14  seq_R12_R11_t16  -1
+    x_R11_T1_A14  seq_R12_R11_t17  -1
+    x_R11_T1_A14  seq_R12_R11_t18  -1
+    x_R11_T1_A14  seq_R12_R11_t19  -1
+    x_R11_T1_A14  seq_R12_R11_t20  -1
+    x_R11_T1_A14  seq_R12_R11_t21  -1
+    x_R11_T1_A14  seq_R12_R11_t22  -1
+    x_R11_T1_A14  seq_R12_R11_t23  -1
+    x_R11_T1_A14  seq_R12_R11_t24  -1
+    x_R11_T1_A14  seq_R12_R11_t25  -1
+    x_R11_T1_A14  seq_R12_R11_t26  -1
+    x_R11_T1_A14  cap_T1_A6  1
+    x_R11_T1_A14  cap_T1_A7  1
+    x_R11_T1_A14  cap_T1_A8  1
+    x_R11_T1_A14  cap_T1_A9  1
+    x_R11_T1_A14  cap_T1_A10  1
+    x_R11_T1_A14  cap_T1_A11  1
+    x_R11_T1_A14  cap_T1_A12  1
+    x_R11_T1_B14  Obj       8719.2368390954689
+    x_R11_T1_B14  once_R11  1
+    x_R11_T1_B14  seq_R11_R09_t13  1
+    x_R11_T1_B14  seq_R11_R09_t14  1
+    x_R11_T1_B14  seq_R11_R09_t15  1
+    x_R11_T1_B14  seq_R11_R09_t16  1
+    x_R11_T1_B14  seq_R11_R09_t17  1
+    x_R11_T1_B14  seq_R11_R09_t18  1
+    x_R11_T1_B14  seq_R11_R09_t19  1
+    x_R11_T1_B14  seq_R11_R09_t20  1
+    x_R11_T1_B14  seq_R11_R09_t21  1
+    x_R11_T1_B14  seq_R11_R09_t22  1
+    x_R11_T1_B14  seq_R11_R09_t23  1
+    x_R11_T1_B14  seq_R11_R09_t24  1
+    x_R11_T1_B14  seq_R11_R09_t25  1
+    x_R11_T1_B14  seq_R11_R09_t26  1
+    x_R11_T1_B14  seq_R11_R09_t27  1
+    x_R11_T1_B14  seq_R11_R09_t28  1
+    x_R11_T1_B14  seq_R11_R09_t29  1
+    x_R11_T1_B14  seq_R12_R11_t11  -1
+    x_R11_T1_B14  seq_R12_R11_t12  -1
+    x_R11_T1_B14  seq_R12_R11_t13  -1
+    x_R11_T1_B14  seq_R12_R11_t14  -1
+    x_R11_T1_B14  seq_R12_R11_t15  -1
+    x_R11_T1_B14  seq_R12_R11_t16  -1
+    x_R11_T1_B14  seq_R12_R11_t17  -1
+    x_R11_T1_B14  seq_R12_R11_t18  -1
+    x_R11_T1_B14  seq_R12_R11_t19  -1
+    x_R11_T1_B14  seq_R12_R11_t20  -1
+    x_R11_T1_B14  seq_R12_R11_t21  -1
+    x_R11_T1_B14  seq_R12_R11_t22  -1
+    x_R11_T1_B14  seq_R12_R11_t23  -1
+    x_R11_T1_B14  seq_R12_R11_t24  -1
+    x_R11_T1_B14  seq_R12_R11_t25  -1
+    x_R11_T1_B14  seq_R12_R11_t26  -1
+    x_R11_T1_B14  cap_T1_B7  1
+    x_R11_T1_B14  cap_T1_B8  1
+    x_R11_T1_B14  cap_T1_B9  1
+    x_R11_T1_B14  cap_T1_B10  1
+    x_R11_T1_B14  cap_T1_B11  1
+    x_R11_T1_B14  cap_T1_B12  1
+    x_R12_T1_A5  Obj       1118.2299445156791
+    x_R12_T1_A5  once_R12  1
+    x_R12_T1_A5  slot_T1_A5  1
+    x_R12_T1_B5  Obj       1518.282938967247
     x_R12_T1_B5  once_R12  1
     x_R12_T1_B5  slot_T1_B5  1
-    x_R12_T1_B5  cap_T1_B5  1
-    x_R12_T1_A6  Obj       1591.7359334188154
+    x_R12_T1_B5  seq_R01_R12_t11  -1
+    x_R12_T1_B5  seq_R12_R11_t11  1
+    x_R12_T1_A6  Obj       1918.3359334188153
     x_R12_T1_A6  once_R12  1
     x_R12_T1_A6  slot_T1_A6  1
-    x_R12_T1_A6  seq_R10_R12_t12  -1
-    x_R12_T1_B6  Obj       1991.7889278703838
+    x_R12_T1_A6  seq_R01_R12_t11  -1
+    x_R12_T1_A6  seq_R01_R12_t12  -1
+    x_R12_T1_A6  seq_R12_R11_t11  1
+    x_R12_T1_A6  seq_R12_R11_t12  1
+    x_R12_T1_A6  cap_T1_A6  1
+    x_R12_T1_B6  Obj       2318.3889278703837
     x_R12_T1_B6  once_R12  1
     x_R12_T1_B6  slot_T1_B6  1
-    x_R12_T1_B6  seq_R10_R12_t12  -1
-    x_R12_T1_B6  seq_R10_R12_t13  -1
-    x_R12_T1_B6  cap_T1_B5  1
+    x_R12_T1_B6  seq_R01_R12_t11  -1
+    x_R12_T1_B6  seq_R01_R12_t12  -1
+    x_R12_T1_B6  seq_R01_R12_t13  -1
+    x_R12_T1_B6  seq_R12_R11_t11  1
+    x_R12_T1_B6  seq_R12_R11_t12  1
+    x_R12_T1_B6  seq_R12_R11_t13  1
     x_R12_T1_B6  cap_T1_B6  1
-    x_R12_T1_A7  Obj       2391.8419223219512
+    x_R12_T1_A7  Obj       2718.4419223219511
     x_R12_T1_A7  once_R12  1
     x_R12_T1_A7  slot_T1_A7  1
-    x_R12_T1_A7  seq_R10_R12_t12  -1
-    x_R12_T1_A7  seq_R10_R12_t13  -1
-    x_R12_T1_A7  seq_R10_R12_t14  -1
+    x_R12_T1_A7  seq_R01_R12_t11  -1
+    x_R12_T1_A7  seq_R01_R12_t12  -1
+    x_R12_T1_A7  seq_R01_R12_t13  -1
+    x_R12_T1_A7  seq_R01_R12_t14  -1
+    x_R12_T1_A7  seq_R12_R11_t11  1
+    x_R12_T1_A7  seq_R12_R11_t12  1
+    x_R12_T1_A7  seq_R12_R11_t13  1
+    x_R12_T1_A7  seq_R12_R11_t14  1
+    x_R12_T1_A7  cap_T1_A6  1
     x_R12_T1_A7  cap_T1_A7  1
-    x_R12_T1_B7  Obj       2791.8949167735195
+    x_R12_T1_B7  Obj       3118.4949167735194
     x_R12_T1_B7  once_R12  1
     x_R12_T1_B7  slot_T1_B7  1
-    x_R12_T1_B7  seq_R10_R12_t12  -1
-    x_R12_T1_B7  seq_R10_R12_t13  -1
-    x_R12_T1_B7  seq_R10_R12_t14  -1
-    x_R12_T1_B7  seq_R10_R12_t15  -1
-    x_R12_T1_B7  cap_T1_B5  1
+    x_R12_T1_B7  seq_R01_R12_t11  -1
+    x_R12_T1_B7  seq_R01_R12_t12  -1
+    x_R12_T1_B7  seq_R01_R12_t13  -1
+    x_R12_T1_B7  seq_R01_R12_t14  -1
+    x_R12_T1_B7  seq_R01_R12_t15  -1
+    x_R12_T1_B7  seq_R12_R11_t11  1
+    x_R12_T1_B7  seq_R12_R11_t12  1
+    x_R12_T1_B7  seq_R12_R11_t13  1
+    x_R12_T1_B7  seq_R12_R11_t14  1
+    x_R12_T1_B7  seq_R12_R11_t15  1
     x_R12_T1_B7  cap_T1_B6  1
     x_R12_T1_B7  cap_T1_B7  1
-    x_R12_T1_A8  Obj       3191.947911225087
+    x_R12_T1_A8  Obj       3518.5479112250869
     x_R12_T1_A8  once_R12  1
     x_R12_T1_A8  slot_T1_A8  1
-    x_R12_T1_A8  seq_R10_R12_t12  -1
-    x_R12_T1_A8  seq_R10_R12_t13  -1
-    x_R12_T1_A8  seq_R10_R12_t14  -1
-    x_R12_T1_A8  seq_R10_R12_t15  -1
-    x_R12_T1_A8  seq_R10_R12_t16  -1
+    x_R12_T1_A8  seq_R01_R12_t11  -1
+    x_R12_T1_A8  seq_R01_R12_t12  -1
+    x_R12_T1_A8  seq_R01_R12_t13  -1
+    x_R12_T1_A8  seq_R01_R12_t14  -1
+    x_R12_T1_A8  seq_R01_R12_t15  -1
+    x_R12_T1_A8  seq_R01_R12_t16  -1
+    x_R12_T1_A8  seq_R12_R11_t11  1
+    x_R12_T1_A8  seq_R12_R11_t12  1
+    x_R12_T1_A8  seq_R12_R11_t13  1
+    x_R12_T1_A8  seq_R12_R11_t14  1
+    x_R12_T1_A8  seq_R12_R11_t15  1
+    x_R12_T1_A8  seq_R12_R11_t16  1
+    x_R12_T1_A8  cap_T1_A6  1
     x_R12_T1_A8  cap_T1_A7  1
     x_R12_T1_A8  cap_T1_A8  1
-    x_R12_T1_B8  Obj       3592.0009056766553
+    x_R12_T1_B8  Obj       3918.6009056766552
     x_R12_T1_B8  once_R12  1
     x_R12_T1_B8  slot_T1_B8  1
-    x_R12_T1_B8  seq_R10_R12_t12  -1
-    x_R12_T1_B8  seq_R10_R12_t13  -1
-    x_R12_T1_B8  seq_R10_R12_t14  -1
-    x_R12_T1_B8  seq_R10_R12_t15  -1
-    x_R12_T1_B8  seq_R10_R12_t16  -1
-    x_R12_T1_B8  seq_R10_R12_t17  -1
-    x_R12_T1_B8  cap_T1_B5  1
+    x_R12_T1_B8  seq_R01_R12_t11  -1
+    x_R12_T1_B8  seq_R01_R12_t12  -1
+    x_R12_T1_B8  seq_R01_R12_t13  -1
+    x_R12_T1_B8  seq_R01_R12_t14  -1
+    x_R12_T1_B8  seq_R01_R12_t15  -1
+    x_R12_T1_B8  seq_R01_R12_t16  -1
+    x_R12_T1_B8  seq_R01_R12_t17  -1
+    x_R12_T1_B8  seq_R12_R11_t11  1
+    x_R12_T1_B8  seq_R12_R11_t12  1
+    x_R12_T1_B8  seq_R12_R11_t13  1
+    x_R12_T1_B8  seq_R12_R11_t14  1
+    x_R12_T1_B8  seq_R12_R11_t15  1
+    x_R12_T1_B8  seq_R12_R11_t16  1
+    x_R12_T1_B8  seq_R12_R11_t17  1
     x_R12_T1_B8  cap_T1_B6  1
     x_R12_T1_B8  cap_T1_B7  1
     x_R12_T1_B8  cap_T1_B8  1
-    x_R12_T1_A9  Obj       3992.0539001282227
+    x_R12_T1_A9  Obj       4318.6539001282226
     x_R12_T1_A9  once_R12  1
     x_R12_T1_A9  slot_T1_A9  1
-    x_R12_T1_A9  seq_R10_R12_t12  -1
-    x_R12_T1_A9  seq_R10_R12_t13  -1
-    x_R12_T1_A9  seq_R10_R12_t14  -1
-    x_R12_T1_A9  seq_R10_R12_t15  -1
-    x_R12_T1_A9  seq_R10_R12_t16  -1
-    x_R12_T1_A9  seq_R10_R12_t17  -1
-    x_R12_T1_A9  seq_R10_R12_t18  -1
+    x_R12_T1_A9  seq_R01_R12_t11  -1
+    x_R12_T1_A9  seq_R01_R12_t12  -1
+    x_R12_T1_A9  seq_R01_R12_t13  -1
+    x_R12_T1_A9  seq_R01_R12_t14  -1
+    x_R12_T1_A9  seq_R01_R12_t15  -1
+    x_R12_T1_A9  seq_R01_R12_t16  -1
+    x_R12_T1_A9  seq_R01_R12_t17  -1
+    x_R12_T1_A9  seq_R01_R12_t18  -1
+    x_R12_T1_A9  seq_R12_R11_t11  1
+    x_R12_T1_A9  seq_R12_R11_t12  1
+    x_R12_T1_A9  seq_R12_R11_t13  1
+    x_R12_T1_A9  seq_R12_R11_t14  1
+    x_R12_T1_A9  seq_R12_R11_t15  1
+    x_R12_T1_A9  seq_R12_R11_t16  1
+    x_R12_T1_A9  seq_R12_R11_t17  1
+    x_R12_T1_A9  seq_R12_R11_t18  1
+    x_R12_T1_A9  cap_T1_A6  1
     x_R12_T1_A9  cap_T1_A7  1
     x_R12_T1_A9  cap_T1_A8  1
     x_R12_T1_A9  cap_T1_A9  1
-    x_R12_T1_B9  Obj       4392.1068945797906
+    x_R12_T1_B9  Obj       4718.706894579791
     x_R12_T1_B9  once_R12  1
     x_R12_T1_B9  slot_T1_B9  1
-    x_R12_T1_B9  seq_R10_R12_t12  -1
-    x_R12_T1_B9  seq_R10_R12_t13  -1
-    x_R12_T1_B9  seq_R10_R12_t14  -1
-    x_R12_T1_B9  seq_R10_R12_t15  -1
-    x_R12_T1_B9  seq_R10_R12_t16  -1
-    x_R12_T1_B9  seq_R10_R12_t17  -1
-    x_R12_T1_B9  seq_R10_R12_t18  -1
-    x_R12_T1_B9  seq_R10_R12_t19  -1
-    x_R12_T1_B9  cap_T1_B5  1
+    x_R12_T1_B9  seq_R01_R12_t11  -1
+    x_R12_T1_B9  seq_R01_R12_t12  -1
+    x_R12_T1_B9  seq_R01_R12_t13  -1
+    x_R12_T1_B9  seq_R01_R12_t14  -1
+    x_R12_T1_B9  seq_R01_R12_t15  -1
+    x_R12_T1_B9  seq_R01_R12_t16  -1
+    x_R12_T1_B9  seq_R01_R12_t17  -1
+    x_R12_T1_B9  seq_R01_R12_t18  -1
+    x_R12_T1_B9  seq_R01_R12_t19  -1
+    x_R12_T1_B9  seq_R12_R11_t11  1
+    x_R12_T1_B9  seq_R12_R11_t12  1
+    x_R12_T1_B9  seq_R12_R11_t13  1
+    x_R12_T1_B9  seq_R12_R11_t14  1
+    x_R12_T1_B9  seq_R12_R11_t15  1
+    x_R12_T1_B9  seq_R12_R11_t16  1
+    x_R12_T1_B9  seq_R12_R11_t17  1
+    x_R12_T1_B9  seq_R12_R11_t18  1
+    x_R12_T1_B9  seq_R12_R11_t19  1
     x_R12_T1_B9  cap_T1_B6  1
     x_R12_T1_B9  cap_T1_B7  1
     x_R12_T1_B9  cap_T1_B8  1
     x_R12_T1_B9  cap_T1_B9  1
-    x_R12_T1_A10  Obj       4792.159889031358
+    x_R12_T1_A10  Obj       5118.7598890313584
     x_R12_T1_A10  once_R12  1
     x_R12_T1_A10  slot_T1_A10  1
-    x_R12_T1_A10  seq_R10_R12_t12  -1
-    x_R12_T1_A10  seq_R10_R12_t13  -1
-    x_R12_T1_A10  seq_R10_R12_t14  -1
-    x_R12_T1_A10  seq_R10_R12_t15  -1
-    x_R12_T1_A10  seq_R10_R12_t16  -1
-    x_R12_T1_A10  seq_R10_R12_t17  -1
-    x_R12_T1_A10  seq_R10_R12_t18  -1
-    x_R12_T1_A10  seq_R10_R12_t19  -1
-    x_R12_T1_A10  seq_R10_R12_t20  -1
+    x_R12_T1_A10  seq_R01_R12_t11  -1
+    x_R12_T1_A10  seq_R01_R12_t12  -1
+    x_R12_T1_A10  seq_R01_R12_t13  -1
+    x_R12_T1_A10  seq_R01_R12_t14  -1
+    x_R12_T1_A10  seq_R01_R12_t15  -1
+    x_R12_T1_A10  seq_R01_R12_t16  -1
+    x_R12_T1_A10  seq_R01_R12_t17  -1
+    x_R12_T1_A10  seq_R01_R12_t18  -1
+    x_R12_T1_A10  seq_R01_R12_t19  -1
+    x_R12_T1_A10  seq_R01_R12_t20  -1
+    x_R12_T1_A10  seq_R12_R11_t11  1
+    x_R12_T1_A10  seq_R12_R11_t12  1
+    x_R12_T1_A10  seq_R12_R11_t13  1
+    x_R12_T1_A10  seq_R12_R11_t14  1
+    x_R12_T1_A10  seq_R12_R11_t15  1
+    x_R12_T1_A10  seq_R12_R11_t16  1
+    x_R12_T1_A10  seq_R12_R11_t17  1
+    x_R12_T1_A10  seq_R12_R11_t18  1
+    x_R12_T1_A10  seq_R12_R11_t19  1
+    x_R12_T1_A10  seq_R12_R11_t20  1
+    x_R12_T1_A10  cap_T1_A6  1
     x_R12_T1_A10  cap_T1_A7  1
     x_R12_T1_A10  cap_T1_A8  1
     x_R12_T1_A10  cap_T1_A9  1
     x_R12_T1_A10  cap_T1_A10  1
-    x_R12_T1_B10  Obj       5192.2128834829273
+    x_R12_T1_B10  Obj       5518.8128834829267
     x_R12_T1_B10  once_R12  1
     x_R12_T1_B10  slot_T1_B10  1
-    x_R12_T1_B10  seq_R10_R12_t12  -1
-    x_R12_T1_B10  seq_R10_R12_t13  -1
-    x_R12_T1_B10  seq_R10_R12_t14  -1
-    x_R12_T1_B10  seq_R10_R12_t15  -1
-    x_R12_T1_B10  seq_R10_R12_t16  -1
-    x_R12_T1_B10  seq_R10_R12_t17  -1
-    x_R12_T1_B10  seq_R10_R12_t18  -1
-    x_R12_T1_B10  seq_R10_R12_t19  -1
-    x_R12_T1_B10  seq_R10_R12_t20  -1
-    x_R12_T1_B10  seq_R10_R12_t21  -1
-    x_R12_T1_B10  cap_T1_B5  1
+    x_R12_T1_B10  seq_R01_R12_t11  -1
+    x_R12_T1_B10  seq_R01_R12_t12  -1
+    x_R12_T1_B10  seq_R01_R12_t13  -1
+    x_R12_T1_B10  seq_R01_R12_t14  -1
+    x_R12_T1_B10  seq_R01_R12_t15  -1
+    x_R12_T1_B10  seq_R01_R12_t16  -1
+    x_R12_T1_B10  seq_R01_R12_t17  -1
+    x_R12_T1_B10  seq_R01_R12_t18  -1
+    x_R12_T1_B10  seq_R01_R12_t19  -1
+    x_R12_T1_B10  seq_R01_R12_t20  -1
+    x_R12_T1_B10  seq_R01_R12_t21  -1
+    x_R12_T1_B10  seq_R12_R11_t11  1
+    x_R12_T1_B10  seq_R12_R11_t12  1
+    x_R12_T1_B10  seq_R12_R11_t13  1
+    x_R12_T1_B10  seq_R12_R11_t14  1
+    x_R12_T1_B10  seq_R12_R11_t15  1
+    x_R12_T1_B10  seq_R12_R11_t16  1
+    x_R12_T1_B10  seq_R12_R11_t17  1
+    x_R12_T1_B10  seq_R12_R11_t18  1
+    x_R12_T1_B10  seq_R12_R11_t19  1
+    x_R12_T1_B10  seq_R12_R11_t20  1
+    x_R12_T1_B10  seq_R12_R11_t21  1
     x_R12_T1_B10  cap_T1_B6  1
     x_R12_T1_B10  cap_T1_B7  1
     x_R12_T1_B10  cap_T1_B8  1
     x_R12_T1_B10  cap_T1_B9  1
     x_R12_T1_B10  cap_T1_B10  1
-    x_R12_T1_A11  Obj       5592.2658779344947
+    x_R12_T1_A11  Obj       5918.8658779344942
     x_R12_T1_A11  once_R12  1
     x_R12_T1_A11  slot_T1_A11  1
-    x_R12_T1_A11  seq_R10_R12_t12  -1
-    x_R12_T1_A11  seq_R10_R12_t13  -1
-    x_R12_T1_A11  seq_R10_R12_t14  -1
-    x_R12_T1_A11  seq_R10_R12_t15  -1
-    x_R12_T1_A11  seq_R10_R12_t16  -1
-    x_R12_T1_A11  seq_R10_R12_t17  -1
-    x_R12_T1_A11  seq_R10_R12_t18  -1
-    x_R12_T1_A11  seq_R10_R12_t19  -1
-    x_R12_T1_A11  seq_R10_R12_t20  -1
-    x_R12_T1_A11  seq_R10_R12_t21  -1
-    x_R12_T1_A11  seq_R10_R12_t22  -1
+    x_R12_T1_A11  seq_R01_R12_t11  -1
+    x_R12_T1_A11  seq_R01_R12_t12  -1
+    x_R12_T1_A11  seq_R01_R12_t13  -1
+    x_R12_T1_A11  seq_R01_R12_t14  -1
+    x_R12_T1_A11  seq_R01_R12_t15  -1
+    x_R12_T1_A11  seq_R01_R12_t16  -1
+    x_R12_T1_A11  seq_R01_R12_t17  -1
+    x_R12_T1_A11  seq_R01_R12_t18  -1
+    x_R12_T1_A11  seq_R01_R12_t19  -1
+    x_R12_T1_A11  seq_R01_R12_t20  -1
+    x_R12_T1_A11  seq_R01_R12_t21  -1
+    x_R12_T1_A11  seq_R01_R12_t22  -1
+    x_R12_T1_A11  seq_R12_R11_t11  1
+    x_R12_T1_A11  seq_R12_R11_t12  1
+    x_R12_T1_A11  seq_R12_R11_t13  1
+    x_R12_T1_A11  seq_R12_R11_t14  1
+    x_R12_T1_A11  seq_R12_R11_t15  1
+    x_R12_T1_A11  seq_R12_R11_t16  1
+    x_R12_T1_A11  seq_R12_R11_t17  1
+    x_R12_T1_A11  seq_R12_R11_t18  1
+    x_R12_T1_A11  seq_R12_R11_t19  1
+    x_R12_T1_A11  seq_R12_R11_t20  1
+    x_R12_T1_A11  seq_R12_R11_t21  1
+    x_R12_T1_A11  seq_R12_R11_t22  1
+    x_R12_T1_A11  cap_T1_A6  1
     x_R12_T1_A11  cap_T1_A7  1
     x_R12_T1_A11  cap_T1_A8  1
     x_R12_T1_A11  cap_T1_A9  1
     x_R12_T1_A11  cap_T1_A10  1
     x_R12_T1_A11  cap_T1_A11  1
-    x_R12_T1_B11  Obj       5992.3188723860621
+    x_R12_T1_B11  Obj       6318.9188723860616
     x_R12_T1_B11  once_R12  1
     x_R12_T1_B11  slot_T1_B11  1
-    x_R12_T1_B11  seq_R10_R12_t12  -1
-    x_R12_T1_B11  seq_R10_R12_t13  -1
-    x_R12_T1_B11  seq_R10_R12_t14  -1
-    x_R12_T1_B11  seq_R10_R12_t15  -1
-    x_R12_T1_B11  seq_R10_R12_t16  -1
-    x_R12_T1_B11  seq_R10_R12_t17  -1
-    x_R12_T1_B11  seq_R10_R12_t18  -1
-    x_R12_T1_B11  seq_R10_R12_t19  -1
-    x_R12_T1_B11  seq_R10_R12_t20  -1
-    x_R12_T1_B11  seq_R10_R12_t21  -1
-    x_R12_T1_B11  seq_R10_R12_t22  -1
-    x_R12_T1_B11  seq_R10_R12_t23  -1
-    x_R12_T1_B11  cap_T1_B5  1
+    x_R12_T1_B11  seq_R01_R12_t11  -1
+    x_R12_T1_B11  seq_R01_R12_t12  -1
+    x_R12_T1_B11  seq_R01_R12_t13  -1
+    x_R12_T1_B11  seq_R01_R12_t14  -1
+    x_R12_T1_B11  seq_R01_R12_t15  -1
+    x_R12_T1_B11  seq_R01_R12_t16  -1
+    x_R12_T1_B11  seq_R01_R12_t17  -1
+    x_R12_T1_B11  seq_R01_R12_t18  -1
+    x_R12_T1_B11  seq_R01_R12_t19  -1
+    x_R12_T1_B11  seq_R01_R12_t20  -1
+    x_R12_T1_B11  seq_R01_R12_t21  -1
+    x_R12_T1_B11  seq_R01_R12_t22  -1
+    x_R12_T1_B11  seq_R01_R12_t23  -1
+    x_R12_T1_B11  seq_R12_R11_t11  1
+    x_R12_T1_B11  seq_R12_R11_t12  1
+    x_R12_T1_B11  seq_R12_R11_t13  1
+    x_R12_T1_B11  seq_R12_R11_t14  1
+    x_R12_T1_B11  seq_R12_R11_t15  1
+    x_R12_T1_B11  seq_R12_R11_t16  1
+    x_R12_T1_B11  seq_R12_R11_t17  1
+    x_R12_T1_B11  seq_R12_R11_t18  1
+    x_R12_T1_B11  seq_R12_R11_t19  1
+    x_R12_T1_B11  seq_R12_R11_t20  1
+    x_R12_T1_B11  seq_R12_R11_t21  1
+    x_R12_T1_B11  seq_R12_R11_t22  1
+    x_R12_T1_B11  seq_R12_R11_t23  1
     x_R12_T1_B11  cap_T1_B6  1
     x_R12_T1_B11  cap_T1_B7  1
     x_R12_T1_B11  cap_T1_B8  1
     x_R12_T1_B11  cap_T1_B9  1
     x_R12_T1_B11  cap_T1_B10  1
     x_R12_T1_B11  cap_T1_B11  1
-    x_R12_T1_A12  Obj       6392.3718668376314
+    x_R12_T1_A12  Obj       6718.9718668376308
     x_R12_T1_A12  once_R12  1
     x_R12_T1_A12  slot_T1_A12  1
-    x_R12_T1_A12  seq_R10_R12_t12  -1
-    x_R12_T1_A12  seq_R10_R12_t13  -1
-    x_R12_T1_A12  seq_R10_R12_t14  -1
-    x_R12_T1_A12  seq_R10_R12_t15  -1
-    x_R12_T1_A12  seq_R10_R12_t16  -1
-    x_R12_T1_A12  seq_R10_R12_t17  -1
-    x_R12_T1_A12  seq_R10_R12_t18  -1
-    x_R12_T1_A12  seq_R10_R12_t19  -1
-    x_R12_T1_A12  seq_R10_R12_t20  -1
-    x_R12_T1_A12  seq_R10_R12_t21  -1
-    x_R12_T1_A12  seq_R10_R12_t22  -1
-    x_R12_T1_A12  seq_R10_R12_t23  -1
-    x_R12_T1_A12  seq_R10_R12_t24  -1
+    x_R12_T1_A12  seq_R01_R12_t11  -1
+    x_R12_T1_A12  seq_R01_R12_t12  -1
+    x_R12_T1_A12  seq_R01_R12_t13  -1
+    x_R12_T1_A12  seq_R01_R12_t14  -1
+    x_R12_T1_A12  seq_R01_R12_t15  -1
+    x_R12_T1_A12  seq_R01_R12_t16  -1
+    x_R12_T1_A12  seq_R01_R12_t17  -1
+    x_R12_T1_A12  seq_R01_R12_t18  -1
+    x_R12_T1_A12  seq_R01_R12_t19  -1
+    x_R12_T1_A12  seq_R01_R12_t20  -1
+    x_R12_T1_A12  seq_R01_R12_t21  -1
+    x_R12_T1_A12  seq_R01_R12_t22  -1
+    x_R12_T1_A12  seq_R01_R12_t23  -1
+    x_R12_T1_A12  seq_R01_R12_t24  -1
+    x_R12_T1_A12  seq_R12_R11_t11  1
+    x_R12_T1_A12  seq_R12_R11_t12  1
+    x_R12_T1_A12  seq_R12_R11_t13  1
+    x_R12_T1_A12  seq_R12_R11_t14  1
+    x_R12_T1_A12  seq_R12_R11_t15  1
+    x_R12_T1_A12  seq_R12_R11_t16  1
+    x_R12_T1_A12  seq_R12_R11_t17  1
+    x_R12_T1_A12  seq_R12_R11_t18  1
+    x_R12_T1_A12  seq_R12_R11_t19  1
+    x_R12_T1_A12  seq_R12_R11_t20  1
+    x_R12_T1_A12  seq_R12_R11_t21  1
+    x_R12_T1_A12  seq_R12_R11_t22  1
+    x_R12_T1_A12  seq_R12_R11_t23  1
+    x_R12_T1_A12  seq_R12_R11_t24  1
+    x_R12_T1_A12  cap_T1_A6  1
     x_R12_T1_A12  cap_T1_A7  1
     x_R12_T1_A12  cap_T1_A8  1
     x_R12_T1_A12  cap_T1_A9  1
     x_R12_T1_A12  cap_T1_A10  1
     x_R12_T1_A12  cap_T1_A11  1
     x_R12_T1_A12  cap_T1_A12  1
-    x_R12_T1_B12  Obj       6792.4248612891988
+    x_R12_T1_B12  Obj       7119.0248612891983
     x_R12_T1_B12  once_R12  1
     x_R12_T1_B12  slot_T1_B12  1
-    x_R12_T1_B12  seq_R10_R12_t12  -1
-    x_R12_T1_B12  seq_R10_R12_t13  -1
-    x_R12_T1_B12  seq_R10_R12_t14  -1
-    x_R12_T1_B12  seq_R10_R12_t15  -1
-    x_R12_T1_B12  seq_R10_R12_t16  -1
-    x_R12_T1_B12  seq_R10_R12_t17  -1
-    x_R12_T1_B12  seq_R10_R12_t18  -1
-    x_R12_T1_B12  seq_R10_R12_t19  -1
-    x_R12_T1_B12  seq_R10_R12_t20  -1
-    x_R12_T1_B12  seq_R10_R12_t21  -1
-    x_R12_T1_B12  seq_R10_R12_t22  -1
-    x_R12_T1_B12  seq_R10_R12_t23  -1
-    x_R12_T1_B12  seq_R10_R12_t24  -1
-    x_R12_T1_B12  seq_R10_R12_t25  -1
-    x_R12_T1_B12  cap_T1_B5  1
+    x_R12_T1_B12  seq_R01_R12_t11  -1
+    x_R12_T1_B12  seq_R01_R12_t12  -1
+    x_R12_T1_B12  seq_R01_R12_t13  -1
+    x_R12_T1_B12  seq_R01_R12_t14  -1
+    x_R12_T1_B12  seq_R01_R12_t15  -1
+    x_R12_T1_B12  seq_R01_R12_t16  -1
+    x_R12_T1_B12  seq_R01_R12_t17  -1
+    x_R12_T1_B12  seq_R01_R12_t18  -1
+    x_R12_T1_B12  seq_R01_R12_t19  -1
+    x_R12_T1_B12  seq_R01_R12_t20  -1
+    x_R12_T1_B12  seq_R01_R12_t21  -1
+    x_R12_T1_B12  seq_R01_R12_t22  -1
+    x_R12_T1_B12  seq_R01_R12_t23  -1
+    x_R12_T1_B12  seq_R01_R12_t24  -1
+    x_R12_T1_B12  seq_R01_R12_t25  -1
+    x_R12_T1_B12  seq_R12_R11_t11  1
+    x_R12_T1_B12  seq_R12_R11_t12  1
+    x_R12_T1_B12  seq_R12_R11_t13  1
+    x_R12_T1_B12  seq_R12_R11_t14  1
+    x_R12_T1_B12  seq_R12_R11_t15  1
+    x_R12_T1_B12  seq_R12_R11_t16  1
+    x_R12_T1_B12  seq_R12_R11_t17  1
+    x_R12_T1_B12  seq_R12_R11_t18  1
+    x_R12_T1_B12  seq_R12_R11_t19  1
+    x_R12_T1_B12  seq_R12_R11_t20  1
+    x_R12_T1_B12  seq_R12_R11_t21  1
+    x_R12_T1_B12  seq_R12_R11_t22  1
+    x_R12_T1_B12  seq_R12_R11_t23  1
+    x_R12_T1_B12  seq_R12_R11_t24  1
+    x_R12_T1_B12  seq_R12_R11_t25  1
     x_R12_T1_B12  cap_T1_B6  1
     x_R12_T1_B12  cap_T1_B7  1
     x_R12_T1_B12  cap_T1_B8  1
@@ -5475,200 +5838,48 @@ COLUMNS
     x_R12_T1_B12  cap_T1_B10  1
     x_R12_T1_B12  cap_T1_B11  1
     x_R12_T1_B12  cap_T1_B12  1
-    x_R12_T1_A13  Obj       7192.4778557407662
+    x_R12_T1_A13  Obj       7519.0778557407657
     x_R12_T1_A13  once_R12  1
     x_R12_T1_A13  slot_T1_A13  1
-    x_R12_T1_A13  seq_R10_R12_t12  -1
-    x_R12_T1_A13  seq_R10_R12_t13  -1
-    x_R12_T1_A13  seq_R10_R12_t14  -1
-    x_R12_T1_A13  seq_R10_R12_t15  -1
-    x_R12_T1_A13  seq_R10_R12_t16  -1
-    x_R12_T1_A13  seq_R10_R12_t17  -1
-    x_R12_T1_A13  seq_R10_R12_t18  -1
-    x_R12_T1_A13  seq_R10_R12_t19  -1
-    x_R12_T1_A13  seq_R10_R12_t20  -1
-    x_R12_T1_A13  seq_R10_R12_t21  -1
-    x_R12_T1_A13  seq_R10_R12_t22  -1
-    x_R12_T1_A13  seq_R10_R12_t23  -1
-    x_R12_T1_A13  seq_R10_R12_t24  -1
-    x_R12_T1_A13  seq_R10_R12_t25  -1
+    x_R12_T1_A13  seq_R01_R12_t11  -1
+    x_R12_T1_A13  seq_R01_R12_t12  -1
+    x_R12_T1_A13  seq_R01_R12_t13  -1
+    x_R12_T1_A13  seq_R01_R12_t14  -1
+    x_R12_T1_A13  seq_R01_R12_t15  -1
+    x_R12_T1_A13  seq_R01_R12_t16  -1
+    x_R12_T1_A13  seq_R01_R12_t17  -1
+    x_R12_T1_A13  seq_R01_R12_t18  -1
+    x_R12_T1_A13  seq_R01_R12_t19  -1
+    x_R12_T1_A13  seq_R01_R12_t20  -1
+    x_R12_T1_A13  seq_R01_R12_t21  -1
+    x_R12_T1_A13  seq_R01_R12_t22  -1
+    x_R12_T1_A13  seq_R01_R12_t23  -1
+    x_R12_T1_A13  seq_R01_R12_t24  -1
+    x_R12_T1_A13  seq_R01_R12_t25  -1
+    x_R12_T1_A13  seq_R01_R12_t26  -1
+    x_R12_T1_A13  seq_R12_R11_t11  1
+    x_R12_T1_A13  seq_R12_R11_t12  1
+    x_R12_T1_A13  seq_R12_R11_t13  1
+    x_R12_T1_A13  seq_R12_R11_t14  1
+    x_R12_T1_A13  seq_R12_R11_t15  1
+    x_R12_T1_A13  seq_R12_R11_t16  1
+    x_R12_T1_A13  seq_R12_R11_t17  1
+    x_R12_T1_A13  seq_R12_R11_t18  1
+    x_R12_T1_A13  seq_R12_R11_t19  1
+    x_R12_T1_A13  seq_R12_R11_t20  1
+    x_R12_T1_A13  seq_R12_R11_t21  1
+    x_R12_T1_A13  seq_R12_R11_t22  1
+    x_R12_T1_A13  seq_R12_R11_t23  1
+    x_R12_T1_A13  seq_R12_R11_t24  1
+    x_R12_T1_A13  seq_R12_R11_t25  1
+    x_R12_T1_A13  seq_R12_R11_t26  1
+    x_R12_T1_A13  cap_T1_A6  1
     x_R12_T1_A13  cap_T1_A7  1
     x_R12_T1_A13  cap_T1_A8  1
     x_R12_T1_A13  cap_T1_A9  1
     x_R12_T1_A13  cap_T1_A10  1
     x_R12_T1_A13  cap_T1_A11  1
     x_R12_T1_A13  cap_T1_A12  1
-    x_R12_T1_A13  cap_T1_A13  1
-    x_R12_T1_B13  Obj       7592.5308501923337
-    x_R12_T1_B13  once_R12  1
-    x_R12_T1_B13  slot_T1_B13  1
-    x_R12_T1_B13  seq_R10_R12_t12  -1
-    x_R12_T1_B13  seq_R10_R12_t13  -1
-    x_R12_T1_B13  seq_R10_R12_t14  -1
-    x_R12_T1_B13  seq_R10_R12_t15  -1
-    x_R12_T1_B13  seq_R10_R12_t16  -1
-    x_R12_T1_B13  seq_R10_R12_t17  -1
-    x_R12_T1_B13  seq_R10_R12_t18  -1
-    x_R12_T1_B13  seq_R10_R12_t19  -1
-    x_R12_T1_B13  seq_R10_R12_t20  -1
-    x_R12_T1_B13  seq_R10_R12_t21  -1
-    x_R12_T1_B13  seq_R10_R12_t22  -1
-    x_R12_T1_B13  seq_R10_R12_t23  -1
-    x_R12_T1_B13  seq_R10_R12_t24  -1
-    x_R12_T1_B13  seq_R10_R12_t25  -1
-    x_R12_T1_B13  cap_T1_B5  1
-    x_R12_T1_B13  cap_T1_B6  1
-    x_R12_T1_B13  cap_T1_B7  1
-    x_R12_T1_B13  cap_T1_B8  1
-    x_R12_T1_B13  cap_T1_B9  1
-    x_R12_T1_B13  cap_T1_B10  1
-    x_R12_T1_B13  cap_T1_B11  1
-    x_R12_T1_B13  cap_T1_B12  1
-    x_R12_T1_B13  cap_T1_B13  1
-    x_R12_T1_A14  Obj       7992.5838446439029
-    x_R12_T1_A14  once_R12  1
-    x_R12_T1_A14  seq_R10_R12_t12  -1
-    x_R12_T1_A14  seq_R10_R12_t13  -1
-    x_R12_T1_A14  seq_R10_R12_t14  -1
-    x_R12_T1_A14  seq_R10_R12_t15  -1
-    x_R12_T1_A14  seq_R10_R12_t16  -1
-    x_R12_T1_A14  seq_R10_R12_t17  -1
-    x_R12_T1_A14  seq_R10_R12_t18  -1
-    x_R12_T1_A14  seq_R10_R12_t19  -1
-    x_R12_T1_A14  seq_R10_R12_t20  -1
-    x_R12_T1_A14  seq_R10_R12_t21  -1
-    x_R12_T1_A14  seq_R10_R12_t22  -1
-    x_R12_T1_A14  seq_R10_R12_t23  -1
-    x_R12_T1_A14  seq_R10_R12_t24  -1
-    x_R12_T1_A14  seq_R10_R12_t25  -1
-    x_R12_T1_A14  cap_T1_A7  1
-    x_R12_T1_A14  cap_T1_A8  1
-    x_R12_T1_A14  cap_T1_A9  1
-    x_R12_T1_A14  cap_T1_A10  1
-    x_R12_T1_A14  cap_T1_A11  1
-    x_R12_T1_A14  cap_T1_A12  1
-    x_R12_T1_A14  cap_T1_A13  1
-    x_R12_T1_B14  Obj       8392.6368390954704
-    x_R12_T1_B14  once_R12  1
-    x_R12_T1_B14  seq_R10_R12_t12  -1
-    x_R12_T1_B14  seq_R10_R12_t13  -1
-    x_R12_T1_B14  seq_R10_R12_t14  -1
-    x_R12_T1_B14  seq_R10_R12_t15  -1
-    x_R12_T1_B14  seq_R10_R12_t16  -1
-    x_R12_T1_B14  seq_R10_R12_t17  -1
-    x_R12_T1_B14  seq_R10_R12_t18  -1
-    x_R12_T1_B14  seq_R10_R12_t19  -1
-    x_R12_T1_B14  seq_R10_R12_t20  -1
-    x_R12_T1_B14  seq_R10_R12_t21  -1
-    x_R12_T1_B14  seq_R10_R12_t22  -1
-    x_R12_T1_B14  seq_R10_R12_t23  -1
-    x_R12_T1_B14  seq_R10_R12_t24  -1
-    x_R12_T1_B14  seq_R10_R12_t25  -1
-    x_R12_T1_B14  cap_T1_B5  1
-    x_R12_T1_B14  cap_T1_B6  1
-    x_R12_T1_B14  cap_T1_B7  1
-    x_R12_T1_B14  cap_T1_B8  1
-    x_R12_T1_B14  cap_T1_B9  1
-    x_R12_T1_B14  cap_T1_B10  1
-    x_R12_T1_B14  cap_T1_B11  1
-    x_R12_T1_B14  cap_T1_B12  1
-    x_R12_T1_B14  cap_T1_B13  1
-    x_R12_T1_A15  Obj       8792.6898335470378
-    x_R12_T1_A15  once_R12  1
-    x_R12_T1_A15  seq_R10_R12_t12  -1
-    x_R12_T1_A15  seq_R10_R12_t13  -1
-    x_R12_T1_A15  seq_R10_R12_t14  -1
-    x_R12_T1_A15  seq_R10_R12_t15  -1
-    x_R12_T1_A15  seq_R10_R12_t16  -1
-    x_R12_T1_A15  seq_R10_R12_t17  -1
-    x_R12_T1_A15  seq_R10_R12_t18  -1
-    x_R12_T1_A15  seq_R10_R12_t19  -1
-    x_R12_T1_A15  seq_R10_R12_t20  -1
-    x_R12_T1_A15  seq_R10_R12_t21  -1
-    x_R12_T1_A15  seq_R10_R12_t22  -1
-    x_R12_T1_A15  seq_R10_R12_t23  -1
-    x_R12_T1_A15  seq_R10_R12_t24  -1
-    x_R12_T1_A15  seq_R10_R12_t25  -1
-    x_R12_T1_A15  cap_T1_A7  1
-    x_R12_T1_A15  cap_T1_A8  1
-    x_R12_T1_A15  cap_T1_A9  1
-    x_R12_T1_A15  cap_T1_A10  1
-    x_R12_T1_A15  cap_T1_A11  1
-    x_R12_T1_A15  cap_T1_A12  1
-    x_R12_T1_A15  cap_T1_A13  1
-    x_R12_T1_B15  Obj       9192.7428279986052
-    x_R12_T1_B15  once_R12  1
-    x_R12_T1_B15  seq_R10_R12_t12  -1
-    x_R12_T1_B15  seq_R10_R12_t13  -1
-    x_R12_T1_B15  seq_R10_R12_t14  -1
-    x_R12_T1_B15  seq_R10_R12_t15  -1
-    x_R12_T1_B15  seq_R10_R12_t16  -1
-    x_R12_T1_B15  seq_R10_R12_t17  -1
-    x_R12_T1_B15  seq_R10_R12_t18  -1
-    x_R12_T1_B15  seq_R10_R12_t19  -1
-    x_R12_T1_B15  seq_R10_R12_t20  -1
-    x_R12_T1_B15  seq_R10_R12_t21  -1
-    x_R12_T1_B15  seq_R10_R12_t22  -1
-    x_R12_T1_B15  seq_R10_R12_t23  -1
-    x_R12_T1_B15  seq_R10_R12_t24  -1
-    x_R12_T1_B15  seq_R10_R12_t25  -1
-    x_R12_T1_B15  cap_T1_B5  1
-    x_R12_T1_B15  cap_T1_B6  1
-    x_R12_T1_B15  cap_T1_B7  1
-    x_R12_T1_B15  cap_T1_B8  1
-    x_R12_T1_B15  cap_T1_B9  1
-    x_R12_T1_B15  cap_T1_B10  1
-    x_R12_T1_B15  cap_T1_B11  1
-    x_R12_T1_B15  cap_T1_B12  1
-    x_R12_T1_B15  cap_T1_B13  1
-    x_R12_T1_A16  Obj       9592.7958224501745
-    x_R12_T1_A16  once_R12  1
-    x_R12_T1_A16  seq_R10_R12_t12  -1
-    x_R12_T1_A16  seq_R10_R12_t13  -1
-    x_R12_T1_A16  seq_R10_R12_t14  -1
-    x_R12_T1_A16  seq_R10_R12_t15  -1
-    x_R12_T1_A16  seq_R10_R12_t16  -1
-    x_R12_T1_A16  seq_R10_R12_t17  -1
-    x_R12_T1_A16  seq_R10_R12_t18  -1
-    x_R12_T1_A16  seq_R10_R12_t19  -1
-    x_R12_T1_A16  seq_R10_R12_t20  -1
-    x_R12_T1_A16  seq_R10_R12_t21  -1
-    x_R12_T1_A16  seq_R10_R12_t22  -1
-    x_R12_T1_A16  seq_R10_R12_t23  -1
-    x_R12_T1_A16  seq_R10_R12_t24  -1
-    x_R12_T1_A16  seq_R10_R12_t25  -1
-    x_R12_T1_A16  cap_T1_A7  1
-    x_R12_T1_A16  cap_T1_A8  1
-    x_R12_T1_A16  cap_T1_A9  1
-    x_R12_T1_A16  cap_T1_A10  1
-    x_R12_T1_A16  cap_T1_A11  1
-    x_R12_T1_A16  cap_T1_A12  1
-    x_R12_T1_A16  cap_T1_A13  1
-    x_R12_T1_B16  Obj       9992.8488169017419
-    x_R12_T1_B16  once_R12  1
-    x_R12_T1_B16  seq_R10_R12_t12  -1
-    x_R12_T1_B16  seq_R10_R12_t13  -1
-    x_R12_T1_B16  seq_R10_R12_t14  -1
-    x_R12_T1_B16  seq_R10_R12_t15  -1
-    x_R12_T1_B16  seq_R10_R12_t16  -1
-    x_R12_T1_B16  seq_R10_R12_t17  -1
-    x_R12_T1_B16  seq_R10_R12_t18  -1
-    x_R12_T1_B16  seq_R10_R12_t19  -1
-    x_R12_T1_B16  seq_R10_R12_t20  -1
-    x_R12_T1_B16  seq_R10_R12_t21  -1
-    x_R12_T1_B16  seq_R10_R12_t22  -1
-    x_R12_T1_B16  seq_R10_R12_t23  -1
-    x_R12_T1_B16  seq_R10_R12_t24  -1
-    x_R12_T1_B16  seq_R10_R12_t25  -1
-    x_R12_T1_B16  cap_T1_B5  1
-    x_R12_T1_B16  cap_T1_B6  1
-    x_R12_T1_B16  cap_T1_B7  1
-    x_R12_T1_B16  cap_T1_B8  1
-    x_R12_T1_B16  cap_T1_B9  1
-    x_R12_T1_B16  cap_T1_B10  1
-    x_R12_T1_B16  cap_T1_B11  1
-    x_R12_T1_B16  cap_T1_B12  1
-    x_R12_T1_B16  cap_T1_B13  1
     MARK0001  'MARKER'                 'INTEND'
 RHS
     RHS_V     once_R01  1
@@ -5708,6 +5919,7 @@ RHS
     RHS_V     slot_T1_B12  1
     RHS_V     slot_T1_A13  1
     RHS_V     slot_T1_B13  1
+    RHS_V     slot_T1_A14  1
     RHS_V     cap_T1_A3  2
     RHS_V     cap_T1_A4  2
     RHS_V     cap_T1_A5  2
@@ -5718,7 +5930,6 @@ RHS
     RHS_V     cap_T1_A10  2
     RHS_V     cap_T1_A11  2
     RHS_V     cap_T1_A12  2
-    RHS_V     cap_T1_A13  2
     RHS_V     cap_T1_B2  2
     RHS_V     cap_T1_B3  2
     RHS_V     cap_T1_B4  2
@@ -5730,8 +5941,8 @@ RHS
     RHS_V     cap_T1_B10  2
     RHS_V     cap_T1_B11  2
     RHS_V     cap_T1_B12  2
-    RHS_V     cap_T1_B13  2
 BOUNDS
+ BV BOUND     x_R01_T1_B1
  BV BOUND     x_R01_T1_A2
  BV BOUND     x_R01_T1_B2
  BV BOUND     x_R01_T1_A3
@@ -5753,7 +5964,11 @@ BOUNDS
  BV BOUND     x_R01_T1_A11
  BV BOUND     x_R01_T1_B11
  BV BOUND     x_R01_T1_A12
- BV BOUND     x_R02_T1_A2
+ BV BOUND     x_R01_T1_B12
+ BV BOUND     x_R01_T1_A13
+ BV BOUND     x_R01_T1_B13
+ BV BOUND     x_R01_T1_A14
+ BV BOUND     x_R02_T1_B1
  BV BOUND     x_R02_T1_B2
  BV BOUND     x_R02_T1_A3
  BV BOUND     x_R02_T1_B3
@@ -5771,6 +5986,12 @@ BOUNDS
  BV BOUND     x_R02_T1_B9
  BV BOUND     x_R02_T1_A10
  BV BOUND     x_R02_T1_B10
+ BV BOUND     x_R02_T1_A11
+ BV BOUND     x_R02_T1_B11
+ BV BOUND     x_R02_T1_A12
+ BV BOUND     x_R02_T1_B12
+ BV BOUND     x_R02_T1_A13
+ BV BOUND     x_R02_T1_B13
  BV BOUND     x_R03_T1_B1
  BV BOUND     x_R03_T1_A2
  BV BOUND     x_R03_T1_B2
@@ -5792,6 +6013,8 @@ BOUNDS
  BV BOUND     x_R03_T1_B10
  BV BOUND     x_R03_T1_A11
  BV BOUND     x_R03_T1_B11
+ BV BOUND     x_R03_T1_A12
+ BV BOUND     x_R03_T1_B12
  BV BOUND     x_R04_T1_B1
  BV BOUND     x_R04_T1_A2
  BV BOUND     x_R04_T1_B2
@@ -5811,12 +6034,6 @@ BOUNDS
  BV BOUND     x_R04_T1_B9
  BV BOUND     x_R04_T1_A10
  BV BOUND     x_R04_T1_B10
- BV BOUND     x_R04_T1_A11
- BV BOUND     x_R04_T1_B11
- BV BOUND     x_R04_T1_A12
- BV BOUND     x_R04_T1_B12
- BV BOUND     x_R04_T1_A13
- BV BOUND     x_R04_T1_B13
  BV BOUND     x_R05_T1_B1
  BV BOUND     x_R05_T1_A2
  BV BOUND     x_R05_T1_B2
@@ -5838,6 +6055,9 @@ BOUNDS
  BV BOUND     x_R05_T1_B10
  BV BOUND     x_R05_T1_A11
  BV BOUND     x_R05_T1_B11
+ BV BOUND     x_R05_T1_A12
+ BV BOUND     x_R05_T1_B12
+ BV BOUND     x_R05_T1_A13
  BV BOUND     x_R06_T1_B1
  BV BOUND     x_R06_T1_A2
  BV BOUND     x_R06_T1_B2
@@ -5855,9 +6075,6 @@ BOUNDS
  BV BOUND     x_R06_T1_B8
  BV BOUND     x_R06_T1_A9
  BV BOUND     x_R06_T1_B9
- BV BOUND     x_R06_T1_A10
- BV BOUND     x_R06_T1_B10
- BV BOUND     x_R06_T1_A11
  BV BOUND     x_R07_T1_B1
  BV BOUND     x_R07_T1_A2
  BV BOUND     x_R07_T1_B2
@@ -5875,10 +6092,6 @@ BOUNDS
  BV BOUND     x_R07_T1_B8
  BV BOUND     x_R07_T1_A9
  BV BOUND     x_R07_T1_B9
- BV BOUND     x_R07_T1_A10
- BV BOUND     x_R07_T1_B10
- BV BOUND     x_R08_T1_B4
- BV BOUND     x_R08_T1_B5
  BV BOUND     x_R08_T1_A6
  BV BOUND     x_R08_T1_B6
  BV BOUND     x_R08_T1_A7
@@ -5893,9 +6106,8 @@ BOUNDS
  BV BOUND     x_R08_T1_B11
  BV BOUND     x_R08_T1_A12
  BV BOUND     x_R08_T1_B12
- BV BOUND     x_R09_T1_B4
- BV BOUND     x_R09_T1_A5
- BV BOUND     x_R09_T1_B5
+ BV BOUND     x_R08_T1_A13
+ BV BOUND     x_R08_T1_B13
  BV BOUND     x_R09_T1_A6
  BV BOUND     x_R09_T1_B6
  BV BOUND     x_R09_T1_A7
@@ -5909,9 +6121,6 @@ BOUNDS
  BV BOUND     x_R09_T1_A11
  BV BOUND     x_R09_T1_B11
  BV BOUND     x_R09_T1_A12
- BV BOUND     x_R09_T1_B12
- BV BOUND     x_R09_T1_A13
- BV BOUND     x_R10_T1_B5
  BV BOUND     x_R10_T1_A6
  BV BOUND     x_R10_T1_B6
  BV BOUND     x_R10_T1_A7
@@ -5926,6 +6135,9 @@ BOUNDS
  BV BOUND     x_R10_T1_B11
  BV BOUND     x_R10_T1_A12
  BV BOUND     x_R10_T1_B12
+ BV BOUND     x_R10_T1_A13
+ BV BOUND     x_R10_T1_B13
+ BV BOUND     x_R11_T1_A5
  BV BOUND     x_R11_T1_B5
  BV BOUND     x_R11_T1_A6
  BV BOUND     x_R11_T1_B6
@@ -5943,6 +6155,9 @@ BOUNDS
  BV BOUND     x_R11_T1_B12
  BV BOUND     x_R11_T1_A13
  BV BOUND     x_R11_T1_B13
+ BV BOUND     x_R11_T1_A14
+ BV BOUND     x_R11_T1_B14
+ BV BOUND     x_R12_T1_A5
  BV BOUND     x_R12_T1_B5
  BV BOUND     x_R12_T1_A6
  BV BOUND     x_R12_T1_B6
@@ -5959,11 +6174,4 @@ BOUNDS
  BV BOUND     x_R12_T1_A12
  BV BOUND     x_R12_T1_B12
  BV BOUND     x_R12_T1_A13
- BV BOUND     x_R12_T1_B13
- BV BOUND     x_R12_T1_A14
- BV BOUND     x_R12_T1_B14
- BV BOUND     x_R12_T1_A15
- BV BOUND     x_R12_T1_B15
- BV BOUND     x_R12_T1_A16
- BV BOUND     x_R12_T1_B16
 ENDATA

@@ -13,6 +13,8 @@ ROWS
  E  once_R10
  E  once_R11
  E  once_R12
+ L  slot_T1_A1
+ L  slot_T2_A1
  L  slot_T1_B1
  L  slot_T2_B1
  L  slot_T1_A2
@@ -59,156 +61,180 @@ ROWS
  L  slot_T2_A12
  L  slot_T1_B12
  L  slot_T2_B12
- L  seq_R01_R03_t4
- L  seq_R01_R03_t5
- L  seq_R01_R03_t6
- L  seq_R01_R03_t7
- L  seq_R01_R03_t8
- L  seq_R01_R03_t9
- L  seq_R01_R03_t10
- L  seq_R01_R03_t11
- L  seq_R01_R03_t12
- L  seq_R01_R03_t13
- L  seq_R01_R03_t14
- L  seq_R01_R03_t15
- L  seq_R01_R03_t16
- L  seq_R02_R09_t4
- L  seq_R02_R09_t5
- L  seq_R02_R09_t6
- L  seq_R02_R09_t7
- L  seq_R02_R09_t8
- L  seq_R02_R09_t9
- L  seq_R02_R09_t10
- L  seq_R02_R09_t11
- L  seq_R02_R09_t12
- L  seq_R02_R09_t13
- L  seq_R02_R09_t14
- L  seq_R02_R09_t15
- L  seq_R02_R09_t16
- L  seq_R02_R09_t17
- L  seq_R02_R09_t18
- L  seq_R03_R02_t4
- L  seq_R03_R02_t5
- L  seq_R03_R02_t6
- L  seq_R03_R02_t7
- L  seq_R03_R02_t8
- L  seq_R03_R02_t9
- L  seq_R03_R02_t10
- L  seq_R03_R02_t11
- L  seq_R03_R02_t12
- L  seq_R03_R02_t13
- L  seq_R03_R02_t14
- L  seq_R03_R02_t15
- L  seq_R03_R02_t16
- L  seq_R03_R02_t17
- L  seq_R03_R02_t18
- L  seq_R03_R02_t19
- L  seq_R03_R02_t20
- L  seq_R03_R02_t21
- L  seq_R05_R04_t5
- L  seq_R05_R04_t6
- L  seq_R05_R04_t7
- L  seq_R05_R04_t8
- L  seq_R05_R04_t9
- L  seq_R05_R04_t10
- L  seq_R05_R04_t11
- L  seq_R05_R04_t12
- L  seq_R05_R04_t13
- L  seq_R05_R04_t14
- L  seq_R05_R04_t15
- L  seq_R05_R04_t16
- L  seq_R05_R04_t17
- L  seq_R05_R04_t18
- L  seq_R05_R04_t19
- L  seq_R05_R04_t20
- L  seq_R05_R04_t21
- L  seq_R05_R04_t22
- L  seq_R06_R07_t5
- L  seq_R06_R07_t6
- L  seq_R06_R07_t7
- L  seq_R06_R07_t8
- L  seq_R06_R07_t9
- L  seq_R06_R07_t10
- L  seq_R06_R07_t11
- L  seq_R06_R07_t12
- L  seq_R06_R07_t13
- L  seq_R06_R07_t14
- L  seq_R06_R07_t15
- L  seq_R06_R07_t16
- L  seq_R06_R07_t17
- L  seq_R07_R08_t4
- L  seq_R07_R08_t5
- L  seq_R07_R08_t6
- L  seq_R07_R08_t7
- L  seq_R07_R08_t8
- L  seq_R07_R08_t9
- L  seq_R07_R08_t10
- L  seq_R07_R08_t11
- L  seq_R07_R08_t12
- L  seq_R07_R08_t13
- L  seq_R07_R08_t14
- L  seq_R07_R08_t15
- L  seq_R07_R08_t16
- L  seq_R07_R08_t17
- L  seq_R07_R08_t18
- L  seq_R07_R08_t19
- L  seq_R07_R08_t20
- L  seq_R07_R08_t21
- L  seq_R08_R05_t5
- L  seq_R08_R05_t6
- L  seq_R08_R05_t7
- L  seq_R08_R05_t8
- L  seq_R08_R05_t9
- L  seq_R08_R05_t10
- L  seq_R08_R05_t11
- L  seq_R08_R05_t12
- L  seq_R08_R05_t13
- L  seq_R08_R05_t14
- L  seq_R08_R05_t15
- L  seq_R08_R05_t16
- L  seq_R08_R05_t17
- L  seq_R08_R05_t18
- L  seq_R08_R05_t19
- L  seq_R08_R05_t20
- L  seq_R08_R05_t21
- L  seq_R09_R11_t4
- L  seq_R09_R11_t5
- L  seq_R09_R11_t6
- L  seq_R09_R11_t7
- L  seq_R09_R11_t8
- L  seq_R09_R11_t9
- L  seq_R09_R11_t10
- L  seq_R09_R11_t11
- L  seq_R09_R11_t12
- L  seq_R09_R11_t13
- L  seq_R09_R11_t14
- L  seq_R09_R11_t15
- L  seq_R09_R11_t16
- L  seq_R09_R11_t17
- L  seq_R09_R11_t18
- L  seq_R10_R12_t4
- L  seq_R10_R12_t5
- L  seq_R10_R12_t6
- L  seq_R10_R12_t7
- L  seq_R10_R12_t8
- L  seq_R10_R12_t9
- L  seq_R10_R12_t10
- L  seq_R10_R12_t11
- L  seq_R10_R12_t12
- L  seq_R10_R12_t13
- L  seq_R10_R12_t14
- L  seq_R10_R12_t15
- L  seq_R10_R12_t16
- L  seq_R10_R12_t17
- L  seq_R10_R12_t18
- L  seq_R10_R12_t19
- L  seq_R10_R12_t20
- L  seq_R10_R12_t21
- L  seq_R10_R12_t22
- L  seq_R10_R12_t23
- L  seq_R10_R12_t24
- L  seq_R10_R12_t25
- L  seq_R11_R10_t4
+ L  seq_R01_R08_t3
+ L  seq_R01_R08_t4
+ L  seq_R01_R08_t5
+ L  seq_R01_R08_t6
+ L  seq_R01_R08_t7
+ L  seq_R01_R08_t8
+ L  seq_R01_R08_t9
+ L  seq_R01_R08_t10
+ L  seq_R01_R08_t11
+ L  seq_R01_R08_t12
+ L  seq_R01_R08_t13
+ L  seq_R01_R08_t14
+ L  seq_R01_R08_t15
+ L  seq_R01_R08_t16
+ L  seq_R01_R08_t17
+ L  seq_R01_R08_t18
+ L  seq_R01_R08_t19
+ L  seq_R01_R08_t20
+ L  seq_R01_R08_t21
+ L  seq_R01_R08_t22
+ L  seq_R01_R08_t23
+ L  seq_R01_R08_t24
+ L  seq_R02_R01_t3
+ L  seq_R02_R01_t4
+ L  seq_R02_R01_t5
+ L  seq_R02_R01_t6
+ L  seq_R02_R01_t7
+ L  seq_R02_R01_t8
+ L  seq_R02_R01_t9
+ L  seq_R02_R01_t10
+ L  seq_R02_R01_t11
+ L  seq_R02_R01_t12
+ L  seq_R02_R01_t13
+ L  seq_R02_R01_t14
+ L  seq_R02_R01_t15
+ L  seq_R02_R01_t16
+ L  seq_R02_R01_t17
+ L  seq_R02_R01_t18
+ L  seq_R02_R01_t19
+ L  seq_R02_R01_t20
+ L  seq_R02_R01_t21
+ L  seq_R02_R01_t22
+ L  seq_R02_R01_t23
+ L  seq_R02_R01_t24
+ L  seq_R02_R01_t25
+ L  seq_R03_R12_t5
+ L  seq_R03_R12_t6
+ L  seq_R03_R12_t7
+ L  seq_R03_R12_t8
+ L  seq_R03_R12_t9
+ L  seq_R03_R12_t10
+ L  seq_R03_R12_t11
+ L  seq_R03_R12_t12
+ L  seq_R03_R12_t13
+ L  seq_R03_R12_t14
+ L  seq_R03_R12_t15
+ L  seq_R03_R12_t16
+ L  seq_R03_R12_t17
+ L  seq_R03_R12_t18
+ L  seq_R03_R12_t19
+ L  seq_R03_R12_t20
+ L  seq_R03_R12_t21
+ L  seq_R03_R12_t22
+ L  seq_R04_R03_t4
+ L  seq_R04_R03_t5
+ L  seq_R04_R03_t6
+ L  seq_R04_R03_t7
+ L  seq_R04_R03_t8
+ L  seq_R04_R03_t9
+ L  seq_R04_R03_t10
+ L  seq_R04_R03_t11
+ L  seq_R04_R03_t12
+ L  seq_R04_R03_t13
+ L  seq_R04_R03_t14
+ L  seq_R04_R03_t15
+ L  seq_R04_R03_t16
+ L  seq_R04_R03_t17
+ L  seq_R04_R03_t18
+ L  seq_R04_R03_t19
+ L  seq_R04_R03_t20
+ L  seq_R05_R06_t4
+ L  seq_R05_R06_t5
+ L  seq_R05_R06_t6
+ L  seq_R05_R06_t7
+ L  seq_R05_R06_t8
+ L  seq_R05_R06_t9
+ L  seq_R05_R06_t10
+ L  seq_R05_R06_t11
+ L  seq_R05_R06_t12
+ L  seq_R05_R06_t13
+ L  seq_R05_R06_t14
+ L  seq_R05_R06_t15
+ L  seq_R05_R06_t16
+ L  seq_R05_R06_t17
+ L  seq_R05_R06_t18
+ L  seq_R06_R04_t5
+ L  seq_R06_R04_t6
+ L  seq_R06_R04_t7
+ L  seq_R06_R04_t8
+ L  seq_R06_R04_t9
+ L  seq_R06_R04_t10
+ L  seq_R06_R04_t11
+ L  seq_R06_R04_t12
+ L  seq_R06_R04_t13
+ L  seq_R06_R04_t14
+ L  seq_R06_R04_t15
+ L  seq_R06_R04_t16
+ L  seq_R06_R04_t17
+ L  seq_R06_R04_t18
+ L  seq_R06_R04_t19
+ L  seq_R06_R04_t20
+ L  seq_R06_R04_t21
+ L  seq_R06_R04_t22
+ L  seq_R06_R04_t23
+ L  seq_R06_R04_t24
+ L  seq_R06_R04_t25
+ L  seq_R07_R05_t5
+ L  seq_R07_R05_t6
+ L  seq_R07_R05_t7
+ L  seq_R07_R05_t8
+ L  seq_R07_R05_t9
+ L  seq_R07_R05_t10
+ L  seq_R07_R05_t11
+ L  seq_R07_R05_t12
+ L  seq_R07_R05_t13
+ L  seq_R07_R05_t14
+ L  seq_R07_R05_t15
+ L  seq_R07_R05_t16
+ L  seq_R07_R05_t17
+ L  seq_R07_R05_t18
+ L  seq_R07_R05_t19
+ L  seq_R07_R05_t20
+ L  seq_R07_R05_t21
+ L  seq_R07_R05_t22
+ L  seq_R07_R05_t23
+ L  seq_R07_R05_t24
+ L  seq_R08_R09_t3
+ L  seq_R08_R09_t4
+ L  seq_R08_R09_t5
+ L  seq_R08_R09_t6
+ L  seq_R08_R09_t7
+ L  seq_R08_R09_t8
+ L  seq_R08_R09_t9
+ L  seq_R08_R09_t10
+ L  seq_R08_R09_t11
+ L  seq_R08_R09_t12
+ L  seq_R08_R09_t13
+ L  seq_R08_R09_t14
+ L  seq_R08_R09_t15
+ L  seq_R08_R09_t16
+ L  seq_R08_R09_t17
+ L  seq_R08_R09_t18
+ L  seq_R08_R09_t19
+ L  seq_R08_R09_t20
+ L  seq_R09_R07_t3
+ L  seq_R09_R07_t4
+ L  seq_R09_R07_t5
+ L  seq_R09_R07_t6
+ L  seq_R09_R07_t7
+ L  seq_R09_R07_t8
+ L  seq_R09_R07_t9
+ L  seq_R09_R07_t10
+ L  seq_R09_R07_t11
+ L  seq_R09_R07_t12
+ L  seq_R09_R07_t13
+ L  seq_R09_R07_t14
+ L  seq_R09_R07_t15
+ L  seq_R09_R07_t16
+ L  seq_R09_R07_t17
+ L  seq_R09_R07_t18
+ L  seq_R09_R07_t19
+ L  seq_R09_R07_t20
+ L  seq_R09_R07_t21
+ L  seq_R09_R07_t22
  L  seq_R11_R10_t5
  L  seq_R11_R10_t6
  L  seq_R11_R10_t7
@@ -227,25 +253,22 @@ ROWS
  L  seq_R11_R10_t20
  L  seq_R11_R10_t21
  L  seq_R11_R10_t22
- L  seq_R11_R10_t23
- L  seq_R12_R06_t4
- L  seq_R12_R06_t5
- L  seq_R12_R06_t6
- L  seq_R12_R06_t7
- L  seq_R12_R06_t8
- L  seq_R12_R06_t9
- L  seq_R12_R06_t10
- L  seq_R12_R06_t11
- L  seq_R12_R06_t12
- L  seq_R12_R06_t13
- L  seq_R12_R06_t14
- L  seq_R12_R06_t15
- L  seq_R12_R06_t16
- L  seq_R12_R06_t17
- L  seq_R12_R06_t18
- L  seq_R12_R06_t19
- L  seq_R12_R06_t20
- L  seq_R12_R06_t21
+ L  seq_R12_R11_t5
+ L  seq_R12_R11_t6
+ L  seq_R12_R11_t7
+ L  seq_R12_R11_t8
+ L  seq_R12_R11_t9
+ L  seq_R12_R11_t10
+ L  seq_R12_R11_t11
+ L  seq_R12_R11_t12
+ L  seq_R12_R11_t13
+ L  seq_R12_R11_t14
+ L  seq_R12_R11_t15
+ L  seq_R12_R11_t16
+ L  seq_R12_R11_t17
+ L  seq_R12_R11_t18
+ L  seq_R12_R11_t19
+ L  seq_R12_R11_t20
  L  cap_T1_A2
  L  cap_T1_A3
  L  cap_T1_A4
@@ -255,7 +278,6 @@ ROWS
  L  cap_T1_A8
  L  cap_T1_A9
  L  cap_T1_A10
- L  cap_T1_B1
  L  cap_T1_B2
  L  cap_T1_B3
  L  cap_T1_B4
@@ -274,7 +296,6 @@ ROWS
  L  cap_T2_A8
  L  cap_T2_A9
  L  cap_T2_A10
- L  cap_T2_B2
  L  cap_T2_B3
  L  cap_T2_B4
  L  cap_T2_B5
@@ -285,934 +306,1787 @@ ROWS
  L  cap_T2_B10
 COLUMNS
     MARK0000  'MARKER'                 'INTORG'
-    x_R01_T1_B1  Obj       1046.9589833547038
+    x_R01_T1_A1  Obj       639.7059889031359
+    x_R01_T1_A1  once_R01  1
+    x_R01_T1_A1  slot_T1_A1  1
+    x_R01_T1_B1  Obj       1039.7589833547038
     x_R01_T1_B1  once_R01  1
     x_R01_T1_B1  slot_T1_B1  1
-    x_R01_T1_B1  cap_T1_B1  1
-    x_R01_T2_B1  Obj       1046.9589833547038
+    x_R01_T1_B1  seq_R01_R08_t3  1
+    x_R01_T1_B1  seq_R02_R01_t3  -1
+    x_R01_T2_B1  Obj       1039.7589833547038
     x_R01_T2_B1  once_R01  1
     x_R01_T2_B1  slot_T2_B1  1
-    x_R01_T1_A2  Obj       1447.0119778062717
+    x_R01_T2_B1  seq_R01_R08_t3  1
+    x_R01_T2_B1  seq_R02_R01_t3  -1
+    x_R01_T1_A2  Obj       1439.8119778062717
     x_R01_T1_A2  once_R01  1
     x_R01_T1_A2  slot_T1_A2  1
-    x_R01_T1_A2  seq_R01_R03_t4  1
-    x_R01_T2_A2  Obj       1447.0119778062717
+    x_R01_T1_A2  seq_R01_R08_t3  1
+    x_R01_T1_A2  seq_R01_R08_t4  1
+    x_R01_T1_A2  seq_R02_R01_t3  -1
+    x_R01_T1_A2  seq_R02_R01_t4  -1
+    x_R01_T1_A2  cap_T1_A2  1
+    x_R01_T2_A2  Obj       1439.8119778062717
     x_R01_T2_A2  once_R01  1
     x_R01_T2_A2  slot_T2_A2  1
-    x_R01_T2_A2  seq_R01_R03_t4  1
-    x_R01_T1_B2  Obj       1847.0649722578396
+    x_R01_T2_A2  seq_R01_R08_t3  1
+    x_R01_T2_A2  seq_R01_R08_t4  1
+    x_R01_T2_A2  seq_R02_R01_t3  -1
+    x_R01_T2_A2  seq_R02_R01_t4  -1
+    x_R01_T2_A2  cap_T2_A2  1
+    x_R01_T1_B2  Obj       1839.8649722578396
     x_R01_T1_B2  once_R01  1
     x_R01_T1_B2  slot_T1_B2  1
-    x_R01_T1_B2  seq_R01_R03_t4  1
-    x_R01_T1_B2  seq_R01_R03_t5  1
-    x_R01_T1_B2  cap_T1_B1  1
+    x_R01_T1_B2  seq_R01_R08_t3  1
+    x_R01_T1_B2  seq_R01_R08_t4  1
+    x_R01_T1_B2  seq_R01_R08_t5  1
+    x_R01_T1_B2  seq_R02_R01_t3  -1
+    x_R01_T1_B2  seq_R02_R01_t4  -1
+    x_R01_T1_B2  seq_R02_R01_t5  -1
     x_R01_T1_B2  cap_T1_B2  1
-    x_R01_T2_B2  Obj       1847.0649722578396
+    x_R01_T2_B2  Obj       1839.8649722578396
     x_R01_T2_B2  once_R01  1
     x_R01_T2_B2  slot_T2_B2  1
-    x_R01_T2_B2  seq_R01_R03_t4  1
-    x_R01_T2_B2  seq_R01_R03_t5  1
-    x_R01_T2_B2  cap_T2_B2  1
-    x_R01_T1_A3  Obj       2247.1179667094079
+    x_R01_T2_B2  seq_R01_R08_t3  1
+    x_R01_T2_B2  seq_R01_R08_t4  1
+    x_R01_T2_B2  seq_R01_R08_t5  1
+    x_R01_T2_B2  seq_R02_R01_t3  -1
+    x_R01_T2_B2  seq_R02_R01_t4  -1
+    x_R01_T2_B2  seq_R02_R01_t5  -1
+    x_R01_T1_A3  Obj       2239.9179667094077
     x_R01_T1_A3  once_R01  1
     x_R01_T1_A3  slot_T1_A3  1
-    x_R01_T1_A3  seq_R01_R03_t4  1
-    x_R01_T1_A3  seq_R01_R03_t5  1
-    x_R01_T1_A3  seq_R01_R03_t6  1
+    x_R01_T1_A3  seq_R01_R08_t3  1
+    x_R01_T1_A3  seq_R01_R08_t4  1
+    x_R01_T1_A3  seq_R01_R08_t5  1
+    x_R01_T1_A3  seq_R01_R08_t6  1
+    x_R01_T1_A3  seq_R02_R01_t3  -1
+    x_R01_T1_A3  seq_R02_R01_t4  -1
+    x_R01_T1_A3  seq_R02_R01_t5  -1
+    x_R01_T1_A3  seq_R02_R01_t6  -1
+    x_R01_T1_A3  cap_T1_A2  1
     x_R01_T1_A3  cap_T1_A3  1
-    x_R01_T2_A3  Obj       2247.1179667094079
+    x_R01_T2_A3  Obj       2239.9179667094077
     x_R01_T2_A3  once_R01  1
     x_R01_T2_A3  slot_T2_A3  1
-    x_R01_T2_A3  seq_R01_R03_t4  1
-    x_R01_T2_A3  seq_R01_R03_t5  1
-    x_R01_T2_A3  seq_R01_R03_t6  1
+    x_R01_T2_A3  seq_R01_R08_t3  1
+    x_R01_T2_A3  seq_R01_R08_t4  1
+    x_R01_T2_A3  seq_R01_R08_t5  1
+    x_R01_T2_A3  seq_R01_R08_t6  1
+    x_R01_T2_A3  seq_R02_R01_t3  -1
+    x_R01_T2_A3  seq_R02_R01_t4  -1
+    x_R01_T2_A3  seq_R02_R01_t5  -1
+    x_R01_T2_A3  seq_R02_R01_t6  -1
+    x_R01_T2_A3  cap_T2_A2  1
     x_R01_T2_A3  cap_T2_A3  1
-    x_R01_T1_B3  Obj       2647.1709611609758
+    x_R01_T1_B3  Obj       2639.9709611609755
     x_R01_T1_B3  once_R01  1
     x_R01_T1_B3  slot_T1_B3  1
-    x_R01_T1_B3  seq_R01_R03_t4  1
-    x_R01_T1_B3  seq_R01_R03_t5  1
-    x_R01_T1_B3  seq_R01_R03_t6  1
-    x_R01_T1_B3  seq_R01_R03_t7  1
-    x_R01_T1_B3  cap_T1_B1  1
+    x_R01_T1_B3  seq_R01_R08_t3  1
+    x_R01_T1_B3  seq_R01_R08_t4  1
+    x_R01_T1_B3  seq_R01_R08_t5  1
+    x_R01_T1_B3  seq_R01_R08_t6  1
+    x_R01_T1_B3  seq_R01_R08_t7  1
+    x_R01_T1_B3  seq_R02_R01_t3  -1
+    x_R01_T1_B3  seq_R02_R01_t4  -1
+    x_R01_T1_B3  seq_R02_R01_t5  -1
+    x_R01_T1_B3  seq_R02_R01_t6  -1
+    x_R01_T1_B3  seq_R02_R01_t7  -1
     x_R01_T1_B3  cap_T1_B2  1
     x_R01_T1_B3  cap_T1_B3  1
-    x_R01_T2_B3  Obj       2647.1709611609758
+    x_R01_T2_B3  Obj       2639.9709611609755
     x_R01_T2_B3  once_R01  1
     x_R01_T2_B3  slot_T2_B3  1
-    x_R01_T2_B3  seq_R01_R03_t4  1
-    x_R01_T2_B3  seq_R01_R03_t5  1
-    x_R01_T2_B3  seq_R01_R03_t6  1
-    x_R01_T2_B3  seq_R01_R03_t7  1
-    x_R01_T2_B3  cap_T2_B2  1
+    x_R01_T2_B3  seq_R01_R08_t3  1
+    x_R01_T2_B3  seq_R01_R08_t4  1
+    x_R01_T2_B3  seq_R01_R08_t5  1
+    x_R01_T2_B3  seq_R01_R08_t6  1
+    x_R01_T2_B3  seq_R01_R08_t7  1
+    x_R01_T2_B3  seq_R02_R01_t3  -1
+    x_R01_T2_B3  seq_R02_R01_t4  -1
+    x_R01_T2_B3  seq_R02_R01_t5  -1
+    x_R01_T2_B3  seq_R02_R01_t6  -1
+    x_R01_T2_B3  seq_R02_R01_t7  -1
     x_R01_T2_B3  cap_T2_B3  1
-    x_R01_T1_A4  Obj       3047.2239556125437
+    x_R01_T1_A4  Obj       3040.0239556125434
     x_R01_T1_A4  once_R01  1
     x_R01_T1_A4  slot_T1_A4  1
-    x_R01_T1_A4  seq_R01_R03_t4  1
-    x_R01_T1_A4  seq_R01_R03_t5  1
-    x_R01_T1_A4  seq_R01_R03_t6  1
-    x_R01_T1_A4  seq_R01_R03_t7  1
-    x_R01_T1_A4  seq_R01_R03_t8  1
+    x_R01_T1_A4  seq_R01_R08_t3  1
+    x_R01_T1_A4  seq_R01_R08_t4  1
+    x_R01_T1_A4  seq_R01_R08_t5  1
+    x_R01_T1_A4  seq_R01_R08_t6  1
+    x_R01_T1_A4  seq_R01_R08_t7  1
+    x_R01_T1_A4  seq_R01_R08_t8  1
+    x_R01_T1_A4  seq_R02_R01_t3  -1
+    x_R01_T1_A4  seq_R02_R01_t4  -1
+    x_R01_T1_A4  seq_R02_R01_t5  -1
+    x_R01_T1_A4  seq_R02_R01_t6  -1
+    x_R01_T1_A4  seq_R02_R01_t7  -1
+    x_R01_T1_A4  seq_R02_R01_t8  -1
+    x_R01_T1_A4  cap_T1_A2  1
     x_R01_T1_A4  cap_T1_A3  1
     x_R01_T1_A4  cap_T1_A4  1
-    x_R01_T2_A4  Obj       3047.2239556125437
+    x_R01_T2_A4  Obj       3040.0239556125434
     x_R01_T2_A4  once_R01  1
     x_R01_T2_A4  slot_T2_A4  1
-    x_R01_T2_A4  seq_R01_R03_t4  1
-    x_R01_T2_A4  seq_R01_R03_t5  1
-    x_R01_T2_A4  seq_R01_R03_t6  1
-    x_R01_T2_A4  seq_R01_R03_t7  1
-    x_R01_T2_A4  seq_R01_R03_t8  1
+    x_R01_T2_A4  seq_R01_R08_t3  1
+    x_R01_T2_A4  seq_R01_R08_t4  1
+    x_R01_T2_A4  seq_R01_R08_t5  1
+    x_R01_T2_A4  seq_R01_R08_t6  1
+    x_R01_T2_A4  seq_R01_R08_t7  1
+    x_R01_T2_A4  seq_R01_R08_t8  1
+    x_R01_T2_A4  seq_R02_R01_t3  -1
+    x_R01_T2_A4  seq_R02_R01_t4  -1
+    x_R01_T2_A4  seq_R02_R01_t5  -1
+    x_R01_T2_A4  seq_R02_R01_t6  -1
+    x_R01_T2_A4  seq_R02_R01_t7  -1
+    x_R01_T2_A4  seq_R02_R01_t8  -1
+    x_R01_T2_A4  cap_T2_A2  1
     x_R01_T2_A4  cap_T2_A3  1
     x_R01_T2_A4  cap_T2_A4  1
-    x_R01_T1_B4  Obj       3447.2769500641116
+    x_R01_T1_B4  Obj       3440.0769500641113
     x_R01_T1_B4  once_R01  1
     x_R01_T1_B4  slot_T1_B4  1
-    x_R01_T1_B4  seq_R01_R03_t4  1
-    x_R01_T1_B4  seq_R01_R03_t5  1
-    x_R01_T1_B4  seq_R01_R03_t6  1
-    x_R01_T1_B4  seq_R01_R03_t7  1
-    x_R01_T1_B4  seq_R01_R03_t8  1
-    x_R01_T1_B4  seq_R01_R03_t9  1
-    x_R01_T1_B4  cap_T1_B1  1
+    x_R01_T1_B4  seq_R01_R08_t3  1
+    x_R01_T1_B4  seq_R01_R08_t4  1
+    x_R01_T1_B4  seq_R01_R08_t5  1
+    x_R01_T1_B4  seq_R01_R08_t6  1
+    x_R01_T1_B4  seq_R01_R08_t7  1
+    x_R01_T1_B4  seq_R01_R08_t8  1
+    x_R01_T1_B4  seq_R01_R08_t9  1
+    x_R01_T1_B4  seq_R02_R01_t3  -1
+    x_R01_T1_B4  seq_R02_R01_t4  -1
+    x_R01_T1_B4  seq_R02_R01_t5  -1
+    x_R01_T1_B4  seq_R02_R01_t6  -1
+    x_R01_T1_B4  seq_R02_R01_t7  -1
+    x_R01_T1_B4  seq_R02_R01_t8  -1
+    x_R01_T1_B4  seq_R02_R01_t9  -1
     x_R01_T1_B4  cap_T1_B2  1
     x_R01_T1_B4  cap_T1_B3  1
     x_R01_T1_B4  cap_T1_B4  1
-    x_R01_T2_B4  Obj       3447.2769500641116
+    x_R01_T2_B4  Obj       3440.0769500641113
     x_R01_T2_B4  once_R01  1
     x_R01_T2_B4  slot_T2_B4  1
-    x_R01_T2_B4  seq_R01_R03_t4  1
-    x_R01_T2_B4  seq_R01_R03_t5  1
-    x_R01_T2_B4  seq_R01_R03_t6  1
-    x_R01_T2_B4  seq_R01_R03_t7  1
-    x_R01_T2_B4  seq_R01_R03_t8  1
-    x_R01_T2_B4  seq_R01_R03_t9  1
-    x_R01_T2_B4  cap_T2_B2  1
+    x_R01_T2_B4  seq_R01_R08_t3  1
+    x_R01_T2_B4  seq_R01_R08_t4  1
+    x_R01_T2_B4  seq_R01_R08_t5  1
+    x_R01_T2_B4  seq_R01_R08_t6  1
+    x_R01_T2_B4  seq_R01_R08_t7  1
+    x_R01_T2_B4  seq_R01_R08_t8  1
+    x_R01_T2_B4  seq_R01_R08_t9  1
+    x_R01_T2_B4  seq_R02_R01_t3  -1
+    x_R01_T2_B4  seq_R02_R01_t4  -1
+    x_R01_T2_B4  seq_R02_R01_t5  -1
+    x_R01_T2_B4  seq_R02_R01_t6  -1
+    x_R01_T2_B4  seq_R02_R01_t7  -1
+    x_R01_T2_B4  seq_R02_R01_t8  -1
+    x_R01_T2_B4  seq_R02_R01_t9  -1
     x_R01_T2_B4  cap_T2_B3  1
     x_R01_T2_B4  cap_T2_B4  1
-    x_R01_T1_A5  Obj       3847.3299445156795
+    x_R01_T1_A5  Obj       3840.1299445156792
     x_R01_T1_A5  once_R01  1
     x_R01_T1_A5  slot_T1_A5  1
-    x_R01_T1_A5  seq_R01_R03_t4  1
-    x_R01_T1_A5  seq_R01_R03_t5  1
-    x_R01_T1_A5  seq_R01_R03_t6  1
-    x_R01_T1_A5  seq_R01_R03_t7  1
-    x_R01_T1_A5  seq_R01_R03_t8  1
-    x_R01_T1_A5  seq_R01_R03_t9  1
-    x_R01_T1_A5  seq_R01_R03_t10  1
+    x_R01_T1_A5  seq_R01_R08_t3  1
+    x_R01_T1_A5  seq_R01_R08_t4  1
+    x_R01_T1_A5  seq_R01_R08_t5  1
+    x_R01_T1_A5  seq_R01_R08_t6  1
+    x_R01_T1_A5  seq_R01_R08_t7  1
+    x_R01_T1_A5  seq_R01_R08_t8  1
+    x_R01_T1_A5  seq_R01_R08_t9  1
+    x_R01_T1_A5  seq_R01_R08_t10  1
+    x_R01_T1_A5  seq_R02_R01_t3  -1
+    x_R01_T1_A5  seq_R02_R01_t4  -1
+    x_R01_T1_A5  seq_R02_R01_t5  -1
+    x_R01_T1_A5  seq_R02_R01_t6  -1
+    x_R01_T1_A5  seq_R02_R01_t7  -1
+    x_R01_T1_A5  seq_R02_R01_t8  -1
+    x_R01_T1_A5  seq_R02_R01_t9  -1
+    x_R01_T1_A5  seq_R02_R01_t10  -1
+    x_R01_T1_A5  cap_T1_A2  1
     x_R01_T1_A5  cap_T1_A3  1
     x_R01_T1_A5  cap_T1_A4  1
     x_R01_T1_A5  cap_T1_A5  1
-    x_R01_T2_A5  Obj       3847.3299445156795
+    x_R01_T2_A5  Obj       3840.1299445156792
     x_R01_T2_A5  once_R01  1
     x_R01_T2_A5  slot_T2_A5  1
-    x_R01_T2_A5  seq_R01_R03_t4  1
-    x_R01_T2_A5  seq_R01_R03_t5  1
-    x_R01_T2_A5  seq_R01_R03_t6  1
-    x_R01_T2_A5  seq_R01_R03_t7  1
-    x_R01_T2_A5  seq_R01_R03_t8  1
-    x_R01_T2_A5  seq_R01_R03_t9  1
-    x_R01_T2_A5  seq_R01_R03_t10  1
+    x_R01_T2_A5  seq_R01_R08_t3  1
+    x_R01_T2_A5  seq_R01_R08_t4  1
+    x_R01_T2_A5  seq_R01_R08_t5  1
+    x_R01_T2_A5  seq_R01_R08_t6  1
+    x_R01_T2_A5  seq_R01_R08_t7  1
+    x_R01_T2_A5  seq_R01_R08_t8  1
+    x_R01_T2_A5  seq_R01_R08_t9  1
+    x_R01_T2_A5  seq_R01_R08_t10  1
+    x_R01_T2_A5  seq_R02_R01_t3  -1
+    x_R01_T2_A5  seq_R02_R01_t4  -1
+    x_R01_T2_A5  seq_R02_R01_t5  -1
+    x_R01_T2_A5  seq_R02_R01_t6  -1
+    x_R01_T2_A5  seq_R02_R01_t7  -1
+    x_R01_T2_A5  seq_R02_R01_t8  -1
+    x_R01_T2_A5  seq_R02_R01_t9  -1
+    x_R01_T2_A5  seq_R02_R01_t10  -1
+    x_R01_T2_A5  cap_T2_A2  1
     x_R01_T2_A5  cap_T2_A3  1
     x_R01_T2_A5  cap_T2_A4  1
     x_R01_T2_A5  cap_T2_A5  1
-    x_R01_T1_B5  Obj       4247.3829389672474
+    x_R01_T1_B5  Obj       4240.1829389672475
     x_R01_T1_B5  once_R01  1
     x_R01_T1_B5  slot_T1_B5  1
-    x_R01_T1_B5  seq_R01_R03_t4  1
-    x_R01_T1_B5  seq_R01_R03_t5  1
-    x_R01_T1_B5  seq_R01_R03_t6  1
-    x_R01_T1_B5  seq_R01_R03_t7  1
-    x_R01_T1_B5  seq_R01_R03_t8  1
-    x_R01_T1_B5  seq_R01_R03_t9  1
-    x_R01_T1_B5  seq_R01_R03_t10  1
-    x_R01_T1_B5  seq_R01_R03_t11  1
-    x_R01_T1_B5  cap_T1_B1  1
+    x_R01_T1_B5  seq_R01_R08_t3  1
+    x_R01_T1_B5  seq_R01_R08_t4  1
+    x_R01_T1_B5  seq_R01_R08_t5  1
+    x_R01_T1_B5  seq_R01_R08_t6  1
+    x_R01_T1_B5  seq_R01_R08_t7  1
+    x_R01_T1_B5  seq_R01_R08_t8  1
+    x_R01_T1_B5  seq_R01_R08_t9  1
+    x_R01_T1_B5  seq_R01_R08_t10  1
+    x_R01_T1_B5  seq_R01_R08_t11  1
+    x_R01_T1_B5  seq_R02_R01_t3  -1
+    x_R01_T1_B5  seq_R02_R01_t4  -1
+    x_R01_T1_B5  seq_R02_R01_t5  -1
+    x_R01_T1_B5  seq_R02_R01_t6  -1
+    x_R01_T1_B5  seq_R02_R01_t7  -1
+    x_R01_T1_B5  seq_R02_R01_t8  -1
+    x_R01_T1_B5  seq_R02_R01_t9  -1
+    x_R01_T1_B5  seq_R02_R01_t10  -1
+    x_R01_T1_B5  seq_R02_R01_t11  -1
     x_R01_T1_B5  cap_T1_B2  1
     x_R01_T1_B5  cap_T1_B3  1
     x_R01_T1_B5  cap_T1_B4  1
     x_R01_T1_B5  cap_T1_B5  1
-    x_R01_T2_B5  Obj       4247.3829389672474
+    x_R01_T2_B5  Obj       4240.1829389672475
     x_R01_T2_B5  once_R01  1
     x_R01_T2_B5  slot_T2_B5  1
-    x_R01_T2_B5  seq_R01_R03_t4  1
-    x_R01_T2_B5  seq_R01_R03_t5  1
-    x_R01_T2_B5  seq_R01_R03_t6  1
-    x_R01_T2_B5  seq_R01_R03_t7  1
-    x_R01_T2_B5  seq_R01_R03_t8  1
-    x_R01_T2_B5  seq_R01_R03_t9  1
-    x_R01_T2_B5  seq_R01_R03_t10  1
-    x_R01_T2_B5  seq_R01_R03_t11  1
-    x_R01_T2_B5  cap_T2_B2  1
+    x_R01_T2_B5  seq_R01_R08_t3  1
+    x_R01_T2_B5  seq_R01_R08_t4  1
+    x_R01_T2_B5  seq_R01_R08_t5  1
+    x_R01_T2_B5  seq_R01_R08_t6  1
+    x_R01_T2_B5  seq_R01_R08_t7  1
+    x_R01_T2_B5  seq_R01_R08_t8  1
+    x_R01_T2_B5  seq_R01_R08_t9  1
+    x_R01_T2_B5  seq_R01_R08_t10  1
+    x_R01_T2_B5  seq_R01_R08_t11  1
+    x_R01_T2_B5  seq_R02_R01_t3  -1
+    x_R01_T2_B5  seq_R02_R01_t4  -1
+    x_R01_T2_B5  seq_R02_R01_t5  -1
+    x_R01_T2_B5  seq_R02_R01_t6  -1
+    x_R01_T2_B5  seq_R02_R01_t7  -1
+    x_R01_T2_B5  seq_R02_R01_t8  -1
+    x_R01_T2_B5  seq_R02_R01_t9  -1
+    x_R01_T2_B5  seq_R02_R01_t10  -1
+    x_R01_T2_B5  seq_R02_R01_t11  -1
     x_R01_T2_B5  cap_T2_B3  1
     x_R01_T2_B5  cap_T2_B4  1
     x_R01_T2_B5  cap_T2_B5  1
-    x_R01_T1_A6  Obj       4647.4359334188157
+    x_R01_T1_A6  Obj       4640.2359334188159
     x_R01_T1_A6  once_R01  1
     x_R01_T1_A6  slot_T1_A6  1
-    x_R01_T1_A6  seq_R01_R03_t4  1
-    x_R01_T1_A6  seq_R01_R03_t5  1
-    x_R01_T1_A6  seq_R01_R03_t6  1
-    x_R01_T1_A6  seq_R01_R03_t7  1
-    x_R01_T1_A6  seq_R01_R03_t8  1
-    x_R01_T1_A6  seq_R01_R03_t9  1
-    x_R01_T1_A6  seq_R01_R03_t10  1
-    x_R01_T1_A6  seq_R01_R03_t11  1
-    x_R01_T1_A6  seq_R01_R03_t12  1
+    x_R01_T1_A6  seq_R01_R08_t3  1
+    x_R01_T1_A6  seq_R01_R08_t4  1
+    x_R01_T1_A6  seq_R01_R08_t5  1
+    x_R01_T1_A6  seq_R01_R08_t6  1
+    x_R01_T1_A6  seq_R01_R08_t7  1
+    x_R01_T1_A6  seq_R01_R08_t8  1
+    x_R01_T1_A6  seq_R01_R08_t9  1
+    x_R01_T1_A6  seq_R01_R08_t10  1
+    x_R01_T1_A6  seq_R01_R08_t11  1
+    x_R01_T1_A6  seq_R01_R08_t12  1
+    x_R01_T1_A6  seq_R02_R01_t3  -1
+    x_R01_T1_A6  seq_R02_R01_t4  -1
+    x_R01_T1_A6  seq_R02_R01_t5  -1
+    x_R01_T1_A6  seq_R02_R01_t6  -1
+    x_R01_T1_A6  seq_R02_R01_t7  -1
+    x_R01_T1_A6  seq_R02_R01_t8  -1
+    x_R01_T1_A6  seq_R02_R01_t9  -1
+    x_R01_T1_A6  seq_R02_R01_t10  -1
+    x_R01_T1_A6  seq_R02_R01_t11  -1
+    x_R01_T1_A6  seq_R02_R01_t12  -1
+    x_R01_T1_A6  cap_T1_A2  1
     x_R01_T1_A6  cap_T1_A3  1
     x_R01_T1_A6  cap_T1_A4  1
     x_R01_T1_A6  cap_T1_A5  1
     x_R01_T1_A6  cap_T1_A6  1
-    x_R01_T2_A6  Obj       4647.4359334188157
+    x_R01_T2_A6  Obj       4640.2359334188159
     x_R01_T2_A6  once_R01  1
     x_R01_T2_A6  slot_T2_A6  1
-    x_R01_T2_A6  seq_R01_R03_t4  1
-    x_R01_T2_A6  seq_R01_R03_t5  1
-    x_R01_T2_A6  seq_R01_R03_t6  1
-    x_R01_T2_A6  seq_R01_R03_t7  1
-    x_R01_T2_A6  seq_R01_R03_t8  1
-    x_R01_T2_A6  seq_R01_R03_t9  1
-    x_R01_T2_A6  seq_R01_R03_t10  1
-    x_R01_T2_A6  seq_R01_R03_t11  1
-    x_R01_T2_A6  seq_R01_R03_t12  1
+    x_R01_T2_A6  seq_R01_R08_t3  1
+    x_R01_T2_A6  seq_R01_R08_t4  1
+    x_R01_T2_A6  seq_R01_R08_t5  1
+    x_R01_T2_A6  seq_R01_R08_t6  1
+    x_R01_T2_A6  seq_R01_R08_t7  1
+    x_R01_T2_A6  seq_R01_R08_t8  1
+    x_R01_T2_A6  seq_R01_R08_t9  1
+    x_R01_T2_A6  seq_R01_R08_t10  1
+    x_R01_T2_A6  seq_R01_R08_t11  1
+    x_R01_T2_A6  seq_R01_R08_t12  1
+    x_R01_T2_A6  seq_R02_R01_t3  -1
+    x_R01_T2_A6  seq_R02_R01_t4  -1
+    x_R01_T2_A6  seq_R02_R01_t5  -1
+    x_R01_T2_A6  seq_R02_R01_t6  -1
+    x_R01_T2_A6  seq_R02_R01_t7  -1
+    x_R01_T2_A6  seq_R02_R01_t8  -1
+    x_R01_T2_A6  seq_R02_R01_t9  -1
+    x_R01_T2_A6  seq_R02_R01_t10  -1
+    x_R01_T2_A6  seq_R02_R01_t11  -1
+    x_R01_T2_A6  seq_R02_R01_t12  -1
+    x_R01_T2_A6  cap_T2_A2  1
     x_R01_T2_A6  cap_T2_A3  1
     x_R01_T2_A6  cap_T2_A4  1
     x_R01_T2_A6  cap_T2_A5  1
     x_R01_T2_A6  cap_T2_A6  1
-    x_R01_T1_B6  Obj       5047.488927870384
+    x_R01_T1_B6  Obj       5040.2889278703842
     x_R01_T1_B6  once_R01  1
     x_R01_T1_B6  slot_T1_B6  1
-    x_R01_T1_B6  seq_R01_R03_t4  1
-    x_R01_T1_B6  seq_R01_R03_t5  1
-    x_R01_T1_B6  seq_R01_R03_t6  1
-    x_R01_T1_B6  seq_R01_R03_t7  1
-    x_R01_T1_B6  seq_R01_R03_t8  1
-    x_R01_T1_B6  seq_R01_R03_t9  1
-    x_R01_T1_B6  seq_R01_R03_t10  1
-    x_R01_T1_B6  seq_R01_R03_t11  1
-    x_R01_T1_B6  seq_R01_R03_t12  1
-    x_R01_T1_B6  seq_R01_R03_t13  1
-    x_R01_T1_B6  cap_T1_B1  1
+    x_R01_T1_B6  seq_R01_R08_t3  1
+    x_R01_T1_B6  seq_R01_R08_t4  1
+    x_R01_T1_B6  seq_R01_R08_t5  1
+    x_R01_T1_B6  seq_R01_R08_t6  1
+    x_R01_T1_B6  seq_R01_R08_t7  1
+    x_R01_T1_B6  seq_R01_R08_t8  1
+    x_R01_T1_B6  seq_R01_R08_t9  1
+    x_R01_T1_B6  seq_R01_R08_t10  1
+    x_R01_T1_B6  seq_R01_R08_t11  1
+    x_R01_T1_B6  seq_R01_R08_t12  1
+    x_R01_T1_B6  seq_R01_R08_t13  1
+    x_R01_T1_B6  seq_R02_R01_t3  -1
+    x_R01_T1_B6  seq_R02_R01_t4  -1
+    x_R01_T1_B6  seq_R02_R01_t5  -1
+    x_R01_T1_B6  seq_R02_R01_t6  -1
+    x_R01_T1_B6  seq_R02_R01_t7  -1
+    x_R01_T1_B6  seq_R02_R01_t8  -1
+    x_R01_T1_B6  seq_R02_R01_t9  -1
+    x_R01_T1_B6  seq_R02_R01_t10  -1
+    x_R01_T1_B6  seq_R02_R01_t11  -1
+    x_R01_T1_B6  seq_R02_R01_t12  -1
+    x_R01_T1_B6  seq_R02_R01_t13  -1
     x_R01_T1_B6  cap_T1_B2  1
     x_R01_T1_B6  cap_T1_B3  1
     x_R01_T1_B6  cap_T1_B4  1
     x_R01_T1_B6  cap_T1_B5  1
     x_R01_T1_B6  cap_T1_B6  1
-    x_R01_T2_B6  Obj       5047.488927870384
+    x_R01_T2_B6  Obj       5040.2889278703842
     x_R01_T2_B6  once_R01  1
     x_R01_T2_B6  slot_T2_B6  1
-    x_R01_T2_B6  seq_R01_R03_t4  1
-    x_R01_T2_B6  seq_R01_R03_t5  1
-    x_R01_T2_B6  seq_R01_R03_t6  1
-    x_R01_T2_B6  seq_R01_R03_t7  1
-    x_R01_T2_B6  seq_R01_R03_t8  1
-    x_R01_T2_B6  seq_R01_R03_t9  1
-    x_R01_T2_B6  seq_R01_R03_t10  1
-    x_R01_T2_B6  seq_R01_R03_t11  1
-    x_R01_T2_B6  seq_R01_R03_t12  1
-    x_R01_T2_B6  seq_R01_R03_t13  1
-    x_R01_T2_B6  cap_T2_B2  1
+    x_R01_T2_B6  seq_R01_R08_t3  1
+    x_R01_T2_B6  seq_R01_R08_t4  1
+    x_R01_T2_B6  seq_R01_R08_t5  1
+    x_R01_T2_B6  seq_R01_R08_t6  1
+    x_R01_T2_B6  seq_R01_R08_t7  1
+    x_R01_T2_B6  seq_R01_R08_t8  1
+    x_R01_T2_B6  seq_R01_R08_t9  1
+    x_R01_T2_B6  seq_R01_R08_t10  1
+    x_R01_T2_B6  seq_R01_R08_t11  1
+    x_R01_T2_B6  seq_R01_R08_t12  1
+    x_R01_T2_B6  seq_R01_R08_t13  1
+    x_R01_T2_B6  seq_R02_R01_t3  -1
+    x_R01_T2_B6  seq_R02_R01_t4  -1
+    x_R01_T2_B6  seq_R02_R01_t5  -1
+    x_R01_T2_B6  seq_R02_R01_t6  -1
+    x_R01_T2_B6  seq_R02_R01_t7  -1
+    x_R01_T2_B6  seq_R02_R01_t8  -1
+    x_R01_T2_B6  seq_R02_R01_t9  -1
+    x_R01_T2_B6  seq_R02_R01_t10  -1
+    x_R01_T2_B6  seq_R02_R01_t11  -1
+    x_R01_T2_B6  seq_R02_R01_t12  -1
+    x_R01_T2_B6  seq_R02_R01_t13  -1
     x_R01_T2_B6  cap_T2_B3  1
     x_R01_T2_B6  cap_T2_B4  1
     x_R01_T2_B6  cap_T2_B5  1
     x_R01_T2_B6  cap_T2_B6  1
-    x_R01_T1_A7  Obj       5447.5419223219515
+    x_R01_T1_A7  Obj       5440.3419223219516
     x_R01_T1_A7  once_R01  1
     x_R01_T1_A7  slot_T1_A7  1
-    x_R01_T1_A7  seq_R01_R03_t4  1
-    x_R01_T1_A7  seq_R01_R03_t5  1
-    x_R01_T1_A7  seq_R01_R03_t6  1
-    x_R01_T1_A7  seq_R01_R03_t7  1
-    x_R01_T1_A7  seq_R01_R03_t8  1
-    x_R01_T1_A7  seq_R01_R03_t9  1
-    x_R01_T1_A7  seq_R01_R03_t10  1
-    x_R01_T1_A7  seq_R01_R03_t11  1
-    x_R01_T1_A7  seq_R01_R03_t12  1
-    x_R01_T1_A7  seq_R01_R03_t13  1
-    x_R01_T1_A7  seq_R01_R03_t14  1
+    x_R01_T1_A7  seq_R01_R08_t3  1
+    x_R01_T1_A7  seq_R01_R08_t4  1
+    x_R01_T1_A7  seq_R01_R08_t5  1
+    x_R01_T1_A7  seq_R01_R08_t6  1
+    x_R01_T1_A7  seq_R01_R08_t7  1
+    x_R01_T1_A7  seq_R01_R08_t8  1
+    x_R01_T1_A7  seq_R01_R08_t9  1
+    x_R01_T1_A7  seq_R01_R08_t10  1
+    x_R01_T1_A7  seq_R01_R08_t11  1
+    x_R01_T1_A7  seq_R01_R08_t12  1
+    x_R01_T1_A7  seq_R01_R08_t13  1
+    x_R01_T1_A7  seq_R01_R08_t14  1
+    x_R01_T1_A7  seq_R02_R01_t3  -1
+    x_R01_T1_A7  seq_R02_R01_t4  -1
+    x_R01_T1_A7  seq_R02_R01_t5  -1
+    x_R01_T1_A7  seq_R02_R01_t6  -1
+    x_R01_T1_A7  seq_R02_R01_t7  -1
+    x_R01_T1_A7  seq_R02_R01_t8  -1
+    x_R01_T1_A7  seq_R02_R01_t9  -1
+    x_R01_T1_A7  seq_R02_R01_t10  -1
+    x_R01_T1_A7  seq_R02_R01_t11  -1
+    x_R01_T1_A7  seq_R02_R01_t12  -1
+    x_R01_T1_A7  seq_R02_R01_t13  -1
+    x_R01_T1_A7  seq_R02_R01_t14  -1
+    x_R01_T1_A7  cap_T1_A2  1
     x_R01_T1_A7  cap_T1_A3  1
     x_R01_T1_A7  cap_T1_A4  1
     x_R01_T1_A7  cap_T1_A5  1
     x_R01_T1_A7  cap_T1_A6  1
     x_R01_T1_A7  cap_T1_A7  1
-    x_R01_T2_A7  Obj       5447.5419223219515
+    x_R01_T2_A7  Obj       5440.3419223219516
     x_R01_T2_A7  once_R01  1
     x_R01_T2_A7  slot_T2_A7  1
-    x_R01_T2_A7  seq_R01_R03_t4  1
-    x_R01_T2_A7  seq_R01_R03_t5  1
-    x_R01_T2_A7  seq_R01_R03_t6  1
-    x_R01_T2_A7  seq_R01_R03_t7  1
-    x_R01_T2_A7  seq_R01_R03_t8  1
-    x_R01_T2_A7  seq_R01_R03_t9  1
-    x_R01_T2_A7  seq_R01_R03_t10  1
-    x_R01_T2_A7  seq_R01_R03_t11  1
-    x_R01_T2_A7  seq_R01_R03_t12  1
-    x_R01_T2_A7  seq_R01_R03_t13  1
-    x_R01_T2_A7  seq_R01_R03_t14  1
+    x_R01_T2_A7  seq_R01_R08_t3  1
+    x_R01_T2_A7  seq_R01_R08_t4  1
+    x_R01_T2_A7  seq_R01_R08_t5  1
+    x_R01_T2_A7  seq_R01_R08_t6  1
+    x_R01_T2_A7  seq_R01_R08_t7  1
+    x_R01_T2_A7  seq_R01_R08_t8  1
+    x_R01_T2_A7  seq_R01_R08_t9  1
+    x_R01_T2_A7  seq_R01_R08_t10  1
+    x_R01_T2_A7  seq_R01_R08_t11  1
+    x_R01_T2_A7  seq_R01_R08_t12  1
+    x_R01_T2_A7  seq_R01_R08_t13  1
+    x_R01_T2_A7  seq_R01_R08_t14  1
+    x_R01_T2_A7  seq_R02_R01_t3  -1
+    x_R01_T2_A7  seq_R02_R01_t4  -1
+    x_R01_T2_A7  seq_R02_R01_t5  -1
+    x_R01_T2_A7  seq_R02_R01_t6  -1
+    x_R01_T2_A7  seq_R02_R01_t7  -1
+    x_R01_T2_A7  seq_R02_R01_t8  -1
+    x_R01_T2_A7  seq_R02_R01_t9  -1
+    x_R01_T2_A7  seq_R02_R01_t10  -1
+    x_R01_T2_A7  seq_R02_R01_t11  -1
+    x_R01_T2_A7  seq_R02_R01_t12  -1
+    x_R01_T2_A7  seq_R02_R01_t13  -1
+    x_R01_T2_A7  seq_R02_R01_t14  -1
+    x_R01_T2_A7  cap_T2_A2  1
     x_R01_T2_A7  cap_T2_A3  1
     x_R01_T2_A7  cap_T2_A4  1
     x_R01_T2_A7  cap_T2_A5  1
     x_R01_T2_A7  cap_T2_A6  1
     x_R01_T2_A7  cap_T2_A7  1
-    x_R01_T1_B7  Obj       5847.5949167735198
+    x_R01_T1_B7  Obj       5840.39491677352
     x_R01_T1_B7  once_R01  1
     x_R01_T1_B7  slot_T1_B7  1
-    x_R01_T1_B7  seq_R01_R03_t4  1
-    x_R01_T1_B7  seq_R01_R03_t5  1
-    x_R01_T1_B7  seq_R01_R03_t6  1
-    x_R01_T1_B7  seq_R01_R03_t7  1
-    x_R01_T1_B7  seq_R01_R03_t8  1
-    x_R01_T1_B7  seq_R01_R03_t9  1
-    x_R01_T1_B7  seq_R01_R03_t10  1
-    x_R01_T1_B7  seq_R01_R03_t11  1
-    x_R01_T1_B7  seq_R01_R03_t12  1
-    x_R01_T1_B7  seq_R01_R03_t13  1
-    x_R01_T1_B7  seq_R01_R03_t14  1
-    x_R01_T1_B7  seq_R01_R03_t15  1
-    x_R01_T1_B7  cap_T1_B1  1
+    x_R01_T1_B7  seq_R01_R08_t3  1
+    x_R01_T1_B7  seq_R01_R08_t4  1
+    x_R01_T1_B7  seq_R01_R08_t5  1
+    x_R01_T1_B7  seq_R01_R08_t6  1
+    x_R01_T1_B7  seq_R01_R08_t7  1
+    x_R01_T1_B7  seq_R01_R08_t8  1
+    x_R01_T1_B7  seq_R01_R08_t9  1
+    x_R01_T1_B7  seq_R01_R08_t10  1
+    x_R01_T1_B7  seq_R01_R08_t11  1
+    x_R01_T1_B7  seq_R01_R08_t12  1
+    x_R01_T1_B7  seq_R01_R08_t13  1
+    x_R01_T1_B7  seq_R01_R08_t14  1
+    x_R01_T1_B7  seq_R01_R08_t15  1
+    x_R01_T1_B7  seq_R02_R01_t3  -1
+    x_R01_T1_B7  seq_R02_R01_t4  -1
+    x_R01_T1_B7  seq_R02_R01_t5  -1
+    x_R01_T1_B7  seq_R02_R01_t6  -1
+    x_R01_T1_B7  seq_R02_R01_t7  -1
+    x_R01_T1_B7  seq_R02_R01_t8  -1
+    x_R01_T1_B7  seq_R02_R01_t9  -1
+    x_R01_T1_B7  seq_R02_R01_t10  -1
+    x_R01_T1_B7  seq_R02_R01_t11  -1
+    x_R01_T1_B7  seq_R02_R01_t12  -1
+    x_R01_T1_B7  seq_R02_R01_t13  -1
+    x_R01_T1_B7  seq_R02_R01_t14  -1
+    x_R01_T1_B7  seq_R02_R01_t15  -1
     x_R01_T1_B7  cap_T1_B2  1
     x_R01_T1_B7  cap_T1_B3  1
     x_R01_T1_B7  cap_T1_B4  1
     x_R01_T1_B7  cap_T1_B5  1
     x_R01_T1_B7  cap_T1_B6  1
     x_R01_T1_B7  cap_T1_B7  1
-    x_R01_T2_B7  Obj       5847.5949167735198
+    x_R01_T2_B7  Obj       5840.39491677352
     x_R01_T2_B7  once_R01  1
     x_R01_T2_B7  slot_T2_B7  1
-    x_R01_T2_B7  seq_R01_R03_t4  1
-    x_R01_T2_B7  seq_R01_R03_t5  1
-    x_R01_T2_B7  seq_R01_R03_t6  1
-    x_R01_T2_B7  seq_R01_R03_t7  1
-    x_R01_T2_B7  seq_R01_R03_t8  1
-    x_R01_T2_B7  seq_R01_R03_t9  1
-    x_R01_T2_B7  seq_R01_R03_t10  1
-    x_R01_T2_B7  seq_R01_R03_t11  1
-    x_R01_T2_B7  seq_R01_R03_t12  1
-    x_R01_T2_B7  seq_R01_R03_t13  1
-    x_R01_T2_B7  seq_R01_R03_t14  1
-    x_R01_T2_B7  seq_R01_R03_t15  1
-    x_R01_T2_B7  cap_T2_B2  1
+    x_R01_T2_B7  seq_R01_R08_t3  1
+    x_R01_T2_B7  seq_R01_R08_t4  1
+    x_R01_T2_B7  seq_R01_R08_t5  1
+    x_R01_T2_B7  seq_R01_R08_t6  1
+    x_R01_T2_B7  seq_R01_R08_t7  1
+    x_R01_T2_B7  seq_R01_R08_t8  1
+    x_R01_T2_B7  seq_R01_R08_t9  1
+    x_R01_T2_B7  seq_R01_R08_t10  1
+    x_R01_T2_B7  seq_R01_R08_t11  1
+    x_R01_T2_B7  seq_R01_R08_t12  1
+    x_R01_T2_B7  seq_R01_R08_t13  1
+    x_R01_T2_B7  seq_R01_R08_t14  1
+    x_R01_T2_B7  seq_R01_R08_t15  1
+    x_R01_T2_B7  seq_R02_R01_t3  -1
+    x_R01_T2_B7  seq_R02_R01_t4  -1
+    x_R01_T2_B7  seq_R02_R01_t5  -1
+    x_R01_T2_B7  seq_R02_R01_t6  -1
+    x_R01_T2_B7  seq_R02_R01_t7  -1
+    x_R01_T2_B7  seq_R02_R01_t8  -1
+    x_R01_T2_B7  seq_R02_R01_t9  -1
+    x_R01_T2_B7  seq_R02_R01_t10  -1
+    x_R01_T2_B7  seq_R02_R01_t11  -1
+    x_R01_T2_B7  seq_R02_R01_t12  -1
+    x_R01_T2_B7  seq_R02_R01_t13  -1
+    x_R01_T2_B7  seq_R02_R01_t14  -1
+    x_R01_T2_B7  seq_R02_R01_t15  -1
     x_R01_T2_B7  cap_T2_B3  1
     x_R01_T2_B7  cap_T2_B4  1
     x_R01_T2_B7  cap_T2_B5  1
     x_R01_T2_B7  cap_T2_B6  1
     x_R01_T2_B7  cap_T2_B7  1
-    x_R01_T1_A8  Obj       6247.6479112250872
+    x_R01_T1_A8  Obj       6240.4479112250874
     x_R01_T1_A8  once_R01  1
     x_R01_T1_A8  slot_T1_A8  1
-    x_R01_T1_A8  seq_R01_R03_t4  1
-    x_R01_T1_A8  seq_R01_R03_t5  1
-    x_R01_T1_A8  seq_R01_R03_t6  1
-    x_R01_T1_A8  seq_R01_R03_t7  1
-    x_R01_T1_A8  seq_R01_R03_t8  1
-    x_R01_T1_A8  seq_R01_R03_t9  1
-    x_R01_T1_A8  seq_R01_R03_t10  1
-    x_R01_T1_A8  seq_R01_R03_t11  1
-    x_R01_T1_A8  seq_R01_R03_t12  1
-    x_R01_T1_A8  seq_R01_R03_t13  1
-    x_R01_T1_A8  seq_R01_R03_t14  1
-    x_R01_T1_A8  seq_R01_R03_t15  1
-    x_R01_T1_A8  seq_R01_R03_t16  1
+    x_R01_T1_A8  seq_R01_R08_t3  1
+    x_R01_T1_A8  seq_R01_R08_t4  1
+    x_R01_T1_A8  seq_R01_R08_t5  1
+    x_R01_T1_A8  seq_R01_R08_t6  1
+    x_R01_T1_A8  seq_R01_R08_t7  1
+    x_R01_T1_A8  seq_R01_R08_t8  1
+    x_R01_T1_A8  seq_R01_R08_t9  1
+    x_R01_T1_A8  seq_R01_R08_t10  1
+    x_R01_T1_A8  seq_R01_R08_t11  1
+    x_R01_T1_A8  seq_R01_R08_t12  1
+    x_R01_T1_A8  seq_R01_R08_t13  1
+    x_R01_T1_A8  seq_R01_R08_t14  1
+    x_R01_T1_A8  seq_R01_R08_t15  1
+    x_R01_T1_A8  seq_R01_R08_t16  1
+    x_R01_T1_A8  seq_R02_R01_t3  -1
+    x_R01_T1_A8  seq_R02_R01_t4  -1
+    x_R01_T1_A8  seq_R02_R01_t5  -1
+    x_R01_T1_A8  seq_R02_R01_t6  -1
+    x_R01_T1_A8  seq_R02_R01_t7  -1
+    x_R01_T1_A8  seq_R02_R01_t8  -1
+    x_R01_T1_A8  seq_R02_R01_t9  -1
+    x_R01_T1_A8  seq_R02_R01_t10  -1
+    x_R01_T1_A8  seq_R02_R01_t11  -1
+    x_R01_T1_A8  seq_R02_R01_t12  -1
+    x_R01_T1_A8  seq_R02_R01_t13  -1
+    x_R01_T1_A8  seq_R02_R01_t14  -1
+    x_R01_T1_A8  seq_R02_R01_t15  -1
+    x_R01_T1_A8  seq_R02_R01_t16  -1
+    x_R01_T1_A8  cap_T1_A2  1
     x_R01_T1_A8  cap_T1_A3  1
     x_R01_T1_A8  cap_T1_A4  1
     x_R01_T1_A8  cap_T1_A5  1
     x_R01_T1_A8  cap_T1_A6  1
     x_R01_T1_A8  cap_T1_A7  1
     x_R01_T1_A8  cap_T1_A8  1
-    x_R01_T2_A8  Obj       6247.6479112250872
+    x_R01_T2_A8  Obj       6240.4479112250874
     x_R01_T2_A8  once_R01  1
     x_R01_T2_A8  slot_T2_A8  1
-    x_R01_T2_A8  seq_R01_R03_t4  1
-    x_R01_T2_A8  seq_R01_R03_t5  1
-    x_R01_T2_A8  seq_R01_R03_t6  1
-    x_R01_T2_A8  seq_R01_R03_t7  1
-    x_R01_T2_A8  seq_R01_R03_t8  1
-    x_R01_T2_A8  seq_R01_R03_t9  1
-    x_R01_T2_A8  seq_R01_R03_t10  1
-    x_R01_T2_A8  seq_R01_R03_t11  1
-    x_R01_T2_A8  seq_R01_R03_t12  1
-    x_R01_T2_A8  seq_R01_R03_t13  1
-    x_R01_T2_A8  seq_R01_R03_t14  1
-    x_R01_T2_A8  seq_R01_R03_t15  1
-    x_R01_T2_A8  seq_R01_R03_t16  1
+    x_R01_T2_A8  seq_R01_R08_t3  1
+    x_R01_T2_A8  seq_R01_R08_t4  1
+    x_R01_T2_A8  seq_R01_R08_t5  1
+    x_R01_T2_A8  seq_R01_R08_t6  1
+    x_R01_T2_A8  seq_R01_R08_t7  1
+    x_R01_T2_A8  seq_R01_R08_t8  1
+    x_R01_T2_A8  seq_R01_R08_t9  1
+    x_R01_T2_A8  seq_R01_R08_t10  1
+    x_R01_T2_A8  seq_R01_R08_t11  1
+    x_R01_T2_A8  seq_R01_R08_t12  1
+    x_R01_T2_A8  seq_R01_R08_t13  1
+    x_R01_T2_A8  seq_R01_R08_t14  1
+    x_R01_T2_A8  seq_R01_R08_t15  1
+    x_R01_T2_A8  seq_R01_R08_t16  1
+    x_R01_T2_A8  seq_R02_R01_t3  -1
+    x_R01_T2_A8  seq_R02_R01_t4  -1
+    x_R01_T2_A8  seq_R02_R01_t5  -1
+    x_R01_T2_A8  seq_R02_R01_t6  -1
+    x_R01_T2_A8  seq_R02_R01_t7  -1
+    x_R01_T2_A8  seq_R02_R01_t8  -1
+    x_R01_T2_A8  seq_R02_R01_t9  -1
+    x_R01_T2_A8  seq_R02_R01_t10  -1
+    x_R01_T2_A8  seq_R02_R01_t11  -1
+    x_R01_T2_A8  seq_R02_R01_t12  -1
+    x_R01_T2_A8  seq_R02_R01_t13  -1
+    x_R01_T2_A8  seq_R02_R01_t14  -1
+    x_R01_T2_A8  seq_R02_R01_t15  -1
+    x_R01_T2_A8  seq_R02_R01_t16  -1
+    x_R01_T2_A8  cap_T2_A2  1
     x_R01_T2_A8  cap_T2_A3  1
     x_R01_T2_A8  cap_T2_A4  1
     x_R01_T2_A8  cap_T2_A5  1
     x_R01_T2_A8  cap_T2_A6  1
     x_R01_T2_A8  cap_T2_A7  1
     x_R01_T2_A8  cap_T2_A8  1
-    x_R02_T1_B1  Obj       1046.9589833547038
+    x_R01_T1_B8  Obj       6640.5009056766557
+    x_R01_T1_B8  once_R01  1
+    x_R01_T1_B8  slot_T1_B8  1
+    x_R01_T1_B8  seq_R01_R08_t3  1
+    x_R01_T1_B8  seq_R01_R08_t4  1
+    x_R01_T1_B8  seq_R01_R08_t5  1
+    x_R01_T1_B8  seq_R01_R08_t6  1
+    x_R01_T1_B8  seq_R01_R08_t7  1
+    x_R01_T1_B8  seq_R01_R08_t8  1
+    x_R01_T1_B8  seq_R01_R08_t9  1
+    x_R01_T1_B8  seq_R01_R08_t10  1
+    x_R01_T1_B8  seq_R01_R08_t11  1
+    x_R01_T1_B8  seq_R01_R08_t12  1
+    x_R01_T1_B8  seq_R01_R08_t13  1
+    x_R01_T1_B8  seq_R01_R08_t14  1
+    x_R01_T1_B8  seq_R01_R08_t15  1
+    x_R01_T1_B8  seq_R01_R08_t16  1
+    x_R01_T1_B8  seq_R01_R08_t17  1
+    x_R01_T1_B8  seq_R02_R01_t3  -1
+    x_R01_T1_B8  seq_R02_R01_t4  -1
+    x_R01_T1_B8  seq_R02_R01_t5  -1
+    x_R01_T1_B8  seq_R02_R01_t6  -1
+    x_R01_T1_B8  seq_R02_R01_t7  -1
+    x_R01_T1_B8  seq_R02_R01_t8  -1
+    x_R01_T1_B8  seq_R02_R01_t9  -1
+    x_R01_T1_B8  seq_R02_R01_t10  -1
+    x_R01_T1_B8  seq_R02_R01_t11  -1
+    x_R01_T1_B8  seq_R02_R01_t12  -1
+    x_R01_T1_B8  seq_R02_R01_t13  -1
+    x_R01_T1_B8  seq_R02_R01_t14  -1
+    x_R01_T1_B8  seq_R02_R01_t15  -1
+    x_R01_T1_B8  seq_R02_R01_t16  -1
+    x_R01_T1_B8  seq_R02_R01_t17  -1
+    x_R01_T1_B8  cap_T1_B2  1
+    x_R01_T1_B8  cap_T1_B3  1
+    x_R01_T1_B8  cap_T1_B4  1
+    x_R01_T1_B8  cap_T1_B5  1
+    x_R01_T1_B8  cap_T1_B6  1
+    x_R01_T1_B8  cap_T1_B7  1
+    x_R01_T1_B8  cap_T1_B8  1
+    x_R01_T2_B8  Obj       6640.5009056766557
+    x_R01_T2_B8  once_R01  1
+    x_R01_T2_B8  slot_T2_B8  1
+    x_R01_T2_B8  seq_R01_R08_t3  1
+    x_R01_T2_B8  seq_R01_R08_t4  1
+    x_R01_T2_B8  seq_R01_R08_t5  1
+    x_R01_T2_B8  seq_R01_R08_t6  1
+    x_R01_T2_B8  seq_R01_R08_t7  1
+    x_R01_T2_B8  seq_R01_R08_t8  1
+    x_R01_T2_B8  seq_R01_R08_t9  1
+    x_R01_T2_B8  seq_R01_R08_t10  1
+    x_R01_T2_B8  seq_R01_R08_t11  1
+    x_R01_T2_B8  seq_R01_R08_t12  1
+    x_R01_T2_B8  seq_R01_R08_t13  1
+    x_R01_T2_B8  seq_R01_R08_t14  1
+    x_R01_T2_B8  seq_R01_R08_t15  1
+    x_R01_T2_B8  seq_R01_R08_t16  1
+    x_R01_T2_B8  seq_R01_R08_t17  1
+    x_R01_T2_B8  seq_R02_R01_t3  -1
+    x_R01_T2_B8  seq_R02_R01_t4  -1
+    x_R01_T2_B8  seq_R02_R01_t5  -1
+    x_R01_T2_B8  seq_R02_R01_t6  -1
+    x_R01_T2_B8  seq_R02_R01_t7  -1
+    x_R01_T2_B8  seq_R02_R01_t8  -1
+    x_R01_T2_B8  seq_R02_R01_t9  -1
+    x_R01_T2_B8  seq_R02_R01_t10  -1
+    x_R01_T2_B8  seq_R02_R01_t11  -1
+    x_R01_T2_B8  seq_R02_R01_t12  -1
+    x_R01_T2_B8  seq_R02_R01_t13  -1
+    x_R01_T2_B8  seq_R02_R01_t14  -1
+    x_R01_T2_B8  seq_R02_R01_t15  -1
+    x_R01_T2_B8  seq_R02_R01_t16  -1
+    x_R01_T2_B8  seq_R02_R01_t17  -1
+    x_R01_T2_B8  cap_T2_B3  1
+    x_R01_T2_B8  cap_T2_B4  1
+    x_R01_T2_B8  cap_T2_B5  1
+    x_R01_T2_B8  cap_T2_B6  1
+    x_R01_T2_B8  cap_T2_B7  1
+    x_R01_T2_B8  cap_T2_B8  1
+    x_R01_T1_A9  Obj       7040.5539001282232
+    x_R01_T1_A9  once_R01  1
+    x_R01_T1_A9  slot_T1_A9  1
+    x_R01_T1_A9  seq_R01_R08_t3  1
+    x_R01_T1_A9  seq_R01_R08_t4  1
+    x_R01_T1_A9  seq_R01_R08_t5  1
+    x_R01_T1_A9  seq_R01_R08_t6  1
+    x_R01_T1_A9  seq_R01_R08_t7  1
+    x_R01_T1_A9  seq_R01_R08_t8  1
+    x_R01_T1_A9  seq_R01_R08_t9  1
+    x_R01_T1_A9  seq_R01_R08_t10  1
+    x_R01_T1_A9  seq_R01_R08_t11  1
+    x_R01_T1_A9  seq_R01_R08_t12  1
+    x_R01_T1_A9  seq_R01_R08_t13  1
+    x_R01_T1_A9  seq_R01_R08_t14  1
+    x_R01_T1_A9  seq_R01_R08_t15  1
+    x_R01_T1_A9  seq_R01_R08_t16  1
+    x_R01_T1_A9  seq_R01_R08_t17  1
+    x_R01_T1_A9  seq_R01_R08_t18  1
+    x_R01_T1_A9  seq_R02_R01_t3  -1
+    x_R01_T1_A9  seq_R02_R01_t4  -1
+    x_R01_T1_A9  seq_R02_R01_t5  -1
+    x_R01_T1_A9  seq_R02_R01_t6  -1
+    x_R01_T1_A9  seq_R02_R01_t7  -1
+    x_R01_T1_A9  seq_R02_R01_t8  -1
+    x_R01_T1_A9  seq_R02_R01_t9  -1
+    x_R01_T1_A9  seq_R02_R01_t10  -1
+    x_R01_T1_A9  seq_R02_R01_t11  -1
+    x_R01_T1_A9  seq_R02_R01_t12  -1
+    x_R01_T1_A9  seq_R02_R01_t13  -1
+    x_R01_T1_A9  seq_R02_R01_t14  -1
+    x_R01_T1_A9  seq_R02_R01_t15  -1
+    x_R01_T1_A9  seq_R02_R01_t16  -1
+    x_R01_T1_A9  seq_R02_R01_t17  -1
+    x_R01_T1_A9  seq_R02_R01_t18  -1
+    x_R01_T1_A9  cap_T1_A2  1
+    x_R01_T1_A9  cap_T1_A3  1
+    x_R01_T1_A9  cap_T1_A4  1
+    x_R01_T1_A9  cap_T1_A5  1
+    x_R01_T1_A9  cap_T1_A6  1
+    x_R01_T1_A9  cap_T1_A7  1
+    x_R01_T1_A9  cap_T1_A8  1
+    x_R01_T1_A9  cap_T1_A9  1
+    x_R01_T2_A9  Obj       7040.5539001282232
+    x_R01_T2_A9  once_R01  1
+    x_R01_T2_A9  slot_T2_A9  1
+    x_R01_T2_A9  seq_R01_R08_t3  1
+    x_R01_T2_A9  seq_R01_R08_t4  1
+    x_R01_T2_A9  seq_R01_R08_t5  1
+    x_R01_T2_A9  seq_R01_R08_t6  1
+    x_R01_T2_A9  seq_R01_R08_t7  1
+    x_R01_T2_A9  seq_R01_R08_t8  1
+    x_R01_T2_A9  seq_R01_R08_t9  1
+    x_R01_T2_A9  seq_R01_R08_t10  1
+    x_R01_T2_A9  seq_R01_R08_t11  1
+    x_R01_T2_A9  seq_R01_R08_t12  1
+    x_R01_T2_A9  seq_R01_R08_t13  1
+    x_R01_T2_A9  seq_R01_R08_t14  1
+    x_R01_T2_A9  seq_R01_R08_t15  1
+    x_R01_T2_A9  seq_R01_R08_t16  1
+    x_R01_T2_A9  seq_R01_R08_t17  1
+    x_R01_T2_A9  seq_R01_R08_t18  1
+    x_R01_T2_A9  seq_R02_R01_t3  -1
+    x_R01_T2_A9  seq_R02_R01_t4  -1
+    x_R01_T2_A9  seq_R02_R01_t5  -1
+    x_R01_T2_A9  seq_R02_R01_t6  -1
+    x_R01_T2_A9  seq_R02_R01_t7  -1
+    x_R01_T2_A9  seq_R02_R01_t8  -1
+    x_R01_T2_A9  seq_R02_R01_t9  -1
+    x_R01_T2_A9  seq_R02_R01_t10  -1
+    x_R01_T2_A9  seq_R02_R01_t11  -1
+    x_R01_T2_A9  seq_R02_R01_t12  -1
+    x_R01_T2_A9  seq_R02_R01_t13  -1
+    x_R01_T2_A9  seq_R02_R01_t14  -1
+    x_R01_T2_A9  seq_R02_R01_t15  -1
+    x_R01_T2_A9  seq_R02_R01_t16  -1
+    x_R01_T2_A9  seq_R02_R01_t17  -1
+    x_R01_T2_A9  seq_R02_R01_t18  -1
+    x_R01_T2_A9  cap_T2_A2  1
+    x_R01_T2_A9  cap_T2_A3  1
+    x_R01_T2_A9  cap_T2_A4  1
+    x_R01_T2_A9  cap_T2_A5  1
+    x_R01_T2_A9  cap_T2_A6  1
+    x_R01_T2_A9  cap_T2_A7  1
+    x_R01_T2_A9  cap_T2_A8  1
+    x_R01_T2_A9  cap_T2_A9  1
+    x_R01_T1_B9  Obj       7440.6068945797915
+    x_R01_T1_B9  once_R01  1
+    x_R01_T1_B9  slot_T1_B9  1
+    x_R01_T1_B9  seq_R01_R08_t3  1
+    x_R01_T1_B9  seq_R01_R08_t4  1
+    x_R01_T1_B9  seq_R01_R08_t5  1
+    x_R01_T1_B9  seq_R01_R08_t6  1
+    x_R01_T1_B9  seq_R01_R08_t7  1
+    x_R01_T1_B9  seq_R01_R08_t8  1
+    x_R01_T1_B9  seq_R01_R08_t9  1
+    x_R01_T1_B9  seq_R01_R08_t10  1
+    x_R01_T1_B9  seq_R01_R08_t11  1
+    x_R01_T1_B9  seq_R01_R08_t12  1
+    x_R01_T1_B9  seq_R01_R08_t13  1
+    x_R01_T1_B9  seq_R01_R08_t14  1
+    x_R01_T1_B9  seq_R01_R08_t15  1
+    x_R01_T1_B9  seq_R01_R08_t16  1
+    x_R01_T1_B9  seq_R01_R08_t17  1
+    x_R01_T1_B9  seq_R01_R08_t18  1
+    x_R01_T1_B9  seq_R01_R08_t19  1
+    x_R01_T1_B9  seq_R02_R01_t3  -1
+    x_R01_T1_B9  seq_R02_R01_t4  -1
+    x_R01_T1_B9  seq_R02_R01_t5  -1
+    x_R01_T1_B9  seq_R02_R01_t6  -1
+    x_R01_T1_B9  seq_R02_R01_t7  -1
+    x_R01_T1_B9  seq_R02_R01_t8  -1
+    x_R01_T1_B9  seq_R02_R01_t9  -1
+    x_R01_T1_B9  seq_R02_R01_t10  -1
+    x_R01_T1_B9  seq_R02_R01_t11  -1
+    x_R01_T1_B9  seq_R02_R01_t12  -1
+    x_R01_T1_B9  seq_R02_R01_t13  -1
+    x_R01_T1_B9  seq_R02_R01_t14  -1
+    x_R01_T1_B9  seq_R02_R01_t15  -1
+    x_R01_T1_B9  seq_R02_R01_t16  -1
+    x_R01_T1_B9  seq_R02_R01_t17  -1
+    x_R01_T1_B9  seq_R02_R01_t18  -1
+    x_R01_T1_B9  seq_R02_R01_t19  -1
+    x_R01_T1_B9  cap_T1_B2  1
+    x_R01_T1_B9  cap_T1_B3  1
+    x_R01_T1_B9  cap_T1_B4  1
+    x_R01_T1_B9  cap_T1_B5  1
+    x_R01_T1_B9  cap_T1_B6  1
+    x_R01_T1_B9  cap_T1_B7  1
+    x_R01_T1_B9  cap_T1_B8  1
+    x_R01_T1_B9  cap_T1_B9  1
+    x_R01_T2_B9  Obj       7440.6068945797915
+    x_R01_T2_B9  once_R01  1
+    x_R01_T2_B9  slot_T2_B9  1
+    x_R01_T2_B9  seq_R01_R08_t3  1
+    x_R01_T2_B9  seq_R01_R08_t4  1
+    x_R01_T2_B9  seq_R01_R08_t5  1
+    x_R01_T2_B9  seq_R01_R08_t6  1
+    x_R01_T2_B9  seq_R01_R08_t7  1
+    x_R01_T2_B9  seq_R01_R08_t8  1
+    x_R01_T2_B9  seq_R01_R08_t9  1
+    x_R01_T2_B9  seq_R01_R08_t10  1
+    x_R01_T2_B9  seq_R01_R08_t11  1
+    x_R01_T2_B9  seq_R01_R08_t12  1
+    x_R01_T2_B9  seq_R01_R08_t13  1
+    x_R01_T2_B9  seq_R01_R08_t14  1
+    x_R01_T2_B9  seq_R01_R08_t15  1
+    x_R01_T2_B9  seq_R01_R08_t16  1
+    x_R01_T2_B9  seq_R01_R08_t17  1
+    x_R01_T2_B9  seq_R01_R08_t18  1
+    x_R01_T2_B9  seq_R01_R08_t19  1
+    x_R01_T2_B9  seq_R02_R01_t3  -1
+    x_R01_T2_B9  seq_R02_R01_t4  -1
+    x_R01_T2_B9  seq_R02_R01_t5  -1
+    x_R01_T2_B9  seq_R02_R01_t6  -1
+    x_R01_T2_B9  seq_R02_R01_t7  -1
+    x_R01_T2_B9  seq_R02_R01_t8  -1
+    x_R01_T2_B9  seq_R02_R01_t9  -1
+    x_R01_T2_B9  seq_R02_R01_t10  -1
+    x_R01_T2_B9  seq_R02_R01_t11  -1
+    x_R01_T2_B9  seq_R02_R01_t12  -1
+    x_R01_T2_B9  seq_R02_R01_t13  -1
+    x_R01_T2_B9  seq_R02_R01_t14  -1
+    x_R01_T2_B9  seq_R02_R01_t15  -1
+    x_R01_T2_B9  seq_R02_R01_t16  -1
+    x_R01_T2_B9  seq_R02_R01_t17  -1
+    x_R01_T2_B9  seq_R02_R01_t18  -1
+    x_R01_T2_B9  seq_R02_R01_t19  -1
+    x_R01_T2_B9  cap_T2_B3  1
+    x_R01_T2_B9  cap_T2_B4  1
+    x_R01_T2_B9  cap_T2_B5  1
+    x_R01_T2_B9  cap_T2_B6  1
+    x_R01_T2_B9  cap_T2_B7  1
+    x_R01_T2_B9  cap_T2_B8  1
+    x_R01_T2_B9  cap_T2_B9  1
+    x_R01_T1_A10  Obj       7840.6598890313589
+    x_R01_T1_A10  once_R01  1
+    x_R01_T1_A10  slot_T1_A10  1
+    x_R01_T1_A10  seq_R01_R08_t3  1
+    x_R01_T1_A10  seq_R01_R08_t4  1
+    x_R01_T1_A10  seq_R01_R08_t5  1
+    x_R01_T1_A10  seq_R01_R08_t6  1
+    x_R01_T1_A10  seq_R01_R08_t7  1
+    x_R01_T1_A10  seq_R01_R08_t8  1
+    x_R01_T1_A10  seq_R01_R08_t9  1
+    x_R01_T1_A10  seq_R01_R08_t10  1
+    x_R01_T1_A10  seq_R01_R08_t11  1
+    x_R01_T1_A10  seq_R01_R08_t12  1
+    x_R01_T1_A10  seq_R01_R08_t13  1
+    x_R01_T1_A10  seq_R01_R08_t14  1
+    x_R01_T1_A10  seq_R01_R08_t15  1
+    x_R01_T1_A10  seq_R01_R08_t16  1
+    x_R01_T1_A10  seq_R01_R08_t17  1
+    x_R01_T1_A10  seq_R01_R08_t18  1
+    x_R01_T1_A10  seq_R01_R08_t19  1
+    x_R01_T1_A10  seq_R01_R08_t20  1
+    x_R01_T1_A10  seq_R02_R01_t3  -1
+    x_R01_T1_A10  seq_R02_R01_t4  -1
+    x_R01_T1_A10  seq_R02_R01_t5  -1
+    x_R01_T1_A10  seq_R02_R01_t6  -1
+    x_R01_T1_A10  seq_R02_R01_t7  -1
+    x_R01_T1_A10  seq_R02_R01_t8  -1
+    x_R01_T1_A10  seq_R02_R01_t9  -1
+    x_R01_T1_A10  seq_R02_R01_t10  -1
+    x_R01_T1_A10  seq_R02_R01_t11  -1
+    x_R01_T1_A10  seq_R02_R01_t12  -1
+    x_R01_T1_A10  seq_R02_R01_t13  -1
+    x_R01_T1_A10  seq_R02_R01_t14  -1
+    x_R01_T1_A10  seq_R02_R01_t15  -1
+    x_R01_T1_A10  seq_R02_R01_t16  -1
+    x_R01_T1_A10  seq_R02_R01_t17  -1
+    x_R01_T1_A10  seq_R02_R01_t18  -1
+    x_R01_T1_A10  seq_R02_R01_t19  -1
+    x_R01_T1_A10  seq_R02_R01_t20  -1
+    x_R01_T1_A10  cap_T1_A2  1
+    x_R01_T1_A10  cap_T1_A3  1
+    x_R01_T1_A10  cap_T1_A4  1
+    x_R01_T1_A10  cap_T1_A5  1
+    x_R01_T1_A10  cap_T1_A6  1
+    x_R01_T1_A10  cap_T1_A7  1
+    x_R01_T1_A10  cap_T1_A8  1
+    x_R01_T1_A10  cap_T1_A9  1
+    x_R01_T1_A10  cap_T1_A10  1
+    x_R01_T2_A10  Obj       7840.6598890313589
+    x_R01_T2_A10  once_R01  1
+    x_R01_T2_A10  slot_T2_A10  1
+    x_R01_T2_A10  seq_R01_R08_t3  1
+    x_R01_T2_A10  seq_R01_R08_t4  1
+    x_R01_T2_A10  seq_R01_R08_t5  1
+    x_R01_T2_A10  seq_R01_R08_t6  1
+    x_R01_T2_A10  seq_R01_R08_t7  1
+    x_R01_T2_A10  seq_R01_R08_t8  1
+    x_R01_T2_A10  seq_R01_R08_t9  1
+    x_R01_T2_A10  seq_R01_R08_t10  1
+    x_R01_T2_A10  seq_R01_R08_t11  1
+    x_R01_T2_A10  seq_R01_R08_t12  1
+    x_R01_T2_A10  seq_R01_R08_t13  1
+    x_R01_T2_A10  seq_R01_R08_t14  1
+    x_R01_T2_A10  seq_R01_R08_t15  1
+    x_R01_T2_A10  seq_R01_R08_t16  1
+    x_R01_T2_A10  seq_R01_R08_t17  1
+    x_R01_T2_A10  seq_R01_R08_t18  1
+    x_R01_T2_A10  seq_R01_R08_t19  1
+    x_R01_T2_A10  seq_R01_R08_t20  1
+    x_R01_T2_A10  seq_R02_R01_t3  -1
+    x_R01_T2_A10  seq_R02_R01_t4  -1
+    x_R01_T2_A10  seq_R02_R01_t5  -1
+    x_R01_T2_A10  seq_R02_R01_t6  -1
+    x_R01_T2_A10  seq_R02_R01_t7  -1
+    x_R01_T2_A10  seq_R02_R01_t8  -1
+    x_R01_T2_A10  seq_R02_R01_t9  -1
+    x_R01_T2_A10  seq_R02_R01_t10  -1
+    x_R01_T2_A10  seq_R02_R01_t11  -1
+    x_R01_T2_A10  seq_R02_R01_t12  -1
+    x_R01_T2_A10  seq_R02_R01_t13  -1
+    x_R01_T2_A10  seq_R02_R01_t14  -1
+    x_R01_T2_A10  seq_R02_R01_t15  -1
+    x_R01_T2_A10  seq_R02_R01_t16  -1
+    x_R01_T2_A10  seq_R02_R01_t17  -1
+    x_R01_T2_A10  seq_R02_R01_t18  -1
+    x_R01_T2_A10  seq_R02_R01_t19  -1
+    x_R01_T2_A10  seq_R02_R01_t20  -1
+    x_R01_T2_A10  cap_T2_A2  1
+    x_R01_T2_A10  cap_T2_A3  1
+    x_R01_T2_A10  cap_T2_A4  1
+    x_R01_T2_A10  cap_T2_A5  1
+    x_R01_T2_A10  cap_T2_A6  1
+    x_R01_T2_A10  cap_T2_A7  1
+    x_R01_T2_A10  cap_T2_A8  1
+    x_R01_T2_A10  cap_T2_A9  1
+    x_R01_T2_A10  cap_T2_A10  1
+    x_R01_T1_B10  Obj       8240.7128834829273
+    x_R01_T1_B10  once_R01  1
+    x_R01_T1_B10  slot_T1_B10  1
+    x_R01_T1_B10  seq_R01_R08_t3  1
+    x_R01_T1_B10  seq_R01_R08_t4  1
+    x_R01_T1_B10  seq_R01_R08_t5  1
+    x_R01_T1_B10  seq_R01_R08_t6  1
+    x_R01_T1_B10  seq_R01_R08_t7  1
+    x_R01_T1_B10  seq_R01_R08_t8  1
+    x_R01_T1_B10  seq_R01_R08_t9  1
+    x_R01_T1_B10  seq_R01_R08_t10  1
+    x_R01_T1_B10  seq_R01_R08_t11  1
+    x_R01_T1_B10  seq_R01_R08_t12  1
+    x_R01_T1_B10  seq_R01_R08_t13  1
+    x_R01_T1_B10  seq_R01_R08_t14  1
+    x_R01_T1_B10  seq_R01_R08_t15  1
+    x_R01_T1_B10  seq_R01_R08_t16  1
+    x_R01_T1_B10  seq_R01_R08_t17  1
+    x_R01_T1_B10  seq_R01_R08_t18  1
+    x_R01_T1_B10  seq_R01_R08_t19  1
+    x_R01_T1_B10  seq_R01_R08_t20  1
+    x_R01_T1_B10  seq_R01_R08_t21  1
+    x_R01_T1_B10  seq_R02_R01_t3  -1
+    x_R01_T1_B10  seq_R02_R01_t4  -1
+    x_R01_T1_B10  seq_R02_R01_t5  -1
+    x_R01_T1_B10  seq_R02_R01_t6  -1
+    x_R01_T1_B10  seq_R02_R01_t7  -1
+    x_R01_T1_B10  seq_R02_R01_t8  -1
+    x_R01_T1_B10  seq_R02_R01_t9  -1
+    x_R01_T1_B10  seq_R02_R01_t10  -1
+    x_R01_T1_B10  seq_R02_R01_t11  -1
+    x_R01_T1_B10  seq_R02_R01_t12  -1
+    x_R01_T1_B10  seq_R02_R01_t13  -1
+    x_R01_T1_B10  seq_R02_R01_t14  -1
+    x_R01_T1_B10  seq_R02_R01_t15  -1
+    x_R01_T1_B10  seq_R02_R01_t16  -1
+    x_R01_T1_B10  seq_R02_R01_t17  -1
+    x_R01_T1_B10  seq_R02_R01_t18  -1
+    x_R01_T1_B10  seq_R02_R01_t19  -1
+    x_R01_T1_B10  seq_R02_R01_t20  -1
+    x_R01_T1_B10  seq_R02_R01_t21  -1
+    x_R01_T1_B10  cap_T1_B2  1
+    x_R01_T1_B10  cap_T1_B3  1
+    x_R01_T1_B10  cap_T1_B4  1
+    x_R01_T1_B10  cap_T1_B5  1
+    x_R01_T1_B10  cap_T1_B6  1
+    x_R01_T1_B10  cap_T1_B7  1
+    x_R01_T1_B10  cap_T1_B8  1
+    x_R01_T1_B10  cap_T1_B9  1
+    x_R01_T1_B10  cap_T1_B10  1
+    x_R01_T2_B10  Obj       8240.7128834829273
+    x_R01_T2_B10  once_R01  1
+    x_R01_T2_B10  slot_T2_B10  1
+    x_R01_T2_B10  seq_R01_R08_t3  1
+    x_R01_T2_B10  seq_R01_R08_t4  1
+    x_R01_T2_B10  seq_R01_R08_t5  1
+    x_R01_T2_B10  seq_R01_R08_t6  1
+    x_R01_T2_B10  seq_R01_R08_t7  1
+    x_R01_T2_B10  seq_R01_R08_t8  1
+    x_R01_T2_B10  seq_R01_R08_t9  1
+    x_R01_T2_B10  seq_R01_R08_t10  1
+    x_R01_T2_B10  seq_R01_R08_t11  1
+    x_R01_T2_B10  seq_R01_R08_t12  1
+    x_R01_T2_B10  seq_R01_R08_t13  1
+    x_R01_T2_B10  seq_R01_R08_t14  1
+    x_R01_T2_B10  seq_R01_R08_t15  1
+    x_R01_T2_B10  seq_R01_R08_t16  1
+    x_R01_T2_B10  seq_R01_R08_t17  1
+    x_R01_T2_B10  seq_R01_R08_t18  1
+    x_R01_T2_B10  seq_R01_R08_t19  1
+    x_R01_T2_B10  seq_R01_R08_t20  1
+    x_R01_T2_B10  seq_R01_R08_t21  1
+    x_R01_T2_B10  seq_R02_R01_t3  -1
+    x_R01_T2_B10  seq_R02_R01_t4  -1
+    x_R01_T2_B10  seq_R02_R01_t5  -1
+    x_R01_T2_B10  seq_R02_R01_t6  -1
+    x_R01_T2_B10  seq_R02_R01_t7  -1
+    x_R01_T2_B10  seq_R02_R01_t8  -1
+    x_R01_T2_B10  seq_R02_R01_t9  -1
+    x_R01_T2_B10  seq_R02_R01_t10  -1
+    x_R01_T2_B10  seq_R02_R01_t11  -1
+    x_R01_T2_B10  seq_R02_R01_t12  -1
+    x_R01_T2_B10  seq_R02_R01_t13  -1
+    x_R01_T2_B10  seq_R02_R01_t14  -1
+    x_R01_T2_B10  seq_R02_R01_t15  -1
+    x_R01_T2_B10  seq_R02_R01_t16  -1
+    x_R01_T2_B10  seq_R02_R01_t17  -1
+    x_R01_T2_B10  seq_R02_R01_t18  -1
+    x_R01_T2_B10  seq_R02_R01_t19  -1
+    x_R01_T2_B10  seq_R02_R01_t20  -1
+    x_R01_T2_B10  seq_R02_R01_t21  -1
+    x_R01_T2_B10  cap_T2_B3  1
+    x_R01_T2_B10  cap_T2_B4  1
+    x_R01_T2_B10  cap_T2_B5  1
+    x_R01_T2_B10  cap_T2_B6  1
+    x_R01_T2_B10  cap_T2_B7  1
+    x_R01_T2_B10  cap_T2_B8  1
+    x_R01_T2_B10  cap_T2_B9  1
+    x_R01_T2_B10  cap_T2_B10  1
+    x_R01_T1_A11  Obj       8640.7658779344947
+    x_R01_T1_A11  once_R01  1
+    x_R01_T1_A11  slot_T1_A11  1
+    x_R01_T1_A11  seq_R01_R08_t3  1
+    x_R01_T1_A11  seq_R01_R08_t4  1
+    x_R01_T1_A11  seq_R01_R08_t5  1
+    x_R01_T1_A11  seq_R01_R08_t6  1
+    x_R01_T1_A11  seq_R01_R08_t7  1
+    x_R01_T1_A11  seq_R01_R08_t8  1
+    x_R01_T1_A11  seq_R01_R08_t9  1
+    x_R01_T1_A11  seq_R01_R08_t10  1
+    x_R01_T1_A11  seq_R01_R08_t11  1
+    x_R01_T1_A11  seq_R01_R08_t12  1
+    x_R01_T1_A11  seq_R01_R08_t13  1
+    x_R01_T1_A11  seq_R01_R08_t14  1
+    x_R01_T1_A11  seq_R01_R08_t15  1
+    x_R01_T1_A11  seq_R01_R08_t16  1
+    x_R01_T1_A11  seq_R01_R08_t17  1
+    x_R01_T1_A11  seq_R01_R08_t18  1
+    x_R01_T1_A11  seq_R01_R08_t19  1
+    x_R01_T1_A11  seq_R01_R08_t20  1
+    x_R01_T1_A11  seq_R01_R08_t21  1
+    x_R01_T1_A11  seq_R01_R08_t22  1
+    x_R01_T1_A11  seq_R02_R01_t3  -1
+    x_R01_T1_A11  seq_R02_R01_t4  -1
+    x_R01_T1_A11  seq_R02_R01_t5  -1
+    x_R01_T1_A11  seq_R02_R01_t6  -1
+    x_R01_T1_A11  seq_R02_R01_t7  -1
+    x_R01_T1_A11  seq_R02_R01_t8  -1
+    x_R01_T1_A11  seq_R02_R01_t9  -1
+    x_R01_T1_A11  seq_R02_R01_t10  -1
+    x_R01_T1_A11  seq_R02_R01_t11  -1
+    x_R01_T1_A11  seq_R02_R01_t12  -1
+    x_R01_T1_A11  seq_R02_R01_t13  -1
+    x_R01_T1_A11  seq_R02_R01_t14  -1
+    x_R01_T1_A11  seq_R02_R01_t15  -1
+    x_R01_T1_A11  seq_R02_R01_t16  -1
+    x_R01_T1_A11  seq_R02_R01_t17  -1
+    x_R01_T1_A11  seq_R02_R01_t18  -1
+    x_R01_T1_A11  seq_R02_R01_t19  -1
+    x_R01_T1_A11  seq_R02_R01_t20  -1
+    x_R01_T1_A11  seq_R02_R01_t21  -1
+    x_R01_T1_A11  seq_R02_R01_t22  -1
+    x_R01_T1_A11  cap_T1_A2  1
+    x_R01_T1_A11  cap_T1_A3  1
+    x_R01_T1_A11  cap_T1_A4  1
+    x_R01_T1_A11  cap_T1_A5  1
+    x_R01_T1_A11  cap_T1_A6  1
+    x_R01_T1_A11  cap_T1_A7  1
+    x_R01_T1_A11  cap_T1_A8  1
+    x_R01_T1_A11  cap_T1_A9  1
+    x_R01_T1_A11  cap_T1_A10  1
+    x_R01_T2_A11  Obj       8640.7658779344947
+    x_R01_T2_A11  once_R01  1
+    x_R01_T2_A11  slot_T2_A11  1
+    x_R01_T2_A11  seq_R01_R08_t3  1
+    x_R01_T2_A11  seq_R01_R08_t4  1
+    x_R01_T2_A11  seq_R01_R08_t5  1
+    x_R01_T2_A11  seq_R01_R08_t6  1
+    x_R01_T2_A11  seq_R01_R08_t7  1
+    x_R01_T2_A11  seq_R01_R08_t8  1
+    x_R01_T2_A11  seq_R01_R08_t9  1
+    x_R01_T2_A11  seq_R01_R08_t10  1
+    x_R01_T2_A11  seq_R01_R08_t11  1
+    x_R01_T2_A11  seq_R01_R08_t12  1
+    x_R01_T2_A11  seq_R01_R08_t13  1
+    x_R01_T2_A11  seq_R01_R08_t14  1
+    x_R01_T2_A11  seq_R01_R08_t15  1
+    x_R01_T2_A11  seq_R01_R08_t16  1
+    x_R01_T2_A11  seq_R01_R08_t17  1
+    x_R01_T2_A11  seq_R01_R08_t18  1
+    x_R01_T2_A11  seq_R01_R08_t19  1
+    x_R01_T2_A11  seq_R01_R08_t20  1
+    x_R01_T2_A11  seq_R01_R08_t21  1
+    x_R01_T2_A11  seq_R01_R08_t22  1
+    x_R01_T2_A11  seq_R02_R01_t3  -1
+    x_R01_T2_A11  seq_R02_R01_t4  -1
+    x_R01_T2_A11  seq_R02_R01_t5  -1
+    x_R01_T2_A11  seq_R02_R01_t6  -1
+    x_R01_T2_A11  seq_R02_R01_t7  -1
+    x_R01_T2_A11  seq_R02_R01_t8  -1
+    x_R01_T2_A11  seq_R02_R01_t9  -1
+    x_R01_T2_A11  seq_R02_R01_t10  -1
+    x_R01_T2_A11  seq_R02_R01_t11  -1
+    x_R01_T2_A11  seq_R02_R01_t12  -1
+    x_R01_T2_A11  seq_R02_R01_t13  -1
+    x_R01_T2_A11  seq_R02_R01_t14  -1
+    x_R01_T2_A11  seq_R02_R01_t15  -1
+    x_R01_T2_A11  seq_R02_R01_t16  -1
+    x_R01_T2_A11  seq_R02_R01_t17  -1
+    x_R01_T2_A11  seq_R02_R01_t18  -1
+    x_R01_T2_A11  seq_R02_R01_t19  -1
+    x_R01_T2_A11  seq_R02_R01_t20  -1
+    x_R01_T2_A11  seq_R02_R01_t21  -1
+    x_R01_T2_A11  seq_R02_R01_t22  -1
+    x_R01_T2_A11  cap_T2_A2  1
+    x_R01_T2_A11  cap_T2_A3  1
+    x_R01_T2_A11  cap_T2_A4  1
+    x_R01_T2_A11  cap_T2_A5  1
+    x_R01_T2_A11  cap_T2_A6  1
+    x_R01_T2_A11  cap_T2_A7  1
+    x_R01_T2_A11  cap_T2_A8  1
+    x_R01_T2_A11  cap_T2_A9  1
+    x_R01_T2_A11  cap_T2_A10  1
+    x_R01_T1_B11  Obj       9040.8188723860621
+    x_R01_T1_B11  once_R01  1
+    x_R01_T1_B11  slot_T1_B11  1
+    x_R01_T1_B11  seq_R01_R08_t3  1
+    x_R01_T1_B11  seq_R01_R08_t4  1
+    x_R01_T1_B11  seq_R01_R08_t5  1
+    x_R01_T1_B11  seq_R01_R08_t6  1
+    x_R01_T1_B11  seq_R01_R08_t7  1
+    x_R01_T1_B11  seq_R01_R08_t8  1
+    x_R01_T1_B11  seq_R01_R08_t9  1
+    x_R01_T1_B11  seq_R01_R08_t10  1
+    x_R01_T1_B11  seq_R01_R08_t11  1
+    x_R01_T1_B11  seq_R01_R08_t12  1
+    x_R01_T1_B11  seq_R01_R08_t13  1
+    x_R01_T1_B11  seq_R01_R08_t14  1
+    x_R01_T1_B11  seq_R01_R08_t15  1
+    x_R01_T1_B11  seq_R01_R08_t16  1
+    x_R01_T1_B11  seq_R01_R08_t17  1
+    x_R01_T1_B11  seq_R01_R08_t18  1
+    x_R01_T1_B11  seq_R01_R08_t19  1
+    x_R01_T1_B11  seq_R01_R08_t20  1
+    x_R01_T1_B11  seq_R01_R08_t21  1
+    x_R01_T1_B11  seq_R01_R08_t22  1
+    x_R01_T1_B11  seq_R01_R08_t23  1
+    x_R01_T1_B11  seq_R02_R01_t3  -1
+    x_R01_T1_B11  seq_R02_R01_t4  -1
+    x_R01_T1_B11  seq_R02_R01_t5  -1
+    x_R01_T1_B11  seq_R02_R01_t6  -1
+    x_R01_T1_B11  seq_R02_R01_t7  -1
+    x_R01_T1_B11  seq_R02_R01_t8  -1
+    x_R01_T1_B11  seq_R02_R01_t9  -1
+    x_R01_T1_B11  seq_R02_R01_t10  -1
+    x_R01_T1_B11  seq_R02_R01_t11  -1
+    x_R01_T1_B11  seq_R02_R01_t12  -1
+    x_R01_T1_B11  seq_R02_R01_t13  -1
+    x_R01_T1_B11  seq_R02_R01_t14  -1
+    x_R01_T1_B11  seq_R02_R01_t15  -1
+    x_R01_T1_B11  seq_R02_R01_t16  -1
+    x_R01_T1_B11  seq_R02_R01_t17  -1
+    x_R01_T1_B11  seq_R02_R01_t18  -1
+    x_R01_T1_B11  seq_R02_R01_t19  -1
+    x_R01_T1_B11  seq_R02_R01_t20  -1
+    x_R01_T1_B11  seq_R02_R01_t21  -1
+    x_R01_T1_B11  seq_R02_R01_t22  -1
+    x_R01_T1_B11  seq_R02_R01_t23  -1
+    x_R01_T1_B11  cap_T1_B2  1
+    x_R01_T1_B11  cap_T1_B3  1
+    x_R01_T1_B11  cap_T1_B4  1
+    x_R01_T1_B11  cap_T1_B5  1
+    x_R01_T1_B11  cap_T1_B6  1
+    x_R01_T1_B11  cap_T1_B7  1
+    x_R01_T1_B11  cap_T1_B8  1
+    x_R01_T1_B11  cap_T1_B9  1
+    x_R01_T1_B11  cap_T1_B10  1
+    x_R01_T2_B11  Obj       9040.8188723860621
+    x_R01_T2_B11  once_R01  1
+    x_R01_T2_B11  slot_T2_B11  1
+    x_R01_T2_B11  seq_R01_R08_t3  1
+    x_R01_T2_B11  seq_R01_R08_t4  1
+    x_R01_T2_B11  seq_R01_R08_t5  1
+    x_R01_T2_B11  seq_R01_R08_t6  1
+    x_R01_T2_B11  seq_R01_R08_t7  1
+    x_R01_T2_B11  seq_R01_R08_t8  1
+    x_R01_T2_B11  seq_R01_R08_t9  1
+    x_R01_T2_B11  seq_R01_R08_t10  1
+    x_R01_T2_B11  seq_R01_R08_t11  1
+    x_R01_T2_B11  seq_R01_R08_t12  1
+    x_R01_T2_B11  seq_R01_R08_t13  1
+    x_R01_T2_B11  seq_R01_R08_t14  1
+    x_R01_T2_B11  seq_R01_R08_t15  1
+    x_R01_T2_B11  seq_R01_R08_t16  1
+    x_R01_T2_B11  seq_R01_R08_t17  1
+    x_R01_T2_B11  seq_R01_R08_t18  1
+    x_R01_T2_B11  seq_R01_R08_t19  1
+    x_R01_T2_B11  seq_R01_R08_t20  1
+    x_R01_T2_B11  seq_R01_R08_t21  1
+    x_R01_T2_B11  seq_R01_R08_t22  1
+    x_R01_T2_B11  seq_R01_R08_t23  1
+    x_R01_T2_B11  seq_R02_R01_t3  -1
+    x_R01_T2_B11  seq_R02_R01_t4  -1
+    x_R01_T2_B11  seq_R02_R01_t5  -1
+    x_R01_T2_B11  seq_R02_R01_t6  -1
+    x_R01_T2_B11  seq_R02_R01_t7  -1
+    x_R01_T2_B11  seq_R02_R01_t8  -1
+    x_R01_T2_B11  seq_R02_R01_t9  -1
+    x_R01_T2_B11  seq_R02_R01_t10  -1
+    x_R01_T2_B11  seq_R02_R01_t11  -1
+    x_R01_T2_B11  seq_R02_R01_t12  -1
+    x_R01_T2_B11  seq_R02_R01_t13  -1
+    x_R01_T2_B11  seq_R02_R01_t14  -1
+    x_R01_T2_B11  seq_R02_R01_t15  -1
+    x_R01_T2_B11  seq_R02_R01_t16  -1
+    x_R01_T2_B11  seq_R02_R01_t17  -1
+    x_R01_T2_B11  seq_R02_R01_t18  -1
+    x_R01_T2_B11  seq_R02_R01_t19  -1
+    x_R01_T2_B11  seq_R02_R01_t20  -1
+    x_R01_T2_B11  seq_R02_R01_t21  -1
+    x_R01_T2_B11  seq_R02_R01_t22  -1
+    x_R01_T2_B11  seq_R02_R01_t23  -1
+    x_R01_T2_B11  cap_T2_B3  1
+    x_R01_T2_B11  cap_T2_B4  1
+    x_R01_T2_B11  cap_T2_B5  1
+    x_R01_T2_B11  cap_T2_B6  1
+    x_R01_T2_B11  cap_T2_B7  1
+    x_R01_T2_B11  cap_T2_B8  1
+    x_R01_T2_B11  cap_T2_B9  1
+    x_R01_T2_B11  cap_T2_B10  1
+    x_R01_T1_A12  Obj       9440.8718668376314
+    x_R01_T1_A12  once_R01  1
+    x_R01_T1_A12  slot_T1_A12  1
+    x_R01_T1_A12  seq_R01_R08_t3  1
+    x_R01_T1_A12  seq_R01_R08_t4  1
+    x_R01_T1_A12  seq_R01_R08_t5  1
+    x_R01_T1_A12  seq_R01_R08_t6  1
+    x_R01_T1_A12  seq_R01_R08_t7  1
+    x_R01_T1_A12  seq_R01_R08_t8  1
+    x_R01_T1_A12  seq_R01_R08_t9  1
+    x_R01_T1_A12  seq_R01_R08_t10  1
+    x_R01_T1_A12  seq_R01_R08_t11  1
+    x_R01_T1_A12  seq_R01_R08_t12  1
+    x_R01_T1_A12  seq_R01_R08_t13  1
+    x_R01_T1_A12  seq_R01_R08_t14  1
+    x_R01_T1_A12  seq_R01_R08_t15  1
+    x_R01_T1_A12  seq_R01_R08_t16  1
+    x_R01_T1_A12  seq_R01_R08_t17  1
+    x_R01_T1_A12  seq_R01_R08_t18  1
+    x_R01_T1_A12  seq_R01_R08_t19  1
+    x_R01_T1_A12  seq_R01_R08_t20  1
+    x_R01_T1_A12  seq_R01_R08_t21  1
+    x_R01_T1_A12  seq_R01_R08_t22  1
+    x_R01_T1_A12  seq_R01_R08_t23  1
+    x_R01_T1_A12  seq_R01_R08_t24  1
+    x_R01_T1_A12  seq_R02_R01_t3  -1
+    x_R01_T1_A12  seq_R02_R01_t4  -1
+    x_R01_T1_A12  seq_R02_R01_t5  -1
+    x_R01_T1_A12  seq_R02_R01_t6  -1
+    x_R01_T1_A12  seq_R02_R01_t7  -1
+    x_R01_T1_A12  seq_R02_R01_t8  -1
+    x_R01_T1_A12  seq_R02_R01_t9  -1
+    x_R01_T1_A12  seq_R02_R01_t10  -1
+    x_R01_T1_A12  seq_R02_R01_t11  -1
+    x_R01_T1_A12  seq_R02_R01_t12  -1
+    x_R01_T1_A12  seq_R02_R01_t13  -1
+    x_R01_T1_A12  seq_R02_R01_t14  -1
+    x_R01_T1_A12  seq_R02_R01_t15  -1
+    x_R01_T1_A12  seq_R02_R01_t16  -1
+    x_R01_T1_A12  seq_R02_R01_t17  -1
+    x_R01_T1_A12  seq_R02_R01_t18  -1
+    x_R01_T1_A12  seq_R02_R01_t19  -1
+    x_R01_T1_A12  seq_R02_R01_t20  -1
+    x_R01_T1_A12  seq_R02_R01_t21  -1
+    x_R01_T1_A12  seq_R02_R01_t22  -1
+    x_R01_T1_A12  seq_R02_R01_t23  -1
+    x_R01_T1_A12  seq_R02_R01_t24  -1
+    x_R01_T1_A12  cap_T1_A2  1
+    x_R01_T1_A12  cap_T1_A3  1
+    x_R01_T1_A12  cap_T1_A4  1
+    x_R01_T1_A12  cap_T1_A5  1
+    x_R01_T1_A12  cap_T1_A6  1
+    x_R01_T1_A12  cap_T1_A7  1
+    x_R01_T1_A12  cap_T1_A8  1
+    x_R01_T1_A12  cap_T1_A9  1
+    x_R01_T1_A12  cap_T1_A10  1
+    x_R01_T2_A12  Obj       9440.8718668376314
+    x_R01_T2_A12  once_R01  1
+    x_R01_T2_A12  slot_T2_A12  1
+    x_R01_T2_A12  seq_R01_R08_t3  1
+    x_R01_T2_A12  seq_R01_R08_t4  1
+    x_R01_T2_A12  seq_R01_R08_t5  1
+    x_R01_T2_A12  seq_R01_R08_t6  1
+    x_R01_T2_A12  seq_R01_R08_t7  1
+    x_R01_T2_A12  seq_R01_R08_t8  1
+    x_R01_T2_A12  seq_R01_R08_t9  1
+    x_R01_T2_A12  seq_R01_R08_t10  1
+    x_R01_T2_A12  seq_R01_R08_t11  1
+    x_R01_T2_A12  seq_R01_R08_t12  1
+    x_R01_T2_A12  seq_R01_R08_t13  1
+    x_R01_T2_A12  seq_R01_R08_t14  1
+    x_R01_T2_A12  seq_R01_R08_t15  1
+    x_R01_T2_A12  seq_R01_R08_t16  1
+    x_R01_T2_A12  seq_R01_R08_t17  1
+    x_R01_T2_A12  seq_R01_R08_t18  1
+    x_R01_T2_A12  seq_R01_R08_t19  1
+    x_R01_T2_A12  seq_R01_R08_t20  1
+    x_R01_T2_A12  seq_R01_R08_t21  1
+    x_R01_T2_A12  seq_R01_R08_t22  1
+    x_R01_T2_A12  seq_R01_R08_t23  1
+    x_R01_T2_A12  seq_R01_R08_t24  1
+    x_R01_T2_A12  seq_R02_R01_t3  -1
+    x_R01_T2_A12  seq_R02_R01_t4  -1
+    x_R01_T2_A12  seq_R02_R01_t5  -1
+    x_R01_T2_A12  seq_R02_R01_t6  -1
+    x_R01_T2_A12  seq_R02_R01_t7  -1
+    x_R01_T2_A12  seq_R02_R01_t8  -1
+    x_R01_T2_A12  seq_R02_R01_t9  -1
+    x_R01_T2_A12  seq_R02_R01_t10  -1
+    x_R01_T2_A12  seq_R02_R01_t11  -1
+    x_R01_T2_A12  seq_R02_R01_t12  -1
+    x_R01_T2_A12  seq_R02_R01_t13  -1
+    x_R01_T2_A12  seq_R02_R01_t14  -1
+    x_R01_T2_A12  seq_R02_R01_t15  -1
+    x_R01_T2_A12  seq_R02_R01_t16  -1
+    x_R01_T2_A12  seq_R02_R01_t17  -1
+    x_R01_T2_A12  seq_R02_R01_t18  -1
+    x_R01_T2_A12  seq_R02_R01_t19  -1
+    x_R01_T2_A12  seq_R02_R01_t20  -1
+    x_R01_T2_A12  seq_R02_R01_t21  -1
+    x_R01_T2_A12  seq_R02_R01_t22  -1
+    x_R01_T2_A12  seq_R02_R01_t23  -1
+    x_R01_T2_A12  seq_R02_R01_t24  -1
+    x_R01_T2_A12  cap_T2_A2  1
+    x_R01_T2_A12  cap_T2_A3  1
+    x_R01_T2_A12  cap_T2_A4  1
+    x_R01_T2_A12  cap_T2_A5  1
+    x_R01_T2_A12  cap_T2_A6  1
+    x_R01_T2_A12  cap_T2_A7  1
+    x_R01_T2_A12  cap_T2_A8  1
+    x_R01_T2_A12  cap_T2_A9  1
+    x_R01_T2_A12  cap_T2_A10  1
+    x_R02_T1_A1  Obj       639.7059889031359
+    x_R02_T1_A1  once_R02  1
+    x_R02_T1_A1  slot_T1_A1  1
+    x_R02_T2_A1  Obj       639.7059889031359
+    x_R02_T2_A1  once_R02  1
+    x_R02_T2_A1  slot_T2_A1  1
+    x_R02_T1_B1  Obj       1039.7589833547038
     x_R02_T1_B1  once_R02  1
     x_R02_T1_B1  slot_T1_B1  1
-    x_R02_T1_B1  cap_T1_B1  1
-    x_R02_T2_B1  Obj       1046.9589833547038
+    x_R02_T1_B1  seq_R02_R01_t3  1
+    x_R02_T2_B1  Obj       1039.7589833547038
     x_R02_T2_B1  once_R02  1
     x_R02_T2_B1  slot_T2_B1  1
-    x_R02_T1_A2  Obj       1447.0119778062717
+    x_R02_T2_B1  seq_R02_R01_t3  1
+    x_R02_T1_A2  Obj       1439.8119778062717
     x_R02_T1_A2  once_R02  1
     x_R02_T1_A2  slot_T1_A2  1
-    x_R02_T1_A2  seq_R02_R09_t4  1
-    x_R02_T1_A2  seq_R03_R02_t4  -1
-    x_R02_T2_A2  Obj       1447.0119778062717
+    x_R02_T1_A2  seq_R02_R01_t3  1
+    x_R02_T1_A2  seq_R02_R01_t4  1
+    x_R02_T1_A2  cap_T1_A2  1
+    x_R02_T2_A2  Obj       1439.8119778062717
     x_R02_T2_A2  once_R02  1
     x_R02_T2_A2  slot_T2_A2  1
-    x_R02_T2_A2  seq_R02_R09_t4  1
-    x_R02_T2_A2  seq_R03_R02_t4  -1
-    x_R02_T1_B2  Obj       1847.0649722578396
+    x_R02_T2_A2  seq_R02_R01_t3  1
+    x_R02_T2_A2  seq_R02_R01_t4  1
+    x_R02_T2_A2  cap_T2_A2  1
+    x_R02_T1_B2  Obj       1839.8649722578396
     x_R02_T1_B2  once_R02  1
     x_R02_T1_B2  slot_T1_B2  1
-    x_R02_T1_B2  seq_R02_R09_t4  1
-    x_R02_T1_B2  seq_R02_R09_t5  1
-    x_R02_T1_B2  seq_R03_R02_t4  -1
-    x_R02_T1_B2  seq_R03_R02_t5  -1
-    x_R02_T1_B2  cap_T1_B1  1
+    x_R02_T1_B2  seq_R02_R01_t3  1
+    x_R02_T1_B2  seq_R02_R01_t4  1
+    x_R02_T1_B2  seq_R02_R01_t5  1
     x_R02_T1_B2  cap_T1_B2  1
-    x_R02_T2_B2  Obj       1847.0649722578396
+    x_R02_T2_B2  Obj       1839.8649722578396
     x_R02_T2_B2  once_R02  1
     x_R02_T2_B2  slot_T2_B2  1
-    x_R02_T2_B2  seq_R02_R09_t4  1
-    x_R02_T2_B2  seq_R02_R09_t5  1
-    x_R02_T2_B2  seq_R03_R02_t4  -1
-    x_R02_T2_B2  seq_R03_R02_t5  -1
-    x_R02_T2_B2  cap_T2_B2  1
-    x_R02_T1_A3  Obj       2247.1179667094079
+    x_R02_T2_B2  seq_R02_R01_t3  1
+    x_R02_T2_B2  seq_R02_R01_t4  1
+    x_R02_T2_B2  seq_R02_R01_t5  1
+    x_R02_T1_A3  Obj       2239.9179667094077
     x_R02_T1_A3  once_R02  1
     x_R02_T1_A3  slot_T1_A3  1
-    x_R02_T1_A3  seq_R02_R09_t4  1
-    x_R02_T1_A3  seq_R02_R09_t5  1
-    x_R02_T1_A3  seq_R02_R09_t6  1
-    x_R02_T1_A3  seq_R03_R02_t4  -1
-    x_R02_T1_A3  seq_R03_R02_t5  -1
-    x_R02_T1_A3  seq_R03_R02_t6  -1
+    x_R02_T1_A3  seq_R02_R01_t3  1
+    x_R02_T1_A3  seq_R02_R01_t4  1
+    x_R02_T1_A3  seq_R02_R01_t5  1
+    x_R02_T1_A3  seq_R02_R01_t6  1
+    x_R02_T1_A3  cap_T1_A2  1
     x_R02_T1_A3  cap_T1_A3  1
-    x_R02_T2_A3  Obj       2247.1179667094079
+    x_R02_T2_A3  Obj       2239.9179667094077
     x_R02_T2_A3  once_R02  1
     x_R02_T2_A3  slot_T2_A3  1
-    x_R02_T2_A3  seq_R02_R09_t4  1
-    x_R02_T2_A3  seq_R02_R09_t5  1
-    x_R02_T2_A3  seq_R02_R09_t6  1
-    x_R02_T2_A3  seq_R03_R02_t4  -1
-    x_R02_T2_A3  seq_R03_R02_t5  -1
-    x_R02_T2_A3  seq_R03_R02_t6  -1
+    x_R02_T2_A3  seq_R02_R01_t3  1
+    x_R02_T2_A3  seq_R02_R01_t4  1
+    x_R02_T2_A3  seq_R02_R01_t5  1
+    x_R02_T2_A3  seq_R02_R01_t6  1
+    x_R02_T2_A3  cap_T2_A2  1
     x_R02_T2_A3  cap_T2_A3  1
-    x_R02_T1_B3  Obj       2647.1709611609758
+    x_R02_T1_B3  Obj       2639.9709611609755
     x_R02_T1_B3  once_R02  1
     x_R02_T1_B3  slot_T1_B3  1
-    x_R02_T1_B3  seq_R02_R09_t4  1
-    x_R02_T1_B3  seq_R02_R09_t5  1
-    x_R02_T1_B3  seq_R02_R09_t6  1
-    x_R02_T1_B3  seq_R02_R09_t7  1
-    x_R02_T1_B3  seq_R03_R02_t4  -1
-    x_R02_T1_B3  seq_R03_R02_t5  -1
-    x_R02_T1_B3  seq_R03_R02_t6  -1
-    x_R02_T1_B3  seq_R03_R02_t7  -1
-    x_R02_T1_B3  cap_T1_B1  1
+    x_R02_T1_B3  seq_R02_R01_t3  1
+    x_R02_T1_B3  seq_R02_R01_t4  1
+    x_R02_T1_B3  seq_R02_R01_t5  1
+    x_R02_T1_B3  seq_R02_R01_t6  1
+    x_R02_T1_B3  seq_R02_R01_t7  1
     x_R02_T1_B3  cap_T1_B2  1
     x_R02_T1_B3  cap_T1_B3  1
-    x_R02_T2_B3  Obj       2647.1709611609758
+    x_R02_T2_B3  Obj       2639.9709611609755
     x_R02_T2_B3  once_R02  1
     x_R02_T2_B3  slot_T2_B3  1
-    x_R02_T2_B3  seq_R02_R09_t4  1
-    x_R02_T2_B3  seq_R02_R09_t5  1
-    x_R02_T2_B3  seq_R02_R09_t6  1
-    x_R02_T2_B3  seq_R02_R09_t7  1
-    x_R02_T2_B3  seq_R03_R02_t4  -1
-    x_R02_T2_B3  seq_R03_R02_t5  -1
-    x_R02_T2_B3  seq_R03_R02_t6  -1
-    x_R02_T2_B3  seq_R03_R02_t7  -1
-    x_R02_T2_B3  cap_T2_B2  1
+    x_R02_T2_B3  seq_R02_R01_t3  1
+    x_R02_T2_B3  seq_R02_R01_t4  1
+    x_R02_T2_B3  seq_R02_R01_t5  1
+    x_R02_T2_B3  seq_R02_R01_t6  1
+    x_R02_T2_B3  seq_R02_R01_t7  1
     x_R02_T2_B3  cap_T2_B3  1
-    x_R02_T1_A4  Obj       3047.2239556125437
+    x_R02_T1_A4  Obj       3040.0239556125434
     x_R02_T1_A4  once_R02  1
     x_R02_T1_A4  slot_T1_A4  1
-    x_R02_T1_A4  seq_R02_R09_t4  1
-    x_R02_T1_A4  seq_R02_R09_t5  1
-    x_R02_T1_A4  seq_R02_R09_t6  1
-    x_R02_T1_A4  seq_R02_R09_t7  1
-    x_R02_T1_A4  seq_R02_R09_t8  1
-    x_R02_T1_A4  seq_R03_R02_t4  -1
-    x_R02_T1_A4  seq_R03_R02_t5  -1
-    x_R02_T1_A4  seq_R03_R02_t6  -1
-    x_R02_T1_A4  seq_R03_R02_t7  -1
-    x_R02_T1_A4  seq_R03_R02_t8  -1
+    x_R02_T1_A4  seq_R02_R01_t3  1
+    x_R02_T1_A4  seq_R02_R01_t4  1
+    x_R02_T1_A4  seq_R02_R01_t5  1
+    x_R02_T1_A4  seq_R02_R01_t6  1
+    x_R02_T1_A4  seq_R02_R01_t7  1
+    x_R02_T1_A4  seq_R02_R01_t8  1
+    x_R02_T1_A4  cap_T1_A2  1
     x_R02_T1_A4  cap_T1_A3  1
     x_R02_T1_A4  cap_T1_A4  1
-    x_R02_T2_A4  Obj       3047.2239556125437
+    x_R02_T2_A4  Obj       3040.0239556125434
     x_R02_T2_A4  once_R02  1
     x_R02_T2_A4  slot_T2_A4  1
-    x_R02_T2_A4  seq_R02_R09_t4  1
-    x_R02_T2_A4  seq_R02_R09_t5  1
-    x_R02_T2_A4  seq_R02_R09_t6  1
-    x_R02_T2_A4  seq_R02_R09_t7  1
-    x_R02_T2_A4  seq_R02_R09_t8  1
-    x_R02_T2_A4  seq_R03_R02_t4  -1
-    x_R02_T2_A4  seq_R03_R02_t5  -1
-    x_R02_T2_A4  seq_R03_R02_t6  -1
-    x_R02_T2_A4  seq_R03_R02_t7  -1
-    x_R02_T2_A4  seq_R03_R02_t8  -1
+    x_R02_T2_A4  seq_R02_R01_t3  1
+    x_R02_T2_A4  seq_R02_R01_t4  1
+    x_R02_T2_A4  seq_R02_R01_t5  1
+    x_R02_T2_A4  seq_R02_R01_t6  1
+    x_R02_T2_A4  seq_R02_R01_t7  1
+    x_R02_T2_A4  seq_R02_R01_t8  1
+    x_R02_T2_A4  cap_T2_A2  1
     x_R02_T2_A4  cap_T2_A3  1
     x_R02_T2_A4  cap_T2_A4  1
-    x_R02_T1_B4  Obj       3447.2769500641116
+    x_R02_T1_B4  Obj       3440.0769500641113
     x_R02_T1_B4  once_R02  1
     x_R02_T1_B4  slot_T1_B4  1
-    x_R02_T1_B4  seq_R02_R09_t4  1
-    x_R02_T1_B4  seq_R02_R09_t5  1
-    x_R02_T1_B4  seq_R02_R09_t6  1
-    x_R02_T1_B4  seq_R02_R09_t7  1
-    x_R02_T1_B4  seq_R02_R09_t8  1
-    x_R02_T1_B4  seq_R02_R09_t9  1
-    x_R02_T1_B4  seq_R03_R02_t4  -1
-    x_R02_T1_B4  seq_R03_R02_t5  -1
-    x_R02_T1_B4  seq_R03_R02_t6  -1
-    x_R02_T1_B4  seq_R03_R02_t7  -1
-    x_R02_T1_B4  seq_R03_R02_t8  -1
-    x_R02_T1_B4  seq_R03_R02_t9  -1
-    x_R02_T1_B4  cap_T1_B1  1
+    x_R02_T1_B4  seq_R02_R01_t3  1
+    x_R02_T1_B4  seq_R02_R01_t4  1
+    x_R02_T1_B4  seq_R02_R01_t5  1
+    x_R02_T1_B4  seq_R02_R01_t6  1
+    x_R02_T1_B4  seq_R02_R01_t7  1
+    x_R02_T1_B4  seq_R02_R01_t8  1
+    x_R02_T1_B4  seq_R02_R01_t9  1
     x_R02_T1_B4  cap_T1_B2  1
     x_R02_T1_B4  cap_T1_B3  1
     x_R02_T1_B4  cap_T1_B4  1
-    x_R02_T2_B4  Obj       3447.2769500641116
+    x_R02_T2_B4  Obj       3440.0769500641113
     x_R02_T2_B4  once_R02  1
     x_R02_T2_B4  slot_T2_B4  1
-    x_R02_T2_B4  seq_R02_R09_t4  1
-    x_R02_T2_B4  seq_R02_R09_t5  1
-    x_R02_T2_B4  seq_R02_R09_t6  1
-    x_R02_T2_B4  seq_R02_R09_t7  1
-    x_R02_T2_B4  seq_R02_R09_t8  1
-    x_R02_T2_B4  seq_R02_R09_t9  1
-    x_R02_T2_B4  seq_R03_R02_t4  -1
-    x_R02_T2_B4  seq_R03_R02_t5  -1
-    x_R02_T2_B4  seq_R03_R02_t6  -1
-    x_R02_T2_B4  seq_R03_R02_t7  -1
-    x_R02_T2_B4  seq_R03_R02_t8  -1
-    x_R02_T2_B4  seq_R03_R02_t9  -1
-    x_R02_T2_B4  cap_T2_B2  1
+    x_R02_T2_B4  seq_R02_R01_t3  1
+    x_R02_T2_B4  seq_R02_R01_t4  1
+    x_R02_T2_B4  seq_R02_R01_t5  1
+    x_R02_T2_B4  seq_R02_R01_t6  1
+    x_R02_T2_B4  seq_R02_R01_t7  1
+    x_R02_T2_B4  seq_R02_R01_t8  1
+    x_R02_T2_B4  seq_R02_R01_t9  1
     x_R02_T2_B4  cap_T2_B3  1
     x_R02_T2_B4  cap_T2_B4  1
-    x_R02_T1_A5  Obj       3847.3299445156795
+    x_R02_T1_A5  Obj       3840.1299445156792
     x_R02_T1_A5  once_R02  1
     x_R02_T1_A5  slot_T1_A5  1
-    x_R02_T1_A5  seq_R02_R09_t4  1
-    x_R02_T1_A5  seq_R02_R09_t5  1
-    x_R02_T1_A5  seq_R02_R09_t6  1
-    x_R02_T1_A5  seq_R02_R09_t7  1
-    x_R02_T1_A5  seq_R02_R09_t8  1
-    x_R02_T1_A5  seq_R02_R09_t9  1
-    x_R02_T1_A5  seq_R02_R09_t10  1
-    x_R02_T1_A5  seq_R03_R02_t4  -1
-    x_R02_T1_A5  seq_R03_R02_t5  -1
-    x_R02_T1_A5  seq_R03_R02_t6  -1
-    x_R02_T1_A5  seq_R03_R02_t7  -1
-    x_R02_T1_A5  seq_R03_R02_t8  -1
-    x_R02_T1_A5  seq_R03_R02_t9  -1
-    x_R02_T1_A5  seq_R03_R02_t10  -1
+    x_R02_T1_A5  seq_R02_R01_t3  1
+    x_R02_T1_A5  seq_R02_R01_t4  1
+    x_R02_T1_A5  seq_R02_R01_t5  1
+    x_R02_T1_A5  seq_R02_R01_t6  1
+    x_R02_T1_A5  seq_R02_R01_t7  1
+    x_R02_T1_A5  seq_R02_R01_t8  1
+    x_R02_T1_A5  seq_R02_R01_t9  1
+    x_R02_T1_A5  seq_R02_R01_t10  1
+    x_R02_T1_A5  cap_T1_A2  1
     x_R02_T1_A5  cap_T1_A3  1
     x_R02_T1_A5  cap_T1_A4  1
     x_R02_T1_A5  cap_T1_A5  1
-    x_R02_T2_A5  Obj       3847.3299445156795
+    x_R02_T2_A5  Obj       3840.1299445156792
     x_R02_T2_A5  once_R02  1
     x_R02_T2_A5  slot_T2_A5  1
-    x_R02_T2_A5  seq_R02_R09_t4  1
-    x_R02_T2_A5  seq_R02_R09_t5  1
-    x_R02_T2_A5  seq_R02_R09_t6  1
-    x_R02_T2_A5  seq_R02_R09_t7  1
-    x_R02_T2_A5  seq_R02_R09_t8  1
-    x_R02_T2_A5  seq_R02_R09_t9  1
-    x_R02_T2_A5  seq_R02_R09_t10  1
-    x_R02_T2_A5  seq_R03_R02_t4  -1
-    x_R02_T2_A5  seq_R03_R02_t5  -1
-    x_R02_T2_A5  seq_R03_R02_t6  -1
-    x_R02_T2_A5  seq_R03_R02_t7  -1
-    x_R02_T2_A5  seq_R03_R02_t8  -1
-    x_R02_T2_A5  seq_R03_R02_t9  -1
-    x_R02_T2_A5  seq_R03_R02_t10  -1
+    x_R02_T2_A5  seq_R02_R01_t3  1
+    x_R02_T2_A5  seq_R02_R01_t4  1
+    x_R02_T2_A5  seq_R02_R01_t5  1
+    x_R02_T2_A5  seq_R02_R01_t6  1
+    x_R02_T2_A5  seq_R02_R01_t7  1
+    x_R02_T2_A5  seq_R02_R01_t8  1
+    x_R02_T2_A5  seq_R02_R01_t9  1
+    x_R02_T2_A5  seq_R02_R01_t10  1
+    x_R02_T2_A5  cap_T2_A2  1
     x_R02_T2_A5  cap_T2_A3  1
     x_R02_T2_A5  cap_T2_A4  1
     x_R02_T2_A5  cap_T2_A5  1
-    x_R02_T1_B5  Obj       4247.3829389672474
+    x_R02_T1_B5  Obj       4240.1829389672475
     x_R02_T1_B5  once_R02  1
     x_R02_T1_B5  slot_T1_B5  1
-    x_R02_T1_B5  seq_R02_R09_t4  1
-    x_R02_T1_B5  seq_R02_R09_t5  1
-    x_R02_T1_B5  seq_R02_R09_t6  1
-    x_R02_T1_B5  seq_R02_R09_t7  1
-    x_R02_T1_B5  seq_R02_R09_t8  1
-    x_R02_T1_B5  seq_R02_R09_t9  1
-    x_R02_T1_B5  seq_R02_R09_t10  1
-    x_R02_T1_B5  seq_R02_R09_t11  1
-    x_R02_T1_B5  seq_R03_R02_t4  -1
-    x_R02_T1_B5  seq_R03_R02_t5  -1
-    x_R02_T1_B5  seq_R03_R02_t6  -1
-    x_R02_T1_B5  seq_R03_R02_t7  -1
-    x_R02_T1_B5  seq_R03_R02_t8  -1
-    x_R02_T1_B5  seq_R03_R02_t9  -1
-    x_R02_T1_B5  seq_R03_R02_t10  -1
-    x_R02_T1_B5  seq_R03_R02_t11  -1
-    x_R02_T1_B5  cap_T1_B1  1
+    x_R02_T1_B5  seq_R02_R01_t3  1
+    x_R02_T1_B5  seq_R02_R01_t4  1
+    x_R02_T1_B5  seq_R02_R01_t5  1
+    x_R02_T1_B5  seq_R02_R01_t6  1
+    x_R02_T1_B5  seq_R02_R01_t7  1
+    x_R02_T1_B5  seq_R02_R01_t8  1
+    x_R02_T1_B5  seq_R02_R01_t9  1
+    x_R02_T1_B5  seq_R02_R01_t10  1
+    x_R02_T1_B5  seq_R02_R01_t11  1
     x_R02_T1_B5  cap_T1_B2  1
     x_R02_T1_B5  cap_T1_B3  1
     x_R02_T1_B5  cap_T1_B4  1
     x_R02_T1_B5  cap_T1_B5  1
-    x_R02_T2_B5  Obj       4247.3829389672474
+    x_R02_T2_B5  Obj       4240.1829389672475
     x_R02_T2_B5  once_R02  1
     x_R02_T2_B5  slot_T2_B5  1
-    x_R02_T2_B5  seq_R02_R09_t4  1
-    x_R02_T2_B5  seq_R02_R09_t5  1
-    x_R02_T2_B5  seq_R02_R09_t6  1
-    x_R02_T2_B5  seq_R02_R09_t7  1
-    x_R02_T2_B5  seq_R02_R09_t8  1
-    x_R02_T2_B5  seq_R02_R09_t9  1
-    x_R02_T2_B5  seq_R02_R09_t10  1
-    x_R02_T2_B5  seq_R02_R09_t11  1
-    x_R02_T2_B5  seq_R03_R02_t4  -1
-    x_R02_T2_B5  seq_R03_R02_t5  -1
-    x_R02_T2_B5  seq_R03_R02_t6  -1
-    x_R02_T2_B5  seq_R03_R02_t7  -1
-    x_R02_T2_B5  seq_R03_R02_t8  -1
-    x_R02_T2_B5  seq_R03_R02_t9  -1
-    x_R02_T2_B5  seq_R03_R02_t10  -1
-    x_R02_T2_B5  seq_R03_R02_t11  -1
-    x_R02_T2_B5  cap_T2_B2  1
+    x_R02_T2_B5  seq_R02_R01_t3  1
+    x_R02_T2_B5  seq_R02_R01_t4  1
+    x_R02_T2_B5  seq_R02_R01_t5  1
+    x_R02_T2_B5  seq_R02_R01_t6  1
+    x_R02_T2_B5  seq_R02_R01_t7  1
+    x_R02_T2_B5  seq_R02_R01_t8  1
+    x_R02_T2_B5  seq_R02_R01_t9  1
+    x_R02_T2_B5  seq_R02_R01_t10  1
+    x_R02_T2_B5  seq_R02_R01_t11  1
     x_R02_T2_B5  cap_T2_B3  1
     x_R02_T2_B5  cap_T2_B4  1
     x_R02_T2_B5  cap_T2_B5  1
-    x_R02_T1_A6  Obj       4647.4359334188157
+    x_R02_T1_A6  Obj       4640.2359334188159
     x_R02_T1_A6  once_R02  1
     x_R02_T1_A6  slot_T1_A6  1
-    x_R02_T1_A6  seq_R02_R09_t4  1
-    x_R02_T1_A6  seq_R02_R09_t5  1
-    x_R02_T1_A6  seq_R02_R09_t6  1
-    x_R02_T1_A6  seq_R02_R09_t7  1
-    x_R02_T1_A6  seq_R02_R09_t8  1
-    x_R02_T1_A6  seq_R02_R09_t9  1
-    x_R02_T1_A6  seq_R02_R09_t10  1
-    x_R02_T1_A6  seq_R02_R09_t11  1
-    x_R02_T1_A6  seq_R02_R09_t12  1
-    x_R02_T1_A6  seq_R03_R02_t4  -1
-    x_R02_T1_A6  seq_R03_R02_t5  -1
-    x_R02_T1_A6  seq_R03_R02_t6  -1
-    x_R02_T1_A6  seq_R03_R02_t7  -1
-    x_R02_T1_A6  seq_R03_R02_t8  -1
-    x_R02_T1_A6  seq_R03_R02_t9  -1
-    x_R02_T1_A6  seq_R03_R02_t10  -1
-    x_R02_T1_A6  seq_R03_R02_t11  -1
-    x_R02_T1_A6  seq_R03_R02_t12  -1
+    x_R02_T1_A6  seq_R02_R01_t3  1
+    x_R02_T1_A6  seq_R02_R01_t4  1
+    x_R02_T1_A6  seq_R02_R01_t5  1
+    x_R02_T1_A6  seq_R02_R01_t6  1
+    x_R02_T1_A6  seq_R02_R01_t7  1
+    x_R02_T1_A6  seq_R02_R01_t8  1
+    x_R02_T1_A6  seq_R02_R01_t9  1
+    x_R02_T1_A6  seq_R02_R01_t10  1
+    x_R02_T1_A6  seq_R02_R01_t11  1
+    x_R02_T1_A6  seq_R02_R01_t12  1
+    x_R02_T1_A6  cap_T1_A2  1
     x_R02_T1_A6  cap_T1_A3  1
     x_R02_T1_A6  cap_T1_A4  1
     x_R02_T1_A6  cap_T1_A5  1
     x_R02_T1_A6  cap_T1_A6  1
-    x_R02_T2_A6  Obj       4647.4359334188157
+    x_R02_T2_A6  Obj       4640.2359334188159
     x_R02_T2_A6  once_R02  1
     x_R02_T2_A6  slot_T2_A6  1
-    x_R02_T2_A6  seq_R02_R09_t4  1
-    x_R02_T2_A6  seq_R02_R09_t5  1
-    x_R02_T2_A6  seq_R02_R09_t6  1
-    x_R02_T2_A6  seq_R02_R09_t7  1
-    x_R02_T2_A6  seq_R02_R09_t8  1
-    x_R02_T2_A6  seq_R02_R09_t9  1
-    x_R02_T2_A6  seq_R02_R09_t10  1
-    x_R02_T2_A6  seq_R02_R09_t11  1
-    x_R02_T2_A6  seq_R02_R09_t12  1
-    x_R02_T2_A6  seq_R03_R02_t4  -1
-    x_R02_T2_A6  seq_R03_R02_t5  -1
-    x_R02_T2_A6  seq_R03_R02_t6  -1
-    x_R02_T2_A6  seq_R03_R02_t7  -1
-    x_R02_T2_A6  seq_R03_R02_t8  -1
-    x_R02_T2_A6  seq_R03_R02_t9  -1
-    x_R02_T2_A6  seq_R03_R02_t10  -1
-    x_R02_T2_A6  seq_R03_R02_t11  -1
-    x_R02_T2_A6  seq_R03_R02_t12  -1
+    x_R02_T2_A6  seq_R02_R01_t3  1
+    x_R02_T2_A6  seq_R02_R01_t4  1
+    x_R02_T2_A6  seq_R02_R01_t5  1
+    x_R02_T2_A6  seq_R02_R01_t6  1
+    x_R02_T2_A6  seq_R02_R01_t7  1
+    x_R02_T2_A6  seq_R02_R01_t8  1
+    x_R02_T2_A6  seq_R02_R01_t9  1
+    x_R02_T2_A6  seq_R02_R01_t10  1
+    x_R02_T2_A6  seq_R02_R01_t11  1
+    x_R02_T2_A6  seq_R02_R01_t12  1
+    x_R02_T2_A6  cap_T2_A2  1
     x_R02_T2_A6  cap_T2_A3  1
     x_R02_T2_A6  cap_T2_A4  1
     x_R02_T2_A6  cap_T2_A5  1
     x_R02_T2_A6  cap_T2_A6  1
-    x_R02_T1_B6  Obj       5047.488927870384
+    x_R02_T1_B6  Obj       5040.2889278703842
     x_R02_T1_B6  once_R02  1
     x_R02_T1_B6  slot_T1_B6  1
-    x_R02_T1_B6  seq_R02_R09_t4  1
-    x_R02_T1_B6  seq_R02_R09_t5  1
-    x_R02_T1_B6  seq_R02_R09_t6  1
-    x_R02_T1_B6  seq_R02_R09_t7  1
-    x_R02_T1_B6  seq_R02_R09_t8  1
-    x_R02_T1_B6  seq_R02_R09_t9  1
-    x_R02_T1_B6  seq_R02_R09_t10  1
-    x_R02_T1_B6  seq_R02_R09_t11  1
-    x_R02_T1_B6  seq_R02_R09_t12  1
-    x_R02_T1_B6  seq_R02_R09_t13  1
-    x_R02_T1_B6  seq_R03_R02_t4  -1
-    x_R02_T1_B6  seq_R03_R02_t5  -1
-    x_R02_T1_B6  seq_R03_R02_t6  -1
-    x_R02_T1_B6  seq_R03_R02_t7  -1
-    x_R02_T1_B6  seq_R03_R02_t8  -1
-    x_R02_T1_B6  seq_R03_R02_t9  -1
-    x_R02_T1_B6  seq_R03_R02_t10  -1
-    x_R02_T1_B6  seq_R03_R02_t11  -1
-    x_R02_T1_B6  seq_R03_R02_t12  -1
-    x_R02_T1_B6  seq_R03_R02_t13  -1
-    x_R02_T1_B6  cap_T1_B1  1
+    x_R02_T1_B6  seq_R02_R01_t3  1
+    x_R02_T1_B6  seq_R02_R01_t4  1
+    x_R02_T1_B6  seq_R02_R01_t5  1
+    x_R02_T1_B6  seq_R02_R01_t6  1
+    x_R02_T1_B6  seq_R02_R01_t7  1
+    x_R02_T1_B6  seq_R02_R01_t8  1
+    x_R02_T1_B6  seq_R02_R01_t9  1
+    x_R02_T1_B6  seq_R02_R01_t10  1
+    x_R02_T1_B6  seq_R02_R01_t11  1
+    x_R02_T1_B6  seq_R02_R01_t12  1
+    x_R02_T1_B6  seq_R02_R01_t13  1
     x_R02_T1_B6  cap_T1_B2  1
     x_R02_T1_B6  cap_T1_B3  1
     x_R02_T1_B6  cap_T1_B4  1
     x_R02_T1_B6  cap_T1_B5  1
     x_R02_T1_B6  cap_T1_B6  1
-    x_R02_T2_B6  Obj       5047.488927870384
+    x_R02_T2_B6  Obj       5040.2889278703842
     x_R02_T2_B6  once_R02  1
     x_R02_T2_B6  slot_T2_B6  1
-    x_R02_T2_B6  seq_R02_R09_t4  1
-    x_R02_T2_B6  seq_R02_R09_t5  1
-    x_R02_T2_B6  seq_R02_R09_t6  1
-    x_R02_T2_B6  seq_R02_R09_t7  1
-    x_R02_T2_B6  seq_R02_R09_t8  1
-    x_R02_T2_B6  seq_R02_R09_t9  1
-    x_R02_T2_B6  seq_R02_R09_t10  1
-    x_R02_T2_B6  seq_R02_R09_t11  1
-    x_R02_T2_B6  seq_R02_R09_t12  1
-    x_R02_T2_B6  seq_R02_R09_t13  1
-    x_R02_T2_B6  seq_R03_R02_t4  -1
-    x_R02_T2_B6  seq_R03_R02_t5  -1
-    x_R02_T2_B6  seq_R03_R02_t6  -1
-    x_R02_T2_B6  seq_R03_R02_t7  -1
-    x_R02_T2_B6  seq_R03_R02_t8  -1
-    x_R02_T2_B6  seq_R03_R02_t9  -1
-    x_R02_T2_B6  seq_R03_R02_t10  -1
-    x_R02_T2_B6  seq_R03_R02_t11  -1
-    x_R02_T2_B6  seq_R03_R02_t12  -1
-    x_R02_T2_B6  seq_R03_R02_t13  -1
-    x_R02_T2_B6  cap_T2_B2  1
+    x_R02_T2_B6  seq_R02_R01_t3  1
+    x_R02_T2_B6  seq_R02_R01_t4  1
+    x_R02_T2_B6  seq_R02_R01_t5  1
+    x_R02_T2_B6  seq_R02_R01_t6  1
+    x_R02_T2_B6  seq_R02_R01_t7  1
+    x_R02_T2_B6  seq_R02_R01_t8  1
+    x_R02_T2_B6  seq_R02_R01_t9  1
+    x_R02_T2_B6  seq_R02_R01_t10  1
+    x_R02_T2_B6  seq_R02_R01_t11  1
+    x_R02_T2_B6  seq_R02_R01_t12  1
+    x_R02_T2_B6  seq_R02_R01_t13  1
     x_R02_T2_B6  cap_T2_B3  1
     x_R02_T2_B6  cap_T2_B4  1
     x_R02_T2_B6  cap_T2_B5  1
     x_R02_T2_B6  cap_T2_B6  1
-    x_R02_T1_A7  Obj       5447.5419223219515
+    x_R02_T1_A7  Obj       5440.3419223219516
     x_R02_T1_A7  once_R02  1
     x_R02_T1_A7  slot_T1_A7  1
-    x_R02_T1_A7  seq_R02_R09_t4  1
-    x_R02_T1_A7  seq_R02_R09_t5  1
-    x_R02_T1_A7  seq_R02_R09_t6  1
-    x_R02_T1_A7  seq_R02_R09_t7  1
-    x_R02_T1_A7  seq_R02_R09_t8  1
-    x_R02_T1_A7  seq_R02_R09_t9  1
-    x_R02_T1_A7  seq_R02_R09_t10  1
-    x_R02_T1_A7  seq_R02_R09_t11  1
-    x_R02_T1_A7  seq_R02_R09_t12  1
-    x_R02_T1_A7  seq_R02_R09_t13  1
-    x_R02_T1_A7  seq_R02_R09_t14  1
-    x_R02_T1_A7  seq_R03_R02_t4  -1
-    x_R02_T1_A7  seq_R03_R02_t5  -1
-    x_R02_T1_A7  seq_R03_R02_t6  -1
-    x_R02_T1_A7  seq_R03_R02_t7  -1
-    x_R02_T1_A7  seq_R03_R02_t8  -1
-    x_R02_T1_A7  seq_R03_R02_t9  -1
-    x_R02_T1_A7  seq_R03_R02_t10  -1
-    x_R02_T1_A7  seq_R03_R02_t11  -1
-    x_R02_T1_A7  seq_R03_R02_t12  -1
-    x_R02_T1_A7  seq_R03_R02_t13  -1
-    x_R02_T1_A7  seq_R03_R02_t14  -1
+    x_R02_T1_A7  seq_R02_R01_t3  1
+    x_R02_T1_A7  seq_R02_R01_t4  1
+    x_R02_T1_A7  seq_R02_R01_t5  1
+    x_R02_T1_A7  seq_R02_R01_t6  1
+    x_R02_T1_A7  seq_R02_R01_t7  1
+    x_R02_T1_A7  seq_R02_R01_t8  1
+    x_R02_T1_A7  seq_R02_R01_t9  1
+    x_R02_T1_A7  seq_R02_R01_t10  1
+    x_R02_T1_A7  seq_R02_R01_t11  1
+    x_R02_T1_A7  seq_R02_R01_t12  1
+    x_R02_T1_A7  seq_R02_R01_t13  1
+    x_R02_T1_A7  seq_R02_R01_t14  1
+    x_R02_T1_A7  cap_T1_A2  1
     x_R02_T1_A7  cap_T1_A3  1
     x_R02_T1_A7  cap_T1_A4  1
     x_R02_T1_A7  cap_T1_A5  1
     x_R02_T1_A7  cap_T1_A6  1
     x_R02_T1_A7  cap_T1_A7  1
-    x_R02_T2_A7  Obj       5447.5419223219515
+    x_R02_T2_A7  Obj       5440.3419223219516
     x_R02_T2_A7  once_R02  1
     x_R02_T2_A7  slot_T2_A7  1
-    x_R02_T2_A7  seq_R02_R09_t4  1
-    x_R02_T2_A7  seq_R02_R09_t5  1
-    x_R02_T2_A7  seq_R02_R09_t6  1
-    x_R02_T2_A7  seq_R02_R09_t7  1
-    x_R02_T2_A7  seq_R02_R09_t8  1
-    x_R02_T2_A7  seq_R02_R09_t9  1
-    x_R02_T2_A7  seq_R02_R09_t10  1
-    x_R02_T2_A7  seq_R02_R09_t11  1
-    x_R02_T2_A7  seq_R02_R09_t12  1
-    x_R02_T2_A7  seq_R02_R09_t13  1
-    x_R02_T2_A7  seq_R02_R09_t14  1
-    x_R02_T2_A7  seq_R03_R02_t4  -1
-    x_R02_T2_A7  seq_R03_R02_t5  -1
-    x_R02_T2_A7  seq_R03_R02_t6  -1
-    x_R02_T2_A7  seq_R03_R02_t7  -1
-    x_R02_T2_A7  seq_R03_R02_t8  -1
-    x_R02_T2_A7  seq_R03_R02_t9  -1
-    x_R02_T2_A7  seq_R03_R02_t10  -1
-    x_R02_T2_A7  seq_R03_R02_t11  -1
-    x_R02_T2_A7  seq_R03_R02_t12  -1
-    x_R02_T2_A7  seq_R03_R02_t13  -1
-    x_R02_T2_A7  seq_R03_R02_t14  -1
+    x_R02_T2_A7  seq_R02_R01_t3  1
+    x_R02_T2_A7  seq_R02_R01_t4  1
+    x_R02_T2_A7  seq_R02_R01_t5  1
+    x_R02_T2_A7  seq_R02_R01_t6  1
+    x_R02_T2_A7  seq_R02_R01_t7  1
+    x_R02_T2_A7  seq_R02_R01_t8  1
+    x_R02_T2_A7  seq_R02_R01_t9  1
+    x_R02_T2_A7  seq_R02_R01_t10  1
+    x_R02_T2_A7  seq_R02_R01_t11  1
+    x_R02_T2_A7  seq_R02_R01_t12  1
+    x_R02_T2_A7  seq_R02_R01_t13  1
+    x_R02_T2_A7  seq_R02_R01_t14  1
+    x_R02_T2_A7  cap_T2_A2  1
     x_R02_T2_A7  cap_T2_A3  1
     x_R02_T2_A7  cap_T2_A4  1
     x_R02_T2_A7  cap_T2_A5  1
     x_R02_T2_A7  cap_T2_A6  1
     x_R02_T2_A7  cap_T2_A7  1
-    x_R02_T1_B7  Obj       5847.5949167735198
+    x_R02_T1_B7  Obj       5840.39491677352
     x_R02_T1_B7  once_R02  1
     x_R02_T1_B7  slot_T1_B7  1
-    x_R02_T1_B7  seq_R02_R09_t4  1
-    x_R02_T1_B7  seq_R02_R09_t5  1
-    x_R02_T1_B7  seq_R02_R09_t6  1
-    x_R02_T1_B7  seq_R02_R09_t7  1
-    x_R02_T1_B7  seq_R02_R09_t8  1
-    x_R02_T1_B7  seq_R02_R09_t9  1
-    x_R02_T1_B7  seq_R02_R09_t10  1
-    x_R02_T1_B7  seq_R02_R09_t11  1
-    x_R02_T1_B7  seq_R02_R09_t12  1
-    x_R02_T1_B7  seq_R02_R09_t13  1
-    x_R02_T1_B7  seq_R02_R09_t14  1
-    x_R02_T1_B7  seq_R02_R09_t15  1
-    x_R02_T1_B7  seq_R03_R02_t4  -1
-    x_R02_T1_B7  seq_R03_R02_t5  -1
-    x_R02_T1_B7  seq_R03_R02_t6  -1
-    x_R02_T1_B7  seq_R03_R02_t7  -1
-    x_R02_T1_B7  seq_R03_R02_t8  -1
-    x_R02_T1_B7  seq_R03_R02_t9  -1
-    x_R02_T1_B7  seq_R03_R02_t10  -1
-    x_R02_T1_B7  seq_R03_R02_t11  -1
-    x_R02_T1_B7  seq_R03_R02_t12  -1
-    x_R02_T1_B7  seq_R03_R02_t13  -1
-    x_R02_T1_B7  seq_R03_R02_t14  -1
-    x_R02_T1_B7  seq_R03_R02_t15  -1
-    x_R02_T1_B7  cap_T1_B1  1
+    x_R02_T1_B7  seq_R02_R01_t3  1
+    x_R02_T1_B7  seq_R02_R01_t4  1
+    x_R02_T1_B7  seq_R02_R01_t5  1
+    x_R02_T1_B7  seq_R02_R01_t6  1
+    x_R02_T1_B7  seq_R02_R01_t7  1
+    x_R02_T1_B7  seq_R02_R01_t8  1
+    x_R02_T1_B7  seq_R02_R01_t9  1
+    x_R02_T1_B7  seq_R02_R01_t10  1
+    x_R02_T1_B7  seq_R02_R01_t11  1
+    x_R02_T1_B7  seq_R02_R01_t12  1
+    x_R02_T1_B7  seq_R02_R01_t13  1
+    x_R02_T1_B7  seq_R02_R01_t14  1
+    x_R02_T1_B7  seq_R02_R01_t15  1
     x_R02_T1_B7  cap_T1_B2  1
     x_R02_T1_B7  cap_T1_B3  1
     x_R02_T1_B7  cap_T1_B4  1
     x_R02_T1_B7  cap_T1_B5  1
     x_R02_T1_B7  cap_T1_B6  1
     x_R02_T1_B7  cap_T1_B7  1
-    x_R02_T2_B7  Obj       5847.5949167735198
+    x_R02_T2_B7  Obj       5840.39491677352
     x_R02_T2_B7  once_R02  1
     x_R02_T2_B7  slot_T2_B7  1
-    x_R02_T2_B7  seq_R02_R09_t4  1
-    x_R02_T2_B7  seq_R02_R09_t5  1
-    x_R02_T2_B7  seq_R02_R09_t6  1
-    x_R02_T2_B7  seq_R02_R09_t7  1
-    x_R02_T2_B7  seq_R02_R09_t8  1
-    x_R02_T2_B7  seq_R02_R09_t9  1
-    x_R02_T2_B7  seq_R02_R09_t10  1
-    x_R02_T2_B7  seq_R02_R09_t11  1
-    x_R02_T2_B7  seq_R02_R09_t12  1
-    x_R02_T2_B7  seq_R02_R09_t13  1
-    x_R02_T2_B7  seq_R02_R09_t14  1
-    x_R02_T2_B7  seq_R02_R09_t15  1
-    x_R02_T2_B7  seq_R03_R02_t4  -1
-    x_R02_T2_B7  seq_R03_R02_t5  -1
-    x_R02_T2_B7  seq_R03_R02_t6  -1
-    x_R02_T2_B7  seq_R03_R02_t7  -1
-    x_R02_T2_B7  seq_R03_R02_t8  -1
-    x_R02_T2_B7  seq_R03_R02_t9  -1
-    x_R02_T2_B7  seq_R03_R02_t10  -1
-    x_R02_T2_B7  seq_R03_R02_t11  -1
-    x_R02_T2_B7  seq_R03_R02_t12  -1
-    x_R02_T2_B7  seq_R03_R02_t13  -1
-    x_R02_T2_B7  seq_R03_R02_t14  -1
-    x_R02_T2_B7  seq_R03_R02_t15  -1
-    x_R02_T2_B7  cap_T2_B2  1
+    x_R02_T2_B7  seq_R02_R01_t3  1
+    x_R02_T2_B7  seq_R02_R01_t4  1
+    x_R02_T2_B7  seq_R02_R01_t5  1
+    x_R02_T2_B7  seq_R02_R01_t6  1
+    x_R02_T2_B7  seq_R02_R01_t7  1
+    x_R02_T2_B7  seq_R02_R01_t8  1
+    x_R02_T2_B7  seq_R02_R01_t9  1
+    x_R02_T2_B7  seq_R02_R01_t10  1
+    x_R02_T2_B7  seq_R02_R01_t11  1
+    x_R02_T2_B7  seq_R02_R01_t12  1
+    x_R02_T2_B7  seq_R02_R01_t13  1
+    x_R02_T2_B7  seq_R02_R01_t14  1
+    x_R02_T2_B7  seq_R02_R01_t15  1
     x_R02_T2_B7  cap_T2_B3  1
     x_R02_T2_B7  cap_T2_B4  1
     x_R02_T2_B7  cap_T2_B5  1
     x_R02_T2_B7  cap_T2_B6  1
     x_R02_T2_B7  cap_T2_B7  1
-    x_R02_T1_A8  Obj       6247.6479112250872
+    x_R02_T1_A8  Obj       6240.4479112250874
     x_R02_T1_A8  once_R02  1
     x_R02_T1_A8  slot_T1_A8  1
-    x_R02_T1_A8  seq_R02_R09_t4  1
-    x_R02_T1_A8  seq_R02_R09_t5  1
-    x_R02_T1_A8  seq_R02_R09_t6  1
-    x_R02_T1_A8  seq_R02_R09_t7  1
-    x_R02_T1_A8  seq_R02_R09_t8  1
-    x_R02_T1_A8  seq_R02_R09_t9  1
-    x_R02_T1_A8  seq_R02_R09_t10  1
-    x_R02_T1_A8  seq_R02_R09_t11  1
-    x_R02_T1_A8  seq_R02_R09_t12  1
-    x_R02_T1_A8  seq_R02_R09_t13  1
-    x_R02_T1_A8  seq_R02_R09_t14  1
-    x_R02_T1_A8  seq_R02_R09_t15  1
-    x_R02_T1_A8  seq_R02_R09_t16  1
-    x_R02_T1_A8  seq_R03_R02_t4  -1
-    x_R02_T1_A8  seq_R03_R02_t5  -1
-    x_R02_T1_A8  seq_R03_R02_t6  -1
-    x_R02_T1_A8  seq_R03_R02_t7  -1
-    x_R02_T1_A8  seq_R03_R02_t8  -1
-    x_R02_T1_A8  seq_R03_R02_t9  -1
-    x_R02_T1_A8  seq_R03_R02_t10  -1
-    x_R02_T1_A8  seq_R03_R02_t11  -1
-    x_R02_T1_A8  seq_R03_R02_t12  -1
-    x_R02_T1_A8  seq_R03_R02_t13  -1
-    x_R02_T1_A8  seq_R03_R02_t14  -1
-    x_R02_T1_A8  seq_R03_R02_t15  -1
-    x_R02_T1_A8  seq_R03_R02_t16  -1
+    x_R02_T1_A8  seq_R02_R01_t3  1
+    x_R02_T1_A8  seq_R02_R01_t4  1
+    x_R02_T1_A8  seq_R02_R01_t5  1
+    x_R02_T1_A8  seq_R02_R01_t6  1
+    x_R02_T1_A8  seq_R02_R01_t7  1
+    x_R02_T1_A8  seq_R02_R01_t8  1
+    x_R02_T1_A8  seq_R02_R01_t9  1
+    x_R02_T1_A8  seq_R02_R01_t10  1
+    x_R02_T1_A8  seq_R02_R01_t11  1
+    x_R02_T1_A8  seq_R02_R01_t12  1
+    x_R02_T1_A8  seq_R02_R01_t13  1
+    x_R02_T1_A8  seq_R02_R01_t14  1
+    x_R02_T1_A8  seq_R02_R01_t15  1
+    x_R02_T1_A8  seq_R02_R01_t16  1
+    x_R02_T1_A8  cap_T1_A2  1
     x_R02_T1_A8  cap_T1_A3  1
     x_R02_T1_A8  cap_T1_A4  1
     x_R02_T1_A8  cap_T1_A5  1
     x_R02_T1_A8  cap_T1_A6  1
     x_R02_T1_A8  cap_T1_A7  1
     x_R02_T1_A8  cap_T1_A8  1
-    x_R02_T2_A8  Obj       6247.6479112250872
+    x_R02_T2_A8  Obj       6240.4479112250874
     x_R02_T2_A8  once_R02  1
     x_R02_T2_A8  slot_T2_A8  1
-    x_R02_T2_A8  seq_R02_R09_t4  1
-    x_R02_T2_A8  seq_R02_R09_t5  1
-    x_R02_T2_A8  seq_R02_R09_t6  1
-    x_R02_T2_A8  seq_R02_R09_t7  1
-    x_R02_T2_A8  seq_R02_R09_t8  1
-    x_R02_T2_A8  seq_R02_R09_t9  1
-    x_R02_T2_A8  seq_R02_R09_t10  1
-    x_R02_T2_A8  seq_R02_R09_t11  1
-    x_R02_T2_A8  seq_R02_R09_t12  1
-    x_R02_T2_A8  seq_R02_R09_t13  1
-    x_R02_T2_A8  seq_R02_R09_t14  1
-    x_R02_T2_A8  seq_R02_R09_t15  1
-    x_R02_T2_A8  seq_R02_R09_t16  1
-    x_R02_T2_A8  seq_R03_R02_t4  -1
-    x_R02_T2_A8  seq_R03_R02_t5  -1
-    x_R02_T2_A8  seq_R03_R02_t6  -1
-    x_R02_T2_A8  seq_R03_R02_t7  -1
-    x_R02_T2_A8  seq_R03_R02_t8  -1
-    x_R02_T2_A8  seq_R03_R02_t9  -1
-    x_R02_T2_A8  seq_R03_R02_t10  -1
-    x_R02_T2_A8  seq_R03_R02_t11  -1
-    x_R02_T2_A8  seq_R03_R02_t12  -1
-    x_R02_T2_A8  seq_R03_R02_t13  -1
-    x_R02_T2_A8  seq_R03_R02_t14  -1
-    x_R02_T2_A8  seq_R03_R02_t15  -1
-    x_R02_T2_A8  seq_R03_R02_t16  -1
+    x_R02_T2_A8  seq_R02_R01_t3  1
+    x_R02_T2_A8  seq_R02_R01_t4  1
+    x_R02_T2_A8  seq_R02_R01_t5  1
+    x_R02_T2_A8  seq_R02_R01_t6  1
+    x_R02_T2_A8  seq_R02_R01_t7  1
+    x_R02_T2_A8  seq_R02_R01_t8  1
+    x_R02_T2_A8  seq_R02_R01_t9  1
+    x_R02_T2_A8  seq_R02_R01_t10  1
+    x_R02_T2_A8  seq_R02_R01_t11  1
+    x_R02_T2_A8  seq_R02_R01_t12  1
+    x_R02_T2_A8  seq_R02_R01_t13  1
+    x_R02_T2_A8  seq_R02_R01_t14  1
+    x_R02_T2_A8  seq_R02_R01_t15  1
+    x_R02_T2_A8  seq_R02_R01_t16  1
+    x_R02_T2_A8  cap_T2_A2  1
     x_R02_T2_A8  cap_T2_A3  1
     x_R02_T2_A8  cap_T2_A4  1
     x_R02_T2_A8  cap_T2_A5  1
     x_R02_T2_A8  cap_T2_A6  1
     x_R02_T2_A8  cap_T2_A7  1
     x_R02_T2_A8  cap_T2_A8  1
-    x_R02_T1_B8  Obj       6647.7009056766556
+    x_R02_T1_B8  Obj       6640.5009056766557
     x_R02_T1_B8  once_R02  1
     x_R02_T1_B8  slot_T1_B8  1
-    x_R02_T1_B8  seq_R02_R09_t4  1
-    x_R02_T1_B8  seq_R02_R09_t5  1
-    x_R02_T1_B8  seq_R02_R09_t6  1
-    x_R02_T1_B8  seq_R02_R09_t7  1
-    x_R02_T1_B8  seq_R02_R09_t8  1
-    x_R02_T1_B8  seq_R02_R09_t9  1
-    x_R02_T1_B8  seq_R02_R09_t10  1
-    x_R02_T1_B8  seq_R02_R09_t11  1
-    x_R02_T1_B8  seq_R02_R09_t12  1
-    x_R02_T1_B8  seq_R02_R09_t13  1
-    x_R02_T1_B8  seq_R02_R09_t14  1
-    x_R02_T1_B8  seq_R02_R09_t15  1
-    x_R02_T1_B8  seq_R02_R09_t16  1
-    x_R02_T1_B8  seq_R02_R09_t17  1
-    x_R02_T1_B8  seq_R03_R02_t4  -1
-    x_R02_T1_B8  seq_R03_R02_t5  -1
-    x_R02_T1_B8  seq_R03_R02_t6  -1
-    x_R02_T1_B8  seq_R03_R02_t7  -1
-    x_R02_T1_B8  seq_R03_R02_t8  -1
-    x_R02_T1_B8  seq_R03_R02_t9  -1
-    x_R02_T1_B8  seq_R03_R02_t10  -1
-    x_R02_T1_B8  seq_R03_R02_t11  -1
-    x_R02_T1_B8  seq_R03_R02_t12  -1
-    x_R02_T1_B8  seq_R03_R02_t13  -1
-    x_R02_T1_B8  seq_R03_R02_t14  -1
-    x_R02_T1_B8  seq_R03_R02_t15  -1
-    x_R02_T1_B8  seq_R03_R02_t16  -1
-    x_R02_T1_B8  seq_R03_R02_t17  -1
-    x_R02_T1_B8  cap_T1_B1  1
+    x_R02_T1_B8  seq_R02_R01_t3  1
+    x_R02_T1_B8  seq_R02_R01_t4  1
+    x_R02_T1_B8  seq_R02_R01_t5  1
+    x_R02_T1_B8  seq_R02_R01_t6  1
+    x_R02_T1_B8  seq_R02_R01_t7  1
+    x_R02_T1_B8  seq_R02_R01_t8  1
+    x_R02_T1_B8  seq_R02_R01_t9  1
+    x_R02_T1_B8  seq_R02_R01_t10  1
+    x_R02_T1_B8  seq_R02_R01_t11  1
+    x_R02_T1_B8  seq_R02_R01_t12  1
+    x_R02_T1_B8  seq_R02_R01_t13  1
+    x_R02_T1_B8  seq_R02_R01_t14  1
+    x_R02_T1_B8  seq_R02_R01_t15  1
+    x_R02_T1_B8  seq_R02_R01_t16  1
+    x_R02_T1_B8  seq_R02_R01_t17  1
     x_R02_T1_B8  cap_T1_B2  1
     x_R02_T1_B8  cap_T1_B3  1
     x_R02_T1_B8  cap_T1_B4  1
@@ -1220,77 +2094,50 @@ COLUMNS
     x_R02_T1_B8  cap_T1_B6  1
     x_R02_T1_B8  cap_T1_B7  1
     x_R02_T1_B8  cap_T1_B8  1
-    x_R02_T2_B8  Obj       6647.7009056766556
+    x_R02_T2_B8  Obj       6640.5009056766557
     x_R02_T2_B8  once_R02  1
     x_R02_T2_B8  slot_T2_B8  1
-    x_R02_T2_B8  seq_R02_R09_t4  1
-    x_R02_T2_B8  seq_R02_R09_t5  1
-    x_R02_T2_B8  seq_R02_R09_t6  1
-    x_R02_T2_B8  seq_R02_R09_t7  1
-    x_R02_T2_B8  seq_R02_R09_t8  1
-    x_R02_T2_B8  seq_R02_R09_t9  1
-    x_R02_T2_B8  seq_R02_R09_t10  1
-    x_R02_T2_B8  seq_R02_R09_t11  1
-    x_R02_T2_B8  seq_R02_R09_t12  1
-    x_R02_T2_B8  seq_R02_R09_t13  1
-    x_R02_T2_B8  seq_R02_R09_t14  1
-    x_R02_T2_B8  seq_R02_R09_t15  1
-    x_R02_T2_B8  seq_R02_R09_t16  1
-    x_R02_T2_B8  seq_R02_R09_t17  1
-    x_R02_T2_B8  seq_R03_R02_t4  -1
-    x_R02_T2_B8  seq_R03_R02_t5  -1
-    x_R02_T2_B8  seq_R03_R02_t6  -1
-    x_R02_T2_B8  seq_R03_R02_t7  -1
-    x_R02_T2_B8  seq_R03_R02_t8  -1
-    x_R02_T2_B8  seq_R03_R02_t9  -1
-    x_R02_T2_B8  seq_R03_R02_t10  -1
-    x_R02_T2_B8  seq_R03_R02_t11  -1
-    x_R02_T2_B8  seq_R03_R02_t12  -1
-    x_R02_T2_B8  seq_R03_R02_t13  -1
-    x_R02_T2_B8  seq_R03_R02_t14  -1
-    x_R02_T2_B8  seq_R03_R02_t15  -1
-    x_R02_T2_B8  seq_R03_R02_t16  -1
-    x_R02_T2_B8  seq_R03_R02_t17  -1
-    x_R02_T2_B8  cap_T2_B2  1
+    x_R02_T2_B8  seq_R02_R01_t3  1
+    x_R02_T2_B8  seq_R02_R01_t4  1
+    x_R02_T2_B8  seq_R02_R01_t5  1
+    x_R02_T2_B8  seq_R02_R01_t6  1
+    x_R02_T2_B8  seq_R02_R01_t7  1
+    x_R02_T2_B8  seq_R02_R01_t8  1
+    x_R02_T2_B8  seq_R02_R01_t9  1
+    x_R02_T2_B8  seq_R02_R01_t10  1
+    x_R02_T2_B8  seq_R02_R01_t11  1
+    x_R02_T2_B8  seq_R02_R01_t12  1
+    x_R02_T2_B8  seq_R02_R01_t13  1
+    x_R02_T2_B8  seq_R02_R01_t14  1
+    x_R02_T2_B8  seq_R02_R01_t15  1
+    x_R02_T2_B8  seq_R02_R01_t16  1
+    x_R02_T2_B8  seq_R02_R01_t17  1
     x_R02_T2_B8  cap_T2_B3  1
     x_R02_T2_B8  cap_T2_B4  1
     x_R02_T2_B8  cap_T2_B5  1
     x_R02_T2_B8  cap_T2_B6  1
     x_R02_T2_B8  cap_T2_B7  1
     x_R02_T2_B8  cap_T2_B8  1
-    x_R02_T1_A9  Obj       7047.753900128223
+    x_R02_T1_A9  Obj       7040.5539001282232
     x_R02_T1_A9  once_R02  1
     x_R02_T1_A9  slot_T1_A9  1
-    x_R02_T1_A9  seq_R02_R09_t4  1
-    x_R02_T1_A9  seq_R02_R09_t5  1
-    x_R02_T1_A9  seq_R02_R09_t6  1
-    x_R02_T1_A9  seq_R02_R09_t7  1
-    x_R02_T1_A9  seq_R02_R09_t8  1
-    x_R02_T1_A9  seq_R02_R09_t9  1
-    x_R02_T1_A9  seq_R02_R09_t10  1
-    x_R02_T1_A9  seq_R02_R09_t11  1
-    x_R02_T1_A9  seq_R02_R09_t12  1
-    x_R02_T1_A9  seq_R02_R09_t13  1
-    x_R02_T1_A9  seq_R02_R09_t14  1
-    x_R02_T1_A9  seq_R02_R09_t15  1
-    x_R02_T1_A9  seq_R02_R09_t16  1
-    x_R02_T1_A9  seq_R02_R09_t17  1
-    x_R02_T1_A9  seq_R02_R09_t18  1
-    x_R02_T1_A9  seq_R03_R02_t4  -1
-    x_R02_T1_A9  seq_R03_R02_t5  -1
-    x_R02_T1_A9  seq_R03_R02_t6  -1
-    x_R02_T1_A9  seq_R03_R02_t7  -1
-    x_R02_T1_A9  seq_R03_R02_t8  -1
-    x_R02_T1_A9  seq_R03_R02_t9  -1
-    x_R02_T1_A9  seq_R03_R02_t10  -1
-    x_R02_T1_A9  seq_R03_R02_t11  -1
-    x_R02_T1_A9  seq_R03_R02_t12  -1
-    x_R02_T1_A9  seq_R03_R02_t13  -1
-    x_R02_T1_A9  seq_R03_R02_t14  -1
-    x_R02_T1_A9  seq_R03_R02_t15  -1
-    x_R02_T1_A9  seq_R03_R02_t16  -1
-    x_R02_T1_A9  seq_R03_R02_t17  -1
-    x_R02_T1_A9  seq_R03_R02_t18  -1
+    x_R02_T1_A9  seq_R02_R01_t3  1
+    x_R02_T1_A9  seq_R02_R01_t4  1
+    x_R02_T1_A9  seq_R02_R01_t5  1
+    x_R02_T1_A9  seq_R02_R01_t6  1
+    x_R02_T1_A9  seq_R02_R01_t7  1
+    x_R02_T1_A9  seq_R02_R01_t8  1
+    x_R02_T1_A9  seq_R02_R01_t9  1
+    x_R02_T1_A9  seq_R02_R01_t10  1
+    x_R02_T1_A9  seq_R02_R01_t11  1
+    x_R02_T1_A9  seq_R02_R01_t12  1
+    x_R02_T1_A9  seq_R02_R01_t13  1
+    x_R02_T1_A9  seq_R02_R01_t14  1
+    x_R02_T1_A9  seq_R02_R01_t15  1
+    x_R02_T1_A9  seq_R02_R01_t16  1
+    x_R02_T1_A9  seq_R02_R01_t17  1
+    x_R02_T1_A9  seq_R02_R01_t18  1
+    x_R02_T1_A9  cap_T1_A2  1
     x_R02_T1_A9  cap_T1_A3  1
     x_R02_T1_A9  cap_T1_A4  1
     x_R02_T1_A9  cap_T1_A5  1
@@ -1298,39 +2145,26 @@ COLUMNS
     x_R02_T1_A9  cap_T1_A7  1
     x_R02_T1_A9  cap_T1_A8  1
     x_R02_T1_A9  cap_T1_A9  1
-    x_R02_T2_A9  Obj       7047.753900128223
+    x_R02_T2_A9  Obj       7040.5539001282232
     x_R02_T2_A9  once_R02  1
     x_R02_T2_A9  slot_T2_A9  1
-    x_R02_T2_A9  seq_R02_R09_t4  1
-    x_R02_T2_A9  seq_R02_R09_t5  1
-    x_R02_T2_A9  seq_R02_R09_t6  1
-    x_R02_T2_A9  seq_R02_R09_t7  1
-    x_R02_T2_A9  seq_R02_R09_t8  1
-    x_R02_T2_A9  seq_R02_R09_t9  1
-    x_R02_T2_A9  seq_R02_R09_t10  1
-    x_R02_T2_A9  seq_R02_R09_t11  1
-    x_R02_T2_A9  seq_R02_R09_t12  1
-    x_R02_T2_A9  seq_R02_R09_t13  1
-    x_R02_T2_A9  seq_R02_R09_t14  1
-    x_R02_T2_A9  seq_R02_R09_t15  1
-    x_R02_T2_A9  seq_R02_R09_t16  1
-    x_R02_T2_A9  seq_R02_R09_t17  1
-    x_R02_T2_A9  seq_R02_R09_t18  1
-    x_R02_T2_A9  seq_R03_R02_t4  -1
-    x_R02_T2_A9  seq_R03_R02_t5  -1
-    x_R02_T2_A9  seq_R03_R02_t6  -1
-    x_R02_T2_A9  seq_R03_R02_t7  -1
-    x_R02_T2_A9  seq_R03_R02_t8  -1
-    x_R02_T2_A9  seq_R03_R02_t9  -1
-    x_R02_T2_A9  seq_R03_R02_t10  -1
-    x_R02_T2_A9  seq_R03_R02_t11  -1
-    x_R02_T2_A9  seq_R03_R02_t12  -1
-    x_R02_T2_A9  seq_R03_R02_t13  -1
-    x_R02_T2_A9  seq_R03_R02_t14  -1
-    x_R02_T2_A9  seq_R03_R02_t15  -1
-    x_R02_T2_A9  seq_R03_R02_t16  -1
-    x_R02_T2_A9  seq_R03_R02_t17  -1
-    x_R02_T2_A9  seq_R03_R02_t18  -1
+    x_R02_T2_A9  seq_R02_R01_t3  1
+    x_R02_T2_A9  seq_R02_R01_t4  1
+    x_R02_T2_A9  seq_R02_R01_t5  1
+    x_R02_T2_A9  seq_R02_R01_t6  1
+    x_R02_T2_A9  seq_R02_R01_t7  1
+    x_R02_T2_A9  seq_R02_R01_t8  1
+    x_R02_T2_A9  seq_R02_R01_t9  1
+    x_R02_T2_A9  seq_R02_R01_t10  1
+    x_R02_T2_A9  seq_R02_R01_t11  1
+    x_R02_T2_A9  seq_R02_R01_t12  1
+    x_R02_T2_A9  seq_R02_R01_t13  1
+    x_R02_T2_A9  seq_R02_R01_t14  1
+    x_R02_T2_A9  seq_R02_R01_t15  1
+    x_R02_T2_A9  seq_R02_R01_t16  1
+    x_R02_T2_A9  seq_R02_R01_t17  1
+    x_R02_T2_A9  seq_R02_R01_t18  1
+    x_R02_T2_A9  cap_T2_A2  1
     x_R02_T2_A9  cap_T2_A3  1
     x_R02_T2_A9  cap_T2_A4  1
     x_R02_T2_A9  cap_T2_A5  1
@@ -1338,576 +2172,982 @@ COLUMNS
     x_R02_T2_A9  cap_T2_A7  1
     x_R02_T2_A9  cap_T2_A8  1
     x_R02_T2_A9  cap_T2_A9  1
-    x_R03_T1_B1  Obj       1046.9589833547038
+    x_R02_T1_B9  Obj       7440.6068945797915
+    x_R02_T1_B9  once_R02  1
+    x_R02_T1_B9  slot_T1_B9  1
+    x_R02_T1_B9  seq_R02_R01_t3  1
+    x_R02_T1_B9  seq_R02_R01_t4  1
+    x_R02_T1_B9  seq_R02_R01_t5  1
+    x_R02_T1_B9  seq_R02_R01_t6  1
+    x_R02_T1_B9  seq_R02_R01_t7  1
+    x_R02_T1_B9  seq_R02_R01_t8  1
+    x_R02_T1_B9  seq_R02_R01_t9  1
+    x_R02_T1_B9  seq_R02_R01_t10  1
+    x_R02_T1_B9  seq_R02_R01_t11  1
+    x_R02_T1_B9  seq_R02_R01_t12  1
+    x_R02_T1_B9  seq_R02_R01_t13  1
+    x_R02_T1_B9  seq_R02_R01_t14  1
+    x_R02_T1_B9  seq_R02_R01_t15  1
+    x_R02_T1_B9  seq_R02_R01_t16  1
+    x_R02_T1_B9  seq_R02_R01_t17  1
+    x_R02_T1_B9  seq_R02_R01_t18  1
+    x_R02_T1_B9  seq_R02_R01_t19  1
+    x_R02_T1_B9  cap_T1_B2  1
+    x_R02_T1_B9  cap_T1_B3  1
+    x_R02_T1_B9  cap_T1_B4  1
+    x_R02_T1_B9  cap_T1_B5  1
+    x_R02_T1_B9  cap_T1_B6  1
+    x_R02_T1_B9  cap_T1_B7  1
+    x_R02_T1_B9  cap_T1_B8  1
+    x_R02_T1_B9  cap_T1_B9  1
+    x_R02_T2_B9  Obj       7440.6068945797915
+    x_R02_T2_B9  once_R02  1
+    x_R02_T2_B9  slot_T2_B9  1
+    x_R02_T2_B9  seq_R02_R01_t3  1
+    x_R02_T2_B9  seq_R02_R01_t4  1
+    x_R02_T2_B9  seq_R02_R01_t5  1
+    x_R02_T2_B9  seq_R02_R01_t6  1
+    x_R02_T2_B9  seq_R02_R01_t7  1
+    x_R02_T2_B9  seq_R02_R01_t8  1
+    x_R02_T2_B9  seq_R02_R01_t9  1
+    x_R02_T2_B9  seq_R02_R01_t10  1
+    x_R02_T2_B9  seq_R02_R01_t11  1
+    x_R02_T2_B9  seq_R02_R01_t12  1
+    x_R02_T2_B9  seq_R02_R01_t13  1
+    x_R02_T2_B9  seq_R02_R01_t14  1
+    x_R02_T2_B9  seq_R02_R01_t15  1
+    x_R02_T2_B9  seq_R02_R01_t16  1
+    x_R02_T2_B9  seq_R02_R01_t17  1
+    x_R02_T2_B9  seq_R02_R01_t18  1
+    x_R02_T2_B9  seq_R02_R01_t19  1
+    x_R02_T2_B9  cap_T2_B3  1
+    x_R02_T2_B9  cap_T2_B4  1
+    x_R02_T2_B9  cap_T2_B5  1
+    x_R02_T2_B9  cap_T2_B6  1
+    x_R02_T2_B9  cap_T2_B7  1
+    x_R02_T2_B9  cap_T2_B8  1
+    x_R02_T2_B9  cap_T2_B9  1
+    x_R02_T1_A10  Obj       7840.6598890313589
+    x_R02_T1_A10  once_R02  1
+    x_R02_T1_A10  slot_T1_A10  1
+    x_R02_T1_A10  seq_R02_R01_t3  1
+    x_R02_T1_A10  seq_R02_R01_t4  1
+    x_R02_T1_A10  seq_R02_R01_t5  1
+    x_R02_T1_A10  seq_R02_R01_t6  1
+    x_R02_T1_A10  seq_R02_R01_t7  1
+    x_R02_T1_A10  seq_R02_R01_t8  1
+    x_R02_T1_A10  seq_R02_R01_t9  1
+    x_R02_T1_A10  seq_R02_R01_t10  1
+    x_R02_T1_A10  seq_R02_R01_t11  1
+    x_R02_T1_A10  seq_R02_R01_t12  1
+    x_R02_T1_A10  seq_R02_R01_t13  1
+    x_R02_T1_A10  seq_R02_R01_t14  1
+    x_R02_T1_A10  seq_R02_R01_t15  1
+    x_R02_T1_A10  seq_R02_R01_t16  1
+    x_R02_T1_A10  seq_R02_R01_t17  1
+    x_R02_T1_A10  seq_R02_R01_t18  1
+    x_R02_T1_A10  seq_R02_R01_t19  1
+    x_R02_T1_A10  seq_R02_R01_t20  1
+    x_R02_T1_A10  cap_T1_A2  1
+    x_R02_T1_A10  cap_T1_A3  1
+    x_R02_T1_A10  cap_T1_A4  1
+    x_R02_T1_A10  cap_T1_A5  1
+    x_R02_T1_A10  cap_T1_A6  1
+    x_R02_T1_A10  cap_T1_A7  1
+    x_R02_T1_A10  cap_T1_A8  1
+    x_R02_T1_A10  cap_T1_A9  1
+    x_R02_T1_A10  cap_T1_A10  1
+    x_R02_T2_A10  Obj       7840.6598890313589
+    x_R02_T2_A10  once_R02  1
+    x_R02_T2_A10  slot_T2_A10  1
+    x_R02_T2_A10  seq_R02_R01_t3  1
+    x_R02_T2_A10  seq_R02_R01_t4  1
+    x_R02_T2_A10  seq_R02_R01_t5  1
+    x_R02_T2_A10  seq_R02_R01_t6  1
+    x_R02_T2_A10  seq_R02_R01_t7  1
+    x_R02_T2_A10  seq_R02_R01_t8  1
+    x_R02_T2_A10  seq_R02_R01_t9  1
+    x_R02_T2_A10  seq_R02_R01_t10  1
+    x_R02_T2_A10  seq_R02_R01_t11  1
+    x_R02_T2_A10  seq_R02_R01_t12  1
+    x_R02_T2_A10  seq_R02_R01_t13  1
+    x_R02_T2_A10  seq_R02_R01_t14  1
+    x_R02_T2_A10  seq_R02_R01_t15  1
+    x_R02_T2_A10  seq_R02_R01_t16  1
+    x_R02_T2_A10  seq_R02_R01_t17  1
+    x_R02_T2_A10  seq_R02_R01_t18  1
+    x_R02_T2_A10  seq_R02_R01_t19  1
+    x_R02_T2_A10  seq_R02_R01_t20  1
+    x_R02_T2_A10  cap_T2_A2  1
+    x_R02_T2_A10  cap_T2_A3  1
+    x_R02_T2_A10  cap_T2_A4  1
+    x_R02_T2_A10  cap_T2_A5  1
+    x_R02_T2_A10  cap_T2_A6  1
+    x_R02_T2_A10  cap_T2_A7  1
+    x_R02_T2_A10  cap_T2_A8  1
+    x_R02_T2_A10  cap_T2_A9  1
+    x_R02_T2_A10  cap_T2_A10  1
+    x_R02_T1_B10  Obj       8240.7128834829273
+    x_R02_T1_B10  once_R02  1
+    x_R02_T1_B10  slot_T1_B10  1
+    x_R02_T1_B10  seq_R02_R01_t3  1
+    x_R02_T1_B10  seq_R02_R01_t4  1
+    x_R02_T1_B10  seq_R02_R01_t5  1
+    x_R02_T1_B10  seq_R02_R01_t6  1
+    x_R02_T1_B10  seq_R02_R01_t7  1
+    x_R02_T1_B10  seq_R02_R01_t8  1
+    x_R02_T1_B10  seq_R02_R01_t9  1
+    x_R02_T1_B10  seq_R02_R01_t10  1
+    x_R02_T1_B10  seq_R02_R01_t11  1
+    x_R02_T1_B10  seq_R02_R01_t12  1
+    x_R02_T1_B10  seq_R02_R01_t13  1
+    x_R02_T1_B10  seq_R02_R01_t14  1
+    x_R02_T1_B10  seq_R02_R01_t15  1
+    x_R02_T1_B10  seq_R02_R01_t16  1
+    x_R02_T1_B10  seq_R02_R01_t17  1
+    x_R02_T1_B10  seq_R02_R01_t18  1
+    x_R02_T1_B10  seq_R02_R01_t19  1
+    x_R02_T1_B10  seq_R02_R01_t20  1
+    x_R02_T1_B10  seq_R02_R01_t21  1
+    x_R02_T1_B10  cap_T1_B2  1
+    x_R02_T1_B10  cap_T1_B3  1
+    x_R02_T1_B10  cap_T1_B4  1
+    x_R02_T1_B10  cap_T1_B5  1
+    x_R02_T1_B10  cap_T1_B6  1
+    x_R02_T1_B10  cap_T1_B7  1
+    x_R02_T1_B10  cap_T1_B8  1
+    x_R02_T1_B10  cap_T1_B9  1
+    x_R02_T1_B10  cap_T1_B10  1
+    x_R02_T2_B10  Obj       8240.7128834829273
+    x_R02_T2_B10  once_R02  1
+    x_R02_T2_B10  slot_T2_B10  1
+    x_R02_T2_B10  seq_R02_R01_t3  1
+    x_R02_T2_B10  seq_R02_R01_t4  1
+    x_R02_T2_B10  seq_R02_R01_t5  1
+    x_R02_T2_B10  seq_R02_R01_t6  1
+    x_R02_T2_B10  seq_R02_R01_t7  1
+    x_R02_T2_B10  seq_R02_R01_t8  1
+    x_R02_T2_B10  seq_R02_R01_t9  1
+    x_R02_T2_B10  seq_R02_R01_t10  1
+    x_R02_T2_B10  seq_R02_R01_t11  1
+    x_R02_T2_B10  seq_R02_R01_t12  1
+    x_R02_T2_B10  seq_R02_R01_t13  1
+    x_R02_T2_B10  seq_R02_R01_t14  1
+    x_R02_T2_B10  seq_R02_R01_t15  1
+    x_R02_T2_B10  seq_R02_R01_t16  1
+    x_R02_T2_B10  seq_R02_R01_t17  1
+    x_R02_T2_B10  seq_R02_R01_t18  1
+    x_R02_T2_B10  seq_R02_R01_t19  1
+    x_R02_T2_B10  seq_R02_R01_t20  1
+    x_R02_T2_B10  seq_R02_R01_t21  1
+    x_R02_T2_B10  cap_T2_B3  1
+    x_R02_T2_B10  cap_T2_B4  1
+    x_R02_T2_B10  cap_T2_B5  1
+    x_R02_T2_B10  cap_T2_B6  1
+    x_R02_T2_B10  cap_T2_B7  1
+    x_R02_T2_B10  cap_T2_B8  1
+    x_R02_T2_B10  cap_T2_B9  1
+    x_R02_T2_B10  cap_T2_B10  1
+    x_R02_T1_A11  Obj       8640.7658779344947
+    x_R02_T1_A11  once_R02  1
+    x_R02_T1_A11  slot_T1_A11  1
+    x_R02_T1_A11  seq_R02_R01_t3  1
+    x_R02_T1_A11  seq_R02_R01_t4  1
+    x_R02_T1_A11  seq_R02_R01_t5  1
+    x_R02_T1_A11  seq_R02_R01_t6  1
+    x_R02_T1_A11  seq_R02_R01_t7  1
+    x_R02_T1_A11  seq_R02_R01_t8  1
+    x_R02_T1_A11  seq_R02_R01_t9  1
+    x_R02_T1_A11  seq_R02_R01_t10  1
+    x_R02_T1_A11  seq_R02_R01_t11  1
+    x_R02_T1_A11  seq_R02_R01_t12  1
+    x_R02_T1_A11  seq_R02_R01_t13  1
+    x_R02_T1_A11  seq_R02_R01_t14  1
+    x_R02_T1_A11  seq_R02_R01_t15  1
+    x_R02_T1_A11  seq_R02_R01_t16  1
+    x_R02_T1_A11  seq_R02_R01_t17  1
+    x_R02_T1_A11  seq_R02_R01_t18  1
+    x_R02_T1_A11  seq_R02_R01_t19  1
+    x_R02_T1_A11  seq_R02_R01_t20  1
+    x_R02_T1_A11  seq_R02_R01_t21  1
+    x_R02_T1_A11  seq_R02_R01_t22  1
+    x_R02_T1_A11  cap_T1_A2  1
+    x_R02_T1_A11  cap_T1_A3  1
+    x_R02_T1_A11  cap_T1_A4  1
+    x_R02_T1_A11  cap_T1_A5  1
+    x_R02_T1_A11  cap_T1_A6  1
+    x_R02_T1_A11  cap_T1_A7  1
+    x_R02_T1_A11  cap_T1_A8  1
+    x_R02_T1_A11  cap_T1_A9  1
+    x_R02_T1_A11  cap_T1_A10  1
+    x_R02_T2_A11  Obj       8640.7658779344947
+    x_R02_T2_A11  once_R02  1
+    x_R02_T2_A11  slot_T2_A11  1
+    x_R02_T2_A11  seq_R02_R01_t3  1
+    x_R02_T2_A11  seq_R02_R01_t4  1
+    x_R02_T2_A11  seq_R02_R01_t5  1
+    x_R02_T2_A11  seq_R02_R01_t6  1
+    x_R02_T2_A11  seq_R02_R01_t7  1
+    x_R02_T2_A11  seq_R02_R01_t8  1
+    x_R02_T2_A11  seq_R02_R01_t9  1
+    x_R02_T2_A11  seq_R02_R01_t10  1
+    x_R02_T2_A11  seq_R02_R01_t11  1
+    x_R02_T2_A11  seq_R02_R01_t12  1
+    x_R02_T2_A11  seq_R02_R01_t13  1
+    x_R02_T2_A11  seq_R02_R01_t14  1
+    x_R02_T2_A11  seq_R02_R01_t15  1
+    x_R02_T2_A11  seq_R02_R01_t16  1
+    x_R02_T2_A11  seq_R02_R01_t17  1
+    x_R02_T2_A11  seq_R02_R01_t18  1
+    x_R02_T2_A11  seq_R02_R01_t19  1
+    x_R02_T2_A11  seq_R02_R01_t20  1
+    x_R02_T2_A11  seq_R02_R01_t21  1
+    x_R02_T2_A11  seq_R02_R01_t22  1
+    x_R02_T2_A11  cap_T2_A2  1
+    x_R02_T2_A11  cap_T2_A3  1
+    x_R02_T2_A11  cap_T2_A4  1
+    x_R02_T2_A11  cap_T2_A5  1
+    x_R02_T2_A11  cap_T2_A6  1
+    x_R02_T2_A11  cap_T2_A7  1
+    x_R02_T2_A11  cap_T2_A8  1
+    x_R02_T2_A11  cap_T2_A9  1
+    x_R02_T2_A11  cap_T2_A10  1
+    x_R02_T1_B11  Obj       9040.8188723860621
+    x_R02_T1_B11  once_R02  1
+    x_R02_T1_B11  slot_T1_B11  1
+    x_R02_T1_B11  seq_R02_R01_t3  1
+    x_R02_T1_B11  seq_R02_R01_t4  1
+    x_R02_T1_B11  seq_R02_R01_t5  1
+    x_R02_T1_B11  seq_R02_R01_t6  1
+    x_R02_T1_B11  seq_R02_R01_t7  1
+    x_R02_T1_B11  seq_R02_R01_t8  1
+    x_R02_T1_B11  seq_R02_R01_t9  1
+    x_R02_T1_B11  seq_R02_R01_t10  1
+    x_R02_T1_B11  seq_R02_R01_t11  1
+    x_R02_T1_B11  seq_R02_R01_t12  1
+    x_R02_T1_B11  seq_R02_R01_t13  1
+    x_R02_T1_B11  seq_R02_R01_t14  1
+    x_R02_T1_B11  seq_R02_R01_t15  1
+    x_R02_T1_B11  seq_R02_R01_t16  1
+    x_R02_T1_B11  seq_R02_R01_t17  1
+    x_R02_T1_B11  seq_R02_R01_t18  1
+    x_R02_T1_B11  seq_R02_R01_t19  1
+    x_R02_T1_B11  seq_R02_R01_t20  1
+    x_R02_T1_B11  seq_R02_R01_t21  1
+    x_R02_T1_B11  seq_R02_R01_t22  1
+    x_R02_T1_B11  seq_R02_R01_t23  1
+    x_R02_T1_B11  cap_T1_B2  1
+    x_R02_T1_B11  cap_T1_B3  1
+    x_R02_T1_B11  cap_T1_B4  1
+    x_R02_T1_B11  cap_T1_B5  1
+    x_R02_T1_B11  cap_T1_B6  1
+    x_R02_T1_B11  cap_T1_B7  1
+    x_R02_T1_B11  cap_T1_B8  1
+    x_R02_T1_B11  cap_T1_B9  1
+    x_R02_T1_B11  cap_T1_B10  1
+    x_R02_T2_B11  Obj       9040.8188723860621
+    x_R02_T2_B11  once_R02  1
+    x_R02_T2_B11  slot_T2_B11  1
+    x_R02_T2_B11  seq_R02_R01_t3  1
+    x_R02_T2_B11  seq_R02_R01_t4  1
+    x_R02_T2_B11  seq_R02_R01_t5  1
+    x_R02_T2_B11  seq_R02_R01_t6  1
+    x_R02_T2_B11  seq_R02_R01_t7  1
+    x_R02_T2_B11  seq_R02_R01_t8  1
+    x_R02_T2_B11  seq_R02_R01_t9  1
+    x_R02_T2_B11  seq_R02_R01_t10  1
+    x_R02_T2_B11  seq_R02_R01_t11  1
+    x_R02_T2_B11  seq_R02_R01_t12  1
+    x_R02_T2_B11  seq_R02_R01_t13  1
+    x_R02_T2_B11  seq_R02_R01_t14  1
+    x_R02_T2_B11  seq_R02_R01_t15  1
+    x_R02_T2_B11  seq_R02_R01_t16  1
+    x_R02_T2_B11  seq_R02_R01_t17  1
+    x_R02_T2_B11  seq_R02_R01_t18  1
+    x_R02_T2_B11  seq_R02_R01_t19  1
+    x_R02_T2_B11  seq_R02_R01_t20  1
+    x_R02_T2_B11  seq_R02_R01_t21  1
+    x_R02_T2_B11  seq_R02_R01_t22  1
+    x_R02_T2_B11  seq_R02_R01_t23  1
+    x_R02_T2_B11  cap_T2_B3  1
+    x_R02_T2_B11  cap_T2_B4  1
+    x_R02_T2_B11  cap_T2_B5  1
+    x_R02_T2_B11  cap_T2_B6  1
+    x_R02_T2_B11  cap_T2_B7  1
+    x_R02_T2_B11  cap_T2_B8  1
+    x_R02_T2_B11  cap_T2_B9  1
+    x_R02_T2_B11  cap_T2_B10  1
+    x_R02_T1_A12  Obj       9440.8718668376314
+    x_R02_T1_A12  once_R02  1
+    x_R02_T1_A12  slot_T1_A12  1
+    x_R02_T1_A12  seq_R02_R01_t3  1
+    x_R02_T1_A12  seq_R02_R01_t4  1
+    x_R02_T1_A12  seq_R02_R01_t5  1
+    x_R02_T1_A12  seq_R02_R01_t6  1
+    x_R02_T1_A12  seq_R02_R01_t7  1
+    x_R02_T1_A12  seq_R02_R01_t8  1
+    x_R02_T1_A12  seq_R02_R01_t9  1
+    x_R02_T1_A12  seq_R02_R01_t10  1
+    x_R02_T1_A12  seq_R02_R01_t11  1
+    x_R02_T1_A12  seq_R02_R01_t12  1
+    x_R02_T1_A12  seq_R02_R01_t13  1
+    x_R02_T1_A12  seq_R02_R01_t14  1
+    x_R02_T1_A12  seq_R02_R01_t15  1
+    x_R02_T1_A12  seq_R02_R01_t16  1
+    x_R02_T1_A12  seq_R02_R01_t17  1
+    x_R02_T1_A12  seq_R02_R01_t18  1
+    x_R02_T1_A12  seq_R02_R01_t19  1
+    x_R02_T1_A12  seq_R02_R01_t20  1
+    x_R02_T1_A12  seq_R02_R01_t21  1
+    x_R02_T1_A12  seq_R02_R01_t22  1
+    x_R02_T1_A12  seq_R02_R01_t23  1
+    x_R02_T1_A12  seq_R02_R01_t24  1
+    x_R02_T1_A12  cap_T1_A2  1
+    x_R02_T1_A12  cap_T1_A3  1
+    x_R02_T1_A12  cap_T1_A4  1
+    x_R02_T1_A12  cap_T1_A5  1
+    x_R02_T1_A12  cap_T1_A6  1
+    x_R02_T1_A12  cap_T1_A7  1
+    x_R02_T1_A12  cap_T1_A8  1
+    x_R02_T1_A12  cap_T1_A9  1
+    x_R02_T1_A12  cap_T1_A10  1
+    x_R02_T2_A12  Obj       9440.8718668376314
+    x_R02_T2_A12  once_R02  1
+    x_R02_T2_A12  slot_T2_A12  1
+    x_R02_T2_A12  seq_R02_R01_t3  1
+    x_R02_T2_A12  seq_R02_R01_t4  1
+    x_R02_T2_A12  seq_R02_R01_t5  1
+    x_R02_T2_A12  seq_R02_R01_t6  1
+    x_R02_T2_A12  seq_R02_R01_t7  1
+    x_R02_T2_A12  seq_R02_R01_t8  1
+    x_R02_T2_A12  seq_R02_R01_t9  1
+    x_R02_T2_A12  seq_R02_R01_t10  1
+    x_R02_T2_A12  seq_R02_R01_t11  1
+    x_R02_T2_A12  seq_R02_R01_t12  1
+    x_R02_T2_A12  seq_R02_R01_t13  1
+    x_R02_T2_A12  seq_R02_R01_t14  1
+    x_R02_T2_A12  seq_R02_R01_t15  1
+    x_R02_T2_A12  seq_R02_R01_t16  1
+    x_R02_T2_A12  seq_R02_R01_t17  1
+    x_R02_T2_A12  seq_R02_R01_t18  1
+    x_R02_T2_A12  seq_R02_R01_t19  1
+    x_R02_T2_A12  seq_R02_R01_t20  1
+    x_R02_T2_A12  seq_R02_R01_t21  1
+    x_R02_T2_A12  seq_R02_R01_t22  1
+    x_R02_T2_A12  seq_R02_R01_t23  1
+    x_R02_T2_A12  seq_R02_R01_t24  1
+    x_R02_T2_A12  cap_T2_A2  1
+    x_R02_T2_A12  cap_T2_A3  1
+    x_R02_T2_A12  cap_T2_A4  1
+    x_R02_T2_A12  cap_T2_A5  1
+    x_R02_T2_A12  cap_T2_A6  1
+    x_R02_T2_A12  cap_T2_A7  1
+    x_R02_T2_A12  cap_T2_A8  1
+    x_R02_T2_A12  cap_T2_A9  1
+    x_R02_T2_A12  cap_T2_A10  1
+    x_R02_T1_B12  Obj       9840.9248612891988
+    x_R02_T1_B12  once_R02  1
+    x_R02_T1_B12  slot_T1_B12  1
+    x_R02_T1_B12  seq_R02_R01_t3  1
+    x_R02_T1_B12  seq_R02_R01_t4  1
+    x_R02_T1_B12  seq_R02_R01_t5  1
+    x_R02_T1_B12  seq_R02_R01_t6  1
+    x_R02_T1_B12  seq_R02_R01_t7  1
+    x_R02_T1_B12  seq_R02_R01_t8  1
+    x_R02_T1_B12  seq_R02_R01_t9  1
+    x_R02_T1_B12  seq_R02_R01_t10  1
+    x_R02_T1_B12  seq_R02_R01_t11  1
+    x_R02_T1_B12  seq_R02_R01_t12  1
+    x_R02_T1_B12  seq_R02_R01_t13  1
+    x_R02_T1_B12  seq_R02_R01_t14  1
+    x_R02_T1_B12  seq_R02_R01_t15  1
+    x_R02_T1_B12  seq_R02_R01_t16  1
+    x_R02_T1_B12  seq_R02_R01_t17  1
+    x_R02_T1_B12  seq_R02_R01_t18  1
+    x_R02_T1_B12  seq_R02_R01_t19  1
+    x_R02_T1_B12  seq_R02_R01_t20  1
+    x_R02_T1_B12  seq_R02_R01_t21  1
+    x_R02_T1_B12  seq_R02_R01_t22  1
+    x_R02_T1_B12  seq_R02_R01_t23  1
+    x_R02_T1_B12  seq_R02_R01_t24  1
+    x_R02_T1_B12  seq_R02_R01_t25  1
+    x_R02_T1_B12  cap_T1_B2  1
+    x_R02_T1_B12  cap_T1_B3  1
+    x_R02_T1_B12  cap_T1_B4  1
+    x_R02_T1_B12  cap_T1_B5  1
+    x_R02_T1_B12  cap_T1_B6  1
+    x_R02_T1_B12  cap_T1_B7  1
+    x_R02_T1_B12  cap_T1_B8  1
+    x_R02_T1_B12  cap_T1_B9  1
+    x_R02_T1_B12  cap_T1_B10  1
+    x_R02_T2_B12  Obj       9840.9248612891988
+    x_R02_T2_B12  once_R02  1
+    x_R02_T2_B12  slot_T2_B12  1
+    x_R02_T2_B12  seq_R02_R01_t3  1
+    x_R02_T2_B12  seq_R02_R01_t4  1
+    x_R02_T2_B12  seq_R02_R01_t5  1
+    x_R02_T2_B12  seq_R02_R01_t6  1
+    x_R02_T2_B12  seq_R02_R01_t7  1
+    x_R02_T2_B12  seq_R02_R01_t8  1
+    x_R02_T2_B12  seq_R02_R01_t9  1
+    x_R02_T2_B12  seq_R02_R01_t10  1
+    x_R02_T2_B12  seq_R02_R01_t11  1
+    x_R02_T2_B12  seq_R02_R01_t12  1
+    x_R02_T2_B12  seq_R02_R01_t13  1
+    x_R02_T2_B12  seq_R02_R01_t14  1
+    x_R02_T2_B12  seq_R02_R01_t15  1
+    x_R02_T2_B12  seq_R02_R01_t16  1
+    x_R02_T2_B12  seq_R02_R01_t17  1
+    x_R02_T2_B12  seq_R02_R01_t18  1
+    x_R02_T2_B12  seq_R02_R01_t19  1
+    x_R02_T2_B12  seq_R02_R01_t20  1
+    x_R02_T2_B12  seq_R02_R01_t21  1
+    x_R02_T2_B12  seq_R02_R01_t22  1
+    x_R02_T2_B12  seq_R02_R01_t23  1
+    x_R02_T2_B12  seq_R02_R01_t24  1
+    x_R02_T2_B12  seq_R02_R01_t25  1
+    x_R02_T2_B12  cap_T2_B3  1
+    x_R02_T2_B12  cap_T2_B4  1
+    x_R02_T2_B12  cap_T2_B5  1
+    x_R02_T2_B12  cap_T2_B6  1
+    x_R02_T2_B12  cap_T2_B7  1
+    x_R02_T2_B12  cap_T2_B8  1
+    x_R02_T2_B12  cap_T2_B9  1
+    x_R02_T2_B12  cap_T2_B10  1
+    x_R03_T1_B1  Obj       930.55898335470386
     x_R03_T1_B1  once_R03  1
     x_R03_T1_B1  slot_T1_B1  1
-    x_R03_T1_B1  cap_T1_B1  1
-    x_R03_T2_B1  Obj       1046.9589833547038
-    x_R03_T2_B1  once_R03  1
-    x_R03_T2_B1  slot_T2_B1  1
-    x_R03_T1_A2  Obj       1447.0119778062717
+    x_R03_T1_A2  Obj       1330.6119778062716
     x_R03_T1_A2  once_R03  1
     x_R03_T1_A2  slot_T1_A2  1
-    x_R03_T1_A2  seq_R01_R03_t4  -1
-    x_R03_T1_A2  seq_R03_R02_t4  1
-    x_R03_T2_A2  Obj       1447.0119778062717
+    x_R03_T1_A2  seq_R04_R03_t4  -1
+    x_R03_T1_A2  cap_T1_A2  1
+    x_R03_T2_A2  Obj       1330.6119778062716
     x_R03_T2_A2  once_R03  1
     x_R03_T2_A2  slot_T2_A2  1
-    x_R03_T2_A2  seq_R01_R03_t4  -1
-    x_R03_T2_A2  seq_R03_R02_t4  1
-    x_R03_T1_B2  Obj       1847.0649722578396
+    x_R03_T2_A2  seq_R04_R03_t4  -1
+    x_R03_T1_B2  Obj       1730.6649722578395
     x_R03_T1_B2  once_R03  1
     x_R03_T1_B2  slot_T1_B2  1
-    x_R03_T1_B2  seq_R01_R03_t4  -1
-    x_R03_T1_B2  seq_R01_R03_t5  -1
-    x_R03_T1_B2  seq_R03_R02_t4  1
-    x_R03_T1_B2  seq_R03_R02_t5  1
-    x_R03_T1_B2  cap_T1_B1  1
+    x_R03_T1_B2  seq_R03_R12_t5  1
+    x_R03_T1_B2  seq_R04_R03_t4  -1
+    x_R03_T1_B2  seq_R04_R03_t5  -1
     x_R03_T1_B2  cap_T1_B2  1
-    x_R03_T2_B2  Obj       1847.0649722578396
+    x_R03_T2_B2  Obj       1730.6649722578395
     x_R03_T2_B2  once_R03  1
     x_R03_T2_B2  slot_T2_B2  1
-    x_R03_T2_B2  seq_R01_R03_t4  -1
-    x_R03_T2_B2  seq_R01_R03_t5  -1
-    x_R03_T2_B2  seq_R03_R02_t4  1
-    x_R03_T2_B2  seq_R03_R02_t5  1
-    x_R03_T2_B2  cap_T2_B2  1
-    x_R03_T1_A3  Obj       2247.1179667094079
+    x_R03_T2_B2  seq_R03_R12_t5  1
+    x_R03_T2_B2  seq_R04_R03_t4  -1
+    x_R03_T2_B2  seq_R04_R03_t5  -1
+    x_R03_T1_A3  Obj       2130.7179667094078
     x_R03_T1_A3  once_R03  1
     x_R03_T1_A3  slot_T1_A3  1
-    x_R03_T1_A3  seq_R01_R03_t4  -1
-    x_R03_T1_A3  seq_R01_R03_t5  -1
-    x_R03_T1_A3  seq_R01_R03_t6  -1
-    x_R03_T1_A3  seq_R03_R02_t4  1
-    x_R03_T1_A3  seq_R03_R02_t5  1
-    x_R03_T1_A3  seq_R03_R02_t6  1
+    x_R03_T1_A3  seq_R03_R12_t5  1
+    x_R03_T1_A3  seq_R03_R12_t6  1
+    x_R03_T1_A3  seq_R04_R03_t4  -1
+    x_R03_T1_A3  seq_R04_R03_t5  -1
+    x_R03_T1_A3  seq_R04_R03_t6  -1
+    x_R03_T1_A3  cap_T1_A2  1
     x_R03_T1_A3  cap_T1_A3  1
-    x_R03_T2_A3  Obj       2247.1179667094079
+    x_R03_T2_A3  Obj       2130.7179667094078
     x_R03_T2_A3  once_R03  1
     x_R03_T2_A3  slot_T2_A3  1
-    x_R03_T2_A3  seq_R01_R03_t4  -1
-    x_R03_T2_A3  seq_R01_R03_t5  -1
-    x_R03_T2_A3  seq_R01_R03_t6  -1
-    x_R03_T2_A3  seq_R03_R02_t4  1
-    x_R03_T2_A3  seq_R03_R02_t5  1
-    x_R03_T2_A3  seq_R03_R02_t6  1
+    x_R03_T2_A3  seq_R03_R12_t5  1
+    x_R03_T2_A3  seq_R03_R12_t6  1
+    x_R03_T2_A3  seq_R04_R03_t4  -1
+    x_R03_T2_A3  seq_R04_R03_t5  -1
+    x_R03_T2_A3  seq_R04_R03_t6  -1
     x_R03_T2_A3  cap_T2_A3  1
-    x_R03_T1_B3  Obj       2647.1709611609758
+    x_R03_T1_B3  Obj       2530.7709611609757
     x_R03_T1_B3  once_R03  1
     x_R03_T1_B3  slot_T1_B3  1
-    x_R03_T1_B3  seq_R01_R03_t4  -1
-    x_R03_T1_B3  seq_R01_R03_t5  -1
-    x_R03_T1_B3  seq_R01_R03_t6  -1
-    x_R03_T1_B3  seq_R01_R03_t7  -1
-    x_R03_T1_B3  seq_R03_R02_t4  1
-    x_R03_T1_B3  seq_R03_R02_t5  1
-    x_R03_T1_B3  seq_R03_R02_t6  1
-    x_R03_T1_B3  seq_R03_R02_t7  1
-    x_R03_T1_B3  cap_T1_B1  1
+    x_R03_T1_B3  seq_R03_R12_t5  1
+    x_R03_T1_B3  seq_R03_R12_t6  1
+    x_R03_T1_B3  seq_R03_R12_t7  1
+    x_R03_T1_B3  seq_R04_R03_t4  -1
+    x_R03_T1_B3  seq_R04_R03_t5  -1
+    x_R03_T1_B3  seq_R04_R03_t6  -1
+    x_R03_T1_B3  seq_R04_R03_t7  -1
     x_R03_T1_B3  cap_T1_B2  1
     x_R03_T1_B3  cap_T1_B3  1
-    x_R03_T2_B3  Obj       2647.1709611609758
+    x_R03_T2_B3  Obj       2530.7709611609757
     x_R03_T2_B3  once_R03  1
     x_R03_T2_B3  slot_T2_B3  1
-    x_R03_T2_B3  seq_R01_R03_t4  -1
-    x_R03_T2_B3  seq_R01_R03_t5  -1
-    x_R03_T2_B3  seq_R01_R03_t6  -1
-    x_R03_T2_B3  seq_R01_R03_t7  -1
-    x_R03_T2_B3  seq_R03_R02_t4  1
-    x_R03_T2_B3  seq_R03_R02_t5  1
-    x_R03_T2_B3  seq_R03_R02_t6  1
-    x_R03_T2_B3  seq_R03_R02_t7  1
-    x_R03_T2_B3  cap_T2_B2  1
+    x_R03_T2_B3  seq_R03_R12_t5  1
+    x_R03_T2_B3  seq_R03_R12_t6  1
+    x_R03_T2_B3  seq_R03_R12_t7  1
+    x_R03_T2_B3  seq_R04_R03_t4  -1
+    x_R03_T2_B3  seq_R04_R03_t5  -1
+    x_R03_T2_B3  seq_R04_R03_t6  -1
+    x_R03_T2_B3  seq_R04_R03_t7  -1
     x_R03_T2_B3  cap_T2_B3  1
-    x_R03_T1_A4  Obj       3047.2239556125437
+    x_R03_T1_A4  Obj       2930.8239556125436
     x_R03_T1_A4  once_R03  1
     x_R03_T1_A4  slot_T1_A4  1
-    x_R03_T1_A4  seq_R01_R03_t4  -1
-    x_R03_T1_A4  seq_R01_R03_t5  -1
-    x_R03_T1_A4  seq_R01_R03_t6  -1
-    x_R03_T1_A4  seq_R01_R03_t7  -1
-    x_R03_T1_A4  seq_R01_R03_t8  -1
-    x_R03_T1_A4  seq_R03_R02_t4  1
-    x_R03_T1_A4  seq_R03_R02_t5  1
-    x_R03_T1_A4  seq_R03_R02_t6  1
-    x_R03_T1_A4  seq_R03_R02_t7  1
-    x_R03_T1_A4  seq_R03_R02_t8  1
+    x_R03_T1_A4  seq_R03_R12_t5  1
+    x_R03_T1_A4  seq_R03_R12_t6  1
+    x_R03_T1_A4  seq_R03_R12_t7  1
+    x_R03_T1_A4  seq_R03_R12_t8  1
+    x_R03_T1_A4  seq_R04_R03_t4  -1
+    x_R03_T1_A4  seq_R04_R03_t5  -1
+    x_R03_T1_A4  seq_R04_R03_t6  -1
+    x_R03_T1_A4  seq_R04_R03_t7  -1
+    x_R03_T1_A4  seq_R04_R03_t8  -1
+    x_R03_T1_A4  cap_T1_A2  1
     x_R03_T1_A4  cap_T1_A3  1
     x_R03_T1_A4  cap_T1_A4  1
-    x_R03_T2_A4  Obj       3047.2239556125437
+    x_R03_T2_A4  Obj       2930.8239556125436
     x_R03_T2_A4  once_R03  1
     x_R03_T2_A4  slot_T2_A4  1
-    x_R03_T2_A4  seq_R01_R03_t4  -1
-    x_R03_T2_A4  seq_R01_R03_t5  -1
-    x_R03_T2_A4  seq_R01_R03_t6  -1
-    x_R03_T2_A4  seq_R01_R03_t7  -1
-    x_R03_T2_A4  seq_R01_R03_t8  -1
-    x_R03_T2_A4  seq_R03_R02_t4  1
-    x_R03_T2_A4  seq_R03_R02_t5  1
-    x_R03_T2_A4  seq_R03_R02_t6  1
-    x_R03_T2_A4  seq_R03_R02_t7  1
-    x_R03_T2_A4  seq_R03_R02_t8  1
+    x_R03_T2_A4  seq_R03_R12_t5  1
+    x_R03_T2_A4  seq_R03_R12_t6  1
+    x_R03_T2_A4  seq_R03_R12_t7  1
+    x_R03_T2_A4  seq_R03_R12_t8  1
+    x_R03_T2_A4  seq_R04_R03_t4  -1
+    x_R03_T2_A4  seq_R04_R03_t5  -1
+    x_R03_T2_A4  seq_R04_R03_t6  -1
+    x_R03_T2_A4  seq_R04_R03_t7  -1
+    x_R03_T2_A4  seq_R04_R03_t8  -1
     x_R03_T2_A4  cap_T2_A3  1
     x_R03_T2_A4  cap_T2_A4  1
-    x_R03_T1_B4  Obj       3447.2769500641116
+    x_R03_T1_B4  Obj       3330.8769500641115
     x_R03_T1_B4  once_R03  1
     x_R03_T1_B4  slot_T1_B4  1
-    x_R03_T1_B4  seq_R01_R03_t4  -1
-    x_R03_T1_B4  seq_R01_R03_t5  -1
-    x_R03_T1_B4  seq_R01_R03_t6  -1
-    x_R03_T1_B4  seq_R01_R03_t7  -1
-    x_R03_T1_B4  seq_R01_R03_t8  -1
-    x_R03_T1_B4  seq_R01_R03_t9  -1
-    x_R03_T1_B4  seq_R03_R02_t4  1
-    x_R03_T1_B4  seq_R03_R02_t5  1
-    x_R03_T1_B4  seq_R03_R02_t6  1
-    x_R03_T1_B4  seq_R03_R02_t7  1
-    x_R03_T1_B4  seq_R03_R02_t8  1
-    x_R03_T1_B4  seq_R03_R02_t9  1
-    x_R03_T1_B4  cap_T1_B1  1
+    x_R03_T1_B4  seq_R03_R12_t5  1
+    x_R03_T1_B4  seq_R03_R12_t6  1
+    x_R03_T1_B4  seq_R03_R12_t7  1
+    x_R03_T1_B4  seq_R03_R12_t8  1
+    x_R03_T1_B4  seq_R03_R12_t9  1
+    x_R03_T1_B4  seq_R04_R03_t4  -1
+    x_R03_T1_B4  seq_R04_R03_t5  -1
+    x_R03_T1_B4  seq_R04_R03_t6  -1
+    x_R03_T1_B4  seq_R04_R03_t7  -1
+    x_R03_T1_B4  seq_R04_R03_t8  -1
+    x_R03_T1_B4  seq_R04_R03_t9  -1
     x_R03_T1_B4  cap_T1_B2  1
     x_R03_T1_B4  cap_T1_B3  1
     x_R03_T1_B4  cap_T1_B4  1
-    x_R03_T2_B4  Obj       3447.2769500641116
+    x_R03_T2_B4  Obj       3330.8769500641115
     x_R03_T2_B4  once_R03  1
     x_R03_T2_B4  slot_T2_B4  1
-    x_R03_T2_B4  seq_R01_R03_t4  -1
-    x_R03_T2_B4  seq_R01_R03_t5  -1
-    x_R03_T2_B4  seq_R01_R03_t6  -1
-    x_R03_T2_B4  seq_R01_R03_t7  -1
-    x_R03_T2_B4  seq_R01_R03_t8  -1
-    x_R03_T2_B4  seq_R01_R03_t9  -1
-    x_R03_T2_B4  seq_R03_R02_t4  1
-    x_R03_T2_B4  seq_R03_R02_t5  1
-    x_R03_T2_B4  seq_R03_R02_t6  1
-    x_R03_T2_B4  seq_R03_R02_t7  1
-    x_R03_T2_B4  seq_R03_R02_t8  1
-    x_R03_T2_B4  seq_R03_R02_t9  1
-    x_R03_T2_B4  cap_T2_B2  1
+    x_R03_T2_B4  seq_R03_R12_t5  1
+    x_R03_T2_B4  seq_R03_R12_t6  1
+    x_R03_T2_B4  seq_R03_R12_t7  1
+    x_R03_T2_B4  seq_R03_R12_t8  1
+    x_R03_T2_B4  seq_R03_R12_t9  1
+    x_R03_T2_B4  seq_R04_R03_t4  -1
+    x_R03_T2_B4  seq_R04_R03_t5  -1
+    x_R03_T2_B4  seq_R04_R03_t6  -1
+    x_R03_T2_B4  seq_R04_R03_t7  -1
+    x_R03_T2_B4  seq_R04_R03_t8  -1
+    x_R03_T2_B4  seq_R04_R03_t9  -1
     x_R03_T2_B4  cap_T2_B3  1
     x_R03_T2_B4  cap_T2_B4  1
-    x_R03_T1_A5  Obj       3847.3299445156795
+    x_R03_T1_A5  Obj       3730.9299445156794
     x_R03_T1_A5  once_R03  1
     x_R03_T1_A5  slot_T1_A5  1
-    x_R03_T1_A5  seq_R01_R03_t4  -1
-    x_R03_T1_A5  seq_R01_R03_t5  -1
-    x_R03_T1_A5  seq_R01_R03_t6  -1
-    x_R03_T1_A5  seq_R01_R03_t7  -1
-    x_R03_T1_A5  seq_R01_R03_t8  -1
-    x_R03_T1_A5  seq_R01_R03_t9  -1
-    x_R03_T1_A5  seq_R01_R03_t10  -1
-    x_R03_T1_A5  seq_R03_R02_t4  1
-    x_R03_T1_A5  seq_R03_R02_t5  1
-    x_R03_T1_A5  seq_R03_R02_t6  1
-    x_R03_T1_A5  seq_R03_R02_t7  1
-    x_R03_T1_A5  seq_R03_R02_t8  1
-    x_R03_T1_A5  seq_R03_R02_t9  1
-    x_R03_T1_A5  seq_R03_R02_t10  1
+    x_R03_T1_A5  seq_R03_R12_t5  1
+    x_R03_T1_A5  seq_R03_R12_t6  1
+    x_R03_T1_A5  seq_R03_R12_t7  1
+    x_R03_T1_A5  seq_R03_R12_t8  1
+    x_R03_T1_A5  seq_R03_R12_t9  1
+    x_R03_T1_A5  seq_R03_R12_t10  1
+    x_R03_T1_A5  seq_R04_R03_t4  -1
+    x_R03_T1_A5  seq_R04_R03_t5  -1
+    x_R03_T1_A5  seq_R04_R03_t6  -1
+    x_R03_T1_A5  seq_R04_R03_t7  -1
+    x_R03_T1_A5  seq_R04_R03_t8  -1
+    x_R03_T1_A5  seq_R04_R03_t9  -1
+    x_R03_T1_A5  seq_R04_R03_t10  -1
+    x_R03_T1_A5  cap_T1_A2  1
     x_R03_T1_A5  cap_T1_A3  1
     x_R03_T1_A5  cap_T1_A4  1
     x_R03_T1_A5  cap_T1_A5  1
-    x_R03_T2_A5  Obj       3847.3299445156795
+    x_R03_T2_A5  Obj       3730.9299445156794
     x_R03_T2_A5  once_R03  1
     x_R03_T2_A5  slot_T2_A5  1
-    x_R03_T2_A5  seq_R01_R03_t4  -1
-    x_R03_T2_A5  seq_R01_R03_t5  -1
-    x_R03_T2_A5  seq_R01_R03_t6  -1
-    x_R03_T2_A5  seq_R01_R03_t7  -1
-    x_R03_T2_A5  seq_R01_R03_t8  -1
-    x_R03_T2_A5  seq_R01_R03_t9  -1
-    x_R03_T2_A5  seq_R01_R03_t10  -1
-    x_R03_T2_A5  seq_R03_R02_t4  1
-    x_R03_T2_A5  seq_R03_R02_t5  1
-    x_R03_T2_A5  seq_R03_R02_t6  1
-    x_R03_T2_A5  seq_R03_R02_t7  1
-    x_R03_T2_A5  seq_R03_R02_t8  1
-    x_R03_T2_A5  seq_R03_R02_t9  1
-    x_R03_T2_A5  seq_R03_R02_t10  1
+    x_R03_T2_A5  seq_R03_R12_t5  1
+    x_R03_T2_A5  seq_R03_R12_t6  1
+    x_R03_T2_A5  seq_R03_R12_t7  1
+    x_R03_T2_A5  seq_R03_R12_t8  1
+    x_R03_T2_A5  seq_R03_R12_t9  1
+    x_R03_T2_A5  seq_R03_R12_t10  1
+    x_R03_T2_A5  seq_R04_R03_t4  -1
+    x_R03_T2_A5  seq_R04_R03_t5  -1
+    x_R03_T2_A5  seq_R04_R03_t6  -1
+    x_R03_T2_A5  seq_R04_R03_t7  -1
+    x_R03_T2_A5  seq_R04_R03_t8  -1
+    x_R03_T2_A5  seq_R04_R03_t9  -1
+    x_R03_T2_A5  seq_R04_R03_t10  -1
     x_R03_T2_A5  cap_T2_A3  1
     x_R03_T2_A5  cap_T2_A4  1
     x_R03_T2_A5  cap_T2_A5  1
-    x_R03_T1_B5  Obj       4247.3829389672474
+    x_R03_T1_B5  Obj       4130.9829389672468
     x_R03_T1_B5  once_R03  1
     x_R03_T1_B5  slot_T1_B5  1
-    x_R03_T1_B5  seq_R01_R03_t4  -1
-    x_R03_T1_B5  seq_R01_R03_t5  -1
-    x_R03_T1_B5  seq_R01_R03_t6  -1
-    x_R03_T1_B5  seq_R01_R03_t7  -1
-    x_R03_T1_B5  seq_R01_R03_t8  -1
-    x_R03_T1_B5  seq_R01_R03_t9  -1
-    x_R03_T1_B5  seq_R01_R03_t10  -1
-    x_R03_T1_B5  seq_R01_R03_t11  -1
-    x_R03_T1_B5  seq_R03_R02_t4  1
-    x_R03_T1_B5  seq_R03_R02_t5  1
-    x_R03_T1_B5  seq_R03_R02_t6  1
-    x_R03_T1_B5  seq_R03_R02_t7  1
-    x_R03_T1_B5  seq_R03_R02_t8  1
-    x_R03_T1_B5  seq_R03_R02_t9  1
-    x_R03_T1_B5  seq_R03_R02_t10  1
-    x_R03_T1_B5  seq_R03_R02_t11  1
-    x_R03_T1_B5  cap_T1_B1  1
+    x_R03_T1_B5  seq_R03_R12_t5  1
+    x_R03_T1_B5  seq_R03_R12_t6  1
+    x_R03_T1_B5  seq_R03_R12_t7  1
+    x_R03_T1_B5  seq_R03_R12_t8  1
+    x_R03_T1_B5  seq_R03_R12_t9  1
+    x_R03_T1_B5  seq_R03_R12_t10  1
+    x_R03_T1_B5  seq_R03_R12_t11  1
+    x_R03_T1_B5  seq_R04_R03_t4  -1
+    x_R03_T1_B5  seq_R04_R03_t5  -1
+    x_R03_T1_B5  seq_R04_R03_t6  -1
+    x_R03_T1_B5  seq_R04_R03_t7  -1
+    x_R03_T1_B5  seq_R04_R03_t8  -1
+    x_R03_T1_B5  seq_R04_R03_t9  -1
+    x_R03_T1_B5  seq_R04_R03_t10  -1
+    x_R03_T1_B5  seq_R04_R03_t11  -1
     x_R03_T1_B5  cap_T1_B2  1
     x_R03_T1_B5  cap_T1_B3  1
     x_R03_T1_B5  cap_T1_B4  1
     x_R03_T1_B5  cap_T1_B5  1
-    x_R03_T2_B5  Obj       4247.3829389672474
+    x_R03_T2_B5  Obj       4130.9829389672468
     x_R03_T2_B5  once_R03  1
     x_R03_T2_B5  slot_T2_B5  1
-    x_R03_T2_B5  seq_R01_R03_t4  -1
-    x_R03_T2_B5  seq_R01_R03_t5  -1
-    x_R03_T2_B5  seq_R01_R03_t6  -1
-    x_R03_T2_B5  seq_R01_R03_t7  -1
-    x_R03_T2_B5  seq_R01_R03_t8  -1
-    x_R03_T2_B5  seq_R01_R03_t9  -1
-    x_R03_T2_B5  seq_R01_R03_t10  -1
-    x_R03_T2_B5  seq_R01_R03_t11  -1
-    x_R03_T2_B5  seq_R03_R02_t4  1
-    x_R03_T2_B5  seq_R03_R02_t5  1
-    x_R03_T2_B5  seq_R03_R02_t6  1
-    x_R03_T2_B5  seq_R03_R02_t7  1
-    x_R03_T2_B5  seq_R03_R02_t8  1
-    x_R03_T2_B5  seq_R03_R02_t9  1
-    x_R03_T2_B5  seq_R03_R02_t10  1
-    x_R03_T2_B5  seq_R03_R02_t11  1
-    x_R03_T2_B5  cap_T2_B2  1
+    x_R03_T2_B5  seq_R03_R12_t5  1
+    x_R03_T2_B5  seq_R03_R12_t6  1
+    x_R03_T2_B5  seq_R03_R12_t7  1
+    x_R03_T2_B5  seq_R03_R12_t8  1
+    x_R03_T2_B5  seq_R03_R12_t9  1
+    x_R03_T2_B5  seq_R03_R12_t10  1
+    x_R03_T2_B5  seq_R03_R12_t11  1
+    x_R03_T2_B5  seq_R04_R03_t4  -1
+    x_R03_T2_B5  seq_R04_R03_t5  -1
+    x_R03_T2_B5  seq_R04_R03_t6  -1
+    x_R03_T2_B5  seq_R04_R03_t7  -1
+    x_R03_T2_B5  seq_R04_R03_t8  -1
+    x_R03_T2_B5  seq_R04_R03_t9  -1
+    x_R03_T2_B5  seq_R04_R03_t10  -1
+    x_R03_T2_B5  seq_R04_R03_t11  -1
     x_R03_T2_B5  cap_T2_B3  1
     x_R03_T2_B5  cap_T2_B4  1
     x_R03_T2_B5  cap_T2_B5  1
-    x_R03_T1_A6  Obj       4647.4359334188157
+    x_R03_T1_A6  Obj       4531.0359334188151
     x_R03_T1_A6  once_R03  1
     x_R03_T1_A6  slot_T1_A6  1
-    x_R03_T1_A6  seq_R01_R03_t4  -1
-    x_R03_T1_A6  seq_R01_R03_t5  -1
-    x_R03_T1_A6  seq_R01_R03_t6  -1
-    x_R03_T1_A6  seq_R01_R03_t7  -1
-    x_R03_T1_A6  seq_R01_R03_t8  -1
-    x_R03_T1_A6  seq_R01_R03_t9  -1
-    x_R03_T1_A6  seq_R01_R03_t10  -1
-    x_R03_T1_A6  seq_R01_R03_t11  -1
-    x_R03_T1_A6  seq_R01_R03_t12  -1
-    x_R03_T1_A6  seq_R03_R02_t4  1
-    x_R03_T1_A6  seq_R03_R02_t5  1
-    x_R03_T1_A6  seq_R03_R02_t6  1
-    x_R03_T1_A6  seq_R03_R02_t7  1
-    x_R03_T1_A6  seq_R03_R02_t8  1
-    x_R03_T1_A6  seq_R03_R02_t9  1
-    x_R03_T1_A6  seq_R03_R02_t10  1
-    x_R03_T1_A6  seq_R03_R02_t11  1
-    x_R03_T1_A6  seq_R03_R02_t12  1
+    x_R03_T1_A6  seq_R03_R12_t5  1
+    x_R03_T1_A6  seq_R03_R12_t6  1
+    x_R03_T1_A6  seq_R03_R12_t7  1
+    x_R03_T1_A6  seq_R03_R12_t8  1
+    x_R03_T1_A6  seq_R03_R12_t9  1
+    x_R03_T1_A6  seq_R03_R12_t10  1
+    x_R03_T1_A6  seq_R03_R12_t11  1
+    x_R03_T1_A6  seq_R03_R12_t12  1
+    x_R03_T1_A6  seq_R04_R03_t4  -1
+    x_R03_T1_A6  seq_R04_R03_t5  -1
+    x_R03_T1_A6  seq_R04_R03_t6  -1
+    x_R03_T1_A6  seq_R04_R03_t7  -1
+    x_R03_T1_A6  seq_R04_R03_t8  -1
+    x_R03_T1_A6  seq_R04_R03_t9  -1
+    x_R03_T1_A6  seq_R04_R03_t10  -1
+    x_R03_T1_A6  seq_R04_R03_t11  -1
+    x_R03_T1_A6  seq_R04_R03_t12  -1
+    x_R03_T1_A6  cap_T1_A2  1
     x_R03_T1_A6  cap_T1_A3  1
     x_R03_T1_A6  cap_T1_A4  1
     x_R03_T1_A6  cap_T1_A5  1
     x_R03_T1_A6  cap_T1_A6  1
-    x_R03_T2_A6  Obj       4647.4359334188157
+    x_R03_T2_A6  Obj       4531.0359334188151
     x_R03_T2_A6  once_R03  1
     x_R03_T2_A6  slot_T2_A6  1
-    x_R03_T2_A6  seq_R01_R03_t4  -1
-    x_R03_T2_A6  seq_R01_R03_t5  -1
-    x_R03_T2_A6  seq_R01_R03_t6  -1
-    x_R03_T2_A6  seq_R01_R03_t7  -1
-    x_R03_T2_A6  seq_R01_R03_t8  -1
-    x_R03_T2_A6  seq_R01_R03_t9  -1
-    x_R03_T2_A6  seq_R01_R03_t10  -1
-    x_R03_T2_A6  seq_R01_R03_t11  -1
-    x_R03_T2_A6  seq_R01_R03_t12  -1
-    x_R03_T2_A6  seq_R03_R02_t4  1
-    x_R03_T2_A6  seq_R03_R02_t5  1
-    x_R03_T2_A6  seq_R03_R02_t6  1
-    x_R03_T2_A6  seq_R03_R02_t7  1
-    x_R03_T2_A6  seq_R03_R02_t8  1
-    x_R03_T2_A6  seq_R03_R02_t9  1
-    x_R03_T2_A6  seq_R03_R02_t10  1
-    x_R03_T2_A6  seq_R03_R02_t11  1
-    x_R03_T2_A6  seq_R03_R02_t12  1
+    x_R03_T2_A6  seq_R03_R12_t5  1
+    x_R03_T2_A6  seq_R03_R12_t6  1
+    x_R03_T2_A6  seq_R03_R12_t7  1
+    x_R03_T2_A6  seq_R03_R12_t8  1
+    x_R03_T2_A6  seq_R03_R12_t9  1
+    x_R03_T2_A6  seq_R03_R12_t10  1
+    x_R03_T2_A6  seq_R03_R12_t11  1
+    x_R03_T2_A6  seq_R03_R12_t12  1
+    x_R03_T2_A6  seq_R04_R03_t4  -1
+    x_R03_T2_A6  seq_R04_R03_t5  -1
+    x_R03_T2_A6  seq_R04_R03_t6  -1
+    x_R03_T2_A6  seq_R04_R03_t7  -1
+    x_R03_T2_A6  seq_R04_R03_t8  -1
+    x_R03_T2_A6  seq_R04_R03_t9  -1
+    x_R03_T2_A6  seq_R04_R03_t10  -1
+    x_R03_T2_A6  seq_R04_R03_t11  -1
+    x_R03_T2_A6  seq_R04_R03_t12  -1
     x_R03_T2_A6  cap_T2_A3  1
     x_R03_T2_A6  cap_T2_A4  1
     x_R03_T2_A6  cap_T2_A5  1
     x_R03_T2_A6  cap_T2_A6  1
-    x_R03_T1_B6  Obj       5047.488927870384
+    x_R03_T1_B6  Obj       4931.0889278703835
     x_R03_T1_B6  once_R03  1
     x_R03_T1_B6  slot_T1_B6  1
-    x_R03_T1_B6  seq_R01_R03_t4  -1
-    x_R03_T1_B6  seq_R01_R03_t5  -1
-    x_R03_T1_B6  seq_R01_R03_t6  -1
-    x_R03_T1_B6  seq_R01_R03_t7  -1
-    x_R03_T1_B6  seq_R01_R03_t8  -1
-    x_R03_T1_B6  seq_R01_R03_t9  -1
-    x_R03_T1_B6  seq_R01_R03_t10  -1
-    x_R03_T1_B6  seq_R01_R03_t11  -1
-    x_R03_T1_B6  seq_R01_R03_t12  -1
-    x_R03_T1_B6  seq_R01_R03_t13  -1
-    x_R03_T1_B6  seq_R03_R02_t4  1
-    x_R03_T1_B6  seq_R03_R02_t5  1
-    x_R03_T1_B6  seq_R03_R02_t6  1
-    x_R03_T1_B6  seq_R03_R02_t7  1
-    x_R03_T1_B6  seq_R03_R02_t8  1
-    x_R03_T1_B6  seq_R03_R02_t9  1
-    x_R03_T1_B6  seq_R03_R02_t10  1
-    x_R03_T1_B6  seq_R03_R02_t11  1
-    x_R03_T1_B6  seq_R03_R02_t12  1
-    x_R03_T1_B6  seq_R03_R02_t13  1
-    x_R03_T1_B6  cap_T1_B1  1
+    x_R03_T1_B6  seq_R03_R12_t5  1
+    x_R03_T1_B6  seq_R03_R12_t6  1
+    x_R03_T1_B6  seq_R03_R12_t7  1
+    x_R03_T1_B6  seq_R03_R12_t8  1
+    x_R03_T1_B6  seq_R03_R12_t9  1
+    x_R03_T1_B6  seq_R03_R12_t10  1
+    x_R03_T1_B6  seq_R03_R12_t11  1
+    x_R03_T1_B6  seq_R03_R12_t12  1
+    x_R03_T1_B6  seq_R03_R12_t13  1
+    x_R03_T1_B6  seq_R04_R03_t4  -1
+    x_R03_T1_B6  seq_R04_R03_t5  -1
+    x_R03_T1_B6  seq_R04_R03_t6  -1
+    x_R03_T1_B6  seq_R04_R03_t7  -1
+    x_R03_T1_B6  seq_R04_R03_t8  -1
+    x_R03_T1_B6  seq_R04_R03_t9  -1
+    x_R03_T1_B6  seq_R04_R03_t10  -1
+    x_R03_T1_B6  seq_R04_R03_t11  -1
+    x_R03_T1_B6  seq_R04_R03_t12  -1
+    x_R03_T1_B6  seq_R04_R03_t13  -1
     x_R03_T1_B6  cap_T1_B2  1
     x_R03_T1_B6  cap_T1_B3  1
     x_R03_T1_B6  cap_T1_B4  1
     x_R03_T1_B6  cap_T1_B5  1
     x_R03_T1_B6  cap_T1_B6  1
-    x_R03_T2_B6  Obj       5047.488927870384
+    x_R03_T2_B6  Obj       4931.0889278703835
     x_R03_T2_B6  once_R03  1
     x_R03_T2_B6  slot_T2_B6  1
-    x_R03_T2_B6  seq_R01_R03_t4  -1
-    x_R03_T2_B6  seq_R01_R03_t5  -1
-    x_R03_T2_B6  seq_R01_R03_t6  -1
-    x_R03_T2_B6  seq_R01_R03_t7  -1
-    x_R03_T2_B6  seq_R01_R03_t8  -1
-    x_R03_T2_B6  seq_R01_R03_t9  -1
-    x_R03_T2_B6  seq_R01_R03_t10  -1
-    x_R03_T2_B6  seq_R01_R03_t11  -1
-    x_R03_T2_B6  seq_R01_R03_t12  -1
-    x_R03_T2_B6  seq_R01_R03_t13  -1
-    x_R03_T2_B6  seq_R03_R02_t4  1
-    x_R03_T2_B6  seq_R03_R02_t5  1
-    x_R03_T2_B6  seq_R03_R02_t6  1
-    x_R03_T2_B6  seq_R03_R02_t7  1
-    x_R03_T2_B6  seq_R03_R02_t8  1
-    x_R03_T2_B6  seq_R03_R02_t9  1
-    x_R03_T2_B6  seq_R03_R02_t10  1
-    x_R03_T2_B6  seq_R03_R02_t11  1
-    x_R03_T2_B6  seq_R03_R02_t12  1
-    x_R03_T2_B6  seq_R03_R02_t13  1
-    x_R03_T2_B6  cap_T2_B2  1
+    x_R03_T2_B6  seq_R03_R12_t5  1
+    x_R03_T2_B6  seq_R03_R12_t6  1
+    x_R03_T2_B6  seq_R03_R12_t7  1
+    x_R03_T2_B6  seq_R03_R12_t8  1
+    x_R03_T2_B6  seq_R03_R12_t9  1
+    x_R03_T2_B6  seq_R03_R12_t10  1
+    x_R03_T2_B6  seq_R03_R12_t11  1
+    x_R03_T2_B6  seq_R03_R12_t12  1
+    x_R03_T2_B6  seq_R03_R12_t13  1
+    x_R03_T2_B6  seq_R04_R03_t4  -1
+    x_R03_T2_B6  seq_R04_R03_t5  -1
+    x_R03_T2_B6  seq_R04_R03_t6  -1
+    x_R03_T2_B6  seq_R04_R03_t7  -1
+    x_R03_T2_B6  seq_R04_R03_t8  -1
+    x_R03_T2_B6  seq_R04_R03_t9  -1
+    x_R03_T2_B6  seq_R04_R03_t10  -1
+    x_R03_T2_B6  seq_R04_R03_t11  -1
+    x_R03_T2_B6  seq_R04_R03_t12  -1
+    x_R03_T2_B6  seq_R04_R03_t13  -1
     x_R03_T2_B6  cap_T2_B3  1
     x_R03_T2_B6  cap_T2_B4  1
     x_R03_T2_B6  cap_T2_B5  1
     x_R03_T2_B6  cap_T2_B6  1
-    x_R03_T1_A7  Obj       5447.5419223219515
+    x_R03_T1_A7  Obj       5331.1419223219509
     x_R03_T1_A7  once_R03  1
     x_R03_T1_A7  slot_T1_A7  1
-    x_R03_T1_A7  seq_R01_R03_t4  -1
-    x_R03_T1_A7  seq_R01_R03_t5  -1
-    x_R03_T1_A7  seq_R01_R03_t6  -1
-    x_R03_T1_A7  seq_R01_R03_t7  -1
-    x_R03_T1_A7  seq_R01_R03_t8  -1
-    x_R03_T1_A7  seq_R01_R03_t9  -1
-    x_R03_T1_A7  seq_R01_R03_t10  -1
-    x_R03_T1_A7  seq_R01_R03_t11  -1
-    x_R03_T1_A7  seq_R01_R03_t12  -1
-    x_R03_T1_A7  seq_R01_R03_t13  -1
-    x_R03_T1_A7  seq_R01_R03_t14  -1
-    x_R03_T1_A7  seq_R03_R02_t4  1
-    x_R03_T1_A7  seq_R03_R02_t5  1
-    x_R03_T1_A7  seq_R03_R02_t6  1
-    x_R03_T1_A7  seq_R03_R02_t7  1
-    x_R03_T1_A7  seq_R03_R02_t8  1
-    x_R03_T1_A7  seq_R03_R02_t9  1
-    x_R03_T1_A7  seq_R03_R02_t10  1
-    x_R03_T1_A7  seq_R03_R02_t11  1
-    x_R03_T1_A7  seq_R03_R02_t12  1
-    x_R03_T1_A7  seq_R03_R02_t13  1
-    x_R03_T1_A7  seq_R03_R02_t14  1
+    x_R03_T1_A7  seq_R03_R12_t5  1
+    x_R03_T1_A7  seq_R03_R12_t6  1
+    x_R03_T1_A7  seq_R03_R12_t7  1
+    x_R03_T1_A7  seq_R03_R12_t8  1
+    x_R03_T1_A7  seq_R03_R12_t9  1
+    x_R03_T1_A7  seq_R03_R12_t10  1
+    x_R03_T1_A7  seq_R03_R12_t11  1
+    x_R03_T1_A7  seq_R03_R12_t12  1
+    x_R03_T1_A7  seq_R03_R12_t13  1
+    x_R03_T1_A7  seq_R03_R12_t14  1
+    x_R03_T1_A7  seq_R04_R03_t4  -1
+    x_R03_T1_A7  seq_R04_R03_t5  -1
+    x_R03_T1_A7  seq_R04_R03_t6  -1
+    x_R03_T1_A7  seq_R04_R03_t7  -1
+    x_R03_T1_A7  seq_R04_R03_t8  -1
+    x_R03_T1_A7  seq_R04_R03_t9  -1
+    x_R03_T1_A7  seq_R04_R03_t10  -1
+    x_R03_T1_A7  seq_R04_R03_t11  -1
+    x_R03_T1_A7  seq_R04_R03_t12  -1
+    x_R03_T1_A7  seq_R04_R03_t13  -1
+    x_R03_T1_A7  seq_R04_R03_t14  -1
+    x_R03_T1_A7  cap_T1_A2  1
     x_R03_T1_A7  cap_T1_A3  1
     x_R03_T1_A7  cap_T1_A4  1
     x_R03_T1_A7  cap_T1_A5  1
     x_R03_T1_A7  cap_T1_A6  1
     x_R03_T1_A7  cap_T1_A7  1
-    x_R03_T2_A7  Obj       5447.5419223219515
+    x_R03_T2_A7  Obj       5331.1419223219509
     x_R03_T2_A7  once_R03  1
     x_R03_T2_A7  slot_T2_A7  1
-    x_R03_T2_A7  seq_R01_R03_t4  -1
-    x_R03_T2_A7  seq_R01_R03_t5  -1
-    x_R03_T2_A7  seq_R01_R03_t6  -1
-    x_R03_T2_A7  seq_R01_R03_t7  -1
-    x_R03_T2_A7  seq_R01_R03_t8  -1
-    x_R03_T2_A7  seq_R01_R03_t9  -1
-    x_R03_T2_A7  seq_R01_R03_t10  -1
-    x_R03_T2_A7  seq_R01_R03_t11  -1
-    x_R03_T2_A7  seq_R01_R03_t12  -1
-    x_R03_T2_A7  seq_R01_R03_t13  -1
-    x_R03_T2_A7  seq_R01_R03_t14  -1
-    x_R03_T2_A7  seq_R03_R02_t4  1
-    x_R03_T2_A7  seq_R03_R02_t5  1
-    x_R03_T2_A7  seq_R03_R02_t6  1
-    x_R03_T2_A7  seq_R03_R02_t7  1
-    x_R03_T2_A7  seq_R03_R02_t8  1
-    x_R03_T2_A7  seq_R03_R02_t9  1
-    x_R03_T2_A7  seq_R03_R02_t10  1
-    x_R03_T2_A7  seq_R03_R02_t11  1
-    x_R03_T2_A7  seq_R03_R02_t12  1
-    x_R03_T2_A7  seq_R03_R02_t13  1
-    x_R03_T2_A7  seq_R03_R02_t14  1
+    x_R03_T2_A7  seq_R03_R12_t5  1
+    x_R03_T2_A7  seq_R03_R12_t6  1
+    x_R03_T2_A7  seq_R03_R12_t7  1
+    x_R03_T2_A7  seq_R03_R12_t8  1
+    x_R03_T2_A7  seq_R03_R12_t9  1
+    x_R03_T2_A7  seq_R03_R12_t10  1
+    x_R03_T2_A7  seq_R03_R12_t11  1
+    x_R03_T2_A7  seq_R03_R12_t12  1
+    x_R03_T2_A7  seq_R03_R12_t13  1
+    x_R03_T2_A7  seq_R03_R12_t14  1
+    x_R03_T2_A7  seq_R04_R03_t4  -1
+    x_R03_T2_A7  seq_R04_R03_t5  -1
+    x_R03_T2_A7  seq_R04_R03_t6  -1
+    x_R03_T2_A7  seq_R04_R03_t7  -1
+    x_R03_T2_A7  seq_R04_R03_t8  -1
+    x_R03_T2_A7  seq_R04_R03_t9  -1
+    x_R03_T2_A7  seq_R04_R03_t10  -1
+    x_R03_T2_A7  seq_R04_R03_t11  -1
+    x_R03_T2_A7  seq_R04_R03_t12  -1
+    x_R03_T2_A7  seq_R04_R03_t13  -1
+    x_R03_T2_A7  seq_R04_R03_t14  -1
     x_R03_T2_A7  cap_T2_A3  1
     x_R03_T2_A7  cap_T2_A4  1
     x_R03_T2_A7  cap_T2_A5  1
     x_R03_T2_A7  cap_T2_A6  1
     x_R03_T2_A7  cap_T2_A7  1
-    x_R03_T1_B7  Obj       5847.5949167735198
+    x_R03_T1_B7  Obj       5731.1949167735193
     x_R03_T1_B7  once_R03  1
     x_R03_T1_B7  slot_T1_B7  1
-    x_R03_T1_B7  seq_R01_R03_t4  -1
-    x_R03_T1_B7  seq_R01_R03_t5  -1
-    x_R03_T1_B7  seq_R01_R03_t6  -1
-    x_R03_T1_B7  seq_R01_R03_t7  -1
-    x_R03_T1_B7  seq_R01_R03_t8  -1
-    x_R03_T1_B7  seq_R01_R03_t9  -1
-    x_R03_T1_B7  seq_R01_R03_t10  -1
-    x_R03_T1_B7  seq_R01_R03_t11  -1
-    x_R03_T1_B7  seq_R01_R03_t12  -1
-    x_R03_T1_B7  seq_R01_R03_t13  -1
-    x_R03_T1_B7  seq_R01_R03_t14  -1
-    x_R03_T1_B7  seq_R01_R03_t15  -1
-    x_R03_T1_B7  seq_R03_R02_t4  1
-    x_R03_T1_B7  seq_R03_R02_t5  1
-    x_R03_T1_B7  seq_R03_R02_t6  1
-    x_R03_T1_B7  seq_R03_R02_t7  1
-    x_R03_T1_B7  seq_R03_R02_t8  1
-    x_R03_T1_B7  seq_R03_R02_t9  1
-    x_R03_T1_B7  seq_R03_R02_t10  1
-    x_R03_T1_B7  seq_R03_R02_t11  1
-    x_R03_T1_B7  seq_R03_R02_t12  1
-    x_R03_T1_B7  seq_R03_R02_t13  1
-    x_R03_T1_B7  seq_R03_R02_t14  1
-    x_R03_T1_B7  seq_R03_R02_t15  1
-    x_R03_T1_B7  cap_T1_B1  1
+    x_R03_T1_B7  seq_R03_R12_t5  1
+    x_R03_T1_B7  seq_R03_R12_t6  1
+    x_R03_T1_B7  seq_R03_R12_t7  1
+    x_R03_T1_B7  seq_R03_R12_t8  1
+    x_R03_T1_B7  seq_R03_R12_t9  1
+    x_R03_T1_B7  seq_R03_R12_t10  1
+    x_R03_T1_B7  seq_R03_R12_t11  1
+    x_R03_T1_B7  seq_R03_R12_t12  1
+    x_R03_T1_B7  seq_R03_R12_t13  1
+    x_R03_T1_B7  seq_R03_R12_t14  1
+    x_R03_T1_B7  seq_R03_R12_t15  1
+    x_R03_T1_B7  seq_R04_R03_t4  -1
+    x_R03_T1_B7  seq_R04_R03_t5  -1
+    x_R03_T1_B7  seq_R04_R03_t6  -1
+    x_R03_T1_B7  seq_R04_R03_t7  -1
+    x_R03_T1_B7  seq_R04_R03_t8  -1
+    x_R03_T1_B7  seq_R04_R03_t9  -1
+    x_R03_T1_B7  seq_R04_R03_t10  -1
+    x_R03_T1_B7  seq_R04_R03_t11  -1
+    x_R03_T1_B7  seq_R04_R03_t12  -1
+    x_R03_T1_B7  seq_R04_R03_t13  -1
+    x_R03_T1_B7  seq_R04_R03_t14  -1
+    x_R03_T1_B7  seq_R04_R03_t15  -1
     x_R03_T1_B7  cap_T1_B2  1
     x_R03_T1_B7  cap_T1_B3  1
     x_R03_T1_B7  cap_T1_B4  1
     x_R03_T1_B7  cap_T1_B5  1
     x_R03_T1_B7  cap_T1_B6  1
     x_R03_T1_B7  cap_T1_B7  1
-    x_R03_T2_B7  Obj       5847.5949167735198
+    x_R03_T2_B7  Obj       5731.1949167735193
     x_R03_T2_B7  once_R03  1
     x_R03_T2_B7  slot_T2_B7  1
-    x_R03_T2_B7  seq_R01_R03_t4  -1
-    x_R03_T2_B7  seq_R01_R03_t5  -1
-    x_R03_T2_B7  seq_R01_R03_t6  -1
-    x_R03_T2_B7  seq_R01_R03_t7  -1
-    x_R03_T2_B7  seq_R01_R03_t8  -1
-    x_R03_T2_B7  seq_R01_R03_t9  -1
-    x_R03_T2_B7  seq_R01_R03_t10  -1
-    x_R03_T2_B7  seq_R01_R03_t11  -1
-    x_R03_T2_B7  seq_R01_R03_t12  -1
-    x_R03_T2_B7  seq_R01_R03_t13  -1
-    x_R03_T2_B7  seq_R01_R03_t14  -1
-    x_R03_T2_B7  seq_R01_R03_t15  -1
-    x_R03_T2_B7  seq_R03_R02_t4  1
-    x_R03_T2_B7  seq_R03_R02_t5  1
-    x_R03_T2_B7  seq_R03_R02_t6  1
-    x_R03_T2_B7  seq_R03_R02_t7  1
-    x_R03_T2_B7  seq_R03_R02_t8  1
-    x_R03_T2_B7  seq_R03_R02_t9  1
-    x_R03_T2_B7  seq_R03_R02_t10  1
-    x_R03_T2_B7  seq_R03_R02_t11  1
-    x_R03_T2_B7  seq_R03_R02_t12  1
-    x_R03_T2_B7  seq_R03_R02_t13  1
-    x_R03_T2_B7  seq_R03_R02_t14  1
-    x_R03_T2_B7  seq_R03_R02_t15  1
-    x_R03_T2_B7  cap_T2_B2  1
+    x_R03_T2_B7  seq_R03_R12_t5  1
+    x_R03_T2_B7  seq_R03_R12_t6  1
+    x_R03_T2_B7  seq_R03_R12_t7  1
+    x_R03_T2_B7  seq_R03_R12_t8  1
+    x_R03_T2_B7  seq_R03_R12_t9  1
+    x_R03_T2_B7  seq_R03_R12_t10  1
+    x_R03_T2_B7  seq_R03_R12_t11  1
+    x_R03_T2_B7  seq_R03_R12_t12  1
+    x_R03_T2_B7  seq_R03_R12_t13  1
+    x_R03_T2_B7  seq_R03_R12_t14  1
+    x_R03_T2_B7  seq_R03_R12_t15  1
+    x_R03_T2_B7  seq_R04_R03_t4  -1
+    x_R03_T2_B7  seq_R04_R03_t5  -1
+    x_R03_T2_B7  seq_R04_R03_t6  -1
+    x_R03_T2_B7  seq_R04_R03_t7  -1
+    x_R03_T2_B7  seq_R04_R03_t8  -1
+    x_R03_T2_B7  seq_R04_R03_t9  -1
+    x_R03_T2_B7  seq_R04_R03_t10  -1
+    x_R03_T2_B7  seq_R04_R03_t11  -1
+    x_R03_T2_B7  seq_R04_R03_t12  -1
+    x_R03_T2_B7  seq_R04_R03_t13  -1
+    x_R03_T2_B7  seq_R04_R03_t14  -1
+    x_R03_T2_B7  seq_R04_R03_t15  -1
     x_R03_T2_B7  cap_T2_B3  1
     x_R03_T2_B7  cap_T2_B4  1
     x_R03_T2_B7  cap_T2_B5  1
     x_R03_T2_B7  cap_T2_B6  1
     x_R03_T2_B7  cap_T2_B7  1
-    x_R03_T1_A8  Obj       6247.6479112250872
+    x_R03_T1_A8  Obj       6131.2479112250867
     x_R03_T1_A8  once_R03  1
     x_R03_T1_A8  slot_T1_A8  1
-    x_R03_T1_A8  seq_R01_R03_t4  -1
-    x_R03_T1_A8  seq_R01_R03_t5  -1
-    x_R03_T1_A8  seq_R01_R03_t6  -1
-    x_R03_T1_A8  seq_R01_R03_t7  -1
-    x_R03_T1_A8  seq_R01_R03_t8  -1
-    x_R03_T1_A8  seq_R01_R03_t9  -1
-    x_R03_T1_A8  seq_R01_R03_t10  -1
-    x_R03_T1_A8  seq_R01_R03_t11  -1
-    x_R03_T1_A8  seq_R01_R03_t12  -1
-    x_R03_T1_A8  seq_R01_R03_t13  -1
-    x_R03_T1_A8  seq_R01_R03_t14  -1
-    x_R03_T1_A8  seq_R01_R03_t15  -1
-    x_R03_T1_A8  seq_R01_R03_t16  -1
-    x_R03_T1_A8  seq_R03_R02_t4  1
-    x_R03_T1_A8  seq_R03_R02_t5  1
-    x_R03_T1_A8  seq_R03_R02_t6  1
-    x_R03_T1_A8  seq_R03_R02_t7  1
-    x_R03_T1_A8  seq_R03_R02_t8  1
-    x_R03_T1_A8  seq_R03_R02_t9  1
-    x_R03_T1_A8  seq_R03_R02_t10  1
-    x_R03_T1_A8  seq_R03_R02_t11  1
-    x_R03_T1_A8  seq_R03_R02_t12  1
-    x_R03_T1_A8  seq_R03_R02_t13  1
-    x_R03_T1_A8  seq_R03_R02_t14  1
-    x_R03_T1_A8  seq_R03_R02_t15  1
-    x_R03_T1_A8  seq_R03_R02_t16  1
+    x_R03_T1_A8  seq_R03_R12_t5  1
+    x_R03_T1_A8  seq_R03_R12_t6  1
+    x_R03_T1_A8  seq_R03_R12_t7  1
+    x_R03_T1_A8  seq_R03_R12_t8  1
+    x_R03_T1_A8  seq_R03_R12_t9  1
+    x_R03_T1_A8  seq_R03_R12_t10  1
+    x_R03_T1_A8  seq_R03_R12_t11  1
+    x_R03_T1_A8  seq_R03_R12_t12  1
+    x_R03_T1_A8  seq_R03_R12_t13  1
+    x_R03_T1_A8  seq_R03_R12_t14  1
+    x_R03_T1_A8  seq_R03_R12_t15  1
+    x_R03_T1_A8  seq_R03_R12_t16  1
+    x_R03_T1_A8  seq_R04_R03_t4  -1
+    x_R03_T1_A8  seq_R04_R03_t5  -1
+    x_R03_T1_A8  seq_R04_R03_t6  -1
+    x_R03_T1_A8  seq_R04_R03_t7  -1
+    x_R03_T1_A8  seq_R04_R03_t8  -1
+    x_R03_T1_A8  seq_R04_R03_t9  -1
+    x_R03_T1_A8  seq_R04_R03_t10  -1
+    x_R03_T1_A8  seq_R04_R03_t11  -1
+    x_R03_T1_A8  seq_R04_R03_t12  -1
+    x_R03_T1_A8  seq_R04_R03_t13  -1
+    x_R03_T1_A8  seq_R04_R03_t14  -1
+    x_R03_T1_A8  seq_R04_R03_t15  -1
+    x_R03_T1_A8  seq_R04_R03_t16  -1
+    x_R03_T1_A8  cap_T1_A2  1
     x_R03_T1_A8  cap_T1_A3  1
     x_R03_T1_A8  cap_T1_A4  1
     x_R03_T1_A8  cap_T1_A5  1
     x_R03_T1_A8  cap_T1_A6  1
     x_R03_T1_A8  cap_T1_A7  1
     x_R03_T1_A8  cap_T1_A8  1
-    x_R03_T2_A8  Obj       6247.6479112250872
+    x_R03_T2_A8  Obj       6131.2479112250867
     x_R03_T2_A8  once_R03  1
     x_R03_T2_A8  slot_T2_A8  1
-    x_R03_T2_A8  seq_R01_R03_t4  -1
-    x_R03_T2_A8  seq_R01_R03_t5  -1
-    x_R03_T2_A8  seq_R01_R03_t6  -1
-    x_R03_T2_A8  seq_R01_R03_t7  -1
-    x_R03_T2_A8  seq_R01_R03_t8  -1
-    x_R03_T2_A8  seq_R01_R03_t9  -1
-    x_R03_T2_A8  seq_R01_R03_t10  -1
-    x_R03_T2_A8  seq_R01_R03_t11  -1
-    x_R03_T2_A8  seq_R01_R03_t12  -1
-    x_R03_T2_A8  seq_R01_R03_t13  -1
-    x_R03_T2_A8  seq_R01_R03_t14  -1
-    x_R03_T2_A8  seq_R01_R03_t15  -1
-    x_R03_T2_A8  seq_R01_R03_t16  -1
-    x_R03_T2_A8  seq_R03_R02_t4  1
-    x_R03_T2_A8  seq_R03_R02_t5  1
-    x_R03_T2_A8  seq_R03_R02_t6  1
-    x_R03_T2_A8  seq_R03_R02_t7  1
-    x_R03_T2_A8  seq_R03_R02_t8  1
-    x_R03_T2_A8  seq_R03_R02_t9  1
-    x_R03_T2_A8  seq_R03_R02_t10  1
-    x_R03_T2_A8  seq_R03_R02_t11  1
-    x_R03_T2_A8  seq_R03_R02_t12  1
-    x_R03_T2_A8  seq_R03_R02_t13  1
-    x_R03_T2_A8  seq_R03_R02_t14  1
-    x_R03_T2_A8  seq_R03_R02_t15  1
-    x_R03_T2_A8  seq_R03_R02_t16  1
+    x_R03_T2_A8  seq_R03_R12_t5  1
+    x_R03_T2_A8  seq_R03_R12_t6  1
+    x_R03_T2_A8  seq_R03_R12_t7  1
+    x_R03_T2_A8  seq_R03_R12_t8  1
+    x_R03_T2_A8  seq_R03_R12_t9  1
+    x_R03_T2_A8  seq_R03_R12_t10  1
+    x_R03_T2_A8  seq_R03_R12_t11  1
+    x_R03_T2_A8  seq_R03_R12_t12  1
+    x_R03_T2_A8  seq_R03_R12_t13  1
+    x_R03_T2_A8  seq_R03_R12_t14  1
+    x_R03_T2_A8  seq_R03_R12_t15  1
+    x_R03_T2_A8  seq_R03_R12_t16  1
+    x_R03_T2_A8  seq_R04_R03_t4  -1
+    x_R03_T2_A8  seq_R04_R03_t5  -1
+    x_R03_T2_A8  seq_R04_R03_t6  -1
+    x_R03_T2_A8  seq_R04_R03_t7  -1
+    x_R03_T2_A8  seq_R04_R03_t8  -1
+    x_R03_T2_A8  seq_R04_R03_t9  -1
+    x_R03_T2_A8  seq_R04_R03_t10  -1
+    x_R03_T2_A8  seq_R04_R03_t11  -1
+    x_R03_T2_A8  seq_R04_R03_t12  -1
+    x_R03_T2_A8  seq_R04_R03_t13  -1
+    x_R03_T2_A8  seq_R04_R03_t14  -1
+    x_R03_T2_A8  seq_R04_R03_t15  -1
+    x_R03_T2_A8  seq_R04_R03_t16  -1
     x_R03_T2_A8  cap_T2_A3  1
     x_R03_T2_A8  cap_T2_A4  1
     x_R03_T2_A8  cap_T2_A5  1
     x_R03_T2_A8  cap_T2_A6  1
     x_R03_T2_A8  cap_T2_A7  1
     x_R03_T2_A8  cap_T2_A8  1
-    x_R03_T1_B8  Obj       6647.7009056766556
+    x_R03_T1_B8  Obj       6531.300905676655
     x_R03_T1_B8  once_R03  1
     x_R03_T1_B8  slot_T1_B8  1
-    x_R03_T1_B8  seq_R01_R03_t4  -1
-    x_R03_T1_B8  seq_R01_R03_t5  -1
-    x_R03_T1_B8  seq_R01_R03_t6  -1
-    x_R03_T1_B8  seq_R01_R03_t7  -1
-    x_R03_T1_B8  seq_R01_R03_t8  -1
-    x_R03_T1_B8  seq_R01_R03_t9  -1
-    x_R03_T1_B8  seq_R01_R03_t10  -1
-    x_R03_T1_B8  seq_R01_R03_t11  -1
-    x_R03_T1_B8  seq_R01_R03_t12  -1
-    x_R03_T1_B8  seq_R01_R03_t13  -1
-    x_R03_T1_B8  seq_R01_R03_t14  -1
-    x_R03_T1_B8  seq_R01_R03_t15  -1
-    x_R03_T1_B8  seq_R01_R03_t16  -1
-    x_R03_T1_B8  seq_R03_R02_t4  1
-    x_R03_T1_B8  seq_R03_R02_t5  1
-    x_R03_T1_B8  seq_R03_R02_t6  1
-    x_R03_T1_B8  seq_R03_R02_t7  1
-    x_R03_T1_B8  seq_R03_R02_t8  1
-    x_R03_T1_B8  seq_R03_R02_t9  1
-    x_R03_T1_B8  seq_R03_R02_t10  1
-    x_R03_T1_B8  seq_R03_R02_t11  1
-    x_R03_T1_B8  seq_R03_R02_t12  1
-    x_R03_T1_B8  seq_R03_R02_t13  1
-    x_R03_T1_B8  seq_R03_R02_t14  1
-    x_R03_T1_B8  seq_R03_R02_t15  1
-    x_R03_T1_B8  seq_R03_R02_t16  1
-    x_R03_T1_B8  seq_R03_R02_t17  1
-    x_R03_T1_B8  cap_T1_B1  1
+    x_R03_T1_B8  seq_R03_R12_t5  1
+    x_R03_T1_B8  seq_R03_R12_t6  1
+    x_R03_T1_B8  seq_R03_R12_t7  1
+    x_R03_T1_B8  seq_R03_R12_t8  1
+    x_R03_T1_B8  seq_R03_R12_t9  1
+    x_R03_T1_B8  seq_R03_R12_t10  1
+    x_R03_T1_B8  seq_R03_R12_t11  1
+    x_R03_T1_B8  seq_R03_R12_t12  1
+    x_R03_T1_B8  seq_R03_R12_t13  1
+    x_R03_T1_B8  seq_R03_R12_t14  1
+    x_R03_T1_B8  seq_R03_R12_t15  1
+    x_R03_T1_B8  seq_R03_R12_t16  1
+    x_R03_T1_B8  seq_R03_R12_t17  1
+    x_R03_T1_B8  seq_R04_R03_t4  -1
+    x_R03_T1_B8  seq_R04_R03_t5  -1
+    x_R03_T1_B8  seq_R04_R03_t6  -1
+    x_R03_T1_B8  seq_R04_R03_t7  -1
+    x_R03_T1_B8  seq_R04_R03_t8  -1
+    x_R03_T1_B8  seq_R04_R03_t9  -1
+    x_R03_T1_B8  seq_R04_R03_t10  -1
+    x_R03_T1_B8  seq_R04_R03_t11  -1
+    x_R03_T1_B8  seq_R04_R03_t12  -1
+    x_R03_T1_B8  seq_R04_R03_t13  -1
+    x_R03_T1_B8  seq_R04_R03_t14  -1
+    x_R03_T1_B8  seq_R04_R03_t15  -1
+    x_R03_T1_B8  seq_R04_R03_t16  -1
+    x_R03_T1_B8  seq_R04_R03_t17  -1
     x_R03_T1_B8  cap_T1_B2  1
     x_R03_T1_B8  cap_T1_B3  1
     x_R03_T1_B8  cap_T1_B4  1
@@ -1915,74 +3155,75 @@ COLUMNS
     x_R03_T1_B8  cap_T1_B6  1
     x_R03_T1_B8  cap_T1_B7  1
     x_R03_T1_B8  cap_T1_B8  1
-    x_R03_T2_B8  Obj       6647.7009056766556
+    x_R03_T2_B8  Obj       6531.300905676655
     x_R03_T2_B8  once_R03  1
     x_R03_T2_B8  slot_T2_B8  1
-    x_R03_T2_B8  seq_R01_R03_t4  -1
-    x_R03_T2_B8  seq_R01_R03_t5  -1
-    x_R03_T2_B8  seq_R01_R03_t6  -1
-    x_R03_T2_B8  seq_R01_R03_t7  -1
-    x_R03_T2_B8  seq_R01_R03_t8  -1
-    x_R03_T2_B8  seq_R01_R03_t9  -1
-    x_R03_T2_B8  seq_R01_R03_t10  -1
-    x_R03_T2_B8  seq_R01_R03_t11  -1
-    x_R03_T2_B8  seq_R01_R03_t12  -1
-    x_R03_T2_B8  seq_R01_R03_t13  -1
-    x_R03_T2_B8  seq_R01_R03_t14  -1
-    x_R03_T2_B8  seq_R01_R03_t15  -1
-    x_R03_T2_B8  seq_R01_R03_t16  -1
-    x_R03_T2_B8  seq_R03_R02_t4  1
-    x_R03_T2_B8  seq_R03_R02_t5  1
-    x_R03_T2_B8  seq_R03_R02_t6  1
-    x_R03_T2_B8  seq_R03_R02_t7  1
-    x_R03_T2_B8  seq_R03_R02_t8  1
-    x_R03_T2_B8  seq_R03_R02_t9  1
-    x_R03_T2_B8  seq_R03_R02_t10  1
-    x_R03_T2_B8  seq_R03_R02_t11  1
-    x_R03_T2_B8  seq_R03_R02_t12  1
-    x_R03_T2_B8  seq_R03_R02_t13  1
-    x_R03_T2_B8  seq_R03_R02_t14  1
-    x_R03_T2_B8  seq_R03_R02_t15  1
-    x_R03_T2_B8  seq_R03_R02_t16  1
-    x_R03_T2_B8  seq_R03_R02_t17  1
-    x_R03_T2_B8  cap_T2_B2  1
+    x_R03_T2_B8  seq_R03_R12_t5  1
+    x_R03_T2_B8  seq_R03_R12_t6  1
+    x_R03_T2_B8  seq_R03_R12_t7  1
+    x_R03_T2_B8  seq_R03_R12_t8  1
+    x_R03_T2_B8  seq_R03_R12_t9  1
+    x_R03_T2_B8  seq_R03_R12_t10  1
+    x_R03_T2_B8  seq_R03_R12_t11  1
+    x_R03_T2_B8  seq_R03_R12_t12  1
+    x_R03_T2_B8  seq_R03_R12_t13  1
+    x_R03_T2_B8  seq_R03_R12_t14  1
+    x_R03_T2_B8  seq_R03_R12_t15  1
+    x_R03_T2_B8  seq_R03_R12_t16  1
+    x_R03_T2_B8  seq_R03_R12_t17  1
+    x_R03_T2_B8  seq_R04_R03_t4  -1
+    x_R03_T2_B8  seq_R04_R03_t5  -1
+    x_R03_T2_B8  seq_R04_R03_t6  -1
+    x_R03_T2_B8  seq_R04_R03_t7  -1
+    x_R03_T2_B8  seq_R04_R03_t8  -1
+    x_R03_T2_B8  seq_R04_R03_t9  -1
+    x_R03_T2_B8  seq_R04_R03_t10  -1
+    x_R03_T2_B8  seq_R04_R03_t11  -1
+    x_R03_T2_B8  seq_R04_R03_t12  -1
+    x_R03_T2_B8  seq_R04_R03_t13  -1
+    x_R03_T2_B8  seq_R04_R03_t14  -1
+    x_R03_T2_B8  seq_R04_R03_t15  -1
+    x_R03_T2_B8  seq_R04_R03_t16  -1
+    x_R03_T2_B8  seq_R04_R03_t17  -1
     x_R03_T2_B8  cap_T2_B3  1
     x_R03_T2_B8  cap_T2_B4  1
     x_R03_T2_B8  cap_T2_B5  1
     x_R03_T2_B8  cap_T2_B6  1
     x_R03_T2_B8  cap_T2_B7  1
     x_R03_T2_B8  cap_T2_B8  1
-    x_R03_T1_A9  Obj       7047.753900128223
+    x_R03_T1_A9  Obj       6931.3539001282224
     x_R03_T1_A9  once_R03  1
     x_R03_T1_A9  slot_T1_A9  1
-    x_R03_T1_A9  seq_R01_R03_t4  -1
-    x_R03_T1_A9  seq_R01_R03_t5  -1
-    x_R03_T1_A9  seq_R01_R03_t6  -1
-    x_R03_T1_A9  seq_R01_R03_t7  -1
-    x_R03_T1_A9  seq_R01_R03_t8  -1
-    x_R03_T1_A9  seq_R01_R03_t9  -1
-    x_R03_T1_A9  seq_R01_R03_t10  -1
-    x_R03_T1_A9  seq_R01_R03_t11  -1
-    x_R03_T1_A9  seq_R01_R03_t12  -1
-    x_R03_T1_A9  seq_R01_R03_t13  -1
-    x_R03_T1_A9  seq_R01_R03_t14  -1
-    x_R03_T1_A9  seq_R01_R03_t15  -1
-    x_R03_T1_A9  seq_R01_R03_t16  -1
-    x_R03_T1_A9  seq_R03_R02_t4  1
-    x_R03_T1_A9  seq_R03_R02_t5  1
-    x_R03_T1_A9  seq_R03_R02_t6  1
-    x_R03_T1_A9  seq_R03_R02_t7  1
-    x_R03_T1_A9  seq_R03_R02_t8  1
-    x_R03_T1_A9  seq_R03_R02_t9  1
-    x_R03_T1_A9  seq_R03_R02_t10  1
-    x_R03_T1_A9  seq_R03_R02_t11  1
-    x_R03_T1_A9  seq_R03_R02_t12  1
-    x_R03_T1_A9  seq_R03_R02_t13  1
-    x_R03_T1_A9  seq_R03_R02_t14  1
-    x_R03_T1_A9  seq_R03_R02_t15  1
-    x_R03_T1_A9  seq_R03_R02_t16  1
-    x_R03_T1_A9  seq_R03_R02_t17  1
-    x_R03_T1_A9  seq_R03_R02_t18  1
+    x_R03_T1_A9  seq_R03_R12_t5  1
+    x_R03_T1_A9  seq_R03_R12_t6  1
+    x_R03_T1_A9  seq_R03_R12_t7  1
+    x_R03_T1_A9  seq_R03_R12_t8  1
+    x_R03_T1_A9  seq_R03_R12_t9  1
+    x_R03_T1_A9  seq_R03_R12_t10  1
+    x_R03_T1_A9  seq_R03_R12_t11  1
+    x_R03_T1_A9  seq_R03_R12_t12  1
+    x_R03_T1_A9  seq_R03_R12_t13  1
+    x_R03_T1_A9  seq_R03_R12_t14  1
+    x_R03_T1_A9  seq_R03_R12_t15  1
+    x_R03_T1_A9  seq_R03_R12_t16  1
+    x_R03_T1_A9  seq_R03_R12_t17  1
+    x_R03_T1_A9  seq_R03_R12_t18  1
+    x_R03_T1_A9  seq_R04_R03_t4  -1
+    x_R03_T1_A9  seq_R04_R03_t5  -1
+    x_R03_T1_A9  seq_R04_R03_t6  -1
+    x_R03_T1_A9  seq_R04_R03_t7  -1
+    x_R03_T1_A9  seq_R04_R03_t8  -1
+    x_R03_T1_A9  seq_R04_R03_t9  -1
+    x_R03_T1_A9  seq_R04_R03_t10  -1
+    x_R03_T1_A9  seq_R04_R03_t11  -1
+    x_R03_T1_A9  seq_R04_R03_t12  -1
+    x_R03_T1_A9  seq_R04_R03_t13  -1
+    x_R03_T1_A9  seq_R04_R03_t14  -1
+    x_R03_T1_A9  seq_R04_R03_t15  -1
+    x_R03_T1_A9  seq_R04_R03_t16  -1
+    x_R03_T1_A9  seq_R04_R03_t17  -1
+    x_R03_T1_A9  seq_R04_R03_t18  -1
+    x_R03_T1_A9  cap_T1_A2  1
     x_R03_T1_A9  cap_T1_A3  1
     x_R03_T1_A9  cap_T1_A4  1
     x_R03_T1_A9  cap_T1_A5  1
@@ -1990,37 +3231,38 @@ COLUMNS
     x_R03_T1_A9  cap_T1_A7  1
     x_R03_T1_A9  cap_T1_A8  1
     x_R03_T1_A9  cap_T1_A9  1
-    x_R03_T2_A9  Obj       7047.753900128223
+    x_R03_T2_A9  Obj       6931.3539001282224
     x_R03_T2_A9  once_R03  1
     x_R03_T2_A9  slot_T2_A9  1
-    x_R03_T2_A9  seq_R01_R03_t4  -1
-    x_R03_T2_A9  seq_R01_R03_t5  -1
-    x_R03_T2_A9  seq_R01_R03_t6  -1
-    x_R03_T2_A9  seq_R01_R03_t7  -1
-    x_R03_T2_A9  seq_R01_R03_t8  -1
-    x_R03_T2_A9  seq_R01_R03_t9  -1
-    x_R03_T2_A9  seq_R01_R03_t10  -1
-    x_R03_T2_A9  seq_R01_R03_t11  -1
-    x_R03_T2_A9  seq_R01_R03_t12  -1
-    x_R03_T2_A9  seq_R01_R03_t13  -1
-    x_R03_T2_A9  seq_R01_R03_t14  -1
-    x_R03_T2_A9  seq_R01_R03_t15  -1
-    x_R03_T2_A9  seq_R01_R03_t16  -1
-    x_R03_T2_A9  seq_R03_R02_t4  1
-    x_R03_T2_A9  seq_R03_R02_t5  1
-    x_R03_T2_A9  seq_R03_R02_t6  1
-    x_R03_T2_A9  seq_R03_R02_t7  1
-    x_R03_T2_A9  seq_R03_R02_t8  1
-    x_R03_T2_A9  seq_R03_R02_t9  1
-    x_R03_T2_A9  seq_R03_R02_t10  1
-    x_R03_T2_A9  seq_R03_R02_t11  1
-    x_R03_T2_A9  seq_R03_R02_t12  1
-    x_R03_T2_A9  seq_R03_R02_t13  1
-    x_R03_T2_A9  seq_R03_R02_t14  1
-    x_R03_T2_A9  seq_R03_R02_t15  1
-    x_R03_T2_A9  seq_R03_R02_t16  1
-    x_R03_T2_A9  seq_R03_R02_t17  1
-    x_R03_T2_A9  seq_R03_R02_t18  1
+    x_R03_T2_A9  seq_R03_R12_t5  1
+    x_R03_T2_A9  seq_R03_R12_t6  1
+    x_R03_T2_A9  seq_R03_R12_t7  1
+    x_R03_T2_A9  seq_R03_R12_t8  1
+    x_R03_T2_A9  seq_R03_R12_t9  1
+    x_R03_T2_A9  seq_R03_R12_t10  1
+    x_R03_T2_A9  seq_R03_R12_t11  1
+    x_R03_T2_A9  seq_R03_R12_t12  1
+    x_R03_T2_A9  seq_R03_R12_t13  1
+    x_R03_T2_A9  seq_R03_R12_t14  1
+    x_R03_T2_A9  seq_R03_R12_t15  1
+    x_R03_T2_A9  seq_R03_R12_t16  1
+    x_R03_T2_A9  seq_R03_R12_t17  1
+    x_R03_T2_A9  seq_R03_R12_t18  1
+    x_R03_T2_A9  seq_R04_R03_t4  -1
+    x_R03_T2_A9  seq_R04_R03_t5  -1
+    x_R03_T2_A9  seq_R04_R03_t6  -1
+    x_R03_T2_A9  seq_R04_R03_t7  -1
+    x_R03_T2_A9  seq_R04_R03_t8  -1
+    x_R03_T2_A9  seq_R04_R03_t9  -1
+    x_R03_T2_A9  seq_R04_R03_t10  -1
+    x_R03_T2_A9  seq_R04_R03_t11  -1
+    x_R03_T2_A9  seq_R04_R03_t12  -1
+    x_R03_T2_A9  seq_R04_R03_t13  -1
+    x_R03_T2_A9  seq_R04_R03_t14  -1
+    x_R03_T2_A9  seq_R04_R03_t15  -1
+    x_R03_T2_A9  seq_R04_R03_t16  -1
+    x_R03_T2_A9  seq_R04_R03_t17  -1
+    x_R03_T2_A9  seq_R04_R03_t18  -1
     x_R03_T2_A9  cap_T2_A3  1
     x_R03_T2_A9  cap_T2_A4  1
     x_R03_T2_A9  cap_T2_A5  1
@@ -2028,39 +3270,40 @@ COLUMNS
     x_R03_T2_A9  cap_T2_A7  1
     x_R03_T2_A9  cap_T2_A8  1
     x_R03_T2_A9  cap_T2_A9  1
-    x_R03_T1_B9  Obj       7447.8068945797913
+    x_R03_T1_B9  Obj       7331.4068945797908
     x_R03_T1_B9  once_R03  1
     x_R03_T1_B9  slot_T1_B9  1
-    x_R03_T1_B9  seq_R01_R03_t4  -1
-    x_R03_T1_B9  seq_R01_R03_t5  -1
-    x_R03_T1_B9  seq_R01_R03_t6  -1
-    x_R03_T1_B9  seq_R01_R03_t7  -1
-    x_R03_T1_B9  seq_R01_R03_t8  -1
-    x_R03_T1_B9  seq_R01_R03_t9  -1
-    x_R03_T1_B9  seq_R01_R03_t10  -1
-    x_R03_T1_B9  seq_R01_R03_t11  -1
-    x_R03_T1_B9  seq_R01_R03_t12  -1
-    x_R03_T1_B9  seq_R01_R03_t13  -1
-    x_R03_T1_B9  seq_R01_R03_t14  -1
-    x_R03_T1_B9  seq_R01_R03_t15  -1
-    x_R03_T1_B9  seq_R01_R03_t16  -1
-    x_R03_T1_B9  seq_R03_R02_t4  1
-    x_R03_T1_B9  seq_R03_R02_t5  1
-    x_R03_T1_B9  seq_R03_R02_t6  1
-    x_R03_T1_B9  seq_R03_R02_t7  1
-    x_R03_T1_B9  seq_R03_R02_t8  1
-    x_R03_T1_B9  seq_R03_R02_t9  1
-    x_R03_T1_B9  seq_R03_R02_t10  1
-    x_R03_T1_B9  seq_R03_R02_t11  1
-    x_R03_T1_B9  seq_R03_R02_t12  1
-    x_R03_T1_B9  seq_R03_R02_t13  1
-    x_R03_T1_B9  seq_R03_R02_t14  1
-    x_R03_T1_B9  seq_R03_R02_t15  1
-    x_R03_T1_B9  seq_R03_R02_t16  1
-    x_R03_T1_B9  seq_R03_R02_t17  1
-    x_R03_T1_B9  seq_R03_R02_t18  1
-    x_R03_T1_B9  seq_R03_R02_t19  1
-    x_R03_T1_B9  cap_T1_B1  1
+    x_R03_T1_B9  seq_R03_R12_t5  1
+    x_R03_T1_B9  seq_R03_R12_t6  1
+    x_R03_T1_B9  seq_R03_R12_t7  1
+    x_R03_T1_B9  seq_R03_R12_t8  1
+    x_R03_T1_B9  seq_R03_R12_t9  1
+    x_R03_T1_B9  seq_R03_R12_t10  1
+    x_R03_T1_B9  seq_R03_R12_t11  1
+    x_R03_T1_B9  seq_R03_R12_t12  1
+    x_R03_T1_B9  seq_R03_R12_t13  1
+    x_R03_T1_B9  seq_R03_R12_t14  1
+    x_R03_T1_B9  seq_R03_R12_t15  1
+    x_R03_T1_B9  seq_R03_R12_t16  1
+    x_R03_T1_B9  seq_R03_R12_t17  1
+    x_R03_T1_B9  seq_R03_R12_t18  1
+    x_R03_T1_B9  seq_R03_R12_t19  1
+    x_R03_T1_B9  seq_R04_R03_t4  -1
+    x_R03_T1_B9  seq_R04_R03_t5  -1
+    x_R03_T1_B9  seq_R04_R03_t6  -1
+    x_R03_T1_B9  seq_R04_R03_t7  -1
+    x_R03_T1_B9  seq_R04_R03_t8  -1
+    x_R03_T1_B9  seq_R04_R03_t9  -1
+    x_R03_T1_B9  seq_R04_R03_t10  -1
+    x_R03_T1_B9  seq_R04_R03_t11  -1
+    x_R03_T1_B9  seq_R04_R03_t12  -1
+    x_R03_T1_B9  seq_R04_R03_t13  -1
+    x_R03_T1_B9  seq_R04_R03_t14  -1
+    x_R03_T1_B9  seq_R04_R03_t15  -1
+    x_R03_T1_B9  seq_R04_R03_t16  -1
+    x_R03_T1_B9  seq_R04_R03_t17  -1
+    x_R03_T1_B9  seq_R04_R03_t18  -1
+    x_R03_T1_B9  seq_R04_R03_t19  -1
     x_R03_T1_B9  cap_T1_B2  1
     x_R03_T1_B9  cap_T1_B3  1
     x_R03_T1_B9  cap_T1_B4  1
@@ -2069,39 +3312,40 @@ COLUMNS
     x_R03_T1_B9  cap_T1_B7  1
     x_R03_T1_B9  cap_T1_B8  1
     x_R03_T1_B9  cap_T1_B9  1
-    x_R03_T2_B9  Obj       7447.8068945797913
+    x_R03_T2_B9  Obj       7331.4068945797908
     x_R03_T2_B9  once_R03  1
     x_R03_T2_B9  slot_T2_B9  1
-    x_R03_T2_B9  seq_R01_R03_t4  -1
-    x_R03_T2_B9  seq_R01_R03_t5  -1
-    x_R03_T2_B9  seq_R01_R03_t6  -1
-    x_R03_T2_B9  seq_R01_R03_t7  -1
-    x_R03_T2_B9  seq_R01_R03_t8  -1
-    x_R03_T2_B9  seq_R01_R03_t9  -1
-    x_R03_T2_B9  seq_R01_R03_t10  -1
-    x_R03_T2_B9  seq_R01_R03_t11  -1
-    x_R03_T2_B9  seq_R01_R03_t12  -1
-    x_R03_T2_B9  seq_R01_R03_t13  -1
-    x_R03_T2_B9  seq_R01_R03_t14  -1
-    x_R03_T2_B9  seq_R01_R03_t15  -1
-    x_R03_T2_B9  seq_R01_R03_t16  -1
-    x_R03_T2_B9  seq_R03_R02_t4  1
-    x_R03_T2_B9  seq_R03_R02_t5  1
-    x_R03_T2_B9  seq_R03_R02_t6  1
-    x_R03_T2_B9  seq_R03_R02_t7  1
-    x_R03_T2_B9  seq_R03_R02_t8  1
-    x_R03_T2_B9  seq_R03_R02_t9  1
-    x_R03_T2_B9  seq_R03_R02_t10  1
-    x_R03_T2_B9  seq_R03_R02_t11  1
-    x_R03_T2_B9  seq_R03_R02_t12  1
-    x_R03_T2_B9  seq_R03_R02_t13  1
-    x_R03_T2_B9  seq_R03_R02_t14  1
-    x_R03_T2_B9  seq_R03_R02_t15  1
-    x_R03_T2_B9  seq_R03_R02_t16  1
-    x_R03_T2_B9  seq_R03_R02_t17  1
-    x_R03_T2_B9  seq_R03_R02_t18  1
-    x_R03_T2_B9  seq_R03_R02_t19  1
-    x_R03_T2_B9  cap_T2_B2  1
+    x_R03_T2_B9  seq_R03_R12_t5  1
+    x_R03_T2_B9  seq_R03_R12_t6  1
+    x_R03_T2_B9  seq_R03_R12_t7  1
+    x_R03_T2_B9  seq_R03_R12_t8  1
+    x_R03_T2_B9  seq_R03_R12_t9  1
+    x_R03_T2_B9  seq_R03_R12_t10  1
+    x_R03_T2_B9  seq_R03_R12_t11  1
+    x_R03_T2_B9  seq_R03_R12_t12  1
+    x_R03_T2_B9  seq_R03_R12_t13  1
+    x_R03_T2_B9  seq_R03_R12_t14  1
+    x_R03_T2_B9  seq_R03_R12_t15  1
+    x_R03_T2_B9  seq_R03_R12_t16  1
+    x_R03_T2_B9  seq_R03_R12_t17  1
+    x_R03_T2_B9  seq_R03_R12_t18  1
+    x_R03_T2_B9  seq_R03_R12_t19  1
+    x_R03_T2_B9  seq_R04_R03_t4  -1
+    x_R03_T2_B9  seq_R04_R03_t5  -1
+    x_R03_T2_B9  seq_R04_R03_t6  -1
+    x_R03_T2_B9  seq_R04_R03_t7  -1
+    x_R03_T2_B9  seq_R04_R03_t8  -1
+    x_R03_T2_B9  seq_R04_R03_t9  -1
+    x_R03_T2_B9  seq_R04_R03_t10  -1
+    x_R03_T2_B9  seq_R04_R03_t11  -1
+    x_R03_T2_B9  seq_R04_R03_t12  -1
+    x_R03_T2_B9  seq_R04_R03_t13  -1
+    x_R03_T2_B9  seq_R04_R03_t14  -1
+    x_R03_T2_B9  seq_R04_R03_t15  -1
+    x_R03_T2_B9  seq_R04_R03_t16  -1
+    x_R03_T2_B9  seq_R04_R03_t17  -1
+    x_R03_T2_B9  seq_R04_R03_t18  -1
+    x_R03_T2_B9  seq_R04_R03_t19  -1
     x_R03_T2_B9  cap_T2_B3  1
     x_R03_T2_B9  cap_T2_B4  1
     x_R03_T2_B9  cap_T2_B5  1
@@ -2109,39 +3353,43 @@ COLUMNS
     x_R03_T2_B9  cap_T2_B7  1
     x_R03_T2_B9  cap_T2_B8  1
     x_R03_T2_B9  cap_T2_B9  1
-    x_R03_T1_A10  Obj       7847.8598890313588
+    x_R03_T1_A10  Obj       7731.4598890313582
     x_R03_T1_A10  once_R03  1
     x_R03_T1_A10  slot_T1_A10  1
-    x_R03_T1_A10  seq_R01_R03_t4  -1
-    x_R03_T1_A10  seq_R01_R03_t5  -1
-    x_R03_T1_A10  seq_R01_R03_t6  -1
-    x_R03_T1_A10  seq_R01_R03_t7  -1
-    x_R03_T1_A10  seq_R01_R03_t8  -1
-    x_R03_T1_A10  seq_R01_R03_t9  -1
-    x_R03_T1_A10  seq_R01_R03_t10  -1
-    x_R03_T1_A10  seq_R01_R03_t11  -1
-    x_R03_T1_A10  seq_R01_R03_t12  -1
-    x_R03_T1_A10  seq_R01_R03_t13  -1
-    x_R03_T1_A10  seq_R01_R03_t14  -1
-    x_R03_T1_A10  seq_R01_R03_t15  -1
-    x_R03_T1_A10  seq_R01_R03_t16  -1
-    x_R03_T1_A10  seq_R03_R02_t4  1
-    x_R03_T1_A10  seq_R03_R02_t5  1
-    x_R03_T1_A10  seq_R03_R02_t6  1
-    x_R03_T1_A10  seq_R03_R02_t7  1
-    x_R03_T1_A10  seq_R03_R02_t8  1
-    x_R03_T1_A10  seq_R03_R02_t9  1
-    x_R03_T1_A10  seq_R03_R02_t10  1
-    x_R03_T1_A10  seq_R03_R02_t11  1
-    x_R03_T1_A10  seq_R03_R02_t12  1
-    x_R03_T1_A10  seq_R03_R02_t13  1
-    x_R03_T1_A10  seq_R03_R02_t14  1
-    x_R03_T1_A10  seq_R03_R02_t15  1
-    x_R03_T1_A10  seq_R03_R02_t16  1
-    x_R03_T1_A10  seq_R03_R02_t17  1
-    x_R03_T1_A10  seq_R03_R02_t18  1
-    x_R03_T1_A10  seq_R03_R02_t19  1
-    x_R03_T1_A10  seq_R03_R02_t20  1
+    x_R03_T1_A10  seq_R03_R12_t5  1
+    x_R03_T1_A10  seq_R03_R12_t6  1
+    x_R03_T1_A10  seq_R03_R12_t7  1
+    x_R03_T1_A10  seq_R03_R12_t8  1
+    x_R03_T1_A10  seq_R03_R12_t9  1
+    x_R03_T1_A10  seq_R03_R12_t10  1
+    x_R03_T1_A10  seq_R03_R12_t11  1
+    x_R03_T1_A10  seq_R03_R12_t12  1
+    x_R03_T1_A10  seq_R03_R12_t13  1
+    x_R03_T1_A10  seq_R03_R12_t14  1
+    x_R03_T1_A10  seq_R03_R12_t15  1
+    x_R03_T1_A10  seq_R03_R12_t16  1
+    x_R03_T1_A10  seq_R03_R12_t17  1
+    x_R03_T1_A10  seq_R03_R12_t18  1
+    x_R03_T1_A10  seq_R03_R12_t19  1
+    x_R03_T1_A10  seq_R03_R12_t20  1
+    x_R03_T1_A10  seq_R04_R03_t4  -1
+    x_R03_T1_A10  seq_R04_R03_t5  -1
+    x_R03_T1_A10  seq_R04_R03_t6  -1
+    x_R03_T1_A10  seq_R04_R03_t7  -1
+    x_R03_T1_A10  seq_R04_R03_t8  -1
+    x_R03_T1_A10  seq_R04_R03_t9  -1
+    x_R03_T1_A10  seq_R04_R03_t10  -1
+    x_R03_T1_A10  seq_R04_R03_t11  -1
+    x_R03_T1_A10  seq_R04_R03_t12  -1
+    x_R03_T1_A10  seq_R04_R03_t13  -1
+    x_R03_T1_A10  seq_R04_R03_t14  -1
+    x_R03_T1_A10  seq_R04_R03_t15  -1
+    x_R03_T1_A10  seq_R04_R03_t16  -1
+    x_R03_T1_A10  seq_R04_R03_t17  -1
+    x_R03_T1_A10  seq_R04_R03_t18  -1
+    x_R03_T1_A10  seq_R04_R03_t19  -1
+    x_R03_T1_A10  seq_R04_R03_t20  -1
+    x_R03_T1_A10  cap_T1_A2  1
     x_R03_T1_A10  cap_T1_A3  1
     x_R03_T1_A10  cap_T1_A4  1
     x_R03_T1_A10  cap_T1_A5  1
@@ -2150,39 +3398,42 @@ COLUMNS
     x_R03_T1_A10  cap_T1_A8  1
     x_R03_T1_A10  cap_T1_A9  1
     x_R03_T1_A10  cap_T1_A10  1
-    x_R03_T2_A10  Obj       7847.8598890313588
+    x_R03_T2_A10  Obj       7731.4598890313582
     x_R03_T2_A10  once_R03  1
     x_R03_T2_A10  slot_T2_A10  1
-    x_R03_T2_A10  seq_R01_R03_t4  -1
-    x_R03_T2_A10  seq_R01_R03_t5  -1
-    x_R03_T2_A10  seq_R01_R03_t6  -1
-    x_R03_T2_A10  seq_R01_R03_t7  -1
-    x_R03_T2_A10  seq_R01_R03_t8  -1
-    x_R03_T2_A10  seq_R01_R03_t9  -1
-    x_R03_T2_A10  seq_R01_R03_t10  -1
-    x_R03_T2_A10  seq_R01_R03_t11  -1
-    x_R03_T2_A10  seq_R01_R03_t12  -1
-    x_R03_T2_A10  seq_R01_R03_t13  -1
-    x_R03_T2_A10  seq_R01_R03_t14  -1
-    x_R03_T2_A10  seq_R01_R03_t15  -1
-    x_R03_T2_A10  seq_R01_R03_t16  -1
-    x_R03_T2_A10  seq_R03_R02_t4  1
-    x_R03_T2_A10  seq_R03_R02_t5  1
-    x_R03_T2_A10  seq_R03_R02_t6  1
-    x_R03_T2_A10  seq_R03_R02_t7  1
-    x_R03_T2_A10  seq_R03_R02_t8  1
-    x_R03_T2_A10  seq_R03_R02_t9  1
-    x_R03_T2_A10  seq_R03_R02_t10  1
-    x_R03_T2_A10  seq_R03_R02_t11  1
-    x_R03_T2_A10  seq_R03_R02_t12  1
-    x_R03_T2_A10  seq_R03_R02_t13  1
-    x_R03_T2_A10  seq_R03_R02_t14  1
-    x_R03_T2_A10  seq_R03_R02_t15  1
-    x_R03_T2_A10  seq_R03_R02_t16  1
-    x_R03_T2_A10  seq_R03_R02_t17  1
-    x_R03_T2_A10  seq_R03_R02_t18  1
-    x_R03_T2_A10  seq_R03_R02_t19  1
-    x_R03_T2_A10  seq_R03_R02_t20  1
+    x_R03_T2_A10  seq_R03_R12_t5  1
+    x_R03_T2_A10  seq_R03_R12_t6  1
+    x_R03_T2_A10  seq_R03_R12_t7  1
+    x_R03_T2_A10  seq_R03_R12_t8  1
+    x_R03_T2_A10  seq_R03_R12_t9  1
+    x_R03_T2_A10  seq_R03_R12_t10  1
+    x_R03_T2_A10  seq_R03_R12_t11  1
+    x_R03_T2_A10  seq_R03_R12_t12  1
+    x_R03_T2_A10  seq_R03_R12_t13  1
+    x_R03_T2_A10  seq_R03_R12_t14  1
+    x_R03_T2_A10  seq_R03_R12_t15  1
+    x_R03_T2_A10  seq_R03_R12_t16  1
+    x_R03_T2_A10  seq_R03_R12_t17  1
+    x_R03_T2_A10  seq_R03_R12_t18  1
+    x_R03_T2_A10  seq_R03_R12_t19  1
+    x_R03_T2_A10  seq_R03_R12_t20  1
+    x_R03_T2_A10  seq_R04_R03_t4  -1
+    x_R03_T2_A10  seq_R04_R03_t5  -1
+    x_R03_T2_A10  seq_R04_R03_t6  -1
+    x_R03_T2_A10  seq_R04_R03_t7  -1
+    x_R03_T2_A10  seq_R04_R03_t8  -1
+    x_R03_T2_A10  seq_R04_R03_t9  -1
+    x_R03_T2_A10  seq_R04_R03_t10  -1
+    x_R03_T2_A10  seq_R04_R03_t11  -1
+    x_R03_T2_A10  seq_R04_R03_t12  -1
+    x_R03_T2_A10  seq_R04_R03_t13  -1
+    x_R03_T2_A10  seq_R04_R03_t14  -1
+    x_R03_T2_A10  seq_R04_R03_t15  -1
+    x_R03_T2_A10  seq_R04_R03_t16  -1
+    x_R03_T2_A10  seq_R04_R03_t17  -1
+    x_R03_T2_A10  seq_R04_R03_t18  -1
+    x_R03_T2_A10  seq_R04_R03_t19  -1
+    x_R03_T2_A10  seq_R04_R03_t20  -1
     x_R03_T2_A10  cap_T2_A3  1
     x_R03_T2_A10  cap_T2_A4  1
     x_R03_T2_A10  cap_T2_A5  1
@@ -2191,41 +3442,43 @@ COLUMNS
     x_R03_T2_A10  cap_T2_A8  1
     x_R03_T2_A10  cap_T2_A9  1
     x_R03_T2_A10  cap_T2_A10  1
-    x_R03_T1_B10  Obj       8247.9128834829262
+    x_R03_T1_B10  Obj       8131.5128834829266
     x_R03_T1_B10  once_R03  1
     x_R03_T1_B10  slot_T1_B10  1
-    x_R03_T1_B10  seq_R01_R03_t4  -1
-    x_R03_T1_B10  seq_R01_R03_t5  -1
-    x_R03_T1_B10  seq_R01_R03_t6  -1
-    x_R03_T1_B10  seq_R01_R03_t7  -1
-    x_R03_T1_B10  seq_R01_R03_t8  -1
-    x_R03_T1_B10  seq_R01_R03_t9  -1
-    x_R03_T1_B10  seq_R01_R03_t10  -1
-    x_R03_T1_B10  seq_R01_R03_t11  -1
-    x_R03_T1_B10  seq_R01_R03_t12  -1
-    x_R03_T1_B10  seq_R01_R03_t13  -1
-    x_R03_T1_B10  seq_R01_R03_t14  -1
-    x_R03_T1_B10  seq_R01_R03_t15  -1
-    x_R03_T1_B10  seq_R01_R03_t16  -1
-    x_R03_T1_B10  seq_R03_R02_t4  1
-    x_R03_T1_B10  seq_R03_R02_t5  1
-    x_R03_T1_B10  seq_R03_R02_t6  1
-    x_R03_T1_B10  seq_R03_R02_t7  1
-    x_R03_T1_B10  seq_R03_R02_t8  1
-    x_R03_T1_B10  seq_R03_R02_t9  1
-    x_R03_T1_B10  seq_R03_R02_t10  1
-    x_R03_T1_B10  seq_R03_R02_t11  1
-    x_R03_T1_B10  seq_R03_R02_t12  1
-    x_R03_T1_B10  seq_R03_R02_t13  1
-    x_R03_T1_B10  seq_R03_R02_t14  1
-    x_R03_T1_B10  seq_R03_R02_t15  1
-    x_R03_T1_B10  seq_R03_R02_t16  1
-    x_R03_T1_B10  seq_R03_R02_t17  1
-    x_R03_T1_B10  seq_R03_R02_t18  1
-    x_R03_T1_B10  seq_R03_R02_t19  1
-    x_R03_T1_B10  seq_R03_R02_t20  1
-    x_R03_T1_B10  seq_R03_R02_t21  1
-    x_R03_T1_B10  cap_T1_B1  1
+    x_R03_T1_B10  seq_R03_R12_t5  1
+    x_R03_T1_B10  seq_R03_R12_t6  1
+    x_R03_T1_B10  seq_R03_R12_t7  1
+    x_R03_T1_B10  seq_R03_R12_t8  1
+    x_R03_T1_B10  seq_R03_R12_t9  1
+    x_R03_T1_B10  seq_R03_R12_t10  1
+    x_R03_T1_B10  seq_R03_R12_t11  1
+    x_R03_T1_B10  seq_R03_R12_t12  1
+    x_R03_T1_B10  seq_R03_R12_t13  1
+    x_R03_T1_B10  seq_R03_R12_t14  1
+    x_R03_T1_B10  seq_R03_R12_t15  1
+    x_R03_T1_B10  seq_R03_R12_t16  1
+    x_R03_T1_B10  seq_R03_R12_t17  1
+    x_R03_T1_B10  seq_R03_R12_t18  1
+    x_R03_T1_B10  seq_R03_R12_t19  1
+    x_R03_T1_B10  seq_R03_R12_t20  1
+    x_R03_T1_B10  seq_R03_R12_t21  1
+    x_R03_T1_B10  seq_R04_R03_t4  -1
+    x_R03_T1_B10  seq_R04_R03_t5  -1
+    x_R03_T1_B10  seq_R04_R03_t6  -1
+    x_R03_T1_B10  seq_R04_R03_t7  -1
+    x_R03_T1_B10  seq_R04_R03_t8  -1
+    x_R03_T1_B10  seq_R04_R03_t9  -1
+    x_R03_T1_B10  seq_R04_R03_t10  -1
+    x_R03_T1_B10  seq_R04_R03_t11  -1
+    x_R03_T1_B10  seq_R04_R03_t12  -1
+    x_R03_T1_B10  seq_R04_R03_t13  -1
+    x_R03_T1_B10  seq_R04_R03_t14  -1
+    x_R03_T1_B10  seq_R04_R03_t15  -1
+    x_R03_T1_B10  seq_R04_R03_t16  -1
+    x_R03_T1_B10  seq_R04_R03_t17  -1
+    x_R03_T1_B10  seq_R04_R03_t18  -1
+    x_R03_T1_B10  seq_R04_R03_t19  -1
+    x_R03_T1_B10  seq_R04_R03_t20  -1
     x_R03_T1_B10  cap_T1_B2  1
     x_R03_T1_B10  cap_T1_B3  1
     x_R03_T1_B10  cap_T1_B4  1
@@ -2235,41 +3488,43 @@ COLUMNS
     x_R03_T1_B10  cap_T1_B8  1
     x_R03_T1_B10  cap_T1_B9  1
     x_R03_T1_B10  cap_T1_B10  1
-    x_R03_T2_B10  Obj       8247.9128834829262
+    x_R03_T2_B10  Obj       8131.5128834829266
     x_R03_T2_B10  once_R03  1
     x_R03_T2_B10  slot_T2_B10  1
-    x_R03_T2_B10  seq_R01_R03_t4  -1
-    x_R03_T2_B10  seq_R01_R03_t5  -1
-    x_R03_T2_B10  seq_R01_R03_t6  -1
-    x_R03_T2_B10  seq_R01_R03_t7  -1
-    x_R03_T2_B10  seq_R01_R03_t8  -1
-    x_R03_T2_B10  seq_R01_R03_t9  -1
-    x_R03_T2_B10  seq_R01_R03_t10  -1
-    x_R03_T2_B10  seq_R01_R03_t11  -1
-    x_R03_T2_B10  seq_R01_R03_t12  -1
-    x_R03_T2_B10  seq_R01_R03_t13  -1
-    x_R03_T2_B10  seq_R01_R03_t14  -1
-    x_R03_T2_B10  seq_R01_R03_t15  -1
-    x_R03_T2_B10  seq_R01_R03_t16  -1
-    x_R03_T2_B10  seq_R03_R02_t4  1
-    x_R03_T2_B10  seq_R03_R02_t5  1
-    x_R03_T2_B10  seq_R03_R02_t6  1
-    x_R03_T2_B10  seq_R03_R02_t7  1
-    x_R03_T2_B10  seq_R03_R02_t8  1
-    x_R03_T2_B10  seq_R03_R02_t9  1
-    x_R03_T2_B10  seq_R03_R02_t10  1
-    x_R03_T2_B10  seq_R03_R02_t11  1
-    x_R03_T2_B10  seq_R03_R02_t12  1
-    x_R03_T2_B10  seq_R03_R02_t13  1
-    x_R03_T2_B10  seq_R03_R02_t14  1
-    x_R03_T2_B10  seq_R03_R02_t15  1
-    x_R03_T2_B10  seq_R03_R02_t16  1
-    x_R03_T2_B10  seq_R03_R02_t17  1
-    x_R03_T2_B10  seq_R03_R02_t18  1
-    x_R03_T2_B10  seq_R03_R02_t19  1
-    x_R03_T2_B10  seq_R03_R02_t20  1
-    x_R03_T2_B10  seq_R03_R02_t21  1
-    x_R03_T2_B10  cap_T2_B2  1
+    x_R03_T2_B10  seq_R03_R12_t5  1
+    x_R03_T2_B10  seq_R03_R12_t6  1
+    x_R03_T2_B10  seq_R03_R12_t7  1
+    x_R03_T2_B10  seq_R03_R12_t8  1
+    x_R03_T2_B10  seq_R03_R12_t9  1
+    x_R03_T2_B10  seq_R03_R12_t10  1
+    x_R03_T2_B10  seq_R03_R12_t11  1
+    x_R03_T2_B10  seq_R03_R12_t12  1
+    x_R03_T2_B10  seq_R03_R12_t13  1
+    x_R03_T2_B10  seq_R03_R12_t14  1
+    x_R03_T2_B10  seq_R03_R12_t15  1
+    x_R03_T2_B10  seq_R03_R12_t16  1
+    x_R03_T2_B10  seq_R03_R12_t17  1
+    x_R03_T2_B10  seq_R03_R12_t18  1
+    x_R03_T2_B10  seq_R03_R12_t19  1
+    x_R03_T2_B10  seq_R03_R12_t20  1
+    x_R03_T2_B10  seq_R03_R12_t21  1
+    x_R03_T2_B10  seq_R04_R03_t4  -1
+    x_R03_T2_B10  seq_R04_R03_t5  -1
+    x_R03_T2_B10  seq_R04_R03_t6  -1
+    x_R03_T2_B10  seq_R04_R03_t7  -1
+    x_R03_T2_B10  seq_R04_R03_t8  -1
+    x_R03_T2_B10  seq_R04_R03_t9  -1
+    x_R03_T2_B10  seq_R04_R03_t10  -1
+    x_R03_T2_B10  seq_R04_R03_t11  -1
+    x_R03_T2_B10  seq_R04_R03_t12  -1
+    x_R03_T2_B10  seq_R04_R03_t13  -1
+    x_R03_T2_B10  seq_R04_R03_t14  -1
+    x_R03_T2_B10  seq_R04_R03_t15  -1
+    x_R03_T2_B10  seq_R04_R03_t16  -1
+    x_R03_T2_B10  seq_R04_R03_t17  -1
+    x_R03_T2_B10  seq_R04_R03_t18  -1
+    x_R03_T2_B10  seq_R04_R03_t19  -1
+    x_R03_T2_B10  seq_R04_R03_t20  -1
     x_R03_T2_B10  cap_T2_B3  1
     x_R03_T2_B10  cap_T2_B4  1
     x_R03_T2_B10  cap_T2_B5  1
@@ -2278,373 +3533,698 @@ COLUMNS
     x_R03_T2_B10  cap_T2_B8  1
     x_R03_T2_B10  cap_T2_B9  1
     x_R03_T2_B10  cap_T2_B10  1
-    x_R04_T1_A2  Obj       1342.2119778062718
+    x_R03_T1_A11  Obj       8531.565877934494
+    x_R03_T1_A11  once_R03  1
+    x_R03_T1_A11  slot_T1_A11  1
+    x_R03_T1_A11  seq_R03_R12_t5  1
+    x_R03_T1_A11  seq_R03_R12_t6  1
+    x_R03_T1_A11  seq_R03_R12_t7  1
+    x_R03_T1_A11  seq_R03_R12_t8  1
+    x_R03_T1_A11  seq_R03_R12_t9  1
+    x_R03_T1_A11  seq_R03_R12_t10  1
+    x_R03_T1_A11  seq_R03_R12_t11  1
+    x_R03_T1_A11  seq_R03_R12_t12  1
+    x_R03_T1_A11  seq_R03_R12_t13  1
+    x_R03_T1_A11  seq_R03_R12_t14  1
+    x_R03_T1_A11  seq_R03_R12_t15  1
+    x_R03_T1_A11  seq_R03_R12_t16  1
+    x_R03_T1_A11  seq_R03_R12_t17  1
+    x_R03_T1_A11  seq_R03_R12_t18  1
+    x_R03_T1_A11  seq_R03_R12_t19  1
+    x_R03_T1_A11  seq_R03_R12_t20  1
+    x_R03_T1_A11  seq_R03_R12_t21  1
+    x_R03_T1_A11  seq_R03_R12_t22  1
+    x_R03_T1_A11  seq_R04_R03_t4  -1
+    x_R03_T1_A11  seq_R04_R03_t5  -1
+    x_R03_T1_A11  seq_R04_R03_t6  -1
+    x_R03_T1_A11  seq_R04_R03_t7  -1
+    x_R03_T1_A11  seq_R04_R03_t8  -1
+    x_R03_T1_A11  seq_R04_R03_t9  -1
+    x_R03_T1_A11  seq_R04_R03_t10  -1
+    x_R03_T1_A11  seq_R04_R03_t11  -1
+    x_R03_T1_A11  seq_R04_R03_t12  -1
+    x_R03_T1_A11  seq_R04_R03_t13  -1
+    x_R03_T1_A11  seq_R04_R03_t14  -1
+    x_R03_T1_A11  seq_R04_R03_t15  -1
+    x_R03_T1_A11  seq_R04_R03_t16  -1
+    x_R03_T1_A11  seq_R04_R03_t17  -1
+    x_R03_T1_A11  seq_R04_R03_t18  -1
+    x_R03_T1_A11  seq_R04_R03_t19  -1
+    x_R03_T1_A11  seq_R04_R03_t20  -1
+    x_R03_T1_A11  cap_T1_A2  1
+    x_R03_T1_A11  cap_T1_A3  1
+    x_R03_T1_A11  cap_T1_A4  1
+    x_R03_T1_A11  cap_T1_A5  1
+    x_R03_T1_A11  cap_T1_A6  1
+    x_R03_T1_A11  cap_T1_A7  1
+    x_R03_T1_A11  cap_T1_A8  1
+    x_R03_T1_A11  cap_T1_A9  1
+    x_R03_T1_A11  cap_T1_A10  1
+    x_R03_T2_A11  Obj       8531.565877934494
+    x_R03_T2_A11  once_R03  1
+    x_R03_T2_A11  slot_T2_A11  1
+    x_R03_T2_A11  seq_R03_R12_t5  1
+    x_R03_T2_A11  seq_R03_R12_t6  1
+    x_R03_T2_A11  seq_R03_R12_t7  1
+    x_R03_T2_A11  seq_R03_R12_t8  1
+    x_R03_T2_A11  seq_R03_R12_t9  1
+    x_R03_T2_A11  seq_R03_R12_t10  1
+    x_R03_T2_A11  seq_R03_R12_t11  1
+    x_R03_T2_A11  seq_R03_R12_t12  1
+    x_R03_T2_A11  seq_R03_R12_t13  1
+    x_R03_T2_A11  seq_R03_R12_t14  1
+    x_R03_T2_A11  seq_R03_R12_t15  1
+    x_R03_T2_A11  seq_R03_R12_t16  1
+    x_R03_T2_A11  seq_R03_R12_t17  1
+    x_R03_T2_A11  seq_R03_R12_t18  1
+    x_R03_T2_A11  seq_R03_R12_t19  1
+    x_R03_T2_A11  seq_R03_R12_t20  1
+    x_R03_T2_A11  seq_R03_R12_t21  1
+    x_R03_T2_A11  seq_R03_R12_t22  1
+    x_R03_T2_A11  seq_R04_R03_t4  -1
+    x_R03_T2_A11  seq_R04_R03_t5  -1
+    x_R03_T2_A11  seq_R04_R03_t6  -1
+    x_R03_T2_A11  seq_R04_R03_t7  -1
+    x_R03_T2_A11  seq_R04_R03_t8  -1
+    x_R03_T2_A11  seq_R04_R03_t9  -1
+    x_R03_T2_A11  seq_R04_R03_t10  -1
+    x_R03_T2_A11  seq_R04_R03_t11  -1
+    x_R03_T2_A11  seq_R04_R03_t12  -1
+    x_R03_T2_A11  seq_R04_R03_t13  -1
+    x_R03_T2_A11  seq_R04_R03_t14  -1
+    x_R03_T2_A11  seq_R04_R03_t15  -1
+    x_R03_T2_A11  seq_R04_R03_t16  -1
+    x_R03_T2_A11  seq_R04_R03_t17  -1
+    x_R03_T2_A11  seq_R04_R03_t18  -1
+    x_R03_T2_A11  seq_R04_R03_t19  -1
+    x_R03_T2_A11  seq_R04_R03_t20  -1
+    x_R03_T2_A11  cap_T2_A3  1
+    x_R03_T2_A11  cap_T2_A4  1
+    x_R03_T2_A11  cap_T2_A5  1
+    x_R03_T2_A11  cap_T2_A6  1
+    x_R03_T2_A11  cap_T2_A7  1
+    x_R03_T2_A11  cap_T2_A8  1
+    x_R03_T2_A11  cap_T2_A9  1
+    x_R03_T2_A11  cap_T2_A10  1
+    x_R04_T1_A2  Obj       1330.6119778062716
     x_R04_T1_A2  once_R04  1
     x_R04_T1_A2  slot_T1_A2  1
-    x_R04_T2_A2  Obj       1342.2119778062718
+    x_R04_T1_A2  seq_R04_R03_t4  1
+    x_R04_T2_A2  Obj       1330.6119778062716
     x_R04_T2_A2  once_R04  1
     x_R04_T2_A2  slot_T2_A2  1
-    x_R04_T1_B2  Obj       1742.2649722578396
+    x_R04_T2_A2  seq_R04_R03_t4  1
+    x_R04_T1_B2  Obj       1730.6649722578395
     x_R04_T1_B2  once_R04  1
     x_R04_T1_B2  slot_T1_B2  1
-    x_R04_T1_B2  seq_R05_R04_t5  -1
-    x_R04_T2_B2  Obj       1742.2649722578396
+    x_R04_T1_B2  seq_R04_R03_t4  1
+    x_R04_T1_B2  seq_R04_R03_t5  1
+    x_R04_T1_B2  seq_R06_R04_t5  -1
+    x_R04_T1_B2  cap_T1_B2  1
+    x_R04_T2_B2  Obj       1730.6649722578395
     x_R04_T2_B2  once_R04  1
     x_R04_T2_B2  slot_T2_B2  1
-    x_R04_T2_B2  seq_R05_R04_t5  -1
-    x_R04_T1_A3  Obj       2142.3179667094078
+    x_R04_T2_B2  seq_R04_R03_t4  1
+    x_R04_T2_B2  seq_R04_R03_t5  1
+    x_R04_T2_B2  seq_R06_R04_t5  -1
+    x_R04_T1_A3  Obj       2130.7179667094078
     x_R04_T1_A3  once_R04  1
     x_R04_T1_A3  slot_T1_A3  1
-    x_R04_T1_A3  seq_R05_R04_t5  -1
-    x_R04_T1_A3  seq_R05_R04_t6  -1
+    x_R04_T1_A3  seq_R04_R03_t4  1
+    x_R04_T1_A3  seq_R04_R03_t5  1
+    x_R04_T1_A3  seq_R04_R03_t6  1
+    x_R04_T1_A3  seq_R06_R04_t5  -1
+    x_R04_T1_A3  seq_R06_R04_t6  -1
     x_R04_T1_A3  cap_T1_A3  1
-    x_R04_T2_A3  Obj       2142.3179667094078
+    x_R04_T2_A3  Obj       2130.7179667094078
     x_R04_T2_A3  once_R04  1
     x_R04_T2_A3  slot_T2_A3  1
-    x_R04_T2_A3  seq_R05_R04_t5  -1
-    x_R04_T2_A3  seq_R05_R04_t6  -1
+    x_R04_T2_A3  seq_R04_R03_t4  1
+    x_R04_T2_A3  seq_R04_R03_t5  1
+    x_R04_T2_A3  seq_R04_R03_t6  1
+    x_R04_T2_A3  seq_R06_R04_t5  -1
+    x_R04_T2_A3  seq_R06_R04_t6  -1
     x_R04_T2_A3  cap_T2_A3  1
-    x_R04_T1_B3  Obj       2542.3709611609756
+    x_R04_T1_B3  Obj       2530.7709611609757
     x_R04_T1_B3  once_R04  1
     x_R04_T1_B3  slot_T1_B3  1
-    x_R04_T1_B3  seq_R05_R04_t5  -1
-    x_R04_T1_B3  seq_R05_R04_t6  -1
-    x_R04_T1_B3  seq_R05_R04_t7  -1
+    x_R04_T1_B3  seq_R04_R03_t4  1
+    x_R04_T1_B3  seq_R04_R03_t5  1
+    x_R04_T1_B3  seq_R04_R03_t6  1
+    x_R04_T1_B3  seq_R04_R03_t7  1
+    x_R04_T1_B3  seq_R06_R04_t5  -1
+    x_R04_T1_B3  seq_R06_R04_t6  -1
+    x_R04_T1_B3  seq_R06_R04_t7  -1
+    x_R04_T1_B3  cap_T1_B2  1
     x_R04_T1_B3  cap_T1_B3  1
-    x_R04_T2_B3  Obj       2542.3709611609756
+    x_R04_T2_B3  Obj       2530.7709611609757
     x_R04_T2_B3  once_R04  1
     x_R04_T2_B3  slot_T2_B3  1
-    x_R04_T2_B3  seq_R05_R04_t5  -1
-    x_R04_T2_B3  seq_R05_R04_t6  -1
-    x_R04_T2_B3  seq_R05_R04_t7  -1
+    x_R04_T2_B3  seq_R04_R03_t4  1
+    x_R04_T2_B3  seq_R04_R03_t5  1
+    x_R04_T2_B3  seq_R04_R03_t6  1
+    x_R04_T2_B3  seq_R04_R03_t7  1
+    x_R04_T2_B3  seq_R06_R04_t5  -1
+    x_R04_T2_B3  seq_R06_R04_t6  -1
+    x_R04_T2_B3  seq_R06_R04_t7  -1
     x_R04_T2_B3  cap_T2_B3  1
-    x_R04_T1_A4  Obj       2942.4239556125435
+    x_R04_T1_A4  Obj       2930.8239556125436
     x_R04_T1_A4  once_R04  1
     x_R04_T1_A4  slot_T1_A4  1
-    x_R04_T1_A4  seq_R05_R04_t5  -1
-    x_R04_T1_A4  seq_R05_R04_t6  -1
-    x_R04_T1_A4  seq_R05_R04_t7  -1
-    x_R04_T1_A4  seq_R05_R04_t8  -1
+    x_R04_T1_A4  seq_R04_R03_t4  1
+    x_R04_T1_A4  seq_R04_R03_t5  1
+    x_R04_T1_A4  seq_R04_R03_t6  1
+    x_R04_T1_A4  seq_R04_R03_t7  1
+    x_R04_T1_A4  seq_R04_R03_t8  1
+    x_R04_T1_A4  seq_R06_R04_t5  -1
+    x_R04_T1_A4  seq_R06_R04_t6  -1
+    x_R04_T1_A4  seq_R06_R04_t7  -1
+    x_R04_T1_A4  seq_R06_R04_t8  -1
     x_R04_T1_A4  cap_T1_A3  1
     x_R04_T1_A4  cap_T1_A4  1
-    x_R04_T2_A4  Obj       2942.4239556125435
+    x_R04_T2_A4  Obj       2930.8239556125436
     x_R04_T2_A4  once_R04  1
     x_R04_T2_A4  slot_T2_A4  1
-    x_R04_T2_A4  seq_R05_R04_t5  -1
-    x_R04_T2_A4  seq_R05_R04_t6  -1
-    x_R04_T2_A4  seq_R05_R04_t7  -1
-    x_R04_T2_A4  seq_R05_R04_t8  -1
+    x_R04_T2_A4  seq_R04_R03_t4  1
+    x_R04_T2_A4  seq_R04_R03_t5  1
+    x_R04_T2_A4  seq_R04_R03_t6  1
+    x_R04_T2_A4  seq_R04_R03_t7  1
+    x_R04_T2_A4  seq_R04_R03_t8  1
+    x_R04_T2_A4  seq_R06_R04_t5  -1
+    x_R04_T2_A4  seq_R06_R04_t6  -1
+    x_R04_T2_A4  seq_R06_R04_t7  -1
+    x_R04_T2_A4  seq_R06_R04_t8  -1
     x_R04_T2_A4  cap_T2_A3  1
     x_R04_T2_A4  cap_T2_A4  1
-    x_R04_T1_B4  Obj       3342.4769500641114
+    x_R04_T1_B4  Obj       3330.8769500641115
     x_R04_T1_B4  once_R04  1
     x_R04_T1_B4  slot_T1_B4  1
-    x_R04_T1_B4  seq_R05_R04_t5  -1
-    x_R04_T1_B4  seq_R05_R04_t6  -1
-    x_R04_T1_B4  seq_R05_R04_t7  -1
-    x_R04_T1_B4  seq_R05_R04_t8  -1
-    x_R04_T1_B4  seq_R05_R04_t9  -1
+    x_R04_T1_B4  seq_R04_R03_t4  1
+    x_R04_T1_B4  seq_R04_R03_t5  1
+    x_R04_T1_B4  seq_R04_R03_t6  1
+    x_R04_T1_B4  seq_R04_R03_t7  1
+    x_R04_T1_B4  seq_R04_R03_t8  1
+    x_R04_T1_B4  seq_R04_R03_t9  1
+    x_R04_T1_B4  seq_R06_R04_t5  -1
+    x_R04_T1_B4  seq_R06_R04_t6  -1
+    x_R04_T1_B4  seq_R06_R04_t7  -1
+    x_R04_T1_B4  seq_R06_R04_t8  -1
+    x_R04_T1_B4  seq_R06_R04_t9  -1
+    x_R04_T1_B4  cap_T1_B2  1
     x_R04_T1_B4  cap_T1_B3  1
     x_R04_T1_B4  cap_T1_B4  1
-    x_R04_T2_B4  Obj       3342.4769500641114
+    x_R04_T2_B4  Obj       3330.8769500641115
     x_R04_T2_B4  once_R04  1
     x_R04_T2_B4  slot_T2_B4  1
-    x_R04_T2_B4  seq_R05_R04_t5  -1
-    x_R04_T2_B4  seq_R05_R04_t6  -1
-    x_R04_T2_B4  seq_R05_R04_t7  -1
-    x_R04_T2_B4  seq_R05_R04_t8  -1
-    x_R04_T2_B4  seq_R05_R04_t9  -1
+    x_R04_T2_B4  seq_R04_R03_t4  1
+    x_R04_T2_B4  seq_R04_R03_t5  1
+    x_R04_T2_B4  seq_R04_R03_t6  1
+    x_R04_T2_B4  seq_R04_R03_t7  1
+    x_R04_T2_B4  seq_R04_R03_t8  1
+    x_R04_T2_B4  seq_R04_R03_t9  1
+    x_R04_T2_B4  seq_R06_R04_t5  -1
+    x_R04_T2_B4  seq_R06_R04_t6  -1
+    x_R04_T2_B4  seq_R06_R04_t7  -1
+    x_R04_T2_B4  seq_R06_R04_t8  -1
+    x_R04_T2_B4  seq_R06_R04_t9  -1
     x_R04_T2_B4  cap_T2_B3  1
     x_R04_T2_B4  cap_T2_B4  1
-    x_R04_T1_A5  Obj       3742.5299445156793
+    x_R04_T1_A5  Obj       3730.9299445156794
     x_R04_T1_A5  once_R04  1
     x_R04_T1_A5  slot_T1_A5  1
-    x_R04_T1_A5  seq_R05_R04_t5  -1
-    x_R04_T1_A5  seq_R05_R04_t6  -1
-    x_R04_T1_A5  seq_R05_R04_t7  -1
-    x_R04_T1_A5  seq_R05_R04_t8  -1
-    x_R04_T1_A5  seq_R05_R04_t9  -1
-    x_R04_T1_A5  seq_R05_R04_t10  -1
+    x_R04_T1_A5  seq_R04_R03_t4  1
+    x_R04_T1_A5  seq_R04_R03_t5  1
+    x_R04_T1_A5  seq_R04_R03_t6  1
+    x_R04_T1_A5  seq_R04_R03_t7  1
+    x_R04_T1_A5  seq_R04_R03_t8  1
+    x_R04_T1_A5  seq_R04_R03_t9  1
+    x_R04_T1_A5  seq_R04_R03_t10  1
+    x_R04_T1_A5  seq_R06_R04_t5  -1
+    x_R04_T1_A5  seq_R06_R04_t6  -1
+    x_R04_T1_A5  seq_R06_R04_t7  -1
+    x_R04_T1_A5  seq_R06_R04_t8  -1
+    x_R04_T1_A5  seq_R06_R04_t9  -1
+    x_R04_T1_A5  seq_R06_R04_t10  -1
     x_R04_T1_A5  cap_T1_A3  1
     x_R04_T1_A5  cap_T1_A4  1
     x_R04_T1_A5  cap_T1_A5  1
-    x_R04_T2_A5  Obj       3742.5299445156793
+    x_R04_T2_A5  Obj       3730.9299445156794
     x_R04_T2_A5  once_R04  1
     x_R04_T2_A5  slot_T2_A5  1
-    x_R04_T2_A5  seq_R05_R04_t5  -1
-    x_R04_T2_A5  seq_R05_R04_t6  -1
-    x_R04_T2_A5  seq_R05_R04_t7  -1
-    x_R04_T2_A5  seq_R05_R04_t8  -1
-    x_R04_T2_A5  seq_R05_R04_t9  -1
-    x_R04_T2_A5  seq_R05_R04_t10  -1
+    x_R04_T2_A5  seq_R04_R03_t4  1
+    x_R04_T2_A5  seq_R04_R03_t5  1
+    x_R04_T2_A5  seq_R04_R03_t6  1
+    x_R04_T2_A5  seq_R04_R03_t7  1
+    x_R04_T2_A5  seq_R04_R03_t8  1
+    x_R04_T2_A5  seq_R04_R03_t9  1
+    x_R04_T2_A5  seq_R04_R03_t10  1
+    x_R04_T2_A5  seq_R06_R04_t5  -1
+    x_R04_T2_A5  seq_R06_R04_t6  -1
+    x_R04_T2_A5  seq_R06_R04_t7  -1
+    x_R04_T2_A5  seq_R06_R04_t8  -1
+    x_R04_T2_A5  seq_R06_R04_t9  -1
+    x_R04_T2_A5  seq_R06_R04_t10  -1
     x_R04_T2_A5  cap_T2_A3  1
     x_R04_T2_A5  cap_T2_A4  1
     x_R04_T2_A5  cap_T2_A5  1
-    x_R04_T1_B5  Obj       4142.5829389672472
+    x_R04_T1_B5  Obj       4130.9829389672468
     x_R04_T1_B5  once_R04  1
     x_R04_T1_B5  slot_T1_B5  1
-    x_R04_T1_B5  seq_R05_R04_t5  -1
-    x_R04_T1_B5  seq_R05_R04_t6  -1
-    x_R04_T1_B5  seq_R05_R04_t7  -1
-    x_R04_T1_B5  seq_R05_R04_t8  -1
-    x_R04_T1_B5  seq_R05_R04_t9  -1
-    x_R04_T1_B5  seq_R05_R04_t10  -1
-    x_R04_T1_B5  seq_R05_R04_t11  -1
+    x_R04_T1_B5  seq_R04_R03_t4  1
+    x_R04_T1_B5  seq_R04_R03_t5  1
+    x_R04_T1_B5  seq_R04_R03_t6  1
+    x_R04_T1_B5  seq_R04_R03_t7  1
+    x_R04_T1_B5  seq_R04_R03_t8  1
+    x_R04_T1_B5  seq_R04_R03_t9  1
+    x_R04_T1_B5  seq_R04_R03_t10  1
+    x_R04_T1_B5  seq_R04_R03_t11  1
+    x_R04_T1_B5  seq_R06_R04_t5  -1
+    x_R04_T1_B5  seq_R06_R04_t6  -1
+    x_R04_T1_B5  seq_R06_R04_t7  -1
+    x_R04_T1_B5  seq_R06_R04_t8  -1
+    x_R04_T1_B5  seq_R06_R04_t9  -1
+    x_R04_T1_B5  seq_R06_R04_t10  -1
+    x_R04_T1_B5  seq_R06_R04_t11  -1
+    x_R04_T1_B5  cap_T1_B2  1
     x_R04_T1_B5  cap_T1_B3  1
     x_R04_T1_B5  cap_T1_B4  1
     x_R04_T1_B5  cap_T1_B5  1
-    x_R04_T2_B5  Obj       4142.5829389672472
+    x_R04_T2_B5  Obj       4130.9829389672468
     x_R04_T2_B5  once_R04  1
     x_R04_T2_B5  slot_T2_B5  1
-    x_R04_T2_B5  seq_R05_R04_t5  -1
-    x_R04_T2_B5  seq_R05_R04_t6  -1
-    x_R04_T2_B5  seq_R05_R04_t7  -1
-    x_R04_T2_B5  seq_R05_R04_t8  -1
-    x_R04_T2_B5  seq_R05_R04_t9  -1
-    x_R04_T2_B5  seq_R05_R04_t10  -1
-    x_R04_T2_B5  seq_R05_R04_t11  -1
+    x_R04_T2_B5  seq_R04_R03_t4  1
+    x_R04_T2_B5  seq_R04_R03_t5  1
+    x_R04_T2_B5  seq_R04_R03_t6  1
+    x_R04_T2_B5  seq_R04_R03_t7  1
+    x_R04_T2_B5  seq_R04_R03_t8  1
+    x_R04_T2_B5  seq_R04_R03_t9  1
+    x_R04_T2_B5  seq_R04_R03_t10  1
+    x_R04_T2_B5  seq_R04_R03_t11  1
+    x_R04_T2_B5  seq_R06_R04_t5  -1
+    x_R04_T2_B5  seq_R06_R04_t6  -1
+    x_R04_T2_B5  seq_R06_R04_t7  -1
+    x_R04_T2_B5  seq_R06_R04_t8  -1
+    x_R04_T2_B5  seq_R06_R04_t9  -1
+    x_R04_T2_B5  seq_R06_R04_t10  -1
+    x_R04_T2_B5  seq_R06_R04_t11  -1
     x_R04_T2_B5  cap_T2_B3  1
     x_R04_T2_B5  cap_T2_B4  1
     x_R04_T2_B5  cap_T2_B5  1
-    x_R04_T1_A6  Obj       4542.6359334188155
+    x_R04_T1_A6  Obj       4531.0359334188151
     x_R04_T1_A6  once_R04  1
     x_R04_T1_A6  slot_T1_A6  1
-    x_R04_T1_A6  seq_R05_R04_t5  -1
-    x_R04_T1_A6  seq_R05_R04_t6  -1
-    x_R04_T1_A6  seq_R05_R04_t7  -1
-    x_R04_T1_A6  seq_R05_R04_t8  -1
-    x_R04_T1_A6  seq_R05_R04_t9  -1
-    x_R04_T1_A6  seq_R05_R04_t10  -1
-    x_R04_T1_A6  seq_R05_R04_t11  -1
-    x_R04_T1_A6  seq_R05_R04_t12  -1
+    x_R04_T1_A6  seq_R04_R03_t4  1
+    x_R04_T1_A6  seq_R04_R03_t5  1
+    x_R04_T1_A6  seq_R04_R03_t6  1
+    x_R04_T1_A6  seq_R04_R03_t7  1
+    x_R04_T1_A6  seq_R04_R03_t8  1
+    x_R04_T1_A6  seq_R04_R03_t9  1
+    x_R04_T1_A6  seq_R04_R03_t10  1
+    x_R04_T1_A6  seq_R04_R03_t11  1
+    x_R04_T1_A6  seq_R04_R03_t12  1
+    x_R04_T1_A6  seq_R06_R04_t5  -1
+    x_R04_T1_A6  seq_R06_R04_t6  -1
+    x_R04_T1_A6  seq_R06_R04_t7  -1
+    x_R04_T1_A6  seq_R06_R04_t8  -1
+    x_R04_T1_A6  seq_R06_R04_t9  -1
+    x_R04_T1_A6  seq_R06_R04_t10  -1
+    x_R04_T1_A6  seq_R06_R04_t11  -1
+    x_R04_T1_A6  seq_R06_R04_t12  -1
     x_R04_T1_A6  cap_T1_A3  1
     x_R04_T1_A6  cap_T1_A4  1
     x_R04_T1_A6  cap_T1_A5  1
     x_R04_T1_A6  cap_T1_A6  1
-    x_R04_T2_A6  Obj       4542.6359334188155
+    x_R04_T2_A6  Obj       4531.0359334188151
     x_R04_T2_A6  once_R04  1
     x_R04_T2_A6  slot_T2_A6  1
-    x_R04_T2_A6  seq_R05_R04_t5  -1
-    x_R04_T2_A6  seq_R05_R04_t6  -1
-    x_R04_T2_A6  seq_R05_R04_t7  -1
-    x_R04_T2_A6  seq_R05_R04_t8  -1
-    x_R04_T2_A6  seq_R05_R04_t9  -1
-    x_R04_T2_A6  seq_R05_R04_t10  -1
-    x_R04_T2_A6  seq_R05_R04_t11  -1
-    x_R04_T2_A6  seq_R05_R04_t12  -1
+    x_R04_T2_A6  seq_R04_R03_t4  1
+    x_R04_T2_A6  seq_R04_R03_t5  1
+    x_R04_T2_A6  seq_R04_R03_t6  1
+    x_R04_T2_A6  seq_R04_R03_t7  1
+    x_R04_T2_A6  seq_R04_R03_t8  1
+    x_R04_T2_A6  seq_R04_R03_t9  1
+    x_R04_T2_A6  seq_R04_R03_t10  1
+    x_R04_T2_A6  seq_R04_R03_t11  1
+    x_R04_T2_A6  seq_R04_R03_t12  1
+    x_R04_T2_A6  seq_R06_R04_t5  -1
+    x_R04_T2_A6  seq_R06_R04_t6  -1
+    x_R04_T2_A6  seq_R06_R04_t7  -1
+    x_R04_T2_A6  seq_R06_R04_t8  -1
+    x_R04_T2_A6  seq_R06_R04_t9  -1
+    x_R04_T2_A6  seq_R06_R04_t10  -1
+    x_R04_T2_A6  seq_R06_R04_t11  -1
+    x_R04_T2_A6  seq_R06_R04_t12  -1
     x_R04_T2_A6  cap_T2_A3  1
     x_R04_T2_A6  cap_T2_A4  1
     x_R04_T2_A6  cap_T2_A5  1
     x_R04_T2_A6  cap_T2_A6  1
-    x_R04_T1_B6  Obj       4942.6889278703838
+    x_R04_T1_B6  Obj       4931.0889278703835
     x_R04_T1_B6  once_R04  1
     x_R04_T1_B6  slot_T1_B6  1
-    x_R04_T1_B6  seq_R05_R04_t5  -1
-    x_R04_T1_B6  seq_R05_R04_t6  -1
-    x_R04_T1_B6  seq_R05_R04_t7  -1
-    x_R04_T1_B6  seq_R05_R04_t8  -1
-    x_R04_T1_B6  seq_R05_R04_t9  -1
-    x_R04_T1_B6  seq_R05_R04_t10  -1
-    x_R04_T1_B6  seq_R05_R04_t11  -1
-    x_R04_T1_B6  seq_R05_R04_t12  -1
-    x_R04_T1_B6  seq_R05_R04_t13  -1
+    x_R04_T1_B6  seq_R04_R03_t4  1
+    x_R04_T1_B6  seq_R04_R03_t5  1
+    x_R04_T1_B6  seq_R04_R03_t6  1
+    x_R04_T1_B6  seq_R04_R03_t7  1
+    x_R04_T1_B6  seq_R04_R03_t8  1
+    x_R04_T1_B6  seq_R04_R03_t9  1
+    x_R04_T1_B6  seq_R04_R03_t10  1
+    x_R04_T1_B6  seq_R04_R03_t11  1
+    x_R04_T1_B6  seq_R04_R03_t12  1
+    x_R04_T1_B6  seq_R04_R03_t13  1
+    x_R04_T1_B6  seq_R06_R04_t5  -1
+    x_R04_T1_B6  seq_R06_R04_t6  -1
+    x_R04_T1_B6  seq_R06_R04_t7  -1
+    x_R04_T1_B6  seq_R06_R04_t8  -1
+    x_R04_T1_B6  seq_R06_R04_t9  -1
+    x_R04_T1_B6  seq_R06_R04_t10  -1
+    x_R04_T1_B6  seq_R06_R04_t11  -1
+    x_R04_T1_B6  seq_R06_R04_t12  -1
+    x_R04_T1_B6  seq_R06_R04_t13  -1
+    x_R04_T1_B6  cap_T1_B2  1
     x_R04_T1_B6  cap_T1_B3  1
     x_R04_T1_B6  cap_T1_B4  1
     x_R04_T1_B6  cap_T1_B5  1
     x_R04_T1_B6  cap_T1_B6  1
-    x_R04_T2_B6  Obj       4942.6889278703838
+    x_R04_T2_B6  Obj       4931.0889278703835
     x_R04_T2_B6  once_R04  1
     x_R04_T2_B6  slot_T2_B6  1
-    x_R04_T2_B6  seq_R05_R04_t5  -1
-    x_R04_T2_B6  seq_R05_R04_t6  -1
-    x_R04_T2_B6  seq_R05_R04_t7  -1
-    x_R04_T2_B6  seq_R05_R04_t8  -1
-    x_R04_T2_B6  seq_R05_R04_t9  -1
-    x_R04_T2_B6  seq_R05_R04_t10  -1
-    x_R04_T2_B6  seq_R05_R04_t11  -1
-    x_R04_T2_B6  seq_R05_R04_t12  -1
-    x_R04_T2_B6  seq_R05_R04_t13  -1
+    x_R04_T2_B6  seq_R04_R03_t4  1
+    x_R04_T2_B6  seq_R04_R03_t5  1
+    x_R04_T2_B6  seq_R04_R03_t6  1
+    x_R04_T2_B6  seq_R04_R03_t7  1
+    x_R04_T2_B6  seq_R04_R03_t8  1
+    x_R04_T2_B6  seq_R04_R03_t9  1
+    x_R04_T2_B6  seq_R04_R03_t10  1
+    x_R04_T2_B6  seq_R04_R03_t11  1
+    x_R04_T2_B6  seq_R04_R03_t12  1
+    x_R04_T2_B6  seq_R04_R03_t13  1
+    x_R04_T2_B6  seq_R06_R04_t5  -1
+    x_R04_T2_B6  seq_R06_R04_t6  -1
+    x_R04_T2_B6  seq_R06_R04_t7  -1
+    x_R04_T2_B6  seq_R06_R04_t8  -1
+    x_R04_T2_B6  seq_R06_R04_t9  -1
+    x_R04_T2_B6  seq_R06_R04_t10  -1
+    x_R04_T2_B6  seq_R06_R04_t11  -1
+    x_R04_T2_B6  seq_R06_R04_t12  -1
+    x_R04_T2_B6  seq_R06_R04_t13  -1
     x_R04_T2_B6  cap_T2_B3  1
     x_R04_T2_B6  cap_T2_B4  1
     x_R04_T2_B6  cap_T2_B5  1
     x_R04_T2_B6  cap_T2_B6  1
-    x_R04_T1_A7  Obj       5342.7419223219513
+    x_R04_T1_A7  Obj       5331.1419223219509
     x_R04_T1_A7  once_R04  1
     x_R04_T1_A7  slot_T1_A7  1
-    x_R04_T1_A7  seq_R05_R04_t5  -1
-    x_R04_T1_A7  seq_R05_R04_t6  -1
-    x_R04_T1_A7  seq_R05_R04_t7  -1
-    x_R04_T1_A7  seq_R05_R04_t8  -1
-    x_R04_T1_A7  seq_R05_R04_t9  -1
-    x_R04_T1_A7  seq_R05_R04_t10  -1
-    x_R04_T1_A7  seq_R05_R04_t11  -1
-    x_R04_T1_A7  seq_R05_R04_t12  -1
-    x_R04_T1_A7  seq_R05_R04_t13  -1
-    x_R04_T1_A7  seq_R05_R04_t14  -1
+    x_R04_T1_A7  seq_R04_R03_t4  1
+    x_R04_T1_A7  seq_R04_R03_t5  1
+    x_R04_T1_A7  seq_R04_R03_t6  1
+    x_R04_T1_A7  seq_R04_R03_t7  1
+    x_R04_T1_A7  seq_R04_R03_t8  1
+    x_R04_T1_A7  seq_R04_R03_t9  1
+    x_R04_T1_A7  seq_R04_R03_t10  1
+    x_R04_T1_A7  seq_R04_R03_t11  1
+    x_R04_T1_A7  seq_R04_R03_t12  1
+    x_R04_T1_A7  seq_R04_R03_t13  1
+    x_R04_T1_A7  seq_R04_R03_t14  1
+    x_R04_T1_A7  seq_R06_R04_t5  -1
+    x_R04_T1_A7  seq_R06_R04_t6  -1
+    x_R04_T1_A7  seq_R06_R04_t7  -1
+    x_R04_T1_A7  seq_R06_R04_t8  -1
+    x_R04_T1_A7  seq_R06_R04_t9  -1
+    x_R04_T1_A7  seq_R06_R04_t10  -1
+    x_R04_T1_A7  seq_R06_R04_t11  -1
+    x_R04_T1_A7  seq_R06_R04_t12  -1
+    x_R04_T1_A7  seq_R06_R04_t13  -1
+    x_R04_T1_A7  seq_R06_R04_t14  -1
     x_R04_T1_A7  cap_T1_A3  1
     x_R04_T1_A7  cap_T1_A4  1
     x_R04_T1_A7  cap_T1_A5  1
     x_R04_T1_A7  cap_T1_A6  1
     x_R04_T1_A7  cap_T1_A7  1
-    x_R04_T2_A7  Obj       5342.7419223219513
+    x_R04_T2_A7  Obj       5331.1419223219509
     x_R04_T2_A7  once_R04  1
     x_R04_T2_A7  slot_T2_A7  1
-    x_R04_T2_A7  seq_R05_R04_t5  -1
-    x_R04_T2_A7  seq_R05_R04_t6  -1
-    x_R04_T2_A7  seq_R05_R04_t7  -1
-    x_R04_T2_A7  seq_R05_R04_t8  -1
-    x_R04_T2_A7  seq_R05_R04_t9  -1
-    x_R04_T2_A7  seq_R05_R04_t10  -1
-    x_R04_T2_A7  seq_R05_R04_t11  -1
-    x_R04_T2_A7  seq_R05_R04_t12  -1
-    x_R04_T2_A7  seq_R05_R04_t13  -1
-    x_R04_T2_A7  seq_R05_R04_t14  -1
+    x_R04_T2_A7  seq_R04_R03_t4  1
+    x_R04_T2_A7  seq_R04_R03_t5  1
+    x_R04_T2_A7  seq_R04_R03_t6  1
+    x_R04_T2_A7  seq_R04_R03_t7  1
+    x_R04_T2_A7  seq_R04_R03_t8  1
+    x_R04_T2_A7  seq_R04_R03_t9  1
+    x_R04_T2_A7  seq_R04_R03_t10  1
+    x_R04_T2_A7  seq_R04_R03_t11  1
+    x_R04_T2_A7  seq_R04_R03_t12  1
+    x_R04_T2_A7  seq_R04_R03_t13  1
+    x_R04_T2_A7  seq_R04_R03_t14  1
+    x_R04_T2_A7  seq_R06_R04_t5  -1
+    x_R04_T2_A7  seq_R06_R04_t6  -1
+    x_R04_T2_A7  seq_R06_R04_t7  -1
+    x_R04_T2_A7  seq_R06_R04_t8  -1
+    x_R04_T2_A7  seq_R06_R04_t9  -1
+    x_R04_T2_A7  seq_R06_R04_t10  -1
+    x_R04_T2_A7  seq_R06_R04_t11  -1
+    x_R04_T2_A7  seq_R06_R04_t12  -1
+    x_R04_T2_A7  seq_R06_R04_t13  -1
+    x_R04_T2_A7  seq_R06_R04_t14  -1
     x_R04_T2_A7  cap_T2_A3  1
     x_R04_T2_A7  cap_T2_A4  1
     x_R04_T2_A7  cap_T2_A5  1
     x_R04_T2_A7  cap_T2_A6  1
     x_R04_T2_A7  cap_T2_A7  1
-    x_R04_T1_B7  Obj       5742.7949167735196
+    x_R04_T1_B7  Obj       5731.1949167735193
     x_R04_T1_B7  once_R04  1
     x_R04_T1_B7  slot_T1_B7  1
-    x_R04_T1_B7  seq_R05_R04_t5  -1
-    x_R04_T1_B7  seq_R05_R04_t6  -1
-    x_R04_T1_B7  seq_R05_R04_t7  -1
-    x_R04_T1_B7  seq_R05_R04_t8  -1
-    x_R04_T1_B7  seq_R05_R04_t9  -1
-    x_R04_T1_B7  seq_R05_R04_t10  -1
-    x_R04_T1_B7  seq_R05_R04_t11  -1
-    x_R04_T1_B7  seq_R05_R04_t12  -1
-    x_R04_T1_B7  seq_R05_R04_t13  -1
-    x_R04_T1_B7  seq_R05_R04_t14  -1
-    x_R04_T1_B7  seq_R05_R04_t15  -1
+    x_R04_T1_B7  seq_R04_R03_t4  1
+    x_R04_T1_B7  seq_R04_R03_t5  1
+    x_R04_T1_B7  seq_R04_R03_t6  1
+    x_R04_T1_B7  seq_R04_R03_t7  1
+    x_R04_T1_B7  seq_R04_R03_t8  1
+    x_R04_T1_B7  seq_R04_R03_t9  1
+    x_R04_T1_B7  seq_R04_R03_t10  1
+    x_R04_T1_B7  seq_R04_R03_t11  1
+    x_R04_T1_B7  seq_R04_R03_t12  1
+    x_R04_T1_B7  seq_R04_R03_t13  1
+    x_R04_T1_B7  seq_R04_R03_t14  1
+    x_R04_T1_B7  seq_R04_R03_t15  1
+    x_R04_T1_B7  seq_R06_R04_t5  -1
+    x_R04_T1_B7  seq_R06_R04_t6  -1
+    x_R04_T1_B7  seq_R06_R04_t7  -1
+    x_R04_T1_B7  seq_R06_R04_t8  -1
+    x_R04_T1_B7  seq_R06_R04_t9  -1
+    x_R04_T1_B7  seq_R06_R04_t10  -1
+    x_R04_T1_B7  seq_R06_R04_t11  -1
+    x_R04_T1_B7  seq_R06_R04_t12  -1
+    x_R04_T1_B7  seq_R06_R04_t13  -1
+    x_R04_T1_B7  seq_R06_R04_t14  -1
+    x_R04_T1_B7  seq_R06_R04_t15  -1
+    x_R04_T1_B7  cap_T1_B2  1
     x_R04_T1_B7  cap_T1_B3  1
     x_R04_T1_B7  cap_T1_B4  1
     x_R04_T1_B7  cap_T1_B5  1
     x_R04_T1_B7  cap_T1_B6  1
     x_R04_T1_B7  cap_T1_B7  1
-    x_R04_T2_B7  Obj       5742.7949167735196
+    x_R04_T2_B7  Obj       5731.1949167735193
     x_R04_T2_B7  once_R04  1
     x_R04_T2_B7  slot_T2_B7  1
-    x_R04_T2_B7  seq_R05_R04_t5  -1
-    x_R04_T2_B7  seq_R05_R04_t6  -1
-    x_R04_T2_B7  seq_R05_R04_t7  -1
-    x_R04_T2_B7  seq_R05_R04_t8  -1
-    x_R04_T2_B7  seq_R05_R04_t9  -1
-    x_R04_T2_B7  seq_R05_R04_t10  -1
-    x_R04_T2_B7  seq_R05_R04_t11  -1
-    x_R04_T2_B7  seq_R05_R04_t12  -1
-    x_R04_T2_B7  seq_R05_R04_t13  -1
-    x_R04_T2_B7  seq_R05_R04_t14  -1
-    x_R04_T2_B7  seq_R05_R04_t15  -1
+    x_R04_T2_B7  seq_R04_R03_t4  1
+    x_R04_T2_B7  seq_R04_R03_t5  1
+    x_R04_T2_B7  seq_R04_R03_t6  1
+    x_R04_T2_B7  seq_R04_R03_t7  1
+    x_R04_T2_B7  seq_R04_R03_t8  1
+    x_R04_T2_B7  seq_R04_R03_t9  1
+    x_R04_T2_B7  seq_R04_R03_t10  1
+    x_R04_T2_B7  seq_R04_R03_t11  1
+    x_R04_T2_B7  seq_R04_R03_t12  1
+    x_R04_T2_B7  seq_R04_R03_t13  1
+    x_R04_T2_B7  seq_R04_R03_t14  1
+    x_R04_T2_B7  seq_R04_R03_t15  1
+    x_R04_T2_B7  seq_R06_R04_t5  -1
+    x_R04_T2_B7  seq_R06_R04_t6  -1
+    x_R04_T2_B7  seq_R06_R04_t7  -1
+    x_R04_T2_B7  seq_R06_R04_t8  -1
+    x_R04_T2_B7  seq_R06_R04_t9  -1
+    x_R04_T2_B7  seq_R06_R04_t10  -1
+    x_R04_T2_B7  seq_R06_R04_t11  -1
+    x_R04_T2_B7  seq_R06_R04_t12  -1
+    x_R04_T2_B7  seq_R06_R04_t13  -1
+    x_R04_T2_B7  seq_R06_R04_t14  -1
+    x_R04_T2_B7  seq_R06_R04_t15  -1
     x_R04_T2_B7  cap_T2_B3  1
     x_R04_T2_B7  cap_T2_B4  1
     x_R04_T2_B7  cap_T2_B5  1
     x_R04_T2_B7  cap_T2_B6  1
     x_R04_T2_B7  cap_T2_B7  1
-    x_R04_T1_A8  Obj       6142.847911225087
+    x_R04_T1_A8  Obj       6131.2479112250867
     x_R04_T1_A8  once_R04  1
     x_R04_T1_A8  slot_T1_A8  1
-    x_R04_T1_A8  seq_R05_R04_t5  -1
-    x_R04_T1_A8  seq_R05_R04_t6  -1
-    x_R04_T1_A8  seq_R05_R04_t7  -1
-    x_R04_T1_A8  seq_R05_R04_t8  -1
-    x_R04_T1_A8  seq_R05_R04_t9  -1
-    x_R04_T1_A8  seq_R05_R04_t10  -1
-    x_R04_T1_A8  seq_R05_R04_t11  -1
-    x_R04_T1_A8  seq_R05_R04_t12  -1
-    x_R04_T1_A8  seq_R05_R04_t13  -1
-    x_R04_T1_A8  seq_R05_R04_t14  -1
-    x_R04_T1_A8  seq_R05_R04_t15  -1
-    x_R04_T1_A8  seq_R05_R04_t16  -1
+    x_R04_T1_A8  seq_R04_R03_t4  1
+    x_R04_T1_A8  seq_R04_R03_t5  1
+    x_R04_T1_A8  seq_R04_R03_t6  1
+    x_R04_T1_A8  seq_R04_R03_t7  1
+    x_R04_T1_A8  seq_R04_R03_t8  1
+    x_R04_T1_A8  seq_R04_R03_t9  1
+    x_R04_T1_A8  seq_R04_R03_t10  1
+    x_R04_T1_A8  seq_R04_R03_t11  1
+    x_R04_T1_A8  seq_R04_R03_t12  1
+    x_R04_T1_A8  seq_R04_R03_t13  1
+    x_R04_T1_A8  seq_R04_R03_t14  1
+    x_R04_T1_A8  seq_R04_R03_t15  1
+    x_R04_T1_A8  seq_R04_R03_t16  1
+    x_R04_T1_A8  seq_R06_R04_t5  -1
+    x_R04_T1_A8  seq_R06_R04_t6  -1
+    x_R04_T1_A8  seq_R06_R04_t7  -1
+    x_R04_T1_A8  seq_R06_R04_t8  -1
+    x_R04_T1_A8  seq_R06_R04_t9  -1
+    x_R04_T1_A8  seq_R06_R04_t10  -1
+    x_R04_T1_A8  seq_R06_R04_t11  -1
+    x_R04_T1_A8  seq_R06_R04_t12  -1
+    x_R04_T1_A8  seq_R06_R04_t13  -1
+    x_R04_T1_A8  seq_R06_R04_t14  -1
+    x_R04_T1_A8  seq_R06_R04_t15  -1
+    x_R04_T1_A8  seq_R06_R04_t16  -1
     x_R04_T1_A8  cap_T1_A3  1
     x_R04_T1_A8  cap_T1_A4  1
     x_R04_T1_A8  cap_T1_A5  1
     x_R04_T1_A8  cap_T1_A6  1
     x_R04_T1_A8  cap_T1_A7  1
     x_R04_T1_A8  cap_T1_A8  1
-    x_R04_T2_A8  Obj       6142.847911225087
+    x_R04_T2_A8  Obj       6131.2479112250867
     x_R04_T2_A8  once_R04  1
     x_R04_T2_A8  slot_T2_A8  1
-    x_R04_T2_A8  seq_R05_R04_t5  -1
-    x_R04_T2_A8  seq_R05_R04_t6  -1
-    x_R04_T2_A8  seq_R05_R04_t7  -1
-    x_R04_T2_A8  seq_R05_R04_t8  -1
-    x_R04_T2_A8  seq_R05_R04_t9  -1
-    x_R04_T2_A8  seq_R05_R04_t10  -1
-    x_R04_T2_A8  seq_R05_R04_t11  -1
-    x_R04_T2_A8  seq_R05_R04_t12  -1
-    x_R04_T2_A8  seq_R05_R04_t13  -1
-    x_R04_T2_A8  seq_R05_R04_t14  -1
-    x_R04_T2_A8  seq_R05_R04_t15  -1
-    x_R04_T2_A8  seq_R05_R04_t16  -1
+    x_R04_T2_A8  seq_R04_R03_t4  1
+    x_R04_T2_A8  seq_R04_R03_t5  1
+    x_R04_T2_A8  seq_R04_R03_t6  1
+    x_R04_T2_A8  seq_R04_R03_t7  1
+    x_R04_T2_A8  seq_R04_R03_t8  1
+    x_R04_T2_A8  seq_R04_R03_t9  1
+    x_R04_T2_A8  seq_R04_R03_t10  1
+    x_R04_T2_A8  seq_R04_R03_t11  1
+    x_R04_T2_A8  seq_R04_R03_t12  1
+    x_R04_T2_A8  seq_R04_R03_t13  1
+    x_R04_T2_A8  seq_R04_R03_t14  1
+    x_R04_T2_A8  seq_R04_R03_t15  1
+    x_R04_T2_A8  seq_R04_R03_t16  1
+    x_R04_T2_A8  seq_R06_R04_t5  -1
+    x_R04_T2_A8  seq_R06_R04_t6  -1
+    x_R04_T2_A8  seq_R06_R04_t7  -1
+    x_R04_T2_A8  seq_R06_R04_t8  -1
+    x_R04_T2_A8  seq_R06_R04_t9  -1
+    x_R04_T2_A8  seq_R06_R04_t10  -1
+    x_R04_T2_A8  seq_R06_R04_t11  -1
+    x_R04_T2_A8  seq_R06_R04_t12  -1
+    x_R04_T2_A8  seq_R06_R04_t13  -1
+    x_R04_T2_A8  seq_R06_R04_t14  -1
+    x_R04_T2_A8  seq_R06_R04_t15  -1
+    x_R04_T2_A8  seq_R06_R04_t16  -1
     x_R04_T2_A8  cap_T2_A3  1
     x_R04_T2_A8  cap_T2_A4  1
     x_R04_T2_A8  cap_T2_A5  1
     x_R04_T2_A8  cap_T2_A6  1
     x_R04_T2_A8  cap_T2_A7  1
     x_R04_T2_A8  cap_T2_A8  1
-    x_R04_T1_B8  Obj       6542.9009056766554
+    x_R04_T1_B8  Obj       6531.300905676655
     x_R04_T1_B8  once_R04  1
     x_R04_T1_B8  slot_T1_B8  1
-    x_R04_T1_B8  seq_R05_R04_t5  -1
-    x_R04_T1_B8  seq_R05_R04_t6  -1
-    x_R04_T1_B8  seq_R05_R04_t7  -1
-    x_R04_T1_B8  seq_R05_R04_t8  -1
-    x_R04_T1_B8  seq_R05_R04_t9  -1
-    x_R04_T1_B8  seq_R05_R04_t10  -1
-    x_R04_T1_B8  seq_R05_R04_t11  -1
-    x_R04_T1_B8  seq_R05_R04_t12  -1
-    x_R04_T1_B8  seq_R05_R04_t13  -1
-    x_R04_T1_B8  seq_R05_R04_t14  -1
-    x_R04_T1_B8  seq_R05_R04_t15  -1
-    x_R04_T1_B8  seq_R05_R04_t16  -1
-    x_R04_T1_B8  seq_R05_R04_t17  -1
+    x_R04_T1_B8  seq_R04_R03_t4  1
+    x_R04_T1_B8  seq_R04_R03_t5  1
+    x_R04_T1_B8  seq_R04_R03_t6  1
+    x_R04_T1_B8  seq_R04_R03_t7  1
+    x_R04_T1_B8  seq_R04_R03_t8  1
+    x_R04_T1_B8  seq_R04_R03_t9  1
+    x_R04_T1_B8  seq_R04_R03_t10  1
+    x_R04_T1_B8  seq_R04_R03_t11  1
+    x_R04_T1_B8  seq_R04_R03_t12  1
+    x_R04_T1_B8  seq_R04_R03_t13  1
+    x_R04_T1_B8  seq_R04_R03_t14  1
+    x_R04_T1_B8  seq_R04_R03_t15  1
+    x_R04_T1_B8  seq_R04_R03_t16  1
+    x_R04_T1_B8  seq_R04_R03_t17  1
+    x_R04_T1_B8  seq_R06_R04_t5  -1
+    x_R04_T1_B8  seq_R06_R04_t6  -1
+    x_R04_T1_B8  seq_R06_R04_t7  -1
+    x_R04_T1_B8  seq_R06_R04_t8  -1
+    x_R04_T1_B8  seq_R06_R04_t9  -1
+    x_R04_T1_B8  seq_R06_R04_t10  -1
+    x_R04_T1_B8  seq_R06_R04_t11  -1
+    x_R04_T1_B8  seq_R06_R04_t12  -1
+    x_R04_T1_B8  seq_R06_R04_t13  -1
+    x_R04_T1_B8  seq_R06_R04_t14  -1
+    x_R04_T1_B8  seq_R06_R04_t15  -1
+    x_R04_T1_B8  seq_R06_R04_t16  -1
+    x_R04_T1_B8  seq_R06_R04_t17  -1
+    x_R04_T1_B8  cap_T1_B2  1
     x_R04_T1_B8  cap_T1_B3  1
     x_R04_T1_B8  cap_T1_B4  1
     x_R04_T1_B8  cap_T1_B5  1
     x_R04_T1_B8  cap_T1_B6  1
     x_R04_T1_B8  cap_T1_B7  1
     x_R04_T1_B8  cap_T1_B8  1
-    x_R04_T2_B8  Obj       6542.9009056766554
+    x_R04_T2_B8  Obj       6531.300905676655
     x_R04_T2_B8  once_R04  1
     x_R04_T2_B8  slot_T2_B8  1
-    x_R04_T2_B8  seq_R05_R04_t5  -1
-    x_R04_T2_B8  seq_R05_R04_t6  -1
-    x_R04_T2_B8  seq_R05_R04_t7  -1
-    x_R04_T2_B8  seq_R05_R04_t8  -1
-    x_R04_T2_B8  seq_R05_R04_t9  -1
-    x_R04_T2_B8  seq_R05_R04_t10  -1
-    x_R04_T2_B8  seq_R05_R04_t11  -1
-    x_R04_T2_B8  seq_R05_R04_t12  -1
-    x_R04_T2_B8  seq_R05_R04_t13  -1
-    x_R04_T2_B8  seq_R05_R04_t14  -1
-    x_R04_T2_B8  seq_R05_R04_t15  -1
-    x_R04_T2_B8  seq_R05_R04_t16  -1
-    x_R04_T2_B8  seq_R05_R04_t17  -1
+    x_R04_T2_B8  seq_R04_R03_t4  1
+    x_R04_T2_B8  seq_R04_R03_t5  1
+    x_R04_T2_B8  seq_R04_R03_t6  1
+    x_R04_T2_B8  seq_R04_R03_t7  1
+    x_R04_T2_B8  seq_R04_R03_t8  1
+    x_R04_T2_B8  seq_R04_R03_t9  1
+    x_R04_T2_B8  seq_R04_R03_t10  1
+    x_R04_T2_B8  seq_R04_R03_t11  1
+    x_R04_T2_B8  seq_R04_R03_t12  1
+    x_R04_T2_B8  seq_R04_R03_t13  1
+    x_R04_T2_B8  seq_R04_R03_t14  1
+    x_R04_T2_B8  seq_R04_R03_t15  1
+    x_R04_T2_B8  seq_R04_R03_t16  1
+    x_R04_T2_B8  seq_R04_R03_t17  1
+    x_R04_T2_B8  seq_R06_R04_t5  -1
+    x_R04_T2_B8  seq_R06_R04_t6  -1
+    x_R04_T2_B8  seq_R06_R04_t7  -1
+    x_R04_T2_B8  seq_R06_R04_t8  -1
+    x_R04_T2_B8  seq_R06_R04_t9  -1
+    x_R04_T2_B8  seq_R06_R04_t10  -1
+    x_R04_T2_B8  seq_R06_R04_t11  -1
+    x_R04_T2_B8  seq_R06_R04_t12  -1
+    x_R04_T2_B8  seq_R06_R04_t13  -1
+    x_R04_T2_B8  seq_R06_R04_t14  -1
+    x_R04_T2_B8  seq_R06_R04_t15  -1
+    x_R04_T2_B8  seq_R06_R04_t16  -1
+    x_R04_T2_B8  seq_R06_R04_t17  -1
     x_R04_T2_B8  cap_T2_B3  1
     x_R04_T2_B8  cap_T2_B4  1
     x_R04_T2_B8  cap_T2_B5  1
     x_R04_T2_B8  cap_T2_B6  1
     x_R04_T2_B8  cap_T2_B7  1
     x_R04_T2_B8  cap_T2_B8  1
-    x_R04_T1_A9  Obj       6942.9539001282228
+    x_R04_T1_A9  Obj       6931.3539001282224
     x_R04_T1_A9  once_R04  1
     x_R04_T1_A9  slot_T1_A9  1
-    x_R04_T1_A9  seq_R05_R04_t5  -1
-    x_R04_T1_A9  seq_R05_R04_t6  -1
-    x_R04_T1_A9  seq_R05_R04_t7  -1
-    x_R04_T1_A9  seq_R05_R04_t8  -1
-    x_R04_T1_A9  seq_R05_R04_t9  -1
-    x_R04_T1_A9  seq_R05_R04_t10  -1
-    x_R04_T1_A9  seq_R05_R04_t11  -1
-    x_R04_T1_A9  seq_R05_R04_t12  -1
-    x_R04_T1_A9  seq_R05_R04_t13  -1
-    x_R04_T1_A9  seq_R05_R04_t14  -1
-    x_R04_T1_A9  seq_R05_R04_t15  -1
-    x_R04_T1_A9  seq_R05_R04_t16  -1
-    x_R04_T1_A9  seq_R05_R04_t17  -1
-    x_R04_T1_A9  seq_R05_R04_t18  -1
+    x_R04_T1_A9  seq_R04_R03_t4  1
+    x_R04_T1_A9  seq_R04_R03_t5  1
+    x_R04_T1_A9  seq_R04_R03_t6  1
+    x_R04_T1_A9  seq_R04_R03_t7  1
+    x_R04_T1_A9  seq_R04_R03_t8  1
+    x_R04_T1_A9  seq_R04_R03_t9  1
+    x_R04_T1_A9  seq_R04_R03_t10  1
+    x_R04_T1_A9  seq_R04_R03_t11  1
+    x_R04_T1_A9  seq_R04_R03_t12  1
+    x_R04_T1_A9  seq_R04_R03_t13  1
+    x_R04_T1_A9  seq_R04_R03_t14  1
+    x_R04_T1_A9  seq_R04_R03_t15  1
+    x_R04_T1_A9  seq_R04_R03_t16  1
+    x_R04_T1_A9  seq_R04_R03_t17  1
+    x_R04_T1_A9  seq_R04_R03_t18  1
+    x_R04_T1_A9  seq_R06_R04_t5  -1
+    x_R04_T1_A9  seq_R06_R04_t6  -1
+    x_R04_T1_A9  seq_R06_R04_t7  -1
+    x_R04_T1_A9  seq_R06_R04_t8  -1
+    x_R04_T1_A9  seq_R06_R04_t9  -1
+    x_R04_T1_A9  seq_R06_R04_t10  -1
+    x_R04_T1_A9  seq_R06_R04_t11  -1
+    x_R04_T1_A9  seq_R06_R04_t12  -1
+    x_R04_T1_A9  seq_R06_R04_t13  -1
+    x_R04_T1_A9  seq_R06_R04_t14  -1
+    x_R04_T1_A9  seq_R06_R04_t15  -1
+    x_R04_T1_A9  seq_R06_R04_t16  -1
+    x_R04_T1_A9  seq_R06_R04_t17  -1
+    x_R04_T1_A9  seq_R06_R04_t18  -1
     x_R04_T1_A9  cap_T1_A3  1
     x_R04_T1_A9  cap_T1_A4  1
     x_R04_T1_A9  cap_T1_A5  1
@@ -2652,23 +4232,38 @@ COLUMNS
     x_R04_T1_A9  cap_T1_A7  1
     x_R04_T1_A9  cap_T1_A8  1
     x_R04_T1_A9  cap_T1_A9  1
-    x_R04_T2_A9  Obj       6942.9539001282228
+    x_R04_T2_A9  Obj       6931.3539001282224
     x_R04_T2_A9  once_R04  1
     x_R04_T2_A9  slot_T2_A9  1
-    x_R04_T2_A9  seq_R05_R04_t5  -1
-    x_R04_T2_A9  seq_R05_R04_t6  -1
-    x_R04_T2_A9  seq_R05_R04_t7  -1
-    x_R04_T2_A9  seq_R05_R04_t8  -1
-    x_R04_T2_A9  seq_R05_R04_t9  -1
-    x_R04_T2_A9  seq_R05_R04_t10  -1
-    x_R04_T2_A9  seq_R05_R04_t11  -1
-    x_R04_T2_A9  seq_R05_R04_t12  -1
-    x_R04_T2_A9  seq_R05_R04_t13  -1
-    x_R04_T2_A9  seq_R05_R04_t14  -1
-    x_R04_T2_A9  seq_R05_R04_t15  -1
-    x_R04_T2_A9  seq_R05_R04_t16  -1
-    x_R04_T2_A9  seq_R05_R04_t17  -1
-    x_R04_T2_A9  seq_R05_R04_t18  -1
+    x_R04_T2_A9  seq_R04_R03_t4  1
+    x_R04_T2_A9  seq_R04_R03_t5  1
+    x_R04_T2_A9  seq_R04_R03_t6  1
+    x_R04_T2_A9  seq_R04_R03_t7  1
+    x_R04_T2_A9  seq_R04_R03_t8  1
+    x_R04_T2_A9  seq_R04_R03_t9  1
+    x_R04_T2_A9  seq_R04_R03_t10  1
+    x_R04_T2_A9  seq_R04_R03_t11  1
+    x_R04_T2_A9  seq_R04_R03_t12  1
+    x_R04_T2_A9  seq_R04_R03_t13  1
+    x_R04_T2_A9  seq_R04_R03_t14  1
+    x_R04_T2_A9  seq_R04_R03_t15  1
+    x_R04_T2_A9  seq_R04_R03_t16  1
+    x_R04_T2_A9  seq_R04_R03_t17  1
+    x_R04_T2_A9  seq_R04_R03_t18  1
+    x_R04_T2_A9  seq_R06_R04_t5  -1
+    x_R04_T2_A9  seq_R06_R04_t6  -1
+    x_R04_T2_A9  seq_R06_R04_t7  -1
+    x_R04_T2_A9  seq_R06_R04_t8  -1
+    x_R04_T2_A9  seq_R06_R04_t9  -1
+    x_R04_T2_A9  seq_R06_R04_t10  -1
+    x_R04_T2_A9  seq_R06_R04_t11  -1
+    x_R04_T2_A9  seq_R06_R04_t12  -1
+    x_R04_T2_A9  seq_R06_R04_t13  -1
+    x_R04_T2_A9  seq_R06_R04_t14  -1
+    x_R04_T2_A9  seq_R06_R04_t15  -1
+    x_R04_T2_A9  seq_R06_R04_t16  -1
+    x_R04_T2_A9  seq_R06_R04_t17  -1
+    x_R04_T2_A9  seq_R06_R04_t18  -1
     x_R04_T2_A9  cap_T2_A3  1
     x_R04_T2_A9  cap_T2_A4  1
     x_R04_T2_A9  cap_T2_A5  1
@@ -2676,24 +4271,41 @@ COLUMNS
     x_R04_T2_A9  cap_T2_A7  1
     x_R04_T2_A9  cap_T2_A8  1
     x_R04_T2_A9  cap_T2_A9  1
-    x_R04_T1_B9  Obj       7343.0068945797912
+    x_R04_T1_B9  Obj       7331.4068945797908
     x_R04_T1_B9  once_R04  1
     x_R04_T1_B9  slot_T1_B9  1
-    x_R04_T1_B9  seq_R05_R04_t5  -1
-    x_R04_T1_B9  seq_R05_R04_t6  -1
-    x_R04_T1_B9  seq_R05_R04_t7  -1
-    x_R04_T1_B9  seq_R05_R04_t8  -1
-    x_R04_T1_B9  seq_R05_R04_t9  -1
-    x_R04_T1_B9  seq_R05_R04_t10  -1
-    x_R04_T1_B9  seq_R05_R04_t11  -1
-    x_R04_T1_B9  seq_R05_R04_t12  -1
-    x_R04_T1_B9  seq_R05_R04_t13  -1
-    x_R04_T1_B9  seq_R05_R04_t14  -1
-    x_R04_T1_B9  seq_R05_R04_t15  -1
-    x_R04_T1_B9  seq_R05_R04_t16  -1
-    x_R04_T1_B9  seq_R05_R04_t17  -1
-    x_R04_T1_B9  seq_R05_R04_t18  -1
-    x_R04_T1_B9  seq_R05_R04_t19  -1
+    x_R04_T1_B9  seq_R04_R03_t4  1
+    x_R04_T1_B9  seq_R04_R03_t5  1
+    x_R04_T1_B9  seq_R04_R03_t6  1
+    x_R04_T1_B9  seq_R04_R03_t7  1
+    x_R04_T1_B9  seq_R04_R03_t8  1
+    x_R04_T1_B9  seq_R04_R03_t9  1
+    x_R04_T1_B9  seq_R04_R03_t10  1
+    x_R04_T1_B9  seq_R04_R03_t11  1
+    x_R04_T1_B9  seq_R04_R03_t12  1
+    x_R04_T1_B9  seq_R04_R03_t13  1
+    x_R04_T1_B9  seq_R04_R03_t14  1
+    x_R04_T1_B9  seq_R04_R03_t15  1
+    x_R04_T1_B9  seq_R04_R03_t16  1
+    x_R04_T1_B9  seq_R04_R03_t17  1
+    x_R04_T1_B9  seq_R04_R03_t18  1
+    x_R04_T1_B9  seq_R04_R03_t19  1
+    x_R04_T1_B9  seq_R06_R04_t5  -1
+    x_R04_T1_B9  seq_R06_R04_t6  -1
+    x_R04_T1_B9  seq_R06_R04_t7  -1
+    x_R04_T1_B9  seq_R06_R04_t8  -1
+    x_R04_T1_B9  seq_R06_R04_t9  -1
+    x_R04_T1_B9  seq_R06_R04_t10  -1
+    x_R04_T1_B9  seq_R06_R04_t11  -1
+    x_R04_T1_B9  seq_R06_R04_t12  -1
+    x_R04_T1_B9  seq_R06_R04_t13  -1
+    x_R04_T1_B9  seq_R06_R04_t14  -1
+    x_R04_T1_B9  seq_R06_R04_t15  -1
+    x_R04_T1_B9  seq_R06_R04_t16  -1
+    x_R04_T1_B9  seq_R06_R04_t17  -1
+    x_R04_T1_B9  seq_R06_R04_t18  -1
+    x_R04_T1_B9  seq_R06_R04_t19  -1
+    x_R04_T1_B9  cap_T1_B2  1
     x_R04_T1_B9  cap_T1_B3  1
     x_R04_T1_B9  cap_T1_B4  1
     x_R04_T1_B9  cap_T1_B5  1
@@ -2701,24 +4313,40 @@ COLUMNS
     x_R04_T1_B9  cap_T1_B7  1
     x_R04_T1_B9  cap_T1_B8  1
     x_R04_T1_B9  cap_T1_B9  1
-    x_R04_T2_B9  Obj       7343.0068945797912
+    x_R04_T2_B9  Obj       7331.4068945797908
     x_R04_T2_B9  once_R04  1
     x_R04_T2_B9  slot_T2_B9  1
-    x_R04_T2_B9  seq_R05_R04_t5  -1
-    x_R04_T2_B9  seq_R05_R04_t6  -1
-    x_R04_T2_B9  seq_R05_R04_t7  -1
-    x_R04_T2_B9  seq_R05_R04_t8  -1
-    x_R04_T2_B9  seq_R05_R04_t9  -1
-    x_R04_T2_B9  seq_R05_R04_t10  -1
-    x_R04_T2_B9  seq_R05_R04_t11  -1
-    x_R04_T2_B9  seq_R05_R04_t12  -1
-    x_R04_T2_B9  seq_R05_R04_t13  -1
-    x_R04_T2_B9  seq_R05_R04_t14  -1
-    x_R04_T2_B9  seq_R05_R04_t15  -1
-    x_R04_T2_B9  seq_R05_R04_t16  -1
-    x_R04_T2_B9  seq_R05_R04_t17  -1
-    x_R04_T2_B9  seq_R05_R04_t18  -1
-    x_R04_T2_B9  seq_R05_R04_t19  -1
+    x_R04_T2_B9  seq_R04_R03_t4  1
+    x_R04_T2_B9  seq_R04_R03_t5  1
+    x_R04_T2_B9  seq_R04_R03_t6  1
+    x_R04_T2_B9  seq_R04_R03_t7  1
+    x_R04_T2_B9  seq_R04_R03_t8  1
+    x_R04_T2_B9  seq_R04_R03_t9  1
+    x_R04_T2_B9  seq_R04_R03_t10  1
+    x_R04_T2_B9  seq_R04_R03_t11  1
+    x_R04_T2_B9  seq_R04_R03_t12  1
+    x_R04_T2_B9  seq_R04_R03_t13  1
+    x_R04_T2_B9  seq_R04_R03_t14  1
+    x_R04_T2_B9  seq_R04_R03_t15  1
+    x_R04_T2_B9  seq_R04_R03_t16  1
+    x_R04_T2_B9  seq_R04_R03_t17  1
+    x_R04_T2_B9  seq_R04_R03_t18  1
+    x_R04_T2_B9  seq_R04_R03_t19  1
+    x_R04_T2_B9  seq_R06_R04_t5  -1
+    x_R04_T2_B9  seq_R06_R04_t6  -1
+    x_R04_T2_B9  seq_R06_R04_t7  -1
+    x_R04_T2_B9  seq_R06_R04_t8  -1
+    x_R04_T2_B9  seq_R06_R04_t9  -1
+    x_R04_T2_B9  seq_R06_R04_t10  -1
+    x_R04_T2_B9  seq_R06_R04_t11  -1
+    x_R04_T2_B9  seq_R06_R04_t12  -1
+    x_R04_T2_B9  seq_R06_R04_t13  -1
+    x_R04_T2_B9  seq_R06_R04_t14  -1
+    x_R04_T2_B9  seq_R06_R04_t15  -1
+    x_R04_T2_B9  seq_R06_R04_t16  -1
+    x_R04_T2_B9  seq_R06_R04_t17  -1
+    x_R04_T2_B9  seq_R06_R04_t18  -1
+    x_R04_T2_B9  seq_R06_R04_t19  -1
     x_R04_T2_B9  cap_T2_B3  1
     x_R04_T2_B9  cap_T2_B4  1
     x_R04_T2_B9  cap_T2_B5  1
@@ -2726,25 +4354,42 @@ COLUMNS
     x_R04_T2_B9  cap_T2_B7  1
     x_R04_T2_B9  cap_T2_B8  1
     x_R04_T2_B9  cap_T2_B9  1
-    x_R04_T1_A10  Obj       7743.0598890313586
+    x_R04_T1_A10  Obj       7731.4598890313582
     x_R04_T1_A10  once_R04  1
     x_R04_T1_A10  slot_T1_A10  1
-    x_R04_T1_A10  seq_R05_R04_t5  -1
-    x_R04_T1_A10  seq_R05_R04_t6  -1
-    x_R04_T1_A10  seq_R05_R04_t7  -1
-    x_R04_T1_A10  seq_R05_R04_t8  -1
-    x_R04_T1_A10  seq_R05_R04_t9  -1
-    x_R04_T1_A10  seq_R05_R04_t10  -1
-    x_R04_T1_A10  seq_R05_R04_t11  -1
-    x_R04_T1_A10  seq_R05_R04_t12  -1
-    x_R04_T1_A10  seq_R05_R04_t13  -1
-    x_R04_T1_A10  seq_R05_R04_t14  -1
-    x_R04_T1_A10  seq_R05_R04_t15  -1
-    x_R04_T1_A10  seq_R05_R04_t16  -1
-    x_R04_T1_A10  seq_R05_R04_t17  -1
-    x_R04_T1_A10  seq_R05_R04_t18  -1
-    x_R04_T1_A10  seq_R05_R04_t19  -1
-    x_R04_T1_A10  seq_R05_R04_t20  -1
+    x_R04_T1_A10  seq_R04_R03_t4  1
+    x_R04_T1_A10  seq_R04_R03_t5  1
+    x_R04_T1_A10  seq_R04_R03_t6  1
+    x_R04_T1_A10  seq_R04_R03_t7  1
+    x_R04_T1_A10  seq_R04_R03_t8  1
+    x_R04_T1_A10  seq_R04_R03_t9  1
+    x_R04_T1_A10  seq_R04_R03_t10  1
+    x_R04_T1_A10  seq_R04_R03_t11  1
+    x_R04_T1_A10  seq_R04_R03_t12  1
+    x_R04_T1_A10  seq_R04_R03_t13  1
+    x_R04_T1_A10  seq_R04_R03_t14  1
+    x_R04_T1_A10  seq_R04_R03_t15  1
+    x_R04_T1_A10  seq_R04_R03_t16  1
+    x_R04_T1_A10  seq_R04_R03_t17  1
+    x_R04_T1_A10  seq_R04_R03_t18  1
+    x_R04_T1_A10  seq_R04_R03_t19  1
+    x_R04_T1_A10  seq_R04_R03_t20  1
+    x_R04_T1_A10  seq_R06_R04_t5  -1
+    x_R04_T1_A10  seq_R06_R04_t6  -1
+    x_R04_T1_A10  seq_R06_R04_t7  -1
+    x_R04_T1_A10  seq_R06_R04_t8  -1
+    x_R04_T1_A10  seq_R06_R04_t9  -1
+    x_R04_T1_A10  seq_R06_R04_t10  -1
+    x_R04_T1_A10  seq_R06_R04_t11  -1
+    x_R04_T1_A10  seq_R06_R04_t12  -1
+    x_R04_T1_A10  seq_R06_R04_t13  -1
+    x_R04_T1_A10  seq_R06_R04_t14  -1
+    x_R04_T1_A10  seq_R06_R04_t15  -1
+    x_R04_T1_A10  seq_R06_R04_t16  -1
+    x_R04_T1_A10  seq_R06_R04_t17  -1
+    x_R04_T1_A10  seq_R06_R04_t18  -1
+    x_R04_T1_A10  seq_R06_R04_t19  -1
+    x_R04_T1_A10  seq_R06_R04_t20  -1
     x_R04_T1_A10  cap_T1_A3  1
     x_R04_T1_A10  cap_T1_A4  1
     x_R04_T1_A10  cap_T1_A5  1
@@ -2753,25 +4398,42 @@ COLUMNS
     x_R04_T1_A10  cap_T1_A8  1
     x_R04_T1_A10  cap_T1_A9  1
     x_R04_T1_A10  cap_T1_A10  1
-    x_R04_T2_A10  Obj       7743.0598890313586
+    x_R04_T2_A10  Obj       7731.4598890313582
     x_R04_T2_A10  once_R04  1
     x_R04_T2_A10  slot_T2_A10  1
-    x_R04_T2_A10  seq_R05_R04_t5  -1
-    x_R04_T2_A10  seq_R05_R04_t6  -1
-    x_R04_T2_A10  seq_R05_R04_t7  -1
-    x_R04_T2_A10  seq_R05_R04_t8  -1
-    x_R04_T2_A10  seq_R05_R04_t9  -1
-    x_R04_T2_A10  seq_R05_R04_t10  -1
-    x_R04_T2_A10  seq_R05_R04_t11  -1
-    x_R04_T2_A10  seq_R05_R04_t12  -1
-    x_R04_T2_A10  seq_R05_R04_t13  -1
-    x_R04_T2_A10  seq_R05_R04_t14  -1
-    x_R04_T2_A10  seq_R05_R04_t15  -1
-    x_R04_T2_A10  seq_R05_R04_t16  -1
-    x_R04_T2_A10  seq_R05_R04_t17  -1
-    x_R04_T2_A10  seq_R05_R04_t18  -1
-    x_R04_T2_A10  seq_R05_R04_t19  -1
-    x_R04_T2_A10  seq_R05_R04_t20  -1
+    x_R04_T2_A10  seq_R04_R03_t4  1
+    x_R04_T2_A10  seq_R04_R03_t5  1
+    x_R04_T2_A10  seq_R04_R03_t6  1
+    x_R04_T2_A10  seq_R04_R03_t7  1
+    x_R04_T2_A10  seq_R04_R03_t8  1
+    x_R04_T2_A10  seq_R04_R03_t9  1
+    x_R04_T2_A10  seq_R04_R03_t10  1
+    x_R04_T2_A10  seq_R04_R03_t11  1
+    x_R04_T2_A10  seq_R04_R03_t12  1
+    x_R04_T2_A10  seq_R04_R03_t13  1
+    x_R04_T2_A10  seq_R04_R03_t14  1
+    x_R04_T2_A10  seq_R04_R03_t15  1
+    x_R04_T2_A10  seq_R04_R03_t16  1
+    x_R04_T2_A10  seq_R04_R03_t17  1
+    x_R04_T2_A10  seq_R04_R03_t18  1
+    x_R04_T2_A10  seq_R04_R03_t19  1
+    x_R04_T2_A10  seq_R04_R03_t20  1
+    x_R04_T2_A10  seq_R06_R04_t5  -1
+    x_R04_T2_A10  seq_R06_R04_t6  -1
+    x_R04_T2_A10  seq_R06_R04_t7  -1
+    x_R04_T2_A10  seq_R06_R04_t8  -1
+    x_R04_T2_A10  seq_R06_R04_t9  -1
+    x_R04_T2_A10  seq_R06_R04_t10  -1
+    x_R04_T2_A10  seq_R06_R04_t11  -1
+    x_R04_T2_A10  seq_R06_R04_t12  -1
+    x_R04_T2_A10  seq_R06_R04_t13  -1
+    x_R04_T2_A10  seq_R06_R04_t14  -1
+    x_R04_T2_A10  seq_R06_R04_t15  -1
+    x_R04_T2_A10  seq_R06_R04_t16  -1
+    x_R04_T2_A10  seq_R06_R04_t17  -1
+    x_R04_T2_A10  seq_R06_R04_t18  -1
+    x_R04_T2_A10  seq_R06_R04_t19  -1
+    x_R04_T2_A10  seq_R06_R04_t20  -1
     x_R04_T2_A10  cap_T2_A3  1
     x_R04_T2_A10  cap_T2_A4  1
     x_R04_T2_A10  cap_T2_A5  1
@@ -2780,851 +4442,613 @@ COLUMNS
     x_R04_T2_A10  cap_T2_A8  1
     x_R04_T2_A10  cap_T2_A9  1
     x_R04_T2_A10  cap_T2_A10  1
-    x_R04_T1_B10  Obj       8143.1128834829269
-    x_R04_T1_B10  once_R04  1
-    x_R04_T1_B10  slot_T1_B10  1
-    x_R04_T1_B10  seq_R05_R04_t5  -1
-    x_R04_T1_B10  seq_R05_R04_t6  -1
-    x_R04_T1_B10  seq_R05_R04_t7  -1
-    x_R04_T1_B10  seq_R05_R04_t8  -1
-    x_R04_T1_B10  seq_R05_R04_t9  -1
-    x_R04_T1_B10  seq_R05_R04_t10  -1
-    x_R04_T1_B10  seq_R05_R04_t11  -1
-    x_R04_T1_B10  seq_R05_R04_t12  -1
-    x_R04_T1_B10  seq_R05_R04_t13  -1
-    x_R04_T1_B10  seq_R05_R04_t14  -1
-    x_R04_T1_B10  seq_R05_R04_t15  -1
-    x_R04_T1_B10  seq_R05_R04_t16  -1
-    x_R04_T1_B10  seq_R05_R04_t17  -1
-    x_R04_T1_B10  seq_R05_R04_t18  -1
-    x_R04_T1_B10  seq_R05_R04_t19  -1
-    x_R04_T1_B10  seq_R05_R04_t20  -1
-    x_R04_T1_B10  seq_R05_R04_t21  -1
-    x_R04_T1_B10  cap_T1_B3  1
-    x_R04_T1_B10  cap_T1_B4  1
-    x_R04_T1_B10  cap_T1_B5  1
-    x_R04_T1_B10  cap_T1_B6  1
-    x_R04_T1_B10  cap_T1_B7  1
-    x_R04_T1_B10  cap_T1_B8  1
-    x_R04_T1_B10  cap_T1_B9  1
-    x_R04_T1_B10  cap_T1_B10  1
-    x_R04_T2_B10  Obj       8143.1128834829269
-    x_R04_T2_B10  once_R04  1
-    x_R04_T2_B10  slot_T2_B10  1
-    x_R04_T2_B10  seq_R05_R04_t5  -1
-    x_R04_T2_B10  seq_R05_R04_t6  -1
-    x_R04_T2_B10  seq_R05_R04_t7  -1
-    x_R04_T2_B10  seq_R05_R04_t8  -1
-    x_R04_T2_B10  seq_R05_R04_t9  -1
-    x_R04_T2_B10  seq_R05_R04_t10  -1
-    x_R04_T2_B10  seq_R05_R04_t11  -1
-    x_R04_T2_B10  seq_R05_R04_t12  -1
-    x_R04_T2_B10  seq_R05_R04_t13  -1
-    x_R04_T2_B10  seq_R05_R04_t14  -1
-    x_R04_T2_B10  seq_R05_R04_t15  -1
-    x_R04_T2_B10  seq_R05_R04_t16  -1
-    x_R04_T2_B10  seq_R05_R04_t17  -1
-    x_R04_T2_B10  seq_R05_R04_t18  -1
-    x_R04_T2_B10  seq_R05_R04_t19  -1
-    x_R04_T2_B10  seq_R05_R04_t20  -1
-    x_R04_T2_B10  seq_R05_R04_t21  -1
-    x_R04_T2_B10  cap_T2_B3  1
-    x_R04_T2_B10  cap_T2_B4  1
-    x_R04_T2_B10  cap_T2_B5  1
-    x_R04_T2_B10  cap_T2_B6  1
-    x_R04_T2_B10  cap_T2_B7  1
-    x_R04_T2_B10  cap_T2_B8  1
-    x_R04_T2_B10  cap_T2_B9  1
-    x_R04_T2_B10  cap_T2_B10  1
-    x_R04_T1_A11  Obj       8543.1658779344943
-    x_R04_T1_A11  once_R04  1
-    x_R04_T1_A11  slot_T1_A11  1
-    x_R04_T1_A11  seq_R05_R04_t5  -1
-    x_R04_T1_A11  seq_R05_R04_t6  -1
-    x_R04_T1_A11  seq_R05_R04_t7  -1
-    x_R04_T1_A11  seq_R05_R04_t8  -1
-    x_R04_T1_A11  seq_R05_R04_t9  -1
-    x_R04_T1_A11  seq_R05_R04_t10  -1
-    x_R04_T1_A11  seq_R05_R04_t11  -1
-    x_R04_T1_A11  seq_R05_R04_t12  -1
-    x_R04_T1_A11  seq_R05_R04_t13  -1
-    x_R04_T1_A11  seq_R05_R04_t14  -1
-    x_R04_T1_A11  seq_R05_R04_t15  -1
-    x_R04_T1_A11  seq_R05_R04_t16  -1
-    x_R04_T1_A11  seq_R05_R04_t17  -1
-    x_R04_T1_A11  seq_R05_R04_t18  -1
-    x_R04_T1_A11  seq_R05_R04_t19  -1
-    x_R04_T1_A11  seq_R05_R04_t20  -1
-    x_R04_T1_A11  seq_R05_R04_t21  -1
-    x_R04_T1_A11  seq_R05_R04_t22  -1
-    x_R04_T1_A11  cap_T1_A3  1
-    x_R04_T1_A11  cap_T1_A4  1
-    x_R04_T1_A11  cap_T1_A5  1
-    x_R04_T1_A11  cap_T1_A6  1
-    x_R04_T1_A11  cap_T1_A7  1
-    x_R04_T1_A11  cap_T1_A8  1
-    x_R04_T1_A11  cap_T1_A9  1
-    x_R04_T1_A11  cap_T1_A10  1
-    x_R04_T2_A11  Obj       8543.1658779344943
-    x_R04_T2_A11  once_R04  1
-    x_R04_T2_A11  slot_T2_A11  1
-    x_R04_T2_A11  seq_R05_R04_t5  -1
-    x_R04_T2_A11  seq_R05_R04_t6  -1
-    x_R04_T2_A11  seq_R05_R04_t7  -1
-    x_R04_T2_A11  seq_R05_R04_t8  -1
-    x_R04_T2_A11  seq_R05_R04_t9  -1
-    x_R04_T2_A11  seq_R05_R04_t10  -1
-    x_R04_T2_A11  seq_R05_R04_t11  -1
-    x_R04_T2_A11  seq_R05_R04_t12  -1
-    x_R04_T2_A11  seq_R05_R04_t13  -1
-    x_R04_T2_A11  seq_R05_R04_t14  -1
-    x_R04_T2_A11  seq_R05_R04_t15  -1
-    x_R04_T2_A11  seq_R05_R04_t16  -1
-    x_R04_T2_A11  seq_R05_R04_t17  -1
-    x_R04_T2_A11  seq_R05_R04_t18  -1
-    x_R04_T2_A11  seq_R05_R04_t19  -1
-    x_R04_T2_A11  seq_R05_R04_t20  -1
-    x_R04_T2_A11  seq_R05_R04_t21  -1
-    x_R04_T2_A11  seq_R05_R04_t22  -1
-    x_R04_T2_A11  cap_T2_A3  1
-    x_R04_T2_A11  cap_T2_A4  1
-    x_R04_T2_A11  cap_T2_A5  1
-    x_R04_T2_A11  cap_T2_A6  1
-    x_R04_T2_A11  cap_T2_A7  1
-    x_R04_T2_A11  cap_T2_A8  1
-    x_R04_T2_A11  cap_T2_A9  1
-    x_R04_T2_A11  cap_T2_A10  1
-    x_R04_T1_B11  Obj       8943.2188723860618
-    x_R04_T1_B11  once_R04  1
-    x_R04_T1_B11  slot_T1_B11  1
-    x_R04_T1_B11  seq_R05_R04_t5  -1
-    x_R04_T1_B11  seq_R05_R04_t6  -1
-    x_R04_T1_B11  seq_R05_R04_t7  -1
-    x_R04_T1_B11  seq_R05_R04_t8  -1
-    x_R04_T1_B11  seq_R05_R04_t9  -1
-    x_R04_T1_B11  seq_R05_R04_t10  -1
-    x_R04_T1_B11  seq_R05_R04_t11  -1
-    x_R04_T1_B11  seq_R05_R04_t12  -1
-    x_R04_T1_B11  seq_R05_R04_t13  -1
-    x_R04_T1_B11  seq_R05_R04_t14  -1
-    x_R04_T1_B11  seq_R05_R04_t15  -1
-    x_R04_T1_B11  seq_R05_R04_t16  -1
-    x_R04_T1_B11  seq_R05_R04_t17  -1
-    x_R04_T1_B11  seq_R05_R04_t18  -1
-    x_R04_T1_B11  seq_R05_R04_t19  -1
-    x_R04_T1_B11  seq_R05_R04_t20  -1
-    x_R04_T1_B11  seq_R05_R04_t21  -1
-    x_R04_T1_B11  seq_R05_R04_t22  -1
-    x_R04_T1_B11  cap_T1_B3  1
-    x_R04_T1_B11  cap_T1_B4  1
-    x_R04_T1_B11  cap_T1_B5  1
-    x_R04_T1_B11  cap_T1_B6  1
-    x_R04_T1_B11  cap_T1_B7  1
-    x_R04_T1_B11  cap_T1_B8  1
-    x_R04_T1_B11  cap_T1_B9  1
-    x_R04_T1_B11  cap_T1_B10  1
-    x_R04_T2_B11  Obj       8943.2188723860618
-    x_R04_T2_B11  once_R04  1
-    x_R04_T2_B11  slot_T2_B11  1
-    x_R04_T2_B11  seq_R05_R04_t5  -1
-    x_R04_T2_B11  seq_R05_R04_t6  -1
-    x_R04_T2_B11  seq_R05_R04_t7  -1
-    x_R04_T2_B11  seq_R05_R04_t8  -1
-    x_R04_T2_B11  seq_R05_R04_t9  -1
-    x_R04_T2_B11  seq_R05_R04_t10  -1
-    x_R04_T2_B11  seq_R05_R04_t11  -1
-    x_R04_T2_B11  seq_R05_R04_t12  -1
-    x_R04_T2_B11  seq_R05_R04_t13  -1
-    x_R04_T2_B11  seq_R05_R04_t14  -1
-    x_R04_T2_B11  seq_R05_R04_t15  -1
-    x_R04_T2_B11  seq_R05_R04_t16  -1
-    x_R04_T2_B11  seq_R05_R04_t17  -1
-    x_R04_T2_B11  seq_R05_R04_t18  -1
-    x_R04_T2_B11  seq_R05_R04_t19  -1
-    x_R04_T2_B11  seq_R05_R04_t20  -1
-    x_R04_T2_B11  seq_R05_R04_t21  -1
-    x_R04_T2_B11  seq_R05_R04_t22  -1
-    x_R04_T2_B11  cap_T2_B3  1
-    x_R04_T2_B11  cap_T2_B4  1
-    x_R04_T2_B11  cap_T2_B5  1
-    x_R04_T2_B11  cap_T2_B6  1
-    x_R04_T2_B11  cap_T2_B7  1
-    x_R04_T2_B11  cap_T2_B8  1
-    x_R04_T2_B11  cap_T2_B9  1
-    x_R04_T2_B11  cap_T2_B10  1
-    x_R04_T1_A12  Obj       9343.271866837631
-    x_R04_T1_A12  once_R04  1
-    x_R04_T1_A12  slot_T1_A12  1
-    x_R04_T1_A12  seq_R05_R04_t5  -1
-    x_R04_T1_A12  seq_R05_R04_t6  -1
-    x_R04_T1_A12  seq_R05_R04_t7  -1
-    x_R04_T1_A12  seq_R05_R04_t8  -1
-    x_R04_T1_A12  seq_R05_R04_t9  -1
-    x_R04_T1_A12  seq_R05_R04_t10  -1
-    x_R04_T1_A12  seq_R05_R04_t11  -1
-    x_R04_T1_A12  seq_R05_R04_t12  -1
-    x_R04_T1_A12  seq_R05_R04_t13  -1
-    x_R04_T1_A12  seq_R05_R04_t14  -1
-    x_R04_T1_A12  seq_R05_R04_t15  -1
-    x_R04_T1_A12  seq_R05_R04_t16  -1
-    x_R04_T1_A12  seq_R05_R04_t17  -1
-    x_R04_T1_A12  seq_R05_R04_t18  -1
-    x_R04_T1_A12  seq_R05_R04_t19  -1
-    x_R04_T1_A12  seq_R05_R04_t20  -1
-    x_R04_T1_A12  seq_R05_R04_t21  -1
-    x_R04_T1_A12  seq_R05_R04_t22  -1
-    x_R04_T1_A12  cap_T1_A3  1
-    x_R04_T1_A12  cap_T1_A4  1
-    x_R04_T1_A12  cap_T1_A5  1
-    x_R04_T1_A12  cap_T1_A6  1
-    x_R04_T1_A12  cap_T1_A7  1
-    x_R04_T1_A12  cap_T1_A8  1
-    x_R04_T1_A12  cap_T1_A9  1
-    x_R04_T1_A12  cap_T1_A10  1
-    x_R04_T2_A12  Obj       9343.271866837631
-    x_R04_T2_A12  once_R04  1
-    x_R04_T2_A12  slot_T2_A12  1
-    x_R04_T2_A12  seq_R05_R04_t5  -1
-    x_R04_T2_A12  seq_R05_R04_t6  -1
-    x_R04_T2_A12  seq_R05_R04_t7  -1
-    x_R04_T2_A12  seq_R05_R04_t8  -1
-    x_R04_T2_A12  seq_R05_R04_t9  -1
-    x_R04_T2_A12  seq_R05_R04_t10  -1
-    x_R04_T2_A12  seq_R05_R04_t11  -1
-    x_R04_T2_A12  seq_R05_R04_t12  -1
-    x_R04_T2_A12  seq_R05_R04_t13  -1
-    x_R04_T2_A12  seq_R05_R04_t14  -1
-    x_R04_T2_A12  seq_R05_R04_t15  -1
-    x_R04_T2_A12  seq_R05_R04_t16  -1
-    x_R04_T2_A12  seq_R05_R04_t17  -1
-    x_R04_T2_A12  seq_R05_R04_t18  -1
-    x_R04_T2_A12  seq_R05_R04_t19  -1
-    x_R04_T2_A12  seq_R05_R04_t20  -1
-    x_R04_T2_A12  seq_R05_R04_t21  -1
-    x_R04_T2_A12  seq_R05_R04_t22  -1
-    x_R04_T2_A12  cap_T2_A3  1
-    x_R04_T2_A12  cap_T2_A4  1
-    x_R04_T2_A12  cap_T2_A5  1
-    x_R04_T2_A12  cap_T2_A6  1
-    x_R04_T2_A12  cap_T2_A7  1
-    x_R04_T2_A12  cap_T2_A8  1
-    x_R04_T2_A12  cap_T2_A9  1
-    x_R04_T2_A12  cap_T2_A10  1
-    x_R04_T1_B12  Obj       9743.3248612891985
-    x_R04_T1_B12  once_R04  1
-    x_R04_T1_B12  slot_T1_B12  1
-    x_R04_T1_B12  seq_R05_R04_t5  -1
-    x_R04_T1_B12  seq_R05_R04_t6  -1
-    x_R04_T1_B12  seq_R05_R04_t7  -1
-    x_R04_T1_B12  seq_R05_R04_t8  -1
-    x_R04_T1_B12  seq_R05_R04_t9  -1
-    x_R04_T1_B12  seq_R05_R04_t10  -1
-    x_R04_T1_B12  seq_R05_R04_t11  -1
-    x_R04_T1_B12  seq_R05_R04_t12  -1
-    x_R04_T1_B12  seq_R05_R04_t13  -1
-    x_R04_T1_B12  seq_R05_R04_t14  -1
-    x_R04_T1_B12  seq_R05_R04_t15  -1
-    x_R04_T1_B12  seq_R05_R04_t16  -1
-    x_R04_T1_B12  seq_R05_R04_t17  -1
-    x_R04_T1_B12  seq_R05_R04_t18  -1
-    x_R04_T1_B12  seq_R05_R04_t19  -1
-    x_R04_T1_B12  seq_R05_R04_t20  -1
-    x_R04_T1_B12  seq_R05_R04_t21  -1
-    x_R04_T1_B12  seq_R05_R04_t22  -1
-    x_R04_T1_B12  cap_T1_B3  1
-    x_R04_T1_B12  cap_T1_B4  1
-    x_R04_T1_B12  cap_T1_B5  1
-    x_R04_T1_B12  cap_T1_B6  1
-    x_R04_T1_B12  cap_T1_B7  1
-    x_R04_T1_B12  cap_T1_B8  1
-    x_R04_T1_B12  cap_T1_B9  1
-    x_R04_T1_B12  cap_T1_B10  1
-    x_R04_T2_B12  Obj       9743.3248612891985
-    x_R04_T2_B12  once_R04  1
-    x_R04_T2_B12  slot_T2_B12  1
-    x_R04_T2_B12  seq_R05_R04_t5  -1
-    x_R04_T2_B12  seq_R05_R04_t6  -1
-    x_R04_T2_B12  seq_R05_R04_t7  -1
-    x_R04_T2_B12  seq_R05_R04_t8  -1
-    x_R04_T2_B12  seq_R05_R04_t9  -1
-    x_R04_T2_B12  seq_R05_R04_t10  -1
-    x_R04_T2_B12  seq_R05_R04_t11  -1
-    x_R04_T2_B12  seq_R05_R04_t12  -1
-    x_R04_T2_B12  seq_R05_R04_t13  -1
-    x_R04_T2_B12  seq_R05_R04_t14  -1
-    x_R04_T2_B12  seq_R05_R04_t15  -1
-    x_R04_T2_B12  seq_R05_R04_t16  -1
-    x_R04_T2_B12  seq_R05_R04_t17  -1
-    x_R04_T2_B12  seq_R05_R04_t18  -1
-    x_R04_T2_B12  seq_R05_R04_t19  -1
-    x_R04_T2_B12  seq_R05_R04_t20  -1
-    x_R04_T2_B12  seq_R05_R04_t21  -1
-    x_R04_T2_B12  seq_R05_R04_t22  -1
-    x_R04_T2_B12  cap_T2_B3  1
-    x_R04_T2_B12  cap_T2_B4  1
-    x_R04_T2_B12  cap_T2_B5  1
-    x_R04_T2_B12  cap_T2_B6  1
-    x_R04_T2_B12  cap_T2_B7  1
-    x_R04_T2_B12  cap_T2_B8  1
-    x_R04_T2_B12  cap_T2_B9  1
-    x_R04_T2_B12  cap_T2_B10  1
-    x_R05_T1_A2  Obj       1342.2119778062718
+    x_R05_T1_A2  Obj       1330.6119778062716
     x_R05_T1_A2  once_R05  1
     x_R05_T1_A2  slot_T1_A2  1
-    x_R05_T2_A2  Obj       1342.2119778062718
+    x_R05_T1_A2  seq_R05_R06_t4  1
+    x_R05_T1_A2  cap_T1_A2  1
+    x_R05_T2_A2  Obj       1330.6119778062716
     x_R05_T2_A2  once_R05  1
     x_R05_T2_A2  slot_T2_A2  1
-    x_R05_T1_B2  Obj       1742.2649722578396
+    x_R05_T2_A2  seq_R05_R06_t4  1
+    x_R05_T1_B2  Obj       1730.6649722578395
     x_R05_T1_B2  once_R05  1
     x_R05_T1_B2  slot_T1_B2  1
-    x_R05_T1_B2  seq_R05_R04_t5  1
-    x_R05_T1_B2  seq_R08_R05_t5  -1
-    x_R05_T2_B2  Obj       1742.2649722578396
+    x_R05_T1_B2  seq_R05_R06_t4  1
+    x_R05_T1_B2  seq_R05_R06_t5  1
+    x_R05_T1_B2  seq_R07_R05_t5  -1
+    x_R05_T1_B2  cap_T1_B2  1
+    x_R05_T2_B2  Obj       1730.6649722578395
     x_R05_T2_B2  once_R05  1
     x_R05_T2_B2  slot_T2_B2  1
-    x_R05_T2_B2  seq_R05_R04_t5  1
-    x_R05_T2_B2  seq_R08_R05_t5  -1
-    x_R05_T1_A3  Obj       2142.3179667094078
+    x_R05_T2_B2  seq_R05_R06_t4  1
+    x_R05_T2_B2  seq_R05_R06_t5  1
+    x_R05_T2_B2  seq_R07_R05_t5  -1
+    x_R05_T1_A3  Obj       2130.7179667094078
     x_R05_T1_A3  once_R05  1
     x_R05_T1_A3  slot_T1_A3  1
-    x_R05_T1_A3  seq_R05_R04_t5  1
-    x_R05_T1_A3  seq_R05_R04_t6  1
-    x_R05_T1_A3  seq_R08_R05_t5  -1
-    x_R05_T1_A3  seq_R08_R05_t6  -1
+    x_R05_T1_A3  seq_R05_R06_t4  1
+    x_R05_T1_A3  seq_R05_R06_t5  1
+    x_R05_T1_A3  seq_R05_R06_t6  1
+    x_R05_T1_A3  seq_R07_R05_t5  -1
+    x_R05_T1_A3  seq_R07_R05_t6  -1
+    x_R05_T1_A3  cap_T1_A2  1
     x_R05_T1_A3  cap_T1_A3  1
-    x_R05_T2_A3  Obj       2142.3179667094078
+    x_R05_T2_A3  Obj       2130.7179667094078
     x_R05_T2_A3  once_R05  1
     x_R05_T2_A3  slot_T2_A3  1
-    x_R05_T2_A3  seq_R05_R04_t5  1
-    x_R05_T2_A3  seq_R05_R04_t6  1
-    x_R05_T2_A3  seq_R08_R05_t5  -1
-    x_R05_T2_A3  seq_R08_R05_t6  -1
+    x_R05_T2_A3  seq_R05_R06_t4  1
+    x_R05_T2_A3  seq_R05_R06_t5  1
+    x_R05_T2_A3  seq_R05_R06_t6  1
+    x_R05_T2_A3  seq_R07_R05_t5  -1
+    x_R05_T2_A3  seq_R07_R05_t6  -1
     x_R05_T2_A3  cap_T2_A3  1
-    x_R05_T1_B3  Obj       2542.3709611609756
+    x_R05_T1_B3  Obj       2530.7709611609757
     x_R05_T1_B3  once_R05  1
     x_R05_T1_B3  slot_T1_B3  1
-    x_R05_T1_B3  seq_R05_R04_t5  1
-    x_R05_T1_B3  seq_R05_R04_t6  1
-    x_R05_T1_B3  seq_R05_R04_t7  1
-    x_R05_T1_B3  seq_R08_R05_t5  -1
-    x_R05_T1_B3  seq_R08_R05_t6  -1
-    x_R05_T1_B3  seq_R08_R05_t7  -1
+    x_R05_T1_B3  seq_R05_R06_t4  1
+    x_R05_T1_B3  seq_R05_R06_t5  1
+    x_R05_T1_B3  seq_R05_R06_t6  1
+    x_R05_T1_B3  seq_R05_R06_t7  1
+    x_R05_T1_B3  seq_R07_R05_t5  -1
+    x_R05_T1_B3  seq_R07_R05_t6  -1
+    x_R05_T1_B3  seq_R07_R05_t7  -1
+    x_R05_T1_B3  cap_T1_B2  1
     x_R05_T1_B3  cap_T1_B3  1
-    x_R05_T2_B3  Obj       2542.3709611609756
+    x_R05_T2_B3  Obj       2530.7709611609757
     x_R05_T2_B3  once_R05  1
     x_R05_T2_B3  slot_T2_B3  1
-    x_R05_T2_B3  seq_R05_R04_t5  1
-    x_R05_T2_B3  seq_R05_R04_t6  1
-    x_R05_T2_B3  seq_R05_R04_t7  1
-    x_R05_T2_B3  seq_R08_R05_t5  -1
-    x_R05_T2_B3  seq_R08_R05_t6  -1
-    x_R05_T2_B3  seq_R08_R05_t7  -1
-    x_R05_T1_A4  Obj       2942.4239556125435
+    x_R05_T2_B3  seq_R05_R06_t4  1
+    x_R05_T2_B3  seq_R05_R06_t5  1
+    x_R05_T2_B3  seq_R05_R06_t6  1
+    x_R05_T2_B3  seq_R05_R06_t7  1
+    x_R05_T2_B3  seq_R07_R05_t5  -1
+    x_R05_T2_B3  seq_R07_R05_t6  -1
+    x_R05_T2_B3  seq_R07_R05_t7  -1
+    x_R05_T2_B3  cap_T2_B3  1
+    x_R05_T1_A4  Obj       2930.8239556125436
     x_R05_T1_A4  once_R05  1
     x_R05_T1_A4  slot_T1_A4  1
-    x_R05_T1_A4  seq_R05_R04_t5  1
-    x_R05_T1_A4  seq_R05_R04_t6  1
-    x_R05_T1_A4  seq_R05_R04_t7  1
-    x_R05_T1_A4  seq_R05_R04_t8  1
-    x_R05_T1_A4  seq_R08_R05_t5  -1
-    x_R05_T1_A4  seq_R08_R05_t6  -1
-    x_R05_T1_A4  seq_R08_R05_t7  -1
-    x_R05_T1_A4  seq_R08_R05_t8  -1
+    x_R05_T1_A4  seq_R05_R06_t4  1
+    x_R05_T1_A4  seq_R05_R06_t5  1
+    x_R05_T1_A4  seq_R05_R06_t6  1
+    x_R05_T1_A4  seq_R05_R06_t7  1
+    x_R05_T1_A4  seq_R05_R06_t8  1
+    x_R05_T1_A4  seq_R07_R05_t5  -1
+    x_R05_T1_A4  seq_R07_R05_t6  -1
+    x_R05_T1_A4  seq_R07_R05_t7  -1
+    x_R05_T1_A4  seq_R07_R05_t8  -1
+    x_R05_T1_A4  cap_T1_A2  1
     x_R05_T1_A4  cap_T1_A3  1
     x_R05_T1_A4  cap_T1_A4  1
-    x_R05_T2_A4  Obj       2942.4239556125435
+    x_R05_T2_A4  Obj       2930.8239556125436
     x_R05_T2_A4  once_R05  1
     x_R05_T2_A4  slot_T2_A4  1
-    x_R05_T2_A4  seq_R05_R04_t5  1
-    x_R05_T2_A4  seq_R05_R04_t6  1
-    x_R05_T2_A4  seq_R05_R04_t7  1
-    x_R05_T2_A4  seq_R05_R04_t8  1
-    x_R05_T2_A4  seq_R08_R05_t5  -1
-    x_R05_T2_A4  seq_R08_R05_t6  -1
-    x_R05_T2_A4  seq_R08_R05_t7  -1
-    x_R05_T2_A4  seq_R08_R05_t8  -1
+    x_R05_T2_A4  seq_R05_R06_t4  1
+    x_R05_T2_A4  seq_R05_R06_t5  1
+    x_R05_T2_A4  seq_R05_R06_t6  1
+    x_R05_T2_A4  seq_R05_R06_t7  1
+    x_R05_T2_A4  seq_R05_R06_t8  1
+    x_R05_T2_A4  seq_R07_R05_t5  -1
+    x_R05_T2_A4  seq_R07_R05_t6  -1
+    x_R05_T2_A4  seq_R07_R05_t7  -1
+    x_R05_T2_A4  seq_R07_R05_t8  -1
     x_R05_T2_A4  cap_T2_A3  1
     x_R05_T2_A4  cap_T2_A4  1
-    x_R05_T1_B4  Obj       3342.4769500641114
+    x_R05_T1_B4  Obj       3330.8769500641115
     x_R05_T1_B4  once_R05  1
     x_R05_T1_B4  slot_T1_B4  1
-    x_R05_T1_B4  seq_R05_R04_t5  1
-    x_R05_T1_B4  seq_R05_R04_t6  1
-    x_R05_T1_B4  seq_R05_R04_t7  1
-    x_R05_T1_B4  seq_R05_R04_t8  1
-    x_R05_T1_B4  seq_R05_R04_t9  1
-    x_R05_T1_B4  seq_R08_R05_t5  -1
-    x_R05_T1_B4  seq_R08_R05_t6  -1
-    x_R05_T1_B4  seq_R08_R05_t7  -1
-    x_R05_T1_B4  seq_R08_R05_t8  -1
-    x_R05_T1_B4  seq_R08_R05_t9  -1
+    x_R05_T1_B4  seq_R05_R06_t4  1
+    x_R05_T1_B4  seq_R05_R06_t5  1
+    x_R05_T1_B4  seq_R05_R06_t6  1
+    x_R05_T1_B4  seq_R05_R06_t7  1
+    x_R05_T1_B4  seq_R05_R06_t8  1
+    x_R05_T1_B4  seq_R05_R06_t9  1
+    x_R05_T1_B4  seq_R07_R05_t5  -1
+    x_R05_T1_B4  seq_R07_R05_t6  -1
+    x_R05_T1_B4  seq_R07_R05_t7  -1
+    x_R05_T1_B4  seq_R07_R05_t8  -1
+    x_R05_T1_B4  seq_R07_R05_t9  -1
+    x_R05_T1_B4  cap_T1_B2  1
     x_R05_T1_B4  cap_T1_B3  1
     x_R05_T1_B4  cap_T1_B4  1
-    x_R05_T2_B4  Obj       3342.4769500641114
+    x_R05_T2_B4  Obj       3330.8769500641115
     x_R05_T2_B4  once_R05  1
     x_R05_T2_B4  slot_T2_B4  1
-    x_R05_T2_B4  seq_R05_R04_t5  1
-    x_R05_T2_B4  seq_R05_R04_t6  1
-    x_R05_T2_B4  seq_R05_R04_t7  1
-    x_R05_T2_B4  seq_R05_R04_t8  1
-    x_R05_T2_B4  seq_R05_R04_t9  1
-    x_R05_T2_B4  seq_R08_R05_t5  -1
-    x_R05_T2_B4  seq_R08_R05_t6  -1
-    x_R05_T2_B4  seq_R08_R05_t7  -1
-    x_R05_T2_B4  seq_R08_R05_t8  -1
-    x_R05_T2_B4  seq_R08_R05_t9  -1
+    x_R05_T2_B4  seq_R05_R06_t4  1
+    x_R05_T2_B4  seq_R05_R06_t5  1
+    x_R05_T2_B4  seq_R05_R06_t6  1
+    x_R05_T2_B4  seq_R05_R06_t7  1
+    x_R05_T2_B4  seq_R05_R06_t8  1
+    x_R05_T2_B4  seq_R05_R06_t9  1
+    x_R05_T2_B4  seq_R07_R05_t5  -1
+    x_R05_T2_B4  seq_R07_R05_t6  -1
+    x_R05_T2_B4  seq_R07_R05_t7  -1
+    x_R05_T2_B4  seq_R07_R05_t8  -1
+    x_R05_T2_B4  seq_R07_R05_t9  -1
+    x_R05_T2_B4  cap_T2_B3  1
     x_R05_T2_B4  cap_T2_B4  1
-    x_R05_T1_A5  Obj       3742.5299445156793
+    x_R05_T1_A5  Obj       3730.9299445156794
     x_R05_T1_A5  once_R05  1
     x_R05_T1_A5  slot_T1_A5  1
-    x_R05_T1_A5  seq_R05_R04_t5  1
-    x_R05_T1_A5  seq_R05_R04_t6  1
-    x_R05_T1_A5  seq_R05_R04_t7  1
-    x_R05_T1_A5  seq_R05_R04_t8  1
-    x_R05_T1_A5  seq_R05_R04_t9  1
-    x_R05_T1_A5  seq_R05_R04_t10  1
-    x_R05_T1_A5  seq_R08_R05_t5  -1
-    x_R05_T1_A5  seq_R08_R05_t6  -1
-    x_R05_T1_A5  seq_R08_R05_t7  -1
-    x_R05_T1_A5  seq_R08_R05_t8  -1
-    x_R05_T1_A5  seq_R08_R05_t9  -1
-    x_R05_T1_A5  seq_R08_R05_t10  -1
+    x_R05_T1_A5  seq_R05_R06_t4  1
+    x_R05_T1_A5  seq_R05_R06_t5  1
+    x_R05_T1_A5  seq_R05_R06_t6  1
+    x_R05_T1_A5  seq_R05_R06_t7  1
+    x_R05_T1_A5  seq_R05_R06_t8  1
+    x_R05_T1_A5  seq_R05_R06_t9  1
+    x_R05_T1_A5  seq_R05_R06_t10  1
+    x_R05_T1_A5  seq_R07_R05_t5  -1
+    x_R05_T1_A5  seq_R07_R05_t6  -1
+    x_R05_T1_A5  seq_R07_R05_t7  -1
+    x_R05_T1_A5  seq_R07_R05_t8  -1
+    x_R05_T1_A5  seq_R07_R05_t9  -1
+    x_R05_T1_A5  seq_R07_R05_t10  -1
+    x_R05_T1_A5  cap_T1_A2  1
     x_R05_T1_A5  cap_T1_A3  1
     x_R05_T1_A5  cap_T1_A4  1
     x_R05_T1_A5  cap_T1_A5  1
-    x_R05_T2_A5  Obj       3742.5299445156793
+    x_R05_T2_A5  Obj       3730.9299445156794
     x_R05_T2_A5  once_R05  1
     x_R05_T2_A5  slot_T2_A5  1
-    x_R05_T2_A5  seq_R05_R04_t5  1
-    x_R05_T2_A5  seq_R05_R04_t6  1
-    x_R05_T2_A5  seq_R05_R04_t7  1
-    x_R05_T2_A5  seq_R05_R04_t8  1
-    x_R05_T2_A5  seq_R05_R04_t9  1
-    x_R05_T2_A5  seq_R05_R04_t10  1
-    x_R05_T2_A5  seq_R08_R05_t5  -1
-    x_R05_T2_A5  seq_R08_R05_t6  -1
-    x_R05_T2_A5  seq_R08_R05_t7  -1
-    x_R05_T2_A5  seq_R08_R05_t8  -1
-    x_R05_T2_A5  seq_R08_R05_t9  -1
-    x_R05_T2_A5  seq_R08_R05_t10  -1
+    x_R05_T2_A5  seq_R05_R06_t4  1
+    x_R05_T2_A5  seq_R05_R06_t5  1
+    x_R05_T2_A5  seq_R05_R06_t6  1
+    x_R05_T2_A5  seq_R05_R06_t7  1
+    x_R05_T2_A5  seq_R05_R06_t8  1
+    x_R05_T2_A5  seq_R05_R06_t9  1
+    x_R05_T2_A5  seq_R05_R06_t10  1
+    x_R05_T2_A5  seq_R07_R05_t5  -1
+    x_R05_T2_A5  seq_R07_R05_t6  -1
+    x_R05_T2_A5  seq_R07_R05_t7  -1
+    x_R05_T2_A5  seq_R07_R05_t8  -1
+    x_R05_T2_A5  seq_R07_R05_t9  -1
+    x_R05_T2_A5  seq_R07_R05_t10  -1
     x_R05_T2_A5  cap_T2_A3  1
     x_R05_T2_A5  cap_T2_A4  1
     x_R05_T2_A5  cap_T2_A5  1
-    x_R05_T1_B5  Obj       4142.5829389672472
+    x_R05_T1_B5  Obj       4130.9829389672468
     x_R05_T1_B5  once_R05  1
     x_R05_T1_B5  slot_T1_B5  1
-    x_R05_T1_B5  seq_R05_R04_t5  1
-    x_R05_T1_B5  seq_R05_R04_t6  1
-    x_R05_T1_B5  seq_R05_R04_t7  1
-    x_R05_T1_B5  seq_R05_R04_t8  1
-    x_R05_T1_B5  seq_R05_R04_t9  1
-    x_R05_T1_B5  seq_R05_R04_t10  1
-    x_R05_T1_B5  seq_R05_R04_t11  1
-    x_R05_T1_B5  seq_R08_R05_t5  -1
-    x_R05_T1_B5  seq_R08_R05_t6  -1
-    x_R05_T1_B5  seq_R08_R05_t7  -1
-    x_R05_T1_B5  seq_R08_R05_t8  -1
-    x_R05_T1_B5  seq_R08_R05_t9  -1
-    x_R05_T1_B5  seq_R08_R05_t10  -1
-    x_R05_T1_B5  seq_R08_R05_t11  -1
+    x_R05_T1_B5  seq_R05_R06_t4  1
+    x_R05_T1_B5  seq_R05_R06_t5  1
+    x_R05_T1_B5  seq_R05_R06_t6  1
+    x_R05_T1_B5  seq_R05_R06_t7  1
+    x_R05_T1_B5  seq_R05_R06_t8  1
+    x_R05_T1_B5  seq_R05_R06_t9  1
+    x_R05_T1_B5  seq_R05_R06_t10  1
+    x_R05_T1_B5  seq_R05_R06_t11  1
+    x_R05_T1_B5  seq_R07_R05_t5  -1
+    x_R05_T1_B5  seq_R07_R05_t6  -1
+    x_R05_T1_B5  seq_R07_R05_t7  -1
+    x_R05_T1_B5  seq_R07_R05_t8  -1
+    x_R05_T1_B5  seq_R07_R05_t9  -1
+    x_R05_T1_B5  seq_R07_R05_t10  -1
+    x_R05_T1_B5  seq_R07_R05_t11  -1
+    x_R05_T1_B5  cap_T1_B2  1
     x_R05_T1_B5  cap_T1_B3  1
     x_R05_T1_B5  cap_T1_B4  1
     x_R05_T1_B5  cap_T1_B5  1
-    x_R05_T2_B5  Obj       4142.5829389672472
+    x_R05_T2_B5  Obj       4130.9829389672468
     x_R05_T2_B5  once_R05  1
     x_R05_T2_B5  slot_T2_B5  1
-    x_R05_T2_B5  seq_R05_R04_t5  1
-    x_R05_T2_B5  seq_R05_R04_t6  1
-    x_R05_T2_B5  seq_R05_R04_t7  1
-    x_R05_T2_B5  seq_R05_R04_t8  1
-    x_R05_T2_B5  seq_R05_R04_t9  1
-    x_R05_T2_B5  seq_R05_R04_t10  1
-    x_R05_T2_B5  seq_R05_R04_t11  1
-    x_R05_T2_B5  seq_R08_R05_t5  -1
-    x_R05_T2_B5  seq_R08_R05_t6  -1
-    x_R05_T2_B5  seq_R08_R05_t7  -1
-    x_R05_T2_B5  seq_R08_R05_t8  -1
-    x_R05_T2_B5  seq_R08_R05_t9  -1
-    x_R05_T2_B5  seq_R08_R05_t10  -1
-    x_R05_T2_B5  seq_R08_R05_t11  -1
+    x_R05_T2_B5  seq_R05_R06_t4  1
+    x_R05_T2_B5  seq_R05_R06_t5  1
+    x_R05_T2_B5  seq_R05_R06_t6  1
+    x_R05_T2_B5  seq_R05_R06_t7  1
+    x_R05_T2_B5  seq_R05_R06_t8  1
+    x_R05_T2_B5  seq_R05_R06_t9  1
+    x_R05_T2_B5  seq_R05_R06_t10  1
+    x_R05_T2_B5  seq_R05_R06_t11  1
+    x_R05_T2_B5  seq_R07_R05_t5  -1
+    x_R05_T2_B5  seq_R07_R05_t6  -1
+    x_R05_T2_B5  seq_R07_R05_t7  -1
+    x_R05_T2_B5  seq_R07_R05_t8  -1
+    x_R05_T2_B5  seq_R07_R05_t9  -1
+    x_R05_T2_B5  seq_R07_R05_t10  -1
+    x_R05_T2_B5  seq_R07_R05_t11  -1
+    x_R05_T2_B5  cap_T2_B3  1
     x_R05_T2_B5  cap_T2_B4  1
     x_R05_T2_B5  cap_T2_B5  1
-    x_R05_T1_A6  Obj       4542.6359334188155
+    x_R05_T1_A6  Obj       4531.0359334188151
     x_R05_T1_A6  once_R05  1
     x_R05_T1_A6  slot_T1_A6  1
-    x_R05_T1_A6  seq_R05_R04_t5  1
-    x_R05_T1_A6  seq_R05_R04_t6  1
-    x_R05_T1_A6  seq_R05_R04_t7  1
-    x_R05_T1_A6  seq_R05_R04_t8  1
-    x_R05_T1_A6  seq_R05_R04_t9  1
-    x_R05_T1_A6  seq_R05_R04_t10  1
-    x_R05_T1_A6  seq_R05_R04_t11  1
-    x_R05_T1_A6  seq_R05_R04_t12  1
-    x_R05_T1_A6  seq_R08_R05_t5  -1
-    x_R05_T1_A6  seq_R08_R05_t6  -1
-    x_R05_T1_A6  seq_R08_R05_t7  -1
-    x_R05_T1_A6  seq_R08_R05_t8  -1
-    x_R05_T1_A6  seq_R08_R05_t9  -1
-    x_R05_T1_A6  seq_R08_R05_t10  -1
-    x_R05_T1_A6  seq_R08_R05_t11  -1
-    x_R05_T1_A6  seq_R08_R05_t12  -1
+    x_R05_T1_A6  seq_R05_R06_t4  1
+    x_R05_T1_A6  seq_R05_R06_t5  1
+    x_R05_T1_A6  seq_R05_R06_t6  1
+    x_R05_T1_A6  seq_R05_R06_t7  1
+    x_R05_T1_A6  seq_R05_R06_t8  1
+    x_R05_T1_A6  seq_R05_R06_t9  1
+    x_R05_T1_A6  seq_R05_R06_t10  1
+    x_R05_T1_A6  seq_R05_R06_t11  1
+    x_R05_T1_A6  seq_R05_R06_t12  1
+    x_R05_T1_A6  seq_R07_R05_t5  -1
+    x_R05_T1_A6  seq_R07_R05_t6  -1
+    x_R05_T1_A6  seq_R07_R05_t7  -1
+    x_R05_T1_A6  seq_R07_R05_t8  -1
+    x_R05_T1_A6  seq_R07_R05_t9  -1
+    x_R05_T1_A6  seq_R07_R05_t10  -1
+    x_R05_T1_A6  seq_R07_R05_t11  -1
+    x_R05_T1_A6  seq_R07_R05_t12  -1
+    x_R05_T1_A6  cap_T1_A2  1
     x_R05_T1_A6  cap_T1_A3  1
     x_R05_T1_A6  cap_T1_A4  1
     x_R05_T1_A6  cap_T1_A5  1
     x_R05_T1_A6  cap_T1_A6  1
-    x_R05_T2_A6  Obj       4542.6359334188155
+    x_R05_T2_A6  Obj       4531.0359334188151
     x_R05_T2_A6  once_R05  1
     x_R05_T2_A6  slot_T2_A6  1
-    x_R05_T2_A6  seq_R05_R04_t5  1
-    x_R05_T2_A6  seq_R05_R04_t6  1
-    x_R05_T2_A6  seq_R05_R04_t7  1
-    x_R05_T2_A6  seq_R05_R04_t8  1
-    x_R05_T2_A6  seq_R05_R04_t9  1
-    x_R05_T2_A6  seq_R05_R04_t10  1
-    x_R05_T2_A6  seq_R05_R04_t11  1
-    x_R05_T2_A6  seq_R05_R04_t12  1
-    x_R05_T2_A6  seq_R08_R05_t5  -1
-    x_R05_T2_A6  seq_R08_R05_t6  -1
-    x_R05_T2_A6  seq_R08_R05_t7  -1
-    x_R05_T2_A6  seq_R08_R05_t8  -1
-    x_R05_T2_A6  seq_R08_R05_t9  -1
-    x_R05_T2_A6  seq_R08_R05_t10  -1
-    x_R05_T2_A6  seq_R08_R05_t11  -1
-    x_R05_T2_A6  seq_R08_R05_t12  -1
+    x_R05_T2_A6  seq_R05_R06_t4  1
+    x_R05_T2_A6  seq_R05_R06_t5  1
+    x_R05_T2_A6  seq_R05_R06_t6  1
+    x_R05_T2_A6  seq_R05_R06_t7  1
+    x_R05_T2_A6  seq_R05_R06_t8  1
+    x_R05_T2_A6  seq_R05_R06_t9  1
+    x_R05_T2_A6  seq_R05_R06_t10  1
+    x_R05_T2_A6  seq_R05_R06_t11  1
+    x_R05_T2_A6  seq_R05_R06_t12  1
+    x_R05_T2_A6  seq_R07_R05_t5  -1
+    x_R05_T2_A6  seq_R07_R05_t6  -1
+    x_R05_T2_A6  seq_R07_R05_t7  -1
+    x_R05_T2_A6  seq_R07_R05_t8  -1
+    x_R05_T2_A6  seq_R07_R05_t9  -1
+    x_R05_T2_A6  seq_R07_R05_t10  -1
+    x_R05_T2_A6  seq_R07_R05_t11  -1
+    x_R05_T2_A6  seq_R07_R05_t12  -1
     x_R05_T2_A6  cap_T2_A3  1
     x_R05_T2_A6  cap_T2_A4  1
     x_R05_T2_A6  cap_T2_A5  1
     x_R05_T2_A6  cap_T2_A6  1
-    x_R05_T1_B6  Obj       4942.6889278703838
+    x_R05_T1_B6  Obj       4931.0889278703835
     x_R05_T1_B6  once_R05  1
     x_R05_T1_B6  slot_T1_B6  1
-    x_R05_T1_B6  seq_R05_R04_t5  1
-    x_R05_T1_B6  seq_R05_R04_t6  1
-    x_R05_T1_B6  seq_R05_R04_t7  1
-    x_R05_T1_B6  seq_R05_R04_t8  1
-    x_R05_T1_B6  seq_R05_R04_t9  1
-    x_R05_T1_B6  seq_R05_R04_t10  1
-    x_R05_T1_B6  seq_R05_R04_t11  1
-    x_R05_T1_B6  seq_R05_R04_t12  1
-    x_R05_T1_B6  seq_R05_R04_t13  1
-    x_R05_T1_B6  seq_R08_R05_t5  -1
-    x_R05_T1_B6  seq_R08_R05_t6  -1
-    x_R05_T1_B6  seq_R08_R05_t7  -1
-    x_R05_T1_B6  seq_R08_R05_t8  -1
-    x_R05_T1_B6  seq_R08_R05_t9  -1
-    x_R05_T1_B6  seq_R08_R05_t10  -1
-    x_R05_T1_B6  seq_R08_R05_t11  -1
-    x_R05_T1_B6  seq_R08_R05_t12  -1
-    x_R05_T1_B6  seq_R08_R05_t13  -1
+    x_R05_T1_B6  seq_R05_R06_t4  1
+    x_R05_T1_B6  seq_R05_R06_t5  1
+    x_R05_T1_B6  seq_R05_R06_t6  1
+    x_R05_T1_B6  seq_R05_R06_t7  1
+    x_R05_T1_B6  seq_R05_R06_t8  1
+    x_R05_T1_B6  seq_R05_R06_t9  1
+    x_R05_T1_B6  seq_R05_R06_t10  1
+    x_R05_T1_B6  seq_R05_R06_t11  1
+    x_R05_T1_B6  seq_R05_R06_t12  1
+    x_R05_T1_B6  seq_R05_R06_t13  1
+    x_R05_T1_B6  seq_R07_R05_t5  -1
+    x_R05_T1_B6  seq_R07_R05_t6  -1
+    x_R05_T1_B6  seq_R07_R05_t7  -1
+    x_R05_T1_B6  seq_R07_R05_t8  -1
+    x_R05_T1_B6  seq_R07_R05_t9  -1
+    x_R05_T1_B6  seq_R07_R05_t10  -1
+    x_R05_T1_B6  seq_R07_R05_t11  -1
+    x_R05_T1_B6  seq_R07_R05_t12  -1
+    x_R05_T1_B6  seq_R07_R05_t13  -1
+    x_R05_T1_B6  cap_T1_B2  1
     x_R05_T1_B6  cap_T1_B3  1
     x_R05_T1_B6  cap_T1_B4  1
     x_R05_T1_B6  cap_T1_B5  1
     x_R05_T1_B6  cap_T1_B6  1
-    x_R05_T2_B6  Obj       4942.6889278703838
+    x_R05_T2_B6  Obj       4931.0889278703835
     x_R05_T2_B6  once_R05  1
     x_R05_T2_B6  slot_T2_B6  1
-    x_R05_T2_B6  seq_R05_R04_t5  1
-    x_R05_T2_B6  seq_R05_R04_t6  1
-    x_R05_T2_B6  seq_R05_R04_t7  1
-    x_R05_T2_B6  seq_R05_R04_t8  1
-    x_R05_T2_B6  seq_R05_R04_t9  1
-    x_R05_T2_B6  seq_R05_R04_t10  1
-    x_R05_T2_B6  seq_R05_R04_t11  1
-    x_R05_T2_B6  seq_R05_R04_t12  1
-    x_R05_T2_B6  seq_R05_R04_t13  1
-    x_R05_T2_B6  seq_R08_R05_t5  -1
-    x_R05_T2_B6  seq_R08_R05_t6  -1
-    x_R05_T2_B6  seq_R08_R05_t7  -1
-    x_R05_T2_B6  seq_R08_R05_t8  -1
-    x_R05_T2_B6  seq_R08_R05_t9  -1
-    x_R05_T2_B6  seq_R08_R05_t10  -1
-    x_R05_T2_B6  seq_R08_R05_t11  -1
-    x_R05_T2_B6  seq_R08_R05_t12  -1
-    x_R05_T2_B6  seq_R08_R05_t13  -1
+    x_R05_T2_B6  seq_R05_R06_t4  1
+    x_R05_T2_B6  seq_R05_R06_t5  1
+    x_R05_T2_B6  seq_R05_R06_t6  1
+    x_R05_T2_B6  seq_R05_R06_t7  1
+    x_R05_T2_B6  seq_R05_R06_t8  1
+    x_R05_T2_B6  seq_R05_R06_t9  1
+    x_R05_T2_B6  seq_R05_R06_t10  1
+    x_R05_T2_B6  seq_R05_R06_t11  1
+    x_R05_T2_B6  seq_R05_R06_t12  1
+    x_R05_T2_B6  seq_R05_R06_t13  1
+    x_R05_T2_B6  seq_R07_R05_t5  -1
+    x_R05_T2_B6  seq_R07_R05_t6  -1
+    x_R05_T2_B6  seq_R07_R05_t7  -1
+    x_R05_T2_B6  seq_R07_R05_t8  -1
+    x_R05_T2_B6  seq_R07_R05_t9  -1
+    x_R05_T2_B6  seq_R07_R05_t10  -1
+    x_R05_T2_B6  seq_R07_R05_t11  -1
+    x_R05_T2_B6  seq_R07_R05_t12  -1
+    x_R05_T2_B6  seq_R07_R05_t13  -1
+    x_R05_T2_B6  cap_T2_B3  1
     x_R05_T2_B6  cap_T2_B4  1
     x_R05_T2_B6  cap_T2_B5  1
     x_R05_T2_B6  cap_T2_B6  1
-    x_R05_T1_A7  Obj       5342.7419223219513
+    x_R05_T1_A7  Obj       5331.1419223219509
     x_R05_T1_A7  once_R05  1
     x_R05_T1_A7  slot_T1_A7  1
-    x_R05_T1_A7  seq_R05_R04_t5  1
-    x_R05_T1_A7  seq_R05_R04_t6  1
-    x_R05_T1_A7  seq_R05_R04_t7  1
-    x_R05_T1_A7  seq_R05_R04_t8  1
-    x_R05_T1_A7  seq_R05_R04_t9  1
-    x_R05_T1_A7  seq_R05_R04_t10  1
-    x_R05_T1_A7  seq_R05_R04_t11  1
-    x_R05_T1_A7  seq_R05_R04_t12  1
-    x_R05_T1_A7  seq_R05_R04_t13  1
-    x_R05_T1_A7  seq_R05_R04_t14  1
-    x_R05_T1_A7  seq_R08_R05_t5  -1
-    x_R05_T1_A7  seq_R08_R05_t6  -1
-    x_R05_T1_A7  seq_R08_R05_t7  -1
-    x_R05_T1_A7  seq_R08_R05_t8  -1
-    x_R05_T1_A7  seq_R08_R05_t9  -1
-    x_R05_T1_A7  seq_R08_R05_t10  -1
-    x_R05_T1_A7  seq_R08_R05_t11  -1
-    x_R05_T1_A7  seq_R08_R05_t12  -1
-    x_R05_T1_A7  seq_R08_R05_t13  -1
-    x_R05_T1_A7  seq_R08_R05_t14  -1
+    x_R05_T1_A7  seq_R05_R06_t4  1
+    x_R05_T1_A7  seq_R05_R06_t5  1
+    x_R05_T1_A7  seq_R05_R06_t6  1
+    x_R05_T1_A7  seq_R05_R06_t7  1
+    x_R05_T1_A7  seq_R05_R06_t8  1
+    x_R05_T1_A7  seq_R05_R06_t9  1
+    x_R05_T1_A7  seq_R05_R06_t10  1
+    x_R05_T1_A7  seq_R05_R06_t11  1
+    x_R05_T1_A7  seq_R05_R06_t12  1
+    x_R05_T1_A7  seq_R05_R06_t13  1
+    x_R05_T1_A7  seq_R05_R06_t14  1
+    x_R05_T1_A7  seq_R07_R05_t5  -1
+    x_R05_T1_A7  seq_R07_R05_t6  -1
+    x_R05_T1_A7  seq_R07_R05_t7  -1
+    x_R05_T1_A7  seq_R07_R05_t8  -1
+    x_R05_T1_A7  seq_R07_R05_t9  -1
+    x_R05_T1_A7  seq_R07_R05_t10  -1
+    x_R05_T1_A7  seq_R07_R05_t11  -1
+    x_R05_T1_A7  seq_R07_R05_t12  -1
+    x_R05_T1_A7  seq_R07_R05_t13  -1
+    x_R05_T1_A7  seq_R07_R05_t14  -1
+    x_R05_T1_A7  cap_T1_A2  1
     x_R05_T1_A7  cap_T1_A3  1
     x_R05_T1_A7  cap_T1_A4  1
     x_R05_T1_A7  cap_T1_A5  1
     x_R05_T1_A7  cap_T1_A6  1
     x_R05_T1_A7  cap_T1_A7  1
-    x_R05_T2_A7  Obj       5342.7419223219513
+    x_R05_T2_A7  Obj       5331.1419223219509
     x_R05_T2_A7  once_R05  1
     x_R05_T2_A7  slot_T2_A7  1
-    x_R05_T2_A7  seq_R05_R04_t5  1
-    x_R05_T2_A7  seq_R05_R04_t6  1
-    x_R05_T2_A7  seq_R05_R04_t7  1
-    x_R05_T2_A7  seq_R05_R04_t8  1
-    x_R05_T2_A7  seq_R05_R04_t9  1
-    x_R05_T2_A7  seq_R05_R04_t10  1
-    x_R05_T2_A7  seq_R05_R04_t11  1
-    x_R05_T2_A7  seq_R05_R04_t12  1
-    x_R05_T2_A7  seq_R05_R04_t13  1
-    x_R05_T2_A7  seq_R05_R04_t14  1
-    x_R05_T2_A7  seq_R08_R05_t5  -1
-    x_R05_T2_A7  seq_R08_R05_t6  -1
-    x_R05_T2_A7  seq_R08_R05_t7  -1
-    x_R05_T2_A7  seq_R08_R05_t8  -1
-    x_R05_T2_A7  seq_R08_R05_t9  -1
-    x_R05_T2_A7  seq_R08_R05_t10  -1
-    x_R05_T2_A7  seq_R08_R05_t11  -1
-    x_R05_T2_A7  seq_R08_R05_t12  -1
-    x_R05_T2_A7  seq_R08_R05_t13  -1
-    x_R05_T2_A7  seq_R08_R05_t14  -1
+    x_R05_T2_A7  seq_R05_R06_t4  1
+    x_R05_T2_A7  seq_R05_R06_t5  1
+    x_R05_T2_A7  seq_R05_R06_t6  1
+    x_R05_T2_A7  seq_R05_R06_t7  1
+    x_R05_T2_A7  seq_R05_R06_t8  1
+    x_R05_T2_A7  seq_R05_R06_t9  1
+    x_R05_T2_A7  seq_R05_R06_t10  1
+    x_R05_T2_A7  seq_R05_R06_t11  1
+    x_R05_T2_A7  seq_R05_R06_t12  1
+    x_R05_T2_A7  seq_R05_R06_t13  1
+    x_R05_T2_A7  seq_R05_R06_t14  1
+    x_R05_T2_A7  seq_R07_R05_t5  -1
+    x_R05_T2_A7  seq_R07_R05_t6  -1
+    x_R05_T2_A7  seq_R07_R05_t7  -1
+    x_R05_T2_A7  seq_R07_R05_t8  -1
+    x_R05_T2_A7  seq_R07_R05_t9  -1
+    x_R05_T2_A7  seq_R07_R05_t10  -1
+    x_R05_T2_A7  seq_R07_R05_t11  -1
+    x_R05_T2_A7  seq_R07_R05_t12  -1
+    x_R05_T2_A7  seq_R07_R05_t13  -1
+    x_R05_T2_A7  seq_R07_R05_t14  -1
     x_R05_T2_A7  cap_T2_A3  1
     x_R05_T2_A7  cap_T2_A4  1
     x_R05_T2_A7  cap_T2_A5  1
     x_R05_T2_A7  cap_T2_A6  1
     x_R05_T2_A7  cap_T2_A7  1
-    x_R05_T1_B7  Obj       5742.7949167735196
+    x_R05_T1_B7  Obj       5731.1949167735193
     x_R05_T1_B7  once_R05  1
     x_R05_T1_B7  slot_T1_B7  1
-    x_R05_T1_B7  seq_R05_R04_t5  1
-    x_R05_T1_B7  seq_R05_R04_t6  1
-    x_R05_T1_B7  seq_R05_R04_t7  1
-    x_R05_T1_B7  seq_R05_R04_t8  1
-    x_R05_T1_B7  seq_R05_R04_t9  1
-    x_R05_T1_B7  seq_R05_R04_t10  1
-    x_R05_T1_B7  seq_R05_R04_t11  1
-    x_R05_T1_B7  seq_R05_R04_t12  1
-    x_R05_T1_B7  seq_R05_R04_t13  1
-    x_R05_T1_B7  seq_R05_R04_t14  1
-    x_R05_T1_B7  seq_R05_R04_t15  1
-    x_R05_T1_B7  seq_R08_R05_t5  -1
-    x_R05_T1_B7  seq_R08_R05_t6  -1
-    x_R05_T1_B7  seq_R08_R05_t7  -1
-    x_R05_T1_B7  seq_R08_R05_t8  -1
-    x_R05_T1_B7  seq_R08_R05_t9  -1
-    x_R05_T1_B7  seq_R08_R05_t10  -1
-    x_R05_T1_B7  seq_R08_R05_t11  -1
-    x_R05_T1_B7  seq_R08_R05_t12  -1
-    x_R05_T1_B7  seq_R08_R05_t13  -1
-    x_R05_T1_B7  seq_R08_R05_t14  -1
-    x_R05_T1_B7  seq_R08_R05_t15  -1
+    x_R05_T1_B7  seq_R05_R06_t4  1
+    x_R05_T1_B7  seq_R05_R06_t5  1
+    x_R05_T1_B7  seq_R05_R06_t6  1
+    x_R05_T1_B7  seq_R05_R06_t7  1
+    x_R05_T1_B7  seq_R05_R06_t8  1
+    x_R05_T1_B7  seq_R05_R06_t9  1
+    x_R05_T1_B7  seq_R05_R06_t10  1
+    x_R05_T1_B7  seq_R05_R06_t11  1
+    x_R05_T1_B7  seq_R05_R06_t12  1
+    x_R05_T1_B7  seq_R05_R06_t13  1
+    x_R05_T1_B7  seq_R05_R06_t14  1
+    x_R05_T1_B7  seq_R05_R06_t15  1
+    x_R05_T1_B7  seq_R07_R05_t5  -1
+    x_R05_T1_B7  seq_R07_R05_t6  -1
+    x_R05_T1_B7  seq_R07_R05_t7  -1
+    x_R05_T1_B7  seq_R07_R05_t8  -1
+    x_R05_T1_B7  seq_R07_R05_t9  -1
+    x_R05_T1_B7  seq_R07_R05_t10  -1
+    x_R05_T1_B7  seq_R07_R05_t11  -1
+    x_R05_T1_B7  seq_R07_R05_t12  -1
+    x_R05_T1_B7  seq_R07_R05_t13  -1
+    x_R05_T1_B7  seq_R07_R05_t14  -1
+    x_R05_T1_B7  seq_R07_R05_t15  -1
+    x_R05_T1_B7  cap_T1_B2  1
     x_R05_T1_B7  cap_T1_B3  1
     x_R05_T1_B7  cap_T1_B4  1
     x_R05_T1_B7  cap_T1_B5  1
     x_R05_T1_B7  cap_T1_B6  1
     x_R05_T1_B7  cap_T1_B7  1
-    x_R05_T2_B7  Obj       5742.7949167735196
+    x_R05_T2_B7  Obj       5731.1949167735193
     x_R05_T2_B7  once_R05  1
     x_R05_T2_B7  slot_T2_B7  1
-    x_R05_T2_B7  seq_R05_R04_t5  1
-    x_R05_T2_B7  seq_R05_R04_t6  1
-    x_R05_T2_B7  seq_R05_R04_t7  1
-    x_R05_T2_B7  seq_R05_R04_t8  1
-    x_R05_T2_B7  seq_R05_R04_t9  1
-    x_R05_T2_B7  seq_R05_R04_t10  1
-    x_R05_T2_B7  seq_R05_R04_t11  1
-    x_R05_T2_B7  seq_R05_R04_t12  1
-    x_R05_T2_B7  seq_R05_R04_t13  1
-    x_R05_T2_B7  seq_R05_R04_t14  1
-    x_R05_T2_B7  seq_R05_R04_t15  1
-    x_R05_T2_B7  seq_R08_R05_t5  -1
-    x_R05_T2_B7  seq_R08_R05_t6  -1
-    x_R05_T2_B7  seq_R08_R05_t7  -1
-    x_R05_T2_B7  seq_R08_R05_t8  -1
-    x_R05_T2_B7  seq_R08_R05_t9  -1
-    x_R05_T2_B7  seq_R08_R05_t10  -1
-    x_R05_T2_B7  seq_R08_R05_t11  -1
-    x_R05_T2_B7  seq_R08_R05_t12  -1
-    x_R05_T2_B7  seq_R08_R05_t13  -1
-    x_R05_T2_B7  seq_R08_R05_t14  -1
-    x_R05_T2_B7  seq_R08_R05_t15  -1
+    x_R05_T2_B7  seq_R05_R06_t4  1
+    x_R05_T2_B7  seq_R05_R06_t5  1
+    x_R05_T2_B7  seq_R05_R06_t6  1
+    x_R05_T2_B7  seq_R05_R06_t7  1
+    x_R05_T2_B7  seq_R05_R06_t8  1
+    x_R05_T2_B7  seq_R05_R06_t9  1
+    x_R05_T2_B7  seq_R05_R06_t10  1
+    x_R05_T2_B7  seq_R05_R06_t11  1
+    x_R05_T2_B7  seq_R05_R06_t12  1
+    x_R05_T2_B7  seq_R05_R06_t13  1
+    x_R05_T2_B7  seq_R05_R06_t14  1
+    x_R05_T2_B7  seq_R05_R06_t15  1
+    x_R05_T2_B7  seq_R07_R05_t5  -1
+    x_R05_T2_B7  seq_R07_R05_t6  -1
+    x_R05_T2_B7  seq_R07_R05_t7  -1
+    x_R05_T2_B7  seq_R07_R05_t8  -1
+    x_R05_T2_B7  seq_R07_R05_t9  -1
+    x_R05_T2_B7  seq_R07_R05_t10  -1
+    x_R05_T2_B7  seq_R07_R05_t11  -1
+    x_R05_T2_B7  seq_R07_R05_t12  -1
+    x_R05_T2_B7  seq_R07_R05_t13  -1
+    x_R05_T2_B7  seq_R07_R05_t14  -1
+    x_R05_T2_B7  seq_R07_R05_t15  -1
+    x_R05_T2_B7  cap_T2_B3  1
     x_R05_T2_B7  cap_T2_B4  1
     x_R05_T2_B7  cap_T2_B5  1
     x_R05_T2_B7  cap_T2_B6  1
     x_R05_T2_B7  cap_T2_B7  1
-    x_R05_T1_A8  Obj       6142.847911225087
+    x_R05_T1_A8  Obj       6131.2479112250867
     x_R05_T1_A8  once_R05  1
     x_R05_T1_A8  slot_T1_A8  1
-    x_R05_T1_A8  seq_R05_R04_t5  1
-    x_R05_T1_A8  seq_R05_R04_t6  1
-    x_R05_T1_A8  seq_R05_R04_t7  1
-    x_R05_T1_A8  seq_R05_R04_t8  1
-    x_R05_T1_A8  seq_R05_R04_t9  1
-    x_R05_T1_A8  seq_R05_R04_t10  1
-    x_R05_T1_A8  seq_R05_R04_t11  1
-    x_R05_T1_A8  seq_R05_R04_t12  1
-    x_R05_T1_A8  seq_R05_R04_t13  1
-    x_R05_T1_A8  seq_R05_R04_t14  1
-    x_R05_T1_A8  seq_R05_R04_t15  1
-    x_R05_T1_A8  seq_R05_R04_t16  1
-    x_R05_T1_A8  seq_R08_R05_t5  -1
-    x_R05_T1_A8  seq_R08_R05_t6  -1
-    x_R05_T1_A8  seq_R08_R05_t7  -1
-    x_R05_T1_A8  seq_R08_R05_t8  -1
-    x_R05_T1_A8  seq_R08_R05_t9  -1
-    x_R05_T1_A8  seq_R08_R05_t10  -1
-    x_R05_T1_A8  seq_R08_R05_t11  -1
-    x_R05_T1_A8  seq_R08_R05_t12  -1
-    x_R05_T1_A8  seq_R08_R05_t13  -1
-    x_R05_T1_A8  seq_R08_R05_t14  -1
-    x_R05_T1_A8  seq_R08_R05_t15  -1
-    x_R05_T1_A8  seq_R08_R05_t16  -1
+    x_R05_T1_A8  seq_R05_R06_t4  1
+    x_R05_T1_A8  seq_R05_R06_t5  1
+    x_R05_T1_A8  seq_R05_R06_t6  1
+    x_R05_T1_A8  seq_R05_R06_t7  1
+    x_R05_T1_A8  seq_R05_R06_t8  1
+    x_R05_T1_A8  seq_R05_R06_t9  1
+    x_R05_T1_A8  seq_R05_R06_t10  1
+    x_R05_T1_A8  seq_R05_R06_t11  1
+    x_R05_T1_A8  seq_R05_R06_t12  1
+    x_R05_T1_A8  seq_R05_R06_t13  1
+    x_R05_T1_A8  seq_R05_R06_t14  1
+    x_R05_T1_A8  seq_R05_R06_t15  1
+    x_R05_T1_A8  seq_R05_R06_t16  1
+    x_R05_T1_A8  seq_R07_R05_t5  -1
+    x_R05_T1_A8  seq_R07_R05_t6  -1
+    x_R05_T1_A8  seq_R07_R05_t7  -1
+    x_R05_T1_A8  seq_R07_R05_t8  -1
+    x_R05_T1_A8  seq_R07_R05_t9  -1
+    x_R05_T1_A8  seq_R07_R05_t10  -1
+    x_R05_T1_A8  seq_R07_R05_t11  -1
+    x_R05_T1_A8  seq_R07_R05_t12  -1
+    x_R05_T1_A8  seq_R07_R05_t13  -1
+    x_R05_T1_A8  seq_R07_R05_t14  -1
+    x_R05_T1_A8  seq_R07_R05_t15  -1
+    x_R05_T1_A8  seq_R07_R05_t16  -1
+    x_R05_T1_A8  cap_T1_A2  1
     x_R05_T1_A8  cap_T1_A3  1
     x_R05_T1_A8  cap_T1_A4  1
     x_R05_T1_A8  cap_T1_A5  1
     x_R05_T1_A8  cap_T1_A6  1
     x_R05_T1_A8  cap_T1_A7  1
     x_R05_T1_A8  cap_T1_A8  1
-    x_R05_T2_A8  Obj       6142.847911225087
+    x_R05_T2_A8  Obj       6131.2479112250867
     x_R05_T2_A8  once_R05  1
     x_R05_T2_A8  slot_T2_A8  1
-    x_R05_T2_A8  seq_R05_R04_t5  1
-    x_R05_T2_A8  seq_R05_R04_t6  1
-    x_R05_T2_A8  seq_R05_R04_t7  1
-    x_R05_T2_A8  seq_R05_R04_t8  1
-    x_R05_T2_A8  seq_R05_R04_t9  1
-    x_R05_T2_A8  seq_R05_R04_t10  1
-    x_R05_T2_A8  seq_R05_R04_t11  1
-    x_R05_T2_A8  seq_R05_R04_t12  1
-    x_R05_T2_A8  seq_R05_R04_t13  1
-    x_R05_T2_A8  seq_R05_R04_t14  1
-    x_R05_T2_A8  seq_R05_R04_t15  1
-    x_R05_T2_A8  seq_R05_R04_t16  1
-    x_R05_T2_A8  seq_R08_R05_t5  -1
-    x_R05_T2_A8  seq_R08_R05_t6  -1
-    x_R05_T2_A8  seq_R08_R05_t7  -1
-    x_R05_T2_A8  seq_R08_R05_t8  -1
-    x_R05_T2_A8  seq_R08_R05_t9  -1
-    x_R05_T2_A8  seq_R08_R05_t10  -1
-    x_R05_T2_A8  seq_R08_R05_t11  -1
-    x_R05_T2_A8  seq_R08_R05_t12  -1
-    x_R05_T2_A8  seq_R08_R05_t13  -1
-    x_R05_T2_A8  seq_R08_R05_t14  -1
-    x_R05_T2_A8  seq_R08_R05_t15  -1
-    x_R05_T2_A8  seq_R08_R05_t16  -1
+    x_R05_T2_A8  seq_R05_R06_t4  1
+    x_R05_T2_A8  seq_R05_R06_t5  1
+    x_R05_T2_A8  seq_R05_R06_t6  1
+    x_R05_T2_A8  seq_R05_R06_t7  1
+    x_R05_T2_A8  seq_R05_R06_t8  1
+    x_R05_T2_A8  seq_R05_R06_t9  1
+    x_R05_T2_A8  seq_R05_R06_t10  1
+    x_R05_T2_A8  seq_R05_R06_t11  1
+    x_R05_T2_A8  seq_R05_R06_t12  1
+    x_R05_T2_A8  seq_R05_R06_t13  1
+    x_R05_T2_A8  seq_R05_R06_t14  1
+    x_R05_T2_A8  seq_R05_R06_t15  1
+    x_R05_T2_A8  seq_R05_R06_t16  1
+    x_R05_T2_A8  seq_R07_R05_t5  -1
+    x_R05_T2_A8  seq_R07_R05_t6  -1
+    x_R05_T2_A8  seq_R07_R05_t7  -1
+    x_R05_T2_A8  seq_R07_R05_t8  -1
+    x_R05_T2_A8  seq_R07_R05_t9  -1
+    x_R05_T2_A8  seq_R07_R05_t10  -1
+    x_R05_T2_A8  seq_R07_R05_t11  -1
+    x_R05_T2_A8  seq_R07_R05_t12  -1
+    x_R05_T2_A8  seq_R07_R05_t13  -1
+    x_R05_T2_A8  seq_R07_R05_t14  -1
+    x_R05_T2_A8  seq_R07_R05_t15  -1
+    x_R05_T2_A8  seq_R07_R05_t16  -1
     x_R05_T2_A8  cap_T2_A3  1
     x_R05_T2_A8  cap_T2_A4  1
     x_R05_T2_A8  cap_T2_A5  1
     x_R05_T2_A8  cap_T2_A6  1
     x_R05_T2_A8  cap_T2_A7  1
     x_R05_T2_A8  cap_T2_A8  1
-    x_R05_T1_B8  Obj       6542.9009056766554
+    x_R05_T1_B8  Obj       6531.300905676655
     x_R05_T1_B8  once_R05  1
     x_R05_T1_B8  slot_T1_B8  1
-    x_R05_T1_B8  seq_R05_R04_t5  1
-    x_R05_T1_B8  seq_R05_R04_t6  1
-    x_R05_T1_B8  seq_R05_R04_t7  1
-    x_R05_T1_B8  seq_R05_R04_t8  1
-    x_R05_T1_B8  seq_R05_R04_t9  1
-    x_R05_T1_B8  seq_R05_R04_t10  1
-    x_R05_T1_B8  seq_R05_R04_t11  1
-    x_R05_T1_B8  seq_R05_R04_t12  1
-    x_R05_T1_B8  seq_R05_R04_t13  1
-    x_R05_T1_B8  seq_R05_R04_t14  1
-    x_R05_T1_B8  seq_R05_R04_t15  1
-    x_R05_T1_B8  seq_R05_R04_t16  1
-    x_R05_T1_B8  seq_R05_R04_t17  1
-    x_R05_T1_B8  seq_R08_R05_t5  -1
-    x_R05_T1_B8  seq_R08_R05_t6  -1
-    x_R05_T1_B8  seq_R08_R05_t7  -1
-    x_R05_T1_B8  seq_R08_R05_t8  -1
-    x_R05_T1_B8  seq_R08_R05_t9  -1
-    x_R05_T1_B8  seq_R08_R05_t10  -1
-    x_R05_T1_B8  seq_R08_R05_t11  -1
-    x_R05_T1_B8  seq_R08_R05_t12  -1
-    x_R05_T1_B8  seq_R08_R05_t13  -1
-    x_R05_T1_B8  seq_R08_R05_t14  -1
-    x_R05_T1_B8  seq_R08_R05_t15  -1
-    x_R05_T1_B8  seq_R08_R05_t16  -1
-    x_R05_T1_B8  seq_R08_R05_t17  -1
+    x_R05_T1_B8  seq_R05_R06_t4  1
+    x_R05_T1_B8  seq_R05_R06_t5  1
+    x_R05_T1_B8  seq_R05_R06_t6  1
+    x_R05_T1_B8  seq_R05_R06_t7  1
+    x_R05_T1_B8  seq_R05_R06_t8  1
+    x_R05_T1_B8  seq_R05_R06_t9  1
+    x_R05_T1_B8  seq_R05_R06_t10  1
+    x_R05_T1_B8  seq_R05_R06_t11  1
+    x_R05_T1_B8  seq_R05_R06_t12  1
+    x_R05_T1_B8  seq_R05_R06_t13  1
+    x_R05_T1_B8  seq_R05_R06_t14  1
+    x_R05_T1_B8  seq_R05_R06_t15  1
+    x_R05_T1_B8  seq_R05_R06_t16  1
+    x_R05_T1_B8  seq_R05_R06_t17  1
+    x_R05_T1_B8  seq_R07_R05_t5  -1
+    x_R05_T1_B8  seq_R07_R05_t6  -1
+    x_R05_T1_B8  seq_R07_R05_t7  -1
+    x_R05_T1_B8  seq_R07_R05_t8  -1
+    x_R05_T1_B8  seq_R07_R05_t9  -1
+    x_R05_T1_B8  seq_R07_R05_t10  -1
+    x_R05_T1_B8  seq_R07_R05_t11  -1
+    x_R05_T1_B8  seq_R07_R05_t12  -1
+    x_R05_T1_B8  seq_R07_R05_t13  -1
+    x_R05_T1_B8  seq_R07_R05_t14  -1
+    x_R05_T1_B8  seq_R07_R05_t15  -1
+    x_R05_T1_B8  seq_R07_R05_t16  -1
+    x_R05_T1_B8  seq_R07_R05_t17  -1
+    x_R05_T1_B8  cap_T1_B2  1
     x_R05_T1_B8  cap_T1_B3  1
     x_R05_T1_B8  cap_T1_B4  1
     x_R05_T1_B8  cap_T1_B5  1
     x_R05_T1_B8  cap_T1_B6  1
     x_R05_T1_B8  cap_T1_B7  1
     x_R05_T1_B8  cap_T1_B8  1
-    x_R05_T2_B8  Obj       6542.9009056766554
+    x_R05_T2_B8  Obj       6531.300905676655
     x_R05_T2_B8  once_R05  1
     x_R05_T2_B8  slot_T2_B8  1
-    x_R05_T2_B8  seq_R05_R04_t5  1
-    x_R05_T2_B8  seq_R05_R04_t6  1
-    x_R05_T2_B8  seq_R05_R04_t7  1
-    x_R05_T2_B8  seq_R05_R04_t8  1
-    x_R05_T2_B8  seq_R05_R04_t9  1
-    x_R05_T2_B8  seq_R05_R04_t10  1
-    x_R05_T2_B8  seq_R05_R04_t11  1
-    x_R05_T2_B8  seq_R05_R04_t12  1
-    x_R05_T2_B8  seq_R05_R04_t13  1
-    x_R05_T2_B8  seq_R05_R04_t14  1
-    x_R05_T2_B8  seq_R05_R04_t15  1
-    x_R05_T2_B8  seq_R05_R04_t16  1
-    x_R05_T2_B8  seq_R05_R04_t17  1
-    x_R05_T2_B8  seq_R08_R05_t5  -1
-    x_R05_T2_B8  seq_R08_R05_t6  -1
-    x_R05_T2_B8  seq_R08_R05_t7  -1
-    x_R05_T2_B8  seq_R08_R05_t8  -1
-    x_R05_T2_B8  seq_R08_R05_t9  -1
-    x_R05_T2_B8  seq_R08_R05_t10  -1
-    x_R05_T2_B8  seq_R08_R05_t11  -1
-    x_R05_T2_B8  seq_R08_R05_t12  -1
-    x_R05_T2_B8  seq_R08_R05_t13  -1
-    x_R05_T2_B8  seq_R08_R05_t14  -1
-    x_R05_T2_B8  seq_R08_R05_t15  -1
-    x_R05_T2_B8  seq_R08_R05_t16  -1
-    x_R05_T2_B8  seq_R08_R05_t17  -1
+    x_R05_T2_B8  seq_R05_R06_t4  1
+    x_R05_T2_B8  seq_R05_R06_t5  1
+    x_R05_T2_B8  seq_R05_R06_t6  1
+    x_R05_T2_B8  seq_R05_R06_t7  1
+    x_R05_T2_B8  seq_R05_R06_t8  1
+    x_R05_T2_B8  seq_R05_R06_t9  1
+    x_R05_T2_B8  seq_R05_R06_t10  1
+    x_R05_T2_B8  seq_R05_R06_t11  1
+    x_R05_T2_B8  seq_R05_R06_t12  1
+    x_R05_T2_B8  seq_R05_R06_t13  1
+    x_R05_T2_B8  seq_R05_R06_t14  1
+    x_R05_T2_B8  seq_R05_R06_t15  1
+    x_R05_T2_B8  seq_R05_R06_t16  1
+    x_R05_T2_B8  seq_R05_R06_t17  1
+    x_R05_T2_B8  seq_R07_R05_t5  -1
+    x_R05_T2_B8  seq_R07_R05_t6  -1
+    x_R05_T2_B8  seq_R07_R05_t7  -1
+    x_R05_T2_B8  seq_R07_R05_t8  -1
+    x_R05_T2_B8  seq_R07_R05_t9  -1
+    x_R05_T2_B8  seq_R07_R05_t10  -1
+    x_R05_T2_B8  seq_R07_R05_t11  -1
+    x_R05_T2_B8  seq_R07_R05_t12  -1
+    x_R05_T2_B8  seq_R07_R05_t13  -1
+    x_R05_T2_B8  seq_R07_R05_t14  -1
+    x_R05_T2_B8  seq_R07_R05_t15  -1
+    x_R05_T2_B8  seq_R07_R05_t16  -1
+    x_R05_T2_B8  seq_R07_R05_t17  -1
+    x_R05_T2_B8  cap_T2_B3  1
     x_R05_T2_B8  cap_T2_B4  1
     x_R05_T2_B8  cap_T2_B5  1
     x_R05_T2_B8  cap_T2_B6  1
     x_R05_T2_B8  cap_T2_B7  1
     x_R05_T2_B8  cap_T2_B8  1
-    x_R05_T1_A9  Obj       6942.9539001282228
+    x_R05_T1_A9  Obj       6931.3539001282224
     x_R05_T1_A9  once_R05  1
     x_R05_T1_A9  slot_T1_A9  1
-    x_R05_T1_A9  seq_R05_R04_t5  1
-    x_R05_T1_A9  seq_R05_R04_t6  1
-    x_R05_T1_A9  seq_R05_R04_t7  1
-    x_R05_T1_A9  seq_R05_R04_t8  1
-    x_R05_T1_A9  seq_R05_R04_t9  1
-    x_R05_T1_A9  seq_R05_R04_t10  1
-    x_R05_T1_A9  seq_R05_R04_t11  1
-    x_R05_T1_A9  seq_R05_R04_t12  1
-    x_R05_T1_A9  seq_R05_R04_t13  1
-    x_R05_T1_A9  seq_R05_R04_t14  1
-    x_R05_T1_A9  seq_R05_R04_t15  1
-    x_R05_T1_A9  seq_R05_R04_t16  1
-    x_R05_T1_A9  seq_R05_R04_t17  1
-    x_R05_T1_A9  seq_R05_R04_t18  1
-    x_R05_T1_A9  seq_R08_R05_t5  -1
-    x_R05_T1_A9  seq_R08_R05_t6  -1
-    x_R05_T1_A9  seq_R08_R05_t7  -1
-    x_R05_T1_A9  seq_R08_R05_t8  -1
-    x_R05_T1_A9  seq_R08_R05_t9  -1
-    x_R05_T1_A9  seq_R08_R05_t10  -1
-    x_R05_T1_A9  seq_R08_R05_t11  -1
-    x_R05_T1_A9  seq_R08_R05_t12  -1
-    x_R05_T1_A9  seq_R08_R05_t13  -1
-    x_R05_T1_A9  seq_R08_R05_t14  -1
-    x_R05_T1_A9  seq_R08_R05_t15  -1
-    x_R05_T1_A9  seq_R08_R05_t16  -1
-    x_R05_T1_A9  seq_R08_R05_t17  -1
-    x_R05_T1_A9  seq_R08_R05_t18  -1
+    x_R05_T1_A9  seq_R05_R06_t4  1
+    x_R05_T1_A9  seq_R05_R06_t5  1
+    x_R05_T1_A9  seq_R05_R06_t6  1
+    x_R05_T1_A9  seq_R05_R06_t7  1
+    x_R05_T1_A9  seq_R05_R06_t8  1
+    x_R05_T1_A9  seq_R05_R06_t9  1
+    x_R05_T1_A9  seq_R05_R06_t10  1
+    x_R05_T1_A9  seq_R05_R06_t11  1
+    x_R05_T1_A9  seq_R05_R06_t12  1
+    x_R05_T1_A9  seq_R05_R06_t13  1
+    x_R05_T1_A9  seq_R05_R06_t14  1
+    x_R05_T1_A9  seq_R05_R06_t15  1
+    x_R05_T1_A9  seq_R05_R06_t16  1
+    x_R05_T1_A9  seq_R05_R06_t17  1
+    x_R05_T1_A9  seq_R05_R06_t18  1
+    x_R05_T1_A9  seq_R07_R05_t5  -1
+    x_R05_T1_A9  seq_R07_R05_t6  -1
+    x_R05_T1_A9  seq_R07_R05_t7  -1
+    x_R05_T1_A9  seq_R07_R05_t8  -1
+    x_R05_T1_A9  seq_R07_R05_t9  -1
+    x_R05_T1_A9  seq_R07_R05_t10  -1
+    x_R05_T1_A9  seq_R07_R05_t11  -1
+    x_R05_T1_A9  seq_R07_R05_t12  -1
+    x_R05_T1_A9  seq_R07_R05_t13  -1
+    x_R05_T1_A9  seq_R07_R05_t14  -1
+    x_R05_T1_A9  seq_R07_R05_t15  -1
+    x_R05_T1_A9  seq_R07_R05_t16  -1
+    x_R05_T1_A9  seq_R07_R05_t17  -1
+    x_R05_T1_A9  seq_R07_R05_t18  -1
+    x_R05_T1_A9  cap_T1_A2  1
     x_R05_T1_A9  cap_T1_A3  1
     x_R05_T1_A9  cap_T1_A4  1
     x_R05_T1_A9  cap_T1_A5  1
@@ -3632,37 +5056,38 @@ COLUMNS
     x_R05_T1_A9  cap_T1_A7  1
     x_R05_T1_A9  cap_T1_A8  1
     x_R05_T1_A9  cap_T1_A9  1
-    x_R05_T2_A9  Obj       6942.9539001282228
+    x_R05_T2_A9  Obj       6931.3539001282224
     x_R05_T2_A9  once_R05  1
     x_R05_T2_A9  slot_T2_A9  1
-    x_R05_T2_A9  seq_R05_R04_t5  1
-    x_R05_T2_A9  seq_R05_R04_t6  1
-    x_R05_T2_A9  seq_R05_R04_t7  1
-    x_R05_T2_A9  seq_R05_R04_t8  1
-    x_R05_T2_A9  seq_R05_R04_t9  1
-    x_R05_T2_A9  seq_R05_R04_t10  1
-    x_R05_T2_A9  seq_R05_R04_t11  1
-    x_R05_T2_A9  seq_R05_R04_t12  1
-    x_R05_T2_A9  seq_R05_R04_t13  1
-    x_R05_T2_A9  seq_R05_R04_t14  1
-    x_R05_T2_A9  seq_R05_R04_t15  1
-    x_R05_T2_A9  seq_R05_R04_t16  1
-    x_R05_T2_A9  seq_R05_R04_t17  1
-    x_R05_T2_A9  seq_R05_R04_t18  1
-    x_R05_T2_A9  seq_R08_R05_t5  -1
-    x_R05_T2_A9  seq_R08_R05_t6  -1
-    x_R05_T2_A9  seq_R08_R05_t7  -1
-    x_R05_T2_A9  seq_R08_R05_t8  -1
-    x_R05_T2_A9  seq_R08_R05_t9  -1
-    x_R05_T2_A9  seq_R08_R05_t10  -1
-    x_R05_T2_A9  seq_R08_R05_t11  -1
-    x_R05_T2_A9  seq_R08_R05_t12  -1
-    x_R05_T2_A9  seq_R08_R05_t13  -1
-    x_R05_T2_A9  seq_R08_R05_t14  -1
-    x_R05_T2_A9  seq_R08_R05_t15  -1
-    x_R05_T2_A9  seq_R08_R05_t16  -1
-    x_R05_T2_A9  seq_R08_R05_t17  -1
-    x_R05_T2_A9  seq_R08_R05_t18  -1
+    x_R05_T2_A9  seq_R05_R06_t4  1
+    x_R05_T2_A9  seq_R05_R06_t5  1
+    x_R05_T2_A9  seq_R05_R06_t6  1
+    x_R05_T2_A9  seq_R05_R06_t7  1
+    x_R05_T2_A9  seq_R05_R06_t8  1
+    x_R05_T2_A9  seq_R05_R06_t9  1
+    x_R05_T2_A9  seq_R05_R06_t10  1
+    x_R05_T2_A9  seq_R05_R06_t11  1
+    x_R05_T2_A9  seq_R05_R06_t12  1
+    x_R05_T2_A9  seq_R05_R06_t13  1
+    x_R05_T2_A9  seq_R05_R06_t14  1
+    x_R05_T2_A9  seq_R05_R06_t15  1
+    x_R05_T2_A9  seq_R05_R06_t16  1
+    x_R05_T2_A9  seq_R05_R06_t17  1
+    x_R05_T2_A9  seq_R05_R06_t18  1
+    x_R05_T2_A9  seq_R07_R05_t5  -1
+    x_R05_T2_A9  seq_R07_R05_t6  -1
+    x_R05_T2_A9  seq_R07_R05_t7  -1
+    x_R05_T2_A9  seq_R07_R05_t8  -1
+    x_R05_T2_A9  seq_R07_R05_t9  -1
+    x_R05_T2_A9  seq_R07_R05_t10  -1
+    x_R05_T2_A9  seq_R07_R05_t11  -1
+    x_R05_T2_A9  seq_R07_R05_t12  -1
+    x_R05_T2_A9  seq_R07_R05_t13  -1
+    x_R05_T2_A9  seq_R07_R05_t14  -1
+    x_R05_T2_A9  seq_R07_R05_t15  -1
+    x_R05_T2_A9  seq_R07_R05_t16  -1
+    x_R05_T2_A9  seq_R07_R05_t17  -1
+    x_R05_T2_A9  seq_R07_R05_t18  -1
     x_R05_T2_A9  cap_T2_A3  1
     x_R05_T2_A9  cap_T2_A4  1
     x_R05_T2_A9  cap_T2_A5  1
@@ -3670,1525 +5095,1970 @@ COLUMNS
     x_R05_T2_A9  cap_T2_A7  1
     x_R05_T2_A9  cap_T2_A8  1
     x_R05_T2_A9  cap_T2_A9  1
-    x_R05_T1_B9  Obj       7343.0068945797912
-    x_R05_T1_B9  once_R05  1
-    x_R05_T1_B9  slot_T1_B9  1
-    x_R05_T1_B9  seq_R05_R04_t5  1
-    x_R05_T1_B9  seq_R05_R04_t6  1
-    x_R05_T1_B9  seq_R05_R04_t7  1
-    x_R05_T1_B9  seq_R05_R04_t8  1
-    x_R05_T1_B9  seq_R05_R04_t9  1
-    x_R05_T1_B9  seq_R05_R04_t10  1
-    x_R05_T1_B9  seq_R05_R04_t11  1
-    x_R05_T1_B9  seq_R05_R04_t12  1
-    x_R05_T1_B9  seq_R05_R04_t13  1
-    x_R05_T1_B9  seq_R05_R04_t14  1
-    x_R05_T1_B9  seq_R05_R04_t15  1
-    x_R05_T1_B9  seq_R05_R04_t16  1
-    x_R05_T1_B9  seq_R05_R04_t17  1
-    x_R05_T1_B9  seq_R05_R04_t18  1
-    x_R05_T1_B9  seq_R05_R04_t19  1
-    x_R05_T1_B9  seq_R08_R05_t5  -1
-    x_R05_T1_B9  seq_R08_R05_t6  -1
-    x_R05_T1_B9  seq_R08_R05_t7  -1
-    x_R05_T1_B9  seq_R08_R05_t8  -1
-    x_R05_T1_B9  seq_R08_R05_t9  -1
-    x_R05_T1_B9  seq_R08_R05_t10  -1
-    x_R05_T1_B9  seq_R08_R05_t11  -1
-    x_R05_T1_B9  seq_R08_R05_t12  -1
-    x_R05_T1_B9  seq_R08_R05_t13  -1
-    x_R05_T1_B9  seq_R08_R05_t14  -1
-    x_R05_T1_B9  seq_R08_R05_t15  -1
-    x_R05_T1_B9  seq_R08_R05_t16  -1
-    x_R05_T1_B9  seq_R08_R05_t17  -1
-    x_R05_T1_B9  seq_R08_R05_t18  -1
-    x_R05_T1_B9  seq_R08_R05_t19  -1
-    x_R05_T1_B9  cap_T1_B3  1
-    x_R05_T1_B9  cap_T1_B4  1
-    x_R05_T1_B9  cap_T1_B5  1
-    x_R05_T1_B9  cap_T1_B6  1
-    x_R05_T1_B9  cap_T1_B7  1
-    x_R05_T1_B9  cap_T1_B8  1
-    x_R05_T1_B9  cap_T1_B9  1
-    x_R05_T2_B9  Obj       7343.0068945797912
-    x_R05_T2_B9  once_R05  1
-    x_R05_T2_B9  slot_T2_B9  1
-    x_R05_T2_B9  seq_R05_R04_t5  1
-    x_R05_T2_B9  seq_R05_R04_t6  1
-    x_R05_T2_B9  seq_R05_R04_t7  1
-    x_R05_T2_B9  seq_R05_R04_t8  1
-    x_R05_T2_B9  seq_R05_R04_t9  1
-    x_R05_T2_B9  seq_R05_R04_t10  1
-    x_R05_T2_B9  seq_R05_R04_t11  1
-    x_R05_T2_B9  seq_R05_R04_t12  1
-    x_R05_T2_B9  seq_R05_R04_t13  1
-    x_R05_T2_B9  seq_R05_R04_t14  1
-    x_R05_T2_B9  seq_R05_R04_t15  1
-    x_R05_T2_B9  seq_R05_R04_t16  1
-    x_R05_T2_B9  seq_R05_R04_t17  1
-    x_R05_T2_B9  seq_R05_R04_t18  1
-    x_R05_T2_B9  seq_R05_R04_t19  1
-    x_R05_T2_B9  seq_R08_R05_t5  -1
-    x_R05_T2_B9  seq_R08_R05_t6  -1
-    x_R05_T2_B9  seq_R08_R05_t7  -1
-    x_R05_T2_B9  seq_R08_R05_t8  -1
-    x_R05_T2_B9  seq_R08_R05_t9  -1
-    x_R05_T2_B9  seq_R08_R05_t10  -1
-    x_R05_T2_B9  seq_R08_R05_t11  -1
-    x_R05_T2_B9  seq_R08_R05_t12  -1
-    x_R05_T2_B9  seq_R08_R05_t13  -1
-    x_R05_T2_B9  seq_R08_R05_t14  -1
-    x_R05_T2_B9  seq_R08_R05_t15  -1
-    x_R05_T2_B9  seq_R08_R05_t16  -1
-    x_R05_T2_B9  seq_R08_R05_t17  -1
-    x_R05_T2_B9  seq_R08_R05_t18  -1
-    x_R05_T2_B9  seq_R08_R05_t19  -1
-    x_R05_T2_B9  cap_T2_B4  1
-    x_R05_T2_B9  cap_T2_B5  1
-    x_R05_T2_B9  cap_T2_B6  1
-    x_R05_T2_B9  cap_T2_B7  1
-    x_R05_T2_B9  cap_T2_B8  1
-    x_R05_T2_B9  cap_T2_B9  1
-    x_R05_T1_A10  Obj       7743.0598890313586
-    x_R05_T1_A10  once_R05  1
-    x_R05_T1_A10  slot_T1_A10  1
-    x_R05_T1_A10  seq_R05_R04_t5  1
-    x_R05_T1_A10  seq_R05_R04_t6  1
-    x_R05_T1_A10  seq_R05_R04_t7  1
-    x_R05_T1_A10  seq_R05_R04_t8  1
-    x_R05_T1_A10  seq_R05_R04_t9  1
-    x_R05_T1_A10  seq_R05_R04_t10  1
-    x_R05_T1_A10  seq_R05_R04_t11  1
-    x_R05_T1_A10  seq_R05_R04_t12  1
-    x_R05_T1_A10  seq_R05_R04_t13  1
-    x_R05_T1_A10  seq_R05_R04_t14  1
-    x_R05_T1_A10  seq_R05_R04_t15  1
-    x_R05_T1_A10  seq_R05_R04_t16  1
-    x_R05_T1_A10  seq_R05_R04_t17  1
-    x_R05_T1_A10  seq_R05_R04_t18  1
-    x_R05_T1_A10  seq_R05_R04_t19  1
-    x_R05_T1_A10  seq_R05_R04_t20  1
-    x_R05_T1_A10  seq_R08_R05_t5  -1
-    x_R05_T1_A10  seq_R08_R05_t6  -1
-    x_R05_T1_A10  seq_R08_R05_t7  -1
-    x_R05_T1_A10  seq_R08_R05_t8  -1
-    x_R05_T1_A10  seq_R08_R05_t9  -1
-    x_R05_T1_A10  seq_R08_R05_t10  -1
-    x_R05_T1_A10  seq_R08_R05_t11  -1
-    x_R05_T1_A10  seq_R08_R05_t12  -1
-    x_R05_T1_A10  seq_R08_R05_t13  -1
-    x_R05_T1_A10  seq_R08_R05_t14  -1
-    x_R05_T1_A10  seq_R08_R05_t15  -1
-    x_R05_T1_A10  seq_R08_R05_t16  -1
-    x_R05_T1_A10  seq_R08_R05_t17  -1
-    x_R05_T1_A10  seq_R08_R05_t18  -1
-    x_R05_T1_A10  seq_R08_R05_t19  -1
-    x_R05_T1_A10  seq_R08_R05_t20  -1
-    x_R05_T1_A10  cap_T1_A3  1
-    x_R05_T1_A10  cap_T1_A4  1
-    x_R05_T1_A10  cap_T1_A5  1
-    x_R05_T1_A10  cap_T1_A6  1
-    x_R05_T1_A10  cap_T1_A7  1
-    x_R05_T1_A10  cap_T1_A8  1
-    x_R05_T1_A10  cap_T1_A9  1
-    x_R05_T1_A10  cap_T1_A10  1
-    x_R05_T2_A10  Obj       7743.0598890313586
-    x_R05_T2_A10  once_R05  1
-    x_R05_T2_A10  slot_T2_A10  1
-    x_R05_T2_A10  seq_R05_R04_t5  1
-    x_R05_T2_A10  seq_R05_R04_t6  1
-    x_R05_T2_A10  seq_R05_R04_t7  1
-    x_R05_T2_A10  seq_R05_R04_t8  1
-    x_R05_T2_A10  seq_R05_R04_t9  1
-    x_R05_T2_A10  seq_R05_R04_t10  1
-    x_R05_T2_A10  seq_R05_R04_t11  1
-    x_R05_T2_A10  seq_R05_R04_t12  1
-    x_R05_T2_A10  seq_R05_R04_t13  1
-    x_R05_T2_A10  seq_R05_R04_t14  1
-    x_R05_T2_A10  seq_R05_R04_t15  1
-    x_R05_T2_A10  seq_R05_R04_t16  1
-    x_R05_T2_A10  seq_R05_R04_t17  1
-    x_R05_T2_A10  seq_R05_R04_t18  1
-    x_R05_T2_A10  seq_R05_R04_t19  1
-    x_R05_T2_A10  seq_R05_R04_t20  1
-    x_R05_T2_A10  seq_R08_R05_t5  -1
-    x_R05_T2_A10  seq_R08_R05_t6  -1
-    x_R05_T2_A10  seq_R08_R05_t7  -1
-    x_R05_T2_A10  seq_R08_R05_t8  -1
-    x_R05_T2_A10  seq_R08_R05_t9  -1
-    x_R05_T2_A10  seq_R08_R05_t10  -1
-    x_R05_T2_A10  seq_R08_R05_t11  -1
-    x_R05_T2_A10  seq_R08_R05_t12  -1
-    x_R05_T2_A10  seq_R08_R05_t13  -1
-    x_R05_T2_A10  seq_R08_R05_t14  -1
-    x_R05_T2_A10  seq_R08_R05_t15  -1
-    x_R05_T2_A10  seq_R08_R05_t16  -1
-    x_R05_T2_A10  seq_R08_R05_t17  -1
-    x_R05_T2_A10  seq_R08_R05_t18  -1
-    x_R05_T2_A10  seq_R08_R05_t19  -1
-    x_R05_T2_A10  seq_R08_R05_t20  -1
-    x_R05_T2_A10  cap_T2_A3  1
-    x_R05_T2_A10  cap_T2_A4  1
-    x_R05_T2_A10  cap_T2_A5  1
-    x_R05_T2_A10  cap_T2_A6  1
-    x_R05_T2_A10  cap_T2_A7  1
-    x_R05_T2_A10  cap_T2_A8  1
-    x_R05_T2_A10  cap_T2_A9  1
-    x_R05_T2_A10  cap_T2_A10  1
-    x_R05_T1_B10  Obj       8143.1128834829269
-    x_R05_T1_B10  once_R05  1
-    x_R05_T1_B10  slot_T1_B10  1
-    x_R05_T1_B10  seq_R05_R04_t5  1
-    x_R05_T1_B10  seq_R05_R04_t6  1
-    x_R05_T1_B10  seq_R05_R04_t7  1
-    x_R05_T1_B10  seq_R05_R04_t8  1
-    x_R05_T1_B10  seq_R05_R04_t9  1
-    x_R05_T1_B10  seq_R05_R04_t10  1
-    x_R05_T1_B10  seq_R05_R04_t11  1
-    x_R05_T1_B10  seq_R05_R04_t12  1
-    x_R05_T1_B10  seq_R05_R04_t13  1
-    x_R05_T1_B10  seq_R05_R04_t14  1
-    x_R05_T1_B10  seq_R05_R04_t15  1
-    x_R05_T1_B10  seq_R05_R04_t16  1
-    x_R05_T1_B10  seq_R05_R04_t17  1
-    x_R05_T1_B10  seq_R05_R04_t18  1
-    x_R05_T1_B10  seq_R05_R04_t19  1
-    x_R05_T1_B10  seq_R05_R04_t20  1
-    x_R05_T1_B10  seq_R05_R04_t21  1
-    x_R05_T1_B10  seq_R08_R05_t5  -1
-    x_R05_T1_B10  seq_R08_R05_t6  -1
-    x_R05_T1_B10  seq_R08_R05_t7  -1
-    x_R05_T1_B10  seq_R08_R05_t8  -1
-    x_R05_T1_B10  seq_R08_R05_t9  -1
-    x_R05_T1_B10  seq_R08_R05_t10  -1
-    x_R05_T1_B10  seq_R08_R05_t11  -1
-    x_R05_T1_B10  seq_R08_R05_t12  -1
-    x_R05_T1_B10  seq_R08_R05_t13  -1
-    x_R05_T1_B10  seq_R08_R05_t14  -1
-    x_R05_T1_B10  seq_R08_R05_t15  -1
-    x_R05_T1_B10  seq_R08_R05_t16  -1
-    x_R05_T1_B10  seq_R08_R05_t17  -1
-    x_R05_T1_B10  seq_R08_R05_t18  -1
-    x_R05_T1_B10  seq_R08_R05_t19  -1
-    x_R05_T1_B10  seq_R08_R05_t20  -1
-    x_R05_T1_B10  seq_R08_R05_t21  -1
-    x_R05_T1_B10  cap_T1_B3  1
-    x_R05_T1_B10  cap_T1_B4  1
-    x_R05_T1_B10  cap_T1_B5  1
-    x_R05_T1_B10  cap_T1_B6  1
-    x_R05_T1_B10  cap_T1_B7  1
-    x_R05_T1_B10  cap_T1_B8  1
-    x_R05_T1_B10  cap_T1_B9  1
-    x_R05_T1_B10  cap_T1_B10  1
-    x_R05_T2_B10  Obj       8143.1128834829269
-    x_R05_T2_B10  once_R05  1
-    x_R05_T2_B10  slot_T2_B10  1
-    x_R05_T2_B10  seq_R05_R04_t5  1
-    x_R05_T2_B10  seq_R05_R04_t6  1
-    x_R05_T2_B10  seq_R05_R04_t7  1
-    x_R05_T2_B10  seq_R05_R04_t8  1
-    x_R05_T2_B10  seq_R05_R04_t9  1
-    x_R05_T2_B10  seq_R05_R04_t10  1
-    x_R05_T2_B10  seq_R05_R04_t11  1
-    x_R05_T2_B10  seq_R05_R04_t12  1
-    x_R05_T2_B10  seq_R05_R04_t13  1
-    x_R05_T2_B10  seq_R05_R04_t14  1
-    x_R05_T2_B10  seq_R05_R04_t15  1
-    x_R05_T2_B10  seq_R05_R04_t16  1
-    x_R05_T2_B10  seq_R05_R04_t17  1
-    x_R05_T2_B10  seq_R05_R04_t18  1
-    x_R05_T2_B10  seq_R05_R04_t19  1
-    x_R05_T2_B10  seq_R05_R04_t20  1
-    x_R05_T2_B10  seq_R05_R04_t21  1
-    x_R05_T2_B10  seq_R08_R05_t5  -1
-    x_R05_T2_B10  seq_R08_R05_t6  -1
-    x_R05_T2_B10  seq_R08_R05_t7  -1
-    x_R05_T2_B10  seq_R08_R05_t8  -1
-    x_R05_T2_B10  seq_R08_R05_t9  -1
-    x_R05_T2_B10  seq_R08_R05_t10  -1
-    x_R05_T2_B10  seq_R08_R05_t11  -1
-    x_R05_T2_B10  seq_R08_R05_t12  -1
-    x_R05_T2_B10  seq_R08_R05_t13  -1
-    x_R05_T2_B10  seq_R08_R05_t14  -1
-    x_R05_T2_B10  seq_R08_R05_t15  -1
-    x_R05_T2_B10  seq_R08_R05_t16  -1
-    x_R05_T2_B10  seq_R08_R05_t17  -1
-    x_R05_T2_B10  seq_R08_R05_t18  -1
-    x_R05_T2_B10  seq_R08_R05_t19  -1
-    x_R05_T2_B10  seq_R08_R05_t20  -1
-    x_R05_T2_B10  seq_R08_R05_t21  -1
-    x_R05_T2_B10  cap_T2_B4  1
-    x_R05_T2_B10  cap_T2_B5  1
-    x_R05_T2_B10  cap_T2_B6  1
-    x_R05_T2_B10  cap_T2_B7  1
-    x_R05_T2_B10  cap_T2_B8  1
-    x_R05_T2_B10  cap_T2_B9  1
-    x_R05_T2_B10  cap_T2_B10  1
-    x_R05_T1_A11  Obj       8543.1658779344943
-    x_R05_T1_A11  once_R05  1
-    x_R05_T1_A11  slot_T1_A11  1
-    x_R05_T1_A11  seq_R05_R04_t5  1
-    x_R05_T1_A11  seq_R05_R04_t6  1
-    x_R05_T1_A11  seq_R05_R04_t7  1
-    x_R05_T1_A11  seq_R05_R04_t8  1
-    x_R05_T1_A11  seq_R05_R04_t9  1
-    x_R05_T1_A11  seq_R05_R04_t10  1
-    x_R05_T1_A11  seq_R05_R04_t11  1
-    x_R05_T1_A11  seq_R05_R04_t12  1
-    x_R05_T1_A11  seq_R05_R04_t13  1
-    x_R05_T1_A11  seq_R05_R04_t14  1
-    x_R05_T1_A11  seq_R05_R04_t15  1
-    x_R05_T1_A11  seq_R05_R04_t16  1
-    x_R05_T1_A11  seq_R05_R04_t17  1
-    x_R05_T1_A11  seq_R05_R04_t18  1
-    x_R05_T1_A11  seq_R05_R04_t19  1
-    x_R05_T1_A11  seq_R05_R04_t20  1
-    x_R05_T1_A11  seq_R05_R04_t21  1
-    x_R05_T1_A11  seq_R05_R04_t22  1
-    x_R05_T1_A11  seq_R08_R05_t5  -1
-    x_R05_T1_A11  seq_R08_R05_t6  -1
-    x_R05_T1_A11  seq_R08_R05_t7  -1
-    x_R05_T1_A11  seq_R08_R05_t8  -1
-    x_R05_T1_A11  seq_R08_R05_t9  -1
-    x_R05_T1_A11  seq_R08_R05_t10  -1
-    x_R05_T1_A11  seq_R08_R05_t11  -1
-    x_R05_T1_A11  seq_R08_R05_t12  -1
-    x_R05_T1_A11  seq_R08_R05_t13  -1
-    x_R05_T1_A11  seq_R08_R05_t14  -1
-    x_R05_T1_A11  seq_R08_R05_t15  -1
-    x_R05_T1_A11  seq_R08_R05_t16  -1
-    x_R05_T1_A11  seq_R08_R05_t17  -1
-    x_R05_T1_A11  seq_R08_R05_t18  -1
-    x_R05_T1_A11  seq_R08_R05_t19  -1
-    x_R05_T1_A11  seq_R08_R05_t20  -1
-    x_R05_T1_A11  seq_R08_R05_t21  -1
-    x_R05_T1_A11  cap_T1_A3  1
-    x_R05_T1_A11  cap_T1_A4  1
-    x_R05_T1_A11  cap_T1_A5  1
-    x_R05_T1_A11  cap_T1_A6  1
-    x_R05_T1_A11  cap_T1_A7  1
-    x_R05_T1_A11  cap_T1_A8  1
-    x_R05_T1_A11  cap_T1_A9  1
-    x_R05_T1_A11  cap_T1_A10  1
-    x_R05_T2_A11  Obj       8543.1658779344943
-    x_R05_T2_A11  once_R05  1
-    x_R05_T2_A11  slot_T2_A11  1
-    x_R05_T2_A11  seq_R05_R04_t5  1
-    x_R05_T2_A11  seq_R05_R04_t6  1
-    x_R05_T2_A11  seq_R05_R04_t7  1
-    x_R05_T2_A11  seq_R05_R04_t8  1
-    x_R05_T2_A11  seq_R05_R04_t9  1
-    x_R05_T2_A11  seq_R05_R04_t10  1
-    x_R05_T2_A11  seq_R05_R04_t11  1
-    x_R05_T2_A11  seq_R05_R04_t12  1
-    x_R05_T2_A11  seq_R05_R04_t13  1
-    x_R05_T2_A11  seq_R05_R04_t14  1
-    x_R05_T2_A11  seq_R05_R04_t15  1
-    x_R05_T2_A11  seq_R05_R04_t16  1
-    x_R05_T2_A11  seq_R05_R04_t17  1
-    x_R05_T2_A11  seq_R05_R04_t18  1
-    x_R05_T2_A11  seq_R05_R04_t19  1
-    x_R05_T2_A11  seq_R05_R04_t20  1
-    x_R05_T2_A11  seq_R05_R04_t21  1
-    x_R05_T2_A11  seq_R05_R04_t22  1
-    x_R05_T2_A11  seq_R08_R05_t5  -1
-    x_R05_T2_A11  seq_R08_R05_t6  -1
-    x_R05_T2_A11  seq_R08_R05_t7  -1
-    x_R05_T2_A11  seq_R08_R05_t8  -1
-    x_R05_T2_A11  seq_R08_R05_t9  -1
-    x_R05_T2_A11  seq_R08_R05_t10  -1
-    x_R05_T2_A11  seq_R08_R05_t11  -1
-    x_R05_T2_A11  seq_R08_R05_t12  -1
-    x_R05_T2_A11  seq_R08_R05_t13  -1
-    x_R05_T2_A11  seq_R08_R05_t14  -1
-    x_R05_T2_A11  seq_R08_R05_t15  -1
-    x_R05_T2_A11  seq_R08_R05_t16  -1
-    x_R05_T2_A11  seq_R08_R05_t17  -1
-    x_R05_T2_A11  seq_R08_R05_t18  -1
-    x_R05_T2_A11  seq_R08_R05_t19  -1
-    x_R05_T2_A11  seq_R08_R05_t20  -1
-    x_R05_T2_A11  seq_R08_R05_t21  -1
-    x_R05_T2_A11  cap_T2_A3  1
-    x_R05_T2_A11  cap_T2_A4  1
-    x_R05_T2_A11  cap_T2_A5  1
-    x_R05_T2_A11  cap_T2_A6  1
-    x_R05_T2_A11  cap_T2_A7  1
-    x_R05_T2_A11  cap_T2_A8  1
-    x_R05_T2_A11  cap_T2_A9  1
-    x_R05_T2_A11  cap_T2_A10  1
-    x_R06_T2_B1  Obj       1055.1589833547039
-    x_R06_T2_B1  once_R06  1
-    x_R06_T2_B1  slot_T2_B1  1
-    x_R06_T1_A2  Obj       1455.2119778062718
+    x_R06_T1_B1  Obj       930.55898335470386
+    x_R06_T1_B1  once_R06  1
+    x_R06_T1_B1  slot_T1_B1  1
+    x_R06_T1_A2  Obj       1330.6119778062716
     x_R06_T1_A2  once_R06  1
     x_R06_T1_A2  slot_T1_A2  1
-    x_R06_T1_A2  seq_R12_R06_t4  -1
-    x_R06_T2_A2  Obj       1455.2119778062718
+    x_R06_T1_A2  seq_R05_R06_t4  -1
+    x_R06_T1_A2  cap_T1_A2  1
+    x_R06_T2_A2  Obj       1330.6119778062716
     x_R06_T2_A2  once_R06  1
     x_R06_T2_A2  slot_T2_A2  1
-    x_R06_T2_A2  seq_R12_R06_t4  -1
-    x_R06_T1_B2  Obj       1855.2649722578396
+    x_R06_T2_A2  seq_R05_R06_t4  -1
+    x_R06_T1_B2  Obj       1730.6649722578395
     x_R06_T1_B2  once_R06  1
     x_R06_T1_B2  slot_T1_B2  1
-    x_R06_T1_B2  seq_R06_R07_t5  1
-    x_R06_T1_B2  seq_R12_R06_t4  -1
-    x_R06_T1_B2  seq_R12_R06_t5  -1
-    x_R06_T2_B2  Obj       1855.2649722578396
+    x_R06_T1_B2  seq_R05_R06_t4  -1
+    x_R06_T1_B2  seq_R05_R06_t5  -1
+    x_R06_T1_B2  seq_R06_R04_t5  1
+    x_R06_T1_B2  cap_T1_B2  1
+    x_R06_T2_B2  Obj       1730.6649722578395
     x_R06_T2_B2  once_R06  1
     x_R06_T2_B2  slot_T2_B2  1
-    x_R06_T2_B2  seq_R06_R07_t5  1
-    x_R06_T2_B2  seq_R12_R06_t4  -1
-    x_R06_T2_B2  seq_R12_R06_t5  -1
-    x_R06_T1_A3  Obj       2255.3179667094078
+    x_R06_T2_B2  seq_R05_R06_t4  -1
+    x_R06_T2_B2  seq_R05_R06_t5  -1
+    x_R06_T2_B2  seq_R06_R04_t5  1
+    x_R06_T1_A3  Obj       2130.7179667094078
     x_R06_T1_A3  once_R06  1
     x_R06_T1_A3  slot_T1_A3  1
-    x_R06_T1_A3  seq_R06_R07_t5  1
-    x_R06_T1_A3  seq_R06_R07_t6  1
-    x_R06_T1_A3  seq_R12_R06_t4  -1
-    x_R06_T1_A3  seq_R12_R06_t5  -1
-    x_R06_T1_A3  seq_R12_R06_t6  -1
-    x_R06_T2_A3  Obj       2255.3179667094078
+    x_R06_T1_A3  seq_R05_R06_t4  -1
+    x_R06_T1_A3  seq_R05_R06_t5  -1
+    x_R06_T1_A3  seq_R05_R06_t6  -1
+    x_R06_T1_A3  seq_R06_R04_t5  1
+    x_R06_T1_A3  seq_R06_R04_t6  1
+    x_R06_T1_A3  cap_T1_A2  1
+    x_R06_T1_A3  cap_T1_A3  1
+    x_R06_T2_A3  Obj       2130.7179667094078
     x_R06_T2_A3  once_R06  1
     x_R06_T2_A3  slot_T2_A3  1
-    x_R06_T2_A3  seq_R06_R07_t5  1
-    x_R06_T2_A3  seq_R06_R07_t6  1
-    x_R06_T2_A3  seq_R12_R06_t4  -1
-    x_R06_T2_A3  seq_R12_R06_t5  -1
-    x_R06_T2_A3  seq_R12_R06_t6  -1
-    x_R06_T1_B3  Obj       2655.3709611609756
+    x_R06_T2_A3  seq_R05_R06_t4  -1
+    x_R06_T2_A3  seq_R05_R06_t5  -1
+    x_R06_T2_A3  seq_R05_R06_t6  -1
+    x_R06_T2_A3  seq_R06_R04_t5  1
+    x_R06_T2_A3  seq_R06_R04_t6  1
+    x_R06_T2_A3  cap_T2_A3  1
+    x_R06_T1_B3  Obj       2530.7709611609757
     x_R06_T1_B3  once_R06  1
     x_R06_T1_B3  slot_T1_B3  1
-    x_R06_T1_B3  seq_R06_R07_t5  1
-    x_R06_T1_B3  seq_R06_R07_t6  1
-    x_R06_T1_B3  seq_R06_R07_t7  1
-    x_R06_T1_B3  seq_R12_R06_t4  -1
-    x_R06_T1_B3  seq_R12_R06_t5  -1
-    x_R06_T1_B3  seq_R12_R06_t6  -1
-    x_R06_T1_B3  seq_R12_R06_t7  -1
+    x_R06_T1_B3  seq_R05_R06_t4  -1
+    x_R06_T1_B3  seq_R05_R06_t5  -1
+    x_R06_T1_B3  seq_R05_R06_t6  -1
+    x_R06_T1_B3  seq_R05_R06_t7  -1
+    x_R06_T1_B3  seq_R06_R04_t5  1
+    x_R06_T1_B3  seq_R06_R04_t6  1
+    x_R06_T1_B3  seq_R06_R04_t7  1
+    x_R06_T1_B3  cap_T1_B2  1
     x_R06_T1_B3  cap_T1_B3  1
-    x_R06_T2_B3  Obj       2655.3709611609756
+    x_R06_T2_B3  Obj       2530.7709611609757
     x_R06_T2_B3  once_R06  1
     x_R06_T2_B3  slot_T2_B3  1
-    x_R06_T2_B3  seq_R06_R07_t5  1
-    x_R06_T2_B3  seq_R06_R07_t6  1
-    x_R06_T2_B3  seq_R06_R07_t7  1
-    x_R06_T2_B3  seq_R12_R06_t4  -1
-    x_R06_T2_B3  seq_R12_R06_t5  -1
-    x_R06_T2_B3  seq_R12_R06_t6  -1
-    x_R06_T2_B3  seq_R12_R06_t7  -1
+    x_R06_T2_B3  seq_R05_R06_t4  -1
+    x_R06_T2_B3  seq_R05_R06_t5  -1
+    x_R06_T2_B3  seq_R05_R06_t6  -1
+    x_R06_T2_B3  seq_R05_R06_t7  -1
+    x_R06_T2_B3  seq_R06_R04_t5  1
+    x_R06_T2_B3  seq_R06_R04_t6  1
+    x_R06_T2_B3  seq_R06_R04_t7  1
     x_R06_T2_B3  cap_T2_B3  1
-    x_R06_T1_A4  Obj       3055.4239556125435
+    x_R06_T1_A4  Obj       2930.8239556125436
     x_R06_T1_A4  once_R06  1
     x_R06_T1_A4  slot_T1_A4  1
-    x_R06_T1_A4  seq_R06_R07_t5  1
-    x_R06_T1_A4  seq_R06_R07_t6  1
-    x_R06_T1_A4  seq_R06_R07_t7  1
-    x_R06_T1_A4  seq_R06_R07_t8  1
-    x_R06_T1_A4  seq_R12_R06_t4  -1
-    x_R06_T1_A4  seq_R12_R06_t5  -1
-    x_R06_T1_A4  seq_R12_R06_t6  -1
-    x_R06_T1_A4  seq_R12_R06_t7  -1
-    x_R06_T1_A4  seq_R12_R06_t8  -1
+    x_R06_T1_A4  seq_R05_R06_t4  -1
+    x_R06_T1_A4  seq_R05_R06_t5  -1
+    x_R06_T1_A4  seq_R05_R06_t6  -1
+    x_R06_T1_A4  seq_R05_R06_t7  -1
+    x_R06_T1_A4  seq_R05_R06_t8  -1
+    x_R06_T1_A4  seq_R06_R04_t5  1
+    x_R06_T1_A4  seq_R06_R04_t6  1
+    x_R06_T1_A4  seq_R06_R04_t7  1
+    x_R06_T1_A4  seq_R06_R04_t8  1
+    x_R06_T1_A4  cap_T1_A2  1
+    x_R06_T1_A4  cap_T1_A3  1
     x_R06_T1_A4  cap_T1_A4  1
-    x_R06_T2_A4  Obj       3055.4239556125435
+    x_R06_T2_A4  Obj       2930.8239556125436
     x_R06_T2_A4  once_R06  1
     x_R06_T2_A4  slot_T2_A4  1
-    x_R06_T2_A4  seq_R06_R07_t5  1
-    x_R06_T2_A4  seq_R06_R07_t6  1
-    x_R06_T2_A4  seq_R06_R07_t7  1
-    x_R06_T2_A4  seq_R06_R07_t8  1
-    x_R06_T2_A4  seq_R12_R06_t4  -1
-    x_R06_T2_A4  seq_R12_R06_t5  -1
-    x_R06_T2_A4  seq_R12_R06_t6  -1
-    x_R06_T2_A4  seq_R12_R06_t7  -1
-    x_R06_T2_A4  seq_R12_R06_t8  -1
+    x_R06_T2_A4  seq_R05_R06_t4  -1
+    x_R06_T2_A4  seq_R05_R06_t5  -1
+    x_R06_T2_A4  seq_R05_R06_t6  -1
+    x_R06_T2_A4  seq_R05_R06_t7  -1
+    x_R06_T2_A4  seq_R05_R06_t8  -1
+    x_R06_T2_A4  seq_R06_R04_t5  1
+    x_R06_T2_A4  seq_R06_R04_t6  1
+    x_R06_T2_A4  seq_R06_R04_t7  1
+    x_R06_T2_A4  seq_R06_R04_t8  1
+    x_R06_T2_A4  cap_T2_A3  1
     x_R06_T2_A4  cap_T2_A4  1
-    x_R06_T1_B4  Obj       3455.4769500641114
+    x_R06_T1_B4  Obj       3330.8769500641115
     x_R06_T1_B4  once_R06  1
     x_R06_T1_B4  slot_T1_B4  1
-    x_R06_T1_B4  seq_R06_R07_t5  1
-    x_R06_T1_B4  seq_R06_R07_t6  1
-    x_R06_T1_B4  seq_R06_R07_t7  1
-    x_R06_T1_B4  seq_R06_R07_t8  1
-    x_R06_T1_B4  seq_R06_R07_t9  1
-    x_R06_T1_B4  seq_R12_R06_t4  -1
-    x_R06_T1_B4  seq_R12_R06_t5  -1
-    x_R06_T1_B4  seq_R12_R06_t6  -1
-    x_R06_T1_B4  seq_R12_R06_t7  -1
-    x_R06_T1_B4  seq_R12_R06_t8  -1
-    x_R06_T1_B4  seq_R12_R06_t9  -1
+    x_R06_T1_B4  seq_R05_R06_t4  -1
+    x_R06_T1_B4  seq_R05_R06_t5  -1
+    x_R06_T1_B4  seq_R05_R06_t6  -1
+    x_R06_T1_B4  seq_R05_R06_t7  -1
+    x_R06_T1_B4  seq_R05_R06_t8  -1
+    x_R06_T1_B4  seq_R05_R06_t9  -1
+    x_R06_T1_B4  seq_R06_R04_t5  1
+    x_R06_T1_B4  seq_R06_R04_t6  1
+    x_R06_T1_B4  seq_R06_R04_t7  1
+    x_R06_T1_B4  seq_R06_R04_t8  1
+    x_R06_T1_B4  seq_R06_R04_t9  1
+    x_R06_T1_B4  cap_T1_B2  1
     x_R06_T1_B4  cap_T1_B3  1
     x_R06_T1_B4  cap_T1_B4  1
-    x_R06_T2_B4  Obj       3455.4769500641114
+    x_R06_T2_B4  Obj       3330.8769500641115
     x_R06_T2_B4  once_R06  1
     x_R06_T2_B4  slot_T2_B4  1
-    x_R06_T2_B4  seq_R06_R07_t5  1
-    x_R06_T2_B4  seq_R06_R07_t6  1
-    x_R06_T2_B4  seq_R06_R07_t7  1
-    x_R06_T2_B4  seq_R06_R07_t8  1
-    x_R06_T2_B4  seq_R06_R07_t9  1
-    x_R06_T2_B4  seq_R12_R06_t4  -1
-    x_R06_T2_B4  seq_R12_R06_t5  -1
-    x_R06_T2_B4  seq_R12_R06_t6  -1
-    x_R06_T2_B4  seq_R12_R06_t7  -1
-    x_R06_T2_B4  seq_R12_R06_t8  -1
-    x_R06_T2_B4  seq_R12_R06_t9  -1
+    x_R06_T2_B4  seq_R05_R06_t4  -1
+    x_R06_T2_B4  seq_R05_R06_t5  -1
+    x_R06_T2_B4  seq_R05_R06_t6  -1
+    x_R06_T2_B4  seq_R05_R06_t7  -1
+    x_R06_T2_B4  seq_R05_R06_t8  -1
+    x_R06_T2_B4  seq_R05_R06_t9  -1
+    x_R06_T2_B4  seq_R06_R04_t5  1
+    x_R06_T2_B4  seq_R06_R04_t6  1
+    x_R06_T2_B4  seq_R06_R04_t7  1
+    x_R06_T2_B4  seq_R06_R04_t8  1
+    x_R06_T2_B4  seq_R06_R04_t9  1
     x_R06_T2_B4  cap_T2_B3  1
     x_R06_T2_B4  cap_T2_B4  1
-    x_R06_T1_A5  Obj       3855.5299445156793
+    x_R06_T1_A5  Obj       3730.9299445156794
     x_R06_T1_A5  once_R06  1
     x_R06_T1_A5  slot_T1_A5  1
-    x_R06_T1_A5  seq_R06_R07_t5  1
-    x_R06_T1_A5  seq_R06_R07_t6  1
-    x_R06_T1_A5  seq_R06_R07_t7  1
-    x_R06_T1_A5  seq_R06_R07_t8  1
-    x_R06_T1_A5  seq_R06_R07_t9  1
-    x_R06_T1_A5  seq_R06_R07_t10  1
-    x_R06_T1_A5  seq_R12_R06_t4  -1
-    x_R06_T1_A5  seq_R12_R06_t5  -1
-    x_R06_T1_A5  seq_R12_R06_t6  -1
-    x_R06_T1_A5  seq_R12_R06_t7  -1
-    x_R06_T1_A5  seq_R12_R06_t8  -1
-    x_R06_T1_A5  seq_R12_R06_t9  -1
-    x_R06_T1_A5  seq_R12_R06_t10  -1
+    x_R06_T1_A5  seq_R05_R06_t4  -1
+    x_R06_T1_A5  seq_R05_R06_t5  -1
+    x_R06_T1_A5  seq_R05_R06_t6  -1
+    x_R06_T1_A5  seq_R05_R06_t7  -1
+    x_R06_T1_A5  seq_R05_R06_t8  -1
+    x_R06_T1_A5  seq_R05_R06_t9  -1
+    x_R06_T1_A5  seq_R05_R06_t10  -1
+    x_R06_T1_A5  seq_R06_R04_t5  1
+    x_R06_T1_A5  seq_R06_R04_t6  1
+    x_R06_T1_A5  seq_R06_R04_t7  1
+    x_R06_T1_A5  seq_R06_R04_t8  1
+    x_R06_T1_A5  seq_R06_R04_t9  1
+    x_R06_T1_A5  seq_R06_R04_t10  1
+    x_R06_T1_A5  cap_T1_A2  1
+    x_R06_T1_A5  cap_T1_A3  1
     x_R06_T1_A5  cap_T1_A4  1
     x_R06_T1_A5  cap_T1_A5  1
-    x_R06_T2_A5  Obj       3855.5299445156793
+    x_R06_T2_A5  Obj       3730.9299445156794
     x_R06_T2_A5  once_R06  1
     x_R06_T2_A5  slot_T2_A5  1
-    x_R06_T2_A5  seq_R06_R07_t5  1
-    x_R06_T2_A5  seq_R06_R07_t6  1
-    x_R06_T2_A5  seq_R06_R07_t7  1
-    x_R06_T2_A5  seq_R06_R07_t8  1
-    x_R06_T2_A5  seq_R06_R07_t9  1
-    x_R06_T2_A5  seq_R06_R07_t10  1
-    x_R06_T2_A5  seq_R12_R06_t4  -1
-    x_R06_T2_A5  seq_R12_R06_t5  -1
-    x_R06_T2_A5  seq_R12_R06_t6  -1
-    x_R06_T2_A5  seq_R12_R06_t7  -1
-    x_R06_T2_A5  seq_R12_R06_t8  -1
-    x_R06_T2_A5  seq_R12_R06_t9  -1
-    x_R06_T2_A5  seq_R12_R06_t10  -1
+    x_R06_T2_A5  seq_R05_R06_t4  -1
+    x_R06_T2_A5  seq_R05_R06_t5  -1
+    x_R06_T2_A5  seq_R05_R06_t6  -1
+    x_R06_T2_A5  seq_R05_R06_t7  -1
+    x_R06_T2_A5  seq_R05_R06_t8  -1
+    x_R06_T2_A5  seq_R05_R06_t9  -1
+    x_R06_T2_A5  seq_R05_R06_t10  -1
+    x_R06_T2_A5  seq_R06_R04_t5  1
+    x_R06_T2_A5  seq_R06_R04_t6  1
+    x_R06_T2_A5  seq_R06_R04_t7  1
+    x_R06_T2_A5  seq_R06_R04_t8  1
+    x_R06_T2_A5  seq_R06_R04_t9  1
+    x_R06_T2_A5  seq_R06_R04_t10  1
+    x_R06_T2_A5  cap_T2_A3  1
     x_R06_T2_A5  cap_T2_A4  1
     x_R06_T2_A5  cap_T2_A5  1
-    x_R06_T1_B5  Obj       4255.5829389672472
+    x_R06_T1_B5  Obj       4130.9829389672468
     x_R06_T1_B5  once_R06  1
     x_R06_T1_B5  slot_T1_B5  1
-    x_R06_T1_B5  seq_R06_R07_t5  1
-    x_R06_T1_B5  seq_R06_R07_t6  1
-    x_R06_T1_B5  seq_R06_R07_t7  1
-    x_R06_T1_B5  seq_R06_R07_t8  1
-    x_R06_T1_B5  seq_R06_R07_t9  1
-    x_R06_T1_B5  seq_R06_R07_t10  1
-    x_R06_T1_B5  seq_R06_R07_t11  1
-    x_R06_T1_B5  seq_R12_R06_t4  -1
-    x_R06_T1_B5  seq_R12_R06_t5  -1
-    x_R06_T1_B5  seq_R12_R06_t6  -1
-    x_R06_T1_B5  seq_R12_R06_t7  -1
-    x_R06_T1_B5  seq_R12_R06_t8  -1
-    x_R06_T1_B5  seq_R12_R06_t9  -1
-    x_R06_T1_B5  seq_R12_R06_t10  -1
-    x_R06_T1_B5  seq_R12_R06_t11  -1
+    x_R06_T1_B5  seq_R05_R06_t4  -1
+    x_R06_T1_B5  seq_R05_R06_t5  -1
+    x_R06_T1_B5  seq_R05_R06_t6  -1
+    x_R06_T1_B5  seq_R05_R06_t7  -1
+    x_R06_T1_B5  seq_R05_R06_t8  -1
+    x_R06_T1_B5  seq_R05_R06_t9  -1
+    x_R06_T1_B5  seq_R05_R06_t10  -1
+    x_R06_T1_B5  seq_R05_R06_t11  -1
+    x_R06_T1_B5  seq_R06_R04_t5  1
+    x_R06_T1_B5  seq_R06_R04_t6  1
+    x_R06_T1_B5  seq_R06_R04_t7  1
+    x_R06_T1_B5  seq_R06_R04_t8  1
+    x_R06_T1_B5  seq_R06_R04_t9  1
+    x_R06_T1_B5  seq_R06_R04_t10  1
+    x_R06_T1_B5  seq_R06_R04_t11  1
+    x_R06_T1_B5  cap_T1_B2  1
     x_R06_T1_B5  cap_T1_B3  1
     x_R06_T1_B5  cap_T1_B4  1
     x_R06_T1_B5  cap_T1_B5  1
-    x_R06_T2_B5  Obj       4255.5829389672472
+    x_R06_T2_B5  Obj       4130.9829389672468
     x_R06_T2_B5  once_R06  1
     x_R06_T2_B5  slot_T2_B5  1
-    x_R06_T2_B5  seq_R06_R07_t5  1
-    x_R06_T2_B5  seq_R06_R07_t6  1
-    x_R06_T2_B5  seq_R06_R07_t7  1
-    x_R06_T2_B5  seq_R06_R07_t8  1
-    x_R06_T2_B5  seq_R06_R07_t9  1
-    x_R06_T2_B5  seq_R06_R07_t10  1
-    x_R06_T2_B5  seq_R06_R07_t11  1
-    x_R06_T2_B5  seq_R12_R06_t4  -1
-    x_R06_T2_B5  seq_R12_R06_t5  -1
-    x_R06_T2_B5  seq_R12_R06_t6  -1
-    x_R06_T2_B5  seq_R12_R06_t7  -1
-    x_R06_T2_B5  seq_R12_R06_t8  -1
-    x_R06_T2_B5  seq_R12_R06_t9  -1
-    x_R06_T2_B5  seq_R12_R06_t10  -1
-    x_R06_T2_B5  seq_R12_R06_t11  -1
+    x_R06_T2_B5  seq_R05_R06_t4  -1
+    x_R06_T2_B5  seq_R05_R06_t5  -1
+    x_R06_T2_B5  seq_R05_R06_t6  -1
+    x_R06_T2_B5  seq_R05_R06_t7  -1
+    x_R06_T2_B5  seq_R05_R06_t8  -1
+    x_R06_T2_B5  seq_R05_R06_t9  -1
+    x_R06_T2_B5  seq_R05_R06_t10  -1
+    x_R06_T2_B5  seq_R05_R06_t11  -1
+    x_R06_T2_B5  seq_R06_R04_t5  1
+    x_R06_T2_B5  seq_R06_R04_t6  1
+    x_R06_T2_B5  seq_R06_R04_t7  1
+    x_R06_T2_B5  seq_R06_R04_t8  1
+    x_R06_T2_B5  seq_R06_R04_t9  1
+    x_R06_T2_B5  seq_R06_R04_t10  1
+    x_R06_T2_B5  seq_R06_R04_t11  1
     x_R06_T2_B5  cap_T2_B3  1
     x_R06_T2_B5  cap_T2_B4  1
     x_R06_T2_B5  cap_T2_B5  1
-    x_R06_T1_A6  Obj       4655.6359334188155
+    x_R06_T1_A6  Obj       4531.0359334188151
     x_R06_T1_A6  once_R06  1
     x_R06_T1_A6  slot_T1_A6  1
-    x_R06_T1_A6  seq_R06_R07_t5  1
-    x_R06_T1_A6  seq_R06_R07_t6  1
-    x_R06_T1_A6  seq_R06_R07_t7  1
-    x_R06_T1_A6  seq_R06_R07_t8  1
-    x_R06_T1_A6  seq_R06_R07_t9  1
-    x_R06_T1_A6  seq_R06_R07_t10  1
-    x_R06_T1_A6  seq_R06_R07_t11  1
-    x_R06_T1_A6  seq_R06_R07_t12  1
-    x_R06_T1_A6  seq_R12_R06_t4  -1
-    x_R06_T1_A6  seq_R12_R06_t5  -1
-    x_R06_T1_A6  seq_R12_R06_t6  -1
-    x_R06_T1_A6  seq_R12_R06_t7  -1
-    x_R06_T1_A6  seq_R12_R06_t8  -1
-    x_R06_T1_A6  seq_R12_R06_t9  -1
-    x_R06_T1_A6  seq_R12_R06_t10  -1
-    x_R06_T1_A6  seq_R12_R06_t11  -1
-    x_R06_T1_A6  seq_R12_R06_t12  -1
+    x_R06_T1_A6  seq_R05_R06_t4  -1
+    x_R06_T1_A6  seq_R05_R06_t5  -1
+    x_R06_T1_A6  seq_R05_R06_t6  -1
+    x_R06_T1_A6  seq_R05_R06_t7  -1
+    x_R06_T1_A6  seq_R05_R06_t8  -1
+    x_R06_T1_A6  seq_R05_R06_t9  -1
+    x_R06_T1_A6  seq_R05_R06_t10  -1
+    x_R06_T1_A6  seq_R05_R06_t11  -1
+    x_R06_T1_A6  seq_R05_R06_t12  -1
+    x_R06_T1_A6  seq_R06_R04_t5  1
+    x_R06_T1_A6  seq_R06_R04_t6  1
+    x_R06_T1_A6  seq_R06_R04_t7  1
+    x_R06_T1_A6  seq_R06_R04_t8  1
+    x_R06_T1_A6  seq_R06_R04_t9  1
+    x_R06_T1_A6  seq_R06_R04_t10  1
+    x_R06_T1_A6  seq_R06_R04_t11  1
+    x_R06_T1_A6  seq_R06_R04_t12  1
+    x_R06_T1_A6  cap_T1_A2  1
+    x_R06_T1_A6  cap_T1_A3  1
     x_R06_T1_A6  cap_T1_A4  1
     x_R06_T1_A6  cap_T1_A5  1
     x_R06_T1_A6  cap_T1_A6  1
-    x_R06_T2_A6  Obj       4655.6359334188155
+    x_R06_T2_A6  Obj       4531.0359334188151
     x_R06_T2_A6  once_R06  1
     x_R06_T2_A6  slot_T2_A6  1
-    x_R06_T2_A6  seq_R06_R07_t5  1
-    x_R06_T2_A6  seq_R06_R07_t6  1
-    x_R06_T2_A6  seq_R06_R07_t7  1
-    x_R06_T2_A6  seq_R06_R07_t8  1
-    x_R06_T2_A6  seq_R06_R07_t9  1
-    x_R06_T2_A6  seq_R06_R07_t10  1
-    x_R06_T2_A6  seq_R06_R07_t11  1
-    x_R06_T2_A6  seq_R06_R07_t12  1
-    x_R06_T2_A6  seq_R12_R06_t4  -1
-    x_R06_T2_A6  seq_R12_R06_t5  -1
-    x_R06_T2_A6  seq_R12_R06_t6  -1
-    x_R06_T2_A6  seq_R12_R06_t7  -1
-    x_R06_T2_A6  seq_R12_R06_t8  -1
-    x_R06_T2_A6  seq_R12_R06_t9  -1
-    x_R06_T2_A6  seq_R12_R06_t10  -1
-    x_R06_T2_A6  seq_R12_R06_t11  -1
-    x_R06_T2_A6  seq_R12_R06_t12  -1
+    x_R06_T2_A6  seq_R05_R06_t4  -1
+    x_R06_T2_A6  seq_R05_R06_t5  -1
+    x_R06_T2_A6  seq_R05_R06_t6  -1
+    x_R06_T2_A6  seq_R05_R06_t7  -1
+    x_R06_T2_A6  seq_R05_R06_t8  -1
+    x_R06_T2_A6  seq_R05_R06_t9  -1
+    x_R06_T2_A6  seq_R05_R06_t10  -1
+    x_R06_T2_A6  seq_R05_R06_t11  -1
+    x_R06_T2_A6  seq_R05_R06_t12  -1
+    x_R06_T2_A6  seq_R06_R04_t5  1
+    x_R06_T2_A6  seq_R06_R04_t6  1
+    x_R06_T2_A6  seq_R06_R04_t7  1
+    x_R06_T2_A6  seq_R06_R04_t8  1
+    x_R06_T2_A6  seq_R06_R04_t9  1
+    x_R06_T2_A6  seq_R06_R04_t10  1
+    x_R06_T2_A6  seq_R06_R04_t11  1
+    x_R06_T2_A6  seq_R06_R04_t12  1
+    x_R06_T2_A6  cap_T2_A3  1
     x_R06_T2_A6  cap_T2_A4  1
     x_R06_T2_A6  cap_T2_A5  1
     x_R06_T2_A6  cap_T2_A6  1
-    x_R06_T1_B6  Obj       5055.6889278703838
+    x_R06_T1_B6  Obj       4931.0889278703835
     x_R06_T1_B6  once_R06  1
     x_R06_T1_B6  slot_T1_B6  1
-    x_R06_T1_B6  seq_R06_R07_t5  1
-    x_R06_T1_B6  seq_R06_R07_t6  1
-    x_R06_T1_B6  seq_R06_R07_t7  1
-    x_R06_T1_B6  seq_R06_R07_t8  1
-    x_R06_T1_B6  seq_R06_R07_t9  1
-    x_R06_T1_B6  seq_R06_R07_t10  1
-    x_R06_T1_B6  seq_R06_R07_t11  1
-    x_R06_T1_B6  seq_R06_R07_t12  1
-    x_R06_T1_B6  seq_R06_R07_t13  1
-    x_R06_T1_B6  seq_R12_R06_t4  -1
-    x_R06_T1_B6  seq_R12_R06_t5  -1
-    x_R06_T1_B6  seq_R12_R06_t6  -1
-    x_R06_T1_B6  seq_R12_R06_t7  -1
-    x_R06_T1_B6  seq_R12_R06_t8  -1
-    x_R06_T1_B6  seq_R12_R06_t9  -1
-    x_R06_T1_B6  seq_R12_R06_t10  -1
-    x_R06_T1_B6  seq_R12_R06_t11  -1
-    x_R06_T1_B6  seq_R12_R06_t12  -1
-    x_R06_T1_B6  seq_R12_R06_t13  -1
+    x_R06_T1_B6  seq_R05_R06_t4  -1
+    x_R06_T1_B6  seq_R05_R06_t5  -1
+    x_R06_T1_B6  seq_R05_R06_t6  -1
+    x_R06_T1_B6  seq_R05_R06_t7  -1
+    x_R06_T1_B6  seq_R05_R06_t8  -1
+    x_R06_T1_B6  seq_R05_R06_t9  -1
+    x_R06_T1_B6  seq_R05_R06_t10  -1
+    x_R06_T1_B6  seq_R05_R06_t11  -1
+    x_R06_T1_B6  seq_R05_R06_t12  -1
+    x_R06_T1_B6  seq_R05_R06_t13  -1
+    x_R06_T1_B6  seq_R06_R04_t5  1
+    x_R06_T1_B6  seq_R06_R04_t6  1
+    x_R06_T1_B6  seq_R06_R04_t7  1
+    x_R06_T1_B6  seq_R06_R04_t8  1
+    x_R06_T1_B6  seq_R06_R04_t9  1
+    x_R06_T1_B6  seq_R06_R04_t10  1
+    x_R06_T1_B6  seq_R06_R04_t11  1
+    x_R06_T1_B6  seq_R06_R04_t12  1
+    x_R06_T1_B6  seq_R06_R04_t13  1
+    x_R06_T1_B6  cap_T1_B2  1
     x_R06_T1_B6  cap_T1_B3  1
     x_R06_T1_B6  cap_T1_B4  1
     x_R06_T1_B6  cap_T1_B5  1
     x_R06_T1_B6  cap_T1_B6  1
-    x_R06_T2_B6  Obj       5055.6889278703838
+    x_R06_T2_B6  Obj       4931.0889278703835
     x_R06_T2_B6  once_R06  1
     x_R06_T2_B6  slot_T2_B6  1
-    x_R06_T2_B6  seq_R06_R07_t5  1
-    x_R06_T2_B6  seq_R06_R07_t6  1
-    x_R06_T2_B6  seq_R06_R07_t7  1
-    x_R06_T2_B6  seq_R06_R07_t8  1
-    x_R06_T2_B6  seq_R06_R07_t9  1
-    x_R06_T2_B6  seq_R06_R07_t10  1
-    x_R06_T2_B6  seq_R06_R07_t11  1
-    x_R06_T2_B6  seq_R06_R07_t12  1
-    x_R06_T2_B6  seq_R06_R07_t13  1
-    x_R06_T2_B6  seq_R12_R06_t4  -1
-    x_R06_T2_B6  seq_R12_R06_t5  -1
-    x_R06_T2_B6  seq_R12_R06_t6  -1
-    x_R06_T2_B6  seq_R12_R06_t7  -1
-    x_R06_T2_B6  seq_R12_R06_t8  -1
-    x_R06_T2_B6  seq_R12_R06_t9  -1
-    x_R06_T2_B6  seq_R12_R06_t10  -1
-    x_R06_T2_B6  seq_R12_R06_t11  -1
-    x_R06_T2_B6  seq_R12_R06_t12  -1
-    x_R06_T2_B6  seq_R12_R06_t13  -1
+    x_R06_T2_B6  seq_R05_R06_t4  -1
+    x_R06_T2_B6  seq_R05_R06_t5  -1
+    x_R06_T2_B6  seq_R05_R06_t6  -1
+    x_R06_T2_B6  seq_R05_R06_t7  -1
+    x_R06_T2_B6  seq_R05_R06_t8  -1
+    x_R06_T2_B6  seq_R05_R06_t9  -1
+    x_R06_T2_B6  seq_R05_R06_t10  -1
+    x_R06_T2_B6  seq_R05_R06_t11  -1
+    x_R06_T2_B6  seq_R05_R06_t12  -1
+    x_R06_T2_B6  seq_R05_R06_t13  -1
+    x_R06_T2_B6  seq_R06_R04_t5  1
+    x_R06_T2_B6  seq_R06_R04_t6  1
+    x_R06_T2_B6  seq_R06_R04_t7  1
+    x_R06_T2_B6  seq_R06_R04_t8  1
+    x_R06_T2_B6  seq_R06_R04_t9  1
+    x_R06_T2_B6  seq_R06_R04_t10  1
+    x_R06_T2_B6  seq_R06_R04_t11  1
+    x_R06_T2_B6  seq_R06_R04_t12  1
+    x_R06_T2_B6  seq_R06_R04_t13  1
     x_R06_T2_B6  cap_T2_B3  1
     x_R06_T2_B6  cap_T2_B4  1
     x_R06_T2_B6  cap_T2_B5  1
     x_R06_T2_B6  cap_T2_B6  1
-    x_R06_T1_A7  Obj       5455.7419223219513
+    x_R06_T1_A7  Obj       5331.1419223219509
     x_R06_T1_A7  once_R06  1
     x_R06_T1_A7  slot_T1_A7  1
-    x_R06_T1_A7  seq_R06_R07_t5  1
-    x_R06_T1_A7  seq_R06_R07_t6  1
-    x_R06_T1_A7  seq_R06_R07_t7  1
-    x_R06_T1_A7  seq_R06_R07_t8  1
-    x_R06_T1_A7  seq_R06_R07_t9  1
-    x_R06_T1_A7  seq_R06_R07_t10  1
-    x_R06_T1_A7  seq_R06_R07_t11  1
-    x_R06_T1_A7  seq_R06_R07_t12  1
-    x_R06_T1_A7  seq_R06_R07_t13  1
-    x_R06_T1_A7  seq_R06_R07_t14  1
-    x_R06_T1_A7  seq_R12_R06_t4  -1
-    x_R06_T1_A7  seq_R12_R06_t5  -1
-    x_R06_T1_A7  seq_R12_R06_t6  -1
-    x_R06_T1_A7  seq_R12_R06_t7  -1
-    x_R06_T1_A7  seq_R12_R06_t8  -1
-    x_R06_T1_A7  seq_R12_R06_t9  -1
-    x_R06_T1_A7  seq_R12_R06_t10  -1
-    x_R06_T1_A7  seq_R12_R06_t11  -1
-    x_R06_T1_A7  seq_R12_R06_t12  -1
-    x_R06_T1_A7  seq_R12_R06_t13  -1
-    x_R06_T1_A7  seq_R12_R06_t14  -1
+    x_R06_T1_A7  seq_R05_R06_t4  -1
+    x_R06_T1_A7  seq_R05_R06_t5  -1
+    x_R06_T1_A7  seq_R05_R06_t6  -1
+    x_R06_T1_A7  seq_R05_R06_t7  -1
+    x_R06_T1_A7  seq_R05_R06_t8  -1
+    x_R06_T1_A7  seq_R05_R06_t9  -1
+    x_R06_T1_A7  seq_R05_R06_t10  -1
+    x_R06_T1_A7  seq_R05_R06_t11  -1
+    x_R06_T1_A7  seq_R05_R06_t12  -1
+    x_R06_T1_A7  seq_R05_R06_t13  -1
+    x_R06_T1_A7  seq_R05_R06_t14  -1
+    x_R06_T1_A7  seq_R06_R04_t5  1
+    x_R06_T1_A7  seq_R06_R04_t6  1
+    x_R06_T1_A7  seq_R06_R04_t7  1
+    x_R06_T1_A7  seq_R06_R04_t8  1
+    x_R06_T1_A7  seq_R06_R04_t9  1
+    x_R06_T1_A7  seq_R06_R04_t10  1
+    x_R06_T1_A7  seq_R06_R04_t11  1
+    x_R06_T1_A7  seq_R06_R04_t12  1
+    x_R06_T1_A7  seq_R06_R04_t13  1
+    x_R06_T1_A7  seq_R06_R04_t14  1
+    x_R06_T1_A7  cap_T1_A2  1
+    x_R06_T1_A7  cap_T1_A3  1
     x_R06_T1_A7  cap_T1_A4  1
     x_R06_T1_A7  cap_T1_A5  1
     x_R06_T1_A7  cap_T1_A6  1
     x_R06_T1_A7  cap_T1_A7  1
-    x_R06_T2_A7  Obj       5455.7419223219513
+    x_R06_T2_A7  Obj       5331.1419223219509
     x_R06_T2_A7  once_R06  1
     x_R06_T2_A7  slot_T2_A7  1
-    x_R06_T2_A7  seq_R06_R07_t5  1
-    x_R06_T2_A7  seq_R06_R07_t6  1
-    x_R06_T2_A7  seq_R06_R07_t7  1
-    x_R06_T2_A7  seq_R06_R07_t8  1
-    x_R06_T2_A7  seq_R06_R07_t9  1
-    x_R06_T2_A7  seq_R06_R07_t10  1
-    x_R06_T2_A7  seq_R06_R07_t11  1
-    x_R06_T2_A7  seq_R06_R07_t12  1
-    x_R06_T2_A7  seq_R06_R07_t13  1
-    x_R06_T2_A7  seq_R06_R07_t14  1
-    x_R06_T2_A7  seq_R12_R06_t4  -1
-    x_R06_T2_A7  seq_R12_R06_t5  -1
-    x_R06_T2_A7  seq_R12_R06_t6  -1
-    x_R06_T2_A7  seq_R12_R06_t7  -1
-    x_R06_T2_A7  seq_R12_R06_t8  -1
-    x_R06_T2_A7  seq_R12_R06_t9  -1
-    x_R06_T2_A7  seq_R12_R06_t10  -1
-    x_R06_T2_A7  seq_R12_R06_t11  -1
-    x_R06_T2_A7  seq_R12_R06_t12  -1
-    x_R06_T2_A7  seq_R12_R06_t13  -1
-    x_R06_T2_A7  seq_R12_R06_t14  -1
+    x_R06_T2_A7  seq_R05_R06_t4  -1
+    x_R06_T2_A7  seq_R05_R06_t5  -1
+    x_R06_T2_A7  seq_R05_R06_t6  -1
+    x_R06_T2_A7  seq_R05_R06_t7  -1
+    x_R06_T2_A7  seq_R05_R06_t8  -1
+    x_R06_T2_A7  seq_R05_R06_t9  -1
+    x_R06_T2_A7  seq_R05_R06_t10  -1
+    x_R06_T2_A7  seq_R05_R06_t11  -1
+    x_R06_T2_A7  seq_R05_R06_t12  -1
+    x_R06_T2_A7  seq_R05_R06_t13  -1
+    x_R06_T2_A7  seq_R05_R06_t14  -1
+    x_R06_T2_A7  seq_R06_R04_t5  1
+    x_R06_T2_A7  seq_R06_R04_t6  1
+    x_R06_T2_A7  seq_R06_R04_t7  1
+    x_R06_T2_A7  seq_R06_R04_t8  1
+    x_R06_T2_A7  seq_R06_R04_t9  1
+    x_R06_T2_A7  seq_R06_R04_t10  1
+    x_R06_T2_A7  seq_R06_R04_t11  1
+    x_R06_T2_A7  seq_R06_R04_t12  1
+    x_R06_T2_A7  seq_R06_R04_t13  1
+    x_R06_T2_A7  seq_R06_R04_t14  1
+    x_R06_T2_A7  cap_T2_A3  1
     x_R06_T2_A7  cap_T2_A4  1
     x_R06_T2_A7  cap_T2_A5  1
     x_R06_T2_A7  cap_T2_A6  1
     x_R06_T2_A7  cap_T2_A7  1
-    x_R06_T1_B7  Obj       5855.7949167735196
+    x_R06_T1_B7  Obj       5731.1949167735193
     x_R06_T1_B7  once_R06  1
     x_R06_T1_B7  slot_T1_B7  1
-    x_R06_T1_B7  seq_R06_R07_t5  1
-    x_R06_T1_B7  seq_R06_R07_t6  1
-    x_R06_T1_B7  seq_R06_R07_t7  1
-    x_R06_T1_B7  seq_R06_R07_t8  1
-    x_R06_T1_B7  seq_R06_R07_t9  1
-    x_R06_T1_B7  seq_R06_R07_t10  1
-    x_R06_T1_B7  seq_R06_R07_t11  1
-    x_R06_T1_B7  seq_R06_R07_t12  1
-    x_R06_T1_B7  seq_R06_R07_t13  1
-    x_R06_T1_B7  seq_R06_R07_t14  1
-    x_R06_T1_B7  seq_R06_R07_t15  1
-    x_R06_T1_B7  seq_R12_R06_t4  -1
-    x_R06_T1_B7  seq_R12_R06_t5  -1
-    x_R06_T1_B7  seq_R12_R06_t6  -1
-    x_R06_T1_B7  seq_R12_R06_t7  -1
-    x_R06_T1_B7  seq_R12_R06_t8  -1
-    x_R06_T1_B7  seq_R12_R06_t9  -1
-    x_R06_T1_B7  seq_R12_R06_t10  -1
-    x_R06_T1_B7  seq_R12_R06_t11  -1
-    x_R06_T1_B7  seq_R12_R06_t12  -1
-    x_R06_T1_B7  seq_R12_R06_t13  -1
-    x_R06_T1_B7  seq_R12_R06_t14  -1
-    x_R06_T1_B7  seq_R12_R06_t15  -1
+    x_R06_T1_B7  seq_R05_R06_t4  -1
+    x_R06_T1_B7  seq_R05_R06_t5  -1
+    x_R06_T1_B7  seq_R05_R06_t6  -1
+    x_R06_T1_B7  seq_R05_R06_t7  -1
+    x_R06_T1_B7  seq_R05_R06_t8  -1
+    x_R06_T1_B7  seq_R05_R06_t9  -1
+    x_R06_T1_B7  seq_R05_R06_t10  -1
+    x_R06_T1_B7  seq_R05_R06_t11  -1
+    x_R06_T1_B7  seq_R05_R06_t12  -1
+    x_R06_T1_B7  seq_R05_R06_t13  -1
+    x_R06_T1_B7  seq_R05_R06_t14  -1
+    x_R06_T1_B7  seq_R05_R06_t15  -1
+    x_R06_T1_B7  seq_R06_R04_t5  1
+    x_R06_T1_B7  seq_R06_R04_t6  1
+    x_R06_T1_B7  seq_R06_R04_t7  1
+    x_R06_T1_B7  seq_R06_R04_t8  1
+    x_R06_T1_B7  seq_R06_R04_t9  1
+    x_R06_T1_B7  seq_R06_R04_t10  1
+    x_R06_T1_B7  seq_R06_R04_t11  1
+    x_R06_T1_B7  seq_R06_R04_t12  1
+    x_R06_T1_B7  seq_R06_R04_t13  1
+    x_R06_T1_B7  seq_R06_R04_t14  1
+    x_R06_T1_B7  seq_R06_R04_t15  1
+    x_R06_T1_B7  cap_T1_B2  1
     x_R06_T1_B7  cap_T1_B3  1
     x_R06_T1_B7  cap_T1_B4  1
     x_R06_T1_B7  cap_T1_B5  1
     x_R06_T1_B7  cap_T1_B6  1
     x_R06_T1_B7  cap_T1_B7  1
-    x_R06_T2_B7  Obj       5855.7949167735196
+    x_R06_T2_B7  Obj       5731.1949167735193
     x_R06_T2_B7  once_R06  1
     x_R06_T2_B7  slot_T2_B7  1
-    x_R06_T2_B7  seq_R06_R07_t5  1
-    x_R06_T2_B7  seq_R06_R07_t6  1
-    x_R06_T2_B7  seq_R06_R07_t7  1
-    x_R06_T2_B7  seq_R06_R07_t8  1
-    x_R06_T2_B7  seq_R06_R07_t9  1
-    x_R06_T2_B7  seq_R06_R07_t10  1
-    x_R06_T2_B7  seq_R06_R07_t11  1
-    x_R06_T2_B7  seq_R06_R07_t12  1
-    x_R06_T2_B7  seq_R06_R07_t13  1
-    x_R06_T2_B7  seq_R06_R07_t14  1
-    x_R06_T2_B7  seq_R06_R07_t15  1
-    x_R06_T2_B7  seq_R12_R06_t4  -1
-    x_R06_T2_B7  seq_R12_R06_t5  -1
-    x_R06_T2_B7  seq_R12_R06_t6  -1
-    x_R06_T2_B7  seq_R12_R06_t7  -1
-    x_R06_T2_B7  seq_R12_R06_t8  -1
-    x_R06_T2_B7  seq_R12_R06_t9  -1
-    x_R06_T2_B7  seq_R12_R06_t10  -1
-    x_R06_T2_B7  seq_R12_R06_t11  -1
-    x_R06_T2_B7  seq_R12_R06_t12  -1
-    x_R06_T2_B7  seq_R12_R06_t13  -1
-    x_R06_T2_B7  seq_R12_R06_t14  -1
-    x_R06_T2_B7  seq_R12_R06_t15  -1
+    x_R06_T2_B7  seq_R05_R06_t4  -1
+    x_R06_T2_B7  seq_R05_R06_t5  -1
+    x_R06_T2_B7  seq_R05_R06_t6  -1
+    x_R06_T2_B7  seq_R05_R06_t7  -1
+    x_R06_T2_B7  seq_R05_R06_t8  -1
+    x_R06_T2_B7  seq_R05_R06_t9  -1
+    x_R06_T2_B7  seq_R05_R06_t10  -1
+    x_R06_T2_B7  seq_R05_R06_t11  -1
+    x_R06_T2_B7  seq_R05_R06_t12  -1
+    x_R06_T2_B7  seq_R05_R06_t13  -1
+    x_R06_T2_B7  seq_R05_R06_t14  -1
+    x_R06_T2_B7  seq_R05_R06_t15  -1
+    x_R06_T2_B7  seq_R06_R04_t5  1
+    x_R06_T2_B7  seq_R06_R04_t6  1
+    x_R06_T2_B7  seq_R06_R04_t7  1
+    x_R06_T2_B7  seq_R06_R04_t8  1
+    x_R06_T2_B7  seq_R06_R04_t9  1
+    x_R06_T2_B7  seq_R06_R04_t10  1
+    x_R06_T2_B7  seq_R06_R04_t11  1
+    x_R06_T2_B7  seq_R06_R04_t12  1
+    x_R06_T2_B7  seq_R06_R04_t13  1
+    x_R06_T2_B7  seq_R06_R04_t14  1
+    x_R06_T2_B7  seq_R06_R04_t15  1
     x_R06_T2_B7  cap_T2_B3  1
     x_R06_T2_B7  cap_T2_B4  1
     x_R06_T2_B7  cap_T2_B5  1
     x_R06_T2_B7  cap_T2_B6  1
     x_R06_T2_B7  cap_T2_B7  1
-    x_R06_T1_A8  Obj       6255.847911225087
+    x_R06_T1_A8  Obj       6131.2479112250867
     x_R06_T1_A8  once_R06  1
     x_R06_T1_A8  slot_T1_A8  1
-    x_R06_T1_A8  seq_R06_R07_t5  1
-    x_R06_T1_A8  seq_R06_R07_t6  1
-    x_R06_T1_A8  seq_R06_R07_t7  1
-    x_R06_T1_A8  seq_R06_R07_t8  1
-    x_R06_T1_A8  seq_R06_R07_t9  1
-    x_R06_T1_A8  seq_R06_R07_t10  1
-    x_R06_T1_A8  seq_R06_R07_t11  1
-    x_R06_T1_A8  seq_R06_R07_t12  1
-    x_R06_T1_A8  seq_R06_R07_t13  1
-    x_R06_T1_A8  seq_R06_R07_t14  1
-    x_R06_T1_A8  seq_R06_R07_t15  1
-    x_R06_T1_A8  seq_R06_R07_t16  1
-    x_R06_T1_A8  seq_R12_R06_t4  -1
-    x_R06_T1_A8  seq_R12_R06_t5  -1
-    x_R06_T1_A8  seq_R12_R06_t6  -1
-    x_R06_T1_A8  seq_R12_R06_t7  -1
-    x_R06_T1_A8  seq_R12_R06_t8  -1
-    x_R06_T1_A8  seq_R12_R06_t9  -1
-    x_R06_T1_A8  seq_R12_R06_t10  -1
-    x_R06_T1_A8  seq_R12_R06_t11  -1
-    x_R06_T1_A8  seq_R12_R06_t12  -1
-    x_R06_T1_A8  seq_R12_R06_t13  -1
-    x_R06_T1_A8  seq_R12_R06_t14  -1
-    x_R06_T1_A8  seq_R12_R06_t15  -1
-    x_R06_T1_A8  seq_R12_R06_t16  -1
+    x_R06_T1_A8  seq_R05_R06_t4  -1
+    x_R06_T1_A8  seq_R05_R06_t5  -1
+    x_R06_T1_A8  seq_R05_R06_t6  -1
+    x_R06_T1_A8  seq_R05_R06_t7  -1
+    x_R06_T1_A8  seq_R05_R06_t8  -1
+    x_R06_T1_A8  seq_R05_R06_t9  -1
+    x_R06_T1_A8  seq_R05_R06_t10  -1
+    x_R06_T1_A8  seq_R05_R06_t11  -1
+    x_R06_T1_A8  seq_R05_R06_t12  -1
+    x_R06_T1_A8  seq_R05_R06_t13  -1
+    x_R06_T1_A8  seq_R05_R06_t14  -1
+    x_R06_T1_A8  seq_R05_R06_t15  -1
+    x_R06_T1_A8  seq_R05_R06_t16  -1
+    x_R06_T1_A8  seq_R06_R04_t5  1
+    x_R06_T1_A8  seq_R06_R04_t6  1
+    x_R06_T1_A8  seq_R06_R04_t7  1
+    x_R06_T1_A8  seq_R06_R04_t8  1
+    x_R06_T1_A8  seq_R06_R04_t9  1
+    x_R06_T1_A8  seq_R06_R04_t10  1
+    x_R06_T1_A8  seq_R06_R04_t11  1
+    x_R06_T1_A8  seq_R06_R04_t12  1
+    x_R06_T1_A8  seq_R06_R04_t13  1
+    x_R06_T1_A8  seq_R06_R04_t14  1
+    x_R06_T1_A8  seq_R06_R04_t15  1
+    x_R06_T1_A8  seq_R06_R04_t16  1
+    x_R06_T1_A8  cap_T1_A2  1
+    x_R06_T1_A8  cap_T1_A3  1
     x_R06_T1_A8  cap_T1_A4  1
     x_R06_T1_A8  cap_T1_A5  1
     x_R06_T1_A8  cap_T1_A6  1
     x_R06_T1_A8  cap_T1_A7  1
     x_R06_T1_A8  cap_T1_A8  1
-    x_R06_T2_A8  Obj       6255.847911225087
+    x_R06_T2_A8  Obj       6131.2479112250867
     x_R06_T2_A8  once_R06  1
     x_R06_T2_A8  slot_T2_A8  1
-    x_R06_T2_A8  seq_R06_R07_t5  1
-    x_R06_T2_A8  seq_R06_R07_t6  1
-    x_R06_T2_A8  seq_R06_R07_t7  1
-    x_R06_T2_A8  seq_R06_R07_t8  1
-    x_R06_T2_A8  seq_R06_R07_t9  1
-    x_R06_T2_A8  seq_R06_R07_t10  1
-    x_R06_T2_A8  seq_R06_R07_t11  1
-    x_R06_T2_A8  seq_R06_R07_t12  1
-    x_R06_T2_A8  seq_R06_R07_t13  1
-    x_R06_T2_A8  seq_R06_R07_t14  1
-    x_R06_T2_A8  seq_R06_R07_t15  1
-    x_R06_T2_A8  seq_R06_R07_t16  1
-    x_R06_T2_A8  seq_R12_R06_t4  -1
-    x_R06_T2_A8  seq_R12_R06_t5  -1
-    x_R06_T2_A8  seq_R12_R06_t6  -1
-    x_R06_T2_A8  seq_R12_R06_t7  -1
-    x_R06_T2_A8  seq_R12_R06_t8  -1
-    x_R06_T2_A8  seq_R12_R06_t9  -1
-    x_R06_T2_A8  seq_R12_R06_t10  -1
-    x_R06_T2_A8  seq_R12_R06_t11  -1
-    x_R06_T2_A8  seq_R12_R06_t12  -1
-    x_R06_T2_A8  seq_R12_R06_t13  -1
-    x_R06_T2_A8  seq_R12_R06_t14  -1
-    x_R06_T2_A8  seq_R12_R06_t15  -1
-    x_R06_T2_A8  seq_R12_R06_t16  -1
+    x_R06_T2_A8  seq_R05_R06_t4  -1
+    x_R06_T2_A8  seq_R05_R06_t5  -1
+    x_R06_T2_A8  seq_R05_R06_t6  -1
+    x_R06_T2_A8  seq_R05_R06_t7  -1
+    x_R06_T2_A8  seq_R05_R06_t8  -1
+    x_R06_T2_A8  seq_R05_R06_t9  -1
+    x_R06_T2_A8  seq_R05_R06_t10  -1
+    x_R06_T2_A8  seq_R05_R06_t11  -1
+    x_R06_T2_A8  seq_R05_R06_t12  -1
+    x_R06_T2_A8  seq_R05_R06_t13  -1
+    x_R06_T2_A8  seq_R05_R06_t14  -1
+    x_R06_T2_A8  seq_R05_R06_t15  -1
+    x_R06_T2_A8  seq_R05_R06_t16  -1
+    x_R06_T2_A8  seq_R06_R04_t5  1
+    x_R06_T2_A8  seq_R06_R04_t6  1
+    x_R06_T2_A8  seq_R06_R04_t7  1
+    x_R06_T2_A8  seq_R06_R04_t8  1
+    x_R06_T2_A8  seq_R06_R04_t9  1
+    x_R06_T2_A8  seq_R06_R04_t10  1
+    x_R06_T2_A8  seq_R06_R04_t11  1
+    x_R06_T2_A8  seq_R06_R04_t12  1
+    x_R06_T2_A8  seq_R06_R04_t13  1
+    x_R06_T2_A8  seq_R06_R04_t14  1
+    x_R06_T2_A8  seq_R06_R04_t15  1
+    x_R06_T2_A8  seq_R06_R04_t16  1
+    x_R06_T2_A8  cap_T2_A3  1
     x_R06_T2_A8  cap_T2_A4  1
     x_R06_T2_A8  cap_T2_A5  1
     x_R06_T2_A8  cap_T2_A6  1
     x_R06_T2_A8  cap_T2_A7  1
     x_R06_T2_A8  cap_T2_A8  1
-    x_R06_T1_B8  Obj       6655.9009056766554
+    x_R06_T1_B8  Obj       6531.300905676655
     x_R06_T1_B8  once_R06  1
     x_R06_T1_B8  slot_T1_B8  1
-    x_R06_T1_B8  seq_R06_R07_t5  1
-    x_R06_T1_B8  seq_R06_R07_t6  1
-    x_R06_T1_B8  seq_R06_R07_t7  1
-    x_R06_T1_B8  seq_R06_R07_t8  1
-    x_R06_T1_B8  seq_R06_R07_t9  1
-    x_R06_T1_B8  seq_R06_R07_t10  1
-    x_R06_T1_B8  seq_R06_R07_t11  1
-    x_R06_T1_B8  seq_R06_R07_t12  1
-    x_R06_T1_B8  seq_R06_R07_t13  1
-    x_R06_T1_B8  seq_R06_R07_t14  1
-    x_R06_T1_B8  seq_R06_R07_t15  1
-    x_R06_T1_B8  seq_R06_R07_t16  1
-    x_R06_T1_B8  seq_R06_R07_t17  1
-    x_R06_T1_B8  seq_R12_R06_t4  -1
-    x_R06_T1_B8  seq_R12_R06_t5  -1
-    x_R06_T1_B8  seq_R12_R06_t6  -1
-    x_R06_T1_B8  seq_R12_R06_t7  -1
-    x_R06_T1_B8  seq_R12_R06_t8  -1
-    x_R06_T1_B8  seq_R12_R06_t9  -1
-    x_R06_T1_B8  seq_R12_R06_t10  -1
-    x_R06_T1_B8  seq_R12_R06_t11  -1
-    x_R06_T1_B8  seq_R12_R06_t12  -1
-    x_R06_T1_B8  seq_R12_R06_t13  -1
-    x_R06_T1_B8  seq_R12_R06_t14  -1
-    x_R06_T1_B8  seq_R12_R06_t15  -1
-    x_R06_T1_B8  seq_R12_R06_t16  -1
-    x_R06_T1_B8  seq_R12_R06_t17  -1
+    x_R06_T1_B8  seq_R05_R06_t4  -1
+    x_R06_T1_B8  seq_R05_R06_t5  -1
+    x_R06_T1_B8  seq_R05_R06_t6  -1
+    x_R06_T1_B8  seq_R05_R06_t7  -1
+    x_R06_T1_B8  seq_R05_R06_t8  -1
+    x_R06_T1_B8  seq_R05_R06_t9  -1
+    x_R06_T1_B8  seq_R05_R06_t10  -1
+    x_R06_T1_B8  seq_R05_R06_t11  -1
+    x_R06_T1_B8  seq_R05_R06_t12  -1
+    x_R06_T1_B8  seq_R05_R06_t13  -1
+    x_R06_T1_B8  seq_R05_R06_t14  -1
+    x_R06_T1_B8  seq_R05_R06_t15  -1
+    x_R06_T1_B8  seq_R05_R06_t16  -1
+    x_R06_T1_B8  seq_R05_R06_t17  -1
+    x_R06_T1_B8  seq_R06_R04_t5  1
+    x_R06_T1_B8  seq_R06_R04_t6  1
+    x_R06_T1_B8  seq_R06_R04_t7  1
+    x_R06_T1_B8  seq_R06_R04_t8  1
+    x_R06_T1_B8  seq_R06_R04_t9  1
+    x_R06_T1_B8  seq_R06_R04_t10  1
+    x_R06_T1_B8  seq_R06_R04_t11  1
+    x_R06_T1_B8  seq_R06_R04_t12  1
+    x_R06_T1_B8  seq_R06_R04_t13  1
+    x_R06_T1_B8  seq_R06_R04_t14  1
+    x_R06_T1_B8  seq_R06_R04_t15  1
+    x_R06_T1_B8  seq_R06_R04_t16  1
+    x_R06_T1_B8  seq_R06_R04_t17  1
+    x_R06_T1_B8  cap_T1_B2  1
     x_R06_T1_B8  cap_T1_B3  1
     x_R06_T1_B8  cap_T1_B4  1
     x_R06_T1_B8  cap_T1_B5  1
     x_R06_T1_B8  cap_T1_B6  1
     x_R06_T1_B8  cap_T1_B7  1
     x_R06_T1_B8  cap_T1_B8  1
-    x_R06_T2_B8  Obj       6655.9009056766554
+    x_R06_T2_B8  Obj       6531.300905676655
     x_R06_T2_B8  once_R06  1
     x_R06_T2_B8  slot_T2_B8  1
-    x_R06_T2_B8  seq_R06_R07_t5  1
-    x_R06_T2_B8  seq_R06_R07_t6  1
-    x_R06_T2_B8  seq_R06_R07_t7  1
-    x_R06_T2_B8  seq_R06_R07_t8  1
-    x_R06_T2_B8  seq_R06_R07_t9  1
-    x_R06_T2_B8  seq_R06_R07_t10  1
-    x_R06_T2_B8  seq_R06_R07_t11  1
-    x_R06_T2_B8  seq_R06_R07_t12  1
-    x_R06_T2_B8  seq_R06_R07_t13  1
-    x_R06_T2_B8  seq_R06_R07_t14  1
-    x_R06_T2_B8  seq_R06_R07_t15  1
-    x_R06_T2_B8  seq_R06_R07_t16  1
-    x_R06_T2_B8  seq_R06_R07_t17  1
-    x_R06_T2_B8  seq_R12_R06_t4  -1
-    x_R06_T2_B8  seq_R12_R06_t5  -1
-    x_R06_T2_B8  seq_R12_R06_t6  -1
-    x_R06_T2_B8  seq_R12_R06_t7  -1
-    x_R06_T2_B8  seq_R12_R06_t8  -1
-    x_R06_T2_B8  seq_R12_R06_t9  -1
-    x_R06_T2_B8  seq_R12_R06_t10  -1
-    x_R06_T2_B8  seq_R12_R06_t11  -1
-    x_R06_T2_B8  seq_R12_R06_t12  -1
-    x_R06_T2_B8  seq_R12_R06_t13  -1
-    x_R06_T2_B8  seq_R12_R06_t14  -1
-    x_R06_T2_B8  seq_R12_R06_t15  -1
-    x_R06_T2_B8  seq_R12_R06_t16  -1
-    x_R06_T2_B8  seq_R12_R06_t17  -1
+    x_R06_T2_B8  seq_R05_R06_t4  -1
+    x_R06_T2_B8  seq_R05_R06_t5  -1
+    x_R06_T2_B8  seq_R05_R06_t6  -1
+    x_R06_T2_B8  seq_R05_R06_t7  -1
+    x_R06_T2_B8  seq_R05_R06_t8  -1
+    x_R06_T2_B8  seq_R05_R06_t9  -1
+    x_R06_T2_B8  seq_R05_R06_t10  -1
+    x_R06_T2_B8  seq_R05_R06_t11  -1
+    x_R06_T2_B8  seq_R05_R06_t12  -1
+    x_R06_T2_B8  seq_R05_R06_t13  -1
+    x_R06_T2_B8  seq_R05_R06_t14  -1
+    x_R06_T2_B8  seq_R05_R06_t15  -1
+    x_R06_T2_B8  seq_R05_R06_t16  -1
+    x_R06_T2_B8  seq_R05_R06_t17  -1
+    x_R06_T2_B8  seq_R06_R04_t5  1
+    x_R06_T2_B8  seq_R06_R04_t6  1
+    x_R06_T2_B8  seq_R06_R04_t7  1
+    x_R06_T2_B8  seq_R06_R04_t8  1
+    x_R06_T2_B8  seq_R06_R04_t9  1
+    x_R06_T2_B8  seq_R06_R04_t10  1
+    x_R06_T2_B8  seq_R06_R04_t11  1
+    x_R06_T2_B8  seq_R06_R04_t12  1
+    x_R06_T2_B8  seq_R06_R04_t13  1
+    x_R06_T2_B8  seq_R06_R04_t14  1
+    x_R06_T2_B8  seq_R06_R04_t15  1
+    x_R06_T2_B8  seq_R06_R04_t16  1
+    x_R06_T2_B8  seq_R06_R04_t17  1
     x_R06_T2_B8  cap_T2_B3  1
     x_R06_T2_B8  cap_T2_B4  1
     x_R06_T2_B8  cap_T2_B5  1
     x_R06_T2_B8  cap_T2_B6  1
     x_R06_T2_B8  cap_T2_B7  1
     x_R06_T2_B8  cap_T2_B8  1
-    x_R07_T1_A2  Obj       1455.2119778062718
+    x_R06_T1_A9  Obj       6931.3539001282224
+    x_R06_T1_A9  once_R06  1
+    x_R06_T1_A9  slot_T1_A9  1
+    x_R06_T1_A9  seq_R05_R06_t4  -1
+    x_R06_T1_A9  seq_R05_R06_t5  -1
+    x_R06_T1_A9  seq_R05_R06_t6  -1
+    x_R06_T1_A9  seq_R05_R06_t7  -1
+    x_R06_T1_A9  seq_R05_R06_t8  -1
+    x_R06_T1_A9  seq_R05_R06_t9  -1
+    x_R06_T1_A9  seq_R05_R06_t10  -1
+    x_R06_T1_A9  seq_R05_R06_t11  -1
+    x_R06_T1_A9  seq_R05_R06_t12  -1
+    x_R06_T1_A9  seq_R05_R06_t13  -1
+    x_R06_T1_A9  seq_R05_R06_t14  -1
+    x_R06_T1_A9  seq_R05_R06_t15  -1
+    x_R06_T1_A9  seq_R05_R06_t16  -1
+    x_R06_T1_A9  seq_R05_R06_t17  -1
+    x_R06_T1_A9  seq_R05_R06_t18  -1
+    x_R06_T1_A9  seq_R06_R04_t5  1
+    x_R06_T1_A9  seq_R06_R04_t6  1
+    x_R06_T1_A9  seq_R06_R04_t7  1
+    x_R06_T1_A9  seq_R06_R04_t8  1
+    x_R06_T1_A9  seq_R06_R04_t9  1
+    x_R06_T1_A9  seq_R06_R04_t10  1
+    x_R06_T1_A9  seq_R06_R04_t11  1
+    x_R06_T1_A9  seq_R06_R04_t12  1
+    x_R06_T1_A9  seq_R06_R04_t13  1
+    x_R06_T1_A9  seq_R06_R04_t14  1
+    x_R06_T1_A9  seq_R06_R04_t15  1
+    x_R06_T1_A9  seq_R06_R04_t16  1
+    x_R06_T1_A9  seq_R06_R04_t17  1
+    x_R06_T1_A9  seq_R06_R04_t18  1
+    x_R06_T1_A9  cap_T1_A2  1
+    x_R06_T1_A9  cap_T1_A3  1
+    x_R06_T1_A9  cap_T1_A4  1
+    x_R06_T1_A9  cap_T1_A5  1
+    x_R06_T1_A9  cap_T1_A6  1
+    x_R06_T1_A9  cap_T1_A7  1
+    x_R06_T1_A9  cap_T1_A8  1
+    x_R06_T1_A9  cap_T1_A9  1
+    x_R06_T2_A9  Obj       6931.3539001282224
+    x_R06_T2_A9  once_R06  1
+    x_R06_T2_A9  slot_T2_A9  1
+    x_R06_T2_A9  seq_R05_R06_t4  -1
+    x_R06_T2_A9  seq_R05_R06_t5  -1
+    x_R06_T2_A9  seq_R05_R06_t6  -1
+    x_R06_T2_A9  seq_R05_R06_t7  -1
+    x_R06_T2_A9  seq_R05_R06_t8  -1
+    x_R06_T2_A9  seq_R05_R06_t9  -1
+    x_R06_T2_A9  seq_R05_R06_t10  -1
+    x_R06_T2_A9  seq_R05_R06_t11  -1
+    x_R06_T2_A9  seq_R05_R06_t12  -1
+    x_R06_T2_A9  seq_R05_R06_t13  -1
+    x_R06_T2_A9  seq_R05_R06_t14  -1
+    x_R06_T2_A9  seq_R05_R06_t15  -1
+    x_R06_T2_A9  seq_R05_R06_t16  -1
+    x_R06_T2_A9  seq_R05_R06_t17  -1
+    x_R06_T2_A9  seq_R05_R06_t18  -1
+    x_R06_T2_A9  seq_R06_R04_t5  1
+    x_R06_T2_A9  seq_R06_R04_t6  1
+    x_R06_T2_A9  seq_R06_R04_t7  1
+    x_R06_T2_A9  seq_R06_R04_t8  1
+    x_R06_T2_A9  seq_R06_R04_t9  1
+    x_R06_T2_A9  seq_R06_R04_t10  1
+    x_R06_T2_A9  seq_R06_R04_t11  1
+    x_R06_T2_A9  seq_R06_R04_t12  1
+    x_R06_T2_A9  seq_R06_R04_t13  1
+    x_R06_T2_A9  seq_R06_R04_t14  1
+    x_R06_T2_A9  seq_R06_R04_t15  1
+    x_R06_T2_A9  seq_R06_R04_t16  1
+    x_R06_T2_A9  seq_R06_R04_t17  1
+    x_R06_T2_A9  seq_R06_R04_t18  1
+    x_R06_T2_A9  cap_T2_A3  1
+    x_R06_T2_A9  cap_T2_A4  1
+    x_R06_T2_A9  cap_T2_A5  1
+    x_R06_T2_A9  cap_T2_A6  1
+    x_R06_T2_A9  cap_T2_A7  1
+    x_R06_T2_A9  cap_T2_A8  1
+    x_R06_T2_A9  cap_T2_A9  1
+    x_R06_T1_B9  Obj       7331.4068945797908
+    x_R06_T1_B9  once_R06  1
+    x_R06_T1_B9  slot_T1_B9  1
+    x_R06_T1_B9  seq_R05_R06_t4  -1
+    x_R06_T1_B9  seq_R05_R06_t5  -1
+    x_R06_T1_B9  seq_R05_R06_t6  -1
+    x_R06_T1_B9  seq_R05_R06_t7  -1
+    x_R06_T1_B9  seq_R05_R06_t8  -1
+    x_R06_T1_B9  seq_R05_R06_t9  -1
+    x_R06_T1_B9  seq_R05_R06_t10  -1
+    x_R06_T1_B9  seq_R05_R06_t11  -1
+    x_R06_T1_B9  seq_R05_R06_t12  -1
+    x_R06_T1_B9  seq_R05_R06_t13  -1
+    x_R06_T1_B9  seq_R05_R06_t14  -1
+    x_R06_T1_B9  seq_R05_R06_t15  -1
+    x_R06_T1_B9  seq_R05_R06_t16  -1
+    x_R06_T1_B9  seq_R05_R06_t17  -1
+    x_R06_T1_B9  seq_R05_R06_t18  -1
+    x_R06_T1_B9  seq_R06_R04_t5  1
+    x_R06_T1_B9  seq_R06_R04_t6  1
+    x_R06_T1_B9  seq_R06_R04_t7  1
+    x_R06_T1_B9  seq_R06_R04_t8  1
+    x_R06_T1_B9  seq_R06_R04_t9  1
+    x_R06_T1_B9  seq_R06_R04_t10  1
+    x_R06_T1_B9  seq_R06_R04_t11  1
+    x_R06_T1_B9  seq_R06_R04_t12  1
+    x_R06_T1_B9  seq_R06_R04_t13  1
+    x_R06_T1_B9  seq_R06_R04_t14  1
+    x_R06_T1_B9  seq_R06_R04_t15  1
+    x_R06_T1_B9  seq_R06_R04_t16  1
+    x_R06_T1_B9  seq_R06_R04_t17  1
+    x_R06_T1_B9  seq_R06_R04_t18  1
+    x_R06_T1_B9  seq_R06_R04_t19  1
+    x_R06_T1_B9  cap_T1_B2  1
+    x_R06_T1_B9  cap_T1_B3  1
+    x_R06_T1_B9  cap_T1_B4  1
+    x_R06_T1_B9  cap_T1_B5  1
+    x_R06_T1_B9  cap_T1_B6  1
+    x_R06_T1_B9  cap_T1_B7  1
+    x_R06_T1_B9  cap_T1_B8  1
+    x_R06_T1_B9  cap_T1_B9  1
+    x_R06_T2_B9  Obj       7331.4068945797908
+    x_R06_T2_B9  once_R06  1
+    x_R06_T2_B9  slot_T2_B9  1
+    x_R06_T2_B9  seq_R05_R06_t4  -1
+    x_R06_T2_B9  seq_R05_R06_t5  -1
+    x_R06_T2_B9  seq_R05_R06_t6  -1
+    x_R06_T2_B9  seq_R05_R06_t7  -1
+    x_R06_T2_B9  seq_R05_R06_t8  -1
+    x_R06_T2_B9  seq_R05_R06_t9  -1
+    x_R06_T2_B9  seq_R05_R06_t10  -1
+    x_R06_T2_B9  seq_R05_R06_t11  -1
+    x_R06_T2_B9  seq_R05_R06_t12  -1
+    x_R06_T2_B9  seq_R05_R06_t13  -1
+    x_R06_T2_B9  seq_R05_R06_t14  -1
+    x_R06_T2_B9  seq_R05_R06_t15  -1
+    x_R06_T2_B9  seq_R05_R06_t16  -1
+    x_R06_T2_B9  seq_R05_R06_t17  -1
+    x_R06_T2_B9  seq_R05_R06_t18  -1
+    x_R06_T2_B9  seq_R06_R04_t5  1
+    x_R06_T2_B9  seq_R06_R04_t6  1
+    x_R06_T2_B9  seq_R06_R04_t7  1
+    x_R06_T2_B9  seq_R06_R04_t8  1
+    x_R06_T2_B9  seq_R06_R04_t9  1
+    x_R06_T2_B9  seq_R06_R04_t10  1
+    x_R06_T2_B9  seq_R06_R04_t11  1
+    x_R06_T2_B9  seq_R06_R04_t12  1
+    x_R06_T2_B9  seq_R06_R04_t13  1
+    x_R06_T2_B9  seq_R06_R04_t14  1
+    x_R06_T2_B9  seq_R06_R04_t15  1
+    x_R06_T2_B9  seq_R06_R04_t16  1
+    x_R06_T2_B9  seq_R06_R04_t17  1
+    x_R06_T2_B9  seq_R06_R04_t18  1
+    x_R06_T2_B9  seq_R06_R04_t19  1
+    x_R06_T2_B9  cap_T2_B3  1
+    x_R06_T2_B9  cap_T2_B4  1
+    x_R06_T2_B9  cap_T2_B5  1
+    x_R06_T2_B9  cap_T2_B6  1
+    x_R06_T2_B9  cap_T2_B7  1
+    x_R06_T2_B9  cap_T2_B8  1
+    x_R06_T2_B9  cap_T2_B9  1
+    x_R06_T1_A10  Obj       7731.4598890313582
+    x_R06_T1_A10  once_R06  1
+    x_R06_T1_A10  slot_T1_A10  1
+    x_R06_T1_A10  seq_R05_R06_t4  -1
+    x_R06_T1_A10  seq_R05_R06_t5  -1
+    x_R06_T1_A10  seq_R05_R06_t6  -1
+    x_R06_T1_A10  seq_R05_R06_t7  -1
+    x_R06_T1_A10  seq_R05_R06_t8  -1
+    x_R06_T1_A10  seq_R05_R06_t9  -1
+    x_R06_T1_A10  seq_R05_R06_t10  -1
+    x_R06_T1_A10  seq_R05_R06_t11  -1
+    x_R06_T1_A10  seq_R05_R06_t12  -1
+    x_R06_T1_A10  seq_R05_R06_t13  -1
+    x_R06_T1_A10  seq_R05_R06_t14  -1
+    x_R06_T1_A10  seq_R05_R06_t15  -1
+    x_R06_T1_A10  seq_R05_R06_t16  -1
+    x_R06_T1_A10  seq_R05_R06_t17  -1
+    x_R06_T1_A10  seq_R05_R06_t18  -1
+    x_R06_T1_A10  seq_R06_R04_t5  1
+    x_R06_T1_A10  seq_R06_R04_t6  1
+    x_R06_T1_A10  seq_R06_R04_t7  1
+    x_R06_T1_A10  seq_R06_R04_t8  1
+    x_R06_T1_A10  seq_R06_R04_t9  1
+    x_R06_T1_A10  seq_R06_R04_t10  1
+    x_R06_T1_A10  seq_R06_R04_t11  1
+    x_R06_T1_A10  seq_R06_R04_t12  1
+    x_R06_T1_A10  seq_R06_R04_t13  1
+    x_R06_T1_A10  seq_R06_R04_t14  1
+    x_R06_T1_A10  seq_R06_R04_t15  1
+    x_R06_T1_A10  seq_R06_R04_t16  1
+    x_R06_T1_A10  seq_R06_R04_t17  1
+    x_R06_T1_A10  seq_R06_R04_t18  1
+    x_R06_T1_A10  seq_R06_R04_t19  1
+    x_R06_T1_A10  seq_R06_R04_t20  1
+    x_R06_T1_A10  cap_T1_A2  1
+    x_R06_T1_A10  cap_T1_A3  1
+    x_R06_T1_A10  cap_T1_A4  1
+    x_R06_T1_A10  cap_T1_A5  1
+    x_R06_T1_A10  cap_T1_A6  1
+    x_R06_T1_A10  cap_T1_A7  1
+    x_R06_T1_A10  cap_T1_A8  1
+    x_R06_T1_A10  cap_T1_A9  1
+    x_R06_T1_A10  cap_T1_A10  1
+    x_R06_T2_A10  Obj       7731.4598890313582
+    x_R06_T2_A10  once_R06  1
+    x_R06_T2_A10  slot_T2_A10  1
+    x_R06_T2_A10  seq_R05_R06_t4  -1
+    x_R06_T2_A10  seq_R05_R06_t5  -1
+    x_R06_T2_A10  seq_R05_R06_t6  -1
+    x_R06_T2_A10  seq_R05_R06_t7  -1
+    x_R06_T2_A10  seq_R05_R06_t8  -1
+    x_R06_T2_A10  seq_R05_R06_t9  -1
+    x_R06_T2_A10  seq_R05_R06_t10  -1
+    x_R06_T2_A10  seq_R05_R06_t11  -1
+    x_R06_T2_A10  seq_R05_R06_t12  -1
+    x_R06_T2_A10  seq_R05_R06_t13  -1
+    x_R06_T2_A10  seq_R05_R06_t14  -1
+    x_R06_T2_A10  seq_R05_R06_t15  -1
+    x_R06_T2_A10  seq_R05_R06_t16  -1
+    x_R06_T2_A10  seq_R05_R06_t17  -1
+    x_R06_T2_A10  seq_R05_R06_t18  -1
+    x_R06_T2_A10  seq_R06_R04_t5  1
+    x_R06_T2_A10  seq_R06_R04_t6  1
+    x_R06_T2_A10  seq_R06_R04_t7  1
+    x_R06_T2_A10  seq_R06_R04_t8  1
+    x_R06_T2_A10  seq_R06_R04_t9  1
+    x_R06_T2_A10  seq_R06_R04_t10  1
+    x_R06_T2_A10  seq_R06_R04_t11  1
+    x_R06_T2_A10  seq_R06_R04_t12  1
+    x_R06_T2_A10  seq_R06_R04_t13  1
+    x_R06_T2_A10  seq_R06_R04_t14  1
+    x_R06_T2_A10  seq_R06_R04_t15  1
+    x_R06_T2_A10  seq_R06_R04_t16  1
+    x_R06_T2_A10  seq_R06_R04_t17  1
+    x_R06_T2_A10  seq_R06_R04_t18  1
+    x_R06_T2_A10  seq_R06_R04_t19  1
+    x_R06_T2_A10  seq_R06_R04_t20  1
+    x_R06_T2_A10  cap_T2_A3  1
+    x_R06_T2_A10  cap_T2_A4  1
+    x_R06_T2_A10  cap_T2_A5  1
+    x_R06_T2_A10  cap_T2_A6  1
+    x_R06_T2_A10  cap_T2_A7  1
+    x_R06_T2_A10  cap_T2_A8  1
+    x_R06_T2_A10  cap_T2_A9  1
+    x_R06_T2_A10  cap_T2_A10  1
+    x_R06_T1_B10  Obj       8131.5128834829266
+    x_R06_T1_B10  once_R06  1
+    x_R06_T1_B10  slot_T1_B10  1
+    x_R06_T1_B10  seq_R05_R06_t4  -1
+    x_R06_T1_B10  seq_R05_R06_t5  -1
+    x_R06_T1_B10  seq_R05_R06_t6  -1
+    x_R06_T1_B10  seq_R05_R06_t7  -1
+    x_R06_T1_B10  seq_R05_R06_t8  -1
+    x_R06_T1_B10  seq_R05_R06_t9  -1
+    x_R06_T1_B10  seq_R05_R06_t10  -1
+    x_R06_T1_B10  seq_R05_R06_t11  -1
+    x_R06_T1_B10  seq_R05_R06_t12  -1
+    x_R06_T1_B10  seq_R05_R06_t13  -1
+    x_R06_T1_B10  seq_R05_R06_t14  -1
+    x_R06_T1_B10  seq_R05_R06_t15  -1
+    x_R06_T1_B10  seq_R05_R06_t16  -1
+    x_R06_T1_B10  seq_R05_R06_t17  -1
+    x_R06_T1_B10  seq_R05_R06_t18  -1
+    x_R06_T1_B10  seq_R06_R04_t5  1
+    x_R06_T1_B10  seq_R06_R04_t6  1
+    x_R06_T1_B10  seq_R06_R04_t7  1
+    x_R06_T1_B10  seq_R06_R04_t8  1
+    x_R06_T1_B10  seq_R06_R04_t9  1
+    x_R06_T1_B10  seq_R06_R04_t10  1
+    x_R06_T1_B10  seq_R06_R04_t11  1
+    x_R06_T1_B10  seq_R06_R04_t12  1
+    x_R06_T1_B10  seq_R06_R04_t13  1
+    x_R06_T1_B10  seq_R06_R04_t14  1
+    x_R06_T1_B10  seq_R06_R04_t15  1
+    x_R06_T1_B10  seq_R06_R04_t16  1
+    x_R06_T1_B10  seq_R06_R04_t17  1
+    x_R06_T1_B10  seq_R06_R04_t18  1
+    x_R06_T1_B10  seq_R06_R04_t19  1
+    x_R06_T1_B10  seq_R06_R04_t20  1
+    x_R06_T1_B10  seq_R06_R04_t21  1
+    x_R06_T1_B10  cap_T1_B2  1
+    x_R06_T1_B10  cap_T1_B3  1
+    x_R06_T1_B10  cap_T1_B4  1
+    x_R06_T1_B10  cap_T1_B5  1
+    x_R06_T1_B10  cap_T1_B6  1
+    x_R06_T1_B10  cap_T1_B7  1
+    x_R06_T1_B10  cap_T1_B8  1
+    x_R06_T1_B10  cap_T1_B9  1
+    x_R06_T1_B10  cap_T1_B10  1
+    x_R06_T2_B10  Obj       8131.5128834829266
+    x_R06_T2_B10  once_R06  1
+    x_R06_T2_B10  slot_T2_B10  1
+    x_R06_T2_B10  seq_R05_R06_t4  -1
+    x_R06_T2_B10  seq_R05_R06_t5  -1
+    x_R06_T2_B10  seq_R05_R06_t6  -1
+    x_R06_T2_B10  seq_R05_R06_t7  -1
+    x_R06_T2_B10  seq_R05_R06_t8  -1
+    x_R06_T2_B10  seq_R05_R06_t9  -1
+    x_R06_T2_B10  seq_R05_R06_t10  -1
+    x_R06_T2_B10  seq_R05_R06_t11  -1
+    x_R06_T2_B10  seq_R05_R06_t12  -1
+    x_R06_T2_B10  seq_R05_R06_t13  -1
+    x_R06_T2_B10  seq_R05_R06_t14  -1
+    x_R06_T2_B10  seq_R05_R06_t15  -1
+    x_R06_T2_B10  seq_R05_R06_t16  -1
+    x_R06_T2_B10  seq_R05_R06_t17  -1
+    x_R06_T2_B10  seq_R05_R06_t18  -1
+    x_R06_T2_B10  seq_R06_R04_t5  1
+    x_R06_T2_B10  seq_R06_R04_t6  1
+    x_R06_T2_B10  seq_R06_R04_t7  1
+    x_R06_T2_B10  seq_R06_R04_t8  1
+    x_R06_T2_B10  seq_R06_R04_t9  1
+    x_R06_T2_B10  seq_R06_R04_t10  1
+    x_R06_T2_B10  seq_R06_R04_t11  1
+    x_R06_T2_B10  seq_R06_R04_t12  1
+    x_R06_T2_B10  seq_R06_R04_t13  1
+    x_R06_T2_B10  seq_R06_R04_t14  1
+    x_R06_T2_B10  seq_R06_R04_t15  1
+    x_R06_T2_B10  seq_R06_R04_t16  1
+    x_R06_T2_B10  seq_R06_R04_t17  1
+    x_R06_T2_B10  seq_R06_R04_t18  1
+    x_R06_T2_B10  seq_R06_R04_t19  1
+    x_R06_T2_B10  seq_R06_R04_t20  1
+    x_R06_T2_B10  seq_R06_R04_t21  1
+    x_R06_T2_B10  cap_T2_B3  1
+    x_R06_T2_B10  cap_T2_B4  1
+    x_R06_T2_B10  cap_T2_B5  1
+    x_R06_T2_B10  cap_T2_B6  1
+    x_R06_T2_B10  cap_T2_B7  1
+    x_R06_T2_B10  cap_T2_B8  1
+    x_R06_T2_B10  cap_T2_B9  1
+    x_R06_T2_B10  cap_T2_B10  1
+    x_R06_T1_A11  Obj       8531.565877934494
+    x_R06_T1_A11  once_R06  1
+    x_R06_T1_A11  slot_T1_A11  1
+    x_R06_T1_A11  seq_R05_R06_t4  -1
+    x_R06_T1_A11  seq_R05_R06_t5  -1
+    x_R06_T1_A11  seq_R05_R06_t6  -1
+    x_R06_T1_A11  seq_R05_R06_t7  -1
+    x_R06_T1_A11  seq_R05_R06_t8  -1
+    x_R06_T1_A11  seq_R05_R06_t9  -1
+    x_R06_T1_A11  seq_R05_R06_t10  -1
+    x_R06_T1_A11  seq_R05_R06_t11  -1
+    x_R06_T1_A11  seq_R05_R06_t12  -1
+    x_R06_T1_A11  seq_R05_R06_t13  -1
+    x_R06_T1_A11  seq_R05_R06_t14  -1
+    x_R06_T1_A11  seq_R05_R06_t15  -1
+    x_R06_T1_A11  seq_R05_R06_t16  -1
+    x_R06_T1_A11  seq_R05_R06_t17  -1
+    x_R06_T1_A11  seq_R05_R06_t18  -1
+    x_R06_T1_A11  seq_R06_R04_t5  1
+    x_R06_T1_A11  seq_R06_R04_t6  1
+    x_R06_T1_A11  seq_R06_R04_t7  1
+    x_R06_T1_A11  seq_R06_R04_t8  1
+    x_R06_T1_A11  seq_R06_R04_t9  1
+    x_R06_T1_A11  seq_R06_R04_t10  1
+    x_R06_T1_A11  seq_R06_R04_t11  1
+    x_R06_T1_A11  seq_R06_R04_t12  1
+    x_R06_T1_A11  seq_R06_R04_t13  1
+    x_R06_T1_A11  seq_R06_R04_t14  1
+    x_R06_T1_A11  seq_R06_R04_t15  1
+    x_R06_T1_A11  seq_R06_R04_t16  1
+    x_R06_T1_A11  seq_R06_R04_t17  1
+    x_R06_T1_A11  seq_R06_R04_t18  1
+    x_R06_T1_A11  seq_R06_R04_t19  1
+    x_R06_T1_A11  seq_R06_R04_t20  1
+    x_R06_T1_A11  seq_R06_R04_t21  1
+    x_R06_T1_A11  seq_R06_R04_t22  1
+    x_R06_T1_A11  cap_T1_A2  1
+    x_R06_T1_A11  cap_T1_A3  1
+    x_R06_T1_A11  cap_T1_A4  1
+    x_R06_T1_A11  cap_T1_A5  1
+    x_R06_T1_A11  cap_T1_A6  1
+    x_R06_T1_A11  cap_T1_A7  1
+    x_R06_T1_A11  cap_T1_A8  1
+    x_R06_T1_A11  cap_T1_A9  1
+    x_R06_T1_A11  cap_T1_A10  1
+    x_R06_T2_A11  Obj       8531.565877934494
+    x_R06_T2_A11  once_R06  1
+    x_R06_T2_A11  slot_T2_A11  1
+    x_R06_T2_A11  seq_R05_R06_t4  -1
+    x_R06_T2_A11  seq_R05_R06_t5  -1
+    x_R06_T2_A11  seq_R05_R06_t6  -1
+    x_R06_T2_A11  seq_R05_R06_t7  -1
+    x_R06_T2_A11  seq_R05_R06_t8  -1
+    x_R06_T2_A11  seq_R05_R06_t9  -1
+    x_R06_T2_A11  seq_R05_R06_t10  -1
+    x_R06_T2_A11  seq_R05_R06_t11  -1
+    x_R06_T2_A11  seq_R05_R06_t12  -1
+    x_R06_T2_A11  seq_R05_R06_t13  -1
+    x_R06_T2_A11  seq_R05_R06_t14  -1
+    x_R06_T2_A11  seq_R05_R06_t15  -1
+    x_R06_T2_A11  seq_R05_R06_t16  -1
+    x_R06_T2_A11  seq_R05_R06_t17  -1
+    x_R06_T2_A11  seq_R05_R06_t18  -1
+    x_R06_T2_A11  seq_R06_R04_t5  1
+    x_R06_T2_A11  seq_R06_R04_t6  1
+    x_R06_T2_A11  seq_R06_R04_t7  1
+    x_R06_T2_A11  seq_R06_R04_t8  1
+    x_R06_T2_A11  seq_R06_R04_t9  1
+    x_R06_T2_A11  seq_R06_R04_t10  1
+    x_R06_T2_A11  seq_R06_R04_t11  1
+    x_R06_T2_A11  seq_R06_R04_t12  1
+    x_R06_T2_A11  seq_R06_R04_t13  1
+    x_R06_T2_A11  seq_R06_R04_t14  1
+    x_R06_T2_A11  seq_R06_R04_t15  1
+    x_R06_T2_A11  seq_R06_R04_t16  1
+    x_R06_T2_A11  seq_R06_R04_t17  1
+    x_R06_T2_A11  seq_R06_R04_t18  1
+    x_R06_T2_A11  seq_R06_R04_t19  1
+    x_R06_T2_A11  seq_R06_R04_t20  1
+    x_R06_T2_A11  seq_R06_R04_t21  1
+    x_R06_T2_A11  seq_R06_R04_t22  1
+    x_R06_T2_A11  cap_T2_A3  1
+    x_R06_T2_A11  cap_T2_A4  1
+    x_R06_T2_A11  cap_T2_A5  1
+    x_R06_T2_A11  cap_T2_A6  1
+    x_R06_T2_A11  cap_T2_A7  1
+    x_R06_T2_A11  cap_T2_A8  1
+    x_R06_T2_A11  cap_T2_A9  1
+    x_R06_T2_A11  cap_T2_A10  1
+    x_R06_T1_B11  Obj       8931.6188723860614
+    x_R06_T1_B11  once_R06  1
+    x_R06_T1_B11  slot_T1_B11  1
+    x_R06_T1_B11  seq_R05_R06_t4  -1
+    x_R06_T1_B11  seq_R05_R06_t5  -1
+    x_R06_T1_B11  seq_R05_R06_t6  -1
+    x_R06_T1_B11  seq_R05_R06_t7  -1
+    x_R06_T1_B11  seq_R05_R06_t8  -1
+    x_R06_T1_B11  seq_R05_R06_t9  -1
+    x_R06_T1_B11  seq_R05_R06_t10  -1
+    x_R06_T1_B11  seq_R05_R06_t11  -1
+    x_R06_T1_B11  seq_R05_R06_t12  -1
+    x_R06_T1_B11  seq_R05_R06_t13  -1
+    x_R06_T1_B11  seq_R05_R06_t14  -1
+    x_R06_T1_B11  seq_R05_R06_t15  -1
+    x_R06_T1_B11  seq_R05_R06_t16  -1
+    x_R06_T1_B11  seq_R05_R06_t17  -1
+    x_R06_T1_B11  seq_R05_R06_t18  -1
+    x_R06_T1_B11  seq_R06_R04_t5  1
+    x_R06_T1_B11  seq_R06_R04_t6  1
+    x_R06_T1_B11  seq_R06_R04_t7  1
+    x_R06_T1_B11  seq_R06_R04_t8  1
+    x_R06_T1_B11  seq_R06_R04_t9  1
+    x_R06_T1_B11  seq_R06_R04_t10  1
+    x_R06_T1_B11  seq_R06_R04_t11  1
+    x_R06_T1_B11  seq_R06_R04_t12  1
+    x_R06_T1_B11  seq_R06_R04_t13  1
+    x_R06_T1_B11  seq_R06_R04_t14  1
+    x_R06_T1_B11  seq_R06_R04_t15  1
+    x_R06_T1_B11  seq_R06_R04_t16  1
+    x_R06_T1_B11  seq_R06_R04_t17  1
+    x_R06_T1_B11  seq_R06_R04_t18  1
+    x_R06_T1_B11  seq_R06_R04_t19  1
+    x_R06_T1_B11  seq_R06_R04_t20  1
+    x_R06_T1_B11  seq_R06_R04_t21  1
+    x_R06_T1_B11  seq_R06_R04_t22  1
+    x_R06_T1_B11  seq_R06_R04_t23  1
+    x_R06_T1_B11  cap_T1_B2  1
+    x_R06_T1_B11  cap_T1_B3  1
+    x_R06_T1_B11  cap_T1_B4  1
+    x_R06_T1_B11  cap_T1_B5  1
+    x_R06_T1_B11  cap_T1_B6  1
+    x_R06_T1_B11  cap_T1_B7  1
+    x_R06_T1_B11  cap_T1_B8  1
+    x_R06_T1_B11  cap_T1_B9  1
+    x_R06_T1_B11  cap_T1_B10  1
+    x_R06_T2_B11  Obj       8931.6188723860614
+    x_R06_T2_B11  once_R06  1
+    x_R06_T2_B11  slot_T2_B11  1
+    x_R06_T2_B11  seq_R05_R06_t4  -1
+    x_R06_T2_B11  seq_R05_R06_t5  -1
+    x_R06_T2_B11  seq_R05_R06_t6  -1
+    x_R06_T2_B11  seq_R05_R06_t7  -1
+    x_R06_T2_B11  seq_R05_R06_t8  -1
+    x_R06_T2_B11  seq_R05_R06_t9  -1
+    x_R06_T2_B11  seq_R05_R06_t10  -1
+    x_R06_T2_B11  seq_R05_R06_t11  -1
+    x_R06_T2_B11  seq_R05_R06_t12  -1
+    x_R06_T2_B11  seq_R05_R06_t13  -1
+    x_R06_T2_B11  seq_R05_R06_t14  -1
+    x_R06_T2_B11  seq_R05_R06_t15  -1
+    x_R06_T2_B11  seq_R05_R06_t16  -1
+    x_R06_T2_B11  seq_R05_R06_t17  -1
+    x_R06_T2_B11  seq_R05_R06_t18  -1
+    x_R06_T2_B11  seq_R06_R04_t5  1
+    x_R06_T2_B11  seq_R06_R04_t6  1
+    x_R06_T2_B11  seq_R06_R04_t7  1
+    x_R06_T2_B11  seq_R06_R04_t8  1
+    x_R06_T2_B11  seq_R06_R04_t9  1
+    x_R06_T2_B11  seq_R06_R04_t10  1
+    x_R06_T2_B11  seq_R06_R04_t11  1
+    x_R06_T2_B11  seq_R06_R04_t12  1
+    x_R06_T2_B11  seq_R06_R04_t13  1
+    x_R06_T2_B11  seq_R06_R04_t14  1
+    x_R06_T2_B11  seq_R06_R04_t15  1
+    x_R06_T2_B11  seq_R06_R04_t16  1
+    x_R06_T2_B11  seq_R06_R04_t17  1
+    x_R06_T2_B11  seq_R06_R04_t18  1
+    x_R06_T2_B11  seq_R06_R04_t19  1
+    x_R06_T2_B11  seq_R06_R04_t20  1
+    x_R06_T2_B11  seq_R06_R04_t21  1
+    x_R06_T2_B11  seq_R06_R04_t22  1
+    x_R06_T2_B11  seq_R06_R04_t23  1
+    x_R06_T2_B11  cap_T2_B3  1
+    x_R06_T2_B11  cap_T2_B4  1
+    x_R06_T2_B11  cap_T2_B5  1
+    x_R06_T2_B11  cap_T2_B6  1
+    x_R06_T2_B11  cap_T2_B7  1
+    x_R06_T2_B11  cap_T2_B8  1
+    x_R06_T2_B11  cap_T2_B9  1
+    x_R06_T2_B11  cap_T2_B10  1
+    x_R06_T1_A12  Obj       9331.6718668376307
+    x_R06_T1_A12  once_R06  1
+    x_R06_T1_A12  slot_T1_A12  1
+    x_R06_T1_A12  seq_R05_R06_t4  -1
+    x_R06_T1_A12  seq_R05_R06_t5  -1
+    x_R06_T1_A12  seq_R05_R06_t6  -1
+    x_R06_T1_A12  seq_R05_R06_t7  -1
+    x_R06_T1_A12  seq_R05_R06_t8  -1
+    x_R06_T1_A12  seq_R05_R06_t9  -1
+    x_R06_T1_A12  seq_R05_R06_t10  -1
+    x_R06_T1_A12  seq_R05_R06_t11  -1
+    x_R06_T1_A12  seq_R05_R06_t12  -1
+    x_R06_T1_A12  seq_R05_R06_t13  -1
+    x_R06_T1_A12  seq_R05_R06_t14  -1
+    x_R06_T1_A12  seq_R05_R06_t15  -1
+    x_R06_T1_A12  seq_R05_R06_t16  -1
+    x_R06_T1_A12  seq_R05_R06_t17  -1
+    x_R06_T1_A12  seq_R05_R06_t18  -1
+    x_R06_T1_A12  seq_R06_R04_t5  1
+    x_R06_T1_A12  seq_R06_R04_t6  1
+    x_R06_T1_A12  seq_R06_R04_t7  1
+    x_R06_T1_A12  seq_R06_R04_t8  1
+    x_R06_T1_A12  seq_R06_R04_t9  1
+    x_R06_T1_A12  seq_R06_R04_t10  1
+    x_R06_T1_A12  seq_R06_R04_t11  1
+    x_R06_T1_A12  seq_R06_R04_t12  1
+    x_R06_T1_A12  seq_R06_R04_t13  1
+    x_R06_T1_A12  seq_R06_R04_t14  1
+    x_R06_T1_A12  seq_R06_R04_t15  1
+    x_R06_T1_A12  seq_R06_R04_t16  1
+    x_R06_T1_A12  seq_R06_R04_t17  1
+    x_R06_T1_A12  seq_R06_R04_t18  1
+    x_R06_T1_A12  seq_R06_R04_t19  1
+    x_R06_T1_A12  seq_R06_R04_t20  1
+    x_R06_T1_A12  seq_R06_R04_t21  1
+    x_R06_T1_A12  seq_R06_R04_t22  1
+    x_R06_T1_A12  seq_R06_R04_t23  1
+    x_R06_T1_A12  seq_R06_R04_t24  1
+    x_R06_T1_A12  cap_T1_A2  1
+    x_R06_T1_A12  cap_T1_A3  1
+    x_R06_T1_A12  cap_T1_A4  1
+    x_R06_T1_A12  cap_T1_A5  1
+    x_R06_T1_A12  cap_T1_A6  1
+    x_R06_T1_A12  cap_T1_A7  1
+    x_R06_T1_A12  cap_T1_A8  1
+    x_R06_T1_A12  cap_T1_A9  1
+    x_R06_T1_A12  cap_T1_A10  1
+    x_R06_T2_A12  Obj       9331.6718668376307
+    x_R06_T2_A12  once_R06  1
+    x_R06_T2_A12  slot_T2_A12  1
+    x_R06_T2_A12  seq_R05_R06_t4  -1
+    x_R06_T2_A12  seq_R05_R06_t5  -1
+    x_R06_T2_A12  seq_R05_R06_t6  -1
+    x_R06_T2_A12  seq_R05_R06_t7  -1
+    x_R06_T2_A12  seq_R05_R06_t8  -1
+    x_R06_T2_A12  seq_R05_R06_t9  -1
+    x_R06_T2_A12  seq_R05_R06_t10  -1
+    x_R06_T2_A12  seq_R05_R06_t11  -1
+    x_R06_T2_A12  seq_R05_R06_t12  -1
+    x_R06_T2_A12  seq_R05_R06_t13  -1
+    x_R06_T2_A12  seq_R05_R06_t14  -1
+    x_R06_T2_A12  seq_R05_R06_t15  -1
+    x_R06_T2_A12  seq_R05_R06_t16  -1
+    x_R06_T2_A12  seq_R05_R06_t17  -1
+    x_R06_T2_A12  seq_R05_R06_t18  -1
+    x_R06_T2_A12  seq_R06_R04_t5  1
+    x_R06_T2_A12  seq_R06_R04_t6  1
+    x_R06_T2_A12  seq_R06_R04_t7  1
+    x_R06_T2_A12  seq_R06_R04_t8  1
+    x_R06_T2_A12  seq_R06_R04_t9  1
+    x_R06_T2_A12  seq_R06_R04_t10  1
+    x_R06_T2_A12  seq_R06_R04_t11  1
+    x_R06_T2_A12  seq_R06_R04_t12  1
+    x_R06_T2_A12  seq_R06_R04_t13  1
+    x_R06_T2_A12  seq_R06_R04_t14  1
+    x_R06_T2_A12  seq_R06_R04_t15  1
+    x_R06_T2_A12  seq_R06_R04_t16  1
+    x_R06_T2_A12  seq_R06_R04_t17  1
+    x_R06_T2_A12  seq_R06_R04_t18  1
+    x_R06_T2_A12  seq_R06_R04_t19  1
+    x_R06_T2_A12  seq_R06_R04_t20  1
+    x_R06_T2_A12  seq_R06_R04_t21  1
+    x_R06_T2_A12  seq_R06_R04_t22  1
+    x_R06_T2_A12  seq_R06_R04_t23  1
+    x_R06_T2_A12  seq_R06_R04_t24  1
+    x_R06_T2_A12  cap_T2_A3  1
+    x_R06_T2_A12  cap_T2_A4  1
+    x_R06_T2_A12  cap_T2_A5  1
+    x_R06_T2_A12  cap_T2_A6  1
+    x_R06_T2_A12  cap_T2_A7  1
+    x_R06_T2_A12  cap_T2_A8  1
+    x_R06_T2_A12  cap_T2_A9  1
+    x_R06_T2_A12  cap_T2_A10  1
+    x_R06_T1_B12  Obj       9731.7248612891981
+    x_R06_T1_B12  once_R06  1
+    x_R06_T1_B12  slot_T1_B12  1
+    x_R06_T1_B12  seq_R05_R06_t4  -1
+    x_R06_T1_B12  seq_R05_R06_t5  -1
+    x_R06_T1_B12  seq_R05_R06_t6  -1
+    x_R06_T1_B12  seq_R05_R06_t7  -1
+    x_R06_T1_B12  seq_R05_R06_t8  -1
+    x_R06_T1_B12  seq_R05_R06_t9  -1
+    x_R06_T1_B12  seq_R05_R06_t10  -1
+    x_R06_T1_B12  seq_R05_R06_t11  -1
+    x_R06_T1_B12  seq_R05_R06_t12  -1
+    x_R06_T1_B12  seq_R05_R06_t13  -1
+    x_R06_T1_B12  seq_R05_R06_t14  -1
+    x_R06_T1_B12  seq_R05_R06_t15  -1
+    x_R06_T1_B12  seq_R05_R06_t16  -1
+    x_R06_T1_B12  seq_R05_R06_t17  -1
+    x_R06_T1_B12  seq_R05_R06_t18  -1
+    x_R06_T1_B12  seq_R06_R04_t5  1
+    x_R06_T1_B12  seq_R06_R04_t6  1
+    x_R06_T1_B12  seq_R06_R04_t7  1
+    x_R06_T1_B12  seq_R06_R04_t8  1
+    x_R06_T1_B12  seq_R06_R04_t9  1
+    x_R06_T1_B12  seq_R06_R04_t10  1
+    x_R06_T1_B12  seq_R06_R04_t11  1
+    x_R06_T1_B12  seq_R06_R04_t12  1
+    x_R06_T1_B12  seq_R06_R04_t13  1
+    x_R06_T1_B12  seq_R06_R04_t14  1
+    x_R06_T1_B12  seq_R06_R04_t15  1
+    x_R06_T1_B12  seq_R06_R04_t16  1
+    x_R06_T1_B12  seq_R06_R04_t17  1
+    x_R06_T1_B12  seq_R06_R04_t18  1
+    x_R06_T1_B12  seq_R06_R04_t19  1
+    x_R06_T1_B12  seq_R06_R04_t20  1
+    x_R06_T1_B12  seq_R06_R04_t21  1
+    x_R06_T1_B12  seq_R06_R04_t22  1
+    x_R06_T1_B12  seq_R06_R04_t23  1
+    x_R06_T1_B12  seq_R06_R04_t24  1
+    x_R06_T1_B12  seq_R06_R04_t25  1
+    x_R06_T1_B12  cap_T1_B2  1
+    x_R06_T1_B12  cap_T1_B3  1
+    x_R06_T1_B12  cap_T1_B4  1
+    x_R06_T1_B12  cap_T1_B5  1
+    x_R06_T1_B12  cap_T1_B6  1
+    x_R06_T1_B12  cap_T1_B7  1
+    x_R06_T1_B12  cap_T1_B8  1
+    x_R06_T1_B12  cap_T1_B9  1
+    x_R06_T1_B12  cap_T1_B10  1
+    x_R06_T2_B12  Obj       9731.7248612891981
+    x_R06_T2_B12  once_R06  1
+    x_R06_T2_B12  slot_T2_B12  1
+    x_R06_T2_B12  seq_R05_R06_t4  -1
+    x_R06_T2_B12  seq_R05_R06_t5  -1
+    x_R06_T2_B12  seq_R05_R06_t6  -1
+    x_R06_T2_B12  seq_R05_R06_t7  -1
+    x_R06_T2_B12  seq_R05_R06_t8  -1
+    x_R06_T2_B12  seq_R05_R06_t9  -1
+    x_R06_T2_B12  seq_R05_R06_t10  -1
+    x_R06_T2_B12  seq_R05_R06_t11  -1
+    x_R06_T2_B12  seq_R05_R06_t12  -1
+    x_R06_T2_B12  seq_R05_R06_t13  -1
+    x_R06_T2_B12  seq_R05_R06_t14  -1
+    x_R06_T2_B12  seq_R05_R06_t15  -1
+    x_R06_T2_B12  seq_R05_R06_t16  -1
+    x_R06_T2_B12  seq_R05_R06_t17  -1
+    x_R06_T2_B12  seq_R05_R06_t18  -1
+    x_R06_T2_B12  seq_R06_R04_t5  1
+    x_R06_T2_B12  seq_R06_R04_t6  1
+    x_R06_T2_B12  seq_R06_R04_t7  1
+    x_R06_T2_B12  seq_R06_R04_t8  1
+    x_R06_T2_B12  seq_R06_R04_t9  1
+    x_R06_T2_B12  seq_R06_R04_t10  1
+    x_R06_T2_B12  seq_R06_R04_t11  1
+    x_R06_T2_B12  seq_R06_R04_t12  1
+    x_R06_T2_B12  seq_R06_R04_t13  1
+    x_R06_T2_B12  seq_R06_R04_t14  1
+    x_R06_T2_B12  seq_R06_R04_t15  1
+    x_R06_T2_B12  seq_R06_R04_t16  1
+    x_R06_T2_B12  seq_R06_R04_t17  1
+    x_R06_T2_B12  seq_R06_R04_t18  1
+    x_R06_T2_B12  seq_R06_R04_t19  1
+    x_R06_T2_B12  seq_R06_R04_t20  1
+    x_R06_T2_B12  seq_R06_R04_t21  1
+    x_R06_T2_B12  seq_R06_R04_t22  1
+    x_R06_T2_B12  seq_R06_R04_t23  1
+    x_R06_T2_B12  seq_R06_R04_t24  1
+    x_R06_T2_B12  seq_R06_R04_t25  1
+    x_R06_T2_B12  cap_T2_B3  1
+    x_R06_T2_B12  cap_T2_B4  1
+    x_R06_T2_B12  cap_T2_B5  1
+    x_R06_T2_B12  cap_T2_B6  1
+    x_R06_T2_B12  cap_T2_B7  1
+    x_R06_T2_B12  cap_T2_B8  1
+    x_R06_T2_B12  cap_T2_B9  1
+    x_R06_T2_B12  cap_T2_B10  1
+    x_R07_T1_A1  Obj       680.80598890313593
+    x_R07_T1_A1  once_R07  1
+    x_R07_T1_A1  slot_T1_A1  1
+    x_R07_T2_A1  Obj       680.80598890313593
+    x_R07_T2_A1  once_R07  1
+    x_R07_T2_A1  slot_T2_A1  1
+    x_R07_T1_B1  Obj       1080.8589833547039
+    x_R07_T1_B1  once_R07  1
+    x_R07_T1_B1  slot_T1_B1  1
+    x_R07_T1_B1  seq_R09_R07_t3  -1
+    x_R07_T1_A2  Obj       1480.9119778062718
     x_R07_T1_A2  once_R07  1
     x_R07_T1_A2  slot_T1_A2  1
-    x_R07_T1_A2  seq_R07_R08_t4  1
-    x_R07_T2_A2  Obj       1455.2119778062718
+    x_R07_T1_A2  seq_R09_R07_t3  -1
+    x_R07_T1_A2  seq_R09_R07_t4  -1
+    x_R07_T1_A2  cap_T1_A2  1
+    x_R07_T2_A2  Obj       1480.9119778062718
     x_R07_T2_A2  once_R07  1
     x_R07_T2_A2  slot_T2_A2  1
-    x_R07_T2_A2  seq_R07_R08_t4  1
-    x_R07_T1_B2  Obj       1855.2649722578396
+    x_R07_T2_A2  seq_R09_R07_t3  -1
+    x_R07_T2_A2  seq_R09_R07_t4  -1
+    x_R07_T2_A2  cap_T2_A2  1
+    x_R07_T1_B2  Obj       1880.9649722578397
     x_R07_T1_B2  once_R07  1
     x_R07_T1_B2  slot_T1_B2  1
-    x_R07_T1_B2  seq_R06_R07_t5  -1
-    x_R07_T1_B2  seq_R07_R08_t4  1
-    x_R07_T1_B2  seq_R07_R08_t5  1
-    x_R07_T2_B2  Obj       1855.2649722578396
+    x_R07_T1_B2  seq_R07_R05_t5  1
+    x_R07_T1_B2  seq_R09_R07_t3  -1
+    x_R07_T1_B2  seq_R09_R07_t4  -1
+    x_R07_T1_B2  seq_R09_R07_t5  -1
+    x_R07_T2_B2  Obj       1880.9649722578397
     x_R07_T2_B2  once_R07  1
     x_R07_T2_B2  slot_T2_B2  1
-    x_R07_T2_B2  seq_R06_R07_t5  -1
-    x_R07_T2_B2  seq_R07_R08_t4  1
-    x_R07_T2_B2  seq_R07_R08_t5  1
-    x_R07_T1_A3  Obj       2255.3179667094078
+    x_R07_T2_B2  seq_R07_R05_t5  1
+    x_R07_T2_B2  seq_R09_R07_t3  -1
+    x_R07_T2_B2  seq_R09_R07_t4  -1
+    x_R07_T2_B2  seq_R09_R07_t5  -1
+    x_R07_T1_A3  Obj       2281.0179667094076
     x_R07_T1_A3  once_R07  1
     x_R07_T1_A3  slot_T1_A3  1
-    x_R07_T1_A3  seq_R06_R07_t5  -1
-    x_R07_T1_A3  seq_R06_R07_t6  -1
-    x_R07_T1_A3  seq_R07_R08_t4  1
-    x_R07_T1_A3  seq_R07_R08_t5  1
-    x_R07_T1_A3  seq_R07_R08_t6  1
-    x_R07_T2_A3  Obj       2255.3179667094078
+    x_R07_T1_A3  seq_R07_R05_t5  1
+    x_R07_T1_A3  seq_R07_R05_t6  1
+    x_R07_T1_A3  seq_R09_R07_t3  -1
+    x_R07_T1_A3  seq_R09_R07_t4  -1
+    x_R07_T1_A3  seq_R09_R07_t5  -1
+    x_R07_T1_A3  seq_R09_R07_t6  -1
+    x_R07_T1_A3  cap_T1_A2  1
+    x_R07_T1_A3  cap_T1_A3  1
+    x_R07_T2_A3  Obj       2281.0179667094076
     x_R07_T2_A3  once_R07  1
     x_R07_T2_A3  slot_T2_A3  1
-    x_R07_T2_A3  seq_R06_R07_t5  -1
-    x_R07_T2_A3  seq_R06_R07_t6  -1
-    x_R07_T2_A3  seq_R07_R08_t4  1
-    x_R07_T2_A3  seq_R07_R08_t5  1
-    x_R07_T2_A3  seq_R07_R08_t6  1
+    x_R07_T2_A3  seq_R07_R05_t5  1
+    x_R07_T2_A3  seq_R07_R05_t6  1
+    x_R07_T2_A3  seq_R09_R07_t3  -1
+    x_R07_T2_A3  seq_R09_R07_t4  -1
+    x_R07_T2_A3  seq_R09_R07_t5  -1
+    x_R07_T2_A3  seq_R09_R07_t6  -1
+    x_R07_T2_A3  cap_T2_A2  1
     x_R07_T2_A3  cap_T2_A3  1
-    x_R07_T1_B3  Obj       2655.3709611609756
+    x_R07_T1_B3  Obj       2681.0709611609755
     x_R07_T1_B3  once_R07  1
     x_R07_T1_B3  slot_T1_B3  1
-    x_R07_T1_B3  seq_R06_R07_t5  -1
-    x_R07_T1_B3  seq_R06_R07_t6  -1
-    x_R07_T1_B3  seq_R06_R07_t7  -1
-    x_R07_T1_B3  seq_R07_R08_t4  1
-    x_R07_T1_B3  seq_R07_R08_t5  1
-    x_R07_T1_B3  seq_R07_R08_t6  1
-    x_R07_T1_B3  seq_R07_R08_t7  1
+    x_R07_T1_B3  seq_R07_R05_t5  1
+    x_R07_T1_B3  seq_R07_R05_t6  1
+    x_R07_T1_B3  seq_R07_R05_t7  1
+    x_R07_T1_B3  seq_R09_R07_t3  -1
+    x_R07_T1_B3  seq_R09_R07_t4  -1
+    x_R07_T1_B3  seq_R09_R07_t5  -1
+    x_R07_T1_B3  seq_R09_R07_t6  -1
+    x_R07_T1_B3  seq_R09_R07_t7  -1
     x_R07_T1_B3  cap_T1_B3  1
-    x_R07_T2_B3  Obj       2655.3709611609756
+    x_R07_T2_B3  Obj       2681.0709611609755
     x_R07_T2_B3  once_R07  1
     x_R07_T2_B3  slot_T2_B3  1
-    x_R07_T2_B3  seq_R06_R07_t5  -1
-    x_R07_T2_B3  seq_R06_R07_t6  -1
-    x_R07_T2_B3  seq_R06_R07_t7  -1
-    x_R07_T2_B3  seq_R07_R08_t4  1
-    x_R07_T2_B3  seq_R07_R08_t5  1
-    x_R07_T2_B3  seq_R07_R08_t6  1
-    x_R07_T2_B3  seq_R07_R08_t7  1
+    x_R07_T2_B3  seq_R07_R05_t5  1
+    x_R07_T2_B3  seq_R07_R05_t6  1
+    x_R07_T2_B3  seq_R07_R05_t7  1
+    x_R07_T2_B3  seq_R09_R07_t3  -1
+    x_R07_T2_B3  seq_R09_R07_t4  -1
+    x_R07_T2_B3  seq_R09_R07_t5  -1
+    x_R07_T2_B3  seq_R09_R07_t6  -1
+    x_R07_T2_B3  seq_R09_R07_t7  -1
     x_R07_T2_B3  cap_T2_B3  1
-    x_R07_T1_A4  Obj       3055.4239556125435
+    x_R07_T1_A4  Obj       3081.1239556125433
     x_R07_T1_A4  once_R07  1
     x_R07_T1_A4  slot_T1_A4  1
-    x_R07_T1_A4  seq_R06_R07_t5  -1
-    x_R07_T1_A4  seq_R06_R07_t6  -1
-    x_R07_T1_A4  seq_R06_R07_t7  -1
-    x_R07_T1_A4  seq_R06_R07_t8  -1
-    x_R07_T1_A4  seq_R07_R08_t4  1
-    x_R07_T1_A4  seq_R07_R08_t5  1
-    x_R07_T1_A4  seq_R07_R08_t6  1
-    x_R07_T1_A4  seq_R07_R08_t7  1
-    x_R07_T1_A4  seq_R07_R08_t8  1
+    x_R07_T1_A4  seq_R07_R05_t5  1
+    x_R07_T1_A4  seq_R07_R05_t6  1
+    x_R07_T1_A4  seq_R07_R05_t7  1
+    x_R07_T1_A4  seq_R07_R05_t8  1
+    x_R07_T1_A4  seq_R09_R07_t3  -1
+    x_R07_T1_A4  seq_R09_R07_t4  -1
+    x_R07_T1_A4  seq_R09_R07_t5  -1
+    x_R07_T1_A4  seq_R09_R07_t6  -1
+    x_R07_T1_A4  seq_R09_R07_t7  -1
+    x_R07_T1_A4  seq_R09_R07_t8  -1
+    x_R07_T1_A4  cap_T1_A2  1
+    x_R07_T1_A4  cap_T1_A3  1
     x_R07_T1_A4  cap_T1_A4  1
-    x_R07_T2_A4  Obj       3055.4239556125435
+    x_R07_T2_A4  Obj       3081.1239556125433
     x_R07_T2_A4  once_R07  1
     x_R07_T2_A4  slot_T2_A4  1
-    x_R07_T2_A4  seq_R06_R07_t5  -1
-    x_R07_T2_A4  seq_R06_R07_t6  -1
-    x_R07_T2_A4  seq_R06_R07_t7  -1
-    x_R07_T2_A4  seq_R06_R07_t8  -1
-    x_R07_T2_A4  seq_R07_R08_t4  1
-    x_R07_T2_A4  seq_R07_R08_t5  1
-    x_R07_T2_A4  seq_R07_R08_t6  1
-    x_R07_T2_A4  seq_R07_R08_t7  1
-    x_R07_T2_A4  seq_R07_R08_t8  1
+    x_R07_T2_A4  seq_R07_R05_t5  1
+    x_R07_T2_A4  seq_R07_R05_t6  1
+    x_R07_T2_A4  seq_R07_R05_t7  1
+    x_R07_T2_A4  seq_R07_R05_t8  1
+    x_R07_T2_A4  seq_R09_R07_t3  -1
+    x_R07_T2_A4  seq_R09_R07_t4  -1
+    x_R07_T2_A4  seq_R09_R07_t5  -1
+    x_R07_T2_A4  seq_R09_R07_t6  -1
+    x_R07_T2_A4  seq_R09_R07_t7  -1
+    x_R07_T2_A4  seq_R09_R07_t8  -1
+    x_R07_T2_A4  cap_T2_A2  1
     x_R07_T2_A4  cap_T2_A3  1
     x_R07_T2_A4  cap_T2_A4  1
-    x_R07_T1_B4  Obj       3455.4769500641114
+    x_R07_T1_B4  Obj       3481.1769500641112
     x_R07_T1_B4  once_R07  1
     x_R07_T1_B4  slot_T1_B4  1
-    x_R07_T1_B4  seq_R06_R07_t5  -1
-    x_R07_T1_B4  seq_R06_R07_t6  -1
-    x_R07_T1_B4  seq_R06_R07_t7  -1
-    x_R07_T1_B4  seq_R06_R07_t8  -1
-    x_R07_T1_B4  seq_R06_R07_t9  -1
-    x_R07_T1_B4  seq_R07_R08_t4  1
-    x_R07_T1_B4  seq_R07_R08_t5  1
-    x_R07_T1_B4  seq_R07_R08_t6  1
-    x_R07_T1_B4  seq_R07_R08_t7  1
-    x_R07_T1_B4  seq_R07_R08_t8  1
-    x_R07_T1_B4  seq_R07_R08_t9  1
+    x_R07_T1_B4  seq_R07_R05_t5  1
+    x_R07_T1_B4  seq_R07_R05_t6  1
+    x_R07_T1_B4  seq_R07_R05_t7  1
+    x_R07_T1_B4  seq_R07_R05_t8  1
+    x_R07_T1_B4  seq_R07_R05_t9  1
+    x_R07_T1_B4  seq_R09_R07_t3  -1
+    x_R07_T1_B4  seq_R09_R07_t4  -1
+    x_R07_T1_B4  seq_R09_R07_t5  -1
+    x_R07_T1_B4  seq_R09_R07_t6  -1
+    x_R07_T1_B4  seq_R09_R07_t7  -1
+    x_R07_T1_B4  seq_R09_R07_t8  -1
+    x_R07_T1_B4  seq_R09_R07_t9  -1
     x_R07_T1_B4  cap_T1_B3  1
     x_R07_T1_B4  cap_T1_B4  1
-    x_R07_T2_B4  Obj       3455.4769500641114
+    x_R07_T2_B4  Obj       3481.1769500641112
     x_R07_T2_B4  once_R07  1
     x_R07_T2_B4  slot_T2_B4  1
-    x_R07_T2_B4  seq_R06_R07_t5  -1
-    x_R07_T2_B4  seq_R06_R07_t6  -1
-    x_R07_T2_B4  seq_R06_R07_t7  -1
-    x_R07_T2_B4  seq_R06_R07_t8  -1
-    x_R07_T2_B4  seq_R06_R07_t9  -1
-    x_R07_T2_B4  seq_R07_R08_t4  1
-    x_R07_T2_B4  seq_R07_R08_t5  1
-    x_R07_T2_B4  seq_R07_R08_t6  1
-    x_R07_T2_B4  seq_R07_R08_t7  1
-    x_R07_T2_B4  seq_R07_R08_t8  1
-    x_R07_T2_B4  seq_R07_R08_t9  1
+    x_R07_T2_B4  seq_R07_R05_t5  1
+    x_R07_T2_B4  seq_R07_R05_t6  1
+    x_R07_T2_B4  seq_R07_R05_t7  1
+    x_R07_T2_B4  seq_R07_R05_t8  1
+    x_R07_T2_B4  seq_R07_R05_t9  1
+    x_R07_T2_B4  seq_R09_R07_t3  -1
+    x_R07_T2_B4  seq_R09_R07_t4  -1
+    x_R07_T2_B4  seq_R09_R07_t5  -1
+    x_R07_T2_B4  seq_R09_R07_t6  -1
+    x_R07_T2_B4  seq_R09_R07_t7  -1
+    x_R07_T2_B4  seq_R09_R07_t8  -1
+    x_R07_T2_B4  seq_R09_R07_t9  -1
     x_R07_T2_B4  cap_T2_B3  1
     x_R07_T2_B4  cap_T2_B4  1
-    x_R07_T1_A5  Obj       3855.5299445156793
+    x_R07_T1_A5  Obj       3881.2299445156791
     x_R07_T1_A5  once_R07  1
     x_R07_T1_A5  slot_T1_A5  1
-    x_R07_T1_A5  seq_R06_R07_t5  -1
-    x_R07_T1_A5  seq_R06_R07_t6  -1
-    x_R07_T1_A5  seq_R06_R07_t7  -1
-    x_R07_T1_A5  seq_R06_R07_t8  -1
-    x_R07_T1_A5  seq_R06_R07_t9  -1
-    x_R07_T1_A5  seq_R06_R07_t10  -1
-    x_R07_T1_A5  seq_R07_R08_t4  1
-    x_R07_T1_A5  seq_R07_R08_t5  1
-    x_R07_T1_A5  seq_R07_R08_t6  1
-    x_R07_T1_A5  seq_R07_R08_t7  1
-    x_R07_T1_A5  seq_R07_R08_t8  1
-    x_R07_T1_A5  seq_R07_R08_t9  1
-    x_R07_T1_A5  seq_R07_R08_t10  1
+    x_R07_T1_A5  seq_R07_R05_t5  1
+    x_R07_T1_A5  seq_R07_R05_t6  1
+    x_R07_T1_A5  seq_R07_R05_t7  1
+    x_R07_T1_A5  seq_R07_R05_t8  1
+    x_R07_T1_A5  seq_R07_R05_t9  1
+    x_R07_T1_A5  seq_R07_R05_t10  1
+    x_R07_T1_A5  seq_R09_R07_t3  -1
+    x_R07_T1_A5  seq_R09_R07_t4  -1
+    x_R07_T1_A5  seq_R09_R07_t5  -1
+    x_R07_T1_A5  seq_R09_R07_t6  -1
+    x_R07_T1_A5  seq_R09_R07_t7  -1
+    x_R07_T1_A5  seq_R09_R07_t8  -1
+    x_R07_T1_A5  seq_R09_R07_t9  -1
+    x_R07_T1_A5  seq_R09_R07_t10  -1
+    x_R07_T1_A5  cap_T1_A2  1
+    x_R07_T1_A5  cap_T1_A3  1
     x_R07_T1_A5  cap_T1_A4  1
     x_R07_T1_A5  cap_T1_A5  1
-    x_R07_T2_A5  Obj       3855.5299445156793
+    x_R07_T2_A5  Obj       3881.2299445156791
     x_R07_T2_A5  once_R07  1
     x_R07_T2_A5  slot_T2_A5  1
-    x_R07_T2_A5  seq_R06_R07_t5  -1
-    x_R07_T2_A5  seq_R06_R07_t6  -1
-    x_R07_T2_A5  seq_R06_R07_t7  -1
-    x_R07_T2_A5  seq_R06_R07_t8  -1
-    x_R07_T2_A5  seq_R06_R07_t9  -1
-    x_R07_T2_A5  seq_R06_R07_t10  -1
-    x_R07_T2_A5  seq_R07_R08_t4  1
-    x_R07_T2_A5  seq_R07_R08_t5  1
-    x_R07_T2_A5  seq_R07_R08_t6  1
-    x_R07_T2_A5  seq_R07_R08_t7  1
-    x_R07_T2_A5  seq_R07_R08_t8  1
-    x_R07_T2_A5  seq_R07_R08_t9  1
-    x_R07_T2_A5  seq_R07_R08_t10  1
+    x_R07_T2_A5  seq_R07_R05_t5  1
+    x_R07_T2_A5  seq_R07_R05_t6  1
+    x_R07_T2_A5  seq_R07_R05_t7  1
+    x_R07_T2_A5  seq_R07_R05_t8  1
+    x_R07_T2_A5  seq_R07_R05_t9  1
+    x_R07_T2_A5  seq_R07_R05_t10  1
+    x_R07_T2_A5  seq_R09_R07_t3  -1
+    x_R07_T2_A5  seq_R09_R07_t4  -1
+    x_R07_T2_A5  seq_R09_R07_t5  -1
+    x_R07_T2_A5  seq_R09_R07_t6  -1
+    x_R07_T2_A5  seq_R09_R07_t7  -1
+    x_R07_T2_A5  seq_R09_R07_t8  -1
+    x_R07_T2_A5  seq_R09_R07_t9  -1
+    x_R07_T2_A5  seq_R09_R07_t10  -1
+    x_R07_T2_A5  cap_T2_A2  1
     x_R07_T2_A5  cap_T2_A3  1
     x_R07_T2_A5  cap_T2_A4  1
     x_R07_T2_A5  cap_T2_A5  1
-    x_R07_T1_B5  Obj       4255.5829389672472
+    x_R07_T1_B5  Obj       4281.282938967247
     x_R07_T1_B5  once_R07  1
     x_R07_T1_B5  slot_T1_B5  1
-    x_R07_T1_B5  seq_R06_R07_t5  -1
-    x_R07_T1_B5  seq_R06_R07_t6  -1
-    x_R07_T1_B5  seq_R06_R07_t7  -1
-    x_R07_T1_B5  seq_R06_R07_t8  -1
-    x_R07_T1_B5  seq_R06_R07_t9  -1
-    x_R07_T1_B5  seq_R06_R07_t10  -1
-    x_R07_T1_B5  seq_R06_R07_t11  -1
-    x_R07_T1_B5  seq_R07_R08_t4  1
-    x_R07_T1_B5  seq_R07_R08_t5  1
-    x_R07_T1_B5  seq_R07_R08_t6  1
-    x_R07_T1_B5  seq_R07_R08_t7  1
-    x_R07_T1_B5  seq_R07_R08_t8  1
-    x_R07_T1_B5  seq_R07_R08_t9  1
-    x_R07_T1_B5  seq_R07_R08_t10  1
-    x_R07_T1_B5  seq_R07_R08_t11  1
+    x_R07_T1_B5  seq_R07_R05_t5  1
+    x_R07_T1_B5  seq_R07_R05_t6  1
+    x_R07_T1_B5  seq_R07_R05_t7  1
+    x_R07_T1_B5  seq_R07_R05_t8  1
+    x_R07_T1_B5  seq_R07_R05_t9  1
+    x_R07_T1_B5  seq_R07_R05_t10  1
+    x_R07_T1_B5  seq_R07_R05_t11  1
+    x_R07_T1_B5  seq_R09_R07_t3  -1
+    x_R07_T1_B5  seq_R09_R07_t4  -1
+    x_R07_T1_B5  seq_R09_R07_t5  -1
+    x_R07_T1_B5  seq_R09_R07_t6  -1
+    x_R07_T1_B5  seq_R09_R07_t7  -1
+    x_R07_T1_B5  seq_R09_R07_t8  -1
+    x_R07_T1_B5  seq_R09_R07_t9  -1
+    x_R07_T1_B5  seq_R09_R07_t10  -1
+    x_R07_T1_B5  seq_R09_R07_t11  -1
     x_R07_T1_B5  cap_T1_B3  1
     x_R07_T1_B5  cap_T1_B4  1
     x_R07_T1_B5  cap_T1_B5  1
-    x_R07_T2_B5  Obj       4255.5829389672472
+    x_R07_T2_B5  Obj       4281.282938967247
     x_R07_T2_B5  once_R07  1
     x_R07_T2_B5  slot_T2_B5  1
-    x_R07_T2_B5  seq_R06_R07_t5  -1
-    x_R07_T2_B5  seq_R06_R07_t6  -1
-    x_R07_T2_B5  seq_R06_R07_t7  -1
-    x_R07_T2_B5  seq_R06_R07_t8  -1
-    x_R07_T2_B5  seq_R06_R07_t9  -1
-    x_R07_T2_B5  seq_R06_R07_t10  -1
-    x_R07_T2_B5  seq_R06_R07_t11  -1
-    x_R07_T2_B5  seq_R07_R08_t4  1
-    x_R07_T2_B5  seq_R07_R08_t5  1
-    x_R07_T2_B5  seq_R07_R08_t6  1
-    x_R07_T2_B5  seq_R07_R08_t7  1
-    x_R07_T2_B5  seq_R07_R08_t8  1
-    x_R07_T2_B5  seq_R07_R08_t9  1
-    x_R07_T2_B5  seq_R07_R08_t10  1
-    x_R07_T2_B5  seq_R07_R08_t11  1
+    x_R07_T2_B5  seq_R07_R05_t5  1
+    x_R07_T2_B5  seq_R07_R05_t6  1
+    x_R07_T2_B5  seq_R07_R05_t7  1
+    x_R07_T2_B5  seq_R07_R05_t8  1
+    x_R07_T2_B5  seq_R07_R05_t9  1
+    x_R07_T2_B5  seq_R07_R05_t10  1
+    x_R07_T2_B5  seq_R07_R05_t11  1
+    x_R07_T2_B5  seq_R09_R07_t3  -1
+    x_R07_T2_B5  seq_R09_R07_t4  -1
+    x_R07_T2_B5  seq_R09_R07_t5  -1
+    x_R07_T2_B5  seq_R09_R07_t6  -1
+    x_R07_T2_B5  seq_R09_R07_t7  -1
+    x_R07_T2_B5  seq_R09_R07_t8  -1
+    x_R07_T2_B5  seq_R09_R07_t9  -1
+    x_R07_T2_B5  seq_R09_R07_t10  -1
+    x_R07_T2_B5  seq_R09_R07_t11  -1
     x_R07_T2_B5  cap_T2_B3  1
     x_R07_T2_B5  cap_T2_B4  1
     x_R07_T2_B5  cap_T2_B5  1
-    x_R07_T1_A6  Obj       4655.6359334188155
+    x_R07_T1_A6  Obj       4681.3359334188153
     x_R07_T1_A6  once_R07  1
     x_R07_T1_A6  slot_T1_A6  1
-    x_R07_T1_A6  seq_R06_R07_t5  -1
-    x_R07_T1_A6  seq_R06_R07_t6  -1
-    x_R07_T1_A6  seq_R06_R07_t7  -1
-    x_R07_T1_A6  seq_R06_R07_t8  -1
-    x_R07_T1_A6  seq_R06_R07_t9  -1
-    x_R07_T1_A6  seq_R06_R07_t10  -1
-    x_R07_T1_A6  seq_R06_R07_t11  -1
-    x_R07_T1_A6  seq_R06_R07_t12  -1
-    x_R07_T1_A6  seq_R07_R08_t4  1
-    x_R07_T1_A6  seq_R07_R08_t5  1
-    x_R07_T1_A6  seq_R07_R08_t6  1
-    x_R07_T1_A6  seq_R07_R08_t7  1
-    x_R07_T1_A6  seq_R07_R08_t8  1
-    x_R07_T1_A6  seq_R07_R08_t9  1
-    x_R07_T1_A6  seq_R07_R08_t10  1
-    x_R07_T1_A6  seq_R07_R08_t11  1
-    x_R07_T1_A6  seq_R07_R08_t12  1
+    x_R07_T1_A6  seq_R07_R05_t5  1
+    x_R07_T1_A6  seq_R07_R05_t6  1
+    x_R07_T1_A6  seq_R07_R05_t7  1
+    x_R07_T1_A6  seq_R07_R05_t8  1
+    x_R07_T1_A6  seq_R07_R05_t9  1
+    x_R07_T1_A6  seq_R07_R05_t10  1
+    x_R07_T1_A6  seq_R07_R05_t11  1
+    x_R07_T1_A6  seq_R07_R05_t12  1
+    x_R07_T1_A6  seq_R09_R07_t3  -1
+    x_R07_T1_A6  seq_R09_R07_t4  -1
+    x_R07_T1_A6  seq_R09_R07_t5  -1
+    x_R07_T1_A6  seq_R09_R07_t6  -1
+    x_R07_T1_A6  seq_R09_R07_t7  -1
+    x_R07_T1_A6  seq_R09_R07_t8  -1
+    x_R07_T1_A6  seq_R09_R07_t9  -1
+    x_R07_T1_A6  seq_R09_R07_t10  -1
+    x_R07_T1_A6  seq_R09_R07_t11  -1
+    x_R07_T1_A6  seq_R09_R07_t12  -1
+    x_R07_T1_A6  cap_T1_A2  1
+    x_R07_T1_A6  cap_T1_A3  1
     x_R07_T1_A6  cap_T1_A4  1
     x_R07_T1_A6  cap_T1_A5  1
     x_R07_T1_A6  cap_T1_A6  1
-    x_R07_T2_A6  Obj       4655.6359334188155
+    x_R07_T2_A6  Obj       4681.3359334188153
     x_R07_T2_A6  once_R07  1
     x_R07_T2_A6  slot_T2_A6  1
-    x_R07_T2_A6  seq_R06_R07_t5  -1
-    x_R07_T2_A6  seq_R06_R07_t6  -1
-    x_R07_T2_A6  seq_R06_R07_t7  -1
-    x_R07_T2_A6  seq_R06_R07_t8  -1
-    x_R07_T2_A6  seq_R06_R07_t9  -1
-    x_R07_T2_A6  seq_R06_R07_t10  -1
-    x_R07_T2_A6  seq_R06_R07_t11  -1
-    x_R07_T2_A6  seq_R06_R07_t12  -1
-    x_R07_T2_A6  seq_R07_R08_t4  1
-    x_R07_T2_A6  seq_R07_R08_t5  1
-    x_R07_T2_A6  seq_R07_R08_t6  1
-    x_R07_T2_A6  seq_R07_R08_t7  1
-    x_R07_T2_A6  seq_R07_R08_t8  1
-    x_R07_T2_A6  seq_R07_R08_t9  1
-    x_R07_T2_A6  seq_R07_R08_t10  1
-    x_R07_T2_A6  seq_R07_R08_t11  1
-    x_R07_T2_A6  seq_R07_R08_t12  1
+    x_R07_T2_A6  seq_R07_R05_t5  1
+    x_R07_T2_A6  seq_R07_R05_t6  1
+    x_R07_T2_A6  seq_R07_R05_t7  1
+    x_R07_T2_A6  seq_R07_R05_t8  1
+    x_R07_T2_A6  seq_R07_R05_t9  1
+    x_R07_T2_A6  seq_R07_R05_t10  1
+    x_R07_T2_A6  seq_R07_R05_t11  1
+    x_R07_T2_A6  seq_R07_R05_t12  1
+    x_R07_T2_A6  seq_R09_R07_t3  -1
+    x_R07_T2_A6  seq_R09_R07_t4  -1
+    x_R07_T2_A6  seq_R09_R07_t5  -1
+    x_R07_T2_A6  seq_R09_R07_t6  -1
+    x_R07_T2_A6  seq_R09_R07_t7  -1
+    x_R07_T2_A6  seq_R09_R07_t8  -1
+    x_R07_T2_A6  seq_R09_R07_t9  -1
+    x_R07_T2_A6  seq_R09_R07_t10  -1
+    x_R07_T2_A6  seq_R09_R07_t11  -1
+    x_R07_T2_A6  seq_R09_R07_t12  -1
+    x_R07_T2_A6  cap_T2_A2  1
     x_R07_T2_A6  cap_T2_A3  1
     x_R07_T2_A6  cap_T2_A4  1
     x_R07_T2_A6  cap_T2_A5  1
     x_R07_T2_A6  cap_T2_A6  1
-    x_R07_T1_B6  Obj       5055.6889278703838
+    x_R07_T1_B6  Obj       5081.3889278703837
     x_R07_T1_B6  once_R07  1
     x_R07_T1_B6  slot_T1_B6  1
-    x_R07_T1_B6  seq_R06_R07_t5  -1
-    x_R07_T1_B6  seq_R06_R07_t6  -1
-    x_R07_T1_B6  seq_R06_R07_t7  -1
-    x_R07_T1_B6  seq_R06_R07_t8  -1
-    x_R07_T1_B6  seq_R06_R07_t9  -1
-    x_R07_T1_B6  seq_R06_R07_t10  -1
-    x_R07_T1_B6  seq_R06_R07_t11  -1
-    x_R07_T1_B6  seq_R06_R07_t12  -1
-    x_R07_T1_B6  seq_R06_R07_t13  -1
-    x_R07_T1_B6  seq_R07_R08_t4  1
-    x_R07_T1_B6  seq_R07_R08_t5  1
-    x_R07_T1_B6  seq_R07_R08_t6  1
-    x_R07_T1_B6  seq_R07_R08_t7  1
-    x_R07_T1_B6  seq_R07_R08_t8  1
-    x_R07_T1_B6  seq_R07_R08_t9  1
-    x_R07_T1_B6  seq_R07_R08_t10  1
-    x_R07_T1_B6  seq_R07_R08_t11  1
-    x_R07_T1_B6  seq_R07_R08_t12  1
-    x_R07_T1_B6  seq_R07_R08_t13  1
+    x_R07_T1_B6  seq_R07_R05_t5  1
+    x_R07_T1_B6  seq_R07_R05_t6  1
+    x_R07_T1_B6  seq_R07_R05_t7  1
+    x_R07_T1_B6  seq_R07_R05_t8  1
+    x_R07_T1_B6  seq_R07_R05_t9  1
+    x_R07_T1_B6  seq_R07_R05_t10  1
+    x_R07_T1_B6  seq_R07_R05_t11  1
+    x_R07_T1_B6  seq_R07_R05_t12  1
+    x_R07_T1_B6  seq_R07_R05_t13  1
+    x_R07_T1_B6  seq_R09_R07_t3  -1
+    x_R07_T1_B6  seq_R09_R07_t4  -1
+    x_R07_T1_B6  seq_R09_R07_t5  -1
+    x_R07_T1_B6  seq_R09_R07_t6  -1
+    x_R07_T1_B6  seq_R09_R07_t7  -1
+    x_R07_T1_B6  seq_R09_R07_t8  -1
+    x_R07_T1_B6  seq_R09_R07_t9  -1
+    x_R07_T1_B6  seq_R09_R07_t10  -1
+    x_R07_T1_B6  seq_R09_R07_t11  -1
+    x_R07_T1_B6  seq_R09_R07_t12  -1
+    x_R07_T1_B6  seq_R09_R07_t13  -1
     x_R07_T1_B6  cap_T1_B3  1
     x_R07_T1_B6  cap_T1_B4  1
     x_R07_T1_B6  cap_T1_B5  1
     x_R07_T1_B6  cap_T1_B6  1
-    x_R07_T2_B6  Obj       5055.6889278703838
+    x_R07_T2_B6  Obj       5081.3889278703837
     x_R07_T2_B6  once_R07  1
     x_R07_T2_B6  slot_T2_B6  1
-    x_R07_T2_B6  seq_R06_R07_t5  -1
-    x_R07_T2_B6  seq_R06_R07_t6  -1
-    x_R07_T2_B6  seq_R06_R07_t7  -1
-    x_R07_T2_B6  seq_R06_R07_t8  -1
-    x_R07_T2_B6  seq_R06_R07_t9  -1
-    x_R07_T2_B6  seq_R06_R07_t10  -1
-    x_R07_T2_B6  seq_R06_R07_t11  -1
-    x_R07_T2_B6  seq_R06_R07_t12  -1
-    x_R07_T2_B6  seq_R06_R07_t13  -1
-    x_R07_T2_B6  seq_R07_R08_t4  1
-    x_R07_T2_B6  seq_R07_R08_t5  1
-    x_R07_T2_B6  seq_R07_R08_t6  1
-    x_R07_T2_B6  seq_R07_R08_t7  1
-    x_R07_T2_B6  seq_R07_R08_t8  1
-    x_R07_T2_B6  seq_R07_R08_t9  1
-    x_R07_T2_B6  seq_R07_R08_t10  1
-    x_R07_T2_B6  seq_R07_R08_t11  1
-    x_R07_T2_B6  seq_R07_R08_t12  1
-    x_R07_T2_B6  seq_R07_R08_t13  1
+    x_R07_T2_B6  seq_R07_R05_t5  1
+    x_R07_T2_B6  seq_R07_R05_t6  1
+    x_R07_T2_B6  seq_R07_R05_t7  1
+    x_R07_T2_B6  seq_R07_R05_t8  1
+    x_R07_T2_B6  seq_R07_R05_t9  1
+    x_R07_T2_B6  seq_R07_R05_t10  1
+    x_R07_T2_B6  seq_R07_R05_t11  1
+    x_R07_T2_B6  seq_R07_R05_t12  1
+    x_R07_T2_B6  seq_R07_R05_t13  1
+    x_R07_T2_B6  seq_R09_R07_t3  -1
+    x_R07_T2_B6  seq_R09_R07_t4  -1
+    x_R07_T2_B6  seq_R09_R07_t5  -1
+    x_R07_T2_B6  seq_R09_R07_t6  -1
+    x_R07_T2_B6  seq_R09_R07_t7  -1
+    x_R07_T2_B6  seq_R09_R07_t8  -1
+    x_R07_T2_B6  seq_R09_R07_t9  -1
+    x_R07_T2_B6  seq_R09_R07_t10  -1
+    x_R07_T2_B6  seq_R09_R07_t11  -1
+    x_R07_T2_B6  seq_R09_R07_t12  -1
+    x_R07_T2_B6  seq_R09_R07_t13  -1
     x_R07_T2_B6  cap_T2_B3  1
     x_R07_T2_B6  cap_T2_B4  1
     x_R07_T2_B6  cap_T2_B5  1
     x_R07_T2_B6  cap_T2_B6  1
-    x_R07_T1_A7  Obj       5455.7419223219513
+    x_R07_T1_A7  Obj       5481.4419223219511
     x_R07_T1_A7  once_R07  1
     x_R07_T1_A7  slot_T1_A7  1
-    x_R07_T1_A7  seq_R06_R07_t5  -1
-    x_R07_T1_A7  seq_R06_R07_t6  -1
-    x_R07_T1_A7  seq_R06_R07_t7  -1
-    x_R07_T1_A7  seq_R06_R07_t8  -1
-    x_R07_T1_A7  seq_R06_R07_t9  -1
-    x_R07_T1_A7  seq_R06_R07_t10  -1
-    x_R07_T1_A7  seq_R06_R07_t11  -1
-    x_R07_T1_A7  seq_R06_R07_t12  -1
-    x_R07_T1_A7  seq_R06_R07_t13  -1
-    x_R07_T1_A7  seq_R06_R07_t14  -1
-    x_R07_T1_A7  seq_R07_R08_t4  1
-    x_R07_T1_A7  seq_R07_R08_t5  1
-    x_R07_T1_A7  seq_R07_R08_t6  1
-    x_R07_T1_A7  seq_R07_R08_t7  1
-    x_R07_T1_A7  seq_R07_R08_t8  1
-    x_R07_T1_A7  seq_R07_R08_t9  1
-    x_R07_T1_A7  seq_R07_R08_t10  1
-    x_R07_T1_A7  seq_R07_R08_t11  1
-    x_R07_T1_A7  seq_R07_R08_t12  1
-    x_R07_T1_A7  seq_R07_R08_t13  1
-    x_R07_T1_A7  seq_R07_R08_t14  1
+    x_R07_T1_A7  seq_R07_R05_t5  1
+    x_R07_T1_A7  seq_R07_R05_t6  1
+    x_R07_T1_A7  seq_R07_R05_t7  1
+    x_R07_T1_A7  seq_R07_R05_t8  1
+    x_R07_T1_A7  seq_R07_R05_t9  1
+    x_R07_T1_A7  seq_R07_R05_t10  1
+    x_R07_T1_A7  seq_R07_R05_t11  1
+    x_R07_T1_A7  seq_R07_R05_t12  1
+    x_R07_T1_A7  seq_R07_R05_t13  1
+    x_R07_T1_A7  seq_R07_R05_t14  1
+    x_R07_T1_A7  seq_R09_R07_t3  -1
+    x_R07_T1_A7  seq_R09_R07_t4  -1
+    x_R07_T1_A7  seq_R09_R07_t5  -1
+    x_R07_T1_A7  seq_R09_R07_t6  -1
+    x_R07_T1_A7  seq_R09_R07_t7  -1
+    x_R07_T1_A7  seq_R09_R07_t8  -1
+    x_R07_T1_A7  seq_R09_R07_t9  -1
+    x_R07_T1_A7  seq_R09_R07_t10  -1
+    x_R07_T1_A7  seq_R09_R07_t11  -1
+    x_R07_T1_A7  seq_R09_R07_t12  -1
+    x_R07_T1_A7  seq_R09_R07_t13  -1
+    x_R07_T1_A7  seq_R09_R07_t14  -1
+    x_R07_T1_A7  cap_T1_A2  1
+    x_R07_T1_A7  cap_T1_A3  1
     x_R07_T1_A7  cap_T1_A4  1
     x_R07_T1_A7  cap_T1_A5  1
     x_R07_T1_A7  cap_T1_A6  1
     x_R07_T1_A7  cap_T1_A7  1
-    x_R07_T2_A7  Obj       5455.7419223219513
+    x_R07_T2_A7  Obj       5481.4419223219511
     x_R07_T2_A7  once_R07  1
     x_R07_T2_A7  slot_T2_A7  1
-    x_R07_T2_A7  seq_R06_R07_t5  -1
-    x_R07_T2_A7  seq_R06_R07_t6  -1
-    x_R07_T2_A7  seq_R06_R07_t7  -1
-    x_R07_T2_A7  seq_R06_R07_t8  -1
-    x_R07_T2_A7  seq_R06_R07_t9  -1
-    x_R07_T2_A7  seq_R06_R07_t10  -1
-    x_R07_T2_A7  seq_R06_R07_t11  -1
-    x_R07_T2_A7  seq_R06_R07_t12  -1
-    x_R07_T2_A7  seq_R06_R07_t13  -1
-    x_R07_T2_A7  seq_R06_R07_t14  -1
-    x_R07_T2_A7  seq_R07_R08_t4  1
-    x_R07_T2_A7  seq_R07_R08_t5  1
-    x_R07_T2_A7  seq_R07_R08_t6  1
-    x_R07_T2_A7  seq_R07_R08_t7  1
-    x_R07_T2_A7  seq_R07_R08_t8  1
-    x_R07_T2_A7  seq_R07_R08_t9  1
-    x_R07_T2_A7  seq_R07_R08_t10  1
-    x_R07_T2_A7  seq_R07_R08_t11  1
-    x_R07_T2_A7  seq_R07_R08_t12  1
-    x_R07_T2_A7  seq_R07_R08_t13  1
-    x_R07_T2_A7  seq_R07_R08_t14  1
+    x_R07_T2_A7  seq_R07_R05_t5  1
+    x_R07_T2_A7  seq_R07_R05_t6  1
+    x_R07_T2_A7  seq_R07_R05_t7  1
+    x_R07_T2_A7  seq_R07_R05_t8  1
+    x_R07_T2_A7  seq_R07_R05_t9  1
+    x_R07_T2_A7  seq_R07_R05_t10  1
+    x_R07_T2_A7  seq_R07_R05_t11  1
+    x_R07_T2_A7  seq_R07_R05_t12  1
+    x_R07_T2_A7  seq_R07_R05_t13  1
+    x_R07_T2_A7  seq_R07_R05_t14  1
+    x_R07_T2_A7  seq_R09_R07_t3  -1
+    x_R07_T2_A7  seq_R09_R07_t4  -1
+    x_R07_T2_A7  seq_R09_R07_t5  -1
+    x_R07_T2_A7  seq_R09_R07_t6  -1
+    x_R07_T2_A7  seq_R09_R07_t7  -1
+    x_R07_T2_A7  seq_R09_R07_t8  -1
+    x_R07_T2_A7  seq_R09_R07_t9  -1
+    x_R07_T2_A7  seq_R09_R07_t10  -1
+    x_R07_T2_A7  seq_R09_R07_t11  -1
+    x_R07_T2_A7  seq_R09_R07_t12  -1
+    x_R07_T2_A7  seq_R09_R07_t13  -1
+    x_R07_T2_A7  seq_R09_R07_t14  -1
+    x_R07_T2_A7  cap_T2_A2  1
     x_R07_T2_A7  cap_T2_A3  1
     x_R07_T2_A7  cap_T2_A4  1
     x_R07_T2_A7  cap_T2_A5  1
     x_R07_T2_A7  cap_T2_A6  1
     x_R07_T2_A7  cap_T2_A7  1
-    x_R07_T1_B7  Obj       5855.7949167735196
+    x_R07_T1_B7  Obj       5881.4949167735194
     x_R07_T1_B7  once_R07  1
     x_R07_T1_B7  slot_T1_B7  1
-    x_R07_T1_B7  seq_R06_R07_t5  -1
-    x_R07_T1_B7  seq_R06_R07_t6  -1
-    x_R07_T1_B7  seq_R06_R07_t7  -1
-    x_R07_T1_B7  seq_R06_R07_t8  -1
-    x_R07_T1_B7  seq_R06_R07_t9  -1
-    x_R07_T1_B7  seq_R06_R07_t10  -1
-    x_R07_T1_B7  seq_R06_R07_t11  -1
-    x_R07_T1_B7  seq_R06_R07_t12  -1
-    x_R07_T1_B7  seq_R06_R07_t13  -1
-    x_R07_T1_B7  seq_R06_R07_t14  -1
-    x_R07_T1_B7  seq_R06_R07_t15  -1
-    x_R07_T1_B7  seq_R07_R08_t4  1
-    x_R07_T1_B7  seq_R07_R08_t5  1
-    x_R07_T1_B7  seq_R07_R08_t6  1
-    x_R07_T1_B7  seq_R07_R08_t7  1
-    x_R07_T1_B7  seq_R07_R08_t8  1
-    x_R07_T1_B7  seq_R07_R08_t9  1
-    x_R07_T1_B7  seq_R07_R08_t10  1
-    x_R07_T1_B7  seq_R07_R08_t11  1
-    x_R07_T1_B7  seq_R07_R08_t12  1
-    x_R07_T1_B7  seq_R07_R08_t13  1
-    x_R07_T1_B7  seq_R07_R08_t14  1
-    x_R07_T1_B7  seq_R07_R08_t15  1
+    x_R07_T1_B7  seq_R07_R05_t5  1
+    x_R07_T1_B7  seq_R07_R05_t6  1
+    x_R07_T1_B7  seq_R07_R05_t7  1
+    x_R07_T1_B7  seq_R07_R05_t8  1
+    x_R07_T1_B7  seq_R07_R05_t9  1
+    x_R07_T1_B7  seq_R07_R05_t10  1
+    x_R07_T1_B7  seq_R07_R05_t11  1
+    x_R07_T1_B7  seq_R07_R05_t12  1
+    x_R07_T1_B7  seq_R07_R05_t13  1
+    x_R07_T1_B7  seq_R07_R05_t14  1
+    x_R07_T1_B7  seq_R07_R05_t15  1
+    x_R07_T1_B7  seq_R09_R07_t3  -1
+    x_R07_T1_B7  seq_R09_R07_t4  -1
+    x_R07_T1_B7  seq_R09_R07_t5  -1
+    x_R07_T1_B7  seq_R09_R07_t6  -1
+    x_R07_T1_B7  seq_R09_R07_t7  -1
+    x_R07_T1_B7  seq_R09_R07_t8  -1
+    x_R07_T1_B7  seq_R09_R07_t9  -1
+    x_R07_T1_B7  seq_R09_R07_t10  -1
+    x_R07_T1_B7  seq_R09_R07_t11  -1
+    x_R07_T1_B7  seq_R09_R07_t12  -1
+    x_R07_T1_B7  seq_R09_R07_t13  -1
+    x_R07_T1_B7  seq_R09_R07_t14  -1
+    x_R07_T1_B7  seq_R09_R07_t15  -1
     x_R07_T1_B7  cap_T1_B3  1
     x_R07_T1_B7  cap_T1_B4  1
     x_R07_T1_B7  cap_T1_B5  1
     x_R07_T1_B7  cap_T1_B6  1
     x_R07_T1_B7  cap_T1_B7  1
-    x_R07_T2_B7  Obj       5855.7949167735196
+    x_R07_T2_B7  Obj       5881.4949167735194
     x_R07_T2_B7  once_R07  1
     x_R07_T2_B7  slot_T2_B7  1
-    x_R07_T2_B7  seq_R06_R07_t5  -1
-    x_R07_T2_B7  seq_R06_R07_t6  -1
-    x_R07_T2_B7  seq_R06_R07_t7  -1
-    x_R07_T2_B7  seq_R06_R07_t8  -1
-    x_R07_T2_B7  seq_R06_R07_t9  -1
-    x_R07_T2_B7  seq_R06_R07_t10  -1
-    x_R07_T2_B7  seq_R06_R07_t11  -1
-    x_R07_T2_B7  seq_R06_R07_t12  -1
-    x_R07_T2_B7  seq_R06_R07_t13  -1
-    x_R07_T2_B7  seq_R06_R07_t14  -1
-    x_R07_T2_B7  seq_R06_R07_t15  -1
-    x_R07_T2_B7  seq_R07_R08_t4  1
-    x_R07_T2_B7  seq_R07_R08_t5  1
-    x_R07_T2_B7  seq_R07_R08_t6  1
-    x_R07_T2_B7  seq_R07_R08_t7  1
-    x_R07_T2_B7  seq_R07_R08_t8  1
-    x_R07_T2_B7  seq_R07_R08_t9  1
-    x_R07_T2_B7  seq_R07_R08_t10  1
-    x_R07_T2_B7  seq_R07_R08_t11  1
-    x_R07_T2_B7  seq_R07_R08_t12  1
-    x_R07_T2_B7  seq_R07_R08_t13  1
-    x_R07_T2_B7  seq_R07_R08_t14  1
-    x_R07_T2_B7  seq_R07_R08_t15  1
+    x_R07_T2_B7  seq_R07_R05_t5  1
+    x_R07_T2_B7  seq_R07_R05_t6  1
+    x_R07_T2_B7  seq_R07_R05_t7  1
+    x_R07_T2_B7  seq_R07_R05_t8  1
+    x_R07_T2_B7  seq_R07_R05_t9  1
+    x_R07_T2_B7  seq_R07_R05_t10  1
+    x_R07_T2_B7  seq_R07_R05_t11  1
+    x_R07_T2_B7  seq_R07_R05_t12  1
+    x_R07_T2_B7  seq_R07_R05_t13  1
+    x_R07_T2_B7  seq_R07_R05_t14  1
+    x_R07_T2_B7  seq_R07_R05_t15  1
+    x_R07_T2_B7  seq_R09_R07_t3  -1
+    x_R07_T2_B7  seq_R09_R07_t4  -1
+    x_R07_T2_B7  seq_R09_R07_t5  -1
+    x_R07_T2_B7  seq_R09_R07_t6  -1
+    x_R07_T2_B7  seq_R09_R07_t7  -1
+    x_R07_T2_B7  seq_R09_R07_t8  -1
+    x_R07_T2_B7  seq_R09_R07_t9  -1
+    x_R07_T2_B7  seq_R09_R07_t10  -1
+    x_R07_T2_B7  seq_R09_R07_t11  -1
+    x_R07_T2_B7  seq_R09_R07_t12  -1
+    x_R07_T2_B7  seq_R09_R07_t13  -1
+    x_R07_T2_B7  seq_R09_R07_t14  -1
+    x_R07_T2_B7  seq_R09_R07_t15  -1
     x_R07_T2_B7  cap_T2_B3  1
     x_R07_T2_B7  cap_T2_B4  1
     x_R07_T2_B7  cap_T2_B5  1
     x_R07_T2_B7  cap_T2_B6  1
     x_R07_T2_B7  cap_T2_B7  1
-    x_R07_T1_A8  Obj       6255.847911225087
+    x_R07_T1_A8  Obj       6281.5479112250869
     x_R07_T1_A8  once_R07  1
     x_R07_T1_A8  slot_T1_A8  1
-    x_R07_T1_A8  seq_R06_R07_t5  -1
-    x_R07_T1_A8  seq_R06_R07_t6  -1
-    x_R07_T1_A8  seq_R06_R07_t7  -1
-    x_R07_T1_A8  seq_R06_R07_t8  -1
-    x_R07_T1_A8  seq_R06_R07_t9  -1
-    x_R07_T1_A8  seq_R06_R07_t10  -1
-    x_R07_T1_A8  seq_R06_R07_t11  -1
-    x_R07_T1_A8  seq_R06_R07_t12  -1
-    x_R07_T1_A8  seq_R06_R07_t13  -1
-    x_R07_T1_A8  seq_R06_R07_t14  -1
-    x_R07_T1_A8  seq_R06_R07_t15  -1
-    x_R07_T1_A8  seq_R06_R07_t16  -1
-    x_R07_T1_A8  seq_R07_R08_t4  1
-    x_R07_T1_A8  seq_R07_R08_t5  1
-    x_R07_T1_A8  seq_R07_R08_t6  1
-    x_R07_T1_A8  seq_R07_R08_t7  1
-    x_R07_T1_A8  seq_R07_R08_t8  1
-    x_R07_T1_A8  seq_R07_R08_t9  1
-    x_R07_T1_A8  seq_R07_R08_t10  1
-    x_R07_T1_A8  seq_R07_R08_t11  1
-    x_R07_T1_A8  seq_R07_R08_t12  1
-    x_R07_T1_A8  seq_R07_R08_t13  1
-    x_R07_T1_A8  seq_R07_R08_t14  1
-    x_R07_T1_A8  seq_R07_R08_t15  1
-    x_R07_T1_A8  seq_R07_R08_t16  1
+    x_R07_T1_A8  seq_R07_R05_t5  1
+    x_R07_T1_A8  seq_R07_R05_t6  1
+    x_R07_T1_A8  seq_R07_R05_t7  1
+    x_R07_T1_A8  seq_R07_R05_t8  1
+    x_R07_T1_A8  seq_R07_R05_t9  1
+    x_R07_T1_A8  seq_R07_R05_t10  1
+    x_R07_T1_A8  seq_R07_R05_t11  1
+    x_R07_T1_A8  seq_R07_R05_t12  1
+    x_R07_T1_A8  seq_R07_R05_t13  1
+    x_R07_T1_A8  seq_R07_R05_t14  1
+    x_R07_T1_A8  seq_R07_R05_t15  1
+    x_R07_T1_A8  seq_R07_R05_t16  1
+    x_R07_T1_A8  seq_R09_R07_t3  -1
+    x_R07_T1_A8  seq_R09_R07_t4  -1
+    x_R07_T1_A8  seq_R09_R07_t5  -1
+    x_R07_T1_A8  seq_R09_R07_t6  -1
+    x_R07_T1_A8  seq_R09_R07_t7  -1
+    x_R07_T1_A8  seq_R09_R07_t8  -1
+    x_R07_T1_A8  seq_R09_R07_t9  -1
+    x_R07_T1_A8  seq_R09_R07_t10  -1
+    x_R07_T1_A8  seq_R09_R07_t11  -1
+    x_R07_T1_A8  seq_R09_R07_t12  -1
+    x_R07_T1_A8  seq_R09_R07_t13  -1
+    x_R07_T1_A8  seq_R09_R07_t14  -1
+    x_R07_T1_A8  seq_R09_R07_t15  -1
+    x_R07_T1_A8  seq_R09_R07_t16  -1
+    x_R07_T1_A8  cap_T1_A2  1
+    x_R07_T1_A8  cap_T1_A3  1
     x_R07_T1_A8  cap_T1_A4  1
     x_R07_T1_A8  cap_T1_A5  1
     x_R07_T1_A8  cap_T1_A6  1
     x_R07_T1_A8  cap_T1_A7  1
     x_R07_T1_A8  cap_T1_A8  1
-    x_R07_T2_A8  Obj       6255.847911225087
+    x_R07_T2_A8  Obj       6281.5479112250869
     x_R07_T2_A8  once_R07  1
     x_R07_T2_A8  slot_T2_A8  1
-    x_R07_T2_A8  seq_R06_R07_t5  -1
-    x_R07_T2_A8  seq_R06_R07_t6  -1
-    x_R07_T2_A8  seq_R06_R07_t7  -1
-    x_R07_T2_A8  seq_R06_R07_t8  -1
-    x_R07_T2_A8  seq_R06_R07_t9  -1
-    x_R07_T2_A8  seq_R06_R07_t10  -1
-    x_R07_T2_A8  seq_R06_R07_t11  -1
-    x_R07_T2_A8  seq_R06_R07_t12  -1
-    x_R07_T2_A8  seq_R06_R07_t13  -1
-    x_R07_T2_A8  seq_R06_R07_t14  -1
-    x_R07_T2_A8  seq_R06_R07_t15  -1
-    x_R07_T2_A8  seq_R06_R07_t16  -1
-    x_R07_T2_A8  seq_R07_R08_t4  1
-    x_R07_T2_A8  seq_R07_R08_t5  1
-    x_R07_T2_A8  seq_R07_R08_t6  1
-    x_R07_T2_A8  seq_R07_R08_t7  1
-    x_R07_T2_A8  seq_R07_R08_t8  1
-    x_R07_T2_A8  seq_R07_R08_t9  1
-    x_R07_T2_A8  seq_R07_R08_t10  1
-    x_R07_T2_A8  seq_R07_R08_t11  1
-    x_R07_T2_A8  seq_R07_R08_t12  1
-    x_R07_T2_A8  seq_R07_R08_t13  1
-    x_R07_T2_A8  seq_R07_R08_t14  1
-    x_R07_T2_A8  seq_R07_R08_t15  1
-    x_R07_T2_A8  seq_R07_R08_t16  1
+    x_R07_T2_A8  seq_R07_R05_t5  1
+    x_R07_T2_A8  seq_R07_R05_t6  1
+    x_R07_T2_A8  seq_R07_R05_t7  1
+    x_R07_T2_A8  seq_R07_R05_t8  1
+    x_R07_T2_A8  seq_R07_R05_t9  1
+    x_R07_T2_A8  seq_R07_R05_t10  1
+    x_R07_T2_A8  seq_R07_R05_t11  1
+    x_R07_T2_A8  seq_R07_R05_t12  1
+    x_R07_T2_A8  seq_R07_R05_t13  1
+    x_R07_T2_A8  seq_R07_R05_t14  1
+    x_R07_T2_A8  seq_R07_R05_t15  1
+    x_R07_T2_A8  seq_R07_R05_t16  1
+    x_R07_T2_A8  seq_R09_R07_t3  -1
+    x_R07_T2_A8  seq_R09_R07_t4  -1
+    x_R07_T2_A8  seq_R09_R07_t5  -1
+    x_R07_T2_A8  seq_R09_R07_t6  -1
+    x_R07_T2_A8  seq_R09_R07_t7  -1
+    x_R07_T2_A8  seq_R09_R07_t8  -1
+    x_R07_T2_A8  seq_R09_R07_t9  -1
+    x_R07_T2_A8  seq_R09_R07_t10  -1
+    x_R07_T2_A8  seq_R09_R07_t11  -1
+    x_R07_T2_A8  seq_R09_R07_t12  -1
+    x_R07_T2_A8  seq_R09_R07_t13  -1
+    x_R07_T2_A8  seq_R09_R07_t14  -1
+    x_R07_T2_A8  seq_R09_R07_t15  -1
+    x_R07_T2_A8  seq_R09_R07_t16  -1
+    x_R07_T2_A8  cap_T2_A2  1
     x_R07_T2_A8  cap_T2_A3  1
     x_R07_T2_A8  cap_T2_A4  1
     x_R07_T2_A8  cap_T2_A5  1
     x_R07_T2_A8  cap_T2_A6  1
     x_R07_T2_A8  cap_T2_A7  1
     x_R07_T2_A8  cap_T2_A8  1
-    x_R07_T1_B8  Obj       6655.9009056766554
+    x_R07_T1_B8  Obj       6681.6009056766552
     x_R07_T1_B8  once_R07  1
     x_R07_T1_B8  slot_T1_B8  1
-    x_R07_T1_B8  seq_R06_R07_t5  -1
-    x_R07_T1_B8  seq_R06_R07_t6  -1
-    x_R07_T1_B8  seq_R06_R07_t7  -1
-    x_R07_T1_B8  seq_R06_R07_t8  -1
-    x_R07_T1_B8  seq_R06_R07_t9  -1
-    x_R07_T1_B8  seq_R06_R07_t10  -1
-    x_R07_T1_B8  seq_R06_R07_t11  -1
-    x_R07_T1_B8  seq_R06_R07_t12  -1
-    x_R07_T1_B8  seq_R06_R07_t13  -1
-    x_R07_T1_B8  seq_R06_R07_t14  -1
-    x_R07_T1_B8  seq_R06_R07_t15  -1
-    x_R07_T1_B8  seq_R06_R07_t16  -1
-    x_R07_T1_B8  seq_R06_R07_t17  -1
-    x_R07_T1_B8  seq_R07_R08_t4  1
-    x_R07_T1_B8  seq_R07_R08_t5  1
-    x_R07_T1_B8  seq_R07_R08_t6  1
-    x_R07_T1_B8  seq_R07_R08_t7  1
-    x_R07_T1_B8  seq_R07_R08_t8  1
-    x_R07_T1_B8  seq_R07_R08_t9  1
-    x_R07_T1_B8  seq_R07_R08_t10  1
-    x_R07_T1_B8  seq_R07_R08_t11  1
-    x_R07_T1_B8  seq_R07_R08_t12  1
-    x_R07_T1_B8  seq_R07_R08_t13  1
-    x_R07_T1_B8  seq_R07_R08_t14  1
-    x_R07_T1_B8  seq_R07_R08_t15  1
-    x_R07_T1_B8  seq_R07_R08_t16  1
-    x_R07_T1_B8  seq_R07_R08_t17  1
+    x_R07_T1_B8  seq_R07_R05_t5  1
+    x_R07_T1_B8  seq_R07_R05_t6  1
+    x_R07_T1_B8  seq_R07_R05_t7  1
+    x_R07_T1_B8  seq_R07_R05_t8  1
+    x_R07_T1_B8  seq_R07_R05_t9  1
+    x_R07_T1_B8  seq_R07_R05_t10  1
+    x_R07_T1_B8  seq_R07_R05_t11  1
+    x_R07_T1_B8  seq_R07_R05_t12  1
+    x_R07_T1_B8  seq_R07_R05_t13  1
+    x_R07_T1_B8  seq_R07_R05_t14  1
+    x_R07_T1_B8  seq_R07_R05_t15  1
+    x_R07_T1_B8  seq_R07_R05_t16  1
+    x_R07_T1_B8  seq_R07_R05_t17  1
+    x_R07_T1_B8  seq_R09_R07_t3  -1
+    x_R07_T1_B8  seq_R09_R07_t4  -1
+    x_R07_T1_B8  seq_R09_R07_t5  -1
+    x_R07_T1_B8  seq_R09_R07_t6  -1
+    x_R07_T1_B8  seq_R09_R07_t7  -1
+    x_R07_T1_B8  seq_R09_R07_t8  -1
+    x_R07_T1_B8  seq_R09_R07_t9  -1
+    x_R07_T1_B8  seq_R09_R07_t10  -1
+    x_R07_T1_B8  seq_R09_R07_t11  -1
+    x_R07_T1_B8  seq_R09_R07_t12  -1
+    x_R07_T1_B8  seq_R09_R07_t13  -1
+    x_R07_T1_B8  seq_R09_R07_t14  -1
+    x_R07_T1_B8  seq_R09_R07_t15  -1
+    x_R07_T1_B8  seq_R09_R07_t16  -1
+    x_R07_T1_B8  seq_R09_R07_t17  -1
     x_R07_T1_B8  cap_T1_B3  1
     x_R07_T1_B8  cap_T1_B4  1
     x_R07_T1_B8  cap_T1_B5  1
     x_R07_T1_B8  cap_T1_B6  1
     x_R07_T1_B8  cap_T1_B7  1
     x_R07_T1_B8  cap_T1_B8  1
-    x_R07_T2_B8  Obj       6655.9009056766554
+    x_R07_T2_B8  Obj       6681.6009056766552
     x_R07_T2_B8  once_R07  1
     x_R07_T2_B8  slot_T2_B8  1
-    x_R07_T2_B8  seq_R06_R07_t5  -1
-    x_R07_T2_B8  seq_R06_R07_t6  -1
-    x_R07_T2_B8  seq_R06_R07_t7  -1
-    x_R07_T2_B8  seq_R06_R07_t8  -1
-    x_R07_T2_B8  seq_R06_R07_t9  -1
-    x_R07_T2_B8  seq_R06_R07_t10  -1
-    x_R07_T2_B8  seq_R06_R07_t11  -1
-    x_R07_T2_B8  seq_R06_R07_t12  -1
-    x_R07_T2_B8  seq_R06_R07_t13  -1
-    x_R07_T2_B8  seq_R06_R07_t14  -1
-    x_R07_T2_B8  seq_R06_R07_t15  -1
-    x_R07_T2_B8  seq_R06_R07_t16  -1
-    x_R07_T2_B8  seq_R06_R07_t17  -1
-    x_R07_T2_B8  seq_R07_R08_t4  1
-    x_R07_T2_B8  seq_R07_R08_t5  1
-    x_R07_T2_B8  seq_R07_R08_t6  1
-    x_R07_T2_B8  seq_R07_R08_t7  1
-    x_R07_T2_B8  seq_R07_R08_t8  1
-    x_R07_T2_B8  seq_R07_R08_t9  1
-    x_R07_T2_B8  seq_R07_R08_t10  1
-    x_R07_T2_B8  seq_R07_R08_t11  1
-    x_R07_T2_B8  seq_R07_R08_t12  1
-    x_R07_T2_B8  seq_R07_R08_t13  1
-    x_R07_T2_B8  seq_R07_R08_t14  1
-    x_R07_T2_B8  seq_R07_R08_t15  1
-    x_R07_T2_B8  seq_R07_R08_t16  1
-    x_R07_T2_B8  seq_R07_R08_t17  1
+    x_R07_T2_B8  seq_R07_R05_t5  1
+    x_R07_T2_B8  seq_R07_R05_t6  1
+    x_R07_T2_B8  seq_R07_R05_t7  1
+    x_R07_T2_B8  seq_R07_R05_t8  1
+    x_R07_T2_B8  seq_R07_R05_t9  1
+    x_R07_T2_B8  seq_R07_R05_t10  1
+    x_R07_T2_B8  seq_R07_R05_t11  1
+    x_R07_T2_B8  seq_R07_R05_t12  1
+    x_R07_T2_B8  seq_R07_R05_t13  1
+    x_R07_T2_B8  seq_R07_R05_t14  1
+    x_R07_T2_B8  seq_R07_R05_t15  1
+    x_R07_T2_B8  seq_R07_R05_t16  1
+    x_R07_T2_B8  seq_R07_R05_t17  1
+    x_R07_T2_B8  seq_R09_R07_t3  -1
+    x_R07_T2_B8  seq_R09_R07_t4  -1
+    x_R07_T2_B8  seq_R09_R07_t5  -1
+    x_R07_T2_B8  seq_R09_R07_t6  -1
+    x_R07_T2_B8  seq_R09_R07_t7  -1
+    x_R07_T2_B8  seq_R09_R07_t8  -1
+    x_R07_T2_B8  seq_R09_R07_t9  -1
+    x_R07_T2_B8  seq_R09_R07_t10  -1
+    x_R07_T2_B8  seq_R09_R07_t11  -1
+    x_R07_T2_B8  seq_R09_R07_t12  -1
+    x_R07_T2_B8  seq_R09_R07_t13  -1
+    x_R07_T2_B8  seq_R09_R07_t14  -1
+    x_R07_T2_B8  seq_R09_R07_t15  -1
+    x_R07_T2_B8  seq_R09_R07_t16  -1
+    x_R07_T2_B8  seq_R09_R07_t17  -1
     x_R07_T2_B8  cap_T2_B3  1
     x_R07_T2_B8  cap_T2_B4  1
     x_R07_T2_B8  cap_T2_B5  1
     x_R07_T2_B8  cap_T2_B6  1
     x_R07_T2_B8  cap_T2_B7  1
     x_R07_T2_B8  cap_T2_B8  1
-    x_R07_T1_A9  Obj       7055.9539001282228
+    x_R07_T1_A9  Obj       7081.6539001282226
     x_R07_T1_A9  once_R07  1
     x_R07_T1_A9  slot_T1_A9  1
-    x_R07_T1_A9  seq_R06_R07_t5  -1
-    x_R07_T1_A9  seq_R06_R07_t6  -1
-    x_R07_T1_A9  seq_R06_R07_t7  -1
-    x_R07_T1_A9  seq_R06_R07_t8  -1
-    x_R07_T1_A9  seq_R06_R07_t9  -1
-    x_R07_T1_A9  seq_R06_R07_t10  -1
-    x_R07_T1_A9  seq_R06_R07_t11  -1
-    x_R07_T1_A9  seq_R06_R07_t12  -1
-    x_R07_T1_A9  seq_R06_R07_t13  -1
-    x_R07_T1_A9  seq_R06_R07_t14  -1
-    x_R07_T1_A9  seq_R06_R07_t15  -1
-    x_R07_T1_A9  seq_R06_R07_t16  -1
-    x_R07_T1_A9  seq_R06_R07_t17  -1
-    x_R07_T1_A9  seq_R07_R08_t4  1
-    x_R07_T1_A9  seq_R07_R08_t5  1
-    x_R07_T1_A9  seq_R07_R08_t6  1
-    x_R07_T1_A9  seq_R07_R08_t7  1
-    x_R07_T1_A9  seq_R07_R08_t8  1
-    x_R07_T1_A9  seq_R07_R08_t9  1
-    x_R07_T1_A9  seq_R07_R08_t10  1
-    x_R07_T1_A9  seq_R07_R08_t11  1
-    x_R07_T1_A9  seq_R07_R08_t12  1
-    x_R07_T1_A9  seq_R07_R08_t13  1
-    x_R07_T1_A9  seq_R07_R08_t14  1
-    x_R07_T1_A9  seq_R07_R08_t15  1
-    x_R07_T1_A9  seq_R07_R08_t16  1
-    x_R07_T1_A9  seq_R07_R08_t17  1
-    x_R07_T1_A9  seq_R07_R08_t18  1
+    x_R07_T1_A9  seq_R07_R05_t5  1
+    x_R07_T1_A9  seq_R07_R05_t6  1
+    x_R07_T1_A9  seq_R07_R05_t7  1
+    x_R07_T1_A9  seq_R07_R05_t8  1
+    x_R07_T1_A9  seq_R07_R05_t9  1
+    x_R07_T1_A9  seq_R07_R05_t10  1
+    x_R07_T1_A9  seq_R07_R05_t11  1
+    x_R07_T1_A9  seq_R07_R05_t12  1
+    x_R07_T1_A9  seq_R07_R05_t13  1
+    x_R07_T1_A9  seq_R07_R05_t14  1
+    x_R07_T1_A9  seq_R07_R05_t15  1
+    x_R07_T1_A9  seq_R07_R05_t16  1
+    x_R07_T1_A9  seq_R07_R05_t17  1
+    x_R07_T1_A9  seq_R07_R05_t18  1
+    x_R07_T1_A9  seq_R09_R07_t3  -1
+    x_R07_T1_A9  seq_R09_R07_t4  -1
+    x_R07_T1_A9  seq_R09_R07_t5  -1
+    x_R07_T1_A9  seq_R09_R07_t6  -1
+    x_R07_T1_A9  seq_R09_R07_t7  -1
+    x_R07_T1_A9  seq_R09_R07_t8  -1
+    x_R07_T1_A9  seq_R09_R07_t9  -1
+    x_R07_T1_A9  seq_R09_R07_t10  -1
+    x_R07_T1_A9  seq_R09_R07_t11  -1
+    x_R07_T1_A9  seq_R09_R07_t12  -1
+    x_R07_T1_A9  seq_R09_R07_t13  -1
+    x_R07_T1_A9  seq_R09_R07_t14  -1
+    x_R07_T1_A9  seq_R09_R07_t15  -1
+    x_R07_T1_A9  seq_R09_R07_t16  -1
+    x_R07_T1_A9  seq_R09_R07_t17  -1
+    x_R07_T1_A9  seq_R09_R07_t18  -1
+    x_R07_T1_A9  cap_T1_A2  1
+    x_R07_T1_A9  cap_T1_A3  1
     x_R07_T1_A9  cap_T1_A4  1
     x_R07_T1_A9  cap_T1_A5  1
     x_R07_T1_A9  cap_T1_A6  1
     x_R07_T1_A9  cap_T1_A7  1
     x_R07_T1_A9  cap_T1_A8  1
     x_R07_T1_A9  cap_T1_A9  1
-    x_R07_T2_A9  Obj       7055.9539001282228
+    x_R07_T2_A9  Obj       7081.6539001282226
     x_R07_T2_A9  once_R07  1
     x_R07_T2_A9  slot_T2_A9  1
-    x_R07_T2_A9  seq_R06_R07_t5  -1
-    x_R07_T2_A9  seq_R06_R07_t6  -1
-    x_R07_T2_A9  seq_R06_R07_t7  -1
-    x_R07_T2_A9  seq_R06_R07_t8  -1
-    x_R07_T2_A9  seq_R06_R07_t9  -1
-    x_R07_T2_A9  seq_R06_R07_t10  -1
-    x_R07_T2_A9  seq_R06_R07_t11  -1
-    x_R07_T2_A9  seq_R06_R07_t12  -1
-    x_R07_T2_A9  seq_R06_R07_t13  -1
-    x_R07_T2_A9  seq_R06_R07_t14  -1
-    x_R07_T2_A9  seq_R06_R07_t15  -1
-    x_R07_T2_A9  seq_R06_R07_t16  -1
-    x_R07_T2_A9  seq_R06_R07_t17  -1
-    x_R07_T2_A9  seq_R07_R08_t4  1
-    x_R07_T2_A9  seq_R07_R08_t5  1
-    x_R07_T2_A9  seq_R07_R08_t6  1
-    x_R07_T2_A9  seq_R07_R08_t7  1
-    x_R07_T2_A9  seq_R07_R08_t8  1
-    x_R07_T2_A9  seq_R07_R08_t9  1
-    x_R07_T2_A9  seq_R07_R08_t10  1
-    x_R07_T2_A9  seq_R07_R08_t11  1
-    x_R07_T2_A9  seq_R07_R08_t12  1
-    x_R07_T2_A9  seq_R07_R08_t13  1
-    x_R07_T2_A9  seq_R07_R08_t14  1
-    x_R07_T2_A9  seq_R07_R08_t15  1
-    x_R07_T2_A9  seq_R07_R08_t16  1
-    x_R07_T2_A9  seq_R07_R08_t17  1
-    x_R07_T2_A9  seq_R07_R08_t18  1
+    x_R07_T2_A9  seq_R07_R05_t5  1
+    x_R07_T2_A9  seq_R07_R05_t6  1
+    x_R07_T2_A9  seq_R07_R05_t7  1
+    x_R07_T2_A9  seq_R07_R05_t8  1
+    x_R07_T2_A9  seq_R07_R05_t9  1
+    x_R07_T2_A9  seq_R07_R05_t10  1
+    x_R07_T2_A9  seq_R07_R05_t11  1
+    x_R07_T2_A9  seq_R07_R05_t12  1
+    x_R07_T2_A9  seq_R07_R05_t13  1
+    x_R07_T2_A9  seq_R07_R05_t14  1
+    x_R07_T2_A9  seq_R07_R05_t15  1
+    x_R07_T2_A9  seq_R07_R05_t16  1
+    x_R07_T2_A9  seq_R07_R05_t17  1
+    x_R07_T2_A9  seq_R07_R05_t18  1
+    x_R07_T2_A9  seq_R09_R07_t3  -1
+    x_R07_T2_A9  seq_R09_R07_t4  -1
+    x_R07_T2_A9  seq_R09_R07_t5  -1
+    x_R07_T2_A9  seq_R09_R07_t6  -1
+    x_R07_T2_A9  seq_R09_R07_t7  -1
+    x_R07_T2_A9  seq_R09_R07_t8  -1
+    x_R07_T2_A9  seq_R09_R07_t9  -1
+    x_R07_T2_A9  seq_R09_R07_t10  -1
+    x_R07_T2_A9  seq_R09_R07_t11  -1
+    x_R07_T2_A9  seq_R09_R07_t12  -1
+    x_R07_T2_A9  seq_R09_R07_t13  -1
+    x_R07_T2_A9  seq_R09_R07_t14  -1
+    x_R07_T2_A9  seq_R09_R07_t15  -1
+    x_R07_T2_A9  seq_R09_R07_t16  -1
+    x_R07_T2_A9  seq_R09_R07_t17  -1
+    x_R07_T2_A9  seq_R09_R07_t18  -1
+    x_R07_T2_A9  cap_T2_A2  1
     x_R07_T2_A9  cap_T2_A3  1
     x_R07_T2_A9  cap_T2_A4  1
     x_R07_T2_A9  cap_T2_A5  1
@@ -5196,38 +7066,41 @@ COLUMNS
     x_R07_T2_A9  cap_T2_A7  1
     x_R07_T2_A9  cap_T2_A8  1
     x_R07_T2_A9  cap_T2_A9  1
-    x_R07_T1_B9  Obj       7456.0068945797912
+    x_R07_T1_B9  Obj       7481.706894579791
     x_R07_T1_B9  once_R07  1
     x_R07_T1_B9  slot_T1_B9  1
-    x_R07_T1_B9  seq_R06_R07_t5  -1
-    x_R07_T1_B9  seq_R06_R07_t6  -1
-    x_R07_T1_B9  seq_R06_R07_t7  -1
-    x_R07_T1_B9  seq_R06_R07_t8  -1
-    x_R07_T1_B9  seq_R06_R07_t9  -1
-    x_R07_T1_B9  seq_R06_R07_t10  -1
-    x_R07_T1_B9  seq_R06_R07_t11  -1
-    x_R07_T1_B9  seq_R06_R07_t12  -1
-    x_R07_T1_B9  seq_R06_R07_t13  -1
-    x_R07_T1_B9  seq_R06_R07_t14  -1
-    x_R07_T1_B9  seq_R06_R07_t15  -1
-    x_R07_T1_B9  seq_R06_R07_t16  -1
-    x_R07_T1_B9  seq_R06_R07_t17  -1
-    x_R07_T1_B9  seq_R07_R08_t4  1
-    x_R07_T1_B9  seq_R07_R08_t5  1
-    x_R07_T1_B9  seq_R07_R08_t6  1
-    x_R07_T1_B9  seq_R07_R08_t7  1
-    x_R07_T1_B9  seq_R07_R08_t8  1
-    x_R07_T1_B9  seq_R07_R08_t9  1
-    x_R07_T1_B9  seq_R07_R08_t10  1
-    x_R07_T1_B9  seq_R07_R08_t11  1
-    x_R07_T1_B9  seq_R07_R08_t12  1
-    x_R07_T1_B9  seq_R07_R08_t13  1
-    x_R07_T1_B9  seq_R07_R08_t14  1
-    x_R07_T1_B9  seq_R07_R08_t15  1
-    x_R07_T1_B9  seq_R07_R08_t16  1
-    x_R07_T1_B9  seq_R07_R08_t17  1
-    x_R07_T1_B9  seq_R07_R08_t18  1
-    x_R07_T1_B9  seq_R07_R08_t19  1
+    x_R07_T1_B9  seq_R07_R05_t5  1
+    x_R07_T1_B9  seq_R07_R05_t6  1
+    x_R07_T1_B9  seq_R07_R05_t7  1
+    x_R07_T1_B9  seq_R07_R05_t8  1
+    x_R07_T1_B9  seq_R07_R05_t9  1
+    x_R07_T1_B9  seq_R07_R05_t10  1
+    x_R07_T1_B9  seq_R07_R05_t11  1
+    x_R07_T1_B9  seq_R07_R05_t12  1
+    x_R07_T1_B9  seq_R07_R05_t13  1
+    x_R07_T1_B9  seq_R07_R05_t14  1
+    x_R07_T1_B9  seq_R07_R05_t15  1
+    x_R07_T1_B9  seq_R07_R05_t16  1
+    x_R07_T1_B9  seq_R07_R05_t17  1
+    x_R07_T1_B9  seq_R07_R05_t18  1
+    x_R07_T1_B9  seq_R07_R05_t19  1
+    x_R07_T1_B9  seq_R09_R07_t3  -1
+    x_R07_T1_B9  seq_R09_R07_t4  -1
+    x_R07_T1_B9  seq_R09_R07_t5  -1
+    x_R07_T1_B9  seq_R09_R07_t6  -1
+    x_R07_T1_B9  seq_R09_R07_t7  -1
+    x_R07_T1_B9  seq_R09_R07_t8  -1
+    x_R07_T1_B9  seq_R09_R07_t9  -1
+    x_R07_T1_B9  seq_R09_R07_t10  -1
+    x_R07_T1_B9  seq_R09_R07_t11  -1
+    x_R07_T1_B9  seq_R09_R07_t12  -1
+    x_R07_T1_B9  seq_R09_R07_t13  -1
+    x_R07_T1_B9  seq_R09_R07_t14  -1
+    x_R07_T1_B9  seq_R09_R07_t15  -1
+    x_R07_T1_B9  seq_R09_R07_t16  -1
+    x_R07_T1_B9  seq_R09_R07_t17  -1
+    x_R07_T1_B9  seq_R09_R07_t18  -1
+    x_R07_T1_B9  seq_R09_R07_t19  -1
     x_R07_T1_B9  cap_T1_B3  1
     x_R07_T1_B9  cap_T1_B4  1
     x_R07_T1_B9  cap_T1_B5  1
@@ -5235,38 +7108,41 @@ COLUMNS
     x_R07_T1_B9  cap_T1_B7  1
     x_R07_T1_B9  cap_T1_B8  1
     x_R07_T1_B9  cap_T1_B9  1
-    x_R07_T2_B9  Obj       7456.0068945797912
+    x_R07_T2_B9  Obj       7481.706894579791
     x_R07_T2_B9  once_R07  1
     x_R07_T2_B9  slot_T2_B9  1
-    x_R07_T2_B9  seq_R06_R07_t5  -1
-    x_R07_T2_B9  seq_R06_R07_t6  -1
-    x_R07_T2_B9  seq_R06_R07_t7  -1
-    x_R07_T2_B9  seq_R06_R07_t8  -1
-    x_R07_T2_B9  seq_R06_R07_t9  -1
-    x_R07_T2_B9  seq_R06_R07_t10  -1
-    x_R07_T2_B9  seq_R06_R07_t11  -1
-    x_R07_T2_B9  seq_R06_R07_t12  -1
-    x_R07_T2_B9  seq_R06_R07_t13  -1
-    x_R07_T2_B9  seq_R06_R07_t14  -1
-    x_R07_T2_B9  seq_R06_R07_t15  -1
-    x_R07_T2_B9  seq_R06_R07_t16  -1
-    x_R07_T2_B9  seq_R06_R07_t17  -1
-    x_R07_T2_B9  seq_R07_R08_t4  1
-    x_R07_T2_B9  seq_R07_R08_t5  1
-    x_R07_T2_B9  seq_R07_R08_t6  1
-    x_R07_T2_B9  seq_R07_R08_t7  1
-    x_R07_T2_B9  seq_R07_R08_t8  1
-    x_R07_T2_B9  seq_R07_R08_t9  1
-    x_R07_T2_B9  seq_R07_R08_t10  1
-    x_R07_T2_B9  seq_R07_R08_t11  1
-    x_R07_T2_B9  seq_R07_R08_t12  1
-    x_R07_T2_B9  seq_R07_R08_t13  1
-    x_R07_T2_B9  seq_R07_R08_t14  1
-    x_R07_T2_B9  seq_R07_R08_t15  1
-    x_R07_T2_B9  seq_R07_R08_t16  1
-    x_R07_T2_B9  seq_R07_R08_t17  1
-    x_R07_T2_B9  seq_R07_R08_t18  1
-    x_R07_T2_B9  seq_R07_R08_t19  1
+    x_R07_T2_B9  seq_R07_R05_t5  1
+    x_R07_T2_B9  seq_R07_R05_t6  1
+    x_R07_T2_B9  seq_R07_R05_t7  1
+    x_R07_T2_B9  seq_R07_R05_t8  1
+    x_R07_T2_B9  seq_R07_R05_t9  1
+    x_R07_T2_B9  seq_R07_R05_t10  1
+    x_R07_T2_B9  seq_R07_R05_t11  1
+    x_R07_T2_B9  seq_R07_R05_t12  1
+    x_R07_T2_B9  seq_R07_R05_t13  1
+    x_R07_T2_B9  seq_R07_R05_t14  1
+    x_R07_T2_B9  seq_R07_R05_t15  1
+    x_R07_T2_B9  seq_R07_R05_t16  1
+    x_R07_T2_B9  seq_R07_R05_t17  1
+    x_R07_T2_B9  seq_R07_R05_t18  1
+    x_R07_T2_B9  seq_R07_R05_t19  1
+    x_R07_T2_B9  seq_R09_R07_t3  -1
+    x_R07_T2_B9  seq_R09_R07_t4  -1
+    x_R07_T2_B9  seq_R09_R07_t5  -1
+    x_R07_T2_B9  seq_R09_R07_t6  -1
+    x_R07_T2_B9  seq_R09_R07_t7  -1
+    x_R07_T2_B9  seq_R09_R07_t8  -1
+    x_R07_T2_B9  seq_R09_R07_t9  -1
+    x_R07_T2_B9  seq_R09_R07_t10  -1
+    x_R07_T2_B9  seq_R09_R07_t11  -1
+    x_R07_T2_B9  seq_R09_R07_t12  -1
+    x_R07_T2_B9  seq_R09_R07_t13  -1
+    x_R07_T2_B9  seq_R09_R07_t14  -1
+    x_R07_T2_B9  seq_R09_R07_t15  -1
+    x_R07_T2_B9  seq_R09_R07_t16  -1
+    x_R07_T2_B9  seq_R09_R07_t17  -1
+    x_R07_T2_B9  seq_R09_R07_t18  -1
+    x_R07_T2_B9  seq_R09_R07_t19  -1
     x_R07_T2_B9  cap_T2_B3  1
     x_R07_T2_B9  cap_T2_B4  1
     x_R07_T2_B9  cap_T2_B5  1
@@ -5274,39 +7150,45 @@ COLUMNS
     x_R07_T2_B9  cap_T2_B7  1
     x_R07_T2_B9  cap_T2_B8  1
     x_R07_T2_B9  cap_T2_B9  1
-    x_R07_T1_A10  Obj       7856.0598890313586
+    x_R07_T1_A10  Obj       7881.7598890313584
     x_R07_T1_A10  once_R07  1
     x_R07_T1_A10  slot_T1_A10  1
-    x_R07_T1_A10  seq_R06_R07_t5  -1
-    x_R07_T1_A10  seq_R06_R07_t6  -1
-    x_R07_T1_A10  seq_R06_R07_t7  -1
-    x_R07_T1_A10  seq_R06_R07_t8  -1
-    x_R07_T1_A10  seq_R06_R07_t9  -1
-    x_R07_T1_A10  seq_R06_R07_t10  -1
-    x_R07_T1_A10  seq_R06_R07_t11  -1
-    x_R07_T1_A10  seq_R06_R07_t12  -1
-    x_R07_T1_A10  seq_R06_R07_t13  -1
-    x_R07_T1_A10  seq_R06_R07_t14  -1
-    x_R07_T1_A10  seq_R06_R07_t15  -1
-    x_R07_T1_A10  seq_R06_R07_t16  -1
-    x_R07_T1_A10  seq_R06_R07_t17  -1
-    x_R07_T1_A10  seq_R07_R08_t4  1
-    x_R07_T1_A10  seq_R07_R08_t5  1
-    x_R07_T1_A10  seq_R07_R08_t6  1
-    x_R07_T1_A10  seq_R07_R08_t7  1
-    x_R07_T1_A10  seq_R07_R08_t8  1
-    x_R07_T1_A10  seq_R07_R08_t9  1
-    x_R07_T1_A10  seq_R07_R08_t10  1
-    x_R07_T1_A10  seq_R07_R08_t11  1
-    x_R07_T1_A10  seq_R07_R08_t12  1
-    x_R07_T1_A10  seq_R07_R08_t13  1
-    x_R07_T1_A10  seq_R07_R08_t14  1
-    x_R07_T1_A10  seq_R07_R08_t15  1
-    x_R07_T1_A10  seq_R07_R08_t16  1
-    x_R07_T1_A10  seq_R07_R08_t17  1
-    x_R07_T1_A10  seq_R07_R08_t18  1
-    x_R07_T1_A10  seq_R07_R08_t19  1
-    x_R07_T1_A10  seq_R07_R08_t20  1
+    x_R07_T1_A10  seq_R07_R05_t5  1
+    x_R07_T1_A10  seq_R07_R05_t6  1
+    x_R07_T1_A10  seq_R07_R05_t7  1
+    x_R07_T1_A10  seq_R07_R05_t8  1
+    x_R07_T1_A10  seq_R07_R05_t9  1
+    x_R07_T1_A10  seq_R07_R05_t10  1
+    x_R07_T1_A10  seq_R07_R05_t11  1
+    x_R07_T1_A10  seq_R07_R05_t12  1
+    x_R07_T1_A10  seq_R07_R05_t13  1
+    x_R07_T1_A10  seq_R07_R05_t14  1
+    x_R07_T1_A10  seq_R07_R05_t15  1
+    x_R07_T1_A10  seq_R07_R05_t16  1
+    x_R07_T1_A10  seq_R07_R05_t17  1
+    x_R07_T1_A10  seq_R07_R05_t18  1
+    x_R07_T1_A10  seq_R07_R05_t19  1
+    x_R07_T1_A10  seq_R07_R05_t20  1
+    x_R07_T1_A10  seq_R09_R07_t3  -1
+    x_R07_T1_A10  seq_R09_R07_t4  -1
+    x_R07_T1_A10  seq_R09_R07_t5  -1
+    x_R07_T1_A10  seq_R09_R07_t6  -1
+    x_R07_T1_A10  seq_R09_R07_t7  -1
+    x_R07_T1_A10  seq_R09_R07_t8  -1
+    x_R07_T1_A10  seq_R09_R07_t9  -1
+    x_R07_T1_A10  seq_R09_R07_t10  -1
+    x_R07_T1_A10  seq_R09_R07_t11  -1
+    x_R07_T1_A10  seq_R09_R07_t12  -1
+    x_R07_T1_A10  seq_R09_R07_t13  -1
+    x_R07_T1_A10  seq_R09_R07_t14  -1
+    x_R07_T1_A10  seq_R09_R07_t15  -1
+    x_R07_T1_A10  seq_R09_R07_t16  -1
+    x_R07_T1_A10  seq_R09_R07_t17  -1
+    x_R07_T1_A10  seq_R09_R07_t18  -1
+    x_R07_T1_A10  seq_R09_R07_t19  -1
+    x_R07_T1_A10  seq_R09_R07_t20  -1
+    x_R07_T1_A10  cap_T1_A2  1
+    x_R07_T1_A10  cap_T1_A3  1
     x_R07_T1_A10  cap_T1_A4  1
     x_R07_T1_A10  cap_T1_A5  1
     x_R07_T1_A10  cap_T1_A6  1
@@ -5314,39 +7196,44 @@ COLUMNS
     x_R07_T1_A10  cap_T1_A8  1
     x_R07_T1_A10  cap_T1_A9  1
     x_R07_T1_A10  cap_T1_A10  1
-    x_R07_T2_A10  Obj       7856.0598890313586
+    x_R07_T2_A10  Obj       7881.7598890313584
     x_R07_T2_A10  once_R07  1
     x_R07_T2_A10  slot_T2_A10  1
-    x_R07_T2_A10  seq_R06_R07_t5  -1
-    x_R07_T2_A10  seq_R06_R07_t6  -1
-    x_R07_T2_A10  seq_R06_R07_t7  -1
-    x_R07_T2_A10  seq_R06_R07_t8  -1
-    x_R07_T2_A10  seq_R06_R07_t9  -1
-    x_R07_T2_A10  seq_R06_R07_t10  -1
-    x_R07_T2_A10  seq_R06_R07_t11  -1
-    x_R07_T2_A10  seq_R06_R07_t12  -1
-    x_R07_T2_A10  seq_R06_R07_t13  -1
-    x_R07_T2_A10  seq_R06_R07_t14  -1
-    x_R07_T2_A10  seq_R06_R07_t15  -1
-    x_R07_T2_A10  seq_R06_R07_t16  -1
-    x_R07_T2_A10  seq_R06_R07_t17  -1
-    x_R07_T2_A10  seq_R07_R08_t4  1
-    x_R07_T2_A10  seq_R07_R08_t5  1
-    x_R07_T2_A10  seq_R07_R08_t6  1
-    x_R07_T2_A10  seq_R07_R08_t7  1
-    x_R07_T2_A10  seq_R07_R08_t8  1
-    x_R07_T2_A10  seq_R07_R08_t9  1
-    x_R07_T2_A10  seq_R07_R08_t10  1
-    x_R07_T2_A10  seq_R07_R08_t11  1
-    x_R07_T2_A10  seq_R07_R08_t12  1
-    x_R07_T2_A10  seq_R07_R08_t13  1
-    x_R07_T2_A10  seq_R07_R08_t14  1
-    x_R07_T2_A10  seq_R07_R08_t15  1
-    x_R07_T2_A10  seq_R07_R08_t16  1
-    x_R07_T2_A10  seq_R07_R08_t17  1
-    x_R07_T2_A10  seq_R07_R08_t18  1
-    x_R07_T2_A10  seq_R07_R08_t19  1
-    x_R07_T2_A10  seq_R07_R08_t20  1
+    x_R07_T2_A10  seq_R07_R05_t5  1
+    x_R07_T2_A10  seq_R07_R05_t6  1
+    x_R07_T2_A10  seq_R07_R05_t7  1
+    x_R07_T2_A10  seq_R07_R05_t8  1
+    x_R07_T2_A10  seq_R07_R05_t9  1
+    x_R07_T2_A10  seq_R07_R05_t10  1
+    x_R07_T2_A10  seq_R07_R05_t11  1
+    x_R07_T2_A10  seq_R07_R05_t12  1
+    x_R07_T2_A10  seq_R07_R05_t13  1
+    x_R07_T2_A10  seq_R07_R05_t14  1
+    x_R07_T2_A10  seq_R07_R05_t15  1
+    x_R07_T2_A10  seq_R07_R05_t16  1
+    x_R07_T2_A10  seq_R07_R05_t17  1
+    x_R07_T2_A10  seq_R07_R05_t18  1
+    x_R07_T2_A10  seq_R07_R05_t19  1
+    x_R07_T2_A10  seq_R07_R05_t20  1
+    x_R07_T2_A10  seq_R09_R07_t3  -1
+    x_R07_T2_A10  seq_R09_R07_t4  -1
+    x_R07_T2_A10  seq_R09_R07_t5  -1
+    x_R07_T2_A10  seq_R09_R07_t6  -1
+    x_R07_T2_A10  seq_R09_R07_t7  -1
+    x_R07_T2_A10  seq_R09_R07_t8  -1
+    x_R07_T2_A10  seq_R09_R07_t9  -1
+    x_R07_T2_A10  seq_R09_R07_t10  -1
+    x_R07_T2_A10  seq_R09_R07_t11  -1
+    x_R07_T2_A10  seq_R09_R07_t12  -1
+    x_R07_T2_A10  seq_R09_R07_t13  -1
+    x_R07_T2_A10  seq_R09_R07_t14  -1
+    x_R07_T2_A10  seq_R09_R07_t15  -1
+    x_R07_T2_A10  seq_R09_R07_t16  -1
+    x_R07_T2_A10  seq_R09_R07_t17  -1
+    x_R07_T2_A10  seq_R09_R07_t18  -1
+    x_R07_T2_A10  seq_R09_R07_t19  -1
+    x_R07_T2_A10  seq_R09_R07_t20  -1
+    x_R07_T2_A10  cap_T2_A2  1
     x_R07_T2_A10  cap_T2_A3  1
     x_R07_T2_A10  cap_T2_A4  1
     x_R07_T2_A10  cap_T2_A5  1
@@ -5355,40 +7242,45 @@ COLUMNS
     x_R07_T2_A10  cap_T2_A8  1
     x_R07_T2_A10  cap_T2_A9  1
     x_R07_T2_A10  cap_T2_A10  1
-    x_R07_T1_B10  Obj       8256.1128834829269
+    x_R07_T1_B10  Obj       8281.8128834829276
     x_R07_T1_B10  once_R07  1
     x_R07_T1_B10  slot_T1_B10  1
-    x_R07_T1_B10  seq_R06_R07_t5  -1
-    x_R07_T1_B10  seq_R06_R07_t6  -1
-    x_R07_T1_B10  seq_R06_R07_t7  -1
-    x_R07_T1_B10  seq_R06_R07_t8  -1
-    x_R07_T1_B10  seq_R06_R07_t9  -1
-    x_R07_T1_B10  seq_R06_R07_t10  -1
-    x_R07_T1_B10  seq_R06_R07_t11  -1
-    x_R07_T1_B10  seq_R06_R07_t12  -1
-    x_R07_T1_B10  seq_R06_R07_t13  -1
-    x_R07_T1_B10  seq_R06_R07_t14  -1
-    x_R07_T1_B10  seq_R06_R07_t15  -1
-    x_R07_T1_B10  seq_R06_R07_t16  -1
-    x_R07_T1_B10  seq_R06_R07_t17  -1
-    x_R07_T1_B10  seq_R07_R08_t4  1
-    x_R07_T1_B10  seq_R07_R08_t5  1
-    x_R07_T1_B10  seq_R07_R08_t6  1
-    x_R07_T1_B10  seq_R07_R08_t7  1
-    x_R07_T1_B10  seq_R07_R08_t8  1
-    x_R07_T1_B10  seq_R07_R08_t9  1
-    x_R07_T1_B10  seq_R07_R08_t10  1
-    x_R07_T1_B10  seq_R07_R08_t11  1
-    x_R07_T1_B10  seq_R07_R08_t12  1
-    x_R07_T1_B10  seq_R07_R08_t13  1
-    x_R07_T1_B10  seq_R07_R08_t14  1
-    x_R07_T1_B10  seq_R07_R08_t15  1
-    x_R07_T1_B10  seq_R07_R08_t16  1
-    x_R07_T1_B10  seq_R07_R08_t17  1
-    x_R07_T1_B10  seq_R07_R08_t18  1
-    x_R07_T1_B10  seq_R07_R08_t19  1
-    x_R07_T1_B10  seq_R07_R08_t20  1
-    x_R07_T1_B10  seq_R07_R08_t21  1
+    x_R07_T1_B10  seq_R07_R05_t5  1
+    x_R07_T1_B10  seq_R07_R05_t6  1
+    x_R07_T1_B10  seq_R07_R05_t7  1
+    x_R07_T1_B10  seq_R07_R05_t8  1
+    x_R07_T1_B10  seq_R07_R05_t9  1
+    x_R07_T1_B10  seq_R07_R05_t10  1
+    x_R07_T1_B10  seq_R07_R05_t11  1
+    x_R07_T1_B10  seq_R07_R05_t12  1
+    x_R07_T1_B10  seq_R07_R05_t13  1
+    x_R07_T1_B10  seq_R07_R05_t14  1
+    x_R07_T1_B10  seq_R07_R05_t15  1
+    x_R07_T1_B10  seq_R07_R05_t16  1
+    x_R07_T1_B10  seq_R07_R05_t17  1
+    x_R07_T1_B10  seq_R07_R05_t18  1
+    x_R07_T1_B10  seq_R07_R05_t19  1
+    x_R07_T1_B10  seq_R07_R05_t20  1
+    x_R07_T1_B10  seq_R07_R05_t21  1
+    x_R07_T1_B10  seq_R09_R07_t3  -1
+    x_R07_T1_B10  seq_R09_R07_t4  -1
+    x_R07_T1_B10  seq_R09_R07_t5  -1
+    x_R07_T1_B10  seq_R09_R07_t6  -1
+    x_R07_T1_B10  seq_R09_R07_t7  -1
+    x_R07_T1_B10  seq_R09_R07_t8  -1
+    x_R07_T1_B10  seq_R09_R07_t9  -1
+    x_R07_T1_B10  seq_R09_R07_t10  -1
+    x_R07_T1_B10  seq_R09_R07_t11  -1
+    x_R07_T1_B10  seq_R09_R07_t12  -1
+    x_R07_T1_B10  seq_R09_R07_t13  -1
+    x_R07_T1_B10  seq_R09_R07_t14  -1
+    x_R07_T1_B10  seq_R09_R07_t15  -1
+    x_R07_T1_B10  seq_R09_R07_t16  -1
+    x_R07_T1_B10  seq_R09_R07_t17  -1
+    x_R07_T1_B10  seq_R09_R07_t18  -1
+    x_R07_T1_B10  seq_R09_R07_t19  -1
+    x_R07_T1_B10  seq_R09_R07_t20  -1
+    x_R07_T1_B10  seq_R09_R07_t21  -1
     x_R07_T1_B10  cap_T1_B3  1
     x_R07_T1_B10  cap_T1_B4  1
     x_R07_T1_B10  cap_T1_B5  1
@@ -5397,40 +7289,45 @@ COLUMNS
     x_R07_T1_B10  cap_T1_B8  1
     x_R07_T1_B10  cap_T1_B9  1
     x_R07_T1_B10  cap_T1_B10  1
-    x_R07_T2_B10  Obj       8256.1128834829269
+    x_R07_T2_B10  Obj       8281.8128834829276
     x_R07_T2_B10  once_R07  1
     x_R07_T2_B10  slot_T2_B10  1
-    x_R07_T2_B10  seq_R06_R07_t5  -1
-    x_R07_T2_B10  seq_R06_R07_t6  -1
-    x_R07_T2_B10  seq_R06_R07_t7  -1
-    x_R07_T2_B10  seq_R06_R07_t8  -1
-    x_R07_T2_B10  seq_R06_R07_t9  -1
-    x_R07_T2_B10  seq_R06_R07_t10  -1
-    x_R07_T2_B10  seq_R06_R07_t11  -1
-    x_R07_T2_B10  seq_R06_R07_t12  -1
-    x_R07_T2_B10  seq_R06_R07_t13  -1
-    x_R07_T2_B10  seq_R06_R07_t14  -1
-    x_R07_T2_B10  seq_R06_R07_t15  -1
-    x_R07_T2_B10  seq_R06_R07_t16  -1
-    x_R07_T2_B10  seq_R06_R07_t17  -1
-    x_R07_T2_B10  seq_R07_R08_t4  1
-    x_R07_T2_B10  seq_R07_R08_t5  1
-    x_R07_T2_B10  seq_R07_R08_t6  1
-    x_R07_T2_B10  seq_R07_R08_t7  1
-    x_R07_T2_B10  seq_R07_R08_t8  1
-    x_R07_T2_B10  seq_R07_R08_t9  1
-    x_R07_T2_B10  seq_R07_R08_t10  1
-    x_R07_T2_B10  seq_R07_R08_t11  1
-    x_R07_T2_B10  seq_R07_R08_t12  1
-    x_R07_T2_B10  seq_R07_R08_t13  1
-    x_R07_T2_B10  seq_R07_R08_t14  1
-    x_R07_T2_B10  seq_R07_R08_t15  1
-    x_R07_T2_B10  seq_R07_R08_t16  1
-    x_R07_T2_B10  seq_R07_R08_t17  1
-    x_R07_T2_B10  seq_R07_R08_t18  1
-    x_R07_T2_B10  seq_R07_R08_t19  1
-    x_R07_T2_B10  seq_R07_R08_t20  1
-    x_R07_T2_B10  seq_R07_R08_t21  1
+    x_R07_T2_B10  seq_R07_R05_t5  1
+    x_R07_T2_B10  seq_R07_R05_t6  1
+    x_R07_T2_B10  seq_R07_R05_t7  1
+    x_R07_T2_B10  seq_R07_R05_t8  1
+    x_R07_T2_B10  seq_R07_R05_t9  1
+    x_R07_T2_B10  seq_R07_R05_t10  1
+    x_R07_T2_B10  seq_R07_R05_t11  1
+    x_R07_T2_B10  seq_R07_R05_t12  1
+    x_R07_T2_B10  seq_R07_R05_t13  1
+    x_R07_T2_B10  seq_R07_R05_t14  1
+    x_R07_T2_B10  seq_R07_R05_t15  1
+    x_R07_T2_B10  seq_R07_R05_t16  1
+    x_R07_T2_B10  seq_R07_R05_t17  1
+    x_R07_T2_B10  seq_R07_R05_t18  1
+    x_R07_T2_B10  seq_R07_R05_t19  1
+    x_R07_T2_B10  seq_R07_R05_t20  1
+    x_R07_T2_B10  seq_R07_R05_t21  1
+    x_R07_T2_B10  seq_R09_R07_t3  -1
+    x_R07_T2_B10  seq_R09_R07_t4  -1
+    x_R07_T2_B10  seq_R09_R07_t5  -1
+    x_R07_T2_B10  seq_R09_R07_t6  -1
+    x_R07_T2_B10  seq_R09_R07_t7  -1
+    x_R07_T2_B10  seq_R09_R07_t8  -1
+    x_R07_T2_B10  seq_R09_R07_t9  -1
+    x_R07_T2_B10  seq_R09_R07_t10  -1
+    x_R07_T2_B10  seq_R09_R07_t11  -1
+    x_R07_T2_B10  seq_R09_R07_t12  -1
+    x_R07_T2_B10  seq_R09_R07_t13  -1
+    x_R07_T2_B10  seq_R09_R07_t14  -1
+    x_R07_T2_B10  seq_R09_R07_t15  -1
+    x_R07_T2_B10  seq_R09_R07_t16  -1
+    x_R07_T2_B10  seq_R09_R07_t17  -1
+    x_R07_T2_B10  seq_R09_R07_t18  -1
+    x_R07_T2_B10  seq_R09_R07_t19  -1
+    x_R07_T2_B10  seq_R09_R07_t20  -1
+    x_R07_T2_B10  seq_R09_R07_t21  -1
     x_R07_T2_B10  cap_T2_B3  1
     x_R07_T2_B10  cap_T2_B4  1
     x_R07_T2_B10  cap_T2_B5  1
@@ -5439,608 +7336,1015 @@ COLUMNS
     x_R07_T2_B10  cap_T2_B8  1
     x_R07_T2_B10  cap_T2_B9  1
     x_R07_T2_B10  cap_T2_B10  1
-    x_R08_T2_B1  Obj       1055.1589833547039
-    x_R08_T2_B1  once_R08  1
-    x_R08_T2_B1  slot_T2_B1  1
-    x_R08_T1_A2  Obj       1455.2119778062718
+    x_R07_T1_A11  Obj       8681.8658779344951
+    x_R07_T1_A11  once_R07  1
+    x_R07_T1_A11  slot_T1_A11  1
+    x_R07_T1_A11  seq_R07_R05_t5  1
+    x_R07_T1_A11  seq_R07_R05_t6  1
+    x_R07_T1_A11  seq_R07_R05_t7  1
+    x_R07_T1_A11  seq_R07_R05_t8  1
+    x_R07_T1_A11  seq_R07_R05_t9  1
+    x_R07_T1_A11  seq_R07_R05_t10  1
+    x_R07_T1_A11  seq_R07_R05_t11  1
+    x_R07_T1_A11  seq_R07_R05_t12  1
+    x_R07_T1_A11  seq_R07_R05_t13  1
+    x_R07_T1_A11  seq_R07_R05_t14  1
+    x_R07_T1_A11  seq_R07_R05_t15  1
+    x_R07_T1_A11  seq_R07_R05_t16  1
+    x_R07_T1_A11  seq_R07_R05_t17  1
+    x_R07_T1_A11  seq_R07_R05_t18  1
+    x_R07_T1_A11  seq_R07_R05_t19  1
+    x_R07_T1_A11  seq_R07_R05_t20  1
+    x_R07_T1_A11  seq_R07_R05_t21  1
+    x_R07_T1_A11  seq_R07_R05_t22  1
+    x_R07_T1_A11  seq_R09_R07_t3  -1
+    x_R07_T1_A11  seq_R09_R07_t4  -1
+    x_R07_T1_A11  seq_R09_R07_t5  -1
+    x_R07_T1_A11  seq_R09_R07_t6  -1
+    x_R07_T1_A11  seq_R09_R07_t7  -1
+    x_R07_T1_A11  seq_R09_R07_t8  -1
+    x_R07_T1_A11  seq_R09_R07_t9  -1
+    x_R07_T1_A11  seq_R09_R07_t10  -1
+    x_R07_T1_A11  seq_R09_R07_t11  -1
+    x_R07_T1_A11  seq_R09_R07_t12  -1
+    x_R07_T1_A11  seq_R09_R07_t13  -1
+    x_R07_T1_A11  seq_R09_R07_t14  -1
+    x_R07_T1_A11  seq_R09_R07_t15  -1
+    x_R07_T1_A11  seq_R09_R07_t16  -1
+    x_R07_T1_A11  seq_R09_R07_t17  -1
+    x_R07_T1_A11  seq_R09_R07_t18  -1
+    x_R07_T1_A11  seq_R09_R07_t19  -1
+    x_R07_T1_A11  seq_R09_R07_t20  -1
+    x_R07_T1_A11  seq_R09_R07_t21  -1
+    x_R07_T1_A11  seq_R09_R07_t22  -1
+    x_R07_T1_A11  cap_T1_A2  1
+    x_R07_T1_A11  cap_T1_A3  1
+    x_R07_T1_A11  cap_T1_A4  1
+    x_R07_T1_A11  cap_T1_A5  1
+    x_R07_T1_A11  cap_T1_A6  1
+    x_R07_T1_A11  cap_T1_A7  1
+    x_R07_T1_A11  cap_T1_A8  1
+    x_R07_T1_A11  cap_T1_A9  1
+    x_R07_T1_A11  cap_T1_A10  1
+    x_R07_T2_A11  Obj       8681.8658779344951
+    x_R07_T2_A11  once_R07  1
+    x_R07_T2_A11  slot_T2_A11  1
+    x_R07_T2_A11  seq_R07_R05_t5  1
+    x_R07_T2_A11  seq_R07_R05_t6  1
+    x_R07_T2_A11  seq_R07_R05_t7  1
+    x_R07_T2_A11  seq_R07_R05_t8  1
+    x_R07_T2_A11  seq_R07_R05_t9  1
+    x_R07_T2_A11  seq_R07_R05_t10  1
+    x_R07_T2_A11  seq_R07_R05_t11  1
+    x_R07_T2_A11  seq_R07_R05_t12  1
+    x_R07_T2_A11  seq_R07_R05_t13  1
+    x_R07_T2_A11  seq_R07_R05_t14  1
+    x_R07_T2_A11  seq_R07_R05_t15  1
+    x_R07_T2_A11  seq_R07_R05_t16  1
+    x_R07_T2_A11  seq_R07_R05_t17  1
+    x_R07_T2_A11  seq_R07_R05_t18  1
+    x_R07_T2_A11  seq_R07_R05_t19  1
+    x_R07_T2_A11  seq_R07_R05_t20  1
+    x_R07_T2_A11  seq_R07_R05_t21  1
+    x_R07_T2_A11  seq_R07_R05_t22  1
+    x_R07_T2_A11  seq_R09_R07_t3  -1
+    x_R07_T2_A11  seq_R09_R07_t4  -1
+    x_R07_T2_A11  seq_R09_R07_t5  -1
+    x_R07_T2_A11  seq_R09_R07_t6  -1
+    x_R07_T2_A11  seq_R09_R07_t7  -1
+    x_R07_T2_A11  seq_R09_R07_t8  -1
+    x_R07_T2_A11  seq_R09_R07_t9  -1
+    x_R07_T2_A11  seq_R09_R07_t10  -1
+    x_R07_T2_A11  seq_R09_R07_t11  -1
+    x_R07_T2_A11  seq_R09_R07_t12  -1
+    x_R07_T2_A11  seq_R09_R07_t13  -1
+    x_R07_T2_A11  seq_R09_R07_t14  -1
+    x_R07_T2_A11  seq_R09_R07_t15  -1
+    x_R07_T2_A11  seq_R09_R07_t16  -1
+    x_R07_T2_A11  seq_R09_R07_t17  -1
+    x_R07_T2_A11  seq_R09_R07_t18  -1
+    x_R07_T2_A11  seq_R09_R07_t19  -1
+    x_R07_T2_A11  seq_R09_R07_t20  -1
+    x_R07_T2_A11  seq_R09_R07_t21  -1
+    x_R07_T2_A11  seq_R09_R07_t22  -1
+    x_R07_T2_A11  cap_T2_A2  1
+    x_R07_T2_A11  cap_T2_A3  1
+    x_R07_T2_A11  cap_T2_A4  1
+    x_R07_T2_A11  cap_T2_A5  1
+    x_R07_T2_A11  cap_T2_A6  1
+    x_R07_T2_A11  cap_T2_A7  1
+    x_R07_T2_A11  cap_T2_A8  1
+    x_R07_T2_A11  cap_T2_A9  1
+    x_R07_T2_A11  cap_T2_A10  1
+    x_R07_T1_B11  Obj       9081.9188723860625
+    x_R07_T1_B11  once_R07  1
+    x_R07_T1_B11  slot_T1_B11  1
+    x_R07_T1_B11  seq_R07_R05_t5  1
+    x_R07_T1_B11  seq_R07_R05_t6  1
+    x_R07_T1_B11  seq_R07_R05_t7  1
+    x_R07_T1_B11  seq_R07_R05_t8  1
+    x_R07_T1_B11  seq_R07_R05_t9  1
+    x_R07_T1_B11  seq_R07_R05_t10  1
+    x_R07_T1_B11  seq_R07_R05_t11  1
+    x_R07_T1_B11  seq_R07_R05_t12  1
+    x_R07_T1_B11  seq_R07_R05_t13  1
+    x_R07_T1_B11  seq_R07_R05_t14  1
+    x_R07_T1_B11  seq_R07_R05_t15  1
+    x_R07_T1_B11  seq_R07_R05_t16  1
+    x_R07_T1_B11  seq_R07_R05_t17  1
+    x_R07_T1_B11  seq_R07_R05_t18  1
+    x_R07_T1_B11  seq_R07_R05_t19  1
+    x_R07_T1_B11  seq_R07_R05_t20  1
+    x_R07_T1_B11  seq_R07_R05_t21  1
+    x_R07_T1_B11  seq_R07_R05_t22  1
+    x_R07_T1_B11  seq_R07_R05_t23  1
+    x_R07_T1_B11  seq_R09_R07_t3  -1
+    x_R07_T1_B11  seq_R09_R07_t4  -1
+    x_R07_T1_B11  seq_R09_R07_t5  -1
+    x_R07_T1_B11  seq_R09_R07_t6  -1
+    x_R07_T1_B11  seq_R09_R07_t7  -1
+    x_R07_T1_B11  seq_R09_R07_t8  -1
+    x_R07_T1_B11  seq_R09_R07_t9  -1
+    x_R07_T1_B11  seq_R09_R07_t10  -1
+    x_R07_T1_B11  seq_R09_R07_t11  -1
+    x_R07_T1_B11  seq_R09_R07_t12  -1
+    x_R07_T1_B11  seq_R09_R07_t13  -1
+    x_R07_T1_B11  seq_R09_R07_t14  -1
+    x_R07_T1_B11  seq_R09_R07_t15  -1
+    x_R07_T1_B11  seq_R09_R07_t16  -1
+    x_R07_T1_B11  seq_R09_R07_t17  -1
+    x_R07_T1_B11  seq_R09_R07_t18  -1
+    x_R07_T1_B11  seq_R09_R07_t19  -1
+    x_R07_T1_B11  seq_R09_R07_t20  -1
+    x_R07_T1_B11  seq_R09_R07_t21  -1
+    x_R07_T1_B11  seq_R09_R07_t22  -1
+    x_R07_T1_B11  cap_T1_B3  1
+    x_R07_T1_B11  cap_T1_B4  1
+    x_R07_T1_B11  cap_T1_B5  1
+    x_R07_T1_B11  cap_T1_B6  1
+    x_R07_T1_B11  cap_T1_B7  1
+    x_R07_T1_B11  cap_T1_B8  1
+    x_R07_T1_B11  cap_T1_B9  1
+    x_R07_T1_B11  cap_T1_B10  1
+    x_R07_T2_B11  Obj       9081.9188723860625
+    x_R07_T2_B11  once_R07  1
+    x_R07_T2_B11  slot_T2_B11  1
+    x_R07_T2_B11  seq_R07_R05_t5  1
+    x_R07_T2_B11  seq_R07_R05_t6  1
+    x_R07_T2_B11  seq_R07_R05_t7  1
+    x_R07_T2_B11  seq_R07_R05_t8  1
+    x_R07_T2_B11  seq_R07_R05_t9  1
+    x_R07_T2_B11  seq_R07_R05_t10  1
+    x_R07_T2_B11  seq_R07_R05_t11  1
+    x_R07_T2_B11  seq_R07_R05_t12  1
+    x_R07_T2_B11  seq_R07_R05_t13  1
+    x_R07_T2_B11  seq_R07_R05_t14  1
+    x_R07_T2_B11  seq_R07_R05_t15  1
+    x_R07_T2_B11  seq_R07_R05_t16  1
+    x_R07_T2_B11  seq_R07_R05_t17  1
+    x_R07_T2_B11  seq_R07_R05_t18  1
+    x_R07_T2_B11  seq_R07_R05_t19  1
+    x_R07_T2_B11  seq_R07_R05_t20  1
+    x_R07_T2_B11  seq_R07_R05_t21  1
+    x_R07_T2_B11  seq_R07_R05_t22  1
+    x_R07_T2_B11  seq_R07_R05_t23  1
+    x_R07_T2_B11  seq_R09_R07_t3  -1
+    x_R07_T2_B11  seq_R09_R07_t4  -1
+    x_R07_T2_B11  seq_R09_R07_t5  -1
+    x_R07_T2_B11  seq_R09_R07_t6  -1
+    x_R07_T2_B11  seq_R09_R07_t7  -1
+    x_R07_T2_B11  seq_R09_R07_t8  -1
+    x_R07_T2_B11  seq_R09_R07_t9  -1
+    x_R07_T2_B11  seq_R09_R07_t10  -1
+    x_R07_T2_B11  seq_R09_R07_t11  -1
+    x_R07_T2_B11  seq_R09_R07_t12  -1
+    x_R07_T2_B11  seq_R09_R07_t13  -1
+    x_R07_T2_B11  seq_R09_R07_t14  -1
+    x_R07_T2_B11  seq_R09_R07_t15  -1
+    x_R07_T2_B11  seq_R09_R07_t16  -1
+    x_R07_T2_B11  seq_R09_R07_t17  -1
+    x_R07_T2_B11  seq_R09_R07_t18  -1
+    x_R07_T2_B11  seq_R09_R07_t19  -1
+    x_R07_T2_B11  seq_R09_R07_t20  -1
+    x_R07_T2_B11  seq_R09_R07_t21  -1
+    x_R07_T2_B11  seq_R09_R07_t22  -1
+    x_R07_T2_B11  cap_T2_B3  1
+    x_R07_T2_B11  cap_T2_B4  1
+    x_R07_T2_B11  cap_T2_B5  1
+    x_R07_T2_B11  cap_T2_B6  1
+    x_R07_T2_B11  cap_T2_B7  1
+    x_R07_T2_B11  cap_T2_B8  1
+    x_R07_T2_B11  cap_T2_B9  1
+    x_R07_T2_B11  cap_T2_B10  1
+    x_R07_T1_A12  Obj       9481.9718668376318
+    x_R07_T1_A12  once_R07  1
+    x_R07_T1_A12  slot_T1_A12  1
+    x_R07_T1_A12  seq_R07_R05_t5  1
+    x_R07_T1_A12  seq_R07_R05_t6  1
+    x_R07_T1_A12  seq_R07_R05_t7  1
+    x_R07_T1_A12  seq_R07_R05_t8  1
+    x_R07_T1_A12  seq_R07_R05_t9  1
+    x_R07_T1_A12  seq_R07_R05_t10  1
+    x_R07_T1_A12  seq_R07_R05_t11  1
+    x_R07_T1_A12  seq_R07_R05_t12  1
+    x_R07_T1_A12  seq_R07_R05_t13  1
+    x_R07_T1_A12  seq_R07_R05_t14  1
+    x_R07_T1_A12  seq_R07_R05_t15  1
+    x_R07_T1_A12  seq_R07_R05_t16  1
+    x_R07_T1_A12  seq_R07_R05_t17  1
+    x_R07_T1_A12  seq_R07_R05_t18  1
+    x_R07_T1_A12  seq_R07_R05_t19  1
+    x_R07_T1_A12  seq_R07_R05_t20  1
+    x_R07_T1_A12  seq_R07_R05_t21  1
+    x_R07_T1_A12  seq_R07_R05_t22  1
+    x_R07_T1_A12  seq_R07_R05_t23  1
+    x_R07_T1_A12  seq_R07_R05_t24  1
+    x_R07_T1_A12  seq_R09_R07_t3  -1
+    x_R07_T1_A12  seq_R09_R07_t4  -1
+    x_R07_T1_A12  seq_R09_R07_t5  -1
+    x_R07_T1_A12  seq_R09_R07_t6  -1
+    x_R07_T1_A12  seq_R09_R07_t7  -1
+    x_R07_T1_A12  seq_R09_R07_t8  -1
+    x_R07_T1_A12  seq_R09_R07_t9  -1
+    x_R07_T1_A12  seq_R09_R07_t10  -1
+    x_R07_T1_A12  seq_R09_R07_t11  -1
+    x_R07_T1_A12  seq_R09_R07_t12  -1
+    x_R07_T1_A12  seq_R09_R07_t13  -1
+    x_R07_T1_A12  seq_R09_R07_t14  -1
+    x_R07_T1_A12  seq_R09_R07_t15  -1
+    x_R07_T1_A12  seq_R09_R07_t16  -1
+    x_R07_T1_A12  seq_R09_R07_t17  -1
+    x_R07_T1_A12  seq_R09_R07_t18  -1
+    x_R07_T1_A12  seq_R09_R07_t19  -1
+    x_R07_T1_A12  seq_R09_R07_t20  -1
+    x_R07_T1_A12  seq_R09_R07_t21  -1
+    x_R07_T1_A12  seq_R09_R07_t22  -1
+    x_R07_T1_A12  cap_T1_A2  1
+    x_R07_T1_A12  cap_T1_A3  1
+    x_R07_T1_A12  cap_T1_A4  1
+    x_R07_T1_A12  cap_T1_A5  1
+    x_R07_T1_A12  cap_T1_A6  1
+    x_R07_T1_A12  cap_T1_A7  1
+    x_R07_T1_A12  cap_T1_A8  1
+    x_R07_T1_A12  cap_T1_A9  1
+    x_R07_T1_A12  cap_T1_A10  1
+    x_R07_T2_A12  Obj       9481.9718668376318
+    x_R07_T2_A12  once_R07  1
+    x_R07_T2_A12  slot_T2_A12  1
+    x_R07_T2_A12  seq_R07_R05_t5  1
+    x_R07_T2_A12  seq_R07_R05_t6  1
+    x_R07_T2_A12  seq_R07_R05_t7  1
+    x_R07_T2_A12  seq_R07_R05_t8  1
+    x_R07_T2_A12  seq_R07_R05_t9  1
+    x_R07_T2_A12  seq_R07_R05_t10  1
+    x_R07_T2_A12  seq_R07_R05_t11  1
+    x_R07_T2_A12  seq_R07_R05_t12  1
+    x_R07_T2_A12  seq_R07_R05_t13  1
+    x_R07_T2_A12  seq_R07_R05_t14  1
+    x_R07_T2_A12  seq_R07_R05_t15  1
+    x_R07_T2_A12  seq_R07_R05_t16  1
+    x_R07_T2_A12  seq_R07_R05_t17  1
+    x_R07_T2_A12  seq_R07_R05_t18  1
+    x_R07_T2_A12  seq_R07_R05_t19  1
+    x_R07_T2_A12  seq_R07_R05_t20  1
+    x_R07_T2_A12  seq_R07_R05_t21  1
+    x_R07_T2_A12  seq_R07_R05_t22  1
+    x_R07_T2_A12  seq_R07_R05_t23  1
+    x_R07_T2_A12  seq_R07_R05_t24  1
+    x_R07_T2_A12  seq_R09_R07_t3  -1
+    x_R07_T2_A12  seq_R09_R07_t4  -1
+    x_R07_T2_A12  seq_R09_R07_t5  -1
+    x_R07_T2_A12  seq_R09_R07_t6  -1
+    x_R07_T2_A12  seq_R09_R07_t7  -1
+    x_R07_T2_A12  seq_R09_R07_t8  -1
+    x_R07_T2_A12  seq_R09_R07_t9  -1
+    x_R07_T2_A12  seq_R09_R07_t10  -1
+    x_R07_T2_A12  seq_R09_R07_t11  -1
+    x_R07_T2_A12  seq_R09_R07_t12  -1
+    x_R07_T2_A12  seq_R09_R07_t13  -1
+    x_R07_T2_A12  seq_R09_R07_t14  -1
+    x_R07_T2_A12  seq_R09_R07_t15  -1
+    x_R07_T2_A12  seq_R09_R07_t16  -1
+    x_R07_T2_A12  seq_R09_R07_t17  -1
+    x_R07_T2_A12  seq_R09_R07_t18  -1
+    x_R07_T2_A12  seq_R09_R07_t19  -1
+    x_R07_T2_A12  seq_R09_R07_t20  -1
+    x_R07_T2_A12  seq_R09_R07_t21  -1
+    x_R07_T2_A12  seq_R09_R07_t22  -1
+    x_R07_T2_A12  cap_T2_A2  1
+    x_R07_T2_A12  cap_T2_A3  1
+    x_R07_T2_A12  cap_T2_A4  1
+    x_R07_T2_A12  cap_T2_A5  1
+    x_R07_T2_A12  cap_T2_A6  1
+    x_R07_T2_A12  cap_T2_A7  1
+    x_R07_T2_A12  cap_T2_A8  1
+    x_R07_T2_A12  cap_T2_A9  1
+    x_R07_T2_A12  cap_T2_A10  1
+    x_R08_T1_A1  Obj       680.80598890313593
+    x_R08_T1_A1  once_R08  1
+    x_R08_T1_A1  slot_T1_A1  1
+    x_R08_T2_A1  Obj       680.80598890313593
+    x_R08_T2_A1  once_R08  1
+    x_R08_T2_A1  slot_T2_A1  1
+    x_R08_T1_B1  Obj       1080.8589833547039
+    x_R08_T1_B1  once_R08  1
+    x_R08_T1_B1  slot_T1_B1  1
+    x_R08_T1_B1  seq_R01_R08_t3  -1
+    x_R08_T1_B1  seq_R08_R09_t3  1
+    x_R08_T1_A2  Obj       1480.9119778062718
     x_R08_T1_A2  once_R08  1
     x_R08_T1_A2  slot_T1_A2  1
-    x_R08_T1_A2  seq_R07_R08_t4  -1
-    x_R08_T2_A2  Obj       1455.2119778062718
+    x_R08_T1_A2  seq_R01_R08_t3  -1
+    x_R08_T1_A2  seq_R01_R08_t4  -1
+    x_R08_T1_A2  seq_R08_R09_t3  1
+    x_R08_T1_A2  seq_R08_R09_t4  1
+    x_R08_T1_A2  cap_T1_A2  1
+    x_R08_T2_A2  Obj       1480.9119778062718
     x_R08_T2_A2  once_R08  1
     x_R08_T2_A2  slot_T2_A2  1
-    x_R08_T2_A2  seq_R07_R08_t4  -1
-    x_R08_T1_B2  Obj       1855.2649722578396
+    x_R08_T2_A2  seq_R01_R08_t3  -1
+    x_R08_T2_A2  seq_R01_R08_t4  -1
+    x_R08_T2_A2  seq_R08_R09_t3  1
+    x_R08_T2_A2  seq_R08_R09_t4  1
+    x_R08_T2_A2  cap_T2_A2  1
+    x_R08_T1_B2  Obj       1880.9649722578397
     x_R08_T1_B2  once_R08  1
     x_R08_T1_B2  slot_T1_B2  1
-    x_R08_T1_B2  seq_R07_R08_t4  -1
-    x_R08_T1_B2  seq_R07_R08_t5  -1
-    x_R08_T1_B2  seq_R08_R05_t5  1
-    x_R08_T2_B2  Obj       1855.2649722578396
+    x_R08_T1_B2  seq_R01_R08_t3  -1
+    x_R08_T1_B2  seq_R01_R08_t4  -1
+    x_R08_T1_B2  seq_R01_R08_t5  -1
+    x_R08_T1_B2  seq_R08_R09_t3  1
+    x_R08_T1_B2  seq_R08_R09_t4  1
+    x_R08_T1_B2  seq_R08_R09_t5  1
+    x_R08_T2_B2  Obj       1880.9649722578397
     x_R08_T2_B2  once_R08  1
     x_R08_T2_B2  slot_T2_B2  1
-    x_R08_T2_B2  seq_R07_R08_t4  -1
-    x_R08_T2_B2  seq_R07_R08_t5  -1
-    x_R08_T2_B2  seq_R08_R05_t5  1
-    x_R08_T2_B2  cap_T2_B2  1
-    x_R08_T1_A3  Obj       2255.3179667094078
+    x_R08_T2_B2  seq_R01_R08_t3  -1
+    x_R08_T2_B2  seq_R01_R08_t4  -1
+    x_R08_T2_B2  seq_R01_R08_t5  -1
+    x_R08_T2_B2  seq_R08_R09_t3  1
+    x_R08_T2_B2  seq_R08_R09_t4  1
+    x_R08_T2_B2  seq_R08_R09_t5  1
+    x_R08_T1_A3  Obj       2281.0179667094076
     x_R08_T1_A3  once_R08  1
     x_R08_T1_A3  slot_T1_A3  1
-    x_R08_T1_A3  seq_R07_R08_t4  -1
-    x_R08_T1_A3  seq_R07_R08_t5  -1
-    x_R08_T1_A3  seq_R07_R08_t6  -1
-    x_R08_T1_A3  seq_R08_R05_t5  1
-    x_R08_T1_A3  seq_R08_R05_t6  1
+    x_R08_T1_A3  seq_R01_R08_t3  -1
+    x_R08_T1_A3  seq_R01_R08_t4  -1
+    x_R08_T1_A3  seq_R01_R08_t5  -1
+    x_R08_T1_A3  seq_R01_R08_t6  -1
+    x_R08_T1_A3  seq_R08_R09_t3  1
+    x_R08_T1_A3  seq_R08_R09_t4  1
+    x_R08_T1_A3  seq_R08_R09_t5  1
+    x_R08_T1_A3  seq_R08_R09_t6  1
+    x_R08_T1_A3  cap_T1_A2  1
     x_R08_T1_A3  cap_T1_A3  1
-    x_R08_T2_A3  Obj       2255.3179667094078
+    x_R08_T2_A3  Obj       2281.0179667094076
     x_R08_T2_A3  once_R08  1
     x_R08_T2_A3  slot_T2_A3  1
-    x_R08_T2_A3  seq_R07_R08_t4  -1
-    x_R08_T2_A3  seq_R07_R08_t5  -1
-    x_R08_T2_A3  seq_R07_R08_t6  -1
-    x_R08_T2_A3  seq_R08_R05_t5  1
-    x_R08_T2_A3  seq_R08_R05_t6  1
+    x_R08_T2_A3  seq_R01_R08_t3  -1
+    x_R08_T2_A3  seq_R01_R08_t4  -1
+    x_R08_T2_A3  seq_R01_R08_t5  -1
+    x_R08_T2_A3  seq_R01_R08_t6  -1
+    x_R08_T2_A3  seq_R08_R09_t3  1
+    x_R08_T2_A3  seq_R08_R09_t4  1
+    x_R08_T2_A3  seq_R08_R09_t5  1
+    x_R08_T2_A3  seq_R08_R09_t6  1
+    x_R08_T2_A3  cap_T2_A2  1
     x_R08_T2_A3  cap_T2_A3  1
-    x_R08_T1_B3  Obj       2655.3709611609756
+    x_R08_T1_B3  Obj       2681.0709611609755
     x_R08_T1_B3  once_R08  1
     x_R08_T1_B3  slot_T1_B3  1
-    x_R08_T1_B3  seq_R07_R08_t4  -1
-    x_R08_T1_B3  seq_R07_R08_t5  -1
-    x_R08_T1_B3  seq_R07_R08_t6  -1
-    x_R08_T1_B3  seq_R07_R08_t7  -1
-    x_R08_T1_B3  seq_R08_R05_t5  1
-    x_R08_T1_B3  seq_R08_R05_t6  1
-    x_R08_T1_B3  seq_R08_R05_t7  1
+    x_R08_T1_B3  seq_R01_R08_t3  -1
+    x_R08_T1_B3  seq_R01_R08_t4  -1
+    x_R08_T1_B3  seq_R01_R08_t5  -1
+    x_R08_T1_B3  seq_R01_R08_t6  -1
+    x_R08_T1_B3  seq_R01_R08_t7  -1
+    x_R08_T1_B3  seq_R08_R09_t3  1
+    x_R08_T1_B3  seq_R08_R09_t4  1
+    x_R08_T1_B3  seq_R08_R09_t5  1
+    x_R08_T1_B3  seq_R08_R09_t6  1
+    x_R08_T1_B3  seq_R08_R09_t7  1
     x_R08_T1_B3  cap_T1_B3  1
-    x_R08_T2_B3  Obj       2655.3709611609756
+    x_R08_T2_B3  Obj       2681.0709611609755
     x_R08_T2_B3  once_R08  1
     x_R08_T2_B3  slot_T2_B3  1
-    x_R08_T2_B3  seq_R07_R08_t4  -1
-    x_R08_T2_B3  seq_R07_R08_t5  -1
-    x_R08_T2_B3  seq_R07_R08_t6  -1
-    x_R08_T2_B3  seq_R07_R08_t7  -1
-    x_R08_T2_B3  seq_R08_R05_t5  1
-    x_R08_T2_B3  seq_R08_R05_t6  1
-    x_R08_T2_B3  seq_R08_R05_t7  1
-    x_R08_T2_B3  cap_T2_B2  1
+    x_R08_T2_B3  seq_R01_R08_t3  -1
+    x_R08_T2_B3  seq_R01_R08_t4  -1
+    x_R08_T2_B3  seq_R01_R08_t5  -1
+    x_R08_T2_B3  seq_R01_R08_t6  -1
+    x_R08_T2_B3  seq_R01_R08_t7  -1
+    x_R08_T2_B3  seq_R08_R09_t3  1
+    x_R08_T2_B3  seq_R08_R09_t4  1
+    x_R08_T2_B3  seq_R08_R09_t5  1
+    x_R08_T2_B3  seq_R08_R09_t6  1
+    x_R08_T2_B3  seq_R08_R09_t7  1
     x_R08_T2_B3  cap_T2_B3  1
-    x_R08_T1_A4  Obj       3055.4239556125435
+    x_R08_T1_A4  Obj       3081.1239556125433
     x_R08_T1_A4  once_R08  1
     x_R08_T1_A4  slot_T1_A4  1
-    x_R08_T1_A4  seq_R07_R08_t4  -1
-    x_R08_T1_A4  seq_R07_R08_t5  -1
-    x_R08_T1_A4  seq_R07_R08_t6  -1
-    x_R08_T1_A4  seq_R07_R08_t7  -1
-    x_R08_T1_A4  seq_R07_R08_t8  -1
-    x_R08_T1_A4  seq_R08_R05_t5  1
-    x_R08_T1_A4  seq_R08_R05_t6  1
-    x_R08_T1_A4  seq_R08_R05_t7  1
-    x_R08_T1_A4  seq_R08_R05_t8  1
+    x_R08_T1_A4  seq_R01_R08_t3  -1
+    x_R08_T1_A4  seq_R01_R08_t4  -1
+    x_R08_T1_A4  seq_R01_R08_t5  -1
+    x_R08_T1_A4  seq_R01_R08_t6  -1
+    x_R08_T1_A4  seq_R01_R08_t7  -1
+    x_R08_T1_A4  seq_R01_R08_t8  -1
+    x_R08_T1_A4  seq_R08_R09_t3  1
+    x_R08_T1_A4  seq_R08_R09_t4  1
+    x_R08_T1_A4  seq_R08_R09_t5  1
+    x_R08_T1_A4  seq_R08_R09_t6  1
+    x_R08_T1_A4  seq_R08_R09_t7  1
+    x_R08_T1_A4  seq_R08_R09_t8  1
+    x_R08_T1_A4  cap_T1_A2  1
     x_R08_T1_A4  cap_T1_A3  1
     x_R08_T1_A4  cap_T1_A4  1
-    x_R08_T2_A4  Obj       3055.4239556125435
+    x_R08_T2_A4  Obj       3081.1239556125433
     x_R08_T2_A4  once_R08  1
     x_R08_T2_A4  slot_T2_A4  1
-    x_R08_T2_A4  seq_R07_R08_t4  -1
-    x_R08_T2_A4  seq_R07_R08_t5  -1
-    x_R08_T2_A4  seq_R07_R08_t6  -1
-    x_R08_T2_A4  seq_R07_R08_t7  -1
-    x_R08_T2_A4  seq_R07_R08_t8  -1
-    x_R08_T2_A4  seq_R08_R05_t5  1
-    x_R08_T2_A4  seq_R08_R05_t6  1
-    x_R08_T2_A4  seq_R08_R05_t7  1
-    x_R08_T2_A4  seq_R08_R05_t8  1
+    x_R08_T2_A4  seq_R01_R08_t3  -1
+    x_R08_T2_A4  seq_R01_R08_t4  -1
+    x_R08_T2_A4  seq_R01_R08_t5  -1
+    x_R08_T2_A4  seq_R01_R08_t6  -1
+    x_R08_T2_A4  seq_R01_R08_t7  -1
+    x_R08_T2_A4  seq_R01_R08_t8  -1
+    x_R08_T2_A4  seq_R08_R09_t3  1
+    x_R08_T2_A4  seq_R08_R09_t4  1
+    x_R08_T2_A4  seq_R08_R09_t5  1
+    x_R08_T2_A4  seq_R08_R09_t6  1
+    x_R08_T2_A4  seq_R08_R09_t7  1
+    x_R08_T2_A4  seq_R08_R09_t8  1
+    x_R08_T2_A4  cap_T2_A2  1
     x_R08_T2_A4  cap_T2_A3  1
     x_R08_T2_A4  cap_T2_A4  1
-    x_R08_T1_B4  Obj       3455.4769500641114
+    x_R08_T1_B4  Obj       3481.1769500641112
     x_R08_T1_B4  once_R08  1
     x_R08_T1_B4  slot_T1_B4  1
-    x_R08_T1_B4  seq_R07_R08_t4  -1
-    x_R08_T1_B4  seq_R07_R08_t5  -1
-    x_R08_T1_B4  seq_R07_R08_t6  -1
-    x_R08_T1_B4  seq_R07_R08_t7  -1
-    x_R08_T1_B4  seq_R07_R08_t8  -1
-    x_R08_T1_B4  seq_R07_R08_t9  -1
-    x_R08_T1_B4  seq_R08_R05_t5  1
-    x_R08_T1_B4  seq_R08_R05_t6  1
-    x_R08_T1_B4  seq_R08_R05_t7  1
-    x_R08_T1_B4  seq_R08_R05_t8  1
-    x_R08_T1_B4  seq_R08_R05_t9  1
+    x_R08_T1_B4  seq_R01_R08_t3  -1
+    x_R08_T1_B4  seq_R01_R08_t4  -1
+    x_R08_T1_B4  seq_R01_R08_t5  -1
+    x_R08_T1_B4  seq_R01_R08_t6  -1
+    x_R08_T1_B4  seq_R01_R08_t7  -1
+    x_R08_T1_B4  seq_R01_R08_t8  -1
+    x_R08_T1_B4  seq_R01_R08_t9  -1
+    x_R08_T1_B4  seq_R08_R09_t3  1
+    x_R08_T1_B4  seq_R08_R09_t4  1
+    x_R08_T1_B4  seq_R08_R09_t5  1
+    x_R08_T1_B4  seq_R08_R09_t6  1
+    x_R08_T1_B4  seq_R08_R09_t7  1
+    x_R08_T1_B4  seq_R08_R09_t8  1
+    x_R08_T1_B4  seq_R08_R09_t9  1
     x_R08_T1_B4  cap_T1_B3  1
     x_R08_T1_B4  cap_T1_B4  1
-    x_R08_T2_B4  Obj       3455.4769500641114
+    x_R08_T2_B4  Obj       3481.1769500641112
     x_R08_T2_B4  once_R08  1
     x_R08_T2_B4  slot_T2_B4  1
-    x_R08_T2_B4  seq_R07_R08_t4  -1
-    x_R08_T2_B4  seq_R07_R08_t5  -1
-    x_R08_T2_B4  seq_R07_R08_t6  -1
-    x_R08_T2_B4  seq_R07_R08_t7  -1
-    x_R08_T2_B4  seq_R07_R08_t8  -1
-    x_R08_T2_B4  seq_R07_R08_t9  -1
-    x_R08_T2_B4  seq_R08_R05_t5  1
-    x_R08_T2_B4  seq_R08_R05_t6  1
-    x_R08_T2_B4  seq_R08_R05_t7  1
-    x_R08_T2_B4  seq_R08_R05_t8  1
-    x_R08_T2_B4  seq_R08_R05_t9  1
-    x_R08_T2_B4  cap_T2_B2  1
+    x_R08_T2_B4  seq_R01_R08_t3  -1
+    x_R08_T2_B4  seq_R01_R08_t4  -1
+    x_R08_T2_B4  seq_R01_R08_t5  -1
+    x_R08_T2_B4  seq_R01_R08_t6  -1
+    x_R08_T2_B4  seq_R01_R08_t7  -1
+    x_R08_T2_B4  seq_R01_R08_t8  -1
+    x_R08_T2_B4  seq_R01_R08_t9  -1
+    x_R08_T2_B4  seq_R08_R09_t3  1
+    x_R08_T2_B4  seq_R08_R09_t4  1
+    x_R08_T2_B4  seq_R08_R09_t5  1
+    x_R08_T2_B4  seq_R08_R09_t6  1
+    x_R08_T2_B4  seq_R08_R09_t7  1
+    x_R08_T2_B4  seq_R08_R09_t8  1
+    x_R08_T2_B4  seq_R08_R09_t9  1
     x_R08_T2_B4  cap_T2_B3  1
     x_R08_T2_B4  cap_T2_B4  1
-    x_R08_T1_A5  Obj       3855.5299445156793
+    x_R08_T1_A5  Obj       3881.2299445156791
     x_R08_T1_A5  once_R08  1
     x_R08_T1_A5  slot_T1_A5  1
-    x_R08_T1_A5  seq_R07_R08_t4  -1
-    x_R08_T1_A5  seq_R07_R08_t5  -1
-    x_R08_T1_A5  seq_R07_R08_t6  -1
-    x_R08_T1_A5  seq_R07_R08_t7  -1
-    x_R08_T1_A5  seq_R07_R08_t8  -1
-    x_R08_T1_A5  seq_R07_R08_t9  -1
-    x_R08_T1_A5  seq_R07_R08_t10  -1
-    x_R08_T1_A5  seq_R08_R05_t5  1
-    x_R08_T1_A5  seq_R08_R05_t6  1
-    x_R08_T1_A5  seq_R08_R05_t7  1
-    x_R08_T1_A5  seq_R08_R05_t8  1
-    x_R08_T1_A5  seq_R08_R05_t9  1
-    x_R08_T1_A5  seq_R08_R05_t10  1
+    x_R08_T1_A5  seq_R01_R08_t3  -1
+    x_R08_T1_A5  seq_R01_R08_t4  -1
+    x_R08_T1_A5  seq_R01_R08_t5  -1
+    x_R08_T1_A5  seq_R01_R08_t6  -1
+    x_R08_T1_A5  seq_R01_R08_t7  -1
+    x_R08_T1_A5  seq_R01_R08_t8  -1
+    x_R08_T1_A5  seq_R01_R08_t9  -1
+    x_R08_T1_A5  seq_R01_R08_t10  -1
+    x_R08_T1_A5  seq_R08_R09_t3  1
+    x_R08_T1_A5  seq_R08_R09_t4  1
+    x_R08_T1_A5  seq_R08_R09_t5  1
+    x_R08_T1_A5  seq_R08_R09_t6  1
+    x_R08_T1_A5  seq_R08_R09_t7  1
+    x_R08_T1_A5  seq_R08_R09_t8  1
+    x_R08_T1_A5  seq_R08_R09_t9  1
+    x_R08_T1_A5  seq_R08_R09_t10  1
+    x_R08_T1_A5  cap_T1_A2  1
     x_R08_T1_A5  cap_T1_A3  1
     x_R08_T1_A5  cap_T1_A4  1
     x_R08_T1_A5  cap_T1_A5  1
-    x_R08_T2_A5  Obj       3855.5299445156793
+    x_R08_T2_A5  Obj       3881.2299445156791
     x_R08_T2_A5  once_R08  1
     x_R08_T2_A5  slot_T2_A5  1
-    x_R08_T2_A5  seq_R07_R08_t4  -1
-    x_R08_T2_A5  seq_R07_R08_t5  -1
-    x_R08_T2_A5  seq_R07_R08_t6  -1
-    x_R08_T2_A5  seq_R07_R08_t7  -1
-    x_R08_T2_A5  seq_R07_R08_t8  -1
-    x_R08_T2_A5  seq_R07_R08_t9  -1
-    x_R08_T2_A5  seq_R07_R08_t10  -1
-    x_R08_T2_A5  seq_R08_R05_t5  1
-    x_R08_T2_A5  seq_R08_R05_t6  1
-    x_R08_T2_A5  seq_R08_R05_t7  1
-    x_R08_T2_A5  seq_R08_R05_t8  1
-    x_R08_T2_A5  seq_R08_R05_t9  1
-    x_R08_T2_A5  seq_R08_R05_t10  1
+    x_R08_T2_A5  seq_R01_R08_t3  -1
+    x_R08_T2_A5  seq_R01_R08_t4  -1
+    x_R08_T2_A5  seq_R01_R08_t5  -1
+    x_R08_T2_A5  seq_R01_R08_t6  -1
+    x_R08_T2_A5  seq_R01_R08_t7  -1
+    x_R08_T2_A5  seq_R01_R08_t8  -1
+    x_R08_T2_A5  seq_R01_R08_t9  -1
+    x_R08_T2_A5  seq_R01_R08_t10  -1
+    x_R08_T2_A5  seq_R08_R09_t3  1
+    x_R08_T2_A5  seq_R08_R09_t4  1
+    x_R08_T2_A5  seq_R08_R09_t5  1
+    x_R08_T2_A5  seq_R08_R09_t6  1
+    x_R08_T2_A5  seq_R08_R09_t7  1
+    x_R08_T2_A5  seq_R08_R09_t8  1
+    x_R08_T2_A5  seq_R08_R09_t9  1
+    x_R08_T2_A5  seq_R08_R09_t10  1
+    x_R08_T2_A5  cap_T2_A2  1
     x_R08_T2_A5  cap_T2_A3  1
     x_R08_T2_A5  cap_T2_A4  1
     x_R08_T2_A5  cap_T2_A5  1
-    x_R08_T1_B5  Obj       4255.5829389672472
+    x_R08_T1_B5  Obj       4281.282938967247
     x_R08_T1_B5  once_R08  1
     x_R08_T1_B5  slot_T1_B5  1
-    x_R08_T1_B5  seq_R07_R08_t4  -1
-    x_R08_T1_B5  seq_R07_R08_t5  -1
-    x_R08_T1_B5  seq_R07_R08_t6  -1
-    x_R08_T1_B5  seq_R07_R08_t7  -1
-    x_R08_T1_B5  seq_R07_R08_t8  -1
-    x_R08_T1_B5  seq_R07_R08_t9  -1
-    x_R08_T1_B5  seq_R07_R08_t10  -1
-    x_R08_T1_B5  seq_R07_R08_t11  -1
-    x_R08_T1_B5  seq_R08_R05_t5  1
-    x_R08_T1_B5  seq_R08_R05_t6  1
-    x_R08_T1_B5  seq_R08_R05_t7  1
-    x_R08_T1_B5  seq_R08_R05_t8  1
-    x_R08_T1_B5  seq_R08_R05_t9  1
-    x_R08_T1_B5  seq_R08_R05_t10  1
-    x_R08_T1_B5  seq_R08_R05_t11  1
+    x_R08_T1_B5  seq_R01_R08_t3  -1
+    x_R08_T1_B5  seq_R01_R08_t4  -1
+    x_R08_T1_B5  seq_R01_R08_t5  -1
+    x_R08_T1_B5  seq_R01_R08_t6  -1
+    x_R08_T1_B5  seq_R01_R08_t7  -1
+    x_R08_T1_B5  seq_R01_R08_t8  -1
+    x_R08_T1_B5  seq_R01_R08_t9  -1
+    x_R08_T1_B5  seq_R01_R08_t10  -1
+    x_R08_T1_B5  seq_R01_R08_t11  -1
+    x_R08_T1_B5  seq_R08_R09_t3  1
+    x_R08_T1_B5  seq_R08_R09_t4  1
+    x_R08_T1_B5  seq_R08_R09_t5  1
+    x_R08_T1_B5  seq_R08_R09_t6  1
+    x_R08_T1_B5  seq_R08_R09_t7  1
+    x_R08_T1_B5  seq_R08_R09_t8  1
+    x_R08_T1_B5  seq_R08_R09_t9  1
+    x_R08_T1_B5  seq_R08_R09_t10  1
+    x_R08_T1_B5  seq_R08_R09_t11  1
     x_R08_T1_B5  cap_T1_B3  1
     x_R08_T1_B5  cap_T1_B4  1
     x_R08_T1_B5  cap_T1_B5  1
-    x_R08_T2_B5  Obj       4255.5829389672472
+    x_R08_T2_B5  Obj       4281.282938967247
     x_R08_T2_B5  once_R08  1
     x_R08_T2_B5  slot_T2_B5  1
-    x_R08_T2_B5  seq_R07_R08_t4  -1
-    x_R08_T2_B5  seq_R07_R08_t5  -1
-    x_R08_T2_B5  seq_R07_R08_t6  -1
-    x_R08_T2_B5  seq_R07_R08_t7  -1
-    x_R08_T2_B5  seq_R07_R08_t8  -1
-    x_R08_T2_B5  seq_R07_R08_t9  -1
-    x_R08_T2_B5  seq_R07_R08_t10  -1
-    x_R08_T2_B5  seq_R07_R08_t11  -1
-    x_R08_T2_B5  seq_R08_R05_t5  1
-    x_R08_T2_B5  seq_R08_R05_t6  1
-    x_R08_T2_B5  seq_R08_R05_t7  1
-    x_R08_T2_B5  seq_R08_R05_t8  1
-    x_R08_T2_B5  seq_R08_R05_t9  1
-    x_R08_T2_B5  seq_R08_R05_t10  1
-    x_R08_T2_B5  seq_R08_R05_t11  1
-    x_R08_T2_B5  cap_T2_B2  1
+    x_R08_T2_B5  seq_R01_R08_t3  -1
+    x_R08_T2_B5  seq_R01_R08_t4  -1
+    x_R08_T2_B5  seq_R01_R08_t5  -1
+    x_R08_T2_B5  seq_R01_R08_t6  -1
+    x_R08_T2_B5  seq_R01_R08_t7  -1
+    x_R08_T2_B5  seq_R01_R08_t8  -1
+    x_R08_T2_B5  seq_R01_R08_t9  -1
+    x_R08_T2_B5  seq_R01_R08_t10  -1
+    x_R08_T2_B5  seq_R01_R08_t11  -1
+    x_R08_T2_B5  seq_R08_R09_t3  1
+    x_R08_T2_B5  seq_R08_R09_t4  1
+    x_R08_T2_B5  seq_R08_R09_t5  1
+    x_R08_T2_B5  seq_R08_R09_t6  1
+    x_R08_T2_B5  seq_R08_R09_t7  1
+    x_R08_T2_B5  seq_R08_R09_t8  1
+    x_R08_T2_B5  seq_R08_R09_t9  1
+    x_R08_T2_B5  seq_R08_R09_t10  1
+    x_R08_T2_B5  seq_R08_R09_t11  1
     x_R08_T2_B5  cap_T2_B3  1
     x_R08_T2_B5  cap_T2_B4  1
     x_R08_T2_B5  cap_T2_B5  1
-    x_R08_T1_A6  Obj       4655.6359334188155
+    x_R08_T1_A6  Obj       4681.3359334188153
     x_R08_T1_A6  once_R08  1
     x_R08_T1_A6  slot_T1_A6  1
-    x_R08_T1_A6  seq_R07_R08_t4  -1
-    x_R08_T1_A6  seq_R07_R08_t5  -1
-    x_R08_T1_A6  seq_R07_R08_t6  -1
-    x_R08_T1_A6  seq_R07_R08_t7  -1
-    x_R08_T1_A6  seq_R07_R08_t8  -1
-    x_R08_T1_A6  seq_R07_R08_t9  -1
-    x_R08_T1_A6  seq_R07_R08_t10  -1
-    x_R08_T1_A6  seq_R07_R08_t11  -1
-    x_R08_T1_A6  seq_R07_R08_t12  -1
-    x_R08_T1_A6  seq_R08_R05_t5  1
-    x_R08_T1_A6  seq_R08_R05_t6  1
-    x_R08_T1_A6  seq_R08_R05_t7  1
-    x_R08_T1_A6  seq_R08_R05_t8  1
-    x_R08_T1_A6  seq_R08_R05_t9  1
-    x_R08_T1_A6  seq_R08_R05_t10  1
-    x_R08_T1_A6  seq_R08_R05_t11  1
-    x_R08_T1_A6  seq_R08_R05_t12  1
+    x_R08_T1_A6  seq_R01_R08_t3  -1
+    x_R08_T1_A6  seq_R01_R08_t4  -1
+    x_R08_T1_A6  seq_R01_R08_t5  -1
+    x_R08_T1_A6  seq_R01_R08_t6  -1
+    x_R08_T1_A6  seq_R01_R08_t7  -1
+    x_R08_T1_A6  seq_R01_R08_t8  -1
+    x_R08_T1_A6  seq_R01_R08_t9  -1
+    x_R08_T1_A6  seq_R01_R08_t10  -1
+    x_R08_T1_A6  seq_R01_R08_t11  -1
+    x_R08_T1_A6  seq_R01_R08_t12  -1
+    x_R08_T1_A6  seq_R08_R09_t3  1
+    x_R08_T1_A6  seq_R08_R09_t4  1
+    x_R08_T1_A6  seq_R08_R09_t5  1
+    x_R08_T1_A6  seq_R08_R09_t6  1
+    x_R08_T1_A6  seq_R08_R09_t7  1
+    x_R08_T1_A6  seq_R08_R09_t8  1
+    x_R08_T1_A6  seq_R08_R09_t9  1
+    x_R08_T1_A6  seq_R08_R09_t10  1
+    x_R08_T1_A6  seq_R08_R09_t11  1
+    x_R08_T1_A6  seq_R08_R09_t12  1
+    x_R08_T1_A6  cap_T1_A2  1
     x_R08_T1_A6  cap_T1_A3  1
     x_R08_T1_A6  cap_T1_A4  1
     x_R08_T1_A6  cap_T1_A5  1
     x_R08_T1_A6  cap_T1_A6  1
-    x_R08_T2_A6  Obj       4655.6359334188155
+    x_R08_T2_A6  Obj       4681.3359334188153
     x_R08_T2_A6  once_R08  1
     x_R08_T2_A6  slot_T2_A6  1
-    x_R08_T2_A6  seq_R07_R08_t4  -1
-    x_R08_T2_A6  seq_R07_R08_t5  -1
-    x_R08_T2_A6  seq_R07_R08_t6  -1
-    x_R08_T2_A6  seq_R07_R08_t7  -1
-    x_R08_T2_A6  seq_R07_R08_t8  -1
-    x_R08_T2_A6  seq_R07_R08_t9  -1
-    x_R08_T2_A6  seq_R07_R08_t10  -1
-    x_R08_T2_A6  seq_R07_R08_t11  -1
-    x_R08_T2_A6  seq_R07_R08_t12  -1
-    x_R08_T2_A6  seq_R08_R05_t5  1
-    x_R08_T2_A6  seq_R08_R05_t6  1
-    x_R08_T2_A6  seq_R08_R05_t7  1
-    x_R08_T2_A6  seq_R08_R05_t8  1
-    x_R08_T2_A6  seq_R08_R05_t9  1
-    x_R08_T2_A6  seq_R08_R05_t10  1
-    x_R08_T2_A6  seq_R08_R05_t11  1
-    x_R08_T2_A6  seq_R08_R05_t12  1
+    x_R08_T2_A6  seq_R01_R08_t3  -1
+    x_R08_T2_A6  seq_R01_R08_t4  -1
+    x_R08_T2_A6  seq_R01_R08_t5  -1
+    x_R08_T2_A6  seq_R01_R08_t6  -1
+    x_R08_T2_A6  seq_R01_R08_t7  -1
+    x_R08_T2_A6  seq_R01_R08_t8  -1
+    x_R08_T2_A6  seq_R01_R08_t9  -1
+    x_R08_T2_A6  seq_R01_R08_t10  -1
+    x_R08_T2_A6  seq_R01_R08_t11  -1
+    x_R08_T2_A6  seq_R01_R08_t12  -1
+    x_R08_T2_A6  seq_R08_R09_t3  1
+    x_R08_T2_A6  seq_R08_R09_t4  1
+    x_R08_T2_A6  seq_R08_R09_t5  1
+    x_R08_T2_A6  seq_R08_R09_t6  1
+    x_R08_T2_A6  seq_R08_R09_t7  1
+    x_R08_T2_A6  seq_R08_R09_t8  1
+    x_R08_T2_A6  seq_R08_R09_t9  1
+    x_R08_T2_A6  seq_R08_R09_t10  1
+    x_R08_T2_A6  seq_R08_R09_t11  1
+    x_R08_T2_A6  seq_R08_R09_t12  1
+    x_R08_T2_A6  cap_T2_A2  1
     x_R08_T2_A6  cap_T2_A3  1
     x_R08_T2_A6  cap_T2_A4  1
     x_R08_T2_A6  cap_T2_A5  1
     x_R08_T2_A6  cap_T2_A6  1
-    x_R08_T1_B6  Obj       5055.6889278703838
+    x_R08_T1_B6  Obj       5081.3889278703837
     x_R08_T1_B6  once_R08  1
     x_R08_T1_B6  slot_T1_B6  1
-    x_R08_T1_B6  seq_R07_R08_t4  -1
-    x_R08_T1_B6  seq_R07_R08_t5  -1
-    x_R08_T1_B6  seq_R07_R08_t6  -1
-    x_R08_T1_B6  seq_R07_R08_t7  -1
-    x_R08_T1_B6  seq_R07_R08_t8  -1
-    x_R08_T1_B6  seq_R07_R08_t9  -1
-    x_R08_T1_B6  seq_R07_R08_t10  -1
-    x_R08_T1_B6  seq_R07_R08_t11  -1
-    x_R08_T1_B6  seq_R07_R08_t12  -1
-    x_R08_T1_B6  seq_R07_R08_t13  -1
-    x_R08_T1_B6  seq_R08_R05_t5  1
-    x_R08_T1_B6  seq_R08_R05_t6  1
-    x_R08_T1_B6  seq_R08_R05_t7  1
-    x_R08_T1_B6  seq_R08_R05_t8  1
-    x_R08_T1_B6  seq_R08_R05_t9  1
-    x_R08_T1_B6  seq_R08_R05_t10  1
-    x_R08_T1_B6  seq_R08_R05_t11  1
-    x_R08_T1_B6  seq_R08_R05_t12  1
-    x_R08_T1_B6  seq_R08_R05_t13  1
+    x_R08_T1_B6  seq_R01_R08_t3  -1
+    x_R08_T1_B6  seq_R01_R08_t4  -1
+    x_R08_T1_B6  seq_R01_R08_t5  -1
+    x_R08_T1_B6  seq_R01_R08_t6  -1
+    x_R08_T1_B6  seq_R01_R08_t7  -1
+    x_R08_T1_B6  seq_R01_R08_t8  -1
+    x_R08_T1_B6  seq_R01_R08_t9  -1
+    x_R08_T1_B6  seq_R01_R08_t10  -1
+    x_R08_T1_B6  seq_R01_R08_t11  -1
+    x_R08_T1_B6  seq_R01_R08_t12  -1
+    x_R08_T1_B6  seq_R01_R08_t13  -1
+    x_R08_T1_B6  seq_R08_R09_t3  1
+    x_R08_T1_B6  seq_R08_R09_t4  1
+    x_R08_T1_B6  seq_R08_R09_t5  1
+    x_R08_T1_B6  seq_R08_R09_t6  1
+    x_R08_T1_B6  seq_R08_R09_t7  1
+    x_R08_T1_B6  seq_R08_R09_t8  1
+    x_R08_T1_B6  seq_R08_R09_t9  1
+    x_R08_T1_B6  seq_R08_R09_t10  1
+    x_R08_T1_B6  seq_R08_R09_t11  1
+    x_R08_T1_B6  seq_R08_R09_t12  1
+    x_R08_T1_B6  seq_R08_R09_t13  1
     x_R08_T1_B6  cap_T1_B3  1
     x_R08_T1_B6  cap_T1_B4  1
     x_R08_T1_B6  cap_T1_B5  1
     x_R08_T1_B6  cap_T1_B6  1
-    x_R08_T2_B6  Obj       5055.6889278703838
+    x_R08_T2_B6  Obj       5081.3889278703837
     x_R08_T2_B6  once_R08  1
     x_R08_T2_B6  slot_T2_B6  1
-    x_R08_T2_B6  seq_R07_R08_t4  -1
-    x_R08_T2_B6  seq_R07_R08_t5  -1
-    x_R08_T2_B6  seq_R07_R08_t6  -1
-    x_R08_T2_B6  seq_R07_R08_t7  -1
-    x_R08_T2_B6  seq_R07_R08_t8  -1
-    x_R08_T2_B6  seq_R07_R08_t9  -1
-    x_R08_T2_B6  seq_R07_R08_t10  -1
-    x_R08_T2_B6  seq_R07_R08_t11  -1
-    x_R08_T2_B6  seq_R07_R08_t12  -1
-    x_R08_T2_B6  seq_R07_R08_t13  -1
-    x_R08_T2_B6  seq_R08_R05_t5  1
-    x_R08_T2_B6  seq_R08_R05_t6  1
-    x_R08_T2_B6  seq_R08_R05_t7  1
-    x_R08_T2_B6  seq_R08_R05_t8  1
-    x_R08_T2_B6  seq_R08_R05_t9  1
-    x_R08_T2_B6  seq_R08_R05_t10  1
-    x_R08_T2_B6  seq_R08_R05_t11  1
-    x_R08_T2_B6  seq_R08_R05_t12  1
-    x_R08_T2_B6  seq_R08_R05_t13  1
-    x_R08_T2_B6  cap_T2_B2  1
+    x_R08_T2_B6  seq_R01_R08_t3  -1
+    x_R08_T2_B6  seq_R01_R08_t4  -1
+    x_R08_T2_B6  seq_R01_R08_t5  -1
+    x_R08_T2_B6  seq_R01_R08_t6  -1
+    x_R08_T2_B6  seq_R01_R08_t7  -1
+    x_R08_T2_B6  seq_R01_R08_t8  -1
+    x_R08_T2_B6  seq_R01_R08_t9  -1
+    x_R08_T2_B6  seq_R01_R08_t10  -1
+    x_R08_T2_B6  seq_R01_R08_t11  -1
+    x_R08_T2_B6  seq_R01_R08_t12  -1
+    x_R08_T2_B6  seq_R01_R08_t13  -1
+    x_R08_T2_B6  seq_R08_R09_t3  1
+    x_R08_T2_B6  seq_R08_R09_t4  1
+    x_R08_T2_B6  seq_R08_R09_t5  1
+    x_R08_T2_B6  seq_R08_R09_t6  1
+    x_R08_T2_B6  seq_R08_R09_t7  1
+    x_R08_T2_B6  seq_R08_R09_t8  1
+    x_R08_T2_B6  seq_R08_R09_t9  1
+    x_R08_T2_B6  seq_R08_R09_t10  1
+    x_R08_T2_B6  seq_R08_R09_t11  1
+    x_R08_T2_B6  seq_R08_R09_t12  1
+    x_R08_T2_B6  seq_R08_R09_t13  1
     x_R08_T2_B6  cap_T2_B3  1
     x_R08_T2_B6  cap_T2_B4  1
     x_R08_T2_B6  cap_T2_B5  1
     x_R08_T2_B6  cap_T2_B6  1
-    x_R08_T1_A7  Obj       5455.7419223219513
+    x_R08_T1_A7  Obj       5481.4419223219511
     x_R08_T1_A7  once_R08  1
     x_R08_T1_A7  slot_T1_A7  1
-    x_R08_T1_A7  seq_R07_R08_t4  -1
-    x_R08_T1_A7  seq_R07_R08_t5  -1
-    x_R08_T1_A7  seq_R07_R08_t6  -1
-    x_R08_T1_A7  seq_R07_R08_t7  -1
-    x_R08_T1_A7  seq_R07_R08_t8  -1
-    x_R08_T1_A7  seq_R07_R08_t9  -1
-    x_R08_T1_A7  seq_R07_R08_t10  -1
-    x_R08_T1_A7  seq_R07_R08_t11  -1
-    x_R08_T1_A7  seq_R07_R08_t12  -1
-    x_R08_T1_A7  seq_R07_R08_t13  -1
-    x_R08_T1_A7  seq_R07_R08_t14  -1
-    x_R08_T1_A7  seq_R08_R05_t5  1
-    x_R08_T1_A7  seq_R08_R05_t6  1
-    x_R08_T1_A7  seq_R08_R05_t7  1
-    x_R08_T1_A7  seq_R08_R05_t8  1
-    x_R08_T1_A7  seq_R08_R05_t9  1
-    x_R08_T1_A7  seq_R08_R05_t10  1
-    x_R08_T1_A7  seq_R08_R05_t11  1
-    x_R08_T1_A7  seq_R08_R05_t12  1
-    x_R08_T1_A7  seq_R08_R05_t13  1
-    x_R08_T1_A7  seq_R08_R05_t14  1
+    x_R08_T1_A7  seq_R01_R08_t3  -1
+    x_R08_T1_A7  seq_R01_R08_t4  -1
+    x_R08_T1_A7  seq_R01_R08_t5  -1
+    x_R08_T1_A7  seq_R01_R08_t6  -1
+    x_R08_T1_A7  seq_R01_R08_t7  -1
+    x_R08_T1_A7  seq_R01_R08_t8  -1
+    x_R08_T1_A7  seq_R01_R08_t9  -1
+    x_R08_T1_A7  seq_R01_R08_t10  -1
+    x_R08_T1_A7  seq_R01_R08_t11  -1
+    x_R08_T1_A7  seq_R01_R08_t12  -1
+    x_R08_T1_A7  seq_R01_R08_t13  -1
+    x_R08_T1_A7  seq_R01_R08_t14  -1
+    x_R08_T1_A7  seq_R08_R09_t3  1
+    x_R08_T1_A7  seq_R08_R09_t4  1
+    x_R08_T1_A7  seq_R08_R09_t5  1
+    x_R08_T1_A7  seq_R08_R09_t6  1
+    x_R08_T1_A7  seq_R08_R09_t7  1
+    x_R08_T1_A7  seq_R08_R09_t8  1
+    x_R08_T1_A7  seq_R08_R09_t9  1
+    x_R08_T1_A7  seq_R08_R09_t10  1
+    x_R08_T1_A7  seq_R08_R09_t11  1
+    x_R08_T1_A7  seq_R08_R09_t12  1
+    x_R08_T1_A7  seq_R08_R09_t13  1
+    x_R08_T1_A7  seq_R08_R09_t14  1
+    x_R08_T1_A7  cap_T1_A2  1
     x_R08_T1_A7  cap_T1_A3  1
     x_R08_T1_A7  cap_T1_A4  1
     x_R08_T1_A7  cap_T1_A5  1
     x_R08_T1_A7  cap_T1_A6  1
     x_R08_T1_A7  cap_T1_A7  1
-    x_R08_T2_A7  Obj       5455.7419223219513
+    x_R08_T2_A7  Obj       5481.4419223219511
     x_R08_T2_A7  once_R08  1
     x_R08_T2_A7  slot_T2_A7  1
-    x_R08_T2_A7  seq_R07_R08_t4  -1
-    x_R08_T2_A7  seq_R07_R08_t5  -1
-    x_R08_T2_A7  seq_R07_R08_t6  -1
-    x_R08_T2_A7  seq_R07_R08_t7  -1
-    x_R08_T2_A7  seq_R07_R08_t8  -1
-    x_R08_T2_A7  seq_R07_R08_t9  -1
-    x_R08_T2_A7  seq_R07_R08_t10  -1
-    x_R08_T2_A7  seq_R07_R08_t11  -1
-    x_R08_T2_A7  seq_R07_R08_t12  -1
-    x_R08_T2_A7  seq_R07_R08_t13  -1
-    x_R08_T2_A7  seq_R07_R08_t14  -1
-    x_R08_T2_A7  seq_R08_R05_t5  1
-    x_R08_T2_A7  seq_R08_R05_t6  1
-    x_R08_T2_A7  seq_R08_R05_t7  1
-    x_R08_T2_A7  seq_R08_R05_t8  1
-    x_R08_T2_A7  seq_R08_R05_t9  1
-    x_R08_T2_A7  seq_R08_R05_t10  1
-    x_R08_T2_A7  seq_R08_R05_t11  1
-    x_R08_T2_A7  seq_R08_R05_t12  1
-    x_R08_T2_A7  seq_R08_R05_t13  1
-    x_R08_T2_A7  seq_R08_R05_t14  1
+    x_R08_T2_A7  seq_R01_R08_t3  -1
+    x_R08_T2_A7  seq_R01_R08_t4  -1
+    x_R08_T2_A7  seq_R01_R08_t5  -1
+    x_R08_T2_A7  seq_R01_R08_t6  -1
+    x_R08_T2_A7  seq_R01_R08_t7  -1
+    x_R08_T2_A7  seq_R01_R08_t8  -1
+    x_R08_T2_A7  seq_R01_R08_t9  -1
+    x_R08_T2_A7  seq_R01_R08_t10  -1
+    x_R08_T2_A7  seq_R01_R08_t11  -1
+    x_R08_T2_A7  seq_R01_R08_t12  -1
+    x_R08_T2_A7  seq_R01_R08_t13  -1
+    x_R08_T2_A7  seq_R01_R08_t14  -1
+    x_R08_T2_A7  seq_R08_R09_t3  1
+    x_R08_T2_A7  seq_R08_R09_t4  1
+    x_R08_T2_A7  seq_R08_R09_t5  1
+    x_R08_T2_A7  seq_R08_R09_t6  1
+    x_R08_T2_A7  seq_R08_R09_t7  1
+    x_R08_T2_A7  seq_R08_R09_t8  1
+    x_R08_T2_A7  seq_R08_R09_t9  1
+    x_R08_T2_A7  seq_R08_R09_t10  1
+    x_R08_T2_A7  seq_R08_R09_t11  1
+    x_R08_T2_A7  seq_R08_R09_t12  1
+    x_R08_T2_A7  seq_R08_R09_t13  1
+    x_R08_T2_A7  seq_R08_R09_t14  1
+    x_R08_T2_A7  cap_T2_A2  1
     x_R08_T2_A7  cap_T2_A3  1
     x_R08_T2_A7  cap_T2_A4  1
     x_R08_T2_A7  cap_T2_A5  1
     x_R08_T2_A7  cap_T2_A6  1
     x_R08_T2_A7  cap_T2_A7  1
-    x_R08_T1_B7  Obj       5855.7949167735196
+    x_R08_T1_B7  Obj       5881.4949167735194
     x_R08_T1_B7  once_R08  1
     x_R08_T1_B7  slot_T1_B7  1
-    x_R08_T1_B7  seq_R07_R08_t4  -1
-    x_R08_T1_B7  seq_R07_R08_t5  -1
-    x_R08_T1_B7  seq_R07_R08_t6  -1
-    x_R08_T1_B7  seq_R07_R08_t7  -1
-    x_R08_T1_B7  seq_R07_R08_t8  -1
-    x_R08_T1_B7  seq_R07_R08_t9  -1
-    x_R08_T1_B7  seq_R07_R08_t10  -1
-    x_R08_T1_B7  seq_R07_R08_t11  -1
-    x_R08_T1_B7  seq_R07_R08_t12  -1
-    x_R08_T1_B7  seq_R07_R08_t13  -1
-    x_R08_T1_B7  seq_R07_R08_t14  -1
-    x_R08_T1_B7  seq_R07_R08_t15  -1
-    x_R08_T1_B7  seq_R08_R05_t5  1
-    x_R08_T1_B7  seq_R08_R05_t6  1
-    x_R08_T1_B7  seq_R08_R05_t7  1
-    x_R08_T1_B7  seq_R08_R05_t8  1
-    x_R08_T1_B7  seq_R08_R05_t9  1
-    x_R08_T1_B7  seq_R08_R05_t10  1
-    x_R08_T1_B7  seq_R08_R05_t11  1
-    x_R08_T1_B7  seq_R08_R05_t12  1
-    x_R08_T1_B7  seq_R08_R05_t13  1
-    x_R08_T1_B7  seq_R08_R05_t14  1
-    x_R08_T1_B7  seq_R08_R05_t15  1
+    x_R08_T1_B7  seq_R01_R08_t3  -1
+    x_R08_T1_B7  seq_R01_R08_t4  -1
+    x_R08_T1_B7  seq_R01_R08_t5  -1
+    x_R08_T1_B7  seq_R01_R08_t6  -1
+    x_R08_T1_B7  seq_R01_R08_t7  -1
+    x_R08_T1_B7  seq_R01_R08_t8  -1
+    x_R08_T1_B7  seq_R01_R08_t9  -1
+    x_R08_T1_B7  seq_R01_R08_t10  -1
+    x_R08_T1_B7  seq_R01_R08_t11  -1
+    x_R08_T1_B7  seq_R01_R08_t12  -1
+    x_R08_T1_B7  seq_R01_R08_t13  -1
+    x_R08_T1_B7  seq_R01_R08_t14  -1
+    x_R08_T1_B7  seq_R01_R08_t15  -1
+    x_R08_T1_B7  seq_R08_R09_t3  1
+    x_R08_T1_B7  seq_R08_R09_t4  1
+    x_R08_T1_B7  seq_R08_R09_t5  1
+    x_R08_T1_B7  seq_R08_R09_t6  1
+    x_R08_T1_B7  seq_R08_R09_t7  1
+    x_R08_T1_B7  seq_R08_R09_t8  1
+    x_R08_T1_B7  seq_R08_R09_t9  1
+    x_R08_T1_B7  seq_R08_R09_t10  1
+    x_R08_T1_B7  seq_R08_R09_t11  1
+    x_R08_T1_B7  seq_R08_R09_t12  1
+    x_R08_T1_B7  seq_R08_R09_t13  1
+    x_R08_T1_B7  seq_R08_R09_t14  1
+    x_R08_T1_B7  seq_R08_R09_t15  1
     x_R08_T1_B7  cap_T1_B3  1
     x_R08_T1_B7  cap_T1_B4  1
     x_R08_T1_B7  cap_T1_B5  1
     x_R08_T1_B7  cap_T1_B6  1
     x_R08_T1_B7  cap_T1_B7  1
-    x_R08_T2_B7  Obj       5855.7949167735196
+    x_R08_T2_B7  Obj       5881.4949167735194
     x_R08_T2_B7  once_R08  1
     x_R08_T2_B7  slot_T2_B7  1
-    x_R08_T2_B7  seq_R07_R08_t4  -1
-    x_R08_T2_B7  seq_R07_R08_t5  -1
-    x_R08_T2_B7  seq_R07_R08_t6  -1
-    x_R08_T2_B7  seq_R07_R08_t7  -1
-    x_R08_T2_B7  seq_R07_R08_t8  -1
-    x_R08_T2_B7  seq_R07_R08_t9  -1
-    x_R08_T2_B7  seq_R07_R08_t10  -1
-    x_R08_T2_B7  seq_R07_R08_t11  -1
-    x_R08_T2_B7  seq_R07_R08_t12  -1
-    x_R08_T2_B7  seq_R07_R08_t13  -1
-    x_R08_T2_B7  seq_R07_R08_t14  -1
-    x_R08_T2_B7  seq_R07_R08_t15  -1
-    x_R08_T2_B7  seq_R08_R05_t5  1
-    x_R08_T2_B7  seq_R08_R05_t6  1
-    x_R08_T2_B7  seq_R08_R05_t7  1
-    x_R08_T2_B7  seq_R08_R05_t8  1
-    x_R08_T2_B7  seq_R08_R05_t9  1
-    x_R08_T2_B7  seq_R08_R05_t10  1
-    x_R08_T2_B7  seq_R08_R05_t11  1
-    x_R08_T2_B7  seq_R08_R05_t12  1
-    x_R08_T2_B7  seq_R08_R05_t13  1
-    x_R08_T2_B7  seq_R08_R05_t14  1
-    x_R08_T2_B7  seq_R08_R05_t15  1
-    x_R08_T2_B7  cap_T2_B2  1
+    x_R08_T2_B7  seq_R01_R08_t3  -1
+    x_R08_T2_B7  seq_R01_R08_t4  -1
+    x_R08_T2_B7  seq_R01_R08_t5  -1
+    x_R08_T2_B7  seq_R01_R08_t6  -1
+    x_R08_T2_B7  seq_R01_R08_t7  -1
+    x_R08_T2_B7  seq_R01_R08_t8  -1
+    x_R08_T2_B7  seq_R01_R08_t9  -1
+    x_R08_T2_B7  seq_R01_R08_t10  -1
+    x_R08_T2_B7  seq_R01_R08_t11  -1
+    x_R08_T2_B7  seq_R01_R08_t12  -1
+    x_R08_T2_B7  seq_R01_R08_t13  -1
+    x_R08_T2_B7  seq_R01_R08_t14  -1
+    x_R08_T2_B7  seq_R01_R08_t15  -1
+    x_R08_T2_B7  seq_R08_R09_t3  1
+    x_R08_T2_B7  seq_R08_R09_t4  1
+    x_R08_T2_B7  seq_R08_R09_t5  1
+    x_R08_T2_B7  seq_R08_R09_t6  1
+    x_R08_T2_B7  seq_R08_R09_t7  1
+    x_R08_T2_B7  seq_R08_R09_t8  1
+    x_R08_T2_B7  seq_R08_R09_t9  1
+    x_R08_T2_B7  seq_R08_R09_t10  1
+    x_R08_T2_B7  seq_R08_R09_t11  1
+    x_R08_T2_B7  seq_R08_R09_t12  1
+    x_R08_T2_B7  seq_R08_R09_t13  1
+    x_R08_T2_B7  seq_R08_R09_t14  1
+    x_R08_T2_B7  seq_R08_R09_t15  1
     x_R08_T2_B7  cap_T2_B3  1
     x_R08_T2_B7  cap_T2_B4  1
     x_R08_T2_B7  cap_T2_B5  1
     x_R08_T2_B7  cap_T2_B6  1
     x_R08_T2_B7  cap_T2_B7  1
-    x_R08_T1_A8  Obj       6255.847911225087
+    x_R08_T1_A8  Obj       6281.5479112250869
     x_R08_T1_A8  once_R08  1
     x_R08_T1_A8  slot_T1_A8  1
-    x_R08_T1_A8  seq_R07_R08_t4  -1
-    x_R08_T1_A8  seq_R07_R08_t5  -1
-    x_R08_T1_A8  seq_R07_R08_t6  -1
-    x_R08_T1_A8  seq_R07_R08_t7  -1
-    x_R08_T1_A8  seq_R07_R08_t8  -1
-    x_R08_T1_A8  seq_R07_R08_t9  -1
-    x_R08_T1_A8  seq_R07_R08_t10  -1
-    x_R08_T1_A8  seq_R07_R08_t11  -1
-    x_R08_T1_A8  seq_R07_R08_t12  -1
-    x_R08_T1_A8  seq_R07_R08_t13  -1
-    x_R08_T1_A8  seq_R07_R08_t14  -1
-    x_R08_T1_A8  seq_R07_R08_t15  -1
-    x_R08_T1_A8  seq_R07_R08_t16  -1
-    x_R08_T1_A8  seq_R08_R05_t5  1
-    x_R08_T1_A8  seq_R08_R05_t6  1
-    x_R08_T1_A8  seq_R08_R05_t7  1
-    x_R08_T1_A8  seq_R08_R05_t8  1
-    x_R08_T1_A8  seq_R08_R05_t9  1
-    x_R08_T1_A8  seq_R08_R05_t10  1
-    x_R08_T1_A8  seq_R08_R05_t11  1
-    x_R08_T1_A8  seq_R08_R05_t12  1
-    x_R08_T1_A8  seq_R08_R05_t13  1
-    x_R08_T1_A8  seq_R08_R05_t14  1
-    x_R08_T1_A8  seq_R08_R05_t15  1
-    x_R08_T1_A8  seq_R08_R05_t16  1
+    x_R08_T1_A8  seq_R01_R08_t3  -1
+    x_R08_T1_A8  seq_R01_R08_t4  -1
+    x_R08_T1_A8  seq_R01_R08_t5  -1
+    x_R08_T1_A8  seq_R01_R08_t6  -1
+    x_R08_T1_A8  seq_R01_R08_t7  -1
+    x_R08_T1_A8  seq_R01_R08_t8  -1
+    x_R08_T1_A8  seq_R01_R08_t9  -1
+    x_R08_T1_A8  seq_R01_R08_t10  -1
+    x_R08_T1_A8  seq_R01_R08_t11  -1
+    x_R08_T1_A8  seq_R01_R08_t12  -1
+    x_R08_T1_A8  seq_R01_R08_t13  -1
+    x_R08_T1_A8  seq_R01_R08_t14  -1
+    x_R08_T1_A8  seq_R01_R08_t15  -1
+    x_R08_T1_A8  seq_R01_R08_t16  -1
+    x_R08_T1_A8  seq_R08_R09_t3  1
+    x_R08_T1_A8  seq_R08_R09_t4  1
+    x_R08_T1_A8  seq_R08_R09_t5  1
+    x_R08_T1_A8  seq_R08_R09_t6  1
+    x_R08_T1_A8  seq_R08_R09_t7  1
+    x_R08_T1_A8  seq_R08_R09_t8  1
+    x_R08_T1_A8  seq_R08_R09_t9  1
+    x_R08_T1_A8  seq_R08_R09_t10  1
+    x_R08_T1_A8  seq_R08_R09_t11  1
+    x_R08_T1_A8  seq_R08_R09_t12  1
+    x_R08_T1_A8  seq_R08_R09_t13  1
+    x_R08_T1_A8  seq_R08_R09_t14  1
+    x_R08_T1_A8  seq_R08_R09_t15  1
+    x_R08_T1_A8  seq_R08_R09_t16  1
+    x_R08_T1_A8  cap_T1_A2  1
     x_R08_T1_A8  cap_T1_A3  1
     x_R08_T1_A8  cap_T1_A4  1
     x_R08_T1_A8  cap_T1_A5  1
     x_R08_T1_A8  cap_T1_A6  1
     x_R08_T1_A8  cap_T1_A7  1
     x_R08_T1_A8  cap_T1_A8  1
-    x_R08_T2_A8  Obj       6255.847911225087
+    x_R08_T2_A8  Obj       6281.5479112250869
     x_R08_T2_A8  once_R08  1
     x_R08_T2_A8  slot_T2_A8  1
-    x_R08_T2_A8  seq_R07_R08_t4  -1
-    x_R08_T2_A8  seq_R07_R08_t5  -1
-    x_R08_T2_A8  seq_R07_R08_t6  -1
-    x_R08_T2_A8  seq_R07_R08_t7  -1
-    x_R08_T2_A8  seq_R07_R08_t8  -1
-    x_R08_T2_A8  seq_R07_R08_t9  -1
-    x_R08_T2_A8  seq_R07_R08_t10  -1
-    x_R08_T2_A8  seq_R07_R08_t11  -1
-    x_R08_T2_A8  seq_R07_R08_t12  -1
-    x_R08_T2_A8  seq_R07_R08_t13  -1
-    x_R08_T2_A8  seq_R07_R08_t14  -1
-    x_R08_T2_A8  seq_R07_R08_t15  -1
-    x_R08_T2_A8  seq_R07_R08_t16  -1
-    x_R08_T2_A8  seq_R08_R05_t5  1
-    x_R08_T2_A8  seq_R08_R05_t6  1
-    x_R08_T2_A8  seq_R08_R05_t7  1
-    x_R08_T2_A8  seq_R08_R05_t8  1
-    x_R08_T2_A8  seq_R08_R05_t9  1
-    x_R08_T2_A8  seq_R08_R05_t10  1
-    x_R08_T2_A8  seq_R08_R05_t11  1
-    x_R08_T2_A8  seq_R08_R05_t12  1
-    x_R08_T2_A8  seq_R08_R05_t13  1
-    x_R08_T2_A8  seq_R08_R05_t14  1
-    x_R08_T2_A8  seq_R08_R05_t15  1
-    x_R08_T2_A8  seq_R08_R05_t16  1
+    x_R08_T2_A8  seq_R01_R08_t3  -1
+    x_R08_T2_A8  seq_R01_R08_t4  -1
+    x_R08_T2_A8  seq_R01_R08_t5  -1
+    x_R08_T2_A8  seq_R01_R08_t6  -1
+    x_R08_T2_A8  seq_R01_R08_t7  -1
+    x_R08_T2_A8  seq_R01_R08_t8  -1
+    x_R08_T2_A8  seq_R01_R08_t9  -1
+    x_R08_T2_A8  seq_R01_R08_t10  -1
+    x_R08_T2_A8  seq_R01_R08_t11  -1
+    x_R08_T2_A8  seq_R01_R08_t12  -1
+    x_R08_T2_A8  seq_R01_R08_t13  -1
+    x_R08_T2_A8  seq_R01_R08_t14  -1
+    x_R08_T2_A8  seq_R01_R08_t15  -1
+    x_R08_T2_A8  seq_R01_R08_t16  -1
+    x_R08_T2_A8  seq_R08_R09_t3  1
+    x_R08_T2_A8  seq_R08_R09_t4  1
+    x_R08_T2_A8  seq_R08_R09_t5  1
+    x_R08_T2_A8  seq_R08_R09_t6  1
+    x_R08_T2_A8  seq_R08_R09_t7  1
+    x_R08_T2_A8  seq_R08_R09_t8  1
+    x_R08_T2_A8  seq_R08_R09_t9  1
+    x_R08_T2_A8  seq_R08_R09_t10  1
+    x_R08_T2_A8  seq_R08_R09_t11  1
+    x_R08_T2_A8  seq_R08_R09_t12  1
+    x_R08_T2_A8  seq_R08_R09_t13  1
+    x_R08_T2_A8  seq_R08_R09_t14  1
+    x_R08_T2_A8  seq_R08_R09_t15  1
+    x_R08_T2_A8  seq_R08_R09_t16  1
+    x_R08_T2_A8  cap_T2_A2  1
     x_R08_T2_A8  cap_T2_A3  1
     x_R08_T2_A8  cap_T2_A4  1
     x_R08_T2_A8  cap_T2_A5  1
     x_R08_T2_A8  cap_T2_A6  1
     x_R08_T2_A8  cap_T2_A7  1
     x_R08_T2_A8  cap_T2_A8  1
-    x_R08_T1_B8  Obj       6655.9009056766554
+    x_R08_T1_B8  Obj       6681.6009056766552
     x_R08_T1_B8  once_R08  1
     x_R08_T1_B8  slot_T1_B8  1
-    x_R08_T1_B8  seq_R07_R08_t4  -1
-    x_R08_T1_B8  seq_R07_R08_t5  -1
-    x_R08_T1_B8  seq_R07_R08_t6  -1
-    x_R08_T1_B8  seq_R07_R08_t7  -1
-    x_R08_T1_B8  seq_R07_R08_t8  -1
-    x_R08_T1_B8  seq_R07_R08_t9  -1
-    x_R08_T1_B8  seq_R07_R08_t10  -1
-    x_R08_T1_B8  seq_R07_R08_t11  -1
-    x_R08_T1_B8  seq_R07_R08_t12  -1
-    x_R08_T1_B8  seq_R07_R08_t13  -1
-    x_R08_T1_B8  seq_R07_R08_t14  -1
-    x_R08_T1_B8  seq_R07_R08_t15  -1
-    x_R08_T1_B8  seq_R07_R08_t16  -1
-    x_R08_T1_B8  seq_R07_R08_t17  -1
-    x_R08_T1_B8  seq_R08_R05_t5  1
-    x_R08_T1_B8  seq_R08_R05_t6  1
-    x_R08_T1_B8  seq_R08_R05_t7  1
-    x_R08_T1_B8  seq_R08_R05_t8  1
-    x_R08_T1_B8  seq_R08_R05_t9  1
-    x_R08_T1_B8  seq_R08_R05_t10  1
-    x_R08_T1_B8  seq_R08_R05_t11  1
-    x_R08_T1_B8  seq_R08_R05_t12  1
-    x_R08_T1_B8  seq_R08_R05_t13  1
-    x_R08_T1_B8  seq_R08_R05_t14  1
-    x_R08_T1_B8  seq_R08_R05_t15  1
-    x_R08_T1_B8  seq_R08_R05_t16  1
-    x_R08_T1_B8  seq_R08_R05_t17  1
+    x_R08_T1_B8  seq_R01_R08_t3  -1
+    x_R08_T1_B8  seq_R01_R08_t4  -1
+    x_R08_T1_B8  seq_R01_R08_t5  -1
+    x_R08_T1_B8  seq_R01_R08_t6  -1
+    x_R08_T1_B8  seq_R01_R08_t7  -1
+    x_R08_T1_B8  seq_R01_R08_t8  -1
+    x_R08_T1_B8  seq_R01_R08_t9  -1
+    x_R08_T1_B8  seq_R01_R08_t10  -1
+    x_R08_T1_B8  seq_R01_R08_t11  -1
+    x_R08_T1_B8  seq_R01_R08_t12  -1
+    x_R08_T1_B8  seq_R01_R08_t13  -1
+    x_R08_T1_B8  seq_R01_R08_t14  -1
+    x_R08_T1_B8  seq_R01_R08_t15  -1
+    x_R08_T1_B8  seq_R01_R08_t16  -1
+    x_R08_T1_B8  seq_R01_R08_t17  -1
+    x_R08_T1_B8  seq_R08_R09_t3  1
+    x_R08_T1_B8  seq_R08_R09_t4  1
+    x_R08_T1_B8  seq_R08_R09_t5  1
+    x_R08_T1_B8  seq_R08_R09_t6  1
+    x_R08_T1_B8  seq_R08_R09_t7  1
+    x_R08_T1_B8  seq_R08_R09_t8  1
+    x_R08_T1_B8  seq_R08_R09_t9  1
+    x_R08_T1_B8  seq_R08_R09_t10  1
+    x_R08_T1_B8  seq_R08_R09_t11  1
+    x_R08_T1_B8  seq_R08_R09_t12  1
+    x_R08_T1_B8  seq_R08_R09_t13  1
+    x_R08_T1_B8  seq_R08_R09_t14  1
+    x_R08_T1_B8  seq_R08_R09_t15  1
+    x_R08_T1_B8  seq_R08_R09_t16  1
+    x_R08_T1_B8  seq_R08_R09_t17  1
     x_R08_T1_B8  cap_T1_B3  1
     x_R08_T1_B8  cap_T1_B4  1
     x_R08_T1_B8  cap_T1_B5  1
     x_R08_T1_B8  cap_T1_B6  1
     x_R08_T1_B8  cap_T1_B7  1
     x_R08_T1_B8  cap_T1_B8  1
-    x_R08_T2_B8  Obj       6655.9009056766554
+    x_R08_T2_B8  Obj       6681.6009056766552
     x_R08_T2_B8  once_R08  1
     x_R08_T2_B8  slot_T2_B8  1
-    x_R08_T2_B8  seq_R07_R08_t4  -1
-    x_R08_T2_B8  seq_R07_R08_t5  -1
-    x_R08_T2_B8  seq_R07_R08_t6  -1
-    x_R08_T2_B8  seq_R07_R08_t7  -1
-    x_R08_T2_B8  seq_R07_R08_t8  -1
-    x_R08_T2_B8  seq_R07_R08_t9  -1
-    x_R08_T2_B8  seq_R07_R08_t10  -1
-    x_R08_T2_B8  seq_R07_R08_t11  -1
-    x_R08_T2_B8  seq_R07_R08_t12  -1
-    x_R08_T2_B8  seq_R07_R08_t13  -1
-    x_R08_T2_B8  seq_R07_R08_t14  -1
-    x_R08_T2_B8  seq_R07_R08_t15  -1
-    x_R08_T2_B8  seq_R07_R08_t16  -1
-    x_R08_T2_B8  seq_R07_R08_t17  -1
-    x_R08_T2_B8  seq_R08_R05_t5  1
-    x_R08_T2_B8  seq_R08_R05_t6  1
-    x_R08_T2_B8  seq_R08_R05_t7  1
-    x_R08_T2_B8  seq_R08_R05_t8  1
-    x_R08_T2_B8  seq_R08_R05_t9  1
-    x_R08_T2_B8  seq_R08_R05_t10  1
-    x_R08_T2_B8  seq_R08_R05_t11  1
-    x_R08_T2_B8  seq_R08_R05_t12  1
-    x_R08_T2_B8  seq_R08_R05_t13  1
-    x_R08_T2_B8  seq_R08_R05_t14  1
-    x_R08_T2_B8  seq_R08_R05_t15  1
-    x_R08_T2_B8  seq_R08_R05_t16  1
-    x_R08_T2_B8  seq_R08_R05_t17  1
-    x_R08_T2_B8  cap_T2_B2  1
+    x_R08_T2_B8  seq_R01_R08_t3  -1
+    x_R08_T2_B8  seq_R01_R08_t4  -1
+    x_R08_T2_B8  seq_R01_R08_t5  -1
+    x_R08_T2_B8  seq_R01_R08_t6  -1
+    x_R08_T2_B8  seq_R01_R08_t7  -1
+    x_R08_T2_B8  seq_R01_R08_t8  -1
+    x_R08_T2_B8  seq_R01_R08_t9  -1
+    x_R08_T2_B8  seq_R01_R08_t10  -1
+    x_R08_T2_B8  seq_R01_R08_t11  -1
+    x_R08_T2_B8  seq_R01_R08_t12  -1
+    x_R08_T2_B8  seq_R01_R08_t13  -1
+    x_R08_T2_B8  seq_R01_R08_t14  -1
+    x_R08_T2_B8  seq_R01_R08_t15  -1
+    x_R08_T2_B8  seq_R01_R08_t16  -1
+    x_R08_T2_B8  seq_R01_R08_t17  -1
+    x_R08_T2_B8  seq_R08_R09_t3  1
+    x_R08_T2_B8  seq_R08_R09_t4  1
+    x_R08_T2_B8  seq_R08_R09_t5  1
+    x_R08_T2_B8  seq_R08_R09_t6  1
+    x_R08_T2_B8  seq_R08_R09_t7  1
+    x_R08_T2_B8  seq_R08_R09_t8  1
+    x_R08_T2_B8  seq_R08_R09_t9  1
+    x_R08_T2_B8  seq_R08_R09_t10  1
+    x_R08_T2_B8  seq_R08_R09_t11  1
+    x_R08_T2_B8  seq_R08_R09_t12  1
+    x_R08_T2_B8  seq_R08_R09_t13  1
+    x_R08_T2_B8  seq_R08_R09_t14  1
+    x_R08_T2_B8  seq_R08_R09_t15  1
+    x_R08_T2_B8  seq_R08_R09_t16  1
+    x_R08_T2_B8  seq_R08_R09_t17  1
     x_R08_T2_B8  cap_T2_B3  1
     x_R08_T2_B8  cap_T2_B4  1
     x_R08_T2_B8  cap_T2_B5  1
     x_R08_T2_B8  cap_T2_B6  1
     x_R08_T2_B8  cap_T2_B7  1
     x_R08_T2_B8  cap_T2_B8  1
-    x_R08_T1_A9  Obj       7055.9539001282228
+    x_R08_T1_A9  Obj       7081.6539001282226
     x_R08_T1_A9  once_R08  1
     x_R08_T1_A9  slot_T1_A9  1
-    x_R08_T1_A9  seq_R07_R08_t4  -1
-    x_R08_T1_A9  seq_R07_R08_t5  -1
-    x_R08_T1_A9  seq_R07_R08_t6  -1
-    x_R08_T1_A9  seq_R07_R08_t7  -1
-    x_R08_T1_A9  seq_R07_R08_t8  -1
-    x_R08_T1_A9  seq_R07_R08_t9  -1
-    x_R08_T1_A9  seq_R07_R08_t10  -1
-    x_R08_T1_A9  seq_R07_R08_t11  -1
-    x_R08_T1_A9  seq_R07_R08_t12  -1
-    x_R08_T1_A9  seq_R07_R08_t13  -1
-    x_R08_T1_A9  seq_R07_R08_t14  -1
-    x_R08_T1_A9  seq_R07_R08_t15  -1
-    x_R08_T1_A9  seq_R07_R08_t16  -1
-    x_R08_T1_A9  seq_R07_R08_t17  -1
-    x_R08_T1_A9  seq_R07_R08_t18  -1
-    x_R08_T1_A9  seq_R08_R05_t5  1
-    x_R08_T1_A9  seq_R08_R05_t6  1
-    x_R08_T1_A9  seq_R08_R05_t7  1
-    x_R08_T1_A9  seq_R08_R05_t8  1
-    x_R08_T1_A9  seq_R08_R05_t9  1
-    x_R08_T1_A9  seq_R08_R05_t10  1
-    x_R08_T1_A9  seq_R08_R05_t11  1
-    x_R08_T1_A9  seq_R08_R05_t12  1
-    x_R08_T1_A9  seq_R08_R05_t13  1
-    x_R08_T1_A9  seq_R08_R05_t14  1
-    x_R08_T1_A9  seq_R08_R05_t15  1
-    x_R08_T1_A9  seq_R08_R05_t16  1
-    x_R08_T1_A9  seq_R08_R05_t17  1
-    x_R08_T1_A9  seq_R08_R05_t18  1
+    x_R08_T1_A9  seq_R01_R08_t3  -1
+    x_R08_T1_A9  seq_R01_R08_t4  -1
+    x_R08_T1_A9  seq_R01_R08_t5  -1
+    x_R08_T1_A9  seq_R01_R08_t6  -1
+    x_R08_T1_A9  seq_R01_R08_t7  -1
+    x_R08_T1_A9  seq_R01_R08_t8  -1
+    x_R08_T1_A9  seq_R01_R08_t9  -1
+    x_R08_T1_A9  seq_R01_R08_t10  -1
+    x_R08_T1_A9  seq_R01_R08_t11  -1
+    x_R08_T1_A9  seq_R01_R08_t12  -1
+    x_R08_T1_A9  seq_R01_R08_t13  -1
+    x_R08_T1_A9  seq_R01_R08_t14  -1
+    x_R08_T1_A9  seq_R01_R08_t15  -1
+    x_R08_T1_A9  seq_R01_R08_t16  -1
+    x_R08_T1_A9  seq_R01_R08_t17  -1
+    x_R08_T1_A9  seq_R01_R08_t18  -1
+    x_R08_T1_A9  seq_R08_R09_t3  1
+    x_R08_T1_A9  seq_R08_R09_t4  1
+    x_R08_T1_A9  seq_R08_R09_t5  1
+    x_R08_T1_A9  seq_R08_R09_t6  1
+    x_R08_T1_A9  seq_R08_R09_t7  1
+    x_R08_T1_A9  seq_R08_R09_t8  1
+    x_R08_T1_A9  seq_R08_R09_t9  1
+    x_R08_T1_A9  seq_R08_R09_t10  1
+    x_R08_T1_A9  seq_R08_R09_t11  1
+    x_R08_T1_A9  seq_R08_R09_t12  1
+    x_R08_T1_A9  seq_R08_R09_t13  1
+    x_R08_T1_A9  seq_R08_R09_t14  1
+    x_R08_T1_A9  seq_R08_R09_t15  1
+    x_R08_T1_A9  seq_R08_R09_t16  1
+    x_R08_T1_A9  seq_R08_R09_t17  1
+    x_R08_T1_A9  seq_R08_R09_t18  1
+    x_R08_T1_A9  cap_T1_A2  1
     x_R08_T1_A9  cap_T1_A3  1
     x_R08_T1_A9  cap_T1_A4  1
     x_R08_T1_A9  cap_T1_A5  1
@@ -6048,38 +8352,42 @@ COLUMNS
     x_R08_T1_A9  cap_T1_A7  1
     x_R08_T1_A9  cap_T1_A8  1
     x_R08_T1_A9  cap_T1_A9  1
-    x_R08_T2_A9  Obj       7055.9539001282228
+    x_R08_T2_A9  Obj       7081.6539001282226
     x_R08_T2_A9  once_R08  1
     x_R08_T2_A9  slot_T2_A9  1
-    x_R08_T2_A9  seq_R07_R08_t4  -1
-    x_R08_T2_A9  seq_R07_R08_t5  -1
-    x_R08_T2_A9  seq_R07_R08_t6  -1
-    x_R08_T2_A9  seq_R07_R08_t7  -1
-    x_R08_T2_A9  seq_R07_R08_t8  -1
-    x_R08_T2_A9  seq_R07_R08_t9  -1
-    x_R08_T2_A9  seq_R07_R08_t10  -1
-    x_R08_T2_A9  seq_R07_R08_t11  -1
-    x_R08_T2_A9  seq_R07_R08_t12  -1
-    x_R08_T2_A9  seq_R07_R08_t13  -1
-    x_R08_T2_A9  seq_R07_R08_t14  -1
-    x_R08_T2_A9  seq_R07_R08_t15  -1
-    x_R08_T2_A9  seq_R07_R08_t16  -1
-    x_R08_T2_A9  seq_R07_R08_t17  -1
-    x_R08_T2_A9  seq_R07_R08_t18  -1
-    x_R08_T2_A9  seq_R08_R05_t5  1
-    x_R08_T2_A9  seq_R08_R05_t6  1
-    x_R08_T2_A9  seq_R08_R05_t7  1
-    x_R08_T2_A9  seq_R08_R05_t8  1
-    x_R08_T2_A9  seq_R08_R05_t9  1
-    x_R08_T2_A9  seq_R08_R05_t10  1
-    x_R08_T2_A9  seq_R08_R05_t11  1
-    x_R08_T2_A9  seq_R08_R05_t12  1
-    x_R08_T2_A9  seq_R08_R05_t13  1
-    x_R08_T2_A9  seq_R08_R05_t14  1
-    x_R08_T2_A9  seq_R08_R05_t15  1
-    x_R08_T2_A9  seq_R08_R05_t16  1
-    x_R08_T2_A9  seq_R08_R05_t17  1
-    x_R08_T2_A9  seq_R08_R05_t18  1
+    x_R08_T2_A9  seq_R01_R08_t3  -1
+    x_R08_T2_A9  seq_R01_R08_t4  -1
+    x_R08_T2_A9  seq_R01_R08_t5  -1
+    x_R08_T2_A9  seq_R01_R08_t6  -1
+    x_R08_T2_A9  seq_R01_R08_t7  -1
+    x_R08_T2_A9  seq_R01_R08_t8  -1
+    x_R08_T2_A9  seq_R01_R08_t9  -1
+    x_R08_T2_A9  seq_R01_R08_t10  -1
+    x_R08_T2_A9  seq_R01_R08_t11  -1
+    x_R08_T2_A9  seq_R01_R08_t12  -1
+    x_R08_T2_A9  seq_R01_R08_t13  -1
+    x_R08_T2_A9  seq_R01_R08_t14  -1
+    x_R08_T2_A9  seq_R01_R08_t15  -1
+    x_R08_T2_A9  seq_R01_R08_t16  -1
+    x_R08_T2_A9  seq_R01_R08_t17  -1
+    x_R08_T2_A9  seq_R01_R08_t18  -1
+    x_R08_T2_A9  seq_R08_R09_t3  1
+    x_R08_T2_A9  seq_R08_R09_t4  1
+    x_R08_T2_A9  seq_R08_R09_t5  1
+    x_R08_T2_A9  seq_R08_R09_t6  1
+    x_R08_T2_A9  seq_R08_R09_t7  1
+    x_R08_T2_A9  seq_R08_R09_t8  1
+    x_R08_T2_A9  seq_R08_R09_t9  1
+    x_R08_T2_A9  seq_R08_R09_t10  1
+    x_R08_T2_A9  seq_R08_R09_t11  1
+    x_R08_T2_A9  seq_R08_R09_t12  1
+    x_R08_T2_A9  seq_R08_R09_t13  1
+    x_R08_T2_A9  seq_R08_R09_t14  1
+    x_R08_T2_A9  seq_R08_R09_t15  1
+    x_R08_T2_A9  seq_R08_R09_t16  1
+    x_R08_T2_A9  seq_R08_R09_t17  1
+    x_R08_T2_A9  seq_R08_R09_t18  1
+    x_R08_T2_A9  cap_T2_A2  1
     x_R08_T2_A9  cap_T2_A3  1
     x_R08_T2_A9  cap_T2_A4  1
     x_R08_T2_A9  cap_T2_A5  1
@@ -6087,40 +8395,43 @@ COLUMNS
     x_R08_T2_A9  cap_T2_A7  1
     x_R08_T2_A9  cap_T2_A8  1
     x_R08_T2_A9  cap_T2_A9  1
-    x_R08_T1_B9  Obj       7456.0068945797912
+    x_R08_T1_B9  Obj       7481.706894579791
     x_R08_T1_B9  once_R08  1
     x_R08_T1_B9  slot_T1_B9  1
-    x_R08_T1_B9  seq_R07_R08_t4  -1
-    x_R08_T1_B9  seq_R07_R08_t5  -1
-    x_R08_T1_B9  seq_R07_R08_t6  -1
-    x_R08_T1_B9  seq_R07_R08_t7  -1
-    x_R08_T1_B9  seq_R07_R08_t8  -1
-    x_R08_T1_B9  seq_R07_R08_t9  -1
-    x_R08_T1_B9  seq_R07_R08_t10  -1
-    x_R08_T1_B9  seq_R07_R08_t11  -1
-    x_R08_T1_B9  seq_R07_R08_t12  -1
-    x_R08_T1_B9  seq_R07_R08_t13  -1
-    x_R08_T1_B9  seq_R07_R08_t14  -1
-    x_R08_T1_B9  seq_R07_R08_t15  -1
-    x_R08_T1_B9  seq_R07_R08_t16  -1
-    x_R08_T1_B9  seq_R07_R08_t17  -1
-    x_R08_T1_B9  seq_R07_R08_t18  -1
-    x_R08_T1_B9  seq_R07_R08_t19  -1
-    x_R08_T1_B9  seq_R08_R05_t5  1
-    x_R08_T1_B9  seq_R08_R05_t6  1
-    x_R08_T1_B9  seq_R08_R05_t7  1
-    x_R08_T1_B9  seq_R08_R05_t8  1
-    x_R08_T1_B9  seq_R08_R05_t9  1
-    x_R08_T1_B9  seq_R08_R05_t10  1
-    x_R08_T1_B9  seq_R08_R05_t11  1
-    x_R08_T1_B9  seq_R08_R05_t12  1
-    x_R08_T1_B9  seq_R08_R05_t13  1
-    x_R08_T1_B9  seq_R08_R05_t14  1
-    x_R08_T1_B9  seq_R08_R05_t15  1
-    x_R08_T1_B9  seq_R08_R05_t16  1
-    x_R08_T1_B9  seq_R08_R05_t17  1
-    x_R08_T1_B9  seq_R08_R05_t18  1
-    x_R08_T1_B9  seq_R08_R05_t19  1
+    x_R08_T1_B9  seq_R01_R08_t3  -1
+    x_R08_T1_B9  seq_R01_R08_t4  -1
+    x_R08_T1_B9  seq_R01_R08_t5  -1
+    x_R08_T1_B9  seq_R01_R08_t6  -1
+    x_R08_T1_B9  seq_R01_R08_t7  -1
+    x_R08_T1_B9  seq_R01_R08_t8  -1
+    x_R08_T1_B9  seq_R01_R08_t9  -1
+    x_R08_T1_B9  seq_R01_R08_t10  -1
+    x_R08_T1_B9  seq_R01_R08_t11  -1
+    x_R08_T1_B9  seq_R01_R08_t12  -1
+    x_R08_T1_B9  seq_R01_R08_t13  -1
+    x_R08_T1_B9  seq_R01_R08_t14  -1
+    x_R08_T1_B9  seq_R01_R08_t15  -1
+    x_R08_T1_B9  seq_R01_R08_t16  -1
+    x_R08_T1_B9  seq_R01_R08_t17  -1
+    x_R08_T1_B9  seq_R01_R08_t18  -1
+    x_R08_T1_B9  seq_R01_R08_t19  -1
+    x_R08_T1_B9  seq_R08_R09_t3  1
+    x_R08_T1_B9  seq_R08_R09_t4  1
+    x_R08_T1_B9  seq_R08_R09_t5  1
+    x_R08_T1_B9  seq_R08_R09_t6  1
+    x_R08_T1_B9  seq_R08_R09_t7  1
+    x_R08_T1_B9  seq_R08_R09_t8  1
+    x_R08_T1_B9  seq_R08_R09_t9  1
+    x_R08_T1_B9  seq_R08_R09_t10  1
+    x_R08_T1_B9  seq_R08_R09_t11  1
+    x_R08_T1_B9  seq_R08_R09_t12  1
+    x_R08_T1_B9  seq_R08_R09_t13  1
+    x_R08_T1_B9  seq_R08_R09_t14  1
+    x_R08_T1_B9  seq_R08_R09_t15  1
+    x_R08_T1_B9  seq_R08_R09_t16  1
+    x_R08_T1_B9  seq_R08_R09_t17  1
+    x_R08_T1_B9  seq_R08_R09_t18  1
+    x_R08_T1_B9  seq_R08_R09_t19  1
     x_R08_T1_B9  cap_T1_B3  1
     x_R08_T1_B9  cap_T1_B4  1
     x_R08_T1_B9  cap_T1_B5  1
@@ -6128,41 +8439,43 @@ COLUMNS
     x_R08_T1_B9  cap_T1_B7  1
     x_R08_T1_B9  cap_T1_B8  1
     x_R08_T1_B9  cap_T1_B9  1
-    x_R08_T2_B9  Obj       7456.0068945797912
+    x_R08_T2_B9  Obj       7481.706894579791
     x_R08_T2_B9  once_R08  1
     x_R08_T2_B9  slot_T2_B9  1
-    x_R08_T2_B9  seq_R07_R08_t4  -1
-    x_R08_T2_B9  seq_R07_R08_t5  -1
-    x_R08_T2_B9  seq_R07_R08_t6  -1
-    x_R08_T2_B9  seq_R07_R08_t7  -1
-    x_R08_T2_B9  seq_R07_R08_t8  -1
-    x_R08_T2_B9  seq_R07_R08_t9  -1
-    x_R08_T2_B9  seq_R07_R08_t10  -1
-    x_R08_T2_B9  seq_R07_R08_t11  -1
-    x_R08_T2_B9  seq_R07_R08_t12  -1
-    x_R08_T2_B9  seq_R07_R08_t13  -1
-    x_R08_T2_B9  seq_R07_R08_t14  -1
-    x_R08_T2_B9  seq_R07_R08_t15  -1
-    x_R08_T2_B9  seq_R07_R08_t16  -1
-    x_R08_T2_B9  seq_R07_R08_t17  -1
-    x_R08_T2_B9  seq_R07_R08_t18  -1
-    x_R08_T2_B9  seq_R07_R08_t19  -1
-    x_R08_T2_B9  seq_R08_R05_t5  1
-    x_R08_T2_B9  seq_R08_R05_t6  1
-    x_R08_T2_B9  seq_R08_R05_t7  1
-    x_R08_T2_B9  seq_R08_R05_t8  1
-    x_R08_T2_B9  seq_R08_R05_t9  1
-    x_R08_T2_B9  seq_R08_R05_t10  1
-    x_R08_T2_B9  seq_R08_R05_t11  1
-    x_R08_T2_B9  seq_R08_R05_t12  1
-    x_R08_T2_B9  seq_R08_R05_t13  1
-    x_R08_T2_B9  seq_R08_R05_t14  1
-    x_R08_T2_B9  seq_R08_R05_t15  1
-    x_R08_T2_B9  seq_R08_R05_t16  1
-    x_R08_T2_B9  seq_R08_R05_t17  1
-    x_R08_T2_B9  seq_R08_R05_t18  1
-    x_R08_T2_B9  seq_R08_R05_t19  1
-    x_R08_T2_B9  cap_T2_B2  1
+    x_R08_T2_B9  seq_R01_R08_t3  -1
+    x_R08_T2_B9  seq_R01_R08_t4  -1
+    x_R08_T2_B9  seq_R01_R08_t5  -1
+    x_R08_T2_B9  seq_R01_R08_t6  -1
+    x_R08_T2_B9  seq_R01_R08_t7  -1
+    x_R08_T2_B9  seq_R01_R08_t8  -1
+    x_R08_T2_B9  seq_R01_R08_t9  -1
+    x_R08_T2_B9  seq_R01_R08_t10  -1
+    x_R08_T2_B9  seq_R01_R08_t11  -1
+    x_R08_T2_B9  seq_R01_R08_t12  -1
+    x_R08_T2_B9  seq_R01_R08_t13  -1
+    x_R08_T2_B9  seq_R01_R08_t14  -1
+    x_R08_T2_B9  seq_R01_R08_t15  -1
+    x_R08_T2_B9  seq_R01_R08_t16  -1
+    x_R08_T2_B9  seq_R01_R08_t17  -1
+    x_R08_T2_B9  seq_R01_R08_t18  -1
+    x_R08_T2_B9  seq_R01_R08_t19  -1
+    x_R08_T2_B9  seq_R08_R09_t3  1
+    x_R08_T2_B9  seq_R08_R09_t4  1
+    x_R08_T2_B9  seq_R08_R09_t5  1
+    x_R08_T2_B9  seq_R08_R09_t6  1
+    x_R08_T2_B9  seq_R08_R09_t7  1
+    x_R08_T2_B9  seq_R08_R09_t8  1
+    x_R08_T2_B9  seq_R08_R09_t9  1
+    x_R08_T2_B9  seq_R08_R09_t10  1
+    x_R08_T2_B9  seq_R08_R09_t11  1
+    x_R08_T2_B9  seq_R08_R09_t12  1
+    x_R08_T2_B9  seq_R08_R09_t13  1
+    x_R08_T2_B9  seq_R08_R09_t14  1
+    x_R08_T2_B9  seq_R08_R09_t15  1
+    x_R08_T2_B9  seq_R08_R09_t16  1
+    x_R08_T2_B9  seq_R08_R09_t17  1
+    x_R08_T2_B9  seq_R08_R09_t18  1
+    x_R08_T2_B9  seq_R08_R09_t19  1
     x_R08_T2_B9  cap_T2_B3  1
     x_R08_T2_B9  cap_T2_B4  1
     x_R08_T2_B9  cap_T2_B5  1
@@ -6170,86 +8483,46 @@ COLUMNS
     x_R08_T2_B9  cap_T2_B7  1
     x_R08_T2_B9  cap_T2_B8  1
     x_R08_T2_B9  cap_T2_B9  1
-    x_R08_T1_A10  Obj       7856.0598890313586
-    x_R08_T1_A10  once_R08  1
-    x_R08_T1_A10  slot_T1_A10  1
-    x_R08_T1_A10  seq_R07_R08_t4  -1
-    x_R08_T1_A10  seq_R07_R08_t5  -1
-    x_R08_T1_A10  seq_R07_R08_t6  -1
-    x_R08_T1_A10  seq_R07_R08_t7  -1
-    x_R08_T1_A10  seq_R07_R08_t8  -1
-    x_R08_T1_A10  seq_R07_R08_t9  -1
-    x_R08_T1_A10  seq_R07_R08_t10  -1
-    x_R08_T1_A10  seq_R07_R08_t11  -1
-    x_R08_T1_A10  seq_R07_R08_t12  -1
-    x_R08_T1_A10  seq_R07_R08_t13  -1
-    x_R08_T1_A10  seq_R07_R08_t14  -1
-    x_R08_T1_A10  seq_R07_R08_t15  -1
-    x_R08_T1_A10  seq_R07_R08_t16  -1
-    x_R08_T1_A10  seq_R07_R08_t17  -1
-    x_R08_T1_A10  seq_R07_R08_t18  -1
-    x_R08_T1_A10  seq_R07_R08_t19  -1
-    x_R08_T1_A10  seq_R07_R08_t20  -1
-    x_R08_T1_A10  seq_R08_R05_t5  1
-    x_R08_T1_A10  seq_R08_R05_t6  1
-    x_R08_T1_A10  seq_R08_R05_t7  1
-    x_R08_T1_A10  seq_R08_R05_t8  1
-    x_R08_T1_A10  seq_R08_R05_t9  1
-    x_R08_T1_A10  seq_R08_R05_t10  1
-    x_R08_T1_A10  seq_R08_R05_t11  1
-    x_R08_T1_A10  seq_R08_R05_t12  1
-    x_R08_T1_A10  seq_R08_R05_t13  1
-    x_R08_T1_A10  seq_R08_R05_t14  1
-    x_R08_T1_A10  seq_R08_R05_t15  1
-    x_R08_T1_A10  seq_R08_R05_t16  1
-    x_R08_T1_A10  seq_R08_R05_t17  1
-    x_R08_T1_A10  seq_R08_R05_t18  1
-    x_R08_T1_A10  seq_R08_R05_t19  1
-    x_R08_T1_A10  seq_R08_R05_t20  1
-    x_R08_T1_A10  cap_T1_A3  1
-    x_R08_T1_A10  cap_T1_A4  1
-    x_R08_T1_A10  cap_T1_A5  1
-    x_R08_T1_A10  cap_T1_A6  1
-    x_R08_T1_A10  cap_T1_A7  1
-    x_R08_T1_A10  cap_T1_A8  1
-    x_R08_T1_A10  cap_T1_A9  1
-    x_R08_T1_A10  cap_T1_A10  1
-    x_R08_T2_A10  Obj       7856.0598890313586
+    x_R08_T2_A10  Obj       7881.7598890313584
     x_R08_T2_A10  once_R08  1
     x_R08_T2_A10  slot_T2_A10  1
-    x_R08_T2_A10  seq_R07_R08_t4  -1
-    x_R08_T2_A10  seq_R07_R08_t5  -1
-    x_R08_T2_A10  seq_R07_R08_t6  -1
-    x_R08_T2_A10  seq_R07_R08_t7  -1
-    x_R08_T2_A10  seq_R07_R08_t8  -1
-    x_R08_T2_A10  seq_R07_R08_t9  -1
-    x_R08_T2_A10  seq_R07_R08_t10  -1
-    x_R08_T2_A10  seq_R07_R08_t11  -1
-    x_R08_T2_A10  seq_R07_R08_t12  -1
-    x_R08_T2_A10  seq_R07_R08_t13  -1
-    x_R08_T2_A10  seq_R07_R08_t14  -1
-    x_R08_T2_A10  seq_R07_R08_t15  -1
-    x_R08_T2_A10  seq_R07_R08_t16  -1
-    x_R08_T2_A10  seq_R07_R08_t17  -1
-    x_R08_T2_A10  seq_R07_R08_t18  -1
-    x_R08_T2_A10  seq_R07_R08_t19  -1
-    x_R08_T2_A10  seq_R07_R08_t20  -1
-    x_R08_T2_A10  seq_R08_R05_t5  1
-    x_R08_T2_A10  seq_R08_R05_t6  1
-    x_R08_T2_A10  seq_R08_R05_t7  1
-    x_R08_T2_A10  seq_R08_R05_t8  1
-    x_R08_T2_A10  seq_R08_R05_t9  1
-    x_R08_T2_A10  seq_R08_R05_t10  1
-    x_R08_T2_A10  seq_R08_R05_t11  1
-    x_R08_T2_A10  seq_R08_R05_t12  1
-    x_R08_T2_A10  seq_R08_R05_t13  1
-    x_R08_T2_A10  seq_R08_R05_t14  1
-    x_R08_T2_A10  seq_R08_R05_t15  1
-    x_R08_T2_A10  seq_R08_R05_t16  1
-    x_R08_T2_A10  seq_R08_R05_t17  1
-    x_R08_T2_A10  seq_R08_R05_t18  1
-    x_R08_T2_A10  seq_R08_R05_t19  1
-    x_R08_T2_A10  seq_R08_R05_t20  1
+    x_R08_T2_A10  seq_R01_R08_t3  -1
+    x_R08_T2_A10  seq_R01_R08_t4  -1
+    x_R08_T2_A10  seq_R01_R08_t5  -1
+    x_R08_T2_A10  seq_R01_R08_t6  -1
+    x_R08_T2_A10  seq_R01_R08_t7  -1
+    x_R08_T2_A10  seq_R01_R08_t8  -1
+    x_R08_T2_A10  seq_R01_R08_t9  -1
+    x_R08_T2_A10  seq_R01_R08_t10  -1
+    x_R08_T2_A10  seq_R01_R08_t11  -1
+    x_R08_T2_A10  seq_R01_R08_t12  -1
+    x_R08_T2_A10  seq_R01_R08_t13  -1
+    x_R08_T2_A10  seq_R01_R08_t14  -1
+    x_R08_T2_A10  seq_R01_R08_t15  -1
+    x_R08_T2_A10  seq_R01_R08_t16  -1
+    x_R08_T2_A10  seq_R01_R08_t17  -1
+    x_R08_T2_A10  seq_R01_R08_t18  -1
+    x_R08_T2_A10  seq_R01_R08_t19  -1
+    x_R08_T2_A10  seq_R01_R08_t20  -1
+    x_R08_T2_A10  seq_R08_R09_t3  1
+    x_R08_T2_A10  seq_R08_R09_t4  1
+    x_R08_T2_A10  seq_R08_R09_t5  1
+    x_R08_T2_A10  seq_R08_R09_t6  1
+    x_R08_T2_A10  seq_R08_R09_t7  1
+    x_R08_T2_A10  seq_R08_R09_t8  1
+    x_R08_T2_A10  seq_R08_R09_t9  1
+    x_R08_T2_A10  seq_R08_R09_t10  1
+    x_R08_T2_A10  seq_R08_R09_t11  1
+    x_R08_T2_A10  seq_R08_R09_t12  1
+    x_R08_T2_A10  seq_R08_R09_t13  1
+    x_R08_T2_A10  seq_R08_R09_t14  1
+    x_R08_T2_A10  seq_R08_R09_t15  1
+    x_R08_T2_A10  seq_R08_R09_t16  1
+    x_R08_T2_A10  seq_R08_R09_t17  1
+    x_R08_T2_A10  seq_R08_R09_t18  1
+    x_R08_T2_A10  seq_R08_R09_t19  1
+    x_R08_T2_A10  seq_R08_R09_t20  1
+    x_R08_T2_A10  cap_T2_A2  1
     x_R08_T2_A10  cap_T2_A3  1
     x_R08_T2_A10  cap_T2_A4  1
     x_R08_T2_A10  cap_T2_A5  1
@@ -6258,602 +8531,552 @@ COLUMNS
     x_R08_T2_A10  cap_T2_A8  1
     x_R08_T2_A10  cap_T2_A9  1
     x_R08_T2_A10  cap_T2_A10  1
-    x_R08_T1_B10  Obj       8256.1128834829269
-    x_R08_T1_B10  once_R08  1
-    x_R08_T1_B10  slot_T1_B10  1
-    x_R08_T1_B10  seq_R07_R08_t4  -1
-    x_R08_T1_B10  seq_R07_R08_t5  -1
-    x_R08_T1_B10  seq_R07_R08_t6  -1
-    x_R08_T1_B10  seq_R07_R08_t7  -1
-    x_R08_T1_B10  seq_R07_R08_t8  -1
-    x_R08_T1_B10  seq_R07_R08_t9  -1
-    x_R08_T1_B10  seq_R07_R08_t10  -1
-    x_R08_T1_B10  seq_R07_R08_t11  -1
-    x_R08_T1_B10  seq_R07_R08_t12  -1
-    x_R08_T1_B10  seq_R07_R08_t13  -1
-    x_R08_T1_B10  seq_R07_R08_t14  -1
-    x_R08_T1_B10  seq_R07_R08_t15  -1
-    x_R08_T1_B10  seq_R07_R08_t16  -1
-    x_R08_T1_B10  seq_R07_R08_t17  -1
-    x_R08_T1_B10  seq_R07_R08_t18  -1
-    x_R08_T1_B10  seq_R07_R08_t19  -1
-    x_R08_T1_B10  seq_R07_R08_t20  -1
-    x_R08_T1_B10  seq_R07_R08_t21  -1
-    x_R08_T1_B10  seq_R08_R05_t5  1
-    x_R08_T1_B10  seq_R08_R05_t6  1
-    x_R08_T1_B10  seq_R08_R05_t7  1
-    x_R08_T1_B10  seq_R08_R05_t8  1
-    x_R08_T1_B10  seq_R08_R05_t9  1
-    x_R08_T1_B10  seq_R08_R05_t10  1
-    x_R08_T1_B10  seq_R08_R05_t11  1
-    x_R08_T1_B10  seq_R08_R05_t12  1
-    x_R08_T1_B10  seq_R08_R05_t13  1
-    x_R08_T1_B10  seq_R08_R05_t14  1
-    x_R08_T1_B10  seq_R08_R05_t15  1
-    x_R08_T1_B10  seq_R08_R05_t16  1
-    x_R08_T1_B10  seq_R08_R05_t17  1
-    x_R08_T1_B10  seq_R08_R05_t18  1
-    x_R08_T1_B10  seq_R08_R05_t19  1
-    x_R08_T1_B10  seq_R08_R05_t20  1
-    x_R08_T1_B10  seq_R08_R05_t21  1
-    x_R08_T1_B10  cap_T1_B3  1
-    x_R08_T1_B10  cap_T1_B4  1
-    x_R08_T1_B10  cap_T1_B5  1
-    x_R08_T1_B10  cap_T1_B6  1
-    x_R08_T1_B10  cap_T1_B7  1
-    x_R08_T1_B10  cap_T1_B8  1
-    x_R08_T1_B10  cap_T1_B9  1
-    x_R08_T1_B10  cap_T1_B10  1
-    x_R08_T2_B10  Obj       8256.1128834829269
-    x_R08_T2_B10  once_R08  1
-    x_R08_T2_B10  slot_T2_B10  1
-    x_R08_T2_B10  seq_R07_R08_t4  -1
-    x_R08_T2_B10  seq_R07_R08_t5  -1
-    x_R08_T2_B10  seq_R07_R08_t6  -1
-    x_R08_T2_B10  seq_R07_R08_t7  -1
-    x_R08_T2_B10  seq_R07_R08_t8  -1
-    x_R08_T2_B10  seq_R07_R08_t9  -1
-    x_R08_T2_B10  seq_R07_R08_t10  -1
-    x_R08_T2_B10  seq_R07_R08_t11  -1
-    x_R08_T2_B10  seq_R07_R08_t12  -1
-    x_R08_T2_B10  seq_R07_R08_t13  -1
-    x_R08_T2_B10  seq_R07_R08_t14  -1
-    x_R08_T2_B10  seq_R07_R08_t15  -1
-    x_R08_T2_B10  seq_R07_R08_t16  -1
-    x_R08_T2_B10  seq_R07_R08_t17  -1
-    x_R08_T2_B10  seq_R07_R08_t18  -1
-    x_R08_T2_B10  seq_R07_R08_t19  -1
-    x_R08_T2_B10  seq_R07_R08_t20  -1
-    x_R08_T2_B10  seq_R07_R08_t21  -1
-    x_R08_T2_B10  seq_R08_R05_t5  1
-    x_R08_T2_B10  seq_R08_R05_t6  1
-    x_R08_T2_B10  seq_R08_R05_t7  1
-    x_R08_T2_B10  seq_R08_R05_t8  1
-    x_R08_T2_B10  seq_R08_R05_t9  1
-    x_R08_T2_B10  seq_R08_R05_t10  1
-    x_R08_T2_B10  seq_R08_R05_t11  1
-    x_R08_T2_B10  seq_R08_R05_t12  1
-    x_R08_T2_B10  seq_R08_R05_t13  1
-    x_R08_T2_B10  seq_R08_R05_t14  1
-    x_R08_T2_B10  seq_R08_R05_t15  1
-    x_R08_T2_B10  seq_R08_R05_t16  1
-    x_R08_T2_B10  seq_R08_R05_t17  1
-    x_R08_T2_B10  seq_R08_R05_t18  1
-    x_R08_T2_B10  seq_R08_R05_t19  1
-    x_R08_T2_B10  seq_R08_R05_t20  1
-    x_R08_T2_B10  seq_R08_R05_t21  1
-    x_R08_T2_B10  cap_T2_B2  1
-    x_R08_T2_B10  cap_T2_B3  1
-    x_R08_T2_B10  cap_T2_B4  1
-    x_R08_T2_B10  cap_T2_B5  1
-    x_R08_T2_B10  cap_T2_B6  1
-    x_R08_T2_B10  cap_T2_B7  1
-    x_R08_T2_B10  cap_T2_B8  1
-    x_R08_T2_B10  cap_T2_B9  1
-    x_R08_T2_B10  cap_T2_B10  1
-    x_R09_T1_B1  Obj       908.35898335470392
+    x_R09_T1_A1  Obj       680.80598890313593
+    x_R09_T1_A1  once_R09  1
+    x_R09_T1_A1  slot_T1_A1  1
+    x_R09_T2_A1  Obj       680.80598890313593
+    x_R09_T2_A1  once_R09  1
+    x_R09_T2_A1  slot_T2_A1  1
+    x_R09_T1_B1  Obj       1080.8589833547039
     x_R09_T1_B1  once_R09  1
     x_R09_T1_B1  slot_T1_B1  1
-    x_R09_T2_B1  Obj       908.35898335470392
-    x_R09_T2_B1  once_R09  1
-    x_R09_T2_B1  slot_T2_B1  1
-    x_R09_T1_A2  Obj       1308.4119778062718
+    x_R09_T1_B1  seq_R08_R09_t3  -1
+    x_R09_T1_B1  seq_R09_R07_t3  1
+    x_R09_T1_A2  Obj       1480.9119778062718
     x_R09_T1_A2  once_R09  1
     x_R09_T1_A2  slot_T1_A2  1
-    x_R09_T1_A2  seq_R02_R09_t4  -1
-    x_R09_T1_A2  seq_R09_R11_t4  1
+    x_R09_T1_A2  seq_R08_R09_t3  -1
+    x_R09_T1_A2  seq_R08_R09_t4  -1
+    x_R09_T1_A2  seq_R09_R07_t3  1
+    x_R09_T1_A2  seq_R09_R07_t4  1
     x_R09_T1_A2  cap_T1_A2  1
-    x_R09_T2_A2  Obj       1308.4119778062718
+    x_R09_T2_A2  Obj       1480.9119778062718
     x_R09_T2_A2  once_R09  1
     x_R09_T2_A2  slot_T2_A2  1
-    x_R09_T2_A2  seq_R02_R09_t4  -1
-    x_R09_T2_A2  seq_R09_R11_t4  1
+    x_R09_T2_A2  seq_R08_R09_t3  -1
+    x_R09_T2_A2  seq_R08_R09_t4  -1
+    x_R09_T2_A2  seq_R09_R07_t3  1
+    x_R09_T2_A2  seq_R09_R07_t4  1
     x_R09_T2_A2  cap_T2_A2  1
-    x_R09_T1_B2  Obj       1708.4649722578397
+    x_R09_T1_B2  Obj       1880.9649722578397
     x_R09_T1_B2  once_R09  1
     x_R09_T1_B2  slot_T1_B2  1
-    x_R09_T1_B2  seq_R02_R09_t4  -1
-    x_R09_T1_B2  seq_R02_R09_t5  -1
-    x_R09_T1_B2  seq_R09_R11_t4  1
-    x_R09_T1_B2  seq_R09_R11_t5  1
-    x_R09_T1_B2  cap_T1_B2  1
-    x_R09_T2_B2  Obj       1708.4649722578397
+    x_R09_T1_B2  seq_R08_R09_t3  -1
+    x_R09_T1_B2  seq_R08_R09_t4  -1
+    x_R09_T1_B2  seq_R08_R09_t5  -1
+    x_R09_T1_B2  seq_R09_R07_t3  1
+    x_R09_T1_B2  seq_R09_R07_t4  1
+    x_R09_T1_B2  seq_R09_R07_t5  1
+    x_R09_T2_B2  Obj       1880.9649722578397
     x_R09_T2_B2  once_R09  1
     x_R09_T2_B2  slot_T2_B2  1
-    x_R09_T2_B2  seq_R02_R09_t4  -1
-    x_R09_T2_B2  seq_R02_R09_t5  -1
-    x_R09_T2_B2  seq_R09_R11_t4  1
-    x_R09_T2_B2  seq_R09_R11_t5  1
-    x_R09_T2_B2  cap_T2_B2  1
-    x_R09_T1_A3  Obj       2108.5179667094076
+    x_R09_T2_B2  seq_R08_R09_t3  -1
+    x_R09_T2_B2  seq_R08_R09_t4  -1
+    x_R09_T2_B2  seq_R08_R09_t5  -1
+    x_R09_T2_B2  seq_R09_R07_t3  1
+    x_R09_T2_B2  seq_R09_R07_t4  1
+    x_R09_T2_B2  seq_R09_R07_t5  1
+    x_R09_T1_A3  Obj       2281.0179667094076
     x_R09_T1_A3  once_R09  1
     x_R09_T1_A3  slot_T1_A3  1
-    x_R09_T1_A3  seq_R02_R09_t4  -1
-    x_R09_T1_A3  seq_R02_R09_t5  -1
-    x_R09_T1_A3  seq_R02_R09_t6  -1
-    x_R09_T1_A3  seq_R09_R11_t4  1
-    x_R09_T1_A3  seq_R09_R11_t5  1
-    x_R09_T1_A3  seq_R09_R11_t6  1
+    x_R09_T1_A3  seq_R08_R09_t3  -1
+    x_R09_T1_A3  seq_R08_R09_t4  -1
+    x_R09_T1_A3  seq_R08_R09_t5  -1
+    x_R09_T1_A3  seq_R08_R09_t6  -1
+    x_R09_T1_A3  seq_R09_R07_t3  1
+    x_R09_T1_A3  seq_R09_R07_t4  1
+    x_R09_T1_A3  seq_R09_R07_t5  1
+    x_R09_T1_A3  seq_R09_R07_t6  1
     x_R09_T1_A3  cap_T1_A2  1
     x_R09_T1_A3  cap_T1_A3  1
-    x_R09_T2_A3  Obj       2108.5179667094076
+    x_R09_T2_A3  Obj       2281.0179667094076
     x_R09_T2_A3  once_R09  1
     x_R09_T2_A3  slot_T2_A3  1
-    x_R09_T2_A3  seq_R02_R09_t4  -1
-    x_R09_T2_A3  seq_R02_R09_t5  -1
-    x_R09_T2_A3  seq_R02_R09_t6  -1
-    x_R09_T2_A3  seq_R09_R11_t4  1
-    x_R09_T2_A3  seq_R09_R11_t5  1
-    x_R09_T2_A3  seq_R09_R11_t6  1
+    x_R09_T2_A3  seq_R08_R09_t3  -1
+    x_R09_T2_A3  seq_R08_R09_t4  -1
+    x_R09_T2_A3  seq_R08_R09_t5  -1
+    x_R09_T2_A3  seq_R08_R09_t6  -1
+    x_R09_T2_A3  seq_R09_R07_t3  1
+    x_R09_T2_A3  seq_R09_R07_t4  1
+    x_R09_T2_A3  seq_R09_R07_t5  1
+    x_R09_T2_A3  seq_R09_R07_t6  1
     x_R09_T2_A3  cap_T2_A2  1
     x_R09_T2_A3  cap_T2_A3  1
-    x_R09_T1_B3  Obj       2508.5709611609755
+    x_R09_T1_B3  Obj       2681.0709611609755
     x_R09_T1_B3  once_R09  1
     x_R09_T1_B3  slot_T1_B3  1
-    x_R09_T1_B3  seq_R02_R09_t4  -1
-    x_R09_T1_B3  seq_R02_R09_t5  -1
-    x_R09_T1_B3  seq_R02_R09_t6  -1
-    x_R09_T1_B3  seq_R02_R09_t7  -1
-    x_R09_T1_B3  seq_R09_R11_t4  1
-    x_R09_T1_B3  seq_R09_R11_t5  1
-    x_R09_T1_B3  seq_R09_R11_t6  1
-    x_R09_T1_B3  seq_R09_R11_t7  1
-    x_R09_T1_B3  cap_T1_B2  1
+    x_R09_T1_B3  seq_R08_R09_t3  -1
+    x_R09_T1_B3  seq_R08_R09_t4  -1
+    x_R09_T1_B3  seq_R08_R09_t5  -1
+    x_R09_T1_B3  seq_R08_R09_t6  -1
+    x_R09_T1_B3  seq_R08_R09_t7  -1
+    x_R09_T1_B3  seq_R09_R07_t3  1
+    x_R09_T1_B3  seq_R09_R07_t4  1
+    x_R09_T1_B3  seq_R09_R07_t5  1
+    x_R09_T1_B3  seq_R09_R07_t6  1
+    x_R09_T1_B3  seq_R09_R07_t7  1
     x_R09_T1_B3  cap_T1_B3  1
-    x_R09_T2_B3  Obj       2508.5709611609755
+    x_R09_T2_B3  Obj       2681.0709611609755
     x_R09_T2_B3  once_R09  1
     x_R09_T2_B3  slot_T2_B3  1
-    x_R09_T2_B3  seq_R02_R09_t4  -1
-    x_R09_T2_B3  seq_R02_R09_t5  -1
-    x_R09_T2_B3  seq_R02_R09_t6  -1
-    x_R09_T2_B3  seq_R02_R09_t7  -1
-    x_R09_T2_B3  seq_R09_R11_t4  1
-    x_R09_T2_B3  seq_R09_R11_t5  1
-    x_R09_T2_B3  seq_R09_R11_t6  1
-    x_R09_T2_B3  seq_R09_R11_t7  1
-    x_R09_T2_B3  cap_T2_B2  1
+    x_R09_T2_B3  seq_R08_R09_t3  -1
+    x_R09_T2_B3  seq_R08_R09_t4  -1
+    x_R09_T2_B3  seq_R08_R09_t5  -1
+    x_R09_T2_B3  seq_R08_R09_t6  -1
+    x_R09_T2_B3  seq_R08_R09_t7  -1
+    x_R09_T2_B3  seq_R09_R07_t3  1
+    x_R09_T2_B3  seq_R09_R07_t4  1
+    x_R09_T2_B3  seq_R09_R07_t5  1
+    x_R09_T2_B3  seq_R09_R07_t6  1
+    x_R09_T2_B3  seq_R09_R07_t7  1
     x_R09_T2_B3  cap_T2_B3  1
-    x_R09_T1_A4  Obj       2908.6239556125433
+    x_R09_T1_A4  Obj       3081.1239556125433
     x_R09_T1_A4  once_R09  1
     x_R09_T1_A4  slot_T1_A4  1
-    x_R09_T1_A4  seq_R02_R09_t4  -1
-    x_R09_T1_A4  seq_R02_R09_t5  -1
-    x_R09_T1_A4  seq_R02_R09_t6  -1
-    x_R09_T1_A4  seq_R02_R09_t7  -1
-    x_R09_T1_A4  seq_R02_R09_t8  -1
-    x_R09_T1_A4  seq_R09_R11_t4  1
-    x_R09_T1_A4  seq_R09_R11_t5  1
-    x_R09_T1_A4  seq_R09_R11_t6  1
-    x_R09_T1_A4  seq_R09_R11_t7  1
-    x_R09_T1_A4  seq_R09_R11_t8  1
+    x_R09_T1_A4  seq_R08_R09_t3  -1
+    x_R09_T1_A4  seq_R08_R09_t4  -1
+    x_R09_T1_A4  seq_R08_R09_t5  -1
+    x_R09_T1_A4  seq_R08_R09_t6  -1
+    x_R09_T1_A4  seq_R08_R09_t7  -1
+    x_R09_T1_A4  seq_R08_R09_t8  -1
+    x_R09_T1_A4  seq_R09_R07_t3  1
+    x_R09_T1_A4  seq_R09_R07_t4  1
+    x_R09_T1_A4  seq_R09_R07_t5  1
+    x_R09_T1_A4  seq_R09_R07_t6  1
+    x_R09_T1_A4  seq_R09_R07_t7  1
+    x_R09_T1_A4  seq_R09_R07_t8  1
     x_R09_T1_A4  cap_T1_A2  1
     x_R09_T1_A4  cap_T1_A3  1
     x_R09_T1_A4  cap_T1_A4  1
-    x_R09_T2_A4  Obj       2908.6239556125433
+    x_R09_T2_A4  Obj       3081.1239556125433
     x_R09_T2_A4  once_R09  1
     x_R09_T2_A4  slot_T2_A4  1
-    x_R09_T2_A4  seq_R02_R09_t4  -1
-    x_R09_T2_A4  seq_R02_R09_t5  -1
-    x_R09_T2_A4  seq_R02_R09_t6  -1
-    x_R09_T2_A4  seq_R02_R09_t7  -1
-    x_R09_T2_A4  seq_R02_R09_t8  -1
-    x_R09_T2_A4  seq_R09_R11_t4  1
-    x_R09_T2_A4  seq_R09_R11_t5  1
-    x_R09_T2_A4  seq_R09_R11_t6  1
-    x_R09_T2_A4  seq_R09_R11_t7  1
-    x_R09_T2_A4  seq_R09_R11_t8  1
+    x_R09_T2_A4  seq_R08_R09_t3  -1
+    x_R09_T2_A4  seq_R08_R09_t4  -1
+    x_R09_T2_A4  seq_R08_R09_t5  -1
+    x_R09_T2_A4  seq_R08_R09_t6  -1
+    x_R09_T2_A4  seq_R08_R09_t7  -1
+    x_R09_T2_A4  seq_R08_R09_t8  -1
+    x_R09_T2_A4  seq_R09_R07_t3  1
+    x_R09_T2_A4  seq_R09_R07_t4  1
+    x_R09_T2_A4  seq_R09_R07_t5  1
+    x_R09_T2_A4  seq_R09_R07_t6  1
+    x_R09_T2_A4  seq_R09_R07_t7  1
+    x_R09_T2_A4  seq_R09_R07_t8  1
     x_R09_T2_A4  cap_T2_A2  1
     x_R09_T2_A4  cap_T2_A3  1
     x_R09_T2_A4  cap_T2_A4  1
-    x_R09_T1_B4  Obj       3308.6769500641112
+    x_R09_T1_B4  Obj       3481.1769500641112
     x_R09_T1_B4  once_R09  1
     x_R09_T1_B4  slot_T1_B4  1
-    x_R09_T1_B4  seq_R02_R09_t4  -1
-    x_R09_T1_B4  seq_R02_R09_t5  -1
-    x_R09_T1_B4  seq_R02_R09_t6  -1
-    x_R09_T1_B4  seq_R02_R09_t7  -1
-    x_R09_T1_B4  seq_R02_R09_t8  -1
-    x_R09_T1_B4  seq_R02_R09_t9  -1
-    x_R09_T1_B4  seq_R09_R11_t4  1
-    x_R09_T1_B4  seq_R09_R11_t5  1
-    x_R09_T1_B4  seq_R09_R11_t6  1
-    x_R09_T1_B4  seq_R09_R11_t7  1
-    x_R09_T1_B4  seq_R09_R11_t8  1
-    x_R09_T1_B4  seq_R09_R11_t9  1
-    x_R09_T1_B4  cap_T1_B2  1
+    x_R09_T1_B4  seq_R08_R09_t3  -1
+    x_R09_T1_B4  seq_R08_R09_t4  -1
+    x_R09_T1_B4  seq_R08_R09_t5  -1
+    x_R09_T1_B4  seq_R08_R09_t6  -1
+    x_R09_T1_B4  seq_R08_R09_t7  -1
+    x_R09_T1_B4  seq_R08_R09_t8  -1
+    x_R09_T1_B4  seq_R08_R09_t9  -1
+    x_R09_T1_B4  seq_R09_R07_t3  1
+    x_R09_T1_B4  seq_R09_R07_t4  1
+    x_R09_T1_B4  seq_R09_R07_t5  1
+    x_R09_T1_B4  seq_R09_R07_t6  1
+    x_R09_T1_B4  seq_R09_R07_t7  1
+    x_R09_T1_B4  seq_R09_R07_t8  1
+    x_R09_T1_B4  seq_R09_R07_t9  1
     x_R09_T1_B4  cap_T1_B3  1
     x_R09_T1_B4  cap_T1_B4  1
-    x_R09_T2_B4  Obj       3308.6769500641112
+    x_R09_T2_B4  Obj       3481.1769500641112
     x_R09_T2_B4  once_R09  1
     x_R09_T2_B4  slot_T2_B4  1
-    x_R09_T2_B4  seq_R02_R09_t4  -1
-    x_R09_T2_B4  seq_R02_R09_t5  -1
-    x_R09_T2_B4  seq_R02_R09_t6  -1
-    x_R09_T2_B4  seq_R02_R09_t7  -1
-    x_R09_T2_B4  seq_R02_R09_t8  -1
-    x_R09_T2_B4  seq_R02_R09_t9  -1
-    x_R09_T2_B4  seq_R09_R11_t4  1
-    x_R09_T2_B4  seq_R09_R11_t5  1
-    x_R09_T2_B4  seq_R09_R11_t6  1
-    x_R09_T2_B4  seq_R09_R11_t7  1
-    x_R09_T2_B4  seq_R09_R11_t8  1
-    x_R09_T2_B4  seq_R09_R11_t9  1
-    x_R09_T2_B4  cap_T2_B2  1
+    x_R09_T2_B4  seq_R08_R09_t3  -1
+    x_R09_T2_B4  seq_R08_R09_t4  -1
+    x_R09_T2_B4  seq_R08_R09_t5  -1
+    x_R09_T2_B4  seq_R08_R09_t6  -1
+    x_R09_T2_B4  seq_R08_R09_t7  -1
+    x_R09_T2_B4  seq_R08_R09_t8  -1
+    x_R09_T2_B4  seq_R08_R09_t9  -1
+    x_R09_T2_B4  seq_R09_R07_t3  1
+    x_R09_T2_B4  seq_R09_R07_t4  1
+    x_R09_T2_B4  seq_R09_R07_t5  1
+    x_R09_T2_B4  seq_R09_R07_t6  1
+    x_R09_T2_B4  seq_R09_R07_t7  1
+    x_R09_T2_B4  seq_R09_R07_t8  1
+    x_R09_T2_B4  seq_R09_R07_t9  1
     x_R09_T2_B4  cap_T2_B3  1
     x_R09_T2_B4  cap_T2_B4  1
-    x_R09_T1_A5  Obj       3708.7299445156791
+    x_R09_T1_A5  Obj       3881.2299445156791
     x_R09_T1_A5  once_R09  1
     x_R09_T1_A5  slot_T1_A5  1
-    x_R09_T1_A5  seq_R02_R09_t4  -1
-    x_R09_T1_A5  seq_R02_R09_t5  -1
-    x_R09_T1_A5  seq_R02_R09_t6  -1
-    x_R09_T1_A5  seq_R02_R09_t7  -1
-    x_R09_T1_A5  seq_R02_R09_t8  -1
-    x_R09_T1_A5  seq_R02_R09_t9  -1
-    x_R09_T1_A5  seq_R02_R09_t10  -1
-    x_R09_T1_A5  seq_R09_R11_t4  1
-    x_R09_T1_A5  seq_R09_R11_t5  1
-    x_R09_T1_A5  seq_R09_R11_t6  1
-    x_R09_T1_A5  seq_R09_R11_t7  1
-    x_R09_T1_A5  seq_R09_R11_t8  1
-    x_R09_T1_A5  seq_R09_R11_t9  1
-    x_R09_T1_A5  seq_R09_R11_t10  1
+    x_R09_T1_A5  seq_R08_R09_t3  -1
+    x_R09_T1_A5  seq_R08_R09_t4  -1
+    x_R09_T1_A5  seq_R08_R09_t5  -1
+    x_R09_T1_A5  seq_R08_R09_t6  -1
+    x_R09_T1_A5  seq_R08_R09_t7  -1
+    x_R09_T1_A5  seq_R08_R09_t8  -1
+    x_R09_T1_A5  seq_R08_R09_t9  -1
+    x_R09_T1_A5  seq_R08_R09_t10  -1
+    x_R09_T1_A5  seq_R09_R07_t3  1
+    x_R09_T1_A5  seq_R09_R07_t4  1
+    x_R09_T1_A5  seq_R09_R07_t5  1
+    x_R09_T1_A5  seq_R09_R07_t6  1
+    x_R09_T1_A5  seq_R09_R07_t7  1
+    x_R09_T1_A5  seq_R09_R07_t8  1
+    x_R09_T1_A5  seq_R09_R07_t9  1
+    x_R09_T1_A5  seq_R09_R07_t10  1
     x_R09_T1_A5  cap_T1_A2  1
     x_R09_T1_A5  cap_T1_A3  1
     x_R09_T1_A5  cap_T1_A4  1
     x_R09_T1_A5  cap_T1_A5  1
-    x_R09_T2_A5  Obj       3708.7299445156791
+    x_R09_T2_A5  Obj       3881.2299445156791
     x_R09_T2_A5  once_R09  1
     x_R09_T2_A5  slot_T2_A5  1
-    x_R09_T2_A5  seq_R02_R09_t4  -1
-    x_R09_T2_A5  seq_R02_R09_t5  -1
-    x_R09_T2_A5  seq_R02_R09_t6  -1
-    x_R09_T2_A5  seq_R02_R09_t7  -1
-    x_R09_T2_A5  seq_R02_R09_t8  -1
-    x_R09_T2_A5  seq_R02_R09_t9  -1
-    x_R09_T2_A5  seq_R02_R09_t10  -1
-    x_R09_T2_A5  seq_R09_R11_t4  1
-    x_R09_T2_A5  seq_R09_R11_t5  1
-    x_R09_T2_A5  seq_R09_R11_t6  1
-    x_R09_T2_A5  seq_R09_R11_t7  1
-    x_R09_T2_A5  seq_R09_R11_t8  1
-    x_R09_T2_A5  seq_R09_R11_t9  1
-    x_R09_T2_A5  seq_R09_R11_t10  1
+    x_R09_T2_A5  seq_R08_R09_t3  -1
+    x_R09_T2_A5  seq_R08_R09_t4  -1
+    x_R09_T2_A5  seq_R08_R09_t5  -1
+    x_R09_T2_A5  seq_R08_R09_t6  -1
+    x_R09_T2_A5  seq_R08_R09_t7  -1
+    x_R09_T2_A5  seq_R08_R09_t8  -1
+    x_R09_T2_A5  seq_R08_R09_t9  -1
+    x_R09_T2_A5  seq_R08_R09_t10  -1
+    x_R09_T2_A5  seq_R09_R07_t3  1
+    x_R09_T2_A5  seq_R09_R07_t4  1
+    x_R09_T2_A5  seq_R09_R07_t5  1
+    x_R09_T2_A5  seq_R09_R07_t6  1
+    x_R09_T2_A5  seq_R09_R07_t7  1
+    x_R09_T2_A5  seq_R09_R07_t8  1
+    x_R09_T2_A5  seq_R09_R07_t9  1
+    x_R09_T2_A5  seq_R09_R07_t10  1
     x_R09_T2_A5  cap_T2_A2  1
     x_R09_T2_A5  cap_T2_A3  1
     x_R09_T2_A5  cap_T2_A4  1
     x_R09_T2_A5  cap_T2_A5  1
-    x_R09_T1_B5  Obj       4108.782938967247
+    x_R09_T1_B5  Obj       4281.282938967247
     x_R09_T1_B5  once_R09  1
     x_R09_T1_B5  slot_T1_B5  1
-    x_R09_T1_B5  seq_R02_R09_t4  -1
-    x_R09_T1_B5  seq_R02_R09_t5  -1
-    x_R09_T1_B5  seq_R02_R09_t6  -1
-    x_R09_T1_B5  seq_R02_R09_t7  -1
-    x_R09_T1_B5  seq_R02_R09_t8  -1
-    x_R09_T1_B5  seq_R02_R09_t9  -1
-    x_R09_T1_B5  seq_R02_R09_t10  -1
-    x_R09_T1_B5  seq_R02_R09_t11  -1
-    x_R09_T1_B5  seq_R09_R11_t4  1
-    x_R09_T1_B5  seq_R09_R11_t5  1
-    x_R09_T1_B5  seq_R09_R11_t6  1
-    x_R09_T1_B5  seq_R09_R11_t7  1
-    x_R09_T1_B5  seq_R09_R11_t8  1
-    x_R09_T1_B5  seq_R09_R11_t9  1
-    x_R09_T1_B5  seq_R09_R11_t10  1
-    x_R09_T1_B5  seq_R09_R11_t11  1
-    x_R09_T1_B5  cap_T1_B2  1
+    x_R09_T1_B5  seq_R08_R09_t3  -1
+    x_R09_T1_B5  seq_R08_R09_t4  -1
+    x_R09_T1_B5  seq_R08_R09_t5  -1
+    x_R09_T1_B5  seq_R08_R09_t6  -1
+    x_R09_T1_B5  seq_R08_R09_t7  -1
+    x_R09_T1_B5  seq_R08_R09_t8  -1
+    x_R09_T1_B5  seq_R08_R09_t9  -1
+    x_R09_T1_B5  seq_R08_R09_t10  -1
+    x_R09_T1_B5  seq_R08_R09_t11  -1
+    x_R09_T1_B5  seq_R09_R07_t3  1
+    x_R09_T1_B5  seq_R09_R07_t4  1
+    x_R09_T1_B5  seq_R09_R07_t5  1
+    x_R09_T1_B5  seq_R09_R07_t6  1
+    x_R09_T1_B5  seq_R09_R07_t7  1
+    x_R09_T1_B5  seq_R09_R07_t8  1
+    x_R09_T1_B5  seq_R09_R07_t9  1
+    x_R09_T1_B5  seq_R09_R07_t10  1
+    x_R09_T1_B5  seq_R09_R07_t11  1
     x_R09_T1_B5  cap_T1_B3  1
     x_R09_T1_B5  cap_T1_B4  1
     x_R09_T1_B5  cap_T1_B5  1
-    x_R09_T2_B5  Obj       4108.782938967247
+    x_R09_T2_B5  Obj       4281.282938967247
     x_R09_T2_B5  once_R09  1
     x_R09_T2_B5  slot_T2_B5  1
-    x_R09_T2_B5  seq_R02_R09_t4  -1
-    x_R09_T2_B5  seq_R02_R09_t5  -1
-    x_R09_T2_B5  seq_R02_R09_t6  -1
-    x_R09_T2_B5  seq_R02_R09_t7  -1
-    x_R09_T2_B5  seq_R02_R09_t8  -1
-    x_R09_T2_B5  seq_R02_R09_t9  -1
-    x_R09_T2_B5  seq_R02_R09_t10  -1
-    x_R09_T2_B5  seq_R02_R09_t11  -1
-    x_R09_T2_B5  seq_R09_R11_t4  1
-    x_R09_T2_B5  seq_R09_R11_t5  1
-    x_R09_T2_B5  seq_R09_R11_t6  1
-    x_R09_T2_B5  seq_R09_R11_t7  1
-    x_R09_T2_B5  seq_R09_R11_t8  1
-    x_R09_T2_B5  seq_R09_R11_t9  1
-    x_R09_T2_B5  seq_R09_R11_t10  1
-    x_R09_T2_B5  seq_R09_R11_t11  1
-    x_R09_T2_B5  cap_T2_B2  1
+    x_R09_T2_B5  seq_R08_R09_t3  -1
+    x_R09_T2_B5  seq_R08_R09_t4  -1
+    x_R09_T2_B5  seq_R08_R09_t5  -1
+    x_R09_T2_B5  seq_R08_R09_t6  -1
+    x_R09_T2_B5  seq_R08_R09_t7  -1
+    x_R09_T2_B5  seq_R08_R09_t8  -1
+    x_R09_T2_B5  seq_R08_R09_t9  -1
+    x_R09_T2_B5  seq_R08_R09_t10  -1
+    x_R09_T2_B5  seq_R08_R09_t11  -1
+    x_R09_T2_B5  seq_R09_R07_t3  1
+    x_R09_T2_B5  seq_R09_R07_t4  1
+    x_R09_T2_B5  seq_R09_R07_t5  1
+    x_R09_T2_B5  seq_R09_R07_t6  1
+    x_R09_T2_B5  seq_R09_R07_t7  1
+    x_R09_T2_B5  seq_R09_R07_t8  1
+    x_R09_T2_B5  seq_R09_R07_t9  1
+    x_R09_T2_B5  seq_R09_R07_t10  1
+    x_R09_T2_B5  seq_R09_R07_t11  1
     x_R09_T2_B5  cap_T2_B3  1
     x_R09_T2_B5  cap_T2_B4  1
     x_R09_T2_B5  cap_T2_B5  1
-    x_R09_T1_A6  Obj       4508.8359334188153
+    x_R09_T1_A6  Obj       4681.3359334188153
     x_R09_T1_A6  once_R09  1
     x_R09_T1_A6  slot_T1_A6  1
-    x_R09_T1_A6  seq_R02_R09_t4  -1
-    x_R09_T1_A6  seq_R02_R09_t5  -1
-    x_R09_T1_A6  seq_R02_R09_t6  -1
-    x_R09_T1_A6  seq_R02_R09_t7  -1
-    x_R09_T1_A6  seq_R02_R09_t8  -1
-    x_R09_T1_A6  seq_R02_R09_t9  -1
-    x_R09_T1_A6  seq_R02_R09_t10  -1
-    x_R09_T1_A6  seq_R02_R09_t11  -1
-    x_R09_T1_A6  seq_R02_R09_t12  -1
-    x_R09_T1_A6  seq_R09_R11_t4  1
-    x_R09_T1_A6  seq_R09_R11_t5  1
-    x_R09_T1_A6  seq_R09_R11_t6  1
-    x_R09_T1_A6  seq_R09_R11_t7  1
-    x_R09_T1_A6  seq_R09_R11_t8  1
-    x_R09_T1_A6  seq_R09_R11_t9  1
-    x_R09_T1_A6  seq_R09_R11_t10  1
-    x_R09_T1_A6  seq_R09_R11_t11  1
-    x_R09_T1_A6  seq_R09_R11_t12  1
+    x_R09_T1_A6  seq_R08_R09_t3  -1
+    x_R09_T1_A6  seq_R08_R09_t4  -1
+    x_R09_T1_A6  seq_R08_R09_t5  -1
+    x_R09_T1_A6  seq_R08_R09_t6  -1
+    x_R09_T1_A6  seq_R08_R09_t7  -1
+    x_R09_T1_A6  seq_R08_R09_t8  -1
+    x_R09_T1_A6  seq_R08_R09_t9  -1
+    x_R09_T1_A6  seq_R08_R09_t10  -1
+    x_R09_T1_A6  seq_R08_R09_t11  -1
+    x_R09_T1_A6  seq_R08_R09_t12  -1
+    x_R09_T1_A6  seq_R09_R07_t3  1
+    x_R09_T1_A6  seq_R09_R07_t4  1
+    x_R09_T1_A6  seq_R09_R07_t5  1
+    x_R09_T1_A6  seq_R09_R07_t6  1
+    x_R09_T1_A6  seq_R09_R07_t7  1
+    x_R09_T1_A6  seq_R09_R07_t8  1
+    x_R09_T1_A6  seq_R09_R07_t9  1
+    x_R09_T1_A6  seq_R09_R07_t10  1
+    x_R09_T1_A6  seq_R09_R07_t11  1
+    x_R09_T1_A6  seq_R09_R07_t12  1
     x_R09_T1_A6  cap_T1_A2  1
     x_R09_T1_A6  cap_T1_A3  1
     x_R09_T1_A6  cap_T1_A4  1
     x_R09_T1_A6  cap_T1_A5  1
     x_R09_T1_A6  cap_T1_A6  1
-    x_R09_T2_A6  Obj       4508.8359334188153
+    x_R09_T2_A6  Obj       4681.3359334188153
     x_R09_T2_A6  once_R09  1
     x_R09_T2_A6  slot_T2_A6  1
-    x_R09_T2_A6  seq_R02_R09_t4  -1
-    x_R09_T2_A6  seq_R02_R09_t5  -1
-    x_R09_T2_A6  seq_R02_R09_t6  -1
-    x_R09_T2_A6  seq_R02_R09_t7  -1
-    x_R09_T2_A6  seq_R02_R09_t8  -1
-    x_R09_T2_A6  seq_R02_R09_t9  -1
-    x_R09_T2_A6  seq_R02_R09_t10  -1
-    x_R09_T2_A6  seq_R02_R09_t11  -1
-    x_R09_T2_A6  seq_R02_R09_t12  -1
-    x_R09_T2_A6  seq_R09_R11_t4  1
-    x_R09_T2_A6  seq_R09_R11_t5  1
-    x_R09_T2_A6  seq_R09_R11_t6  1
-    x_R09_T2_A6  seq_R09_R11_t7  1
-    x_R09_T2_A6  seq_R09_R11_t8  1
-    x_R09_T2_A6  seq_R09_R11_t9  1
-    x_R09_T2_A6  seq_R09_R11_t10  1
-    x_R09_T2_A6  seq_R09_R11_t11  1
-    x_R09_T2_A6  seq_R09_R11_t12  1
+    x_R09_T2_A6  seq_R08_R09_t3  -1
+    x_R09_T2_A6  seq_R08_R09_t4  -1
+    x_R09_T2_A6  seq_R08_R09_t5  -1
+    x_R09_T2_A6  seq_R08_R09_t6  -1
+    x_R09_T2_A6  seq_R08_R09_t7  -1
+    x_R09_T2_A6  seq_R08_R09_t8  -1
+    x_R09_T2_A6  seq_R08_R09_t9  -1
+    x_R09_T2_A6  seq_R08_R09_t10  -1
+    x_R09_T2_A6  seq_R08_R09_t11  -1
+    x_R09_T2_A6  seq_R08_R09_t12  -1
+    x_R09_T2_A6  seq_R09_R07_t3  1
+    x_R09_T2_A6  seq_R09_R07_t4  1
+    x_R09_T2_A6  seq_R09_R07_t5  1
+    x_R09_T2_A6  seq_R09_R07_t6  1
+    x_R09_T2_A6  seq_R09_R07_t7  1
+    x_R09_T2_A6  seq_R09_R07_t8  1
+    x_R09_T2_A6  seq_R09_R07_t9  1
+    x_R09_T2_A6  seq_R09_R07_t10  1
+    x_R09_T2_A6  seq_R09_R07_t11  1
+    x_R09_T2_A6  seq_R09_R07_t12  1
     x_R09_T2_A6  cap_T2_A2  1
     x_R09_T2_A6  cap_T2_A3  1
     x_R09_T2_A6  cap_T2_A4  1
     x_R09_T2_A6  cap_T2_A5  1
     x_R09_T2_A6  cap_T2_A6  1
-    x_R09_T1_B6  Obj       4908.8889278703837
+    x_R09_T1_B6  Obj       5081.3889278703837
     x_R09_T1_B6  once_R09  1
     x_R09_T1_B6  slot_T1_B6  1
-    x_R09_T1_B6  seq_R02_R09_t4  -1
-    x_R09_T1_B6  seq_R02_R09_t5  -1
-    x_R09_T1_B6  seq_R02_R09_t6  -1
-    x_R09_T1_B6  seq_R02_R09_t7  -1
-    x_R09_T1_B6  seq_R02_R09_t8  -1
-    x_R09_T1_B6  seq_R02_R09_t9  -1
-    x_R09_T1_B6  seq_R02_R09_t10  -1
-    x_R09_T1_B6  seq_R02_R09_t11  -1
-    x_R09_T1_B6  seq_R02_R09_t12  -1
-    x_R09_T1_B6  seq_R02_R09_t13  -1
-    x_R09_T1_B6  seq_R09_R11_t4  1
-    x_R09_T1_B6  seq_R09_R11_t5  1
-    x_R09_T1_B6  seq_R09_R11_t6  1
-    x_R09_T1_B6  seq_R09_R11_t7  1
-    x_R09_T1_B6  seq_R09_R11_t8  1
-    x_R09_T1_B6  seq_R09_R11_t9  1
-    x_R09_T1_B6  seq_R09_R11_t10  1
-    x_R09_T1_B6  seq_R09_R11_t11  1
-    x_R09_T1_B6  seq_R09_R11_t12  1
-    x_R09_T1_B6  seq_R09_R11_t13  1
-    x_R09_T1_B6  cap_T1_B2  1
+    x_R09_T1_B6  seq_R08_R09_t3  -1
+    x_R09_T1_B6  seq_R08_R09_t4  -1
+    x_R09_T1_B6  seq_R08_R09_t5  -1
+    x_R09_T1_B6  seq_R08_R09_t6  -1
+    x_R09_T1_B6  seq_R08_R09_t7  -1
+    x_R09_T1_B6  seq_R08_R09_t8  -1
+    x_R09_T1_B6  seq_R08_R09_t9  -1
+    x_R09_T1_B6  seq_R08_R09_t10  -1
+    x_R09_T1_B6  seq_R08_R09_t11  -1
+    x_R09_T1_B6  seq_R08_R09_t12  -1
+    x_R09_T1_B6  seq_R08_R09_t13  -1
+    x_R09_T1_B6  seq_R09_R07_t3  1
+    x_R09_T1_B6  seq_R09_R07_t4  1
+    x_R09_T1_B6  seq_R09_R07_t5  1
+    x_R09_T1_B6  seq_R09_R07_t6  1
+    x_R09_T1_B6  seq_R09_R07_t7  1
+    x_R09_T1_B6  seq_R09_R07_t8  1
+    x_R09_T1_B6  seq_R09_R07_t9  1
+    x_R09_T1_B6  seq_R09_R07_t10  1
+    x_R09_T1_B6  seq_R09_R07_t11  1
+    x_R09_T1_B6  seq_R09_R07_t12  1
+    x_R09_T1_B6  seq_R09_R07_t13  1
     x_R09_T1_B6  cap_T1_B3  1
     x_R09_T1_B6  cap_T1_B4  1
     x_R09_T1_B6  cap_T1_B5  1
     x_R09_T1_B6  cap_T1_B6  1
-    x_R09_T2_B6  Obj       4908.8889278703837
+    x_R09_T2_B6  Obj       5081.3889278703837
     x_R09_T2_B6  once_R09  1
     x_R09_T2_B6  slot_T2_B6  1
-    x_R09_T2_B6  seq_R02_R09_t4  -1
-    x_R09_T2_B6  seq_R02_R09_t5  -1
-    x_R09_T2_B6  seq_R02_R09_t6  -1
-    x_R09_T2_B6  seq_R02_R09_t7  -1
-    x_R09_T2_B6  seq_R02_R09_t8  -1
-    x_R09_T2_B6  seq_R02_R09_t9  -1
-    x_R09_T2_B6  seq_R02_R09_t10  -1
-    x_R09_T2_B6  seq_R02_R09_t11  -1
-    x_R09_T2_B6  seq_R02_R09_t12  -1
-    x_R09_T2_B6  seq_R02_R09_t13  -1
-    x_R09_T2_B6  seq_R09_R11_t4  1
-    x_R09_T2_B6  seq_R09_R11_t5  1
-    x_R09_T2_B6  seq_R09_R11_t6  1
-    x_R09_T2_B6  seq_R09_R11_t7  1
-    x_R09_T2_B6  seq_R09_R11_t8  1
-    x_R09_T2_B6  seq_R09_R11_t9  1
-    x_R09_T2_B6  seq_R09_R11_t10  1
-    x_R09_T2_B6  seq_R09_R11_t11  1
-    x_R09_T2_B6  seq_R09_R11_t12  1
-    x_R09_T2_B6  seq_R09_R11_t13  1
-    x_R09_T2_B6  cap_T2_B2  1
+    x_R09_T2_B6  seq_R08_R09_t3  -1
+    x_R09_T2_B6  seq_R08_R09_t4  -1
+    x_R09_T2_B6  seq_R08_R09_t5  -1
+    x_R09_T2_B6  seq_R08_R09_t6  -1
+    x_R09_T2_B6  seq_R08_R09_t7  -1
+    x_R09_T2_B6  seq_R08_R09_t8  -1
+    x_R09_T2_B6  seq_R08_R09_t9  -1
+    x_R09_T2_B6  seq_R08_R09_t10  -1
+    x_R09_T2_B6  seq_R08_R09_t11  -1
+    x_R09_T2_B6  seq_R08_R09_t12  -1
+    x_R09_T2_B6  seq_R08_R09_t13  -1
+    x_R09_T2_B6  seq_R09_R07_t3  1
+    x_R09_T2_B6  seq_R09_R07_t4  1
+    x_R09_T2_B6  seq_R09_R07_t5  1
+    x_R09_T2_B6  seq_R09_R07_t6  1
+    x_R09_T2_B6  seq_R09_R07_t7  1
+    x_R09_T2_B6  seq_R09_R07_t8  1
+    x_R09_T2_B6  seq_R09_R07_t9  1
+    x_R09_T2_B6  seq_R09_R07_t10  1
+    x_R09_T2_B6  seq_R09_R07_t11  1
+    x_R09_T2_B6  seq_R09_R07_t12  1
+    x_R09_T2_B6  seq_R09_R07_t13  1
     x_R09_T2_B6  cap_T2_B3  1
     x_R09_T2_B6  cap_T2_B4  1
     x_R09_T2_B6  cap_T2_B5  1
     x_R09_T2_B6  cap_T2_B6  1
-    x_R09_T1_A7  Obj       5308.9419223219511
+    x_R09_T1_A7  Obj       5481.4419223219511
     x_R09_T1_A7  once_R09  1
     x_R09_T1_A7  slot_T1_A7  1
-    x_R09_T1_A7  seq_R02_R09_t4  -1
-    x_R09_T1_A7  seq_R02_R09_t5  -1
-    x_R09_T1_A7  seq_R02_R09_t6  -1
-    x_R09_T1_A7  seq_R02_R09_t7  -1
-    x_R09_T1_A7  seq_R02_R09_t8  -1
-    x_R09_T1_A7  seq_R02_R09_t9  -1
-    x_R09_T1_A7  seq_R02_R09_t10  -1
-    x_R09_T1_A7  seq_R02_R09_t11  -1
-    x_R09_T1_A7  seq_R02_R09_t12  -1
-    x_R09_T1_A7  seq_R02_R09_t13  -1
-    x_R09_T1_A7  seq_R02_R09_t14  -1
-    x_R09_T1_A7  seq_R09_R11_t4  1
-    x_R09_T1_A7  seq_R09_R11_t5  1
-    x_R09_T1_A7  seq_R09_R11_t6  1
-    x_R09_T1_A7  seq_R09_R11_t7  1
-    x_R09_T1_A7  seq_R09_R11_t8  1
-    x_R09_T1_A7  seq_R09_R11_t9  1
-    x_R09_T1_A7  seq_R09_R11_t10  1
-    x_R09_T1_A7  seq_R09_R11_t11  1
-    x_R09_T1_A7  seq_R09_R11_t12  1
-    x_R09_T1_A7  seq_R09_R11_t13  1
-    x_R09_T1_A7  seq_R09_R11_t14  1
+    x_R09_T1_A7  seq_R08_R09_t3  -1
+    x_R09_T1_A7  seq_R08_R09_t4  -1
+    x_R09_T1_A7  seq_R08_R09_t5  -1
+    x_R09_T1_A7  seq_R08_R09_t6  -1
+    x_R09_T1_A7  seq_R08_R09_t7  -1
+    x_R09_T1_A7  seq_R08_R09_t8  -1
+    x_R09_T1_A7  seq_R08_R09_t9  -1
+    x_R09_T1_A7  seq_R08_R09_t10  -1
+    x_R09_T1_A7  seq_R08_R09_t11  -1
+    x_R09_T1_A7  seq_R08_R09_t12  -1
+    x_R09_T1_A7  seq_R08_R09_t13  -1
+    x_R09_T1_A7  seq_R08_R09_t14  -1
+    x_R09_T1_A7  seq_R09_R07_t3  1
+    x_R09_T1_A7  seq_R09_R07_t4  1
+    x_R09_T1_A7  seq_R09_R07_t5  1
+    x_R09_T1_A7  seq_R09_R07_t6  1
+    x_R09_T1_A7  seq_R09_R07_t7  1
+    x_R09_T1_A7  seq_R09_R07_t8  1
+    x_R09_T1_A7  seq_R09_R07_t9  1
+    x_R09_T1_A7  seq_R09_R07_t10  1
+    x_R09_T1_A7  seq_R09_R07_t11  1
+    x_R09_T1_A7  seq_R09_R07_t12  1
+    x_R09_T1_A7  seq_R09_R07_t13  1
+    x_R09_T1_A7  seq_R09_R07_t14  1
     x_R09_T1_A7  cap_T1_A2  1
     x_R09_T1_A7  cap_T1_A3  1
     x_R09_T1_A7  cap_T1_A4  1
     x_R09_T1_A7  cap_T1_A5  1
     x_R09_T1_A7  cap_T1_A6  1
     x_R09_T1_A7  cap_T1_A7  1
-    x_R09_T2_A7  Obj       5308.9419223219511
+    x_R09_T2_A7  Obj       5481.4419223219511
     x_R09_T2_A7  once_R09  1
     x_R09_T2_A7  slot_T2_A7  1
-    x_R09_T2_A7  seq_R02_R09_t4  -1
-    x_R09_T2_A7  seq_R02_R09_t5  -1
-    x_R09_T2_A7  seq_R02_R09_t6  -1
-    x_R09_T2_A7  seq_R02_R09_t7  -1
-    x_R09_T2_A7  seq_R02_R09_t8  -1
-    x_R09_T2_A7  seq_R02_R09_t9  -1
-    x_R09_T2_A7  seq_R02_R09_t10  -1
-    x_R09_T2_A7  seq_R02_R09_t11  -1
-    x_R09_T2_A7  seq_R02_R09_t12  -1
-    x_R09_T2_A7  seq_R02_R09_t13  -1
-    x_R09_T2_A7  seq_R02_R09_t14  -1
-    x_R09_T2_A7  seq_R09_R11_t4  1
-    x_R09_T2_A7  seq_R09_R11_t5  1
-    x_R09_T2_A7  seq_R09_R11_t6  1
-    x_R09_T2_A7  seq_R09_R11_t7  1
-    x_R09_T2_A7  seq_R09_R11_t8  1
-    x_R09_T2_A7  seq_R09_R11_t9  1
-    x_R09_T2_A7  seq_R09_R11_t10  1
-    x_R09_T2_A7  seq_R09_R11_t11  1
-    x_R09_T2_A7  seq_R09_R11_t12  1
-    x_R09_T2_A7  seq_R09_R11_t13  1
-    x_R09_T2_A7  seq_R09_R11_t14  1
+    x_R09_T2_A7  seq_R08_R09_t3  -1
+    x_R09_T2_A7  seq_R08_R09_t4  -1
+    x_R09_T2_A7  seq_R08_R09_t5  -1
+    x_R09_T2_A7  seq_R08_R09_t6  -1
+    x_R09_T2_A7  seq_R08_R09_t7  -1
+    x_R09_T2_A7  seq_R08_R09_t8  -1
+    x_R09_T2_A7  seq_R08_R09_t9  -1
+    x_R09_T2_A7  seq_R08_R09_t10  -1
+    x_R09_T2_A7  seq_R08_R09_t11  -1
+    x_R09_T2_A7  seq_R08_R09_t12  -1
+    x_R09_T2_A7  seq_R08_R09_t13  -1
+    x_R09_T2_A7  seq_R08_R09_t14  -1
+    x_R09_T2_A7  seq_R09_R07_t3  1
+    x_R09_T2_A7  seq_R09_R07_t4  1
+    x_R09_T2_A7  seq_R09_R07_t5  1
+    x_R09_T2_A7  seq_R09_R07_t6  1
+    x_R09_T2_A7  seq_R09_R07_t7  1
+    x_R09_T2_A7  seq_R09_R07_t8  1
+    x_R09_T2_A7  seq_R09_R07_t9  1
+    x_R09_T2_A7  seq_R09_R07_t10  1
+    x_R09_T2_A7  seq_R09_R07_t11  1
+    x_R09_T2_A7  seq_R09_R07_t12  1
+    x_R09_T2_A7  seq_R09_R07_t13  1
+    x_R09_T2_A7  seq_R09_R07_t14  1
     x_R09_T2_A7  cap_T2_A2  1
     x_R09_T2_A7  cap_T2_A3  1
     x_R09_T2_A7  cap_T2_A4  1
     x_R09_T2_A7  cap_T2_A5  1
     x_R09_T2_A7  cap_T2_A6  1
     x_R09_T2_A7  cap_T2_A7  1
-    x_R09_T1_B7  Obj       5708.9949167735194
+    x_R09_T1_B7  Obj       5881.4949167735194
     x_R09_T1_B7  once_R09  1
     x_R09_T1_B7  slot_T1_B7  1
-    x_R09_T1_B7  seq_R02_R09_t4  -1
-    x_R09_T1_B7  seq_R02_R09_t5  -1
-    x_R09_T1_B7  seq_R02_R09_t6  -1
-    x_R09_T1_B7  seq_R02_R09_t7  -1
-    x_R09_T1_B7  seq_R02_R09_t8  -1
-    x_R09_T1_B7  seq_R02_R09_t9  -1
-    x_R09_T1_B7  seq_R02_R09_t10  -1
-    x_R09_T1_B7  seq_R02_R09_t11  -1
-    x_R09_T1_B7  seq_R02_R09_t12  -1
-    x_R09_T1_B7  seq_R02_R09_t13  -1
-    x_R09_T1_B7  seq_R02_R09_t14  -1
-    x_R09_T1_B7  seq_R02_R09_t15  -1
-    x_R09_T1_B7  seq_R09_R11_t4  1
-    x_R09_T1_B7  seq_R09_R11_t5  1
-    x_R09_T1_B7  seq_R09_R11_t6  1
-    x_R09_T1_B7  seq_R09_R11_t7  1
-    x_R09_T1_B7  seq_R09_R11_t8  1
-    x_R09_T1_B7  seq_R09_R11_t9  1
-    x_R09_T1_B7  seq_R09_R11_t10  1
-    x_R09_T1_B7  seq_R09_R11_t11  1
-    x_R09_T1_B7  seq_R09_R11_t12  1
-    x_R09_T1_B7  seq_R09_R11_t13  1
-    x_R09_T1_B7  seq_R09_R11_t14  1
-    x_R09_T1_B7  seq_R09_R11_t15  1
-    x_R09_T1_B7  cap_T1_B2  1
+    x_R09_T1_B7  seq_R08_R09_t3  -1
+    x_R09_T1_B7  seq_R08_R09_t4  -1
+    x_R09_T1_B7  seq_R08_R09_t5  -1
+    x_R09_T1_B7  seq_R08_R09_t6  -1
+    x_R09_T1_B7  seq_R08_R09_t7  -1
+    x_R09_T1_B7  seq_R08_R09_t8  -1
+    x_R09_T1_B7  seq_R08_R09_t9  -1
+    x_R09_T1_B7  seq_R08_R09_t10  -1
+    x_R09_T1_B7  seq_R08_R09_t11  -1
+    x_R09_T1_B7  seq_R08_R09_t12  -1
+    x_R09_T1_B7  seq_R08_R09_t13  -1
+    x_R09_T1_B7  seq_R08_R09_t14  -1
+    x_R09_T1_B7  seq_R08_R09_t15  -1
+    x_R09_T1_B7  seq_R09_R07_t3  1
+    x_R09_T1_B7  seq_R09_R07_t4  1
+    x_R09_T1_B7  seq_R09_R07_t5  1
+    x_R09_T1_B7  seq_R09_R07_t6  1
+    x_R09_T1_B7  seq_R09_R07_t7  1
+    x_R09_T1_B7  seq_R09_R07_t8  1
+    x_R09_T1_B7  seq_R09_R07_t9  1
+    x_R09_T1_B7  seq_R09_R07_t10  1
+    x_R09_T1_B7  seq_R09_R07_t11  1
+    x_R09_T1_B7  seq_R09_R07_t12  1
+    x_R09_T1_B7  seq_R09_R07_t13  1
+    x_R09_T1_B7  seq_R09_R07_t14  1
+    x_R09_T1_B7  seq_R09_R07_t15  1
     x_R09_T1_B7  cap_T1_B3  1
     x_R09_T1_B7  cap_T1_B4  1
     x_R09_T1_B7  cap_T1_B5  1
     x_R09_T1_B7  cap_T1_B6  1
     x_R09_T1_B7  cap_T1_B7  1
-    x_R09_T2_B7  Obj       5708.9949167735194
+    x_R09_T2_B7  Obj       5881.4949167735194
     x_R09_T2_B7  once_R09  1
     x_R09_T2_B7  slot_T2_B7  1
-    x_R09_T2_B7  seq_R02_R09_t4  -1
-    x_R09_T2_B7  seq_R02_R09_t5  -1
-    x_R09_T2_B7  seq_R02_R09_t6  -1
-    x_R09_T2_B7  seq_R02_R09_t7  -1
-    x_R09_T2_B7  seq_R02_R09_t8  -1
-    x_R09_T2_B7  seq_R02_R09_t9  -1
-    x_R09_T2_B7  seq_R02_R09_t10  -1
-    x_R09_T2_B7  seq_R02_R09_t11  -1
-    x_R09_T2_B7  seq_R02_R09_t12  -1
-    x_R09_T2_B7  seq_R02_R09_t13  -1
-    x_R09_T2_B7  seq_R02_R09_t14  -1
-    x_R09_T2_B7  seq_R02_R09_t15  -1
-    x_R09_T2_B7  seq_R09_R11_t4  1
-    x_R09_T2_B7  seq_R09_R11_t5  1
-    x_R09_T2_B7  seq_R09_R11_t6  1
-    x_R09_T2_B7  seq_R09_R11_t7  1
-    x_R09_T2_B7  seq_R09_R11_t8  1
-    x_R09_T2_B7  seq_R09_R11_t9  1
-    x_R09_T2_B7  seq_R09_R11_t10  1
-    x_R09_T2_B7  seq_R09_R11_t11  1
-    x_R09_T2_B7  seq_R09_R11_t12  1
-    x_R09_T2_B7  seq_R09_R11_t13  1
-    x_R09_T2_B7  seq_R09_R11_t14  1
-    x_R09_T2_B7  seq_R09_R11_t15  1
-    x_R09_T2_B7  cap_T2_B2  1
+    x_R09_T2_B7  seq_R08_R09_t3  -1
+    x_R09_T2_B7  seq_R08_R09_t4  -1
+    x_R09_T2_B7  seq_R08_R09_t5  -1
+    x_R09_T2_B7  seq_R08_R09_t6  -1
+    x_R09_T2_B7  seq_R08_R09_t7  -1
+    x_R09_T2_B7  seq_R08_R09_t8  -1
+    x_R09_T2_B7  seq_R08_R09_t9  -1
+    x_R09_T2_B7  seq_R08_R09_t10  -1
+    x_R09_T2_B7  seq_R08_R09_t11  -1
+    x_R09_T2_B7  seq_R08_R09_t12  -1
+    x_R09_T2_B7  seq_R08_R09_t13  -1
+    x_R09_T2_B7  seq_R08_R09_t14  -1
+    x_R09_T2_B7  seq_R08_R09_t15  -1
+    x_R09_T2_B7  seq_R09_R07_t3  1
+    x_R09_T2_B7  seq_R09_R07_t4  1
+    x_R09_T2_B7  seq_R09_R07_t5  1
+    x_R09_T2_B7  seq_R09_R07_t6  1
+    x_R09_T2_B7  seq_R09_R07_t7  1
+    x_R09_T2_B7  seq_R09_R07_t8  1
+    x_R09_T2_B7  seq_R09_R07_t9  1
+    x_R09_T2_B7  seq_R09_R07_t10  1
+    x_R09_T2_B7  seq_R09_R07_t11  1
+    x_R09_T2_B7  seq_R09_R07_t12  1
+    x_R09_T2_B7  seq_R09_R07_t13  1
+    x_R09_T2_B7  seq_R09_R07_t14  1
+    x_R09_T2_B7  seq_R09_R07_t15  1
     x_R09_T2_B7  cap_T2_B3  1
     x_R09_T2_B7  cap_T2_B4  1
     x_R09_T2_B7  cap_T2_B5  1
     x_R09_T2_B7  cap_T2_B6  1
     x_R09_T2_B7  cap_T2_B7  1
-    x_R09_T1_A8  Obj       6109.0479112250869
+    x_R09_T1_A8  Obj       6281.5479112250869
     x_R09_T1_A8  once_R09  1
     x_R09_T1_A8  slot_T1_A8  1
-    x_R09_T1_A8  seq_R02_R09_t4  -1
-    x_R09_T1_A8  seq_R02_R09_t5  -1
-    x_R09_T1_A8  seq_R02_R09_t6  -1
-    x_R09_T1_A8  seq_R02_R09_t7  -1
-    x_R09_T1_A8  seq_R02_R09_t8  -1
-    x_R09_T1_A8  seq_R02_R09_t9  -1
-    x_R09_T1_A8  seq_R02_R09_t10  -1
-    x_R09_T1_A8  seq_R02_R09_t11  -1
-    x_R09_T1_A8  seq_R02_R09_t12  -1
-    x_R09_T1_A8  seq_R02_R09_t13  -1
-    x_R09_T1_A8  seq_R02_R09_t14  -1
-    x_R09_T1_A8  seq_R02_R09_t15  -1
-    x_R09_T1_A8  seq_R02_R09_t16  -1
-    x_R09_T1_A8  seq_R09_R11_t4  1
-    x_R09_T1_A8  seq_R09_R11_t5  1
-    x_R09_T1_A8  seq_R09_R11_t6  1
-    x_R09_T1_A8  seq_R09_R11_t7  1
-    x_R09_T1_A8  seq_R09_R11_t8  1
-    x_R09_T1_A8  seq_R09_R11_t9  1
-    x_R09_T1_A8  seq_R09_R11_t10  1
-    x_R09_T1_A8  seq_R09_R11_t11  1
-    x_R09_T1_A8  seq_R09_R11_t12  1
-    x_R09_T1_A8  seq_R09_R11_t13  1
-    x_R09_T1_A8  seq_R09_R11_t14  1
-    x_R09_T1_A8  seq_R09_R11_t15  1
-    x_R09_T1_A8  seq_R09_R11_t16  1
+    x_R09_T1_A8  seq_R08_R09_t3  -1
+    x_R09_T1_A8  seq_R08_R09_t4  -1
+    x_R09_T1_A8  seq_R08_R09_t5  -1
+    x_R09_T1_A8  seq_R08_R09_t6  -1
+    x_R09_T1_A8  seq_R08_R09_t7  -1
+    x_R09_T1_A8  seq_R08_R09_t8  -1
+    x_R09_T1_A8  seq_R08_R09_t9  -1
+    x_R09_T1_A8  seq_R08_R09_t10  -1
+    x_R09_T1_A8  seq_R08_R09_t11  -1
+    x_R09_T1_A8  seq_R08_R09_t12  -1
+    x_R09_T1_A8  seq_R08_R09_t13  -1
+    x_R09_T1_A8  seq_R08_R09_t14  -1
+    x_R09_T1_A8  seq_R08_R09_t15  -1
+    x_R09_T1_A8  seq_R08_R09_t16  -1
+    x_R09_T1_A8  seq_R09_R07_t3  1
+    x_R09_T1_A8  seq_R09_R07_t4  1
+    x_R09_T1_A8  seq_R09_R07_t5  1
+    x_R09_T1_A8  seq_R09_R07_t6  1
+    x_R09_T1_A8  seq_R09_R07_t7  1
+    x_R09_T1_A8  seq_R09_R07_t8  1
+    x_R09_T1_A8  seq_R09_R07_t9  1
+    x_R09_T1_A8  seq_R09_R07_t10  1
+    x_R09_T1_A8  seq_R09_R07_t11  1
+    x_R09_T1_A8  seq_R09_R07_t12  1
+    x_R09_T1_A8  seq_R09_R07_t13  1
+    x_R09_T1_A8  seq_R09_R07_t14  1
+    x_R09_T1_A8  seq_R09_R07_t15  1
+    x_R09_T1_A8  seq_R09_R07_t16  1
     x_R09_T1_A8  cap_T1_A2  1
     x_R09_T1_A8  cap_T1_A3  1
     x_R09_T1_A8  cap_T1_A4  1
@@ -6861,35 +9084,37 @@ COLUMNS
     x_R09_T1_A8  cap_T1_A6  1
     x_R09_T1_A8  cap_T1_A7  1
     x_R09_T1_A8  cap_T1_A8  1
-    x_R09_T2_A8  Obj       6109.0479112250869
+    x_R09_T2_A8  Obj       6281.5479112250869
     x_R09_T2_A8  once_R09  1
     x_R09_T2_A8  slot_T2_A8  1
-    x_R09_T2_A8  seq_R02_R09_t4  -1
-    x_R09_T2_A8  seq_R02_R09_t5  -1
-    x_R09_T2_A8  seq_R02_R09_t6  -1
-    x_R09_T2_A8  seq_R02_R09_t7  -1
-    x_R09_T2_A8  seq_R02_R09_t8  -1
-    x_R09_T2_A8  seq_R02_R09_t9  -1
-    x_R09_T2_A8  seq_R02_R09_t10  -1
-    x_R09_T2_A8  seq_R02_R09_t11  -1
-    x_R09_T2_A8  seq_R02_R09_t12  -1
-    x_R09_T2_A8  seq_R02_R09_t13  -1
-    x_R09_T2_A8  seq_R02_R09_t14  -1
-    x_R09_T2_A8  seq_R02_R09_t15  -1
-    x_R09_T2_A8  seq_R02_R09_t16  -1
-    x_R09_T2_A8  seq_R09_R11_t4  1
-    x_R09_T2_A8  seq_R09_R11_t5  1
-    x_R09_T2_A8  seq_R09_R11_t6  1
-    x_R09_T2_A8  seq_R09_R11_t7  1
-    x_R09_T2_A8  seq_R09_R11_t8  1
-    x_R09_T2_A8  seq_R09_R11_t9  1
-    x_R09_T2_A8  seq_R09_R11_t10  1
-    x_R09_T2_A8  seq_R09_R11_t11  1
-    x_R09_T2_A8  seq_R09_R11_t12  1
-    x_R09_T2_A8  seq_R09_R11_t13  1
-    x_R09_T2_A8  seq_R09_R11_t14  1
-    x_R09_T2_A8  seq_R09_R11_t15  1
-    x_R09_T2_A8  seq_R09_R11_t16  1
+    x_R09_T2_A8  seq_R08_R09_t3  -1
+    x_R09_T2_A8  seq_R08_R09_t4  -1
+    x_R09_T2_A8  seq_R08_R09_t5  -1
+    x_R09_T2_A8  seq_R08_R09_t6  -1
+    x_R09_T2_A8  seq_R08_R09_t7  -1
+    x_R09_T2_A8  seq_R08_R09_t8  -1
+    x_R09_T2_A8  seq_R08_R09_t9  -1
+    x_R09_T2_A8  seq_R08_R09_t10  -1
+    x_R09_T2_A8  seq_R08_R09_t11  -1
+    x_R09_T2_A8  seq_R08_R09_t12  -1
+    x_R09_T2_A8  seq_R08_R09_t13  -1
+    x_R09_T2_A8  seq_R08_R09_t14  -1
+    x_R09_T2_A8  seq_R08_R09_t15  -1
+    x_R09_T2_A8  seq_R08_R09_t16  -1
+    x_R09_T2_A8  seq_R09_R07_t3  1
+    x_R09_T2_A8  seq_R09_R07_t4  1
+    x_R09_T2_A8  seq_R09_R07_t5  1
+    x_R09_T2_A8  seq_R09_R07_t6  1
+    x_R09_T2_A8  seq_R09_R07_t7  1
+    x_R09_T2_A8  seq_R09_R07_t8  1
+    x_R09_T2_A8  seq_R09_R07_t9  1
+    x_R09_T2_A8  seq_R09_R07_t10  1
+    x_R09_T2_A8  seq_R09_R07_t11  1
+    x_R09_T2_A8  seq_R09_R07_t12  1
+    x_R09_T2_A8  seq_R09_R07_t13  1
+    x_R09_T2_A8  seq_R09_R07_t14  1
+    x_R09_T2_A8  seq_R09_R07_t15  1
+    x_R09_T2_A8  seq_R09_R07_t16  1
     x_R09_T2_A8  cap_T2_A2  1
     x_R09_T2_A8  cap_T2_A3  1
     x_R09_T2_A8  cap_T2_A4  1
@@ -6897,115 +9122,119 @@ COLUMNS
     x_R09_T2_A8  cap_T2_A6  1
     x_R09_T2_A8  cap_T2_A7  1
     x_R09_T2_A8  cap_T2_A8  1
-    x_R09_T1_B8  Obj       6509.1009056766552
+    x_R09_T1_B8  Obj       6681.6009056766552
     x_R09_T1_B8  once_R09  1
     x_R09_T1_B8  slot_T1_B8  1
-    x_R09_T1_B8  seq_R02_R09_t4  -1
-    x_R09_T1_B8  seq_R02_R09_t5  -1
-    x_R09_T1_B8  seq_R02_R09_t6  -1
-    x_R09_T1_B8  seq_R02_R09_t7  -1
-    x_R09_T1_B8  seq_R02_R09_t8  -1
-    x_R09_T1_B8  seq_R02_R09_t9  -1
-    x_R09_T1_B8  seq_R02_R09_t10  -1
-    x_R09_T1_B8  seq_R02_R09_t11  -1
-    x_R09_T1_B8  seq_R02_R09_t12  -1
-    x_R09_T1_B8  seq_R02_R09_t13  -1
-    x_R09_T1_B8  seq_R02_R09_t14  -1
-    x_R09_T1_B8  seq_R02_R09_t15  -1
-    x_R09_T1_B8  seq_R02_R09_t16  -1
-    x_R09_T1_B8  seq_R02_R09_t17  -1
-    x_R09_T1_B8  seq_R09_R11_t4  1
-    x_R09_T1_B8  seq_R09_R11_t5  1
-    x_R09_T1_B8  seq_R09_R11_t6  1
-    x_R09_T1_B8  seq_R09_R11_t7  1
-    x_R09_T1_B8  seq_R09_R11_t8  1
-    x_R09_T1_B8  seq_R09_R11_t9  1
-    x_R09_T1_B8  seq_R09_R11_t10  1
-    x_R09_T1_B8  seq_R09_R11_t11  1
-    x_R09_T1_B8  seq_R09_R11_t12  1
-    x_R09_T1_B8  seq_R09_R11_t13  1
-    x_R09_T1_B8  seq_R09_R11_t14  1
-    x_R09_T1_B8  seq_R09_R11_t15  1
-    x_R09_T1_B8  seq_R09_R11_t16  1
-    x_R09_T1_B8  seq_R09_R11_t17  1
-    x_R09_T1_B8  cap_T1_B2  1
+    x_R09_T1_B8  seq_R08_R09_t3  -1
+    x_R09_T1_B8  seq_R08_R09_t4  -1
+    x_R09_T1_B8  seq_R08_R09_t5  -1
+    x_R09_T1_B8  seq_R08_R09_t6  -1
+    x_R09_T1_B8  seq_R08_R09_t7  -1
+    x_R09_T1_B8  seq_R08_R09_t8  -1
+    x_R09_T1_B8  seq_R08_R09_t9  -1
+    x_R09_T1_B8  seq_R08_R09_t10  -1
+    x_R09_T1_B8  seq_R08_R09_t11  -1
+    x_R09_T1_B8  seq_R08_R09_t12  -1
+    x_R09_T1_B8  seq_R08_R09_t13  -1
+    x_R09_T1_B8  seq_R08_R09_t14  -1
+    x_R09_T1_B8  seq_R08_R09_t15  -1
+    x_R09_T1_B8  seq_R08_R09_t16  -1
+    x_R09_T1_B8  seq_R08_R09_t17  -1
+    x_R09_T1_B8  seq_R09_R07_t3  1
+    x_R09_T1_B8  seq_R09_R07_t4  1
+    x_R09_T1_B8  seq_R09_R07_t5  1
+    x_R09_T1_B8  seq_R09_R07_t6  1
+    x_R09_T1_B8  seq_R09_R07_t7  1
+    x_R09_T1_B8  seq_R09_R07_t8  1
+    x_R09_T1_B8  seq_R09_R07_t9  1
+    x_R09_T1_B8  seq_R09_R07_t10  1
+    x_R09_T1_B8  seq_R09_R07_t11  1
+    x_R09_T1_B8  seq_R09_R07_t12  1
+    x_R09_T1_B8  seq_R09_R07_t13  1
+    x_R09_T1_B8  seq_R09_R07_t14  1
+    x_R09_T1_B8  seq_R09_R07_t15  1
+    x_R09_T1_B8  seq_R09_R07_t16  1
+    x_R09_T1_B8  seq_R09_R07_t17  1
     x_R09_T1_B8  cap_T1_B3  1
     x_R09_T1_B8  cap_T1_B4  1
     x_R09_T1_B8  cap_T1_B5  1
     x_R09_T1_B8  cap_T1_B6  1
     x_R09_T1_B8  cap_T1_B7  1
     x_R09_T1_B8  cap_T1_B8  1
-    x_R09_T2_B8  Obj       6509.1009056766552
+    x_R09_T2_B8  Obj       6681.6009056766552
     x_R09_T2_B8  once_R09  1
     x_R09_T2_B8  slot_T2_B8  1
-    x_R09_T2_B8  seq_R02_R09_t4  -1
-    x_R09_T2_B8  seq_R02_R09_t5  -1
-    x_R09_T2_B8  seq_R02_R09_t6  -1
-    x_R09_T2_B8  seq_R02_R09_t7  -1
-    x_R09_T2_B8  seq_R02_R09_t8  -1
-    x_R09_T2_B8  seq_R02_R09_t9  -1
-    x_R09_T2_B8  seq_R02_R09_t10  -1
-    x_R09_T2_B8  seq_R02_R09_t11  -1
-    x_R09_T2_B8  seq_R02_R09_t12  -1
-    x_R09_T2_B8  seq_R02_R09_t13  -1
-    x_R09_T2_B8  seq_R02_R09_t14  -1
-    x_R09_T2_B8  seq_R02_R09_t15  -1
-    x_R09_T2_B8  seq_R02_R09_t16  -1
-    x_R09_T2_B8  seq_R02_R09_t17  -1
-    x_R09_T2_B8  seq_R09_R11_t4  1
-    x_R09_T2_B8  seq_R09_R11_t5  1
-    x_R09_T2_B8  seq_R09_R11_t6  1
-    x_R09_T2_B8  seq_R09_R11_t7  1
-    x_R09_T2_B8  seq_R09_R11_t8  1
-    x_R09_T2_B8  seq_R09_R11_t9  1
-    x_R09_T2_B8  seq_R09_R11_t10  1
-    x_R09_T2_B8  seq_R09_R11_t11  1
-    x_R09_T2_B8  seq_R09_R11_t12  1
-    x_R09_T2_B8  seq_R09_R11_t13  1
-    x_R09_T2_B8  seq_R09_R11_t14  1
-    x_R09_T2_B8  seq_R09_R11_t15  1
-    x_R09_T2_B8  seq_R09_R11_t16  1
-    x_R09_T2_B8  seq_R09_R11_t17  1
-    x_R09_T2_B8  cap_T2_B2  1
+    x_R09_T2_B8  seq_R08_R09_t3  -1
+    x_R09_T2_B8  seq_R08_R09_t4  -1
+    x_R09_T2_B8  seq_R08_R09_t5  -1
+    x_R09_T2_B8  seq_R08_R09_t6  -1
+    x_R09_T2_B8  seq_R08_R09_t7  -1
+    x_R09_T2_B8  seq_R08_R09_t8  -1
+    x_R09_T2_B8  seq_R08_R09_t9  -1
+    x_R09_T2_B8  seq_R08_R09_t10  -1
+    x_R09_T2_B8  seq_R08_R09_t11  -1
+    x_R09_T2_B8  seq_R08_R09_t12  -1
+    x_R09_T2_B8  seq_R08_R09_t13  -1
+    x_R09_T2_B8  seq_R08_R09_t14  -1
+    x_R09_T2_B8  seq_R08_R09_t15  -1
+    x_R09_T2_B8  seq_R08_R09_t16  -1
+    x_R09_T2_B8  seq_R08_R09_t17  -1
+    x_R09_T2_B8  seq_R09_R07_t3  1
+    x_R09_T2_B8  seq_R09_R07_t4  1
+    x_R09_T2_B8  seq_R09_R07_t5  1
+    x_R09_T2_B8  seq_R09_R07_t6  1
+    x_R09_T2_B8  seq_R09_R07_t7  1
+    x_R09_T2_B8  seq_R09_R07_t8  1
+    x_R09_T2_B8  seq_R09_R07_t9  1
+    x_R09_T2_B8  seq_R09_R07_t10  1
+    x_R09_T2_B8  seq_R09_R07_t11  1
+    x_R09_T2_B8  seq_R09_R07_t12  1
+    x_R09_T2_B8  seq_R09_R07_t13  1
+    x_R09_T2_B8  seq_R09_R07_t14  1
+    x_R09_T2_B8  seq_R09_R07_t15  1
+    x_R09_T2_B8  seq_R09_R07_t16  1
+    x_R09_T2_B8  seq_R09_R07_t17  1
     x_R09_T2_B8  cap_T2_B3  1
     x_R09_T2_B8  cap_T2_B4  1
     x_R09_T2_B8  cap_T2_B5  1
     x_R09_T2_B8  cap_T2_B6  1
     x_R09_T2_B8  cap_T2_B7  1
     x_R09_T2_B8  cap_T2_B8  1
-    x_R09_T1_A9  Obj       6909.1539001282226
+    x_R09_T1_A9  Obj       7081.6539001282226
     x_R09_T1_A9  once_R09  1
     x_R09_T1_A9  slot_T1_A9  1
-    x_R09_T1_A9  seq_R02_R09_t4  -1
-    x_R09_T1_A9  seq_R02_R09_t5  -1
-    x_R09_T1_A9  seq_R02_R09_t6  -1
-    x_R09_T1_A9  seq_R02_R09_t7  -1
-    x_R09_T1_A9  seq_R02_R09_t8  -1
-    x_R09_T1_A9  seq_R02_R09_t9  -1
-    x_R09_T1_A9  seq_R02_R09_t10  -1
-    x_R09_T1_A9  seq_R02_R09_t11  -1
-    x_R09_T1_A9  seq_R02_R09_t12  -1
-    x_R09_T1_A9  seq_R02_R09_t13  -1
-    x_R09_T1_A9  seq_R02_R09_t14  -1
-    x_R09_T1_A9  seq_R02_R09_t15  -1
-    x_R09_T1_A9  seq_R02_R09_t16  -1
-    x_R09_T1_A9  seq_R02_R09_t17  -1
-    x_R09_T1_A9  seq_R02_R09_t18  -1
-    x_R09_T1_A9  seq_R09_R11_t4  1
-    x_R09_T1_A9  seq_R09_R11_t5  1
-    x_R09_T1_A9  seq_R09_R11_t6  1
-    x_R09_T1_A9  seq_R09_R11_t7  1
-    x_R09_T1_A9  seq_R09_R11_t8  1
-    x_R09_T1_A9  seq_R09_R11_t9  1
-    x_R09_T1_A9  seq_R09_R11_t10  1
-    x_R09_T1_A9  seq_R09_R11_t11  1
-    x_R09_T1_A9  seq_R09_R11_t12  1
-    x_R09_T1_A9  seq_R09_R11_t13  1
-    x_R09_T1_A9  seq_R09_R11_t14  1
-    x_R09_T1_A9  seq_R09_R11_t15  1
-    x_R09_T1_A9  seq_R09_R11_t16  1
-    x_R09_T1_A9  seq_R09_R11_t17  1
-    x_R09_T1_A9  seq_R09_R11_t18  1
+    x_R09_T1_A9  seq_R08_R09_t3  -1
+    x_R09_T1_A9  seq_R08_R09_t4  -1
+    x_R09_T1_A9  seq_R08_R09_t5  -1
+    x_R09_T1_A9  seq_R08_R09_t6  -1
+    x_R09_T1_A9  seq_R08_R09_t7  -1
+    x_R09_T1_A9  seq_R08_R09_t8  -1
+    x_R09_T1_A9  seq_R08_R09_t9  -1
+    x_R09_T1_A9  seq_R08_R09_t10  -1
+    x_R09_T1_A9  seq_R08_R09_t11  -1
+    x_R09_T1_A9  seq_R08_R09_t12  -1
+    x_R09_T1_A9  seq_R08_R09_t13  -1
+    x_R09_T1_A9  seq_R08_R09_t14  -1
+    x_R09_T1_A9  seq_R08_R09_t15  -1
+    x_R09_T1_A9  seq_R08_R09_t16  -1
+    x_R09_T1_A9  seq_R08_R09_t17  -1
+    x_R09_T1_A9  seq_R08_R09_t18  -1
+    x_R09_T1_A9  seq_R09_R07_t3  1
+    x_R09_T1_A9  seq_R09_R07_t4  1
+    x_R09_T1_A9  seq_R09_R07_t5  1
+    x_R09_T1_A9  seq_R09_R07_t6  1
+    x_R09_T1_A9  seq_R09_R07_t7  1
+    x_R09_T1_A9  seq_R09_R07_t8  1
+    x_R09_T1_A9  seq_R09_R07_t9  1
+    x_R09_T1_A9  seq_R09_R07_t10  1
+    x_R09_T1_A9  seq_R09_R07_t11  1
+    x_R09_T1_A9  seq_R09_R07_t12  1
+    x_R09_T1_A9  seq_R09_R07_t13  1
+    x_R09_T1_A9  seq_R09_R07_t14  1
+    x_R09_T1_A9  seq_R09_R07_t15  1
+    x_R09_T1_A9  seq_R09_R07_t16  1
+    x_R09_T1_A9  seq_R09_R07_t17  1
+    x_R09_T1_A9  seq_R09_R07_t18  1
     x_R09_T1_A9  cap_T1_A2  1
     x_R09_T1_A9  cap_T1_A3  1
     x_R09_T1_A9  cap_T1_A4  1
@@ -7014,39 +9243,41 @@ COLUMNS
     x_R09_T1_A9  cap_T1_A7  1
     x_R09_T1_A9  cap_T1_A8  1
     x_R09_T1_A9  cap_T1_A9  1
-    x_R09_T2_A9  Obj       6909.1539001282226
+    x_R09_T2_A9  Obj       7081.6539001282226
     x_R09_T2_A9  once_R09  1
     x_R09_T2_A9  slot_T2_A9  1
-    x_R09_T2_A9  seq_R02_R09_t4  -1
-    x_R09_T2_A9  seq_R02_R09_t5  -1
-    x_R09_T2_A9  seq_R02_R09_t6  -1
-    x_R09_T2_A9  seq_R02_R09_t7  -1
-    x_R09_T2_A9  seq_R02_R09_t8  -1
-    x_R09_T2_A9  seq_R02_R09_t9  -1
-    x_R09_T2_A9  seq_R02_R09_t10  -1
-    x_R09_T2_A9  seq_R02_R09_t11  -1
-    x_R09_T2_A9  seq_R02_R09_t12  -1
-    x_R09_T2_A9  seq_R02_R09_t13  -1
-    x_R09_T2_A9  seq_R02_R09_t14  -1
-    x_R09_T2_A9  seq_R02_R09_t15  -1
-    x_R09_T2_A9  seq_R02_R09_t16  -1
-    x_R09_T2_A9  seq_R02_R09_t17  -1
-    x_R09_T2_A9  seq_R02_R09_t18  -1
-    x_R09_T2_A9  seq_R09_R11_t4  1
-    x_R09_T2_A9  seq_R09_R11_t5  1
-    x_R09_T2_A9  seq_R09_R11_t6  1
-    x_R09_T2_A9  seq_R09_R11_t7  1
-    x_R09_T2_A9  seq_R09_R11_t8  1
-    x_R09_T2_A9  seq_R09_R11_t9  1
-    x_R09_T2_A9  seq_R09_R11_t10  1
-    x_R09_T2_A9  seq_R09_R11_t11  1
-    x_R09_T2_A9  seq_R09_R11_t12  1
-    x_R09_T2_A9  seq_R09_R11_t13  1
-    x_R09_T2_A9  seq_R09_R11_t14  1
-    x_R09_T2_A9  seq_R09_R11_t15  1
-    x_R09_T2_A9  seq_R09_R11_t16  1
-    x_R09_T2_A9  seq_R09_R11_t17  1
-    x_R09_T2_A9  seq_R09_R11_t18  1
+    x_R09_T2_A9  seq_R08_R09_t3  -1
+    x_R09_T2_A9  seq_R08_R09_t4  -1
+    x_R09_T2_A9  seq_R08_R09_t5  -1
+    x_R09_T2_A9  seq_R08_R09_t6  -1
+    x_R09_T2_A9  seq_R08_R09_t7  -1
+    x_R09_T2_A9  seq_R08_R09_t8  -1
+    x_R09_T2_A9  seq_R08_R09_t9  -1
+    x_R09_T2_A9  seq_R08_R09_t10  -1
+    x_R09_T2_A9  seq_R08_R09_t11  -1
+    x_R09_T2_A9  seq_R08_R09_t12  -1
+    x_R09_T2_A9  seq_R08_R09_t13  -1
+    x_R09_T2_A9  seq_R08_R09_t14  -1
+    x_R09_T2_A9  seq_R08_R09_t15  -1
+    x_R09_T2_A9  seq_R08_R09_t16  -1
+    x_R09_T2_A9  seq_R08_R09_t17  -1
+    x_R09_T2_A9  seq_R08_R09_t18  -1
+    x_R09_T2_A9  seq_R09_R07_t3  1
+    x_R09_T2_A9  seq_R09_R07_t4  1
+    x_R09_T2_A9  seq_R09_R07_t5  1
+    x_R09_T2_A9  seq_R09_R07_t6  1
+    x_R09_T2_A9  seq_R09_R07_t7  1
+    x_R09_T2_A9  seq_R09_R07_t8  1
+    x_R09_T2_A9  seq_R09_R07_t9  1
+    x_R09_T2_A9  seq_R09_R07_t10  1
+    x_R09_T2_A9  seq_R09_R07_t11  1
+    x_R09_T2_A9  seq_R09_R07_t12  1
+    x_R09_T2_A9  seq_R09_R07_t13  1
+    x_R09_T2_A9  seq_R09_R07_t14  1
+    x_R09_T2_A9  seq_R09_R07_t15  1
+    x_R09_T2_A9  seq_R09_R07_t16  1
+    x_R09_T2_A9  seq_R09_R07_t17  1
+    x_R09_T2_A9  seq_R09_R07_t18  1
     x_R09_T2_A9  cap_T2_A2  1
     x_R09_T2_A9  cap_T2_A3  1
     x_R09_T2_A9  cap_T2_A4  1
@@ -7055,97 +9286,433 @@ COLUMNS
     x_R09_T2_A9  cap_T2_A7  1
     x_R09_T2_A9  cap_T2_A8  1
     x_R09_T2_A9  cap_T2_A9  1
-    x_R10_T1_B1  Obj       908.35898335470392
-    x_R10_T1_B1  once_R10  1
-    x_R10_T1_B1  slot_T1_B1  1
-    x_R10_T2_B1  Obj       908.35898335470392
-    x_R10_T2_B1  once_R10  1
-    x_R10_T2_B1  slot_T2_B1  1
-    x_R10_T1_A2  Obj       1308.4119778062718
+    x_R09_T1_B9  Obj       7481.706894579791
+    x_R09_T1_B9  once_R09  1
+    x_R09_T1_B9  slot_T1_B9  1
+    x_R09_T1_B9  seq_R08_R09_t3  -1
+    x_R09_T1_B9  seq_R08_R09_t4  -1
+    x_R09_T1_B9  seq_R08_R09_t5  -1
+    x_R09_T1_B9  seq_R08_R09_t6  -1
+    x_R09_T1_B9  seq_R08_R09_t7  -1
+    x_R09_T1_B9  seq_R08_R09_t8  -1
+    x_R09_T1_B9  seq_R08_R09_t9  -1
+    x_R09_T1_B9  seq_R08_R09_t10  -1
+    x_R09_T1_B9  seq_R08_R09_t11  -1
+    x_R09_T1_B9  seq_R08_R09_t12  -1
+    x_R09_T1_B9  seq_R08_R09_t13  -1
+    x_R09_T1_B9  seq_R08_R09_t14  -1
+    x_R09_T1_B9  seq_R08_R09_t15  -1
+    x_R09_T1_B9  seq_R08_R09_t16  -1
+    x_R09_T1_B9  seq_R08_R09_t17  -1
+    x_R09_T1_B9  seq_R08_R09_t18  -1
+    x_R09_T1_B9  seq_R08_R09_t19  -1
+    x_R09_T1_B9  seq_R09_R07_t3  1
+    x_R09_T1_B9  seq_R09_R07_t4  1
+    x_R09_T1_B9  seq_R09_R07_t5  1
+    x_R09_T1_B9  seq_R09_R07_t6  1
+    x_R09_T1_B9  seq_R09_R07_t7  1
+    x_R09_T1_B9  seq_R09_R07_t8  1
+    x_R09_T1_B9  seq_R09_R07_t9  1
+    x_R09_T1_B9  seq_R09_R07_t10  1
+    x_R09_T1_B9  seq_R09_R07_t11  1
+    x_R09_T1_B9  seq_R09_R07_t12  1
+    x_R09_T1_B9  seq_R09_R07_t13  1
+    x_R09_T1_B9  seq_R09_R07_t14  1
+    x_R09_T1_B9  seq_R09_R07_t15  1
+    x_R09_T1_B9  seq_R09_R07_t16  1
+    x_R09_T1_B9  seq_R09_R07_t17  1
+    x_R09_T1_B9  seq_R09_R07_t18  1
+    x_R09_T1_B9  seq_R09_R07_t19  1
+    x_R09_T1_B9  cap_T1_B3  1
+    x_R09_T1_B9  cap_T1_B4  1
+    x_R09_T1_B9  cap_T1_B5  1
+    x_R09_T1_B9  cap_T1_B6  1
+    x_R09_T1_B9  cap_T1_B7  1
+    x_R09_T1_B9  cap_T1_B8  1
+    x_R09_T1_B9  cap_T1_B9  1
+    x_R09_T2_B9  Obj       7481.706894579791
+    x_R09_T2_B9  once_R09  1
+    x_R09_T2_B9  slot_T2_B9  1
+    x_R09_T2_B9  seq_R08_R09_t3  -1
+    x_R09_T2_B9  seq_R08_R09_t4  -1
+    x_R09_T2_B9  seq_R08_R09_t5  -1
+    x_R09_T2_B9  seq_R08_R09_t6  -1
+    x_R09_T2_B9  seq_R08_R09_t7  -1
+    x_R09_T2_B9  seq_R08_R09_t8  -1
+    x_R09_T2_B9  seq_R08_R09_t9  -1
+    x_R09_T2_B9  seq_R08_R09_t10  -1
+    x_R09_T2_B9  seq_R08_R09_t11  -1
+    x_R09_T2_B9  seq_R08_R09_t12  -1
+    x_R09_T2_B9  seq_R08_R09_t13  -1
+    x_R09_T2_B9  seq_R08_R09_t14  -1
+    x_R09_T2_B9  seq_R08_R09_t15  -1
+    x_R09_T2_B9  seq_R08_R09_t16  -1
+    x_R09_T2_B9  seq_R08_R09_t17  -1
+    x_R09_T2_B9  seq_R08_R09_t18  -1
+    x_R09_T2_B9  seq_R08_R09_t19  -1
+    x_R09_T2_B9  seq_R09_R07_t3  1
+    x_R09_T2_B9  seq_R09_R07_t4  1
+    x_R09_T2_B9  seq_R09_R07_t5  1
+    x_R09_T2_B9  seq_R09_R07_t6  1
+    x_R09_T2_B9  seq_R09_R07_t7  1
+    x_R09_T2_B9  seq_R09_R07_t8  1
+    x_R09_T2_B9  seq_R09_R07_t9  1
+    x_R09_T2_B9  seq_R09_R07_t10  1
+    x_R09_T2_B9  seq_R09_R07_t11  1
+    x_R09_T2_B9  seq_R09_R07_t12  1
+    x_R09_T2_B9  seq_R09_R07_t13  1
+    x_R09_T2_B9  seq_R09_R07_t14  1
+    x_R09_T2_B9  seq_R09_R07_t15  1
+    x_R09_T2_B9  seq_R09_R07_t16  1
+    x_R09_T2_B9  seq_R09_R07_t17  1
+    x_R09_T2_B9  seq_R09_R07_t18  1
+    x_R09_T2_B9  seq_R09_R07_t19  1
+    x_R09_T2_B9  cap_T2_B3  1
+    x_R09_T2_B9  cap_T2_B4  1
+    x_R09_T2_B9  cap_T2_B5  1
+    x_R09_T2_B9  cap_T2_B6  1
+    x_R09_T2_B9  cap_T2_B7  1
+    x_R09_T2_B9  cap_T2_B8  1
+    x_R09_T2_B9  cap_T2_B9  1
+    x_R09_T1_A10  Obj       7881.7598890313584
+    x_R09_T1_A10  once_R09  1
+    x_R09_T1_A10  slot_T1_A10  1
+    x_R09_T1_A10  seq_R08_R09_t3  -1
+    x_R09_T1_A10  seq_R08_R09_t4  -1
+    x_R09_T1_A10  seq_R08_R09_t5  -1
+    x_R09_T1_A10  seq_R08_R09_t6  -1
+    x_R09_T1_A10  seq_R08_R09_t7  -1
+    x_R09_T1_A10  seq_R08_R09_t8  -1
+    x_R09_T1_A10  seq_R08_R09_t9  -1
+    x_R09_T1_A10  seq_R08_R09_t10  -1
+    x_R09_T1_A10  seq_R08_R09_t11  -1
+    x_R09_T1_A10  seq_R08_R09_t12  -1
+    x_R09_T1_A10  seq_R08_R09_t13  -1
+    x_R09_T1_A10  seq_R08_R09_t14  -1
+    x_R09_T1_A10  seq_R08_R09_t15  -1
+    x_R09_T1_A10  seq_R08_R09_t16  -1
+    x_R09_T1_A10  seq_R08_R09_t17  -1
+    x_R09_T1_A10  seq_R08_R09_t18  -1
+    x_R09_T1_A10  seq_R08_R09_t19  -1
+    x_R09_T1_A10  seq_R08_R09_t20  -1
+    x_R09_T1_A10  seq_R09_R07_t3  1
+    x_R09_T1_A10  seq_R09_R07_t4  1
+    x_R09_T1_A10  seq_R09_R07_t5  1
+    x_R09_T1_A10  seq_R09_R07_t6  1
+    x_R09_T1_A10  seq_R09_R07_t7  1
+    x_R09_T1_A10  seq_R09_R07_t8  1
+    x_R09_T1_A10  seq_R09_R07_t9  1
+    x_R09_T1_A10  seq_R09_R07_t10  1
+    x_R09_T1_A10  seq_R09_R07_t11  1
+    x_R09_T1_A10  seq_R09_R07_t12  1
+    x_R09_T1_A10  seq_R09_R07_t13  1
+    x_R09_T1_A10  seq_R09_R07_t14  1
+    x_R09_T1_A10  seq_R09_R07_t15  1
+    x_R09_T1_A10  seq_R09_R07_t16  1
+    x_R09_T1_A10  seq_R09_R07_t17  1
+    x_R09_T1_A10  seq_R09_R07_t18  1
+    x_R09_T1_A10  seq_R09_R07_t19  1
+    x_R09_T1_A10  seq_R09_R07_t20  1
+    x_R09_T1_A10  cap_T1_A2  1
+    x_R09_T1_A10  cap_T1_A3  1
+    x_R09_T1_A10  cap_T1_A4  1
+    x_R09_T1_A10  cap_T1_A5  1
+    x_R09_T1_A10  cap_T1_A6  1
+    x_R09_T1_A10  cap_T1_A7  1
+    x_R09_T1_A10  cap_T1_A8  1
+    x_R09_T1_A10  cap_T1_A9  1
+    x_R09_T1_A10  cap_T1_A10  1
+    x_R09_T2_A10  Obj       7881.7598890313584
+    x_R09_T2_A10  once_R09  1
+    x_R09_T2_A10  slot_T2_A10  1
+    x_R09_T2_A10  seq_R08_R09_t3  -1
+    x_R09_T2_A10  seq_R08_R09_t4  -1
+    x_R09_T2_A10  seq_R08_R09_t5  -1
+    x_R09_T2_A10  seq_R08_R09_t6  -1
+    x_R09_T2_A10  seq_R08_R09_t7  -1
+    x_R09_T2_A10  seq_R08_R09_t8  -1
+    x_R09_T2_A10  seq_R08_R09_t9  -1
+    x_R09_T2_A10  seq_R08_R09_t10  -1
+    x_R09_T2_A10  seq_R08_R09_t11  -1
+    x_R09_T2_A10  seq_R08_R09_t12  -1
+    x_R09_T2_A10  seq_R08_R09_t13  -1
+    x_R09_T2_A10  seq_R08_R09_t14  -1
+    x_R09_T2_A10  seq_R08_R09_t15  -1
+    x_R09_T2_A10  seq_R08_R09_t16  -1
+    x_R09_T2_A10  seq_R08_R09_t17  -1
+    x_R09_T2_A10  seq_R08_R09_t18  -1
+    x_R09_T2_A10  seq_R08_R09_t19  -1
+    x_R09_T2_A10  seq_R08_R09_t20  -1
+    x_R09_T2_A10  seq_R09_R07_t3  1
+    x_R09_T2_A10  seq_R09_R07_t4  1
+    x_R09_T2_A10  seq_R09_R07_t5  1
+    x_R09_T2_A10  seq_R09_R07_t6  1
+    x_R09_T2_A10  seq_R09_R07_t7  1
+    x_R09_T2_A10  seq_R09_R07_t8  1
+    x_R09_T2_A10  seq_R09_R07_t9  1
+    x_R09_T2_A10  seq_R09_R07_t10  1
+    x_R09_T2_A10  seq_R09_R07_t11  1
+    x_R09_T2_A10  seq_R09_R07_t12  1
+    x_R09_T2_A10  seq_R09_R07_t13  1
+    x_R09_T2_A10  seq_R09_R07_t14  1
+    x_R09_T2_A10  seq_R09_R07_t15  1
+    x_R09_T2_A10  seq_R09_R07_t16  1
+    x_R09_T2_A10  seq_R09_R07_t17  1
+    x_R09_T2_A10  seq_R09_R07_t18  1
+    x_R09_T2_A10  seq_R09_R07_t19  1
+    x_R09_T2_A10  seq_R09_R07_t20  1
+    x_R09_T2_A10  cap_T2_A2  1
+    x_R09_T2_A10  cap_T2_A3  1
+    x_R09_T2_A10  cap_T2_A4  1
+    x_R09_T2_A10  cap_T2_A5  1
+    x_R09_T2_A10  cap_T2_A6  1
+    x_R09_T2_A10  cap_T2_A7  1
+    x_R09_T2_A10  cap_T2_A8  1
+    x_R09_T2_A10  cap_T2_A9  1
+    x_R09_T2_A10  cap_T2_A10  1
+    x_R09_T1_B10  Obj       8281.8128834829276
+    x_R09_T1_B10  once_R09  1
+    x_R09_T1_B10  slot_T1_B10  1
+    x_R09_T1_B10  seq_R08_R09_t3  -1
+    x_R09_T1_B10  seq_R08_R09_t4  -1
+    x_R09_T1_B10  seq_R08_R09_t5  -1
+    x_R09_T1_B10  seq_R08_R09_t6  -1
+    x_R09_T1_B10  seq_R08_R09_t7  -1
+    x_R09_T1_B10  seq_R08_R09_t8  -1
+    x_R09_T1_B10  seq_R08_R09_t9  -1
+    x_R09_T1_B10  seq_R08_R09_t10  -1
+    x_R09_T1_B10  seq_R08_R09_t11  -1
+    x_R09_T1_B10  seq_R08_R09_t12  -1
+    x_R09_T1_B10  seq_R08_R09_t13  -1
+    x_R09_T1_B10  seq_R08_R09_t14  -1
+    x_R09_T1_B10  seq_R08_R09_t15  -1
+    x_R09_T1_B10  seq_R08_R09_t16  -1
+    x_R09_T1_B10  seq_R08_R09_t17  -1
+    x_R09_T1_B10  seq_R08_R09_t18  -1
+    x_R09_T1_B10  seq_R08_R09_t19  -1
+    x_R09_T1_B10  seq_R08_R09_t20  -1
+    x_R09_T1_B10  seq_R09_R07_t3  1
+    x_R09_T1_B10  seq_R09_R07_t4  1
+    x_R09_T1_B10  seq_R09_R07_t5  1
+    x_R09_T1_B10  seq_R09_R07_t6  1
+    x_R09_T1_B10  seq_R09_R07_t7  1
+    x_R09_T1_B10  seq_R09_R07_t8  1
+    x_R09_T1_B10  seq_R09_R07_t9  1
+    x_R09_T1_B10  seq_R09_R07_t10  1
+    x_R09_T1_B10  seq_R09_R07_t11  1
+    x_R09_T1_B10  seq_R09_R07_t12  1
+    x_R09_T1_B10  seq_R09_R07_t13  1
+    x_R09_T1_B10  seq_R09_R07_t14  1
+    x_R09_T1_B10  seq_R09_R07_t15  1
+    x_R09_T1_B10  seq_R09_R07_t16  1
+    x_R09_T1_B10  seq_R09_R07_t17  1
+    x_R09_T1_B10  seq_R09_R07_t18  1
+    x_R09_T1_B10  seq_R09_R07_t19  1
+    x_R09_T1_B10  seq_R09_R07_t20  1
+    x_R09_T1_B10  seq_R09_R07_t21  1
+    x_R09_T1_B10  cap_T1_B3  1
+    x_R09_T1_B10  cap_T1_B4  1
+    x_R09_T1_B10  cap_T1_B5  1
+    x_R09_T1_B10  cap_T1_B6  1
+    x_R09_T1_B10  cap_T1_B7  1
+    x_R09_T1_B10  cap_T1_B8  1
+    x_R09_T1_B10  cap_T1_B9  1
+    x_R09_T1_B10  cap_T1_B10  1
+    x_R09_T2_B10  Obj       8281.8128834829276
+    x_R09_T2_B10  once_R09  1
+    x_R09_T2_B10  slot_T2_B10  1
+    x_R09_T2_B10  seq_R08_R09_t3  -1
+    x_R09_T2_B10  seq_R08_R09_t4  -1
+    x_R09_T2_B10  seq_R08_R09_t5  -1
+    x_R09_T2_B10  seq_R08_R09_t6  -1
+    x_R09_T2_B10  seq_R08_R09_t7  -1
+    x_R09_T2_B10  seq_R08_R09_t8  -1
+    x_R09_T2_B10  seq_R08_R09_t9  -1
+    x_R09_T2_B10  seq_R08_R09_t10  -1
+    x_R09_T2_B10  seq_R08_R09_t11  -1
+    x_R09_T2_B10  seq_R08_R09_t12  -1
+    x_R09_T2_B10  seq_R08_R09_t13  -1
+    x_R09_T2_B10  seq_R08_R09_t14  -1
+    x_R09_T2_B10  seq_R08_R09_t15  -1
+    x_R09_T2_B10  seq_R08_R09_t16  -1
+    x_R09_T2_B10  seq_R08_R09_t17  -1
+    x_R09_T2_B10  seq_R08_R09_t18  -1
+    x_R09_T2_B10  seq_R08_R09_t19  -1
+    x_R09_T2_B10  seq_R08_R09_t20  -1
+    x_R09_T2_B10  seq_R09_R07_t3  1
+    x_R09_T2_B10  seq_R09_R07_t4  1
+    x_R09_T2_B10  seq_R09_R07_t5  1
+    x_R09_T2_B10  seq_R09_R07_t6  1
+    x_R09_T2_B10  seq_R09_R07_t7  1
+    x_R09_T2_B10  seq_R09_R07_t8  1
+    x_R09_T2_B10  seq_R09_R07_t9  1
+    x_R09_T2_B10  seq_R09_R07_t10  1
+    x_R09_T2_B10  seq_R09_R07_t11  1
+    x_R09_T2_B10  seq_R09_R07_t12  1
+    x_R09_T2_B10  seq_R09_R07_t13  1
+    x_R09_T2_B10  seq_R09_R07_t14  1
+    x_R09_T2_B10  seq_R09_R07_t15  1
+    x_R09_T2_B10  seq_R09_R07_t16  1
+    x_R09_T2_B10  seq_R09_R07_t17  1
+    x_R09_T2_B10  seq_R09_R07_t18  1
+    x_R09_T2_B10  seq_R09_R07_t19  1
+    x_R09_T2_B10  seq_R09_R07_t20  1
+    x_R09_T2_B10  seq_R09_R07_t21  1
+    x_R09_T2_B10  cap_T2_B3  1
+    x_R09_T2_B10  cap_T2_B4  1
+    x_R09_T2_B10  cap_T2_B5  1
+    x_R09_T2_B10  cap_T2_B6  1
+    x_R09_T2_B10  cap_T2_B7  1
+    x_R09_T2_B10  cap_T2_B8  1
+    x_R09_T2_B10  cap_T2_B9  1
+    x_R09_T2_B10  cap_T2_B10  1
+    x_R09_T1_A11  Obj       8681.8658779344951
+    x_R09_T1_A11  once_R09  1
+    x_R09_T1_A11  slot_T1_A11  1
+    x_R09_T1_A11  seq_R08_R09_t3  -1
+    x_R09_T1_A11  seq_R08_R09_t4  -1
+    x_R09_T1_A11  seq_R08_R09_t5  -1
+    x_R09_T1_A11  seq_R08_R09_t6  -1
+    x_R09_T1_A11  seq_R08_R09_t7  -1
+    x_R09_T1_A11  seq_R08_R09_t8  -1
+    x_R09_T1_A11  seq_R08_R09_t9  -1
+    x_R09_T1_A11  seq_R08_R09_t10  -1
+    x_R09_T1_A11  seq_R08_R09_t11  -1
+    x_R09_T1_A11  seq_R08_R09_t12  -1
+    x_R09_T1_A11  seq_R08_R09_t13  -1
+    x_R09_T1_A11  seq_R08_R09_t14  -1
+    x_R09_T1_A11  seq_R08_R09_t15  -1
+    x_R09_T1_A11  seq_R08_R09_t16  -1
+    x_R09_T1_A11  seq_R08_R09_t17  -1
+    x_R09_T1_A11  seq_R08_R09_t18  -1
+    x_R09_T1_A11  seq_R08_R09_t19  -1
+    x_R09_T1_A11  seq_R08_R09_t20  -1
+    x_R09_T1_A11  seq_R09_R07_t3  1
+    x_R09_T1_A11  seq_R09_R07_t4  1
+    x_R09_T1_A11  seq_R09_R07_t5  1
+    x_R09_T1_A11  seq_R09_R07_t6  1
+    x_R09_T1_A11  seq_R09_R07_t7  1
+    x_R09_T1_A11  seq_R09_R07_t8  1
+    x_R09_T1_A11  seq_R09_R07_t9  1
+    x_R09_T1_A11  seq_R09_R07_t10  1
+    x_R09_T1_A11  seq_R09_R07_t11  1
+    x_R09_T1_A11  seq_R09_R07_t12  1
+    x_R09_T1_A11  seq_R09_R07_t13  1
+    x_R09_T1_A11  seq_R09_R07_t14  1
+    x_R09_T1_A11  seq_R09_R07_t15  1
+    x_R09_T1_A11  seq_R09_R07_t16  1
+    x_R09_T1_A11  seq_R09_R07_t17  1
+    x_R09_T1_A11  seq_R09_R07_t18  1
+    x_R09_T1_A11  seq_R09_R07_t19  1
+    x_R09_T1_A11  seq_R09_R07_t20  1
+    x_R09_T1_A11  seq_R09_R07_t21  1
+    x_R09_T1_A11  seq_R09_R07_t22  1
+    x_R09_T1_A11  cap_T1_A2  1
+    x_R09_T1_A11  cap_T1_A3  1
+    x_R09_T1_A11  cap_T1_A4  1
+    x_R09_T1_A11  cap_T1_A5  1
+    x_R09_T1_A11  cap_T1_A6  1
+    x_R09_T1_A11  cap_T1_A7  1
+    x_R09_T1_A11  cap_T1_A8  1
+    x_R09_T1_A11  cap_T1_A9  1
+    x_R09_T1_A11  cap_T1_A10  1
+    x_R09_T2_A11  Obj       8681.8658779344951
+    x_R09_T2_A11  once_R09  1
+    x_R09_T2_A11  slot_T2_A11  1
+    x_R09_T2_A11  seq_R08_R09_t3  -1
+    x_R09_T2_A11  seq_R08_R09_t4  -1
+    x_R09_T2_A11  seq_R08_R09_t5  -1
+    x_R09_T2_A11  seq_R08_R09_t6  -1
+    x_R09_T2_A11  seq_R08_R09_t7  -1
+    x_R09_T2_A11  seq_R08_R09_t8  -1
+    x_R09_T2_A11  seq_R08_R09_t9  -1
+    x_R09_T2_A11  seq_R08_R09_t10  -1
+    x_R09_T2_A11  seq_R08_R09_t11  -1
+    x_R09_T2_A11  seq_R08_R09_t12  -1
+    x_R09_T2_A11  seq_R08_R09_t13  -1
+    x_R09_T2_A11  seq_R08_R09_t14  -1
+    x_R09_T2_A11  seq_R08_R09_t15  -1
+    x_R09_T2_A11  seq_R08_R09_t16  -1
+    x_R09_T2_A11  seq_R08_R09_t17  -1
+    x_R09_T2_A11  seq_R08_R09_t18  -1
+    x_R09_T2_A11  seq_R08_R09_t19  -1
+    x_R09_T2_A11  seq_R08_R09_t20  -1
+    x_R09_T2_A11  seq_R09_R07_t3  1
+    x_R09_T2_A11  seq_R09_R07_t4  1
+    x_R09_T2_A11  seq_R09_R07_t5  1
+    x_R09_T2_A11  seq_R09_R07_t6  1
+    x_R09_T2_A11  seq_R09_R07_t7  1
+    x_R09_T2_A11  seq_R09_R07_t8  1
+    x_R09_T2_A11  seq_R09_R07_t9  1
+    x_R09_T2_A11  seq_R09_R07_t10  1
+    x_R09_T2_A11  seq_R09_R07_t11  1
+    x_R09_T2_A11  seq_R09_R07_t12  1
+    x_R09_T2_A11  seq_R09_R07_t13  1
+    x_R09_T2_A11  seq_R09_R07_t14  1
+    x_R09_T2_A11  seq_R09_R07_t15  1
+    x_R09_T2_A11  seq_R09_R07_t16  1
+    x_R09_T2_A11  seq_R09_R07_t17  1
+    x_R09_T2_A11  seq_R09_R07_t18  1
+    x_R09_T2_A11  seq_R09_R07_t19  1
+    x_R09_T2_A11  seq_R09_R07_t20  1
+    x_R09_T2_A11  seq_R09_R07_t21  1
+    x_R09_T2_A11  seq_R09_R07_t22  1
+    x_R09_T2_A11  cap_T2_A2  1
+    x_R09_T2_A11  cap_T2_A3  1
+    x_R09_T2_A11  cap_T2_A4  1
+    x_R09_T2_A11  cap_T2_A5  1
+    x_R09_T2_A11  cap_T2_A6  1
+    x_R09_T2_A11  cap_T2_A7  1
+    x_R09_T2_A11  cap_T2_A8  1
+    x_R09_T2_A11  cap_T2_A9  1
+    x_R09_T2_A11  cap_T2_A10  1
+    x_R10_T1_A2  Obj       1564.6119778062719
     x_R10_T1_A2  once_R10  1
     x_R10_T1_A2  slot_T1_A2  1
-    x_R10_T1_A2  seq_R10_R12_t4  1
-    x_R10_T1_A2  seq_R11_R10_t4  -1
     x_R10_T1_A2  cap_T1_A2  1
-    x_R10_T2_A2  Obj       1308.4119778062718
+    x_R10_T2_A2  Obj       1564.6119778062719
     x_R10_T2_A2  once_R10  1
     x_R10_T2_A2  slot_T2_A2  1
-    x_R10_T2_A2  seq_R10_R12_t4  1
-    x_R10_T2_A2  seq_R11_R10_t4  -1
     x_R10_T2_A2  cap_T2_A2  1
-    x_R10_T1_B2  Obj       1708.4649722578397
+    x_R10_T1_B2  Obj       1964.6649722578397
     x_R10_T1_B2  once_R10  1
     x_R10_T1_B2  slot_T1_B2  1
-    x_R10_T1_B2  seq_R10_R12_t4  1
-    x_R10_T1_B2  seq_R10_R12_t5  1
-    x_R10_T1_B2  seq_R11_R10_t4  -1
     x_R10_T1_B2  seq_R11_R10_t5  -1
-    x_R10_T1_B2  cap_T1_B2  1
-    x_R10_T2_B2  Obj       1708.4649722578397
+    x_R10_T2_B2  Obj       1964.6649722578397
     x_R10_T2_B2  once_R10  1
     x_R10_T2_B2  slot_T2_B2  1
-    x_R10_T2_B2  seq_R10_R12_t4  1
-    x_R10_T2_B2  seq_R10_R12_t5  1
-    x_R10_T2_B2  seq_R11_R10_t4  -1
     x_R10_T2_B2  seq_R11_R10_t5  -1
-    x_R10_T2_B2  cap_T2_B2  1
-    x_R10_T1_A3  Obj       2108.5179667094076
+    x_R10_T1_A3  Obj       2364.7179667094078
     x_R10_T1_A3  once_R10  1
     x_R10_T1_A3  slot_T1_A3  1
-    x_R10_T1_A3  seq_R10_R12_t4  1
-    x_R10_T1_A3  seq_R10_R12_t5  1
-    x_R10_T1_A3  seq_R10_R12_t6  1
-    x_R10_T1_A3  seq_R11_R10_t4  -1
     x_R10_T1_A3  seq_R11_R10_t5  -1
     x_R10_T1_A3  seq_R11_R10_t6  -1
     x_R10_T1_A3  cap_T1_A2  1
     x_R10_T1_A3  cap_T1_A3  1
-    x_R10_T2_A3  Obj       2108.5179667094076
+    x_R10_T2_A3  Obj       2364.7179667094078
     x_R10_T2_A3  once_R10  1
     x_R10_T2_A3  slot_T2_A3  1
-    x_R10_T2_A3  seq_R10_R12_t4  1
-    x_R10_T2_A3  seq_R10_R12_t5  1
-    x_R10_T2_A3  seq_R10_R12_t6  1
-    x_R10_T2_A3  seq_R11_R10_t4  -1
     x_R10_T2_A3  seq_R11_R10_t5  -1
     x_R10_T2_A3  seq_R11_R10_t6  -1
     x_R10_T2_A3  cap_T2_A2  1
     x_R10_T2_A3  cap_T2_A3  1
-    x_R10_T1_B3  Obj       2508.5709611609755
+    x_R10_T1_B3  Obj       2764.7709611609757
     x_R10_T1_B3  once_R10  1
     x_R10_T1_B3  slot_T1_B3  1
-    x_R10_T1_B3  seq_R10_R12_t4  1
-    x_R10_T1_B3  seq_R10_R12_t5  1
-    x_R10_T1_B3  seq_R10_R12_t6  1
-    x_R10_T1_B3  seq_R10_R12_t7  1
-    x_R10_T1_B3  seq_R11_R10_t4  -1
     x_R10_T1_B3  seq_R11_R10_t5  -1
     x_R10_T1_B3  seq_R11_R10_t6  -1
     x_R10_T1_B3  seq_R11_R10_t7  -1
-    x_R10_T1_B3  cap_T1_B2  1
     x_R10_T1_B3  cap_T1_B3  1
-    x_R10_T2_B3  Obj       2508.5709611609755
+    x_R10_T2_B3  Obj       2764.7709611609757
     x_R10_T2_B3  once_R10  1
     x_R10_T2_B3  slot_T2_B3  1
-    x_R10_T2_B3  seq_R10_R12_t4  1
-    x_R10_T2_B3  seq_R10_R12_t5  1
-    x_R10_T2_B3  seq_R10_R12_t6  1
-    x_R10_T2_B3  seq_R10_R12_t7  1
-    x_R10_T2_B3  seq_R11_R10_t4  -1
     x_R10_T2_B3  seq_R11_R10_t5  -1
     x_R10_T2_B3  seq_R11_R10_t6  -1
     x_R10_T2_B3  seq_R11_R10_t7  -1
-    x_R10_T2_B3  cap_T2_B2  1
     x_R10_T2_B3  cap_T2_B3  1
-    x_R10_T1_A4  Obj       2908.6239556125433
+    x_R10_T1_A4  Obj       3164.8239556125436
     x_R10_T1_A4  once_R10  1
     x_R10_T1_A4  slot_T1_A4  1
-    x_R10_T1_A4  seq_R10_R12_t4  1
-    x_R10_T1_A4  seq_R10_R12_t5  1
-    x_R10_T1_A4  seq_R10_R12_t6  1
-    x_R10_T1_A4  seq_R10_R12_t7  1
-    x_R10_T1_A4  seq_R10_R12_t8  1
-    x_R10_T1_A4  seq_R11_R10_t4  -1
     x_R10_T1_A4  seq_R11_R10_t5  -1
     x_R10_T1_A4  seq_R11_R10_t6  -1
     x_R10_T1_A4  seq_R11_R10_t7  -1
@@ -7153,15 +9720,9 @@ COLUMNS
     x_R10_T1_A4  cap_T1_A2  1
     x_R10_T1_A4  cap_T1_A3  1
     x_R10_T1_A4  cap_T1_A4  1
-    x_R10_T2_A4  Obj       2908.6239556125433
+    x_R10_T2_A4  Obj       3164.8239556125436
     x_R10_T2_A4  once_R10  1
     x_R10_T2_A4  slot_T2_A4  1
-    x_R10_T2_A4  seq_R10_R12_t4  1
-    x_R10_T2_A4  seq_R10_R12_t5  1
-    x_R10_T2_A4  seq_R10_R12_t6  1
-    x_R10_T2_A4  seq_R10_R12_t7  1
-    x_R10_T2_A4  seq_R10_R12_t8  1
-    x_R10_T2_A4  seq_R11_R10_t4  -1
     x_R10_T2_A4  seq_R11_R10_t5  -1
     x_R10_T2_A4  seq_R11_R10_t6  -1
     x_R10_T2_A4  seq_R11_R10_t7  -1
@@ -7169,53 +9730,29 @@ COLUMNS
     x_R10_T2_A4  cap_T2_A2  1
     x_R10_T2_A4  cap_T2_A3  1
     x_R10_T2_A4  cap_T2_A4  1
-    x_R10_T1_B4  Obj       3308.6769500641112
+    x_R10_T1_B4  Obj       3564.8769500641115
     x_R10_T1_B4  once_R10  1
     x_R10_T1_B4  slot_T1_B4  1
-    x_R10_T1_B4  seq_R10_R12_t4  1
-    x_R10_T1_B4  seq_R10_R12_t5  1
-    x_R10_T1_B4  seq_R10_R12_t6  1
-    x_R10_T1_B4  seq_R10_R12_t7  1
-    x_R10_T1_B4  seq_R10_R12_t8  1
-    x_R10_T1_B4  seq_R10_R12_t9  1
-    x_R10_T1_B4  seq_R11_R10_t4  -1
     x_R10_T1_B4  seq_R11_R10_t5  -1
     x_R10_T1_B4  seq_R11_R10_t6  -1
     x_R10_T1_B4  seq_R11_R10_t7  -1
     x_R10_T1_B4  seq_R11_R10_t8  -1
     x_R10_T1_B4  seq_R11_R10_t9  -1
-    x_R10_T1_B4  cap_T1_B2  1
     x_R10_T1_B4  cap_T1_B3  1
     x_R10_T1_B4  cap_T1_B4  1
-    x_R10_T2_B4  Obj       3308.6769500641112
+    x_R10_T2_B4  Obj       3564.8769500641115
     x_R10_T2_B4  once_R10  1
     x_R10_T2_B4  slot_T2_B4  1
-    x_R10_T2_B4  seq_R10_R12_t4  1
-    x_R10_T2_B4  seq_R10_R12_t5  1
-    x_R10_T2_B4  seq_R10_R12_t6  1
-    x_R10_T2_B4  seq_R10_R12_t7  1
-    x_R10_T2_B4  seq_R10_R12_t8  1
-    x_R10_T2_B4  seq_R10_R12_t9  1
-    x_R10_T2_B4  seq_R11_R10_t4  -1
     x_R10_T2_B4  seq_R11_R10_t5  -1
     x_R10_T2_B4  seq_R11_R10_t6  -1
     x_R10_T2_B4  seq_R11_R10_t7  -1
     x_R10_T2_B4  seq_R11_R10_t8  -1
     x_R10_T2_B4  seq_R11_R10_t9  -1
-    x_R10_T2_B4  cap_T2_B2  1
     x_R10_T2_B4  cap_T2_B3  1
     x_R10_T2_B4  cap_T2_B4  1
-    x_R10_T1_A5  Obj       3708.7299445156791
+    x_R10_T1_A5  Obj       3964.9299445156794
     x_R10_T1_A5  once_R10  1
     x_R10_T1_A5  slot_T1_A5  1
-    x_R10_T1_A5  seq_R10_R12_t4  1
-    x_R10_T1_A5  seq_R10_R12_t5  1
-    x_R10_T1_A5  seq_R10_R12_t6  1
-    x_R10_T1_A5  seq_R10_R12_t7  1
-    x_R10_T1_A5  seq_R10_R12_t8  1
-    x_R10_T1_A5  seq_R10_R12_t9  1
-    x_R10_T1_A5  seq_R10_R12_t10  1
-    x_R10_T1_A5  seq_R11_R10_t4  -1
     x_R10_T1_A5  seq_R11_R10_t5  -1
     x_R10_T1_A5  seq_R11_R10_t6  -1
     x_R10_T1_A5  seq_R11_R10_t7  -1
@@ -7226,17 +9763,9 @@ COLUMNS
     x_R10_T1_A5  cap_T1_A3  1
     x_R10_T1_A5  cap_T1_A4  1
     x_R10_T1_A5  cap_T1_A5  1
-    x_R10_T2_A5  Obj       3708.7299445156791
+    x_R10_T2_A5  Obj       3964.9299445156794
     x_R10_T2_A5  once_R10  1
     x_R10_T2_A5  slot_T2_A5  1
-    x_R10_T2_A5  seq_R10_R12_t4  1
-    x_R10_T2_A5  seq_R10_R12_t5  1
-    x_R10_T2_A5  seq_R10_R12_t6  1
-    x_R10_T2_A5  seq_R10_R12_t7  1
-    x_R10_T2_A5  seq_R10_R12_t8  1
-    x_R10_T2_A5  seq_R10_R12_t9  1
-    x_R10_T2_A5  seq_R10_R12_t10  1
-    x_R10_T2_A5  seq_R11_R10_t4  -1
     x_R10_T2_A5  seq_R11_R10_t5  -1
     x_R10_T2_A5  seq_R11_R10_t6  -1
     x_R10_T2_A5  seq_R11_R10_t7  -1
@@ -7247,18 +9776,9 @@ COLUMNS
     x_R10_T2_A5  cap_T2_A3  1
     x_R10_T2_A5  cap_T2_A4  1
     x_R10_T2_A5  cap_T2_A5  1
-    x_R10_T1_B5  Obj       4108.782938967247
+    x_R10_T1_B5  Obj       4364.9829389672468
     x_R10_T1_B5  once_R10  1
     x_R10_T1_B5  slot_T1_B5  1
-    x_R10_T1_B5  seq_R10_R12_t4  1
-    x_R10_T1_B5  seq_R10_R12_t5  1
-    x_R10_T1_B5  seq_R10_R12_t6  1
-    x_R10_T1_B5  seq_R10_R12_t7  1
-    x_R10_T1_B5  seq_R10_R12_t8  1
-    x_R10_T1_B5  seq_R10_R12_t9  1
-    x_R10_T1_B5  seq_R10_R12_t10  1
-    x_R10_T1_B5  seq_R10_R12_t11  1
-    x_R10_T1_B5  seq_R11_R10_t4  -1
     x_R10_T1_B5  seq_R11_R10_t5  -1
     x_R10_T1_B5  seq_R11_R10_t6  -1
     x_R10_T1_B5  seq_R11_R10_t7  -1
@@ -7266,22 +9786,12 @@ COLUMNS
     x_R10_T1_B5  seq_R11_R10_t9  -1
     x_R10_T1_B5  seq_R11_R10_t10  -1
     x_R10_T1_B5  seq_R11_R10_t11  -1
-    x_R10_T1_B5  cap_T1_B2  1
     x_R10_T1_B5  cap_T1_B3  1
     x_R10_T1_B5  cap_T1_B4  1
     x_R10_T1_B5  cap_T1_B5  1
-    x_R10_T2_B5  Obj       4108.782938967247
+    x_R10_T2_B5  Obj       4364.9829389672468
     x_R10_T2_B5  once_R10  1
     x_R10_T2_B5  slot_T2_B5  1
-    x_R10_T2_B5  seq_R10_R12_t4  1
-    x_R10_T2_B5  seq_R10_R12_t5  1
-    x_R10_T2_B5  seq_R10_R12_t6  1
-    x_R10_T2_B5  seq_R10_R12_t7  1
-    x_R10_T2_B5  seq_R10_R12_t8  1
-    x_R10_T2_B5  seq_R10_R12_t9  1
-    x_R10_T2_B5  seq_R10_R12_t10  1
-    x_R10_T2_B5  seq_R10_R12_t11  1
-    x_R10_T2_B5  seq_R11_R10_t4  -1
     x_R10_T2_B5  seq_R11_R10_t5  -1
     x_R10_T2_B5  seq_R11_R10_t6  -1
     x_R10_T2_B5  seq_R11_R10_t7  -1
@@ -7289,23 +9799,12 @@ COLUMNS
     x_R10_T2_B5  seq_R11_R10_t9  -1
     x_R10_T2_B5  seq_R11_R10_t10  -1
     x_R10_T2_B5  seq_R11_R10_t11  -1
-    x_R10_T2_B5  cap_T2_B2  1
     x_R10_T2_B5  cap_T2_B3  1
     x_R10_T2_B5  cap_T2_B4  1
     x_R10_T2_B5  cap_T2_B5  1
-    x_R10_T1_A6  Obj       4508.8359334188153
+    x_R10_T1_A6  Obj       4765.0359334188151
     x_R10_T1_A6  once_R10  1
     x_R10_T1_A6  slot_T1_A6  1
-    x_R10_T1_A6  seq_R10_R12_t4  1
-    x_R10_T1_A6  seq_R10_R12_t5  1
-    x_R10_T1_A6  seq_R10_R12_t6  1
-    x_R10_T1_A6  seq_R10_R12_t7  1
-    x_R10_T1_A6  seq_R10_R12_t8  1
-    x_R10_T1_A6  seq_R10_R12_t9  1
-    x_R10_T1_A6  seq_R10_R12_t10  1
-    x_R10_T1_A6  seq_R10_R12_t11  1
-    x_R10_T1_A6  seq_R10_R12_t12  1
-    x_R10_T1_A6  seq_R11_R10_t4  -1
     x_R10_T1_A6  seq_R11_R10_t5  -1
     x_R10_T1_A6  seq_R11_R10_t6  -1
     x_R10_T1_A6  seq_R11_R10_t7  -1
@@ -7319,19 +9818,9 @@ COLUMNS
     x_R10_T1_A6  cap_T1_A4  1
     x_R10_T1_A6  cap_T1_A5  1
     x_R10_T1_A6  cap_T1_A6  1
-    x_R10_T2_A6  Obj       4508.8359334188153
+    x_R10_T2_A6  Obj       4765.0359334188151
     x_R10_T2_A6  once_R10  1
     x_R10_T2_A6  slot_T2_A6  1
-    x_R10_T2_A6  seq_R10_R12_t4  1
-    x_R10_T2_A6  seq_R10_R12_t5  1
-    x_R10_T2_A6  seq_R10_R12_t6  1
-    x_R10_T2_A6  seq_R10_R12_t7  1
-    x_R10_T2_A6  seq_R10_R12_t8  1
-    x_R10_T2_A6  seq_R10_R12_t9  1
-    x_R10_T2_A6  seq_R10_R12_t10  1
-    x_R10_T2_A6  seq_R10_R12_t11  1
-    x_R10_T2_A6  seq_R10_R12_t12  1
-    x_R10_T2_A6  seq_R11_R10_t4  -1
     x_R10_T2_A6  seq_R11_R10_t5  -1
     x_R10_T2_A6  seq_R11_R10_t6  -1
     x_R10_T2_A6  seq_R11_R10_t7  -1
@@ -7345,20 +9834,9 @@ COLUMNS
     x_R10_T2_A6  cap_T2_A4  1
     x_R10_T2_A6  cap_T2_A5  1
     x_R10_T2_A6  cap_T2_A6  1
-    x_R10_T1_B6  Obj       4908.8889278703837
+    x_R10_T1_B6  Obj       5165.0889278703835
     x_R10_T1_B6  once_R10  1
     x_R10_T1_B6  slot_T1_B6  1
-    x_R10_T1_B6  seq_R10_R12_t4  1
-    x_R10_T1_B6  seq_R10_R12_t5  1
-    x_R10_T1_B6  seq_R10_R12_t6  1
-    x_R10_T1_B6  seq_R10_R12_t7  1
-    x_R10_T1_B6  seq_R10_R12_t8  1
-    x_R10_T1_B6  seq_R10_R12_t9  1
-    x_R10_T1_B6  seq_R10_R12_t10  1
-    x_R10_T1_B6  seq_R10_R12_t11  1
-    x_R10_T1_B6  seq_R10_R12_t12  1
-    x_R10_T1_B6  seq_R10_R12_t13  1
-    x_R10_T1_B6  seq_R11_R10_t4  -1
     x_R10_T1_B6  seq_R11_R10_t5  -1
     x_R10_T1_B6  seq_R11_R10_t6  -1
     x_R10_T1_B6  seq_R11_R10_t7  -1
@@ -7368,25 +9846,13 @@ COLUMNS
     x_R10_T1_B6  seq_R11_R10_t11  -1
     x_R10_T1_B6  seq_R11_R10_t12  -1
     x_R10_T1_B6  seq_R11_R10_t13  -1
-    x_R10_T1_B6  cap_T1_B2  1
     x_R10_T1_B6  cap_T1_B3  1
     x_R10_T1_B6  cap_T1_B4  1
     x_R10_T1_B6  cap_T1_B5  1
     x_R10_T1_B6  cap_T1_B6  1
-    x_R10_T2_B6  Obj       4908.8889278703837
+    x_R10_T2_B6  Obj       5165.0889278703835
     x_R10_T2_B6  once_R10  1
     x_R10_T2_B6  slot_T2_B6  1
-    x_R10_T2_B6  seq_R10_R12_t4  1
-    x_R10_T2_B6  seq_R10_R12_t5  1
-    x_R10_T2_B6  seq_R10_R12_t6  1
-    x_R10_T2_B6  seq_R10_R12_t7  1
-    x_R10_T2_B6  seq_R10_R12_t8  1
-    x_R10_T2_B6  seq_R10_R12_t9  1
-    x_R10_T2_B6  seq_R10_R12_t10  1
-    x_R10_T2_B6  seq_R10_R12_t11  1
-    x_R10_T2_B6  seq_R10_R12_t12  1
-    x_R10_T2_B6  seq_R10_R12_t13  1
-    x_R10_T2_B6  seq_R11_R10_t4  -1
     x_R10_T2_B6  seq_R11_R10_t5  -1
     x_R10_T2_B6  seq_R11_R10_t6  -1
     x_R10_T2_B6  seq_R11_R10_t7  -1
@@ -7396,26 +9862,13 @@ COLUMNS
     x_R10_T2_B6  seq_R11_R10_t11  -1
     x_R10_T2_B6  seq_R11_R10_t12  -1
     x_R10_T2_B6  seq_R11_R10_t13  -1
-    x_R10_T2_B6  cap_T2_B2  1
     x_R10_T2_B6  cap_T2_B3  1
     x_R10_T2_B6  cap_T2_B4  1
     x_R10_T2_B6  cap_T2_B5  1
     x_R10_T2_B6  cap_T2_B6  1
-    x_R10_T1_A7  Obj       5308.9419223219511
+    x_R10_T1_A7  Obj       5565.1419223219509
     x_R10_T1_A7  once_R10  1
     x_R10_T1_A7  slot_T1_A7  1
-    x_R10_T1_A7  seq_R10_R12_t4  1
-    x_R10_T1_A7  seq_R10_R12_t5  1
-    x_R10_T1_A7  seq_R10_R12_t6  1
-    x_R10_T1_A7  seq_R10_R12_t7  1
-    x_R10_T1_A7  seq_R10_R12_t8  1
-    x_R10_T1_A7  seq_R10_R12_t9  1
-    x_R10_T1_A7  seq_R10_R12_t10  1
-    x_R10_T1_A7  seq_R10_R12_t11  1
-    x_R10_T1_A7  seq_R10_R12_t12  1
-    x_R10_T1_A7  seq_R10_R12_t13  1
-    x_R10_T1_A7  seq_R10_R12_t14  1
-    x_R10_T1_A7  seq_R11_R10_t4  -1
     x_R10_T1_A7  seq_R11_R10_t5  -1
     x_R10_T1_A7  seq_R11_R10_t6  -1
     x_R10_T1_A7  seq_R11_R10_t7  -1
@@ -7432,21 +9885,9 @@ COLUMNS
     x_R10_T1_A7  cap_T1_A5  1
     x_R10_T1_A7  cap_T1_A6  1
     x_R10_T1_A7  cap_T1_A7  1
-    x_R10_T2_A7  Obj       5308.9419223219511
+    x_R10_T2_A7  Obj       5565.1419223219509
     x_R10_T2_A7  once_R10  1
     x_R10_T2_A7  slot_T2_A7  1
-    x_R10_T2_A7  seq_R10_R12_t4  1
-    x_R10_T2_A7  seq_R10_R12_t5  1
-    x_R10_T2_A7  seq_R10_R12_t6  1
-    x_R10_T2_A7  seq_R10_R12_t7  1
-    x_R10_T2_A7  seq_R10_R12_t8  1
-    x_R10_T2_A7  seq_R10_R12_t9  1
-    x_R10_T2_A7  seq_R10_R12_t10  1
-    x_R10_T2_A7  seq_R10_R12_t11  1
-    x_R10_T2_A7  seq_R10_R12_t12  1
-    x_R10_T2_A7  seq_R10_R12_t13  1
-    x_R10_T2_A7  seq_R10_R12_t14  1
-    x_R10_T2_A7  seq_R11_R10_t4  -1
     x_R10_T2_A7  seq_R11_R10_t5  -1
     x_R10_T2_A7  seq_R11_R10_t6  -1
     x_R10_T2_A7  seq_R11_R10_t7  -1
@@ -7463,22 +9904,9 @@ COLUMNS
     x_R10_T2_A7  cap_T2_A5  1
     x_R10_T2_A7  cap_T2_A6  1
     x_R10_T2_A7  cap_T2_A7  1
-    x_R10_T1_B7  Obj       5708.9949167735194
+    x_R10_T1_B7  Obj       5965.1949167735193
     x_R10_T1_B7  once_R10  1
     x_R10_T1_B7  slot_T1_B7  1
-    x_R10_T1_B7  seq_R10_R12_t4  1
-    x_R10_T1_B7  seq_R10_R12_t5  1
-    x_R10_T1_B7  seq_R10_R12_t6  1
-    x_R10_T1_B7  seq_R10_R12_t7  1
-    x_R10_T1_B7  seq_R10_R12_t8  1
-    x_R10_T1_B7  seq_R10_R12_t9  1
-    x_R10_T1_B7  seq_R10_R12_t10  1
-    x_R10_T1_B7  seq_R10_R12_t11  1
-    x_R10_T1_B7  seq_R10_R12_t12  1
-    x_R10_T1_B7  seq_R10_R12_t13  1
-    x_R10_T1_B7  seq_R10_R12_t14  1
-    x_R10_T1_B7  seq_R10_R12_t15  1
-    x_R10_T1_B7  seq_R11_R10_t4  -1
     x_R10_T1_B7  seq_R11_R10_t5  -1
     x_R10_T1_B7  seq_R11_R10_t6  -1
     x_R10_T1_B7  seq_R11_R10_t7  -1
@@ -7490,28 +9918,14 @@ COLUMNS
     x_R10_T1_B7  seq_R11_R10_t13  -1
     x_R10_T1_B7  seq_R11_R10_t14  -1
     x_R10_T1_B7  seq_R11_R10_t15  -1
-    x_R10_T1_B7  cap_T1_B2  1
     x_R10_T1_B7  cap_T1_B3  1
     x_R10_T1_B7  cap_T1_B4  1
     x_R10_T1_B7  cap_T1_B5  1
     x_R10_T1_B7  cap_T1_B6  1
     x_R10_T1_B7  cap_T1_B7  1
-    x_R10_T2_B7  Obj       5708.9949167735194
+    x_R10_T2_B7  Obj       5965.1949167735193
     x_R10_T2_B7  once_R10  1
     x_R10_T2_B7  slot_T2_B7  1
-    x_R10_T2_B7  seq_R10_R12_t4  1
-    x_R10_T2_B7  seq_R10_R12_t5  1
-    x_R10_T2_B7  seq_R10_R12_t6  1
-    x_R10_T2_B7  seq_R10_R12_t7  1
-    x_R10_T2_B7  seq_R10_R12_t8  1
-    x_R10_T2_B7  seq_R10_R12_t9  1
-    x_R10_T2_B7  seq_R10_R12_t10  1
-    x_R10_T2_B7  seq_R10_R12_t11  1
-    x_R10_T2_B7  seq_R10_R12_t12  1
-    x_R10_T2_B7  seq_R10_R12_t13  1
-    x_R10_T2_B7  seq_R10_R12_t14  1
-    x_R10_T2_B7  seq_R10_R12_t15  1
-    x_R10_T2_B7  seq_R11_R10_t4  -1
     x_R10_T2_B7  seq_R11_R10_t5  -1
     x_R10_T2_B7  seq_R11_R10_t6  -1
     x_R10_T2_B7  seq_R11_R10_t7  -1
@@ -7523,29 +9937,14 @@ COLUMNS
     x_R10_T2_B7  seq_R11_R10_t13  -1
     x_R10_T2_B7  seq_R11_R10_t14  -1
     x_R10_T2_B7  seq_R11_R10_t15  -1
-    x_R10_T2_B7  cap_T2_B2  1
     x_R10_T2_B7  cap_T2_B3  1
     x_R10_T2_B7  cap_T2_B4  1
     x_R10_T2_B7  cap_T2_B5  1
     x_R10_T2_B7  cap_T2_B6  1
     x_R10_T2_B7  cap_T2_B7  1
-    x_R10_T1_A8  Obj       6109.0479112250869
+    x_R10_T1_A8  Obj       6365.2479112250867
     x_R10_T1_A8  once_R10  1
     x_R10_T1_A8  slot_T1_A8  1
-    x_R10_T1_A8  seq_R10_R12_t4  1
-    x_R10_T1_A8  seq_R10_R12_t5  1
-    x_R10_T1_A8  seq_R10_R12_t6  1
-    x_R10_T1_A8  seq_R10_R12_t7  1
-    x_R10_T1_A8  seq_R10_R12_t8  1
-    x_R10_T1_A8  seq_R10_R12_t9  1
-    x_R10_T1_A8  seq_R10_R12_t10  1
-    x_R10_T1_A8  seq_R10_R12_t11  1
-    x_R10_T1_A8  seq_R10_R12_t12  1
-    x_R10_T1_A8  seq_R10_R12_t13  1
-    x_R10_T1_A8  seq_R10_R12_t14  1
-    x_R10_T1_A8  seq_R10_R12_t15  1
-    x_R10_T1_A8  seq_R10_R12_t16  1
-    x_R10_T1_A8  seq_R11_R10_t4  -1
     x_R10_T1_A8  seq_R11_R10_t5  -1
     x_R10_T1_A8  seq_R11_R10_t6  -1
     x_R10_T1_A8  seq_R11_R10_t7  -1
@@ -7565,23 +9964,9 @@ COLUMNS
     x_R10_T1_A8  cap_T1_A6  1
     x_R10_T1_A8  cap_T1_A7  1
     x_R10_T1_A8  cap_T1_A8  1
-    x_R10_T2_A8  Obj       6109.0479112250869
+    x_R10_T2_A8  Obj       6365.2479112250867
     x_R10_T2_A8  once_R10  1
     x_R10_T2_A8  slot_T2_A8  1
-    x_R10_T2_A8  seq_R10_R12_t4  1
-    x_R10_T2_A8  seq_R10_R12_t5  1
-    x_R10_T2_A8  seq_R10_R12_t6  1
-    x_R10_T2_A8  seq_R10_R12_t7  1
-    x_R10_T2_A8  seq_R10_R12_t8  1
-    x_R10_T2_A8  seq_R10_R12_t9  1
-    x_R10_T2_A8  seq_R10_R12_t10  1
-    x_R10_T2_A8  seq_R10_R12_t11  1
-    x_R10_T2_A8  seq_R10_R12_t12  1
-    x_R10_T2_A8  seq_R10_R12_t13  1
-    x_R10_T2_A8  seq_R10_R12_t14  1
-    x_R10_T2_A8  seq_R10_R12_t15  1
-    x_R10_T2_A8  seq_R10_R12_t16  1
-    x_R10_T2_A8  seq_R11_R10_t4  -1
     x_R10_T2_A8  seq_R11_R10_t5  -1
     x_R10_T2_A8  seq_R11_R10_t6  -1
     x_R10_T2_A8  seq_R11_R10_t7  -1
@@ -7601,24 +9986,9 @@ COLUMNS
     x_R10_T2_A8  cap_T2_A6  1
     x_R10_T2_A8  cap_T2_A7  1
     x_R10_T2_A8  cap_T2_A8  1
-    x_R10_T1_B8  Obj       6509.1009056766552
+    x_R10_T1_B8  Obj       6765.300905676655
     x_R10_T1_B8  once_R10  1
     x_R10_T1_B8  slot_T1_B8  1
-    x_R10_T1_B8  seq_R10_R12_t4  1
-    x_R10_T1_B8  seq_R10_R12_t5  1
-    x_R10_T1_B8  seq_R10_R12_t6  1
-    x_R10_T1_B8  seq_R10_R12_t7  1
-    x_R10_T1_B8  seq_R10_R12_t8  1
-    x_R10_T1_B8  seq_R10_R12_t9  1
-    x_R10_T1_B8  seq_R10_R12_t10  1
-    x_R10_T1_B8  seq_R10_R12_t11  1
-    x_R10_T1_B8  seq_R10_R12_t12  1
-    x_R10_T1_B8  seq_R10_R12_t13  1
-    x_R10_T1_B8  seq_R10_R12_t14  1
-    x_R10_T1_B8  seq_R10_R12_t15  1
-    x_R10_T1_B8  seq_R10_R12_t16  1
-    x_R10_T1_B8  seq_R10_R12_t17  1
-    x_R10_T1_B8  seq_R11_R10_t4  -1
     x_R10_T1_B8  seq_R11_R10_t5  -1
     x_R10_T1_B8  seq_R11_R10_t6  -1
     x_R10_T1_B8  seq_R11_R10_t7  -1
@@ -7632,31 +10002,15 @@ COLUMNS
     x_R10_T1_B8  seq_R11_R10_t15  -1
     x_R10_T1_B8  seq_R11_R10_t16  -1
     x_R10_T1_B8  seq_R11_R10_t17  -1
-    x_R10_T1_B8  cap_T1_B2  1
     x_R10_T1_B8  cap_T1_B3  1
     x_R10_T1_B8  cap_T1_B4  1
     x_R10_T1_B8  cap_T1_B5  1
     x_R10_T1_B8  cap_T1_B6  1
     x_R10_T1_B8  cap_T1_B7  1
     x_R10_T1_B8  cap_T1_B8  1
-    x_R10_T2_B8  Obj       6509.1009056766552
+    x_R10_T2_B8  Obj       6765.300905676655
     x_R10_T2_B8  once_R10  1
     x_R10_T2_B8  slot_T2_B8  1
-    x_R10_T2_B8  seq_R10_R12_t4  1
-    x_R10_T2_B8  seq_R10_R12_t5  1
-    x_R10_T2_B8  seq_R10_R12_t6  1
-    x_R10_T2_B8  seq_R10_R12_t7  1
-    x_R10_T2_B8  seq_R10_R12_t8  1
-    x_R10_T2_B8  seq_R10_R12_t9  1
-    x_R10_T2_B8  seq_R10_R12_t10  1
-    x_R10_T2_B8  seq_R10_R12_t11  1
-    x_R10_T2_B8  seq_R10_R12_t12  1
-    x_R10_T2_B8  seq_R10_R12_t13  1
-    x_R10_T2_B8  seq_R10_R12_t14  1
-    x_R10_T2_B8  seq_R10_R12_t15  1
-    x_R10_T2_B8  seq_R10_R12_t16  1
-    x_R10_T2_B8  seq_R10_R12_t17  1
-    x_R10_T2_B8  seq_R11_R10_t4  -1
     x_R10_T2_B8  seq_R11_R10_t5  -1
     x_R10_T2_B8  seq_R11_R10_t6  -1
     x_R10_T2_B8  seq_R11_R10_t7  -1
@@ -7670,32 +10024,15 @@ COLUMNS
     x_R10_T2_B8  seq_R11_R10_t15  -1
     x_R10_T2_B8  seq_R11_R10_t16  -1
     x_R10_T2_B8  seq_R11_R10_t17  -1
-    x_R10_T2_B8  cap_T2_B2  1
     x_R10_T2_B8  cap_T2_B3  1
     x_R10_T2_B8  cap_T2_B4  1
     x_R10_T2_B8  cap_T2_B5  1
     x_R10_T2_B8  cap_T2_B6  1
     x_R10_T2_B8  cap_T2_B7  1
     x_R10_T2_B8  cap_T2_B8  1
-    x_R10_T1_A9  Obj       6909.1539001282226
+    x_R10_T1_A9  Obj       7165.3539001282224
     x_R10_T1_A9  once_R10  1
     x_R10_T1_A9  slot_T1_A9  1
-    x_R10_T1_A9  seq_R10_R12_t4  1
-    x_R10_T1_A9  seq_R10_R12_t5  1
-    x_R10_T1_A9  seq_R10_R12_t6  1
-    x_R10_T1_A9  seq_R10_R12_t7  1
-    x_R10_T1_A9  seq_R10_R12_t8  1
-    x_R10_T1_A9  seq_R10_R12_t9  1
-    x_R10_T1_A9  seq_R10_R12_t10  1
-    x_R10_T1_A9  seq_R10_R12_t11  1
-    x_R10_T1_A9  seq_R10_R12_t12  1
-    x_R10_T1_A9  seq_R10_R12_t13  1
-    x_R10_T1_A9  seq_R10_R12_t14  1
-    x_R10_T1_A9  seq_R10_R12_t15  1
-    x_R10_T1_A9  seq_R10_R12_t16  1
-    x_R10_T1_A9  seq_R10_R12_t17  1
-    x_R10_T1_A9  seq_R10_R12_t18  1
-    x_R10_T1_A9  seq_R11_R10_t4  -1
     x_R10_T1_A9  seq_R11_R10_t5  -1
     x_R10_T1_A9  seq_R11_R10_t6  -1
     x_R10_T1_A9  seq_R11_R10_t7  -1
@@ -7718,25 +10055,9 @@ COLUMNS
     x_R10_T1_A9  cap_T1_A7  1
     x_R10_T1_A9  cap_T1_A8  1
     x_R10_T1_A9  cap_T1_A9  1
-    x_R10_T2_A9  Obj       6909.1539001282226
+    x_R10_T2_A9  Obj       7165.3539001282224
     x_R10_T2_A9  once_R10  1
     x_R10_T2_A9  slot_T2_A9  1
-    x_R10_T2_A9  seq_R10_R12_t4  1
-    x_R10_T2_A9  seq_R10_R12_t5  1
-    x_R10_T2_A9  seq_R10_R12_t6  1
-    x_R10_T2_A9  seq_R10_R12_t7  1
-    x_R10_T2_A9  seq_R10_R12_t8  1
-    x_R10_T2_A9  seq_R10_R12_t9  1
-    x_R10_T2_A9  seq_R10_R12_t10  1
-    x_R10_T2_A9  seq_R10_R12_t11  1
-    x_R10_T2_A9  seq_R10_R12_t12  1
-    x_R10_T2_A9  seq_R10_R12_t13  1
-    x_R10_T2_A9  seq_R10_R12_t14  1
-    x_R10_T2_A9  seq_R10_R12_t15  1
-    x_R10_T2_A9  seq_R10_R12_t16  1
-    x_R10_T2_A9  seq_R10_R12_t17  1
-    x_R10_T2_A9  seq_R10_R12_t18  1
-    x_R10_T2_A9  seq_R11_R10_t4  -1
     x_R10_T2_A9  seq_R11_R10_t5  -1
     x_R10_T2_A9  seq_R11_R10_t6  -1
     x_R10_T2_A9  seq_R11_R10_t7  -1
@@ -7759,26 +10080,9 @@ COLUMNS
     x_R10_T2_A9  cap_T2_A7  1
     x_R10_T2_A9  cap_T2_A8  1
     x_R10_T2_A9  cap_T2_A9  1
-    x_R10_T1_B9  Obj       7309.206894579791
+    x_R10_T1_B9  Obj       7565.4068945797908
     x_R10_T1_B9  once_R10  1
     x_R10_T1_B9  slot_T1_B9  1
-    x_R10_T1_B9  seq_R10_R12_t4  1
-    x_R10_T1_B9  seq_R10_R12_t5  1
-    x_R10_T1_B9  seq_R10_R12_t6  1
-    x_R10_T1_B9  seq_R10_R12_t7  1
-    x_R10_T1_B9  seq_R10_R12_t8  1
-    x_R10_T1_B9  seq_R10_R12_t9  1
-    x_R10_T1_B9  seq_R10_R12_t10  1
-    x_R10_T1_B9  seq_R10_R12_t11  1
-    x_R10_T1_B9  seq_R10_R12_t12  1
-    x_R10_T1_B9  seq_R10_R12_t13  1
-    x_R10_T1_B9  seq_R10_R12_t14  1
-    x_R10_T1_B9  seq_R10_R12_t15  1
-    x_R10_T1_B9  seq_R10_R12_t16  1
-    x_R10_T1_B9  seq_R10_R12_t17  1
-    x_R10_T1_B9  seq_R10_R12_t18  1
-    x_R10_T1_B9  seq_R10_R12_t19  1
-    x_R10_T1_B9  seq_R11_R10_t4  -1
     x_R10_T1_B9  seq_R11_R10_t5  -1
     x_R10_T1_B9  seq_R11_R10_t6  -1
     x_R10_T1_B9  seq_R11_R10_t7  -1
@@ -7794,7 +10098,6 @@ COLUMNS
     x_R10_T1_B9  seq_R11_R10_t17  -1
     x_R10_T1_B9  seq_R11_R10_t18  -1
     x_R10_T1_B9  seq_R11_R10_t19  -1
-    x_R10_T1_B9  cap_T1_B2  1
     x_R10_T1_B9  cap_T1_B3  1
     x_R10_T1_B9  cap_T1_B4  1
     x_R10_T1_B9  cap_T1_B5  1
@@ -7802,26 +10105,9 @@ COLUMNS
     x_R10_T1_B9  cap_T1_B7  1
     x_R10_T1_B9  cap_T1_B8  1
     x_R10_T1_B9  cap_T1_B9  1
-    x_R10_T2_B9  Obj       7309.206894579791
+    x_R10_T2_B9  Obj       7565.4068945797908
     x_R10_T2_B9  once_R10  1
     x_R10_T2_B9  slot_T2_B9  1
-    x_R10_T2_B9  seq_R10_R12_t4  1
-    x_R10_T2_B9  seq_R10_R12_t5  1
-    x_R10_T2_B9  seq_R10_R12_t6  1
-    x_R10_T2_B9  seq_R10_R12_t7  1
-    x_R10_T2_B9  seq_R10_R12_t8  1
-    x_R10_T2_B9  seq_R10_R12_t9  1
-    x_R10_T2_B9  seq_R10_R12_t10  1
-    x_R10_T2_B9  seq_R10_R12_t11  1
-    x_R10_T2_B9  seq_R10_R12_t12  1
-    x_R10_T2_B9  seq_R10_R12_t13  1
-    x_R10_T2_B9  seq_R10_R12_t14  1
-    x_R10_T2_B9  seq_R10_R12_t15  1
-    x_R10_T2_B9  seq_R10_R12_t16  1
-    x_R10_T2_B9  seq_R10_R12_t17  1
-    x_R10_T2_B9  seq_R10_R12_t18  1
-    x_R10_T2_B9  seq_R10_R12_t19  1
-    x_R10_T2_B9  seq_R11_R10_t4  -1
     x_R10_T2_B9  seq_R11_R10_t5  -1
     x_R10_T2_B9  seq_R11_R10_t6  -1
     x_R10_T2_B9  seq_R11_R10_t7  -1
@@ -7837,7 +10123,6 @@ COLUMNS
     x_R10_T2_B9  seq_R11_R10_t17  -1
     x_R10_T2_B9  seq_R11_R10_t18  -1
     x_R10_T2_B9  seq_R11_R10_t19  -1
-    x_R10_T2_B9  cap_T2_B2  1
     x_R10_T2_B9  cap_T2_B3  1
     x_R10_T2_B9  cap_T2_B4  1
     x_R10_T2_B9  cap_T2_B5  1
@@ -7845,816 +10130,161 @@ COLUMNS
     x_R10_T2_B9  cap_T2_B7  1
     x_R10_T2_B9  cap_T2_B8  1
     x_R10_T2_B9  cap_T2_B9  1
-    x_R10_T1_A10  Obj       7709.2598890313584
-    x_R10_T1_A10  once_R10  1
-    x_R10_T1_A10  slot_T1_A10  1
-    x_R10_T1_A10  seq_R10_R12_t4  1
-    x_R10_T1_A10  seq_R10_R12_t5  1
-    x_R10_T1_A10  seq_R10_R12_t6  1
-    x_R10_T1_A10  seq_R10_R12_t7  1
-    x_R10_T1_A10  seq_R10_R12_t8  1
-    x_R10_T1_A10  seq_R10_R12_t9  1
-    x_R10_T1_A10  seq_R10_R12_t10  1
-    x_R10_T1_A10  seq_R10_R12_t11  1
-    x_R10_T1_A10  seq_R10_R12_t12  1
-    x_R10_T1_A10  seq_R10_R12_t13  1
-    x_R10_T1_A10  seq_R10_R12_t14  1
-    x_R10_T1_A10  seq_R10_R12_t15  1
-    x_R10_T1_A10  seq_R10_R12_t16  1
-    x_R10_T1_A10  seq_R10_R12_t17  1
-    x_R10_T1_A10  seq_R10_R12_t18  1
-    x_R10_T1_A10  seq_R10_R12_t19  1
-    x_R10_T1_A10  seq_R10_R12_t20  1
-    x_R10_T1_A10  seq_R11_R10_t4  -1
-    x_R10_T1_A10  seq_R11_R10_t5  -1
-    x_R10_T1_A10  seq_R11_R10_t6  -1
-    x_R10_T1_A10  seq_R11_R10_t7  -1
-    x_R10_T1_A10  seq_R11_R10_t8  -1
-    x_R10_T1_A10  seq_R11_R10_t9  -1
-    x_R10_T1_A10  seq_R11_R10_t10  -1
-    x_R10_T1_A10  seq_R11_R10_t11  -1
-    x_R10_T1_A10  seq_R11_R10_t12  -1
-    x_R10_T1_A10  seq_R11_R10_t13  -1
-    x_R10_T1_A10  seq_R11_R10_t14  -1
-    x_R10_T1_A10  seq_R11_R10_t15  -1
-    x_R10_T1_A10  seq_R11_R10_t16  -1
-    x_R10_T1_A10  seq_R11_R10_t17  -1
-    x_R10_T1_A10  seq_R11_R10_t18  -1
-    x_R10_T1_A10  seq_R11_R10_t19  -1
-    x_R10_T1_A10  seq_R11_R10_t20  -1
-    x_R10_T1_A10  cap_T1_A2  1
-    x_R10_T1_A10  cap_T1_A3  1
-    x_R10_T1_A10  cap_T1_A4  1
-    x_R10_T1_A10  cap_T1_A5  1
-    x_R10_T1_A10  cap_T1_A6  1
-    x_R10_T1_A10  cap_T1_A7  1
-    x_R10_T1_A10  cap_T1_A8  1
-    x_R10_T1_A10  cap_T1_A9  1
-    x_R10_T1_A10  cap_T1_A10  1
-    x_R10_T2_A10  Obj       7709.2598890313584
-    x_R10_T2_A10  once_R10  1
-    x_R10_T2_A10  slot_T2_A10  1
-    x_R10_T2_A10  seq_R10_R12_t4  1
-    x_R10_T2_A10  seq_R10_R12_t5  1
-    x_R10_T2_A10  seq_R10_R12_t6  1
-    x_R10_T2_A10  seq_R10_R12_t7  1
-    x_R10_T2_A10  seq_R10_R12_t8  1
-    x_R10_T2_A10  seq_R10_R12_t9  1
-    x_R10_T2_A10  seq_R10_R12_t10  1
-    x_R10_T2_A10  seq_R10_R12_t11  1
-    x_R10_T2_A10  seq_R10_R12_t12  1
-    x_R10_T2_A10  seq_R10_R12_t13  1
-    x_R10_T2_A10  seq_R10_R12_t14  1
-    x_R10_T2_A10  seq_R10_R12_t15  1
-    x_R10_T2_A10  seq_R10_R12_t16  1
-    x_R10_T2_A10  seq_R10_R12_t17  1
-    x_R10_T2_A10  seq_R10_R12_t18  1
-    x_R10_T2_A10  seq_R10_R12_t19  1
-    x_R10_T2_A10  seq_R10_R12_t20  1
-    x_R10_T2_A10  seq_R11_R10_t4  -1
-    x_R10_T2_A10  seq_R11_R10_t5  -1
-    x_R10_T2_A10  seq_R11_R10_t6  -1
-    x_R10_T2_A10  seq_R11_R10_t7  -1
-    x_R10_T2_A10  seq_R11_R10_t8  -1
-    x_R10_T2_A10  seq_R11_R10_t9  -1
-    x_R10_T2_A10  seq_R11_R10_t10  -1
-    x_R10_T2_A10  seq_R11_R10_t11  -1
-    x_R10_T2_A10  seq_R11_R10_t12  -1
-    x_R10_T2_A10  seq_R11_R10_t13  -1
-    x_R10_T2_A10  seq_R11_R10_t14  -1
-    x_R10_T2_A10  seq_R11_R10_t15  -1
-    x_R10_T2_A10  seq_R11_R10_t16  -1
-    x_R10_T2_A10  seq_R11_R10_t17  -1
-    x_R10_T2_A10  seq_R11_R10_t18  -1
-    x_R10_T2_A10  seq_R11_R10_t19  -1
-    x_R10_T2_A10  seq_R11_R10_t20  -1
-    x_R10_T2_A10  cap_T2_A2  1
-    x_R10_T2_A10  cap_T2_A3  1
-    x_R10_T2_A10  cap_T2_A4  1
-    x_R10_T2_A10  cap_T2_A5  1
-    x_R10_T2_A10  cap_T2_A6  1
-    x_R10_T2_A10  cap_T2_A7  1
-    x_R10_T2_A10  cap_T2_A8  1
-    x_R10_T2_A10  cap_T2_A9  1
-    x_R10_T2_A10  cap_T2_A10  1
-    x_R10_T1_B10  Obj       8109.3128834829267
-    x_R10_T1_B10  once_R10  1
-    x_R10_T1_B10  slot_T1_B10  1
-    x_R10_T1_B10  seq_R10_R12_t4  1
-    x_R10_T1_B10  seq_R10_R12_t5  1
-    x_R10_T1_B10  seq_R10_R12_t6  1
-    x_R10_T1_B10  seq_R10_R12_t7  1
-    x_R10_T1_B10  seq_R10_R12_t8  1
-    x_R10_T1_B10  seq_R10_R12_t9  1
-    x_R10_T1_B10  seq_R10_R12_t10  1
-    x_R10_T1_B10  seq_R10_R12_t11  1
-    x_R10_T1_B10  seq_R10_R12_t12  1
-    x_R10_T1_B10  seq_R10_R12_t13  1
-    x_R10_T1_B10  seq_R10_R12_t14  1
-    x_R10_T1_B10  seq_R10_R12_t15  1
-    x_R10_T1_B10  seq_R10_R12_t16  1
-    x_R10_T1_B10  seq_R10_R12_t17  1
-    x_R10_T1_B10  seq_R10_R12_t18  1
-    x_R10_T1_B10  seq_R10_R12_t19  1
-    x_R10_T1_B10  seq_R10_R12_t20  1
-    x_R10_T1_B10  seq_R10_R12_t21  1
-    x_R10_T1_B10  seq_R11_R10_t4  -1
-    x_R10_T1_B10  seq_R11_R10_t5  -1
-    x_R10_T1_B10  seq_R11_R10_t6  -1
-    x_R10_T1_B10  seq_R11_R10_t7  -1
-    x_R10_T1_B10  seq_R11_R10_t8  -1
-    x_R10_T1_B10  seq_R11_R10_t9  -1
-    x_R10_T1_B10  seq_R11_R10_t10  -1
-    x_R10_T1_B10  seq_R11_R10_t11  -1
-    x_R10_T1_B10  seq_R11_R10_t12  -1
-    x_R10_T1_B10  seq_R11_R10_t13  -1
-    x_R10_T1_B10  seq_R11_R10_t14  -1
-    x_R10_T1_B10  seq_R11_R10_t15  -1
-    x_R10_T1_B10  seq_R11_R10_t16  -1
-    x_R10_T1_B10  seq_R11_R10_t17  -1
-    x_R10_T1_B10  seq_R11_R10_t18  -1
-    x_R10_T1_B10  seq_R11_R10_t19  -1
-    x_R10_T1_B10  seq_R11_R10_t20  -1
-    x_R10_T1_B10  seq_R11_R10_t21  -1
-    x_R10_T1_B10  cap_T1_B2  1
-    x_R10_T1_B10  cap_T1_B3  1
-    x_R10_T1_B10  cap_T1_B4  1
-    x_R10_T1_B10  cap_T1_B5  1
-    x_R10_T1_B10  cap_T1_B6  1
-    x_R10_T1_B10  cap_T1_B7  1
-    x_R10_T1_B10  cap_T1_B8  1
-    x_R10_T1_B10  cap_T1_B9  1
-    x_R10_T1_B10  cap_T1_B10  1
-    x_R10_T2_B10  Obj       8109.3128834829267
-    x_R10_T2_B10  once_R10  1
-    x_R10_T2_B10  slot_T2_B10  1
-    x_R10_T2_B10  seq_R10_R12_t4  1
-    x_R10_T2_B10  seq_R10_R12_t5  1
-    x_R10_T2_B10  seq_R10_R12_t6  1
-    x_R10_T2_B10  seq_R10_R12_t7  1
-    x_R10_T2_B10  seq_R10_R12_t8  1
-    x_R10_T2_B10  seq_R10_R12_t9  1
-    x_R10_T2_B10  seq_R10_R12_t10  1
-    x_R10_T2_B10  seq_R10_R12_t11  1
-    x_R10_T2_B10  seq_R10_R12_t12  1
-    x_R10_T2_B10  seq_R10_R12_t13  1
-    x_R10_T2_B10  seq_R10_R12_t14  1
-    x_R10_T2_B10  seq_R10_R12_t15  1
-    x_R10_T2_B10  seq_R10_R12_t16  1
-    x_R10_T2_B10  seq_R10_R12_t17  1
-    x_R10_T2_B10  seq_R10_R12_t18  1
-    x_R10_T2_B10  seq_R10_R12_t19  1
-    x_R10_T2_B10  seq_R10_R12_t20  1
-    x_R10_T2_B10  seq_R10_R12_t21  1
-    x_R10_T2_B10  seq_R11_R10_t4  -1
-    x_R10_T2_B10  seq_R11_R10_t5  -1
-    x_R10_T2_B10  seq_R11_R10_t6  -1
-    x_R10_T2_B10  seq_R11_R10_t7  -1
-    x_R10_T2_B10  seq_R11_R10_t8  -1
-    x_R10_T2_B10  seq_R11_R10_t9  -1
-    x_R10_T2_B10  seq_R11_R10_t10  -1
-    x_R10_T2_B10  seq_R11_R10_t11  -1
-    x_R10_T2_B10  seq_R11_R10_t12  -1
-    x_R10_T2_B10  seq_R11_R10_t13  -1
-    x_R10_T2_B10  seq_R11_R10_t14  -1
-    x_R10_T2_B10  seq_R11_R10_t15  -1
-    x_R10_T2_B10  seq_R11_R10_t16  -1
-    x_R10_T2_B10  seq_R11_R10_t17  -1
-    x_R10_T2_B10  seq_R11_R10_t18  -1
-    x_R10_T2_B10  seq_R11_R10_t19  -1
-    x_R10_T2_B10  seq_R11_R10_t20  -1
-    x_R10_T2_B10  seq_R11_R10_t21  -1
-    x_R10_T2_B10  cap_T2_B2  1
-    x_R10_T2_B10  cap_T2_B3  1
-    x_R10_T2_B10  cap_T2_B4  1
-    x_R10_T2_B10  cap_T2_B5  1
-    x_R10_T2_B10  cap_T2_B6  1
-    x_R10_T2_B10  cap_T2_B7  1
-    x_R10_T2_B10  cap_T2_B8  1
-    x_R10_T2_B10  cap_T2_B9  1
-    x_R10_T2_B10  cap_T2_B10  1
-    x_R10_T1_A11  Obj       8509.3658779344951
-    x_R10_T1_A11  once_R10  1
-    x_R10_T1_A11  slot_T1_A11  1
-    x_R10_T1_A11  seq_R10_R12_t4  1
-    x_R10_T1_A11  seq_R10_R12_t5  1
-    x_R10_T1_A11  seq_R10_R12_t6  1
-    x_R10_T1_A11  seq_R10_R12_t7  1
-    x_R10_T1_A11  seq_R10_R12_t8  1
-    x_R10_T1_A11  seq_R10_R12_t9  1
-    x_R10_T1_A11  seq_R10_R12_t10  1
-    x_R10_T1_A11  seq_R10_R12_t11  1
-    x_R10_T1_A11  seq_R10_R12_t12  1
-    x_R10_T1_A11  seq_R10_R12_t13  1
-    x_R10_T1_A11  seq_R10_R12_t14  1
-    x_R10_T1_A11  seq_R10_R12_t15  1
-    x_R10_T1_A11  seq_R10_R12_t16  1
-    x_R10_T1_A11  seq_R10_R12_t17  1
-    x_R10_T1_A11  seq_R10_R12_t18  1
-    x_R10_T1_A11  seq_R10_R12_t19  1
-    x_R10_T1_A11  seq_R10_R12_t20  1
-    x_R10_T1_A11  seq_R10_R12_t21  1
-    x_R10_T1_A11  seq_R10_R12_t22  1
-    x_R10_T1_A11  seq_R11_R10_t4  -1
-    x_R10_T1_A11  seq_R11_R10_t5  -1
-    x_R10_T1_A11  seq_R11_R10_t6  -1
-    x_R10_T1_A11  seq_R11_R10_t7  -1
-    x_R10_T1_A11  seq_R11_R10_t8  -1
-    x_R10_T1_A11  seq_R11_R10_t9  -1
-    x_R10_T1_A11  seq_R11_R10_t10  -1
-    x_R10_T1_A11  seq_R11_R10_t11  -1
-    x_R10_T1_A11  seq_R11_R10_t12  -1
-    x_R10_T1_A11  seq_R11_R10_t13  -1
-    x_R10_T1_A11  seq_R11_R10_t14  -1
-    x_R10_T1_A11  seq_R11_R10_t15  -1
-    x_R10_T1_A11  seq_R11_R10_t16  -1
-    x_R10_T1_A11  seq_R11_R10_t17  -1
-    x_R10_T1_A11  seq_R11_R10_t18  -1
-    x_R10_T1_A11  seq_R11_R10_t19  -1
-    x_R10_T1_A11  seq_R11_R10_t20  -1
-    x_R10_T1_A11  seq_R11_R10_t21  -1
-    x_R10_T1_A11  seq_R11_R10_t22  -1
-    x_R10_T1_A11  cap_T1_A2  1
-    x_R10_T1_A11  cap_T1_A3  1
-    x_R10_T1_A11  cap_T1_A4  1
-    x_R10_T1_A11  cap_T1_A5  1
-    x_R10_T1_A11  cap_T1_A6  1
-    x_R10_T1_A11  cap_T1_A7  1
-    x_R10_T1_A11  cap_T1_A8  1
-    x_R10_T1_A11  cap_T1_A9  1
-    x_R10_T1_A11  cap_T1_A10  1
-    x_R10_T2_A11  Obj       8509.3658779344951
-    x_R10_T2_A11  once_R10  1
-    x_R10_T2_A11  slot_T2_A11  1
-    x_R10_T2_A11  seq_R10_R12_t4  1
-    x_R10_T2_A11  seq_R10_R12_t5  1
-    x_R10_T2_A11  seq_R10_R12_t6  1
-    x_R10_T2_A11  seq_R10_R12_t7  1
-    x_R10_T2_A11  seq_R10_R12_t8  1
-    x_R10_T2_A11  seq_R10_R12_t9  1
-    x_R10_T2_A11  seq_R10_R12_t10  1
-    x_R10_T2_A11  seq_R10_R12_t11  1
-    x_R10_T2_A11  seq_R10_R12_t12  1
-    x_R10_T2_A11  seq_R10_R12_t13  1
-    x_R10_T2_A11  seq_R10_R12_t14  1
-    x_R10_T2_A11  seq_R10_R12_t15  1
-    x_R10_T2_A11  seq_R10_R12_t16  1
-    x_R10_T2_A11  seq_R10_R12_t17  1
-    x_R10_T2_A11  seq_R10_R12_t18  1
-    x_R10_T2_A11  seq_R10_R12_t19  1
-    x_R10_T2_A11  seq_R10_R12_t20  1
-    x_R10_T2_A11  seq_R10_R12_t21  1
-    x_R10_T2_A11  seq_R10_R12_t22  1
-    x_R10_T2_A11  seq_R11_R10_t4  -1
-    x_R10_T2_A11  seq_R11_R10_t5  -1
-    x_R10_T2_A11  seq_R11_R10_t6  -1
-    x_R10_T2_A11  seq_R11_R10_t7  -1
-    x_R10_T2_A11  seq_R11_R10_t8  -1
-    x_R10_T2_A11  seq_R11_R10_t9  -1
-    x_R10_T2_A11  seq_R11_R10_t10  -1
-    x_R10_T2_A11  seq_R11_R10_t11  -1
-    x_R10_T2_A11  seq_R11_R10_t12  -1
-    x_R10_T2_A11  seq_R11_R10_t13  -1
-    x_R10_T2_A11  seq_R11_R10_t14  -1
-    x_R10_T2_A11  seq_R11_R10_t15  -1
-    x_R10_T2_A11  seq_R11_R10_t16  -1
-    x_R10_T2_A11  seq_R11_R10_t17  -1
-    x_R10_T2_A11  seq_R11_R10_t18  -1
-    x_R10_T2_A11  seq_R11_R10_t19  -1
-    x_R10_T2_A11  seq_R11_R10_t20  -1
-    x_R10_T2_A11  seq_R11_R10_t21  -1
-    x_R10_T2_A11  seq_R11_R10_t22  -1
-    x_R10_T2_A11  cap_T2_A2  1
-    x_R10_T2_A11  cap_T2_A3  1
-    x_R10_T2_A11  cap_T2_A4  1
-    x_R10_T2_A11  cap_T2_A5  1
-    x_R10_T2_A11  cap_T2_A6  1
-    x_R10_T2_A11  cap_T2_A7  1
-    x_R10_T2_A11  cap_T2_A8  1
-    x_R10_T2_A11  cap_T2_A9  1
-    x_R10_T2_A11  cap_T2_A10  1
-    x_R10_T1_B11  Obj       8909.4188723860625
-    x_R10_T1_B11  once_R10  1
-    x_R10_T1_B11  slot_T1_B11  1
-    x_R10_T1_B11  seq_R10_R12_t4  1
-    x_R10_T1_B11  seq_R10_R12_t5  1
-    x_R10_T1_B11  seq_R10_R12_t6  1
-    x_R10_T1_B11  seq_R10_R12_t7  1
-    x_R10_T1_B11  seq_R10_R12_t8  1
-    x_R10_T1_B11  seq_R10_R12_t9  1
-    x_R10_T1_B11  seq_R10_R12_t10  1
-    x_R10_T1_B11  seq_R10_R12_t11  1
-    x_R10_T1_B11  seq_R10_R12_t12  1
-    x_R10_T1_B11  seq_R10_R12_t13  1
-    x_R10_T1_B11  seq_R10_R12_t14  1
-    x_R10_T1_B11  seq_R10_R12_t15  1
-    x_R10_T1_B11  seq_R10_R12_t16  1
-    x_R10_T1_B11  seq_R10_R12_t17  1
-    x_R10_T1_B11  seq_R10_R12_t18  1
-    x_R10_T1_B11  seq_R10_R12_t19  1
-    x_R10_T1_B11  seq_R10_R12_t20  1
-    x_R10_T1_B11  seq_R10_R12_t21  1
-    x_R10_T1_B11  seq_R10_R12_t22  1
-    x_R10_T1_B11  seq_R10_R12_t23  1
-    x_R10_T1_B11  seq_R11_R10_t4  -1
-    x_R10_T1_B11  seq_R11_R10_t5  -1
-    x_R10_T1_B11  seq_R11_R10_t6  -1
-    x_R10_T1_B11  seq_R11_R10_t7  -1
-    x_R10_T1_B11  seq_R11_R10_t8  -1
-    x_R10_T1_B11  seq_R11_R10_t9  -1
-    x_R10_T1_B11  seq_R11_R10_t10  -1
-    x_R10_T1_B11  seq_R11_R10_t11  -1
-    x_R10_T1_B11  seq_R11_R10_t12  -1
-    x_R10_T1_B11  seq_R11_R10_t13  -1
-    x_R10_T1_B11  seq_R11_R10_t14  -1
-    x_R10_T1_B11  seq_R11_R10_t15  -1
-    x_R10_T1_B11  seq_R11_R10_t16  -1
-    x_R10_T1_B11  seq_R11_R10_t17  -1
-    x_R10_T1_B11  seq_R11_R10_t18  -1
-    x_R10_T1_B11  seq_R11_R10_t19  -1
-    x_R10_T1_B11  seq_R11_R10_t20  -1
-    x_R10_T1_B11  seq_R11_R10_t21  -1
-    x_R10_T1_B11  seq_R11_R10_t22  -1
-    x_R10_T1_B11  seq_R11_R10_t23  -1
-    x_R10_T1_B11  cap_T1_B2  1
-    x_R10_T1_B11  cap_T1_B3  1
-    x_R10_T1_B11  cap_T1_B4  1
-    x_R10_T1_B11  cap_T1_B5  1
-    x_R10_T1_B11  cap_T1_B6  1
-    x_R10_T1_B11  cap_T1_B7  1
-    x_R10_T1_B11  cap_T1_B8  1
-    x_R10_T1_B11  cap_T1_B9  1
-    x_R10_T1_B11  cap_T1_B10  1
-    x_R10_T2_B11  Obj       8909.4188723860625
-    x_R10_T2_B11  once_R10  1
-    x_R10_T2_B11  slot_T2_B11  1
-    x_R10_T2_B11  seq_R10_R12_t4  1
-    x_R10_T2_B11  seq_R10_R12_t5  1
-    x_R10_T2_B11  seq_R10_R12_t6  1
-    x_R10_T2_B11  seq_R10_R12_t7  1
-    x_R10_T2_B11  seq_R10_R12_t8  1
-    x_R10_T2_B11  seq_R10_R12_t9  1
-    x_R10_T2_B11  seq_R10_R12_t10  1
-    x_R10_T2_B11  seq_R10_R12_t11  1
-    x_R10_T2_B11  seq_R10_R12_t12  1
-    x_R10_T2_B11  seq_R10_R12_t13  1
-    x_R10_T2_B11  seq_R10_R12_t14  1
-    x_R10_T2_B11  seq_R10_R12_t15  1
-    x_R10_T2_B11  seq_R10_R12_t16  1
-    x_R10_T2_B11  seq_R10_R12_t17  1
-    x_R10_T2_B11  seq_R10_R12_t18  1
-    x_R10_T2_B11  seq_R10_R12_t19  1
-    x_R10_T2_B11  seq_R10_R12_t20  1
-    x_R10_T2_B11  seq_R10_R12_t21  1
-    x_R10_T2_B11  seq_R10_R12_t22  1
-    x_R10_T2_B11  seq_R10_R12_t23  1
-    x_R10_T2_B11  seq_R11_R10_t4  -1
-    x_R10_T2_B11  seq_R11_R10_t5  -1
-    x_R10_T2_B11  seq_R11_R10_t6  -1
-    x_R10_T2_B11  seq_R11_R10_t7  -1
-    x_R10_T2_B11  seq_R11_R10_t8  -1
-    x_R10_T2_B11  seq_R11_R10_t9  -1
-    x_R10_T2_B11  seq_R11_R10_t10  -1
-    x_R10_T2_B11  seq_R11_R10_t11  -1
-    x_R10_T2_B11  seq_R11_R10_t12  -1
-    x_R10_T2_B11  seq_R11_R10_t13  -1
-    x_R10_T2_B11  seq_R11_R10_t14  -1
-    x_R10_T2_B11  seq_R11_R10_t15  -1
-    x_R10_T2_B11  seq_R11_R10_t16  -1
-    x_R10_T2_B11  seq_R11_R10_t17  -1
-    x_R10_T2_B11  seq_R11_R10_t18  -1
-    x_R10_T2_B11  seq_R11_R10_t19  -1
-    x_R10_T2_B11  seq_R11_R10_t20  -1
-    x_R10_T2_B11  seq_R11_R10_t21  -1
-    x_R10_T2_B11  seq_R11_R10_t22  -1
-    x_R10_T2_B11  seq_R11_R10_t23  -1
-    x_R10_T2_B11  cap_T2_B2  1
-    x_R10_T2_B11  cap_T2_B3  1
-    x_R10_T2_B11  cap_T2_B4  1
-    x_R10_T2_B11  cap_T2_B5  1
-    x_R10_T2_B11  cap_T2_B6  1
-    x_R10_T2_B11  cap_T2_B7  1
-    x_R10_T2_B11  cap_T2_B8  1
-    x_R10_T2_B11  cap_T2_B9  1
-    x_R10_T2_B11  cap_T2_B10  1
-    x_R10_T1_A12  Obj       9309.4718668376318
-    x_R10_T1_A12  once_R10  1
-    x_R10_T1_A12  slot_T1_A12  1
-    x_R10_T1_A12  seq_R10_R12_t4  1
-    x_R10_T1_A12  seq_R10_R12_t5  1
-    x_R10_T1_A12  seq_R10_R12_t6  1
-    x_R10_T1_A12  seq_R10_R12_t7  1
-    x_R10_T1_A12  seq_R10_R12_t8  1
-    x_R10_T1_A12  seq_R10_R12_t9  1
-    x_R10_T1_A12  seq_R10_R12_t10  1
-    x_R10_T1_A12  seq_R10_R12_t11  1
-    x_R10_T1_A12  seq_R10_R12_t12  1
-    x_R10_T1_A12  seq_R10_R12_t13  1
-    x_R10_T1_A12  seq_R10_R12_t14  1
-    x_R10_T1_A12  seq_R10_R12_t15  1
-    x_R10_T1_A12  seq_R10_R12_t16  1
-    x_R10_T1_A12  seq_R10_R12_t17  1
-    x_R10_T1_A12  seq_R10_R12_t18  1
-    x_R10_T1_A12  seq_R10_R12_t19  1
-    x_R10_T1_A12  seq_R10_R12_t20  1
-    x_R10_T1_A12  seq_R10_R12_t21  1
-    x_R10_T1_A12  seq_R10_R12_t22  1
-    x_R10_T1_A12  seq_R10_R12_t23  1
-    x_R10_T1_A12  seq_R10_R12_t24  1
-    x_R10_T1_A12  seq_R11_R10_t4  -1
-    x_R10_T1_A12  seq_R11_R10_t5  -1
-    x_R10_T1_A12  seq_R11_R10_t6  -1
-    x_R10_T1_A12  seq_R11_R10_t7  -1
-    x_R10_T1_A12  seq_R11_R10_t8  -1
-    x_R10_T1_A12  seq_R11_R10_t9  -1
-    x_R10_T1_A12  seq_R11_R10_t10  -1
-    x_R10_T1_A12  seq_R11_R10_t11  -1
-    x_R10_T1_A12  seq_R11_R10_t12  -1
-    x_R10_T1_A12  seq_R11_R10_t13  -1
-    x_R10_T1_A12  seq_R11_R10_t14  -1
-    x_R10_T1_A12  seq_R11_R10_t15  -1
-    x_R10_T1_A12  seq_R11_R10_t16  -1
-    x_R10_T1_A12  seq_R11_R10_t17  -1
-    x_R10_T1_A12  seq_R11_R10_t18  -1
-    x_R10_T1_A12  seq_R11_R10_t19  -1
-    x_R10_T1_A12  seq_R11_R10_t20  -1
-    x_R10_T1_A12  seq_R11_R10_t21  -1
-    x_R10_T1_A12  seq_R11_R10_t22  -1
-    x_R10_T1_A12  seq_R11_R10_t23  -1
-    x_R10_T1_A12  cap_T1_A2  1
-    x_R10_T1_A12  cap_T1_A3  1
-    x_R10_T1_A12  cap_T1_A4  1
-    x_R10_T1_A12  cap_T1_A5  1
-    x_R10_T1_A12  cap_T1_A6  1
-    x_R10_T1_A12  cap_T1_A7  1
-    x_R10_T1_A12  cap_T1_A8  1
-    x_R10_T1_A12  cap_T1_A9  1
-    x_R10_T1_A12  cap_T1_A10  1
-    x_R10_T2_A12  Obj       9309.4718668376318
-    x_R10_T2_A12  once_R10  1
-    x_R10_T2_A12  slot_T2_A12  1
-    x_R10_T2_A12  seq_R10_R12_t4  1
-    x_R10_T2_A12  seq_R10_R12_t5  1
-    x_R10_T2_A12  seq_R10_R12_t6  1
-    x_R10_T2_A12  seq_R10_R12_t7  1
-    x_R10_T2_A12  seq_R10_R12_t8  1
-    x_R10_T2_A12  seq_R10_R12_t9  1
-    x_R10_T2_A12  seq_R10_R12_t10  1
-    x_R10_T2_A12  seq_R10_R12_t11  1
-    x_R10_T2_A12  seq_R10_R12_t12  1
-    x_R10_T2_A12  seq_R10_R12_t13  1
-    x_R10_T2_A12  seq_R10_R12_t14  1
-    x_R10_T2_A12  seq_R10_R12_t15  1
-    x_R10_T2_A12  seq_R10_R12_t16  1
-    x_R10_T2_A12  seq_R10_R12_t17  1
-    x_R10_T2_A12  seq_R10_R12_t18  1
-    x_R10_T2_A12  seq_R10_R12_t19  1
-    x_R10_T2_A12  seq_R10_R12_t20  1
-    x_R10_T2_A12  seq_R10_R12_t21  1
-    x_R10_T2_A12  seq_R10_R12_t22  1
-    x_R10_T2_A12  seq_R10_R12_t23  1
-    x_R10_T2_A12  seq_R10_R12_t24  1
-    x_R10_T2_A12  seq_R11_R10_t4  -1
-    x_R10_T2_A12  seq_R11_R10_t5  -1
-    x_R10_T2_A12  seq_R11_R10_t6  -1
-    x_R10_T2_A12  seq_R11_R10_t7  -1
-    x_R10_T2_A12  seq_R11_R10_t8  -1
-    x_R10_T2_A12  seq_R11_R10_t9  -1
-    x_R10_T2_A12  seq_R11_R10_t10  -1
-    x_R10_T2_A12  seq_R11_R10_t11  -1
-    x_R10_T2_A12  seq_R11_R10_t12  -1
-    x_R10_T2_A12  seq_R11_R10_t13  -1
-    x_R10_T2_A12  seq_R11_R10_t14  -1
-    x_R10_T2_A12  seq_R11_R10_t15  -1
-    x_R10_T2_A12  seq_R11_R10_t16  -1
-    x_R10_T2_A12  seq_R11_R10_t17  -1
-    x_R10_T2_A12  seq_R11_R10_t18  -1
-    x_R10_T2_A12  seq_R11_R10_t19  -1
-    x_R10_T2_A12  seq_R11_R10_t20  -1
-    x_R10_T2_A12  seq_R11_R10_t21  -1
-    x_R10_T2_A12  seq_R11_R10_t22  -1
-    x_R10_T2_A12  seq_R11_R10_t23  -1
-    x_R10_T2_A12  cap_T2_A2  1
-    x_R10_T2_A12  cap_T2_A3  1
-    x_R10_T2_A12  cap_T2_A4  1
-    x_R10_T2_A12  cap_T2_A5  1
-    x_R10_T2_A12  cap_T2_A6  1
-    x_R10_T2_A12  cap_T2_A7  1
-    x_R10_T2_A12  cap_T2_A8  1
-    x_R10_T2_A12  cap_T2_A9  1
-    x_R10_T2_A12  cap_T2_A10  1
-    x_R10_T1_B12  Obj       9709.5248612891992
-    x_R10_T1_B12  once_R10  1
-    x_R10_T1_B12  slot_T1_B12  1
-    x_R10_T1_B12  seq_R10_R12_t4  1
-    x_R10_T1_B12  seq_R10_R12_t5  1
-    x_R10_T1_B12  seq_R10_R12_t6  1
-    x_R10_T1_B12  seq_R10_R12_t7  1
-    x_R10_T1_B12  seq_R10_R12_t8  1
-    x_R10_T1_B12  seq_R10_R12_t9  1
-    x_R10_T1_B12  seq_R10_R12_t10  1
-    x_R10_T1_B12  seq_R10_R12_t11  1
-    x_R10_T1_B12  seq_R10_R12_t12  1
-    x_R10_T1_B12  seq_R10_R12_t13  1
-    x_R10_T1_B12  seq_R10_R12_t14  1
-    x_R10_T1_B12  seq_R10_R12_t15  1
-    x_R10_T1_B12  seq_R10_R12_t16  1
-    x_R10_T1_B12  seq_R10_R12_t17  1
-    x_R10_T1_B12  seq_R10_R12_t18  1
-    x_R10_T1_B12  seq_R10_R12_t19  1
-    x_R10_T1_B12  seq_R10_R12_t20  1
-    x_R10_T1_B12  seq_R10_R12_t21  1
-    x_R10_T1_B12  seq_R10_R12_t22  1
-    x_R10_T1_B12  seq_R10_R12_t23  1
-    x_R10_T1_B12  seq_R10_R12_t24  1
-    x_R10_T1_B12  seq_R10_R12_t25  1
-    x_R10_T1_B12  seq_R11_R10_t4  -1
-    x_R10_T1_B12  seq_R11_R10_t5  -1
-    x_R10_T1_B12  seq_R11_R10_t6  -1
-    x_R10_T1_B12  seq_R11_R10_t7  -1
-    x_R10_T1_B12  seq_R11_R10_t8  -1
-    x_R10_T1_B12  seq_R11_R10_t9  -1
-    x_R10_T1_B12  seq_R11_R10_t10  -1
-    x_R10_T1_B12  seq_R11_R10_t11  -1
-    x_R10_T1_B12  seq_R11_R10_t12  -1
-    x_R10_T1_B12  seq_R11_R10_t13  -1
-    x_R10_T1_B12  seq_R11_R10_t14  -1
-    x_R10_T1_B12  seq_R11_R10_t15  -1
-    x_R10_T1_B12  seq_R11_R10_t16  -1
-    x_R10_T1_B12  seq_R11_R10_t17  -1
-    x_R10_T1_B12  seq_R11_R10_t18  -1
-    x_R10_T1_B12  seq_R11_R10_t19  -1
-    x_R10_T1_B12  seq_R11_R10_t20  -1
-    x_R10_T1_B12  seq_R11_R10_t21  -1
-    x_R10_T1_B12  seq_R11_R10_t22  -1
-    x_R10_T1_B12  seq_R11_R10_t23  -1
-    x_R10_T1_B12  cap_T1_B2  1
-    x_R10_T1_B12  cap_T1_B3  1
-    x_R10_T1_B12  cap_T1_B4  1
-    x_R10_T1_B12  cap_T1_B5  1
-    x_R10_T1_B12  cap_T1_B6  1
-    x_R10_T1_B12  cap_T1_B7  1
-    x_R10_T1_B12  cap_T1_B8  1
-    x_R10_T1_B12  cap_T1_B9  1
-    x_R10_T1_B12  cap_T1_B10  1
-    x_R10_T2_B12  Obj       9709.5248612891992
-    x_R10_T2_B12  once_R10  1
-    x_R10_T2_B12  slot_T2_B12  1
-    x_R10_T2_B12  seq_R10_R12_t4  1
-    x_R10_T2_B12  seq_R10_R12_t5  1
-    x_R10_T2_B12  seq_R10_R12_t6  1
-    x_R10_T2_B12  seq_R10_R12_t7  1
-    x_R10_T2_B12  seq_R10_R12_t8  1
-    x_R10_T2_B12  seq_R10_R12_t9  1
-    x_R10_T2_B12  seq_R10_R12_t10  1
-    x_R10_T2_B12  seq_R10_R12_t11  1
-    x_R10_T2_B12  seq_R10_R12_t12  1
-    x_R10_T2_B12  seq_R10_R12_t13  1
-    x_R10_T2_B12  seq_R10_R12_t14  1
-    x_R10_T2_B12  seq_R10_R12_t15  1
-    x_R10_T2_B12  seq_R10_R12_t16  1
-    x_R10_T2_B12  seq_R10_R12_t17  1
-    x_R10_T2_B12  seq_R10_R12_t18  1
-    x_R10_T2_B12  seq_R10_R12_t19  1
-    x_R10_T2_B12  seq_R10_R12_t20  1
-    x_R10_T2_B12  seq_R10_R12_t21  1
-    x_R10_T2_B12  seq_R10_R12_t22  1
-    x_R10_T2_B12  seq_R10_R12_t23  1
-    x_R10_T2_B12  seq_R10_R12_t24  1
-    x_R10_T2_B12  seq_R10_R12_t25  1
-    x_R10_T2_B12  seq_R11_R10_t4  -1
-    x_R10_T2_B12  seq_R11_R10_t5  -1
-    x_R10_T2_B12  seq_R11_R10_t6  -1
-    x_R10_T2_B12  seq_R11_R10_t7  -1
-    x_R10_T2_B12  seq_R11_R10_t8  -1
-    x_R10_T2_B12  seq_R11_R10_t9  -1
-    x_R10_T2_B12  seq_R11_R10_t10  -1
-    x_R10_T2_B12  seq_R11_R10_t11  -1
-    x_R10_T2_B12  seq_R11_R10_t12  -1
-    x_R10_T2_B12  seq_R11_R10_t13  -1
-    x_R10_T2_B12  seq_R11_R10_t14  -1
-    x_R10_T2_B12  seq_R11_R10_t15  -1
-    x_R10_T2_B12  seq_R11_R10_t16  -1
-    x_R10_T2_B12  seq_R11_R10_t17  -1
-    x_R10_T2_B12  seq_R11_R10_t18  -1
-    x_R10_T2_B12  seq_R11_R10_t19  -1
-    x_R10_T2_B12  seq_R11_R10_t20  -1
-    x_R10_T2_B12  seq_R11_R10_t21  -1
-    x_R10_T2_B12  seq_R11_R10_t22  -1
-    x_R10_T2_B12  seq_R11_R10_t23  -1
-    x_R10_T2_B12  cap_T2_B2  1
-    x_R10_T2_B12  cap_T2_B3  1
-    x_R10_T2_B12  cap_T2_B4  1
-    x_R10_T2_B12  cap_T2_B5  1
-    x_R10_T2_B12  cap_T2_B6  1
-    x_R10_T2_B12  cap_T2_B7  1
-    x_R10_T2_B12  cap_T2_B8  1
-    x_R10_T2_B12  cap_T2_B9  1
-    x_R10_T2_B12  cap_T2_B10  1
-    x_R11_T1_B1  Obj       908.35898335470392
-    x_R11_T1_B1  once_R11  1
-    x_R11_T1_B1  slot_T1_B1  1
-    x_R11_T2_B1  Obj       908.35898335470392
-    x_R11_T2_B1  once_R11  1
-    x_R11_T2_B1  slot_T2_B1  1
-    x_R11_T1_A2  Obj       1308.4119778062718
+    x_R11_T1_A2  Obj       1564.6119778062719
     x_R11_T1_A2  once_R11  1
     x_R11_T1_A2  slot_T1_A2  1
-    x_R11_T1_A2  seq_R09_R11_t4  -1
-    x_R11_T1_A2  seq_R11_R10_t4  1
     x_R11_T1_A2  cap_T1_A2  1
-    x_R11_T2_A2  Obj       1308.4119778062718
+    x_R11_T2_A2  Obj       1564.6119778062719
     x_R11_T2_A2  once_R11  1
     x_R11_T2_A2  slot_T2_A2  1
-    x_R11_T2_A2  seq_R09_R11_t4  -1
-    x_R11_T2_A2  seq_R11_R10_t4  1
     x_R11_T2_A2  cap_T2_A2  1
-    x_R11_T1_B2  Obj       1708.4649722578397
+    x_R11_T1_B2  Obj       1964.6649722578397
     x_R11_T1_B2  once_R11  1
     x_R11_T1_B2  slot_T1_B2  1
-    x_R11_T1_B2  seq_R09_R11_t4  -1
-    x_R11_T1_B2  seq_R09_R11_t5  -1
-    x_R11_T1_B2  seq_R11_R10_t4  1
     x_R11_T1_B2  seq_R11_R10_t5  1
-    x_R11_T1_B2  cap_T1_B2  1
-    x_R11_T2_B2  Obj       1708.4649722578397
+    x_R11_T1_B2  seq_R12_R11_t5  -1
+    x_R11_T2_B2  Obj       1964.6649722578397
     x_R11_T2_B2  once_R11  1
     x_R11_T2_B2  slot_T2_B2  1
-    x_R11_T2_B2  seq_R09_R11_t4  -1
-    x_R11_T2_B2  seq_R09_R11_t5  -1
-    x_R11_T2_B2  seq_R11_R10_t4  1
     x_R11_T2_B2  seq_R11_R10_t5  1
-    x_R11_T2_B2  cap_T2_B2  1
-    x_R11_T1_A3  Obj       2108.5179667094076
+    x_R11_T2_B2  seq_R12_R11_t5  -1
+    x_R11_T1_A3  Obj       2364.7179667094078
     x_R11_T1_A3  once_R11  1
     x_R11_T1_A3  slot_T1_A3  1
-    x_R11_T1_A3  seq_R09_R11_t4  -1
-    x_R11_T1_A3  seq_R09_R11_t5  -1
-    x_R11_T1_A3  seq_R09_R11_t6  -1
-    x_R11_T1_A3  seq_R11_R10_t4  1
     x_R11_T1_A3  seq_R11_R10_t5  1
     x_R11_T1_A3  seq_R11_R10_t6  1
+    x_R11_T1_A3  seq_R12_R11_t5  -1
+    x_R11_T1_A3  seq_R12_R11_t6  -1
     x_R11_T1_A3  cap_T1_A2  1
     x_R11_T1_A3  cap_T1_A3  1
-    x_R11_T2_A3  Obj       2108.5179667094076
+    x_R11_T2_A3  Obj       2364.7179667094078
     x_R11_T2_A3  once_R11  1
     x_R11_T2_A3  slot_T2_A3  1
-    x_R11_T2_A3  seq_R09_R11_t4  -1
-    x_R11_T2_A3  seq_R09_R11_t5  -1
-    x_R11_T2_A3  seq_R09_R11_t6  -1
-    x_R11_T2_A3  seq_R11_R10_t4  1
     x_R11_T2_A3  seq_R11_R10_t5  1
     x_R11_T2_A3  seq_R11_R10_t6  1
+    x_R11_T2_A3  seq_R12_R11_t5  -1
+    x_R11_T2_A3  seq_R12_R11_t6  -1
     x_R11_T2_A3  cap_T2_A2  1
     x_R11_T2_A3  cap_T2_A3  1
-    x_R11_T1_B3  Obj       2508.5709611609755
+    x_R11_T1_B3  Obj       2764.7709611609757
     x_R11_T1_B3  once_R11  1
     x_R11_T1_B3  slot_T1_B3  1
-    x_R11_T1_B3  seq_R09_R11_t4  -1
-    x_R11_T1_B3  seq_R09_R11_t5  -1
-    x_R11_T1_B3  seq_R09_R11_t6  -1
-    x_R11_T1_B3  seq_R09_R11_t7  -1
-    x_R11_T1_B3  seq_R11_R10_t4  1
     x_R11_T1_B3  seq_R11_R10_t5  1
     x_R11_T1_B3  seq_R11_R10_t6  1
     x_R11_T1_B3  seq_R11_R10_t7  1
-    x_R11_T1_B3  cap_T1_B2  1
+    x_R11_T1_B3  seq_R12_R11_t5  -1
+    x_R11_T1_B3  seq_R12_R11_t6  -1
+    x_R11_T1_B3  seq_R12_R11_t7  -1
     x_R11_T1_B3  cap_T1_B3  1
-    x_R11_T2_B3  Obj       2508.5709611609755
+    x_R11_T2_B3  Obj       2764.7709611609757
     x_R11_T2_B3  once_R11  1
     x_R11_T2_B3  slot_T2_B3  1
-    x_R11_T2_B3  seq_R09_R11_t4  -1
-    x_R11_T2_B3  seq_R09_R11_t5  -1
-    x_R11_T2_B3  seq_R09_R11_t6  -1
-    x_R11_T2_B3  seq_R09_R11_t7  -1
-    x_R11_T2_B3  seq_R11_R10_t4  1
     x_R11_T2_B3  seq_R11_R10_t5  1
     x_R11_T2_B3  seq_R11_R10_t6  1
     x_R11_T2_B3  seq_R11_R10_t7  1
-    x_R11_T2_B3  cap_T2_B2  1
+    x_R11_T2_B3  seq_R12_R11_t5  -1
+    x_R11_T2_B3  seq_R12_R11_t6  -1
+    x_R11_T2_B3  seq_R12_R11_t7  -1
     x_R11_T2_B3  cap_T2_B3  1
-    x_R11_T1_A4  Obj       2908.6239556125433
+    x_R11_T1_A4  Obj       3164.8239556125436
     x_R11_T1_A4  once_R11  1
     x_R11_T1_A4  slot_T1_A4  1
-    x_R11_T1_A4  seq_R09_R11_t4  -1
-    x_R11_T1_A4  seq_R09_R11_t5  -1
-    x_R11_T1_A4  seq_R09_R11_t6  -1
-    x_R11_T1_A4  seq_R09_R11_t7  -1
-    x_R11_T1_A4  seq_R09_R11_t8  -1
-    x_R11_T1_A4  seq_R11_R10_t4  1
     x_R11_T1_A4  seq_R11_R10_t5  1
     x_R11_T1_A4  seq_R11_R10_t6  1
     x_R11_T1_A4  seq_R11_R10_t7  1
     x_R11_T1_A4  seq_R11_R10_t8  1
+    x_R11_T1_A4  seq_R12_R11_t5  -1
+    x_R11_T1_A4  seq_R12_R11_t6  -1
+    x_R11_T1_A4  seq_R12_R11_t7  -1
+    x_R11_T1_A4  seq_R12_R11_t8  -1
     x_R11_T1_A4  cap_T1_A2  1
     x_R11_T1_A4  cap_T1_A3  1
     x_R11_T1_A4  cap_T1_A4  1
-    x_R11_T2_A4  Obj       2908.6239556125433
+    x_R11_T2_A4  Obj       3164.8239556125436
     x_R11_T2_A4  once_R11  1
     x_R11_T2_A4  slot_T2_A4  1
-    x_R11_T2_A4  seq_R09_R11_t4  -1
-    x_R11_T2_A4  seq_R09_R11_t5  -1
-    x_R11_T2_A4  seq_R09_R11_t6  -1
-    x_R11_T2_A4  seq_R09_R11_t7  -1
-    x_R11_T2_A4  seq_R09_R11_t8  -1
-    x_R11_T2_A4  seq_R11_R10_t4  1
     x_R11_T2_A4  seq_R11_R10_t5  1
     x_R11_T2_A4  seq_R11_R10_t6  1
     x_R11_T2_A4  seq_R11_R10_t7  1
     x_R11_T2_A4  seq_R11_R10_t8  1
+    x_R11_T2_A4  seq_R12_R11_t5  -1
+    x_R11_T2_A4  seq_R12_R11_t6  -1
+    x_R11_T2_A4  seq_R12_R11_t7  -1
+    x_R11_T2_A4  seq_R12_R11_t8  -1
     x_R11_T2_A4  cap_T2_A2  1
     x_R11_T2_A4  cap_T2_A3  1
     x_R11_T2_A4  cap_T2_A4  1
-    x_R11_T1_B4  Obj       3308.6769500641112
+    x_R11_T1_B4  Obj       3564.8769500641115
     x_R11_T1_B4  once_R11  1
     x_R11_T1_B4  slot_T1_B4  1
-    x_R11_T1_B4  seq_R09_R11_t4  -1
-    x_R11_T1_B4  seq_R09_R11_t5  -1
-    x_R11_T1_B4  seq_R09_R11_t6  -1
-    x_R11_T1_B4  seq_R09_R11_t7  -1
-    x_R11_T1_B4  seq_R09_R11_t8  -1
-    x_R11_T1_B4  seq_R09_R11_t9  -1
-    x_R11_T1_B4  seq_R11_R10_t4  1
     x_R11_T1_B4  seq_R11_R10_t5  1
     x_R11_T1_B4  seq_R11_R10_t6  1
     x_R11_T1_B4  seq_R11_R10_t7  1
     x_R11_T1_B4  seq_R11_R10_t8  1
     x_R11_T1_B4  seq_R11_R10_t9  1
-    x_R11_T1_B4  cap_T1_B2  1
+    x_R11_T1_B4  seq_R12_R11_t5  -1
+    x_R11_T1_B4  seq_R12_R11_t6  -1
+    x_R11_T1_B4  seq_R12_R11_t7  -1
+    x_R11_T1_B4  seq_R12_R11_t8  -1
+    x_R11_T1_B4  seq_R12_R11_t9  -1
     x_R11_T1_B4  cap_T1_B3  1
     x_R11_T1_B4  cap_T1_B4  1
-    x_R11_T2_B4  Obj       3308.6769500641112
+    x_R11_T2_B4  Obj       3564.8769500641115
     x_R11_T2_B4  once_R11  1
     x_R11_T2_B4  slot_T2_B4  1
-    x_R11_T2_B4  seq_R09_R11_t4  -1
-    x_R11_T2_B4  seq_R09_R11_t5  -1
-    x_R11_T2_B4  seq_R09_R11_t6  -1
-    x_R11_T2_B4  seq_R09_R11_t7  -1
-    x_R11_T2_B4  seq_R09_R11_t8  -1
-    x_R11_T2_B4  seq_R09_R11_t9  -1
-    x_R11_T2_B4  seq_R11_R10_t4  1
     x_R11_T2_B4  seq_R11_R10_t5  1
     x_R11_T2_B4  seq_R11_R10_t6  1
     x_R11_T2_B4  seq_R11_R10_t7  1
     x_R11_T2_B4  seq_R11_R10_t8  1
     x_R11_T2_B4  seq_R11_R10_t9  1
-    x_R11_T2_B4  cap_T2_B2  1
+    x_R11_T2_B4  seq_R12_R11_t5  -1
+    x_R11_T2_B4  seq_R12_R11_t6  -1
+    x_R11_T2_B4  seq_R12_R11_t7  -1
+    x_R11_T2_B4  seq_R12_R11_t8  -1
+    x_R11_T2_B4  seq_R12_R11_t9  -1
     x_R11_T2_B4  cap_T2_B3  1
     x_R11_T2_B4  cap_T2_B4  1
-    x_R11_T1_A5  Obj       3708.7299445156791
+    x_R11_T1_A5  Obj       3964.9299445156794
     x_R11_T1_A5  once_R11  1
     x_R11_T1_A5  slot_T1_A5  1
-    x_R11_T1_A5  seq_R09_R11_t4  -1
-    x_R11_T1_A5  seq_R09_R11_t5  -1
-    x_R11_T1_A5  seq_R09_R11_t6  -1
-    x_R11_T1_A5  seq_R09_R11_t7  -1
-    x_R11_T1_A5  seq_R09_R11_t8  -1
-    x_R11_T1_A5  seq_R09_R11_t9  -1
-    x_R11_T1_A5  seq_R09_R11_t10  -1
-    x_R11_T1_A5  seq_R11_R10_t4  1
     x_R11_T1_A5  seq_R11_R10_t5  1
     x_R11_T1_A5  seq_R11_R10_t6  1
     x_R11_T1_A5  seq_R11_R10_t7  1
     x_R11_T1_A5  seq_R11_R10_t8  1
     x_R11_T1_A5  seq_R11_R10_t9  1
     x_R11_T1_A5  seq_R11_R10_t10  1
+    x_R11_T1_A5  seq_R12_R11_t5  -1
+    x_R11_T1_A5  seq_R12_R11_t6  -1
+    x_R11_T1_A5  seq_R12_R11_t7  -1
+    x_R11_T1_A5  seq_R12_R11_t8  -1
+    x_R11_T1_A5  seq_R12_R11_t9  -1
+    x_R11_T1_A5  seq_R12_R11_t10  -1
     x_R11_T1_A5  cap_T1_A2  1
     x_R11_T1_A5  cap_T1_A3  1
     x_R11_T1_A5  cap_T1_A4  1
     x_R11_T1_A5  cap_T1_A5  1
-    x_R11_T2_A5  Obj       3708.7299445156791
+    x_R11_T2_A5  Obj       3964.9299445156794
     x_R11_T2_A5  once_R11  1
     x_R11_T2_A5  slot_T2_A5  1
-    x_R11_T2_A5  seq_R09_R11_t4  -1
-    x_R11_T2_A5  seq_R09_R11_t5  -1
-    x_R11_T2_A5  seq_R09_R11_t6  -1
-    x_R11_T2_A5  seq_R09_R11_t7  -1
-    x_R11_T2_A5  seq_R09_R11_t8  -1
-    x_R11_T2_A5  seq_R09_R11_t9  -1
-    x_R11_T2_A5  seq_R09_R11_t10  -1
-    x_R11_T2_A5  seq_R11_R10_t4  1
     x_R11_T2_A5  seq_R11_R10_t5  1
     x_R11_T2_A5  seq_R11_R10_t6  1
     x_R11_T2_A5  seq_R11_R10_t7  1
     x_R11_T2_A5  seq_R11_R10_t8  1
     x_R11_T2_A5  seq_R11_R10_t9  1
     x_R11_T2_A5  seq_R11_R10_t10  1
+    x_R11_T2_A5  seq_R12_R11_t5  -1
+    x_R11_T2_A5  seq_R12_R11_t6  -1
+    x_R11_T2_A5  seq_R12_R11_t7  -1
+    x_R11_T2_A5  seq_R12_R11_t8  -1
+    x_R11_T2_A5  seq_R12_R11_t9  -1
+    x_R11_T2_A5  seq_R12_R11_t10  -1
     x_R11_T2_A5  cap_T2_A2  1
     x_R11_T2_A5  cap_T2_A3  1
     x_R11_T2_A5  cap_T2_A4  1
     x_R11_T2_A5  cap_T2_A5  1
-    x_R11_T1_B5  Obj       4108.782938967247
+    x_R11_T1_B5  Obj       4364.9829389672468
     x_R11_T1_B5  once_R11  1
     x_R11_T1_B5  slot_T1_B5  1
-    x_R11_T1_B5  seq_R09_R11_t4  -1
-    x_R11_T1_B5  seq_R09_R11_t5  -1
-    x_R11_T1_B5  seq_R09_R11_t6  -1
-    x_R11_T1_B5  seq_R09_R11_t7  -1
-    x_R11_T1_B5  seq_R09_R11_t8  -1
-    x_R11_T1_B5  seq_R09_R11_t9  -1
-    x_R11_T1_B5  seq_R09_R11_t10  -1
-    x_R11_T1_B5  seq_R09_R11_t11  -1
-    x_R11_T1_B5  seq_R11_R10_t4  1
     x_R11_T1_B5  seq_R11_R10_t5  1
     x_R11_T1_B5  seq_R11_R10_t6  1
     x_R11_T1_B5  seq_R11_R10_t7  1
@@ -8662,22 +10292,19 @@ COLUMNS
     x_R11_T1_B5  seq_R11_R10_t9  1
     x_R11_T1_B5  seq_R11_R10_t10  1
     x_R11_T1_B5  seq_R11_R10_t11  1
-    x_R11_T1_B5  cap_T1_B2  1
+    x_R11_T1_B5  seq_R12_R11_t5  -1
+    x_R11_T1_B5  seq_R12_R11_t6  -1
+    x_R11_T1_B5  seq_R12_R11_t7  -1
+    x_R11_T1_B5  seq_R12_R11_t8  -1
+    x_R11_T1_B5  seq_R12_R11_t9  -1
+    x_R11_T1_B5  seq_R12_R11_t10  -1
+    x_R11_T1_B5  seq_R12_R11_t11  -1
     x_R11_T1_B5  cap_T1_B3  1
     x_R11_T1_B5  cap_T1_B4  1
     x_R11_T1_B5  cap_T1_B5  1
-    x_R11_T2_B5  Obj       4108.782938967247
+    x_R11_T2_B5  Obj       4364.9829389672468
     x_R11_T2_B5  once_R11  1
     x_R11_T2_B5  slot_T2_B5  1
-    x_R11_T2_B5  seq_R09_R11_t4  -1
-    x_R11_T2_B5  seq_R09_R11_t5  -1
-    x_R11_T2_B5  seq_R09_R11_t6  -1
-    x_R11_T2_B5  seq_R09_R11_t7  -1
-    x_R11_T2_B5  seq_R09_R11_t8  -1
-    x_R11_T2_B5  seq_R09_R11_t9  -1
-    x_R11_T2_B5  seq_R09_R11_t10  -1
-    x_R11_T2_B5  seq_R09_R11_t11  -1
-    x_R11_T2_B5  seq_R11_R10_t4  1
     x_R11_T2_B5  seq_R11_R10_t5  1
     x_R11_T2_B5  seq_R11_R10_t6  1
     x_R11_T2_B5  seq_R11_R10_t7  1
@@ -8685,23 +10312,19 @@ COLUMNS
     x_R11_T2_B5  seq_R11_R10_t9  1
     x_R11_T2_B5  seq_R11_R10_t10  1
     x_R11_T2_B5  seq_R11_R10_t11  1
-    x_R11_T2_B5  cap_T2_B2  1
+    x_R11_T2_B5  seq_R12_R11_t5  -1
+    x_R11_T2_B5  seq_R12_R11_t6  -1
+    x_R11_T2_B5  seq_R12_R11_t7  -1
+    x_R11_T2_B5  seq_R12_R11_t8  -1
+    x_R11_T2_B5  seq_R12_R11_t9  -1
+    x_R11_T2_B5  seq_R12_R11_t10  -1
+    x_R11_T2_B5  seq_R12_R11_t11  -1
     x_R11_T2_B5  cap_T2_B3  1
     x_R11_T2_B5  cap_T2_B4  1
     x_R11_T2_B5  cap_T2_B5  1
-    x_R11_T1_A6  Obj       4508.8359334188153
+    x_R11_T1_A6  Obj       4765.0359334188151
     x_R11_T1_A6  once_R11  1
     x_R11_T1_A6  slot_T1_A6  1
-    x_R11_T1_A6  seq_R09_R11_t4  -1
-    x_R11_T1_A6  seq_R09_R11_t5  -1
-    x_R11_T1_A6  seq_R09_R11_t6  -1
-    x_R11_T1_A6  seq_R09_R11_t7  -1
-    x_R11_T1_A6  seq_R09_R11_t8  -1
-    x_R11_T1_A6  seq_R09_R11_t9  -1
-    x_R11_T1_A6  seq_R09_R11_t10  -1
-    x_R11_T1_A6  seq_R09_R11_t11  -1
-    x_R11_T1_A6  seq_R09_R11_t12  -1
-    x_R11_T1_A6  seq_R11_R10_t4  1
     x_R11_T1_A6  seq_R11_R10_t5  1
     x_R11_T1_A6  seq_R11_R10_t6  1
     x_R11_T1_A6  seq_R11_R10_t7  1
@@ -8710,24 +10333,22 @@ COLUMNS
     x_R11_T1_A6  seq_R11_R10_t10  1
     x_R11_T1_A6  seq_R11_R10_t11  1
     x_R11_T1_A6  seq_R11_R10_t12  1
+    x_R11_T1_A6  seq_R12_R11_t5  -1
+    x_R11_T1_A6  seq_R12_R11_t6  -1
+    x_R11_T1_A6  seq_R12_R11_t7  -1
+    x_R11_T1_A6  seq_R12_R11_t8  -1
+    x_R11_T1_A6  seq_R12_R11_t9  -1
+    x_R11_T1_A6  seq_R12_R11_t10  -1
+    x_R11_T1_A6  seq_R12_R11_t11  -1
+    x_R11_T1_A6  seq_R12_R11_t12  -1
     x_R11_T1_A6  cap_T1_A2  1
     x_R11_T1_A6  cap_T1_A3  1
     x_R11_T1_A6  cap_T1_A4  1
     x_R11_T1_A6  cap_T1_A5  1
     x_R11_T1_A6  cap_T1_A6  1
-    x_R11_T2_A6  Obj       4508.8359334188153
+    x_R11_T2_A6  Obj       4765.0359334188151
     x_R11_T2_A6  once_R11  1
     x_R11_T2_A6  slot_T2_A6  1
-    x_R11_T2_A6  seq_R09_R11_t4  -1
-    x_R11_T2_A6  seq_R09_R11_t5  -1
-    x_R11_T2_A6  seq_R09_R11_t6  -1
-    x_R11_T2_A6  seq_R09_R11_t7  -1
-    x_R11_T2_A6  seq_R09_R11_t8  -1
-    x_R11_T2_A6  seq_R09_R11_t9  -1
-    x_R11_T2_A6  seq_R09_R11_t10  -1
-    x_R11_T2_A6  seq_R09_R11_t11  -1
-    x_R11_T2_A6  seq_R09_R11_t12  -1
-    x_R11_T2_A6  seq_R11_R10_t4  1
     x_R11_T2_A6  seq_R11_R10_t5  1
     x_R11_T2_A6  seq_R11_R10_t6  1
     x_R11_T2_A6  seq_R11_R10_t7  1
@@ -8736,25 +10357,22 @@ COLUMNS
     x_R11_T2_A6  seq_R11_R10_t10  1
     x_R11_T2_A6  seq_R11_R10_t11  1
     x_R11_T2_A6  seq_R11_R10_t12  1
+    x_R11_T2_A6  seq_R12_R11_t5  -1
+    x_R11_T2_A6  seq_R12_R11_t6  -1
+    x_R11_T2_A6  seq_R12_R11_t7  -1
+    x_R11_T2_A6  seq_R12_R11_t8  -1
+    x_R11_T2_A6  seq_R12_R11_t9  -1
+    x_R11_T2_A6  seq_R12_R11_t10  -1
+    x_R11_T2_A6  seq_R12_R11_t11  -1
+    x_R11_T2_A6  seq_R12_R11_t12  -1
     x_R11_T2_A6  cap_T2_A2  1
     x_R11_T2_A6  cap_T2_A3  1
     x_R11_T2_A6  cap_T2_A4  1
     x_R11_T2_A6  cap_T2_A5  1
     x_R11_T2_A6  cap_T2_A6  1
-    x_R11_T1_B6  Obj       4908.8889278703837
+    x_R11_T1_B6  Obj       5165.0889278703835
     x_R11_T1_B6  once_R11  1
     x_R11_T1_B6  slot_T1_B6  1
-    x_R11_T1_B6  seq_R09_R11_t4  -1
-    x_R11_T1_B6  seq_R09_R11_t5  -1
-    x_R11_T1_B6  seq_R09_R11_t6  -1
-    x_R11_T1_B6  seq_R09_R11_t7  -1
-    x_R11_T1_B6  seq_R09_R11_t8  -1
-    x_R11_T1_B6  seq_R09_R11_t9  -1
-    x_R11_T1_B6  seq_R09_R11_t10  -1
-    x_R11_T1_B6  seq_R09_R11_t11  -1
-    x_R11_T1_B6  seq_R09_R11_t12  -1
-    x_R11_T1_B6  seq_R09_R11_t13  -1
-    x_R11_T1_B6  seq_R11_R10_t4  1
     x_R11_T1_B6  seq_R11_R10_t5  1
     x_R11_T1_B6  seq_R11_R10_t6  1
     x_R11_T1_B6  seq_R11_R10_t7  1
@@ -8764,25 +10382,22 @@ COLUMNS
     x_R11_T1_B6  seq_R11_R10_t11  1
     x_R11_T1_B6  seq_R11_R10_t12  1
     x_R11_T1_B6  seq_R11_R10_t13  1
-    x_R11_T1_B6  cap_T1_B2  1
+    x_R11_T1_B6  seq_R12_R11_t5  -1
+    x_R11_T1_B6  seq_R12_R11_t6  -1
+    x_R11_T1_B6  seq_R12_R11_t7  -1
+    x_R11_T1_B6  seq_R12_R11_t8  -1
+    x_R11_T1_B6  seq_R12_R11_t9  -1
+    x_R11_T1_B6  seq_R12_R11_t10  -1
+    x_R11_T1_B6  seq_R12_R11_t11  -1
+    x_R11_T1_B6  seq_R12_R11_t12  -1
+    x_R11_T1_B6  seq_R12_R11_t13  -1
     x_R11_T1_B6  cap_T1_B3  1
     x_R11_T1_B6  cap_T1_B4  1
     x_R11_T1_B6  cap_T1_B5  1
     x_R11_T1_B6  cap_T1_B6  1
-    x_R11_T2_B6  Obj       4908.8889278703837
+    x_R11_T2_B6  Obj       5165.0889278703835
     x_R11_T2_B6  once_R11  1
     x_R11_T2_B6  slot_T2_B6  1
-    x_R11_T2_B6  seq_R09_R11_t4  -1
-    x_R11_T2_B6  seq_R09_R11_t5  -1
-    x_R11_T2_B6  seq_R09_R11_t6  -1
-    x_R11_T2_B6  seq_R09_R11_t7  -1
-    x_R11_T2_B6  seq_R09_R11_t8  -1
-    x_R11_T2_B6  seq_R09_R11_t9  -1
-    x_R11_T2_B6  seq_R09_R11_t10  -1
-    x_R11_T2_B6  seq_R09_R11_t11  -1
-    x_R11_T2_B6  seq_R09_R11_t12  -1
-    x_R11_T2_B6  seq_R09_R11_t13  -1
-    x_R11_T2_B6  seq_R11_R10_t4  1
     x_R11_T2_B6  seq_R11_R10_t5  1
     x_R11_T2_B6  seq_R11_R10_t6  1
     x_R11_T2_B6  seq_R11_R10_t7  1
@@ -8792,26 +10407,22 @@ COLUMNS
     x_R11_T2_B6  seq_R11_R10_t11  1
     x_R11_T2_B6  seq_R11_R10_t12  1
     x_R11_T2_B6  seq_R11_R10_t13  1
-    x_R11_T2_B6  cap_T2_B2  1
+    x_R11_T2_B6  seq_R12_R11_t5  -1
+    x_R11_T2_B6  seq_R12_R11_t6  -1
+    x_R11_T2_B6  seq_R12_R11_t7  -1
+    x_R11_T2_B6  seq_R12_R11_t8  -1
+    x_R11_T2_B6  seq_R12_R11_t9  -1
+    x_R11_T2_B6  seq_R12_R11_t10  -1
+    x_R11_T2_B6  seq_R12_R11_t11  -1
+    x_R11_T2_B6  seq_R12_R11_t12  -1
+    x_R11_T2_B6  seq_R12_R11_t13  -1
     x_R11_T2_B6  cap_T2_B3  1
     x_R11_T2_B6  cap_T2_B4  1
     x_R11_T2_B6  cap_T2_B5  1
     x_R11_T2_B6  cap_T2_B6  1
-    x_R11_T1_A7  Obj       5308.9419223219511
+    x_R11_T1_A7  Obj       5565.1419223219509
     x_R11_T1_A7  once_R11  1
     x_R11_T1_A7  slot_T1_A7  1
-    x_R11_T1_A7  seq_R09_R11_t4  -1
-    x_R11_T1_A7  seq_R09_R11_t5  -1
-    x_R11_T1_A7  seq_R09_R11_t6  -1
-    x_R11_T1_A7  seq_R09_R11_t7  -1
-    x_R11_T1_A7  seq_R09_R11_t8  -1
-    x_R11_T1_A7  seq_R09_R11_t9  -1
-    x_R11_T1_A7  seq_R09_R11_t10  -1
-    x_R11_T1_A7  seq_R09_R11_t11  -1
-    x_R11_T1_A7  seq_R09_R11_t12  -1
-    x_R11_T1_A7  seq_R09_R11_t13  -1
-    x_R11_T1_A7  seq_R09_R11_t14  -1
-    x_R11_T1_A7  seq_R11_R10_t4  1
     x_R11_T1_A7  seq_R11_R10_t5  1
     x_R11_T1_A7  seq_R11_R10_t6  1
     x_R11_T1_A7  seq_R11_R10_t7  1
@@ -8822,27 +10433,25 @@ COLUMNS
     x_R11_T1_A7  seq_R11_R10_t12  1
     x_R11_T1_A7  seq_R11_R10_t13  1
     x_R11_T1_A7  seq_R11_R10_t14  1
+    x_R11_T1_A7  seq_R12_R11_t5  -1
+    x_R11_T1_A7  seq_R12_R11_t6  -1
+    x_R11_T1_A7  seq_R12_R11_t7  -1
+    x_R11_T1_A7  seq_R12_R11_t8  -1
+    x_R11_T1_A7  seq_R12_R11_t9  -1
+    x_R11_T1_A7  seq_R12_R11_t10  -1
+    x_R11_T1_A7  seq_R12_R11_t11  -1
+    x_R11_T1_A7  seq_R12_R11_t12  -1
+    x_R11_T1_A7  seq_R12_R11_t13  -1
+    x_R11_T1_A7  seq_R12_R11_t14  -1
     x_R11_T1_A7  cap_T1_A2  1
     x_R11_T1_A7  cap_T1_A3  1
     x_R11_T1_A7  cap_T1_A4  1
     x_R11_T1_A7  cap_T1_A5  1
     x_R11_T1_A7  cap_T1_A6  1
     x_R11_T1_A7  cap_T1_A7  1
-    x_R11_T2_A7  Obj       5308.9419223219511
+    x_R11_T2_A7  Obj       5565.1419223219509
     x_R11_T2_A7  once_R11  1
     x_R11_T2_A7  slot_T2_A7  1
-    x_R11_T2_A7  seq_R09_R11_t4  -1
-    x_R11_T2_A7  seq_R09_R11_t5  -1
-    x_R11_T2_A7  seq_R09_R11_t6  -1
-    x_R11_T2_A7  seq_R09_R11_t7  -1
-    x_R11_T2_A7  seq_R09_R11_t8  -1
-    x_R11_T2_A7  seq_R09_R11_t9  -1
-    x_R11_T2_A7  seq_R09_R11_t10  -1
-    x_R11_T2_A7  seq_R09_R11_t11  -1
-    x_R11_T2_A7  seq_R09_R11_t12  -1
-    x_R11_T2_A7  seq_R09_R11_t13  -1
-    x_R11_T2_A7  seq_R09_R11_t14  -1
-    x_R11_T2_A7  seq_R11_R10_t4  1
     x_R11_T2_A7  seq_R11_R10_t5  1
     x_R11_T2_A7  seq_R11_R10_t6  1
     x_R11_T2_A7  seq_R11_R10_t7  1
@@ -8853,28 +10462,25 @@ COLUMNS
     x_R11_T2_A7  seq_R11_R10_t12  1
     x_R11_T2_A7  seq_R11_R10_t13  1
     x_R11_T2_A7  seq_R11_R10_t14  1
+    x_R11_T2_A7  seq_R12_R11_t5  -1
+    x_R11_T2_A7  seq_R12_R11_t6  -1
+    x_R11_T2_A7  seq_R12_R11_t7  -1
+    x_R11_T2_A7  seq_R12_R11_t8  -1
+    x_R11_T2_A7  seq_R12_R11_t9  -1
+    x_R11_T2_A7  seq_R12_R11_t10  -1
+    x_R11_T2_A7  seq_R12_R11_t11  -1
+    x_R11_T2_A7  seq_R12_R11_t12  -1
+    x_R11_T2_A7  seq_R12_R11_t13  -1
+    x_R11_T2_A7  seq_R12_R11_t14  -1
     x_R11_T2_A7  cap_T2_A2  1
     x_R11_T2_A7  cap_T2_A3  1
     x_R11_T2_A7  cap_T2_A4  1
     x_R11_T2_A7  cap_T2_A5  1
     x_R11_T2_A7  cap_T2_A6  1
     x_R11_T2_A7  cap_T2_A7  1
-    x_R11_T1_B7  Obj       5708.9949167735194
+    x_R11_T1_B7  Obj       5965.1949167735193
     x_R11_T1_B7  once_R11  1
     x_R11_T1_B7  slot_T1_B7  1
-    x_R11_T1_B7  seq_R09_R11_t4  -1
-    x_R11_T1_B7  seq_R09_R11_t5  -1
-    x_R11_T1_B7  seq_R09_R11_t6  -1
-    x_R11_T1_B7  seq_R09_R11_t7  -1
-    x_R11_T1_B7  seq_R09_R11_t8  -1
-    x_R11_T1_B7  seq_R09_R11_t9  -1
-    x_R11_T1_B7  seq_R09_R11_t10  -1
-    x_R11_T1_B7  seq_R09_R11_t11  -1
-    x_R11_T1_B7  seq_R09_R11_t12  -1
-    x_R11_T1_B7  seq_R09_R11_t13  -1
-    x_R11_T1_B7  seq_R09_R11_t14  -1
-    x_R11_T1_B7  seq_R09_R11_t15  -1
-    x_R11_T1_B7  seq_R11_R10_t4  1
     x_R11_T1_B7  seq_R11_R10_t5  1
     x_R11_T1_B7  seq_R11_R10_t6  1
     x_R11_T1_B7  seq_R11_R10_t7  1
@@ -8886,28 +10492,25 @@ COLUMNS
     x_R11_T1_B7  seq_R11_R10_t13  1
     x_R11_T1_B7  seq_R11_R10_t14  1
     x_R11_T1_B7  seq_R11_R10_t15  1
-    x_R11_T1_B7  cap_T1_B2  1
+    x_R11_T1_B7  seq_R12_R11_t5  -1
+    x_R11_T1_B7  seq_R12_R11_t6  -1
+    x_R11_T1_B7  seq_R12_R11_t7  -1
+    x_R11_T1_B7  seq_R12_R11_t8  -1
+    x_R11_T1_B7  seq_R12_R11_t9  -1
+    x_R11_T1_B7  seq_R12_R11_t10  -1
+    x_R11_T1_B7  seq_R12_R11_t11  -1
+    x_R11_T1_B7  seq_R12_R11_t12  -1
+    x_R11_T1_B7  seq_R12_R11_t13  -1
+    x_R11_T1_B7  seq_R12_R11_t14  -1
+    x_R11_T1_B7  seq_R12_R11_t15  -1
     x_R11_T1_B7  cap_T1_B3  1
     x_R11_T1_B7  cap_T1_B4  1
     x_R11_T1_B7  cap_T1_B5  1
     x_R11_T1_B7  cap_T1_B6  1
     x_R11_T1_B7  cap_T1_B7  1
-    x_R11_T2_B7  Obj       5708.9949167735194
+    x_R11_T2_B7  Obj       5965.1949167735193
     x_R11_T2_B7  once_R11  1
     x_R11_T2_B7  slot_T2_B7  1
-    x_R11_T2_B7  seq_R09_R11_t4  -1
-    x_R11_T2_B7  seq_R09_R11_t5  -1
-    x_R11_T2_B7  seq_R09_R11_t6  -1
-    x_R11_T2_B7  seq_R09_R11_t7  -1
-    x_R11_T2_B7  seq_R09_R11_t8  -1
-    x_R11_T2_B7  seq_R09_R11_t9  -1
-    x_R11_T2_B7  seq_R09_R11_t10  -1
-    x_R11_T2_B7  seq_R09_R11_t11  -1
-    x_R11_T2_B7  seq_R09_R11_t12  -1
-    x_R11_T2_B7  seq_R09_R11_t13  -1
-    x_R11_T2_B7  seq_R09_R11_t14  -1
-    x_R11_T2_B7  seq_R09_R11_t15  -1
-    x_R11_T2_B7  seq_R11_R10_t4  1
     x_R11_T2_B7  seq_R11_R10_t5  1
     x_R11_T2_B7  seq_R11_R10_t6  1
     x_R11_T2_B7  seq_R11_R10_t7  1
@@ -8919,29 +10522,25 @@ COLUMNS
     x_R11_T2_B7  seq_R11_R10_t13  1
     x_R11_T2_B7  seq_R11_R10_t14  1
     x_R11_T2_B7  seq_R11_R10_t15  1
-    x_R11_T2_B7  cap_T2_B2  1
+    x_R11_T2_B7  seq_R12_R11_t5  -1
+    x_R11_T2_B7  seq_R12_R11_t6  -1
+    x_R11_T2_B7  seq_R12_R11_t7  -1
+    x_R11_T2_B7  seq_R12_R11_t8  -1
+    x_R11_T2_B7  seq_R12_R11_t9  -1
+    x_R11_T2_B7  seq_R12_R11_t10  -1
+    x_R11_T2_B7  seq_R12_R11_t11  -1
+    x_R11_T2_B7  seq_R12_R11_t12  -1
+    x_R11_T2_B7  seq_R12_R11_t13  -1
+    x_R11_T2_B7  seq_R12_R11_t14  -1
+    x_R11_T2_B7  seq_R12_R11_t15  -1
     x_R11_T2_B7  cap_T2_B3  1
     x_R11_T2_B7  cap_T2_B4  1
     x_R11_T2_B7  cap_T2_B5  1
     x_R11_T2_B7  cap_T2_B6  1
     x_R11_T2_B7  cap_T2_B7  1
-    x_R11_T1_A8  Obj       6109.0479112250869
+    x_R11_T1_A8  Obj       6365.2479112250867
     x_R11_T1_A8  once_R11  1
     x_R11_T1_A8  slot_T1_A8  1
-    x_R11_T1_A8  seq_R09_R11_t4  -1
-    x_R11_T1_A8  seq_R09_R11_t5  -1
-    x_R11_T1_A8  seq_R09_R11_t6  -1
-    x_R11_T1_A8  seq_R09_R11_t7  -1
-    x_R11_T1_A8  seq_R09_R11_t8  -1
-    x_R11_T1_A8  seq_R09_R11_t9  -1
-    x_R11_T1_A8  seq_R09_R11_t10  -1
-    x_R11_T1_A8  seq_R09_R11_t11  -1
-    x_R11_T1_A8  seq_R09_R11_t12  -1
-    x_R11_T1_A8  seq_R09_R11_t13  -1
-    x_R11_T1_A8  seq_R09_R11_t14  -1
-    x_R11_T1_A8  seq_R09_R11_t15  -1
-    x_R11_T1_A8  seq_R09_R11_t16  -1
-    x_R11_T1_A8  seq_R11_R10_t4  1
     x_R11_T1_A8  seq_R11_R10_t5  1
     x_R11_T1_A8  seq_R11_R10_t6  1
     x_R11_T1_A8  seq_R11_R10_t7  1
@@ -8954,6 +10553,18 @@ COLUMNS
     x_R11_T1_A8  seq_R11_R10_t14  1
     x_R11_T1_A8  seq_R11_R10_t15  1
     x_R11_T1_A8  seq_R11_R10_t16  1
+    x_R11_T1_A8  seq_R12_R11_t5  -1
+    x_R11_T1_A8  seq_R12_R11_t6  -1
+    x_R11_T1_A8  seq_R12_R11_t7  -1
+    x_R11_T1_A8  seq_R12_R11_t8  -1
+    x_R11_T1_A8  seq_R12_R11_t9  -1
+    x_R11_T1_A8  seq_R12_R11_t10  -1
+    x_R11_T1_A8  seq_R12_R11_t11  -1
+    x_R11_T1_A8  seq_R12_R11_t12  -1
+    x_R11_T1_A8  seq_R12_R11_t13  -1
+    x_R11_T1_A8  seq_R12_R11_t14  -1
+    x_R11_T1_A8  seq_R12_R11_t15  -1
+    x_R11_T1_A8  seq_R12_R11_t16  -1
     x_R11_T1_A8  cap_T1_A2  1
     x_R11_T1_A8  cap_T1_A3  1
     x_R11_T1_A8  cap_T1_A4  1
@@ -8961,23 +10572,9 @@ COLUMNS
     x_R11_T1_A8  cap_T1_A6  1
     x_R11_T1_A8  cap_T1_A7  1
     x_R11_T1_A8  cap_T1_A8  1
-    x_R11_T2_A8  Obj       6109.0479112250869
+    x_R11_T2_A8  Obj       6365.2479112250867
     x_R11_T2_A8  once_R11  1
     x_R11_T2_A8  slot_T2_A8  1
-    x_R11_T2_A8  seq_R09_R11_t4  -1
-    x_R11_T2_A8  seq_R09_R11_t5  -1
-    x_R11_T2_A8  seq_R09_R11_t6  -1
-    x_R11_T2_A8  seq_R09_R11_t7  -1
-    x_R11_T2_A8  seq_R09_R11_t8  -1
-    x_R11_T2_A8  seq_R09_R11_t9  -1
-    x_R11_T2_A8  seq_R09_R11_t10  -1
-    x_R11_T2_A8  seq_R09_R11_t11  -1
-    x_R11_T2_A8  seq_R09_R11_t12  -1
-    x_R11_T2_A8  seq_R09_R11_t13  -1
-    x_R11_T2_A8  seq_R09_R11_t14  -1
-    x_R11_T2_A8  seq_R09_R11_t15  -1
-    x_R11_T2_A8  seq_R09_R11_t16  -1
-    x_R11_T2_A8  seq_R11_R10_t4  1
     x_R11_T2_A8  seq_R11_R10_t5  1
     x_R11_T2_A8  seq_R11_R10_t6  1
     x_R11_T2_A8  seq_R11_R10_t7  1
@@ -8990,6 +10587,18 @@ COLUMNS
     x_R11_T2_A8  seq_R11_R10_t14  1
     x_R11_T2_A8  seq_R11_R10_t15  1
     x_R11_T2_A8  seq_R11_R10_t16  1
+    x_R11_T2_A8  seq_R12_R11_t5  -1
+    x_R11_T2_A8  seq_R12_R11_t6  -1
+    x_R11_T2_A8  seq_R12_R11_t7  -1
+    x_R11_T2_A8  seq_R12_R11_t8  -1
+    x_R11_T2_A8  seq_R12_R11_t9  -1
+    x_R11_T2_A8  seq_R12_R11_t10  -1
+    x_R11_T2_A8  seq_R12_R11_t11  -1
+    x_R11_T2_A8  seq_R12_R11_t12  -1
+    x_R11_T2_A8  seq_R12_R11_t13  -1
+    x_R11_T2_A8  seq_R12_R11_t14  -1
+    x_R11_T2_A8  seq_R12_R11_t15  -1
+    x_R11_T2_A8  seq_R12_R11_t16  -1
     x_R11_T2_A8  cap_T2_A2  1
     x_R11_T2_A8  cap_T2_A3  1
     x_R11_T2_A8  cap_T2_A4  1
@@ -8997,24 +10606,9 @@ COLUMNS
     x_R11_T2_A8  cap_T2_A6  1
     x_R11_T2_A8  cap_T2_A7  1
     x_R11_T2_A8  cap_T2_A8  1
-    x_R11_T1_B8  Obj       6509.1009056766552
+    x_R11_T1_B8  Obj       6765.300905676655
     x_R11_T1_B8  once_R11  1
     x_R11_T1_B8  slot_T1_B8  1
-    x_R11_T1_B8  seq_R09_R11_t4  -1
-    x_R11_T1_B8  seq_R09_R11_t5  -1
-    x_R11_T1_B8  seq_R09_R11_t6  -1
-    x_R11_T1_B8  seq_R09_R11_t7  -1
-    x_R11_T1_B8  seq_R09_R11_t8  -1
-    x_R11_T1_B8  seq_R09_R11_t9  -1
-    x_R11_T1_B8  seq_R09_R11_t10  -1
-    x_R11_T1_B8  seq_R09_R11_t11  -1
-    x_R11_T1_B8  seq_R09_R11_t12  -1
-    x_R11_T1_B8  seq_R09_R11_t13  -1
-    x_R11_T1_B8  seq_R09_R11_t14  -1
-    x_R11_T1_B8  seq_R09_R11_t15  -1
-    x_R11_T1_B8  seq_R09_R11_t16  -1
-    x_R11_T1_B8  seq_R09_R11_t17  -1
-    x_R11_T1_B8  seq_R11_R10_t4  1
     x_R11_T1_B8  seq_R11_R10_t5  1
     x_R11_T1_B8  seq_R11_R10_t6  1
     x_R11_T1_B8  seq_R11_R10_t7  1
@@ -9028,31 +10622,28 @@ COLUMNS
     x_R11_T1_B8  seq_R11_R10_t15  1
     x_R11_T1_B8  seq_R11_R10_t16  1
     x_R11_T1_B8  seq_R11_R10_t17  1
-    x_R11_T1_B8  cap_T1_B2  1
+    x_R11_T1_B8  seq_R12_R11_t5  -1
+    x_R11_T1_B8  seq_R12_R11_t6  -1
+    x_R11_T1_B8  seq_R12_R11_t7  -1
+    x_R11_T1_B8  seq_R12_R11_t8  -1
+    x_R11_T1_B8  seq_R12_R11_t9  -1
+    x_R11_T1_B8  seq_R12_R11_t10  -1
+    x_R11_T1_B8  seq_R12_R11_t11  -1
+    x_R11_T1_B8  seq_R12_R11_t12  -1
+    x_R11_T1_B8  seq_R12_R11_t13  -1
+    x_R11_T1_B8  seq_R12_R11_t14  -1
+    x_R11_T1_B8  seq_R12_R11_t15  -1
+    x_R11_T1_B8  seq_R12_R11_t16  -1
+    x_R11_T1_B8  seq_R12_R11_t17  -1
     x_R11_T1_B8  cap_T1_B3  1
     x_R11_T1_B8  cap_T1_B4  1
     x_R11_T1_B8  cap_T1_B5  1
     x_R11_T1_B8  cap_T1_B6  1
     x_R11_T1_B8  cap_T1_B7  1
     x_R11_T1_B8  cap_T1_B8  1
-    x_R11_T2_B8  Obj       6509.1009056766552
+    x_R11_T2_B8  Obj       6765.300905676655
     x_R11_T2_B8  once_R11  1
     x_R11_T2_B8  slot_T2_B8  1
-    x_R11_T2_B8  seq_R09_R11_t4  -1
-    x_R11_T2_B8  seq_R09_R11_t5  -1
-    x_R11_T2_B8  seq_R09_R11_t6  -1
-    x_R11_T2_B8  seq_R09_R11_t7  -1
-    x_R11_T2_B8  seq_R09_R11_t8  -1
-    x_R11_T2_B8  seq_R09_R11_t9  -1
-    x_R11_T2_B8  seq_R09_R11_t10  -1
-    x_R11_T2_B8  seq_R09_R11_t11  -1
-    x_R11_T2_B8  seq_R09_R11_t12  -1
-    x_R11_T2_B8  seq_R09_R11_t13  -1
-    x_R11_T2_B8  seq_R09_R11_t14  -1
-    x_R11_T2_B8  seq_R09_R11_t15  -1
-    x_R11_T2_B8  seq_R09_R11_t16  -1
-    x_R11_T2_B8  seq_R09_R11_t17  -1
-    x_R11_T2_B8  seq_R11_R10_t4  1
     x_R11_T2_B8  seq_R11_R10_t5  1
     x_R11_T2_B8  seq_R11_R10_t6  1
     x_R11_T2_B8  seq_R11_R10_t7  1
@@ -9066,32 +10657,28 @@ COLUMNS
     x_R11_T2_B8  seq_R11_R10_t15  1
     x_R11_T2_B8  seq_R11_R10_t16  1
     x_R11_T2_B8  seq_R11_R10_t17  1
-    x_R11_T2_B8  cap_T2_B2  1
+    x_R11_T2_B8  seq_R12_R11_t5  -1
+    x_R11_T2_B8  seq_R12_R11_t6  -1
+    x_R11_T2_B8  seq_R12_R11_t7  -1
+    x_R11_T2_B8  seq_R12_R11_t8  -1
+    x_R11_T2_B8  seq_R12_R11_t9  -1
+    x_R11_T2_B8  seq_R12_R11_t10  -1
+    x_R11_T2_B8  seq_R12_R11_t11  -1
+    x_R11_T2_B8  seq_R12_R11_t12  -1
+    x_R11_T2_B8  seq_R12_R11_t13  -1
+    x_R11_T2_B8  seq_R12_R11_t14  -1
+    x_R11_T2_B8  seq_R12_R11_t15  -1
+    x_R11_T2_B8  seq_R12_R11_t16  -1
+    x_R11_T2_B8  seq_R12_R11_t17  -1
     x_R11_T2_B8  cap_T2_B3  1
     x_R11_T2_B8  cap_T2_B4  1
     x_R11_T2_B8  cap_T2_B5  1
     x_R11_T2_B8  cap_T2_B6  1
     x_R11_T2_B8  cap_T2_B7  1
     x_R11_T2_B8  cap_T2_B8  1
-    x_R11_T1_A9  Obj       6909.1539001282226
+    x_R11_T1_A9  Obj       7165.3539001282224
     x_R11_T1_A9  once_R11  1
     x_R11_T1_A9  slot_T1_A9  1
-    x_R11_T1_A9  seq_R09_R11_t4  -1
-    x_R11_T1_A9  seq_R09_R11_t5  -1
-    x_R11_T1_A9  seq_R09_R11_t6  -1
-    x_R11_T1_A9  seq_R09_R11_t7  -1
-    x_R11_T1_A9  seq_R09_R11_t8  -1
-    x_R11_T1_A9  seq_R09_R11_t9  -1
-    x_R11_T1_A9  seq_R09_R11_t10  -1
-    x_R11_T1_A9  seq_R09_R11_t11  -1
-    x_R11_T1_A9  seq_R09_R11_t12  -1
-    x_R11_T1_A9  seq_R09_R11_t13  -1
-    x_R11_T1_A9  seq_R09_R11_t14  -1
-    x_R11_T1_A9  seq_R09_R11_t15  -1
-    x_R11_T1_A9  seq_R09_R11_t16  -1
-    x_R11_T1_A9  seq_R09_R11_t17  -1
-    x_R11_T1_A9  seq_R09_R11_t18  -1
-    x_R11_T1_A9  seq_R11_R10_t4  1
     x_R11_T1_A9  seq_R11_R10_t5  1
     x_R11_T1_A9  seq_R11_R10_t6  1
     x_R11_T1_A9  seq_R11_R10_t7  1
@@ -9106,6 +10693,20 @@ COLUMNS
     x_R11_T1_A9  seq_R11_R10_t16  1
     x_R11_T1_A9  seq_R11_R10_t17  1
     x_R11_T1_A9  seq_R11_R10_t18  1
+    x_R11_T1_A9  seq_R12_R11_t5  -1
+    x_R11_T1_A9  seq_R12_R11_t6  -1
+    x_R11_T1_A9  seq_R12_R11_t7  -1
+    x_R11_T1_A9  seq_R12_R11_t8  -1
+    x_R11_T1_A9  seq_R12_R11_t9  -1
+    x_R11_T1_A9  seq_R12_R11_t10  -1
+    x_R11_T1_A9  seq_R12_R11_t11  -1
+    x_R11_T1_A9  seq_R12_R11_t12  -1
+    x_R11_T1_A9  seq_R12_R11_t13  -1
+    x_R11_T1_A9  seq_R12_R11_t14  -1
+    x_R11_T1_A9  seq_R12_R11_t15  -1
+    x_R11_T1_A9  seq_R12_R11_t16  -1
+    x_R11_T1_A9  seq_R12_R11_t17  -1
+    x_R11_T1_A9  seq_R12_R11_t18  -1
     x_R11_T1_A9  cap_T1_A2  1
     x_R11_T1_A9  cap_T1_A3  1
     x_R11_T1_A9  cap_T1_A4  1
@@ -9114,25 +10715,9 @@ COLUMNS
     x_R11_T1_A9  cap_T1_A7  1
     x_R11_T1_A9  cap_T1_A8  1
     x_R11_T1_A9  cap_T1_A9  1
-    x_R11_T2_A9  Obj       6909.1539001282226
+    x_R11_T2_A9  Obj       7165.3539001282224
     x_R11_T2_A9  once_R11  1
     x_R11_T2_A9  slot_T2_A9  1
-    x_R11_T2_A9  seq_R09_R11_t4  -1
-    x_R11_T2_A9  seq_R09_R11_t5  -1
-    x_R11_T2_A9  seq_R09_R11_t6  -1
-    x_R11_T2_A9  seq_R09_R11_t7  -1
-    x_R11_T2_A9  seq_R09_R11_t8  -1
-    x_R11_T2_A9  seq_R09_R11_t9  -1
-    x_R11_T2_A9  seq_R09_R11_t10  -1
-    x_R11_T2_A9  seq_R09_R11_t11  -1
-    x_R11_T2_A9  seq_R09_R11_t12  -1
-    x_R11_T2_A9  seq_R09_R11_t13  -1
-    x_R11_T2_A9  seq_R09_R11_t14  -1
-    x_R11_T2_A9  seq_R09_R11_t15  -1
-    x_R11_T2_A9  seq_R09_R11_t16  -1
-    x_R11_T2_A9  seq_R09_R11_t17  -1
-    x_R11_T2_A9  seq_R09_R11_t18  -1
-    x_R11_T2_A9  seq_R11_R10_t4  1
     x_R11_T2_A9  seq_R11_R10_t5  1
     x_R11_T2_A9  seq_R11_R10_t6  1
     x_R11_T2_A9  seq_R11_R10_t7  1
@@ -9147,6 +10732,20 @@ COLUMNS
     x_R11_T2_A9  seq_R11_R10_t16  1
     x_R11_T2_A9  seq_R11_R10_t17  1
     x_R11_T2_A9  seq_R11_R10_t18  1
+    x_R11_T2_A9  seq_R12_R11_t5  -1
+    x_R11_T2_A9  seq_R12_R11_t6  -1
+    x_R11_T2_A9  seq_R12_R11_t7  -1
+    x_R11_T2_A9  seq_R12_R11_t8  -1
+    x_R11_T2_A9  seq_R12_R11_t9  -1
+    x_R11_T2_A9  seq_R12_R11_t10  -1
+    x_R11_T2_A9  seq_R12_R11_t11  -1
+    x_R11_T2_A9  seq_R12_R11_t12  -1
+    x_R11_T2_A9  seq_R12_R11_t13  -1
+    x_R11_T2_A9  seq_R12_R11_t14  -1
+    x_R11_T2_A9  seq_R12_R11_t15  -1
+    x_R11_T2_A9  seq_R12_R11_t16  -1
+    x_R11_T2_A9  seq_R12_R11_t17  -1
+    x_R11_T2_A9  seq_R12_R11_t18  -1
     x_R11_T2_A9  cap_T2_A2  1
     x_R11_T2_A9  cap_T2_A3  1
     x_R11_T2_A9  cap_T2_A4  1
@@ -9155,25 +10754,9 @@ COLUMNS
     x_R11_T2_A9  cap_T2_A7  1
     x_R11_T2_A9  cap_T2_A8  1
     x_R11_T2_A9  cap_T2_A9  1
-    x_R11_T1_B9  Obj       7309.206894579791
+    x_R11_T1_B9  Obj       7565.4068945797908
     x_R11_T1_B9  once_R11  1
     x_R11_T1_B9  slot_T1_B9  1
-    x_R11_T1_B9  seq_R09_R11_t4  -1
-    x_R11_T1_B9  seq_R09_R11_t5  -1
-    x_R11_T1_B9  seq_R09_R11_t6  -1
-    x_R11_T1_B9  seq_R09_R11_t7  -1
-    x_R11_T1_B9  seq_R09_R11_t8  -1
-    x_R11_T1_B9  seq_R09_R11_t9  -1
-    x_R11_T1_B9  seq_R09_R11_t10  -1
-    x_R11_T1_B9  seq_R09_R11_t11  -1
-    x_R11_T1_B9  seq_R09_R11_t12  -1
-    x_R11_T1_B9  seq_R09_R11_t13  -1
-    x_R11_T1_B9  seq_R09_R11_t14  -1
-    x_R11_T1_B9  seq_R09_R11_t15  -1
-    x_R11_T1_B9  seq_R09_R11_t16  -1
-    x_R11_T1_B9  seq_R09_R11_t17  -1
-    x_R11_T1_B9  seq_R09_R11_t18  -1
-    x_R11_T1_B9  seq_R11_R10_t4  1
     x_R11_T1_B9  seq_R11_R10_t5  1
     x_R11_T1_B9  seq_R11_R10_t6  1
     x_R11_T1_B9  seq_R11_R10_t7  1
@@ -9189,7 +10772,21 @@ COLUMNS
     x_R11_T1_B9  seq_R11_R10_t17  1
     x_R11_T1_B9  seq_R11_R10_t18  1
     x_R11_T1_B9  seq_R11_R10_t19  1
-    x_R11_T1_B9  cap_T1_B2  1
+    x_R11_T1_B9  seq_R12_R11_t5  -1
+    x_R11_T1_B9  seq_R12_R11_t6  -1
+    x_R11_T1_B9  seq_R12_R11_t7  -1
+    x_R11_T1_B9  seq_R12_R11_t8  -1
+    x_R11_T1_B9  seq_R12_R11_t9  -1
+    x_R11_T1_B9  seq_R12_R11_t10  -1
+    x_R11_T1_B9  seq_R12_R11_t11  -1
+    x_R11_T1_B9  seq_R12_R11_t12  -1
+    x_R11_T1_B9  seq_R12_R11_t13  -1
+    x_R11_T1_B9  seq_R12_R11_t14  -1
+    x_R11_T1_B9  seq_R12_R11_t15  -1
+    x_R11_T1_B9  seq_R12_R11_t16  -1
+    x_R11_T1_B9  seq_R12_R11_t17  -1
+    x_R11_T1_B9  seq_R12_R11_t18  -1
+    x_R11_T1_B9  seq_R12_R11_t19  -1
     x_R11_T1_B9  cap_T1_B3  1
     x_R11_T1_B9  cap_T1_B4  1
     x_R11_T1_B9  cap_T1_B5  1
@@ -9197,25 +10794,9 @@ COLUMNS
     x_R11_T1_B9  cap_T1_B7  1
     x_R11_T1_B9  cap_T1_B8  1
     x_R11_T1_B9  cap_T1_B9  1
-    x_R11_T2_B9  Obj       7309.206894579791
+    x_R11_T2_B9  Obj       7565.4068945797908
     x_R11_T2_B9  once_R11  1
     x_R11_T2_B9  slot_T2_B9  1
-    x_R11_T2_B9  seq_R09_R11_t4  -1
-    x_R11_T2_B9  seq_R09_R11_t5  -1
-    x_R11_T2_B9  seq_R09_R11_t6  -1
-    x_R11_T2_B9  seq_R09_R11_t7  -1
-    x_R11_T2_B9  seq_R09_R11_t8  -1
-    x_R11_T2_B9  seq_R09_R11_t9  -1
-    x_R11_T2_B9  seq_R09_R11_t10  -1
-    x_R11_T2_B9  seq_R09_R11_t11  -1
-    x_R11_T2_B9  seq_R09_R11_t12  -1
-    x_R11_T2_B9  seq_R09_R11_t13  -1
-    x_R11_T2_B9  seq_R09_R11_t14  -1
-    x_R11_T2_B9  seq_R09_R11_t15  -1
-    x_R11_T2_B9  seq_R09_R11_t16  -1
-    x_R11_T2_B9  seq_R09_R11_t17  -1
-    x_R11_T2_B9  seq_R09_R11_t18  -1
-    x_R11_T2_B9  seq_R11_R10_t4  1
     x_R11_T2_B9  seq_R11_R10_t5  1
     x_R11_T2_B9  seq_R11_R10_t6  1
     x_R11_T2_B9  seq_R11_R10_t7  1
@@ -9231,7 +10812,21 @@ COLUMNS
     x_R11_T2_B9  seq_R11_R10_t17  1
     x_R11_T2_B9  seq_R11_R10_t18  1
     x_R11_T2_B9  seq_R11_R10_t19  1
-    x_R11_T2_B9  cap_T2_B2  1
+    x_R11_T2_B9  seq_R12_R11_t5  -1
+    x_R11_T2_B9  seq_R12_R11_t6  -1
+    x_R11_T2_B9  seq_R12_R11_t7  -1
+    x_R11_T2_B9  seq_R12_R11_t8  -1
+    x_R11_T2_B9  seq_R12_R11_t9  -1
+    x_R11_T2_B9  seq_R12_R11_t10  -1
+    x_R11_T2_B9  seq_R12_R11_t11  -1
+    x_R11_T2_B9  seq_R12_R11_t12  -1
+    x_R11_T2_B9  seq_R12_R11_t13  -1
+    x_R11_T2_B9  seq_R12_R11_t14  -1
+    x_R11_T2_B9  seq_R12_R11_t15  -1
+    x_R11_T2_B9  seq_R12_R11_t16  -1
+    x_R11_T2_B9  seq_R12_R11_t17  -1
+    x_R11_T2_B9  seq_R12_R11_t18  -1
+    x_R11_T2_B9  seq_R12_R11_t19  -1
     x_R11_T2_B9  cap_T2_B3  1
     x_R11_T2_B9  cap_T2_B4  1
     x_R11_T2_B9  cap_T2_B5  1
@@ -9239,25 +10834,9 @@ COLUMNS
     x_R11_T2_B9  cap_T2_B7  1
     x_R11_T2_B9  cap_T2_B8  1
     x_R11_T2_B9  cap_T2_B9  1
-    x_R11_T1_A10  Obj       7709.2598890313584
+    x_R11_T1_A10  Obj       7965.4598890313582
     x_R11_T1_A10  once_R11  1
     x_R11_T1_A10  slot_T1_A10  1
-    x_R11_T1_A10  seq_R09_R11_t4  -1
-    x_R11_T1_A10  seq_R09_R11_t5  -1
-    x_R11_T1_A10  seq_R09_R11_t6  -1
-    x_R11_T1_A10  seq_R09_R11_t7  -1
-    x_R11_T1_A10  seq_R09_R11_t8  -1
-    x_R11_T1_A10  seq_R09_R11_t9  -1
-    x_R11_T1_A10  seq_R09_R11_t10  -1
-    x_R11_T1_A10  seq_R09_R11_t11  -1
-    x_R11_T1_A10  seq_R09_R11_t12  -1
-    x_R11_T1_A10  seq_R09_R11_t13  -1
-    x_R11_T1_A10  seq_R09_R11_t14  -1
-    x_R11_T1_A10  seq_R09_R11_t15  -1
-    x_R11_T1_A10  seq_R09_R11_t16  -1
-    x_R11_T1_A10  seq_R09_R11_t17  -1
-    x_R11_T1_A10  seq_R09_R11_t18  -1
-    x_R11_T1_A10  seq_R11_R10_t4  1
     x_R11_T1_A10  seq_R11_R10_t5  1
     x_R11_T1_A10  seq_R11_R10_t6  1
     x_R11_T1_A10  seq_R11_R10_t7  1
@@ -9274,6 +10853,22 @@ COLUMNS
     x_R11_T1_A10  seq_R11_R10_t18  1
     x_R11_T1_A10  seq_R11_R10_t19  1
     x_R11_T1_A10  seq_R11_R10_t20  1
+    x_R11_T1_A10  seq_R12_R11_t5  -1
+    x_R11_T1_A10  seq_R12_R11_t6  -1
+    x_R11_T1_A10  seq_R12_R11_t7  -1
+    x_R11_T1_A10  seq_R12_R11_t8  -1
+    x_R11_T1_A10  seq_R12_R11_t9  -1
+    x_R11_T1_A10  seq_R12_R11_t10  -1
+    x_R11_T1_A10  seq_R12_R11_t11  -1
+    x_R11_T1_A10  seq_R12_R11_t12  -1
+    x_R11_T1_A10  seq_R12_R11_t13  -1
+    x_R11_T1_A10  seq_R12_R11_t14  -1
+    x_R11_T1_A10  seq_R12_R11_t15  -1
+    x_R11_T1_A10  seq_R12_R11_t16  -1
+    x_R11_T1_A10  seq_R12_R11_t17  -1
+    x_R11_T1_A10  seq_R12_R11_t18  -1
+    x_R11_T1_A10  seq_R12_R11_t19  -1
+    x_R11_T1_A10  seq_R12_R11_t20  -1
     x_R11_T1_A10  cap_T1_A2  1
     x_R11_T1_A10  cap_T1_A3  1
     x_R11_T1_A10  cap_T1_A4  1
@@ -9283,25 +10878,9 @@ COLUMNS
     x_R11_T1_A10  cap_T1_A8  1
     x_R11_T1_A10  cap_T1_A9  1
     x_R11_T1_A10  cap_T1_A10  1
-    x_R11_T2_A10  Obj       7709.2598890313584
+    x_R11_T2_A10  Obj       7965.4598890313582
     x_R11_T2_A10  once_R11  1
     x_R11_T2_A10  slot_T2_A10  1
-    x_R11_T2_A10  seq_R09_R11_t4  -1
-    x_R11_T2_A10  seq_R09_R11_t5  -1
-    x_R11_T2_A10  seq_R09_R11_t6  -1
-    x_R11_T2_A10  seq_R09_R11_t7  -1
-    x_R11_T2_A10  seq_R09_R11_t8  -1
-    x_R11_T2_A10  seq_R09_R11_t9  -1
-    x_R11_T2_A10  seq_R09_R11_t10  -1
-    x_R11_T2_A10  seq_R09_R11_t11  -1
-    x_R11_T2_A10  seq_R09_R11_t12  -1
-    x_R11_T2_A10  seq_R09_R11_t13  -1
-    x_R11_T2_A10  seq_R09_R11_t14  -1
-    x_R11_T2_A10  seq_R09_R11_t15  -1
-    x_R11_T2_A10  seq_R09_R11_t16  -1
-    x_R11_T2_A10  seq_R09_R11_t17  -1
-    x_R11_T2_A10  seq_R09_R11_t18  -1
-    x_R11_T2_A10  seq_R11_R10_t4  1
     x_R11_T2_A10  seq_R11_R10_t5  1
     x_R11_T2_A10  seq_R11_R10_t6  1
     x_R11_T2_A10  seq_R11_R10_t7  1
@@ -9318,6 +10897,22 @@ COLUMNS
     x_R11_T2_A10  seq_R11_R10_t18  1
     x_R11_T2_A10  seq_R11_R10_t19  1
     x_R11_T2_A10  seq_R11_R10_t20  1
+    x_R11_T2_A10  seq_R12_R11_t5  -1
+    x_R11_T2_A10  seq_R12_R11_t6  -1
+    x_R11_T2_A10  seq_R12_R11_t7  -1
+    x_R11_T2_A10  seq_R12_R11_t8  -1
+    x_R11_T2_A10  seq_R12_R11_t9  -1
+    x_R11_T2_A10  seq_R12_R11_t10  -1
+    x_R11_T2_A10  seq_R12_R11_t11  -1
+    x_R11_T2_A10  seq_R12_R11_t12  -1
+    x_R11_T2_A10  seq_R12_R11_t13  -1
+    x_R11_T2_A10  seq_R12_R11_t14  -1
+    x_R11_T2_A10  seq_R12_R11_t15  -1
+    x_R11_T2_A10  seq_R12_R11_t16  -1
+    x_R11_T2_A10  seq_R12_R11_t17  -1
+    x_R11_T2_A10  seq_R12_R11_t18  -1
+    x_R11_T2_A10  seq_R12_R11_t19  -1
+    x_R11_T2_A10  seq_R12_R11_t20  -1
     x_R11_T2_A10  cap_T2_A2  1
     x_R11_T2_A10  cap_T2_A3  1
     x_R11_T2_A10  cap_T2_A4  1
@@ -9327,25 +10922,9 @@ COLUMNS
     x_R11_T2_A10  cap_T2_A8  1
     x_R11_T2_A10  cap_T2_A9  1
     x_R11_T2_A10  cap_T2_A10  1
-    x_R11_T1_B10  Obj       8109.3128834829267
+    x_R11_T1_B10  Obj       8365.5128834829266
     x_R11_T1_B10  once_R11  1
     x_R11_T1_B10  slot_T1_B10  1
-    x_R11_T1_B10  seq_R09_R11_t4  -1
-    x_R11_T1_B10  seq_R09_R11_t5  -1
-    x_R11_T1_B10  seq_R09_R11_t6  -1
-    x_R11_T1_B10  seq_R09_R11_t7  -1
-    x_R11_T1_B10  seq_R09_R11_t8  -1
-    x_R11_T1_B10  seq_R09_R11_t9  -1
-    x_R11_T1_B10  seq_R09_R11_t10  -1
-    x_R11_T1_B10  seq_R09_R11_t11  -1
-    x_R11_T1_B10  seq_R09_R11_t12  -1
-    x_R11_T1_B10  seq_R09_R11_t13  -1
-    x_R11_T1_B10  seq_R09_R11_t14  -1
-    x_R11_T1_B10  seq_R09_R11_t15  -1
-    x_R11_T1_B10  seq_R09_R11_t16  -1
-    x_R11_T1_B10  seq_R09_R11_t17  -1
-    x_R11_T1_B10  seq_R09_R11_t18  -1
-    x_R11_T1_B10  seq_R11_R10_t4  1
     x_R11_T1_B10  seq_R11_R10_t5  1
     x_R11_T1_B10  seq_R11_R10_t6  1
     x_R11_T1_B10  seq_R11_R10_t7  1
@@ -9363,7 +10942,22 @@ COLUMNS
     x_R11_T1_B10  seq_R11_R10_t19  1
     x_R11_T1_B10  seq_R11_R10_t20  1
     x_R11_T1_B10  seq_R11_R10_t21  1
-    x_R11_T1_B10  cap_T1_B2  1
+    x_R11_T1_B10  seq_R12_R11_t5  -1
+    x_R11_T1_B10  seq_R12_R11_t6  -1
+    x_R11_T1_B10  seq_R12_R11_t7  -1
+    x_R11_T1_B10  seq_R12_R11_t8  -1
+    x_R11_T1_B10  seq_R12_R11_t9  -1
+    x_R11_T1_B10  seq_R12_R11_t10  -1
+    x_R11_T1_B10  seq_R12_R11_t11  -1
+    x_R11_T1_B10  seq_R12_R11_t12  -1
+    x_R11_T1_B10  seq_R12_R11_t13  -1
+    x_R11_T1_B10  seq_R12_R11_t14  -1
+    x_R11_T1_B10  seq_R12_R11_t15  -1
+    x_R11_T1_B10  seq_R12_R11_t16  -1
+    x_R11_T1_B10  seq_R12_R11_t17  -1
+    x_R11_T1_B10  seq_R12_R11_t18  -1
+    x_R11_T1_B10  seq_R12_R11_t19  -1
+    x_R11_T1_B10  seq_R12_R11_t20  -1
     x_R11_T1_B10  cap_T1_B3  1
     x_R11_T1_B10  cap_T1_B4  1
     x_R11_T1_B10  cap_T1_B5  1
@@ -9372,25 +10966,9 @@ COLUMNS
     x_R11_T1_B10  cap_T1_B8  1
     x_R11_T1_B10  cap_T1_B9  1
     x_R11_T1_B10  cap_T1_B10  1
-    x_R11_T2_B10  Obj       8109.3128834829267
+    x_R11_T2_B10  Obj       8365.5128834829266
     x_R11_T2_B10  once_R11  1
     x_R11_T2_B10  slot_T2_B10  1
-    x_R11_T2_B10  seq_R09_R11_t4  -1
-    x_R11_T2_B10  seq_R09_R11_t5  -1
-    x_R11_T2_B10  seq_R09_R11_t6  -1
-    x_R11_T2_B10  seq_R09_R11_t7  -1
-    x_R11_T2_B10  seq_R09_R11_t8  -1
-    x_R11_T2_B10  seq_R09_R11_t9  -1
-    x_R11_T2_B10  seq_R09_R11_t10  -1
-    x_R11_T2_B10  seq_R09_R11_t11  -1
-    x_R11_T2_B10  seq_R09_R11_t12  -1
-    x_R11_T2_B10  seq_R09_R11_t13  -1
-    x_R11_T2_B10  seq_R09_R11_t14  -1
-    x_R11_T2_B10  seq_R09_R11_t15  -1
-    x_R11_T2_B10  seq_R09_R11_t16  -1
-    x_R11_T2_B10  seq_R09_R11_t17  -1
-    x_R11_T2_B10  seq_R09_R11_t18  -1
-    x_R11_T2_B10  seq_R11_R10_t4  1
     x_R11_T2_B10  seq_R11_R10_t5  1
     x_R11_T2_B10  seq_R11_R10_t6  1
     x_R11_T2_B10  seq_R11_R10_t7  1
@@ -9408,7 +10986,22 @@ COLUMNS
     x_R11_T2_B10  seq_R11_R10_t19  1
     x_R11_T2_B10  seq_R11_R10_t20  1
     x_R11_T2_B10  seq_R11_R10_t21  1
-    x_R11_T2_B10  cap_T2_B2  1
+    x_R11_T2_B10  seq_R12_R11_t5  -1
+    x_R11_T2_B10  seq_R12_R11_t6  -1
+    x_R11_T2_B10  seq_R12_R11_t7  -1
+    x_R11_T2_B10  seq_R12_R11_t8  -1
+    x_R11_T2_B10  seq_R12_R11_t9  -1
+    x_R11_T2_B10  seq_R12_R11_t10  -1
+    x_R11_T2_B10  seq_R12_R11_t11  -1
+    x_R11_T2_B10  seq_R12_R11_t12  -1
+    x_R11_T2_B10  seq_R12_R11_t13  -1
+    x_R11_T2_B10  seq_R12_R11_t14  -1
+    x_R11_T2_B10  seq_R12_R11_t15  -1
+    x_R11_T2_B10  seq_R12_R11_t16  -1
+    x_R11_T2_B10  seq_R12_R11_t17  -1
+    x_R11_T2_B10  seq_R12_R11_t18  -1
+    x_R11_T2_B10  seq_R12_R11_t19  -1
+    x_R11_T2_B10  seq_R12_R11_t20  -1
     x_R11_T2_B10  cap_T2_B3  1
     x_R11_T2_B10  cap_T2_B4  1
     x_R11_T2_B10  cap_T2_B5  1
@@ -9417,25 +11010,9 @@ COLUMNS
     x_R11_T2_B10  cap_T2_B8  1
     x_R11_T2_B10  cap_T2_B9  1
     x_R11_T2_B10  cap_T2_B10  1
-    x_R11_T1_A11  Obj       8509.3658779344951
+    x_R11_T1_A11  Obj       8765.565877934494
     x_R11_T1_A11  once_R11  1
     x_R11_T1_A11  slot_T1_A11  1
-    x_R11_T1_A11  seq_R09_R11_t4  -1
-    x_R11_T1_A11  seq_R09_R11_t5  -1
-    x_R11_T1_A11  seq_R09_R11_t6  -1
-    x_R11_T1_A11  seq_R09_R11_t7  -1
-    x_R11_T1_A11  seq_R09_R11_t8  -1
-    x_R11_T1_A11  seq_R09_R11_t9  -1
-    x_R11_T1_A11  seq_R09_R11_t10  -1
-    x_R11_T1_A11  seq_R09_R11_t11  -1
-    x_R11_T1_A11  seq_R09_R11_t12  -1
-    x_R11_T1_A11  seq_R09_R11_t13  -1
-    x_R11_T1_A11  seq_R09_R11_t14  -1
-    x_R11_T1_A11  seq_R09_R11_t15  -1
-    x_R11_T1_A11  seq_R09_R11_t16  -1
-    x_R11_T1_A11  seq_R09_R11_t17  -1
-    x_R11_T1_A11  seq_R09_R11_t18  -1
-    x_R11_T1_A11  seq_R11_R10_t4  1
     x_R11_T1_A11  seq_R11_R10_t5  1
     x_R11_T1_A11  seq_R11_R10_t6  1
     x_R11_T1_A11  seq_R11_R10_t7  1
@@ -9454,6 +11031,22 @@ COLUMNS
     x_R11_T1_A11  seq_R11_R10_t20  1
     x_R11_T1_A11  seq_R11_R10_t21  1
     x_R11_T1_A11  seq_R11_R10_t22  1
+    x_R11_T1_A11  seq_R12_R11_t5  -1
+    x_R11_T1_A11  seq_R12_R11_t6  -1
+    x_R11_T1_A11  seq_R12_R11_t7  -1
+    x_R11_T1_A11  seq_R12_R11_t8  -1
+    x_R11_T1_A11  seq_R12_R11_t9  -1
+    x_R11_T1_A11  seq_R12_R11_t10  -1
+    x_R11_T1_A11  seq_R12_R11_t11  -1
+    x_R11_T1_A11  seq_R12_R11_t12  -1
+    x_R11_T1_A11  seq_R12_R11_t13  -1
+    x_R11_T1_A11  seq_R12_R11_t14  -1
+    x_R11_T1_A11  seq_R12_R11_t15  -1
+    x_R11_T1_A11  seq_R12_R11_t16  -1
+    x_R11_T1_A11  seq_R12_R11_t17  -1
+    x_R11_T1_A11  seq_R12_R11_t18  -1
+    x_R11_T1_A11  seq_R12_R11_t19  -1
+    x_R11_T1_A11  seq_R12_R11_t20  -1
     x_R11_T1_A11  cap_T1_A2  1
     x_R11_T1_A11  cap_T1_A3  1
     x_R11_T1_A11  cap_T1_A4  1
@@ -9463,25 +11056,9 @@ COLUMNS
     x_R11_T1_A11  cap_T1_A8  1
     x_R11_T1_A11  cap_T1_A9  1
     x_R11_T1_A11  cap_T1_A10  1
-    x_R11_T2_A11  Obj       8509.3658779344951
+    x_R11_T2_A11  Obj       8765.565877934494
     x_R11_T2_A11  once_R11  1
     x_R11_T2_A11  slot_T2_A11  1
-    x_R11_T2_A11  seq_R09_R11_t4  -1
-    x_R11_T2_A11  seq_R09_R11_t5  -1
-    x_R11_T2_A11  seq_R09_R11_t6  -1
-    x_R11_T2_A11  seq_R09_R11_t7  -1
-    x_R11_T2_A11  seq_R09_R11_t8  -1
-    x_R11_T2_A11  seq_R09_R11_t9  -1
-    x_R11_T2_A11  seq_R09_R11_t10  -1
-    x_R11_T2_A11  seq_R09_R11_t11  -1
-    x_R11_T2_A11  seq_R09_R11_t12  -1
-    x_R11_T2_A11  seq_R09_R11_t13  -1
-    x_R11_T2_A11  seq_R09_R11_t14  -1
-    x_R11_T2_A11  seq_R09_R11_t15  -1
-    x_R11_T2_A11  seq_R09_R11_t16  -1
-    x_R11_T2_A11  seq_R09_R11_t17  -1
-    x_R11_T2_A11  seq_R09_R11_t18  -1
-    x_R11_T2_A11  seq_R11_R10_t4  1
     x_R11_T2_A11  seq_R11_R10_t5  1
     x_R11_T2_A11  seq_R11_R10_t6  1
     x_R11_T2_A11  seq_R11_R10_t7  1
@@ -9500,6 +11077,22 @@ COLUMNS
     x_R11_T2_A11  seq_R11_R10_t20  1
     x_R11_T2_A11  seq_R11_R10_t21  1
     x_R11_T2_A11  seq_R11_R10_t22  1
+    x_R11_T2_A11  seq_R12_R11_t5  -1
+    x_R11_T2_A11  seq_R12_R11_t6  -1
+    x_R11_T2_A11  seq_R12_R11_t7  -1
+    x_R11_T2_A11  seq_R12_R11_t8  -1
+    x_R11_T2_A11  seq_R12_R11_t9  -1
+    x_R11_T2_A11  seq_R12_R11_t10  -1
+    x_R11_T2_A11  seq_R12_R11_t11  -1
+    x_R11_T2_A11  seq_R12_R11_t12  -1
+    x_R11_T2_A11  seq_R12_R11_t13  -1
+    x_R11_T2_A11  seq_R12_R11_t14  -1
+    x_R11_T2_A11  seq_R12_R11_t15  -1
+    x_R11_T2_A11  seq_R12_R11_t16  -1
+    x_R11_T2_A11  seq_R12_R11_t17  -1
+    x_R11_T2_A11  seq_R12_R11_t18  -1
+    x_R11_T2_A11  seq_R12_R11_t19  -1
+    x_R11_T2_A11  seq_R12_R11_t20  -1
     x_R11_T2_A11  cap_T2_A2  1
     x_R11_T2_A11  cap_T2_A3  1
     x_R11_T2_A11  cap_T2_A4  1
@@ -9509,741 +11102,577 @@ COLUMNS
     x_R11_T2_A11  cap_T2_A8  1
     x_R11_T2_A11  cap_T2_A9  1
     x_R11_T2_A11  cap_T2_A10  1
-    x_R11_T1_B11  Obj       8909.4188723860625
-    x_R11_T1_B11  once_R11  1
-    x_R11_T1_B11  slot_T1_B11  1
-    x_R11_T1_B11  seq_R09_R11_t4  -1
-    x_R11_T1_B11  seq_R09_R11_t5  -1
-    x_R11_T1_B11  seq_R09_R11_t6  -1
-    x_R11_T1_B11  seq_R09_R11_t7  -1
-    x_R11_T1_B11  seq_R09_R11_t8  -1
-    x_R11_T1_B11  seq_R09_R11_t9  -1
-    x_R11_T1_B11  seq_R09_R11_t10  -1
-    x_R11_T1_B11  seq_R09_R11_t11  -1
-    x_R11_T1_B11  seq_R09_R11_t12  -1
-    x_R11_T1_B11  seq_R09_R11_t13  -1
-    x_R11_T1_B11  seq_R09_R11_t14  -1
-    x_R11_T1_B11  seq_R09_R11_t15  -1
-    x_R11_T1_B11  seq_R09_R11_t16  -1
-    x_R11_T1_B11  seq_R09_R11_t17  -1
-    x_R11_T1_B11  seq_R09_R11_t18  -1
-    x_R11_T1_B11  seq_R11_R10_t4  1
-    x_R11_T1_B11  seq_R11_R10_t5  1
-    x_R11_T1_B11  seq_R11_R10_t6  1
-    x_R11_T1_B11  seq_R11_R10_t7  1
-    x_R11_T1_B11  seq_R11_R10_t8  1
-    x_R11_T1_B11  seq_R11_R10_t9  1
-    x_R11_T1_B11  seq_R11_R10_t10  1
-    x_R11_T1_B11  seq_R11_R10_t11  1
-    x_R11_T1_B11  seq_R11_R10_t12  1
-    x_R11_T1_B11  seq_R11_R10_t13  1
-    x_R11_T1_B11  seq_R11_R10_t14  1
-    x_R11_T1_B11  seq_R11_R10_t15  1
-    x_R11_T1_B11  seq_R11_R10_t16  1
-    x_R11_T1_B11  seq_R11_R10_t17  1
-    x_R11_T1_B11  seq_R11_R10_t18  1
-    x_R11_T1_B11  seq_R11_R10_t19  1
-    x_R11_T1_B11  seq_R11_R10_t20  1
-    x_R11_T1_B11  seq_R11_R10_t21  1
-    x_R11_T1_B11  seq_R11_R10_t22  1
-    x_R11_T1_B11  seq_R11_R10_t23  1
-    x_R11_T1_B11  cap_T1_B2  1
-    x_R11_T1_B11  cap_T1_B3  1
-    x_R11_T1_B11  cap_T1_B4  1
-    x_R11_T1_B11  cap_T1_B5  1
-    x_R11_T1_B11  cap_T1_B6  1
-    x_R11_T1_B11  cap_T1_B7  1
-    x_R11_T1_B11  cap_T1_B8  1
-    x_R11_T1_B11  cap_T1_B9  1
-    x_R11_T1_B11  cap_T1_B10  1
-    x_R11_T2_B11  Obj       8909.4188723860625
-    x_R11_T2_B11  once_R11  1
-    x_R11_T2_B11  slot_T2_B11  1
-    x_R11_T2_B11  seq_R09_R11_t4  -1
-    x_R11_T2_B11  seq_R09_R11_t5  -1
-    x_R11_T2_B11  seq_R09_R11_t6  -1
-    x_R11_T2_B11  seq_R09_R11_t7  -1
-    x_R11_T2_B11  seq_R09_R11_t8  -1
-    x_R11_T2_B11  seq_R09_R11_t9  -1
-    x_R11_T2_B11  seq_R09_R11_t10  -1
-    x_R11_T2_B11  seq_R09_R11_t11  -1
-    x_R11_T2_B11  seq_R09_R11_t12  -1
-    x_R11_T2_B11  seq_R09_R11_t13  -1
-    x_R11_T2_B11  seq_R09_R11_t14  -1
-    x_R11_T2_B11  seq_R09_R11_t15  -1
-    x_R11_T2_B11  seq_R09_R11_t16  -1
-    x_R11_T2_B11  seq_R09_R11_t17  -1
-    x_R11_T2_B11  seq_R09_R11_t18  -1
-    x_R11_T2_B11  seq_R11_R10_t4  1
-    x_R11_T2_B11  seq_R11_R10_t5  1
-    x_R11_T2_B11  seq_R11_R10_t6  1
-    x_R11_T2_B11  seq_R11_R10_t7  1
-    x_R11_T2_B11  seq_R11_R10_t8  1
-    x_R11_T2_B11  seq_R11_R10_t9  1
-    x_R11_T2_B11  seq_R11_R10_t10  1
-    x_R11_T2_B11  seq_R11_R10_t11  1
-    x_R11_T2_B11  seq_R11_R10_t12  1
-    x_R11_T2_B11  seq_R11_R10_t13  1
-    x_R11_T2_B11  seq_R11_R10_t14  1
-    x_R11_T2_B11  seq_R11_R10_t15  1
-    x_R11_T2_B11  seq_R11_R10_t16  1
-    x_R11_T2_B11  seq_R11_R10_t17  1
-    x_R11_T2_B11  seq_R11_R10_t18  1
-    x_R11_T2_B11  seq_R11_R10_t19  1
-    x_R11_T2_B11  seq_R11_R10_t20  1
-    x_R11_T2_B11  seq_R11_R10_t21  1
-    x_R11_T2_B11  seq_R11_R10_t22  1
-    x_R11_T2_B11  seq_R11_R10_t23  1
-    x_R11_T2_B11  cap_T2_B2  1
-    x_R11_T2_B11  cap_T2_B3  1
-    x_R11_T2_B11  cap_T2_B4  1
-    x_R11_T2_B11  cap_T2_B5  1
-    x_R11_T2_B11  cap_T2_B6  1
-    x_R11_T2_B11  cap_T2_B7  1
-    x_R11_T2_B11  cap_T2_B8  1
-    x_R11_T2_B11  cap_T2_B9  1
-    x_R11_T2_B11  cap_T2_B10  1
-    x_R12_T1_B1  Obj       1097.058983354704
-    x_R12_T1_B1  once_R12  1
-    x_R12_T1_B1  slot_T1_B1  1
-    x_R12_T2_B1  Obj       1097.058983354704
-    x_R12_T2_B1  once_R12  1
-    x_R12_T2_B1  slot_T2_B1  1
-    x_R12_T1_A2  Obj       1497.1119778062719
+    x_R12_T1_A2  Obj       1564.6119778062719
     x_R12_T1_A2  once_R12  1
     x_R12_T1_A2  slot_T1_A2  1
-    x_R12_T1_A2  seq_R10_R12_t4  -1
-    x_R12_T1_A2  seq_R12_R06_t4  1
-    x_R12_T2_A2  Obj       1497.1119778062719
+    x_R12_T1_A2  cap_T1_A2  1
+    x_R12_T2_A2  Obj       1564.6119778062719
     x_R12_T2_A2  once_R12  1
     x_R12_T2_A2  slot_T2_A2  1
-    x_R12_T2_A2  seq_R10_R12_t4  -1
-    x_R12_T2_A2  seq_R12_R06_t4  1
-    x_R12_T1_B2  Obj       1897.1649722578397
+    x_R12_T1_B2  Obj       1964.6649722578397
     x_R12_T1_B2  once_R12  1
     x_R12_T1_B2  slot_T1_B2  1
-    x_R12_T1_B2  seq_R10_R12_t4  -1
-    x_R12_T1_B2  seq_R10_R12_t5  -1
-    x_R12_T1_B2  seq_R12_R06_t4  1
-    x_R12_T1_B2  seq_R12_R06_t5  1
-    x_R12_T1_B2  cap_T1_B2  1
-    x_R12_T2_B2  Obj       1897.1649722578397
+    x_R12_T1_B2  seq_R03_R12_t5  -1
+    x_R12_T1_B2  seq_R12_R11_t5  1
+    x_R12_T2_B2  Obj       1964.6649722578397
     x_R12_T2_B2  once_R12  1
     x_R12_T2_B2  slot_T2_B2  1
-    x_R12_T2_B2  seq_R10_R12_t4  -1
-    x_R12_T2_B2  seq_R10_R12_t5  -1
-    x_R12_T2_B2  seq_R12_R06_t4  1
-    x_R12_T2_B2  seq_R12_R06_t5  1
-    x_R12_T2_B2  cap_T2_B2  1
-    x_R12_T1_A3  Obj       2297.2179667094078
+    x_R12_T2_B2  seq_R03_R12_t5  -1
+    x_R12_T2_B2  seq_R12_R11_t5  1
+    x_R12_T1_A3  Obj       2364.7179667094078
     x_R12_T1_A3  once_R12  1
     x_R12_T1_A3  slot_T1_A3  1
-    x_R12_T1_A3  seq_R10_R12_t4  -1
-    x_R12_T1_A3  seq_R10_R12_t5  -1
-    x_R12_T1_A3  seq_R10_R12_t6  -1
-    x_R12_T1_A3  seq_R12_R06_t4  1
-    x_R12_T1_A3  seq_R12_R06_t5  1
-    x_R12_T1_A3  seq_R12_R06_t6  1
+    x_R12_T1_A3  seq_R03_R12_t5  -1
+    x_R12_T1_A3  seq_R03_R12_t6  -1
+    x_R12_T1_A3  seq_R12_R11_t5  1
+    x_R12_T1_A3  seq_R12_R11_t6  1
+    x_R12_T1_A3  cap_T1_A2  1
     x_R12_T1_A3  cap_T1_A3  1
-    x_R12_T2_A3  Obj       2297.2179667094078
+    x_R12_T2_A3  Obj       2364.7179667094078
     x_R12_T2_A3  once_R12  1
     x_R12_T2_A3  slot_T2_A3  1
-    x_R12_T2_A3  seq_R10_R12_t4  -1
-    x_R12_T2_A3  seq_R10_R12_t5  -1
-    x_R12_T2_A3  seq_R10_R12_t6  -1
-    x_R12_T2_A3  seq_R12_R06_t4  1
-    x_R12_T2_A3  seq_R12_R06_t5  1
-    x_R12_T2_A3  seq_R12_R06_t6  1
+    x_R12_T2_A3  seq_R03_R12_t5  -1
+    x_R12_T2_A3  seq_R03_R12_t6  -1
+    x_R12_T2_A3  seq_R12_R11_t5  1
+    x_R12_T2_A3  seq_R12_R11_t6  1
     x_R12_T2_A3  cap_T2_A3  1
-    x_R12_T1_B3  Obj       2697.2709611609757
+    x_R12_T1_B3  Obj       2764.7709611609757
     x_R12_T1_B3  once_R12  1
     x_R12_T1_B3  slot_T1_B3  1
-    x_R12_T1_B3  seq_R10_R12_t4  -1
-    x_R12_T1_B3  seq_R10_R12_t5  -1
-    x_R12_T1_B3  seq_R10_R12_t6  -1
-    x_R12_T1_B3  seq_R10_R12_t7  -1
-    x_R12_T1_B3  seq_R12_R06_t4  1
-    x_R12_T1_B3  seq_R12_R06_t5  1
-    x_R12_T1_B3  seq_R12_R06_t6  1
-    x_R12_T1_B3  seq_R12_R06_t7  1
-    x_R12_T1_B3  cap_T1_B2  1
+    x_R12_T1_B3  seq_R03_R12_t5  -1
+    x_R12_T1_B3  seq_R03_R12_t6  -1
+    x_R12_T1_B3  seq_R03_R12_t7  -1
+    x_R12_T1_B3  seq_R12_R11_t5  1
+    x_R12_T1_B3  seq_R12_R11_t6  1
+    x_R12_T1_B3  seq_R12_R11_t7  1
     x_R12_T1_B3  cap_T1_B3  1
-    x_R12_T2_B3  Obj       2697.2709611609757
+    x_R12_T2_B3  Obj       2764.7709611609757
     x_R12_T2_B3  once_R12  1
     x_R12_T2_B3  slot_T2_B3  1
-    x_R12_T2_B3  seq_R10_R12_t4  -1
-    x_R12_T2_B3  seq_R10_R12_t5  -1
-    x_R12_T2_B3  seq_R10_R12_t6  -1
-    x_R12_T2_B3  seq_R10_R12_t7  -1
-    x_R12_T2_B3  seq_R12_R06_t4  1
-    x_R12_T2_B3  seq_R12_R06_t5  1
-    x_R12_T2_B3  seq_R12_R06_t6  1
-    x_R12_T2_B3  seq_R12_R06_t7  1
-    x_R12_T2_B3  cap_T2_B2  1
+    x_R12_T2_B3  seq_R03_R12_t5  -1
+    x_R12_T2_B3  seq_R03_R12_t6  -1
+    x_R12_T2_B3  seq_R03_R12_t7  -1
+    x_R12_T2_B3  seq_R12_R11_t5  1
+    x_R12_T2_B3  seq_R12_R11_t6  1
+    x_R12_T2_B3  seq_R12_R11_t7  1
     x_R12_T2_B3  cap_T2_B3  1
-    x_R12_T1_A4  Obj       3097.3239556125436
+    x_R12_T1_A4  Obj       3164.8239556125436
     x_R12_T1_A4  once_R12  1
     x_R12_T1_A4  slot_T1_A4  1
-    x_R12_T1_A4  seq_R10_R12_t4  -1
-    x_R12_T1_A4  seq_R10_R12_t5  -1
-    x_R12_T1_A4  seq_R10_R12_t6  -1
-    x_R12_T1_A4  seq_R10_R12_t7  -1
-    x_R12_T1_A4  seq_R10_R12_t8  -1
-    x_R12_T1_A4  seq_R12_R06_t4  1
-    x_R12_T1_A4  seq_R12_R06_t5  1
-    x_R12_T1_A4  seq_R12_R06_t6  1
-    x_R12_T1_A4  seq_R12_R06_t7  1
-    x_R12_T1_A4  seq_R12_R06_t8  1
+    x_R12_T1_A4  seq_R03_R12_t5  -1
+    x_R12_T1_A4  seq_R03_R12_t6  -1
+    x_R12_T1_A4  seq_R03_R12_t7  -1
+    x_R12_T1_A4  seq_R03_R12_t8  -1
+    x_R12_T1_A4  seq_R12_R11_t5  1
+    x_R12_T1_A4  seq_R12_R11_t6  1
+    x_R12_T1_A4  seq_R12_R11_t7  1
+    x_R12_T1_A4  seq_R12_R11_t8  1
+    x_R12_T1_A4  cap_T1_A2  1
     x_R12_T1_A4  cap_T1_A3  1
     x_R12_T1_A4  cap_T1_A4  1
-    x_R12_T2_A4  Obj       3097.3239556125436
+    x_R12_T2_A4  Obj       3164.8239556125436
     x_R12_T2_A4  once_R12  1
     x_R12_T2_A4  slot_T2_A4  1
-    x_R12_T2_A4  seq_R10_R12_t4  -1
-    x_R12_T2_A4  seq_R10_R12_t5  -1
-    x_R12_T2_A4  seq_R10_R12_t6  -1
-    x_R12_T2_A4  seq_R10_R12_t7  -1
-    x_R12_T2_A4  seq_R10_R12_t8  -1
-    x_R12_T2_A4  seq_R12_R06_t4  1
-    x_R12_T2_A4  seq_R12_R06_t5  1
-    x_R12_T2_A4  seq_R12_R06_t6  1
-    x_R12_T2_A4  seq_R12_R06_t7  1
-    x_R12_T2_A4  seq_R12_R06_t8  1
+    x_R12_T2_A4  seq_R03_R12_t5  -1
+    x_R12_T2_A4  seq_R03_R12_t6  -1
+    x_R12_T2_A4  seq_R03_R12_t7  -1
+    x_R12_T2_A4  seq_R03_R12_t8  -1
+    x_R12_T2_A4  seq_R12_R11_t5  1
+    x_R12_T2_A4  seq_R12_R11_t6  1
+    x_R12_T2_A4  seq_R12_R11_t7  1
+    x_R12_T2_A4  seq_R12_R11_t8  1
     x_R12_T2_A4  cap_T2_A3  1
     x_R12_T2_A4  cap_T2_A4  1
-    x_R12_T1_B4  Obj       3497.3769500641115
+    x_R12_T1_B4  Obj       3564.8769500641115
     x_R12_T1_B4  once_R12  1
     x_R12_T1_B4  slot_T1_B4  1
-    x_R12_T1_B4  seq_R10_R12_t4  -1
-    x_R12_T1_B4  seq_R10_R12_t5  -1
-    x_R12_T1_B4  seq_R10_R12_t6  -1
-    x_R12_T1_B4  seq_R10_R12_t7  -1
-    x_R12_T1_B4  seq_R10_R12_t8  -1
-    x_R12_T1_B4  seq_R10_R12_t9  -1
-    x_R12_T1_B4  seq_R12_R06_t4  1
-    x_R12_T1_B4  seq_R12_R06_t5  1
-    x_R12_T1_B4  seq_R12_R06_t6  1
-    x_R12_T1_B4  seq_R12_R06_t7  1
-    x_R12_T1_B4  seq_R12_R06_t8  1
-    x_R12_T1_B4  seq_R12_R06_t9  1
-    x_R12_T1_B4  cap_T1_B2  1
+    x_R12_T1_B4  seq_R03_R12_t5  -1
+    x_R12_T1_B4  seq_R03_R12_t6  -1
+    x_R12_T1_B4  seq_R03_R12_t7  -1
+    x_R12_T1_B4  seq_R03_R12_t8  -1
+    x_R12_T1_B4  seq_R03_R12_t9  -1
+    x_R12_T1_B4  seq_R12_R11_t5  1
+    x_R12_T1_B4  seq_R12_R11_t6  1
+    x_R12_T1_B4  seq_R12_R11_t7  1
+    x_R12_T1_B4  seq_R12_R11_t8  1
+    x_R12_T1_B4  seq_R12_R11_t9  1
     x_R12_T1_B4  cap_T1_B3  1
     x_R12_T1_B4  cap_T1_B4  1
-    x_R12_T2_B4  Obj       3497.3769500641115
+    x_R12_T2_B4  Obj       3564.8769500641115
     x_R12_T2_B4  once_R12  1
     x_R12_T2_B4  slot_T2_B4  1
-    x_R12_T2_B4  seq_R10_R12_t4  -1
-    x_R12_T2_B4  seq_R10_R12_t5  -1
-    x_R12_T2_B4  seq_R10_R12_t6  -1
-    x_R12_T2_B4  seq_R10_R12_t7  -1
-    x_R12_T2_B4  seq_R10_R12_t8  -1
-    x_R12_T2_B4  seq_R10_R12_t9  -1
-    x_R12_T2_B4  seq_R12_R06_t4  1
-    x_R12_T2_B4  seq_R12_R06_t5  1
-    x_R12_T2_B4  seq_R12_R06_t6  1
-    x_R12_T2_B4  seq_R12_R06_t7  1
-    x_R12_T2_B4  seq_R12_R06_t8  1
-    x_R12_T2_B4  seq_R12_R06_t9  1
-    x_R12_T2_B4  cap_T2_B2  1
+    x_R12_T2_B4  seq_R03_R12_t5  -1
+    x_R12_T2_B4  seq_R03_R12_t6  -1
+    x_R12_T2_B4  seq_R03_R12_t7  -1
+    x_R12_T2_B4  seq_R03_R12_t8  -1
+    x_R12_T2_B4  seq_R03_R12_t9  -1
+    x_R12_T2_B4  seq_R12_R11_t5  1
+    x_R12_T2_B4  seq_R12_R11_t6  1
+    x_R12_T2_B4  seq_R12_R11_t7  1
+    x_R12_T2_B4  seq_R12_R11_t8  1
+    x_R12_T2_B4  seq_R12_R11_t9  1
     x_R12_T2_B4  cap_T2_B3  1
     x_R12_T2_B4  cap_T2_B4  1
-    x_R12_T1_A5  Obj       3897.4299445156794
+    x_R12_T1_A5  Obj       3964.9299445156794
     x_R12_T1_A5  once_R12  1
     x_R12_T1_A5  slot_T1_A5  1
-    x_R12_T1_A5  seq_R10_R12_t4  -1
-    x_R12_T1_A5  seq_R10_R12_t5  -1
-    x_R12_T1_A5  seq_R10_R12_t6  -1
-    x_R12_T1_A5  seq_R10_R12_t7  -1
-    x_R12_T1_A5  seq_R10_R12_t8  -1
-    x_R12_T1_A5  seq_R10_R12_t9  -1
-    x_R12_T1_A5  seq_R10_R12_t10  -1
-    x_R12_T1_A5  seq_R12_R06_t4  1
-    x_R12_T1_A5  seq_R12_R06_t5  1
-    x_R12_T1_A5  seq_R12_R06_t6  1
-    x_R12_T1_A5  seq_R12_R06_t7  1
-    x_R12_T1_A5  seq_R12_R06_t8  1
-    x_R12_T1_A5  seq_R12_R06_t9  1
-    x_R12_T1_A5  seq_R12_R06_t10  1
+    x_R12_T1_A5  seq_R03_R12_t5  -1
+    x_R12_T1_A5  seq_R03_R12_t6  -1
+    x_R12_T1_A5  seq_R03_R12_t7  -1
+    x_R12_T1_A5  seq_R03_R12_t8  -1
+    x_R12_T1_A5  seq_R03_R12_t9  -1
+    x_R12_T1_A5  seq_R03_R12_t10  -1
+    x_R12_T1_A5  seq_R12_R11_t5  1
+    x_R12_T1_A5  seq_R12_R11_t6  1
+    x_R12_T1_A5  seq_R12_R11_t7  1
+    x_R12_T1_A5  seq_R12_R11_t8  1
+    x_R12_T1_A5  seq_R12_R11_t9  1
+    x_R12_T1_A5  seq_R12_R11_t10  1
+    x_R12_T1_A5  cap_T1_A2  1
     x_R12_T1_A5  cap_T1_A3  1
     x_R12_T1_A5  cap_T1_A4  1
     x_R12_T1_A5  cap_T1_A5  1
-    x_R12_T2_A5  Obj       3897.4299445156794
+    x_R12_T2_A5  Obj       3964.9299445156794
     x_R12_T2_A5  once_R12  1
     x_R12_T2_A5  slot_T2_A5  1
-    x_R12_T2_A5  seq_R10_R12_t4  -1
-    x_R12_T2_A5  seq_R10_R12_t5  -1
-    x_R12_T2_A5  seq_R10_R12_t6  -1
-    x_R12_T2_A5  seq_R10_R12_t7  -1
-    x_R12_T2_A5  seq_R10_R12_t8  -1
-    x_R12_T2_A5  seq_R10_R12_t9  -1
-    x_R12_T2_A5  seq_R10_R12_t10  -1
-    x_R12_T2_A5  seq_R12_R06_t4  1
-    x_R12_T2_A5  seq_R12_R06_t5  1
-    x_R12_T2_A5  seq_R12_R06_t6  1
-    x_R12_T2_A5  seq_R12_R06_t7  1
-    x_R12_T2_A5  seq_R12_R06_t8  1
-    x_R12_T2_A5  seq_R12_R06_t9  1
-    x_R12_T2_A5  seq_R12_R06_t10  1
+    x_R12_T2_A5  seq_R03_R12_t5  -1
+    x_R12_T2_A5  seq_R03_R12_t6  -1
+    x_R12_T2_A5  seq_R03_R12_t7  -1
+    x_R12_T2_A5  seq_R03_R12_t8  -1
+    x_R12_T2_A5  seq_R03_R12_t9  -1
+    x_R12_T2_A5  seq_R03_R12_t10  -1
+    x_R12_T2_A5  seq_R12_R11_t5  1
+    x_R12_T2_A5  seq_R12_R11_t6  1
+    x_R12_T2_A5  seq_R12_R11_t7  1
+    x_R12_T2_A5  seq_R12_R11_t8  1
+    x_R12_T2_A5  seq_R12_R11_t9  1
+    x_R12_T2_A5  seq_R12_R11_t10  1
     x_R12_T2_A5  cap_T2_A3  1
     x_R12_T2_A5  cap_T2_A4  1
     x_R12_T2_A5  cap_T2_A5  1
-    x_R12_T1_B5  Obj       4297.4829389672468
+    x_R12_T1_B5  Obj       4364.9829389672468
     x_R12_T1_B5  once_R12  1
     x_R12_T1_B5  slot_T1_B5  1
-    x_R12_T1_B5  seq_R10_R12_t4  -1
-    x_R12_T1_B5  seq_R10_R12_t5  -1
-    x_R12_T1_B5  seq_R10_R12_t6  -1
-    x_R12_T1_B5  seq_R10_R12_t7  -1
-    x_R12_T1_B5  seq_R10_R12_t8  -1
-    x_R12_T1_B5  seq_R10_R12_t9  -1
-    x_R12_T1_B5  seq_R10_R12_t10  -1
-    x_R12_T1_B5  seq_R10_R12_t11  -1
-    x_R12_T1_B5  seq_R12_R06_t4  1
-    x_R12_T1_B5  seq_R12_R06_t5  1
-    x_R12_T1_B5  seq_R12_R06_t6  1
-    x_R12_T1_B5  seq_R12_R06_t7  1
-    x_R12_T1_B5  seq_R12_R06_t8  1
-    x_R12_T1_B5  seq_R12_R06_t9  1
-    x_R12_T1_B5  seq_R12_R06_t10  1
-    x_R12_T1_B5  seq_R12_R06_t11  1
-    x_R12_T1_B5  cap_T1_B2  1
+    x_R12_T1_B5  seq_R03_R12_t5  -1
+    x_R12_T1_B5  seq_R03_R12_t6  -1
+    x_R12_T1_B5  seq_R03_R12_t7  -1
+    x_R12_T1_B5  seq_R03_R12_t8  -1
+    x_R12_T1_B5  seq_R03_R12_t9  -1
+    x_R12_T1_B5  seq_R03_R12_t10  -1
+    x_R12_T1_B5  seq_R03_R12_t11  -1
+    x_R12_T1_B5  seq_R12_R11_t5  1
+    x_R12_T1_B5  seq_R12_R11_t6  1
+    x_R12_T1_B5  seq_R12_R11_t7  1
+    x_R12_T1_B5  seq_R12_R11_t8  1
+    x_R12_T1_B5  seq_R12_R11_t9  1
+    x_R12_T1_B5  seq_R12_R11_t10  1
+    x_R12_T1_B5  seq_R12_R11_t11  1
     x_R12_T1_B5  cap_T1_B3  1
     x_R12_T1_B5  cap_T1_B4  1
     x_R12_T1_B5  cap_T1_B5  1
-    x_R12_T2_B5  Obj       4297.4829389672468
+    x_R12_T2_B5  Obj       4364.9829389672468
     x_R12_T2_B5  once_R12  1
     x_R12_T2_B5  slot_T2_B5  1
-    x_R12_T2_B5  seq_R10_R12_t4  -1
-    x_R12_T2_B5  seq_R10_R12_t5  -1
-    x_R12_T2_B5  seq_R10_R12_t6  -1
-    x_R12_T2_B5  seq_R10_R12_t7  -1
-    x_R12_T2_B5  seq_R10_R12_t8  -1
-    x_R12_T2_B5  seq_R10_R12_t9  -1
-    x_R12_T2_B5  seq_R10_R12_t10  -1
-    x_R12_T2_B5  seq_R10_R12_t11  -1
-    x_R12_T2_B5  seq_R12_R06_t4  1
-    x_R12_T2_B5  seq_R12_R06_t5  1
-    x_R12_T2_B5  seq_R12_R06_t6  1
-    x_R12_T2_B5  seq_R12_R06_t7  1
-    x_R12_T2_B5  seq_R12_R06_t8  1
-    x_R12_T2_B5  seq_R12_R06_t9  1
-    x_R12_T2_B5  seq_R12_R06_t10  1
-    x_R12_T2_B5  seq_R12_R06_t11  1
-    x_R12_T2_B5  cap_T2_B2  1
+    x_R12_T2_B5  seq_R03_R12_t5  -1
+    x_R12_T2_B5  seq_R03_R12_t6  -1
+    x_R12_T2_B5  seq_R03_R12_t7  -1
+    x_R12_T2_B5  seq_R03_R12_t8  -1
+    x_R12_T2_B5  seq_R03_R12_t9  -1
+    x_R12_T2_B5  seq_R03_R12_t10  -1
+    x_R12_T2_B5  seq_R03_R12_t11  -1
+    x_R12_T2_B5  seq_R12_R11_t5  1
+    x_R12_T2_B5  seq_R12_R11_t6  1
+    x_R12_T2_B5  seq_R12_R11_t7  1
+    x_R12_T2_B5  seq_R12_R11_t8  1
+    x_R12_T2_B5  seq_R12_R11_t9  1
+    x_R12_T2_B5  seq_R12_R11_t10  1
+    x_R12_T2_B5  seq_R12_R11_t11  1
     x_R12_T2_B5  cap_T2_B3  1
     x_R12_T2_B5  cap_T2_B4  1
     x_R12_T2_B5  cap_T2_B5  1
-    x_R12_T1_A6  Obj       4697.5359334188151
+    x_R12_T1_A6  Obj       4765.0359334188151
     x_R12_T1_A6  once_R12  1
     x_R12_T1_A6  slot_T1_A6  1
-    x_R12_T1_A6  seq_R10_R12_t4  -1
-    x_R12_T1_A6  seq_R10_R12_t5  -1
-    x_R12_T1_A6  seq_R10_R12_t6  -1
-    x_R12_T1_A6  seq_R10_R12_t7  -1
-    x_R12_T1_A6  seq_R10_R12_t8  -1
-    x_R12_T1_A6  seq_R10_R12_t9  -1
-    x_R12_T1_A6  seq_R10_R12_t10  -1
-    x_R12_T1_A6  seq_R10_R12_t11  -1
-    x_R12_T1_A6  seq_R10_R12_t12  -1
-    x_R12_T1_A6  seq_R12_R06_t4  1
-    x_R12_T1_A6  seq_R12_R06_t5  1
-    x_R12_T1_A6  seq_R12_R06_t6  1
-    x_R12_T1_A6  seq_R12_R06_t7  1
-    x_R12_T1_A6  seq_R12_R06_t8  1
-    x_R12_T1_A6  seq_R12_R06_t9  1
-    x_R12_T1_A6  seq_R12_R06_t10  1
-    x_R12_T1_A6  seq_R12_R06_t11  1
-    x_R12_T1_A6  seq_R12_R06_t12  1
+    x_R12_T1_A6  seq_R03_R12_t5  -1
+    x_R12_T1_A6  seq_R03_R12_t6  -1
+    x_R12_T1_A6  seq_R03_R12_t7  -1
+    x_R12_T1_A6  seq_R03_R12_t8  -1
+    x_R12_T1_A6  seq_R03_R12_t9  -1
+    x_R12_T1_A6  seq_R03_R12_t10  -1
+    x_R12_T1_A6  seq_R03_R12_t11  -1
+    x_R12_T1_A6  seq_R03_R12_t12  -1
+    x_R12_T1_A6  seq_R12_R11_t5  1
+    x_R12_T1_A6  seq_R12_R11_t6  1
+    x_R12_T1_A6  seq_R12_R11_t7  1
+    x_R12_T1_A6  seq_R12_R11_t8  1
+    x_R12_T1_A6  seq_R12_R11_t9  1
+    x_R12_T1_A6  seq_R12_R11_t10  1
+    x_R12_T1_A6  seq_R12_R11_t11  1
+    x_R12_T1_A6  seq_R12_R11_t12  1
+    x_R12_T1_A6  cap_T1_A2  1
     x_R12_T1_A6  cap_T1_A3  1
     x_R12_T1_A6  cap_T1_A4  1
     x_R12_T1_A6  cap_T1_A5  1
     x_R12_T1_A6  cap_T1_A6  1
-    x_R12_T2_A6  Obj       4697.5359334188151
+    x_R12_T2_A6  Obj       4765.0359334188151
     x_R12_T2_A6  once_R12  1
     x_R12_T2_A6  slot_T2_A6  1
-    x_R12_T2_A6  seq_R10_R12_t4  -1
-    x_R12_T2_A6  seq_R10_R12_t5  -1
-    x_R12_T2_A6  seq_R10_R12_t6  -1
-    x_R12_T2_A6  seq_R10_R12_t7  -1
-    x_R12_T2_A6  seq_R10_R12_t8  -1
-    x_R12_T2_A6  seq_R10_R12_t9  -1
-    x_R12_T2_A6  seq_R10_R12_t10  -1
-    x_R12_T2_A6  seq_R10_R12_t11  -1
-    x_R12_T2_A6  seq_R10_R12_t12  -1
-    x_R12_T2_A6  seq_R12_R06_t4  1
-    x_R12_T2_A6  seq_R12_R06_t5  1
-    x_R12_T2_A6  seq_R12_R06_t6  1
-    x_R12_T2_A6  seq_R12_R06_t7  1
-    x_R12_T2_A6  seq_R12_R06_t8  1
-    x_R12_T2_A6  seq_R12_R06_t9  1
-    x_R12_T2_A6  seq_R12_R06_t10  1
-    x_R12_T2_A6  seq_R12_R06_t11  1
-    x_R12_T2_A6  seq_R12_R06_t12  1
+    x_R12_T2_A6  seq_R03_R12_t5  -1
+    x_R12_T2_A6  seq_R03_R12_t6  -1
+    x_R12_T2_A6  seq_R03_R12_t7  -1
+    x_R12_T2_A6  seq_R03_R12_t8  -1
+    x_R12_T2_A6  seq_R03_R12_t9  -1
+    x_R12_T2_A6  seq_R03_R12_t10  -1
+    x_R12_T2_A6  seq_R03_R12_t11  -1
+    x_R12_T2_A6  seq_R03_R12_t12  -1
+    x_R12_T2_A6  seq_R12_R11_t5  1
+    x_R12_T2_A6  seq_R12_R11_t6  1
+    x_R12_T2_A6  seq_R12_R11_t7  1
+    x_R12_T2_A6  seq_R12_R11_t8  1
+    x_R12_T2_A6  seq_R12_R11_t9  1
+    x_R12_T2_A6  seq_R12_R11_t10  1
+    x_R12_T2_A6  seq_R12_R11_t11  1
+    x_R12_T2_A6  seq_R12_R11_t12  1
     x_R12_T2_A6  cap_T2_A3  1
     x_R12_T2_A6  cap_T2_A4  1
     x_R12_T2_A6  cap_T2_A5  1
     x_R12_T2_A6  cap_T2_A6  1
-    x_R12_T1_B6  Obj       5097.5889278703835
+    x_R12_T1_B6  Obj       5165.0889278703835
     x_R12_T1_B6  once_R12  1
     x_R12_T1_B6  slot_T1_B6  1
-    x_R12_T1_B6  seq_R10_R12_t4  -1
-    x_R12_T1_B6  seq_R10_R12_t5  -1
-    x_R12_T1_B6  seq_R10_R12_t6  -1
-    x_R12_T1_B6  seq_R10_R12_t7  -1
-    x_R12_T1_B6  seq_R10_R12_t8  -1
-    x_R12_T1_B6  seq_R10_R12_t9  -1
-    x_R12_T1_B6  seq_R10_R12_t10  -1
-    x_R12_T1_B6  seq_R10_R12_t11  -1
-    x_R12_T1_B6  seq_R10_R12_t12  -1
-    x_R12_T1_B6  seq_R10_R12_t13  -1
-    x_R12_T1_B6  seq_R12_R06_t4  1
-    x_R12_T1_B6  seq_R12_R06_t5  1
-    x_R12_T1_B6  seq_R12_R06_t6  1
-    x_R12_T1_B6  seq_R12_R06_t7  1
-    x_R12_T1_B6  seq_R12_R06_t8  1
-    x_R12_T1_B6  seq_R12_R06_t9  1
-    x_R12_T1_B6  seq_R12_R06_t10  1
-    x_R12_T1_B6  seq_R12_R06_t11  1
-    x_R12_T1_B6  seq_R12_R06_t12  1
-    x_R12_T1_B6  seq_R12_R06_t13  1
-    x_R12_T1_B6  cap_T1_B2  1
+    x_R12_T1_B6  seq_R03_R12_t5  -1
+    x_R12_T1_B6  seq_R03_R12_t6  -1
+    x_R12_T1_B6  seq_R03_R12_t7  -1
+    x_R12_T1_B6  seq_R03_R12_t8  -1
+    x_R12_T1_B6  seq_R03_R12_t9  -1
+    x_R12_T1_B6  seq_R03_R12_t10  -1
+    x_R12_T1_B6  seq_R03_R12_t11  -1
+    x_R12_T1_B6  seq_R03_R12_t12  -1
+    x_R12_T1_B6  seq_R03_R12_t13  -1
+    x_R12_T1_B6  seq_R12_R11_t5  1
+    x_R12_T1_B6  seq_R12_R11_t6  1
+    x_R12_T1_B6  seq_R12_R11_t7  1
+    x_R12_T1_B6  seq_R12_R11_t8  1
+    x_R12_T1_B6  seq_R12_R11_t9  1
+    x_R12_T1_B6  seq_R12_R11_t10  1
+    x_R12_T1_B6  seq_R12_R11_t11  1
+    x_R12_T1_B6  seq_R12_R11_t12  1
+    x_R12_T1_B6  seq_R12_R11_t13  1
     x_R12_T1_B6  cap_T1_B3  1
     x_R12_T1_B6  cap_T1_B4  1
     x_R12_T1_B6  cap_T1_B5  1
     x_R12_T1_B6  cap_T1_B6  1
-    x_R12_T2_B6  Obj       5097.5889278703835
+    x_R12_T2_B6  Obj       5165.0889278703835
     x_R12_T2_B6  once_R12  1
     x_R12_T2_B6  slot_T2_B6  1
-    x_R12_T2_B6  seq_R10_R12_t4  -1
-    x_R12_T2_B6  seq_R10_R12_t5  -1
-    x_R12_T2_B6  seq_R10_R12_t6  -1
-    x_R12_T2_B6  seq_R10_R12_t7  -1
-    x_R12_T2_B6  seq_R10_R12_t8  -1
-    x_R12_T2_B6  seq_R10_R12_t9  -1
-    x_R12_T2_B6  seq_R10_R12_t10  -1
-    x_R12_T2_B6  seq_R10_R12_t11  -1
-    x_R12_T2_B6  seq_R10_R12_t12  -1
-    x_R12_T2_B6  seq_R10_R12_t13  -1
-    x_R12_T2_B6  seq_R12_R06_t4  1
-    x_R12_T2_B6  seq_R12_R06_t5  1
-    x_R12_T2_B6  seq_R12_R06_t6  1
-    x_R12_T2_B6  seq_R12_R06_t7  1
-    x_R12_T2_B6  seq_R12_R06_t8  1
-    x_R12_T2_B6  seq_R12_R06_t9  1
-    x_R12_T2_B6  seq_R12_R06_t10  1
-    x_R12_T2_B6  seq_R12_R06_t11  1
-    x_R12_T2_B6  seq_R12_R06_t12  1
-    x_R12_T2_B6  seq_R12_R06_t13  1
-    x_R12_T2_B6  cap_T2_B2  1
+    x_R12_T2_B6  seq_R03_R12_t5  -1
+    x_R12_T2_B6  seq_R03_R12_t6  -1
+    x_R12_T2_B6  seq_R03_R12_t7  -1
+    x_R12_T2_B6  seq_R03_R12_t8  -1
+    x_R12_T2_B6  seq_R03_R12_t9  -1
+    x_R12_T2_B6  seq_R03_R12_t10  -1
+    x_R12_T2_B6  seq_R03_R12_t11  -1
+    x_R12_T2_B6  seq_R03_R12_t12  -1
+    x_R12_T2_B6  seq_R03_R12_t13  -1
+    x_R12_T2_B6  seq_R12_R11_t5  1
+    x_R12_T2_B6  seq_R12_R11_t6  1
+    x_R12_T2_B6  seq_R12_R11_t7  1
+    x_R12_T2_B6  seq_R12_R11_t8  1
+    x_R12_T2_B6  seq_R12_R11_t9  1
+    x_R12_T2_B6  seq_R12_R11_t10  1
+    x_R12_T2_B6  seq_R12_R11_t11  1
+    x_R12_T2_B6  seq_R12_R11_t12  1
+    x_R12_T2_B6  seq_R12_R11_t13  1
     x_R12_T2_B6  cap_T2_B3  1
     x_R12_T2_B6  cap_T2_B4  1
     x_R12_T2_B6  cap_T2_B5  1
     x_R12_T2_B6  cap_T2_B6  1
-    x_R12_T1_A7  Obj       5497.6419223219509
+    x_R12_T1_A7  Obj       5565.1419223219509
     x_R12_T1_A7  once_R12  1
     x_R12_T1_A7  slot_T1_A7  1
-    x_R12_T1_A7  seq_R10_R12_t4  -1
-    x_R12_T1_A7  seq_R10_R12_t5  -1
-    x_R12_T1_A7  seq_R10_R12_t6  -1
-    x_R12_T1_A7  seq_R10_R12_t7  -1
-    x_R12_T1_A7  seq_R10_R12_t8  -1
-    x_R12_T1_A7  seq_R10_R12_t9  -1
-    x_R12_T1_A7  seq_R10_R12_t10  -1
-    x_R12_T1_A7  seq_R10_R12_t11  -1
-    x_R12_T1_A7  seq_R10_R12_t12  -1
-    x_R12_T1_A7  seq_R10_R12_t13  -1
-    x_R12_T1_A7  seq_R10_R12_t14  -1
-    x_R12_T1_A7  seq_R12_R06_t4  1
-    x_R12_T1_A7  seq_R12_R06_t5  1
-    x_R12_T1_A7  seq_R12_R06_t6  1
-    x_R12_T1_A7  seq_R12_R06_t7  1
-    x_R12_T1_A7  seq_R12_R06_t8  1
-    x_R12_T1_A7  seq_R12_R06_t9  1
-    x_R12_T1_A7  seq_R12_R06_t10  1
-    x_R12_T1_A7  seq_R12_R06_t11  1
-    x_R12_T1_A7  seq_R12_R06_t12  1
-    x_R12_T1_A7  seq_R12_R06_t13  1
-    x_R12_T1_A7  seq_R12_R06_t14  1
+    x_R12_T1_A7  seq_R03_R12_t5  -1
+    x_R12_T1_A7  seq_R03_R12_t6  -1
+    x_R12_T1_A7  seq_R03_R12_t7  -1
+    x_R12_T1_A7  seq_R03_R12_t8  -1
+    x_R12_T1_A7  seq_R03_R12_t9  -1
+    x_R12_T1_A7  seq_R03_R12_t10  -1
+    x_R12_T1_A7  seq_R03_R12_t11  -1
+    x_R12_T1_A7  seq_R03_R12_t12  -1
+    x_R12_T1_A7  seq_R03_R12_t13  -1
+    x_R12_T1_A7  seq_R03_R12_t14  -1
+    x_R12_T1_A7  seq_R12_R11_t5  1
+    x_R12_T1_A7  seq_R12_R11_t6  1
+    x_R12_T1_A7  seq_R12_R11_t7  1
+    x_R12_T1_A7  seq_R12_R11_t8  1
+    x_R12_T1_A7  seq_R12_R11_t9  1
+    x_R12_T1_A7  seq_R12_R11_t10  1
+    x_R12_T1_A7  seq_R12_R11_t11  1
+    x_R12_T1_A7  seq_R12_R11_t12  1
+    x_R12_T1_A7  seq_R12_R11_t13  1
+    x_R12_T1_A7  seq_R12_R11_t14  1
+    x_R12_T1_A7  cap_T1_A2  1
     x_R12_T1_A7  cap_T1_A3  1
     x_R12_T1_A7  cap_T1_A4  1
     x_R12_T1_A7  cap_T1_A5  1
     x_R12_T1_A7  cap_T1_A6  1
     x_R12_T1_A7  cap_T1_A7  1
-    x_R12_T2_A7  Obj       5497.6419223219509
+    x_R12_T2_A7  Obj       5565.1419223219509
     x_R12_T2_A7  once_R12  1
     x_R12_T2_A7  slot_T2_A7  1
-    x_R12_T2_A7  seq_R10_R12_t4  -1
-    x_R12_T2_A7  seq_R10_R12_t5  -1
-    x_R12_T2_A7  seq_R10_R12_t6  -1
-    x_R12_T2_A7  seq_R10_R12_t7  -1
-    x_R12_T2_A7  seq_R10_R12_t8  -1
-    x_R12_T2_A7  seq_R10_R12_t9  -1
-    x_R12_T2_A7  seq_R10_R12_t10  -1
-    x_R12_T2_A7  seq_R10_R12_t11  -1
-    x_R12_T2_A7  seq_R10_R12_t12  -1
-    x_R12_T2_A7  seq_R10_R12_t13  -1
-    x_R12_T2_A7  seq_R10_R12_t14  -1
-    x_R12_T2_A7  seq_R12_R06_t4  1
-    x_R12_T2_A7  seq_R12_R06_t5  1
-    x_R12_T2_A7  seq_R12_R06_t6  1
-    x_R12_T2_A7  seq_R12_R06_t7  1
-    x_R12_T2_A7  seq_R12_R06_t8  1
-    x_R12_T2_A7  seq_R12_R06_t9  1
-    x_R12_T2_A7  seq_R12_R06_t10  1
-    x_R12_T2_A7  seq_R12_R06_t11  1
-    x_R12_T2_A7  seq_R12_R06_t12  1
-    x_R12_T2_A7  seq_R12_R06_t13  1
-    x_R12_T2_A7  seq_R12_R06_t14  1
+    x_R12_T2_A7  seq_R03_R12_t5  -1
+    x_R12_T2_A7  seq_R03_R12_t6  -1
+    x_R12_T2_A7  seq_R03_R12_t7  -1
+    x_R12_T2_A7  seq_R03_R12_t8  -1
+    x_R12_T2_A7  seq_R03_R12_t9  -1
+    x_R12_T2_A7  seq_R03_R12_t10  -1
+    x_R12_T2_A7  seq_R03_R12_t11  -1
+    x_R12_T2_A7  seq_R03_R12_t12  -1
+    x_R12_T2_A7  seq_R03_R12_t13  -1
+    x_R12_T2_A7  seq_R03_R12_t14  -1
+    x_R12_T2_A7  seq_R12_R11_t5  1
+    x_R12_T2_A7  seq_R12_R11_t6  1
+    x_R12_T2_A7  seq_R12_R11_t7  1
+    x_R12_T2_A7  seq_R12_R11_t8  1
+    x_R12_T2_A7  seq_R12_R11_t9  1
+    x_R12_T2_A7  seq_R12_R11_t10  1
+    x_R12_T2_A7  seq_R12_R11_t11  1
+    x_R12_T2_A7  seq_R12_R11_t12  1
+    x_R12_T2_A7  seq_R12_R11_t13  1
+    x_R12_T2_A7  seq_R12_R11_t14  1
     x_R12_T2_A7  cap_T2_A3  1
     x_R12_T2_A7  cap_T2_A4  1
     x_R12_T2_A7  cap_T2_A5  1
     x_R12_T2_A7  cap_T2_A6  1
     x_R12_T2_A7  cap_T2_A7  1
-    x_R12_T1_B7  Obj       5897.6949167735193
+    x_R12_T1_B7  Obj       5965.1949167735193
     x_R12_T1_B7  once_R12  1
     x_R12_T1_B7  slot_T1_B7  1
-    x_R12_T1_B7  seq_R10_R12_t4  -1
-    x_R12_T1_B7  seq_R10_R12_t5  -1
-    x_R12_T1_B7  seq_R10_R12_t6  -1
-    x_R12_T1_B7  seq_R10_R12_t7  -1
-    x_R12_T1_B7  seq_R10_R12_t8  -1
-    x_R12_T1_B7  seq_R10_R12_t9  -1
-    x_R12_T1_B7  seq_R10_R12_t10  -1
-    x_R12_T1_B7  seq_R10_R12_t11  -1
-    x_R12_T1_B7  seq_R10_R12_t12  -1
-    x_R12_T1_B7  seq_R10_R12_t13  -1
-    x_R12_T1_B7  seq_R10_R12_t14  -1
-    x_R12_T1_B7  seq_R10_R12_t15  -1
-    x_R12_T1_B7  seq_R12_R06_t4  1
-    x_R12_T1_B7  seq_R12_R06_t5  1
-    x_R12_T1_B7  seq_R12_R06_t6  1
-    x_R12_T1_B7  seq_R12_R06_t7  1
-    x_R12_T1_B7  seq_R12_R06_t8  1
-    x_R12_T1_B7  seq_R12_R06_t9  1
-    x_R12_T1_B7  seq_R12_R06_t10  1
-    x_R12_T1_B7  seq_R12_R06_t11  1
-    x_R12_T1_B7  seq_R12_R06_t12  1
-    x_R12_T1_B7  seq_R12_R06_t13  1
-    x_R12_T1_B7  seq_R12_R06_t14  1
-    x_R12_T1_B7  seq_R12_R06_t15  1
-    x_R12_T1_B7  cap_T1_B2  1
+    x_R12_T1_B7  seq_R03_R12_t5  -1
+    x_R12_T1_B7  seq_R03_R12_t6  -1
+    x_R12_T1_B7  seq_R03_R12_t7  -1
+    x_R12_T1_B7  seq_R03_R12_t8  -1
+    x_R12_T1_B7  seq_R03_R12_t9  -1
+    x_R12_T1_B7  seq_R03_R12_t10  -1
+    x_R12_T1_B7  seq_R03_R12_t11  -1
+    x_R12_T1_B7  seq_R03_R12_t12  -1
+    x_R12_T1_B7  seq_R03_R12_t13  -1
+    x_R12_T1_B7  seq_R03_R12_t14  -1
+    x_R12_T1_B7  seq_R03_R12_t15  -1
+    x_R12_T1_B7  seq_R12_R11_t5  1
+    x_R12_T1_B7  seq_R12_R11_t6  1
+    x_R12_T1_B7  seq_R12_R11_t7  1
+    x_R12_T1_B7  seq_R12_R11_t8  1
+    x_R12_T1_B7  seq_R12_R11_t9  1
+    x_R12_T1_B7  seq_R12_R11_t10  1
+    x_R12_T1_B7  seq_R12_R11_t11  1
+    x_R12_T1_B7  seq_R12_R11_t12  1
+    x_R12_T1_B7  seq_R12_R11_t13  1
+    x_R12_T1_B7  seq_R12_R11_t14  1
+    x_R12_T1_B7  seq_R12_R11_t15  1
     x_R12_T1_B7  cap_T1_B3  1
     x_R12_T1_B7  cap_T1_B4  1
     x_R12_T1_B7  cap_T1_B5  1
     x_R12_T1_B7  cap_T1_B6  1
     x_R12_T1_B7  cap_T1_B7  1
-    x_R12_T2_B7  Obj       5897.6949167735193
+    x_R12_T2_B7  Obj       5965.1949167735193
     x_R12_T2_B7  once_R12  1
     x_R12_T2_B7  slot_T2_B7  1
-    x_R12_T2_B7  seq_R10_R12_t4  -1
-    x_R12_T2_B7  seq_R10_R12_t5  -1
-    x_R12_T2_B7  seq_R10_R12_t6  -1
-    x_R12_T2_B7  seq_R10_R12_t7  -1
-    x_R12_T2_B7  seq_R10_R12_t8  -1
-    x_R12_T2_B7  seq_R10_R12_t9  -1
-    x_R12_T2_B7  seq_R10_R12_t10  -1
-    x_R12_T2_B7  seq_R10_R12_t11  -1
-    x_R12_T2_B7  seq_R10_R12_t12  -1
-    x_R12_T2_B7  seq_R10_R12_t13  -1
-    x_R12_T2_B7  seq_R10_R12_t14  -1
-    x_R12_T2_B7  seq_R10_R12_t15  -1
-    x_R12_T2_B7  seq_R12_R06_t4  1
-    x_R12_T2_B7  seq_R12_R06_t5  1
-    x_R12_T2_B7  seq_R12_R06_t6  1
-    x_R12_T2_B7  seq_R12_R06_t7  1
-    x_R12_T2_B7  seq_R12_R06_t8  1
-    x_R12_T2_B7  seq_R12_R06_t9  1
-    x_R12_T2_B7  seq_R12_R06_t10  1
-    x_R12_T2_B7  seq_R12_R06_t11  1
-    x_R12_T2_B7  seq_R12_R06_t12  1
-    x_R12_T2_B7  seq_R12_R06_t13  1
-    x_R12_T2_B7  seq_R12_R06_t14  1
-    x_R12_T2_B7  seq_R12_R06_t15  1
-    x_R12_T2_B7  cap_T2_B2  1
+    x_R12_T2_B7  seq_R03_R12_t5  -1
+    x_R12_T2_B7  seq_R03_R12_t6  -1
+    x_R12_T2_B7  seq_R03_R12_t7  -1
+    x_R12_T2_B7  seq_R03_R12_t8  -1
+    x_R12_T2_B7  seq_R03_R12_t9  -1
+    x_R12_T2_B7  seq_R03_R12_t10  -1
+    x_R12_T2_B7  seq_R03_R12_t11  -1
+    x_R12_T2_B7  seq_R03_R12_t12  -1
+    x_R12_T2_B7  seq_R03_R12_t13  -1
+    x_R12_T2_B7  seq_R03_R12_t14  -1
+    x_R12_T2_B7  seq_R03_R12_t15  -1
+    x_R12_T2_B7  seq_R12_R11_t5  1
+    x_R12_T2_B7  seq_R12_R11_t6  1
+    x_R12_T2_B7  seq_R12_R11_t7  1
+    x_R12_T2_B7  seq_R12_R11_t8  1
+    x_R12_T2_B7  seq_R12_R11_t9  1
+    x_R12_T2_B7  seq_R12_R11_t10  1
+    x_R12_T2_B7  seq_R12_R11_t11  1
+    x_R12_T2_B7  seq_R12_R11_t12  1
+    x_R12_T2_B7  seq_R12_R11_t13  1
+    x_R12_T2_B7  seq_R12_R11_t14  1
+    x_R12_T2_B7  seq_R12_R11_t15  1
     x_R12_T2_B7  cap_T2_B3  1
     x_R12_T2_B7  cap_T2_B4  1
     x_R12_T2_B7  cap_T2_B5  1
     x_R12_T2_B7  cap_T2_B6  1
     x_R12_T2_B7  cap_T2_B7  1
-    x_R12_T1_A8  Obj       6297.7479112250867
+    x_R12_T1_A8  Obj       6365.2479112250867
     x_R12_T1_A8  once_R12  1
     x_R12_T1_A8  slot_T1_A8  1
-    x_R12_T1_A8  seq_R10_R12_t4  -1
-    x_R12_T1_A8  seq_R10_R12_t5  -1
-    x_R12_T1_A8  seq_R10_R12_t6  -1
-    x_R12_T1_A8  seq_R10_R12_t7  -1
-    x_R12_T1_A8  seq_R10_R12_t8  -1
-    x_R12_T1_A8  seq_R10_R12_t9  -1
-    x_R12_T1_A8  seq_R10_R12_t10  -1
-    x_R12_T1_A8  seq_R10_R12_t11  -1
-    x_R12_T1_A8  seq_R10_R12_t12  -1
-    x_R12_T1_A8  seq_R10_R12_t13  -1
-    x_R12_T1_A8  seq_R10_R12_t14  -1
-    x_R12_T1_A8  seq_R10_R12_t15  -1
-    x_R12_T1_A8  seq_R10_R12_t16  -1
-    x_R12_T1_A8  seq_R12_R06_t4  1
-    x_R12_T1_A8  seq_R12_R06_t5  1
-    x_R12_T1_A8  seq_R12_R06_t6  1
-    x_R12_T1_A8  seq_R12_R06_t7  1
-    x_R12_T1_A8  seq_R12_R06_t8  1
-    x_R12_T1_A8  seq_R12_R06_t9  1
-    x_R12_T1_A8  seq_R12_R06_t10  1
-    x_R12_T1_A8  seq_R12_R06_t11  1
-    x_R12_T1_A8  seq_R12_R06_t12  1
-    x_R12_T1_A8  seq_R12_R06_t13  1
-    x_R12_T1_A8  seq_R12_R06_t14  1
-    x_R12_T1_A8  seq_R12_R06_t15  1
-    x_R12_T1_A8  seq_R12_R06_t16  1
+    x_R12_T1_A8  seq_R03_R12_t5  -1
+    x_R12_T1_A8  seq_R03_R12_t6  -1
+    x_R12_T1_A8  seq_R03_R12_t7  -1
+    x_R12_T1_A8  seq_R03_R12_t8  -1
+    x_R12_T1_A8  seq_R03_R12_t9  -1
+    x_R12_T1_A8  seq_R03_R12_t10  -1
+    x_R12_T1_A8  seq_R03_R12_t11  -1
+    x_R12_T1_A8  seq_R03_R12_t12  -1
+    x_R12_T1_A8  seq_R03_R12_t13  -1
+    x_R12_T1_A8  seq_R03_R12_t14  -1
+    x_R12_T1_A8  seq_R03_R12_t15  -1
+    x_R12_T1_A8  seq_R03_R12_t16  -1
+    x_R12_T1_A8  seq_R12_R11_t5  1
+    x_R12_T1_A8  seq_R12_R11_t6  1
+    x_R12_T1_A8  seq_R12_R11_t7  1
+    x_R12_T1_A8  seq_R12_R11_t8  1
+    x_R12_T1_A8  seq_R12_R11_t9  1
+    x_R12_T1_A8  seq_R12_R11_t10  1
+    x_R12_T1_A8  seq_R12_R11_t11  1
+    x_R12_T1_A8  seq_R12_R11_t12  1
+    x_R12_T1_A8  seq_R12_R11_t13  1
+    x_R12_T1_A8  seq_R12_R11_t14  1
+    x_R12_T1_A8  seq_R12_R11_t15  1
+    x_R12_T1_A8  seq_R12_R11_t16  1
+    x_R12_T1_A8  cap_T1_A2  1
     x_R12_T1_A8  cap_T1_A3  1
     x_R12_T1_A8  cap_T1_A4  1
     x_R12_T1_A8  cap_T1_A5  1
     x_R12_T1_A8  cap_T1_A6  1
     x_R12_T1_A8  cap_T1_A7  1
     x_R12_T1_A8  cap_T1_A8  1
-    x_R12_T2_A8  Obj       6297.7479112250867
+    x_R12_T2_A8  Obj       6365.2479112250867
     x_R12_T2_A8  once_R12  1
     x_R12_T2_A8  slot_T2_A8  1
-    x_R12_T2_A8  seq_R10_R12_t4  -1
-    x_R12_T2_A8  seq_R10_R12_t5  -1
-    x_R12_T2_A8  seq_R10_R12_t6  -1
-    x_R12_T2_A8  seq_R10_R12_t7  -1
-    x_R12_T2_A8  seq_R10_R12_t8  -1
-    x_R12_T2_A8  seq_R10_R12_t9  -1
-    x_R12_T2_A8  seq_R10_R12_t10  -1
-    x_R12_T2_A8  seq_R10_R12_t11  -1
-    x_R12_T2_A8  seq_R10_R12_t12  -1
-    x_R12_T2_A8  seq_R10_R12_t13  -1
-    x_R12_T2_A8  seq_R10_R12_t14  -1
-    x_R12_T2_A8  seq_R10_R12_t15  -1
-    x_R12_T2_A8  seq_R10_R12_t16  -1
-    x_R12_T2_A8  seq_R12_R06_t4  1
-    x_R12_T2_A8  seq_R12_R06_t5  1
-    x_R12_T2_A8  seq_R12_R06_t6  1
-    x_R12_T2_A8  seq_R12_R06_t7  1
-    x_R12_T2_A8  seq_R12_R06_t8  1
-    x_R12_T2_A8  seq_R12_R06_t9  1
-    x_R12_T2_A8  seq_R12_R06_t10  1
-    x_R12_T2_A8  seq_R12_R06_t11  1
-    x_R12_T2_A8  seq_R12_R06_t12  1
-    x_R12_T2_A8  seq_R12_R06_t13  1
-    x_R12_T2_A8  seq_R12_R06_t14  1
-    x_R12_T2_A8  seq_R12_R06_t15  1
-    x_R12_T2_A8  seq_R12_R06_t16  1
+    x_R12_T2_A8  seq_R03_R12_t5  -1
+    x_R12_T2_A8  seq_R03_R12_t6  -1
+    x_R12_T2_A8  seq_R03_R12_t7  -1
+    x_R12_T2_A8  seq_R03_R12_t8  -1
+    x_R12_T2_A8  seq_R03_R12_t9  -1
+    x_R12_T2_A8  seq_R03_R12_t10  -1
+    x_R12_T2_A8  seq_R03_R12_t11  -1
+    x_R12_T2_A8  seq_R03_R12_t12  -1
+    x_R12_T2_A8  seq_R03_R12_t13  -1
+    x_R12_T2_A8  seq_R03_R12_t14  -1
+    x_R12_T2_A8  seq_R03_R12_t15  -1
+    x_R12_T2_A8  seq_R03_R12_t16  -1
+    x_R12_T2_A8  seq_R12_R11_t5  1
+    x_R12_T2_A8  seq_R12_R11_t6  1
+    x_R12_T2_A8  seq_R12_R11_t7  1
+    x_R12_T2_A8  seq_R12_R11_t8  1
+    x_R12_T2_A8  seq_R12_R11_t9  1
+    x_R12_T2_A8  seq_R12_R11_t10  1
+    x_R12_T2_A8  seq_R12_R11_t11  1
+    x_R12_T2_A8  seq_R12_R11_t12  1
+    x_R12_T2_A8  seq_R12_R11_t13  1
+    x_R12_T2_A8  seq_R12_R11_t14  1
+    x_R12_T2_A8  seq_R12_R11_t15  1
+    x_R12_T2_A8  seq_R12_R11_t16  1
     x_R12_T2_A8  cap_T2_A3  1
     x_R12_T2_A8  cap_T2_A4  1
     x_R12_T2_A8  cap_T2_A5  1
     x_R12_T2_A8  cap_T2_A6  1
     x_R12_T2_A8  cap_T2_A7  1
     x_R12_T2_A8  cap_T2_A8  1
-    x_R12_T1_B8  Obj       6697.800905676655
+    x_R12_T1_B8  Obj       6765.300905676655
     x_R12_T1_B8  once_R12  1
     x_R12_T1_B8  slot_T1_B8  1
-    x_R12_T1_B8  seq_R10_R12_t4  -1
-    x_R12_T1_B8  seq_R10_R12_t5  -1
-    x_R12_T1_B8  seq_R10_R12_t6  -1
-    x_R12_T1_B8  seq_R10_R12_t7  -1
-    x_R12_T1_B8  seq_R10_R12_t8  -1
-    x_R12_T1_B8  seq_R10_R12_t9  -1
-    x_R12_T1_B8  seq_R10_R12_t10  -1
-    x_R12_T1_B8  seq_R10_R12_t11  -1
-    x_R12_T1_B8  seq_R10_R12_t12  -1
-    x_R12_T1_B8  seq_R10_R12_t13  -1
-    x_R12_T1_B8  seq_R10_R12_t14  -1
-    x_R12_T1_B8  seq_R10_R12_t15  -1
-    x_R12_T1_B8  seq_R10_R12_t16  -1
-    x_R12_T1_B8  seq_R10_R12_t17  -1
-    x_R12_T1_B8  seq_R12_R06_t4  1
-    x_R12_T1_B8  seq_R12_R06_t5  1
-    x_R12_T1_B8  seq_R12_R06_t6  1
-    x_R12_T1_B8  seq_R12_R06_t7  1
-    x_R12_T1_B8  seq_R12_R06_t8  1
-    x_R12_T1_B8  seq_R12_R06_t9  1
-    x_R12_T1_B8  seq_R12_R06_t10  1
-    x_R12_T1_B8  seq_R12_R06_t11  1
-    x_R12_T1_B8  seq_R12_R06_t12  1
-    x_R12_T1_B8  seq_R12_R06_t13  1
-    x_R12_T1_B8  seq_R12_R06_t14  1
-    x_R12_T1_B8  seq_R12_R06_t15  1
-    x_R12_T1_B8  seq_R12_R06_t16  1
-    x_R12_T1_B8  seq_R12_R06_t17  1
-    x_R12_T1_B8  cap_T1_B2  1
+    x_R12_T1_B8  seq_R03_R12_t5  -1
+    x_R12_T1_B8  seq_R03_R12_t6  -1
+    x_R12_T1_B8  seq_R03_R12_t7  -1
+    x_R12_T1_B8  seq_R03_R12_t8  -1
+    x_R12_T1_B8  seq_R03_R12_t9  -1
+    x_R12_T1_B8  seq_R03_R12_t10  -1
+    x_R12_T1_B8  seq_R03_R12_t11  -1
+    x_R12_T1_B8  seq_R03_R12_t12  -1
+    x_R12_T1_B8  seq_R03_R12_t13  -1
+    x_R12_T1_B8  seq_R03_R12_t14  -1
+    x_R12_T1_B8  seq_R03_R12_t15  -1
+    x_R12_T1_B8  seq_R03_R12_t16  -1
+    x_R12_T1_B8  seq_R03_R12_t17  -1
+    x_R12_T1_B8  seq_R12_R11_t5  1
+    x_R12_T1_B8  seq_R12_R11_t6  1
+    x_R12_T1_B8  seq_R12_R11_t7  1
+    x_R12_T1_B8  seq_R12_R11_t8  1
+    x_R12_T1_B8  seq_R12_R11_t9  1
+    x_R12_T1_B8  seq_R12_R11_t10  1
+    x_R12_T1_B8  seq_R12_R11_t11  1
+    x_R12_T1_B8  seq_R12_R11_t12  1
+    x_R12_T1_B8  seq_R12_R11_t13  1
+    x_R12_T1_B8  seq_R12_R11_t14  1
+    x_R12_T1_B8  seq_R12_R11_t15  1
+    x_R12_T1_B8  seq_R12_R11_t16  1
+    x_R12_T1_B8  seq_R12_R11_t17  1
     x_R12_T1_B8  cap_T1_B3  1
     x_R12_T1_B8  cap_T1_B4  1
     x_R12_T1_B8  cap_T1_B5  1
     x_R12_T1_B8  cap_T1_B6  1
     x_R12_T1_B8  cap_T1_B7  1
     x_R12_T1_B8  cap_T1_B8  1
-    x_R12_T2_B8  Obj       6697.800905676655
+    x_R12_T2_B8  Obj       6765.300905676655
     x_R12_T2_B8  once_R12  1
     x_R12_T2_B8  slot_T2_B8  1
-    x_R12_T2_B8  seq_R10_R12_t4  -1
-    x_R12_T2_B8  seq_R10_R12_t5  -1
-    x_R12_T2_B8  seq_R10_R12_t6  -1
-    x_R12_T2_B8  seq_R10_R12_t7  -1
-    x_R12_T2_B8  seq_R10_R12_t8  -1
-    x_R12_T2_B8  seq_R10_R12_t9  -1
-    x_R12_T2_B8  seq_R10_R12_t10  -1
-    x_R12_T2_B8  seq_R10_R12_t11  -1
-    x_R12_T2_B8  seq_R10_R12_t12  -1
-    x_R12_T2_B8  seq_R10_R12_t13  -1
-    x_R12_T2_B8  seq_R10_R12_t14  -1
-    x_R12_T2_B8  seq_R10_R12_t15  -1
-    x_R12_T2_B8  seq_R10_R12_t16  -1
-    x_R12_T2_B8  seq_R10_R12_t17  -1
-    x_R12_T2_B8  seq_R12_R06_t4  1
-    x_R12_T2_B8  seq_R12_R06_t5  1
-    x_R12_T2_B8  seq_R12_R06_t6  1
-    x_R12_T2_B8  seq_R12_R06_t7  1
-    x_R12_T2_B8  seq_R12_R06_t8  1
-    x_R12_T2_B8  seq_R12_R06_t9  1
-    x_R12_T2_B8  seq_R12_R06_t10  1
-    x_R12_T2_B8  seq_R12_R06_t11  1
-    x_R12_T2_B8  seq_R12_R06_t12  1
-    x_R12_T2_B8  seq_R12_R06_t13  1
-    x_R12_T2_B8  seq_R12_R06_t14  1
-    x_R12_T2_B8  seq_R12_R06_t15  1
-    x_R12_T2_B8  seq_R12_R06_t16  1
-    x_R12_T2_B8  seq_R12_R06_t17  1
-    x_R12_T2_B8  cap_T2_B2  1
+    x_R12_T2_B8  seq_R03_R12_t5  -1
+    x_R12_T2_B8  seq_R03_R12_t6  -1
+    x_R12_T2_B8  seq_R03_R12_t7  -1
+    x_R12_T2_B8  seq_R03_R12_t8  -1
+    x_R12_T2_B8  seq_R03_R12_t9  -1
+    x_R12_T2_B8  seq_R03_R12_t10  -1
+    x_R12_T2_B8  seq_R03_R12_t11  -1
+    x_R12_T2_B8  seq_R03_R12_t12  -1
+    x_R12_T2_B8  seq_R03_R12_t13  -1
+    x_R12_T2_B8  seq_R03_R12_t14  -1
+    x_R12_T2_B8  seq_R03_R12_t15  -1
+    x_R12_T2_B8  seq_R03_R12_t16  -1
+    x_R12_T2_B8  seq_R03_R12_t17  -1
+    x_R12_T2_B8  seq_R12_R11_t5  1
+    x_R12_T2_B8  seq_R12_R11_t6  1
+    x_R12_T2_B8  seq_R12_R11_t7  1
+    x_R12_T2_B8  seq_R12_R11_t8  1
+    x_R12_T2_B8  seq_R12_R11_t9  1
+    x_R12_T2_B8  seq_R12_R11_t10  1
+    x_R12_T2_B8  seq_R12_R11_t11  1
+    x_R12_T2_B8  seq_R12_R11_t12  1
+    x_R12_T2_B8  seq_R12_R11_t13  1
+    x_R12_T2_B8  seq_R12_R11_t14  1
+    x_R12_T2_B8  seq_R12_R11_t15  1
+    x_R12_T2_B8  seq_R12_R11_t16  1
+    x_R12_T2_B8  seq_R12_R11_t17  1
     x_R12_T2_B8  cap_T2_B3  1
     x_R12_T2_B8  cap_T2_B4  1
     x_R12_T2_B8  cap_T2_B5  1
     x_R12_T2_B8  cap_T2_B6  1
     x_R12_T2_B8  cap_T2_B7  1
     x_R12_T2_B8  cap_T2_B8  1
-    x_R12_T1_A9  Obj       7097.8539001282224
+    x_R12_T1_A9  Obj       7165.3539001282224
     x_R12_T1_A9  once_R12  1
     x_R12_T1_A9  slot_T1_A9  1
-    x_R12_T1_A9  seq_R10_R12_t4  -1
-    x_R12_T1_A9  seq_R10_R12_t5  -1
-    x_R12_T1_A9  seq_R10_R12_t6  -1
-    x_R12_T1_A9  seq_R10_R12_t7  -1
-    x_R12_T1_A9  seq_R10_R12_t8  -1
-    x_R12_T1_A9  seq_R10_R12_t9  -1
-    x_R12_T1_A9  seq_R10_R12_t10  -1
-    x_R12_T1_A9  seq_R10_R12_t11  -1
-    x_R12_T1_A9  seq_R10_R12_t12  -1
-    x_R12_T1_A9  seq_R10_R12_t13  -1
-    x_R12_T1_A9  seq_R10_R12_t14  -1
-    x_R12_T1_A9  seq_R10_R12_t15  -1
-    x_R12_T1_A9  seq_R10_R12_t16  -1
-    x_R12_T1_A9  seq_R10_R12_t17  -1
-    x_R12_T1_A9  seq_R10_R12_t18  -1
-    x_R12_T1_A9  seq_R12_R06_t4  1
-    x_R12_T1_A9  seq_R12_R06_t5  1
-    x_R12_T1_A9  seq_R12_R06_t6  1
-    x_R12_T1_A9  seq_R12_R06_t7  1
-    x_R12_T1_A9  seq_R12_R06_t8  1
-    x_R12_T1_A9  seq_R12_R06_t9  1
-    x_R12_T1_A9  seq_R12_R06_t10  1
-    x_R12_T1_A9  seq_R12_R06_t11  1
-    x_R12_T1_A9  seq_R12_R06_t12  1
-    x_R12_T1_A9  seq_R12_R06_t13  1
-    x_R12_T1_A9  seq_R12_R06_t14  1
-    x_R12_T1_A9  seq_R12_R06_t15  1
-    x_R12_T1_A9  seq_R12_R06_t16  1
-    x_R12_T1_A9  seq_R12_R06_t17  1
-    x_R12_T1_A9  seq_R12_R06_t18  1
+    x_R12_T1_A9  seq_R03_R12_t5  -1
+    x_R12_T1_A9  seq_R03_R12_t6  -1
+    x_R12_T1_A9  seq_R03_R12_t7  -1
+    x_R12_T1_A9  seq_R03_R12_t8  -1
+    x_R12_T1_A9  seq_R03_R12_t9  -1
+    x_R12_T1_A9  seq_R03_R12_t10  -1
+    x_R12_T1_A9  seq_R03_R12_t11  -1
+    x_R12_T1_A9  seq_R03_R12_t12  -1
+    x_R12_T1_A9  seq_R03_R12_t13  -1
+    x_R12_T1_A9  seq_R03_R12_t14  -1
+    x_R12_T1_A9  seq_R03_R12_t15  -1
+    x_R12_T1_A9  seq_R03_R12_t16  -1
+    x_R12_T1_A9  seq_R03_R12_t17  -1
+    x_R12_T1_A9  seq_R03_R12_t18  -1
+    x_R12_T1_A9  seq_R12_R11_t5  1
+    x_R12_T1_A9  seq_R12_R11_t6  1
+    x_R12_T1_A9  seq_R12_R11_t7  1
+    x_R12_T1_A9  seq_R12_R11_t8  1
+    x_R12_T1_A9  seq_R12_R11_t9  1
+    x_R12_T1_A9  seq_R12_R11_t10  1
+    x_R12_T1_A9  seq_R12_R11_t11  1
+    x_R12_T1_A9  seq_R12_R11_t12  1
+    x_R12_T1_A9  seq_R12_R11_t13  1
+    x_R12_T1_A9  seq_R12_R11_t14  1
+    x_R12_T1_A9  seq_R12_R11_t15  1
+    x_R12_T1_A9  seq_R12_R11_t16  1
+    x_R12_T1_A9  seq_R12_R11_t17  1
+    x_R12_T1_A9  seq_R12_R11_t18  1
+    x_R12_T1_A9  cap_T1_A2  1
     x_R12_T1_A9  cap_T1_A3  1
     x_R12_T1_A9  cap_T1_A4  1
     x_R12_T1_A9  cap_T1_A5  1
@@ -10251,39 +11680,37 @@ COLUMNS
     x_R12_T1_A9  cap_T1_A7  1
     x_R12_T1_A9  cap_T1_A8  1
     x_R12_T1_A9  cap_T1_A9  1
-    x_R12_T2_A9  Obj       7097.8539001282224
+    x_R12_T2_A9  Obj       7165.3539001282224
     x_R12_T2_A9  once_R12  1
     x_R12_T2_A9  slot_T2_A9  1
-    x_R12_T2_A9  seq_R10_R12_t4  -1
-    x_R12_T2_A9  seq_R10_R12_t5  -1
-    x_R12_T2_A9  seq_R10_R12_t6  -1
-    x_R12_T2_A9  seq_R10_R12_t7  -1
-    x_R12_T2_A9  seq_R10_R12_t8  -1
-    x_R12_T2_A9  seq_R10_R12_t9  -1
-    x_R12_T2_A9  seq_R10_R12_t10  -1
-    x_R12_T2_A9  seq_R10_R12_t11  -1
-    x_R12_T2_A9  seq_R10_R12_t12  -1
-    x_R12_T2_A9  seq_R10_R12_t13  -1
-    x_R12_T2_A9  seq_R10_R12_t14  -1
-    x_R12_T2_A9  seq_R10_R12_t15  -1
-    x_R12_T2_A9  seq_R10_R12_t16  -1
-    x_R12_T2_A9  seq_R10_R12_t17  -1
-    x_R12_T2_A9  seq_R10_R12_t18  -1
-    x_R12_T2_A9  seq_R12_R06_t4  1
-    x_R12_T2_A9  seq_R12_R06_t5  1
-    x_R12_T2_A9  seq_R12_R06_t6  1
-    x_R12_T2_A9  seq_R12_R06_t7  1
-    x_R12_T2_A9  seq_R12_R06_t8  1
-    x_R12_T2_A9  seq_R12_R06_t9  1
-    x_R12_T2_A9  seq_R12_R06_t10  1
-    x_R12_T2_A9  seq_R12_R06_t11  1
-    x_R12_T2_A9  seq_R12_R06_t12  1
-    x_R12_T2_A9  seq_R12_R06_t13  1
-    x_R12_T2_A9  seq_R12_R06_t14  1
-    x_R12_T2_A9  seq_R12_R06_t15  1
-    x_R12_T2_A9  seq_R12_R06_t16  1
-    x_R12_T2_A9  seq_R12_R06_t17  1
-    x_R12_T2_A9  seq_R12_R06_t18  1
+    x_R12_T2_A9  seq_R03_R12_t5  -1
+    x_R12_T2_A9  seq_R03_R12_t6  -1
+    x_R12_T2_A9  seq_R03_R12_t7  -1
+    x_R12_T2_A9  seq_R03_R12_t8  -1
+    x_R12_T2_A9  seq_R03_R12_t9  -1
+    x_R12_T2_A9  seq_R03_R12_t10  -1
+    x_R12_T2_A9  seq_R03_R12_t11  -1
+    x_R12_T2_A9  seq_R03_R12_t12  -1
+    x_R12_T2_A9  seq_R03_R12_t13  -1
+    x_R12_T2_A9  seq_R03_R12_t14  -1
+    x_R12_T2_A9  seq_R03_R12_t15  -1
+    x_R12_T2_A9  seq_R03_R12_t16  -1
+    x_R12_T2_A9  seq_R03_R12_t17  -1
+    x_R12_T2_A9  seq_R03_R12_t18  -1
+    x_R12_T2_A9  seq_R12_R11_t5  1
+    x_R12_T2_A9  seq_R12_R11_t6  1
+    x_R12_T2_A9  seq_R12_R11_t7  1
+    x_R12_T2_A9  seq_R12_R11_t8  1
+    x_R12_T2_A9  seq_R12_R11_t9  1
+    x_R12_T2_A9  seq_R12_R11_t10  1
+    x_R12_T2_A9  seq_R12_R11_t11  1
+    x_R12_T2_A9  seq_R12_R11_t12  1
+    x_R12_T2_A9  seq_R12_R11_t13  1
+    x_R12_T2_A9  seq_R12_R11_t14  1
+    x_R12_T2_A9  seq_R12_R11_t15  1
+    x_R12_T2_A9  seq_R12_R11_t16  1
+    x_R12_T2_A9  seq_R12_R11_t17  1
+    x_R12_T2_A9  seq_R12_R11_t18  1
     x_R12_T2_A9  cap_T2_A3  1
     x_R12_T2_A9  cap_T2_A4  1
     x_R12_T2_A9  cap_T2_A5  1
@@ -10291,42 +11718,39 @@ COLUMNS
     x_R12_T2_A9  cap_T2_A7  1
     x_R12_T2_A9  cap_T2_A8  1
     x_R12_T2_A9  cap_T2_A9  1
-    x_R12_T1_B9  Obj       7497.9068945797908
+    x_R12_T1_B9  Obj       7565.4068945797908
     x_R12_T1_B9  once_R12  1
     x_R12_T1_B9  slot_T1_B9  1
-    x_R12_T1_B9  seq_R10_R12_t4  -1
-    x_R12_T1_B9  seq_R10_R12_t5  -1
-    x_R12_T1_B9  seq_R10_R12_t6  -1
-    x_R12_T1_B9  seq_R10_R12_t7  -1
-    x_R12_T1_B9  seq_R10_R12_t8  -1
-    x_R12_T1_B9  seq_R10_R12_t9  -1
-    x_R12_T1_B9  seq_R10_R12_t10  -1
-    x_R12_T1_B9  seq_R10_R12_t11  -1
-    x_R12_T1_B9  seq_R10_R12_t12  -1
-    x_R12_T1_B9  seq_R10_R12_t13  -1
-    x_R12_T1_B9  seq_R10_R12_t14  -1
-    x_R12_T1_B9  seq_R10_R12_t15  -1
-    x_R12_T1_B9  seq_R10_R12_t16  -1
-    x_R12_T1_B9  seq_R10_R12_t17  -1
-    x_R12_T1_B9  seq_R10_R12_t18  -1
-    x_R12_T1_B9  seq_R10_R12_t19  -1
-    x_R12_T1_B9  seq_R12_R06_t4  1
-    x_R12_T1_B9  seq_R12_R06_t5  1
-    x_R12_T1_B9  seq_R12_R06_t6  1
-    x_R12_T1_B9  seq_R12_R06_t7  1
-    x_R12_T1_B9  seq_R12_R06_t8  1
-    x_R12_T1_B9  seq_R12_R06_t9  1
-    x_R12_T1_B9  seq_R12_R06_t10  1
-    x_R12_T1_B9  seq_R12_R06_t11  1
-    x_R12_T1_B9  seq_R12_R06_t12  1
-    x_R12_T1_B9  seq_R12_R06_t13  1
-    x_R12_T1_B9  seq_R12_R06_t14  1
-    x_R12_T1_B9  seq_R12_R06_t15  1
-    x_R12_T1_B9  seq_R12_R06_t16  1
-    x_R12_T1_B9  seq_R12_R06_t17  1
-    x_R12_T1_B9  seq_R12_R06_t18  1
-    x_R12_T1_B9  seq_R12_R06_t19  1
-    x_R12_T1_B9  cap_T1_B2  1
+    x_R12_T1_B9  seq_R03_R12_t5  -1
+    x_R12_T1_B9  seq_R03_R12_t6  -1
+    x_R12_T1_B9  seq_R03_R12_t7  -1
+    x_R12_T1_B9  seq_R03_R12_t8  -1
+    x_R12_T1_B9  seq_R03_R12_t9  -1
+    x_R12_T1_B9  seq_R03_R12_t10  -1
+    x_R12_T1_B9  seq_R03_R12_t11  -1
+    x_R12_T1_B9  seq_R03_R12_t12  -1
+    x_R12_T1_B9  seq_R03_R12_t13  -1
+    x_R12_T1_B9  seq_R03_R12_t14  -1
+    x_R12_T1_B9  seq_R03_R12_t15  -1
+    x_R12_T1_B9  seq_R03_R12_t16  -1
+    x_R12_T1_B9  seq_R03_R12_t17  -1
+    x_R12_T1_B9  seq_R03_R12_t18  -1
+    x_R12_T1_B9  seq_R03_R12_t19  -1
+    x_R12_T1_B9  seq_R12_R11_t5  1
+    x_R12_T1_B9  seq_R12_R11_t6  1
+    x_R12_T1_B9  seq_R12_R11_t7  1
+    x_R12_T1_B9  seq_R12_R11_t8  1
+    x_R12_T1_B9  seq_R12_R11_t9  1
+    x_R12_T1_B9  seq_R12_R11_t10  1
+    x_R12_T1_B9  seq_R12_R11_t11  1
+    x_R12_T1_B9  seq_R12_R11_t12  1
+    x_R12_T1_B9  seq_R12_R11_t13  1
+    x_R12_T1_B9  seq_R12_R11_t14  1
+    x_R12_T1_B9  seq_R12_R11_t15  1
+    x_R12_T1_B9  seq_R12_R11_t16  1
+    x_R12_T1_B9  seq_R12_R11_t17  1
+    x_R12_T1_B9  seq_R12_R11_t18  1
+    x_R12_T1_B9  seq_R12_R11_t19  1
     x_R12_T1_B9  cap_T1_B3  1
     x_R12_T1_B9  cap_T1_B4  1
     x_R12_T1_B9  cap_T1_B5  1
@@ -10334,42 +11758,39 @@ COLUMNS
     x_R12_T1_B9  cap_T1_B7  1
     x_R12_T1_B9  cap_T1_B8  1
     x_R12_T1_B9  cap_T1_B9  1
-    x_R12_T2_B9  Obj       7497.9068945797908
+    x_R12_T2_B9  Obj       7565.4068945797908
     x_R12_T2_B9  once_R12  1
     x_R12_T2_B9  slot_T2_B9  1
-    x_R12_T2_B9  seq_R10_R12_t4  -1
-    x_R12_T2_B9  seq_R10_R12_t5  -1
-    x_R12_T2_B9  seq_R10_R12_t6  -1
-    x_R12_T2_B9  seq_R10_R12_t7  -1
-    x_R12_T2_B9  seq_R10_R12_t8  -1
-    x_R12_T2_B9  seq_R10_R12_t9  -1
-    x_R12_T2_B9  seq_R10_R12_t10  -1
-    x_R12_T2_B9  seq_R10_R12_t11  -1
-    x_R12_T2_B9  seq_R10_R12_t12  -1
-    x_R12_T2_B9  seq_R10_R12_t13  -1
-    x_R12_T2_B9  seq_R10_R12_t14  -1
-    x_R12_T2_B9  seq_R10_R12_t15  -1
-    x_R12_T2_B9  seq_R10_R12_t16  -1
-    x_R12_T2_B9  seq_R10_R12_t17  -1
-    x_R12_T2_B9  seq_R10_R12_t18  -1
-    x_R12_T2_B9  seq_R10_R12_t19  -1
-    x_R12_T2_B9  seq_R12_R06_t4  1
-    x_R12_T2_B9  seq_R12_R06_t5  1
-    x_R12_T2_B9  seq_R12_R06_t6  1
-    x_R12_T2_B9  seq_R12_R06_t7  1
-    x_R12_T2_B9  seq_R12_R06_t8  1
-    x_R12_T2_B9  seq_R12_R06_t9  1
-    x_R12_T2_B9  seq_R12_R06_t10  1
-    x_R12_T2_B9  seq_R12_R06_t11  1
-    x_R12_T2_B9  seq_R12_R06_t12  1
-    x_R12_T2_B9  seq_R12_R06_t13  1
-    x_R12_T2_B9  seq_R12_R06_t14  1
-    x_R12_T2_B9  seq_R12_R06_t15  1
-    x_R12_T2_B9  seq_R12_R06_t16  1
-    x_R12_T2_B9  seq_R12_R06_t17  1
-    x_R12_T2_B9  seq_R12_R06_t18  1
-    x_R12_T2_B9  seq_R12_R06_t19  1
-    x_R12_T2_B9  cap_T2_B2  1
+    x_R12_T2_B9  seq_R03_R12_t5  -1
+    x_R12_T2_B9  seq_R03_R12_t6  -1
+    x_R12_T2_B9  seq_R03_R12_t7  -1
+    x_R12_T2_B9  seq_R03_R12_t8  -1
+    x_R12_T2_B9  seq_R03_R12_t9  -1
+    x_R12_T2_B9  seq_R03_R12_t10  -1
+    x_R12_T2_B9  seq_R03_R12_t11  -1
+    x_R12_T2_B9  seq_R03_R12_t12  -1
+    x_R12_T2_B9  seq_R03_R12_t13  -1
+    x_R12_T2_B9  seq_R03_R12_t14  -1
+    x_R12_T2_B9  seq_R03_R12_t15  -1
+    x_R12_T2_B9  seq_R03_R12_t16  -1
+    x_R12_T2_B9  seq_R03_R12_t17  -1
+    x_R12_T2_B9  seq_R03_R12_t18  -1
+    x_R12_T2_B9  seq_R03_R12_t19  -1
+    x_R12_T2_B9  seq_R12_R11_t5  1
+    x_R12_T2_B9  seq_R12_R11_t6  1
+    x_R12_T2_B9  seq_R12_R11_t7  1
+    x_R12_T2_B9  seq_R12_R11_t8  1
+    x_R12_T2_B9  seq_R12_R11_t9  1
+    x_R12_T2_B9  seq_R12_R11_t10  1
+    x_R12_T2_B9  seq_R12_R11_t11  1
+    x_R12_T2_B9  seq_R12_R11_t12  1
+    x_R12_T2_B9  seq_R12_R11_t13  1
+    x_R12_T2_B9  seq_R12_R11_t14  1
+    x_R12_T2_B9  seq_R12_R11_t15  1
+    x_R12_T2_B9  seq_R12_R11_t16  1
+    x_R12_T2_B9  seq_R12_R11_t17  1
+    x_R12_T2_B9  seq_R12_R11_t18  1
+    x_R12_T2_B9  seq_R12_R11_t19  1
     x_R12_T2_B9  cap_T2_B3  1
     x_R12_T2_B9  cap_T2_B4  1
     x_R12_T2_B9  cap_T2_B5  1
@@ -10377,43 +11798,42 @@ COLUMNS
     x_R12_T2_B9  cap_T2_B7  1
     x_R12_T2_B9  cap_T2_B8  1
     x_R12_T2_B9  cap_T2_B9  1
-    x_R12_T1_A10  Obj       7897.9598890313582
+    x_R12_T1_A10  Obj       7965.4598890313582
     x_R12_T1_A10  once_R12  1
     x_R12_T1_A10  slot_T1_A10  1
-    x_R12_T1_A10  seq_R10_R12_t4  -1
-    x_R12_T1_A10  seq_R10_R12_t5  -1
-    x_R12_T1_A10  seq_R10_R12_t6  -1
-    x_R12_T1_A10  seq_R10_R12_t7  -1
-    x_R12_T1_A10  seq_R10_R12_t8  -1
-    x_R12_T1_A10  seq_R10_R12_t9  -1
-    x_R12_T1_A10  seq_R10_R12_t10  -1
-    x_R12_T1_A10  seq_R10_R12_t11  -1
-    x_R12_T1_A10  seq_R10_R12_t12  -1
-    x_R12_T1_A10  seq_R10_R12_t13  -1
-    x_R12_T1_A10  seq_R10_R12_t14  -1
-    x_R12_T1_A10  seq_R10_R12_t15  -1
-    x_R12_T1_A10  seq_R10_R12_t16  -1
-    x_R12_T1_A10  seq_R10_R12_t17  -1
-    x_R12_T1_A10  seq_R10_R12_t18  -1
-    x_R12_T1_A10  seq_R10_R12_t19  -1
-    x_R12_T1_A10  seq_R10_R12_t20  -1
-    x_R12_T1_A10  seq_R12_R06_t4  1
-    x_R12_T1_A10  seq_R12_R06_t5  1
-    x_R12_T1_A10  seq_R12_R06_t6  1
-    x_R12_T1_A10  seq_R12_R06_t7  1
-    x_R12_T1_A10  seq_R12_R06_t8  1
-    x_R12_T1_A10  seq_R12_R06_t9  1
-    x_R12_T1_A10  seq_R12_R06_t10  1
-    x_R12_T1_A10  seq_R12_R06_t11  1
-    x_R12_T1_A10  seq_R12_R06_t12  1
-    x_R12_T1_A10  seq_R12_R06_t13  1
-    x_R12_T1_A10  seq_R12_R06_t14  1
-    x_R12_T1_A10  seq_R12_R06_t15  1
-    x_R12_T1_A10  seq_R12_R06_t16  1
-    x_R12_T1_A10  seq_R12_R06_t17  1
-    x_R12_T1_A10  seq_R12_R06_t18  1
-    x_R12_T1_A10  seq_R12_R06_t19  1
-    x_R12_T1_A10  seq_R12_R06_t20  1
+    x_R12_T1_A10  seq_R03_R12_t5  -1
+    x_R12_T1_A10  seq_R03_R12_t6  -1
+    x_R12_T1_A10  seq_R03_R12_t7  -1
+    x_R12_T1_A10  seq_R03_R12_t8  -1
+    x_R12_T1_A10  seq_R03_R12_t9  -1
+    x_R12_T1_A10  seq_R03_R12_t10  -1
+    x_R12_T1_A10  seq_R03_R12_t11  -1
+    x_R12_T1_A10  seq_R03_R12_t12  -1
+    x_R12_T1_A10  seq_R03_R12_t13  -1
+    x_R12_T1_A10  seq_R03_R12_t14  -1
+    x_R12_T1_A10  seq_R03_R12_t15  -1
+    x_R12_T1_A10  seq_R03_R12_t16  -1
+    x_R12_T1_A10  seq_R03_R12_t17  -1
+    x_R12_T1_A10  seq_R03_R12_t18  -1
+    x_R12_T1_A10  seq_R03_R12_t19  -1
+    x_R12_T1_A10  seq_R03_R12_t20  -1
+    x_R12_T1_A10  seq_R12_R11_t5  1
+    x_R12_T1_A10  seq_R12_R11_t6  1
+    x_R12_T1_A10  seq_R12_R11_t7  1
+    x_R12_T1_A10  seq_R12_R11_t8  1
+    x_R12_T1_A10  seq_R12_R11_t9  1
+    x_R12_T1_A10  seq_R12_R11_t10  1
+    x_R12_T1_A10  seq_R12_R11_t11  1
+    x_R12_T1_A10  seq_R12_R11_t12  1
+    x_R12_T1_A10  seq_R12_R11_t13  1
+    x_R12_T1_A10  seq_R12_R11_t14  1
+    x_R12_T1_A10  seq_R12_R11_t15  1
+    x_R12_T1_A10  seq_R12_R11_t16  1
+    x_R12_T1_A10  seq_R12_R11_t17  1
+    x_R12_T1_A10  seq_R12_R11_t18  1
+    x_R12_T1_A10  seq_R12_R11_t19  1
+    x_R12_T1_A10  seq_R12_R11_t20  1
+    x_R12_T1_A10  cap_T1_A2  1
     x_R12_T1_A10  cap_T1_A3  1
     x_R12_T1_A10  cap_T1_A4  1
     x_R12_T1_A10  cap_T1_A5  1
@@ -10422,43 +11842,41 @@ COLUMNS
     x_R12_T1_A10  cap_T1_A8  1
     x_R12_T1_A10  cap_T1_A9  1
     x_R12_T1_A10  cap_T1_A10  1
-    x_R12_T2_A10  Obj       7897.9598890313582
+    x_R12_T2_A10  Obj       7965.4598890313582
     x_R12_T2_A10  once_R12  1
     x_R12_T2_A10  slot_T2_A10  1
-    x_R12_T2_A10  seq_R10_R12_t4  -1
-    x_R12_T2_A10  seq_R10_R12_t5  -1
-    x_R12_T2_A10  seq_R10_R12_t6  -1
-    x_R12_T2_A10  seq_R10_R12_t7  -1
-    x_R12_T2_A10  seq_R10_R12_t8  -1
-    x_R12_T2_A10  seq_R10_R12_t9  -1
-    x_R12_T2_A10  seq_R10_R12_t10  -1
-    x_R12_T2_A10  seq_R10_R12_t11  -1
-    x_R12_T2_A10  seq_R10_R12_t12  -1
-    x_R12_T2_A10  seq_R10_R12_t13  -1
-    x_R12_T2_A10  seq_R10_R12_t14  -1
-    x_R12_T2_A10  seq_R10_R12_t15  -1
-    x_R12_T2_A10  seq_R10_R12_t16  -1
-    x_R12_T2_A10  seq_R10_R12_t17  -1
-    x_R12_T2_A10  seq_R10_R12_t18  -1
-    x_R12_T2_A10  seq_R10_R12_t19  -1
-    x_R12_T2_A10  seq_R10_R12_t20  -1
-    x_R12_T2_A10  seq_R12_R06_t4  1
-    x_R12_T2_A10  seq_R12_R06_t5  1
-    x_R12_T2_A10  seq_R12_R06_t6  1
-    x_R12_T2_A10  seq_R12_R06_t7  1
-    x_R12_T2_A10  seq_R12_R06_t8  1
-    x_R12_T2_A10  seq_R12_R06_t9  1
-    x_R12_T2_A10  seq_R12_R06_t10  1
-    x_R12_T2_A10  seq_R12_R06_t11  1
-    x_R12_T2_A10  seq_R12_R06_t12  1
-    x_R12_T2_A10  seq_R12_R06_t13  1
-    x_R12_T2_A10  seq_R12_R06_t14  1
-    x_R12_T2_A10  seq_R12_R06_t15  1
-    x_R12_T2_A10  seq_R12_R06_t16  1
-    x_R12_T2_A10  seq_R12_R06_t17  1
-    x_R12_T2_A10  seq_R12_R06_t18  1
-    x_R12_T2_A10  seq_R12_R06_t19  1
-    x_R12_T2_A10  seq_R12_R06_t20  1
+    x_R12_T2_A10  seq_R03_R12_t5  -1
+    x_R12_T2_A10  seq_R03_R12_t6  -1
+    x_R12_T2_A10  seq_R03_R12_t7  -1
+    x_R12_T2_A10  seq_R03_R12_t8  -1
+    x_R12_T2_A10  seq_R03_R12_t9  -1
+    x_R12_T2_A10  seq_R03_R12_t10  -1
+    x_R12_T2_A10  seq_R03_R12_t11  -1
+    x_R12_T2_A10  seq_R03_R12_t12  -1
+    x_R12_T2_A10  seq_R03_R12_t13  -1
+    x_R12_T2_A10  seq_R03_R12_t14  -1
+    x_R12_T2_A10  seq_R03_R12_t15  -1
+    x_R12_T2_A10  seq_R03_R12_t16  -1
+    x_R12_T2_A10  seq_R03_R12_t17  -1
+    x_R12_T2_A10  seq_R03_R12_t18  -1
+    x_R12_T2_A10  seq_R03_R12_t19  -1
+    x_R12_T2_A10  seq_R03_R12_t20  -1
+    x_R12_T2_A10  seq_R12_R11_t5  1
+    x_R12_T2_A10  seq_R12_R11_t6  1
+    x_R12_T2_A10  seq_R12_R11_t7  1
+    x_R12_T2_A10  seq_R12_R11_t8  1
+    x_R12_T2_A10  seq_R12_R11_t9  1
+    x_R12_T2_A10  seq_R12_R11_t10  1
+    x_R12_T2_A10  seq_R12_R11_t11  1
+    x_R12_T2_A10  seq_R12_R11_t12  1
+    x_R12_T2_A10  seq_R12_R11_t13  1
+    x_R12_T2_A10  seq_R12_R11_t14  1
+    x_R12_T2_A10  seq_R12_R11_t15  1
+    x_R12_T2_A10  seq_R12_R11_t16  1
+    x_R12_T2_A10  seq_R12_R11_t17  1
+    x_R12_T2_A10  seq_R12_R11_t18  1
+    x_R12_T2_A10  seq_R12_R11_t19  1
+    x_R12_T2_A10  seq_R12_R11_t20  1
     x_R12_T2_A10  cap_T2_A3  1
     x_R12_T2_A10  cap_T2_A4  1
     x_R12_T2_A10  cap_T2_A5  1
@@ -10467,102 +11885,6 @@ COLUMNS
     x_R12_T2_A10  cap_T2_A8  1
     x_R12_T2_A10  cap_T2_A9  1
     x_R12_T2_A10  cap_T2_A10  1
-    x_R12_T1_B10  Obj       8298.0128834829266
-    x_R12_T1_B10  once_R12  1
-    x_R12_T1_B10  slot_T1_B10  1
-    x_R12_T1_B10  seq_R10_R12_t4  -1
-    x_R12_T1_B10  seq_R10_R12_t5  -1
-    x_R12_T1_B10  seq_R10_R12_t6  -1
-    x_R12_T1_B10  seq_R10_R12_t7  -1
-    x_R12_T1_B10  seq_R10_R12_t8  -1
-    x_R12_T1_B10  seq_R10_R12_t9  -1
-    x_R12_T1_B10  seq_R10_R12_t10  -1
-    x_R12_T1_B10  seq_R10_R12_t11  -1
-    x_R12_T1_B10  seq_R10_R12_t12  -1
-    x_R12_T1_B10  seq_R10_R12_t13  -1
-    x_R12_T1_B10  seq_R10_R12_t14  -1
-    x_R12_T1_B10  seq_R10_R12_t15  -1
-    x_R12_T1_B10  seq_R10_R12_t16  -1
-    x_R12_T1_B10  seq_R10_R12_t17  -1
-    x_R12_T1_B10  seq_R10_R12_t18  -1
-    x_R12_T1_B10  seq_R10_R12_t19  -1
-    x_R12_T1_B10  seq_R10_R12_t20  -1
-    x_R12_T1_B10  seq_R10_R12_t21  -1
-    x_R12_T1_B10  seq_R12_R06_t4  1
-    x_R12_T1_B10  seq_R12_R06_t5  1
-    x_R12_T1_B10  seq_R12_R06_t6  1
-    x_R12_T1_B10  seq_R12_R06_t7  1
-    x_R12_T1_B10  seq_R12_R06_t8  1
-    x_R12_T1_B10  seq_R12_R06_t9  1
-    x_R12_T1_B10  seq_R12_R06_t10  1
-    x_R12_T1_B10  seq_R12_R06_t11  1
-    x_R12_T1_B10  seq_R12_R06_t12  1
-    x_R12_T1_B10  seq_R12_R06_t13  1
-    x_R12_T1_B10  seq_R12_R06_t14  1
-    x_R12_T1_B10  seq_R12_R06_t15  1
-    x_R12_T1_B10  seq_R12_R06_t16  1
-    x_R12_T1_B10  seq_R12_R06_t17  1
-    x_R12_T1_B10  seq_R12_R06_t18  1
-    x_R12_T1_B10  seq_R12_R06_t19  1
-    x_R12_T1_B10  seq_R12_R06_t20  1
-    x_R12_T1_B10  seq_R12_R06_t21  1
-    x_R12_T1_B10  cap_T1_B2  1
-    x_R12_T1_B10  cap_T1_B3  1
-    x_R12_T1_B10  cap_T1_B4  1
-    x_R12_T1_B10  cap_T1_B5  1
-    x_R12_T1_B10  cap_T1_B6  1
-    x_R12_T1_B10  cap_T1_B7  1
-    x_R12_T1_B10  cap_T1_B8  1
-    x_R12_T1_B10  cap_T1_B9  1
-    x_R12_T1_B10  cap_T1_B10  1
-    x_R12_T2_B10  Obj       8298.0128834829266
-    x_R12_T2_B10  once_R12  1
-    x_R12_T2_B10  slot_T2_B10  1
-    x_R12_T2_B10  seq_R10_R12_t4  -1
-    x_R12_T2_B10  seq_R10_R12_t5  -1
-    x_R12_T2_B10  seq_R10_R12_t6  -1
-    x_R12_T2_B10  seq_R10_R12_t7  -1
-    x_R12_T2_B10  seq_R10_R12_t8  -1
-    x_R12_T2_B10  seq_R10_R12_t9  -1
-    x_R12_T2_B10  seq_R10_R12_t10  -1
-    x_R12_T2_B10  seq_R10_R12_t11  -1
-    x_R12_T2_B10  seq_R10_R12_t12  -1
-    x_R12_T2_B10  seq_R10_R12_t13  -1
-    x_R12_T2_B10  seq_R10_R12_t14  -1
-    x_R12_T2_B10  seq_R10_R12_t15  -1
-    x_R12_T2_B10  seq_R10_R12_t16  -1
-    x_R12_T2_B10  seq_R10_R12_t17  -1
-    x_R12_T2_B10  seq_R10_R12_t18  -1
-    x_R12_T2_B10  seq_R10_R12_t19  -1
-    x_R12_T2_B10  seq_R10_R12_t20  -1
-    x_R12_T2_B10  seq_R10_R12_t21  -1
-    x_R12_T2_B10  seq_R12_R06_t4  1
-    x_R12_T2_B10  seq_R12_R06_t5  1
-    x_R12_T2_B10  seq_R12_R06_t6  1
-    x_R12_T2_B10  seq_R12_R06_t7  1
-    x_R12_T2_B10  seq_R12_R06_t8  1
-    x_R12_T2_B10  seq_R12_R06_t9  1
-    x_R12_T2_B10  seq_R12_R06_t10  1
-    x_R12_T2_B10  seq_R12_R06_t11  1
-    x_R12_T2_B10  seq_R12_R06_t12  1
-    x_R12_T2_B10  seq_R12_R06_t13  1
-    x_R12_T2_B10  seq_R12_R06_t14  1
-    x_R12_T2_B10  seq_R12_R06_t15  1
-    x_R12_T2_B10  seq_R12_R06_t16  1
-    x_R12_T2_B10  seq_R12_R06_t17  1
-    x_R12_T2_B10  seq_R12_R06_t18  1
-    x_R12_T2_B10  seq_R12_R06_t19  1
-    x_R12_T2_B10  seq_R12_R06_t20  1
-    x_R12_T2_B10  seq_R12_R06_t21  1
-    x_R12_T2_B10  cap_T2_B2  1
-    x_R12_T2_B10  cap_T2_B3  1
-    x_R12_T2_B10  cap_T2_B4  1
-    x_R12_T2_B10  cap_T2_B5  1
-    x_R12_T2_B10  cap_T2_B6  1
-    x_R12_T2_B10  cap_T2_B7  1
-    x_R12_T2_B10  cap_T2_B8  1
-    x_R12_T2_B10  cap_T2_B9  1
-    x_R12_T2_B10  cap_T2_B10  1
     MARK0001  'MARKER'                 'INTEND'
 RHS
     RHS_V     once_R01  1
@@ -10577,6 +11899,8 @@ RHS
     RHS_V     once_R10  1
     RHS_V     once_R11  1
     RHS_V     once_R12  1
+    RHS_V     slot_T1_A1  1
+    RHS_V     slot_T2_A1  1
     RHS_V     slot_T1_B1  1
     RHS_V     slot_T2_B1  1
     RHS_V     slot_T1_A2  1
@@ -10632,7 +11956,6 @@ RHS
     RHS_V     cap_T1_A8  2
     RHS_V     cap_T1_A9  2
     RHS_V     cap_T1_A10  2
-    RHS_V     cap_T1_B1  2
     RHS_V     cap_T1_B2  2
     RHS_V     cap_T1_B3  2
     RHS_V     cap_T1_B4  2
@@ -10651,7 +11974,6 @@ RHS
     RHS_V     cap_T2_A8  2
     RHS_V     cap_T2_A9  2
     RHS_V     cap_T2_A10  2
-    RHS_V     cap_T2_B2  2
     RHS_V     cap_T2_B3  2
     RHS_V     cap_T2_B4  2
     RHS_V     cap_T2_B5  2
@@ -10661,6 +11983,7 @@ RHS
     RHS_V     cap_T2_B9  2
     RHS_V     cap_T2_B10  2
 BOUNDS
+ BV BOUND     x_R01_T1_A1
  BV BOUND     x_R01_T1_B1
  BV BOUND     x_R01_T2_B1
  BV BOUND     x_R01_T1_A2
@@ -10689,6 +12012,24 @@ BOUNDS
  BV BOUND     x_R01_T2_B7
  BV BOUND     x_R01_T1_A8
  BV BOUND     x_R01_T2_A8
+ BV BOUND     x_R01_T1_B8
+ BV BOUND     x_R01_T2_B8
+ BV BOUND     x_R01_T1_A9
+ BV BOUND     x_R01_T2_A9
+ BV BOUND     x_R01_T1_B9
+ BV BOUND     x_R01_T2_B9
+ BV BOUND     x_R01_T1_A10
+ BV BOUND     x_R01_T2_A10
+ BV BOUND     x_R01_T1_B10
+ BV BOUND     x_R01_T2_B10
+ BV BOUND     x_R01_T1_A11
+ BV BOUND     x_R01_T2_A11
+ BV BOUND     x_R01_T1_B11
+ BV BOUND     x_R01_T2_B11
+ BV BOUND     x_R01_T1_A12
+ BV BOUND     x_R01_T2_A12
+ BV BOUND     x_R02_T1_A1
+ BV BOUND     x_R02_T2_A1
  BV BOUND     x_R02_T1_B1
  BV BOUND     x_R02_T2_B1
  BV BOUND     x_R02_T1_A2
@@ -10721,8 +12062,21 @@ BOUNDS
  BV BOUND     x_R02_T2_B8
  BV BOUND     x_R02_T1_A9
  BV BOUND     x_R02_T2_A9
+ BV BOUND     x_R02_T1_B9
+ BV BOUND     x_R02_T2_B9
+ BV BOUND     x_R02_T1_A10
+ BV BOUND     x_R02_T2_A10
+ BV BOUND     x_R02_T1_B10
+ BV BOUND     x_R02_T2_B10
+ BV BOUND     x_R02_T1_A11
+ BV BOUND     x_R02_T2_A11
+ BV BOUND     x_R02_T1_B11
+ BV BOUND     x_R02_T2_B11
+ BV BOUND     x_R02_T1_A12
+ BV BOUND     x_R02_T2_A12
+ BV BOUND     x_R02_T1_B12
+ BV BOUND     x_R02_T2_B12
  BV BOUND     x_R03_T1_B1
- BV BOUND     x_R03_T2_B1
  BV BOUND     x_R03_T1_A2
  BV BOUND     x_R03_T2_A2
  BV BOUND     x_R03_T1_B2
@@ -10759,6 +12113,8 @@ BOUNDS
  BV BOUND     x_R03_T2_A10
  BV BOUND     x_R03_T1_B10
  BV BOUND     x_R03_T2_B10
+ BV BOUND     x_R03_T1_A11
+ BV BOUND     x_R03_T2_A11
  BV BOUND     x_R04_T1_A2
  BV BOUND     x_R04_T2_A2
  BV BOUND     x_R04_T1_B2
@@ -10793,16 +12149,6 @@ BOUNDS
  BV BOUND     x_R04_T2_B9
  BV BOUND     x_R04_T1_A10
  BV BOUND     x_R04_T2_A10
- BV BOUND     x_R04_T1_B10
- BV BOUND     x_R04_T2_B10
- BV BOUND     x_R04_T1_A11
- BV BOUND     x_R04_T2_A11
- BV BOUND     x_R04_T1_B11
- BV BOUND     x_R04_T2_B11
- BV BOUND     x_R04_T1_A12
- BV BOUND     x_R04_T2_A12
- BV BOUND     x_R04_T1_B12
- BV BOUND     x_R04_T2_B12
  BV BOUND     x_R05_T1_A2
  BV BOUND     x_R05_T2_A2
  BV BOUND     x_R05_T1_B2
@@ -10833,15 +12179,7 @@ BOUNDS
  BV BOUND     x_R05_T2_B8
  BV BOUND     x_R05_T1_A9
  BV BOUND     x_R05_T2_A9
- BV BOUND     x_R05_T1_B9
- BV BOUND     x_R05_T2_B9
- BV BOUND     x_R05_T1_A10
- BV BOUND     x_R05_T2_A10
- BV BOUND     x_R05_T1_B10
- BV BOUND     x_R05_T2_B10
- BV BOUND     x_R05_T1_A11
- BV BOUND     x_R05_T2_A11
- BV BOUND     x_R06_T2_B1
+ BV BOUND     x_R06_T1_B1
  BV BOUND     x_R06_T1_A2
  BV BOUND     x_R06_T2_A2
  BV BOUND     x_R06_T1_B2
@@ -10870,6 +12208,25 @@ BOUNDS
  BV BOUND     x_R06_T2_A8
  BV BOUND     x_R06_T1_B8
  BV BOUND     x_R06_T2_B8
+ BV BOUND     x_R06_T1_A9
+ BV BOUND     x_R06_T2_A9
+ BV BOUND     x_R06_T1_B9
+ BV BOUND     x_R06_T2_B9
+ BV BOUND     x_R06_T1_A10
+ BV BOUND     x_R06_T2_A10
+ BV BOUND     x_R06_T1_B10
+ BV BOUND     x_R06_T2_B10
+ BV BOUND     x_R06_T1_A11
+ BV BOUND     x_R06_T2_A11
+ BV BOUND     x_R06_T1_B11
+ BV BOUND     x_R06_T2_B11
+ BV BOUND     x_R06_T1_A12
+ BV BOUND     x_R06_T2_A12
+ BV BOUND     x_R06_T1_B12
+ BV BOUND     x_R06_T2_B12
+ BV BOUND     x_R07_T1_A1
+ BV BOUND     x_R07_T2_A1
+ BV BOUND     x_R07_T1_B1
  BV BOUND     x_R07_T1_A2
  BV BOUND     x_R07_T2_A2
  BV BOUND     x_R07_T1_B2
@@ -10906,7 +12263,15 @@ BOUNDS
  BV BOUND     x_R07_T2_A10
  BV BOUND     x_R07_T1_B10
  BV BOUND     x_R07_T2_B10
- BV BOUND     x_R08_T2_B1
+ BV BOUND     x_R07_T1_A11
+ BV BOUND     x_R07_T2_A11
+ BV BOUND     x_R07_T1_B11
+ BV BOUND     x_R07_T2_B11
+ BV BOUND     x_R07_T1_A12
+ BV BOUND     x_R07_T2_A12
+ BV BOUND     x_R08_T1_A1
+ BV BOUND     x_R08_T2_A1
+ BV BOUND     x_R08_T1_B1
  BV BOUND     x_R08_T1_A2
  BV BOUND     x_R08_T2_A2
  BV BOUND     x_R08_T1_B2
@@ -10939,12 +12304,10 @@ BOUNDS
  BV BOUND     x_R08_T2_A9
  BV BOUND     x_R08_T1_B9
  BV BOUND     x_R08_T2_B9
- BV BOUND     x_R08_T1_A10
  BV BOUND     x_R08_T2_A10
- BV BOUND     x_R08_T1_B10
- BV BOUND     x_R08_T2_B10
+ BV BOUND     x_R09_T1_A1
+ BV BOUND     x_R09_T2_A1
  BV BOUND     x_R09_T1_B1
- BV BOUND     x_R09_T2_B1
  BV BOUND     x_R09_T1_A2
  BV BOUND     x_R09_T2_A2
  BV BOUND     x_R09_T1_B2
@@ -10975,8 +12338,14 @@ BOUNDS
  BV BOUND     x_R09_T2_B8
  BV BOUND     x_R09_T1_A9
  BV BOUND     x_R09_T2_A9
- BV BOUND     x_R10_T1_B1
- BV BOUND     x_R10_T2_B1
+ BV BOUND     x_R09_T1_B9
+ BV BOUND     x_R09_T2_B9
+ BV BOUND     x_R09_T1_A10
+ BV BOUND     x_R09_T2_A10
+ BV BOUND     x_R09_T1_B10
+ BV BOUND     x_R09_T2_B10
+ BV BOUND     x_R09_T1_A11
+ BV BOUND     x_R09_T2_A11
  BV BOUND     x_R10_T1_A2
  BV BOUND     x_R10_T2_A2
  BV BOUND     x_R10_T1_B2
@@ -11009,20 +12378,6 @@ BOUNDS
  BV BOUND     x_R10_T2_A9
  BV BOUND     x_R10_T1_B9
  BV BOUND     x_R10_T2_B9
- BV BOUND     x_R10_T1_A10
- BV BOUND     x_R10_T2_A10
- BV BOUND     x_R10_T1_B10
- BV BOUND     x_R10_T2_B10
- BV BOUND     x_R10_T1_A11
- BV BOUND     x_R10_T2_A11
- BV BOUND     x_R10_T1_B11
- BV BOUND     x_R10_T2_B11
- BV BOUND     x_R10_T1_A12
- BV BOUND     x_R10_T2_A12
- BV BOUND     x_R10_T1_B12
- BV BOUND     x_R10_T2_B12
- BV BOUND     x_R11_T1_B1
- BV BOUND     x_R11_T2_B1
  BV BOUND     x_R11_T1_A2
  BV BOUND     x_R11_T2_A2
  BV BOUND     x_R11_T1_B2
@@ -11061,10 +12416,6 @@ BOUNDS
  BV BOUND     x_R11_T2_B10
  BV BOUND     x_R11_T1_A11
  BV BOUND     x_R11_T2_A11
- BV BOUND     x_R11_T1_B11
- BV BOUND     x_R11_T2_B11
- BV BOUND     x_R12_T1_B1
- BV BOUND     x_R12_T2_B1
  BV BOUND     x_R12_T1_A2
  BV BOUND     x_R12_T2_A2
  BV BOUND     x_R12_T1_B2
@@ -11099,6 +12450,4 @@ BOUNDS
  BV BOUND     x_R12_T2_B9
  BV BOUND     x_R12_T1_A10
  BV BOUND     x_R12_T2_A10
- BV BOUND     x_R12_T1_B10
- BV BOUND     x_R12_T2_B10
 ENDATA

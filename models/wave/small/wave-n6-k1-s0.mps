@@ -90,7 +90,6 @@ ROWS
  L  seq_R3_R1_t20
  L  seq_R3_R1_t21
  L  seq_R3_R1_t22
- L  seq_R4_R3_t3
  L  seq_R4_R3_t4
  L  seq_R4_R3_t5
  L  seq_R4_R3_t6
@@ -131,7 +130,6 @@ ROWS
  L  cap_T1_A9
  L  cap_T1_A10
  L  cap_T1_A11
- L  cap_T1_B2
  L  cap_T1_B3
  L  cap_T1_B4
  L  cap_T1_B5
@@ -158,7 +156,6 @@ COLUMNS
     x_R1_T1_B2  seq_R1_R2_t5  1
     x_R1_T1_B2  seq_R3_R1_t4  -1
     x_R1_T1_B2  seq_R3_R1_t5  -1
-    x_R1_T1_B2  cap_T1_B2  1
     x_R1_T1_A3  Obj       2051.8179667094078
     x_R1_T1_A3  once_R1   1
     x_R1_T1_A3  slot_T1_A3  1
@@ -181,7 +178,6 @@ COLUMNS
     x_R1_T1_B3  seq_R3_R1_t5  -1
     x_R1_T1_B3  seq_R3_R1_t6  -1
     x_R1_T1_B3  seq_R3_R1_t7  -1
-    x_R1_T1_B3  cap_T1_B2  1
     x_R1_T1_B3  cap_T1_B3  1
     x_R1_T1_A4  Obj       2851.9239556125435
     x_R1_T1_A4  once_R1   1
@@ -214,7 +210,6 @@ COLUMNS
     x_R1_T1_B4  seq_R3_R1_t7  -1
     x_R1_T1_B4  seq_R3_R1_t8  -1
     x_R1_T1_B4  seq_R3_R1_t9  -1
-    x_R1_T1_B4  cap_T1_B2  1
     x_R1_T1_B4  cap_T1_B3  1
     x_R1_T1_B4  cap_T1_B4  1
     x_R1_T1_A5  Obj       3652.0299445156793
@@ -257,7 +252,6 @@ COLUMNS
     x_R1_T1_B5  seq_R3_R1_t9  -1
     x_R1_T1_B5  seq_R3_R1_t10  -1
     x_R1_T1_B5  seq_R3_R1_t11  -1
-    x_R1_T1_B5  cap_T1_B2  1
     x_R1_T1_B5  cap_T1_B3  1
     x_R1_T1_B5  cap_T1_B4  1
     x_R1_T1_B5  cap_T1_B5  1
@@ -310,7 +304,6 @@ COLUMNS
     x_R1_T1_B6  seq_R3_R1_t11  -1
     x_R1_T1_B6  seq_R3_R1_t12  -1
     x_R1_T1_B6  seq_R3_R1_t13  -1
-    x_R1_T1_B6  cap_T1_B2  1
     x_R1_T1_B6  cap_T1_B3  1
     x_R1_T1_B6  cap_T1_B4  1
     x_R1_T1_B6  cap_T1_B5  1
@@ -373,7 +366,6 @@ COLUMNS
     x_R1_T1_B7  seq_R3_R1_t13  -1
     x_R1_T1_B7  seq_R3_R1_t14  -1
     x_R1_T1_B7  seq_R3_R1_t15  -1
-    x_R1_T1_B7  cap_T1_B2  1
     x_R1_T1_B7  cap_T1_B3  1
     x_R1_T1_B7  cap_T1_B4  1
     x_R1_T1_B7  cap_T1_B5  1
@@ -446,7 +438,6 @@ COLUMNS
     x_R1_T1_B8  seq_R3_R1_t15  -1
     x_R1_T1_B8  seq_R3_R1_t16  -1
     x_R1_T1_B8  seq_R3_R1_t17  -1
-    x_R1_T1_B8  cap_T1_B2  1
     x_R1_T1_B8  cap_T1_B3  1
     x_R1_T1_B8  cap_T1_B4  1
     x_R1_T1_B8  cap_T1_B5  1
@@ -529,7 +520,6 @@ COLUMNS
     x_R1_T1_B9  seq_R3_R1_t17  -1
     x_R1_T1_B9  seq_R3_R1_t18  -1
     x_R1_T1_B9  seq_R3_R1_t19  -1
-    x_R1_T1_B9  cap_T1_B2  1
     x_R1_T1_B9  cap_T1_B3  1
     x_R1_T1_B9  cap_T1_B4  1
     x_R1_T1_B9  cap_T1_B5  1
@@ -622,7 +612,6 @@ COLUMNS
     x_R1_T1_B10  seq_R3_R1_t19  -1
     x_R1_T1_B10  seq_R3_R1_t20  -1
     x_R1_T1_B10  seq_R3_R1_t21  -1
-    x_R1_T1_B10  cap_T1_B2  1
     x_R1_T1_B10  cap_T1_B3  1
     x_R1_T1_B10  cap_T1_B4  1
     x_R1_T1_B10  cap_T1_B5  1
@@ -645,7 +634,6 @@ COLUMNS
     x_R2_T1_B2  seq_R1_R2_t4  -1
     x_R2_T1_B2  seq_R1_R2_t5  -1
     x_R2_T1_B2  seq_R2_R5_t5  1
-    x_R2_T1_B2  cap_T1_B2  1
     x_R2_T1_A3  Obj       2051.8179667094078
     x_R2_T1_A3  once_R2   1
     x_R2_T1_A3  slot_T1_A3  1
@@ -666,7 +654,6 @@ COLUMNS
     x_R2_T1_B3  seq_R2_R5_t5  1
     x_R2_T1_B3  seq_R2_R5_t6  1
     x_R2_T1_B3  seq_R2_R5_t7  1
-    x_R2_T1_B3  cap_T1_B2  1
     x_R2_T1_B3  cap_T1_B3  1
     x_R2_T1_A4  Obj       2851.9239556125435
     x_R2_T1_A4  once_R2   1
@@ -697,7 +684,6 @@ COLUMNS
     x_R2_T1_B4  seq_R2_R5_t7  1
     x_R2_T1_B4  seq_R2_R5_t8  1
     x_R2_T1_B4  seq_R2_R5_t9  1
-    x_R2_T1_B4  cap_T1_B2  1
     x_R2_T1_B4  cap_T1_B3  1
     x_R2_T1_B4  cap_T1_B4  1
     x_R2_T1_A5  Obj       3652.0299445156793
@@ -738,7 +724,6 @@ COLUMNS
     x_R2_T1_B5  seq_R2_R5_t9  1
     x_R2_T1_B5  seq_R2_R5_t10  1
     x_R2_T1_B5  seq_R2_R5_t11  1
-    x_R2_T1_B5  cap_T1_B2  1
     x_R2_T1_B5  cap_T1_B3  1
     x_R2_T1_B5  cap_T1_B4  1
     x_R2_T1_B5  cap_T1_B5  1
@@ -789,7 +774,6 @@ COLUMNS
     x_R2_T1_B6  seq_R2_R5_t11  1
     x_R2_T1_B6  seq_R2_R5_t12  1
     x_R2_T1_B6  seq_R2_R5_t13  1
-    x_R2_T1_B6  cap_T1_B2  1
     x_R2_T1_B6  cap_T1_B3  1
     x_R2_T1_B6  cap_T1_B4  1
     x_R2_T1_B6  cap_T1_B5  1
@@ -850,7 +834,6 @@ COLUMNS
     x_R2_T1_B7  seq_R2_R5_t13  1
     x_R2_T1_B7  seq_R2_R5_t14  1
     x_R2_T1_B7  seq_R2_R5_t15  1
-    x_R2_T1_B7  cap_T1_B2  1
     x_R2_T1_B7  cap_T1_B3  1
     x_R2_T1_B7  cap_T1_B4  1
     x_R2_T1_B7  cap_T1_B5  1
@@ -921,7 +904,6 @@ COLUMNS
     x_R2_T1_B8  seq_R2_R5_t15  1
     x_R2_T1_B8  seq_R2_R5_t16  1
     x_R2_T1_B8  seq_R2_R5_t17  1
-    x_R2_T1_B8  cap_T1_B2  1
     x_R2_T1_B8  cap_T1_B3  1
     x_R2_T1_B8  cap_T1_B4  1
     x_R2_T1_B8  cap_T1_B5  1
@@ -1002,7 +984,6 @@ COLUMNS
     x_R2_T1_B9  seq_R2_R5_t17  1
     x_R2_T1_B9  seq_R2_R5_t18  1
     x_R2_T1_B9  seq_R2_R5_t19  1
-    x_R2_T1_B9  cap_T1_B2  1
     x_R2_T1_B9  cap_T1_B3  1
     x_R2_T1_B9  cap_T1_B4  1
     x_R2_T1_B9  cap_T1_B5  1
@@ -1093,7 +1074,6 @@ COLUMNS
     x_R2_T1_B10  seq_R2_R5_t19  1
     x_R2_T1_B10  seq_R2_R5_t20  1
     x_R2_T1_B10  seq_R2_R5_t21  1
-    x_R2_T1_B10  cap_T1_B2  1
     x_R2_T1_B10  cap_T1_B3  1
     x_R2_T1_B10  cap_T1_B4  1
     x_R2_T1_B10  cap_T1_B5  1
@@ -1191,7 +1171,6 @@ COLUMNS
     x_R2_T1_B11  seq_R2_R5_t21  1
     x_R2_T1_B11  seq_R2_R5_t22  1
     x_R2_T1_B11  seq_R2_R5_t23  1
-    x_R2_T1_B11  cap_T1_B2  1
     x_R2_T1_B11  cap_T1_B3  1
     x_R2_T1_B11  cap_T1_B4  1
     x_R2_T1_B11  cap_T1_B5  1
@@ -1293,7 +1272,6 @@ COLUMNS
     x_R2_T1_B12  seq_R2_R5_t23  1
     x_R2_T1_B12  seq_R2_R5_t24  1
     x_R2_T1_B12  seq_R2_R5_t25  1
-    x_R2_T1_B12  cap_T1_B2  1
     x_R2_T1_B12  cap_T1_B3  1
     x_R2_T1_B12  cap_T1_B4  1
     x_R2_T1_B12  cap_T1_B5  1
@@ -1362,7 +1340,6 @@ COLUMNS
     x_R3_T1_A2  once_R3   1
     x_R3_T1_A2  slot_T1_A2  1
     x_R3_T1_A2  seq_R3_R1_t4  1
-    x_R3_T1_A2  seq_R4_R3_t3  -1
     x_R3_T1_A2  seq_R4_R3_t4  -1
     x_R3_T1_A2  cap_T1_A2  1
     x_R3_T1_B2  Obj       1651.7649722578396
@@ -1370,17 +1347,14 @@ COLUMNS
     x_R3_T1_B2  slot_T1_B2  1
     x_R3_T1_B2  seq_R3_R1_t4  1
     x_R3_T1_B2  seq_R3_R1_t5  1
-    x_R3_T1_B2  seq_R4_R3_t3  -1
     x_R3_T1_B2  seq_R4_R3_t4  -1
     x_R3_T1_B2  seq_R4_R3_t5  -1
-    x_R3_T1_B2  cap_T1_B2  1
     x_R3_T1_A3  Obj       2051.8179667094078
     x_R3_T1_A3  once_R3   1
     x_R3_T1_A3  slot_T1_A3  1
     x_R3_T1_A3  seq_R3_R1_t4  1
     x_R3_T1_A3  seq_R3_R1_t5  1
     x_R3_T1_A3  seq_R3_R1_t6  1
-    x_R3_T1_A3  seq_R4_R3_t3  -1
     x_R3_T1_A3  seq_R4_R3_t4  -1
     x_R3_T1_A3  seq_R4_R3_t5  -1
     x_R3_T1_A3  seq_R4_R3_t6  -1
@@ -1393,12 +1367,10 @@ COLUMNS
     x_R3_T1_B3  seq_R3_R1_t5  1
     x_R3_T1_B3  seq_R3_R1_t6  1
     x_R3_T1_B3  seq_R3_R1_t7  1
-    x_R3_T1_B3  seq_R4_R3_t3  -1
     x_R3_T1_B3  seq_R4_R3_t4  -1
     x_R3_T1_B3  seq_R4_R3_t5  -1
     x_R3_T1_B3  seq_R4_R3_t6  -1
     x_R3_T1_B3  seq_R4_R3_t7  -1
-    x_R3_T1_B3  cap_T1_B2  1
     x_R3_T1_B3  cap_T1_B3  1
     x_R3_T1_A4  Obj       2851.9239556125435
     x_R3_T1_A4  once_R3   1
@@ -1408,7 +1380,6 @@ COLUMNS
     x_R3_T1_A4  seq_R3_R1_t6  1
     x_R3_T1_A4  seq_R3_R1_t7  1
     x_R3_T1_A4  seq_R3_R1_t8  1
-    x_R3_T1_A4  seq_R4_R3_t3  -1
     x_R3_T1_A4  seq_R4_R3_t4  -1
     x_R3_T1_A4  seq_R4_R3_t5  -1
     x_R3_T1_A4  seq_R4_R3_t6  -1
@@ -1426,14 +1397,12 @@ COLUMNS
     x_R3_T1_B4  seq_R3_R1_t7  1
     x_R3_T1_B4  seq_R3_R1_t8  1
     x_R3_T1_B4  seq_R3_R1_t9  1
-    x_R3_T1_B4  seq_R4_R3_t3  -1
     x_R3_T1_B4  seq_R4_R3_t4  -1
     x_R3_T1_B4  seq_R4_R3_t5  -1
     x_R3_T1_B4  seq_R4_R3_t6  -1
     x_R3_T1_B4  seq_R4_R3_t7  -1
     x_R3_T1_B4  seq_R4_R3_t8  -1
     x_R3_T1_B4  seq_R4_R3_t9  -1
-    x_R3_T1_B4  cap_T1_B2  1
     x_R3_T1_B4  cap_T1_B3  1
     x_R3_T1_B4  cap_T1_B4  1
     x_R3_T1_A5  Obj       3652.0299445156793
@@ -1446,7 +1415,6 @@ COLUMNS
     x_R3_T1_A5  seq_R3_R1_t8  1
     x_R3_T1_A5  seq_R3_R1_t9  1
     x_R3_T1_A5  seq_R3_R1_t10  1
-    x_R3_T1_A5  seq_R4_R3_t3  -1
     x_R3_T1_A5  seq_R4_R3_t4  -1
     x_R3_T1_A5  seq_R4_R3_t5  -1
     x_R3_T1_A5  seq_R4_R3_t6  -1
@@ -1469,7 +1437,6 @@ COLUMNS
     x_R3_T1_B5  seq_R3_R1_t9  1
     x_R3_T1_B5  seq_R3_R1_t10  1
     x_R3_T1_B5  seq_R3_R1_t11  1
-    x_R3_T1_B5  seq_R4_R3_t3  -1
     x_R3_T1_B5  seq_R4_R3_t4  -1
     x_R3_T1_B5  seq_R4_R3_t5  -1
     x_R3_T1_B5  seq_R4_R3_t6  -1
@@ -1478,7 +1445,6 @@ COLUMNS
     x_R3_T1_B5  seq_R4_R3_t9  -1
     x_R3_T1_B5  seq_R4_R3_t10  -1
     x_R3_T1_B5  seq_R4_R3_t11  -1
-    x_R3_T1_B5  cap_T1_B2  1
     x_R3_T1_B5  cap_T1_B3  1
     x_R3_T1_B5  cap_T1_B4  1
     x_R3_T1_B5  cap_T1_B5  1
@@ -1494,7 +1460,6 @@ COLUMNS
     x_R3_T1_A6  seq_R3_R1_t10  1
     x_R3_T1_A6  seq_R3_R1_t11  1
     x_R3_T1_A6  seq_R3_R1_t12  1
-    x_R3_T1_A6  seq_R4_R3_t3  -1
     x_R3_T1_A6  seq_R4_R3_t4  -1
     x_R3_T1_A6  seq_R4_R3_t5  -1
     x_R3_T1_A6  seq_R4_R3_t6  -1
@@ -1522,7 +1487,6 @@ COLUMNS
     x_R3_T1_B6  seq_R3_R1_t11  1
     x_R3_T1_B6  seq_R3_R1_t12  1
     x_R3_T1_B6  seq_R3_R1_t13  1
-    x_R3_T1_B6  seq_R4_R3_t3  -1
     x_R3_T1_B6  seq_R4_R3_t4  -1
     x_R3_T1_B6  seq_R4_R3_t5  -1
     x_R3_T1_B6  seq_R4_R3_t6  -1
@@ -1533,7 +1497,6 @@ COLUMNS
     x_R3_T1_B6  seq_R4_R3_t11  -1
     x_R3_T1_B6  seq_R4_R3_t12  -1
     x_R3_T1_B6  seq_R4_R3_t13  -1
-    x_R3_T1_B6  cap_T1_B2  1
     x_R3_T1_B6  cap_T1_B3  1
     x_R3_T1_B6  cap_T1_B4  1
     x_R3_T1_B6  cap_T1_B5  1
@@ -1552,7 +1515,6 @@ COLUMNS
     x_R3_T1_A7  seq_R3_R1_t12  1
     x_R3_T1_A7  seq_R3_R1_t13  1
     x_R3_T1_A7  seq_R3_R1_t14  1
-    x_R3_T1_A7  seq_R4_R3_t3  -1
     x_R3_T1_A7  seq_R4_R3_t4  -1
     x_R3_T1_A7  seq_R4_R3_t5  -1
     x_R3_T1_A7  seq_R4_R3_t6  -1
@@ -1585,7 +1547,6 @@ COLUMNS
     x_R3_T1_B7  seq_R3_R1_t13  1
     x_R3_T1_B7  seq_R3_R1_t14  1
     x_R3_T1_B7  seq_R3_R1_t15  1
-    x_R3_T1_B7  seq_R4_R3_t3  -1
     x_R3_T1_B7  seq_R4_R3_t4  -1
     x_R3_T1_B7  seq_R4_R3_t5  -1
     x_R3_T1_B7  seq_R4_R3_t6  -1
@@ -1598,7 +1559,6 @@ COLUMNS
     x_R3_T1_B7  seq_R4_R3_t13  -1
     x_R3_T1_B7  seq_R4_R3_t14  -1
     x_R3_T1_B7  seq_R4_R3_t15  -1
-    x_R3_T1_B7  cap_T1_B2  1
     x_R3_T1_B7  cap_T1_B3  1
     x_R3_T1_B7  cap_T1_B4  1
     x_R3_T1_B7  cap_T1_B5  1
@@ -1620,7 +1580,6 @@ COLUMNS
     x_R3_T1_A8  seq_R3_R1_t14  1
     x_R3_T1_A8  seq_R3_R1_t15  1
     x_R3_T1_A8  seq_R3_R1_t16  1
-    x_R3_T1_A8  seq_R4_R3_t3  -1
     x_R3_T1_A8  seq_R4_R3_t4  -1
     x_R3_T1_A8  seq_R4_R3_t5  -1
     x_R3_T1_A8  seq_R4_R3_t6  -1
@@ -1658,7 +1617,6 @@ COLUMNS
     x_R3_T1_B8  seq_R3_R1_t15  1
     x_R3_T1_B8  seq_R3_R1_t16  1
     x_R3_T1_B8  seq_R3_R1_t17  1
-    x_R3_T1_B8  seq_R4_R3_t3  -1
     x_R3_T1_B8  seq_R4_R3_t4  -1
     x_R3_T1_B8  seq_R4_R3_t5  -1
     x_R3_T1_B8  seq_R4_R3_t6  -1
@@ -1673,7 +1631,6 @@ COLUMNS
     x_R3_T1_B8  seq_R4_R3_t15  -1
     x_R3_T1_B8  seq_R4_R3_t16  -1
     x_R3_T1_B8  seq_R4_R3_t17  -1
-    x_R3_T1_B8  cap_T1_B2  1
     x_R3_T1_B8  cap_T1_B3  1
     x_R3_T1_B8  cap_T1_B4  1
     x_R3_T1_B8  cap_T1_B5  1
@@ -1698,7 +1655,6 @@ COLUMNS
     x_R3_T1_A9  seq_R3_R1_t16  1
     x_R3_T1_A9  seq_R3_R1_t17  1
     x_R3_T1_A9  seq_R3_R1_t18  1
-    x_R3_T1_A9  seq_R4_R3_t3  -1
     x_R3_T1_A9  seq_R4_R3_t4  -1
     x_R3_T1_A9  seq_R4_R3_t5  -1
     x_R3_T1_A9  seq_R4_R3_t6  -1
@@ -1741,7 +1697,6 @@ COLUMNS
     x_R3_T1_B9  seq_R3_R1_t17  1
     x_R3_T1_B9  seq_R3_R1_t18  1
     x_R3_T1_B9  seq_R3_R1_t19  1
-    x_R3_T1_B9  seq_R4_R3_t3  -1
     x_R3_T1_B9  seq_R4_R3_t4  -1
     x_R3_T1_B9  seq_R4_R3_t5  -1
     x_R3_T1_B9  seq_R4_R3_t6  -1
@@ -1757,7 +1712,6 @@ COLUMNS
     x_R3_T1_B9  seq_R4_R3_t16  -1
     x_R3_T1_B9  seq_R4_R3_t17  -1
     x_R3_T1_B9  seq_R4_R3_t18  -1
-    x_R3_T1_B9  cap_T1_B2  1
     x_R3_T1_B9  cap_T1_B3  1
     x_R3_T1_B9  cap_T1_B4  1
     x_R3_T1_B9  cap_T1_B5  1
@@ -1785,7 +1739,6 @@ COLUMNS
     x_R3_T1_A10  seq_R3_R1_t18  1
     x_R3_T1_A10  seq_R3_R1_t19  1
     x_R3_T1_A10  seq_R3_R1_t20  1
-    x_R3_T1_A10  seq_R4_R3_t3  -1
     x_R3_T1_A10  seq_R4_R3_t4  -1
     x_R3_T1_A10  seq_R4_R3_t5  -1
     x_R3_T1_A10  seq_R4_R3_t6  -1
@@ -1831,7 +1784,6 @@ COLUMNS
     x_R3_T1_B10  seq_R3_R1_t19  1
     x_R3_T1_B10  seq_R3_R1_t20  1
     x_R3_T1_B10  seq_R3_R1_t21  1
-    x_R3_T1_B10  seq_R4_R3_t3  -1
     x_R3_T1_B10  seq_R4_R3_t4  -1
     x_R3_T1_B10  seq_R4_R3_t5  -1
     x_R3_T1_B10  seq_R4_R3_t6  -1
@@ -1847,7 +1799,6 @@ COLUMNS
     x_R3_T1_B10  seq_R4_R3_t16  -1
     x_R3_T1_B10  seq_R4_R3_t17  -1
     x_R3_T1_B10  seq_R4_R3_t18  -1
-    x_R3_T1_B10  cap_T1_B2  1
     x_R3_T1_B10  cap_T1_B3  1
     x_R3_T1_B10  cap_T1_B4  1
     x_R3_T1_B10  cap_T1_B5  1
@@ -1878,7 +1829,6 @@ COLUMNS
     x_R3_T1_A11  seq_R3_R1_t20  1
     x_R3_T1_A11  seq_R3_R1_t21  1
     x_R3_T1_A11  seq_R3_R1_t22  1
-    x_R3_T1_A11  seq_R4_R3_t3  -1
     x_R3_T1_A11  seq_R4_R3_t4  -1
     x_R3_T1_A11  seq_R4_R3_t5  -1
     x_R3_T1_A11  seq_R4_R3_t6  -1
@@ -1907,26 +1857,19 @@ COLUMNS
     x_R4_T1_A1  Obj       451.60598890313588
     x_R4_T1_A1  once_R4   1
     x_R4_T1_A1  slot_T1_A1  1
-    x_R4_T1_B1  Obj       851.65898335470388
-    x_R4_T1_B1  once_R4   1
-    x_R4_T1_B1  seq_R4_R3_t3  1
     x_R4_T1_A2  Obj       1251.7119778062718
     x_R4_T1_A2  once_R4   1
     x_R4_T1_A2  slot_T1_A2  1
-    x_R4_T1_A2  seq_R4_R3_t3  1
     x_R4_T1_A2  seq_R4_R3_t4  1
     x_R4_T1_A2  cap_T1_A2  1
     x_R4_T1_B2  Obj       1651.7649722578396
     x_R4_T1_B2  once_R4   1
     x_R4_T1_B2  slot_T1_B2  1
-    x_R4_T1_B2  seq_R4_R3_t3  1
     x_R4_T1_B2  seq_R4_R3_t4  1
     x_R4_T1_B2  seq_R4_R3_t5  1
-    x_R4_T1_B2  cap_T1_B2  1
     x_R4_T1_A3  Obj       2051.8179667094078
     x_R4_T1_A3  once_R4   1
     x_R4_T1_A3  slot_T1_A3  1
-    x_R4_T1_A3  seq_R4_R3_t3  1
     x_R4_T1_A3  seq_R4_R3_t4  1
     x_R4_T1_A3  seq_R4_R3_t5  1
     x_R4_T1_A3  seq_R4_R3_t6  1
@@ -1935,17 +1878,14 @@ COLUMNS
     x_R4_T1_B3  Obj       2451.8709611609756
     x_R4_T1_B3  once_R4   1
     x_R4_T1_B3  slot_T1_B3  1
-    x_R4_T1_B3  seq_R4_R3_t3  1
     x_R4_T1_B3  seq_R4_R3_t4  1
     x_R4_T1_B3  seq_R4_R3_t5  1
     x_R4_T1_B3  seq_R4_R3_t6  1
     x_R4_T1_B3  seq_R4_R3_t7  1
-    x_R4_T1_B3  cap_T1_B2  1
     x_R4_T1_B3  cap_T1_B3  1
     x_R4_T1_A4  Obj       2851.9239556125435
     x_R4_T1_A4  once_R4   1
     x_R4_T1_A4  slot_T1_A4  1
-    x_R4_T1_A4  seq_R4_R3_t3  1
     x_R4_T1_A4  seq_R4_R3_t4  1
     x_R4_T1_A4  seq_R4_R3_t5  1
     x_R4_T1_A4  seq_R4_R3_t6  1
@@ -1957,20 +1897,17 @@ COLUMNS
     x_R4_T1_B4  Obj       3251.9769500641114
     x_R4_T1_B4  once_R4   1
     x_R4_T1_B4  slot_T1_B4  1
-    x_R4_T1_B4  seq_R4_R3_t3  1
     x_R4_T1_B4  seq_R4_R3_t4  1
     x_R4_T1_B4  seq_R4_R3_t5  1
     x_R4_T1_B4  seq_R4_R3_t6  1
     x_R4_T1_B4  seq_R4_R3_t7  1
     x_R4_T1_B4  seq_R4_R3_t8  1
     x_R4_T1_B4  seq_R4_R3_t9  1
-    x_R4_T1_B4  cap_T1_B2  1
     x_R4_T1_B4  cap_T1_B3  1
     x_R4_T1_B4  cap_T1_B4  1
     x_R4_T1_A5  Obj       3652.0299445156793
     x_R4_T1_A5  once_R4   1
     x_R4_T1_A5  slot_T1_A5  1
-    x_R4_T1_A5  seq_R4_R3_t3  1
     x_R4_T1_A5  seq_R4_R3_t4  1
     x_R4_T1_A5  seq_R4_R3_t5  1
     x_R4_T1_A5  seq_R4_R3_t6  1
@@ -1985,7 +1922,6 @@ COLUMNS
     x_R4_T1_B5  Obj       4052.0829389672472
     x_R4_T1_B5  once_R4   1
     x_R4_T1_B5  slot_T1_B5  1
-    x_R4_T1_B5  seq_R4_R3_t3  1
     x_R4_T1_B5  seq_R4_R3_t4  1
     x_R4_T1_B5  seq_R4_R3_t5  1
     x_R4_T1_B5  seq_R4_R3_t6  1
@@ -1994,14 +1930,12 @@ COLUMNS
     x_R4_T1_B5  seq_R4_R3_t9  1
     x_R4_T1_B5  seq_R4_R3_t10  1
     x_R4_T1_B5  seq_R4_R3_t11  1
-    x_R4_T1_B5  cap_T1_B2  1
     x_R4_T1_B5  cap_T1_B3  1
     x_R4_T1_B5  cap_T1_B4  1
     x_R4_T1_B5  cap_T1_B5  1
     x_R4_T1_A6  Obj       4452.1359334188155
     x_R4_T1_A6  once_R4   1
     x_R4_T1_A6  slot_T1_A6  1
-    x_R4_T1_A6  seq_R4_R3_t3  1
     x_R4_T1_A6  seq_R4_R3_t4  1
     x_R4_T1_A6  seq_R4_R3_t5  1
     x_R4_T1_A6  seq_R4_R3_t6  1
@@ -2019,7 +1953,6 @@ COLUMNS
     x_R4_T1_B6  Obj       4852.1889278703838
     x_R4_T1_B6  once_R4   1
     x_R4_T1_B6  slot_T1_B6  1
-    x_R4_T1_B6  seq_R4_R3_t3  1
     x_R4_T1_B6  seq_R4_R3_t4  1
     x_R4_T1_B6  seq_R4_R3_t5  1
     x_R4_T1_B6  seq_R4_R3_t6  1
@@ -2030,7 +1963,6 @@ COLUMNS
     x_R4_T1_B6  seq_R4_R3_t11  1
     x_R4_T1_B6  seq_R4_R3_t12  1
     x_R4_T1_B6  seq_R4_R3_t13  1
-    x_R4_T1_B6  cap_T1_B2  1
     x_R4_T1_B6  cap_T1_B3  1
     x_R4_T1_B6  cap_T1_B4  1
     x_R4_T1_B6  cap_T1_B5  1
@@ -2038,7 +1970,6 @@ COLUMNS
     x_R4_T1_A7  Obj       5252.2419223219513
     x_R4_T1_A7  once_R4   1
     x_R4_T1_A7  slot_T1_A7  1
-    x_R4_T1_A7  seq_R4_R3_t3  1
     x_R4_T1_A7  seq_R4_R3_t4  1
     x_R4_T1_A7  seq_R4_R3_t5  1
     x_R4_T1_A7  seq_R4_R3_t6  1
@@ -2059,7 +1990,6 @@ COLUMNS
     x_R4_T1_B7  Obj       5652.2949167735196
     x_R4_T1_B7  once_R4   1
     x_R4_T1_B7  slot_T1_B7  1
-    x_R4_T1_B7  seq_R4_R3_t3  1
     x_R4_T1_B7  seq_R4_R3_t4  1
     x_R4_T1_B7  seq_R4_R3_t5  1
     x_R4_T1_B7  seq_R4_R3_t6  1
@@ -2072,7 +2002,6 @@ COLUMNS
     x_R4_T1_B7  seq_R4_R3_t13  1
     x_R4_T1_B7  seq_R4_R3_t14  1
     x_R4_T1_B7  seq_R4_R3_t15  1
-    x_R4_T1_B7  cap_T1_B2  1
     x_R4_T1_B7  cap_T1_B3  1
     x_R4_T1_B7  cap_T1_B4  1
     x_R4_T1_B7  cap_T1_B5  1
@@ -2081,7 +2010,6 @@ COLUMNS
     x_R4_T1_A8  Obj       6052.347911225087
     x_R4_T1_A8  once_R4   1
     x_R4_T1_A8  slot_T1_A8  1
-    x_R4_T1_A8  seq_R4_R3_t3  1
     x_R4_T1_A8  seq_R4_R3_t4  1
     x_R4_T1_A8  seq_R4_R3_t5  1
     x_R4_T1_A8  seq_R4_R3_t6  1
@@ -2105,7 +2033,6 @@ COLUMNS
     x_R4_T1_B8  Obj       6452.4009056766554
     x_R4_T1_B8  once_R4   1
     x_R4_T1_B8  slot_T1_B8  1
-    x_R4_T1_B8  seq_R4_R3_t3  1
     x_R4_T1_B8  seq_R4_R3_t4  1
     x_R4_T1_B8  seq_R4_R3_t5  1
     x_R4_T1_B8  seq_R4_R3_t6  1
@@ -2120,7 +2047,6 @@ COLUMNS
     x_R4_T1_B8  seq_R4_R3_t15  1
     x_R4_T1_B8  seq_R4_R3_t16  1
     x_R4_T1_B8  seq_R4_R3_t17  1
-    x_R4_T1_B8  cap_T1_B2  1
     x_R4_T1_B8  cap_T1_B3  1
     x_R4_T1_B8  cap_T1_B4  1
     x_R4_T1_B8  cap_T1_B5  1
@@ -2130,7 +2056,6 @@ COLUMNS
     x_R4_T1_A9  Obj       6852.4539001282228
     x_R4_T1_A9  once_R4   1
     x_R4_T1_A9  slot_T1_A9  1
-    x_R4_T1_A9  seq_R4_R3_t3  1
     x_R4_T1_A9  seq_R4_R3_t4  1
     x_R4_T1_A9  seq_R4_R3_t5  1
     x_R4_T1_A9  seq_R4_R3_t6  1
@@ -2969,7 +2894,6 @@ RHS
     RHS_V     cap_T1_A9  2
     RHS_V     cap_T1_A10  2
     RHS_V     cap_T1_A11  2
-    RHS_V     cap_T1_B2  2
     RHS_V     cap_T1_B3  2
     RHS_V     cap_T1_B4  2
     RHS_V     cap_T1_B5  2
@@ -3043,7 +2967,6 @@ BOUNDS
  BV BOUND     x_R3_T1_B10
  BV BOUND     x_R3_T1_A11
  BV BOUND     x_R4_T1_A1
- BV BOUND     x_R4_T1_B1
  BV BOUND     x_R4_T1_A2
  BV BOUND     x_R4_T1_B2
  BV BOUND     x_R4_T1_A3

@@ -27,7 +27,6 @@ ROWS
  L  slot_T1_A10
  L  slot_T1_B10
  L  slot_T1_A11
- L  slot_T1_B11
  L  seq_R1_R3_t5
  L  seq_R1_R3_t6
  L  seq_R1_R3_t7
@@ -167,7 +166,6 @@ COLUMNS
     x_R1_T1_B3  seq_R7_R1_t5  -1
     x_R1_T1_B3  seq_R7_R1_t6  -1
     x_R1_T1_B3  seq_R7_R1_t7  -1
-    x_R1_T1_B3  cap_T1_B3  1
     x_R1_T1_A4  Obj       3081.2239556125437
     x_R1_T1_A4  once_R1   1
     x_R1_T1_A4  slot_T1_A4  1
@@ -194,7 +192,6 @@ COLUMNS
     x_R1_T1_B4  seq_R7_R1_t7  -1
     x_R1_T1_B4  seq_R7_R1_t8  -1
     x_R1_T1_B4  seq_R7_R1_t9  -1
-    x_R1_T1_B4  cap_T1_B3  1
     x_R1_T1_B4  cap_T1_B4  1
     x_R1_T1_A5  Obj       3881.3299445156795
     x_R1_T1_A5  once_R1   1
@@ -231,7 +228,6 @@ COLUMNS
     x_R1_T1_B5  seq_R7_R1_t9  -1
     x_R1_T1_B5  seq_R7_R1_t10  -1
     x_R1_T1_B5  seq_R7_R1_t11  -1
-    x_R1_T1_B5  cap_T1_B3  1
     x_R1_T1_B5  cap_T1_B4  1
     x_R1_T1_B5  cap_T1_B5  1
     x_R1_T1_A6  Obj       4681.4359334188157
@@ -278,7 +274,6 @@ COLUMNS
     x_R1_T1_B6  seq_R7_R1_t11  -1
     x_R1_T1_B6  seq_R7_R1_t12  -1
     x_R1_T1_B6  seq_R7_R1_t13  -1
-    x_R1_T1_B6  cap_T1_B3  1
     x_R1_T1_B6  cap_T1_B4  1
     x_R1_T1_B6  cap_T1_B5  1
     x_R1_T1_B6  cap_T1_B6  1
@@ -335,7 +330,6 @@ COLUMNS
     x_R1_T1_B7  seq_R7_R1_t13  -1
     x_R1_T1_B7  seq_R7_R1_t14  -1
     x_R1_T1_B7  seq_R7_R1_t15  -1
-    x_R1_T1_B7  cap_T1_B3  1
     x_R1_T1_B7  cap_T1_B4  1
     x_R1_T1_B7  cap_T1_B5  1
     x_R1_T1_B7  cap_T1_B6  1
@@ -855,7 +849,6 @@ COLUMNS
     x_R2_T1_A11  cap_T1_A11  1
     x_R2_T1_B11  Obj       9082.018872386061
     x_R2_T1_B11  once_R2   1
-    x_R2_T1_B11  slot_T1_B11  1
     x_R2_T1_B11  seq_R2_R4_t5  1
     x_R2_T1_B11  seq_R2_R4_t6  1
     x_R2_T1_B11  seq_R2_R4_t7  1
@@ -2124,28 +2117,6 @@ COLUMNS
     x_R5_T1_A11  cap_T1_A9  1
     x_R5_T1_A11  cap_T1_A10  1
     x_R5_T1_A11  cap_T1_A11  1
-    x_R5_T1_B11  Obj       8953.1188723860614
-    x_R5_T1_B11  once_R5   1
-    x_R5_T1_B11  slot_T1_B11  1
-    x_R5_T1_B11  seq_R4_R5_t5  -1
-    x_R5_T1_B11  seq_R4_R5_t6  -1
-    x_R5_T1_B11  seq_R4_R5_t7  -1
-    x_R5_T1_B11  seq_R4_R5_t8  -1
-    x_R5_T1_B11  seq_R4_R5_t9  -1
-    x_R5_T1_B11  seq_R4_R5_t10  -1
-    x_R5_T1_B11  seq_R4_R5_t11  -1
-    x_R5_T1_B11  seq_R4_R5_t12  -1
-    x_R5_T1_B11  seq_R4_R5_t13  -1
-    x_R5_T1_B11  seq_R4_R5_t14  -1
-    x_R5_T1_B11  seq_R4_R5_t15  -1
-    x_R5_T1_B11  seq_R4_R5_t16  -1
-    x_R5_T1_B11  cap_T1_B4  1
-    x_R5_T1_B11  cap_T1_B5  1
-    x_R5_T1_B11  cap_T1_B6  1
-    x_R5_T1_B11  cap_T1_B7  1
-    x_R5_T1_B11  cap_T1_B8  1
-    x_R5_T1_B11  cap_T1_B9  1
-    x_R5_T1_B11  cap_T1_B10  1
     x_R6_T1_A2  Obj       1423.8119778062717
     x_R6_T1_A2  once_R6   1
     x_R6_T1_A2  slot_T1_A2  1
@@ -2691,7 +2662,6 @@ RHS
     RHS_V     slot_T1_A10  1
     RHS_V     slot_T1_B10  1
     RHS_V     slot_T1_A11  1
-    RHS_V     slot_T1_B11  1
     RHS_V     cap_T1_A3  2
     RHS_V     cap_T1_A4  2
     RHS_V     cap_T1_A5  2
@@ -2799,7 +2769,6 @@ BOUNDS
  BV BOUND     x_R5_T1_A10
  BV BOUND     x_R5_T1_B10
  BV BOUND     x_R5_T1_A11
- BV BOUND     x_R5_T1_B11
  BV BOUND     x_R6_T1_A2
  BV BOUND     x_R6_T1_B2
  BV BOUND     x_R6_T1_A3

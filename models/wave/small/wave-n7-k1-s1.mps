@@ -8,9 +8,6 @@ ROWS
  E  once_R5 
  E  once_R6 
  E  once_R7 
- L  slot_T1_B0
- L  slot_T1_A1
- L  slot_T1_B1
  L  slot_T1_A2
  L  slot_T1_B2
  L  slot_T1_A3
@@ -29,110 +26,116 @@ ROWS
  L  slot_T1_B9
  L  slot_T1_A10
  L  slot_T1_B10
- L  seq_R1_R2_t4
- L  seq_R1_R2_t5
- L  seq_R1_R2_t6
- L  seq_R1_R2_t7
- L  seq_R1_R2_t8
- L  seq_R1_R2_t9
- L  seq_R1_R2_t10
- L  seq_R1_R2_t11
- L  seq_R1_R2_t12
- L  seq_R1_R2_t13
- L  seq_R1_R2_t14
- L  seq_R1_R2_t15
- L  seq_R1_R2_t16
- L  seq_R1_R2_t17
- L  seq_R1_R2_t18
- L  seq_R1_R2_t19
- L  seq_R3_R1_t4
- L  seq_R3_R1_t5
- L  seq_R3_R1_t6
- L  seq_R3_R1_t7
- L  seq_R3_R1_t8
- L  seq_R3_R1_t9
- L  seq_R3_R1_t10
- L  seq_R3_R1_t11
- L  seq_R3_R1_t12
- L  seq_R3_R1_t13
- L  seq_R3_R1_t14
- L  seq_R3_R1_t15
- L  seq_R3_R1_t16
- L  seq_R3_R1_t17
- L  seq_R3_R1_t18
- L  seq_R3_R1_t19
- L  seq_R4_R3_t4
- L  seq_R4_R3_t5
- L  seq_R4_R3_t6
- L  seq_R4_R3_t7
- L  seq_R4_R3_t8
- L  seq_R4_R3_t9
- L  seq_R4_R3_t10
- L  seq_R4_R3_t11
- L  seq_R4_R3_t12
- L  seq_R4_R3_t13
- L  seq_R4_R3_t14
- L  seq_R4_R3_t15
- L  seq_R4_R3_t16
- L  seq_R4_R3_t17
- L  seq_R4_R3_t18
- L  seq_R4_R3_t19
- L  seq_R4_R3_t20
- L  seq_R4_R3_t21
- L  seq_R5_R4_t2
- L  seq_R5_R4_t3
- L  seq_R5_R4_t4
- L  seq_R5_R4_t5
- L  seq_R5_R4_t6
- L  seq_R5_R4_t7
- L  seq_R5_R4_t8
- L  seq_R5_R4_t9
- L  seq_R5_R4_t10
- L  seq_R5_R4_t11
- L  seq_R5_R4_t12
- L  seq_R5_R4_t13
- L  seq_R5_R4_t14
- L  seq_R5_R4_t15
- L  seq_R5_R4_t16
- L  seq_R5_R4_t17
- L  seq_R5_R4_t18
- L  seq_R5_R4_t19
- L  seq_R5_R4_t20
- L  seq_R6_R7_t3
- L  seq_R6_R7_t4
- L  seq_R6_R7_t5
- L  seq_R6_R7_t6
- L  seq_R6_R7_t7
- L  seq_R6_R7_t8
- L  seq_R6_R7_t9
- L  seq_R6_R7_t10
- L  seq_R6_R7_t11
- L  seq_R6_R7_t12
- L  seq_R6_R7_t13
- L  seq_R6_R7_t14
- L  seq_R6_R7_t15
- L  seq_R6_R7_t16
- L  seq_R6_R7_t17
- L  seq_R6_R7_t18
- L  seq_R6_R7_t19
- L  seq_R7_R5_t2
- L  seq_R7_R5_t3
- L  seq_R7_R5_t4
- L  seq_R7_R5_t5
- L  seq_R7_R5_t6
- L  seq_R7_R5_t7
- L  seq_R7_R5_t8
- L  seq_R7_R5_t9
- L  seq_R7_R5_t10
- L  seq_R7_R5_t11
- L  seq_R7_R5_t12
- L  seq_R7_R5_t13
- L  seq_R7_R5_t14
- L  seq_R7_R5_t15
- L  seq_R7_R5_t16
- L  seq_R7_R5_t17
- L  seq_R7_R5_t18
- L  seq_R7_R5_t19
+ L  slot_T1_A11
+ L  slot_T1_B11
+ L  slot_T1_A12
+ L  slot_T1_B12
+ L  seq_R1_R3_t4
+ L  seq_R1_R3_t5
+ L  seq_R1_R3_t6
+ L  seq_R1_R3_t7
+ L  seq_R1_R3_t8
+ L  seq_R1_R3_t9
+ L  seq_R1_R3_t10
+ L  seq_R1_R3_t11
+ L  seq_R1_R3_t12
+ L  seq_R1_R3_t13
+ L  seq_R1_R3_t14
+ L  seq_R1_R3_t15
+ L  seq_R1_R3_t16
+ L  seq_R1_R3_t17
+ L  seq_R1_R3_t18
+ L  seq_R1_R3_t19
+ L  seq_R2_R1_t5
+ L  seq_R2_R1_t6
+ L  seq_R2_R1_t7
+ L  seq_R2_R1_t8
+ L  seq_R2_R1_t9
+ L  seq_R2_R1_t10
+ L  seq_R2_R1_t11
+ L  seq_R2_R1_t12
+ L  seq_R2_R1_t13
+ L  seq_R2_R1_t14
+ L  seq_R2_R1_t15
+ L  seq_R2_R1_t16
+ L  seq_R2_R1_t17
+ L  seq_R2_R1_t18
+ L  seq_R2_R1_t19
+ L  seq_R2_R1_t20
+ L  seq_R2_R1_t21
+ L  seq_R2_R1_t22
+ L  seq_R3_R4_t5
+ L  seq_R3_R4_t6
+ L  seq_R3_R4_t7
+ L  seq_R3_R4_t8
+ L  seq_R3_R4_t9
+ L  seq_R3_R4_t10
+ L  seq_R3_R4_t11
+ L  seq_R3_R4_t12
+ L  seq_R3_R4_t13
+ L  seq_R3_R4_t14
+ L  seq_R3_R4_t15
+ L  seq_R3_R4_t16
+ L  seq_R3_R4_t17
+ L  seq_R3_R4_t18
+ L  seq_R3_R4_t19
+ L  seq_R3_R4_t20
+ L  seq_R3_R4_t21
+ L  seq_R3_R4_t22
+ L  seq_R3_R4_t23
+ L  seq_R3_R4_t24
+ L  seq_R3_R4_t25
+ L  seq_R3_R4_t26
+ L  seq_R4_R6_t5
+ L  seq_R4_R6_t6
+ L  seq_R4_R6_t7
+ L  seq_R4_R6_t8
+ L  seq_R4_R6_t9
+ L  seq_R4_R6_t10
+ L  seq_R4_R6_t11
+ L  seq_R4_R6_t12
+ L  seq_R4_R6_t13
+ L  seq_R4_R6_t14
+ L  seq_R4_R6_t15
+ L  seq_R4_R6_t16
+ L  seq_R4_R6_t17
+ L  seq_R4_R6_t18
+ L  seq_R4_R6_t19
+ L  seq_R4_R6_t20
+ L  seq_R5_R7_t5
+ L  seq_R5_R7_t6
+ L  seq_R5_R7_t7
+ L  seq_R5_R7_t8
+ L  seq_R5_R7_t9
+ L  seq_R5_R7_t10
+ L  seq_R5_R7_t11
+ L  seq_R5_R7_t12
+ L  seq_R5_R7_t13
+ L  seq_R5_R7_t14
+ L  seq_R5_R7_t15
+ L  seq_R5_R7_t16
+ L  seq_R5_R7_t17
+ L  seq_R5_R7_t18
+ L  seq_R5_R7_t19
+ L  seq_R5_R7_t20
+ L  seq_R5_R7_t21
+ L  seq_R5_R7_t22
+ L  seq_R6_R5_t5
+ L  seq_R6_R5_t6
+ L  seq_R6_R5_t7
+ L  seq_R6_R5_t8
+ L  seq_R6_R5_t9
+ L  seq_R6_R5_t10
+ L  seq_R6_R5_t11
+ L  seq_R6_R5_t12
+ L  seq_R6_R5_t13
+ L  seq_R6_R5_t14
+ L  seq_R6_R5_t15
+ L  seq_R6_R5_t16
+ L  seq_R6_R5_t17
+ L  seq_R6_R5_t18
+ L  seq_R6_R5_t19
+ L  seq_R6_R5_t20
  L  cap_T1_A2
  L  cap_T1_A3
  L  cap_T1_A4
@@ -141,8 +144,8 @@ ROWS
  L  cap_T1_A7
  L  cap_T1_A8
  L  cap_T1_A9
- L  cap_T1_B1
- L  cap_T1_B2
+ L  cap_T1_A10
+ L  cap_T1_A11
  L  cap_T1_B3
  L  cap_T1_B4
  L  cap_T1_B5
@@ -150,281 +153,253 @@ ROWS
  L  cap_T1_B7
  L  cap_T1_B8
  L  cap_T1_B9
+ L  cap_T1_B10
 COLUMNS
     MARK0000  'MARKER'                 'INTORG'
-    x_R1_T1_B1  Obj       1069.4589833547038
-    x_R1_T1_B1  once_R1   1
-    x_R1_T1_B1  slot_T1_B1  1
-    x_R1_T1_B1  cap_T1_B1  1
-    x_R1_T1_A2  Obj       1469.5119778062717
+    x_R1_T1_A2  Obj       1285.4119778062718
     x_R1_T1_A2  once_R1   1
     x_R1_T1_A2  slot_T1_A2  1
-    x_R1_T1_A2  seq_R1_R2_t4  1
-    x_R1_T1_A2  seq_R3_R1_t4  -1
+    x_R1_T1_A2  seq_R1_R3_t4  1
     x_R1_T1_A2  cap_T1_A2  1
-    x_R1_T1_B2  Obj       1869.5649722578396
+    x_R1_T1_B2  Obj       1685.4649722578397
     x_R1_T1_B2  once_R1   1
     x_R1_T1_B2  slot_T1_B2  1
-    x_R1_T1_B2  seq_R1_R2_t4  1
-    x_R1_T1_B2  seq_R1_R2_t5  1
-    x_R1_T1_B2  seq_R3_R1_t4  -1
-    x_R1_T1_B2  seq_R3_R1_t5  -1
-    x_R1_T1_B2  cap_T1_B1  1
-    x_R1_T1_B2  cap_T1_B2  1
-    x_R1_T1_A3  Obj       2269.6179667094079
+    x_R1_T1_B2  seq_R1_R3_t4  1
+    x_R1_T1_B2  seq_R1_R3_t5  1
+    x_R1_T1_B2  seq_R2_R1_t5  -1
+    x_R1_T1_A3  Obj       2085.5179667094076
     x_R1_T1_A3  once_R1   1
     x_R1_T1_A3  slot_T1_A3  1
-    x_R1_T1_A3  seq_R1_R2_t4  1
-    x_R1_T1_A3  seq_R1_R2_t5  1
-    x_R1_T1_A3  seq_R1_R2_t6  1
-    x_R1_T1_A3  seq_R3_R1_t4  -1
-    x_R1_T1_A3  seq_R3_R1_t5  -1
-    x_R1_T1_A3  seq_R3_R1_t6  -1
+    x_R1_T1_A3  seq_R1_R3_t4  1
+    x_R1_T1_A3  seq_R1_R3_t5  1
+    x_R1_T1_A3  seq_R1_R3_t6  1
+    x_R1_T1_A3  seq_R2_R1_t5  -1
+    x_R1_T1_A3  seq_R2_R1_t6  -1
     x_R1_T1_A3  cap_T1_A2  1
     x_R1_T1_A3  cap_T1_A3  1
-    x_R1_T1_B3  Obj       2669.6709611609758
+    x_R1_T1_B3  Obj       2485.5709611609755
     x_R1_T1_B3  once_R1   1
     x_R1_T1_B3  slot_T1_B3  1
-    x_R1_T1_B3  seq_R1_R2_t4  1
-    x_R1_T1_B3  seq_R1_R2_t5  1
-    x_R1_T1_B3  seq_R1_R2_t6  1
-    x_R1_T1_B3  seq_R1_R2_t7  1
-    x_R1_T1_B3  seq_R3_R1_t4  -1
-    x_R1_T1_B3  seq_R3_R1_t5  -1
-    x_R1_T1_B3  seq_R3_R1_t6  -1
-    x_R1_T1_B3  seq_R3_R1_t7  -1
-    x_R1_T1_B3  cap_T1_B1  1
-    x_R1_T1_B3  cap_T1_B2  1
+    x_R1_T1_B3  seq_R1_R3_t4  1
+    x_R1_T1_B3  seq_R1_R3_t5  1
+    x_R1_T1_B3  seq_R1_R3_t6  1
+    x_R1_T1_B3  seq_R1_R3_t7  1
+    x_R1_T1_B3  seq_R2_R1_t5  -1
+    x_R1_T1_B3  seq_R2_R1_t6  -1
+    x_R1_T1_B3  seq_R2_R1_t7  -1
     x_R1_T1_B3  cap_T1_B3  1
-    x_R1_T1_A4  Obj       3069.7239556125437
+    x_R1_T1_A4  Obj       2885.6239556125433
     x_R1_T1_A4  once_R1   1
     x_R1_T1_A4  slot_T1_A4  1
-    x_R1_T1_A4  seq_R1_R2_t4  1
-    x_R1_T1_A4  seq_R1_R2_t5  1
-    x_R1_T1_A4  seq_R1_R2_t6  1
-    x_R1_T1_A4  seq_R1_R2_t7  1
-    x_R1_T1_A4  seq_R1_R2_t8  1
-    x_R1_T1_A4  seq_R3_R1_t4  -1
-    x_R1_T1_A4  seq_R3_R1_t5  -1
-    x_R1_T1_A4  seq_R3_R1_t6  -1
-    x_R1_T1_A4  seq_R3_R1_t7  -1
-    x_R1_T1_A4  seq_R3_R1_t8  -1
+    x_R1_T1_A4  seq_R1_R3_t4  1
+    x_R1_T1_A4  seq_R1_R3_t5  1
+    x_R1_T1_A4  seq_R1_R3_t6  1
+    x_R1_T1_A4  seq_R1_R3_t7  1
+    x_R1_T1_A4  seq_R1_R3_t8  1
+    x_R1_T1_A4  seq_R2_R1_t5  -1
+    x_R1_T1_A4  seq_R2_R1_t6  -1
+    x_R1_T1_A4  seq_R2_R1_t7  -1
+    x_R1_T1_A4  seq_R2_R1_t8  -1
     x_R1_T1_A4  cap_T1_A2  1
     x_R1_T1_A4  cap_T1_A3  1
     x_R1_T1_A4  cap_T1_A4  1
-    x_R1_T1_B4  Obj       3469.7769500641116
+    x_R1_T1_B4  Obj       3285.6769500641112
     x_R1_T1_B4  once_R1   1
     x_R1_T1_B4  slot_T1_B4  1
-    x_R1_T1_B4  seq_R1_R2_t4  1
-    x_R1_T1_B4  seq_R1_R2_t5  1
-    x_R1_T1_B4  seq_R1_R2_t6  1
-    x_R1_T1_B4  seq_R1_R2_t7  1
-    x_R1_T1_B4  seq_R1_R2_t8  1
-    x_R1_T1_B4  seq_R1_R2_t9  1
-    x_R1_T1_B4  seq_R3_R1_t4  -1
-    x_R1_T1_B4  seq_R3_R1_t5  -1
-    x_R1_T1_B4  seq_R3_R1_t6  -1
-    x_R1_T1_B4  seq_R3_R1_t7  -1
-    x_R1_T1_B4  seq_R3_R1_t8  -1
-    x_R1_T1_B4  seq_R3_R1_t9  -1
-    x_R1_T1_B4  cap_T1_B1  1
-    x_R1_T1_B4  cap_T1_B2  1
+    x_R1_T1_B4  seq_R1_R3_t4  1
+    x_R1_T1_B4  seq_R1_R3_t5  1
+    x_R1_T1_B4  seq_R1_R3_t6  1
+    x_R1_T1_B4  seq_R1_R3_t7  1
+    x_R1_T1_B4  seq_R1_R3_t8  1
+    x_R1_T1_B4  seq_R1_R3_t9  1
+    x_R1_T1_B4  seq_R2_R1_t5  -1
+    x_R1_T1_B4  seq_R2_R1_t6  -1
+    x_R1_T1_B4  seq_R2_R1_t7  -1
+    x_R1_T1_B4  seq_R2_R1_t8  -1
+    x_R1_T1_B4  seq_R2_R1_t9  -1
     x_R1_T1_B4  cap_T1_B3  1
     x_R1_T1_B4  cap_T1_B4  1
-    x_R1_T1_A5  Obj       3869.8299445156795
+    x_R1_T1_A5  Obj       3685.7299445156791
     x_R1_T1_A5  once_R1   1
     x_R1_T1_A5  slot_T1_A5  1
-    x_R1_T1_A5  seq_R1_R2_t4  1
-    x_R1_T1_A5  seq_R1_R2_t5  1
-    x_R1_T1_A5  seq_R1_R2_t6  1
-    x_R1_T1_A5  seq_R1_R2_t7  1
-    x_R1_T1_A5  seq_R1_R2_t8  1
-    x_R1_T1_A5  seq_R1_R2_t9  1
-    x_R1_T1_A5  seq_R1_R2_t10  1
-    x_R1_T1_A5  seq_R3_R1_t4  -1
-    x_R1_T1_A5  seq_R3_R1_t5  -1
-    x_R1_T1_A5  seq_R3_R1_t6  -1
-    x_R1_T1_A5  seq_R3_R1_t7  -1
-    x_R1_T1_A5  seq_R3_R1_t8  -1
-    x_R1_T1_A5  seq_R3_R1_t9  -1
-    x_R1_T1_A5  seq_R3_R1_t10  -1
+    x_R1_T1_A5  seq_R1_R3_t4  1
+    x_R1_T1_A5  seq_R1_R3_t5  1
+    x_R1_T1_A5  seq_R1_R3_t6  1
+    x_R1_T1_A5  seq_R1_R3_t7  1
+    x_R1_T1_A5  seq_R1_R3_t8  1
+    x_R1_T1_A5  seq_R1_R3_t9  1
+    x_R1_T1_A5  seq_R1_R3_t10  1
+    x_R1_T1_A5  seq_R2_R1_t5  -1
+    x_R1_T1_A5  seq_R2_R1_t6  -1
+    x_R1_T1_A5  seq_R2_R1_t7  -1
+    x_R1_T1_A5  seq_R2_R1_t8  -1
+    x_R1_T1_A5  seq_R2_R1_t9  -1
+    x_R1_T1_A5  seq_R2_R1_t10  -1
     x_R1_T1_A5  cap_T1_A2  1
     x_R1_T1_A5  cap_T1_A3  1
     x_R1_T1_A5  cap_T1_A4  1
     x_R1_T1_A5  cap_T1_A5  1
-    x_R1_T1_B5  Obj       4269.8829389672474
+    x_R1_T1_B5  Obj       4085.782938967247
     x_R1_T1_B5  once_R1   1
     x_R1_T1_B5  slot_T1_B5  1
-    x_R1_T1_B5  seq_R1_R2_t4  1
-    x_R1_T1_B5  seq_R1_R2_t5  1
-    x_R1_T1_B5  seq_R1_R2_t6  1
-    x_R1_T1_B5  seq_R1_R2_t7  1
-    x_R1_T1_B5  seq_R1_R2_t8  1
-    x_R1_T1_B5  seq_R1_R2_t9  1
-    x_R1_T1_B5  seq_R1_R2_t10  1
-    x_R1_T1_B5  seq_R1_R2_t11  1
-    x_R1_T1_B5  seq_R3_R1_t4  -1
-    x_R1_T1_B5  seq_R3_R1_t5  -1
-    x_R1_T1_B5  seq_R3_R1_t6  -1
-    x_R1_T1_B5  seq_R3_R1_t7  -1
-    x_R1_T1_B5  seq_R3_R1_t8  -1
-    x_R1_T1_B5  seq_R3_R1_t9  -1
-    x_R1_T1_B5  seq_R3_R1_t10  -1
-    x_R1_T1_B5  seq_R3_R1_t11  -1
-    x_R1_T1_B5  cap_T1_B1  1
-    x_R1_T1_B5  cap_T1_B2  1
+    x_R1_T1_B5  seq_R1_R3_t4  1
+    x_R1_T1_B5  seq_R1_R3_t5  1
+    x_R1_T1_B5  seq_R1_R3_t6  1
+    x_R1_T1_B5  seq_R1_R3_t7  1
+    x_R1_T1_B5  seq_R1_R3_t8  1
+    x_R1_T1_B5  seq_R1_R3_t9  1
+    x_R1_T1_B5  seq_R1_R3_t10  1
+    x_R1_T1_B5  seq_R1_R3_t11  1
+    x_R1_T1_B5  seq_R2_R1_t5  -1
+    x_R1_T1_B5  seq_R2_R1_t6  -1
+    x_R1_T1_B5  seq_R2_R1_t7  -1
+    x_R1_T1_B5  seq_R2_R1_t8  -1
+    x_R1_T1_B5  seq_R2_R1_t9  -1
+    x_R1_T1_B5  seq_R2_R1_t10  -1
+    x_R1_T1_B5  seq_R2_R1_t11  -1
     x_R1_T1_B5  cap_T1_B3  1
     x_R1_T1_B5  cap_T1_B4  1
     x_R1_T1_B5  cap_T1_B5  1
-    x_R1_T1_A6  Obj       4669.9359334188157
+    x_R1_T1_A6  Obj       4485.8359334188153
     x_R1_T1_A6  once_R1   1
     x_R1_T1_A6  slot_T1_A6  1
-    x_R1_T1_A6  seq_R1_R2_t4  1
-    x_R1_T1_A6  seq_R1_R2_t5  1
-    x_R1_T1_A6  seq_R1_R2_t6  1
-    x_R1_T1_A6  seq_R1_R2_t7  1
-    x_R1_T1_A6  seq_R1_R2_t8  1
-    x_R1_T1_A6  seq_R1_R2_t9  1
-    x_R1_T1_A6  seq_R1_R2_t10  1
-    x_R1_T1_A6  seq_R1_R2_t11  1
-    x_R1_T1_A6  seq_R1_R2_t12  1
-    x_R1_T1_A6  seq_R3_R1_t4  -1
-    x_R1_T1_A6  seq_R3_R1_t5  -1
-    x_R1_T1_A6  seq_R3_R1_t6  -1
-    x_R1_T1_A6  seq_R3_R1_t7  -1
-    x_R1_T1_A6  seq_R3_R1_t8  -1
-    x_R1_T1_A6  seq_R3_R1_t9  -1
-    x_R1_T1_A6  seq_R3_R1_t10  -1
-    x_R1_T1_A6  seq_R3_R1_t11  -1
-    x_R1_T1_A6  seq_R3_R1_t12  -1
+    x_R1_T1_A6  seq_R1_R3_t4  1
+    x_R1_T1_A6  seq_R1_R3_t5  1
+    x_R1_T1_A6  seq_R1_R3_t6  1
+    x_R1_T1_A6  seq_R1_R3_t7  1
+    x_R1_T1_A6  seq_R1_R3_t8  1
+    x_R1_T1_A6  seq_R1_R3_t9  1
+    x_R1_T1_A6  seq_R1_R3_t10  1
+    x_R1_T1_A6  seq_R1_R3_t11  1
+    x_R1_T1_A6  seq_R1_R3_t12  1
+    x_R1_T1_A6  seq_R2_R1_t5  -1
+    x_R1_T1_A6  seq_R2_R1_t6  -1
+    x_R1_T1_A6  seq_R2_R1_t7  -1
+    x_R1_T1_A6  seq_R2_R1_t8  -1
+    x_R1_T1_A6  seq_R2_R1_t9  -1
+    x_R1_T1_A6  seq_R2_R1_t10  -1
+    x_R1_T1_A6  seq_R2_R1_t11  -1
+    x_R1_T1_A6  seq_R2_R1_t12  -1
     x_R1_T1_A6  cap_T1_A2  1
     x_R1_T1_A6  cap_T1_A3  1
     x_R1_T1_A6  cap_T1_A4  1
     x_R1_T1_A6  cap_T1_A5  1
     x_R1_T1_A6  cap_T1_A6  1
-    x_R1_T1_B6  Obj       5069.988927870384
+    x_R1_T1_B6  Obj       4885.8889278703837
     x_R1_T1_B6  once_R1   1
     x_R1_T1_B6  slot_T1_B6  1
-    x_R1_T1_B6  seq_R1_R2_t4  1
-    x_R1_T1_B6  seq_R1_R2_t5  1
-    x_R1_T1_B6  seq_R1_R2_t6  1
-    x_R1_T1_B6  seq_R1_R2_t7  1
-    x_R1_T1_B6  seq_R1_R2_t8  1
-    x_R1_T1_B6  seq_R1_R2_t9  1
-    x_R1_T1_B6  seq_R1_R2_t10  1
-    x_R1_T1_B6  seq_R1_R2_t11  1
-    x_R1_T1_B6  seq_R1_R2_t12  1
-    x_R1_T1_B6  seq_R1_R2_t13  1
-    x_R1_T1_B6  seq_R3_R1_t4  -1
-    x_R1_T1_B6  seq_R3_R1_t5  -1
-    x_R1_T1_B6  seq_R3_R1_t6  -1
-    x_R1_T1_B6  seq_R3_R1_t7  -1
-    x_R1_T1_B6  seq_R3_R1_t8  -1
-    x_R1_T1_B6  seq_R3_R1_t9  -1
-    x_R1_T1_B6  seq_R3_R1_t10  -1
-    x_R1_T1_B6  seq_R3_R1_t11  -1
-    x_R1_T1_B6  seq_R3_R1_t12  -1
-    x_R1_T1_B6  seq_R3_R1_t13  -1
-    x_R1_T1_B6  cap_T1_B1  1
-    x_R1_T1_B6  cap_T1_B2  1
+    x_R1_T1_B6  seq_R1_R3_t4  1
+    x_R1_T1_B6  seq_R1_R3_t5  1
+    x_R1_T1_B6  seq_R1_R3_t6  1
+    x_R1_T1_B6  seq_R1_R3_t7  1
+    x_R1_T1_B6  seq_R1_R3_t8  1
+    x_R1_T1_B6  seq_R1_R3_t9  1
+    x_R1_T1_B6  seq_R1_R3_t10  1
+    x_R1_T1_B6  seq_R1_R3_t11  1
+    x_R1_T1_B6  seq_R1_R3_t12  1
+    x_R1_T1_B6  seq_R1_R3_t13  1
+    x_R1_T1_B6  seq_R2_R1_t5  -1
+    x_R1_T1_B6  seq_R2_R1_t6  -1
+    x_R1_T1_B6  seq_R2_R1_t7  -1
+    x_R1_T1_B6  seq_R2_R1_t8  -1
+    x_R1_T1_B6  seq_R2_R1_t9  -1
+    x_R1_T1_B6  seq_R2_R1_t10  -1
+    x_R1_T1_B6  seq_R2_R1_t11  -1
+    x_R1_T1_B6  seq_R2_R1_t12  -1
+    x_R1_T1_B6  seq_R2_R1_t13  -1
     x_R1_T1_B6  cap_T1_B3  1
     x_R1_T1_B6  cap_T1_B4  1
     x_R1_T1_B6  cap_T1_B5  1
     x_R1_T1_B6  cap_T1_B6  1
-    x_R1_T1_A7  Obj       5470.0419223219515
+    x_R1_T1_A7  Obj       5285.9419223219511
     x_R1_T1_A7  once_R1   1
     x_R1_T1_A7  slot_T1_A7  1
-    x_R1_T1_A7  seq_R1_R2_t4  1
-    x_R1_T1_A7  seq_R1_R2_t5  1
-    x_R1_T1_A7  seq_R1_R2_t6  1
-    x_R1_T1_A7  seq_R1_R2_t7  1
-    x_R1_T1_A7  seq_R1_R2_t8  1
-    x_R1_T1_A7  seq_R1_R2_t9  1
-    x_R1_T1_A7  seq_R1_R2_t10  1
-    x_R1_T1_A7  seq_R1_R2_t11  1
-    x_R1_T1_A7  seq_R1_R2_t12  1
-    x_R1_T1_A7  seq_R1_R2_t13  1
-    x_R1_T1_A7  seq_R1_R2_t14  1
-    x_R1_T1_A7  seq_R3_R1_t4  -1
-    x_R1_T1_A7  seq_R3_R1_t5  -1
-    x_R1_T1_A7  seq_R3_R1_t6  -1
-    x_R1_T1_A7  seq_R3_R1_t7  -1
-    x_R1_T1_A7  seq_R3_R1_t8  -1
-    x_R1_T1_A7  seq_R3_R1_t9  -1
-    x_R1_T1_A7  seq_R3_R1_t10  -1
-    x_R1_T1_A7  seq_R3_R1_t11  -1
-    x_R1_T1_A7  seq_R3_R1_t12  -1
-    x_R1_T1_A7  seq_R3_R1_t13  -1
-    x_R1_T1_A7  seq_R3_R1_t14  -1
+    x_R1_T1_A7  seq_R1_R3_t4  1
+    x_R1_T1_A7  seq_R1_R3_t5  1
+    x_R1_T1_A7  seq_R1_R3_t6  1
+    x_R1_T1_A7  seq_R1_R3_t7  1
+    x_R1_T1_A7  seq_R1_R3_t8  1
+    x_R1_T1_A7  seq_R1_R3_t9  1
+    x_R1_T1_A7  seq_R1_R3_t10  1
+    x_R1_T1_A7  seq_R1_R3_t11  1
+    x_R1_T1_A7  seq_R1_R3_t12  1
+    x_R1_T1_A7  seq_R1_R3_t13  1
+    x_R1_T1_A7  seq_R1_R3_t14  1
+    x_R1_T1_A7  seq_R2_R1_t5  -1
+    x_R1_T1_A7  seq_R2_R1_t6  -1
+    x_R1_T1_A7  seq_R2_R1_t7  -1
+    x_R1_T1_A7  seq_R2_R1_t8  -1
+    x_R1_T1_A7  seq_R2_R1_t9  -1
+    x_R1_T1_A7  seq_R2_R1_t10  -1
+    x_R1_T1_A7  seq_R2_R1_t11  -1
+    x_R1_T1_A7  seq_R2_R1_t12  -1
+    x_R1_T1_A7  seq_R2_R1_t13  -1
+    x_R1_T1_A7  seq_R2_R1_t14  -1
     x_R1_T1_A7  cap_T1_A2  1
     x_R1_T1_A7  cap_T1_A3  1
     x_R1_T1_A7  cap_T1_A4  1
     x_R1_T1_A7  cap_T1_A5  1
     x_R1_T1_A7  cap_T1_A6  1
     x_R1_T1_A7  cap_T1_A7  1
-    x_R1_T1_B7  Obj       5870.0949167735198
+    x_R1_T1_B7  Obj       5685.9949167735194
     x_R1_T1_B7  once_R1   1
     x_R1_T1_B7  slot_T1_B7  1
-    x_R1_T1_B7  seq_R1_R2_t4  1
-    x_R1_T1_B7  seq_R1_R2_t5  1
-    x_R1_T1_B7  seq_R1_R2_t6  1
-    x_R1_T1_B7  seq_R1_R2_t7  1
-    x_R1_T1_B7  seq_R1_R2_t8  1
-    x_R1_T1_B7  seq_R1_R2_t9  1
-    x_R1_T1_B7  seq_R1_R2_t10  1
-    x_R1_T1_B7  seq_R1_R2_t11  1
-    x_R1_T1_B7  seq_R1_R2_t12  1
-    x_R1_T1_B7  seq_R1_R2_t13  1
-    x_R1_T1_B7  seq_R1_R2_t14  1
-    x_R1_T1_B7  seq_R1_R2_t15  1
-    x_R1_T1_B7  seq_R3_R1_t4  -1
-    x_R1_T1_B7  seq_R3_R1_t5  -1
-    x_R1_T1_B7  seq_R3_R1_t6  -1
-    x_R1_T1_B7  seq_R3_R1_t7  -1
-    x_R1_T1_B7  seq_R3_R1_t8  -1
-    x_R1_T1_B7  seq_R3_R1_t9  -1
-    x_R1_T1_B7  seq_R3_R1_t10  -1
-    x_R1_T1_B7  seq_R3_R1_t11  -1
-    x_R1_T1_B7  seq_R3_R1_t12  -1
-    x_R1_T1_B7  seq_R3_R1_t13  -1
-    x_R1_T1_B7  seq_R3_R1_t14  -1
-    x_R1_T1_B7  seq_R3_R1_t15  -1
-    x_R1_T1_B7  cap_T1_B1  1
-    x_R1_T1_B7  cap_T1_B2  1
+    x_R1_T1_B7  seq_R1_R3_t4  1
+    x_R1_T1_B7  seq_R1_R3_t5  1
+    x_R1_T1_B7  seq_R1_R3_t6  1
+    x_R1_T1_B7  seq_R1_R3_t7  1
+    x_R1_T1_B7  seq_R1_R3_t8  1
+    x_R1_T1_B7  seq_R1_R3_t9  1
+    x_R1_T1_B7  seq_R1_R3_t10  1
+    x_R1_T1_B7  seq_R1_R3_t11  1
+    x_R1_T1_B7  seq_R1_R3_t12  1
+    x_R1_T1_B7  seq_R1_R3_t13  1
+    x_R1_T1_B7  seq_R1_R3_t14  1
+    x_R1_T1_B7  seq_R1_R3_t15  1
+    x_R1_T1_B7  seq_R2_R1_t5  -1
+    x_R1_T1_B7  seq_R2_R1_t6  -1
+    x_R1_T1_B7  seq_R2_R1_t7  -1
+    x_R1_T1_B7  seq_R2_R1_t8  -1
+    x_R1_T1_B7  seq_R2_R1_t9  -1
+    x_R1_T1_B7  seq_R2_R1_t10  -1
+    x_R1_T1_B7  seq_R2_R1_t11  -1
+    x_R1_T1_B7  seq_R2_R1_t12  -1
+    x_R1_T1_B7  seq_R2_R1_t13  -1
+    x_R1_T1_B7  seq_R2_R1_t14  -1
+    x_R1_T1_B7  seq_R2_R1_t15  -1
     x_R1_T1_B7  cap_T1_B3  1
     x_R1_T1_B7  cap_T1_B4  1
     x_R1_T1_B7  cap_T1_B5  1
     x_R1_T1_B7  cap_T1_B6  1
     x_R1_T1_B7  cap_T1_B7  1
-    x_R1_T1_A8  Obj       6270.1479112250872
+    x_R1_T1_A8  Obj       6086.0479112250869
     x_R1_T1_A8  once_R1   1
     x_R1_T1_A8  slot_T1_A8  1
-    x_R1_T1_A8  seq_R1_R2_t4  1
-    x_R1_T1_A8  seq_R1_R2_t5  1
-    x_R1_T1_A8  seq_R1_R2_t6  1
-    x_R1_T1_A8  seq_R1_R2_t7  1
-    x_R1_T1_A8  seq_R1_R2_t8  1
-    x_R1_T1_A8  seq_R1_R2_t9  1
-    x_R1_T1_A8  seq_R1_R2_t10  1
-    x_R1_T1_A8  seq_R1_R2_t11  1
-    x_R1_T1_A8  seq_R1_R2_t12  1
-    x_R1_T1_A8  seq_R1_R2_t13  1
-    x_R1_T1_A8  seq_R1_R2_t14  1
-    x_R1_T1_A8  seq_R1_R2_t15  1
-    x_R1_T1_A8  seq_R1_R2_t16  1
-    x_R1_T1_A8  seq_R3_R1_t4  -1
-    x_R1_T1_A8  seq_R3_R1_t5  -1
-    x_R1_T1_A8  seq_R3_R1_t6  -1
-    x_R1_T1_A8  seq_R3_R1_t7  -1
-    x_R1_T1_A8  seq_R3_R1_t8  -1
-    x_R1_T1_A8  seq_R3_R1_t9  -1
-    x_R1_T1_A8  seq_R3_R1_t10  -1
-    x_R1_T1_A8  seq_R3_R1_t11  -1
-    x_R1_T1_A8  seq_R3_R1_t12  -1
-    x_R1_T1_A8  seq_R3_R1_t13  -1
-    x_R1_T1_A8  seq_R3_R1_t14  -1
-    x_R1_T1_A8  seq_R3_R1_t15  -1
-    x_R1_T1_A8  seq_R3_R1_t16  -1
+    x_R1_T1_A8  seq_R1_R3_t4  1
+    x_R1_T1_A8  seq_R1_R3_t5  1
+    x_R1_T1_A8  seq_R1_R3_t6  1
+    x_R1_T1_A8  seq_R1_R3_t7  1
+    x_R1_T1_A8  seq_R1_R3_t8  1
+    x_R1_T1_A8  seq_R1_R3_t9  1
+    x_R1_T1_A8  seq_R1_R3_t10  1
+    x_R1_T1_A8  seq_R1_R3_t11  1
+    x_R1_T1_A8  seq_R1_R3_t12  1
+    x_R1_T1_A8  seq_R1_R3_t13  1
+    x_R1_T1_A8  seq_R1_R3_t14  1
+    x_R1_T1_A8  seq_R1_R3_t15  1
+    x_R1_T1_A8  seq_R1_R3_t16  1
+    x_R1_T1_A8  seq_R2_R1_t5  -1
+    x_R1_T1_A8  seq_R2_R1_t6  -1
+    x_R1_T1_A8  seq_R2_R1_t7  -1
+    x_R1_T1_A8  seq_R2_R1_t8  -1
+    x_R1_T1_A8  seq_R2_R1_t9  -1
+    x_R1_T1_A8  seq_R2_R1_t10  -1
+    x_R1_T1_A8  seq_R2_R1_t11  -1
+    x_R1_T1_A8  seq_R2_R1_t12  -1
+    x_R1_T1_A8  seq_R2_R1_t13  -1
+    x_R1_T1_A8  seq_R2_R1_t14  -1
+    x_R1_T1_A8  seq_R2_R1_t15  -1
+    x_R1_T1_A8  seq_R2_R1_t16  -1
     x_R1_T1_A8  cap_T1_A2  1
     x_R1_T1_A8  cap_T1_A3  1
     x_R1_T1_A8  cap_T1_A4  1
@@ -432,78 +407,74 @@ COLUMNS
     x_R1_T1_A8  cap_T1_A6  1
     x_R1_T1_A8  cap_T1_A7  1
     x_R1_T1_A8  cap_T1_A8  1
-    x_R1_T1_B8  Obj       6670.2009056766556
+    x_R1_T1_B8  Obj       6486.1009056766552
     x_R1_T1_B8  once_R1   1
     x_R1_T1_B8  slot_T1_B8  1
-    x_R1_T1_B8  seq_R1_R2_t4  1
-    x_R1_T1_B8  seq_R1_R2_t5  1
-    x_R1_T1_B8  seq_R1_R2_t6  1
-    x_R1_T1_B8  seq_R1_R2_t7  1
-    x_R1_T1_B8  seq_R1_R2_t8  1
-    x_R1_T1_B8  seq_R1_R2_t9  1
-    x_R1_T1_B8  seq_R1_R2_t10  1
-    x_R1_T1_B8  seq_R1_R2_t11  1
-    x_R1_T1_B8  seq_R1_R2_t12  1
-    x_R1_T1_B8  seq_R1_R2_t13  1
-    x_R1_T1_B8  seq_R1_R2_t14  1
-    x_R1_T1_B8  seq_R1_R2_t15  1
-    x_R1_T1_B8  seq_R1_R2_t16  1
-    x_R1_T1_B8  seq_R1_R2_t17  1
-    x_R1_T1_B8  seq_R3_R1_t4  -1
-    x_R1_T1_B8  seq_R3_R1_t5  -1
-    x_R1_T1_B8  seq_R3_R1_t6  -1
-    x_R1_T1_B8  seq_R3_R1_t7  -1
-    x_R1_T1_B8  seq_R3_R1_t8  -1
-    x_R1_T1_B8  seq_R3_R1_t9  -1
-    x_R1_T1_B8  seq_R3_R1_t10  -1
-    x_R1_T1_B8  seq_R3_R1_t11  -1
-    x_R1_T1_B8  seq_R3_R1_t12  -1
-    x_R1_T1_B8  seq_R3_R1_t13  -1
-    x_R1_T1_B8  seq_R3_R1_t14  -1
-    x_R1_T1_B8  seq_R3_R1_t15  -1
-    x_R1_T1_B8  seq_R3_R1_t16  -1
-    x_R1_T1_B8  seq_R3_R1_t17  -1
-    x_R1_T1_B8  cap_T1_B1  1
-    x_R1_T1_B8  cap_T1_B2  1
+    x_R1_T1_B8  seq_R1_R3_t4  1
+    x_R1_T1_B8  seq_R1_R3_t5  1
+    x_R1_T1_B8  seq_R1_R3_t6  1
+    x_R1_T1_B8  seq_R1_R3_t7  1
+    x_R1_T1_B8  seq_R1_R3_t8  1
+    x_R1_T1_B8  seq_R1_R3_t9  1
+    x_R1_T1_B8  seq_R1_R3_t10  1
+    x_R1_T1_B8  seq_R1_R3_t11  1
+    x_R1_T1_B8  seq_R1_R3_t12  1
+    x_R1_T1_B8  seq_R1_R3_t13  1
+    x_R1_T1_B8  seq_R1_R3_t14  1
+    x_R1_T1_B8  seq_R1_R3_t15  1
+    x_R1_T1_B8  seq_R1_R3_t16  1
+    x_R1_T1_B8  seq_R1_R3_t17  1
+    x_R1_T1_B8  seq_R2_R1_t5  -1
+    x_R1_T1_B8  seq_R2_R1_t6  -1
+    x_R1_T1_B8  seq_R2_R1_t7  -1
+    x_R1_T1_B8  seq_R2_R1_t8  -1
+    x_R1_T1_B8  seq_R2_R1_t9  -1
+    x_R1_T1_B8  seq_R2_R1_t10  -1
+    x_R1_T1_B8  seq_R2_R1_t11  -1
+    x_R1_T1_B8  seq_R2_R1_t12  -1
+    x_R1_T1_B8  seq_R2_R1_t13  -1
+    x_R1_T1_B8  seq_R2_R1_t14  -1
+    x_R1_T1_B8  seq_R2_R1_t15  -1
+    x_R1_T1_B8  seq_R2_R1_t16  -1
+    x_R1_T1_B8  seq_R2_R1_t17  -1
     x_R1_T1_B8  cap_T1_B3  1
     x_R1_T1_B8  cap_T1_B4  1
     x_R1_T1_B8  cap_T1_B5  1
     x_R1_T1_B8  cap_T1_B6  1
     x_R1_T1_B8  cap_T1_B7  1
     x_R1_T1_B8  cap_T1_B8  1
-    x_R1_T1_A9  Obj       7070.253900128223
+    x_R1_T1_A9  Obj       6886.1539001282226
     x_R1_T1_A9  once_R1   1
     x_R1_T1_A9  slot_T1_A9  1
-    x_R1_T1_A9  seq_R1_R2_t4  1
-    x_R1_T1_A9  seq_R1_R2_t5  1
-    x_R1_T1_A9  seq_R1_R2_t6  1
-    x_R1_T1_A9  seq_R1_R2_t7  1
-    x_R1_T1_A9  seq_R1_R2_t8  1
-    x_R1_T1_A9  seq_R1_R2_t9  1
-    x_R1_T1_A9  seq_R1_R2_t10  1
-    x_R1_T1_A9  seq_R1_R2_t11  1
-    x_R1_T1_A9  seq_R1_R2_t12  1
-    x_R1_T1_A9  seq_R1_R2_t13  1
-    x_R1_T1_A9  seq_R1_R2_t14  1
-    x_R1_T1_A9  seq_R1_R2_t15  1
-    x_R1_T1_A9  seq_R1_R2_t16  1
-    x_R1_T1_A9  seq_R1_R2_t17  1
-    x_R1_T1_A9  seq_R1_R2_t18  1
-    x_R1_T1_A9  seq_R3_R1_t4  -1
-    x_R1_T1_A9  seq_R3_R1_t5  -1
-    x_R1_T1_A9  seq_R3_R1_t6  -1
-    x_R1_T1_A9  seq_R3_R1_t7  -1
-    x_R1_T1_A9  seq_R3_R1_t8  -1
-    x_R1_T1_A9  seq_R3_R1_t9  -1
-    x_R1_T1_A9  seq_R3_R1_t10  -1
-    x_R1_T1_A9  seq_R3_R1_t11  -1
-    x_R1_T1_A9  seq_R3_R1_t12  -1
-    x_R1_T1_A9  seq_R3_R1_t13  -1
-    x_R1_T1_A9  seq_R3_R1_t14  -1
-    x_R1_T1_A9  seq_R3_R1_t15  -1
-    x_R1_T1_A9  seq_R3_R1_t16  -1
-    x_R1_T1_A9  seq_R3_R1_t17  -1
-    x_R1_T1_A9  seq_R3_R1_t18  -1
+    x_R1_T1_A9  seq_R1_R3_t4  1
+    x_R1_T1_A9  seq_R1_R3_t5  1
+    x_R1_T1_A9  seq_R1_R3_t6  1
+    x_R1_T1_A9  seq_R1_R3_t7  1
+    x_R1_T1_A9  seq_R1_R3_t8  1
+    x_R1_T1_A9  seq_R1_R3_t9  1
+    x_R1_T1_A9  seq_R1_R3_t10  1
+    x_R1_T1_A9  seq_R1_R3_t11  1
+    x_R1_T1_A9  seq_R1_R3_t12  1
+    x_R1_T1_A9  seq_R1_R3_t13  1
+    x_R1_T1_A9  seq_R1_R3_t14  1
+    x_R1_T1_A9  seq_R1_R3_t15  1
+    x_R1_T1_A9  seq_R1_R3_t16  1
+    x_R1_T1_A9  seq_R1_R3_t17  1
+    x_R1_T1_A9  seq_R1_R3_t18  1
+    x_R1_T1_A9  seq_R2_R1_t5  -1
+    x_R1_T1_A9  seq_R2_R1_t6  -1
+    x_R1_T1_A9  seq_R2_R1_t7  -1
+    x_R1_T1_A9  seq_R2_R1_t8  -1
+    x_R1_T1_A9  seq_R2_R1_t9  -1
+    x_R1_T1_A9  seq_R2_R1_t10  -1
+    x_R1_T1_A9  seq_R2_R1_t11  -1
+    x_R1_T1_A9  seq_R2_R1_t12  -1
+    x_R1_T1_A9  seq_R2_R1_t13  -1
+    x_R1_T1_A9  seq_R2_R1_t14  -1
+    x_R1_T1_A9  seq_R2_R1_t15  -1
+    x_R1_T1_A9  seq_R2_R1_t16  -1
+    x_R1_T1_A9  seq_R2_R1_t17  -1
+    x_R1_T1_A9  seq_R2_R1_t18  -1
     x_R1_T1_A9  cap_T1_A2  1
     x_R1_T1_A9  cap_T1_A3  1
     x_R1_T1_A9  cap_T1_A4  1
@@ -512,43 +483,40 @@ COLUMNS
     x_R1_T1_A9  cap_T1_A7  1
     x_R1_T1_A9  cap_T1_A8  1
     x_R1_T1_A9  cap_T1_A9  1
-    x_R1_T1_B9  Obj       7470.3068945797913
+    x_R1_T1_B9  Obj       7286.206894579791
     x_R1_T1_B9  once_R1   1
     x_R1_T1_B9  slot_T1_B9  1
-    x_R1_T1_B9  seq_R1_R2_t4  1
-    x_R1_T1_B9  seq_R1_R2_t5  1
-    x_R1_T1_B9  seq_R1_R2_t6  1
-    x_R1_T1_B9  seq_R1_R2_t7  1
-    x_R1_T1_B9  seq_R1_R2_t8  1
-    x_R1_T1_B9  seq_R1_R2_t9  1
-    x_R1_T1_B9  seq_R1_R2_t10  1
-    x_R1_T1_B9  seq_R1_R2_t11  1
-    x_R1_T1_B9  seq_R1_R2_t12  1
-    x_R1_T1_B9  seq_R1_R2_t13  1
-    x_R1_T1_B9  seq_R1_R2_t14  1
-    x_R1_T1_B9  seq_R1_R2_t15  1
-    x_R1_T1_B9  seq_R1_R2_t16  1
-    x_R1_T1_B9  seq_R1_R2_t17  1
-    x_R1_T1_B9  seq_R1_R2_t18  1
-    x_R1_T1_B9  seq_R1_R2_t19  1
-    x_R1_T1_B9  seq_R3_R1_t4  -1
-    x_R1_T1_B9  seq_R3_R1_t5  -1
-    x_R1_T1_B9  seq_R3_R1_t6  -1
-    x_R1_T1_B9  seq_R3_R1_t7  -1
-    x_R1_T1_B9  seq_R3_R1_t8  -1
-    x_R1_T1_B9  seq_R3_R1_t9  -1
-    x_R1_T1_B9  seq_R3_R1_t10  -1
-    x_R1_T1_B9  seq_R3_R1_t11  -1
-    x_R1_T1_B9  seq_R3_R1_t12  -1
-    x_R1_T1_B9  seq_R3_R1_t13  -1
-    x_R1_T1_B9  seq_R3_R1_t14  -1
-    x_R1_T1_B9  seq_R3_R1_t15  -1
-    x_R1_T1_B9  seq_R3_R1_t16  -1
-    x_R1_T1_B9  seq_R3_R1_t17  -1
-    x_R1_T1_B9  seq_R3_R1_t18  -1
-    x_R1_T1_B9  seq_R3_R1_t19  -1
-    x_R1_T1_B9  cap_T1_B1  1
-    x_R1_T1_B9  cap_T1_B2  1
+    x_R1_T1_B9  seq_R1_R3_t4  1
+    x_R1_T1_B9  seq_R1_R3_t5  1
+    x_R1_T1_B9  seq_R1_R3_t6  1
+    x_R1_T1_B9  seq_R1_R3_t7  1
+    x_R1_T1_B9  seq_R1_R3_t8  1
+    x_R1_T1_B9  seq_R1_R3_t9  1
+    x_R1_T1_B9  seq_R1_R3_t10  1
+    x_R1_T1_B9  seq_R1_R3_t11  1
+    x_R1_T1_B9  seq_R1_R3_t12  1
+    x_R1_T1_B9  seq_R1_R3_t13  1
+    x_R1_T1_B9  seq_R1_R3_t14  1
+    x_R1_T1_B9  seq_R1_R3_t15  1
+    x_R1_T1_B9  seq_R1_R3_t16  1
+    x_R1_T1_B9  seq_R1_R3_t17  1
+    x_R1_T1_B9  seq_R1_R3_t18  1
+    x_R1_T1_B9  seq_R1_R3_t19  1
+    x_R1_T1_B9  seq_R2_R1_t5  -1
+    x_R1_T1_B9  seq_R2_R1_t6  -1
+    x_R1_T1_B9  seq_R2_R1_t7  -1
+    x_R1_T1_B9  seq_R2_R1_t8  -1
+    x_R1_T1_B9  seq_R2_R1_t9  -1
+    x_R1_T1_B9  seq_R2_R1_t10  -1
+    x_R1_T1_B9  seq_R2_R1_t11  -1
+    x_R1_T1_B9  seq_R2_R1_t12  -1
+    x_R1_T1_B9  seq_R2_R1_t13  -1
+    x_R1_T1_B9  seq_R2_R1_t14  -1
+    x_R1_T1_B9  seq_R2_R1_t15  -1
+    x_R1_T1_B9  seq_R2_R1_t16  -1
+    x_R1_T1_B9  seq_R2_R1_t17  -1
+    x_R1_T1_B9  seq_R2_R1_t18  -1
+    x_R1_T1_B9  seq_R2_R1_t19  -1
     x_R1_T1_B9  cap_T1_B3  1
     x_R1_T1_B9  cap_T1_B4  1
     x_R1_T1_B9  cap_T1_B5  1
@@ -556,231 +524,206 @@ COLUMNS
     x_R1_T1_B9  cap_T1_B7  1
     x_R1_T1_B9  cap_T1_B8  1
     x_R1_T1_B9  cap_T1_B9  1
-    x_R2_T1_B1  Obj       1069.4589833547038
-    x_R2_T1_B1  once_R2   1
-    x_R2_T1_B1  slot_T1_B1  1
-    x_R2_T1_B1  cap_T1_B1  1
-    x_R2_T1_A2  Obj       1469.5119778062717
+    x_R2_T1_A2  Obj       1285.4119778062718
     x_R2_T1_A2  once_R2   1
     x_R2_T1_A2  slot_T1_A2  1
-    x_R2_T1_A2  seq_R1_R2_t4  -1
-    x_R2_T1_B2  Obj       1869.5649722578396
+    x_R2_T1_A2  cap_T1_A2  1
+    x_R2_T1_B2  Obj       1685.4649722578397
     x_R2_T1_B2  once_R2   1
     x_R2_T1_B2  slot_T1_B2  1
-    x_R2_T1_B2  seq_R1_R2_t4  -1
-    x_R2_T1_B2  seq_R1_R2_t5  -1
-    x_R2_T1_B2  cap_T1_B1  1
-    x_R2_T1_B2  cap_T1_B2  1
-    x_R2_T1_A3  Obj       2269.6179667094079
+    x_R2_T1_B2  seq_R2_R1_t5  1
+    x_R2_T1_A3  Obj       2085.5179667094076
     x_R2_T1_A3  once_R2   1
     x_R2_T1_A3  slot_T1_A3  1
-    x_R2_T1_A3  seq_R1_R2_t4  -1
-    x_R2_T1_A3  seq_R1_R2_t5  -1
-    x_R2_T1_A3  seq_R1_R2_t6  -1
+    x_R2_T1_A3  seq_R2_R1_t5  1
+    x_R2_T1_A3  seq_R2_R1_t6  1
+    x_R2_T1_A3  cap_T1_A2  1
     x_R2_T1_A3  cap_T1_A3  1
-    x_R2_T1_B3  Obj       2669.6709611609758
+    x_R2_T1_B3  Obj       2485.5709611609755
     x_R2_T1_B3  once_R2   1
     x_R2_T1_B3  slot_T1_B3  1
-    x_R2_T1_B3  seq_R1_R2_t4  -1
-    x_R2_T1_B3  seq_R1_R2_t5  -1
-    x_R2_T1_B3  seq_R1_R2_t6  -1
-    x_R2_T1_B3  seq_R1_R2_t7  -1
-    x_R2_T1_B3  cap_T1_B1  1
-    x_R2_T1_B3  cap_T1_B2  1
+    x_R2_T1_B3  seq_R2_R1_t5  1
+    x_R2_T1_B3  seq_R2_R1_t6  1
+    x_R2_T1_B3  seq_R2_R1_t7  1
     x_R2_T1_B3  cap_T1_B3  1
-    x_R2_T1_A4  Obj       3069.7239556125437
+    x_R2_T1_A4  Obj       2885.6239556125433
     x_R2_T1_A4  once_R2   1
     x_R2_T1_A4  slot_T1_A4  1
-    x_R2_T1_A4  seq_R1_R2_t4  -1
-    x_R2_T1_A4  seq_R1_R2_t5  -1
-    x_R2_T1_A4  seq_R1_R2_t6  -1
-    x_R2_T1_A4  seq_R1_R2_t7  -1
-    x_R2_T1_A4  seq_R1_R2_t8  -1
+    x_R2_T1_A4  seq_R2_R1_t5  1
+    x_R2_T1_A4  seq_R2_R1_t6  1
+    x_R2_T1_A4  seq_R2_R1_t7  1
+    x_R2_T1_A4  seq_R2_R1_t8  1
+    x_R2_T1_A4  cap_T1_A2  1
     x_R2_T1_A4  cap_T1_A3  1
     x_R2_T1_A4  cap_T1_A4  1
-    x_R2_T1_B4  Obj       3469.7769500641116
+    x_R2_T1_B4  Obj       3285.6769500641112
     x_R2_T1_B4  once_R2   1
     x_R2_T1_B4  slot_T1_B4  1
-    x_R2_T1_B4  seq_R1_R2_t4  -1
-    x_R2_T1_B4  seq_R1_R2_t5  -1
-    x_R2_T1_B4  seq_R1_R2_t6  -1
-    x_R2_T1_B4  seq_R1_R2_t7  -1
-    x_R2_T1_B4  seq_R1_R2_t8  -1
-    x_R2_T1_B4  seq_R1_R2_t9  -1
-    x_R2_T1_B4  cap_T1_B1  1
-    x_R2_T1_B4  cap_T1_B2  1
+    x_R2_T1_B4  seq_R2_R1_t5  1
+    x_R2_T1_B4  seq_R2_R1_t6  1
+    x_R2_T1_B4  seq_R2_R1_t7  1
+    x_R2_T1_B4  seq_R2_R1_t8  1
+    x_R2_T1_B4  seq_R2_R1_t9  1
     x_R2_T1_B4  cap_T1_B3  1
     x_R2_T1_B4  cap_T1_B4  1
-    x_R2_T1_A5  Obj       3869.8299445156795
+    x_R2_T1_A5  Obj       3685.7299445156791
     x_R2_T1_A5  once_R2   1
     x_R2_T1_A5  slot_T1_A5  1
-    x_R2_T1_A5  seq_R1_R2_t4  -1
-    x_R2_T1_A5  seq_R1_R2_t5  -1
-    x_R2_T1_A5  seq_R1_R2_t6  -1
-    x_R2_T1_A5  seq_R1_R2_t7  -1
-    x_R2_T1_A5  seq_R1_R2_t8  -1
-    x_R2_T1_A5  seq_R1_R2_t9  -1
-    x_R2_T1_A5  seq_R1_R2_t10  -1
+    x_R2_T1_A5  seq_R2_R1_t5  1
+    x_R2_T1_A5  seq_R2_R1_t6  1
+    x_R2_T1_A5  seq_R2_R1_t7  1
+    x_R2_T1_A5  seq_R2_R1_t8  1
+    x_R2_T1_A5  seq_R2_R1_t9  1
+    x_R2_T1_A5  seq_R2_R1_t10  1
+    x_R2_T1_A5  cap_T1_A2  1
     x_R2_T1_A5  cap_T1_A3  1
     x_R2_T1_A5  cap_T1_A4  1
     x_R2_T1_A5  cap_T1_A5  1
-    x_R2_T1_B5  Obj       4269.8829389672474
+    x_R2_T1_B5  Obj       4085.782938967247
     x_R2_T1_B5  once_R2   1
     x_R2_T1_B5  slot_T1_B5  1
-    x_R2_T1_B5  seq_R1_R2_t4  -1
-    x_R2_T1_B5  seq_R1_R2_t5  -1
-    x_R2_T1_B5  seq_R1_R2_t6  -1
-    x_R2_T1_B5  seq_R1_R2_t7  -1
-    x_R2_T1_B5  seq_R1_R2_t8  -1
-    x_R2_T1_B5  seq_R1_R2_t9  -1
-    x_R2_T1_B5  seq_R1_R2_t10  -1
-    x_R2_T1_B5  seq_R1_R2_t11  -1
-    x_R2_T1_B5  cap_T1_B1  1
-    x_R2_T1_B5  cap_T1_B2  1
+    x_R2_T1_B5  seq_R2_R1_t5  1
+    x_R2_T1_B5  seq_R2_R1_t6  1
+    x_R2_T1_B5  seq_R2_R1_t7  1
+    x_R2_T1_B5  seq_R2_R1_t8  1
+    x_R2_T1_B5  seq_R2_R1_t9  1
+    x_R2_T1_B5  seq_R2_R1_t10  1
+    x_R2_T1_B5  seq_R2_R1_t11  1
     x_R2_T1_B5  cap_T1_B3  1
     x_R2_T1_B5  cap_T1_B4  1
     x_R2_T1_B5  cap_T1_B5  1
-    x_R2_T1_A6  Obj       4669.9359334188157
+    x_R2_T1_A6  Obj       4485.8359334188153
     x_R2_T1_A6  once_R2   1
     x_R2_T1_A6  slot_T1_A6  1
-    x_R2_T1_A6  seq_R1_R2_t4  -1
-    x_R2_T1_A6  seq_R1_R2_t5  -1
-    x_R2_T1_A6  seq_R1_R2_t6  -1
-    x_R2_T1_A6  seq_R1_R2_t7  -1
-    x_R2_T1_A6  seq_R1_R2_t8  -1
-    x_R2_T1_A6  seq_R1_R2_t9  -1
-    x_R2_T1_A6  seq_R1_R2_t10  -1
-    x_R2_T1_A6  seq_R1_R2_t11  -1
-    x_R2_T1_A6  seq_R1_R2_t12  -1
+    x_R2_T1_A6  seq_R2_R1_t5  1
+    x_R2_T1_A6  seq_R2_R1_t6  1
+    x_R2_T1_A6  seq_R2_R1_t7  1
+    x_R2_T1_A6  seq_R2_R1_t8  1
+    x_R2_T1_A6  seq_R2_R1_t9  1
+    x_R2_T1_A6  seq_R2_R1_t10  1
+    x_R2_T1_A6  seq_R2_R1_t11  1
+    x_R2_T1_A6  seq_R2_R1_t12  1
+    x_R2_T1_A6  cap_T1_A2  1
     x_R2_T1_A6  cap_T1_A3  1
     x_R2_T1_A6  cap_T1_A4  1
     x_R2_T1_A6  cap_T1_A5  1
     x_R2_T1_A6  cap_T1_A6  1
-    x_R2_T1_B6  Obj       5069.988927870384
+    x_R2_T1_B6  Obj       4885.8889278703837
     x_R2_T1_B6  once_R2   1
     x_R2_T1_B6  slot_T1_B6  1
-    x_R2_T1_B6  seq_R1_R2_t4  -1
-    x_R2_T1_B6  seq_R1_R2_t5  -1
-    x_R2_T1_B6  seq_R1_R2_t6  -1
-    x_R2_T1_B6  seq_R1_R2_t7  -1
-    x_R2_T1_B6  seq_R1_R2_t8  -1
-    x_R2_T1_B6  seq_R1_R2_t9  -1
-    x_R2_T1_B6  seq_R1_R2_t10  -1
-    x_R2_T1_B6  seq_R1_R2_t11  -1
-    x_R2_T1_B6  seq_R1_R2_t12  -1
-    x_R2_T1_B6  seq_R1_R2_t13  -1
-    x_R2_T1_B6  cap_T1_B1  1
-    x_R2_T1_B6  cap_T1_B2  1
+    x_R2_T1_B6  seq_R2_R1_t5  1
+    x_R2_T1_B6  seq_R2_R1_t6  1
+    x_R2_T1_B6  seq_R2_R1_t7  1
+    x_R2_T1_B6  seq_R2_R1_t8  1
+    x_R2_T1_B6  seq_R2_R1_t9  1
+    x_R2_T1_B6  seq_R2_R1_t10  1
+    x_R2_T1_B6  seq_R2_R1_t11  1
+    x_R2_T1_B6  seq_R2_R1_t12  1
+    x_R2_T1_B6  seq_R2_R1_t13  1
     x_R2_T1_B6  cap_T1_B3  1
     x_R2_T1_B6  cap_T1_B4  1
     x_R2_T1_B6  cap_T1_B5  1
     x_R2_T1_B6  cap_T1_B6  1
-    x_R2_T1_A7  Obj       5470.0419223219515
+    x_R2_T1_A7  Obj       5285.9419223219511
     x_R2_T1_A7  once_R2   1
     x_R2_T1_A7  slot_T1_A7  1
-    x_R2_T1_A7  seq_R1_R2_t4  -1
-    x_R2_T1_A7  seq_R1_R2_t5  -1
-    x_R2_T1_A7  seq_R1_R2_t6  -1
-    x_R2_T1_A7  seq_R1_R2_t7  -1
-    x_R2_T1_A7  seq_R1_R2_t8  -1
-    x_R2_T1_A7  seq_R1_R2_t9  -1
-    x_R2_T1_A7  seq_R1_R2_t10  -1
-    x_R2_T1_A7  seq_R1_R2_t11  -1
-    x_R2_T1_A7  seq_R1_R2_t12  -1
-    x_R2_T1_A7  seq_R1_R2_t13  -1
-    x_R2_T1_A7  seq_R1_R2_t14  -1
+    x_R2_T1_A7  seq_R2_R1_t5  1
+    x_R2_T1_A7  seq_R2_R1_t6  1
+    x_R2_T1_A7  seq_R2_R1_t7  1
+    x_R2_T1_A7  seq_R2_R1_t8  1
+    x_R2_T1_A7  seq_R2_R1_t9  1
+    x_R2_T1_A7  seq_R2_R1_t10  1
+    x_R2_T1_A7  seq_R2_R1_t11  1
+    x_R2_T1_A7  seq_R2_R1_t12  1
+    x_R2_T1_A7  seq_R2_R1_t13  1
+    x_R2_T1_A7  seq_R2_R1_t14  1
+    x_R2_T1_A7  cap_T1_A2  1
     x_R2_T1_A7  cap_T1_A3  1
     x_R2_T1_A7  cap_T1_A4  1
     x_R2_T1_A7  cap_T1_A5  1
     x_R2_T1_A7  cap_T1_A6  1
     x_R2_T1_A7  cap_T1_A7  1
-    x_R2_T1_B7  Obj       5870.0949167735198
+    x_R2_T1_B7  Obj       5685.9949167735194
     x_R2_T1_B7  once_R2   1
     x_R2_T1_B7  slot_T1_B7  1
-    x_R2_T1_B7  seq_R1_R2_t4  -1
-    x_R2_T1_B7  seq_R1_R2_t5  -1
-    x_R2_T1_B7  seq_R1_R2_t6  -1
-    x_R2_T1_B7  seq_R1_R2_t7  -1
-    x_R2_T1_B7  seq_R1_R2_t8  -1
-    x_R2_T1_B7  seq_R1_R2_t9  -1
-    x_R2_T1_B7  seq_R1_R2_t10  -1
-    x_R2_T1_B7  seq_R1_R2_t11  -1
-    x_R2_T1_B7  seq_R1_R2_t12  -1
-    x_R2_T1_B7  seq_R1_R2_t13  -1
-    x_R2_T1_B7  seq_R1_R2_t14  -1
-    x_R2_T1_B7  seq_R1_R2_t15  -1
-    x_R2_T1_B7  cap_T1_B1  1
-    x_R2_T1_B7  cap_T1_B2  1
+    x_R2_T1_B7  seq_R2_R1_t5  1
+    x_R2_T1_B7  seq_R2_R1_t6  1
+    x_R2_T1_B7  seq_R2_R1_t7  1
+    x_R2_T1_B7  seq_R2_R1_t8  1
+    x_R2_T1_B7  seq_R2_R1_t9  1
+    x_R2_T1_B7  seq_R2_R1_t10  1
+    x_R2_T1_B7  seq_R2_R1_t11  1
+    x_R2_T1_B7  seq_R2_R1_t12  1
+    x_R2_T1_B7  seq_R2_R1_t13  1
+    x_R2_T1_B7  seq_R2_R1_t14  1
+    x_R2_T1_B7  seq_R2_R1_t15  1
     x_R2_T1_B7  cap_T1_B3  1
     x_R2_T1_B7  cap_T1_B4  1
     x_R2_T1_B7  cap_T1_B5  1
     x_R2_T1_B7  cap_T1_B6  1
     x_R2_T1_B7  cap_T1_B7  1
-    x_R2_T1_A8  Obj       6270.1479112250872
+    x_R2_T1_A8  Obj       6086.0479112250869
     x_R2_T1_A8  once_R2   1
     x_R2_T1_A8  slot_T1_A8  1
-    x_R2_T1_A8  seq_R1_R2_t4  -1
-    x_R2_T1_A8  seq_R1_R2_t5  -1
-    x_R2_T1_A8  seq_R1_R2_t6  -1
-    x_R2_T1_A8  seq_R1_R2_t7  -1
-    x_R2_T1_A8  seq_R1_R2_t8  -1
-    x_R2_T1_A8  seq_R1_R2_t9  -1
-    x_R2_T1_A8  seq_R1_R2_t10  -1
-    x_R2_T1_A8  seq_R1_R2_t11  -1
-    x_R2_T1_A8  seq_R1_R2_t12  -1
-    x_R2_T1_A8  seq_R1_R2_t13  -1
-    x_R2_T1_A8  seq_R1_R2_t14  -1
-    x_R2_T1_A8  seq_R1_R2_t15  -1
-    x_R2_T1_A8  seq_R1_R2_t16  -1
+    x_R2_T1_A8  seq_R2_R1_t5  1
+    x_R2_T1_A8  seq_R2_R1_t6  1
+    x_R2_T1_A8  seq_R2_R1_t7  1
+    x_R2_T1_A8  seq_R2_R1_t8  1
+    x_R2_T1_A8  seq_R2_R1_t9  1
+    x_R2_T1_A8  seq_R2_R1_t10  1
+    x_R2_T1_A8  seq_R2_R1_t11  1
+    x_R2_T1_A8  seq_R2_R1_t12  1
+    x_R2_T1_A8  seq_R2_R1_t13  1
+    x_R2_T1_A8  seq_R2_R1_t14  1
+    x_R2_T1_A8  seq_R2_R1_t15  1
+    x_R2_T1_A8  seq_R2_R1_t16  1
+    x_R2_T1_A8  cap_T1_A2  1
     x_R2_T1_A8  cap_T1_A3  1
     x_R2_T1_A8  cap_T1_A4  1
     x_R2_T1_A8  cap_T1_A5  1
     x_R2_T1_A8  cap_T1_A6  1
     x_R2_T1_A8  cap_T1_A7  1
     x_R2_T1_A8  cap_T1_A8  1
-    x_R2_T1_B8  Obj       6670.2009056766556
+    x_R2_T1_B8  Obj       6486.1009056766552
     x_R2_T1_B8  once_R2   1
     x_R2_T1_B8  slot_T1_B8  1
-    x_R2_T1_B8  seq_R1_R2_t4  -1
-    x_R2_T1_B8  seq_R1_R2_t5  -1
-    x_R2_T1_B8  seq_R1_R2_t6  -1
-    x_R2_T1_B8  seq_R1_R2_t7  -1
-    x_R2_T1_B8  seq_R1_R2_t8  -1
-    x_R2_T1_B8  seq_R1_R2_t9  -1
-    x_R2_T1_B8  seq_R1_R2_t10  -1
-    x_R2_T1_B8  seq_R1_R2_t11  -1
-    x_R2_T1_B8  seq_R1_R2_t12  -1
-    x_R2_T1_B8  seq_R1_R2_t13  -1
-    x_R2_T1_B8  seq_R1_R2_t14  -1
-    x_R2_T1_B8  seq_R1_R2_t15  -1
-    x_R2_T1_B8  seq_R1_R2_t16  -1
-    x_R2_T1_B8  seq_R1_R2_t17  -1
-    x_R2_T1_B8  cap_T1_B1  1
-    x_R2_T1_B8  cap_T1_B2  1
+    x_R2_T1_B8  seq_R2_R1_t5  1
+    x_R2_T1_B8  seq_R2_R1_t6  1
+    x_R2_T1_B8  seq_R2_R1_t7  1
+    x_R2_T1_B8  seq_R2_R1_t8  1
+    x_R2_T1_B8  seq_R2_R1_t9  1
+    x_R2_T1_B8  seq_R2_R1_t10  1
+    x_R2_T1_B8  seq_R2_R1_t11  1
+    x_R2_T1_B8  seq_R2_R1_t12  1
+    x_R2_T1_B8  seq_R2_R1_t13  1
+    x_R2_T1_B8  seq_R2_R1_t14  1
+    x_R2_T1_B8  seq_R2_R1_t15  1
+    x_R2_T1_B8  seq_R2_R1_t16  1
+    x_R2_T1_B8  seq_R2_R1_t17  1
     x_R2_T1_B8  cap_T1_B3  1
     x_R2_T1_B8  cap_T1_B4  1
     x_R2_T1_B8  cap_T1_B5  1
     x_R2_T1_B8  cap_T1_B6  1
     x_R2_T1_B8  cap_T1_B7  1
     x_R2_T1_B8  cap_T1_B8  1
-    x_R2_T1_A9  Obj       7070.253900128223
+    x_R2_T1_A9  Obj       6886.1539001282226
     x_R2_T1_A9  once_R2   1
     x_R2_T1_A9  slot_T1_A9  1
-    x_R2_T1_A9  seq_R1_R2_t4  -1
-    x_R2_T1_A9  seq_R1_R2_t5  -1
-    x_R2_T1_A9  seq_R1_R2_t6  -1
-    x_R2_T1_A9  seq_R1_R2_t7  -1
-    x_R2_T1_A9  seq_R1_R2_t8  -1
-    x_R2_T1_A9  seq_R1_R2_t9  -1
-    x_R2_T1_A9  seq_R1_R2_t10  -1
-    x_R2_T1_A9  seq_R1_R2_t11  -1
-    x_R2_T1_A9  seq_R1_R2_t12  -1
-    x_R2_T1_A9  seq_R1_R2_t13  -1
-    x_R2_T1_A9  seq_R1_R2_t14  -1
-    x_R2_T1_A9  seq_R1_R2_t15  -1
-    x_R2_T1_A9  seq_R1_R2_t16  -1
-    x_R2_T1_A9  seq_R1_R2_t17  -1
-    x_R2_T1_A9  seq_R1_R2_t18  -1
+    x_R2_T1_A9  seq_R2_R1_t5  1
+    x_R2_T1_A9  seq_R2_R1_t6  1
+    x_R2_T1_A9  seq_R2_R1_t7  1
+    x_R2_T1_A9  seq_R2_R1_t8  1
+    x_R2_T1_A9  seq_R2_R1_t9  1
+    x_R2_T1_A9  seq_R2_R1_t10  1
+    x_R2_T1_A9  seq_R2_R1_t11  1
+    x_R2_T1_A9  seq_R2_R1_t12  1
+    x_R2_T1_A9  seq_R2_R1_t13  1
+    x_R2_T1_A9  seq_R2_R1_t14  1
+    x_R2_T1_A9  seq_R2_R1_t15  1
+    x_R2_T1_A9  seq_R2_R1_t16  1
+    x_R2_T1_A9  seq_R2_R1_t17  1
+    x_R2_T1_A9  seq_R2_R1_t18  1
+    x_R2_T1_A9  cap_T1_A2  1
     x_R2_T1_A9  cap_T1_A3  1
     x_R2_T1_A9  cap_T1_A4  1
     x_R2_T1_A9  cap_T1_A5  1
@@ -788,27 +731,24 @@ COLUMNS
     x_R2_T1_A9  cap_T1_A7  1
     x_R2_T1_A9  cap_T1_A8  1
     x_R2_T1_A9  cap_T1_A9  1
-    x_R2_T1_B9  Obj       7470.3068945797913
+    x_R2_T1_B9  Obj       7286.206894579791
     x_R2_T1_B9  once_R2   1
     x_R2_T1_B9  slot_T1_B9  1
-    x_R2_T1_B9  seq_R1_R2_t4  -1
-    x_R2_T1_B9  seq_R1_R2_t5  -1
-    x_R2_T1_B9  seq_R1_R2_t6  -1
-    x_R2_T1_B9  seq_R1_R2_t7  -1
-    x_R2_T1_B9  seq_R1_R2_t8  -1
-    x_R2_T1_B9  seq_R1_R2_t9  -1
-    x_R2_T1_B9  seq_R1_R2_t10  -1
-    x_R2_T1_B9  seq_R1_R2_t11  -1
-    x_R2_T1_B9  seq_R1_R2_t12  -1
-    x_R2_T1_B9  seq_R1_R2_t13  -1
-    x_R2_T1_B9  seq_R1_R2_t14  -1
-    x_R2_T1_B9  seq_R1_R2_t15  -1
-    x_R2_T1_B9  seq_R1_R2_t16  -1
-    x_R2_T1_B9  seq_R1_R2_t17  -1
-    x_R2_T1_B9  seq_R1_R2_t18  -1
-    x_R2_T1_B9  seq_R1_R2_t19  -1
-    x_R2_T1_B9  cap_T1_B1  1
-    x_R2_T1_B9  cap_T1_B2  1
+    x_R2_T1_B9  seq_R2_R1_t5  1
+    x_R2_T1_B9  seq_R2_R1_t6  1
+    x_R2_T1_B9  seq_R2_R1_t7  1
+    x_R2_T1_B9  seq_R2_R1_t8  1
+    x_R2_T1_B9  seq_R2_R1_t9  1
+    x_R2_T1_B9  seq_R2_R1_t10  1
+    x_R2_T1_B9  seq_R2_R1_t11  1
+    x_R2_T1_B9  seq_R2_R1_t12  1
+    x_R2_T1_B9  seq_R2_R1_t13  1
+    x_R2_T1_B9  seq_R2_R1_t14  1
+    x_R2_T1_B9  seq_R2_R1_t15  1
+    x_R2_T1_B9  seq_R2_R1_t16  1
+    x_R2_T1_B9  seq_R2_R1_t17  1
+    x_R2_T1_B9  seq_R2_R1_t18  1
+    x_R2_T1_B9  seq_R2_R1_t19  1
     x_R2_T1_B9  cap_T1_B3  1
     x_R2_T1_B9  cap_T1_B4  1
     x_R2_T1_B9  cap_T1_B5  1
@@ -816,25 +756,26 @@ COLUMNS
     x_R2_T1_B9  cap_T1_B7  1
     x_R2_T1_B9  cap_T1_B8  1
     x_R2_T1_B9  cap_T1_B9  1
-    x_R2_T1_A10  Obj       7870.3598890313588
+    x_R2_T1_A10  Obj       7686.2598890313584
     x_R2_T1_A10  once_R2   1
     x_R2_T1_A10  slot_T1_A10  1
-    x_R2_T1_A10  seq_R1_R2_t4  -1
-    x_R2_T1_A10  seq_R1_R2_t5  -1
-    x_R2_T1_A10  seq_R1_R2_t6  -1
-    x_R2_T1_A10  seq_R1_R2_t7  -1
-    x_R2_T1_A10  seq_R1_R2_t8  -1
-    x_R2_T1_A10  seq_R1_R2_t9  -1
-    x_R2_T1_A10  seq_R1_R2_t10  -1
-    x_R2_T1_A10  seq_R1_R2_t11  -1
-    x_R2_T1_A10  seq_R1_R2_t12  -1
-    x_R2_T1_A10  seq_R1_R2_t13  -1
-    x_R2_T1_A10  seq_R1_R2_t14  -1
-    x_R2_T1_A10  seq_R1_R2_t15  -1
-    x_R2_T1_A10  seq_R1_R2_t16  -1
-    x_R2_T1_A10  seq_R1_R2_t17  -1
-    x_R2_T1_A10  seq_R1_R2_t18  -1
-    x_R2_T1_A10  seq_R1_R2_t19  -1
+    x_R2_T1_A10  seq_R2_R1_t5  1
+    x_R2_T1_A10  seq_R2_R1_t6  1
+    x_R2_T1_A10  seq_R2_R1_t7  1
+    x_R2_T1_A10  seq_R2_R1_t8  1
+    x_R2_T1_A10  seq_R2_R1_t9  1
+    x_R2_T1_A10  seq_R2_R1_t10  1
+    x_R2_T1_A10  seq_R2_R1_t11  1
+    x_R2_T1_A10  seq_R2_R1_t12  1
+    x_R2_T1_A10  seq_R2_R1_t13  1
+    x_R2_T1_A10  seq_R2_R1_t14  1
+    x_R2_T1_A10  seq_R2_R1_t15  1
+    x_R2_T1_A10  seq_R2_R1_t16  1
+    x_R2_T1_A10  seq_R2_R1_t17  1
+    x_R2_T1_A10  seq_R2_R1_t18  1
+    x_R2_T1_A10  seq_R2_R1_t19  1
+    x_R2_T1_A10  seq_R2_R1_t20  1
+    x_R2_T1_A10  cap_T1_A2  1
     x_R2_T1_A10  cap_T1_A3  1
     x_R2_T1_A10  cap_T1_A4  1
     x_R2_T1_A10  cap_T1_A5  1
@@ -842,27 +783,27 @@ COLUMNS
     x_R2_T1_A10  cap_T1_A7  1
     x_R2_T1_A10  cap_T1_A8  1
     x_R2_T1_A10  cap_T1_A9  1
-    x_R2_T1_B10  Obj       8270.4128834829262
+    x_R2_T1_A10  cap_T1_A10  1
+    x_R2_T1_B10  Obj       8086.3128834829267
     x_R2_T1_B10  once_R2   1
     x_R2_T1_B10  slot_T1_B10  1
-    x_R2_T1_B10  seq_R1_R2_t4  -1
-    x_R2_T1_B10  seq_R1_R2_t5  -1
-    x_R2_T1_B10  seq_R1_R2_t6  -1
-    x_R2_T1_B10  seq_R1_R2_t7  -1
-    x_R2_T1_B10  seq_R1_R2_t8  -1
-    x_R2_T1_B10  seq_R1_R2_t9  -1
-    x_R2_T1_B10  seq_R1_R2_t10  -1
-    x_R2_T1_B10  seq_R1_R2_t11  -1
-    x_R2_T1_B10  seq_R1_R2_t12  -1
-    x_R2_T1_B10  seq_R1_R2_t13  -1
-    x_R2_T1_B10  seq_R1_R2_t14  -1
-    x_R2_T1_B10  seq_R1_R2_t15  -1
-    x_R2_T1_B10  seq_R1_R2_t16  -1
-    x_R2_T1_B10  seq_R1_R2_t17  -1
-    x_R2_T1_B10  seq_R1_R2_t18  -1
-    x_R2_T1_B10  seq_R1_R2_t19  -1
-    x_R2_T1_B10  cap_T1_B1  1
-    x_R2_T1_B10  cap_T1_B2  1
+    x_R2_T1_B10  seq_R2_R1_t5  1
+    x_R2_T1_B10  seq_R2_R1_t6  1
+    x_R2_T1_B10  seq_R2_R1_t7  1
+    x_R2_T1_B10  seq_R2_R1_t8  1
+    x_R2_T1_B10  seq_R2_R1_t9  1
+    x_R2_T1_B10  seq_R2_R1_t10  1
+    x_R2_T1_B10  seq_R2_R1_t11  1
+    x_R2_T1_B10  seq_R2_R1_t12  1
+    x_R2_T1_B10  seq_R2_R1_t13  1
+    x_R2_T1_B10  seq_R2_R1_t14  1
+    x_R2_T1_B10  seq_R2_R1_t15  1
+    x_R2_T1_B10  seq_R2_R1_t16  1
+    x_R2_T1_B10  seq_R2_R1_t17  1
+    x_R2_T1_B10  seq_R2_R1_t18  1
+    x_R2_T1_B10  seq_R2_R1_t19  1
+    x_R2_T1_B10  seq_R2_R1_t20  1
+    x_R2_T1_B10  seq_R2_R1_t21  1
     x_R2_T1_B10  cap_T1_B3  1
     x_R2_T1_B10  cap_T1_B4  1
     x_R2_T1_B10  cap_T1_B5  1
@@ -870,24 +811,29 @@ COLUMNS
     x_R2_T1_B10  cap_T1_B7  1
     x_R2_T1_B10  cap_T1_B8  1
     x_R2_T1_B10  cap_T1_B9  1
-    x_R2_T1_A11  Obj       8670.4658779344936
+    x_R2_T1_B10  cap_T1_B10  1
+    x_R2_T1_A11  Obj       8486.3658779344951
     x_R2_T1_A11  once_R2   1
-    x_R2_T1_A11  seq_R1_R2_t4  -1
-    x_R2_T1_A11  seq_R1_R2_t5  -1
-    x_R2_T1_A11  seq_R1_R2_t6  -1
-    x_R2_T1_A11  seq_R1_R2_t7  -1
-    x_R2_T1_A11  seq_R1_R2_t8  -1
-    x_R2_T1_A11  seq_R1_R2_t9  -1
-    x_R2_T1_A11  seq_R1_R2_t10  -1
-    x_R2_T1_A11  seq_R1_R2_t11  -1
-    x_R2_T1_A11  seq_R1_R2_t12  -1
-    x_R2_T1_A11  seq_R1_R2_t13  -1
-    x_R2_T1_A11  seq_R1_R2_t14  -1
-    x_R2_T1_A11  seq_R1_R2_t15  -1
-    x_R2_T1_A11  seq_R1_R2_t16  -1
-    x_R2_T1_A11  seq_R1_R2_t17  -1
-    x_R2_T1_A11  seq_R1_R2_t18  -1
-    x_R2_T1_A11  seq_R1_R2_t19  -1
+    x_R2_T1_A11  slot_T1_A11  1
+    x_R2_T1_A11  seq_R2_R1_t5  1
+    x_R2_T1_A11  seq_R2_R1_t6  1
+    x_R2_T1_A11  seq_R2_R1_t7  1
+    x_R2_T1_A11  seq_R2_R1_t8  1
+    x_R2_T1_A11  seq_R2_R1_t9  1
+    x_R2_T1_A11  seq_R2_R1_t10  1
+    x_R2_T1_A11  seq_R2_R1_t11  1
+    x_R2_T1_A11  seq_R2_R1_t12  1
+    x_R2_T1_A11  seq_R2_R1_t13  1
+    x_R2_T1_A11  seq_R2_R1_t14  1
+    x_R2_T1_A11  seq_R2_R1_t15  1
+    x_R2_T1_A11  seq_R2_R1_t16  1
+    x_R2_T1_A11  seq_R2_R1_t17  1
+    x_R2_T1_A11  seq_R2_R1_t18  1
+    x_R2_T1_A11  seq_R2_R1_t19  1
+    x_R2_T1_A11  seq_R2_R1_t20  1
+    x_R2_T1_A11  seq_R2_R1_t21  1
+    x_R2_T1_A11  seq_R2_R1_t22  1
+    x_R2_T1_A11  cap_T1_A2  1
     x_R2_T1_A11  cap_T1_A3  1
     x_R2_T1_A11  cap_T1_A4  1
     x_R2_T1_A11  cap_T1_A5  1
@@ -895,306 +841,254 @@ COLUMNS
     x_R2_T1_A11  cap_T1_A7  1
     x_R2_T1_A11  cap_T1_A8  1
     x_R2_T1_A11  cap_T1_A9  1
-    x_R2_T1_B11  Obj       9070.518872386061
-    x_R2_T1_B11  once_R2   1
-    x_R2_T1_B11  seq_R1_R2_t4  -1
-    x_R2_T1_B11  seq_R1_R2_t5  -1
-    x_R2_T1_B11  seq_R1_R2_t6  -1
-    x_R2_T1_B11  seq_R1_R2_t7  -1
-    x_R2_T1_B11  seq_R1_R2_t8  -1
-    x_R2_T1_B11  seq_R1_R2_t9  -1
-    x_R2_T1_B11  seq_R1_R2_t10  -1
-    x_R2_T1_B11  seq_R1_R2_t11  -1
-    x_R2_T1_B11  seq_R1_R2_t12  -1
-    x_R2_T1_B11  seq_R1_R2_t13  -1
-    x_R2_T1_B11  seq_R1_R2_t14  -1
-    x_R2_T1_B11  seq_R1_R2_t15  -1
-    x_R2_T1_B11  seq_R1_R2_t16  -1
-    x_R2_T1_B11  seq_R1_R2_t17  -1
-    x_R2_T1_B11  seq_R1_R2_t18  -1
-    x_R2_T1_B11  seq_R1_R2_t19  -1
-    x_R2_T1_B11  cap_T1_B1  1
-    x_R2_T1_B11  cap_T1_B2  1
-    x_R2_T1_B11  cap_T1_B3  1
-    x_R2_T1_B11  cap_T1_B4  1
-    x_R2_T1_B11  cap_T1_B5  1
-    x_R2_T1_B11  cap_T1_B6  1
-    x_R2_T1_B11  cap_T1_B7  1
-    x_R2_T1_B11  cap_T1_B8  1
-    x_R2_T1_B11  cap_T1_B9  1
-    x_R3_T1_B1  Obj       1069.4589833547038
+    x_R2_T1_A11  cap_T1_A10  1
+    x_R2_T1_A11  cap_T1_A11  1
+    x_R3_T1_B1  Obj       885.35898335470392
     x_R3_T1_B1  once_R3   1
-    x_R3_T1_B1  slot_T1_B1  1
-    x_R3_T1_B1  cap_T1_B1  1
-    x_R3_T1_A2  Obj       1469.5119778062717
+    x_R3_T1_A2  Obj       1285.4119778062718
     x_R3_T1_A2  once_R3   1
     x_R3_T1_A2  slot_T1_A2  1
-    x_R3_T1_A2  seq_R3_R1_t4  1
-    x_R3_T1_A2  seq_R4_R3_t4  -1
+    x_R3_T1_A2  seq_R1_R3_t4  -1
     x_R3_T1_A2  cap_T1_A2  1
-    x_R3_T1_B2  Obj       1869.5649722578396
+    x_R3_T1_B2  Obj       1685.4649722578397
     x_R3_T1_B2  once_R3   1
     x_R3_T1_B2  slot_T1_B2  1
-    x_R3_T1_B2  seq_R3_R1_t4  1
-    x_R3_T1_B2  seq_R3_R1_t5  1
-    x_R3_T1_B2  seq_R4_R3_t4  -1
-    x_R3_T1_B2  seq_R4_R3_t5  -1
-    x_R3_T1_B2  cap_T1_B1  1
-    x_R3_T1_B2  cap_T1_B2  1
-    x_R3_T1_A3  Obj       2269.6179667094079
+    x_R3_T1_B2  seq_R1_R3_t4  -1
+    x_R3_T1_B2  seq_R1_R3_t5  -1
+    x_R3_T1_B2  seq_R3_R4_t5  1
+    x_R3_T1_A3  Obj       2085.5179667094076
     x_R3_T1_A3  once_R3   1
     x_R3_T1_A3  slot_T1_A3  1
-    x_R3_T1_A3  seq_R3_R1_t4  1
-    x_R3_T1_A3  seq_R3_R1_t5  1
-    x_R3_T1_A3  seq_R3_R1_t6  1
-    x_R3_T1_A3  seq_R4_R3_t4  -1
-    x_R3_T1_A3  seq_R4_R3_t5  -1
-    x_R3_T1_A3  seq_R4_R3_t6  -1
+    x_R3_T1_A3  seq_R1_R3_t4  -1
+    x_R3_T1_A3  seq_R1_R3_t5  -1
+    x_R3_T1_A3  seq_R1_R3_t6  -1
+    x_R3_T1_A3  seq_R3_R4_t5  1
+    x_R3_T1_A3  seq_R3_R4_t6  1
     x_R3_T1_A3  cap_T1_A2  1
     x_R3_T1_A3  cap_T1_A3  1
-    x_R3_T1_B3  Obj       2669.6709611609758
+    x_R3_T1_B3  Obj       2485.5709611609755
     x_R3_T1_B3  once_R3   1
     x_R3_T1_B3  slot_T1_B3  1
-    x_R3_T1_B3  seq_R3_R1_t4  1
-    x_R3_T1_B3  seq_R3_R1_t5  1
-    x_R3_T1_B3  seq_R3_R1_t6  1
-    x_R3_T1_B3  seq_R3_R1_t7  1
-    x_R3_T1_B3  seq_R4_R3_t4  -1
-    x_R3_T1_B3  seq_R4_R3_t5  -1
-    x_R3_T1_B3  seq_R4_R3_t6  -1
-    x_R3_T1_B3  seq_R4_R3_t7  -1
-    x_R3_T1_B3  cap_T1_B1  1
-    x_R3_T1_B3  cap_T1_B2  1
+    x_R3_T1_B3  seq_R1_R3_t4  -1
+    x_R3_T1_B3  seq_R1_R3_t5  -1
+    x_R3_T1_B3  seq_R1_R3_t6  -1
+    x_R3_T1_B3  seq_R1_R3_t7  -1
+    x_R3_T1_B3  seq_R3_R4_t5  1
+    x_R3_T1_B3  seq_R3_R4_t6  1
+    x_R3_T1_B3  seq_R3_R4_t7  1
     x_R3_T1_B3  cap_T1_B3  1
-    x_R3_T1_A4  Obj       3069.7239556125437
+    x_R3_T1_A4  Obj       2885.6239556125433
     x_R3_T1_A4  once_R3   1
     x_R3_T1_A4  slot_T1_A4  1
-    x_R3_T1_A4  seq_R3_R1_t4  1
-    x_R3_T1_A4  seq_R3_R1_t5  1
-    x_R3_T1_A4  seq_R3_R1_t6  1
-    x_R3_T1_A4  seq_R3_R1_t7  1
-    x_R3_T1_A4  seq_R3_R1_t8  1
-    x_R3_T1_A4  seq_R4_R3_t4  -1
-    x_R3_T1_A4  seq_R4_R3_t5  -1
-    x_R3_T1_A4  seq_R4_R3_t6  -1
-    x_R3_T1_A4  seq_R4_R3_t7  -1
-    x_R3_T1_A4  seq_R4_R3_t8  -1
+    x_R3_T1_A4  seq_R1_R3_t4  -1
+    x_R3_T1_A4  seq_R1_R3_t5  -1
+    x_R3_T1_A4  seq_R1_R3_t6  -1
+    x_R3_T1_A4  seq_R1_R3_t7  -1
+    x_R3_T1_A4  seq_R1_R3_t8  -1
+    x_R3_T1_A4  seq_R3_R4_t5  1
+    x_R3_T1_A4  seq_R3_R4_t6  1
+    x_R3_T1_A4  seq_R3_R4_t7  1
+    x_R3_T1_A4  seq_R3_R4_t8  1
     x_R3_T1_A4  cap_T1_A2  1
     x_R3_T1_A4  cap_T1_A3  1
     x_R3_T1_A4  cap_T1_A4  1
-    x_R3_T1_B4  Obj       3469.7769500641116
+    x_R3_T1_B4  Obj       3285.6769500641112
     x_R3_T1_B4  once_R3   1
     x_R3_T1_B4  slot_T1_B4  1
-    x_R3_T1_B4  seq_R3_R1_t4  1
-    x_R3_T1_B4  seq_R3_R1_t5  1
-    x_R3_T1_B4  seq_R3_R1_t6  1
-    x_R3_T1_B4  seq_R3_R1_t7  1
-    x_R3_T1_B4  seq_R3_R1_t8  1
-    x_R3_T1_B4  seq_R3_R1_t9  1
-    x_R3_T1_B4  seq_R4_R3_t4  -1
-    x_R3_T1_B4  seq_R4_R3_t5  -1
-    x_R3_T1_B4  seq_R4_R3_t6  -1
-    x_R3_T1_B4  seq_R4_R3_t7  -1
-    x_R3_T1_B4  seq_R4_R3_t8  -1
-    x_R3_T1_B4  seq_R4_R3_t9  -1
-    x_R3_T1_B4  cap_T1_B1  1
-    x_R3_T1_B4  cap_T1_B2  1
+    x_R3_T1_B4  seq_R1_R3_t4  -1
+    x_R3_T1_B4  seq_R1_R3_t5  -1
+    x_R3_T1_B4  seq_R1_R3_t6  -1
+    x_R3_T1_B4  seq_R1_R3_t7  -1
+    x_R3_T1_B4  seq_R1_R3_t8  -1
+    x_R3_T1_B4  seq_R1_R3_t9  -1
+    x_R3_T1_B4  seq_R3_R4_t5  1
+    x_R3_T1_B4  seq_R3_R4_t6  1
+    x_R3_T1_B4  seq_R3_R4_t7  1
+    x_R3_T1_B4  seq_R3_R4_t8  1
+    x_R3_T1_B4  seq_R3_R4_t9  1
     x_R3_T1_B4  cap_T1_B3  1
     x_R3_T1_B4  cap_T1_B4  1
-    x_R3_T1_A5  Obj       3869.8299445156795
+    x_R3_T1_A5  Obj       3685.7299445156791
     x_R3_T1_A5  once_R3   1
     x_R3_T1_A5  slot_T1_A5  1
-    x_R3_T1_A5  seq_R3_R1_t4  1
-    x_R3_T1_A5  seq_R3_R1_t5  1
-    x_R3_T1_A5  seq_R3_R1_t6  1
-    x_R3_T1_A5  seq_R3_R1_t7  1
-    x_R3_T1_A5  seq_R3_R1_t8  1
-    x_R3_T1_A5  seq_R3_R1_t9  1
-    x_R3_T1_A5  seq_R3_R1_t10  1
-    x_R3_T1_A5  seq_R4_R3_t4  -1
-    x_R3_T1_A5  seq_R4_R3_t5  -1
-    x_R3_T1_A5  seq_R4_R3_t6  -1
-    x_R3_T1_A5  seq_R4_R3_t7  -1
-    x_R3_T1_A5  seq_R4_R3_t8  -1
-    x_R3_T1_A5  seq_R4_R3_t9  -1
-    x_R3_T1_A5  seq_R4_R3_t10  -1
+    x_R3_T1_A5  seq_R1_R3_t4  -1
+    x_R3_T1_A5  seq_R1_R3_t5  -1
+    x_R3_T1_A5  seq_R1_R3_t6  -1
+    x_R3_T1_A5  seq_R1_R3_t7  -1
+    x_R3_T1_A5  seq_R1_R3_t8  -1
+    x_R3_T1_A5  seq_R1_R3_t9  -1
+    x_R3_T1_A5  seq_R1_R3_t10  -1
+    x_R3_T1_A5  seq_R3_R4_t5  1
+    x_R3_T1_A5  seq_R3_R4_t6  1
+    x_R3_T1_A5  seq_R3_R4_t7  1
+    x_R3_T1_A5  seq_R3_R4_t8  1
+    x_R3_T1_A5  seq_R3_R4_t9  1
+    x_R3_T1_A5  seq_R3_R4_t10  1
     x_R3_T1_A5  cap_T1_A2  1
     x_R3_T1_A5  cap_T1_A3  1
     x_R3_T1_A5  cap_T1_A4  1
     x_R3_T1_A5  cap_T1_A5  1
-    x_R3_T1_B5  Obj       4269.8829389672474
+    x_R3_T1_B5  Obj       4085.782938967247
     x_R3_T1_B5  once_R3   1
     x_R3_T1_B5  slot_T1_B5  1
-    x_R3_T1_B5  seq_R3_R1_t4  1
-    x_R3_T1_B5  seq_R3_R1_t5  1
-    x_R3_T1_B5  seq_R3_R1_t6  1
-    x_R3_T1_B5  seq_R3_R1_t7  1
-    x_R3_T1_B5  seq_R3_R1_t8  1
-    x_R3_T1_B5  seq_R3_R1_t9  1
-    x_R3_T1_B5  seq_R3_R1_t10  1
-    x_R3_T1_B5  seq_R3_R1_t11  1
-    x_R3_T1_B5  seq_R4_R3_t4  -1
-    x_R3_T1_B5  seq_R4_R3_t5  -1
-    x_R3_T1_B5  seq_R4_R3_t6  -1
-    x_R3_T1_B5  seq_R4_R3_t7  -1
-    x_R3_T1_B5  seq_R4_R3_t8  -1
-    x_R3_T1_B5  seq_R4_R3_t9  -1
-    x_R3_T1_B5  seq_R4_R3_t10  -1
-    x_R3_T1_B5  seq_R4_R3_t11  -1
-    x_R3_T1_B5  cap_T1_B1  1
-    x_R3_T1_B5  cap_T1_B2  1
+    x_R3_T1_B5  seq_R1_R3_t4  -1
+    x_R3_T1_B5  seq_R1_R3_t5  -1
+    x_R3_T1_B5  seq_R1_R3_t6  -1
+    x_R3_T1_B5  seq_R1_R3_t7  -1
+    x_R3_T1_B5  seq_R1_R3_t8  -1
+    x_R3_T1_B5  seq_R1_R3_t9  -1
+    x_R3_T1_B5  seq_R1_R3_t10  -1
+    x_R3_T1_B5  seq_R1_R3_t11  -1
+    x_R3_T1_B5  seq_R3_R4_t5  1
+    x_R3_T1_B5  seq_R3_R4_t6  1
+    x_R3_T1_B5  seq_R3_R4_t7  1
+    x_R3_T1_B5  seq_R3_R4_t8  1
+    x_R3_T1_B5  seq_R3_R4_t9  1
+    x_R3_T1_B5  seq_R3_R4_t10  1
+    x_R3_T1_B5  seq_R3_R4_t11  1
     x_R3_T1_B5  cap_T1_B3  1
     x_R3_T1_B5  cap_T1_B4  1
     x_R3_T1_B5  cap_T1_B5  1
-    x_R3_T1_A6  Obj       4669.9359334188157
+    x_R3_T1_A6  Obj       4485.8359334188153
     x_R3_T1_A6  once_R3   1
     x_R3_T1_A6  slot_T1_A6  1
-    x_R3_T1_A6  seq_R3_R1_t4  1
-    x_R3_T1_A6  seq_R3_R1_t5  1
-    x_R3_T1_A6  seq_R3_R1_t6  1
-    x_R3_T1_A6  seq_R3_R1_t7  1
-    x_R3_T1_A6  seq_R3_R1_t8  1
-    x_R3_T1_A6  seq_R3_R1_t9  1
-    x_R3_T1_A6  seq_R3_R1_t10  1
-    x_R3_T1_A6  seq_R3_R1_t11  1
-    x_R3_T1_A6  seq_R3_R1_t12  1
-    x_R3_T1_A6  seq_R4_R3_t4  -1
-    x_R3_T1_A6  seq_R4_R3_t5  -1
-    x_R3_T1_A6  seq_R4_R3_t6  -1
-    x_R3_T1_A6  seq_R4_R3_t7  -1
-    x_R3_T1_A6  seq_R4_R3_t8  -1
-    x_R3_T1_A6  seq_R4_R3_t9  -1
-    x_R3_T1_A6  seq_R4_R3_t10  -1
-    x_R3_T1_A6  seq_R4_R3_t11  -1
-    x_R3_T1_A6  seq_R4_R3_t12  -1
+    x_R3_T1_A6  seq_R1_R3_t4  -1
+    x_R3_T1_A6  seq_R1_R3_t5  -1
+    x_R3_T1_A6  seq_R1_R3_t6  -1
+    x_R3_T1_A6  seq_R1_R3_t7  -1
+    x_R3_T1_A6  seq_R1_R3_t8  -1
+    x_R3_T1_A6  seq_R1_R3_t9  -1
+    x_R3_T1_A6  seq_R1_R3_t10  -1
+    x_R3_T1_A6  seq_R1_R3_t11  -1
+    x_R3_T1_A6  seq_R1_R3_t12  -1
+    x_R3_T1_A6  seq_R3_R4_t5  1
+    x_R3_T1_A6  seq_R3_R4_t6  1
+    x_R3_T1_A6  seq_R3_R4_t7  1
+    x_R3_T1_A6  seq_R3_R4_t8  1
+    x_R3_T1_A6  seq_R3_R4_t9  1
+    x_R3_T1_A6  seq_R3_R4_t10  1
+    x_R3_T1_A6  seq_R3_R4_t11  1
+    x_R3_T1_A6  seq_R3_R4_t12  1
     x_R3_T1_A6  cap_T1_A2  1
     x_R3_T1_A6  cap_T1_A3  1
     x_R3_T1_A6  cap_T1_A4  1
     x_R3_T1_A6  cap_T1_A5  1
     x_R3_T1_A6  cap_T1_A6  1
-    x_R3_T1_B6  Obj       5069.988927870384
+    x_R3_T1_B6  Obj       4885.8889278703837
     x_R3_T1_B6  once_R3   1
     x_R3_T1_B6  slot_T1_B6  1
-    x_R3_T1_B6  seq_R3_R1_t4  1
-    x_R3_T1_B6  seq_R3_R1_t5  1
-    x_R3_T1_B6  seq_R3_R1_t6  1
-    x_R3_T1_B6  seq_R3_R1_t7  1
-    x_R3_T1_B6  seq_R3_R1_t8  1
-    x_R3_T1_B6  seq_R3_R1_t9  1
-    x_R3_T1_B6  seq_R3_R1_t10  1
-    x_R3_T1_B6  seq_R3_R1_t11  1
-    x_R3_T1_B6  seq_R3_R1_t12  1
-    x_R3_T1_B6  seq_R3_R1_t13  1
-    x_R3_T1_B6  seq_R4_R3_t4  -1
-    x_R3_T1_B6  seq_R4_R3_t5  -1
-    x_R3_T1_B6  seq_R4_R3_t6  -1
-    x_R3_T1_B6  seq_R4_R3_t7  -1
-    x_R3_T1_B6  seq_R4_R3_t8  -1
-    x_R3_T1_B6  seq_R4_R3_t9  -1
-    x_R3_T1_B6  seq_R4_R3_t10  -1
-    x_R3_T1_B6  seq_R4_R3_t11  -1
-    x_R3_T1_B6  seq_R4_R3_t12  -1
-    x_R3_T1_B6  seq_R4_R3_t13  -1
-    x_R3_T1_B6  cap_T1_B1  1
-    x_R3_T1_B6  cap_T1_B2  1
+    x_R3_T1_B6  seq_R1_R3_t4  -1
+    x_R3_T1_B6  seq_R1_R3_t5  -1
+    x_R3_T1_B6  seq_R1_R3_t6  -1
+    x_R3_T1_B6  seq_R1_R3_t7  -1
+    x_R3_T1_B6  seq_R1_R3_t8  -1
+    x_R3_T1_B6  seq_R1_R3_t9  -1
+    x_R3_T1_B6  seq_R1_R3_t10  -1
+    x_R3_T1_B6  seq_R1_R3_t11  -1
+    x_R3_T1_B6  seq_R1_R3_t12  -1
+    x_R3_T1_B6  seq_R1_R3_t13  -1
+    x_R3_T1_B6  seq_R3_R4_t5  1
+    x_R3_T1_B6  seq_R3_R4_t6  1
+    x_R3_T1_B6  seq_R3_R4_t7  1
+    x_R3_T1_B6  seq_R3_R4_t8  1
+    x_R3_T1_B6  seq_R3_R4_t9  1
+    x_R3_T1_B6  seq_R3_R4_t10  1
+    x_R3_T1_B6  seq_R3_R4_t11  1
+    x_R3_T1_B6  seq_R3_R4_t12  1
+    x_R3_T1_B6  seq_R3_R4_t13  1
     x_R3_T1_B6  cap_T1_B3  1
     x_R3_T1_B6  cap_T1_B4  1
     x_R3_T1_B6  cap_T1_B5  1
     x_R3_T1_B6  cap_T1_B6  1
-    x_R3_T1_A7  Obj       5470.0419223219515
+    x_R3_T1_A7  Obj       5285.9419223219511
     x_R3_T1_A7  once_R3   1
     x_R3_T1_A7  slot_T1_A7  1
-    x_R3_T1_A7  seq_R3_R1_t4  1
-    x_R3_T1_A7  seq_R3_R1_t5  1
-    x_R3_T1_A7  seq_R3_R1_t6  1
-    x_R3_T1_A7  seq_R3_R1_t7  1
-    x_R3_T1_A7  seq_R3_R1_t8  1
-    x_R3_T1_A7  seq_R3_R1_t9  1
-    x_R3_T1_A7  seq_R3_R1_t10  1
-    x_R3_T1_A7  seq_R3_R1_t11  1
-    x_R3_T1_A7  seq_R3_R1_t12  1
-    x_R3_T1_A7  seq_R3_R1_t13  1
-    x_R3_T1_A7  seq_R3_R1_t14  1
-    x_R3_T1_A7  seq_R4_R3_t4  -1
-    x_R3_T1_A7  seq_R4_R3_t5  -1
-    x_R3_T1_A7  seq_R4_R3_t6  -1
-    x_R3_T1_A7  seq_R4_R3_t7  -1
-    x_R3_T1_A7  seq_R4_R3_t8  -1
-    x_R3_T1_A7  seq_R4_R3_t9  -1
-    x_R3_T1_A7  seq_R4_R3_t10  -1
-    x_R3_T1_A7  seq_R4_R3_t11  -1
-    x_R3_T1_A7  seq_R4_R3_t12  -1
-    x_R3_T1_A7  seq_R4_R3_t13  -1
-    x_R3_T1_A7  seq_R4_R3_t14  -1
+    x_R3_T1_A7  seq_R1_R3_t4  -1
+    x_R3_T1_A7  seq_R1_R3_t5  -1
+    x_R3_T1_A7  seq_R1_R3_t6  -1
+    x_R3_T1_A7  seq_R1_R3_t7  -1
+    x_R3_T1_A7  seq_R1_R3_t8  -1
+    x_R3_T1_A7  seq_R1_R3_t9  -1
+    x_R3_T1_A7  seq_R1_R3_t10  -1
+    x_R3_T1_A7  seq_R1_R3_t11  -1
+    x_R3_T1_A7  seq_R1_R3_t12  -1
+    x_R3_T1_A7  seq_R1_R3_t13  -1
+    x_R3_T1_A7  seq_R1_R3_t14  -1
+    x_R3_T1_A7  seq_R3_R4_t5  1
+    x_R3_T1_A7  seq_R3_R4_t6  1
+    x_R3_T1_A7  seq_R3_R4_t7  1
+    x_R3_T1_A7  seq_R3_R4_t8  1
+    x_R3_T1_A7  seq_R3_R4_t9  1
+    x_R3_T1_A7  seq_R3_R4_t10  1
+    x_R3_T1_A7  seq_R3_R4_t11  1
+    x_R3_T1_A7  seq_R3_R4_t12  1
+    x_R3_T1_A7  seq_R3_R4_t13  1
+    x_R3_T1_A7  seq_R3_R4_t14  1
     x_R3_T1_A7  cap_T1_A2  1
     x_R3_T1_A7  cap_T1_A3  1
     x_R3_T1_A7  cap_T1_A4  1
     x_R3_T1_A7  cap_T1_A5  1
     x_R3_T1_A7  cap_T1_A6  1
     x_R3_T1_A7  cap_T1_A7  1
-    x_R3_T1_B7  Obj       5870.0949167735198
+    x_R3_T1_B7  Obj       5685.9949167735194
     x_R3_T1_B7  once_R3   1
     x_R3_T1_B7  slot_T1_B7  1
-    x_R3_T1_B7  seq_R3_R1_t4  1
-    x_R3_T1_B7  seq_R3_R1_t5  1
-    x_R3_T1_B7  seq_R3_R1_t6  1
-    x_R3_T1_B7  seq_R3_R1_t7  1
-    x_R3_T1_B7  seq_R3_R1_t8  1
-    x_R3_T1_B7  seq_R3_R1_t9  1
-    x_R3_T1_B7  seq_R3_R1_t10  1
-    x_R3_T1_B7  seq_R3_R1_t11  1
-    x_R3_T1_B7  seq_R3_R1_t12  1
-    x_R3_T1_B7  seq_R3_R1_t13  1
-    x_R3_T1_B7  seq_R3_R1_t14  1
-    x_R3_T1_B7  seq_R3_R1_t15  1
-    x_R3_T1_B7  seq_R4_R3_t4  -1
-    x_R3_T1_B7  seq_R4_R3_t5  -1
-    x_R3_T1_B7  seq_R4_R3_t6  -1
-    x_R3_T1_B7  seq_R4_R3_t7  -1
-    x_R3_T1_B7  seq_R4_R3_t8  -1
-    x_R3_T1_B7  seq_R4_R3_t9  -1
-    x_R3_T1_B7  seq_R4_R3_t10  -1
-    x_R3_T1_B7  seq_R4_R3_t11  -1
-    x_R3_T1_B7  seq_R4_R3_t12  -1
-    x_R3_T1_B7  seq_R4_R3_t13  -1
-    x_R3_T1_B7  seq_R4_R3_t14  -1
-    x_R3_T1_B7  seq_R4_R3_t15  -1
-    x_R3_T1_B7  cap_T1_B1  1
-    x_R3_T1_B7  cap_T1_B2  1
+    x_R3_T1_B7  seq_R1_R3_t4  -1
+    x_R3_T1_B7  seq_R1_R3_t5  -1
+    x_R3_T1_B7  seq_R1_R3_t6  -1
+    x_R3_T1_B7  seq_R1_R3_t7  -1
+    x_R3_T1_B7  seq_R1_R3_t8  -1
+    x_R3_T1_B7  seq_R1_R3_t9  -1
+    x_R3_T1_B7  seq_R1_R3_t10  -1
+    x_R3_T1_B7  seq_R1_R3_t11  -1
+    x_R3_T1_B7  seq_R1_R3_t12  -1
+    x_R3_T1_B7  seq_R1_R3_t13  -1
+    x_R3_T1_B7  seq_R1_R3_t14  -1
+    x_R3_T1_B7  seq_R1_R3_t15  -1
+    x_R3_T1_B7  seq_R3_R4_t5  1
+    x_R3_T1_B7  seq_R3_R4_t6  1
+    x_R3_T1_B7  seq_R3_R4_t7  1
+    x_R3_T1_B7  seq_R3_R4_t8  1
+    x_R3_T1_B7  seq_R3_R4_t9  1
+    x_R3_T1_B7  seq_R3_R4_t10  1
+    x_R3_T1_B7  seq_R3_R4_t11  1
+    x_R3_T1_B7  seq_R3_R4_t12  1
+    x_R3_T1_B7  seq_R3_R4_t13  1
+    x_R3_T1_B7  seq_R3_R4_t14  1
+    x_R3_T1_B7  seq_R3_R4_t15  1
     x_R3_T1_B7  cap_T1_B3  1
     x_R3_T1_B7  cap_T1_B4  1
     x_R3_T1_B7  cap_T1_B5  1
     x_R3_T1_B7  cap_T1_B6  1
     x_R3_T1_B7  cap_T1_B7  1
-    x_R3_T1_A8  Obj       6270.1479112250872
+    x_R3_T1_A8  Obj       6086.0479112250869
     x_R3_T1_A8  once_R3   1
     x_R3_T1_A8  slot_T1_A8  1
-    x_R3_T1_A8  seq_R3_R1_t4  1
-    x_R3_T1_A8  seq_R3_R1_t5  1
-    x_R3_T1_A8  seq_R3_R1_t6  1
-    x_R3_T1_A8  seq_R3_R1_t7  1
-    x_R3_T1_A8  seq_R3_R1_t8  1
-    x_R3_T1_A8  seq_R3_R1_t9  1
-    x_R3_T1_A8  seq_R3_R1_t10  1
-    x_R3_T1_A8  seq_R3_R1_t11  1
-    x_R3_T1_A8  seq_R3_R1_t12  1
-    x_R3_T1_A8  seq_R3_R1_t13  1
-    x_R3_T1_A8  seq_R3_R1_t14  1
-    x_R3_T1_A8  seq_R3_R1_t15  1
-    x_R3_T1_A8  seq_R3_R1_t16  1
-    x_R3_T1_A8  seq_R4_R3_t4  -1
-    x_R3_T1_A8  seq_R4_R3_t5  -1
-    x_R3_T1_A8  seq_R4_R3_t6  -1
-    x_R3_T1_A8  seq_R4_R3_t7  -1
-    x_R3_T1_A8  seq_R4_R3_t8  -1
-    x_R3_T1_A8  seq_R4_R3_t9  -1
-    x_R3_T1_A8  seq_R4_R3_t10  -1
-    x_R3_T1_A8  seq_R4_R3_t11  -1
-    x_R3_T1_A8  seq_R4_R3_t12  -1
-    x_R3_T1_A8  seq_R4_R3_t13  -1
-    x_R3_T1_A8  seq_R4_R3_t14  -1
-    x_R3_T1_A8  seq_R4_R3_t15  -1
-    x_R3_T1_A8  seq_R4_R3_t16  -1
+    x_R3_T1_A8  seq_R1_R3_t4  -1
+    x_R3_T1_A8  seq_R1_R3_t5  -1
+    x_R3_T1_A8  seq_R1_R3_t6  -1
+    x_R3_T1_A8  seq_R1_R3_t7  -1
+    x_R3_T1_A8  seq_R1_R3_t8  -1
+    x_R3_T1_A8  seq_R1_R3_t9  -1
+    x_R3_T1_A8  seq_R1_R3_t10  -1
+    x_R3_T1_A8  seq_R1_R3_t11  -1
+    x_R3_T1_A8  seq_R1_R3_t12  -1
+    x_R3_T1_A8  seq_R1_R3_t13  -1
+    x_R3_T1_A8  seq_R1_R3_t14  -1
+    x_R3_T1_A8  seq_R1_R3_t15  -1
+    x_R3_T1_A8  seq_R1_R3_t16  -1
+    x_R3_T1_A8  seq_R3_R4_t5  1
+    x_R3_T1_A8  seq_R3_R4_t6  1
+    x_R3_T1_A8  seq_R3_R4_t7  1
+    x_R3_T1_A8  seq_R3_R4_t8  1
+    x_R3_T1_A8  seq_R3_R4_t9  1
+    x_R3_T1_A8  seq_R3_R4_t10  1
+    x_R3_T1_A8  seq_R3_R4_t11  1
+    x_R3_T1_A8  seq_R3_R4_t12  1
+    x_R3_T1_A8  seq_R3_R4_t13  1
+    x_R3_T1_A8  seq_R3_R4_t14  1
+    x_R3_T1_A8  seq_R3_R4_t15  1
+    x_R3_T1_A8  seq_R3_R4_t16  1
     x_R3_T1_A8  cap_T1_A2  1
     x_R3_T1_A8  cap_T1_A3  1
     x_R3_T1_A8  cap_T1_A4  1
@@ -1202,78 +1096,74 @@ COLUMNS
     x_R3_T1_A8  cap_T1_A6  1
     x_R3_T1_A8  cap_T1_A7  1
     x_R3_T1_A8  cap_T1_A8  1
-    x_R3_T1_B8  Obj       6670.2009056766556
+    x_R3_T1_B8  Obj       6486.1009056766552
     x_R3_T1_B8  once_R3   1
     x_R3_T1_B8  slot_T1_B8  1
-    x_R3_T1_B8  seq_R3_R1_t4  1
-    x_R3_T1_B8  seq_R3_R1_t5  1
-    x_R3_T1_B8  seq_R3_R1_t6  1
-    x_R3_T1_B8  seq_R3_R1_t7  1
-    x_R3_T1_B8  seq_R3_R1_t8  1
-    x_R3_T1_B8  seq_R3_R1_t9  1
-    x_R3_T1_B8  seq_R3_R1_t10  1
-    x_R3_T1_B8  seq_R3_R1_t11  1
-    x_R3_T1_B8  seq_R3_R1_t12  1
-    x_R3_T1_B8  seq_R3_R1_t13  1
-    x_R3_T1_B8  seq_R3_R1_t14  1
-    x_R3_T1_B8  seq_R3_R1_t15  1
-    x_R3_T1_B8  seq_R3_R1_t16  1
-    x_R3_T1_B8  seq_R3_R1_t17  1
-    x_R3_T1_B8  seq_R4_R3_t4  -1
-    x_R3_T1_B8  seq_R4_R3_t5  -1
-    x_R3_T1_B8  seq_R4_R3_t6  -1
-    x_R3_T1_B8  seq_R4_R3_t7  -1
-    x_R3_T1_B8  seq_R4_R3_t8  -1
-    x_R3_T1_B8  seq_R4_R3_t9  -1
-    x_R3_T1_B8  seq_R4_R3_t10  -1
-    x_R3_T1_B8  seq_R4_R3_t11  -1
-    x_R3_T1_B8  seq_R4_R3_t12  -1
-    x_R3_T1_B8  seq_R4_R3_t13  -1
-    x_R3_T1_B8  seq_R4_R3_t14  -1
-    x_R3_T1_B8  seq_R4_R3_t15  -1
-    x_R3_T1_B8  seq_R4_R3_t16  -1
-    x_R3_T1_B8  seq_R4_R3_t17  -1
-    x_R3_T1_B8  cap_T1_B1  1
-    x_R3_T1_B8  cap_T1_B2  1
+    x_R3_T1_B8  seq_R1_R3_t4  -1
+    x_R3_T1_B8  seq_R1_R3_t5  -1
+    x_R3_T1_B8  seq_R1_R3_t6  -1
+    x_R3_T1_B8  seq_R1_R3_t7  -1
+    x_R3_T1_B8  seq_R1_R3_t8  -1
+    x_R3_T1_B8  seq_R1_R3_t9  -1
+    x_R3_T1_B8  seq_R1_R3_t10  -1
+    x_R3_T1_B8  seq_R1_R3_t11  -1
+    x_R3_T1_B8  seq_R1_R3_t12  -1
+    x_R3_T1_B8  seq_R1_R3_t13  -1
+    x_R3_T1_B8  seq_R1_R3_t14  -1
+    x_R3_T1_B8  seq_R1_R3_t15  -1
+    x_R3_T1_B8  seq_R1_R3_t16  -1
+    x_R3_T1_B8  seq_R1_R3_t17  -1
+    x_R3_T1_B8  seq_R3_R4_t5  1
+    x_R3_T1_B8  seq_R3_R4_t6  1
+    x_R3_T1_B8  seq_R3_R4_t7  1
+    x_R3_T1_B8  seq_R3_R4_t8  1
+    x_R3_T1_B8  seq_R3_R4_t9  1
+    x_R3_T1_B8  seq_R3_R4_t10  1
+    x_R3_T1_B8  seq_R3_R4_t11  1
+    x_R3_T1_B8  seq_R3_R4_t12  1
+    x_R3_T1_B8  seq_R3_R4_t13  1
+    x_R3_T1_B8  seq_R3_R4_t14  1
+    x_R3_T1_B8  seq_R3_R4_t15  1
+    x_R3_T1_B8  seq_R3_R4_t16  1
+    x_R3_T1_B8  seq_R3_R4_t17  1
     x_R3_T1_B8  cap_T1_B3  1
     x_R3_T1_B8  cap_T1_B4  1
     x_R3_T1_B8  cap_T1_B5  1
     x_R3_T1_B8  cap_T1_B6  1
     x_R3_T1_B8  cap_T1_B7  1
     x_R3_T1_B8  cap_T1_B8  1
-    x_R3_T1_A9  Obj       7070.253900128223
+    x_R3_T1_A9  Obj       6886.1539001282226
     x_R3_T1_A9  once_R3   1
     x_R3_T1_A9  slot_T1_A9  1
-    x_R3_T1_A9  seq_R3_R1_t4  1
-    x_R3_T1_A9  seq_R3_R1_t5  1
-    x_R3_T1_A9  seq_R3_R1_t6  1
-    x_R3_T1_A9  seq_R3_R1_t7  1
-    x_R3_T1_A9  seq_R3_R1_t8  1
-    x_R3_T1_A9  seq_R3_R1_t9  1
-    x_R3_T1_A9  seq_R3_R1_t10  1
-    x_R3_T1_A9  seq_R3_R1_t11  1
-    x_R3_T1_A9  seq_R3_R1_t12  1
-    x_R3_T1_A9  seq_R3_R1_t13  1
-    x_R3_T1_A9  seq_R3_R1_t14  1
-    x_R3_T1_A9  seq_R3_R1_t15  1
-    x_R3_T1_A9  seq_R3_R1_t16  1
-    x_R3_T1_A9  seq_R3_R1_t17  1
-    x_R3_T1_A9  seq_R3_R1_t18  1
-    x_R3_T1_A9  seq_R4_R3_t4  -1
-    x_R3_T1_A9  seq_R4_R3_t5  -1
-    x_R3_T1_A9  seq_R4_R3_t6  -1
-    x_R3_T1_A9  seq_R4_R3_t7  -1
-    x_R3_T1_A9  seq_R4_R3_t8  -1
-    x_R3_T1_A9  seq_R4_R3_t9  -1
-    x_R3_T1_A9  seq_R4_R3_t10  -1
-    x_R3_T1_A9  seq_R4_R3_t11  -1
-    x_R3_T1_A9  seq_R4_R3_t12  -1
-    x_R3_T1_A9  seq_R4_R3_t13  -1
-    x_R3_T1_A9  seq_R4_R3_t14  -1
-    x_R3_T1_A9  seq_R4_R3_t15  -1
-    x_R3_T1_A9  seq_R4_R3_t16  -1
-    x_R3_T1_A9  seq_R4_R3_t17  -1
-    x_R3_T1_A9  seq_R4_R3_t18  -1
+    x_R3_T1_A9  seq_R1_R3_t4  -1
+    x_R3_T1_A9  seq_R1_R3_t5  -1
+    x_R3_T1_A9  seq_R1_R3_t6  -1
+    x_R3_T1_A9  seq_R1_R3_t7  -1
+    x_R3_T1_A9  seq_R1_R3_t8  -1
+    x_R3_T1_A9  seq_R1_R3_t9  -1
+    x_R3_T1_A9  seq_R1_R3_t10  -1
+    x_R3_T1_A9  seq_R1_R3_t11  -1
+    x_R3_T1_A9  seq_R1_R3_t12  -1
+    x_R3_T1_A9  seq_R1_R3_t13  -1
+    x_R3_T1_A9  seq_R1_R3_t14  -1
+    x_R3_T1_A9  seq_R1_R3_t15  -1
+    x_R3_T1_A9  seq_R1_R3_t16  -1
+    x_R3_T1_A9  seq_R1_R3_t17  -1
+    x_R3_T1_A9  seq_R1_R3_t18  -1
+    x_R3_T1_A9  seq_R3_R4_t5  1
+    x_R3_T1_A9  seq_R3_R4_t6  1
+    x_R3_T1_A9  seq_R3_R4_t7  1
+    x_R3_T1_A9  seq_R3_R4_t8  1
+    x_R3_T1_A9  seq_R3_R4_t9  1
+    x_R3_T1_A9  seq_R3_R4_t10  1
+    x_R3_T1_A9  seq_R3_R4_t11  1
+    x_R3_T1_A9  seq_R3_R4_t12  1
+    x_R3_T1_A9  seq_R3_R4_t13  1
+    x_R3_T1_A9  seq_R3_R4_t14  1
+    x_R3_T1_A9  seq_R3_R4_t15  1
+    x_R3_T1_A9  seq_R3_R4_t16  1
+    x_R3_T1_A9  seq_R3_R4_t17  1
+    x_R3_T1_A9  seq_R3_R4_t18  1
     x_R3_T1_A9  cap_T1_A2  1
     x_R3_T1_A9  cap_T1_A3  1
     x_R3_T1_A9  cap_T1_A4  1
@@ -1282,43 +1172,40 @@ COLUMNS
     x_R3_T1_A9  cap_T1_A7  1
     x_R3_T1_A9  cap_T1_A8  1
     x_R3_T1_A9  cap_T1_A9  1
-    x_R3_T1_B9  Obj       7470.3068945797913
+    x_R3_T1_B9  Obj       7286.206894579791
     x_R3_T1_B9  once_R3   1
     x_R3_T1_B9  slot_T1_B9  1
-    x_R3_T1_B9  seq_R3_R1_t4  1
-    x_R3_T1_B9  seq_R3_R1_t5  1
-    x_R3_T1_B9  seq_R3_R1_t6  1
-    x_R3_T1_B9  seq_R3_R1_t7  1
-    x_R3_T1_B9  seq_R3_R1_t8  1
-    x_R3_T1_B9  seq_R3_R1_t9  1
-    x_R3_T1_B9  seq_R3_R1_t10  1
-    x_R3_T1_B9  seq_R3_R1_t11  1
-    x_R3_T1_B9  seq_R3_R1_t12  1
-    x_R3_T1_B9  seq_R3_R1_t13  1
-    x_R3_T1_B9  seq_R3_R1_t14  1
-    x_R3_T1_B9  seq_R3_R1_t15  1
-    x_R3_T1_B9  seq_R3_R1_t16  1
-    x_R3_T1_B9  seq_R3_R1_t17  1
-    x_R3_T1_B9  seq_R3_R1_t18  1
-    x_R3_T1_B9  seq_R3_R1_t19  1
-    x_R3_T1_B9  seq_R4_R3_t4  -1
-    x_R3_T1_B9  seq_R4_R3_t5  -1
-    x_R3_T1_B9  seq_R4_R3_t6  -1
-    x_R3_T1_B9  seq_R4_R3_t7  -1
-    x_R3_T1_B9  seq_R4_R3_t8  -1
-    x_R3_T1_B9  seq_R4_R3_t9  -1
-    x_R3_T1_B9  seq_R4_R3_t10  -1
-    x_R3_T1_B9  seq_R4_R3_t11  -1
-    x_R3_T1_B9  seq_R4_R3_t12  -1
-    x_R3_T1_B9  seq_R4_R3_t13  -1
-    x_R3_T1_B9  seq_R4_R3_t14  -1
-    x_R3_T1_B9  seq_R4_R3_t15  -1
-    x_R3_T1_B9  seq_R4_R3_t16  -1
-    x_R3_T1_B9  seq_R4_R3_t17  -1
-    x_R3_T1_B9  seq_R4_R3_t18  -1
-    x_R3_T1_B9  seq_R4_R3_t19  -1
-    x_R3_T1_B9  cap_T1_B1  1
-    x_R3_T1_B9  cap_T1_B2  1
+    x_R3_T1_B9  seq_R1_R3_t4  -1
+    x_R3_T1_B9  seq_R1_R3_t5  -1
+    x_R3_T1_B9  seq_R1_R3_t6  -1
+    x_R3_T1_B9  seq_R1_R3_t7  -1
+    x_R3_T1_B9  seq_R1_R3_t8  -1
+    x_R3_T1_B9  seq_R1_R3_t9  -1
+    x_R3_T1_B9  seq_R1_R3_t10  -1
+    x_R3_T1_B9  seq_R1_R3_t11  -1
+    x_R3_T1_B9  seq_R1_R3_t12  -1
+    x_R3_T1_B9  seq_R1_R3_t13  -1
+    x_R3_T1_B9  seq_R1_R3_t14  -1
+    x_R3_T1_B9  seq_R1_R3_t15  -1
+    x_R3_T1_B9  seq_R1_R3_t16  -1
+    x_R3_T1_B9  seq_R1_R3_t17  -1
+    x_R3_T1_B9  seq_R1_R3_t18  -1
+    x_R3_T1_B9  seq_R1_R3_t19  -1
+    x_R3_T1_B9  seq_R3_R4_t5  1
+    x_R3_T1_B9  seq_R3_R4_t6  1
+    x_R3_T1_B9  seq_R3_R4_t7  1
+    x_R3_T1_B9  seq_R3_R4_t8  1
+    x_R3_T1_B9  seq_R3_R4_t9  1
+    x_R3_T1_B9  seq_R3_R4_t10  1
+    x_R3_T1_B9  seq_R3_R4_t11  1
+    x_R3_T1_B9  seq_R3_R4_t12  1
+    x_R3_T1_B9  seq_R3_R4_t13  1
+    x_R3_T1_B9  seq_R3_R4_t14  1
+    x_R3_T1_B9  seq_R3_R4_t15  1
+    x_R3_T1_B9  seq_R3_R4_t16  1
+    x_R3_T1_B9  seq_R3_R4_t17  1
+    x_R3_T1_B9  seq_R3_R4_t18  1
+    x_R3_T1_B9  seq_R3_R4_t19  1
     x_R3_T1_B9  cap_T1_B3  1
     x_R3_T1_B9  cap_T1_B4  1
     x_R3_T1_B9  cap_T1_B5  1
@@ -1326,398 +1213,631 @@ COLUMNS
     x_R3_T1_B9  cap_T1_B7  1
     x_R3_T1_B9  cap_T1_B8  1
     x_R3_T1_B9  cap_T1_B9  1
-    x_R4_T1_B0  Obj       398.75299445156793
-    x_R4_T1_B0  once_R4   1
-    x_R4_T1_B0  slot_T1_B0  1
-    x_R4_T1_A1  Obj       798.80598890313593
-    x_R4_T1_A1  once_R4   1
-    x_R4_T1_A1  slot_T1_A1  1
-    x_R4_T1_A1  seq_R5_R4_t2  -1
-    x_R4_T1_B1  Obj       1198.8589833547039
-    x_R4_T1_B1  once_R4   1
-    x_R4_T1_B1  slot_T1_B1  1
-    x_R4_T1_B1  seq_R5_R4_t2  -1
-    x_R4_T1_B1  seq_R5_R4_t3  -1
-    x_R4_T1_B1  cap_T1_B1  1
-    x_R4_T1_A2  Obj       1598.9119778062718
+    x_R3_T1_A10  Obj       7686.2598890313584
+    x_R3_T1_A10  once_R3   1
+    x_R3_T1_A10  slot_T1_A10  1
+    x_R3_T1_A10  seq_R1_R3_t4  -1
+    x_R3_T1_A10  seq_R1_R3_t5  -1
+    x_R3_T1_A10  seq_R1_R3_t6  -1
+    x_R3_T1_A10  seq_R1_R3_t7  -1
+    x_R3_T1_A10  seq_R1_R3_t8  -1
+    x_R3_T1_A10  seq_R1_R3_t9  -1
+    x_R3_T1_A10  seq_R1_R3_t10  -1
+    x_R3_T1_A10  seq_R1_R3_t11  -1
+    x_R3_T1_A10  seq_R1_R3_t12  -1
+    x_R3_T1_A10  seq_R1_R3_t13  -1
+    x_R3_T1_A10  seq_R1_R3_t14  -1
+    x_R3_T1_A10  seq_R1_R3_t15  -1
+    x_R3_T1_A10  seq_R1_R3_t16  -1
+    x_R3_T1_A10  seq_R1_R3_t17  -1
+    x_R3_T1_A10  seq_R1_R3_t18  -1
+    x_R3_T1_A10  seq_R1_R3_t19  -1
+    x_R3_T1_A10  seq_R3_R4_t5  1
+    x_R3_T1_A10  seq_R3_R4_t6  1
+    x_R3_T1_A10  seq_R3_R4_t7  1
+    x_R3_T1_A10  seq_R3_R4_t8  1
+    x_R3_T1_A10  seq_R3_R4_t9  1
+    x_R3_T1_A10  seq_R3_R4_t10  1
+    x_R3_T1_A10  seq_R3_R4_t11  1
+    x_R3_T1_A10  seq_R3_R4_t12  1
+    x_R3_T1_A10  seq_R3_R4_t13  1
+    x_R3_T1_A10  seq_R3_R4_t14  1
+    x_R3_T1_A10  seq_R3_R4_t15  1
+    x_R3_T1_A10  seq_R3_R4_t16  1
+    x_R3_T1_A10  seq_R3_R4_t17  1
+    x_R3_T1_A10  seq_R3_R4_t18  1
+    x_R3_T1_A10  seq_R3_R4_t19  1
+    x_R3_T1_A10  seq_R3_R4_t20  1
+    x_R3_T1_A10  cap_T1_A2  1
+    x_R3_T1_A10  cap_T1_A3  1
+    x_R3_T1_A10  cap_T1_A4  1
+    x_R3_T1_A10  cap_T1_A5  1
+    x_R3_T1_A10  cap_T1_A6  1
+    x_R3_T1_A10  cap_T1_A7  1
+    x_R3_T1_A10  cap_T1_A8  1
+    x_R3_T1_A10  cap_T1_A9  1
+    x_R3_T1_A10  cap_T1_A10  1
+    x_R3_T1_B10  Obj       8086.3128834829267
+    x_R3_T1_B10  once_R3   1
+    x_R3_T1_B10  slot_T1_B10  1
+    x_R3_T1_B10  seq_R1_R3_t4  -1
+    x_R3_T1_B10  seq_R1_R3_t5  -1
+    x_R3_T1_B10  seq_R1_R3_t6  -1
+    x_R3_T1_B10  seq_R1_R3_t7  -1
+    x_R3_T1_B10  seq_R1_R3_t8  -1
+    x_R3_T1_B10  seq_R1_R3_t9  -1
+    x_R3_T1_B10  seq_R1_R3_t10  -1
+    x_R3_T1_B10  seq_R1_R3_t11  -1
+    x_R3_T1_B10  seq_R1_R3_t12  -1
+    x_R3_T1_B10  seq_R1_R3_t13  -1
+    x_R3_T1_B10  seq_R1_R3_t14  -1
+    x_R3_T1_B10  seq_R1_R3_t15  -1
+    x_R3_T1_B10  seq_R1_R3_t16  -1
+    x_R3_T1_B10  seq_R1_R3_t17  -1
+    x_R3_T1_B10  seq_R1_R3_t18  -1
+    x_R3_T1_B10  seq_R1_R3_t19  -1
+    x_R3_T1_B10  seq_R3_R4_t5  1
+    x_R3_T1_B10  seq_R3_R4_t6  1
+    x_R3_T1_B10  seq_R3_R4_t7  1
+    x_R3_T1_B10  seq_R3_R4_t8  1
+    x_R3_T1_B10  seq_R3_R4_t9  1
+    x_R3_T1_B10  seq_R3_R4_t10  1
+    x_R3_T1_B10  seq_R3_R4_t11  1
+    x_R3_T1_B10  seq_R3_R4_t12  1
+    x_R3_T1_B10  seq_R3_R4_t13  1
+    x_R3_T1_B10  seq_R3_R4_t14  1
+    x_R3_T1_B10  seq_R3_R4_t15  1
+    x_R3_T1_B10  seq_R3_R4_t16  1
+    x_R3_T1_B10  seq_R3_R4_t17  1
+    x_R3_T1_B10  seq_R3_R4_t18  1
+    x_R3_T1_B10  seq_R3_R4_t19  1
+    x_R3_T1_B10  seq_R3_R4_t20  1
+    x_R3_T1_B10  seq_R3_R4_t21  1
+    x_R3_T1_B10  cap_T1_B3  1
+    x_R3_T1_B10  cap_T1_B4  1
+    x_R3_T1_B10  cap_T1_B5  1
+    x_R3_T1_B10  cap_T1_B6  1
+    x_R3_T1_B10  cap_T1_B7  1
+    x_R3_T1_B10  cap_T1_B8  1
+    x_R3_T1_B10  cap_T1_B9  1
+    x_R3_T1_B10  cap_T1_B10  1
+    x_R3_T1_A11  Obj       8486.3658779344951
+    x_R3_T1_A11  once_R3   1
+    x_R3_T1_A11  slot_T1_A11  1
+    x_R3_T1_A11  seq_R1_R3_t4  -1
+    x_R3_T1_A11  seq_R1_R3_t5  -1
+    x_R3_T1_A11  seq_R1_R3_t6  -1
+    x_R3_T1_A11  seq_R1_R3_t7  -1
+    x_R3_T1_A11  seq_R1_R3_t8  -1
+    x_R3_T1_A11  seq_R1_R3_t9  -1
+    x_R3_T1_A11  seq_R1_R3_t10  -1
+    x_R3_T1_A11  seq_R1_R3_t11  -1
+    x_R3_T1_A11  seq_R1_R3_t12  -1
+    x_R3_T1_A11  seq_R1_R3_t13  -1
+    x_R3_T1_A11  seq_R1_R3_t14  -1
+    x_R3_T1_A11  seq_R1_R3_t15  -1
+    x_R3_T1_A11  seq_R1_R3_t16  -1
+    x_R3_T1_A11  seq_R1_R3_t17  -1
+    x_R3_T1_A11  seq_R1_R3_t18  -1
+    x_R3_T1_A11  seq_R1_R3_t19  -1
+    x_R3_T1_A11  seq_R3_R4_t5  1
+    x_R3_T1_A11  seq_R3_R4_t6  1
+    x_R3_T1_A11  seq_R3_R4_t7  1
+    x_R3_T1_A11  seq_R3_R4_t8  1
+    x_R3_T1_A11  seq_R3_R4_t9  1
+    x_R3_T1_A11  seq_R3_R4_t10  1
+    x_R3_T1_A11  seq_R3_R4_t11  1
+    x_R3_T1_A11  seq_R3_R4_t12  1
+    x_R3_T1_A11  seq_R3_R4_t13  1
+    x_R3_T1_A11  seq_R3_R4_t14  1
+    x_R3_T1_A11  seq_R3_R4_t15  1
+    x_R3_T1_A11  seq_R3_R4_t16  1
+    x_R3_T1_A11  seq_R3_R4_t17  1
+    x_R3_T1_A11  seq_R3_R4_t18  1
+    x_R3_T1_A11  seq_R3_R4_t19  1
+    x_R3_T1_A11  seq_R3_R4_t20  1
+    x_R3_T1_A11  seq_R3_R4_t21  1
+    x_R3_T1_A11  seq_R3_R4_t22  1
+    x_R3_T1_A11  cap_T1_A2  1
+    x_R3_T1_A11  cap_T1_A3  1
+    x_R3_T1_A11  cap_T1_A4  1
+    x_R3_T1_A11  cap_T1_A5  1
+    x_R3_T1_A11  cap_T1_A6  1
+    x_R3_T1_A11  cap_T1_A7  1
+    x_R3_T1_A11  cap_T1_A8  1
+    x_R3_T1_A11  cap_T1_A9  1
+    x_R3_T1_A11  cap_T1_A10  1
+    x_R3_T1_A11  cap_T1_A11  1
+    x_R3_T1_B11  Obj       8886.4188723860625
+    x_R3_T1_B11  once_R3   1
+    x_R3_T1_B11  slot_T1_B11  1
+    x_R3_T1_B11  seq_R1_R3_t4  -1
+    x_R3_T1_B11  seq_R1_R3_t5  -1
+    x_R3_T1_B11  seq_R1_R3_t6  -1
+    x_R3_T1_B11  seq_R1_R3_t7  -1
+    x_R3_T1_B11  seq_R1_R3_t8  -1
+    x_R3_T1_B11  seq_R1_R3_t9  -1
+    x_R3_T1_B11  seq_R1_R3_t10  -1
+    x_R3_T1_B11  seq_R1_R3_t11  -1
+    x_R3_T1_B11  seq_R1_R3_t12  -1
+    x_R3_T1_B11  seq_R1_R3_t13  -1
+    x_R3_T1_B11  seq_R1_R3_t14  -1
+    x_R3_T1_B11  seq_R1_R3_t15  -1
+    x_R3_T1_B11  seq_R1_R3_t16  -1
+    x_R3_T1_B11  seq_R1_R3_t17  -1
+    x_R3_T1_B11  seq_R1_R3_t18  -1
+    x_R3_T1_B11  seq_R1_R3_t19  -1
+    x_R3_T1_B11  seq_R3_R4_t5  1
+    x_R3_T1_B11  seq_R3_R4_t6  1
+    x_R3_T1_B11  seq_R3_R4_t7  1
+    x_R3_T1_B11  seq_R3_R4_t8  1
+    x_R3_T1_B11  seq_R3_R4_t9  1
+    x_R3_T1_B11  seq_R3_R4_t10  1
+    x_R3_T1_B11  seq_R3_R4_t11  1
+    x_R3_T1_B11  seq_R3_R4_t12  1
+    x_R3_T1_B11  seq_R3_R4_t13  1
+    x_R3_T1_B11  seq_R3_R4_t14  1
+    x_R3_T1_B11  seq_R3_R4_t15  1
+    x_R3_T1_B11  seq_R3_R4_t16  1
+    x_R3_T1_B11  seq_R3_R4_t17  1
+    x_R3_T1_B11  seq_R3_R4_t18  1
+    x_R3_T1_B11  seq_R3_R4_t19  1
+    x_R3_T1_B11  seq_R3_R4_t20  1
+    x_R3_T1_B11  seq_R3_R4_t21  1
+    x_R3_T1_B11  seq_R3_R4_t22  1
+    x_R3_T1_B11  seq_R3_R4_t23  1
+    x_R3_T1_B11  cap_T1_B3  1
+    x_R3_T1_B11  cap_T1_B4  1
+    x_R3_T1_B11  cap_T1_B5  1
+    x_R3_T1_B11  cap_T1_B6  1
+    x_R3_T1_B11  cap_T1_B7  1
+    x_R3_T1_B11  cap_T1_B8  1
+    x_R3_T1_B11  cap_T1_B9  1
+    x_R3_T1_B11  cap_T1_B10  1
+    x_R3_T1_A12  Obj       9286.4718668376318
+    x_R3_T1_A12  once_R3   1
+    x_R3_T1_A12  slot_T1_A12  1
+    x_R3_T1_A12  seq_R1_R3_t4  -1
+    x_R3_T1_A12  seq_R1_R3_t5  -1
+    x_R3_T1_A12  seq_R1_R3_t6  -1
+    x_R3_T1_A12  seq_R1_R3_t7  -1
+    x_R3_T1_A12  seq_R1_R3_t8  -1
+    x_R3_T1_A12  seq_R1_R3_t9  -1
+    x_R3_T1_A12  seq_R1_R3_t10  -1
+    x_R3_T1_A12  seq_R1_R3_t11  -1
+    x_R3_T1_A12  seq_R1_R3_t12  -1
+    x_R3_T1_A12  seq_R1_R3_t13  -1
+    x_R3_T1_A12  seq_R1_R3_t14  -1
+    x_R3_T1_A12  seq_R1_R3_t15  -1
+    x_R3_T1_A12  seq_R1_R3_t16  -1
+    x_R3_T1_A12  seq_R1_R3_t17  -1
+    x_R3_T1_A12  seq_R1_R3_t18  -1
+    x_R3_T1_A12  seq_R1_R3_t19  -1
+    x_R3_T1_A12  seq_R3_R4_t5  1
+    x_R3_T1_A12  seq_R3_R4_t6  1
+    x_R3_T1_A12  seq_R3_R4_t7  1
+    x_R3_T1_A12  seq_R3_R4_t8  1
+    x_R3_T1_A12  seq_R3_R4_t9  1
+    x_R3_T1_A12  seq_R3_R4_t10  1
+    x_R3_T1_A12  seq_R3_R4_t11  1
+    x_R3_T1_A12  seq_R3_R4_t12  1
+    x_R3_T1_A12  seq_R3_R4_t13  1
+    x_R3_T1_A12  seq_R3_R4_t14  1
+    x_R3_T1_A12  seq_R3_R4_t15  1
+    x_R3_T1_A12  seq_R3_R4_t16  1
+    x_R3_T1_A12  seq_R3_R4_t17  1
+    x_R3_T1_A12  seq_R3_R4_t18  1
+    x_R3_T1_A12  seq_R3_R4_t19  1
+    x_R3_T1_A12  seq_R3_R4_t20  1
+    x_R3_T1_A12  seq_R3_R4_t21  1
+    x_R3_T1_A12  seq_R3_R4_t22  1
+    x_R3_T1_A12  seq_R3_R4_t23  1
+    x_R3_T1_A12  seq_R3_R4_t24  1
+    x_R3_T1_A12  cap_T1_A2  1
+    x_R3_T1_A12  cap_T1_A3  1
+    x_R3_T1_A12  cap_T1_A4  1
+    x_R3_T1_A12  cap_T1_A5  1
+    x_R3_T1_A12  cap_T1_A6  1
+    x_R3_T1_A12  cap_T1_A7  1
+    x_R3_T1_A12  cap_T1_A8  1
+    x_R3_T1_A12  cap_T1_A9  1
+    x_R3_T1_A12  cap_T1_A10  1
+    x_R3_T1_A12  cap_T1_A11  1
+    x_R3_T1_B12  Obj       9686.5248612891992
+    x_R3_T1_B12  once_R3   1
+    x_R3_T1_B12  slot_T1_B12  1
+    x_R3_T1_B12  seq_R1_R3_t4  -1
+    x_R3_T1_B12  seq_R1_R3_t5  -1
+    x_R3_T1_B12  seq_R1_R3_t6  -1
+    x_R3_T1_B12  seq_R1_R3_t7  -1
+    x_R3_T1_B12  seq_R1_R3_t8  -1
+    x_R3_T1_B12  seq_R1_R3_t9  -1
+    x_R3_T1_B12  seq_R1_R3_t10  -1
+    x_R3_T1_B12  seq_R1_R3_t11  -1
+    x_R3_T1_B12  seq_R1_R3_t12  -1
+    x_R3_T1_B12  seq_R1_R3_t13  -1
+    x_R3_T1_B12  seq_R1_R3_t14  -1
+    x_R3_T1_B12  seq_R1_R3_t15  -1
+    x_R3_T1_B12  seq_R1_R3_t16  -1
+    x_R3_T1_B12  seq_R1_R3_t17  -1
+    x_R3_T1_B12  seq_R1_R3_t18  -1
+    x_R3_T1_B12  seq_R1_R3_t19  -1
+    x_R3_T1_B12  seq_R3_R4_t5  1
+    x_R3_T1_B12  seq_R3_R4_t6  1
+    x_R3_T1_B12  seq_R3_R4_t7  1
+    x_R3_T1_B12  seq_R3_R4_t8  1
+    x_R3_T1_B12  seq_R3_R4_t9  1
+    x_R3_T1_B12  seq_R3_R4_t10  1
+    x_R3_T1_B12  seq_R3_R4_t11  1
+    x_R3_T1_B12  seq_R3_R4_t12  1
+    x_R3_T1_B12  seq_R3_R4_t13  1
+    x_R3_T1_B12  seq_R3_R4_t14  1
+    x_R3_T1_B12  seq_R3_R4_t15  1
+    x_R3_T1_B12  seq_R3_R4_t16  1
+    x_R3_T1_B12  seq_R3_R4_t17  1
+    x_R3_T1_B12  seq_R3_R4_t18  1
+    x_R3_T1_B12  seq_R3_R4_t19  1
+    x_R3_T1_B12  seq_R3_R4_t20  1
+    x_R3_T1_B12  seq_R3_R4_t21  1
+    x_R3_T1_B12  seq_R3_R4_t22  1
+    x_R3_T1_B12  seq_R3_R4_t23  1
+    x_R3_T1_B12  seq_R3_R4_t24  1
+    x_R3_T1_B12  seq_R3_R4_t25  1
+    x_R3_T1_B12  cap_T1_B3  1
+    x_R3_T1_B12  cap_T1_B4  1
+    x_R3_T1_B12  cap_T1_B5  1
+    x_R3_T1_B12  cap_T1_B6  1
+    x_R3_T1_B12  cap_T1_B7  1
+    x_R3_T1_B12  cap_T1_B8  1
+    x_R3_T1_B12  cap_T1_B9  1
+    x_R3_T1_B12  cap_T1_B10  1
+    x_R3_T1_A13  Obj       10086.577855740767
+    x_R3_T1_A13  once_R3   1
+    x_R3_T1_A13  seq_R1_R3_t4  -1
+    x_R3_T1_A13  seq_R1_R3_t5  -1
+    x_R3_T1_A13  seq_R1_R3_t6  -1
+    x_R3_T1_A13  seq_R1_R3_t7  -1
+    x_R3_T1_A13  seq_R1_R3_t8  -1
+    x_R3_T1_A13  seq_R1_R3_t9  -1
+    x_R3_T1_A13  seq_R1_R3_t10  -1
+    x_R3_T1_A13  seq_R1_R3_t11  -1
+    x_R3_T1_A13  seq_R1_R3_t12  -1
+    x_R3_T1_A13  seq_R1_R3_t13  -1
+    x_R3_T1_A13  seq_R1_R3_t14  -1
+    x_R3_T1_A13  seq_R1_R3_t15  -1
+    x_R3_T1_A13  seq_R1_R3_t16  -1
+    x_R3_T1_A13  seq_R1_R3_t17  -1
+    x_R3_T1_A13  seq_R1_R3_t18  -1
+    x_R3_T1_A13  seq_R1_R3_t19  -1
+    x_R3_T1_A13  seq_R3_R4_t5  1
+    x_R3_T1_A13  seq_R3_R4_t6  1
+    x_R3_T1_A13  seq_R3_R4_t7  1
+    x_R3_T1_A13  seq_R3_R4_t8  1
+    x_R3_T1_A13  seq_R3_R4_t9  1
+    x_R3_T1_A13  seq_R3_R4_t10  1
+    x_R3_T1_A13  seq_R3_R4_t11  1
+    x_R3_T1_A13  seq_R3_R4_t12  1
+    x_R3_T1_A13  seq_R3_R4_t13  1
+    x_R3_T1_A13  seq_R3_R4_t14  1
+    x_R3_T1_A13  seq_R3_R4_t15  1
+    x_R3_T1_A13  seq_R3_R4_t16  1
+    x_R3_T1_A13  seq_R3_R4_t17  1
+    x_R3_T1_A13  seq_R3_R4_t18  1
+    x_R3_T1_A13  seq_R3_R4_t19  1
+    x_R3_T1_A13  seq_R3_R4_t20  1
+    x_R3_T1_A13  seq_R3_R4_t21  1
+    x_R3_T1_A13  seq_R3_R4_t22  1
+    x_R3_T1_A13  seq_R3_R4_t23  1
+    x_R3_T1_A13  seq_R3_R4_t24  1
+    x_R3_T1_A13  seq_R3_R4_t25  1
+    x_R3_T1_A13  seq_R3_R4_t26  1
+    x_R3_T1_A13  cap_T1_A2  1
+    x_R3_T1_A13  cap_T1_A3  1
+    x_R3_T1_A13  cap_T1_A4  1
+    x_R3_T1_A13  cap_T1_A5  1
+    x_R3_T1_A13  cap_T1_A6  1
+    x_R3_T1_A13  cap_T1_A7  1
+    x_R3_T1_A13  cap_T1_A8  1
+    x_R3_T1_A13  cap_T1_A9  1
+    x_R3_T1_A13  cap_T1_A10  1
+    x_R3_T1_A13  cap_T1_A11  1
+    x_R4_T1_A2  Obj       1212.1119778062716
     x_R4_T1_A2  once_R4   1
     x_R4_T1_A2  slot_T1_A2  1
-    x_R4_T1_A2  seq_R4_R3_t4  1
-    x_R4_T1_A2  seq_R5_R4_t2  -1
-    x_R4_T1_A2  seq_R5_R4_t3  -1
-    x_R4_T1_A2  seq_R5_R4_t4  -1
-    x_R4_T1_A2  cap_T1_A2  1
-    x_R4_T1_B2  Obj       1998.9649722578397
+    x_R4_T1_B2  Obj       1612.1649722578395
     x_R4_T1_B2  once_R4   1
     x_R4_T1_B2  slot_T1_B2  1
-    x_R4_T1_B2  seq_R4_R3_t4  1
-    x_R4_T1_B2  seq_R4_R3_t5  1
-    x_R4_T1_B2  seq_R5_R4_t2  -1
-    x_R4_T1_B2  seq_R5_R4_t3  -1
-    x_R4_T1_B2  seq_R5_R4_t4  -1
-    x_R4_T1_B2  seq_R5_R4_t5  -1
-    x_R4_T1_B2  cap_T1_B1  1
-    x_R4_T1_B2  cap_T1_B2  1
-    x_R4_T1_A3  Obj       2399.0179667094076
+    x_R4_T1_B2  seq_R3_R4_t5  -1
+    x_R4_T1_B2  seq_R4_R6_t5  1
+    x_R4_T1_A3  Obj       2012.2179667094078
     x_R4_T1_A3  once_R4   1
     x_R4_T1_A3  slot_T1_A3  1
-    x_R4_T1_A3  seq_R4_R3_t4  1
-    x_R4_T1_A3  seq_R4_R3_t5  1
-    x_R4_T1_A3  seq_R4_R3_t6  1
-    x_R4_T1_A3  seq_R5_R4_t2  -1
-    x_R4_T1_A3  seq_R5_R4_t3  -1
-    x_R4_T1_A3  seq_R5_R4_t4  -1
-    x_R4_T1_A3  seq_R5_R4_t5  -1
-    x_R4_T1_A3  seq_R5_R4_t6  -1
-    x_R4_T1_A3  cap_T1_A2  1
+    x_R4_T1_A3  seq_R3_R4_t5  -1
+    x_R4_T1_A3  seq_R3_R4_t6  -1
+    x_R4_T1_A3  seq_R4_R6_t5  1
+    x_R4_T1_A3  seq_R4_R6_t6  1
     x_R4_T1_A3  cap_T1_A3  1
-    x_R4_T1_B3  Obj       2799.0709611609755
+    x_R4_T1_B3  Obj       2412.2709611609757
     x_R4_T1_B3  once_R4   1
     x_R4_T1_B3  slot_T1_B3  1
-    x_R4_T1_B3  seq_R4_R3_t4  1
-    x_R4_T1_B3  seq_R4_R3_t5  1
-    x_R4_T1_B3  seq_R4_R3_t6  1
-    x_R4_T1_B3  seq_R4_R3_t7  1
-    x_R4_T1_B3  seq_R5_R4_t2  -1
-    x_R4_T1_B3  seq_R5_R4_t3  -1
-    x_R4_T1_B3  seq_R5_R4_t4  -1
-    x_R4_T1_B3  seq_R5_R4_t5  -1
-    x_R4_T1_B3  seq_R5_R4_t6  -1
-    x_R4_T1_B3  seq_R5_R4_t7  -1
-    x_R4_T1_B3  cap_T1_B1  1
-    x_R4_T1_B3  cap_T1_B2  1
+    x_R4_T1_B3  seq_R3_R4_t5  -1
+    x_R4_T1_B3  seq_R3_R4_t6  -1
+    x_R4_T1_B3  seq_R3_R4_t7  -1
+    x_R4_T1_B3  seq_R4_R6_t5  1
+    x_R4_T1_B3  seq_R4_R6_t6  1
+    x_R4_T1_B3  seq_R4_R6_t7  1
     x_R4_T1_B3  cap_T1_B3  1
-    x_R4_T1_A4  Obj       3199.1239556125433
+    x_R4_T1_A4  Obj       2812.3239556125436
     x_R4_T1_A4  once_R4   1
     x_R4_T1_A4  slot_T1_A4  1
-    x_R4_T1_A4  seq_R4_R3_t4  1
-    x_R4_T1_A4  seq_R4_R3_t5  1
-    x_R4_T1_A4  seq_R4_R3_t6  1
-    x_R4_T1_A4  seq_R4_R3_t7  1
-    x_R4_T1_A4  seq_R4_R3_t8  1
-    x_R4_T1_A4  seq_R5_R4_t2  -1
-    x_R4_T1_A4  seq_R5_R4_t3  -1
-    x_R4_T1_A4  seq_R5_R4_t4  -1
-    x_R4_T1_A4  seq_R5_R4_t5  -1
-    x_R4_T1_A4  seq_R5_R4_t6  -1
-    x_R4_T1_A4  seq_R5_R4_t7  -1
-    x_R4_T1_A4  seq_R5_R4_t8  -1
-    x_R4_T1_A4  cap_T1_A2  1
+    x_R4_T1_A4  seq_R3_R4_t5  -1
+    x_R4_T1_A4  seq_R3_R4_t6  -1
+    x_R4_T1_A4  seq_R3_R4_t7  -1
+    x_R4_T1_A4  seq_R3_R4_t8  -1
+    x_R4_T1_A4  seq_R4_R6_t5  1
+    x_R4_T1_A4  seq_R4_R6_t6  1
+    x_R4_T1_A4  seq_R4_R6_t7  1
+    x_R4_T1_A4  seq_R4_R6_t8  1
     x_R4_T1_A4  cap_T1_A3  1
     x_R4_T1_A4  cap_T1_A4  1
-    x_R4_T1_B4  Obj       3599.1769500641112
+    x_R4_T1_B4  Obj       3212.3769500641115
     x_R4_T1_B4  once_R4   1
     x_R4_T1_B4  slot_T1_B4  1
-    x_R4_T1_B4  seq_R4_R3_t4  1
-    x_R4_T1_B4  seq_R4_R3_t5  1
-    x_R4_T1_B4  seq_R4_R3_t6  1
-    x_R4_T1_B4  seq_R4_R3_t7  1
-    x_R4_T1_B4  seq_R4_R3_t8  1
-    x_R4_T1_B4  seq_R4_R3_t9  1
-    x_R4_T1_B4  seq_R5_R4_t2  -1
-    x_R4_T1_B4  seq_R5_R4_t3  -1
-    x_R4_T1_B4  seq_R5_R4_t4  -1
-    x_R4_T1_B4  seq_R5_R4_t5  -1
-    x_R4_T1_B4  seq_R5_R4_t6  -1
-    x_R4_T1_B4  seq_R5_R4_t7  -1
-    x_R4_T1_B4  seq_R5_R4_t8  -1
-    x_R4_T1_B4  seq_R5_R4_t9  -1
-    x_R4_T1_B4  cap_T1_B1  1
-    x_R4_T1_B4  cap_T1_B2  1
+    x_R4_T1_B4  seq_R3_R4_t5  -1
+    x_R4_T1_B4  seq_R3_R4_t6  -1
+    x_R4_T1_B4  seq_R3_R4_t7  -1
+    x_R4_T1_B4  seq_R3_R4_t8  -1
+    x_R4_T1_B4  seq_R3_R4_t9  -1
+    x_R4_T1_B4  seq_R4_R6_t5  1
+    x_R4_T1_B4  seq_R4_R6_t6  1
+    x_R4_T1_B4  seq_R4_R6_t7  1
+    x_R4_T1_B4  seq_R4_R6_t8  1
+    x_R4_T1_B4  seq_R4_R6_t9  1
     x_R4_T1_B4  cap_T1_B3  1
     x_R4_T1_B4  cap_T1_B4  1
-    x_R4_T1_A5  Obj       3999.2299445156791
+    x_R4_T1_A5  Obj       3612.4299445156794
     x_R4_T1_A5  once_R4   1
     x_R4_T1_A5  slot_T1_A5  1
-    x_R4_T1_A5  seq_R4_R3_t4  1
-    x_R4_T1_A5  seq_R4_R3_t5  1
-    x_R4_T1_A5  seq_R4_R3_t6  1
-    x_R4_T1_A5  seq_R4_R3_t7  1
-    x_R4_T1_A5  seq_R4_R3_t8  1
-    x_R4_T1_A5  seq_R4_R3_t9  1
-    x_R4_T1_A5  seq_R4_R3_t10  1
-    x_R4_T1_A5  seq_R5_R4_t2  -1
-    x_R4_T1_A5  seq_R5_R4_t3  -1
-    x_R4_T1_A5  seq_R5_R4_t4  -1
-    x_R4_T1_A5  seq_R5_R4_t5  -1
-    x_R4_T1_A5  seq_R5_R4_t6  -1
-    x_R4_T1_A5  seq_R5_R4_t7  -1
-    x_R4_T1_A5  seq_R5_R4_t8  -1
-    x_R4_T1_A5  seq_R5_R4_t9  -1
-    x_R4_T1_A5  seq_R5_R4_t10  -1
-    x_R4_T1_A5  cap_T1_A2  1
+    x_R4_T1_A5  seq_R3_R4_t5  -1
+    x_R4_T1_A5  seq_R3_R4_t6  -1
+    x_R4_T1_A5  seq_R3_R4_t7  -1
+    x_R4_T1_A5  seq_R3_R4_t8  -1
+    x_R4_T1_A5  seq_R3_R4_t9  -1
+    x_R4_T1_A5  seq_R3_R4_t10  -1
+    x_R4_T1_A5  seq_R4_R6_t5  1
+    x_R4_T1_A5  seq_R4_R6_t6  1
+    x_R4_T1_A5  seq_R4_R6_t7  1
+    x_R4_T1_A5  seq_R4_R6_t8  1
+    x_R4_T1_A5  seq_R4_R6_t9  1
+    x_R4_T1_A5  seq_R4_R6_t10  1
     x_R4_T1_A5  cap_T1_A3  1
     x_R4_T1_A5  cap_T1_A4  1
     x_R4_T1_A5  cap_T1_A5  1
-    x_R4_T1_B5  Obj       4399.282938967247
+    x_R4_T1_B5  Obj       4012.4829389672473
     x_R4_T1_B5  once_R4   1
     x_R4_T1_B5  slot_T1_B5  1
-    x_R4_T1_B5  seq_R4_R3_t4  1
-    x_R4_T1_B5  seq_R4_R3_t5  1
-    x_R4_T1_B5  seq_R4_R3_t6  1
-    x_R4_T1_B5  seq_R4_R3_t7  1
-    x_R4_T1_B5  seq_R4_R3_t8  1
-    x_R4_T1_B5  seq_R4_R3_t9  1
-    x_R4_T1_B5  seq_R4_R3_t10  1
-    x_R4_T1_B5  seq_R4_R3_t11  1
-    x_R4_T1_B5  seq_R5_R4_t2  -1
-    x_R4_T1_B5  seq_R5_R4_t3  -1
-    x_R4_T1_B5  seq_R5_R4_t4  -1
-    x_R4_T1_B5  seq_R5_R4_t5  -1
-    x_R4_T1_B5  seq_R5_R4_t6  -1
-    x_R4_T1_B5  seq_R5_R4_t7  -1
-    x_R4_T1_B5  seq_R5_R4_t8  -1
-    x_R4_T1_B5  seq_R5_R4_t9  -1
-    x_R4_T1_B5  seq_R5_R4_t10  -1
-    x_R4_T1_B5  seq_R5_R4_t11  -1
-    x_R4_T1_B5  cap_T1_B1  1
-    x_R4_T1_B5  cap_T1_B2  1
+    x_R4_T1_B5  seq_R3_R4_t5  -1
+    x_R4_T1_B5  seq_R3_R4_t6  -1
+    x_R4_T1_B5  seq_R3_R4_t7  -1
+    x_R4_T1_B5  seq_R3_R4_t8  -1
+    x_R4_T1_B5  seq_R3_R4_t9  -1
+    x_R4_T1_B5  seq_R3_R4_t10  -1
+    x_R4_T1_B5  seq_R3_R4_t11  -1
+    x_R4_T1_B5  seq_R4_R6_t5  1
+    x_R4_T1_B5  seq_R4_R6_t6  1
+    x_R4_T1_B5  seq_R4_R6_t7  1
+    x_R4_T1_B5  seq_R4_R6_t8  1
+    x_R4_T1_B5  seq_R4_R6_t9  1
+    x_R4_T1_B5  seq_R4_R6_t10  1
+    x_R4_T1_B5  seq_R4_R6_t11  1
     x_R4_T1_B5  cap_T1_B3  1
     x_R4_T1_B5  cap_T1_B4  1
     x_R4_T1_B5  cap_T1_B5  1
-    x_R4_T1_A6  Obj       4799.3359334188153
+    x_R4_T1_A6  Obj       4412.5359334188151
     x_R4_T1_A6  once_R4   1
     x_R4_T1_A6  slot_T1_A6  1
-    x_R4_T1_A6  seq_R4_R3_t4  1
-    x_R4_T1_A6  seq_R4_R3_t5  1
-    x_R4_T1_A6  seq_R4_R3_t6  1
-    x_R4_T1_A6  seq_R4_R3_t7  1
-    x_R4_T1_A6  seq_R4_R3_t8  1
-    x_R4_T1_A6  seq_R4_R3_t9  1
-    x_R4_T1_A6  seq_R4_R3_t10  1
-    x_R4_T1_A6  seq_R4_R3_t11  1
-    x_R4_T1_A6  seq_R4_R3_t12  1
-    x_R4_T1_A6  seq_R5_R4_t2  -1
-    x_R4_T1_A6  seq_R5_R4_t3  -1
-    x_R4_T1_A6  seq_R5_R4_t4  -1
-    x_R4_T1_A6  seq_R5_R4_t5  -1
-    x_R4_T1_A6  seq_R5_R4_t6  -1
-    x_R4_T1_A6  seq_R5_R4_t7  -1
-    x_R4_T1_A6  seq_R5_R4_t8  -1
-    x_R4_T1_A6  seq_R5_R4_t9  -1
-    x_R4_T1_A6  seq_R5_R4_t10  -1
-    x_R4_T1_A6  seq_R5_R4_t11  -1
-    x_R4_T1_A6  seq_R5_R4_t12  -1
-    x_R4_T1_A6  cap_T1_A2  1
+    x_R4_T1_A6  seq_R3_R4_t5  -1
+    x_R4_T1_A6  seq_R3_R4_t6  -1
+    x_R4_T1_A6  seq_R3_R4_t7  -1
+    x_R4_T1_A6  seq_R3_R4_t8  -1
+    x_R4_T1_A6  seq_R3_R4_t9  -1
+    x_R4_T1_A6  seq_R3_R4_t10  -1
+    x_R4_T1_A6  seq_R3_R4_t11  -1
+    x_R4_T1_A6  seq_R3_R4_t12  -1
+    x_R4_T1_A6  seq_R4_R6_t5  1
+    x_R4_T1_A6  seq_R4_R6_t6  1
+    x_R4_T1_A6  seq_R4_R6_t7  1
+    x_R4_T1_A6  seq_R4_R6_t8  1
+    x_R4_T1_A6  seq_R4_R6_t9  1
+    x_R4_T1_A6  seq_R4_R6_t10  1
+    x_R4_T1_A6  seq_R4_R6_t11  1
+    x_R4_T1_A6  seq_R4_R6_t12  1
     x_R4_T1_A6  cap_T1_A3  1
     x_R4_T1_A6  cap_T1_A4  1
     x_R4_T1_A6  cap_T1_A5  1
     x_R4_T1_A6  cap_T1_A6  1
-    x_R4_T1_B6  Obj       5199.3889278703837
+    x_R4_T1_B6  Obj       4812.5889278703835
     x_R4_T1_B6  once_R4   1
     x_R4_T1_B6  slot_T1_B6  1
-    x_R4_T1_B6  seq_R4_R3_t4  1
-    x_R4_T1_B6  seq_R4_R3_t5  1
-    x_R4_T1_B6  seq_R4_R3_t6  1
-    x_R4_T1_B6  seq_R4_R3_t7  1
-    x_R4_T1_B6  seq_R4_R3_t8  1
-    x_R4_T1_B6  seq_R4_R3_t9  1
-    x_R4_T1_B6  seq_R4_R3_t10  1
-    x_R4_T1_B6  seq_R4_R3_t11  1
-    x_R4_T1_B6  seq_R4_R3_t12  1
-    x_R4_T1_B6  seq_R4_R3_t13  1
-    x_R4_T1_B6  seq_R5_R4_t2  -1
-    x_R4_T1_B6  seq_R5_R4_t3  -1
-    x_R4_T1_B6  seq_R5_R4_t4  -1
-    x_R4_T1_B6  seq_R5_R4_t5  -1
-    x_R4_T1_B6  seq_R5_R4_t6  -1
-    x_R4_T1_B6  seq_R5_R4_t7  -1
-    x_R4_T1_B6  seq_R5_R4_t8  -1
-    x_R4_T1_B6  seq_R5_R4_t9  -1
-    x_R4_T1_B6  seq_R5_R4_t10  -1
-    x_R4_T1_B6  seq_R5_R4_t11  -1
-    x_R4_T1_B6  seq_R5_R4_t12  -1
-    x_R4_T1_B6  seq_R5_R4_t13  -1
-    x_R4_T1_B6  cap_T1_B1  1
-    x_R4_T1_B6  cap_T1_B2  1
+    x_R4_T1_B6  seq_R3_R4_t5  -1
+    x_R4_T1_B6  seq_R3_R4_t6  -1
+    x_R4_T1_B6  seq_R3_R4_t7  -1
+    x_R4_T1_B6  seq_R3_R4_t8  -1
+    x_R4_T1_B6  seq_R3_R4_t9  -1
+    x_R4_T1_B6  seq_R3_R4_t10  -1
+    x_R4_T1_B6  seq_R3_R4_t11  -1
+    x_R4_T1_B6  seq_R3_R4_t12  -1
+    x_R4_T1_B6  seq_R3_R4_t13  -1
+    x_R4_T1_B6  seq_R4_R6_t5  1
+    x_R4_T1_B6  seq_R4_R6_t6  1
+    x_R4_T1_B6  seq_R4_R6_t7  1
+    x_R4_T1_B6  seq_R4_R6_t8  1
+    x_R4_T1_B6  seq_R4_R6_t9  1
+    x_R4_T1_B6  seq_R4_R6_t10  1
+    x_R4_T1_B6  seq_R4_R6_t11  1
+    x_R4_T1_B6  seq_R4_R6_t12  1
+    x_R4_T1_B6  seq_R4_R6_t13  1
     x_R4_T1_B6  cap_T1_B3  1
     x_R4_T1_B6  cap_T1_B4  1
     x_R4_T1_B6  cap_T1_B5  1
     x_R4_T1_B6  cap_T1_B6  1
-    x_R4_T1_A7  Obj       5599.4419223219511
+    x_R4_T1_A7  Obj       5212.6419223219509
     x_R4_T1_A7  once_R4   1
     x_R4_T1_A7  slot_T1_A7  1
-    x_R4_T1_A7  seq_R4_R3_t4  1
-    x_R4_T1_A7  seq_R4_R3_t5  1
-    x_R4_T1_A7  seq_R4_R3_t6  1
-    x_R4_T1_A7  seq_R4_R3_t7  1
-    x_R4_T1_A7  seq_R4_R3_t8  1
-    x_R4_T1_A7  seq_R4_R3_t9  1
-    x_R4_T1_A7  seq_R4_R3_t10  1
-    x_R4_T1_A7  seq_R4_R3_t11  1
-    x_R4_T1_A7  seq_R4_R3_t12  1
-    x_R4_T1_A7  seq_R4_R3_t13  1
-    x_R4_T1_A7  seq_R4_R3_t14  1
-    x_R4_T1_A7  seq_R5_R4_t2  -1
-    x_R4_T1_A7  seq_R5_R4_t3  -1
-    x_R4_T1_A7  seq_R5_R4_t4  -1
-    x_R4_T1_A7  seq_R5_R4_t5  -1
-    x_R4_T1_A7  seq_R5_R4_t6  -1
-    x_R4_T1_A7  seq_R5_R4_t7  -1
-    x_R4_T1_A7  seq_R5_R4_t8  -1
-    x_R4_T1_A7  seq_R5_R4_t9  -1
-    x_R4_T1_A7  seq_R5_R4_t10  -1
-    x_R4_T1_A7  seq_R5_R4_t11  -1
-    x_R4_T1_A7  seq_R5_R4_t12  -1
-    x_R4_T1_A7  seq_R5_R4_t13  -1
-    x_R4_T1_A7  seq_R5_R4_t14  -1
-    x_R4_T1_A7  cap_T1_A2  1
+    x_R4_T1_A7  seq_R3_R4_t5  -1
+    x_R4_T1_A7  seq_R3_R4_t6  -1
+    x_R4_T1_A7  seq_R3_R4_t7  -1
+    x_R4_T1_A7  seq_R3_R4_t8  -1
+    x_R4_T1_A7  seq_R3_R4_t9  -1
+    x_R4_T1_A7  seq_R3_R4_t10  -1
+    x_R4_T1_A7  seq_R3_R4_t11  -1
+    x_R4_T1_A7  seq_R3_R4_t12  -1
+    x_R4_T1_A7  seq_R3_R4_t13  -1
+    x_R4_T1_A7  seq_R3_R4_t14  -1
+    x_R4_T1_A7  seq_R4_R6_t5  1
+    x_R4_T1_A7  seq_R4_R6_t6  1
+    x_R4_T1_A7  seq_R4_R6_t7  1
+    x_R4_T1_A7  seq_R4_R6_t8  1
+    x_R4_T1_A7  seq_R4_R6_t9  1
+    x_R4_T1_A7  seq_R4_R6_t10  1
+    x_R4_T1_A7  seq_R4_R6_t11  1
+    x_R4_T1_A7  seq_R4_R6_t12  1
+    x_R4_T1_A7  seq_R4_R6_t13  1
+    x_R4_T1_A7  seq_R4_R6_t14  1
     x_R4_T1_A7  cap_T1_A3  1
     x_R4_T1_A7  cap_T1_A4  1
     x_R4_T1_A7  cap_T1_A5  1
     x_R4_T1_A7  cap_T1_A6  1
     x_R4_T1_A7  cap_T1_A7  1
-    x_R4_T1_B7  Obj       5999.4949167735194
+    x_R4_T1_B7  Obj       5612.6949167735193
     x_R4_T1_B7  once_R4   1
     x_R4_T1_B7  slot_T1_B7  1
-    x_R4_T1_B7  seq_R4_R3_t4  1
-    x_R4_T1_B7  seq_R4_R3_t5  1
-    x_R4_T1_B7  seq_R4_R3_t6  1
-    x_R4_T1_B7  seq_R4_R3_t7  1
-    x_R4_T1_B7  seq_R4_R3_t8  1
-    x_R4_T1_B7  seq_R4_R3_t9  1
-    x_R4_T1_B7  seq_R4_R3_t10  1
-    x_R4_T1_B7  seq_R4_R3_t11  1
-    x_R4_T1_B7  seq_R4_R3_t12  1
-    x_R4_T1_B7  seq_R4_R3_t13  1
-    x_R4_T1_B7  seq_R4_R3_t14  1
-    x_R4_T1_B7  seq_R4_R3_t15  1
-    x_R4_T1_B7  seq_R5_R4_t2  -1
-    x_R4_T1_B7  seq_R5_R4_t3  -1
-    x_R4_T1_B7  seq_R5_R4_t4  -1
-    x_R4_T1_B7  seq_R5_R4_t5  -1
-    x_R4_T1_B7  seq_R5_R4_t6  -1
-    x_R4_T1_B7  seq_R5_R4_t7  -1
-    x_R4_T1_B7  seq_R5_R4_t8  -1
-    x_R4_T1_B7  seq_R5_R4_t9  -1
-    x_R4_T1_B7  seq_R5_R4_t10  -1
-    x_R4_T1_B7  seq_R5_R4_t11  -1
-    x_R4_T1_B7  seq_R5_R4_t12  -1
-    x_R4_T1_B7  seq_R5_R4_t13  -1
-    x_R4_T1_B7  seq_R5_R4_t14  -1
-    x_R4_T1_B7  seq_R5_R4_t15  -1
-    x_R4_T1_B7  cap_T1_B1  1
-    x_R4_T1_B7  cap_T1_B2  1
+    x_R4_T1_B7  seq_R3_R4_t5  -1
+    x_R4_T1_B7  seq_R3_R4_t6  -1
+    x_R4_T1_B7  seq_R3_R4_t7  -1
+    x_R4_T1_B7  seq_R3_R4_t8  -1
+    x_R4_T1_B7  seq_R3_R4_t9  -1
+    x_R4_T1_B7  seq_R3_R4_t10  -1
+    x_R4_T1_B7  seq_R3_R4_t11  -1
+    x_R4_T1_B7  seq_R3_R4_t12  -1
+    x_R4_T1_B7  seq_R3_R4_t13  -1
+    x_R4_T1_B7  seq_R3_R4_t14  -1
+    x_R4_T1_B7  seq_R3_R4_t15  -1
+    x_R4_T1_B7  seq_R4_R6_t5  1
+    x_R4_T1_B7  seq_R4_R6_t6  1
+    x_R4_T1_B7  seq_R4_R6_t7  1
+    x_R4_T1_B7  seq_R4_R6_t8  1
+    x_R4_T1_B7  seq_R4_R6_t9  1
+    x_R4_T1_B7  seq_R4_R6_t10  1
+    x_R4_T1_B7  seq_R4_R6_t11  1
+    x_R4_T1_B7  seq_R4_R6_t12  1
+    x_R4_T1_B7  seq_R4_R6_t13  1
+    x_R4_T1_B7  seq_R4_R6_t14  1
+    x_R4_T1_B7  seq_R4_R6_t15  1
     x_R4_T1_B7  cap_T1_B3  1
     x_R4_T1_B7  cap_T1_B4  1
     x_R4_T1_B7  cap_T1_B5  1
     x_R4_T1_B7  cap_T1_B6  1
     x_R4_T1_B7  cap_T1_B7  1
-    x_R4_T1_A8  Obj       6399.5479112250869
+    x_R4_T1_A8  Obj       6012.7479112250867
     x_R4_T1_A8  once_R4   1
     x_R4_T1_A8  slot_T1_A8  1
-    x_R4_T1_A8  seq_R4_R3_t4  1
-    x_R4_T1_A8  seq_R4_R3_t5  1
-    x_R4_T1_A8  seq_R4_R3_t6  1
-    x_R4_T1_A8  seq_R4_R3_t7  1
-    x_R4_T1_A8  seq_R4_R3_t8  1
-    x_R4_T1_A8  seq_R4_R3_t9  1
-    x_R4_T1_A8  seq_R4_R3_t10  1
-    x_R4_T1_A8  seq_R4_R3_t11  1
-    x_R4_T1_A8  seq_R4_R3_t12  1
-    x_R4_T1_A8  seq_R4_R3_t13  1
-    x_R4_T1_A8  seq_R4_R3_t14  1
-    x_R4_T1_A8  seq_R4_R3_t15  1
-    x_R4_T1_A8  seq_R4_R3_t16  1
-    x_R4_T1_A8  seq_R5_R4_t2  -1
-    x_R4_T1_A8  seq_R5_R4_t3  -1
-    x_R4_T1_A8  seq_R5_R4_t4  -1
-    x_R4_T1_A8  seq_R5_R4_t5  -1
-    x_R4_T1_A8  seq_R5_R4_t6  -1
-    x_R4_T1_A8  seq_R5_R4_t7  -1
-    x_R4_T1_A8  seq_R5_R4_t8  -1
-    x_R4_T1_A8  seq_R5_R4_t9  -1
-    x_R4_T1_A8  seq_R5_R4_t10  -1
-    x_R4_T1_A8  seq_R5_R4_t11  -1
-    x_R4_T1_A8  seq_R5_R4_t12  -1
-    x_R4_T1_A8  seq_R5_R4_t13  -1
-    x_R4_T1_A8  seq_R5_R4_t14  -1
-    x_R4_T1_A8  seq_R5_R4_t15  -1
-    x_R4_T1_A8  seq_R5_R4_t16  -1
-    x_R4_T1_A8  cap_T1_A2  1
+    x_R4_T1_A8  seq_R3_R4_t5  -1
+    x_R4_T1_A8  seq_R3_R4_t6  -1
+    x_R4_T1_A8  seq_R3_R4_t7  -1
+    x_R4_T1_A8  seq_R3_R4_t8  -1
+    x_R4_T1_A8  seq_R3_R4_t9  -1
+    x_R4_T1_A8  seq_R3_R4_t10  -1
+    x_R4_T1_A8  seq_R3_R4_t11  -1
+    x_R4_T1_A8  seq_R3_R4_t12  -1
+    x_R4_T1_A8  seq_R3_R4_t13  -1
+    x_R4_T1_A8  seq_R3_R4_t14  -1
+    x_R4_T1_A8  seq_R3_R4_t15  -1
+    x_R4_T1_A8  seq_R3_R4_t16  -1
+    x_R4_T1_A8  seq_R4_R6_t5  1
+    x_R4_T1_A8  seq_R4_R6_t6  1
+    x_R4_T1_A8  seq_R4_R6_t7  1
+    x_R4_T1_A8  seq_R4_R6_t8  1
+    x_R4_T1_A8  seq_R4_R6_t9  1
+    x_R4_T1_A8  seq_R4_R6_t10  1
+    x_R4_T1_A8  seq_R4_R6_t11  1
+    x_R4_T1_A8  seq_R4_R6_t12  1
+    x_R4_T1_A8  seq_R4_R6_t13  1
+    x_R4_T1_A8  seq_R4_R6_t14  1
+    x_R4_T1_A8  seq_R4_R6_t15  1
+    x_R4_T1_A8  seq_R4_R6_t16  1
     x_R4_T1_A8  cap_T1_A3  1
     x_R4_T1_A8  cap_T1_A4  1
     x_R4_T1_A8  cap_T1_A5  1
     x_R4_T1_A8  cap_T1_A6  1
     x_R4_T1_A8  cap_T1_A7  1
     x_R4_T1_A8  cap_T1_A8  1
-    x_R4_T1_B8  Obj       6799.6009056766552
+    x_R4_T1_B8  Obj       6412.800905676655
     x_R4_T1_B8  once_R4   1
     x_R4_T1_B8  slot_T1_B8  1
-    x_R4_T1_B8  seq_R4_R3_t4  1
-    x_R4_T1_B8  seq_R4_R3_t5  1
-    x_R4_T1_B8  seq_R4_R3_t6  1
-    x_R4_T1_B8  seq_R4_R3_t7  1
-    x_R4_T1_B8  seq_R4_R3_t8  1
-    x_R4_T1_B8  seq_R4_R3_t9  1
-    x_R4_T1_B8  seq_R4_R3_t10  1
-    x_R4_T1_B8  seq_R4_R3_t11  1
-    x_R4_T1_B8  seq_R4_R3_t12  1
-    x_R4_T1_B8  seq_R4_R3_t13  1
-    x_R4_T1_B8  seq_R4_R3_t14  1
-    x_R4_T1_B8  seq_R4_R3_t15  1
-    x_R4_T1_B8  seq_R4_R3_t16  1
-    x_R4_T1_B8  seq_R4_R3_t17  1
-    x_R4_T1_B8  seq_R5_R4_t2  -1
-    x_R4_T1_B8  seq_R5_R4_t3  -1
-    x_R4_T1_B8  seq_R5_R4_t4  -1
-    x_R4_T1_B8  seq_R5_R4_t5  -1
-    x_R4_T1_B8  seq_R5_R4_t6  -1
-    x_R4_T1_B8  seq_R5_R4_t7  -1
-    x_R4_T1_B8  seq_R5_R4_t8  -1
-    x_R4_T1_B8  seq_R5_R4_t9  -1
-    x_R4_T1_B8  seq_R5_R4_t10  -1
-    x_R4_T1_B8  seq_R5_R4_t11  -1
-    x_R4_T1_B8  seq_R5_R4_t12  -1
-    x_R4_T1_B8  seq_R5_R4_t13  -1
-    x_R4_T1_B8  seq_R5_R4_t14  -1
-    x_R4_T1_B8  seq_R5_R4_t15  -1
-    x_R4_T1_B8  seq_R5_R4_t16  -1
-    x_R4_T1_B8  seq_R5_R4_t17  -1
-    x_R4_T1_B8  cap_T1_B1  1
-    x_R4_T1_B8  cap_T1_B2  1
+    x_R4_T1_B8  seq_R3_R4_t5  -1
+    x_R4_T1_B8  seq_R3_R4_t6  -1
+    x_R4_T1_B8  seq_R3_R4_t7  -1
+    x_R4_T1_B8  seq_R3_R4_t8  -1
+    x_R4_T1_B8  seq_R3_R4_t9  -1
+    x_R4_T1_B8  seq_R3_R4_t10  -1
+    x_R4_T1_B8  seq_R3_R4_t11  -1
+    x_R4_T1_B8  seq_R3_R4_t12  -1
+    x_R4_T1_B8  seq_R3_R4_t13  -1
+    x_R4_T1_B8  seq_R3_R4_t14  -1
+    x_R4_T1_B8  seq_R3_R4_t15  -1
+    x_R4_T1_B8  seq_R3_R4_t16  -1
+    x_R4_T1_B8  seq_R3_R4_t17  -1
+    x_R4_T1_B8  seq_R4_R6_t5  1
+    x_R4_T1_B8  seq_R4_R6_t6  1
+    x_R4_T1_B8  seq_R4_R6_t7  1
+    x_R4_T1_B8  seq_R4_R6_t8  1
+    x_R4_T1_B8  seq_R4_R6_t9  1
+    x_R4_T1_B8  seq_R4_R6_t10  1
+    x_R4_T1_B8  seq_R4_R6_t11  1
+    x_R4_T1_B8  seq_R4_R6_t12  1
+    x_R4_T1_B8  seq_R4_R6_t13  1
+    x_R4_T1_B8  seq_R4_R6_t14  1
+    x_R4_T1_B8  seq_R4_R6_t15  1
+    x_R4_T1_B8  seq_R4_R6_t16  1
+    x_R4_T1_B8  seq_R4_R6_t17  1
     x_R4_T1_B8  cap_T1_B3  1
     x_R4_T1_B8  cap_T1_B4  1
     x_R4_T1_B8  cap_T1_B5  1
     x_R4_T1_B8  cap_T1_B6  1
     x_R4_T1_B8  cap_T1_B7  1
     x_R4_T1_B8  cap_T1_B8  1
-    x_R4_T1_A9  Obj       7199.6539001282226
+    x_R4_T1_A9  Obj       6812.8539001282224
     x_R4_T1_A9  once_R4   1
     x_R4_T1_A9  slot_T1_A9  1
-    x_R4_T1_A9  seq_R4_R3_t4  1
-    x_R4_T1_A9  seq_R4_R3_t5  1
-    x_R4_T1_A9  seq_R4_R3_t6  1
-    x_R4_T1_A9  seq_R4_R3_t7  1
-    x_R4_T1_A9  seq_R4_R3_t8  1
-    x_R4_T1_A9  seq_R4_R3_t9  1
-    x_R4_T1_A9  seq_R4_R3_t10  1
-    x_R4_T1_A9  seq_R4_R3_t11  1
-    x_R4_T1_A9  seq_R4_R3_t12  1
-    x_R4_T1_A9  seq_R4_R3_t13  1
-    x_R4_T1_A9  seq_R4_R3_t14  1
-    x_R4_T1_A9  seq_R4_R3_t15  1
-    x_R4_T1_A9  seq_R4_R3_t16  1
-    x_R4_T1_A9  seq_R4_R3_t17  1
-    x_R4_T1_A9  seq_R4_R3_t18  1
-    x_R4_T1_A9  seq_R5_R4_t2  -1
-    x_R4_T1_A9  seq_R5_R4_t3  -1
-    x_R4_T1_A9  seq_R5_R4_t4  -1
-    x_R4_T1_A9  seq_R5_R4_t5  -1
-    x_R4_T1_A9  seq_R5_R4_t6  -1
-    x_R4_T1_A9  seq_R5_R4_t7  -1
-    x_R4_T1_A9  seq_R5_R4_t8  -1
-    x_R4_T1_A9  seq_R5_R4_t9  -1
-    x_R4_T1_A9  seq_R5_R4_t10  -1
-    x_R4_T1_A9  seq_R5_R4_t11  -1
-    x_R4_T1_A9  seq_R5_R4_t12  -1
-    x_R4_T1_A9  seq_R5_R4_t13  -1
-    x_R4_T1_A9  seq_R5_R4_t14  -1
-    x_R4_T1_A9  seq_R5_R4_t15  -1
-    x_R4_T1_A9  seq_R5_R4_t16  -1
-    x_R4_T1_A9  seq_R5_R4_t17  -1
-    x_R4_T1_A9  seq_R5_R4_t18  -1
-    x_R4_T1_A9  cap_T1_A2  1
+    x_R4_T1_A9  seq_R3_R4_t5  -1
+    x_R4_T1_A9  seq_R3_R4_t6  -1
+    x_R4_T1_A9  seq_R3_R4_t7  -1
+    x_R4_T1_A9  seq_R3_R4_t8  -1
+    x_R4_T1_A9  seq_R3_R4_t9  -1
+    x_R4_T1_A9  seq_R3_R4_t10  -1
+    x_R4_T1_A9  seq_R3_R4_t11  -1
+    x_R4_T1_A9  seq_R3_R4_t12  -1
+    x_R4_T1_A9  seq_R3_R4_t13  -1
+    x_R4_T1_A9  seq_R3_R4_t14  -1
+    x_R4_T1_A9  seq_R3_R4_t15  -1
+    x_R4_T1_A9  seq_R3_R4_t16  -1
+    x_R4_T1_A9  seq_R3_R4_t17  -1
+    x_R4_T1_A9  seq_R3_R4_t18  -1
+    x_R4_T1_A9  seq_R4_R6_t5  1
+    x_R4_T1_A9  seq_R4_R6_t6  1
+    x_R4_T1_A9  seq_R4_R6_t7  1
+    x_R4_T1_A9  seq_R4_R6_t8  1
+    x_R4_T1_A9  seq_R4_R6_t9  1
+    x_R4_T1_A9  seq_R4_R6_t10  1
+    x_R4_T1_A9  seq_R4_R6_t11  1
+    x_R4_T1_A9  seq_R4_R6_t12  1
+    x_R4_T1_A9  seq_R4_R6_t13  1
+    x_R4_T1_A9  seq_R4_R6_t14  1
+    x_R4_T1_A9  seq_R4_R6_t15  1
+    x_R4_T1_A9  seq_R4_R6_t16  1
+    x_R4_T1_A9  seq_R4_R6_t17  1
+    x_R4_T1_A9  seq_R4_R6_t18  1
     x_R4_T1_A9  cap_T1_A3  1
     x_R4_T1_A9  cap_T1_A4  1
     x_R4_T1_A9  cap_T1_A5  1
@@ -1725,45 +1845,39 @@ COLUMNS
     x_R4_T1_A9  cap_T1_A7  1
     x_R4_T1_A9  cap_T1_A8  1
     x_R4_T1_A9  cap_T1_A9  1
-    x_R4_T1_B9  Obj       7599.706894579791
+    x_R4_T1_B9  Obj       7212.9068945797908
     x_R4_T1_B9  once_R4   1
     x_R4_T1_B9  slot_T1_B9  1
-    x_R4_T1_B9  seq_R4_R3_t4  1
-    x_R4_T1_B9  seq_R4_R3_t5  1
-    x_R4_T1_B9  seq_R4_R3_t6  1
-    x_R4_T1_B9  seq_R4_R3_t7  1
-    x_R4_T1_B9  seq_R4_R3_t8  1
-    x_R4_T1_B9  seq_R4_R3_t9  1
-    x_R4_T1_B9  seq_R4_R3_t10  1
-    x_R4_T1_B9  seq_R4_R3_t11  1
-    x_R4_T1_B9  seq_R4_R3_t12  1
-    x_R4_T1_B9  seq_R4_R3_t13  1
-    x_R4_T1_B9  seq_R4_R3_t14  1
-    x_R4_T1_B9  seq_R4_R3_t15  1
-    x_R4_T1_B9  seq_R4_R3_t16  1
-    x_R4_T1_B9  seq_R4_R3_t17  1
-    x_R4_T1_B9  seq_R4_R3_t18  1
-    x_R4_T1_B9  seq_R4_R3_t19  1
-    x_R4_T1_B9  seq_R5_R4_t2  -1
-    x_R4_T1_B9  seq_R5_R4_t3  -1
-    x_R4_T1_B9  seq_R5_R4_t4  -1
-    x_R4_T1_B9  seq_R5_R4_t5  -1
-    x_R4_T1_B9  seq_R5_R4_t6  -1
-    x_R4_T1_B9  seq_R5_R4_t7  -1
-    x_R4_T1_B9  seq_R5_R4_t8  -1
-    x_R4_T1_B9  seq_R5_R4_t9  -1
-    x_R4_T1_B9  seq_R5_R4_t10  -1
-    x_R4_T1_B9  seq_R5_R4_t11  -1
-    x_R4_T1_B9  seq_R5_R4_t12  -1
-    x_R4_T1_B9  seq_R5_R4_t13  -1
-    x_R4_T1_B9  seq_R5_R4_t14  -1
-    x_R4_T1_B9  seq_R5_R4_t15  -1
-    x_R4_T1_B9  seq_R5_R4_t16  -1
-    x_R4_T1_B9  seq_R5_R4_t17  -1
-    x_R4_T1_B9  seq_R5_R4_t18  -1
-    x_R4_T1_B9  seq_R5_R4_t19  -1
-    x_R4_T1_B9  cap_T1_B1  1
-    x_R4_T1_B9  cap_T1_B2  1
+    x_R4_T1_B9  seq_R3_R4_t5  -1
+    x_R4_T1_B9  seq_R3_R4_t6  -1
+    x_R4_T1_B9  seq_R3_R4_t7  -1
+    x_R4_T1_B9  seq_R3_R4_t8  -1
+    x_R4_T1_B9  seq_R3_R4_t9  -1
+    x_R4_T1_B9  seq_R3_R4_t10  -1
+    x_R4_T1_B9  seq_R3_R4_t11  -1
+    x_R4_T1_B9  seq_R3_R4_t12  -1
+    x_R4_T1_B9  seq_R3_R4_t13  -1
+    x_R4_T1_B9  seq_R3_R4_t14  -1
+    x_R4_T1_B9  seq_R3_R4_t15  -1
+    x_R4_T1_B9  seq_R3_R4_t16  -1
+    x_R4_T1_B9  seq_R3_R4_t17  -1
+    x_R4_T1_B9  seq_R3_R4_t18  -1
+    x_R4_T1_B9  seq_R3_R4_t19  -1
+    x_R4_T1_B9  seq_R4_R6_t5  1
+    x_R4_T1_B9  seq_R4_R6_t6  1
+    x_R4_T1_B9  seq_R4_R6_t7  1
+    x_R4_T1_B9  seq_R4_R6_t8  1
+    x_R4_T1_B9  seq_R4_R6_t9  1
+    x_R4_T1_B9  seq_R4_R6_t10  1
+    x_R4_T1_B9  seq_R4_R6_t11  1
+    x_R4_T1_B9  seq_R4_R6_t12  1
+    x_R4_T1_B9  seq_R4_R6_t13  1
+    x_R4_T1_B9  seq_R4_R6_t14  1
+    x_R4_T1_B9  seq_R4_R6_t15  1
+    x_R4_T1_B9  seq_R4_R6_t16  1
+    x_R4_T1_B9  seq_R4_R6_t17  1
+    x_R4_T1_B9  seq_R4_R6_t18  1
+    x_R4_T1_B9  seq_R4_R6_t19  1
     x_R4_T1_B9  cap_T1_B3  1
     x_R4_T1_B9  cap_T1_B4  1
     x_R4_T1_B9  cap_T1_B5  1
@@ -1771,46 +1885,41 @@ COLUMNS
     x_R4_T1_B9  cap_T1_B7  1
     x_R4_T1_B9  cap_T1_B8  1
     x_R4_T1_B9  cap_T1_B9  1
-    x_R4_T1_A10  Obj       7999.7598890313584
+    x_R4_T1_A10  Obj       7612.9598890313582
     x_R4_T1_A10  once_R4   1
     x_R4_T1_A10  slot_T1_A10  1
-    x_R4_T1_A10  seq_R4_R3_t4  1
-    x_R4_T1_A10  seq_R4_R3_t5  1
-    x_R4_T1_A10  seq_R4_R3_t6  1
-    x_R4_T1_A10  seq_R4_R3_t7  1
-    x_R4_T1_A10  seq_R4_R3_t8  1
-    x_R4_T1_A10  seq_R4_R3_t9  1
-    x_R4_T1_A10  seq_R4_R3_t10  1
-    x_R4_T1_A10  seq_R4_R3_t11  1
-    x_R4_T1_A10  seq_R4_R3_t12  1
-    x_R4_T1_A10  seq_R4_R3_t13  1
-    x_R4_T1_A10  seq_R4_R3_t14  1
-    x_R4_T1_A10  seq_R4_R3_t15  1
-    x_R4_T1_A10  seq_R4_R3_t16  1
-    x_R4_T1_A10  seq_R4_R3_t17  1
-    x_R4_T1_A10  seq_R4_R3_t18  1
-    x_R4_T1_A10  seq_R4_R3_t19  1
-    x_R4_T1_A10  seq_R4_R3_t20  1
-    x_R4_T1_A10  seq_R5_R4_t2  -1
-    x_R4_T1_A10  seq_R5_R4_t3  -1
-    x_R4_T1_A10  seq_R5_R4_t4  -1
-    x_R4_T1_A10  seq_R5_R4_t5  -1
-    x_R4_T1_A10  seq_R5_R4_t6  -1
-    x_R4_T1_A10  seq_R5_R4_t7  -1
-    x_R4_T1_A10  seq_R5_R4_t8  -1
-    x_R4_T1_A10  seq_R5_R4_t9  -1
-    x_R4_T1_A10  seq_R5_R4_t10  -1
-    x_R4_T1_A10  seq_R5_R4_t11  -1
-    x_R4_T1_A10  seq_R5_R4_t12  -1
-    x_R4_T1_A10  seq_R5_R4_t13  -1
-    x_R4_T1_A10  seq_R5_R4_t14  -1
-    x_R4_T1_A10  seq_R5_R4_t15  -1
-    x_R4_T1_A10  seq_R5_R4_t16  -1
-    x_R4_T1_A10  seq_R5_R4_t17  -1
-    x_R4_T1_A10  seq_R5_R4_t18  -1
-    x_R4_T1_A10  seq_R5_R4_t19  -1
-    x_R4_T1_A10  seq_R5_R4_t20  -1
-    x_R4_T1_A10  cap_T1_A2  1
+    x_R4_T1_A10  seq_R3_R4_t5  -1
+    x_R4_T1_A10  seq_R3_R4_t6  -1
+    x_R4_T1_A10  seq_R3_R4_t7  -1
+    x_R4_T1_A10  seq_R3_R4_t8  -1
+    x_R4_T1_A10  seq_R3_R4_t9  -1
+    x_R4_T1_A10  seq_R3_R4_t10  -1
+    x_R4_T1_A10  seq_R3_R4_t11  -1
+    x_R4_T1_A10  seq_R3_R4_t12  -1
+    x_R4_T1_A10  seq_R3_R4_t13  -1
+    x_R4_T1_A10  seq_R3_R4_t14  -1
+    x_R4_T1_A10  seq_R3_R4_t15  -1
+    x_R4_T1_A10  seq_R3_R4_t16  -1
+    x_R4_T1_A10  seq_R3_R4_t17  -1
+    x_R4_T1_A10  seq_R3_R4_t18  -1
+    x_R4_T1_A10  seq_R3_R4_t19  -1
+    x_R4_T1_A10  seq_R3_R4_t20  -1
+    x_R4_T1_A10  seq_R4_R6_t5  1
+    x_R4_T1_A10  seq_R4_R6_t6  1
+    x_R4_T1_A10  seq_R4_R6_t7  1
+    x_R4_T1_A10  seq_R4_R6_t8  1
+    x_R4_T1_A10  seq_R4_R6_t9  1
+    x_R4_T1_A10  seq_R4_R6_t10  1
+    x_R4_T1_A10  seq_R4_R6_t11  1
+    x_R4_T1_A10  seq_R4_R6_t12  1
+    x_R4_T1_A10  seq_R4_R6_t13  1
+    x_R4_T1_A10  seq_R4_R6_t14  1
+    x_R4_T1_A10  seq_R4_R6_t15  1
+    x_R4_T1_A10  seq_R4_R6_t16  1
+    x_R4_T1_A10  seq_R4_R6_t17  1
+    x_R4_T1_A10  seq_R4_R6_t18  1
+    x_R4_T1_A10  seq_R4_R6_t19  1
+    x_R4_T1_A10  seq_R4_R6_t20  1
     x_R4_T1_A10  cap_T1_A3  1
     x_R4_T1_A10  cap_T1_A4  1
     x_R4_T1_A10  cap_T1_A5  1
@@ -1818,480 +1927,298 @@ COLUMNS
     x_R4_T1_A10  cap_T1_A7  1
     x_R4_T1_A10  cap_T1_A8  1
     x_R4_T1_A10  cap_T1_A9  1
-    x_R4_T1_B10  Obj       8399.8128834829276
-    x_R4_T1_B10  once_R4   1
-    x_R4_T1_B10  slot_T1_B10  1
-    x_R4_T1_B10  seq_R4_R3_t4  1
-    x_R4_T1_B10  seq_R4_R3_t5  1
-    x_R4_T1_B10  seq_R4_R3_t6  1
-    x_R4_T1_B10  seq_R4_R3_t7  1
-    x_R4_T1_B10  seq_R4_R3_t8  1
-    x_R4_T1_B10  seq_R4_R3_t9  1
-    x_R4_T1_B10  seq_R4_R3_t10  1
-    x_R4_T1_B10  seq_R4_R3_t11  1
-    x_R4_T1_B10  seq_R4_R3_t12  1
-    x_R4_T1_B10  seq_R4_R3_t13  1
-    x_R4_T1_B10  seq_R4_R3_t14  1
-    x_R4_T1_B10  seq_R4_R3_t15  1
-    x_R4_T1_B10  seq_R4_R3_t16  1
-    x_R4_T1_B10  seq_R4_R3_t17  1
-    x_R4_T1_B10  seq_R4_R3_t18  1
-    x_R4_T1_B10  seq_R4_R3_t19  1
-    x_R4_T1_B10  seq_R4_R3_t20  1
-    x_R4_T1_B10  seq_R4_R3_t21  1
-    x_R4_T1_B10  seq_R5_R4_t2  -1
-    x_R4_T1_B10  seq_R5_R4_t3  -1
-    x_R4_T1_B10  seq_R5_R4_t4  -1
-    x_R4_T1_B10  seq_R5_R4_t5  -1
-    x_R4_T1_B10  seq_R5_R4_t6  -1
-    x_R4_T1_B10  seq_R5_R4_t7  -1
-    x_R4_T1_B10  seq_R5_R4_t8  -1
-    x_R4_T1_B10  seq_R5_R4_t9  -1
-    x_R4_T1_B10  seq_R5_R4_t10  -1
-    x_R4_T1_B10  seq_R5_R4_t11  -1
-    x_R4_T1_B10  seq_R5_R4_t12  -1
-    x_R4_T1_B10  seq_R5_R4_t13  -1
-    x_R4_T1_B10  seq_R5_R4_t14  -1
-    x_R4_T1_B10  seq_R5_R4_t15  -1
-    x_R4_T1_B10  seq_R5_R4_t16  -1
-    x_R4_T1_B10  seq_R5_R4_t17  -1
-    x_R4_T1_B10  seq_R5_R4_t18  -1
-    x_R4_T1_B10  seq_R5_R4_t19  -1
-    x_R4_T1_B10  seq_R5_R4_t20  -1
-    x_R4_T1_B10  cap_T1_B1  1
-    x_R4_T1_B10  cap_T1_B2  1
-    x_R4_T1_B10  cap_T1_B3  1
-    x_R4_T1_B10  cap_T1_B4  1
-    x_R4_T1_B10  cap_T1_B5  1
-    x_R4_T1_B10  cap_T1_B6  1
-    x_R4_T1_B10  cap_T1_B7  1
-    x_R4_T1_B10  cap_T1_B8  1
-    x_R4_T1_B10  cap_T1_B9  1
-    x_R5_T1_B0  Obj       398.75299445156793
-    x_R5_T1_B0  once_R5   1
-    x_R5_T1_B0  slot_T1_B0  1
-    x_R5_T1_A1  Obj       798.80598890313593
-    x_R5_T1_A1  once_R5   1
-    x_R5_T1_A1  slot_T1_A1  1
-    x_R5_T1_A1  seq_R5_R4_t2  1
-    x_R5_T1_A1  seq_R7_R5_t2  -1
-    x_R5_T1_B1  Obj       1198.8589833547039
-    x_R5_T1_B1  once_R5   1
-    x_R5_T1_B1  slot_T1_B1  1
-    x_R5_T1_B1  seq_R5_R4_t2  1
-    x_R5_T1_B1  seq_R5_R4_t3  1
-    x_R5_T1_B1  seq_R7_R5_t2  -1
-    x_R5_T1_B1  seq_R7_R5_t3  -1
-    x_R5_T1_B1  cap_T1_B1  1
-    x_R5_T1_A2  Obj       1598.9119778062718
+    x_R4_T1_A10  cap_T1_A10  1
+    x_R5_T1_A2  Obj       1212.1119778062716
     x_R5_T1_A2  once_R5   1
     x_R5_T1_A2  slot_T1_A2  1
-    x_R5_T1_A2  seq_R5_R4_t2  1
-    x_R5_T1_A2  seq_R5_R4_t3  1
-    x_R5_T1_A2  seq_R5_R4_t4  1
-    x_R5_T1_A2  seq_R7_R5_t2  -1
-    x_R5_T1_A2  seq_R7_R5_t3  -1
-    x_R5_T1_A2  seq_R7_R5_t4  -1
-    x_R5_T1_A2  cap_T1_A2  1
-    x_R5_T1_B2  Obj       1998.9649722578397
+    x_R5_T1_B2  Obj       1612.1649722578395
     x_R5_T1_B2  once_R5   1
     x_R5_T1_B2  slot_T1_B2  1
-    x_R5_T1_B2  seq_R5_R4_t2  1
-    x_R5_T1_B2  seq_R5_R4_t3  1
-    x_R5_T1_B2  seq_R5_R4_t4  1
-    x_R5_T1_B2  seq_R5_R4_t5  1
-    x_R5_T1_B2  seq_R7_R5_t2  -1
-    x_R5_T1_B2  seq_R7_R5_t3  -1
-    x_R5_T1_B2  seq_R7_R5_t4  -1
-    x_R5_T1_B2  seq_R7_R5_t5  -1
-    x_R5_T1_B2  cap_T1_B1  1
-    x_R5_T1_B2  cap_T1_B2  1
-    x_R5_T1_A3  Obj       2399.0179667094076
+    x_R5_T1_B2  seq_R5_R7_t5  1
+    x_R5_T1_B2  seq_R6_R5_t5  -1
+    x_R5_T1_A3  Obj       2012.2179667094078
     x_R5_T1_A3  once_R5   1
     x_R5_T1_A3  slot_T1_A3  1
-    x_R5_T1_A3  seq_R5_R4_t2  1
-    x_R5_T1_A3  seq_R5_R4_t3  1
-    x_R5_T1_A3  seq_R5_R4_t4  1
-    x_R5_T1_A3  seq_R5_R4_t5  1
-    x_R5_T1_A3  seq_R5_R4_t6  1
-    x_R5_T1_A3  seq_R7_R5_t2  -1
-    x_R5_T1_A3  seq_R7_R5_t3  -1
-    x_R5_T1_A3  seq_R7_R5_t4  -1
-    x_R5_T1_A3  seq_R7_R5_t5  -1
-    x_R5_T1_A3  seq_R7_R5_t6  -1
-    x_R5_T1_A3  cap_T1_A2  1
+    x_R5_T1_A3  seq_R5_R7_t5  1
+    x_R5_T1_A3  seq_R5_R7_t6  1
+    x_R5_T1_A3  seq_R6_R5_t5  -1
+    x_R5_T1_A3  seq_R6_R5_t6  -1
     x_R5_T1_A3  cap_T1_A3  1
-    x_R5_T1_B3  Obj       2799.0709611609755
+    x_R5_T1_B3  Obj       2412.2709611609757
     x_R5_T1_B3  once_R5   1
     x_R5_T1_B3  slot_T1_B3  1
-    x_R5_T1_B3  seq_R5_R4_t2  1
-    x_R5_T1_B3  seq_R5_R4_t3  1
-    x_R5_T1_B3  seq_R5_R4_t4  1
-    x_R5_T1_B3  seq_R5_R4_t5  1
-    x_R5_T1_B3  seq_R5_R4_t6  1
-    x_R5_T1_B3  seq_R5_R4_t7  1
-    x_R5_T1_B3  seq_R7_R5_t2  -1
-    x_R5_T1_B3  seq_R7_R5_t3  -1
-    x_R5_T1_B3  seq_R7_R5_t4  -1
-    x_R5_T1_B3  seq_R7_R5_t5  -1
-    x_R5_T1_B3  seq_R7_R5_t6  -1
-    x_R5_T1_B3  seq_R7_R5_t7  -1
-    x_R5_T1_B3  cap_T1_B1  1
-    x_R5_T1_B3  cap_T1_B2  1
-    x_R5_T1_B3  cap_T1_B3  1
-    x_R5_T1_A4  Obj       3199.1239556125433
+    x_R5_T1_B3  seq_R5_R7_t5  1
+    x_R5_T1_B3  seq_R5_R7_t6  1
+    x_R5_T1_B3  seq_R5_R7_t7  1
+    x_R5_T1_B3  seq_R6_R5_t5  -1
+    x_R5_T1_B3  seq_R6_R5_t6  -1
+    x_R5_T1_B3  seq_R6_R5_t7  -1
+    x_R5_T1_A4  Obj       2812.3239556125436
     x_R5_T1_A4  once_R5   1
     x_R5_T1_A4  slot_T1_A4  1
-    x_R5_T1_A4  seq_R5_R4_t2  1
-    x_R5_T1_A4  seq_R5_R4_t3  1
-    x_R5_T1_A4  seq_R5_R4_t4  1
-    x_R5_T1_A4  seq_R5_R4_t5  1
-    x_R5_T1_A4  seq_R5_R4_t6  1
-    x_R5_T1_A4  seq_R5_R4_t7  1
-    x_R5_T1_A4  seq_R5_R4_t8  1
-    x_R5_T1_A4  seq_R7_R5_t2  -1
-    x_R5_T1_A4  seq_R7_R5_t3  -1
-    x_R5_T1_A4  seq_R7_R5_t4  -1
-    x_R5_T1_A4  seq_R7_R5_t5  -1
-    x_R5_T1_A4  seq_R7_R5_t6  -1
-    x_R5_T1_A4  seq_R7_R5_t7  -1
-    x_R5_T1_A4  seq_R7_R5_t8  -1
-    x_R5_T1_A4  cap_T1_A2  1
+    x_R5_T1_A4  seq_R5_R7_t5  1
+    x_R5_T1_A4  seq_R5_R7_t6  1
+    x_R5_T1_A4  seq_R5_R7_t7  1
+    x_R5_T1_A4  seq_R5_R7_t8  1
+    x_R5_T1_A4  seq_R6_R5_t5  -1
+    x_R5_T1_A4  seq_R6_R5_t6  -1
+    x_R5_T1_A4  seq_R6_R5_t7  -1
+    x_R5_T1_A4  seq_R6_R5_t8  -1
     x_R5_T1_A4  cap_T1_A3  1
     x_R5_T1_A4  cap_T1_A4  1
-    x_R5_T1_B4  Obj       3599.1769500641112
+    x_R5_T1_B4  Obj       3212.3769500641115
     x_R5_T1_B4  once_R5   1
     x_R5_T1_B4  slot_T1_B4  1
-    x_R5_T1_B4  seq_R5_R4_t2  1
-    x_R5_T1_B4  seq_R5_R4_t3  1
-    x_R5_T1_B4  seq_R5_R4_t4  1
-    x_R5_T1_B4  seq_R5_R4_t5  1
-    x_R5_T1_B4  seq_R5_R4_t6  1
-    x_R5_T1_B4  seq_R5_R4_t7  1
-    x_R5_T1_B4  seq_R5_R4_t8  1
-    x_R5_T1_B4  seq_R5_R4_t9  1
-    x_R5_T1_B4  seq_R7_R5_t2  -1
-    x_R5_T1_B4  seq_R7_R5_t3  -1
-    x_R5_T1_B4  seq_R7_R5_t4  -1
-    x_R5_T1_B4  seq_R7_R5_t5  -1
-    x_R5_T1_B4  seq_R7_R5_t6  -1
-    x_R5_T1_B4  seq_R7_R5_t7  -1
-    x_R5_T1_B4  seq_R7_R5_t8  -1
-    x_R5_T1_B4  seq_R7_R5_t9  -1
-    x_R5_T1_B4  cap_T1_B1  1
-    x_R5_T1_B4  cap_T1_B2  1
-    x_R5_T1_B4  cap_T1_B3  1
+    x_R5_T1_B4  seq_R5_R7_t5  1
+    x_R5_T1_B4  seq_R5_R7_t6  1
+    x_R5_T1_B4  seq_R5_R7_t7  1
+    x_R5_T1_B4  seq_R5_R7_t8  1
+    x_R5_T1_B4  seq_R5_R7_t9  1
+    x_R5_T1_B4  seq_R6_R5_t5  -1
+    x_R5_T1_B4  seq_R6_R5_t6  -1
+    x_R5_T1_B4  seq_R6_R5_t7  -1
+    x_R5_T1_B4  seq_R6_R5_t8  -1
+    x_R5_T1_B4  seq_R6_R5_t9  -1
     x_R5_T1_B4  cap_T1_B4  1
-    x_R5_T1_A5  Obj       3999.2299445156791
+    x_R5_T1_A5  Obj       3612.4299445156794
     x_R5_T1_A5  once_R5   1
     x_R5_T1_A5  slot_T1_A5  1
-    x_R5_T1_A5  seq_R5_R4_t2  1
-    x_R5_T1_A5  seq_R5_R4_t3  1
-    x_R5_T1_A5  seq_R5_R4_t4  1
-    x_R5_T1_A5  seq_R5_R4_t5  1
-    x_R5_T1_A5  seq_R5_R4_t6  1
-    x_R5_T1_A5  seq_R5_R4_t7  1
-    x_R5_T1_A5  seq_R5_R4_t8  1
-    x_R5_T1_A5  seq_R5_R4_t9  1
-    x_R5_T1_A5  seq_R5_R4_t10  1
-    x_R5_T1_A5  seq_R7_R5_t2  -1
-    x_R5_T1_A5  seq_R7_R5_t3  -1
-    x_R5_T1_A5  seq_R7_R5_t4  -1
-    x_R5_T1_A5  seq_R7_R5_t5  -1
-    x_R5_T1_A5  seq_R7_R5_t6  -1
-    x_R5_T1_A5  seq_R7_R5_t7  -1
-    x_R5_T1_A5  seq_R7_R5_t8  -1
-    x_R5_T1_A5  seq_R7_R5_t9  -1
-    x_R5_T1_A5  seq_R7_R5_t10  -1
-    x_R5_T1_A5  cap_T1_A2  1
+    x_R5_T1_A5  seq_R5_R7_t5  1
+    x_R5_T1_A5  seq_R5_R7_t6  1
+    x_R5_T1_A5  seq_R5_R7_t7  1
+    x_R5_T1_A5  seq_R5_R7_t8  1
+    x_R5_T1_A5  seq_R5_R7_t9  1
+    x_R5_T1_A5  seq_R5_R7_t10  1
+    x_R5_T1_A5  seq_R6_R5_t5  -1
+    x_R5_T1_A5  seq_R6_R5_t6  -1
+    x_R5_T1_A5  seq_R6_R5_t7  -1
+    x_R5_T1_A5  seq_R6_R5_t8  -1
+    x_R5_T1_A5  seq_R6_R5_t9  -1
+    x_R5_T1_A5  seq_R6_R5_t10  -1
     x_R5_T1_A5  cap_T1_A3  1
     x_R5_T1_A5  cap_T1_A4  1
     x_R5_T1_A5  cap_T1_A5  1
-    x_R5_T1_B5  Obj       4399.282938967247
+    x_R5_T1_B5  Obj       4012.4829389672473
     x_R5_T1_B5  once_R5   1
     x_R5_T1_B5  slot_T1_B5  1
-    x_R5_T1_B5  seq_R5_R4_t2  1
-    x_R5_T1_B5  seq_R5_R4_t3  1
-    x_R5_T1_B5  seq_R5_R4_t4  1
-    x_R5_T1_B5  seq_R5_R4_t5  1
-    x_R5_T1_B5  seq_R5_R4_t6  1
-    x_R5_T1_B5  seq_R5_R4_t7  1
-    x_R5_T1_B5  seq_R5_R4_t8  1
-    x_R5_T1_B5  seq_R5_R4_t9  1
-    x_R5_T1_B5  seq_R5_R4_t10  1
-    x_R5_T1_B5  seq_R5_R4_t11  1
-    x_R5_T1_B5  seq_R7_R5_t2  -1
-    x_R5_T1_B5  seq_R7_R5_t3  -1
-    x_R5_T1_B5  seq_R7_R5_t4  -1
-    x_R5_T1_B5  seq_R7_R5_t5  -1
-    x_R5_T1_B5  seq_R7_R5_t6  -1
-    x_R5_T1_B5  seq_R7_R5_t7  -1
-    x_R5_T1_B5  seq_R7_R5_t8  -1
-    x_R5_T1_B5  seq_R7_R5_t9  -1
-    x_R5_T1_B5  seq_R7_R5_t10  -1
-    x_R5_T1_B5  seq_R7_R5_t11  -1
-    x_R5_T1_B5  cap_T1_B1  1
-    x_R5_T1_B5  cap_T1_B2  1
-    x_R5_T1_B5  cap_T1_B3  1
+    x_R5_T1_B5  seq_R5_R7_t5  1
+    x_R5_T1_B5  seq_R5_R7_t6  1
+    x_R5_T1_B5  seq_R5_R7_t7  1
+    x_R5_T1_B5  seq_R5_R7_t8  1
+    x_R5_T1_B5  seq_R5_R7_t9  1
+    x_R5_T1_B5  seq_R5_R7_t10  1
+    x_R5_T1_B5  seq_R5_R7_t11  1
+    x_R5_T1_B5  seq_R6_R5_t5  -1
+    x_R5_T1_B5  seq_R6_R5_t6  -1
+    x_R5_T1_B5  seq_R6_R5_t7  -1
+    x_R5_T1_B5  seq_R6_R5_t8  -1
+    x_R5_T1_B5  seq_R6_R5_t9  -1
+    x_R5_T1_B5  seq_R6_R5_t10  -1
+    x_R5_T1_B5  seq_R6_R5_t11  -1
     x_R5_T1_B5  cap_T1_B4  1
     x_R5_T1_B5  cap_T1_B5  1
-    x_R5_T1_A6  Obj       4799.3359334188153
+    x_R5_T1_A6  Obj       4412.5359334188151
     x_R5_T1_A6  once_R5   1
     x_R5_T1_A6  slot_T1_A6  1
-    x_R5_T1_A6  seq_R5_R4_t2  1
-    x_R5_T1_A6  seq_R5_R4_t3  1
-    x_R5_T1_A6  seq_R5_R4_t4  1
-    x_R5_T1_A6  seq_R5_R4_t5  1
-    x_R5_T1_A6  seq_R5_R4_t6  1
-    x_R5_T1_A6  seq_R5_R4_t7  1
-    x_R5_T1_A6  seq_R5_R4_t8  1
-    x_R5_T1_A6  seq_R5_R4_t9  1
-    x_R5_T1_A6  seq_R5_R4_t10  1
-    x_R5_T1_A6  seq_R5_R4_t11  1
-    x_R5_T1_A6  seq_R5_R4_t12  1
-    x_R5_T1_A6  seq_R7_R5_t2  -1
-    x_R5_T1_A6  seq_R7_R5_t3  -1
-    x_R5_T1_A6  seq_R7_R5_t4  -1
-    x_R5_T1_A6  seq_R7_R5_t5  -1
-    x_R5_T1_A6  seq_R7_R5_t6  -1
-    x_R5_T1_A6  seq_R7_R5_t7  -1
-    x_R5_T1_A6  seq_R7_R5_t8  -1
-    x_R5_T1_A6  seq_R7_R5_t9  -1
-    x_R5_T1_A6  seq_R7_R5_t10  -1
-    x_R5_T1_A6  seq_R7_R5_t11  -1
-    x_R5_T1_A6  seq_R7_R5_t12  -1
-    x_R5_T1_A6  cap_T1_A2  1
+    x_R5_T1_A6  seq_R5_R7_t5  1
+    x_R5_T1_A6  seq_R5_R7_t6  1
+    x_R5_T1_A6  seq_R5_R7_t7  1
+    x_R5_T1_A6  seq_R5_R7_t8  1
+    x_R5_T1_A6  seq_R5_R7_t9  1
+    x_R5_T1_A6  seq_R5_R7_t10  1
+    x_R5_T1_A6  seq_R5_R7_t11  1
+    x_R5_T1_A6  seq_R5_R7_t12  1
+    x_R5_T1_A6  seq_R6_R5_t5  -1
+    x_R5_T1_A6  seq_R6_R5_t6  -1
+    x_R5_T1_A6  seq_R6_R5_t7  -1
+    x_R5_T1_A6  seq_R6_R5_t8  -1
+    x_R5_T1_A6  seq_R6_R5_t9  -1
+    x_R5_T1_A6  seq_R6_R5_t10  -1
+    x_R5_T1_A6  seq_R6_R5_t11  -1
+    x_R5_T1_A6  seq_R6_R5_t12  -1
     x_R5_T1_A6  cap_T1_A3  1
     x_R5_T1_A6  cap_T1_A4  1
     x_R5_T1_A6  cap_T1_A5  1
     x_R5_T1_A6  cap_T1_A6  1
-    x_R5_T1_B6  Obj       5199.3889278703837
+    x_R5_T1_B6  Obj       4812.5889278703835
     x_R5_T1_B6  once_R5   1
     x_R5_T1_B6  slot_T1_B6  1
-    x_R5_T1_B6  seq_R5_R4_t2  1
-    x_R5_T1_B6  seq_R5_R4_t3  1
-    x_R5_T1_B6  seq_R5_R4_t4  1
-    x_R5_T1_B6  seq_R5_R4_t5  1
-    x_R5_T1_B6  seq_R5_R4_t6  1
-    x_R5_T1_B6  seq_R5_R4_t7  1
-    x_R5_T1_B6  seq_R5_R4_t8  1
-    x_R5_T1_B6  seq_R5_R4_t9  1
-    x_R5_T1_B6  seq_R5_R4_t10  1
-    x_R5_T1_B6  seq_R5_R4_t11  1
-    x_R5_T1_B6  seq_R5_R4_t12  1
-    x_R5_T1_B6  seq_R5_R4_t13  1
-    x_R5_T1_B6  seq_R7_R5_t2  -1
-    x_R5_T1_B6  seq_R7_R5_t3  -1
-    x_R5_T1_B6  seq_R7_R5_t4  -1
-    x_R5_T1_B6  seq_R7_R5_t5  -1
-    x_R5_T1_B6  seq_R7_R5_t6  -1
-    x_R5_T1_B6  seq_R7_R5_t7  -1
-    x_R5_T1_B6  seq_R7_R5_t8  -1
-    x_R5_T1_B6  seq_R7_R5_t9  -1
-    x_R5_T1_B6  seq_R7_R5_t10  -1
-    x_R5_T1_B6  seq_R7_R5_t11  -1
-    x_R5_T1_B6  seq_R7_R5_t12  -1
-    x_R5_T1_B6  seq_R7_R5_t13  -1
-    x_R5_T1_B6  cap_T1_B1  1
-    x_R5_T1_B6  cap_T1_B2  1
-    x_R5_T1_B6  cap_T1_B3  1
+    x_R5_T1_B6  seq_R5_R7_t5  1
+    x_R5_T1_B6  seq_R5_R7_t6  1
+    x_R5_T1_B6  seq_R5_R7_t7  1
+    x_R5_T1_B6  seq_R5_R7_t8  1
+    x_R5_T1_B6  seq_R5_R7_t9  1
+    x_R5_T1_B6  seq_R5_R7_t10  1
+    x_R5_T1_B6  seq_R5_R7_t11  1
+    x_R5_T1_B6  seq_R5_R7_t12  1
+    x_R5_T1_B6  seq_R5_R7_t13  1
+    x_R5_T1_B6  seq_R6_R5_t5  -1
+    x_R5_T1_B6  seq_R6_R5_t6  -1
+    x_R5_T1_B6  seq_R6_R5_t7  -1
+    x_R5_T1_B6  seq_R6_R5_t8  -1
+    x_R5_T1_B6  seq_R6_R5_t9  -1
+    x_R5_T1_B6  seq_R6_R5_t10  -1
+    x_R5_T1_B6  seq_R6_R5_t11  -1
+    x_R5_T1_B6  seq_R6_R5_t12  -1
+    x_R5_T1_B6  seq_R6_R5_t13  -1
     x_R5_T1_B6  cap_T1_B4  1
     x_R5_T1_B6  cap_T1_B5  1
     x_R5_T1_B6  cap_T1_B6  1
-    x_R5_T1_A7  Obj       5599.4419223219511
+    x_R5_T1_A7  Obj       5212.6419223219509
     x_R5_T1_A7  once_R5   1
     x_R5_T1_A7  slot_T1_A7  1
-    x_R5_T1_A7  seq_R5_R4_t2  1
-    x_R5_T1_A7  seq_R5_R4_t3  1
-    x_R5_T1_A7  seq_R5_R4_t4  1
-    x_R5_T1_A7  seq_R5_R4_t5  1
-    x_R5_T1_A7  seq_R5_R4_t6  1
-    x_R5_T1_A7  seq_R5_R4_t7  1
-    x_R5_T1_A7  seq_R5_R4_t8  1
-    x_R5_T1_A7  seq_R5_R4_t9  1
-    x_R5_T1_A7  seq_R5_R4_t10  1
-    x_R5_T1_A7  seq_R5_R4_t11  1
-    x_R5_T1_A7  seq_R5_R4_t12  1
-    x_R5_T1_A7  seq_R5_R4_t13  1
-    x_R5_T1_A7  seq_R5_R4_t14  1
-    x_R5_T1_A7  seq_R7_R5_t2  -1
-    x_R5_T1_A7  seq_R7_R5_t3  -1
-    x_R5_T1_A7  seq_R7_R5_t4  -1
-    x_R5_T1_A7  seq_R7_R5_t5  -1
-    x_R5_T1_A7  seq_R7_R5_t6  -1
-    x_R5_T1_A7  seq_R7_R5_t7  -1
-    x_R5_T1_A7  seq_R7_R5_t8  -1
-    x_R5_T1_A7  seq_R7_R5_t9  -1
-    x_R5_T1_A7  seq_R7_R5_t10  -1
-    x_R5_T1_A7  seq_R7_R5_t11  -1
-    x_R5_T1_A7  seq_R7_R5_t12  -1
-    x_R5_T1_A7  seq_R7_R5_t13  -1
-    x_R5_T1_A7  seq_R7_R5_t14  -1
-    x_R5_T1_A7  cap_T1_A2  1
+    x_R5_T1_A7  seq_R5_R7_t5  1
+    x_R5_T1_A7  seq_R5_R7_t6  1
+    x_R5_T1_A7  seq_R5_R7_t7  1
+    x_R5_T1_A7  seq_R5_R7_t8  1
+    x_R5_T1_A7  seq_R5_R7_t9  1
+    x_R5_T1_A7  seq_R5_R7_t10  1
+    x_R5_T1_A7  seq_R5_R7_t11  1
+    x_R5_T1_A7  seq_R5_R7_t12  1
+    x_R5_T1_A7  seq_R5_R7_t13  1
+    x_R5_T1_A7  seq_R5_R7_t14  1
+    x_R5_T1_A7  seq_R6_R5_t5  -1
+    x_R5_T1_A7  seq_R6_R5_t6  -1
+    x_R5_T1_A7  seq_R6_R5_t7  -1
+    x_R5_T1_A7  seq_R6_R5_t8  -1
+    x_R5_T1_A7  seq_R6_R5_t9  -1
+    x_R5_T1_A7  seq_R6_R5_t10  -1
+    x_R5_T1_A7  seq_R6_R5_t11  -1
+    x_R5_T1_A7  seq_R6_R5_t12  -1
+    x_R5_T1_A7  seq_R6_R5_t13  -1
+    x_R5_T1_A7  seq_R6_R5_t14  -1
     x_R5_T1_A7  cap_T1_A3  1
     x_R5_T1_A7  cap_T1_A4  1
     x_R5_T1_A7  cap_T1_A5  1
     x_R5_T1_A7  cap_T1_A6  1
     x_R5_T1_A7  cap_T1_A7  1
-    x_R5_T1_B7  Obj       5999.4949167735194
+    x_R5_T1_B7  Obj       5612.6949167735193
     x_R5_T1_B7  once_R5   1
     x_R5_T1_B7  slot_T1_B7  1
-    x_R5_T1_B7  seq_R5_R4_t2  1
-    x_R5_T1_B7  seq_R5_R4_t3  1
-    x_R5_T1_B7  seq_R5_R4_t4  1
-    x_R5_T1_B7  seq_R5_R4_t5  1
-    x_R5_T1_B7  seq_R5_R4_t6  1
-    x_R5_T1_B7  seq_R5_R4_t7  1
-    x_R5_T1_B7  seq_R5_R4_t8  1
-    x_R5_T1_B7  seq_R5_R4_t9  1
-    x_R5_T1_B7  seq_R5_R4_t10  1
-    x_R5_T1_B7  seq_R5_R4_t11  1
-    x_R5_T1_B7  seq_R5_R4_t12  1
-    x_R5_T1_B7  seq_R5_R4_t13  1
-    x_R5_T1_B7  seq_R5_R4_t14  1
-    x_R5_T1_B7  seq_R5_R4_t15  1
-    x_R5_T1_B7  seq_R7_R5_t2  -1
-    x_R5_T1_B7  seq_R7_R5_t3  -1
-    x_R5_T1_B7  seq_R7_R5_t4  -1
-    x_R5_T1_B7  seq_R7_R5_t5  -1
-    x_R5_T1_B7  seq_R7_R5_t6  -1
-    x_R5_T1_B7  seq_R7_R5_t7  -1
-    x_R5_T1_B7  seq_R7_R5_t8  -1
-    x_R5_T1_B7  seq_R7_R5_t9  -1
-    x_R5_T1_B7  seq_R7_R5_t10  -1
-    x_R5_T1_B7  seq_R7_R5_t11  -1
-    x_R5_T1_B7  seq_R7_R5_t12  -1
-    x_R5_T1_B7  seq_R7_R5_t13  -1
-    x_R5_T1_B7  seq_R7_R5_t14  -1
-    x_R5_T1_B7  seq_R7_R5_t15  -1
-    x_R5_T1_B7  cap_T1_B1  1
-    x_R5_T1_B7  cap_T1_B2  1
-    x_R5_T1_B7  cap_T1_B3  1
+    x_R5_T1_B7  seq_R5_R7_t5  1
+    x_R5_T1_B7  seq_R5_R7_t6  1
+    x_R5_T1_B7  seq_R5_R7_t7  1
+    x_R5_T1_B7  seq_R5_R7_t8  1
+    x_R5_T1_B7  seq_R5_R7_t9  1
+    x_R5_T1_B7  seq_R5_R7_t10  1
+    x_R5_T1_B7  seq_R5_R7_t11  1
+    x_R5_T1_B7  seq_R5_R7_t12  1
+    x_R5_T1_B7  seq_R5_R7_t13  1
+    x_R5_T1_B7  seq_R5_R7_t14  1
+    x_R5_T1_B7  seq_R5_R7_t15  1
+    x_R5_T1_B7  seq_R6_R5_t5  -1
+    x_R5_T1_B7  seq_R6_R5_t6  -1
+    x_R5_T1_B7  seq_R6_R5_t7  -1
+    x_R5_T1_B7  seq_R6_R5_t8  -1
+    x_R5_T1_B7  seq_R6_R5_t9  -1
+    x_R5_T1_B7  seq_R6_R5_t10  -1
+    x_R5_T1_B7  seq_R6_R5_t11  -1
+    x_R5_T1_B7  seq_R6_R5_t12  -1
+    x_R5_T1_B7  seq_R6_R5_t13  -1
+    x_R5_T1_B7  seq_R6_R5_t14  -1
+    x_R5_T1_B7  seq_R6_R5_t15  -1
     x_R5_T1_B7  cap_T1_B4  1
     x_R5_T1_B7  cap_T1_B5  1
     x_R5_T1_B7  cap_T1_B6  1
     x_R5_T1_B7  cap_T1_B7  1
-    x_R5_T1_A8  Obj       6399.5479112250869
+    x_R5_T1_A8  Obj       6012.7479112250867
     x_R5_T1_A8  once_R5   1
     x_R5_T1_A8  slot_T1_A8  1
-    x_R5_T1_A8  seq_R5_R4_t2  1
-    x_R5_T1_A8  seq_R5_R4_t3  1
-    x_R5_T1_A8  seq_R5_R4_t4  1
-    x_R5_T1_A8  seq_R5_R4_t5  1
-    x_R5_T1_A8  seq_R5_R4_t6  1
-    x_R5_T1_A8  seq_R5_R4_t7  1
-    x_R5_T1_A8  seq_R5_R4_t8  1
-    x_R5_T1_A8  seq_R5_R4_t9  1
-    x_R5_T1_A8  seq_R5_R4_t10  1
-    x_R5_T1_A8  seq_R5_R4_t11  1
-    x_R5_T1_A8  seq_R5_R4_t12  1
-    x_R5_T1_A8  seq_R5_R4_t13  1
-    x_R5_T1_A8  seq_R5_R4_t14  1
-    x_R5_T1_A8  seq_R5_R4_t15  1
-    x_R5_T1_A8  seq_R5_R4_t16  1
-    x_R5_T1_A8  seq_R7_R5_t2  -1
-    x_R5_T1_A8  seq_R7_R5_t3  -1
-    x_R5_T1_A8  seq_R7_R5_t4  -1
-    x_R5_T1_A8  seq_R7_R5_t5  -1
-    x_R5_T1_A8  seq_R7_R5_t6  -1
-    x_R5_T1_A8  seq_R7_R5_t7  -1
-    x_R5_T1_A8  seq_R7_R5_t8  -1
-    x_R5_T1_A8  seq_R7_R5_t9  -1
-    x_R5_T1_A8  seq_R7_R5_t10  -1
-    x_R5_T1_A8  seq_R7_R5_t11  -1
-    x_R5_T1_A8  seq_R7_R5_t12  -1
-    x_R5_T1_A8  seq_R7_R5_t13  -1
-    x_R5_T1_A8  seq_R7_R5_t14  -1
-    x_R5_T1_A8  seq_R7_R5_t15  -1
-    x_R5_T1_A8  seq_R7_R5_t16  -1
-    x_R5_T1_A8  cap_T1_A2  1
+    x_R5_T1_A8  seq_R5_R7_t5  1
+    x_R5_T1_A8  seq_R5_R7_t6  1
+    x_R5_T1_A8  seq_R5_R7_t7  1
+    x_R5_T1_A8  seq_R5_R7_t8  1
+    x_R5_T1_A8  seq_R5_R7_t9  1
+    x_R5_T1_A8  seq_R5_R7_t10  1
+    x_R5_T1_A8  seq_R5_R7_t11  1
+    x_R5_T1_A8  seq_R5_R7_t12  1
+    x_R5_T1_A8  seq_R5_R7_t13  1
+    x_R5_T1_A8  seq_R5_R7_t14  1
+    x_R5_T1_A8  seq_R5_R7_t15  1
+    x_R5_T1_A8  seq_R5_R7_t16  1
+    x_R5_T1_A8  seq_R6_R5_t5  -1
+    x_R5_T1_A8  seq_R6_R5_t6  -1
+    x_R5_T1_A8  seq_R6_R5_t7  -1
+    x_R5_T1_A8  seq_R6_R5_t8  -1
+    x_R5_T1_A8  seq_R6_R5_t9  -1
+    x_R5_T1_A8  seq_R6_R5_t10  -1
+    x_R5_T1_A8  seq_R6_R5_t11  -1
+    x_R5_T1_A8  seq_R6_R5_t12  -1
+    x_R5_T1_A8  seq_R6_R5_t13  -1
+    x_R5_T1_A8  seq_R6_R5_t14  -1
+    x_R5_T1_A8  seq_R6_R5_t15  -1
+    x_R5_T1_A8  seq_R6_R5_t16  -1
     x_R5_T1_A8  cap_T1_A3  1
     x_R5_T1_A8  cap_T1_A4  1
     x_R5_T1_A8  cap_T1_A5  1
     x_R5_T1_A8  cap_T1_A6  1
     x_R5_T1_A8  cap_T1_A7  1
     x_R5_T1_A8  cap_T1_A8  1
-    x_R5_T1_B8  Obj       6799.6009056766552
+    x_R5_T1_B8  Obj       6412.800905676655
     x_R5_T1_B8  once_R5   1
     x_R5_T1_B8  slot_T1_B8  1
-    x_R5_T1_B8  seq_R5_R4_t2  1
-    x_R5_T1_B8  seq_R5_R4_t3  1
-    x_R5_T1_B8  seq_R5_R4_t4  1
-    x_R5_T1_B8  seq_R5_R4_t5  1
-    x_R5_T1_B8  seq_R5_R4_t6  1
-    x_R5_T1_B8  seq_R5_R4_t7  1
-    x_R5_T1_B8  seq_R5_R4_t8  1
-    x_R5_T1_B8  seq_R5_R4_t9  1
-    x_R5_T1_B8  seq_R5_R4_t10  1
-    x_R5_T1_B8  seq_R5_R4_t11  1
-    x_R5_T1_B8  seq_R5_R4_t12  1
-    x_R5_T1_B8  seq_R5_R4_t13  1
-    x_R5_T1_B8  seq_R5_R4_t14  1
-    x_R5_T1_B8  seq_R5_R4_t15  1
-    x_R5_T1_B8  seq_R5_R4_t16  1
-    x_R5_T1_B8  seq_R5_R4_t17  1
-    x_R5_T1_B8  seq_R7_R5_t2  -1
-    x_R5_T1_B8  seq_R7_R5_t3  -1
-    x_R5_T1_B8  seq_R7_R5_t4  -1
-    x_R5_T1_B8  seq_R7_R5_t5  -1
-    x_R5_T1_B8  seq_R7_R5_t6  -1
-    x_R5_T1_B8  seq_R7_R5_t7  -1
-    x_R5_T1_B8  seq_R7_R5_t8  -1
-    x_R5_T1_B8  seq_R7_R5_t9  -1
-    x_R5_T1_B8  seq_R7_R5_t10  -1
-    x_R5_T1_B8  seq_R7_R5_t11  -1
-    x_R5_T1_B8  seq_R7_R5_t12  -1
-    x_R5_T1_B8  seq_R7_R5_t13  -1
-    x_R5_T1_B8  seq_R7_R5_t14  -1
-    x_R5_T1_B8  seq_R7_R5_t15  -1
-    x_R5_T1_B8  seq_R7_R5_t16  -1
-    x_R5_T1_B8  seq_R7_R5_t17  -1
-    x_R5_T1_B8  cap_T1_B1  1
-    x_R5_T1_B8  cap_T1_B2  1
-    x_R5_T1_B8  cap_T1_B3  1
+    x_R5_T1_B8  seq_R5_R7_t5  1
+    x_R5_T1_B8  seq_R5_R7_t6  1
+    x_R5_T1_B8  seq_R5_R7_t7  1
+    x_R5_T1_B8  seq_R5_R7_t8  1
+    x_R5_T1_B8  seq_R5_R7_t9  1
+    x_R5_T1_B8  seq_R5_R7_t10  1
+    x_R5_T1_B8  seq_R5_R7_t11  1
+    x_R5_T1_B8  seq_R5_R7_t12  1
+    x_R5_T1_B8  seq_R5_R7_t13  1
+    x_R5_T1_B8  seq_R5_R7_t14  1
+    x_R5_T1_B8  seq_R5_R7_t15  1
+    x_R5_T1_B8  seq_R5_R7_t16  1
+    x_R5_T1_B8  seq_R5_R7_t17  1
+    x_R5_T1_B8  seq_R6_R5_t5  -1
+    x_R5_T1_B8  seq_R6_R5_t6  -1
+    x_R5_T1_B8  seq_R6_R5_t7  -1
+    x_R5_T1_B8  seq_R6_R5_t8  -1
+    x_R5_T1_B8  seq_R6_R5_t9  -1
+    x_R5_T1_B8  seq_R6_R5_t10  -1
+    x_R5_T1_B8  seq_R6_R5_t11  -1
+    x_R5_T1_B8  seq_R6_R5_t12  -1
+    x_R5_T1_B8  seq_R6_R5_t13  -1
+    x_R5_T1_B8  seq_R6_R5_t14  -1
+    x_R5_T1_B8  seq_R6_R5_t15  -1
+    x_R5_T1_B8  seq_R6_R5_t16  -1
+    x_R5_T1_B8  seq_R6_R5_t17  -1
     x_R5_T1_B8  cap_T1_B4  1
     x_R5_T1_B8  cap_T1_B5  1
     x_R5_T1_B8  cap_T1_B6  1
     x_R5_T1_B8  cap_T1_B7  1
     x_R5_T1_B8  cap_T1_B8  1
-    x_R5_T1_A9  Obj       7199.6539001282226
+    x_R5_T1_A9  Obj       6812.8539001282224
     x_R5_T1_A9  once_R5   1
     x_R5_T1_A9  slot_T1_A9  1
-    x_R5_T1_A9  seq_R5_R4_t2  1
-    x_R5_T1_A9  seq_R5_R4_t3  1
-    x_R5_T1_A9  seq_R5_R4_t4  1
-    x_R5_T1_A9  seq_R5_R4_t5  1
-    x_R5_T1_A9  seq_R5_R4_t6  1
-    x_R5_T1_A9  seq_R5_R4_t7  1
-    x_R5_T1_A9  seq_R5_R4_t8  1
-    x_R5_T1_A9  seq_R5_R4_t9  1
-    x_R5_T1_A9  seq_R5_R4_t10  1
-    x_R5_T1_A9  seq_R5_R4_t11  1
-    x_R5_T1_A9  seq_R5_R4_t12  1
-    x_R5_T1_A9  seq_R5_R4_t13  1
-    x_R5_T1_A9  seq_R5_R4_t14  1
-    x_R5_T1_A9  seq_R5_R4_t15  1
-    x_R5_T1_A9  seq_R5_R4_t16  1
-    x_R5_T1_A9  seq_R5_R4_t17  1
-    x_R5_T1_A9  seq_R5_R4_t18  1
-    x_R5_T1_A9  seq_R7_R5_t2  -1
-    x_R5_T1_A9  seq_R7_R5_t3  -1
-    x_R5_T1_A9  seq_R7_R5_t4  -1
-    x_R5_T1_A9  seq_R7_R5_t5  -1
-    x_R5_T1_A9  seq_R7_R5_t6  -1
-    x_R5_T1_A9  seq_R7_R5_t7  -1
-    x_R5_T1_A9  seq_R7_R5_t8  -1
-    x_R5_T1_A9  seq_R7_R5_t9  -1
-    x_R5_T1_A9  seq_R7_R5_t10  -1
-    x_R5_T1_A9  seq_R7_R5_t11  -1
-    x_R5_T1_A9  seq_R7_R5_t12  -1
-    x_R5_T1_A9  seq_R7_R5_t13  -1
-    x_R5_T1_A9  seq_R7_R5_t14  -1
-    x_R5_T1_A9  seq_R7_R5_t15  -1
-    x_R5_T1_A9  seq_R7_R5_t16  -1
-    x_R5_T1_A9  seq_R7_R5_t17  -1
-    x_R5_T1_A9  seq_R7_R5_t18  -1
-    x_R5_T1_A9  cap_T1_A2  1
+    x_R5_T1_A9  seq_R5_R7_t5  1
+    x_R5_T1_A9  seq_R5_R7_t6  1
+    x_R5_T1_A9  seq_R5_R7_t7  1
+    x_R5_T1_A9  seq_R5_R7_t8  1
+    x_R5_T1_A9  seq_R5_R7_t9  1
+    x_R5_T1_A9  seq_R5_R7_t10  1
+    x_R5_T1_A9  seq_R5_R7_t11  1
+    x_R5_T1_A9  seq_R5_R7_t12  1
+    x_R5_T1_A9  seq_R5_R7_t13  1
+    x_R5_T1_A9  seq_R5_R7_t14  1
+    x_R5_T1_A9  seq_R5_R7_t15  1
+    x_R5_T1_A9  seq_R5_R7_t16  1
+    x_R5_T1_A9  seq_R5_R7_t17  1
+    x_R5_T1_A9  seq_R5_R7_t18  1
+    x_R5_T1_A9  seq_R6_R5_t5  -1
+    x_R5_T1_A9  seq_R6_R5_t6  -1
+    x_R5_T1_A9  seq_R6_R5_t7  -1
+    x_R5_T1_A9  seq_R6_R5_t8  -1
+    x_R5_T1_A9  seq_R6_R5_t9  -1
+    x_R5_T1_A9  seq_R6_R5_t10  -1
+    x_R5_T1_A9  seq_R6_R5_t11  -1
+    x_R5_T1_A9  seq_R6_R5_t12  -1
+    x_R5_T1_A9  seq_R6_R5_t13  -1
+    x_R5_T1_A9  seq_R6_R5_t14  -1
+    x_R5_T1_A9  seq_R6_R5_t15  -1
+    x_R5_T1_A9  seq_R6_R5_t16  -1
+    x_R5_T1_A9  seq_R6_R5_t17  -1
+    x_R5_T1_A9  seq_R6_R5_t18  -1
     x_R5_T1_A9  cap_T1_A3  1
     x_R5_T1_A9  cap_T1_A4  1
     x_R5_T1_A9  cap_T1_A5  1
@@ -2299,95 +2226,80 @@ COLUMNS
     x_R5_T1_A9  cap_T1_A7  1
     x_R5_T1_A9  cap_T1_A8  1
     x_R5_T1_A9  cap_T1_A9  1
-    x_R5_T1_B9  Obj       7599.706894579791
+    x_R5_T1_B9  Obj       7212.9068945797908
     x_R5_T1_B9  once_R5   1
     x_R5_T1_B9  slot_T1_B9  1
-    x_R5_T1_B9  seq_R5_R4_t2  1
-    x_R5_T1_B9  seq_R5_R4_t3  1
-    x_R5_T1_B9  seq_R5_R4_t4  1
-    x_R5_T1_B9  seq_R5_R4_t5  1
-    x_R5_T1_B9  seq_R5_R4_t6  1
-    x_R5_T1_B9  seq_R5_R4_t7  1
-    x_R5_T1_B9  seq_R5_R4_t8  1
-    x_R5_T1_B9  seq_R5_R4_t9  1
-    x_R5_T1_B9  seq_R5_R4_t10  1
-    x_R5_T1_B9  seq_R5_R4_t11  1
-    x_R5_T1_B9  seq_R5_R4_t12  1
-    x_R5_T1_B9  seq_R5_R4_t13  1
-    x_R5_T1_B9  seq_R5_R4_t14  1
-    x_R5_T1_B9  seq_R5_R4_t15  1
-    x_R5_T1_B9  seq_R5_R4_t16  1
-    x_R5_T1_B9  seq_R5_R4_t17  1
-    x_R5_T1_B9  seq_R5_R4_t18  1
-    x_R5_T1_B9  seq_R5_R4_t19  1
-    x_R5_T1_B9  seq_R7_R5_t2  -1
-    x_R5_T1_B9  seq_R7_R5_t3  -1
-    x_R5_T1_B9  seq_R7_R5_t4  -1
-    x_R5_T1_B9  seq_R7_R5_t5  -1
-    x_R5_T1_B9  seq_R7_R5_t6  -1
-    x_R5_T1_B9  seq_R7_R5_t7  -1
-    x_R5_T1_B9  seq_R7_R5_t8  -1
-    x_R5_T1_B9  seq_R7_R5_t9  -1
-    x_R5_T1_B9  seq_R7_R5_t10  -1
-    x_R5_T1_B9  seq_R7_R5_t11  -1
-    x_R5_T1_B9  seq_R7_R5_t12  -1
-    x_R5_T1_B9  seq_R7_R5_t13  -1
-    x_R5_T1_B9  seq_R7_R5_t14  -1
-    x_R5_T1_B9  seq_R7_R5_t15  -1
-    x_R5_T1_B9  seq_R7_R5_t16  -1
-    x_R5_T1_B9  seq_R7_R5_t17  -1
-    x_R5_T1_B9  seq_R7_R5_t18  -1
-    x_R5_T1_B9  seq_R7_R5_t19  -1
-    x_R5_T1_B9  cap_T1_B1  1
-    x_R5_T1_B9  cap_T1_B2  1
-    x_R5_T1_B9  cap_T1_B3  1
+    x_R5_T1_B9  seq_R5_R7_t5  1
+    x_R5_T1_B9  seq_R5_R7_t6  1
+    x_R5_T1_B9  seq_R5_R7_t7  1
+    x_R5_T1_B9  seq_R5_R7_t8  1
+    x_R5_T1_B9  seq_R5_R7_t9  1
+    x_R5_T1_B9  seq_R5_R7_t10  1
+    x_R5_T1_B9  seq_R5_R7_t11  1
+    x_R5_T1_B9  seq_R5_R7_t12  1
+    x_R5_T1_B9  seq_R5_R7_t13  1
+    x_R5_T1_B9  seq_R5_R7_t14  1
+    x_R5_T1_B9  seq_R5_R7_t15  1
+    x_R5_T1_B9  seq_R5_R7_t16  1
+    x_R5_T1_B9  seq_R5_R7_t17  1
+    x_R5_T1_B9  seq_R5_R7_t18  1
+    x_R5_T1_B9  seq_R5_R7_t19  1
+    x_R5_T1_B9  seq_R6_R5_t5  -1
+    x_R5_T1_B9  seq_R6_R5_t6  -1
+    x_R5_T1_B9  seq_R6_R5_t7  -1
+    x_R5_T1_B9  seq_R6_R5_t8  -1
+    x_R5_T1_B9  seq_R6_R5_t9  -1
+    x_R5_T1_B9  seq_R6_R5_t10  -1
+    x_R5_T1_B9  seq_R6_R5_t11  -1
+    x_R5_T1_B9  seq_R6_R5_t12  -1
+    x_R5_T1_B9  seq_R6_R5_t13  -1
+    x_R5_T1_B9  seq_R6_R5_t14  -1
+    x_R5_T1_B9  seq_R6_R5_t15  -1
+    x_R5_T1_B9  seq_R6_R5_t16  -1
+    x_R5_T1_B9  seq_R6_R5_t17  -1
+    x_R5_T1_B9  seq_R6_R5_t18  -1
+    x_R5_T1_B9  seq_R6_R5_t19  -1
     x_R5_T1_B9  cap_T1_B4  1
     x_R5_T1_B9  cap_T1_B5  1
     x_R5_T1_B9  cap_T1_B6  1
     x_R5_T1_B9  cap_T1_B7  1
     x_R5_T1_B9  cap_T1_B8  1
     x_R5_T1_B9  cap_T1_B9  1
-    x_R5_T1_A10  Obj       7999.7598890313584
+    x_R5_T1_A10  Obj       7612.9598890313582
     x_R5_T1_A10  once_R5   1
     x_R5_T1_A10  slot_T1_A10  1
-    x_R5_T1_A10  seq_R5_R4_t2  1
-    x_R5_T1_A10  seq_R5_R4_t3  1
-    x_R5_T1_A10  seq_R5_R4_t4  1
-    x_R5_T1_A10  seq_R5_R4_t5  1
-    x_R5_T1_A10  seq_R5_R4_t6  1
-    x_R5_T1_A10  seq_R5_R4_t7  1
-    x_R5_T1_A10  seq_R5_R4_t8  1
-    x_R5_T1_A10  seq_R5_R4_t9  1
-    x_R5_T1_A10  seq_R5_R4_t10  1
-    x_R5_T1_A10  seq_R5_R4_t11  1
-    x_R5_T1_A10  seq_R5_R4_t12  1
-    x_R5_T1_A10  seq_R5_R4_t13  1
-    x_R5_T1_A10  seq_R5_R4_t14  1
-    x_R5_T1_A10  seq_R5_R4_t15  1
-    x_R5_T1_A10  seq_R5_R4_t16  1
-    x_R5_T1_A10  seq_R5_R4_t17  1
-    x_R5_T1_A10  seq_R5_R4_t18  1
-    x_R5_T1_A10  seq_R5_R4_t19  1
-    x_R5_T1_A10  seq_R5_R4_t20  1
-    x_R5_T1_A10  seq_R7_R5_t2  -1
-    x_R5_T1_A10  seq_R7_R5_t3  -1
-    x_R5_T1_A10  seq_R7_R5_t4  -1
-    x_R5_T1_A10  seq_R7_R5_t5  -1
-    x_R5_T1_A10  seq_R7_R5_t6  -1
-    x_R5_T1_A10  seq_R7_R5_t7  -1
-    x_R5_T1_A10  seq_R7_R5_t8  -1
-    x_R5_T1_A10  seq_R7_R5_t9  -1
-    x_R5_T1_A10  seq_R7_R5_t10  -1
-    x_R5_T1_A10  seq_R7_R5_t11  -1
-    x_R5_T1_A10  seq_R7_R5_t12  -1
-    x_R5_T1_A10  seq_R7_R5_t13  -1
-    x_R5_T1_A10  seq_R7_R5_t14  -1
-    x_R5_T1_A10  seq_R7_R5_t15  -1
-    x_R5_T1_A10  seq_R7_R5_t16  -1
-    x_R5_T1_A10  seq_R7_R5_t17  -1
-    x_R5_T1_A10  seq_R7_R5_t18  -1
-    x_R5_T1_A10  seq_R7_R5_t19  -1
-    x_R5_T1_A10  cap_T1_A2  1
+    x_R5_T1_A10  seq_R5_R7_t5  1
+    x_R5_T1_A10  seq_R5_R7_t6  1
+    x_R5_T1_A10  seq_R5_R7_t7  1
+    x_R5_T1_A10  seq_R5_R7_t8  1
+    x_R5_T1_A10  seq_R5_R7_t9  1
+    x_R5_T1_A10  seq_R5_R7_t10  1
+    x_R5_T1_A10  seq_R5_R7_t11  1
+    x_R5_T1_A10  seq_R5_R7_t12  1
+    x_R5_T1_A10  seq_R5_R7_t13  1
+    x_R5_T1_A10  seq_R5_R7_t14  1
+    x_R5_T1_A10  seq_R5_R7_t15  1
+    x_R5_T1_A10  seq_R5_R7_t16  1
+    x_R5_T1_A10  seq_R5_R7_t17  1
+    x_R5_T1_A10  seq_R5_R7_t18  1
+    x_R5_T1_A10  seq_R5_R7_t19  1
+    x_R5_T1_A10  seq_R5_R7_t20  1
+    x_R5_T1_A10  seq_R6_R5_t5  -1
+    x_R5_T1_A10  seq_R6_R5_t6  -1
+    x_R5_T1_A10  seq_R6_R5_t7  -1
+    x_R5_T1_A10  seq_R6_R5_t8  -1
+    x_R5_T1_A10  seq_R6_R5_t9  -1
+    x_R5_T1_A10  seq_R6_R5_t10  -1
+    x_R5_T1_A10  seq_R6_R5_t11  -1
+    x_R5_T1_A10  seq_R6_R5_t12  -1
+    x_R5_T1_A10  seq_R6_R5_t13  -1
+    x_R5_T1_A10  seq_R6_R5_t14  -1
+    x_R5_T1_A10  seq_R6_R5_t15  -1
+    x_R5_T1_A10  seq_R6_R5_t16  -1
+    x_R5_T1_A10  seq_R6_R5_t17  -1
+    x_R5_T1_A10  seq_R6_R5_t18  -1
+    x_R5_T1_A10  seq_R6_R5_t19  -1
+    x_R5_T1_A10  seq_R6_R5_t20  -1
     x_R5_T1_A10  cap_T1_A3  1
     x_R5_T1_A10  cap_T1_A4  1
     x_R5_T1_A10  cap_T1_A5  1
@@ -2395,250 +2307,393 @@ COLUMNS
     x_R5_T1_A10  cap_T1_A7  1
     x_R5_T1_A10  cap_T1_A8  1
     x_R5_T1_A10  cap_T1_A9  1
-    x_R6_T1_B0  Obj       398.75299445156793
-    x_R6_T1_B0  once_R6   1
-    x_R6_T1_B0  slot_T1_B0  1
-    x_R6_T1_B1  Obj       1198.8589833547039
-    x_R6_T1_B1  once_R6   1
-    x_R6_T1_B1  slot_T1_B1  1
-    x_R6_T1_B1  seq_R6_R7_t3  1
-    x_R6_T1_B1  cap_T1_B1  1
-    x_R6_T1_A2  Obj       1598.9119778062718
+    x_R5_T1_A10  cap_T1_A10  1
+    x_R5_T1_B10  Obj       8013.0128834829266
+    x_R5_T1_B10  once_R5   1
+    x_R5_T1_B10  slot_T1_B10  1
+    x_R5_T1_B10  seq_R5_R7_t5  1
+    x_R5_T1_B10  seq_R5_R7_t6  1
+    x_R5_T1_B10  seq_R5_R7_t7  1
+    x_R5_T1_B10  seq_R5_R7_t8  1
+    x_R5_T1_B10  seq_R5_R7_t9  1
+    x_R5_T1_B10  seq_R5_R7_t10  1
+    x_R5_T1_B10  seq_R5_R7_t11  1
+    x_R5_T1_B10  seq_R5_R7_t12  1
+    x_R5_T1_B10  seq_R5_R7_t13  1
+    x_R5_T1_B10  seq_R5_R7_t14  1
+    x_R5_T1_B10  seq_R5_R7_t15  1
+    x_R5_T1_B10  seq_R5_R7_t16  1
+    x_R5_T1_B10  seq_R5_R7_t17  1
+    x_R5_T1_B10  seq_R5_R7_t18  1
+    x_R5_T1_B10  seq_R5_R7_t19  1
+    x_R5_T1_B10  seq_R5_R7_t20  1
+    x_R5_T1_B10  seq_R5_R7_t21  1
+    x_R5_T1_B10  seq_R6_R5_t5  -1
+    x_R5_T1_B10  seq_R6_R5_t6  -1
+    x_R5_T1_B10  seq_R6_R5_t7  -1
+    x_R5_T1_B10  seq_R6_R5_t8  -1
+    x_R5_T1_B10  seq_R6_R5_t9  -1
+    x_R5_T1_B10  seq_R6_R5_t10  -1
+    x_R5_T1_B10  seq_R6_R5_t11  -1
+    x_R5_T1_B10  seq_R6_R5_t12  -1
+    x_R5_T1_B10  seq_R6_R5_t13  -1
+    x_R5_T1_B10  seq_R6_R5_t14  -1
+    x_R5_T1_B10  seq_R6_R5_t15  -1
+    x_R5_T1_B10  seq_R6_R5_t16  -1
+    x_R5_T1_B10  seq_R6_R5_t17  -1
+    x_R5_T1_B10  seq_R6_R5_t18  -1
+    x_R5_T1_B10  seq_R6_R5_t19  -1
+    x_R5_T1_B10  seq_R6_R5_t20  -1
+    x_R5_T1_B10  cap_T1_B4  1
+    x_R5_T1_B10  cap_T1_B5  1
+    x_R5_T1_B10  cap_T1_B6  1
+    x_R5_T1_B10  cap_T1_B7  1
+    x_R5_T1_B10  cap_T1_B8  1
+    x_R5_T1_B10  cap_T1_B9  1
+    x_R5_T1_B10  cap_T1_B10  1
+    x_R5_T1_A11  Obj       8413.065877934494
+    x_R5_T1_A11  once_R5   1
+    x_R5_T1_A11  slot_T1_A11  1
+    x_R5_T1_A11  seq_R5_R7_t5  1
+    x_R5_T1_A11  seq_R5_R7_t6  1
+    x_R5_T1_A11  seq_R5_R7_t7  1
+    x_R5_T1_A11  seq_R5_R7_t8  1
+    x_R5_T1_A11  seq_R5_R7_t9  1
+    x_R5_T1_A11  seq_R5_R7_t10  1
+    x_R5_T1_A11  seq_R5_R7_t11  1
+    x_R5_T1_A11  seq_R5_R7_t12  1
+    x_R5_T1_A11  seq_R5_R7_t13  1
+    x_R5_T1_A11  seq_R5_R7_t14  1
+    x_R5_T1_A11  seq_R5_R7_t15  1
+    x_R5_T1_A11  seq_R5_R7_t16  1
+    x_R5_T1_A11  seq_R5_R7_t17  1
+    x_R5_T1_A11  seq_R5_R7_t18  1
+    x_R5_T1_A11  seq_R5_R7_t19  1
+    x_R5_T1_A11  seq_R5_R7_t20  1
+    x_R5_T1_A11  seq_R5_R7_t21  1
+    x_R5_T1_A11  seq_R5_R7_t22  1
+    x_R5_T1_A11  seq_R6_R5_t5  -1
+    x_R5_T1_A11  seq_R6_R5_t6  -1
+    x_R5_T1_A11  seq_R6_R5_t7  -1
+    x_R5_T1_A11  seq_R6_R5_t8  -1
+    x_R5_T1_A11  seq_R6_R5_t9  -1
+    x_R5_T1_A11  seq_R6_R5_t10  -1
+    x_R5_T1_A11  seq_R6_R5_t11  -1
+    x_R5_T1_A11  seq_R6_R5_t12  -1
+    x_R5_T1_A11  seq_R6_R5_t13  -1
+    x_R5_T1_A11  seq_R6_R5_t14  -1
+    x_R5_T1_A11  seq_R6_R5_t15  -1
+    x_R5_T1_A11  seq_R6_R5_t16  -1
+    x_R5_T1_A11  seq_R6_R5_t17  -1
+    x_R5_T1_A11  seq_R6_R5_t18  -1
+    x_R5_T1_A11  seq_R6_R5_t19  -1
+    x_R5_T1_A11  seq_R6_R5_t20  -1
+    x_R5_T1_A11  cap_T1_A3  1
+    x_R5_T1_A11  cap_T1_A4  1
+    x_R5_T1_A11  cap_T1_A5  1
+    x_R5_T1_A11  cap_T1_A6  1
+    x_R5_T1_A11  cap_T1_A7  1
+    x_R5_T1_A11  cap_T1_A8  1
+    x_R5_T1_A11  cap_T1_A9  1
+    x_R5_T1_A11  cap_T1_A10  1
+    x_R5_T1_A11  cap_T1_A11  1
+    x_R6_T1_A2  Obj       1212.1119778062716
     x_R6_T1_A2  once_R6   1
     x_R6_T1_A2  slot_T1_A2  1
-    x_R6_T1_A2  seq_R6_R7_t3  1
-    x_R6_T1_A2  seq_R6_R7_t4  1
-    x_R6_T1_B2  Obj       1998.9649722578397
+    x_R6_T1_B2  Obj       1612.1649722578395
     x_R6_T1_B2  once_R6   1
     x_R6_T1_B2  slot_T1_B2  1
-    x_R6_T1_B2  seq_R6_R7_t3  1
-    x_R6_T1_B2  seq_R6_R7_t4  1
-    x_R6_T1_B2  seq_R6_R7_t5  1
-    x_R6_T1_B2  cap_T1_B1  1
-    x_R6_T1_B2  cap_T1_B2  1
-    x_R6_T1_A3  Obj       2399.0179667094076
+    x_R6_T1_B2  seq_R4_R6_t5  -1
+    x_R6_T1_B2  seq_R6_R5_t5  1
+    x_R6_T1_A3  Obj       2012.2179667094078
     x_R6_T1_A3  once_R6   1
     x_R6_T1_A3  slot_T1_A3  1
-    x_R6_T1_A3  seq_R6_R7_t3  1
-    x_R6_T1_A3  seq_R6_R7_t4  1
-    x_R6_T1_A3  seq_R6_R7_t5  1
-    x_R6_T1_A3  seq_R6_R7_t6  1
+    x_R6_T1_A3  seq_R4_R6_t5  -1
+    x_R6_T1_A3  seq_R4_R6_t6  -1
+    x_R6_T1_A3  seq_R6_R5_t5  1
+    x_R6_T1_A3  seq_R6_R5_t6  1
     x_R6_T1_A3  cap_T1_A3  1
-    x_R6_T1_B3  Obj       2799.0709611609755
+    x_R6_T1_B3  Obj       2412.2709611609757
     x_R6_T1_B3  once_R6   1
     x_R6_T1_B3  slot_T1_B3  1
-    x_R6_T1_B3  seq_R6_R7_t3  1
-    x_R6_T1_B3  seq_R6_R7_t4  1
-    x_R6_T1_B3  seq_R6_R7_t5  1
-    x_R6_T1_B3  seq_R6_R7_t6  1
-    x_R6_T1_B3  seq_R6_R7_t7  1
-    x_R6_T1_B3  cap_T1_B1  1
-    x_R6_T1_B3  cap_T1_B2  1
+    x_R6_T1_B3  seq_R4_R6_t5  -1
+    x_R6_T1_B3  seq_R4_R6_t6  -1
+    x_R6_T1_B3  seq_R4_R6_t7  -1
+    x_R6_T1_B3  seq_R6_R5_t5  1
+    x_R6_T1_B3  seq_R6_R5_t6  1
+    x_R6_T1_B3  seq_R6_R5_t7  1
     x_R6_T1_B3  cap_T1_B3  1
-    x_R6_T1_A4  Obj       3199.1239556125433
+    x_R6_T1_A4  Obj       2812.3239556125436
     x_R6_T1_A4  once_R6   1
     x_R6_T1_A4  slot_T1_A4  1
-    x_R6_T1_A4  seq_R6_R7_t3  1
-    x_R6_T1_A4  seq_R6_R7_t4  1
-    x_R6_T1_A4  seq_R6_R7_t5  1
-    x_R6_T1_A4  seq_R6_R7_t6  1
-    x_R6_T1_A4  seq_R6_R7_t7  1
-    x_R6_T1_A4  seq_R6_R7_t8  1
+    x_R6_T1_A4  seq_R4_R6_t5  -1
+    x_R6_T1_A4  seq_R4_R6_t6  -1
+    x_R6_T1_A4  seq_R4_R6_t7  -1
+    x_R6_T1_A4  seq_R4_R6_t8  -1
+    x_R6_T1_A4  seq_R6_R5_t5  1
+    x_R6_T1_A4  seq_R6_R5_t6  1
+    x_R6_T1_A4  seq_R6_R5_t7  1
+    x_R6_T1_A4  seq_R6_R5_t8  1
     x_R6_T1_A4  cap_T1_A3  1
     x_R6_T1_A4  cap_T1_A4  1
-    x_R6_T1_B4  Obj       3599.1769500641112
+    x_R6_T1_B4  Obj       3212.3769500641115
     x_R6_T1_B4  once_R6   1
     x_R6_T1_B4  slot_T1_B4  1
-    x_R6_T1_B4  seq_R6_R7_t3  1
-    x_R6_T1_B4  seq_R6_R7_t4  1
-    x_R6_T1_B4  seq_R6_R7_t5  1
-    x_R6_T1_B4  seq_R6_R7_t6  1
-    x_R6_T1_B4  seq_R6_R7_t7  1
-    x_R6_T1_B4  seq_R6_R7_t8  1
-    x_R6_T1_B4  seq_R6_R7_t9  1
-    x_R6_T1_B4  cap_T1_B1  1
-    x_R6_T1_B4  cap_T1_B2  1
+    x_R6_T1_B4  seq_R4_R6_t5  -1
+    x_R6_T1_B4  seq_R4_R6_t6  -1
+    x_R6_T1_B4  seq_R4_R6_t7  -1
+    x_R6_T1_B4  seq_R4_R6_t8  -1
+    x_R6_T1_B4  seq_R4_R6_t9  -1
+    x_R6_T1_B4  seq_R6_R5_t5  1
+    x_R6_T1_B4  seq_R6_R5_t6  1
+    x_R6_T1_B4  seq_R6_R5_t7  1
+    x_R6_T1_B4  seq_R6_R5_t8  1
+    x_R6_T1_B4  seq_R6_R5_t9  1
     x_R6_T1_B4  cap_T1_B3  1
     x_R6_T1_B4  cap_T1_B4  1
-    x_R6_T1_A5  Obj       3999.2299445156791
+    x_R6_T1_A5  Obj       3612.4299445156794
     x_R6_T1_A5  once_R6   1
     x_R6_T1_A5  slot_T1_A5  1
-    x_R6_T1_A5  seq_R6_R7_t3  1
-    x_R6_T1_A5  seq_R6_R7_t4  1
-    x_R6_T1_A5  seq_R6_R7_t5  1
-    x_R6_T1_A5  seq_R6_R7_t6  1
-    x_R6_T1_A5  seq_R6_R7_t7  1
-    x_R6_T1_A5  seq_R6_R7_t8  1
-    x_R6_T1_A5  seq_R6_R7_t9  1
-    x_R6_T1_A5  seq_R6_R7_t10  1
+    x_R6_T1_A5  seq_R4_R6_t5  -1
+    x_R6_T1_A5  seq_R4_R6_t6  -1
+    x_R6_T1_A5  seq_R4_R6_t7  -1
+    x_R6_T1_A5  seq_R4_R6_t8  -1
+    x_R6_T1_A5  seq_R4_R6_t9  -1
+    x_R6_T1_A5  seq_R4_R6_t10  -1
+    x_R6_T1_A5  seq_R6_R5_t5  1
+    x_R6_T1_A5  seq_R6_R5_t6  1
+    x_R6_T1_A5  seq_R6_R5_t7  1
+    x_R6_T1_A5  seq_R6_R5_t8  1
+    x_R6_T1_A5  seq_R6_R5_t9  1
+    x_R6_T1_A5  seq_R6_R5_t10  1
     x_R6_T1_A5  cap_T1_A3  1
     x_R6_T1_A5  cap_T1_A4  1
     x_R6_T1_A5  cap_T1_A5  1
-    x_R6_T1_B5  Obj       4399.282938967247
+    x_R6_T1_B5  Obj       4012.4829389672473
     x_R6_T1_B5  once_R6   1
     x_R6_T1_B5  slot_T1_B5  1
-    x_R6_T1_B5  seq_R6_R7_t3  1
-    x_R6_T1_B5  seq_R6_R7_t4  1
-    x_R6_T1_B5  seq_R6_R7_t5  1
-    x_R6_T1_B5  seq_R6_R7_t6  1
-    x_R6_T1_B5  seq_R6_R7_t7  1
-    x_R6_T1_B5  seq_R6_R7_t8  1
-    x_R6_T1_B5  seq_R6_R7_t9  1
-    x_R6_T1_B5  seq_R6_R7_t10  1
-    x_R6_T1_B5  seq_R6_R7_t11  1
-    x_R6_T1_B5  cap_T1_B1  1
-    x_R6_T1_B5  cap_T1_B2  1
+    x_R6_T1_B5  seq_R4_R6_t5  -1
+    x_R6_T1_B5  seq_R4_R6_t6  -1
+    x_R6_T1_B5  seq_R4_R6_t7  -1
+    x_R6_T1_B5  seq_R4_R6_t8  -1
+    x_R6_T1_B5  seq_R4_R6_t9  -1
+    x_R6_T1_B5  seq_R4_R6_t10  -1
+    x_R6_T1_B5  seq_R4_R6_t11  -1
+    x_R6_T1_B5  seq_R6_R5_t5  1
+    x_R6_T1_B5  seq_R6_R5_t6  1
+    x_R6_T1_B5  seq_R6_R5_t7  1
+    x_R6_T1_B5  seq_R6_R5_t8  1
+    x_R6_T1_B5  seq_R6_R5_t9  1
+    x_R6_T1_B5  seq_R6_R5_t10  1
+    x_R6_T1_B5  seq_R6_R5_t11  1
     x_R6_T1_B5  cap_T1_B3  1
     x_R6_T1_B5  cap_T1_B4  1
     x_R6_T1_B5  cap_T1_B5  1
-    x_R6_T1_A6  Obj       4799.3359334188153
+    x_R6_T1_A6  Obj       4412.5359334188151
     x_R6_T1_A6  once_R6   1
     x_R6_T1_A6  slot_T1_A6  1
-    x_R6_T1_A6  seq_R6_R7_t3  1
-    x_R6_T1_A6  seq_R6_R7_t4  1
-    x_R6_T1_A6  seq_R6_R7_t5  1
-    x_R6_T1_A6  seq_R6_R7_t6  1
-    x_R6_T1_A6  seq_R6_R7_t7  1
-    x_R6_T1_A6  seq_R6_R7_t8  1
-    x_R6_T1_A6  seq_R6_R7_t9  1
-    x_R6_T1_A6  seq_R6_R7_t10  1
-    x_R6_T1_A6  seq_R6_R7_t11  1
-    x_R6_T1_A6  seq_R6_R7_t12  1
+    x_R6_T1_A6  seq_R4_R6_t5  -1
+    x_R6_T1_A6  seq_R4_R6_t6  -1
+    x_R6_T1_A6  seq_R4_R6_t7  -1
+    x_R6_T1_A6  seq_R4_R6_t8  -1
+    x_R6_T1_A6  seq_R4_R6_t9  -1
+    x_R6_T1_A6  seq_R4_R6_t10  -1
+    x_R6_T1_A6  seq_R4_R6_t11  -1
+    x_R6_T1_A6  seq_R4_R6_t12  -1
+    x_R6_T1_A6  seq_R6_R5_t5  1
+    x_R6_T1_A6  seq_R6_R5_t6  1
+    x_R6_T1_A6  seq_R6_R5_t7  1
+    x_R6_T1_A6  seq_R6_R5_t8  1
+    x_R6_T1_A6  seq_R6_R5_t9  1
+    x_R6_T1_A6  seq_R6_R5_t10  1
+    x_R6_T1_A6  seq_R6_R5_t11  1
+    x_R6_T1_A6  seq_R6_R5_t12  1
     x_R6_T1_A6  cap_T1_A3  1
     x_R6_T1_A6  cap_T1_A4  1
     x_R6_T1_A6  cap_T1_A5  1
     x_R6_T1_A6  cap_T1_A6  1
-    x_R6_T1_B6  Obj       5199.3889278703837
+    x_R6_T1_B6  Obj       4812.5889278703835
     x_R6_T1_B6  once_R6   1
     x_R6_T1_B6  slot_T1_B6  1
-    x_R6_T1_B6  seq_R6_R7_t3  1
-    x_R6_T1_B6  seq_R6_R7_t4  1
-    x_R6_T1_B6  seq_R6_R7_t5  1
-    x_R6_T1_B6  seq_R6_R7_t6  1
-    x_R6_T1_B6  seq_R6_R7_t7  1
-    x_R6_T1_B6  seq_R6_R7_t8  1
-    x_R6_T1_B6  seq_R6_R7_t9  1
-    x_R6_T1_B6  seq_R6_R7_t10  1
-    x_R6_T1_B6  seq_R6_R7_t11  1
-    x_R6_T1_B6  seq_R6_R7_t12  1
-    x_R6_T1_B6  seq_R6_R7_t13  1
-    x_R6_T1_B6  cap_T1_B1  1
-    x_R6_T1_B6  cap_T1_B2  1
+    x_R6_T1_B6  seq_R4_R6_t5  -1
+    x_R6_T1_B6  seq_R4_R6_t6  -1
+    x_R6_T1_B6  seq_R4_R6_t7  -1
+    x_R6_T1_B6  seq_R4_R6_t8  -1
+    x_R6_T1_B6  seq_R4_R6_t9  -1
+    x_R6_T1_B6  seq_R4_R6_t10  -1
+    x_R6_T1_B6  seq_R4_R6_t11  -1
+    x_R6_T1_B6  seq_R4_R6_t12  -1
+    x_R6_T1_B6  seq_R4_R6_t13  -1
+    x_R6_T1_B6  seq_R6_R5_t5  1
+    x_R6_T1_B6  seq_R6_R5_t6  1
+    x_R6_T1_B6  seq_R6_R5_t7  1
+    x_R6_T1_B6  seq_R6_R5_t8  1
+    x_R6_T1_B6  seq_R6_R5_t9  1
+    x_R6_T1_B6  seq_R6_R5_t10  1
+    x_R6_T1_B6  seq_R6_R5_t11  1
+    x_R6_T1_B6  seq_R6_R5_t12  1
+    x_R6_T1_B6  seq_R6_R5_t13  1
     x_R6_T1_B6  cap_T1_B3  1
     x_R6_T1_B6  cap_T1_B4  1
     x_R6_T1_B6  cap_T1_B5  1
     x_R6_T1_B6  cap_T1_B6  1
-    x_R6_T1_A7  Obj       5599.4419223219511
+    x_R6_T1_A7  Obj       5212.6419223219509
     x_R6_T1_A7  once_R6   1
     x_R6_T1_A7  slot_T1_A7  1
-    x_R6_T1_A7  seq_R6_R7_t3  1
-    x_R6_T1_A7  seq_R6_R7_t4  1
-    x_R6_T1_A7  seq_R6_R7_t5  1
-    x_R6_T1_A7  seq_R6_R7_t6  1
-    x_R6_T1_A7  seq_R6_R7_t7  1
-    x_R6_T1_A7  seq_R6_R7_t8  1
-    x_R6_T1_A7  seq_R6_R7_t9  1
-    x_R6_T1_A7  seq_R6_R7_t10  1
-    x_R6_T1_A7  seq_R6_R7_t11  1
-    x_R6_T1_A7  seq_R6_R7_t12  1
-    x_R6_T1_A7  seq_R6_R7_t13  1
-    x_R6_T1_A7  seq_R6_R7_t14  1
+    x_R6_T1_A7  seq_R4_R6_t5  -1
+    x_R6_T1_A7  seq_R4_R6_t6  -1
+    x_R6_T1_A7  seq_R4_R6_t7  -1
+    x_R6_T1_A7  seq_R4_R6_t8  -1
+    x_R6_T1_A7  seq_R4_R6_t9  -1
+    x_R6_T1_A7  seq_R4_R6_t10  -1
+    x_R6_T1_A7  seq_R4_R6_t11  -1
+    x_R6_T1_A7  seq_R4_R6_t12  -1
+    x_R6_T1_A7  seq_R4_R6_t13  -1
+    x_R6_T1_A7  seq_R4_R6_t14  -1
+    x_R6_T1_A7  seq_R6_R5_t5  1
+    x_R6_T1_A7  seq_R6_R5_t6  1
+    x_R6_T1_A7  seq_R6_R5_t7  1
+    x_R6_T1_A7  seq_R6_R5_t8  1
+    x_R6_T1_A7  seq_R6_R5_t9  1
+    x_R6_T1_A7  seq_R6_R5_t10  1
+    x_R6_T1_A7  seq_R6_R5_t11  1
+    x_R6_T1_A7  seq_R6_R5_t12  1
+    x_R6_T1_A7  seq_R6_R5_t13  1
+    x_R6_T1_A7  seq_R6_R5_t14  1
     x_R6_T1_A7  cap_T1_A3  1
     x_R6_T1_A7  cap_T1_A4  1
     x_R6_T1_A7  cap_T1_A5  1
     x_R6_T1_A7  cap_T1_A6  1
     x_R6_T1_A7  cap_T1_A7  1
-    x_R6_T1_B7  Obj       5999.4949167735194
+    x_R6_T1_B7  Obj       5612.6949167735193
     x_R6_T1_B7  once_R6   1
     x_R6_T1_B7  slot_T1_B7  1
-    x_R6_T1_B7  seq_R6_R7_t3  1
-    x_R6_T1_B7  seq_R6_R7_t4  1
-    x_R6_T1_B7  seq_R6_R7_t5  1
-    x_R6_T1_B7  seq_R6_R7_t6  1
-    x_R6_T1_B7  seq_R6_R7_t7  1
-    x_R6_T1_B7  seq_R6_R7_t8  1
-    x_R6_T1_B7  seq_R6_R7_t9  1
-    x_R6_T1_B7  seq_R6_R7_t10  1
-    x_R6_T1_B7  seq_R6_R7_t11  1
-    x_R6_T1_B7  seq_R6_R7_t12  1
-    x_R6_T1_B7  seq_R6_R7_t13  1
-    x_R6_T1_B7  seq_R6_R7_t14  1
-    x_R6_T1_B7  seq_R6_R7_t15  1
-    x_R6_T1_B7  cap_T1_B1  1
-    x_R6_T1_B7  cap_T1_B2  1
+    x_R6_T1_B7  seq_R4_R6_t5  -1
+    x_R6_T1_B7  seq_R4_R6_t6  -1
+    x_R6_T1_B7  seq_R4_R6_t7  -1
+    x_R6_T1_B7  seq_R4_R6_t8  -1
+    x_R6_T1_B7  seq_R4_R6_t9  -1
+    x_R6_T1_B7  seq_R4_R6_t10  -1
+    x_R6_T1_B7  seq_R4_R6_t11  -1
+    x_R6_T1_B7  seq_R4_R6_t12  -1
+    x_R6_T1_B7  seq_R4_R6_t13  -1
+    x_R6_T1_B7  seq_R4_R6_t14  -1
+    x_R6_T1_B7  seq_R4_R6_t15  -1
+    x_R6_T1_B7  seq_R6_R5_t5  1
+    x_R6_T1_B7  seq_R6_R5_t6  1
+    x_R6_T1_B7  seq_R6_R5_t7  1
+    x_R6_T1_B7  seq_R6_R5_t8  1
+    x_R6_T1_B7  seq_R6_R5_t9  1
+    x_R6_T1_B7  seq_R6_R5_t10  1
+    x_R6_T1_B7  seq_R6_R5_t11  1
+    x_R6_T1_B7  seq_R6_R5_t12  1
+    x_R6_T1_B7  seq_R6_R5_t13  1
+    x_R6_T1_B7  seq_R6_R5_t14  1
+    x_R6_T1_B7  seq_R6_R5_t15  1
     x_R6_T1_B7  cap_T1_B3  1
     x_R6_T1_B7  cap_T1_B4  1
     x_R6_T1_B7  cap_T1_B5  1
     x_R6_T1_B7  cap_T1_B6  1
     x_R6_T1_B7  cap_T1_B7  1
-    x_R6_T1_A8  Obj       6399.5479112250869
+    x_R6_T1_A8  Obj       6012.7479112250867
     x_R6_T1_A8  once_R6   1
     x_R6_T1_A8  slot_T1_A8  1
-    x_R6_T1_A8  seq_R6_R7_t3  1
-    x_R6_T1_A8  seq_R6_R7_t4  1
-    x_R6_T1_A8  seq_R6_R7_t5  1
-    x_R6_T1_A8  seq_R6_R7_t6  1
-    x_R6_T1_A8  seq_R6_R7_t7  1
-    x_R6_T1_A8  seq_R6_R7_t8  1
-    x_R6_T1_A8  seq_R6_R7_t9  1
-    x_R6_T1_A8  seq_R6_R7_t10  1
-    x_R6_T1_A8  seq_R6_R7_t11  1
-    x_R6_T1_A8  seq_R6_R7_t12  1
-    x_R6_T1_A8  seq_R6_R7_t13  1
-    x_R6_T1_A8  seq_R6_R7_t14  1
-    x_R6_T1_A8  seq_R6_R7_t15  1
-    x_R6_T1_A8  seq_R6_R7_t16  1
+    x_R6_T1_A8  seq_R4_R6_t5  -1
+    x_R6_T1_A8  seq_R4_R6_t6  -1
+    x_R6_T1_A8  seq_R4_R6_t7  -1
+    x_R6_T1_A8  seq_R4_R6_t8  -1
+    x_R6_T1_A8  seq_R4_R6_t9  -1
+    x_R6_T1_A8  seq_R4_R6_t10  -1
+    x_R6_T1_A8  seq_R4_R6_t11  -1
+    x_R6_T1_A8  seq_R4_R6_t12  -1
+    x_R6_T1_A8  seq_R4_R6_t13  -1
+    x_R6_T1_A8  seq_R4_R6_t14  -1
+    x_R6_T1_A8  seq_R4_R6_t15  -1
+    x_R6_T1_A8  seq_R4_R6_t16  -1
+    x_R6_T1_A8  seq_R6_R5_t5  1
+    x_R6_T1_A8  seq_R6_R5_t6  1
+    x_R6_T1_A8  seq_R6_R5_t7  1
+    x_R6_T1_A8  seq_R6_R5_t8  1
+    x_R6_T1_A8  seq_R6_R5_t9  1
+    x_R6_T1_A8  seq_R6_R5_t10  1
+    x_R6_T1_A8  seq_R6_R5_t11  1
+    x_R6_T1_A8  seq_R6_R5_t12  1
+    x_R6_T1_A8  seq_R6_R5_t13  1
+    x_R6_T1_A8  seq_R6_R5_t14  1
+    x_R6_T1_A8  seq_R6_R5_t15  1
+    x_R6_T1_A8  seq_R6_R5_t16  1
     x_R6_T1_A8  cap_T1_A3  1
     x_R6_T1_A8  cap_T1_A4  1
     x_R6_T1_A8  cap_T1_A5  1
     x_R6_T1_A8  cap_T1_A6  1
     x_R6_T1_A8  cap_T1_A7  1
     x_R6_T1_A8  cap_T1_A8  1
-    x_R6_T1_B8  Obj       6799.6009056766552
+    x_R6_T1_B8  Obj       6412.800905676655
     x_R6_T1_B8  once_R6   1
     x_R6_T1_B8  slot_T1_B8  1
-    x_R6_T1_B8  seq_R6_R7_t3  1
-    x_R6_T1_B8  seq_R6_R7_t4  1
-    x_R6_T1_B8  seq_R6_R7_t5  1
-    x_R6_T1_B8  seq_R6_R7_t6  1
-    x_R6_T1_B8  seq_R6_R7_t7  1
-    x_R6_T1_B8  seq_R6_R7_t8  1
-    x_R6_T1_B8  seq_R6_R7_t9  1
-    x_R6_T1_B8  seq_R6_R7_t10  1
-    x_R6_T1_B8  seq_R6_R7_t11  1
-    x_R6_T1_B8  seq_R6_R7_t12  1
-    x_R6_T1_B8  seq_R6_R7_t13  1
-    x_R6_T1_B8  seq_R6_R7_t14  1
-    x_R6_T1_B8  seq_R6_R7_t15  1
-    x_R6_T1_B8  seq_R6_R7_t16  1
-    x_R6_T1_B8  seq_R6_R7_t17  1
-    x_R6_T1_B8  cap_T1_B1  1
-    x_R6_T1_B8  cap_T1_B2  1
+    x_R6_T1_B8  seq_R4_R6_t5  -1
+    x_R6_T1_B8  seq_R4_R6_t6  -1
+    x_R6_T1_B8  seq_R4_R6_t7  -1
+    x_R6_T1_B8  seq_R4_R6_t8  -1
+    x_R6_T1_B8  seq_R4_R6_t9  -1
+    x_R6_T1_B8  seq_R4_R6_t10  -1
+    x_R6_T1_B8  seq_R4_R6_t11  -1
+    x_R6_T1_B8  seq_R4_R6_t12  -1
+    x_R6_T1_B8  seq_R4_R6_t13  -1
+    x_R6_T1_B8  seq_R4_R6_t14  -1
+    x_R6_T1_B8  seq_R4_R6_t15  -1
+    x_R6_T1_B8  seq_R4_R6_t16  -1
+    x_R6_T1_B8  seq_R4_R6_t17  -1
+    x_R6_T1_B8  seq_R6_R5_t5  1
+    x_R6_T1_B8  seq_R6_R5_t6  1
+    x_R6_T1_B8  seq_R6_R5_t7  1
+    x_R6_T1_B8  seq_R6_R5_t8  1
+    x_R6_T1_B8  seq_R6_R5_t9  1
+    x_R6_T1_B8  seq_R6_R5_t10  1
+    x_R6_T1_B8  seq_R6_R5_t11  1
+    x_R6_T1_B8  seq_R6_R5_t12  1
+    x_R6_T1_B8  seq_R6_R5_t13  1
+    x_R6_T1_B8  seq_R6_R5_t14  1
+    x_R6_T1_B8  seq_R6_R5_t15  1
+    x_R6_T1_B8  seq_R6_R5_t16  1
+    x_R6_T1_B8  seq_R6_R5_t17  1
     x_R6_T1_B8  cap_T1_B3  1
     x_R6_T1_B8  cap_T1_B4  1
     x_R6_T1_B8  cap_T1_B5  1
     x_R6_T1_B8  cap_T1_B6  1
     x_R6_T1_B8  cap_T1_B7  1
     x_R6_T1_B8  cap_T1_B8  1
-    x_R6_T1_A9  Obj       7199.6539001282226
+    x_R6_T1_A9  Obj       6812.8539001282224
     x_R6_T1_A9  once_R6   1
     x_R6_T1_A9  slot_T1_A9  1
-    x_R6_T1_A9  seq_R6_R7_t3  1
-    x_R6_T1_A9  seq_R6_R7_t4  1
-    x_R6_T1_A9  seq_R6_R7_t5  1
-    x_R6_T1_A9  seq_R6_R7_t6  1
-    x_R6_T1_A9  seq_R6_R7_t7  1
-    x_R6_T1_A9  seq_R6_R7_t8  1
-    x_R6_T1_A9  seq_R6_R7_t9  1
-    x_R6_T1_A9  seq_R6_R7_t10  1
-    x_R6_T1_A9  seq_R6_R7_t11  1
-    x_R6_T1_A9  seq_R6_R7_t12  1
-    x_R6_T1_A9  seq_R6_R7_t13  1
-    x_R6_T1_A9  seq_R6_R7_t14  1
-    x_R6_T1_A9  seq_R6_R7_t15  1
-    x_R6_T1_A9  seq_R6_R7_t16  1
-    x_R6_T1_A9  seq_R6_R7_t17  1
-    x_R6_T1_A9  seq_R6_R7_t18  1
+    x_R6_T1_A9  seq_R4_R6_t5  -1
+    x_R6_T1_A9  seq_R4_R6_t6  -1
+    x_R6_T1_A9  seq_R4_R6_t7  -1
+    x_R6_T1_A9  seq_R4_R6_t8  -1
+    x_R6_T1_A9  seq_R4_R6_t9  -1
+    x_R6_T1_A9  seq_R4_R6_t10  -1
+    x_R6_T1_A9  seq_R4_R6_t11  -1
+    x_R6_T1_A9  seq_R4_R6_t12  -1
+    x_R6_T1_A9  seq_R4_R6_t13  -1
+    x_R6_T1_A9  seq_R4_R6_t14  -1
+    x_R6_T1_A9  seq_R4_R6_t15  -1
+    x_R6_T1_A9  seq_R4_R6_t16  -1
+    x_R6_T1_A9  seq_R4_R6_t17  -1
+    x_R6_T1_A9  seq_R4_R6_t18  -1
+    x_R6_T1_A9  seq_R6_R5_t5  1
+    x_R6_T1_A9  seq_R6_R5_t6  1
+    x_R6_T1_A9  seq_R6_R5_t7  1
+    x_R6_T1_A9  seq_R6_R5_t8  1
+    x_R6_T1_A9  seq_R6_R5_t9  1
+    x_R6_T1_A9  seq_R6_R5_t10  1
+    x_R6_T1_A9  seq_R6_R5_t11  1
+    x_R6_T1_A9  seq_R6_R5_t12  1
+    x_R6_T1_A9  seq_R6_R5_t13  1
+    x_R6_T1_A9  seq_R6_R5_t14  1
+    x_R6_T1_A9  seq_R6_R5_t15  1
+    x_R6_T1_A9  seq_R6_R5_t16  1
+    x_R6_T1_A9  seq_R6_R5_t17  1
+    x_R6_T1_A9  seq_R6_R5_t18  1
     x_R6_T1_A9  cap_T1_A3  1
     x_R6_T1_A9  cap_T1_A4  1
     x_R6_T1_A9  cap_T1_A5  1
@@ -2646,28 +2701,39 @@ COLUMNS
     x_R6_T1_A9  cap_T1_A7  1
     x_R6_T1_A9  cap_T1_A8  1
     x_R6_T1_A9  cap_T1_A9  1
-    x_R6_T1_B9  Obj       7599.706894579791
+    x_R6_T1_B9  Obj       7212.9068945797908
     x_R6_T1_B9  once_R6   1
     x_R6_T1_B9  slot_T1_B9  1
-    x_R6_T1_B9  seq_R6_R7_t3  1
-    x_R6_T1_B9  seq_R6_R7_t4  1
-    x_R6_T1_B9  seq_R6_R7_t5  1
-    x_R6_T1_B9  seq_R6_R7_t6  1
-    x_R6_T1_B9  seq_R6_R7_t7  1
-    x_R6_T1_B9  seq_R6_R7_t8  1
-    x_R6_T1_B9  seq_R6_R7_t9  1
-    x_R6_T1_B9  seq_R6_R7_t10  1
-    x_R6_T1_B9  seq_R6_R7_t11  1
-    x_R6_T1_B9  seq_R6_R7_t12  1
-    x_R6_T1_B9  seq_R6_R7_t13  1
-    x_R6_T1_B9  seq_R6_R7_t14  1
-    x_R6_T1_B9  seq_R6_R7_t15  1
-    x_R6_T1_B9  seq_R6_R7_t16  1
-    x_R6_T1_B9  seq_R6_R7_t17  1
-    x_R6_T1_B9  seq_R6_R7_t18  1
-    x_R6_T1_B9  seq_R6_R7_t19  1
-    x_R6_T1_B9  cap_T1_B1  1
-    x_R6_T1_B9  cap_T1_B2  1
+    x_R6_T1_B9  seq_R4_R6_t5  -1
+    x_R6_T1_B9  seq_R4_R6_t6  -1
+    x_R6_T1_B9  seq_R4_R6_t7  -1
+    x_R6_T1_B9  seq_R4_R6_t8  -1
+    x_R6_T1_B9  seq_R4_R6_t9  -1
+    x_R6_T1_B9  seq_R4_R6_t10  -1
+    x_R6_T1_B9  seq_R4_R6_t11  -1
+    x_R6_T1_B9  seq_R4_R6_t12  -1
+    x_R6_T1_B9  seq_R4_R6_t13  -1
+    x_R6_T1_B9  seq_R4_R6_t14  -1
+    x_R6_T1_B9  seq_R4_R6_t15  -1
+    x_R6_T1_B9  seq_R4_R6_t16  -1
+    x_R6_T1_B9  seq_R4_R6_t17  -1
+    x_R6_T1_B9  seq_R4_R6_t18  -1
+    x_R6_T1_B9  seq_R4_R6_t19  -1
+    x_R6_T1_B9  seq_R6_R5_t5  1
+    x_R6_T1_B9  seq_R6_R5_t6  1
+    x_R6_T1_B9  seq_R6_R5_t7  1
+    x_R6_T1_B9  seq_R6_R5_t8  1
+    x_R6_T1_B9  seq_R6_R5_t9  1
+    x_R6_T1_B9  seq_R6_R5_t10  1
+    x_R6_T1_B9  seq_R6_R5_t11  1
+    x_R6_T1_B9  seq_R6_R5_t12  1
+    x_R6_T1_B9  seq_R6_R5_t13  1
+    x_R6_T1_B9  seq_R6_R5_t14  1
+    x_R6_T1_B9  seq_R6_R5_t15  1
+    x_R6_T1_B9  seq_R6_R5_t16  1
+    x_R6_T1_B9  seq_R6_R5_t17  1
+    x_R6_T1_B9  seq_R6_R5_t18  1
+    x_R6_T1_B9  seq_R6_R5_t19  1
     x_R6_T1_B9  cap_T1_B3  1
     x_R6_T1_B9  cap_T1_B4  1
     x_R6_T1_B9  cap_T1_B5  1
@@ -2675,414 +2741,241 @@ COLUMNS
     x_R6_T1_B9  cap_T1_B7  1
     x_R6_T1_B9  cap_T1_B8  1
     x_R6_T1_B9  cap_T1_B9  1
-    x_R7_T1_B0  Obj       398.75299445156793
-    x_R7_T1_B0  once_R7   1
-    x_R7_T1_B0  slot_T1_B0  1
-    x_R7_T1_A1  Obj       798.80598890313593
-    x_R7_T1_A1  once_R7   1
-    x_R7_T1_A1  slot_T1_A1  1
-    x_R7_T1_A1  seq_R7_R5_t2  1
-    x_R7_T1_B1  Obj       1198.8589833547039
-    x_R7_T1_B1  once_R7   1
-    x_R7_T1_B1  slot_T1_B1  1
-    x_R7_T1_B1  seq_R6_R7_t3  -1
-    x_R7_T1_B1  seq_R7_R5_t2  1
-    x_R7_T1_B1  seq_R7_R5_t3  1
-    x_R7_T1_B1  cap_T1_B1  1
-    x_R7_T1_A2  Obj       1598.9119778062718
+    x_R6_T1_A10  Obj       7612.9598890313582
+    x_R6_T1_A10  once_R6   1
+    x_R6_T1_A10  slot_T1_A10  1
+    x_R6_T1_A10  seq_R4_R6_t5  -1
+    x_R6_T1_A10  seq_R4_R6_t6  -1
+    x_R6_T1_A10  seq_R4_R6_t7  -1
+    x_R6_T1_A10  seq_R4_R6_t8  -1
+    x_R6_T1_A10  seq_R4_R6_t9  -1
+    x_R6_T1_A10  seq_R4_R6_t10  -1
+    x_R6_T1_A10  seq_R4_R6_t11  -1
+    x_R6_T1_A10  seq_R4_R6_t12  -1
+    x_R6_T1_A10  seq_R4_R6_t13  -1
+    x_R6_T1_A10  seq_R4_R6_t14  -1
+    x_R6_T1_A10  seq_R4_R6_t15  -1
+    x_R6_T1_A10  seq_R4_R6_t16  -1
+    x_R6_T1_A10  seq_R4_R6_t17  -1
+    x_R6_T1_A10  seq_R4_R6_t18  -1
+    x_R6_T1_A10  seq_R4_R6_t19  -1
+    x_R6_T1_A10  seq_R4_R6_t20  -1
+    x_R6_T1_A10  seq_R6_R5_t5  1
+    x_R6_T1_A10  seq_R6_R5_t6  1
+    x_R6_T1_A10  seq_R6_R5_t7  1
+    x_R6_T1_A10  seq_R6_R5_t8  1
+    x_R6_T1_A10  seq_R6_R5_t9  1
+    x_R6_T1_A10  seq_R6_R5_t10  1
+    x_R6_T1_A10  seq_R6_R5_t11  1
+    x_R6_T1_A10  seq_R6_R5_t12  1
+    x_R6_T1_A10  seq_R6_R5_t13  1
+    x_R6_T1_A10  seq_R6_R5_t14  1
+    x_R6_T1_A10  seq_R6_R5_t15  1
+    x_R6_T1_A10  seq_R6_R5_t16  1
+    x_R6_T1_A10  seq_R6_R5_t17  1
+    x_R6_T1_A10  seq_R6_R5_t18  1
+    x_R6_T1_A10  seq_R6_R5_t19  1
+    x_R6_T1_A10  seq_R6_R5_t20  1
+    x_R6_T1_A10  cap_T1_A3  1
+    x_R6_T1_A10  cap_T1_A4  1
+    x_R6_T1_A10  cap_T1_A5  1
+    x_R6_T1_A10  cap_T1_A6  1
+    x_R6_T1_A10  cap_T1_A7  1
+    x_R6_T1_A10  cap_T1_A8  1
+    x_R6_T1_A10  cap_T1_A9  1
+    x_R6_T1_A10  cap_T1_A10  1
+    x_R7_T1_A2  Obj       1212.1119778062716
     x_R7_T1_A2  once_R7   1
     x_R7_T1_A2  slot_T1_A2  1
-    x_R7_T1_A2  seq_R6_R7_t3  -1
-    x_R7_T1_A2  seq_R6_R7_t4  -1
-    x_R7_T1_A2  seq_R7_R5_t2  1
-    x_R7_T1_A2  seq_R7_R5_t3  1
-    x_R7_T1_A2  seq_R7_R5_t4  1
-    x_R7_T1_A2  cap_T1_A2  1
-    x_R7_T1_B2  Obj       1998.9649722578397
+    x_R7_T1_B2  Obj       1612.1649722578395
     x_R7_T1_B2  once_R7   1
     x_R7_T1_B2  slot_T1_B2  1
-    x_R7_T1_B2  seq_R6_R7_t3  -1
-    x_R7_T1_B2  seq_R6_R7_t4  -1
-    x_R7_T1_B2  seq_R6_R7_t5  -1
-    x_R7_T1_B2  seq_R7_R5_t2  1
-    x_R7_T1_B2  seq_R7_R5_t3  1
-    x_R7_T1_B2  seq_R7_R5_t4  1
-    x_R7_T1_B2  seq_R7_R5_t5  1
-    x_R7_T1_B2  cap_T1_B1  1
-    x_R7_T1_B2  cap_T1_B2  1
-    x_R7_T1_A3  Obj       2399.0179667094076
+    x_R7_T1_B2  seq_R5_R7_t5  -1
+    x_R7_T1_A3  Obj       2012.2179667094078
     x_R7_T1_A3  once_R7   1
     x_R7_T1_A3  slot_T1_A3  1
-    x_R7_T1_A3  seq_R6_R7_t3  -1
-    x_R7_T1_A3  seq_R6_R7_t4  -1
-    x_R7_T1_A3  seq_R6_R7_t5  -1
-    x_R7_T1_A3  seq_R6_R7_t6  -1
-    x_R7_T1_A3  seq_R7_R5_t2  1
-    x_R7_T1_A3  seq_R7_R5_t3  1
-    x_R7_T1_A3  seq_R7_R5_t4  1
-    x_R7_T1_A3  seq_R7_R5_t5  1
-    x_R7_T1_A3  seq_R7_R5_t6  1
-    x_R7_T1_A3  cap_T1_A2  1
+    x_R7_T1_A3  seq_R5_R7_t5  -1
+    x_R7_T1_A3  seq_R5_R7_t6  -1
     x_R7_T1_A3  cap_T1_A3  1
-    x_R7_T1_B3  Obj       2799.0709611609755
+    x_R7_T1_B3  Obj       2412.2709611609757
     x_R7_T1_B3  once_R7   1
     x_R7_T1_B3  slot_T1_B3  1
-    x_R7_T1_B3  seq_R6_R7_t3  -1
-    x_R7_T1_B3  seq_R6_R7_t4  -1
-    x_R7_T1_B3  seq_R6_R7_t5  -1
-    x_R7_T1_B3  seq_R6_R7_t6  -1
-    x_R7_T1_B3  seq_R6_R7_t7  -1
-    x_R7_T1_B3  seq_R7_R5_t2  1
-    x_R7_T1_B3  seq_R7_R5_t3  1
-    x_R7_T1_B3  seq_R7_R5_t4  1
-    x_R7_T1_B3  seq_R7_R5_t5  1
-    x_R7_T1_B3  seq_R7_R5_t6  1
-    x_R7_T1_B3  seq_R7_R5_t7  1
-    x_R7_T1_B3  cap_T1_B1  1
-    x_R7_T1_B3  cap_T1_B2  1
+    x_R7_T1_B3  seq_R5_R7_t5  -1
+    x_R7_T1_B3  seq_R5_R7_t6  -1
+    x_R7_T1_B3  seq_R5_R7_t7  -1
     x_R7_T1_B3  cap_T1_B3  1
-    x_R7_T1_A4  Obj       3199.1239556125433
+    x_R7_T1_A4  Obj       2812.3239556125436
     x_R7_T1_A4  once_R7   1
     x_R7_T1_A4  slot_T1_A4  1
-    x_R7_T1_A4  seq_R6_R7_t3  -1
-    x_R7_T1_A4  seq_R6_R7_t4  -1
-    x_R7_T1_A4  seq_R6_R7_t5  -1
-    x_R7_T1_A4  seq_R6_R7_t6  -1
-    x_R7_T1_A4  seq_R6_R7_t7  -1
-    x_R7_T1_A4  seq_R6_R7_t8  -1
-    x_R7_T1_A4  seq_R7_R5_t2  1
-    x_R7_T1_A4  seq_R7_R5_t3  1
-    x_R7_T1_A4  seq_R7_R5_t4  1
-    x_R7_T1_A4  seq_R7_R5_t5  1
-    x_R7_T1_A4  seq_R7_R5_t6  1
-    x_R7_T1_A4  seq_R7_R5_t7  1
-    x_R7_T1_A4  seq_R7_R5_t8  1
-    x_R7_T1_A4  cap_T1_A2  1
+    x_R7_T1_A4  seq_R5_R7_t5  -1
+    x_R7_T1_A4  seq_R5_R7_t6  -1
+    x_R7_T1_A4  seq_R5_R7_t7  -1
+    x_R7_T1_A4  seq_R5_R7_t8  -1
     x_R7_T1_A4  cap_T1_A3  1
     x_R7_T1_A4  cap_T1_A4  1
-    x_R7_T1_B4  Obj       3599.1769500641112
+    x_R7_T1_B4  Obj       3212.3769500641115
     x_R7_T1_B4  once_R7   1
     x_R7_T1_B4  slot_T1_B4  1
-    x_R7_T1_B4  seq_R6_R7_t3  -1
-    x_R7_T1_B4  seq_R6_R7_t4  -1
-    x_R7_T1_B4  seq_R6_R7_t5  -1
-    x_R7_T1_B4  seq_R6_R7_t6  -1
-    x_R7_T1_B4  seq_R6_R7_t7  -1
-    x_R7_T1_B4  seq_R6_R7_t8  -1
-    x_R7_T1_B4  seq_R6_R7_t9  -1
-    x_R7_T1_B4  seq_R7_R5_t2  1
-    x_R7_T1_B4  seq_R7_R5_t3  1
-    x_R7_T1_B4  seq_R7_R5_t4  1
-    x_R7_T1_B4  seq_R7_R5_t5  1
-    x_R7_T1_B4  seq_R7_R5_t6  1
-    x_R7_T1_B4  seq_R7_R5_t7  1
-    x_R7_T1_B4  seq_R7_R5_t8  1
-    x_R7_T1_B4  seq_R7_R5_t9  1
-    x_R7_T1_B4  cap_T1_B1  1
-    x_R7_T1_B4  cap_T1_B2  1
+    x_R7_T1_B4  seq_R5_R7_t5  -1
+    x_R7_T1_B4  seq_R5_R7_t6  -1
+    x_R7_T1_B4  seq_R5_R7_t7  -1
+    x_R7_T1_B4  seq_R5_R7_t8  -1
+    x_R7_T1_B4  seq_R5_R7_t9  -1
     x_R7_T1_B4  cap_T1_B3  1
     x_R7_T1_B4  cap_T1_B4  1
-    x_R7_T1_A5  Obj       3999.2299445156791
+    x_R7_T1_A5  Obj       3612.4299445156794
     x_R7_T1_A5  once_R7   1
     x_R7_T1_A5  slot_T1_A5  1
-    x_R7_T1_A5  seq_R6_R7_t3  -1
-    x_R7_T1_A5  seq_R6_R7_t4  -1
-    x_R7_T1_A5  seq_R6_R7_t5  -1
-    x_R7_T1_A5  seq_R6_R7_t6  -1
-    x_R7_T1_A5  seq_R6_R7_t7  -1
-    x_R7_T1_A5  seq_R6_R7_t8  -1
-    x_R7_T1_A5  seq_R6_R7_t9  -1
-    x_R7_T1_A5  seq_R6_R7_t10  -1
-    x_R7_T1_A5  seq_R7_R5_t2  1
-    x_R7_T1_A5  seq_R7_R5_t3  1
-    x_R7_T1_A5  seq_R7_R5_t4  1
-    x_R7_T1_A5  seq_R7_R5_t5  1
-    x_R7_T1_A5  seq_R7_R5_t6  1
-    x_R7_T1_A5  seq_R7_R5_t7  1
-    x_R7_T1_A5  seq_R7_R5_t8  1
-    x_R7_T1_A5  seq_R7_R5_t9  1
-    x_R7_T1_A5  seq_R7_R5_t10  1
-    x_R7_T1_A5  cap_T1_A2  1
+    x_R7_T1_A5  seq_R5_R7_t5  -1
+    x_R7_T1_A5  seq_R5_R7_t6  -1
+    x_R7_T1_A5  seq_R5_R7_t7  -1
+    x_R7_T1_A5  seq_R5_R7_t8  -1
+    x_R7_T1_A5  seq_R5_R7_t9  -1
+    x_R7_T1_A5  seq_R5_R7_t10  -1
     x_R7_T1_A5  cap_T1_A3  1
     x_R7_T1_A5  cap_T1_A4  1
     x_R7_T1_A5  cap_T1_A5  1
-    x_R7_T1_B5  Obj       4399.282938967247
+    x_R7_T1_B5  Obj       4012.4829389672473
     x_R7_T1_B5  once_R7   1
     x_R7_T1_B5  slot_T1_B5  1
-    x_R7_T1_B5  seq_R6_R7_t3  -1
-    x_R7_T1_B5  seq_R6_R7_t4  -1
-    x_R7_T1_B5  seq_R6_R7_t5  -1
-    x_R7_T1_B5  seq_R6_R7_t6  -1
-    x_R7_T1_B5  seq_R6_R7_t7  -1
-    x_R7_T1_B5  seq_R6_R7_t8  -1
-    x_R7_T1_B5  seq_R6_R7_t9  -1
-    x_R7_T1_B5  seq_R6_R7_t10  -1
-    x_R7_T1_B5  seq_R6_R7_t11  -1
-    x_R7_T1_B5  seq_R7_R5_t2  1
-    x_R7_T1_B5  seq_R7_R5_t3  1
-    x_R7_T1_B5  seq_R7_R5_t4  1
-    x_R7_T1_B5  seq_R7_R5_t5  1
-    x_R7_T1_B5  seq_R7_R5_t6  1
-    x_R7_T1_B5  seq_R7_R5_t7  1
-    x_R7_T1_B5  seq_R7_R5_t8  1
-    x_R7_T1_B5  seq_R7_R5_t9  1
-    x_R7_T1_B5  seq_R7_R5_t10  1
-    x_R7_T1_B5  seq_R7_R5_t11  1
-    x_R7_T1_B5  cap_T1_B1  1
-    x_R7_T1_B5  cap_T1_B2  1
+    x_R7_T1_B5  seq_R5_R7_t5  -1
+    x_R7_T1_B5  seq_R5_R7_t6  -1
+    x_R7_T1_B5  seq_R5_R7_t7  -1
+    x_R7_T1_B5  seq_R5_R7_t8  -1
+    x_R7_T1_B5  seq_R5_R7_t9  -1
+    x_R7_T1_B5  seq_R5_R7_t10  -1
+    x_R7_T1_B5  seq_R5_R7_t11  -1
     x_R7_T1_B5  cap_T1_B3  1
     x_R7_T1_B5  cap_T1_B4  1
     x_R7_T1_B5  cap_T1_B5  1
-    x_R7_T1_A6  Obj       4799.3359334188153
+    x_R7_T1_A6  Obj       4412.5359334188151
     x_R7_T1_A6  once_R7   1
     x_R7_T1_A6  slot_T1_A6  1
-    x_R7_T1_A6  seq_R6_R7_t3  -1
-    x_R7_T1_A6  seq_R6_R7_t4  -1
-    x_R7_T1_A6  seq_R6_R7_t5  -1
-    x_R7_T1_A6  seq_R6_R7_t6  -1
-    x_R7_T1_A6  seq_R6_R7_t7  -1
-    x_R7_T1_A6  seq_R6_R7_t8  -1
-    x_R7_T1_A6  seq_R6_R7_t9  -1
-    x_R7_T1_A6  seq_R6_R7_t10  -1
-    x_R7_T1_A6  seq_R6_R7_t11  -1
-    x_R7_T1_A6  seq_R6_R7_t12  -1
-    x_R7_T1_A6  seq_R7_R5_t2  1
-    x_R7_T1_A6  seq_R7_R5_t3  1
-    x_R7_T1_A6  seq_R7_R5_t4  1
-    x_R7_T1_A6  seq_R7_R5_t5  1
-    x_R7_T1_A6  seq_R7_R5_t6  1
-    x_R7_T1_A6  seq_R7_R5_t7  1
-    x_R7_T1_A6  seq_R7_R5_t8  1
-    x_R7_T1_A6  seq_R7_R5_t9  1
-    x_R7_T1_A6  seq_R7_R5_t10  1
-    x_R7_T1_A6  seq_R7_R5_t11  1
-    x_R7_T1_A6  seq_R7_R5_t12  1
-    x_R7_T1_A6  cap_T1_A2  1
+    x_R7_T1_A6  seq_R5_R7_t5  -1
+    x_R7_T1_A6  seq_R5_R7_t6  -1
+    x_R7_T1_A6  seq_R5_R7_t7  -1
+    x_R7_T1_A6  seq_R5_R7_t8  -1
+    x_R7_T1_A6  seq_R5_R7_t9  -1
+    x_R7_T1_A6  seq_R5_R7_t10  -1
+    x_R7_T1_A6  seq_R5_R7_t11  -1
+    x_R7_T1_A6  seq_R5_R7_t12  -1
     x_R7_T1_A6  cap_T1_A3  1
     x_R7_T1_A6  cap_T1_A4  1
     x_R7_T1_A6  cap_T1_A5  1
     x_R7_T1_A6  cap_T1_A6  1
-    x_R7_T1_B6  Obj       5199.3889278703837
+    x_R7_T1_B6  Obj       4812.5889278703835
     x_R7_T1_B6  once_R7   1
     x_R7_T1_B6  slot_T1_B6  1
-    x_R7_T1_B6  seq_R6_R7_t3  -1
-    x_R7_T1_B6  seq_R6_R7_t4  -1
-    x_R7_T1_B6  seq_R6_R7_t5  -1
-    x_R7_T1_B6  seq_R6_R7_t6  -1
-    x_R7_T1_B6  seq_R6_R7_t7  -1
-    x_R7_T1_B6  seq_R6_R7_t8  -1
-    x_R7_T1_B6  seq_R6_R7_t9  -1
-    x_R7_T1_B6  seq_R6_R7_t10  -1
-    x_R7_T1_B6  seq_R6_R7_t11  -1
-    x_R7_T1_B6  seq_R6_R7_t12  -1
-    x_R7_T1_B6  seq_R6_R7_t13  -1
-    x_R7_T1_B6  seq_R7_R5_t2  1
-    x_R7_T1_B6  seq_R7_R5_t3  1
-    x_R7_T1_B6  seq_R7_R5_t4  1
-    x_R7_T1_B6  seq_R7_R5_t5  1
-    x_R7_T1_B6  seq_R7_R5_t6  1
-    x_R7_T1_B6  seq_R7_R5_t7  1
-    x_R7_T1_B6  seq_R7_R5_t8  1
-    x_R7_T1_B6  seq_R7_R5_t9  1
-    x_R7_T1_B6  seq_R7_R5_t10  1
-    x_R7_T1_B6  seq_R7_R5_t11  1
-    x_R7_T1_B6  seq_R7_R5_t12  1
-    x_R7_T1_B6  seq_R7_R5_t13  1
-    x_R7_T1_B6  cap_T1_B1  1
-    x_R7_T1_B6  cap_T1_B2  1
+    x_R7_T1_B6  seq_R5_R7_t5  -1
+    x_R7_T1_B6  seq_R5_R7_t6  -1
+    x_R7_T1_B6  seq_R5_R7_t7  -1
+    x_R7_T1_B6  seq_R5_R7_t8  -1
+    x_R7_T1_B6  seq_R5_R7_t9  -1
+    x_R7_T1_B6  seq_R5_R7_t10  -1
+    x_R7_T1_B6  seq_R5_R7_t11  -1
+    x_R7_T1_B6  seq_R5_R7_t12  -1
+    x_R7_T1_B6  seq_R5_R7_t13  -1
     x_R7_T1_B6  cap_T1_B3  1
     x_R7_T1_B6  cap_T1_B4  1
     x_R7_T1_B6  cap_T1_B5  1
     x_R7_T1_B6  cap_T1_B6  1
-    x_R7_T1_A7  Obj       5599.4419223219511
+    x_R7_T1_A7  Obj       5212.6419223219509
     x_R7_T1_A7  once_R7   1
     x_R7_T1_A7  slot_T1_A7  1
-    x_R7_T1_A7  seq_R6_R7_t3  -1
-    x_R7_T1_A7  seq_R6_R7_t4  -1
-    x_R7_T1_A7  seq_R6_R7_t5  -1
-    x_R7_T1_A7  seq_R6_R7_t6  -1
-    x_R7_T1_A7  seq_R6_R7_t7  -1
-    x_R7_T1_A7  seq_R6_R7_t8  -1
-    x_R7_T1_A7  seq_R6_R7_t9  -1
-    x_R7_T1_A7  seq_R6_R7_t10  -1
-    x_R7_T1_A7  seq_R6_R7_t11  -1
-    x_R7_T1_A7  seq_R6_R7_t12  -1
-    x_R7_T1_A7  seq_R6_R7_t13  -1
-    x_R7_T1_A7  seq_R6_R7_t14  -1
-    x_R7_T1_A7  seq_R7_R5_t2  1
-    x_R7_T1_A7  seq_R7_R5_t3  1
-    x_R7_T1_A7  seq_R7_R5_t4  1
-    x_R7_T1_A7  seq_R7_R5_t5  1
-    x_R7_T1_A7  seq_R7_R5_t6  1
-    x_R7_T1_A7  seq_R7_R5_t7  1
-    x_R7_T1_A7  seq_R7_R5_t8  1
-    x_R7_T1_A7  seq_R7_R5_t9  1
-    x_R7_T1_A7  seq_R7_R5_t10  1
-    x_R7_T1_A7  seq_R7_R5_t11  1
-    x_R7_T1_A7  seq_R7_R5_t12  1
-    x_R7_T1_A7  seq_R7_R5_t13  1
-    x_R7_T1_A7  seq_R7_R5_t14  1
-    x_R7_T1_A7  cap_T1_A2  1
+    x_R7_T1_A7  seq_R5_R7_t5  -1
+    x_R7_T1_A7  seq_R5_R7_t6  -1
+    x_R7_T1_A7  seq_R5_R7_t7  -1
+    x_R7_T1_A7  seq_R5_R7_t8  -1
+    x_R7_T1_A7  seq_R5_R7_t9  -1
+    x_R7_T1_A7  seq_R5_R7_t10  -1
+    x_R7_T1_A7  seq_R5_R7_t11  -1
+    x_R7_T1_A7  seq_R5_R7_t12  -1
+    x_R7_T1_A7  seq_R5_R7_t13  -1
+    x_R7_T1_A7  seq_R5_R7_t14  -1
     x_R7_T1_A7  cap_T1_A3  1
     x_R7_T1_A7  cap_T1_A4  1
     x_R7_T1_A7  cap_T1_A5  1
     x_R7_T1_A7  cap_T1_A6  1
     x_R7_T1_A7  cap_T1_A7  1
-    x_R7_T1_B7  Obj       5999.4949167735194
+    x_R7_T1_B7  Obj       5612.6949167735193
     x_R7_T1_B7  once_R7   1
     x_R7_T1_B7  slot_T1_B7  1
-    x_R7_T1_B7  seq_R6_R7_t3  -1
-    x_R7_T1_B7  seq_R6_R7_t4  -1
-    x_R7_T1_B7  seq_R6_R7_t5  -1
-    x_R7_T1_B7  seq_R6_R7_t6  -1
-    x_R7_T1_B7  seq_R6_R7_t7  -1
-    x_R7_T1_B7  seq_R6_R7_t8  -1
-    x_R7_T1_B7  seq_R6_R7_t9  -1
-    x_R7_T1_B7  seq_R6_R7_t10  -1
-    x_R7_T1_B7  seq_R6_R7_t11  -1
-    x_R7_T1_B7  seq_R6_R7_t12  -1
-    x_R7_T1_B7  seq_R6_R7_t13  -1
-    x_R7_T1_B7  seq_R6_R7_t14  -1
-    x_R7_T1_B7  seq_R6_R7_t15  -1
-    x_R7_T1_B7  seq_R7_R5_t2  1
-    x_R7_T1_B7  seq_R7_R5_t3  1
-    x_R7_T1_B7  seq_R7_R5_t4  1
-    x_R7_T1_B7  seq_R7_R5_t5  1
-    x_R7_T1_B7  seq_R7_R5_t6  1
-    x_R7_T1_B7  seq_R7_R5_t7  1
-    x_R7_T1_B7  seq_R7_R5_t8  1
-    x_R7_T1_B7  seq_R7_R5_t9  1
-    x_R7_T1_B7  seq_R7_R5_t10  1
-    x_R7_T1_B7  seq_R7_R5_t11  1
-    x_R7_T1_B7  seq_R7_R5_t12  1
-    x_R7_T1_B7  seq_R7_R5_t13  1
-    x_R7_T1_B7  seq_R7_R5_t14  1
-    x_R7_T1_B7  seq_R7_R5_t15  1
-    x_R7_T1_B7  cap_T1_B1  1
-    x_R7_T1_B7  cap_T1_B2  1
+    x_R7_T1_B7  seq_R5_R7_t5  -1
+    x_R7_T1_B7  seq_R5_R7_t6  -1
+    x_R7_T1_B7  seq_R5_R7_t7  -1
+    x_R7_T1_B7  seq_R5_R7_t8  -1
+    x_R7_T1_B7  seq_R5_R7_t9  -1
+    x_R7_T1_B7  seq_R5_R7_t10  -1
+    x_R7_T1_B7  seq_R5_R7_t11  -1
+    x_R7_T1_B7  seq_R5_R7_t12  -1
+    x_R7_T1_B7  seq_R5_R7_t13  -1
+    x_R7_T1_B7  seq_R5_R7_t14  -1
+    x_R7_T1_B7  seq_R5_R7_t15  -1
     x_R7_T1_B7  cap_T1_B3  1
     x_R7_T1_B7  cap_T1_B4  1
     x_R7_T1_B7  cap_T1_B5  1
     x_R7_T1_B7  cap_T1_B6  1
     x_R7_T1_B7  cap_T1_B7  1
-    x_R7_T1_A8  Obj       6399.5479112250869
+    x_R7_T1_A8  Obj       6012.7479112250867
     x_R7_T1_A8  once_R7   1
     x_R7_T1_A8  slot_T1_A8  1
-    x_R7_T1_A8  seq_R6_R7_t3  -1
-    x_R7_T1_A8  seq_R6_R7_t4  -1
-    x_R7_T1_A8  seq_R6_R7_t5  -1
-    x_R7_T1_A8  seq_R6_R7_t6  -1
-    x_R7_T1_A8  seq_R6_R7_t7  -1
-    x_R7_T1_A8  seq_R6_R7_t8  -1
-    x_R7_T1_A8  seq_R6_R7_t9  -1
-    x_R7_T1_A8  seq_R6_R7_t10  -1
-    x_R7_T1_A8  seq_R6_R7_t11  -1
-    x_R7_T1_A8  seq_R6_R7_t12  -1
-    x_R7_T1_A8  seq_R6_R7_t13  -1
-    x_R7_T1_A8  seq_R6_R7_t14  -1
-    x_R7_T1_A8  seq_R6_R7_t15  -1
-    x_R7_T1_A8  seq_R6_R7_t16  -1
-    x_R7_T1_A8  seq_R7_R5_t2  1
-    x_R7_T1_A8  seq_R7_R5_t3  1
-    x_R7_T1_A8  seq_R7_R5_t4  1
-    x_R7_T1_A8  seq_R7_R5_t5  1
-    x_R7_T1_A8  seq_R7_R5_t6  1
-    x_R7_T1_A8  seq_R7_R5_t7  1
-    x_R7_T1_A8  seq_R7_R5_t8  1
-    x_R7_T1_A8  seq_R7_R5_t9  1
-    x_R7_T1_A8  seq_R7_R5_t10  1
-    x_R7_T1_A8  seq_R7_R5_t11  1
-    x_R7_T1_A8  seq_R7_R5_t12  1
-    x_R7_T1_A8  seq_R7_R5_t13  1
-    x_R7_T1_A8  seq_R7_R5_t14  1
-    x_R7_T1_A8  seq_R7_R5_t15  1
-    x_R7_T1_A8  seq_R7_R5_t16  1
-    x_R7_T1_A8  cap_T1_A2  1
+    x_R7_T1_A8  seq_R5_R7_t5  -1
+    x_R7_T1_A8  seq_R5_R7_t6  -1
+    x_R7_T1_A8  seq_R5_R7_t7  -1
+    x_R7_T1_A8  seq_R5_R7_t8  -1
+    x_R7_T1_A8  seq_R5_R7_t9  -1
+    x_R7_T1_A8  seq_R5_R7_t10  -1
+    x_R7_T1_A8  seq_R5_R7_t11  -1
+    x_R7_T1_A8  seq_R5_R7_t12  -1
+    x_R7_T1_A8  seq_R5_R7_t13  -1
+    x_R7_T1_A8  seq_R5_R7_t14  -1
+    x_R7_T1_A8  seq_R5_R7_t15  -1
+    x_R7_T1_A8  seq_R5_R7_t16  -1
     x_R7_T1_A8  cap_T1_A3  1
     x_R7_T1_A8  cap_T1_A4  1
     x_R7_T1_A8  cap_T1_A5  1
     x_R7_T1_A8  cap_T1_A6  1
     x_R7_T1_A8  cap_T1_A7  1
     x_R7_T1_A8  cap_T1_A8  1
-    x_R7_T1_B8  Obj       6799.6009056766552
+    x_R7_T1_B8  Obj       6412.800905676655
     x_R7_T1_B8  once_R7   1
     x_R7_T1_B8  slot_T1_B8  1
-    x_R7_T1_B8  seq_R6_R7_t3  -1
-    x_R7_T1_B8  seq_R6_R7_t4  -1
-    x_R7_T1_B8  seq_R6_R7_t5  -1
-    x_R7_T1_B8  seq_R6_R7_t6  -1
-    x_R7_T1_B8  seq_R6_R7_t7  -1
-    x_R7_T1_B8  seq_R6_R7_t8  -1
-    x_R7_T1_B8  seq_R6_R7_t9  -1
-    x_R7_T1_B8  seq_R6_R7_t10  -1
-    x_R7_T1_B8  seq_R6_R7_t11  -1
-    x_R7_T1_B8  seq_R6_R7_t12  -1
-    x_R7_T1_B8  seq_R6_R7_t13  -1
-    x_R7_T1_B8  seq_R6_R7_t14  -1
-    x_R7_T1_B8  seq_R6_R7_t15  -1
-    x_R7_T1_B8  seq_R6_R7_t16  -1
-    x_R7_T1_B8  seq_R6_R7_t17  -1
-    x_R7_T1_B8  seq_R7_R5_t2  1
-    x_R7_T1_B8  seq_R7_R5_t3  1
-    x_R7_T1_B8  seq_R7_R5_t4  1
-    x_R7_T1_B8  seq_R7_R5_t5  1
-    x_R7_T1_B8  seq_R7_R5_t6  1
-    x_R7_T1_B8  seq_R7_R5_t7  1
-    x_R7_T1_B8  seq_R7_R5_t8  1
-    x_R7_T1_B8  seq_R7_R5_t9  1
-    x_R7_T1_B8  seq_R7_R5_t10  1
-    x_R7_T1_B8  seq_R7_R5_t11  1
-    x_R7_T1_B8  seq_R7_R5_t12  1
-    x_R7_T1_B8  seq_R7_R5_t13  1
-    x_R7_T1_B8  seq_R7_R5_t14  1
-    x_R7_T1_B8  seq_R7_R5_t15  1
-    x_R7_T1_B8  seq_R7_R5_t16  1
-    x_R7_T1_B8  seq_R7_R5_t17  1
-    x_R7_T1_B8  cap_T1_B1  1
-    x_R7_T1_B8  cap_T1_B2  1
+    x_R7_T1_B8  seq_R5_R7_t5  -1
+    x_R7_T1_B8  seq_R5_R7_t6  -1
+    x_R7_T1_B8  seq_R5_R7_t7  -1
+    x_R7_T1_B8  seq_R5_R7_t8  -1
+    x_R7_T1_B8  seq_R5_R7_t9  -1
+    x_R7_T1_B8  seq_R5_R7_t10  -1
+    x_R7_T1_B8  seq_R5_R7_t11  -1
+    x_R7_T1_B8  seq_R5_R7_t12  -1
+    x_R7_T1_B8  seq_R5_R7_t13  -1
+    x_R7_T1_B8  seq_R5_R7_t14  -1
+    x_R7_T1_B8  seq_R5_R7_t15  -1
+    x_R7_T1_B8  seq_R5_R7_t16  -1
+    x_R7_T1_B8  seq_R5_R7_t17  -1
     x_R7_T1_B8  cap_T1_B3  1
     x_R7_T1_B8  cap_T1_B4  1
     x_R7_T1_B8  cap_T1_B5  1
     x_R7_T1_B8  cap_T1_B6  1
     x_R7_T1_B8  cap_T1_B7  1
     x_R7_T1_B8  cap_T1_B8  1
-    x_R7_T1_A9  Obj       7199.6539001282226
+    x_R7_T1_A9  Obj       6812.8539001282224
     x_R7_T1_A9  once_R7   1
     x_R7_T1_A9  slot_T1_A9  1
-    x_R7_T1_A9  seq_R6_R7_t3  -1
-    x_R7_T1_A9  seq_R6_R7_t4  -1
-    x_R7_T1_A9  seq_R6_R7_t5  -1
-    x_R7_T1_A9  seq_R6_R7_t6  -1
-    x_R7_T1_A9  seq_R6_R7_t7  -1
-    x_R7_T1_A9  seq_R6_R7_t8  -1
-    x_R7_T1_A9  seq_R6_R7_t9  -1
-    x_R7_T1_A9  seq_R6_R7_t10  -1
-    x_R7_T1_A9  seq_R6_R7_t11  -1
-    x_R7_T1_A9  seq_R6_R7_t12  -1
-    x_R7_T1_A9  seq_R6_R7_t13  -1
-    x_R7_T1_A9  seq_R6_R7_t14  -1
-    x_R7_T1_A9  seq_R6_R7_t15  -1
-    x_R7_T1_A9  seq_R6_R7_t16  -1
-    x_R7_T1_A9  seq_R6_R7_t17  -1
-    x_R7_T1_A9  seq_R6_R7_t18  -1
-    x_R7_T1_A9  seq_R7_R5_t2  1
-    x_R7_T1_A9  seq_R7_R5_t3  1
-    x_R7_T1_A9  seq_R7_R5_t4  1
-    x_R7_T1_A9  seq_R7_R5_t5  1
-    x_R7_T1_A9  seq_R7_R5_t6  1
-    x_R7_T1_A9  seq_R7_R5_t7  1
-    x_R7_T1_A9  seq_R7_R5_t8  1
-    x_R7_T1_A9  seq_R7_R5_t9  1
-    x_R7_T1_A9  seq_R7_R5_t10  1
-    x_R7_T1_A9  seq_R7_R5_t11  1
-    x_R7_T1_A9  seq_R7_R5_t12  1
-    x_R7_T1_A9  seq_R7_R5_t13  1
-    x_R7_T1_A9  seq_R7_R5_t14  1
-    x_R7_T1_A9  seq_R7_R5_t15  1
-    x_R7_T1_A9  seq_R7_R5_t16  1
-    x_R7_T1_A9  seq_R7_R5_t17  1
-    x_R7_T1_A9  seq_R7_R5_t18  1
-    x_R7_T1_A9  cap_T1_A2  1
+    x_R7_T1_A9  seq_R5_R7_t5  -1
+    x_R7_T1_A9  seq_R5_R7_t6  -1
+    x_R7_T1_A9  seq_R5_R7_t7  -1
+    x_R7_T1_A9  seq_R5_R7_t8  -1
+    x_R7_T1_A9  seq_R5_R7_t9  -1
+    x_R7_T1_A9  seq_R5_R7_t10  -1
+    x_R7_T1_A9  seq_R5_R7_t11  -1
+    x_R7_T1_A9  seq_R5_R7_t12  -1
+    x_R7_T1_A9  seq_R5_R7_t13  -1
+    x_R7_T1_A9  seq_R5_R7_t14  -1
+    x_R7_T1_A9  seq_R5_R7_t15  -1
+    x_R7_T1_A9  seq_R5_R7_t16  -1
+    x_R7_T1_A9  seq_R5_R7_t17  -1
+    x_R7_T1_A9  seq_R5_R7_t18  -1
     x_R7_T1_A9  cap_T1_A3  1
     x_R7_T1_A9  cap_T1_A4  1
     x_R7_T1_A9  cap_T1_A5  1
@@ -3090,46 +2983,24 @@ COLUMNS
     x_R7_T1_A9  cap_T1_A7  1
     x_R7_T1_A9  cap_T1_A8  1
     x_R7_T1_A9  cap_T1_A9  1
-    x_R7_T1_B9  Obj       7599.706894579791
+    x_R7_T1_B9  Obj       7212.9068945797908
     x_R7_T1_B9  once_R7   1
     x_R7_T1_B9  slot_T1_B9  1
-    x_R7_T1_B9  seq_R6_R7_t3  -1
-    x_R7_T1_B9  seq_R6_R7_t4  -1
-    x_R7_T1_B9  seq_R6_R7_t5  -1
-    x_R7_T1_B9  seq_R6_R7_t6  -1
-    x_R7_T1_B9  seq_R6_R7_t7  -1
-    x_R7_T1_B9  seq_R6_R7_t8  -1
-    x_R7_T1_B9  seq_R6_R7_t9  -1
-    x_R7_T1_B9  seq_R6_R7_t10  -1
-    x_R7_T1_B9  seq_R6_R7_t11  -1
-    x_R7_T1_B9  seq_R6_R7_t12  -1
-    x_R7_T1_B9  seq_R6_R7_t13  -1
-    x_R7_T1_B9  seq_R6_R7_t14  -1
-    x_R7_T1_B9  seq_R6_R7_t15  -1
-    x_R7_T1_B9  seq_R6_R7_t16  -1
-    x_R7_T1_B9  seq_R6_R7_t17  -1
-    x_R7_T1_B9  seq_R6_R7_t18  -1
-    x_R7_T1_B9  seq_R6_R7_t19  -1
-    x_R7_T1_B9  seq_R7_R5_t2  1
-    x_R7_T1_B9  seq_R7_R5_t3  1
-    x_R7_T1_B9  seq_R7_R5_t4  1
-    x_R7_T1_B9  seq_R7_R5_t5  1
-    x_R7_T1_B9  seq_R7_R5_t6  1
-    x_R7_T1_B9  seq_R7_R5_t7  1
-    x_R7_T1_B9  seq_R7_R5_t8  1
-    x_R7_T1_B9  seq_R7_R5_t9  1
-    x_R7_T1_B9  seq_R7_R5_t10  1
-    x_R7_T1_B9  seq_R7_R5_t11  1
-    x_R7_T1_B9  seq_R7_R5_t12  1
-    x_R7_T1_B9  seq_R7_R5_t13  1
-    x_R7_T1_B9  seq_R7_R5_t14  1
-    x_R7_T1_B9  seq_R7_R5_t15  1
-    x_R7_T1_B9  seq_R7_R5_t16  1
-    x_R7_T1_B9  seq_R7_R5_t17  1
-    x_R7_T1_B9  seq_R7_R5_t18  1
-    x_R7_T1_B9  seq_R7_R5_t19  1
-    x_R7_T1_B9  cap_T1_B1  1
-    x_R7_T1_B9  cap_T1_B2  1
+    x_R7_T1_B9  seq_R5_R7_t5  -1
+    x_R7_T1_B9  seq_R5_R7_t6  -1
+    x_R7_T1_B9  seq_R5_R7_t7  -1
+    x_R7_T1_B9  seq_R5_R7_t8  -1
+    x_R7_T1_B9  seq_R5_R7_t9  -1
+    x_R7_T1_B9  seq_R5_R7_t10  -1
+    x_R7_T1_B9  seq_R5_R7_t11  -1
+    x_R7_T1_B9  seq_R5_R7_t12  -1
+    x_R7_T1_B9  seq_R5_R7_t13  -1
+    x_R7_T1_B9  seq_R5_R7_t14  -1
+    x_R7_T1_B9  seq_R5_R7_t15  -1
+    x_R7_T1_B9  seq_R5_R7_t16  -1
+    x_R7_T1_B9  seq_R5_R7_t17  -1
+    x_R7_T1_B9  seq_R5_R7_t18  -1
+    x_R7_T1_B9  seq_R5_R7_t19  -1
     x_R7_T1_B9  cap_T1_B3  1
     x_R7_T1_B9  cap_T1_B4  1
     x_R7_T1_B9  cap_T1_B5  1
@@ -3137,6 +3008,179 @@ COLUMNS
     x_R7_T1_B9  cap_T1_B7  1
     x_R7_T1_B9  cap_T1_B8  1
     x_R7_T1_B9  cap_T1_B9  1
+    x_R7_T1_A10  Obj       7612.9598890313582
+    x_R7_T1_A10  once_R7   1
+    x_R7_T1_A10  slot_T1_A10  1
+    x_R7_T1_A10  seq_R5_R7_t5  -1
+    x_R7_T1_A10  seq_R5_R7_t6  -1
+    x_R7_T1_A10  seq_R5_R7_t7  -1
+    x_R7_T1_A10  seq_R5_R7_t8  -1
+    x_R7_T1_A10  seq_R5_R7_t9  -1
+    x_R7_T1_A10  seq_R5_R7_t10  -1
+    x_R7_T1_A10  seq_R5_R7_t11  -1
+    x_R7_T1_A10  seq_R5_R7_t12  -1
+    x_R7_T1_A10  seq_R5_R7_t13  -1
+    x_R7_T1_A10  seq_R5_R7_t14  -1
+    x_R7_T1_A10  seq_R5_R7_t15  -1
+    x_R7_T1_A10  seq_R5_R7_t16  -1
+    x_R7_T1_A10  seq_R5_R7_t17  -1
+    x_R7_T1_A10  seq_R5_R7_t18  -1
+    x_R7_T1_A10  seq_R5_R7_t19  -1
+    x_R7_T1_A10  seq_R5_R7_t20  -1
+    x_R7_T1_A10  cap_T1_A3  1
+    x_R7_T1_A10  cap_T1_A4  1
+    x_R7_T1_A10  cap_T1_A5  1
+    x_R7_T1_A10  cap_T1_A6  1
+    x_R7_T1_A10  cap_T1_A7  1
+    x_R7_T1_A10  cap_T1_A8  1
+    x_R7_T1_A10  cap_T1_A9  1
+    x_R7_T1_A10  cap_T1_A10  1
+    x_R7_T1_B10  Obj       8013.0128834829266
+    x_R7_T1_B10  once_R7   1
+    x_R7_T1_B10  slot_T1_B10  1
+    x_R7_T1_B10  seq_R5_R7_t5  -1
+    x_R7_T1_B10  seq_R5_R7_t6  -1
+    x_R7_T1_B10  seq_R5_R7_t7  -1
+    x_R7_T1_B10  seq_R5_R7_t8  -1
+    x_R7_T1_B10  seq_R5_R7_t9  -1
+    x_R7_T1_B10  seq_R5_R7_t10  -1
+    x_R7_T1_B10  seq_R5_R7_t11  -1
+    x_R7_T1_B10  seq_R5_R7_t12  -1
+    x_R7_T1_B10  seq_R5_R7_t13  -1
+    x_R7_T1_B10  seq_R5_R7_t14  -1
+    x_R7_T1_B10  seq_R5_R7_t15  -1
+    x_R7_T1_B10  seq_R5_R7_t16  -1
+    x_R7_T1_B10  seq_R5_R7_t17  -1
+    x_R7_T1_B10  seq_R5_R7_t18  -1
+    x_R7_T1_B10  seq_R5_R7_t19  -1
+    x_R7_T1_B10  seq_R5_R7_t20  -1
+    x_R7_T1_B10  seq_R5_R7_t21  -1
+    x_R7_T1_B10  cap_T1_B3  1
+    x_R7_T1_B10  cap_T1_B4  1
+    x_R7_T1_B10  cap_T1_B5  1
+    x_R7_T1_B10  cap_T1_B6  1
+    x_R7_T1_B10  cap_T1_B7  1
+    x_R7_T1_B10  cap_T1_B8  1
+    x_R7_T1_B10  cap_T1_B9  1
+    x_R7_T1_B10  cap_T1_B10  1
+    x_R7_T1_A11  Obj       8413.065877934494
+    x_R7_T1_A11  once_R7   1
+    x_R7_T1_A11  slot_T1_A11  1
+    x_R7_T1_A11  seq_R5_R7_t5  -1
+    x_R7_T1_A11  seq_R5_R7_t6  -1
+    x_R7_T1_A11  seq_R5_R7_t7  -1
+    x_R7_T1_A11  seq_R5_R7_t8  -1
+    x_R7_T1_A11  seq_R5_R7_t9  -1
+    x_R7_T1_A11  seq_R5_R7_t10  -1
+    x_R7_T1_A11  seq_R5_R7_t11  -1
+    x_R7_T1_A11  seq_R5_R7_t12  -1
+    x_R7_T1_A11  seq_R5_R7_t13  -1
+    x_R7_T1_A11  seq_R5_R7_t14  -1
+    x_R7_T1_A11  seq_R5_R7_t15  -1
+    x_R7_T1_A11  seq_R5_R7_t16  -1
+    x_R7_T1_A11  seq_R5_R7_t17  -1
+    x_R7_T1_A11  seq_R5_R7_t18  -1
+    x_R7_T1_A11  seq_R5_R7_t19  -1
+    x_R7_T1_A11  seq_R5_R7_t20  -1
+    x_R7_T1_A11  seq_R5_R7_t21  -1
+    x_R7_T1_A11  seq_R5_R7_t22  -1
+    x_R7_T1_A11  cap_T1_A3  1
+    x_R7_T1_A11  cap_T1_A4  1
+    x_R7_T1_A11  cap_T1_A5  1
+    x_R7_T1_A11  cap_T1_A6  1
+    x_R7_T1_A11  cap_T1_A7  1
+    x_R7_T1_A11  cap_T1_A8  1
+    x_R7_T1_A11  cap_T1_A9  1
+    x_R7_T1_A11  cap_T1_A10  1
+    x_R7_T1_A11  cap_T1_A11  1
+    x_R7_T1_B11  Obj       8813.1188723860614
+    x_R7_T1_B11  once_R7   1
+    x_R7_T1_B11  slot_T1_B11  1
+    x_R7_T1_B11  seq_R5_R7_t5  -1
+    x_R7_T1_B11  seq_R5_R7_t6  -1
+    x_R7_T1_B11  seq_R5_R7_t7  -1
+    x_R7_T1_B11  seq_R5_R7_t8  -1
+    x_R7_T1_B11  seq_R5_R7_t9  -1
+    x_R7_T1_B11  seq_R5_R7_t10  -1
+    x_R7_T1_B11  seq_R5_R7_t11  -1
+    x_R7_T1_B11  seq_R5_R7_t12  -1
+    x_R7_T1_B11  seq_R5_R7_t13  -1
+    x_R7_T1_B11  seq_R5_R7_t14  -1
+    x_R7_T1_B11  seq_R5_R7_t15  -1
+    x_R7_T1_B11  seq_R5_R7_t16  -1
+    x_R7_T1_B11  seq_R5_R7_t17  -1
+    x_R7_T1_B11  seq_R5_R7_t18  -1
+    x_R7_T1_B11  seq_R5_R7_t19  -1
+    x_R7_T1_B11  seq_R5_R7_t20  -1
+    x_R7_T1_B11  seq_R5_R7_t21  -1
+    x_R7_T1_B11  seq_R5_R7_t22  -1
+    x_R7_T1_B11  cap_T1_B3  1
+    x_R7_T1_B11  cap_T1_B4  1
+    x_R7_T1_B11  cap_T1_B5  1
+    x_R7_T1_B11  cap_T1_B6  1
+    x_R7_T1_B11  cap_T1_B7  1
+    x_R7_T1_B11  cap_T1_B8  1
+    x_R7_T1_B11  cap_T1_B9  1
+    x_R7_T1_B11  cap_T1_B10  1
+    x_R7_T1_A12  Obj       9213.1718668376307
+    x_R7_T1_A12  once_R7   1
+    x_R7_T1_A12  slot_T1_A12  1
+    x_R7_T1_A12  seq_R5_R7_t5  -1
+    x_R7_T1_A12  seq_R5_R7_t6  -1
+    x_R7_T1_A12  seq_R5_R7_t7  -1
+    x_R7_T1_A12  seq_R5_R7_t8  -1
+    x_R7_T1_A12  seq_R5_R7_t9  -1
+    x_R7_T1_A12  seq_R5_R7_t10  -1
+    x_R7_T1_A12  seq_R5_R7_t11  -1
+    x_R7_T1_A12  seq_R5_R7_t12  -1
+    x_R7_T1_A12  seq_R5_R7_t13  -1
+    x_R7_T1_A12  seq_R5_R7_t14  -1
+    x_R7_T1_A12  seq_R5_R7_t15  -1
+    x_R7_T1_A12  seq_R5_R7_t16  -1
+    x_R7_T1_A12  seq_R5_R7_t17  -1
+    x_R7_T1_A12  seq_R5_R7_t18  -1
+    x_R7_T1_A12  seq_R5_R7_t19  -1
+    x_R7_T1_A12  seq_R5_R7_t20  -1
+    x_R7_T1_A12  seq_R5_R7_t21  -1
+    x_R7_T1_A12  seq_R5_R7_t22  -1
+    x_R7_T1_A12  cap_T1_A3  1
+    x_R7_T1_A12  cap_T1_A4  1
+    x_R7_T1_A12  cap_T1_A5  1
+    x_R7_T1_A12  cap_T1_A6  1
+    x_R7_T1_A12  cap_T1_A7  1
+    x_R7_T1_A12  cap_T1_A8  1
+    x_R7_T1_A12  cap_T1_A9  1
+    x_R7_T1_A12  cap_T1_A10  1
+    x_R7_T1_A12  cap_T1_A11  1
+    x_R7_T1_B12  Obj       9613.2248612891981
+    x_R7_T1_B12  once_R7   1
+    x_R7_T1_B12  slot_T1_B12  1
+    x_R7_T1_B12  seq_R5_R7_t5  -1
+    x_R7_T1_B12  seq_R5_R7_t6  -1
+    x_R7_T1_B12  seq_R5_R7_t7  -1
+    x_R7_T1_B12  seq_R5_R7_t8  -1
+    x_R7_T1_B12  seq_R5_R7_t9  -1
+    x_R7_T1_B12  seq_R5_R7_t10  -1
+    x_R7_T1_B12  seq_R5_R7_t11  -1
+    x_R7_T1_B12  seq_R5_R7_t12  -1
+    x_R7_T1_B12  seq_R5_R7_t13  -1
+    x_R7_T1_B12  seq_R5_R7_t14  -1
+    x_R7_T1_B12  seq_R5_R7_t15  -1
+    x_R7_T1_B12  seq_R5_R7_t16  -1
+    x_R7_T1_B12  seq_R5_R7_t17  -1
+    x_R7_T1_B12  seq_R5_R7_t18  -1
+    x_R7_T1_B12  seq_R5_R7_t19  -1
+    x_R7_T1_B12  seq_R5_R7_t20  -1
+    x_R7_T1_B12  seq_R5_R7_t21  -1
+    x_R7_T1_B12  seq_R5_R7_t22  -1
+    x_R7_T1_B12  cap_T1_B3  1
+    x_R7_T1_B12  cap_T1_B4  1
+    x_R7_T1_B12  cap_T1_B5  1
+    x_R7_T1_B12  cap_T1_B6  1
+    x_R7_T1_B12  cap_T1_B7  1
+    x_R7_T1_B12  cap_T1_B8  1
+    x_R7_T1_B12  cap_T1_B9  1
+    x_R7_T1_B12  cap_T1_B10  1
     MARK0001  'MARKER'                 'INTEND'
 RHS
     RHS_V     once_R1   1
@@ -3146,9 +3190,6 @@ RHS
     RHS_V     once_R5   1
     RHS_V     once_R6   1
     RHS_V     once_R7   1
-    RHS_V     slot_T1_B0  1
-    RHS_V     slot_T1_A1  1
-    RHS_V     slot_T1_B1  1
     RHS_V     slot_T1_A2  1
     RHS_V     slot_T1_B2  1
     RHS_V     slot_T1_A3  1
@@ -3167,6 +3208,10 @@ RHS
     RHS_V     slot_T1_B9  1
     RHS_V     slot_T1_A10  1
     RHS_V     slot_T1_B10  1
+    RHS_V     slot_T1_A11  1
+    RHS_V     slot_T1_B11  1
+    RHS_V     slot_T1_A12  1
+    RHS_V     slot_T1_B12  1
     RHS_V     cap_T1_A2  2
     RHS_V     cap_T1_A3  2
     RHS_V     cap_T1_A4  2
@@ -3175,8 +3220,8 @@ RHS
     RHS_V     cap_T1_A7  2
     RHS_V     cap_T1_A8  2
     RHS_V     cap_T1_A9  2
-    RHS_V     cap_T1_B1  2
-    RHS_V     cap_T1_B2  2
+    RHS_V     cap_T1_A10  2
+    RHS_V     cap_T1_A11  2
     RHS_V     cap_T1_B3  2
     RHS_V     cap_T1_B4  2
     RHS_V     cap_T1_B5  2
@@ -3184,8 +3229,8 @@ RHS
     RHS_V     cap_T1_B7  2
     RHS_V     cap_T1_B8  2
     RHS_V     cap_T1_B9  2
+    RHS_V     cap_T1_B10  2
 BOUNDS
- BV BOUND     x_R1_T1_B1
  BV BOUND     x_R1_T1_A2
  BV BOUND     x_R1_T1_B2
  BV BOUND     x_R1_T1_A3
@@ -3202,7 +3247,6 @@ BOUNDS
  BV BOUND     x_R1_T1_B8
  BV BOUND     x_R1_T1_A9
  BV BOUND     x_R1_T1_B9
- BV BOUND     x_R2_T1_B1
  BV BOUND     x_R2_T1_A2
  BV BOUND     x_R2_T1_B2
  BV BOUND     x_R2_T1_A3
@@ -3222,7 +3266,6 @@ BOUNDS
  BV BOUND     x_R2_T1_A10
  BV BOUND     x_R2_T1_B10
  BV BOUND     x_R2_T1_A11
- BV BOUND     x_R2_T1_B11
  BV BOUND     x_R3_T1_B1
  BV BOUND     x_R3_T1_A2
  BV BOUND     x_R3_T1_B2
@@ -3240,9 +3283,13 @@ BOUNDS
  BV BOUND     x_R3_T1_B8
  BV BOUND     x_R3_T1_A9
  BV BOUND     x_R3_T1_B9
- BV BOUND     x_R4_T1_B0
- BV BOUND     x_R4_T1_A1
- BV BOUND     x_R4_T1_B1
+ BV BOUND     x_R3_T1_A10
+ BV BOUND     x_R3_T1_B10
+ BV BOUND     x_R3_T1_A11
+ BV BOUND     x_R3_T1_B11
+ BV BOUND     x_R3_T1_A12
+ BV BOUND     x_R3_T1_B12
+ BV BOUND     x_R3_T1_A13
  BV BOUND     x_R4_T1_A2
  BV BOUND     x_R4_T1_B2
  BV BOUND     x_R4_T1_A3
@@ -3260,10 +3307,6 @@ BOUNDS
  BV BOUND     x_R4_T1_A9
  BV BOUND     x_R4_T1_B9
  BV BOUND     x_R4_T1_A10
- BV BOUND     x_R4_T1_B10
- BV BOUND     x_R5_T1_B0
- BV BOUND     x_R5_T1_A1
- BV BOUND     x_R5_T1_B1
  BV BOUND     x_R5_T1_A2
  BV BOUND     x_R5_T1_B2
  BV BOUND     x_R5_T1_A3
@@ -3281,8 +3324,8 @@ BOUNDS
  BV BOUND     x_R5_T1_A9
  BV BOUND     x_R5_T1_B9
  BV BOUND     x_R5_T1_A10
- BV BOUND     x_R6_T1_B0
- BV BOUND     x_R6_T1_B1
+ BV BOUND     x_R5_T1_B10
+ BV BOUND     x_R5_T1_A11
  BV BOUND     x_R6_T1_A2
  BV BOUND     x_R6_T1_B2
  BV BOUND     x_R6_T1_A3
@@ -3299,9 +3342,7 @@ BOUNDS
  BV BOUND     x_R6_T1_B8
  BV BOUND     x_R6_T1_A9
  BV BOUND     x_R6_T1_B9
- BV BOUND     x_R7_T1_B0
- BV BOUND     x_R7_T1_A1
- BV BOUND     x_R7_T1_B1
+ BV BOUND     x_R6_T1_A10
  BV BOUND     x_R7_T1_A2
  BV BOUND     x_R7_T1_B2
  BV BOUND     x_R7_T1_A3
@@ -3318,4 +3359,10 @@ BOUNDS
  BV BOUND     x_R7_T1_B8
  BV BOUND     x_R7_T1_A9
  BV BOUND     x_R7_T1_B9
+ BV BOUND     x_R7_T1_A10
+ BV BOUND     x_R7_T1_B10
+ BV BOUND     x_R7_T1_A11
+ BV BOUND     x_R7_T1_B11
+ BV BOUND     x_R7_T1_A12
+ BV BOUND     x_R7_T1_B12
 ENDATA

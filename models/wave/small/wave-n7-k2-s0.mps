@@ -8,7 +8,6 @@ ROWS
  E  once_R5 
  E  once_R6 
  E  once_R7 
- L  slot_T2_A1
  L  slot_T1_B1
  L  slot_T2_B1
  L  slot_T1_A2
@@ -49,7 +48,6 @@ ROWS
  L  slot_T2_B10
  L  slot_T1_A11
  L  slot_T2_A11
- L  seq_R1_R2_t3
  L  seq_R1_R2_t4
  L  seq_R1_R2_t5
  L  seq_R1_R2_t6
@@ -114,8 +112,6 @@ ROWS
  L  seq_R4_R3_t20
  L  seq_R4_R3_t21
  L  seq_R4_R3_t22
- L  seq_R5_R1_t3
- L  seq_R5_R1_t4
  L  seq_R5_R1_t5
  L  seq_R5_R1_t6
  L  seq_R5_R1_t7
@@ -134,7 +130,6 @@ ROWS
  L  seq_R5_R1_t20
  L  seq_R5_R1_t21
  L  seq_R5_R1_t22
- L  seq_R6_R7_t5
  L  seq_R6_R7_t6
  L  seq_R6_R7_t7
  L  seq_R6_R7_t8
@@ -181,83 +176,52 @@ ROWS
  L  cap_T2_B9
 COLUMNS
     MARK0000  'MARKER'                 'INTORG'
-    x_R1_T2_A1  Obj       739.30598890313593
-    x_R1_T2_A1  once_R1   1
-    x_R1_T2_A1  slot_T2_A1  1
-    x_R1_T2_B1  Obj       1139.3589833547039
-    x_R1_T2_B1  once_R1   1
-    x_R1_T2_B1  slot_T2_B1  1
-    x_R1_T2_B1  seq_R1_R2_t3  1
-    x_R1_T2_B1  seq_R5_R1_t3  -1
     x_R1_T1_A2  Obj       1539.4119778062718
     x_R1_T1_A2  once_R1   1
     x_R1_T1_A2  slot_T1_A2  1
-    x_R1_T1_A2  seq_R1_R2_t3  1
     x_R1_T1_A2  seq_R1_R2_t4  1
-    x_R1_T1_A2  seq_R5_R1_t3  -1
-    x_R1_T1_A2  seq_R5_R1_t4  -1
-    x_R1_T1_A2  cap_T1_A2  1
     x_R1_T2_A2  Obj       1539.4119778062718
     x_R1_T2_A2  once_R1   1
     x_R1_T2_A2  slot_T2_A2  1
-    x_R1_T2_A2  seq_R1_R2_t3  1
     x_R1_T2_A2  seq_R1_R2_t4  1
-    x_R1_T2_A2  seq_R5_R1_t3  -1
-    x_R1_T2_A2  seq_R5_R1_t4  -1
     x_R1_T1_B2  Obj       1939.4649722578397
     x_R1_T1_B2  once_R1   1
     x_R1_T1_B2  slot_T1_B2  1
-    x_R1_T1_B2  seq_R1_R2_t3  1
     x_R1_T1_B2  seq_R1_R2_t4  1
     x_R1_T1_B2  seq_R1_R2_t5  1
-    x_R1_T1_B2  seq_R5_R1_t3  -1
-    x_R1_T1_B2  seq_R5_R1_t4  -1
     x_R1_T1_B2  seq_R5_R1_t5  -1
     x_R1_T2_B2  Obj       1939.4649722578397
     x_R1_T2_B2  once_R1   1
     x_R1_T2_B2  slot_T2_B2  1
-    x_R1_T2_B2  seq_R1_R2_t3  1
     x_R1_T2_B2  seq_R1_R2_t4  1
     x_R1_T2_B2  seq_R1_R2_t5  1
-    x_R1_T2_B2  seq_R5_R1_t3  -1
-    x_R1_T2_B2  seq_R5_R1_t4  -1
     x_R1_T2_B2  seq_R5_R1_t5  -1
     x_R1_T2_B2  cap_T2_B2  1
     x_R1_T1_A3  Obj       2339.5179667094076
     x_R1_T1_A3  once_R1   1
     x_R1_T1_A3  slot_T1_A3  1
-    x_R1_T1_A3  seq_R1_R2_t3  1
     x_R1_T1_A3  seq_R1_R2_t4  1
     x_R1_T1_A3  seq_R1_R2_t5  1
     x_R1_T1_A3  seq_R1_R2_t6  1
-    x_R1_T1_A3  seq_R5_R1_t3  -1
-    x_R1_T1_A3  seq_R5_R1_t4  -1
     x_R1_T1_A3  seq_R5_R1_t5  -1
     x_R1_T1_A3  seq_R5_R1_t6  -1
-    x_R1_T1_A3  cap_T1_A2  1
     x_R1_T1_A3  cap_T1_A3  1
     x_R1_T2_A3  Obj       2339.5179667094076
     x_R1_T2_A3  once_R1   1
     x_R1_T2_A3  slot_T2_A3  1
-    x_R1_T2_A3  seq_R1_R2_t3  1
     x_R1_T2_A3  seq_R1_R2_t4  1
     x_R1_T2_A3  seq_R1_R2_t5  1
     x_R1_T2_A3  seq_R1_R2_t6  1
-    x_R1_T2_A3  seq_R5_R1_t3  -1
-    x_R1_T2_A3  seq_R5_R1_t4  -1
     x_R1_T2_A3  seq_R5_R1_t5  -1
     x_R1_T2_A3  seq_R5_R1_t6  -1
     x_R1_T2_A3  cap_T2_A3  1
     x_R1_T1_B3  Obj       2739.5709611609755
     x_R1_T1_B3  once_R1   1
     x_R1_T1_B3  slot_T1_B3  1
-    x_R1_T1_B3  seq_R1_R2_t3  1
     x_R1_T1_B3  seq_R1_R2_t4  1
     x_R1_T1_B3  seq_R1_R2_t5  1
     x_R1_T1_B3  seq_R1_R2_t6  1
     x_R1_T1_B3  seq_R1_R2_t7  1
-    x_R1_T1_B3  seq_R5_R1_t3  -1
-    x_R1_T1_B3  seq_R5_R1_t4  -1
     x_R1_T1_B3  seq_R5_R1_t5  -1
     x_R1_T1_B3  seq_R5_R1_t6  -1
     x_R1_T1_B3  seq_R5_R1_t7  -1
@@ -265,13 +229,10 @@ COLUMNS
     x_R1_T2_B3  Obj       2739.5709611609755
     x_R1_T2_B3  once_R1   1
     x_R1_T2_B3  slot_T2_B3  1
-    x_R1_T2_B3  seq_R1_R2_t3  1
     x_R1_T2_B3  seq_R1_R2_t4  1
     x_R1_T2_B3  seq_R1_R2_t5  1
     x_R1_T2_B3  seq_R1_R2_t6  1
     x_R1_T2_B3  seq_R1_R2_t7  1
-    x_R1_T2_B3  seq_R5_R1_t3  -1
-    x_R1_T2_B3  seq_R5_R1_t4  -1
     x_R1_T2_B3  seq_R5_R1_t5  -1
     x_R1_T2_B3  seq_R5_R1_t6  -1
     x_R1_T2_B3  seq_R5_R1_t7  -1
@@ -280,32 +241,25 @@ COLUMNS
     x_R1_T1_A4  Obj       3139.6239556125433
     x_R1_T1_A4  once_R1   1
     x_R1_T1_A4  slot_T1_A4  1
-    x_R1_T1_A4  seq_R1_R2_t3  1
     x_R1_T1_A4  seq_R1_R2_t4  1
     x_R1_T1_A4  seq_R1_R2_t5  1
     x_R1_T1_A4  seq_R1_R2_t6  1
     x_R1_T1_A4  seq_R1_R2_t7  1
     x_R1_T1_A4  seq_R1_R2_t8  1
-    x_R1_T1_A4  seq_R5_R1_t3  -1
-    x_R1_T1_A4  seq_R5_R1_t4  -1
     x_R1_T1_A4  seq_R5_R1_t5  -1
     x_R1_T1_A4  seq_R5_R1_t6  -1
     x_R1_T1_A4  seq_R5_R1_t7  -1
     x_R1_T1_A4  seq_R5_R1_t8  -1
-    x_R1_T1_A4  cap_T1_A2  1
     x_R1_T1_A4  cap_T1_A3  1
     x_R1_T1_A4  cap_T1_A4  1
     x_R1_T2_A4  Obj       3139.6239556125433
     x_R1_T2_A4  once_R1   1
     x_R1_T2_A4  slot_T2_A4  1
-    x_R1_T2_A4  seq_R1_R2_t3  1
     x_R1_T2_A4  seq_R1_R2_t4  1
     x_R1_T2_A4  seq_R1_R2_t5  1
     x_R1_T2_A4  seq_R1_R2_t6  1
     x_R1_T2_A4  seq_R1_R2_t7  1
     x_R1_T2_A4  seq_R1_R2_t8  1
-    x_R1_T2_A4  seq_R5_R1_t3  -1
-    x_R1_T2_A4  seq_R5_R1_t4  -1
     x_R1_T2_A4  seq_R5_R1_t5  -1
     x_R1_T2_A4  seq_R5_R1_t6  -1
     x_R1_T2_A4  seq_R5_R1_t7  -1
@@ -315,15 +269,12 @@ COLUMNS
     x_R1_T1_B4  Obj       3539.6769500641112
     x_R1_T1_B4  once_R1   1
     x_R1_T1_B4  slot_T1_B4  1
-    x_R1_T1_B4  seq_R1_R2_t3  1
     x_R1_T1_B4  seq_R1_R2_t4  1
     x_R1_T1_B4  seq_R1_R2_t5  1
     x_R1_T1_B4  seq_R1_R2_t6  1
     x_R1_T1_B4  seq_R1_R2_t7  1
     x_R1_T1_B4  seq_R1_R2_t8  1
     x_R1_T1_B4  seq_R1_R2_t9  1
-    x_R1_T1_B4  seq_R5_R1_t3  -1
-    x_R1_T1_B4  seq_R5_R1_t4  -1
     x_R1_T1_B4  seq_R5_R1_t5  -1
     x_R1_T1_B4  seq_R5_R1_t6  -1
     x_R1_T1_B4  seq_R5_R1_t7  -1
@@ -334,15 +285,12 @@ COLUMNS
     x_R1_T2_B4  Obj       3539.6769500641112
     x_R1_T2_B4  once_R1   1
     x_R1_T2_B4  slot_T2_B4  1
-    x_R1_T2_B4  seq_R1_R2_t3  1
     x_R1_T2_B4  seq_R1_R2_t4  1
     x_R1_T2_B4  seq_R1_R2_t5  1
     x_R1_T2_B4  seq_R1_R2_t6  1
     x_R1_T2_B4  seq_R1_R2_t7  1
     x_R1_T2_B4  seq_R1_R2_t8  1
     x_R1_T2_B4  seq_R1_R2_t9  1
-    x_R1_T2_B4  seq_R5_R1_t3  -1
-    x_R1_T2_B4  seq_R5_R1_t4  -1
     x_R1_T2_B4  seq_R5_R1_t5  -1
     x_R1_T2_B4  seq_R5_R1_t6  -1
     x_R1_T2_B4  seq_R5_R1_t7  -1
@@ -354,7 +302,6 @@ COLUMNS
     x_R1_T1_A5  Obj       3939.7299445156791
     x_R1_T1_A5  once_R1   1
     x_R1_T1_A5  slot_T1_A5  1
-    x_R1_T1_A5  seq_R1_R2_t3  1
     x_R1_T1_A5  seq_R1_R2_t4  1
     x_R1_T1_A5  seq_R1_R2_t5  1
     x_R1_T1_A5  seq_R1_R2_t6  1
@@ -362,22 +309,18 @@ COLUMNS
     x_R1_T1_A5  seq_R1_R2_t8  1
     x_R1_T1_A5  seq_R1_R2_t9  1
     x_R1_T1_A5  seq_R1_R2_t10  1
-    x_R1_T1_A5  seq_R5_R1_t3  -1
-    x_R1_T1_A5  seq_R5_R1_t4  -1
     x_R1_T1_A5  seq_R5_R1_t5  -1
     x_R1_T1_A5  seq_R5_R1_t6  -1
     x_R1_T1_A5  seq_R5_R1_t7  -1
     x_R1_T1_A5  seq_R5_R1_t8  -1
     x_R1_T1_A5  seq_R5_R1_t9  -1
     x_R1_T1_A5  seq_R5_R1_t10  -1
-    x_R1_T1_A5  cap_T1_A2  1
     x_R1_T1_A5  cap_T1_A3  1
     x_R1_T1_A5  cap_T1_A4  1
     x_R1_T1_A5  cap_T1_A5  1
     x_R1_T2_A5  Obj       3939.7299445156791
     x_R1_T2_A5  once_R1   1
     x_R1_T2_A5  slot_T2_A5  1
-    x_R1_T2_A5  seq_R1_R2_t3  1
     x_R1_T2_A5  seq_R1_R2_t4  1
     x_R1_T2_A5  seq_R1_R2_t5  1
     x_R1_T2_A5  seq_R1_R2_t6  1
@@ -385,8 +328,6 @@ COLUMNS
     x_R1_T2_A5  seq_R1_R2_t8  1
     x_R1_T2_A5  seq_R1_R2_t9  1
     x_R1_T2_A5  seq_R1_R2_t10  1
-    x_R1_T2_A5  seq_R5_R1_t3  -1
-    x_R1_T2_A5  seq_R5_R1_t4  -1
     x_R1_T2_A5  seq_R5_R1_t5  -1
     x_R1_T2_A5  seq_R5_R1_t6  -1
     x_R1_T2_A5  seq_R5_R1_t7  -1
@@ -399,7 +340,6 @@ COLUMNS
     x_R1_T1_B5  Obj       4339.782938967247
     x_R1_T1_B5  once_R1   1
     x_R1_T1_B5  slot_T1_B5  1
-    x_R1_T1_B5  seq_R1_R2_t3  1
     x_R1_T1_B5  seq_R1_R2_t4  1
     x_R1_T1_B5  seq_R1_R2_t5  1
     x_R1_T1_B5  seq_R1_R2_t6  1
@@ -408,8 +348,6 @@ COLUMNS
     x_R1_T1_B5  seq_R1_R2_t9  1
     x_R1_T1_B5  seq_R1_R2_t10  1
     x_R1_T1_B5  seq_R1_R2_t11  1
-    x_R1_T1_B5  seq_R5_R1_t3  -1
-    x_R1_T1_B5  seq_R5_R1_t4  -1
     x_R1_T1_B5  seq_R5_R1_t5  -1
     x_R1_T1_B5  seq_R5_R1_t6  -1
     x_R1_T1_B5  seq_R5_R1_t7  -1
@@ -423,7 +361,6 @@ COLUMNS
     x_R1_T2_B5  Obj       4339.782938967247
     x_R1_T2_B5  once_R1   1
     x_R1_T2_B5  slot_T2_B5  1
-    x_R1_T2_B5  seq_R1_R2_t3  1
     x_R1_T2_B5  seq_R1_R2_t4  1
     x_R1_T2_B5  seq_R1_R2_t5  1
     x_R1_T2_B5  seq_R1_R2_t6  1
@@ -432,8 +369,6 @@ COLUMNS
     x_R1_T2_B5  seq_R1_R2_t9  1
     x_R1_T2_B5  seq_R1_R2_t10  1
     x_R1_T2_B5  seq_R1_R2_t11  1
-    x_R1_T2_B5  seq_R5_R1_t3  -1
-    x_R1_T2_B5  seq_R5_R1_t4  -1
     x_R1_T2_B5  seq_R5_R1_t5  -1
     x_R1_T2_B5  seq_R5_R1_t6  -1
     x_R1_T2_B5  seq_R5_R1_t7  -1
@@ -448,7 +383,6 @@ COLUMNS
     x_R1_T1_A6  Obj       4739.8359334188153
     x_R1_T1_A6  once_R1   1
     x_R1_T1_A6  slot_T1_A6  1
-    x_R1_T1_A6  seq_R1_R2_t3  1
     x_R1_T1_A6  seq_R1_R2_t4  1
     x_R1_T1_A6  seq_R1_R2_t5  1
     x_R1_T1_A6  seq_R1_R2_t6  1
@@ -458,8 +392,6 @@ COLUMNS
     x_R1_T1_A6  seq_R1_R2_t10  1
     x_R1_T1_A6  seq_R1_R2_t11  1
     x_R1_T1_A6  seq_R1_R2_t12  1
-    x_R1_T1_A6  seq_R5_R1_t3  -1
-    x_R1_T1_A6  seq_R5_R1_t4  -1
     x_R1_T1_A6  seq_R5_R1_t5  -1
     x_R1_T1_A6  seq_R5_R1_t6  -1
     x_R1_T1_A6  seq_R5_R1_t7  -1
@@ -468,7 +400,6 @@ COLUMNS
     x_R1_T1_A6  seq_R5_R1_t10  -1
     x_R1_T1_A6  seq_R5_R1_t11  -1
     x_R1_T1_A6  seq_R5_R1_t12  -1
-    x_R1_T1_A6  cap_T1_A2  1
     x_R1_T1_A6  cap_T1_A3  1
     x_R1_T1_A6  cap_T1_A4  1
     x_R1_T1_A6  cap_T1_A5  1
@@ -476,7 +407,6 @@ COLUMNS
     x_R1_T2_A6  Obj       4739.8359334188153
     x_R1_T2_A6  once_R1   1
     x_R1_T2_A6  slot_T2_A6  1
-    x_R1_T2_A6  seq_R1_R2_t3  1
     x_R1_T2_A6  seq_R1_R2_t4  1
     x_R1_T2_A6  seq_R1_R2_t5  1
     x_R1_T2_A6  seq_R1_R2_t6  1
@@ -486,8 +416,6 @@ COLUMNS
     x_R1_T2_A6  seq_R1_R2_t10  1
     x_R1_T2_A6  seq_R1_R2_t11  1
     x_R1_T2_A6  seq_R1_R2_t12  1
-    x_R1_T2_A6  seq_R5_R1_t3  -1
-    x_R1_T2_A6  seq_R5_R1_t4  -1
     x_R1_T2_A6  seq_R5_R1_t5  -1
     x_R1_T2_A6  seq_R5_R1_t6  -1
     x_R1_T2_A6  seq_R5_R1_t7  -1
@@ -503,7 +431,6 @@ COLUMNS
     x_R1_T1_B6  Obj       5139.8889278703837
     x_R1_T1_B6  once_R1   1
     x_R1_T1_B6  slot_T1_B6  1
-    x_R1_T1_B6  seq_R1_R2_t3  1
     x_R1_T1_B6  seq_R1_R2_t4  1
     x_R1_T1_B6  seq_R1_R2_t5  1
     x_R1_T1_B6  seq_R1_R2_t6  1
@@ -514,8 +441,6 @@ COLUMNS
     x_R1_T1_B6  seq_R1_R2_t11  1
     x_R1_T1_B6  seq_R1_R2_t12  1
     x_R1_T1_B6  seq_R1_R2_t13  1
-    x_R1_T1_B6  seq_R5_R1_t3  -1
-    x_R1_T1_B6  seq_R5_R1_t4  -1
     x_R1_T1_B6  seq_R5_R1_t5  -1
     x_R1_T1_B6  seq_R5_R1_t6  -1
     x_R1_T1_B6  seq_R5_R1_t7  -1
@@ -532,7 +457,6 @@ COLUMNS
     x_R1_T2_B6  Obj       5139.8889278703837
     x_R1_T2_B6  once_R1   1
     x_R1_T2_B6  slot_T2_B6  1
-    x_R1_T2_B6  seq_R1_R2_t3  1
     x_R1_T2_B6  seq_R1_R2_t4  1
     x_R1_T2_B6  seq_R1_R2_t5  1
     x_R1_T2_B6  seq_R1_R2_t6  1
@@ -543,8 +467,6 @@ COLUMNS
     x_R1_T2_B6  seq_R1_R2_t11  1
     x_R1_T2_B6  seq_R1_R2_t12  1
     x_R1_T2_B6  seq_R1_R2_t13  1
-    x_R1_T2_B6  seq_R5_R1_t3  -1
-    x_R1_T2_B6  seq_R5_R1_t4  -1
     x_R1_T2_B6  seq_R5_R1_t5  -1
     x_R1_T2_B6  seq_R5_R1_t6  -1
     x_R1_T2_B6  seq_R5_R1_t7  -1
@@ -562,7 +484,6 @@ COLUMNS
     x_R1_T1_A7  Obj       5539.9419223219511
     x_R1_T1_A7  once_R1   1
     x_R1_T1_A7  slot_T1_A7  1
-    x_R1_T1_A7  seq_R1_R2_t3  1
     x_R1_T1_A7  seq_R1_R2_t4  1
     x_R1_T1_A7  seq_R1_R2_t5  1
     x_R1_T1_A7  seq_R1_R2_t6  1
@@ -574,8 +495,6 @@ COLUMNS
     x_R1_T1_A7  seq_R1_R2_t12  1
     x_R1_T1_A7  seq_R1_R2_t13  1
     x_R1_T1_A7  seq_R1_R2_t14  1
-    x_R1_T1_A7  seq_R5_R1_t3  -1
-    x_R1_T1_A7  seq_R5_R1_t4  -1
     x_R1_T1_A7  seq_R5_R1_t5  -1
     x_R1_T1_A7  seq_R5_R1_t6  -1
     x_R1_T1_A7  seq_R5_R1_t7  -1
@@ -586,7 +505,6 @@ COLUMNS
     x_R1_T1_A7  seq_R5_R1_t12  -1
     x_R1_T1_A7  seq_R5_R1_t13  -1
     x_R1_T1_A7  seq_R5_R1_t14  -1
-    x_R1_T1_A7  cap_T1_A2  1
     x_R1_T1_A7  cap_T1_A3  1
     x_R1_T1_A7  cap_T1_A4  1
     x_R1_T1_A7  cap_T1_A5  1
@@ -595,7 +513,6 @@ COLUMNS
     x_R1_T2_A7  Obj       5539.9419223219511
     x_R1_T2_A7  once_R1   1
     x_R1_T2_A7  slot_T2_A7  1
-    x_R1_T2_A7  seq_R1_R2_t3  1
     x_R1_T2_A7  seq_R1_R2_t4  1
     x_R1_T2_A7  seq_R1_R2_t5  1
     x_R1_T2_A7  seq_R1_R2_t6  1
@@ -607,8 +524,6 @@ COLUMNS
     x_R1_T2_A7  seq_R1_R2_t12  1
     x_R1_T2_A7  seq_R1_R2_t13  1
     x_R1_T2_A7  seq_R1_R2_t14  1
-    x_R1_T2_A7  seq_R5_R1_t3  -1
-    x_R1_T2_A7  seq_R5_R1_t4  -1
     x_R1_T2_A7  seq_R5_R1_t5  -1
     x_R1_T2_A7  seq_R5_R1_t6  -1
     x_R1_T2_A7  seq_R5_R1_t7  -1
@@ -627,7 +542,6 @@ COLUMNS
     x_R1_T1_B7  Obj       5939.9949167735194
     x_R1_T1_B7  once_R1   1
     x_R1_T1_B7  slot_T1_B7  1
-    x_R1_T1_B7  seq_R1_R2_t3  1
     x_R1_T1_B7  seq_R1_R2_t4  1
     x_R1_T1_B7  seq_R1_R2_t5  1
     x_R1_T1_B7  seq_R1_R2_t6  1
@@ -640,8 +554,6 @@ COLUMNS
     x_R1_T1_B7  seq_R1_R2_t13  1
     x_R1_T1_B7  seq_R1_R2_t14  1
     x_R1_T1_B7  seq_R1_R2_t15  1
-    x_R1_T1_B7  seq_R5_R1_t3  -1
-    x_R1_T1_B7  seq_R5_R1_t4  -1
     x_R1_T1_B7  seq_R5_R1_t5  -1
     x_R1_T1_B7  seq_R5_R1_t6  -1
     x_R1_T1_B7  seq_R5_R1_t7  -1
@@ -661,7 +573,6 @@ COLUMNS
     x_R1_T2_B7  Obj       5939.9949167735194
     x_R1_T2_B7  once_R1   1
     x_R1_T2_B7  slot_T2_B7  1
-    x_R1_T2_B7  seq_R1_R2_t3  1
     x_R1_T2_B7  seq_R1_R2_t4  1
     x_R1_T2_B7  seq_R1_R2_t5  1
     x_R1_T2_B7  seq_R1_R2_t6  1
@@ -674,8 +585,6 @@ COLUMNS
     x_R1_T2_B7  seq_R1_R2_t13  1
     x_R1_T2_B7  seq_R1_R2_t14  1
     x_R1_T2_B7  seq_R1_R2_t15  1
-    x_R1_T2_B7  seq_R5_R1_t3  -1
-    x_R1_T2_B7  seq_R5_R1_t4  -1
     x_R1_T2_B7  seq_R5_R1_t5  -1
     x_R1_T2_B7  seq_R5_R1_t6  -1
     x_R1_T2_B7  seq_R5_R1_t7  -1
@@ -696,7 +605,6 @@ COLUMNS
     x_R1_T1_A8  Obj       6340.0479112250869
     x_R1_T1_A8  once_R1   1
     x_R1_T1_A8  slot_T1_A8  1
-    x_R1_T1_A8  seq_R1_R2_t3  1
     x_R1_T1_A8  seq_R1_R2_t4  1
     x_R1_T1_A8  seq_R1_R2_t5  1
     x_R1_T1_A8  seq_R1_R2_t6  1
@@ -710,8 +618,6 @@ COLUMNS
     x_R1_T1_A8  seq_R1_R2_t14  1
     x_R1_T1_A8  seq_R1_R2_t15  1
     x_R1_T1_A8  seq_R1_R2_t16  1
-    x_R1_T1_A8  seq_R5_R1_t3  -1
-    x_R1_T1_A8  seq_R5_R1_t4  -1
     x_R1_T1_A8  seq_R5_R1_t5  -1
     x_R1_T1_A8  seq_R5_R1_t6  -1
     x_R1_T1_A8  seq_R5_R1_t7  -1
@@ -724,7 +630,6 @@ COLUMNS
     x_R1_T1_A8  seq_R5_R1_t14  -1
     x_R1_T1_A8  seq_R5_R1_t15  -1
     x_R1_T1_A8  seq_R5_R1_t16  -1
-    x_R1_T1_A8  cap_T1_A2  1
     x_R1_T1_A8  cap_T1_A3  1
     x_R1_T1_A8  cap_T1_A4  1
     x_R1_T1_A8  cap_T1_A5  1
@@ -734,7 +639,6 @@ COLUMNS
     x_R1_T2_A8  Obj       6340.0479112250869
     x_R1_T2_A8  once_R1   1
     x_R1_T2_A8  slot_T2_A8  1
-    x_R1_T2_A8  seq_R1_R2_t3  1
     x_R1_T2_A8  seq_R1_R2_t4  1
     x_R1_T2_A8  seq_R1_R2_t5  1
     x_R1_T2_A8  seq_R1_R2_t6  1
@@ -748,8 +652,6 @@ COLUMNS
     x_R1_T2_A8  seq_R1_R2_t14  1
     x_R1_T2_A8  seq_R1_R2_t15  1
     x_R1_T2_A8  seq_R1_R2_t16  1
-    x_R1_T2_A8  seq_R5_R1_t3  -1
-    x_R1_T2_A8  seq_R5_R1_t4  -1
     x_R1_T2_A8  seq_R5_R1_t5  -1
     x_R1_T2_A8  seq_R5_R1_t6  -1
     x_R1_T2_A8  seq_R5_R1_t7  -1
@@ -768,58 +670,41 @@ COLUMNS
     x_R1_T2_A8  cap_T2_A6  1
     x_R1_T2_A8  cap_T2_A7  1
     x_R1_T2_A8  cap_T2_A8  1
-    x_R2_T2_A1  Obj       739.30598890313593
-    x_R2_T2_A1  once_R2   1
-    x_R2_T2_A1  slot_T2_A1  1
-    x_R2_T1_B1  Obj       1139.3589833547039
-    x_R2_T1_B1  once_R2   1
-    x_R2_T1_B1  slot_T1_B1  1
-    x_R2_T1_B1  seq_R1_R2_t3  -1
     x_R2_T2_B1  Obj       1139.3589833547039
     x_R2_T2_B1  once_R2   1
     x_R2_T2_B1  slot_T2_B1  1
-    x_R2_T2_B1  seq_R1_R2_t3  -1
     x_R2_T1_A2  Obj       1539.4119778062718
     x_R2_T1_A2  once_R2   1
     x_R2_T1_A2  slot_T1_A2  1
-    x_R2_T1_A2  seq_R1_R2_t3  -1
     x_R2_T1_A2  seq_R1_R2_t4  -1
-    x_R2_T1_A2  cap_T1_A2  1
     x_R2_T2_A2  Obj       1539.4119778062718
     x_R2_T2_A2  once_R2   1
     x_R2_T2_A2  slot_T2_A2  1
-    x_R2_T2_A2  seq_R1_R2_t3  -1
     x_R2_T2_A2  seq_R1_R2_t4  -1
     x_R2_T1_B2  Obj       1939.4649722578397
     x_R2_T1_B2  once_R2   1
     x_R2_T1_B2  slot_T1_B2  1
-    x_R2_T1_B2  seq_R1_R2_t3  -1
     x_R2_T1_B2  seq_R1_R2_t4  -1
     x_R2_T1_B2  seq_R1_R2_t5  -1
     x_R2_T1_B2  seq_R2_R6_t5  1
     x_R2_T2_B2  Obj       1939.4649722578397
     x_R2_T2_B2  once_R2   1
     x_R2_T2_B2  slot_T2_B2  1
-    x_R2_T2_B2  seq_R1_R2_t3  -1
     x_R2_T2_B2  seq_R1_R2_t4  -1
     x_R2_T2_B2  seq_R1_R2_t5  -1
     x_R2_T2_B2  seq_R2_R6_t5  1
-    x_R2_T2_B2  cap_T2_B2  1
     x_R2_T1_A3  Obj       2339.5179667094076
     x_R2_T1_A3  once_R2   1
     x_R2_T1_A3  slot_T1_A3  1
-    x_R2_T1_A3  seq_R1_R2_t3  -1
     x_R2_T1_A3  seq_R1_R2_t4  -1
     x_R2_T1_A3  seq_R1_R2_t5  -1
     x_R2_T1_A3  seq_R1_R2_t6  -1
     x_R2_T1_A3  seq_R2_R6_t5  1
     x_R2_T1_A3  seq_R2_R6_t6  1
-    x_R2_T1_A3  cap_T1_A2  1
     x_R2_T1_A3  cap_T1_A3  1
     x_R2_T2_A3  Obj       2339.5179667094076
     x_R2_T2_A3  once_R2   1
     x_R2_T2_A3  slot_T2_A3  1
-    x_R2_T2_A3  seq_R1_R2_t3  -1
     x_R2_T2_A3  seq_R1_R2_t4  -1
     x_R2_T2_A3  seq_R1_R2_t5  -1
     x_R2_T2_A3  seq_R1_R2_t6  -1
@@ -829,7 +714,6 @@ COLUMNS
     x_R2_T1_B3  Obj       2739.5709611609755
     x_R2_T1_B3  once_R2   1
     x_R2_T1_B3  slot_T1_B3  1
-    x_R2_T1_B3  seq_R1_R2_t3  -1
     x_R2_T1_B3  seq_R1_R2_t4  -1
     x_R2_T1_B3  seq_R1_R2_t5  -1
     x_R2_T1_B3  seq_R1_R2_t6  -1
@@ -841,7 +725,6 @@ COLUMNS
     x_R2_T2_B3  Obj       2739.5709611609755
     x_R2_T2_B3  once_R2   1
     x_R2_T2_B3  slot_T2_B3  1
-    x_R2_T2_B3  seq_R1_R2_t3  -1
     x_R2_T2_B3  seq_R1_R2_t4  -1
     x_R2_T2_B3  seq_R1_R2_t5  -1
     x_R2_T2_B3  seq_R1_R2_t6  -1
@@ -849,12 +732,10 @@ COLUMNS
     x_R2_T2_B3  seq_R2_R6_t5  1
     x_R2_T2_B3  seq_R2_R6_t6  1
     x_R2_T2_B3  seq_R2_R6_t7  1
-    x_R2_T2_B3  cap_T2_B2  1
     x_R2_T2_B3  cap_T2_B3  1
     x_R2_T1_A4  Obj       3139.6239556125433
     x_R2_T1_A4  once_R2   1
     x_R2_T1_A4  slot_T1_A4  1
-    x_R2_T1_A4  seq_R1_R2_t3  -1
     x_R2_T1_A4  seq_R1_R2_t4  -1
     x_R2_T1_A4  seq_R1_R2_t5  -1
     x_R2_T1_A4  seq_R1_R2_t6  -1
@@ -864,13 +745,11 @@ COLUMNS
     x_R2_T1_A4  seq_R2_R6_t6  1
     x_R2_T1_A4  seq_R2_R6_t7  1
     x_R2_T1_A4  seq_R2_R6_t8  1
-    x_R2_T1_A4  cap_T1_A2  1
     x_R2_T1_A4  cap_T1_A3  1
     x_R2_T1_A4  cap_T1_A4  1
     x_R2_T2_A4  Obj       3139.6239556125433
     x_R2_T2_A4  once_R2   1
     x_R2_T2_A4  slot_T2_A4  1
-    x_R2_T2_A4  seq_R1_R2_t3  -1
     x_R2_T2_A4  seq_R1_R2_t4  -1
     x_R2_T2_A4  seq_R1_R2_t5  -1
     x_R2_T2_A4  seq_R1_R2_t6  -1
@@ -885,7 +764,6 @@ COLUMNS
     x_R2_T1_B4  Obj       3539.6769500641112
     x_R2_T1_B4  once_R2   1
     x_R2_T1_B4  slot_T1_B4  1
-    x_R2_T1_B4  seq_R1_R2_t3  -1
     x_R2_T1_B4  seq_R1_R2_t4  -1
     x_R2_T1_B4  seq_R1_R2_t5  -1
     x_R2_T1_B4  seq_R1_R2_t6  -1
@@ -902,7 +780,6 @@ COLUMNS
     x_R2_T2_B4  Obj       3539.6769500641112
     x_R2_T2_B4  once_R2   1
     x_R2_T2_B4  slot_T2_B4  1
-    x_R2_T2_B4  seq_R1_R2_t3  -1
     x_R2_T2_B4  seq_R1_R2_t4  -1
     x_R2_T2_B4  seq_R1_R2_t5  -1
     x_R2_T2_B4  seq_R1_R2_t6  -1
@@ -914,13 +791,11 @@ COLUMNS
     x_R2_T2_B4  seq_R2_R6_t7  1
     x_R2_T2_B4  seq_R2_R6_t8  1
     x_R2_T2_B4  seq_R2_R6_t9  1
-    x_R2_T2_B4  cap_T2_B2  1
     x_R2_T2_B4  cap_T2_B3  1
     x_R2_T2_B4  cap_T2_B4  1
     x_R2_T1_A5  Obj       3939.7299445156791
     x_R2_T1_A5  once_R2   1
     x_R2_T1_A5  slot_T1_A5  1
-    x_R2_T1_A5  seq_R1_R2_t3  -1
     x_R2_T1_A5  seq_R1_R2_t4  -1
     x_R2_T1_A5  seq_R1_R2_t5  -1
     x_R2_T1_A5  seq_R1_R2_t6  -1
@@ -934,14 +809,12 @@ COLUMNS
     x_R2_T1_A5  seq_R2_R6_t8  1
     x_R2_T1_A5  seq_R2_R6_t9  1
     x_R2_T1_A5  seq_R2_R6_t10  1
-    x_R2_T1_A5  cap_T1_A2  1
     x_R2_T1_A5  cap_T1_A3  1
     x_R2_T1_A5  cap_T1_A4  1
     x_R2_T1_A5  cap_T1_A5  1
     x_R2_T2_A5  Obj       3939.7299445156791
     x_R2_T2_A5  once_R2   1
     x_R2_T2_A5  slot_T2_A5  1
-    x_R2_T2_A5  seq_R1_R2_t3  -1
     x_R2_T2_A5  seq_R1_R2_t4  -1
     x_R2_T2_A5  seq_R1_R2_t5  -1
     x_R2_T2_A5  seq_R1_R2_t6  -1
@@ -961,7 +834,6 @@ COLUMNS
     x_R2_T1_B5  Obj       4339.782938967247
     x_R2_T1_B5  once_R2   1
     x_R2_T1_B5  slot_T1_B5  1
-    x_R2_T1_B5  seq_R1_R2_t3  -1
     x_R2_T1_B5  seq_R1_R2_t4  -1
     x_R2_T1_B5  seq_R1_R2_t5  -1
     x_R2_T1_B5  seq_R1_R2_t6  -1
@@ -983,7 +855,6 @@ COLUMNS
     x_R2_T2_B5  Obj       4339.782938967247
     x_R2_T2_B5  once_R2   1
     x_R2_T2_B5  slot_T2_B5  1
-    x_R2_T2_B5  seq_R1_R2_t3  -1
     x_R2_T2_B5  seq_R1_R2_t4  -1
     x_R2_T2_B5  seq_R1_R2_t5  -1
     x_R2_T2_B5  seq_R1_R2_t6  -1
@@ -999,14 +870,12 @@ COLUMNS
     x_R2_T2_B5  seq_R2_R6_t9  1
     x_R2_T2_B5  seq_R2_R6_t10  1
     x_R2_T2_B5  seq_R2_R6_t11  1
-    x_R2_T2_B5  cap_T2_B2  1
     x_R2_T2_B5  cap_T2_B3  1
     x_R2_T2_B5  cap_T2_B4  1
     x_R2_T2_B5  cap_T2_B5  1
     x_R2_T1_A6  Obj       4739.8359334188153
     x_R2_T1_A6  once_R2   1
     x_R2_T1_A6  slot_T1_A6  1
-    x_R2_T1_A6  seq_R1_R2_t3  -1
     x_R2_T1_A6  seq_R1_R2_t4  -1
     x_R2_T1_A6  seq_R1_R2_t5  -1
     x_R2_T1_A6  seq_R1_R2_t6  -1
@@ -1024,7 +893,6 @@ COLUMNS
     x_R2_T1_A6  seq_R2_R6_t10  1
     x_R2_T1_A6  seq_R2_R6_t11  1
     x_R2_T1_A6  seq_R2_R6_t12  1
-    x_R2_T1_A6  cap_T1_A2  1
     x_R2_T1_A6  cap_T1_A3  1
     x_R2_T1_A6  cap_T1_A4  1
     x_R2_T1_A6  cap_T1_A5  1
@@ -1032,7 +900,6 @@ COLUMNS
     x_R2_T2_A6  Obj       4739.8359334188153
     x_R2_T2_A6  once_R2   1
     x_R2_T2_A6  slot_T2_A6  1
-    x_R2_T2_A6  seq_R1_R2_t3  -1
     x_R2_T2_A6  seq_R1_R2_t4  -1
     x_R2_T2_A6  seq_R1_R2_t5  -1
     x_R2_T2_A6  seq_R1_R2_t6  -1
@@ -1057,7 +924,6 @@ COLUMNS
     x_R2_T1_B6  Obj       5139.8889278703837
     x_R2_T1_B6  once_R2   1
     x_R2_T1_B6  slot_T1_B6  1
-    x_R2_T1_B6  seq_R1_R2_t3  -1
     x_R2_T1_B6  seq_R1_R2_t4  -1
     x_R2_T1_B6  seq_R1_R2_t5  -1
     x_R2_T1_B6  seq_R1_R2_t6  -1
@@ -1084,7 +950,6 @@ COLUMNS
     x_R2_T2_B6  Obj       5139.8889278703837
     x_R2_T2_B6  once_R2   1
     x_R2_T2_B6  slot_T2_B6  1
-    x_R2_T2_B6  seq_R1_R2_t3  -1
     x_R2_T2_B6  seq_R1_R2_t4  -1
     x_R2_T2_B6  seq_R1_R2_t5  -1
     x_R2_T2_B6  seq_R1_R2_t6  -1
@@ -1104,7 +969,6 @@ COLUMNS
     x_R2_T2_B6  seq_R2_R6_t11  1
     x_R2_T2_B6  seq_R2_R6_t12  1
     x_R2_T2_B6  seq_R2_R6_t13  1
-    x_R2_T2_B6  cap_T2_B2  1
     x_R2_T2_B6  cap_T2_B3  1
     x_R2_T2_B6  cap_T2_B4  1
     x_R2_T2_B6  cap_T2_B5  1
@@ -1112,7 +976,6 @@ COLUMNS
     x_R2_T1_A7  Obj       5539.9419223219511
     x_R2_T1_A7  once_R2   1
     x_R2_T1_A7  slot_T1_A7  1
-    x_R2_T1_A7  seq_R1_R2_t3  -1
     x_R2_T1_A7  seq_R1_R2_t4  -1
     x_R2_T1_A7  seq_R1_R2_t5  -1
     x_R2_T1_A7  seq_R1_R2_t6  -1
@@ -1134,7 +997,6 @@ COLUMNS
     x_R2_T1_A7  seq_R2_R6_t12  1
     x_R2_T1_A7  seq_R2_R6_t13  1
     x_R2_T1_A7  seq_R2_R6_t14  1
-    x_R2_T1_A7  cap_T1_A2  1
     x_R2_T1_A7  cap_T1_A3  1
     x_R2_T1_A7  cap_T1_A4  1
     x_R2_T1_A7  cap_T1_A5  1
@@ -1143,7 +1005,6 @@ COLUMNS
     x_R2_T2_A7  Obj       5539.9419223219511
     x_R2_T2_A7  once_R2   1
     x_R2_T2_A7  slot_T2_A7  1
-    x_R2_T2_A7  seq_R1_R2_t3  -1
     x_R2_T2_A7  seq_R1_R2_t4  -1
     x_R2_T2_A7  seq_R1_R2_t5  -1
     x_R2_T2_A7  seq_R1_R2_t6  -1
@@ -1173,7 +1034,6 @@ COLUMNS
     x_R2_T1_B7  Obj       5939.9949167735194
     x_R2_T1_B7  once_R2   1
     x_R2_T1_B7  slot_T1_B7  1
-    x_R2_T1_B7  seq_R1_R2_t3  -1
     x_R2_T1_B7  seq_R1_R2_t4  -1
     x_R2_T1_B7  seq_R1_R2_t5  -1
     x_R2_T1_B7  seq_R1_R2_t6  -1
@@ -1205,7 +1065,6 @@ COLUMNS
     x_R2_T2_B7  Obj       5939.9949167735194
     x_R2_T2_B7  once_R2   1
     x_R2_T2_B7  slot_T2_B7  1
-    x_R2_T2_B7  seq_R1_R2_t3  -1
     x_R2_T2_B7  seq_R1_R2_t4  -1
     x_R2_T2_B7  seq_R1_R2_t5  -1
     x_R2_T2_B7  seq_R1_R2_t6  -1
@@ -1229,7 +1088,6 @@ COLUMNS
     x_R2_T2_B7  seq_R2_R6_t13  1
     x_R2_T2_B7  seq_R2_R6_t14  1
     x_R2_T2_B7  seq_R2_R6_t15  1
-    x_R2_T2_B7  cap_T2_B2  1
     x_R2_T2_B7  cap_T2_B3  1
     x_R2_T2_B7  cap_T2_B4  1
     x_R2_T2_B7  cap_T2_B5  1
@@ -1238,7 +1096,6 @@ COLUMNS
     x_R2_T1_A8  Obj       6340.0479112250869
     x_R2_T1_A8  once_R2   1
     x_R2_T1_A8  slot_T1_A8  1
-    x_R2_T1_A8  seq_R1_R2_t3  -1
     x_R2_T1_A8  seq_R1_R2_t4  -1
     x_R2_T1_A8  seq_R1_R2_t5  -1
     x_R2_T1_A8  seq_R1_R2_t6  -1
@@ -1264,7 +1121,6 @@ COLUMNS
     x_R2_T1_A8  seq_R2_R6_t14  1
     x_R2_T1_A8  seq_R2_R6_t15  1
     x_R2_T1_A8  seq_R2_R6_t16  1
-    x_R2_T1_A8  cap_T1_A2  1
     x_R2_T1_A8  cap_T1_A3  1
     x_R2_T1_A8  cap_T1_A4  1
     x_R2_T1_A8  cap_T1_A5  1
@@ -1274,7 +1130,6 @@ COLUMNS
     x_R2_T2_A8  Obj       6340.0479112250869
     x_R2_T2_A8  once_R2   1
     x_R2_T2_A8  slot_T2_A8  1
-    x_R2_T2_A8  seq_R1_R2_t3  -1
     x_R2_T2_A8  seq_R1_R2_t4  -1
     x_R2_T2_A8  seq_R1_R2_t5  -1
     x_R2_T2_A8  seq_R1_R2_t6  -1
@@ -3122,31 +2977,23 @@ COLUMNS
     x_R5_T1_B1  Obj       1129.3589833547039
     x_R5_T1_B1  once_R5   1
     x_R5_T1_B1  slot_T1_B1  1
-    x_R5_T1_B1  seq_R5_R1_t3  1
     x_R5_T2_B1  Obj       1129.3589833547039
     x_R5_T2_B1  once_R5   1
     x_R5_T2_B1  slot_T2_B1  1
-    x_R5_T2_B1  seq_R5_R1_t3  1
     x_R5_T1_A2  Obj       1529.4119778062718
     x_R5_T1_A2  once_R5   1
     x_R5_T1_A2  slot_T1_A2  1
     x_R5_T1_A2  seq_R3_R5_t4  -1
-    x_R5_T1_A2  seq_R5_R1_t3  1
-    x_R5_T1_A2  seq_R5_R1_t4  1
     x_R5_T1_A2  cap_T1_A2  1
     x_R5_T2_A2  Obj       1529.4119778062718
     x_R5_T2_A2  once_R5   1
     x_R5_T2_A2  slot_T2_A2  1
     x_R5_T2_A2  seq_R3_R5_t4  -1
-    x_R5_T2_A2  seq_R5_R1_t3  1
-    x_R5_T2_A2  seq_R5_R1_t4  1
     x_R5_T1_B2  Obj       1929.4649722578397
     x_R5_T1_B2  once_R5   1
     x_R5_T1_B2  slot_T1_B2  1
     x_R5_T1_B2  seq_R3_R5_t4  -1
     x_R5_T1_B2  seq_R3_R5_t5  -1
-    x_R5_T1_B2  seq_R5_R1_t3  1
-    x_R5_T1_B2  seq_R5_R1_t4  1
     x_R5_T1_B2  seq_R5_R1_t5  1
     x_R5_T1_B2  cap_T1_B2  1
     x_R5_T2_B2  Obj       1929.4649722578397
@@ -3154,8 +3001,6 @@ COLUMNS
     x_R5_T2_B2  slot_T2_B2  1
     x_R5_T2_B2  seq_R3_R5_t4  -1
     x_R5_T2_B2  seq_R3_R5_t5  -1
-    x_R5_T2_B2  seq_R5_R1_t3  1
-    x_R5_T2_B2  seq_R5_R1_t4  1
     x_R5_T2_B2  seq_R5_R1_t5  1
     x_R5_T2_B2  cap_T2_B2  1
     x_R5_T1_A3  Obj       2329.5179667094076
@@ -3164,8 +3009,6 @@ COLUMNS
     x_R5_T1_A3  seq_R3_R5_t4  -1
     x_R5_T1_A3  seq_R3_R5_t5  -1
     x_R5_T1_A3  seq_R3_R5_t6  -1
-    x_R5_T1_A3  seq_R5_R1_t3  1
-    x_R5_T1_A3  seq_R5_R1_t4  1
     x_R5_T1_A3  seq_R5_R1_t5  1
     x_R5_T1_A3  seq_R5_R1_t6  1
     x_R5_T1_A3  cap_T1_A2  1
@@ -3176,8 +3019,6 @@ COLUMNS
     x_R5_T2_A3  seq_R3_R5_t4  -1
     x_R5_T2_A3  seq_R3_R5_t5  -1
     x_R5_T2_A3  seq_R3_R5_t6  -1
-    x_R5_T2_A3  seq_R5_R1_t3  1
-    x_R5_T2_A3  seq_R5_R1_t4  1
     x_R5_T2_A3  seq_R5_R1_t5  1
     x_R5_T2_A3  seq_R5_R1_t6  1
     x_R5_T2_A3  cap_T2_A3  1
@@ -3188,8 +3029,6 @@ COLUMNS
     x_R5_T1_B3  seq_R3_R5_t5  -1
     x_R5_T1_B3  seq_R3_R5_t6  -1
     x_R5_T1_B3  seq_R3_R5_t7  -1
-    x_R5_T1_B3  seq_R5_R1_t3  1
-    x_R5_T1_B3  seq_R5_R1_t4  1
     x_R5_T1_B3  seq_R5_R1_t5  1
     x_R5_T1_B3  seq_R5_R1_t6  1
     x_R5_T1_B3  seq_R5_R1_t7  1
@@ -3202,8 +3041,6 @@ COLUMNS
     x_R5_T2_B3  seq_R3_R5_t5  -1
     x_R5_T2_B3  seq_R3_R5_t6  -1
     x_R5_T2_B3  seq_R3_R5_t7  -1
-    x_R5_T2_B3  seq_R5_R1_t3  1
-    x_R5_T2_B3  seq_R5_R1_t4  1
     x_R5_T2_B3  seq_R5_R1_t5  1
     x_R5_T2_B3  seq_R5_R1_t6  1
     x_R5_T2_B3  seq_R5_R1_t7  1
@@ -3217,8 +3054,6 @@ COLUMNS
     x_R5_T1_A4  seq_R3_R5_t6  -1
     x_R5_T1_A4  seq_R3_R5_t7  -1
     x_R5_T1_A4  seq_R3_R5_t8  -1
-    x_R5_T1_A4  seq_R5_R1_t3  1
-    x_R5_T1_A4  seq_R5_R1_t4  1
     x_R5_T1_A4  seq_R5_R1_t5  1
     x_R5_T1_A4  seq_R5_R1_t6  1
     x_R5_T1_A4  seq_R5_R1_t7  1
@@ -3234,8 +3069,6 @@ COLUMNS
     x_R5_T2_A4  seq_R3_R5_t6  -1
     x_R5_T2_A4  seq_R3_R5_t7  -1
     x_R5_T2_A4  seq_R3_R5_t8  -1
-    x_R5_T2_A4  seq_R5_R1_t3  1
-    x_R5_T2_A4  seq_R5_R1_t4  1
     x_R5_T2_A4  seq_R5_R1_t5  1
     x_R5_T2_A4  seq_R5_R1_t6  1
     x_R5_T2_A4  seq_R5_R1_t7  1
@@ -3251,8 +3084,6 @@ COLUMNS
     x_R5_T1_B4  seq_R3_R5_t7  -1
     x_R5_T1_B4  seq_R3_R5_t8  -1
     x_R5_T1_B4  seq_R3_R5_t9  -1
-    x_R5_T1_B4  seq_R5_R1_t3  1
-    x_R5_T1_B4  seq_R5_R1_t4  1
     x_R5_T1_B4  seq_R5_R1_t5  1
     x_R5_T1_B4  seq_R5_R1_t6  1
     x_R5_T1_B4  seq_R5_R1_t7  1
@@ -3270,8 +3101,6 @@ COLUMNS
     x_R5_T2_B4  seq_R3_R5_t7  -1
     x_R5_T2_B4  seq_R3_R5_t8  -1
     x_R5_T2_B4  seq_R3_R5_t9  -1
-    x_R5_T2_B4  seq_R5_R1_t3  1
-    x_R5_T2_B4  seq_R5_R1_t4  1
     x_R5_T2_B4  seq_R5_R1_t5  1
     x_R5_T2_B4  seq_R5_R1_t6  1
     x_R5_T2_B4  seq_R5_R1_t7  1
@@ -3290,8 +3119,6 @@ COLUMNS
     x_R5_T1_A5  seq_R3_R5_t8  -1
     x_R5_T1_A5  seq_R3_R5_t9  -1
     x_R5_T1_A5  seq_R3_R5_t10  -1
-    x_R5_T1_A5  seq_R5_R1_t3  1
-    x_R5_T1_A5  seq_R5_R1_t4  1
     x_R5_T1_A5  seq_R5_R1_t5  1
     x_R5_T1_A5  seq_R5_R1_t6  1
     x_R5_T1_A5  seq_R5_R1_t7  1
@@ -3312,8 +3139,6 @@ COLUMNS
     x_R5_T2_A5  seq_R3_R5_t8  -1
     x_R5_T2_A5  seq_R3_R5_t9  -1
     x_R5_T2_A5  seq_R3_R5_t10  -1
-    x_R5_T2_A5  seq_R5_R1_t3  1
-    x_R5_T2_A5  seq_R5_R1_t4  1
     x_R5_T2_A5  seq_R5_R1_t5  1
     x_R5_T2_A5  seq_R5_R1_t6  1
     x_R5_T2_A5  seq_R5_R1_t7  1
@@ -3334,8 +3159,6 @@ COLUMNS
     x_R5_T1_B5  seq_R3_R5_t9  -1
     x_R5_T1_B5  seq_R3_R5_t10  -1
     x_R5_T1_B5  seq_R3_R5_t11  -1
-    x_R5_T1_B5  seq_R5_R1_t3  1
-    x_R5_T1_B5  seq_R5_R1_t4  1
     x_R5_T1_B5  seq_R5_R1_t5  1
     x_R5_T1_B5  seq_R5_R1_t6  1
     x_R5_T1_B5  seq_R5_R1_t7  1
@@ -3358,8 +3181,6 @@ COLUMNS
     x_R5_T2_B5  seq_R3_R5_t9  -1
     x_R5_T2_B5  seq_R3_R5_t10  -1
     x_R5_T2_B5  seq_R3_R5_t11  -1
-    x_R5_T2_B5  seq_R5_R1_t3  1
-    x_R5_T2_B5  seq_R5_R1_t4  1
     x_R5_T2_B5  seq_R5_R1_t5  1
     x_R5_T2_B5  seq_R5_R1_t6  1
     x_R5_T2_B5  seq_R5_R1_t7  1
@@ -3383,8 +3204,6 @@ COLUMNS
     x_R5_T1_A6  seq_R3_R5_t10  -1
     x_R5_T1_A6  seq_R3_R5_t11  -1
     x_R5_T1_A6  seq_R3_R5_t12  -1
-    x_R5_T1_A6  seq_R5_R1_t3  1
-    x_R5_T1_A6  seq_R5_R1_t4  1
     x_R5_T1_A6  seq_R5_R1_t5  1
     x_R5_T1_A6  seq_R5_R1_t6  1
     x_R5_T1_A6  seq_R5_R1_t7  1
@@ -3410,8 +3229,6 @@ COLUMNS
     x_R5_T2_A6  seq_R3_R5_t10  -1
     x_R5_T2_A6  seq_R3_R5_t11  -1
     x_R5_T2_A6  seq_R3_R5_t12  -1
-    x_R5_T2_A6  seq_R5_R1_t3  1
-    x_R5_T2_A6  seq_R5_R1_t4  1
     x_R5_T2_A6  seq_R5_R1_t5  1
     x_R5_T2_A6  seq_R5_R1_t6  1
     x_R5_T2_A6  seq_R5_R1_t7  1
@@ -3437,8 +3254,6 @@ COLUMNS
     x_R5_T1_B6  seq_R3_R5_t11  -1
     x_R5_T1_B6  seq_R3_R5_t12  -1
     x_R5_T1_B6  seq_R3_R5_t13  -1
-    x_R5_T1_B6  seq_R5_R1_t3  1
-    x_R5_T1_B6  seq_R5_R1_t4  1
     x_R5_T1_B6  seq_R5_R1_t5  1
     x_R5_T1_B6  seq_R5_R1_t6  1
     x_R5_T1_B6  seq_R5_R1_t7  1
@@ -3466,8 +3281,6 @@ COLUMNS
     x_R5_T2_B6  seq_R3_R5_t11  -1
     x_R5_T2_B6  seq_R3_R5_t12  -1
     x_R5_T2_B6  seq_R3_R5_t13  -1
-    x_R5_T2_B6  seq_R5_R1_t3  1
-    x_R5_T2_B6  seq_R5_R1_t4  1
     x_R5_T2_B6  seq_R5_R1_t5  1
     x_R5_T2_B6  seq_R5_R1_t6  1
     x_R5_T2_B6  seq_R5_R1_t7  1
@@ -3496,8 +3309,6 @@ COLUMNS
     x_R5_T1_A7  seq_R3_R5_t12  -1
     x_R5_T1_A7  seq_R3_R5_t13  -1
     x_R5_T1_A7  seq_R3_R5_t14  -1
-    x_R5_T1_A7  seq_R5_R1_t3  1
-    x_R5_T1_A7  seq_R5_R1_t4  1
     x_R5_T1_A7  seq_R5_R1_t5  1
     x_R5_T1_A7  seq_R5_R1_t6  1
     x_R5_T1_A7  seq_R5_R1_t7  1
@@ -3528,8 +3339,6 @@ COLUMNS
     x_R5_T2_A7  seq_R3_R5_t12  -1
     x_R5_T2_A7  seq_R3_R5_t13  -1
     x_R5_T2_A7  seq_R3_R5_t14  -1
-    x_R5_T2_A7  seq_R5_R1_t3  1
-    x_R5_T2_A7  seq_R5_R1_t4  1
     x_R5_T2_A7  seq_R5_R1_t5  1
     x_R5_T2_A7  seq_R5_R1_t6  1
     x_R5_T2_A7  seq_R5_R1_t7  1
@@ -3560,8 +3369,6 @@ COLUMNS
     x_R5_T1_B7  seq_R3_R5_t13  -1
     x_R5_T1_B7  seq_R3_R5_t14  -1
     x_R5_T1_B7  seq_R3_R5_t15  -1
-    x_R5_T1_B7  seq_R5_R1_t3  1
-    x_R5_T1_B7  seq_R5_R1_t4  1
     x_R5_T1_B7  seq_R5_R1_t5  1
     x_R5_T1_B7  seq_R5_R1_t6  1
     x_R5_T1_B7  seq_R5_R1_t7  1
@@ -3594,8 +3401,6 @@ COLUMNS
     x_R5_T2_B7  seq_R3_R5_t13  -1
     x_R5_T2_B7  seq_R3_R5_t14  -1
     x_R5_T2_B7  seq_R3_R5_t15  -1
-    x_R5_T2_B7  seq_R5_R1_t3  1
-    x_R5_T2_B7  seq_R5_R1_t4  1
     x_R5_T2_B7  seq_R5_R1_t5  1
     x_R5_T2_B7  seq_R5_R1_t6  1
     x_R5_T2_B7  seq_R5_R1_t7  1
@@ -3629,8 +3434,6 @@ COLUMNS
     x_R5_T1_A8  seq_R3_R5_t14  -1
     x_R5_T1_A8  seq_R3_R5_t15  -1
     x_R5_T1_A8  seq_R3_R5_t16  -1
-    x_R5_T1_A8  seq_R5_R1_t3  1
-    x_R5_T1_A8  seq_R5_R1_t4  1
     x_R5_T1_A8  seq_R5_R1_t5  1
     x_R5_T1_A8  seq_R5_R1_t6  1
     x_R5_T1_A8  seq_R5_R1_t7  1
@@ -3666,8 +3469,6 @@ COLUMNS
     x_R5_T2_A8  seq_R3_R5_t14  -1
     x_R5_T2_A8  seq_R3_R5_t15  -1
     x_R5_T2_A8  seq_R3_R5_t16  -1
-    x_R5_T2_A8  seq_R5_R1_t3  1
-    x_R5_T2_A8  seq_R5_R1_t4  1
     x_R5_T2_A8  seq_R5_R1_t5  1
     x_R5_T2_A8  seq_R5_R1_t6  1
     x_R5_T2_A8  seq_R5_R1_t7  1
@@ -3703,8 +3504,6 @@ COLUMNS
     x_R5_T1_B8  seq_R3_R5_t15  -1
     x_R5_T1_B8  seq_R3_R5_t16  -1
     x_R5_T1_B8  seq_R3_R5_t17  -1
-    x_R5_T1_B8  seq_R5_R1_t3  1
-    x_R5_T1_B8  seq_R5_R1_t4  1
     x_R5_T1_B8  seq_R5_R1_t5  1
     x_R5_T1_B8  seq_R5_R1_t6  1
     x_R5_T1_B8  seq_R5_R1_t7  1
@@ -3742,8 +3541,6 @@ COLUMNS
     x_R5_T2_B8  seq_R3_R5_t15  -1
     x_R5_T2_B8  seq_R3_R5_t16  -1
     x_R5_T2_B8  seq_R3_R5_t17  -1
-    x_R5_T2_B8  seq_R5_R1_t3  1
-    x_R5_T2_B8  seq_R5_R1_t4  1
     x_R5_T2_B8  seq_R5_R1_t5  1
     x_R5_T2_B8  seq_R5_R1_t6  1
     x_R5_T2_B8  seq_R5_R1_t7  1
@@ -3782,8 +3579,6 @@ COLUMNS
     x_R5_T1_A9  seq_R3_R5_t16  -1
     x_R5_T1_A9  seq_R3_R5_t17  -1
     x_R5_T1_A9  seq_R3_R5_t18  -1
-    x_R5_T1_A9  seq_R5_R1_t3  1
-    x_R5_T1_A9  seq_R5_R1_t4  1
     x_R5_T1_A9  seq_R5_R1_t5  1
     x_R5_T1_A9  seq_R5_R1_t6  1
     x_R5_T1_A9  seq_R5_R1_t7  1
@@ -3824,8 +3619,6 @@ COLUMNS
     x_R5_T2_A9  seq_R3_R5_t16  -1
     x_R5_T2_A9  seq_R3_R5_t17  -1
     x_R5_T2_A9  seq_R3_R5_t18  -1
-    x_R5_T2_A9  seq_R5_R1_t3  1
-    x_R5_T2_A9  seq_R5_R1_t4  1
     x_R5_T2_A9  seq_R5_R1_t5  1
     x_R5_T2_A9  seq_R5_R1_t6  1
     x_R5_T2_A9  seq_R5_R1_t7  1
@@ -3866,8 +3659,6 @@ COLUMNS
     x_R5_T1_B9  seq_R3_R5_t17  -1
     x_R5_T1_B9  seq_R3_R5_t18  -1
     x_R5_T1_B9  seq_R3_R5_t19  -1
-    x_R5_T1_B9  seq_R5_R1_t3  1
-    x_R5_T1_B9  seq_R5_R1_t4  1
     x_R5_T1_B9  seq_R5_R1_t5  1
     x_R5_T1_B9  seq_R5_R1_t6  1
     x_R5_T1_B9  seq_R5_R1_t7  1
@@ -3910,8 +3701,6 @@ COLUMNS
     x_R5_T2_B9  seq_R3_R5_t17  -1
     x_R5_T2_B9  seq_R3_R5_t18  -1
     x_R5_T2_B9  seq_R3_R5_t19  -1
-    x_R5_T2_B9  seq_R5_R1_t3  1
-    x_R5_T2_B9  seq_R5_R1_t4  1
     x_R5_T2_B9  seq_R5_R1_t5  1
     x_R5_T2_B9  seq_R5_R1_t6  1
     x_R5_T2_B9  seq_R5_R1_t7  1
@@ -3955,8 +3744,6 @@ COLUMNS
     x_R5_T1_A10  seq_R3_R5_t18  -1
     x_R5_T1_A10  seq_R3_R5_t19  -1
     x_R5_T1_A10  seq_R3_R5_t20  -1
-    x_R5_T1_A10  seq_R5_R1_t3  1
-    x_R5_T1_A10  seq_R5_R1_t4  1
     x_R5_T1_A10  seq_R5_R1_t5  1
     x_R5_T1_A10  seq_R5_R1_t6  1
     x_R5_T1_A10  seq_R5_R1_t7  1
@@ -4001,8 +3788,6 @@ COLUMNS
     x_R5_T2_A10  seq_R3_R5_t18  -1
     x_R5_T2_A10  seq_R3_R5_t19  -1
     x_R5_T2_A10  seq_R3_R5_t20  -1
-    x_R5_T2_A10  seq_R5_R1_t3  1
-    x_R5_T2_A10  seq_R5_R1_t4  1
     x_R5_T2_A10  seq_R5_R1_t5  1
     x_R5_T2_A10  seq_R5_R1_t6  1
     x_R5_T2_A10  seq_R5_R1_t7  1
@@ -4047,8 +3832,6 @@ COLUMNS
     x_R5_T1_B10  seq_R3_R5_t19  -1
     x_R5_T1_B10  seq_R3_R5_t20  -1
     x_R5_T1_B10  seq_R3_R5_t21  -1
-    x_R5_T1_B10  seq_R5_R1_t3  1
-    x_R5_T1_B10  seq_R5_R1_t4  1
     x_R5_T1_B10  seq_R5_R1_t5  1
     x_R5_T1_B10  seq_R5_R1_t6  1
     x_R5_T1_B10  seq_R5_R1_t7  1
@@ -4095,8 +3878,6 @@ COLUMNS
     x_R5_T2_B10  seq_R3_R5_t19  -1
     x_R5_T2_B10  seq_R3_R5_t20  -1
     x_R5_T2_B10  seq_R3_R5_t21  -1
-    x_R5_T2_B10  seq_R5_R1_t3  1
-    x_R5_T2_B10  seq_R5_R1_t4  1
     x_R5_T2_B10  seq_R5_R1_t5  1
     x_R5_T2_B10  seq_R5_R1_t6  1
     x_R5_T2_B10  seq_R5_R1_t7  1
@@ -4144,8 +3925,6 @@ COLUMNS
     x_R5_T1_A11  seq_R3_R5_t20  -1
     x_R5_T1_A11  seq_R3_R5_t21  -1
     x_R5_T1_A11  seq_R3_R5_t22  -1
-    x_R5_T1_A11  seq_R5_R1_t3  1
-    x_R5_T1_A11  seq_R5_R1_t4  1
     x_R5_T1_A11  seq_R5_R1_t5  1
     x_R5_T1_A11  seq_R5_R1_t6  1
     x_R5_T1_A11  seq_R5_R1_t7  1
@@ -4194,8 +3973,6 @@ COLUMNS
     x_R5_T2_A11  seq_R3_R5_t20  -1
     x_R5_T2_A11  seq_R3_R5_t21  -1
     x_R5_T2_A11  seq_R3_R5_t22  -1
-    x_R5_T2_A11  seq_R5_R1_t3  1
-    x_R5_T2_A11  seq_R5_R1_t4  1
     x_R5_T2_A11  seq_R5_R1_t5  1
     x_R5_T2_A11  seq_R5_R1_t6  1
     x_R5_T2_A11  seq_R5_R1_t7  1
@@ -4228,25 +4005,21 @@ COLUMNS
     x_R6_T1_B2  once_R6   1
     x_R6_T1_B2  slot_T1_B2  1
     x_R6_T1_B2  seq_R2_R6_t5  -1
-    x_R6_T1_B2  seq_R6_R7_t5  1
     x_R6_T2_B2  Obj       1649.3649722578398
     x_R6_T2_B2  once_R6   1
     x_R6_T2_B2  slot_T2_B2  1
     x_R6_T2_B2  seq_R2_R6_t5  -1
-    x_R6_T2_B2  seq_R6_R7_t5  1
     x_R6_T1_A3  Obj       2049.4179667094077
     x_R6_T1_A3  once_R6   1
     x_R6_T1_A3  slot_T1_A3  1
     x_R6_T1_A3  seq_R2_R6_t5  -1
     x_R6_T1_A3  seq_R2_R6_t6  -1
-    x_R6_T1_A3  seq_R6_R7_t5  1
     x_R6_T1_A3  seq_R6_R7_t6  1
     x_R6_T2_A3  Obj       2049.4179667094077
     x_R6_T2_A3  once_R6   1
     x_R6_T2_A3  slot_T2_A3  1
     x_R6_T2_A3  seq_R2_R6_t5  -1
     x_R6_T2_A3  seq_R2_R6_t6  -1
-    x_R6_T2_A3  seq_R6_R7_t5  1
     x_R6_T2_A3  seq_R6_R7_t6  1
     x_R6_T1_B3  Obj       2449.4709611609755
     x_R6_T1_B3  once_R6   1
@@ -4254,7 +4027,6 @@ COLUMNS
     x_R6_T1_B3  seq_R2_R6_t5  -1
     x_R6_T1_B3  seq_R2_R6_t6  -1
     x_R6_T1_B3  seq_R2_R6_t7  -1
-    x_R6_T1_B3  seq_R6_R7_t5  1
     x_R6_T1_B3  seq_R6_R7_t6  1
     x_R6_T1_B3  seq_R6_R7_t7  1
     x_R6_T2_B3  Obj       2449.4709611609755
@@ -4263,7 +4035,6 @@ COLUMNS
     x_R6_T2_B3  seq_R2_R6_t5  -1
     x_R6_T2_B3  seq_R2_R6_t6  -1
     x_R6_T2_B3  seq_R2_R6_t7  -1
-    x_R6_T2_B3  seq_R6_R7_t5  1
     x_R6_T2_B3  seq_R6_R7_t6  1
     x_R6_T2_B3  seq_R6_R7_t7  1
     x_R6_T2_B3  cap_T2_B3  1
@@ -4274,11 +4045,9 @@ COLUMNS
     x_R6_T1_A4  seq_R2_R6_t6  -1
     x_R6_T1_A4  seq_R2_R6_t7  -1
     x_R6_T1_A4  seq_R2_R6_t8  -1
-    x_R6_T1_A4  seq_R6_R7_t5  1
     x_R6_T1_A4  seq_R6_R7_t6  1
     x_R6_T1_A4  seq_R6_R7_t7  1
     x_R6_T1_A4  seq_R6_R7_t8  1
-    x_R6_T1_A4  cap_T1_A4  1
     x_R6_T2_A4  Obj       2849.5239556125434
     x_R6_T2_A4  once_R6   1
     x_R6_T2_A4  slot_T2_A4  1
@@ -4286,7 +4055,6 @@ COLUMNS
     x_R6_T2_A4  seq_R2_R6_t6  -1
     x_R6_T2_A4  seq_R2_R6_t7  -1
     x_R6_T2_A4  seq_R2_R6_t8  -1
-    x_R6_T2_A4  seq_R6_R7_t5  1
     x_R6_T2_A4  seq_R6_R7_t6  1
     x_R6_T2_A4  seq_R6_R7_t7  1
     x_R6_T2_A4  seq_R6_R7_t8  1
@@ -4299,7 +4067,6 @@ COLUMNS
     x_R6_T1_B4  seq_R2_R6_t7  -1
     x_R6_T1_B4  seq_R2_R6_t8  -1
     x_R6_T1_B4  seq_R2_R6_t9  -1
-    x_R6_T1_B4  seq_R6_R7_t5  1
     x_R6_T1_B4  seq_R6_R7_t6  1
     x_R6_T1_B4  seq_R6_R7_t7  1
     x_R6_T1_B4  seq_R6_R7_t8  1
@@ -4313,7 +4080,6 @@ COLUMNS
     x_R6_T2_B4  seq_R2_R6_t7  -1
     x_R6_T2_B4  seq_R2_R6_t8  -1
     x_R6_T2_B4  seq_R2_R6_t9  -1
-    x_R6_T2_B4  seq_R6_R7_t5  1
     x_R6_T2_B4  seq_R6_R7_t6  1
     x_R6_T2_B4  seq_R6_R7_t7  1
     x_R6_T2_B4  seq_R6_R7_t8  1
@@ -4329,13 +4095,11 @@ COLUMNS
     x_R6_T1_A5  seq_R2_R6_t8  -1
     x_R6_T1_A5  seq_R2_R6_t9  -1
     x_R6_T1_A5  seq_R2_R6_t10  -1
-    x_R6_T1_A5  seq_R6_R7_t5  1
     x_R6_T1_A5  seq_R6_R7_t6  1
     x_R6_T1_A5  seq_R6_R7_t7  1
     x_R6_T1_A5  seq_R6_R7_t8  1
     x_R6_T1_A5  seq_R6_R7_t9  1
     x_R6_T1_A5  seq_R6_R7_t10  1
-    x_R6_T1_A5  cap_T1_A4  1
     x_R6_T1_A5  cap_T1_A5  1
     x_R6_T2_A5  Obj       3649.6299445156792
     x_R6_T2_A5  once_R6   1
@@ -4346,7 +4110,6 @@ COLUMNS
     x_R6_T2_A5  seq_R2_R6_t8  -1
     x_R6_T2_A5  seq_R2_R6_t9  -1
     x_R6_T2_A5  seq_R2_R6_t10  -1
-    x_R6_T2_A5  seq_R6_R7_t5  1
     x_R6_T2_A5  seq_R6_R7_t6  1
     x_R6_T2_A5  seq_R6_R7_t7  1
     x_R6_T2_A5  seq_R6_R7_t8  1
@@ -4364,7 +4127,6 @@ COLUMNS
     x_R6_T1_B5  seq_R2_R6_t9  -1
     x_R6_T1_B5  seq_R2_R6_t10  -1
     x_R6_T1_B5  seq_R2_R6_t11  -1
-    x_R6_T1_B5  seq_R6_R7_t5  1
     x_R6_T1_B5  seq_R6_R7_t6  1
     x_R6_T1_B5  seq_R6_R7_t7  1
     x_R6_T1_B5  seq_R6_R7_t8  1
@@ -4383,7 +4145,6 @@ COLUMNS
     x_R6_T2_B5  seq_R2_R6_t9  -1
     x_R6_T2_B5  seq_R2_R6_t10  -1
     x_R6_T2_B5  seq_R2_R6_t11  -1
-    x_R6_T2_B5  seq_R6_R7_t5  1
     x_R6_T2_B5  seq_R6_R7_t6  1
     x_R6_T2_B5  seq_R6_R7_t7  1
     x_R6_T2_B5  seq_R6_R7_t8  1
@@ -4404,7 +4165,6 @@ COLUMNS
     x_R6_T1_A6  seq_R2_R6_t10  -1
     x_R6_T1_A6  seq_R2_R6_t11  -1
     x_R6_T1_A6  seq_R2_R6_t12  -1
-    x_R6_T1_A6  seq_R6_R7_t5  1
     x_R6_T1_A6  seq_R6_R7_t6  1
     x_R6_T1_A6  seq_R6_R7_t7  1
     x_R6_T1_A6  seq_R6_R7_t8  1
@@ -4412,7 +4172,6 @@ COLUMNS
     x_R6_T1_A6  seq_R6_R7_t10  1
     x_R6_T1_A6  seq_R6_R7_t11  1
     x_R6_T1_A6  seq_R6_R7_t12  1
-    x_R6_T1_A6  cap_T1_A4  1
     x_R6_T1_A6  cap_T1_A5  1
     x_R6_T1_A6  cap_T1_A6  1
     x_R6_T2_A6  Obj       4449.7359334188159
@@ -4426,7 +4185,6 @@ COLUMNS
     x_R6_T2_A6  seq_R2_R6_t10  -1
     x_R6_T2_A6  seq_R2_R6_t11  -1
     x_R6_T2_A6  seq_R2_R6_t12  -1
-    x_R6_T2_A6  seq_R6_R7_t5  1
     x_R6_T2_A6  seq_R6_R7_t6  1
     x_R6_T2_A6  seq_R6_R7_t7  1
     x_R6_T2_A6  seq_R6_R7_t8  1
@@ -4449,7 +4207,6 @@ COLUMNS
     x_R6_T1_B6  seq_R2_R6_t11  -1
     x_R6_T1_B6  seq_R2_R6_t12  -1
     x_R6_T1_B6  seq_R2_R6_t13  -1
-    x_R6_T1_B6  seq_R6_R7_t5  1
     x_R6_T1_B6  seq_R6_R7_t6  1
     x_R6_T1_B6  seq_R6_R7_t7  1
     x_R6_T1_B6  seq_R6_R7_t8  1
@@ -4473,7 +4230,6 @@ COLUMNS
     x_R6_T2_B6  seq_R2_R6_t11  -1
     x_R6_T2_B6  seq_R2_R6_t12  -1
     x_R6_T2_B6  seq_R2_R6_t13  -1
-    x_R6_T2_B6  seq_R6_R7_t5  1
     x_R6_T2_B6  seq_R6_R7_t6  1
     x_R6_T2_B6  seq_R6_R7_t7  1
     x_R6_T2_B6  seq_R6_R7_t8  1
@@ -4499,7 +4255,6 @@ COLUMNS
     x_R6_T1_A7  seq_R2_R6_t12  -1
     x_R6_T1_A7  seq_R2_R6_t13  -1
     x_R6_T1_A7  seq_R2_R6_t14  -1
-    x_R6_T1_A7  seq_R6_R7_t5  1
     x_R6_T1_A7  seq_R6_R7_t6  1
     x_R6_T1_A7  seq_R6_R7_t7  1
     x_R6_T1_A7  seq_R6_R7_t8  1
@@ -4509,7 +4264,6 @@ COLUMNS
     x_R6_T1_A7  seq_R6_R7_t12  1
     x_R6_T1_A7  seq_R6_R7_t13  1
     x_R6_T1_A7  seq_R6_R7_t14  1
-    x_R6_T1_A7  cap_T1_A4  1
     x_R6_T1_A7  cap_T1_A5  1
     x_R6_T1_A7  cap_T1_A6  1
     x_R6_T1_A7  cap_T1_A7  1
@@ -4526,7 +4280,6 @@ COLUMNS
     x_R6_T2_A7  seq_R2_R6_t12  -1
     x_R6_T2_A7  seq_R2_R6_t13  -1
     x_R6_T2_A7  seq_R2_R6_t14  -1
-    x_R6_T2_A7  seq_R6_R7_t5  1
     x_R6_T2_A7  seq_R6_R7_t6  1
     x_R6_T2_A7  seq_R6_R7_t7  1
     x_R6_T2_A7  seq_R6_R7_t8  1
@@ -4554,7 +4307,6 @@ COLUMNS
     x_R6_T1_B7  seq_R2_R6_t13  -1
     x_R6_T1_B7  seq_R2_R6_t14  -1
     x_R6_T1_B7  seq_R2_R6_t15  -1
-    x_R6_T1_B7  seq_R6_R7_t5  1
     x_R6_T1_B7  seq_R6_R7_t6  1
     x_R6_T1_B7  seq_R6_R7_t7  1
     x_R6_T1_B7  seq_R6_R7_t8  1
@@ -4583,7 +4335,6 @@ COLUMNS
     x_R6_T2_B7  seq_R2_R6_t13  -1
     x_R6_T2_B7  seq_R2_R6_t14  -1
     x_R6_T2_B7  seq_R2_R6_t15  -1
-    x_R6_T2_B7  seq_R6_R7_t5  1
     x_R6_T2_B7  seq_R6_R7_t6  1
     x_R6_T2_B7  seq_R6_R7_t7  1
     x_R6_T2_B7  seq_R6_R7_t8  1
@@ -4614,7 +4365,6 @@ COLUMNS
     x_R6_T1_A8  seq_R2_R6_t14  -1
     x_R6_T1_A8  seq_R2_R6_t15  -1
     x_R6_T1_A8  seq_R2_R6_t16  -1
-    x_R6_T1_A8  seq_R6_R7_t5  1
     x_R6_T1_A8  seq_R6_R7_t6  1
     x_R6_T1_A8  seq_R6_R7_t7  1
     x_R6_T1_A8  seq_R6_R7_t8  1
@@ -4626,7 +4376,6 @@ COLUMNS
     x_R6_T1_A8  seq_R6_R7_t14  1
     x_R6_T1_A8  seq_R6_R7_t15  1
     x_R6_T1_A8  seq_R6_R7_t16  1
-    x_R6_T1_A8  cap_T1_A4  1
     x_R6_T1_A8  cap_T1_A5  1
     x_R6_T1_A8  cap_T1_A6  1
     x_R6_T1_A8  cap_T1_A7  1
@@ -4646,7 +4395,6 @@ COLUMNS
     x_R6_T2_A8  seq_R2_R6_t14  -1
     x_R6_T2_A8  seq_R2_R6_t15  -1
     x_R6_T2_A8  seq_R2_R6_t16  -1
-    x_R6_T2_A8  seq_R6_R7_t5  1
     x_R6_T2_A8  seq_R6_R7_t6  1
     x_R6_T2_A8  seq_R6_R7_t7  1
     x_R6_T2_A8  seq_R6_R7_t8  1
@@ -4678,7 +4426,6 @@ COLUMNS
     x_R6_T1_B8  seq_R2_R6_t14  -1
     x_R6_T1_B8  seq_R2_R6_t15  -1
     x_R6_T1_B8  seq_R2_R6_t16  -1
-    x_R6_T1_B8  seq_R6_R7_t5  1
     x_R6_T1_B8  seq_R6_R7_t6  1
     x_R6_T1_B8  seq_R6_R7_t7  1
     x_R6_T1_B8  seq_R6_R7_t8  1
@@ -4711,7 +4458,6 @@ COLUMNS
     x_R6_T2_B8  seq_R2_R6_t14  -1
     x_R6_T2_B8  seq_R2_R6_t15  -1
     x_R6_T2_B8  seq_R2_R6_t16  -1
-    x_R6_T2_B8  seq_R6_R7_t5  1
     x_R6_T2_B8  seq_R6_R7_t6  1
     x_R6_T2_B8  seq_R6_R7_t7  1
     x_R6_T2_B8  seq_R6_R7_t8  1
@@ -4745,7 +4491,6 @@ COLUMNS
     x_R6_T1_A9  seq_R2_R6_t14  -1
     x_R6_T1_A9  seq_R2_R6_t15  -1
     x_R6_T1_A9  seq_R2_R6_t16  -1
-    x_R6_T1_A9  seq_R6_R7_t5  1
     x_R6_T1_A9  seq_R6_R7_t6  1
     x_R6_T1_A9  seq_R6_R7_t7  1
     x_R6_T1_A9  seq_R6_R7_t8  1
@@ -4759,7 +4504,6 @@ COLUMNS
     x_R6_T1_A9  seq_R6_R7_t16  1
     x_R6_T1_A9  seq_R6_R7_t17  1
     x_R6_T1_A9  seq_R6_R7_t18  1
-    x_R6_T1_A9  cap_T1_A4  1
     x_R6_T1_A9  cap_T1_A5  1
     x_R6_T1_A9  cap_T1_A6  1
     x_R6_T1_A9  cap_T1_A7  1
@@ -4780,7 +4524,6 @@ COLUMNS
     x_R6_T2_A9  seq_R2_R6_t14  -1
     x_R6_T2_A9  seq_R2_R6_t15  -1
     x_R6_T2_A9  seq_R2_R6_t16  -1
-    x_R6_T2_A9  seq_R6_R7_t5  1
     x_R6_T2_A9  seq_R6_R7_t6  1
     x_R6_T2_A9  seq_R6_R7_t7  1
     x_R6_T2_A9  seq_R6_R7_t8  1
@@ -4800,46 +4543,35 @@ COLUMNS
     x_R6_T2_A9  cap_T2_A7  1
     x_R6_T2_A9  cap_T2_A8  1
     x_R6_T2_A9  cap_T2_A9  1
-    x_R7_T2_A2  Obj       1249.3119778062719
-    x_R7_T2_A2  once_R7   1
-    x_R7_T2_A2  slot_T2_A2  1
     x_R7_T1_B2  Obj       1649.3649722578398
     x_R7_T1_B2  once_R7   1
     x_R7_T1_B2  slot_T1_B2  1
-    x_R7_T1_B2  seq_R6_R7_t5  -1
     x_R7_T2_B2  Obj       1649.3649722578398
     x_R7_T2_B2  once_R7   1
     x_R7_T2_B2  slot_T2_B2  1
-    x_R7_T2_B2  seq_R6_R7_t5  -1
     x_R7_T1_A3  Obj       2049.4179667094077
     x_R7_T1_A3  once_R7   1
     x_R7_T1_A3  slot_T1_A3  1
-    x_R7_T1_A3  seq_R6_R7_t5  -1
     x_R7_T1_A3  seq_R6_R7_t6  -1
     x_R7_T2_A3  Obj       2049.4179667094077
     x_R7_T2_A3  once_R7   1
     x_R7_T2_A3  slot_T2_A3  1
-    x_R7_T2_A3  seq_R6_R7_t5  -1
     x_R7_T2_A3  seq_R6_R7_t6  -1
-    x_R7_T2_A3  cap_T2_A3  1
     x_R7_T1_B3  Obj       2449.4709611609755
     x_R7_T1_B3  once_R7   1
     x_R7_T1_B3  slot_T1_B3  1
-    x_R7_T1_B3  seq_R6_R7_t5  -1
     x_R7_T1_B3  seq_R6_R7_t6  -1
     x_R7_T1_B3  seq_R6_R7_t7  -1
     x_R7_T1_B3  cap_T1_B3  1
     x_R7_T2_B3  Obj       2449.4709611609755
     x_R7_T2_B3  once_R7   1
     x_R7_T2_B3  slot_T2_B3  1
-    x_R7_T2_B3  seq_R6_R7_t5  -1
     x_R7_T2_B3  seq_R6_R7_t6  -1
     x_R7_T2_B3  seq_R6_R7_t7  -1
     x_R7_T2_B3  cap_T2_B3  1
     x_R7_T1_A4  Obj       2849.5239556125434
     x_R7_T1_A4  once_R7   1
     x_R7_T1_A4  slot_T1_A4  1
-    x_R7_T1_A4  seq_R6_R7_t5  -1
     x_R7_T1_A4  seq_R6_R7_t6  -1
     x_R7_T1_A4  seq_R6_R7_t7  -1
     x_R7_T1_A4  seq_R6_R7_t8  -1
@@ -4847,16 +4579,13 @@ COLUMNS
     x_R7_T2_A4  Obj       2849.5239556125434
     x_R7_T2_A4  once_R7   1
     x_R7_T2_A4  slot_T2_A4  1
-    x_R7_T2_A4  seq_R6_R7_t5  -1
     x_R7_T2_A4  seq_R6_R7_t6  -1
     x_R7_T2_A4  seq_R6_R7_t7  -1
     x_R7_T2_A4  seq_R6_R7_t8  -1
-    x_R7_T2_A4  cap_T2_A3  1
     x_R7_T2_A4  cap_T2_A4  1
     x_R7_T1_B4  Obj       3249.5769500641113
     x_R7_T1_B4  once_R7   1
     x_R7_T1_B4  slot_T1_B4  1
-    x_R7_T1_B4  seq_R6_R7_t5  -1
     x_R7_T1_B4  seq_R6_R7_t6  -1
     x_R7_T1_B4  seq_R6_R7_t7  -1
     x_R7_T1_B4  seq_R6_R7_t8  -1
@@ -4866,7 +4595,6 @@ COLUMNS
     x_R7_T2_B4  Obj       3249.5769500641113
     x_R7_T2_B4  once_R7   1
     x_R7_T2_B4  slot_T2_B4  1
-    x_R7_T2_B4  seq_R6_R7_t5  -1
     x_R7_T2_B4  seq_R6_R7_t6  -1
     x_R7_T2_B4  seq_R6_R7_t7  -1
     x_R7_T2_B4  seq_R6_R7_t8  -1
@@ -4876,7 +4604,6 @@ COLUMNS
     x_R7_T1_A5  Obj       3649.6299445156792
     x_R7_T1_A5  once_R7   1
     x_R7_T1_A5  slot_T1_A5  1
-    x_R7_T1_A5  seq_R6_R7_t5  -1
     x_R7_T1_A5  seq_R6_R7_t6  -1
     x_R7_T1_A5  seq_R6_R7_t7  -1
     x_R7_T1_A5  seq_R6_R7_t8  -1
@@ -4887,19 +4614,16 @@ COLUMNS
     x_R7_T2_A5  Obj       3649.6299445156792
     x_R7_T2_A5  once_R7   1
     x_R7_T2_A5  slot_T2_A5  1
-    x_R7_T2_A5  seq_R6_R7_t5  -1
     x_R7_T2_A5  seq_R6_R7_t6  -1
     x_R7_T2_A5  seq_R6_R7_t7  -1
     x_R7_T2_A5  seq_R6_R7_t8  -1
     x_R7_T2_A5  seq_R6_R7_t9  -1
     x_R7_T2_A5  seq_R6_R7_t10  -1
-    x_R7_T2_A5  cap_T2_A3  1
     x_R7_T2_A5  cap_T2_A4  1
     x_R7_T2_A5  cap_T2_A5  1
     x_R7_T1_B5  Obj       4049.6829389672471
     x_R7_T1_B5  once_R7   1
     x_R7_T1_B5  slot_T1_B5  1
-    x_R7_T1_B5  seq_R6_R7_t5  -1
     x_R7_T1_B5  seq_R6_R7_t6  -1
     x_R7_T1_B5  seq_R6_R7_t7  -1
     x_R7_T1_B5  seq_R6_R7_t8  -1
@@ -4912,7 +4636,6 @@ COLUMNS
     x_R7_T2_B5  Obj       4049.6829389672471
     x_R7_T2_B5  once_R7   1
     x_R7_T2_B5  slot_T2_B5  1
-    x_R7_T2_B5  seq_R6_R7_t5  -1
     x_R7_T2_B5  seq_R6_R7_t6  -1
     x_R7_T2_B5  seq_R6_R7_t7  -1
     x_R7_T2_B5  seq_R6_R7_t8  -1
@@ -4925,7 +4648,6 @@ COLUMNS
     x_R7_T1_A6  Obj       4449.7359334188159
     x_R7_T1_A6  once_R7   1
     x_R7_T1_A6  slot_T1_A6  1
-    x_R7_T1_A6  seq_R6_R7_t5  -1
     x_R7_T1_A6  seq_R6_R7_t6  -1
     x_R7_T1_A6  seq_R6_R7_t7  -1
     x_R7_T1_A6  seq_R6_R7_t8  -1
@@ -4939,7 +4661,6 @@ COLUMNS
     x_R7_T2_A6  Obj       4449.7359334188159
     x_R7_T2_A6  once_R7   1
     x_R7_T2_A6  slot_T2_A6  1
-    x_R7_T2_A6  seq_R6_R7_t5  -1
     x_R7_T2_A6  seq_R6_R7_t6  -1
     x_R7_T2_A6  seq_R6_R7_t7  -1
     x_R7_T2_A6  seq_R6_R7_t8  -1
@@ -4947,14 +4668,12 @@ COLUMNS
     x_R7_T2_A6  seq_R6_R7_t10  -1
     x_R7_T2_A6  seq_R6_R7_t11  -1
     x_R7_T2_A6  seq_R6_R7_t12  -1
-    x_R7_T2_A6  cap_T2_A3  1
     x_R7_T2_A6  cap_T2_A4  1
     x_R7_T2_A6  cap_T2_A5  1
     x_R7_T2_A6  cap_T2_A6  1
     x_R7_T1_B6  Obj       4849.7889278703842
     x_R7_T1_B6  once_R7   1
     x_R7_T1_B6  slot_T1_B6  1
-    x_R7_T1_B6  seq_R6_R7_t5  -1
     x_R7_T1_B6  seq_R6_R7_t6  -1
     x_R7_T1_B6  seq_R6_R7_t7  -1
     x_R7_T1_B6  seq_R6_R7_t8  -1
@@ -4970,7 +4689,6 @@ COLUMNS
     x_R7_T2_B6  Obj       4849.7889278703842
     x_R7_T2_B6  once_R7   1
     x_R7_T2_B6  slot_T2_B6  1
-    x_R7_T2_B6  seq_R6_R7_t5  -1
     x_R7_T2_B6  seq_R6_R7_t6  -1
     x_R7_T2_B6  seq_R6_R7_t7  -1
     x_R7_T2_B6  seq_R6_R7_t8  -1
@@ -4986,7 +4704,6 @@ COLUMNS
     x_R7_T1_A7  Obj       5249.8419223219516
     x_R7_T1_A7  once_R7   1
     x_R7_T1_A7  slot_T1_A7  1
-    x_R7_T1_A7  seq_R6_R7_t5  -1
     x_R7_T1_A7  seq_R6_R7_t6  -1
     x_R7_T1_A7  seq_R6_R7_t7  -1
     x_R7_T1_A7  seq_R6_R7_t8  -1
@@ -5003,7 +4720,6 @@ COLUMNS
     x_R7_T2_A7  Obj       5249.8419223219516
     x_R7_T2_A7  once_R7   1
     x_R7_T2_A7  slot_T2_A7  1
-    x_R7_T2_A7  seq_R6_R7_t5  -1
     x_R7_T2_A7  seq_R6_R7_t6  -1
     x_R7_T2_A7  seq_R6_R7_t7  -1
     x_R7_T2_A7  seq_R6_R7_t8  -1
@@ -5013,7 +4729,6 @@ COLUMNS
     x_R7_T2_A7  seq_R6_R7_t12  -1
     x_R7_T2_A7  seq_R6_R7_t13  -1
     x_R7_T2_A7  seq_R6_R7_t14  -1
-    x_R7_T2_A7  cap_T2_A3  1
     x_R7_T2_A7  cap_T2_A4  1
     x_R7_T2_A7  cap_T2_A5  1
     x_R7_T2_A7  cap_T2_A6  1
@@ -5021,7 +4736,6 @@ COLUMNS
     x_R7_T1_B7  Obj       5649.89491677352
     x_R7_T1_B7  once_R7   1
     x_R7_T1_B7  slot_T1_B7  1
-    x_R7_T1_B7  seq_R6_R7_t5  -1
     x_R7_T1_B7  seq_R6_R7_t6  -1
     x_R7_T1_B7  seq_R6_R7_t7  -1
     x_R7_T1_B7  seq_R6_R7_t8  -1
@@ -5040,7 +4754,6 @@ COLUMNS
     x_R7_T2_B7  Obj       5649.89491677352
     x_R7_T2_B7  once_R7   1
     x_R7_T2_B7  slot_T2_B7  1
-    x_R7_T2_B7  seq_R6_R7_t5  -1
     x_R7_T2_B7  seq_R6_R7_t6  -1
     x_R7_T2_B7  seq_R6_R7_t7  -1
     x_R7_T2_B7  seq_R6_R7_t8  -1
@@ -5059,7 +4772,6 @@ COLUMNS
     x_R7_T1_A8  Obj       6049.9479112250874
     x_R7_T1_A8  once_R7   1
     x_R7_T1_A8  slot_T1_A8  1
-    x_R7_T1_A8  seq_R6_R7_t5  -1
     x_R7_T1_A8  seq_R6_R7_t6  -1
     x_R7_T1_A8  seq_R6_R7_t7  -1
     x_R7_T1_A8  seq_R6_R7_t8  -1
@@ -5079,7 +4791,6 @@ COLUMNS
     x_R7_T2_A8  Obj       6049.9479112250874
     x_R7_T2_A8  once_R7   1
     x_R7_T2_A8  slot_T2_A8  1
-    x_R7_T2_A8  seq_R6_R7_t5  -1
     x_R7_T2_A8  seq_R6_R7_t6  -1
     x_R7_T2_A8  seq_R6_R7_t7  -1
     x_R7_T2_A8  seq_R6_R7_t8  -1
@@ -5091,7 +4802,6 @@ COLUMNS
     x_R7_T2_A8  seq_R6_R7_t14  -1
     x_R7_T2_A8  seq_R6_R7_t15  -1
     x_R7_T2_A8  seq_R6_R7_t16  -1
-    x_R7_T2_A8  cap_T2_A3  1
     x_R7_T2_A8  cap_T2_A4  1
     x_R7_T2_A8  cap_T2_A5  1
     x_R7_T2_A8  cap_T2_A6  1
@@ -5100,7 +4810,6 @@ COLUMNS
     x_R7_T1_B8  Obj       6450.0009056766557
     x_R7_T1_B8  once_R7   1
     x_R7_T1_B8  slot_T1_B8  1
-    x_R7_T1_B8  seq_R6_R7_t5  -1
     x_R7_T1_B8  seq_R6_R7_t6  -1
     x_R7_T1_B8  seq_R6_R7_t7  -1
     x_R7_T1_B8  seq_R6_R7_t8  -1
@@ -5122,7 +4831,6 @@ COLUMNS
     x_R7_T2_B8  Obj       6450.0009056766557
     x_R7_T2_B8  once_R7   1
     x_R7_T2_B8  slot_T2_B8  1
-    x_R7_T2_B8  seq_R6_R7_t5  -1
     x_R7_T2_B8  seq_R6_R7_t6  -1
     x_R7_T2_B8  seq_R6_R7_t7  -1
     x_R7_T2_B8  seq_R6_R7_t8  -1
@@ -5144,7 +4852,6 @@ COLUMNS
     x_R7_T1_A9  Obj       6850.0539001282232
     x_R7_T1_A9  once_R7   1
     x_R7_T1_A9  slot_T1_A9  1
-    x_R7_T1_A9  seq_R6_R7_t5  -1
     x_R7_T1_A9  seq_R6_R7_t6  -1
     x_R7_T1_A9  seq_R6_R7_t7  -1
     x_R7_T1_A9  seq_R6_R7_t8  -1
@@ -5167,7 +4874,6 @@ COLUMNS
     x_R7_T2_A9  Obj       6850.0539001282232
     x_R7_T2_A9  once_R7   1
     x_R7_T2_A9  slot_T2_A9  1
-    x_R7_T2_A9  seq_R6_R7_t5  -1
     x_R7_T2_A9  seq_R6_R7_t6  -1
     x_R7_T2_A9  seq_R6_R7_t7  -1
     x_R7_T2_A9  seq_R6_R7_t8  -1
@@ -5181,7 +4887,6 @@ COLUMNS
     x_R7_T2_A9  seq_R6_R7_t16  -1
     x_R7_T2_A9  seq_R6_R7_t17  -1
     x_R7_T2_A9  seq_R6_R7_t18  -1
-    x_R7_T2_A9  cap_T2_A3  1
     x_R7_T2_A9  cap_T2_A4  1
     x_R7_T2_A9  cap_T2_A5  1
     x_R7_T2_A9  cap_T2_A6  1
@@ -5191,7 +4896,6 @@ COLUMNS
     x_R7_T1_B9  Obj       7250.1068945797915
     x_R7_T1_B9  once_R7   1
     x_R7_T1_B9  slot_T1_B9  1
-    x_R7_T1_B9  seq_R6_R7_t5  -1
     x_R7_T1_B9  seq_R6_R7_t6  -1
     x_R7_T1_B9  seq_R6_R7_t7  -1
     x_R7_T1_B9  seq_R6_R7_t8  -1
@@ -5215,7 +4919,6 @@ COLUMNS
     x_R7_T2_B9  Obj       7250.1068945797915
     x_R7_T2_B9  once_R7   1
     x_R7_T2_B9  slot_T2_B9  1
-    x_R7_T2_B9  seq_R6_R7_t5  -1
     x_R7_T2_B9  seq_R6_R7_t6  -1
     x_R7_T2_B9  seq_R6_R7_t7  -1
     x_R7_T2_B9  seq_R6_R7_t8  -1
@@ -5239,7 +4942,6 @@ COLUMNS
     x_R7_T1_A10  Obj       7650.1598890313589
     x_R7_T1_A10  once_R7   1
     x_R7_T1_A10  slot_T1_A10  1
-    x_R7_T1_A10  seq_R6_R7_t5  -1
     x_R7_T1_A10  seq_R6_R7_t6  -1
     x_R7_T1_A10  seq_R6_R7_t7  -1
     x_R7_T1_A10  seq_R6_R7_t8  -1
@@ -5262,7 +4964,6 @@ COLUMNS
     x_R7_T2_A10  Obj       7650.1598890313589
     x_R7_T2_A10  once_R7   1
     x_R7_T2_A10  slot_T2_A10  1
-    x_R7_T2_A10  seq_R6_R7_t5  -1
     x_R7_T2_A10  seq_R6_R7_t6  -1
     x_R7_T2_A10  seq_R6_R7_t7  -1
     x_R7_T2_A10  seq_R6_R7_t8  -1
@@ -5276,7 +4977,6 @@ COLUMNS
     x_R7_T2_A10  seq_R6_R7_t16  -1
     x_R7_T2_A10  seq_R6_R7_t17  -1
     x_R7_T2_A10  seq_R6_R7_t18  -1
-    x_R7_T2_A10  cap_T2_A3  1
     x_R7_T2_A10  cap_T2_A4  1
     x_R7_T2_A10  cap_T2_A5  1
     x_R7_T2_A10  cap_T2_A6  1
@@ -5286,7 +4986,6 @@ COLUMNS
     x_R7_T1_B10  Obj       8050.2128834829273
     x_R7_T1_B10  once_R7   1
     x_R7_T1_B10  slot_T1_B10  1
-    x_R7_T1_B10  seq_R6_R7_t5  -1
     x_R7_T1_B10  seq_R6_R7_t6  -1
     x_R7_T1_B10  seq_R6_R7_t7  -1
     x_R7_T1_B10  seq_R6_R7_t8  -1
@@ -5310,7 +5009,6 @@ COLUMNS
     x_R7_T2_B10  Obj       8050.2128834829273
     x_R7_T2_B10  once_R7   1
     x_R7_T2_B10  slot_T2_B10  1
-    x_R7_T2_B10  seq_R6_R7_t5  -1
     x_R7_T2_B10  seq_R6_R7_t6  -1
     x_R7_T2_B10  seq_R6_R7_t7  -1
     x_R7_T2_B10  seq_R6_R7_t8  -1
@@ -5331,30 +5029,6 @@ COLUMNS
     x_R7_T2_B10  cap_T2_B7  1
     x_R7_T2_B10  cap_T2_B8  1
     x_R7_T2_B10  cap_T2_B9  1
-    x_R7_T2_A11  Obj       8450.2658779344947
-    x_R7_T2_A11  once_R7   1
-    x_R7_T2_A11  slot_T2_A11  1
-    x_R7_T2_A11  seq_R6_R7_t5  -1
-    x_R7_T2_A11  seq_R6_R7_t6  -1
-    x_R7_T2_A11  seq_R6_R7_t7  -1
-    x_R7_T2_A11  seq_R6_R7_t8  -1
-    x_R7_T2_A11  seq_R6_R7_t9  -1
-    x_R7_T2_A11  seq_R6_R7_t10  -1
-    x_R7_T2_A11  seq_R6_R7_t11  -1
-    x_R7_T2_A11  seq_R6_R7_t12  -1
-    x_R7_T2_A11  seq_R6_R7_t13  -1
-    x_R7_T2_A11  seq_R6_R7_t14  -1
-    x_R7_T2_A11  seq_R6_R7_t15  -1
-    x_R7_T2_A11  seq_R6_R7_t16  -1
-    x_R7_T2_A11  seq_R6_R7_t17  -1
-    x_R7_T2_A11  seq_R6_R7_t18  -1
-    x_R7_T2_A11  cap_T2_A3  1
-    x_R7_T2_A11  cap_T2_A4  1
-    x_R7_T2_A11  cap_T2_A5  1
-    x_R7_T2_A11  cap_T2_A6  1
-    x_R7_T2_A11  cap_T2_A7  1
-    x_R7_T2_A11  cap_T2_A8  1
-    x_R7_T2_A11  cap_T2_A9  1
     MARK0001  'MARKER'                 'INTEND'
 RHS
     RHS_V     once_R1   1
@@ -5364,7 +5038,6 @@ RHS
     RHS_V     once_R5   1
     RHS_V     once_R6   1
     RHS_V     once_R7   1
-    RHS_V     slot_T2_A1  1
     RHS_V     slot_T1_B1  1
     RHS_V     slot_T2_B1  1
     RHS_V     slot_T1_A2  1
@@ -5437,8 +5110,6 @@ RHS
     RHS_V     cap_T2_B8  2
     RHS_V     cap_T2_B9  2
 BOUNDS
- BV BOUND     x_R1_T2_A1
- BV BOUND     x_R1_T2_B1
  BV BOUND     x_R1_T1_A2
  BV BOUND     x_R1_T2_A2
  BV BOUND     x_R1_T1_B2
@@ -5465,8 +5136,6 @@ BOUNDS
  BV BOUND     x_R1_T2_B7
  BV BOUND     x_R1_T1_A8
  BV BOUND     x_R1_T2_A8
- BV BOUND     x_R2_T2_A1
- BV BOUND     x_R2_T1_B1
  BV BOUND     x_R2_T2_B1
  BV BOUND     x_R2_T1_A2
  BV BOUND     x_R2_T2_A2
@@ -5644,7 +5313,6 @@ BOUNDS
  BV BOUND     x_R6_T2_B8
  BV BOUND     x_R6_T1_A9
  BV BOUND     x_R6_T2_A9
- BV BOUND     x_R7_T2_A2
  BV BOUND     x_R7_T1_B2
  BV BOUND     x_R7_T2_B2
  BV BOUND     x_R7_T1_A3
@@ -5679,5 +5347,4 @@ BOUNDS
  BV BOUND     x_R7_T2_A10
  BV BOUND     x_R7_T1_B10
  BV BOUND     x_R7_T2_B10
- BV BOUND     x_R7_T2_A11
 ENDATA
