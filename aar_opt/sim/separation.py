@@ -85,6 +85,11 @@ def _airborne(samples) -> NDArray[np.bool_]:
     return (samples.kind != STAND) & (samples.kind != DOCKED)
 
 
+def _tree(points: FloatArray) -> cKDTree:
+    # sliding-midpoint splits build several times faster here than median splits
+    return cKDTree(points, balanced_tree=False, compact_nodes=False)
+
+
 def _keyed(xy: FloatArray, steps: IntArray, z: FloatArray | None = None) -> FloatArray:
     columns = [xy[:, 0], xy[:, 1]] + ([z] if z is not None else []) + [steps * _STEP_GAP_M]
     return np.stack(columns, axis=1)
@@ -103,7 +108,7 @@ def assign_levels(
         if step.size < 2:
             continue
         points = _keyed(smp.position_m[step, col], step)
-        pairs = cKDTree(points).query_pairs(conflict_m, output_type="ndarray")
+        pairs = _tree(points).query_pairs(conflict_m, output_type="ndarray")
         if not len(pairs):
             continue
         a, b = users[col[pairs[:, 0]]], users[col[pairs[:, 1]]]
@@ -125,14 +130,17 @@ def assign_levels(
     return Levels(level, max(LEVEL_SPACING_M, offset_m), resolved)
 
 
-def _nearest(points: FloatArray, owner: IntArray, partner: IntArray, steps: IntArray
+def _nearest(points: FloatArray, owner: IntArray, partner: IntArray, bound_m: float
              ) -> tuple[float, int, int]:
-    """Closest valid pair: (distance, point a, point b); pairs of one step only, a receiver
-    not measured against the tanker it joins (``partner`` is that tanker's owner id)."""
+    """Closest valid pair under ``bound_m``: (distance, point a, point b), inf when none;
+    pairs of one step only, a receiver not measured against the tanker it joins
+    (``partner`` is that tanker's owner id)."""
     if len(points) < 2:
         return np.inf, -1, -1
     k = min(_NEIGHBOURS, len(points))
-    dist, index = cKDTree(points).query(points, k=k)
+    dist, index = _tree(points).query(points, k=k,
+                                      distance_upper_bound=min(bound_m, _STEP_GAP_M / 2))
+    index = np.minimum(index, len(points) - 1)  # misses (inf distance) point past the end
     best, pa, pb = np.inf, -1, -1
     for c in range(1, k):
         other = index[:, c]
@@ -169,7 +177,7 @@ def min_separation(
                                       np.full(len(t_step), -2)])
             all_steps = np.concatenate([step, t_step])
             points = _keyed(xy, all_steps, np.concatenate([z, np.zeros(len(t_step))]))
-            d, a, b = _nearest(points, owner, partner, all_steps)
+            d, a, b = _nearest(points, owner, partner, results[which].distance_m)
             if d < results[which].distance_m:
                 results[which] = Separation(d, (labels[owner[a]], labels[owner[b]]),
                                             float(smp.time_s[all_steps[a]]))
