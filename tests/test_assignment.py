@@ -54,13 +54,15 @@ def test_makespan_is_the_fourth_reachable_slot():
 
 
 def test_min_fuel_puts_the_fullest_receiver_on_the_latest_slot():
-    # the latest of the four slots (B pass 2) is the worst; R3 (most fuel) has 1145.9 kg
-    # there, and the others fit above it (R0 at A1 1283.8, R2 at B1 1199.5, R1 at A2 1197.8)
+    # routes (gate and procedure included): 53,713 m to A, 96,213 m to B. The latest of the
+    # four slots (B pass 2, 2000.265 s) is the worst; R3 (most fuel) holds 396.7 s there:
+    # 1430 - 96,213/400 - 0.12 * 396.7 = 1141.86 kg, and the others fit above it (R0 at A1
+    # 1265.7, R2 at B1 1179.5, R1 at A2 1191.1)
     problem = crowd()
     result = solve(problem, "lap", free(Objective.MIN_FUEL)).result
     pairs = problem.pairs
     assert result.objective == pytest.approx(pairs.fuel_kg[pairs.start[3] + 3])
-    assert result.objective == pytest.approx(1145.87, abs=0.01)
+    assert result.objective == pytest.approx(1141.86, abs=0.01)
 
 
 def test_infeasible_when_receivers_outnumber_their_slots():

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 
@@ -291,3 +292,12 @@ def test_docking_failure_that_leaves_no_slot_is_reported(margin_kg, reason):
     assert reason in report.reason
     assert report.phase_s["return"] > 0  # it flies home
     assert result.to_dict()["replans"][0]["not_refuellable"][0]["receiver"] == "R1"
+
+
+def test_dense_trajectories_of_too_fine_a_step_are_refused(paper):
+    _, _, _, result = paper
+    # 7,126 s at 0.1 ms for 12 aircraft: 855 million samples
+    fine = dataclasses.replace(result, step_s=1e-4, times_s=np.arange(0.0, 7126.0, 1e-4))
+    with pytest.raises(ValueError, match="use step_s >="):
+        fine.samples()
+

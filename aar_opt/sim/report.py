@@ -31,6 +31,8 @@ FUEL_TOL_KG = 1.0
 """Largest difference (kg) between flown and planned fuel at refuel start counted as agreement."""
 
 FloatArray = NDArray[np.float64]
+#: samples (aircraft × steps) a dense trajectory may hold, about 60 bytes each
+MAX_SAMPLES = 40_000_000
 
 
 @dataclass(frozen=True, slots=True)
@@ -132,7 +134,15 @@ class SimResult:
         return self.separation.distance_m >= self.instance.queue_offset_m - 1e-6
 
     def samples(self) -> Samples:
-        """Receiver motion on the time grid (T × n arrays: for small fleets)."""
+        """Receiver motion on the time grid (T × n arrays); ``ValueError`` past
+        :data:`MAX_SAMPLES` samples, naming the coarsest step that fits."""
+        n = self.instance.n_receivers + self.instance.n_tankers
+        if len(self.times_s) * n > MAX_SAMPLES:
+            coarser = float(self.times_s[-1]) * n / MAX_SAMPLES
+            raise ValueError(
+                f"step_s {self.step_s!r} over {self.times_s[-1]:.0f} s for "
+                f"{self.instance.n_receivers} receivers needs more than {MAX_SAMPLES:,} "
+                f"samples for the trajectories; use step_s >= {coarser:.3g}")
         return sample_receivers(list(self.segments), self.tracks, self.times_s)
 
     def tanker_positions(self) -> FloatArray:
