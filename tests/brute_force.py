@@ -1,9 +1,11 @@
 """Exact brute force for tiny instances (n <= 7), written apart from the solvers and validator.
 
-It takes only the instance, the racetrack periods and phases, and the path lengths ``d(i, P)``
-of the problem, and rebuilds everything else from the definitions of SPEC §3–5: slot times,
-``e = r + d / v_max``, ``ebar = r + d / v_min``, fuel ``phi = f - d / k - w max(0, tau - ebar)``,
-the allowed pairs, the refuelling sequence of Eq. 12, the sequencing C3 and the capacity C4.
+It takes only the instance, the racetrack periods and phases, the loiter radius and the route
+lengths ``d(i, P)`` of the problem, and rebuilds everything else from the definitions of
+SPEC §3–5: slot times, ``e = r + d / v_max``, ``ebar = r + d / v_min``, the hold in whole
+loiter circles (the wait ``tau - ebar``, or the shortest hold N circles can fly when they
+cannot last exactly the wait), fuel ``phi = f - d / k - w hold``, the allowed pairs (flyable:
+``tau - hold >= e``), the refuelling sequence of Eq. 12, the sequencing C3 and the capacity C4.
 
 Every assignment of receivers to allowed slots with distinct slots (C1, C2) is enumerated,
 receiver by receiver, as a table with one row per partial assignment (the only pruning is C2).
@@ -61,10 +63,14 @@ class BruteForce:
         d = self.problem.distance_m[:, self.slot_point]  # (n, S)
         self.earliest = r.release_s[:, None] + d / r.speed_max_m_s[:, None]
         self.latest = r.release_s[:, None] + d / r.speed_min_m_s[:, None]
+        circle = 2 * np.pi * tracks.loiter_radius_m
+        fastest, slowest = circle / r.speed_max_m_s[:, None], circle / r.speed_min_m_s[:, None]
+        wait = self.slot_time[None, :] - self.latest
+        circles = np.maximum(1, np.ceil(wait / slowest - 1e-12))  # fewest that can last it
+        hold = np.where(wait > TOL_S, np.maximum(wait, circles * fastest), 0.0)
         self.fuel = (r.fuel_kg[:, None] - d / r.range_m_per_kg[:, None]
-                     - r.loiter_burn_kg_s[:, None]
-                     * np.maximum(0.0, self.slot_time[None, :] - self.latest))
-        allowed = ((self.earliest <= self.slot_time[None, :] + TOL_S)
+                     - r.loiter_burn_kg_s[:, None] * hold)
+        allowed = ((self.earliest <= self.slot_time[None, :] - hold + TOL_S)
                    & (self.fuel >= r.reserve_kg[:, None] - TOL_KG))
         self.allowed = [np.flatnonzero(row) for row in allowed]
         self.upper_rows = int(np.prod([len(a) for a in self.allowed], dtype=object))

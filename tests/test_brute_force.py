@@ -3,9 +3,18 @@
 Every fixture has one tanker with the paper's racetrack: v_t = 150 m/s, K_T = 1.5,
 t_refuel = 200 s, t_operation = 120 s, margin 1.1, so the leg takes 352 s, the turn radius is
 R = 150**2 / g, the half circle pi R / 150 s and the period P = 2 (352 + pi R / 150) ≈ 800.106 s.
-Slots: A at 0, P, 2P, ...; B at P/2, 3P/2, ... Receivers sit exactly on A or B at release,
-so their distance to their own point is 0 (e = ebar = release), and reaching the other point
-costs |AB| / 400 ≈ 132.5 kg of cruise fuel.
+Receivers have a 1 m turn radius (loiter radius r = 1 m, queue spacing l = 302 m) and sit on
+the entry line of their point, heading inbound, so their route to it is straight along the
+line and the quarter circle: ``D = (m+1) l - r + pi r / 2`` for the gate of m points, and the
+fixtures place them ``D_F`` from their point (D_F of m = 2, 906.571 m, for single_queue and
+single_queue_m1, whose receivers sit 302 m beyond their gate; D of m = 1, 604.571 m, for
+two_sides). Each fixture's fuel is raised by ``D_F / 400`` kg and its tanker's phase is
+``F = D_F / 60`` s, so a receiver released at t reaches its point without holding at
+``ebar = t + F`` with the fuel stated below, and slots are A at F, F + P, ...; B at
+F + P/2, ...: every wait, fuel and allowed slot is as if the receiver sat on the point
+(distance 0), and every slot time is F later. The earliest arrival ``t + F - D_F (1/60 -
+1/v_max)`` is less than 10 s before ebar, so no receiver released 10 s after a slot reaches
+it. Reaching the other point costs about 132.8 kg of cruise fuel more.
 """
 
 from __future__ import annotations
@@ -23,12 +32,14 @@ from tests.helpers import approx, fixture_path, problem_of
 
 G = 9.80665
 P = 2 * (320 * 1.1 + math.pi * (150.0**2 / G) / 150.0)
+F_SINGLE = (3 * 302.0 - 1.0 + math.pi / 2) / 60.0  # 15.110 s
+F_TWO = (2 * 302.0 - 1.0 + math.pi / 2) / 60.0  # 10.076 s
 
 T, MF, NF, MS, WT = (Objective.TOTAL_TIME, Objective.MEAN_FUEL, Objective.MIN_FUEL,
                      Objective.MAKESPAN, Objective.WEIGHTED_TIME)
 
 # single_queue: R1, R2, R3 on A released at 0, 10, 20 s, fuel 1000, 1020, 980 kg, reserve
-# 900 kg, loiter burn 0.05 kg/s, weights 1, 2, 3; horizon 4 passes; m = 2. B costs 132.5 kg,
+# 900 kg, loiter burn 0.05 kg/s, weights 1, 2, 3; horizon 4 passes; m = 2. B costs 132.8 kg,
 # more than any spare fuel, so only A serves them. Fuel deadlines (hold <= spare / 0.05 s):
 # R1 {A0, A1, A2}, R2 {A1, A2, A3}, R3 {A1, A2}. Sequence by fuel: R3, R1, R2.
 # - fixed: R3 <= R1 <= R2 in time forces R3 = A1, R1 = A2, R2 = A3 (the only schedule).
@@ -42,25 +53,27 @@ T, MF, NF, MS, WT = (Objective.TOTAL_TIME, Objective.MEAN_FUEL, Objective.MIN_FU
 #   (the total holding time is the same either way); weighted 3(P-20) + 2(2P-10) = 7P - 80.
 #   With capacity, R2 and R3 hold before A1 in every schedule, so R1 must leave at A0: the
 #   optimum above meets that, so capacity on and off agree.
-SINGLE_FIXED = {T: 6 * P - 30, MS: 3 * P, NF: 1020.5 - 0.15 * P, MF: (3001.5 - 0.3 * P) / 3,
-                WT: 11 * P - 80}
-SINGLE_FREE = {T: 3 * P - 30, MS: 2 * P, NF: 1020.5 - 0.1 * P, MF: (3001.5 - 0.15 * P) / 3,
-               WT: 7 * P - 80}
+# Slot times are F later (module docstring): total time + 3F, makespan + F, weighted + 6F.
+SINGLE_FIXED = {T: 6 * P - 30 + 3 * F_SINGLE, MS: 3 * P + F_SINGLE, NF: 1020.5 - 0.15 * P,
+                MF: (3001.5 - 0.3 * P) / 3, WT: 11 * P - 80 + 6 * F_SINGLE}
+SINGLE_FREE = {T: 3 * P - 30 + 3 * F_SINGLE, MS: 2 * P + F_SINGLE, NF: 1020.5 - 0.1 * P,
+               MF: (3001.5 - 0.15 * P) / 3, WT: 7 * P - 80 + 6 * F_SINGLE}
 NONE = dict.fromkeys(Objective)
 
 # two_sides: R1 on A released at 10 s (v_max 150 m/s, so B0 at P/2 is reachable), class 1;
 # R2 on B released at 0, class 2; fuel 1000, reserve 700, burn 0.1 kg/s; horizon 2; m = 1.
-# R1: B0 (867.5 kg, no holding), A1 (1000 - 0.1(P-10)), B1 (lower than both);
-# R2: B0 (1000 - 0.1 P/2), A1 (867.5 kg), B1 (1000 - 0.15P). Each queue never holds two.
+# R1: B0 (867.2 kg, no holding), A1 (1000 - 0.1(P-10)), B1 (lower than both);
+# R2: B0 (1000 - 0.1 P/2), A1 (867.2 kg), B1 (1000 - 0.15P). Each queue never holds two.
 # - free: (R1, R2) = (A1, B0) or (B0, A1): total 1.5P - 10 both; makespan P; (A1, B0) gives
 #   min fuel 1001 - 0.1P and mean (2001 - 0.15P)/2.
-# - fixed and classes (R1 first): (B0, A1) total 1.5P - 10, makespan P, fuel 867.5 each;
-#   (A1, B1) fuel 1001 - 0.1P and 1000 - 0.15P: min 1000 - 0.15P = 879.98 > 867.5, mean
+# - fixed and classes (R1 first): (B0, A1) total 1.5P - 10, makespan P, fuel 867.2 each;
+#   (A1, B1) fuel 1001 - 0.1P and 1000 - 0.15P: min 1000 - 0.15P = 879.98 > 867.2, mean
 #   (2001 - 0.25P)/2.
-TWO_FREE = {T: 1.5 * P - 10, MS: P, NF: 1001 - 0.1 * P, MF: (2001 - 0.15 * P) / 2,
-            WT: 1.5 * P - 10}
-TWO_ORDERED = {T: 1.5 * P - 10, MS: P, NF: 1000 - 0.15 * P, MF: (2001 - 0.25 * P) / 2,
-               WT: 1.5 * P - 10}
+# Slot times are F later: total and weighted time + 2F, makespan + F.
+TWO_FREE = {T: 1.5 * P - 10 + 2 * F_TWO, MS: P + F_TWO, NF: 1001 - 0.1 * P,
+            MF: (2001 - 0.15 * P) / 2, WT: 1.5 * P - 10 + 2 * F_TWO}
+TWO_ORDERED = {T: 1.5 * P - 10 + 2 * F_TWO, MS: P + F_TWO, NF: 1000 - 0.15 * P,
+               MF: (2001 - 0.25 * P) / 2, WT: 1.5 * P - 10 + 2 * F_TWO}
 
 # infeasible: three receivers on A released at 10, 20, 30 s, spare fuel 100 kg (B unreachable),
 # burn 0.05 kg/s: each may take only A1 or A2 (A0 precedes release): no schedule (C2).
