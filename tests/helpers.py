@@ -108,19 +108,37 @@ def tiny_problem(family: str, n: int, k: int, seed: int, tightness: float) -> Pr
 
 def at_a(points_per_side: int = 2, classes: tuple[int | None, ...] = (None, None, None),
          weights: tuple[float, ...] = (1.0, 1.0, 1.0)) -> Problem:
-    """The hand instance of ``tests/test_model.py``: three receivers (1300, 1500, 1700 kg)
-    parked on point A of one tanker, each able to take A's passes while fuel lasts; no B slot.
+    """The hand instance of ``tests/test_model.py``: three receivers (1300, 1500, 1700 kg at
+    refuel start without holding) on point A's entry line of one tanker, each able to take
+    A's passes while fuel lasts; no B slot.
+
+    They have a 1 m turn radius (queue spacing 302 m) and sit :data:`AT_A_ROUTE_M` from A
+    along the entry line, heading inbound; the fuel is raised by that route's cruise (/ 40
+    m/kg) and the tanker's phase is :data:`AT_A_PHASE_S`, the route at 60 m/s: released at 0,
+    each reaches A without holding exactly when the tanker passes it on pass 0, as if it sat
+    on A, and every slot is that phase later. The earliest arrival is 6.9 s before.
     """
-    data = instance_dict([receiver("R1")], horizon_passes=4)
+    data = instance_dict([receiver("R1", turn_radius_m=1.0)], horizon_passes=4)
     data["queue"]["points_per_side"] = points_per_side
-    point_a = racetracks(instance_from_dict(data)).points_m[0, 0].tolist()
+    data["tankers"][0]["phase_s"] = AT_A_PHASE_S
+    tracks = racetracks(instance_from_dict(data))
+    beyond = AT_A_ROUTE_M - tracks.procedure_m
+    position = (tracks.gate_m[0, 0] + beyond * tracks.outboard[0, 0]).tolist()
     data["receivers"] = [
-        receiver(f"R{i + 1}", position_m=point_a, fuel_kg=fuel, loiter_burn_kg_s=0.5,
+        receiver(f"R{i + 1}", position_m=position, heading_rad=float(tracks.gate_heading_rad[0, 0]),
+                 turn_radius_m=1.0, fuel_kg=fuel + AT_A_ROUTE_M / 40.0, loiter_burn_kg_s=0.5,
                  range_m_per_kg=40.0, reserve_kg=600.0, priority_class=classes[i],
                  weight=weights[i])
         for i, fuel in enumerate((1300.0, 1500.0, 1700.0))
     ]
     return build_problem(instance_from_dict(data))
+
+
+#: route (m) of the :func:`at_a` receivers to A: the procedure of a 2-point queue with a 1 m
+#: loiter radius, 3 * 302 - 1 + pi / 2
+AT_A_ROUTE_M = 3 * 302.0 - 1.0 + math.pi / 2
+#: the :func:`at_a` tanker's phase (s): that route at 60 m/s
+AT_A_PHASE_S = AT_A_ROUTE_M / 60.0
 
 
 # the period of the sample tanker (s): 2 (leg + pi R / v), R = v**2 / g

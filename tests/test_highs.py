@@ -1,17 +1,19 @@
 """The HiGHS solver on the canonical model: hand-derived optima, statuses, bounds, MPS round trip.
 
-The hand instance is :func:`tests.helpers.at_a` (three receivers parked on point A, slots at
-0, T and 2T only; T = :data:`tests.helpers.PERIOD_S`). Every feasible schedule uses those three
-slots once each, so:
+The hand instance is :func:`tests.helpers.at_a` (three receivers that reach point A without
+holding when the tanker first passes it, at F = :data:`tests.helpers.AT_A_PHASE_S`; slots at
+F, F + T and F + 2T only; T = :data:`tests.helpers.PERIOD_S`). Every feasible schedule uses
+those three slots once each, so (holds 0, T, 2T as if the receivers sat on A):
 
-- total_time = 0 + T + 2T = 3T and makespan = 2T in every order mode;
+- total_time = F + (F + T) + (F + 2T) = 3T + 3F and makespan = 2T + F in every order mode;
 - mean_fuel = (1300 + 1500 + 1700) / 3 - 0.5 (0 + T + 2T) / 3 = 1500 - 0.5 T;
 - min_fuel = 1700 - T (R3, the fullest, served last at 2T; R1 must take 0 or T, and if R2
   took 2T it would have 1500 - T < 1700 - T);
 - weighted_time with weights (1, 2, 3) and classes R2 = 0, R1 = R3 = 1: the fixed sequence
-  is R2, R1, R3 (class, then fuel) at 0, T, 2T: T + 3 * 2T = 7T; ``classes`` puts R2 first,
-  and R1 (deadline 1400 s) must then take T: R3 at 2T, 7T again; free order serves R3
-  first: R3 at 0, R1 at T, R2 at 2T: T + 2 * 2T = 5T;
+  is R2, R1, R3 (class, then fuel) at holds 0, T, 2T: T + 3 * 2T = 7T, plus F for each
+  unit of weight (6F); ``classes`` puts R2 first, and R1 (deadline 1400 s of holding) must
+  then take T: R3 at 2T, 7T + 6F again; free order serves R3 first: R3 at 0, R1 at T, R2 at
+  2T: T + 2 * 2T = 5T, and 5T + 6F;
 - with one queue point (m = 1) no schedule exists: just before slot T the receivers served at
   T and 2T both hold (ebar = 0 at A).
 """
@@ -36,6 +38,7 @@ from aar_opt.solvers.highs import HighsSolver, new_highs, solve_lp_relaxation
 from aar_opt.solvers.registry import get_solver
 from aar_opt.solvers.run import solve
 from tests.helpers import (
+    AT_A_PHASE_S,
     PERIOD_S,
     approx,
     at_a,
@@ -47,13 +50,15 @@ from tests.helpers import (
 )
 
 T = PERIOD_S
+F = AT_A_PHASE_S
 
 HAND_OPTIMA = {
-    Objective.TOTAL_TIME: {Order.FIXED: 3 * T, Order.CLASSES: 3 * T, Order.FREE: 3 * T},
-    Objective.MAKESPAN: {Order.FIXED: 2 * T, Order.CLASSES: 2 * T, Order.FREE: 2 * T},
+    Objective.TOTAL_TIME: {o: 3 * T + 3 * F for o in Order},
+    Objective.MAKESPAN: {o: 2 * T + F for o in Order},
     Objective.MEAN_FUEL: {o: 1500 - 0.5 * T for o in Order},
     Objective.MIN_FUEL: {o: 1700 - T for o in Order},
-    Objective.WEIGHTED_TIME: {Order.FIXED: 7 * T, Order.CLASSES: 7 * T, Order.FREE: 5 * T},
+    Objective.WEIGHTED_TIME: {Order.FIXED: 7 * T + 6 * F, Order.CLASSES: 7 * T + 6 * F,
+                              Order.FREE: 5 * T + 6 * F},
 }
 
 
@@ -94,7 +99,7 @@ def test_capacity_makes_hand_instance_infeasible() -> None:
         assert run.result.slot is None and run.result.objective == math.inf
     relaxed = solve(problem, "highs", SolveOptions(capacity=False)).result
     assert relaxed.status is Status.OPTIMAL
-    assert relaxed.objective == approx(3 * T)
+    assert relaxed.objective == approx(3 * T + 3 * F)
 
 
 def test_infeasible_fixture_carries_the_diagnosis() -> None:
@@ -116,7 +121,8 @@ def paper() -> object:
 
 
 def test_sequencing_forms_same_optimum_and_lp_bounds(paper: object) -> None:
-    # both forms are exact; the time-indexed LP is at least as tight (here it closes the gap)
+    # both forms are exact; the time-indexed LP is at least as tight (here its bound is within
+    # 1 % of the optimum, the aggregated one more than 5 % below: 39,645 and 37,005 of 40,005)
     values, bounds = {}, {}
     for form in Sequencing:
         options = SolveOptions(sequencing=form)
@@ -128,7 +134,8 @@ def test_sequencing_forms_same_optimum_and_lp_bounds(paper: object) -> None:
     optimum = values[Sequencing.DISAGGREGATED]
     assert bounds[Sequencing.AGGREGATED] <= bounds[Sequencing.DISAGGREGATED] + slack(optimum)
     assert bounds[Sequencing.DISAGGREGATED] <= optimum + slack(optimum)
-    assert bounds[Sequencing.AGGREGATED] < 0.9 * optimum
+    assert bounds[Sequencing.DISAGGREGATED] > 0.99 * optimum
+    assert bounds[Sequencing.AGGREGATED] < 0.95 * optimum
 
 
 def test_every_order_capacity_objective_on_generated_instances() -> None:
@@ -191,7 +198,7 @@ def test_thread_count_can_change_between_solves(hand: object) -> None:
     for threads in (2, 1, 2):
         result = solve(hand, "highs", SolveOptions(threads=threads)).result
         assert result.status is Status.OPTIMAL, result.message
-        assert result.objective == approx(3 * T)
+        assert result.objective == approx(3 * T + 3 * F)
 
 
 def test_no_allowed_pair_at_all_is_infeasible() -> None:
