@@ -135,10 +135,12 @@ def test_cost_to_go_gives_up_past_its_deadline():
 def fuel_counterexample() -> Problem:
     """One receiver north of the track centre, released at 100 s, burning 0.01 kg/s holding.
 
-    Period T = 800.1 s; A at 0 and 800.1 s, B at 400.05 s and 1200.2 s. It reaches B at
-    the earliest at 447.9 s (misses B's first pass) and A at 479.2 s, so the earliest slot is
-    A at 800.1 s. B is 3.4 km nearer (8.4 kg less cruise at 400 m/kg); holding at B from
-    ebar 737.8 s to 1200.2 s costs 4.6 kg: B's pass leaves 4.0 kg more fuel.
+    Period T = 800.1 s; A at 0 and 800.1 s, B at 400.05 s and 1200.2 s. Routes (gate and
+    procedure included): 41,987 m to B, whose queue lies north, and 57,947 m to A, whose
+    queue lies south. It reaches B at the earliest at 481.7 s (misses B's first pass) and A
+    at 626.8 s, so the earliest slot is A at 800.1 s. B's route is 15,961 m shorter (39.90 kg
+    less cruise at 400 m/kg); holding at B from ebar 799.8 s to 1200.2 s costs 4.00 kg: B's
+    pass leaves 35.90 kg more fuel.
     """
     data = instance_dict([receiver("R1", release_s=100.0, position_m=[0.0, 30000.0],
                                    loiter_burn_kg_s=0.01, reserve_kg=300.0)])
@@ -155,22 +157,23 @@ def test_earliest_slot_rule_is_not_optimal_for_fuel(objective: Objective):
     assert result.status is Status.OPTIMAL
     assert (slots.side[result.slot[0]], slots.passes[result.slot[0]]) == (1, 1)
     assert result.objective == pytest.approx(
-        schedule_objective(problem, earliest, objective) + 4.03, abs=0.01)
+        schedule_objective(problem, earliest, objective) + 35.90, abs=0.01)
     assert_same_optimum(problem, no_capacity(objective), "dp")
 
 
 def equal_times_counterexample() -> Problem:
-    """Two identical tankers 150 km apart (north-south), same phase: equal slot times.
+    """Two identical tankers 100 km apart (north-south), same phase: equal slot times.
 
-    R1 (less fuel, first in the sequence) sits halfway and reaches both tankers' A by pass 1
-    (800.1 s), R2 reaches only T1's A by then. The earliest-slot rule gives R1 the first
+    Both A queues lie south of their A, their gates 100 km apart on x = -27.2 km. R1 (less
+    fuel, first in the sequence) sits halfway between the two gates and reaches both tankers'
+    A by pass 1 (800.1 s), R2 reaches only T1's A by then. The earliest-slot rule gives R1 the first
     listed slot, T1 A, and pushes R2 to T1 B at 1200.2 s (total 2000.3 s). Serving R1 at T2 A
     and R2 at T1 A at the same instant gives 1600.2 s, the optimum.
     """
     second = copy.deepcopy(TANKER)
-    second.update(id="T2", center_m=[0.0, 150000.0])
+    second.update(id="T2", center_m=[0.0, 100000.0])
     data = instance_dict([
-        receiver("R1", position_m=[0.0, 75000.0], fuel_kg=1400.0, reserve_kg=300.0),
+        receiver("R1", position_m=[-27200.0, 40106.0], fuel_kg=1400.0, reserve_kg=300.0),
         receiver("R2", position_m=[-30000.0, -20000.0], fuel_kg=1500.0, reserve_kg=300.0),
     ])
     data["tankers"].append(second)
