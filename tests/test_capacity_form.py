@@ -40,13 +40,13 @@ from tests.helpers import (
 
 # instances whose capacity rejects some assignments, within reach of the brute force
 TINY = [str(fixture_path("single_queue_m1")), str(fixture_path("two_tankers")),
-        str(REPO / "instances/stream/small/stream-n6-k1-s0.json"),
+        str(REPO / "instances/stream/small/stream-n7-k1-s0.json"),
         str(REPO / "instances/tight/small/tight-n7-k1-s1.json"),
         str(REPO / "instances/tight/small/tight-n7-k2-s0.json"),
         f"{GENERATED_PREFIX}wave:4:1:0", f"{GENERATED_PREFIX}wave:4:1:2"]
 # instances where capacity changes the HiGHS optimum in every order
 BINDING = [str(REPO / f"instances/{name}.json") for name in (
-    "wave/small/wave-n7-k1-s0", "wave/small/wave-n12-k1-s0", "tight/small/tight-n12-k1-s0")]
+    "wave/small/wave-n7-k1-s0", "wave/small/wave-n6-k1-s0", "wave/small/wave-n12-k1-s1")]
 LP_RTOL = 1e-9  # the same LP optimum up to the simplex's round-off
 Y_TOL = 1e-9  # occupancy solved from integer data is integral up to round-off
 

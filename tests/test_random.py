@@ -13,7 +13,7 @@ from aar_opt.slots import build_problem
 from aar_opt.solvers.base import Status
 from aar_opt.solvers.random_assign import first_per_queue, latest_starts
 from aar_opt.solvers.run import solve
-from tests.helpers import AGREE_RTOL, instance_dict, receiver, tiny_problem
+from tests.helpers import AGREE_RTOL, ELEVEN_KM_FROM_A, instance_dict, receiver, tiny_problem
 
 instances = st.tuples(st.sampled_from(FAMILIES), st.integers(1, 6), st.integers(0, 10**6),
                       st.floats(0.0, 1.0))
@@ -64,12 +64,12 @@ def test_look_ahead_bounds_each_place_by_the_last_slot_of_the_rest():
 
 
 def test_fixed_order_that_cannot_be_served_is_infeasible():
-    # R1 (least fuel at A) comes first but reaches A only at 2487 s (pass 4, 3200.4 s);
+    # R1 (least fuel at A) comes first but reaches A only at 2559 s (pass 4, 3200.4 s);
     # R2's reserve leaves it only A pass 1 (800.1 s): R1 cannot be served before it
     data = instance_dict([
         receiver("R1", position_m=[-300000.0, 0.0], fuel_kg=1400.0, reserve_kg=300.0,
                  loiter_burn_kg_s=0.0),
-        receiver("R2", position_m=[-27000.0, -2294.0], fuel_kg=2800.0, reserve_kg=2700.0),
+        receiver("R2", position_m=ELEVEN_KM_FROM_A, fuel_kg=2800.0, reserve_kg=2690.0),
     ])
     problem = build_problem(instance_from_dict(data))
     assert problem.sequence.tolist() == [0, 1]
