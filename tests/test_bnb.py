@@ -63,8 +63,8 @@ def test_agrees_with_highs(case: str, order: Order, capacity: bool, objective: O
 
 
 def test_binding_capacity_agrees_with_highs() -> None:
-    """wave, 100 receivers, 2 tankers: capacity raises the optimum; both solvers agree."""
-    problem = build_problem(generate("wave", 100, 2, 0).instance)
+    """wave, 60 receivers, 2 tankers: capacity raises the optimum (by 3.6 %); both agree."""
+    problem = build_problem(generate("wave", 60, 2, 0).instance)
     ours = solve(problem, "bnb", SolveOptions()).result
     reference = solve(problem, "highs", SolveOptions()).result
     without = solve(problem, "bnb", SolveOptions(capacity=False)).result

@@ -14,7 +14,7 @@ from aar_opt.options import SolveOptions
 from aar_opt.slots import Problem
 from aar_opt.solvers.base import Features, SolveResult, Status
 from aar_opt.solvers.highs import new_highs
-from tests.helpers import PERIOD_S, approx, at_a, fixture_path
+from tests.helpers import AT_A_PHASE_S, PERIOD_S, approx, at_a, fixture_path
 
 SUMMARY_FIELDS = {"status", "objective", "bound", "gap", "build_s", "solve_s", "nodes",
                   "solver", "solver_version", "chosen", "reason", "schedule", "objectives",
@@ -43,10 +43,10 @@ def test_solve_json_fields_and_schedule_file(hand_file: Path, tmp_path: Path,
     assert code == 0
     assert set(summary) >= SUMMARY_FIELDS
     assert summary["status"] == "optimal" and summary["solver"] == "highs"
-    # total time of the three slots 0, T, 2T (see test_model)
-    assert summary["objective"] == approx(3 * PERIOD_S)
-    assert summary["objectives"]["total_time_s"] == approx(3 * PERIOD_S)
-    assert summary["objectives"]["makespan_s"] == approx(2 * PERIOD_S)
+    # total time of the three slots F, F + T, F + 2T (F the hand instance's phase; test_highs)
+    assert summary["objective"] == approx(3 * PERIOD_S + 3 * AT_A_PHASE_S)
+    assert summary["objectives"]["total_time_s"] == approx(3 * PERIOD_S + 3 * AT_A_PHASE_S)
+    assert summary["objectives"]["makespan_s"] == approx(2 * PERIOD_S + AT_A_PHASE_S)
     assert sorted(a["pass"] for a in summary["schedule"]) == [0, 1, 2]
     assert {a["queue_point"] for a in summary["schedule"]} <= {0, 1, 2}
     assert summary["options"]["order"] == "free" and summary["options"]["seed"] == 3
@@ -77,7 +77,7 @@ def test_solve_without_solver_is_auto_and_says_why(
     assert summary["solver"] == "auto" and summary["chosen"] == chosen
     assert f"-> {chosen}: " in summary["reason"] and report in summary["reason"]
     if summary["options"]["objective"] == "total_time":  # slots 0, T, 2T (see test_model)
-        assert summary["objective"] == approx(3 * PERIOD_S)
+        assert summary["objective"] == approx(3 * PERIOD_S + 3 * AT_A_PHASE_S)
     assert main(["solve", str(hand_file), *argv]) == 0
     captured = capsys.readouterr()
     assert captured.err.startswith("aar-opt: auto: ") and report in captured.err
