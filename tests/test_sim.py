@@ -54,7 +54,7 @@ def test_every_table_action_exists_and_unknown_pairs_raise():
         assert isinstance(state, State) and isinstance(event, Event)
         assert isinstance(target, State)
         assert callable(getattr(Engine, "_" + action)), action
-    assert next_state(State.WAITING, Event.DEPART) == (State.RENDEZVOUS, "fly_lane")
+    assert next_state(State.WAITING, Event.DEPART) == (State.RENDEZVOUS, "fly_in")
     with pytest.raises(ValueError, match="no transition from state return on event depart"):
         next_state(State.RETURN, Event.DEPART)
 

@@ -255,7 +255,7 @@ class Engine:
         self._post(a, self._straight(a, time_s, layout.entry(a.point), State.WAITING),
                    Event.REACH_POINT)
 
-    def _fly_lane(self, a: Aircraft, time_s: float) -> None:
+    def _fly_in(self, a: Aircraft, time_s: float) -> None:
         """Leave the queue along the entry line and the final turn, meeting the tanker on time."""
         layout = self.layouts[a.queue]
         self._release(a)

@@ -70,7 +70,7 @@ def plot_tracks(result: SimResult, path: str | Path, title: str | None = None) -
     area.set_xlim(corners[:, 0].min() - margin, corners[:, 0].max() + margin)
     area.set_ylim(corners[:, 1].min() - margin, corners[:, 1].max() + margin)
     area.set_title("refuelling area: racetrack, queue points and loiter circles, "
-                   "departure lanes (dotted), queue gates (triangles)")
+                   "entry lines (dotted), queue gates (triangles)")
     fig.suptitle(title or f"Receiver tracks, {result.instance.name}")
     fig.tight_layout()
     fig.savefig(path, dpi=120)

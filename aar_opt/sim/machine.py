@@ -65,7 +65,7 @@ TRANSITIONS: dict[tuple[State, Event], tuple[State, str]] = {
     (S.WAITING, E.HOLD): (S.WAITING, "loiter"),
     (S.WAITING, E.MOVE_UP): (S.WAITING, "move_up"),
     (S.WAITING, E.REACH_POINT): (S.WAITING, "loiter"),
-    (S.WAITING, E.DEPART): (S.RENDEZVOUS, "fly_lane"),
+    (S.WAITING, E.DEPART): (S.RENDEZVOUS, "fly_in"),
     (S.WAITING, E.REASSIGNED): (S.CRUISE, "leave_queue"),
     (S.WAITING, E.NO_SLOT): (S.RETURN, "leave_queue_home"),
     (S.RENDEZVOUS, E.REACH_RENDEZVOUS): (S.REFUELING, "dock"),
