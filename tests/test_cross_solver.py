@@ -97,8 +97,8 @@ def _instances() -> dict[str, str]:
 
 # queue capacity changes the optimum in the free order (mean_fuel, min_fuel) and in the
 # classes order (mean_fuel): brute force says so in test_capacity_binds_in_open_orders
-CAPACITY_BINDS = f"{GENERATED_PREFIX}tight:7:1:7"
-INSTANCES = {**_instances(), "tight/capacity-binds-n7-k1-s7": CAPACITY_BINDS}
+CAPACITY_BINDS = f"{GENERATED_PREFIX}wave:5:1:3"
+INSTANCES = {**_instances(), "wave/capacity-binds-n5-k1-s3": CAPACITY_BINDS}
 CASES = [(order, capacity) for order in Order for capacity in (True, False)]
 
 
