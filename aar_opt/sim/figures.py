@@ -69,8 +69,8 @@ def plot_tracks(result: SimResult, path: str | Path, title: str | None = None) -
     margin = 3 * tracks.queue_spacing_m / 1000
     area.set_xlim(corners[:, 0].min() - margin, corners[:, 0].max() + margin)
     area.set_ylim(corners[:, 1].min() - margin, corners[:, 1].max() + margin)
-    area.set_title("refuelling area: racetrack, queue points and loiter circles, "
-                   "entry lines (dotted), queue gates (triangles)")
+    area.set_title("refuelling area: racetrack, loiter circles,\n"
+                   "entry lines (dotted), queue gates (triangles)", fontsize=10)
     fig.suptitle(title or f"Receiver tracks, {result.instance.name}")
     fig.tight_layout()
     fig.savefig(path, dpi=120)
