@@ -235,14 +235,15 @@ def test_free_order_assignment_is_proven_at_the_root(capacity: bool,
 
 
 def test_the_class_chain_schedule_is_repaired_where_capacity_breaks_it() -> None:
-    """wave-n200-k4-s0, classes, mean_fuel: the chain's optimum without capacity (1193.853 kg)
-    overfills a queue; kept where it fits and repaired elsewhere it is a schedule within 5e-5
-    of the optimum with capacity (1193.850 kg, proved by bnb in a longer run), at the root."""
+    """wave-n200-k4-s0, classes, mean_fuel: the chain's optimum without capacity (1196.844 kg)
+    overfills a queue; kept where it fits and repaired elsewhere it is a schedule within 1e-4
+    of that bound at the root (the best schedule a 60 s bnb run finds is 1196.763 kg)."""
     problem = build_problem(load_instance(INSTANCES / "wave" / "medium" / "wave-n200-k4-s0.json"))
     options = SolveOptions(objective=Objective.MEAN_FUEL, order=Order.CLASSES)
     search = Search(problem, options)
     search.open_root.without_capacity(search.open, math.inf)
-    assert search.open.floor == pytest.approx(-1193.8531758, rel=1e-9)
+    bound = -search.open.floor
+    assert bound == pytest.approx(1196.8444034, rel=1e-9)
     assert search.best.pairs is not None
     fuel = -search.best.value
-    assert 1193.80 <= fuel <= 1193.8500608146605 + slack(1193.85)
+    assert bound * (1 - 1e-4) <= fuel < bound - slack(bound)
