@@ -15,6 +15,8 @@ from aar_opt.instance import load_instance
 from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.slots import Problem, build_problem
 from aar_opt.solvers.base import Status
+from aar_opt.solvers.bnb import class_sets
+from aar_opt.solvers.bnb.class_sets import ClassSetChain
 from aar_opt.solvers.bnb.prices import ThresholdLP, capacity_threshold
 from aar_opt.solvers.bnb.search import Search
 from aar_opt.solvers.run import solve
@@ -247,3 +249,60 @@ def test_the_class_chain_schedule_is_repaired_where_capacity_breaks_it() -> None
     assert search.best.pairs is not None
     fuel = -search.best.value
     assert bound * (1 - 1e-4) <= fuel < bound - slack(bound)
+
+
+@pytest.mark.parametrize("objective", [Objective.TOTAL_TIME, Objective.MEAN_FUEL,
+                                       Objective.MIN_FUEL])
+def test_forward_class_chain_equals_the_memoised_chain(objective: Objective) -> None:
+    """wave-n200-k4-s0, classes, no capacity: the root's forward DP over undominated states
+    finds the least cost of the memoised backward chain, and its pairs cost exactly that; a
+    beam of two states per class finds a schedule costing what it says, no cheaper."""
+    problem = build_problem(load_instance(INSTANCES / "wave" / "medium" / "wave-n200-k4-s0.json"))
+    search = Search(problem, SolveOptions(objective=objective, order=Order.CLASSES,
+                                          capacity=False))
+    tb, layout = search.tables, search.open.layout
+    backward = ClassSetChain(tb, search.state, layout).lower_bound(0, tb.empty, [], math.inf)
+    value, pairs = ClassSetChain(tb, search.state, layout).root()
+    assert pairs is not None and len(pairs) == problem.n_receivers
+    assert value == pytest.approx(backward, rel=1e-12)
+    costs = [tb.cost[e] for e in pairs]
+    assert (max(costs) if tb.is_max else sum(costs)) == pytest.approx(value, rel=1e-12)
+    assert sorted(problem.pairs.receiver[pairs].tolist()) == list(range(problem.n_receivers))
+    beamed, beam_pairs = ClassSetChain(tb, search.state, layout).root(beam=2)
+    assert beam_pairs is not None and beamed >= value - slack(value)
+    beam_costs = [tb.cost[e] for e in beam_pairs]
+    assert (max(beam_costs) if tb.is_max else sum(beam_costs)) == pytest.approx(beamed,
+                                                                               rel=1e-12)
+
+
+def test_enumerated_class_ends_equal_one_assignment_per_set(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    """The class chain's ends from enumerating the rows' options are those of one
+    min-cost assignment per set of slots (the path of large classes), on every class of
+    wave-n200-k4-s0 at mean_fuel (slot costs differ within an instant)."""
+    problem = build_problem(load_instance(INSTANCES / "wave" / "medium" / "wave-n200-k4-s0.json"))
+    search = Search(problem, SolveOptions(objective=Objective.MEAN_FUEL, order=Order.CLASSES,
+                                          capacity=False))
+    chain = ClassSetChain(search.tables, search.state, search.open.layout)
+    members = search.open.layout.members
+    floors = sorted(set(search.tables.bucket))[::7]
+    enumerated = [chain._ends(m, f, frozenset(), False) for m in members for f in floors]
+    monkeypatch.setattr(class_sets, "ENUMERATED_MOST", 0)
+    assigned = [chain._ends(m, f, frozenset(), False) for m in members for f in floors]
+    assert sum(len(moves) for moves in enumerated) > len(members)
+    for ours, theirs in zip(enumerated, assigned, strict=True):
+        assert [(end, slots) for _, end, slots, _ in ours] == [
+            (end, slots) for _, end, slots, _ in theirs]
+        assert [c for c, *_ in ours] == pytest.approx([c for c, *_ in theirs], rel=1e-12)
+
+
+def test_crowded_classes_order_with_capacity_is_proven_by_the_chain() -> None:
+    """8 tankers (8 slots at an instant), classes, total_time, capacity on: the exact class
+    chain runs at the root, and its schedule is HiGHS's optimum, proven without branching."""
+    problem = build_problem(generate("wave", 16, 8, seed=0).instance)
+    options = SolveOptions(objective=Objective.TOTAL_TIME, order=Order.CLASSES)
+    ours = solve(problem, "bnb", options).result
+    reference = solve(problem, "highs", options).result
+    assert ours.status is Status.OPTIMAL and reference.status is Status.OPTIMAL, ours.message
+    assert agree(ours.objective, reference.objective)
+    assert ours.nodes == 1

@@ -7,31 +7,42 @@ S of f already taken) is exact: class c, on pairs at buckets >= f and off S at f
 bucket L using exactly the slots U of L (a min-cost assignment with U's columns forced), and
 leaves (c + 1, L, U, plus S when L = f). Ends after the last bucket of the class's
 unconstrained least-cost assignment are dominated (no cheaper, and later classes get fewer
-slots), so L runs from the least reachable last bucket up to it.
+slots), so L runs from the least reachable last bucket up to it. Only the slots that a
+later class can take are told apart in S and U.
+
+At the root the DP runs forward, class by class, keeping only the states no other dominates
+(an earlier floor, or the same floor with fewer slots taken, at no greater cost); at a node
+of the search it runs backward from the node's state, memoised across nodes.
 
 With priced pair costs (:mod:`.priced`) the same DP is a Lagrangian bound of the classes
 order with capacity, stronger than the LP since its subproblem keeps integrality; and its
-argmin (:meth:`ClassSetChain.schedule`) is a schedule in the classes order, optimal whenever
+argmin (:meth:`ClassSetChain.root`) is a schedule in the classes order, optimal whenever
 it meets capacity.
 """
 
 from __future__ import annotations
 
+import time
 from bisect import bisect_left
 from itertools import combinations
 
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
+from aar_opt.solvers.bnb.classes import ClassChain
 from aar_opt.solvers.bnb.kernels import FORBIDDEN
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout, OutOfTime, chain_over_classes
 from aar_opt.solvers.bnb.tables import INF, FloatArray, IntArray, Tables
 from aar_opt.solvers.matching import least_passing
 
+ENUMERATED_MOST = 20_000  # most combinations of a class's options enumerated at once (arrays of
+# this size take a fraction of a millisecond); past it, one assignment per set of slots
+
 Key = tuple[int, int, frozenset[int]]
 
 Move = tuple[float, int, frozenset[int], tuple[int, ...]]  # cost, end, slots at end, pairs
+Trail = tuple[tuple[int, ...], "Trail"] | None  # the pairs of a state's classes, latest first
 
 
 class ClassSetChain:
@@ -43,6 +54,13 @@ class ClassSetChain:
         self.memo: dict[Key, float] = {}
         self.best_move: dict[Key, Move] = {}
         self.deadline = INF  # perf_counter s: past it the chain gives no bound (-inf)
+        # the last class with a pair on each slot: a slot taken by an earlier class matters
+        # to a state of class c only when it is at least c
+        pair_class = layout.classes[np.repeat(np.arange(tables.n), np.diff(tables.start))]
+        last_class = np.full(tables.n_slots, -1, dtype=np.int64)
+        self.pair_slot = np.asarray(tables.slot, dtype=np.int64)
+        np.maximum.at(last_class, self.pair_slot, pair_class)
+        self.last_class: list[int] = last_class.tolist()
 
     def lower_bound(self, depth: int, cost: float, path: list[int], level: float) -> float:
         """``cost`` plus the chain bound of positions ``depth``.. (-inf past the deadline)."""
@@ -52,29 +70,56 @@ class ClassSetChain:
             return -INF
         return self.tables.combine(cost, value)
 
-    def schedule(self) -> list[int] | None:
-        """The pairs of the root's least-cost chain (one per receiver); None without one or
-        past the deadline."""
-        try:
-            value, move = self._from_node(0, [])
-        except OutOfTime:
-            return None
-        if move is None or value == INF:
-            return None
-        pairs = list(move[3])
-        key = self._next_key(0, move)
-        while key[0] < len(self.layout.members):
-            move = self.best_move[key]
-            pairs += move[3]
-            key = self._next_key(key[0], move, key)
-        return pairs
+    def root(self, beam: int | None = None) -> tuple[float, list[int] | None]:
+        """The root's least cost over every class and its pairs (one per receiver; None
+        when there is no schedule), by a forward DP over the classes that keeps only the
+        undominated states of each (see :func:`_undominated`): far fewer states than the
+        memoised chain of :meth:`lower_bound` visits. With ``beam``, only that many states
+        of each class go on, those of least cost so far plus the chain of slot counts after
+        them (:class:`~aar_opt.solvers.bnb.classes.ClassChain`): a schedule and its cost, in
+        a fraction of the time, but no bound. :class:`OutOfTime` past the deadline."""
+        tb, members = self.tables, self.layout.members
+        counts = ClassChain(tb, self.state, self.layout)
+        counts.deadline = self.deadline
+        # state (floor bucket, slots taken there) -> (cost so far, pairs as a linked list)
+        layer: dict[tuple[int, frozenset[int]], tuple[float, Trail]] = {
+            (0, frozenset()): (tb.empty, None)}
+        for c, receivers in enumerate(members):
+            following: dict[tuple[int, frozenset[int]], tuple[float, Trail]] = {}
+            states = _undominated(layer)
+            if beam is not None and len(states) > beam:
+                states = sorted(states, key=lambda it: tb.combine(
+                    it[1][0], counts.rest(c, it[0][0], len(it[0][1]))))[:beam]
+            for (floor, taken), (so_far, trail) in states:
+                if time.perf_counter() > self.deadline:
+                    raise OutOfTime
+                for cost, end, slots, pairs in self._ends(receivers, floor, taken, False):
+                    key = (end, self._relevant(slots | taken if end == floor else slots, c + 1))
+                    value = tb.combine(so_far, cost)
+                    if value < following.get(key, (INF,))[0]:
+                        following[key] = (value, (pairs, trail))
+            if not following:
+                return INF, None
+            layer = following
+        value, trail = min(layer.values(), key=lambda item: item[0])
+        schedule: list[int] = []
+        while trail is not None:
+            schedule += trail[0]
+            trail = trail[1]
+        return value, schedule
 
     def _next_key(self, c: int, move: Move, key: Key | None = None) -> Key:
         """State after class c takes ``move`` (from ``key``, or from the root's state)."""
         _, end, slots, _ = move
         if key is not None and key[1] == end:
             slots = slots | key[2]
-        return c + 1, end, slots
+        return c + 1, end, self._relevant(slots, c + 1)
+
+    def _relevant(self, slots: frozenset[int], c: int) -> frozenset[int]:
+        """The ``slots`` that some receiver of class c or later can take: the others make no
+        difference to a state of class c, which is then shared by more schedules."""
+        last = self.last_class
+        return frozenset(s for s in slots if last[s] >= c)
 
     def _from_node(self, depth: int, path: list[int]) -> tuple[float, Move | None]:
         tb, layout = self.tables, self.layout
@@ -89,7 +134,7 @@ class ClassSetChain:
                               if self.state.used[s])
             if last == floor:
                 taken |= slots
-            value = tb.combine(term, self._chain(later, floor, taken))
+            value = tb.combine(term, self._chain(later, floor, self._relevant(taken, later)))
             if value < best:
                 best, chosen = value, move
         return best, chosen
@@ -101,38 +146,62 @@ class ClassSetChain:
         that fit the fixed occupancy (else those not banned).
 
         An end is dominated by a no dearer one at an earlier bucket, or at the same bucket
-        with fewer slots used: either leaves later classes every slot it leaves, and more."""
-        tb, state = self.tables, self.state
-        rows: list[list[int]] = []
-        for i in receivers:
-            hi = tb.start[i + 1]
-            picked = [e for e in range(bisect_left(tb.bucket, floor, tb.start[i], hi), hi)
-                      if (state.fits(e) if fixed_state else not state.banned[e])
-                      and not (tb.bucket[e] == floor and tb.slot[e] in taken)]
-            if not picked:
-                return []
-            rows.append(picked)
-        cells = _Cells(tb, rows)
+        with fewer slots used: either leaves later classes every slot it leaves, and more.
+        Only the slots at L that a later class can take are told apart (see
+        :meth:`_relevant`); the others are free to use."""
+        tb = self.tables
+        rows = self._rows(receivers, floor, taken, fixed_state)
+        if rows is None:
+            return []
+        cells = _Cells(tb, rows, self.pair_slot)
         total, pairs = cells.assign(INF, ())
         if total == INF:
             return []
         latest = max(tb.bucket[e] for e in pairs)
-        earliest = max(min(tb.bucket[e] for e in row) for row in rows)
+        earliest = max(int(tb.pair_bucket[row].min()) for row in rows)
         moves: list[Move] = []
         cheapest_before = INF
+        later = self.layout.class_of[receivers[0]] + 1
         for end in sorted({b for b in cells.bucket.tolist() if earliest <= b <= latest}):
             at_end = sorted(set(cells.slot[cells.bucket == end].tolist()))
+            told = [s for s in at_end if self.last_class[s] >= later]
+            free = tuple(s for s in at_end if self.last_class[s] < later)
             here: list[Move] = []
-            for size in range(1, min(len(at_end), len(rows)) + 1):
-                for used in combinations(at_end, size):
-                    cost, chosen = cells.assign(end, used)
-                    slots = frozenset(used)
-                    if cost < cheapest_before and not any(
-                            c <= cost and u < slots for c, _, u, _ in here):
-                        here.append((cost, end, slots, tuple(chosen)))
+            for cost, slots, chosen in sorted(cells.least_by_told(end, told, free,
+                                                                  cheapest_before),
+                                              key=lambda it: (it[0], len(it[1]))):
+                if not any(c <= cost and u < slots for c, _, u, _ in here):
+                    here.append((cost, end, slots, chosen))
             moves += here
             cheapest_before = min([cheapest_before] + [m[0] for m in here])
         return moves
+
+    def _rows(self, receivers: list[int], floor: int, taken: frozenset[int],
+              fixed_state: bool) -> list[IntArray] | None:
+        """Each receiver's pairs at buckets >= ``floor`` off the ``taken`` slots there (see
+        :meth:`_ends`) up to the last bucket any of them needs: the least-cost assignment of
+        r rows takes each row's pair among its r cheapest, so no end comes later than the
+        latest of those. None when a receiver has no pair."""
+        tb, state, r = self.tables, self.state, len(receivers)
+        banned = np.frombuffer(state.banned, dtype=np.uint8)
+        closed = np.zeros(tb.n_slots, dtype=bool)
+        closed[list(taken)] = True
+        rows: list[IntArray] = []
+        for i in receivers:
+            lo, hi = bisect_left(tb.bucket, floor, tb.start[i], tb.start[i + 1]), tb.start[i + 1]
+            keep = banned[lo:hi] == 0
+            if taken:
+                keep &= ~((tb.pair_bucket[lo:hi] == floor) & closed[self.pair_slot[lo:hi]])
+            row = lo + np.flatnonzero(keep)
+            if fixed_state:
+                row = row[[state.fits(e) for e in row.tolist()]]
+            if not len(row):
+                return None
+            rows.append(row)
+        cheapest = [row if len(row) <= r else row[np.argpartition(tb.cost_array[row], r - 1)[:r]]
+                    for row in rows]
+        horizon = max(int(tb.pair_bucket[row].max()) for row in cheapest)
+        return [row[tb.pair_bucket[row] <= horizon] for row in rows]
 
     def _chain(self, c0: int, f0: int, taken0: frozenset[int]) -> float:
         """Least cost of classes c0.. from floor bucket f0 with ``taken0`` slots of f0 held by
@@ -145,38 +214,123 @@ class ClassSetChain:
             self.best_move)
 
 
+def _undominated(layer: dict[tuple[int, frozenset[int]], tuple[float, Trail]]
+                 ) -> list[tuple[tuple[int, frozenset[int]], tuple[float, Trail]]]:
+    """The states of ``layer`` that no other dominates. A state (floor f, slots S taken
+    there) at cost g dominates one (f', S') at g' >= g when f < f', or f = f' and S is a
+    subset of S': every schedule of the later classes from (f', S') is one from (f, S)."""
+    kept: list[tuple[tuple[int, frozenset[int]], tuple[float, Trail]]] = []
+    for item in sorted(layer.items(), key=lambda it: (it[1][0], it[0][0], len(it[0][1]))):
+        (floor, taken), _ = item
+        if not any(f < floor or (f == floor and s <= taken) for (f, s), _ in kept):
+            kept.append(item)
+    return kept
+
+
 class _Cells:
     """The pairs of a class's rows as arrays (row, pair, slot, bucket, cost, column), for the
     assignments of :meth:`assign`."""
 
-    def __init__(self, tables: Tables, rows: list[list[int]]) -> None:
-        pairs = [e for row in rows for e in row]
+    def __init__(self, tables: Tables, rows: list[IntArray], pair_slot: IntArray) -> None:
         self.n_rows = len(rows)
         self.row = np.repeat(np.arange(len(rows)), [len(row) for row in rows])
-        self.pair = np.asarray(pairs, dtype=np.int64)
-        self.slot = np.asarray([tables.slot[e] for e in pairs], dtype=np.int64)
-        self.bucket = np.asarray([tables.bucket[e] for e in pairs], dtype=np.int64)
-        self.cost = np.asarray([tables.cost[e] for e in pairs], dtype=np.float64)
-        self.columns, self.column = np.unique(self.slot, return_inverse=True)
+        self.pair = np.concatenate(rows)
+        self.slot = pair_slot[self.pair]
+        self.bucket = tables.pair_bucket[self.pair]
+        self.cost = tables.cost_array[self.pair]
+        self.columns, column = np.unique(self.slot, return_inverse=True)
+        self.column_bucket = tables.slot_bucket[self.columns]
+        # the cost and the pair of each (row, column) cell, FORBIDDEN and -1 where none
+        self.matrix = np.full((self.n_rows, len(self.columns)), FORBIDDEN)
+        self.matrix[self.row, column] = self.cost
+        self.pairs = np.full(self.matrix.shape, -1, dtype=np.int64)
+        self.pairs[self.row, column] = self.pair
         self.bottleneck = tables.is_max
         # a forced column is worth more than any difference of real costs: all of them are
         # taken whenever they can be
         self.force = 2.0 * len(rows) * float(np.abs(self.cost).max(initial=0.0)) + 1.0
 
-    def assign(self, end: float, used: tuple[int, ...]) -> tuple[float, list[int]]:
+    def least_by_told(self, end: int, told: list[int], free: tuple[int, ...], below: float
+                      ) -> list[tuple[float, frozenset[int], tuple[int, ...]]]:
+        """For each set U of the ``told`` slots at bucket ``end``: the least cost of one pair
+        per row on distinct slots at buckets <= ``end`` using exactly U of them (any of the
+        ``free`` ones besides), with its pairs, where it is less than ``below``.
+
+        Small classes enumerate every combination of the rows' options at once
+        (:meth:`_enumerated`); past ``ENUMERATED_MOST`` combinations, one assignment per set."""
+        found = self._enumerated(end, told, below)
+        if found is not None:
+            return found
+        out = []
+        for size in range(0 if free else 1, min(len(told), self.n_rows) + 1):
+            for used in combinations(told, size):
+                cost, chosen = self.assign(end, used, free)
+                if cost < below:
+                    out.append((cost, frozenset(used), tuple(chosen)))
+        return out
+
+    def _enumerated(self, end: int, told: list[int], below: float
+                    ) -> list[tuple[float, frozenset[int], tuple[int, ...]]] | None:
+        """:meth:`least_by_told` by enumeration: each row's options are its cells at
+        ``end`` and its ``n_rows`` cheapest cells before it (an assignment of least cost
+        needs no other: a row on a dearer one finds one of those free, the other rows using
+        fewer); None past ``ENUMERATED_MOST`` combinations."""
+        r = self.n_rows
+        at_end = self.column_bucket == end
+        before = self.column_bucket < end
+        bit = np.zeros(len(self.columns), dtype=np.int64)
+        told_at = np.searchsorted(self.columns, told)
+        bit[told_at] = 1 << np.arange(len(told), dtype=np.int64)
+        options = []
+        size = 1
+        for row in range(r):
+            cells = self.matrix[row]
+            early = np.flatnonzero(before & (cells < FORBIDDEN))
+            if len(early) > r:
+                early = early[np.argpartition(cells[early], r - 1)[:r]]
+            picked = np.concatenate((early, np.flatnonzero(at_end & (cells < FORBIDDEN))))
+            if not len(picked):
+                return []
+            size *= len(picked)
+            if size > ENUMERATED_MOST:
+                return None
+            options.append(picked)
+        grids = np.ix_(*options)
+        total = np.zeros([len(o) for o in options])
+        mask = np.zeros(total.shape, dtype=np.int64)
+        ok = np.ones(total.shape, dtype=bool)
+        for row, columns in enumerate(grids):
+            part = self.matrix[row][columns]
+            total = np.maximum(total, part) if self.bottleneck and row else total + part
+            mask = mask | bit[columns]
+            for other in grids[:row]:
+                ok = ok & (columns != other)
+        flat = np.flatnonzero(ok.ravel())
+        if not len(flat):
+            return []
+        cost, masks = total.ravel()[flat], mask.ravel()[flat]
+        order = np.lexsort((cost, masks))
+        first = order[np.r_[True, masks[order[1:]] != masks[order[:-1]]]]
+        first = first[cost[first] < below]
+        picks = np.unravel_index(flat[first], total.shape)
+        chosen = np.stack([self.pairs[row, options[row][picks[row]]] for row in range(r)],
+                          axis=1).tolist()
+        return [(c, frozenset(s for j, s in enumerate(told) if m >> j & 1), tuple(pairs))
+                for c, m, pairs in zip(cost[first].tolist(), masks[first].tolist(), chosen,
+                                       strict=True)]
+
+    def assign(self, end: float, used: tuple[int, ...], free: tuple[int, ...] = ()
+               ) -> tuple[float, list[int]]:
         """Least cost (total, or largest pair cost for the bottleneck objectives) of one pair
         per row on distinct slots, every pair at a bucket <= ``end`` and, at ``end``,
-        exactly the slots ``used`` (each taken once); the cost and the pairs (inf and []
-        when there is none)."""
-        keep = self.bucket < end
-        for slot in used:
-            keep |= self.slot == slot  # the slots used are all at ``end``
-        matrix = np.full((self.n_rows, len(self.columns)), FORBIDDEN)
-        pair = np.full(matrix.shape, -1, dtype=np.int64)
-        rows, columns = self.row[keep], self.column[keep]
-        matrix[rows, columns] = self.cost[keep]
-        pair[rows, columns] = self.pair[keep]
-        forced = np.searchsorted(self.columns, used)
+        exactly the slots ``used`` (each taken once) besides any of the slots ``free``; the
+        cost and the pairs (inf and [] when there is none)."""
+        keep = self.column_bucket < end
+        if used or free:  # the slots used are all at ``end``
+            keep[np.searchsorted(self.columns, used + free)] = True
+        kept = self.columns[keep]
+        matrix, pair = self.matrix[:, keep], self.pairs[:, keep]
+        forced = np.searchsorted(kept, used)
         if self.bottleneck:
             return self._least_largest(matrix, pair, forced)
         found = self._covering(matrix, forced, self.force)

@@ -138,7 +138,7 @@ class ClassChain:
             blocked = sum(self.state.used[first:first + tb.bucket_slots[floor]])
             if last == floor:
                 blocked += held
-            best = min(best, tb.combine(term, self._chain(later_class, floor, blocked)))
+            best = min(best, tb.combine(term, self.rest(later_class, floor, blocked)))
         return tb.combine(cost, best)
 
     def _class_rows(self, receivers: list[int], floor: int, fixed_state: bool,
@@ -197,7 +197,7 @@ class ClassChain:
                 moves.append((term, int(ceiling), held(ceiling)))
         return moves
 
-    def _chain(self, c0: int, f0: int, blocked0: int) -> float:
+    def rest(self, c0: int, f0: int, blocked0: int) -> float:
         """Bound of classes c0.. when class c0 starts no earlier than bucket f0, where
         earlier classes hold ``blocked0`` slots: a DP over classes, each ending at one of its
         :meth:`_ends` (see :func:`~aar_opt.solvers.bnb.open_order.chain_over_classes`)."""

@@ -6,9 +6,11 @@ with capacity, else after them (and the LP's bans are then made once more):
 
 :meth:`OpenRoot.without_capacity`: the optimum of the order without capacity bounds the
 root and is offered as an incumbent (optimal whenever it meets capacity). For ``classes``
-the exact class chain (:mod:`.class_sets`), or, with capacity and more than
-``SET_CHAIN_SLOTS`` slots at one instant, the chain of slot counts (:mod:`.classes`, a bound
-only); for ``free`` the assignment (least-cost, or bottleneck) of the matching bound.
+the exact class chain (:mod:`.class_sets`), at the root (its beam's schedule where it runs
+out of time) and the nodes; with capacity and more than ``SET_CHAIN_SLOTS`` slots at one instant,
+or where the root's chain ran out of time, the nodes get the chain of slot counts
+(:mod:`.classes`, a bound only); for ``free`` the assignment (least-cost, or bottleneck) of
+the matching bound.
 
 :meth:`OpenRoot.with_capacity`, with capacity on:
 
@@ -39,7 +41,7 @@ from aar_opt.solvers.bnb.class_sets import ClassSetChain
 from aar_opt.solvers.bnb.classes import ClassChain
 from aar_opt.solvers.bnb.incumbent import offer, offer_assignment, take_guided
 from aar_opt.solvers.bnb.occupancy import Occupancy
-from aar_opt.solvers.bnb.open_order import ClassLayout, NodeBound, OpenOrder
+from aar_opt.solvers.bnb.open_order import ClassLayout, NodeBound, OpenOrder, OutOfTime
 from aar_opt.solvers.bnb.prices import (
     CapacityPrices,
     capacity_prices,
@@ -52,10 +54,13 @@ from aar_opt.solvers.bnb.tree import Incumbent
 CLASSES_LP_SHARE = 0.3  # of the time left, for the classes LP: past it, the free LP's prices
 FREE_LP_SHARE = 0.5  # of the time left, for the free LP: the search needs the rest
 THRESHOLD_SHARE = 0.5  # of the time left, for the bisection of the bottleneck threshold
-CHAIN_SHARE = 0.25  # of the time left, for the exact class chain at the root
+CHAIN_SHARE = 0.5  # of the time left, for the exact class chain at the root: its optimum
+# is often the optimum with capacity too, and its bound the best the search has
 CHAIN_ALONE_SHARE = 0.75  # the same without capacity, where the chain is the exact optimum
-SET_CHAIN_SLOTS = 4  # most slots per instant for the exact chain with capacity: its moves
-# enumerate the subsets of an instant's slots, and with capacity its bound is not the last
+BEAM_STATES = 4  # states per class of the chain's heuristic pass where the exact one runs out
+# of time: within 0.6 % of its optimum at 1,000 x 8 mean_fuel, in a third of its time
+SET_CHAIN_SLOTS = 4  # most slots per instant for the exact chain as a node bound with
+# capacity: its states are subsets of an instant's slots, too many to meet at every node
 ASCENT_SHARE = 0.25  # of the time left, for the subgradient ascent of the class chain
 ASCENT_ROUNDS = 60  # most ascent steps: the bound rarely moves after a few dozen
 ASCENT_STALL = 3  # steps without a better bound before the step length is halved
@@ -115,13 +120,14 @@ class OpenRoot:
         chain = next((b for b in brancher.bounds if isinstance(b, ClassSetChain)), None)
         if chain is not None:
             crowded = self.options.capacity and max(self.tables.bucket_slots) > SET_CHAIN_SLOTS
-            value, pairs = -INF, None
-            if not crowded:
-                share = CHAIN_SHARE if self.options.capacity else CHAIN_ALONE_SHARE
+            share = CHAIN_SHARE if self.options.capacity else CHAIN_ALONE_SHARE
+            chain.deadline = time.perf_counter() + share * _left(deadline)
+            value, pairs = self._follow(chain)
+            if pairs is None:  # out of time: the beam's schedule, in the same share of the rest
                 chain.deadline = time.perf_counter() + share * _left(deadline)
-                value, pairs = self._follow(chain)
-                chain.deadline = deadline
-            if pairs is None:  # too slow here: the chain of slot counts instead
+                self._follow(chain, BEAM_STATES)
+            chain.deadline = deadline
+            if crowded or pairs is None:  # too slow at the nodes: the chain of slot counts
                 counts = ClassChain(self.tables, self.state, self.layout)
                 counts.deadline = deadline
                 brancher.bounds[brancher.bounds.index(chain)] = counts
@@ -160,12 +166,18 @@ class OpenRoot:
         brancher.bounds = [b for b in brancher.bounds if not isinstance(b, RemainingMatching)]
         brancher.bounds += priced
 
-    def _follow(self, chain: ClassSetChain) -> tuple[float, list[int] | None]:
+    def _follow(self, chain: ClassSetChain, beam: int | None = None
+                ) -> tuple[float, list[int] | None]:
         """Offer the chain's least-cost schedule (it meets the classes order; optimal if it
         meets capacity too), and where it does not meet capacity, its repair: each receiver
         keeps its pair if it fits, else takes its cheapest fitting one. The chain's root bound
-        and its schedule."""
-        pairs = chain.schedule()
+        (-inf with a ``beam``, see :meth:`ClassSetChain.root`) and its schedule."""
+        try:
+            value, pairs = chain.root(beam)
+        except OutOfTime:
+            return -INF, None
+        if beam is not None:
+            value = -INF
         if pairs is not None:
             offer(self.tables, self.state, self.best, pairs)
             if self.options.capacity:
@@ -175,7 +187,7 @@ class OpenRoot:
                     preferred[i] = e
                 take_guided(self.tables, self.state, self.layout, self.best, preferred,
                             self.tables.cost)
-        return chain.lower_bound(0, self.tables.empty, [], INF), pairs
+        return value, pairs
 
     def _ascend(self, prices: CapacityPrices, deadline: float
                 ) -> tuple[float, PricedBound] | None:
