@@ -36,8 +36,9 @@ from aar_opt.solvers.bnb.open_order import ClassLayout, OutOfTime, chain_over_cl
 from aar_opt.solvers.bnb.tables import INF, FloatArray, IntArray, Tables
 from aar_opt.solvers.matching import least_passing
 
-ENUMERATED_MOST = 20_000  # most combinations of a class's options enumerated at once (arrays of
-# this size take a fraction of a millisecond); past it, one assignment per set of slots
+ENUMERATED_MOST = 30_000  # most combinations of a class's options enumerated at once (arrays of
+# this size take a fraction of a millisecond; 4 rows of 4 + 8 options make 20,736); past it,
+# one assignment per set of slots
 
 Key = tuple[int, int, frozenset[int]]
 
@@ -154,7 +155,7 @@ class ClassSetChain:
         if rows is None:
             return []
         cells = _Cells(tb, rows, self.pair_slot)
-        total, pairs = cells.assign(INF, ())
+        total, pairs = cells.cheapest()
         if total == INF:
             return []
         latest = max(tb.bucket[e] for e in pairs)
@@ -249,6 +250,14 @@ class _Cells:
         # a forced column is worth more than any difference of real costs: all of them are
         # taken whenever they can be
         self.force = 2.0 * len(rows) * float(np.abs(self.cost).max(initial=0.0)) + 1.0
+
+    def cheapest(self) -> tuple[float, list[int]]:
+        """The least cost of one pair per row on distinct slots, and its pairs (inf and []
+        when there is none)."""
+        found = self._enumerated(int(self.column_bucket.max()) + 1, [], INF)
+        if found is None:
+            return self.assign(INF, ())
+        return (found[0][0], list(found[0][2])) if found else (INF, [])
 
     def least_by_told(self, end: int, told: list[int], free: tuple[int, ...], below: float
                       ) -> list[tuple[float, frozenset[int], tuple[int, ...]]]:
