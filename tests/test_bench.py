@@ -403,12 +403,9 @@ def test_default_run_ids_are_those_of_stores_made_before_the_capacity_form() -> 
     assert run_id(sha, "highs", cumulative) != run_id(sha, "highs", SolveOptions())
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "results/reference/runs.sqlite was made from the instances before the route the model "
-    "prices included the gate and procedure; rerun benchmarks/reference.toml, then drop this"))
 def test_reference_store_resumes_with_nothing_to_redo(tmp_path: Path) -> None:
-    # the published reference store (made before the capacity form) holds every run its
-    # sweep plans today: running its command again would redo none
+    # the published reference store holds every run its sweep plans today: running its
+    # command again would redo none
     copy = tmp_path / "runs.sqlite"
     copy.write_bytes((REPO / "results/reference/runs.sqlite").read_bytes())
     plan = plan_sweep(load_sweep(REPO / "benchmarks/reference.toml"))
