@@ -61,20 +61,20 @@ def _rule(orders: set[Order], capacity: bool, objectives: frozenset[Objective], 
 FIXED, CLASSES, FREE = Order.FIXED, Order.CLASSES, Order.FREE
 RULES: tuple[Rule, ...] = (
     _rule({FIXED}, False, MEASURED, "dp", SPECIAL,
-          "proved every case, 11 to 2,000 receivers, 7.2x-2,459x faster than HiGHS and "
-          "CP-SAT wherever they proved it; 100,000 receivers in about 2 s"),
+          "proved every case, 11 to 2,000 receivers, 6.8x-1,149x faster than HiGHS and "
+          "CP-SAT wherever they proved it; 100,000 receivers in about 3 s"),
     _rule({FIXED}, False, UNMEASURED, "dp", None,
           "not measured for this objective; dp is exact for it and the fastest measured "
           f"method for the other objectives in this setting ({SPECIAL})"),
     _rule({FREE}, False, MEASURED, "lap", SPECIAL,
-          "proved every case, 11 to 2,000 receivers, 20x-4,718x faster than HiGHS and "
+          "proved every case, 11 to 2,000 receivers, 8.2x-4,176x faster than HiGHS and "
           "CP-SAT wherever they proved it"),
     _rule({FREE}, False, UNMEASURED, "lap", None,
           "not measured for this objective; lap is exact for it and the fastest measured "
           f"method for the other objectives in this setting ({SPECIAL})"),
     _rule({FIXED}, True, MEASURED, "bnb", BNB_FIXED,
-          "2.8x-232x faster than the best of HiGHS and CP-SAT on the wave cases both "
-          "proved, over 2.5x-86x on those only bnb proved in 20 s (100 and 200 receivers); "
+          "2.7x-102x faster than the best of HiGHS and CP-SAT on the wave cases both "
+          "proved, over 4.3x-130x on those only bnb proved in 20 s (100 and 200 receivers); "
           "proves total_time and min_fuel at 1,000 receivers; fastest exact method on every "
           "family in results/reference/report.md"),
     _rule({FIXED}, True, UNMEASURED, "bnb", None,
