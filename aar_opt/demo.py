@@ -31,7 +31,7 @@ from pathlib import Path
 from aar_opt.bench.harness import execute
 from aar_opt.bench.record import NOT_APPLICABLE, RunRecord, RunSpec, instance_hash, run_id
 from aar_opt.generate import generate
-from aar_opt.instance import instance_to_dict, save_instance
+from aar_opt.instance_format import instance_to_dict, save_instance
 from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.report.analysis import AGREEMENT_RTOL, analyse
 from aar_opt.report.anytime import measure_all, problem_figure

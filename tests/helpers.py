@@ -18,7 +18,7 @@ from hypothesis import assume
 
 from aar_opt.generate import generate
 from aar_opt.geometry import racetracks
-from aar_opt.instance import instance_from_dict, load_instance
+from aar_opt.instance_format import instance_from_dict, load_instance
 from aar_opt.options import Objective, Order
 from aar_opt.slots import Problem, build_problem
 from aar_opt.solvers.registry import get_solver

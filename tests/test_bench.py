@@ -22,7 +22,7 @@ from aar_opt.bench.record import instance_hash, run_id
 from aar_opt.bench.store import Store
 from aar_opt.bench.sweep import load_sweep, sweep_from_dict, sweep_text, sweeps_from_dict
 from aar_opt.cli import main
-from aar_opt.instance import instance_from_dict
+from aar_opt.instance_format import instance_from_dict
 from aar_opt.options import CapacityForm, Objective, SolveOptions
 from aar_opt.solvers import registry
 from tests.helpers import (

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from aar_opt.generate import generate
-from aar_opt.instance import load_instance
+from aar_opt.instance_format import load_instance
 from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.slots import Problem, build_problem
 from aar_opt.solvers.base import Status

@@ -9,7 +9,7 @@ import pytest
 
 import aar_opt.solvers.run as run_module
 from aar_opt.cli import main
-from aar_opt.instance import save_instance
+from aar_opt.instance_format import save_instance
 from aar_opt.options import SolveOptions
 from aar_opt.slots import Problem
 from aar_opt.solvers.base import Features, SolveResult, Status

@@ -44,7 +44,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from aar_opt.generate import FAMILIES
-from aar_opt.instance import Instance, instance_from_dict, load_instance
+from aar_opt.instance import Instance
+from aar_opt.instance_format import instance_from_dict, load_instance
 from aar_opt.options import CapacityForm, Objective, Order, Sequencing, SolveOptions
 from aar_opt.slots import build_problem
 from aar_opt.solvers.base import Solver, SolveResult, Status

@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 from aar_opt.cli import main
-from aar_opt.instance import load_instance
+from aar_opt.instance_format import load_instance
 from aar_opt.solvers import registry
 from tests.helpers import plugin_path
 

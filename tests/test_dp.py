@@ -18,7 +18,7 @@ from hypothesis import strategies as st
 
 from aar_opt.diagnose import earliest_slots_in_sequence
 from aar_opt.generate import FAMILIES
-from aar_opt.instance import instance_from_dict, load_instance
+from aar_opt.instance_format import instance_from_dict, load_instance
 from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.pair_index import PairTable, pair_index
 from aar_opt.pair_objective import pair_costs, schedule_objective

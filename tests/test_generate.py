@@ -22,7 +22,7 @@ from aar_opt.generate import (
     queues_overflow,
 )
 from aar_opt.geometry import clearance, racetracks
-from aar_opt.instance import instance_to_dict, load_instance, save_instance
+from aar_opt.instance_format import instance_to_dict, load_instance, save_instance
 from aar_opt.slots import build_problem
 from aar_opt.validate import validate
 

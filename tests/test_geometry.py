@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from aar_opt.geometry import clearance, distance_to_track_m, racetracks
-from aar_opt.instance import instance_from_dict
+from aar_opt.instance_format import instance_from_dict
 from tests.helpers import instance_dict, receiver
 
 

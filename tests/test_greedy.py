@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 
 from aar_opt.diagnose import earliest_slots_in_sequence
 from aar_opt.generate import FAMILIES, generate
-from aar_opt.instance import instance_from_dict
+from aar_opt.instance_format import instance_from_dict
 from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.slots import Problem, build_problem
 from aar_opt.solvers.base import Status

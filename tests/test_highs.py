@@ -28,7 +28,7 @@ import numpy as np
 import pytest
 
 from aar_opt.generate import generate
-from aar_opt.instance import instance_from_dict, load_instance
+from aar_opt.instance_format import instance_from_dict, load_instance
 from aar_opt.model import build_model
 from aar_opt.model.export import write_milp
 from aar_opt.options import Objective, Order, Sequencing, SolveOptions

@@ -4,7 +4,7 @@ import math
 import numpy as np
 import pytest
 
-from aar_opt.instance import (
+from aar_opt.instance_format import (
     FORMAT,
     check_instance,
     instance_from_dict,

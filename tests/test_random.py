@@ -7,7 +7,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from aar_opt.generate import FAMILIES, generate
-from aar_opt.instance import instance_from_dict
+from aar_opt.instance_format import instance_from_dict
 from aar_opt.options import Objective, SolveOptions
 from aar_opt.slots import build_problem
 from aar_opt.solvers.base import Status

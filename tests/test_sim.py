@@ -13,7 +13,7 @@ from aar_opt.cli import main
 from aar_opt.diagnose import earliest_slots_in_sequence
 from aar_opt.generate import generate
 from aar_opt.geometry import racetracks
-from aar_opt.instance import instance_from_dict, save_instance
+from aar_opt.instance_format import instance_from_dict, save_instance
 from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.schedule import make_schedule, schedule_to_dict
 from aar_opt.sim import FUEL_TOL_KG, SLOT_TOL_S, parse_failure, simulate

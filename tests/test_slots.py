@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 
 from aar_opt.geometry import racetracks
-from aar_opt.instance import instance_from_dict
+from aar_opt.instance_format import instance_from_dict
 from aar_opt.slots import arrival_windows, build_problem, derived_horizon, hold_s
 from tests.helpers import ELEVEN_KM_FROM_A, instance_dict, receiver, three_receivers
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from aar_opt.cli import main
-from aar_opt.instance import instance_from_dict, save_instance
+from aar_opt.instance_format import instance_from_dict, save_instance
 from aar_opt.schedule import load_schedule, make_schedule, schedule_from_dict, schedule_to_dict
 from aar_opt.validate import queue_points, validate
 from tests.helpers import ELEVEN_KM_FROM_A, instance_dict, receiver

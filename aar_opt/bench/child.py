@@ -24,7 +24,7 @@ from pathlib import Path
 from typing import Any
 
 from aar_opt.bench.record import NOT_APPLICABLE
-from aar_opt.instance import instance_from_dict
+from aar_opt.instance_format import instance_from_dict
 from aar_opt.options import SolveOptions
 from aar_opt.slots import build_problem
 from aar_opt.solvers import registry

@@ -17,7 +17,8 @@ import time
 from dataclasses import dataclass, field
 from typing import Any
 
-from aar_opt.instance import Instance, instance_to_dict
+from aar_opt.instance import Instance
+from aar_opt.instance_format import instance_to_dict
 from aar_opt.options import CapacityForm, SolveOptions
 from aar_opt.solvers.trace import TracePoint
 

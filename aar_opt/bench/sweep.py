@@ -55,7 +55,8 @@ from pathlib import Path
 from typing import Any
 
 from aar_opt.bench.record import instance_hash
-from aar_opt.instance import Instance, instance_to_dict, load_instance
+from aar_opt.instance import Instance
+from aar_opt.instance_format import instance_to_dict, load_instance
 from aar_opt.options import (
     DEFAULT_GAP,
     CapacityForm,

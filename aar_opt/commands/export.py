@@ -12,7 +12,7 @@ from pathlib import Path
 from typing import Any
 
 from aar_opt.commands.solve import add_model_options, options_from_args
-from aar_opt.instance import load_instance
+from aar_opt.instance_format import load_instance
 from aar_opt.model import build_model
 from aar_opt.model.export import write_milp
 from aar_opt.options import SolveOptions

@@ -6,7 +6,7 @@ import argparse
 from typing import Any
 
 from aar_opt.generate import FAMILIES, generate
-from aar_opt.instance import save_instance
+from aar_opt.instance_format import save_instance
 
 
 def register(subparsers: Any) -> None:

@@ -9,7 +9,7 @@ from typing import Any
 import numpy as np
 
 from aar_opt.geometry import clearance
-from aar_opt.instance import load_instance
+from aar_opt.instance_format import load_instance
 from aar_opt.slots import Problem, build_problem
 
 

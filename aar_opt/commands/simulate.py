@@ -7,7 +7,7 @@ import json
 import math
 from typing import Any
 
-from aar_opt.instance import load_instance
+from aar_opt.instance_format import load_instance
 from aar_opt.schedule import load_schedule
 from aar_opt.sim import DEFAULT_STEP_S, parse_failure, simulate, write_trajectories
 

@@ -103,7 +103,7 @@ def run_summary(run: CheckedRun, instance_name: str) -> dict[str, Any]:
 
 def run(args: argparse.Namespace) -> int:
     """Solve, validate, print (and write the schedule)."""
-    from aar_opt.instance import load_instance
+    from aar_opt.instance_format import load_instance
     from aar_opt.schedule import schedule_to_dict
     from aar_opt.slots import build_problem
     from aar_opt.solvers.base import Status

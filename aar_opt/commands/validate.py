@@ -9,7 +9,7 @@ import argparse
 import json
 from typing import Any
 
-from aar_opt.instance import load_instance
+from aar_opt.instance_format import load_instance
 from aar_opt.options import Order
 from aar_opt.schedule import load_schedule
 from aar_opt.validate import validate

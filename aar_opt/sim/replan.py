@@ -26,7 +26,7 @@ import math
 import numpy as np
 
 from aar_opt.diagnose import diagnose
-from aar_opt.instance import instance_from_dict, instance_to_dict
+from aar_opt.instance_format import instance_from_dict, instance_to_dict
 from aar_opt.options import Order, SolveOptions
 from aar_opt.sim.engine import Engine
 from aar_opt.sim.machine import State
