@@ -13,18 +13,12 @@ from hypothesis import strategies as st
 
 from aar_opt.cli import main
 from aar_opt.diagnose import earliest_slots_in_sequence
-from aar_opt.generate import (
-    FAMILIES,
-    MAX_DRAWS,
-    RESERVE_MARGIN_KG,
-    capacity_witness,
-    generate,
-    queues_overflow,
-)
+from aar_opt.generate import FAMILIES, MAX_DRAWS, RESERVE_MARGIN_KG, generate
 from aar_opt.geometry import clearance, racetracks
 from aar_opt.instance_format import instance_to_dict, load_instance, save_instance
 from aar_opt.slots import build_problem
 from aar_opt.validate import validate
+from aar_opt.witness import capacity_witness, queues_overflow
 
 SMALL = [("paper", 7, 1), ("paper", 6, 2), ("wave", 12, 1), ("wave", 10, 2), ("stream", 12, 2),
          ("tight", 9, 1), ("tight", 12, 2)]
