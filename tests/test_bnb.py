@@ -17,6 +17,7 @@ from aar_opt.slots import Problem, build_problem
 from aar_opt.solvers.base import Status
 from aar_opt.solvers.bnb import class_sets
 from aar_opt.solvers.bnb.class_sets import ClassSetChain
+from aar_opt.solvers.bnb.incumbent import greedy
 from aar_opt.solvers.bnb.prices import ThresholdLP, capacity_threshold
 from aar_opt.solvers.bnb.search import Search
 from aar_opt.solvers.run import solve
@@ -306,3 +307,22 @@ def test_crowded_classes_order_with_capacity_is_proven_by_the_chain() -> None:
     assert ours.status is Status.OPTIMAL and reference.status is Status.OPTIMAL, ours.message
     assert agree(ours.objective, reference.objective)
     assert ours.nodes == 1
+
+
+def test_lagrangian_proof_of_the_bottleneck_incumbent() -> None:
+    """wave 20x1 s0, classes, makespan, capacity on (it binds: 9201 s against 8801 s
+    without): from the greedy's incumbent, the Lagrangian dual of the capacity rows over the
+    class chain takes the better schedules it meets until it proves one optimal, HiGHS's
+    optimum, and makes the level the root's floor."""
+    problem = build_problem(generate("wave", 20, 1, 0).instance)
+    options = SolveOptions(objective=Objective.MAKESPAN, order=Order.CLASSES)
+    search = Search(problem, options)
+    greedy(problem, search.tables, search.state, search.best)
+    reference = solve(problem, "highs", options).result
+    assert reference.status is Status.OPTIMAL
+    search.open_root._prove_level(search.open, math.inf)
+    assert search.open.floor >= search.best.prune_level()
+    assert agree(search.best.value, reference.objective)
+    unpriced = solve(problem, "bnb", SolveOptions(objective=Objective.MAKESPAN,
+                                                  order=Order.CLASSES, capacity=False))
+    assert unpriced.result.objective < reference.objective - 1.0

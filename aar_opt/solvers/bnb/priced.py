@@ -24,7 +24,10 @@ the matching bound.
 - bottleneck objectives (``min_fuel``, ``makespan``): the least cost threshold whose LP of
   the order with capacity is feasible bounds every node (a threshold at the incumbent's
   level is tested first, one LP that often proves it); its LP solution guides an incumbent
-  and orders the children, the pairs within the threshold that the LP uses first.
+  and orders the children, the pairs within the threshold that the LP uses first. In the
+  ``classes`` order a Lagrangian dual of the capacity rows over the exact class chain then
+  tries to prove the incumbent (:meth:`OpenRoot._prove_level`), stronger than the LP, whose
+  class boundaries are fractional.
 """
 
 from __future__ import annotations
@@ -45,6 +48,7 @@ from aar_opt.solvers.bnb.open_order import ClassLayout, NodeBound, OpenOrder, Ou
 from aar_opt.solvers.bnb.prices import (
     CapacityPrices,
     capacity_prices,
+    capacity_rows,
     capacity_threshold,
 )
 from aar_opt.solvers.bnb.remaining import RemainingMatching
@@ -54,6 +58,9 @@ from aar_opt.solvers.bnb.tree import Incumbent
 CLASSES_LP_SHARE = 0.3  # of the time left, for the classes LP: past it, the free LP's prices
 FREE_LP_SHARE = 0.5  # of the time left, for the free LP: the search needs the rest
 THRESHOLD_SHARE = 0.5  # of the time left, for the bisection of the bottleneck threshold
+PROOF_SHARE = 0.5  # of the time left, for the Lagrangian proof of the bottleneck incumbent
+PROOF_ROUNDS = 50  # most multiplier steps per level: a proof comes within a few, or not soon
+PROOF_TOL = 1e-7  # least positive dual value that proves (the multipliers are of order 1)
 CHAIN_SHARE = 0.5  # of the time left, for the exact class chain at the root: its optimum
 # is often the optimum with capacity too, and its bound the best the search has
 CHAIN_ALONE_SHARE = 0.75  # the same without capacity, where the chain is the exact optimum
@@ -141,6 +148,8 @@ class OpenRoot:
         chain = next((b for b in brancher.bounds if isinstance(b, ClassSetChain)), None)
         if self.tables.is_max:
             brancher.floor = max(brancher.floor, self._threshold(deadline, brancher))
+            if self.options.order is Order.CLASSES:
+                self._prove_level(brancher, deadline)
             return
         prices = self.prices = self._prices(deadline)
         if prices is None:
@@ -225,6 +234,52 @@ class OpenRoot:
                 break
             lam = np.maximum(0.0, lam + theta * (self.best.value - value) / norm * slack)
         return best
+
+    def _prove_level(self, brancher: OpenOrder, deadline: float) -> None:
+        """Bottleneck objectives of the ``classes`` order: prove that no schedule beats the
+        incumbent, by a Lagrangian dual of the capacity rows over the exact class chain,
+        within ``PROOF_SHARE`` of the time left.
+
+        Every pair at or above the prune level is banned (no better schedule takes one). For
+        multipliers ``lam >= 0`` on the rows ``A x <= m``, if the chain's least cost of
+        ``lam' A x`` less ``m * sum(lam)`` is positive, every classes schedule on the pairs
+        left overfills a pass: the incumbent is optimal, and the level is every node's
+        floor. The multipliers step along the passes the chain's schedule overfills; a
+        schedule that overfills none beats the incumbent, and the proof starts again at its
+        level."""
+        stop = time.perf_counter() + PROOF_SHARE * _left(deadline)
+        tb, state = self.tables, self.state
+        rows, m = capacity_rows(self.problem, self.options.order)
+        while brancher.floor < self.best.prune_level() and time.perf_counter() < stop:
+            level = self.best.prune_level()
+            above = state.alive() & (tb.cost_array >= level)
+            if above.any():
+                self.best.note_pruned(float(tb.cost_array[above].min()))
+                state.ban(~above)
+            lam = np.zeros(rows.shape[0])
+            for _ in range(PROOF_ROUNDS):
+                pair_cost = rows.T @ lam
+                chain = ClassSetChain(dataclasses.replace(
+                    tb, cost=pair_cost.tolist(), cost_array=pair_cost, is_max=False),
+                    state, self.layout)
+                chain.deadline = stop
+                try:
+                    value, pairs = chain.root()
+                except OutOfTime:
+                    return
+                if pairs is None or value - m * lam.sum() > PROOF_TOL:
+                    brancher.floor = max(brancher.floor, level)
+                    return
+                x = np.zeros(rows.shape[1])
+                x[pairs] = 1.0
+                over = rows @ x - m
+                if (over <= 0).all():  # it meets capacity: a better schedule
+                    offer(tb, state, self.best, pairs)
+                    break
+                over[(lam <= 0) & (over < 0)] = 0.0
+                lam = np.maximum(0.0, lam + over / float(np.linalg.norm(over)))
+            else:
+                return
 
     def _prices(self, deadline: float) -> CapacityPrices | None:
         banned = ~self.state.alive()

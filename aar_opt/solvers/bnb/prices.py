@@ -99,6 +99,15 @@ def _upper(model: MilpModel, out: BoolArray) -> FloatArray:
     return np.where(closed, 0.0, model.col_upper)
 
 
+def capacity_rows(problem: Problem, order: Order) -> tuple[scipy.sparse.csr_array, int]:
+    """The capacity rows C4 on the pair columns (one ``sum x <= m`` row per pass that can
+    bind, as in :func:`_relaxation`) and m."""
+    model = _relaxation(problem, order, Sequencing.DISAGGREGATED)
+    start, stop = next((a, b) for name, a, b in model.blocks if name == "capacity")
+    rows = scipy.sparse.csr_array(model.A[start:stop, :len(problem.pairs)])
+    return rows, problem.instance.queue_points_per_side
+
+
 def capacity_prices(problem: Problem, cost: FloatArray, banned: BoolArray, order: Order,
                     threads: int = 1, seconds: float = math.inf) -> CapacityPrices | None:
     """The LP relaxation of ``order`` with capacity (time-indexed sequencing) for pair costs
