@@ -81,15 +81,14 @@ RULES: tuple[Rule, ...] = (
           "not measured for this objective; bnb is exact for it and the fastest measured "
           f"method for the other objectives in this setting ({BNB_FIXED})"),
     _rule({CLASSES, FREE}, True, MEASURED, "bnb", BNB_ORDERS,
-          "proved 76 of the 78 paper and medium cases in 20 s (HiGHS or CP-SAT 73); 2.3x "
-          "(tight) to 7.7x (wave) faster than the best of HiGHS and CP-SAT (shifted "
-          "geometric mean per family), slower on 3 cases where they need 0.1 s or more "
-          "(0.61x-0.96x)"),
+          "proved 77 of the 78 paper and medium cases in 20 s (HiGHS or CP-SAT 73); 2.5x "
+          "(tight) to >12x (wave) faster than the best of HiGHS and CP-SAT (shifted "
+          "geometric mean per family), and never slower where they need 0.1 s or more"),
     _rule({CLASSES, FREE}, True, UNMEASURED, "bnb", None,
           "not measured for this objective; bnb is exact for it, as for the measured "
           f"objectives in this setting ({BNB_ORDERS})"),
     _rule({CLASSES}, False, MEASURED, "bnb", BNB_ORDERS,
-          "its exact class chain proved all 39 cases, 16x-47x faster than HiGHS (shifted "
+          "its exact class chain proved all 39 cases, 12x-48x faster than HiGHS (shifted "
           "geometric mean per objective), which proved 34"),
     _rule({CLASSES}, False, UNMEASURED, "bnb", None,
           "not measured for this objective; bnb is exact for it and the fastest measured "
