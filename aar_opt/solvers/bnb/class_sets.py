@@ -80,7 +80,7 @@ class ClassSetChain:
         them (:class:`~aar_opt.solvers.bnb.classes.ClassChain`): a schedule and its cost, in
         a fraction of the time, but no bound. :class:`OutOfTime` past the deadline."""
         tb, members = self.tables, self.layout.members
-        counts = ClassChain(tb, self.state, self.layout)
+        counts = ClassChain(tb, self.state, self.layout)  # ranks a beam's states
         counts.deadline = self.deadline
         # state (floor bucket, slots taken there) -> (cost so far, pairs as a linked list)
         layer: dict[tuple[int, frozenset[int]], tuple[float, Trail]] = {
