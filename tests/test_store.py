@@ -177,3 +177,32 @@ def test_a_store_made_before_traces_opens_and_takes_them(tmp_path: Path) -> None
         assert store.insert(_record("paper-b")) is True
         old, new = store.records()
     assert old.trace == () and len(new.trace) == 3
+
+
+def test_a_store_read_only_is_left_as_it_was(tmp_path: Path) -> None:
+    """``report`` opens a store read-only: a store made before the traces table and the
+    ``store_s`` column reads (no trace, ``store_s`` unset) and stays byte for byte, with no
+    table added; a missing file or another SQLite file is refused by name."""
+    path = tmp_path / "old.sqlite"
+    with Store(path) as store:
+        store.insert(_record("paper-a"))
+    with sqlite3.connect(path) as db:
+        db.execute("DROP TABLE traces")
+        db.execute("ALTER TABLE runs DROP COLUMN store_s")
+        db.execute("PRAGMA journal_mode=DELETE")
+    before = path.read_bytes()
+    with Store(path, read_only=True) as store:
+        (record,) = store.records()
+    assert record.instance_name == "paper-a" and record.trace == ()
+    assert record.store_s is None or math.isnan(record.store_s)
+    assert path.read_bytes() == before
+    with sqlite3.connect(path) as db:
+        assert "traces" not in {row[0] for row in db.execute(
+            "SELECT name FROM sqlite_master WHERE type = 'table'")}
+    with pytest.raises(FileNotFoundError, match="missing.sqlite"):
+        Store(tmp_path / "missing.sqlite", read_only=True)
+    other = tmp_path / "other.sqlite"
+    with sqlite3.connect(other) as db:
+        db.execute("CREATE TABLE t (a)")
+    with pytest.raises(ValueError, match="not an aar-opt result store"):
+        Store(other, read_only=True)

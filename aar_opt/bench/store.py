@@ -57,13 +57,24 @@ _RUN_COLUMNS = ", ".join(
 
 
 class Store:
-    """An open result store (created when missing). Use as a context manager or :meth:`close`."""
+    """An open result store (created when missing). Use as a context manager or :meth:`close`.
 
-    def __init__(self, path: str | Path) -> None:
+    ``read_only``: open an existing store without changing it (``report``): a store written
+    before the traces table or a column existed reads as if it were empty or ``NULL``."""
+
+    def __init__(self, path: str | Path, read_only: bool = False) -> None:
         self.path = Path(path)
+        self._claims_ready = False
+        if read_only:
+            if not self.path.is_file():
+                raise FileNotFoundError(f"{self.path}: no such store")
+            self._db = sqlite3.connect(f"{self.path.resolve().as_uri()}?mode=ro", uri=True,
+                                       timeout=30.0)
+            self._db.row_factory = sqlite3.Row
+            self._check_schema()
+            return
         self._db = sqlite3.connect(self.path, timeout=30.0)
         self._db.row_factory = sqlite3.Row
-        self._claims_ready = False
         self._db.execute("PRAGMA journal_mode=WAL")
         self._db.execute("PRAGMA synchronous=NORMAL")
         with self._db:
@@ -78,7 +89,18 @@ class Store:
                              "incumbent REAL, bound REAL)")
             self._db.execute("CREATE INDEX IF NOT EXISTS traces_run ON traces (run_id)")
             self._db.execute("INSERT OR IGNORE INTO meta VALUES ('schema', ?)", (SCHEMA_VERSION,))
-        schema = self._db.execute("SELECT value FROM meta WHERE key = 'schema'").fetchone()[0]
+        self._check_schema()
+
+    def _tables(self) -> set[str]:
+        return {row[0] for row in self._db.execute(
+            "SELECT name FROM sqlite_master WHERE type = 'table'")}
+
+    def _check_schema(self) -> None:
+        """``ValueError`` unless the file is a store of this schema."""
+        if not {"runs", "meta"} <= self._tables():
+            raise ValueError(f"{self.path}: not an aar-opt result store")
+        row = self._db.execute("SELECT value FROM meta WHERE key = 'schema'").fetchone()
+        schema = row[0] if row else None
         if schema != SCHEMA_VERSION:
             raise ValueError(f"{self.path}: store schema {schema!r}, expected {SCHEMA_VERSION!r}")
 
@@ -205,12 +227,16 @@ class Store:
         traces = self.traces()
         rows = self._db.execute(
             "SELECT * FROM runs ORDER BY instance_name, solver, started_at, run_id")
-        return [RunRecord.from_row(dict(row), traces.get(row["run_id"], ())) for row in rows]
+        unset = dict.fromkeys(COLUMNS)  # columns a store older than them lacks
+        return [RunRecord.from_row(unset | dict(row), traces.get(row["run_id"], ()))
+                for row in rows]
 
     def traces(self) -> dict[str, tuple[TracePoint, ...]]:
         """The stored trace of each run, records in the order written (of time); ``NULL``
         read as NaN."""
         found: dict[str, list[TracePoint]] = defaultdict(list)
+        if "traces" not in self._tables():  # a store written before traces were kept
+            return {}
         for run, t_s, incumbent, bound in self._db.execute(
                 "SELECT run_id, t_s, incumbent, bound FROM traces ORDER BY run_id, rowid"):
             found[run].append(TracePoint(t_s, _nan(incumbent), _nan(bound)))
@@ -239,6 +265,8 @@ class Store:
 
     def sweeps(self) -> list[dict[str, Any]]:
         """Every recorded ``bench`` invocation, oldest first."""
+        if "sweeps" not in self._tables():
+            return []
         return [dict(row) for row in self._db.execute("SELECT * FROM sweeps ORDER BY id")]
 
 

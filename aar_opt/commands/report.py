@@ -37,7 +37,7 @@ def run(args: argparse.Namespace) -> int:
     if not Path(args.store).exists():
         raise ValueError(f"--store {args.store}: no such file")
     if args.export_csv or args.export_parquet:
-        with Store(args.store) as store:
+        with Store(args.store, read_only=True) as store:
             if args.export_csv:
                 count = export_csv(store, args.export_csv)
                 print(f"{count} runs written to {args.export_csv}")

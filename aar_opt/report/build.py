@@ -227,7 +227,7 @@ def write_report(store_path: str | Path, out_dir: str | Path, fmt: str = "md",
     if fmt not in FORMATS:
         raise ValueError(f"format {fmt!r} is not one of {', '.join(FORMATS)}")
     out = Path(out_dir)
-    with Store(store_path) as store:
+    with Store(store_path, read_only=True) as store:
         records, sweeps = store.records(), store.sweeps()
     if not records:
         raise ValueError(f"{store_path}: the store holds no run")
