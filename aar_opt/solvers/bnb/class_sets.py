@@ -53,7 +53,6 @@ class ClassSetChain:
     def __init__(self, tables: Tables, state: Occupancy, layout: ClassLayout) -> None:
         self.tables, self.state, self.layout = tables, state, layout
         self.memo: dict[Key, float] = {}
-        self.best_move: dict[Key, Move] = {}
         self.deadline = INF  # perf_counter s: past it the chain gives no bound (-inf)
         # the last class with a pair on each slot: a slot taken by an earlier class matters
         # to a state of class c only when it is at least c
@@ -66,7 +65,7 @@ class ClassSetChain:
     def lower_bound(self, depth: int, cost: float, path: list[int], level: float) -> float:
         """``cost`` plus the chain bound of positions ``depth``.. (-inf past the deadline)."""
         try:
-            value, _ = self._from_node(depth, path)
+            value = self._from_node(depth, path)
         except OutOfTime:
             return -INF
         return self.tables.combine(cost, value)
@@ -94,11 +93,11 @@ class ClassSetChain:
             for (floor, taken), (so_far, trail) in states:
                 if time.perf_counter() > self.deadline:
                     raise OutOfTime
-                for cost, end, slots, pairs in self._ends(receivers, floor, taken, False):
-                    key = (end, self._relevant(slots | taken if end == floor else slots, c + 1))
-                    value = tb.combine(so_far, cost)
-                    if value < following.get(key, (INF,))[0]:
-                        following[key] = (value, (pairs, trail))
+                for move in self._ends(receivers, floor, taken, False):
+                    _, end, slots_after = self._next_key((c, floor, taken), move)
+                    value = tb.combine(so_far, move[0])
+                    if value < following.get((end, slots_after), (INF,))[0]:
+                        following[end, slots_after] = (value, (move[3], trail))
             if not following:
                 return INF, None
             layer = following
@@ -109,11 +108,12 @@ class ClassSetChain:
             trail = trail[1]
         return value, schedule
 
-    def _next_key(self, c: int, move: Move, key: Key | None = None) -> Key:
-        """State after class c takes ``move`` (from ``key``, or from the root's state)."""
+    def _next_key(self, key: Key, move: Move) -> Key:
+        """State after the class of ``key`` takes ``move``."""
+        c, floor, taken = key
         _, end, slots, _ = move
-        if key is not None and key[1] == end:
-            slots = slots | key[2]
+        if floor == end:
+            slots = slots | taken
         return c + 1, end, self._relevant(slots, c + 1)
 
     def _relevant(self, slots: frozenset[int], c: int) -> frozenset[int]:
@@ -122,11 +122,11 @@ class ClassSetChain:
         last = self.last_class
         return frozenset(s for s in slots if last[s] >= c)
 
-    def _from_node(self, depth: int, path: list[int]) -> tuple[float, Move | None]:
+    def _from_node(self, depth: int, path: list[int]) -> float:
         tb, layout = self.tables, self.layout
         below, above, rest = layout.current(depth, path)
         later = layout.class_of[layout.order[depth]] + 1
-        best, chosen = INF, None
+        best = INF
         for move in self._ends(rest, below, frozenset(), True):
             term, last, slots, _ = move
             floor = max(above, last)
@@ -136,9 +136,8 @@ class ClassSetChain:
             if last == floor:
                 taken |= slots
             value = tb.combine(term, self._chain(later, floor, self._relevant(taken, later)))
-            if value < best:
-                best, chosen = value, move
-        return best, chosen
+            best = min(best, value)
+        return best
 
     def _ends(self, receivers: list[int], floor: int, taken: frozenset[int],
               fixed_state: bool) -> list[Move]:
@@ -211,8 +210,7 @@ class ClassSetChain:
         return chain_over_classes(
             (c0, f0, taken0), len(members), self.tables,
             lambda key: self._ends(members[key[0]], key[1], key[2], False),
-            lambda key, move: self._next_key(key[0], move, key), self.memo, self.deadline,
-            self.best_move)
+            self._next_key, self.memo, self.deadline)
 
 
 def _undominated(layer: dict[tuple[int, frozenset[int]], tuple[float, Trail]]

@@ -89,11 +89,11 @@ Move = TypeVar("Move", bound=tuple[Any, ...])  # a class's move; its first item 
 def chain_over_classes(start: State, n_classes: int, tables: Tables,
                        moves: Callable[[State], list[Move]],
                        after: Callable[[State, Move], State], memo: dict[State, float],
-                       deadline: float, chosen: dict[State, Move] | None = None) -> float:
+                       deadline: float) -> float:
     """Least cost of the classes from state ``start``: a DP over classes, each of a state's
     ``moves`` (cost first) leading to the state ``after`` it of the next class. Memoised in
-    ``memo`` (each state's best move in ``chosen``); an explicit stack, as deep as the
-    classes; :class:`OutOfTime` past ``deadline`` (perf_counter s)."""
+    ``memo``; an explicit stack, as deep as the classes; :class:`OutOfTime` past
+    ``deadline`` (perf_counter s)."""
     pending: dict[State, tuple[list[Move], list[State]]] = {}
     stack = [start]
     steps = 0
@@ -118,14 +118,10 @@ def chain_over_classes(start: State, n_classes: int, tables: Tables,
         if waiting:
             stack.extend(waiting)
             continue
-        best, best_move = INF, None
+        best = INF
         for move, k in zip(options, nexts, strict=True):
-            value = tables.combine(move[0], memo[k])
-            if value < best:
-                best, best_move = value, move
+            best = min(best, tables.combine(move[0], memo[k]))
         memo[key] = best
-        if chosen is not None and best_move is not None:
-            chosen[key] = best_move
         del pending[key]
         stack.pop()
     return memo[start]
