@@ -14,7 +14,7 @@ from aar_opt.generate import generate
 from aar_opt.instance_format import load_instance
 from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.slots import Problem, build_problem
-from aar_opt.solvers.base import Status
+from aar_opt.solvers.base import SolveResult, Status
 from aar_opt.solvers.bnb import class_sets
 from aar_opt.solvers.bnb.class_sets import ClassSetChain
 from aar_opt.solvers.bnb.incumbent import greedy
@@ -37,6 +37,15 @@ CASES = {
 def problem_of(case: str) -> Problem:
     family, n, k, seed = CASES[case]
     return build_problem(generate(family, n, k, seed).instance)
+
+
+def _proves_highs_optimum(problem: Problem, options: SolveOptions) -> SolveResult:
+    """bnb's result on ``problem``, checked optimal and equal to HiGHS's proven optimum."""
+    ours = solve(problem, "bnb", options).result
+    reference = solve(problem, "highs", options).result
+    assert ours.status is Status.OPTIMAL and reference.status is Status.OPTIMAL, ours.message
+    assert agree(ours.objective, reference.objective)
+    return ours
 
 
 def _bound_is_valid(objective: Objective, bound: float, optimum: float) -> bool:
@@ -68,11 +77,8 @@ def test_agrees_with_highs(case: str, order: Order, capacity: bool, objective: O
 def test_binding_capacity_agrees_with_highs() -> None:
     """wave, 60 receivers, 2 tankers: capacity raises the optimum (by 3.6 %); both agree."""
     problem = build_problem(generate("wave", 60, 2, 0).instance)
-    ours = solve(problem, "bnb", SolveOptions()).result
-    reference = solve(problem, "highs", SolveOptions()).result
+    ours = _proves_highs_optimum(problem, SolveOptions())
     without = solve(problem, "bnb", SolveOptions(capacity=False)).result
-    assert ours.status is Status.OPTIMAL and reference.status is Status.OPTIMAL
-    assert agree(ours.objective, reference.objective)
     assert ours.objective > without.objective * (1 + 1e-3)
 
 
@@ -82,12 +88,9 @@ def test_binding_capacity_mean_fuel_agrees_with_highs(n: int, k: int, seed: int)
     bound) is not a schedule, and the search finds HiGHS's optimum."""
     problem = build_problem(generate("wave", n, k, seed).instance)
     options = SolveOptions(objective=Objective.MEAN_FUEL)
-    ours = solve(problem, "bnb", options).result
-    reference = solve(problem, "highs", options).result
+    ours = _proves_highs_optimum(problem, options)
     without = solve(problem, "dp", SolveOptions(objective=Objective.MEAN_FUEL,
                                                 capacity=False)).result
-    assert ours.status is Status.OPTIMAL and reference.status is Status.OPTIMAL
-    assert agree(ours.objective, reference.objective)
     assert ours.objective < without.objective * (1 - 1e-5)
 
 
@@ -104,12 +107,9 @@ def test_classes_order_agrees_with_highs_on_medium_sets(name: str, objective: Ob
     family = name.split("-")[0]
     problem = build_problem(load_instance(INSTANCES / family / "medium" / f"{name}.json"))
     options = SolveOptions(objective=objective, order=Order.CLASSES, time_limit_s=30.0)
-    ours = solve(problem, "bnb", options).result
-    reference = solve(problem, "highs", options).result
+    ours = _proves_highs_optimum(problem, options)
     free = solve(problem, "lap", SolveOptions(objective=objective, order=Order.FREE,
                                               capacity=False)).result
-    assert ours.status is Status.OPTIMAL and reference.status is Status.OPTIMAL, ours.message
-    assert agree(ours.objective, reference.objective)
     assert not math.isclose(ours.objective, free.objective, rel_tol=1e-3)
 
 
@@ -187,12 +187,9 @@ def test_priced_capacity_agrees_with_highs_where_capacity_binds(
     family = name.split("-")[0]
     problem = build_problem(load_instance(INSTANCES / family / "medium" / f"{name}.json"))
     options = SolveOptions(objective=objective, order=order, time_limit_s=30.0)
-    ours = solve(problem, "bnb", options).result
-    reference = solve(problem, "highs", options).result
+    ours = _proves_highs_optimum(problem, options)
     without = solve(problem, "highs", SolveOptions(objective=objective, order=order,
                                                    capacity=False, time_limit_s=30.0)).result
-    assert ours.status is Status.OPTIMAL and reference.status is Status.OPTIMAL, ours.message
-    assert agree(ours.objective, reference.objective)
     assert without.status is Status.OPTIMAL
     assert not agree(ours.objective, without.objective)
 
@@ -230,11 +227,7 @@ def test_free_order_assignment_is_proven_at_the_root(capacity: bool,
     problem = build_problem(load_instance(INSTANCES / "tight" / "medium"
                                           / "tight-n200-k4-s0.json"))
     options = SolveOptions(objective=objective, order=Order.FREE, capacity=capacity)
-    ours = solve(problem, "bnb", options).result
-    reference = solve(problem, "highs", options).result
-    assert ours.status is Status.OPTIMAL and reference.status is Status.OPTIMAL, ours.message
-    assert agree(ours.objective, reference.objective)
-    assert ours.nodes == 1
+    assert _proves_highs_optimum(problem, options).nodes == 1
 
 
 def test_the_class_chain_schedule_is_repaired_where_capacity_breaks_it() -> None:
@@ -302,11 +295,7 @@ def test_crowded_classes_order_with_capacity_is_proven_by_the_chain() -> None:
     chain runs at the root, and its schedule is HiGHS's optimum, proven without branching."""
     problem = build_problem(generate("wave", 16, 8, seed=0).instance)
     options = SolveOptions(objective=Objective.TOTAL_TIME, order=Order.CLASSES)
-    ours = solve(problem, "bnb", options).result
-    reference = solve(problem, "highs", options).result
-    assert ours.status is Status.OPTIMAL and reference.status is Status.OPTIMAL, ours.message
-    assert agree(ours.objective, reference.objective)
-    assert ours.nodes == 1
+    assert _proves_highs_optimum(problem, options).nodes == 1
 
 
 def test_lagrangian_proof_of_the_bottleneck_incumbent() -> None:
