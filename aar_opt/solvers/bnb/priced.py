@@ -47,8 +47,8 @@ from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout, NodeBound, OpenOrder, OutOfTime
 from aar_opt.solvers.bnb.prices import (
     CapacityPrices,
+    capacity_matrix,
     capacity_prices,
-    capacity_rows,
     capacity_threshold,
 )
 from aar_opt.solvers.bnb.remaining import RemainingMatching
@@ -249,7 +249,7 @@ class OpenRoot:
         level."""
         stop = time.perf_counter() + PROOF_SHARE * _left(deadline)
         tb, state = self.tables, self.state
-        rows, m = capacity_rows(self.problem, self.options.order)
+        rows, m = capacity_matrix(self.problem)
         while brancher.floor < self.best.prune_level() and time.perf_counter() < stop:
             level = self.best.prune_level()
             above = state.alive() & (tb.cost_array >= level)

@@ -24,6 +24,7 @@ import scipy.sparse
 from numpy.typing import NDArray
 
 from aar_opt.model import MilpModel, build_model
+from aar_opt.model.capacity import capacity_rows
 from aar_opt.options import CapacityForm, Objective, Order, Sequencing, SolveOptions
 from aar_opt.slots import Problem
 from aar_opt.solvers.matching import least_passing
@@ -99,12 +100,12 @@ def _upper(model: MilpModel, out: BoolArray) -> FloatArray:
     return np.where(closed, 0.0, model.col_upper)
 
 
-def capacity_rows(problem: Problem, order: Order) -> tuple[scipy.sparse.csr_array, int]:
-    """The capacity rows C4 on the pair columns (one ``sum x <= m`` row per pass that can
-    bind, as in :func:`_relaxation`) and m."""
-    model = _relaxation(problem, order, Sequencing.DISAGGREGATED)
-    start, stop = next((a, b) for name, a, b in model.blocks if name == "capacity")
-    rows = scipy.sparse.csr_array(model.A[start:stop, :len(problem.pairs)])
+def capacity_matrix(problem: Problem) -> tuple[scipy.sparse.csr_array, int]:
+    """The capacity rows C4 on the pair columns, in the interval form that
+    :func:`_relaxation` uses (one ``sum x <= m`` row per pass that can bind), and m."""
+    n = len(problem.pairs)
+    block, _ = capacity_rows(problem, CapacityForm.INTERVAL, n)
+    rows = scipy.sparse.csr_array((block.val, (block.row, block.col)), shape=(len(block), n))
     return rows, problem.instance.queue_points_per_side
 
 
