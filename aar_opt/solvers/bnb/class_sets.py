@@ -227,27 +227,28 @@ def _undominated(layer: dict[tuple[int, frozenset[int]], tuple[float, Trail]]
 
 
 class _Cells:
-    """The pairs of a class's rows as arrays (row, pair, slot, bucket, cost, column), for the
-    assignments of :meth:`assign`."""
+    """A class's rows as a dense (row, slot column) matrix of pair costs and pairs, with the
+    slot and bucket of every pair, for its assignments (:meth:`assign`) and enumerations
+    (:meth:`_enumerated`)."""
 
     def __init__(self, tables: Tables, rows: list[IntArray], pair_slot: IntArray) -> None:
         self.n_rows = len(rows)
-        self.row = np.repeat(np.arange(len(rows)), [len(row) for row in rows])
-        self.pair = np.concatenate(rows)
-        self.slot = pair_slot[self.pair]
-        self.bucket = tables.pair_bucket[self.pair]
-        self.cost = tables.cost_array[self.pair]
+        row = np.repeat(np.arange(len(rows)), [len(r) for r in rows])
+        pair = np.concatenate(rows)
+        cost = tables.cost_array[pair]
+        self.slot = pair_slot[pair]
+        self.bucket = tables.pair_bucket[pair]
         self.columns, column = np.unique(self.slot, return_inverse=True)
         self.column_bucket = tables.slot_bucket[self.columns]
         # the cost and the pair of each (row, column) cell, FORBIDDEN and -1 where none
         self.matrix = np.full((self.n_rows, len(self.columns)), FORBIDDEN)
-        self.matrix[self.row, column] = self.cost
+        self.matrix[row, column] = cost
         self.pairs = np.full(self.matrix.shape, -1, dtype=np.int64)
-        self.pairs[self.row, column] = self.pair
+        self.pairs[row, column] = pair
         self.bottleneck = tables.is_max
         # a forced column is worth more than any difference of real costs: all of them are
         # taken whenever they can be
-        self.force = 2.0 * len(rows) * float(np.abs(self.cost).max(initial=0.0)) + 1.0
+        self.force = 2.0 * len(rows) * float(np.abs(cost).max(initial=0.0)) + 1.0
 
     def cheapest(self) -> tuple[float, list[int]]:
         """The least cost of one pair per row on distinct slots, and its pairs (inf and []
