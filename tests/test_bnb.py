@@ -17,6 +17,7 @@ from aar_opt.slots import Problem, build_problem
 from aar_opt.solvers.base import SolveResult, Status
 from aar_opt.solvers.bnb import class_sets
 from aar_opt.solvers.bnb.class_sets import ClassSetChain
+from aar_opt.solvers.bnb.fixed_prices import price_sequence
 from aar_opt.solvers.bnb.incumbent import greedy
 from aar_opt.solvers.bnb.prices import ThresholdLP, capacity_threshold
 from aar_opt.solvers.bnb.search import Search
@@ -84,14 +85,36 @@ def test_binding_capacity_agrees_with_highs() -> None:
 
 @pytest.mark.parametrize(("n", "k", "seed"), [(20, 1, 0), (30, 2, 2), (40, 2, 3)])
 def test_binding_capacity_mean_fuel_agrees_with_highs(n: int, k: int, seed: int) -> None:
-    """mean_fuel where capacity lowers the optimum: the optimum without capacity (the root
-    bound) is not a schedule, and the search finds HiGHS's optimum."""
+    """mean_fuel where capacity lowers the optimum: the optimum without capacity is not a
+    schedule; the capacity multipliers of the priced sequence DP meet HiGHS's optimum at the
+    root, with no branching."""
     problem = build_problem(generate("wave", n, k, seed).instance)
     options = SolveOptions(objective=Objective.MEAN_FUEL)
     ours = _proves_highs_optimum(problem, options)
     without = solve(problem, "dp", SolveOptions(objective=Objective.MEAN_FUEL,
                                                 capacity=False)).result
     assert ours.objective < without.objective * (1 - 1e-5)
+    assert ours.nodes == 1
+
+
+def test_priced_sequence_bound_lies_between_both_optima() -> None:
+    """tight 50x1 s0, fixed, mean_fuel (capacity lowers the optimum by 3.4 %): the priced
+    sequence DP's bound is valid, and far nearer the optimum than the optimum without
+    capacity, the bound it starts from; the search closes the rest."""
+    problem = build_problem(generate("tight", 50, 1, 0).instance)
+    options = SolveOptions(objective=Objective.MEAN_FUEL)
+    search = Search(problem, options)
+    greedy(problem, search.tables, search.state, search.best)
+    assert search.fixed is not None
+    priced = price_sequence(problem, search.tables, search.state, search.best,
+                            search.fixed.order, search.fixed.tanker_bit, math.inf)
+    assert priced is not None
+    optimum = _proves_highs_optimum(problem, options).objective
+    without = solve(problem, "dp", SolveOptions(objective=Objective.MEAN_FUEL,
+                                                capacity=False)).result.objective
+    bound = -priced.value  # the search minimises minus the mean fuel
+    assert _bound_is_valid(Objective.MEAN_FUEL, bound, optimum)
+    assert bound - optimum < 0.01 * (without - optimum)
 
 
 @pytest.mark.parametrize(("name", "objective"), [
@@ -129,7 +152,7 @@ def test_time_limit_returns_schedule_and_valid_bound() -> None:
 
 
 def test_time_limit_bound_for_a_maximised_objective() -> None:
-    problem = build_problem(generate("wave", 60, 8, 0).instance)  # seconds to optimum
+    problem = build_problem(generate("wave", 300, 8, 0).instance)  # seconds to optimum
     options = SolveOptions(objective=Objective.MEAN_FUEL, time_limit_s=0.2)
     limited = solve(problem, "bnb", options).result
     assert limited.status in (Status.FEASIBLE, Status.TIME_LIMIT_NO_SOLUTION), limited.message

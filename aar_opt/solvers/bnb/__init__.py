@@ -14,7 +14,8 @@ Where what is:
 - :mod:`.occupancy`: slots taken, queue occupancy, banned pairs along the path; the
   capacity ban that holds in every order.
 - :mod:`.fixed`: the fixed order's brancher: capacity look-ahead sweep, cost-to-go,
-  Lagrangian use, fixed-order capacity bans. :mod:`.bounds`: its Lagrangian DP.
+  Lagrangian use, fixed-order capacity bans. :mod:`.bounds`: its Lagrangian DP of buckets;
+  :mod:`.fixed_prices`: capacity priced into its exact sequence DP.
   :mod:`.sweep`: the memoised earliest sweep (fixed and virtual receivers).
   :mod:`.dominance`: the fixed order's dominance of equal states.
 - :mod:`.open_order`: the ``classes`` / ``free`` brancher over an ordered list of node

@@ -1,16 +1,21 @@
 """Bounds of the fixed order: the earliest sweep with a capacity look-ahead, the memoised
-tail, capacity bans, the exact cost-to-go without capacity and the Lagrangian DP.
+tail, capacity bans, the priced sequence DP, the exact cost-to-go and the Lagrangian DP.
 
 - The earliest sweep (:mod:`.sweep`) over the receivers in sequence order: exact without
   capacity for the time objectives; for the fuel objectives each receiver's term is the best
   fuel of a pair at or after its sweep time. The first ``LOOK_AHEAD`` receivers also respect
   the slots and the queue occupancy already fixed (capacity look-ahead); past them the
-  memoised tail. For the fuel objectives the Lagrangian DP (:mod:`.bounds`) adds its bound.
+  memoised tail.
+- ``mean_fuel`` with capacity: the capacity multipliers of the exact sequence DP
+  (:mod:`.fixed_prices`), within a ``PRICED_SHARE`` of the time left. Their bound is the
+  root's, often equal to the optimum, which the ascent then finds too.
 - ``mean_fuel``: the exact cost-to-go without capacity
   (:class:`aar_opt.solvers.instant_dp.CostToGo`, the DP run backwards over instants and the
-  tankers used at them), in place of the sweep's tail, if it is built within a
-  ``COST_TO_GO_SHARE`` of the time left. Its optimum bounds the root, and is the incumbent
-  when it meets capacity.
+  tankers used at them), on the priced pair costs where the multipliers were found, in place
+  of the sweep's tail, if it is built within a ``COST_TO_GO_SHARE`` of the time left. Its
+  optimum is offered as an incumbent.
+- The other fuel objective, and ``mean_fuel`` without a cost-to-go: the Lagrangian DP of the
+  bucket relaxation (:mod:`.bounds`).
 - With capacity, bans before the search (:func:`ban_by_capacity`).
 """
 
@@ -25,6 +30,7 @@ from aar_opt.options import Objective, SolveOptions
 from aar_opt.pair_index import PairTable, pair_tanker_bits
 from aar_opt.slots import TIME_TOL_S, Problem
 from aar_opt.solvers.bnb.bounds import FixedOrderDP, Lagrangian, lagrangian
+from aar_opt.solvers.bnb.fixed_prices import PricedSequence, price_sequence
 from aar_opt.solvers.bnb.incumbent import offer
 from aar_opt.solvers.bnb.kernels import augment, or_by_group, slot_bits
 from aar_opt.solvers.bnb.occupancy import BAN_ROUNDS, Occupancy
@@ -36,6 +42,8 @@ from aar_opt.solvers.instant_dp import CostToGo
 LOOK_AHEAD = 12  # receivers swept against the fixed slots and occupancy: a cost per child
 COST_TO_GO_SHARE = 0.25  # of the time left, to build the cost-to-go (past it: the sweep)
 LAGRANGIAN_SHARE = 0.2  # of the time left, for the subgradient ascent of the multipliers
+PRICED_SHARE = 0.4  # of the time left, for the ascent of the priced sequence DP: it often
+# proves the optimum, and its multipliers are those of the cost-to-go after it
 
 
 def ban_by_capacity(problem: Problem, tables: Tables, order: list[int],
@@ -96,14 +104,17 @@ class FixedOrder:
         self.sweep = self._sweep_rows()
         self.tanker_bit = pair_tanker_bits(problem)
         self.to_go: CostToGo | None = None
+        self.to_go_offset = 0.0  # m * sum(lam) of the pair costs the cost-to-go is built on
+        self.priced: PricedSequence | None = None
         self.lag: Lagrangian | None = None
-        self.pair_penalty: list[float] = []
+        self.pair_penalty: list[float] = []  # the costs of the cost-to-go, or of ``lag``
         self.lag_offset = 0.0
 
     @property
     def root_bound(self) -> float:
-        """The Lagrangian bound of the root (-inf before or without it)."""
-        return self.lag.value if self.lag is not None else -INF
+        """The best Lagrangian bound of the root (-inf before or without one)."""
+        return max(self.priced.value if self.priced is not None else -INF,
+                   self.lag.value if self.lag is not None else -INF)
 
     def _sweep_rows(self) -> Sweep:
         """Per position: distinct buckets of the receiver's pairs, the slots it could take in
@@ -147,31 +158,44 @@ class FixedOrder:
         return Sweep(tb, buckets, masks, terms_of)
 
     def prepare(self, deadline: float) -> None:
-        """Bounds built once the incumbent heuristics ran: the cost-to-go (``mean_fuel``) and
-        the Lagrangian multipliers (fuel objectives, unless the cost-to-go is exact)."""
+        """Bounds built once the incumbent heuristics ran. For ``mean_fuel``: with capacity,
+        the multipliers of the priced sequence DP (which may prove the incumbent), then the
+        cost-to-go on the pair costs they price. The Lagrangian multipliers of the bucket
+        relaxation for the fuel objectives without a cost-to-go that proves or prices."""
         if self.options.objective is Objective.MEAN_FUEL:
-            self._prepare_cost_to_go(deadline)
+            if self.state.occ is not None:
+                now = time.perf_counter()
+                self.priced = price_sequence(
+                    self.problem, self.tables, self.state, self.best, self.order,
+                    self.tanker_bit, now + PRICED_SHARE * max(0.0, deadline - now))
+            if self.root_bound < self.best.prune_level():
+                self._prepare_cost_to_go(deadline)
         # for the time objectives the sweep is the exact relaxation; nothing to price
-        # either when the optimum without capacity meets capacity
-        exact = self.to_go is not None and self.to_go.root() >= self.best.prune_level()
-        if not self.monotone and not exact:
+        # either when a cost-to-go was built
+        if not self.monotone and self.to_go is None and self.root_bound < self.best.prune_level():
             self._prepare_lagrangian(LAGRANGIAN_SHARE
                                      * max(0.0, deadline - time.perf_counter()))
 
     def _prepare_cost_to_go(self, deadline: float) -> None:
-        """The exact cost-to-go without capacity if it is built within a
-        ``COST_TO_GO_SHARE`` of the time left, and its optimum as incumbent when that meets
-        capacity. For ``mean_fuel``, where the sweep's bound is weakest (each receiver's
-        best fuel after its sweep time, whichever slot it takes)."""
+        """The exact cost-to-go without capacity, on the pair costs of the priced sequence DP
+        where it ran (a bound less its offset), if it is built within a ``COST_TO_GO_SHARE``
+        of the time left; its optimum is offered as an incumbent. For ``mean_fuel``, where
+        the sweep's bound is weakest (each receiver's best fuel after its sweep time,
+        whichever slot it takes)."""
         tb = self.tables
         now = time.perf_counter()
-        cost = [INF if ban else c for c, ban in zip(tb.cost, self.state.banned, strict=True)]
-        table = PairTable(start=tb.start, cost=cost, instant=tb.bucket, bit=self.tanker_bit,
-                          bottleneck=tb.is_max)
+        if self.priced is not None:
+            pair_cost, self.to_go_offset = self.priced.pair_cost.tolist(), self.priced.offset
+        else:
+            pair_cost = [INF if ban else c for c, ban in zip(tb.cost, self.state.banned,
+                                                             strict=True)]
+        table = PairTable(start=tb.start, cost=pair_cost, instant=tb.bucket,
+                          bit=self.tanker_bit, bottleneck=tb.is_max)
         self.to_go = CostToGo.build(table, self.order,
                                     now + COST_TO_GO_SHARE * max(0.0, deadline - now))
         if self.to_go is not None:
-            path = self.to_go.path()  # the optimum without capacity, optimal if it meets it
+            self.pair_penalty = pair_cost
+            path = self.to_go.path()  # optimal when it meets capacity, unless priced
             if path is not None:
                 offer(tb, self.state, self.best, path)
 
@@ -261,6 +285,7 @@ class FixedOrder:
         go = lag.cost_to_go[d] if lag is not None else None
         pc, offset = self.pair_penalty, self.lag_offset
         children: list[tuple[float, int]] = []
+        inherited = max(inherited, self.root_bound)  # every node's completions are the root's
         lo, hi = tb.start[i], tb.start[i + 1]
         for e in range(bisect_left(tb.bucket, t, lo, hi), hi):
             if not state.fits(e):
@@ -284,9 +309,10 @@ class FixedOrder:
             if to_go is not None:  # exact without capacity: no weaker than the tail
                 rest = to_go.value(d + 1, b, mask | self.tanker_bit[e] if b == t
                                    else self.tanker_bit[e])
+                bound = max(bound, lsum + pc[e] + rest - self.to_go_offset)
             else:
                 rest = self.sweep.tail(d + 1, b, c2)  # the tail alone: weaker, cheaper
-            bound = max(bound, tb.combine(here, rest))
+                bound = max(bound, tb.combine(here, rest))
             if bound >= level:
                 best.note_pruned(bound)
                 continue

@@ -37,7 +37,6 @@ import math
 import time
 
 import numpy as np
-import scipy.sparse
 
 from aar_opt.options import Order, SolveOptions
 from aar_opt.slots import Problem
@@ -51,6 +50,7 @@ from aar_opt.solvers.bnb.prices import (
     capacity_matrix,
     capacity_prices,
     capacity_threshold,
+    overfill,
 )
 from aar_opt.solvers.bnb.remaining import RemainingMatching
 from aar_opt.solvers.bnb.tables import INF, FloatArray, Tables
@@ -226,7 +226,7 @@ class OpenRoot:
                     theta, stall = theta / 2, 0
             if best[0] >= self.best.prune_level() or time.perf_counter() > stop:
                 break
-            slack = _overfill(prices.rows, prices.capacity, pairs, lam)
+            slack = overfill(prices.rows, prices.capacity, pairs, lam)
             norm = float(slack @ slack)
             if norm == 0 or not math.isfinite(self.best.value):
                 break
@@ -268,7 +268,7 @@ class OpenRoot:
                 if pairs is None or value - m * lam.sum() > PROOF_TOL:
                     brancher.floor = max(brancher.floor, level)
                     return
-                over = _overfill(rows, m, pairs, lam)
+                over = overfill(rows, m, pairs, lam)
                 if (over <= 0).all():  # it meets capacity: a better schedule
                     offer(tb, state, self.best, pairs)
                     break
@@ -335,17 +335,6 @@ def _threshold_rank(cost: FloatArray, threshold: float, x: FloatArray | None = N
     spread = max(float(np.ptp(cost[np.isfinite(cost)])), 1.0)
     within = -x if x is not None else np.zeros_like(cost)
     return np.where(cost <= threshold, within, 1.0 + (cost - cost.min()) / spread)
-
-
-def _overfill(rows: scipy.sparse.csr_array, capacity: int, pairs: list[int],
-              lam: FloatArray) -> FloatArray:
-    """The subgradient of the capacity rows at the schedule ``pairs``: ``A x - m``, positive
-    where it overfills a pass, and 0 where a multiplier at 0 could only fall."""
-    x = np.zeros(rows.shape[1])
-    x[pairs] = 1.0
-    over = rows @ x - capacity
-    over[(lam <= 0) & (over < 0)] = 0.0
-    return np.asarray(over, dtype=np.float64)
 
 
 def _left(deadline: float) -> float:

@@ -109,6 +109,17 @@ def capacity_matrix(problem: Problem) -> tuple[scipy.sparse.csr_array, int]:
     return rows, problem.instance.queue_points_per_side
 
 
+def overfill(rows: scipy.sparse.csr_array, capacity: int, pairs: list[int],
+              lam: FloatArray) -> FloatArray:
+    """The subgradient of the capacity rows at the schedule ``pairs``: ``A x - m``, positive
+    where it overfills a pass, and 0 where a multiplier at 0 could only fall."""
+    x = np.zeros(rows.shape[1])
+    x[pairs] = 1.0
+    over = rows @ x - capacity
+    over[(lam <= 0) & (over < 0)] = 0.0
+    return np.asarray(over, dtype=np.float64)
+
+
 def capacity_prices(problem: Problem, cost: FloatArray, banned: BoolArray, order: Order,
                     threads: int = 1, seconds: float = math.inf) -> CapacityPrices | None:
     """The LP relaxation of ``order`` with capacity (time-indexed sequencing) for pair costs
