@@ -284,8 +284,11 @@ class FixedOrder:
         lag = self.lag
         go = lag.cost_to_go[d] if lag is not None else None
         pc, offset = self.pair_penalty, self.lag_offset
-        children: list[tuple[float, int]] = []
         inherited = max(inherited, self.root_bound)  # every node's completions are the root's
+        if inherited >= level:  # at the root: the priced sequence DP proved the incumbent
+            best.note_pruned(inherited)
+            return []
+        children: list[tuple[float, int]] = []
         lo, hi = tb.start[i], tb.start[i + 1]
         for e in range(bisect_left(tb.bucket, t, lo, hi), hi):
             if not state.fits(e):

@@ -161,11 +161,15 @@ class OpenOrder:
         i = self.layout.order[depth]
         level = best.prune_level()
         node = max(inherited, self.floor)
-        for bound in self.bounds:
+        bounds = iter(self.bounds)
+        while node < level:  # the floor alone may prune: the root's, once proven
+            bound = next(bounds, None)
+            if bound is None:
+                break
             node = max(node, bound.lower_bound(depth, cost, path, level))
-            if node >= level:
-                best.note_pruned(node)
-                return []
+        if node >= level:
+            best.note_pruned(node)
+            return []
         floor = int(self.layout.floors(path)[i]) if path else 0
         children: list[tuple[float, int]] = []
         lo, hi = tb.start[i], tb.start[i + 1]
