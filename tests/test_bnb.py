@@ -15,7 +15,7 @@ from aar_opt.instance_format import load_instance
 from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.slots import Problem, build_problem
 from aar_opt.solvers.base import SolveResult, Status
-from aar_opt.solvers.bnb import class_sets
+from aar_opt.solvers.bnb import class_cells
 from aar_opt.solvers.bnb.class_sets import ClassSetChain
 from aar_opt.solvers.bnb.fixed_prices import price_sequence
 from aar_opt.solvers.bnb.incumbent import greedy
@@ -292,19 +292,22 @@ def test_forward_class_chain_equals_the_memoised_chain(objective: Objective) -> 
                                                                                rel=1e-12)
 
 
+@pytest.mark.parametrize("searched_most", [class_cells.SEARCHED_MOST, 0])
 def test_enumerated_class_ends_equal_one_assignment_per_set(
-        monkeypatch: pytest.MonkeyPatch) -> None:
-    """The class chain's ends from enumerating the rows' options are those of one
-    min-cost assignment per set of slots (the path of large classes), on every class of
-    wave-n200-k4-s0 at mean_fuel (slot costs differ within an instant)."""
+        monkeypatch: pytest.MonkeyPatch, searched_most: int) -> None:
+    """The class chain's ends from enumerating the rows' options (by depth-first search on
+    small grids and numpy arrays on larger ones; numpy alone with ``searched_most`` 0) are
+    those of one least-cost assignment per set of slots (the path of large classes), on
+    every class of wave-n200-k4-s0 at mean_fuel (slot costs differ within an instant)."""
     problem = build_problem(load_instance(INSTANCES / "wave" / "medium" / "wave-n200-k4-s0.json"))
     search = Search(problem, SolveOptions(objective=Objective.MEAN_FUEL, order=Order.CLASSES,
                                           capacity=False))
     chain = ClassSetChain(search.tables, search.state, search.open.layout)
     members = search.open.layout.members
     floors = sorted(set(search.tables.bucket))[::7]
+    monkeypatch.setattr(class_cells, "SEARCHED_MOST", searched_most)
     enumerated = [chain._ends(m, f, frozenset(), False) for m in members for f in floors]
-    monkeypatch.setattr(class_sets, "ENUMERATED_MOST", 0)
+    monkeypatch.setattr(class_cells, "ENUMERATED_MOST", 0)
     assigned = [chain._ends(m, f, frozenset(), False) for m in members for f in floors]
     assert sum(len(moves) for moves in enumerated) > len(members)
     for ours, theirs in zip(enumerated, assigned, strict=True):

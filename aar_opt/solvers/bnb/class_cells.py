@@ -1,0 +1,220 @@
+"""The dense cells of one class of the class chain (:mod:`.class_sets`): a min-cost assignment
+of its receivers (rows) to distinct slots (columns) under conditions on the slots of the end
+bucket, and the least cost for every set of the end bucket's slots told apart, by
+enumerating the rows' options at once.
+
+The enumeration (:meth:`ClassCells.least_by_told`) takes each row's cells at the end bucket
+and its r cheapest cells before it (r rows); up to ``SEARCHED_MOST`` combinations a
+depth-first search in plain Python lists does it (the combinations of a node of the search
+are mostly a handful, where numpy's calls cost more than the work), up to
+``ENUMERATED_MOST`` numpy arrays over the whole grid; past that, one assignment per set.
+"""
+
+from __future__ import annotations
+
+from itertools import combinations
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+from aar_opt.solvers.bnb.kernels import FORBIDDEN
+from aar_opt.solvers.bnb.tables import INF, FloatArray, IntArray, Tables
+from aar_opt.solvers.matching import least_passing
+
+ENUMERATED_MOST = 30_000  # most combinations of a class's options enumerated at once (arrays of
+# this size take a fraction of a millisecond; 4 rows of 4 + 8 options make 20,736); past it,
+# one assignment per set of slots
+SEARCHED_MOST = 512  # most combinations searched in plain Python: 15-60 us against numpy's
+# 75-190 us on the nodes of wave-n100-k2-s0 (classes, mean_fuel); past ~1,000 numpy is faster
+
+Cell = tuple[float, int, int]  # cost, column, pair
+Best = dict[int, tuple[float, tuple[int, ...]]]  # told mask -> least cost and its pairs
+
+
+class ClassCells:
+    """A class's rows as a dense (row, slot column) matrix of pair costs and pairs, with the
+    slot and bucket of every pair, for its assignments (:meth:`assign`) and enumerations
+    (:meth:`_enumerated`)."""
+
+    def __init__(self, tables: Tables, rows: list[IntArray], pair_slot: IntArray) -> None:
+        self.n_rows = len(rows)
+        row = np.repeat(np.arange(len(rows)), [len(r) for r in rows])
+        pair = np.concatenate(rows)
+        cost = tables.cost_array[pair]
+        self.slot = pair_slot[pair]
+        self.bucket = tables.pair_bucket[pair]
+        self.columns, column = np.unique(self.slot, return_inverse=True)
+        self.column_bucket = tables.slot_bucket[self.columns]
+        # the cost and the pair of each (row, column) cell, FORBIDDEN and -1 where none
+        self.matrix = np.full((self.n_rows, len(self.columns)), FORBIDDEN)
+        self.matrix[row, column] = cost
+        self.pairs = np.full(self.matrix.shape, -1, dtype=np.int64)
+        self.pairs[row, column] = pair
+        self.bottleneck = tables.is_max
+        # a forced column is worth more than any difference of real costs: all of them are
+        # taken whenever they can be
+        self.force = 2.0 * len(rows) * float(np.abs(cost).max(initial=0.0)) + 1.0
+        # each row's cells, cheapest first, and the bucket of each column, for enumerations
+        self.row_cells: list[list[Cell]] = [[] for _ in rows]
+        for r, c, j, e in zip(row.tolist(), cost.tolist(), column.tolist(), pair.tolist(),
+                              strict=True):
+            self.row_cells[r].append((c, j, e))
+        for cells in self.row_cells:
+            cells.sort()
+        self.bucket_of: list[int] = self.column_bucket.tolist()
+
+    def cheapest(self) -> tuple[float, list[int]]:
+        """The least cost of one pair per row on distinct slots, and its pairs (inf and []
+        when there is none)."""
+        found = self._enumerated(int(self.column_bucket.max()) + 1, [], INF)
+        if found is None:
+            return self.assign(INF, ())
+        return (found[0][0], list(found[0][2])) if found else (INF, [])
+
+    def least_by_told(self, end: int, told: list[int], free: tuple[int, ...], below: float
+                      ) -> list[tuple[float, frozenset[int], tuple[int, ...]]]:
+        """For each set U of the ``told`` slots at bucket ``end``: the least cost of one pair
+        per row on distinct slots at buckets <= ``end`` using exactly U of them (any of the
+        ``free`` ones besides), with its pairs, where it is less than ``below``.
+
+        Small classes enumerate every combination of the rows' options at once
+        (:meth:`_enumerated`); past ``ENUMERATED_MOST`` combinations, one assignment per set."""
+        found = self._enumerated(end, told, below)
+        if found is not None:
+            return found
+        out = []
+        for size in range(0 if free else 1, min(len(told), self.n_rows) + 1):
+            for used in combinations(told, size):
+                cost, chosen = self.assign(end, used, free)
+                if cost < below:
+                    out.append((cost, frozenset(used), tuple(chosen)))
+        return out
+
+    def _enumerated(self, end: int, told: list[int], below: float
+                    ) -> list[tuple[float, frozenset[int], tuple[int, ...]]] | None:
+        """:meth:`least_by_told` by enumeration: each row's options are its cells at
+        ``end`` and its ``n_rows`` cheapest cells before it (an assignment of least cost
+        needs no other: a row on a dearer one finds one of those free, the other rows using
+        fewer); None past ``ENUMERATED_MOST`` combinations."""
+        r, bucket_of = self.n_rows, self.bucket_of
+        options: list[list[Cell]] = []
+        size = 1
+        for cells in self.row_cells:
+            picked = [cell for cell in cells if bucket_of[cell[1]] < end][:r]
+            picked += [cell for cell in cells if bucket_of[cell[1]] == end]
+            if not picked:
+                return []
+            size *= len(picked)
+            if size > ENUMERATED_MOST:
+                return None
+            options.append(picked)
+        told_at = np.searchsorted(self.columns, told).tolist()
+        bit = {column: 1 << j for j, column in enumerate(told_at)}
+        best = (self._searched(options, bit) if size <= SEARCHED_MOST
+                else self._gridded(options, bit))
+        return [(cost, frozenset(s for j, s in enumerate(told) if mask >> j & 1), pairs)
+                for mask, (cost, pairs) in best.items() if cost < below]
+
+    def _searched(self, options: list[list[Cell]], bit: dict[int, int]) -> Best:
+        """Least cost and its pairs per mask of told columns, by depth-first search over the
+        rows' ``options`` on distinct columns."""
+        best: Best = {}
+        last = len(options) - 1
+        bottleneck = self.bottleneck
+
+        def extend(row: int, used: frozenset[int], cost: float, mask: int,
+                   pairs: tuple[int, ...]) -> None:
+            for c, column, pair in options[row]:
+                if column in used:
+                    continue
+                total = max(cost, c) if bottleneck and row else cost + c
+                here = mask | bit.get(column, 0)
+                if row < last:
+                    extend(row + 1, used | {column}, total, here, (*pairs, pair))
+                elif here not in best or total < best[here][0]:
+                    best[here] = (total, (*pairs, pair))
+
+        extend(0, frozenset(), 0.0, 0, ())
+        return best
+
+    def _gridded(self, options: list[list[Cell]], bit: dict[int, int]) -> Best:
+        """:meth:`_searched` on numpy arrays over the whole grid of options."""
+        r = self.n_rows
+        columns_of = [np.array([cell[1] for cell in cells]) for cells in options]
+        bits = np.zeros(len(self.columns), dtype=np.int64)
+        for column, b in bit.items():
+            bits[column] = b
+        grids = np.ix_(*columns_of)
+        total = np.zeros([len(o) for o in options])
+        mask = np.zeros(total.shape, dtype=np.int64)
+        ok = np.ones(total.shape, dtype=bool)
+        for row, columns in enumerate(grids):
+            part = self.matrix[row][columns]
+            total = np.maximum(total, part) if self.bottleneck and row else total + part
+            mask = mask | bits[columns]
+            for other in grids[:row]:
+                ok = ok & (columns != other)
+        flat = np.flatnonzero(ok.ravel())
+        if not len(flat):
+            return {}
+        cost, masks = total.ravel()[flat], mask.ravel()[flat]
+        order = np.lexsort((cost, masks))
+        first = order[np.r_[True, masks[order[1:]] != masks[order[:-1]]]]
+        picks = np.unravel_index(flat[first], total.shape)
+        chosen = np.stack([self.pairs[row, columns_of[row][picks[row]]] for row in range(r)],
+                          axis=1).tolist()
+        return {m: (c, tuple(pairs)) for c, m, pairs in zip(
+            cost[first].tolist(), masks[first].tolist(), chosen, strict=True)}
+
+    def assign(self, end: float, used: tuple[int, ...], free: tuple[int, ...] = ()
+               ) -> tuple[float, list[int]]:
+        """Least cost (total, or largest pair cost for the bottleneck objectives) of one pair
+        per row on distinct slots, every pair at a bucket <= ``end`` and, at ``end``,
+        exactly the slots ``used`` (each taken once) besides any of the slots ``free``; the
+        cost and the pairs (inf and [] when there is none)."""
+        keep = self.column_bucket < end
+        if used or free:  # the slots used are all at ``end``
+            keep[np.searchsorted(self.columns, used + free)] = True
+        kept = self.columns[keep]
+        matrix, pair = self.matrix[:, keep], self.pairs[:, keep]
+        forced = np.searchsorted(kept, used)
+        if self.bottleneck:
+            return self._least_largest(matrix, pair, forced)
+        found = self._covering(matrix, forced, self.force)
+        if found is None:
+            return INF, []
+        r, j = found
+        return float(matrix[r, j].sum()), pair[r, j].tolist()
+
+    def _covering(self, matrix: FloatArray, forced: IntArray, force: float
+                  ) -> tuple[IntArray, IntArray] | None:
+        """A least-cost assignment of every row that takes every ``forced`` column (each
+        worth ``force`` more than any difference of costs), or None."""
+        priced = matrix.copy()
+        priced[:, forced] -= force
+        r, j = linear_sum_assignment(priced)
+        if len(r) < self.n_rows or matrix[r, j].max() >= FORBIDDEN or not set(
+                forced.tolist()) <= set(j.tolist()):
+            return None
+        return r, j
+
+    def _least_largest(self, matrix: FloatArray, pair: IntArray, forced: IntArray
+                       ) -> tuple[float, list[int]]:
+        """The bottleneck form of :meth:`assign`: the least threshold at which such an
+        assignment exists on the cells within it (bisection over the cell costs)."""
+        values = np.unique(matrix[matrix < FORBIDDEN])
+        if not len(values):
+            return INF, []
+        lowest = matrix.min(axis=1).max()
+        if lowest >= FORBIDDEN:  # a row with no cell
+            return INF, []
+
+        def within(index: int) -> tuple[IntArray, IntArray] | None:
+            return self._covering(np.where(matrix <= values[index], 0.0, FORBIDDEN), forced,
+                                  1.0)
+
+        found = least_passing(int(np.searchsorted(values, lowest)), len(values) - 1, within)
+        if found is None:
+            return INF, []
+        index, (r, j) = found
+        return float(values[index]), pair[r, j].tolist()
