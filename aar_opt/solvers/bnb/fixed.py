@@ -158,10 +158,11 @@ class FixedOrder:
         return Sweep(tb, buckets, masks, terms_of)
 
     def prepare(self, deadline: float) -> None:
-        """Bounds built once the incumbent heuristics ran. For ``mean_fuel``: with capacity,
-        the multipliers of the priced sequence DP (which may prove the incumbent), then the
-        cost-to-go on the pair costs they price. The Lagrangian multipliers of the bucket
-        relaxation for the fuel objectives without a cost-to-go that proves or prices."""
+        """Bounds built once the incumbent heuristics ran, each only while the root is not
+        proven. For ``mean_fuel``: with capacity, the multipliers of the priced sequence DP;
+        then the cost-to-go, on the pair costs they price. For the fuel objectives left
+        without a cost-to-go (``min_fuel``, or one not built in time): the multipliers of
+        the bucket relaxation."""
         if self.options.objective is Objective.MEAN_FUEL:
             if self.state.occ is not None:
                 now = time.perf_counter()
@@ -309,7 +310,7 @@ class FixedOrder:
                 if bound >= level:
                     best.note_pruned(bound)
                     continue
-            if to_go is not None:  # exact without capacity: no weaker than the tail
+            if to_go is not None:  # the exact cost-to-go (priced, less its offset) for the tail
                 rest = to_go.value(d + 1, b, mask | self.tanker_bit[e] if b == t
                                    else self.tanker_bit[e])
                 bound = max(bound, lsum + pc[e] + rest - self.to_go_offset)

@@ -110,7 +110,7 @@ def capacity_matrix(problem: Problem) -> tuple[scipy.sparse.csr_array, int]:
 
 
 def overfill(rows: scipy.sparse.csr_array, capacity: int, pairs: list[int],
-              lam: FloatArray) -> FloatArray:
+             lam: FloatArray) -> FloatArray:
     """The subgradient of the capacity rows at the schedule ``pairs``: ``A x - m``, positive
     where it overfills a pass, and 0 where a multiplier at 0 could only fall."""
     x = np.zeros(rows.shape[1])
