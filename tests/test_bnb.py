@@ -3,6 +3,7 @@ and an exhausted search reports infeasibility."""
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from functools import cache
 from pathlib import Path
@@ -14,14 +15,15 @@ from aar_opt.generate import generate
 from aar_opt.instance_format import load_instance
 from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.slots import Problem, build_problem
-from aar_opt.solvers.base import SolveResult, Status
+from aar_opt.solvers.base import SolveResult, Status, schedule_from_slots
 from aar_opt.solvers.bnb import class_cells
 from aar_opt.solvers.bnb.class_sets import ClassSetChain
 from aar_opt.solvers.bnb.fixed_prices import price_sequence
-from aar_opt.solvers.bnb.incumbent import greedy
-from aar_opt.solvers.bnb.prices import ThresholdLP, capacity_threshold
+from aar_opt.solvers.bnb.incumbent import greedy, repair
+from aar_opt.solvers.bnb.prices import ThresholdLP, capacity_matrix, capacity_threshold, overfill
 from aar_opt.solvers.bnb.search import Search
 from aar_opt.solvers.run import solve
+from aar_opt.validate import validate
 from tests.helpers import agree, slack
 
 INSTANCES = Path(__file__).parent.parent / "instances"
@@ -266,6 +268,36 @@ def test_the_class_chain_schedule_is_repaired_where_capacity_breaks_it() -> None
     assert search.best.pairs is not None
     fuel = -search.best.value
     assert bound * (1 - 1e-4) <= fuel < bound - slack(bound)
+
+
+@pytest.mark.parametrize(("order", "n", "k", "seed"), [(Order.CLASSES, 30, 2, 2),
+                                                      (Order.FREE, 20, 1, 0)])
+def test_repair_mends_a_schedule_that_overfills_a_queue(order: Order, n: int, k: int,
+                                                        seed: int) -> None:
+    """mean_fuel on wave instances where capacity binds: the optimum of the order without
+    capacity (class chain, assignment) overfills a queue; moving holders mends it into a
+    schedule the validator accepts in that order, costing what the search records, no
+    better than the optimum with capacity."""
+    problem = build_problem(generate("wave", n, k, seed).instance)
+    options = SolveOptions(objective=Objective.MEAN_FUEL, order=order)
+    search = Search(problem, options)
+    relaxed = solve(problem, "bnb", dataclasses.replace(options, capacity=False)).result
+    assert relaxed.slot is not None
+    chosen = [int(np.flatnonzero((problem.pairs.receiver == i)
+                                 & (problem.pairs.slot == s))[0])
+              for i, s in enumerate(relaxed.slot.tolist())]
+    rows, m = capacity_matrix(problem)
+    assert np.any(overfill(rows, m, chosen, np.zeros(rows.shape[0])) > 0)
+    repair(search.tables, search.state, search.open.layout, search.best, chosen)
+    assert search.best.pairs is not None
+    slot = np.empty(problem.n_receivers, dtype=np.int64)
+    slot[problem.pairs.receiver[search.best.pairs]] = problem.pairs.slot[search.best.pairs]
+    verdict = validate(problem.instance, schedule_from_slots(problem, slot), order)
+    assert verdict.valid, verdict.violations
+    assert verdict.objectives is not None
+    assert -search.best.value == pytest.approx(verdict.objectives.mean_fuel_kg, rel=1e-12)
+    optimum = solve(problem, "highs", options).result
+    assert verdict.objectives.mean_fuel_kg <= optimum.objective + slack(optimum.objective)
 
 
 @pytest.mark.parametrize("objective", [Objective.TOTAL_TIME, Objective.MEAN_FUEL,

@@ -2,17 +2,18 @@
 order meets every order mode's constraint).
 
 The greedy gives each receiver its earliest pair that fits; a relaxation's optimum that meets
-every constraint is offered as it is (:func:`offer`; in the free order the assignment of an
-LP's priced costs, :func:`offer_assignment`); ``classes`` and ``free`` follow an LP
-solution where one is known (:func:`take_guided`), and start from the ``fixed`` search's best
-schedule (:func:`warm_start`).
+every constraint is offered as it is (:func:`offer`), and in the ``classes`` and ``free``
+orders one that overfills a queue is mended by moving holders (:func:`repair`; in the free
+order the assignment of an LP's priced costs, :func:`offer_assignment`); ``classes`` and
+``free`` follow an LP solution where one is known (:func:`take_guided`), and start from the
+``fixed`` search's best schedule (:func:`warm_start`).
 """
 
 from __future__ import annotations
 
 import dataclasses
 import time
-from bisect import bisect_left
+from bisect import bisect_left, bisect_right
 from collections.abc import Callable
 from typing import Protocol
 
@@ -74,11 +75,12 @@ def offer(tables: Tables, state: Occupancy, best: Incumbent, pairs: list[int]) -
          lambda d, _, __: pairs[d] if state.fits(pairs[d]) else -1)
 
 
-def offer_assignment(problem: Problem, tables: Tables, state: Occupancy, best: Incumbent,
-                     pair_cost: FloatArray) -> None:
+def offer_assignment(problem: Problem, tables: Tables, state: Occupancy, layout: ClassLayout,
+                     best: Incumbent, pair_cost: FloatArray) -> None:
     """Offer the least-``pair_cost`` assignment of the receivers to distinct slots over the
-    pairs not banned, if it meets capacity (a schedule of the free order only). On the LP's
-    priced costs it is an optimum of the free order with capacity whenever it meets it."""
+    pairs not banned, with capacity mended (:func:`repair`; a schedule of the free order
+    only). On the LP's priced costs it is an optimum of the free order with capacity
+    whenever it meets it."""
     alive = np.flatnonzero(state.alive())
     receiver = problem.pairs.receiver[alive]
     slots, column = np.unique(problem.pairs.slot[alive], return_inverse=True)
@@ -87,7 +89,7 @@ def offer_assignment(problem: Problem, tables: Tables, state: Occupancy, best: I
     if matched is None:
         return
     chosen = alive[matched_edges(receiver, column, matched, len(slots))]
-    offer(tables, state, best, chosen.tolist())
+    repair(tables, state, layout, best, chosen.tolist())
 
 
 def take_guided(tables: Tables, state: Occupancy, layout: ClassLayout, best: Incumbent,
@@ -119,6 +121,100 @@ def take_guided(tables: Tables, state: Occupancy, layout: ClassLayout, best: Inc
         best.offer(cost, list(path))
     for e in reversed(path):
         state.undo(e)
+
+
+def repair(tables: Tables, state: Occupancy, layout: ClassLayout, best: Incumbent,
+           pairs: list[int]) -> None:
+    """Offer ``pairs`` (one per receiver on distinct slots, keeping the order of ``layout``)
+    with queue capacity mended by moves.
+
+    While a queue pass holds more than ``m``, the move of least cost that takes one of its
+    holders off it is made: the holder to a pair that fits with every other receiver in
+    place (a free slot, no pass it holds through at ``m``), or to the slot of another
+    receiver, which then moves to a pair that fits. Each moved receiver keeps the classes
+    order (a bucket from the last of the class before to the first of the class after). A
+    move lowers the overfill and adds none; nothing is offered when a pass cannot be mended.
+    """
+    tb = tables
+    chosen = {bisect_right(tb.start, e) - 1: e for e in pairs}
+    for e in pairs:
+        state.apply(e)
+    mended = True
+    while mended and (over := _overfilled(state)) >= 0:
+        moves = _cheapest_moves(tb, state, layout, chosen, over)
+        mended = moves is not None
+        for i, f in moves or ():
+            state.undo(chosen[i])
+            chosen[i] = f
+        for _, f in moves or ():
+            state.apply(f)
+    for e in chosen.values():
+        state.undo(e)
+    if mended:
+        offer(tables, state, best, list(chosen.values()))
+
+
+def _overfilled(state: Occupancy) -> int:
+    """The first flat queue pass holding more than ``m`` (-1: none, or capacity off)."""
+    if state.occ is None:
+        return -1
+    return next((q for q, held in enumerate(state.occ) if held > state.capacity), -1)
+
+
+def _in_order(tables: Tables, layout: ClassLayout, chosen: dict[int, int], i: int) -> bool:
+    """True when receiver ``i``'s pair keeps the classes order with the classes next to its
+    own (a bucket from the last of the class before to the first of the class after)."""
+    if not layout.ordered:
+        return True
+    bucket, c, members = tables.bucket, layout.class_of[i], layout.members
+    b = bucket[chosen[i]]
+    return ((c == 0 or all(bucket[chosen[j]] <= b for j in members[c - 1]))
+            and (c + 1 == len(members) or all(bucket[chosen[j]] >= b for j in members[c + 1])))
+
+
+def _cheapest_moves(tables: Tables, state: Occupancy, layout: ClassLayout,
+                    chosen: dict[int, int], over: int) -> list[tuple[int, int]] | None:
+    """The (receiver, new pair) moves of least cost increase that take a holder of flat queue
+    pass ``over`` off it (see :func:`repair`); None when there are none. ``state`` and
+    ``chosen`` are as before on return."""
+    tb = tables
+    owner = {tb.slot[e]: i for i, e in chosen.items()}
+    found: tuple[float, list[tuple[int, int]]] | None = None
+
+    def consider(delta: float, moves: list[tuple[int, int]]) -> None:
+        nonlocal found
+        if found is None or delta < found[0]:
+            found = (delta, moves)
+
+    for i, e in list(chosen.items()):
+        if not tb.fa[e] <= over <= tb.fp[e]:
+            continue
+        state.undo(e)
+        for f in range(tb.start[i], tb.start[i + 1]):
+            chosen[i] = f
+            if f == e or state.banned[f] or not _in_order(tb, layout, chosen, i):
+                continue
+            j = owner.get(tb.slot[f], -1)
+            if j < 0:
+                if state.fits(f):
+                    consider(tb.cost[f] - tb.cost[e], [(i, f)])
+                continue
+            g0 = chosen[j]
+            state.undo(g0)
+            if state.fits(f):
+                state.apply(f)
+                for g in range(tb.start[j], tb.start[j + 1]):
+                    chosen[j] = g
+                    if (g != g0 and state.fits(g) and _in_order(tb, layout, chosen, j)
+                            and _in_order(tb, layout, chosen, i)):
+                        consider(tb.cost[f] - tb.cost[e] + tb.cost[g] - tb.cost[g0],
+                                 [(i, f), (j, g)])
+                chosen[j] = g0
+                state.undo(f)
+            state.apply(g0)
+        chosen[i] = e
+        state.apply(e)
+    return None if found is None else found[1]
 
 
 class Run(Protocol):

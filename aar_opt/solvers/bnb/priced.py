@@ -42,7 +42,7 @@ from aar_opt.options import Order, SolveOptions
 from aar_opt.slots import Problem
 from aar_opt.solvers.bnb.class_sets import ClassSetChain
 from aar_opt.solvers.bnb.classes import ClassChain
-from aar_opt.solvers.bnb.incumbent import offer, offer_assignment, take_guided
+from aar_opt.solvers.bnb.incumbent import offer, offer_assignment, repair, take_guided
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout, NodeBound, OpenOrder, OutOfTime
 from aar_opt.solvers.bnb.prices import (
@@ -121,7 +121,7 @@ class OpenRoot:
             value = matching.lower_bound(0, tb.empty, [], INF)
             brancher.floor = max(brancher.floor, value)
             if value < INF:
-                offer_assignment(self.problem, tb, self.state, self.best,
+                offer_assignment(self.problem, tb, self.state, self.layout, self.best,
                                  _threshold_rank(tb.cost_array, value) if tb.is_max
                                  else tb.cost_array)
             return
@@ -156,7 +156,7 @@ class OpenRoot:
         if prices is None:
             return
         if self.options.order is Order.FREE:
-            offer_assignment(self.problem, self.tables, self.state, self.best,
+            offer_assignment(self.problem, self.tables, self.state, self.layout, self.best,
                              prices.pair_cost)
         take_guided(self.tables, self.state, self.layout, self.best,
                     _preferred(self.problem, prices.x), prices.pair_cost.tolist())
@@ -179,9 +179,10 @@ class OpenRoot:
     def _follow(self, chain: ClassSetChain, beam: int | None = None
                 ) -> tuple[float, list[int] | None]:
         """Offer the chain's least-cost schedule (it meets the classes order; optimal if it
-        meets capacity too), and where it does not meet capacity, its repair: each receiver
-        keeps its pair if it fits, else takes its cheapest fitting one. The chain's root bound
-        (-inf with a ``beam``, see :meth:`ClassSetChain.root`) and its schedule."""
+        meets capacity too) with capacity mended (:func:`.repair`), and, with capacity, its
+        guided repair too: each receiver keeps its pair if it fits, else takes its cheapest
+        fitting one. The chain's root bound (-inf with a ``beam``, see
+        :meth:`ClassSetChain.root`) and its schedule."""
         try:
             value, pairs = chain.root(beam)
         except OutOfTime:
@@ -189,7 +190,7 @@ class OpenRoot:
         if beam is not None:
             value = -INF
         if pairs is not None:
-            offer(self.tables, self.state, self.best, pairs)
+            repair(self.tables, self.state, self.layout, self.best, pairs)
             if self.options.capacity:
                 preferred = [0] * self.problem.n_receivers
                 for e, i in zip(pairs, self.problem.pairs.receiver[pairs].tolist(),
@@ -319,7 +320,7 @@ class OpenRoot:
         if found.x is not None:
             rank = _threshold_rank(tb.cost_array, found.value, found.x)
             if self.options.order is Order.FREE:
-                offer_assignment(p, tb, self.state, self.best, rank)
+                offer_assignment(p, tb, self.state, self.layout, self.best, rank)
             take_guided(tb, self.state, self.layout, self.best, _preferred(p, found.x),
                         tb.cost)
             brancher.rank = rank.tolist()
