@@ -73,9 +73,9 @@ RULES: tuple[Rule, ...] = (
           "not measured for this objective; lap is exact for it and the fastest measured "
           f"method for the other objectives in this setting ({SPECIAL})"),
     _rule({FIXED}, True, MEASURED, "bnb", BNB_FIXED,
-          "2.7x-102x faster than the best of HiGHS and CP-SAT on the wave cases both "
-          "proved, over 4.3x-130x on those only bnb proved in 20 s (100 and 200 receivers); "
-          "proves total_time and min_fuel at 1,000 receivers; fastest exact method on every "
+          "6.7x-157x faster than the best of HiGHS and CP-SAT on the wave cases both "
+          "proved, over 21x-316x on those only bnb proved in 20 s (100 and 200 receivers); "
+          "proves all three objectives at 1,000 receivers; fastest exact method on every "
           "family in results/reference/report.md"),
     _rule({FIXED}, True, UNMEASURED, "bnb", None,
           "not measured for this objective; bnb is exact for it and the fastest measured "
