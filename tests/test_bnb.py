@@ -348,6 +348,33 @@ def test_enumerated_class_ends_equal_one_assignment_per_set(
         assert [c for c, *_ in ours] == pytest.approx([c for c, *_ in theirs], rel=1e-12)
 
 
+def test_a_chain_that_reuses_class_moves_equals_a_fresh_one() -> None:
+    """wave-n200-k4-s0, classes, mean_fuel: after a step of the capacity multipliers on a
+    few rows, the chain that takes the earlier chain's class moves for the classes whose pair
+    costs did not change finds the least cost and schedule cost of a chain built afresh."""
+    problem = build_problem(load_instance(INSTANCES / "wave" / "medium" / "wave-n200-k4-s0.json"))
+    search = Search(problem, SolveOptions(objective=Objective.MEAN_FUEL, order=Order.CLASSES))
+    tb, layout = search.tables, search.open.layout
+    earlier = ClassSetChain(tb, search.state, layout)
+    earlier.root()
+    rows, _ = capacity_matrix(problem)
+    lam = np.zeros(rows.shape[0])
+    lam[[rows.shape[0] // 3, 2 * rows.shape[0] // 3]] = 0.01
+    shift = rows.T @ lam
+    priced = dataclasses.replace(tb, cost=(tb.cost_array + shift).tolist(),
+                                 cost_array=tb.cost_array + shift)
+    changed = set(layout.classes[problem.pairs.receiver[shift != 0]].tolist())
+    assert 0 < len(changed) < len(layout.members)
+    fresh = ClassSetChain(priced, search.state, layout)
+    reused = ClassSetChain(priced, search.state, layout)
+    reused.reuse_moves(earlier, changed)
+    assert len(reused.root_moves) > 0
+    (value, pairs), (again, pairs_again) = fresh.root(), reused.root()
+    assert pairs is not None and pairs_again is not None
+    assert again == pytest.approx(value, rel=1e-12)
+    assert sum(priced.cost[e] for e in pairs_again) == pytest.approx(value, rel=1e-12)
+
+
 def test_crowded_classes_order_with_capacity_is_proven_by_the_chain() -> None:
     """8 tankers (8 slots at an instant), classes, total_time, capacity on: the exact class
     chain runs at the root, and its schedule is HiGHS's optimum, proven without branching."""

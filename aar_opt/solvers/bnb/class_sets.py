@@ -46,6 +46,7 @@ class ClassSetChain:
     def __init__(self, tables: Tables, state: Occupancy, layout: ClassLayout) -> None:
         self.tables, self.state, self.layout = tables, state, layout
         self.memo: dict[Key, float] = {}
+        self.root_moves: dict[Key, list[Move]] = {}  # the root's class moves, by state
         self.deadline = INF  # perf_counter s: past it the chain gives no bound (-inf)
         # the last class with a pair on each slot: a slot taken by an earlier class matters
         # to a state of class c only when it is at least c
@@ -86,7 +87,11 @@ class ClassSetChain:
             for (floor, taken), (so_far, trail) in states:
                 if time.perf_counter() > self.deadline:
                     raise OutOfTime
-                for move in self._ends(receivers, floor, taken, False):
+                moves = self.root_moves.get((c, floor, taken))
+                if moves is None:
+                    moves = self.root_moves[c, floor, taken] = self._ends(
+                        receivers, floor, taken, False)
+                for move in moves:
                     _, end, slots_after = self._next_key((c, floor, taken), move)
                     value = tb.combine(so_far, move[0])
                     if value < following.get((end, slots_after), (INF,))[0]:
@@ -100,6 +105,13 @@ class ClassSetChain:
             schedule += trail[0]
             trail = trail[1]
         return value, schedule
+
+    def reuse_moves(self, earlier: ClassSetChain, changed: set[int]) -> None:
+        """Take the root's class moves of ``earlier``, a chain on the same pairs and bans
+        whose pair costs differ only in the classes ``changed``: a class's moves depend on
+        its own pairs alone."""
+        self.root_moves = {key: moves for key, moves in earlier.root_moves.items()
+                           if key[0] not in changed}
 
     def _next_key(self, key: Key, move: Move) -> Key:
         """State after the class of ``key`` takes ``move``."""

@@ -24,17 +24,15 @@ from aar_opt.pair_index import PairTable
 from aar_opt.slots import Problem
 from aar_opt.solvers.bnb.incumbent import offer
 from aar_opt.solvers.bnb.occupancy import Occupancy
-from aar_opt.solvers.bnb.prices import capacity_matrix, overfill
+from aar_opt.solvers.bnb.prices import capacity_matrix, overfill, polyak_goal
 from aar_opt.solvers.bnb.tables import INF, FloatArray, Tables
 from aar_opt.solvers.bnb.tree import Incumbent
 from aar_opt.solvers.instant_dp import trace_back, walk
 
 ROUNDS = 100  # most subgradient steps: at 1,000 x 8 mean_fuel the bound meets the
-# incumbent within 13 to 60
+# incumbent within 12 to 18
 STALL = 5  # steps without a better bound before the step length is halved
 THETA_MIN = 1e-3  # step factor at which the ascent has stopped moving the bound
-GOAL_RAISE = 1e-3  # Polyak goal at most this share above the best bound: a far incumbent
-# (the greedy's, 2 % off at 1,000 x 8) makes steps that overshoot for dozens of rounds
 
 
 @dataclass(frozen=True, slots=True)
@@ -82,6 +80,6 @@ def price_sequence(problem: Problem, tables: Tables, state: Occupancy, best: Inc
         if (norm == 0.0 or result.value >= best.prune_level() or theta < THETA_MIN
                 or time.perf_counter() > stop):
             break
-        goal = min(best.value, result.value + GOAL_RAISE * max(abs(result.value), 1.0))
+        goal = polyak_goal(best.value, result.value)
         lam = np.maximum(0.0, lam + theta * max(goal - value, 0.0) / norm * over)
     return result

@@ -28,6 +28,10 @@ the matching bound.
   ``classes`` order a Lagrangian dual of the capacity rows over the exact class chain then
   tries to prove the incumbent (:meth:`OpenRoot._prove_level`), stronger than the LP, whose
   class boundaries are fractional.
+- sum objectives of the ``classes`` order where the exact chain is too slow for the nodes:
+  before the LP, a subgradient ascent of the capacity multipliers over the exact chain at the
+  root alone (:meth:`OpenRoot._ascend` from zero, each chain reusing the class moves of the
+  last one where the step left a class's pair costs alone).
 """
 
 from __future__ import annotations
@@ -37,6 +41,7 @@ import math
 import time
 
 import numpy as np
+import scipy.sparse
 
 from aar_opt.options import Order, SolveOptions
 from aar_opt.slots import Problem
@@ -51,6 +56,7 @@ from aar_opt.solvers.bnb.prices import (
     capacity_prices,
     capacity_threshold,
     overfill,
+    polyak_goal,
 )
 from aar_opt.solvers.bnb.remaining import RemainingMatching
 from aar_opt.solvers.bnb.tables import INF, FloatArray, Tables
@@ -70,6 +76,8 @@ BEAM_STATES = 4  # states per class of the chain's heuristic pass where the exac
 SET_CHAIN_SLOTS = 4  # most slots per instant for the exact chain as a node bound with
 # capacity: its states are subsets of an instant's slots, too many to meet at every node
 ASCENT_SHARE = 0.25  # of the time left, for the subgradient ascent of the class chain
+ROOT_ASCENT_SHARE = 0.75  # the same where the exact chain is too slow for the nodes: the
+# search after it has only the chain of slot counts, weak at that size (1,000 x 8)
 ASCENT_ROUNDS = 60  # most ascent steps: the bound rarely moves after a few dozen
 ASCENT_STALL = 3  # steps without a better bound before the step length is halved
 
@@ -110,6 +118,8 @@ class OpenRoot:
         self.problem, self.options = problem, options
         self.tables, self.state, self.best, self.layout = tables, state, best, layout
         self.prices: CapacityPrices | None = None  # the LP's, once solved
+        # the root's exact chain, its value and schedule, where it is too slow for the nodes
+        self.root_chain: tuple[ClassSetChain, float, list[int]] | None = None
 
     def without_capacity(self, brancher: OpenOrder, deadline: float) -> None:
         """The optimum of the order without capacity as the root's bound and an incumbent:
@@ -135,6 +145,8 @@ class OpenRoot:
                 chain.deadline = time.perf_counter() + share * _left(deadline)
                 self._follow(chain, BEAM_STATES)
             chain.deadline = deadline
+            if crowded and pairs is not None:
+                self.root_chain = (chain, value, pairs)
             if crowded or pairs is None:  # too slow at the nodes: the chain of slot counts
                 counts = ClassChain(self.tables, self.state, self.layout)
                 counts.deadline = deadline
@@ -152,6 +164,15 @@ class OpenRoot:
             if self.options.order is Order.CLASSES:
                 self._prove_level(brancher, deadline)
             return
+        if self.root_chain is not None:  # the exact chain, at the root alone
+            rows, m = capacity_matrix(self.problem)
+            stop = time.perf_counter() + ROOT_ASCENT_SHARE * _left(deadline)
+            found = self._ascend(rows, m, np.zeros(rows.shape[0]), stop, deadline,
+                                 self.root_chain)
+            if found is not None:
+                brancher.floor = max(brancher.floor, found[0])
+            if brancher.floor >= self.best.prune_level():
+                return
         prices = self.prices = self._prices(deadline)
         if prices is None:
             return
@@ -164,7 +185,9 @@ class OpenRoot:
         brancher.floor = max(brancher.floor, prices.value)
         brancher.rank = prices.pair_cost.tolist()
         priced: list[NodeBound] = []
-        ascent = self._ascend(prices, deadline) if chain is not None else None
+        stop = time.perf_counter() + ASCENT_SHARE * _left(deadline)
+        ascent = (self._ascend(prices.rows, prices.capacity, prices.lam, stop, deadline)
+                  if chain is not None else None)
         if ascent is not None:
             brancher.floor = max(brancher.floor, ascent[0])
             priced.append(ascent[1])
@@ -200,25 +223,38 @@ class OpenRoot:
                             self.tables.cost)
         return value, pairs
 
-    def _ascend(self, prices: CapacityPrices, deadline: float
+    def _ascend(self, rows: scipy.sparse.csr_array, m: int, lam: FloatArray, stop: float,
+                deadline: float,
+                first: tuple[ClassSetChain, float, list[int]] | None = None
                 ) -> tuple[float, PricedBound] | None:
-        """Subgradient ascent on the capacity multipliers of the priced class chain, from the
-        LP's, within ``ASCENT_SHARE`` of the time left: its best root bound and that chain
-        as a node bound (None when not even the first chain is done in time). Each chain's
-        schedule is offered as an incumbent."""
-        stop = time.perf_counter() + ASCENT_SHARE * _left(deadline)
-        lam, theta, stall = prices.lam, 1.0, 0
+        """Subgradient ascent on the multipliers ``lam`` of the capacity rows ``rows`` (at
+        most ``m``) over the priced class chain, until ``stop``: its best root bound and that
+        chain as a node bound (None when not even the first chain is done in time). Each
+        chain's schedule is offered as an incumbent, mended; each chain takes the class moves
+        of the one before for the classes whose pair costs the step left alone. ``first``:
+        the chain at ``lam``, its value and schedule, when known."""
+        tb = self.tables
+        theta, stall = 1.0, 0
         best: tuple[float, PricedBound] | None = None
+        earlier: tuple[ClassSetChain, FloatArray] | None = None
         for _ in range(ASCENT_ROUNDS):
-            pair_cost, offset = prices.priced(lam)
-            chain = ClassSetChain(priced_tables(self.tables, pair_cost), self.state,
-                                  self.layout)
-            chain.deadline = stop
-            value, pairs = self._follow(chain)
-            chain.deadline = deadline
+            pair_cost = tb.cost_array + rows.T @ lam
+            offset = float(m * lam.sum())
+            if first is not None:
+                (chain, value, pairs), first = first, None
+            else:
+                chain = ClassSetChain(priced_tables(tb, pair_cost), self.state, self.layout)
+                if earlier is not None:
+                    changed = self.problem.pairs.receiver[rows.T @ (lam - earlier[1]) != 0]
+                    chain.reuse_moves(earlier[0], set(self.layout.classes[changed].tolist()))
+                chain.deadline = stop
+                value, found = self._follow(chain)
+                chain.deadline = deadline
+                if found is None:
+                    break
+                pairs = found
             value -= offset
-            if pairs is None:
-                break
+            earlier = (chain, lam)
             if best is None or value > best[0]:
                 best, stall = (value, PricedBound(chain, pair_cost, offset)), 0
             else:
@@ -227,11 +263,12 @@ class OpenRoot:
                     theta, stall = theta / 2, 0
             if best[0] >= self.best.prune_level() or time.perf_counter() > stop:
                 break
-            slack = overfill(prices.rows, prices.capacity, pairs, lam)
+            slack = overfill(rows, m, pairs, lam)
             norm = float(slack @ slack)
             if norm == 0 or not math.isfinite(self.best.value):
                 break
-            lam = np.maximum(0.0, lam + theta * (self.best.value - value) / norm * slack)
+            goal = polyak_goal(self.best.value, best[0])
+            lam = np.maximum(0.0, lam + theta * max(goal - value, 0.0) / norm * slack)
         return best
 
     def _prove_level(self, brancher: OpenOrder, deadline: float) -> None:

@@ -32,6 +32,9 @@ from aar_opt.solvers.matching import least_passing
 FloatArray = NDArray[np.float64]
 BoolArray = NDArray[np.bool_]
 
+GOAL_RAISE = 1e-3  # a Polyak goal at most this share above the best bound: a far incumbent
+# (the greedy's, 2 % off at 1,000 x 8) makes steps that overshoot for dozens of rounds
+
 
 @dataclass(frozen=True, slots=True)
 class CapacityPrices:
@@ -50,11 +53,6 @@ class CapacityPrices:
     rows: scipy.sparse.csr_array
     lam: FloatArray
     capacity: int
-
-    def priced(self, lam: FloatArray) -> tuple[FloatArray, float]:
-        """Pair costs and offset under other multipliers ``lam`` (one per capacity row)."""
-        base = self.pair_cost - self.rows.T @ self.lam
-        return base + self.rows.T @ lam, float(self.capacity * lam.sum())
 
 
 @dataclass(frozen=True, slots=True)
@@ -107,6 +105,12 @@ def capacity_matrix(problem: Problem) -> tuple[scipy.sparse.csr_array, int]:
     block, _ = capacity_rows(problem, CapacityForm.INTERVAL, n)
     rows = scipy.sparse.csr_array((block.val, (block.row, block.col)), shape=(len(block), n))
     return rows, problem.instance.queue_points_per_side
+
+
+def polyak_goal(incumbent: float, bound: float) -> float:
+    """The target of a Polyak step of a capacity ascent: the ``incumbent``, at most
+    ``GOAL_RAISE`` above the best ``bound`` (costs minimised)."""
+    return min(incumbent, bound + GOAL_RAISE * max(abs(bound), 1.0))
 
 
 def overfill(rows: scipy.sparse.csr_array, capacity: int, pairs: list[int],
