@@ -153,15 +153,22 @@ def test_time_limit_returns_schedule_and_valid_bound() -> None:
         assert limited.message == "time limit"
 
 
-def test_time_limit_bound_for_a_maximised_objective() -> None:
-    problem = build_problem(generate("wave", 300, 8, 0).instance)  # seconds to optimum
-    options = SolveOptions(objective=Objective.MEAN_FUEL, time_limit_s=0.2)
+@pytest.mark.parametrize("limit_s", [1e-3, 0.2])
+def test_time_limit_bound_for_a_maximised_objective(limit_s: float) -> None:
+    """wave 300x8, fixed, mean_fuel (seconds to optimum): stopped by the limit, in the tree
+    (0.2 s) or before the tree expanded the root (1 ms, the root's bounds take the time),
+    the bound is an upper bound on the optimum; an unexplored root is not bounded by the
+    incumbent."""
+    problem = build_problem(generate("wave", 300, 8, 0).instance)
+    options = SolveOptions(objective=Objective.MEAN_FUEL, time_limit_s=limit_s)
     limited = solve(problem, "bnb", options).result
     assert limited.status in (Status.FEASIBLE, Status.TIME_LIMIT_NO_SOLUTION), limited.message
     assert limited.solve_s >= options.time_limit_s  # stopped by the limit
-    # fuel is maximised: the bound is an upper bound on the best mean fuel
+    full = solve(problem, "bnb", dataclasses.replace(options, time_limit_s=60.0)).result
+    assert full.status is Status.OPTIMAL, full.message
+    assert _bound_is_valid(Objective.MEAN_FUEL, limited.bound, full.objective)
     if limited.status.has_schedule:
-        assert limited.bound >= limited.objective - slack(limited.objective)
+        assert limited.bound > limited.objective + slack(limited.objective)
 
 
 def test_infeasible_when_slots_run_out() -> None:

@@ -106,6 +106,7 @@ class TreeSearch:
         self.timed_out = False
         self._stack: list[list[tuple[float, int]]] = []
         self._pointer: list[int] = []
+        self._expanded = False  # the root's children are known: the stack holds every open node
         self.on_bound: Callable[[float], None] | None = None
 
     def run(self, deadline: float) -> float:
@@ -129,6 +130,7 @@ class TreeSearch:
         # stay fast, back to every step once one is slow
         steps, every, read = 0, 1, time.perf_counter()
         self._stack, self._pointer = stack, pointer
+        self._expanded = True
         on_bound, sampled = self.on_bound, read
         if on_bound is not None:
             on_bound(root_bound)
@@ -181,7 +183,10 @@ class TreeSearch:
         return root_bound
 
     def open_bound(self) -> float:
-        """Least bound over unexplored nodes, pruned-within-gap nodes and the incumbent."""
+        """Least bound over unexplored nodes, pruned-within-gap nodes and the incumbent (-inf
+        before the root is expanded: the root itself is then the one open node)."""
+        if not self._expanded:
+            return -INF
         bound = min(self.best.value, self.best.gap_floor)
         for top, k in zip(self._stack, self._pointer, strict=True):  # unexplored siblings
             if k < len(top):
