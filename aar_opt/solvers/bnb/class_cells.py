@@ -24,7 +24,7 @@ from aar_opt.solvers.matching import least_passing
 ENUMERATED_MOST = 30_000  # most combinations of a class's options enumerated at once (arrays of
 # this size take a fraction of a millisecond; 4 rows of 4 + 8 options make 20,736); past it,
 # one assignment per set of slots
-SEARCHED_MOST = 512  # most combinations searched in plain Python: 15-60 us against numpy's
+SEARCHED_MOST = 1024  # most combinations searched in plain Python: 15-60 us against numpy's
 # 75-190 us on the nodes of wave-n100-k2-s0 (classes, mean_fuel); past ~1,000 numpy is faster
 
 Cell = tuple[float, int, int]  # cost, column, pair
