@@ -81,14 +81,14 @@ RULES: tuple[Rule, ...] = (
           "not measured for this objective; bnb is exact for it and the fastest measured "
           f"method for the other objectives in this setting ({BNB_FIXED})"),
     _rule({CLASSES, FREE}, True, MEASURED, "bnb", BNB_ORDERS,
-          "proved all 78 paper and medium cases in 20 s (HiGHS or CP-SAT 73); 6.1x "
-          "(paper) to >14.8x (wave) faster than the best of HiGHS and CP-SAT (shifted "
-          "geometric mean per family), and slower on no case (least 1.07x)"),
+          "proved all 78 paper and medium cases in 20 s (HiGHS or CP-SAT 73); 5.9x "
+          "(paper) to >14.9x (wave) faster than the best of HiGHS and CP-SAT (shifted "
+          "geometric mean per family), and slower on no case (least 1.13x)"),
     _rule({CLASSES, FREE}, True, UNMEASURED, "bnb", None,
           "not measured for this objective; bnb is exact for it, as for the measured "
           f"objectives in this setting ({BNB_ORDERS})"),
     _rule({CLASSES}, False, MEASURED, "bnb", BNB_ORDERS,
-          "its exact class chain proved all 39 cases, 80x-84x faster than HiGHS (shifted "
+          "its exact class chain proved all 39 cases, 82x-85x faster than HiGHS (shifted "
           "geometric mean per objective), which proved 35"),
     _rule({CLASSES}, False, UNMEASURED, "bnb", None,
           "not measured for this objective; bnb is exact for it and the fastest measured "
