@@ -172,13 +172,12 @@ class ClassSetChain:
             told = [s for s in at_end if self.last_class[s] >= later]
             free = tuple(s for s in at_end if self.last_class[s] < later)
             here: list[Move] = []
-            kept: list[frozenset[int]] = []  # by cost: each costs no more than the next
             for cost, slots, chosen in sorted(cells.least_by_told(end, told, free,
                                                                   cheapest_before),
                                               key=lambda it: (it[0], len(it[1]))):
-                if not any(used < slots for used in kept):
+                # by cost: every end kept costs no more, so its slots alone decide
+                if not any(kept[2] < slots for kept in here):
                     here.append((cost, end, slots, chosen))
-                    kept.append(slots)
             moves += here
             cheapest_before = min([cheapest_before] + [m[0] for m in here])
         return moves
