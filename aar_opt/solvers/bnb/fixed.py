@@ -188,8 +188,7 @@ class FixedOrder:
         if self.priced is not None:
             pair_cost, self.to_go_offset = self.priced.pair_cost.tolist(), self.priced.offset
         else:
-            pair_cost = [INF if ban else c for c, ban in zip(tb.cost, self.state.banned,
-                                                             strict=True)]
+            pair_cost = self.state.open_costs().tolist()
         table = PairTable(start=tb.start, cost=pair_cost, instant=tb.bucket,
                           bit=self.tanker_bit, bottleneck=tb.is_max)
         self.to_go = CostToGo.build(table, self.order,
@@ -209,8 +208,7 @@ class FixedOrder:
                           np.asarray(tb.fp), np.asarray(tb.bucket_slots), tb.n, tb.n_flat,
                           tb.is_max)
         capacity = state.capacity if state.occ is not None else None
-        cost = np.where(np.frombuffer(state.banned, dtype=np.uint8) > 0, INF, tb.cost_array)
-        self.lag = lagrangian(dp, cost, p.pairs.slot, tb.n_slots, capacity,
+        self.lag = lagrangian(dp, state.open_costs(), p.pairs.slot, tb.n_slots, capacity,
                               self.best.value, budget_s)
         self.pair_penalty = self.lag.pair_cost.tolist()
         self.lag_offset = self.lag.offset

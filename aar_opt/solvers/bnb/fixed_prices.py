@@ -25,7 +25,7 @@ from aar_opt.slots import Problem
 from aar_opt.solvers.bnb.incumbent import offer
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.prices import capacity_matrix, overfill, polyak_goal
-from aar_opt.solvers.bnb.tables import INF, FloatArray, Tables
+from aar_opt.solvers.bnb.tables import FloatArray, Tables
 from aar_opt.solvers.bnb.tree import Incumbent
 from aar_opt.solvers.instant_dp import trace_back, walk
 
@@ -53,7 +53,7 @@ def price_sequence(problem: Problem, tables: Tables, state: Occupancy, best: Inc
     None when not even the first walk finishes by then."""
     tb = tables
     rows, m = capacity_matrix(problem)
-    cost = np.where(np.frombuffer(state.banned, dtype=np.uint8) > 0, INF, tb.cost_array)
+    cost = state.open_costs()
     lam = np.zeros(rows.shape[0])
     result: PricedSequence | None = None
     theta, stall = 1.0, 0

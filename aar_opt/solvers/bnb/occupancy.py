@@ -64,6 +64,10 @@ class Occupancy:
         """Pairs not banned."""
         return np.frombuffer(self.banned, dtype=np.uint8) == 0
 
+    def open_costs(self) -> NDArray[np.float64]:
+        """The tables' pair costs, inf on the banned pairs."""
+        return np.where(self.alive(), self.tables.cost_array, INF)
+
     def _ban_by_counting(self, problem: Problem) -> None:
         """Rule out pairs no schedule (any order) can use because of capacity.
 
