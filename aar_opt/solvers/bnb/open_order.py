@@ -161,10 +161,8 @@ class OpenOrder:
         i = self.layout.order[depth]
         level = best.prune_level()
         node = max(inherited, self.floor)
-        bounds = iter(self.bounds)
-        while node < level:  # the floor alone may prune: the root's, once proven
-            bound = next(bounds, None)
-            if bound is None:
+        for bound in self.bounds:
+            if node >= level:  # the floor alone may prune: the root's, once proven
                 break
             node = max(node, bound.lower_bound(depth, cost, path, level))
         if node >= level:
