@@ -7,18 +7,20 @@ The enumeration (:meth:`ClassCells.least_by_told`) takes each row's cells at the
 and its r cheapest cells before it (r rows); up to ``SEARCHED_MOST`` combinations a
 depth-first search in plain Python lists does it (the combinations of a node of the search
 are mostly a handful, where numpy's calls cost more than the work), up to
-``ENUMERATED_MOST`` numpy arrays over the whole grid; past that, one assignment per set.
+``ENUMERATED_MOST`` numpy arrays over the whole grid; past that, one assignment per set. Of
+the sets found, only those that no strict subset of no greater cost dominates are kept
+(:func:`_dominated`).
 """
 
 from __future__ import annotations
 
-from itertools import combinations
+from itertools import combinations, islice
 
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 from aar_opt.solvers.bnb.kernels import FORBIDDEN
-from aar_opt.solvers.bnb.tables import INF, FloatArray, IntArray, Tables
+from aar_opt.solvers.bnb.tables import INF, BoolArray, FloatArray, IntArray, Tables
 from aar_opt.solvers.matching import least_passing
 
 ENUMERATED_MOST = 30_000  # most combinations of a class's options enumerated at once (arrays of
@@ -26,6 +28,8 @@ ENUMERATED_MOST = 30_000  # most combinations of a class's options enumerated at
 # one assignment per set of slots
 SEARCHED_MOST = 1024  # most combinations searched in plain Python: 15-60 us against numpy's
 # 75-190 us on the nodes of wave-n100-k2-s0 (classes, mean_fuel); past ~1,000 numpy is faster
+COMPARED_MOST = 16  # most sets whose dominance is tested in plain Python; past it numpy's
+# pairwise arrays are faster (163 sets, common at 1,000 x 8: 1.2 ms against 40 us)
 
 Cell = tuple[float, int, int]  # cost, column, pair
 Best = dict[int, tuple[float, tuple[int, ...]]]  # told mask -> least cost and its pairs
@@ -59,9 +63,14 @@ class ClassCells:
         for r, c, j, e in zip(row.tolist(), cost.tolist(), column.tolist(), pair.tolist(),
                               strict=True):
             self.row_cells[r].append((c, j, e))
+        self.bucket_of: list[int] = self.column_bucket.tolist()
+        self.cells_at: list[dict[int, list[Cell]]] = []  # each row's cells by bucket
         for cells in self.row_cells:
             cells.sort()
-        self.bucket_of: list[int] = self.column_bucket.tolist()
+            at: dict[int, list[Cell]] = {}
+            for cell in cells:
+                at.setdefault(self.bucket_of[cell[1]], []).append(cell)
+            self.cells_at.append(at)
 
     def cheapest(self) -> tuple[float, list[int]]:
         """The least cost of one pair per row on distinct slots, and its pairs (inf and []
@@ -69,51 +78,53 @@ class ClassCells:
         found = self._enumerated(int(self.column_bucket.max()) + 1, [], INF)
         if found is None:
             return self.assign(INF, ())
-        return (found[0][0], list(found[0][2])) if found else (INF, [])
+        return (found[0][0], list(found[0][1])) if found else (INF, [])
 
     def least_by_told(self, end: int, told: list[int], free: tuple[int, ...], below: float
                       ) -> list[tuple[float, frozenset[int], tuple[int, ...]]]:
         """For each set U of the ``told`` slots at bucket ``end``: the least cost of one pair
         per row on distinct slots at buckets <= ``end`` using exactly U of them (any of the
-        ``free`` ones besides), with its pairs, where it is less than ``below``.
+        ``free`` ones besides), with its pairs, where it is less than ``below`` and no strict
+        subset of U costs as little (see :func:`_dominated`); cheapest first, then fewest.
 
         Small classes enumerate every combination of the rows' options at once
         (:meth:`_enumerated`); past ``ENUMERATED_MOST`` combinations, one assignment per set."""
-        found = self._enumerated(end, told, below)
-        if found is not None:
-            return found
-        out = []
-        for size in range(0 if free else 1, min(len(told), self.n_rows) + 1):
-            for used in combinations(told, size):
-                cost, chosen = self.assign(end, used, free)
-                if cost < below:
-                    out.append((cost, frozenset(used), tuple(chosen)))
-        return out
+        best = self._enumerated(end, told, below)
+        if best is None:
+            best = {}
+            for size in range(0 if free else 1, min(len(told), self.n_rows) + 1):
+                for used in combinations(range(len(told)), size):
+                    cost, chosen = self.assign(end, tuple(told[j] for j in used), free)
+                    if cost < below:
+                        best[sum(1 << j for j in used)] = (cost, tuple(chosen))
+            best = _undominated(best)
+        return [(cost, frozenset(s for j, s in enumerate(told) if mask >> j & 1), pairs)
+                for mask, (cost, pairs) in sorted(
+                    best.items(), key=lambda it: (it[1][0], it[0].bit_count()))]
 
-    def _enumerated(self, end: int, told: list[int], below: float
-                    ) -> list[tuple[float, frozenset[int], tuple[int, ...]]] | None:
-        """:meth:`least_by_told` by enumeration: each row's options are its cells at
-        ``end`` and its ``n_rows`` cheapest cells before it (an assignment of least cost
-        needs no other: a row on a dearer one finds one of those free, the other rows using
-        fewer); None past ``ENUMERATED_MOST`` combinations."""
+    def _enumerated(self, end: int, told: list[int], below: float) -> Best | None:
+        """:meth:`least_by_told` by enumeration, by mask of the ``told`` slots: each row's
+        options are its cells at ``end`` and its ``n_rows`` cheapest cells before it (an
+        assignment of least cost needs no other: a row on a dearer one finds one of those
+        free, the other rows using fewer); None past ``ENUMERATED_MOST`` combinations."""
         r, bucket_of = self.n_rows, self.bucket_of
         options: list[list[Cell]] = []
         size = 1
-        for cells in self.row_cells:
-            picked = [cell for cell in cells if bucket_of[cell[1]] < end][:r]
-            picked += [cell for cell in cells if bucket_of[cell[1]] == end]
+        for cells, at in zip(self.row_cells, self.cells_at, strict=True):
+            picked = list(islice((cell for cell in cells if bucket_of[cell[1]] < end), r))
+            picked += at.get(end, [])
             if not picked:
-                return []
+                return {}
             size *= len(picked)
             if size > ENUMERATED_MOST:
                 return None
             options.append(picked)
         told_at = np.searchsorted(self.columns, told).tolist()
         bit = {column: 1 << j for j, column in enumerate(told_at)}
-        best = (self._searched(options, bit) if size <= SEARCHED_MOST
-                else self._gridded(options, bit))
-        return [(cost, frozenset(s for j, s in enumerate(told) if mask >> j & 1), pairs)
-                for mask, (cost, pairs) in best.items() if cost < below]
+        if size > SEARCHED_MOST:
+            return self._gridded(options, bit, below)
+        return _undominated({mask: item for mask, item in self._searched(options, bit).items()
+                             if item[0] < below})
 
     def _searched(self, options: list[list[Cell]], bit: dict[int, int]) -> Best:
         """Least cost and its pairs per mask of told columns, by depth-first search over the
@@ -137,8 +148,9 @@ class ClassCells:
         extend(0, frozenset(), 0.0, 0, ())
         return best
 
-    def _gridded(self, options: list[list[Cell]], bit: dict[int, int]) -> Best:
-        """:meth:`_searched` on numpy arrays over the whole grid of options."""
+    def _gridded(self, options: list[list[Cell]], bit: dict[int, int], below: float) -> Best:
+        """:meth:`_searched` on numpy arrays over the whole grid of options, keeping the masks
+        that cost less than ``below`` and that no other dominates."""
         r = self.n_rows
         columns_of = [np.array([cell[1] for cell in cells]) for cells in options]
         bits = np.zeros(len(self.columns), dtype=np.int64)
@@ -155,16 +167,20 @@ class ClassCells:
             for other in grids[:row]:
                 ok = ok & (columns != other)
         flat = np.flatnonzero(ok.ravel())
-        if not len(flat):
-            return {}
         cost, masks = total.ravel()[flat], mask.ravel()[flat]
-        order = np.lexsort((cost, masks))
-        first = order[np.r_[True, masks[order[1:]] != masks[order[:-1]]]]
-        picks = np.unravel_index(flat[first], total.shape)
+        least = np.full(1 << len(bit), INF)
+        np.minimum.at(least, masks, cost)
+        # the first combination of least cost of each mask
+        hits = np.flatnonzero(cost == least[masks])
+        found, first = np.unique(masks[hits], return_index=True)
+        lowest = least[found]
+        kept = lowest < below
+        kept[kept] = ~_dominated(lowest[kept], found[kept])
+        picks = np.unravel_index(flat[hits[first[kept]]], total.shape)
         chosen = np.stack([self.pairs[row, columns_of[row][picks[row]]] for row in range(r)],
                           axis=1).tolist()
         return {m: (c, tuple(pairs)) for c, m, pairs in zip(
-            cost[first].tolist(), masks[first].tolist(), chosen, strict=True)}
+            lowest[kept].tolist(), found[kept].tolist(), chosen, strict=True)}
 
     def assign(self, end: float, used: tuple[int, ...], free: tuple[int, ...] = ()
                ) -> tuple[float, list[int]]:
@@ -218,3 +234,26 @@ class ClassCells:
             return INF, []
         index, (r, j) = found
         return float(values[index]), pair[r, j].tolist()
+
+
+def _dominated(cost: FloatArray, mask: IntArray) -> BoolArray:
+    """Whether each of the distinct ``mask`` (sets of slots as bits) has a strict subset
+    among the others of no greater ``cost``: it then leaves later classes fewer slots at no
+    saving."""
+    within = (mask[:, None] & mask[None, :]) == mask[None, :]  # [i, j]: j a subset of i
+    np.fill_diagonal(within, False)
+    return (within & (cost[None, :] <= cost[:, None])).any(axis=1)
+
+
+def _undominated(best: Best) -> Best:
+    """The masks of ``best`` that no strict subset of no greater cost dominates (see
+    :func:`_dominated`; plain Python up to ``COMPARED_MOST`` masks)."""
+    if len(best) > COMPARED_MOST:
+        masks = np.fromiter(best, dtype=np.int64, count=len(best))
+        cost = np.array([item[0] for item in best.values()])
+        return {m: best[m] for m in masks[~_dominated(cost, masks)].tolist()}
+    kept: Best = {}
+    for mask, item in sorted(best.items(), key=lambda it: (it[1][0], it[0].bit_count())):
+        if not any(k & mask == k for k in kept):
+            kept[mask] = item
+    return kept

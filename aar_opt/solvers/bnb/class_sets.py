@@ -171,13 +171,8 @@ class ClassSetChain:
             at_end = sorted(set(cells.slot[cells.bucket == end].tolist()))
             told = [s for s in at_end if self.last_class[s] >= later]
             free = tuple(s for s in at_end if self.last_class[s] < later)
-            here: list[Move] = []
-            for cost, slots, chosen in sorted(cells.least_by_told(end, told, free,
-                                                                  cheapest_before),
-                                              key=lambda it: (it[0], len(it[1]))):
-                # by cost: every end kept costs no more, so its slots alone decide
-                if not any(kept[2] < slots for kept in here):
-                    here.append((cost, end, slots, chosen))
+            here = [(cost, end, slots, chosen) for cost, slots, chosen in
+                    cells.least_by_told(end, told, free, cheapest_before)]
             moves += here
             cheapest_before = min([cheapest_before] + [m[0] for m in here])
         return moves

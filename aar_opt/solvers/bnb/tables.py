@@ -27,6 +27,7 @@ from aar_opt.slots import TIME_TOL_S, Problem, slot_instants
 
 IntArray = NDArray[np.int64]
 FloatArray = NDArray[np.float64]
+BoolArray = NDArray[np.bool_]
 
 INF = math.inf
 NO_CAPACITY = 1 << 30  # holders per pass when C4 is off: more receivers than any instance has
