@@ -355,6 +355,23 @@ def test_enumerated_class_ends_equal_one_assignment_per_set(
         assert [c for c, *_ in ours] == pytest.approx([c for c, *_ in theirs], rel=1e-12)
 
 
+@pytest.mark.parametrize("compared_most", [class_cells.COMPARED_MOST, 0])
+def test_sets_of_slots_kept_are_those_no_cheaper_strict_subset_dominates(
+        monkeypatch: pytest.MonkeyPatch, compared_most: int) -> None:
+    """The class ends kept, by plain Python on few sets and numpy's pairwise arrays on more
+    (numpy alone with ``compared_most`` 0), are exactly the sets of slots with no strict
+    subset of no greater cost, on random sets of 6 slots with tied costs."""
+    monkeypatch.setattr(class_cells, "COMPARED_MOST", compared_most)
+    rng = np.random.default_rng(7)
+    for size in (16, 24, 40):
+        masks = rng.choice(64, size=size, replace=False).tolist()
+        best = {m: (float(rng.integers(0, 6)), (m,)) for m in masks}
+        expected = {m for m in masks if not any(
+            s != m and s & m == s and best[s][0] <= best[m][0] for s in masks)}
+        assert set(class_cells._undominated(best)) == expected
+        assert 0 < len(expected) < size
+
+
 def test_a_chain_that_reuses_class_moves_equals_a_fresh_one() -> None:
     """wave-n200-k4-s0, classes, mean_fuel: after a step of the capacity multipliers on a
     few rows, the chain that takes the earlier chain's class moves for the classes whose pair
