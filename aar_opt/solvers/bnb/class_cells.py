@@ -71,60 +71,93 @@ class ClassCells:
             for cell in cells:
                 at.setdefault(self.bucket_of[cell[1]], []).append(cell)
             self.cells_at.append(at)
+        self.slots_at: dict[int, list[int]] = {}  # the slots of the columns, by bucket
+        # the enumerations made (see :meth:`_enumerated`), and the sets of told slots by mask
+        self.enumerated: dict[tuple[tuple[int, ...], tuple[tuple[int, ...], ...]], Best] = {}
+        self.slot_sets: dict[tuple[int, ...], dict[int, frozenset[int]]] = {}
+        for slot, b in zip(self.columns.tolist(), self.bucket_of, strict=True):
+            self.slots_at.setdefault(b, []).append(slot)
 
-    def cheapest(self) -> tuple[float, list[int]]:
-        """The least cost of one pair per row on distinct slots, and its pairs (inf and []
-        when there is none)."""
-        found = self._enumerated(int(self.column_bucket.max()) + 1, [], INF)
+    def earliest(self, closed: frozenset[int]) -> int:
+        """The latest of the rows' earliest buckets off the ``closed`` columns (no schedule
+        of the rows ends before it)."""
+        return max(min(b for b, cells in at.items() if any(c[1] not in closed for c in cells))
+                   for at in self.cells_at)
+
+    def closing(self, slots: frozenset[int]) -> frozenset[int]:
+        """The columns of ``slots`` (those of them that some row has), to close."""
+        at = np.searchsorted(self.columns, sorted(slots))
+        return frozenset(int(j) for j, s in zip(at.tolist(), sorted(slots), strict=True)
+                         if j < len(self.columns) and self.columns[j] == s)
+
+    def cheapest(self, closed: frozenset[int] = frozenset()) -> tuple[float, list[int]]:
+        """The least cost of one pair per row on distinct slots off the ``closed`` columns,
+        and its pairs (inf and [] when there is none)."""
+        found = self._enumerated(int(self.column_bucket.max()) + 1, [], INF, closed)
         if found is None:
-            return self.assign(INF, ())
+            return self.assign(INF, (), (), closed)
         return (found[0][0], list(found[0][1])) if found else (INF, [])
 
-    def least_by_told(self, end: int, told: list[int], free: tuple[int, ...], below: float
+    def least_by_told(self, end: int, told: list[int], free: tuple[int, ...], below: float,
+                      closed: frozenset[int] = frozenset()
                       ) -> list[tuple[float, frozenset[int], tuple[int, ...]]]:
         """For each set U of the ``told`` slots at bucket ``end``: the least cost of one pair
         per row on distinct slots at buckets <= ``end`` using exactly U of them (any of the
-        ``free`` ones besides), with its pairs, where it is less than ``below`` and no strict
-        subset of U costs as little (see :func:`_dominated`); cheapest first, then fewest.
+        ``free`` ones besides) and none of the ``closed`` columns, with its pairs, where it is
+        less than ``below`` and no strict subset of U costs as little (see
+        :func:`_dominated`); cheapest first, then fewest.
 
         Small classes enumerate every combination of the rows' options at once
         (:meth:`_enumerated`); past ``ENUMERATED_MOST`` combinations, one assignment per set."""
-        best = self._enumerated(end, told, below)
+        best = self._enumerated(end, told, below, closed)
         if best is None:
             best = {}
             for size in range(0 if free else 1, min(len(told), self.n_rows) + 1):
                 for used in combinations(range(len(told)), size):
-                    cost, chosen = self.assign(end, tuple(told[j] for j in used), free)
+                    cost, chosen = self.assign(end, tuple(told[j] for j in used), free,
+                                               closed)
                     if cost < below:
                         best[sum(1 << j for j in used)] = (cost, tuple(chosen))
             best = _undominated(best)
-        return [(cost, frozenset(s for j, s in enumerate(told) if mask >> j & 1), pairs)
-                for mask, (cost, pairs) in sorted(
-                    best.items(), key=lambda it: (it[1][0], it[0].bit_count()))]
+        sets = self.slot_sets.setdefault(tuple(told), {})
+        out = []
+        for mask, (cost, pairs) in sorted(best.items(),
+                                          key=lambda it: (it[1][0], it[0].bit_count())):
+            if mask not in sets:
+                sets[mask] = frozenset(s for j, s in enumerate(told) if mask >> j & 1)
+            out.append((cost, sets[mask], pairs))
+        return out
 
-    def _enumerated(self, end: int, told: list[int], below: float) -> Best | None:
+    def _enumerated(self, end: int, told: list[int], below: float,
+                    closed: frozenset[int]) -> Best | None:
         """:meth:`least_by_told` by enumeration, by mask of the ``told`` slots: each row's
         options are its cells at ``end`` and its ``n_rows`` cheapest cells before it (an
         assignment of least cost needs no other: a row on a dearer one finds one of those
-        free, the other rows using fewer); None past ``ENUMERATED_MOST`` combinations."""
+        free, the other rows using fewer); None past ``ENUMERATED_MOST`` combinations.
+        Remembered by options and told slots: the sets of slots taken at the floor that
+        leave the rows the same options (most of them, past the floor) share it."""
         r, bucket_of = self.n_rows, self.bucket_of
         options: list[list[Cell]] = []
         size = 1
         for cells, at in zip(self.row_cells, self.cells_at, strict=True):
-            picked = list(islice((cell for cell in cells if bucket_of[cell[1]] < end), r))
-            picked += at.get(end, [])
+            picked = list(islice((cell for cell in cells
+                                  if bucket_of[cell[1]] < end and cell[1] not in closed), r))
+            picked += [cell for cell in at.get(end, []) if cell[1] not in closed]
             if not picked:
                 return {}
             size *= len(picked)
             if size > ENUMERATED_MOST:
                 return None
             options.append(picked)
-        told_at = np.searchsorted(self.columns, told).tolist()
-        bit = {column: 1 << j for j, column in enumerate(told_at)}
-        if size > SEARCHED_MOST:
-            return self._gridded(options, bit, below)
-        return _undominated({mask: item for mask, item in self._searched(options, bit).items()
-                             if item[0] < below})
+        key = (tuple(told), tuple(tuple(cell[2] for cell in picked) for picked in options))
+        best = self.enumerated.get(key)
+        if best is None:
+            told_at = np.searchsorted(self.columns, told).tolist()
+            bit = {column: 1 << j for j, column in enumerate(told_at)}
+            best = self.enumerated[key] = (
+                self._gridded(options, bit, INF) if size > SEARCHED_MOST
+                else _undominated(self._searched(options, bit)))
+        return {mask: item for mask, item in best.items() if item[0] < below}
 
     def _searched(self, options: list[list[Cell]], bit: dict[int, int]) -> Best:
         """Least cost and its pairs per mask of told columns, by depth-first search over the
@@ -182,15 +215,16 @@ class ClassCells:
         return {m: (c, tuple(pairs)) for c, m, pairs in zip(
             lowest[kept].tolist(), found[kept].tolist(), chosen, strict=True)}
 
-    def assign(self, end: float, used: tuple[int, ...], free: tuple[int, ...] = ()
-               ) -> tuple[float, list[int]]:
+    def assign(self, end: float, used: tuple[int, ...], free: tuple[int, ...] = (),
+               closed: frozenset[int] = frozenset()) -> tuple[float, list[int]]:
         """Least cost (total, or largest pair cost for the bottleneck objectives) of one pair
         per row on distinct slots, every pair at a bucket <= ``end`` and, at ``end``,
-        exactly the slots ``used`` (each taken once) besides any of the slots ``free``; the
-        cost and the pairs (inf and [] when there is none)."""
+        exactly the slots ``used`` (each taken once) besides any of the slots ``free``, off
+        the ``closed`` columns; the cost and the pairs (inf and [] when there is none)."""
         keep = self.column_bucket < end
         if used or free:  # the slots used are all at ``end``
             keep[np.searchsorted(self.columns, used + free)] = True
+        keep[list(closed)] = False
         kept = self.columns[keep]
         matrix, pair = self.matrix[:, keep], self.pairs[:, keep]
         forced = np.searchsorted(kept, used)

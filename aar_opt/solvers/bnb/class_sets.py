@@ -47,6 +47,7 @@ class ClassSetChain:
         self.tables, self.state, self.layout = tables, state, layout
         self.memo: dict[Key, float] = {}
         self.root_moves: dict[Key, list[Move]] = {}  # the root's class moves, by state
+        self.cells: dict[tuple[int, int], ClassCells | None] = {}  # by class and floor
         self.deadline = INF  # perf_counter s: past it the chain gives no bound (-inf)
         # the last class with a pair on each slot: a slot taken by an earlier class matters
         # to a state of class c only when it is at least c
@@ -155,54 +156,58 @@ class ClassSetChain:
         Only the slots at L that a later class can take are told apart (see
         :meth:`_relevant`); the others are free to use."""
         tb = self.tables
-        rows = self._rows(receivers, floor, taken, fixed_state)
-        if rows is None:
+        if fixed_state:
+            cells = self._cells(receivers, floor, True)
+        else:  # one class's cells from one floor serve every set of slots taken there
+            key = (self.layout.class_of[receivers[0]], floor)
+            if key not in self.cells:
+                self.cells[key] = self._cells(receivers, floor, False)
+            cells = self.cells[key]
+        if cells is None:
             return []
-        cells = ClassCells(tb, rows, self.pair_slot)
-        total, pairs = cells.cheapest()
+        closed = cells.closing(taken)
+        total, pairs = cells.cheapest(closed)
         if total == INF:
             return []
         latest = max(tb.bucket[e] for e in pairs)
-        earliest = max(int(tb.pair_bucket[row].min()) for row in rows)
+        earliest = cells.earliest(closed)
         moves: list[Move] = []
         cheapest_before = INF
         later = self.layout.class_of[receivers[0]] + 1
-        for end in sorted({b for b in cells.bucket.tolist() if earliest <= b <= latest}):
-            at_end = sorted(set(cells.slot[cells.bucket == end].tolist()))
+        for end in sorted(b for b in cells.slots_at if earliest <= b <= latest):
+            at_end = [s for s in cells.slots_at[end] if end != floor or s not in taken]
             told = [s for s in at_end if self.last_class[s] >= later]
             free = tuple(s for s in at_end if self.last_class[s] < later)
             here = [(cost, end, slots, chosen) for cost, slots, chosen in
-                    cells.least_by_told(end, told, free, cheapest_before)]
+                    cells.least_by_told(end, told, free, cheapest_before, closed)]
             moves += here
             cheapest_before = min([cheapest_before] + [m[0] for m in here])
         return moves
 
-    def _rows(self, receivers: list[int], floor: int, taken: frozenset[int],
-              fixed_state: bool) -> list[IntArray] | None:
-        """Each receiver's pairs at buckets >= ``floor`` off the ``taken`` slots there (see
-        :meth:`_ends`) up to the last bucket any of them needs: the least-cost assignment of
-        r rows takes each row's pair among its r cheapest, so no end comes later than the
-        latest of those. None when a receiver has no pair."""
+    def _cells(self, receivers: list[int], floor: int, fixed_state: bool
+               ) -> ClassCells | None:
+        """The cells of ``receivers`` on their pairs at buckets >= ``floor`` (see
+        :meth:`_ends`) up to the last bucket any set of slots taken at ``floor`` lets them
+        need: a least-cost assignment of r rows takes each row's pair among its r cheapest
+        still open, each at ``floor`` or among its r cheapest after it, so no end comes
+        later than the latest of those. None when a receiver has no pair."""
         tb, state, r = self.tables, self.state, len(receivers)
         banned = np.frombuffer(state.banned, dtype=np.uint8)
-        closed = np.zeros(tb.n_slots, dtype=bool)
-        closed[list(taken)] = True
         rows: list[IntArray] = []
         for i in receivers:
             lo, hi = bisect_left(tb.bucket, floor, tb.start[i], tb.start[i + 1]), tb.start[i + 1]
-            keep = banned[lo:hi] == 0
-            if taken:
-                keep &= ~((tb.pair_bucket[lo:hi] == floor) & closed[self.pair_slot[lo:hi]])
-            row = lo + np.flatnonzero(keep)
+            row = lo + np.flatnonzero(banned[lo:hi] == 0)
             if fixed_state:
                 row = row[[state.fits(e) for e in row.tolist()]]
             if not len(row):
                 return None
             rows.append(row)
+        later = [row[tb.pair_bucket[row] > floor] for row in rows]
         cheapest = [row if len(row) <= r else row[np.argpartition(tb.cost_array[row], r - 1)[:r]]
-                    for row in rows]
-        horizon = max(int(tb.pair_bucket[row].max()) for row in cheapest)
-        return [row[tb.pair_bucket[row] <= horizon] for row in rows]
+                    for row in later]
+        horizon = max([floor] + [int(tb.pair_bucket[row].max()) for row in cheapest if len(row)])
+        return ClassCells(tb, [row[tb.pair_bucket[row] <= horizon] for row in rows],
+                          self.pair_slot)
 
     def _chain(self, c0: int, f0: int, taken0: frozenset[int]) -> float:
         """Least cost of classes c0.. from floor bucket f0 with ``taken0`` slots of f0 held by
