@@ -78,7 +78,7 @@ SET_CHAIN_SLOTS = 4  # most slots per instant for the exact chain as a node boun
 ASCENT_SHARE = 0.25  # of the time left, for the subgradient ascent of the class chain
 ROOT_ASCENT_SHARE = 0.95  # the same where the exact chain is too slow for the nodes: the
 # search after it has only the chain of slot counts, weak at that size (1,000 x 8: the first
-# chain takes 11-15 s, each step after it 2-10 s, and the proof comes after 5 to 8 steps)
+# chain takes 7-10 s, each step after it 2-6 s, and the proof comes after 5 to 8 steps)
 ASCENT_ROUNDS = 60  # most ascent steps: the bound rarely moves after a few dozen
 ASCENT_STALL = 3  # steps without a better bound before the step length is halved
 
