@@ -345,7 +345,9 @@ def test_enumerated_class_ends_equal_one_assignment_per_set(
     members = search.open.layout.members
     floors = sorted(set(search.tables.bucket))[::7]
     monkeypatch.setattr(class_cells, "SEARCHED_MOST", searched_most)
+    monkeypatch.setattr(class_cells, "COMBINATIONS_PER_ASSIGNMENT", math.inf)
     enumerated = [chain._ends(m, f, frozenset(), False) for m in members for f in floors]
+    chain.cells.clear()  # the enumerations are remembered with the cells
     monkeypatch.setattr(class_cells, "ENUMERATED_MOST", 0)
     assigned = [chain._ends(m, f, frozenset(), False) for m in members for f in floors]
     assert sum(len(moves) for moves in enumerated) > len(members)

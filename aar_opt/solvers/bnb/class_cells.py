@@ -7,7 +7,8 @@ The enumeration (:meth:`ClassCells.least_by_told`) takes each row's cells at the
 and its r cheapest cells before it (r rows); up to ``SEARCHED_MOST`` combinations a
 depth-first search in plain Python lists does it (the combinations of a node of the search
 are mostly a handful, where numpy's calls cost more than the work), up to
-``ENUMERATED_MOST`` numpy arrays over the whole grid; past that, one assignment per set. Of
+``ENUMERATED_MOST`` numpy arrays over the whole grid; past that, or past
+``COMBINATIONS_PER_ASSIGNMENT`` combinations per set to tell apart, one assignment per set. Of
 the sets found, only those that no strict subset of no greater cost dominates are kept
 (:func:`_dominated`).
 """
@@ -15,6 +16,7 @@ the sets found, only those that no strict subset of no greater cost dominates ar
 from __future__ import annotations
 
 from itertools import combinations, islice
+from math import comb
 
 import numpy as np
 from scipy.optimize import linear_sum_assignment
@@ -28,6 +30,9 @@ ENUMERATED_MOST = 30_000  # most combinations of a class's options enumerated at
 # one assignment per set of slots
 SEARCHED_MOST = 1024  # most combinations searched in plain Python: 15-60 us against numpy's
 # 75-190 us on the nodes of wave-n100-k2-s0 (classes, mean_fuel); past ~1,000 numpy is faster
+COMBINATIONS_PER_ASSIGNMENT = 1000  # combinations enumerated for the price of one assignment
+# per set of slots (an assignment ~70 us, a combination 0.03-0.05 us): on large classes with
+# few slots to tell apart (stream-n100-k2, classes) the assignments are twice as fast
 COMPARED_MOST = 16  # most sets whose dominance is tested in plain Python; past it numpy's
 # pairwise arrays are faster (163 sets, common at 1,000 x 8: 1.2 ms against 40 us)
 
@@ -149,6 +154,9 @@ class ClassCells:
             if size > ENUMERATED_MOST:
                 return None
             options.append(picked)
+        sets = sum(comb(len(told), k) for k in range(min(len(told), r) + 1))
+        if size > COMBINATIONS_PER_ASSIGNMENT * sets:
+            return None
         key = (tuple(told), tuple(tuple(cell[2] for cell in picked) for picked in options))
         best = self.enumerated.get(key)
         if best is None:
