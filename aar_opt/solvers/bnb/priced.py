@@ -231,14 +231,17 @@ class OpenRoot:
         """Subgradient ascent on the multipliers ``lam`` of the capacity rows ``rows`` (at
         most ``m``) over the priced class chain, until ``stop``: its best root bound and that
         chain as a node bound (None when not even the first chain is done in time). Each
-        chain's schedule is offered as an incumbent, mended; each chain takes the class moves
-        of the one before for the classes whose pair costs the step left alone. ``first``:
-        the chain at ``lam``, its value and schedule, when known."""
+        chain's schedule is offered as an incumbent, mended, and so is the schedule guided by
+        the pairs the chains so far took most often (their mean, an estimate of the primal
+        optimum); each chain takes the class moves of the one before for the classes whose
+        pair costs the step left alone. ``first``: the chain at ``lam``, its value and
+        schedule, when known."""
         tb = self.tables
         theta, stall = 1.0, 0
         best: tuple[float, PricedBound] | None = None
         earlier: tuple[ClassSetChain, FloatArray] | None = None
-        for _ in range(ASCENT_ROUNDS):
+        taken = np.zeros(len(tb.cost))  # how many chains took each pair
+        for step in range(ASCENT_ROUNDS):
             pair_cost = tb.cost_array + rows.T @ lam
             offset = float(m * lam.sum())
             if first is not None:
@@ -254,6 +257,10 @@ class OpenRoot:
                 if found is None:
                     break
                 pairs = found
+            taken[pairs] += 1.0
+            if step:
+                take_guided(tb, self.state, self.layout, self.best,
+                            _preferred(self.problem, taken), pair_cost.tolist())
             value -= offset
             earlier = (chain, lam)
             if best is None or value > best[0]:
