@@ -41,8 +41,8 @@ Best = dict[int, tuple[float, tuple[int, ...]]]  # told mask -> least cost and i
 
 
 class ClassCells:
-    """A class's rows as a dense (row, slot column) matrix of pair costs and pairs, with the
-    slot and bucket of every pair, for its assignments (:meth:`assign`) and enumerations
+    """A class's rows as a dense (row, slot column) matrix of pair costs and pairs, with each
+    row's cells by cost and by bucket, for its assignments (:meth:`assign`) and enumerations
     (:meth:`_enumerated`)."""
 
     def __init__(self, tables: Tables, rows: list[IntArray], pair_slot: IntArray) -> None:
@@ -50,9 +50,7 @@ class ClassCells:
         row = np.repeat(np.arange(len(rows)), [len(r) for r in rows])
         pair = np.concatenate(rows)
         cost = tables.cost_array[pair]
-        self.slot = pair_slot[pair]
-        self.bucket = tables.pair_bucket[pair]
-        self.columns, column = np.unique(self.slot, return_inverse=True)
+        self.columns, column = np.unique(pair_slot[pair], return_inverse=True)
         self.column_bucket = tables.slot_bucket[self.columns]
         # the cost and the pair of each (row, column) cell, FORBIDDEN and -1 where none
         self.matrix = np.full((self.n_rows, len(self.columns)), FORBIDDEN)
@@ -77,11 +75,11 @@ class ClassCells:
                 at.setdefault(self.bucket_of[cell[1]], []).append(cell)
             self.cells_at.append(at)
         self.slots_at: dict[int, list[int]] = {}  # the slots of the columns, by bucket
+        for slot, b in zip(self.columns.tolist(), self.bucket_of, strict=True):
+            self.slots_at.setdefault(b, []).append(slot)
         # the enumerations made (see :meth:`_enumerated`), and the sets of told slots by mask
         self.enumerated: dict[tuple[tuple[int, ...], tuple[tuple[int, ...], ...]], Best] = {}
         self.slot_sets: dict[tuple[int, ...], dict[int, frozenset[int]]] = {}
-        for slot, b in zip(self.columns.tolist(), self.bucket_of, strict=True):
-            self.slots_at.setdefault(b, []).append(slot)
 
     def earliest(self, closed: frozenset[int]) -> int:
         """The latest of the rows' earliest buckets off the ``closed`` columns (no schedule
@@ -91,8 +89,9 @@ class ClassCells:
 
     def closing(self, slots: frozenset[int]) -> frozenset[int]:
         """The columns of ``slots`` (those of them that some row has), to close."""
-        at = np.searchsorted(self.columns, sorted(slots))
-        return frozenset(int(j) for j, s in zip(at.tolist(), sorted(slots), strict=True)
+        ordered = sorted(slots)
+        at = np.searchsorted(self.columns, ordered)
+        return frozenset(int(j) for j, s in zip(at.tolist(), ordered, strict=True)
                          if j < len(self.columns) and self.columns[j] == s)
 
     def cheapest(self, closed: frozenset[int] = frozenset()) -> tuple[float, list[int]]:
@@ -113,7 +112,7 @@ class ClassCells:
         :func:`_dominated`); cheapest first, then fewest.
 
         Small classes enumerate every combination of the rows' options at once
-        (:meth:`_enumerated`); past ``ENUMERATED_MOST`` combinations, one assignment per set."""
+        (:meth:`_enumerated`); larger ones take one assignment per set."""
         best = self._enumerated(end, told, below, closed)
         if best is None:
             best = {}
@@ -138,8 +137,9 @@ class ClassCells:
         """:meth:`least_by_told` by enumeration, by mask of the ``told`` slots: each row's
         options are its cells at ``end`` and its ``n_rows`` cheapest cells before it (an
         assignment of least cost needs no other: a row on a dearer one finds one of those
-        free, the other rows using fewer); None past ``ENUMERATED_MOST`` combinations.
-        Remembered by options and told slots: the sets of slots taken at the floor that
+        free, the other rows using fewer); None past ``ENUMERATED_MOST`` combinations, or
+        ``COMBINATIONS_PER_ASSIGNMENT`` per set of told slots. Remembered by options and told
+        slots: the sets of slots taken at the floor that
         leave the rows the same options (most of them, past the floor) share it."""
         r, bucket_of = self.n_rows, self.bucket_of
         options: list[list[Cell]] = []
@@ -163,7 +163,7 @@ class ClassCells:
             told_at = np.searchsorted(self.columns, told).tolist()
             bit = {column: 1 << j for j, column in enumerate(told_at)}
             best = self.enumerated[key] = (
-                self._gridded(options, bit, INF) if size > SEARCHED_MOST
+                self._gridded(options, bit) if size > SEARCHED_MOST
                 else _undominated(self._searched(options, bit)))
         return {mask: item for mask, item in best.items() if item[0] < below}
 
@@ -189,9 +189,9 @@ class ClassCells:
         extend(0, frozenset(), 0.0, 0, ())
         return best
 
-    def _gridded(self, options: list[list[Cell]], bit: dict[int, int], below: float) -> Best:
+    def _gridded(self, options: list[list[Cell]], bit: dict[int, int]) -> Best:
         """:meth:`_searched` on numpy arrays over the whole grid of options, keeping the masks
-        that cost less than ``below`` and that no other dominates."""
+        that no other dominates."""
         r = self.n_rows
         columns_of = [np.array([cell[1] for cell in cells]) for cells in options]
         bits = np.zeros(len(self.columns), dtype=np.int64)
@@ -215,8 +215,7 @@ class ClassCells:
         hits = np.flatnonzero(cost == least[masks])
         found, first = np.unique(masks[hits], return_index=True)
         lowest = least[found]
-        kept = lowest < below
-        kept[kept] = ~_dominated(lowest[kept], found[kept])
+        kept = ~_dominated(lowest, found)
         picks = np.unravel_index(flat[hits[first[kept]]], total.shape)
         chosen = np.stack([self.pairs[row, columns_of[row][picks[row]]] for row in range(r)],
                           axis=1).tolist()

@@ -156,10 +156,11 @@ class ClassSetChain:
         Only the slots at L that a later class can take are told apart (see
         :meth:`_relevant`); the others are free to use."""
         tb = self.tables
+        c = self.layout.class_of[receivers[0]]
         if fixed_state:
             cells = self._cells(receivers, floor, True)
         else:  # one class's cells from one floor serve every set of slots taken there
-            key = (self.layout.class_of[receivers[0]], floor)
+            key = (c, floor)
             if key not in self.cells:
                 self.cells[key] = self._cells(receivers, floor, False)
             cells = self.cells[key]
@@ -173,7 +174,7 @@ class ClassSetChain:
         earliest = cells.earliest(closed)
         moves: list[Move] = []
         cheapest_before = INF
-        later = self.layout.class_of[receivers[0]] + 1
+        later = c + 1
         for end in sorted(b for b in cells.slots_at if earliest <= b <= latest):
             at_end = [s for s in cells.slots_at[end] if end != floor or s not in taken]
             told = [s for s in at_end if self.last_class[s] >= later]

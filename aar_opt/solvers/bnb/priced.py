@@ -240,7 +240,7 @@ class OpenRoot:
         theta, stall = 1.0, 0
         best: tuple[float, PricedBound] | None = None
         earlier: tuple[ClassSetChain, FloatArray] | None = None
-        taken = np.zeros(len(tb.cost))  # how many chains took each pair
+        uses = np.zeros(len(tb.cost))  # how many chains took each pair
         for step in range(ASCENT_ROUNDS):
             pair_cost = tb.cost_array + rows.T @ lam
             offset = float(m * lam.sum())
@@ -257,10 +257,10 @@ class OpenRoot:
                 if found is None:
                     break
                 pairs = found
-            taken[pairs] += 1.0
+            uses[pairs] += 1.0
             if step:
                 take_guided(tb, self.state, self.layout, self.best,
-                            _preferred(self.problem, taken), pair_cost.tolist())
+                            _preferred(self.problem, uses), pair_cost.tolist())
             value -= offset
             earlier = (chain, lam)
             if best is None or value > best[0]:
