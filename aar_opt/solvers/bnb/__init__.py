@@ -2,7 +2,9 @@
 
 Depth-first over receivers, each node fixing one allowed pair for the next receiver:
 in sequence order for ``fixed``; for ``classes`` class by class and, within a class (and
-for ``free``), by earliest allowed slot time. Children are tried best bound first.
+for ``free``), by earliest allowed slot time. Children are tried best bound first. The
+``free`` order with capacity and a sum objective instead branches on the root's LP, best
+bound first.
 
 Where what is:
 
@@ -21,6 +23,9 @@ Where what is:
 - :mod:`.open_order`: the ``classes`` / ``free`` brancher over an ordered list of node
   bounds; :mod:`.classes` (virtual sweep, class chain) and :mod:`.remaining` (matching of
   the remaining receivers) are those bounds.
+- :mod:`.prices`: the LP relaxations with capacity that ``classes`` and ``free`` solve with
+  HiGHS at the root; :mod:`.priced`: the root step that prices the bounds by them;
+  :mod:`.lp_tree`: the free order's branch-and-bound on that LP.
 - :mod:`.incumbent`: greedy, taking a given path, the warm start from the fixed order.
 - :mod:`.kernels`: Kuhn matchings on bitmasks, bottleneck threshold, dense assignment.
 """

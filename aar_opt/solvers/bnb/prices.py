@@ -17,7 +17,6 @@ import dataclasses
 import math
 import time
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 import scipy.sparse
@@ -42,7 +41,8 @@ class CapacityPrices:
 
     ``pair_cost``: ``cost + A_cap.T @ lam``; ``offset``: ``m * sum(lam)``; ``value``: the LP
     optimum; ``x``: its solution on the pairs; ``reduced``: each pair's reduced cost (>= 0);
-    ``rows``: ``A_cap`` on the pair columns; ``lam``: the multipliers; ``capacity``: ``m``.
+    ``rows``: ``A_cap`` on the pair columns; ``lam``: the multipliers; ``capacity``: ``m``;
+    ``lp``: the LP itself, at that optimum, to re-solve with pairs fixed.
     """
 
     pair_cost: FloatArray
@@ -53,6 +53,7 @@ class CapacityPrices:
     rows: scipy.sparse.csr_array
     lam: FloatArray
     capacity: int
+    lp: PairLP
 
 
 @dataclass(frozen=True, slots=True)
@@ -73,29 +74,51 @@ def _relaxation(problem: Problem, order: Order, sequencing: Sequencing) -> MilpM
                                              capacity_form=CapacityForm.INTERVAL))
 
 
-def _solve(model: MilpModel, cost: FloatArray, upper: FloatArray, threads: int,
-           seconds: float) -> Any:
-    """Solve the LP of ``model`` with pair costs ``cost`` and column upper bounds ``upper``;
-    the HiGHS instance when optimal within ``seconds``, else None."""
-    import highspy
+class PairLP:
+    """The LP relaxation of ``order`` with capacity (time-indexed sequencing) for pair costs
+    ``cost``, kept in HiGHS and re-solved from its last basis when the pair columns' bounds
+    change (the ``banned`` pairs stay at zero in every solve)."""
 
-    from aar_opt.solvers.highs import new_highs, pass_model
+    def __init__(self, problem: Problem, cost: FloatArray, banned: BoolArray, order: Order,
+                 threads: int) -> None:
+        from aar_opt.solvers.highs import new_highs, pass_model
 
-    extra = model.n_cols - len(cost)
-    lp = dataclasses.replace(model, c=np.concatenate((cost, np.zeros(extra))), offset=0.0,
-                             sense=1.0, col_upper=upper)
-    h = new_highs(threads)
-    pass_model(h, lp, relax=True)
-    if math.isfinite(seconds):
-        h.setOptionValue("time_limit", float(max(seconds, 1e-3)))
-    h.run()
-    return h if h.getModelStatus() == highspy.HighsModelStatus.kOptimal else None
+        self.model = model = _relaxation(problem, order, Sequencing.DISAGGREGATED)
+        n = self.n = len(cost)
+        self.banned = banned
+        self.pair_upper = np.where(banned, 0.0, model.col_upper[:n])
+        self.index = np.arange(n, dtype=np.int32)
+        lp = dataclasses.replace(model, c=np.concatenate((cost, np.zeros(model.n_cols - n))),
+                                 offset=0.0, sense=1.0, col_upper=np.concatenate(
+                                     (self.pair_upper, model.col_upper[n:])))
+        self.h = new_highs(threads)
+        pass_model(self.h, lp, relax=True)
 
+    def solve(self, lower: FloatArray, upper: FloatArray, seconds: float) -> bool:
+        """Solve with the pair columns within ``lower``..``upper`` (and off the banned
+        pairs): True when optimal, False when infeasible. :class:`TimeoutError` when not
+        solved within ``seconds``."""
+        import highspy
 
-def _upper(model: MilpModel, out: BoolArray) -> FloatArray:
-    """Column upper bounds with the pairs ``out`` at zero."""
-    closed = np.concatenate((out, np.zeros(model.n_cols - len(out), dtype=bool)))
-    return np.where(closed, 0.0, model.col_upper)
+        self.h.changeColsBounds(self.n, self.index, lower, np.minimum(upper, self.pair_upper))
+        self.h.setOptionValue("time_limit", float(max(seconds, 1e-3)))
+        self.h.run()
+        status = self.h.getModelStatus()
+        if status == highspy.HighsModelStatus.kOptimal:
+            return True
+        if status == highspy.HighsModelStatus.kInfeasible:
+            return False
+        raise TimeoutError
+
+    @property
+    def value(self) -> float:
+        """The last solve's optimum."""
+        return float(self.h.getInfo().objective_function_value)
+
+    @property
+    def x(self) -> FloatArray:
+        """The last solve's values of the pair columns."""
+        return np.asarray(self.h.getSolution().col_value, dtype=np.float64)[:self.n]
 
 
 def capacity_matrix(problem: Problem) -> tuple[scipy.sparse.csr_array, int]:
@@ -128,24 +151,26 @@ def capacity_prices(problem: Problem, cost: FloatArray, banned: BoolArray, order
                     threads: int = 1, seconds: float = math.inf) -> CapacityPrices | None:
     """The LP relaxation of ``order`` with capacity (time-indexed sequencing) for pair costs
     ``cost`` without the ``banned`` pairs; None when not solved within ``seconds``."""
-    model = _relaxation(problem, order, Sequencing.DISAGGREGATED)
     cost = np.asarray(cost, dtype=np.float64)
-    h = _solve(model, cost, _upper(model, banned), threads, seconds)
-    if h is None:
-        return None
-    solution = h.getSolution()
-    row_dual = np.asarray(solution.row_dual, dtype=np.float64)
-    start, stop = next((a, b) for name, a, b in model.blocks if name == "capacity")
-    lam = np.maximum(0.0, -row_dual[start:stop])  # a <= row of a minimisation: dual <= 0
+    lp = PairLP(problem, cost, banned, order, threads)
     n = len(cost)
-    rows = scipy.sparse.csr_array(model.A[start:stop, :n])
+    try:
+        solved = lp.solve(np.zeros(n), np.ones(n), seconds)
+    except TimeoutError:
+        return None
+    if not solved:
+        return None
+    solution = lp.h.getSolution()
+    row_dual = np.asarray(solution.row_dual, dtype=np.float64)
+    start, stop = next((a, b) for name, a, b in lp.model.blocks if name == "capacity")
+    lam = np.maximum(0.0, -row_dual[start:stop])  # a <= row of a minimisation: dual <= 0
+    rows = scipy.sparse.csr_array(lp.model.A[start:stop, :n])
     m = problem.instance.queue_points_per_side
     return CapacityPrices(
-        pair_cost=cost + rows.T @ lam, offset=float(m * lam.sum()),
-        value=float(h.getInfo().objective_function_value),
-        x=np.asarray(solution.col_value, dtype=np.float64)[:n],
+        pair_cost=cost + rows.T @ lam, offset=float(m * lam.sum()), value=lp.value,
+        x=lp.x,
         reduced=np.maximum(0.0, np.asarray(solution.col_dual, dtype=np.float64)[:n]),
-        rows=rows, lam=lam, capacity=m)
+        rows=rows, lam=lam, capacity=m, lp=lp)
 
 
 class ThresholdLP:
@@ -154,35 +179,14 @@ class ThresholdLP:
 
     def __init__(self, problem: Problem, cost: FloatArray, banned: BoolArray, order: Order,
                  threads: int) -> None:
-        from aar_opt.solvers.highs import new_highs, pass_model
-
-        model = _relaxation(problem, order, Sequencing.DISAGGREGATED)
-        n = len(cost)
-        self.cost, self.banned, self.n = cost, banned, n
-        self.pair_upper = model.col_upper[:n]
-        self.index = np.arange(n, dtype=np.int32)
-        self.lower = np.zeros(n)
-        lp = dataclasses.replace(
-            model, c=np.concatenate((cost - cost.min(), np.zeros(model.n_cols - n))),
-            offset=0.0, sense=1.0, col_upper=_upper(model, banned))
-        self.h = new_highs(threads)
-        pass_model(self.h, lp, relax=True)
+        self.cost = cost
+        self.lp = PairLP(problem, cost - cost.min(), banned, order, threads)
 
     def solution(self, threshold: float, seconds: float) -> FloatArray | None:
         """The LP's solution on the pairs costing at most ``threshold`` (least sum of
         costs); None when infeasible. :class:`TimeoutError` when not solved in ``seconds``."""
-        import highspy
-
-        upper = np.where(self.banned | (self.cost > threshold), 0.0, self.pair_upper)
-        self.h.changeColsBounds(self.n, self.index, self.lower, upper)
-        self.h.setOptionValue("time_limit", float(max(seconds, 1e-3)))
-        self.h.run()
-        status = self.h.getModelStatus()
-        if status == highspy.HighsModelStatus.kOptimal:
-            return np.asarray(self.h.getSolution().col_value, dtype=np.float64)[:self.n]
-        if status == highspy.HighsModelStatus.kInfeasible:
-            return None
-        raise TimeoutError
+        within = np.where(self.cost > threshold, 0.0, 1.0)
+        return self.lp.x if self.lp.solve(np.zeros(len(self.cost)), within, seconds) else None
 
 
 def capacity_threshold(problem: Problem, cost: FloatArray, banned: BoolArray, lowest: float,

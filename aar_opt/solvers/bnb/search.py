@@ -2,7 +2,9 @@
 
 :class:`Search` picks the modules of the order mode: the fixed order's brancher and
 dominance, or the ``classes`` / ``free`` brancher with its list of node bounds
-(:func:`open_order_bounds`); it runs the incumbent heuristics, then the tree.
+(:func:`open_order_bounds`); it runs the incumbent heuristics, then the tree (for the
+``free`` order with capacity and a sum objective, the branch-and-bound on the root's LP,
+:mod:`.lp_tree`).
 
 The result is ``optimal`` only when the search finished within ``options.gap``; on the time
 limit the best schedule (``feasible``) or ``time_limit_no_solution`` comes back with the
@@ -38,6 +40,7 @@ from aar_opt.solvers.bnb.incumbent import (
     greedy,
     warm_start,
 )
+from aar_opt.solvers.bnb.lp_tree import LpTree
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout, NodeBound, OpenOrder
 from aar_opt.solvers.bnb.priced import OpenRoot
@@ -75,7 +78,8 @@ class Search:
         if options.order is Order.FIXED:
             self.fixed = FixedOrder(problem, options, self.tables, self.state, self.best)
             dominance = FixedDominance(problem, self.tables, self.state, self.fixed.order)
-            self.tree = TreeSearch(self.tables, self.state, self.best, self.fixed, dominance)
+            self.tree: TreeSearch | LpTree = TreeSearch(self.tables, self.state, self.best,
+                                                        self.fixed, dominance)
         else:
             layout = ClassLayout(problem, options, self.tables)
             bounds = open_order_bounds(problem, options, self.tables, self.state, layout)
@@ -130,6 +134,11 @@ class Search:
             if not warm_first and self._unproven(deadline):
                 self._warm_start(deadline, classes)
                 self.open_root.ban_again()
+            prices = self.open_root.prices
+            if self.options.order is Order.FREE and prices is not None:
+                lp_tree = LpTree(self.tables, self.state, self.best, prices.lp, self.open.floor)
+                lp_tree.on_bound = self.tree.on_bound
+                self.tree = lp_tree
         else:
             self.fixed.prepare(deadline)
         return self.tree.run(deadline)

@@ -1,0 +1,127 @@
+"""The free order with capacity, sum objectives: best-first branch-and-bound on the root's
+LP (:class:`~aar_opt.solvers.bnb.prices.PairLP`), over the pairs its reduced costs left.
+
+Each node is the LP with some pairs forced to one and some banned, re-solved from the last
+basis. A node branches on the pair whose LP value is nearest one half: one child forces it,
+the other bans it. An integral LP solution is a schedule of the free order with capacity
+(the LP's rows are the model's), offered as an incumbent; a node whose LP reaches the prune
+level is pruned. Nodes come best bound first, the deeper first on ties.
+
+The free order's LP is integral or nearly so, but its multipliers fixed, the depth-first
+search (:mod:`.tree`) cannot close the last millionths where it is not: at 1,000 x 8 wave
+s1 ``mean_fuel`` nine of the 1,000 receivers are fractional and 927 keep more than one pair
+within the optimum's gap of the LP.
+"""
+
+from __future__ import annotations
+
+import heapq
+import time
+from collections.abc import Callable
+
+import numpy as np
+
+from aar_opt.solvers.bnb.incumbent import offer
+from aar_opt.solvers.bnb.occupancy import Occupancy
+from aar_opt.solvers.bnb.prices import PairLP
+from aar_opt.solvers.bnb.tables import INF, Tables
+from aar_opt.solvers.bnb.tree import Incumbent
+from aar_opt.solvers.trace import BOUND_SAMPLE_S
+
+INTEGRAL_TOL = 1e-6  # an LP value within this of 0 or 1 is integral (HiGHS's feasibility
+# tolerance is 1e-7)
+
+
+class LpTree:
+    """Best-first LP branch-and-bound (see the module docstring), with the interface of
+    :class:`~aar_opt.solvers.bnb.tree.TreeSearch` that the run reads. ``floor``: the root's
+    bound known before the search."""
+
+    def __init__(self, tables: Tables, state: Occupancy, best: Incumbent, lp: PairLP,
+                 floor: float) -> None:
+        self.tables, self.state, self.best, self.lp = tables, state, best, lp
+        self.floor = floor
+        self.nodes = 0
+        self.timed_out = False
+        self.on_bound: Callable[[float], None] | None = None
+        # open nodes: (bound, -depth, number, forced pairs, banned pairs)
+        self._open: list[tuple[float, int, int, tuple[int, ...], tuple[int, ...]]] = []
+        self._expanded = False
+        self._alive = np.ones(lp.n)
+
+    def run(self, deadline: float) -> float:
+        """Search until done or past ``deadline`` (perf_counter s); returns the root bound."""
+        best = self.best
+        self._alive = self.state.alive().astype(np.float64)  # the bans made so far hold
+        numbered = 0
+        root_bound = min(self.floor, best.value)
+        self._open = [(self.floor, 0, numbered, (), ())]
+        sampled = time.perf_counter()
+        while self._open:
+            now = time.perf_counter()
+            if now > deadline:
+                self.timed_out = True
+                return root_bound
+            if self.on_bound is not None and now - sampled >= BOUND_SAMPLE_S:
+                sampled = now
+                self.on_bound(max(root_bound, self.open_bound()))
+            bound, depth, _, forced, banned = self._open[0]
+            level = best.prune_level()
+            if bound >= level:
+                best.note_pruned(bound)
+                heapq.heappop(self._open)
+                continue
+            try:
+                x = self._solve(forced, banned, deadline - now)
+            except TimeoutError:
+                self.timed_out = True
+                return root_bound
+            heapq.heappop(self._open)
+            self.nodes += 1
+            value = self.lp.value if x is not None else INF
+            if not self._expanded:
+                self._expanded = True
+                root_bound = max(root_bound, min(value, best.gap_floor, best.value))
+            if x is None:
+                continue
+            if value >= level:
+                best.note_pruned(value)
+                continue
+            split = np.abs(x - 0.5)
+            e = int(split.argmin())
+            if split[e] >= 0.5 - INTEGRAL_TOL:
+                self._offer(x, value)
+                continue
+            for child in ((*forced, e), forced), (banned, (*banned, e)):
+                numbered += 1
+                heapq.heappush(self._open, (value, depth - 1, numbered, *child))
+        return root_bound
+
+    def _solve(self, forced: tuple[int, ...], banned: tuple[int, ...], seconds: float
+               ) -> np.ndarray | None:
+        """The LP's solution on the pairs with ``forced`` at one and ``banned`` at zero;
+        None when infeasible."""
+        n = self.lp.n
+        lower, upper = np.zeros(n), self._alive.copy()
+        lower[list(forced)] = 1.0
+        upper[list(banned)] = 0.0
+        return self.lp.x if self.lp.solve(lower, upper, seconds) else None
+
+    def _offer(self, x: np.ndarray, value: float) -> None:
+        """Offer the integral LP solution ``x`` of value ``value`` as an incumbent; it must
+        meet what the search checks (slots, capacity), as the LP's rows do."""
+        pairs = np.flatnonzero(x > 0.5).tolist()
+        offer(self.tables, self.state, self.best, pairs)
+        if self.best.value > value + 1e-6 * max(abs(value), 1.0):
+            raise RuntimeError("an integral LP solution of the free order with capacity "
+                               "fails the search's slot or capacity check")
+
+    def open_bound(self) -> float:
+        """Least bound over the open nodes, the nodes pruned within the gap and the
+        incumbent (-inf before the root's LP is solved)."""
+        if not self._expanded:
+            return -INF
+        bound = min(self.best.value, self.best.gap_floor)
+        if self._open:
+            bound = min(bound, self._open[0][0])
+        return bound
