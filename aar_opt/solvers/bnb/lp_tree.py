@@ -2,10 +2,14 @@
 LP (:class:`~aar_opt.solvers.bnb.prices.PairLP`), over the pairs its reduced costs left.
 
 Each node is the LP with some pairs forced to one and some banned, re-solved from the last
-basis. A node branches on the pair whose LP value is nearest one half: one child forces it,
-the other bans it. An integral LP solution is a schedule of the free order with capacity
-(the LP's rows are the model's), offered as an incumbent; a node whose LP reaches the prune
-level is pruned. Nodes come best bound first, the deeper first on ties.
+basis. A node branches on its fractional pair of largest LP value: one child forces it, the
+other bans it. The search plunges: the forcing child is solved next, the banning one waits,
+until the plunge ends (integral, infeasible or pruned) and the open node of least bound
+comes next (the deeper first on ties). An integral LP solution is a schedule of the free
+order with capacity (the LP's rows are the model's), offered as an incumbent; a node whose
+LP reaches the prune level is pruned. Plunges find the incumbents that prove the LP bound,
+which best bound first alone does not: at 1,000 x 8 wave s5 ``mean_fuel`` the LP is within
+1e-6 of the optimum, and the root's incumbent 5e-5 off it.
 
 The free order's LP is integral or nearly so, but its multipliers fixed, the depth-first
 search (:mod:`.tree`) cannot close the last millionths where it is not: at 1,000 x 8 wave
@@ -28,6 +32,9 @@ from aar_opt.solvers.bnb.tables import INF, Tables
 from aar_opt.solvers.bnb.tree import Incumbent
 from aar_opt.solvers.trace import BOUND_SAMPLE_S
 
+Node = tuple[float, int, int, tuple[int, ...], tuple[int, ...]]  # bound, -depth, number,
+# forced pairs, banned pairs
+
 INTEGRAL_TOL = 1e-6  # an LP value within this of 0 or 1 is integral (HiGHS's feasibility
 # tolerance is 1e-7)
 
@@ -45,19 +52,19 @@ class LpTree:
         self.timed_out = False
         self.on_bound: Callable[[float], None] | None = None
         # open nodes: (bound, -depth, number, forced pairs, banned pairs)
-        self._open: list[tuple[float, int, int, tuple[int, ...], tuple[int, ...]]] = []
+        self._open: list[Node] = []
+        self._plunge: Node | None = None  # the node in hand, off the heap
         self._expanded = False
-        self._alive = np.ones(lp.n)
 
     def run(self, deadline: float) -> float:
         """Search until done or past ``deadline`` (perf_counter s); returns the root bound."""
         best = self.best
-        self._alive = self.state.alive().astype(np.float64)  # the bans made so far hold
+        self.lp.drop(~self.state.alive())  # the bans made so far hold
         numbered = 0
         root_bound = min(self.floor, best.value)
-        self._open = [(self.floor, 0, numbered, (), ())]
+        self._plunge = (self.floor, 0, numbered, (), ())
         sampled = time.perf_counter()
-        while self._open:
+        while self._plunge is not None or self._open:
             now = time.perf_counter()
             if now > deadline:
                 self.timed_out = True
@@ -65,18 +72,20 @@ class LpTree:
             if self.on_bound is not None and now - sampled >= BOUND_SAMPLE_S:
                 sampled = now
                 self.on_bound(max(root_bound, self.open_bound()))
-            bound, depth, _, forced, banned = self._open[0]
+            if self._plunge is None:
+                self._plunge = heapq.heappop(self._open)
+            bound, depth, _, forced, banned = self._plunge
             level = best.prune_level()
             if bound >= level:
                 best.note_pruned(bound)
-                heapq.heappop(self._open)
+                self._plunge = None
                 continue
             try:
                 x = self._solve(forced, banned, deadline - now)
             except TimeoutError:
                 self.timed_out = True
                 return root_bound
-            heapq.heappop(self._open)
+            self._plunge = None
             self.nodes += 1
             value = self.lp.value if x is not None else INF
             if not self._expanded:
@@ -87,14 +96,14 @@ class LpTree:
             if value >= level:
                 best.note_pruned(value)
                 continue
-            split = np.abs(x - 0.5)
-            e = int(split.argmin())
-            if split[e] >= 0.5 - INTEGRAL_TOL:
+            fractional = np.flatnonzero((x > INTEGRAL_TOL) & (x < 1.0 - INTEGRAL_TOL))
+            if not len(fractional):
                 self._offer(x, value)
                 continue
-            for child in ((*forced, e), forced), (banned, (*banned, e)):
-                numbered += 1
-                heapq.heappush(self._open, (value, depth - 1, numbered, *child))
+            e = int(fractional[x[fractional].argmax()])
+            numbered += 2
+            heapq.heappush(self._open, (value, depth - 1, numbered, forced, (*banned, e)))
+            self._plunge = (value, depth - 1, numbered + 1, (*forced, e), banned)
         return root_bound
 
     def _solve(self, forced: tuple[int, ...], banned: tuple[int, ...], seconds: float
@@ -102,7 +111,7 @@ class LpTree:
         """The LP's solution on the pairs with ``forced`` at one and ``banned`` at zero;
         None when infeasible."""
         n = self.lp.n
-        lower, upper = np.zeros(n), self._alive.copy()
+        lower, upper = np.zeros(n), np.ones(n)
         lower[list(forced)] = 1.0
         upper[list(banned)] = 0.0
         return self.lp.x if self.lp.solve(lower, upper, seconds) else None
@@ -124,4 +133,6 @@ class LpTree:
         bound = min(self.best.value, self.best.gap_floor)
         if self._open:
             bound = min(bound, self._open[0][0])
+        if self._plunge is not None:
+            bound = min(bound, self._plunge[0])
         return bound

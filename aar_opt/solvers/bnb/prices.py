@@ -17,6 +17,7 @@ import dataclasses
 import math
 import time
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import scipy.sparse
@@ -77,7 +78,8 @@ def _relaxation(problem: Problem, order: Order, sequencing: Sequencing) -> MilpM
 class PairLP:
     """The LP relaxation of ``order`` with capacity (time-indexed sequencing) for pair costs
     ``cost``, kept in HiGHS and re-solved from its last basis when the pair columns' bounds
-    change (the ``banned`` pairs stay at zero in every solve)."""
+    change (the ``banned`` pairs stay at zero in every solve; :meth:`drop` takes pairs out
+    for good)."""
 
     def __init__(self, problem: Problem, cost: FloatArray, banned: BoolArray, order: Order,
                  threads: int) -> None:
@@ -87,12 +89,21 @@ class PairLP:
         n = self.n = len(cost)
         self.banned = banned
         self.pair_upper = np.where(banned, 0.0, model.col_upper[:n])
-        self.index = np.arange(n, dtype=np.int32)
+        self.kept = np.arange(n)  # the pairs whose columns the LP still has, in order
+        self.basis: Any = None  # the last optimal solve's
         lp = dataclasses.replace(model, c=np.concatenate((cost, np.zeros(model.n_cols - n))),
                                  offset=0.0, sense=1.0, col_upper=np.concatenate(
                                      (self.pair_upper, model.col_upper[n:])))
         self.h = new_highs(threads)
         pass_model(self.h, lp, relax=True)
+
+    def drop(self, out: BoolArray) -> None:
+        """Take the pairs ``out`` out of the LP for good (a smaller LP solves faster); each
+        must be at zero in the last solution, so that its basis stays valid."""
+        gone = out[self.kept]
+        if gone.any():
+            self.h.deleteCols(int(gone.sum()), np.flatnonzero(gone).astype(np.int32))
+            self.kept = self.kept[~gone]
 
     def solve(self, lower: FloatArray, upper: FloatArray, seconds: float) -> bool:
         """Solve with the pair columns within ``lower``..``upper`` (and off the banned
@@ -100,12 +111,18 @@ class PairLP:
         solved within ``seconds``."""
         import highspy
 
-        self.h.changeColsBounds(self.n, self.index, lower, np.minimum(upper, self.pair_upper))
-        self.h.setOptionValue("time_limit", float(max(seconds, 1e-3)))
+        kept = self.kept
+        self.h.changeColsBounds(len(kept), np.arange(len(kept), dtype=np.int32), lower[kept],
+                                np.minimum(upper, self.pair_upper)[kept])
+        # HiGHS's time limit counts the run time of every solve of the instance so far
+        self.h.setOptionValue("time_limit", self.h.getRunTime() + float(max(seconds, 1e-3)))
         self.h.run()
         status = self.h.getModelStatus()
         if status == highspy.HighsModelStatus.kOptimal:
+            self.basis = self.h.getBasis()
             return True
+        if self.basis is not None:  # a failed solve leaves no basis: the next one starts
+            self.h.setBasis(self.basis)  # from the last optimal one, not from scratch
         if status == highspy.HighsModelStatus.kInfeasible:
             return False
         raise TimeoutError
@@ -117,8 +134,11 @@ class PairLP:
 
     @property
     def x(self) -> FloatArray:
-        """The last solve's values of the pair columns."""
-        return np.asarray(self.h.getSolution().col_value, dtype=np.float64)[:self.n]
+        """The last solve's values of the pair columns (zero for those dropped)."""
+        x = np.zeros(self.n)
+        x[self.kept] = np.asarray(self.h.getSolution().col_value,
+                                  dtype=np.float64)[:len(self.kept)]
+        return x
 
 
 def capacity_matrix(problem: Problem) -> tuple[scipy.sparse.csr_array, int]:
