@@ -25,7 +25,8 @@ Where what is:
   the remaining receivers) are those bounds.
 - :mod:`.prices`: the LP relaxations with capacity that ``classes`` and ``free`` solve with
   HiGHS at the root; :mod:`.priced`: the root step that prices the bounds by them;
-  :mod:`.lp_tree`: the free order's branch-and-bound on that LP.
+  :mod:`.lp_tree`: the free order's branch-and-bound on that LP; :mod:`.class_windows`:
+  the classes order's incumbents from it, each class held to a chain schedule's window.
 - :mod:`.incumbent`: greedy, taking a given path, the warm start from the fixed order.
 - :mod:`.kernels`: Kuhn matchings on bitmasks, bottleneck threshold, dense assignment.
 """

@@ -1,5 +1,5 @@
-"""The free order with capacity, sum objectives: best-first branch-and-bound on the root's
-LP (:class:`~aar_opt.solvers.bnb.prices.PairLP`), over the pairs its reduced costs left.
+"""The free order with capacity, sum objectives: a branch-and-bound on the root's LP
+(:class:`~aar_opt.solvers.bnb.prices.PairLP`), over the pairs its reduced costs left.
 
 Each node is the LP with some pairs forced to one and some banned, re-solved from the last
 basis. A node branches on its fractional pair of largest LP value: one child forces it, the
@@ -28,7 +28,7 @@ import numpy as np
 from aar_opt.solvers.bnb.incumbent import offer
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.prices import PairLP
-from aar_opt.solvers.bnb.tables import INF, Tables
+from aar_opt.solvers.bnb.tables import INF, BoolArray, FloatArray, Tables
 from aar_opt.solvers.bnb.tree import Incumbent
 from aar_opt.solvers.trace import BOUND_SAMPLE_S
 
@@ -37,17 +37,21 @@ Node = tuple[float, int, int, tuple[int, ...], tuple[int, ...]]  # bound, -depth
 
 INTEGRAL_TOL = 1e-6  # an LP value within this of 0 or 1 is integral (HiGHS's feasibility
 # tolerance is 1e-7)
+VALUE_RTOL = 1e-6  # relative difference allowed between an integral LP optimum and the cost
+# of its schedule (HiGHS's optimality tolerance is 1e-7 per reduced cost)
 
 
 class LpTree:
     """Best-first LP branch-and-bound (see the module docstring), with the interface of
     :class:`~aar_opt.solvers.bnb.tree.TreeSearch` that the run reads. ``floor``: the root's
-    bound known before the search."""
+    bound known before the search; ``within``: the pairs the search may use (all when
+    None)."""
 
     def __init__(self, tables: Tables, state: Occupancy, best: Incumbent, lp: PairLP,
-                 floor: float) -> None:
+                 floor: float, within: BoolArray | None = None) -> None:
         self.tables, self.state, self.best, self.lp = tables, state, best, lp
         self.floor = floor
+        self.upper = np.ones(lp.n) if within is None else within.astype(np.float64)
         self.nodes = 0
         self.timed_out = False
         self.on_bound: Callable[[float], None] | None = None
@@ -107,21 +111,21 @@ class LpTree:
         return root_bound
 
     def _solve(self, forced: tuple[int, ...], banned: tuple[int, ...], seconds: float
-               ) -> np.ndarray | None:
+               ) -> FloatArray | None:
         """The LP's solution on the pairs with ``forced`` at one and ``banned`` at zero;
         None when infeasible."""
         n = self.lp.n
-        lower, upper = np.zeros(n), np.ones(n)
+        lower, upper = np.zeros(n), self.upper.copy()
         lower[list(forced)] = 1.0
         upper[list(banned)] = 0.0
         return self.lp.x if self.lp.solve(lower, upper, seconds) else None
 
-    def _offer(self, x: np.ndarray, value: float) -> None:
+    def _offer(self, x: FloatArray, value: float) -> None:
         """Offer the integral LP solution ``x`` of value ``value`` as an incumbent; it must
         meet what the search checks (slots, capacity), as the LP's rows do."""
         pairs = np.flatnonzero(x > 0.5).tolist()
         offer(self.tables, self.state, self.best, pairs)
-        if self.best.value > value + 1e-6 * max(abs(value), 1.0):
+        if self.best.value > value + VALUE_RTOL * max(abs(value), 1.0):
             raise RuntimeError("an integral LP solution of the free order with capacity "
                                "fails the search's slot or capacity check")
 

@@ -19,8 +19,8 @@ the matching bound.
   order's) prices every queue pass. Its optimum bounds the root; its solution guides an
   incumbent; pairs whose reduced cost lifts the LP past the prune level are banned; and the
   matching and class-chain bounds run a second time on the priced pair costs
-  (:class:`PricedBound`), so every node sees the capacity of every pass, not only of the
-  passes its fixed receivers hold.
+  (:class:`~aar_opt.solvers.bnb.prices.PricedBound`), so every node sees the capacity of
+  every pass, not only of the passes its fixed receivers hold.
 - bottleneck objectives (``min_fuel``, ``makespan``): the least cost threshold whose LP of
   the order with capacity is feasible bounds every node (a threshold at the incumbent's
   level is tested first, one LP that often proves it); its LP solution guides an incumbent
@@ -32,6 +32,8 @@ the matching bound.
   before the LP, a subgradient ascent of the capacity multipliers over the exact chain at the
   root alone (:meth:`OpenRoot._ascend` from zero, each chain reusing the class moves of the
   last one where the step left a class's pair costs alone).
+- sum objectives of the ``classes`` order: each class chain's schedule that leaves the
+  incumbent unproven hands its class windows to the free order's LP (:mod:`.class_windows`).
 """
 
 from __future__ import annotations
@@ -46,17 +48,20 @@ import scipy.sparse
 from aar_opt.options import Order, SolveOptions
 from aar_opt.slots import Problem
 from aar_opt.solvers.bnb.class_sets import ClassSetChain
+from aar_opt.solvers.bnb.class_windows import ClassWindows
 from aar_opt.solvers.bnb.classes import ClassChain
 from aar_opt.solvers.bnb.incumbent import offer, offer_assignment, repair, take_guided
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout, NodeBound, OpenOrder, OutOfTime
 from aar_opt.solvers.bnb.prices import (
     CapacityPrices,
+    PricedBound,
     capacity_matrix,
     capacity_prices,
     capacity_threshold,
     overfill,
     polyak_goal,
+    priced_tables,
 )
 from aar_opt.solvers.bnb.remaining import RemainingMatching
 from aar_opt.solvers.bnb.tables import INF, FloatArray, Tables
@@ -83,26 +88,6 @@ ASCENT_ROUNDS = 60  # most ascent steps: the bound rarely moves after a few doze
 ASCENT_STALL = 3  # steps without a better bound before the step length is halved
 
 
-class PricedBound:
-    """A :class:`~aar_opt.solvers.bnb.open_order.NodeBound` on priced pair costs: ``inner``
-    built on tables whose costs are ``pair_cost``, less ``offset`` (``m * sum(lam)``)."""
-
-    def __init__(self, inner: NodeBound, pair_cost: FloatArray, offset: float) -> None:
-        self.inner = inner
-        self.pair_cost: list[float] = pair_cost.tolist()
-        self.offset = offset
-
-    def lower_bound(self, depth: int, cost: float, path: list[int], level: float) -> float:
-        """The inner bound of ``path`` at its priced cost, less the offset."""
-        priced = sum(self.pair_cost[e] for e in path)
-        return self.inner.lower_bound(depth, priced, path, level + self.offset) - self.offset
-
-
-def priced_tables(tables: Tables, pair_cost: FloatArray) -> Tables:
-    """``tables`` with the pair costs ``pair_cost``."""
-    return dataclasses.replace(tables, cost=pair_cost.tolist(), cost_array=pair_cost)
-
-
 def _preferred(problem: Problem, x: np.ndarray) -> list[int]:
     """Each receiver's pair of largest LP value."""
     receiver = problem.pairs.receiver
@@ -121,6 +106,9 @@ class OpenRoot:
         self.prices: CapacityPrices | None = None  # the LP's, once solved
         # the root's exact chain, its value and schedule, where it is too slow for the nodes
         self.root_chain: tuple[ClassSetChain, float, list[int]] | None = None
+        self.windows = (ClassWindows(problem, tables, state, layout, best, options.threads)
+                        if options.capacity and options.order is Order.CLASSES
+                        and not tables.is_max else None)
 
     def without_capacity(self, brancher: OpenOrder, deadline: float) -> None:
         """The optimum of the order without capacity as the root's bound and an incumbent:
@@ -146,6 +134,7 @@ class OpenRoot:
                 chain.deadline = time.perf_counter() + share * _left(deadline)
                 self._follow(chain, BEAM_STATES)
             chain.deadline = deadline
+            self._windows(value, pairs, deadline)
             if crowded and pairs is not None:
                 self.root_chain = (chain, value, pairs)
             if crowded or pairs is None:  # too slow at the nodes: the chain of slot counts
@@ -262,6 +251,7 @@ class OpenRoot:
                 take_guided(tb, self.state, self.layout, self.best,
                             _preferred(self.problem, uses), pair_cost.tolist())
             value -= offset
+            self._windows(value, pairs, deadline)
             earlier = (chain, lam)
             if best is None or value > best[0]:
                 best, stall = (value, PricedBound(chain, pair_cost, offset)), 0
@@ -278,6 +268,13 @@ class OpenRoot:
             goal = polyak_goal(self.best.value, best[0])
             lam = np.maximum(0.0, lam + theta * max(goal - value, 0.0) / norm * slack)
         return best
+
+    def _windows(self, value: float, pairs: list[int] | None, deadline: float) -> None:
+        """Offer the best schedule within the class windows of a chain's schedule ``pairs``
+        (:mod:`.class_windows`) while the chain's bound ``value`` leaves the incumbent
+        unproven."""
+        if self.windows is not None and pairs is not None and value < self.best.prune_level():
+            self.windows.offer(pairs, deadline)
 
     def _prove_level(self, brancher: OpenOrder, deadline: float) -> None:
         """Bottleneck objectives of the ``classes`` order: prove that no schedule beats the

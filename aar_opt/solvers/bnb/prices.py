@@ -8,7 +8,8 @@ below, for any ``lam >= 0``, any set of fixed pairs and any order constraint kep
 The row duals of an LP relaxation give such multipliers; for the free order they are the
 best ones (its assignment polytope is integral, Geoffrion 1974), and its LP solution is
 integral on every medium instance measured. The LP's reduced costs bound what forcing a pair
-costs: a schedule with pair e costs at least ``value + reduced[e]``.
+costs: a schedule with pair e costs at least ``value + reduced[e]``. A node bound run on
+the priced costs, less ``m * sum(lam)``, is one with capacity (:class:`PricedBound`).
 """
 
 from __future__ import annotations
@@ -27,6 +28,8 @@ from aar_opt.model import MilpModel, build_model
 from aar_opt.model.capacity import capacity_rows
 from aar_opt.options import CapacityForm, Objective, Order, Sequencing, SolveOptions
 from aar_opt.slots import Problem
+from aar_opt.solvers.bnb.open_order import NodeBound
+from aar_opt.solvers.bnb.tables import Tables
 from aar_opt.solvers.matching import least_passing
 
 FloatArray = NDArray[np.float64]
@@ -241,3 +244,23 @@ def capacity_threshold(problem: Problem, cost: FloatArray, banned: BoolArray, lo
         return None
     index, x = found if found is not None else (top, at_top)
     return CapacityThreshold(value=float(values[index]), x=x)
+
+
+class PricedBound:
+    """A :class:`~aar_opt.solvers.bnb.open_order.NodeBound` on priced pair costs: ``inner``
+    built on tables whose costs are ``pair_cost``, less ``offset`` (``m * sum(lam)``)."""
+
+    def __init__(self, inner: NodeBound, pair_cost: FloatArray, offset: float) -> None:
+        self.inner = inner
+        self.pair_cost: list[float] = pair_cost.tolist()
+        self.offset = offset
+
+    def lower_bound(self, depth: int, cost: float, path: list[int], level: float) -> float:
+        """The inner bound of ``path`` at its priced cost, less the offset."""
+        priced = sum(self.pair_cost[e] for e in path)
+        return self.inner.lower_bound(depth, priced, path, level + self.offset) - self.offset
+
+
+def priced_tables(tables: Tables, pair_cost: FloatArray) -> Tables:
+    """``tables`` with the pair costs ``pair_cost``."""
+    return dataclasses.replace(tables, cost=pair_cost.tolist(), cost_array=pair_cost)
