@@ -2,7 +2,8 @@
 
 Before the search (:class:`OpenRoot`), in two steps; the fixed order's warm start
 (:mod:`.search`) runs between them for the bottleneck objectives of the ``classes`` order
-with capacity, else after them (and the LP's bans are then made once more):
+with capacity, else after them (and the LP's bans are then made once more), but not before
+the free order's LP tree (:mod:`.lp_tree`), which finds its own incumbents:
 
 :meth:`OpenRoot.without_capacity`: the optimum of the order without capacity bounds the
 root and is offered as an incumbent (optimal whenever it meets capacity). For ``classes``

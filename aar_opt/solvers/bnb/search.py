@@ -131,14 +131,15 @@ class Search:
             if warm_first and self._unproven(deadline):
                 self._warm_start(deadline, classes)
             self.open_root.with_capacity(self.open, deadline)
-            if not warm_first and self._unproven(deadline):
-                self._warm_start(deadline, classes)
-                self.open_root.ban_again()
             prices = self.open_root.prices
             if self.options.order is Order.FREE and prices is not None:
+                # the LP tree is exact and finds its own incumbents: no warm start
                 lp_tree = LpTree(self.tables, self.state, self.best, prices.lp, self.open.floor)
                 lp_tree.on_bound = self.tree.on_bound
                 self.tree = lp_tree
+            elif not warm_first and self._unproven(deadline):
+                self._warm_start(deadline, classes)
+                self.open_root.ban_again()
         else:
             self.fixed.prepare(deadline)
         return self.tree.run(deadline)
