@@ -81,15 +81,16 @@ RULES: tuple[Rule, ...] = (
           "not measured for this objective; bnb is exact for it and the fastest measured "
           f"method for the other objectives in this setting ({BNB_FIXED})"),
     _rule({CLASSES, FREE}, True, MEASURED, "bnb", BNB_ORDERS,
-          "proved all 78 paper and medium cases in 20 s (HiGHS or CP-SAT 73); >7.0x "
-          "(tight) to >14.7x (wave) faster than the best of HiGHS and CP-SAT (shifted "
-          "geometric mean per family, >8.1x over all), and slower on no case (least 1.02x)"),
+          "proved all 78 paper and medium cases in 20 s (HiGHS or CP-SAT 73); >6.4x "
+          "(tight) to >14.9x (wave) faster than the best of HiGHS and CP-SAT (shifted "
+          "geometric mean per family, >8.0x over all), and slower on no case where they "
+          "took over 0.1 s (least 0.72x, against 0.026 s)"),
     _rule({CLASSES, FREE}, True, UNMEASURED, "bnb", None,
           "not measured for this objective; bnb is exact for it, as for the measured "
           f"objectives in this setting ({BNB_ORDERS})"),
     _rule({CLASSES}, False, MEASURED, "bnb", BNB_ORDERS,
-          "its exact class chain proved all 39 cases, 5.0x (paper) to >157x (wave) faster "
-          "than HiGHS (shifted geometric mean per family, >23.8x over all), which proved 34"),
+          "its exact class chain proved all 39 cases, 5.1x (paper) to >134x (wave) faster "
+          "than HiGHS (shifted geometric mean per family, >24.1x over all), which proved 35"),
     _rule({CLASSES}, False, UNMEASURED, "bnb", None,
           "not measured for this objective; bnb is exact for it and the fastest measured "
           f"method for the other objectives in this setting ({BNB_ORDERS})"),
