@@ -14,7 +14,7 @@ from aar_opt.slots import build_problem
 from aar_opt.solvers.base import schedule_from_slots
 from aar_opt.solvers.bnb.lp_tree import LpTree
 from aar_opt.solvers.bnb.occupancy import Occupancy
-from aar_opt.solvers.bnb.prices import capacity_prices
+from aar_opt.solvers.bnb.prices import PairLP, capacity_prices
 from aar_opt.solvers.bnb.tables import build_tables
 from aar_opt.solvers.bnb.tree import Incumbent
 from aar_opt.solvers.highs import new_highs, pass_model
@@ -52,3 +52,39 @@ def test_lp_tree_branches_to_the_milp_optimum_where_the_lp_is_fractional() -> No
     verdict = validate(problem.instance, schedule_from_slots(problem, slot), Order.FREE)
     assert verdict.valid, verdict.violations
     assert tree.open_bound() == best.value
+
+
+def test_each_lp_solve_gets_its_own_time_limit() -> None:
+    """HiGHS's time limit counts the run time of every solve of an instance: each re-solve
+    of the pairs' LP must still get the seconds it is given, here the first solve's whole
+    run time, though the run time so far already exceeds it."""
+    problem = build_problem(generate("wave", 40, 2, 0).instance)
+    cost = -problem.pairs.fuel_kg
+    n = len(cost)
+    lp = PairLP(problem, cost, np.zeros(n, dtype=bool), Order.FREE, 1)
+    assert lp.solve(np.zeros(n), np.ones(n), math.inf)
+    first = lp.h.getRunTime()
+    optimum, used = lp.value, np.flatnonzero(lp.x > 0.5)
+    for e in used[:5].tolist():  # each ban moves the optimum: a real re-solve
+        upper = np.ones(n)
+        upper[e] = 0.0
+        assert lp.solve(np.zeros(n), upper, first)
+        assert lp.value >= optimum - 1e-9
+    assert lp.h.getRunTime() > first
+
+
+def test_a_solve_after_an_infeasible_one_starts_from_the_last_optimal_basis() -> None:
+    """HiGHS keeps no basis after an infeasible LP: the pairs' LP puts the last optimal one
+    back, so the LP solved again as it was takes no simplex iteration."""
+    problem = build_problem(generate("wave", 40, 2, 0).instance)
+    cost = -problem.pairs.fuel_kg
+    n = len(cost)
+    lp = PairLP(problem, cost, np.zeros(n, dtype=bool), Order.FREE, 1)
+    assert lp.solve(np.zeros(n), np.ones(n), math.inf)
+    optimum = lp.value
+    both = np.zeros(n)
+    both[problem.pairs.start[0]:problem.pairs.start[0] + 2] = 1.0  # two pairs of receiver 0
+    assert not lp.solve(both, np.ones(n), math.inf)
+    assert lp.solve(np.zeros(n), np.ones(n), math.inf)
+    assert lp.value == optimum
+    assert lp.h.getInfo().simplex_iteration_count == 0
