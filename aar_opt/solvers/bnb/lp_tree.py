@@ -11,10 +11,10 @@ LP reaches the prune level is pruned. Plunges find the incumbents that prove the
 which best bound first alone does not: at 1,000 x 8 wave s5 ``mean_fuel`` the LP is within
 1e-6 of the optimum, and the root's incumbent 5e-5 off it.
 
-The free order's LP is integral or nearly so, but its multipliers fixed, the depth-first
-search (:mod:`.tree`) cannot close the last millionths where it is not: at 1,000 x 8 wave
-s1 ``mean_fuel`` nine of the 1,000 receivers are fractional and 927 keep more than one pair
-within the optimum's gap of the LP.
+The free order's LP is integral or nearly so. Where it is not, the depth-first search over
+receivers (:mod:`.tree`), with the LP's multipliers fixed, cannot close the last millionths:
+at 1,000 x 8 wave s1 ``mean_fuel`` nine of the 1,000 receivers are fractional, yet 927 keep
+more than one pair within the optimum's gap of the LP.
 """
 
 from __future__ import annotations
