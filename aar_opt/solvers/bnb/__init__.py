@@ -4,7 +4,7 @@ Depth-first over receivers, each node fixing one allowed pair for the next recei
 in sequence order for ``fixed``; for ``classes`` class by class and, within a class (and
 for ``free``), by earliest allowed slot time. Children are tried best bound first. The
 ``free`` order with capacity and a sum objective instead branches on the root's LP, best
-bound first.
+bound first with plunges.
 
 Where what is:
 

@@ -139,8 +139,8 @@ class ClassCells:
         assignment of least cost needs no other: a row on a dearer one finds one of those
         free, the other rows using fewer); None past ``ENUMERATED_MOST`` combinations, or
         ``COMBINATIONS_PER_ASSIGNMENT`` per set of told slots. Remembered by options and told
-        slots: the sets of slots taken at the floor that
-        leave the rows the same options (most of them, past the floor) share it."""
+        slots: the sets of slots taken at the floor that leave the rows the same options
+        (most of them, past the floor) share it."""
         r, bucket_of = self.n_rows, self.bucket_of
         options: list[list[Cell]] = []
         size = 1

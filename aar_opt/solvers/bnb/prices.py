@@ -90,7 +90,6 @@ class PairLP:
 
         self.model = model = _relaxation(problem, order, Sequencing.DISAGGREGATED)
         n = self.n = len(cost)
-        self.banned = banned
         self.pair_upper = np.where(banned, 0.0, model.col_upper[:n])
         self.kept = np.arange(n)  # the pairs whose columns the LP still has, in order
         self.basis: Any = None  # the last optimal solve's
