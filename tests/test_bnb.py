@@ -20,8 +20,11 @@ from aar_opt.solvers.bnb import class_cells
 from aar_opt.solvers.bnb.class_sets import ClassSetChain
 from aar_opt.solvers.bnb.fixed_prices import price_sequence
 from aar_opt.solvers.bnb.incumbent import greedy, repair
+from aar_opt.solvers.bnb.occupancy import Occupancy
+from aar_opt.solvers.bnb.open_order import ClassLayout
 from aar_opt.solvers.bnb.prices import ThresholdLP, capacity_matrix, capacity_threshold, overfill
 from aar_opt.solvers.bnb.search import Search
+from aar_opt.solvers.bnb.tables import Tables
 from aar_opt.solvers.run import solve
 from aar_opt.validate import validate
 from tests.helpers import agree, slack
@@ -307,24 +310,36 @@ def test_repair_mends_a_schedule_that_overfills_a_queue(order: Order, n: int, k:
     assert verdict.objectives.mean_fuel_kg <= optimum.objective + slack(optimum.objective)
 
 
+def _chain(tables: Tables, state: Occupancy, layout: ClassLayout, buckets: bool
+           ) -> ClassSetChain:
+    """A class chain whose root runs the DP over buckets, or the one over classes."""
+    chain = ClassSetChain(tables, state, layout)
+    assert chain.small_classes
+    chain.small_classes = buckets
+    return chain
+
+
+@pytest.mark.parametrize("buckets", [True, False])
 @pytest.mark.parametrize("objective", [Objective.TOTAL_TIME, Objective.MEAN_FUEL,
                                        Objective.MIN_FUEL])
-def test_forward_class_chain_equals_the_memoised_chain(objective: Objective) -> None:
-    """wave-n200-k4-s0, classes, no capacity: the root's forward DP over undominated states
-    finds the least cost of the memoised backward chain, and its pairs cost exactly that; a
-    beam of two states per class finds a schedule costing what it says, no cheaper."""
+def test_forward_class_chain_equals_the_memoised_chain(objective: Objective,
+                                                       buckets: bool) -> None:
+    """wave-n200-k4-s0, classes, no capacity: the root's forward DP (over buckets, or over
+    undominated states of the classes) finds the least cost of the memoised backward chain,
+    and its pairs cost exactly that; a beam of two states per class finds a schedule costing
+    what it says, no cheaper."""
     problem = build_problem(load_instance(INSTANCES / "wave" / "medium" / "wave-n200-k4-s0.json"))
     search = Search(problem, SolveOptions(objective=objective, order=Order.CLASSES,
                                           capacity=False))
     tb, layout = search.tables, search.open.layout
     backward = ClassSetChain(tb, search.state, layout).lower_bound(0, tb.empty, [], math.inf)
-    value, pairs = ClassSetChain(tb, search.state, layout).root()
+    value, pairs = _chain(tb, search.state, layout, buckets).root()
     assert pairs is not None and len(pairs) == problem.n_receivers
     assert value == pytest.approx(backward, rel=1e-12)
     costs = [tb.cost[e] for e in pairs]
     assert (max(costs) if tb.is_max else sum(costs)) == pytest.approx(value, rel=1e-12)
     assert sorted(problem.pairs.receiver[pairs].tolist()) == list(range(problem.n_receivers))
-    beamed, beam_pairs = ClassSetChain(tb, search.state, layout).root(beam=2)
+    beamed, beam_pairs = _chain(tb, search.state, layout, buckets).root(beam=2)
     assert beam_pairs is not None and beamed >= value - slack(value)
     beam_costs = [tb.cost[e] for e in beam_pairs]
     assert (max(beam_costs) if tb.is_max else sum(beam_costs)) == pytest.approx(beamed,
@@ -374,14 +389,16 @@ def test_sets_of_slots_kept_are_those_no_cheaper_strict_subset_dominates(
         assert 0 < len(expected) < size
 
 
-def test_a_chain_that_reuses_class_moves_equals_a_fresh_one() -> None:
+@pytest.mark.parametrize("buckets", [True, False])
+def test_a_chain_that_reuses_class_moves_equals_a_fresh_one(buckets: bool) -> None:
     """wave-n200-k4-s0, classes, mean_fuel: after a step of the capacity multipliers on a
-    few rows, the chain that takes the earlier chain's class moves for the classes whose pair
-    costs did not change finds the least cost and schedule cost of a chain built afresh."""
+    few rows, the chain that takes the earlier chain's class moves (or assignments of the DP
+    over buckets) for the classes whose pair costs did not change finds the least cost and
+    schedule cost of a chain built afresh."""
     problem = build_problem(load_instance(INSTANCES / "wave" / "medium" / "wave-n200-k4-s0.json"))
     search = Search(problem, SolveOptions(objective=Objective.MEAN_FUEL, order=Order.CLASSES))
     tb, layout = search.tables, search.open.layout
-    earlier = ClassSetChain(tb, search.state, layout)
+    earlier = _chain(tb, search.state, layout, buckets)
     earlier.root()
     rows, _ = capacity_matrix(problem)
     lam = np.zeros(rows.shape[0])
@@ -391,14 +408,21 @@ def test_a_chain_that_reuses_class_moves_equals_a_fresh_one() -> None:
                                  cost_array=tb.cost_array + shift)
     changed = set(layout.classes[problem.pairs.receiver[shift != 0]].tolist())
     assert 0 < len(changed) < len(layout.members)
-    fresh = ClassSetChain(priced, search.state, layout)
-    reused = ClassSetChain(priced, search.state, layout)
+    fresh = _chain(priced, search.state, layout, buckets)
+    reused = _chain(priced, search.state, layout, buckets)
     reused.reuse_moves(earlier, changed)
-    assert len(reused.root_moves) > 0
+    if buckets:
+        assert reused.earlier is not None
+    else:
+        assert len(reused.root_moves) > 0
     (value, pairs), (again, pairs_again) = fresh.root(), reused.root()
     assert pairs is not None and pairs_again is not None
     assert again == pytest.approx(value, rel=1e-12)
     assert sum(priced.cost[e] for e in pairs_again) == pytest.approx(value, rel=1e-12)
+    if buckets:
+        assert reused.buckets is not None and fresh.buckets is not None
+        taken = set(earlier.buckets.least) if earlier.buckets is not None else set()
+        assert taken & set(reused.buckets.least)
 
 
 def test_crowded_classes_order_with_capacity_is_proven_by_the_chain() -> None:

@@ -22,7 +22,9 @@ Where what is:
   :mod:`.dominance`: the fixed order's dominance of equal states.
 - :mod:`.open_order`: the ``classes`` / ``free`` brancher over an ordered list of node
   bounds; :mod:`.classes` (virtual sweep, class chain) and :mod:`.remaining` (matching of
-  the remaining receivers) are those bounds.
+  the remaining receivers) are those bounds. :mod:`.class_sets`: the exact class chain
+  (:mod:`.class_cells`: a class's assignments by the slots it ends on), whose root DP runs
+  over buckets (:mod:`.bucket_chain`) where the classes are small.
 - :mod:`.prices`: the LP relaxations with capacity that ``classes`` and ``free`` solve with
   HiGHS at the root; :mod:`.priced`: the root step that prices the bounds by them;
   :mod:`.lp_tree`: the free order's branch-and-bound on that LP; :mod:`.class_windows`:

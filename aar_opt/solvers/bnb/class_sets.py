@@ -27,6 +27,7 @@ from bisect import bisect_left
 
 import numpy as np
 
+from aar_opt.solvers.bnb.bucket_chain import BEAM_SCALE, SUBSET_CLASS_MOST, BucketChain
 from aar_opt.solvers.bnb.class_cells import ClassCells
 from aar_opt.solvers.bnb.classes import ClassChain
 from aar_opt.solvers.bnb.occupancy import Occupancy
@@ -49,6 +50,11 @@ class ClassSetChain:
         self.root_moves: dict[Key, list[Move]] = {}  # the root's class moves, by state
         self.cells: dict[tuple[int, int], ClassCells | None] = {}  # by class and floor
         self.deadline = INF  # perf_counter s: past it the chain gives no bound (-inf)
+        # the root's DP over buckets where every class is small (see :meth:`root`), and the
+        # one of an earlier chain whose assignments it may take (see :meth:`reuse_moves`)
+        self.small_classes = max(map(len, layout.members), default=0) <= SUBSET_CLASS_MOST
+        self.buckets: BucketChain | None = None
+        self.earlier: tuple[BucketChain, set[int]] | None = None
         # the last class with a pair on each slot: a slot taken by an earlier class matters
         # to a state of class c only when it is at least c
         pair_class = layout.classes[np.repeat(np.arange(tables.n), np.diff(tables.start))]
@@ -67,12 +73,21 @@ class ClassSetChain:
 
     def root(self, beam: int | None = None) -> tuple[float, list[int] | None]:
         """The root's least cost over every class and its pairs (one per receiver; None
-        when there is no schedule), by a forward DP over the classes that keeps only the
-        undominated states of each (see :func:`_undominated`): far fewer states than the
-        memoised chain of :meth:`lower_bound` visits. With ``beam``, only that many states
-        of each class go on, those of least cost so far plus the chain of slot counts after
-        them (:class:`~aar_opt.solvers.bnb.classes.ClassChain`): a schedule and its cost, in
-        a fraction of the time, but no bound. :class:`OutOfTime` past the deadline."""
+        when there is no schedule). Where no class has more than ``SUBSET_CLASS_MOST``
+        receivers, by the DP over buckets (:mod:`.bucket_chain`); else by a forward DP over
+        the classes that keeps only the undominated states of each (see
+        :func:`_undominated`): both visit far fewer states than the memoised chain of
+        :meth:`lower_bound`. With ``beam``, only that many states of each class
+        (``BEAM_SCALE`` times as many of each bucket) go on, those of least cost so far plus
+        an estimate of the rest: a schedule and its cost, in a fraction of the time, but no
+        bound. :class:`OutOfTime` past the deadline."""
+        if self.small_classes:
+            self.buckets = BucketChain(self.tables, self.state.banned, self.layout.members,
+                                       self.deadline)
+            if self.earlier is not None:
+                self.buckets.reuse(*self.earlier, self.layout.class_of)
+                self.earlier = None
+            return self.buckets.solve(None if beam is None else BEAM_SCALE * beam)
         tb, members = self.tables, self.layout.members
         counts = ClassChain(tb, self.state, self.layout)  # ranks a beam's states
         counts.deadline = self.deadline
@@ -108,11 +123,13 @@ class ClassSetChain:
         return value, schedule
 
     def reuse_moves(self, earlier: ClassSetChain, changed: set[int]) -> None:
-        """Take the root's class moves of ``earlier``, a chain on the same pairs and bans
-        whose pair costs differ only in the classes ``changed``: a class's moves depend on
-        its own pairs alone."""
+        """Take the root's class moves (or the DP over buckets' assignments) of ``earlier``,
+        a chain on the same pairs and bans whose pair costs differ only in the classes
+        ``changed``: a class's moves depend on its own pairs alone."""
         self.root_moves = {key: moves for key, moves in earlier.root_moves.items()
                            if key[0] not in changed}
+        if earlier.buckets is not None:
+            self.earlier = (earlier.buckets, changed)
 
     def _next_key(self, key: Key, move: Move) -> Key:
         """State after the class of ``key`` takes ``move``."""
