@@ -47,7 +47,7 @@ class BucketChain:
         self.tables, self.members, self.deadline = tables, members, deadline
         tb = tables
         n_buckets = len(tb.bucket_slots)
-        self.full = [(1 << len(m)) - 1 for m in members]
+        self.full = [(1 << len(m)) - 1 for m in members] + [0]  # and the class past the last
         alive = np.flatnonzero(np.frombuffer(banned, dtype=np.uint8) == 0)
         receiver = np.repeat(np.arange(tb.n), np.diff(tb.start))[alive]
         bucket = tb.pair_bucket[alive]
@@ -73,16 +73,19 @@ class BucketChain:
         # to come (its row at t: buckets > t)
         after = np.minimum.accumulate(cheapest[:, ::-1], axis=1)[:, ::-1][:, 1:]
         self.after: list[list[float]] = after.tolist()
-        # the classes after c, their receivers' least pair after each bucket: summed (sum
-        # objectives) or the latest of their last buckets' least (deadline)
+        # over the classes after c, their receivers' cheapest pairs after each bucket summed
+        # (sum objectives) and the largest (bottleneck), and the least of their last buckets
         later_sum = np.zeros((len(members) + 1, n_buckets))
+        later_most = np.full((len(members) + 1, n_buckets), -INF)
         later_last = np.full(len(members) + 1, n_buckets, dtype=np.int64)
         for c in range(len(members) - 1, -1, -1):
             receivers = members[c]
-            later_sum[c] = later_sum[c + 1] + (after[receivers].sum(axis=0) if receivers
-                                               else 0.0)
+            later_sum[c] = later_sum[c + 1] + after[receivers].sum(axis=0)
+            later_most[c] = np.maximum(later_most[c + 1], after[receivers].max(
+                axis=0, initial=-INF))
             later_last[c] = min(later_last[c + 1], last[receivers].min(initial=n_buckets))
         self.later_sum: list[list[float]] = later_sum[1:].tolist() + [[0.0] * n_buckets]
+        self.later_most: list[list[float]] = later_most[1:].tolist() + [[-INF] * n_buckets]
         self.later_last: list[int] = later_last[1:].tolist() + [n_buckets]
         self.last: list[int] = last.tolist()
         self.assigned: dict[tuple[int, tuple[int, ...]], Assigned] = {}
@@ -213,14 +216,16 @@ class BucketChain:
 
     def _undominated(self, layer: Layer, t: int, beam: int | None) -> Layer:
         """The states of ``layer`` (after bucket t) that no state ahead of them dominates; with
-        ``beam``, the ``beam`` of them of least estimate.
+        ``beam``, the ``beam`` of them of least estimate (their cost combined with the
+        cheapest pairs after t of the receivers they have left).
 
-        State P is ahead of Q when it has placed every receiver Q has and more: a later class,
-        or the same class and a strict superset. Every completion of Q, less the receivers
-        that P has placed, completes P: so P dominates Q when its cost is no greater once
-        each has the cheapest pairs after t of the receivers it has left added (sum
-        objectives; those of Q's that P has placed cost Q at least that much), or when its
-        cost is no greater (bottleneck objectives, where dropping receivers lowers nothing)."""
+        State P is ahead of Q when it has placed every receiver Q has and more, X: a later
+        class, or the same class and a strict superset. Every completion of Q, less X,
+        completes P, and X costs Q at least its receivers' cheapest pairs after t. So P
+        dominates Q when its cost is no greater than Q's with those of X added (sum
+        objectives: when its cost plus the cheapest pairs of the receivers it has left is no
+        greater than Q's), or than the largest of Q's cost and those of X (bottleneck; X
+        holds Q's receivers left in its class when P is of a later class)."""
         bottleneck = self.tables.is_max
         by_class: dict[int, list[tuple[int, float, Trail]]] = {}
         for (c, placed), (cost, trail) in layer.items():
@@ -228,27 +233,37 @@ class BucketChain:
         kept: list[tuple[float, Key, float, Trail]] = []
         least_ahead = INF
         for c in sorted(by_class, reverse=True):
-            here: list[tuple[int, float]] = []  # kept subsets of class c, and their estimate
+            here: list[tuple[int, float]] = []  # kept sets of class c and their measure
             for placed, cost, trail in sorted(by_class[c], key=lambda it: -it[0].bit_count()):
-                estimate = cost if bottleneck else cost + self._left(c, placed, t)
-                if least_ahead <= estimate or any(
-                        other & placed == placed and value <= estimate for other, value in here):
-                    continue
-                here.append((placed, estimate))
+                if bottleneck:
+                    reach = max([cost] + self._after(c, self.full[c] & ~placed, t))
+                    if least_ahead <= reach or any(
+                            other & placed == placed
+                            and value <= max([cost] + self._after(c, other & ~placed, t))
+                            for other, value in here):
+                        continue
+                    measure = cost
+                    estimate = max(reach, self.later_most[c][t])
+                else:
+                    measure = estimate = cost + self.later_sum[c][t] + sum(
+                        self._after(c, self.full[c] & ~placed, t))
+                    if least_ahead <= measure or any(
+                            other & placed == placed and value <= measure
+                            for other, value in here):
+                        continue
+                here.append((placed, measure))
                 kept.append((estimate, (c, placed), cost, trail))
             least_ahead = min([least_ahead] + [value for _, value in here])
         if beam is not None and len(kept) > beam:
             kept = sorted(kept, key=lambda it: it[0])[:beam]
         return {key: (cost, trail) for _, key, cost, trail in kept}
 
-    def _left(self, c: int, placed: int, t: int) -> float:
-        """The sum of the cheapest pairs after bucket t of the receivers state (c,
-        ``placed``) has left."""
-        if c == len(self.members):
-            return 0.0
+    def _after(self, c: int, mask: int, t: int) -> list[float]:
+        """The cheapest pairs after bucket t of the receivers of class c in ``mask``."""
+        if not mask:  # the class past the last among them
+            return []
         after = self.after
-        return self.later_sum[c][t] + sum(after[i][t] for j, i in enumerate(self.members[c])
-                                          if not placed >> j & 1)
+        return [after[i][t] for j, i in enumerate(self.members[c]) if mask >> j & 1]
 
 
 def _keep(layer: Layer, key: Key, cost: float, trail: Trail) -> None:
