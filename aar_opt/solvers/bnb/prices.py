@@ -97,6 +97,9 @@ class PairLP:
                                  offset=0.0, sense=1.0, col_upper=np.concatenate(
                                      (self.pair_upper, model.col_upper[n:])))
         self.h = new_highs(threads)
+        # its presolve costs more than it saves on these LPs: off, the first solve takes
+        # 8.6 ms against 11.8 (tight-n200-k4, free), 1.05 s against 1.31 s (1,000 x 8)
+        self.h.setOptionValue("presolve", "off")
         pass_model(self.h, lp, relax=True)
 
     def drop(self, out: BoolArray) -> None:
