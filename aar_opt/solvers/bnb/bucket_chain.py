@@ -24,9 +24,10 @@ import numpy as np
 from aar_opt.solvers.bnb.open_order import OutOfTime
 from aar_opt.solvers.bnb.tables import INF, Tables
 
-SUBSET_CLASS_MOST = 8  # most receivers per class for this DP, whose states grow as 2^|c|:
-# classes of 8 at one slot per instant (stream-n100-k2) take 10 ms here and 16 ms over classes;
-# of 11 (the paper's scenario) 28 ms against 1.2 ms, of 16 (stream-n200-k4) 0.9 s against 31 ms
+SUBSET_CLASS_MOST = 6  # most receivers per class for this DP, whose states grow as 2^|c|:
+# with classes of at most 4 it is the faster on every medium set; of 8 at one slot an instant
+# (stream-n100-k2 s0 and s1, three objectives) it takes 63 ms against 53 ms over classes, of
+# 11 (the paper's scenario) 28 ms against 1.2 ms, of 16 (stream-n200-k4) 0.9 s against 31 ms
 
 BEAM_SCALE = 4  # a beam here keeps this many times the states a class of the chain over
 # classes keeps: a bucket holds part of a class, and 4 states a bucket lose every schedule on
