@@ -40,15 +40,22 @@ class VirtualSweep:
 
     def __init__(self, problem: Problem, options: SolveOptions, tables: Tables,
                  state: Occupancy, layout: ClassLayout) -> None:
-        tb, p = tables, problem
         self.problem, self.tables, self.state, self.layout = problem, tables, state, layout
+        self.objective = options.objective
+        self.sweep: Sweep | None = None  # built at the first node it bounds (see _prepare)
+        self.pair_bit: list[int] = []
+        self.class_start: list[int] = []  # first position of each class, and n
+
+    def _prepare(self) -> Sweep:
+        """The memoised sweep over the virtual receivers, class by class: built once, at the
+        first node, as most runs of the classes order end at the root."""
+        tb, p, layout = self.tables, self.problem, self.layout
         self.pair_bit = slot_bits(p, tb.slot_bucket)
         bucket_time = np.asarray(tb.bucket_time_s)
         release = p.instance.receivers.release_s
         buckets: list[list[int]] = []
         masks_of: list[list[int]] = []
         terms_of: list[list[float]] = []
-        self.class_start: list[int] = []
         for members in layout.members:
             self.class_start.append(len(buckets))
             pairs = np.concatenate([np.arange(tb.start[i], tb.start[i + 1]) for i in members])
@@ -56,7 +63,7 @@ class VirtualSweep:
             masks = or_by_group([self.pair_bit[e] for e in pairs.tolist()], index.tolist(),
                                 len(distinct))
             terms = bucket_time[distinct]
-            if options.objective is Objective.TOTAL_TIME:
+            if self.objective is Objective.TOTAL_TIME:
                 terms = terms - release[members].mean()
             for _ in members:
                 buckets.append(distinct.tolist())
@@ -64,12 +71,14 @@ class VirtualSweep:
                 terms_of.append(terms.tolist())
         self.class_start.append(tb.n)
         self.sweep = Sweep(tb, buckets, masks_of, terms_of)
+        return self.sweep
 
     def lower_bound(self, depth: int, cost: float, path: list[int], level: float) -> float:
         """``cost`` combined with the virtual sweep of positions ``depth``.."""
         return self.tables.combine(cost, self._rest(depth, path))
 
     def _rest(self, d: int, path: list[int]) -> float:
+        sweep = self.sweep or self._prepare()
         tb, fits = self.tables, self.state.fits
         below, above, rest = self.layout.current(d, path)
         union: dict[int, int] = {}
@@ -106,7 +115,7 @@ class VirtualSweep:
         if above > t:
             t, c = above, 0
         layout = self.layout
-        tail = self.sweep.tail(self.class_start[layout.class_of[layout.order[d]] + 1], t, c)
+        tail = sweep.tail(self.class_start[layout.class_of[layout.order[d]] + 1], t, c)
         return (tail if tail > value else value) if tb.is_max else value + tail
 
 
