@@ -7,6 +7,8 @@ holding ``m`` is out; occupancy only grows down the tree.
 
 from __future__ import annotations
 
+import copy
+
 import numpy as np
 from numpy.typing import NDArray
 
@@ -59,6 +61,15 @@ class Occupancy:
         """Ban every pair that ``alive`` leaves out."""
         for e in np.flatnonzero(~alive).tolist():
             self.banned[e] = 1
+
+    def with_bans(self, out: NDArray[np.bool_]) -> Occupancy:
+        """A copy that bans the pairs ``out`` too; its slots and queue passes are this one's
+        (for bounds at the root, where none is taken)."""
+        banned = copy.copy(self)
+        banned.banned = bytearray(self.banned)
+        for e in np.flatnonzero(out).tolist():
+            banned.banned[e] = 1
+        return banned
 
     def alive(self) -> NDArray[np.bool_]:
         """Pairs not banned."""

@@ -31,8 +31,9 @@ the matching bound.
   class boundaries are fractional.
 - sum objectives of the ``classes`` order where the exact chain is too slow for the nodes:
   before the LP, a subgradient ascent of the capacity multipliers over the exact chain at the
-  root alone (:meth:`OpenRoot._ascend` from zero, each chain reusing the class moves of the
-  last one where the step left a class's pair costs alone).
+  root alone (:mod:`.ascent`, from zero, each chain reusing the class moves of the last one
+  where the step left a class's pair costs alone); where it leaves the incumbent unproven,
+  branching on class boundaries, each node bounded by a short ascent (:mod:`.class_branching`).
 - sum objectives of the ``classes`` order: each class chain's schedule that leaves the
   incumbent unproven hands its class windows to the free order's LP (:mod:`.class_windows`).
 """
@@ -40,14 +41,14 @@ the matching bound.
 from __future__ import annotations
 
 import dataclasses
-import math
 import time
 
 import numpy as np
-import scipy.sparse
 
 from aar_opt.options import Order, SolveOptions
 from aar_opt.slots import Problem
+from aar_opt.solvers.bnb.ascent import ChainAscent, preferred_pairs
+from aar_opt.solvers.bnb.class_branching import ClassBranching
 from aar_opt.solvers.bnb.class_sets import ClassSetChain
 from aar_opt.solvers.bnb.class_windows import ClassWindows
 from aar_opt.solvers.bnb.classes import ClassChain
@@ -61,7 +62,6 @@ from aar_opt.solvers.bnb.prices import (
     capacity_prices,
     capacity_threshold,
     overfill,
-    polyak_goal,
     priced_tables,
 )
 from aar_opt.solvers.bnb.remaining import RemainingMatching
@@ -85,16 +85,8 @@ ASCENT_SHARE = 0.25  # of the time left, for the subgradient ascent of the class
 ROOT_ASCENT_SHARE = 0.95  # the same where the exact chain is too slow for the nodes: the
 # search after it has only the chain of slot counts, weak at that size (1,000 x 8: the first
 # chain takes 7-10 s, each step after it 2-6 s, and the proof comes after 5 to 8 steps)
-ASCENT_ROUNDS = 60  # most ascent steps: the bound rarely moves after a few dozen
-ASCENT_STALL = 3  # steps without a better bound before the step length is halved
-
-
-def _preferred(problem: Problem, x: np.ndarray) -> list[int]:
-    """Each receiver's pair of largest LP value."""
-    receiver = problem.pairs.receiver
-    by_value = np.lexsort((-x, receiver))
-    first = np.searchsorted(receiver[by_value], np.arange(problem.n_receivers))
-    return by_value[first].tolist()
+BRANCH_SHARE = 0.9  # of the time left after the root's ascent, for the branching on class
+# boundaries: the search after it has only the chain of slot counts, weak at that size
 
 
 class OpenRoot:
@@ -110,6 +102,7 @@ class OpenRoot:
         self.windows = (ClassWindows(problem, tables, state, layout, best, options.threads)
                         if options.capacity and options.order is Order.CLASSES
                         and not tables.is_max else None)
+        self.ascent = ChainAscent(problem, tables, layout, best, self._follow, self._windows)
 
     def without_capacity(self, brancher: OpenOrder, deadline: float) -> None:
         """The optimum of the order without capacity as the root's bound and an incumbent:
@@ -158,10 +151,15 @@ class OpenRoot:
         if self.root_chain is not None:  # the exact chain, at the root alone
             rows, m = capacity_matrix(self.problem)
             stop = time.perf_counter() + ROOT_ASCENT_SHARE * _left(deadline)
-            found = self._ascend(rows, m, np.zeros(rows.shape[0]), stop, deadline,
-                                 self.root_chain)
+            found = self.ascent.run(rows, m, np.zeros(rows.shape[0]), self.state, stop,
+                                    deadline, first=self.root_chain)
             if found is not None:
-                brancher.floor = max(brancher.floor, found[0])
+                brancher.floor = max(brancher.floor, found.value)
+                if brancher.floor < self.best.prune_level():
+                    branching = ClassBranching(self.problem, self.tables, self.state,
+                                               self.layout, self.best, self.ascent, rows, m)
+                    brancher.floor = max(brancher.floor, branching.run(
+                        found, time.perf_counter() + BRANCH_SHARE * _left(deadline)))
             if brancher.floor >= self.best.prune_level():
                 return
         prices = self.prices = self._prices(deadline)
@@ -171,17 +169,17 @@ class OpenRoot:
             offer_assignment(self.problem, self.tables, self.state, self.layout, self.best,
                              prices.pair_cost)
         take_guided(self.tables, self.state, self.layout, self.best,
-                    _preferred(self.problem, prices.x), prices.pair_cost.tolist())
+                    preferred_pairs(self.problem, prices.x), prices.pair_cost.tolist())
         self._ban(prices)
         brancher.floor = max(brancher.floor, prices.value)
         brancher.rank = prices.pair_cost.tolist()
         priced: list[NodeBound] = []
         stop = time.perf_counter() + ASCENT_SHARE * _left(deadline)
-        ascent = (self._ascend(prices.rows, prices.capacity, prices.lam, stop, deadline)
-                  if chain is not None else None)
+        ascent = (self.ascent.run(prices.rows, prices.capacity, prices.lam, self.state, stop,
+                                  deadline) if chain is not None else None)
         if ascent is not None:
-            brancher.floor = max(brancher.floor, ascent[0])
-            priced.append(ascent[1])
+            brancher.floor = max(brancher.floor, ascent.value)
+            priced.append(ascent.bound)
         tables = priced_tables(self.tables, prices.pair_cost)
         priced.append(PricedBound(RemainingMatching(self.problem, tables, self.state,
                                                     self.layout), prices.pair_cost,
@@ -213,62 +211,6 @@ class OpenRoot:
                 take_guided(self.tables, self.state, self.layout, self.best, preferred,
                             self.tables.cost)
         return value, pairs
-
-    def _ascend(self, rows: scipy.sparse.csr_array, m: int, lam: FloatArray, stop: float,
-                deadline: float,
-                first: tuple[ClassSetChain, float, list[int]] | None = None
-                ) -> tuple[float, PricedBound] | None:
-        """Subgradient ascent on the multipliers ``lam`` of the capacity rows ``rows`` (at
-        most ``m``) over the priced class chain, until ``stop``: its best root bound and that
-        chain as a node bound (None when not even the first chain is done in time). Each
-        chain's schedule is offered as an incumbent, mended, and so is the schedule guided by
-        the pairs the chains so far took most often (their mean, an estimate of the primal
-        optimum); each chain takes the class moves of the one before for the classes whose
-        pair costs the step left alone. ``first``: the chain at ``lam``, its value and
-        schedule, when known."""
-        tb = self.tables
-        theta, stall = 1.0, 0
-        best: tuple[float, PricedBound] | None = None
-        earlier: tuple[ClassSetChain, FloatArray] | None = None
-        uses = np.zeros(len(tb.cost))  # how many chains took each pair
-        for step in range(ASCENT_ROUNDS):
-            pair_cost = tb.cost_array + rows.T @ lam
-            offset = float(m * lam.sum())
-            if first is not None:
-                (chain, value, pairs), first = first, None
-            else:
-                chain = ClassSetChain(priced_tables(tb, pair_cost), self.state, self.layout)
-                if earlier is not None:
-                    changed = self.problem.pairs.receiver[rows.T @ (lam - earlier[1]) != 0]
-                    chain.reuse_moves(earlier[0], set(self.layout.classes[changed].tolist()))
-                chain.deadline = stop
-                value, found = self._follow(chain)
-                chain.deadline = deadline
-                if found is None:
-                    break
-                pairs = found
-            uses[pairs] += 1.0
-            if step:
-                take_guided(tb, self.state, self.layout, self.best,
-                            _preferred(self.problem, uses), pair_cost.tolist())
-            value -= offset
-            self._windows(value, pairs, deadline)
-            earlier = (chain, lam)
-            if best is None or value > best[0]:
-                best, stall = (value, PricedBound(chain, pair_cost, offset)), 0
-            else:
-                stall += 1
-                if stall == ASCENT_STALL:
-                    theta, stall = theta / 2, 0
-            if best[0] >= self.best.prune_level() or time.perf_counter() > stop:
-                break
-            slack = overfill(rows, m, pairs, lam)
-            norm = float(slack @ slack)
-            if norm == 0 or not math.isfinite(self.best.value):
-                break
-            goal = polyak_goal(self.best.value, best[0])
-            lam = np.maximum(0.0, lam + theta * max(goal - value, 0.0) / norm * slack)
-        return best
 
     def _windows(self, value: float, pairs: list[int] | None, deadline: float) -> None:
         """Offer the best schedule within the class windows of a chain's schedule ``pairs``
@@ -364,7 +306,7 @@ class OpenRoot:
             rank = _threshold_rank(tb.cost_array, found.value, found.x)
             if self.options.order is Order.FREE:
                 offer_assignment(p, tb, self.state, self.layout, self.best, rank)
-            take_guided(tb, self.state, self.layout, self.best, _preferred(p, found.x),
+            take_guided(tb, self.state, self.layout, self.best, preferred_pairs(p, found.x),
                         tb.cost)
             brancher.rank = rank.tolist()
         return found.value

@@ -1,0 +1,126 @@
+"""Subgradient ascent of the capacity multipliers over the exact class chain: the Lagrangian
+bound of the ``classes`` order with capacity and a sum objective, at the root or at a node
+of the branching on class boundaries (:mod:`.class_branching`).
+
+For multipliers ``lam >= 0`` on the capacity rows ``A x <= m``, the chain's least cost on the
+pair costs ``c + A' lam``, less ``m * sum(lam)``, bounds every classes schedule on the chain's
+pairs. The multipliers step along the passes the chain's schedule overfills (a Polyak step
+towards the incumbent), the step halved after ``ASCENT_STALL`` steps without a better bound.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse
+
+from aar_opt.slots import Problem
+from aar_opt.solvers.bnb.class_sets import ClassSetChain
+from aar_opt.solvers.bnb.incumbent import take_guided
+from aar_opt.solvers.bnb.occupancy import Occupancy
+from aar_opt.solvers.bnb.open_order import ClassLayout
+from aar_opt.solvers.bnb.prices import PricedBound, overfill, polyak_goal, priced_tables
+from aar_opt.solvers.bnb.tables import FloatArray, Tables
+from aar_opt.solvers.bnb.tree import Incumbent
+
+ASCENT_ROUNDS = 60  # most ascent steps: the bound rarely moves after a few dozen
+ASCENT_STALL = 3  # steps without a better bound before the step length is halved
+
+Follow = Callable[[ClassSetChain], tuple[float, list[int] | None]]  # a chain's root, offered
+Windows = Callable[[float, list[int] | None, float], None]  # a schedule's class windows
+
+
+@dataclass
+class Ascent:
+    """An ascent's best bound ``value``, its chain (``chain``, as a node bound ``bound``) and
+    multipliers ``lam``, and the schedule of every chain it solved (``schedules``)."""
+
+    value: float
+    bound: PricedBound
+    chain: ClassSetChain
+    lam: FloatArray
+    schedules: list[list[int]]
+
+
+def preferred_pairs(problem: Problem, x: FloatArray) -> list[int]:
+    """Each receiver's pair of largest value in ``x``."""
+    receiver = problem.pairs.receiver
+    by_value = np.lexsort((-x, receiver))
+    first = np.searchsorted(receiver[by_value], np.arange(problem.n_receivers))
+    return by_value[first].tolist()
+
+
+class ChainAscent:
+    """The ascent over the class chain of ``layout``; ``follow`` solves a chain's root and
+    offers its schedule as an incumbent, ``windows`` offers the best schedule in its class
+    windows."""
+
+    def __init__(self, problem: Problem, tables: Tables, layout: ClassLayout,
+                 best: Incumbent, follow: Follow, windows: Windows) -> None:
+        self.problem, self.tables, self.layout, self.best = problem, tables, layout, best
+        self.follow, self.windows = follow, windows
+
+    def run(self, rows: scipy.sparse.csr_array, m: int, lam: FloatArray, state: Occupancy,
+            stop: float, deadline: float, rounds: int = ASCENT_ROUNDS,
+            first: tuple[ClassSetChain, float, list[int]] | None = None,
+            earlier: tuple[ClassSetChain, set[int]] | None = None) -> Ascent | None:
+        """Ascend from ``lam`` on the rows ``rows`` (at most ``m``) over the chain on the pairs
+        ``state`` leaves, for at most ``rounds`` steps and until ``stop`` (perf_counter s);
+        None when not even the first chain is done in time.
+
+        Each chain's schedule is offered as an incumbent, mended, and so is the schedule
+        guided by the pairs the chains so far took most often (their mean, an estimate of the
+        primal optimum). Each chain takes the class moves of the one before for the classes
+        whose pair costs the step left alone. ``first``: the chain at ``lam``, its value and
+        schedule, when known; ``earlier``: a chain at ``lam`` on other bans, and the classes
+        whose pairs those bans differ in, for the first chain to take moves from."""
+        tb, receiver, classes = self.tables, self.problem.pairs.receiver, self.layout.classes
+        theta, stall = 1.0, 0
+        found: Ascent | None = None
+        schedules: list[list[int]] = []
+        uses = np.zeros(len(tb.cost))  # how many chains took each pair
+        before = lam
+        for step in range(rounds):
+            pair_cost = tb.cost_array + rows.T @ lam
+            offset = float(m * lam.sum())
+            if first is not None:
+                (chain, value, pairs), first = first, None
+            else:
+                chain = ClassSetChain(priced_tables(tb, pair_cost), state, self.layout)
+                if earlier is not None:
+                    moved = set(classes[receiver[rows.T @ (lam - before) != 0]].tolist())
+                    chain.reuse_moves(earlier[0], earlier[1] | moved)
+                chain.deadline = stop
+                value, solved = self.follow(chain)
+                chain.deadline = deadline
+                if solved is None:
+                    break
+                pairs = solved
+            schedules.append(pairs)
+            uses[pairs] += 1.0
+            if step:
+                take_guided(tb, state, self.layout, self.best,
+                            preferred_pairs(self.problem, uses), pair_cost.tolist())
+            value -= offset
+            self.windows(value, pairs, deadline)
+            earlier, before = (chain, set()), lam
+            if found is None or value > found.value:
+                found, stall = Ascent(value, PricedBound(chain, pair_cost, offset), chain, lam,
+                                      schedules), 0
+            else:
+                stall += 1
+                if stall == ASCENT_STALL:
+                    theta, stall = theta / 2, 0
+            if found.value >= self.best.prune_level() or time.perf_counter() > stop:
+                break
+            slack = overfill(rows, m, pairs, lam)
+            norm = float(slack @ slack)
+            if norm == 0 or not math.isfinite(self.best.value):
+                break
+            goal = polyak_goal(self.best.value, found.value)
+            lam = np.maximum(0.0, lam + theta * max(goal - value, 0.0) / norm * slack)
+        return found
