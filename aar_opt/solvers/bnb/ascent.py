@@ -29,6 +29,7 @@ from aar_opt.solvers.bnb.tree import Incumbent
 
 ASCENT_ROUNDS = 60  # most ascent steps: the bound rarely moves after a few dozen
 ASCENT_STALL = 3  # steps without a better bound before the step length is halved
+GAIN_LEAST = 1e-8  # least relative gain of the bound that counts for an ascent's patience
 
 Follow = Callable[[ClassSetChain], tuple[float, list[int] | None]]  # a chain's root, offered
 Windows = Callable[[float, list[int] | None, float], None]  # a schedule's class windows
@@ -67,10 +68,12 @@ class ChainAscent:
     def run(self, rows: scipy.sparse.csr_array, m: int, lam: FloatArray, state: Occupancy,
             stop: float, deadline: float, rounds: int = ASCENT_ROUNDS,
             first: tuple[ClassSetChain, float, list[int]] | None = None,
-            earlier: tuple[ClassSetChain, set[int]] | None = None) -> Ascent | None:
+            earlier: tuple[ClassSetChain, set[int]] | None = None,
+            patience: int | None = None) -> Ascent | None:
         """Ascend from ``lam`` on the rows ``rows`` (at most ``m``) over the chain on the pairs
-        ``state`` leaves, for at most ``rounds`` steps and until ``stop`` (perf_counter s);
-        None when not even the first chain is done in time.
+        ``state`` leaves, for at most ``rounds`` steps, until ``stop`` (perf_counter s), and,
+        with ``patience``, until that many steps have raised the bound by no more than
+        ``GAIN_LEAST`` of it; None when not even the first chain is done in time.
 
         Each chain's schedule is offered as an incumbent, mended, and so is the schedule
         guided by the pairs the chains so far took most often (their mean, an estimate of the
@@ -79,7 +82,7 @@ class ChainAscent:
         schedule, when known; ``earlier``: a chain at ``lam`` on other bans, and the classes
         whose pairs those bans differ in, for the first chain to take moves from."""
         tb, receiver, classes = self.tables, self.problem.pairs.receiver, self.layout.classes
-        theta, stall = 1.0, 0
+        theta, stall, waited = 1.0, 0, 0
         found: Ascent | None = None
         schedules: list[list[int]] = []
         uses = np.zeros(len(tb.cost))  # how many chains took each pair
@@ -109,13 +112,18 @@ class ChainAscent:
             self.windows(value, pairs, deadline)
             earlier, before = (chain, set()), lam
             if found is None or value > found.value:
+                gained = found is None or value - found.value > GAIN_LEAST * max(
+                    1.0, abs(found.value))
+                waited = 0 if gained else waited + 1
                 found, stall = Ascent(value, PricedBound(chain, pair_cost, offset), chain, lam,
                                       schedules), 0
             else:
+                waited += 1
                 stall += 1
                 if stall == ASCENT_STALL:
                     theta, stall = theta / 2, 0
-            if found.value >= self.best.prune_level() or time.perf_counter() > stop:
+            if (found.value >= self.best.prune_level() or time.perf_counter() > stop
+                    or (patience is not None and waited >= patience)):
                 break
             slack = overfill(rows, m, pairs, lam)
             norm = float(slack @ slack)

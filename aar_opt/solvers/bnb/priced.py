@@ -85,6 +85,8 @@ ASCENT_SHARE = 0.25  # of the time left, for the subgradient ascent of the class
 ROOT_ASCENT_SHARE = 0.95  # the same where the exact chain is too slow for the nodes: the
 # search after it has only the chain of slot counts, weak at that size (1,000 x 8: the first
 # chain takes 7-10 s, each step after it 2-6 s, and the proof comes after 5 to 8 steps)
+ROOT_PATIENCE = 6  # steps of that ascent with next to no gain before the branching starts:
+# at 1,000 x 8 s4 the bound gains 3e-8 of itself at step 21, under 1e-8 at each step after
 BRANCH_SHARE = 0.9  # of the time left after the root's ascent, for the branching on class
 # boundaries: the search after it has only the chain of slot counts, weak at that size
 
@@ -152,7 +154,7 @@ class OpenRoot:
             rows, m = capacity_matrix(self.problem)
             stop = time.perf_counter() + ROOT_ASCENT_SHARE * _left(deadline)
             found = self.ascent.run(rows, m, np.zeros(rows.shape[0]), self.state, stop,
-                                    deadline, first=self.root_chain)
+                                    deadline, first=self.root_chain, patience=ROOT_PATIENCE)
             if found is not None:
                 brancher.floor = max(brancher.floor, found.value)
                 if brancher.floor < self.best.prune_level():
