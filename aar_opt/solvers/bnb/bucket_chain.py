@@ -94,8 +94,8 @@ class BucketChain:
         self.closes: dict[Key, int] = {}
 
     def reuse(self, earlier: BucketChain, changed: set[int], class_of: list[int]) -> None:
-        """Take the assignments of ``earlier``, a DP on the same pairs and bans whose pair
-        costs differ only in the classes ``changed``, for the receivers of the others."""
+        """Take the assignments of ``earlier``, a DP whose pairs (their costs or bans) differ
+        only in the classes ``changed``, for the receivers of the others."""
         def kept(key: tuple[int, tuple[int, ...]]) -> bool:
             return not any(class_of[i] in changed for i in key[1])
 
@@ -105,7 +105,8 @@ class BucketChain:
     def solve(self, beam: int | None = None) -> tuple[float, list[int] | None]:
         """The least cost and its pairs (one per receiver; None when there is no schedule).
         With ``beam``, only that many states go on after each bucket, those of least cost so
-        far plus the cheapest pairs of the receivers left: a schedule, but no bound.
+        far combined with the cheapest pairs of the receivers left (summed, or the largest):
+        a schedule, but no bound.
         :class:`OutOfTime` past the deadline."""
         tb = self.tables
         n_classes = len(self.members)

@@ -124,8 +124,8 @@ class ClassSetChain:
 
     def reuse_moves(self, earlier: ClassSetChain, changed: set[int]) -> None:
         """Take the root's class moves (or the DP over buckets' assignments) of ``earlier``,
-        a chain on the same pairs and bans whose pair costs differ only in the classes
-        ``changed``: a class's moves depend on its own pairs alone."""
+        a chain whose pairs (their costs or bans) differ only in the classes ``changed``: a
+        class's moves depend on its own pairs alone."""
         self.root_moves = {key: moves for key, moves in earlier.root_moves.items()
                            if key[0] not in changed}
         if earlier.buckets is not None:
