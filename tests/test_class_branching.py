@@ -16,7 +16,7 @@ from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.pair_index import pair_index
 from aar_opt.slots import Problem, build_problem
 from aar_opt.solvers.bnb.ascent import Ascent
-from aar_opt.solvers.bnb.class_branching import ClassBranching, _Node, split_bans
+from aar_opt.solvers.bnb.class_branching import BranchNode, ClassBranching, split_bans
 from aar_opt.solvers.bnb.class_sets import ClassSetChain
 from aar_opt.solvers.bnb.prices import capacity_matrix
 from aar_opt.solvers.bnb.search import Search
@@ -89,7 +89,7 @@ def test_a_split_cuts_the_mix_from_both_children(monkeypatch: pytest.MonkeyPatch
     chain.deadline = math.inf
     _, later = chain.root()
     assert later is not None and _ends(branching, later)[1][c] > b
-    node = _Node(np.zeros(len(tb.cost), dtype=bool), search.state,
+    node = BranchNode(np.zeros(len(tb.cost), dtype=bool), search.state,
                  Ascent(ascent.value, ascent.bound, ascent.chain, ascent.lam, [blind, later]))
     search.best.pairs = None  # the node's two schedules alone
     monkeypatch.setattr(branching, "_master", lambda found: np.full(len(found), 0.5))

@@ -40,7 +40,7 @@ MIX_LEAST = 1e-9  # least weight of a schedule in the master's mix
 
 
 @dataclass
-class _Node:
+class BranchNode:
     """A node's bans (besides the root's), its state and its ascent."""
 
     out: BoolArray
@@ -64,7 +64,7 @@ class ClassBranching:
         ``deadline`` (perf_counter s); the least bound over the nodes left open (the prune
         level once none is)."""
         tie = itertools.count()
-        start = _Node(np.zeros(len(self.tables.cost), dtype=bool), self.state, root)
+        start = BranchNode(np.zeros(len(self.tables.cost), dtype=bool), self.state, root)
         heap = [(root.value, next(tie), start)]
         unsplit: list[float] = []  # bounds of open nodes whose master mixes no class ends
         while heap and time.perf_counter() < deadline:
@@ -85,7 +85,7 @@ class ClassBranching:
         left = [b for b, _, _ in heap] + unsplit
         return min(left) if left else self.best.prune_level()
 
-    def _child(self, parent: _Node, out: BoolArray, deadline: float) -> _Node | None:
+    def _child(self, parent: BranchNode, out: BoolArray, deadline: float) -> BranchNode | None:
         """The node of ``parent`` with the pairs ``out`` banned too, bounded by an ascent from
         the parent's best multipliers (None when its first chain is not done in time)."""
         self.nodes += 1
@@ -95,9 +95,9 @@ class ClassBranching:
         found = self.ascent.run(self.rows, self.m, parent.ascent.lam, state, deadline,
                                 deadline, rounds=NODE_ROUNDS,
                                 earlier=(parent.ascent.chain, moved))
-        return None if found is None else _Node(parent.out | out, state, found)
+        return None if found is None else BranchNode(parent.out | out, state, found)
 
-    def _split(self, node: _Node) -> tuple[BoolArray, BoolArray] | None:
+    def _split(self, node: BranchNode) -> tuple[BoolArray, BoolArray] | None:
         """The bans of the two children of ``node`` that cut the master's mix most evenly
         (None when no split cuts it from both).
 
