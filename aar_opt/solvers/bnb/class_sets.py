@@ -171,7 +171,8 @@ class ClassSetChain:
         An end is dominated by a no dearer one at an earlier bucket, or at the same bucket
         with fewer slots used: either leaves later classes every slot it leaves, and more.
         Only the slots at L that a later class can take are told apart (see
-        :meth:`_relevant`); the others are free to use."""
+        :meth:`_relevant`); the others are free to use. The last class has one move, its
+        least-cost assignment: nothing after it cares where it ends."""
         tb = self.tables
         c = self.layout.class_of[receivers[0]]
         if fixed_state:
@@ -188,6 +189,8 @@ class ClassSetChain:
         if total == INF:
             return []
         latest = max(tb.bucket[e] for e in pairs)
+        if c + 1 == len(self.layout.members):  # no class after it cares where it ends
+            return [(total, latest, frozenset(), tuple(pairs))]
         earliest = cells.earliest(closed)
         moves: list[Move] = []
         cheapest_before = INF
