@@ -118,3 +118,13 @@ def test_a_mix_no_split_cuts_from_both_children_is_left_unsplit() -> None:
                 assert any(not any(out[pairs].any() for pairs in mix) for out in bans)
     value = branching.run(ascent, time.perf_counter() + 10)
     assert branching.nodes == 0 and value == ascent.value and math.isfinite(value)
+
+
+def test_a_child_without_any_schedule_has_an_infinite_bound() -> None:
+    """wave-n50-k1-s0: a child that bans every pair of one receiver holds no schedule: its
+    bound is infinite (it is pruned), not a chain out of time."""
+    problem, search, branching, ascent = _root("wave/medium/wave-n50-k1-s0")
+    root = BranchNode(np.zeros(len(search.tables.cost), dtype=bool), search.state, ascent)
+    out = problem.pairs.receiver == 0
+    child = branching._child(root, out, time.perf_counter() + 30)
+    assert child is not None and child.ascent.value == math.inf

@@ -24,7 +24,7 @@ from aar_opt.solvers.bnb.incumbent import take_guided
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout
 from aar_opt.solvers.bnb.prices import PricedBound, overfill, polyak_goal, priced_tables
-from aar_opt.solvers.bnb.tables import FloatArray, Tables
+from aar_opt.solvers.bnb.tables import INF, FloatArray, Tables
 from aar_opt.solvers.bnb.tree import Incumbent
 
 ASCENT_ROUNDS = 60  # most ascent steps: the bound rarely moves after a few dozen
@@ -73,7 +73,8 @@ class ChainAscent:
         """Ascend from ``lam`` on the rows ``rows`` (at most ``m``) over the chain on the pairs
         ``state`` leaves, for at most ``rounds`` steps, until ``stop`` (perf_counter s), and,
         with ``patience``, until that many steps have raised the bound by no more than
-        ``GAIN_LEAST`` of it; None when not even the first chain is done in time.
+        ``GAIN_LEAST`` of it; None when not even the first chain is done in time, an infinite
+        bound when the pairs ``state`` leaves hold no schedule.
 
         Each chain's schedule is offered as an incumbent, mended, and so is the schedule
         guided by the pairs the chains so far took most often (their mean, an estimate of the
@@ -101,6 +102,9 @@ class ChainAscent:
                 value, solved = self.follow(chain)
                 chain.deadline = deadline
                 if solved is None:
+                    if value == INF:  # no schedule on these pairs at all: an infinite bound
+                        found = Ascent(INF, PricedBound(chain, pair_cost, offset), chain, lam,
+                                       schedules)
                     break
                 pairs = solved
             schedules.append(pairs)
