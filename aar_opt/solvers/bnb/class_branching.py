@@ -56,7 +56,7 @@ class ClassBranching:
                  rows: scipy.sparse.csr_array, m: int) -> None:
         self.problem, self.tables, self.state, self.layout = problem, tables, state, layout
         self.best, self.ascent, self.rows, self.m = best, ascent, rows, m
-        self.pair_class = layout.classes[problem.pairs.receiver]
+        self.pair_class = layout.pair_class
         self.nodes = 0  # nodes bounded
 
     def run(self, root: Ascent, deadline: float) -> float:

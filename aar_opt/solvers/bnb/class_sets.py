@@ -57,10 +57,9 @@ class ClassSetChain:
         self.earlier: tuple[BucketChain, set[int]] | None = None
         # the last class with a pair on each slot: a slot taken by an earlier class matters
         # to a state of class c only when it is at least c
-        pair_class = layout.classes[np.repeat(np.arange(tables.n), np.diff(tables.start))]
         last_class = np.full(tables.n_slots, -1, dtype=np.int64)
         self.pair_slot = np.asarray(tables.slot, dtype=np.int64)
-        np.maximum.at(last_class, self.pair_slot, pair_class)
+        np.maximum.at(last_class, self.pair_slot, layout.pair_class)
         self.last_class: list[int] = last_class.tolist()
 
     def lower_bound(self, depth: int, cost: float, path: list[int], level: float) -> float:

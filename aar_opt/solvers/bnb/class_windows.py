@@ -40,7 +40,7 @@ class ClassWindows:
         self.threads = threads
         self.lp: PairLP | None = None
         self.bucket = np.asarray(tables.pair_bucket)
-        self.pair_class = np.asarray(layout.class_of)[problem.pairs.receiver]
+        self.pair_class = layout.pair_class
         self.n_classes = len(layout.members)
         self.searched: set[tuple[int, ...]] = set()  # the windows searched, by last buckets
 

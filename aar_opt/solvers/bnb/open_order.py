@@ -28,8 +28,9 @@ IntArray = NDArray[np.int64]
 
 
 class ClassLayout:
-    """The branching order (``order``: receivers by position) and the class of each receiver
-    (``classes`` / ``class_of``; every receiver in class 0 for ``free``)."""
+    """The branching order (``order``: receivers by position), the class of each receiver
+    (``classes`` / ``class_of``; every receiver in class 0 for ``free``) and of each pair
+    (``pair_class``)."""
 
     def __init__(self, problem: Problem, options: SolveOptions, tables: Tables) -> None:
         p = problem
@@ -41,6 +42,7 @@ class ClassLayout:
         self.classes = (p.class_rank if self.ordered
                         else np.zeros(tables.n, dtype=np.int64))
         self.class_of: list[int] = self.classes.tolist()
+        self.pair_class = self.classes[p.pairs.receiver]
         self.members: list[list[int]] = [
             np.flatnonzero(self.classes == c).tolist() for c in range(int(self.classes.max()) + 1)]
 
