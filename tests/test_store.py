@@ -7,6 +7,7 @@ import dataclasses
 import json
 import math
 import sqlite3
+import threading
 from pathlib import Path
 
 import pytest
@@ -63,6 +64,22 @@ def test_store_is_wal_and_inserts_each_run_once(tmp_path: Path) -> None:
         assert db.execute("SELECT COUNT(*) FROM claims").fetchone() == (0,)
         assert db.execute("SELECT status FROM runs WHERE run_id = 'paper-a-highs'").fetchone() == (
             "optimal",)
+
+
+def test_a_store_opens_while_another_process_is_writing_the_new_file(tmp_path: Path) -> None:
+    """A second sweep starting on a store another is still setting up waits, then opens."""
+    path = tmp_path / "r.sqlite"
+    other = sqlite3.connect(path, isolation_level=None, check_same_thread=False)
+    other.execute("CREATE TABLE t (x INTEGER)")
+    other.execute("BEGIN IMMEDIATE")  # SQLite refuses a journal-mode change at once meanwhile
+    release = threading.Timer(0.3, lambda: other.execute("COMMIT"))
+    release.start()
+    try:
+        with Store(path) as store:
+            assert store.journal_mode() == "wal"
+    finally:
+        release.join()
+        other.close()
 
 
 def test_non_finite_numbers_are_stored_as_null(tmp_path: Path) -> None:

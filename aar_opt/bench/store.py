@@ -40,6 +40,7 @@ from aar_opt.bench.record import COLUMN_FIELDS, COLUMNS, RunRecord, finite_or_no
 from aar_opt.solvers.trace import TracePoint
 
 SCHEMA_VERSION = "1"
+OPEN_WAIT_S = 30.0  # how long opening waits for another process's lock on the file (s)
 HEARTBEAT_S = 5.0  # how often a sweep refreshes its owner row (s)
 STALE_AFTER_S = 60.0  # a heartbeat this old is a dead owner's (s): a dozen missed beats
 
@@ -56,6 +57,25 @@ _RUN_COLUMNS = ", ".join(
 )
 
 
+def _switch_to_wal(db: sqlite3.Connection) -> None:
+    """Put the file in WAL mode, retrying while another process holds it.
+
+    SQLite answers a journal-mode change on a file that another connection is creating or
+    recovering with "database is locked" at once, without waiting out the busy timeout, so
+    two sweeps started together on a new store would see one of them fail."""
+    deadline = time.monotonic() + OPEN_WAIT_S
+    pause = 0.005
+    while True:
+        try:
+            db.execute("PRAGMA journal_mode=WAL")
+            return
+        except sqlite3.OperationalError as error:
+            if "locked" not in str(error) or time.monotonic() + pause > deadline:
+                raise
+        time.sleep(pause)
+        pause = min(2 * pause, 0.5)
+
+
 class Store:
     """An open result store (created when missing). Use as a context manager or :meth:`close`.
 
@@ -69,13 +89,13 @@ class Store:
             if not self.path.is_file():
                 raise FileNotFoundError(f"{self.path}: no such store")
             self._db = sqlite3.connect(f"{self.path.resolve().as_uri()}?mode=ro", uri=True,
-                                       timeout=30.0)
+                                       timeout=OPEN_WAIT_S)
             self._db.row_factory = sqlite3.Row
             self._check_schema()
             return
-        self._db = sqlite3.connect(self.path, timeout=30.0)
+        self._db = sqlite3.connect(self.path, timeout=OPEN_WAIT_S)
         self._db.row_factory = sqlite3.Row
-        self._db.execute("PRAGMA journal_mode=WAL")
+        _switch_to_wal(self._db)
         self._db.execute("PRAGMA synchronous=NORMAL")
         with self._db:
             self._db.execute(f"CREATE TABLE IF NOT EXISTS runs ({_RUN_COLUMNS})")
