@@ -393,8 +393,8 @@ def test_sets_of_slots_kept_are_those_no_cheaper_strict_subset_dominates(
 def test_a_chain_that_reuses_class_moves_equals_a_fresh_one(buckets: bool) -> None:
     """wave-n200-k4-s0, classes, mean_fuel: after a step of the capacity multipliers on a
     few rows, the chain that takes the earlier chain's class moves (or assignments of the DP
-    over buckets) for the classes whose pair costs did not change finds the least cost and
-    schedule cost of a chain built afresh."""
+    over buckets for the receivers and buckets whose pair costs did not change) finds the
+    least cost and schedule cost of a chain built afresh."""
     problem = build_problem(load_instance(INSTANCES / "wave" / "medium" / "wave-n200-k4-s0.json"))
     search = Search(problem, SolveOptions(objective=Objective.MEAN_FUEL, order=Order.CLASSES))
     tb, layout = search.tables, search.open.layout
@@ -406,8 +406,9 @@ def test_a_chain_that_reuses_class_moves_equals_a_fresh_one(buckets: bool) -> No
     shift = rows.T @ lam
     priced = dataclasses.replace(tb, cost=(tb.cost_array + shift).tolist(),
                                  cost_array=tb.cost_array + shift)
-    changed = set(layout.classes[problem.pairs.receiver[shift != 0]].tolist())
-    assert 0 < len(changed) < len(layout.members)
+    changed = shift != 0
+    moved = set(layout.pair_class[changed].tolist())
+    assert 0 < len(moved) < len(layout.members)
     fresh = _chain(priced, search.state, layout, buckets)
     reused = _chain(priced, search.state, layout, buckets)
     reused.reuse_moves(earlier, changed)
@@ -423,6 +424,9 @@ def test_a_chain_that_reuses_class_moves_equals_a_fresh_one(buckets: bool) -> No
         assert reused.buckets is not None and fresh.buckets is not None
         taken = set(earlier.buckets.least) if earlier.buckets is not None else set()
         assert taken & set(reused.buckets.least)
+        # the assignments taken include some of the moved classes, at buckets left alone
+        assert any(layout.class_of[i] in moved for _, receivers in taken
+                   & set(reused.buckets.least) for i in receivers)
 
 
 def test_crowded_classes_order_with_capacity_is_proven_by_the_chain() -> None:

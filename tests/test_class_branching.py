@@ -15,9 +15,11 @@ from aar_opt.instance_format import load_instance
 from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.pair_index import pair_index
 from aar_opt.slots import Problem, build_problem
+from aar_opt.solvers.bnb import class_branching
 from aar_opt.solvers.bnb.ascent import Ascent
 from aar_opt.solvers.bnb.class_branching import BranchNode, ClassBranching, split_bans
 from aar_opt.solvers.bnb.class_sets import ClassSetChain
+from aar_opt.solvers.bnb.master import Mix, restricted_master
 from aar_opt.solvers.bnb.prices import capacity_matrix
 from aar_opt.solvers.bnb.search import Search
 from aar_opt.solvers.run import solve
@@ -92,7 +94,8 @@ def test_a_split_cuts_the_mix_from_both_children(monkeypatch: pytest.MonkeyPatch
     node = BranchNode(np.zeros(len(tb.cost), dtype=bool), search.state,
                  Ascent(ascent.value, ascent.bound, ascent.chain, ascent.lam, [blind, later]))
     search.best.pairs = None  # the node's two schedules alone
-    monkeypatch.setattr(branching, "_master", lambda found: np.full(len(found), 0.5))
+    monkeypatch.setattr(class_branching, "restricted_master", lambda tables, rows, m, found:
+                        Mix(np.full(len(found), 0.5), 0.0, True))
     split = branching._split(node)
     assert split is not None
     hits = [[bool(out[pairs].any()) for out in split] for pairs in (blind, later)]
@@ -107,8 +110,8 @@ def test_a_mix_no_split_cuts_from_both_children_is_left_unsplit() -> None:
     _, search, branching, ascent = _root("wave/medium/wave-n100-k2-s0")
     assert search.best.pairs is not None
     schedules = [*ascent.schedules, list(search.best.pairs)]
-    mix = [pairs for pairs, w in zip(schedules, branching._master(schedules), strict=True)
-           if w > 1e-9]
+    weights = restricted_master(branching.tables, branching.rows, branching.m, schedules).weights
+    mix = [pairs for pairs, w in zip(schedules, weights, strict=True) if w > 1e-9]
     assert len(mix) > 1
     for c in range(len(branching.layout.members)):
         for b in np.unique(branching.tables.pair_bucket).tolist():

@@ -6,6 +6,8 @@ For multipliers ``lam >= 0`` on the capacity rows ``A x <= m``, the chain's leas
 pair costs ``c + A' lam``, less ``m * sum(lam)``, bounds every classes schedule on the chain's
 pairs. The multipliers step along the passes the chain's schedule overfills (a Polyak step
 towards the incumbent), the step halved after ``ASCENT_STALL`` steps without a better bound.
+It stops early, with ``futility``, once the restricted master (:mod:`.master`) shows that no
+multipliers can prove the incumbent.
 """
 
 from __future__ import annotations
@@ -21,15 +23,18 @@ import scipy.sparse
 from aar_opt.slots import Problem
 from aar_opt.solvers.bnb.class_sets import ClassSetChain
 from aar_opt.solvers.bnb.incumbent import take_guided
+from aar_opt.solvers.bnb.master import restricted_master
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout
 from aar_opt.solvers.bnb.prices import PricedBound, overfill, polyak_goal, priced_tables
-from aar_opt.solvers.bnb.tables import INF, FloatArray, Tables
+from aar_opt.solvers.bnb.tables import INF, BoolArray, FloatArray, Tables
 from aar_opt.solvers.bnb.tree import Incumbent
 
 ASCENT_ROUNDS = 60  # most ascent steps: the bound rarely moves after a few dozen
 ASCENT_STALL = 3  # steps without a better bound before the step length is halved
 GAIN_LEAST = 1e-8  # least relative gain of the bound that counts for an ascent's patience
+MASTER_SHARE = 0.1  # most share of an ascent's time for the futility test's master LPs: one
+# takes 6-25 ms at 1,000 x 8, against 0.3-1.2 s for a chain there
 
 Follow = Callable[[ClassSetChain], tuple[float, list[int] | None]]  # a chain's root, offered
 Windows = Callable[[float, list[int] | None, float], None]  # a schedule's class windows
@@ -68,26 +73,30 @@ class ChainAscent:
     def run(self, rows: scipy.sparse.csr_array, m: int, lam: FloatArray, state: Occupancy,
             stop: float, deadline: float, rounds: int = ASCENT_ROUNDS,
             first: tuple[ClassSetChain, float, list[int]] | None = None,
-            earlier: tuple[ClassSetChain, set[int]] | None = None,
-            patience: int | None = None) -> Ascent | None:
+            earlier: tuple[ClassSetChain, BoolArray] | None = None,
+            patience: int | None = None, futility: bool = False) -> Ascent | None:
         """Ascend from ``lam`` on the rows ``rows`` (at most ``m``) over the chain on the pairs
         ``state`` leaves, for at most ``rounds`` steps, until ``stop`` (perf_counter s), and,
         with ``patience``, until that many steps have raised the bound by no more than
-        ``GAIN_LEAST`` of it; None when not even the first chain is done in time, an infinite
-        bound when the pairs ``state`` leaves hold no schedule.
+        ``GAIN_LEAST`` of it, and, with ``futility``, until the schedules so far and the
+        incumbent mix, within capacity, below the prune level (no multipliers can then prove
+        the incumbent; the test's LPs take at most ``MASTER_SHARE`` of the ascent's time);
+        None when not even the first chain is done in time, an infinite bound when the pairs
+        ``state`` leaves hold no schedule.
 
         Each chain's schedule is offered as an incumbent, mended, and so is the schedule
         guided by the pairs the chains so far took most often (their mean, an estimate of the
         primal optimum). Each chain takes the class moves of the one before for the classes
         whose pair costs the step left alone. ``first``: the chain at ``lam``, its value and
-        schedule, when known; ``earlier``: a chain at ``lam`` on other bans, and the classes
-        whose pairs those bans differ in, for the first chain to take moves from."""
-        tb, receiver, classes = self.tables, self.problem.pairs.receiver, self.layout.classes
+        schedule, when known; ``earlier``: a chain at ``lam`` on other bans, and the pairs
+        those bans differ in, for the first chain to take moves from."""
+        tb = self.tables
         theta, stall, waited = 1.0, 0, 0
         found: Ascent | None = None
         schedules: list[list[int]] = []
         uses = np.zeros(len(tb.cost))  # how many chains took each pair
         before = lam
+        started, master_s = time.perf_counter(), 0.0
         for step in range(rounds):
             pair_cost = tb.cost_array + rows.T @ lam
             offset = float(m * lam.sum())
@@ -96,8 +105,7 @@ class ChainAscent:
             else:
                 chain = ClassSetChain(priced_tables(tb, pair_cost), state, self.layout)
                 if earlier is not None:
-                    moved = set(classes[receiver[rows.T @ (lam - before) != 0]].tolist())
-                    chain.reuse_moves(earlier[0], earlier[1] | moved)
+                    chain.reuse_moves(earlier[0], earlier[1] | (rows.T @ (lam - before) != 0))
                 chain.deadline = stop
                 value, solved = self.follow(chain)
                 chain.deadline = deadline
@@ -114,7 +122,7 @@ class ChainAscent:
                             preferred_pairs(self.problem, uses), pair_cost.tolist())
             value -= offset
             self.windows(value, pairs, deadline)
-            earlier, before = (chain, set()), lam
+            earlier, before = (chain, np.zeros(len(tb.cost), dtype=bool)), lam
             if found is None or value > found.value:
                 gained = found is None or value - found.value > GAIN_LEAST * max(
                     1.0, abs(found.value))
@@ -129,6 +137,12 @@ class ChainAscent:
             if (found.value >= self.best.prune_level() or time.perf_counter() > stop
                     or (patience is not None and waited >= patience)):
                 break
+            if futility and master_s <= MASTER_SHARE * (time.perf_counter() - started):
+                tested = time.perf_counter()
+                futile = self._futile(rows, m, state, schedules)
+                master_s += time.perf_counter() - tested
+                if futile:
+                    break
             slack = overfill(rows, m, pairs, lam)
             norm = float(slack @ slack)
             if norm == 0 or not math.isfinite(self.best.value):
@@ -136,3 +150,16 @@ class ChainAscent:
             goal = polyak_goal(self.best.value, found.value)
             lam = np.maximum(0.0, lam + theta * max(goal - value, 0.0) / norm * slack)
         return found
+
+    def _futile(self, rows: scipy.sparse.csr_array, m: int, state: Occupancy,
+                schedules: list[list[int]]) -> bool:
+        """Whether a mix of ``schedules`` and the incumbent (when ``state`` allows its pairs)
+        meets capacity and costs less than the prune level."""
+        mixed = [s for s in schedules if s]
+        incumbent = self.best.pairs
+        if incumbent is not None and not any(state.banned[e] for e in incumbent):
+            mixed.append(list(incumbent))
+        if not mixed:
+            return False
+        mix = restricted_master(self.tables, rows, m, mixed)
+        return mix.within and mix.cost < self.best.prune_level()

@@ -22,7 +22,7 @@ import time
 import numpy as np
 
 from aar_opt.solvers.bnb.open_order import OutOfTime
-from aar_opt.solvers.bnb.tables import INF, Tables
+from aar_opt.solvers.bnb.tables import INF, BoolArray, Tables
 
 SUBSET_CLASS_MOST = 6  # most receivers per class for this DP, whose states grow as 2^|c|:
 # with classes of at most 4 it is the faster on every medium set; of 8 at one slot an instant
@@ -50,7 +50,8 @@ class BucketChain:
         n_buckets = len(tb.bucket_slots)
         self.full = [(1 << len(m)) - 1 for m in members] + [0]  # and the class past the last
         alive = np.flatnonzero(np.frombuffer(banned, dtype=np.uint8) == 0)
-        receiver = np.repeat(np.arange(tb.n), np.diff(tb.start))[alive]
+        self.pair_receiver = np.repeat(np.arange(tb.n), np.diff(tb.start))
+        receiver = self.pair_receiver[alive]
         bucket = tb.pair_bucket[alive]
         slot = np.asarray(tb.slot)[alive] - np.asarray(tb.bucket_first_slot)[bucket]
         # each receiver's pairs at each bucket (slot within the bucket, cost, pair)
@@ -93,11 +94,16 @@ class BucketChain:
         self.least: dict[tuple[int, tuple[int, ...]], tuple[float, tuple[int, ...]]] = {}
         self.closes: dict[Key, int] = {}
 
-    def reuse(self, earlier: BucketChain, changed: set[int], class_of: list[int]) -> None:
-        """Take the assignments of ``earlier``, a DP whose pairs (their costs or bans) differ
-        only in the classes ``changed``, for the receivers of the others."""
+    def reuse(self, earlier: BucketChain, changed: BoolArray) -> None:
+        """Take the assignments of ``earlier``, a DP whose pairs differ (in cost or bans) from
+        this one's only in the pairs ``changed``: an assignment at a bucket depends on its
+        receivers' pairs there alone."""
+        touched = set(zip(self.pair_receiver[changed].tolist(),
+                          self.tables.pair_bucket[changed].tolist(), strict=True))
+
         def kept(key: tuple[int, tuple[int, ...]]) -> bool:
-            return not any(class_of[i] in changed for i in key[1])
+            t, receivers = key
+            return not any((i, t) in touched for i in receivers)
 
         self.assigned = {k: v for k, v in earlier.assigned.items() if kept(k)}
         self.least = {k: v for k, v in earlier.least.items() if kept(k)}

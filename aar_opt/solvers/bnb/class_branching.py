@@ -3,14 +3,15 @@ objective, where the ascent's Lagrangian bound (:mod:`.ascent`) leaves the incum
 unproven.
 
 The Lagrangian dual is the LP over the convex hull of the chain's schedules with the
-capacity rows (Dantzig-Wolfe). Its restricted master, over the schedules the ascent met and
-the incumbent, mixes schedules whose classes end (or start) at different buckets; a node
-splits at a class c and a bucket b between them: either class c ends by b (its pairs after b
-banned), or the later classes start after b (theirs at or before b banned); or by the first
-bucket, class c starts after b, or the earlier classes end by b. Every schedule is in one of
-the two; the split taken cuts off most of the mix in both. A node's bound is a short ascent from
-its parent's best multipliers over the chain on its pairs; nodes go best bound first until
-all are pruned (the incumbent is optimal) or the time is up (the least open bound holds).
+capacity rows (Dantzig-Wolfe, :mod:`.master`). Its restricted master, over the schedules the
+ascent met and the incumbent, mixes schedules whose classes end (or start) at different
+buckets; a node splits at a class c and a bucket b between them: either class c ends by b
+(its pairs after b banned), or the later classes start after b (theirs at or before b
+banned); or by the first bucket, class c starts after b, or the earlier classes end by b.
+Every schedule is in one of the two; the split taken cuts off most of the mix in both. A
+node's bound is a short ascent from its parent's best multipliers over the chain on its
+pairs; nodes go best bound first until all are pruned (the incumbent is optimal) or the
+time is up (the least open bound holds).
 """
 
 from __future__ import annotations
@@ -21,11 +22,11 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.optimize
 import scipy.sparse
 
 from aar_opt.slots import Problem
 from aar_opt.solvers.bnb.ascent import Ascent, ChainAscent
+from aar_opt.solvers.bnb.master import restricted_master
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout
 from aar_opt.solvers.bnb.tables import BoolArray, IntArray, Tables
@@ -33,8 +34,6 @@ from aar_opt.solvers.bnb.tree import Incumbent
 
 NODE_ROUNDS = 8  # ascent steps at a node: from its parent's multipliers, the children of
 # 1,000 x 8 s4 (classes, mean_fuel) prove the incumbent within 2 s each
-OVERFILL_PRICE = 1e3  # cost of a unit of overfill in the master, per unit of the largest
-# pair cost: it keeps the master feasible when no schedule of the node meets capacity
 SPREAD_LEAST = 1e-6  # least weight a split must cut off the mix in each child
 MIX_LEAST = 1e-9  # least weight of a schedule in the master's mix
 
@@ -91,10 +90,9 @@ class ClassBranching:
         self.nodes += 1
         new = out & ~parent.out
         state = parent.state.with_bans(new)
-        moved = set(self.pair_class[new].tolist())
         found = self.ascent.run(self.rows, self.m, parent.ascent.lam, state, deadline,
                                 deadline, rounds=NODE_ROUNDS,
-                                earlier=(parent.ascent.chain, moved))
+                                earlier=(parent.ascent.chain, new))
         return None if found is None else BranchNode(parent.out | out, state, found)
 
     def _split(self, node: BranchNode) -> tuple[BoolArray, BoolArray] | None:
@@ -109,7 +107,7 @@ class ClassBranching:
         incumbent = self.best.pairs
         if incumbent is not None and not node.out[list(incumbent)].any():
             schedules.append(list(incumbent))
-        weights = self._master(schedules)
+        weights = restricted_master(self.tables, self.rows, self.m, schedules).weights
         if (weights > MIX_LEAST).sum() < 2:  # too few schedules to mix: the ascent's mean,
             weights = np.full(len(schedules), 1.0 / len(schedules))  # an estimate of it
         mixed = weights > MIX_LEAST
@@ -141,26 +139,6 @@ class ClassBranching:
             return None
         _, c, b, by_end = best
         return split_bans(self.pair_class, self.tables.pair_bucket, c, b, by_end)
-
-    def _master(self, schedules: list[list[int]]) -> np.ndarray:
-        """The weights of the least-cost mix of ``schedules`` whose capacity use meets the
-        rows, overfill priced at ``OVERFILL_PRICE`` (the restricted Dantzig-Wolfe master)."""
-        n, k = len(self.tables.cost), len(schedules)
-        pairs = np.concatenate([np.asarray(p, dtype=np.int64) for p in schedules])
-        which = np.repeat(np.arange(k), [len(p) for p in schedules])
-        use = scipy.sparse.csc_array((np.ones(len(pairs)), (pairs, which)), shape=(n, k))
-        rows = scipy.sparse.csr_array(self.rows @ use)
-        touched = np.flatnonzero(np.diff(rows.indptr))
-        r = len(touched)
-        cost = np.array([self.tables.cost_array[p].sum() for p in schedules])
-        price = OVERFILL_PRICE * max(float(np.abs(self.tables.cost_array).max()), 1.0)
-        found = scipy.optimize.linprog(
-            np.concatenate((cost, np.full(r, price))),
-            A_ub=scipy.sparse.hstack((rows[touched], -scipy.sparse.eye_array(r)), format="csr"),
-            b_ub=np.full(r, float(self.m)),
-            A_eq=np.concatenate((np.ones(k), np.zeros(r)))[None, :], b_eq=[1.0],
-            bounds=(0, None), method="highs")
-        return np.asarray(found.x[:k]) if found.success else np.full(k, 1.0 / k)
 
 
 def split_bans(pair_class: IntArray, pair_bucket: IntArray, c: int, b: int, by_end: bool

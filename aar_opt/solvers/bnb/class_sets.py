@@ -32,7 +32,7 @@ from aar_opt.solvers.bnb.class_cells import ClassCells
 from aar_opt.solvers.bnb.classes import ClassChain
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout, OutOfTime, chain_over_classes
-from aar_opt.solvers.bnb.tables import INF, IntArray, Tables
+from aar_opt.solvers.bnb.tables import INF, BoolArray, IntArray, Tables
 
 Key = tuple[int, int, frozenset[int]]
 
@@ -54,7 +54,7 @@ class ClassSetChain:
         # one of an earlier chain whose assignments it may take (see :meth:`reuse_moves`)
         self.small_classes = max(map(len, layout.members), default=0) <= SUBSET_CLASS_MOST
         self.buckets: BucketChain | None = None
-        self.earlier: tuple[BucketChain, set[int]] | None = None
+        self.earlier: tuple[BucketChain, BoolArray] | None = None
         # the last class with a pair on each slot: a slot taken by an earlier class matters
         # to a state of class c only when it is at least c
         last_class = np.full(tables.n_slots, -1, dtype=np.int64)
@@ -84,7 +84,7 @@ class ClassSetChain:
             self.buckets = BucketChain(self.tables, self.state.banned, self.layout.members,
                                        self.deadline)
             if self.earlier is not None:
-                self.buckets.reuse(*self.earlier, self.layout.class_of)
+                self.buckets.reuse(*self.earlier)
                 self.earlier = None
             return self.buckets.solve(None if beam is None else BEAM_SCALE * beam)
         tb, members = self.tables, self.layout.members
@@ -121,12 +121,13 @@ class ClassSetChain:
             trail = trail[1]
         return value, schedule
 
-    def reuse_moves(self, earlier: ClassSetChain, changed: set[int]) -> None:
+    def reuse_moves(self, earlier: ClassSetChain, changed: BoolArray) -> None:
         """Take the root's class moves (or the DP over buckets' assignments) of ``earlier``,
-        a chain whose pairs (their costs or bans) differ only in the classes ``changed``: a
-        class's moves depend on its own pairs alone."""
+        a chain whose pairs differ (in cost or bans) from this one's only in the pairs
+        ``changed``: a class's moves depend on its own pairs alone."""
+        moved = set(self.layout.pair_class[changed].tolist())
         self.root_moves = {key: moves for key, moves in earlier.root_moves.items()
-                           if key[0] not in changed}
+                           if key[0] not in moved}
         if earlier.buckets is not None:
             self.earlier = (earlier.buckets, changed)
 

@@ -154,7 +154,8 @@ class OpenRoot:
             rows, m = capacity_matrix(self.problem)
             stop = time.perf_counter() + ROOT_ASCENT_SHARE * _left(deadline)
             found = self.ascent.run(rows, m, np.zeros(rows.shape[0]), self.state, stop,
-                                    deadline, first=self.root_chain, patience=ROOT_PATIENCE)
+                                    deadline, first=self.root_chain, patience=ROOT_PATIENCE,
+                                    futility=True)
             if found is not None:
                 brancher.floor = max(brancher.floor, found.value)
                 if brancher.floor < self.best.prune_level():
