@@ -81,16 +81,16 @@ RULES: tuple[Rule, ...] = (
           "not measured for this objective; bnb is exact for it and the fastest measured "
           f"method for the other objectives in this setting ({BNB_FIXED})"),
     _rule({CLASSES, FREE}, True, MEASURED, "bnb", BNB_ORDERS,
-          "proved all 78 paper and medium cases in 20 s (HiGHS or CP-SAT 73); 12.4x "
-          "(stream) to >17.3x (wave) faster than the best of HiGHS and CP-SAT (shifted "
-          "geometric mean per family, >10.2x over all), and slower on no case (least "
-          "1.36x)"),
+          "proved all 78 paper and medium cases in 20 s (HiGHS or CP-SAT 73); 12.3x "
+          "(stream) to 23x (paper) faster than the best of HiGHS and CP-SAT (shifted "
+          "geometric mean per family, >9.86x over all), and slower on no case (least "
+          "1.06x)"),
     _rule({CLASSES, FREE}, True, UNMEASURED, "bnb", None,
           "not measured for this objective; bnb is exact for it, as for the measured "
           f"objectives in this setting ({BNB_ORDERS})"),
     _rule({CLASSES}, False, MEASURED, "bnb", BNB_ORDERS,
-          "its exact class chain proved all 39 cases, 9.8x (stream) to >207x (wave) faster "
-          "than HiGHS (shifted geometric mean per family, >37.7x over all), which proved 35"),
+          "its exact class chain proved all 39 cases, 13.5x (stream) to >261x (wave) faster "
+          "than HiGHS (shifted geometric mean per family, >49.2x over all), which proved 35"),
     _rule({CLASSES}, False, UNMEASURED, "bnb", None,
           "not measured for this objective; bnb is exact for it and the fastest measured "
           f"method for the other objectives in this setting ({BNB_ORDERS})"),
