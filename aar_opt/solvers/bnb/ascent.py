@@ -87,7 +87,8 @@ class ChainAscent:
         Each chain's schedule is offered as an incumbent, mended, and so is the schedule
         guided by the pairs the chains so far took most often (their mean, an estimate of the
         primal optimum). Each chain takes the class moves of the one before for the classes
-        whose pair costs the step left alone. ``first``: the chain at ``lam``, its value and
+        (the DP over buckets: the receivers at each bucket) whose pair costs the step left
+        alone. ``first``: the chain at ``lam``, its value and
         schedule, when known; ``earlier``: a chain at ``lam`` on other bans, and the pairs
         those bans differ in, for the first chain to take moves from."""
         tb = self.tables
