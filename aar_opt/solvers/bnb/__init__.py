@@ -29,6 +29,8 @@ Where what is:
   HiGHS at the root; :mod:`.priced`: the root step that prices the bounds by them;
   :mod:`.ascent`: the Lagrangian ascent of the capacity multipliers over the class chain;
   :mod:`.class_branching`: branching on class boundaries, each node bounded by an ascent;
+  :mod:`.master`: the restricted Dantzig-Wolfe master over the ascent's schedules, which
+  picks a split and shows when an ascent cannot prove the incumbent;
   :mod:`.lp_tree`: the free order's branch-and-bound on that LP; :mod:`.class_windows`:
   the classes order's incumbents from it, each class held to a chain schedule's window.
 - :mod:`.incumbent`: greedy, taking a given path, the warm start from the fixed order.
