@@ -60,9 +60,9 @@ _RUN_COLUMNS = ", ".join(
 def _switch_to_wal(db: sqlite3.Connection) -> None:
     """Put the file in WAL mode, retrying while another process holds it.
 
-    SQLite answers a journal-mode change on a file that another connection is creating or
-    recovering with "database is locked" at once, without waiting out the busy timeout, so
-    two sweeps started together on a new store would see one of them fail."""
+    While another connection holds a write lock on the file (another sweep setting up the
+    same new store), SQLite refuses a journal-mode change with "database is locked" at once,
+    without waiting out the busy timeout: two sweeps started together would see one fail."""
     deadline = time.monotonic() + OPEN_WAIT_S
     pause = 0.005
     while True:
