@@ -7,11 +7,13 @@ import math
 
 import highspy
 import numpy as np
+import pytest
 
 from aar_opt.generate import generate
 from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.slots import build_problem
 from aar_opt.solvers.base import schedule_from_slots
+from aar_opt.solvers.bnb import prices as prices_module
 from aar_opt.solvers.bnb.lp_tree import LpTree
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.prices import PairLP, capacity_prices
@@ -88,3 +90,17 @@ def test_a_solve_after_an_infeasible_one_starts_from_the_last_optimal_basis() ->
     assert lp.solve(np.zeros(n), np.ones(n), math.inf)
     assert lp.value == optimum
     assert lp.h.getInfo().simplex_iteration_count == 0
+
+
+def test_no_time_left_gives_no_prices_and_builds_no_lp(monkeypatch: pytest.MonkeyPatch) -> None:
+    """With no seconds left, the capacity prices are None at once: the LP is not built."""
+    problem = build_problem(generate("wave", 10, 1, 0).instance)
+    cost = np.ones(len(problem.pairs))
+    banned = np.zeros(len(cost), dtype=bool)
+    assert capacity_prices(problem, cost, banned, Order.FREE, seconds=5.0) is not None
+
+    def refuse(*args: object) -> None:
+        raise AssertionError("the LP was built")
+
+    monkeypatch.setattr(prices_module, "PairLP", refuse)
+    assert capacity_prices(problem, cost, banned, Order.FREE, seconds=0.0) is None

@@ -178,7 +178,10 @@ def overfill(rows: scipy.sparse.csr_array, capacity: int, pairs: list[int],
 def capacity_prices(problem: Problem, cost: FloatArray, banned: BoolArray, order: Order,
                     threads: int = 1, seconds: float = math.inf) -> CapacityPrices | None:
     """The LP relaxation of ``order`` with capacity (time-indexed sequencing) for pair costs
-    ``cost`` without the ``banned`` pairs; None when not solved within ``seconds``."""
+    ``cost`` without the ``banned`` pairs; None when not solved within ``seconds`` (at
+    once when there are none: building the LP takes most of a second at 1,000 x 8)."""
+    if seconds <= 0:
+        return None
     cost = np.asarray(cost, dtype=np.float64)
     lp = PairLP(problem, cost, banned, order, threads)
     n = len(cost)
