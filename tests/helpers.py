@@ -8,19 +8,24 @@ import importlib.metadata
 import math
 import os
 import re
+import time
 import tomllib
 from functools import cache
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pytest
 from hypothesis import assume
 
 from aar_opt.generate import generate
 from aar_opt.geometry import racetracks
 from aar_opt.instance_format import instance_from_dict, load_instance
-from aar_opt.options import Objective, Order
+from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.slots import Problem, build_problem
+from aar_opt.solvers.bnb.ascent import Ascent
+from aar_opt.solvers.bnb.prices import capacity_matrix
+from aar_opt.solvers.bnb.search import Search
 from aar_opt.solvers.registry import get_solver
 from tests.brute_force import BruteForce
 
@@ -160,6 +165,21 @@ def problem_of(source: str) -> Problem:
         family, n, k, seed = source.removeprefix(GENERATED_PREFIX).split(":")
         return build_problem(generate(family, int(n), int(k), seed=int(seed)).instance)
     return build_problem(load_instance(source))
+
+
+def root_ascent(name: str, objective: Objective = Objective.MEAN_FUEL,
+                futility: bool = False) -> tuple[Search, Ascent]:
+    """The ``bnb`` search of ``instances/<name>.json`` (classes order, capacity,
+    ``objective``) and its root's ascent of the capacity multipliers from zero (60 s at
+    most; with ``futility``, stopped once no multipliers can prove the incumbent)."""
+    problem = build_problem(load_instance(REPO / "instances" / f"{name}.json"))
+    search = Search(problem, SolveOptions(objective=objective, order=Order.CLASSES))
+    rows, m = capacity_matrix(problem)
+    stop = time.perf_counter() + 60
+    found = search.open_root.ascent.run(rows, m, np.zeros(rows.shape[0]), search.state, stop,
+                                        stop, futility=futility)
+    assert found is not None
+    return search, found
 
 
 @cache

@@ -6,15 +6,13 @@ from __future__ import annotations
 
 import math
 import time
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-from aar_opt.instance_format import load_instance
 from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.pair_index import pair_index
-from aar_opt.slots import Problem, build_problem
+from aar_opt.slots import Problem
 from aar_opt.solvers.bnb import class_branching
 from aar_opt.solvers.bnb.ascent import Ascent
 from aar_opt.solvers.bnb.class_branching import BranchNode, ClassBranching, split_bans
@@ -23,21 +21,17 @@ from aar_opt.solvers.bnb.master import Mix, restricted_master
 from aar_opt.solvers.bnb.prices import capacity_matrix
 from aar_opt.solvers.bnb.search import Search
 from aar_opt.solvers.run import solve
+from tests.helpers import root_ascent
 
-INSTANCES = Path(__file__).parent.parent / "instances"
 OPTIONS = SolveOptions(objective=Objective.MEAN_FUEL, order=Order.CLASSES)
 
 
 def _root(name: str) -> tuple[Problem, Search, ClassBranching, Ascent]:
     """The search of ``name`` (classes, mean_fuel, capacity), its branching, and the root's
     ascent from zero multipliers."""
-    problem = build_problem(load_instance(INSTANCES / f"{name}.json"))
-    search = Search(problem, OPTIONS)
+    search, ascent = root_ascent(name)
+    problem, root = search.problem, search.open_root
     rows, m = capacity_matrix(problem)
-    root = search.open_root
-    stop = time.perf_counter() + 30
-    ascent = root.ascent.run(rows, m, np.zeros(rows.shape[0]), search.state, stop, stop)
-    assert ascent is not None
     branching = ClassBranching(problem, search.tables, search.state, root.layout, search.best,
                                root.ascent, rows, m)
     return problem, search, branching, ascent

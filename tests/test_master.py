@@ -4,38 +4,19 @@ incumbent."""
 
 from __future__ import annotations
 
-import time
-from pathlib import Path
-
 import numpy as np
 
-from aar_opt.instance_format import load_instance
-from aar_opt.options import Objective, Order, SolveOptions
-from aar_opt.slots import build_problem
-from aar_opt.solvers.bnb.ascent import ASCENT_ROUNDS, Ascent
+from aar_opt.options import Objective
+from aar_opt.solvers.bnb.ascent import ASCENT_ROUNDS
 from aar_opt.solvers.bnb.master import FILL_TOLERANCE, restricted_master
 from aar_opt.solvers.bnb.prices import capacity_matrix
-from aar_opt.solvers.bnb.search import Search
-
-INSTANCES = Path(__file__).parent.parent / "instances"
-
-
-def _ascent(name: str, objective: Objective, futility: bool) -> tuple[Search, Ascent]:
-    """The root ascent of ``name`` (classes order, capacity) from zero multipliers."""
-    problem = build_problem(load_instance(INSTANCES / f"{name}.json"))
-    search = Search(problem, SolveOptions(objective=objective, order=Order.CLASSES))
-    rows, m = capacity_matrix(problem)
-    stop = time.perf_counter() + 60
-    found = search.open_root.ascent.run(rows, m, np.zeros(rows.shape[0]), search.state, stop,
-                                        stop, futility=futility)
-    assert found is not None
-    return search, found
+from tests.helpers import root_ascent
 
 
 def test_the_mix_meets_capacity_and_bounds_every_lagrangian_value_from_above() -> None:
     """wave-n100-k2-s0, mean_fuel: over the ascent's schedules and the incumbent, the mix's
     weights sum to 1, its fill is within capacity, and it costs at least the best bound."""
-    search, found = _ascent("wave/medium/wave-n100-k2-s0", Objective.MEAN_FUEL, False)
+    search, found = root_ascent("wave/medium/wave-n100-k2-s0", Objective.MEAN_FUEL, False)
     assert search.best.pairs is not None
     schedules = [*found.schedules, list(search.best.pairs)]
     rows, m = capacity_matrix(search.problem)
@@ -57,7 +38,7 @@ def test_futility_stops_the_ascent_only_where_it_would_not_prove() -> None:
     few steps, on a mix of its schedules below the prune level; run out without it, the
     ascent indeed never reaches the prune level."""
     for objective in (Objective.MEAN_FUEL, Objective.TOTAL_TIME):
-        search, stopped = _ascent("wave/medium/wave-n100-k2-s0", objective, True)
+        search, stopped = root_ascent("wave/medium/wave-n100-k2-s0", objective, True)
         level = search.best.prune_level()
         assert search.best.pairs is not None
         rows, m = capacity_matrix(search.problem)
@@ -65,5 +46,5 @@ def test_futility_stops_the_ascent_only_where_it_would_not_prove() -> None:
                                 [*stopped.schedules, list(search.best.pairs)])
         assert mix.within and mix.cost < level
         assert len(stopped.schedules) < ASCENT_ROUNDS // 2
-        _, full = _ascent("wave/medium/wave-n100-k2-s0", objective, False)
+        _, full = root_ascent("wave/medium/wave-n100-k2-s0", objective, False)
         assert len(full.schedules) == ASCENT_ROUNDS and full.value < level
