@@ -23,7 +23,7 @@ import scipy.sparse
 from aar_opt.slots import Problem
 from aar_opt.solvers.bnb.class_sets import ClassSetChain
 from aar_opt.solvers.bnb.incumbent import take_guided
-from aar_opt.solvers.bnb.master import restricted_master
+from aar_opt.solvers.bnb.master import master_schedules, restricted_master
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout
 from aar_opt.solvers.bnb.prices import PricedBound, overfill, polyak_goal, priced_tables
@@ -156,10 +156,7 @@ class ChainAscent:
                 schedules: list[list[int]]) -> bool:
         """Whether a mix of ``schedules`` and the incumbent (when ``state`` allows its pairs)
         meets capacity and costs less than the prune level."""
-        mixed = [s for s in schedules if s]
-        incumbent = self.best.pairs
-        if incumbent is not None and not any(state.banned[e] for e in incumbent):
-            mixed.append(list(incumbent))
+        mixed = master_schedules(schedules, self.best.pairs, state.banned)
         if not mixed:
             return False
         mix = restricted_master(self.tables, rows, m, mixed)

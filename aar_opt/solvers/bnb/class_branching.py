@@ -26,7 +26,7 @@ import scipy.sparse
 
 from aar_opt.slots import Problem
 from aar_opt.solvers.bnb.ascent import Ascent, ChainAscent
-from aar_opt.solvers.bnb.master import restricted_master
+from aar_opt.solvers.bnb.master import master_schedules, restricted_master
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout
 from aar_opt.solvers.bnb.tables import BoolArray, IntArray, Tables
@@ -103,10 +103,8 @@ class ClassBranching:
         banned; or the later classes start after b: theirs at or before b banned), or by its
         first (c starts after b; or the earlier classes end by b). A split's worth is the
         least of the weights its two children cut off the mix."""
-        schedules = [s for s in node.ascent.schedules if s]
-        incumbent = self.best.pairs
-        if incumbent is not None and not node.out[list(incumbent)].any():
-            schedules.append(list(incumbent))
+        schedules = master_schedules(node.ascent.schedules, self.best.pairs,
+                                     node.state.banned)
         weights = restricted_master(self.tables, self.rows, self.m, schedules).weights
         if (weights > MIX_LEAST).sum() < 2:  # too few schedules to mix: the ascent's mean,
             weights = np.full(len(schedules), 1.0 / len(schedules))  # an estimate of it

@@ -36,6 +36,16 @@ class Mix:
     within: bool
 
 
+def master_schedules(schedules: list[list[int]], incumbent: list[int] | None,
+                     banned: bytearray) -> list[list[int]]:
+    """The schedules a node's master mixes: ``schedules`` (pair indices) but the empty ones,
+    and the ``incumbent`` when the node's bans ``banned`` leave all its pairs."""
+    mixed = [s for s in schedules if s]
+    if incumbent is not None and not any(banned[e] for e in incumbent):
+        mixed.append(list(incumbent))
+    return mixed
+
+
 def restricted_master(tables: Tables, rows: scipy.sparse.csr_array, m: int,
                       schedules: list[list[int]]) -> Mix:
     """The least-cost mix of ``schedules`` (lists of pair indices, none empty) whose use of
