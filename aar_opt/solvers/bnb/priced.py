@@ -31,9 +31,10 @@ the matching bound.
   class boundaries are fractional.
 - sum objectives of the ``classes`` order where the exact chain is too slow for the nodes:
   before the LP, a subgradient ascent of the capacity multipliers over the exact chain at the
-  root alone (:mod:`.ascent`, from zero, each chain reusing the class moves of the last one
-  where the step left a class's pair costs alone); where it leaves the incumbent unproven,
-  branching on class boundaries, each node bounded by a short ascent (:mod:`.class_branching`).
+  root alone (:mod:`.ascent`, from zero, each chain reusing the work of the last one where
+  the step left the pair costs alone, and stopped once its restricted master shows it cannot
+  prove the incumbent); where it leaves the incumbent unproven, branching on class
+  boundaries, each node bounded by a short ascent (:mod:`.class_branching`).
 - sum objectives of the ``classes`` order: each class chain's schedule that leaves the
   incumbent unproven hands its class windows to the free order's LP (:mod:`.class_windows`).
 """
