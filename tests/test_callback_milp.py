@@ -41,10 +41,10 @@ TRACE_CASES = {
 GRACE_S = 1.0  # past its limit a solve may still be closing (soft limits, result reading)
 # For each licence, a generated instance whose canonical model (default options) fits its
 # size limit and the next size up that is just over it (sizes printed in the test).
-LICENCE_EDGES = {
-    "cplex": ("generate:wave:50:1:0", "generate:wave:55:1:0"),  # 960/1103 rows (max 1000)
-    "gurobi": ("generate:wave:50:2:0", "generate:wave:55:2:0"),  # 1894/2005 columns (2000)
-    "xpress": ("generate:wave:85:2:0", "generate:wave:86:2:0"),  # 4984/5006 rows+columns
+LICENCE_EDGES = {  # (rows, columns) as each library receives the model
+    "cplex": ("generate:wave:50:1:0", "generate:wave:55:1:0"),  # (946, 876), (1080, 1009): 1000
+    "gurobi": ("generate:wave:54:2:0", "generate:wave:56:2:0"),  # 1986, 2043 columns: 2000
+    "xpress": ("generate:wave:85:2:0", "generate:wave:86:2:0"),  # 4932, 5052 together: 5000
 }
 
 

@@ -15,6 +15,7 @@ import math
 from collections import defaultdict
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
+from statistics import fmean
 
 import numpy as np
 
@@ -172,14 +173,14 @@ def fuel_indexes(runs: Sequence[AnalysedRun]) -> list[tuple[str, str, str, float
     """Mean over valid runs of the paper's two indexes per (family, settings, method):
     ``(family, settings, method, min_fuel_kg, mean_fuel_kg, runs)``, settings as
     :func:`settings_label` gives them."""
-    cells: dict[tuple[str, str, str], list[RunRecord]] = defaultdict(list)
+    cells: dict[tuple[str, str, str], list[tuple[float, float]]] = defaultdict(list)
     for run in runs:
         r = run.record
         if _has_value(r) and r.min_fuel_kg is not None and r.mean_fuel_kg is not None:
-            cells[r.family, settings_label(r), run.method].append(r)
+            cells[r.family, settings_label(r), run.method].append((r.min_fuel_kg,
+                                                                   r.mean_fuel_kg))
     rows = []
     for (family, settings, method), group in cells.items():
-        rows.append((family, settings, method,
-                     float(np.mean([r.min_fuel_kg for r in group])),
-                     float(np.mean([r.mean_fuel_kg for r in group])), len(group)))
+        min_fuel, mean_fuel = zip(*group, strict=True)
+        rows.append((family, settings, method, fmean(min_fuel), fmean(mean_fuel), len(group)))
     return sorted(rows, key=lambda row: (row[0], row[1]))

@@ -47,11 +47,12 @@ class ReportSpec:
 
 
 def _names(key: str, value: object) -> tuple[str, ...]:
-    items = value if isinstance(value, list) else [value]
-    if not items or not all(isinstance(item, str) and item for item in items):
+    items: list[object] = list(value) if isinstance(value, list) else [value]
+    names = tuple(item for item in items if isinstance(item, str) and item)
+    if not names or len(names) != len(items):
         raise TypeError(f"sweep: report.{key} {value!r} must be a method name or a non-empty "
                         "list of them")
-    return tuple(items)
+    return names
 
 
 def report_spec_from_dict(data: object) -> ReportSpec:
