@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import hashlib
 import json
 import os
 import signal
@@ -113,6 +114,13 @@ def test_sweep_with_two_solvers_writes_the_expected_rows(tmp_path: Path, instanc
     with Store(store) as s:
         (sweep_row,) = s.sweeps()
     assert sweep_row["done"] == 8 and sweep_row["command"].startswith("aar-opt bench ")
+    provenance = json.loads(sweep_row["provenance"])
+    assert provenance["sweep_sha256"] == hashlib.sha256(sweep.read_bytes()).hexdigest()
+    assert provenance["jobs"] == os.cpu_count()  # no --jobs: one run per CPU
+    assert provenance["solvers"]["highs"]["version"] == registry.get_solver("highs").version()
+    for moment in ("start", "end"):
+        assert len(provenance[moment]["calibration_s"]) == 5
+        assert len(provenance[moment]["load"]) == 3
     assert main(["report", "--store", str(store), "-o", str(tmp_path / "report")]) == 0
     section = (tmp_path / "report/report.md").read_text().split("## Harness throughput")[1]
     (cells,) = [line for line in section.splitlines() if line.startswith("| 1 | 8 |")]

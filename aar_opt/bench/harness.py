@@ -34,8 +34,9 @@ from typing import Any, Protocol
 
 from aar_opt.bench.launcher import run_forked, start_launcher
 from aar_opt.bench.plan import Plan
+from aar_opt.bench.provenance import machine_info, machine_state, solver_versions, source_commit
 from aar_opt.bench.record import RunRecord, RunSpec
-from aar_opt.bench.runner import kill_running, machine_info, package_versions, run_isolated
+from aar_opt.bench.runner import kill_running, package_versions, run_isolated
 from aar_opt.bench.store import HEARTBEAT_S, Store
 
 logger = logging.getLogger(__name__)
@@ -216,7 +217,8 @@ def execute(runs: Sequence[RunSpec], instances: Mapping[str, dict[str, Any]], *,
 
 def run_sweep(
     plan: Plan, store: Store, *, jobs: int | None = None, scheduler: str | None = None,
-    command: str = "", sweep: str = "", on_start: Callable[[int, int], None] | None = None,
+    command: str = "", sweep: str = "", sweep_sha256: str | None = None,
+    on_start: Callable[[int, int], None] | None = None,
     on_result: Callable[[RunRecord | None], None] | None = None,
 ) -> Summary:
     """Run every run of ``plan`` not yet in ``store``; each row is committed as its run ends.
@@ -224,12 +226,19 @@ def run_sweep(
     ``on_start(pending, skipped)`` is called once before the first run; ``on_result(record)``
     once for each of the ``pending`` runs, after its row is written, or with ``None`` when it
     was lost or was taken by another process. ``command`` and ``sweep`` are recorded in the
-    store's ``sweeps`` table, with the counts, also when :class:`SchedulerLost` ends the sweep.
+    store's ``sweeps`` table, with the counts, also when :class:`SchedulerLost` ends the sweep,
+    and with the provenance of :mod:`aar_opt.bench.provenance` (``sweep_sha256`` is the sweep
+    file's hash).
     """
     finished = store.done_ids()
     pending = [spec for spec in plan.runs if spec.run_id not in finished]
+    provenance = {
+        "commit": source_commit(), "sweep_sha256": sweep_sha256,
+        "jobs": "dask" if scheduler else jobs or os.cpu_count() or 1,
+        "solvers": solver_versions(sorted({spec.solver for spec in plan.runs})),
+        "start": machine_state()}
     sweep_id = store.begin_sweep(datetime.now(UTC).isoformat(timespec="milliseconds"), command,
-                                 sweep, machine_info())
+                                 sweep, machine_info(), provenance)
     logger.info("%d runs planned, %d already stored, %d to run (packages %s)",
                 len(plan.runs), len(finished), len(pending), package_versions())
     if on_start is not None:
@@ -271,5 +280,5 @@ def run_sweep(
     finally:
         store.drop_owner(owner)
         store.end_sweep(sweep_id, datetime.now(UTC).isoformat(timespec="milliseconds"),
-                        summary().to_dict())
+                        summary().to_dict(), machine_state())
     return summary()

@@ -19,7 +19,6 @@ import contextlib
 import json
 import logging
 import os
-import platform
 import signal
 import socket
 import subprocess
@@ -33,6 +32,7 @@ from importlib import metadata
 from pathlib import Path
 from typing import Any
 
+from aar_opt.bench.provenance import machine_info
 from aar_opt.bench.record import TIME_LIMIT, RunRecord, RunSpec, make_record
 
 logger = logging.getLogger(__name__)
@@ -54,15 +54,6 @@ def package_versions() -> str:
         except metadata.PackageNotFoundError:
             versions[name] = None
     return json.dumps(versions, sort_keys=True)
-
-
-@cache
-def machine_info() -> str:
-    """JSON object describing this machine: platform, processor, CPU count, Python."""
-    return json.dumps({
-        "platform": platform.platform(), "processor": platform.processor() or platform.machine(),
-        "cpu_count": os.cpu_count(), "python": platform.python_version(),
-    }, sort_keys=True)
 
 
 def _kill_group(pid: int) -> None:

@@ -4,7 +4,8 @@ Rows are written (and committed) by the harness as each run ends, with ``INSERT 
 a run already stored is never written twice, so a sweep killed at any moment resumes with
 every finished run kept and none redone. Table ``runs`` has the columns of
 :class:`aar_opt.bench.record.RunRecord`; table ``sweeps`` one row per ``bench`` invocation
-(command, sweep, machine, start time and the final counts). Table ``traces`` holds each run's
+(command, sweep, machine, start time, the final counts, and the provenance of
+:mod:`aar_opt.bench.provenance`). Table ``traces`` holds each run's
 anytime trace (SPEC §11), one row per record: ``run_id``, ``t_s`` (seconds since the solve
 started), ``incumbent`` and ``bound`` (objective units and sense, ``NULL`` for none), written
 in the transaction of the run's row, so a run is stored with its whole trace or not at all.
@@ -24,6 +25,7 @@ from __future__ import annotations
 
 import contextlib
 import csv
+import json
 import math
 import os
 import socket
@@ -262,26 +264,38 @@ class Store:
             found[run].append(TracePoint(t_s, _nan(incumbent), _nan(bound)))
         return {run: tuple(points) for run, points in found.items()}
 
-    def begin_sweep(self, started_at: str, command: str, sweep: str, machine: str) -> int:
-        """Record the start of a ``bench`` invocation; returns its id."""
+    def begin_sweep(self, started_at: str, command: str, sweep: str, machine: str,
+                    provenance: dict[str, Any] | None = None) -> int:
+        """Record the start of a ``bench`` invocation, with its ``provenance``
+        (:mod:`aar_opt.bench.provenance`); returns its id."""
         columns = {row["name"] for row in self._db.execute("PRAGMA table_info(sweeps)")}
         with self._db:
-            if "lost" not in columns:  # stores written before runs could be lost
-                self._db.execute("ALTER TABLE sweeps ADD COLUMN lost INTEGER")
+            for name in ("lost", "provenance"):  # columns of stores written before them
+                if name not in columns:
+                    kind = "INTEGER" if name == "lost" else "TEXT"
+                    self._db.execute(f"ALTER TABLE sweeps ADD COLUMN {name} {kind}")
             cursor = self._db.execute(
-                "INSERT INTO sweeps (started_at, command, sweep, machine) VALUES (?, ?, ?, ?)",
-                (started_at, command, sweep, machine))
+                "INSERT INTO sweeps (started_at, command, sweep, machine, provenance) "
+                "VALUES (?, ?, ?, ?, ?)",
+                (started_at, command, sweep, machine, json.dumps(provenance or {})))
         assert cursor.lastrowid is not None
         return cursor.lastrowid
 
-    def end_sweep(self, sweep_id: int, finished_at: str, counts: dict[str, int]) -> None:
-        """Record the final counts of a ``bench`` invocation."""
+    def end_sweep(self, sweep_id: int, finished_at: str, counts: dict[str, int],
+                  end: dict[str, Any] | None = None) -> None:
+        """Record the final counts of a ``bench`` invocation and, under the provenance's
+        ``end`` key, the machine's state after its last run."""
         with self._db:
+            row = self._db.execute("SELECT provenance FROM sweeps WHERE id = ?",
+                                   (sweep_id,)).fetchone()
+            provenance = json.loads(row["provenance"] or "{}") if row else {}
+            if end is not None:
+                provenance["end"] = end
             self._db.execute(
                 "UPDATE sweeps SET planned = ?, done = ?, skipped = ?, failed = ?, lost = ?, "
-                "finished_at = ? WHERE id = ?",
+                "finished_at = ?, provenance = ? WHERE id = ?",
                 (counts["planned"], counts["done"], counts["skipped"], counts["failed"],
-                 counts["lost"], finished_at, sweep_id))
+                 counts["lost"], finished_at, json.dumps(provenance), sweep_id))
 
     def sweeps(self) -> list[dict[str, Any]]:
         """Every recorded ``bench`` invocation, oldest first."""

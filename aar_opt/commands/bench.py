@@ -19,6 +19,7 @@ from typing import Any
 
 from aar_opt.bench.harness import SchedulerLost, run_sweep
 from aar_opt.bench.plan import plan_sweep
+from aar_opt.bench.provenance import file_sha256
 from aar_opt.bench.record import RunRecord
 from aar_opt.bench.store import Store
 from aar_opt.bench.sweep import load_sweep, sweep_text, sweeps_from_dict
@@ -127,8 +128,10 @@ def run(args: argparse.Namespace) -> int:
     if args.scheduler and not args.verbose:
         _silence_dask()
     with Store(args.store) as store:
-        kwargs: dict[str, Any] = {"jobs": args.jobs, "scheduler": args.scheduler,
-                                  "command": _command(args), "sweep": sweep_text(sweep)}
+        kwargs: dict[str, Any] = {
+            "jobs": args.jobs, "scheduler": args.scheduler, "command": _command(args),
+            "sweep": sweep_text(sweep),
+            "sweep_sha256": file_sha256(args.sweep) if args.sweep else None}
         try:
             if args.quiet:
                 summary = run_sweep(plan, store, **kwargs)
