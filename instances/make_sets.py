@@ -12,11 +12,23 @@ import sys
 from pathlib import Path
 
 from aar_opt.generate import generate
-from aar_opt.instance import save_instance
+from aar_opt.instance_format import save_instance
 from aar_opt.slots import build_problem
 from aar_opt.witness import queues_overflow
 
 HERE = Path(__file__).resolve().parent
+
+# the hard set of benchmarks/hard.toml: (family, receivers, tankers, seed), seeds from 20 on,
+# which no other set uses
+HARD: tuple[tuple[str, int, int, int], ...] = (
+    *(("wave", 200, 4, s) for s in (20, 21, 22)), ("tight", 200, 4, 20), ("tight", 200, 4, 21),
+    ("stream", 200, 4, 20),
+    ("wave", 300, 6, 20), ("wave", 300, 6, 21), ("tight", 300, 6, 20),
+    ("wave", 500, 8, 20), ("wave", 500, 8, 21), ("tight", 500, 8, 20), ("stream", 500, 8, 20),
+    ("wave", 1000, 8, 20), ("tight", 1000, 8, 20), ("wave", 1000, 16, 20),
+    ("wave", 2000, 16, 20), ("stream", 2000, 16, 20),
+    ("tight", 3000, 24, 20), ("stream", 4000, 32, 20),
+)
 
 # (folder, family, receivers, tankers, seed, tightness)
 SETS: tuple[tuple[str, str, int, int, int, float], ...] = (
@@ -37,6 +49,8 @@ SETS: tuple[tuple[str, str, int, int, int, float], ...] = (
     *((f"{family}/large", family, n, k, 0, 0.0)
       for family in ("wave", "tight", "stream")
       for n, k in ((1000, 4), (2000, 8))),
+    *(("hard", family, n, k, s, 0.0)
+      for family, n, k, s in HARD),
 )
 
 INTRO = """\
@@ -73,6 +87,9 @@ Families (SPEC §9; details in the `aar_opt/generate.py` docstring):
   per period per tanker), tankers 250 km apart with staggered phases, priority classes of
   4K consecutive slots; the family for very large fleets (the 100,000-receiver case is
   generated on the fly by `benchmarks/slots_100k.py`).
+
+`hard/` is the hard set of `benchmarks/hard.toml`: the three families from 200 x 4 to
+4,000 x 32, instance seeds from 20 on (no other set uses them).
 
 Columns: n receivers, K tankers, m queue points per side, horizon in passes per tanker, slots
 (2·K·horizon), allowed (receiver, slot) pairs, draws the generator needed, and whether capacity
