@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-import re
 from pathlib import Path
 
 import numpy as np
@@ -130,9 +129,12 @@ def test_report_files_and_numbers(tmp_path: Path, capsys: pytest.CaptureFixture[
                  f"gap_vs_size-{slug}.png", "fuel_indexes.png"):
         assert (out / name).stat().st_size > 0, name
     text = (out / "report.md").read_text()
-    # X: (12 * 18 * 30) ** (1/3) - 10 = 8.64; Y: (14 * 14 * 30) ** (1/3) - 10 = 8.05
-    assert re.search(r"\| X \| 8\.64 \(2/3\) \| 8\.64 \(2/3\) \|", text)
-    assert re.search(r"\| Y \| 8\.05 \(2/3\) \| 8\.05 \(2/3\) \|", text)
+    # the summary's shift is 2.5 % of the 20 s limit, 0.5 s: X counts 2, 8 and 20 (killed):
+    # (2.5 * 8.5 * 20.5) ** (1/3) - 0.5 = 7.08; Y 4, 4 and 20 (unproved): 6.96, the best;
+    # X scaled 7.08 / 6.96 = 1.02. X failed once, Y left one problem unsolved
+    assert "with shift 0.5 s" in text
+    assert "| Y | 3 | 2 | 1 | 0 | 6.96 | 1 |" in text
+    assert "| X | 3 | 2 | 0 | 1 | 7.08 | 1.02 |" in text
     assert "| X | 0.333 | 0.667 | 0.667 | 0.667 | 0.667 |" in text
     # anytime: the runs without a trace are left out, but for X's killed run on p3, which
     # counts as never holding an incumbent (gap 1 for the 20 s limit). Y on p3 (best known

@@ -78,4 +78,5 @@ def test_relaxation_bounds_have_their_own_section(tmp_path: Path) -> None:
     report = write_report(store, tmp_path / "out").read_text()
     assert "## LP relaxation bounds" in report and "## Capacity forms" in report
     assert "## Failed runs\n\nNone." in report
-    assert "highs-lp" not in report.split("## Capacity forms")[0]
+    sections = report.split("\n## ", 1)[1]  # after the header, which lists every library
+    assert "highs-lp" not in sections.split("## Capacity forms")[0]

@@ -26,7 +26,6 @@ from aar_opt.report.metrics import (
     counted_time_s,
     performance_profile,
     primal_gap,
-    shifted_geomean,
 )
 
 AGREEMENT_RTOL = 1e-5
@@ -116,26 +115,6 @@ def analyse(records: Sequence[RunRecord]) -> list[AnalysedRun]:
 def methods(runs: Iterable[AnalysedRun]) -> list[str]:
     """Method names in first-seen order."""
     return list(dict.fromkeys(run.method for run in runs))
-
-
-def geomean_table(runs: Sequence[AnalysedRun]) -> tuple[list[str], dict[str, dict[str, tuple[
-        float, int, int]]]]:
-    """Shifted geometric mean of counted time per method and family (and ``all``).
-
-    Returns the families and ``{method: {family: (sgm_s, solved, runs)}}``.
-    """
-    families = sorted({run.record.family for run in runs})
-    table: dict[str, dict[str, tuple[float, int, int]]] = {}
-    for method in methods(runs):
-        mine = [run for run in runs if run.method == method]
-        table[method] = {}
-        for family in [*families, "all"]:
-            cell = [run for run in mine if family in ("all", run.record.family)]
-            times = [run.counted_s for run in cell if math.isfinite(run.counted_s)]
-            if cell:
-                table[method][family] = (shifted_geomean(times) if len(times) == len(cell)
-                                         else math.nan, sum(r.solved for r in cell), len(cell))
-    return families, table
 
 
 def profile(runs: Sequence[AnalysedRun], exact_only: bool = True) -> tuple[list[str], Profile]:

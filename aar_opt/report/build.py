@@ -2,14 +2,11 @@
 
 from __future__ import annotations
 
-import json
 import logging
 import math
 import re
-from collections import Counter
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any
 
 from aar_opt.bench.record import FAILED_STATUSES, RunRecord
 from aar_opt.bench.store import Store
@@ -20,20 +17,23 @@ from aar_opt.report.analysis import (
     analyse,
     disagreements,
     fuel_indexes,
-    geomean_table,
     profile,
     settings_label,
 )
 from aar_opt.report.anytime import anytime_section
 from aar_opt.report.capacity import capacity_join_section
+from aar_opt.report.cases import cases, noise_ratio
 from aar_opt.report.document import number, table, to_html
 from aar_opt.report.forms import capacity_form_section, relaxation_section
+from aar_opt.report.header import header_lines
 from aar_opt.report.heuristics import heuristic_gap_section
 from aar_opt.report.metrics import DEFAULT_SHIFT_S
 from aar_opt.report.notes import notes_section
 from aar_opt.report.overhead import harness_section
-from aar_opt.report.spec import stored_report_specs
+from aar_opt.report.problem_table import problem_section
+from aar_opt.report.spec import ReportSpec, stored_report_specs
 from aar_opt.report.speedup import speedup_section
+from aar_opt.report.summary import summary_section
 from aar_opt.report.trace_cost import trace_cost_section
 
 logger = logging.getLogger(__name__)
@@ -41,37 +41,6 @@ logger = logging.getLogger(__name__)
 FORMATS = ("md", "html")
 PROFILE_TAUS = (1.0, 2.0, 4.0, 10.0)
 MAX_FAILURES_LISTED = 60
-
-
-def _header(records: Sequence[RunRecord], sweeps: Sequence[dict[str, Any]],
-            command: str) -> list[str]:
-    lines = ["# Benchmark report", ""]
-    commands = list(dict.fromkeys(s["command"] for s in sweeps if s["command"]))
-    commands += [command] if command else []
-    if commands:
-        lines.append("Command" + ("s" if len(commands) > 1 else "") + ":")
-        lines += ["", "```", *commands, "```", ""]
-    machines = Counter((r.host, r.machine) for r in records)
-    for (host, machine), count in machines.most_common():
-        info = json.loads(machine or "{}")
-        lines.append(f"- Machine: {host or 'unknown host'}, {info.get('platform', '?')}, "
-                     f"{info.get('processor', '?')}, {info.get('cpu_count', '?')} CPUs, "
-                     f"Python {info.get('python', '?')} ({count} runs)")
-    packages = Counter(r.packages for r in records if r.packages not in ("", "{}"))
-    for text, _ in packages.most_common(2):
-        versions = json.loads(text)
-        lines.append("- Packages: " + ", ".join(
-            f"{name} {version or 'absent'}" for name, version in sorted(versions.items())))
-    starts = sorted(r.started_at for r in records if r.started_at)
-    if starts:
-        lines.append(f"- Runs: {len(records)}, started {starts[0]} to {starts[-1]} (UTC)")
-    statuses = Counter(r.status for r in records)
-    lines.append("- Statuses: " + ", ".join(f"{s} {c}" for s, c in statuses.most_common()))
-    limits = sorted({r.time_limit_s for r in records if r.time_limit_s is not None})
-    if limits:
-        lines.append("- Time limit per run: " + ", ".join(f"{t:g} s" for t in limits)
-                     + "; each run in its own process, killed past the limit plus grace")
-    return [*lines, ""]
 
 
 def _by_settings(runs: Sequence[AnalysedRun]) -> list[tuple[str, str, list[AnalysedRun]]]:
@@ -83,29 +52,6 @@ def _by_settings(runs: Sequence[AnalysedRun]) -> list[tuple[str, str, list[Analy
     ordered = sorted(groups.items(), key=lambda item: -len(item[1]))
     return [(label, re.sub(r"[^a-z0-9]+", "-", label).strip("-"), group)
             for label, group in ordered]
-
-
-def _geomean_section(runs: Sequence[AnalysedRun]) -> list[str]:
-    lines = [
-        "## Shifted geometric mean of time", "",
-        f"Seconds, shift {DEFAULT_SHIFT_S:g} s, per method and family, for each setting "
-        "(objective, order, capacity); in brackets the runs solved out of the runs made. A "
-        "run counts its build plus solve time when solved (exact solver: `optimal` or "
-        "`infeasible` proved; heuristic: a valid schedule) and the time limit otherwise "
-        "(timeouts, kills, errors). Runs a solver declared `not_applicable` are left out.", "",
-    ]
-    for label, _, group in _by_settings(runs):
-        families, cells = geomean_table(group)
-        rows = []
-        for method, by_family in cells.items():
-            row: list[object] = [method]
-            for family in [*families, "all"]:
-                value = by_family.get(family)
-                row.append("-" if value is None
-                           else f"{number(value[0], 3)} ({value[1]}/{value[2]})")
-            rows.append(row)
-        lines += [f"### {label}", "", table(["method", *families, "all"], rows), ""]
-    return lines
 
 
 def _profile_section(runs: Sequence[AnalysedRun], out: Path) -> list[str]:
@@ -200,21 +146,15 @@ def _failure_section(records: Sequence[RunRecord]) -> list[str]:
                    "reason"], rows, left=7), ""]
 
 
-def _instance_section(runs: Sequence[AnalysedRun]) -> list[str]:
-    ordered = sorted(runs, key=lambda r: (r.record.family, r.record.n_receivers,
-                                          r.record.instance_name, r.record.objective_kind,
-                                          r.record.order, not r.record.capacity, r.method,
-                                          r.record.seed))
-    rows = [[r.record.instance_name, r.record.objective_kind, r.record.order,
-             "on" if r.record.capacity else "off", r.method, r.record.status,
-             r.record.n_receivers, r.record.seed, number(r.record.objective, 9),
-             number(r.record.bound, 9), number(r.gap_to_best, 3), number(r.time_s, 3)]
-            for r in ordered]
-    return ["## Per-instance results", "",
-            "Objective in its own units (s for times, kg for fuel); gap = relative gap to the "
-            "best known value of the problem; time = build plus solve seconds.", "",
-            table(["instance", "objective", "order", "capacity", "method", "status", "n",
-                   "seed", "value", "bound", "gap to best", "time (s)"], rows, left=6), ""]
+def _named_shift_s(specs: Sequence[ReportSpec]) -> float | None:
+    """The shift a sweep's ``[report]`` table names, ``None`` when none does."""
+    named = [spec.shift_s for spec in specs if spec.shift_s != DEFAULT_SHIFT_S]
+    return named[0] if named else None
+
+
+def _largest_limit_s(records: Sequence[RunRecord]) -> float | None:
+    limits = [r.time_limit_s for r in records if r.time_limit_s is not None]
+    return max(limits) if limits else None
 
 
 def write_report(store_path: str | Path, out_dir: str | Path, fmt: str = "md",
@@ -234,16 +174,20 @@ def write_report(store_path: str | Path, out_dir: str | Path, fmt: str = "md",
     out.mkdir(parents=True, exist_ok=True)
     runs = analyse(records)
     specs = stored_report_specs(sweeps)
+    settings = [(label, cases(group)) for label, _, group in _by_settings(runs)]
+    noise, noise_source = noise_ratio([c for _, found in settings for c in found], sweeps)
     lines = [
-        *_header(records, sweeps, command), *harness_section(records, sweeps),
+        *header_lines(records, sweeps, command), *harness_section(records, sweeps),
         *notes_section(records, specs),
         *(line for spec in specs for line in speedup_section(runs, spec)),
         *capacity_join_section(runs), *heuristic_gap_section(runs),
-        *_geomean_section(runs), *_profile_section(runs, out),
+        *summary_section(settings, _named_shift_s(specs), _largest_limit_s(records)),
+        *_profile_section(runs, out),
         *_size_section(runs, out), *_fuel_section(runs, out),
         *anytime_section(_by_settings(runs), out), *trace_cost_section(records),
         *_agreement_section(runs), *capacity_form_section(records, runs),
-        *relaxation_section(records), *_failure_section(records), *_instance_section(runs),
+        *relaxation_section(records), *_failure_section(records),
+        *problem_section(settings, noise, noise_source),
     ]
     markdown = "\n".join(lines)
     logger.info("report of %d runs into %s", len(records), out)
