@@ -1,5 +1,6 @@
 """Shared test helpers, imported as ``tests.helpers``: the agreement tolerance, the sample
-instances as plain dicts, the tiny fixture instances and their cached brute-force optima."""
+instances as plain dicts, the tiny fixture instances and their cached brute-force optima, and
+hand-made store rows for the report tests."""
 
 from __future__ import annotations
 
@@ -18,6 +19,7 @@ import numpy as np
 import pytest
 from hypothesis import assume
 
+from aar_opt.bench.record import RunRecord, RunSpec, make_record
 from aar_opt.generate import generate
 from aar_opt.geometry import racetracks
 from aar_opt.instance_format import instance_from_dict, load_instance
@@ -242,3 +244,34 @@ def solver_param(name: str) -> Any:
     :func:`optional_solver_missing` where that optional solver cannot run here."""
     reason = optional_solver_missing(name)
     return pytest.param(name, marks=pytest.mark.skipif(reason is not None, reason=reason or ""))
+
+
+def stored_run(instance: str, solver: str, *, exact: bool = True, status: str = "optimal",
+               objective: float | None = 100.0, bound: float | None = None,
+               time_s: float = 1.0, family: str = "paper", n: int = 11, seed: int = 0,
+               sha: str | None = None, time_limit_s: float = 20.0,
+               kind: Objective = Objective.TOTAL_TIME, nodes: int = 1,
+               extra: dict[str, Any] | None = None, started_at: str = "2026-12-13T21:00:00",
+               trace: list[list[float]] | None = None) -> RunRecord:
+    """A store row made by hand: ``solver`` on ``instance`` (content hash ``sha``, the name by
+    default) with solver seed ``seed``; build 0 s and solve ``time_s``; a killed or crashed
+    run (``status`` ``time_limit`` or ``error``) has no result. ``bound`` defaults to the
+    objective (a proof)."""
+    options = SolveOptions(objective=kind, time_limit_s=time_limit_s, seed=seed)
+    spec = RunSpec(
+        run_id=f"{instance}-{solver}-{kind}-{seed}-{time_limit_s:g}",
+        instance_sha=sha or instance, instance_name=instance, source="", family=family,
+        instance_set="small", n_receivers=n, n_tankers=1, solver=solver, exact=exact,
+        options=options, kill_after_s=time_limit_s + 10.0,
+    )
+    result = None if status in ("time_limit", "error") else {
+        "solver_version": "1", "objective": objective,
+        "bound": objective if bound is None else bound, "nodes": nodes,
+        "build_s": 0.0, "solve_s": time_s, "valid": True,
+        "objectives": {"total_time_s": objective, "mean_fuel_kg": 1200.0,
+                       "min_fuel_kg": 1000.0, "makespan_s": 50.0},
+        "extra": extra or {}, "trace": trace or [],
+    }
+    return make_record(spec, status=status, wall_s=time_s + 0.5, started_at=started_at,
+                       host="h", machine="{}", packages="{}",
+                       message="killed" if status == "time_limit" else "", result=result)

@@ -8,10 +8,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from aar_opt.bench.record import RunRecord, RunSpec, make_record
+from aar_opt.bench.record import RunRecord
 from aar_opt.bench.store import Store
 from aar_opt.cli import main
-from aar_opt.options import Objective, SolveOptions
 from aar_opt.report.analysis import analyse, best_known, disagreements, profile
 from aar_opt.report.metrics import (
     counted_time_s,
@@ -19,6 +18,7 @@ from aar_opt.report.metrics import (
     primal_gap,
     shifted_geomean,
 )
+from tests.helpers import stored_run
 
 
 def test_shifted_geomean_by_hand() -> None:
@@ -60,40 +60,17 @@ def test_primal_gap_by_hand() -> None:
     assert primal_gap(None, 100.0) is None
 
 
-def _record(instance: str, solver: str, *, exact: bool = True, status: str = "optimal",
-            objective: float | None = 100.0, time_s: float = 1.0, family: str = "paper",
-            n: int = 11, kind: Objective = Objective.TOTAL_TIME,
-            trace: list[list[float]] | None = None) -> RunRecord:
-    spec = RunSpec(
-        run_id=f"{instance}-{solver}-{kind}", instance_sha=instance, instance_name=instance,
-        source="", family=family, instance_set="small", n_receivers=n, n_tankers=1,
-        solver=solver, exact=exact, options=SolveOptions(objective=kind, time_limit_s=20.0),
-        kill_after_s=30.0,
-    )
-    result = None if status in ("time_limit", "error") else {
-        "solver_version": "1", "objective": objective, "bound": objective, "nodes": 1,
-        "build_s": 0.0, "solve_s": time_s, "valid": True,
-        "objectives": {"total_time_s": objective, "mean_fuel_kg": 1200.0,
-                       "min_fuel_kg": 1000.0, "makespan_s": 50.0},
-        "extra": {}, "trace": trace or [],
-    }
-    return make_record(spec, status=status, wall_s=time_s + 0.5,
-                       started_at="2026-12-13T21:00:00+00:00", host="h", machine="{}",
-                       packages="{}", message="killed" if status == "time_limit" else "",
-                       result=result)
-
-
 def _example() -> list[RunRecord]:
     return [
         # solver X: solved in 2 s and 8 s, killed on the third: counted 2, 8, 20 (the limit)
-        _record("p1", "X", time_s=2.0), _record("p2", "X", time_s=8.0),
-        _record("p3", "X", status="time_limit", objective=None),
+        stored_run("p1", "X", time_s=2.0), stored_run("p2", "X", time_s=8.0),
+        stored_run("p3", "X", status="time_limit", objective=None),
         # solver Y: 4 s, 4 s, and a feasible (unproved) 150 at the limit on p3
-        _record("p1", "Y", time_s=4.0), _record("p2", "Y", time_s=4.0),
-        _record("p3", "Y", status="feasible", objective=150.0, time_s=20.0,
+        stored_run("p1", "Y", time_s=4.0), stored_run("p2", "Y", time_s=4.0),
+        stored_run("p3", "Y", status="feasible", objective=150.0, time_s=20.0,
                 trace=[[1.0, 200.0, math.nan], [10.0, 150.0, math.nan]]),
         # a heuristic: never in the profile, gap 0.5 against the best known 100 on p1
-        _record("p1", "H", exact=False, status="feasible", objective=150.0, time_s=0.01),
+        stored_run("p1", "H", exact=False, status="feasible", objective=150.0, time_s=0.01),
     ]
 
 
@@ -111,8 +88,8 @@ def test_analysis_of_the_example() -> None:
     assert np.array_equal(prof.at(1.0), [1 / 3, 1 / 3])
     assert np.array_equal(prof.at(2.0), [2 / 3, 2 / 3])
     assert not disagreements(runs)
-    wrong = disagreements(analyse([*_example(), _record("p1", "Z", objective=101.0),
-                                   _record("p2", "Z", status="infeasible", objective=None)]))
+    wrong = disagreements(analyse([*_example(), stored_run("p1", "Z", objective=101.0),
+                                   stored_run("p2", "Z", status="infeasible", objective=None)]))
     assert [(r.method, r.record.instance_name) for r in wrong] == [("Z", "p1"), ("Z", "p2")]
 
 
@@ -152,7 +129,7 @@ def test_report_files_and_numbers(tmp_path: Path, capsys: pytest.CaptureFixture[
 def test_report_without_traces_says_so(tmp_path: Path) -> None:
     store = tmp_path / "r.sqlite"
     with Store(store) as s:
-        s.insert(_record("p1", "X"))  # as stored before traces were kept
+        s.insert(stored_run("p1", "X"))  # as stored before traces were kept
     main(["report", "--store", str(store), "-o", str(tmp_path)])
     assert "No run in this store has a trace" in (tmp_path / "report.md").read_text()
     assert (tmp_path / "anytime.csv").read_text().count("\n") == 1  # the header
