@@ -13,6 +13,7 @@ best known objective of the run's problem (:mod:`aar_opt.report.analysis`).
 from __future__ import annotations
 
 import csv
+import json
 import math
 from collections import defaultdict
 from collections.abc import Sequence
@@ -22,6 +23,7 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from aar_opt.bench.record import SOLVED_STATUSES
 from aar_opt.report import anytime_plots, plots
 from aar_opt.report.analysis import AnalysedRun, ProblemKey, methods
 from aar_opt.report.document import number, table
@@ -117,8 +119,11 @@ def _summary_rows(rows: Sequence[AnytimeRun]) -> list[list[object]]:
     return found
 
 
-def _profile(rows: Sequence[AnytimeRun], slug: str, label: str, out: Path) -> list[str]:
-    """Performance profile on the primal integral over the problems every method ran."""
+def _profile(rows: Sequence[AnytimeRun], slug: str, label: str, out: Path,
+             styles: plots.Styles) -> list[str]:
+    """Performance profile on the primal integral over the problems every method ran: drawn
+    from :data:`~aar_opt.report.plots.MIN_PROFILE_PROBLEMS` problems on, the exact solvers
+    and the heuristics in figures of their own; the table in any case."""
     names = methods(a.run for a in rows)
     cells: dict[ProblemKey, dict[str, float]] = defaultdict(dict)
     for a in rows:
@@ -128,22 +133,63 @@ def _profile(rows: Sequence[AnytimeRun], slug: str, label: str, out: Path) -> li
     if len(names) < 2 or not complete:
         return []
     prof = performance_profile(np.array([[cells[key][m] for m in names] for key in complete]))
-    name = f"anytime_profile-{slug}.png"
-    plots.profile_plot(names, prof, out / name, label, measure="primal integral")
-    return [f"![performance profile on the primal integral, {label}]({name})", "",
-            table(["method", *(f"rho({tau:g})" for tau in PROFILE_TAUS)],
-                  [[m, *(number(float(prof.at(tau)[j]), 3) for tau in PROFILE_TAUS)]
-                   for j, m in enumerate(names)]), ""]
+    lines: list[str] = []
+    if len(complete) < plots.MIN_PROFILE_PROBLEMS:
+        lines += [f"Profile on the primal integral over {len(complete)} problems, fewer than "
+                  f"{plots.MIN_PROFILE_PROBLEMS}: the table alone, no figure.", ""]
+    else:
+        lines += [f"Profile on the primal integral over {len(complete)} problems, the ratios "
+                  "against the best method of each problem (heuristics included); exact "
+                  "solvers and heuristics are drawn apart.", ""]
+        for kind, exact in plots.CLASSES:
+            shown = {a.run.method for a in rows if a.run.record.exact is exact}
+            if not shown:
+                continue
+            columns, part = plots.profile_columns(names, prof, shown)
+            name = f"anytime_profile-{slug}{'' if exact else '-heuristics'}.png"
+            plots.profile_plot(columns, part, out / name, f"{label}; {kind}",
+                               measure="primal integral", styles=styles)
+            lines += [f"![performance profile on the primal integral, {label}, {kind}]"
+                      f"({name})", ""]
+    return [*lines, table(["method", *(f"rho({tau:g})" for tau in PROFILE_TAUS)],
+                          [[m, *(number(float(prof.at(tau)[j]), 3) for tau in PROFILE_TAUS)]
+                           for j, m in enumerate(names)]), ""]
 
 
-def _quartiles(rows: Sequence[AnytimeRun], slug: str, label: str, out: Path) -> list[str]:
-    times = anytime_plots.curve_times(max(a.limit_s for a in rows), _first_record_s(rows))
-    by_method = {m: np.array([a.curve(times) for a in rows if a.run.method == m])
-                 for m in methods(a.run for a in rows)}
-    name = f"gap_over_time-{slug}.png"
-    anytime_plots.gap_quartiles_plot(by_method, times, out / name,
-                                     f"Primal gap over time: median and quartiles\n{label}")
-    return [f"![primal gap over time, median and quartiles, {label}]({name})", ""]
+def _trace_note(a: AnytimeRun) -> str:
+    """The log note of the run's trace (:func:`anytime_plots.log_note`); an ``auto`` run's
+    is its chosen solver's."""
+    r = a.run.record
+    solver = r.solver
+    if solver == "auto":
+        solver = str(json.loads(r.extra or "{}").get("chosen", solver))
+    return anytime_plots.log_note(solver, a.limit_s)
+
+
+def _quartiles(rows: Sequence[AnytimeRun], slug: str, label: str, out: Path,
+               styles: plots.Styles) -> list[str]:
+    """The gap over time per method, the exact solvers and the heuristics apart."""
+    lines: list[str] = []
+    for kind, exact in plots.CLASSES:
+        chosen = [a for a in rows if a.run.record.exact is exact]
+        if not chosen:
+            continue
+        times = anytime_plots.curve_times(max(a.limit_s for a in chosen),
+                                          _first_record_s(chosen))
+        by_method = {m: np.array([a.curve(times) for a in chosen if a.run.method == m])
+                     for m in methods(a.run for a in chosen)}
+        notes = {a.run.method: _trace_note(a) for a in sorted(chosen, key=lambda a: a.limit_s)}
+        most = max(len(gaps) for gaps in by_method.values())
+        what = ("median and quartiles where a method has "
+                f"{anytime_plots.MIN_QUARTILE_RUNS} or more runs"
+                if most >= anytime_plots.MIN_QUARTILE_RUNS
+                else "one run per method" if most == 1 else "median of the runs")
+        name = f"gap_over_time-{slug}{'' if exact else '-heuristics'}.png"
+        anytime_plots.gap_quartiles_plot(by_method, times, out / name,
+                                         f"Primal gap over time, {kind}: {what}\n{label}",
+                                         styles, notes)
+        lines += [f"![primal gap over time, {kind}, {what}, {label}]({name})", ""]
+    return lines
 
 
 def _first_record_s(rows: Sequence[AnytimeRun]) -> float:
@@ -151,17 +197,37 @@ def _first_record_s(rows: Sequence[AnytimeRun]) -> float:
     return min((p.t_s for a in rows for p in a.trace if p.t_s > 0), default=math.inf)
 
 
-def problem_figure(rows: Sequence[AnytimeRun], path: Path, title: str) -> Path:
-    """The primal gap over time of each run in ``rows`` (the runs of one problem)."""
+def _outcome(a: AnytimeRun) -> str:
+    """How the run ended, one of :data:`anytime_plots.OUTCOMES`."""
+    r = a.run.record
+    if r.failed:
+        return "failed"
+    if not r.exact:
+        return "ended"
+    return "proved" if r.status in SOLVED_STATUSES else "stopped"
+
+
+def problem_figure(rows: Sequence[AnytimeRun], path: Path, title: str,
+                   styles: plots.Styles | None = None) -> Path:
+    """The primal gap over time of each run in ``rows`` (the runs of one problem), each
+    with a marker where it ended (styles from the runs by default)."""
     times = anytime_plots.curve_times(max(a.limit_s for a in rows), _first_record_s(rows))
-    return anytime_plots.gap_curves_plot({a.run.method: a.curve(times) for a in rows}, times,
-                                         path, title)
+    curves = []
+    for a in rows:
+        end_s = max((p.t_s for p in a.trace), default=a.limit_s)
+        curves.append(anytime_plots.Curve(
+            method=a.run.method, gaps=a.curve(times), end_s=end_s,
+            end_gap=float(a.curve([min(end_s, a.limit_s)])[0]), outcome=_outcome(a),
+            note=_trace_note(a)))
+    found = plots.report_styles(a.run for a in rows) if styles is None else styles
+    return anytime_plots.gap_curves_plot(curves, times, path, title, found)
 
 
-def _problem_figures(rows: Sequence[AnytimeRun], out: Path) -> list[str]:
+def _problem_figures(rows: Sequence[AnytimeRun], out: Path, styles: plots.Styles) -> list[str]:
     by_problem: dict[ProblemKey, list[AnytimeRun]] = defaultdict(list)
     for a in rows:
-        by_problem[a.run.problem].append(a)
+        if a.run.record.exact:
+            by_problem[a.run.problem].append(a)
     chosen = sorted((group for group in by_problem.values() if len(group) > 1),
                     key=lambda g: (-len(g), -g[0].run.record.n_receivers,
                                    g[0].run.record.instance_name))[:MAX_PROBLEM_FIGURES]
@@ -171,7 +237,8 @@ def _problem_figures(rows: Sequence[AnytimeRun], out: Path) -> list[str]:
         title = (f"{r.instance_name} (n = {r.n_receivers}), {r.objective_kind}, {r.order}, "
                  f"capacity {'on' if r.capacity else 'off'}, seed {r.seed}")
         name = f"gap_over_time-problem-{k}.png"
-        problem_figure(group, out / name, f"Primal gap over time\n{title}")
+        problem_figure(group, out / name, f"Primal gap over time, exact solvers\n{title}",
+                       styles)
         lines += [f"![primal gap over time, {title}]({name})", ""]
     return lines
 
@@ -180,6 +247,7 @@ def anytime_section(groups: Groups, out: Path) -> list[str]:
     """The report section, its figures, and ``anytime.csv`` in ``out``; ``groups`` are the
     runs by settings as ``(label, file-name slug, runs)``."""
     measured = [(label, slug, measure_all(runs)) for label, slug, runs in groups]
+    styles = plots.report_styles(run for _, _, runs in groups for run in runs)
     write_csv([a for _, _, rows in measured for a in rows], out / CSV_NAME)
     lines = [
         "## Anytime view: incumbents and bounds over time", "",
@@ -195,6 +263,13 @@ def anytime_section(groups: Groups, out: Path) -> list[str]:
     if not any(rows for _, _, rows in measured):
         return [*lines, "No run in this store has a trace and a time limit (runs stored "
                 "before traces were kept have none).", ""]
+    lines += [
+        "The figures draw the exact solvers and the heuristics apart; a method with "
+        f"{anytime_plots.MIN_QUARTILE_RUNS} or more runs as its median with the quartiles "
+        "shaded, with fewer as their median or the one run's curve, as each legend entry "
+        "says. A trace read from a solver's log is marked in the legend with the log's time "
+        "step (e.g. `pulp-cbc (log, 0.01 s)`).", "",
+    ]
     for label, slug, rows in measured:
         if not rows:
             continue
@@ -202,10 +277,14 @@ def anytime_section(groups: Groups, out: Path) -> list[str]:
                   table(["method", "runs", "traced", "primal integral (s)",
                          "primal-dual integral (s)", "first incumbent (s)",
                          f"within {TARGET_GAP:.0%}"], _summary_rows(rows)), "",
-                  *_quartiles(rows, slug, label, out), *_profile(rows, slug, label, out)]
-    problems = _problem_figures([a for _, _, rows in measured for a in rows], out)
+                  *_quartiles(rows, slug, label, out, styles),
+                  *_profile(rows, slug, label, out, styles)]
+    problems = _problem_figures([a for _, _, rows in measured for a in rows], out, styles)
     if problems:
         lines += ["### Single problems", "",
-                  f"The primal gap over time on up to {MAX_PROBLEM_FIGURES} problems (those "
-                  "with the most methods, largest first).", "", *problems]
+                  "The primal gap over time of the exact solvers on up to "
+                  f"{MAX_PROBLEM_FIGURES} problems (those with the most exact solvers, largest "
+                  "first; the heuristics, one record at their end, are in the figures above). "
+                  "A large marker shows where each run ended: filled when it proved its "
+                  "result, open when it stopped at the limit or failed.", "", *problems]
     return lines

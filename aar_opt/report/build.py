@@ -60,20 +60,32 @@ def _profile_section(runs: Sequence[AnalysedRun], out: Path) -> list[str]:
         "Dolan–Moré profiles of the exact solvers, one per setting, on the problems (instance, "
         "objective, order, capacity, seed) that each of them ran: rho(tau) is the fraction of "
         "problems a solver solved within tau times the fastest solver's time; unsolved "
-        "problems never count. Heuristics are left out (they do not prove optimality).", "",
+        "problems never count: a curve ends at the right edge, marked `unsolved`, at the "
+        "fraction its solver solved. Heuristics are left out (they do not prove optimality). "
+        f"A figure is drawn over {plots.MIN_PROFILE_PROBLEMS} problems or more (over fewer, "
+        f"the table alone), with at most {plots.MAX_SERIES} solvers a panel, each solver in "
+        "the same colour and marker in every figure. A traced and an untraced run of one "
+        "solver count as one solver, by its traced runs where it has any (the untraced ones "
+        "are the trace-overhead baseline, compared in a section of their own).", "",
     ]
+    styles = plots.report_styles(runs)
     for label, slug, group in _by_settings(runs):
-        names, prof = profile(group, exact_only=True)
+        names, prof = profile(plots.figure_runs(group), exact_only=True)
+        names = [plots.without_untraced(name) for name in names]
         lines += [f"### {label}", ""]
         if len(names) < 2 or prof.ratios.shape[0] == 0:
             lines += ["Fewer than two exact solvers ran these problems: no profile.", ""]
             continue
-        name = f"profile-{slug}.png"
-        plots.profile_plot(names, prof, out / name, label)
+        if prof.ratios.shape[0] < plots.MIN_PROFILE_PROBLEMS:
+            lines += [f"{prof.ratios.shape[0]} problems, fewer than "
+                      f"{plots.MIN_PROFILE_PROBLEMS}: the table alone, no figure.", ""]
+        else:
+            name = f"profile-{slug}.png"
+            plots.profile_plot(names, prof, out / name, label, styles=styles)
+            lines += [f"![performance profile, {label}]({name})", ""]
         rows = [[method, *(number(float(prof.at(tau)[j]), 3) for tau in PROFILE_TAUS),
                  number(float(prof.at(math.inf)[j]), 3)] for j, method in enumerate(names)]
-        lines += [f"![performance profile, {label}]({name})", "",
-                  table(["method", *(f"rho({tau:g})" for tau in PROFILE_TAUS), "solved"],
+        lines += [table(["method", *(f"rho({tau:g})" for tau in PROFILE_TAUS), "solved"],
                         rows), ""]
     return lines
 
@@ -82,14 +94,27 @@ def _size_section(runs: Sequence[AnalysedRun], out: Path) -> list[str]:
     lines = [
         "## Time and gap versus size", "",
         "Counted time (unsolved at the limit) and the relative gap of each run's objective to "
-        "the best known value of its problem, against the number of receivers.", "",
+        "the best known value of its problem, against the number of receivers, drawn at the "
+        f"true n (the methods' markers set {plots.DODGE_PT:g} pt apart around it, so that "
+        "they do not hide one another). A run that found no schedule where another run found "
+        f"one sits on the gap figure's top row `{plots.NO_SCHEDULE}`, counted in its legend "
+        "entry. The exact solvers and the heuristics have figures of their own; a traced and "
+        "an untraced run of one solver are one solver, by its traced runs where it has any.",
+        "",
     ]
+    styles = plots.report_styles(runs)
     for label, slug, group in _by_settings(runs):
-        time_plot, gap_plot = f"time_vs_size-{slug}.png", f"gap_vs_size-{slug}.png"
-        plots.versus_size_plot(group, "time", out / time_plot, label)
-        plots.versus_size_plot(group, "gap", out / gap_plot, label)
-        lines += [f"### {label}", "", f"![time versus size, {label}]({time_plot})", "",
-                  f"![gap versus size, {label}]({gap_plot})", ""]
+        lines += [f"### {label}", ""]
+        for kind, exact in plots.CLASSES:
+            chosen = plots.of_class(group, exact)
+            if not chosen:
+                continue
+            end = f"{slug}{'' if exact else '-heuristics'}.png"
+            time_plot, gap_plot = f"time_vs_size-{end}", f"gap_vs_size-{end}"
+            plots.versus_size_plot(chosen, "time", out / time_plot, f"{label}; {kind}", styles)
+            plots.versus_size_plot(chosen, "gap", out / gap_plot, f"{label}; {kind}", styles)
+            lines += [f"![time versus size, {label}, {kind}]({time_plot})", "",
+                      f"![gap versus size, {label}, {kind}]({gap_plot})", ""]
     return lines
 
 
@@ -107,12 +132,20 @@ def _fuel_section(runs: Sequence[AnalysedRun], out: Path) -> list[str]:
                      "runs"], [[f, o, m, number(a, 6), number(b, 6), c]
                                for f, o, m, a, b, c in rows], left=3), ""]
     first = rows[0][:2]
-    chosen = [row for row in rows if row[:2] == first]
-    plots.fuel_bars([row[2] for row in chosen], [row[3] for row in chosen],
-                    [row[4] for row in chosen], out / "fuel_indexes.png",
-                    f"Fuel at refuel start: {first[0]}; {first[1]}")
+    mine = plots.figure_runs(r for r in runs if (r.record.family,
+                                                  settings_label(r.record)) == first)
+    exact = {plots.figure_method(r): r.record.exact for r in mine}
+    bars = sorted(((plots.without_untraced(m), a, b) for _, _, m, a, b, _ in fuel_indexes(mine)),
+                  key=lambda bar: (not exact[bar[0]], bar[0]))
+    plots.fuel_bars([m for m, _, _ in bars], [a for _, a, _ in bars], [b for _, _, b in bars],
+                    out / "fuel_indexes.png", f"Fuel at refuel start: {first[0]}; {first[1]}",
+                    exact=[exact[m] for m, _, _ in bars])
     return [*lines, "![fuel indexes](fuel_indexes.png)", "",
-            f"The figure shows family {first[0]}, settings {first[1]}.", ""]
+            f"The figure shows family {first[0]}, settings {first[1]}: bars from 0 kg, the "
+            "exact solvers and the heuristics in panels of their own, the values printed on "
+            f"the bars where they differ by less than {plots.TINY_SPREAD:.0%}; a traced and "
+            "an untraced run of one solver are one bar, by its traced runs where it has any.",
+            ""]
 
 
 def _agreement_section(runs: Sequence[AnalysedRun]) -> list[str]:
