@@ -14,23 +14,30 @@ from tests.helpers import FIXTURES
 # what a command that does not plot, solve a MILP or run a sweep must leave unimported
 HEAVY = ("matplotlib", "scipy", "highspy", "ortools", "pulp", "cvxpy", "distributed", "pandas")
 
+# the command's exit status (``main``'s return value, or the code of the ``SystemExit`` that
+# ``--help`` raises) goes out with the modules: a command that failed may have stopped before
+# the imports it would make
 _PROBE = """
 import contextlib, io, json, sys
 from aar_opt.cli import main
 with contextlib.redirect_stdout(io.StringIO()):
     try:
-        main(sys.argv[1:])
-    except SystemExit:
-        pass
-print(json.dumps(sorted(sys.modules)))
+        status = main(sys.argv[1:])
+    except SystemExit as stop:
+        status = 0 if stop.code is None else stop.code
+print(json.dumps({"status": status, "modules": sorted(sys.modules)}))
 """
 
 
 def imported_by(*argv: str) -> set[str]:
-    """The top-level packages imported by ``aar-opt ARGV`` in a fresh interpreter."""
+    """The top-level packages imported by ``aar-opt ARGV`` in a fresh interpreter; the
+    command must succeed (exit status 0), else the test fails with its standard error."""
     done = subprocess.run([sys.executable, "-c", _PROBE, *argv], capture_output=True,
                           text=True, check=True, timeout=120)
-    return {name.split(".")[0] for name in json.loads(done.stdout)}
+    probe = json.loads(done.stdout)
+    assert probe["status"] == 0, (
+        f"aar-opt {' '.join(argv)} exited with status {probe['status']!r}: {done.stderr}")
+    return {name.split(".")[0] for name in probe["modules"]}
 
 
 def test_help_imports_no_command_dependency() -> None:
