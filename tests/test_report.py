@@ -102,7 +102,8 @@ def test_report_files_and_numbers(tmp_path: Path, capsys: pytest.CaptureFixture[
     assert "report.md" in capsys.readouterr().out
     out = tmp_path / "out"
     slug = "total-time-fixed-capacity-on"
-    for name in ("report.md", f"profile-{slug}.png", f"time_vs_size-{slug}.png",
+    assert not (out / f"profile-{slug}.png").exists()  # 3 problems: the table alone
+    for name in ("report.md", f"time_vs_size-{slug}.png",
                  f"gap_vs_size-{slug}.png", "fuel_indexes.png"):
         assert (out / name).stat().st_size > 0, name
     text = (out / "report.md").read_text()
@@ -123,7 +124,7 @@ def test_report_files_and_numbers(tmp_path: Path, capsys: pytest.CaptureFixture[
     assert "3 runs" not in text and "1 runs crashed, were killed" in text
     assert main(["report", "--store", str(store), "-o", str(out), "--format", "html"]) == 0
     page = (out / "report.html").read_text()
-    assert "<table>" in page and f'<img src="profile-{slug}.png"' in page
+    assert "<table>" in page and f'<img src="time_vs_size-{slug}.png"' in page
 
 
 def test_report_without_traces_says_so(tmp_path: Path) -> None:

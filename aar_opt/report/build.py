@@ -22,7 +22,7 @@ from aar_opt.report.analysis import (
 )
 from aar_opt.report.anytime import anytime_section
 from aar_opt.report.capacity import capacity_join_section
-from aar_opt.report.cases import cases, noise_ratio
+from aar_opt.report.cases import cases, distinct_runs, noise_ratio
 from aar_opt.report.document import number, table, to_html
 from aar_opt.report.forms import capacity_form_section, relaxation_section
 from aar_opt.report.header import header_lines
@@ -195,7 +195,8 @@ def write_report(store_path: str | Path, out_dir: str | Path, fmt: str = "md",
     """Write ``report.md`` (or ``report.html``) and its PNG plots into ``out_dir``.
 
     The header lists the ``bench`` commands recorded in the store and ``command`` (the one
-    that writes the report, when given).
+    that writes the report, when given). Every section counts one run per problem, method
+    and solver seed (:func:`aar_opt.report.cases.distinct_runs`).
     """
     if fmt not in FORMATS:
         raise ValueError(f"format {fmt!r} is not one of {', '.join(FORMATS)}")
@@ -205,7 +206,7 @@ def write_report(store_path: str | Path, out_dir: str | Path, fmt: str = "md",
     if not records:
         raise ValueError(f"{store_path}: the store holds no run")
     out.mkdir(parents=True, exist_ok=True)
-    runs = analyse(records)
+    runs = distinct_runs(analyse(records))
     specs = stored_report_specs(sweeps)
     settings = [(label, cases(group)) for label, _, group in _by_settings(runs)]
     noise, noise_source = noise_ratio([c for _, found in settings for c in found], sweeps)
