@@ -13,6 +13,7 @@ import signal
 import subprocess
 import tempfile
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 from aar_opt.diagnose import earliest_slots_in_sequence
@@ -61,6 +62,50 @@ class Napping(Earliest):
 
     name = "napping"
     pause_s = 0.4
+
+
+GATE_ENV = "AAR_TEST_GATE"
+"""The folder through which the gated solvers below and a test meet (set in the test's
+environment, which the sweep process, its run server and every run inherit)."""
+WAIT_S = 60.0  # a gated run that waits this long goes on: the test then fails on its counts
+
+
+def _wait_for(ready: Callable[[Path], bool]) -> None:
+    """Poll the gate folder until ``ready`` says so, at most :data:`WAIT_S`."""
+    folder = Path(os.environ[GATE_ENV])
+    deadline = time.monotonic() + WAIT_S
+    while not ready(folder) and time.monotonic() < deadline:
+        time.sleep(0.02)
+
+
+class Gated(Earliest):
+    """:class:`Earliest` whose first :attr:`free_runs` runs go through at once; every later
+    run waits until the test puts a file ``open`` in the gate folder. So a sweep of it stops
+    after exactly that many runs, however fast the machine, until the test opens the gate."""
+
+    name = "gated"
+    free_runs = 3
+
+    def solve(self, problem: Problem, options: SolveOptions) -> SolveResult:
+        folder = Path(os.environ[GATE_ENV])
+        (folder / f"run-{os.getpid()}").touch()
+        if len(list(folder.glob("run-*"))) > self.free_runs:
+            _wait_for(lambda gate: (gate / "open").exists())
+        return super().solve(problem, options)
+
+
+class Meeting(Earliest):
+    """:class:`Earliest` whose runs wait until runs of two run servers have started (each
+    sweep process forks its runs from a server of its own): two sweeps at once on one store
+    then both take runs, however far apart they start."""
+
+    name = "meeting"
+
+    def solve(self, problem: Problem, options: SolveOptions) -> SolveResult:
+        folder = Path(os.environ[GATE_ENV])
+        (folder / f"server-{os.getppid()}").touch()
+        _wait_for(lambda gate: len(list(gate.glob("server-*"))) >= 2)
+        return super().solve(problem, options)
 
 
 class Miscounting(Earliest):

@@ -26,6 +26,7 @@ from aar_opt.cli import main
 from aar_opt.instance_format import instance_from_dict
 from aar_opt.options import CapacityForm, Objective, SolveOptions
 from aar_opt.solvers import registry
+from tests.harness_solvers import GATE_ENV
 from tests.helpers import (
     REPO,
     agree,
@@ -35,6 +36,7 @@ from tests.helpers import (
     slack,
     three_receivers,
 )
+from tests.limits import latest_end_s
 
 PLUGIN = "tests.harness_solvers:"
 
@@ -43,6 +45,15 @@ PLUGIN = "tests.harness_solvers:"
 def _plugins_importable(monkeypatch: pytest.MonkeyPatch) -> None:
     """Run processes import the test-only solvers from this package."""
     monkeypatch.setenv("PYTHONPATH", plugin_path())
+
+
+@pytest.fixture
+def gate(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
+    """The folder where the gated test solvers (``Gated``, ``Meeting``) meet the test."""
+    folder = tmp_path / "gate"
+    folder.mkdir()
+    monkeypatch.setenv(GATE_ENV, str(folder))
+    return folder
 
 
 @pytest.fixture
@@ -152,6 +163,7 @@ def test_killed_crashed_and_mismatched_runs_are_recorded_and_the_sweep_goes_on(
     sweep = _sweep_file(tmp_path, instances, [PLUGIN + "Sleeper", PLUGIN + "Crasher",
                                               PLUGIN + "Miscounting", PLUGIN + "Earliest"],
                         time_limit_s=1, grace_s=1)
+    kill_after_s = 2.0
     store = tmp_path / "runs.sqlite"
     assert main(["bench", str(sweep), "--store", str(store), "--quiet", "--json",
                  "--jobs", "2"]) == 0
@@ -163,7 +175,9 @@ def test_killed_crashed_and_mismatched_runs_are_recorded_and_the_sweep_goes_on(
         by_solver.setdefault(str(row["solver"]).removeprefix(PLUGIN), []).append(row)
     for row in by_solver["Sleeper"]:
         assert row["status"] == "time_limit" and row["objective"] is None
-        assert 2.0 <= float(row["wall_s"]) < 4.0  # type: ignore[arg-type]
+        # killed at its limit (1 s and 1 s grace), and then soon: a kill kept, not a speed
+        wall_s = float(row["wall_s"])  # type: ignore[arg-type]
+        assert kill_after_s <= wall_s <= latest_end_s(kill_after_s), wall_s
         assert "killed after" in str(row["message"])
     for row in by_solver["Crasher"]:
         assert row["status"] == "error"
@@ -197,16 +211,17 @@ def test_runs_of_a_solver_not_installed_are_left_out_not_stored(
 
 
 def test_resume_after_kill_keeps_every_finished_run_and_redoes_none(
-    tmp_path: Path, instances: Path
+    tmp_path: Path, instances: Path, gate: Path
 ) -> None:
-    sweep = _sweep_file(tmp_path, instances, [PLUGIN + "Napping"], seeds=[0, 1, 2, 3])
+    # the fourth run waits at the gate: the sweep is killed after exactly three runs
+    sweep = _sweep_file(tmp_path, instances, [PLUGIN + "Gated"], seeds=[0, 1, 2, 3])
     store = tmp_path / "runs.sqlite"
     command = [sys.executable, "-m", "aar_opt.cli", "bench", str(sweep), "--store",
                str(store), "--quiet", "--jobs", "1"]
     sweep_process = subprocess.Popen(command, stdout=subprocess.DEVNULL,
                                      stderr=subprocess.DEVNULL)
     try:
-        deadline = time.monotonic() + 30
+        deadline = time.monotonic() + 60
         while time.monotonic() < deadline:
             if store.exists() and _count(store) >= 3:
                 break
@@ -215,9 +230,10 @@ def test_resume_after_kill_keeps_every_finished_run_and_redoes_none(
         sweep_process.send_signal(signal.SIGKILL)
         sweep_process.wait()
     first = _rows(store)
-    assert 3 <= len(first) < 8
+    assert len(first) == 3
     time.sleep(1.0)  # the sweep process alone writes: nothing more arrives once it is dead
     assert len(_rows(store)) == len(first)
+    (gate / "open").touch()
     result = subprocess.run(command[:-3] + ["--json", "--quiet"], capture_output=True,
                             text=True, check=True, timeout=60)
     summary = json.loads(result.stdout)
@@ -231,9 +247,12 @@ def test_resume_after_kill_keeps_every_finished_run_and_redoes_none(
         assert db.execute("SELECT COUNT(*), COUNT(DISTINCT run_id) FROM runs").fetchone() == (8, 8)
 
 
-def test_two_sweeps_on_one_store_split_the_runs(tmp_path: Path, instances: Path) -> None:
-    """Two bench processes at once: every run stored once, each run done by one of them."""
-    sweep = _sweep_file(tmp_path, instances, [PLUGIN + "Napping"], seeds=[0, 1, 2])
+def test_two_sweeps_on_one_store_split_the_runs(tmp_path: Path, instances: Path,
+                                                gate: Path) -> None:
+    """Two bench processes at once: every run stored once, each run done by one of them
+    (each one's first run waits until the other's has started, however far apart they
+    start)."""
+    sweep = _sweep_file(tmp_path, instances, [PLUGIN + "Meeting"], seeds=[0, 1, 2])
     store = tmp_path / "runs.sqlite"
     command = [sys.executable, "-m", "aar_opt.cli", "bench", str(sweep), "--store",
                str(store), "--quiet", "--json", "--jobs", "1"]

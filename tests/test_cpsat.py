@@ -21,6 +21,7 @@ from aar_opt.solvers.cpsat import (
 )
 from aar_opt.solvers.run import check_result
 from tests.helpers import approx, brute_optima, fixture_path, problem_of
+from tests.limits import latest_end_s
 
 TWO_TANKERS = str(fixture_path("two_tankers"))
 
@@ -124,9 +125,9 @@ def test_time_limit_stops_without_proof() -> None:
     options = SolveOptions(time_limit_s=0.05)
     result = CpSatSolver().solve(problem, options)
     assert result.status in (Status.FEASIBLE, Status.TIME_LIMIT_NO_SOLUTION)
-    # stopped by the limit, soon after: CP-SAT checks its clock between steps and may stop
-    # a few milliseconds before the limit (0.048 s of 0.05 s measured here)
-    assert 0.9 * options.time_limit_s <= result.solve_s < 1.5
+    # stopped by the limit, and it kept it: CP-SAT checks its clock between steps and may
+    # stop a few milliseconds before the limit (0.048 s of 0.05 s measured here)
+    assert 0.9 * options.time_limit_s <= result.solve_s <= latest_end_s(options.time_limit_s)
     if result.status is Status.FEASIBLE:
         assert check_result(problem, result).result.status is Status.FEASIBLE
 
