@@ -116,9 +116,10 @@ def test_report_files_and_numbers(tmp_path: Path, capsys: pytest.CaptureFixture[
     assert "| X | 0.333 | 0.667 | 0.667 | 0.667 | 0.667 |" in text
     # anytime: the runs without a trace are left out, but for X's killed run on p3, which
     # counts as never holding an incumbent (gap 1 for the 20 s limit). Y on p3 (best known
-    # 150): gap 1 on [0, 1), 50/200 on [1, 10), 0 after: 1 + 2.25 = 3.25 s; no bound: 20 s
-    assert "| X | 1 | 0 | 20 | 20 | - | 0/1 |" in text
-    assert "| Y | 1 | 1 | 3.25 | 20 | 1 | 0/1 |" in text
+    # 150): gap 1 on [0, 1), 50/200 on [1, 10), 0 after: 1 + 2.25 = 3.25 s; no bound: 20 s;
+    # over the 20 s limit: 1 and 1 for X, 0.1625 and 1 for Y
+    assert "| X | 1 | 0 | 1 | 1 | - | 0/1 |" in text
+    assert "| Y | 1 | 1 | 0.163 | 1 | 1 | 0/1 |" in text
     lines = (out / "anytime.csv").read_text().splitlines()
     assert lines[0].startswith("run_id,solver,instance,") and len(lines) == 3
     assert "3 runs" not in text and "1 runs crashed, were killed" in text

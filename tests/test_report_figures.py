@@ -31,7 +31,9 @@ from aar_opt.bench.store import Store
 from aar_opt.report import anytime_plots, plots
 from aar_opt.report.analysis import analyse
 from aar_opt.report.anytime import measure_all, problem_figure
+from aar_opt.report.bound_curves import make_incumbent_bound_figure, step_values, value_window
 from aar_opt.report.build import write_report
+from aar_opt.report.cases import cases
 from aar_opt.report.metrics import performance_profile
 from aar_opt.solvers.registry import SOLVERS, get_solver
 from tests.helpers import stored_run
@@ -166,7 +168,7 @@ def test_every_figure_of_a_report_is_clean(tmp_path: Path,
     for expected in (f"profile-{slug}.png", f"time_vs_size-{slug}.png",
                      f"gap_vs_size-{slug}-heuristics.png", f"gap_over_time-{slug}.png",
                      f"anytime_profile-{slug}.png", "gap_over_time-problem-1.png",
-                     "fuel_indexes.png"):
+                     "fuel_indexes.png", "incumbent_bound-1.png"):  # p1 is open: S10 killed
         assert expected in names, sorted(names)
 
 
@@ -296,3 +298,26 @@ def test_the_log_time_steps_cover_every_solver_traced_from_its_log() -> None:
     assert anytime_plots.log_note("ortools-scip", 20.0) == "log, 0.1 s"
     assert anytime_plots.log_note("ortools-scip", 300.0) == "log, 0.1 s; 1 s past 100 s"
     assert anytime_plots.log_note("highs", 20.0) == ""
+
+
+def test_incumbent_and_bound_curves_hold_each_record_and_keep_far_bounds_off_the_axes() -> None:
+    trace = [[1.0, math.nan, 300.0], [2.0, 150.0, 120.0], [4.0, 100.0, 100.0]]
+    record = stored_run("p1", "A", time_s=4.0, trace=trace)
+    times = np.array([0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 10.0])
+    assert np.array_equal(step_values(record.trace, times, "incumbent"),
+                          [np.nan, np.nan, np.nan, 150, 150, 100, 100], equal_nan=True)
+    assert np.array_equal(step_values(record.trace, times, "bound"),
+                          [np.nan, 300, 300, 120, 120, 100, 100], equal_nan=True)
+    # a second solver stopped at 40 s with incumbent 90 and a far bound 400 (a weak LP)
+    far = stored_run("p1", "B", status="feasible", objective=90.0, bound=400.0, time_s=20.0,
+                     trace=[[5.0, 90.0, 400.0]])
+    found = cases(analyse([record, far]))
+    # values: incumbents 150, 100, 90, best 100, bounds within 25 % of 150 of 100: 120, 100;
+    # 300 and 400 are off the axes; margin 8 % of 150 - 90
+    low, high = value_window(found, 100.0)  # type: ignore[misc]
+    assert (low, high) == (pytest.approx(90 - 4.8), pytest.approx(150 + 4.8))
+    figure = make_incumbent_bound_figure(found, 100.0, "p1", plots.Styles.ordered(["A", "B"]),
+                                         "s")
+    labels = _series(figure)
+    assert labels == ["A: proved at 4 s", "B: feasible at 20 s, incumbent 90, bound 400"]
+    _check_figure(figure)

@@ -35,7 +35,7 @@ from aar_opt.report.integrals import (
     time_to_first,
     time_to_gap,
 )
-from aar_opt.report.metrics import performance_profile, shifted_geomean
+from aar_opt.report.metrics import performance_profile
 from aar_opt.solvers.trace import TracePoint
 
 CSV_NAME = "anytime.csv"
@@ -111,8 +111,8 @@ def _summary_rows(rows: Sequence[AnytimeRun]) -> list[list[object]]:
         firsts = [a.time_to_first_s for a in mine if a.time_to_first_s is not None]
         found.append([
             method, len(mine), sum(len(a.trace) > 1 for a in mine),
-            number(shifted_geomean([a.primal_integral for a in mine]), 4),
-            number(shifted_geomean([a.primal_dual_integral for a in mine]), 4),
+            number(float(np.mean([a.primal_integral / a.limit_s for a in mine])), 3),
+            number(float(np.mean([a.primal_dual_integral / a.limit_s for a in mine])), 3),
             number(float(np.median(firsts)) if firsts else None, 3),
             f"{sum(a.time_to_1pct_s is not None for a in mine)}/{len(mine)}",
         ])
@@ -252,11 +252,12 @@ def anytime_section(groups: Groups, out: Path) -> list[str]:
     lines = [
         "## Anytime view: incumbents and bounds over time", "",
         "From each run's trace (one record per new incumbent, bound samples, and the end "
-        "state; `traces` table). Per method: runs, runs with more than one record, the shifted "
-        "geometric means (shift 10 s) of the **primal integral** (Berthold's gap of the "
-        "incumbent to the best known value of the problem, integrated over [0, time limit]; 1 "
-        "before the first incumbent) and of the **primal-dual integral** (the gap of the "
-        "incumbent to the bound), both in seconds, the median time to the first incumbent, "
+        "state; `traces` table). Per method: runs, runs with more than one record, the means "
+        "of the **primal integral** (Berthold's gap of the incumbent to the best known value "
+        "of the problem, integrated over [0, time limit]; 1 before the first incumbent) and "
+        "of the **primal-dual integral** (the gap of the incumbent to the bound), each "
+        "divided by the run's time limit (0: optimal at once, 1: nothing until the limit), "
+        "the median time to the first incumbent, "
         f"and the runs whose incumbent and bound came within {TARGET_GAP:.0%}. A failed run "
         f"counts as never holding an incumbent. Per run: `{CSV_NAME}`.", "",
     ]
@@ -274,8 +275,8 @@ def anytime_section(groups: Groups, out: Path) -> list[str]:
         if not rows:
             continue
         lines += [f"### {label}", "",
-                  table(["method", "runs", "traced", "primal integral (s)",
-                         "primal-dual integral (s)", "first incumbent (s)",
+                  table(["method", "runs", "traced", "primal integral / limit",
+                         "primal-dual integral / limit", "first incumbent (s)",
                          f"within {TARGET_GAP:.0%}"], _summary_rows(rows)), "",
                   *_quartiles(rows, slug, label, out, styles),
                   *_profile(rows, slug, label, out, styles)]

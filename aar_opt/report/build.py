@@ -21,6 +21,7 @@ from aar_opt.report.analysis import (
     settings_label,
 )
 from aar_opt.report.anytime import anytime_section
+from aar_opt.report.bound_curves import open_problem_figures
 from aar_opt.report.capacity import capacity_join_section
 from aar_opt.report.cases import cases, distinct_runs, noise_ratio
 from aar_opt.report.document import number, table, to_html
@@ -218,7 +219,9 @@ def write_report(store_path: str | Path, out_dir: str | Path, fmt: str = "md",
         *summary_section(settings, _named_shift_s(specs), _largest_limit_s(records)),
         *_profile_section(runs, out),
         *_size_section(runs, out), *_fuel_section(runs, out),
-        *anytime_section(_by_settings(runs), out), *trace_cost_section(records),
+        *anytime_section(_by_settings(runs), out),
+        *open_problem_figures(settings, out, plots.report_styles(runs)),
+        *trace_cost_section(records),
         *_agreement_section(runs), *capacity_form_section(records, runs),
         *relaxation_section(records), *_failure_section(records),
         *problem_section(settings, noise, noise_source),
