@@ -16,7 +16,7 @@ from aar_opt.instance_format import load_instance
 from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.slots import Problem, build_problem
 from aar_opt.solvers.base import SolveResult, Status, schedule_from_slots
-from aar_opt.solvers.bnb import class_cells
+from aar_opt.solvers.bnb import BranchAndBound, class_cells
 from aar_opt.solvers.bnb.class_sets import ClassSetChain
 from aar_opt.solvers.bnb.fixed_prices import price_sequence
 from aar_opt.solvers.bnb.incumbent import greedy, repair
@@ -28,6 +28,7 @@ from aar_opt.solvers.bnb.tables import Tables
 from aar_opt.solvers.run import solve
 from aar_opt.validate import validate
 from tests.helpers import agree, slack
+from tests.limits import latest_end_s
 
 INSTANCES = Path(__file__).parent.parent / "instances"
 
@@ -147,7 +148,7 @@ def test_time_limit_returns_schedule_and_valid_bound() -> None:
     assert full.status is Status.OPTIMAL, full.message
     limited = solve(problem, "bnb", SolveOptions(time_limit_s=0.05)).result
     assert limited.status in (Status.FEASIBLE, Status.TIME_LIMIT_NO_SOLUTION), limited.message
-    assert 0.05 <= limited.solve_s < 2.0  # stopped by the limit, soon after it
+    assert 0.05 <= limited.solve_s <= latest_end_s(0.05)  # stopped by the limit, kept it
     assert math.isfinite(limited.bound)
     assert _bound_is_valid(Objective.TOTAL_TIME, limited.bound, full.objective)
     if limited.status is Status.FEASIBLE:
@@ -187,13 +188,17 @@ def test_infeasible_when_slots_run_out() -> None:
 
 
 def test_receiver_without_any_slot_is_infeasible() -> None:
-    """One pass per side: every receiver arrives after it, none has an allowed slot."""
+    """One pass per side: every receiver arrives after it, none has an allowed slot.
+
+    The search itself is asked (``run.solve`` answers such a problem before any solver)."""
     instance = generate("paper", 7, 1, 0).instance.replace(horizon_passes=1)
     problem = build_problem(instance)
     assert len(problem.pairs) == 0
-    result = solve(problem, "bnb", SolveOptions()).result
+    result = BranchAndBound().solve(problem, SolveOptions())
     assert result.status is Status.INFEASIBLE
-    assert problem.instance.receivers.ids[0] in result.message
+    assert result.message == "receivers without an allowed slot: " + ", ".join(
+        problem.instance.receivers.ids)
+    assert result.slot is None and math.isinf(result.objective)
 
 
 def test_capacity_only_infeasibility() -> None:

@@ -24,6 +24,7 @@ from aar_opt.pair_index import PairTable, pair_index
 from aar_opt.pair_objective import pair_costs, schedule_objective
 from aar_opt.slots import Problem, build_problem, slot_instants
 from aar_opt.solvers.base import Status
+from aar_opt.solvers.dp import DynamicProgram
 from aar_opt.solvers.instant_dp import CostToGo
 from aar_opt.solvers.run import solve
 from tests.helpers import TANKER, agree, approx, instance_dict, receiver, tiny_problem
@@ -214,11 +215,14 @@ def test_three_receivers_at_one_instant_need_three_tankers():
 
 
 def test_infeasible_when_a_receiver_has_no_slot():
+    # the DP itself is asked: ``run.solve`` answers such a problem before any solver
     data = instance_dict([receiver("R1"), receiver("R2", fuel_kg=700.0, reserve_kg=650.0)])
     problem = build_problem(instance_from_dict(data))
-    result = solve(problem, "dp", no_capacity(Objective.TOTAL_TIME)).result
+    assert np.diff(problem.pairs.start).tolist()[1] == 0
+    result = DynamicProgram().solve(problem, no_capacity(Objective.TOTAL_TIME))
     assert result.status is Status.INFEASIBLE
-    assert "R2" in result.message
+    assert result.message == "receiver R2 has no allowed slot"
+    assert result.slot is None
 
 
 @pytest.mark.parametrize(("options", "reason"), [

@@ -13,6 +13,7 @@ from aar_opt.instance_format import instance_from_dict
 from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.slots import Problem, build_problem
 from aar_opt.solvers.base import Status
+from aar_opt.solvers.greedy import Greedy
 from aar_opt.solvers.run import solve
 from aar_opt.validate import validate
 from tests.helpers import AGREE_RTOL, agree, instance_dict, receiver, tiny_problem
@@ -113,10 +114,12 @@ def test_queue_points_follow_the_validator():
 
 
 def test_receiver_without_a_slot_is_reported():
+    # 700 - 650 = 50 kg over reserve, and the nearest point costs more cruise fuel than that;
+    # the greedy itself is asked (``run.solve`` answers such a problem before any solver)
     data = instance_dict([receiver("R1"), receiver("R2", fuel_kg=700.0, reserve_kg=650.0)])
     problem = build_problem(instance_from_dict(data))
-    result = solve(problem, "greedy", SolveOptions()).result
+    assert np.diff(problem.pairs.start).tolist()[1] == 0
+    result = Greedy().solve(problem, SolveOptions())
     assert result.status is Status.INFEASIBLE
-    # 700 - 650 = 50 kg over reserve, and the nearest point costs more cruise fuel than that
-    assert "receiver R2: the nearest rendezvous point costs" in result.message
+    assert result.message == "receiver R2 has no allowed slot (window or fuel deadline)"
     assert result.slot is None

@@ -201,14 +201,35 @@ def test_thread_count_can_change_between_solves(hand: object) -> None:
         assert result.objective == approx(3 * T + 3 * F)
 
 
-def test_no_allowed_pair_at_all_is_infeasible() -> None:
-    # both reserves 1 kg below the fuel: no rendezvous point is reachable, the model has no
-    # column, and C1 alone proves infeasibility
+def test_receiver_without_an_allowed_pair_is_infeasible() -> None:
+    # R2 has 50 kg over its reserve and the nearest point costs more: its C1 row has no
+    # column, and HiGHS itself must find that (``run.solve`` answers before any solver)
+    data = instance_dict([receiver("R1"), receiver("R2", fuel_kg=700.0, reserve_kg=650.0)])
+    problem = build_problem(instance_from_dict(data))
+    assert np.diff(problem.pairs.start).tolist() == [len(problem.pairs), 0]
+    for order in (Order.FIXED, Order.FREE):
+        result = HighsSolver().solve(problem, SolveOptions(order=order))
+        assert result.status is Status.INFEASIBLE, result.message
+        assert result.slot is None and math.isinf(result.objective)
+
+
+def test_run_answers_a_problem_without_any_pair_before_the_solver(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    # both reserves 1 kg below the fuel: no rendezvous point is reachable, C1 alone proves
+    # infeasibility, and ``run.solve`` says so with the diagnosis before building a model
+    # (HiGHS would call the column-less model "empty")
     data = instance_dict([receiver("R1", reserve_kg=1499.0),
                           receiver("R2", reserve_kg=1499.0, position_m=[-50000.0, -30000.0])])
     problem = build_problem(instance_from_dict(data))
     assert len(problem.pairs) == 0
+
+    def reached(self: HighsSolver, *args: object) -> None:
+        raise AssertionError("the solver was called")
+
+    monkeypatch.setattr(HighsSolver, "solve", reached)
     for order in (Order.FIXED, Order.FREE):
         run = solve(problem, "highs", SolveOptions(order=order))
-        assert run.result.status is Status.INFEASIBLE
+        assert run.result.status is Status.INFEASIBLE, run.result.message
         assert "receiver R1: the nearest rendezvous point costs" in run.result.message
+        assert "receiver R2: the nearest rendezvous point costs" in run.result.message
