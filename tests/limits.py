@@ -8,12 +8,14 @@ generous and does not shrink with short limits.
 
 from __future__ import annotations
 
-LIMIT_SLACK_S = 2.0  # a loaded core: waits for the CPU, a soft limit checked between nodes
+# a loaded core: waits for the CPU, a soft limit checked between nodes (CBC through OR-Tools
+# ended 2.35 s past a 0.3 s limit with the benchmark and two test processes on two cores)
+LIMIT_SLACK_S = 4.0
 LIMIT_SLACK_SHARE = 0.5  # long limits: a solver may overrun by a share of the limit
 
 
 def limit_slack_s(limit_s: float) -> float:
-    """The seconds a run with limit ``limit_s`` may end past it: max(2 s, 50 %)."""
+    """The seconds a run with limit ``limit_s`` may end past it: max(4 s, 50 %)."""
     return max(LIMIT_SLACK_S, LIMIT_SLACK_SHARE * limit_s)
 
 

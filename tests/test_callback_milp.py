@@ -28,6 +28,7 @@ from aar_opt.solvers.registry import get_solver
 from aar_opt.solvers.run import solve
 from aar_opt.solvers.scip import scip_status
 from tests.helpers import problem_of, slack, solver_param
+from tests.limits import latest_end_s
 
 COMMERCIAL = ("gurobi", "xpress", "cplex")
 TRACED = ("scip", *COMMERCIAL)
@@ -38,6 +39,13 @@ TRACE_CASES = {
     "mean_fuel-free-cap": SolveOptions(objective=Objective.MEAN_FUEL, order=Order.FREE,
                                        time_limit_s=20.0),
 }
+# With a 50 % gap every traced solver stops on this case at a schedule short of the proven
+# optimum (764.52 kg at the default gap), with a gap left open (measured: SCIP 18 %, Gurobi
+# 15 %, Xpress 6 %, CPLEX 10 %; each in a few hundredths of a second, single-threaded and
+# deterministic): a solver that ignored the gap would prove the optimum and leave none.
+GAP_SOURCE = "generate:tight:25:2:1"
+GAP_OPTIONS = SolveOptions(objective=Objective.MIN_FUEL, order=Order.FREE, time_limit_s=20.0)
+LOOSE_GAP = 0.5
 GRACE_S = 1.0  # past its limit a solve may still be closing (soft limits, result reading)
 # For each licence, a generated instance whose canonical model (default options) fits its
 # size limit and the next size up that is just over it (sizes printed in the test).
@@ -170,16 +178,17 @@ def test_trace_follows_the_solve(name: str, options: SolveOptions) -> None:
 
 @pytest.mark.parametrize("name", TRACED_PARAMS)
 def test_relative_gap_is_honoured(name: str) -> None:
-    # a 50 % gap lets the solver stop at the first schedule within it: optimal in that sense
-    options = SolveOptions(gap=0.5, time_limit_s=20.0)
-    result = solve(problem_of(SMALL), name, options).result
-    assert result.status is Status.OPTIMAL, result.message
-    assert result.gap <= 0.5 + 1e-9
-    exact = solve(problem_of(SMALL), name, SolveOptions(time_limit_s=20.0)).result
-    assert exact.gap <= 1e-6 + 1e-12
-    # minimised: gap = (objective - bound) / objective <= 0.5 and bound <= optimum
-    assert exact.objective - slack(exact.objective) <= result.objective
-    assert result.objective <= 2 * exact.objective + slack(exact.objective)
+    problem = problem_of(GAP_SOURCE)
+    exact = solve(problem, name, GAP_OPTIONS).result
+    assert exact.status is Status.OPTIMAL, exact.message
+    assert exact.gap <= GAP_OPTIONS.gap + 1e-12
+    loose = solve(problem, name, dataclasses.replace(GAP_OPTIONS, gap=LOOSE_GAP)).result
+    assert loose.status is Status.OPTIMAL, loose.message  # optimal in the gap's sense
+    # stopped within the gap, and before it proved the optimum: a gap is left open
+    assert GAP_OPTIONS.gap < loose.gap <= LOOSE_GAP + 1e-9, (loose.objective, loose.bound)
+    # maximised: gap = (bound - objective) / objective <= 0.5 and bound >= optimum
+    assert loose.objective <= exact.objective + slack(exact.objective)
+    assert (1 + LOOSE_GAP) * loose.objective >= exact.objective - slack(exact.objective)
 
 
 def test_scip_stops_at_its_time_limit() -> None:
@@ -189,7 +198,7 @@ def test_scip_stops_at_its_time_limit() -> None:
                    SolveOptions(time_limit_s=limit)).result
     assert result.status in (Status.FEASIBLE, Status.TIME_LIMIT_NO_SOLUTION), result.message
     assert result.extra["scip_status"] == "timelimit"
-    assert limit - 0.02 <= result.solve_s <= limit + GRACE_S
+    assert limit - 0.02 <= result.solve_s <= latest_end_s(limit)
     _check_trace(result)
     assert result.extra["threads_used"] == 1
 
@@ -202,7 +211,7 @@ def test_commercial_time_limit_is_honoured(name: str) -> None:
                    SolveOptions(time_limit_s=limit)).result
     assert result.status in (Status.OPTIMAL, Status.FEASIBLE,
                              Status.TIME_LIMIT_NO_SOLUTION), result.message
-    assert result.solve_s <= limit + GRACE_S
+    assert result.solve_s <= latest_end_s(limit)
     _check_trace(result)
 
 

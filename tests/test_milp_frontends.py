@@ -20,12 +20,18 @@ from aar_opt.model import build_model
 from aar_opt.options import Objective, Order, Sequencing, SolveOptions
 from aar_opt.solvers.base import Status
 from aar_opt.solvers.cvxpy_milp import cvxpy_problem
-from aar_opt.solvers.milp_result import cbc_infeasible_at_limit, highs_status, reported_bound
+from aar_opt.solvers.milp_result import (
+    cbc_infeasible_at_limit,
+    highs_status,
+    reported_bound,
+    unproven_message,
+)
 from aar_opt.solvers.ortools_mip import model_proto
 from aar_opt.solvers.pulp_milp import pulp_problem
 from aar_opt.solvers.registry import SOLVERS, get_solver
 from aar_opt.solvers.run import solve
 from tests.helpers import agree, fixture_path, problem_of, slack, solver_param
+from tests.limits import latest_end_s
 
 FRONT_ENDS = ("pulp-cbc", "pulp-highs", "cvxpy-highs", "ortools-scip", "ortools-cbc", "scip")
 # the optional extra [commercial]: skipped, with the reason, where a package is missing
@@ -47,7 +53,6 @@ OPTION_SETS = {
 # the limit would overrun it by far more than the solvers' own soft-limit slack.
 LIMITED_INSTANCE = "generate:wave:100:2:0"
 LIMIT_S = 0.3
-LIMIT_OVERRUN_S = 3.0  # CBC and HiGHS check their clocks between nodes; the limit is soft
 LIMIT_EARLY_S = 0.02  # a solver's clock and ours start a little apart
 # Stopped at 0.3 s, OR-Tools' CBC reported this feasible instance "infeasible" in about half
 # of the runs on this machine (it depends on where in the search the clock runs out).
@@ -112,7 +117,8 @@ def test_time_limit_gives_a_proper_status(name: str) -> None:
     result = checked.result
     # the instance takes far longer than the limit: the solver must have been stopped by it
     assert result.status in (Status.FEASIBLE, Status.TIME_LIMIT_NO_SOLUTION), result.message
-    assert LIMIT_S - LIMIT_EARLY_S <= result.solve_s <= LIMIT_S + LIMIT_OVERRUN_S
+    # CBC and HiGHS check their clocks between nodes: the limit is soft, kept with slack
+    assert LIMIT_S - LIMIT_EARLY_S <= result.solve_s <= latest_end_s(LIMIT_S)
     if result.status is Status.TIME_LIMIT_NO_SOLUTION:
         assert result.slot is None and result.objective == math.inf
     else:
@@ -122,11 +128,16 @@ def test_time_limit_gives_a_proper_status(name: str) -> None:
 
 
 def test_cbc_stopped_by_its_limit_proves_nothing() -> None:
-    checked = solve(problem_of(FALSE_INFEASIBLE_INSTANCE), "ortools-cbc",
-                    SolveOptions(time_limit_s=LIMIT_S))
-    assert checked.result.status in (Status.FEASIBLE, Status.TIME_LIMIT_NO_SOLUTION), \
-        checked.result.message
-    assert checked.result.status is not Status.FEASIBLE or checked.validation is not None
+    options = SolveOptions(time_limit_s=LIMIT_S)
+    result = solve(problem_of(FALSE_INFEASIBLE_INSTANCE), "ortools-cbc", options).result
+    assert result.status in (Status.FEASIBLE, Status.TIME_LIMIT_NO_SOLUTION), result.message
+    # no proof of infeasibility: no bound at the objective's worst value (what a proof of
+    # "no schedule" reports); no proof of optimality: a gap left open
+    assert result.bound != options.objective.worst, result.bound
+    assert result.gap > options.gap, (result.objective, result.bound)
+    if result.status is Status.TIME_LIMIT_NO_SOLUTION and "infeasible" in result.message:
+        # CBC's verdict, cut short by the limit, is named for what it is
+        assert result.message == unproven_message("CBC", LIMIT_S)
 
 
 def _row_kinds(source: str, options: SolveOptions) -> tuple[int, int, int]:
