@@ -119,10 +119,7 @@ def make_gap_curves_figure(curves: Sequence[Curve], times_s: FloatArray, title: 
                       linestyle=style.linestyle, marker=style.marker,
                       markevery=plots.mark_every(len(times_s), k, len(page)), markersize=3,
                       label=f"{noted(name, c.note)}: {c.outcome} at {c.end_s:.3g} s")
-            axes.plot([end_s], [c.end_gap], linestyle="none", marker=style.marker,
-                      markersize=9, markeredgecolor=style.colour, markeredgewidth=1.5,
-                      markerfacecolor=style.colour if c.outcome == "proved" else "white",
-                      label="_end of the solve", zorder=3)
+            plots.end_marker(axes, end_s, c.end_gap, style, c.outcome == "proved")
     if not pages:
         _panel(panels[0], times_s)
     return _finish(figure, panels, title, "time since the solve started (s); large marker: "

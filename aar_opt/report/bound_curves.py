@@ -137,10 +137,8 @@ def _draw(axes: Axes, case: Case, name: str, times: np.ndarray, style: plots.Sty
     axes.step(times, bound, where="post", color=style.colour, linewidth=1.0, linestyle="--",
               label="_bound")
     if math.isfinite(end_value):
-        axes.plot([min(max(end_s, float(times[0])), float(times[-1]))], [end_value],
-                  linestyle="none", marker=style.marker, markersize=8,
-                  markeredgecolor=style.colour, markeredgewidth=1.5,
-                  markerfacecolor=style.colour if proved else "white", label="_end", zorder=3)
+        plots.end_marker(axes, min(max(end_s, float(times[0])), float(times[-1])), end_value,
+                         style, proved)
 
 
 def _value(value: float) -> str:

@@ -169,6 +169,15 @@ def mark_every(points: int, k: int, of: int) -> tuple[int, int]:
     return (k * step // max(of, 1), step)
 
 
+def end_marker(axes: Axes, x: float, y: float, style: Style, proved: bool) -> None:
+    """A large marker at (``x``, ``y``) where a run's solve ended: filled when it proved
+    its result, open otherwise."""
+    axes.plot([x], [y], linestyle="none", marker=style.marker, markersize=9,
+              markeredgecolor=style.colour, markeredgewidth=1.5,
+              markerfacecolor=style.colour if proved else "white", label="_end of the solve",
+              zorder=3)
+
+
 def legend(axes: Axes) -> None:
     """The legend of ``axes`` to its right, when it has labelled series."""
     if axes.get_legend_handles_labels()[0]:
