@@ -1,4 +1,7 @@
 import itertools
+import json
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -30,8 +33,31 @@ def _solve(dense):
     return min_cost_full_matching(row, col, dense[row, col], dense.shape)
 
 
+# the matching runs in a fresh interpreter, killed past this (s): a hang fails the test and
+# does not hang the suite; the solve takes milliseconds, the interpreter's start a few seconds
+# on a loaded machine
+HANG_DEADLINE_S = 60.0
+_MATCH_HANG = """
+import json, sys
+import numpy as np
+from aar_opt.solvers.matching import min_cost_full_matching
+dense = np.array(json.loads(sys.argv[1]))
+row, col = np.nonzero(dense)
+matched = min_cost_full_matching(row, col, dense[row, col], dense.shape)
+print(json.dumps(None if matched is None else matched.tolist()))
+"""
+
+
 def test_case_that_hangs_scipy_sparse():
-    matched = _solve(HANG)
+    try:
+        done = subprocess.run([sys.executable, "-c", _MATCH_HANG, json.dumps(HANG.tolist())],
+                              capture_output=True, text=True, timeout=HANG_DEADLINE_S)
+    except subprocess.TimeoutExpired:
+        pytest.fail(f"min_cost_full_matching did not return within {HANG_DEADLINE_S:g} s on "
+                    "the matrix that hangs SciPy's sparse matching")
+    assert done.returncode == 0, done.stderr
+    matched = json.loads(done.stdout)
+    assert matched is not None and sorted(matched) == sorted(set(matched))
     cost = HANG[np.arange(5), matched].sum()
     assert cost == pytest.approx(_brute(np.where(HANG > 0, HANG, np.inf)))
 
