@@ -21,7 +21,7 @@ from aar_opt.sim.engine import Engine
 from aar_opt.sim.kinematics import ARC, DOCKED, LINE, path_segments, tanker_pose
 from aar_opt.sim.machine import TRANSITIONS, Event, State, next_state
 from aar_opt.slots import build_problem
-from aar_opt.solvers.base import schedule_from_slots
+from aar_opt.solvers.base import Status, schedule_from_slots
 from aar_opt.solvers.run import solve
 from aar_opt.travel import approach_path, route_lengths_m
 from aar_opt.validate import validate
@@ -130,9 +130,16 @@ FAMILIES = [("wave", 9, 2), ("tight", 8, 2), ("stream", 10, 2)]
 def test_every_optimum_is_flown_as_planned(family, n, k, travel, objective):
     inst = generate(family, n, k, seed=1).instance.replace(travel=travel)
     problem = build_problem(inst)
-    run = solve(problem, "bnb", SolveOptions(objective=objective, order=Order.FIXED))
+    options = SolveOptions(objective=objective, order=Order.FIXED)
+    run = solve(problem, "bnb", options)
     if not run.result.status.has_schedule:
-        pytest.skip(f"{inst.name} {travel}: {run.result.status}")  # reserves from euclidean
+        # nothing to fly only where the instance has no schedule, as a second exact solver
+        # proves (dubins routes are longer than the euclidean ones the reserves were set by)
+        second = solve(problem, "highs", options).result
+        assert run.result.status is Status.INFEASIBLE and second.status is Status.INFEASIBLE, (
+            f"{inst.name} {travel} {objective}: bnb says {run.result.status} "
+            f"({run.result.message}), highs {second.status} ({second.message})")
+        return
     schedule = run.result.schedule(problem)
     result = simulate(inst, schedule)
     assert not result.replans and result.all_met
