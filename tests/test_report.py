@@ -111,8 +111,8 @@ def test_report_files_and_numbers(tmp_path: Path, capsys: pytest.CaptureFixture[
     # (2.5 * 8.5 * 20.5) ** (1/3) - 0.5 = 7.08; Y 4, 4 and 20 (unproved): 6.96, the best;
     # X scaled 7.08 / 6.96 = 1.02. X failed once, Y left one problem unsolved
     assert "with shift 0.5 s" in text
-    assert "| Y | 3 | 2 | 1 | 0 | 6.96 | 1 |" in text
-    assert "| X | 3 | 2 | 0 | 1 | 7.08 | 1.02 |" in text
+    assert "| Y | 3 | 2 | 1 | 0 | 6.96 | 1 |  |" in text
+    assert "| X | 3 | 2 | 0 | 1 | 7.08 | 1.02 | within noise of Y |" in text  # 1.02 < 1.25
     assert "| X | 0.333 | 0.667 | 0.667 | 0.667 | 0.667 |" in text
     # anytime: the runs without a trace are left out, but for X's killed run on p3, which
     # counts as never holding an incumbent (gap 1 for the 20 s limit). Y on p3 (best known

@@ -13,9 +13,9 @@ from aar_opt.bench.store import Store
 from aar_opt.report.analysis import analyse
 from aar_opt.report.build import write_report
 from aar_opt.report.cases import (
+    EASY,
     HARD,
     MEDIUM,
-    EASY,
     calibration_ratio,
     cases,
     difficulty,
@@ -113,9 +113,10 @@ def test_the_summary_compares_a_licence_limited_solver_on_its_subset_only() -> N
     shift = shift_for_limit(20.0)
     assert shift == 0.5
     # A: (1.5 * 3.5 * 9.5) ** (1/3) - 0.5 = 3.18; B: (2.5 * 6.5 * 20.5) ** (1/3) - 0.5 = 6.43
-    rows = summary_rows(found, *sets[0], shift)
-    assert rows == [["A", 3, 3, 0, 0, "3.18", "1"], ["B", 3, 2, 1, 0, "6.43", "2.02"]]
-    on_p1 = summary_rows(found, *sets[1], shift)
+    rows = summary_rows(found, *sets[0], shift, noise=1.2)
+    assert rows == [["A", 3, 3, 0, 0, "3.18", "1", ""], ["B", 3, 2, 1, 0, "6.43", "2.02", ""]]
+    assert summary_rows(found, *sets[0], shift, noise=2.1)[1][7] == "within noise of A"
+    on_p1 = summary_rows(found, *sets[1], shift, noise=1.2)
     assert [row[0] for row in on_p1] == ["L", "A", "B"] and on_p1[0][5] == "0.5"
     assert on_p1[1][6] == "2" and on_p1[2][6] == "4"  # one problem: 1 / 0.5 and 2 / 0.5
     assert shift_for_limit(40.0) == 1.0 and shift_for_limit(600.0) == 20.0

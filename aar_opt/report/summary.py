@@ -54,9 +54,10 @@ def comparison_sets(found: Sequence[Case]) -> list[tuple[list[str], list[Group]]
 
 
 def summary_rows(found: Sequence[Case], members: Sequence[str], problems: Sequence[Group],
-                 shift_s: float) -> list[list[object]]:
+                 shift_s: float, noise: float) -> list[list[object]]:
     """One row per member method: method, problems, solved, unsolved at the limit, failed,
-    shifted geometric mean (s), and that mean over the best method's (best first)."""
+    shifted geometric mean (s), that mean over the best method's (best first), and whether
+    it is within the ``noise`` ratio of the mean of the method above."""
     chosen = set(problems)
     counted: list[tuple[float, str, int, int, int]] = []
     for method in members:
@@ -67,9 +68,14 @@ def summary_rows(found: Sequence[Case], members: Sequence[str], problems: Sequen
         counted.append((sgm, method, len(mine), solved, failed))
     counted.sort()
     best = counted[0][0] if counted else 1.0
-    return [[method, total, solved, total - solved - failed, failed, number(sgm, 3),
-             number(sgm / best if best > 0 else 1.0, 3)]
-            for sgm, method, total, solved, failed in counted]
+    rows: list[list[object]] = []
+    for k, (sgm, method, total, solved, failed) in enumerate(counted):
+        above = counted[k - 1] if k else None
+        close = above is not None and sgm < noise * max(above[0], MIN_SHIFT_S)
+        rows.append([method, total, solved, total - solved - failed, failed, number(sgm, 3),
+                     number(sgm / best if best > 0 else 1.0, 3),
+                     f"within noise of {above[1]}" if close and above else ""])
+    return rows
 
 
 def _problem_count(found: Sequence[Case], method: str) -> int:
@@ -77,7 +83,7 @@ def _problem_count(found: Sequence[Case], method: str) -> int:
 
 
 def summary_section(settings: Sequence[tuple[str, list[Case]]], shift_s: float | None,
-                    limit_s: float | None) -> list[str]:
+                    limit_s: float | None, noise: float) -> list[str]:
     """The report's summary section: per setting, one table per comparison set."""
     shift = shift_s if shift_s is not None else shift_for_limit(limit_s or 1.0 / SHIFT_SHARE)
     lines = [
@@ -89,9 +95,12 @@ def summary_section(settings: Sequence[tuple[str, list[Case]]], shift_s: float |
         f"with shift {number(shift, 3)} s, each problem counting its median over solver seeds "
         "and its time limit when unsolved; \"scaled\" divides by the best solver's mean. A "
         "solver that ran fewer problems (a licence's size limit, a mode it does not take) "
-        "is compared on those alone, in a table of its own.", "",
+        "is compared on those alone, in a table of its own. A mean less than "
+        f"{number(noise, 3)} times the one above it is marked within the noise (the ratio "
+        "of the per-problem tables).", "",
     ]
-    headers = ["solver", "problems", "solved", "unsolved", "failed", "time (s)", "scaled"]
+    headers = ["solver", "problems", "solved", "unsolved", "failed", "time (s)", "scaled",
+               "noise"]
     for label, found in settings:
         exact = [c for c in found if c.exact]
         if not exact:
@@ -102,5 +111,5 @@ def summary_section(settings: Sequence[tuple[str, list[Case]]], shift_s: float |
                 smallest = [m for m in members if _problem_count(exact, m) == len(problems)]
                 lines += [f"On the {len(problems)} problems that "
                           + ", ".join(f"`{m}`" for m in smallest) + " ran:", ""]
-            lines += [table(headers, summary_rows(exact, members, problems, shift)), ""]
+            lines += [table(headers, summary_rows(exact, members, problems, shift, noise)), ""]
     return lines
