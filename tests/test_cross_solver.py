@@ -16,8 +16,11 @@ objectives with the validator's):
   crash, not a schedule the validator rejects), and ``infeasible`` only where brute force
   finds no schedule either (a heuristic may say it found nothing, never that nothing exists).
 
-A case outside a solver's declared features, or refused by its ``supports``, is not run; every
-solver must still take at least one case of the matrix. A registered solver that cannot be
+A case outside a solver's declared features is no test case of the matrix: it is checked
+to be refused, with the reason, by ``run.solve``; a case of the matrix that ``supports``
+refuses entirely fails (with the reasons), and every solver must take at least one case. A
+heuristic may give up on a case, but must find a schedule on
+:data:`HEURISTIC_FOUND_SHARE` of the matrix's feasible cases. A registered solver that cannot be
 imported or is not installed fails, naming its install hint; a solver of an optional extra
 (``commercial``) whose package is missing is skipped with that reason (pytest's ``-ra``
 lists it): nothing is skipped silently.
@@ -233,9 +236,31 @@ def _check_heuristic(name: str, instance: str, options: SolveOptions, result: So
     return []
 
 
-@pytest.mark.parametrize(("order", "capacity"), CASES, ids=[_case_id(*c) for c in CASES])
-@pytest.mark.parametrize("instance", list(INSTANCES))
-@pytest.mark.parametrize("name", list(SOLVERS))
+def _declared_refusal(name: str, order: Order, capacity: bool) -> str | None:
+    """Why the solver's declared features refuse (order, capacity) for every objective;
+    ``None`` when they take it for some objective, or when the solver cannot be loaded
+    (then every case is generated, and fails where :func:`_solver` reports why)."""
+    try:
+        features = get_solver(name).features
+    except Exception:  # reported by test_registered_solver_is_usable and every case
+        return None
+    refusals = [features.refusal(SolveOptions(objective=objective, order=order,
+                                              capacity=capacity)) for objective in Objective]
+    return None if None in refusals else refusals[0]
+
+
+# the matrix as the solvers declare it: a case outside a solver's features is no test case
+# of the matrix; test_solver_refuses_outside_its_features checks it is refused, with why
+TAKEN = [(name, order, capacity) for name in SOLVERS for order, capacity in CASES
+         if _declared_refusal(name, order, capacity) is None]
+REFUSED = [(name, order, capacity) for name in SOLVERS for order, capacity in CASES
+           if _declared_refusal(name, order, capacity) is not None]
+MATRIX = [pytest.param(name, instance, order, capacity,
+                       id=f"{name}-{instance}-{_case_id(order, capacity)}")
+          for name, order, capacity in TAKEN for instance in INSTANCES]
+
+
+@pytest.mark.parametrize(("name", "instance", "order", "capacity"), MATRIX)
 def test_solver_against_brute_force(
     name: str, instance: str, order: Order, capacity: bool
 ) -> None:
@@ -244,12 +269,70 @@ def test_solver_against_brute_force(
     optima = brute_optima(path, order, capacity)
     check = _check(solver)
     problems: list[str] = []
+    refused: list[str] = []
     for options in _options(solver, order, capacity):
-        if not _takes(solver, path, options):
+        refusal = solver.features.refusal(options) or solver.supports(problem_of(path), options)
+        if refusal is not None:
+            refused.append(f"{options.objective}: {refusal}")
             continue
         result = _run(name, path, options)
         problems += check(name, instance, options, result, optima[options.objective])
+    assert len(refused) < len(list(_options(solver, order, capacity))), (
+        f"{name} takes this case by its features but refuses every run of it: {refused}")
     assert not problems, "\n".join(problems)
+
+
+@pytest.mark.parametrize(("name", "order", "capacity"), [
+    pytest.param(*case, id=f"{case[0]}-{_case_id(*case[1:])}") for case in REFUSED])
+def test_solver_refuses_outside_its_features(name: str, order: Order, capacity: bool) -> None:
+    """A case a solver does not declare is refused by ``run.solve``, with the reason, and
+    nothing is run (no result with a status of its own)."""
+    _solver(name)
+    reason = _declared_refusal(name, order, capacity)
+    assert reason
+    for path in INSTANCES.values():
+        checked = solve(problem_of(path), name, SolveOptions(
+            order=order, capacity=capacity, time_limit_s=TIME_LIMIT_S))
+        assert not checked.applies and checked.result.status is Status.ERROR
+        assert checked.result.message == f"{name} does not apply: {reason}"
+
+
+def test_the_matrix_leaves_out_only_what_solvers_refuse() -> None:
+    """Every solver has cases in the matrix; the cases left out are the refused ones."""
+    assert {name for name, _, _ in TAKEN} == set(SOLVERS)
+    assert len(TAKEN) + len(REFUSED) == len(SOLVERS) * len(CASES)
+    assert {name for name, _, _ in REFUSED} >= {"dp", "lap"}  # one order, no capacity
+
+
+#: the share of the matrix's feasible cases a heuristic must find a schedule for (both the
+#: greedy and the random assignment find 240 of 250; the rest are dead ends with capacity)
+HEURISTIC_FOUND_SHARE = 0.9
+
+
+@pytest.mark.parametrize("name", [name for name in SOLVERS
+                                  if not get_solver(name).features.exact
+                                  and not get_solver(name).features.relaxation])
+def test_heuristic_finds_schedules_where_they_exist(name: str) -> None:
+    """A heuristic may give up on a case (time limit, a dead end it reports), not on most:
+    one that always gives up fails here."""
+    solver = _solver(name)
+    found, gave_up = 0, []
+    for instance, path in INSTANCES.items():
+        for order, capacity in CASES:
+            optima = brute_optima(path, order, capacity)
+            for options in _options(solver, order, capacity):
+                if optima[options.objective] is None or not _takes(solver, path, options):
+                    continue
+                result = _run(name, path, options)
+                if result.status.has_schedule:
+                    found += 1
+                else:
+                    gave_up.append(f"{_describe(name, instance, options)}: {result.status}")
+    total = found + len(gave_up)
+    assert total > 0, f"{name} takes no feasible case of the matrix"
+    assert found >= HEURISTIC_FOUND_SHARE * total, (
+        f"{name} found a schedule for {found} of {total} feasible cases; gave up on: "
+        + "; ".join(gave_up[:10]))
 
 
 def _exact_names() -> list[str]:
