@@ -18,6 +18,7 @@ from aar_opt.solvers.cpsat import (
     build_cpsat_model,
     choose_scale,
     slot_ticks,
+    unknown_bound,
 )
 from aar_opt.solvers.run import check_result
 from tests.helpers import approx, brute_optima, fixture_path, problem_of
@@ -155,3 +156,15 @@ def test_model_exports_as_protobuf(tmp_path) -> None:
     path = tmp_path / "model.pb"
     assert built.model.export_to_file(str(path))
     assert path.stat().st_size > 0
+
+
+def test_a_solve_stopped_before_any_bound_reports_none() -> None:
+    # CP-SAT stopped without a solution reports its unset bound, 0: for mean fuel that would
+    # claim no schedule reaches 0 kg (seen on wave 1,000 x 16 at 40 s, where one has 1155 kg)
+    built = build_cpsat_model(problem_of("generate:wave:12:2:0"),
+                              SolveOptions(objective=Objective.MEAN_FUEL))
+    assert math.isnan(unknown_bound(built, 0.0))
+    assert math.isnan(unknown_bound(built, math.inf))
+    scaled = 1200.0 * built.bound_divisor
+    assert unknown_bound(built, scaled) == built.true_bound(scaled)
+    assert unknown_bound(built, scaled) >= 1200.0 - 1e-6  # a maximisation's upper bound

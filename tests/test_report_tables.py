@@ -164,3 +164,19 @@ def test_a_store_without_provenance_says_not_recorded() -> None:
                "command": "aar-opt bench old.toml", "provenance": None, "sweep": "[]"}]
     text = "\n".join(header_lines([stored_run("p1", "A")], sweeps, ""))
     assert "| 1 | 2026-12-01 | - | 3 | not recorded | not recorded | not recorded |" in text
+
+
+def test_a_bound_that_cuts_off_a_valid_schedule_is_flagged() -> None:
+    from aar_opt.options import Objective
+    from aar_opt.report.analysis import invalid_bounds
+
+    fuel = Objective.MEAN_FUEL  # maximised: a bound must not fall below a schedule's value
+    records = [stored_run("p1", "A", kind=fuel, objective=880.0),
+               stored_run("p1", "B", kind=fuel, status="time_limit_no_solution", objective=None,
+                          bound=5e-7, time_s=40.0),
+               stored_run("p1", "C", kind=fuel, status="feasible", objective=870.0,
+                          bound=880.0 * (1 - 1e-7), time_s=40.0),  # within the tolerance
+               stored_run("p2", "A", objective=100.0),  # minimised: a lower bound above 100
+               stored_run("p2", "B", status="feasible", objective=120.0, bound=101.0)]
+    flagged = {(r.record.instance_name, r.method) for r in invalid_bounds(analyse(records))}
+    assert flagged == {("p1", "B"), ("p2", "B")}

@@ -133,6 +133,22 @@ def profile(runs: Sequence[AnalysedRun], exact_only: bool = True) -> tuple[list[
     return names, performance_profile(matrix)
 
 
+def invalid_bounds(runs: Iterable[AnalysedRun]) -> list[AnalysedRun]:
+    """Exact runs whose bound cuts off the best known value of their problem by more than
+    :data:`AGREEMENT_RTOL` (relative): a lower bound above a valid schedule's objective, or an
+    upper bound below it, claims what a schedule disproves."""
+    found = []
+    for run in runs:
+        r = run.record
+        if not r.exact or r.bound is None or run.best is None:
+            continue
+        slack = AGREEMENT_RTOL * max(abs(run.best), 1.0)
+        if Objective(r.objective_kind).better(run.best, r.bound + (
+                slack if Objective(r.objective_kind).maximise else -slack)):
+            found.append(run)
+    return found
+
+
 def disagreements(runs: Iterable[AnalysedRun]) -> list[AnalysedRun]:
     """Exact runs that claim ``optimal`` with an objective off the best known by > 1e-5, or
     ``infeasible`` where another run found a valid schedule."""

@@ -17,6 +17,7 @@ from aar_opt.report.analysis import (
     analyse,
     disagreements,
     fuel_indexes,
+    invalid_bounds,
     profile,
     settings_label,
 )
@@ -150,20 +151,31 @@ def _fuel_section(runs: Sequence[AnalysedRun], out: Path) -> list[str]:
 
 
 def _agreement_section(runs: Sequence[AnalysedRun]) -> list[str]:
-    wrong = disagreements(runs)
+    wrong, cut = disagreements(runs), invalid_bounds(runs)
     lines = ["## Agreement of the exact solvers", ""]
     if not wrong:
-        return [*lines, f"Every `optimal` result of an exact solver is within {AGREEMENT_RTOL:g} "
-                "(relative) of the best known value of its problem, and no exact solver "
-                "declared a problem `infeasible` that another run solved.", ""]
-    rows = [[r.record.instance_name, r.record.objective_kind, r.record.order,
-             r.record.capacity, r.method, r.record.status, number(r.record.objective, 9),
-             number(r.best, 9), number(r.gap_to_best, 3)] for r in wrong]
-    return [*lines, f"{len(wrong)} exact results contradict the best known value (`optimal` "
-            f"off by more than {AGREEMENT_RTOL:g}, or `infeasible` where a schedule exists):",
-            "",
-            table(["instance", "objective", "order", "capacity", "method", "status",
-                   "objective value", "best known", "gap"], rows, left=6), ""]
+        lines += [f"Every `optimal` result of an exact solver is within {AGREEMENT_RTOL:g} "
+                  "(relative) of the best known value of its problem, and no exact solver "
+                  "declared a problem `infeasible` that another run solved.", ""]
+    else:
+        rows = [[r.record.instance_name, r.record.objective_kind, r.record.order,
+                 r.record.capacity, r.method, r.record.status, number(r.record.objective, 9),
+                 number(r.best, 9), number(r.gap_to_best, 3)] for r in wrong]
+        lines += [f"{len(wrong)} exact results contradict the best known value (`optimal` "
+                  f"off by more than {AGREEMENT_RTOL:g}, or `infeasible` where a schedule "
+                  "exists):", "",
+                  table(["instance", "objective", "order", "capacity", "method", "status",
+                         "objective value", "best known", "gap"], rows, left=6), ""]
+    if not cut:
+        return [*lines, "No bound of an exact solver cuts off the best known value of its "
+                "problem.", ""]
+    rows = [[r.record.instance_name, r.record.objective_kind, r.record.order, r.method,
+             r.record.status, number(r.record.bound, 9), number(r.best, 9)] for r in cut]
+    return [*lines, f"{len(cut)} bounds reported by exact solvers cut off a valid schedule "
+            "(a lower bound above the best known value, or an upper bound below it): they "
+            "are wrong, and the per-problem tables show them as reported.", "",
+            table(["instance", "objective", "order", "method", "status", "bound",
+                   "best known"], rows, left=5), ""]
 
 
 def _failure_section(records: Sequence[RunRecord]) -> list[str]:

@@ -253,6 +253,16 @@ def _add_objective(
     return float(worst.sum()), float(scale)
 
 
+def unknown_bound(built: CpSatModel, scaled_bound: float) -> float:
+    """The bound of a solve that ended without a solution (status ``UNKNOWN``), in true units;
+    NaN where CP-SAT has none. Stopped before it bounded anything (in presolve, say), CP-SAT
+    reports 0, the field's default, which for a maximisation of fuel would claim no schedule
+    reaches 0 kg: 0 and infinities count as no bound."""
+    if scaled_bound == 0.0 or not math.isfinite(scaled_bound):
+        return math.nan
+    return built.true_bound(scaled_bound)
+
+
 def chosen_pairs(problem: Problem, built: CpSatModel, solution: Any) -> IntArray:
     """The pair of each receiver (receivers in instance order) in a CP-SAT solution vector."""
     values = np.asarray(solution, dtype=np.int64)
@@ -367,8 +377,7 @@ class CpSatSolver:
             return no_schedule(self.name, version, Status.INFEASIBLE, options, **common)
         if code not in (cp_model.OPTIMAL, cp_model.FEASIBLE):
             if code == cp_model.UNKNOWN:
-                scaled = float(solver.best_objective_bound)
-                bound = built.true_bound(scaled) if math.isfinite(scaled) else math.nan
+                bound = unknown_bound(built, float(solver.best_objective_bound))
                 return no_schedule(self.name, version, Status.TIME_LIMIT_NO_SOLUTION, options,
                                    "no solution within the limit", bound=bound, **common)
             return no_schedule(self.name, version, Status.ERROR, options,
