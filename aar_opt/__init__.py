@@ -25,14 +25,15 @@ from typing import TYPE_CHECKING, Any
 __version__ = "0.1.0"
 
 __all__ = [
-    "InputError", "Instance", "NotApplicableError", "Objective", "Objectives", "Order",
-    "Result", "Schedule", "SolverInfo", "Status", "Validation", "export", "generate",
-    "list_solvers", "load_instance", "load_schedule", "make_schedule", "save_instance",
-    "save_schedule", "simulate", "solve", "validate",
+    "Generated", "InputError", "Instance", "NotApplicableError", "Objective", "Objectives",
+    "Order", "Result", "Schedule", "SolverInfo", "Status", "Validation", "export", "generate",
+    "generate_with_witness", "list_solvers", "load_instance", "load_schedule",
+    "make_schedule", "save_instance", "save_schedule", "simulate", "solve", "validate",
 ]
 
 if TYPE_CHECKING:
     from aar_opt.api import (
+        Generated,
         InputError,
         Instance,
         NotApplicableError,
@@ -46,6 +47,7 @@ if TYPE_CHECKING:
         Validation,
         export,
         generate,
+        generate_with_witness,
         list_solvers,
         load_instance,
         load_schedule,

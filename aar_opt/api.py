@@ -26,6 +26,7 @@ from typing import TYPE_CHECKING, Any
 
 from aar_opt import instance_format as _instance_format
 from aar_opt import schedule as _schedule
+from aar_opt.generate import Generated
 from aar_opt.generate import generate as _generate
 from aar_opt.instance import Instance
 from aar_opt.options import (
@@ -198,8 +199,23 @@ def generate(family: str, receivers: int, tankers: int = 1, seed: int = 0,
     >>> instance.name, instance.n_receivers, instance.n_tankers
     ('paper-n5-k1-s0', 5, 1)
     """
+    return generate_with_witness(family, receivers, tankers, seed, tightness).instance
+
+
+def generate_with_witness(family: str, receivers: int, tankers: int = 1, seed: int = 0,
+                          tightness: float = 0.0) -> Generated:
+    """As :func:`generate`, with the witness schedule that makes the instance feasible
+    (``witness``, valid in the fixed order with capacity) and the number of seeded draws
+    the generator took (``draws``).
+
+    Examples
+    --------
+    >>> made = generate_with_witness("paper", 5, 1, seed=0)
+    >>> validate(made.instance, made.witness).valid
+    True
+    """
     with _input_errors():
-        return _generate(family, receivers, tankers, seed, tightness).instance
+        return _generate(family, receivers, tankers, seed, tightness)
 
 
 # --------------------------------------------------------------------------- solve

@@ -48,6 +48,9 @@ def test_generate_is_seeded_and_sized(instance: aar_opt.Instance) -> None:
     assert (instance.n_receivers, instance.n_tankers) == (N, K)
     assert aar_opt.generate(FAMILY, N, K, seed=SEED) == instance
     assert aar_opt.generate(FAMILY, N, K, seed=SEED + 1) != instance
+    made = aar_opt.generate_with_witness(FAMILY, N, K, seed=SEED)
+    assert made.instance == instance and made.draws >= 1
+    assert aar_opt.validate(instance, made.witness).valid
 
 
 def test_instance_file_round_trip(instance: aar_opt.Instance, tmp_path: Path) -> None:

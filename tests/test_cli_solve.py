@@ -148,12 +148,15 @@ def test_rejected_schedule_is_an_error_exit_one(
     ["solve", "{hand}", "--solver", "highs", "--gap", "2"],
     ["solve", "{hand}", "--solver", "highs", "--objective", "speed"],
     ["export", "{hand}", "--format", "xls", "-o", "x"],
+    ["solve", "{hand}", "--solver", "dp"],  # dp does not apply with capacity on
 ])
 def test_bad_input_exits_two(hand_file: Path, argv: list[str],
                              capsys: pytest.CaptureFixture[str]) -> None:
     assert main([a.format(hand=hand_file) for a in argv]) == 2
     err = capsys.readouterr().err
     assert err.startswith("aar-opt: error:") and err.count("\n") == 1
+    if "dp" in argv:
+        assert err == "aar-opt: error: dp does not apply: capacity on not supported\n"
 
 
 def test_solvers_lists_every_registered_solver(capsys: pytest.CaptureFixture[str]) -> None:

@@ -8,17 +8,10 @@ maximised); ``cpsat`` writes the CP-SAT model protobuf (text format when FILE en
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 from typing import Any
 
-from aar_opt.commands.solve import add_model_options, options_from_args
-from aar_opt.instance_format import load_instance
-from aar_opt.model import build_model
-from aar_opt.model.export import write_milp
-from aar_opt.options import SolveOptions
-from aar_opt.slots import build_problem
-
-FORMATS = ("mps", "lp", "cpsat")
+from aar_opt.api import EXPORT_FORMATS as FORMATS
+from aar_opt.commands.solve import add_model_options, model_arguments
 
 
 def register(subparsers: Any) -> None:
@@ -31,27 +24,11 @@ def register(subparsers: Any) -> None:
     parser.set_defaults(func=run)
 
 
-def export_model(instance_path: str | Path, file_format: str, options: SolveOptions,
-                 output: str | Path) -> dict[str, Any]:
-    """Build and write the model; returns its sizes (and the CP-SAT scale for ``cpsat``)."""
-    problem = build_problem(load_instance(instance_path))
-    if file_format == "cpsat":
-        from aar_opt.solvers.cpsat import build_cpsat_model
-
-        built = build_cpsat_model(problem, options)
-        if not built.model.export_to_file(str(output)):
-            raise OSError(f"CP-SAT could not write {output}")
-        proto = built.model.proto
-        return {"variables": len(proto.variables), "constraints": len(proto.constraints),
-                "ticks_per_unit": built.ticks_per_unit}
-    model = build_model(problem, options)
-    write_milp(model, output, file_format)
-    return model.summary()
-
-
 def run(args: argparse.Namespace) -> int:
-    """Write the model file and print its sizes."""
-    sizes = export_model(args.instance, args.format, options_from_args(args), args.output)
+    """Write the model file (:func:`aar_opt.api.export`) and print its sizes."""
+    from aar_opt.api import export
+
+    sizes = export(args.instance, args.format, args.output, **model_arguments(args))
     shown = ", ".join(f"{k} {v}" for k, v in sizes.items() if not isinstance(v, dict))
     print(f"wrote {args.output} ({args.format}: {shown})")
     return 0

@@ -5,8 +5,8 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from aar_opt.generate import FAMILIES, generate
-from aar_opt.instance_format import save_instance
+from aar_opt.api import generate_with_witness, save_instance
+from aar_opt.generate import FAMILIES
 
 
 def register(subparsers: Any) -> None:
@@ -28,7 +28,8 @@ def register(subparsers: Any) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Generate, write the instance and print ``name n tankers draws``."""
-    made = generate(args.family, args.receivers, args.tankers, args.seed, args.tightness)
+    made = generate_with_witness(args.family, args.receivers, args.tankers, args.seed,
+                                 args.tightness)
     save_instance(made.instance, args.output)
     instance = made.instance
     print(f"{instance.name}: {instance.n_receivers} receivers, {instance.n_tankers} tankers, "

@@ -7,9 +7,8 @@ import json
 import math
 from typing import Any
 
-from aar_opt.instance_format import load_instance
-from aar_opt.schedule import load_schedule
-from aar_opt.sim import DEFAULT_STEP_S, parse_failure, simulate, write_trajectories
+from aar_opt.api import simulate
+from aar_opt.sim import DEFAULT_STEP_S, write_trajectories
 
 
 def register(subparsers: Any) -> None:
@@ -81,11 +80,8 @@ def _print_summary(report: dict[str, Any]) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Simulate; exit 0 when every receiver was refuelled, 1 when some was not."""
-    instance = load_instance(args.instance)
-    schedule = load_schedule(args.schedule, instance)
-    failures = [parse_failure(instance, schedule, text) for text in args.fail_docking]
-    result = simulate(instance, schedule, step_s=args.step, failures=failures,
-                      solver=args.solver)
+    result = simulate(args.instance, args.schedule, step_s=args.step,
+                      fail_docking=args.fail_docking, solver=args.solver)
     if args.trajectories:
         write_trajectories(result, args.trajectories)
     if args.plot:

@@ -9,10 +9,8 @@ import argparse
 import json
 from typing import Any
 
-from aar_opt.instance_format import load_instance
+from aar_opt.api import validate
 from aar_opt.options import Order
-from aar_opt.schedule import load_schedule
-from aar_opt.validate import validate
 
 
 def register(subparsers: Any) -> None:
@@ -27,10 +25,8 @@ def register(subparsers: Any) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    """Validate; print the verdict, the violations and the objectives."""
-    instance = load_instance(args.instance)
-    schedule = load_schedule(args.schedule, instance)
-    result = validate(instance, schedule, args.order, capacity=not args.no_capacity)
+    """Validate (:func:`aar_opt.api.validate`); print the verdict, violations, objectives."""
+    result = validate(args.instance, args.schedule, args.order, capacity=not args.no_capacity)
     if args.json:
         print(json.dumps(result.to_dict(), indent=1))
     else:
