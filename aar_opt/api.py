@@ -427,7 +427,7 @@ def solve(instance: InstanceLike, solver: str = "auto", objective: Objective | s
 
 
 def validate(instance: InstanceLike, schedule: ScheduleLike | Result,
-             order: Order | str = "fixed", capacity: bool = True) -> Validation:
+             order: Order | str | None = None, capacity: bool | None = None) -> Validation:
     """Check a schedule against every constraint and recompute its objectives.
 
     The validator uses the instance and the schedule alone, nothing a solver built.
@@ -436,10 +436,11 @@ def validate(instance: InstanceLike, schedule: ScheduleLike | Result,
     ----------
     instance : Instance or path
     schedule : Schedule, Result or path
-    order : str
-        The sequencing C3 to check: ``fixed``, ``classes`` or ``free``.
-    capacity : bool
-        Check the queue capacity C4.
+    order : str, optional
+        The sequencing C3 to check: ``fixed``, ``classes`` or ``free``; by default the
+        order a :class:`Result` was solved in, else ``fixed``.
+    capacity : bool, optional
+        Check the queue capacity C4; by default as a :class:`Result` was solved, else True.
 
     Returns
     -------
@@ -463,6 +464,9 @@ def validate(instance: InstanceLike, schedule: ScheduleLike | Result,
     checked = _instance(instance)
     plan = _schedule_of(schedule, checked)
     with _input_errors():
+        solved = schedule.options if isinstance(schedule, Result) else SolveOptions()
+        order = solved.order if order is None else order
+        capacity = solved.capacity if capacity is None else capacity
         if order not in {str(o) for o in Order}:
             raise ValueError(f"order {order!r} must be one of {', '.join(map(str, Order))}")
         return _validate(checked, plan, Order(order), capacity=capacity)

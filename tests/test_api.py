@@ -155,6 +155,17 @@ def test_validate_accepts_the_schedule_and_rejects_a_tampered_one(
     assert instance.receivers.ids[1] in slot[0].message
 
 
+def test_validate_a_result_checks_the_order_it_was_solved_in(
+    instance: aar_opt.Instance,
+) -> None:
+    free = aar_opt.solve(instance, solver="highs", order="free", capacity=False)
+    assert aar_opt.validate(instance, free).valid
+    verdict = aar_opt.validate(instance, free.schedule, order="fixed", capacity=True)
+    # the free optimum of this instance breaks the paper's order (if this ever holds, pick
+    # an instance where it does not)
+    assert not verdict.valid and {v.kind for v in verdict.violations} <= {"order", "capacity"}
+
+
 def test_schedule_file_round_trip(instance: aar_opt.Instance, result: aar_opt.Result,
                                   tmp_path: Path) -> None:
     path = tmp_path / "plan.json"
