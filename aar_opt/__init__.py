@@ -3,7 +3,7 @@
 The Python interface is :mod:`aar_opt.api`, its names re-exported here::
 
     import aar_opt
-    instance = aar_opt.generate("paper", 5, 1, seed=0)
+    instance = aar_opt.generate_instance("paper", 5, 1, seed=0)
     result = aar_opt.solve(instance, solver="highs")
 
 The pipeline, one module per stage: :mod:`aar_opt.instance` (data) and
@@ -18,17 +18,16 @@ flies a schedule.
 from __future__ import annotations
 
 import importlib
-import sys
-import types
 from typing import TYPE_CHECKING, Any
 
 __version__ = "0.1.0"
 
 __all__ = [
     "Generated", "InputError", "Instance", "NotApplicableError", "Objective", "Objectives",
-    "Order", "Result", "Schedule", "SolverInfo", "Status", "Validation", "export", "generate",
-    "generate_with_witness", "list_solvers", "load_instance", "load_schedule",
-    "make_schedule", "save_instance", "save_schedule", "simulate", "solve", "validate",
+    "Order", "Result", "Schedule", "SolverInfo", "Status", "Validation", "export",
+    "generate_instance", "generate_with_witness", "list_solvers", "load_instance",
+    "load_schedule", "make_schedule", "save_instance", "save_schedule", "simulate", "solve",
+    "validate_schedule",
 ]
 
 if TYPE_CHECKING:
@@ -46,7 +45,7 @@ if TYPE_CHECKING:
         Status,
         Validation,
         export,
-        generate,
+        generate_instance,
         generate_with_witness,
         list_solvers,
         load_instance,
@@ -56,7 +55,7 @@ if TYPE_CHECKING:
         save_schedule,
         simulate,
         solve,
-        validate,
+        validate_schedule,
     )
 
 
@@ -65,24 +64,3 @@ def __getattr__(name: str) -> Any:
     if name in __all__:
         return getattr(importlib.import_module("aar_opt.api"), name)
     raise AttributeError(f"module 'aar_opt' has no attribute {name!r}")
-
-
-class _Package(types.ModuleType):
-    """The package, whose ``generate`` and ``validate`` stay the API's functions.
-
-    Importing the stage modules :mod:`aar_opt.generate` and :mod:`aar_opt.validate` binds
-    them as attributes of the package under those names; here that binding is dropped, so
-    ``aar_opt.validate`` is the function whatever was imported before. The modules stay
-    importable (``from aar_opt.validate import Validation``); only ``aar_opt.validate.X``
-    attribute access to them is lost.
-    """
-
-    def __setattr__(self, name: str, value: Any) -> None:
-        if name in _SHADOWED and isinstance(value, types.ModuleType):
-            return
-        super().__setattr__(name, value)
-
-
-# API names that are also the names of stage modules
-_SHADOWED = frozenset({"generate", "validate"})
-sys.modules[__name__].__class__ = _Package

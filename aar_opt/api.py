@@ -12,7 +12,7 @@ does; a solver that does not apply to the options raises :class:`NotApplicableEr
 schedule the validator rejects are statuses of the :class:`Result`, not exceptions.
 
 Solver libraries, the MILP model and the simulation are imported by the calls that use
-them, so ``generate``, ``validate`` and the file functions need numpy alone.
+them, so ``generate_instance``, ``validate_schedule`` and the file functions need numpy alone.
 """
 
 from __future__ import annotations
@@ -153,7 +153,7 @@ def save_instance(instance: Instance, path: str | Path) -> None:
 def load_schedule(path: str | Path, instance: InstanceLike) -> Schedule:
     """Read an ``aar-opt/schedule@1`` JSON file against ``instance`` (ids to indices).
 
-    A broken schedule (a receiver missing or twice) loads: :func:`validate` reports it.
+    A broken schedule (a receiver missing or twice) loads: :func:`validate_schedule` reports it.
     :class:`InputError` for what cannot be read (unknown ids, wrong kinds, a bad side).
     """
     return _schedule_of(path, _instance(instance))
@@ -172,7 +172,7 @@ def save_schedule(result: Result, path: str | Path) -> None:
         Path(path).write_text(json.dumps(document, indent=1) + "\n")
 
 
-def generate(family: str, receivers: int, tankers: int = 1, seed: int = 0,
+def generate_instance(family: str, receivers: int, tankers: int = 1, seed: int = 0,
              tightness: float = 0.0) -> Instance:
     """A seeded instance of a family, feasible by construction (a witness schedule exists).
 
@@ -195,7 +195,7 @@ def generate(family: str, receivers: int, tankers: int = 1, seed: int = 0,
 
     Examples
     --------
-    >>> instance = generate("paper", 5, 1, seed=0)
+    >>> instance = generate_instance("paper", 5, 1, seed=0)
     >>> instance.name, instance.n_receivers, instance.n_tankers
     ('paper-n5-k1-s0', 5, 1)
     """
@@ -204,14 +204,14 @@ def generate(family: str, receivers: int, tankers: int = 1, seed: int = 0,
 
 def generate_with_witness(family: str, receivers: int, tankers: int = 1, seed: int = 0,
                           tightness: float = 0.0) -> Generated:
-    """As :func:`generate`, with the witness schedule that makes the instance feasible
+    """As :func:`generate_instance`, with the witness schedule that makes the instance feasible
     (``witness``, valid in the fixed order with capacity) and the number of seeded draws
     the generator took (``draws``).
 
     Examples
     --------
     >>> made = generate_with_witness("paper", 5, 1, seed=0)
-    >>> validate(made.instance, made.witness).valid
+    >>> validate_schedule(made.instance, made.witness).valid
     True
     """
     with _input_errors():
@@ -396,12 +396,12 @@ def solve(instance: InstanceLike, solver: str = "auto", objective: Objective | s
 
     Examples
     --------
-    >>> result = solve(generate("paper", 5, 1, seed=0), solver="highs")
+    >>> result = solve(generate_instance("paper", 5, 1, seed=0), solver="highs")
     >>> result.status, result.is_optimal(), result.is_feasible()
     (<Status.OPTIMAL: 'optimal'>, True, True)
     >>> round(result.objective, 1) == round(result.objectives.total_time_s, 1)
     True
-    >>> solve(generate("paper", 5, 1, seed=0), solver="dp")  # dp needs capacity=False
+    >>> solve(generate_instance("paper", 5, 1, seed=0), solver="dp")  # dp needs capacity=False
     Traceback (most recent call last):
     ...
     aar_opt.api.NotApplicableError: dp does not apply: capacity on not supported
@@ -426,7 +426,7 @@ def solve(instance: InstanceLike, solver: str = "auto", objective: Objective | s
 # --------------------------------------------------------------------------- check, fly
 
 
-def validate(instance: InstanceLike, schedule: ScheduleLike | Result,
+def validate_schedule(instance: InstanceLike, schedule: ScheduleLike | Result,
              order: Order | str | None = None, capacity: bool | None = None) -> Validation:
     """Check a schedule against every constraint and recompute its objectives.
 
@@ -452,13 +452,13 @@ def validate(instance: InstanceLike, schedule: ScheduleLike | Result,
 
     Examples
     --------
-    >>> instance = generate("paper", 5, 1, seed=0)
+    >>> instance = generate_instance("paper", 5, 1, seed=0)
     >>> plan = solve(instance, solver="bnb").schedule
-    >>> validate(instance, plan).valid
+    >>> validate_schedule(instance, plan).valid
     True
     >>> broken = make_schedule(plan.receiver[1:], plan.tanker[1:], plan.side[1:],
     ...                        plan.passes[1:], plan.time_s[1:])
-    >>> [(v.kind, v.receiver) for v in validate(instance, broken).violations]
+    >>> [(v.kind, v.receiver) for v in validate_schedule(instance, broken).violations]
     [('missing', 'R1')]
     """
     checked = _instance(instance)
@@ -543,7 +543,7 @@ def export(instance: InstanceLike, format: str, path: str | Path,
     --------
     >>> import os, tempfile
     >>> path = os.path.join(tempfile.mkdtemp(), "paper.mps")
-    >>> sizes = export(generate("paper", 5, 1, seed=0), "mps", path)
+    >>> sizes = export(generate_instance("paper", 5, 1, seed=0), "mps", path)
     >>> os.path.getsize(path) > 0
     True
     """

@@ -23,7 +23,7 @@ TIME_LIMIT_S = 30.0
 
 @pytest.fixture(scope="module")
 def instance() -> aar_opt.Instance:
-    return aar_opt.generate(FAMILY, N, K, seed=SEED)
+    return aar_opt.generate_instance(FAMILY, N, K, seed=SEED)
 
 
 @pytest.fixture(scope="module")
@@ -46,11 +46,11 @@ def _setting(info: aar_opt.SolverInfo) -> tuple[str, bool]:
 
 def test_generate_is_seeded_and_sized(instance: aar_opt.Instance) -> None:
     assert (instance.n_receivers, instance.n_tankers) == (N, K)
-    assert aar_opt.generate(FAMILY, N, K, seed=SEED) == instance
-    assert aar_opt.generate(FAMILY, N, K, seed=SEED + 1) != instance
+    assert aar_opt.generate_instance(FAMILY, N, K, seed=SEED) == instance
+    assert aar_opt.generate_instance(FAMILY, N, K, seed=SEED + 1) != instance
     made = aar_opt.generate_with_witness(FAMILY, N, K, seed=SEED)
     assert made.instance == instance and made.draws >= 1
-    assert aar_opt.validate(instance, made.witness).valid
+    assert aar_opt.validate_schedule(instance, made.witness).valid
 
 
 def test_instance_file_round_trip(instance: aar_opt.Instance, tmp_path: Path) -> None:
@@ -139,16 +139,16 @@ def test_validate_accepts_the_schedule_and_rejects_a_tampered_one(
     instance: aar_opt.Instance, result: aar_opt.Result,
 ) -> None:
     assert result.schedule is not None
-    verdict = aar_opt.validate(instance, result.schedule)
+    verdict = aar_opt.validate_schedule(instance, result.schedule)
     assert verdict.valid and verdict.objectives is not None
     assert agree(verdict.objectives.total_time_s, result.objective)
-    assert aar_opt.validate(instance, result).valid  # a Result stands for its schedule
+    assert aar_opt.validate_schedule(instance, result).valid  # a Result stands for its schedule
     plan = result.schedule
     # receiver 0 moved into receiver 1's slot: two receivers in one slot (C2)
     tanker, side, passes = (np.array(a) for a in (plan.tanker, plan.side, plan.passes))
     tanker[0], side[0], passes[0] = tanker[1], side[1], passes[1]
     tampered = aar_opt.make_schedule(plan.receiver, tanker, side, passes)
-    verdict = aar_opt.validate(instance, tampered)
+    verdict = aar_opt.validate_schedule(instance, tampered)
     assert not verdict.valid
     slot = [v for v in verdict.violations if v.kind == "slot"]
     assert slot and instance.receivers.ids[0] in slot[0].message
@@ -159,8 +159,8 @@ def test_validate_a_result_checks_the_order_it_was_solved_in(
     instance: aar_opt.Instance,
 ) -> None:
     free = aar_opt.solve(instance, solver="highs", order="free", capacity=False)
-    assert aar_opt.validate(instance, free).valid
-    verdict = aar_opt.validate(instance, free.schedule, order="fixed", capacity=True)
+    assert aar_opt.validate_schedule(instance, free).valid
+    verdict = aar_opt.validate_schedule(instance, free.schedule, order="fixed", capacity=True)
     # the free optimum of this instance breaks the paper's order (if this ever holds, pick
     # an instance where it does not)
     assert not verdict.valid and {v.kind for v in verdict.violations} <= {"order", "capacity"}
@@ -172,7 +172,7 @@ def test_schedule_file_round_trip(instance: aar_opt.Instance, result: aar_opt.Re
     aar_opt.save_schedule(result, path)
     assert json.loads(path.read_text())["format"] == "aar-opt/schedule@1"
     assert aar_opt.load_schedule(path, instance) == result.schedule
-    assert aar_opt.validate(instance, path).valid
+    assert aar_opt.validate_schedule(instance, path).valid
 
 
 def test_simulate_flies_the_plan(instance: aar_opt.Instance, result: aar_opt.Result) -> None:
@@ -251,7 +251,7 @@ def test_bad_instance_built_in_code_names_field_and_aircraft(
     with pytest.raises(InputError, match=message):
         aar_opt.solve(bad, solver="highs")
     with pytest.raises(InputError, match=message):
-        aar_opt.validate(bad, result)
+        aar_opt.validate_schedule(bad, result)
 
 
 def test_wrong_kind_is_an_input_error_too(tmp_path: Path) -> None:
@@ -282,9 +282,9 @@ def test_bad_files_names_and_ids(instance: aar_opt.Instance, result: aar_opt.Res
     with pytest.raises(InputError, match="absent.json"):
         aar_opt.load_instance(tmp_path / "absent.json")
     with pytest.raises(InputError, match="family 'ocean' must be one of paper, "):
-        aar_opt.generate("ocean", 5)
+        aar_opt.generate_instance("ocean", 5)
     with pytest.raises(InputError, match="receivers 0 must be >= 1"):
-        aar_opt.generate("paper", 0)
+        aar_opt.generate_instance("paper", 0)
     with pytest.raises(InputError, match="format 'xls' must be one of mps, lp, cpsat"):
         aar_opt.export(instance, "xls", tmp_path / "x.xls")
     with pytest.raises(InputError, match="unknown receiver id 'R99'"):
@@ -295,7 +295,7 @@ def test_bad_files_names_and_ids(instance: aar_opt.Instance, result: aar_opt.Res
     path = tmp_path / "plan.json"
     path.write_text(json.dumps(document))
     with pytest.raises(InputError, match="R99"):
-        aar_opt.validate(instance, path)
+        aar_opt.validate_schedule(instance, path)
 
 
 def test_no_schedule_to_save_or_check(instance: aar_opt.Instance, tmp_path: Path) -> None:
@@ -303,7 +303,7 @@ def test_no_schedule_to_save_or_check(instance: aar_opt.Instance, tmp_path: Path
     with pytest.raises(InputError, match="no schedule"):
         aar_opt.save_schedule(relaxed, tmp_path / "plan.json")
     with pytest.raises(InputError, match="has no schedule"):
-        aar_opt.validate(instance, relaxed)
+        aar_opt.validate_schedule(instance, relaxed)
 
 
 def test_infeasibility_is_a_status_not_an_exception() -> None:
@@ -312,11 +312,3 @@ def test_infeasibility_is_a_status_not_an_exception() -> None:
     solved = aar_opt.solve(fixture_path("infeasible"), solver="highs")
     assert solved.is_infeasible() and solved.has_result() and not solved.is_feasible()
     assert "fuel deadline" in solved.message
-
-
-def test_stage_modules_do_not_shadow_the_api() -> None:
-    import aar_opt.generate  # noqa: F401  the stage module, bound under the same name
-    from aar_opt.validate import Validation  # noqa: F401
-
-    assert callable(aar_opt.generate) and callable(aar_opt.validate)
-    assert aar_opt.validate is aar_opt.api.validate

@@ -9,7 +9,7 @@ import argparse
 import json
 from typing import Any
 
-from aar_opt.api import validate
+from aar_opt.api import validate_schedule
 from aar_opt.options import Order
 
 
@@ -25,8 +25,10 @@ def register(subparsers: Any) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    """Validate (:func:`aar_opt.api.validate`); print the verdict, violations, objectives."""
-    result = validate(args.instance, args.schedule, args.order, capacity=not args.no_capacity)
+    """Validate (:func:`aar_opt.api.validate_schedule`); print the verdict, violations and
+    objectives."""
+    result = validate_schedule(args.instance, args.schedule, args.order,
+                               capacity=not args.no_capacity)
     if args.json:
         print(json.dumps(result.to_dict(), indent=1))
     else:
