@@ -23,8 +23,9 @@ import numpy as np
 
 from aar_opt.generate import generate
 from aar_opt.options import SolveOptions
+from aar_opt.report.plots import fuel_bars
 from aar_opt.sim import simulate
-from aar_opt.sim.figures import plot_fuel_indexes, plot_tracks
+from aar_opt.sim.figures import plot_tracks
 from aar_opt.slots import build_problem
 from aar_opt.solvers.run import solve
 
@@ -65,10 +66,9 @@ def main() -> None:
               f"  met {result.all_met}  separation {result.separation.distance_m:.0f} m")
         if solver == "highs":
             optimal = result
-    plot_fuel_indexes(
-        [r["label"] for r in rows], [r["simulated_min_fuel_kg"] for r in rows],
-        [r["simulated_mean_fuel_kg"] for r in rows], out / "fig9_fuel_indexes.png",
-        title=f"Fuel at refuel start in simulation, {instance.name}")
+    fuel_bars([r["label"] for r in rows], [r["simulated_min_fuel_kg"] for r in rows],
+              [r["simulated_mean_fuel_kg"] for r in rows], out / "fig9_fuel_indexes.png",
+              f"Fuel at refuel start in simulation, {instance.name}")
     assert optimal is not None
     plot_tracks(optimal, out / "fig10_trajectories.png",
                 title=f"Trajectories under the mean-fuel optimal plan, {instance.name}")

@@ -1,12 +1,12 @@
-"""The paper's figures from simulations: Fig. 9 (fuel indexes) and Fig. 10 (trajectories).
+"""The paper's Fig. 10 from a simulation: the trajectories (Fig. 9, the fuel indexes, is
+:func:`aar_opt.report.plots.fuel_bars`).
 
-Both draw with matplotlib's non-interactive Agg backend into a file.
+It draws with matplotlib's non-interactive Agg backend into a file.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
 from pathlib import Path
 
 import matplotlib
@@ -74,25 +74,4 @@ def plot_tracks(result: SimResult, path: str | Path, title: str | None = None) -
     fig.suptitle(title or f"Receiver tracks, {result.instance.name}")
     fig.tight_layout()
     fig.savefig(path, dpi=120)
-    plt.close(fig)
-
-
-def plot_fuel_indexes(
-    labels: Sequence[str], min_fuel_kg: Sequence[float], mean_fuel_kg: Sequence[float],
-    path: str | Path, title: str = "Fuel at refuel start",
-) -> None:
-    """Fig. 9: minimum and mean fuel at refuel start (kg) per simulated assignment."""
-    x = np.arange(len(labels))
-    fig, ax = plt.subplots(figsize=(10, 4.5))
-    ax.bar(x - 0.2, min_fuel_kg, width=0.4, label="minimum fuel")
-    ax.bar(x + 0.2, mean_fuel_kg, width=0.4, label="mean fuel")
-    low = min(min(min_fuel_kg), min(mean_fuel_kg))
-    high = max(max(min_fuel_kg), max(mean_fuel_kg))
-    ax.set_ylim(max(0.0, low - 0.15 * (high - low) - 20), high + 0.1 * (high - low) + 10)
-    ax.set_xticks(x, labels, rotation=20)
-    ax.set_ylabel("fuel (kg)")
-    ax.set_title(title)
-    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0))
-    fig.tight_layout()
-    fig.savefig(path, dpi=130)
     plt.close(fig)
