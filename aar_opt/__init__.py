@@ -28,7 +28,7 @@ __all__ = [
     "generate_instance", "generate_with_witness", "list_solvers", "load_instance",
     "load_schedule", "make_schedule", "save_instance", "save_schedule", "simulate", "solve",
     "validate_schedule",
-]
+]  # the names of aar_opt.api.__all__ (a test checks they agree)
 
 if TYPE_CHECKING:
     from aar_opt.api import (

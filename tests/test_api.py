@@ -312,3 +312,8 @@ def test_infeasibility_is_a_status_not_an_exception() -> None:
     solved = aar_opt.solve(fixture_path("infeasible"), solver="highs")
     assert solved.is_infeasible() and solved.has_result() and not solved.is_feasible()
     assert "fuel deadline" in solved.message
+
+
+def test_the_package_exports_the_api() -> None:
+    assert aar_opt.__all__ == aar_opt.api.__all__
+    assert all(getattr(aar_opt, name) is getattr(aar_opt.api, name) for name in aar_opt.__all__)
