@@ -127,7 +127,9 @@ def test_the_per_problem_rows_give_size_status_values_gap_and_the_ratio_to_the_f
     records = [stored_run("p1", "A", time_s=2.0, nodes=7, extra=model),
                stored_run("p1", "B", time_s=5.0),
                stored_run("p1", "C", status="feasible", objective=110.0, bound=88.0,
-                          time_s=20.0, nodes=40)]
+                          time_s=20.0, nodes=40),
+               stored_run("p1", "H", exact=False, status="feasible", objective=120.0,
+                          time_s=0.5)]  # a heuristic: listed last, no ratio to a proof
     rows = problem_rows(cases(analyse(records)), noise=1.2)
     assert rows[0][:7] == ["p1", "paper", "11 x 1", 12, 30, 95, "medium"]
     assert rows[0][7:] == ["A", "optimal", "2", "-", 7, "100", "100", "0 %", 1, "fastest"]
@@ -135,6 +137,7 @@ def test_the_per_problem_rows_give_size_status_values_gap_and_the_ratio_to_the_f
     # C: gap |110 - 88| / 110 = 20 %; unsolved, so no ratio
     assert rows[2][7:] == ["C", "feasible", "20", "-", 40, "110", "88", "20 %", 1, ""]
     assert rows[1][:7] == [""] * 7
+    assert rows[3][7] == "H" and rows[3][-1] == ""
 
 
 def test_the_header_gives_the_provenance_of_each_sweep(tmp_path: Path) -> None:

@@ -8,8 +8,9 @@ a MILP solver of the store built it; ``-`` when none did) and its label
 (:func:`aar_opt.report.cases.difficulty`). Each method's row gives its case over solver
 seeds (:mod:`aar_opt.report.cases`): the median counted time and its interquartile range,
 and the status, nodes, primal value (the incumbent), dual value (the bound) and final gap of
-its median run. The last column compares the solved cases of a problem with its fastest: the
-ratio of times, and ``within noise`` where :func:`aar_opt.report.cases.within_noise` says so.
+its median run. The last column compares the exact methods' solved cases of a problem with
+its fastest: the ratio of times, and ``within noise`` where
+:func:`aar_opt.report.cases.within_noise` says so.
 """
 
 from __future__ import annotations
@@ -62,8 +63,8 @@ def _status(case: Case) -> str:
 
 
 def _against(case: Case, fastest: Case | None, noise: float) -> str:
-    if fastest is None or case.solved < len(case.runs):
-        return ""
+    if fastest is None or not case.exact or case.solved < len(case.runs):
+        return ""  # heuristics prove nothing: no ratio to a proof
     if case is fastest:
         return "fastest"
     ratio = case.median_s / max(fastest.median_s, 1e-9)
@@ -122,7 +123,7 @@ def problem_section(settings: Sequence[tuple[str, list[Case]]], noise: float,
         "solver seeds (build plus solve; the limit when unsolved) and its interquartile range, "
         "and of the median run the nodes, the primal value (incumbent), the dual value "
         "(bound) and the final gap in per cent; objectives in their own units (s for times, kg for "
-        "fuel). The last column gives a solved run's time over the fastest proof's; "
+        "fuel). The last column gives an exact solver's solved time over the fastest proof's; "
         f"\"within noise\" marks a difference below the noise: overlapping interquartile "
         f"ranges, or for single runs a ratio under {number(noise, 3)} ({noise_source}).", "",
     ]

@@ -61,13 +61,13 @@ def _rule(orders: set[Order], capacity: bool, objectives: frozenset[Objective], 
 FIXED, CLASSES, FREE = Order.FIXED, Order.CLASSES, Order.FREE
 RULES: tuple[Rule, ...] = (
     _rule({FIXED}, False, MEASURED, "dp", SPECIAL,
-          "proved every case, 11 to 2,000 receivers, 6.8x-1,149x faster than HiGHS and "
-          "CP-SAT wherever they proved it; 100,000 receivers in about 3 s"),
+          "proved every case, 11 to 2,000 receivers, 21.6x-1,441x faster than HiGHS and "
+          "CP-SAT wherever they proved it; 100,000 receivers in 1.5-2.2 s"),
     _rule({FIXED}, False, UNMEASURED, "dp", None,
           "not measured for this objective; dp is exact for it and the fastest measured "
           f"method for the other objectives in this setting ({SPECIAL})"),
     _rule({FREE}, False, MEASURED, "lap", SPECIAL,
-          "proved every case, 11 to 2,000 receivers, 8.2x-4,176x faster than HiGHS and "
+          "proved every case, 11 to 2,000 receivers, 11.1x-4,783x faster than HiGHS and "
           "CP-SAT wherever they proved it"),
     _rule({FREE}, False, UNMEASURED, "lap", None,
           "not measured for this objective; lap is exact for it and the fastest measured "
