@@ -74,7 +74,13 @@ class InputError(ValueError):
 
 class NotApplicableError(InputError):
     """The named solver does not apply to the problem or the options; the message is the
-    solver's reason (e.g. ``dp does not apply: order free not supported ...``)."""
+    solver's reason (e.g. ``dp does not apply: order free not supported ...``), and
+    ``result`` the refusal as a :class:`Result` (status ``error``, that reason its message),
+    which the command line prints as its answer."""
+
+    def __init__(self, result: Result) -> None:
+        super().__init__(result.message)
+        self.result = result
 
 
 @contextlib.contextmanager
@@ -296,7 +302,7 @@ def solve(instance: InstanceLike, solver: str = "auto", objective: Objective | s
         # run.solve turns a crashing solver into an error result: what escapes is the name
         checked = run.solve(problem, solver, options)
     if not checked.applies:
-        raise NotApplicableError(checked.result.message)
+        raise NotApplicableError(Result._of(problem, checked))
     return Result._of(problem, checked)
 
 

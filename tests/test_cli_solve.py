@@ -148,15 +148,21 @@ def test_rejected_schedule_is_an_error_exit_one(
     ["solve", "{hand}", "--solver", "highs", "--gap", "2"],
     ["solve", "{hand}", "--solver", "highs", "--objective", "speed"],
     ["export", "{hand}", "--format", "xls", "-o", "x"],
-    ["solve", "{hand}", "--solver", "dp"],  # dp does not apply with capacity on
 ])
 def test_bad_input_exits_two(hand_file: Path, argv: list[str],
                              capsys: pytest.CaptureFixture[str]) -> None:
     assert main([a.format(hand=hand_file) for a in argv]) == 2
     err = capsys.readouterr().err
     assert err.startswith("aar-opt: error:") and err.count("\n") == 1
-    if "dp" in argv:
-        assert err == "aar-opt: error: dp does not apply: capacity on not supported\n"
+
+
+def test_a_solver_that_does_not_apply_is_no_result_exit_one(
+        hand_file: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    # dp does not apply with capacity on: an error answer with the reason (SPEC section 9)
+    assert main(["solve", str(hand_file), "--solver", "dp", "--json"]) == 1
+    summary = json.loads(capsys.readouterr().out)
+    assert summary["status"] == "error" and summary["schedule"] is None
+    assert summary["message"] == "dp does not apply: capacity on not supported"
 
 
 def test_solvers_lists_every_registered_solver(capsys: pytest.CaptureFixture[str]) -> None:

@@ -5,8 +5,8 @@ Without ``--solver`` the ``auto`` solver picks the exact method (``chosen``) and
 
 The command is :func:`aar_opt.api.solve`: every schedule goes through the validator before
 it is printed or written. Exit status 0 for a schedule or a proof of infeasibility, 1 for no
-result (error, time limit without schedule), 2 for bad input, or a solver that does not apply
-to the options (the line says why).
+result (error, time limit without schedule, a solver that does not apply to the options: an
+``error`` answer whose message says why), 2 for bad input.
 """
 
 from __future__ import annotations
@@ -77,9 +77,13 @@ def register(subparsers: Any) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Solve, validate, print (and write the schedule), through :func:`aar_opt.api.solve`."""
-    from aar_opt.api import save_schedule, solve
+    from aar_opt.api import NotApplicableError, save_schedule, solve
 
-    result = solve(args.instance, args.solver, **model_arguments(args), **limit_arguments(args))
+    try:
+        result = solve(args.instance, args.solver, **model_arguments(args),
+                       **limit_arguments(args))
+    except NotApplicableError as refused:  # SPEC §9: no result, exit 1, the reason printed
+        result = refused.result
     summary = result.to_dict()
     if args.output:
         if result.schedule is None:
