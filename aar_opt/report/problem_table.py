@@ -7,10 +7,10 @@ receivers x tankers, the rows, columns and nonzeros of the canonical MILP of its
 a MILP solver of the store built it; ``-`` when none did) and its label
 (:func:`aar_opt.report.cases.difficulty`). Each method's row gives its case over solver
 seeds (:mod:`aar_opt.report.cases`): the median counted time and its interquartile range,
-and the status, nodes, primal value (the incumbent), dual value (the bound) and final gap of
-its median run. The last column compares the exact methods' solved cases of a problem with
-its fastest: the ratio of times, and ``within noise`` where
-:func:`aar_opt.report.cases.within_noise` says so.
+and of its median run the status, nodes, primal value (the incumbent), dual value (the
+bound), final gap and gap to the best known value of the problem. The last column compares
+the exact methods' solved cases of a problem with its fastest: the ratio of times, and
+``within noise`` where :func:`aar_opt.report.cases.within_noise` says so.
 """
 
 from __future__ import annotations
@@ -25,8 +25,8 @@ from aar_opt.report.document import number, table
 
 GAP_ZERO = 1e-9  # a final gap below this is round-off of a proof: shown as 0 %
 HEADERS = ("instance", "family", "n x K", "rows", "columns", "nonzeros", "label", "method",
-           "status", "time (s)", "IQR (s)", "nodes", "primal", "dual", "gap", "runs",
-           "against the fastest")
+           "status", "time (s)", "IQR (s)", "nodes", "primal", "dual", "gap", "gap to best",
+           "runs", "against the fastest")
 
 
 def model_size(found: Sequence[Case]) -> tuple[int, int, int] | None:
@@ -106,7 +106,8 @@ def problem_rows(found: Sequence[Case], noise: float) -> list[list[object]]:
                          number(case.median_s, 3), spread,
                          r.nodes if r.nodes >= 0 else "-", number(r.objective, 7),
                          number(r.bound, 7), _percent(final_gap(r.objective, r.bound, r.gap)),
-                         len(case.runs), _against(case, fastest, noise)])
+                         _percent(case.typical.gap_to_best), len(case.runs),
+                         _against(case, fastest, noise)])
     return rows
 
 
@@ -122,7 +123,8 @@ def problem_section(settings: Sequence[tuple[str, list[Case]]], noise: float,
         "did within the limit. Per method: the status of its runs, the median time over "
         "solver seeds (build plus solve; the limit when unsolved) and its interquartile range, "
         "and of the median run the nodes, the primal value (incumbent), the dual value "
-        "(bound) and the final gap in per cent; objectives in their own units (s for times, kg for "
+        "(bound), the final gap and the gap to the best known value of the problem, in per "
+        "cent; objectives in their own units (s for times, kg for "
         "fuel). The last column gives an exact solver's solved time over the fastest proof's; "
         f"\"within noise\" marks a difference below the noise: overlapping interquartile "
         f"ranges, or for single runs a ratio under {number(noise, 3)} ({noise_source}).", "",
