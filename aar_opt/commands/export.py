@@ -10,7 +10,7 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from aar_opt.api import EXPORT_FORMATS as FORMATS
+from aar_opt.api.model_files import EXPORT_FORMATS as FORMATS
 from aar_opt.commands.solve import add_model_options, model_arguments
 
 
