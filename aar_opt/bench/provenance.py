@@ -96,6 +96,13 @@ def machine_state() -> dict[str, Any]:
     return {"load": load, "calibration_s": times}
 
 
+def provenance_of(sweep: dict[str, Any]) -> dict[str, Any]:
+    """The provenance object of a row of the store's ``sweeps`` table (empty for a sweep
+    stored before provenance was recorded)."""
+    found: dict[str, Any] = json.loads(sweep.get("provenance") or "{}")
+    return found
+
+
 def source_commit() -> str:
     """The git commit of the source tree this package runs from (``+dirty`` when tracked
     files changed), or ``unknown``."""

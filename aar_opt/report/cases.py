@@ -25,7 +25,6 @@ did, ``hard`` when none did (open at the limit).
 
 from __future__ import annotations
 
-import json
 import math
 from collections import defaultdict
 from collections.abc import Iterable, Sequence
@@ -35,6 +34,7 @@ from typing import Any
 
 import numpy as np
 
+from aar_opt.bench.provenance import provenance_of
 from aar_opt.report.analysis import AnalysedRun, Group
 
 DEFAULT_NOISE_RATIO = 1.25  # no repeats and no calibration: a quarter, as two loaded cores give
@@ -120,8 +120,7 @@ def calibration_ratio(sweeps: Sequence[dict[str, Any]]) -> float | None:
     and end (:mod:`aar_opt.bench.provenance`); ``None`` when no sweep recorded one."""
     times = [t for sweep in sweeps
              for moment in ("start", "end")
-             for t in json.loads(sweep.get("provenance") or "{}").get(moment, {}).get(
-                 "calibration_s", [])]
+             for t in provenance_of(sweep).get(moment, {}).get("calibration_s", [])]
     return max(times) / min(times) if times and min(times) > 0 else None
 
 

@@ -17,6 +17,7 @@ from collections.abc import Iterable, Sequence
 from statistics import median
 from typing import Any
 
+from aar_opt.bench.provenance import provenance_of
 from aar_opt.bench.record import RunRecord
 from aar_opt.report.document import number, table
 
@@ -39,7 +40,7 @@ def _calibration(state: dict[str, Any]) -> str:
 def _sweep_rows(sweeps: Sequence[dict[str, Any]]) -> list[list[object]]:
     rows = []
     for sweep in sweeps:
-        found = json.loads(sweep.get("provenance") or "{}")
+        found = provenance_of(sweep)
         start, end = found.get("start", {}), found.get("end", {})
         sha = found.get("sweep_sha256")
         rows.append([sweep["id"], sweep["started_at"] or "-", sweep.get("finished_at") or "-",
@@ -67,7 +68,7 @@ def _machines(records: Sequence[RunRecord]) -> list[str]:
 def _solver_lines(records: Sequence[RunRecord], sweeps: Sequence[dict[str, Any]]) -> list[str]:
     licences: dict[str, str] = {}
     for sweep in sweeps:
-        for name, entry in json.loads(sweep.get("provenance") or "{}").get("solvers", {}).items():
+        for name, entry in provenance_of(sweep).get("solvers", {}).items():
             if "licence" in entry:
                 licences[name] = entry["licence"]
     versions: dict[str, set[str]] = defaultdict(set)
