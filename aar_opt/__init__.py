@@ -5,6 +5,8 @@ The Python interface is :mod:`aar_opt.api`, its names re-exported here::
     import aar_opt
     instance = aar_opt.generate_instance("paper", 5, 1, seed=0)
     result = aar_opt.solve(instance, solver="highs")
+    summary = aar_opt.bench_sweep("benchmarks/reference.toml", "runs.sqlite")
+    runs = aar_opt.runs_table("runs.sqlite").to_pandas()
 
 The pipeline, one module per stage: :mod:`aar_opt.instance` (data) and
 :mod:`aar_opt.instance_format` (its JSON) →
@@ -24,10 +26,11 @@ __version__ = "0.1.0"
 
 __all__ = [
     "Generated", "InputError", "Instance", "NotApplicableError", "Objective", "Objectives",
-    "Order", "Result", "Schedule", "SolverInfo", "Status", "Validation", "export",
-    "generate_instance", "generate_with_witness", "list_solvers", "load_instance",
-    "load_schedule", "make_schedule", "save_instance", "save_schedule", "simulate", "solve",
-    "validate_schedule",
+    "Order", "Result", "Schedule", "SolverInfo", "Status", "SweepInterrupted", "SweepSummary",
+    "Validation", "bench_sweep", "export", "generate_instance", "generate_with_witness",
+    "list_solvers", "load_instance", "load_schedule", "make_schedule", "runs_table",
+    "save_instance", "save_schedule", "simulate", "solve", "traces_table", "validate_schedule",
+    "write_report",
 ]  # the names of aar_opt.api.__all__ (a test checks they agree)
 
 if TYPE_CHECKING:
@@ -43,7 +46,10 @@ if TYPE_CHECKING:
         Schedule,
         SolverInfo,
         Status,
+        SweepInterrupted,
+        SweepSummary,
         Validation,
+        bench_sweep,
         export,
         generate_instance,
         generate_with_witness,
@@ -51,11 +57,14 @@ if TYPE_CHECKING:
         load_instance,
         load_schedule,
         make_schedule,
+        runs_table,
         save_instance,
         save_schedule,
         simulate,
         solve,
+        traces_table,
         validate_schedule,
+        write_report,
     )
 
 

@@ -5,13 +5,14 @@ from __future__ import annotations
 import doctest
 
 import aar_opt.api
-from aar_opt.api import catalog, files, inputs, model_files, solving
+from aar_opt.api import catalog, files, inputs, model_files, solving, stores, sweeps
 
 
 def test_api_examples_run() -> None:
     public = {name: getattr(aar_opt.api, name) for name in aar_opt.api.__all__}
     attempted = 0
-    for module in (aar_opt.api, catalog, files, inputs, model_files, solving):
+    for module in (aar_opt.api, catalog, files, inputs, model_files, solving, stores,
+                   sweeps):
         results = doctest.testmod(module, extraglobs=public, optionflags=doctest.ELLIPSIS,
                                   verbose=False)
         assert results.failed == 0, module.__name__

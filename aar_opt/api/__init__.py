@@ -14,9 +14,10 @@ schedule the validator rejects are statuses of the :class:`Result`, not exceptio
 One module a job: :mod:`.inputs` (what the calls take, the exceptions), :mod:`.files`
 (instance and schedule files, generated instances), :mod:`.solving` (solve, validate,
 simulate), :mod:`.model_files` (the model for outside solvers), :mod:`.catalog` (the
-registered solvers). Solver libraries, the MILP model and the simulation are imported by the
-calls that use them, so ``generate_instance``, ``validate_schedule`` and the file functions
-need numpy alone.
+registered solvers), :mod:`.sweeps` (benchmark sweeps into a result store), :mod:`.stores`
+(a store's runs and traces as Arrow tables, its report). Solver libraries, the MILP model,
+the simulation, the harness and pyarrow are imported by the calls that use them, so
+``generate_instance``, ``validate_schedule`` and the file functions need numpy alone.
 """
 
 from aar_opt.api.catalog import SolverInfo, list_solvers
@@ -31,6 +32,8 @@ from aar_opt.api.files import (
 from aar_opt.api.inputs import InputError, NotApplicableError
 from aar_opt.api.model_files import export
 from aar_opt.api.solving import make_schedule, simulate, solve, validate_schedule
+from aar_opt.api.stores import runs_table, traces_table, write_report
+from aar_opt.api.sweeps import SweepInterrupted, SweepSummary, bench_sweep
 from aar_opt.generate import Generated
 from aar_opt.instance import Instance
 from aar_opt.options import Objective, Order
@@ -41,8 +44,9 @@ from aar_opt.validate import Objectives, Validation
 
 __all__ = [
     "Generated", "InputError", "Instance", "NotApplicableError", "Objective", "Objectives",
-    "Order", "Result", "Schedule", "SolverInfo", "Status", "Validation", "export",
-    "generate_instance", "generate_with_witness", "list_solvers", "load_instance",
-    "load_schedule", "make_schedule", "save_instance", "save_schedule", "simulate", "solve",
-    "validate_schedule",
+    "Order", "Result", "Schedule", "SolverInfo", "Status", "SweepInterrupted", "SweepSummary",
+    "Validation", "bench_sweep", "export", "generate_instance", "generate_with_witness",
+    "list_solvers", "load_instance", "load_schedule", "make_schedule", "runs_table",
+    "save_instance", "save_schedule", "simulate", "solve", "traces_table", "validate_schedule",
+    "write_report",
 ]

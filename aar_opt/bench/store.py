@@ -17,8 +17,9 @@ a run stored, or claimed by a live owner, is left to that owner, so two processe
 sweep instead of both doing it. An owner is dead when its heartbeat is older than
 :data:`STALE_AFTER_S`, or, on this host, when its process is gone; its claims are then free.
 
-:func:`export_csv` and :func:`export_parquet` write the ``runs`` table as flat files
-(``aar-opt report --store S --export-csv F --export-parquet F``).
+:meth:`Store.runs_table` and :meth:`Store.traces_table` read the ``runs`` and ``traces``
+tables as typed Arrow tables; :func:`export_csv` and :func:`export_parquet` write the
+``runs`` table as flat files (``aar-opt report --store S --export-csv F --export-parquet F``).
 """
 
 from __future__ import annotations
@@ -33,13 +34,16 @@ import sqlite3
 import time
 import uuid
 from collections import defaultdict
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 from pathlib import Path
 from types import TracebackType
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from aar_opt.bench.record import COLUMN_FIELDS, COLUMNS, RunRecord, finite_or_none
 from aar_opt.solvers.trace import TracePoint
+
+if TYPE_CHECKING:
+    import pyarrow as pa
 
 SCHEMA_VERSION = "1"
 OPEN_WAIT_S = 30.0  # how long opening waits for another process's lock on the file (s)
@@ -47,12 +51,19 @@ HEARTBEAT_S = 5.0  # how often a sweep refreshes its owner row (s)
 STALE_AFTER_S = 60.0  # a heartbeat this old is a dead owner's (s): a dozen missed beats
 
 
-def _sql_type(annotation: str) -> str:
-    base = annotation.replace(" | None", "")
-    return {"int": "INTEGER", "float": "REAL", "str": "TEXT", "bool": "INTEGER"}[base]
+RUN_ORDER = "instance_name, solver, started_at, run_id"
+"""The order runs are read in (:meth:`Store.records`, :meth:`Store.runs_table`)."""
+_TRACES_QUERY = "SELECT run_id, t_s, incumbent, bound FROM traces ORDER BY run_id, rowid"
 
 
-_COLUMN_TYPES = {f.name: _sql_type(str(f.type)) for f in COLUMN_FIELDS}
+def _base_type(annotation: str) -> str:
+    """``int``, ``float``, ``str`` or ``bool``: a column's annotation without ``| None``."""
+    return annotation.replace(" | None", "")
+
+
+_BASE_TYPES = {f.name: _base_type(str(f.type)) for f in COLUMN_FIELDS}
+_SQL_TYPES = {"int": "INTEGER", "float": "REAL", "str": "TEXT", "bool": "INTEGER"}
+_COLUMN_TYPES = {name: _SQL_TYPES[base] for name, base in _BASE_TYPES.items()}
 _RUN_COLUMNS = ", ".join(
     f"\"{name}\" {kind}" + (" PRIMARY KEY" if name == "run_id" else "")
     for name, kind in _COLUMN_TYPES.items()
@@ -247,8 +258,7 @@ class Store:
     def records(self) -> list[RunRecord]:
         """Every stored run with its trace, ordered by instance name, solver and start time."""
         traces = self.traces()
-        rows = self._db.execute(
-            "SELECT * FROM runs ORDER BY instance_name, solver, started_at, run_id")
+        rows = self._db.execute(f"SELECT * FROM runs ORDER BY {RUN_ORDER}")
         unset = dict.fromkeys(COLUMNS)  # columns a store older than them lacks
         return [RunRecord.from_row(unset | dict(row), traces.get(row["run_id"], ()))
                 for row in rows]
@@ -259,10 +269,39 @@ class Store:
         found: dict[str, list[TracePoint]] = defaultdict(list)
         if "traces" not in self._tables():  # a store written before traces were kept
             return {}
-        for run, t_s, incumbent, bound in self._db.execute(
-                "SELECT run_id, t_s, incumbent, bound FROM traces ORDER BY run_id, rowid"):
+        for run, t_s, incumbent, bound in self._db.execute(_TRACES_QUERY):
             found[run].append(TracePoint(t_s, _nan(incumbent), _nan(bound)))
         return {run: tuple(points) for run, points in found.items()}
+
+    def runs_table(self) -> pa.Table:
+        """Every stored run as an Arrow table, in the order of :meth:`records`: one column
+        per column of ``runs``, typed by its :class:`RunRecord` field (:func:`runs_schema`),
+        ``NULL`` read as null; a column the store is older than is all null."""
+        import pyarrow as pa
+
+        present = {row["name"] for row in self._db.execute("PRAGMA table_info(runs)")}
+        names = [name for name in COLUMNS if name in present]
+        quoted = ", ".join(f'"{name}"' for name in names)
+        rows = self._db.execute(f"SELECT {quoted} FROM runs ORDER BY {RUN_ORDER}").fetchall()
+        values = dict(zip(names, zip(*rows, strict=True), strict=True)) if rows else {}
+        schema = runs_schema()
+        return pa.Table.from_arrays(
+            [_arrow_column(values.get(f.name, (None,) * len(rows)), f.type) for f in schema],
+            schema=schema)
+
+    def traces_table(self) -> pa.Table:
+        """Every stored trace record as an Arrow table (``run_id`` string; ``t_s``,
+        ``incumbent``, ``bound`` float64, ``NULL`` read as null), in the order of
+        :meth:`traces`; empty for a store written before traces were kept."""
+        import pyarrow as pa
+
+        schema = pa.schema([("run_id", pa.string()), ("t_s", pa.float64()),
+                            ("incumbent", pa.float64()), ("bound", pa.float64())])
+        rows = self._db.execute(_TRACES_QUERY).fetchall() if "traces" in self._tables() else []
+        columns = list(zip(*rows, strict=True)) if rows else [()] * len(schema)
+        return pa.Table.from_arrays(
+            [pa.array(column, f.type) for column, f in zip(columns, schema, strict=True)],
+            schema=schema)
 
     def begin_sweep(self, started_at: str, command: str, sweep: str, machine: str,
                     provenance: dict[str, Any] | None = None) -> int:
@@ -304,6 +343,25 @@ class Store:
         return [dict(row) for row in self._db.execute("SELECT * FROM sweeps ORDER BY id")]
 
 
+def runs_schema() -> pa.Schema:
+    """The Arrow schema of the ``runs`` table: each :class:`RunRecord` column typed by its
+    annotation (``int64``, ``float64``, ``string``, ``bool``), nullable."""
+    import pyarrow as pa
+
+    types = {"int": pa.int64(), "float": pa.float64(), "str": pa.string(), "bool": pa.bool_()}
+    return pa.schema([(name, types[base]) for name, base in _BASE_TYPES.items()])
+
+
+def _arrow_column(values: Sequence[Any], kind: pa.DataType) -> pa.Array:
+    """An Arrow array of stored values: SQLite's 0 and 1 of a boolean column made booleans
+    (in Python: an Arrow cast would load its compute kernels, a third of a second)."""
+    import pyarrow as pa
+
+    if kind == pa.bool_():
+        values = [None if value is None else bool(value) for value in values]
+    return pa.array(values, kind)
+
+
 def _nan(value: float | None) -> float:
     """A stored value read back: NaN for ``NULL``."""
     return math.nan if value is None else float(value)
@@ -321,15 +379,9 @@ def export_csv(store: Store, path: str | Path) -> int:
 
 
 def export_parquet(store: Store, path: str | Path) -> int:
-    """Write every run to a Parquet file (one column per field); returns the row count."""
-    import pyarrow as pa
+    """Write every run to a Parquet file (:meth:`Store.runs_table`); returns the row count."""
     import pyarrow.parquet as pq
 
-    records = store.records()
-    types = {"int": pa.int64(), "float": pa.float64(), "str": pa.string(), "bool": pa.bool_()}
-    schema = pa.schema([
-        (f.name, types[str(f.type).replace(" | None", "")]) for f in COLUMN_FIELDS
-    ])
-    table = pa.Table.from_pylist([r.to_row() for r in records], schema=schema)
+    table = store.runs_table()
     pq.write_table(table, path)
-    return len(records)
+    return int(table.num_rows)

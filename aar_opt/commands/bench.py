@@ -14,15 +14,9 @@ import json
 import logging
 import shlex
 import sys
-from pathlib import Path
 from typing import Any
 
-from aar_opt.bench.harness import SchedulerLost, run_sweep
-from aar_opt.bench.plan import plan_sweep
-from aar_opt.bench.provenance import file_sha256
-from aar_opt.bench.record import RunRecord
-from aar_opt.bench.store import Store
-from aar_opt.bench.sweep import load_sweep, sweep_text, sweeps_from_dict
+from aar_opt.api.sweeps import SweepInterrupted, bench_sweep
 
 
 def register(subparsers: Any) -> None:
@@ -113,35 +107,22 @@ def _command(args: argparse.Namespace) -> str:
 
 
 def run(args: argparse.Namespace) -> int:
-    """Plan the sweep, run what the store lacks, print the summary."""
-    if args.jobs is not None and args.jobs < 1:
-        raise ValueError(f"--jobs {args.jobs} must be >= 1")
+    """Run what the store lacks of the sweep (:func:`aar_opt.api.sweeps.bench_sweep`), print
+    the summary."""
     overrides = _overrides(args)
-    if args.sweep:
-        sweep = load_sweep(args.sweep, overrides)
-    elif "instances" in overrides and "solvers" in overrides:
-        sweep = sweeps_from_dict(overrides)
-    else:
+    if not args.sweep and not ("instances" in overrides and "solvers" in overrides):
         raise ValueError("bench: give a sweep file, or --instances and --solvers")
-    plan = plan_sweep(sweep)
-    Path(args.store).parent.mkdir(parents=True, exist_ok=True)
     if args.scheduler and not args.verbose:
         _silence_dask()
-    with Store(args.store) as store:
-        kwargs: dict[str, Any] = {
-            "jobs": args.jobs, "scheduler": args.scheduler, "command": _command(args),
-            "sweep": sweep_text(sweep),
-            "sweep_sha256": file_sha256(args.sweep) if args.sweep else None}
-        try:
-            if args.quiet:
-                summary = run_sweep(plan, store, **kwargs)
-            else:
-                summary = _with_progress(plan, store, kwargs)
-        except SchedulerLost as error:
-            stored = len(store.done_ids() & {spec.run_id for spec in plan.runs})
-            print(f"aar-opt: error: {error}; {stored} of {len(plan.runs)} runs stored, run the "
-                  "same command against a running scheduler to do the rest", file=sys.stderr)
-            return 1
+    try:
+        done = bench_sweep(args.sweep or overrides, args.store, jobs=args.jobs,
+                           scheduler=args.scheduler, progress=not args.quiet,
+                           overrides=overrides, command=_command(args))
+    except SweepInterrupted as error:
+        print(f"aar-opt: error: {error}, run the same command against a running scheduler to "
+              "do the rest", file=sys.stderr)
+        return 1
+    summary = done.counts
     if args.json:
         print(json.dumps(summary.to_dict()))
     else:
@@ -149,9 +130,9 @@ def run(args: argparse.Namespace) -> int:
               f"{summary.skipped} already stored or taken by another process, {summary.lost} "
               f"lost on the cluster, {summary.inapplicable} combinations refused by solver "
               "features")
-    if plan.missing:
-        print(f"{plan.not_installed} runs left out, their solvers not installed here: "
-              + "; ".join(f"{name} ({hint})" for name, hint in plan.missing.items()),
+    if done.missing:
+        print(f"{summary.not_installed} runs left out, their solvers not installed here: "
+              + "; ".join(f"{name} ({hint})" for name, hint in done.missing.items()),
               file=sys.stderr)
     if summary.lost:
         print(f"aar-opt: error: {summary.lost} runs lost on the cluster (not stored); run the "
@@ -169,35 +150,3 @@ def _silence_dask() -> None:
         if name == "distributed" or name.startswith("distributed."):
             logging.getLogger(name).setLevel(logging.CRITICAL)
 
-
-def _with_progress(plan: Any, store: Store, kwargs: dict[str, Any]) -> Any:
-    from rich.console import Console
-    from rich.progress import (
-        BarColumn,
-        MofNCompleteColumn,
-        Progress,
-        TextColumn,
-        TimeElapsedColumn,
-        TimeRemainingColumn,
-    )
-
-    progress = Progress(
-        TextColumn("[bold]bench"), BarColumn(), MofNCompleteColumn(),
-        TextColumn("{task.fields[failed]} failed"), TimeElapsedColumn(), TextColumn("eta"),
-        TimeRemainingColumn(), console=Console(stderr=True), transient=False,
-    )
-    task = progress.add_task("bench", total=None, failed=0)
-    failed = 0
-
-    def on_start(pending: int, skipped: int) -> None:
-        progress.update(task, total=pending)
-        if skipped:
-            progress.console.print(f"{skipped} runs already in {store.path}, skipped")
-
-    def on_result(record: RunRecord | None) -> None:
-        nonlocal failed
-        failed += record is not None and record.failed
-        progress.update(task, advance=1, failed=failed)
-
-    with progress:
-        return run_sweep(plan, store, on_start=on_start, on_result=on_result, **kwargs)

@@ -11,8 +11,9 @@ import shlex
 from pathlib import Path
 from typing import Any
 
+from aar_opt.api.stores import write_report
 from aar_opt.bench.store import Store, export_csv, export_parquet
-from aar_opt.report.build import FORMATS, write_report
+from aar_opt.report.build import FORMATS
 
 
 def register(subparsers: Any) -> None:
