@@ -277,8 +277,10 @@ def test_the_class_chain_schedule_is_repaired_where_capacity_breaks_it() -> None
     problem = build_problem(load_instance(INSTANCES / "wave" / "medium" / "wave-n200-k4-s0.json"))
     options = SolveOptions(objective=Objective.MEAN_FUEL, order=Order.CLASSES)
     search = Search(problem, options)
-    search.open_root.without_capacity(search.open, math.inf)
-    bound = -search.open.floor
+    assert search.open_root is not None
+    found = search.open_root.root_chain(search.root, math.inf)
+    assert found is not None
+    bound = -found.bound
     assert bound == pytest.approx(1196.8444034, rel=1e-9)
     assert search.best.pairs is not None
     fuel = -search.best.value
@@ -453,8 +455,8 @@ def test_lagrangian_proof_of_the_bottleneck_incumbent() -> None:
     greedy(problem, search.tables, search.state, search.best)
     reference = solve(problem, "highs", options).result
     assert reference.status is Status.OPTIMAL
-    search.open_root._prove_level(search.open, math.inf)
-    assert search.open.floor >= search.best.prune_level()
+    assert search.open_root is not None
+    assert search.open_root.level_proof(search.root, math.inf).bound >= search.best.prune_level()
     assert agree(search.best.value, reference.objective)
     unpriced = solve(problem, "bnb", SolveOptions(objective=Objective.MAKESPAN,
                                                   order=Order.CLASSES, capacity=False))

@@ -36,7 +36,7 @@ def test_lp_tree_branches_to_the_milp_optimum_where_the_lp_is_fractional() -> No
     tables = dataclasses.replace(build_tables(problem, options), cost=cost.tolist(),
                                  cost_array=cost)
     best = Incumbent(gap=0.0)
-    tree = LpTree(tables, Occupancy(problem, tables, True), best, prices.lp, prices.value)
+    tree = LpTree(tables, Occupancy(tables, True), best, prices.lp, prices.value)
     root = tree.run(math.inf)
     assert not tree.timed_out and tree.nodes > 1
     model = prices.lp.model

@@ -26,6 +26,7 @@ from aar_opt.solvers.bnb.incumbent import take_guided
 from aar_opt.solvers.bnb.master import master_schedules, restricted_master
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout
+from aar_opt.solvers.bnb.plan import PARAMS
 from aar_opt.solvers.bnb.prices import PricedBound, overfill, polyak_goal, priced_tables
 from aar_opt.solvers.bnb.tables import INF, BoolArray, FloatArray, Tables
 from aar_opt.solvers.bnb.tree import Incumbent
@@ -33,8 +34,6 @@ from aar_opt.solvers.bnb.tree import Incumbent
 ASCENT_ROUNDS = 60  # most ascent steps: the bound rarely moves after a few dozen
 ASCENT_STALL = 3  # steps without a better bound before the step length is halved
 GAIN_LEAST = 1e-8  # least relative gain of the bound that counts for an ascent's patience
-MASTER_SHARE = 0.1  # most share of an ascent's time for the futility test's master LPs: one
-# takes 6-25 ms at 1,000 x 8, against 0.3-1.2 s for a chain there
 
 Follow = Callable[[ClassSetChain], tuple[float, list[int] | None]]  # a chain's root, offered
 Windows = Callable[[float, list[int] | None, float], None]  # a schedule's class windows
@@ -63,12 +62,15 @@ def preferred_pairs(problem: Problem, x: FloatArray) -> list[int]:
 class ChainAscent:
     """The ascent over the class chain of ``layout``; ``follow`` solves a chain's root and
     offers its schedule as an incumbent, ``windows`` offers the best schedule in its class
-    windows."""
+    windows; the futility test's master LPs take at most ``master_share`` of an ascent's
+    time."""
 
     def __init__(self, problem: Problem, tables: Tables, layout: ClassLayout,
-                 best: Incumbent, follow: Follow, windows: Windows) -> None:
+                 best: Incumbent, follow: Follow, windows: Windows,
+                 master_share: float = PARAMS.master_share) -> None:
         self.problem, self.tables, self.layout, self.best = problem, tables, layout, best
         self.follow, self.windows = follow, windows
+        self.master_share = master_share
 
     def run(self, rows: scipy.sparse.csr_array, m: int, lam: FloatArray, state: Occupancy,
             stop: float, deadline: float, rounds: int = ASCENT_ROUNDS,
@@ -80,7 +82,7 @@ class ChainAscent:
         with ``patience``, until that many steps have raised the bound by no more than
         ``GAIN_LEAST`` of it, and, with ``futility``, until the schedules so far and the
         incumbent mix, within capacity, below the prune level (no multipliers can then prove
-        the incumbent; the test's LPs take at most ``MASTER_SHARE`` of the ascent's time);
+        the incumbent; the test's LPs take at most ``master_share`` of the ascent's time);
         None when not even the first chain is done in time, an infinite bound when the pairs
         ``state`` leaves hold no schedule.
 
@@ -122,7 +124,7 @@ class ChainAscent:
                 take_guided(tb, state, self.layout, self.best,
                             preferred_pairs(self.problem, uses), pair_cost.tolist())
             value -= offset
-            self.windows(value, pairs, deadline)
+            self.windows(value, pairs, stop)
             earlier, before = (chain, np.zeros(len(tb.cost), dtype=bool)), lam
             if found is None or value > found.value:
                 gained = found is None or value - found.value > GAIN_LEAST * max(
@@ -138,7 +140,7 @@ class ChainAscent:
             if (found.value >= self.best.prune_level() or time.perf_counter() > stop
                     or (patience is not None and waited >= patience)):
                 break
-            if futility and master_s <= MASTER_SHARE * (time.perf_counter() - started):
+            if futility and master_s <= self.master_share * (time.perf_counter() - started):
                 tested = time.perf_counter()
                 futile = self._futile(rows, m, state, schedules)
                 master_s += time.perf_counter() - tested

@@ -13,8 +13,6 @@ with capacity within them. At 1,000 x 8 wave s4 ``mean_fuel`` it lifts the incum
 
 from __future__ import annotations
 
-import time
-
 import numpy as np
 
 from aar_opt.options import Order
@@ -25,9 +23,6 @@ from aar_opt.solvers.bnb.open_order import ClassLayout
 from aar_opt.solvers.bnb.prices import PairLP
 from aar_opt.solvers.bnb.tables import INF, Tables
 from aar_opt.solvers.bnb.tree import Incumbent
-
-WINDOW_SHARE = 0.1  # of the time left, for the search of one set of windows: most take one
-# LP, but a fractional one can branch long
 
 
 class ClassWindows:
@@ -47,7 +42,7 @@ class ClassWindows:
     def offer(self, pairs: list[int], deadline: float) -> None:
         """Offer the best schedule with capacity within the class windows of ``pairs`` (a
         schedule of the classes order, capacity aside) when it beats the incumbent; the
-        search stops by ``deadline`` (perf_counter s) or ``WINDOW_SHARE`` of the time left."""
+        search stops by ``deadline`` (perf_counter s)."""
         ends = np.zeros(self.n_classes, dtype=np.int64)
         np.maximum.at(ends, self.pair_class[pairs], self.bucket[pairs])
         key = tuple(ends.tolist())
@@ -63,8 +58,6 @@ class ClassWindows:
         window = Incumbent(self.best.gap)  # its pruned bounds hold within the windows only
         if self.best.pairs is not None:
             window.offer(self.best.value, self.best.pairs)
-        now = time.perf_counter()
-        LpTree(self.tables, self.state, window, self.lp, -INF, within).run(
-            min(deadline, now + WINDOW_SHARE * max(0.0, deadline - now)))
+        LpTree(self.tables, self.state, window, self.lp, -INF, within).run(deadline)
         if window.pairs is not None:
             self.best.offer(window.value, window.pairs)

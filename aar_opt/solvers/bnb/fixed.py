@@ -7,80 +7,42 @@ tail, capacity bans, the priced sequence DP, the exact cost-to-go and the Lagran
   the slots and the queue occupancy already fixed (capacity look-ahead); past them the
   memoised tail.
 - ``mean_fuel`` with capacity: the capacity multipliers of the exact sequence DP
-  (:mod:`.fixed_prices`), within a ``PRICED_SHARE`` of the time left. Their bound is the
-  root's, often equal to the optimum, which the ascent then finds too.
+  (:mod:`.fixed_prices`). Their bound is the root's, often equal to the optimum, which the
+  ascent then finds too.
 - ``mean_fuel``: the exact cost-to-go without capacity
   (:class:`aar_opt.solvers.instant_dp.CostToGo`, the DP run backwards over instants and the
   tankers used at them), on the priced pair costs where the multipliers were found, in place
-  of the sweep's tail, if it is built within a ``COST_TO_GO_SHARE`` of the time left. Its
-  optimum is offered as an incumbent.
+  of the sweep's tail, if it is built within its budget. Its optimum is offered as an
+  incumbent.
 - The other fuel objective, and ``mean_fuel`` without a cost-to-go: the Lagrangian DP of the
   bucket relaxation (:mod:`.bounds`).
-- With capacity, bans before the search (:func:`ban_by_capacity`).
+
+Each is a phase of the run's plan (:mod:`.plan`) that returns what it built; the brancher
+takes them all from the run's :class:`~aar_opt.solvers.bnb.plan.Root` (:meth:`FixedOrder.use`).
 """
 
 from __future__ import annotations
 
 import time
-from bisect import bisect_left, insort
+from bisect import bisect_left
 
 import numpy as np
 
 from aar_opt.options import Objective, SolveOptions
 from aar_opt.pair_index import PairTable, pair_tanker_bits
-from aar_opt.slots import TIME_TOL_S, Problem
-from aar_opt.solvers.bnb.bounds import FixedOrderDP, Lagrangian, lagrangian
-from aar_opt.solvers.bnb.fixed_prices import PricedSequence, price_sequence
+from aar_opt.slots import Problem
+from aar_opt.solvers.bnb.bounds import FixedOrderDP, lagrangian
+from aar_opt.solvers.bnb.fixed_prices import price_sequence
 from aar_opt.solvers.bnb.incumbent import offer
 from aar_opt.solvers.bnb.kernels import augment, or_by_group, slot_bits
-from aar_opt.solvers.bnb.occupancy import BAN_ROUNDS, Occupancy
+from aar_opt.solvers.bnb.occupancy import Occupancy
+from aar_opt.solvers.bnb.plan import Found, Root
 from aar_opt.solvers.bnb.sweep import Sweep
-from aar_opt.solvers.bnb.tables import INF, Tables
+from aar_opt.solvers.bnb.tables import INF, FloatArray, Tables
 from aar_opt.solvers.bnb.tree import Incumbent
 from aar_opt.solvers.instant_dp import CostToGo
 
 LOOK_AHEAD = 12  # receivers swept against the fixed slots and occupancy: a cost per child
-COST_TO_GO_SHARE = 0.25  # of the time left, to build the cost-to-go (past it: the sweep)
-LAGRANGIAN_SHARE = 0.2  # of the time left, for the subgradient ascent of the multipliers
-PRICED_SHARE = 0.4  # of the time left, for the ascent of the priced sequence DP: it often
-# proves the optimum, and its multipliers are those of the cost-to-go after it
-
-
-def ban_by_capacity(problem: Problem, tables: Tables, order: list[int],
-                    state: Occupancy) -> None:
-    """Rule out pairs no fixed-order schedule can use because of capacity.
-
-    When the receiver at position j refuels at tau, every later receiver refuels at
-    tau or after; one whose latest no-hold arrival over its pairs is before tau is
-    holding at tau somewhere, and no instant sees more than m holders per queue. A pair
-    that would leave more than ``m`` times the number of queues holding is banned, which
-    lowers latest arrivals, so the rule runs to a fixed point.
-    """
-    tb, p = tables, problem
-    limit = tb.capacity * 2 * p.instance.n_tankers
-    latest, tau = p.pairs.latest_s, p.pairs.time_s
-    holds = (np.asarray(tb.fa) <= np.asarray(tb.fp)).astype(np.int64)
-    alive = np.ones(len(tau), dtype=bool)
-    for _ in range(BAN_ROUNDS):
-        arrival = np.full(tb.n, -INF)
-        for d, i in enumerate(order):
-            lo, hi = tb.start[i], tb.start[i + 1]
-            if alive[lo:hi].any():
-                arrival[d] = latest[lo:hi][alive[lo:hi]].max()
-        banned_now = 0
-        later: list[float] = []
-        for d in range(tb.n - 1, -1, -1):
-            i = order[d]
-            lo, hi = tb.start[i], tb.start[i + 1]
-            waiting = np.searchsorted(np.asarray(later), tau[lo:hi] - 2 * TIME_TOL_S)
-            over = alive[lo:hi] & (waiting + holds[lo:hi] > limit)
-            if over.any():
-                alive[lo:hi] &= ~over
-                banned_now += int(over.sum())
-            insort(later, arrival[d])
-        if not banned_now:
-            break
-    state.ban(alive)
 
 
 class FixedOrder:
@@ -97,24 +59,27 @@ class FixedOrder:
             Objective.TOTAL_TIME, Objective.WEIGHTED_TIME, Objective.MAKESPAN)
         # the cost of a partial schedule bounds its completions unless terms are negative sums
         self.partial_bounds = objective is not Objective.MEAN_FUEL
-        if options.capacity:
-            ban_by_capacity(problem, tables, self.order, state)
         self.pair_bit: list[int] = slot_bits(problem, tables.slot_bucket)
         self.pair_term: list[float] = [0.0] * len(tables.slot)
         self.sweep = self._sweep_rows()
         self.tanker_bit = pair_tanker_bits(problem)
         self.to_go: CostToGo | None = None
         self.to_go_offset = 0.0  # m * sum(lam) of the pair costs the cost-to-go is built on
-        self.priced: PricedSequence | None = None
-        self.lag: Lagrangian | None = None
-        self.pair_penalty: list[float] = []  # the costs of the cost-to-go, or of ``lag``
+        self.go: FloatArray | None = None  # the cost-to-go of the bucket relaxation
+        self.pair_penalty: list[float] = []  # the costs of the cost-to-go, or of ``go``
         self.lag_offset = 0.0
+        self.root_bound = -INF  # the root's bound from the phases (-inf before or without)
 
-    @property
-    def root_bound(self) -> float:
-        """The best Lagrangian bound of the root (-inf before or without one)."""
-        return max(self.priced.value if self.priced is not None else -INF,
-                   self.lag.value if self.lag is not None else -INF)
+    def use(self, root: Root) -> None:
+        """Take the phases' results from ``root`` (bound, cost-to-go, multipliers): the
+        search starts."""
+        self.root_bound = root.floor
+        if root.found.to_go is not None:
+            self.to_go, self.pair_penalty, self.to_go_offset = root.found.to_go
+        elif root.found.lag is not None:
+            self.go = root.found.lag.cost_to_go
+            self.pair_penalty = root.found.lag.pair_cost.tolist()
+            self.lag_offset = root.found.lag.offset
 
     def _sweep_rows(self) -> Sweep:
         """Per position: distinct buckets of the receiver's pairs, the slots it could take in
@@ -157,50 +122,42 @@ class FixedOrder:
                 self.pair_term[lo:hi] = terms[where].tolist()
         return Sweep(tb, buckets, masks, terms_of)
 
-    def prepare(self, deadline: float) -> None:
-        """Bounds built once the incumbent heuristics ran, each only while the root is not
-        proven. For ``mean_fuel``: with capacity, the multipliers of the priced sequence DP;
-        then the cost-to-go, on the pair costs they price. For the fuel objectives left
-        without a cost-to-go (``min_fuel``, or one not built in time): the multipliers of
-        the bucket relaxation."""
-        if self.options.objective is Objective.MEAN_FUEL:
-            if self.state.occ is not None:
-                now = time.perf_counter()
-                self.priced = price_sequence(
-                    self.problem, self.tables, self.state, self.best, self.order,
-                    self.tanker_bit, now + PRICED_SHARE * max(0.0, deadline - now))
-            if self.root_bound < self.best.prune_level():
-                self._prepare_cost_to_go(deadline)
-        # for the time objectives the sweep is the exact relaxation; nothing to price
-        # either when a cost-to-go was built
-        if not self.monotone and self.to_go is None and self.root_bound < self.best.prune_level():
-            self._prepare_lagrangian(LAGRANGIAN_SHARE
-                                     * max(0.0, deadline - time.perf_counter()))
+    def priced_sequence(self, root: Root, stop: float) -> Found:
+        """Phase: the capacity multipliers of the priced sequence DP (``mean_fuel`` with
+        capacity, :mod:`.fixed_prices`) until ``stop`` (perf_counter s), every schedule it
+        meets within capacity offered; its bound."""
+        priced = price_sequence(self.problem, self.tables, self.state, self.best, self.order,
+                                self.tanker_bit, stop)
+        return Found(bound=priced.value if priced is not None else -INF, priced=priced)
 
-    def _prepare_cost_to_go(self, deadline: float) -> None:
-        """The exact cost-to-go without capacity, on the pair costs of the priced sequence DP
-        where it ran (a bound less its offset), if it is built within a ``COST_TO_GO_SHARE``
-        of the time left; its optimum is offered as an incumbent. For ``mean_fuel``, where
+    def cost_to_go(self, root: Root, stop: float) -> Found:
+        """Phase: the exact cost-to-go without capacity, on the pair costs of the priced
+        sequence DP where it ran (a bound less its offset), if it is built by ``stop``
+        (perf_counter s); its optimum is offered as an incumbent. For ``mean_fuel``, where
         the sweep's bound is weakest (each receiver's best fuel after its sweep time,
         whichever slot it takes)."""
         tb = self.tables
-        now = time.perf_counter()
-        if self.priced is not None:
-            pair_cost, self.to_go_offset = self.priced.pair_cost.tolist(), self.priced.offset
+        offset = 0.0
+        if root.found.priced is not None:
+            pair_cost, offset = root.found.priced.pair_cost.tolist(), root.found.priced.offset
         else:
             pair_cost = self.state.open_costs().tolist()
         table = PairTable(start=tb.start, cost=pair_cost, instant=tb.bucket,
                           bit=self.tanker_bit, bottleneck=tb.is_max)
-        self.to_go = CostToGo.build(table, self.order,
-                                    now + COST_TO_GO_SHARE * max(0.0, deadline - now))
-        if self.to_go is not None:
-            self.pair_penalty = pair_cost
-            path = self.to_go.path()  # optimal when it meets capacity, unless priced
-            if path is not None:
-                offer(tb, self.state, self.best, path)
+        to_go = CostToGo.build(table, self.order, stop)
+        if to_go is None:
+            return Found()
+        path = to_go.path()  # optimal when it meets capacity, unless priced
+        if path is not None:
+            offer(tb, self.state, self.best, path)
+        return Found(to_go=(to_go, pair_cost, offset))
 
-    def _prepare_lagrangian(self, budget_s: float) -> None:
-        """Multipliers and cost-to-go of the fixed-order relaxation (see :mod:`.bounds`)."""
+    def bucket_lagrangian(self, root: Root, stop: float) -> Found | None:
+        """Phase: multipliers and cost-to-go of the bucket relaxation (see :mod:`.bounds`)
+        until ``stop`` (perf_counter s), for the fuel objectives left without a cost-to-go
+        (None where one was built)."""
+        if root.found.to_go is not None:
+            return None
         tb, p, state = self.tables, self.problem, self.state
         position = np.empty(tb.n, dtype=np.int64)
         position[np.asarray(self.order)] = np.arange(tb.n)
@@ -208,10 +165,9 @@ class FixedOrder:
                           np.asarray(tb.fp), np.asarray(tb.bucket_slots), tb.n, tb.n_flat,
                           tb.is_max)
         capacity = state.capacity if state.occ is not None else None
-        self.lag = lagrangian(dp, state.open_costs(), p.pairs.slot, tb.n_slots, capacity,
-                              self.best.value, budget_s)
-        self.pair_penalty = self.lag.pair_cost.tolist()
-        self.lag_offset = self.lag.offset
+        lag = lagrangian(dp, state.open_costs(), p.pairs.slot, tb.n_slots, capacity,
+                         self.best.value, max(0.0, stop - time.perf_counter()))
+        return Found(bound=lag.value, lag=lag)
 
     def _sweep_bound(self, d: int, t: int, c: int) -> float:
         """Bound on positions d.. : the sweep with the fixed slots and occupancy for the next
@@ -280,8 +236,7 @@ class FixedOrder:
                 mask |= self.tanker_bit[e]
         to_go = self.to_go
         level = best.prune_level()
-        lag = self.lag
-        go = lag.cost_to_go[d] if lag is not None else None
+        go = self.go[d] if self.go is not None else None
         pc, offset = self.pair_penalty, self.lag_offset
         inherited = max(inherited, self.root_bound)  # every node's completions are the root's
         if inherited >= level:  # at the root: the priced sequence DP proved the incumbent

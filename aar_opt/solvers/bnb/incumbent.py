@@ -12,7 +12,6 @@ order the assignment of an LP's priced costs, :func:`offer_assignment`); ``class
 from __future__ import annotations
 
 import dataclasses
-import time
 from bisect import bisect_left, bisect_right
 from collections.abc import Callable
 from typing import Protocol
@@ -26,12 +25,6 @@ from aar_opt.solvers.bnb.open_order import ClassLayout
 from aar_opt.solvers.bnb.tables import FloatArray, Tables
 from aar_opt.solvers.bnb.tree import Incumbent
 from aar_opt.solvers.matching import matched_edges, min_cost_full_matching
-
-WARM_START_SHARE = 0.25  # of the time left, for the fixed-order search of a warm start
-WARM_START_S = 10.0  # most seconds of a warm start: past it the own search pays more
-CLASSES_WARM_SHARE = 0.4  # of the time left, uncapped, for the warm start of the classes
-# order with capacity: there the fixed order's optimum is often the classes optimum, which
-# the root's bound then proves
 
 
 def take(tables: Tables, state: Occupancy, sequence: list[int], best: Incumbent,
@@ -232,14 +225,12 @@ class Run(Protocol):
         ...
 
 
-def warm_start(problem: Problem, options: SolveOptions, deadline: float, best: Incumbent,
-               search: Callable[[Problem, SolveOptions], Run], share: float = WARM_START_SHARE,
-               most_s: float = WARM_START_S) -> int:
-    """Offer the best schedule of a fixed-order ``search`` (built and run within a ``share``
-    of the time left, at most ``most_s`` seconds); its node count."""
-    now = time.perf_counter()
+def warm_start(problem: Problem, options: SolveOptions, stop: float, best: Incumbent,
+               search: Callable[[Problem, SolveOptions], Run]) -> int:
+    """Offer the best schedule of a fixed-order ``search``, built and run until ``stop``
+    (perf_counter s); its node count."""
     fixed = search(problem, dataclasses.replace(options, order=Order.FIXED))
-    fixed.run(now + min(share * (deadline - now), most_s))
+    fixed.run(stop)
     if fixed.best.pairs is not None:
         best.offer(fixed.best.value, fixed.best.pairs)
     return fixed.nodes

@@ -13,7 +13,7 @@ from __future__ import annotations
 import time
 from bisect import bisect_left
 from collections.abc import Callable
-from typing import Any, Protocol, TypeVar
+from typing import TYPE_CHECKING, Any, Protocol, TypeVar
 
 import numpy as np
 from numpy.typing import NDArray
@@ -23,6 +23,9 @@ from aar_opt.slots import Problem
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.tables import INF, Tables
 from aar_opt.solvers.bnb.tree import Incumbent
+
+if TYPE_CHECKING:
+    from aar_opt.solvers.bnb.plan import Root
 
 IntArray = NDArray[np.int64]
 
@@ -154,6 +157,12 @@ class OpenOrder:
     def root_bound(self) -> float:
         """The bound known before the search (``floor``)."""
         return self.floor
+
+    def use(self, root: Root) -> None:
+        """Take the phases' results from ``root``: its floor, child ranking and node bounds."""
+        self.floor = root.floor
+        self.rank = root.found.rank if root.found.rank is not None else self.tables.cost
+        self.bounds = root.bounds
 
     def children(self, depth: int, cost: float, path: list[int], penalty: float,
                  inherited: float) -> list[tuple[float, int]]:

@@ -1,33 +1,31 @@
-"""The root step of the ``classes`` and ``free`` orders, and queue capacity in their bounds.
+"""The root phases of the ``classes`` and ``free`` orders, and queue capacity in their
+bounds; the plan (:mod:`.plan`) says which run for each mode, in which order, for how long.
+Each returns what it found (:class:`~aar_opt.solvers.bnb.plan.Found`) and offers its
+schedules to the incumbent.
 
-Before the search (:class:`OpenRoot`), in two steps; the fixed order's warm start
-(:mod:`.search`) runs between them for the bottleneck objectives of the ``classes`` order
-with capacity, else after them (and the LP's bans are then made once more), but not before
-the free order's LP tree (:mod:`.lp_tree`), which finds its own incumbents:
+Without capacity, the optimum of the order bounds the root and is offered as an incumbent
+(optimal whenever it meets capacity): for ``classes`` the exact class chain
+(:mod:`.class_sets`, :meth:`OpenRoot.root_chain`; its beam's schedule where it runs out of
+time, :meth:`OpenRoot.beam_chain`), at the root and the nodes; with capacity and more than
+``SET_CHAIN_SLOTS`` slots at one instant, or where the root's chain ran out of time, the
+nodes get the chain of slot counts (:mod:`.classes`, a bound only); for ``free`` the
+assignment (least-cost, or bottleneck) of the matching bound (:meth:`OpenRoot.assignment`).
 
-:meth:`OpenRoot.without_capacity`: the optimum of the order without capacity bounds the
-root and is offered as an incumbent (optimal whenever it meets capacity). For ``classes``
-the exact class chain (:mod:`.class_sets`), at the root (its beam's schedule where it runs
-out of time) and the nodes; with capacity and more than ``SET_CHAIN_SLOTS`` slots at one instant,
-or where the root's chain ran out of time, the nodes get the chain of slot counts
-(:mod:`.classes`, a bound only); for ``free`` the assignment (least-cost, or bottleneck) of
-the matching bound.
-
-:meth:`OpenRoot.with_capacity`, with capacity on:
+With capacity on:
 
 - sum objectives: the LP relaxation of the order with capacity (:mod:`.prices`; the
-  ``classes`` order's own within ``CLASSES_LP_SHARE`` of the time left, else the free
-  order's) prices every queue pass. Its optimum bounds the root; its solution guides an
-  incumbent; pairs whose reduced cost lifts the LP past the prune level are banned; and the
-  matching and class-chain bounds run a second time on the priced pair costs
-  (:class:`~aar_opt.solvers.bnb.prices.PricedBound`), so every node sees the capacity of
-  every pass, not only of the passes its fixed receivers hold.
+  ``classes`` order's own, else the free order's) prices every queue pass. Its optimum
+  bounds the root; its solution guides an incumbent; pairs whose reduced cost lifts the LP
+  past the prune level are banned; and the matching and class-chain bounds run a second
+  time on the priced pair costs (:class:`~aar_opt.solvers.bnb.prices.PricedBound`), so
+  every node sees the capacity of every pass, not only of the passes its fixed receivers
+  hold.
 - bottleneck objectives (``min_fuel``, ``makespan``): the least cost threshold whose LP of
   the order with capacity is feasible bounds every node (a threshold at the incumbent's
   level is tested first, one LP that often proves it); its LP solution guides an incumbent
   and orders the children, the pairs within the threshold that the LP uses first. In the
   ``classes`` order a Lagrangian dual of the capacity rows over the exact class chain then
-  tries to prove the incumbent (:meth:`OpenRoot._prove_level`), stronger than the LP, whose
+  tries to prove the incumbent (:meth:`OpenRoot.level_proof`), stronger than the LP, whose
   class boundaries are fractional.
 - sum objectives of the ``classes`` order where the exact chain is too slow for the nodes:
   before the LP, a subgradient ascent of the capacity multipliers over the exact chain at the
@@ -55,7 +53,8 @@ from aar_opt.solvers.bnb.class_windows import ClassWindows
 from aar_opt.solvers.bnb.classes import ClassChain
 from aar_opt.solvers.bnb.incumbent import offer, offer_assignment, repair, take_guided
 from aar_opt.solvers.bnb.occupancy import Occupancy
-from aar_opt.solvers.bnb.open_order import ClassLayout, NodeBound, OpenOrder, OutOfTime
+from aar_opt.solvers.bnb.open_order import ClassLayout, NodeBound, OutOfTime
+from aar_opt.solvers.bnb.plan import PARAMS, Found, Params, Root
 from aar_opt.solvers.bnb.prices import (
     CapacityPrices,
     PricedBound,
@@ -66,131 +65,170 @@ from aar_opt.solvers.bnb.prices import (
     priced_tables,
 )
 from aar_opt.solvers.bnb.remaining import RemainingMatching
-from aar_opt.solvers.bnb.tables import INF, FloatArray, Tables
+from aar_opt.solvers.bnb.tables import INF, BoolArray, FloatArray, Tables
 from aar_opt.solvers.bnb.tree import Incumbent
 
-CLASSES_LP_SHARE = 0.3  # of the time left, for the classes LP: past it, the free LP's prices
-FREE_LP_SHARE = 0.5  # of the time left, for the free LP: the search needs the rest
-THRESHOLD_SHARE = 0.5  # of the time left, for the bisection of the bottleneck threshold
-PROOF_SHARE = 0.5  # of the time left, for the Lagrangian proof of the bottleneck incumbent
 PROOF_ROUNDS = 50  # most multiplier steps per level: a proof comes within a few, or not soon
 PROOF_TOL = 1e-7  # least positive dual value that proves (the multipliers are of order 1)
-CHAIN_SHARE = 0.5  # of the time left, for the exact class chain at the root: its optimum
-# is often the optimum with capacity too, and its bound the best the search has
-CHAIN_ALONE_SHARE = 0.75  # the same without capacity, where the chain is the exact optimum
 BEAM_STATES = 4  # states per class of the chain's heuristic pass where the exact one runs out
 # of time: within 0.6 % of its optimum at 1,000 x 8 mean_fuel, in a third of its time
 SET_CHAIN_SLOTS = 4  # most slots per instant for the exact chain as a node bound with
 # capacity: its states are subsets of an instant's slots, too many to meet at every node
-ASCENT_SHARE = 0.25  # of the time left, for the subgradient ascent of the class chain
-ROOT_ASCENT_SHARE = 0.95  # the same where the exact chain is too slow for the nodes: the
-# search after it has only the chain of slot counts, weak at that size (1,000 x 8: the first
-# chain takes 7-10 s, each step after it 2-6 s, and the proof comes after 5 to 8 steps)
-ROOT_PATIENCE = 6  # steps of that ascent with next to no gain before the branching starts:
-# at 1,000 x 8 s4 the bound gains 3e-8 of itself at step 21, under 1e-8 at each step after
-BRANCH_SHARE = 0.9  # of the time left after the root's ascent, for the branching on class
-# boundaries: the search after it has only the chain of slot counts, weak at that size
+ROOT_PATIENCE = 6  # steps of the root's ascent with next to no gain before the branching
+# starts: at 1,000 x 8 s4 the bound gains 3e-8 of itself at step 21, under 1e-8 after
 
 
 class OpenRoot:
-    """The root step of ``classes`` / ``free`` (see the module docstring)."""
+    """The root phases of ``classes`` / ``free`` (see the module docstring), each
+    ``(root, stop) -> Found`` (:data:`~aar_opt.solvers.bnb.plan.Phase`). ``deadline``: the
+    run's end (perf_counter s), for the node bounds the phases hand the search; ``limit_s``:
+    the run's seconds, of which the class windows take shares."""
 
     def __init__(self, problem: Problem, options: SolveOptions, tables: Tables,
-                 state: Occupancy, best: Incumbent, layout: ClassLayout) -> None:
-        self.problem, self.options = problem, options
+                 state: Occupancy, best: Incumbent, layout: ClassLayout,
+                 params: Params = PARAMS) -> None:
+        self.problem, self.options, self.params = problem, options, params
         self.tables, self.state, self.best, self.layout = tables, state, best, layout
-        self.prices: CapacityPrices | None = None  # the LP's, once solved
-        # the root's exact chain, its value and schedule, where it is too slow for the nodes
-        self.root_chain: tuple[ClassSetChain, float, list[int]] | None = None
+        self.deadline, self.limit_s = INF, INF
         self.windows = (ClassWindows(problem, tables, state, layout, best, options.threads)
                         if options.capacity and options.order is Order.CLASSES
                         and not tables.is_max else None)
-        self.ascent = ChainAscent(problem, tables, layout, best, self._follow, self._windows)
+        self.ascent = ChainAscent(problem, tables, layout, best, self._follow, self._windows,
+                                  params.master_share)
 
-    def without_capacity(self, brancher: OpenOrder, deadline: float) -> None:
-        """The optimum of the order without capacity as the root's bound and an incumbent:
-        for ``classes`` the exact class chain (the chain of slot counts, a weaker bound,
-        where that is too slow); for ``free`` the least-cost (or bottleneck) assignment."""
-        if self.options.order is Order.FREE:
-            tb = self.tables
-            matching = next(b for b in brancher.bounds if isinstance(b, RemainingMatching))
-            value = matching.lower_bound(0, tb.empty, [], INF)
-            brancher.floor = max(brancher.floor, value)
-            if value < INF:
-                offer_assignment(self.problem, tb, self.state, self.layout, self.best,
-                                 _threshold_rank(tb.cost_array, value) if tb.is_max
-                                 else tb.cost_array)
-            return
-        chain = next((b for b in brancher.bounds if isinstance(b, ClassSetChain)), None)
-        if chain is not None:
-            crowded = self.options.capacity and max(self.tables.bucket_slots) > SET_CHAIN_SLOTS
-            share = CHAIN_SHARE if self.options.capacity else CHAIN_ALONE_SHARE
-            chain.deadline = time.perf_counter() + share * _left(deadline)
-            value, pairs = self._follow(chain)
-            if pairs is None:  # out of time: the beam's schedule, in the same share of the rest
-                chain.deadline = time.perf_counter() + share * _left(deadline)
-                self._follow(chain, BEAM_STATES)
-            chain.deadline = deadline
-            self._windows(value, pairs, deadline)
-            if crowded and pairs is not None:
-                self.root_chain = (chain, value, pairs)
-            if crowded or pairs is None:  # too slow at the nodes: the chain of slot counts
-                counts = ClassChain(self.tables, self.state, self.layout)
-                counts.deadline = deadline
-                brancher.bounds[brancher.bounds.index(chain)] = counts
-            brancher.floor = max(brancher.floor, value)
+    def assignment(self, root: Root, stop: float) -> Found:
+        """Phase (``free``): the least-cost (or bottleneck) assignment of the matching
+        bound, without capacity, as the root's bound and, mended, an incumbent."""
+        tb = self.tables
+        matching = next(b for b in root.bounds if isinstance(b, RemainingMatching))
+        value = matching.lower_bound(0, tb.empty, [], INF)
+        if value < INF:
+            offer_assignment(self.problem, tb, self.state, self.layout, self.best,
+                             _threshold_rank(tb.cost_array, value) if tb.is_max
+                             else tb.cost_array)
+        return Found(bound=value)
 
-    def with_capacity(self, brancher: OpenOrder, deadline: float) -> None:
-        """With capacity, price the root (or bound the threshold) and hand the results to
-        ``brancher``: its root floor, its child ranking and its priced bounds."""
-        if not self.options.capacity or brancher.floor >= self.best.prune_level():
-            return
-        chain = next((b for b in brancher.bounds if isinstance(b, ClassSetChain)), None)
-        if self.tables.is_max:
-            brancher.floor = max(brancher.floor, self._threshold(deadline, brancher))
-            if self.options.order is Order.CLASSES:
-                self._prove_level(brancher, deadline)
-            return
-        if self.root_chain is not None:  # the exact chain, at the root alone
-            rows, m = capacity_matrix(self.problem)
-            stop = time.perf_counter() + ROOT_ASCENT_SHARE * _left(deadline)
-            found = self.ascent.run(rows, m, np.zeros(rows.shape[0]), self.state, stop,
-                                    deadline, first=self.root_chain, patience=ROOT_PATIENCE,
-                                    futility=True)
-            if found is not None:
-                brancher.floor = max(brancher.floor, found.value)
-                if brancher.floor < self.best.prune_level():
-                    branching = ClassBranching(self.problem, self.tables, self.state,
-                                               self.layout, self.best, self.ascent, rows, m)
-                    brancher.floor = max(brancher.floor, branching.run(
-                        found, time.perf_counter() + BRANCH_SHARE * _left(deadline)))
-            if brancher.floor >= self.best.prune_level():
-                return
-        prices = self.prices = self._prices(deadline)
+    def root_chain(self, root: Root, stop: float) -> Found | None:
+        """Phase (``classes``): the exact class chain at the root until ``stop``, its
+        optimum (the order's without capacity) the root's bound and, mended, an incumbent;
+        where it is too slow for the nodes (capacity and more than ``SET_CHAIN_SLOTS`` slots
+        at an instant, or out of time here), the nodes get the chain of slot counts."""
+        chain = _set_chain(root.bounds)
+        if chain is None:
+            return None
+        crowded = self.options.capacity and max(self.tables.bucket_slots) > SET_CHAIN_SLOTS
+        chain.deadline = stop
+        value, pairs = self._follow(chain)
+        chain.deadline = self.deadline
+        self._windows(value, pairs, stop)
+        bounds = root.bounds
+        if crowded or pairs is None:  # too slow at the nodes: the chain of slot counts
+            counts = ClassChain(self.tables, self.state, self.layout)
+            counts.deadline = self.deadline
+            bounds = [counts if b is chain else b for b in bounds]
+        return Found(bound=value, bounds=bounds,
+                     timed_out_chain=chain if pairs is None else None,
+                     root_chain=(chain, value, pairs) if crowded and pairs is not None
+                     else None)
+
+    def beam_chain(self, root: Root, stop: float) -> Found | None:
+        """Phase (``classes``), where the exact chain ran out of time: its beam's schedule
+        (``BEAM_STATES`` states per class) until ``stop``, offered as an incumbent."""
+        chain = root.found.timed_out_chain
+        if chain is None:
+            return None
+        chain.deadline = stop
+        self._follow(chain, BEAM_STATES)
+        chain.deadline = self.deadline
+        return Found()
+
+    def root_ascent(self, root: Root, stop: float) -> Found | None:
+        """Phase (``classes``, capacity, sum objectives), where the exact chain is too slow
+        for the nodes: the ascent of the capacity multipliers over it at the root, from zero
+        (:mod:`.ascent`), until ``stop``, or ``ROOT_PATIENCE`` steps of next to no gain, or
+        its master shows no multipliers can prove the incumbent."""
+        if root.found.root_chain is None:
+            return None
+        rows, m = capacity_matrix(self.problem)
+        found = self.ascent.run(rows, m, np.zeros(rows.shape[0]), self.state, stop,
+                                self.deadline, first=root.found.root_chain, patience=ROOT_PATIENCE,
+                                futility=True)
+        return Found() if found is None else Found(bound=found.value, root_ascent=found)
+
+    def class_branching(self, root: Root, stop: float) -> Found | None:
+        """Phase (after the root's ascent): branching on class boundaries
+        (:mod:`.class_branching`) until ``stop``; the least bound of its open nodes."""
+        if root.found.root_ascent is None:
+            return None
+        rows, m = capacity_matrix(self.problem)
+        branching = ClassBranching(self.problem, self.tables, self.state, self.layout,
+                                   self.best, self.ascent, rows, m)
+        return Found(bound=branching.run(root.found.root_ascent, stop))
+
+    def classes_lp(self, root: Root, stop: float) -> Found | None:
+        """Phase (``classes``, capacity, sum objectives): the classes order's LP with
+        capacity, solved by ``stop`` (see :meth:`_priced`)."""
+        return self._priced(root, Order.CLASSES, stop)
+
+    def free_lp(self, root: Root, stop: float) -> Found | None:
+        """Phase (capacity, sum objectives, where no LP was solved): the free order's LP
+        with capacity, solved by ``stop`` (see :meth:`_priced`)."""
+        return None if root.found.prices is not None else self._priced(root, Order.FREE, stop)
+
+    def _priced(self, root: Root, order: Order, stop: float) -> Found | None:
+        """The LP with capacity of ``order``: its optimum the root's bound, its solution a
+        guide to an incumbent (in the free order, the assignment on its priced costs too),
+        its reduced costs bans, its priced costs the children's ranking and, as a matching
+        on them, a node bound in place of the plain one (the priced matching is at least the
+        LP at the root). None when not solved in time."""
+        prices = capacity_prices(self.problem, self.tables.cost_array, ~self.state.alive(),
+                                 order, self.options.threads, stop - time.perf_counter())
         if prices is None:
-            return
+            return None
         if self.options.order is Order.FREE:
             offer_assignment(self.problem, self.tables, self.state, self.layout, self.best,
                              prices.pair_cost)
         take_guided(self.tables, self.state, self.layout, self.best,
                     preferred_pairs(self.problem, prices.x), prices.pair_cost.tolist())
-        self._ban(prices)
-        brancher.floor = max(brancher.floor, prices.value)
-        brancher.rank = prices.pair_cost.tolist()
-        priced: list[NodeBound] = []
-        stop = time.perf_counter() + ASCENT_SHARE * _left(deadline)
-        ascent = (self.ascent.run(prices.rows, prices.capacity, prices.lam, self.state, stop,
-                                  deadline) if chain is not None else None)
-        if ascent is not None:
-            brancher.floor = max(brancher.floor, ascent.value)
-            priced.append(ascent.bound)
         tables = priced_tables(self.tables, prices.pair_cost)
-        priced.append(PricedBound(RemainingMatching(self.problem, tables, self.state,
-                                                    self.layout), prices.pair_cost,
-                                  prices.offset))
-        # the priced matching is at least the LP at the root: the plain one is left out
-        brancher.bounds = [b for b in brancher.bounds if not isinstance(b, RemainingMatching)]
-        brancher.bounds += priced
+        priced = PricedBound(RemainingMatching(self.problem, tables, self.state, self.layout),
+                             prices.pair_cost, prices.offset)
+        bounds = [b for b in root.bounds if not isinstance(b, RemainingMatching)]
+        return Found(bound=prices.value, bans=self._bans(prices),
+                     rank=prices.pair_cost.tolist(), bounds=[*bounds, priced], prices=prices)
+
+    def chain_ascent(self, root: Root, stop: float) -> Found | None:
+        """Phase (after the LP, where the exact chain bounds the nodes): the ascent of the
+        capacity multipliers over the chain from the LP's until ``stop``; its bound, and
+        its chain on the priced costs as a node bound before the priced matching."""
+        if root.found.prices is None or _set_chain(root.bounds) is None:
+            return None
+        prices = root.found.prices
+        found = self.ascent.run(prices.rows, prices.capacity, prices.lam, self.state, stop,
+                                self.deadline)
+        if found is None:
+            return Found()
+        bounds = [*root.bounds[:-1], found.bound, root.bounds[-1]]
+        return Found(bound=found.value, bounds=bounds)
+
+    def lp_bans(self, root: Root, stop: float) -> Found | None:
+        """Phase (after the warm start): the LP's reduced-cost bans once more, against a
+        better incumbent (None without an LP, or where the free order's LP tree searches)."""
+        if root.found.prices is None or self.options.order is Order.FREE:
+            return None
+        return Found(bans=self._bans(root.found.prices))
+
+    def _bans(self, prices: CapacityPrices) -> BoolArray | None:
+        """The pairs that cannot improve the incumbent beyond the gap by the LP's reduced
+        costs (None before an incumbent)."""
+        level = self.best.prune_level()
+        if level == INF:
+            return None
+        lifted = prices.value + prices.reduced
+        out = (lifted >= level) & self.state.alive()
+        if out.any():
+            self.best.note_pruned(float(lifted[out].min()))
+        return out
 
     def _follow(self, chain: ClassSetChain, beam: int | None = None
                 ) -> tuple[float, list[int] | None]:
@@ -216,17 +254,19 @@ class OpenRoot:
                             self.tables.cost)
         return value, pairs
 
-    def _windows(self, value: float, pairs: list[int] | None, deadline: float) -> None:
+    def _windows(self, value: float, pairs: list[int] | None, stop: float) -> None:
         """Offer the best schedule within the class windows of a chain's schedule ``pairs``
-        (:mod:`.class_windows`) while the chain's bound ``value`` leaves the incumbent
-        unproven."""
+        (:mod:`.class_windows`), searched until ``stop`` or for ``window_share`` of the
+        limit, while the chain's bound ``value`` leaves the incumbent unproven."""
         if self.windows is not None and pairs is not None and value < self.best.prune_level():
-            self.windows.offer(pairs, deadline)
+            now = time.perf_counter()
+            self.windows.offer(pairs,
+                               min(stop, now + self.params.window_share * self.limit_s))
 
-    def _prove_level(self, brancher: OpenOrder, deadline: float) -> None:
-        """Bottleneck objectives of the ``classes`` order: prove that no schedule beats the
-        incumbent, by a Lagrangian dual of the capacity rows over the exact class chain,
-        within ``PROOF_SHARE`` of the time left.
+    def level_proof(self, root: Root, stop: float) -> Found:
+        """Phase (bottleneck objectives of ``classes``, capacity): prove that no schedule
+        beats the incumbent, by a Lagrangian dual of the capacity rows over the exact class
+        chain, until ``stop``; the level proven (-inf: none) and the pairs banned.
 
         Every pair at or above the prune level is banned (no better schedule takes one). For
         multipliers ``lam >= 0`` on the rows ``A x <= m``, if the chain's least cost of
@@ -235,15 +275,17 @@ class OpenRoot:
         floor. The multipliers step along the passes the chain's schedule overfills; a
         schedule that overfills none beats the incumbent, and the proof starts again at its
         level."""
-        stop = time.perf_counter() + PROOF_SHARE * _left(deadline)
-        tb, state = self.tables, self.state
+        tb = self.tables
         rows, m = capacity_matrix(self.problem)
-        while brancher.floor < self.best.prune_level() and time.perf_counter() < stop:
+        out = np.zeros(len(tb.cost), dtype=bool)
+        state = self.state
+        while root.floor < self.best.prune_level() and time.perf_counter() < stop:
             level = self.best.prune_level()
             above = state.alive() & (tb.cost_array >= level)
             if above.any():
                 self.best.note_pruned(float(tb.cost_array[above].min()))
-                state.ban(~above)
+                out |= above
+                state = self.state.with_bans(out)
             lam = np.zeros(rows.shape[0])
             for _ in range(PROOF_ROUNDS):
                 pair_cost = rows.T @ lam
@@ -254,66 +296,46 @@ class OpenRoot:
                 try:
                     value, pairs = chain.root()
                 except OutOfTime:
-                    return
+                    return Found(bans=out)
                 if pairs is None or value - m * lam.sum() > PROOF_TOL:
-                    brancher.floor = max(brancher.floor, level)
-                    return
+                    return Found(bound=level, bans=out)
                 over = overfill(rows, m, pairs, lam)
                 if (over <= 0).all():  # it meets capacity: a better schedule
                     offer(tb, state, self.best, pairs)
                     break
                 lam = np.maximum(0.0, lam + over / float(np.linalg.norm(over)))
             else:
-                return
+                return Found(bans=out)
+        return Found(bans=out)
 
-    def _prices(self, deadline: float) -> CapacityPrices | None:
-        banned = ~self.state.alive()
-        cost, threads = self.tables.cost_array, self.options.threads
-        prices = None
-        if self.options.order is Order.CLASSES:
-            prices = capacity_prices(self.problem, cost, banned, Order.CLASSES, threads,
-                                     CLASSES_LP_SHARE * _left(deadline))
-        return prices or capacity_prices(self.problem, cost, banned, Order.FREE, threads,
-                                         FREE_LP_SHARE * _left(deadline))
-
-    def ban_again(self) -> None:
-        """Ban by the LP's reduced costs once more, against a better incumbent."""
-        if self.prices is not None:
-            self._ban(self.prices)
-
-    def _ban(self, prices: CapacityPrices) -> None:
-        """Ban the pairs that cannot improve the incumbent beyond the gap."""
-        level = self.best.prune_level()
-        if level == INF:
-            return
-        lifted = prices.value + prices.reduced
-        out = (lifted >= level) & self.state.alive()
-        if out.any():
-            self.best.note_pruned(float(lifted[out].min()))
-            self.state.ban(~out)
-
-    def _threshold(self, deadline: float, brancher: OpenOrder) -> float:
-        """The capacity threshold (see :func:`.capacity_threshold`) from the ``brancher``'s
-        floor up, its LP solution offered as a guide and made its child ranking; -inf when
-        not found in time."""
+    def threshold(self, root: Root, stop: float) -> Found:
+        """Phase (bottleneck objectives, capacity): the capacity threshold (see
+        :func:`.capacity_threshold`) from the root's floor up, bisected until ``stop``, its
+        LP solution offered as a guide and made the children's ranking; -inf when not found
+        in time."""
         tb, p = self.tables, self.problem
         alive = self.state.alive()
         least = np.minimum.reduceat(np.where(alive, tb.cost_array, INF), p.pairs.start[:-1])
         found = capacity_threshold(p, tb.cost_array, ~alive,
-                                   max(float(least.max()), brancher.floor),
+                                   max(float(least.max()), root.floor),
                                    self.best.prune_level(), self.options.order,
-                                   self.options.threads,
-                                   time.perf_counter() + THRESHOLD_SHARE * _left(deadline))
+                                   self.options.threads, stop)
         if found is None:
-            return -INF
+            return Found()
+        rank = None
         if found.x is not None:
-            rank = _threshold_rank(tb.cost_array, found.value, found.x)
+            ranked = _threshold_rank(tb.cost_array, found.value, found.x)
             if self.options.order is Order.FREE:
-                offer_assignment(p, tb, self.state, self.layout, self.best, rank)
+                offer_assignment(p, tb, self.state, self.layout, self.best, ranked)
             take_guided(tb, self.state, self.layout, self.best, preferred_pairs(p, found.x),
                         tb.cost)
-            brancher.rank = rank.tolist()
-        return found.value
+            rank = ranked.tolist()
+        return Found(bound=found.value, rank=rank)
+
+
+def _set_chain(bounds: list[NodeBound]) -> ClassSetChain | None:
+    """The exact class chain among the node ``bounds`` (None: none)."""
+    return next((b for b in bounds if isinstance(b, ClassSetChain)), None)
 
 
 def _threshold_rank(cost: FloatArray, threshold: float, x: FloatArray | None = None
@@ -325,8 +347,3 @@ def _threshold_rank(cost: FloatArray, threshold: float, x: FloatArray | None = N
     spread = max(float(np.ptp(cost[np.isfinite(cost)])), 1.0)
     within = -x if x is not None else np.zeros_like(cost)
     return np.where(cost <= threshold, within, 1.0 + (cost - cost.min()) / spread)
-
-
-def _left(deadline: float) -> float:
-    """Seconds from now to ``deadline`` (perf_counter s), at least 0."""
-    return max(0.0, deadline - time.perf_counter())

@@ -2,13 +2,15 @@
 
 :class:`Search` picks the modules of the order mode: the fixed order's brancher and
 dominance, or the ``classes`` / ``free`` brancher with its list of node bounds
-(:func:`open_order_bounds`); it runs the incumbent heuristics, then the tree (for the
-``free`` order with capacity and a sum objective, the branch-and-bound on the root's LP,
-:mod:`.lp_tree`).
+(:func:`open_order_bounds`); it runs the phases of the mode's plan (:mod:`.plan`), then the
+search the plan names (the depth-first tree, or for the ``free`` order with capacity and a
+sum objective the branch-and-bound on the root's LP, :mod:`.lp_tree`).
 
 The result is ``optimal`` only when the search finished within ``options.gap``; on the time
 limit the best schedule (``feasible``) or ``time_limit_no_solution`` comes back with the
-proven bound (the larger of the root's and the least over the unexplored nodes).
+proven bound (the larger of the root's and the least over the unexplored nodes). Its
+``extra.phases`` lists each phase that ran and the search: name, seconds, the bound it gave
+(None: none), the new incumbents it found and the pairs it banned.
 """
 
 from __future__ import annotations
@@ -29,20 +31,25 @@ from aar_opt.solvers.base import (
     no_schedule,
     relative_gap,
 )
+from aar_opt.solvers.bnb.bans import counting_bans, sequence_bans
 from aar_opt.solvers.bnb.class_sets import ClassSetChain
 from aar_opt.solvers.bnb.classes import ClassChain, VirtualSweep
 from aar_opt.solvers.bnb.dominance import FixedDominance
 from aar_opt.solvers.bnb.fixed import FixedOrder
-from aar_opt.solvers.bnb.incumbent import (
-    CLASSES_WARM_SHARE,
-    WARM_START_S,
-    WARM_START_SHARE,
-    greedy,
-    warm_start,
-)
+from aar_opt.solvers.bnb.incumbent import greedy, warm_start
 from aar_opt.solvers.bnb.lp_tree import LpTree
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout, NodeBound, OpenOrder
+from aar_opt.solvers.bnb.plan import (
+    PARAMS,
+    Found,
+    Params,
+    Phase,
+    PhaseRecord,
+    Root,
+    plan_for,
+    run_phases,
+)
 from aar_opt.solvers.bnb.priced import OpenRoot
 from aar_opt.solvers.bnb.remaining import RemainingMatching
 from aar_opt.solvers.bnb.tables import Tables, build_tables
@@ -66,15 +73,21 @@ def open_order_bounds(problem: Problem, options: SolveOptions, tables: Tables,
 
 
 class Search:
-    """One branch-and-bound run: tables, occupancy, incumbent, the mode's bounds, the tree."""
+    """One branch-and-bound run: tables, occupancy, incumbent, the mode's bounds, its plan's
+    phases (:attr:`records` once run), the search."""
 
-    def __init__(self, problem: Problem, options: SolveOptions) -> None:
+    def __init__(self, problem: Problem, options: SolveOptions, params: Params = PARAMS
+                 ) -> None:
         self.problem, self.options = problem, options
         self.tables = build_tables(problem, options)
-        self.state = Occupancy(problem, self.tables, options.capacity)
+        self.state = Occupancy(self.tables, options.capacity)
         self.best = Incumbent(options.gap)
-        self.warm_nodes = 0
+        self.plan = plan_for(options.order, options.capacity, options.objective, params)
+        self.root = Root()
         self.fixed: FixedOrder | None = None
+        self.open_root: OpenRoot | None = None
+        self.records = run_phases(self.plan, self.plan.build, self.phases(), self.root,
+                                  self.best, self.state, time.perf_counter(), math.inf)
         if options.order is Order.FIXED:
             self.fixed = FixedOrder(problem, options, self.tables, self.state, self.best)
             dominance = FixedDominance(problem, self.tables, self.state, self.fixed.order)
@@ -85,13 +98,14 @@ class Search:
             bounds = open_order_bounds(problem, options, self.tables, self.state, layout)
             self.open = OpenOrder(self.tables, self.state, self.best, layout, bounds)
             self.open_root = OpenRoot(problem, options, self.tables, self.state, self.best,
-                                      layout)
+                                      layout, params)
+            self.root.bounds = list(bounds)
             self.tree = TreeSearch(self.tables, self.state, self.best, self.open)
 
     @property
     def nodes(self) -> int:
         """Nodes explored, a warm start's included."""
-        return self.warm_nodes + self.tree.nodes
+        return self.root.nodes + self.tree.nodes
 
     @property
     def timed_out(self) -> bool:
@@ -102,47 +116,75 @@ class Search:
         """Least bound over the unexplored nodes (see :meth:`TreeSearch.open_bound`)."""
         return self.tree.open_bound()
 
-    def _warm_start(self, deadline: float, classes: bool) -> None:
-        """The fixed order's warm start (``classes``: its share for the classes order)."""
-        share, most_s = (CLASSES_WARM_SHARE, math.inf) if classes else (WARM_START_SHARE,
-                                                                          WARM_START_S)
-        self.warm_nodes += warm_start(self.problem, self.options, deadline, self.best,
-                                      self._warm_search, share, most_s)
+    def phases(self) -> dict[str, Phase]:
+        """Every phase this run's mode may take, by the plan's name of it."""
+        phases: dict[str, Phase] = {"capacity bans": self.capacity_bans,
+                                    "greedy": self.greedy, "warm start": self.warm_start}
+        if self.fixed is not None:
+            fixed = self.fixed
+            phases.update({"priced sequence": fixed.priced_sequence,
+                           "cost-to-go": fixed.cost_to_go,
+                           "bucket lagrangian": fixed.bucket_lagrangian})
+        if self.open_root is not None:
+            r = self.open_root
+            phases.update({"assignment": r.assignment, "root chain": r.root_chain,
+                           "beam chain": r.beam_chain, "root ascent": r.root_ascent,
+                           "class branching": r.class_branching, "classes LP": r.classes_lp,
+                           "free LP": r.free_lp, "chain ascent": r.chain_ascent,
+                           "LP bans": r.lp_bans, "threshold": r.threshold,
+                           "level proof": r.level_proof})
+        return phases
 
-    def _unproven(self, deadline: float) -> bool:
-        """True when the root's bound does not prove the incumbent and time is left."""
-        return (self.open.floor < self.best.prune_level()
-                and time.perf_counter() < deadline)
+    def capacity_bans(self, root: Root, stop: float) -> Found:
+        """Phase: the pairs capacity rules out in every order (:func:`.counting_bans`) and,
+        in the fixed order, in its sequence (:func:`.sequence_bans`)."""
+        alive = counting_bans(self.problem, self.tables, self.state.alive())
+        if self.options.order is Order.FIXED:
+            alive = sequence_bans(self.problem, self.tables, self.problem.sequence.tolist(),
+                                  alive)
+        return Found(bans=~alive)
+
+    def greedy(self, root: Root, stop: float) -> Found:
+        """Phase: the greedy's schedule (:func:`.incumbent.greedy`) as an incumbent."""
+        greedy(self.problem, self.tables, self.state, self.best)
+        return Found()
+
+    def warm_start(self, root: Root, stop: float) -> Found | None:
+        """Phase: the fixed order's search until ``stop``, its best schedule offered (None
+        where the free order's LP tree searches: it finds its own incumbents)."""
+        if self.options.order is Order.FREE and root.found.prices is not None:
+            return None
+        return Found(nodes=warm_start(self.problem, self.options, stop, self.best,
+                                      self._warm_search))
 
     def run(self, deadline: float) -> float:
-        """Heuristics, the mode's late bounds, then the tree until done or past ``deadline``
+        """The plan's phases, then the search until done or past ``deadline``
         (perf_counter s); returns the root bound."""
-        greedy(self.problem, self.tables, self.state, self.best)
-        if self.fixed is None:
-            for bound in self.open.bounds:
+        started = time.perf_counter()
+        limit_s = max(0.0, deadline - started)
+        if self.open_root is not None:
+            for bound in self.root.bounds:
                 if isinstance(bound, ClassChain | ClassSetChain):
                     bound.deadline = deadline
-            self.open_root.without_capacity(self.open, deadline)
-            # in the classes order with capacity the fixed order's optimum is often the
-            # classes optimum: its warm start gets more time, and comes before the bottleneck
-            # threshold, whose first test is at the incumbent
-            classes = self.options.capacity and self.options.order is Order.CLASSES
-            warm_first = classes and self.tables.is_max
-            if warm_first and self._unproven(deadline):
-                self._warm_start(deadline, classes)
-            self.open_root.with_capacity(self.open, deadline)
-            prices = self.open_root.prices
-            if self.options.order is Order.FREE and prices is not None:
-                # the LP tree is exact and finds its own incumbents: no warm start
-                lp_tree = LpTree(self.tables, self.state, self.best, prices.lp, self.open.floor)
-                lp_tree.on_bound = self.tree.on_bound
-                self.tree = lp_tree
-            elif not warm_first and self._unproven(deadline):
-                self._warm_start(deadline, classes)
-                self.open_root.ban_again()
+            self.open_root.deadline, self.open_root.limit_s = deadline, limit_s
+        self.records += run_phases(self.plan, self.plan.steps, self.phases(), self.root,
+                                   self.best, self.state, started, limit_s)
+        root = self.root
+        name = "depth-first"
+        if self.fixed is not None:
+            self.fixed.use(root)
         else:
-            self.fixed.prepare(deadline)
-        return self.tree.run(deadline)
+            self.open.use(root)
+            prices = root.found.prices
+            if self.plan.search == "LP tree" and prices is not None:
+                lp_tree = LpTree(self.tables, self.state, self.best, prices.lp, root.floor)
+                lp_tree.on_bound = self.tree.on_bound
+                self.tree, name = lp_tree, "LP tree"
+        now, before = time.perf_counter(), self.best.improvements
+        value = self.tree.run(deadline)
+        self.records.append(PhaseRecord(name, time.perf_counter() - now, value,
+                                        self.best.improvements - before, 0))
+        return value
 
     def _warm_search(self, problem: Problem, options: SolveOptions) -> Search:
         """The fixed-order search of a warm start, telling this search's trace of its
@@ -190,7 +232,8 @@ class BranchAndBound(BuiltInSolver):
             bound = max(root, search.open_bound())
         else:
             bound = min(search.best.value, search.best.gap_floor)
-        extra = {"root_bound": sign * root, "timed_out": search.timed_out}
+        extra = {"root_bound": sign * root, "timed_out": search.timed_out,
+                 "phases": [record.to_dict(sign) for record in search.records]}
         if search.best.pairs is None:
             status = Status.TIME_LIMIT_NO_SOLUTION if search.timed_out else Status.INFEASIBLE
             return no_schedule(

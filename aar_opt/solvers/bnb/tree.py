@@ -28,20 +28,22 @@ PRUNE_RTOL = 1e-12  # relative slack: bounds equal to the incumbent up to roundi
 
 class Incumbent:
     """Best schedule so far (``value``, ``pairs``) and the least bound pruned within the gap
-    (``gap_floor``): what the bounds prune against and the result reports. ``on_improve``,
-    when set, is told each new (cheaper) value, for the trace."""
+    (``gap_floor``): what the bounds prune against and the result reports; ``improvements``
+    counts the new values. ``on_improve``, when set, is told each, for the trace."""
 
     def __init__(self, gap: float) -> None:
         self.gap = gap
         self.value = INF
         self.pairs: list[int] | None = None
         self.gap_floor = INF
+        self.improvements = 0
         self.on_improve: Callable[[float], None] | None = None
 
     def offer(self, value: float, pairs: list[int]) -> None:
         """Keep ``pairs`` (one per receiver) when they are cheaper."""
         if value < self.value:
             self.value, self.pairs = value, pairs
+            self.improvements += 1
             if self.on_improve is not None:
                 self.on_improve(value)
 

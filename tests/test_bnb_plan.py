@@ -1,0 +1,123 @@
+"""The plan of a ``bnb`` run: the documented table is the plan, every phase it names runs,
+each phase keeps to its budget and the search gets its share."""
+
+from __future__ import annotations
+
+import itertools
+import math
+import re
+import time
+
+import pytest
+
+from aar_opt.generate import generate
+from aar_opt.options import Objective, Order, SolveOptions
+from aar_opt.slots import build_problem
+from aar_opt.solvers.bnb import plan as plan_module
+from aar_opt.solvers.bnb.plan import (
+    PARAMS,
+    Found,
+    Kind,
+    Phase,
+    Root,
+    Step,
+    plan_for,
+    run_phases,
+)
+from aar_opt.solvers.bnb.search import BranchAndBound, Search
+
+TIMING_SLACK_S = 0.05  # a phase may end this late: a sleep and a clock read past its stop
+
+
+def _documented() -> dict[tuple[Order, bool, Kind], tuple[list[str], str]]:
+    """The plan module's table: (order, capacity, kind) -> (phase labels, search)."""
+    doc = plan_module.__doc__
+    assert doc is not None
+    items = re.findall(r"^- (\w+), (on|off), ([^:]+): (.+?);\s+then\s+([\w -]+?)\n(?=- |\n)",
+                       doc, flags=re.MULTILINE | re.DOTALL)
+    table = {}
+    for order, capacity, kinds, phases, search in items:
+        named = list(Kind) if kinds == "all" else [Kind(k) for k in kinds.split(" / ")]
+        for kind in named:
+            labels = [label.strip() for label in " ".join(phases.split()).split(",")]
+            table[(Order(order), capacity == "on", kind)] = (labels, search.strip())
+    return table
+
+
+OBJECTIVE_OF = {Kind.TIME_SUM: Objective.TOTAL_TIME, Kind.FUEL_SUM: Objective.MEAN_FUEL,
+                Kind.TIME_BOTTLENECK: Objective.MAKESPAN,
+                Kind.FUEL_BOTTLENECK: Objective.MIN_FUEL}
+MODES = list(itertools.product(Order, [False, True], Kind))
+
+
+def test_the_documented_table_is_the_plan_of_every_mode() -> None:
+    """Every (order, capacity, objective kind) has one line in the plan module's docstring,
+    and it lists the phases, budgets and search that :func:`plan_for` gives."""
+    table = _documented()
+    assert set(table) == set(MODES)
+    for order, capacity, kind in MODES:
+        plan = plan_for(order, capacity, OBJECTIVE_OF[kind])
+        labels = [step.label for step in (*plan.build, *plan.steps)]
+        assert table[(order, capacity, kind)] == (labels, plan.search), (order, capacity, kind)
+    # weighted_time is of the same kind as total_time
+    assert plan_for(Order.FREE, True, Objective.WEIGHTED_TIME) == plan_for(
+        Order.FREE, True, Objective.TOTAL_TIME)
+
+
+@pytest.mark.parametrize(("order", "capacity", "kind"), MODES)
+def test_every_phase_of_a_plan_runs_in_its_mode(order: Order, capacity: bool,
+                                                kind: Kind) -> None:
+    """wave 12 x 2: the run of each mode knows every phase its plan names, and the phases
+    it reports come in the plan's order, the search last."""
+    problem = build_problem(generate("wave", 12, 2, 0).instance)
+    options = SolveOptions(objective=OBJECTIVE_OF[kind], order=order, capacity=capacity)
+    plan = plan_for(order, capacity, options.objective)
+    assert {step.name for step in (*plan.build, *plan.steps)} <= set(
+        Search(problem, options).phases())
+    result = BranchAndBound().solve(problem, options)
+    names = [phase["name"] for phase in result.extra["phases"]]
+    order_of = {step.name: k for k, step in enumerate((*plan.build, *plan.steps))}
+    assert names[-1] in ("depth-first", "LP tree")
+    assert [order_of[name] for name in names[:-1]] == sorted(order_of[n] for n in names[:-1])
+    for phase in result.extra["phases"]:
+        assert phase["time_s"] >= 0 and phase["incumbents"] >= 0 and phase["bans"] >= 0
+
+
+def test_each_phase_keeps_to_its_share_and_the_search_gets_its_own() -> None:
+    """The longest plan (classes, capacity, a sum objective) with every phase of a budget
+    taking all the time it is given (the others none), in a 0.6 s run: each ends by its
+    share of the whole limit from its start (the first, the root chain, exactly then), and
+    the phases together by ``1 - tree_share`` of it, which leaves the search at least
+    ``tree_share``."""
+    plan = plan_for(Order.CLASSES, True, Objective.MEAN_FUEL)
+    limit_s = 0.6
+    spans: dict[str, tuple[float, float, float]] = {}
+
+    def use_all(step: Step) -> Phase:
+        def phase(root: Root, stop: float) -> Found:
+            begun = time.perf_counter()
+            if step.share is not None:
+                time.sleep(max(0.0, stop - begun))
+            spans[step.name] = (begun, stop, time.perf_counter())
+            return Found()
+        return phase
+
+    search = Search(build_problem(generate("wave", 12, 2, 0).instance),
+                    SolveOptions(objective=Objective.MEAN_FUEL, order=Order.CLASSES))
+    started = time.perf_counter()
+    run_phases(plan, plan.steps, {step.name: use_all(step) for step in plan.steps},
+               Root(), search.best, search.state, started, limit_s)
+    ended = time.perf_counter()
+    root_end = started + (1 - PARAMS.tree_share) * limit_s
+    assert ended <= root_end + TIMING_SLACK_S
+    assert limit_s - (ended - started) >= PARAMS.tree_share * limit_s - TIMING_SLACK_S
+    assert "root chain" in spans and "root ascent" in spans
+    for step in plan.steps:
+        if step.name not in spans:  # the root's end came first
+            continue
+        begun, stop, end = spans[step.name]
+        share = math.inf if step.share is None else step.share
+        assert stop <= min(begun + share * limit_s, begun + step.most_s, root_end) + 1e-9
+        assert end <= stop + TIMING_SLACK_S
+    assert spans["root chain"][1] == pytest.approx(
+        spans["root chain"][0] + PARAMS.chain_share * limit_s, abs=1e-3)
