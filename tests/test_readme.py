@@ -39,3 +39,5 @@ def test_the_readme_python_tour_runs_as_written(tmp_path: Path) -> None:
     assert done.returncode == 0, done.stderr[-2000:]
     assert (tmp_path / "plan.json").is_file() and (tmp_path / "wave.mps").is_file()
     assert "dp does not apply" in done.stdout
+    assert (tmp_path / "runs.sqlite").is_file() and (tmp_path / "report" / "report.md").is_file()
+    assert "aar_opt.bench_sweep(" in block and "aar_opt.runs_table(" in block
