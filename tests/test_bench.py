@@ -169,7 +169,7 @@ def test_killed_crashed_and_mismatched_runs_are_recorded_and_the_sweep_goes_on(
                  "--jobs", "2"]) == 0
     summary = json.loads(capsys.readouterr().out)
     assert summary == {"planned": 8, "done": 8, "skipped": 0, "failed": 6, "lost": 0,
-                       "inapplicable": 0, "not_installed": 0}
+                       "inapplicable": 0, "not_installed": 0, "unneeded": 0}
     by_solver: dict[str, list[dict[str, object]]] = {}
     for row in _rows(store).values():
         by_solver.setdefault(str(row["solver"]).removeprefix(PLUGIN), []).append(row)
@@ -200,7 +200,8 @@ def test_runs_of_a_solver_not_installed_are_left_out_not_stored(
     assert main(["bench", str(sweep), "--store", str(store), "--quiet", "--json"]) == 0
     captured = capsys.readouterr()
     assert json.loads(captured.out) == {"planned": 2, "done": 2, "skipped": 0, "failed": 0,
-                                        "lost": 0, "inapplicable": 0, "not_installed": 2}
+                                        "lost": 0, "inapplicable": 0, "not_installed": 2,
+                                        "unneeded": 0}
     assert "2 runs left out, their solvers not installed here: greedy (" in captured.err
     assert {row["solver"] for row in _rows(store).values()} == {"random"}
     monkeypatch.undo()
@@ -239,7 +240,7 @@ def test_resume_after_kill_keeps_every_finished_run_and_redoes_none(
     summary = json.loads(result.stdout)
     assert summary == {"planned": 8, "done": 8 - len(first), "skipped": len(first),
                        "failed": 0, "lost": 0, "inapplicable": 0,
-        "not_installed": 0}
+        "not_installed": 0, "unneeded": 0}
     final = _rows(store)
     assert len(final) == 8
     assert all(final[key] == row for key, row in first.items())  # not redone
@@ -337,6 +338,47 @@ def test_plan_skips_refused_combinations_and_duplicate_instances(
     assert {r.kill_after_s for r in plan.runs} == {15.0}
 
 
+def test_noise_seeds_repeat_only_the_runs_that_solved_and_come_last(
+    tmp_path: Path, instances: Path
+) -> None:
+    sweep = _sweep_file(tmp_path, instances, ["highs", PLUGIN + "Crasher"],
+                        noise_seeds=[1, 2])
+    sweeps = load_sweep(sweep)
+    plan = plan_sweep(sweeps)
+    noise = [spec for spec in plan.runs if spec.repeat_of is not None]
+    assert len(plan.runs) == 2 * 2 * 3 and len(noise) == 2 * 2 * 2
+    first = {spec.run_id: spec for spec in plan.runs if spec.repeat_of is None}
+    for spec in noise:
+        held = first[spec.repeat_of]  # type: ignore[index]
+        assert (held.solver, held.instance_sha, held.options.seed) == (
+            spec.solver, spec.instance_sha, 0)
+        assert spec.options.seed in (1, 2)
+    store = tmp_path / "runs.sqlite"
+    with Store(store) as s:
+        summary = run_sweep(plan, s, jobs=2, sweep=sweep_text(sweeps))
+    # highs proves both instances, so each is timed with seeds 1 and 2; the crash is not
+    assert (summary.done, summary.failed, summary.unneeded) == (2 + 2 + 4, 2, 4)
+    rows = _rows(store).values()
+    seeds: dict[tuple[object, object], list[object]] = {}
+    for row in sorted(rows, key=lambda r: int(r["seed"])):  # type: ignore[call-overload]
+        seeds.setdefault((row["solver"], row["instance_name"]), []).append(row["seed"])
+    assert seeds == {
+        ("highs", "tiny-a"): [0, 1, 2], ("highs", "tiny-b"): [0, 1, 2],
+        (PLUGIN + "Crasher", "tiny-a"): [0], (PLUGIN + "Crasher", "tiny-b"): [0]}
+    with sqlite3.connect(store) as db:  # stored in order: every first seed, then the noise
+        order = [seed for (seed,) in db.execute("SELECT seed FROM runs ORDER BY rowid")]
+    assert order[:4] == [0] * 4 and sorted(order[4:]) == [1, 1, 2, 2]
+    with Store(store) as s:  # resumed: nothing made again, the crash still not repeated
+        again = run_sweep(plan, s, jobs=2, sweep=sweep_text(sweeps))
+    assert (again.done, again.skipped, again.unneeded) == (0, 8, 4)
+    assert main(["report", "--store", str(store), "-o", str(tmp_path / "report")]) == 0
+    text = (tmp_path / "report/report.md").read_text()
+    assert "solver seeds 0, 1, 2" in text and "; noise seeds 1, 2 (" in text
+    with pytest.raises(ValueError, match=r"noise_seeds \[0\] are already in seeds"):
+        sweep_from_dict({"instances": ["x"], "solvers": ["highs"], "time_limit_s": 5,
+                         "noise_seeds": [0, 1]})
+
+
 def test_parts_are_grids_of_their_own(tmp_path: Path, instances: Path) -> None:
     path = tmp_path / "parts.toml"
     path.write_text(f"""
@@ -413,7 +455,7 @@ def test_sweep_on_the_command_line_and_overrides(
     # the file's two instances with the overriding solver and seeds: a.json's two are stored
     assert json.loads(capsys.readouterr().out) == {
         "planned": 4, "done": 2, "skipped": 2, "failed": 0, "lost": 0, "inapplicable": 0,
-        "not_installed": 0}
+        "not_installed": 0, "unneeded": 0}
     assert {r["solver"] for r in _rows(Path(store)).values()} == {f"{PLUGIN}Earliest"}
     assert main(["bench", "--store", store, "--solvers", "highs", "--quiet"]) == 2
     assert "give a sweep file" in capsys.readouterr().err

@@ -151,7 +151,7 @@ def test_killed_worker_loses_no_run(start_cluster: Callable[[int], Cluster], swe
     assert bench.returncode == 0, err
     assert json.loads(out) == {"planned": 2 * SEEDS, "done": 2 * SEEDS, "skipped": 0,
                                "failed": 0, "lost": 0, "inapplicable": 0,
-        "not_installed": 0}
+        "not_installed": 0, "unneeded": 0}
     with sqlite3.connect(store) as db:
         assert db.execute("SELECT COUNT(*), COUNT(DISTINCT run_id) FROM runs").fetchone() == (
             2 * SEEDS, 2 * SEEDS)
@@ -188,7 +188,7 @@ def test_lost_scheduler_stops_the_sweep_and_a_new_one_completes_it(
     assert json.loads(again.stdout) == {
         "planned": 2 * SEEDS, "done": 2 * SEEDS - len(first), "skipped": len(first),
         "failed": 0, "lost": 0, "inapplicable": 0,
-        "not_installed": 0}
+        "not_installed": 0, "unneeded": 0}
     final = _rows(store)
     assert len(final) == 2 * SEEDS
     assert all(final[key] == row for key, row in first.items())  # stored runs not redone

@@ -60,7 +60,9 @@ class Summary:
     ``time_limit``); ``lost`` runs that could not finish for a reason outside the solver
     (a lost worker, a cancelled task): not stored, done by the next invocation;
     ``inapplicable`` solver/option combinations left out because the solver's features
-    refuse them; ``not_installed`` runs left out because their solver is not installed.
+    refuse them; ``not_installed`` runs left out because their solver is not installed;
+    ``unneeded`` noise-seed runs not made because the run they repeat did not solve (a
+    sweep's ``noise_seeds``).
     """
 
     planned: int
@@ -70,6 +72,7 @@ class Summary:
     lost: int
     inapplicable: int
     not_installed: int = 0
+    unneeded: int = 0
 
     def to_dict(self) -> dict[str, int]:
         """JSON-ready dict."""
@@ -225,10 +228,11 @@ def run_sweep(
 
     ``on_start(pending, skipped)`` is called once before the first run; ``on_result(record)``
     once for each of the ``pending`` runs, after its row is written, or with ``None`` when it
-    was lost or was taken by another process. ``command`` and ``sweep`` are recorded in the
-    store's ``sweeps`` table, with the counts, also when :class:`SchedulerLost` ends the sweep,
-    and with the provenance of :mod:`aar_opt.bench.provenance` (``sweep_sha256`` is the sweep
-    file's hash).
+    was lost, was taken by another process or is a noise-seed run not needed. The noise-seed
+    runs (:attr:`RunSpec.repeat_of`) come after all the others. ``command`` and ``sweep`` are
+    recorded in the store's ``sweeps`` table, with the counts, also when
+    :class:`SchedulerLost` ends the sweep, and with the provenance of
+    :mod:`aar_opt.bench.provenance` (``sweep_sha256`` is the sweep file's hash).
     """
     finished = store.done_ids()
     pending = [spec for spec in plan.runs if spec.run_id not in finished]
@@ -243,7 +247,7 @@ def run_sweep(
                 len(plan.runs), len(finished), len(pending), package_versions())
     if on_start is not None:
         on_start(len(pending), len(plan.runs) - len(pending))
-    counts = {"done": 0, "failed": 0, "lost": 0, "elsewhere": 0}
+    counts = {"done": 0, "failed": 0, "lost": 0, "elsewhere": 0, "unneeded": 0}
     owner = store.register_owner()
 
     def admit(spec: RunSpec) -> bool:
@@ -258,27 +262,58 @@ def run_sweep(
         return Summary(planned=len(plan.runs), done=counts["done"],
                        skipped=len(plan.runs) - len(pending) + counts["elsewhere"],
                        failed=counts["failed"], lost=counts["lost"],
-                       inapplicable=plan.inapplicable, not_installed=plan.not_installed)
+                       inapplicable=plan.inapplicable, not_installed=plan.not_installed,
+                       unneeded=counts["unneeded"])
 
     data = {sha: item.data for sha, item in plan.instances.items()}
+    lost: set[str] = set()
+
+    def make(specs: Sequence[RunSpec]) -> None:
+        if not specs:
+            return
+        outcomes = _drive(specs, data, _backend(jobs, scheduler, specs), admit,
+                          lambda: store.heartbeat(owner))
+        with contextlib.closing(outcomes):
+            for spec, record in outcomes:
+                if record is None:
+                    counts["lost"] += 1
+                    lost.add(spec.run_id)
+                    store.release(spec.run_id, owner)
+                elif store.insert(record := record.stored_now()):
+                    counts["done"] += 1
+                    counts["failed"] += record.failed
+                else:  # stored meanwhile by a process that took over a stale claim
+                    counts["elsewhere"] += 1
+                if on_result is not None:
+                    on_result(record)
+
     try:
-        if pending:
-            outcomes = _drive(pending, data, _backend(jobs, scheduler, pending), admit,
-                              lambda: store.heartbeat(owner))
-            with contextlib.closing(outcomes):
-                for spec, record in outcomes:
-                    if record is None:
-                        counts["lost"] += 1
-                        store.release(spec.run_id, owner)
-                    elif store.insert(record := record.stored_now()):
-                        counts["done"] += 1
-                        counts["failed"] += record.failed
-                    else:  # stored meanwhile by a process that took over a stale claim
-                        counts["elsewhere"] += 1
-                    if on_result is not None:
-                        on_result(record)
+        make([spec for spec in pending if spec.repeat_of is None])
+        make(_noise_runs_to_make([spec for spec in pending if spec.repeat_of is not None],
+                                 store, lost, counts, on_result))
     finally:
         store.drop_owner(owner)
         store.end_sweep(sweep_id, datetime.now(UTC).isoformat(timespec="milliseconds"),
                         summary().to_dict(), machine_state())
     return summary()
+
+
+def _noise_runs_to_make(specs: Sequence[RunSpec], store: Store, lost: Collection[str],
+                        counts: dict[str, int],
+                        on_result: Callable[[RunRecord | None], None] | None) -> list[RunSpec]:
+    """The noise-seed runs whose repeated run solved; the others are counted (``unneeded``
+    when that run did not solve, ``lost`` with it when it was lost here, ``elsewhere`` when
+    another process has it) and reported to ``on_result`` as ``None``."""
+    if not specs:
+        return []
+    stored, solved = store.done_ids(), store.solved_ids()
+    kept = []
+    for spec in specs:
+        if spec.repeat_of in solved:
+            kept.append(spec)
+            continue
+        counts["unneeded" if spec.repeat_of in stored
+               else "lost" if spec.repeat_of in lost else "elsewhere"] += 1
+        if on_result is not None:
+            on_result(None)
+    return kept

@@ -6,10 +6,15 @@ the same command runs them once it is). A form a solver does not read
 (``Features.sequencing``, ``Features.capacity_form``), or that does not apply (the sequencing
 form in the free order, the capacity form without capacity), is planned as its default: one
 run, not several identical ones.
+
+A sweep's ``noise_seeds`` add, for each run made with its first seed, one run per noise seed
+that records the run it repeats (:attr:`RunSpec.repeat_of`); the harness makes it only when
+that run solved.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import importlib
 import itertools
 import logging
@@ -95,14 +100,28 @@ def _plan_one(sweep: Sweep, runs: dict[str, RunSpec]) -> tuple[list[SweepInstanc
             inapplicable += 1
             continue
         options = features.planned(options)
-        rid = run_id(item.sha, solver, options, sweep.repeats)
-        runs.setdefault(rid, RunSpec(
+        first = _add(runs, sweep, item, solver, features, options, repeat_of=None)
+        if seed == sweep.seeds[0]:
+            for noise_seed in sweep.noise_seeds:
+                _add(runs, sweep, item, solver, features,
+                     dataclasses.replace(options, seed=noise_seed), repeat_of=first)
+    logger.info("sweep %s: %d instances, %d runs so far, %d refused by solver features",
+                sweep.name, len(instances), len(runs), inapplicable)
+    return instances, inapplicable
+
+
+def _add(runs: dict[str, RunSpec], sweep: Sweep, item: SweepInstance, solver: str,
+         features: Features, options: SolveOptions, repeat_of: str | None) -> str:
+    """Plan the run of ``solver`` on ``item`` with ``options``; its run id. A run planned
+    twice keeps its first plan, unless that was a noise-seed run and this one is made
+    whatever happens."""
+    rid = run_id(item.sha, solver, options, sweep.repeats)
+    held = runs.get(rid)
+    if held is None or (held.repeat_of is not None and repeat_of is None):
+        runs[rid] = RunSpec(
             run_id=rid, instance_sha=item.sha, instance_name=item.name, source=item.source,
             family=item.family, instance_set=item.instance_set, n_receivers=item.n_receivers,
             n_tankers=item.n_tankers, solver=solver, exact=features.exact, options=options,
             kill_after_s=sweep.repeats * sweep.time_limit_s + sweep.grace_s,
-            relaxation=features.relaxation, repeats=sweep.repeats,
-        ))
-    logger.info("sweep %s: %d instances, %d runs so far, %d refused by solver features",
-                sweep.name, len(instances), len(runs), inapplicable)
-    return instances, inapplicable
+            relaxation=features.relaxation, repeats=sweep.repeats, repeat_of=repeat_of)
+    return rid

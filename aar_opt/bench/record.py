@@ -63,7 +63,10 @@ class RunSpec:
     (the time limit plus grace); ``exact`` the solver's capability flag, kept for reports.
     ``source`` is the instance file path or the generator call that made it; ``relaxation``
     marks a method that returns a bound and no schedule (``Features.relaxation``); ``repeats``
-    is how many times the run process solves (:mod:`aar_opt.bench.sweep`).
+    is how many times the run process solves (:mod:`aar_opt.bench.sweep`). ``repeat_of`` is
+    set on a noise-seed run (the sweep's ``noise_seeds``): the id of the run it repeats with
+    another solver seed, which must have solved (:attr:`RunRecord.solved`) for this one to be
+    made.
     """
 
     run_id: str
@@ -80,6 +83,7 @@ class RunSpec:
     kill_after_s: float
     relaxation: bool = False
     repeats: int = 1
+    repeat_of: str | None = None
 
 
 @dataclass(frozen=True, slots=True)
@@ -151,6 +155,14 @@ class RunRecord:
     def failed(self) -> bool:
         """True for crashes, kills, errors and validator mismatches."""
         return self.status in FAILED_STATUSES
+
+    @property
+    def solved(self) -> bool:
+        """True when an exact solver proved its result (``optimal`` or ``infeasible``, with no
+        schedule the validator rejected), or a heuristic returned a valid schedule."""
+        if self.exact:
+            return self.status in SOLVED_STATUSES and self.valid is not False
+        return self.status in ("optimal", "feasible") and self.valid is True
 
     @property
     def capacity_form(self) -> str:

@@ -255,13 +255,18 @@ class Store:
             self._db.execute("DELETE FROM claims WHERE owner = ?", (owner,))
             self._db.execute("DELETE FROM owners WHERE owner = ?", (owner,))
 
-    def records(self) -> list[RunRecord]:
-        """Every stored run with its trace, ordered by instance name, solver and start time."""
-        traces = self.traces()
+    def records(self, with_traces: bool = True) -> list[RunRecord]:
+        """Every stored run, with its trace unless ``with_traces`` is off, ordered by instance
+        name, solver and start time."""
+        traces = self.traces() if with_traces else {}
         rows = self._db.execute(f"SELECT * FROM runs ORDER BY {RUN_ORDER}")
         unset = dict.fromkeys(COLUMNS)  # columns a store older than them lacks
         return [RunRecord.from_row(unset | dict(row), traces.get(row["run_id"], ()))
                 for row in rows]
+
+    def solved_ids(self) -> set[str]:
+        """Run ids of the stored runs that solved (:attr:`RunRecord.solved`)."""
+        return {record.run_id for record in self.records(with_traces=False) if record.solved}
 
     def traces(self) -> dict[str, tuple[TracePoint, ...]]:
         """The stored trace of each run, records in the order written (of time); ``NULL``

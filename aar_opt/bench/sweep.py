@@ -12,6 +12,7 @@ A sweep file (SPEC §10)::
     sequencing = ["disaggregated"]      # optional
     capacity_form = ["interval"]        # optional: C4 rows "interval" or "cumulative"
     seeds = [0]                         # solver seeds
+    noise_seeds = [1, 2]                # optional: more seeds where the first one solved
     time_limit_s = 60
     threads = 1
     gap = 1e-6                          # optional relative gap
@@ -30,6 +31,12 @@ A sweep file (SPEC §10)::
 A file may also hold ``[[part]]`` tables: each part is a grid of its own, its keys overriding
 the top-level ones (e.g. one part with capacity on for the solvers that take it, one without
 capacity for the dynamic program); the sweep is the union of the parts' runs.
+
+``noise_seeds`` measure the noise of the times: each run made with the first of ``seeds``
+that solved (:attr:`aar_opt.bench.record.RunRecord.solved`: proved, or a heuristic's valid
+schedule) is made again with each noise seed, after every other run of the sweep, so the
+samples are minutes apart. A run stopped at its limit is not repeated: its time is the limit,
+not a measurement. A solver that ignores seeds is simply timed again.
 
 ``repeats = N`` (for runs of milliseconds) solves each run N times in its one process, the
 first solves warming up; the row keeps the last result and the median build and solve times
@@ -74,7 +81,7 @@ DEFAULT_GRACE_S = 10.0
 _KEYS = frozenset({
     "name", "part", "instances", "generate", "solvers", "objectives", "orders", "capacity",
     "sequencing", "capacity_form", "seeds", "time_limit_s", "threads", "gap", "grace_s",
-    "repeats", "report", "trace",
+    "repeats", "report", "trace", "noise_seeds",
 })
 _GENERATE_KEYS = frozenset({"family", "receivers", "tankers", "seeds", "tightness", "set"})
 
@@ -112,6 +119,7 @@ class Sweep:
     repeats: int = 1
     report: ReportSpec = ReportSpec()
     trace: tuple[bool, ...] = (True,)
+    noise_seeds: tuple[int, ...] = ()
 
 
 @dataclass(frozen=True, slots=True)
@@ -206,6 +214,11 @@ def sweep_from_dict(data: dict[str, Any]) -> Sweep:
     name = data.get("name", "")
     if not isinstance(name, str):
         raise TypeError(f"sweep: name {name!r} must be a string")
+    seeds = _list("seeds", data.get("seeds", 0), int)
+    noise_seeds = _list("noise_seeds", data["noise_seeds"], int) if "noise_seeds" in data else ()
+    if repeated := sorted(set(seeds) & set(noise_seeds)):
+        raise ValueError(f"sweep: noise_seeds {repeated} are already in seeds; a noise seed "
+                         "repeats the first seed's runs with another seed")
     solvers = _list("solvers", data["solvers"], str)
     for solver in solvers:
         if solver not in SOLVERS and ":" not in solver:
@@ -224,7 +237,8 @@ def sweep_from_dict(data: dict[str, Any]) -> Sweep:
         capacity_form=_enum_list("capacity_form",
                                  data.get("capacity_form", str(SolveOptions().capacity_form)),
                                  CapacityForm),
-        seeds=_list("seeds", data.get("seeds", 0), int),
+        seeds=seeds,
+        noise_seeds=noise_seeds,
         time_limit_s=_number("time_limit_s", data["time_limit_s"]),
         threads=threads,
         gap=_number("gap", data.get("gap", DEFAULT_GAP), positive=False),
@@ -328,6 +342,7 @@ def _sweep_data(sweep: Sweep) -> dict[str, Any]:
         "orders": [str(o) for o in sweep.orders], "capacity": list(sweep.capacity),
         "sequencing": [str(s) for s in sweep.sequencing],
         "capacity_form": [str(f) for f in sweep.capacity_form], "seeds": list(sweep.seeds),
+        "noise_seeds": list(sweep.noise_seeds),
         "time_limit_s": sweep.time_limit_s, "threads": sweep.threads, "gap": sweep.gap,
         "grace_s": sweep.grace_s, "repeats": sweep.repeats, "report": sweep.report.to_dict(),
         "trace": list(sweep.trace),

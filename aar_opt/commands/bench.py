@@ -36,7 +36,7 @@ def register(subparsers: Any) -> None:
     parser.add_argument("--quiet", action="store_true", help="no progress bar")
     parser.add_argument("--json", action="store_true",
                         help="print the summary (planned, done, skipped, failed, lost, "
-                        "inapplicable) as JSON")
+                        "inapplicable, not_installed, unneeded) as JSON")
     grid = parser.add_argument_group("grid (sweep keys; override the file's)")
     grid.add_argument("--instances", action="append", metavar="GLOB",
                       help="instance files (repeatable)")
@@ -129,7 +129,8 @@ def run(args: argparse.Namespace) -> int:
         print(f"{summary.planned} runs planned: {summary.done} done ({summary.failed} failed), "
               f"{summary.skipped} already stored or taken by another process, {summary.lost} "
               f"lost on the cluster, {summary.inapplicable} combinations refused by solver "
-              "features")
+              f"features, {summary.unneeded} noise-seed runs not needed (their first seed did "
+              "not solve)")
     if done.missing:
         print(f"{summary.not_installed} runs left out, their solvers not installed here: "
               + "; ".join(f"{name} ({hint})" for name, hint in done.missing.items()),

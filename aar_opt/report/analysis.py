@@ -2,7 +2,8 @@
 
 A **problem** is an (instance, objective, order, capacity, seed) combination; its best known
 value is the best objective of any valid run on the same (instance, objective, order,
-capacity). A run is **solved** when an exact solver proved its result (``optimal`` or
+capacity). A run is **solved** (:attr:`~aar_opt.bench.record.RunRecord.solved`) when an exact
+solver proved its result (``optimal`` or
 ``infeasible``), or a heuristic returned a valid schedule. Runs a solver declared
 ``not_applicable``, and a relaxation's runs (a bound, no schedule; see
 :mod:`aar_opt.report.forms`), are left out of every statistic. A method is the solver's name,
@@ -19,7 +20,7 @@ from statistics import fmean
 
 import numpy as np
 
-from aar_opt.bench.record import FAILED_STATUSES, NOT_APPLICABLE, SOLVED_STATUSES, RunRecord
+from aar_opt.bench.record import FAILED_STATUSES, NOT_APPLICABLE, RunRecord
 from aar_opt.options import Objective, SolveOptions
 from aar_opt.report.metrics import (
     Profile,
@@ -86,13 +87,6 @@ def best_known(records: Iterable[RunRecord]) -> dict[Group, float]:
     return best
 
 
-def is_solved(record: RunRecord) -> bool:
-    """Proved by an exact solver, or a valid schedule from a heuristic."""
-    if record.exact:
-        return record.status in SOLVED_STATUSES and record.valid is not False
-    return record.status in ("optimal", "feasible") and record.valid is True
-
-
 def analyse(records: Sequence[RunRecord]) -> list[AnalysedRun]:
     """Derived values of every applicable run."""
     best = best_known(records)
@@ -100,12 +94,11 @@ def analyse(records: Sequence[RunRecord]) -> list[AnalysedRun]:
     for r in records:
         if r.status == NOT_APPLICABLE or r.relaxation:
             continue
-        solved = is_solved(r)
         time_s = None if r.solve_s is None else (r.build_s or 0.0) + r.solve_s
         group = (r.instance_sha, r.objective_kind, r.order, r.capacity)
         found.append(AnalysedRun(
-            record=r, solved=solved, time_s=time_s,
-            counted_s=counted_time_s(solved, time_s, r.time_limit_s),
+            record=r, solved=r.solved, time_s=time_s,
+            counted_s=counted_time_s(r.solved, time_s, r.time_limit_s),
             best=best.get(group),
             gap_to_best=primal_gap(r.objective, best.get(group)) if _has_value(r) else None,
         ))

@@ -91,15 +91,19 @@ def _values(values: Iterable[object], unit: str = "") -> str:
 
 
 def _parameter_line(records: Sequence[RunRecord], sweeps: Sequence[dict[str, Any]]) -> str:
-    graces = [part.get("grace_s") for sweep in sweeps
-              for part in json.loads(sweep.get("sweep") or "[]") if isinstance(part, dict)]
+    parts = [part for sweep in sweeps for part in json.loads(sweep.get("sweep") or "[]")
+             if isinstance(part, dict)]
+    graces = [part.get("grace_s") for part in parts]
+    noise_seeds = [seed for part in parts for seed in part.get("noise_seeds", [])]
+    noise = ("; noise seeds " + _values(noise_seeds) + " (each run of a part's first seed "
+             "that solved, made again with them after every other run)") if noise_seeds else ""
     return ("- Solver parameters: time limit " + _values((r.time_limit_s for r in records), " s")
             + "; killed " + (_values(graces, " s") if any(g is not None for g in graces)
                              else NOT_RECORDED) + " past the limit; threads "
             + _values(r.threads for r in records) + "; relative gap target "
             + _values(r.gap_target for r in records) + "; solver seeds "
             + _values(r.seed for r in records) + "; solves per run process "
-            + _values(r.repeats for r in records) + " (the median of several kept)")
+            + _values(r.repeats for r in records) + " (the median of several kept)" + noise)
 
 
 def header_lines(records: Sequence[RunRecord], sweeps: Sequence[dict[str, Any]],
