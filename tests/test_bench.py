@@ -374,6 +374,8 @@ def test_noise_seeds_repeat_only_the_runs_that_solved_and_come_last(
     assert main(["report", "--store", str(store), "-o", str(tmp_path / "report")]) == 0
     text = (tmp_path / "report/report.md").read_text()
     assert "solver seeds 0, 1, 2" in text and "; noise seeds 1, 2 (" in text
+    assert sweep_from_dict({"instances": ["x"], "solvers": ["highs"], "time_limit_s": 5,
+                            "noise_seeds": []}).noise_seeds == ()  # a part turns them off
     with pytest.raises(ValueError, match=r"noise_seeds \[0\] are already in seeds"):
         sweep_from_dict({"instances": ["x"], "solvers": ["highs"], "time_limit_s": 5,
                          "noise_seeds": [0, 1]})

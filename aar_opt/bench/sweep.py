@@ -12,7 +12,7 @@ A sweep file (SPEC §10)::
     sequencing = ["disaggregated"]      # optional
     capacity_form = ["interval"]        # optional: C4 rows "interval" or "cumulative"
     seeds = [0]                         # solver seeds
-    noise_seeds = [1, 2]                # optional: more seeds where the first one solved
+    noise_seeds = [1, 2]                # optional: more seeds where the first one solved ([]: none)
     time_limit_s = 60
     threads = 1
     gap = 1e-6                          # optional relative gap
@@ -215,7 +215,7 @@ def sweep_from_dict(data: dict[str, Any]) -> Sweep:
     if not isinstance(name, str):
         raise TypeError(f"sweep: name {name!r} must be a string")
     seeds = _list("seeds", data.get("seeds", 0), int)
-    noise_seeds = _list("noise_seeds", data["noise_seeds"], int) if "noise_seeds" in data else ()
+    noise_seeds = _list("noise_seeds", data["noise_seeds"], int) if data.get("noise_seeds") else ()
     if repeated := sorted(set(seeds) & set(noise_seeds)):
         raise ValueError(f"sweep: noise_seeds {repeated} are already in seeds; a noise seed "
                          "repeats the first seed's runs with another seed")
