@@ -81,7 +81,7 @@ def bench_sweep(sweep: SweepLike, store: str | Path, *, jobs: int | None = None,
         A Dask scheduler address: the runs go to that cluster instead.
     progress : bool
         Draw a progress bar (rich) on standard error, or in a Jupyter notebook's output
-        (live there with ``ipywidgets`` installed).
+        cell, where it needs ``ipywidgets`` (``pip install aar-opt[notebook]``).
     overrides : dict, optional
         Sweep keys replacing the sweep's own, in every part (e.g. ``{"time_limit_s": 5}``).
     command : str, optional
