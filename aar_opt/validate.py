@@ -1,17 +1,24 @@
 """The independent validator: checks a schedule against an instance and recomputes objectives.
 
-It uses only the instance and the schedule (racetrack geometry, path lengths and the fuel
-formula); nothing a solver built. It lists every violation by receiver and slot:
+It uses only the instance and the schedule. Everything it checks (pass times, route lengths,
+windows, holds, fuel, the refuelling sequence) it computes itself in :mod:`aar_opt.checks`,
+from the formulas of SPEC §2–5; it imports nothing of the stages that build the solvers'
+allowed pairs. It lists every violation by receiver and slot:
 
 - ``missing`` / ``duplicate`` (C1): a receiver with no assignment, or more than one;
-- ``pass`` / ``time``: a pass outside the horizon, a stated ``time_s`` that is not the slot's;
+- ``pass`` / ``time``: a pass outside the horizon, a stated ``time_s`` more than
+  :data:`STATED_TIME_TOL_S` from the slot's;
 - ``slot`` (C2): two receivers in one slot;
 - ``window``: the receiver cannot fly the slot: it cannot reach the point by the slot time
   (e > tau), or it must hold and its whole loiter circles leave too little time to get there
-  (tau - hold < e; :func:`aar_opt.slots.hold_s`);
+  (tau - hold < e; :func:`aar_opt.checks.flight.hold_s`);
 - ``fuel``: the fuel at refuel start is below the reserve;
 - ``order`` (C3): the sequencing of the order mode is broken;
 - ``capacity`` (C4): more receivers hold at a queue than it has points.
+
+Times within :data:`~aar_opt.checks.flight.TIME_TOL_S` of each other count as one instant
+(windows, order, queue occupancy), fuel within :data:`~aar_opt.checks.flight.FUEL_TOL_KG`
+below a reserve meets it.
 
 Queue points: a receiver that holds (tau > ebar) joins its queue at point 1 + the number of
 receivers holding there at its arrival that are served before it; 0 means it met the tanker
@@ -26,21 +33,17 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from aar_opt.geometry import SIDES, racetracks
+from aar_opt.checks.flight import FUEL_TOL_KG, TIME_TOL_S, fuel_kg, hold_s, routes, sequence
+from aar_opt.checks.racetrack import gates
+from aar_opt.geometry import SIDES
 from aar_opt.instance import Instance
 from aar_opt.options import Objective, Order
 from aar_opt.schedule import Schedule
-from aar_opt.slots import (
-    FUEL_TOL_KG,
-    TIME_TOL_S,
-    arrival_windows,
-    flyable,
-    fuel_at_refuel_kg,
-    refuelling_sequence,
-)
 
 IntArray = NDArray[np.int64]
 FloatArray = NDArray[np.float64]
+
+STATED_TIME_TOL_S = 1e-3  # a file's time_s rounded to the millisecond still names its slot
 
 
 @dataclass(frozen=True, slots=True)
@@ -152,17 +155,17 @@ def queue_points(
 
 def _check_order(
     instance: Instance, order: Order, receiver: IntArray, time_s: FloatArray,
-    priority_fuel_kg: FloatArray,
+    distance_m: FloatArray,
 ) -> list[Violation]:
     if order is Order.FREE:
         return []
     ids = instance.receivers.ids
-    sequence, _, class_rank = refuelling_sequence(instance, priority_fuel_kg)
+    in_order, class_rank = sequence(instance, distance_m)
     tau = np.full(instance.n_receivers, np.nan)
     tau[receiver] = time_s
     found: list[Violation] = []
     if order is Order.FIXED:
-        a, b = sequence[:-1], sequence[1:]
+        a, b = in_order[:-1], in_order[1:]
         for i, j in zip(a[tau[a] > tau[b] + TIME_TOL_S], b[tau[a] > tau[b] + TIME_TOL_S],
                         strict=True):
             found.append(Violation(
@@ -216,15 +219,16 @@ def validate(
     """Check ``schedule`` against every constraint of SPEC §5 and recompute its objectives."""
     order = Order(order)
     ids, r = instance.receivers.ids, instance.receivers
-    tracks = racetracks(instance)
-    distance, earliest, latest = arrival_windows(instance, tracks)
+    tracks = gates(instance)
+    route = routes(instance, tracks)
     receiver, tanker, side, passes = (
         schedule.receiver, schedule.tanker, schedule.side, schedule.passes
     )
     point = 2 * tanker + side
-    tau = tracks.pass_time_s(tanker, side, passes)
-    fuel, hold = fuel_at_refuel_kg(instance, tracks, receiver, distance[receiver, point],
-                                   latest[receiver, point], tau)
+    tau = tracks.pass_time_s(point, passes)
+    latest_at = route.latest_s[receiver, point]
+    hold = hold_s(instance, tracks, receiver, latest_at, tau)
+    fuel = fuel_kg(instance, receiver, route.distance_m[receiver, point], hold)
     found: list[Violation] = []
 
     counts = np.bincount(receiver, minlength=instance.n_receivers)
@@ -241,7 +245,7 @@ def validate(
         found.append(Violation("pass", ids[receiver[a]], labels[a],
                                f"pass {passes[a]} is outside the horizon of {horizon} passes"))
     stated = schedule.time_s
-    for a in np.flatnonzero(~np.isnan(stated) & (np.abs(stated - tau) > 1e-3)):
+    for a in np.flatnonzero(~np.isnan(stated) & (np.abs(stated - tau) > STATED_TIME_TOL_S)):
         found.append(Violation("time", ids[receiver[a]], labels[a],
                                f"time_s {stated[a]} is not the slot time {tau[a]:.3f} s"))
     slot_key = (point * (int(passes.max(initial=0)) + 1) + passes) if len(passes) else passes
@@ -251,8 +255,8 @@ def validate(
         names = ", ".join(ids[receiver[b]] for b in sharing)
         found.append(Violation("slot", ids[receiver[a]], labels[a],
                                f"slot {labels[a]} serves {len(sharing)} receivers ({names})"))
-    early = earliest[receiver, point]
-    for a in np.flatnonzero(~flyable(early, tau, hold)):
+    early = route.earliest_s[receiver, point]
+    for a in np.flatnonzero(early > tau - hold + TIME_TOL_S):
         if early[a] > tau[a] + TIME_TOL_S:
             text = (f"reaches {labels[a]} at the earliest at {early[a]:.3f} s, after the "
                     f"tanker at {tau[a]:.3f} s")
@@ -269,10 +273,8 @@ def validate(
             f"reserve {r.reserve_kg[receiver[a]]:.3f} kg",
         ))
     complete = bool(np.all(counts == 1)) and not np.any(outside)
-    priority_fuel = r.fuel_kg - distance[:, 0::2].min(axis=1) / r.range_m_per_kg
     if complete:
-        found += _check_order(instance, order, receiver, tau, priority_fuel)
-    latest_at = latest[receiver, point]
+        found += _check_order(instance, order, receiver, tau, route.distance_m)
     if capacity:
         found += _check_capacity(instance, receiver, point, latest_at, tau)
     objectives = None
