@@ -25,8 +25,8 @@ from aar_opt.geometry import racetracks
 from aar_opt.instance_format import instance_from_dict, load_instance
 from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.slots import Problem, build_problem
-from aar_opt.solvers.bnb.ascent import Ascent
-from aar_opt.solvers.bnb.prices import capacity_matrix
+from aar_opt.solvers.bnb.capacity_lp import capacity_matrix
+from aar_opt.solvers.bnb.chain_ascent import Ascent
 from aar_opt.solvers.bnb.search import Search
 from aar_opt.solvers.registry import get_solver
 from tests.brute_force import BruteForce

@@ -17,13 +17,18 @@ from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.slots import Problem, build_problem
 from aar_opt.solvers.base import SolveResult, Status, schedule_from_slots
 from aar_opt.solvers.bnb import BranchAndBound, class_cells
-from aar_opt.solvers.bnb.class_sets import ClassSetChain
-from aar_opt.solvers.bnb.fixed_prices import price_sequence
-from aar_opt.solvers.bnb.incumbent import greedy, repair
+from aar_opt.solvers.bnb.capacity_lp import (
+    ThresholdLP,
+    capacity_matrix,
+    capacity_threshold,
+    overfill,
+)
+from aar_opt.solvers.bnb.exact_chain import ClassSetChain
+from aar_opt.solvers.bnb.heuristics import greedy, repair
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout
-from aar_opt.solvers.bnb.prices import ThresholdLP, capacity_matrix, capacity_threshold, overfill
 from aar_opt.solvers.bnb.search import Search
+from aar_opt.solvers.bnb.sequence_lagrangian import price_sequence
 from aar_opt.solvers.bnb.tables import Tables
 from aar_opt.solvers.run import solve
 from aar_opt.validate import validate

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import itertools
 import math
+import pkgutil
 import re
 import time
 
@@ -121,3 +122,12 @@ def test_each_phase_keeps_to_its_share_and_the_search_gets_its_own() -> None:
         assert end <= stop + TIMING_SLACK_S
     assert spans["root chain"][1] == pytest.approx(
         spans["root chain"][0] + PARAMS.chain_share * limit_s, abs=1e-3)
+
+
+def test_the_package_table_names_every_module() -> None:
+    """The package docstring's table of modules lists each module of ``bnb`` once."""
+    import aar_opt.solvers.bnb as bnb
+
+    assert bnb.__doc__ is not None
+    listed = re.findall(r"^:mod:`\.(\w+)`", bnb.__doc__, flags=re.MULTILINE)
+    assert sorted(listed) == sorted(m.name for m in pkgutil.iter_modules(bnb.__path__))

@@ -15,7 +15,7 @@ from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.pair_objective import objective_of_pairs
 from aar_opt.slots import Problem, build_problem
 from aar_opt.solvers.bnb.bucket_chain import BucketChain
-from aar_opt.solvers.bnb.class_sets import ClassSetChain
+from aar_opt.solvers.bnb.exact_chain import ClassSetChain
 from aar_opt.solvers.bnb.search import Search
 from tests.brute_force import BruteForce
 

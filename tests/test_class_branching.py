@@ -14,11 +14,11 @@ from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.pair_index import pair_index
 from aar_opt.slots import Problem
 from aar_opt.solvers.bnb import class_branching
-from aar_opt.solvers.bnb.ascent import Ascent
+from aar_opt.solvers.bnb.capacity_lp import capacity_matrix
+from aar_opt.solvers.bnb.chain_ascent import Ascent
 from aar_opt.solvers.bnb.class_branching import BranchNode, ClassBranching, split_bans
-from aar_opt.solvers.bnb.class_sets import ClassSetChain
-from aar_opt.solvers.bnb.master import Mix, restricted_master
-from aar_opt.solvers.bnb.prices import capacity_matrix
+from aar_opt.solvers.bnb.exact_chain import ClassSetChain
+from aar_opt.solvers.bnb.restricted_master import Mix, restricted_master
 from aar_opt.solvers.bnb.search import Search
 from aar_opt.solvers.run import solve
 from tests.helpers import root_ascent

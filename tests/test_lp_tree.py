@@ -13,10 +13,10 @@ from aar_opt.generate import generate
 from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.slots import build_problem
 from aar_opt.solvers.base import schedule_from_slots
-from aar_opt.solvers.bnb import prices as prices_module
+from aar_opt.solvers.bnb import capacity_lp as prices_module
+from aar_opt.solvers.bnb.capacity_lp import PairLP, capacity_prices
 from aar_opt.solvers.bnb.lp_tree import LpTree
 from aar_opt.solvers.bnb.occupancy import Occupancy
-from aar_opt.solvers.bnb.prices import PairLP, capacity_prices
 from aar_opt.solvers.bnb.tables import build_tables
 from aar_opt.solvers.bnb.tree import Incumbent
 from aar_opt.solvers.highs import new_highs, pass_model

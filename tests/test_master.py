@@ -7,9 +7,9 @@ from __future__ import annotations
 import numpy as np
 
 from aar_opt.options import Objective
-from aar_opt.solvers.bnb.ascent import ASCENT_ROUNDS
-from aar_opt.solvers.bnb.master import FILL_TOLERANCE, restricted_master
-from aar_opt.solvers.bnb.prices import capacity_matrix
+from aar_opt.solvers.bnb.capacity_lp import capacity_matrix
+from aar_opt.solvers.bnb.chain_ascent import ASCENT_ROUNDS
+from aar_opt.solvers.bnb.restricted_master import FILL_TOLERANCE, restricted_master
 from tests.helpers import root_ascent
 
 

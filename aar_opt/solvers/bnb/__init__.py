@@ -1,40 +1,66 @@
 """The project's own exact branch-and-bound over (receiver, slot) assignments.
 
-Depth-first over receivers, each node fixing one allowed pair for the next receiver:
-in sequence order for ``fixed``; for ``classes`` class by class and, within a class (and
-for ``free``), by earliest allowed slot time. Children are tried best bound first. The
-``free`` order with capacity and a sum objective instead branches on the root's LP, best
-bound first with plunges.
+Depth-first over receivers, each node fixing one allowed pair for the next receiver: in
+sequence order for ``fixed``; for ``classes`` class by class and, within a class (and for
+``free``), by earliest allowed slot time. Children are tried best bound first. The ``free``
+order with capacity and a sum objective instead branches on the root's LP, best bound first
+with plunges. Before the search, the phases of the mode's plan (:mod:`.plan`: which, in
+which order, with which share of the time limit) bound the root, find incumbents and ban
+pairs.
 
-Where what is:
+What serves each order (capacity: the queue capacity C4):
 
-- :mod:`.search`: one run assembled from the modules below for the order mode, and the
-  ``bnb`` solver class :class:`BranchAndBound`.
-- :mod:`.tree`: the generic depth-first loop (incumbent, prune level, gap floor, node
-  count, deadline, open bound) over the ``Brancher`` and ``Dominance`` protocols.
-- :mod:`.tables`: per-pair and per-bucket lists, time buckets, capacity as pass intervals.
-- :mod:`.occupancy`: slots taken, queue occupancy, banned pairs along the path; the
-  capacity ban that holds in every order.
-- :mod:`.fixed`: the fixed order's brancher: capacity look-ahead sweep, cost-to-go,
-  Lagrangian use, fixed-order capacity bans. :mod:`.bounds`: its Lagrangian DP of buckets;
-  :mod:`.fixed_prices`: capacity priced into its exact sequence DP.
-  :mod:`.sweep`: the memoised earliest sweep (fixed and virtual receivers).
-  :mod:`.dominance`: the fixed order's dominance of equal states.
-- :mod:`.open_order`: the ``classes`` / ``free`` brancher over an ordered list of node
-  bounds; :mod:`.classes` (virtual sweep, class chain) and :mod:`.remaining` (matching of
-  the remaining receivers) are those bounds. :mod:`.class_sets`: the exact class chain
-  (:mod:`.class_cells`: a class's assignments by the slots it ends on), whose root DP runs
-  over buckets (:mod:`.bucket_chain`) where the classes are small.
-- :mod:`.prices`: the LP relaxations with capacity that ``classes`` and ``free`` solve with
-  HiGHS at the root; :mod:`.priced`: the root step that prices the bounds by them;
-  :mod:`.ascent`: the Lagrangian ascent of the capacity multipliers over the class chain;
-  :mod:`.class_branching`: branching on class boundaries, each node bounded by an ascent;
-  :mod:`.master`: the restricted Dantzig-Wolfe master over the ascent's schedules, which
-  picks a split and shows when an ascent cannot prove the incumbent;
-  :mod:`.lp_tree`: the free order's branch-and-bound on that LP; :mod:`.class_windows`:
-  the classes order's incumbents from it, each class held to a chain schedule's window.
-- :mod:`.incumbent`: greedy, taking a given path, the warm start from the fixed order.
-- :mod:`.kernels`: Kuhn matchings on bitmasks, bottleneck threshold, dense assignment.
+- ``fixed``: node bounds: the earliest sweep with a capacity look-ahead (exact without
+  capacity for the time objectives); ``mean_fuel``: the exact cost-to-go of the sequence DP;
+  the fuel objectives otherwise: the bucket relaxation's Lagrangian DP. Capacity: the
+  occupancy of the path, the counting and sequence bans, for ``mean_fuel`` multipliers by an
+  ascent over the exact sequence DP. Search: depth-first in sequence order, with dominance.
+- ``classes``: node bounds: the exact class chain (the chain of slot counts where it is too
+  slow), the virtual sweep (``total_time``, ``makespan``), the matching of the remaining
+  receivers. Capacity: the occupancy, the counting bans; sum objectives: the LP's prices in
+  the matching and the chain, its reduced-cost bans, an ascent over the exact chain (where
+  it is too slow for the nodes: at the root, then branching on class boundaries);
+  bottleneck objectives: the LP's threshold and a Lagrangian proof of the incumbent.
+  Search: depth-first, class by class.
+- ``free``: node bound: the matching of the remaining receivers (least-cost or bottleneck).
+  Capacity: the occupancy, the counting bans; sum objectives: the LP's prices and bans;
+  bottleneck objectives: the LP's threshold. Search: with capacity and a sum objective the
+  LP's branch-and-bound, else depth-first by earliest slot.
+
+The modules, by stage:
+
+============================  ======================================================================
+module                        what it holds
+============================  ======================================================================
+:mod:`.search`                one run: the mode's modules, its plan's phases, the search; the
+                              ``bnb`` solver :class:`BranchAndBound`
+:mod:`.plan`                  the parameters, the plan of each mode, the phase runner
+:mod:`.tables`                per-pair and per-bucket lists, time buckets, capacity as passes
+:mod:`.occupancy`             slots taken, queue occupancy, banned pairs along the path
+:mod:`.bans`                  the capacity bans (counting, sequence) to a fixed point
+:mod:`.heuristics`            greedy, taking a given path, repair, guided, the warm start
+:mod:`.tree`                  the generic depth-first loop over the ``Brancher`` protocol
+:mod:`.fixed_order`           the fixed order's brancher and its root phases
+:mod:`.fixed_dominance`       the fixed order's dominance of equal states
+:mod:`.earliest_sweep`        the memoised earliest sweep (fixed and virtual receivers)
+:mod:`.bucket_lagrangian`     the fixed order's Lagrangian DP over time buckets
+:mod:`.sequence_lagrangian`   capacity priced into the fixed order's exact sequence DP
+:mod:`.open_order`            the ``classes`` / ``free`` brancher over a list of node bounds
+:mod:`.open_root`             the root phases of ``classes`` / ``free``
+:mod:`.remaining_matching`    node bound: matching of the remaining receivers
+:mod:`.virtual_sweep`         node bound (``classes``): the sweep over virtual receivers
+:mod:`.count_chain`           node bound (``classes``): the chain of slot counts
+:mod:`.exact_chain`           node bound (``classes``): the exact class chain
+:mod:`.class_cells`           a class's assignments by the slots it ends on (exact chain)
+:mod:`.bucket_chain`          the exact chain's root DP over buckets, for small classes
+:mod:`.capacity_lp`           the LP relaxations with capacity (HiGHS): prices, threshold
+:mod:`.chain_ascent`          the ascent of the capacity multipliers over the exact chain
+:mod:`.restricted_master`     the Dantzig-Wolfe master over an ascent's schedules
+:mod:`.class_branching`       branching on class boundaries, each node an ascent
+:mod:`.class_windows`         ``classes`` incumbents from the free LP within class windows
+:mod:`.lp_tree`               the free order's branch-and-bound on its LP
+:mod:`.matching_kernels`      Kuhn matchings on bitmasks, bottleneck threshold, assignment
+============================  ======================================================================
 """
 
 from aar_opt.solvers.bnb.search import BranchAndBound

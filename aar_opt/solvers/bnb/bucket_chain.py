@@ -11,7 +11,7 @@ dominates (:meth:`BucketChain._undominated`).
 
 A state's placed receivers are a subset of class c's, so the states grow as 2^|c|: this DP
 serves classes of at most ``SUBSET_CLASS_MOST`` receivers, where it visits a fraction of the
-states of the chain over classes (:mod:`.class_sets`) and needs no enumeration of a class's
+states of the chain over classes (:mod:`.exact_chain`) and needs no enumeration of a class's
 assignments: 2-4x faster on the medium sets of small classes, 5.7x at 1,000 x 8.
 """
 

@@ -1,11 +1,11 @@
 """Branching on class boundaries at the root of the ``classes`` order with capacity and a sum
-objective, where the ascent's Lagrangian bound (:mod:`.ascent`) leaves the incumbent
+objective, where the ascent's Lagrangian bound (:mod:`.chain_ascent`) leaves the incumbent
 unproven.
 
 The Lagrangian dual is the LP over the convex hull of the chain's schedules with the
-capacity rows (Dantzig-Wolfe, :mod:`.master`). Its restricted master, over the schedules the
-ascent met and the incumbent, mixes schedules whose classes end (or start) at different
-buckets; a node splits at a class c and a bucket b between them: either class c ends by b
+capacity rows (Dantzig-Wolfe, :mod:`.restricted_master`). Its restricted master, over the
+schedules the ascent met and the incumbent, mixes schedules whose classes end (or start) at
+different buckets; a node splits at a class c and a bucket b between them: either class c ends by b
 (its pairs after b banned), or the later classes start after b (theirs at or before b
 banned); or by the first bucket, class c starts after b, or the earlier classes end by b.
 Every schedule is in one of the two; the split taken cuts off most of the mix in both. A
@@ -25,10 +25,10 @@ import numpy as np
 import scipy.sparse
 
 from aar_opt.slots import Problem
-from aar_opt.solvers.bnb.ascent import Ascent, ChainAscent
-from aar_opt.solvers.bnb.master import master_schedules, restricted_master
+from aar_opt.solvers.bnb.chain_ascent import Ascent, ChainAscent
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout
+from aar_opt.solvers.bnb.restricted_master import master_schedules, restricted_master
 from aar_opt.solvers.bnb.tables import BoolArray, IntArray, Tables
 from aar_opt.solvers.bnb.tree import Incumbent
 

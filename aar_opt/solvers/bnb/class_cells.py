@@ -1,4 +1,4 @@
-"""The dense cells of one class of the class chain (:mod:`.class_sets`): a min-cost assignment
+"""The dense cells of one class of the class chain (:mod:`.exact_chain`): a min-cost assignment
 of its receivers (rows) to distinct slots (columns) under conditions on the slots of the end
 bucket, and the least cost for every set of the end bucket's slots told apart, by
 enumerating the rows' options at once.
@@ -21,7 +21,7 @@ from math import comb
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
-from aar_opt.solvers.bnb.kernels import FORBIDDEN
+from aar_opt.solvers.bnb.matching_kernels import FORBIDDEN
 from aar_opt.solvers.bnb.tables import INF, BoolArray, FloatArray, IntArray, Tables
 from aar_opt.solvers.matching import least_passing
 

@@ -17,10 +17,10 @@ import numpy as np
 
 from aar_opt.options import Order
 from aar_opt.slots import Problem
+from aar_opt.solvers.bnb.capacity_lp import PairLP
 from aar_opt.solvers.bnb.lp_tree import LpTree
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout
-from aar_opt.solvers.bnb.prices import PairLP
 from aar_opt.solvers.bnb.tables import INF, Tables
 from aar_opt.solvers.bnb.tree import Incumbent
 

@@ -1,5 +1,5 @@
 """The free order with capacity, sum objectives: a branch-and-bound on the root's LP
-(:class:`~aar_opt.solvers.bnb.prices.PairLP`), over the pairs its reduced costs left.
+(:class:`~aar_opt.solvers.bnb.capacity_lp.PairLP`), over the pairs its reduced costs left.
 
 Each node is the LP with some pairs forced to one and some banned, re-solved from the last
 basis. A node branches on its fractional pair of largest LP value: one child forces it, the
@@ -25,9 +25,9 @@ from collections.abc import Callable
 
 import numpy as np
 
-from aar_opt.solvers.bnb.incumbent import offer
+from aar_opt.solvers.bnb.capacity_lp import PairLP
+from aar_opt.solvers.bnb.heuristics import offer
 from aar_opt.solvers.bnb.occupancy import Occupancy
-from aar_opt.solvers.bnb.prices import PairLP
 from aar_opt.solvers.bnb.tables import INF, BoolArray, FloatArray, Tables
 from aar_opt.solvers.bnb.tree import Incumbent
 from aar_opt.solvers.trace import BOUND_SAMPLE_S

@@ -10,8 +10,8 @@ phase ends by ``1 - tree_share`` of the limit, so the search after them gets at 
 capacity bans and the greedy is skipped once the bound the phases found proves the
 incumbent; some apply only where an earlier one found something (each phase's docstring
 says where: :class:`~aar_opt.solvers.bnb.search.Search`,
-:class:`~aar_opt.solvers.bnb.fixed.FixedOrder`,
-:class:`~aar_opt.solvers.bnb.priced.OpenRoot`).
+:class:`~aar_opt.solvers.bnb.fixed_order.FixedOrder`,
+:class:`~aar_opt.solvers.bnb.open_root.OpenRoot`).
 
 Each phase returns what it found (:class:`Found`: a bound of every node, bans, a child
 ranking, node bounds, and what later phases read); :func:`run_phases` merges it into the
@@ -64,13 +64,13 @@ from aar_opt.options import Objective, Order
 from aar_opt.solvers.bnb.tables import INF, BoolArray
 
 if TYPE_CHECKING:
-    from aar_opt.solvers.bnb.ascent import Ascent
-    from aar_opt.solvers.bnb.bounds import Lagrangian
-    from aar_opt.solvers.bnb.class_sets import ClassSetChain
-    from aar_opt.solvers.bnb.fixed_prices import PricedSequence
+    from aar_opt.solvers.bnb.bucket_lagrangian import Lagrangian
+    from aar_opt.solvers.bnb.capacity_lp import CapacityPrices
+    from aar_opt.solvers.bnb.chain_ascent import Ascent
+    from aar_opt.solvers.bnb.exact_chain import ClassSetChain
     from aar_opt.solvers.bnb.occupancy import Occupancy
     from aar_opt.solvers.bnb.open_order import NodeBound
-    from aar_opt.solvers.bnb.prices import CapacityPrices
+    from aar_opt.solvers.bnb.sequence_lagrangian import PricedSequence
     from aar_opt.solvers.bnb.tree import Incumbent
     from aar_opt.solvers.instant_dp import CostToGo
 

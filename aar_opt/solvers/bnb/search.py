@@ -32,14 +32,15 @@ from aar_opt.solvers.base import (
     relative_gap,
 )
 from aar_opt.solvers.bnb.bans import counting_bans, sequence_bans
-from aar_opt.solvers.bnb.class_sets import ClassSetChain
-from aar_opt.solvers.bnb.classes import ClassChain, VirtualSweep
-from aar_opt.solvers.bnb.dominance import FixedDominance
-from aar_opt.solvers.bnb.fixed import FixedOrder
-from aar_opt.solvers.bnb.incumbent import greedy, warm_start
+from aar_opt.solvers.bnb.count_chain import ClassChain
+from aar_opt.solvers.bnb.exact_chain import ClassSetChain
+from aar_opt.solvers.bnb.fixed_dominance import FixedDominance
+from aar_opt.solvers.bnb.fixed_order import FixedOrder
+from aar_opt.solvers.bnb.heuristics import greedy, warm_start
 from aar_opt.solvers.bnb.lp_tree import LpTree
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout, NodeBound, OpenOrder
+from aar_opt.solvers.bnb.open_root import OpenRoot
 from aar_opt.solvers.bnb.plan import (
     PARAMS,
     Found,
@@ -50,10 +51,10 @@ from aar_opt.solvers.bnb.plan import (
     plan_for,
     run_phases,
 )
-from aar_opt.solvers.bnb.priced import OpenRoot
-from aar_opt.solvers.bnb.remaining import RemainingMatching
+from aar_opt.solvers.bnb.remaining_matching import RemainingMatching
 from aar_opt.solvers.bnb.tables import Tables, build_tables
 from aar_opt.solvers.bnb.tree import Incumbent, TreeSearch
+from aar_opt.solvers.bnb.virtual_sweep import VirtualSweep
 from aar_opt.solvers.trace import TraceRecorder
 
 GAP_RTOL = 1e-9  # relative rounding allowed on the gap test of an optimal result

@@ -6,8 +6,8 @@ For multipliers ``lam >= 0`` on the capacity rows ``A x <= m``, the chain's leas
 pair costs ``c + A' lam``, less ``m * sum(lam)``, bounds every classes schedule on the chain's
 pairs. The multipliers step along the passes the chain's schedule overfills (a Polyak step
 towards the incumbent), the step halved after ``ASCENT_STALL`` steps without a better bound.
-It stops early, with ``futility``, once the restricted master (:mod:`.master`) shows that no
-multipliers can prove the incumbent.
+It stops early, with ``futility``, once the restricted master (:mod:`.restricted_master`)
+shows that no multipliers can prove the incumbent.
 """
 
 from __future__ import annotations
@@ -21,13 +21,13 @@ import numpy as np
 import scipy.sparse
 
 from aar_opt.slots import Problem
-from aar_opt.solvers.bnb.class_sets import ClassSetChain
-from aar_opt.solvers.bnb.incumbent import take_guided
-from aar_opt.solvers.bnb.master import master_schedules, restricted_master
+from aar_opt.solvers.bnb.capacity_lp import PricedBound, overfill, polyak_goal, priced_tables
+from aar_opt.solvers.bnb.exact_chain import ClassSetChain
+from aar_opt.solvers.bnb.heuristics import take_guided
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout
 from aar_opt.solvers.bnb.plan import PARAMS
-from aar_opt.solvers.bnb.prices import PricedBound, overfill, polyak_goal, priced_tables
+from aar_opt.solvers.bnb.restricted_master import master_schedules, restricted_master
 from aar_opt.solvers.bnb.tables import INF, BoolArray, FloatArray, Tables
 from aar_opt.solvers.bnb.tree import Incumbent
 

@@ -1,122 +1,24 @@
-"""Bounds of the ``classes`` order: the virtual sweep and the chain over classes.
-
-- Virtual sweep (time objectives): the same sweep as the fixed order's (:mod:`.sweep`) over
-  *virtual* receivers, class by class, each allowed any pair of its class (they stand for
-  the class's k-th earliest time).
-- Class chain: each class's own least cost from a floor, the next floor its least last
-  bucket, where the class holds the slots its members cannot leave for earlier buckets and
-  the next class must leave out; a DP over classes, memoised.
-
-Both are :class:`~aar_opt.solvers.bnb.open_order.NodeBound` objects.
+"""The chain of slot counts of the ``classes`` order, a weaker bound than the exact chain
+(:mod:`.exact_chain`) that is cheap at every node: each class's own least cost from a floor,
+the next floor its least last bucket, where the class holds the slots its members cannot
+leave for earlier buckets and the next class must leave out; a DP over classes, memoised.
+A :class:`~aar_opt.solvers.bnb.open_order.NodeBound`.
 """
 
 from __future__ import annotations
 
-from bisect import bisect_left, bisect_right
+from bisect import bisect_left
 
-import numpy as np
-
-from aar_opt.options import Objective, SolveOptions
-from aar_opt.slots import Problem
-from aar_opt.solvers.bnb.kernels import (
+from aar_opt.solvers.bnb.matching_kernels import (
     Rows,
-    augment,
     block_cost,
     least_threshold,
-    or_by_group,
-    slot_bits,
     unplaced_before,
     within,
 )
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout, OutOfTime, chain_over_classes
-from aar_opt.solvers.bnb.sweep import Sweep
 from aar_opt.solvers.bnb.tables import INF, Tables
-
-
-class VirtualSweep:
-    """The virtual sweep bound: the current class's remaining members as virtual receivers
-    on slots still free, then the memoised sweep of the later classes."""
-
-    def __init__(self, problem: Problem, options: SolveOptions, tables: Tables,
-                 state: Occupancy, layout: ClassLayout) -> None:
-        self.problem, self.tables, self.state, self.layout = problem, tables, state, layout
-        self.objective = options.objective
-        self.sweep: Sweep | None = None  # built at the first node it bounds (see _prepare)
-        self.pair_bit: list[int] = []
-        self.class_start: list[int] = []  # first position of each class, and n
-
-    def _prepare(self) -> Sweep:
-        """The memoised sweep over the virtual receivers, class by class: built once, at the
-        first node, as most runs of the classes order end at the root."""
-        tb, p, layout = self.tables, self.problem, self.layout
-        self.pair_bit = slot_bits(p, tb.slot_bucket)
-        bucket_time = np.asarray(tb.bucket_time_s)
-        release = p.instance.receivers.release_s
-        buckets: list[list[int]] = []
-        masks_of: list[list[int]] = []
-        terms_of: list[list[float]] = []
-        for members in layout.members:
-            self.class_start.append(len(buckets))
-            pairs = np.concatenate([np.arange(tb.start[i], tb.start[i + 1]) for i in members])
-            distinct, index = np.unique(tb.pair_bucket[pairs], return_inverse=True)
-            masks = or_by_group([self.pair_bit[e] for e in pairs.tolist()], index.tolist(),
-                                len(distinct))
-            terms = bucket_time[distinct]
-            if self.objective is Objective.TOTAL_TIME:
-                terms = terms - release[members].mean()
-            for _ in members:
-                buckets.append(distinct.tolist())
-                masks_of.append(masks)
-                terms_of.append(terms.tolist())
-        self.class_start.append(tb.n)
-        self.sweep = Sweep(tb, buckets, masks_of, terms_of)
-        return self.sweep
-
-    def lower_bound(self, depth: int, cost: float, path: list[int], level: float) -> float:
-        """``cost`` combined with the virtual sweep of positions ``depth``.."""
-        return self.tables.combine(cost, self._rest(depth, path))
-
-    def _rest(self, d: int, path: list[int]) -> float:
-        sweep = self.sweep or self._prepare()
-        tb, fits = self.tables, self.state.fits
-        below, above, rest = self.layout.current(d, path)
-        union: dict[int, int] = {}
-        for i in rest:
-            hi = tb.start[i + 1]
-            for e in range(bisect_left(tb.bucket, below, tb.start[i], hi), hi):
-                if fits(e):
-                    b = tb.bucket[e]
-                    union[b] = union.get(b, 0) | self.pair_bit[e]
-        buckets = sorted(union)
-        times = tb.bucket_time_s
-        t, c = below, 0
-        members: list[int] = []  # slots each virtual receiver in bucket t could take
-        owner: dict[int, int] = {}
-        value = -INF if tb.is_max else 0.0
-        for _ in rest:
-            joined = False
-            if t in union:
-                members.append(union[t])
-                joined = augment(members, owner, len(members) - 1)
-                if not joined:
-                    members.pop()
-            if not joined:
-                after = bisect_right(buckets, t)
-                if after == len(buckets):
-                    return INF
-                t, c = buckets[after], 0
-                members, owner = [union[t]], {}
-                augment(members, owner, 0)
-            c += 1
-            value = max(value, times[t]) if tb.is_max else value + times[t]
-        if not tb.is_max:
-            value -= float(self.problem.instance.receivers.release_s[rest].sum())
-        if above > t:
-            t, c = above, 0
-        layout = self.layout
-        tail = sweep.tail(self.class_start[layout.class_of[layout.order[d]] + 1], t, c)
-        return (tail if tail > value else value) if tb.is_max else value + tail
 
 
 class ClassChain:

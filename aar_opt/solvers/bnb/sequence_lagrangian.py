@@ -4,8 +4,8 @@ For multipliers ``lam >= 0`` on the capacity rows ``A x <= m`` (C4), the least c
 ``cost + A.T @ lam`` over the fixed-order schedules without capacity, less ``m * sum(lam)``,
 bounds the optimum with capacity from below. That inner problem is the forward walk of
 :mod:`aar_opt.solvers.instant_dp`, exact and fast (a quarter of a second at 1,000 receivers x
-8 tankers), so unlike the bucket relaxation of :mod:`.bounds` it keeps C2 and the tankers of
-an instant exactly and only capacity is priced.
+8 tankers), so unlike the bucket relaxation of :mod:`.bucket_lagrangian` it keeps C2 and the
+tankers of an instant exactly and only capacity is priced.
 
 :func:`price_sequence` raises the bound by projected subgradient ascent (Polyak steps
 towards the incumbent). Each walk's schedule that meets capacity is offered as an incumbent.
@@ -22,9 +22,9 @@ import numpy as np
 
 from aar_opt.pair_index import PairTable
 from aar_opt.slots import Problem
-from aar_opt.solvers.bnb.incumbent import offer
+from aar_opt.solvers.bnb.capacity_lp import capacity_matrix, overfill, polyak_goal
+from aar_opt.solvers.bnb.heuristics import offer
 from aar_opt.solvers.bnb.occupancy import Occupancy
-from aar_opt.solvers.bnb.prices import capacity_matrix, overfill, polyak_goal
 from aar_opt.solvers.bnb.tables import FloatArray, Tables
 from aar_opt.solvers.bnb.tree import Incumbent
 from aar_opt.solvers.instant_dp import trace_back, walk

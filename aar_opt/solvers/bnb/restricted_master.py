@@ -1,7 +1,7 @@
 """The restricted Dantzig-Wolfe master of the class chain with capacity: the least-cost mix
 of given schedules whose capacity use meets the rows ``A x <= m``.
 
-The Lagrangian dual of the chain (the best bound the ascent of :mod:`.ascent` can reach) is
+The Lagrangian dual of the chain (the best bound the ascent of :mod:`.chain_ascent` can reach) is
 this LP over every schedule of the chain. Any mix that meets the rows costs at least every
 Lagrangian bound: for multipliers ``lam >= 0``, the chain's least priced cost, less
 ``m * sum(lam)``, is at most the mix's cost plus ``lam (A x - m) <= 0``. So a mix of the

@@ -14,7 +14,7 @@ At the root the DP runs forward, class by class, keeping only the states no othe
 (an earlier floor, or the same floor with fewer slots taken, at no greater cost); at a node
 of the search it runs backward from the node's state, memoised across nodes.
 
-With priced pair costs (:mod:`.priced`) the same DP is a Lagrangian bound of the classes
+With priced pair costs (:mod:`.open_root`) the same DP is a Lagrangian bound of the classes
 order with capacity, stronger than the LP since its subproblem keeps integrality; and its
 argmin (:meth:`ClassSetChain.root`) is a schedule in the classes order, optimal whenever
 it meets capacity.
@@ -29,7 +29,7 @@ import numpy as np
 
 from aar_opt.solvers.bnb.bucket_chain import BEAM_SCALE, SUBSET_CLASS_MOST, BucketChain
 from aar_opt.solvers.bnb.class_cells import ClassCells
-from aar_opt.solvers.bnb.classes import ClassChain
+from aar_opt.solvers.bnb.count_chain import ClassChain
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout, OutOfTime, chain_over_classes
 from aar_opt.solvers.bnb.tables import INF, BoolArray, IntArray, Tables

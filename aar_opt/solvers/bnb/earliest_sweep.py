@@ -10,15 +10,15 @@ of those any completion puts there, and a subset of a matchable set is matchable
 sweep time bounds that position's time from below. The sweep from (position, bucket,
 positions in it) depends on nothing else and is memoised.
 
-The fixed order's rows are its receivers (:mod:`.fixed`); the classes order's are virtual
-receivers, one per class member, allowed any pair of the class (:mod:`.classes`).
+The fixed order's rows are its receivers (:mod:`.fixed_order`); the classes order's are virtual
+receivers, one per class member, allowed any pair of the class (:mod:`.virtual_sweep`).
 """
 
 from __future__ import annotations
 
 from bisect import bisect_left
 
-from aar_opt.solvers.bnb.kernels import augment
+from aar_opt.solvers.bnb.matching_kernels import augment
 from aar_opt.solvers.bnb.tables import INF, MEMO_LIMIT, Tables
 
 

@@ -5,19 +5,19 @@ schedules to the incumbent.
 
 Without capacity, the optimum of the order bounds the root and is offered as an incumbent
 (optimal whenever it meets capacity): for ``classes`` the exact class chain
-(:mod:`.class_sets`, :meth:`OpenRoot.root_chain`; its beam's schedule where it runs out of
+(:mod:`.exact_chain`, :meth:`OpenRoot.root_chain`; its beam's schedule where it runs out of
 time, :meth:`OpenRoot.beam_chain`), at the root and the nodes; with capacity and more than
 ``SET_CHAIN_SLOTS`` slots at one instant, or where the root's chain ran out of time, the
-nodes get the chain of slot counts (:mod:`.classes`, a bound only); for ``free`` the
+nodes get the chain of slot counts (:mod:`.count_chain`, a bound only); for ``free`` the
 assignment (least-cost, or bottleneck) of the matching bound (:meth:`OpenRoot.assignment`).
 
 With capacity on:
 
-- sum objectives: the LP relaxation of the order with capacity (:mod:`.prices`; the
+- sum objectives: the LP relaxation of the order with capacity (:mod:`.capacity_lp`; the
   ``classes`` order's own, else the free order's) prices every queue pass. Its optimum
   bounds the root; its solution guides an incumbent; pairs whose reduced cost lifts the LP
   past the prune level are banned; and the matching and class-chain bounds run a second
-  time on the priced pair costs (:class:`~aar_opt.solvers.bnb.prices.PricedBound`), so
+  time on the priced pair costs (:class:`~aar_opt.solvers.bnb.capacity_lp.PricedBound`), so
   every node sees the capacity of every pass, not only of the passes its fixed receivers
   hold.
 - bottleneck objectives (``min_fuel``, ``makespan``): the least cost threshold whose LP of
@@ -29,7 +29,7 @@ With capacity on:
   class boundaries are fractional.
 - sum objectives of the ``classes`` order where the exact chain is too slow for the nodes:
   before the LP, a subgradient ascent of the capacity multipliers over the exact chain at the
-  root alone (:mod:`.ascent`, from zero, each chain reusing the work of the last one where
+  root alone (:mod:`.chain_ascent`, from zero, each chain reusing the work of the last one where
   the step left the pair costs alone, and stopped once its restricted master shows it cannot
   prove the incumbent); where it leaves the incumbent unproven, branching on class
   boundaries, each node bounded by a short ascent (:mod:`.class_branching`).
@@ -46,16 +46,7 @@ import numpy as np
 
 from aar_opt.options import Order, SolveOptions
 from aar_opt.slots import Problem
-from aar_opt.solvers.bnb.ascent import ChainAscent, preferred_pairs
-from aar_opt.solvers.bnb.class_branching import ClassBranching
-from aar_opt.solvers.bnb.class_sets import ClassSetChain
-from aar_opt.solvers.bnb.class_windows import ClassWindows
-from aar_opt.solvers.bnb.classes import ClassChain
-from aar_opt.solvers.bnb.incumbent import offer, offer_assignment, repair, take_guided
-from aar_opt.solvers.bnb.occupancy import Occupancy
-from aar_opt.solvers.bnb.open_order import ClassLayout, NodeBound, OutOfTime
-from aar_opt.solvers.bnb.plan import PARAMS, Found, Params, Root
-from aar_opt.solvers.bnb.prices import (
+from aar_opt.solvers.bnb.capacity_lp import (
     CapacityPrices,
     PricedBound,
     capacity_matrix,
@@ -64,7 +55,16 @@ from aar_opt.solvers.bnb.prices import (
     overfill,
     priced_tables,
 )
-from aar_opt.solvers.bnb.remaining import RemainingMatching
+from aar_opt.solvers.bnb.chain_ascent import ChainAscent, preferred_pairs
+from aar_opt.solvers.bnb.class_branching import ClassBranching
+from aar_opt.solvers.bnb.class_windows import ClassWindows
+from aar_opt.solvers.bnb.count_chain import ClassChain
+from aar_opt.solvers.bnb.exact_chain import ClassSetChain
+from aar_opt.solvers.bnb.heuristics import offer, offer_assignment, repair, take_guided
+from aar_opt.solvers.bnb.occupancy import Occupancy
+from aar_opt.solvers.bnb.open_order import ClassLayout, NodeBound, OutOfTime
+from aar_opt.solvers.bnb.plan import PARAMS, Found, Params, Root
+from aar_opt.solvers.bnb.remaining_matching import RemainingMatching
 from aar_opt.solvers.bnb.tables import INF, BoolArray, FloatArray, Tables
 from aar_opt.solvers.bnb.tree import Incumbent
 
@@ -145,7 +145,7 @@ class OpenRoot:
     def root_ascent(self, root: Root, stop: float) -> Found | None:
         """Phase (``classes``, capacity, sum objectives), where the exact chain is too slow
         for the nodes: the ascent of the capacity multipliers over it at the root, from zero
-        (:mod:`.ascent`), until ``stop``, or ``ROOT_PATIENCE`` steps of next to no gain, or
+        (:mod:`.chain_ascent`), until ``stop``, or ``ROOT_PATIENCE`` steps of next to no gain, or
         its master shows no multipliers can prove the incumbent."""
         if root.found.root_chain is None:
             return None

@@ -1,13 +1,13 @@
 """Bounds of the fixed order: the earliest sweep with a capacity look-ahead, the memoised
 tail, capacity bans, the priced sequence DP, the exact cost-to-go and the Lagrangian DP.
 
-- The earliest sweep (:mod:`.sweep`) over the receivers in sequence order: exact without
+- The earliest sweep (:mod:`.earliest_sweep`) over the receivers in sequence order: exact without
   capacity for the time objectives; for the fuel objectives each receiver's term is the best
   fuel of a pair at or after its sweep time. The first ``LOOK_AHEAD`` receivers also respect
   the slots and the queue occupancy already fixed (capacity look-ahead); past them the
   memoised tail.
 - ``mean_fuel`` with capacity: the capacity multipliers of the exact sequence DP
-  (:mod:`.fixed_prices`). Their bound is the root's, often equal to the optimum, which the
+  (:mod:`.sequence_lagrangian`). Their bound is the root's, often equal to the optimum, which the
   ascent then finds too.
 - ``mean_fuel``: the exact cost-to-go without capacity
   (:class:`aar_opt.solvers.instant_dp.CostToGo`, the DP run backwards over instants and the
@@ -15,7 +15,7 @@ tail, capacity bans, the priced sequence DP, the exact cost-to-go and the Lagran
   of the sweep's tail, if it is built within its budget. Its optimum is offered as an
   incumbent.
 - The other fuel objective, and ``mean_fuel`` without a cost-to-go: the Lagrangian DP of the
-  bucket relaxation (:mod:`.bounds`).
+  bucket relaxation (:mod:`.bucket_lagrangian`).
 
 Each is a phase of the run's plan (:mod:`.plan`) that returns what it built; the brancher
 takes them all from the run's :class:`~aar_opt.solvers.bnb.plan.Root` (:meth:`FixedOrder.use`).
@@ -31,13 +31,13 @@ import numpy as np
 from aar_opt.options import Objective, SolveOptions
 from aar_opt.pair_index import PairTable, pair_tanker_bits
 from aar_opt.slots import Problem
-from aar_opt.solvers.bnb.bounds import FixedOrderDP, lagrangian
-from aar_opt.solvers.bnb.fixed_prices import price_sequence
-from aar_opt.solvers.bnb.incumbent import offer
-from aar_opt.solvers.bnb.kernels import augment, or_by_group, slot_bits
+from aar_opt.solvers.bnb.bucket_lagrangian import FixedOrderDP, lagrangian
+from aar_opt.solvers.bnb.earliest_sweep import Sweep
+from aar_opt.solvers.bnb.heuristics import offer
+from aar_opt.solvers.bnb.matching_kernels import augment, or_by_group, slot_bits
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.plan import Found, Root
-from aar_opt.solvers.bnb.sweep import Sweep
+from aar_opt.solvers.bnb.sequence_lagrangian import price_sequence
 from aar_opt.solvers.bnb.tables import INF, FloatArray, Tables
 from aar_opt.solvers.bnb.tree import Incumbent
 from aar_opt.solvers.instant_dp import CostToGo
@@ -124,7 +124,7 @@ class FixedOrder:
 
     def priced_sequence(self, root: Root, stop: float) -> Found:
         """Phase: the capacity multipliers of the priced sequence DP (``mean_fuel`` with
-        capacity, :mod:`.fixed_prices`) until ``stop`` (perf_counter s), every schedule it
+        capacity, :mod:`.sequence_lagrangian`) until ``stop`` (perf_counter s), every schedule it
         meets within capacity offered; its bound."""
         priced = price_sequence(self.problem, self.tables, self.state, self.best, self.order,
                                 self.tanker_bit, stop)
@@ -153,9 +153,9 @@ class FixedOrder:
         return Found(to_go=(to_go, pair_cost, offset))
 
     def bucket_lagrangian(self, root: Root, stop: float) -> Found | None:
-        """Phase: multipliers and cost-to-go of the bucket relaxation (see :mod:`.bounds`)
-        until ``stop`` (perf_counter s), for the fuel objectives left without a cost-to-go
-        (None where one was built)."""
+        """Phase: multipliers and cost-to-go of the bucket relaxation (see
+        :mod:`.bucket_lagrangian`) until ``stop`` (perf_counter s), for the fuel objectives
+        left without a cost-to-go (None where one was built)."""
         if root.found.to_go is not None:
             return None
         tb, p, state = self.tables, self.problem, self.state
