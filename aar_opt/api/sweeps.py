@@ -37,7 +37,8 @@ class SweepSummary:
         ``skipped`` already in the store or run meanwhile by another process, ``lost`` on a
         cluster (not stored: the same call does them again), ``inapplicable`` combinations
         a solver's features refuse, ``not_installed`` runs left out because their solver is
-        not installed here; ``counts.to_dict()`` is what ``aar-opt bench --json`` prints.
+        not installed here, ``unneeded`` noise-seed runs not made because the run they
+        repeat did not solve; ``counts.to_dict()`` is what ``aar-opt bench --json`` prints.
     missing : dict of str to str
         Each solver not installed here, with its install hint.
     store : Path
