@@ -1,15 +1,22 @@
 """Exact brute force for tiny instances (n <= 7), written apart from the solvers and validator.
 
-It takes only the instance, the racetrack periods and phases, the loiter radius and the route
-lengths ``d(i, P)`` of the problem, and rebuilds everything else from the definitions of
-SPEC §3–5: slot times, ``e = r + d / v_max``, ``ebar = r + d / v_min``, the hold in whole
-loiter circles (the wait ``tau - ebar``, or the shortest hold N circles can fly when they
-cannot last exactly the wait), fuel ``phi = f - d / k - w hold``, the allowed pairs (flyable:
-``tau - hold >= e``), the refuelling sequence of Eq. 12, the sequencing C3 and the capacity C4.
+It computes nothing with the stages that build the solvers' allowed pairs (:mod:`aar_opt.slots`,
+:mod:`aar_opt.travel`, :mod:`aar_opt.geometry`): of the problem it is given it reads only the
+instance and the horizon (the instance's, or the one the slots derive where it gives none).
+From the validator's own SPEC computations it takes the racetrack periods, phases and loiter
+radius (:func:`aar_opt.checks.racetrack.gates`) and the route lengths ``d(i, P)``
+(:func:`aar_opt.checks.flight.routes`), both checked against the model's in
+``tests/test_validate_independence.py``. Everything else it rebuilds from the definitions of
+SPEC §3–5: slot times,
+``e = r + d / v_max``, ``ebar = r + d / v_min``, the hold in whole loiter circles (the wait
+``tau - ebar``, or the shortest hold N circles can fly when they cannot last exactly the wait),
+fuel ``phi = f - d / k - w hold``, the allowed pairs (flyable: ``tau - hold >= e``), the
+refuelling sequence of Eq. 12, the sequencing C3 and the capacity C4.
 
 Every assignment of receivers to allowed slots with distinct slots (C1, C2) is enumerated,
 receiver by receiver, as a table with one row per partial assignment (the only pruning is C2).
 C3 and C4 are then checked on every row, and each objective's optimum taken over the rows left.
+:meth:`BruteForce.accepts` judges any assignment, allowed or not, as the validator must.
 """
 
 from __future__ import annotations
@@ -19,7 +26,10 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from aar_opt.checks.flight import routes
+from aar_opt.checks.racetrack import gates
 from aar_opt.options import Objective, Order
+from aar_opt.schedule import Schedule, make_schedule
 from aar_opt.slots import Problem
 
 TOL_S = 1e-6  # times closer than this are simultaneous (as in SPEC §5, non-strict C3)
@@ -51,7 +61,7 @@ class BruteForce:
     def __post_init__(self) -> None:
         instance = self.problem.instance
         r = instance.receivers
-        tracks = self.problem.tracks
+        tracks = gates(instance)
         h = self.problem.slots.horizon_passes
         k = len(tracks.period_s)
         # slot list of our own: (tanker, side, pass) with tau = phase + side T/2 + p T
@@ -60,7 +70,8 @@ class BruteForce:
         self.slot_time = tracks.phase_s[tanker] + side * tracks.period_s[tanker] / 2 + (
             passes * tracks.period_s[tanker])
         self.slot_point = 2 * tanker + side
-        d = self.problem.distance_m[:, self.slot_point]  # (n, S)
+        self.distance = routes(instance, tracks).distance_m
+        d = self.distance[:, self.slot_point]  # (n, S)
         self.earliest = r.release_s[:, None] + d / r.speed_max_m_s[:, None]
         self.latest = r.release_s[:, None] + d / r.speed_min_m_s[:, None]
         circle = 2 * np.pi * tracks.loiter_radius_m
@@ -70,9 +81,9 @@ class BruteForce:
         hold = np.where(wait > TOL_S, np.maximum(wait, circles * fastest), 0.0)
         self.fuel = (r.fuel_kg[:, None] - d / r.range_m_per_kg[:, None]
                      - r.loiter_burn_kg_s[:, None] * hold)
-        allowed = ((self.earliest <= self.slot_time[None, :] - hold + TOL_S)
-                   & (self.fuel >= r.reserve_kg[:, None] - TOL_KG))
-        self.allowed = [np.flatnonzero(row) for row in allowed]
+        self.allowed_pair = ((self.earliest <= self.slot_time[None, :] - hold + TOL_S)
+                             & (self.fuel >= r.reserve_kg[:, None] - TOL_KG))
+        self.allowed = [np.flatnonzero(row) for row in self.allowed_pair]
         self.upper_rows = int(np.prod([len(a) for a in self.allowed], dtype=object))
         self.sequence = self._sequence()
         if self.count_only:
@@ -85,7 +96,7 @@ class BruteForce:
     def _sequence(self) -> list[int]:
         """Refuelling order of Eq. 12: class (unclassed last), fuel left at the nearest A, id."""
         r = self.problem.instance.receivers
-        to_a = self.problem.distance_m[:, 0::2].min(axis=1)
+        to_a = self.distance[:, 0::2].min(axis=1)
         fuel_at_a = r.fuel_kg - to_a / r.range_m_per_kg
         key = [(np.inf if np.isnan(c) else float(c), float(f), rid)
                for c, f, rid in zip(r.priority_class, fuel_at_a, r.ids, strict=True)]
@@ -132,6 +143,23 @@ class BruteForce:
             holding = (same & here & stay).sum(axis=1)
             ok &= holding.max(axis=1) <= m
         return ok
+
+    def accepts(self, rows: IntArray, order: Order, capacity: bool) -> NDArray[np.bool_]:
+        """Which assignments (one slot index per receiver, any slot of the horizon) are
+        schedules: every pair allowed (window and fuel), no slot shared (C2), C3 of ``order``
+        and, when ``capacity``, C4."""
+        receivers = np.arange(rows.shape[1])
+        allowed = self.allowed_pair[receivers[None, :], rows].all(axis=1)
+        ordered = np.sort(rows, axis=1)
+        distinct = ~np.any(ordered[:, 1:] == ordered[:, :-1], axis=1)
+        return allowed & distinct & self.feasible(rows, Order(order), capacity)
+
+    def schedule(self, row: IntArray) -> Schedule:
+        """The schedule of one assignment row (receiver i in slot ``row[i]``)."""
+        h = self.problem.slots.horizon_passes
+        tanker, rest = np.divmod(row, 2 * h)
+        side, passes = np.divmod(rest, h)
+        return make_schedule(np.arange(len(row)), tanker, side, passes)
 
     def objectives(self, rows: IntArray) -> dict[Objective, FloatArray]:
         """Every objective of each row, from the definitions of SPEC §5."""
