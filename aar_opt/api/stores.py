@@ -94,6 +94,19 @@ def runs_table(store: str | Path) -> pa.Table:
     ------
     InputError
         No such file, or not a result store.
+
+    Examples
+    --------
+    >>> import os, tempfile
+    >>> store = os.path.join(tempfile.mkdtemp(), "runs.sqlite")
+    >>> sweep = {"generate": [{"family": "paper", "receivers": 4}], "solvers": ["greedy"],
+    ...          "time_limit_s": 20}
+    >>> _ = bench_sweep(sweep, store)
+    >>> runs = runs_table(store)
+    >>> runs.num_rows, str(runs.schema.field("solve_s").type), runs.column("status").to_pylist()
+    (1, 'double', ['feasible'])
+    >>> traces_table(store).column_names
+    ['run_id', 't_s', 'incumbent', 'bound']
     """
     with _opened(store) as opened:
         return opened.runs_table()

@@ -100,6 +100,17 @@ def bench_sweep(sweep: SweepLike, store: str | Path, *, jobs: int | None = None,
         store that is not one, ``jobs`` below 1.
     SweepInterrupted
         The Dask scheduler went away (the runs stored are kept).
+
+    Examples
+    --------
+    >>> import os, tempfile
+    >>> store = os.path.join(tempfile.mkdtemp(), "runs.sqlite")
+    >>> sweep = {"generate": [{"family": "paper", "receivers": 4}],
+    ...          "solvers": ["highs", "greedy"], "time_limit_s": 20}
+    >>> bench_sweep(sweep, store).counts.done
+    2
+    >>> bench_sweep(sweep, store).counts.skipped  # both stored: nothing is run again
+    2
     """
     from aar_opt.bench.harness import SchedulerLost, run_sweep
     from aar_opt.bench.plan import plan_sweep
