@@ -46,8 +46,9 @@ def _rows(store: Path, query: str) -> list[dict[str, Any]]:
 
 
 def test_a_two_run_sweep_from_a_dict_fills_the_store(swept: aar_opt.SweepSummary) -> None:
-    assert swept.counts.to_dict() | {"planned": 2, "done": 2, "skipped": 0, "failed": 0,
-                                     "lost": 0} == swept.counts.to_dict()
+    counts = swept.counts
+    assert (counts.planned, counts.done, counts.skipped, counts.failed, counts.lost) == (
+        2, 2, 0, 0, 0)
     assert swept.missing == {} and swept.store.is_file()
     rows = _rows(swept.store, "SELECT solver, status, valid FROM runs ORDER BY solver")
     assert rows == [{"solver": "greedy", "status": "feasible", "valid": 1},
@@ -106,7 +107,6 @@ def test_traces_table_is_the_stores_traces(swept: aar_opt.SweepSummary) -> None:
 
 
 def test_the_tables_become_typed_pandas_frames(swept: aar_opt.SweepSummary) -> None:
-    pytest.importorskip("pandas")
     runs = aar_opt.runs_table(swept.store).to_pandas()
     assert len(runs) == 2
     assert str(runs["capacity"].dtype) == "bool" and str(runs["n_receivers"].dtype) == "int64"
