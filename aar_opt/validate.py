@@ -127,14 +127,15 @@ def queue_points(
     ``queue`` identifies the queue (2k + side), ``latest_s`` is ebar at that point and
     ``time_s`` the slot time, all aligned. Per queue, the receivers ahead of i are those served
     before it that arrived no later (counted in service order with a sorted list) minus
-    those already gone when it arrives; O(n log n) per queue.
+    those already gone when it arrives (left by then, within ``TIME_TOL_S``, as the capacity
+    check counts them); O(n log n) per queue.
     """
     points = np.zeros(len(queue), dtype=np.int64)
     holds = time_s > latest_s + TIME_TOL_S
     for q in np.unique(queue[holds]):
         members = np.flatnonzero(holds & (queue == q))
         arrive, leave = latest_s[members], time_s[members]
-        gone = np.searchsorted(np.sort(leave), arrive, side="right")
+        gone = np.searchsorted(np.sort(leave), arrive + TIME_TOL_S, side="right")
         earlier_arrivals = np.empty(len(members), dtype=np.int64)
         served: list[float] = []
         order = np.argsort(leave, kind="stable")
