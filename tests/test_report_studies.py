@@ -254,7 +254,7 @@ def test_a_repeated_run_keeps_the_median_times_and_resumes(tmp_path: Path) -> No
         assert record.build_s == sorted(t[0] for t in times)[1]
 
 
-STUDIES = {  # sweep file: runs planned, compare, against
+STUDIES = {  # sweep file: runs planned before the noise seeds, compare, against
     "bnb.toml": (72, ("bnb",), ("highs", "cpsat")),
     "milp.toml": (108, ("pulp-cbc", "pulp-highs", "cvxpy-highs", "ortools-scip",
                         "ortools-cbc", "highs (aggregated)"), ("highs",)),
@@ -271,6 +271,13 @@ def test_study_sweep_files_parse_and_plan(name: str) -> None:
     # special.toml's instance of 100,000 receivers takes long to generate: planned apart
     plan = plan_sweep([sweep for sweep in sweeps if name != "special.toml"
                        or sweep.generate == ()])
-    assert len(plan.runs) == runs and plan.inapplicable == 0
+    first = [r for r in plan.runs if r.repeat_of is None]
+    assert len(first) == runs and plan.inapplicable == 0
+    # every solver seed 0 run is timed again with seeds 1 and 2 if it solves; random's seven
+    # seeds are its schedules
+    timed = {r.run_id for r in first if r.options.seed == 0 and r.solver != "random"}
+    noise = [r for r in plan.runs if r.repeat_of is not None]
+    assert len(noise) == 2 * len(timed) and {r.repeat_of for r in noise} == timed
+    assert {r.options.seed for r in noise} == {1, 2}
     assert set(compare) | set(against) <= {r.solver for r in plan.runs} | {"highs (aggregated)"}
     assert {r.repeats for r in plan.runs} == ({1} if name == "bnb.toml" else {1, 3})

@@ -95,35 +95,25 @@ def _panel(axes: Axes, times_s: FloatArray) -> None:
     axes.grid(alpha=0.3, which="both")
 
 
-def _finish(figure: Figure, panels: Sequence[Axes], title: str, xlabel: str) -> Figure:
-    for axes in panels:
-        plots.legend(axes)
-    panels[-1].set_xlabel(xlabel)
-    return plots.finish(figure, panels, title)
-
-
 def make_gap_curves_figure(curves: Sequence[Curve], times_s: FloatArray, title: str,
                            styles: Styles) -> Figure:
     """One step curve of the primal gap per method (``curves``: gap at each of ``times_s``),
     and a marker where the run ended: filled when it proved its result, open when it stopped
     (at the limit or failed)."""
     by_method = {c.method: c for c in curves}
-    pages = styles.pages(by_method)
-    figure, panels = plots.new_figure(len(pages))
-    for axes, page in zip(panels, pages, strict=True):
-        _panel(axes, times_s)
-        for k, name in enumerate(page):
-            c, style = by_method[name], styles.of(name)
-            end_s = min(max(c.end_s, float(times_s[0])), float(times_s[-1]))
-            axes.step(times_s, c.gaps, where="post", color=style.colour,
-                      linestyle=style.linestyle, marker=style.marker,
-                      markevery=plots.mark_every(len(times_s), k, len(page)), markersize=3,
-                      label=f"{noted(name, c.note)}: {c.outcome} at {c.end_s:.3g} s")
-            plots.end_marker(axes, end_s, c.end_gap, style, c.outcome == "proved")
-    if not pages:
-        _panel(panels[0], times_s)
-    return _finish(figure, panels, title, "time since the solve started (s); large marker: "
-                   "the solve's end (filled: proved)")
+
+    def draw(axes: Axes, name: str, k: int, of: int) -> None:
+        c, style = by_method[name], styles.of(name)
+        end_s = min(max(c.end_s, float(times_s[0])), float(times_s[-1]))
+        axes.step(times_s, c.gaps, where="post", color=style.colour,
+                  linestyle=style.linestyle, marker=style.marker,
+                  markevery=plots.mark_every(len(times_s), k, of), markersize=3,
+                  label=f"{noted(name, c.note)}: {c.outcome} at {c.end_s:.3g} s")
+        plots.end_marker(axes, end_s, c.end_gap, style, c.outcome == "proved")
+
+    figure, panels = plots.paged_figure(styles, by_method, lambda a: _panel(a, times_s), draw)
+    return plots.finish_paged(figure, panels, title, "time since the solve started (s); "
+                              "large marker: the solve's end (filled: proved)")
 
 
 def gap_curves_plot(curves: Sequence[Curve], times_s: FloatArray, path: Path, title: str,
@@ -142,28 +132,25 @@ def make_gap_quartiles_figure(runs_by_method: Mapping[str, FloatArray], times_s:
     drawn as its median with the quartiles shaded; of two runs as their median; of one run
     as that run's curve; each legend entry says which."""
     notes = notes or {}
-    pages = styles.pages(runs_by_method)
-    figure, panels = plots.new_figure(len(pages))
-    for axes, page in zip(panels, pages, strict=True):
-        _panel(axes, times_s)
-        for k, name in enumerate(page):
-            gaps, style = runs_by_method[name], styles.of(name)
-            count = gaps.shape[0]
-            label = noted(name, notes.get(name, ""))
-            if count >= MIN_QUARTILE_RUNS:
-                low, middle, high = np.quantile(gaps, [0.25, 0.5, 0.75], axis=0)
-                axes.fill_between(times_s, low, high, step="post", alpha=0.2,
-                                  color=style.colour)
-                label += f": median, quartiles of {count} runs"
-            else:
-                middle = np.median(gaps, axis=0)
-                label += ": one run" if count == 1 else f": median of {count} runs"
-            axes.step(times_s, middle, where="post", label=label, color=style.colour,
-                      linestyle=style.linestyle, marker=style.marker,
-                      markevery=plots.mark_every(len(times_s), k, len(page)), markersize=3)
-    if not pages:
-        _panel(panels[0], times_s)
-    return _finish(figure, panels, title, "time since the solve started (s)")
+
+    def draw(axes: Axes, name: str, k: int, of: int) -> None:
+        gaps, style = runs_by_method[name], styles.of(name)
+        count = gaps.shape[0]
+        label = noted(name, notes.get(name, ""))
+        if count >= MIN_QUARTILE_RUNS:
+            low, middle, high = np.quantile(gaps, [0.25, 0.5, 0.75], axis=0)
+            axes.fill_between(times_s, low, high, step="post", alpha=0.2, color=style.colour)
+            label += f": median, quartiles of {count} runs"
+        else:
+            middle = np.median(gaps, axis=0)
+            label += ": one run" if count == 1 else f": median of {count} runs"
+        axes.step(times_s, middle, where="post", label=label, color=style.colour,
+                  linestyle=style.linestyle, marker=style.marker,
+                  markevery=plots.mark_every(len(times_s), k, of), markersize=3)
+
+    figure, panels = plots.paged_figure(styles, runs_by_method, lambda a: _panel(a, times_s),
+                                        draw)
+    return plots.finish_paged(figure, panels, title, "time since the solve started (s)")
 
 
 def gap_quartiles_plot(runs_by_method: Mapping[str, FloatArray], times_s: FloatArray,

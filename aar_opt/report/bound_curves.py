@@ -68,24 +68,23 @@ def make_incumbent_bound_figure(found: Sequence[Case], best: float | None, title
         name = plots.without_untraced(case.method)
         if name not in by_method or case.typical.record.traced:
             by_method[name] = case
-    pages = styles.pages(by_method)
-    figure, panels = plots.new_figure(len(pages))
     window = value_window(found, best)
-    for axes, page in zip(panels, pages, strict=True):
+
+    def prepare(axes: Axes) -> None:
         _axes(axes, times, best, unit)
-        for name in page:
-            _draw(axes, by_method[name], name, times, styles.of(name))
         if window is None:
             axes.text(0.5, 0.5, "no incumbent and no bound recorded", ha="center",
                       va="center", transform=axes.transAxes)
             axes.set_yticks([])
         else:
             axes.set_ylim(*window)
-        plots.legend(axes)
-    panels[-1].set_xlabel("time since the solve started (s); solid: incumbent, dashed: "
-                          "bound, grey: best known;\nlarge marker: the solve's end (filled: "
-                          "proved)")
-    return plots.finish(figure, panels, title)
+
+    figure, panels = plots.paged_figure(
+        styles, by_method, prepare,
+        lambda axes, name, k, of: _draw(axes, by_method[name], name, times, styles.of(name)))
+    return plots.finish_paged(figure, panels, title, "time since the solve started (s); "
+                              "solid: incumbent, dashed: bound, grey: best known;\nlarge "
+                              "marker: the solve's end (filled: proved)")
 
 
 def value_window(found: Sequence[Case], best: float | None) -> tuple[float, float] | None:

@@ -14,7 +14,7 @@ traced and an untraced run of one solver are one method (:func:`figure_method`).
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -143,6 +143,30 @@ def new_figure(panels: int) -> tuple[Figure, list[Axes]]:
                     layout="constrained")
     grid = figure.subplots(rows, 1, sharex=True, squeeze=False)
     return figure, list(grid[:, 0])
+
+
+def paged_figure(styles: Styles, names: Iterable[str], prepare: Callable[[Axes], None],
+                 draw: Callable[[Axes, str, int, int], None]) -> tuple[Figure, list[Axes]]:
+    """A figure of one panel per page of ``names`` (:meth:`Styles.pages`), each set up by
+    ``prepare(axes)`` (the one panel of a figure without names too), on which
+    ``draw(axes, name, k, of)`` draws the k-th of the page's ``of`` methods."""
+    pages = styles.pages(names)
+    figure, panels = new_figure(len(pages))
+    for index, axes in enumerate(panels):
+        prepare(axes)
+        page = pages[index] if index < len(pages) else []
+        for k, name in enumerate(page):
+            draw(axes, name, k, len(page))
+    return figure, panels
+
+
+def finish_paged(figure: Figure, panels: Sequence[Axes], text: str, xlabel: str) -> Figure:
+    """:func:`finish` for a :func:`paged_figure`: a legend outside each panel and ``xlabel``
+    under the last."""
+    for axes in panels:
+        legend(axes)
+    panels[-1].set_xlabel(xlabel)
+    return finish(figure, panels, text)
 
 
 def finish(figure: Figure, panels: Sequence[Axes], text: str,
