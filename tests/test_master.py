@@ -8,7 +8,7 @@ import numpy as np
 
 from aar_opt.options import Objective
 from aar_opt.solvers.bnb.capacity_lp import capacity_matrix
-from aar_opt.solvers.bnb.chain_ascent import ASCENT_ROUNDS
+from aar_opt.solvers.bnb.plan import PARAMS
 from aar_opt.solvers.bnb.restricted_master import FILL_TOLERANCE, restricted_master
 from tests.helpers import root_ascent
 
@@ -45,6 +45,6 @@ def test_futility_stops_the_ascent_only_where_it_would_not_prove() -> None:
         mix = restricted_master(search.tables, rows, m,
                                 [*stopped.schedules, list(search.best.pairs)])
         assert mix.within and mix.cost < level
-        assert len(stopped.schedules) < ASCENT_ROUNDS // 2
+        assert len(stopped.schedules) < PARAMS.chain_ascent.rounds // 2
         _, full = root_ascent("wave/medium/wave-n100-k2-s0", objective, False)
-        assert len(full.schedules) == ASCENT_ROUNDS and full.value < level
+        assert len(full.schedules) == PARAMS.chain_ascent.rounds and full.value < level

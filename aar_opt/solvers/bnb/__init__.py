@@ -60,6 +60,7 @@ module                        what it holds
 :mod:`.class_windows`         ``classes`` incumbents from the free LP within class windows
 :mod:`.lp_tree`               the free order's branch-and-bound on its LP
 :mod:`.matching_kernels`      Kuhn matchings on bitmasks, bottleneck threshold, assignment
+:mod:`.subgradient`           the one subgradient ascent of every Lagrangian bound
 ============================  ======================================================================
 """
 

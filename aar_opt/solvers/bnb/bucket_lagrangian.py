@@ -9,7 +9,8 @@ cost of positions ``j+1..`` after position j took bucket t as the c-th receiver 
 Capacity C4 (at most ``m`` holders on any pass of a queue) is moved into the cost with
 multipliers ``lam >= 0`` per queue pass: a pair pays ``lam`` on every pass it holds through
 and the bound subtracts ``m * sum(lam)``. Any ``lam`` gives a valid bound; a projected
-subgradient ascent (Polyak steps towards an incumbent value) raises it towards the LP bound.
+subgradient ascent (:mod:`.subgradient`, Polyak steps towards an incumbent value) raises it
+towards the LP bound.
 
 A node of the search that fixed positions ``0..d-1`` (penalised cost ``P``), the last in
 bucket t as the c-th there, is then bounded in O(1) by ``P + V[d-1, t, c] - m * sum(lam)``.
@@ -19,24 +20,21 @@ of sum and no multipliers.
 
 from __future__ import annotations
 
+import dataclasses
 import math
-import time
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
 
+from aar_opt.solvers.bnb.plan import PARAMS
+from aar_opt.solvers.bnb.subgradient import AscentRule, Point, ascend
+
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
 
 INF = math.inf
-_THETA0 = 0.2  # first Polyak step factor; halved after _STALL steps without a better bound
-_STALL = 8
-_THETA_MIN = 1e-3  # step factor at which the ascent has stopped moving the bound
-_MAX_ITERATIONS = 100  # subgradient steps at most: later ones rarely raise the bound
-_GOAL_RAISE = 0.05  # Polyak goal without an incumbent: this share above the bound, plus 1
-_MIN_STEP_GAP = 1e-9  # least goal-minus-bound of a step, so a met goal still moves
-_IMPROVE_RTOL = 1e-9  # relative rise of the bound that counts as a better one
+GOAL_RAISE = 0.05  # Polyak goal without an incumbent: this share above the bound, plus 1
 
 
 @dataclass(frozen=True, slots=True)
@@ -160,56 +158,44 @@ class FixedOrderDP:
 
 
 def lagrangian(dp: FixedOrderDP, cost: FloatArray, slot: IntArray, n_slots: int,
-               capacity: int | None, target: float, budget_s: float,
-               max_iterations: int = _MAX_ITERATIONS) -> Lagrangian:
-    """Best multipliers found by projected subgradient ascent within ``budget_s`` seconds.
+               capacity: int | None, target: float, stop: float,
+               rule: AscentRule = PARAMS.bucket_ascent) -> Lagrangian:
+    """Best multipliers found by projected subgradient ascent (:func:`.ascend` under
+    ``rule``) until ``stop`` (perf_counter s).
 
     Two families are dualised: ``lam`` (one per queue pass, C4 with ``m = capacity``) and
     ``mu`` (one per slot, C2: the buckets bound only the number of receivers of an instant,
     not which tanker serves each). ``capacity`` ``None`` drops C4. ``target`` is an
-    incumbent's cost (inf when none) for the Polyak step.
+    incumbent's cost (inf when none) for the Polyak step; without one the goal is a
+    ``GOAL_RAISE`` share above the bound, plus 1. Max objectives get the DP alone.
     """
-    started = time.perf_counter()
-    value, least = dp.cost_to_go(cost)
-    bound = dp.root(value, least)
-    best = Lagrangian(bound, cost, 0.0, value, 0)
-    if dp.is_max or not np.isfinite(bound):
-        return best
-    lam = np.zeros(dp.n_flat)
-    mu = np.zeros(n_slots)
-    penalised = cost
-    theta, stall = _THETA0, 0
-    for iteration in range(1, max_iterations + 1):
-        chosen = dp.path(value, least, penalised)
-        if np.any(chosen < 0):
-            break
-        use = np.bincount(slot[chosen], minlength=n_slots) - 1.0
-        use[(mu <= 0) & (use < 0)] = 0.0
-        norm = float(use @ use)
+    n_mu = n_slots
+
+    def evaluate(multipliers: FloatArray) -> Point[Lagrangian]:
+        mu, lam = multipliers[:n_mu], multipliers[n_mu:]
+        penalised, offset = cost + mu[slot], float(mu.sum())
         if capacity is not None:
-            grad = dp.occupancy(chosen) - capacity
-            grad[(lam <= 0) & (grad < 0)] = 0.0
-            norm += float(grad @ grad)
-        if norm == 0.0:
-            break  # the relaxed path is feasible: nothing left to price
-        goal = target if np.isfinite(target) else bound + _GOAL_RAISE * abs(bound) + 1.0
-        step = theta * max(goal - bound, _MIN_STEP_GAP) / norm
-        mu = np.maximum(0.0, mu + step * use)
-        offset = float(mu.sum())
-        penalised = cost + mu[slot]
-        if capacity is not None:
-            lam = np.maximum(0.0, lam + step * grad)
             penalised = penalised + dp.penalties(lam)
             offset += capacity * float(lam.sum())
         value, least = dp.cost_to_go(penalised)
         bound = dp.root(value, least) - offset
-        if bound > best.value + _IMPROVE_RTOL * max(1.0, abs(best.value)):
-            best = Lagrangian(bound, penalised, offset, value, iteration)
-            stall = 0
-        else:
-            stall += 1
-            if stall >= _STALL:
-                theta, stall = theta / 2, 0
-        if bound >= target or theta < _THETA_MIN or time.perf_counter() - started > budget_s:
-            break
-    return best
+        chosen = dp.path(value, least, penalised)
+        grad = np.zeros(len(multipliers))
+        if not np.any(chosen < 0):
+            use = grad[:n_mu]
+            use[:] = np.bincount(slot[chosen], minlength=n_slots) - 1.0
+            use[(mu <= 0) & (use < 0)] = 0.0
+            if capacity is not None:
+                over = grad[n_mu:]
+                over[:] = dp.occupancy(chosen) - capacity
+                over[(lam <= 0) & (over < 0)] = 0.0
+        return bound, grad, Lagrangian(bound, penalised, offset, value, 0)
+
+    def goal(_: float, bound: float) -> float:
+        return target if np.isfinite(target) else bound + GOAL_RAISE * abs(bound) + 1.0
+
+    start = np.zeros(n_slots + (dp.n_flat if capacity is not None else 0))
+    found = ascend(start, evaluate, dataclasses.replace(rule, rounds=1) if dp.is_max else rule,
+                   stop, goal, done=lambda top: not np.isfinite(top.value) or top.value >= target)
+    assert found is not None  # the first evaluation always gives a point
+    return dataclasses.replace(found.kept, iterations=found.step)

@@ -5,13 +5,14 @@ of the branching on class boundaries (:mod:`.class_branching`).
 For multipliers ``lam >= 0`` on the capacity rows ``A x <= m``, the chain's least cost on the
 pair costs ``c + A' lam``, less ``m * sum(lam)``, bounds every classes schedule on the chain's
 pairs. The multipliers step along the passes the chain's schedule overfills (a Polyak step
-towards the incumbent), the step halved after ``ASCENT_STALL`` steps without a better bound.
-It stops early, with ``futility``, once the restricted master (:mod:`.restricted_master`)
-shows that no multipliers can prove the incumbent.
+towards the incumbent, :mod:`.subgradient`), the step halved after a few steps without a
+better bound. It stops early, with ``futility``, once the restricted master
+(:mod:`.restricted_master`) shows that no multipliers can prove the incumbent.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from collections.abc import Callable
@@ -28,12 +29,9 @@ from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout
 from aar_opt.solvers.bnb.plan import PARAMS
 from aar_opt.solvers.bnb.restricted_master import master_schedules, restricted_master
+from aar_opt.solvers.bnb.subgradient import AscentRule, Best, Point, ascend
 from aar_opt.solvers.bnb.tables import INF, BoolArray, FloatArray, Tables
 from aar_opt.solvers.bnb.tree import Incumbent
-
-ASCENT_ROUNDS = 60  # most ascent steps: the bound rarely moves after a few dozen
-ASCENT_STALL = 3  # steps without a better bound before the step length is halved
-GAIN_LEAST = 1e-8  # least relative gain of the bound that counts for an ascent's patience
 
 Follow = Callable[[ClassSetChain], tuple[float, list[int] | None]]  # a chain's root, offered
 Windows = Callable[[float, list[int] | None, float], None]  # a schedule's class windows
@@ -60,47 +58,48 @@ def preferred_pairs(problem: Problem, x: FloatArray) -> list[int]:
 
 
 class ChainAscent:
-    """The ascent over the class chain of ``layout``; ``follow`` solves a chain's root and
-    offers its schedule as an incumbent, ``windows`` offers the best schedule in its class
-    windows; the futility test's master LPs take at most ``master_share`` of an ascent's
-    time."""
+    """The ascent over the class chain of ``layout`` (:func:`.ascend` under ``rule``);
+    ``follow`` solves a chain's root and offers its schedule as an incumbent, ``windows``
+    offers the best schedule in its class windows; the futility test's master LPs take at
+    most ``master_share`` of an ascent's time."""
 
     def __init__(self, problem: Problem, tables: Tables, layout: ClassLayout,
                  best: Incumbent, follow: Follow, windows: Windows,
+                 rule: AscentRule = PARAMS.chain_ascent,
                  master_share: float = PARAMS.master_share) -> None:
         self.problem, self.tables, self.layout, self.best = problem, tables, layout, best
         self.follow, self.windows = follow, windows
-        self.master_share = master_share
+        self.rule, self.master_share = rule, master_share
 
     def run(self, rows: scipy.sparse.csr_array, m: int, lam: FloatArray, state: Occupancy,
-            stop: float, deadline: float, rounds: int = ASCENT_ROUNDS,
+            stop: float, deadline: float, rounds: int | None = None,
             first: tuple[ClassSetChain, float, list[int]] | None = None,
             earlier: tuple[ClassSetChain, BoolArray] | None = None,
             patience: int | None = None, futility: bool = False) -> Ascent | None:
         """Ascend from ``lam`` on the rows ``rows`` (at most ``m``) over the chain on the pairs
-        ``state`` leaves, for at most ``rounds`` steps, until ``stop`` (perf_counter s), and,
-        with ``patience``, until that many steps have raised the bound by no more than
-        ``GAIN_LEAST`` of it, and, with ``futility``, until the schedules so far and the
-        incumbent mix, within capacity, below the prune level (no multipliers can then prove
-        the incumbent; the test's LPs take at most ``master_share`` of the ascent's time);
-        None when not even the first chain is done in time, an infinite bound when the pairs
-        ``state`` leaves hold no schedule.
+        ``state`` leaves, for at most ``rounds`` steps (the rule's by default), until ``stop``
+        (perf_counter s), and, with ``patience``, until that many steps have raised the bound
+        by no more than the rule's ``patience_rtol`` of it, and, with ``futility``, until the
+        schedules so far and the incumbent mix, within capacity, below the prune level (no
+        multipliers can then prove the incumbent; the test's LPs take at most
+        ``master_share`` of the ascent's time); None when not even the first chain is done in
+        time, an infinite bound when the pairs ``state`` leaves hold no schedule.
 
         Each chain's schedule is offered as an incumbent, mended, and so is the schedule
         guided by the pairs the chains so far took most often (their mean, an estimate of the
         primal optimum). Each chain takes the class moves of the one before for the classes
         (the DP over buckets: the receivers at each bucket) whose pair costs the step left
-        alone. ``first``: the chain at ``lam``, its value and
-        schedule, when known; ``earlier``: a chain at ``lam`` on other bans, and the pairs
-        those bans differ in, for the first chain to take moves from."""
+        alone; its node bound is kept till ``deadline``. ``first``: the chain at ``lam``, its
+        value and schedule, when known; ``earlier``: a chain at ``lam`` on other bans, and the
+        pairs those bans differ in, for the first chain to take moves from."""
         tb = self.tables
-        theta, stall, waited = 1.0, 0, 0
-        found: Ascent | None = None
         schedules: list[list[int]] = []
         uses = np.zeros(len(tb.cost))  # how many chains took each pair
         before = lam
         started, master_s = time.perf_counter(), 0.0
-        for step in range(rounds):
+
+        def evaluate(lam: FloatArray) -> Point[Ascent] | None:
+            nonlocal first, earlier, before
             pair_cost = tb.cost_array + rows.T @ lam
             offset = float(m * lam.sum())
             if first is not None:
@@ -114,45 +113,38 @@ class ChainAscent:
                 chain.deadline = deadline
                 if solved is None:
                     if value == INF:  # no schedule on these pairs at all: an infinite bound
-                        found = Ascent(INF, PricedBound(chain, pair_cost, offset), chain, lam,
-                                       schedules)
-                    break
+                        return INF, np.zeros(rows.shape[0]), Ascent(
+                            INF, PricedBound(chain, pair_cost, offset), chain, lam, schedules)
+                    return None
                 pairs = solved
             schedules.append(pairs)
             uses[pairs] += 1.0
-            if step:
+            if len(schedules) > 1:
                 take_guided(tb, state, self.layout, self.best,
                             preferred_pairs(self.problem, uses), pair_cost.tolist())
             value -= offset
             self.windows(value, pairs, stop)
             earlier, before = (chain, np.zeros(len(tb.cost), dtype=bool)), lam
-            if found is None or value > found.value:
-                gained = found is None or value - found.value > GAIN_LEAST * max(
-                    1.0, abs(found.value))
-                waited = 0 if gained else waited + 1
-                found, stall = Ascent(value, PricedBound(chain, pair_cost, offset), chain, lam,
-                                      schedules), 0
-            else:
-                waited += 1
-                stall += 1
-                if stall == ASCENT_STALL:
-                    theta, stall = theta / 2, 0
-            if (found.value >= self.best.prune_level() or time.perf_counter() > stop
-                    or (patience is not None and waited >= patience)):
-                break
+            return value, overfill(rows, m, pairs, lam), Ascent(
+                value, PricedBound(chain, pair_cost, offset), chain, lam, schedules)
+
+        def done(top: Best[Ascent]) -> bool:
+            nonlocal master_s
+            if top.value >= self.best.prune_level():
+                return True
             if futility and master_s <= self.master_share * (time.perf_counter() - started):
                 tested = time.perf_counter()
                 futile = self._futile(rows, m, state, schedules)
                 master_s += time.perf_counter() - tested
                 if futile:
-                    break
-            slack = overfill(rows, m, pairs, lam)
-            norm = float(slack @ slack)
-            if norm == 0 or not math.isfinite(self.best.value):
-                break
-            goal = polyak_goal(self.best.value, found.value)
-            lam = np.maximum(0.0, lam + theta * max(goal - value, 0.0) / norm * slack)
-        return found
+                    return True
+            return not math.isfinite(self.best.value)
+
+        rule = dataclasses.replace(self.rule, rounds=rounds or self.rule.rounds,
+                                   patience=patience)
+        found = ascend(lam, evaluate, rule, stop,
+                       goal=lambda bound, _: polyak_goal(self.best.value, bound), done=done)
+        return None if found is None else found.kept
 
     def _futile(self, rows: scipy.sparse.csr_array, m: int, state: Occupancy,
                 schedules: list[list[int]]) -> bool:

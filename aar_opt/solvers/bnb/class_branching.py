@@ -28,12 +28,11 @@ from aar_opt.slots import Problem
 from aar_opt.solvers.bnb.chain_ascent import Ascent, ChainAscent
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout
+from aar_opt.solvers.bnb.plan import PARAMS
 from aar_opt.solvers.bnb.restricted_master import master_schedules, restricted_master
 from aar_opt.solvers.bnb.tables import BoolArray, IntArray, Tables
 from aar_opt.solvers.bnb.tree import Incumbent
 
-NODE_ROUNDS = 8  # ascent steps at a node: from its parent's multipliers, the children of
-# 1,000 x 8 s4 (classes, mean_fuel) prove the incumbent within 2 s each
 SPREAD_LEAST = 1e-6  # least weight a split must cut off the mix in each child
 MIX_LEAST = 1e-9  # least weight of a schedule in the master's mix
 
@@ -48,13 +47,16 @@ class BranchNode:
 
 
 class ClassBranching:
-    """The branching on class boundaries of one root (see the module docstring)."""
+    """The branching on class boundaries of one root (see the module docstring), each node's
+    ascent at most ``rounds`` steps."""
 
     def __init__(self, problem: Problem, tables: Tables, state: Occupancy,
                  layout: ClassLayout, best: Incumbent, ascent: ChainAscent,
-                 rows: scipy.sparse.csr_array, m: int) -> None:
+                 rows: scipy.sparse.csr_array, m: int, rounds: int = PARAMS.node_rounds
+                 ) -> None:
         self.problem, self.tables, self.state, self.layout = problem, tables, state, layout
         self.best, self.ascent, self.rows, self.m = best, ascent, rows, m
+        self.rounds = rounds  # ascent steps at a node
         self.pair_class = layout.pair_class
         self.nodes = 0  # nodes bounded
 
@@ -91,7 +93,7 @@ class ClassBranching:
         new = out & ~parent.out
         state = parent.state.with_bans(new)
         found = self.ascent.run(self.rows, self.m, parent.ascent.lam, state, deadline,
-                                deadline, rounds=NODE_ROUNDS,
+                                deadline, rounds=self.rounds,
                                 earlier=(parent.ascent.chain, new))
         return None if found is None else BranchNode(parent.out | out, state, found)
 

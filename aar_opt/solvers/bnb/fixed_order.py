@@ -23,7 +23,6 @@ takes them all from the run's :class:`~aar_opt.solvers.bnb.plan.Root` (:meth:`Fi
 
 from __future__ import annotations
 
-import time
 from bisect import bisect_left
 
 import numpy as np
@@ -36,7 +35,7 @@ from aar_opt.solvers.bnb.earliest_sweep import Sweep
 from aar_opt.solvers.bnb.heuristics import offer
 from aar_opt.solvers.bnb.matching_kernels import augment, or_by_group, slot_bits
 from aar_opt.solvers.bnb.occupancy import Occupancy
-from aar_opt.solvers.bnb.plan import Found, Root
+from aar_opt.solvers.bnb.plan import PARAMS, Found, Params, Root
 from aar_opt.solvers.bnb.sequence_lagrangian import price_sequence
 from aar_opt.solvers.bnb.tables import INF, FloatArray, Tables
 from aar_opt.solvers.bnb.tree import Incumbent
@@ -50,8 +49,8 @@ class FixedOrder:
     receiver at sequence position d."""
 
     def __init__(self, problem: Problem, options: SolveOptions, tables: Tables,
-                 state: Occupancy, best: Incumbent) -> None:
-        self.problem, self.options = problem, options
+                 state: Occupancy, best: Incumbent, params: Params = PARAMS) -> None:
+        self.problem, self.options, self.params = problem, options, params
         self.tables, self.state, self.best = tables, state, best
         self.order: list[int] = problem.sequence.tolist()
         objective = options.objective
@@ -127,7 +126,7 @@ class FixedOrder:
         capacity, :mod:`.sequence_lagrangian`) until ``stop`` (perf_counter s), every schedule it
         meets within capacity offered; its bound."""
         priced = price_sequence(self.problem, self.tables, self.state, self.best, self.order,
-                                self.tanker_bit, stop)
+                                self.tanker_bit, stop, self.params.sequence_ascent)
         return Found(bound=priced.value if priced is not None else -INF, priced=priced)
 
     def cost_to_go(self, root: Root, stop: float) -> Found:
@@ -166,7 +165,7 @@ class FixedOrder:
                           tb.is_max)
         capacity = state.capacity if state.occ is not None else None
         lag = lagrangian(dp, state.open_costs(), p.pairs.slot, tb.n_slots, capacity,
-                         self.best.value, max(0.0, stop - time.perf_counter()))
+                         self.best.value, stop, self.params.bucket_ascent)
         return Found(bound=lag.value, lag=lag)
 
     def _sweep_bound(self, d: int, t: int, c: int) -> float:

@@ -43,6 +43,7 @@ import dataclasses
 import time
 
 import numpy as np
+import scipy.sparse
 
 from aar_opt.options import Order, SolveOptions
 from aar_opt.slots import Problem
@@ -65,17 +66,15 @@ from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout, NodeBound, OutOfTime
 from aar_opt.solvers.bnb.plan import PARAMS, Found, Params, Root
 from aar_opt.solvers.bnb.remaining_matching import RemainingMatching
+from aar_opt.solvers.bnb.subgradient import Point, ascend
 from aar_opt.solvers.bnb.tables import INF, BoolArray, FloatArray, Tables
 from aar_opt.solvers.bnb.tree import Incumbent
 
-PROOF_ROUNDS = 50  # most multiplier steps per level: a proof comes within a few, or not soon
 PROOF_TOL = 1e-7  # least positive dual value that proves (the multipliers are of order 1)
 BEAM_STATES = 4  # states per class of the chain's heuristic pass where the exact one runs out
 # of time: within 0.6 % of its optimum at 1,000 x 8 mean_fuel, in a third of its time
 SET_CHAIN_SLOTS = 4  # most slots per instant for the exact chain as a node bound with
 # capacity: its states are subsets of an instant's slots, too many to meet at every node
-ROOT_PATIENCE = 6  # steps of the root's ascent with next to no gain before the branching
-# starts: at 1,000 x 8 s4 the bound gains 3e-8 of itself at step 21, under 1e-8 after
 
 
 class OpenRoot:
@@ -94,7 +93,7 @@ class OpenRoot:
                         if options.capacity and options.order is Order.CLASSES
                         and not tables.is_max else None)
         self.ascent = ChainAscent(problem, tables, layout, best, self._follow, self._windows,
-                                  params.master_share)
+                                  params.chain_ascent, params.master_share)
 
     def assignment(self, root: Root, stop: float) -> Found:
         """Phase (``free``): the least-cost (or bottleneck) assignment of the matching
@@ -145,13 +144,14 @@ class OpenRoot:
     def root_ascent(self, root: Root, stop: float) -> Found | None:
         """Phase (``classes``, capacity, sum objectives), where the exact chain is too slow
         for the nodes: the ascent of the capacity multipliers over it at the root, from zero
-        (:mod:`.chain_ascent`), until ``stop``, or ``ROOT_PATIENCE`` steps of next to no gain, or
+        (:mod:`.chain_ascent`), until ``stop``, or ``root_patience`` steps of next to no gain, or
         its master shows no multipliers can prove the incumbent."""
         if root.found.root_chain is None:
             return None
         rows, m = capacity_matrix(self.problem)
         found = self.ascent.run(rows, m, np.zeros(rows.shape[0]), self.state, stop,
-                                self.deadline, first=root.found.root_chain, patience=ROOT_PATIENCE,
+                                self.deadline, first=root.found.root_chain,
+                                patience=self.params.root_patience,
                                 futility=True)
         return Found() if found is None else Found(bound=found.value, root_ascent=found)
 
@@ -162,7 +162,7 @@ class OpenRoot:
             return None
         rows, m = capacity_matrix(self.problem)
         branching = ClassBranching(self.problem, self.tables, self.state, self.layout,
-                                   self.best, self.ascent, rows, m)
+                                   self.best, self.ascent, rows, m, self.params.node_rounds)
         return Found(bound=branching.run(root.found.root_ascent, stop))
 
     def classes_lp(self, root: Root, stop: float) -> Found | None:
@@ -286,27 +286,46 @@ class OpenRoot:
                 self.best.note_pruned(float(tb.cost_array[above].min()))
                 out |= above
                 state = self.state.with_bans(out)
-            lam = np.zeros(rows.shape[0])
-            for _ in range(PROOF_ROUNDS):
-                pair_cost = rows.T @ lam
-                chain = ClassSetChain(dataclasses.replace(
-                    tb, cost=pair_cost.tolist(), cost_array=pair_cost, is_max=False),
-                    state, self.layout)
-                chain.deadline = stop
-                try:
-                    value, pairs = chain.root()
-                except OutOfTime:
-                    return Found(bans=out)
-                if pairs is None or value - m * lam.sum() > PROOF_TOL:
-                    return Found(bound=level, bans=out)
-                over = overfill(rows, m, pairs, lam)
-                if (over <= 0).all():  # it meets capacity: a better schedule
-                    offer(tb, state, self.best, pairs)
-                    break
-                lam = np.maximum(0.0, lam + over / float(np.linalg.norm(over)))
-            else:
+            verdict = self._prove(rows, m, state, stop)
+            if verdict is None:
                 return Found(bans=out)
+            if verdict:
+                return Found(bound=level, bans=out)
         return Found(bans=out)
+
+    def _prove(self, rows: scipy.sparse.csr_array, m: int, state: Occupancy, stop: float
+               ) -> bool | None:
+        """The dual ascent of :meth:`level_proof` at one level (:func:`.ascend` under the
+        proof's rule, unit steps) on the pairs ``state`` leaves: True when it proves that
+        every schedule overfills a pass, False when it meets one that does not (offered as an
+        incumbent), None when it runs out of steps or time."""
+        tb = self.tables
+        verdict: bool | None = None
+
+        def evaluate(lam: FloatArray) -> Point[None] | None:
+            nonlocal verdict
+            pair_cost = rows.T @ lam
+            chain = ClassSetChain(dataclasses.replace(
+                tb, cost=pair_cost.tolist(), cost_array=pair_cost, is_max=False),
+                state, self.layout)
+            chain.deadline = stop
+            try:
+                value, pairs = chain.root()
+            except OutOfTime:
+                return None
+            dual = value - m * lam.sum()
+            if pairs is None or dual > PROOF_TOL:
+                verdict = True
+                return INF, np.zeros(len(lam)), None
+            over = overfill(rows, m, pairs, lam)
+            if (over <= 0).all():  # it meets capacity: a better schedule
+                offer(tb, state, self.best, pairs)
+                verdict = False
+            return dual, over, None
+
+        ascend(np.zeros(rows.shape[0]), evaluate, self.params.proof_ascent, stop,
+               done=lambda _: verdict is not None)
+        return verdict
 
     def threshold(self, root: Root, stop: float) -> Found:
         """Phase (bottleneck objectives, capacity): the capacity threshold (see

@@ -61,6 +61,7 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
 from aar_opt.options import Objective, Order
+from aar_opt.solvers.bnb.subgradient import AscentRule
 from aar_opt.solvers.bnb.tables import INF, BoolArray
 
 if TYPE_CHECKING:
@@ -98,8 +99,9 @@ class Kind(enum.StrEnum):
 
 @dataclass(frozen=True, slots=True)
 class Params:
-    """Every budget of a ``bnb`` run, as a share of the whole time limit, and the caps on
-    them; each default with its reason."""
+    """Every budget of a ``bnb`` run, as a share of the whole time limit, the caps on them,
+    and the rule of each Lagrangian ascent (:class:`~.subgradient.AscentRule`); each default
+    with its reason."""
 
     tree_share: float = 0.05  # least share the search gets: every phase ends before it, so
     # a root whose phases run out of time still leaves the search its open-node bound
@@ -131,6 +133,23 @@ class Params:
     # proves the optimum, and its multipliers are those of the cost-to-go after it
     cost_to_go_share: float = 0.25  # building the cost-to-go (past it: the sweep's tail)
     lagrangian_share: float = 0.2  # the subgradient ascent of the bucket relaxation
+    # the bucket relaxation's multipliers: 100 steps after the first evaluation, as later
+    # ones rarely raise the bound; a first step factor of 0.2, as without an incumbent the
+    # goal is a guess; a step at least 1e-9 from its goal, so that a met goal still moves
+    bucket_ascent: AscentRule = AscentRule(rounds=101, first_step=0.2, stall=8,
+                                           least_step=1e-3, least_gap=1e-9, better_rtol=1e-9)
+    # the priced sequence DP's: at 1,000 x 8 mean_fuel it meets the incumbent in 12 to 18
+    sequence_ascent: AscentRule = AscentRule(rounds=100, stall=5, least_step=1e-3)
+    # the exact class chain's: the bound rarely moves after a few dozen steps; a gain under
+    # 1e-8 of the bound does not count for the root's patience
+    chain_ascent: AscentRule = AscentRule(rounds=60, stall=3, patience_rtol=1e-8)
+    root_patience: int = 6  # steps of the root's chain ascent with next to no gain before
+    # the branching: at 1,000 x 8 s4 the bound gains 3e-8 of itself at step 21, < 1e-8 after
+    node_rounds: int = 8  # chain ascent steps at a node of the branching on class
+    # boundaries: from its parent's multipliers, the children of 1,000 x 8 s4 (classes,
+    # mean_fuel) prove the incumbent within 2 s each
+    proof_ascent: AscentRule = AscentRule(rounds=50)  # the bottleneck proof's unit steps at
+    # each level: a proof comes within a few, or not soon
 
 
 PARAMS = Params()

@@ -90,7 +90,8 @@ class Search:
         self.records = run_phases(self.plan, self.plan.build, self.phases(), self.root,
                                   self.best, self.state, time.perf_counter(), math.inf)
         if options.order is Order.FIXED:
-            self.fixed = FixedOrder(problem, options, self.tables, self.state, self.best)
+            self.fixed = FixedOrder(problem, options, self.tables, self.state, self.best,
+                                    params)
             dominance = FixedDominance(problem, self.tables, self.state, self.fixed.order)
             self.tree: TreeSearch | LpTree = TreeSearch(self.tables, self.state, self.best,
                                                         self.fixed, dominance)
