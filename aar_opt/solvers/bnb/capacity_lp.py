@@ -28,9 +28,9 @@ from aar_opt.model import MilpModel, build_model
 from aar_opt.model.capacity import capacity_rows
 from aar_opt.options import CapacityForm, Objective, Order, Sequencing, SolveOptions
 from aar_opt.slots import Problem
+from aar_opt.solvers.bnb.matching_kernels import least_value
 from aar_opt.solvers.bnb.open_order import NodeBound
 from aar_opt.solvers.bnb.tables import Tables
-from aar_opt.solvers.matching import least_passing
 
 FloatArray = NDArray[np.float64]
 BoolArray = NDArray[np.bool_]
@@ -239,19 +239,19 @@ def capacity_threshold(problem: Problem, cost: FloatArray, banned: BoolArray, lo
                                  x=None)
     lp = ThresholdLP(problem, cost, banned, order, threads)
 
-    def feasible(index: int) -> FloatArray | None:
-        return lp.solution(float(values[index]), deadline - time.perf_counter())
+    def feasible(threshold: float) -> FloatArray | None:
+        return lp.solution(threshold, deadline - time.perf_counter())
 
     try:
-        at_top = feasible(top)
+        at_top = feasible(float(values[top]))
         if at_top is None:
             return CapacityThreshold(value=float(values[top + 1]) if top + 1 < len(values)
                                      else math.inf, x=None)
-        found = least_passing(0, top - 1, feasible) if top > 0 else None
+        found = least_value(values[:top], -math.inf, feasible)
     except TimeoutError:
         return None
-    index, x = found if found is not None else (top, at_top)
-    return CapacityThreshold(value=float(values[index]), x=x)
+    value, x = found if found is not None else (float(values[top]), at_top)
+    return CapacityThreshold(value=value, x=x)
 
 
 class PricedBound:

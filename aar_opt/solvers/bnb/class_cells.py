@@ -21,9 +21,8 @@ from math import comb
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
-from aar_opt.solvers.bnb.matching_kernels import FORBIDDEN
+from aar_opt.solvers.bnb.matching_kernels import FORBIDDEN, least_value
 from aar_opt.solvers.bnb.tables import INF, BoolArray, FloatArray, IntArray, Tables
-from aar_opt.solvers.matching import least_passing
 
 ENUMERATED_MOST = 30_000  # most combinations of a class's options enumerated at once (arrays of
 # this size take a fraction of a millisecond; 4 rows of 4 + 8 options make 20,736); past it,
@@ -266,15 +265,14 @@ class ClassCells:
         if lowest >= FORBIDDEN:  # a row with no cell
             return INF, []
 
-        def within(index: int) -> tuple[IntArray, IntArray] | None:
-            return self._covering(np.where(matrix <= values[index], 0.0, FORBIDDEN), forced,
-                                  1.0)
+        def within(limit: float) -> tuple[IntArray, IntArray] | None:
+            return self._covering(np.where(matrix <= limit, 0.0, FORBIDDEN), forced, 1.0)
 
-        found = least_passing(int(np.searchsorted(values, lowest)), len(values) - 1, within)
+        found = least_value(values, lowest, within)
         if found is None:
             return INF, []
-        index, (r, j) = found
-        return float(values[index]), pair[r, j].tolist()
+        value, (r, j) = found
+        return value, pair[r, j].tolist()
 
 
 def _dominated(cost: FloatArray, mask: IntArray) -> BoolArray:

@@ -7,6 +7,10 @@ members of one bucket or one class, where Python loops beat array set-up.
 
 from __future__ import annotations
 
+from bisect import bisect_left
+from collections.abc import Callable, Sequence
+from typing import TypeVar
+
 import numpy as np
 from numpy.typing import NDArray
 from scipy.optimize import linear_sum_assignment
@@ -16,6 +20,8 @@ from aar_opt.solvers.bnb.tables import INF
 from aar_opt.solvers.matching import least_passing
 
 IntArray = NDArray[np.int64]
+FloatArray = NDArray[np.float64]
+T = TypeVar("T")
 
 FORBIDDEN = 1e18  # cost of a cell no member may take in the dense matrix: above any real total
 
@@ -79,6 +85,20 @@ def perfect(candidates: list[list[int]]) -> bool:
     return most_matched(candidates) == len(candidates)
 
 
+def least_value(values: Sequence[float] | FloatArray, lowest: float,
+                probe: Callable[[float], T | None]) -> tuple[float, T] | None:
+    """The least of the sorted distinct ``values`` at or above ``lowest`` (a known bound) at
+    which ``probe`` passes (not None), with its result; None when none does: the bisection of
+    every bottleneck threshold of ``bnb``. ``probe`` must be monotone (passing at a value, it
+    passes at every larger one); it is tried at the first value (often the answer), then at
+    the last, then by bisection (:func:`~aar_opt.solvers.matching.least_passing`)."""
+    start = bisect_left(values, lowest)
+    if start == len(values):
+        return None
+    found = least_passing(start, len(values) - 1, lambda index: probe(float(values[index])))
+    return None if found is None else (float(values[found[0]]), found[1])
+
+
 def least_threshold(members: list[tuple[list[int], list[float]]]) -> float:
     """Least value v such that every member has a distinct slot among its (slot, value)
     pairs with value <= v; inf when there is none (a bottleneck matching, by bisection)."""
@@ -89,13 +109,12 @@ def least_threshold(members: list[tuple[list[int], list[float]]]) -> float:
     if lo == INF:
         return INF
 
-    def fits(index: int) -> bool | None:  # None: no matching within values[index]
-        limit = values[index]
+    def fits(limit: float) -> bool | None:  # None: no matching within the limit
         return True if perfect([[s for s, v in zip(slots, vs, strict=True) if v <= limit]
                                  for slots, vs in members]) else None
 
-    found = least_passing(values.index(lo), len(values) - 1, fits)
-    return INF if found is None else values[found[0]]
+    found = least_value(values, lo, fits)
+    return INF if found is None else found[0]
 
 
 def block_cost(members: list[tuple[list[int], list[float]]]) -> tuple[float, list[int]]:

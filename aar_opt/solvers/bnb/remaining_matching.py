@@ -12,12 +12,12 @@ import numpy as np
 from numpy.typing import NDArray
 
 from aar_opt.slots import Problem
+from aar_opt.solvers.bnb.matching_kernels import least_value
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout
 from aar_opt.solvers.bnb.tables import INF, Tables
 from aar_opt.solvers.matching import (
     covering_matching,
-    least_passing,
     matched_edges,
     min_cost_full_matching,
 )
@@ -109,13 +109,14 @@ def _bottleneck(rows: int, row: IntArray, col: IntArray, cols: int, cost: FloatA
     values = np.unique(cost)
     per_row = np.full(rows, INF)
     np.minimum.at(per_row, row, cost)
-    lo = int(np.searchsorted(values, per_row.max()))
-    if values[lo] >= level:
-        return float(values[lo])
+    lowest = float(per_row.max())
+    first = float(values[int(np.searchsorted(values, lowest))])
+    if first >= level:
+        return first
 
-    def matches(index: int) -> IntArray | None:
-        keep = cost <= values[index]
+    def matches(limit: float) -> IntArray | None:
+        keep = cost <= limit
         return covering_matching(row[keep], col[keep], (rows, cols))
 
-    found = least_passing(lo, len(values) - 1, matches)
-    return INF if found is None else float(values[found[0]])
+    found = least_value(values, lowest, matches)
+    return INF if found is None else found[0]
