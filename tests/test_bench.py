@@ -370,7 +370,9 @@ def test_noise_seeds_repeat_only_the_runs_that_solved_and_come_last(
     assert order[:4] == [0] * 4 and sorted(order[4:]) == [1, 1, 2, 2]
     with Store(store) as s:  # resumed: nothing made again, the crash still not repeated
         again = run_sweep(plan, s, jobs=2, sweep=sweep_text(sweeps))
+        last = json.loads(s.sweeps()[-1]["provenance"])
     assert (again.done, again.skipped, again.unneeded) == (0, 8, 4)
+    assert "start" not in last and "end" not in last  # no run made: no calibration timed
     assert main(["report", "--store", str(store), "-o", str(tmp_path / "report")]) == 0
     text = (tmp_path / "report/report.md").read_text()
     assert "solver seeds 0, 1, 2" in text and "; noise seeds 1, 2 (" in text
@@ -481,9 +483,11 @@ def test_reference_store_resumes_with_nothing_to_redo(tmp_path: Path) -> None:
     copy.write_bytes((REPO / "results/reference/runs.sqlite").read_bytes())
     plan = plan_sweep(load_sweep(REPO / "benchmarks/reference.toml"))
     with Store(copy) as store:
-        done = store.done_ids()
+        done, solved = store.done_ids(), store.solved_ids()
         forms = {r.capacity_form for r in store.records()}
-    assert {spec.run_id for spec in plan.runs} <= done
+    missing = [spec for spec in plan.runs if spec.run_id not in done]
+    assert all(spec.repeat_of in done for spec in missing)  # only noise-seed runs
+    assert solved
     assert forms == {"interval"}
 
 

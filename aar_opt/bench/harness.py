@@ -228,26 +228,32 @@ def run_sweep(
 
     ``on_start(pending, skipped)`` is called once before the first run; ``on_result(record)``
     once for each of the ``pending`` runs, after its row is written, or with ``None`` when it
-    was lost, was taken by another process or is a noise-seed run not needed. The noise-seed
-    runs (:attr:`RunSpec.repeat_of`) come after all the others. ``command`` and ``sweep`` are
+    was lost, was taken by another process or is a noise-seed run found not needed. The
+    noise-seed runs (:attr:`RunSpec.repeat_of`) come after all the others; those of a run
+    stored already that did not solve are neither pending nor skipped. The machine's state is
+    measured only when some run is pending. ``command`` and ``sweep`` are
     recorded in the store's ``sweeps`` table, with the counts, also when
     :class:`SchedulerLost` ends the sweep, and with the provenance of
     :mod:`aar_opt.bench.provenance` (``sweep_sha256`` is the sweep file's hash).
     """
-    finished = store.done_ids()
-    pending = [spec for spec in plan.runs if spec.run_id not in finished]
+    finished, solved = store.done_ids(), store.solved_ids()
+    left = [spec for spec in plan.runs if spec.run_id not in finished]
+    unneeded = {spec.run_id for spec in left  # noise-seed runs of a stored run not solved
+                if spec.repeat_of in finished and spec.repeat_of not in solved}
+    pending = [spec for spec in left if spec.run_id not in unneeded]
     provenance = {
         "commit": source_commit(), "sweep_sha256": sweep_sha256,
         "jobs": "dask" if scheduler else jobs or os.cpu_count() or 1,
-        "solvers": solver_versions(sorted({spec.solver for spec in plan.runs})),
-        "start": machine_state()}
+        "solvers": solver_versions(sorted({spec.solver for spec in plan.runs}))}
+    if pending:  # the machine's state matters only to runs made now
+        provenance["start"] = machine_state()
     sweep_id = store.begin_sweep(datetime.now(UTC).isoformat(timespec="milliseconds"), command,
                                  sweep, machine_info(), provenance)
     logger.info("%d runs planned, %d already stored, %d to run (packages %s)",
                 len(plan.runs), len(finished), len(pending), package_versions())
     if on_start is not None:
-        on_start(len(pending), len(plan.runs) - len(pending))
-    counts = {"done": 0, "failed": 0, "lost": 0, "elsewhere": 0, "unneeded": 0}
+        on_start(len(pending), len(plan.runs) - len(pending) - len(unneeded))
+    counts = {"done": 0, "failed": 0, "lost": 0, "elsewhere": 0, "unneeded": len(unneeded)}
     owner = store.register_owner()
 
     def admit(spec: RunSpec) -> bool:
@@ -260,7 +266,8 @@ def run_sweep(
 
     def summary() -> Summary:
         return Summary(planned=len(plan.runs), done=counts["done"],
-                       skipped=len(plan.runs) - len(pending) + counts["elsewhere"],
+                       skipped=len(plan.runs) - len(pending) - len(unneeded)
+                       + counts["elsewhere"],
                        failed=counts["failed"], lost=counts["lost"],
                        inapplicable=plan.inapplicable, not_installed=plan.not_installed,
                        unneeded=counts["unneeded"])
@@ -294,7 +301,7 @@ def run_sweep(
     finally:
         store.drop_owner(owner)
         store.end_sweep(sweep_id, datetime.now(UTC).isoformat(timespec="milliseconds"),
-                        summary().to_dict(), machine_state())
+                        summary().to_dict(), machine_state() if pending else None)
     return summary()
 
 

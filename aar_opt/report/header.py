@@ -96,7 +96,8 @@ def _parameter_line(records: Sequence[RunRecord], sweeps: Sequence[dict[str, Any
     graces = [part.get("grace_s") for part in parts]
     noise_seeds = [seed for part in parts for seed in part.get("noise_seeds", [])]
     noise = ("; noise seeds " + _values(noise_seeds) + " (each run of a part's first seed "
-             "that solved, made again with them after every other run)") if noise_seeds else ""
+             "that solved is made again with them after every other run; a run left open "
+             "at its limit is not, its time being the limit)") if noise_seeds else ""
     return ("- Solver parameters: time limit " + _values((r.time_limit_s for r in records), " s")
             + "; killed " + (_values(graces, " s") if any(g is not None for g in graces)
                              else NOT_RECORDED) + " past the limit; threads "
