@@ -169,3 +169,28 @@ class Spawner(Earliest):
             handle.write(f"{child.pid}\n")
         time.sleep(3600.0)
         raise AssertionError("woke up")
+
+
+class Raiser(Earliest):
+    """Raises a Python exception inside ``solve`` (a solver's bug, not a dead process)."""
+
+    name = "raiser"
+    error = "no schedule today"
+
+    def solve(self, problem: Problem, options: SolveOptions) -> SolveResult:
+        raise RuntimeError(self.error)
+
+
+class Doubler(Earliest):
+    """:class:`Earliest`, but the second receiver in sequence is given the first one's slot:
+    two receivers in one slot, which the validator rejects."""
+
+    name = "doubler"
+
+    def solve(self, problem: Problem, options: SolveOptions) -> SolveResult:
+        result = super().solve(problem, options)
+        assert result.slot is not None
+        first, second = problem.sequence[:2]
+        slot = result.slot.copy()
+        slot[second] = slot[first]
+        return dataclasses.replace(result, slot=slot)
