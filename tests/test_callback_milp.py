@@ -18,7 +18,7 @@ import pytest
 
 from aar_opt.model import build_model
 from aar_opt.options import Objective, Order, SolveOptions
-from aar_opt.solvers.base import SolveResult, Status
+from aar_opt.solvers.base import SolveResult, Status, library_limit_s
 from aar_opt.solvers.callback_milp import CxTrace, finite_or_nan
 from aar_opt.solvers.commercial import SizeLimit
 from aar_opt.solvers.commercial.cplex import cplex_status
@@ -198,7 +198,8 @@ def test_scip_stops_at_its_time_limit() -> None:
                    SolveOptions(time_limit_s=limit)).result
     assert result.status in (Status.FEASIBLE, Status.TIME_LIMIT_NO_SOLUTION), result.message
     assert result.extra["scip_status"] == "timelimit"
-    assert limit - 0.02 <= result.solve_s <= latest_end_s(limit)
+    # the limit covers the whole solve: the model build, then SCIP with what is left
+    assert limit - 0.02 <= result.build_s + result.solve_s <= latest_end_s(limit)
     _check_trace(result)
     assert result.extra["threads_used"] == 1
 
@@ -252,5 +253,6 @@ def test_options_reach_the_library(name: str) -> None:
     options = SolveOptions(time_limit_s=7.5, gap=0.02, seed=11,
                            threads=1 if name == "scip" else 2)
     handle = solver._load(build_model(problem_of(SMALL), options))  # type: ignore[attr-defined]
-    solver._configure(handle, options)  # type: ignore[attr-defined]
-    assert _SETTINGS[name](handle) == pytest.approx((7.5, 0.02, 11, options.threads))
+    # the library gets the limit less the model build's time (here as if it took 1.25 s)
+    solver._configure(handle, options, library_limit_s(options, 1.25))  # type: ignore[attr-defined]
+    assert _SETTINGS[name](handle) == pytest.approx((6.25, 0.02, 11, options.threads))

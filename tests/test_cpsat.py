@@ -11,7 +11,7 @@ from aar_opt.generate import generate
 from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.slots import TIME_TOL_S, build_problem
 from aar_opt.solvers import cpsat
-from aar_opt.solvers.base import Status
+from aar_opt.solvers.base import LEAST_LIBRARY_S, Status
 from aar_opt.solvers.cpsat import (
     TICKS_PER_UNIT,
     CpSatSolver,
@@ -127,8 +127,11 @@ def test_time_limit_stops_without_proof() -> None:
     result = CpSatSolver().solve(problem, options)
     assert result.status in (Status.FEASIBLE, Status.TIME_LIMIT_NO_SOLUTION)
     # stopped by the limit, and it kept it: CP-SAT checks its clock between steps and may
-    # stop a few milliseconds before the limit (0.048 s of 0.05 s measured here)
-    assert 0.9 * options.time_limit_s <= result.solve_s <= latest_end_s(options.time_limit_s)
+    # stop a few milliseconds before the limit (0.048 s of 0.05 s measured here); the limit
+    # covers the model build, and CP-SAT is given what is left, at least LEAST_LIBRARY_S
+    assert 0.9 * options.time_limit_s <= result.build_s + result.solve_s
+    assert result.solve_s >= 0.9 * LEAST_LIBRARY_S
+    assert result.build_s + result.solve_s <= latest_end_s(options.time_limit_s)
     if result.status is Status.FEASIBLE:
         assert check_result(problem, result).result.status is Status.FEASIBLE
 

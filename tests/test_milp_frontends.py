@@ -117,8 +117,9 @@ def test_time_limit_gives_a_proper_status(name: str) -> None:
     result = checked.result
     # the instance takes far longer than the limit: the solver must have been stopped by it
     assert result.status in (Status.FEASIBLE, Status.TIME_LIMIT_NO_SOLUTION), result.message
-    # CBC and HiGHS check their clocks between nodes: the limit is soft, kept with slack
-    assert LIMIT_S - LIMIT_EARLY_S <= result.solve_s <= latest_end_s(LIMIT_S)
+    # the limit covers the model build and the solve; CBC and HiGHS check their clocks
+    # between nodes: the limit is soft, kept with slack
+    assert LIMIT_S - LIMIT_EARLY_S <= result.build_s + result.solve_s <= latest_end_s(LIMIT_S)
     if result.status is Status.TIME_LIMIT_NO_SOLUTION:
         assert result.slot is None and result.objective == math.inf
     else:

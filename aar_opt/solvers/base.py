@@ -92,6 +92,21 @@ MILP_FEATURES = Features(exact=True, sequencing=frozenset(Sequencing),
 """A front end of the canonical MILP: exact, every setting, and it reads both row forms."""
 
 
+LEAST_LIBRARY_S = 0.05  # a library is never given less time (unless the limit itself is
+# less): some read 0 as "no limit"
+
+
+def library_limit_s(options: SolveOptions, build_s: float) -> float | None:
+    """The seconds a solver's library may search: the run's time limit less the ``build_s``
+    seconds its model build took, so that the whole solve keeps the limit; at least
+    :data:`LEAST_LIBRARY_S` or the limit, whichever is less; ``None`` for a run without a
+    limit."""
+    if not math.isfinite(options.time_limit_s):
+        return None
+    least = min(LEAST_LIBRARY_S, options.time_limit_s)
+    return max(least, options.time_limit_s - build_s)
+
+
 def relative_gap(objective: float, bound: float) -> float:
     """|objective - bound| / max(|objective|, 1e-9); inf when either is not finite."""
     if not (math.isfinite(objective) and math.isfinite(bound)):

@@ -22,7 +22,7 @@ from typing import Any, TypeVar
 from aar_opt.model import MilpModel, build_model
 from aar_opt.options import SolveOptions
 from aar_opt.slots import Problem
-from aar_opt.solvers.base import MILP_FEATURES, SolveResult, Status
+from aar_opt.solvers.base import MILP_FEATURES, SolveResult, Status, library_limit_s
 from aar_opt.solvers.milp_result import milp_result, reported_bound
 from aar_opt.solvers.trace import TraceRecorder
 
@@ -117,8 +117,10 @@ class CallbackMilp:
         """The library's model object holding ``min c @ x`` over ``model``'s rows and columns."""
         raise NotImplementedError
 
-    def _configure(self, handle: Any, options: SolveOptions) -> dict[str, Any]:
-        """Set time limit, relative gap, threads and seed; what was set goes to ``extra``."""
+    def _configure(self, handle: Any, options: SolveOptions, limit_s: float | None) \
+            -> dict[str, Any]:
+        """Set the time limit (``limit_s`` seconds, none: no limit), relative gap, threads
+        and seed; what was set goes to ``extra``."""
         raise NotImplementedError
 
     def _attach(self, handle: Any, trace: CxTrace) -> None:
@@ -145,7 +147,7 @@ class CallbackMilp:
         model = build_model(problem, options)
         handle = self._load(model)
         build_s = time.perf_counter() - started
-        extra = self._configure(handle, options)
+        extra = self._configure(handle, options, library_limit_s(options, build_s))
         trace = CxTrace(model, options.objective.maximise)
         if options.trace:
             self._attach(handle, trace)

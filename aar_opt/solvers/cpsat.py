@@ -48,7 +48,14 @@ if TYPE_CHECKING:
 from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.pair_objective import objective_of_pairs, pair_values
 from aar_opt.slots import TIME_TOL_S, Problem
-from aar_opt.solvers.base import Features, SolveResult, Status, no_schedule, relative_gap
+from aar_opt.solvers.base import (
+    Features,
+    SolveResult,
+    Status,
+    library_limit_s,
+    no_schedule,
+    relative_gap,
+)
 from aar_opt.solvers.trace import TraceRecorder
 
 logger = logging.getLogger(__name__)
@@ -348,8 +355,9 @@ class CpSatSolver:
         build_s = time.perf_counter() - started
         solver = cp_model.CpSolver()
         params = solver.parameters
-        if math.isfinite(options.time_limit_s):
-            params.max_time_in_seconds = options.time_limit_s
+        limit = library_limit_s(options, build_s)
+        if limit is not None:
+            params.max_time_in_seconds = limit
         params.num_workers = options.threads
         params.random_seed = options.seed
         params.relative_gap_limit = options.gap

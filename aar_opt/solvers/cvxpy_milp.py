@@ -20,9 +20,9 @@ import numpy as np
 from aar_opt.model import MilpModel, build_model
 from aar_opt.options import SolveOptions
 from aar_opt.slots import Problem
-from aar_opt.solvers.base import MILP_FEATURES, SolveResult, Status
+from aar_opt.solvers.base import MILP_FEATURES, SolveResult, Status, library_limit_s
 from aar_opt.solvers.highs import highs_version, new_highs
-from aar_opt.solvers.milp_result import highs_status, milp_result, quiet_highs_banner, time_limit
+from aar_opt.solvers.milp_result import highs_status, milp_result, quiet_highs_banner
 
 INSTALL_HINT = "pip install 'cvxpy>=1.5,<2' 'highspy>=1.7,<2'"
 
@@ -90,7 +90,7 @@ class CvxpyHighs:
         solver_options: dict[str, Any] = {"threads": options.threads,
                                           "random_seed": options.seed,
                                           "mip_rel_gap": options.gap}
-        limit = time_limit(options)
+        limit = library_limit_s(options, build_s)
         if limit is not None:
             solver_options["time_limit"] = float(limit)
         quiet_highs_banner()

@@ -1,5 +1,11 @@
 """HiGHS through ``highspy``: the canonical model passed whole, as arrays (CSC, integrality).
 
+HiGHS is given the time limit less the model build
+(:func:`~aar_opt.solvers.base.library_limit_s`). It keeps it only between phases: at 300
+receivers and 6 tankers in the classes order with capacity, presolve took 9 s and the root
+after its first LP 7.5 s more, during which neither its clock nor an interrupt callback is
+read; only the harness's hard kill bounds such a run.
+
 The model is handed over in one ``passModel`` call, as numpy arrays; HiGHS's dual bound is
 converted to the objective's own sense. A schedule is returned only when HiGHS says it holds a
 feasible primal solution (with no incumbent the column values mean nothing).
@@ -19,7 +25,7 @@ import numpy as np
 from aar_opt.model import MilpModel, build_model, decode, exact_objective
 from aar_opt.options import SolveOptions
 from aar_opt.slots import Problem
-from aar_opt.solvers.base import MILP_FEATURES, SolveResult, Status, no_schedule
+from aar_opt.solvers.base import MILP_FEATURES, SolveResult, Status, library_limit_s, no_schedule
 from aar_opt.solvers.trace import TraceRecorder
 
 logger = logging.getLogger(__name__)
@@ -81,9 +87,10 @@ def pass_model(h: Any, model: MilpModel, relax: bool = False, own_sense: bool = 
         raise ValueError(f"HiGHS refused the model ({model.n_rows} rows, {model.n_cols} columns)")
 
 
-def _apply_options(h: Any, options: SolveOptions, mip: bool = True) -> None:
-    if math.isfinite(options.time_limit_s):
-        h.setOptionValue("time_limit", float(options.time_limit_s))
+def _apply_options(h: Any, options: SolveOptions, limit_s: float | None,
+                   mip: bool = True) -> None:
+    if limit_s is not None:
+        h.setOptionValue("time_limit", float(limit_s))
     h.setOptionValue("random_seed", int(options.seed))
     if mip:
         h.setOptionValue("mip_rel_gap", float(options.gap))
@@ -140,7 +147,8 @@ def solve_lp_relaxation(model: MilpModel, options: SolveOptions | None = None) -
     started = time.perf_counter()
     h = new_highs(options.threads)
     pass_model(h, model, relax=True)
-    _apply_options(h, options, mip=False)
+    _apply_options(h, options, library_limit_s(options, time.perf_counter() - started),
+                   mip=False)
     h.run()
     status = h.getModelStatus()
     info = h.getInfo()
@@ -190,7 +198,7 @@ class HighsSolver(HighsBacked):
         h = new_highs(options.threads)
         pass_model(h, model)
         build_s = time.perf_counter() - started
-        _apply_options(h, options)
+        _apply_options(h, options, library_limit_s(options, build_s))
         started = time.perf_counter()
         recorder = TraceRecorder(options.objective.maximise)
         if options.trace:

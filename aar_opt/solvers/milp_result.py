@@ -23,11 +23,6 @@ from aar_opt.slots import Problem
 from aar_opt.solvers.base import SolveResult, Status, no_schedule
 
 
-def time_limit(options: SolveOptions) -> float | None:
-    """The time limit in seconds, ``None`` when there is none."""
-    return options.time_limit_s if math.isfinite(options.time_limit_s) else None
-
-
 def cbc_infeasible_at_limit(status: Status, limit: float | None, solve_s: float) -> bool:
     """Whether CBC's ``infeasible`` came once its time limit (``limit`` s) had run out.
 

@@ -28,12 +28,11 @@ import numpy as np
 from aar_opt.model import MilpModel, build_model
 from aar_opt.options import SolveOptions
 from aar_opt.slots import Problem
-from aar_opt.solvers.base import MILP_FEATURES, SolveResult, Status, no_schedule
+from aar_opt.solvers.base import MILP_FEATURES, SolveResult, Status, library_limit_s, no_schedule
 from aar_opt.solvers.cbc_log import cbc_log_recorder
 from aar_opt.solvers.milp_result import (
     cbc_infeasible_at_limit,
     milp_result,
-    time_limit,
     unproven_message,
 )
 from aar_opt.solvers.scip_log import scip_log_recorder
@@ -128,7 +127,7 @@ class _OrtoolsMip:
         seed_text = self._seed_parameters(options.seed)
         if seed_text:
             extra["seed_set"] = bool(solver.SetSolverSpecificParametersAsString(seed_text))
-        limit = time_limit(options)
+        limit = library_limit_s(options, build_s)
         if limit is not None:
             solver.SetTimeLimit(max(1, round(limit * 1000)))
         parameters = pywraplp.MPSolverParameters()

@@ -31,7 +31,7 @@ import numpy as np
 from aar_opt.model import MilpModel, build_model
 from aar_opt.options import SolveOptions
 from aar_opt.slots import FloatArray, Problem
-from aar_opt.solvers.base import MILP_FEATURES, SolveResult, Status
+from aar_opt.solvers.base import MILP_FEATURES, SolveResult, Status, library_limit_s
 from aar_opt.solvers.cbc_log import cbc_log_recorder
 from aar_opt.solvers.highs import highs_version, new_highs
 from aar_opt.solvers.milp_result import (
@@ -39,7 +39,6 @@ from aar_opt.solvers.milp_result import (
     highs_status,
     milp_result,
     quiet_highs_banner,
-    time_limit,
     unproven_message,
 )
 
@@ -109,8 +108,10 @@ class _PulpFrontEnd(abc.ABC):
         return None
 
     @abc.abstractmethod
-    def _command(self, options: SolveOptions, log_path: Path | None) -> Any:
-        """The PuLP solver command for ``options`` (logging to ``log_path`` where it can)."""
+    def _command(self, options: SolveOptions, log_path: Path | None,
+                 limit_s: float | None = None) -> Any:
+        """The PuLP solver command for ``options`` with a time limit of ``limit_s`` seconds
+        (none: no limit), logging to ``log_path`` where it can."""
 
     def solve(self, problem: Problem, options: SolveOptions) -> SolveResult:
         """Build the canonical model, rebuild it in PuLP and solve it."""
@@ -143,7 +144,8 @@ class PulpCbc(_PulpFrontEnd):
     packages = ("pulp",)
     trace_source = "log"
 
-    def _command(self, options: SolveOptions, log_path: Path | None) -> Any:
+    def _command(self, options: SolveOptions, log_path: Path | None,
+                 limit_s: float | None = None) -> Any:
         import pulp
 
         with warnings.catch_warnings():
@@ -151,8 +153,9 @@ class PulpCbc(_PulpFrontEnd):
             warnings.filterwarnings("ignore", message="PULP_CBC_CMD is deprecated",
                                     category=DeprecationWarning)
             return pulp.PULP_CBC_CMD(
-                msg=False, timeLimit=time_limit(options), gapRel=options.gap,
-                threads=options.threads, options=[f"randomCbcSeed {options.seed + 1}"],
+                msg=False, timeLimit=limit_s, gapRel=options.gap,
+                threads=options.threads,
+                options=[f"randomCbcSeed {options.seed + 1}", "timeMode elapsed"],
                 logPath=None if log_path is None else str(log_path),
             )
 
@@ -170,7 +173,8 @@ class PulpCbc(_PulpFrontEnd):
         with tempfile.TemporaryDirectory(prefix="aar-opt-cbc-") as folder:
             log_path = Path(folder) / "cbc.log"
             started = time.perf_counter()
-            lp.solve(self._command(options, log_path))
+            limit = library_limit_s(options, build_s)
+            lp.solve(self._command(options, log_path, limit))
             elapsed = time.perf_counter() - started
             log = log_path.read_text(errors="replace")
         cbc_wall = _log_number(log, "(Wallclock seconds):")
@@ -187,7 +191,6 @@ class PulpCbc(_PulpFrontEnd):
             status = Status.INFEASIBLE
         else:
             status = Status.ERROR
-        limit = time_limit(options)
         unproven = cbc_infeasible_at_limit(status, limit, solve_s)
         if unproven:
             status = Status.TIME_LIMIT_NO_SOLUTION
@@ -231,10 +234,11 @@ class PulpHighs(_PulpFrontEnd):
     name = "pulp-highs"
     packages = ("pulp", "highspy")
 
-    def _command(self, options: SolveOptions, log_path: Path | None) -> Any:
+    def _command(self, options: SolveOptions, log_path: Path | None,
+                 limit_s: float | None = None) -> Any:
         import pulp
 
-        return pulp.HiGHS(msg=False, timeLimit=time_limit(options), gapRel=options.gap,
+        return pulp.HiGHS(msg=False, timeLimit=limit_s, gapRel=options.gap,
                           threads=options.threads, random_seed=options.seed)
 
     def version(self) -> str:
@@ -248,7 +252,7 @@ class PulpHighs(_PulpFrontEnd):
         quiet_highs_banner()
         new_highs(options.threads)  # rebuilds HiGHS's process-wide scheduler if needed
         started = time.perf_counter()
-        lp.solve(self._command(options, None))
+        lp.solve(self._command(options, None, library_limit_s(options, build_s)))
         elapsed = time.perf_counter() - started
         highs = lp.solverModel
         info = highs.getInfo()

@@ -94,11 +94,11 @@ class ScipSolver(CallbackMilp):
     def _load(self, model: MilpModel) -> tuple[Any, list[Any]]:
         return scip_model(model)
 
-    def _configure(self, handle: tuple[Any, list[Any]], options: SolveOptions) \
-            -> dict[str, Any]:
+    def _configure(self, handle: tuple[Any, list[Any]], options: SolveOptions,
+                   limit_s: float | None) -> dict[str, Any]:
         scip, _ = handle
-        if math.isfinite(options.time_limit_s):
-            scip.setParam("limits/time", float(options.time_limit_s))
+        if limit_s is not None:
+            scip.setParam("limits/time", float(limit_s))
         scip.setParam("limits/gap", float(options.gap))
         scip.setParam("randomization/randomseedshift", int(options.seed) % SEED_LIMIT)
         return {"threads_used": 1}

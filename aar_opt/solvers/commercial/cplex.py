@@ -150,10 +150,11 @@ class CplexSolver(CommercialMilp):
             list(zip(coo.row.tolist(), coo.col.tolist(), coo.data.tolist(), strict=True)))
         return solver
 
-    def _configure(self, handle: Any, options: SolveOptions) -> dict[str, Any]:
+    def _configure(self, handle: Any, options: SolveOptions, limit_s: float | None) \
+            -> dict[str, Any]:
         parameters = handle.parameters
-        if math.isfinite(options.time_limit_s):
-            parameters.timelimit.set(float(options.time_limit_s))
+        if limit_s is not None:
+            parameters.timelimit.set(float(limit_s))
         parameters.mip.tolerances.mipgap.set(float(options.gap))
         parameters.threads.set(int(options.threads))
         parameters.randomseed.set(int(options.seed) % SEED_LIMIT)

@@ -124,10 +124,11 @@ class GurobiSolver(CommercialMilp):
             grb.addMConstr(matrix, x, senses, rhs)
         return _Run(env, grb, x)
 
-    def _configure(self, handle: _Run, options: SolveOptions) -> dict[str, Any]:
+    def _configure(self, handle: _Run, options: SolveOptions, limit_s: float | None) \
+            -> dict[str, Any]:
         params = handle.model.Params
-        if math.isfinite(options.time_limit_s):
-            params.TimeLimit = float(options.time_limit_s)
+        if limit_s is not None:
+            params.TimeLimit = float(limit_s)
         params.MIPGap = float(options.gap)
         params.Threads = int(options.threads)
         params.Seed = int(options.seed) % SEED_LIMIT

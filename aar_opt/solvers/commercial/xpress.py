@@ -121,10 +121,11 @@ class XpressSolver(CommercialMilp):
                 coltype=["I"] * len(integer), entind=integer)
             return problem
 
-    def _configure(self, handle: Any, options: SolveOptions) -> dict[str, Any]:
+    def _configure(self, handle: Any, options: SolveOptions, limit_s: float | None) \
+            -> dict[str, Any]:
         controls = handle.controls
-        if math.isfinite(options.time_limit_s):
-            controls.timelimit = float(options.time_limit_s)
+        if limit_s is not None:
+            controls.timelimit = float(limit_s)
         controls.miprelstop = float(options.gap)
         controls.threads = int(options.threads)
         controls.randomseed = int(options.seed) % SEED_LIMIT
