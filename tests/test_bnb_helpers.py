@@ -1,11 +1,12 @@
-"""The shared helpers of ``bnb``: the bisection of a bottleneck threshold and the fixed point
-of a ban rule."""
+"""The shared helpers of ``bnb``: the bisection of a bottleneck threshold, the fixed point of
+a ban rule, the step of the earliest sweep."""
 
 from __future__ import annotations
 
 import numpy as np
 
 from aar_opt.solvers.bnb.bans import fixed_point
+from aar_opt.solvers.bnb.earliest_sweep import join
 from aar_opt.solvers.bnb.matching_kernels import least_value
 
 
@@ -38,3 +39,13 @@ def test_fixed_point_bans_until_nothing_more_is_banned() -> None:
     left = fixed_point(np.ones(5, dtype=bool), over)
     assert left.tolist() == [True, True, False, False, False]
     assert fixed_point(np.ones(5, dtype=bool), over, rounds=1).sum() == 4
+
+
+def test_join_places_a_receiver_at_the_current_bucket_only_while_slots_match() -> None:
+    """Bucket 3 holds a receiver on slot bit 1; one that may take bits 1 or 2 joins it (the
+    matching moves neither or both), one that may take only bit 1 cannot, and at a later
+    bucket a receiver opens it alone."""
+    members, owner = [0b01], {0b01: 0}
+    assert join(3, 0b11, 3, members, owner) == ([0b01, 0b11], {0b01: 0, 0b10: 1})
+    assert join(3, 0b01, 3, [0b01], {0b01: 0}) is None
+    assert join(5, 0b100, 3, [0b01], {0b01: 0}) == ([0b100], {0b100: 0})

@@ -11,7 +11,10 @@ sweep time bounds that position's time from below. The sweep from (position, buc
 positions in it) depends on nothing else and is memoised.
 
 The fixed order's rows are its receivers (:mod:`.fixed_order`); the classes order's are virtual
-receivers, one per class member, allowed any pair of the class (:mod:`.virtual_sweep`).
+receivers, one per class member, allowed any pair of the class (:mod:`.virtual_sweep`). Each
+step of every sweep, memoised or against the slots and occupancy of a node (the fixed order's
+look-ahead, the virtual sweep's current class), tries a receiver's buckets in turn with
+:func:`join`.
 """
 
 from __future__ import annotations
@@ -20,6 +23,25 @@ from bisect import bisect_left
 
 from aar_opt.solvers.bnb.matching_kernels import augment
 from aar_opt.solvers.bnb.tables import INF, MEMO_LIMIT, Tables
+
+Bucket = tuple[list[int], dict[int, int]]  # the slot masks of a bucket's receivers, matched
+# to slots (bit -> receiver)
+
+
+def join(b: int, mask: int, t: int, members: list[int], owner: dict[int, int]
+         ) -> Bucket | None:
+    """A receiver that may take the slots ``mask`` (bits) of bucket ``b``, at or after the
+    current bucket ``t``, in the sweep: at a later bucket it opens it alone; at ``t`` it
+    joins when it and the receivers already there (``members``, matched by ``owner``, both
+    grown in place) can still be given distinct slots (Kuhn). The bucket's receivers and
+    matching then; None when it cannot join."""
+    if b != t:
+        return [mask], {mask & -mask: 0}
+    members.append(mask)
+    if augment(members, owner, len(members) - 1):
+        return members, owner
+    members.pop()
+    return None
 
 
 class Sweep:
@@ -60,30 +82,27 @@ class Sweep:
             if found is not None:
                 value = found
                 break
-            buckets = self.buckets[k]
+            buckets, masks = self.buckets[k], self.masks[k]
             idx = bisect_left(buckets, t)
             if idx < len(buckets) and buckets[idx] == t:
                 if c >= caps[t]:
                     idx += 1
-                else:
-                    if members is None:
-                        members = [self.mask_at(j, t) for j in range(k - c, k)]
-                        owner = {}
-                        for j in range(c):
-                            augment(members, owner, j)
-                    members.append(self.masks[k][idx])
-                    if not augment(members, owner, c):
-                        members.pop()
-                        idx += 1
-            if idx == len(buckets):
+                elif members is None:
+                    members = [self.mask_at(j, t) for j in range(k - c, k)]
+                    owner = {}
+                    for j in range(c):
+                        augment(members, owner, j)
+            joined = None
+            while idx < len(buckets) and (joined := join(buckets[idx], masks[idx], t,
+                                                         members or [], owner)) is None:
+                idx += 1
+            if joined is None:
                 memo[key] = INF
                 value = INF
                 break
+            members, owner = joined
             trail.append((key, self.terms[k][idx]))
             u = buckets[idx]
-            if u != t:
-                members, owner = [self.masks[k][idx]], {}
-                augment(members, owner, 0)
             c = c + 1 if u == t else 1
             t = u
             k += 1

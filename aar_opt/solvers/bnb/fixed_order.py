@@ -31,9 +31,9 @@ from aar_opt.options import Objective, SolveOptions
 from aar_opt.pair_index import PairTable, pair_tanker_bits
 from aar_opt.slots import Problem
 from aar_opt.solvers.bnb.bucket_lagrangian import FixedOrderDP, lagrangian
-from aar_opt.solvers.bnb.earliest_sweep import Sweep
+from aar_opt.solvers.bnb.earliest_sweep import Sweep, join
 from aar_opt.solvers.bnb.heuristics import offer
-from aar_opt.solvers.bnb.matching_kernels import augment, or_by_group, slot_bits
+from aar_opt.solvers.bnb.matching_kernels import or_by_group, slot_bits
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.plan import PARAMS, Found, Params, Root
 from aar_opt.solvers.bnb.sequence_lagrangian import price_sequence
@@ -187,7 +187,7 @@ class FixedOrder:
             i = self.order[d]
             hi = start[i + 1]
             e = bisect_left(bucket, t, start[i], hi)
-            joined = False
+            joined = None
             while e < hi:
                 b = bucket[e]
                 mask, first = 0, e
@@ -196,20 +196,11 @@ class FixedOrder:
                                               or max(occ[fa[e]:fp[e] + 1]) < m):
                         mask |= bit[e]
                     e += 1
-                if not mask:
-                    continue
-                if b == t:
-                    members.append(mask)
-                    if augment(members, owner, len(members) - 1):
-                        joined = True
-                        break
-                    members.pop()
-                    continue
-                members, owner = [mask], {mask & -mask: 0}
-                joined = True
-                break
-            if not joined:
+                if mask and (joined := join(b, mask, t, members, owner)) is not None:
+                    break
+            if joined is None:
                 return INF
+            members, owner = joined
             term = self.pair_term[first]
             value = (term if term > value else value) if is_max else value + term
             c = c + 1 if b == t else 1

@@ -6,14 +6,14 @@ allowed any pair of its class (they stand for the class's k-th earliest time). A
 
 from __future__ import annotations
 
-from bisect import bisect_left, bisect_right
+from bisect import bisect_left
 
 import numpy as np
 
 from aar_opt.options import Objective, SolveOptions
 from aar_opt.slots import Problem
-from aar_opt.solvers.bnb.earliest_sweep import Sweep
-from aar_opt.solvers.bnb.matching_kernels import augment, or_by_group, slot_bits
+from aar_opt.solvers.bnb.earliest_sweep import Sweep, join
+from aar_opt.solvers.bnb.matching_kernels import or_by_group, slot_bits
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout
 from aar_opt.solvers.bnb.tables import INF, Tables
@@ -75,26 +75,22 @@ class VirtualSweep:
                     union[b] = union.get(b, 0) | self.pair_bit[e]
         buckets = sorted(union)
         times = tb.bucket_time_s
-        t, c = below, 0
+        t = below
         members: list[int] = []  # slots each virtual receiver in bucket t could take
         owner: dict[int, int] = {}
         value = -INF if tb.is_max else 0.0
         for _ in rest:
-            joined = False
-            if t in union:
-                members.append(union[t])
-                joined = augment(members, owner, len(members) - 1)
-                if not joined:
-                    members.pop()
-            if not joined:
-                after = bisect_right(buckets, t)
-                if after == len(buckets):
-                    return INF
-                t, c = buckets[after], 0
-                members, owner = [union[t]], {}
-                augment(members, owner, 0)
-            c += 1
+            idx = bisect_left(buckets, t)
+            joined = None
+            while idx < len(buckets) and (joined := join(buckets[idx], union[buckets[idx]], t,
+                                                         members, owner)) is None:
+                idx += 1
+            if joined is None:
+                return INF
+            members, owner = joined
+            t = buckets[idx]
             value = max(value, times[t]) if tb.is_max else value + times[t]
+        c = len(members)
         if not tb.is_max:
             value -= float(self.problem.instance.receivers.release_s[rest].sum())
         if above > t:
