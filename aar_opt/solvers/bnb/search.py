@@ -79,7 +79,7 @@ class Search:
 
     def __init__(self, problem: Problem, options: SolveOptions, params: Params = PARAMS
                  ) -> None:
-        self.problem, self.options = problem, options
+        self.problem, self.options, self.params = problem, options, params
         self.tables = build_tables(problem, options)
         self.state = Occupancy(self.tables, options.capacity)
         self.best = Incumbent(options.gap)
@@ -191,7 +191,7 @@ class Search:
     def _warm_search(self, problem: Problem, options: SolveOptions) -> Search:
         """The fixed-order search of a warm start, telling this search's trace of its
         incumbents as it finds them (each is a schedule of this problem too)."""
-        warm = Search(problem, options)
+        warm = Search(problem, options, self.params)
         warm.best.on_improve = self.best.on_improve
         return warm
 
