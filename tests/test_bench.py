@@ -111,6 +111,8 @@ def test_sweep_with_two_solvers_writes_the_expected_rows(tmp_path: Path, instanc
         work_s = sum(float(row[k]) for k in ("prepare_s", "build_s", "solve_s"))  # type: ignore[arg-type]
         assert launch_s > 0.0 and store_s > 0.0
         assert launch_s + work_s < float(row["wall_s"]) + store_s  # type: ignore[arg-type]
+        # the run process's peak memory: an interpreter with numpy, under the machine's RAM
+        assert 30.0 < json.loads(str(row["extra"]))["peak_rss_mb"] < 24 * 1024
     # Fixed order without capacity: the earliest slot in sequence minimises total time, so
     # HiGHS's optimum equals it; for mean fuel HiGHS can only do better (larger).
     by_key = {(r["instance_name"], r["solver"], r["objective_kind"]): r for r in rows.values()}
@@ -133,7 +135,9 @@ def test_sweep_with_two_solvers_writes_the_expected_rows(tmp_path: Path, instanc
         assert len(provenance[moment]["calibration_s"]) == 5
         assert len(provenance[moment]["load"]) == 3
     assert main(["report", "--store", str(store), "-o", str(tmp_path / "report")]) == 0
-    section = (tmp_path / "report/report.md").read_text().split("## Harness throughput")[1]
+    text = (tmp_path / "report/report.md").read_text()
+    assert "| highs | 4 |" in text.split("## Peak memory")[1]
+    section = text.split("## Harness throughput")[1]
     (cells,) = [line for line in section.splitlines() if line.startswith("| 1 | 8 |")]
     elapsed_s, per_minute = (float(cell) for cell in cells.split("|")[3:5])
     assert per_minute == pytest.approx(60.0 * 8 / elapsed_s, rel=6e-3)  # 3 figures shown

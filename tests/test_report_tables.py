@@ -24,6 +24,7 @@ from aar_opt.report.cases import (
     within_noise,
 )
 from aar_opt.report.header import header_lines
+from aar_opt.report.memory import memory_section
 from aar_opt.report.problem_table import problem_rows
 from aar_opt.report.summary import comparison_sets, shift_for_limit, summary_rows
 from tests.helpers import stored_run
@@ -184,3 +185,17 @@ def test_a_bound_that_cuts_off_a_valid_schedule_is_flagged() -> None:
                stored_run("p2", "B", status="feasible", objective=120.0, bound=101.0)]
     flagged = {(r.record.instance_name, r.method) for r in invalid_bounds(analyse(records))}
     assert flagged == {("p1", "B"), ("p2", "B")}
+
+
+def test_the_memory_section_gives_each_methods_median_and_largest_peak() -> None:
+    records = [stored_run("p1", "A", extra={"peak_rss_mb": 300.0}),
+               stored_run("p2", "A", n=500, extra={"peak_rss_mb": 900.0}),
+               stored_run("p3", "A", extra={"peak_rss_mb": 400.0}),
+               stored_run("p1", "B", extra={"peak_rss_mb": 250.0}),
+               stored_run("p2", "B")]  # stored before the peak was measured: left out
+    lines = "\n".join(memory_section(analyse(records))).splitlines()
+    (a,) = [line for line in lines if line.startswith("| A |")]
+    (b,) = [line for line in lines if line.startswith("| B |")]
+    assert a == "| A | 3 | 400 | 900 | p2 (500 x 1), total_time, fixed, capacity on |"
+    assert b == "| B | 1 | 250 | 250 | p1 (11 x 1), total_time, fixed, capacity on |"
+    assert memory_section(analyse([stored_run("p1", "A")])) == []

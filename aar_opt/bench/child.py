@@ -4,7 +4,9 @@ It reads one JSON line from standard input (``instance`` as an instance dict, ``
 ``options``, ``repeats``), solves ``repeats`` times (default 1) through
 :func:`aar_opt.solvers.run.solve` (which validates the schedule and compares objectives) and
 writes the outcome as JSON to ``RESULT.json``: the last solve's result, with the median build
-and solve times of the solves. Standard input stays open while the run lasts; when it closes
+and solve times of the solves and the process's peak resident memory (``extra.peak_rss_mb``:
+``getrusage``'s ``ru_maxrss``, the interpreter and the libraries loaded before the run
+included). Standard input stays open while the run lasts; when it closes
 (the harness died) the child kills its own process group, so no orphan keeps a core busy.
 
 A solver given as ``module:Class`` (a plug-in outside the package) is registered under that
@@ -15,6 +17,7 @@ from __future__ import annotations
 
 import json
 import os
+import resource
 import signal
 import statistics
 import sys
@@ -65,6 +68,7 @@ def run_payload(payload: dict[str, Any]) -> dict[str, Any]:
     if validation is not None and validation.objectives is not None:
         objectives = validation.objectives.to_dict()
     extra = dict(result.extra)
+    extra["peak_rss_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0  # kB
     if repeats > 1:
         extra["repeat_s"] = [[build_s, solve_s] for build_s, solve_s in times]
     return {

@@ -192,6 +192,13 @@ class RunRecord:
         return bool(json.loads(self.extra or "{}").get("relaxation", False))
 
     @property
+    def peak_rss_mb(self) -> float | None:
+        """The run process's peak resident memory (MiB; ``None`` for a run that died before
+        it reported, or stored before it was measured)."""
+        found = json.loads(self.extra or "{}").get("peak_rss_mb")
+        return None if found is None else float(found)
+
+    @property
     def traced(self) -> bool:
         """False for a run made without the solvers' trace callbacks (``SolveOptions.trace``
         off: the overhead baseline)."""

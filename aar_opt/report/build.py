@@ -29,6 +29,7 @@ from aar_opt.report.document import number, table, to_html
 from aar_opt.report.forms import capacity_form_section, relaxation_section
 from aar_opt.report.header import header_lines
 from aar_opt.report.heuristics import heuristic_gap_section
+from aar_opt.report.memory import memory_section
 from aar_opt.report.metrics import DEFAULT_SHIFT_S
 from aar_opt.report.notes import notes_section
 from aar_opt.report.overhead import harness_section
@@ -233,7 +234,7 @@ def write_report(store_path: str | Path, out_dir: str | Path, fmt: str = "md",
         *_size_section(runs, out), *_fuel_section(runs, out),
         *anytime_section(_by_settings(runs), out),
         *open_problem_figures(settings, out, plots.report_styles(runs)),
-        *trace_cost_section(records),
+        *trace_cost_section(records), *memory_section(runs),
         *_agreement_section(runs), *capacity_form_section(records, runs),
         *relaxation_section(records), *_failure_section(records),
         *problem_section(settings, noise, noise_source),
