@@ -194,3 +194,18 @@ class Doubler(Earliest):
         slot = result.slot.copy()
         slot[second] = slot[first]
         return dataclasses.replace(result, slot=slot)
+
+
+class Recorded(Gated):
+    """:class:`Gated` that also leaves ``server-<pid>`` in the gate folder, the pid of the
+    fork server its run came from (so that a test can check that the server is gone too),
+    and ``solved-<pid>`` once its solve has returned."""
+
+    name = "recorded"
+
+    def solve(self, problem: Problem, options: SolveOptions) -> SolveResult:
+        folder = Path(os.environ[GATE_ENV])
+        (folder / f"server-{os.getppid()}").touch()
+        result = super().solve(problem, options)
+        (folder / f"solved-{os.getpid()}").touch()
+        return result

@@ -4,16 +4,22 @@ The grid options (``--instances``, ``--solvers``, ``--time-limit``, ...) give a 
 command line, or override the file's keys (in every part). Exit status 0 when every planned
 run this process took is in the store (failed runs are recorded results); 1 when runs were
 lost on the cluster or the Dask scheduler went away (one line on stderr; the same command
-does the rest); 2 for a bad sweep file or option.
+does the rest); 2 for a bad sweep file or option; 130 on Ctrl-C and 143 on SIGTERM, after the
+runs under way were killed and their claims released (the same command resumes).
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import logging
 import shlex
+import signal
 import sys
+import threading
+from collections.abc import Iterator
+from types import FrameType
 from typing import Any
 
 from aar_opt.api.sweeps import SweepInterrupted, bench_sweep
@@ -115,9 +121,13 @@ def run(args: argparse.Namespace) -> int:
     if args.scheduler and not args.verbose:
         _silence_dask()
     try:
-        done = bench_sweep(args.sweep or overrides, args.store, jobs=args.jobs,
-                           scheduler=args.scheduler, progress=not args.quiet,
-                           overrides=overrides, command=_command(args))
+        with _terminate_as_interrupt():
+            done = bench_sweep(args.sweep or overrides, args.store, jobs=args.jobs,
+                               scheduler=args.scheduler, progress=not args.quiet,
+                               overrides=overrides, command=_command(args))
+    except Terminated:
+        print("aar-opt: terminated", file=sys.stderr)
+        return EXIT_TERMINATED
     except SweepInterrupted as error:
         print(f"aar-opt: error: {error}, run the same command against a running scheduler to "
               "do the rest", file=sys.stderr)
@@ -140,6 +150,35 @@ def run(args: argparse.Namespace) -> int:
               "same command again to do them", file=sys.stderr)
         return 1
     return 0
+
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM during a sweep, raised in the main thread: a KeyboardInterrupt, so that it
+    leaves as Ctrl-C does (the runs under way killed, claims released, the sweep's end
+    recorded), where the default action would end the process at once."""
+
+
+EXIT_TERMINATED = 128 + signal.SIGTERM  # the shell's status for a process ended by SIGTERM
+
+
+@contextlib.contextmanager
+def _terminate_as_interrupt() -> Iterator[None]:
+    """While the block runs, SIGTERM raises :class:`Terminated` (in the main thread only,
+    where Python runs signal handlers); a second SIGTERM is ignored while the first one's
+    clean-up runs."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def terminate(number: int, frame: FrameType | None) -> None:
+        signal.signal(signal.SIGTERM, signal.SIG_IGN)
+        raise Terminated
+
+    previous = signal.signal(signal.SIGTERM, terminate)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
 
 
 def _silence_dask() -> None:
