@@ -2,7 +2,7 @@
 
 Each run process records its peak resident set (:attr:`RunRecord.peak_rss_mb`, ``getrusage``'s
 ``ru_maxrss``), which counts the interpreter and the libraries loaded before the run as well
-as the solve: the baseline of an empty run is a few hundred MiB.
+as the solve: tens of MiB of every run.
 """
 
 from __future__ import annotations
@@ -31,6 +31,6 @@ def memory_section(runs: Sequence[AnalysedRun]) -> list[str]:
     return ["## Peak memory", "",
             "Per method: the runs that recorded their process's peak resident memory, its "
             "median and its largest value in MiB, and the run of the largest. The peak "
-            "counts the interpreter and the libraries loaded before the run, a few hundred "
-            "MiB, as well as the solve.", "",
+            "counts the interpreter and the libraries loaded before the run, tens of MiB, as "
+            "well as the solve.", "",
             table(["method", "runs", "median (MiB)", "largest (MiB)", "largest at"], rows), ""]
