@@ -33,6 +33,9 @@ BEAM_SCALE = 4  # a beam here keeps this many times the states a class of the ch
 # classes keeps: a bucket holds part of a class, and 4 states a bucket lose every schedule on
 # half the medium sets (16 lose none)
 
+TABLE_CLOCK_EVERY = 256  # assignment-table entries between clock reads: an entry costs a loop
+# over a receiver's slots of the bucket, a clock read about as much
+
 Key = tuple[int, int]  # class c, mask of its placed receivers
 Trail = tuple[tuple[int, ...], "Trail"] | None  # the pairs of each bucket, latest first
 Layer = dict[Key, tuple[float, Trail]]
@@ -210,7 +213,10 @@ class BucketChain:
         cells = self.cells[receivers[-1], t]
         bottleneck = self.tables.is_max
         table = {}
-        for used, (cost, pairs) in earlier.items():
+        for k, (used, (cost, pairs)) in enumerate(earlier.items()):
+            # the table of a bucket of many slots has as many entries as their subsets
+            if k % TABLE_CLOCK_EVERY == 0 and time.perf_counter() > self.deadline:
+                raise OutOfTime
             for slot, c, e in cells:
                 bit = 1 << slot
                 if used & bit:

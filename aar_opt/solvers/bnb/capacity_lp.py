@@ -178,15 +178,19 @@ def overfill(rows: scipy.sparse.csr_array, capacity: int, pairs: list[int],
 def capacity_prices(problem: Problem, cost: FloatArray, banned: BoolArray, order: Order,
                     threads: int = 1, seconds: float = math.inf) -> CapacityPrices | None:
     """The LP relaxation of ``order`` with capacity (time-indexed sequencing) for pair costs
-    ``cost`` without the ``banned`` pairs; None when not solved within ``seconds`` (at
-    once when there are none: building the LP takes most of a second at 1,000 x 8)."""
+    ``cost`` without the ``banned`` pairs; None when not built and solved within ``seconds``
+    (at once when there are none: building the LP takes most of a second at 1,000 x 8)."""
     if seconds <= 0:
         return None
     cost = np.asarray(cost, dtype=np.float64)
+    started = time.perf_counter()
     lp = PairLP(problem, cost, banned, order, threads)
+    left = seconds - (time.perf_counter() - started)  # the build counts against the time
+    if left <= 0:
+        return None
     n = len(cost)
     try:
-        solved = lp.solve(np.zeros(n), np.ones(n), seconds)
+        solved = lp.solve(np.zeros(n), np.ones(n), left)
     except TimeoutError:
         return None
     if not solved:

@@ -175,16 +175,16 @@ class OpenRoot:
         with capacity, solved by ``stop`` (see :meth:`_priced`)."""
         return None if root.found.prices is not None else self._priced(root, Order.FREE, stop)
 
-    def _priced(self, root: Root, order: Order, stop: float) -> Found | None:
+    def _priced(self, root: Root, order: Order, stop: float) -> Found:
         """The LP with capacity of ``order``: its optimum the root's bound, its solution a
         guide to an incumbent (in the free order, the assignment on its priced costs too),
         its reduced costs bans, its priced costs the children's ranking and, as a matching
         on them, a node bound in place of the plain one (the priced matching is at least the
-        LP at the root). None when not solved in time."""
+        LP at the root). Nothing when not solved in time."""
         prices = capacity_prices(self.problem, self.tables.cost_array, ~self.state.alive(),
                                  order, self.options.threads, stop - time.perf_counter())
         if prices is None:
-            return None
+            return Found()
         if self.options.order is Order.FREE:
             offer_assignment(self.problem, self.tables, self.state, self.layout, self.best,
                              prices.pair_cost)
@@ -212,9 +212,9 @@ class OpenRoot:
         return Found(bound=found.value, bounds=bounds)
 
     def lp_bans(self, root: Root, stop: float) -> Found | None:
-        """Phase (after the warm start): the LP's reduced-cost bans once more, against a
-        better incumbent (None without an LP, or where the free order's LP tree searches)."""
-        if root.found.prices is None or self.options.order is Order.FREE:
+        """Phase (``classes``, after the warm start): the LP's reduced-cost bans once more,
+        against a better incumbent (None without an LP)."""
+        if root.found.prices is None:
             return None
         return Found(bans=self._bans(root.found.prices))
 

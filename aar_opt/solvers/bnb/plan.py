@@ -42,12 +42,12 @@ of the limit, and its cap in seconds where it has one); then the search.
   beam chain 0.2, warm start 0.4, threshold 0.5, level proof 0.5; then depth-first
 - free, off, all: greedy, assignment, warm start 0.25 (10 s); then depth-first
 - free, on, time sum / fuel sum: capacity bans, greedy, assignment, free LP 0.5,
-  warm start 0.25 (10 s), LP bans; then LP tree
+  warm start 0.25 (10 s); then LP tree
 - free, on, time bottleneck / fuel bottleneck: capacity bans, greedy, assignment,
   threshold 0.5, warm start 0.25 (10 s); then depth-first
 
 The free order's LP tree searches where the free LP was solved; where it was not, the
-depth-first search does, after the warm start and the LP bans (which apply only then).
+depth-first search does, after the warm start (which applies only then).
 """
 
 from __future__ import annotations
@@ -229,7 +229,7 @@ def plan_for(order: Order, capacity: bool, objective: Objective,
                   Step("classes LP", p.classes_lp_share), Step("free LP", p.free_lp_share),
                   Step("chain ascent", p.ascent_share), classes_warm, Step("LP bans")]
     else:
-        steps += [Step("free LP", p.free_lp_share), warm, Step("LP bans")]
+        steps += [Step("free LP", p.free_lp_share), warm]
         search = "LP tree"
     return Plan(build, tuple(steps), search, p.tree_share)
 
