@@ -197,15 +197,34 @@ class Doubler(Earliest):
 
 
 class Recorded(Gated):
-    """:class:`Gated` that also leaves ``server-<pid>`` in the gate folder, the pid of the
-    fork server its run came from (so that a test can check that the server is gone too),
-    and ``solved-<pid>`` once its solve has returned."""
+    """:class:`Gated` whose runs may start together (a sweep of several jobs): each takes a
+    numbered ticket in the gate folder, atomically, and the first :attr:`free_runs` tickets
+    go through. Each run also leaves ``run-<pid>``, ``server-<pid>`` (the fork server it came
+    from, so that a test can check that the server is gone too) and ``solved-<pid>`` once its
+    solve has returned."""
 
     name = "recorded"
 
     def solve(self, problem: Problem, options: SolveOptions) -> SolveResult:
         folder = Path(os.environ[GATE_ENV])
         (folder / f"server-{os.getppid()}").touch()
-        result = super().solve(problem, options)
+        (folder / f"run-{os.getpid()}").touch()
+        if _ticket(folder) > self.free_runs:
+            _wait_for(lambda gate: (gate / "open").exists())
+        result = Earliest.solve(self, problem, options)
         (folder / f"solved-{os.getpid()}").touch()
         return result
+
+
+def _ticket(folder: Path) -> int:
+    """The least n for which this call creates ``ticket-<n>`` in ``folder`` (O_EXCL: two runs
+    at once never get the same n, where counting files after adding one's own can give
+    both the same count)."""
+    number = 1
+    while True:
+        try:
+            os.close(os.open(folder / f"ticket-{number}", os.O_CREAT | os.O_EXCL | os.O_WRONLY))
+        except FileExistsError:
+            number += 1
+        else:
+            return number

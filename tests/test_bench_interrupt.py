@@ -2,8 +2,9 @@
 their process groups, the fork server goes, the claims are released, nothing half-done is
 stored, and the same command resumes and completes.
 
-The runs meet the test at a gate (``Recorded``): the first three go through, the next two
-wait there, so the signal always finds three rows stored and two runs under way.
+The runs meet the test at a gate (``Recorded``, ticketed so that two runs starting together
+are counted apart): the first three go through, the next two wait there, so the signal
+always finds three rows stored and two runs under way.
 """
 
 from __future__ import annotations
@@ -25,6 +26,11 @@ from tests.helpers import plugin_path, three_receivers
 
 SOLVER = "tests.harness_solvers:Recorded"
 RUNS = Gated.free_runs + 2  # three stored before the signal, two under way at it
+# ``aar-opt`` as a terminal's foreground job has it, with Python's Ctrl-C handler: a shell
+# starts a background job (the tests run with ``&``, say) with SIGINT ignored, which every
+# child inherits and Python then leaves ignored
+FOREGROUND = ("import signal, sys; signal.signal(signal.SIGINT, signal.default_int_handler); "
+              "from aar_opt.cli import main; sys.exit(main())")
 WAIT_S = 60.0  # at most this long for what the runs or the bench process are waited for (s)
 
 
@@ -52,11 +58,12 @@ def _live(pids: set[int]) -> list[int]:
                   if fields[0] != "Z" and (pid in pids or int(fields[2]) in pids))
 
 
-def _until(ready: Callable[[], bool], what: str) -> None:
+def _until(ready: Callable[[], bool], what: str | Callable[[], str]) -> None:
     deadline = time.monotonic() + WAIT_S
     while not ready():
         if time.monotonic() > deadline:
-            raise AssertionError(f"not within {WAIT_S:g} s: {what}")
+            said = what if isinstance(what, str) else what()
+            raise AssertionError(f"not within {WAIT_S:g} s: {said}")
         time.sleep(0.05)
 
 
@@ -86,13 +93,16 @@ def test_a_stopped_bench_leaves_no_process_nor_claim_and_resumes(
                      f"capacity = [false]\nseeds = {list(range(RUNS))}\n"
                      "time_limit_s = 600\ngrace_s = 5\n")  # no hard kill ends a run here
     env = os.environ | {"PYTHONPATH": plugin_path(), GATE_ENV: str(gate)}
-    command = [sys.executable, "-m", "aar_opt.cli", "bench", str(sweep), "--store", str(store),
+    command = [sys.executable, "-c", FOREGROUND, "bench", str(sweep), "--store", str(store),
                "--quiet", "--json", "--jobs", "2"]
     bench = subprocess.Popen(command, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                              text=True)
     try:
-        _until(lambda: _count(store, "runs") == Gated.free_runs
-               and len(list(gate.glob("run-*"))) == RUNS, "three runs stored, two waiting")
+        _until(lambda: bench.poll() is not None or (
+            _count(store, "runs") == Gated.free_runs and len(list(gate.glob("run-*"))) == RUNS),
+            lambda: f"three runs stored, two waiting; {_count(store, 'runs')} stored, "
+            f"gate {sorted(path.name for path in gate.iterdir())}")
+        assert bench.poll() is None, bench.communicate()
         runs = {int(path.name.removeprefix("run-")) for path in gate.glob("run-*")}
         (server,) = {int(path.name.removeprefix("server-")) for path in gate.glob("server-*")}
         # the bench's own children: the fork server and multiprocessing's resource tracker
@@ -109,7 +119,7 @@ def test_a_stopped_bench_leaves_no_process_nor_claim_and_resumes(
     assert bench.returncode == status, err
     assert err.strip().splitlines() == [said]  # one line, no traceback
     # the runs under way died with the bench; the fork server goes when its client has
-    _until(lambda: not _live(runs | children), f"processes left: {_live(runs | children)}")
+    _until(lambda: not _live(runs | children), lambda: f"left: {_live(runs | children)}")
     # killed at the gate, not let through: neither solve returned
     assert len(list(gate.glob("solved-*"))) == Gated.free_runs
     # nothing of the two killed runs is stored (it was no result), and nothing stays claimed
