@@ -15,16 +15,23 @@ import signal
 import sqlite3
 import subprocess
 import sys
+import tempfile
 import time
+import uuid
 from collections.abc import Callable
 from pathlib import Path
 
 import pytest
 
+from aar_opt.bench.launcher import run_forked, start_launcher
+from aar_opt.bench.plan import plan_sweep
+from aar_opt.bench.runner import kill_running
+from aar_opt.bench.sweep import sweep_from_dict
 from tests.harness_solvers import GATE_ENV, Gated
 from tests.helpers import plugin_path, three_receivers
 
 SOLVER = "tests.harness_solvers:Recorded"
+HELD = "tests.harness_solvers:Held"
 RUNS = Gated.free_runs + 2  # three stored before the signal, two under way at it
 # ``aar-opt`` as a terminal's foreground job has it, with Python's Ctrl-C handler: a shell
 # starts a background job (the tests run with ``&``, say) with SIGINT ignored, which every
@@ -138,3 +145,30 @@ def test_a_stopped_bench_leaves_no_process_nor_claim_and_resumes(
         assert db.execute("SELECT COUNT(DISTINCT run_id), MIN(status), MAX(status) "
                           "FROM runs").fetchone() == (RUNS, "feasible", "feasible")
         assert db.execute("SELECT COUNT(*) FROM claims").fetchone() == (0,)
+
+
+def test_a_run_launched_as_its_sweep_is_interrupted_is_killed_at_once() -> None:
+    """A run whose thread starts it just after the interrupt killed the runs under way (the
+    run not tracked yet) is killed as soon as it is tracked, not left to its hard kill; the
+    next sweep's launcher takes runs again."""
+    name = f"late-{uuid.uuid4().hex}"
+    folder = Path(tempfile.gettempdir())  # the channel Held reads (its server's environment
+    source = folder / f"{name}.json"      # was set before this test)
+    source.write_text(json.dumps(three_receivers() | {"name": name}))
+    try:
+        plan = plan_sweep(sweep_from_dict({"instances": [str(source)], "solvers": [HELD],
+                                           "capacity": [False], "time_limit_s": 600}))
+        (spec,) = plan.runs
+        data = plan.instances[spec.instance_sha].data
+        start_launcher([HELD])
+        kill_running()  # the interrupt; the run below is launched after it
+        late = run_forked(spec, data)  # waits at its gate unless killed
+        assert late.status == "error", late.message
+        assert late.message == "run process killed by signal SIGKILL"
+        assert not (folder / f"{name}.solved").exists()
+        start_launcher([HELD])  # a new sweep
+        (folder / f"{name}.open").touch()
+        assert run_forked(spec, data).status == "feasible"
+    finally:
+        for suffix in (".json", ".open", ".solved"):
+            (folder / f"{name}{suffix}").unlink(missing_ok=True)

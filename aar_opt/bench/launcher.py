@@ -35,7 +35,7 @@ from typing import Any
 
 from aar_opt.bench.child import run_payload
 from aar_opt.bench.record import RunRecord, RunSpec
-from aar_opt.bench.runner import outcome, provenance, track, untrack
+from aar_opt.bench.runner import accept_runs, outcome, provenance, stopping, track, untrack
 
 # environment of the fork server: BLAS libraries that start a thread pool on import, kept at
 # one thread so that the server runs no thread when it forks
@@ -88,8 +88,10 @@ def _environment(changes: dict[str, str]) -> Iterator[None]:
 
 def start_launcher(solvers: Iterable[str]) -> None:
     """Start the fork server with the modules of ``solvers`` imported (once per process: a
-    server already running is kept, and a run imports what it lacks itself)."""
+    server already running is kept, and a run imports what it lacks itself), and take runs
+    again after an interrupted sweep (:func:`aar_opt.bench.runner.accept_runs`)."""
     global _started
+    accept_runs()
     with _start_lock:
         _context.set_forkserver_preload(preload_modules(solvers))
         with _environment(SINGLE_THREAD_ENV):
@@ -139,6 +141,8 @@ def run_forked(spec: RunSpec, instance: dict[str, Any]) -> RunRecord:
         pid = process.pid
         assert pid is not None  # set by start()
         track(pid)
+        if stopping():  # launched as its sweep was interrupted, after the runs were killed:
+            lifeline.close()  # the run kills its group, once it leads one (killpg cannot yet)
         result = None
         try:
             if wait([receive, process.sentinel], timeout=spec.kill_after_s) and receive.poll():

@@ -39,6 +39,10 @@ logger = logging.getLogger(__name__)
 
 _running: set[int] = set()
 _running_lock = threading.Lock()
+# set by kill_running, cleared when the launcher starts a sweep's runs: a forked run whose
+# thread was starting it as the sweep was interrupted is killed as soon as it is tracked
+# (aar_opt.bench.launcher.run_forked)
+_stopping = threading.Event()
 
 PACKAGES = ("aar-opt", "numpy", "scipy", "highspy", "pulp", "cvxpy", "ortools", "pyscipopt",
             "gurobipy", "xpress", "cplex")
@@ -62,7 +66,9 @@ def _kill_group(pid: int) -> None:
 
 
 def kill_running() -> None:
-    """SIGKILL the process group of every run this process has under way (on interrupt)."""
+    """SIGKILL the process group of every run this process has under way (on interrupt), and
+    of each forked run tracked from now until :func:`accept_runs`."""
+    _stopping.set()  # before the pids are read: a run tracked after that sees it set
     with _running_lock:
         pids = list(_running)
     for pid in pids:
@@ -94,6 +100,17 @@ def track(pid: int) -> None:
     """Count ``pid``'s process group among the runs under way (see :func:`kill_running`)."""
     with _running_lock:
         _running.add(pid)
+
+
+def stopping() -> bool:
+    """True when :func:`kill_running` has been called since the last :func:`accept_runs`:
+    a forked run tracked now is to be killed at once."""
+    return _stopping.is_set()
+
+
+def accept_runs() -> None:
+    """Let forked runs live again after :func:`kill_running` (a new sweep's runs)."""
+    _stopping.clear()
 
 
 def untrack(pid: int) -> None:
