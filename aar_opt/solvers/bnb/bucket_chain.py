@@ -213,18 +213,20 @@ class BucketChain:
         cells = self.cells[receivers[-1], t]
         bottleneck = self.tables.is_max
         table = {}
-        for k, (used, (cost, pairs)) in enumerate(earlier.items()):
-            # the table of a bucket of many slots has as many entries as their subsets
-            if k % TABLE_CLOCK_EVERY == 0 and time.perf_counter() > self.deadline:
+        entries = list(earlier.items())
+        for lo in range(0, len(entries), TABLE_CLOCK_EVERY):
+            # a bucket of many slots has as many entries as sets of them
+            if time.perf_counter() > self.deadline:
                 raise OutOfTime
-            for slot, c, e in cells:
-                bit = 1 << slot
-                if used & bit:
-                    continue
-                value = (c if c > cost else cost) if bottleneck else cost + c
-                old = table.get(used | bit)
-                if old is None or value < old[0]:
-                    table[used | bit] = (value, (*pairs, e))
+            for used, (cost, pairs) in entries[lo:lo + TABLE_CLOCK_EVERY]:
+                for slot, c, e in cells:
+                    bit = 1 << slot
+                    if used & bit:
+                        continue
+                    value = (c if c > cost else cost) if bottleneck else cost + c
+                    old = table.get(used | bit)
+                    if old is None or value < old[0]:
+                        table[used | bit] = (value, (*pairs, e))
         self.assigned[key] = table
         return table
 
