@@ -231,15 +231,17 @@ def _ticket(folder: Path) -> int:
 
 
 class Held(Earliest):
-    """:class:`Earliest` that first waits (at most :data:`WAIT_S`) until the test creates
-    ``TMPDIR/<instance name>.open``, and leaves ``TMPDIR/<instance name>.solved`` once its
-    solve has returned: a gate for a run forked from a server started before the test set
-    any environment (the instance's name is the channel, as for :class:`Spawner`)."""
+    """:class:`Earliest` that leaves ``TMPDIR/<instance name>.started``, waits (at most
+    :data:`WAIT_S`) until the test creates ``TMPDIR/<instance name>.open``, and leaves
+    ``TMPDIR/<instance name>.solved`` once its solve has returned: a gate for a run forked
+    from a server started before the test set any environment (the instance's name is the
+    channel, as for :class:`Spawner`)."""
 
     name = "held"
 
     def solve(self, problem: Problem, options: SolveOptions) -> SolveResult:
         folder, name = Path(tempfile.gettempdir()), problem.instance.name
+        (folder / f"{name}.started").touch()
         deadline = time.monotonic() + WAIT_S
         while not (folder / f"{name}.open").exists() and time.monotonic() < deadline:
             time.sleep(0.02)

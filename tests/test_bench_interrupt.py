@@ -18,13 +18,18 @@ import sys
 import tempfile
 import time
 import uuid
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import pytest
 
+from aar_opt.bench import runner
 from aar_opt.bench.launcher import run_forked, start_launcher
 from aar_opt.bench.plan import plan_sweep
+from aar_opt.bench.record import RunSpec
 from aar_opt.bench.runner import kill_running
 from aar_opt.bench.sweep import sweep_from_dict
 from tests.harness_solvers import GATE_ENV, Gated
@@ -147,28 +152,64 @@ def test_a_stopped_bench_leaves_no_process_nor_claim_and_resumes(
         assert db.execute("SELECT COUNT(*) FROM claims").fetchone() == (0,)
 
 
-def test_a_run_launched_as_its_sweep_is_interrupted_is_killed_at_once() -> None:
-    """A run whose thread starts it just after the interrupt killed the runs under way (the
-    run not tracked yet) is killed as soon as it is tracked, not left to its hard kill; the
-    next sweep's launcher takes runs again."""
-    name = f"late-{uuid.uuid4().hex}"
-    folder = Path(tempfile.gettempdir())  # the channel Held reads (its server's environment
-    source = folder / f"{name}.json"      # was set before this test)
+
+@dataclass(frozen=True)
+class _HeldRun:
+    """A run of ``Held`` on an instance of its own (``name``), to give to ``run_forked``."""
+
+    name: str
+    spec: RunSpec
+    data: dict[str, Any]
+
+    def exists(self, suffix: str) -> bool:
+        return (Path(tempfile.gettempdir()) / f"{self.name}.{suffix}").exists()
+
+    def touch(self, suffix: str) -> None:
+        (Path(tempfile.gettempdir()) / f"{self.name}.{suffix}").touch()
+
+
+@pytest.fixture
+def held() -> Iterator[_HeldRun]:
+    name = f"held-{uuid.uuid4().hex}"
+    folder = Path(tempfile.gettempdir())  # Held's channel: its server's environment was
+    source = folder / f"{name}.json"      # set before this test
     source.write_text(json.dumps(three_receivers() | {"name": name}))
     try:
         plan = plan_sweep(sweep_from_dict({"instances": [str(source)], "solvers": [HELD],
                                            "capacity": [False], "time_limit_s": 600}))
         (spec,) = plan.runs
-        data = plan.instances[spec.instance_sha].data
         start_launcher([HELD])
-        kill_running()  # the interrupt; the run below is launched after it
-        late = run_forked(spec, data)  # waits at its gate unless killed
-        assert late.status == "error", late.message
-        assert late.message == "run process killed by signal SIGKILL"
-        assert not (folder / f"{name}.solved").exists()
-        start_launcher([HELD])  # a new sweep
-        (folder / f"{name}.open").touch()
-        assert run_forked(spec, data).status == "feasible"
+        yield _HeldRun(name, spec, plan.instances[spec.instance_sha].data)
     finally:
-        for suffix in (".json", ".open", ".solved"):
+        start_launcher([HELD])  # the launcher takes runs again, whatever the test did
+        for suffix in (".json", ".started", ".open", ".solved"):
             (folder / f"{name}{suffix}").unlink(missing_ok=True)
+
+
+def test_a_run_launched_as_its_sweep_is_interrupted_is_killed_at_once(held: _HeldRun) -> None:
+    """A run whose thread starts it just after the interrupt killed the runs under way (the
+    run not tracked yet) is killed at once, not left to its hard kill; the next sweep's
+    launcher takes runs again."""
+    kill_running()  # the interrupt; the run below is launched after it
+    late = run_forked(held.spec, held.data)  # waits at its gate unless killed
+    assert late.message == "run process killed by signal SIGKILL"
+    assert late.status == "error" and not held.exists("solved")
+    start_launcher([HELD])  # a new sweep
+    held.touch("open")
+    assert run_forked(held.spec, held.data).status == "feasible"
+
+
+def test_a_run_the_interrupts_kill_missed_is_stopped_by_its_own_thread(
+    held: _HeldRun, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A run that kill_running's killpg does not reach (just forked, it may not lead its
+    group yet) is still stopped: its thread sees the interrupt and closes its lifeline."""
+    with ThreadPoolExecutor(max_workers=1) as pool:
+        under_way = pool.submit(run_forked, held.spec, held.data)
+        _until(lambda: held.exists("started"), "the run started")
+        with monkeypatch.context() as patch:
+            patch.setattr(runner, "_kill_group", lambda pid: None)  # killpg finds no group
+            kill_running()
+            record = under_way.result(timeout=WAIT_S)
+    assert record.message == "run process killed by signal SIGKILL"
+    assert record.status == "error" and not held.exists("solved")

@@ -42,6 +42,9 @@ from aar_opt.bench.runner import accept_runs, outcome, provenance, stopping, tra
 SINGLE_THREAD_ENV = {"OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
 # distributions whose import starts a thread (OR-Tools' CP-SAT module, measured on 9.15)
 THREADED_ON_IMPORT = frozenset({"ortools"})
+# how often a run's thread looks whether its sweep was interrupted (s): Ctrl-C waits at most
+# this long for a run that the interrupt's kill missed
+STOP_POLL_S = 0.1
 # what every run imports, whatever its solver
 CORE_MODULES = ("aar_opt.bench.launcher", "aar_opt.bench.child", "aar_opt.solvers.run")
 
@@ -118,6 +121,20 @@ def forked_run(payload: dict[str, Any], results: Connection, lifeline: Connectio
     results.send_bytes(json.dumps(run_payload(payload), default=str).encode())
 
 
+def _wait_or_stop(objects: list[Any], deadline: float, lifeline: Connection) -> list[Any]:
+    """Wait until one of ``objects`` is ready or ``deadline`` (monotonic s) passes; the ones
+    ready. Once the sweep is interrupted (:func:`aar_opt.bench.runner.stopping`), close the
+    run's ``lifeline``: the run then kills its own group, also when it was launched after the
+    interrupt killed the runs under way, or before it led a group for killpg to find."""
+    while True:
+        if stopping() and not lifeline.closed:
+            lifeline.close()
+        left = deadline - time.monotonic()
+        ready = wait(objects, timeout=max(0.0, min(left, STOP_POLL_S)))
+        if ready or left <= STOP_POLL_S:
+            return ready
+
+
 def run_forked(spec: RunSpec, instance: dict[str, Any]) -> RunRecord:
     """Run ``spec`` on ``instance`` in a process forked from the server; never raises for the
     run. Past ``spec.kill_after_s`` its process group is killed with SIGKILL."""
@@ -141,14 +158,12 @@ def run_forked(spec: RunSpec, instance: dict[str, Any]) -> RunRecord:
         pid = process.pid
         assert pid is not None  # set by start()
         track(pid)
-        if stopping():  # launched as its sweep was interrupted, after the runs were killed:
-            lifeline.close()  # the run kills its group, once it leads one (killpg cannot yet)
         result = None
         try:
-            if wait([receive, process.sentinel], timeout=spec.kill_after_s) and receive.poll():
+            if _wait_or_stop([receive, process.sentinel], deadline, lifeline) and receive.poll():
                 with contextlib.suppress(EOFError, OSError):
                     result = json.loads(receive.recv_bytes())
-            wait([process.sentinel], timeout=max(0.0, deadline - time.monotonic()))
+            _wait_or_stop([process.sentinel], deadline, lifeline)
             with _poll_lock:
                 killed = process.is_alive()
         finally:
