@@ -43,6 +43,29 @@ def test_source_commit_is_head_with_a_mark_for_changed_files() -> None:
     assert provenance.source_commit().removesuffix("+dirty") == head
 
 
+def test_only_the_package_s_own_files_make_the_commit_dirty(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    # a checkout holding the package and a result store: the sweep writing into the store
+    # leaves the commit clean; a change to the package's code marks it
+    module = tmp_path / "aar_opt/bench/provenance.py"
+    module.parent.mkdir(parents=True)
+    module.write_text("# code\n")
+    (tmp_path / "results").mkdir()
+    (tmp_path / "results/runs.sqlite").write_text("rows\n")
+    git = ["git", "-C", str(tmp_path), "-c", "user.name=t", "-c", "user.email=t@t"]
+    subprocess.run([*git, "init", "-q"], check=True)
+    subprocess.run([*git, "add", "."], check=True)
+    subprocess.run([*git, "commit", "-q", "-m", "c"], check=True)
+    head = subprocess.run([*git, "rev-parse", "HEAD"], check=True, capture_output=True,
+                          text=True).stdout.strip()
+    monkeypatch.setattr(provenance, "__file__", str(module))
+    (tmp_path / "results/runs.sqlite").write_text("more rows\n")
+    assert provenance.source_commit() == head
+    module.write_text("# changed code\n")
+    assert provenance.source_commit() == head + "+dirty"
+
+
 def test_the_end_of_a_sweep_joins_its_provenance(tmp_path: Path) -> None:
     with Store(tmp_path / "runs.sqlite") as store:
         sweep_id = store.begin_sweep("2026-12-22T12:00", "aar-opt bench s.toml", "{}", "{}",

@@ -4,7 +4,8 @@ Each ``bench`` invocation stores, in its row of the store's ``sweeps`` table
 (:meth:`aar_opt.bench.store.Store.begin_sweep`), a JSON object with
 
 - ``commit``: the git commit of the ``aar_opt`` source tree, with ``+dirty`` when tracked
-  files differ from it, or ``unknown`` outside a git checkout;
+  files of the package differ from it (not the result stores a sweep writes), or
+  ``unknown`` outside a git checkout;
 - ``sweep_sha256``: the SHA-256 of the sweep file's bytes (``None`` for a sweep given on the
   command line alone);
 - ``jobs``: the runs in parallel as actually run (the CPU count when ``--jobs`` was not
@@ -104,15 +105,17 @@ def provenance_of(sweep: dict[str, Any]) -> dict[str, Any]:
 
 
 def source_commit() -> str:
-    """The git commit of the source tree this package runs from (``+dirty`` when tracked
-    files changed), or ``unknown``."""
-    root = Path(__file__).resolve().parents[2]
+    """The git commit of the source tree this package runs from (``+dirty`` when a tracked
+    file of the package itself changed: a result store the sweep writes does not count), or
+    ``unknown``."""
+    package = Path(__file__).resolve().parents[1]
+    root = package.parent
     try:
         head = subprocess.run(["git", "-C", str(root), "rev-parse", "HEAD"], check=True,
                               capture_output=True, text=True, timeout=10).stdout.strip()
         changed = subprocess.run(["git", "-C", str(root), "status", "--porcelain",
-                                  "--untracked-files=no"], check=True, capture_output=True,
-                                 text=True, timeout=10).stdout.strip()
+                                  "--untracked-files=no", "--", str(package)], check=True,
+                                 capture_output=True, text=True, timeout=10).stdout.strip()
     except (OSError, subprocess.SubprocessError):
         return "unknown"
     return head + ("+dirty" if changed else "")
