@@ -248,3 +248,17 @@ class Held(Earliest):
         result = super().solve(problem, options)
         (folder / f"{name}.solved").touch()
         return result
+
+
+HUNGRY_MIB = 300  # what Hungry's child process holds at once
+
+
+class Hungry(Earliest):
+    """:class:`Earliest` after a child process that holds :data:`HUNGRY_MIB` MiB at once (as
+    CBC does under PuLP): the run's peak memory is the child's."""
+
+    name = "hungry"
+
+    def solve(self, problem: Problem, options: SolveOptions) -> SolveResult:
+        subprocess.run(["python3", "-c", f"block = b'x' * ({HUNGRY_MIB} * 2**20)"], check=True)
+        return super().solve(problem, options)

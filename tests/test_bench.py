@@ -26,7 +26,7 @@ from aar_opt.cli import main
 from aar_opt.instance_format import instance_from_dict
 from aar_opt.options import CapacityForm, Objective, SolveOptions
 from aar_opt.solvers import registry
-from tests.harness_solvers import GATE_ENV
+from tests.harness_solvers import GATE_ENV, HUNGRY_MIB
 from tests.helpers import (
     REPO,
     agree,
@@ -340,6 +340,15 @@ def test_plan_skips_refused_combinations_and_duplicate_instances(
     assert len(plan.runs) == 2 * 2 and plan.inapplicable == 2 * 2
     assert {r.options.order for r in plan.runs} == {"free"}
     assert {r.kill_after_s for r in plan.runs} == {15.0}
+
+
+def test_a_runs_peak_memory_is_its_largest_process(tmp_path: Path, instances: Path) -> None:
+    # the solver's child process holds HUNGRY_MIB at once; the run process itself far less
+    sweep = _sweep_file(tmp_path, instances, [PLUGIN + "Hungry"])
+    store = tmp_path / "runs.sqlite"
+    assert main(["bench", str(sweep), "--store", str(store), "--quiet"]) == 0
+    peaks = [json.loads(str(row["extra"]))["peak_rss_mb"] for row in _rows(store).values()]
+    assert len(peaks) == 2 and all(HUNGRY_MIB <= peak < 2 * HUNGRY_MIB for peak in peaks)
 
 
 def test_noise_seeds_repeat_only_the_runs_that_solved_and_come_last(

@@ -1,8 +1,9 @@
 """Report section on memory: the peak resident memory of each method's run processes.
 
 Each run process records its peak resident set (:attr:`RunRecord.peak_rss_mb`, ``getrusage``'s
-``ru_maxrss``), which counts the interpreter and the libraries loaded before the run as well
-as the solve: tens of MiB of every run.
+``ru_maxrss``, or its largest child's where that is more, as CBC's under PuLP), which counts
+the interpreter and the libraries loaded before the run as well as the solve: tens of MiB of
+every run.
 """
 
 from __future__ import annotations
