@@ -499,8 +499,9 @@ def test_reference_store_resumes_with_nothing_to_redo(tmp_path: Path) -> None:
         done, solved = store.done_ids(), store.solved_ids()
         forms = {r.capacity_form for r in store.records()}
     missing = [spec for spec in plan.runs if spec.run_id not in done]
-    assert all(spec.repeat_of in done for spec in missing)  # only noise-seed runs
-    assert solved
+    # only the noise-seed runs of the runs that did not solve, which are never made
+    assert all(spec.repeat_of in done and spec.repeat_of not in solved for spec in missing)
+    assert len(missing) < len(plan.runs) / 10
     assert forms == {"interval"}
 
 
