@@ -27,6 +27,23 @@ def _number(value: float) -> float | None:
     return float(value) if math.isfinite(value) else None
 
 
+def _json_ready(value: Any) -> Any:
+    """``value`` with every non-finite number as ``None``, tuples as lists, and what JSON has
+    no type for as its text."""
+    if isinstance(value, dict):
+        return {str(key): _json_ready(item) for key, item in value.items()}
+    if isinstance(value, list | tuple):
+        return [_json_ready(item) for item in value]
+    if isinstance(value, bool | int | str) or value is None:
+        return value
+    if isinstance(value, float):
+        return _number(value)
+    try:
+        return _number(float(value))  # numpy scalars
+    except (TypeError, ValueError):
+        return str(value)
+
+
 @dataclass(frozen=True, slots=True, eq=False)
 class Result:
     """One solve, after the validator checked its schedule.
@@ -71,6 +88,10 @@ class Result:
         recomputed from the instance and the schedule alone.
     trace : tuple of TracePoint
         The anytime trace: (seconds into the solve, incumbent, bound) records.
+    extra : dict
+        The solver's own details, JSON-ready: a MILP's model size (``model``), ``bnb``'s
+        phases before its search with the seconds each took and what it found (``phases``),
+        a library's own status.
     """
 
     instance: Instance
@@ -90,6 +111,7 @@ class Result:
     schedule: Schedule | None
     validation: Validation | None
     trace: tuple[TracePoint, ...]
+    extra: dict[str, Any]
 
     @classmethod
     def _of(cls, problem: Problem, checked: CheckedRun) -> Result:
@@ -105,6 +127,7 @@ class Result:
             message=result.message, options=result.options,
             schedule=result.schedule(problem) if accepted else None,
             validation=validation if accepted else None, trace=result.trace,
+            extra=dict(result.extra),
         )
 
     @property
@@ -149,4 +172,5 @@ class Result:
             "nodes": self.nodes, "options": self.options.to_dict(), "message": self.message,
             "schedule": None if document is None else document["assignments"],
             "objectives": None if document is None else document["objectives"],
+            "extra": _json_ready(self.extra),
         }

@@ -10,11 +10,12 @@ import pytest
 import aar_opt.solvers.run as run_module
 from aar_opt.cli import main
 from aar_opt.instance_format import save_instance
-from aar_opt.options import SolveOptions
+from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.slots import Problem
 from aar_opt.solvers.base import Features, SolveResult, Status
+from aar_opt.solvers.bnb.plan import plan_for
 from aar_opt.solvers.highs import new_highs
-from tests.helpers import AT_A_PHASE_S, PERIOD_S, approx, at_a, fixture_path
+from tests.helpers import AT_A_PHASE_S, PERIOD_S, REPO, approx, at_a, fixture_path
 
 SUMMARY_FIELDS = {"status", "objective", "bound", "gap", "build_s", "solve_s", "nodes",
                   "solver", "solver_version", "chosen", "reason", "schedule", "objectives",
@@ -222,3 +223,20 @@ def test_export_cpsat_protobuf(hand_file: Path, tmp_path: Path,
     assert len(model.proto.variables) == len(parsed.variables) > 0
     solver = cp_model.CpSolver()
     assert solver.solve(model) == cp_model.OPTIMAL
+
+
+def test_bnb_json_gives_its_phases_in_the_plan_s_order(capsys: pytest.CaptureFixture[str]) -> None:
+    # the phases run are the plan's, then its search (some are skipped once the bound
+    # proves the incumbent)
+    instance = str(REPO / "instances/wave/medium/wave-n100-k2-s0.json")
+    code, summary = run_json(capsys, "solve", instance, "--solver", "bnb", "--order", "classes",
+                             "--objective", "mean_fuel", "--json")
+    assert code == 0 and summary["status"] == "optimal"
+    phases = summary["extra"]["phases"]
+    plan = plan_for(Order.CLASSES, True, Objective.MEAN_FUEL)
+    planned = [step.name for step in (*plan.build, *plan.steps)] + [plan.search]
+    names = [phase["name"] for phase in phases]
+    assert names[:3] == planned[:3] and names == [n for n in planned if n in names]
+    assert all(phase["time_s"] >= 0 for phase in phases)
+    assert sum(phase["time_s"] for phase in phases) <= summary["build_s"] + summary["solve_s"]
+    json.dumps(summary, allow_nan=False)  # plain JSON: no NaN or infinity anywhere
