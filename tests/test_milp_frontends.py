@@ -18,7 +18,7 @@ import pytest
 
 from aar_opt.model import build_model
 from aar_opt.options import Objective, Order, Sequencing, SolveOptions
-from aar_opt.solvers.base import Status
+from aar_opt.solvers.base import Status, library_limit_s
 from aar_opt.solvers.cvxpy_milp import cvxpy_problem
 from aar_opt.solvers.milp_result import (
     cbc_infeasible_at_limit,
@@ -137,8 +137,10 @@ def test_cbc_stopped_by_its_limit_proves_nothing() -> None:
     assert result.bound != options.objective.worst, result.bound
     assert result.gap > options.gap, (result.objective, result.bound)
     if result.status is Status.TIME_LIMIT_NO_SOLUTION and "infeasible" in result.message:
-        # CBC's verdict, cut short by the limit, is named for what it is
-        assert result.message == unproven_message("CBC", LIMIT_S)
+        # CBC's verdict, cut short by its limit (what the build left), is named for what it is
+        given_s = library_limit_s(options, result.build_s)
+        assert given_s is not None and given_s <= LIMIT_S
+        assert result.message == unproven_message("CBC", given_s, LIMIT_S)
 
 
 def _row_kinds(source: str, options: SolveOptions) -> tuple[int, int, int]:

@@ -33,10 +33,11 @@ def cbc_infeasible_at_limit(status: Status, limit: float | None, solve_s: float)
     return status is Status.INFEASIBLE and limit is not None and solve_s >= limit
 
 
-def unproven_message(backend: str, limit: float) -> str:
-    """The message of a run whose ``infeasible`` is not taken as a proof."""
-    return (f"{backend} reported infeasible after its {limit:g} s limit ran out; not taken "
-            "as a proof")
+def unproven_message(backend: str, limit_s: float, run_limit_s: float) -> str:
+    """The message of a run whose ``infeasible`` is not taken as a proof: the library's limit
+    ``limit_s`` ran out, what the build left of the run's ``run_limit_s`` (s)."""
+    return (f"{backend} reported infeasible after its {limit_s:.3g} s limit (the run's "
+            f"{run_limit_s:g} s less the model build) ran out; not taken as a proof")
 
 
 @dataclass(frozen=True, slots=True)

@@ -154,7 +154,7 @@ class _OrtoolsMip:
         elif (cbc_infeasible_at_limit(status, limit, solve_s) and limit is not None
               and not self.infeasible_at_limit_is_proof):
             status = Status.TIME_LIMIT_NO_SOLUTION
-            message = unproven_message(self.backend, limit)
+            message = unproven_message(self.backend, limit, options.time_limit_s)
         elif status is Status.ERROR:
             message = f"{self.backend} result status {code}"
         x = None

@@ -203,7 +203,7 @@ class PulpCbc(_PulpFrontEnd):
             f"CBC: {outcome or 'no result line in its log'} (PuLP status "
             f"{pulp.LpStatus[lp.status]})")
         if unproven and limit is not None:
-            message = unproven_message("CBC", limit)
+            message = unproven_message("CBC", limit, options.time_limit_s)
         result = milp_result(
             solver=self.name, version=self.version(), problem=problem, model=model,
             options=options, status=status, x=_values(model, variables) if status.has_schedule
