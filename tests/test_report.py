@@ -11,7 +11,8 @@ import pytest
 from aar_opt.bench.record import RunRecord
 from aar_opt.bench.store import Store
 from aar_opt.cli import main
-from aar_opt.report.analysis import analyse, best_known, disagreements, profile
+from aar_opt.report.analysis import analyse, best_known, disagreements
+from aar_opt.report.cases import profile
 from aar_opt.report.metrics import (
     counted_time_s,
     performance_profile,
@@ -91,6 +92,24 @@ def test_analysis_of_the_example() -> None:
     wrong = disagreements(analyse([*_example(), stored_run("p1", "Z", objective=101.0),
                                    stored_run("p2", "Z", status="infeasible", objective=None)]))
     assert [(r.method, r.record.instance_name) for r in wrong] == [("Z", "p1"), ("Z", "p2")]
+
+
+def test_profile_counts_each_problem_once_at_its_median_over_seeds() -> None:
+    runs = analyse([
+        # X: p1 over seeds 0-2 in 1, 9 and 2 s (median 2 s); Y: p1 once in 4 s
+        *(stored_run("p1", "X", time_s=t, seed=k) for k, t in enumerate([1.0, 9.0, 2.0])),
+        stored_run("p1", "Y", time_s=4.0),
+        # p2: X proves seed 0 in 1 s, runs out of time on seed 1: not solved; Y 3 s
+        stored_run("p2", "X", time_s=1.0),
+        stored_run("p2", "X", status="feasible", objective=110.0, time_s=20.0, seed=1),
+        stored_run("p2", "Y", time_s=3.0),
+    ])
+    names, prof = profile(runs)
+    assert names == ["X", "Y"] and prof.ratios.shape == (2, 2)
+    # p1: X 1 (2 s), Y 2 (4 s); p2: X unsolved, Y 1
+    assert np.array_equal(prof.at(1.0), [0.5, 0.5])
+    assert np.array_equal(prof.at(2.0), [0.5, 1.0])
+    assert np.array_equal(prof.at(math.inf), [0.5, 1.0])
 
 
 def test_report_files_and_numbers(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

@@ -75,21 +75,49 @@ def _speedup_example() -> list[RunRecord]:
 
 def test_speedup_per_case_with_lower_and_upper_bounds() -> None:
     runs = analyse(_speedup_example())
-    cases = {c.run.record.instance_sha: c for c in speedups(runs, "bnb", ["highs", "cpsat"])}
+    cases = {c.record.instance_sha: c for c in speedups(runs, "bnb", ["highs", "cpsat"], 1.25)}
     assert sorted(cases) == ["a", "b", "c", "d"]
     assert cases["a"].reference.method == "cpsat" and cases["a"].ratio == pytest.approx(2.0)
-    assert cases["a"].text == "2x"
+    assert cases["a"].text == "2x" and not cases["a"].noisy
     assert cases["b"].kind == ">" and cases["b"].ratio == pytest.approx(40.0)
     assert cases["b"].text == ">40x"
     assert cases["c"].kind == "<" and cases["c"].ratio == pytest.approx(0.25)
     assert cases["c"].text == "<0.25x"
     assert cases["d"].ratio is None and cases["d"].text == "-"
+    # a noise ratio of 2.5 puts case a's 2x within the noise
+    noisy = {c.record.instance_sha: c for c in speedups(runs, "bnb", ["highs", "cpsat"], 2.5)}
+    assert noisy["a"].noisy and noisy["a"].text == "2x (within noise)"
+    assert not noisy["b"].noisy  # a bound is never within the noise
+
+
+def test_speedup_takes_each_problem_once_at_its_median_over_seeds() -> None:
+    records = [
+        # bnb: seeds 0-2 at 1, 3 and 2 s (median 2 s); highs: 6, 10, 4 s (median 6 s): 3x
+        *(_record("a", "bnb", "optimal", 100.0, t, seed=k) for k, t in enumerate([1, 3, 2])),
+        *(_record("a", "highs", "optimal", 100.0, t, seed=k) for k, t in enumerate([6, 10, 4])),
+        # b: bnb proved seed 0 in 1 s and ran out of time on seed 1 (20 s counted): not
+        # proved, its median 10.5 s at least; highs proved in 5 s: an upper bound 5 / 10.5
+        _record("b", "bnb", "optimal", 100.0, 1.0),
+        _record("b", "bnb", "feasible", 100.0, 20.0, seed=1),
+        _record("b", "highs", "optimal", 100.0, 5.0),
+    ]
+    found = speedups(analyse(records), "bnb", ["highs"], 1.25)
+    assert [(c.record.instance_sha, len(c.case.runs)) for c in found] == [("a", 3), ("b", 2)]
+    a, b = found
+    assert a.ratio == pytest.approx(3.0) and a.kind == "" and not a.noisy
+    assert b.kind == "<" and b.ratio == pytest.approx(5 / 10.5)
+    # the interquartile ranges, bnb 1.5-2.5 s and highs 5-8 s, do not overlap; with highs
+    # at 2.2, 2.4 and 2.6 s they do (1.5-2.5 against 2.3-2.5): within the noise
+    close = [*records[:3], *(_record("a", "highs", "optimal", 100.0, t, seed=k)
+                             for k, t in enumerate([2.2, 2.4, 2.6]))]
+    (case,) = speedups(analyse(close), "bnb", ["highs"], 1.0)
+    assert case.ratio == pytest.approx(1.2) and case.noisy
 
 
 def test_family_speedup_is_the_ratio_of_shifted_geometric_means() -> None:
     runs = analyse(_speedup_example())
-    found = speedups(runs, "bnb", ["highs", "cpsat"])
-    wave = [c for c in found if c.run.record.family == "wave"]
+    found = speedups(runs, "bnb", ["highs", "cpsat"], 1.25)
+    wave = [c for c in found if c.record.family == "wave"]
     # shift 0: reference times 2, 20, 5 and bnb's 1, 0.5, 20; (200 / 10) ** (1/3) = 2.714,
     # neither bound since the cases hold both a > and a <
     ratio, kind = family_ratio(wave, 0.0)
@@ -99,16 +127,16 @@ def test_family_speedup_is_the_ratio_of_shifted_geometric_means() -> None:
     assert ratio == pytest.approx((378 ** (1 / 3) - 1) / (63 ** (1 / 3) - 1))
     only_lower, kind = family_ratio([c for c in wave if c.kind != "<"], 0.0)
     assert kind == ">" and only_lower == pytest.approx(math.sqrt(2 * 20 / 0.5))
-    assert family_ratio([c for c in found if c.run.record.family == "tight"], 0.0) == (None, "")
-    text = "\n".join(speedup_section(runs, ReportSpec(("bnb",), ("highs", "cpsat"), 0.0)))
+    assert family_ratio([c for c in found if c.record.family == "tight"], 0.0) == (None, "")
+    text = "\n".join(speedup_section(runs, ReportSpec(("bnb",), ("highs", "cpsat"), 0.0), 1.25))
     # wave: 3 cases, bnb proved 2, a reference 2; build ratio on case a only: 1.0 / 0.5 = 2
-    # least plain: case a's 2x, the only case both proved
-    assert "| bnb | on | wave | 3 | 2 | 2 | ~2.71x | 2 | 1 / 1 / 1 | 2x |" in text
-    assert "| bnb | on | tight | 1 | 0 | 0 | - | - | 0 / 0 / 0 | - |" in text
+    # least plain: case a's 2x, the only case both proved; none within the noise
+    assert "| bnb | on | wave | 3 | 2 | 2 | ~2.71x | 2 | 1 / 1 / 1 | 2x | 0 |" in text
+    assert "| bnb | on | tight | 1 | 0 | 0 | - | - | 0 / 0 / 0 | - | 0 |" in text
     assert "| bnb | on | all | 4 |" in text and "| all | all |" not in text
-    assert "| wave-b | total_time | fixed | on | 0 | 0.5 | highs | >20 | >40x |" in text
-    assert "| wave-c | total_time | fixed | on | 0 | >20 | highs | 5 | <0.25x |" in text
-    assert speedup_section(runs, ReportSpec(("greedy",), ("highs",))) == []
+    assert "| wave-b | total_time | fixed | on | 1 | 0.5 | highs | 1 | >20 | >40x |" in text
+    assert "| wave-c | total_time | fixed | on | 1 | >20 | highs | 1 | 5 | <0.25x |" in text
+    assert speedup_section(runs, ReportSpec(("greedy",), ("highs",)), 1.25) == []
 
 
 def _capacity_example() -> list[RunRecord]:

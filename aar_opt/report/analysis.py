@@ -1,38 +1,28 @@
 """From stored runs to the report's numbers: best known values, gaps, counted times, tables.
 
-A **problem** is an (instance, objective, order, capacity, seed) combination; its best known
-value is the best objective of any valid run on the same (instance, objective, order,
-capacity). A run is **solved** (:attr:`~aar_opt.bench.record.RunRecord.solved`) when an exact
-solver proved its result (``optimal`` or
-``infeasible``), or a heuristic returned a valid schedule. Runs a solver declared
-``not_applicable``, and a relaxation's runs (a bound, no schedule; see
+A **problem** is an (instance, objective, order, capacity) combination (a :data:`Group`); its
+best known value is the best objective of any valid run on it. A run is **solved**
+(:attr:`~aar_opt.bench.record.RunRecord.solved`) when an exact solver proved its result
+(``optimal`` or ``infeasible``), or a heuristic returned a valid schedule. Runs a solver
+declared ``not_applicable``, and a relaxation's runs (a bound, no schedule; see
 :mod:`aar_opt.report.forms`), are left out of every statistic. A method is the solver's name,
 with the sequencing and capacity forms of its run where they are not the defaults.
 """
 
 from __future__ import annotations
 
-import math
 from collections import defaultdict
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from statistics import fmean
 
-import numpy as np
-
 from aar_opt.bench.record import FAILED_STATUSES, NOT_APPLICABLE, RunRecord
 from aar_opt.options import Objective, SolveOptions
-from aar_opt.report.metrics import (
-    Profile,
-    counted_time_s,
-    performance_profile,
-    primal_gap,
-)
+from aar_opt.report.metrics import counted_time_s, primal_gap
 
 AGREEMENT_RTOL = 1e-5
 
 Group = tuple[str, str, str, bool]
-ProblemKey = tuple[str, str, str, bool, int]
 
 
 @dataclass(frozen=True, slots=True)
@@ -61,11 +51,6 @@ class AnalysedRun:
         """(instance hash, objective, order, capacity): runs sharing a best known value."""
         r = self.record
         return (r.instance_sha, r.objective_kind, r.order, r.capacity)
-
-    @property
-    def problem(self) -> ProblemKey:
-        """The group plus the seed: one row of a performance profile."""
-        return (*self.group, self.record.seed)
 
 
 def _has_value(record: RunRecord) -> bool:
@@ -108,22 +93,6 @@ def analyse(records: Sequence[RunRecord]) -> list[AnalysedRun]:
 def methods(runs: Iterable[AnalysedRun]) -> list[str]:
     """Method names in first-seen order."""
     return list(dict.fromkeys(run.method for run in runs))
-
-
-def profile(runs: Sequence[AnalysedRun], exact_only: bool = True) -> tuple[list[str], Profile]:
-    """Performance profile on counted times (unsolved = inf) over the problems every
-    profiled method was run on; heuristics left out when ``exact_only``."""
-    chosen = [run for run in runs if run.record.exact or not exact_only]
-    names = methods(chosen)
-    cells: dict[ProblemKey, dict[str, float]] = defaultdict(dict)
-    for run in chosen:
-        time_s = run.counted_s if run.solved else math.inf
-        previous = cells[run.problem].get(run.method, math.inf)
-        cells[run.problem][run.method] = min(previous, time_s)
-    complete = [key for key, by in cells.items() if len(by) == len(names)]
-    matrix = np.array([[cells[key][m] for m in names] for key in complete],
-                      dtype=np.float64).reshape(len(complete), len(names))
-    return names, performance_profile(matrix)
 
 
 def invalid_bounds(runs: Iterable[AnalysedRun]) -> list[AnalysedRun]:

@@ -25,7 +25,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from aar_opt.bench.record import SOLVED_STATUSES
 from aar_opt.report import anytime_plots, plots
-from aar_opt.report.analysis import AnalysedRun, ProblemKey, methods
+from aar_opt.report.analysis import AnalysedRun, Group, methods
 from aar_opt.report.document import number, table
 from aar_opt.report.integrals import (
     TARGET_GAP,
@@ -125,20 +125,21 @@ def _profile(rows: Sequence[AnytimeRun], slug: str, label: str, out: Path,
     from :data:`~aar_opt.report.plots.MIN_PROFILE_PROBLEMS` problems on, the exact solvers
     and the heuristics in figures of their own; the table in any case."""
     names = methods(a.run for a in rows)
-    cells: dict[ProblemKey, dict[str, float]] = defaultdict(dict)
+    cells: dict[Group, dict[str, list[float]]] = defaultdict(lambda: defaultdict(list))
     for a in rows:
-        previous = cells[a.run.problem].get(a.run.method, math.inf)
-        cells[a.run.problem][a.run.method] = min(previous, a.primal_integral)
+        cells[a.run.group][a.run.method].append(a.primal_integral)
     complete = [key for key, by in cells.items() if len(by) == len(names)]
     if len(names) < 2 or not complete:
         return []
-    prof = performance_profile(np.array([[cells[key][m] for m in names] for key in complete]))
+    prof = performance_profile(np.array([[float(np.median(cells[key][m])) for m in names]
+                                         for key in complete]))
     lines: list[str] = []
     if len(complete) < plots.MIN_PROFILE_PROBLEMS:
         lines += [f"Profile on the primal integral over {len(complete)} problems, fewer than "
                   f"{plots.MIN_PROFILE_PROBLEMS}: the table alone, no figure.", ""]
     else:
-        lines += [f"Profile on the primal integral over {len(complete)} problems, the ratios "
+        lines += [f"Profile on the primal integral (each method's median over solver seeds) over "
+                  f"{len(complete)} problems, the ratios "
                   "against the best method of each problem (heuristics included); exact "
                   "solvers and heuristics are drawn apart.", ""]
         for kind, exact in plots.CLASSES:
@@ -224,10 +225,15 @@ def problem_figure(rows: Sequence[AnytimeRun], path: Path, title: str,
 
 
 def _problem_figures(rows: Sequence[AnytimeRun], out: Path, styles: plots.Styles) -> list[str]:
-    by_problem: dict[ProblemKey, list[AnytimeRun]] = defaultdict(list)
-    for a in rows:
-        if a.run.record.exact:
-            by_problem[a.run.problem].append(a)
+    first: dict[tuple[Group, str], AnytimeRun] = {}
+    for a in rows:  # per problem and method, the run of the first solver seed
+        key = (a.run.group, a.run.method)
+        held = first.get(key)
+        if a.run.record.exact and (held is None or a.run.record.seed < held.run.record.seed):
+            first[key] = a
+    by_problem: dict[Group, list[AnytimeRun]] = defaultdict(list)
+    for (problem, _), a in first.items():
+        by_problem[problem].append(a)
     chosen = sorted((group for group in by_problem.values() if len(group) > 1),
                     key=lambda g: (-len(g), -g[0].run.record.n_receivers,
                                    g[0].run.record.instance_name))[:MAX_PROBLEM_FIGURES]
@@ -235,7 +241,7 @@ def _problem_figures(rows: Sequence[AnytimeRun], out: Path, styles: plots.Styles
     for k, group in enumerate(chosen, start=1):
         r = group[0].run.record
         title = (f"{r.instance_name} (n = {r.n_receivers}), {r.objective_kind}, {r.order}, "
-                 f"capacity {'on' if r.capacity else 'off'}, seed {r.seed}")
+                 f"capacity {'on' if r.capacity else 'off'}, first solver seed")
         name = f"gap_over_time-problem-{k}.png"
         problem_figure(group, out / name, f"Primal gap over time, exact solvers\n{title}",
                        styles)

@@ -18,13 +18,12 @@ from aar_opt.report.analysis import (
     disagreements,
     fuel_indexes,
     invalid_bounds,
-    profile,
     settings_label,
 )
 from aar_opt.report.anytime import anytime_section
 from aar_opt.report.bound_curves import open_problem_figures
 from aar_opt.report.capacity import capacity_join_section
-from aar_opt.report.cases import cases, distinct_runs, noise_ratio
+from aar_opt.report.cases import cases, distinct_runs, noise_ratio, profile
 from aar_opt.report.document import number, table, to_html
 from aar_opt.report.forms import capacity_form_section, relaxation_section
 from aar_opt.report.header import header_lines
@@ -61,7 +60,9 @@ def _profile_section(runs: Sequence[AnalysedRun], out: Path) -> list[str]:
     lines = [
         "## Performance profiles", "",
         "Dolan–Moré profiles of the exact solvers, one per setting, on the problems (instance, "
-        "objective, order, capacity, seed) that each of them ran: rho(tau) is the fraction of "
+        "objective, order, capacity) that each of them ran, a solver's time on a problem being "
+        "its median over solver seeds, and a problem solved when every seed's run proved it: "
+        "rho(tau) is the fraction of "
         "problems a solver solved within tau times the fastest solver's time; unsolved "
         "problems never count: a curve ends at the right edge, marked `unsolved`, at the "
         "fraction its solver solved. Heuristics are left out (they do not prove optimality). "
@@ -227,7 +228,7 @@ def write_report(store_path: str | Path, out_dir: str | Path, fmt: str = "md",
     lines = [
         *header_lines(records, sweeps, command), *harness_section(records, sweeps),
         *notes_section(records, specs),
-        *(line for spec in specs for line in speedup_section(runs, spec)),
+        *(line for spec in specs for line in speedup_section(runs, spec, noise)),
         *capacity_join_section(runs), *heuristic_gap_section(runs),
         *summary_section(settings, _named_shift_s(specs), _largest_limit_s(records), noise),
         *_profile_section(runs, out),

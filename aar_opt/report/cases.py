@@ -35,7 +35,8 @@ from typing import Any
 import numpy as np
 
 from aar_opt.bench.provenance import provenance_of
-from aar_opt.report.analysis import AnalysedRun, Group
+from aar_opt.report.analysis import AnalysedRun, Group, methods
+from aar_opt.report.metrics import Profile, performance_profile
 
 DEFAULT_NOISE_RATIO = 1.25  # no repeats and no calibration: a quarter, as two loaded cores give
 MIN_TIME_S = 1e-3  # the clock's useful resolution for a whole run (s)
@@ -88,6 +89,12 @@ class Case:
         return sum(run.solved for run in self.runs)
 
     @property
+    def proved(self) -> bool:
+        """Whether every run solved the problem (the rule of the tables, the profiles and the
+        speed-ups)."""
+        return self.solved == len(self.runs)
+
+    @property
     def typical(self) -> AnalysedRun:
         """The run of median time (the lower middle one for an even count)."""
         return self.runs[(len(self.runs) - 1) // 2]
@@ -107,11 +114,26 @@ def cases(runs: Iterable[AnalysedRun]) -> list[Case]:
             for (problem, method), found in grouped.items()]
 
 
+def profile(runs: Sequence[AnalysedRun], exact_only: bool = True) -> tuple[list[str], Profile]:
+    """Performance profile over the problems every profiled method ran, one row per problem:
+    a method's time is its case's median (s), infinite when the case is not
+    :attr:`~Case.proved`; heuristics left out when ``exact_only``."""
+    chosen = [run for run in runs if run.record.exact or not exact_only]
+    names = methods(chosen)
+    cells: dict[Group, dict[str, float]] = defaultdict(dict)
+    for case in cases(chosen):
+        cells[case.problem][case.method] = case.median_s if case.proved else math.inf
+    complete = [key for key, by in cells.items() if len(by) == len(names)]
+    matrix = np.array([[cells[key][m] for m in names] for key in complete],
+                      dtype=np.float64).reshape(len(complete), len(names))
+    return names, performance_profile(matrix)
+
+
 def measured_noise_ratio(found: Sequence[Case]) -> tuple[float, int] | None:
     """The median slowest-over-fastest time ratio of the cases with two or more runs that all
     solved, and how many such cases; ``None`` without any."""
     ratios = [max(c.times_s) / max(min(c.times_s), MIN_TIME_S) for c in found
-              if len(c.runs) >= 2 and c.solved == len(c.runs)]
+              if len(c.runs) >= 2 and c.proved]
     return (float(median(ratios)), len(ratios)) if ratios else None
 
 
@@ -153,6 +175,6 @@ def difficulty(found: Iterable[Case]) -> dict[Group, str]:
     proved: dict[Group, list[bool]] = defaultdict(list)
     for case in found:
         if case.exact:
-            proved[case.problem].append(case.solved == len(case.runs))
+            proved[case.problem].append(case.proved)
     return {problem: EASY if all(flags) else MEDIUM if any(flags) else HARD
             for problem, flags in proved.items()}

@@ -63,7 +63,7 @@ def _status(case: Case) -> str:
 
 
 def _against(case: Case, fastest: Case | None, noise: float) -> str:
-    if fastest is None or not case.exact or case.solved < len(case.runs):
+    if fastest is None or not case.exact or not case.proved:
         return ""  # heuristics prove nothing: no ratio to a proof
     if case is fastest:
         return "fastest"
@@ -91,7 +91,7 @@ def problem_rows(found: Sequence[Case], noise: float) -> list[list[object]]:
 
     for problem, mine in sorted(by_problem.items(), key=order):
         mine.sort(key=lambda c: (not c.exact, c.median_s, c.method))
-        solved = [c for c in mine if c.exact and c.solved == len(c.runs)]
+        solved = [c for c in mine if c.exact and c.proved]
         fastest = min(solved, key=lambda c: c.median_s) if solved else None
         record = mine[0].runs[0].record
         size = model_size(mine)

@@ -63,7 +63,7 @@ def summary_rows(found: Sequence[Case], members: Sequence[str], problems: Sequen
     for method in members:
         mine = [c for c in found if c.method == method and c.problem in chosen]
         failed = sum(any(r.record.status in FAILED_STATUSES for r in c.runs) for c in mine)
-        solved = sum(c.solved == len(c.runs) for c in mine)
+        solved = sum(c.proved for c in mine)
         sgm = shifted_geomean([c.median_s for c in mine], shift_s)
         counted.append((sgm, method, len(mine), solved, failed))
     counted.sort()
