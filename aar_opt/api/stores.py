@@ -140,7 +140,7 @@ def _opened(store: str | Path) -> Iterator[Store]:
 
 
 def write_report(store: str | Path, out_dir: str | Path, format: str = "md", *,
-                 command: str | None = None) -> Path:
+                 baseline: str | Path | None = None, command: str | None = None) -> Path:
     """Write the benchmark report of a store (``aar-opt report``): ``report.md`` (or
     ``report.html``), its PNG plots and ``anytime.csv`` into ``out_dir``.
 
@@ -152,6 +152,9 @@ def write_report(store: str | Path, out_dir: str | Path, format: str = "md", *,
         The folder to write into (created if missing).
     format : str
         ``md`` or ``html``.
+    baseline : path, optional
+        Another store of the same sweep (at another commit, say): a section compares each
+        method's results and times on the problems both stores ran.
     command : str, optional
         The command the report's header gives for rebuilding it; by default this call.
 
@@ -163,13 +166,14 @@ def write_report(store: str | Path, out_dir: str | Path, format: str = "md", *,
     Raises
     ------
     InputError
-        No such store, a store with no run, an unknown format.
+        No such store (or baseline), a store with no run, an unknown format.
     """
     from aar_opt.report.build import write_report as _write_report
 
     if command is None:
         arguments = [repr(str(store)), repr(str(out_dir))]
         arguments += [f"format={format!r}"] if format != "md" else []
+        arguments += [f"baseline={str(baseline)!r}"] if baseline is not None else []
         command = f"aar_opt.write_report({', '.join(arguments)})"
     with input_errors():
-        return _write_report(store, out_dir, format, command=command)
+        return _write_report(store, out_dir, format, command=command, baseline=baseline)

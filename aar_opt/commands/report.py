@@ -1,7 +1,8 @@
 """``aar-opt report --store RESULTS.sqlite -o DIR [--format md|html]``: the benchmark report.
 
 ``--export-csv FILE`` and ``--export-parquet FILE`` also write the runs table as flat files
-(either may be given without ``-o``).
+(either may be given without ``-o``). ``--baseline OTHER.sqlite`` adds a section comparing the
+store with another store of the same sweep (:mod:`aar_opt.report.baseline`).
 """
 
 from __future__ import annotations
@@ -25,6 +26,8 @@ def register(subparsers: Any) -> None:
     parser.add_argument("--store", required=True, help="SQLite result store of aar-opt bench")
     parser.add_argument("-o", "--output", metavar="DIR", help="folder for the report and plots")
     parser.add_argument("--format", choices=FORMATS, default="md", help="report format")
+    parser.add_argument("--baseline", metavar="STORE",
+                        help="another store of the same sweep to compare with (before/after)")
     parser.add_argument("--export-csv", metavar="FILE", help="write every run to a CSV file")
     parser.add_argument("--export-parquet", metavar="FILE",
                         help="write every run to a Parquet file")
@@ -48,9 +51,11 @@ def run(args: argparse.Namespace) -> int:
     if args.output:
         words = ["aar-opt", "report", "--store", args.store, "-o", args.output]
         words += ["--format", args.format] if args.format != "md" else []
+        words += ["--baseline", args.baseline] if args.baseline else []
         for flag, value in (("--export-csv", args.export_csv),
                             ("--export-parquet", args.export_parquet)):
             words += [flag, value] if value else []
-        path = write_report(args.store, args.output, args.format, command=shlex.join(words))
+        path = write_report(args.store, args.output, args.format, baseline=args.baseline,
+                            command=shlex.join(words))
         print(f"report written to {path}")
     return 0

@@ -7,6 +7,7 @@ import math
 import re
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 from aar_opt.bench.record import FAILED_STATUSES, RunRecord
 from aar_opt.bench.store import Store
@@ -21,6 +22,7 @@ from aar_opt.report.analysis import (
     settings_label,
 )
 from aar_opt.report.anytime import anytime_section
+from aar_opt.report.baseline import baseline_section
 from aar_opt.report.bound_curves import open_problem_figures
 from aar_opt.report.capacity import capacity_join_section
 from aar_opt.report.cases import cases, distinct_runs, noise_ratio, profile
@@ -205,21 +207,32 @@ def _largest_limit_s(records: Sequence[RunRecord]) -> float | None:
     return max(limits) if limits else None
 
 
+def _read_store(path: str | Path) -> tuple[list[RunRecord], list[dict[str, Any]]]:
+    """The runs and sweeps of a store; :class:`ValueError` when it is missing or empty."""
+    if not Path(path).exists():
+        raise ValueError(f"{path}: no such store")
+    with Store(path, read_only=True) as store:
+        records, sweeps = store.records(), store.sweeps()
+    if not records:
+        raise ValueError(f"{path}: the store holds no run")
+    return records, sweeps
+
+
 def write_report(store_path: str | Path, out_dir: str | Path, fmt: str = "md",
-                 command: str = "") -> Path:
+                 command: str = "", baseline: str | Path | None = None) -> Path:
     """Write ``report.md`` (or ``report.html``) and its PNG plots into ``out_dir``.
 
     The header lists the ``bench`` commands recorded in the store and ``command`` (the one
     that writes the report, when given). Every section counts one run per problem, method
-    and solver seed (:func:`aar_opt.report.cases.distinct_runs`).
+    and solver seed (:func:`aar_opt.report.cases.distinct_runs`). With ``baseline``, another
+    store of the same sweep (made at another commit, say), a section compares the two
+    (:mod:`aar_opt.report.baseline`).
     """
     if fmt not in FORMATS:
         raise ValueError(f"format {fmt!r} is not one of {', '.join(FORMATS)}")
     out = Path(out_dir)
-    with Store(store_path, read_only=True) as store:
-        records, sweeps = store.records(), store.sweeps()
-    if not records:
-        raise ValueError(f"{store_path}: the store holds no run")
+    records, sweeps = _read_store(store_path)
+    before_records, before_sweeps = ([], []) if baseline is None else _read_store(baseline)
     out.mkdir(parents=True, exist_ok=True)
     runs = distinct_runs(analyse(records))
     specs = stored_report_specs(sweeps)
@@ -229,6 +242,9 @@ def write_report(store_path: str | Path, out_dir: str | Path, fmt: str = "md",
         *header_lines(records, sweeps, command), *harness_section(records, sweeps),
         *notes_section(records, specs),
         *(line for spec in specs for line in speedup_section(runs, spec, noise)),
+        *([] if baseline is None else baseline_section(
+            runs, distinct_runs(analyse(before_records)), baseline, before_sweeps, sweeps,
+            noise)),
         *capacity_join_section(runs), *heuristic_gap_section(runs),
         *summary_section(settings, _named_shift_s(specs), _largest_limit_s(records), noise),
         *_profile_section(runs, out),
