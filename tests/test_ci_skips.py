@@ -35,7 +35,7 @@ def test_runs():
     pass
 '''
 SETUP = "rm -rf .venv"
-TESTS = ".venv/bin/pytest -q"  # the end of the README's test command, as .ci/run has it
+TESTS = ".venv/bin/pytest -q -n auto"  # the end of the README's test command, as .ci/run has it
 LINTERS = (".venv/bin/ruff check .", ".venv/bin/mypy aar_opt")
 RUN_S = 120.0  # a pytest run of four tests; never near this unless something hangs
 
