@@ -16,7 +16,7 @@ from typing import Any
 import pytest
 
 from aar_opt.options import SolveOptions
-from aar_opt.solvers.base import Status
+from aar_opt.solvers.base import SolveResult, Status
 from aar_opt.solvers.highs import new_highs
 from aar_opt.solvers.registry import get_solver
 from tests.helpers import problem_of, solver_param
@@ -26,11 +26,12 @@ THREADS = 2  # not the default (1): a count left unset, or fixed at 1, is seen
 TIME_LIMIT_S = 60.0  # far above what these take: each one proves its optimum
 
 
-def _solve(name: str, trace: bool = True) -> None:
+def _solve(name: str, trace: bool = True) -> SolveResult:
     """Solve the small instance with ``name`` on :data:`THREADS` threads, to optimality."""
     options = SolveOptions(threads=THREADS, time_limit_s=TIME_LIMIT_S, trace=trace)
     result = get_solver(name).solve(problem_of(SMALL), options)
     assert result.status is Status.OPTIMAL, (result.status, result.message)
+    return result
 
 
 def _spy(monkeypatch: pytest.MonkeyPatch, owner: Any, method: str,
@@ -100,11 +101,13 @@ def test_threads_reach_ortools_cbc(name: str, monkeypatch: pytest.MonkeyPatch,
     # CBC logs the command line it was given, with the output on; without the trace the
     # front end neither turns it on nor captures it
     _spy(monkeypatch, pywraplp.Solver, "Solve", lambda solver, *_: solver.EnableOutput())
-    _solve(name, trace=False)
+    result = _solve(name, trace=False)
     log = capfd.readouterr().out
     (line,) = [line for line in log.splitlines() if line.startswith("command line - ")]
     words = line.split()
     assert words[words.index("-threads") + 1] == str(THREADS), line
     # and this CBC, built without threads, refuses the command (PuLP's CBC takes it): it
-    # runs on one thread whatever the count, which a build that takes it will show here
+    # runs on one thread whatever the count, which a build that takes it will show here;
+    # the run says so
     assert "No match for threads" in log
+    assert result.extra["threads_set"] is False

@@ -84,6 +84,8 @@ class _OrtoolsMip:
     backend = ""
     bound_without_incumbent = True
     infeasible_at_limit_is_proof = True
+    # whether the backend runs the thread count the wrapper accepts (``extra.threads_set``)
+    takes_threads = True
     features = MILP_FEATURES
     install_hint = INSTALL_HINT
     packages = ("ortools",)
@@ -123,7 +125,8 @@ class _OrtoolsMip:
         if error:
             return no_schedule(self.name, version, Status.ERROR, options,
                                f"{self.backend} rejects the model: {error}", build_s=build_s)
-        extra: dict[str, Any] = {"threads_set": bool(solver.SetNumThreads(options.threads))}
+        accepted = bool(solver.SetNumThreads(options.threads))
+        extra: dict[str, Any] = {"threads_set": accepted and self.takes_threads}
         seed_text = self._seed_parameters(options.seed)
         if seed_text:
             extra["seed_set"] = bool(solver.SetSolverSpecificParametersAsString(seed_text))
@@ -193,3 +196,6 @@ class OrtoolsCbc(_OrtoolsMip):
     # Stopped by its limit early in the search, the wrapper's CBC can report "infeasible" on
     # a feasible model (seen on instances/wave/medium/wave-n200-k4-s0.json at 0.3 s).
     infeasible_at_limit_is_proof = False
+    # The wrapper accepts a thread count and passes "-threads N" on, but this CBC, built
+    # without threads, answers "No match for threads" and runs on one thread.
+    takes_threads = False
