@@ -257,24 +257,24 @@ class Store:
 
     def records(self, with_traces: bool = True) -> list[RunRecord]:
         """Every stored run, with its trace unless ``with_traces`` is off, ordered by instance
-        name, solver and start time."""
+        name, solver and start time: the rows of :meth:`runs_table` (the one way runs are
+        read, for the report and for the frames alike)."""
         traces = self.traces() if with_traces else {}
-        rows = self._db.execute(f"SELECT * FROM runs ORDER BY {RUN_ORDER}")
-        unset = dict.fromkeys(COLUMNS)  # columns a store older than them lacks
-        return [RunRecord.from_row(unset | dict(row), traces.get(row["run_id"], ()))
-                for row in rows]
+        return [RunRecord.from_row(row, traces.get(row["run_id"], ()))
+                for row in self.runs_table().to_pylist()]
 
     def solved_ids(self) -> set[str]:
         """Run ids of the stored runs that solved (:attr:`RunRecord.solved`)."""
         return {record.run_id for record in self.records(with_traces=False) if record.solved}
 
     def traces(self) -> dict[str, tuple[TracePoint, ...]]:
-        """The stored trace of each run, records in the order written (of time); ``NULL``
-        read as NaN."""
+        """The stored trace of each run (the rows of :meth:`traces_table`), records in the
+        order written (of time); ``NULL`` read as NaN."""
+        table = self.traces_table()
         found: dict[str, list[TracePoint]] = defaultdict(list)
-        if "traces" not in self._tables():  # a store written before traces were kept
-            return {}
-        for run, t_s, incumbent, bound in self._db.execute(_TRACES_QUERY):
+        columns = (table.column(name).to_pylist() for name in ("run_id", "t_s", "incumbent",
+                                                               "bound"))
+        for run, t_s, incumbent, bound in zip(*columns, strict=True):
             found[run].append(TracePoint(t_s, _nan(incumbent), _nan(bound)))
         return {run: tuple(points) for run, points in found.items()}
 
