@@ -39,7 +39,7 @@ def solve(instance: InstanceLike, solver: str = "auto", objective: Objective | s
           order: Order | str = "fixed", capacity: bool = True, time_limit: float | None = None,
           threads: int = 1, seed: int = 0, gap: float = DEFAULT_GAP, *,
           sequencing: Sequencing | str = "disaggregated",
-          capacity_form: CapacityForm | str = "interval") -> Result:
+          capacity_form: CapacityForm | str = "interval", watchdog: bool = False) -> Result:
     """Solve ``instance`` with one solver; the schedule is checked by the validator.
 
     Parameters
@@ -64,6 +64,12 @@ def solve(instance: InstanceLike, solver: str = "auto", objective: Objective | s
     sequencing, capacity_form : str
         The MILP's row forms of C3 (``aggregated``/``disaggregated``) and C4
         (``interval``/``cumulative``); the other solvers state them their own way.
+    watchdog : bool
+        Run the solve in a forked child process, killed once past ``time_limit`` (plus 5 % of
+        it and 1 s) if its library has not stopped (HiGHS checks its limit rarely in presolve):
+        the result is then ``time_limit_no_solution`` with the bound the solve had traced.
+        ``aar-opt solve`` sets it; in a process with threads of its own (a notebook), forking
+        is less safe.
 
     Returns
     -------
@@ -102,7 +108,7 @@ def solve(instance: InstanceLike, solver: str = "auto", objective: Objective | s
             raise TypeError(f"solver {solver!r} must be a solver name")
         problem = build_problem(checked_instance)
         # run.solve turns a crashing solver into an error result: what escapes is the name
-        checked = run.solve(problem, solver, options)
+        checked = run.solve(problem, solver, options, watched=watchdog)
     if not checked.applies:
         raise NotApplicableError(Result._of(problem, checked))
     return Result._of(problem, checked)

@@ -7,6 +7,10 @@ The command is :func:`aar_opt.api.solve`: every schedule goes through the valida
 it is printed or written. Exit status 0 for a schedule or a proof of infeasibility, 1 for no
 result (error, time limit without schedule, a solver that does not apply to the options: an
 ``error`` answer whose message says why), 2 for bad input.
+
+With ``--time-limit`` the solve runs under the watchdog (:mod:`aar_opt.solvers.watchdog`): a
+library that does not stop on its limit is killed past the limit plus 5 % and 1 s, and the
+answer is ``time_limit_no_solution`` with the bound it had traced.
 """
 
 from __future__ import annotations
@@ -81,7 +85,7 @@ def run(args: argparse.Namespace) -> int:
 
     try:
         result = solve(args.instance, args.solver, **model_arguments(args),
-                       **limit_arguments(args))
+                       **limit_arguments(args), watchdog=True)
     except NotApplicableError as refused:  # SPEC §9: no result, exit 1, the reason printed
         result = refused.result
     summary = result.to_dict()

@@ -22,6 +22,7 @@ from aar_opt.slots import Problem
 from aar_opt.solvers.base import SolveResult, Status, no_schedule
 from aar_opt.solvers.registry import get_solver
 from aar_opt.solvers.trace import end_trace
+from aar_opt.solvers.watchdog import watched_solve
 from aar_opt.validate import Validation, validate
 
 logger = logging.getLogger(__name__)
@@ -85,19 +86,23 @@ def with_end_trace(result: SolveResult) -> SolveResult:
     return result.replace(trace=end_trace(result.solve_s, result.objective, result.bound))
 
 
-def solve(problem: Problem, solver_name: str, options: SolveOptions) -> CheckedRun:
+def solve(problem: Problem, solver_name: str, options: SolveOptions,
+          watched: bool = False) -> CheckedRun:
     """Solve ``problem`` with the named solver and check the result.
 
     An unavailable solver or one that refuses the options returns an ``error`` result with
     the reason (install hint, unsupported option). A receiver without any allowed slot makes
     the result ``infeasible`` with the diagnosis, whichever solver was named. Every result
-    has a trace (:func:`with_end_trace`).
+    has a trace (:func:`with_end_trace`). ``watched``: the solve runs in a child process
+    killed once past its time limit (:mod:`aar_opt.solvers.watchdog`), for a caller that
+    must return near the limit whatever the library does.
     """
-    checked = _solve(problem, solver_name, options)
+    checked = _solve(problem, solver_name, options, watched)
     return dataclasses.replace(checked, result=with_end_trace(checked.result))
 
 
-def _solve(problem: Problem, solver_name: str, options: SolveOptions) -> CheckedRun:
+def _solve(problem: Problem, solver_name: str, options: SolveOptions,
+           watched: bool) -> CheckedRun:
     solver = get_solver(solver_name)
     if not solver.is_available():
         return CheckedRun(no_schedule(solver_name, "", Status.ERROR, options,
@@ -115,7 +120,8 @@ def _solve(problem: Problem, solver_name: str, options: SolveOptions) -> Checked
                                                  options))
     started = time.perf_counter()
     try:
-        result = solver.solve(problem, options)
+        result = (watched_solve(solver, solver_name, problem, options) if watched
+                  else solver.solve(problem, options))
     except Exception as error:  # a crashing solver is a recorded failed run
         logger.debug("solver %s raised", solver_name, exc_info=True)
         trace = traceback.format_exc(limit=3)

@@ -23,6 +23,9 @@ logger = logging.getLogger(__name__)
 BOUND_SAMPLE_S = 0.05
 """Least seconds between two bound-only records: finer samples add rows, not information."""
 
+_sinks: list[Callable[[TracePoint], None]] = []
+"""Where every record of this process also goes as it is made (:func:`stream_records`)."""
+
 F = TypeVar("F", bound=Callable[..., Any])
 
 
@@ -103,7 +106,10 @@ class TraceRecorder:
             self._append(now)
 
     def _append(self, now: float) -> None:
-        self._points.append(TracePoint(now, self._incumbent, self._bound))
+        point = TracePoint(now, self._incumbent, self._bound)
+        self._points.append(point)
+        for sink in _sinks:
+            sink(point)
 
     def finish(self, incumbent: float, bound: float, t_s: float | None = None) -> \
             tuple[TracePoint, ...]:
@@ -141,6 +147,13 @@ class TraceRecorder:
                 self.callback_s += self._clock() - started
 
         return cast(F, wrapper)
+
+
+def stream_records(sink: Callable[[TracePoint], None]) -> None:
+    """Send every record any recorder of this process makes from now on to ``sink`` too, as
+    it is made (a watchdog's child sends them to its parent:
+    :mod:`aar_opt.solvers.watchdog`)."""
+    _sinks.append(sink)
 
 
 def end_trace(solve_s: float, incumbent: float, bound: float) -> tuple[TracePoint, ...]:
