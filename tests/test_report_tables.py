@@ -16,6 +16,7 @@ from aar_opt.report.cases import (
     EASY,
     HARD,
     MEDIUM,
+    NOISE_FLOOR_S,
     calibration_ratio,
     cases,
     difficulty,
@@ -78,6 +79,12 @@ def test_within_noise_by_interquartile_overlap_or_by_the_measured_ratio() -> Non
     assert measured_noise_ratio(found) == (pytest.approx(1.2), 3)
     a2, b2, c2 = (_case(found, m, "p2") for m in "ABC")
     assert within_noise(a2, b2, 1.2) and not within_noise(a2, c2, 1.2)
+    # below the floor any ratio is noise: 2 ms against 15 ms (7.5x), but not 2 ms against 30
+    tiny = cases(analyse([stored_run("p3", "A", time_s=0.002), stored_run("p3", "B", time_s=0.015),
+                          stored_run("p3", "C", time_s=0.030)]))
+    a3, b3, c3 = (_case(tiny, m, "p3") for m in "ABC")
+    assert NOISE_FLOOR_S == 0.02
+    assert within_noise(a3, b3, 1.2) and not within_noise(a3, c3, 1.2)
 
 
 def test_noise_falls_back_on_the_calibration_spread() -> None:

@@ -28,7 +28,7 @@ import numpy as np
 
 from aar_opt.bench.provenance import provenance_of
 from aar_opt.report.analysis import AGREEMENT_RTOL, AnalysedRun, Group, settings_label
-from aar_opt.report.cases import Case, cases, within_noise
+from aar_opt.report.cases import Case, cases, noise_rule, within_noise
 from aar_opt.report.document import number, table
 
 SAME, DIFFERS, OPEN = "same", "differs", "open"
@@ -146,9 +146,8 @@ def baseline_section(runs: Sequence[AnalysedRun], baseline: Sequence[AnalysedRun
         f"objectives within a relative {AGREEMENT_RTOL:g}, or both infeasible) and how many "
         "differ; how many each store proved (every run solved); and on the problems both "
         "proved, this store's median time over the baseline's (below 1x: faster now): the "
-        "geometric mean, the range, and how many ratios are within the noise (overlapping "
-        "interquartile ranges, or for single runs a ratio under "
-        f"{number(noise, 3)}), faster or slower beyond it.", "",
+        f"geometric mean, the range, and how many ratios are within the noise "
+        f"({noise_rule(noise)}), faster or slower beyond it.", "",
     ]
     if not found:
         return [*lines, "No method ran a problem in both stores.", ""]

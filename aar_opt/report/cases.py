@@ -11,11 +11,12 @@ A case's time is the **median** of its runs' counted times (``AnalysedRun.counte
 plus solve when solved, the limit otherwise), its spread the **interquartile range** (numpy's
 linear quantiles; zero for one run).
 
-**Noise**: two cases' times are within the noise when their interquartile ranges overlap,
-where both have two runs or more; otherwise when the slower is less than :func:`noise_ratio`
-times the faster. That ratio is measured on the store itself: the median, over the cases with
-two or more runs that all solved, of the slowest run's time over the fastest's; without such
-cases it is the spread of the sweep's calibration workload
+**Noise**: two cases' times are within the noise when their medians differ by less than
+:data:`NOISE_FLOOR_S` (a few of a loaded scheduler's time slices), or when their interquartile
+ranges overlap, where both have two runs or more; otherwise when the slower is less than
+:func:`noise_ratio` times the faster. That ratio is measured on the store itself: the
+median, over the cases with two or more runs that all solved, of the slowest run's time over
+the fastest's; without such cases it is the spread of the sweep's calibration workload
 (:mod:`aar_opt.bench.provenance`); without either, :data:`DEFAULT_NOISE_RATIO`.
 
 Each problem gets a **difficulty label** from its exact runs: ``easy`` when every exact
@@ -40,6 +41,9 @@ from aar_opt.report.metrics import Profile, performance_profile
 
 DEFAULT_NOISE_RATIO = 1.25  # no repeats and no calibration: a quarter, as two loaded cores give
 MIN_TIME_S = 1e-3  # the clock's useful resolution for a whole run (s)
+# below this difference (s) two times are within the noise whatever their ratio: on this
+# project's two loaded cores a 2 ms dp solve took 12 to 14 ms in 2 of 10 runs
+NOISE_FLOOR_S = 0.02
 EASY, MEDIUM, HARD = "easy", "medium", "hard"
 
 
@@ -160,9 +164,17 @@ def noise_ratio(found: Sequence[Case], sweeps: Sequence[dict[str, Any]]) -> tupl
     return DEFAULT_NOISE_RATIO, "no repeats and no calibration in the store: a default"
 
 
+def noise_rule(ratio: float) -> str:
+    """The rule of :func:`within_noise` in words, for a report's text."""
+    return (f"medians less than {NOISE_FLOOR_S * 1e3:g} ms apart, overlapping interquartile "
+            f"ranges, or for single runs a ratio under {ratio:.3g}")
+
+
 def within_noise(a: Case, b: Case, ratio: float) -> bool:
     """Whether the difference between the times of ``a`` and ``b`` is within the noise
     (see the module docstring)."""
+    if abs(a.median_s - b.median_s) < NOISE_FLOOR_S:
+        return True
     if len(a.runs) >= 2 and len(b.runs) >= 2:
         (a1, a3), (b1, b3) = a.quartiles_s, b.quartiles_s
         return a1 <= b3 and b1 <= a3

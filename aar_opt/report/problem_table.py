@@ -20,7 +20,7 @@ from collections import Counter
 from collections.abc import Sequence
 
 from aar_opt.report.analysis import Group
-from aar_opt.report.cases import Case, difficulty, within_noise
+from aar_opt.report.cases import Case, difficulty, noise_rule, within_noise
 from aar_opt.report.document import number, table
 
 GAP_ZERO = 1e-9  # a final gap below this is round-off of a proof: shown as 0 %
@@ -126,8 +126,8 @@ def problem_section(settings: Sequence[tuple[str, list[Case]]], noise: float,
         "(bound), the final gap and the gap to the best known value of the problem, in per "
         "cent; objectives in their own units (s for times, kg for "
         "fuel). The last column gives an exact solver's solved time over the fastest proof's; "
-        f"\"within noise\" marks a difference below the noise: overlapping interquartile "
-        f"ranges, or for single runs a ratio under {number(noise, 3)} ({noise_source}).", "",
+        f"\"within noise\" marks a difference below the noise: {noise_rule(noise)} "
+        f"({noise_source}).", "",
     ]
     for label, found in settings:
         lines += [f"### {label}", "", table(HEADERS, problem_rows(found, noise), left=9), ""]

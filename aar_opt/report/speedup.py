@@ -32,7 +32,7 @@ import numpy as np
 
 from aar_opt.bench.record import RunRecord
 from aar_opt.report.analysis import AnalysedRun, Group
-from aar_opt.report.cases import Case, cases, within_noise
+from aar_opt.report.cases import Case, cases, noise_rule, within_noise
 from aar_opt.report.document import number, table
 from aar_opt.report.metrics import shifted_geomean
 from aar_opt.report.spec import ReportSpec
@@ -167,8 +167,7 @@ def speedup_section(runs: Sequence[AnalysedRun], spec: ReportSpec, noise: float)
         "(the limit counts). `>` before a speed-up: only the method proved the problem (a "
         "lower bound); `<`: the method did not prove it and a reference method did (an upper "
         "bound); `-`: neither proved it; `(within noise)`: the two times are within the noise "
-        f"(overlapping interquartile ranges, or for single runs a ratio under "
-        f"{number(noise, 3)}). Per "
+        f"({noise_rule(noise)}). Per "
         "capacity setting and family: shifted geometric mean "
         f"(shift {spec.shift_s:g} s) of the reference times "
         "over that of the method's times on the cases with a ratio, a bound when its cases "
