@@ -52,11 +52,16 @@ def _now() -> list[RunRecord]:
 
 
 def test_pairs_match_results_and_time_ratios() -> None:
+    # g: seed 0 as before, 1 s; seeds 1 and 2, which the baseline lacks, 5 s: compared on
+    # seed 0 alone, 1x
+    now = [*_now(), *_seeds("g", "bnb", [1.0, 5.0, 5.0])]
+    before = [*_before(), stored_run("g", "bnb", time_s=1.0)]
     found = {p.now.typical.record.instance_name: p
-             for p in pairs(analyse(_now()), analyse(_before()), 1.25)}
-    assert sorted(found) == ["a", "b", "c", "d", "e", "f"]
+             for p in pairs(analyse(now), analyse(before), 1.25)}
+    assert sorted(found) == ["a", "b", "c", "d", "e", "f", "g"]
     assert {name: p.result for name, p in found.items()} == {
-        "a": SAME, "b": DIFFERS, "c": OPEN, "d": SAME, "e": SAME, "f": SAME}
+        "a": SAME, "b": DIFFERS, "c": OPEN, "d": SAME, "e": SAME, "f": SAME, "g": SAME}
+    assert found["g"].ratio == pytest.approx(1.0) and len(found["g"].now.runs) == 1
     assert found["a"].ratio == pytest.approx(0.5) and not found["a"].noisy
     assert found["c"].ratio is None and not found["c"].noisy
     assert found["d"].ratio == pytest.approx(1.1) and found["d"].noisy

@@ -3,7 +3,10 @@
 For a before/after study (the same sweep run at two commits, or on two machines), the report
 of the new store gets a section comparing it, method by method and problem by problem
 (:mod:`aar_opt.report.cases`: instance content hash, objective, order, capacity), with the
-baseline store's cases of the same method on the same problem.
+baseline store's cases of the same method on the same problem. Each side keeps only the runs
+of the solver seeds both stores hold: a baseline of seed 0 made side by side with the new
+store's seed 0 is compared with that run, not with noise seeds run later on a quieter or
+busier machine.
 
 - **Result**: *same* when both cases proved the problem (every run solved) with objectives
   within :data:`~aar_opt.report.analysis.AGREEMENT_RTOL` of each other (relative), or both
@@ -71,10 +74,14 @@ def pairs(runs: Sequence[AnalysedRun], baseline: Sequence[AnalysedRun],
     :func:`~aar_opt.report.cases.within_noise`."""
     before: dict[tuple[Group, str], Case] = {(c.problem, c.method): c for c in cases(baseline)}
     found = []
-    for now in cases(runs):
-        old = before.get((now.problem, now.method))
-        if old is None:
+    for case in cases(runs):
+        held = before.get((case.problem, case.method))
+        if held is None:
             continue
+        seeds = {run.record.seed for run in case.runs} & {run.record.seed for run in held.runs}
+        if not seeds:
+            continue
+        now, old = _of_seeds(case, seeds), _of_seeds(held, seeds)
         both = now.proved and old.proved
         ratio = (max(now.median_s, MIN_TIME_S) / max(old.median_s, MIN_TIME_S)
                  if both else None)
@@ -86,6 +93,12 @@ def pairs(runs: Sequence[AnalysedRun], baseline: Sequence[AnalysedRun],
         return (pair.now.method, settings_label(r), r.family, r.n_receivers, r.instance_name)
 
     return sorted(found, key=order)
+
+
+def _of_seeds(case: Case, seeds: set[int]) -> Case:
+    """``case`` with the runs of ``seeds`` only."""
+    return Case(case.problem, case.method,
+                tuple(run for run in case.runs if run.record.seed in seeds))
 
 
 def _summary_rows(found: Sequence[Pair]) -> list[list[object]]:
@@ -142,7 +155,8 @@ def baseline_section(runs: Sequence[AnalysedRun], baseline: Sequence[AnalysedRun
         "## Against the baseline store", "",
         f"Baseline: `{baseline_path}`, {len(baseline)} runs, commit {_commits(baseline_sweeps)}; "
         f"this store: commit {_commits(sweeps)}. Per method and setting, over the problems "
-        "both stores ran with that method: how many have the same result (both proved, "
+        "both stores ran with that method, on the solver seeds both hold: how many have the "
+        "same result (both proved, "
         f"objectives within a relative {AGREEMENT_RTOL:g}, or both infeasible) and how many "
         "differ; how many each store proved (every run solved); and on the problems both "
         "proved, this store's median time over the baseline's (below 1x: faster now): the "
