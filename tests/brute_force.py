@@ -161,6 +161,21 @@ class BruteForce:
         side, passes = np.divmod(rest, h)
         return make_schedule(np.arange(len(row)), tanker, side, passes)
 
+    def pair_index(self, rows: IntArray) -> IntArray:
+        """The index in the problem's allowed pairs (``problem.pairs``) of each receiver's
+        slot in each assignment row (rows x n); ValueError where the model lists no such
+        pair."""
+        s, pairs = self.problem.slots, self.problem.pairs
+        h = s.horizon_passes
+        ours = s.tanker[pairs.slot] * 2 * h + s.side[pairs.slot] * h + s.passes[pairs.slot]
+        table = np.full((rows.shape[1], len(self.slot_time)), -1, dtype=np.int64)
+        table[pairs.receiver, ours] = np.arange(len(pairs.receiver))
+        found = table[np.arange(rows.shape[1])[None, :], rows]
+        if np.any(found < 0):
+            raise ValueError(f"instance {self.problem.instance.name}: an assignment uses a "
+                             "pair the model does not allow")
+        return found
+
     def objectives(self, rows: IntArray) -> dict[Objective, FloatArray]:
         """Every objective of each row, from the definitions of SPEC §5."""
         r = self.problem.instance.receivers

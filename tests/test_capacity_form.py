@@ -4,9 +4,10 @@
   (the brute force's enumeration) meets the interval rows exactly when it meets the
   cumulative rows (their occupancy columns solved from the flow rows, then bounded by m), and
   exactly when the brute force's own capacity check (written from SPEC §5) accepts it.
-- On instances where capacity binds (the optimum differs from the one without it) in the
-  fixed, classes and free orders, HiGHS proves the same optimum in both forms and their LP
-  relaxations have the same optimum.
+- On tiny instances where the brute force finds that capacity binds (the optimum differs
+  from the one without it) in the fixed, classes and free orders, HiGHS proves the brute
+  force's optimum in both forms; on larger ones, the two forms' LP relaxations have the
+  same optimum.
 - Both forms have the same rows; the cumulative form has at most two nonzeros per pair.
 """
 
@@ -23,7 +24,6 @@ import scipy.sparse.linalg
 from aar_opt.cli import main
 from aar_opt.model import MilpModel, build_model
 from aar_opt.options import CapacityForm, Objective, Order, SolveOptions
-from aar_opt.slots import Problem
 from aar_opt.solvers.base import Status
 from aar_opt.solvers.highs import solve_lp_relaxation
 from aar_opt.solvers.run import solve
@@ -34,6 +34,7 @@ from tests.helpers import (
     agree,
     approx,
     brute_force_of,
+    brute_optima,
     fixture_path,
     problem_of,
 )
@@ -44,7 +45,11 @@ TINY = [str(fixture_path("single_queue_m1")), str(fixture_path("two_tankers")),
         str(REPO / "instances/tight/small/tight-n7-k1-s1.json"),
         str(REPO / "instances/tight/small/tight-n7-k2-s0.json"),
         f"{GENERATED_PREFIX}wave:4:1:0", f"{GENERATED_PREFIX}wave:4:1:2"]
-# instances where capacity changes the HiGHS optimum in every order
+# within reach of the brute force, where it finds that capacity changes the optimum:
+# wave 5 x 1 s3 in every order and objective, the two-tanker fixture in the fixed order
+# (time) and for mean fuel in every order
+TINY_BINDING = [f"{GENERATED_PREFIX}wave:5:1:3", str(fixture_path("two_tankers"))]
+# larger instances where capacity changes the HiGHS optimum in every order (their LP bounds)
 BINDING = [str(REPO / f"instances/{name}.json") for name in (
     "wave/small/wave-n7-k1-s0", "wave/small/wave-n6-k1-s0", "wave/small/wave-n12-k1-s1")]
 LP_RTOL = 1e-9  # the same LP optimum up to the simplex's round-off
@@ -57,17 +62,11 @@ def _capacity(model: MilpModel) -> tuple[scipy.sparse.csr_array, np.ndarray]:
     return model.A[start:stop], model.row_upper[start:stop]
 
 
-def _pair_vectors(problem: Problem, brute: BruteForce) -> np.ndarray:
+def _pair_vectors(brute: BruteForce) -> np.ndarray:
     """One 0/1 pair vector per brute-force assignment (rows of the returned matrix)."""
-    s, h = problem.slots, problem.slots.horizon_passes
-    mine = {int(t * 2 * h + side * h + p): j for j, (t, side, p) in enumerate(
-        zip(s.tanker.tolist(), s.side.tolist(), s.passes.tolist(), strict=True))}
-    pair_of = {(int(i), int(j)): q for q, (i, j) in enumerate(
-        zip(problem.pairs.receiver.tolist(), problem.pairs.slot.tolist(), strict=True))}
-    x = np.zeros((len(brute.rows), len(problem.pairs)))
-    for a, row in enumerate(brute.rows.tolist()):
-        for i, slot in enumerate(row):
-            x[a, pair_of[i, mine[slot]]] = 1.0
+    pair = brute.pair_index(brute.rows)
+    x = np.zeros((len(pair), len(brute.problem.pairs)))
+    x[np.arange(len(pair))[:, None], pair] = 1.0
     return x
 
 
@@ -97,7 +96,7 @@ def _cumulative_ok(model: MilpModel, x: np.ndarray) -> np.ndarray:
 @pytest.mark.parametrize("source", TINY)
 def test_both_forms_admit_exactly_the_brute_force_schedules(source: str) -> None:
     problem, brute = problem_of(source), brute_force_of(source)
-    x = _pair_vectors(problem, brute)
+    x = _pair_vectors(brute)
     expected = brute.feasible(brute.rows, Order.FREE, capacity=True)
     assert not expected.all(), "capacity must reject some assignment of this instance"
     interval = build_model(problem, SolveOptions(order=Order.FREE,
@@ -124,24 +123,31 @@ def test_same_rows_and_at_most_two_nonzeros_per_pair(source: str) -> None:
 
 @pytest.mark.parametrize("order", list(Order))
 @pytest.mark.parametrize("objective", [Objective.TOTAL_TIME, Objective.MEAN_FUEL])
-def test_same_optimum_and_lp_bound_where_capacity_binds(order: Order,
-                                                        objective: Objective) -> None:
+def test_both_forms_reach_the_brute_force_optimum_where_capacity_binds(
+        order: Order, objective: Objective) -> None:
     binding = 0
-    for source in BINDING:
-        problem = problem_of(source)
-        free = solve(problem, "highs", SolveOptions(objective=objective, order=order,
-                                                    capacity=False)).result
-        optima, bounds = [], []
+    for source in TINY_BINDING:
+        optimum = brute_optima(source, order, True)[objective]
+        without = brute_optima(source, order, False)[objective]
+        assert optimum is not None and without is not None
+        binding += not agree(optimum, without)
         for form in CapacityForm:
             options = SolveOptions(objective=objective, order=order, capacity_form=form)
-            result = solve(problem, "highs", options).result
+            result = solve(problem_of(source), "highs", options).result
             assert result.status is Status.OPTIMAL, (source, options, result.message)
-            optima.append(result.objective)
-            bounds.append(solve_lp_relaxation(build_model(problem, options)).objective)
-        assert optima[1] == approx(optima[0])
-        assert bounds[1] == pytest.approx(bounds[0], rel=LP_RTOL)
-        binding += not agree(optima[0], free.objective)
-    assert binding >= 2, f"capacity binds on only {binding} of {len(BINDING)} instances"
+            assert result.objective == approx(optimum), (source, options)
+    assert binding >= 1, f"capacity binds on none of {TINY_BINDING}"
+
+
+@pytest.mark.parametrize("order", list(Order))
+@pytest.mark.parametrize("objective", [Objective.TOTAL_TIME, Objective.MEAN_FUEL])
+@pytest.mark.parametrize("source", BINDING)
+def test_same_lp_bound_where_capacity_binds(source: str, order: Order,
+                                            objective: Objective) -> None:
+    bounds = [solve_lp_relaxation(build_model(problem_of(source), SolveOptions(
+        objective=objective, order=order, capacity_form=form))).objective
+        for form in CapacityForm]
+    assert bounds[1] == pytest.approx(bounds[0], rel=LP_RTOL)
 
 
 def test_export_and_solve_take_the_capacity_form(tmp_path: Path,

@@ -16,9 +16,11 @@ objectives with the validator's):
   crash, not a schedule the validator rejects), and ``infeasible`` only where brute force
   finds no schedule either (a heuristic may say it found nothing, never that nothing exists).
 
-A case outside a solver's declared features is no test case of the matrix: it is checked
-to be refused, with the reason, by ``run.solve``; a case of the matrix that ``supports``
-refuses entirely fails (with the reasons), and every solver must take at least one case. A
+A case outside a solver's declared features is no test case of the matrix: it is listed in
+:data:`NOT_APPLICABLE` and checked to be refused, with the reason, by ``run.solve``; a run of
+the matrix that ``supports`` refuses fails (with the reason), and every solver must take at
+least one case. The instances make every mode count: for each objective, capacity changes
+some optimum in every order, and each looser order changes some optimum. A
 heuristic may give up on a case, but must find a schedule on
 :data:`HEURISTIC_FOUND_SHARE` of the matrix's feasible cases. A registered solver that cannot be
 imported or is not installed fails, naming its install hint; a solver of an optional extra
@@ -99,8 +101,8 @@ def _instances() -> dict[str, str]:
     return found
 
 
-# queue capacity changes the optimum in the free order (mean_fuel, min_fuel) and in the
-# classes order (mean_fuel): brute force says so in test_capacity_binds_in_open_orders
+# queue capacity changes every optimum in every order: brute force says so in
+# test_the_instances_tell_every_mode_apart
 CAPACITY_BINDS = f"{GENERATED_PREFIX}wave:5:1:3"
 INSTANCES = {**_instances(), "wave/capacity-binds-n5-k1-s3": CAPACITY_BINDS}
 CASES = [(order, capacity) for order in Order for capacity in (True, False)]
@@ -269,17 +271,29 @@ def test_solver_against_brute_force(
     optima = brute_optima(path, order, capacity)
     check = _check(solver)
     problems: list[str] = []
-    refused: list[str] = []
     for options in _options(solver, order, capacity):
-        refusal = solver.features.refusal(options) or solver.supports(problem_of(path), options)
-        if refusal is not None:
-            refused.append(f"{options.objective}: {refusal}")
-            continue
-        result = _run(name, path, options)
-        problems += check(name, instance, options, result, optima[options.objective])
-    assert len(refused) < len(list(_options(solver, order, capacity))), (
-        f"{name} takes this case by its features but refuses every run of it: {refused}")
+        problems += _not_taken(name, solver, path, options)
+        if _takes(solver, path, options):
+            result = _run(name, path, options)
+            problems += check(name, instance, options, result, optima[options.objective])
     assert not problems, "\n".join(problems)
+
+
+def _not_taken(name: str, solver: Solver, source: str, options: SolveOptions) -> list[str]:
+    """What is wrong with a run the solver does not take: one outside its declared features
+    must be refused by ``run.solve`` with that reason (not applicable, never a pass); a run
+    its features declare must not be refused by ``supports`` (a declared mode refused)."""
+    where = _describe(name, source, options)
+    declared = solver.features.refusal(options)
+    if declared is not None:
+        checked = solve(problem_of(source), name, options)
+        if checked.applies or checked.result.message != f"{name} does not apply: {declared}":
+            return [f"{where}: outside its features ({declared}), but run.solve says "
+                    f"{checked.result.status}: {checked.result.message}"]
+        return []
+    refusal = solver.supports(problem_of(source), options)
+    return [] if refusal is None else [f"{where}: its features declare it, supports refuses: "
+                                       f"{refusal}"]
 
 
 @pytest.mark.parametrize(("name", "order", "capacity"), [
@@ -297,11 +311,43 @@ def test_solver_refuses_outside_its_features(name: str, order: Order, capacity: 
         assert checked.result.message == f"{name} does not apply: {reason}"
 
 
+#: the (order, capacity) cases each solver does not apply to, by its features: listed as not
+#: applicable, each checked refused with its reason, never counted as a pass
+NOT_APPLICABLE = {
+    "dp": [case for case in CASES if case != (Order.FIXED, False)],
+    "lap": [case for case in CASES if case != (Order.FREE, False)],
+}
+
+
 def test_the_matrix_leaves_out_only_what_solvers_refuse() -> None:
-    """Every solver has cases in the matrix; the cases left out are the refused ones."""
+    """Every solver has cases in the matrix; the cases left out are the listed ones."""
     assert {name for name, _, _ in TAKEN} == set(SOLVERS)
     assert len(TAKEN) + len(REFUSED) == len(SOLVERS) * len(CASES)
-    assert {name for name, _, _ in REFUSED} >= {"dp", "lap"}  # one order, no capacity
+    assert sorted(REFUSED) == sorted((name, order, capacity)
+                                     for name, cases in NOT_APPLICABLE.items()
+                                     for order, capacity in cases)
+
+
+def _binds(a: float | None, b: float | None) -> bool:
+    """Two brute-force optima of one instance are both found and apart beyond agreement."""
+    return a is not None and b is not None and not agree(a, b)
+
+
+@pytest.mark.parametrize("objective", list(Objective))
+def test_the_instances_tell_every_mode_apart(objective: Objective) -> None:
+    """For each objective, some instance of the matrix has a brute-force optimum that queue
+    capacity changes (feasible both ways), in every order, and one that each looser order
+    changes (fixed against classes, classes against free), with capacity on and off: a solver
+    that ignores capacity or an order's sequencing in any mode fails the matrix."""
+    optima = {(path, order, capacity): brute_optima(path, order, capacity)[objective]
+              for path in INSTANCES.values() for order, capacity in CASES}
+    for order in Order:
+        assert any(_binds(optima[path, order, True], optima[path, order, False])
+                   for path in INSTANCES.values()), f"capacity never binds: {order}"
+    for capacity in (True, False):
+        for tight, loose in ((Order.FIXED, Order.CLASSES), (Order.CLASSES, Order.FREE)):
+            assert any(_binds(optima[path, tight, capacity], optima[path, loose, capacity])
+                       for path in INSTANCES.values()), (tight, loose, capacity)
 
 
 #: the share of the matrix's feasible cases a heuristic must find a schedule for (both the
@@ -438,25 +484,16 @@ def test_random_tiny_instances_against_brute_force(
             continue
         solver = _solver(name)
         for options in _options(solver, order, capacity, (objective,)):
-            if solver.features.refusal(options) or solver.supports(problem, options):
+            if solver.features.refusal(options):  # declared: checked refused in the matrix
+                continue
+            refusal = solver.supports(problem, options)
+            if refusal is not None:
+                problems.append(f"{_describe(name, f'random-{seed}', options)}: its features "
+                                f"declare it, supports refuses: {refusal}")
                 continue
             result = solve(problem, name, options).result
             problems += _check(solver)(name, f"random-{seed}", options, result, optimum)
     assert not problems, "\n".join(problems)
-
-
-@pytest.mark.parametrize(("order", "objectives"), [
-    (Order.FREE, (Objective.MEAN_FUEL, Objective.MIN_FUEL)),
-    (Order.CLASSES, (Objective.MEAN_FUEL,))])
-def test_capacity_binds_in_open_orders(order: Order, objectives: tuple[Objective, ...]) -> None:
-    """The fixture where capacity binds keeps binding: its brute-force optima with and
-    without capacity differ, so the matrix checks the open orders' capacity bounds."""
-    on = brute_optima(CAPACITY_BINDS, order, True)
-    off = brute_optima(CAPACITY_BINDS, order, False)
-    for objective in objectives:
-        with_capacity, without = on[objective], off[objective]
-        assert with_capacity is not None and without is not None
-        assert not agree(with_capacity, without), objective
 
 
 def test_a_heuristic_may_not_claim_infeasibility_where_an_optimum_exists() -> None:

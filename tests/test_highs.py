@@ -42,6 +42,7 @@ from tests.helpers import (
     PERIOD_S,
     approx,
     at_a,
+    brute_optima,
     fixture_path,
     instance_dict,
     problem_of,
@@ -138,23 +139,29 @@ def test_sequencing_forms_same_optimum_and_lp_bounds(paper: object) -> None:
     assert bounds[Sequencing.AGGREGATED] < 0.95 * optimum
 
 
-def test_every_order_capacity_objective_on_generated_instances() -> None:
-    # each case in both sequencing forms: both optimal, valid, and equal
-    for family, n, k in (("wave", 6, 2), ("tight", 5, 1)):
-        problem = build_problem(generate(family, n, k, seed=1).instance)
-        for order in Order:
-            for capacity in (True, False):
-                for objective in Objective:
-                    values = []
-                    for form in Sequencing:
-                        options = SolveOptions(objective=objective, order=order,
-                                               capacity=capacity, sequencing=form)
-                        run = solve(problem, "highs", options)
-                        assert run.result.status is Status.OPTIMAL, (family, options,
-                                                                     run.result.message)
-                        assert run.validation is not None and run.validation.valid
-                        values.append(run.result.objective)
-                    assert values[0] == approx(values[1])
+# within reach of the brute force: capacity changes the fixed order's mean fuel on wave
+# 4 x 1 s3; tight 5 x 1 s1 has the tight family's binding fuel deadlines
+TINY_GENERATED = ("generate:tight:5:1:1", "generate:wave:4:1:3")
+
+
+@pytest.mark.parametrize("source", TINY_GENERATED)
+def test_every_order_capacity_objective_against_brute_force(source: str) -> None:
+    # each case in both sequencing forms: optimal, valid and at the brute force's optimum
+    problem = problem_of(source)
+    for order in Order:
+        for capacity in (True, False):
+            optima = brute_optima(source, order, capacity)
+            for objective in Objective:
+                optimum = optima[objective]
+                assert optimum is not None, (source, order, capacity)
+                for form in Sequencing:
+                    options = SolveOptions(objective=objective, order=order,
+                                           capacity=capacity, sequencing=form)
+                    run = solve(problem, "highs", options)
+                    assert run.result.status is Status.OPTIMAL, (source, options,
+                                                                 run.result.message)
+                    assert run.validation is not None and run.validation.valid
+                    assert run.result.objective == approx(optimum), (source, options)
 
 
 @pytest.mark.parametrize("file_format", ["mps", "lp"])

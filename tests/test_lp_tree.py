@@ -5,7 +5,6 @@ from __future__ import annotations
 import dataclasses
 import math
 
-import highspy
 import numpy as np
 import pytest
 
@@ -19,16 +18,18 @@ from aar_opt.solvers.bnb.lp_tree import LpTree
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.tables import build_tables
 from aar_opt.solvers.bnb.tree import Incumbent
-from aar_opt.solvers.highs import new_highs, pass_model
 from aar_opt.validate import validate
+from tests.helpers import brute_force_of, fixture_path, problem_of
 
 
-def test_lp_tree_branches_to_the_milp_optimum_where_the_lp_is_fractional() -> None:
-    """wave n10 k1 s0, free order with capacity, pair costs drawn at random (seed 3): the
-    LP is fractional, so the tree branches; it ends at the optimum HiGHS's MILP finds for
-    the same costs, on a schedule the validator passes (free order, capacity)."""
-    problem = build_problem(generate("wave", 10, 1, 0).instance)
-    cost = np.random.default_rng(3).integers(0, 20, len(problem.pairs)).astype(np.float64)
+def test_lp_tree_branches_to_the_brute_force_optimum_where_the_lp_is_fractional() -> None:
+    """The two-tanker fixture, free order with capacity, pair costs drawn at random (integers
+    0-19, seed 107): the LP is fractional (15.5), so the tree branches; it ends at the least
+    cost over every assignment the brute force finds meeting capacity (16; 12 without it),
+    on a schedule the validator passes (free order, capacity)."""
+    source = str(fixture_path("two_tankers"))
+    problem, brute = problem_of(source), brute_force_of(source)
+    cost = np.random.default_rng(107).integers(0, 20, len(problem.pairs)).astype(np.float64)
     prices = capacity_prices(problem, cost, np.zeros(len(cost), dtype=bool), Order.FREE)
     assert prices is not None
     assert np.any((prices.x > 1e-6) & (prices.x < 1 - 1e-6))
@@ -39,17 +40,13 @@ def test_lp_tree_branches_to_the_milp_optimum_where_the_lp_is_fractional() -> No
     tree = LpTree(tables, Occupancy(tables, True), best, prices.lp, prices.value)
     root = tree.run(math.inf)
     assert not tree.timed_out and tree.nodes > 1
-    model = prices.lp.model
-    h = new_highs(1)
-    pass_model(h, dataclasses.replace(model, c=np.concatenate(
-        (cost, np.zeros(model.n_cols - len(cost)))), offset=0.0, sense=1.0))
-    h.run()
-    assert h.getModelStatus() == highspy.HighsModelStatus.kOptimal
-    optimum = h.getInfo().objective_function_value
+    rows = brute.rows[brute.feasible(brute.rows, Order.FREE, capacity=True)]
+    optimum = cost[brute.pair_index(rows)].sum(axis=1).min()
+    without_capacity = cost[brute.pair_index(brute.rows)].sum(axis=1).min()
+    assert (prices.value, optimum, without_capacity) == (15.5, 16.0, 12.0)
     assert best.pairs is not None
     assert best.value == optimum
-    assert prices.value <= root <= optimum + 1e-9
-    assert optimum > prices.value + 1e-6  # the LP bound alone does not prove it
+    assert prices.value <= root <= optimum
     slot = problem.pairs.slot[best.pairs]
     verdict = validate(problem.instance, schedule_from_slots(problem, slot), Order.FREE)
     assert verdict.valid, verdict.violations

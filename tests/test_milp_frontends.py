@@ -3,15 +3,16 @@ and Gurobi, Xpress and CPLEX where the optional extra is installed) on the canon
 
 Each front end restates the same :class:`MilpModel` in its library's own terms; these tests
 check that the restatement is faithful (sizes, row kinds), that every front end reaches the
-optimum ``highs`` reaches on tiny generated instances under several option sets, through
-:func:`aar_opt.solvers.run.solve` (so every schedule is validated and its objective compared
-with the validator's), and that time limits and infeasibility come back as statuses.
+brute force's optimum (:mod:`tests.brute_force`) on tiny instances under several option sets
+(threads, seeds and gaps other than the defaults among them; every mode with the default
+options is in ``tests/test_cross_solver.py``), through :func:`aar_opt.solvers.run.solve`
+(so every schedule is validated and its objective compared with the validator's), and that
+time limits and infeasibility come back as statuses.
 """
 
 from __future__ import annotations
 
 import math
-from functools import cache
 
 import numpy as np
 import pytest
@@ -30,13 +31,17 @@ from aar_opt.solvers.ortools_mip import model_proto
 from aar_opt.solvers.pulp_milp import pulp_problem
 from aar_opt.solvers.registry import SOLVERS, get_solver
 from aar_opt.solvers.run import solve
-from tests.helpers import agree, fixture_path, problem_of, slack, solver_param
+from tests.helpers import agree, brute_optima, fixture_path, problem_of, slack, solver_param
 from tests.limits import latest_end_s
 
 FRONT_ENDS = ("pulp-cbc", "pulp-highs", "cvxpy-highs", "ortools-scip", "ortools-cbc", "scip")
 # the optional extra [commercial]: skipped, with the reason, where a package is missing
 EVERY_FRONT_END = [*FRONT_ENDS, *(solver_param(name) for name in ("gurobi", "xpress", "cplex"))]
 INSTANCES = ("generate:paper:6:1:0", "generate:wave:6:2:1", "generate:wave:5:1:2")
+# within reach of the brute force: capacity binds on wave 5 x 1 s3 in every order and
+# objective, and on the two-tanker fixture in the fixed order (time objectives)
+BRUTE_INSTANCES = ("generate:wave:5:1:3", str(fixture_path("two_tankers")),
+                   "generate:paper:4:1:0")
 OPTION_SETS = {
     "total_time-fixed-cap-disagg": SolveOptions(),
     "min_fuel-free-cap-agg": SolveOptions(objective=Objective.MIN_FUEL, order=Order.FREE,
@@ -59,12 +64,11 @@ LIMIT_EARLY_S = 0.02  # a solver's clock and ours start a little apart
 FALSE_INFEASIBLE_INSTANCE = "generate:wave:200:4:0"
 
 
-@cache
 def _reference(source: str, options: SolveOptions) -> float:
-    """The optimum ``highs`` finds (computed once per instance and option set)."""
-    result = solve(problem_of(source), "highs", options).result
-    assert result.status is Status.OPTIMAL, result.message
-    return result.objective
+    """The brute force's optimum of the instance under the options (cached per session)."""
+    optimum = brute_optima(source, options.order, options.capacity)[options.objective]
+    assert optimum is not None, f"{source}: brute force finds no schedule under {options}"
+    return optimum
 
 
 @pytest.mark.parametrize("name", EVERY_FRONT_END)
@@ -80,9 +84,9 @@ def test_registered_with_install_hint_and_version(name: str) -> None:
 
 
 @pytest.mark.parametrize("options", OPTION_SETS.values(), ids=OPTION_SETS.keys())
-@pytest.mark.parametrize("source", INSTANCES)
+@pytest.mark.parametrize("source", BRUTE_INSTANCES)
 @pytest.mark.parametrize("name", EVERY_FRONT_END)
-def test_same_optimum_as_highs(name: str, source: str, options: SolveOptions) -> None:
+def test_same_optimum_as_brute_force(name: str, source: str, options: SolveOptions) -> None:
     checked = solve(problem_of(source), name, options)
     result = checked.result
     assert result.status is Status.OPTIMAL, result.message
