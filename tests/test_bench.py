@@ -496,11 +496,11 @@ def test_reference_store_resumes_with_nothing_to_redo(tmp_path: Path) -> None:
     copy.write_bytes((REPO / "results/reference/runs.sqlite").read_bytes())
     plan = plan_sweep(load_sweep(REPO / "benchmarks/reference.toml"))
     with Store(copy) as store:
-        done, solved = store.done_ids(), store.solved_ids()
+        done, measured = store.done_ids(), store.measured_ids()
         forms = {r.capacity_form for r in store.records()}
     missing = [spec for spec in plan.runs if spec.run_id not in done]
-    # only the noise-seed runs of the runs that did not solve, which are never made
-    assert all(spec.repeat_of in done and spec.repeat_of not in solved for spec in missing)
+    # only the noise-seed runs of the runs that measured nothing, which are never made
+    assert all(spec.repeat_of in done and spec.repeat_of not in measured for spec in missing)
     assert len(missing) < len(plan.runs) / 10
     assert forms == {"interval"}
 

@@ -14,9 +14,10 @@ from aar_opt.report.forms import capacity_form_section, relaxation_section
 
 def _record(solver: str, form: CapacityForm, *, status: str = "optimal",
             objective: float | None = 100.0, bound: float = 100.0, time_s: float = 1.0,
-            rows: int = 10, nonzeros: int = 100, relaxation: bool = False) -> RunRecord:
-    options = SolveOptions(capacity_form=form, time_limit_s=20.0)
-    spec = RunSpec(run_id=f"{solver}-{form}", instance_sha="p1", instance_name="p1",
+            rows: int = 10, nonzeros: int = 100, relaxation: bool = False,
+            seed: int = 0) -> RunRecord:
+    options = SolveOptions(capacity_form=form, time_limit_s=20.0, seed=seed)
+    spec = RunSpec(run_id=f"{solver}-{form}-{seed}", instance_sha="p1", instance_name="p1",
                    source="", family="wave", instance_set="medium", n_receivers=50,
                    n_tankers=1, solver=solver, exact=not relaxation, options=options,
                    kill_after_s=30.0, relaxation=relaxation)
@@ -80,3 +81,20 @@ def test_relaxation_bounds_have_their_own_section(tmp_path: Path) -> None:
     assert "## Failed runs\n\nNone." in report
     sections = report.split("\n## ", 1)[1]  # after the header, which lists every library
     assert "highs-lp" not in sections.split("## Capacity forms")[0]
+
+
+def test_relaxation_times_are_medians_over_seeds_and_repeated_as_measured() -> None:
+    lp = [_record("highs-lp", CapacityForm.INTERVAL, status="bound", objective=None,
+                  bound=90.0, time_s=t, relaxation=True, seed=k)
+          for k, t in enumerate((0.1, 0.3, 0.2))]
+    text = "\n".join(relaxation_section([_record("highs", CapacityForm.INTERVAL), *lp]))
+    # one row over the three seeds: median 0.2 s, range 0.1-0.3, 3 runs
+    assert "| highs-lp | bound | 90 | 100 | 0.1 | 0.2 | 0.1–0.3 | 3 |" in text
+    # a relaxation's bound is a measurement that noise seeds repeat; a failed one is not,
+    # nor an exact run stopped at its limit
+    failed = _record("highs-lp", CapacityForm.INTERVAL, status="error", objective=None,
+                     bound=float("nan"), relaxation=True)
+    stopped = _record("highs", CapacityForm.INTERVAL, status="feasible", time_s=20.0)
+    assert lp[0].measured and not lp[0].solved
+    assert not failed.measured and not stopped.measured
+    assert _record("highs", CapacityForm.INTERVAL).measured

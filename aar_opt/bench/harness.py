@@ -236,10 +236,10 @@ def run_sweep(
     :class:`SchedulerLost` ends the sweep, and with the provenance of
     :mod:`aar_opt.bench.provenance` (``sweep_sha256`` is the sweep file's hash).
     """
-    finished, solved = store.done_ids(), store.solved_ids()
+    finished, measured = store.done_ids(), store.measured_ids()
     left = [spec for spec in plan.runs if spec.run_id not in finished]
-    unneeded = {spec.run_id for spec in left  # noise-seed runs of a stored run not solved
-                if spec.repeat_of in finished and spec.repeat_of not in solved}
+    unneeded = {spec.run_id for spec in left  # noise-seed runs of a stored run not measured
+                if spec.repeat_of in finished and spec.repeat_of not in measured}
     pending = [spec for spec in left if spec.run_id not in unneeded]
     provenance = {
         "commit": source_commit(), "sweep_sha256": sweep_sha256,
@@ -308,15 +308,16 @@ def run_sweep(
 def _noise_runs_to_make(specs: Sequence[RunSpec], store: Store, lost: Collection[str],
                         counts: dict[str, int],
                         on_result: Callable[[RunRecord | None], None] | None) -> list[RunSpec]:
-    """The noise-seed runs whose repeated run solved; the others are counted (``unneeded``
-    when that run did not solve, ``lost`` with it when it was lost here, ``elsewhere`` when
-    another process has it) and reported to ``on_result`` as ``None``."""
+    """The noise-seed runs whose repeated run was measured (:attr:`RunRecord.measured`); the
+    others are counted (``unneeded`` when that run measured nothing, ``lost`` with it when it
+    was lost here, ``elsewhere`` when another process has it) and reported to ``on_result``
+    as ``None``."""
     if not specs:
         return []
-    stored, solved = store.done_ids(), store.solved_ids()
+    stored, measured = store.done_ids(), store.measured_ids()
     kept = []
     for spec in specs:
-        if spec.repeat_of in solved:
+        if spec.repeat_of in measured:
             kept.append(spec)
             continue
         counts["unneeded" if spec.repeat_of in stored

@@ -65,8 +65,8 @@ class RunSpec:
     marks a method that returns a bound and no schedule (``Features.relaxation``); ``repeats``
     is how many times the run process solves (:mod:`aar_opt.bench.sweep`). ``repeat_of`` is
     set on a noise-seed run (the sweep's ``noise_seeds``): the id of the run it repeats with
-    another solver seed, which must have solved (:attr:`RunRecord.solved`) for this one to be
-    made.
+    another solver seed, whose time must be a measurement (:attr:`RunRecord.measured`) for
+    this one to be made.
     """
 
     run_id: str
@@ -163,6 +163,13 @@ class RunRecord:
         if self.exact:
             return self.status in SOLVED_STATUSES and self.valid is not False
         return self.status in ("optimal", "feasible") and self.valid is True
+
+    @property
+    def measured(self) -> bool:
+        """True when the run's time is a measurement worth repeating: it solved
+        (:attr:`solved`), or a relaxation returned its bound; a run stopped at its limit or
+        failed measured nothing but the limit."""
+        return self.solved or (self.relaxation and self.status == "bound")
 
     @property
     def capacity_form(self) -> str:

@@ -263,9 +263,11 @@ class Store:
         return [RunRecord.from_row(row, traces.get(row["run_id"], ()))
                 for row in self.runs_table().to_pylist()]
 
-    def solved_ids(self) -> set[str]:
-        """Run ids of the stored runs that solved (:attr:`RunRecord.solved`)."""
-        return {record.run_id for record in self.records(with_traces=False) if record.solved}
+    def measured_ids(self) -> set[str]:
+        """Run ids of the stored runs whose time is a measurement (:attr:`RunRecord.measured`:
+        solved, or a relaxation's bound)."""
+        return {record.run_id for record in self.records(with_traces=False)
+                if record.measured}
 
     def traces(self) -> dict[str, tuple[TracePoint, ...]]:
         """The stored trace of each run (the rows of :meth:`traces_table`), records in the

@@ -33,10 +33,11 @@ the top-level ones (e.g. one part with capacity on for the solvers that take it,
 capacity for the dynamic program); the sweep is the union of the parts' runs.
 
 ``noise_seeds`` measure the noise of the times: each run made with the first of ``seeds``
-that solved (:attr:`aar_opt.bench.record.RunRecord.solved`: proved, or a heuristic's valid
-schedule) is made again with each noise seed, after every other run of the sweep, so the
-samples are minutes apart. A run stopped at its limit is not repeated: its time is the limit,
-not a measurement. A solver that ignores seeds is simply timed again.
+whose time is a measurement (:attr:`aar_opt.bench.record.RunRecord.measured`: proved, a
+heuristic's valid schedule, a relaxation's bound) is made again with each noise seed, after
+every other run of the sweep, so the samples are minutes apart. A run stopped at its limit is
+not repeated: its time is the limit, not a measurement. A solver that ignores seeds is simply
+timed again.
 
 ``repeats = N`` (for runs of milliseconds) solves each run N times in its one process, the
 first solves warming up; the row keeps the last result and the median build and solve times

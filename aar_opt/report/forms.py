@@ -50,23 +50,33 @@ def relaxation_section(records: Sequence[RunRecord]) -> list[str]:
     if not relaxations:
         return []
     best = best_known(records)
+    seeds: dict[tuple[Any, ...], list[RunRecord]] = defaultdict(list)
+    for r in relaxations:  # one row per case, over its solver seeds
+        seeds[r.instance_sha, r.objective_kind, r.order, r.capacity, r.sequencing,
+              r.capacity_form, r.solver].append(r)
     rows = []
-    for r in sorted(relaxations, key=lambda r: (r.family, r.n_receivers, r.instance_name,
-                                                r.objective_kind, r.order, r.sequencing,
-                                                r.capacity_form)):
+    for found in sorted(seeds.values(), key=lambda f: (
+            f[0].family, f[0].n_receivers, f[0].instance_name, f[0].objective_kind,
+            f[0].order, f[0].sequencing, f[0].capacity_form)):
+        r = min(found, key=lambda run: run.seed)
         known = best.get((r.instance_sha, r.objective_kind, r.order, r.capacity))
+        times = [run.solve_s for run in found if run.solve_s is not None]
         rows.append([r.instance_name, r.objective_kind, r.order,
                      "on" if r.capacity else "off", r.sequencing, r.capacity_form, r.solver,
                      r.status,
                      number(r.bound, 9), number(known, 9), number(primal_gap(r.bound, known), 3),
-                     number(r.solve_s, 3)])
+                     number(float(np.median(times)) if times else None, 3),
+                     f"{number(min(times), 3)}–{number(max(times), 3)}" if len(times) > 1
+                     else "-", len(found)])
     return ["## LP relaxation bounds", "",
             "Runs of a relaxation (a bound, no schedule: never counted as solved, nor in any "
-            "table above). Gap = |LP bound - best known| / |best known|, the best known value "
-            "from the other runs of the store; time = the LP's seconds.", "",
+            "table above), one row per case over its solver seeds (the bound of the first). "
+            "Gap = |LP bound - best known| / |best known|, the best known value from the other "
+            "runs of the store; time = the LP's seconds, the median over the seeds, with their "
+            "range.", "",
             table(["instance", "objective", "order", "capacity", "sequencing", "capacity form",
-                   "method", "status", "LP bound", "best known", "gap", "time (s)"], rows,
-                  left=8), "", *_gap_closed(relaxations, best)]
+                   "method", "status", "LP bound", "best known", "gap", "time (s)", "range",
+                   "runs"], rows, left=8), "", *_gap_closed(relaxations, best)]
 
 
 def _gap_closed(relaxations: Sequence[RunRecord], best: dict[Any, float]) -> list[str]:
