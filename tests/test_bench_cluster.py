@@ -43,10 +43,11 @@ def _free_port() -> int:
 class Cluster:
     """A scheduler and two workers as separate processes on 127.0.0.1."""
 
-    def __init__(self, port: int, logs: Path, env: dict[str, str]) -> None:
+    def __init__(self, port: int, logs: Path, env: dict[str, str],
+                 scheduler_env: dict[str, str] | None = None) -> None:
         self.address = f"tcp://127.0.0.1:{port}"
         logs.mkdir(parents=True, exist_ok=True)
-        self.scheduler = self._start(logs / "scheduler.log", env, [
+        self.scheduler = self._start(logs / "scheduler.log", env | (scheduler_env or {}), [
             "distributed.cli.dask_scheduler", "--host", "127.0.0.1", "--port", str(port),
             "--no-dashboard"])
         self.workers = [self._start(logs / f"worker{i}.log", env, [
@@ -83,12 +84,13 @@ def env(monkeypatch: pytest.MonkeyPatch) -> dict[str, str]:
 
 
 @pytest.fixture
-def start_cluster(tmp_path: Path, env: dict[str, str]) -> Iterator[Callable[[int], Cluster]]:
-    """``start_cluster(port)``: a ready cluster; all of them are killed after the test."""
+def start_cluster(tmp_path: Path, env: dict[str, str]) -> Iterator[Callable[..., Cluster]]:
+    """``start_cluster(port, scheduler_env=None)``: a ready cluster (its scheduler given
+    ``scheduler_env`` too); all of them are killed after the test."""
     started: list[Cluster] = []
 
-    def start(port: int) -> Cluster:
-        cluster = Cluster(port, tmp_path / f"cluster{len(started)}", env)
+    def start(port: int, scheduler_env: dict[str, str] | None = None) -> Cluster:
+        cluster = Cluster(port, tmp_path / f"cluster{len(started)}", env, scheduler_env)
         started.append(cluster)
         cluster.wait_ready()
         return cluster
@@ -135,7 +137,7 @@ def _wait_for_rows(store: Path, count: int, process: subprocess.Popen[str]) -> i
     raise AssertionError(f"fewer than {count} rows in {store} (bench exit {process.poll()})")
 
 
-def test_killed_worker_loses_no_run(start_cluster: Callable[[int], Cluster], sweep: Path,
+def test_killed_worker_loses_no_run(start_cluster: Callable[..., Cluster], sweep: Path,
                                     tmp_path: Path, env: dict[str, str]) -> None:
     cluster = start_cluster(_free_port())
     store = tmp_path / "runs.sqlite"
@@ -158,8 +160,57 @@ def test_killed_worker_loses_no_run(start_cluster: Callable[[int], Cluster], swe
         assert db.execute("SELECT DISTINCT status FROM runs").fetchall() == [("feasible",)]
 
 
+# a scheduler that lets no task fail: a task whose worker dies under it is lost at once
+# (KilledWorker), where the default (3) reruns it on another worker
+NO_RETRY = {"DASK_DISTRIBUTED__SCHEDULER__ALLOWED_FAILURES": "0"}
+
+
+def test_run_lost_with_its_worker_is_no_result_and_the_same_command_makes_it(
+    start_cluster: Callable[..., Cluster], sweep: Path, tmp_path: Path, env: dict[str, str]
+) -> None:
+    """SPEC §10: a run its cluster loses (its worker killed, no retry allowed) is not stored,
+    neither as the solver's error nor at all, its claim is released, the command says so and
+    exits 1; the same command then makes exactly the lost runs."""
+    cluster = start_cluster(_free_port(), NO_RETRY)
+    store = tmp_path / "runs.sqlite"
+    command = _bench(sweep, store, cluster.address)
+    bench = subprocess.Popen(command, env=env, text=True, stdout=subprocess.PIPE,
+                             stderr=subprocess.PIPE)
+    try:
+        _wait_for_rows(store, ROWS_BEFORE_KILL, bench)
+        cluster.workers[0].send_signal(signal.SIGKILL)
+        out, err = bench.communicate(timeout=SWEEP_TIMEOUT_S)
+    finally:
+        bench.kill()
+    assert bench.returncode == 1, err
+    summary = json.loads(out)
+    first = _rows(store)
+    lost = summary["lost"]
+    # the killed worker held a run and one queued behind it (a window of 2 per thread)
+    assert 1 <= lost <= 2, summary
+    assert summary == {"planned": 2 * SEEDS, "done": 2 * SEEDS - lost, "skipped": 0,
+                       "failed": 0, "lost": lost, "inapplicable": 0, "not_installed": 0,
+                       "unneeded": 0}
+    assert len(first) == 2 * SEEDS - lost
+    assert f"aar-opt: error: {lost} runs lost on the cluster (not stored)" in err
+    with sqlite3.connect(store) as db:
+        assert db.execute("SELECT DISTINCT status FROM runs").fetchall() == [("feasible",)]
+        assert db.execute("SELECT COUNT(*) FROM claims").fetchone() == (0,)
+        assert db.execute("SELECT lost FROM sweeps").fetchall() == [(lost,)]
+
+    again = subprocess.run(command, env=env, capture_output=True, text=True,
+                           timeout=SWEEP_TIMEOUT_S)
+    assert again.returncode == 0, again.stderr
+    assert json.loads(again.stdout) == {
+        "planned": 2 * SEEDS, "done": lost, "skipped": 2 * SEEDS - lost, "failed": 0,
+        "lost": 0, "inapplicable": 0, "not_installed": 0, "unneeded": 0}
+    final = _rows(store)
+    assert len(final) == 2 * SEEDS
+    assert all(final[key] == row for key, row in first.items())  # stored runs not redone
+
+
 def test_lost_scheduler_stops_the_sweep_and_a_new_one_completes_it(
-    start_cluster: Callable[[int], Cluster], sweep: Path, tmp_path: Path, env: dict[str, str]
+    start_cluster: Callable[..., Cluster], sweep: Path, tmp_path: Path, env: dict[str, str]
 ) -> None:
     port = _free_port()
     cluster = start_cluster(port)
