@@ -137,20 +137,29 @@ def _wait_for_rows(store: Path, count: int, process: subprocess.Popen[str]) -> i
     raise AssertionError(f"fewer than {count} rows in {store} (bench exit {process.poll()})")
 
 
+def _bench_killing(command: list[str], env: dict[str, str], store: Path,
+                   victim: subprocess.Popen[bytes]) -> tuple[int, str, str, int]:
+    """Run ``command`` and SIGKILL ``victim`` once the sweep has stored
+    :data:`ROWS_BEFORE_KILL` rows: (exit status, stdout, stderr, rows stored before)."""
+    bench = subprocess.Popen(command, env=env, text=True, stdout=subprocess.PIPE,
+                             stderr=subprocess.PIPE)
+    try:
+        before = _wait_for_rows(store, ROWS_BEFORE_KILL, bench)
+        victim.send_signal(signal.SIGKILL)
+        out, err = bench.communicate(timeout=SWEEP_TIMEOUT_S)
+    finally:
+        bench.kill()
+    return bench.returncode, out, err, before
+
+
 def test_killed_worker_loses_no_run(start_cluster: Callable[..., Cluster], sweep: Path,
                                     tmp_path: Path, env: dict[str, str]) -> None:
     cluster = start_cluster(_free_port())
     store = tmp_path / "runs.sqlite"
-    bench = subprocess.Popen(_bench(sweep, store, cluster.address), env=env, text=True,
-                             stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-    try:
-        before = _wait_for_rows(store, ROWS_BEFORE_KILL, bench)
-        cluster.workers[0].send_signal(signal.SIGKILL)
-        out, err = bench.communicate(timeout=SWEEP_TIMEOUT_S)
-    finally:
-        bench.kill()
+    status, out, err, before = _bench_killing(_bench(sweep, store, cluster.address), env,
+                                              store, cluster.workers[0])
     assert before < 2 * SEEDS, "the sweep ended before the worker was killed"
-    assert bench.returncode == 0, err
+    assert status == 0, err
     assert json.loads(out) == {"planned": 2 * SEEDS, "done": 2 * SEEDS, "skipped": 0,
                                "failed": 0, "lost": 0, "inapplicable": 0,
         "not_installed": 0, "unneeded": 0}
@@ -174,15 +183,8 @@ def test_run_lost_with_its_worker_is_no_result_and_the_same_command_makes_it(
     cluster = start_cluster(_free_port(), NO_RETRY)
     store = tmp_path / "runs.sqlite"
     command = _bench(sweep, store, cluster.address)
-    bench = subprocess.Popen(command, env=env, text=True, stdout=subprocess.PIPE,
-                             stderr=subprocess.PIPE)
-    try:
-        _wait_for_rows(store, ROWS_BEFORE_KILL, bench)
-        cluster.workers[0].send_signal(signal.SIGKILL)
-        out, err = bench.communicate(timeout=SWEEP_TIMEOUT_S)
-    finally:
-        bench.kill()
-    assert bench.returncode == 1, err
+    status, out, err, _ = _bench_killing(command, env, store, cluster.workers[0])
+    assert status == 1, err
     summary = json.loads(out)
     first = _rows(store)
     lost = summary["lost"]
@@ -216,15 +218,8 @@ def test_lost_scheduler_stops_the_sweep_and_a_new_one_completes_it(
     cluster = start_cluster(port)
     store = tmp_path / "runs.sqlite"
     command = _bench(sweep, store, cluster.address)
-    bench = subprocess.Popen(command, env=env, text=True, stdout=subprocess.PIPE,
-                             stderr=subprocess.PIPE)
-    try:
-        _wait_for_rows(store, ROWS_BEFORE_KILL, bench)
-        cluster.scheduler.send_signal(signal.SIGKILL)
-        out, err = bench.communicate(timeout=SWEEP_TIMEOUT_S)
-    finally:
-        bench.kill()
-    assert bench.returncode == 1 and out == ""
+    status, out, err, _ = _bench_killing(command, env, store, cluster.scheduler)
+    assert status == 1 and out == ""
     (line,) = err.strip().splitlines()
     assert line.startswith(f"aar-opt: error: dask scheduler {cluster.address} went away")
     first = _rows(store)
