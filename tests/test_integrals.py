@@ -12,8 +12,10 @@ from aar_opt.report.integrals import (
     primal_dual_integral,
     primal_gap_curve,
     primal_integral,
+    time_to_bound,
     time_to_first,
     time_to_gap,
+    time_to_gap_report,
 )
 from aar_opt.solvers.trace import TracePoint
 
@@ -41,6 +43,8 @@ def test_integrals_of_a_closing_trace() -> None:
     assert time_to_first(CLOSING) == 1.0
     assert time_to_gap(CLOSING) == 6.0
     assert time_to_gap(CLOSING, gap=0.25) == 3.0
+    # the first bound, and so a gap report, at 3 s (the incumbent came at 1 s)
+    assert time_to_bound(CLOSING) == 3.0 and time_to_gap_report(CLOSING) == 3.0
 
 
 def test_a_run_without_any_incumbent_scores_the_whole_limit() -> None:
@@ -49,6 +53,9 @@ def test_a_run_without_any_incumbent_scores_the_whole_limit() -> None:
     assert primal_dual_integral(only_bound, 10.0) == 10.0
     assert primal_integral((), 100.0, 10.0) == 10.0  # a run killed before it reported
     assert time_to_first(only_bound) is None and time_to_gap(only_bound) is None
+    # a bound at 2 s, an incumbent at 5 s: a gap report from 5 s
+    assert time_to_bound(only_bound) == 2.0 and time_to_gap_report(only_bound) is None
+    assert time_to_gap_report((*only_bound, TracePoint(5.0, 90.0, 50.0))) == 5.0
 
 
 def test_incumbents_of_the_opposite_sign_to_the_reference() -> None:

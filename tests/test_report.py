@@ -137,8 +137,8 @@ def test_report_files_and_numbers(tmp_path: Path, capsys: pytest.CaptureFixture[
     # counts as never holding an incumbent (gap 1 for the 20 s limit). Y on p3 (best known
     # 150): gap 1 on [0, 1), 50/200 on [1, 10), 0 after: 1 + 2.25 = 3.25 s; no bound: 20 s;
     # over the 20 s limit: 1 and 1 for X, 0.1625 and 1 for Y
-    assert "| X | 1 | 0 | 1 | 1 | - | 0/1 |" in text
-    assert "| Y | 1 | 1 | 0.163 | 1 | 1 | 0/1 |" in text
+    assert "| X | 1 | 0 | 1 | 1 | - | - | 0/1 | 0/1 |" in text
+    assert "| Y | 1 | 1 | 0.163 | 1 | 1 | - | 0/1 | 0/1 |" in text  # no bound: no gap report
     lines = (out / "anytime.csv").read_text().splitlines()
     assert lines[0].startswith("run_id,solver,instance,") and len(lines) == 3
     assert "3 runs" not in text and "1 runs crashed, were killed" in text

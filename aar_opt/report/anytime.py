@@ -32,8 +32,10 @@ from aar_opt.report.integrals import (
     primal_dual_integral,
     primal_gap_curve,
     primal_integral,
+    time_to_bound,
     time_to_first,
     time_to_gap,
+    time_to_gap_report,
 )
 from aar_opt.report.metrics import performance_profile
 from aar_opt.solvers.trace import TracePoint
@@ -43,6 +45,7 @@ CSV_COLUMNS = ("run_id", "solver", "instance", "objective", "order", "capacity",
                "time_limit_s", "records", "primal_integral", "primal_dual_integral",
                "time_to_first_s", "time_to_1pct_s")
 MAX_PROBLEM_FIGURES = 4  # problems drawn one by one: the largest with the most methods
+EARLY_SHARE = 0.1  # of the limit: by then a run should hold a schedule and a bound
 PROFILE_TAUS = (1.0, 2.0, 4.0, 10.0)
 
 Groups = Sequence[tuple[str, str, list[AnalysedRun]]]
@@ -59,6 +62,8 @@ class AnytimeRun:
     primal_dual_integral: float
     time_to_first_s: float | None
     time_to_1pct_s: float | None
+    time_to_bound_s: float | None
+    time_to_gap_report_s: float | None
 
     def curve(self, times_s: ArrayLike) -> NDArray[np.float64]:
         """The run's primal gap to the best known at each of ``times_s``."""
@@ -80,7 +85,8 @@ def measure(run: AnalysedRun) -> AnytimeRun | None:
         run=run, trace=trace, limit_s=r.time_limit_s,
         primal_integral=primal_integral(trace, best, r.time_limit_s),
         primal_dual_integral=primal_dual_integral(trace, r.time_limit_s),
-        time_to_first_s=time_to_first(trace), time_to_1pct_s=time_to_gap(trace, TARGET_GAP))
+        time_to_first_s=time_to_first(trace), time_to_1pct_s=time_to_gap(trace, TARGET_GAP),
+        time_to_bound_s=time_to_bound(trace), time_to_gap_report_s=time_to_gap_report(trace))
 
 
 def measure_all(runs: Sequence[AnalysedRun]) -> list[AnytimeRun]:
@@ -109,11 +115,16 @@ def _summary_rows(rows: Sequence[AnytimeRun]) -> list[list[object]]:
     for method in methods(a.run for a in rows):
         mine = [a for a in rows if a.run.method == method]
         firsts = [a.time_to_first_s for a in mine if a.time_to_first_s is not None]
+        bounds = [a.time_to_bound_s for a in mine if a.time_to_bound_s is not None]
+        early = sum(a.time_to_gap_report_s is not None
+                    and a.time_to_gap_report_s <= EARLY_SHARE * a.limit_s for a in mine)
         found.append([
             method, len(mine), sum(len(a.trace) > 1 for a in mine),
             number(float(np.mean([a.primal_integral / a.limit_s for a in mine])), 3),
             number(float(np.mean([a.primal_dual_integral / a.limit_s for a in mine])), 3),
             number(float(np.median(firsts)) if firsts else None, 3),
+            number(float(np.median(bounds)) if bounds else None, 3),
+            f"{early}/{len(mine)}",
             f"{sum(a.time_to_1pct_s is not None for a in mine)}/{len(mine)}",
         ])
     return found
@@ -263,7 +274,8 @@ def anytime_section(groups: Groups, out: Path) -> list[str]:
         "of the problem, integrated over [0, time limit]; 1 before the first incumbent) and "
         "of the **primal-dual integral** (the gap of the incumbent to the bound), each "
         "divided by the run's time limit (0: optimal at once, 1: nothing until the limit), "
-        "the median time to the first incumbent, "
+        "the median times to the first incumbent and to the first bound, the runs that "
+        f"held both by {EARLY_SHARE:.0%} of their limit (stopped then, still a gap report), "
         f"and the runs whose incumbent and bound came within {TARGET_GAP:.0%}. A failed run "
         f"counts as never holding an incumbent. Per run: `{CSV_NAME}`.", "",
     ]
@@ -283,6 +295,7 @@ def anytime_section(groups: Groups, out: Path) -> list[str]:
         lines += [f"### {label}", "",
                   table(["method", "runs", "traced", "primal integral / limit",
                          "primal-dual integral / limit", "first incumbent (s)",
+                         "first bound (s)", f"both by {EARLY_SHARE:.0%}",
                          f"within {TARGET_GAP:.0%}"], _summary_rows(rows)), "",
                   *_quartiles(rows, slug, label, out, styles),
                   *_profile(rows, slug, label, out, styles)]

@@ -72,6 +72,18 @@ def time_to_first(trace: Sequence[TracePoint]) -> float | None:
     return next((p.t_s for p in trace if math.isfinite(p.incumbent)), None)
 
 
+def time_to_bound(trace: Sequence[TracePoint]) -> float | None:
+    """Seconds to the first bound; ``None`` when the run never had one."""
+    return next((p.t_s for p in trace if math.isfinite(p.bound)), None)
+
+
+def time_to_gap_report(trace: Sequence[TracePoint]) -> float | None:
+    """Seconds until the run held both an incumbent and a bound (from then on, a run stopped
+    is still a gap report); ``None`` when never."""
+    return next((p.t_s for p in trace if math.isfinite(p.incumbent) and math.isfinite(p.bound)),
+                None)
+
+
 def time_to_gap(trace: Sequence[TracePoint], gap: float = TARGET_GAP) -> float | None:
     """Seconds until the incumbent and the bound are within ``gap`` of each other
     (Berthold's gap function); ``None`` when never."""
