@@ -267,6 +267,15 @@ class PricedBound:
         self.pair_cost: list[float] = pair_cost.tolist()
         self.offset = offset
 
+    @property
+    def deadline(self) -> float:
+        """The inner bound's deadline (perf_counter s)."""
+        return self.inner.deadline
+
+    @deadline.setter
+    def deadline(self, deadline: float) -> None:
+        self.inner.deadline = deadline
+
     def lower_bound(self, depth: int, cost: float, path: list[int], level: float) -> float:
         """The inner bound of ``path`` at its priced cost, less the offset."""
         priced = sum(self.pair_cost[e] for e in path)

@@ -35,7 +35,9 @@ from aar_opt.solvers.bnb.earliest_sweep import Sweep, join
 from aar_opt.solvers.bnb.heuristics import offer
 from aar_opt.solvers.bnb.matching_kernels import or_by_group, slot_bits
 from aar_opt.solvers.bnb.occupancy import Occupancy
+from aar_opt.solvers.bnb.open_order import ClassLayout
 from aar_opt.solvers.bnb.plan import PARAMS, Found, Params, Root
+from aar_opt.solvers.bnb.remaining_matching import RemainingMatching
 from aar_opt.solvers.bnb.sequence_lagrangian import price_sequence
 from aar_opt.solvers.bnb.tables import INF, FloatArray, Tables
 from aar_opt.solvers.bnb.tree import Incumbent
@@ -121,21 +123,36 @@ class FixedOrder:
                 self.pair_term[lo:hi] = terms[where].tolist()
         return Sweep(tb, buckets, masks, terms_of)
 
-    def priced_sequence(self, root: Root, stop: float) -> Found:
+    def assignment(self, root: Root, stop: float) -> Found:
+        """Phase (fuel objectives, capacity): the least-cost (or bottleneck) assignment of
+        the receivers to distinct slots on the pairs left, a bound of the free order and so
+        of the fixed one (see :mod:`.plan`), known in a second where the later phases may
+        give none within the limit."""
+        layout = ClassLayout(self.problem, self.options, self.tables)  # fixed: no classes
+        matching = RemainingMatching(self.problem, self.tables, self.state, layout)
+        return Found(bound=matching.lower_bound(0, self.tables.empty, [], INF))
+
+    def priced_sequence(self, root: Root, stop: float) -> Found | None:
         """Phase: the capacity multipliers of the priced sequence DP (``mean_fuel`` with
         capacity, :mod:`.sequence_lagrangian`) until ``stop`` (perf_counter s), every schedule it
-        meets within capacity offered; its bound."""
+        meets within capacity offered; its bound. None where an instant holds too many slots
+        for the DP (see :attr:`.Tables.subsets_tractable`)."""
+        if not self.tables.subsets_tractable:
+            return None
         priced = price_sequence(self.problem, self.tables, self.state, self.best, self.order,
                                 self.tanker_bit, stop, self.params.sequence_ascent)
         return Found(bound=priced.value if priced is not None else -INF, priced=priced)
 
-    def cost_to_go(self, root: Root, stop: float) -> Found:
+    def cost_to_go(self, root: Root, stop: float) -> Found | None:
         """Phase: the exact cost-to-go without capacity, on the pair costs of the priced
         sequence DP where it ran (a bound less its offset), if it is built by ``stop``
         (perf_counter s); its optimum is offered as an incumbent. For ``mean_fuel``, where
         the sweep's bound is weakest (each receiver's best fuel after its sweep time,
-        whichever slot it takes)."""
+        whichever slot it takes). None where an instant holds too many slots for the DP
+        (see :attr:`.Tables.subsets_tractable`): the bucket relaxation's then serves."""
         tb = self.tables
+        if not tb.subsets_tractable:
+            return None
         offset = 0.0
         if root.found.priced is not None:
             pair_cost, offset = root.found.priced.pair_cost.tolist(), root.found.priced.offset

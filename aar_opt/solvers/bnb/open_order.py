@@ -133,7 +133,11 @@ def chain_over_classes(start: State, n_classes: int, tables: Tables,
 
 
 class NodeBound(Protocol):
-    """A lower bound of a node in the ``classes`` / ``free`` search."""
+    """A lower bound of a node in the ``classes`` / ``free`` search. ``deadline``
+    (perf_counter s): past it a bound that can be slow gives none (-inf); the run sets it
+    to its end; a bound quick at every node keeps it and ignores it."""
+
+    deadline: float
 
     def lower_bound(self, depth: int, cost: float, path: list[int], level: float) -> float:
         """Least cost of any completion of ``path`` (depths 0..depth-1, cost ``cost``).

@@ -96,12 +96,14 @@ class OpenRoot:
                                   params.chain_ascent, params.master_share)
 
     def assignment(self, root: Root, stop: float) -> Found:
-        """Phase (``free``): the least-cost (or bottleneck) assignment of the matching
-        bound, without capacity, as the root's bound and, mended, an incumbent."""
+        """Phase: the least-cost (or bottleneck) assignment of the matching bound, without
+        capacity, as the root's bound (for ``classes`` its matching, in which later classes
+        wait for the first) and, in the ``free`` order, mended, an incumbent (in
+        ``classes`` it breaks the order)."""
         tb = self.tables
         matching = next(b for b in root.bounds if isinstance(b, RemainingMatching))
         value = matching.lower_bound(0, tb.empty, [], INF)
-        if value < INF:
+        if value < INF and not self.layout.ordered:
             offer_assignment(self.problem, tb, self.state, self.layout, self.best,
                              _threshold_rank(tb.cost_array, value) if tb.is_max
                              else tb.cost_array)
@@ -111,21 +113,24 @@ class OpenRoot:
         """Phase (``classes``): the exact class chain at the root until ``stop``, its
         optimum (the order's without capacity) the root's bound and, mended, an incumbent;
         where it is too slow for the nodes (capacity and more than ``SET_CHAIN_SLOTS`` slots
-        at an instant, or out of time here), the nodes get the chain of slot counts."""
+        at an instant, or out of time here), the nodes get the chain of slot counts. Where
+        an instant holds too many slots even for the root's chain
+        (:attr:`.Tables.subsets_tractable`), only that."""
         chain = _set_chain(root.bounds)
         if chain is None:
             return None
+        counts = ClassChain(self.tables, self.state, self.layout)
+        counts.deadline = self.deadline
+        by_counts = [counts if b is chain else b for b in root.bounds]
+        if not self.tables.subsets_tractable:
+            return Found(bounds=by_counts)
         crowded = self.options.capacity and max(self.tables.bucket_slots) > SET_CHAIN_SLOTS
         chain.deadline = stop
         value, pairs = self._follow(chain)
         chain.deadline = self.deadline
         self._windows(value, pairs, stop)
-        bounds = root.bounds
-        if crowded or pairs is None:  # too slow at the nodes: the chain of slot counts
-            counts = ClassChain(self.tables, self.state, self.layout)
-            counts.deadline = self.deadline
-            bounds = [counts if b is chain else b for b in bounds]
-        return Found(bound=value, bounds=bounds,
+        too_slow = crowded or pairs is None  # at the nodes
+        return Found(bound=value, bounds=by_counts if too_slow else root.bounds,
                      timed_out_chain=chain if pairs is None else None,
                      root_chain=(chain, value, pairs) if crowded and pairs is not None
                      else None)

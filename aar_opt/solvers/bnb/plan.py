@@ -29,17 +29,19 @@ of the limit, and its cap in seconds where it has one); then the search.
 - fixed, off, time sum / time bottleneck: greedy; then depth-first
 - fixed, on, time sum / time bottleneck: capacity bans, greedy; then depth-first
 - fixed, off, fuel sum: greedy, cost-to-go 0.25, bucket lagrangian 0.2; then depth-first
-- fixed, on, fuel sum: capacity bans, greedy, priced sequence 0.4, cost-to-go 0.25,
-  bucket lagrangian 0.2; then depth-first
+- fixed, on, fuel sum: capacity bans, greedy, assignment, priced sequence 0.4,
+  cost-to-go 0.25, bucket lagrangian 0.2; then depth-first
 - fixed, off, fuel bottleneck: greedy, bucket lagrangian 0.2; then depth-first
-- fixed, on, fuel bottleneck: capacity bans, greedy, bucket lagrangian 0.2; then depth-first
+- fixed, on, fuel bottleneck: capacity bans, greedy, assignment, bucket lagrangian 0.2; then
+  depth-first
 - classes, off, all: greedy, root chain 0.75, beam chain 0.2, warm start 0.25 (10 s); then
   depth-first
-- classes, on, time sum / fuel sum: capacity bans, greedy, root chain 0.5, beam chain 0.2,
-  root ascent 0.95, class branching 0.9, classes LP 0.3, free LP 0.5, chain ascent 0.25,
-  warm start 0.4, LP bans; then depth-first
-- classes, on, time bottleneck / fuel bottleneck: capacity bans, greedy, root chain 0.5,
-  beam chain 0.2, warm start 0.4, threshold 0.5, level proof 0.5; then depth-first
+- classes, on, time sum / fuel sum: capacity bans, greedy, assignment, root chain 0.5,
+  beam chain 0.2, root ascent 0.95, class branching 0.9, classes LP 0.3, free LP 0.5,
+  chain ascent 0.25, warm start 0.4, LP bans; then depth-first
+- classes, on, time bottleneck / fuel bottleneck: capacity bans, greedy, assignment,
+  root chain 0.5, beam chain 0.2, warm start 0.4, threshold 0.5, level proof 0.5; then
+  depth-first
 - free, off, all: greedy, assignment, warm start 0.25 (10 s); then depth-first
 - free, on, time sum / fuel sum: capacity bans, greedy, assignment, free LP 0.5,
   warm start 0.25 (10 s); then LP tree
@@ -48,6 +50,16 @@ of the limit, and its cap in seconds where it has one); then the search.
 
 The free order's LP tree searches where the free LP was solved; where it was not, the
 depth-first search does, after the warm start (which applies only then).
+
+The *assignment* (one least-cost or bottleneck assignment of the receivers to distinct
+slots, without capacity) is every order's bound with capacity on, right after the greedy's
+incumbent, so that a run has both within seconds whatever its later phases manage: every
+schedule of the fixed or classes order is one of the free order on the same pairs (SPEC §5:
+the orders share the pairs, C1, C2, C4 and the objective; the order only adds the C3
+rows), so a bound of the free order bounds them too (``tests/test_bnb_free_bound.py``
+checks it against brute force and HiGHS). For ``classes`` it is the classes order's own
+matching (:mod:`.remaining_matching`: later classes wait for the first one), for ``fixed``
+the free order's.
 """
 
 from __future__ import annotations
@@ -200,6 +212,11 @@ def plan_for(order: Order, capacity: bool, objective: Objective,
     kind, p = Kind.of(objective), params
     build = (Step("capacity bans"),) if capacity else ()
     steps = [Step("greedy")]
+    if capacity and (order is not Order.FIXED or kind in (Kind.FUEL_SUM, Kind.FUEL_BOTTLENECK)):
+        # the free order's bound, a bound of every order, early: the later phases may give
+        # none within the limit at 16 tankers (the fixed order's time objectives need it not:
+        # the search's root, the earliest sweep, bounds them at once, and closer)
+        steps.append(Step("assignment"))
     search = "depth-first"
     warm = Step("warm start", p.warm_start_share, p.warm_start_s)
     if order is Order.FIXED:
@@ -214,7 +231,7 @@ def plan_for(order: Order, capacity: bool, objective: Objective,
     if classes:
         steps += [Step("root chain", p.chain_share if capacity else p.chain_alone_share),
                   Step("beam chain", p.beam_share)]
-    else:
+    elif not capacity:
         steps.append(Step("assignment"))
     classes_warm = Step("warm start", p.classes_warm_share)
     if not capacity:

@@ -50,6 +50,8 @@ class RemainingMatching:
         self.row_of = np.empty(tb.n, dtype=np.int64)
         self.row_of[np.asarray(layout.order)] = np.arange(tb.n)
 
+    deadline = INF  # one matching is quick at every node (see :class:`.open_order.NodeBound`)
+
     def lower_bound(self, depth: int, cost: float, path: list[int], level: float) -> float:
         """``cost`` combined with the matching bound of positions ``depth``.."""
         self.remaining[:] = False

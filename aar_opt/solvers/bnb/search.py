@@ -32,7 +32,6 @@ from aar_opt.solvers.base import (
     relative_gap,
 )
 from aar_opt.solvers.bnb.bans import counting_bans, sequence_bans
-from aar_opt.solvers.bnb.count_chain import ClassChain
 from aar_opt.solvers.bnb.exact_chain import ClassSetChain
 from aar_opt.solvers.bnb.fixed_dominance import FixedDominance
 from aar_opt.solvers.bnb.fixed_order import FixedOrder
@@ -124,7 +123,8 @@ class Search:
                                     "greedy": self.greedy, "warm start": self.warm_start}
         if self.fixed is not None:
             fixed = self.fixed
-            phases.update({"priced sequence": fixed.priced_sequence,
+            phases.update({"assignment": fixed.assignment,
+                           "priced sequence": fixed.priced_sequence,
                            "cost-to-go": fixed.cost_to_go,
                            "bucket lagrangian": fixed.bucket_lagrangian})
         if self.open_root is not None:
@@ -166,8 +166,7 @@ class Search:
         limit_s = max(0.0, deadline - started)
         if self.open_root is not None:
             for bound in self.root.bounds:
-                if isinstance(bound, ClassChain | ClassSetChain):
-                    bound.deadline = deadline
+                bound.deadline = deadline
             self.open_root.deadline, self.open_root.limit_s = deadline, limit_s
         self.records += run_phases(self.plan, self.plan.steps, self.phases(), self.root,
                                    self.best, self.state, started, limit_s)

@@ -32,6 +32,11 @@ BoolArray = NDArray[np.bool_]
 INF = math.inf
 NO_CAPACITY = 1 << 30  # holders per pass when C4 is off: more receivers than any instance has
 MEMO_LIMIT = 1_000_000  # entries per memo (sweep tail, dominance) before it is cleared: memory
+SUBSET_SLOTS_MOST = 10  # most slots at one instant for the DPs whose states are subsets of an
+# instant's slots (the fixed order's sequence walk, the classes order's exact chain): their
+# states grow as 2^slots; one walk took 0.26 ms a receiver at 8 slots an instant, 16 ms at 12
+# and 0.7 s at 16 (wave 1,000 x 8, 1,500 x 12, 2,000 x 16), so from 12 on one walk takes most
+# of a minute and the phases built on these DPs run out their budgets with nothing
 
 
 @dataclass(frozen=True, slots=True)
@@ -70,6 +75,12 @@ class Tables:
     def combine(self, a: float, b: float) -> float:
         """Cost of two disjoint parts of a schedule (max or sum)."""
         return max(a, b) if self.is_max else a + b
+
+    @property
+    def subsets_tractable(self) -> bool:
+        """True when no instant holds more than ``SUBSET_SLOTS_MOST`` slots: the DPs over
+        subsets of an instant's slots then run in seconds."""
+        return max(self.bucket_slots, default=0) <= SUBSET_SLOTS_MOST
 
 
 def _buckets(problem: Problem) -> tuple[IntArray, FloatArray, IntArray]:

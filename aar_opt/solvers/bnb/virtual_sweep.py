@@ -58,6 +58,8 @@ class VirtualSweep:
         self.sweep = Sweep(tb, buckets, masks_of, terms_of)
         return self.sweep
 
+    deadline = INF  # a sweep is quick at every node (see :class:`.open_order.NodeBound`)
+
     def lower_bound(self, depth: int, cost: float, path: list[int], level: float) -> float:
         """``cost`` combined with the virtual sweep of positions ``depth``.."""
         return self.tables.combine(cost, self._rest(depth, path))
