@@ -23,10 +23,11 @@ settings.register_profile("ci", derandomize=True, max_examples=100, deadline=Non
 settings.register_profile("explore", derandomize=False, max_examples=500, deadline=None)
 settings.load_profile(os.environ.get(PROFILE_ENV, DEFAULT_PROFILE))
 
-# seconds a test may take, setup and teardown included: the slowest take about 25 s on two
-# cores loaded by other work, so only a hang (a library looping, a child that never answers)
-# reaches it; the test then fails with every thread's stack instead of holding the suite
-TIMEOUT_S = 300.0
+# seconds a test may take, setup and teardown included: the slowest took 156 s in a whole
+# suite run on two cores at a load of 12 (a few seconds on a quiet machine), so only a hang
+# (a library looping, a child that never answers) reaches it; the test then fails with every
+# thread's stack instead of holding the suite until CI's 90 minutes run out
+TIMEOUT_S = 600.0
 # a watchdog thread ends the hung test's process (pytest-xdist reports the test failed and
 # starts a new worker): it fires while the test waits in a library call or on a child, where
 # a signal would wait for the call to return. A loop that holds the GIL stops both: run such
