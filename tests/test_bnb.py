@@ -153,7 +153,9 @@ def test_time_limit_returns_schedule_and_valid_bound() -> None:
     assert full.status is Status.OPTIMAL, full.message
     limited = solve(problem, "bnb", SolveOptions(time_limit_s=0.05)).result
     assert limited.status in (Status.FEASIBLE, Status.TIME_LIMIT_NO_SOLUTION), limited.message
-    assert 0.05 <= limited.solve_s <= latest_end_s(0.05)  # stopped by the limit, kept it
+    # stopped by the limit, which counts the build, and kept it
+    assert limited.build_s + limited.solve_s >= 0.05
+    assert limited.solve_s <= latest_end_s(0.05)
     assert math.isfinite(limited.bound)
     assert _bound_is_valid(Objective.TOTAL_TIME, limited.bound, full.objective)
     if limited.status is Status.FEASIBLE:
@@ -172,7 +174,7 @@ def test_time_limit_bound_for_a_maximised_objective(limit_s: float) -> None:
     options = SolveOptions(objective=Objective.MEAN_FUEL, time_limit_s=limit_s)
     limited = solve(problem, "bnb", options).result
     assert limited.status in (Status.FEASIBLE, Status.TIME_LIMIT_NO_SOLUTION), limited.message
-    assert limited.solve_s >= options.time_limit_s  # stopped by the limit
+    assert limited.build_s + limited.solve_s >= options.time_limit_s  # stopped by the limit
     full = solve(problem, "bnb", dataclasses.replace(options, time_limit_s=60.0)).result
     assert full.status is Status.OPTIMAL, full.message
     assert _bound_is_valid(Objective.MEAN_FUEL, limited.bound, full.objective)

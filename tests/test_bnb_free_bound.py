@@ -1,5 +1,6 @@
 """The free order's assignment as a bound of the fixed and classes orders with capacity
-(the ``assignment`` phase of their plans, :mod:`aar_opt.solvers.bnb.plan`).
+(the ``assignment`` phase of their plans, :mod:`aar_opt.solvers.bnb.plan`), and what keeps
+that phase and the others quick at 16 tankers.
 
 Every schedule of the fixed or classes order is one of the free order on the same pairs, so
 the assignment without capacity (the free order's optimum without capacity, on the pairs the
@@ -15,9 +16,14 @@ import math
 
 import pytest
 
+from aar_opt.generate import generate
 from aar_opt.options import Objective, Order, SolveOptions
-from aar_opt.slots import Problem
-from aar_opt.solvers.bnb.search import Search
+from aar_opt.slots import Problem, build_problem
+from aar_opt.solvers.bnb.count_chain import ClassChain
+from aar_opt.solvers.bnb.heuristics import offer_assignment
+from aar_opt.solvers.bnb.search import BranchAndBound, Search
+from aar_opt.solvers.bnb.tables import SUBSET_SLOTS_MOST
+from aar_opt.solvers.bnb.tree import Incumbent
 from aar_opt.solvers.registry import get_solver
 from tests.helpers import brute_optima, problem_of, slack
 
@@ -73,9 +79,73 @@ def test_the_assignment_bounds_the_order_against_highs(source: str) -> None:
     for order in ORDERS:
         for objective in OBJECTIVES:
             result = highs.solve(problem, SolveOptions(objective=objective, order=order,
-                                                       time_limit_s=60.0))
+                                                       time_limit_s=600.0))
             assert result.status.value == "optimal", (order, objective, result.status)
             bound = assignment_bound(problem, order, objective)
             assert math.isfinite(bound)
             assert no_better(bound, result.objective, objective), (
                 order, objective, bound, result.objective)
+
+
+def test_sixteen_tankers_at_an_instant_skip_the_dps_over_its_subsets() -> None:
+    """wave 40 x 16 (and 10 x 16 where HiGHS proves the optimum): every instant holds 16
+    slots, past ``SUBSET_SLOTS_MOST``. The fixed
+    order's mean_fuel run takes no priced sequence nor cost-to-go (each would walk 2^16
+    tanker sets an instant) and has its bound from the assignment and the bucket
+    Lagrangian; the classes order's root chain runs no exact chain: it hands the nodes the
+    chain of slot counts, and its root bound, which lies between the assignment's and
+    HiGHS's optimum."""
+    problem = build_problem(generate("wave", 40, 16, 0).instance)
+    fixed = Search(problem, SolveOptions(objective=Objective.MEAN_FUEL, order=Order.FIXED))
+    assert max(fixed.tables.bucket_slots) == 16 > SUBSET_SLOTS_MOST
+    assert not fixed.tables.subsets_tractable
+    result = BranchAndBound().solve(problem, SolveOptions(objective=Objective.MEAN_FUEL,
+                                                          order=Order.FIXED,
+                                                          time_limit_s=20.0))
+    phases = {phase["name"]: phase for phase in result.extra["phases"]}
+    assert "priced sequence" not in phases and "cost-to-go" not in phases
+    assert phases["assignment"]["bound"] is not None
+    assert phases["bucket lagrangian"]["bound"] is not None
+    problem = problem_of("generate:wave:10:16:1")
+    classes = Search(problem, SolveOptions(objective=Objective.MEAN_FUEL, order=Order.CLASSES))
+    assert not classes.tables.subsets_tractable
+    found = classes.phases()["root chain"](classes.root, math.inf)
+    assert found is not None and found.bounds is not None
+    assert any(isinstance(bound, ClassChain) for bound in found.bounds)
+    optimum = get_solver("highs").solve(problem, SolveOptions(
+        objective=Objective.MEAN_FUEL, order=Order.CLASSES, time_limit_s=600.0))
+    assert optimum.status.value == "optimal"
+    assert -found.bound == pytest.approx(1373.2303056721103)  # kg
+    assert assignment_bound(problem, Order.CLASSES, Objective.MEAN_FUEL) > -found.bound
+    assert no_better(-found.bound, optimum.objective, Objective.MEAN_FUEL)
+
+
+def test_the_assignment_is_mended_only_until_its_stop() -> None:
+    """wave 30 x 2, free order: the least-cost assignment overfills a queue; mended, it is
+    offered, but not once the stop has passed (the mending at 5,000 x 32 took minutes)."""
+    problem = build_problem(generate("wave", 30, 2, 0).instance)
+    search = Search(problem, SolveOptions(objective=Objective.TOTAL_TIME, order=Order.FREE))
+    assert search.open_root is not None
+    layout, cost = search.open_root.layout, search.tables.cost_array
+    mended, late = Incumbent(1e-6), Incumbent(1e-6)
+    offer_assignment(problem, search.tables, search.state, layout, mended, cost)
+    offer_assignment(problem, search.tables, search.state, layout, late, cost, -math.inf)
+    assert mended.value == pytest.approx(54752.78127443763)
+    assert late.pairs is None
+
+
+def test_the_classes_lp_is_left_out_past_its_pairs(monkeypatch: pytest.MonkeyPatch) -> None:
+    """wave 12 x 2, classes, mean_fuel: the classes LP solves within a limit of its pairs,
+    and is left out (its build cannot be stopped) with a limit one below."""
+    from aar_opt.solvers.bnb import open_root
+
+    problem = build_problem(generate("wave", 12, 2, 0).instance)
+    options = SolveOptions(objective=Objective.MEAN_FUEL, order=Order.CLASSES)
+    pairs = len(problem.pairs)
+    monkeypatch.setattr(open_root, "CLASSES_LP_PAIRS_MOST", pairs)
+    search = Search(problem, options)
+    found = search.phases()["classes LP"](search.root, math.inf)
+    assert found is not None and found.prices is not None
+    monkeypatch.setattr(open_root, "CLASSES_LP_PAIRS_MOST", pairs - 1)
+    search = Search(problem, options)
+    assert search.phases()["classes LP"](search.root, math.inf) is None

@@ -12,6 +12,7 @@ order the assignment of an LP's priced costs, :func:`offer_assignment`); ``class
 from __future__ import annotations
 
 import dataclasses
+import time
 from bisect import bisect_left, bisect_right
 from collections.abc import Callable
 from typing import Protocol
@@ -22,7 +23,7 @@ from aar_opt.options import Order, SolveOptions
 from aar_opt.slots import Problem
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout
-from aar_opt.solvers.bnb.tables import FloatArray, Tables
+from aar_opt.solvers.bnb.tables import INF, FloatArray, Tables
 from aar_opt.solvers.bnb.tree import Incumbent
 from aar_opt.solvers.matching import matched_edges, min_cost_full_matching
 
@@ -69,11 +70,11 @@ def offer(tables: Tables, state: Occupancy, best: Incumbent, pairs: list[int]) -
 
 
 def offer_assignment(problem: Problem, tables: Tables, state: Occupancy, layout: ClassLayout,
-                     best: Incumbent, pair_cost: FloatArray) -> None:
+                     best: Incumbent, pair_cost: FloatArray, stop: float = INF) -> None:
     """Offer the least-``pair_cost`` assignment of the receivers to distinct slots over the
-    pairs not banned, with capacity mended (:func:`repair`; a schedule of the free order
-    only). On the LP's priced costs it is an optimum of the free order with capacity
-    whenever it meets it."""
+    pairs not banned, with capacity mended by ``stop`` (perf_counter s; :func:`repair`; a
+    schedule of the free order only). On the LP's priced costs it is an optimum of the free
+    order with capacity whenever it meets it."""
     alive = np.flatnonzero(state.alive())
     receiver = problem.pairs.receiver[alive]
     slots, column = np.unique(problem.pairs.slot[alive], return_inverse=True)
@@ -82,7 +83,7 @@ def offer_assignment(problem: Problem, tables: Tables, state: Occupancy, layout:
     if matched is None:
         return
     chosen = alive[matched_edges(receiver, column, matched, len(slots))]
-    repair(tables, state, layout, best, chosen.tolist())
+    repair(tables, state, layout, best, chosen.tolist(), stop)
 
 
 def take_guided(tables: Tables, state: Occupancy, layout: ClassLayout, best: Incumbent,
@@ -117,7 +118,7 @@ def take_guided(tables: Tables, state: Occupancy, layout: ClassLayout, best: Inc
 
 
 def repair(tables: Tables, state: Occupancy, layout: ClassLayout, best: Incumbent,
-           pairs: list[int]) -> None:
+           pairs: list[int], stop: float = INF) -> None:
     """Offer ``pairs`` (one per receiver on distinct slots, keeping the order of ``layout``)
     with queue capacity mended by moves.
 
@@ -126,7 +127,9 @@ def repair(tables: Tables, state: Occupancy, layout: ClassLayout, best: Incumben
     place (a free slot, no pass it holds through at ``m``), or to the slot of another
     receiver, which then moves to a pair that fits. Each moved receiver keeps the classes
     order (a bucket from the last of the class before to the first of the class after). A
-    move lowers the overfill and adds none; nothing is offered when a pass cannot be mended.
+    move lowers the overfill and adds none; nothing is offered when a pass cannot be mended,
+    or not by ``stop`` (perf_counter s: a move scans every holder's pairs and those of the
+    receivers on their slots, and 5,000 x 32 can need minutes of them).
     """
     tb = tables
     chosen = {bisect_right(tb.start, e) - 1: e for e in pairs}
@@ -134,7 +137,8 @@ def repair(tables: Tables, state: Occupancy, layout: ClassLayout, best: Incumben
         state.apply(e)
     mended = True
     while mended and (over := _overfilled(state)) >= 0:
-        moves = _cheapest_moves(tb, state, layout, chosen, over)
+        moves = (_cheapest_moves(tb, state, layout, chosen, over)
+                 if time.perf_counter() < stop else None)
         mended = moves is not None
         for i, f in moves or ():
             state.undo(chosen[i])

@@ -73,6 +73,10 @@ from aar_opt.solvers.bnb.tree import Incumbent
 PROOF_TOL = 1e-7  # least positive dual value that proves (the multipliers are of order 1)
 BEAM_STATES = 4  # states per class of the chain's heuristic pass where the exact one runs out
 # of time: within 0.6 % of its optimum at 1,000 x 8 mean_fuel, in a third of its time
+CLASSES_LP_PAIRS_MOST = 1_000_000  # most pairs for the classes order's LP: its time-indexed
+# order rows grow with pairs x instants, and its build cannot be stopped; at 564,000 pairs
+# (2,000 x 16) it has 14.2 million nonzeros and builds in 2.8 s of CPU, at 2.6 million
+# (5,000 x 32) the run reached 5 GB and overran a 60 s limit by minutes in that build
 SET_CHAIN_SLOTS = 4  # most slots per instant for the exact chain as a node bound with
 # capacity: its states are subsets of an instant's slots, too many to meet at every node
 
@@ -98,16 +102,22 @@ class OpenRoot:
     def assignment(self, root: Root, stop: float) -> Found:
         """Phase: the least-cost (or bottleneck) assignment of the matching bound, without
         capacity, as the root's bound (for ``classes`` its matching, in which later classes
-        wait for the first) and, in the ``free`` order, mended, an incumbent (in
-        ``classes`` it breaks the order)."""
+        wait for the first)."""
         tb = self.tables
         matching = next(b for b in root.bounds if isinstance(b, RemainingMatching))
-        value = matching.lower_bound(0, tb.empty, [], INF)
-        if value < INF and not self.layout.ordered:
-            offer_assignment(self.problem, tb, self.state, self.layout, self.best,
-                             _threshold_rank(tb.cost_array, value) if tb.is_max
-                             else tb.cost_array)
-        return Found(bound=value)
+        return Found(bound=matching.lower_bound(0, tb.empty, [], INF))
+
+    def mended_assignment(self, root: Root, stop: float) -> Found | None:
+        """Phase (``free``, after the assignment): that assignment (for the bottleneck
+        objectives one within the root's bound) with capacity mended by ``stop``, an
+        incumbent; None without a bound."""
+        tb = self.tables
+        if root.floor == -INF or root.floor == INF:
+            return None
+        offer_assignment(self.problem, tb, self.state, self.layout, self.best,
+                         _threshold_rank(tb.cost_array, root.floor) if tb.is_max
+                         else tb.cost_array, stop)
+        return Found()
 
     def root_chain(self, root: Root, stop: float) -> Found | None:
         """Phase (``classes``): the exact class chain at the root until ``stop``, its
@@ -115,7 +125,8 @@ class OpenRoot:
         where it is too slow for the nodes (capacity and more than ``SET_CHAIN_SLOTS`` slots
         at an instant, or out of time here), the nodes get the chain of slot counts. Where
         an instant holds too many slots even for the root's chain
-        (:attr:`.Tables.subsets_tractable`), only that."""
+        (:attr:`.Tables.subsets_tractable`), only that, and its root bound by ``stop`` (the
+        search would find it at its root, after every later phase)."""
         chain = _set_chain(root.bounds)
         if chain is None:
             return None
@@ -123,7 +134,10 @@ class OpenRoot:
         counts.deadline = self.deadline
         by_counts = [counts if b is chain else b for b in root.bounds]
         if not self.tables.subsets_tractable:
-            return Found(bounds=by_counts)
+            counts.deadline = stop
+            value = counts.lower_bound(0, self.tables.empty, [], INF)  # -inf past the stop
+            counts.deadline = self.deadline
+            return Found(bound=value, bounds=by_counts)
         crowded = self.options.capacity and max(self.tables.bucket_slots) > SET_CHAIN_SLOTS
         chain.deadline = stop
         value, pairs = self._follow(chain)
@@ -172,7 +186,10 @@ class OpenRoot:
 
     def classes_lp(self, root: Root, stop: float) -> Found | None:
         """Phase (``classes``, capacity, sum objectives): the classes order's LP with
-        capacity, solved by ``stop`` (see :meth:`_priced`)."""
+        capacity, solved by ``stop`` (see :meth:`_priced`); None past
+        ``CLASSES_LP_PAIRS_MOST`` pairs (the free LP then prices the passes)."""
+        if len(self.tables.cost) > CLASSES_LP_PAIRS_MOST:
+            return None
         return self._priced(root, Order.CLASSES, stop)
 
     def free_lp(self, root: Root, stop: float) -> Found | None:

@@ -29,31 +29,38 @@ of the limit, and its cap in seconds where it has one); then the search.
 - fixed, off, time sum / time bottleneck: greedy; then depth-first
 - fixed, on, time sum / time bottleneck: capacity bans, greedy; then depth-first
 - fixed, off, fuel sum: greedy, cost-to-go 0.25, bucket lagrangian 0.2; then depth-first
-- fixed, on, fuel sum: capacity bans, greedy, assignment, priced sequence 0.4,
+- fixed, on, fuel sum: capacity bans, greedy, assignment 0.05, priced sequence 0.4,
   cost-to-go 0.25, bucket lagrangian 0.2; then depth-first
 - fixed, off, fuel bottleneck: greedy, bucket lagrangian 0.2; then depth-first
-- fixed, on, fuel bottleneck: capacity bans, greedy, assignment, bucket lagrangian 0.2; then
-  depth-first
+- fixed, on, fuel bottleneck: capacity bans, greedy, assignment 0.05, bucket lagrangian 0.2;
+  then depth-first
 - classes, off, all: greedy, root chain 0.75, beam chain 0.2, warm start 0.25 (10 s); then
   depth-first
-- classes, on, time sum / fuel sum: capacity bans, greedy, assignment, root chain 0.5,
+- classes, on, time sum / fuel sum: capacity bans, greedy, assignment 0.05, root chain 0.5,
   beam chain 0.2, root ascent 0.95, class branching 0.9, classes LP 0.3, free LP 0.5,
   chain ascent 0.25, warm start 0.4, LP bans; then depth-first
-- classes, on, time bottleneck / fuel bottleneck: capacity bans, greedy, assignment,
+- classes, on, time bottleneck / fuel bottleneck: capacity bans, greedy, assignment 0.05,
   root chain 0.5, beam chain 0.2, warm start 0.4, threshold 0.5, level proof 0.5; then
   depth-first
-- free, off, all: greedy, assignment, warm start 0.25 (10 s); then depth-first
-- free, on, time sum / fuel sum: capacity bans, greedy, assignment, free LP 0.5,
-  warm start 0.25 (10 s); then LP tree
-- free, on, time bottleneck / fuel bottleneck: capacity bans, greedy, assignment,
-  threshold 0.5, warm start 0.25 (10 s); then depth-first
+- free, off, all: greedy, assignment 0.05, mended assignment 0.25, warm start 0.25 (10 s);
+  then depth-first
+- free, on, time sum / fuel sum: capacity bans, greedy, assignment 0.05,
+  mended assignment 0.25, free LP 0.5, warm start 0.25 (10 s); then LP tree
+- free, on, time bottleneck / fuel bottleneck: capacity bans, greedy, assignment 0.05,
+  mended assignment 0.25, threshold 0.5, warm start 0.25 (10 s); then depth-first
 
 The free order's LP tree searches where the free LP was solved; where it was not, the
 depth-first search does, after the warm start (which applies only then).
 
+The phases on DPs over subsets of an instant's slots (priced sequence, cost-to-go, root
+chain, beam chain) apply only where no instant holds more than
+:data:`~.tables.SUBSET_SLOTS_MOST` slots (16 tankers passing together make 2^16 subsets).
+
 The *assignment* (one least-cost or bottleneck assignment of the receivers to distinct
-slots, without capacity) is every order's bound with capacity on, right after the greedy's
-incumbent, so that a run has both within seconds whatever its later phases manage: every
+slots, without capacity) bounds every order with capacity on (the fixed order's time
+objectives aside: the search's root, the earliest sweep, bounds them at once and closer),
+right after the greedy's incumbent, so that a run has both within seconds whatever its
+later phases manage: every
 schedule of the fixed or classes order is one of the free order on the same pairs (SPEC §5:
 the orders share the pairs, C1, C2, C4 and the objective; the order only adds the C3
 rows), so a bound of the free order bounds them too (``tests/test_bnb_free_bound.py``
@@ -115,6 +122,11 @@ class Params:
     and the rule of each Lagrangian ascent (:class:`~.subgradient.AscentRule`); each default
     with its reason."""
 
+    assignment_share: float = 0.05  # the assignment's bound: one assignment (1.2 s of CPU at
+    # 5,000 x 32), so that it and the greedy's incumbent are known by 10 % of the limit
+    mend_share: float = 0.25  # the free order's assignment mended for capacity by moves: at
+    # 5,000 x 32 mean_fuel it took minutes of a loaded machine, and gave a schedule 0.03 % from
+    # the bound; the LP and the search after it need the rest
     tree_share: float = 0.05  # least share the search gets: every phase ends before it, so
     # a root whose phases run out of time still leaves the search its open-node bound
     chain_share: float = 0.5  # exact class chain at the root, with capacity: its optimum is
@@ -216,7 +228,7 @@ def plan_for(order: Order, capacity: bool, objective: Objective,
         # the free order's bound, a bound of every order, early: the later phases may give
         # none within the limit at 16 tankers (the fixed order's time objectives need it not:
         # the search's root, the earliest sweep, bounds them at once, and closer)
-        steps.append(Step("assignment"))
+        steps.append(Step("assignment", p.assignment_share))
     search = "depth-first"
     warm = Step("warm start", p.warm_start_share, p.warm_start_s)
     if order is Order.FIXED:
@@ -232,7 +244,9 @@ def plan_for(order: Order, capacity: bool, objective: Objective,
         steps += [Step("root chain", p.chain_share if capacity else p.chain_alone_share),
                   Step("beam chain", p.beam_share)]
     elif not capacity:
-        steps.append(Step("assignment"))
+        steps.append(Step("assignment", p.assignment_share))
+    if not classes:
+        steps.append(Step("mended assignment", p.mend_share))
     classes_warm = Step("warm start", p.classes_warm_share)
     if not capacity:
         steps.append(warm)

@@ -129,7 +129,9 @@ class Search:
                            "bucket lagrangian": fixed.bucket_lagrangian})
         if self.open_root is not None:
             r = self.open_root
-            phases.update({"assignment": r.assignment, "root chain": r.root_chain,
+            phases.update({"assignment": r.assignment,
+                           "mended assignment": r.mended_assignment,
+                           "root chain": r.root_chain,
                            "beam chain": r.beam_chain, "root ascent": r.root_ascent,
                            "class branching": r.class_branching, "classes LP": r.classes_lp,
                            "free LP": r.free_lp, "chain ascent": r.chain_ascent,
@@ -210,7 +212,8 @@ class BranchAndBound(BuiltInSolver):
     trace_source = "callbacks"
 
     def solve(self, problem: Problem, options: SolveOptions) -> SolveResult:
-        """Branch and bound within ``options.time_limit_s`` (wall seconds)."""
+        """Branch and bound within ``options.time_limit_s`` (wall seconds, the build's
+        included)."""
         started = time.perf_counter()
         objective = options.objective
         sign = -1.0 if objective.maximise else 1.0
@@ -227,7 +230,9 @@ class BranchAndBound(BuiltInSolver):
         recorder = TraceRecorder(objective.maximise)
         if options.trace:
             search.trace(recorder, sign)
-        root = search.run(built + options.time_limit_s)
+        # the build counts against the limit: ``aar-opt solve`` kills a solve past it (with 5 %
+        # and 1 s to spare), and at 5,000 x 32 the tables and capacity bans take 10-30 s
+        root = search.run(started + options.time_limit_s)
         finished = time.perf_counter()
         if search.timed_out:  # both are valid: the root's and the open nodes' least bound
             bound = max(root, search.open_bound())

@@ -112,7 +112,9 @@ class TreeSearch:
         self.on_bound: Callable[[float], None] | None = None
 
     def run(self, deadline: float) -> float:
-        """Search until done or past ``deadline`` (perf_counter s); returns the root bound."""
+        """Search until done or past ``deadline`` (perf_counter s); returns the root bound.
+        The root is expanded even past the deadline (one node: where the build and the
+        phases took the time, its bound is still the run's)."""
         tb, state, best = self.tables, self.state, self.best
         children, dominance = self.brancher.children, self.dominance
         n = tb.n
@@ -120,9 +122,6 @@ class TreeSearch:
         path: list[int] = []
         costs = [tb.empty]
         lsums = [0.0]
-        if time.perf_counter() > deadline:  # the heuristics and bounds took the time
-            self.timed_out = True
-            return min(self.brancher.root_bound, best.value)
         stack = [children(0, costs[0], path, 0.0, -INF)]
         pointer = [0]
         root_bound = min(stack[0][0][0] if stack[0] else INF, best.gap_floor, best.value)
