@@ -98,3 +98,35 @@ def test_a_duplicate_is_named() -> None:
         "kind": "duplicate", "receiver": "R1", "slot": None,
         "message": "receiver R1 has 2 slots"}]
     assert result.objectives is None
+
+
+def test_slot_time_and_window_violations_named() -> None:
+    """R1 and R2 both at A pass 0 (0 s), before their earliest arrival 100 s; R1's file
+    states 5 s for it."""
+    instance = _instance({}, {})
+    result = validate(instance, make_schedule([0, 1], [0, 0], [0, 0], [0, 0], [5.0, 0.0]),
+                      "free")
+    window = ("receiver {} reaches T1 A pass 0 at the earliest at 100.000 s, after the tanker "
+              "at 0.000 s")
+    assert [v.to_dict() for v in result.violations] == [
+        {"kind": "time", "receiver": "R1", "slot": "T1 A pass 0",
+         "message": "time_s 5.0 is not the slot time 0.000 s"},
+        {"kind": "slot", "receiver": "R1", "slot": "T1 A pass 0",
+         "message": "slot T1 A pass 0 serves 2 receivers (R1, R2)"},
+        {"kind": "window", "receiver": "R1", "slot": "T1 A pass 0",
+         "message": window.format("R1")},
+        {"kind": "window", "receiver": "R2", "slot": "T1 A pass 0",
+         "message": window.format("R2")},
+    ]
+
+
+def test_a_pass_outside_the_horizon_and_a_derived_horizon() -> None:
+    """Pass 16 of a 16-pass horizon is outside it; with no horizon in the instance any pass
+    counts (R1 at pass 1: valid)."""
+    instance = _instance({})
+    result = validate(instance, make_schedule([0], [0], [0], [16]), "free")
+    assert [v.to_dict() for v in result.violations if v.kind == "pass"] == [{
+        "kind": "pass", "receiver": "R1", "slot": "T1 A pass 16",
+        "message": "pass 16 is outside the horizon of 16 passes"}]
+    open_ended = instance.replace(horizon_passes=None)
+    assert validate(open_ended, make_schedule([0], [0], [0], [1]), "free").valid
