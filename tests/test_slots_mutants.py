@@ -64,7 +64,9 @@ def test_slot_instants_cluster_from_the_first_time() -> None:
     problem = build_problem(instance_from_dict(data))
     groups = np.arange(8)  # A0, B0, A1, B1, ... of the three tankers, in time order
     expected = np.stack([2 * groups, 2 * groups, 2 * groups + 1], axis=1).ravel()
-    np.testing.assert_array_equal(slot_instants(problem), expected)
+    instants = slot_instants(problem)
+    np.testing.assert_array_equal(instants, expected)
+    assert instants.dtype == np.int64  # ids, used as indices
 
 
 def test_slot_instants_of_one_tanker_and_of_simultaneous_tankers() -> None:
