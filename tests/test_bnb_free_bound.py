@@ -32,8 +32,10 @@ OBJECTIVES = [Objective.TOTAL_TIME, Objective.MEAN_FUEL, Objective.MIN_FUEL,
 ORDERS = [Order.FIXED, Order.CLASSES]
 BRUTE = ["generate:stream:6:8:1", "generate:tight:6:8:1", "generate:stream:5:16:0",
          "generate:tight:5:16:1"]  # 1e5 to 5e5 assignments each: brute force in seconds
-BY_HIGHS = ["generate:wave:12:8:0", "generate:stream:24:8:0", "generate:tight:24:8:0",
-            "generate:wave:10:16:1", "generate:stream:24:16:0", "generate:tight:24:16:0"]
+# HiGHS proves each in seconds of CPU (wave's pairs grow fastest: wave 10 x 16 took 29 s for
+# the eight solves, 8 x 16 takes 14 s)
+BY_HIGHS = ["generate:wave:6:8:0", "generate:stream:24:8:0", "generate:tight:24:8:0",
+            "generate:wave:8:16:1", "generate:stream:24:16:0", "generate:tight:24:16:0"]
 
 
 def assignment_bound(problem: Problem, order: Order, objective: Objective) -> float:
@@ -88,14 +90,14 @@ def test_the_assignment_bounds_the_order_against_highs(source: str) -> None:
 
 
 def test_sixteen_tankers_at_an_instant_skip_the_dps_over_its_subsets() -> None:
-    """wave 40 x 16 (and 10 x 16 where HiGHS proves the optimum): every instant holds 16
+    """wave 20 x 16 (and 10 x 16 where HiGHS proves the optimum): every instant holds 16
     slots, past ``SUBSET_SLOTS_MOST``. The fixed
     order's mean_fuel run takes no priced sequence nor cost-to-go (each would walk 2^16
     tanker sets an instant) and has its bound from the assignment and the bucket
     Lagrangian; the classes order's root chain runs no exact chain: it hands the nodes the
     chain of slot counts, and its root bound, which lies between the assignment's and
     HiGHS's optimum."""
-    problem = build_problem(generate("wave", 40, 16, 0).instance)
+    problem = build_problem(generate("wave", 20, 16, 0).instance)
     fixed = Search(problem, SolveOptions(objective=Objective.MEAN_FUEL, order=Order.FIXED))
     assert max(fixed.tables.bucket_slots) == 16 > SUBSET_SLOTS_MOST
     assert not fixed.tables.subsets_tractable
