@@ -55,12 +55,14 @@ def test_horizon_when_no_receiver_reaches_any_pass() -> None:
 
 
 def test_slot_instants_cluster_from_the_first_time() -> None:
-    """Three tankers alike but for their phases 0, 0.6 and 1.2 microseconds: at each pass
-    the first two are within TIME_TOL_S = 1e-6 s of the first and share its instant; the
-    third is 1.2e-6 s past it and starts a new one, though 0.6e-6 s from the second."""
+    """Three tankers alike but for their phases 50 s plus 0, 0.6 and 1.2 microseconds: at
+    each pass the first two are within TIME_TOL_S = 1e-6 s of the first and share its
+    instant; the third is 1.2e-6 s past it and starts a new one, though 0.6e-6 s from the
+    second."""
     data = instance_dict([receiver("R1", position_m=ELEVEN_KM_FROM_A)], horizon_passes=4)
-    data["tankers"] += [dict(data["tankers"][0], id="T2", phase_s=0.6e-6),
-                        dict(data["tankers"][0], id="T3", phase_s=1.2e-6)]
+    data["tankers"][0]["phase_s"] = 50.0
+    data["tankers"] += [dict(data["tankers"][0], id="T2", phase_s=50.0 + 0.6e-6),
+                        dict(data["tankers"][0], id="T3", phase_s=50.0 + 1.2e-6)]
     problem = build_problem(instance_from_dict(data))
     groups = np.arange(8)  # A0, B0, A1, B1, ... of the three tankers, in time order
     expected = np.stack([2 * groups, 2 * groups, 2 * groups + 1], axis=1).ravel()
@@ -208,3 +210,12 @@ def test_a_receiver_arriving_unheld_with_the_fuel_at_the_reserve() -> None:
     assert s.passes[p.slot].tolist() == [1] and s.side[p.slot].tolist() == [0]
     assert p.hold_s[0] == 0.0
     assert p.fuel_kg[0] == pytest.approx(1472.5, abs=1e-6)
+
+
+def test_slot_instants_with_the_second_slot_a_new_instant() -> None:
+    """Phases 0, 100 and 100 s: T1's A0 alone at 0 s, then T2's and T3's A0 together."""
+    data = instance_dict(horizon_passes=1)
+    data["tankers"] += [dict(data["tankers"][0], id="T2", phase_s=100.0),
+                        dict(data["tankers"][0], id="T3", phase_s=100.0)]
+    problem = build_problem(instance_from_dict(data))
+    np.testing.assert_array_equal(slot_instants(problem)[:3], [0, 1, 1])
