@@ -183,11 +183,14 @@ def _pass_range(
     first_time = (np.repeat(tracks.phase_s, 2) + np.tile([0.0, 0.5], len(tracks.phase_s)) *
                   np.repeat(tracks.period_s, 2))[None, :]
     lo = np.maximum(0, np.ceil((earliest - first_time) / period - 1e-9)).astype(np.int64) - 1
-    slack = r.fuel_kg[:, None] - distance / r.range_m_per_kg[:, None] - r.reserve_kg[:, None]
+    # the fuel left above the reserve on arrival, less the validator's tolerance on it: the
+    # pairs offered are exactly those whose fuel the validator accepts
+    slack = (r.fuel_kg[:, None] - distance / r.range_m_per_kg[:, None] - r.reserve_kg[:, None]
+             + FUEL_TOL_KG)
     burn = r.loiter_burn_kg_s[:, None]
     with np.errstate(divide="ignore", invalid="ignore"):
         deadline = np.where(burn > 0, latest + slack / burn, np.inf)
-    deadline = np.where(slack >= -FUEL_TOL_KG, deadline, -np.inf)
+    deadline = np.where(slack >= 0, deadline, -np.inf)
     hi = np.floor((deadline - first_time) / period + 1e-9) + 1
     return np.maximum(lo, 0), hi
 

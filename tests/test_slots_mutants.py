@@ -151,12 +151,10 @@ def test_a_pair_with_the_fuel_at_the_reserve() -> None:
     assert len(a1(phi + 1.1 * FUEL_TOL_KG)) == 0
 
 
-@pytest.mark.xfail(strict=True, reason="slots._pass_range cuts the fuel deadline at 1e-9 of a "
-                   "period (about 1e-7 kg here), tighter than FUEL_TOL_KG: a pair the validator "
-                   "accepts is never offered to the solvers (results/mutation/README.md)")
 def test_a_pair_with_the_fuel_within_the_tolerance_below_the_reserve() -> None:
     """The validator accepts fuel up to FUEL_TOL_KG below the reserve
-    (tests/test_validate_edges.py); the allowed pairs should hold the same pair."""
+    (tests/test_validate_edges.py); the allowed pairs hold the same pair (mutation testing
+    found that the fuel deadline had cut it at 1e-9 of a period, about 1e-7 kg)."""
     spot = {"position_m": ELEVEN_KM_FROM_A}
     base = build_problem(instance_from_dict(instance_dict([receiver("R1", **spot)])))
     slots, pairs = base.slots, base.pairs
