@@ -31,12 +31,11 @@ import numpy as np
 
 from aar_opt.bench.provenance import provenance_of
 from aar_opt.report.analysis import AGREEMENT_RTOL, AnalysedRun, Group, settings_label
-from aar_opt.report.cases import Case, cases, noise_rule, within_noise
+from aar_opt.report.cases import MIN_TIME_S, Case, cases, noise_rule, within_noise
 from aar_opt.report.document import number, table
 
 SAME, DIFFERS, OPEN = "same", "differs", "open"
 MAX_LISTED = 40  # rows of the listing of slower problems and differing results
-MIN_TIME_S = 1e-3  # the clock's useful resolution for a whole run (s), as in the cases
 
 
 @dataclass(frozen=True, slots=True)
@@ -124,9 +123,14 @@ def _summary_rows(found: Sequence[Pair]) -> list[list[object]]:
     return rows
 
 
-def _listed_rows(found: Sequence[Pair]) -> list[list[object]]:
-    listed = [pair for pair in found if pair.result == DIFFERS or (
-        pair.ratio is not None and pair.ratio > 1 and not pair.noisy)]
+def _listed(pair: Pair) -> bool:
+    """Whether the section lists ``pair``: its result differs, or it is slower beyond the
+    noise."""
+    return pair.result == DIFFERS or (pair.ratio is not None and pair.ratio > 1
+                                      and not pair.noisy)
+
+
+def _listed_rows(listed: Sequence[Pair]) -> list[list[object]]:
     rows = []
     for pair in listed[:MAX_LISTED]:
         r = pair.now.typical.record
@@ -169,16 +173,15 @@ def baseline_section(runs: Sequence[AnalysedRun], baseline: Sequence[AnalysedRun
                      "proved before", "proved now", "both proved", "time ratio",
                      "range", "within noise", "faster", "slower"],
                     _summary_rows(found), left=2), ""]
-    listed = _listed_rows(found)
+    listed = [pair for pair in found if _listed(pair)]
     if listed:
-        more = sum(p.result == DIFFERS or (p.ratio is not None and p.ratio > 1 and not p.noisy)
-                   for p in found) - len(listed)
+        more = len(listed) - MAX_LISTED
         lines += ["The problems whose result differs, or that are slower beyond the noise"
                   + (f" (the first {MAX_LISTED}; {more} more)" if more > 0 else "")
                   + "; objectives of the runs of median time, times in s:", "",
                   table(["instance", "method", "setting", "result", "value before",
                          "value now", "before (s)", "runs", "now (s)", "runs", "ratio"],
-                        listed, left=4), ""]
+                        _listed_rows(listed), left=4), ""]
     else:
         lines += ["No result differs, and no problem is slower beyond the noise.", ""]
     return lines
