@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import json
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -240,3 +242,23 @@ def test_bnb_json_gives_its_phases_in_the_plan_s_order(capsys: pytest.CaptureFix
     assert all(phase["time_s"] >= 0 for phase in phases)
     assert sum(phase["time_s"] for phase in phases) <= summary["build_s"] + summary["solve_s"]
     json.dumps(summary, allow_nan=False)  # plain JSON: no NaN or infinity anywhere
+
+
+def test_solve_json_records_the_process_s_peak_memory(hand_file: Path,
+                                                      capsys: pytest.CaptureFixture[str]) -> None:
+    # the peak of the process so far, read after the solve: at least what it was before
+    before = run_module.peak_rss_mb()
+    code, summary = run_json(capsys, "solve", str(hand_file), "--solver", "bnb", "--json")
+    assert code == 0
+    assert before <= summary["extra"]["peak_rss_mb"] <= run_module.peak_rss_mb()
+
+
+def test_peak_memory_counts_what_the_process_touched() -> None:
+    # a process started from this one (hundreds of MiB) that fills 256 MiB: its peak is its
+    # own, not this one's, and grows by that much
+    script = ("import numpy as np; from aar_opt.solvers.run import peak_rss_mb; "
+              "before = peak_rss_mb(); a = np.ones(256 * 2**20 // 8); print(before, peak_rss_mb())")
+    out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
+                         check=True, cwd=REPO, timeout=120).stdout
+    before, after = map(float, out.split())
+    assert before < 60 and 250 < after - before < 262

@@ -4,11 +4,10 @@ It reads one JSON line from standard input (``instance`` as an instance dict, ``
 ``options``, ``repeats``), solves ``repeats`` times (default 1) through
 :func:`aar_opt.solvers.run.solve` (which validates the schedule and compares objectives) and
 writes the outcome as JSON to ``RESULT.json``: the last solve's result, with the median build
-and solve times of the solves and the peak resident memory (``extra.peak_rss_mb``:
-``getrusage``'s ``ru_maxrss`` of the process, the interpreter and the libraries loaded before
-the run included, or of its largest child process where that is more: CBC through PuLP runs
-as one). Standard input stays open while the run lasts; when it closes
-(the harness died) the child kills its own process group, so no orphan keeps a core busy.
+and solve times of the solves; its ``extra.peak_rss_mb`` is the process's peak resident
+memory (:func:`aar_opt.solvers.run.peak_rss_mb`). Standard input stays open while the run
+lasts; when it closes (the harness died) the child kills its own process group, so no
+orphan keeps a core busy.
 
 A solver given as ``module:Class`` (a plug-in outside the package) is registered under that
 name in this process only.
@@ -18,7 +17,6 @@ from __future__ import annotations
 
 import json
 import os
-import resource
 import signal
 import statistics
 import sys
@@ -69,8 +67,6 @@ def run_payload(payload: dict[str, Any]) -> dict[str, Any]:
     if validation is not None and validation.objectives is not None:
         objectives = validation.objectives.to_dict()
     extra = dict(result.extra)
-    extra["peak_rss_mb"] = max(resource.getrusage(who).ru_maxrss  # kB
-                               for who in (resource.RUSAGE_SELF, resource.RUSAGE_CHILDREN)) / 1024
     if repeats > 1:
         extra["repeat_s"] = [[build_s, solve_s] for build_s, solve_s in times]
     return {

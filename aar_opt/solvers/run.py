@@ -10,9 +10,12 @@ from __future__ import annotations
 import dataclasses
 import logging
 import math
+import resource
+import sys
 import time
 import traceback
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
@@ -78,6 +81,25 @@ def check_result(problem: Problem, result: SolveResult) -> CheckedRun:
     return CheckedRun(result, validation)
 
 
+def peak_rss_mb() -> float:
+    """The peak resident memory of this process so far, or of its largest finished child
+    process where that is more (CBC through PuLP runs as one), in MiB. It counts the
+    interpreter and the libraries loaded before a solve: in a process that runs one solve
+    (``aar-opt solve``, a benchmark run) it is that solve's peak; in a longer one (a
+    notebook), the largest of its solves so far. On Linux the process's own peak is its
+    ``VmHWM``, not ``getrusage``'s ``ru_maxrss``, which keeps the peak of the process it was
+    started from (a fork's copy of the harness) across ``exec``."""
+    children = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    status = Path("/proc/self/status")
+    if status.exists():
+        own_kb = next(int(line.split()[1]) for line in status.read_text().splitlines()
+                      if line.startswith("VmHWM:"))
+        return max(own_kb, children) / 1024
+    unit = 1 if sys.platform == "darwin" else 1024  # ru_maxrss: bytes on macOS, else kB
+    own = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    return max(own, children) * unit / 2**20
+
+
 def with_end_trace(result: SolveResult) -> SolveResult:
     """``result``, given the one-record trace of its end state when it has no trace (a method
     without intermediate results, or a run that ended before its solver started one)."""
@@ -93,12 +115,16 @@ def solve(problem: Problem, solver_name: str, options: SolveOptions,
     An unavailable solver or one that refuses the options returns an ``error`` result with
     the reason (install hint, unsupported option). A receiver without any allowed slot makes
     the result ``infeasible`` with the diagnosis, whichever solver was named. Every result
-    has a trace (:func:`with_end_trace`). ``watched``: the solve runs in a child process
-    killed once past its time limit (:mod:`aar_opt.solvers.watchdog`), for a caller that
-    must return near the limit whatever the library does.
+    has a trace (:func:`with_end_trace`) and records the process's peak memory after the
+    solve and its validation (``extra.peak_rss_mb``, :func:`peak_rss_mb`). ``watched``: the
+    solve runs in a child process killed once past its time limit
+    (:mod:`aar_opt.solvers.watchdog`), for a caller that must return near the limit whatever
+    the library does.
     """
     checked = _solve(problem, solver_name, options, watched)
-    return dataclasses.replace(checked, result=with_end_trace(checked.result))
+    result = with_end_trace(checked.result)
+    result = result.replace(extra={**result.extra, "peak_rss_mb": peak_rss_mb()})
+    return dataclasses.replace(checked, result=result)
 
 
 def _solve(problem: Problem, solver_name: str, options: SolveOptions,
