@@ -39,6 +39,12 @@ bound of the branch-and-bound for ``mean_fuel``. Masks are Python integers, so a
 tankers fits.
 
 The ``dp`` solver (:mod:`aar_opt.solvers.dp`) is the forward walk along the sequence.
+
+References:
+
+- R. Bellman (1957), Dynamic Programming, Princeton University Press.
+- M. Held, R. M. Karp (1962), J. SIAM 10(1), 196-210: states that hold a subset (here the
+  tankers used at an instant).
 """
 
 from __future__ import annotations

@@ -4,6 +4,12 @@ Each rule reads the pairs still allowed and names those that would leave more re
 holding than the queues have places; banning them lowers latest arrivals, so every rule runs
 to a fixed point (:func:`fixed_point`). The counting rule holds in every order, the sequence
 rule in the fixed order only.
+
+References:
+
+- M. W. P. Savelsbergh (1994), Preprocessing and probing techniques for mixed integer
+  programming problems, ORSA J. Comput. 6(4), 445-454: fixing variables that no feasible
+  solution can use.
 """
 
 from __future__ import annotations

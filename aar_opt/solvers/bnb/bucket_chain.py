@@ -13,6 +13,12 @@ A state's placed receivers are a subset of class c's, so the states grow as 2^|c
 serves classes of at most ``SUBSET_CLASS_MOST`` receivers, where it visits a fraction of the
 states of the chain over classes (:mod:`.exact_chain`) and needs no enumeration of a class's
 assignments: 2-4x faster on the medium sets of small classes, 5.7x at 1,000 x 8.
+
+References:
+
+- M. Held, R. M. Karp (1962), A dynamic programming approach to sequencing problems, J. SIAM
+  10(1), 196-210: a DP whose states are subsets.
+- T. Ibaraki (1977), J. ACM 24(2), 264-279: dominance between states.
 """
 
 from __future__ import annotations

@@ -16,6 +16,16 @@ A node of the search that fixed positions ``0..d-1`` (penalised cost ``P``), the
 bucket t as the c-th there, is then bounded in O(1) by ``P + V[d-1, t, c] - m * sum(lam)``.
 For ``makespan`` and ``min_fuel`` (max objectives) the same recursion runs with max in place
 of sum and no multipliers.
+
+References:
+
+- N. Christofides, A. Mingozzi, P. Toth (1981), State-space relaxation procedures for the
+  computation of bounds to routing problems, Networks 11(2), 145-164: a DP over a coarser state
+  (here which slot of a bucket is not kept), with penalties.
+- J. P. Sousa, L. A. Wolsey (1992), A time indexed formulation of non-preemptive single machine
+  scheduling problems, Math. Programming 54, 353-367: the time-indexed view.
+- M. L. Fisher (1981), Management Sci. 27(1), 1-18: the Lagrangian relaxation of the side
+  constraints (C4).
 """
 
 from __future__ import annotations

@@ -10,6 +10,15 @@ best ones (its assignment polytope is integral, Geoffrion 1974), and its LP solu
 integral on every medium instance measured. The LP's reduced costs bound what forcing a pair
 costs: a schedule with pair e costs at least ``value + reduced[e]``. A node bound run on
 the priced costs, less ``m * sum(lam)``, is one with capacity (:class:`PricedBound`).
+
+References:
+
+- A. M. Geoffrion (1974), Lagrangean relaxation for integer programming, Math. Programming
+  Study 2, 82-114.
+- G. L. Nemhauser, L. A. Wolsey (1988), Integer and Combinatorial Optimization, Wiley: reduced-
+  cost fixing.
+- J. Edmonds, D. R. Fulkerson (1970), Bottleneck extrema, J. Combin. Theory 8, 299-306: a
+  bottleneck optimum as the least feasible threshold.
 """
 
 from __future__ import annotations

@@ -8,6 +8,13 @@ pairs. The multipliers step along the passes the chain's schedule overfills (a P
 towards the incumbent, :mod:`.subgradient`), the step halved after a few steps without a
 better bound. It stops early, with ``futility``, once the restricted master
 (:mod:`.restricted_master`) shows that no multipliers can prove the incumbent.
+
+References:
+
+- A. M. Geoffrion (1974), Lagrangean relaxation for integer programming, Math. Programming
+  Study 2, 82-114: the dual's best bound is the LP over the convex hull of the chain's
+  schedules with the priced rows, at least the plain LP's.
+- M. L. Fisher (1981), Management Sci. 27(1), 1-18.
 """
 
 from __future__ import annotations

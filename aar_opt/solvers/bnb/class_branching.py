@@ -12,6 +12,14 @@ Every schedule is in one of the two; the split taken cuts off most of the mix in
 node's bound is a short ascent from its parent's best multipliers over the chain on its
 pairs; nodes go best bound first until all are pruned (the incumbent is optimal) or the
 time is up (the least open bound holds).
+
+References:
+
+- J. M. van den Akker, J. A. Hoogeveen, S. L. van de Velde (1999), Parallel machine scheduling
+  by column generation, Oper. Res. 47(6), 862-872: branching on the interval a job's completion
+  falls in, where the master's mix disagrees.
+- F. Vanderbeck (2000), On Dantzig-Wolfe decomposition in integer programming and ways to
+  perform branching in a branch-and-price algorithm, Oper. Res. 48(1), 111-128.
 """
 
 from __future__ import annotations

@@ -3,6 +3,11 @@
 the next floor its least last bucket, where the class holds the slots its members cannot
 leave for earlier buckets and the next class must leave out; a DP over classes, memoised.
 A :class:`~aar_opt.solvers.bnb.open_order.NodeBound`.
+
+References:
+
+- N. Christofides, A. Mingozzi, P. Toth (1981), Networks 11(2), 145-164: a state-space
+  relaxation of the exact chain (only the number of slots held is kept).
 """
 
 from __future__ import annotations

@@ -15,6 +15,11 @@ receivers, one per class member, allowed any pair of the class (:mod:`.virtual_s
 step of every sweep, memoised or against the slots and occupancy of a node (the fixed order's
 look-ahead, the virtual sweep's current class), tries a receiver's buckets in turn with
 :func:`join`.
+
+References:
+
+- P. Hall (1935), On representatives of subsets, J. London Math. Soc. 10, 26-30: which sets of
+  positions a bucket's slots can serve.
 """
 
 from __future__ import annotations

@@ -18,6 +18,12 @@ With priced pair costs (:mod:`.open_root`) the same DP is a Lagrangian bound of 
 order with capacity, stronger than the LP since its subproblem keeps integrality; and its
 argmin (:meth:`ClassSetChain.root`) is a schedule in the classes order, optimal whenever
 it meets capacity.
+
+References:
+
+- R. Bellman (1957), Dynamic Programming, Princeton University Press.
+- T. Ibaraki (1977), The power of dominance relations in branch-and-bound algorithms, J. ACM
+  24(2), 264-279: the states dropped as dominated.
 """
 
 from __future__ import annotations

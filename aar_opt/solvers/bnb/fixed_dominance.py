@@ -3,6 +3,11 @@
 Two partial schedules at the same depth with the same last bucket, the same slots taken in
 it and the same occupancy on every queue pass a later receiver could hold through have the
 same completions; only the cheaper is expanded.
+
+References:
+
+- T. Ibaraki (1977), The power of dominance relations in branch-and-bound algorithms, J. ACM
+  24(2), 264-279.
 """
 
 from __future__ import annotations

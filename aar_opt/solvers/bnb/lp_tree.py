@@ -15,6 +15,13 @@ The free order's LP is integral or nearly so. Where it is not, the depth-first s
 receivers (:mod:`.tree`), with the LP's multipliers fixed, cannot close the last millionths:
 at 1,000 x 8 wave s1 ``mean_fuel`` nine of the 1,000 receivers are fractional, yet 927 keep
 more than one pair within the optimum's gap of the LP.
+
+References:
+
+- A. H. Land, A. G. Doig (1960), An automatic method of solving discrete programming problems,
+  Econometrica 28(3), 497-520.
+- T. Achterberg (2007), Constraint Integer Programming, PhD thesis, TU Berlin, ch. 6: best-
+  bound node selection with plunging.
 """
 
 from __future__ import annotations

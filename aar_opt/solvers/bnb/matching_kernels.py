@@ -3,6 +3,12 @@ lists, a bottleneck threshold by bisection, and a dense min-cost assignment.
 
 A *member* is a receiver (or a placeholder) with its candidate slots; these run on the few
 members of one bucket or one class, where Python loops beat array set-up.
+
+References:
+
+- H. W. Kuhn (1955), Naval Res. Logist. Quart. 2, 83-97: augmenting paths.
+- R. S. Garfinkel (1971), An improved algorithm for the bottleneck assignment problem, Oper.
+  Res. 19(7), 1747-1751: the threshold by bisection over sorted costs.
 """
 
 from __future__ import annotations

@@ -4,6 +4,15 @@ The receivers not yet fixed each take a distinct slot among their still-allowed 
 free, not before their class floor, holding within the fixed occupancy): a min-cost
 matching, or a bottleneck matching for ``makespan`` / ``min_fuel``. For ``classes`` the
 later classes also wait for every member of the current one.
+
+References:
+
+- H. W. Kuhn (1955), The Hungarian method for the assignment problem, Naval Res. Logist. Quart.
+  2, 83-97.
+- D. F. Crouse (2016), On implementing 2D rectangular assignment algorithms, IEEE Trans.
+  Aerosp. Electron. Syst. 52(4), 1679-1696: SciPy's least-cost assignment.
+- R. Burkard, M. Dell'Amico, S. Martello (2009), Assignment Problems, SIAM, ch. 6: the
+  bottleneck assignment.
 """
 
 from __future__ import annotations

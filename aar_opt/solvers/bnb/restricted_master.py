@@ -8,6 +8,15 @@ Lagrangian bound: for multipliers ``lam >= 0``, the chain's least priced cost, l
 schedules met so far that meets capacity and costs less than the prune level shows that no
 multipliers prove the incumbent: the ascent is futile, and only branching can. The branching
 on class boundaries (:mod:`.class_branching`) also splits where the master's mix disagrees.
+
+References:
+
+- G. B. Dantzig, P. Wolfe (1960), Decomposition principle for linear programs, Oper. Res. 8(1),
+  101-111.
+- A. M. Geoffrion (1974), Math. Programming Study 2, 82-114: the Lagrangian dual equals this
+  master over all of the chain's schedules.
+- M. E. Lubbecke, J. Desrosiers (2005), Selected topics in column generation, Oper. Res. 53(6),
+  1007-1023: restricted masters and the bounds they give.
 """
 
 from __future__ import annotations

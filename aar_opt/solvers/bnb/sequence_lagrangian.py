@@ -12,6 +12,14 @@ tankers of an instant exactly and only capacity is priced.
 capacity is offered as an incumbent.
 When the walk's schedule meets capacity and fills every priced pass (complementary
 slackness), its cost equals the bound: it is optimal, and the ascent stops.
+
+References:
+
+- G. Y. Handler, I. Zang (1980), A dual algorithm for the constrained shortest path problem,
+  Networks 10(4), 293-309: side constraints of a shortest path (here the exact DP) priced by
+  Lagrange multipliers.
+- J. E. Beasley, N. Christofides (1989), An algorithm for the resource constrained shortest
+  path problem, Networks 19(4), 379-394.
 """
 
 from __future__ import annotations

@@ -8,6 +8,16 @@ what the bound keeps of it), keeps the best value, and steps along the subgradie
 step ``theta * (goal - value) / |g|^2`` towards a goal (an incumbent), or a unit step
 ``theta / |g|``; ``theta`` is halved after a number of steps without a better bound. What
 differs between the bounds is their :class:`AscentRule`.
+
+References:
+
+- B. T. Polyak (1969), Minimization of unsmooth functionals, USSR Comput. Math. Math. Phys.
+  9(3), 14-29: the step towards a goal value.
+- M. Held, P. Wolfe, H. P. Crowder (1974), Validation of subgradient optimization, Math.
+  Programming 6, 62-88: the projected ascent and halving the step factor after steps without a
+  better bound.
+- M. L. Fisher (1981), The Lagrangian relaxation method for solving integer programming
+  problems, Management Sci. 27(1), 1-18.
 """
 
 from __future__ import annotations

@@ -2,6 +2,10 @@
 as the fixed order's (:mod:`.earliest_sweep`) over *virtual* receivers, class by class, each
 allowed any pair of its class (they stand for the class's k-th earliest time). A
 :class:`~aar_opt.solvers.bnb.open_order.NodeBound`.
+
+References:
+
+- P. Hall (1935), J. London Math. Soc. 10, 26-30 (as :mod:`.earliest_sweep`).
 """
 
 from __future__ import annotations
