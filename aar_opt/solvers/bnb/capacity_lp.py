@@ -15,8 +15,8 @@ References:
 
 - A. M. Geoffrion (1974), Lagrangean relaxation for integer programming, Math. Programming
   Study 2, 82-114.
-- G. L. Nemhauser, L. A. Wolsey (1988), Integer and Combinatorial Optimization, Wiley: reduced-
-  cost fixing.
+- G. L. Nemhauser, L. A. Wolsey (1988), Integer and Combinatorial Optimization, Wiley:
+  reduced-cost fixing.
 - J. Edmonds, D. R. Fulkerson (1970), Bottleneck extrema, J. Combin. Theory 8, 299-306: a
   bottleneck optimum as the least feasible threshold.
 """

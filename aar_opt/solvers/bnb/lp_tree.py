@@ -20,8 +20,8 @@ References:
 
 - A. H. Land, A. G. Doig (1960), An automatic method of solving discrete programming problems,
   Econometrica 28(3), 497-520.
-- T. Achterberg (2007), Constraint Integer Programming, PhD thesis, TU Berlin, ch. 6: best-
-  bound node selection with plunging.
+- T. Achterberg (2007), Constraint Integer Programming, PhD thesis, TU Berlin, ch. 6:
+  best-bound node selection with plunging.
 """
 
 from __future__ import annotations
