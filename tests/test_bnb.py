@@ -338,10 +338,11 @@ def _chain(tables: Tables, state: Occupancy, layout: ClassLayout, buckets: bool
                                        Objective.MIN_FUEL])
 def test_forward_class_chain_equals_the_memoised_chain(objective: Objective,
                                                        buckets: bool) -> None:
-    """wave-n200-k4-s0, classes, no capacity: the root's forward DP (over buckets, or over
-    undominated states of the classes) finds the least cost of the memoised backward chain,
-    and its pairs cost exactly that; a beam of two states per class finds a schedule costing
-    what it says, no cheaper."""
+    """Differential, on a medium set: wave-n200-k4-s0, classes, no capacity: the root's
+    forward DP (over buckets, or over undominated states of the classes) finds the least cost
+    of the memoised backward chain, and its pairs cost exactly that; a beam of two states per
+    class finds a schedule costing what it says, no cheaper. Both chains against the brute
+    force on tiny instances: ``tests/test_class_chain_reference.py``."""
     problem = build_problem(load_instance(INSTANCES / "wave" / "medium" / "wave-n200-k4-s0.json"))
     search = Search(problem, SolveOptions(objective=objective, order=Order.CLASSES,
                                           capacity=False))
@@ -363,10 +364,12 @@ def test_forward_class_chain_equals_the_memoised_chain(objective: Objective,
 @pytest.mark.parametrize("searched_most", [class_cells.SEARCHED_MOST, 0])
 def test_enumerated_class_ends_equal_one_assignment_per_set(
         monkeypatch: pytest.MonkeyPatch, searched_most: int) -> None:
-    """The class chain's ends from enumerating the rows' options (by depth-first search on
-    small grids and numpy arrays on larger ones; numpy alone with ``searched_most`` 0) are
-    those of one least-cost assignment per set of slots (the path of large classes), on
-    every class of wave-n200-k4-s0 at mean_fuel (slot costs differ within an instant)."""
+    """Differential, on a medium set: the class chain's ends from enumerating the rows'
+    options (by depth-first search on small grids and numpy arrays on larger ones; numpy
+    alone with ``searched_most`` 0) are those of one least-cost assignment per set of slots
+    (the path of large classes), on every class of wave-n200-k4-s0 at mean_fuel (slot costs
+    differ within an instant). The chain on the ends of each way against the brute force on
+    tiny instances: ``tests/test_class_chain_reference.py``."""
     problem = build_problem(load_instance(INSTANCES / "wave" / "medium" / "wave-n200-k4-s0.json"))
     search = Search(problem, SolveOptions(objective=Objective.MEAN_FUEL, order=Order.CLASSES,
                                           capacity=False))
@@ -405,10 +408,12 @@ def test_sets_of_slots_kept_are_those_no_cheaper_strict_subset_dominates(
 
 @pytest.mark.parametrize("buckets", [True, False])
 def test_a_chain_that_reuses_class_moves_equals_a_fresh_one(buckets: bool) -> None:
-    """wave-n200-k4-s0, classes, mean_fuel: after a step of the capacity multipliers on a
-    few rows, the chain that takes the earlier chain's class moves (or assignments of the DP
-    over buckets for the receivers and buckets whose pair costs did not change) finds the
-    least cost and schedule cost of a chain built afresh."""
+    """Differential, on a medium set: wave-n200-k4-s0, classes, mean_fuel: after a step of
+    the capacity multipliers on a few rows, the chain that takes the earlier chain's class
+    moves (or assignments of the DP over buckets for the receivers and buckets whose pair
+    costs did not change) finds the least cost and schedule cost of a chain built afresh.
+    Against the brute force's least priced cost on tiny instances:
+    ``tests/test_class_chain_reference.py``."""
     problem = build_problem(load_instance(INSTANCES / "wave" / "medium" / "wave-n200-k4-s0.json"))
     search = Search(problem, SolveOptions(objective=Objective.MEAN_FUEL, order=Order.CLASSES))
     tb, layout = search.tables, search.open.layout

@@ -68,9 +68,11 @@ def test_the_optimum_is_brute_force(family: str, n: int, k: int, seed: int) -> N
                                   "stream/medium/stream-n50-k1-s0"])
 @pytest.mark.parametrize("objective", OBJECTIVES)
 def test_equals_the_chain_over_classes(name: str, objective: Objective) -> None:
-    """Medium sets of small classes: the DP's least cost is the forward chain over classes',
-    and its pairs cost exactly that; a beam of 16 states a bucket finds a schedule costing
-    what it says, no cheaper."""
+    """Differential, on medium sets of small classes: the DP's least cost is the forward
+    chain over classes', and its pairs cost exactly that; a beam of 16 states a bucket finds
+    a schedule costing what it says, no cheaper. Both against the brute force on tiny
+    instances: :func:`test_the_optimum_is_brute_force` and
+    ``tests/test_class_chain_reference.py``."""
     problem = build_problem(load_instance(INSTANCES / f"{name}.json"))
     search = _chain(problem, objective)
     tb = search.tables
