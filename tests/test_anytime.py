@@ -3,9 +3,10 @@
 Each solver, on a tiny instance where queue capacity binds, for a minimised and a maximised
 objective: its trace is non-empty, on the solve's clock within the time limit plus grace, in
 time order; incumbents never get worse; no bound lies past the incumbent of its record beyond
-the gap option (and the agreement tolerance); the last record is the run's end state. Then a
-sweep of ``highs``, ``cpsat`` and ``bnb`` gives several records per exact run, and the
-report's ``anytime.csv`` holds the integrals recomputed here from the ``traces`` table.
+the gap option (and the agreement tolerance); the last record is the run's end state. The
+report's ``anytime.csv`` holds the integrals of hand-made traces worked by hand, and, for a
+sweep of ``highs``, ``cpsat`` and ``bnb`` (several records per exact run), those integrated
+here, apart from :mod:`aar_opt.report`, from the store's ``traces`` table.
 """
 
 from __future__ import annotations
@@ -22,13 +23,13 @@ from aar_opt.bench.plan import plan_sweep
 from aar_opt.bench.store import Store
 from aar_opt.bench.sweep import sweep_from_dict
 from aar_opt.options import Objective, Order, SolveOptions
+from aar_opt.report.analysis import analyse
+from aar_opt.report.anytime import CSV_NAME, measure_all, write_csv
 from aar_opt.report.build import write_report
-from aar_opt.report.integrals import primal_dual_integral, primal_integral
 from aar_opt.solvers.base import TRACE_SOURCES, SolveResult
 from aar_opt.solvers.registry import SOLVERS, get_solver
 from aar_opt.solvers.run import solve
-from aar_opt.solvers.trace import TracePoint
-from tests.helpers import GENERATED_PREFIX, problem_of, slack
+from tests.helpers import GENERATED_PREFIX, problem_of, slack, stored_run
 
 TIME_LIMIT_S = 10.0
 GRACE_S = 5.0  # soft limits: HiGHS and CBC check theirs between nodes
@@ -102,6 +103,23 @@ def test_every_solver_traces_its_solve(name: str, objective: Objective) -> None:
         assert result.extra["trace_callback_errors"] == 0
 
 
+def _gap(a: float | None, b: float | None) -> float:
+    """Berthold's gap of SPEC §11: 1 when a value is missing or the signs differ, else
+    |a - b| / max(|a|, |b|) (0 when equal)."""
+    if a is None or b is None or not (math.isfinite(a) and math.isfinite(b)) or a * b < 0:
+        return 1.0
+    return 0.0 if a == b else abs(a - b) / max(abs(a), abs(b))
+
+
+def _step_integral(times_s: list[float], gaps: list[float], limit_s: float) -> float:
+    """Integral over [0, limit_s] of the gaps of a trace's records, each held from its time
+    until the next one's (gap 1 before the first; records past the limit cut at it)."""
+    times = [min(t, limit_s) for t in times_s] + [limit_s]
+    held = [1.0, *gaps]
+    starts = [0.0, *times[:-1]]
+    return sum(g * (end - start) for g, start, end in zip(held, starts, times, strict=True))
+
+
 def _traced_integrals(store: Path) -> dict[str, tuple[float, float]]:
     """(primal, primal-dual) integral per run id, from the ``runs`` and ``traces`` tables
     alone: the best known value is the best objective of a valid run of the same problem."""
@@ -110,20 +128,25 @@ def _traced_integrals(store: Path) -> dict[str, tuple[float, float]]:
                           "objective, valid, status, time_limit_s FROM runs").fetchall()
         rows = db.execute("SELECT run_id, t_s, incumbent, bound FROM traces "
                           "ORDER BY run_id, rowid").fetchall()
-    traces: dict[str, list[TracePoint]] = {}
+    traces: dict[str, list[tuple[float, float | None, float | None]]] = {}
     for run, t_s, incumbent, bound in rows:
-        traces.setdefault(run, []).append(TracePoint(
-            t_s, math.nan if incumbent is None else incumbent,
-            math.nan if bound is None else bound))
+        traces.setdefault(run, []).append((t_s, incumbent, bound))
     best: dict[tuple[object, ...], float] = {}
     for _, sha, kind, order, capacity, objective, valid, status, _ in runs:
         if valid and objective is not None and status not in ("error", "time_limit"):
             key = (sha, kind, order, capacity)
             better = max if Objective(kind).maximise else min
             best[key] = better(best.get(key, objective), objective)
-    return {run: (primal_integral(traces[run], best[(sha, kind, order, capacity)], limit),
-                  primal_dual_integral(traces[run], limit))
-            for run, sha, kind, order, capacity, _, _, _, limit in runs}
+    found = {}
+    for run, sha, kind, order, capacity, _, _, _, limit in runs:
+        known = best[(sha, kind, order, capacity)]
+        trace = sorted(traces[run], key=lambda point: point[0])
+        times = [t for t, _, _ in trace]
+        found[run] = (
+            _step_integral(times, [_gap(incumbent, known) for _, incumbent, _ in trace], limit),
+            _step_integral(times, [_gap(incumbent, bound) for _, incumbent, bound in trace],
+                           limit))
+    return found
 
 
 def test_a_sweep_stores_traces_and_the_report_integrates_them(tmp_path: Path) -> None:
@@ -151,3 +174,54 @@ def test_a_sweep_stores_traces_and_the_report_integrates_them(tmp_path: Path) ->
                                                                      abs=1e-15)
         assert 0.0 <= float(line["time_to_first_s"]) <= float(line["time_to_1pct_s"]) <= 3.0
         assert int(line["records"]) >= 2
+
+
+NAN = math.nan
+# Two problems, 10 s limits. p1 (total_time, minimised), best known 100 (A's; B's 110 is worse):
+# A: 120 at 1 s, 100 with bound 80 at 3 s, proved at 6 s; B: 130 with bound 50 at 2 s, 110
+# with bound 90 at 5 s. p2 (min_fuel, maximised), best known 950 (D's): C: 800 with bound 1000
+# at 0.5 s, 900 with bound 950 at 4 s; D: 950 proved at 2 s.
+HAND_TRACES = {
+    "A": ("p1", Objective.TOTAL_TIME, "optimal", 100.0, 100.0,
+          [[1.0, 120.0, NAN], [3.0, 100.0, 80.0], [6.0, 100.0, 100.0]]),
+    "B": ("p1", Objective.TOTAL_TIME, "feasible", 110.0, 90.0,
+          [[2.0, 130.0, 50.0], [5.0, 110.0, 90.0]]),
+    "C": ("p2", Objective.MIN_FUEL, "feasible", 900.0, 950.0,
+          [[0.5, 800.0, 1000.0], [4.0, 900.0, 950.0]]),
+    "D": ("p2", Objective.MIN_FUEL, "optimal", 950.0, 950.0, [[2.0, 950.0, 950.0]]),
+}
+# (primal, primal-dual, time to the first incumbent, time to a 1 % gap) in s, by hand:
+# A primal: gap 1 on [0, 1), 20/120 on [1, 3), 0 after: 1 + 2/6 = 4/3; primal-dual: 1 on
+#   [0, 3) (no bound before 3 s), 20/100 on [3, 6), 0 after: 3 + 0.6 = 3.6
+# B primal: 1 on [0, 2), 30/130 on [2, 5), 10/110 on [5, 10]: 2 + 9/13 + 5/11 = 450/143;
+#   primal-dual: 1 on [0, 2), 80/130 on [2, 5), 20/110 on [5, 10]: 2 + 24/13 + 10/11
+#   = 680/143; never within 1 %
+# C primal: 1 on [0, 0.5), 150/950 on [0.5, 4), 50/950 on [4, 10]: 0.5 + 10.5/19 + 6/19
+#   = 26/19; primal-dual: 1 on [0, 0.5), 200/1000 on [0.5, 4), 50/950 on [4, 10]:
+#   0.5 + 0.7 + 6/19 = 28.8/19; never within 1 %
+# D: 1 on [0, 2), 0 after: 2 and 2, first and proved at 2 s
+HAND_INTEGRALS = {"A": (4 / 3, 3.6, 1.0, 6.0), "B": (450 / 143, 680 / 143, 2.0, None),
+                  "C": (26 / 19, 28.8 / 19, 0.5, None), "D": (2.0, 2.0, 2.0, 2.0)}
+
+
+def test_the_report_integrates_hand_made_traces(tmp_path: Path) -> None:
+    """The report's ``anytime.csv`` (its section alone, without the figures) of the hand-made
+    runs, through a store: the integrals worked by hand above."""
+    with Store(tmp_path / "runs.sqlite") as s:
+        for solver, (instance, kind, status, objective, bound, trace) in HAND_TRACES.items():
+            s.insert(stored_run(instance, solver, kind=kind, status=status, objective=objective,
+                                bound=bound, time_s=trace[-1][0], time_limit_s=10.0,
+                                trace=trace))
+        records = s.records()
+    path = write_csv(measure_all(analyse(records)), tmp_path / CSV_NAME)
+    with open(path, newline="") as handle:
+        lines = {line["solver"]: line for line in csv.DictReader(handle)}
+    assert sorted(lines) == sorted(HAND_INTEGRALS)
+    for solver, (primal, primal_dual, first, within) in HAND_INTEGRALS.items():
+        line = lines[solver]
+        assert float(line["primal_integral"]) == pytest.approx(primal, rel=1e-12), solver
+        assert float(line["primal_dual_integral"]) == pytest.approx(primal_dual, rel=1e-12), \
+            solver
+        assert float(line["time_to_first_s"]) == first, solver
+        assert line["time_to_1pct_s"] == ("" if within is None else str(within)), solver
+        assert int(line["records"]) == len(HAND_TRACES[solver][-1])
