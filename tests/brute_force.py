@@ -209,3 +209,36 @@ class BruteForce:
     def optimum(self, objective: Objective, order: Order, capacity: bool) -> float | None:
         """The optimum of one objective (see :meth:`optima`)."""
         return self.optima(order, capacity)[Objective(objective)]
+
+
+def fixed_order(problem: Problem) -> BruteForce:
+    """The brute force of ``problem`` over the assignments that meet the fixed order: every
+    C1/C2-feasible assignment enumerated receiver by receiver along the refuelling sequence
+    of Eq. 12, a receiver's slot no earlier than the one before it (C3 of the fixed order,
+    within the same tolerance). Far fewer rows than every assignment (12,376 on the paper's
+    11 receivers and one tanker, of 1.5e13 combinations of allowed slots), so
+    :meth:`BruteForce.optima` of the fixed order reaches the paper's scenario; those of the
+    other orders are meaningless on it."""
+    brute = BruteForce(problem, count_only=True)
+    n = len(brute.allowed)
+    rows = np.zeros((1, 0), dtype=np.int64)
+    for i in brute.sequence:
+        choices = brute.allowed[i]
+        if len(rows) == 0 or len(choices) == 0:
+            rows = np.zeros((0, len(brute.sequence)), dtype=np.int64)
+            break
+        extended = np.concatenate([
+            np.repeat(rows, len(choices), axis=0),
+            np.tile(choices, len(rows))[:, None]], axis=1)
+        keep = ~np.any(extended[:, :-1] == extended[:, -1:], axis=1)
+        if extended.shape[1] > 1:
+            keep &= (brute.slot_time[extended[:, -2]]
+                     <= brute.slot_time[extended[:, -1]] + TOL_S)
+        rows = extended[keep]
+        if len(rows) > MAX_ROWS:
+            raise ValueError(f"instance {problem.instance.name}: more than {MAX_ROWS} "
+                             "assignments in the fixed order")
+    brute.rows = np.zeros((len(rows), n), dtype=np.int64)
+    brute.rows[:, brute.sequence] = rows
+    brute.count_only = False
+    return brute

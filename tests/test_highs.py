@@ -37,6 +37,7 @@ from aar_opt.solvers.base import Status
 from aar_opt.solvers.highs import HighsSolver, new_highs, solve_lp_relaxation
 from aar_opt.solvers.registry import get_solver
 from aar_opt.solvers.run import solve
+from tests.brute_force import fixed_order
 from tests.helpers import (
     AT_A_PHASE_S,
     PERIOD_S,
@@ -121,9 +122,21 @@ def paper() -> object:
     return build_problem(generate("paper", 11, seed=0).instance)
 
 
-def test_sequencing_forms_same_optimum_and_lp_bounds(paper: object) -> None:
-    # both forms are exact; the time-indexed LP is at least as tight (here its bound is within
-    # 1 % of the optimum, the aggregated one more than 5 % below: 39,645 and 37,005 of 40,005)
+@pytest.fixture(scope="module")
+def paper_fixed() -> dict[tuple[Objective, bool], float | None]:
+    """The brute force's fixed-order optima of the paper scenario (every objective, with and
+    without capacity; see tests/test_paper_reference.py)."""
+    brute = fixed_order(build_problem(generate("paper", 11, seed=0).instance))
+    return {(objective, capacity): value for capacity in (True, False)
+            for objective, value in brute.optima(Order.FIXED, capacity).items()}
+
+
+def test_sequencing_forms_same_optimum_and_lp_bounds(
+        paper: object, paper_fixed: dict[tuple[Objective, bool], float | None]) -> None:
+    # both forms are exact: the brute force's optimum (40,005.3 s); the time-indexed LP is at
+    # least as tight (here its bound is within 1 % of the optimum, the aggregated one more
+    # than 5 % below: 39,645 and 37,005; both LPs solved by GLOP too in
+    # tests/test_lp_bound_reference.py)
     values, bounds = {}, {}
     for form in Sequencing:
         options = SolveOptions(sequencing=form)
@@ -131,8 +144,10 @@ def test_sequencing_forms_same_optimum_and_lp_bounds(paper: object) -> None:
         assert result.status is Status.OPTIMAL
         values[form] = result.objective
         bounds[form] = solve_lp_relaxation(build_model(paper, options)).objective
-    assert values[Sequencing.AGGREGATED] == approx(values[Sequencing.DISAGGREGATED])
-    optimum = values[Sequencing.DISAGGREGATED]
+    optimum = paper_fixed[Objective.TOTAL_TIME, True]
+    assert optimum is not None
+    assert values[Sequencing.AGGREGATED] == approx(optimum)
+    assert values[Sequencing.DISAGGREGATED] == approx(optimum)
     assert bounds[Sequencing.AGGREGATED] <= bounds[Sequencing.DISAGGREGATED] + slack(optimum)
     assert bounds[Sequencing.DISAGGREGATED] <= optimum + slack(optimum)
     assert bounds[Sequencing.DISAGGREGATED] > 0.99 * optimum
@@ -167,11 +182,18 @@ def test_every_order_capacity_objective_against_brute_force(source: str) -> None
 @pytest.mark.parametrize("file_format", ["mps", "lp"])
 @pytest.mark.parametrize("objective", [Objective.TOTAL_TIME, Objective.MIN_FUEL,
                                        Objective.MEAN_FUEL])
+@pytest.mark.parametrize("order", [Order.FIXED, Order.CLASSES])
 def test_exported_model_read_back_gives_the_same_optimum(
-    paper: object, tmp_path: Path, file_format: str, objective: Objective,
+    paper: object, paper_fixed: dict[tuple[Objective, bool], float | None], tmp_path: Path,
+    file_format: str, objective: Objective, order: Order,
 ) -> None:
-    options = SolveOptions(objective=objective, order=Order.CLASSES)
+    # the fixed order's optimum is the brute force's; the classes order's (every receiver
+    # unclassed: the free order, out of the brute force's reach) only HiGHS's own
+    options = SolveOptions(objective=objective, order=order)
     expected = solve(paper, "highs", options).result
+    if order is Order.FIXED:
+        optimum = paper_fixed[objective, True]
+        assert optimum is not None and expected.objective == approx(optimum)
     path = write_milp(build_model(paper, options), tmp_path / f"model.{file_format}",
                       file_format)
     h = new_highs()
@@ -193,11 +215,12 @@ def test_stored_reference_model_matches_its_instance(suffix: str) -> None:
     h.readModel(str(root / "models" / f"{name}{suffix}"))
     h.setOptionValue("mip_rel_gap", 1e-6)
     h.run()
-    problem = build_problem(load_instance(root / "instances" / f"{name}.json"))
-    expected = solve(problem, "highs", SolveOptions()).result
-    assert expected.status is Status.OPTIMAL
-    assert h.getInfo().objective_function_value == approx(expected.objective)
-    assert listed[name]["optimum"] == approx(expected.objective)
+    # total_time, fixed order, capacity: the brute force's optimum
+    optimum = fixed_order(build_problem(load_instance(root / "instances" / f"{name}.json"))
+                          ).optimum(Objective.TOTAL_TIME, Order.FIXED, True)
+    assert optimum is not None
+    assert h.getInfo().objective_function_value == approx(optimum)
+    assert listed[name]["optimum"] == approx(optimum)
 
 
 def test_thread_count_can_change_between_solves(hand: object) -> None:
