@@ -7,7 +7,8 @@
 - On tiny instances where the brute force finds that capacity binds (the optimum differs
   from the one without it) in the fixed, classes and free orders, HiGHS proves the brute
   force's optimum in both forms; on larger ones, the two forms' LP relaxations have the
-  same optimum.
+  same optimum (by HiGHS here; by GLOP, and HiGHS's against GLOP's, in
+  ``tests/test_lp_bound_reference.py``).
 - Both forms have the same rows; the cumulative form has at most two nonzeros per pair.
 """
 
@@ -27,7 +28,7 @@ from aar_opt.options import CapacityForm, Objective, Order, SolveOptions
 from aar_opt.solvers.base import Status
 from aar_opt.solvers.highs import solve_lp_relaxation
 from aar_opt.solvers.run import solve
-from tests.brute_force import BruteForce
+from tests.brute_force import BruteForce, fixed_order
 from tests.helpers import (
     GENERATED_PREFIX,
     REPO,
@@ -144,6 +145,8 @@ def test_both_forms_reach_the_brute_force_optimum_where_capacity_binds(
 @pytest.mark.parametrize("source", BINDING)
 def test_same_lp_bound_where_capacity_binds(source: str, order: Order,
                                             objective: Objective) -> None:
+    """Differential: HiGHS's LP optimum of one form is its optimum of the other (another LP
+    solver's in ``tests/test_lp_bound_reference.py``)."""
     bounds = [solve_lp_relaxation(build_model(problem_of(source), SolveOptions(
         objective=objective, order=order, capacity_form=form))).objective
         for form in CapacityForm]
@@ -168,5 +171,7 @@ def test_export_and_solve_take_the_capacity_form(tmp_path: Path,
     summary = json.loads(capsys.readouterr().out)
     assert summary["options"]["capacity_form"] == "cumulative"
     assert summary["status"] == "optimal"
-    expected = solve(problem_of(source), "highs", SolveOptions()).result.objective
-    assert summary["objective"] == approx(expected)
+    # total_time, fixed order, capacity: the brute force's optimum (12,012 assignments meet
+    # the order)
+    expected = fixed_order(problem_of(source)).optimum(Objective.TOTAL_TIME, Order.FIXED, True)
+    assert expected is not None and summary["objective"] == approx(expected)
