@@ -9,12 +9,15 @@ optimum by GLOP too. On the hand instance of ``tests/test_highs.py`` every sched
 three slots once each, and so does every LP solution (C1 makes three receivers' columns sum
 to 3, C2 caps each of the three slots at 1): the LP optimum of ``total_time`` is then the
 sum of the slot times, 3F + 3T, and that of ``mean_fuel`` 1500 - 0.5 T, in every order.
+``bnb``'s own LP of the free order with capacity is GLOP's of the canonical model too.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
+import numpy as np
 import pytest
 from ortools.linear_solver import pywraplp
 
@@ -22,8 +25,9 @@ from aar_opt.generate import generate
 from aar_opt.model import MilpModel, build_model
 from aar_opt.options import CapacityForm, Objective, Order, Sequencing, SolveOptions
 from aar_opt.slots import Problem, build_problem
+from aar_opt.solvers.bnb.capacity_lp import capacity_prices
 from aar_opt.solvers.highs import solve_lp_relaxation
-from tests.helpers import AT_A_PHASE_S, PERIOD_S, REPO, approx, at_a, problem_of
+from tests.helpers import AT_A_PHASE_S, PERIOD_S, REPO, approx, at_a, fixture_path, problem_of
 
 LP_RTOL = 1e-7  # two simplex codes agree on an LP optimum up to their tolerances
 # capacity changes the optimum here in every order (tests/test_capacity_form.py)
@@ -107,3 +111,20 @@ def test_hand_instance_lp_bound_by_hand(objective: Objective, order: Order,
                                               sequencing=sequencing))
     assert solve_lp_relaxation(model).objective == approx(HAND_LP[objective])
     assert glop_bound(model) == approx(HAND_LP[objective])
+
+
+def test_the_pair_lp_of_bnb_is_glops_on_the_canonical_model() -> None:
+    """bnb's own LP of the free order with capacity (:class:`~aar_opt.solvers.bnb.capacity_lp.
+    PairLP`, behind its capacity prices and LP tree) on the two-tanker fixture with the pair
+    costs of ``tests/test_lp_tree.py`` (integers 0-19, seed 107): GLOP's optimum of the
+    canonical free-order model with those costs, 15.5 (12 without the capacity rows)."""
+    problem = problem_of(str(fixture_path("two_tankers")))
+    cost = np.random.default_rng(107).integers(0, 20, len(problem.pairs)).astype(np.float64)
+    bounds = []
+    for capacity in (True, False):
+        model = build_model(problem, SolveOptions(order=Order.FREE, capacity=capacity))
+        assert model.n_cols == model.n_pairs == len(cost)  # the free order: pair columns only
+        bounds.append(glop_bound(dataclasses.replace(model, c=cost)))
+    assert bounds == pytest.approx([15.5, 12.0], abs=1e-9)
+    prices = capacity_prices(problem, cost, np.zeros(len(cost), dtype=bool), Order.FREE)
+    assert prices is not None and prices.value == pytest.approx(bounds[0], abs=1e-9)
