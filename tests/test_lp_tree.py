@@ -21,6 +21,8 @@ from aar_opt.solvers.bnb.tree import Incumbent
 from aar_opt.validate import validate
 from tests.helpers import brute_force_of, fixture_path, problem_of
 
+SOLVE_S = 60.0  # the seconds given to each solve: far more than any takes
+
 
 def test_lp_tree_branches_to_the_brute_force_optimum_where_the_lp_is_fractional() -> None:
     """The two-tanker fixture, free order with capacity, pair costs drawn at random (integers
@@ -55,19 +57,24 @@ def test_lp_tree_branches_to_the_brute_force_optimum_where_the_lp_is_fractional(
 
 def test_each_lp_solve_gets_its_own_time_limit() -> None:
     """HiGHS's time limit counts the run time of every solve of an instance: each re-solve
-    of the pairs' LP must still get the seconds it is given, here the first solve's whole
-    run time, though the run time so far already exceeds it."""
+    of the pairs' LP must get the seconds it is given from its own start: the limit set lies
+    between the run time before the solve and after it, plus those seconds (the seconds
+    alone would be spent once enough solves had run), whatever the machine's speed."""
     problem = build_problem(generate("wave", 40, 2, 0).instance)
     cost = -problem.pairs.fuel_kg
     n = len(cost)
     lp = PairLP(problem, cost, np.zeros(n, dtype=bool), Order.FREE, 1)
-    assert lp.solve(np.zeros(n), np.ones(n), math.inf)
+    assert lp.solve(np.zeros(n), np.ones(n), SOLVE_S)
     first = lp.h.getRunTime()
+    assert first > 0.0
     optimum, used = lp.value, np.flatnonzero(lp.x > 0.5)
     for e in used[:5].tolist():  # each ban moves the optimum: a real re-solve
         upper = np.ones(n)
         upper[e] = 0.0
-        assert lp.solve(np.zeros(n), upper, first)
+        before = lp.h.getRunTime()
+        assert lp.solve(np.zeros(n), upper, SOLVE_S)
+        limit = lp.h.getOptionValue("time_limit")[1]
+        assert before + SOLVE_S <= limit <= lp.h.getRunTime() + SOLVE_S
         assert lp.value >= optimum - 1e-9
     assert lp.h.getRunTime() > first
 
