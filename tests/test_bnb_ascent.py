@@ -14,6 +14,7 @@ from aar_opt.instance_format import load_instance
 from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.slots import build_problem
 from aar_opt.solvers.bnb.capacity_lp import capacity_matrix
+from aar_opt.solvers.bnb.plan import Found
 from aar_opt.solvers.bnb.search import Search
 from aar_opt.solvers.bnb.subgradient import AscentRule, ascend
 from tests.helpers import REPO
@@ -42,7 +43,7 @@ def test_bucket_relaxation(name: str, capacity: bool, value: float, step: int) -
     search = _search(name, Objective.MEAN_FUEL, Order.FIXED, capacity)
     assert search.fixed is not None
     found = search.fixed.bucket_lagrangian(search.root, math.inf)
-    assert found is not None and found.lag is not None
+    assert isinstance(found, Found) and found.lag is not None
     assert found.bound == pytest.approx(value, rel=REPRODUCED_RTOL)
     assert found.lag.iterations == step
 
@@ -57,6 +58,7 @@ def test_priced_sequence(name: str, value: float) -> None:
     search = _search(name, Objective.MEAN_FUEL, Order.FIXED)
     assert search.fixed is not None
     found = search.fixed.priced_sequence(search.root, math.inf)
+    assert isinstance(found, Found)
     assert found.bound == pytest.approx(value, rel=REPRODUCED_RTOL)
 
 

@@ -21,6 +21,7 @@ from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.slots import Problem, build_problem
 from aar_opt.solvers.bnb.count_chain import ClassChain
 from aar_opt.solvers.bnb.heuristics import offer_assignment
+from aar_opt.solvers.bnb.plan import Found, Skip
 from aar_opt.solvers.bnb.search import BranchAndBound, Search
 from aar_opt.solvers.bnb.tables import SUBSET_SLOTS_MOST
 from aar_opt.solvers.bnb.tree import Incumbent
@@ -105,7 +106,8 @@ def test_sixteen_tankers_at_an_instant_skip_the_dps_over_its_subsets() -> None:
                                                           order=Order.FIXED,
                                                           time_limit_s=20.0))
     phases = {phase["name"]: phase for phase in result.extra["phases"]}
-    assert "priced sequence" not in phases and "cost-to-go" not in phases
+    crowded = "skipped: 16 slots at one instant, more than 10: the DP walks their subsets"
+    assert phases["priced sequence"]["outcome"] == phases["cost-to-go"]["outcome"] == crowded
     assert phases["assignment"]["bound"] is not None
     assert phases["bucket lagrangian"]["bound"] is not None
     problem = problem_of("generate:wave:10:16:1")
@@ -147,7 +149,8 @@ def test_the_classes_lp_is_left_out_past_its_pairs(monkeypatch: pytest.MonkeyPat
     monkeypatch.setattr(open_root, "CLASSES_LP_PAIRS_MOST", pairs)
     search = Search(problem, options)
     found = search.phases()["classes LP"](search.root, math.inf)
-    assert found is not None and found.prices is not None
+    assert isinstance(found, Found) and found.prices is not None
     monkeypatch.setattr(open_root, "CLASSES_LP_PAIRS_MOST", pairs - 1)
     search = Search(problem, options)
-    assert search.phases()["classes LP"](search.root, math.inf) is None
+    assert search.phases()["classes LP"](search.root, math.inf) == Skip(
+        f"{pairs:,} pairs, more than {pairs - 1:,}: its build cannot be stopped")

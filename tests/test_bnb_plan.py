@@ -16,11 +16,16 @@ from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.slots import build_problem
 from aar_opt.solvers.bnb import plan as plan_module
 from aar_opt.solvers.bnb.plan import (
+    DONE,
+    NO_TIME,
+    OUT_OF_TIME,
     PARAMS,
+    PROVED,
     Found,
     Kind,
     Phase,
     Root,
+    Skip,
     Step,
     plan_for,
     run_phases,
@@ -68,8 +73,9 @@ def test_the_documented_table_is_the_plan_of_every_mode() -> None:
 @pytest.mark.parametrize(("order", "capacity", "kind"), MODES)
 def test_every_phase_of_a_plan_runs_in_its_mode(order: Order, capacity: bool,
                                                 kind: Kind) -> None:
-    """wave 12 x 2: the run of each mode knows every phase its plan names, and the phases
-    it reports come in the plan's order, the search last."""
+    """wave 12 x 2: the run of each mode knows every phase its plan names, and reports each
+    of them in the plan's order, the search last, with its outcome: done, out of time, or
+    skipped and why."""
     problem = build_problem(generate("wave", 12, 2, 0).instance)
     options = SolveOptions(objective=OBJECTIVE_OF[kind], order=order, capacity=capacity)
     plan = plan_for(order, capacity, options.objective)
@@ -77,11 +83,15 @@ def test_every_phase_of_a_plan_runs_in_its_mode(order: Order, capacity: bool,
         Search(problem, options).phases())
     result = BranchAndBound().solve(problem, options)
     names = [phase["name"] for phase in result.extra["phases"]]
-    order_of = {step.name: k for k, step in enumerate((*plan.build, *plan.steps))}
-    assert names[-1] in ("depth-first", "LP tree")
-    assert [order_of[name] for name in names[:-1]] == sorted(order_of[n] for n in names[:-1])
+    assert names[:-1] == [step.name for step in (*plan.build, *plan.steps)]
+    # the LP tree searches where the free LP was solved, the depth-first search elsewhere
+    assert names[-1] in {plan.search, "depth-first"}
     for phase in result.extra["phases"]:
         assert phase["time_s"] >= 0 and phase["incumbents"] >= 0 and phase["bans"] >= 0
+        outcome = phase["outcome"]
+        assert outcome in (DONE, OUT_OF_TIME) or outcome.startswith("skipped: "), phase
+        if outcome.startswith("skipped: "):
+            assert len(outcome) > len("skipped: ") and phase["bound"] is None
 
 
 def test_each_phase_keeps_to_its_share_and_the_search_gets_its_own() -> None:
@@ -106,8 +116,8 @@ def test_each_phase_keeps_to_its_share_and_the_search_gets_its_own() -> None:
     search = Search(build_problem(generate("wave", 12, 2, 0).instance),
                     SolveOptions(objective=Objective.MEAN_FUEL, order=Order.CLASSES))
     started = time.perf_counter()
-    run_phases(plan, plan.steps, {step.name: use_all(step) for step in plan.steps},
-               Root(), search.best, search.state, started, limit_s)
+    records = run_phases(plan, plan.steps, {step.name: use_all(step) for step in plan.steps},
+                         Root(), search.best, search.state, started, limit_s)
     ended = time.perf_counter()
     root_end = started + (1 - PARAMS.tree_share) * limit_s
     assert ended <= root_end + TIMING_SLACK_S
@@ -122,6 +132,34 @@ def test_each_phase_keeps_to_its_share_and_the_search_gets_its_own() -> None:
         assert end <= stop + TIMING_SLACK_S
     assert spans["root chain"][1] == pytest.approx(
         spans["root chain"][0] + PARAMS.chain_share * limit_s, abs=1e-3)
+    # every step is recorded: a phase of a budget used it all, one without none, and those
+    # the root's end came before did not run
+    assert [r.name for r in records] == [step.name for step in plan.steps]
+    for step, record in zip(plan.steps, records, strict=True):
+        expected = (NO_TIME if step.name not in spans
+                    else DONE if step.share is None else OUT_OF_TIME)
+        assert record.outcome == expected, step.name
+    assert NO_TIME in {r.outcome for r in records}
+
+
+def test_a_proven_root_and_a_phase_that_does_not_apply_are_recorded_as_skipped() -> None:
+    """A phase that returns :class:`Skip` is recorded with its reason; once a phase's bound
+    proves the incumbent (here: no schedule can exist, an infinite bound), the later
+    phases are skipped as proved, the greedy (which always runs) aside."""
+    plan = plan_for(Order.CLASSES, True, Objective.MEAN_FUEL)
+    first, second, *rest = plan.steps
+    assert first.name == "greedy"
+    phases: dict[str, Phase] = {step.name: (lambda root, stop: Found()) for step in rest}
+    phases["greedy"] = lambda root, stop: Skip("a reason")
+    phases[second.name] = lambda root, stop: Found(bound=math.inf, note="proof")
+    search = Search(build_problem(generate("wave", 12, 2, 0).instance),
+                    SolveOptions(objective=Objective.MEAN_FUEL, order=Order.CLASSES))
+    records = run_phases(plan, plan.steps, phases, Root(), search.best, search.state,
+                         time.perf_counter(), 60.0)
+    assert [(r.outcome, r.note) for r in records[:2]] == [("skipped: a reason", ""),
+                                                          (DONE, "proof")]
+    assert {r.outcome for r in records[2:]} == {PROVED}
+    assert records[1].to_dict(-1.0)["bound"] is None  # an infinite bound is written as none
 
 
 def test_the_package_table_names_every_module() -> None:

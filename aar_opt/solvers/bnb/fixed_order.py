@@ -36,7 +36,7 @@ from aar_opt.solvers.bnb.heuristics import offer
 from aar_opt.solvers.bnb.matching_kernels import or_by_group, slot_bits
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout
-from aar_opt.solvers.bnb.plan import PARAMS, Found, Params, Root
+from aar_opt.solvers.bnb.plan import PARAMS, Found, Params, Root, Skip
 from aar_opt.solvers.bnb.remaining_matching import RemainingMatching
 from aar_opt.solvers.bnb.sequence_lagrangian import price_sequence
 from aar_opt.solvers.bnb.tables import INF, FloatArray, Tables
@@ -132,27 +132,27 @@ class FixedOrder:
         matching = RemainingMatching(self.problem, self.tables, self.state, layout)
         return Found(bound=matching.lower_bound(0, self.tables.empty, [], INF))
 
-    def priced_sequence(self, root: Root, stop: float) -> Found | None:
+    def priced_sequence(self, root: Root, stop: float) -> Found | Skip:
         """Phase: the capacity multipliers of the priced sequence DP (``mean_fuel`` with
         capacity, :mod:`.sequence_lagrangian`) until ``stop`` (perf_counter s), every schedule it
-        meets within capacity offered; its bound. None where an instant holds too many slots
+        meets within capacity offered; its bound. Skipped where an instant holds too many slots
         for the DP (see :attr:`.Tables.subsets_tractable`)."""
         if not self.tables.subsets_tractable:
-            return None
+            return Skip(self.tables.crowded_instant)
         priced = price_sequence(self.problem, self.tables, self.state, self.best, self.order,
                                 self.tanker_bit, stop, self.params.sequence_ascent)
         return Found(bound=priced.value if priced is not None else -INF, priced=priced)
 
-    def cost_to_go(self, root: Root, stop: float) -> Found | None:
+    def cost_to_go(self, root: Root, stop: float) -> Found | Skip:
         """Phase: the exact cost-to-go without capacity, on the pair costs of the priced
         sequence DP where it ran (a bound less its offset), if it is built by ``stop``
         (perf_counter s); its optimum is offered as an incumbent. For ``mean_fuel``, where
         the sweep's bound is weakest (each receiver's best fuel after its sweep time,
-        whichever slot it takes). None where an instant holds too many slots for the DP
+        whichever slot it takes). Skipped where an instant holds too many slots for the DP
         (see :attr:`.Tables.subsets_tractable`): the bucket relaxation's then serves."""
         tb = self.tables
         if not tb.subsets_tractable:
-            return None
+            return Skip(tb.crowded_instant)
         offset = 0.0
         if root.found.priced is not None:
             pair_cost, offset = root.found.priced.pair_cost.tolist(), root.found.priced.offset
@@ -168,12 +168,12 @@ class FixedOrder:
             offer(tb, self.state, self.best, path)
         return Found(to_go=(to_go, pair_cost, offset))
 
-    def bucket_lagrangian(self, root: Root, stop: float) -> Found | None:
+    def bucket_lagrangian(self, root: Root, stop: float) -> Found | Skip:
         """Phase: multipliers and cost-to-go of the bucket relaxation (see
         :mod:`.bucket_lagrangian`) until ``stop`` (perf_counter s), for the fuel objectives
-        left without a cost-to-go (None where one was built)."""
+        left without a cost-to-go (skipped where one was built)."""
         if root.found.to_go is not None:
-            return None
+            return Skip("the cost-to-go bounds the nodes")
         tb, p, state = self.tables, self.problem, self.state
         position = np.empty(tb.n, dtype=np.int64)
         position[np.asarray(self.order)] = np.arange(tb.n)

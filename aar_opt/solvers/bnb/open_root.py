@@ -64,7 +64,7 @@ from aar_opt.solvers.bnb.exact_chain import ClassSetChain
 from aar_opt.solvers.bnb.heuristics import offer, offer_assignment, repair, take_guided
 from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout, NodeBound, OutOfTime
-from aar_opt.solvers.bnb.plan import PARAMS, Found, Params, Root
+from aar_opt.solvers.bnb.plan import PARAMS, Found, Params, Root, Skip
 from aar_opt.solvers.bnb.remaining_matching import RemainingMatching
 from aar_opt.solvers.bnb.subgradient import Point, ascend
 from aar_opt.solvers.bnb.tables import INF, BoolArray, FloatArray, Tables
@@ -107,19 +107,19 @@ class OpenRoot:
         matching = next(b for b in root.bounds if isinstance(b, RemainingMatching))
         return Found(bound=matching.lower_bound(0, tb.empty, [], INF))
 
-    def mended_assignment(self, root: Root, stop: float) -> Found | None:
+    def mended_assignment(self, root: Root, stop: float) -> Found | Skip:
         """Phase (``free``, after the assignment): that assignment (for the bottleneck
         objectives one within the root's bound) with capacity mended by ``stop``, an
-        incumbent; None without a bound."""
+        incumbent; skipped without a bound."""
         tb = self.tables
         if root.floor == -INF or root.floor == INF:
-            return None
+            return Skip("no finite bound from the assignment")
         offer_assignment(self.problem, tb, self.state, self.layout, self.best,
                          _threshold_rank(tb.cost_array, root.floor) if tb.is_max
                          else tb.cost_array, stop)
         return Found()
 
-    def root_chain(self, root: Root, stop: float) -> Found | None:
+    def root_chain(self, root: Root, stop: float) -> Found | Skip:
         """Phase (``classes``): the exact class chain at the root until ``stop``, its
         optimum (the order's without capacity) the root's bound and, mended, an incumbent;
         where it is too slow for the nodes (capacity and more than ``SET_CHAIN_SLOTS`` slots
@@ -129,7 +129,7 @@ class OpenRoot:
         search would find it at its root, after every later phase)."""
         chain = _set_chain(root.bounds)
         if chain is None:
-            return None
+            return Skip("no exact class chain among the node bounds")
         counts = ClassChain(self.tables, self.state, self.layout)
         counts.deadline = self.deadline
         by_counts = [counts if b is chain else b for b in root.bounds]
@@ -137,7 +137,8 @@ class OpenRoot:
             counts.deadline = stop
             value = counts.lower_bound(0, self.tables.empty, [], INF)  # -inf past the stop
             counts.deadline = self.deadline
-            return Found(bound=value, bounds=by_counts)
+            return Found(bound=value, bounds=by_counts,
+                         note=f"the chain of slot counts alone ({self.tables.crowded_instant})")
         crowded = self.options.capacity and max(self.tables.bucket_slots) > SET_CHAIN_SLOTS
         chain.deadline = stop
         value, pairs = self._follow(chain)
@@ -149,24 +150,24 @@ class OpenRoot:
                      root_chain=(chain, value, pairs) if crowded and pairs is not None
                      else None)
 
-    def beam_chain(self, root: Root, stop: float) -> Found | None:
+    def beam_chain(self, root: Root, stop: float) -> Found | Skip:
         """Phase (``classes``), where the exact chain ran out of time: its beam's schedule
         (``BEAM_STATES`` states per class) until ``stop``, offered as an incumbent."""
         chain = root.found.timed_out_chain
         if chain is None:
-            return None
+            return Skip("no exact chain ran out of time")
         chain.deadline = stop
         self._follow(chain, BEAM_STATES)
         chain.deadline = self.deadline
         return Found()
 
-    def root_ascent(self, root: Root, stop: float) -> Found | None:
+    def root_ascent(self, root: Root, stop: float) -> Found | Skip:
         """Phase (``classes``, capacity, sum objectives), where the exact chain is too slow
         for the nodes: the ascent of the capacity multipliers over it at the root, from zero
         (:mod:`.chain_ascent`), until ``stop``, or ``root_patience`` steps of next to no gain, or
         its master shows no multipliers can prove the incumbent."""
         if root.found.root_chain is None:
-            return None
+            return Skip("no exact chain at the root too slow for the nodes")
         rows, m = capacity_matrix(self.problem)
         found = self.ascent.run(rows, m, np.zeros(rows.shape[0]), self.state, stop,
                                 self.deadline, first=root.found.root_chain,
@@ -174,28 +175,31 @@ class OpenRoot:
                                 futility=True)
         return Found() if found is None else Found(bound=found.value, root_ascent=found)
 
-    def class_branching(self, root: Root, stop: float) -> Found | None:
+    def class_branching(self, root: Root, stop: float) -> Found | Skip:
         """Phase (after the root's ascent): branching on class boundaries
         (:mod:`.class_branching`) until ``stop``; the least bound of its open nodes."""
         if root.found.root_ascent is None:
-            return None
+            return Skip("no root ascent")
         rows, m = capacity_matrix(self.problem)
         branching = ClassBranching(self.problem, self.tables, self.state, self.layout,
                                    self.best, self.ascent, rows, m, self.params.node_rounds)
         return Found(bound=branching.run(root.found.root_ascent, stop))
 
-    def classes_lp(self, root: Root, stop: float) -> Found | None:
+    def classes_lp(self, root: Root, stop: float) -> Found | Skip:
         """Phase (``classes``, capacity, sum objectives): the classes order's LP with
-        capacity, solved by ``stop`` (see :meth:`_priced`); None past
+        capacity, solved by ``stop`` (see :meth:`_priced`); skipped past
         ``CLASSES_LP_PAIRS_MOST`` pairs (the free LP then prices the passes)."""
         if len(self.tables.cost) > CLASSES_LP_PAIRS_MOST:
-            return None
+            return Skip(f"{len(self.tables.cost):,} pairs, more than "
+                        f"{CLASSES_LP_PAIRS_MOST:,}: its build cannot be stopped")
         return self._priced(root, Order.CLASSES, stop)
 
-    def free_lp(self, root: Root, stop: float) -> Found | None:
+    def free_lp(self, root: Root, stop: float) -> Found | Skip:
         """Phase (capacity, sum objectives, where no LP was solved): the free order's LP
         with capacity, solved by ``stop`` (see :meth:`_priced`)."""
-        return None if root.found.prices is not None else self._priced(root, Order.FREE, stop)
+        if root.found.prices is not None:
+            return Skip("the classes LP priced the passes")
+        return self._priced(root, Order.FREE, stop)
 
     def _priced(self, root: Root, order: Order, stop: float) -> Found:
         """The LP with capacity of ``order``: its optimum the root's bound, its solution a
@@ -219,12 +223,14 @@ class OpenRoot:
         return Found(bound=prices.value, bans=self._bans(prices),
                      rank=prices.pair_cost.tolist(), bounds=[*bounds, priced], prices=prices)
 
-    def chain_ascent(self, root: Root, stop: float) -> Found | None:
+    def chain_ascent(self, root: Root, stop: float) -> Found | Skip:
         """Phase (after the LP, where the exact chain bounds the nodes): the ascent of the
         capacity multipliers over the chain from the LP's until ``stop``; its bound, and
         its chain on the priced costs as a node bound before the priced matching."""
-        if root.found.prices is None or _set_chain(root.bounds) is None:
-            return None
+        if root.found.prices is None:
+            return Skip("no LP prices")
+        if _set_chain(root.bounds) is None:
+            return Skip("no exact class chain at the nodes")
         prices = root.found.prices
         found = self.ascent.run(prices.rows, prices.capacity, prices.lam, self.state, stop,
                                 self.deadline)
@@ -233,11 +239,11 @@ class OpenRoot:
         bounds = [*root.bounds[:-1], found.bound, root.bounds[-1]]
         return Found(bound=found.value, bounds=bounds)
 
-    def lp_bans(self, root: Root, stop: float) -> Found | None:
+    def lp_bans(self, root: Root, stop: float) -> Found | Skip:
         """Phase (``classes``, after the warm start): the LP's reduced-cost bans once more,
-        against a better incumbent (None without an LP)."""
+        against a better incumbent (skipped without an LP)."""
         if root.found.prices is None:
-            return None
+            return Skip("no LP")
         return Found(bans=self._bans(root.found.prices))
 
     def _bans(self, prices: CapacityPrices) -> BoolArray | None:

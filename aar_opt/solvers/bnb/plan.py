@@ -14,9 +14,12 @@ says where: :class:`~aar_opt.solvers.bnb.search.Search`,
 :class:`~aar_opt.solvers.bnb.open_root.OpenRoot`).
 
 Each phase returns what it found (:class:`Found`: a bound of every node, bans, a child
-ranking, node bounds, and what later phases read); :func:`run_phases` merges it into the
-run's :class:`Root`, which the search then reads, and records each phase's time and result
-for ``extra.phases`` of the solve's result. Incumbents go to the run's one incumbent.
+ranking, node bounds, and what later phases read), or why it does not apply to the run
+(:class:`Skip`); :func:`run_phases` merges what it found into the run's :class:`Root`, which
+the search then reads, and records every planned phase's outcome, time and result for
+``extra.phases`` of the solve's result (:class:`PhaseRecord`), so that a run left unproven
+says which phases ran out of time and which did not run, and why. Incumbents go to the
+run's one incumbent.
 
 Objective kinds: *time sum* (``total_time``, ``weighted_time``), *fuel sum*
 (``mean_fuel``), *time bottleneck* (``makespan``), *fuel bottleneck* (``min_fuel``). With
@@ -268,12 +271,14 @@ def plan_for(order: Order, capacity: bool, objective: Objective,
 @dataclass(frozen=True, slots=True)
 class Found:
     """What one phase found. ``bound``: a bound of every node (-inf: none); ``bans``: the
-    pairs it rules out (None: none); ``nodes``: nodes it explored. The other fields, when
-    set, replace the run's (see :class:`Root`)."""
+    pairs it rules out (None: none); ``nodes``: nodes it explored; ``note``: what the record
+    should say of how it ran (a weaker form taken, for one). The other fields, when set,
+    replace the run's (see :class:`Root`)."""
 
     bound: float = -INF
     bans: BoolArray | None = None
     nodes: int = 0
+    note: str = ""
     rank: list[float] | None = None
     bounds: list[NodeBound] | None = None
     timed_out_chain: ClassSetChain | None = None
@@ -318,28 +323,45 @@ class Root:
 
 
 _REPLACED = tuple(f.name for f in dataclasses.fields(Found)
-                  if f.name not in ("bound", "bans", "nodes", "bounds"))
+                  if f.name not in ("bound", "bans", "nodes", "bounds", "note"))
 
-Phase = Callable[[Root, float], Found | None]  # (what the run found, stop perf_counter s):
-# what the phase found, None where it does not apply
+@dataclass(frozen=True, slots=True)
+class Skip:
+    """A phase that does not apply to a run, and why (``reason``, for the record)."""
+
+    reason: str
+
+
+Phase = Callable[[Root, float], Found | Skip]  # (what the run found, stop perf_counter s):
+# what the phase found, or why it does not apply
+
+DONE, OUT_OF_TIME = "done", "out of time"  # the outcomes of a phase that ran
+PROVED = "skipped: the bound proves the incumbent"
+NO_TIME = "skipped: no time left"
 
 
 @dataclass(frozen=True, slots=True)
 class PhaseRecord:
-    """What one phase took and gave: ``seconds``, its ``bound`` (internal, minimised; -inf:
-    none), the new ``incumbents`` it found and the pairs it ``banned``."""
+    """What one planned phase took and gave: ``seconds``, its ``bound`` (internal,
+    minimised; -inf: none), the new ``incumbents`` it found, the pairs it ``banned``, and
+    its ``outcome``: :data:`DONE`, :data:`OUT_OF_TIME` (it ended at its stop), or
+    ``skipped: ...`` with the reason (:data:`PROVED`, :data:`NO_TIME`, a :class:`Skip`'s);
+    and the ``note`` its :class:`Found` gave."""
 
     name: str
     seconds: float
     bound: float
     incumbents: int
     banned: int
+    outcome: str = DONE
+    note: str = ""
 
     def to_dict(self, sign: float) -> dict[str, Any]:
         """JSON-ready: ``sign`` turns the bound into the objective's sense (None: none)."""
         return {"name": self.name, "time_s": self.seconds,
                 "bound": sign * self.bound if math.isfinite(self.bound) else None,
-                "incumbents": self.incumbents, "bans": self.banned}
+                "incumbents": self.incumbents, "bans": self.banned, "outcome": self.outcome,
+                "note": self.note}
 
 
 def run_phases(plan: Plan, steps: tuple[Step, ...], phases: Mapping[str, Phase], root: Root,
@@ -347,17 +369,21 @@ def run_phases(plan: Plan, steps: tuple[Step, ...], phases: Mapping[str, Phase],
                ) -> list[PhaseRecord]:
     """Run ``steps`` of ``plan`` in order (``phases``: each by name), each until its stop,
     merging what each finds into ``root`` and banning what it bans in ``state``; the record
-    of every phase that ran. The run started at ``started`` (perf_counter s) with
+    of every step, run or skipped. The run started at ``started`` (perf_counter s) with
     ``limit_s`` seconds."""
     records: list[PhaseRecord] = []
     for step in steps:
         now = time.perf_counter()
         stop = plan.stop(step, started, limit_s, now)
         if step.name not in ALWAYS and (root.floor >= best.prune_level() or now >= stop):
+            skipped = PROVED if root.floor >= best.prune_level() else NO_TIME
+            records.append(PhaseRecord(step.name, 0.0, -INF, 0, 0, skipped))
             continue
         before = best.improvements
         found = phases[step.name](root, stop)
-        if found is None:
+        if isinstance(found, Skip):
+            records.append(PhaseRecord(step.name, time.perf_counter() - now, -INF, 0, 0,
+                                       f"skipped: {found.reason}"))
             continue
         banned = 0
         if found.bans is not None:
@@ -366,6 +392,8 @@ def run_phases(plan: Plan, steps: tuple[Step, ...], phases: Mapping[str, Phase],
             if banned:
                 state.ban(~out)
         root.merge(found)
-        records.append(PhaseRecord(step.name, time.perf_counter() - now, found.bound,
-                                   best.improvements - before, banned))
+        ended = time.perf_counter()
+        records.append(PhaseRecord(step.name, ended - now, found.bound,
+                                   best.improvements - before, banned,
+                                   OUT_OF_TIME if ended >= stop else DONE, found.note))
     return records

@@ -9,8 +9,9 @@ sum objective the branch-and-bound on the root's LP, :mod:`.lp_tree`).
 The result is ``optimal`` only when the search finished within ``options.gap``; on the time
 limit the best schedule (``feasible``) or ``time_limit_no_solution`` comes back with the
 proven bound (the larger of the root's and the least over the unexplored nodes). Its
-``extra.phases`` lists each phase that ran and the search: name, seconds, the bound it gave
-(None: none), the new incumbents it found and the pairs it banned.
+``extra.phases`` lists each phase of the plan and the search: name, seconds, the bound it
+gave (None: none), the new incumbents it found, the pairs it banned, and its outcome (done,
+out of time, or skipped and why: :class:`~aar_opt.solvers.bnb.plan.PhaseRecord`).
 """
 
 from __future__ import annotations
@@ -41,12 +42,15 @@ from aar_opt.solvers.bnb.occupancy import Occupancy
 from aar_opt.solvers.bnb.open_order import ClassLayout, NodeBound, OpenOrder
 from aar_opt.solvers.bnb.open_root import OpenRoot
 from aar_opt.solvers.bnb.plan import (
+    DONE,
+    OUT_OF_TIME,
     PARAMS,
     Found,
     Params,
     Phase,
     PhaseRecord,
     Root,
+    Skip,
     plan_for,
     run_phases,
 )
@@ -153,11 +157,11 @@ class Search:
         greedy(self.problem, self.tables, self.state, self.best)
         return Found()
 
-    def warm_start(self, root: Root, stop: float) -> Found | None:
-        """Phase: the fixed order's search until ``stop``, its best schedule offered (None
-        where the free order's LP tree searches: it finds its own incumbents)."""
+    def warm_start(self, root: Root, stop: float) -> Found | Skip:
+        """Phase: the fixed order's search until ``stop``, its best schedule offered
+        (skipped where the free order's LP tree searches: it finds its own incumbents)."""
         if self.options.order is Order.FREE and root.found.prices is not None:
-            return None
+            return Skip("the LP tree finds its own incumbents")
         return Found(nodes=warm_start(self.problem, self.options, stop, self.best,
                                       self._warm_search))
 
@@ -186,7 +190,8 @@ class Search:
         now, before = time.perf_counter(), self.best.improvements
         value = self.tree.run(deadline)
         self.records.append(PhaseRecord(name, time.perf_counter() - now, value,
-                                        self.best.improvements - before, 0))
+                                        self.best.improvements - before, 0,
+                                        OUT_OF_TIME if self.timed_out else DONE))
         return value
 
     def _warm_search(self, problem: Problem, options: SolveOptions) -> Search:

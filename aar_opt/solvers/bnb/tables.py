@@ -82,6 +82,13 @@ class Tables:
         subsets of an instant's slots then run in seconds."""
         return max(self.bucket_slots, default=0) <= SUBSET_SLOTS_MOST
 
+    @property
+    def crowded_instant(self) -> str:
+        """Why the DPs over subsets of an instant's slots do not run (for a phase's record),
+        where they do not (:attr:`subsets_tractable`)."""
+        return (f"{max(self.bucket_slots)} slots at one instant, more than "
+                f"{SUBSET_SLOTS_MOST}: the DP walks their subsets")
+
 
 def _buckets(problem: Problem) -> tuple[IntArray, FloatArray, IntArray]:
     """Bucket of every slot (the DP's instants), bucket first times and slot counts."""
