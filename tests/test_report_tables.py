@@ -132,7 +132,7 @@ def test_the_summary_compares_a_licence_limited_solver_on_its_subset_only() -> N
 
 def test_the_per_problem_rows_give_size_status_values_gap_and_the_ratio_to_the_fastest() -> None:
     model = {"model": {"rows": 12, "cols": 30, "nonzeros": 95}}
-    records = [stored_run("p1", "A", time_s=2.0, nodes=7, extra=model),
+    records = [stored_run("p1", "A", time_s=2.0, nodes=7, extra={**model, "peak_rss_mb": 812.25}),
                stored_run("p1", "B", time_s=5.0),
                stored_run("p1", "C", status="feasible", objective=110.0, bound=88.0,
                           time_s=20.0, nodes=40),
@@ -140,11 +140,13 @@ def test_the_per_problem_rows_give_size_status_values_gap_and_the_ratio_to_the_f
                           time_s=0.5)]  # a heuristic: listed last, no ratio to a proof
     rows = problem_rows(cases(analyse(records)), noise=1.2)
     assert rows[0][:7] == ["p1", "paper", "11 x 1", 12, 30, 95, "medium"]
-    assert rows[0][7:] == ["A", "optimal", "2", "-", 7, "100", "100", "0 %", "0 %", 1,
-                           "fastest"]
-    assert rows[1][7:] == ["B", "optimal", "5", "-", 1, "100", "100", "0 %", "0 %", 1, "2.5x"]
+    assert rows[0][7:] == ["A", "optimal", "2", "-", 7, "812.2", "100", "100", "0 %", "0 %",
+                           1, "fastest"]
+    assert rows[1][7:] == ["B", "optimal", "5", "-", 1, "-", "100", "100", "0 %", "0 %", 1,
+                           "2.5x"]  # B recorded no peak memory
     # C: gap |110 - 88| / 110 = 20 %, 10 % off the best known 100; unsolved, so no ratio
-    assert rows[2][7:] == ["C", "feasible", "20", "-", 40, "110", "88", "20 %", "10 %", 1, ""]
+    assert rows[2][7:] == ["C", "feasible", "20", "-", 40, "-", "110", "88", "20 %", "10 %", 1,
+                           ""]
     assert rows[1][:7] == [""] * 7
     assert rows[3][7] == "H" and rows[3][-1] == ""
 

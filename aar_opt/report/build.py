@@ -39,6 +39,7 @@ from aar_opt.report.spec import ReportSpec, stored_report_specs
 from aar_opt.report.speedup import speedup_section
 from aar_opt.report.summary import summary_section
 from aar_opt.report.trace_cost import trace_cost_section
+from aar_opt.report.unproven import unproven_section
 
 logger = logging.getLogger(__name__)
 
@@ -251,7 +252,7 @@ def write_report(store_path: str | Path, out_dir: str | Path, fmt: str = "md",
         *_size_section(runs, out), *_fuel_section(runs, out),
         *anytime_section(_by_settings(runs), out),
         *open_problem_figures(settings, out, plots.report_styles(runs)),
-        *trace_cost_section(records), *memory_section(runs),
+        *trace_cost_section(records), *memory_section(runs), *unproven_section(runs),
         *_agreement_section(runs), *capacity_form_section(records, runs),
         *relaxation_section(records), *_failure_section(records),
         *problem_section(settings, noise, noise_source),

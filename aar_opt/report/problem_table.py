@@ -7,8 +7,9 @@ receivers x tankers, the rows, columns and nonzeros of the canonical MILP of its
 a MILP solver of the store built it; ``-`` when none did) and its label
 (:func:`aar_opt.report.cases.difficulty`). Each method's row gives its case over solver
 seeds (:mod:`aar_opt.report.cases`): the median counted time and its interquartile range,
-and of its median run the status, nodes, primal value (the incumbent), dual value (the
-bound), final gap and gap to the best known value of the problem. The last column compares
+and of its median run the status, nodes, peak resident memory, primal value (the
+incumbent), dual value (the bound), final gap and gap to the best known value of the
+problem. The last column compares
 the exact methods' solved cases of a problem with its fastest: the ratio of times, and
 ``within noise`` where :func:`aar_opt.report.cases.within_noise` says so.
 """
@@ -25,7 +26,8 @@ from aar_opt.report.document import number, table
 
 GAP_ZERO = 1e-9  # a final gap below this is round-off of a proof: shown as 0 %
 HEADERS = ("instance", "family", "n x K", "rows", "columns", "nonzeros", "label", "method",
-           "status", "time (s)", "IQR (s)", "nodes", "primal", "dual", "gap", "gap to best",
+           "status", "time (s)", "IQR (s)", "nodes", "peak (MiB)", "primal", "dual", "gap",
+           "gap to best",
            "runs", "against the fastest")
 
 
@@ -104,7 +106,8 @@ def problem_rows(found: Sequence[Case], noise: float) -> list[list[object]]:
             spread = number(q3 - q1, 3) if len(case.runs) > 1 else "-"
             rows.append([*(head if i == 0 else [""] * len(head)), case.method, _status(case),
                          number(case.median_s, 3), spread,
-                         r.nodes if r.nodes >= 0 else "-", number(r.objective, 7),
+                         r.nodes if r.nodes >= 0 else "-", number(r.peak_rss_mb, 4),
+                         number(r.objective, 7),
                          number(r.bound, 7), _percent(final_gap(r.objective, r.bound, r.gap)),
                          _percent(case.typical.gap_to_best), len(case.runs),
                          _against(case, fastest, noise)])
@@ -122,7 +125,8 @@ def problem_section(settings: Sequence[tuple[str, list[Case]]], noise: float,
         "every exact solver proved it in every run, `medium` when some did, `hard` when none "
         "did within the limit. Per method: the status of its runs, the median time over "
         "solver seeds (build plus solve; the limit when unsolved) and its interquartile range, "
-        "and of the median run the nodes, the primal value (incumbent), the dual value "
+        "and of the median run the nodes, the peak resident memory of its process (MiB, "
+        "interpreter and libraries included), the primal value (incumbent), the dual value "
         "(bound), the final gap and the gap to the best known value of the problem, in per "
         "cent; objectives in their own units (s for times, kg for "
         "fuel). The last column gives an exact solver's solved time over the fastest proof's; "

@@ -336,8 +336,9 @@ Phase = Callable[[Root, float], Found | Skip]  # (what the run found, stop perf_
 # what the phase found, or why it does not apply
 
 DONE, OUT_OF_TIME = "done", "out of time"  # the outcomes of a phase that ran
-PROVED = "skipped: the bound proves the incumbent"
-NO_TIME = "skipped: no time left"
+SKIPPED = "skipped: "  # the outcome of a phase that did not run starts so, its reason after
+PROVED = f"{SKIPPED}the bound proves the incumbent"
+NO_TIME = f"{SKIPPED}no time left"
 
 
 @dataclass(frozen=True, slots=True)
@@ -383,7 +384,7 @@ def run_phases(plan: Plan, steps: tuple[Step, ...], phases: Mapping[str, Phase],
         found = phases[step.name](root, stop)
         if isinstance(found, Skip):
             records.append(PhaseRecord(step.name, time.perf_counter() - now, -INF, 0, 0,
-                                       f"skipped: {found.reason}"))
+                                       f"{SKIPPED}{found.reason}"))
             continue
         banned = 0
         if found.bans is not None:
