@@ -108,3 +108,28 @@ def test_no_time_left_gives_no_prices_and_builds_no_lp(monkeypatch: pytest.Monke
 
     monkeypatch.setattr(prices_module, "PairLP", refuse)
     assert capacity_prices(problem, cost, banned, Order.FREE, seconds=0.0) is None
+
+
+@pytest.mark.parametrize(("n", "k", "seed", "objective"), [
+    (30, 2, 1, Objective.TOTAL_TIME), (30, 3, 0, Objective.MEAN_FUEL),
+    (20, 2, 1, Objective.MEAN_FUEL)])
+def test_the_free_lp_s_capacity_prices_give_back_its_value_as_an_assignment(
+        n: int, k: int, seed: int, objective: Objective) -> None:
+    """Wave instances where capacity binds (some price is positive): the least-cost
+    assignment of the receivers to distinct slots on the priced pair costs, less m times the
+    prices, is the free LP's value (Lagrangian duality, the assignment polytope being
+    integral). Prices read from the wrong rows would price the wrong passes."""
+    from scipy.optimize import linear_sum_assignment
+
+    problem = build_problem(generate("wave", n, k, seed).instance)
+    tables = build_tables(problem, SolveOptions(objective=objective, order=Order.FREE))
+    banned = np.zeros(len(problem.pairs), dtype=bool)
+    prices = capacity_prices(problem, tables.cost_array, banned, Order.FREE)
+    assert prices is not None and np.count_nonzero(prices.lam > 1e-6) >= 3
+    pairs = problem.pairs
+    big = 1e12
+    matrix = np.full((problem.n_receivers, int(pairs.slot.max()) + 1), big)
+    np.minimum.at(matrix, (pairs.receiver, pairs.slot), prices.pair_cost)
+    rows, cols = linear_sum_assignment(matrix)
+    assert matrix[rows, cols].max() < big
+    assert matrix[rows, cols].sum() - prices.offset == pytest.approx(prices.value, rel=1e-9)

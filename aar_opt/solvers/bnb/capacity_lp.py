@@ -91,14 +91,17 @@ class PairLP:
     """The LP relaxation of ``order`` with capacity (time-indexed sequencing) for pair costs
     ``cost``, kept in HiGHS and re-solved from its last basis when the pair columns' bounds
     change (the ``banned`` pairs stay at zero in every solve; :meth:`drop` takes pairs out
-    for good)."""
+    for good). It keeps none of the model but where its capacity rows start
+    (``capacity_start``; they are :func:`capacity_matrix`'s): at 5,000 x 32 the model is
+    about 460 MiB beside HiGHS's own copy."""
 
     def __init__(self, problem: Problem, cost: FloatArray, banned: BoolArray, order: Order,
                  threads: int) -> None:
         from aar_opt.solvers.highs import new_highs, pass_model
 
-        self.model = model = _relaxation(problem, order, Sequencing.DISAGGREGATED)
+        model = _relaxation(problem, order, Sequencing.DISAGGREGATED)
         n = self.n = len(cost)
+        self.capacity_start = next(a for name, a, _ in model.blocks if name == "capacity")
         self.pair_upper = np.where(banned, 0.0, model.col_upper[:n])
         self.kept = np.arange(n)  # the pairs whose columns the LP still has, in order
         self.basis: Any = None  # the last optimal solve's
@@ -206,10 +209,9 @@ def capacity_prices(problem: Problem, cost: FloatArray, banned: BoolArray, order
         return None
     solution = lp.h.getSolution()
     row_dual = np.asarray(solution.row_dual, dtype=np.float64)
-    start, stop = next((a, b) for name, a, b in lp.model.blocks if name == "capacity")
-    lam = np.maximum(0.0, -row_dual[start:stop])  # a <= row of a minimisation: dual <= 0
-    rows = scipy.sparse.csr_array(lp.model.A[start:stop, :n])
-    m = problem.instance.queue_points_per_side
+    rows, m = capacity_matrix(problem)
+    start = lp.capacity_start  # a <= row of a minimisation has a dual <= 0
+    lam = np.maximum(0.0, -row_dual[start:start + rows.shape[0]])
     return CapacityPrices(
         pair_cost=cost + rows.T @ lam, offset=float(m * lam.sum()), value=lp.value,
         x=lp.x,
