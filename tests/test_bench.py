@@ -571,3 +571,20 @@ def _dead(pid: int) -> bool:
     except FileNotFoundError:
         return True
     return stat.rsplit(")", 1)[1].split()[0] == "Z"
+
+
+def test_runs_solve_with_the_harness_s_code_whatever_the_working_directory(
+        tmp_path: Path, instances: Path) -> None:
+    """A sweep started from a folder holding another ``aar_opt`` (a decoy that fails on
+    import): its runs import the package the harness runs from, whose commit the store
+    records, not the decoy first on a ``-c`` or ``-m`` interpreter's path."""
+    decoy = tmp_path / "other-checkout"
+    (decoy / "aar_opt").mkdir(parents=True)
+    (decoy / "aar_opt" / "__init__.py").write_text('raise RuntimeError("the decoy aar_opt")\n')
+    store = tmp_path / "runs.sqlite"
+    sweep = _sweep_file(tmp_path, instances, ["greedy"])
+    command = [str(Path(sys.executable).with_name("aar-opt")), "bench", str(sweep), "--store",
+               str(store), "--quiet", "--jobs", "1"]
+    subprocess.run(command, cwd=decoy, check=True, capture_output=True, timeout=120)
+    rows = _rows(store)
+    assert len(rows) == 2 and {row["status"] for row in rows.values()} == {"feasible"}

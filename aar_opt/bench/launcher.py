@@ -8,6 +8,12 @@ interpreter gave it. It leads its own session and process group (killed with SIG
 ``kill_after_s``, solver subprocesses included), starts from the server's clean state (the
 server never solves anything), and a crash, a signal or a kill is that run's failed row.
 
+The server imports this package from the harness's own source tree
+(:func:`~aar_opt.bench.provenance.same_source_env`): Python starts it with ``-c``, which
+puts the working directory first on its path (and Python 3.11 drops the path that
+:mod:`multiprocessing` hands it), so a sweep run from another checkout would otherwise solve
+with that checkout's code while recording this one's commit.
+
 The server must run no thread when it forks (a forked thread's locks stay held in the
 child): it is started with one BLAS thread (:data:`SINGLE_THREAD_ENV`, else OpenBLAS starts
 its pool on importing numpy), and libraries that start threads when imported
@@ -34,6 +40,7 @@ from pathlib import Path
 from typing import Any
 
 from aar_opt.bench.child import run_payload
+from aar_opt.bench.provenance import same_source_env
 from aar_opt.bench.record import RunRecord, RunSpec
 from aar_opt.bench.runner import accept_runs, outcome, provenance, stopping, track, untrack
 
@@ -78,15 +85,17 @@ def preload_modules(solvers: Iterable[str]) -> list[str]:
 
 
 @contextlib.contextmanager
-def _environment(changes: dict[str, str]) -> Iterator[None]:
-    """``os.environ`` with ``changes`` for keys not set already, restored afterwards."""
-    added = {key: value for key, value in changes.items() if key not in os.environ}
-    os.environ.update(added)
+def _server_environment() -> Iterator[None]:
+    """``os.environ`` for starting the fork server, restored afterwards: one BLAS thread
+    (:data:`SINGLE_THREAD_ENV`, where not set already) and this source tree's package
+    (:func:`~aar_opt.bench.provenance.same_source_env`)."""
+    saved = dict(os.environ)
+    os.environ.update(same_source_env({**SINGLE_THREAD_ENV, **os.environ}))
     try:
         yield
     finally:
-        for key in added:
-            os.environ.pop(key, None)
+        os.environ.clear()
+        os.environ.update(saved)
 
 
 def start_launcher(solvers: Iterable[str]) -> None:
@@ -97,7 +106,7 @@ def start_launcher(solvers: Iterable[str]) -> None:
     accept_runs()
     with _start_lock:
         _context.set_forkserver_preload(preload_modules(solvers))
-        with _environment(SINGLE_THREAD_ENV):
+        with _server_environment():
             forkserver.ensure_running()
         _started = True
 

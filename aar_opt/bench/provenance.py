@@ -30,6 +30,7 @@ import os
 import platform
 import subprocess
 import time
+from collections.abc import Mapping
 from functools import cache
 from pathlib import Path
 from typing import Any
@@ -119,6 +120,17 @@ def source_commit() -> str:
     except (OSError, subprocess.SubprocessError):
         return "unknown"
     return head + ("+dirty" if changed else "")
+
+
+def same_source_env(environ: Mapping[str, str]) -> dict[str, str]:
+    """``environ`` for a Python process that imports ``aar_opt`` from the source tree this one
+    runs, so that the commit recorded is the code that solved: that tree's directory first on
+    ``PYTHONPATH``, then the ``PYTHONPATH`` given, then the working directory (where a
+    plug-in solver's module may be), with ``PYTHONSAFEPATH`` set, as ``-c`` and ``-m`` would
+    otherwise put the working directory before all of them."""
+    root = str(Path(__file__).resolve().parents[2])
+    paths = [root, *filter(None, [environ.get("PYTHONPATH")]), os.getcwd()]
+    return {**environ, "PYTHONPATH": os.pathsep.join(paths), "PYTHONSAFEPATH": "1"}
 
 
 def file_sha256(path: str | Path) -> str:

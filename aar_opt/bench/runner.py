@@ -3,7 +3,9 @@
 Each run starts ``python -m aar_opt.bench.child`` with :class:`subprocess.Popen` and
 ``start_new_session=True``: a new interpreter (nothing inherited from a forked parent, where
 HiGHS can hang) that leads its own process group. Past ``kill_after_s`` the whole group gets
-SIGKILL, which also stops solver subprocesses such as CBC. A fresh interpreter rather than a
+SIGKILL, which also stops solver subprocesses such as CBC. The interpreter imports this
+source tree's package, whatever the working directory
+(:func:`~aar_opt.bench.provenance.same_source_env`). A fresh interpreter rather than a
 :mod:`multiprocessing` child also works inside Dask workers, which are daemonic processes
 that :mod:`multiprocessing` refuses to give children.
 
@@ -32,7 +34,7 @@ from importlib import metadata
 from pathlib import Path
 from typing import Any
 
-from aar_opt.bench.provenance import machine_info
+from aar_opt.bench.provenance import machine_info, same_source_env
 from aar_opt.bench.record import TIME_LIMIT, RunRecord, RunSpec, make_record
 
 logger = logging.getLogger(__name__)
@@ -176,7 +178,7 @@ def run_isolated(spec: RunSpec, instance: dict[str, Any]) -> RunRecord:
             process = subprocess.Popen(
                 [sys.executable, "-m", "aar_opt.bench.child", str(result_path)],
                 stdin=subprocess.PIPE, stdout=log, stderr=subprocess.STDOUT,
-                start_new_session=True,
+                start_new_session=True, env=same_source_env(os.environ),
             )
             assert process.stdin is not None
             track(process.pid)
