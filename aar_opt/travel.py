@@ -39,6 +39,12 @@ TWO_PI = 2 * np.pi
 FREE_WORDS = ("LS", "RS", "LR", "RL")
 #: the six Dubins words between two poses
 DUBINS_WORDS = ("LSL", "RSR", "LSR", "RSL", "RLR", "LRL")
+# a turn this close to 2 pi is the round-off of no turn at all: where a straight between two
+# circles shrinks to nothing its heading comes from the square root of a round-off, ~1e-8 rad
+FULL_TURN_TOL_RAD = 1e-6
+# a straight whose squared length (in radii) is this far below 0 is the round-off of none:
+# it arises only for circles within a few radii of each other, where round-off is ~1e-15
+TANGENT_TOL = 1e-9
 
 
 def euclidean_m(start_m: FloatArray, targets_m: FloatArray) -> FloatArray:
@@ -49,6 +55,13 @@ def euclidean_m(start_m: FloatArray, targets_m: FloatArray) -> FloatArray:
 
 def _mod(angle: FloatArray) -> FloatArray:
     return np.mod(angle, TWO_PI)
+
+
+def _arc(angle: FloatArray) -> FloatArray:
+    """Turn (rad) in [0, 2 pi) flown to change a heading by ``angle``; a turn within
+    :data:`FULL_TURN_TOL_RAD` of a full circle is the round-off of no turn at all."""
+    turn = _mod(angle)
+    return np.where(turn > TWO_PI - FULL_TURN_TOL_RAD, 0.0, turn)
 
 
 def _turn_straight(x: FloatArray, y: FloatArray, rho: FloatArray) -> tuple[FloatArray, ...]:
@@ -62,7 +75,7 @@ def _turn_straight(x: FloatArray, y: FloatArray, rho: FloatArray) -> tuple[Float
     vx, vy = x, y - rho
     dc2 = vx * vx + vy * vy
     t = np.sqrt(np.maximum(dc2 - rho * rho, 0.0))
-    theta = _mod(np.arctan2(vy, vx) + np.arctan2(rho, t))
+    theta = _arc(np.arctan2(vy, vx) + np.arctan2(rho, t))
     return np.where(dc2 >= rho * rho, rho * theta + t, np.inf), theta, t
 
 
@@ -83,11 +96,11 @@ def _turn_turn(x: FloatArray, y: FloatArray, rho: FloatArray) -> tuple[FloatArra
     best, best_a, best_b = np.full(shape, np.inf), np.zeros(shape), np.zeros(shape)
     for sign in (-1.0, 1.0):
         psi = np.arctan2(vy, vx) + sign * spread  # direction of u
-        alpha = _mod(psi + np.pi / 2)
+        alpha = _arc(psi + np.pi / 2)
         c2x, c2y = 2 * rho * np.cos(psi), rho + 2 * rho * np.sin(psi)
         start_angle = psi + np.pi  # where the first arc ends, seen from c2
         end_angle = np.arctan2(y - c2y, x - c2x)
-        beta = _mod(start_angle - end_angle)
+        beta = _arc(start_angle - end_angle)
         length = np.where(feasible, rho * (alpha + beta), np.inf)
         better = length < best
         best = np.where(better, length, best)
@@ -136,6 +149,11 @@ def dubins_free_heading_m(
     return free_heading_paths(x, y, radius_m[:, None])[0]
 
 
+def _straight(p2: FloatArray) -> FloatArray:
+    """Straight length (radii) from its square; a square below 0 by round-off is 0."""
+    return np.sqrt(np.maximum(p2, 0.0))
+
+
 def _dubins_words(d: FloatArray, alpha: FloatArray, beta: FloatArray) -> FloatArray:
     """Normalised (t, p, q) of the six Dubins words (6, ..., 3); inf where a word has none.
 
@@ -149,26 +167,26 @@ def _dubins_words(d: FloatArray, alpha: FloatArray, beta: FloatArray) -> FloatAr
     with np.errstate(invalid="ignore"):
         p2 = 2 + d * d - 2 * c_ab + 2 * d * (sa - sb)  # LSL
         phi = np.arctan2(cb - ca, d + sa - sb)
-        words.append((_mod(phi - alpha), np.sqrt(p2), _mod(beta - phi), p2 >= 0))
+        words.append((_arc(phi - alpha), _straight(p2), _arc(beta - phi), p2 >= -TANGENT_TOL))
         p2 = 2 + d * d - 2 * c_ab + 2 * d * (sb - sa)  # RSR
         phi = np.arctan2(ca - cb, d - sa + sb)
-        words.append((_mod(alpha - phi), np.sqrt(p2), _mod(phi - beta), p2 >= 0))
+        words.append((_arc(alpha - phi), _straight(p2), _arc(phi - beta), p2 >= -TANGENT_TOL))
         p2 = -2 + d * d + 2 * c_ab + 2 * d * (sa + sb)  # LSR
-        p = np.sqrt(np.maximum(p2, 0.0))
+        p = _straight(p2)
         phi = np.arctan2(-ca - cb, d + sa + sb) - np.arctan2(-2.0, p)
-        words.append((_mod(phi - alpha), p, _mod(phi - beta), p2 >= 0))
+        words.append((_arc(phi - alpha), p, _arc(phi - beta), p2 >= -TANGENT_TOL))
         p2 = -2 + d * d + 2 * c_ab - 2 * d * (sa + sb)  # RSL
-        p = np.sqrt(np.maximum(p2, 0.0))
+        p = _straight(p2)
         phi = np.arctan2(ca + cb, d - sa - sb) - np.arctan2(2.0, p)
-        words.append((_mod(alpha - phi), p, _mod(beta - phi), p2 >= 0))
+        words.append((_arc(alpha - phi), p, _arc(beta - phi), p2 >= -TANGENT_TOL))
         c = (6 - d * d + 2 * c_ab + 2 * d * (sa - sb)) / 8  # RLR
         p = _mod(TWO_PI - np.arccos(np.clip(c, -1.0, 1.0)))
-        t = _mod(alpha - np.arctan2(ca - cb, d - sa + sb) + p / 2)
-        words.append((t, p, _mod(alpha - beta - t + p), np.abs(c) <= 1))
+        t = _arc(alpha - np.arctan2(ca - cb, d - sa + sb) + p / 2)
+        words.append((t, p, _arc(alpha - beta - t + p), np.abs(c) <= 1))
         c = (6 - d * d + 2 * c_ab + 2 * d * (sb - sa)) / 8  # LRL
         p = _mod(TWO_PI - np.arccos(np.clip(c, -1.0, 1.0)))
-        t = _mod(-alpha - np.arctan2(ca - cb, d + sa - sb) + p / 2)
-        words.append((t, p, _mod(beta - alpha - t + p), np.abs(c) <= 1))
+        t = _arc(-alpha - np.arctan2(ca - cb, d + sa - sb) + p / 2)
+        words.append((t, p, _arc(beta - alpha - t + p), np.abs(c) <= 1))
     return np.stack([np.stack([np.where(ok, t, inf), np.where(ok, p, inf),
                                np.where(ok, q, inf)], axis=-1) for t, p, q, ok in words])
 

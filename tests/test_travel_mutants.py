@@ -15,6 +15,7 @@ import warnings
 import numpy as np
 import pytest
 
+from aar_opt.checks.paths import dubins_m
 from aar_opt.geometry import Racetracks, racetracks
 from aar_opt.instance_format import instance_from_dict
 from aar_opt.travel import (
@@ -211,8 +212,41 @@ def test_no_warnings_at_a_turning_centre_or_far_away() -> None:
     x, y = np.array([0.0, 0.0, 50 * RHO]), np.array([RHO, -RHO, 3 * RHO])
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        length, word, _ = free_heading_paths(x, y, np.array(RHO))
-    assert word.dtype == np.int64
+        length, word, amounts = free_heading_paths(x, y, np.array(RHO))
+    assert (word.dtype, amounts.dtype) == (np.int64, np.float64)
     np.testing.assert_allclose(length[:2], RHO * (3 * math.pi / 2 + 3 * GAMMA))
     assert word[:2].tolist() == [3, 2]
 
+
+@pytest.mark.parametrize("distance_m", [700.0, 800.0])
+def test_a_receiver_straight_before_the_gate(distance_m: float) -> None:
+    """On the entry line's extension, 700 m and 800 m before the gate: the approach is that
+    straight. (The free-heading path's first turn, 0, rounded there to just under 2 pi, and
+    a full extra circle was priced: 2 pi rho = 5,026.5 m too long.)"""
+    tracks = _tracks()
+    gate, h, u, _ = _gate(tracks)
+    start = gate - distance_m * u
+    path = approach_path(tracks, QUEUE, tuple(start), 0.0, RHO, "euclidean")
+    assert path.length_m == pytest.approx(distance_m, abs=POSE_TOL)
+    _check_flown(path, gate, h)
+
+
+@pytest.mark.parametrize("turn_rad", [0.25, 1.0, 2.0])
+@pytest.mark.parametrize("sense", [1.0, -1.0])
+def test_dubins_path_along_the_turning_circle(turn_rad: float, sense: float) -> None:
+    """An end pose on the start's own turning circle, a turn of 0.25, 1 or 2 rad on from it:
+    the path is that arc, rho * turn, as the validator's :func:`aar_opt.checks.paths.dubins_m`
+    finds. (The straight of the turn-straight-turn words, of length 0 there, came out as the
+    square root of a negative round-off or on a heading just off, and a word with a full
+    extra circle or a longer one was kept.)"""
+    start, h0 = np.array([1000.0, -500.0]), 0.7
+    centre = start + sense * RHO * np.array([-math.sin(h0), math.cos(h0)])
+    h1 = h0 + sense * turn_rad
+    end = centre - sense * RHO * np.array([-math.sin(h1), math.cos(h1)])
+    length, word, amounts = dubins_paths(start, np.array(h0), end, np.array(h1), np.array(RHO))
+    assert float(length) == pytest.approx(RHO * turn_rad, abs=POSE_TOL)
+    checked = dubins_m(start[None], np.array([h0]), end[None], np.array([h1]), np.array([RHO]))
+    assert float(length) == pytest.approx(float(checked[0, 0]), abs=POSE_TOL)
+    path = Path(tuple(start), h0, RHO, ("LSL", "RSR", "LSR", "RSL", "RLR", "LRL")[int(word)],
+                tuple(float(a) for a in amounts), float(length))
+    _check_flown(path, end, h1)
