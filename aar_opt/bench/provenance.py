@@ -130,7 +130,8 @@ def same_source_env(environ: Mapping[str, str]) -> dict[str, str]:
     otherwise put the working directory before all of them."""
     root = str(Path(__file__).resolve().parents[2])
     paths = [root, *filter(None, [environ.get("PYTHONPATH")]), os.getcwd()]
-    return {**environ, "PYTHONPATH": os.pathsep.join(paths), "PYTHONSAFEPATH": "1"}
+    return {**environ, "PYTHONPATH": os.pathsep.join(dict.fromkeys(paths)),
+            "PYTHONSAFEPATH": "1"}
 
 
 def file_sha256(path: str | Path) -> str:
