@@ -4,6 +4,7 @@ each phase keeps to its budget and the search gets its share."""
 from __future__ import annotations
 
 import itertools
+import json
 import math
 import pkgutil
 import re
@@ -11,6 +12,7 @@ import time
 
 import pytest
 
+from aar_opt.bench.record import MAX_EXTRA_CHARS
 from aar_opt.generate import generate
 from aar_opt.options import Objective, Order, SolveOptions
 from aar_opt.slots import build_problem
@@ -169,3 +171,14 @@ def test_the_package_table_names_every_module() -> None:
     assert bnb.__doc__ is not None
     listed = re.findall(r"^:mod:`\.(\w+)`", bnb.__doc__, flags=re.MULTILINE)
     assert sorted(listed) == sorted(m.name for m in pkgutil.iter_modules(bnb.__path__))
+
+
+def test_the_phases_of_the_longest_plan_are_stored_whole() -> None:
+    """wave 20 x 16, classes, capacity, mean_fuel (the longest plan, with reasons of 16
+    tankers passing together): its phase records fit in what a bench store keeps of an
+    ``extra`` entry (they are over 2,000 characters)."""
+    problem = build_problem(generate("wave", 20, 16, 0).instance)
+    result = BranchAndBound().solve(problem, SolveOptions(
+        objective=Objective.MEAN_FUEL, order=Order.CLASSES, time_limit_s=60.0))
+    phases = json.dumps(result.extra["phases"])
+    assert 2000 < len(phases) <= MAX_EXTRA_CHARS

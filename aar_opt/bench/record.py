@@ -26,7 +26,8 @@ TIME_LIMIT = "time_limit"
 NOT_APPLICABLE = "not_applicable"
 FAILED_STATUSES = frozenset({"error", TIME_LIMIT})
 SOLVED_STATUSES = frozenset({"optimal", "infeasible"})
-MAX_EXTRA_CHARS = 2000
+MAX_EXTRA_CHARS = 10_000  # an entry longer is left out of the store: per-receiver lists of
+# big instances; bnb's phases of its longest plan, each with its outcome, take about 2,000
 
 
 def instance_hash(instance: Instance) -> str:
