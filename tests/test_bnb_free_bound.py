@@ -153,4 +153,31 @@ def test_the_classes_lp_is_left_out_past_its_pairs(monkeypatch: pytest.MonkeyPat
     monkeypatch.setattr(open_root, "CLASSES_LP_PAIRS_MOST", pairs - 1)
     search = Search(problem, options)
     assert search.phases()["classes LP"](search.root, math.inf) == Skip(
-        f"{pairs:,} pairs, more than {pairs - 1:,}: its build cannot be stopped")
+        f"{pairs:,} pairs, more than {pairs - 1:,}: the classes LP's build cannot be stopped")
+
+
+@pytest.mark.parametrize("objective", [Objective.MIN_FUEL, Objective.MAKESPAN])
+@pytest.mark.parametrize(("family", "n", "k", "seed"), [("stream", 5, 2, 0), ("tight", 6, 2, 1)])
+def test_past_its_pairs_the_classes_threshold_is_the_free_order_s_and_bounds_the_optimum(
+        monkeypatch: pytest.MonkeyPatch, objective: Objective, family: str, n: int, k: int,
+        seed: int) -> None:
+    """Classes order, capacity, bottleneck objectives: past ``CLASSES_LP_PAIRS_MOST`` pairs
+    the threshold phase takes the free order's LP, says so, and its bound is at most the
+    classes order's own threshold and the brute-force optimum (both minimised inside)."""
+    from aar_opt.solvers.bnb import open_root
+
+    source = f"generate:{family}:{n}:{k}:{seed}"
+    problem = problem_of(source)
+    options = SolveOptions(objective=objective, order=Order.CLASSES)
+    own = Search(problem, options)
+    own_found = own.phases()["threshold"](own.root, math.inf)
+    monkeypatch.setattr(open_root, "CLASSES_LP_PAIRS_MOST", len(problem.pairs) - 1)
+    free = Search(problem, options)
+    free_found = free.phases()["threshold"](free.root, math.inf)
+    assert isinstance(own_found, Found) and isinstance(free_found, Found)
+    assert own_found.note == "" and free_found.note.startswith("the free order's LP (")
+    optimum = brute_optima(source, Order.CLASSES, True)[objective]
+    assert optimum is not None
+    inside = -optimum if objective.maximise else optimum
+    assert free_found.bound <= own_found.bound + 1e-9
+    assert own_found.bound <= inside + slack(inside)

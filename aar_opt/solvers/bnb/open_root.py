@@ -73,10 +73,12 @@ from aar_opt.solvers.bnb.tree import Incumbent
 PROOF_TOL = 1e-7  # least positive dual value that proves (the multipliers are of order 1)
 BEAM_STATES = 4  # states per class of the chain's heuristic pass where the exact one runs out
 # of time: within 0.6 % of its optimum at 1,000 x 8 mean_fuel, in a third of its time
-CLASSES_LP_PAIRS_MOST = 1_000_000  # most pairs for the classes order's LP: its time-indexed
-# order rows grow with pairs x instants, and its build cannot be stopped; at 564,000 pairs
-# (2,000 x 16) it has 14.2 million nonzeros and builds in 2.8 s of CPU, at 2.6 million
-# (5,000 x 32) the run reached 5 GB and overran a 60 s limit by minutes in that build
+CLASSES_LP_PAIRS_MOST = 400_000  # most pairs for the classes order's LP (its own phase and
+# the bottleneck threshold; past it the free order's LP serves): its time-indexed order rows
+# grow with pairs x instants, and its build cannot be stopped. At 564,000 pairs (2,000 x 16)
+# it has 14.2 million nonzeros, builds in 2.8 s of CPU, took the run to 2.4 GB, and was not
+# solved within its 36 s in any of five runs; at 2.6 million (5,000 x 32) the run reached
+# 5 GB and overran a 60 s limit by minutes in that build. 1,000 x 8 has 146,000 pairs
 SET_CHAIN_SLOTS = 4  # most slots per instant for the exact chain as a node bound with
 # capacity: its states are subsets of an instant's slots, too many to meet at every node
 
@@ -189,10 +191,22 @@ class OpenRoot:
         """Phase (``classes``, capacity, sum objectives): the classes order's LP with
         capacity, solved by ``stop`` (see :meth:`_priced`); skipped past
         ``CLASSES_LP_PAIRS_MOST`` pairs (the free LP then prices the passes)."""
-        if len(self.tables.cost) > CLASSES_LP_PAIRS_MOST:
-            return Skip(f"{len(self.tables.cost):,} pairs, more than "
-                        f"{CLASSES_LP_PAIRS_MOST:,}: its build cannot be stopped")
+        if self._lp_order() is not Order.CLASSES:
+            return Skip(self._too_many_pairs())
         return self._priced(root, Order.CLASSES, stop)
+
+    def _lp_order(self) -> Order:
+        """The order whose LP with capacity the phases solve: this run's, but the free
+        order's in place of the classes order's past ``CLASSES_LP_PAIRS_MOST`` pairs (a
+        relaxation of it, so its bounds hold)."""
+        order = self.options.order
+        if order is Order.CLASSES and len(self.tables.cost) > CLASSES_LP_PAIRS_MOST:
+            return Order.FREE
+        return order
+
+    def _too_many_pairs(self) -> str:
+        return (f"{len(self.tables.cost):,} pairs, more than {CLASSES_LP_PAIRS_MOST:,}: "
+                "the classes LP's build cannot be stopped")
 
     def free_lp(self, root: Root, stop: float) -> Found | Skip:
         """Phase (capacity, sum objectives, where no LP was solved): the free order's LP
@@ -291,7 +305,7 @@ class OpenRoot:
             self.windows.offer(pairs,
                                min(stop, now + self.params.window_share * self.limit_s))
 
-    def level_proof(self, root: Root, stop: float) -> Found:
+    def level_proof(self, root: Root, stop: float) -> Found | Skip:
         """Phase (bottleneck objectives of ``classes``, capacity): prove that no schedule
         beats the incumbent, by a Lagrangian dual of the capacity rows over the exact class
         chain, until ``stop``; the level proven (-inf: none) and the pairs banned.
@@ -302,8 +316,14 @@ class OpenRoot:
         left overfills a pass: the incumbent is optimal, and the level is every node's
         floor. The multipliers step along the passes the chain's schedule overfills; a
         schedule that overfills none beats the incumbent, and the proof starts again at its
-        level."""
+        level. Skipped where an instant holds too many slots for the exact chain
+        (:attr:`.Tables.subsets_tractable`), as the root chain is.
+
+        At 2,000 x 16 (``makespan``) it ran out of its 60 s without a proof, and the run
+        peaked at 2.5 GB with it, 0.5 GB without."""
         tb = self.tables
+        if not tb.subsets_tractable:
+            return Skip(tb.crowded_instant)
         rows, m = capacity_matrix(self.problem)
         out = np.zeros(len(tb.cost), dtype=bool)
         state = self.state
@@ -363,12 +383,14 @@ class OpenRoot:
         tb, p = self.tables, self.problem
         alive = self.state.alive()
         least = np.minimum.reduceat(np.where(alive, tb.cost_array, INF), p.pairs.start[:-1])
+        order = self._lp_order()
+        note = "" if order is self.options.order else (
+            f"the free order's LP ({self._too_many_pairs()})")
         found = capacity_threshold(p, tb.cost_array, ~alive,
                                    max(float(least.max()), root.floor),
-                                   self.best.prune_level(), self.options.order,
-                                   self.options.threads, stop)
+                                   self.best.prune_level(), order, self.options.threads, stop)
         if found is None:
-            return Found()
+            return Found(note=note)
         rank = None
         if found.x is not None:
             ranked = _threshold_rank(tb.cost_array, found.value, found.x)
@@ -377,7 +399,7 @@ class OpenRoot:
             take_guided(tb, self.state, self.layout, self.best, preferred_pairs(p, found.x),
                         tb.cost)
             rank = ranked.tolist()
-        return Found(bound=found.value, rank=rank)
+        return Found(bound=found.value, rank=rank, note=note)
 
 
 def _set_chain(bounds: list[NodeBound]) -> ClassSetChain | None:
