@@ -9,6 +9,8 @@ from __future__ import annotations
 
 from typing import Any
 
+import numpy as np
+
 from aar_opt.instance import Instance
 from aar_opt.instance_format import instance_from_dict
 from aar_opt.schedule import make_schedule
@@ -130,3 +132,42 @@ def test_a_pass_outside_the_horizon_and_a_derived_horizon() -> None:
         "message": "pass 16 is outside the horizon of 16 passes"}]
     open_ended = instance.replace(horizon_passes=None)
     assert validate(open_ended, make_schedule([0], [0], [0], [1]), "free").valid
+
+
+def test_a_capacity_violation_is_dated_at_the_slot_time() -> None:
+    """The tanker's phase 0.000512 s puts pass 1 at T + 0.000512 = 800.1065009 s, which
+    prints as 800.107 s (2 microseconds earlier it would print 800.106): R1 and R2 at one
+    queue point, passes 1 and 2, both hold there just before pass 1."""
+    data = instance_dict([receiver(f"R{i}", position_m=ELEVEN_KM_FROM_A) for i in (1, 2)])
+    data["queue"]["points_per_side"] = 1
+    data["tankers"][0]["phase_s"] = 0.000512
+    result = validate(instance_from_dict(data), make_schedule([0, 1], [0, 0], [0, 0], [1, 2]),
+                      "free")
+    assert [v.message for v in result.violations] == [
+        "queue T1 A holds 2 receivers (R1, R2) just before 800.107 s; it has 1 points"]
+
+
+def test_a_fuel_violation_names_the_receiver_and_its_slot() -> None:
+    """Reserve 1,420 kg. At A pass 1 (800.106 s) R1 waits 800.106 - 183.333 = 616.773 s from
+    ebar; 8 slowest circles (2 pi 800 / 60 = 83.776 s each) last it, and 8 fastest ones
+    (365.6 s) are shorter, so it holds the wait: 1,500 - 27.5 - 0.12 * 616.773 =
+    1,398.487 kg, below the reserve."""
+    instance = _instance({"reserve_kg": 1420.0})
+    result = validate(instance, make_schedule([0], [0], [0], [1]), "free")
+    assert [v.to_dict() for v in result.violations] == [{
+        "kind": "fuel", "receiver": "R1", "slot": "T1 A pass 1",
+        "message": "receiver R1 has 1398.487 kg at T1 A pass 1, below its reserve "
+                   "1420.000 kg"}]
+
+
+def test_queue_points_at_arrival() -> None:
+    """R1, R2, R3 reach A together at ebar = 183.333 s and hold for passes 1, 2, 3: each
+    joins behind those served before it, points 1, 2, 3. R4 at A pass 0 (0 s) is early (a
+    window violation) and does not hold: point 0. R5, released at 1,000 s, holds from
+    1,183.333 s for pass 4: of the three served before it R1 has gone (800.106 s), so it
+    joins at point 1 + 3 - 1 = 3."""
+    instance = _instance({}, {}, {}, {}, {"release_s": 1000.0}, m=3)
+    result = validate(instance, make_schedule([0, 1, 2, 3, 4], [0] * 5, [0] * 5,
+                                              [1, 2, 3, 0, 4]), "free")
+    assert result.queue_points.dtype == np.int64
+    assert result.queue_points.tolist() == [1, 2, 3, 0, 3]
