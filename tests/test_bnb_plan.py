@@ -182,3 +182,19 @@ def test_the_phases_of_the_longest_plan_are_stored_whole() -> None:
         objective=Objective.MEAN_FUEL, order=Order.CLASSES, time_limit_s=60.0))
     phases = json.dumps(result.extra["phases"])
     assert 2000 < len(phases) <= MAX_EXTRA_CHARS
+
+
+@pytest.mark.parametrize(("order", "objective"), [(Order.CLASSES, Objective.MEAN_FUEL),
+                                                  (Order.FREE, Objective.TOTAL_TIME)])
+def test_the_trace_has_the_first_phase_bound_when_that_phase_ends(order: Order,
+                                                                   objective: Objective) -> None:
+    """wave 30 x 2, capacity on: the first bound of the trace is the first phase bound (the
+    assignment's), recorded by the end of that phase, not at the search's start."""
+    problem = build_problem(generate("wave", 30, 2, 0).instance)
+    result = BranchAndBound().solve(problem, SolveOptions(objective=objective, order=order))
+    first = next(p for p in result.extra["phases"] if p["bound"] is not None)
+    assert first["name"] == "assignment"
+    point = next(p for p in result.trace if not math.isnan(p.bound))
+    assert point.bound == pytest.approx(first["bound"], rel=1e-12)
+    before = result.extra["phases"][:result.extra["phases"].index(first) + 1]
+    assert point.t_s <= sum(p["time_s"] for p in before) + 0.05

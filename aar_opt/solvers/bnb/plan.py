@@ -366,12 +366,13 @@ class PhaseRecord:
 
 
 def run_phases(plan: Plan, steps: tuple[Step, ...], phases: Mapping[str, Phase], root: Root,
-               best: Incumbent, state: Occupancy, started: float, limit_s: float
-               ) -> list[PhaseRecord]:
+               best: Incumbent, state: Occupancy, started: float, limit_s: float,
+               on_bound: Callable[[float], None] | None = None) -> list[PhaseRecord]:
     """Run ``steps`` of ``plan`` in order (``phases``: each by name), each until its stop,
     merging what each finds into ``root`` and banning what it bans in ``state``; the record
     of every step, run or skipped. The run started at ``started`` (perf_counter s) with
-    ``limit_s`` seconds."""
+    ``limit_s`` seconds. ``on_bound``, when given, is told the root's bound each time a
+    phase raises it, so that a run's trace has a bound as soon as the phases find one."""
     records: list[PhaseRecord] = []
     for step in steps:
         now = time.perf_counter()
@@ -392,7 +393,10 @@ def run_phases(plan: Plan, steps: tuple[Step, ...], phases: Mapping[str, Phase],
             banned = int(out.sum())
             if banned:
                 state.ban(~out)
+        floor = root.floor
         root.merge(found)
+        if on_bound is not None and floor < root.floor < INF:
+            on_bound(root.floor)
         ended = time.perf_counter()
         records.append(PhaseRecord(step.name, ended - now, found.bound,
                                    best.improvements - before, banned,

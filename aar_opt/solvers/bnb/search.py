@@ -175,7 +175,7 @@ class Search:
                 bound.deadline = deadline
             self.open_root.deadline, self.open_root.limit_s = deadline, limit_s
         self.records += run_phases(self.plan, self.plan.steps, self.phases(), self.root,
-                                   self.best, self.state, started, limit_s)
+                                   self.best, self.state, started, limit_s, self.tree.on_bound)
         root = self.root
         name = "depth-first"
         if self.fixed is not None:
@@ -202,8 +202,9 @@ class Search:
         return warm
 
     def trace(self, recorder: TraceRecorder, sign: float) -> None:
-        """Tell ``recorder`` each new incumbent and the tree's bound samples; ``sign``
-        turns the internal (minimised) values into the objective's sense."""
+        """Tell ``recorder`` each new incumbent, the root's bound as the phases raise it, and
+        the tree's bound samples; ``sign`` turns the internal (minimised) values into the
+        objective's sense."""
         self.best.on_improve = recorder.guarded(lambda value: recorder.incumbent(sign * value))
         self.tree.on_bound = recorder.guarded(lambda bound: recorder.bound(sign * bound))
 
