@@ -35,6 +35,17 @@ from tests.helpers import (
 
 A = [AT_A_PHASE_S + p * PERIOD_S for p in range(3)]  # tau of A passes 0, 1, 2
 LAST_SLOT_S = AT_A_PHASE_S + PERIOD_S / 2 + 3 * PERIOD_S  # B pass 3, the latest of 4 passes
+# classes (1, 0, unclassed) on the hand instance, R2 then R1 then R3: T_0 = {2, 4}, T_1 = {2}
+# (see the two tests that expect them, with R2 released at 0 s and at 100 s)
+CLASSES_1_0_ROWS = [
+    ("cls_R1_before_b1_t2", {"x_R1_T1_A1": 1.0, "boundary_1_t2": -1.0}),
+    ("cls_R2_before_b0_t2", {"x_R2_T1_A1": 1.0, "x_R2_T1_A2": 1.0, "boundary_0_t2": -1.0}),
+    ("cls_R2_before_b0_t4", {"x_R2_T1_A2": 1.0, "boundary_0_t4": -1.0}),
+    ("cls_mono_b0_t4", {"boundary_0_t4": 1.0, "boundary_0_t2": -1.0}),
+    ("cls_b0_t2_before_R1", {"x_R1_T1_A1": -1.0, "boundary_0_t2": 1.0}),
+    ("cls_b0_t4_before_R1", {"boundary_0_t4": 1.0}),
+    ("cls_b1_t2_before_R3", {"x_R3_T1_A1": -1.0, "x_R3_T1_A2": -1.0, "boundary_1_t2": 1.0}),
+]
 
 
 def _sequence_rows(model: MilpModel) -> list[tuple[str, dict[str, float], float, float]]:
@@ -130,15 +141,7 @@ def test_classes_time_indexed_rows_with_the_last_boundary_at_one_time() -> None:
     time of T_0 is 4, where R1 has no pair: y[0, 4] <= 0; after R3's rank 0,
     y[1, 2] <= X_R3(2)."""
     model = _model(Order.CLASSES, Sequencing.DISAGGREGATED, (1, 0, None))
-    _check(_sequence_rows(model), [
-        ("cls_R1_before_b1_t2", {"x_R1_T1_A1": 1.0, "boundary_1_t2": -1.0}),
-        ("cls_R2_before_b0_t2", {"x_R2_T1_A1": 1.0, "x_R2_T1_A2": 1.0, "boundary_0_t2": -1.0}),
-        ("cls_R2_before_b0_t4", {"x_R2_T1_A2": 1.0, "boundary_0_t4": -1.0}),
-        ("cls_mono_b0_t4", {"boundary_0_t4": 1.0, "boundary_0_t2": -1.0}),
-        ("cls_b0_t2_before_R1", {"x_R1_T1_A1": -1.0, "boundary_0_t2": 1.0}),
-        ("cls_b0_t4_before_R1", {"boundary_0_t4": 1.0}),
-        ("cls_b1_t2_before_R3", {"x_R3_T1_A1": -1.0, "x_R3_T1_A2": -1.0, "boundary_1_t2": 1.0}),
-    ])
+    _check(_sequence_rows(model), CLASSES_1_0_ROWS)
     assert model.col_names[model.n_pairs:] == ("boundary_0_t2", "boundary_0_t4",
                                                "boundary_1_t2")
 
@@ -220,15 +223,7 @@ def test_time_indexed_rows_where_one_receiver_starts_at_the_time_the_last_ends()
         ("seq_R2_R3_t4", {"x_R2_T1_A2": 1.0, "x_R3_T1_A2": -1.0}),
     ])
     model = _released((0.0, 100.0, 0.0), Order.CLASSES, Sequencing.DISAGGREGATED, (1, 0, None))
-    _check(_sequence_rows(model), [
-        ("cls_R1_before_b1_t2", {"x_R1_T1_A1": 1.0, "boundary_1_t2": -1.0}),
-        ("cls_R2_before_b0_t2", {"x_R2_T1_A1": 1.0, "x_R2_T1_A2": 1.0, "boundary_0_t2": -1.0}),
-        ("cls_R2_before_b0_t4", {"x_R2_T1_A2": 1.0, "boundary_0_t4": -1.0}),
-        ("cls_mono_b0_t4", {"boundary_0_t4": 1.0, "boundary_0_t2": -1.0}),
-        ("cls_b0_t2_before_R1", {"x_R1_T1_A1": -1.0, "boundary_0_t2": 1.0}),
-        ("cls_b0_t4_before_R1", {"boundary_0_t4": 1.0}),
-        ("cls_b1_t2_before_R3", {"x_R3_T1_A1": -1.0, "x_R3_T1_A2": -1.0, "boundary_1_t2": 1.0}),
-    ])
+    _check(_sequence_rows(model), CLASSES_1_0_ROWS)
 
 
 def test_time_ranks_and_the_summary() -> None:
