@@ -40,6 +40,7 @@ With capacity on:
 from __future__ import annotations
 
 import dataclasses
+import functools
 import time
 
 import numpy as np
@@ -170,7 +171,7 @@ class OpenRoot:
         its master shows no multipliers can prove the incumbent."""
         if root.found.root_chain is None:
             return Skip("no exact chain at the root too slow for the nodes")
-        rows, m = capacity_matrix(self.problem)
+        rows, m = self.capacity
         found = self.ascent.run(rows, m, np.zeros(rows.shape[0]), self.state, stop,
                                 self.deadline, first=root.found.root_chain,
                                 patience=self.params.root_patience,
@@ -182,7 +183,7 @@ class OpenRoot:
         (:mod:`.class_branching`) until ``stop``; the least bound of its open nodes."""
         if root.found.root_ascent is None:
             return Skip("no root ascent")
-        rows, m = capacity_matrix(self.problem)
+        rows, m = self.capacity
         branching = ClassBranching(self.problem, self.tables, self.state, self.layout,
                                    self.best, self.ascent, rows, m, self.params.node_rounds)
         return Found(bound=branching.run(root.found.root_ascent, stop))
@@ -194,6 +195,12 @@ class OpenRoot:
         if self._lp_order() is not Order.CLASSES:
             return Skip(self._too_many_pairs())
         return self._priced(root, Order.CLASSES, stop)
+
+    @functools.cached_property
+    def capacity(self) -> tuple[scipy.sparse.csr_array, int]:
+        """The capacity rows C4 on the pair columns, and m (:func:`.capacity_matrix`), built
+        once for the phases that price them with their own multipliers (4 s at 5,000 x 32)."""
+        return capacity_matrix(self.problem)
 
     def _lp_order(self) -> Order:
         """The order whose LP with capacity the phases solve: this run's, but the free
@@ -324,7 +331,7 @@ class OpenRoot:
         tb = self.tables
         if not tb.subsets_tractable:
             return Skip(tb.crowded_instant)
-        rows, m = capacity_matrix(self.problem)
+        rows, m = self.capacity
         out = np.zeros(len(tb.cost), dtype=bool)
         state = self.state
         while root.floor < self.best.prune_level() and time.perf_counter() < stop:
